@@ -1,0 +1,40 @@
+//! `kane`: a symbolic multibody engine that derives Kane's equations of motion.
+//!
+//! Expressions live in a hash-consed graph: every distinct node is stored once and an [`Expr`] is a
+//! small `Copy` id into it, so common subexpressions are shared by construction. Constructors keep the
+//! graph canonical (flattened, sorted, like terms collected, exact rational constants folded).
+//!
+//! ```
+//! use kane::Expr;
+//!
+//! let q = Expr::dynamic("q");
+//! let l = Expr::constant("l");
+//! // Position of a pendulum bob and its speed squared.
+//! let (x, y) = (l * q.sin(), -l * q.cos());
+//! let v2 = x.dt() * x.dt() + y.dt() * y.dt();
+//! assert_eq!(v2.to_string(), "l^2*cos(q)^2*q'^2 + l^2*sin(q)^2*q'^2");
+//! // Like terms collect, derivatives are exact.
+//! assert_eq!((x - x).to_string(), "0");
+//! assert_eq!(x.diff(q).to_string(), "l*cos(q)");
+//! let value = v2.eval(&[(l, 2.0), (q, 0.3), (q.dt(), 1.5)]);
+//! assert!((value - 9.0).abs() < 1e-12);
+//! ```
+#![warn(missing_docs)]
+
+mod arena;
+mod diff;
+mod eval;
+mod expr;
+mod lower;
+mod num;
+mod ops;
+mod print;
+mod subs;
+mod symbols;
+
+pub use arena::{arena_len, with_new_arena, Expr, Func, Node, Symbol, SymbolKind};
+pub use eval::Interpreter;
+pub use lower::{count_ops, lower, reachable, Term};
+pub use num::Num;
+pub use subs::Substitution;
+pub use symbols::name_of;

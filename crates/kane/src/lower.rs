@@ -1,0 +1,204 @@
+//! Lowering of one canonical node to elementary operations.
+//!
+//! A [`Term`] is what a node computes from its children in terms of the operations emitted code executes
+//! (`+ - * /`, negation, `powi`, `sqrt`, `powf`, function calls). Printing, operation counting and the
+//! Rust emitter all go through [`lower`], so the operation count is exactly what the generated code does.
+
+use crate::arena::{self, Arena, Expr, Func, Node, Symbol};
+use crate::num::Num;
+use std::collections::HashSet;
+
+/// Elementary operations computing one node from references to its children.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Term {
+    /// Another node of the graph.
+    Ref(Expr),
+    /// A numeric literal (never negative: signs are explicit operations).
+    Lit(Num),
+    /// A symbol.
+    Sym(Symbol),
+    /// Unary minus.
+    Neg(Box<Term>),
+    /// Sum.
+    Add(Box<Term>, Box<Term>),
+    /// Difference.
+    Sub(Box<Term>, Box<Term>),
+    /// Product.
+    Mul(Box<Term>, Box<Term>),
+    /// Quotient.
+    Div(Box<Term>, Box<Term>),
+    /// Integer power.
+    Powi(Box<Term>, i32),
+    /// Square root.
+    Sqrt(Box<Term>),
+    /// Real power.
+    Powf(Box<Term>, Box<Term>),
+    /// Elementary function.
+    Call(Func, Box<Term>),
+    /// `atan2(y, x)`.
+    Atan2(Box<Term>, Box<Term>),
+}
+
+impl Term {
+    /// Number of operations this term executes (references, literals and symbols are free).
+    pub fn ops(&self) -> usize {
+        match self {
+            Term::Ref(_) | Term::Lit(_) | Term::Sym(_) => 0,
+            Term::Neg(a) | Term::Powi(a, _) | Term::Sqrt(a) | Term::Call(_, a) => 1 + a.ops(),
+            Term::Add(a, b)
+            | Term::Sub(a, b)
+            | Term::Mul(a, b)
+            | Term::Div(a, b)
+            | Term::Powf(a, b)
+            | Term::Atan2(a, b) => 1 + a.ops() + b.ops(),
+        }
+    }
+
+    /// The nodes this term refers to.
+    pub fn refs(&self, out: &mut Vec<Expr>) {
+        match self {
+            Term::Ref(e) => out.push(*e),
+            Term::Lit(_) | Term::Sym(_) => {}
+            Term::Neg(a) | Term::Powi(a, _) | Term::Sqrt(a) | Term::Call(_, a) => a.refs(out),
+            Term::Add(a, b)
+            | Term::Sub(a, b)
+            | Term::Mul(a, b)
+            | Term::Div(a, b)
+            | Term::Powf(a, b)
+            | Term::Atan2(a, b) => {
+                a.refs(out);
+                b.refs(out);
+            }
+        }
+    }
+}
+
+fn bx(t: Term) -> Box<Term> {
+    Box::new(t)
+}
+
+/// `|c| * t`, omitting the literal when it is one.
+fn scaled(c: Num, t: Term) -> Term {
+    let c = c.abs();
+    if c.is_one() {
+        t
+    } else {
+        Term::Mul(bx(Term::Lit(c)), bx(t))
+    }
+}
+
+/// `b ^ |x|` for one factor of a product.
+fn power(b: Expr, x: Num) -> Term {
+    let x = x.abs();
+    let base = Term::Ref(b);
+    if x.is_one() {
+        return base;
+    }
+    if let Some(n) = x.as_int().and_then(|n| i32::try_from(n).ok()) {
+        return Term::Powi(bx(base), n);
+    }
+    if let Num::Rat(n, 2) = x {
+        let root = Term::Sqrt(bx(base));
+        return match i32::try_from(n) {
+            Ok(1) => root,
+            Ok(n) => Term::Powi(bx(root), n),
+            Err(_) => Term::Powf(bx(Term::Ref(b)), bx(Term::Lit(x))),
+        };
+    }
+    Term::Powf(bx(base), bx(Term::Lit(x)))
+}
+
+fn product(items: Vec<Term>) -> Option<Term> {
+    items.into_iter().reduce(|acc, t| Term::Mul(bx(acc), bx(t)))
+}
+
+/// Lower one node; children appear as [`Term::Ref`].
+pub fn lower(e: Expr) -> Term {
+    arena::with(|a| lower_in(a, e))
+}
+
+pub(crate) fn lower_in(a: &Arena, e: Expr) -> Term {
+    match a.node(e) {
+        Node::Num(n) => {
+            if n.is_negative() {
+                Term::Neg(bx(Term::Lit(n.abs())))
+            } else {
+                Term::Lit(*n)
+            }
+        }
+        Node::Sym(s) => Term::Sym(*s),
+        Node::Add(c, terms) => {
+            let mut items: Vec<(bool, Term)> = Vec::with_capacity(terms.len() + 1);
+            if !c.is_zero() {
+                items.push((c.is_negative(), Term::Lit(c.abs())));
+            }
+            items.extend(terms.iter().map(|&(k, t)| (k.is_negative(), scaled(k, Term::Ref(t)))));
+            let first = items.iter().position(|(neg, _)| !neg).unwrap_or(0);
+            let (neg0, t0) = items.remove(first);
+            let mut acc = if neg0 { Term::Neg(bx(t0)) } else { t0 };
+            for (neg, t) in items {
+                acc = if neg { Term::Sub(bx(acc), bx(t)) } else { Term::Add(bx(acc), bx(t)) };
+            }
+            acc
+        }
+        Node::Mul(c, factors) => {
+            let mut num: Vec<Term> = Vec::new();
+            if !c.abs().is_one() {
+                num.push(Term::Lit(c.abs()));
+            }
+            let mut den: Vec<Term> = Vec::new();
+            for &(b, x) in factors.iter() {
+                if x.is_negative() {
+                    den.push(power(b, x));
+                } else {
+                    num.push(power(b, x));
+                }
+            }
+            let mut t = product(num).unwrap_or(Term::Lit(Num::ONE));
+            if let Some(d) = product(den) {
+                t = Term::Div(bx(t), bx(d));
+            }
+            if c.is_negative() {
+                t = Term::Neg(bx(t));
+            }
+            t
+        }
+        Node::Pow(b, x) => Term::Powf(bx(Term::Ref(*b)), bx(Term::Ref(*x))),
+        Node::Call(f, x) => Term::Call(*f, bx(Term::Ref(*x))),
+        Node::Atan2(y, x) => Term::Atan2(bx(Term::Ref(*y)), bx(Term::Ref(*x))),
+    }
+}
+
+/// All nodes reachable from `roots`, in increasing id order (a topological order).
+pub fn reachable(roots: &[Expr]) -> Vec<Expr> {
+    arena::with(|a| reachable_in(a, roots))
+}
+
+pub(crate) fn reachable_in(a: &Arena, roots: &[Expr]) -> Vec<Expr> {
+    let mut seen: HashSet<Expr> = HashSet::new();
+    let mut stack: Vec<Expr> = roots.to_vec();
+    while let Some(e) = stack.pop() {
+        if !seen.insert(e) {
+            continue;
+        }
+        children(a.node(e), &mut stack);
+    }
+    let mut out: Vec<Expr> = seen.into_iter().collect();
+    out.sort();
+    out
+}
+
+pub(crate) fn children(n: &Node, out: &mut Vec<Expr>) {
+    match n {
+        Node::Num(_) | Node::Sym(_) => {}
+        Node::Add(_, ts) => out.extend(ts.iter().map(|t| t.1)),
+        Node::Mul(_, fs) => out.extend(fs.iter().map(|f| f.0)),
+        Node::Pow(b, x) | Node::Atan2(b, x) => out.extend([*b, *x]),
+        Node::Call(_, x) => out.push(*x),
+    }
+}
+
+/// The number of operations needed to evaluate all of `roots`, each shared node counted once.
+pub fn count_ops(roots: &[Expr]) -> usize {
+    arena::with(|a| reachable_in(a, roots).into_iter().map(|e| lower_in(a, e).ops()).sum())
+}
