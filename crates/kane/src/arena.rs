@@ -129,8 +129,12 @@ pub struct Arena {
     pub(crate) symbols: Vec<SymbolData>,
     pub(crate) symbol_index: HashMap<String, Symbol>,
     pub(crate) diff_memo: HashMap<(Expr, DiffVar), Expr>,
-    /// Per node: does it contain any dynamic symbol (memo for time derivatives).
+    /// Free symbols of each node, sorted (memo for derivatives).
     pub(crate) free_memo: HashMap<Expr, Box<[Symbol]>>,
+    /// Reference frames and their orientations.
+    pub(crate) frames: crate::frame::Frames,
+    /// Points and their positions.
+    pub(crate) points: Vec<crate::point::PointData>,
 }
 
 thread_local! {

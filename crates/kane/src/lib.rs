@@ -38,3 +38,16 @@ pub use lower::{count_ops, lower, reachable, Term};
 pub use num::Num;
 pub use subs::Substitution;
 pub use symbols::name_of;
+mod body;
+mod error;
+mod frame;
+mod kanes_method;
+mod point;
+mod vector;
+
+pub use body::{linear_spring_damper, torsional_spring_damper, Inertia, Load, Particle, RigidBody};
+pub use error::MechanicsError;
+pub use frame::{mat_mul, mat_vec, transpose, Mat3, ReferenceFrame, UnrelatedFrames};
+pub use kanes_method::{EquationSet, KanesMethod};
+pub use point::Point;
+pub use vector::Vector;
