@@ -14,6 +14,9 @@ use crate::symbols::name_of;
 use crate::vector::Vector;
 use std::collections::HashSet;
 
+/// A matrix of expressions, as rows.
+pub type ExprMatrix = Vec<Vec<Expr>>;
+
 /// The description of a system for Kane's method.
 pub struct KanesMethod {
     frame: ReferenceFrame,
@@ -377,7 +380,7 @@ impl EquationSet {
     }
 
     /// `dR/dq`, `dR/du`, `dR/dr` of [`Self::dynamic_residual`].
-    pub fn dynamics_jacobian(&self) -> (Vec<Vec<Expr>>, Vec<Vec<Expr>>, Vec<Vec<Expr>>) {
+    pub fn dynamics_jacobian(&self) -> (ExprMatrix, ExprMatrix, ExprMatrix) {
         let r = self.dynamic_residual();
         (jacobian(&r, &self.coordinates), jacobian(&r, &self.speeds), jacobian(&r, &self.inputs))
     }

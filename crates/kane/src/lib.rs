@@ -48,6 +48,6 @@ mod vector;
 pub use body::{linear_spring_damper, torsional_spring_damper, Inertia, Load, Particle, RigidBody};
 pub use error::MechanicsError;
 pub use frame::{mat_mul, mat_vec, transpose, Mat3, ReferenceFrame, UnrelatedFrames};
-pub use kanes_method::{EquationSet, KanesMethod};
+pub use kanes_method::{EquationSet, ExprMatrix, KanesMethod};
 pub use point::Point;
 pub use vector::Vector;
