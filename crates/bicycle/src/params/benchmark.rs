@@ -1,0 +1,382 @@
+//! The Meijaard et al. (2007) benchmark parameterisation and its conversion to Moore (2012) form.
+//!
+//! Benchmark axes: origin at the rear contact point, `x` forward, `z` down. Moore's frames are
+//! pitched by the steer axis tilt `lam`, so the rear frame's `c3` axis is the steer axis.
+
+use nalgebra::Matrix3;
+
+use super::set::ParameterSet;
+
+/// Names of the required benchmark parameters, in the order of Meijaard et al. (2007).
+pub const BENCHMARK_NAMES: [&str; 26] = [
+    "w", "c", "lam", "g", "rR", "mR", "IRxx", "IRyy", "xB", "zB", "mB", "IBxx", "IByy", "IBzz", "IBxz", "xH",
+    "zH", "mH", "IHxx", "IHyy", "IHzz", "IHxz", "rF", "mF", "IFxx", "IFyy",
+];
+
+/// Names of the Whipple model's parameters in Moore form, in the order [`benchmark_to_moore`] gives them.
+pub const MOORE_NAMES: [&str; 26] = [
+    "rf", "rr", "d1", "d2", "d3", "l1", "l2", "l3", "l4", "mc", "md", "me", "mf", "ic11", "ic22", "ic33",
+    "ic31", "id11", "id22", "ie11", "ie22", "ie33", "ie31", "if11", "if22", "g",
+];
+
+/// Source note the conversion adds to every converted set.
+pub const CONVERSION: &str = "converted to Moore (2012) form by benchmark_to_moore, the formulas of \
+                              moorepants/DynamicistToolKit@95e401d:dtk/bicycle.py benchmark_to_moore()";
+
+/// A bicycle in the benchmark parameterisation of Meijaard, Papadopoulos, Ruina and Schwab (2007), SI
+/// units. Field names are the paper's symbols. Implicit, as in the paper: `IRzz = IRxx`, `IFzz = IFxx`,
+/// `yB = yH = 0`, no wheel products of inertia.
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Benchmark {
+    /// Wheelbase [m].
+    pub w: f64,
+    /// Trail [m].
+    pub c: f64,
+    /// Steer axis tilt from vertical [rad].
+    pub lam: f64,
+    /// Gravity [m/s^2].
+    pub g: f64,
+    /// Rear wheel radius [m].
+    pub rR: f64,
+    /// Rear wheel mass [kg].
+    pub mR: f64,
+    /// Rear wheel diametral inertia [kg m^2].
+    pub IRxx: f64,
+    /// Rear wheel spin inertia [kg m^2].
+    pub IRyy: f64,
+    /// Rear body (frame and rider) mass centre, forward [m].
+    pub xB: f64,
+    /// Rear body mass centre, down [m].
+    pub zB: f64,
+    /// Rear body mass [kg].
+    pub mB: f64,
+    /// Rear body inertia about the mass centre, benchmark axes [kg m^2].
+    pub IBxx: f64,
+    /// Rear body inertia, `yy` [kg m^2].
+    pub IByy: f64,
+    /// Rear body inertia, `zz` [kg m^2].
+    pub IBzz: f64,
+    /// Rear body product of inertia, `xz` [kg m^2].
+    pub IBxz: f64,
+    /// Front frame (fork and handlebar) mass centre, forward [m].
+    pub xH: f64,
+    /// Front frame mass centre, down [m].
+    pub zH: f64,
+    /// Front frame mass [kg].
+    pub mH: f64,
+    /// Front frame inertia about its mass centre, benchmark axes [kg m^2].
+    pub IHxx: f64,
+    /// Front frame inertia, `yy` [kg m^2].
+    pub IHyy: f64,
+    /// Front frame inertia, `zz` [kg m^2].
+    pub IHzz: f64,
+    /// Front frame product of inertia, `xz` [kg m^2].
+    pub IHxz: f64,
+    /// Front wheel radius [m].
+    pub rF: f64,
+    /// Front wheel mass [kg].
+    pub mF: f64,
+    /// Front wheel diametral inertia [kg m^2].
+    pub IFxx: f64,
+    /// Front wheel spin inertia [kg m^2].
+    pub IFyy: f64,
+    /// Lateral-force point, forward [m] (Moore 2012 lateral force input), if given.
+    pub xcl: Option<f64>,
+    /// Lateral-force point, down [m], if given.
+    pub zcl: Option<f64>,
+}
+
+impl Benchmark {
+    /// The benchmark bicycle of Meijaard et al. (2007), with `lam = pi/10` exactly as `f64` computes it.
+    pub fn meijaard2007() -> Benchmark {
+        Benchmark {
+            w: 1.02,
+            c: 0.08,
+            lam: std::f64::consts::PI / 10.0,
+            g: 9.81,
+            rR: 0.3,
+            mR: 2.0,
+            IRxx: 0.0603,
+            IRyy: 0.12,
+            xB: 0.3,
+            zB: -0.9,
+            mB: 85.0,
+            IBxx: 9.2,
+            IByy: 11.0,
+            IBzz: 2.8,
+            IBxz: 2.4,
+            xH: 0.9,
+            zH: -0.7,
+            mH: 4.0,
+            IHxx: 0.05892,
+            IHyy: 0.06,
+            IHzz: 0.00708,
+            IHxz: -0.00756,
+            rF: 0.35,
+            mF: 3.0,
+            IFxx: 0.1405,
+            IFyy: 0.28,
+            xcl: None,
+            zcl: None,
+        }
+    }
+
+    /// Builds a benchmark from the required values in [`BENCHMARK_NAMES`] order.
+    #[allow(non_snake_case)]
+    pub fn from_values(values: [f64; 26]) -> Benchmark {
+        let [w, c, lam, g, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz, IBxz, xH, zH, mH, IHxx, IHyy, IHzz, IHxz, rF, mF, IFxx, IFyy] =
+            values;
+        Benchmark {
+            w,
+            c,
+            lam,
+            g,
+            rR,
+            mR,
+            IRxx,
+            IRyy,
+            xB,
+            zB,
+            mB,
+            IBxx,
+            IByy,
+            IBzz,
+            IBxz,
+            xH,
+            zH,
+            mH,
+            IHxx,
+            IHyy,
+            IHzz,
+            IHxz,
+            rF,
+            mF,
+            IFxx,
+            IFyy,
+            xcl: None,
+            zcl: None,
+        }
+    }
+
+    /// The required values in [`BENCHMARK_NAMES`] order.
+    pub fn values(&self) -> [f64; 26] {
+        let b = self;
+        [
+            b.w, b.c, b.lam, b.g, b.rR, b.mR, b.IRxx, b.IRyy, b.xB, b.zB, b.mB, b.IBxx, b.IByy, b.IBzz,
+            b.IBxz, b.xH, b.zH, b.mH, b.IHxx, b.IHyy, b.IHzz, b.IHxz, b.rF, b.mF, b.IFxx, b.IFyy,
+        ]
+    }
+}
+
+/// The physical rule a benchmark parameter must satisfy, if any: `Some((must_be_positive, rule))`,
+/// where a `false` flag means non-negative.
+pub(crate) fn benchmark_rule(name: &str) -> Option<(bool, &'static str)> {
+    match name {
+        "mR" | "mB" | "mH" | "mF" => Some((true, "a mass must be positive")),
+        "rR" | "rF" => Some((true, "a wheel radius must be positive")),
+        "IRxx" | "IRyy" | "IBxx" | "IByy" | "IBzz" | "IHxx" | "IHyy" | "IHzz" | "IFxx" | "IFyy" => {
+            Some((false, "a moment of inertia must not be negative"))
+        }
+        _ => None,
+    }
+}
+
+/// Converts a benchmark bicycle to Moore (2012) form, exactly with the formulas of
+/// `conversion_benchmark_to_moore` (DynamicistToolKit `benchmark_to_moore`): offsets `d1, d2, d3`,
+/// mass centres `l1..l4` (`l3, l4` from the front wheel centre), masses, wheel inertias, and frame
+/// inertias rotated into the pitched frames, `I_C = R I_B R^T` with `R = y_rot(lam)`. With a
+/// lateral-force point, `d4, d5` locate it from the rear wheel centre along `c1, c3`.
+///
+/// The set is named `converted`; callers rename it and put the numbers' origin before [`CONVERSION`].
+pub fn benchmark_to_moore(b: &Benchmark) -> ParameterSet {
+    let (sin, cos, tan) = (b.lam.sin(), b.lam.cos(), b.lam.tan());
+
+    let d1 = cos * (b.c + b.w - b.rR * tan);
+    let d3 = -cos * (b.c - b.rF * tan);
+    let d2 = (b.rR + d1 * sin - b.rF + d3 * sin) / cos;
+
+    let l1 = b.xB * cos - b.zB * sin - b.rR * sin;
+    let l2 = b.xB * sin + b.zB * cos + b.rR * cos;
+    let l4 = (b.zH + b.rF) * cos + (b.xH - b.w) * sin;
+    let l3 = (b.xH - b.w - l4 * sin) / cos;
+
+    // dtk.inertia.y_rot(lam).
+    let r = Matrix3::new(cos, 0.0, -sin, 0.0, 1.0, 0.0, sin, 0.0, cos);
+    let rotate = |xx: f64, yy: f64, zz: f64, xz: f64| {
+        let inertia = Matrix3::new(xx, 0.0, xz, 0.0, yy, 0.0, xz, 0.0, zz);
+        r * inertia * r.transpose()
+    };
+    let ic = rotate(b.IBxx, b.IByy, b.IBzz, b.IBxz);
+    let ie = rotate(b.IHxx, b.IHyy, b.IHzz, b.IHxz);
+
+    let pairs = [
+        ("rf", b.rF),
+        ("rr", b.rR),
+        ("d1", d1),
+        ("d2", d2),
+        ("d3", d3),
+        ("l1", l1),
+        ("l2", l2),
+        ("l3", l3),
+        ("l4", l4),
+        ("mc", b.mB),
+        ("md", b.mR),
+        ("me", b.mH),
+        ("mf", b.mF),
+        ("ic11", ic[(0, 0)]),
+        ("ic22", ic[(1, 1)]),
+        ("ic33", ic[(2, 2)]),
+        ("ic31", ic[(2, 0)]),
+        ("id11", b.IRxx),
+        ("id22", b.IRyy),
+        ("ie11", ie[(0, 0)]),
+        ("ie22", ie[(1, 1)]),
+        ("ie33", ie[(2, 2)]),
+        ("ie31", ie[(2, 0)]),
+        ("if11", b.IFxx),
+        ("if22", b.IFyy),
+        ("g", b.g),
+    ];
+    let mut set = ParameterSet::new("converted", CONVERSION);
+    for (name, value) in pairs {
+        set.set(name, value);
+    }
+    if let (Some(xcl), Some(zcl)) = (b.xcl, b.zcl) {
+        set.set("d4", xcl * cos - zcl * sin - b.rR * sin);
+        set.set("d5", xcl * sin + zcl * cos + b.rR * cos);
+    }
+    set
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Asserts `got` has exactly `expected`'s names, in order, each value within `rel` relative error.
+    fn check(got: &ParameterSet, expected: &[(&str, f64)], rel: f64) {
+        let names: Vec<&str> = got.names().collect();
+        let expected_names: Vec<&str> = expected.iter().map(|&(n, _)| n).collect();
+        assert_eq!(names, expected_names);
+        for &(name, want) in expected {
+            let value = got.get(name).unwrap();
+            let error = if want == 0.0 { value.abs() } else { ((value - want) / want).abs() };
+            assert!(error <= rel, "{name}: got {value:?}, expected {want:?}, relative error {error:e}");
+        }
+    }
+
+    #[test]
+    fn benchmark_bicycle_in_moore_form() {
+        // ../shared/reference/meijaard2007_benchmark.json "benchmark_to_moore2012": the docstring of
+        // dtk.bicycle.benchmark_to_moore(benchmark_parameters()), moorepants/DynamicistToolKit@95e401d:
+        // dtk/bicycle.py (the same values are in mechmotum/symbrim and the pydy Carvallo-Whipple example).
+        let expected = [
+            ("rf", 0.35),
+            ("rr", 0.3),
+            ("d1", 0.9534570696121849),
+            ("d2", 0.2676445084476887),
+            ("d3", 0.03207142672761929),
+            ("l1", 0.4707271515135145),
+            ("l2", -0.47792881146460797),
+            ("l3", -0.00597083392418685),
+            ("l4", -0.3699518200282974),
+            ("mc", 85.0),
+            ("md", 2.0),
+            ("me", 4.0),
+            ("mf", 3.0),
+            ("ic11", 7.178169776497895),
+            ("ic22", 11.0),
+            ("ic33", 4.821830223502103),
+            ("ic31", 3.8225535938357873),
+            ("id11", 0.0603),
+            ("id22", 0.12),
+            ("ie11", 0.05841337700152972),
+            ("ie22", 0.06),
+            ("ie33", 0.007586622998470264),
+            ("ie31", 0.009119225261946298),
+            ("if11", 0.1405),
+            ("if22", 0.28),
+            ("g", 9.81),
+        ];
+        check(&benchmark_to_moore(&Benchmark::meijaard2007()), &expected, 1e-14);
+    }
+
+    /// The RigidJason row of ../shared/reference/benchmark_parameter_sets.csv
+    /// (moorepants/HumanControl@37107d2:parameters/RigidJasonPar.txt): Davis "Rigid" bicycle with
+    /// rider Jason lumped into B, and its lateral-force point xcl, zcl.
+    fn rigid_jason() -> Benchmark {
+        Benchmark {
+            w: 1.06378677685,
+            c: 0.0599399125715,
+            lam: 0.317489078499,
+            g: 9.81,
+            rR: 0.332528026978,
+            mR: 4.9,
+            IRxx: 0.0700963804567,
+            IRyy: 0.12934189355,
+            xB: 0.348677983105,
+            zB: -1.02687467288,
+            mB: 106.4,
+            IBxx: 14.6897962407,
+            IByy: 16.4719778305,
+            IBzz: 4.11198028556,
+            IBxz: -0.2587197992,
+            xH: 0.818396445062,
+            zH: -0.98585673135,
+            mH: 5.4,
+            IHxx: 0.343873849682,
+            IHyy: 0.339925043172,
+            IHzz: 0.10310836332,
+            IHxz: -0.0918999164196,
+            rF: 0.335572561302,
+            mF: 1.55,
+            IFxx: 0.0524475128396,
+            IFyy: 0.0983720589324,
+            xcl: Some(0.1984375),
+            zcl: Some(-0.942975),
+        }
+    }
+
+    #[test]
+    fn rigid_jason_lateral_force_point() {
+        // ../shared/reference/moore2012_parameter_sets.json
+        // "lateral_force_points.recomputed_RigidJason_moore".
+        let set = benchmark_to_moore(&rigid_jason());
+        let expected = [
+            ("d1", 0.9637560850033059),
+            ("d2", 0.32920283140350104),
+            ("d3", 0.04781549999998964),
+            ("l1", 0.5480144564667222),
+            ("l2", -0.5507937509458609),
+            ("l3", -0.030119193600749803),
+            ("l4", -0.694390920826937),
+            ("d4", 0.37909067323015344),
+            ("d5", -0.5179895845940161),
+        ];
+        for (name, want) in expected {
+            let value = set.get(name).unwrap();
+            assert!(((value - want) / want).abs() <= 1e-14, "{name}: got {value:?}, expected {want:?}");
+        }
+        assert_eq!(set.names().last(), Some("d5"));
+
+        // The figure's override zcl = -1 (lateral_force.m), same reference entry.
+        let set = benchmark_to_moore(&Benchmark { zcl: Some(-1.0), ..rigid_jason() });
+        for (name, want) in [("d4", 0.39689285838776905), ("d5", -0.5721646049319355)] {
+            let value = set.get(name).unwrap();
+            assert!(((value - want) / want).abs() <= 1e-14, "{name}: got {value:?}, expected {want:?}");
+        }
+    }
+
+    #[test]
+    fn lateral_force_point_needs_both_coordinates() {
+        let set = benchmark_to_moore(&Benchmark { zcl: None, ..rigid_jason() });
+        assert!(!set.contains("d4") && !set.contains("d5"));
+        assert_eq!(set.len(), MOORE_NAMES.len());
+    }
+
+    #[test]
+    fn values_round_trip() {
+        let b = rigid_jason();
+        assert_eq!(Benchmark::from_values(b.values()), Benchmark { xcl: None, zcl: None, ..b });
+    }
+}

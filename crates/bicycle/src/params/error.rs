@@ -1,0 +1,216 @@
+//! Errors of parameter handling: each one a single sentence naming the culprit (file, line, parameter).
+
+use thiserror::Error;
+
+/// Anything that can go wrong reading, converting or using a parameter set.
+#[derive(Clone, Debug, PartialEq, Error)]
+pub enum ParamError {
+    /// A problem on one line of a parameter file.
+    #[error("{file} line {line}: {problem}")]
+    AtLine {
+        /// The file as the user named it.
+        file: String,
+        /// One-based line number.
+        line: usize,
+        /// What is wrong there.
+        problem: Problem,
+    },
+    /// A problem with a parameter file as a whole (something missing from it).
+    #[error("{file}: {problem}")]
+    InFile {
+        /// The file as the user named it.
+        file: String,
+        /// What is wrong with it.
+        problem: Problem,
+    },
+    /// The file could not be read.
+    #[error("cannot read {file}: {reason}")]
+    Read {
+        /// The file as the user named it.
+        file: String,
+        /// The operating system's reason.
+        reason: String,
+    },
+    /// Neither a built-in set nor an existing file.
+    #[error("no built-in parameter set or file named `{name}` (the built-in sets are: {builtins})")]
+    NotFound {
+        /// What the user asked for.
+        name: String,
+        /// The built-in set names, comma separated.
+        builtins: String,
+    },
+    /// A model needs a parameter the set does not have.
+    #[error("parameter set `{set}` has no value for `{name}`, which the model needs")]
+    Missing {
+        /// Name of the parameter set.
+        set: String,
+        /// The missing parameter.
+        name: String,
+    },
+    /// An override names a parameter that neither the model nor the set has.
+    #[error(
+        "cannot set `{name}`: it is neither a parameter of the model nor in parameter set `{set}`{hint}"
+    )]
+    UnknownOverride {
+        /// The unknown name.
+        name: String,
+        /// Name of the parameter set.
+        set: String,
+        /// Empty, or ` (did you mean `x`?)`.
+        hint: String,
+    },
+    /// A `NAME=VALUE` override that cannot be understood.
+    #[error("override `{input}` is not valid: {reason}")]
+    BadOverride {
+        /// The override as written.
+        input: String,
+        /// Why it is rejected.
+        reason: &'static str,
+    },
+}
+
+/// What is wrong in a parameter file, without saying where (see [`ParamError::AtLine`]).
+#[derive(Clone, Debug, PartialEq, Error)]
+pub enum Problem {
+    /// A line that is not `Name = value`.
+    #[error("`{text}` is not of the form `Name = value`")]
+    NotAnAssignment {
+        /// The line, trimmed.
+        text: String,
+    },
+    /// The value does not parse as a number.
+    #[error("`{name} = {text}` is not a number")]
+    NotANumber {
+        /// Parameter name.
+        name: String,
+        /// The value as written.
+        text: String,
+    },
+    /// The value is NaN or infinite.
+    #[error("`{name} = {text}` is not a finite number")]
+    NotFinite {
+        /// Parameter name.
+        name: String,
+        /// The value as written.
+        text: String,
+    },
+    /// A name the file format does not know.
+    #[error("unknown parameter `{name}`{hint}")]
+    UnknownName {
+        /// The unknown name.
+        name: String,
+        /// Empty, or ` (did you mean `x`?)`.
+        hint: String,
+    },
+    /// The same name twice.
+    #[error("`{name}` is given a second time (first on line {first})")]
+    Duplicate {
+        /// Parameter name.
+        name: String,
+        /// Line of the first occurrence.
+        first: usize,
+    },
+    /// A required parameter is absent.
+    #[error("required parameter `{name}` is missing")]
+    MissingRequired {
+        /// The first missing name, in the format's canonical order.
+        name: String,
+    },
+    /// One of a pair of parameters that only make sense together is absent.
+    #[error("`{given}` is given without `{missing}`, and the one needs the other")]
+    Unpaired {
+        /// The name that is present.
+        given: String,
+        /// The name that is absent.
+        missing: String,
+    },
+    /// A value that cannot describe a real bicycle.
+    #[error("`{name} = {value}` is not physical: {rule}")]
+    Unphysical {
+        /// Parameter name.
+        name: String,
+        /// The value.
+        value: f64,
+        /// The rule it breaks, e.g. "a mass must be positive".
+        rule: &'static str,
+    },
+    /// A TOML value of the wrong type.
+    #[error("`{key}` is {} {found}, but {expected}", article(.found))]
+    WrongType {
+        /// The key.
+        key: String,
+        /// TOML type found (`string`, `table`, ...).
+        found: &'static str,
+        /// What it should have been.
+        expected: &'static str,
+    },
+    /// A TOML syntax error, as the `toml` crate words it.
+    #[error("not valid TOML ({message})")]
+    Toml {
+        /// The parser's message, on one line.
+        message: String,
+    },
+}
+
+/// `a` or `an`, whichever goes before `word`.
+fn article(word: &str) -> &'static str {
+    if word.starts_with(['a', 'e', 'i', 'o', 'u']) {
+        "an"
+    } else {
+        "a"
+    }
+}
+
+/// ` (did you mean `x`?)` for the candidate closest to `name`, or an empty string if none is close.
+///
+/// Close means equal ignoring ASCII case, or one single-character edit away (two for names of six
+/// characters or more), so short names do not get far-fetched suggestions.
+pub(crate) fn did_you_mean<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> String {
+    let limit = if name.chars().count() >= 6 { 2 } else { 1 };
+    let mut best: Option<(usize, &str)> = None;
+    for candidate in candidates {
+        let distance = if candidate.eq_ignore_ascii_case(name) { 0 } else { edit_distance(name, candidate) };
+        let better = match best {
+            Some((d, _)) => distance < d,
+            None => distance <= limit,
+        };
+        if better {
+            best = Some((distance, candidate));
+        }
+    }
+    best.map(|(_, c)| format!(" (did you mean `{c}`?)")).unwrap_or_default()
+}
+
+/// Levenshtein distance over chars (names are short, so the quadratic table is fine).
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diagonal = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let substitute = diagonal + usize::from(ca != cb);
+            diagonal = row[j + 1];
+            row[j + 1] = substitute.min(row[j] + 1).min(row[j + 1] + 1);
+        }
+    }
+    row[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn suggestions() {
+        let names = ["mB", "mR", "IBxx", "k9"];
+        assert_eq!(did_you_mean("mb", names), " (did you mean `mB`?)");
+        assert_eq!(did_you_mean("kk9", names), " (did you mean `k9`?)");
+        assert_eq!(did_you_mean("IBxy", names), " (did you mean `IBxx`?)");
+        assert_eq!(did_you_mean("stiffness", names), "");
+        assert_eq!(did_you_mean("d1", ["w", "c", "g"]), "");
+        assert_eq!(did_you_mean("IBxxxx", names), " (did you mean `IBxx`?)");
+        assert_eq!(edit_distance("", "abc"), 3);
+        assert_eq!(edit_distance("kitten", "sitting"), 3);
+    }
+}

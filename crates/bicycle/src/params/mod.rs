@@ -1,0 +1,159 @@
+//! Parameter sets: the numbers a model needs, in Moore (2012) form, and where they come from.
+//!
+//! A [`ParameterSet`] is an ordered list of named values. Sets come from the built-ins
+//! ([`BUILTIN_NAMES`]), from TOML files in Moore form, or from BicycleParameters benchmark text files,
+//! converted by [`benchmark_to_moore`]; [`ParameterSet::load`] takes any of them, as `--params` does.
+//! `--set NAME=VALUE` arguments go through [`parse_override`] and [`ParameterSet::apply_overrides`],
+//! and [`ParameterSet::to_vector`] fills a model's parameter vector in the order of its `ModelInfo`.
+//!
+//! ```
+//! use bicycle::params::{parse_override, ParameterSet};
+//!
+//! let mut set = ParameterSet::load("benchmark").unwrap();
+//! assert_eq!(set.get("rr"), Some(0.3));
+//! let overrides = [parse_override("k9=128").unwrap()];
+//! set.apply_overrides(&overrides, &["rr", "g", "k9"]).unwrap();
+//! assert_eq!(set.to_vector(&["k9", "g"]).unwrap(), [128.0, 9.81]);
+//! ```
+
+mod benchmark;
+mod builtin;
+mod error;
+mod moore_toml;
+mod set;
+mod text;
+
+use std::path::Path;
+
+pub use benchmark::{benchmark_to_moore, Benchmark, BENCHMARK_NAMES, CONVERSION, MOORE_NAMES};
+pub use builtin::{builtin, BUILTIN_NAMES};
+pub use error::{ParamError, Problem};
+pub use moore_toml::{parse_moore_toml, write_moore_toml};
+pub use set::{parse_override, ParameterSet};
+pub use text::parse_benchmark_text;
+
+impl ParameterSet {
+    /// A built-in set by name (`benchmark`), or else a file: `.toml` is read as Moore-form TOML,
+    /// anything else as a BicycleParameters benchmark text file (converted to Moore form).
+    pub fn load(name_or_path: &str) -> Result<ParameterSet, ParamError> {
+        if let Some(set) = builtin(name_or_path) {
+            return Ok(set);
+        }
+        let path = Path::new(name_or_path);
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            if e.kind() == std::io::ErrorKind::NotFound {
+                ParamError::NotFound { name: name_or_path.to_string(), builtins: BUILTIN_NAMES.join(", ") }
+            } else {
+                ParamError::Read { file: name_or_path.to_string(), reason: e.to_string() }
+            }
+        })?;
+        let is_toml = path.extension().is_some_and(|ext| ext.eq_ignore_ascii_case("toml"));
+        if is_toml {
+            Self::from_toml(&text, name_or_path)
+        } else {
+            Self::from_benchmark_text(&text, name_or_path)
+        }
+    }
+
+    /// Reads Moore-form TOML (see [`parse_moore_toml`]); `file` names it in errors.
+    pub fn from_toml(text: &str, file: &str) -> Result<ParameterSet, ParamError> {
+        parse_moore_toml(text, file)
+    }
+
+    /// Writes the set as Moore-form TOML that [`from_toml`](Self::from_toml) reads back unchanged.
+    pub fn to_toml(&self) -> String {
+        write_moore_toml(self)
+    }
+
+    /// Reads a BicycleParameters benchmark text file and converts it to Moore form; the set is named
+    /// after the file's stem and its source names the file.
+    pub fn from_benchmark_text(text: &str, file: &str) -> Result<ParameterSet, ParamError> {
+        let bicycle = parse_benchmark_text(text, file)?;
+        let mut set = benchmark_to_moore(&bicycle);
+        let stem = Path::new(file).file_stem().map(|s| s.to_string_lossy().into_owned());
+        set.name = stem.unwrap_or_else(|| file.to_string());
+        set.source = format!("BicycleParameters benchmark file {file}; {CONVERSION}");
+        Ok(set)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A file in the system's temporary directory, removed when dropped.
+    struct TempFile(std::path::PathBuf);
+
+    impl TempFile {
+        fn new(name: &str, contents: &str) -> TempFile {
+            let dir = std::env::temp_dir().join(format!("bicycle-params-{}", std::process::id()));
+            std::fs::create_dir_all(&dir).unwrap();
+            let path = dir.join(name);
+            std::fs::write(&path, contents).unwrap();
+            TempFile(path)
+        }
+        fn path(&self) -> &str {
+            self.0.to_str().unwrap()
+        }
+    }
+
+    impl Drop for TempFile {
+        fn drop(&mut self) {
+            let _ = std::fs::remove_file(&self.0);
+        }
+    }
+
+    #[test]
+    fn loads_builtin_sets() {
+        let set = ParameterSet::load("benchmark").unwrap();
+        assert_eq!(set, builtin("benchmark").unwrap());
+        let names: Vec<&str> = set.names().collect();
+        assert_eq!(names, MOORE_NAMES);
+    }
+
+    #[test]
+    fn unknown_names_are_neither_builtin_nor_files() {
+        let err = ParameterSet::load("no-such-bike.toml").unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "no built-in parameter set or file named `no-such-bike.toml` (the built-in sets are: benchmark)"
+        );
+    }
+
+    #[test]
+    fn loads_toml_files_and_round_trips() {
+        let benchmark = builtin("benchmark").unwrap();
+        let file = TempFile::new("benchmark-copy.toml", &benchmark.to_toml());
+        assert_eq!(ParameterSet::load(file.path()).unwrap(), benchmark);
+
+        let file = TempFile::new("bad.TOML", "rf = 0.35\nrr = abc\n");
+        let err = ParameterSet::load(file.path()).unwrap_err();
+        assert!(err.to_string().starts_with(&format!("{} line 2: ", file.path())), "{err}");
+    }
+
+    #[test]
+    fn loads_benchmark_text_files() {
+        let text: String = Benchmark::meijaard2007()
+            .values()
+            .iter()
+            .zip(BENCHMARK_NAMES)
+            .map(|(value, name)| format!("{name} = {value:?}+/-0.0\n"))
+            .collect();
+        let file = TempFile::new("Benchmark.txt", &text);
+        let set = ParameterSet::load(file.path()).unwrap();
+        assert_eq!(set.name, "Benchmark");
+        assert!(set.source.contains(file.path()));
+        assert_eq!(set.iter().collect::<Vec<_>>(), builtin("benchmark").unwrap().iter().collect::<Vec<_>>());
+
+        let file = TempFile::new("broken.txt", &text.replace("mB = 85.0", "mB = abc"));
+        let err = ParameterSet::load(file.path()).unwrap_err();
+        assert_eq!(err.to_string(), format!("{} line 11: `mB = abc` is not a number", file.path()));
+    }
+
+    #[test]
+    fn directories_are_not_parameter_files() {
+        let dir = std::env::temp_dir();
+        let err = ParameterSet::load(dir.to_str().unwrap()).unwrap_err();
+        assert!(matches!(err, ParamError::Read { .. }), "{err}");
+    }
+}

@@ -1,0 +1,226 @@
+//! The BicycleParameters benchmark text form: one `Name = value` or `Name = value+/-uncertainty` per
+//! line (the uncertainty is ignored), blank lines and `#` comments allowed.
+//!
+//! Besides the 26 required [`BENCHMARK_NAMES`] a file may give the lateral-force point `xcl, zcl`
+//! (both or neither), and the names BicycleParameters writes that the benchmark fixes: `yB`, `yH`
+//! (must be zero, up to measurement noise: the model is laterally symmetric) and `IRzz`, `IFzz` (must
+//! equal `IRxx`, `IFxx`: the wheels are axisymmetric).
+
+use super::benchmark::{benchmark_rule, Benchmark, BENCHMARK_NAMES};
+use super::error::{did_you_mean, ParamError, Problem};
+
+/// Largest `|yB|`, `|yH|` [m] accepted as zero (BicycleParameters writes e.g. `yB = 2.8e-08`).
+const LATERAL_TOLERANCE: f64 = 1e-6;
+
+/// Optional names: the lateral-force point, and those the benchmark fixes.
+const OPTIONAL_NAMES: [&str; 6] = ["xcl", "zcl", "yB", "yH", "IRzz", "IFzz"];
+
+/// One `Name = value` line.
+struct Entry<'a> {
+    name: &'a str,
+    value: f64,
+    line: usize,
+}
+
+/// Parses the benchmark text form. `file` names the file in error messages.
+pub fn parse_benchmark_text(text: &str, file: &str) -> Result<Benchmark, ParamError> {
+    let at = |line, problem| ParamError::AtLine { file: file.to_string(), line, problem };
+    let mut entries: Vec<Entry> = Vec::new();
+    for (index, raw) in text.lines().enumerate() {
+        let line = index + 1;
+        let content = raw.split('#').next().unwrap_or("").trim();
+        if content.is_empty() {
+            continue;
+        }
+        let not_assignment = || at(line, Problem::NotAnAssignment { text: content.to_string() });
+        let (name, value) = content.split_once('=').ok_or_else(not_assignment)?;
+        let name = name.trim();
+        if name.is_empty() || name.contains(char::is_whitespace) {
+            return Err(not_assignment());
+        }
+        let nominal = value.split_once("+/-").map_or(value, |(nominal, _)| nominal).trim();
+        let value: f64 = nominal.parse().map_err(|_| {
+            at(line, Problem::NotANumber { name: name.to_string(), text: nominal.to_string() })
+        })?;
+        if !value.is_finite() {
+            return Err(at(line, Problem::NotFinite { name: name.to_string(), text: nominal.to_string() }));
+        }
+        if !BENCHMARK_NAMES.contains(&name) && !OPTIONAL_NAMES.contains(&name) {
+            let hint = did_you_mean(name, BENCHMARK_NAMES.iter().chain(&OPTIONAL_NAMES).copied());
+            return Err(at(line, Problem::UnknownName { name: name.to_string(), hint }));
+        }
+        if let Some(first) = entries.iter().find(|e| e.name == name) {
+            return Err(at(line, Problem::Duplicate { name: name.to_string(), first: first.line }));
+        }
+        if let Some((positive, rule)) = benchmark_rule(name) {
+            if value < 0.0 || (positive && value == 0.0) {
+                return Err(at(line, Problem::Unphysical { name: name.to_string(), value, rule }));
+            }
+        }
+        entries.push(Entry { name, value, line });
+    }
+
+    let find = |name: &str| entries.iter().find(|e| e.name == name);
+    let mut values = [0.0; 26];
+    for (slot, name) in values.iter_mut().zip(BENCHMARK_NAMES) {
+        *slot = find(name)
+            .ok_or_else(|| ParamError::InFile {
+                file: file.to_string(),
+                problem: Problem::MissingRequired { name: name.to_string() },
+            })?
+            .value;
+    }
+    let mut bicycle = Benchmark::from_values(values);
+
+    for name in ["yB", "yH"] {
+        if let Some(e) = find(name).filter(|e| e.value.abs() > LATERAL_TOLERANCE) {
+            let rule = "the benchmark bicycle is laterally symmetric, so it must be zero (below 1e-6 m)";
+            return Err(at(e.line, Problem::Unphysical { name: name.to_string(), value: e.value, rule }));
+        }
+    }
+    for (name, equal_to) in [("IRzz", bicycle.IRxx), ("IFzz", bicycle.IFxx)] {
+        if let Some(e) = find(name).filter(|e| (e.value - equal_to).abs() > 1e-12 * equal_to.abs()) {
+            let rule = "a benchmark wheel is axisymmetric, so it must equal the `xx` inertia";
+            return Err(at(e.line, Problem::Unphysical { name: name.to_string(), value: e.value, rule }));
+        }
+    }
+    match (find("xcl"), find("zcl")) {
+        (Some(x), Some(z)) => (bicycle.xcl, bicycle.zcl) = (Some(x.value), Some(z.value)),
+        (Some(e), None) | (None, Some(e)) => {
+            let missing = if e.name == "xcl" { "zcl" } else { "xcl" };
+            let problem = Problem::Unpaired { given: e.name.to_string(), missing: missing.to_string() };
+            return Err(at(e.line, problem));
+        }
+        (None, None) => {}
+    }
+    Ok(bicycle)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// moorepants/BicycleParameters@e061bc9:data/bicycles/Benchmark/Parameters/BenchmarkBenchmark.txt,
+    /// verbatim.
+    const BENCHMARK_TXT: &str = "w = 1.02+/-0.0\nc = 0.08+/-0.0\nlam = 0.314159265358979323846+/-0.0\n\
+        g = 9.81+/-0.0\nrR = 0.3+/-0.0\nmR = 2.0+/-0.0\nIRxx = 0.0603+/-0.0\nIRyy = 0.12+/-0.0\n\
+        xB = 0.3+/-0.0\nzB = -0.9+/-0.0\nmB = 85.0+/-0.0\nIBxx = 9.2+/-0.0\nIByy = 11.0+/-0.0\n\
+        IBzz = 2.8+/-0.0\nIBxz = 2.4+/-0.0\nxH = 0.9+/-0.0\nzH = -0.7+/-0.0\nmH = 4.0+/-0.0\n\
+        IHxx = 0.05892+/-0.0\nIHyy = 0.06+/-0.0\nIHzz = 0.00708+/-0.0\nIHxz = -0.00756+/-0.0\n\
+        rF = 0.35+/-0.0\nmF = 3.0+/-0.0\nIFxx = 0.1405+/-0.0\nIFyy = 0.28+/-0.0\n";
+
+    /// moorepants/BicycleParameters@e061bc9:data/riders/Jason/Parameters/JasonRigidBenchmark.txt, verbatim:
+    /// the rider alone, so not a whole bicycle.
+    const JASON_RIGID_TXT: &str = "IBxx = 9.57707087143\nIBxz = -1.02983731033\nIByy = 9.71438946103\n\
+        IBzz = 2.16361764694\nmB = 83.5\nxB = 0.352471843075\nyB = 2.77335755173e-08\nzB = -1.10674939861\n";
+
+    #[test]
+    fn reads_the_benchmark_file() {
+        let got = parse_benchmark_text(BENCHMARK_TXT, "BenchmarkBenchmark.txt").unwrap();
+        let want = Benchmark::meijaard2007();
+        // The file's 21-digit lam rounds to within an ulp of PI / 10.0.
+        assert!((got.lam - want.lam).abs() <= 1e-16);
+        assert_eq!(Benchmark { lam: want.lam, ..got }, want);
+    }
+
+    #[test]
+    fn comments_blank_lines_and_optional_names() {
+        let text = format!(
+            "# Davis Rigid with a lateral-force point\n\n{BENCHMARK_TXT}xcl = 0.1984375 # seat\n\
+             zcl = -0.942975\n  yB = 2.77335755173e-08\nyH = 0.0\nIRzz = 0.0603\nIFzz = 0.1405+/-0.001\n"
+        );
+        let got = parse_benchmark_text(&text, "bike.txt").unwrap();
+        assert_eq!((got.xcl, got.zcl), (Some(0.1984375), Some(-0.942975)));
+    }
+
+    /// Replaces the line starting with `name =` in the benchmark file by `line` (or drops it if empty)
+    /// and checks the parse error message.
+    fn check_edit(name: &str, line: &str, expected: &str) {
+        let text: Vec<&str> = BENCHMARK_TXT
+            .lines()
+            .map(|l| if l.starts_with(&format!("{name} =")) { line } else { l })
+            .filter(|l| !l.is_empty())
+            .collect();
+        check(&text.join("\n"), expected);
+    }
+
+    fn check(text: &str, expected: &str) {
+        let err = parse_benchmark_text(text, "bike.txt").unwrap_err();
+        assert_eq!(err.to_string(), expected);
+    }
+
+    #[test]
+    fn malformed_lines() {
+        check_edit("mR", "mR 2.0", "bike.txt line 6: `mR 2.0` is not of the form `Name = value`");
+        check_edit("mR", "= 2.0", "bike.txt line 6: `= 2.0` is not of the form `Name = value`");
+        check_edit("mR", "m R = 2.0", "bike.txt line 6: `m R = 2.0` is not of the form `Name = value`");
+    }
+
+    #[test]
+    fn values_that_are_not_numbers() {
+        check_edit("mB", "mB = abc", "bike.txt line 11: `mB = abc` is not a number");
+        check_edit("mB", "mB = ", "bike.txt line 11: `mB = ` is not a number");
+        check_edit("mB", "mB = 85.0+-0.1", "bike.txt line 11: `mB = 85.0+-0.1` is not a number");
+        check_edit("mB", "mB = nan+/-0.0", "bike.txt line 11: `mB = nan` is not a finite number");
+        check_edit("w", "w = inf", "bike.txt line 1: `w = inf` is not a finite number");
+    }
+
+    #[test]
+    fn unknown_and_repeated_names() {
+        check_edit("mB", "mb = 85.0", "bike.txt line 11: unknown parameter `mb` (did you mean `mB`?)");
+        check_edit("mB", "d1 = 0.9", "bike.txt line 11: unknown parameter `d1`");
+        check_edit("mB", "stiffness = 1", "bike.txt line 11: unknown parameter `stiffness`");
+        check(
+            &format!("{BENCHMARK_TXT}\n# again\nc = 0.09\n"),
+            "bike.txt line 29: `c` is given a second time (first on line 2)",
+        );
+    }
+
+    #[test]
+    fn missing_names_name_the_first() {
+        check_edit("IHxx", "", "bike.txt: required parameter `IHxx` is missing");
+        check(JASON_RIGID_TXT, "bike.txt: required parameter `w` is missing");
+        check("", "bike.txt: required parameter `w` is missing");
+    }
+
+    #[test]
+    fn unphysical_values() {
+        check_edit(
+            "mB",
+            "mB = -85.0",
+            "bike.txt line 11: `mB = -85` is not physical: a mass must be positive",
+        );
+        check_edit("mF", "mF = 0", "bike.txt line 24: `mF = 0` is not physical: a mass must be positive");
+        check_edit(
+            "rR",
+            "rR = 0.0+/-0.1",
+            "bike.txt line 5: `rR = 0` is not physical: a wheel radius must be positive",
+        );
+        check_edit(
+            "IHzz",
+            "IHzz = -0.007",
+            "bike.txt line 21: `IHzz = -0.007` is not physical: a moment of inertia must not be negative",
+        );
+        // Products of inertia and coordinates may have either sign; zero inertia is allowed.
+        let text = BENCHMARK_TXT.replace("IBxz = 2.4", "IBxz = -2.4").replace("IRxx = 0.0603", "IRxx = 0");
+        parse_benchmark_text(&text, "bike.txt").unwrap();
+    }
+
+    #[test]
+    fn fixed_and_paired_names() {
+        check(
+            &format!("{BENCHMARK_TXT}yB = 0.01\n"),
+            "bike.txt line 27: `yB = 0.01` is not physical: the benchmark bicycle is laterally symmetric, \
+             so it must be zero (below 1e-6 m)",
+        );
+        check(
+            &format!("{BENCHMARK_TXT}IFzz = 0.2\n"),
+            "bike.txt line 27: `IFzz = 0.2` is not physical: a benchmark wheel is axisymmetric, so it must \
+             equal the `xx` inertia",
+        );
+        check(
+            &format!("{BENCHMARK_TXT}zcl = -1.0\n"),
+            "bike.txt line 27: `zcl` is given without `xcl`, and the one needs the other",
+        );
+    }
+}
