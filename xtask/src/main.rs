@@ -1,1 +1,83 @@
-fn main() {}
+//! Maintainer tasks: `cargo xtask generate [--check]` and `cargo xtask bench`.
+
+use anyhow::{bail, Context, Result};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the workspace").to_path_buf()
+}
+
+/// Generate every model of the catalogue, each in a fresh arena; returns (file name, contents).
+fn generate_all(verbose: bool) -> Vec<(String, String)> {
+    models::catalogue()
+        .into_iter()
+        .map(|(name, build)| {
+            let start = Instant::now();
+            let text = kane::with_new_arena(|| {
+                let model = build();
+                let derived = start.elapsed();
+                let text = kane::emit_model(&model);
+                if verbose {
+                    let e = &model.equations;
+                    let flat = |m: &kane::ExprMatrix| m.iter().flatten().copied().collect::<Vec<_>>();
+                    eprintln!(
+                        "  M {} F {} B {} b {}",
+                        kane::count_ops(&flat(&e.mass_matrix)),
+                        kane::count_ops(&e.forcing),
+                        kane::count_ops(&flat(&e.constraint_matrix)),
+                        kane::count_ops(&e.constraint_bias)
+                    );
+                    eprintln!(
+                        "{name}: derived in {:.3} s, emitted in {:.3} s, state derivative {} operations",
+                        derived.as_secs_f64(),
+                        (start.elapsed() - derived).as_secs_f64(),
+                        model.equations.state_derivative_ops()
+                    );
+                }
+                text
+            });
+            (format!("{name}.rs"), text)
+        })
+        .collect()
+}
+
+fn generate(check: bool) -> Result<()> {
+    let dir = workspace_root().join("generated");
+    let mut stale = Vec::new();
+    for (file, text) in generate_all(true) {
+        let path = dir.join(&file);
+        let old = std::fs::read_to_string(&path).unwrap_or_default();
+        if old != text {
+            if check {
+                stale.push(file);
+            } else {
+                std::fs::write(&path, text).with_context(|| format!("writing {}", path.display()))?;
+                eprintln!("wrote generated/{file}");
+            }
+        }
+    }
+    if !stale.is_empty() {
+        bail!("generated/{} is out of date: run `cargo xtask generate`", stale.join(", generated/"));
+    }
+    Ok(())
+}
+
+fn main() -> Result<()> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match args.first().map(String::as_str) {
+        Some("generate") => generate(args.iter().any(|a| a == "--check")),
+        Some("bench") => {
+            let status = std::process::Command::new(env!("CARGO"))
+                .args(["bench", "--workspace"])
+                .args(&args[1..])
+                .current_dir(workspace_root())
+                .status()?;
+            if !status.success() {
+                bail!("cargo bench failed");
+            }
+            Ok(())
+        }
+        _ => bail!("usage: cargo xtask generate [--check] | cargo xtask bench [-- <filter>]"),
+    }
+}

@@ -90,12 +90,15 @@ impl Expr {
 
     /// The sum of any number of expressions (one canonicalisation for all of them).
     pub fn sum(terms: impl IntoIterator<Item = Expr>) -> Expr {
-        arena::with_mut(|a| add_many(a, terms.into_iter().map(|t| (Num::ONE, t))))
+        // Collect first: the iterator may build expressions itself, which needs the arena.
+        let terms: Vec<(Num, Expr)> = terms.into_iter().map(|t| (Num::ONE, t)).collect();
+        arena::with_mut(|a| add_many(a, terms))
     }
 
     /// The product of any number of expressions.
     pub fn product(factors: impl IntoIterator<Item = Expr>) -> Expr {
-        arena::with_mut(|a| mul_many(a, Num::ONE, factors.into_iter().map(|f| (f, Num::ONE))))
+        let factors: Vec<(Expr, Num)> = factors.into_iter().map(|f| (f, Num::ONE)).collect();
+        arena::with_mut(|a| mul_many(a, Num::ONE, factors))
     }
 
     /// `self ^ exponent` for any exponent.
@@ -277,6 +280,23 @@ pub(crate) fn add_many(a: &mut Arena, items: impl IntoIterator<Item = (Num, Expr
         }
     }
     merged.retain(|(c, _)| !c.is_zero());
+    while let Some((i, j, rest)) = pythagorean_pair(a, &merged) {
+        // c R sin(x)^2 + c R cos(x)^2 = c R
+        let c = merged[i].0;
+        merged.remove(j.max(i));
+        merged.remove(j.min(i));
+        match a.node(rest) {
+            Node::Num(n) => constant = constant + c * *n,
+            _ => {
+                let at = merged.partition_point(|t| t.1 < rest);
+                match merged.get_mut(at) {
+                    Some(t) if t.1 == rest => t.0 = t.0 + c,
+                    _ => merged.insert(at, (c, rest)),
+                }
+            }
+        }
+        merged.retain(|(c, _)| !c.is_zero());
+    }
     match merged.len() {
         0 => a.intern(Node::Num(constant)),
         1 if constant.is_zero() => {
@@ -285,6 +305,34 @@ pub(crate) fn add_many(a: &mut Arena, items: impl IntoIterator<Item = (Num, Expr
         }
         _ => a.intern(Node::Add(constant, merged.into_boxed_slice())),
     }
+}
+
+/// Find terms `c R sin(x)^2` and `c R cos(x)^2` (same `c`, `R`); returns their indices and `R`.
+fn pythagorean_pair(a: &mut Arena, terms: &[(Num, Expr)]) -> Option<(usize, usize, Expr)> {
+    for (i, &(c, t)) in terms.iter().enumerate() {
+        let factors: Vec<(Expr, Num)> = match a.node(t) {
+            Node::Mul(_, fs) => fs.to_vec(),
+            _ => continue,
+        };
+        for (k, &(b, x)) in factors.iter().enumerate() {
+            let Node::Call(Func::Sin, arg) = *a.node(b) else { continue };
+            if x.as_int().is_none_or(|n| n < 2) {
+                continue;
+            }
+            let cos = a.intern(Node::Call(Func::Cos, arg));
+            let mut rest: Vec<(Expr, Num)> = factors.clone();
+            rest[k].1 = x + Num::int(-2);
+            let rest_expr = mul_many(a, Num::ONE, rest.clone());
+            rest.push((cos, Num::int(2)));
+            let partner = mul_many(a, Num::ONE, rest);
+            if let Ok(j) = terms.binary_search_by_key(&partner, |t| t.1) {
+                if terms[j].0 == c {
+                    return Some((i, j, rest_expr));
+                }
+            }
+        }
+    }
+    None
 }
 
 /// The product of factors with coefficient one (a single `x^1` is just `x`).

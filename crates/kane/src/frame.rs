@@ -127,6 +127,11 @@ impl ReferenceFrame {
         })
     }
 
+    /// Every frame of the current arena, in creation order.
+    pub(crate) fn all() -> Vec<ReferenceFrame> {
+        arena::with(|a| (0..a.frames.frames.len() as u32).map(ReferenceFrame).collect())
+    }
+
     /// The frame's name.
     pub fn name(self) -> String {
         arena::with(|a| a.frames.frames[self.0 as usize].name.clone())
@@ -206,6 +211,11 @@ impl ReferenceFrame {
             }
             out
         })
+    }
+
+    /// Number of orientations between this frame and its root.
+    pub fn depth(self) -> usize {
+        self.ancestors().len() - 1
     }
 
     fn orientation(self) -> Option<Orientation> {

@@ -229,10 +229,27 @@ impl KanesMethod {
         let mut force_terms: Vec<Vec<Expr>> = vec![Vec::new(); nu];
         let partials = |v: &Vector| -> Vec<Vector> { self.speeds.iter().map(|&u| v.diff(u)).collect() };
 
+        // Each body's velocity, acceleration and partial velocities are expressed in the one frame
+        // where they cost the fewest operations, so every dot product is three multiplications.
+        let frames = ReferenceFrame::all();
         let mut translational = |m: Expr, v: Vector, kde: &mut Substitution, drop: &mut Substitution| {
-            let acc = v.dt(n)?.subs(kde);
-            let acc0 = acc.subs(drop);
+            let acc0 = v.dt(n)?.subs(kde).subs(drop);
             let vr = partials(&v);
+            let mut best: Option<(usize, Vector, Vec<Vector>)> = None;
+            for &x in &frames {
+                let (Ok(a), Ok(p)) =
+                    (acc0.express(x), vr.iter().map(|w| w.express(x)).collect::<Result<Vec<_>, _>>())
+                else {
+                    continue;
+                };
+                let mut all: Vec<Expr> = a.components(x).to_vec();
+                all.extend(p.iter().flat_map(|w| w.components(x)));
+                let cost = crate::count_ops(&all);
+                if best.as_ref().is_none_or(|b| cost < b.0) {
+                    best = Some((cost, a, p));
+                }
+            }
+            let (_, acc0, vr) = best.expect("the inertial frame is always a candidate");
             for r in 0..nu {
                 if vr[r].is_zero() {
                     continue;
@@ -255,7 +272,8 @@ impl KanesMethod {
             translational(p.mass, v, &mut kde, &mut drop_udot)?;
         }
         for b in &self.bodies {
-            let w = b.frame.ang_vel_in(n)?.subs(&mut kde);
+            // Everything rotational in the inertia's frame: I w, w x I w and the dots stay there.
+            let w = b.frame.ang_vel_in(n)?.subs(&mut kde).express(b.inertia.frame)?;
             let alpha0 = w.dt(n)?.subs(&mut kde).subs(&mut drop_udot);
             let wr = partials(&w);
             let iw = b.inertia.dot(&w)?;
@@ -417,6 +435,6 @@ impl EquationSet {
         out.extend(&self.forcing);
         out.extend(self.constraint_matrix.iter().flatten());
         out.extend(&self.constraint_bias);
-        crate::count_ops(&out)
+        crate::count_ops(&crate::optimize::factor_sums(&out))
     }
 }

@@ -9,10 +9,10 @@
 //!
 //! let q = Expr::dynamic("q");
 //! let l = Expr::constant("l");
-//! // Position of a pendulum bob and its speed squared.
+//! // Position of a pendulum bob and its speed squared: sin^2 + cos^2 = 1 is applied on construction.
 //! let (x, y) = (l * q.sin(), -l * q.cos());
 //! let v2 = x.dt() * x.dt() + y.dt() * y.dt();
-//! assert_eq!(v2.to_string(), "l^2*cos(q)^2*q'^2 + l^2*sin(q)^2*q'^2");
+//! assert_eq!(v2.to_string(), "l^2*q'^2");
 //! // Like terms collect, derivatives are exact.
 //! assert_eq!((x - x).to_string(), "0");
 //! assert_eq!(x.diff(q).to_string(), "l*cos(q)");
@@ -36,16 +36,20 @@ pub use arena::{arena_len, with_new_arena, Expr, Func, Node, Symbol, SymbolKind}
 pub use eval::Interpreter;
 pub use lower::{count_ops, lower, reachable, Term};
 pub use num::Num;
+pub use optimize::factor_sums;
 pub use subs::Substitution;
 pub use symbols::name_of;
 mod body;
+mod emit;
 mod error;
 mod frame;
 mod kanes_method;
+mod optimize;
 mod point;
 mod vector;
 
 pub use body::{linear_spring_damper, torsional_spring_damper, Inertia, Load, Particle, RigidBody};
+pub use emit::{emit_model, ModelDescription};
 pub use error::MechanicsError;
 pub use frame::{mat_mul, mat_vec, transpose, Mat3, ReferenceFrame, UnrelatedFrames};
 pub use kanes_method::{EquationSet, ExprMatrix, KanesMethod};

@@ -31,6 +31,8 @@ pub enum Term {
     Powi(Box<Term>, i32),
     /// Square root.
     Sqrt(Box<Term>),
+    /// Square root of a node, computed once wherever it is used (`x^(n/2)` shares one `sqrt(x)`).
+    Root(Expr),
     /// Real power.
     Powf(Box<Term>, Box<Term>),
     /// Elementary function.
@@ -43,7 +45,7 @@ impl Term {
     /// Number of operations this term executes (references, literals and symbols are free).
     pub fn ops(&self) -> usize {
         match self {
-            Term::Ref(_) | Term::Lit(_) | Term::Sym(_) => 0,
+            Term::Ref(_) | Term::Lit(_) | Term::Sym(_) | Term::Root(_) => 0,
             Term::Neg(a) | Term::Powi(a, _) | Term::Sqrt(a) | Term::Call(_, a) => 1 + a.ops(),
             Term::Add(a, b)
             | Term::Sub(a, b)
@@ -54,10 +56,28 @@ impl Term {
         }
     }
 
+    /// The nodes whose shared square roots this term uses.
+    pub fn roots(&self, out: &mut Vec<Expr>) {
+        match self {
+            Term::Root(e) => out.push(*e),
+            Term::Ref(_) | Term::Lit(_) | Term::Sym(_) => {}
+            Term::Neg(a) | Term::Powi(a, _) | Term::Sqrt(a) | Term::Call(_, a) => a.roots(out),
+            Term::Add(a, b)
+            | Term::Sub(a, b)
+            | Term::Mul(a, b)
+            | Term::Div(a, b)
+            | Term::Powf(a, b)
+            | Term::Atan2(a, b) => {
+                a.roots(out);
+                b.roots(out);
+            }
+        }
+    }
+
     /// The nodes this term refers to.
     pub fn refs(&self, out: &mut Vec<Expr>) {
         match self {
-            Term::Ref(e) => out.push(*e),
+            Term::Ref(e) | Term::Root(e) => out.push(*e),
             Term::Lit(_) | Term::Sym(_) => {}
             Term::Neg(a) | Term::Powi(a, _) | Term::Sqrt(a) | Term::Call(_, a) => a.refs(out),
             Term::Add(a, b)
@@ -88,7 +108,7 @@ fn scaled(c: Num, t: Term) -> Term {
 }
 
 /// `b ^ |x|` for one factor of a product.
-fn power(b: Expr, x: Num) -> Term {
+fn power(a: &Arena, b: Expr, x: Num) -> Term {
     let x = x.abs();
     let base = Term::Ref(b);
     if x.is_one() {
@@ -98,7 +118,7 @@ fn power(b: Expr, x: Num) -> Term {
         return Term::Powi(bx(base), n);
     }
     if let Num::Rat(n, 2) = x {
-        let root = Term::Sqrt(bx(base));
+        let root = if matches!(a.node(b), Node::Num(_)) { Term::Sqrt(bx(base)) } else { Term::Root(b) };
         return match i32::try_from(n) {
             Ok(1) => root,
             Ok(n) => Term::Powi(bx(root), n),
@@ -149,9 +169,9 @@ pub(crate) fn lower_in(a: &Arena, e: Expr) -> Term {
             let mut den: Vec<Term> = Vec::new();
             for &(b, x) in factors.iter() {
                 if x.is_negative() {
-                    den.push(power(b, x));
+                    den.push(power(a, b, x));
                 } else {
-                    num.push(power(b, x));
+                    num.push(power(a, b, x));
                 }
             }
             let mut t = product(num).unwrap_or(Term::Lit(Num::ONE));
@@ -200,5 +220,16 @@ pub(crate) fn children(n: &Node, out: &mut Vec<Expr>) {
 
 /// The number of operations needed to evaluate all of `roots`, each shared node counted once.
 pub fn count_ops(roots: &[Expr]) -> usize {
-    arena::with(|a| reachable_in(a, roots).into_iter().map(|e| lower_in(a, e).ops()).sum())
+    arena::with(|a| {
+        let mut shared_roots = Vec::new();
+        let mut ops = 0;
+        for e in reachable_in(a, roots) {
+            let t = lower_in(a, e);
+            ops += t.ops();
+            t.roots(&mut shared_roots);
+        }
+        shared_roots.sort();
+        shared_roots.dedup();
+        ops + shared_roots.len()
+    })
 }

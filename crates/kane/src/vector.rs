@@ -83,25 +83,26 @@ impl Vector {
         Ok(self.express(frame)?.components(frame))
     }
 
-    /// Dot product, converting each of `other`'s parts into the frame of each of `self`'s parts.
+    /// Dot product. Each pair of parts meets in the shallower of its two frames (the one closer to
+    /// the root of the frame tree), which keeps rotation angles of deeper frames out of the result.
     pub fn dot(&self, other: &Vector) -> Result<Expr, UnrelatedFrames> {
         let mut terms = Vec::new();
         for (f, a) in &self.parts {
             for (g, b) in &other.parts {
-                let b = if f == g { *b } else { mat_vec(&f.dcm(*g)?, b) };
-                terms.push(dot3(a, &b));
+                let (_, a, b) = meet(*f, a, *g, b)?;
+                terms.push(dot3(&a, &b));
             }
         }
         Ok(Expr::sum(terms))
     }
 
-    /// Cross product; each pair of parts is computed in the frame of `self`'s part.
+    /// Cross product; each pair of parts is computed in the shallower of its two frames.
     pub fn cross(&self, other: &Vector) -> Result<Vector, UnrelatedFrames> {
         let mut parts = Vec::new();
         for (f, a) in &self.parts {
             for (g, b) in &other.parts {
-                let b = if f == g { *b } else { mat_vec(&f.dcm(*g)?, b) };
-                parts.push((*f, cross3(a, &b)));
+                let (x, a, b) = meet(*f, a, *g, b)?;
+                parts.push((x, cross3(&a, &b)));
             }
         }
         Ok(Vector { parts }.normalized_parts())
@@ -146,6 +147,22 @@ impl Vector {
     pub fn normalize(&self) -> Result<Vector, UnrelatedFrames> {
         let m = self.magnitude()?;
         Ok(self.map(|x| x / m))
+    }
+}
+
+/// Bring two parts into a common frame: the shallower one (ties go to the first).
+fn meet(
+    f: ReferenceFrame,
+    a: &[Expr; 3],
+    g: ReferenceFrame,
+    b: &[Expr; 3],
+) -> Result<(ReferenceFrame, [Expr; 3], [Expr; 3]), UnrelatedFrames> {
+    if f == g {
+        Ok((f, *a, *b))
+    } else if g.depth() < f.depth() {
+        Ok((g, mat_vec(&g.dcm(f)?, a), *b))
+    } else {
+        Ok((f, *a, mat_vec(&f.dcm(g)?, b)))
     }
 }
 

@@ -117,6 +117,26 @@ pub trait Model {
     /// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`, length `nc`.
     fn constraint_bias(&self, q: &[f64], u: &[f64], p: &[f64], bias: &mut [f64]);
 
+    /// `M`, `F`, `B` and `b` in one call (sharing their common subexpressions): all one state
+    /// derivative needs.
+    #[allow(clippy::too_many_arguments)]
+    fn state_terms(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        r: &[f64],
+        p: &[f64],
+        m: &mut [f64],
+        f: &mut [f64],
+        b: &mut [f64],
+        bias: &mut [f64],
+    ) {
+        self.mass_matrix(q, p, m);
+        self.forcing(q, u, r, p, f);
+        self.constraint_matrix(q, p, b);
+        self.constraint_bias(q, u, p, bias);
+    }
+
     /// Holonomic constraint residuals `f_h(q)`, length `nh`.
     fn holonomic(&self, q: &[f64], p: &[f64], fh: &mut [f64]);
     /// `df_h/dq`, `nh x nq`.

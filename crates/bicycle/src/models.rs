@@ -1,0 +1,17 @@
+//! The generated models (from `generated/`, written by `cargo xtask generate`) and their catalogue.
+
+#[rustfmt::skip]
+#[path = "../../../generated/whipple.rs"]
+pub mod whipple;
+
+use kane_runtime::Model;
+
+/// Every model by catalogue name.
+pub fn catalogue() -> Vec<&'static dyn Model> {
+    vec![&whipple::Whipple]
+}
+
+/// The model called `name`, if there is one.
+pub fn find(name: &str) -> Option<&'static dyn Model> {
+    catalogue().into_iter().find(|m| m.info().name == name)
+}

@@ -1,0 +1,567 @@
+//! The Rust emitter: an [`EquationSet`] becomes a self-contained Rust module implementing
+//! `kane_runtime::Model`.
+//!
+//! Common subexpressions are the graph itself: within one generated function every node used more
+//! than once becomes a `let`, numbered in graph order; single-use nodes are inlined. Code is built as
+//! tokens with `quote!`, parsed by `syn` and formatted by `prettyplease`, so the output is always valid,
+//! deterministic Rust.
+
+use crate::arena::{self, Expr, Node};
+use crate::kanes_method::{EquationSet, ExprMatrix};
+use crate::lower::{children, lower_in, reachable_in, Term};
+use crate::Symbol;
+use proc_macro2::{Ident, Span, TokenStream};
+use quote::{format_ident, quote};
+use std::collections::HashMap;
+
+/// A model ready for code generation: its equations and the text that documents them.
+pub struct ModelDescription {
+    /// Catalogue name (`whipple`), also the generated file's stem.
+    pub name: &'static str,
+    /// One paragraph describing the model.
+    pub doc: &'static str,
+    /// The file the model is described in (named in the generated header).
+    pub source: &'static str,
+    /// Kane's equations.
+    pub equations: EquationSet,
+    /// Doc line for each coordinate, speed, input and parameter, by name.
+    pub docs: Vec<(String, String)>,
+}
+
+/// One input array of a generated function.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Arg {
+    Q,
+    U,
+    A,
+    Lam,
+    R,
+    P,
+}
+
+impl Arg {
+    fn ident(self) -> Ident {
+        format_ident!(
+            "{}",
+            match self {
+                Arg::Q => "q",
+                Arg::U => "u",
+                Arg::A => "a",
+                Arg::Lam => "lam",
+                Arg::R => "r",
+                Arg::P => "p",
+            }
+        )
+    }
+}
+
+/// One output array: its name and contents (row-major).
+struct Output {
+    name: &'static str,
+    values: Vec<Expr>,
+}
+
+/// A generated function.
+struct Function {
+    name: &'static str,
+    doc: String,
+    args: Vec<Arg>,
+    outputs: Vec<Output>,
+}
+
+fn flatten(m: &ExprMatrix) -> Vec<Expr> {
+    m.iter().flatten().copied().collect()
+}
+
+/// Float literal through one helper, so every number is printed the same way.
+fn float_lit(x: f64) -> TokenStream {
+    let text = format!("{x:?}");
+    let lit = syn::LitFloat::new(&text, Span::call_site());
+    quote!(#lit)
+}
+
+/// Where each symbol comes from: argument array and index.
+struct SymbolTable {
+    slots: HashMap<Symbol, (Arg, usize)>,
+    names: HashMap<Symbol, Ident>,
+}
+
+fn sanitize(name: &str) -> String {
+    let mut s: String =
+        name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '_' { c } else { '_' }).collect();
+    s = s.replace('\'', "d");
+    if s.starts_with(|c: char| c.is_ascii_digit()) {
+        s.insert(0, '_');
+    }
+    s.to_lowercase()
+}
+
+impl SymbolTable {
+    fn new(eqs: &EquationSet) -> SymbolTable {
+        let mut slots = HashMap::new();
+        let mut names = HashMap::new();
+        let mut add = |list: &[Expr], arg: Arg, suffix: &str| {
+            for (i, e) in list.iter().enumerate() {
+                let s = e.as_symbol().expect("equation variables are symbols");
+                slots.insert(s, (arg, i));
+                let base = s.name().replace('\'', "");
+                names.insert(s, format_ident!("{}", format!("{}{}", sanitize(&base), suffix)));
+            }
+        };
+        add(&eqs.coordinates, Arg::Q, "");
+        add(&eqs.speeds, Arg::U, "");
+        add(&eqs.accelerations(), Arg::A, "d");
+        add(&eqs.multipliers(), Arg::Lam, "");
+        add(&eqs.inputs, Arg::R, "");
+        add(&eqs.parameters, Arg::P, "");
+        SymbolTable { slots, names }
+    }
+}
+
+/// Emit the body of one function: loads of the symbols it uses, `let`s for shared nodes, outputs.
+fn emit_function(f: &Function, table: &SymbolTable) -> (TokenStream, usize) {
+    let roots: Vec<Expr> = crate::optimize::factor_sums(
+        &f.outputs.iter().flat_map(|o| o.values.iter().copied()).collect::<Vec<_>>(),
+    );
+    let mut next = roots.iter().copied();
+    let outputs: Vec<Vec<Expr>> =
+        f.outputs.iter().map(|o| next.by_ref().take(o.values.len()).collect()).collect();
+    arena::with(|a| {
+        let order = reachable_in(a, &roots);
+        let mut uses: HashMap<Expr, usize> = HashMap::new();
+        let mut kids = Vec::new();
+        for &e in &order {
+            kids.clear();
+            children(a.node(e), &mut kids);
+            for &k in &kids {
+                *uses.entry(k).or_insert(0) += 1;
+            }
+        }
+        for &r in &roots {
+            *uses.entry(r).or_insert(0) += 1;
+        }
+        // Bases of shared square roots are bound so their root can follow them.
+        let mut root_bases = Vec::new();
+        for &e in &order {
+            lower_in(a, e).roots(&mut root_bases);
+        }
+        root_bases.sort();
+        root_bases.dedup();
+        for &b in &root_bases {
+            *uses.entry(b).or_insert(0) += 2;
+        }
+        let mut root_names: HashMap<Expr, TokenStream> = HashMap::new();
+        let bind_root = |e: Expr,
+                         code: &TokenStream,
+                         body: &mut TokenStream,
+                         ops: &mut usize,
+                         root_names: &mut HashMap<Expr, TokenStream>| {
+            if root_bases.binary_search(&e).is_ok() {
+                let name = format_ident!("r{}", root_names.len());
+                body.extend(quote!(let #name = #code.sqrt();));
+                root_names.insert(e, quote!(#name));
+                *ops += 1;
+            }
+        };
+        let mut ops = 0usize;
+        let mut bound: HashMap<Expr, TokenStream> = HashMap::new();
+        let mut body = TokenStream::new();
+        // Symbol loads, in symbol order.
+        let mut syms: Vec<Symbol> = order
+            .iter()
+            .filter_map(|&e| if let Node::Sym(s) = a.node(e) { Some(*s) } else { None })
+            .collect();
+        syms.sort();
+        for s in syms {
+            let (arg, i) = *table.slots.get(&s).unwrap_or_else(|| {
+                panic!("symbol `{}` is not an argument of `{}`", a.symbols[s.0 as usize].name, f.name)
+            });
+            let name = &table.names[&s];
+            let arr = arg.ident();
+            body.extend(quote!(let #name = #arr[#i];));
+            let e = a.symbols[s.0 as usize].expr;
+            bound.insert(e, quote!(#name));
+            bind_root(e, &quote!(#name), &mut body, &mut ops, &mut root_names);
+        }
+        let mut temp = 0usize;
+        for &e in &order {
+            if matches!(a.node(e), Node::Sym(_) | Node::Num(_)) {
+                continue;
+            }
+            let term = lower_in(a, e);
+            if uses.get(&e).copied().unwrap_or(0) > 1 {
+                ops += term.ops();
+                let code = term_tokens(a, &term, &bound, &root_names, &mut ops, 0);
+                let name = format_ident!("x{}", temp);
+                temp += 1;
+                body.extend(quote!(let #name = #code;));
+                bound.insert(e, quote!(#name));
+                bind_root(e, &quote!(#name), &mut body, &mut ops, &mut root_names);
+            }
+        }
+        for (out, values) in f.outputs.iter().zip(&outputs) {
+            let arr = format_ident!("{}", out.name);
+            for (i, &e) in values.iter().enumerate() {
+                let code = expr_tokens(a, e, &bound, &root_names, &mut ops, 0);
+                body.extend(quote!(#arr[#i] = #code;));
+            }
+        }
+        (body, ops)
+    })
+}
+
+const SUM: u8 = 1;
+const PRODUCT: u8 = 2;
+const UNARY: u8 = 3;
+const POSTFIX: u8 = 4;
+
+/// Tokens for a node reference: its binding if it has one, else its inlined lowering.
+fn expr_tokens(
+    a: &arena::Arena,
+    e: Expr,
+    bound: &HashMap<Expr, TokenStream>,
+    roots: &HashMap<Expr, TokenStream>,
+    ops: &mut usize,
+    parent: u8,
+) -> TokenStream {
+    if let Some(t) = bound.get(&e) {
+        return t.clone();
+    }
+    let term = lower_in(a, e);
+    *ops += term.ops();
+    term_tokens(a, &term, bound, roots, ops, parent)
+}
+
+fn paren(t: TokenStream, prec: u8, parent: u8) -> TokenStream {
+    if prec < parent {
+        quote!((#t))
+    } else {
+        t
+    }
+}
+
+fn term_tokens(
+    a: &arena::Arena,
+    t: &Term,
+    bound: &HashMap<Expr, TokenStream>,
+    roots: &HashMap<Expr, TokenStream>,
+    ops: &mut usize,
+    parent: u8,
+) -> TokenStream {
+    let sub = |x: &Term, p: u8, ops: &mut usize| term_tokens(a, x, bound, roots, ops, p);
+    match t {
+        Term::Ref(e) => expr_tokens(a, *e, bound, roots, ops, parent),
+        Term::Root(e) => roots.get(e).cloned().expect("shared roots are bound after their base"),
+        Term::Lit(n) => {
+            let lit = float_lit(n.to_f64());
+            if parent >= POSTFIX {
+                quote!((#lit as f64))
+            } else {
+                lit
+            }
+        }
+        Term::Sym(s) => {
+            let e = a.symbols[s.0 as usize].expr;
+            bound.get(&e).cloned().unwrap_or_else(|| panic!("unbound symbol"))
+        }
+        Term::Neg(x) => paren(
+            {
+                let x = sub(x, UNARY, ops);
+                quote!(-#x)
+            },
+            UNARY,
+            parent,
+        ),
+        Term::Add(x, y) => paren(
+            {
+                let (x, y) = (sub(x, SUM, ops), sub(y, SUM + 1, ops));
+                quote!(#x + #y)
+            },
+            SUM,
+            parent,
+        ),
+        Term::Sub(x, y) => paren(
+            {
+                let (x, y) = (sub(x, SUM, ops), sub(y, SUM + 1, ops));
+                quote!(#x - #y)
+            },
+            SUM,
+            parent,
+        ),
+        Term::Mul(x, y) => paren(
+            {
+                let (x, y) = (sub(x, PRODUCT, ops), sub(y, PRODUCT + 1, ops));
+                quote!(#x * #y)
+            },
+            PRODUCT,
+            parent,
+        ),
+        Term::Div(x, y) => paren(
+            {
+                let (x, y) = (sub(x, PRODUCT, ops), sub(y, PRODUCT + 1, ops));
+                quote!(#x / #y)
+            },
+            PRODUCT,
+            parent,
+        ),
+        Term::Powi(x, n) => {
+            let x = sub(x, POSTFIX, ops);
+            quote!(#x.powi(#n))
+        }
+        Term::Sqrt(x) => {
+            let x = sub(x, POSTFIX, ops);
+            quote!(#x.sqrt())
+        }
+        Term::Powf(x, y) => {
+            let (x, y) = (sub(x, POSTFIX, ops), sub(y, 0, ops));
+            quote!(#x.powf(#y))
+        }
+        Term::Call(func, x) => {
+            let x = sub(x, POSTFIX, ops);
+            let m = format_ident!("{}", func.name());
+            quote!(#x.#m())
+        }
+        Term::Atan2(y, x) => {
+            let (y, x) = (sub(y, POSTFIX, ops), sub(x, 0, ops));
+            quote!(#y.atan2(#x))
+        }
+    }
+}
+
+fn functions(eqs: &EquationSet) -> Vec<Function> {
+    use Arg::*;
+    let (kq, ku) = eqs.kinematics_jacobian();
+    let (rq, ru, rr) = eqs.dynamics_jacobian();
+    let (cq, cu) = eqs.acceleration_constraint_jacobian();
+    let f = |name, doc: &str, args: Vec<Arg>, outputs: Vec<Output>| Function {
+        name,
+        doc: doc.to_string(),
+        args,
+        outputs,
+    };
+    let o = |name, values| Output { name, values };
+    vec![
+        f(
+            "kinematics",
+            "Kinematic differential equations `q' = k(q, u)`.",
+            vec![Q, U, P],
+            vec![o("qdot", eqs.kinematics.clone())],
+        ),
+        f(
+            "kinematics_jacobian",
+            "`dk/dq` and `dk/du` of the kinematic differential equations.",
+            vec![Q, U, P],
+            vec![o("dq", flatten(&kq)), o("du", flatten(&ku))],
+        ),
+        f(
+            "mass_matrix",
+            "Mass matrix `M(q)` over all speeds, row-major.",
+            vec![Q, P],
+            vec![o("m", flatten(&eqs.mass_matrix))],
+        ),
+        f(
+            "forcing",
+            "Forcing `F(q, u, r)` with `M u' = F`.",
+            vec![Q, U, R, P],
+            vec![o("f", eqs.forcing.clone())],
+        ),
+        f(
+            "constraint_matrix",
+            "Velocity constraint matrix `B(q)` with `B u = 0`, row-major.",
+            vec![Q, P],
+            vec![o("b", flatten(&eqs.constraint_matrix))],
+        ),
+        f(
+            "constraint_bias",
+            "Acceleration constraint bias `b(q, u)` with `B u' + b = 0`.",
+            vec![Q, U, P],
+            vec![o("bias", eqs.constraint_bias.clone())],
+        ),
+        f(
+            "state_terms",
+            "Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`.",
+            vec![Q, U, R, P],
+            vec![
+                o("m", flatten(&eqs.mass_matrix)),
+                o("f", eqs.forcing.clone()),
+                o("b", flatten(&eqs.constraint_matrix)),
+                o("bias", eqs.constraint_bias.clone()),
+            ],
+        ),
+        f(
+            "holonomic",
+            "Holonomic constraint residuals `f_h(q)`.",
+            vec![Q, P],
+            vec![o("fh", eqs.holonomic.clone())],
+        ),
+        f(
+            "holonomic_jacobian",
+            "`df_h/dq`, row-major.",
+            vec![Q, P],
+            vec![o("jac", flatten(&eqs.holonomic_jacobian()))],
+        ),
+        f(
+            "dynamics_jacobian",
+            "Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`.",
+            vec![Q, U, A, Lam, R, P],
+            vec![o("dq", flatten(&rq)), o("du", flatten(&ru)), o("dr", flatten(&rr))],
+        ),
+        f(
+            "velocity_constraint_jacobian",
+            "`d(B u)/dq`, row-major.",
+            vec![Q, U, P],
+            vec![o("dq", flatten(&eqs.velocity_constraint_jacobian()))],
+        ),
+        f(
+            "acceleration_constraint_jacobian",
+            "`d/dq` and `d/du` of `B(q) a + b(q, u)`.",
+            vec![Q, U, A, P],
+            vec![o("dq", flatten(&cq)), o("du", flatten(&cu))],
+        ),
+    ]
+}
+
+/// The size constant of an argument array.
+fn arg_size(arg: Arg) -> TokenStream {
+    match arg {
+        Arg::Q => quote!(NQ),
+        Arg::U | Arg::A => quote!(NU),
+        Arg::Lam => quote!(NC),
+        Arg::R => quote!(NR),
+        Arg::P => quote!(NP),
+    }
+}
+
+fn var_list(eqs_vars: &[Expr], docs: &HashMap<String, String>) -> TokenStream {
+    let items = eqs_vars.iter().map(|e| {
+        let name = crate::symbols::name_of(*e);
+        let doc = docs.get(&name).cloned().unwrap_or_default();
+        quote!(Var { name: #name, doc: #doc })
+    });
+    quote!(&[#(#items),*])
+}
+
+/// Generate the Rust module for a model: deterministic text, formatted by `prettyplease`.
+pub fn emit_model(model: &ModelDescription) -> String {
+    let eqs = &model.equations;
+    let docs: HashMap<String, String> = model.docs.iter().cloned().collect();
+    let table = SymbolTable::new(eqs);
+    let (nq, nu, nr, np, nc, nh) = (
+        eqs.coordinates.len(),
+        eqs.speeds.len(),
+        eqs.inputs.len(),
+        eqs.parameters.len(),
+        eqs.constraint_matrix.len(),
+        eqs.holonomic.len(),
+    );
+    let mut items = TokenStream::new();
+    let mut counts = Vec::new();
+    let mut trait_methods = TokenStream::new();
+    for f in functions(eqs) {
+        let (body, ops) = emit_function(&f, &table);
+        counts.push((f.name, ops));
+        let name = format_ident!("{}", f.name);
+        let doc = format!(" {} {} operations.", f.doc, ops);
+        let mut params = Vec::new();
+        let mut call_args = Vec::new();
+        let mut trait_params = Vec::new();
+        for &arg in &f.args {
+            let id = arg.ident();
+            let size = arg_size(arg);
+            params.push(quote!(#id: &[f64; #size]));
+            trait_params.push(quote!(#id: &[f64]));
+            call_args.push(
+                quote!(#id.try_into().expect(concat!("`", stringify!(#id), "` has the model's length"))),
+            );
+        }
+        for out in &f.outputs {
+            let id = format_ident!("{}", out.name);
+            let size = out.values.len();
+            params.push(quote!(#id: &mut [f64; #size]));
+            trait_params.push(quote!(#id: &mut [f64]));
+            call_args.push(
+                quote!(#id.try_into().expect(concat!("`", stringify!(#id), "` has the model's length"))),
+            );
+        }
+        items.extend(quote! {
+            #[doc = #doc]
+            #[inline(never)]
+            pub fn #name(#(#params),*) { #body }
+        });
+        trait_methods.extend(quote! {
+            fn #name(&self, #(#trait_params),*) { #name(#(#call_args),*) }
+        });
+    }
+    let count_items = counts.iter().map(|(n, c)| quote!((#n, #c)));
+    let name = model.name;
+    let doc = model.doc;
+    let index_list = |idx: &[usize]| quote!(&[#(#idx),*]);
+    let dep_q = index_list(&eqs.dependent_coordinates);
+    let dep_u = index_list(&eqs.dependent_speeds);
+    let (coords, speeds, inputs, params) = (
+        var_list(&eqs.coordinates, &docs),
+        var_list(&eqs.speeds, &docs),
+        var_list(&eqs.inputs, &docs),
+        var_list(&eqs.parameters, &docs),
+    );
+    let struct_name = format_ident!("{}", camel(model.name));
+    let struct_doc = format!(" The `{}` model: {}", model.name, model.doc);
+    let file = quote! {
+        use kane_runtime::{Model, ModelInfo, Var};
+
+        /// Number of coordinates.
+        pub const NQ: usize = #nq;
+        /// Number of speeds.
+        pub const NU: usize = #nu;
+        /// Number of inputs.
+        pub const NR: usize = #nr;
+        /// Number of parameters.
+        pub const NP: usize = #np;
+        /// Number of velocity constraints.
+        pub const NC: usize = #nc;
+        /// Number of holonomic constraints.
+        pub const NH: usize = #nh;
+
+        /// Names, documentation and sizes of the model.
+        pub static INFO: ModelInfo = ModelInfo {
+            name: #name,
+            doc: #doc,
+            coordinates: #coords,
+            speeds: #speeds,
+            inputs: #inputs,
+            parameters: #params,
+            dependent_coordinates: #dep_q,
+            dependent_speeds: #dep_u,
+            operation_counts: &[#(#count_items),*],
+        };
+
+        #items
+
+        #[doc = #struct_doc]
+        #[derive(Clone, Copy, Debug, Default)]
+        pub struct #struct_name;
+
+        impl Model for #struct_name {
+            fn info(&self) -> &'static ModelInfo { &INFO }
+            #trait_methods
+        }
+    };
+    let parsed: syn::File = syn::parse2(file).expect("the emitter produces valid Rust");
+    let header = format!(
+        "// Generated by `cargo xtask generate` from `{}`: do not edit.\n//! {}\n#![allow(unused_variables, clippy::all)]\n\n",
+        model.source, model.doc
+    );
+    header + &prettyplease::unparse(&parsed)
+}
+
+fn camel(name: &str) -> String {
+    name.split('_')
+        .map(|w| {
+            let mut c = w.chars();
+            match c.next() {
+                Some(f) => f.to_ascii_uppercase().to_string() + c.as_str(),
+                None => String::new(),
+            }
+        })
+        .collect()
+}

@@ -1,0 +1,292 @@
+//! The Whipple bicycle in Moore's (2012) formulation.
+//!
+//! Frames: N (ground, `n3` down), A (yaw `q3` about `n3`), B (roll `q4` about `a1`), C (rear frame,
+//! pitch `q5` about `b2`; `c3` lies along the steer axis), D (rear wheel, `q6` about `c2`), E (front
+//! frame, steer `q7` about `c3`), F (front wheel, `q8` about `e2`). The rear contact point is at
+//! `q1 n1 + q2 n2`. Both knife-edge wheels roll without slip (four nonholonomic constraints) and the
+//! front wheel touches the ground (one holonomic constraint, pitch `q5` dependent). Inputs: roll torque
+//! `T4` (on the rear frame from the ground), rear wheel torque `T6` and steer torque `T7`.
+//!
+//! [`Whipple::new`] exposes every frame, point and symbol so the chapter's extensions add bodies,
+//! coordinates and loads to it instead of copying it.
+
+use crate::ModelDescription;
+use kane::{Expr, Inertia, KanesMethod, Load, Point, ReferenceFrame, RigidBody, Vector};
+
+/// Symbols, frames, points and bodies of the Whipple bicycle, ready to be extended.
+pub struct Whipple {
+    /// Coordinates `q1..q8`.
+    pub q: [Expr; 8],
+    /// Speeds `u1..u8`, `u_i = q_i'`.
+    pub u: [Expr; 8],
+    /// Inputs `T4`, `T6`, `T7`.
+    pub inputs: [Expr; 3],
+    /// Parameters in Moore's order (see [`PARAMETERS`]).
+    pub p: Vec<Expr>,
+    /// Ground, yaw, roll, rear frame, rear wheel, front frame, front wheel.
+    pub frames: Frames,
+    /// Named points.
+    pub points: Points,
+    /// Rear frame, rear wheel, front frame, front wheel.
+    pub bodies: Vec<RigidBody>,
+    /// Gravity and the input torques.
+    pub loads: Vec<Load>,
+    /// Front contact point in the ground plane: the holonomic constraint.
+    pub holonomic: Expr,
+    /// No-slip constraints: rear contact along `a1`, `a2`, front contact along `a1`, `a2`.
+    pub nonholonomic: Vec<Expr>,
+}
+
+/// The Whipple model's reference frames.
+#[derive(Clone, Copy)]
+pub struct Frames {
+    /// Ground (inertial), `n3` pointing down.
+    pub n: ReferenceFrame,
+    /// Yaw frame.
+    pub a: ReferenceFrame,
+    /// Roll frame.
+    pub b: ReferenceFrame,
+    /// Rear frame.
+    pub c: ReferenceFrame,
+    /// Rear wheel.
+    pub d: ReferenceFrame,
+    /// Front frame (fork and handlebar).
+    pub e: ReferenceFrame,
+    /// Front wheel.
+    pub f: ReferenceFrame,
+}
+
+/// The Whipple model's points.
+#[derive(Clone, Copy)]
+pub struct Points {
+    /// Fixed origin.
+    pub origin: Point,
+    /// Rear contact point (in the ground plane).
+    pub rear_contact: Point,
+    /// Rear wheel centre `do`.
+    pub rear_wheel_center: Point,
+    /// Rear frame mass centre `co`.
+    pub rear_frame_center: Point,
+    /// Steer axis point `ce` on the rear offset line.
+    pub steer_axis_point: Point,
+    /// Front wheel centre `fo`.
+    pub front_wheel_center: Point,
+    /// Front frame mass centre `eo`.
+    pub front_frame_center: Point,
+    /// Front contact point `fn`.
+    pub front_contact: Point,
+}
+
+/// Moore's Whipple parameters with their meaning.
+pub const PARAMETERS: [(&str, &str); 26] = [
+    ("rf", "front wheel radius [m]"),
+    ("rr", "rear wheel radius [m]"),
+    ("d1", "perpendicular distance from the steer axis to the rear wheel centre [m]"),
+    ("d2", "distance along the steer axis between the rear and front offset lines [m]"),
+    ("d3", "perpendicular distance from the steer axis to the front wheel centre [m]"),
+    ("l1", "rear frame mass centre from the rear wheel centre along c1 [m]"),
+    ("l2", "rear frame mass centre from the rear wheel centre along c3 [m]"),
+    ("l3", "front frame mass centre from the front wheel centre along e1 [m]"),
+    ("l4", "front frame mass centre from the front wheel centre along e3 [m]"),
+    ("mc", "rear frame mass [kg]"),
+    ("md", "rear wheel mass [kg]"),
+    ("me", "front frame mass [kg]"),
+    ("mf", "front wheel mass [kg]"),
+    ("ic11", "rear frame moment of inertia about c1 [kg m^2]"),
+    ("ic22", "rear frame moment of inertia about c2 [kg m^2]"),
+    ("ic33", "rear frame moment of inertia about c3 [kg m^2]"),
+    ("ic31", "rear frame product of inertia in c3, c1 [kg m^2]"),
+    ("id11", "rear wheel moment of inertia about a diameter [kg m^2]"),
+    ("id22", "rear wheel moment of inertia about its axle [kg m^2]"),
+    ("ie11", "front frame moment of inertia about e1 [kg m^2]"),
+    ("ie22", "front frame moment of inertia about e2 [kg m^2]"),
+    ("ie33", "front frame moment of inertia about e3 [kg m^2]"),
+    ("ie31", "front frame product of inertia in e3, e1 [kg m^2]"),
+    ("if11", "front wheel moment of inertia about a diameter [kg m^2]"),
+    ("if22", "front wheel moment of inertia about its axle [kg m^2]"),
+    ("g", "acceleration due to gravity [m/s^2]"),
+];
+
+/// Coordinate docs, in order.
+pub const COORDINATES: [(&str, &str); 8] = [
+    ("q1", "rear contact point along n1 [m]"),
+    ("q2", "rear contact point along n2 [m]"),
+    ("q3", "yaw angle of the rear frame [rad]"),
+    ("q4", "roll angle of the rear frame [rad]"),
+    ("q5", "pitch angle of the rear frame (dependent) [rad]"),
+    ("q6", "rear wheel rotation angle relative to the rear frame [rad]"),
+    ("q7", "steer angle [rad]"),
+    ("q8", "front wheel rotation angle relative to the front frame [rad]"),
+];
+
+/// Input docs, in order.
+pub const INPUTS: [(&str, &str); 3] = [
+    ("T4", "roll torque on the rear frame from the ground [N m]"),
+    ("T6", "rear wheel torque from the rear frame [N m]"),
+    ("T7", "steer torque from the rear frame on the front frame [N m]"),
+];
+
+fn sym(name: &str) -> Expr {
+    Expr::constant(name)
+}
+
+impl Whipple {
+    /// Build the Whipple bicycle.
+    pub fn new() -> Whipple {
+        let q: [Expr; 8] = std::array::from_fn(|i| Expr::dynamic(&format!("q{}", i + 1)));
+        let u: [Expr; 8] = std::array::from_fn(|i| Expr::dynamic(&format!("u{}", i + 1)));
+        let inputs = [Expr::dynamic("T4"), Expr::dynamic("T6"), Expr::dynamic("T7")];
+        let p: Vec<Expr> = PARAMETERS.iter().map(|(name, _)| sym(name)).collect();
+        let s = |name: &str| sym(name);
+        let (rf, rr, d1, d2, d3) = (s("rf"), s("rr"), s("d1"), s("d2"), s("d3"));
+        let (l1, l2, l3, l4) = (s("l1"), s("l2"), s("l3"), s("l4"));
+        let g = s("g");
+        let z = Expr::zero();
+
+        let n = ReferenceFrame::new("N");
+        let a = ReferenceFrame::new("A").orient_simple(n, 3, q[2]);
+        let b = ReferenceFrame::new("B").orient_simple(a, 1, q[3]);
+        let c = ReferenceFrame::new("C").orient_simple(b, 2, q[4]);
+        let d = ReferenceFrame::new("D").orient_simple(c, 2, q[5]);
+        let e = ReferenceFrame::new("E").orient_simple(c, 3, q[6]);
+        let f = ReferenceFrame::new("F").orient_simple(e, 2, q[7]);
+
+        let origin = Point::new("O");
+        origin.set_vel(n, Vector::zero());
+        let rear_contact = origin.locate_new("dn", q[0] * n.x() + q[1] * n.y());
+        let rear_wheel_center = rear_contact.locate_new("do", -(rr * b.z()));
+        let rear_frame_center = rear_wheel_center.locate_new("co", l1 * c.x() + l2 * c.z());
+        let steer_axis_point = rear_wheel_center.locate_new("ce", d1 * c.x());
+        let front_wheel_center = steer_axis_point.locate_new("fo", d2 * c.z() + d3 * e.x());
+        let front_frame_center = front_wheel_center.locate_new("eo", l3 * e.x() + l4 * e.z());
+        // The front contact is rf from the wheel centre along the unit vector in the wheel plane
+        // closest to straight down: (a3 - (a3.e2) e2) / sqrt(1 - (a3.e2)^2).
+        let a3_e2 = a.z().dot(&e.y()).expect("related frames");
+        let down_in_wheel_plane = (a.z() - a3_e2 * e.y()) * (1 - a3_e2 * a3_e2).sqrt().recip();
+        let front_contact = front_wheel_center.locate_new("fn", rf * down_in_wheel_plane.clone());
+
+        let holonomic =
+            front_contact.pos_from(rear_contact).and_then(|r| Ok(r.dot(&a.z())?)).expect("related");
+
+        // Rolling without slip: the wheel material points at the contacts have zero velocity.
+        let rear_wheel_contact_vel = rear_wheel_center.vel(n).expect("velocity")
+            + d.ang_vel_in(n).expect("related").cross(&(rr * b.z())).expect("related");
+        let front_wheel_contact_vel = front_wheel_center.vel(n).expect("velocity")
+            + f.ang_vel_in(n).expect("related").cross(&(rf * down_in_wheel_plane)).expect("related");
+        let nonholonomic = vec![
+            rear_wheel_contact_vel.dot(&a.x()).expect("related"),
+            rear_wheel_contact_vel.dot(&a.y()).expect("related"),
+            front_wheel_contact_vel.dot(&a.x()).expect("related"),
+            front_wheel_contact_vel.dot(&a.y()).expect("related"),
+        ];
+
+        let (mc, md, me, mf) = (s("mc"), s("md"), s("me"), s("mf"));
+        let bodies = vec![
+            RigidBody::new(
+                "rear frame",
+                rear_frame_center,
+                c,
+                mc,
+                Inertia::new(c, s("ic11"), s("ic22"), s("ic33"), z, z, s("ic31")),
+            ),
+            RigidBody::new(
+                "rear wheel",
+                rear_wheel_center,
+                d,
+                md,
+                Inertia::diagonal(c, s("id11"), s("id22"), s("id11")),
+            ),
+            RigidBody::new(
+                "front frame",
+                front_frame_center,
+                e,
+                me,
+                Inertia::new(e, s("ie11"), s("ie22"), s("ie33"), z, z, s("ie31")),
+            ),
+            RigidBody::new(
+                "front wheel",
+                front_wheel_center,
+                f,
+                mf,
+                Inertia::diagonal(e, s("if11"), s("if22"), s("if11")),
+            ),
+        ];
+        let [t4, t6, t7] = inputs;
+        let mut loads: Vec<Load> =
+            bodies.iter().map(|body| Load::Force(body.mass_center, body.mass * g * a.z())).collect();
+        loads.push(Load::Torque(c, t4 * a.x() - t6 * c.y() - t7 * c.z()));
+        loads.push(Load::Torque(d, t6 * c.y()));
+        loads.push(Load::Torque(e, t7 * c.z()));
+
+        Whipple {
+            q,
+            u,
+            inputs,
+            p,
+            frames: Frames { n, a, b, c, d, e, f },
+            points: Points {
+                origin,
+                rear_contact,
+                rear_wheel_center,
+                rear_frame_center,
+                steer_axis_point,
+                front_wheel_center,
+                front_frame_center,
+                front_contact,
+            },
+            bodies,
+            loads,
+            holonomic,
+            nonholonomic,
+        }
+    }
+
+    /// Kane's method set up for this bicycle (extensions add to it before deriving).
+    pub fn kanes_method(&self) -> KanesMethod {
+        let q = self.q;
+        let u = self.u;
+        let mut km = KanesMethod::new(self.frames.n);
+        km.coordinates(&q, &[q[4]]).speeds(&u, &[u[0], u[1], u[2], u[4], u[7]]);
+        for i in 0..8 {
+            km.kinematic(q[i], u[i]);
+        }
+        km.holonomic(self.holonomic);
+        for &c in &self.nonholonomic {
+            km.nonholonomic(c);
+        }
+        for body in &self.bodies {
+            km.body(body.clone());
+        }
+        for load in &self.loads {
+            km.load(load.clone());
+        }
+        km.inputs(&self.inputs).parameters(&self.p);
+        km
+    }
+}
+
+impl Default for Whipple {
+    fn default() -> Self {
+        Whipple::new()
+    }
+}
+
+/// The `whipple` model of the catalogue.
+pub fn model() -> ModelDescription {
+    let w = Whipple::new();
+    let equations = w.kanes_method().equations().expect("the Whipple model is well formed");
+    let mut docs: Vec<(String, String)> = Vec::new();
+    docs.extend(COORDINATES.iter().map(|(n, d)| (n.to_string(), d.to_string())));
+    docs.extend(COORDINATES.iter().map(|(n, d)| {
+        (n.replace('q', "u"), format!("rate of {n}: {d}").replace("[m]", "[m/s]").replace("[rad]", "[rad/s]"))
+    }));
+    docs.extend(INPUTS.iter().map(|(n, d)| (n.to_string(), d.to_string())));
+    docs.extend(PARAMETERS.iter().map(|(n, d)| (n.to_string(), d.to_string())));
+    ModelDescription {
+        name: "whipple",
+        doc: "The Carvallo-Whipple bicycle in Moore's (2012) formulation: four rigid bodies, knife-edge wheels rolling without slip.",
+        source: "models/src/whipple.rs",
+        equations,
+        docs,
+    }
+}
