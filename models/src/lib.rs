@@ -15,3 +15,14 @@ pub type Derive = fn() -> ModelDescription;
 pub fn catalogue() -> Vec<(&'static str, Derive)> {
     vec![("whipple", whipple::model)]
 }
+
+/// The generated Rust source of one catalogue model, derived in a fresh arena so the bytes depend
+/// only on the model description and the engine.
+pub fn generate(derive: Derive) -> String {
+    kane::with_new_arena(|| kane::emit_model(&derive()))
+}
+
+/// Every generated file of the catalogue: (file name under `generated/`, contents).
+pub fn generate_all() -> Vec<(String, String)> {
+    catalogue().into_iter().map(|(name, derive)| (format!("{name}.rs"), generate(derive))).collect()
+}

@@ -8,44 +8,29 @@ fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the workspace").to_path_buf()
 }
 
-/// Generate every model of the catalogue, each in a fresh arena; returns (file name, contents).
-fn generate_all(verbose: bool) -> Vec<(String, String)> {
-    models::catalogue()
-        .into_iter()
-        .map(|(name, build)| {
+/// Print how long each model takes to derive and emit, and its operation counts.
+fn report() {
+    for (name, derive) in models::catalogue() {
+        kane::with_new_arena(|| {
             let start = Instant::now();
-            let text = kane::with_new_arena(|| {
-                let model = build();
-                let derived = start.elapsed();
-                let text = kane::emit_model(&model);
-                if verbose {
-                    let e = &model.equations;
-                    let flat = |m: &kane::ExprMatrix| m.iter().flatten().copied().collect::<Vec<_>>();
-                    eprintln!(
-                        "  M {} F {} B {} b {}",
-                        kane::count_ops(&flat(&e.mass_matrix)),
-                        kane::count_ops(&e.forcing),
-                        kane::count_ops(&flat(&e.constraint_matrix)),
-                        kane::count_ops(&e.constraint_bias)
-                    );
-                    eprintln!(
-                        "{name}: derived in {:.3} s, emitted in {:.3} s, state derivative {} operations",
-                        derived.as_secs_f64(),
-                        (start.elapsed() - derived).as_secs_f64(),
-                        model.equations.state_derivative_ops()
-                    );
-                }
-                text
-            });
-            (format!("{name}.rs"), text)
-        })
-        .collect()
+            let model = derive();
+            let derived = start.elapsed();
+            let _ = kane::emit_model(&model);
+            eprintln!(
+                "{name}: derived in {:.3} s, emitted in {:.3} s, one state derivative {} operations",
+                derived.as_secs_f64(),
+                (start.elapsed() - derived).as_secs_f64(),
+                model.equations.state_derivative_ops()
+            );
+        });
+    }
 }
 
 fn generate(check: bool) -> Result<()> {
     let dir = workspace_root().join("generated");
     let mut stale = Vec::new();
-    for (file, text) in generate_all(true) {
+    report();
+    for (file, text) in models::generate_all() {
         let path = dir.join(&file);
         let old = std::fs::read_to_string(&path).unwrap_or_default();
         if old != text {
