@@ -90,12 +90,15 @@ impl Expr {
 
     /// The sum of any number of expressions (one canonicalisation for all of them).
     pub fn sum(terms: impl IntoIterator<Item = Expr>) -> Expr {
-        arena::with_mut(|a| add_many(a, terms.into_iter().map(|t| (Num::ONE, t))))
+        // Collect first: a lazy iterator may build expressions, which needs the arena.
+        let items: Vec<(Num, Expr)> = terms.into_iter().map(|t| (Num::ONE, t)).collect();
+        arena::with_mut(|a| add_many(a, items))
     }
 
     /// The product of any number of expressions.
     pub fn product(factors: impl IntoIterator<Item = Expr>) -> Expr {
-        arena::with_mut(|a| mul_many(a, Num::ONE, factors.into_iter().map(|f| (f, Num::ONE))))
+        let items: Vec<(Expr, Num)> = factors.into_iter().map(|f| (f, Num::ONE)).collect();
+        arena::with_mut(|a| mul_many(a, Num::ONE, items))
     }
 
     /// `self ^ exponent` for any exponent.
@@ -268,6 +271,10 @@ pub(crate) fn add_many(a: &mut Arena, items: impl IntoIterator<Item = (Num, Expr
             _ => terms.push((e, c)),
         }
     }
+    if constant.is_zero() {
+        // A float zero constant adds nothing: store it as exact zero, as a lone term would.
+        constant = Num::ZERO;
+    }
     terms.sort_by_key(|t| t.0);
     let mut merged: Vec<(Num, Expr)> = Vec::with_capacity(terms.len());
     for (t, c) in terms {
@@ -380,6 +387,12 @@ fn push_factor(a: &mut Arena, coef: &mut Num, factors: &mut Vec<(Expr, Num)>, e:
             *coef = coef.mul(p);
             factors.extend(fs.iter().map(|&(b, y)| (b, y.mul(x))));
         }
+        // (b^p)^x = b^(p x) is safe for |p| <= 1 (no sign information is lost). Applied here rather
+        // than in `pow_num` so that substitution, which rebuilds products directly, agrees.
+        Node::Mul(k, fs) if k.is_one() && fs.len() == 1 && fs[0].1.to_f64().abs() <= 1.0 => {
+            let (b, p) = fs[0];
+            factors.push((b, p.mul(x)));
+        }
         _ => factors.push((e, x)),
     }
 }
@@ -393,13 +406,10 @@ pub(crate) fn pow_num(a: &mut Arena, base: Expr, n: Num) -> Expr {
         return base;
     }
     if n.as_int().is_none() {
-        match a.node(base).clone() {
-            // (x^p)^n = x^(p n) is safe for |p| <= 1 (no sign information is lost).
-            Node::Mul(k, fs) if k.is_one() && fs.len() == 1 && fs[0].1.to_f64().abs() <= 1.0 => {
-                return mul_many(a, Num::ONE, [(fs[0].0, fs[0].1.mul(n))]);
+        if let Node::Num(b) = a.node(base) {
+            if b.is_zero() && !n.is_negative() {
+                return base;
             }
-            Node::Num(b) if b.is_zero() && !n.is_negative() => return base,
-            _ => {}
         }
     }
     mul_many(a, Num::ONE, [(base, n)])
