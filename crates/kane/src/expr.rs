@@ -90,11 +90,15 @@ impl Expr {
 
     /// The sum of any number of expressions (one canonicalisation for all of them).
     pub fn sum(terms: impl IntoIterator<Item = Expr>) -> Expr {
+        // Collect before borrowing the arena: the iterator may itself build expressions.
+        let terms: Vec<Expr> = terms.into_iter().collect();
         arena::with_mut(|a| add_many(a, terms.into_iter().map(|t| (Num::ONE, t))))
     }
 
     /// The product of any number of expressions.
     pub fn product(factors: impl IntoIterator<Item = Expr>) -> Expr {
+        // Collect before borrowing the arena: the iterator may itself build expressions.
+        let factors: Vec<Expr> = factors.into_iter().collect();
         arena::with_mut(|a| mul_many(a, Num::ONE, factors.into_iter().map(|f| (f, Num::ONE))))
     }
 
@@ -457,6 +461,14 @@ mod tests {
         assert_eq!(x() * y(), y() * x());
         assert_eq!(x() + y(), y() + x());
         assert_eq!(Expr::sum([x(), y(), x()]), 2 * x() + y());
+    }
+
+    #[test]
+    fn sums_and_products_of_lazily_built_terms() {
+        // The iterators build expressions themselves, so the arena must not be borrowed while they run
+        // (as in a dot product `Expr::sum((0..3).map(|i| a[i] * b[i]))`).
+        check(Expr::sum((1..=3).map(|i| Expr::int(i) * x())), "6*x");
+        assert_eq!(Expr::product((1..=2).map(|i| x() + Expr::int(i))), (x() + 1) * (x() + 2));
     }
 
     #[test]
