@@ -515,6 +515,14 @@ mod tests {
     }
 
     #[test]
+    fn sums_and_products_of_lazily_built_terms() {
+        // The iterators build expressions themselves, so the arena must not be borrowed while they run
+        // (as in a dot product `Expr::sum((0..3).map(|i| a[i] * b[i]))`).
+        check(Expr::sum((1..=3).map(|i| Expr::int(i) * x())), "6*x");
+        assert_eq!(Expr::product((1..=2).map(|i| x() + Expr::int(i))), (x() + 1) * (x() + 2));
+    }
+
+    #[test]
     fn trigonometric_sign_rules() {
         check((-x()).sin(), "-sin(x)");
         check((-x()).cos(), "cos(x)");
