@@ -160,7 +160,8 @@ fn meet(
     if f == g {
         Ok((f, *a, *b))
     } else if g.depth() < f.depth() {
-        Ok((g, mat_vec(&g.dcm(f)?, a), *b))
+        let m = g.dcm(f).map_err(|_| UnrelatedFrames(f.name(), g.name()))?;
+        Ok((g, mat_vec(&m, a), *b))
     } else {
         Ok((f, *a, mat_vec(&f.dcm(g)?, b)))
     }

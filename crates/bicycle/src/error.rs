@@ -1,0 +1,57 @@
+//! The error type of the domain library: one sentence naming the culprit.
+
+use crate::params::ParamError;
+use kane_runtime::RuntimeError;
+
+/// Everything that can go wrong in an analysis: bad input or an unsolvable state.
+#[derive(Debug, thiserror::Error)]
+pub enum BicycleError {
+    /// A parameter set or file problem.
+    #[error(transparent)]
+    Params(#[from] ParamError),
+    /// A numerical problem (configuration, constraints, dynamics).
+    #[error(transparent)]
+    Runtime(#[from] RuntimeError),
+    /// No such model in the catalogue.
+    #[error("there is no model `{name}` (the models are: {known})")]
+    UnknownModel {
+        /// The name asked for.
+        name: String,
+        /// The catalogue's names.
+        known: String,
+    },
+    /// A value was given for a variable the model does not have.
+    #[error("model `{model}` has no {kind} `{name}` (its {kind}s are: {known})")]
+    UnknownVariable {
+        /// The model.
+        model: String,
+        /// `coordinate`, `speed` or `input`.
+        kind: &'static str,
+        /// The name given.
+        name: String,
+        /// The names it has.
+        known: String,
+    },
+    /// A list of `name=value` pairs could not be read.
+    #[error("`{input}` is not a list of name=value pairs: {reason}")]
+    BadAssignment {
+        /// The text given.
+        input: String,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// The model lacks a parameter every bicycle analysis needs.
+    #[error("the model has no parameter `{missing}`, so it is not a bicycle this analysis understands")]
+    NotABicycle {
+        /// The missing parameter.
+        missing: &'static str,
+    },
+    /// A range `START:STOP:COUNT` could not be read.
+    #[error("`{input}` is not a range START:STOP:COUNT: {reason}")]
+    BadRange {
+        /// The text given.
+        input: String,
+        /// What is wrong with it.
+        reason: String,
+    },
+}

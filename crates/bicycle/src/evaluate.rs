@@ -1,0 +1,90 @@
+//! State evaluation: from the independent coordinates and speeds to every coordinate, speed and `u'`.
+
+use crate::error::BicycleError;
+use crate::system::System;
+use kane_runtime::{accelerations, dependent_speeds, solve_configuration, Var, Workspace};
+
+/// A fully solved state and its accelerations, every variable by name in model order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Evaluation {
+    /// Every coordinate (dependent ones solved).
+    pub q: Vec<(String, f64)>,
+    /// Every speed (dependent ones solved).
+    pub u: Vec<(String, f64)>,
+    /// Every acceleration `u'`.
+    pub udot: Vec<(String, f64)>,
+    /// Largest holonomic residual after the solve.
+    pub residual: f64,
+}
+
+/// Parse `a=1,b=-2.5` into pairs; errors name the offending text.
+pub fn parse_assignments(input: &str) -> Result<Vec<(String, f64)>, BicycleError> {
+    let bad = |reason: &str| BicycleError::BadAssignment { input: input.to_string(), reason: reason.to_string() };
+    if input.trim().is_empty() {
+        return Ok(Vec::new());
+    }
+    input
+        .split(',')
+        .map(|item| {
+            let (name, value) = item.split_once('=').ok_or_else(|| bad(&format!("`{item}` has no `=`")))?;
+            let name = name.trim();
+            if name.is_empty() {
+                return Err(bad(&format!("`{item}` has no name")));
+            }
+            let value: f64 = value.trim().parse().map_err(|_| bad(&format!("`{}` is not a number", value.trim())))?;
+            if !value.is_finite() {
+                return Err(bad(&format!("the value of `{name}` is not finite")));
+            }
+            Ok((name.to_string(), value))
+        })
+        .collect()
+}
+
+/// Put each named value into `target` at its variable's index; unknown names are an error.
+pub(crate) fn assign(
+    system: &System,
+    vars: &[Var],
+    kind: &'static str,
+    values: &[(String, f64)],
+    target: &mut [f64],
+) -> Result<(), BicycleError> {
+    for (name, value) in values {
+        let i = vars.iter().position(|v| v.name == name).ok_or_else(|| BicycleError::UnknownVariable {
+            model: system.info().name.to_string(),
+            kind,
+            name: name.clone(),
+            known: vars.iter().map(|v| v.name).collect::<Vec<_>>().join(", "),
+        })?;
+        target[i] = *value;
+    }
+    Ok(())
+}
+
+fn named(vars: &[Var], values: &[f64]) -> Vec<(String, f64)> {
+    vars.iter().zip(values).map(|(v, &x)| (v.name.to_string(), x)).collect()
+}
+
+/// Evaluate the state derivative: `q` and `u` give the independent (and any ignorable) coordinates
+/// and speeds; values given for dependent ones are only starting guesses, unspecified ones are zero.
+pub fn evaluate(
+    system: &System,
+    q: &[(String, f64)],
+    u: &[(String, f64)],
+    r: &[(String, f64)],
+) -> Result<Evaluation, BicycleError> {
+    let info = system.info();
+    let (mut qv, mut uv, mut rv) = (vec![0.0; info.nq()], vec![0.0; info.nu()], vec![0.0; info.nr()]);
+    assign(system, info.coordinates, "coordinate", q, &mut qv)?;
+    assign(system, info.speeds, "speed", u, &mut uv)?;
+    assign(system, info.inputs, "input", r, &mut rv)?;
+    let mut ws = Workspace::new(system.model);
+    let report = solve_configuration(system.model, &mut qv, &system.p, &mut ws)?;
+    dependent_speeds(system.model, &qv, &mut uv, &system.p, &mut ws)?;
+    let (a, _) = accelerations(system.model, &qv, &uv, &rv, &system.p, &mut ws)?;
+    Ok(Evaluation {
+        q: named(info.coordinates, &qv),
+        u: named(info.speeds, &uv),
+        udot: named(info.speeds, a),
+        residual: report.residual,
+    })
+}

@@ -1,0 +1,63 @@
+//! Linear models of a bicycle about its upright, straight-ahead motion at constant speed.
+
+use crate::error::BicycleError;
+use crate::system::{System, IGNORABLE};
+use kane_runtime::{dependent_speeds, linearize, solve_configuration, LinearSystem, SecondOrderSystem, Workspace};
+
+/// The upright operating point at forward speed `v`, with any extra nominal speeds (for example a
+/// spinning flywheel `u9`): returns the solved `(q, u)`.
+pub fn upright(system: &System, v: f64, extra: &[(String, f64)]) -> Result<(Vec<f64>, Vec<f64>), BicycleError> {
+    let info = system.info();
+    let mut q = vec![0.0; info.nq()];
+    let mut u = vec![0.0; info.nu()];
+    let u6 = info.speed("u6").ok_or(BicycleError::NotABicycle { missing: "u6" })?;
+    u[u6] = system.rear_wheel_rate(v)?;
+    crate::evaluate::assign(system, info.speeds, "speed", extra, &mut u)?;
+    let mut ws = Workspace::new(system.model);
+    solve_configuration(system.model, &mut q, &system.p, &mut ws)?;
+    dependent_speeds(system.model, &q, &mut u, &system.p, &mut ws)?;
+    Ok((q, u))
+}
+
+/// The full linear model over the independent states at speed `v`.
+pub fn linearize_full(system: &System, v: f64, extra: &[(String, f64)]) -> Result<LinearSystem, BicycleError> {
+    let (q, u) = upright(system, v, extra)?;
+    let r = vec![0.0; system.info().nr()];
+    Ok(linearize(system.model, &q, &u, &r, &system.p)?)
+}
+
+/// The reduced linear model: independent states without the ignorable ones ([`IGNORABLE`]), and the
+/// inputs that act on the lateral dynamics (all but the rear wheel torque `T6`).
+pub fn linearize_reduced(system: &System, v: f64, extra: &[(String, f64)]) -> Result<LinearSystem, BicycleError> {
+    let full = linearize_full(system, v, extra)?;
+    let states: Vec<&str> = full.states.iter().map(String::as_str).filter(|s| !IGNORABLE.contains(s)).collect();
+    let inputs: Vec<&str> = full.inputs.iter().map(String::as_str).filter(|s| *s != "T6").collect();
+    Ok(full.select(&states, &inputs)?)
+}
+
+/// The benchmark canonical matrices `M q'' + v C1 q' + (g K0 + v^2 K2) q = f` of a model whose
+/// reduced linear form has two coordinates (roll and steer).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Canonical {
+    /// Mass matrix.
+    pub m: kane_runtime::DMatrix<f64>,
+    /// Velocity-proportional damping-like matrix.
+    pub c1: kane_runtime::DMatrix<f64>,
+    /// Gravity stiffness.
+    pub k0: kane_runtime::DMatrix<f64>,
+    /// Velocity-squared stiffness.
+    pub k2: kane_runtime::DMatrix<f64>,
+}
+
+fn second_order(system: &System, v: f64) -> Result<SecondOrderSystem, BicycleError> {
+    Ok(linearize_reduced(system, v, &[])?.canonical_second_order()?)
+}
+
+/// Extract `M, C1, K0, K2` from the exact linearisations at `v = 0` and `v = 1` (the Whipple model's
+/// linear form is exactly quadratic in `v`, so two speeds determine it).
+pub fn canonical(system: &System) -> Result<Canonical, BicycleError> {
+    let g = system.parameter("g").ok_or(BicycleError::NotABicycle { missing: "g" })?;
+    let at0 = second_order(system, 0.0)?;
+    let at1 = second_order(system, 1.0)?;
+    Ok(Canonical { m: at0.m, c1: at1.c, k0: &at0.k / g, k2: at1.k - at0.k })
+}

@@ -1,0 +1,60 @@
+//! A model with its parameters: the object every analysis starts from.
+
+use crate::error::BicycleError;
+use crate::models;
+use crate::params::ParameterSet;
+use kane_runtime::{Model, ModelInfo};
+
+/// Coordinates and speeds that do not enter the lateral dynamics of a bicycle on level ground: the
+/// contact position, yaw, wheel rotations and the forward speed itself (`u6`). They are dropped from
+/// reduced linear models (the runtime checks that they really do not feed the kept states).
+pub const IGNORABLE: [&str; 6] = ["q1", "q2", "q3", "q6", "q8", "u6"];
+
+/// A generated model together with a parameter set filled in its order.
+#[derive(Clone)]
+pub struct System {
+    /// The model.
+    pub model: &'static dyn Model,
+    /// The parameter set (with any overrides applied).
+    pub set: ParameterSet,
+    /// The parameter vector in the model's order.
+    pub p: Vec<f64>,
+}
+
+impl std::fmt::Debug for System {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("System").field("model", &self.info().name).field("set", &self.set.name).finish()
+    }
+}
+
+impl System {
+    /// The model called `model` with parameters from `params` (a built-in set or a file) and
+    /// `overrides` (`name = value`, each a parameter of the model or of the set).
+    pub fn new(model: &str, params: &str, overrides: &[(String, f64)]) -> Result<System, BicycleError> {
+        let m = models::find(model).ok_or_else(|| BicycleError::UnknownModel {
+            name: model.to_string(),
+            known: models::catalogue().iter().map(|m| m.info().name).collect::<Vec<_>>().join(", "),
+        })?;
+        let mut set = ParameterSet::load(params)?;
+        let names: Vec<&str> = m.info().parameters.iter().map(|v| v.name).collect();
+        set.apply_overrides(overrides, &names)?;
+        let p = set.model_vector(m.info())?;
+        Ok(System { model: m, set, p })
+    }
+
+    /// The model's metadata.
+    pub fn info(&self) -> &'static ModelInfo {
+        self.model.info()
+    }
+
+    /// A parameter's value by name.
+    pub fn parameter(&self, name: &str) -> Option<f64> {
+        self.info().parameter(name).map(|i| self.p[i])
+    }
+
+    /// The rear wheel rate for forward speed `v` (`v = -rr u6`).
+    pub fn rear_wheel_rate(&self, v: f64) -> Result<f64, BicycleError> {
+        let rr = self.parameter("rr").ok_or(BicycleError::NotABicycle { missing: "rr" })?;
+        Ok(-v / rr)
+    }
+}
