@@ -224,6 +224,191 @@ pub static INFO: ModelInfo = ModelInfo {
         ("acceleration_constraint_jacobian", 3195usize),
     ],
 };
+/// The model's parameters by name; `to_array` gives the vector every function takes.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Parameters {
+    /// `rf`: front wheel radius [m]
+    pub rf: f64,
+    /// `rr`: rear wheel radius [m]
+    pub rr: f64,
+    /// `d1`: perpendicular distance from the steer axis to the rear wheel centre [m]
+    pub d1: f64,
+    /// `d2`: distance along the steer axis between the rear and front offset lines [m]
+    pub d2: f64,
+    /// `d3`: perpendicular distance from the steer axis to the front wheel centre [m]
+    pub d3: f64,
+    /// `l1`: rear frame mass centre from the rear wheel centre along c1 [m]
+    pub l1: f64,
+    /// `l2`: rear frame mass centre from the rear wheel centre along c3 [m]
+    pub l2: f64,
+    /// `l3`: front frame mass centre from the front wheel centre along e1 [m]
+    pub l3: f64,
+    /// `l4`: front frame mass centre from the front wheel centre along e3 [m]
+    pub l4: f64,
+    /// `mc`: rear frame mass [kg]
+    pub mc: f64,
+    /// `md`: rear wheel mass [kg]
+    pub md: f64,
+    /// `me`: front frame mass [kg]
+    pub me: f64,
+    /// `mf`: front wheel mass [kg]
+    pub mf: f64,
+    /// `ic11`: rear frame moment of inertia about c1 [kg m^2]
+    pub ic11: f64,
+    /// `ic22`: rear frame moment of inertia about c2 [kg m^2]
+    pub ic22: f64,
+    /// `ic33`: rear frame moment of inertia about c3 [kg m^2]
+    pub ic33: f64,
+    /// `ic31`: rear frame product of inertia in c3, c1 [kg m^2]
+    pub ic31: f64,
+    /// `id11`: rear wheel moment of inertia about a diameter [kg m^2]
+    pub id11: f64,
+    /// `id22`: rear wheel moment of inertia about its axle [kg m^2]
+    pub id22: f64,
+    /// `ie11`: front frame moment of inertia about e1 [kg m^2]
+    pub ie11: f64,
+    /// `ie22`: front frame moment of inertia about e2 [kg m^2]
+    pub ie22: f64,
+    /// `ie33`: front frame moment of inertia about e3 [kg m^2]
+    pub ie33: f64,
+    /// `ie31`: front frame product of inertia in e3, e1 [kg m^2]
+    pub ie31: f64,
+    /// `if11`: front wheel moment of inertia about a diameter [kg m^2]
+    pub if11: f64,
+    /// `if22`: front wheel moment of inertia about its axle [kg m^2]
+    pub if22: f64,
+    /// `g`: acceleration due to gravity [m/s^2]
+    pub g: f64,
+}
+impl Parameters {
+    /// The parameter vector, in `INFO.parameters` order.
+    pub fn to_array(&self) -> [f64; NP] {
+        [
+            self.rf,
+            self.rr,
+            self.d1,
+            self.d2,
+            self.d3,
+            self.l1,
+            self.l2,
+            self.l3,
+            self.l4,
+            self.mc,
+            self.md,
+            self.me,
+            self.mf,
+            self.ic11,
+            self.ic22,
+            self.ic33,
+            self.ic31,
+            self.id11,
+            self.id22,
+            self.ie11,
+            self.ie22,
+            self.ie33,
+            self.ie31,
+            self.if11,
+            self.if22,
+            self.g,
+        ]
+    }
+    /// From a parameter vector in `INFO.parameters` order.
+    pub fn from_array(p: &[f64; NP]) -> Parameters {
+        Parameters {
+            rf: p[0usize],
+            rr: p[1usize],
+            d1: p[2usize],
+            d2: p[3usize],
+            d3: p[4usize],
+            l1: p[5usize],
+            l2: p[6usize],
+            l3: p[7usize],
+            l4: p[8usize],
+            mc: p[9usize],
+            md: p[10usize],
+            me: p[11usize],
+            mf: p[12usize],
+            ic11: p[13usize],
+            ic22: p[14usize],
+            ic33: p[15usize],
+            ic31: p[16usize],
+            id11: p[17usize],
+            id22: p[18usize],
+            ie11: p[19usize],
+            ie22: p[20usize],
+            ie33: p[21usize],
+            ie31: p[22usize],
+            if11: p[23usize],
+            if22: p[24usize],
+            g: p[25usize],
+        }
+    }
+    /// A parameter by name.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        match name {
+            "rf" => Some(self.rf),
+            "rr" => Some(self.rr),
+            "d1" => Some(self.d1),
+            "d2" => Some(self.d2),
+            "d3" => Some(self.d3),
+            "l1" => Some(self.l1),
+            "l2" => Some(self.l2),
+            "l3" => Some(self.l3),
+            "l4" => Some(self.l4),
+            "mc" => Some(self.mc),
+            "md" => Some(self.md),
+            "me" => Some(self.me),
+            "mf" => Some(self.mf),
+            "ic11" => Some(self.ic11),
+            "ic22" => Some(self.ic22),
+            "ic33" => Some(self.ic33),
+            "ic31" => Some(self.ic31),
+            "id11" => Some(self.id11),
+            "id22" => Some(self.id22),
+            "ie11" => Some(self.ie11),
+            "ie22" => Some(self.ie22),
+            "ie33" => Some(self.ie33),
+            "ie31" => Some(self.ie31),
+            "if11" => Some(self.if11),
+            "if22" => Some(self.if22),
+            "g" => Some(self.g),
+            _ => None,
+        }
+    }
+    /// Set a parameter by name; `false` if the model has no such parameter.
+    pub fn set(&mut self, name: &str, value: f64) -> bool {
+        match name {
+            "rf" => self.rf = value,
+            "rr" => self.rr = value,
+            "d1" => self.d1 = value,
+            "d2" => self.d2 = value,
+            "d3" => self.d3 = value,
+            "l1" => self.l1 = value,
+            "l2" => self.l2 = value,
+            "l3" => self.l3 = value,
+            "l4" => self.l4 = value,
+            "mc" => self.mc = value,
+            "md" => self.md = value,
+            "me" => self.me = value,
+            "mf" => self.mf = value,
+            "ic11" => self.ic11 = value,
+            "ic22" => self.ic22 = value,
+            "ic33" => self.ic33 = value,
+            "ic31" => self.ic31 = value,
+            "id11" => self.id11 = value,
+            "id22" => self.id22 = value,
+            "ie11" => self.ie11 = value,
+            "ie22" => self.ie22 = value,
+            "ie33" => self.ie33 = value,
+            "ie31" => self.ie31 = value,
+            "if11" => self.if11 = value,
+            "if22" => self.if22 = value,
+            "g" => self.g = value,
+            _ => return false,
+        }
+        true
+    }
+}
 /// Kinematic differential equations `q' = k(q, u)`. 0 operations.
 #[inline(never)]
 pub fn kinematics(

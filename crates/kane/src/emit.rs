@@ -504,6 +504,7 @@ pub fn emit_model(model: &ModelDescription) -> String {
         var_list(&eqs.inputs, &docs),
         var_list(&eqs.parameters, &docs),
     );
+    let parameters = parameters_struct(eqs, &docs, &table);
     let struct_name = format_ident!("{}", camel(model.name));
     let struct_doc = format!(" The `{}` model: {}", model.name, model.doc);
     let file = quote! {
@@ -535,6 +536,8 @@ pub fn emit_model(model: &ModelDescription) -> String {
             operation_counts: &[#(#count_items),*],
         };
 
+        #parameters
+
         #items
 
         #[doc = #struct_doc]
@@ -552,6 +555,38 @@ pub fn emit_model(model: &ModelDescription) -> String {
         model.source, model.doc
     );
     header + &prettyplease::unparse(&parsed)
+}
+
+/// `Parameters`: the parameter vector as a struct with named, documented fields.
+fn parameters_struct(eqs: &EquationSet, docs: &HashMap<String, String>, table: &SymbolTable) -> TokenStream {
+    let fields: Vec<Ident> =
+        eqs.parameters.iter().map(|e| table.names[&e.as_symbol().expect("parameters are symbols")].clone()).collect();
+    let names: Vec<String> = eqs.parameters.iter().map(|e| crate::symbols::name_of(*e)).collect();
+    let field_docs: Vec<String> = names.iter().map(|n| format!(" `{n}`: {}", docs.get(n).cloned().unwrap_or_default())).collect();
+    let index: Vec<usize> = (0..fields.len()).collect();
+    quote! {
+        /// The model's parameters by name; `to_array` gives the vector every function takes.
+        #[derive(Clone, Copy, Debug, Default, PartialEq)]
+        pub struct Parameters {
+            #( #[doc = #field_docs] pub #fields: f64, )*
+        }
+
+        impl Parameters {
+            /// The parameter vector, in `INFO.parameters` order.
+            pub fn to_array(&self) -> [f64; NP] { [#(self.#fields),*] }
+            /// From a parameter vector in `INFO.parameters` order.
+            pub fn from_array(p: &[f64; NP]) -> Parameters { Parameters { #(#fields: p[#index]),* } }
+            /// A parameter by name.
+            pub fn get(&self, name: &str) -> Option<f64> {
+                match name { #(#names => Some(self.#fields),)* _ => None }
+            }
+            /// Set a parameter by name; `false` if the model has no such parameter.
+            pub fn set(&mut self, name: &str, value: f64) -> bool {
+                match name { #(#names => self.#fields = value,)* _ => return false }
+                true
+            }
+        }
+    }
 }
 
 fn camel(name: &str) -> String {
