@@ -1,0 +1,334 @@
+//! Eigenvalues and eigenvectors of a real state matrix, and continuous mode tracking across a sweep.
+//!
+//! Eigenvalues come from nalgebra's real Schur decomposition and are sorted by real part, then
+//! imaginary part, so the same matrix always gives the same order. Each eigenvector is the right
+//! singular vector of the smallest singular value of the complex matrix `A - lambda I`, unit-normalised
+//! with its phase fixed so a reference component is real and positive (so eigenvectors of a sweep
+//! can be compared and plotted). Tracking matches each step's eigenvalues to a linear extrapolation of
+//! the previous two steps by a minimum-total-distance assignment (Hungarian algorithm), so modes that
+//! cross keep their identity.
+
+use nalgebra::{Complex, DMatrix, DVector};
+
+use crate::RuntimeError;
+
+/// Iteration budget per matrix dimension for the Schur and SVD iterations.
+const ITERATIONS_PER_DIM: usize = 1000;
+
+/// Which component of an eigenvector is made real and positive.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Phase {
+    /// The component of largest magnitude (the first of them on a tie).
+    #[default]
+    Largest,
+    /// The component with this index (left as is if it is zero).
+    Component(usize),
+}
+
+/// Eigenvalues and their eigenvectors (`vectors[i]` belongs to `values[i]`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Eigensystem {
+    /// Eigenvalues, sorted by real part then imaginary part.
+    pub values: Vec<Complex<f64>>,
+    /// Unit eigenvectors, phase fixed by [`Phase`].
+    pub vectors: Vec<DVector<Complex<f64>>>,
+}
+
+/// Eigenvalues of a real square matrix, sorted by real part then imaginary part.
+pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex<f64>>, RuntimeError> {
+    check_square(a)?;
+    let n = a.nrows();
+    if n == 0 {
+        return Ok(Vec::new());
+    }
+    let schur = nalgebra::Schur::try_new(a.clone(), f64::EPSILON, ITERATIONS_PER_DIM * n)
+        .ok_or(RuntimeError::EigenNotConverged(n))?;
+    let mut values: Vec<_> = schur.complex_eigenvalues().iter().copied().collect();
+    values.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
+    Ok(values)
+}
+
+/// Eigenvalues (sorted as by [`eigenvalues`]) and unit eigenvectors with the phase fixed by `phase`.
+pub fn eigensystem(a: &DMatrix<f64>, phase: Phase) -> Result<Eigensystem, RuntimeError> {
+    let values = eigenvalues(a)?;
+    let n = a.nrows();
+    if let Phase::Component(k) = phase {
+        if k >= n {
+            return Err(RuntimeError::InvalidArgument(format!(
+                "phase reference component {k} is out of range for a {n}x{n} matrix"
+            )));
+        }
+    }
+    let ac = a.map(|v| Complex::new(v, 0.0));
+    let mut vectors = Vec::with_capacity(n);
+    for &lambda in &values {
+        let shifted = &ac - DMatrix::from_diagonal_element(n, n, lambda);
+        let svd =
+            nalgebra::SVD::try_new_unordered(shifted, false, true, f64::EPSILON, ITERATIONS_PER_DIM * n)
+                .ok_or(RuntimeError::EigenNotConverged(n))?;
+        let smallest = svd
+            .singular_values
+            .iter()
+            .enumerate()
+            .min_by(|x, y| x.1.total_cmp(y.1))
+            .map(|(i, _)| i)
+            .expect("a non-empty matrix has singular values");
+        let v_t = svd.v_t.as_ref().expect("right singular vectors were requested");
+        let mut v: DVector<Complex<f64>> = v_t.row(smallest).transpose().map(|z| z.conj());
+        normalise(&mut v, phase);
+        vectors.push(v);
+    }
+    Ok(Eigensystem { values, vectors })
+}
+
+/// Scales `v` to unit length and rotates it so the reference component is real and positive.
+fn normalise(v: &mut DVector<Complex<f64>>, phase: Phase) {
+    let norm = v.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+    let k = match phase {
+        Phase::Component(k) => k,
+        Phase::Largest => {
+            let mut best = 0;
+            for (i, z) in v.iter().enumerate() {
+                if z.norm() > v[best].norm() {
+                    best = i;
+                }
+            }
+            best
+        }
+    };
+    let reference = v[k];
+    let rotation =
+        if reference.norm() > 0.0 { reference.conj() / reference.norm() } else { Complex::new(1.0, 0.0) };
+    for z in v.iter_mut() {
+        *z = *z * rotation / norm;
+    }
+    // The reference component is now real by construction; remove its round-off imaginary part.
+    v[k].im = 0.0;
+}
+
+/// For each step of a sweep, the order of its eigenvalues that continues the previous step's modes:
+/// `order[s][mode]` is the index into `sweep[s]` of that mode. The first step keeps its order.
+pub fn mode_order(sweep: &[Vec<Complex<f64>>]) -> Result<Vec<Vec<usize>>, RuntimeError> {
+    let Some(first) = sweep.first() else { return Ok(Vec::new()) };
+    let n = first.len();
+    for (s, values) in sweep.iter().enumerate() {
+        if values.len() != n {
+            return Err(RuntimeError::InvalidArgument(format!(
+                "sweep step {s} has {} eigenvalues but step 0 has {n}",
+                values.len()
+            )));
+        }
+        if values.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
+            return Err(RuntimeError::InvalidArgument(format!("sweep step {s} has a non-finite eigenvalue")));
+        }
+    }
+    let mut order: Vec<Vec<usize>> = vec![(0..n).collect()];
+    let mut cost = vec![0.0; n * n];
+    for s in 1..sweep.len() {
+        let mode = |step: usize, m: usize| sweep[step][order[step][m]];
+        let predicted: Vec<Complex<f64>> = (0..n)
+            .map(|m| if s >= 2 { mode(s - 1, m) * 2.0 - mode(s - 2, m) } else { mode(s - 1, m) })
+            .collect();
+        for (m, p) in predicted.iter().enumerate() {
+            for (j, z) in sweep[s].iter().enumerate() {
+                cost[m * n + j] = (z - p).norm();
+            }
+        }
+        order.push(assign(&cost, n));
+    }
+    Ok(order)
+}
+
+/// The eigenvalues of a sweep reordered by [`mode_order`], so `tracked[s][mode]` is continuous in `s`.
+pub fn track_modes(sweep: &[Vec<Complex<f64>>]) -> Result<Vec<Vec<Complex<f64>>>, RuntimeError> {
+    let order = mode_order(sweep)?;
+    Ok(sweep.iter().zip(&order).map(|(values, o)| o.iter().map(|&j| values[j]).collect()).collect())
+}
+
+/// Minimum-cost assignment of rows to columns of the square `n x n` row-major `cost` (Hungarian
+/// algorithm with potentials, `O(n^3)`): `result[row] = column`.
+fn assign(cost: &[f64], n: usize) -> Vec<usize> {
+    // 1-based arrays; index 0 is the virtual start column.
+    let mut u = vec![0.0; n + 1];
+    let mut v = vec![0.0; n + 1];
+    let mut row_of = vec![0usize; n + 1];
+    let mut way = vec![0usize; n + 1];
+    for row in 1..=n {
+        row_of[0] = row;
+        let mut col0 = 0;
+        let mut min_to = vec![f64::INFINITY; n + 1];
+        let mut used = vec![false; n + 1];
+        loop {
+            used[col0] = true;
+            let r = row_of[col0];
+            let mut delta = f64::INFINITY;
+            let mut col1 = 0;
+            for col in 1..=n {
+                if !used[col] {
+                    let reduced = cost[(r - 1) * n + col - 1] - u[r] - v[col];
+                    if reduced < min_to[col] {
+                        min_to[col] = reduced;
+                        way[col] = col0;
+                    }
+                    if min_to[col] < delta {
+                        delta = min_to[col];
+                        col1 = col;
+                    }
+                }
+            }
+            for col in 0..=n {
+                if used[col] {
+                    u[row_of[col]] += delta;
+                    v[col] -= delta;
+                } else {
+                    min_to[col] -= delta;
+                }
+            }
+            col0 = col1;
+            if row_of[col0] == 0 {
+                break;
+            }
+        }
+        loop {
+            let col1 = way[col0];
+            row_of[col0] = row_of[col1];
+            col0 = col1;
+            if col0 == 0 {
+                break;
+            }
+        }
+    }
+    let mut result = vec![0; n];
+    for col in 1..=n {
+        result[row_of[col] - 1] = col - 1;
+    }
+    result
+}
+
+/// Fails unless `a` is square and finite.
+fn check_square(a: &DMatrix<f64>) -> Result<(), RuntimeError> {
+    if !a.is_square() {
+        return Err(RuntimeError::InvalidArgument(format!(
+            "eigenvalues need a square matrix, not {}x{}",
+            a.nrows(),
+            a.ncols()
+        )));
+    }
+    if a.iter().any(|v| !v.is_finite()) {
+        return Err(RuntimeError::InvalidArgument("the matrix has a non-finite entry".to_string()));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn c(re: f64, im: f64) -> Complex<f64> {
+        Complex::new(re, im)
+    }
+
+    fn check_values(rows: usize, a: &[f64], expected: &[Complex<f64>]) {
+        let values = eigenvalues(&DMatrix::from_row_slice(rows, rows, a)).unwrap();
+        assert_eq!(values.len(), expected.len());
+        for (v, e) in values.iter().zip(expected) {
+            assert!((v - e).norm() < 1e-12, "{values:?} != {expected:?}");
+        }
+    }
+
+    #[test]
+    fn eigenvalues_are_sorted_by_real_then_imaginary_part() {
+        check_values(2, &[0.0, 1.0, -4.0, 0.0], &[c(0.0, -2.0), c(0.0, 2.0)]);
+        check_values(
+            3,
+            &[3.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 2.0],
+            &[c(-1.0, 0.0), c(2.0, 0.0), c(3.0, 0.0)],
+        );
+        // Rotation-scaling block [[1, -2], [2, 1]] (1 +/- 2i) plus a real eigenvalue -3.
+        check_values(
+            3,
+            &[1.0, -2.0, 0.0, 2.0, 1.0, 0.0, 0.5, 0.0, -3.0],
+            &[c(-3.0, 0.0), c(1.0, -2.0), c(1.0, 2.0)],
+        );
+        check_values(0, &[], &[]);
+    }
+
+    #[test]
+    fn eigenvectors_are_unit_with_fixed_phase() {
+        // Companion of x'' = -4 x: eigenvalues +/- 2i, eigenvectors (1, +/- 2i)/sqrt(5).
+        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -4.0, 0.0]);
+        let e = eigensystem(&a, Phase::Largest).unwrap();
+        let s = 5f64.sqrt();
+        // v = (1, lambda)/sqrt(5) rotated so v[1] = |lambda|/sqrt(5) is real: v[0] = -i sign(Im lambda)/sqrt(5).
+        for (lambda, v) in e.values.iter().zip(&e.vectors) {
+            let residual = a.map(|x| c(x, 0.0)) * v - v * *lambda;
+            assert!(residual.norm() < 1e-12);
+            assert!((v.norm() - 1.0).abs() < 1e-14);
+            assert_eq!(v[1].im, 0.0);
+            assert!(v[1].re > 0.0);
+            assert!((v[1].re - 2.0 / s).abs() < 1e-14);
+            assert!((v[0] - c(0.0, -1.0 / s) * (lambda.im / 2.0)).norm() < 1e-14, "{v}");
+        }
+        let e = eigensystem(&a, Phase::Component(0)).unwrap();
+        for (lambda, v) in e.values.iter().zip(&e.vectors) {
+            assert!((v[0] - c(1.0 / s, 0.0)).norm() < 1e-14);
+            assert!((v[1] - c(0.0, 2.0 / s) * (lambda.im / 2.0)).norm() < 1e-14);
+        }
+        assert!(matches!(eigensystem(&a, Phase::Component(2)), Err(RuntimeError::InvalidArgument(_))));
+    }
+
+    #[test]
+    fn eigenvectors_of_a_real_eigenvalue_are_real() {
+        let a = DMatrix::from_row_slice(3, 3, &[2.0, 1.0, 0.0, 0.0, -1.0, 3.0, 0.0, 0.0, 0.5]);
+        let e = eigensystem(&a, Phase::Largest).unwrap();
+        for (lambda, v) in e.values.iter().zip(&e.vectors) {
+            assert_eq!(lambda.im, 0.0);
+            assert!(v.iter().all(|z| z.im.abs() < 1e-14), "{v}");
+            let residual = a.map(|x| c(x, 0.0)) * v - v * *lambda;
+            assert!(residual.norm() < 1e-12);
+        }
+    }
+
+    fn check_tracking(sweep: Vec<Vec<Complex<f64>>>, expected: Vec<Vec<Complex<f64>>>) {
+        let tracked = track_modes(&sweep).unwrap();
+        assert_eq!(tracked, expected);
+    }
+
+    #[test]
+    fn tracking_follows_crossing_modes() {
+        // Two real modes s and 1 - s cross at s = 0.5, and a complex pair drifts; each step is sorted.
+        let steps: Vec<f64> = (0..=10).map(|i| i as f64 / 10.0).collect();
+        let truth: Vec<Vec<Complex<f64>>> = steps
+            .iter()
+            .map(|&s| vec![c(s, 0.0), c(1.0 - s, 0.0), c(-s, 1.0 + s), c(-s, -1.0 - s)])
+            .collect();
+        let sorted: Vec<Vec<Complex<f64>>> = truth
+            .iter()
+            .map(|v| {
+                let mut v = v.clone();
+                v.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
+                v
+            })
+            .collect();
+        let first_order = sorted[0].clone();
+        let expected: Vec<Vec<Complex<f64>>> = truth
+            .iter()
+            .map(|t| first_order.iter().map(|z0| t[truth[0].iter().position(|w| w == z0).unwrap()]).collect())
+            .collect();
+        check_tracking(sorted, expected);
+    }
+
+    #[test]
+    fn tracking_rejects_ragged_sweeps() {
+        let err = mode_order(&[vec![c(0.0, 0.0)], vec![]]).unwrap_err();
+        assert!(err.to_string().contains("sweep step 1 has 0 eigenvalues"), "{err}");
+        assert_eq!(mode_order(&[]).unwrap(), Vec::<Vec<usize>>::new());
+    }
+
+    #[test]
+    fn assignment_is_optimal() {
+        // Greedy (row 0 takes column 0 at cost 1) would pay 1 + 10; the optimum pays 2 + 2.
+        assert_eq!(assign(&[1.0, 2.0, 2.0, 10.0], 2), vec![1, 0]);
+        assert_eq!(assign(&[4.0, 1.0, 3.0, 2.0, 0.0, 5.0, 3.0, 2.0, 2.0], 3), vec![1, 0, 2]);
+    }
+}
