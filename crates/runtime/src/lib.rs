@@ -8,6 +8,30 @@
 //! [`linearize`] (exact `A`, `B` over the independent states), [`eigensystem`] and [`track_modes`]
 //! (modes across a sweep), and [`integrate`] (adaptive Dormand-Prince with a stop event). Hot-path
 //! functions take a [`Workspace`] so they never allocate.
+//!
+//! The analysis half works on plain matrices and closures too:
+//!
+//! ```
+//! use kane_runtime::{eigenvalues, integrate, DMatrix, OdeOptions};
+//!
+//! // x'' = -4 x: eigenvalues -2i, +2i (sorted by real, then imaginary part).
+//! let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -4.0, 0.0]);
+//! let values = eigenvalues(&a)?;
+//! assert!((values[1].im - 2.0).abs() < 1e-12);
+//!
+//! // Integrate it from x = 1 and stop where x first crosses zero, a quarter period later.
+//! let f = |_t: f64, x: &[f64], dx: &mut [f64]| {
+//!     dx[0] = x[1];
+//!     dx[1] = -4.0 * x[0];
+//!     Ok(())
+//! };
+//! let mut crossing = |_t: f64, x: &[f64]| x[0];
+//! let solution = integrate(f, &[1.0, 0.0], &[0.0, 0.5, 1.0], &OdeOptions::default(), Some(&mut crossing))?;
+//! let event = solution.event.expect("x crosses zero");
+//! assert!((event.t - std::f64::consts::FRAC_PI_4).abs() < 1e-9);
+//! assert_eq!(solution.t, [0.0, 0.5]);
+//! # Ok::<(), kane_runtime::RuntimeError>(())
+//! ```
 #![warn(missing_docs)]
 
 mod configuration;
