@@ -19,7 +19,8 @@ pub struct Evaluation {
 
 /// Parse `a=1,b=-2.5` into pairs; errors name the offending text.
 pub fn parse_assignments(input: &str) -> Result<Vec<(String, f64)>, BicycleError> {
-    let bad = |reason: &str| BicycleError::BadAssignment { input: input.to_string(), reason: reason.to_string() };
+    let bad =
+        |reason: &str| BicycleError::BadAssignment { input: input.to_string(), reason: reason.to_string() };
     if input.trim().is_empty() {
         return Ok(Vec::new());
     }
@@ -31,7 +32,8 @@ pub fn parse_assignments(input: &str) -> Result<Vec<(String, f64)>, BicycleError
             if name.is_empty() {
                 return Err(bad(&format!("`{item}` has no name")));
             }
-            let value: f64 = value.trim().parse().map_err(|_| bad(&format!("`{}` is not a number", value.trim())))?;
+            let value: f64 =
+                value.trim().parse().map_err(|_| bad(&format!("`{}` is not a number", value.trim())))?;
             if !value.is_finite() {
                 return Err(bad(&format!("the value of `{name}` is not finite")));
             }

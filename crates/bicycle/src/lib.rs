@@ -2,5 +2,14 @@
 //! sets and conversions, and the named analyses of the chapter.
 #![warn(missing_docs)]
 
+pub mod error;
+pub mod evaluate;
+pub mod linear;
 pub mod models;
+pub mod modes;
 pub mod params;
+pub mod system;
+
+pub use error::BicycleError;
+pub use evaluate::{evaluate, parse_assignments, Evaluation};
+pub use system::System;

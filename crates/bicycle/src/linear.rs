@@ -2,11 +2,17 @@
 
 use crate::error::BicycleError;
 use crate::system::{System, IGNORABLE};
-use kane_runtime::{dependent_speeds, linearize, solve_configuration, LinearSystem, SecondOrderSystem, Workspace};
+use kane_runtime::{
+    dependent_speeds, linearize, solve_configuration, LinearSystem, SecondOrderSystem, Workspace,
+};
 
 /// The upright operating point at forward speed `v`, with any extra nominal speeds (for example a
 /// spinning flywheel `u9`): returns the solved `(q, u)`.
-pub fn upright(system: &System, v: f64, extra: &[(String, f64)]) -> Result<(Vec<f64>, Vec<f64>), BicycleError> {
+pub fn upright(
+    system: &System,
+    v: f64,
+    extra: &[(String, f64)],
+) -> Result<(Vec<f64>, Vec<f64>), BicycleError> {
     let info = system.info();
     let mut q = vec![0.0; info.nq()];
     let mut u = vec![0.0; info.nu()];
@@ -20,7 +26,11 @@ pub fn upright(system: &System, v: f64, extra: &[(String, f64)]) -> Result<(Vec<
 }
 
 /// The full linear model over the independent states at speed `v`.
-pub fn linearize_full(system: &System, v: f64, extra: &[(String, f64)]) -> Result<LinearSystem, BicycleError> {
+pub fn linearize_full(
+    system: &System,
+    v: f64,
+    extra: &[(String, f64)],
+) -> Result<LinearSystem, BicycleError> {
     let (q, u) = upright(system, v, extra)?;
     let r = vec![0.0; system.info().nr()];
     Ok(linearize(system.model, &q, &u, &r, &system.p)?)
@@ -28,9 +38,14 @@ pub fn linearize_full(system: &System, v: f64, extra: &[(String, f64)]) -> Resul
 
 /// The reduced linear model: independent states without the ignorable ones ([`IGNORABLE`]), and the
 /// inputs that act on the lateral dynamics (all but the rear wheel torque `T6`).
-pub fn linearize_reduced(system: &System, v: f64, extra: &[(String, f64)]) -> Result<LinearSystem, BicycleError> {
+pub fn linearize_reduced(
+    system: &System,
+    v: f64,
+    extra: &[(String, f64)],
+) -> Result<LinearSystem, BicycleError> {
     let full = linearize_full(system, v, extra)?;
-    let states: Vec<&str> = full.states.iter().map(String::as_str).filter(|s| !IGNORABLE.contains(s)).collect();
+    let states: Vec<&str> =
+        full.states.iter().map(String::as_str).filter(|s| !IGNORABLE.contains(s)).collect();
     let inputs: Vec<&str> = full.inputs.iter().map(String::as_str).filter(|s| *s != "T6").collect();
     Ok(full.select(&states, &inputs)?)
 }

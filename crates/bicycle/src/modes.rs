@@ -45,7 +45,11 @@ pub fn linspace(start: f64, stop: f64, count: usize) -> Vec<f64> {
 }
 
 /// Eigenvalues of the reduced linear model at speed `v`, sorted by real part.
-pub fn eigenvalues_at(system: &System, v: f64, extra: &[(String, f64)]) -> Result<Vec<Complex<f64>>, BicycleError> {
+pub fn eigenvalues_at(
+    system: &System,
+    v: f64,
+    extra: &[(String, f64)],
+) -> Result<Vec<Complex<f64>>, BicycleError> {
     Ok(eigenvalues(&linearize_reduced(system, v, extra)?.a)?)
 }
 
@@ -116,11 +120,16 @@ pub struct CriticalSpeeds {
 
 fn modes_at(system: &System, v: f64) -> Result<WhippleModes, BicycleError> {
     let eigs = eigenvalues_at(system, v, &[])?;
-    whipple_modes(&eigs).ok_or(BicycleError::NotABicycle { missing: "two lateral degrees of freedom (roll and steer)" })
+    whipple_modes(&eigs)
+        .ok_or(BicycleError::NotABicycle { missing: "two lateral degrees of freedom (roll and steer)" })
 }
 
 /// Bisection of a sign change of `f` on `[lo, hi]` to the resolution of `f64`.
-fn bisect(mut lo: f64, mut hi: f64, f: &dyn Fn(f64) -> Result<f64, BicycleError>) -> Result<f64, BicycleError> {
+fn bisect(
+    mut lo: f64,
+    mut hi: f64,
+    f: &dyn Fn(f64) -> Result<f64, BicycleError>,
+) -> Result<f64, BicycleError> {
     let f_lo = f(lo)?;
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);
@@ -137,7 +146,10 @@ fn bisect(mut lo: f64, mut hi: f64, f: &dyn Fn(f64) -> Result<f64, BicycleError>
 }
 
 /// Find the first sign change of `f` on the grid `speeds` and refine it by bisection.
-fn first_root(speeds: &[f64], f: &dyn Fn(f64) -> Result<f64, BicycleError>) -> Result<Option<f64>, BicycleError> {
+fn first_root(
+    speeds: &[f64],
+    f: &dyn Fn(f64) -> Result<f64, BicycleError>,
+) -> Result<Option<f64>, BicycleError> {
     let mut previous: Option<(f64, f64)> = None;
     for &v in speeds {
         let y = f(v)?;

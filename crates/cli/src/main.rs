@@ -1,1 +1,344 @@
-fn main() {}
+//! The `bicycle` command line: a thin shell over the `bicycle` library (parsing and printing only).
+
+mod output;
+
+use anyhow::Result;
+use bicycle::{linear, modes, params, parse_assignments, System};
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use output::{print_json, Table};
+use serde_json::{json, Map, Value};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "bicycle",
+    version,
+    about = "Equations of motion of bicycle-rider systems: evaluate, linearise, analyse"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+enum Format {
+    /// Aligned text tables.
+    #[default]
+    Text,
+    /// One JSON object.
+    Json,
+    /// Comma-separated values.
+    Csv,
+}
+
+#[derive(Args)]
+struct Common {
+    /// Model from the catalogue (`bicycle models`).
+    #[arg(long, default_value = "whipple")]
+    model: String,
+    /// Built-in parameter set (`benchmark`) or a file (Moore TOML, or BicycleParameters text).
+    #[arg(long, default_value = "benchmark")]
+    params: String,
+    /// Override a parameter, NAME=VALUE (repeatable).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    set: Vec<String>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t)]
+    format: Format,
+}
+
+impl Common {
+    fn system(&self) -> Result<System> {
+        let overrides = self.set.iter().map(|s| params::parse_override(s)).collect::<Result<Vec<_>, _>>()?;
+        Ok(System::new(&self.model, &self.params, &overrides)?)
+    }
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// List the models: coordinates, speeds, inputs, parameters.
+    Models {
+        /// Output format.
+        #[arg(long, value_enum, default_value_t)]
+        format: Format,
+    },
+    /// Show a parameter set in Moore form.
+    Params {
+        /// Built-in set name or file.
+        set: String,
+        /// Only the parameters of this model.
+        #[arg(long)]
+        model: Option<String>,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t)]
+        format: Format,
+    },
+    /// Evaluate the state derivative at a state.
+    Eval {
+        #[command(flatten)]
+        common: Common,
+        /// Coordinates, e.g. q4=0.1,q7=0.05 (dependent ones are only starting guesses).
+        #[arg(long, default_value = "", allow_hyphen_values = true)]
+        q: String,
+        /// Speeds, e.g. u4=0.5,u6=-10 (dependent ones are solved).
+        #[arg(long, default_value = "", allow_hyphen_values = true)]
+        u: String,
+        /// Inputs, e.g. T7=1.
+        #[arg(long, default_value = "", allow_hyphen_values = true)]
+        r: String,
+    },
+    /// Linearise about the upright, straight-ahead motion at a speed.
+    Linearize {
+        #[command(flatten)]
+        common: Common,
+        /// Forward speed [m/s].
+        #[arg(long, allow_hyphen_values = true)]
+        speed: f64,
+        /// Keep every independent state (contact position, yaw, wheel angles, forward speed).
+        #[arg(long)]
+        full: bool,
+    },
+    /// Eigenvalues of the linear model against speed.
+    Eig {
+        #[command(flatten)]
+        common: Common,
+        /// Speeds START:STOP:COUNT (COUNT values, both ends included).
+        #[arg(long, allow_hyphen_values = true)]
+        speeds: String,
+    },
+    /// Eigenvalues at one speed against a parameter (or a nominal speed such as `u9`).
+    Sweep {
+        #[command(flatten)]
+        common: Common,
+        /// Forward speed [m/s].
+        #[arg(long, allow_hyphen_values = true)]
+        speed: f64,
+        /// NAME=START:STOP:COUNT.
+        #[arg(long, allow_hyphen_values = true)]
+        vary: String,
+    },
+    /// Bifurcation, weave and capsize speeds.
+    CriticalSpeeds {
+        #[command(flatten)]
+        common: Common,
+        /// Highest speed searched [m/s].
+        #[arg(long, default_value_t = 10.0)]
+        max_speed: f64,
+    },
+}
+
+fn vars_json(vars: &[kane_runtime::Var]) -> Value {
+    Value::Array(vars.iter().map(|v| json!({"name": v.name, "doc": v.doc})).collect())
+}
+
+fn named_json(values: &[(String, f64)]) -> Value {
+    Value::Object(values.iter().map(|(n, x)| (n.clone(), json!(x))).collect::<Map<_, _>>())
+}
+
+fn matrix_json(m: &kane_runtime::DMatrix<f64>) -> Value {
+    Value::Array(
+        (0..m.nrows()).map(|i| Value::Array((0..m.ncols()).map(|j| json!(m[(i, j)])).collect())).collect(),
+    )
+}
+
+fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Models { format } => {
+            let models = bicycle::models::catalogue();
+            if format == Format::Json {
+                let list: Vec<Value> = models
+                    .iter()
+                    .map(|m| {
+                        let i = m.info();
+                        json!({
+                            "name": i.name, "doc": i.doc,
+                            "coordinates": vars_json(i.coordinates), "speeds": vars_json(i.speeds),
+                            "inputs": vars_json(i.inputs), "parameters": vars_json(i.parameters),
+                            "dependent_coordinates": i.dependent_coordinates.iter().map(|&k| i.coordinates[k].name).collect::<Vec<_>>(),
+                            "dependent_speeds": i.dependent_speeds.iter().map(|&k| i.speeds[k].name).collect::<Vec<_>>(),
+                            "operation_counts": Value::Object(i.operation_counts.iter().map(|(n, c)| (n.to_string(), json!(c))).collect()),
+                        })
+                    })
+                    .collect();
+                print_json(&json!({ "models": list }));
+                return Ok(());
+            }
+            for m in models {
+                let i = m.info();
+                println!("{}: {}", i.name, i.doc);
+                let mut t = Table::new(&["kind", "name", "meaning"]);
+                for (kind, vars, dep) in [
+                    ("coordinate", i.coordinates, i.dependent_coordinates),
+                    ("speed", i.speeds, i.dependent_speeds),
+                    ("input", i.inputs, &[][..]),
+                    ("parameter", i.parameters, &[][..]),
+                ] {
+                    for (k, v) in vars.iter().enumerate() {
+                        let kind =
+                            if dep.contains(&k) { format!("{kind} (dependent)") } else { kind.to_string() };
+                        t.row(vec![kind, v.name.to_string(), v.doc.to_string()]);
+                    }
+                }
+                t.print(format == Format::Csv);
+            }
+        }
+        Command::Params { set: source, model, format } => {
+            let set = params::ParameterSet::load(&source)?;
+            let values: Vec<(String, f64)> = match &model {
+                Some(name) => {
+                    let system = System::new(name, &source, &[])?;
+                    system
+                        .info()
+                        .parameters
+                        .iter()
+                        .zip(&system.p)
+                        .map(|(v, &x)| (v.name.to_string(), x))
+                        .collect()
+                }
+                None => set.iter().map(|(n, x)| (n.to_string(), x)).collect(),
+            };
+            match format {
+                Format::Json => print_json(
+                    &json!({"name": set.name, "source": set.source, "parameters": named_json(&values)}),
+                ),
+                _ => {
+                    if format == Format::Text {
+                        println!("# {}: {}", set.name, set.source);
+                    }
+                    let mut t = Table::new(&["name", "value"]);
+                    for (n, x) in values {
+                        t.row(vec![n, format!("{x:?}")]);
+                    }
+                    t.print(format == Format::Csv);
+                }
+            }
+        }
+        Command::Eval { common, q, u, r } => {
+            let system = common.system()?;
+            let e = bicycle::evaluate(
+                &system,
+                &parse_assignments(&q)?,
+                &parse_assignments(&u)?,
+                &parse_assignments(&r)?,
+            )?;
+            if common.format == Format::Json {
+                print_json(
+                    &json!({"q": named_json(&e.q), "u": named_json(&e.u), "udot": named_json(&e.udot)}),
+                );
+            } else {
+                let mut t = Table::new(&["name", "value"]);
+                for (n, x) in e.q.iter().chain(&e.u) {
+                    t.row(vec![n.clone(), format!("{x:?}")]);
+                }
+                for (n, x) in &e.udot {
+                    t.row(vec![format!("{n}'"), format!("{x:?}")]);
+                }
+                t.print(common.format == Format::Csv);
+            }
+        }
+        Command::Linearize { common, speed, full } => {
+            let system = common.system()?;
+            let lin = if full {
+                linear::linearize_full(&system, speed, &[])?
+            } else {
+                linear::linearize_reduced(&system, speed, &[])?
+            };
+            if common.format == Format::Json {
+                print_json(
+                    &json!({"states": lin.states, "inputs": lin.inputs, "A": matrix_json(&lin.a), "B": matrix_json(&lin.b)}),
+                );
+            } else {
+                let csv = common.format == Format::Csv;
+                for (title, m, cols) in [("A", &lin.a, &lin.states), ("B", &lin.b, &lin.inputs)] {
+                    if !csv {
+                        println!("{title}:");
+                    }
+                    let mut header = vec![title.to_string()];
+                    header.extend(cols.iter().cloned());
+                    let mut t = Table::owned(header);
+                    for (i, s) in lin.states.iter().enumerate() {
+                        let mut row = vec![s.clone()];
+                        row.extend((0..m.ncols()).map(|j| format!("{:.12e}", m[(i, j)])));
+                        t.row(row);
+                    }
+                    t.print(csv);
+                }
+            }
+        }
+        Command::Eig { common, speeds } => {
+            let system = common.system()?;
+            let sweep = modes::speed_sweep(&system, &modes::parse_range(&speeds)?)?;
+            print_sweep(&system, &sweep, "speeds", common.format);
+        }
+        Command::Sweep { common, speed, vary } => {
+            let system = common.system()?;
+            let (name, range) = vary.split_once('=').ok_or_else(|| {
+                anyhow::anyhow!("`--vary {vary}` must be NAME=START:STOP:COUNT, for example k9=0:200:21")
+            })?;
+            let sweep = modes::parameter_sweep(&system, speed, name, &modes::parse_range(range)?)?;
+            print_sweep(&system, &sweep, "values", common.format);
+        }
+        Command::CriticalSpeeds { common, max_speed } => {
+            let system = common.system()?;
+            let c = modes::critical_speeds(&system, max_speed)?;
+            if common.format == Format::Json {
+                print_json(&json!({"weave": c.weave, "capsize": c.capsize, "bifurcation": c.bifurcation}));
+            } else {
+                let mut t = Table::new(&["critical speed", "m/s"]);
+                let show = |x: Option<f64>| x.map_or("none".to_string(), |v| format!("{v:.12}"));
+                t.row(vec!["bifurcation".into(), show(c.bifurcation)]);
+                t.row(vec!["weave".into(), show(c.weave)]);
+                t.row(vec!["capsize".into(), show(c.capsize)]);
+                t.print(common.format == Format::Csv);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Print a sweep: JSON `{"model", key: [...], "eigenvalues": [[[re, im], ...], ...]}` or a table.
+fn print_sweep(system: &System, sweep: &modes::Sweep, key: &str, format: Format) {
+    if format == Format::Json {
+        let eigs: Vec<Value> = sweep
+            .eigenvalues
+            .iter()
+            .map(|step| Value::Array(step.iter().map(|z| json!([z.re, z.im])).collect()))
+            .collect();
+        let mut obj = Map::new();
+        obj.insert("model".into(), json!(system.info().name));
+        if key == "values" {
+            obj.insert("variable".into(), json!(sweep.variable));
+        }
+        obj.insert(key.into(), json!(sweep.values));
+        obj.insert("eigenvalues".into(), Value::Array(eigs));
+        print_json(&Value::Object(obj));
+        return;
+    }
+    let n = sweep.eigenvalues.first().map_or(0, Vec::len);
+    let mut header = vec![sweep.variable.clone()];
+    for k in 0..n {
+        header.push(format!("re{}", k + 1));
+        header.push(format!("im{}", k + 1));
+    }
+    let mut t = Table::owned(header);
+    for (x, step) in sweep.values.iter().zip(&sweep.eigenvalues) {
+        let mut row = vec![format!("{x}")];
+        for z in step {
+            row.push(format!("{:.10}", z.re));
+            row.push(format!("{:.10}", z.im));
+        }
+        t.row(row);
+    }
+    t.print(format == Format::Csv);
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

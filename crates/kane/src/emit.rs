@@ -559,10 +559,14 @@ pub fn emit_model(model: &ModelDescription) -> String {
 
 /// `Parameters`: the parameter vector as a struct with named, documented fields.
 fn parameters_struct(eqs: &EquationSet, docs: &HashMap<String, String>, table: &SymbolTable) -> TokenStream {
-    let fields: Vec<Ident> =
-        eqs.parameters.iter().map(|e| table.names[&e.as_symbol().expect("parameters are symbols")].clone()).collect();
+    let fields: Vec<Ident> = eqs
+        .parameters
+        .iter()
+        .map(|e| table.names[&e.as_symbol().expect("parameters are symbols")].clone())
+        .collect();
     let names: Vec<String> = eqs.parameters.iter().map(|e| crate::symbols::name_of(*e)).collect();
-    let field_docs: Vec<String> = names.iter().map(|n| format!(" `{n}`: {}", docs.get(n).cloned().unwrap_or_default())).collect();
+    let field_docs: Vec<String> =
+        names.iter().map(|n| format!(" `{n}`: {}", docs.get(n).cloned().unwrap_or_default())).collect();
     let index: Vec<usize> = (0..fields.len()).collect();
     quote! {
         /// The model's parameters by name; `to_array` gives the vector every function takes.

@@ -86,10 +86,8 @@ pub fn accelerations<'w, M: Model + ?Sized>(
     check_len("p", p, info.np())?;
     let (nu, nc) = (info.nu(), info.nc());
     let n = nu + nc;
-    model.mass_matrix(q, p, &mut ws.mass);
-    model.forcing(q, u, r, p, &mut ws.forcing);
-    model.constraint_matrix(q, p, &mut ws.bmat);
-    model.constraint_bias(q, u, p, &mut ws.bias);
+    // One call computes M, F, B and b, sharing their common subexpressions.
+    model.state_terms(q, u, r, p, &mut ws.mass, &mut ws.forcing, &mut ws.bmat, &mut ws.bias);
     for (i, row) in ws.mass.chunks(nu.max(1)).enumerate() {
         if first_non_finite(row).is_some() {
             return Err(RuntimeError::NonFinite {

@@ -1,0 +1,129 @@
+//! The command-line contract of DESIGN section 6: outputs scripts rely on, and bad input reported as
+//! one sentence with exit status 2.
+
+use serde_json::Value;
+use std::process::Command;
+
+fn bicycle(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_bicycle")).args(args).output().expect("the binary runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+fn json(args: &[&str]) -> Value {
+    let (code, out, err) = bicycle(args);
+    assert_eq!(code, 0, "bicycle {args:?} failed: {err}");
+    serde_json::from_str(&out).expect("valid JSON")
+}
+
+/// A bad invocation exits with status 2 and a one-line message mentioning `culprit`.
+fn check_error(args: &[&str], culprit: &str) {
+    let (code, out, err) = bicycle(args);
+    assert_eq!(code, 2, "bicycle {args:?} should fail with status 2; stderr: {err}");
+    assert!(out.is_empty(), "nothing on stdout for an error, got {out}");
+    assert!(err.contains(culprit), "the message should name `{culprit}`: {err}");
+    assert_eq!(err.trim().lines().count(), 1, "one sentence: {err}");
+    assert!(!err.contains("panicked") && !err.to_lowercase().contains("nan"), "{err}");
+}
+
+#[test]
+fn models_lists_the_whipple_coordinates() {
+    let v = json(&["models", "--format", "json"]);
+    let whipple = &v["models"][0];
+    assert_eq!(whipple["name"], "whipple");
+    let names: Vec<&str> =
+        whipple["coordinates"].as_array().unwrap().iter().map(|c| c["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["q1", "q2", "q3", "q4", "q5", "q6", "q7", "q8"]);
+    assert_eq!(whipple["dependent_coordinates"], serde_json::json!(["q5"]));
+    assert_eq!(whipple["dependent_speeds"], serde_json::json!(["u1", "u2", "u3", "u5", "u8"]));
+}
+
+#[test]
+fn eval_reproduces_basu_mandal_from_the_independent_state() {
+    let v = json(&[
+        "eval",
+        "--model",
+        "whipple",
+        "--params",
+        "benchmark",
+        "--q",
+        "q4=0.6206670416476966,q7=-0.2311385135743",
+        "--u",
+        "u4=-0.6068425835418,u6=-8.912989661489,u7=-0.4859824687093",
+        "--format",
+        "json",
+    ]);
+    // Basu-Mandal et al. 2007 Table 1 in Moore's speeds (symbrim@47b954c); the input state has 13
+    // significant figures, so 1e-10 relative is what the data supports.
+    let expected = [("u4", 7.855528112824374), ("u7", 4.6198904039391895), ("u3", -0.8353281706376822)];
+    for (name, x) in expected {
+        let got = v["udot"][name].as_f64().unwrap();
+        assert!((got - x).abs() < 1e-10 * x.abs(), "{name}' = {got}, expected {x}");
+    }
+    assert!((v["q"]["q5"].as_f64().unwrap() - 0.3300446174593725).abs() < 1e-12);
+    assert!((v["u"]["u3"].as_f64().unwrap() + 0.7830033527065).abs() < 1e-12);
+}
+
+#[test]
+fn linearize_json_has_the_benchmark_state_space() {
+    let v = json(&["linearize", "--speed", "5.2", "--format", "json"]);
+    assert_eq!(v["states"], serde_json::json!(["q4", "q7", "u4", "u7"]));
+    assert_eq!(v["inputs"], serde_json::json!(["T4", "T7"]));
+    assert!((v["A"][2][0].as_f64().unwrap() - 9.48977445).abs() < 5e-9);
+    assert!((v["B"][3][1].as_f64().unwrap() - 4.32384018).abs() < 5e-9);
+}
+
+#[test]
+fn eig_json_has_count_speeds_and_four_eigenvalues_each() {
+    let v = json(&["eig", "--speeds", "0:10:11", "--format", "json"]);
+    assert_eq!(v["model"], "whipple");
+    assert_eq!(v["speeds"].as_array().unwrap().len(), 11);
+    assert_eq!(v["speeds"][10], 10.0);
+    assert_eq!(v["eigenvalues"][5].as_array().unwrap().len(), 4);
+}
+
+#[test]
+fn sweep_varies_a_parameter() {
+    let v = json(&["sweep", "--speed", "5", "--vary", "mc=60:90:4", "--format", "json"]);
+    assert_eq!(v["values"], serde_json::json!([60.0, 70.0, 80.0, 90.0]));
+    assert_eq!(v["eigenvalues"].as_array().unwrap().len(), 4);
+}
+
+#[test]
+fn critical_speeds_json() {
+    let v = json(&["critical-speeds", "--format", "json"]);
+    assert!((v["weave"].as_f64().unwrap() - 4.2923825363411).abs() < 1e-10);
+    assert!((v["capsize"].as_f64().unwrap() - 6.0242620153884).abs() < 1e-10);
+}
+
+#[test]
+fn set_overrides_a_parameter() {
+    let base = json(&["critical-speeds", "--format", "json"]);
+    let heavier = json(&["critical-speeds", "--set", "if22=0.5", "--format", "json"]);
+    // A larger front wheel spin inertia lowers the weave speed (Meijaard et al. 2007).
+    assert!(heavier["weave"].as_f64().unwrap() < base["weave"].as_f64().unwrap());
+}
+
+#[test]
+fn bad_input_is_one_sentence_and_status_2() {
+    check_error(&["eval", "--model", "tricycle"], "tricycle");
+    check_error(&["eval", "--q", "q99=1"], "q99");
+    check_error(&["eval", "--u", "u4=fast"], "fast");
+    check_error(&["eval", "--params", "no/such/file.txt"], "no/such/file.txt");
+    check_error(&["eval", "--set", "rf=abc"], "rf");
+    check_error(&["eval", "--set", "wheelbase=1"], "wheelbase");
+    check_error(&["eig", "--speeds", "0:10"], "0:10");
+    check_error(&["sweep", "--speed", "5", "--vary", "mc"], "mc");
+    // An impossible geometry: a front wheel far too large to touch the ground with the rear one.
+    check_error(&["eval", "--set", "rf=50"], "q5");
+}
+
+#[test]
+fn params_shows_a_set_in_moore_form() {
+    let v = json(&["params", "benchmark", "--format", "json"]);
+    assert_eq!(v["parameters"]["rr"], 0.3);
+    assert!(v["source"].as_str().unwrap().contains("Meijaard"));
+}

@@ -1,0 +1,211 @@
+//! Meijaard, Papadopoulos, Ruina and Schwab (2007): the linear benchmark, from the exact
+//! linearisation of the nonlinear Whipple model.
+//!
+//! Oracle values from `../shared/reference/meijaard2007_benchmark.json`: the canonical matrices and
+//! eigenvalues recomputed to 20 (17) digits with 40-digit arithmetic from the exact parameters, which
+//! agree with the paper's printed digits; the critical speeds of Table 2(a); the state-space matrices
+//! at 5.2 m/s printed to 8 digits (dtk.bicycle.benchmark_state_space, DynamicistToolKit@95e401d).
+
+// Reference values keep every digit of their source.
+#![allow(clippy::excessive_precision)]
+
+use bicycle::linear::{canonical, linearize_full, linearize_reduced};
+use bicycle::modes::{critical_speeds, eigenvalues_at, whipple_modes};
+use bicycle::System;
+use kane_runtime::DMatrix;
+
+fn benchmark() -> System {
+    System::new("whipple", "benchmark", &[]).unwrap()
+}
+
+/// Entry-wise comparison: relative for nonzero expectations, absolute for zero ones.
+fn check_matrix(name: &str, got: &DMatrix<f64>, expected: [[f64; 2]; 2], tol: f64) {
+    for i in 0..2 {
+        for j in 0..2 {
+            let (g, e) = (got[(i, j)], expected[i][j]);
+            let err = if e == 0.0 { g.abs() } else { (g - e).abs() / e.abs() };
+            assert!(err < tol, "{name}[{i}][{j}] = {g:.17} but the benchmark gives {e:.17} (error {err:e})");
+        }
+    }
+}
+
+#[test]
+fn canonical_matrices_equal_the_benchmark_to_1e_12() {
+    let c = canonical(&benchmark()).unwrap();
+    check_matrix(
+        "M",
+        &c.m,
+        [[80.81722, 2.3194133220870913477], [2.3194133220870913477, 0.29784188199685552999]],
+        1e-12,
+    );
+    check_matrix(
+        "C1",
+        &c.c1,
+        [[0.0, 33.866413914924943883], [-0.85035641456978437036, 1.6854039739755967411]],
+        1e-12,
+    );
+    check_matrix(
+        "K0",
+        &c.k0,
+        [[-80.95, -2.5995168524987164073], [-2.5995168524987164073, -0.80329488458617688081]],
+        1e-12,
+    );
+    check_matrix("K2", &c.k2, [[0.0, 76.597345895732221519], [0.0, 2.6543152379460402523]], 1e-12);
+}
+
+/// Table 2 (b, c): eigenvalues at 0..10 m/s, recomputed to 17 digits.
+const EIGENVALUES: [(f64, [f64; 4], f64); 11] = [
+    // (speed, [castor, capsize, weave re (or second positive real root), third], weave |im|)
+    (0.0, [-5.5309437176539346, -3.1316432479065557, 3.1316432479065557, 5.5309437176539346], 0.0),
+    (
+        1.0,
+        [-7.1100801463744077, -3.1342312506657842, 3.5269617099006942, 3.5269617099006942],
+        0.80774027519931005,
+    ),
+    (
+        2.0,
+        [-8.6738798483173716, -3.0715864564151425, 2.6823451751274535, 2.6823451751274535],
+        1.6806629659067578,
+    ),
+    (
+        3.0,
+        [-10.351014672459228, -2.633661372536653, 1.7067560566397352, 1.7067560566397352],
+        2.3158244738432436,
+    ),
+    (
+        4.0,
+        [-12.15861426576444, -1.4294442736132575, 0.41325331521124132, 0.41325331521124132],
+        3.0791081860320536,
+    ),
+    (
+        5.0,
+        [-14.078389692798247, -0.32286642900408708, -0.77534188219584193, -0.77534188219584193],
+        4.4648677137882251,
+    ),
+    (
+        6.0,
+        [-16.085371230980284, -0.0040669007697033624, -1.5264448658414171, -1.5264448658414171],
+        5.876730605987084,
+    ),
+    (
+        7.0,
+        [-18.157884661252021, 0.10268170574766416, -2.1387564425836343, -2.1387564425836343],
+        7.1952591332980426,
+    ),
+    (
+        8.0,
+        [-20.279408943945663, 0.1432787976571295, -2.6934868358109477, -2.6934868358109477],
+        8.4603797139693359,
+    ),
+    (
+        9.0,
+        [-22.437885590408591, 0.15790184030917298, -3.2167540225249075, -3.2167540225249075],
+        9.693773515317822,
+    ),
+    (
+        10.0,
+        [-24.624596350174, 0.16105338653171554, -3.7201684043728757, -3.7201684043728757],
+        10.906811394762882,
+    ),
+];
+
+fn close(got: f64, expected: f64, tol: f64) -> bool {
+    (got - expected).abs() <= tol * expected.abs().max(1.0)
+}
+
+#[test]
+fn eigenvalues_equal_table_2_to_1e_11() {
+    let system = benchmark();
+    for (v, [castor, capsize, w1, w2], weave_im) in EIGENVALUES {
+        let modes = whipple_modes(&eigenvalues_at(&system, v, &[]).unwrap()).expect("four eigenvalues");
+        let check = |what: &str, got: f64, expected: f64| {
+            assert!(
+                close(got, expected, 1e-11),
+                "{what} at {v} m/s is {got:.16} but Table 2 gives {expected:.16}"
+            );
+        };
+        check("castor", modes.castor.re, castor);
+        check("capsize", modes.capsize.re, capsize);
+        check("weave (first root)", modes.weave[0].re, w1);
+        check("weave (second root)", modes.weave[1].re, w2);
+        check("weave frequency", modes.weave[0].im.abs(), weave_im);
+        check("weave frequency", modes.weave[1].im.abs(), weave_im);
+    }
+}
+
+#[test]
+fn critical_speeds_equal_table_2a_to_1e_10() {
+    let c = critical_speeds(&benchmark(), 10.0).unwrap();
+    let check = |what: &str, got: Option<f64>, expected: f64| {
+        let got = got.unwrap_or_else(|| panic!("no {what} speed found"));
+        assert!(close(got, expected, 1e-10), "{what} speed {got:.16} but Table 2(a) gives {expected:.16}");
+    };
+    check("weave", c.weave, 4.2923825363411039587);
+    check("capsize", c.capsize, 6.0242620153883588899);
+    check("bifurcation", c.bifurcation, 0.68428307889245579629);
+}
+
+#[test]
+fn state_space_at_5_2_m_per_s_equals_the_printed_digits() {
+    let lin = linearize_reduced(&benchmark(), 5.2, &[]).unwrap();
+    assert_eq!(lin.states, ["q4", "q7", "u4", "u7"]);
+    assert_eq!(lin.inputs, ["T4", "T7"]);
+    let a = [
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+        [9.48977445, -24.66951001, -0.54871674, -1.71868007],
+        [11.71947687, -22.40642251, 19.11938721, -16.04130074],
+    ];
+    let b = [[0.0, 0.0], [0.0, 0.0], [0.01593498, -0.12409203], [-0.12409203, 4.32384018]];
+    // Moore's roll and steer have the benchmark's signs, so the matrices compare directly; printed to
+    // 8 decimals, so they agree to half a unit in the last place.
+    let printed = |name: &str, got: &DMatrix<f64>, expected: &[&[f64]]| {
+        for (i, row) in expected.iter().enumerate() {
+            for (j, &e) in row.iter().enumerate() {
+                let g = got[(i, j)];
+                assert!((g - e).abs() <= 5e-9, "{name}[{i}][{j}] = {g} but the printed value is {e}");
+            }
+        }
+    };
+    printed("A", &lin.a, &a.iter().map(|r| &r[..]).collect::<Vec<_>>());
+    printed("B", &lin.b, &b.iter().map(|r| &r[..]).collect::<Vec<_>>());
+}
+
+/// The exact linearisation of the full model (dependent pitch, dependent speeds) agrees with central
+/// differences of the nonlinear state derivative that re-solve the constraints after each perturbation.
+#[test]
+fn exact_linearisation_agrees_with_constraint_solving_central_differences() {
+    use kane_runtime::{projected_state_derivative, Workspace};
+    let system = benchmark();
+    let info = system.info();
+    let (nq, nu) = (info.nq(), info.nu());
+    let v = 3.7;
+    let lin = linearize_full(&system, v, &[]).unwrap();
+    let (q0, u0) = bicycle::linear::upright(&system, v, &[]).unwrap();
+    let x0: Vec<f64> = q0.iter().chain(&u0).copied().collect();
+    let index = |name: &str| {
+        info.coordinate(name).or_else(|| info.speed(name).map(|i| nq + i)).expect("a state of the model")
+    };
+    let mut ws = Workspace::new(system.model);
+    let r = vec![0.0; info.nr()];
+    let derivative = |x: &[f64], ws: &mut Workspace| {
+        let mut d = vec![0.0; nq + nu];
+        projected_state_derivative(system.model, x, &r, &system.p, ws, &mut d).unwrap();
+        d
+    };
+    let h = 1e-6;
+    for (j, sj) in lin.states.iter().enumerate() {
+        let (mut xp, mut xm) = (x0.clone(), x0.clone());
+        xp[index(sj)] += h;
+        xm[index(sj)] -= h;
+        let (dp, dm) = (derivative(&xp, &mut ws), derivative(&xm, &mut ws));
+        for (i, si) in lin.states.iter().enumerate() {
+            let fd = (dp[index(si)] - dm[index(si)]) / (2.0 * h);
+            let exact = lin.a[(i, j)];
+            assert!(
+                (fd - exact).abs() <= 1e-6 * (1.0 + exact.abs()),
+                "dA[{si}]/d{sj}: exact {exact} vs central {fd}"
+            );
+        }
+    }
+}
