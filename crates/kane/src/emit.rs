@@ -89,7 +89,6 @@ struct SymbolTable {
 fn sanitize(name: &str) -> String {
     let mut s: String =
         name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '_' { c } else { '_' }).collect();
-    s = s.replace('\'', "d");
     if s.starts_with(|c: char| c.is_ascii_digit()) {
         s.insert(0, '_');
     }

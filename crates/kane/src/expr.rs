@@ -176,6 +176,40 @@ impl Expr {
     }
 }
 
+/// Rebuild `node` canonically with each child replaced by `map(child)` (substitution, rewriting).
+pub(crate) fn rebuild(a: &mut Arena, node: Node, map: &mut dyn FnMut(&mut Arena, Expr) -> Expr) -> Expr {
+    match node {
+        Node::Num(_) | Node::Sym(_) => a.intern(node),
+        Node::Add(c, terms) => {
+            let mut parts = Vec::with_capacity(terms.len() + 1);
+            parts.push((Num::ONE, a.intern(Node::Num(c))));
+            for &(k, t) in terms.iter() {
+                parts.push((k, map(a, t)));
+            }
+            add_many(a, parts)
+        }
+        Node::Mul(c, factors) => {
+            let fs: Vec<_> = factors.iter().map(|&(b, x)| (map(a, b), x)).collect();
+            mul_many(a, c, fs)
+        }
+        Node::Pow(b, x) => {
+            let (b, x) = (map(a, b), map(a, x));
+            match a.node(x).clone() {
+                Node::Num(n) => pow_num(a, b, n),
+                _ => a.intern(Node::Pow(b, x)),
+            }
+        }
+        Node::Call(f, x) => {
+            let x = map(a, x);
+            call_in(a, f, x)
+        }
+        Node::Atan2(y, x) => {
+            let (y, x) = (map(a, y), map(a, x));
+            atan2_in(a, y, x)
+        }
+    }
+}
+
 /// Canonical `atan2(y, x)`.
 pub(crate) fn atan2_in(a: &mut Arena, y: Expr, x: Expr) -> Expr {
     match (a.node(y).clone(), a.node(x).clone()) {

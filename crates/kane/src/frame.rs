@@ -222,6 +222,22 @@ impl ReferenceFrame {
         arena::with(|a| a.frames.frames[self.0 as usize].orientation.clone())
     }
 
+    /// The frames from `self` and from `other` up to (not including) their nearest common ancestor.
+    fn paths_to_common_ancestor(
+        self,
+        other: ReferenceFrame,
+    ) -> Result<(Vec<ReferenceFrame>, Vec<ReferenceFrame>), UnrelatedFrames> {
+        let up = self.ancestors();
+        let other_up = other.ancestors();
+        let common = up
+            .iter()
+            .find(|f| other_up.contains(f))
+            .copied()
+            .ok_or_else(|| UnrelatedFrames(self.name(), other.name()))?;
+        let below = |chain: Vec<ReferenceFrame>| chain.into_iter().take_while(|f| *f != common).collect();
+        Ok((below(up), below(other_up)))
+    }
+
     /// The direction cosine matrix `dcm[i][j] = self_i . other_j`, so `[v]_self = dcm [v]_other`.
     pub fn dcm(self, other: ReferenceFrame) -> Result<Mat3, UnrelatedFrames> {
         if self == other {
@@ -230,17 +246,11 @@ impl ReferenceFrame {
         if let Some(m) = arena::with(|a| a.frames.dcm_memo.get(&(self, other)).copied()) {
             return Ok(m);
         }
-        let up = self.ancestors();
-        let other_up = other.ancestors();
-        let common = up
-            .iter()
-            .find(|f| other_up.contains(f))
-            .copied()
-            .ok_or_else(|| UnrelatedFrames(self.name(), other.name()))?;
+        let (up, other_up) = self.paths_to_common_ancestor(other)?;
         let to_common = |chain: &[ReferenceFrame]| -> Mat3 {
             // dcm(f <- common) for the first frame of the chain.
             let mut m = identity();
-            for f in chain.iter().take_while(|f| **f != common) {
+            for f in chain {
                 m = mat_mul(&m, &f.orientation().expect("non-root frame").dcm);
             }
             m
@@ -256,16 +266,10 @@ impl ReferenceFrame {
     /// Angular velocity of `self` in `other`.
     pub fn ang_vel_in(self, other: ReferenceFrame) -> Result<Vector, UnrelatedFrames> {
         // w_self/other = w_self/common - w_other/common, each a sum along the tree.
-        let up = self.ancestors();
-        let other_up = other.ancestors();
-        let common = up
-            .iter()
-            .find(|f| other_up.contains(f))
-            .copied()
-            .ok_or_else(|| UnrelatedFrames(self.name(), other.name()))?;
+        let (up, other_up) = self.paths_to_common_ancestor(other)?;
         let to_common = |chain: &[ReferenceFrame]| -> Vector {
             let mut w = Vector::zero();
-            for f in chain.iter().take_while(|f| **f != common) {
+            for f in chain {
                 w = w + Vector::from_components(*f, f.orientation().expect("non-root frame").omega);
             }
             w

@@ -44,52 +44,49 @@ pub enum Term {
 impl Term {
     /// Number of operations this term executes (references, literals and symbols are free).
     pub fn ops(&self) -> usize {
+        let mut n = 0;
+        self.visit(&mut |t| {
+            if !matches!(t, Term::Ref(_) | Term::Lit(_) | Term::Sym(_) | Term::Root(_)) {
+                n += 1;
+            }
+        });
+        n
+    }
+
+    /// Visit this term and every subterm.
+    fn visit(&self, f: &mut impl FnMut(&Term)) {
+        f(self);
         match self {
-            Term::Ref(_) | Term::Lit(_) | Term::Sym(_) | Term::Root(_) => 0,
-            Term::Neg(a) | Term::Powi(a, _) | Term::Sqrt(a) | Term::Call(_, a) => 1 + a.ops(),
+            Term::Ref(_) | Term::Root(_) | Term::Lit(_) | Term::Sym(_) => {}
+            Term::Neg(a) | Term::Powi(a, _) | Term::Sqrt(a) | Term::Call(_, a) => a.visit(f),
             Term::Add(a, b)
             | Term::Sub(a, b)
             | Term::Mul(a, b)
             | Term::Div(a, b)
             | Term::Powf(a, b)
-            | Term::Atan2(a, b) => 1 + a.ops() + b.ops(),
+            | Term::Atan2(a, b) => {
+                a.visit(f);
+                b.visit(f);
+            }
         }
     }
 
     /// The nodes whose shared square roots this term uses.
     pub fn roots(&self, out: &mut Vec<Expr>) {
-        match self {
-            Term::Root(e) => out.push(*e),
-            Term::Ref(_) | Term::Lit(_) | Term::Sym(_) => {}
-            Term::Neg(a) | Term::Powi(a, _) | Term::Sqrt(a) | Term::Call(_, a) => a.roots(out),
-            Term::Add(a, b)
-            | Term::Sub(a, b)
-            | Term::Mul(a, b)
-            | Term::Div(a, b)
-            | Term::Powf(a, b)
-            | Term::Atan2(a, b) => {
-                a.roots(out);
-                b.roots(out);
+        self.visit(&mut |t| {
+            if let Term::Root(e) = t {
+                out.push(*e)
             }
-        }
+        });
     }
 
-    /// The nodes this term refers to.
+    /// The nodes this term refers to (including the bases of shared roots).
     pub fn refs(&self, out: &mut Vec<Expr>) {
-        match self {
-            Term::Ref(e) | Term::Root(e) => out.push(*e),
-            Term::Lit(_) | Term::Sym(_) => {}
-            Term::Neg(a) | Term::Powi(a, _) | Term::Sqrt(a) | Term::Call(_, a) => a.refs(out),
-            Term::Add(a, b)
-            | Term::Sub(a, b)
-            | Term::Mul(a, b)
-            | Term::Div(a, b)
-            | Term::Powf(a, b)
-            | Term::Atan2(a, b) => {
-                a.refs(out);
-                b.refs(out);
+        self.visit(&mut |t| {
+            if let Term::Ref(e) | Term::Root(e) = t {
+                out.push(*e)
             }
-        }
+        });
     }
 }
 

@@ -5,7 +5,7 @@
 //! deterministic). Values are unchanged; only the shape, and so the operation count, is.
 
 use crate::arena::{self, Arena, Expr, Node};
-use crate::expr::{add_many, atan2_in, call_in, mul_many, pow_num};
+use crate::expr::{add_many, mul_many, rebuild};
 use crate::num::Num;
 use std::collections::HashMap;
 
@@ -30,7 +30,6 @@ fn rewrite(a: &mut Arena, e: Expr, memo: &mut HashMap<Expr, Expr>) -> Expr {
         return r;
     }
     let r = match a.node(e).clone() {
-        Node::Num(_) | Node::Sym(_) => e,
         Node::Add(c, terms) => {
             let mut monomials: Vec<Monomial> = Vec::with_capacity(terms.len());
             for &(k, t) in terms.iter() {
@@ -42,25 +41,7 @@ fn rewrite(a: &mut Arena, e: Expr, memo: &mut HashMap<Expr, Expr>) -> Expr {
             let k = a.intern(Node::Num(c));
             add_many(a, [(Num::ONE, k), (Num::ONE, sum)])
         }
-        Node::Mul(c, fs) => {
-            let fs: Vec<_> = fs.iter().map(|&(b, x)| (rewrite(a, b, memo), x)).collect();
-            mul_many(a, c, fs)
-        }
-        Node::Pow(b, x) => {
-            let (b, x) = (rewrite(a, b, memo), rewrite(a, x, memo));
-            match a.node(x).clone() {
-                Node::Num(n) => pow_num(a, b, n),
-                _ => a.intern(Node::Pow(b, x)),
-            }
-        }
-        Node::Call(f, x) => {
-            let x = rewrite(a, x, memo);
-            call_in(a, f, x)
-        }
-        Node::Atan2(y, x) => {
-            let (y, x) = (rewrite(a, y, memo), rewrite(a, x, memo));
-            atan2_in(a, y, x)
-        }
+        node => rebuild(a, node, &mut |a, child| rewrite(a, child, memo)),
     };
     memo.insert(e, r);
     r

@@ -1,7 +1,7 @@
 //! Substitution: replace symbols (or any subexpressions) and rebuild canonically.
 
-use crate::arena::{self, Arena, Expr, Node};
-use crate::expr::{add_many, atan2_in, call_in, mul_many};
+use crate::arena::{self, Arena, Expr};
+use crate::expr::rebuild;
 use std::collections::HashMap;
 
 impl Expr {
@@ -34,37 +34,8 @@ pub(crate) fn subs_in(a: &mut Arena, e: Expr, memo: &mut HashMap<Expr, Expr>) ->
     if let Some(&r) = memo.get(&e) {
         return r;
     }
-    let r = match a.node(e).clone() {
-        Node::Num(_) | Node::Sym(_) => e,
-        Node::Add(c, terms) => {
-            let mut parts = Vec::with_capacity(terms.len() + 1);
-            let k = a.intern(Node::Num(c));
-            parts.push((crate::num::Num::ONE, k));
-            for &(ci, t) in terms.iter() {
-                parts.push((ci, subs_in(a, t, memo)));
-            }
-            add_many(a, parts)
-        }
-        Node::Mul(c, factors) => {
-            let fs: Vec<_> = factors.iter().map(|&(b, x)| (subs_in(a, b, memo), x)).collect();
-            mul_many(a, c, fs)
-        }
-        Node::Pow(b, x) => {
-            let (b, x) = (subs_in(a, b, memo), subs_in(a, x, memo));
-            match a.node(x).clone() {
-                Node::Num(n) => crate::expr::pow_num(a, b, n),
-                _ => a.intern(Node::Pow(b, x)),
-            }
-        }
-        Node::Call(f, x) => {
-            let x = subs_in(a, x, memo);
-            call_in(a, f, x)
-        }
-        Node::Atan2(y, x) => {
-            let (y, x) = (subs_in(a, y, memo), subs_in(a, x, memo));
-            atan2_in(a, y, x)
-        }
-    };
+    let node = a.node(e).clone();
+    let r = rebuild(a, node, &mut |a, child| subs_in(a, child, memo));
     memo.insert(e, r);
     r
 }
