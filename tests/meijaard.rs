@@ -209,3 +209,20 @@ fn exact_linearisation_agrees_with_constraint_solving_central_differences() {
         }
     }
 }
+
+/// Eigenvectors of the benchmark at 5 m/s: `A v = lambda v`, unit length, roll component real and
+/// positive when asked; a sweep keeps vectors with their tracked eigenvalues.
+#[test]
+fn eigenvectors_are_unit_phase_fixed_and_tracked() {
+    use bicycle::modes::{speed_sweep, state_index, Vectors};
+    let system = benchmark();
+    let roll = state_index(&system, 5.0, "q4").unwrap();
+    let sweep = speed_sweep(&system, &[4.9, 5.0], Vectors::Phase(Some(roll))).unwrap();
+    let a = linearize_reduced(&system, 5.0, &[]).unwrap().a.map(|x| kane_runtime::Complex::new(x, 0.0));
+    for (lambda, v) in sweep.eigenvalues[1].iter().zip(&sweep.eigenvectors[1]) {
+        let residual = (&a * v - v * *lambda).norm();
+        assert!(residual < 1e-12 * (1.0 + lambda.norm()), "A v - lambda v = {residual:e} for {lambda}");
+        assert!((v.norm() - 1.0).abs() < 1e-14);
+        assert!(v[roll].im == 0.0 && v[roll].re > 0.0, "roll component {} is not real and positive", v[roll]);
+    }
+}

@@ -3,7 +3,7 @@
 //! ratios on a noisy machine. Run with `cargo xtask bench` or `cargo bench -p bicycle`.
 
 use bicycle::linear::{linearize_reduced, upright};
-use bicycle::modes::{eigenvalues_at, linspace, speed_sweep};
+use bicycle::modes::{eigenvalues_at, linspace, speed_sweep, Vectors};
 use bicycle::System;
 use kane_runtime::{accelerations, DMatrix, DVector, Workspace};
 
@@ -66,5 +66,5 @@ fn linearize_and_eigenvalues_one_speed(bencher: divan::Bencher) {
 fn sweep_1000_speeds(bencher: divan::Bencher) {
     let s = benchmark();
     let speeds = linspace(0.0, 10.0, 1000);
-    bencher.bench_local(|| speed_sweep(&s, divan::black_box(&speeds)).unwrap());
+    bencher.bench_local(|| speed_sweep(&s, divan::black_box(&speeds), Vectors::None).unwrap());
 }

@@ -3,18 +3,82 @@
 use crate::error::BicycleError;
 use crate::linear::linearize_reduced;
 use crate::system::System;
-use kane_runtime::{eigenvalues, track_modes, Complex};
+use kane_runtime::{eigensystem, eigenvalues, mode_order, Complex, DVector, LinearSystem, Phase};
 
-/// Eigenvalues of the reduced linear model over a sweep, each step ordered to continue the previous
-/// step's modes.
+/// Eigenvalues (and optionally eigenvectors) of the reduced linear model over a sweep, each step
+/// ordered to continue the previous step's modes.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sweep {
     /// What was varied (`speed` or a parameter name).
     pub variable: String,
     /// The values of the sweep.
     pub values: Vec<f64>,
+    /// The states of the reduced linear model (the eigenvector components).
+    pub states: Vec<String>,
     /// `eigenvalues[step][mode]`, tracked continuously.
     pub eigenvalues: Vec<Vec<Complex<f64>>>,
+    /// `eigenvectors[step][mode]` in the same order, unit length with the phase of [`Vectors`];
+    /// empty unless asked for.
+    pub eigenvectors: Vec<Vec<DVector<Complex<f64>>>>,
+}
+
+/// Whether a sweep computes eigenvectors, and how their phase is fixed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Vectors {
+    /// Eigenvalues only.
+    #[default]
+    None,
+    /// Eigenvectors with the phase of this state's component made real and positive (the largest
+    /// component when `None`).
+    Phase(Option<usize>),
+}
+
+/// Index of a state of the reduced linear model, for fixing eigenvector phases.
+pub fn state_index(system: &System, v: f64, state: &str) -> Result<usize, BicycleError> {
+    let lin = linearize_reduced(system, v, &[])?;
+    lin.states.iter().position(|s| s == state).ok_or_else(|| BicycleError::UnknownVariable {
+        model: system.info().name.to_string(),
+        kind: "state",
+        name: state.to_string(),
+        known: lin.states.join(", "),
+    })
+}
+
+/// Linearise at every step with `at`, analyse, and track the modes.
+fn sweep(
+    variable: &str,
+    values: &[f64],
+    vectors: Vectors,
+    at: impl Fn(f64) -> Result<LinearSystem, BicycleError>,
+) -> Result<Sweep, BicycleError> {
+    let mut states = Vec::new();
+    let (mut raw_values, mut raw_vectors) = (Vec::with_capacity(values.len()), Vec::new());
+    for &x in values {
+        let lin = at(x)?;
+        match vectors {
+            Vectors::None => raw_values.push(eigenvalues(&lin.a)?),
+            Vectors::Phase(k) => {
+                let e = eigensystem(&lin.a, k.map_or(Phase::Largest, Phase::Component))?;
+                raw_values.push(e.values);
+                raw_vectors.push(e.vectors);
+            }
+        }
+        states = lin.states;
+    }
+    let order = mode_order(&raw_values)?;
+    let pick =
+        |step: usize, o: &[usize]| -> Vec<Complex<f64>> { o.iter().map(|&j| raw_values[step][j]).collect() };
+    let eigenvalues = order.iter().enumerate().map(|(s, o)| pick(s, o)).collect();
+    let eigenvectors = if raw_vectors.is_empty() {
+        Vec::new()
+    } else {
+        order
+            .iter()
+            .enumerate()
+            .map(|(s, o)| o.iter().map(|&j| raw_vectors[s][j].clone()).collect())
+            .collect()
+    };
+    Ok(Sweep { variable: variable.to_string(), values: values.to_vec(), states, eigenvalues, eigenvectors })
 }
 
 /// `count` evenly spaced values from `start` to `stop` inclusive (`START:STOP:COUNT`).
@@ -53,29 +117,29 @@ pub fn eigenvalues_at(
     Ok(eigenvalues(&linearize_reduced(system, v, extra)?.a)?)
 }
 
-/// Eigenvalues over a sweep of speeds.
-pub fn speed_sweep(system: &System, speeds: &[f64]) -> Result<Sweep, BicycleError> {
-    let raw = speeds.iter().map(|&v| eigenvalues_at(system, v, &[])).collect::<Result<Vec<_>, _>>()?;
-    Ok(Sweep { variable: "speed".into(), values: speeds.to_vec(), eigenvalues: track_modes(&raw)? })
+/// Eigenvalues (and eigenvectors, if asked) over a sweep of speeds.
+pub fn speed_sweep(system: &System, speeds: &[f64], vectors: Vectors) -> Result<Sweep, BicycleError> {
+    sweep("speed", speeds, vectors, |v| linearize_reduced(system, v, &[]))
 }
 
 /// Eigenvalues at speed `v` over a sweep of one parameter or nominal speed (for example the flywheel
 /// rate `u9`): `name` is looked up first among the model's parameters, then its speeds.
-pub fn parameter_sweep(system: &System, v: f64, name: &str, values: &[f64]) -> Result<Sweep, BicycleError> {
-    let is_parameter = system.info().parameter(name).is_some();
-    let mut raw = Vec::with_capacity(values.len());
-    for &x in values {
-        let eigs = if is_parameter {
+pub fn parameter_sweep(
+    system: &System,
+    v: f64,
+    name: &str,
+    values: &[f64],
+    vectors: Vectors,
+) -> Result<Sweep, BicycleError> {
+    match system.info().parameter(name) {
+        Some(i) => sweep(name, values, vectors, |x| {
             let mut s = system.clone();
-            s.p[system.info().parameter(name).expect("checked")] = x;
+            s.p[i] = x;
             s.set.set(name, x);
-            eigenvalues_at(&s, v, &[])?
-        } else {
-            eigenvalues_at(system, v, &[(name.to_string(), x)])?
-        };
-        raw.push(eigs);
+            linearize_reduced(&s, v, &[])
+        }),
+        None => sweep(name, values, vectors, |x| linearize_reduced(system, v, &[(name.to_string(), x)])),
     }
-    Ok(Sweep { variable: name.to_string(), values: values.to_vec(), eigenvalues: track_modes(&raw)? })
 }
 
 /// The three eigenmodes of the Whipple bicycle at one speed.

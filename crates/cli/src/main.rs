@@ -54,6 +54,26 @@ impl Common {
     }
 }
 
+#[derive(Args)]
+struct VectorArgs {
+    /// Also report the unit eigenvectors (components over the reduced states).
+    #[arg(long)]
+    vectors: bool,
+    /// The state whose eigenvector component is made real and positive (default: the largest).
+    #[arg(long, value_name = "STATE", requires = "vectors")]
+    phase: Option<String>,
+}
+
+impl VectorArgs {
+    fn choice(&self, system: &System, v: f64) -> Result<modes::Vectors> {
+        if !self.vectors {
+            return Ok(modes::Vectors::None);
+        }
+        let k = self.phase.as_deref().map(|s| modes::state_index(system, v, s)).transpose()?;
+        Ok(modes::Vectors::Phase(k))
+    }
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// List the models: coordinates, speeds, inputs, parameters.
@@ -105,6 +125,8 @@ enum Command {
         /// Speeds START:STOP:COUNT (COUNT values, both ends included).
         #[arg(long, allow_hyphen_values = true)]
         speeds: String,
+        #[command(flatten)]
+        vectors: VectorArgs,
     },
     /// Eigenvalues at one speed against a parameter (or a nominal speed such as `u9`).
     Sweep {
@@ -116,6 +138,8 @@ enum Command {
         /// NAME=START:STOP:COUNT.
         #[arg(long, allow_hyphen_values = true)]
         vary: String,
+        #[command(flatten)]
+        vectors: VectorArgs,
     },
     /// Bifurcation, weave and capsize speeds.
     CriticalSpeeds {
@@ -265,17 +289,20 @@ fn run(cli: Cli) -> Result<()> {
                 }
             }
         }
-        Command::Eig { common, speeds } => {
+        Command::Eig { common, speeds, vectors } => {
             let system = common.system()?;
-            let sweep = modes::speed_sweep(&system, &modes::parse_range(&speeds)?)?;
+            let speeds = modes::parse_range(&speeds)?;
+            let choice = vectors.choice(&system, speeds.first().copied().unwrap_or(0.0))?;
+            let sweep = modes::speed_sweep(&system, &speeds, choice)?;
             print_sweep(&system, &sweep, "speeds", common.format);
         }
-        Command::Sweep { common, speed, vary } => {
+        Command::Sweep { common, speed, vary, vectors } => {
             let system = common.system()?;
             let (name, range) = vary.split_once('=').ok_or_else(|| {
                 anyhow::anyhow!("`--vary {vary}` must be NAME=START:STOP:COUNT, for example k9=0:200:21")
             })?;
-            let sweep = modes::parameter_sweep(&system, speed, name, &modes::parse_range(range)?)?;
+            let choice = vectors.choice(&system, speed)?;
+            let sweep = modes::parameter_sweep(&system, speed, name, &modes::parse_range(range)?, choice)?;
             print_sweep(&system, &sweep, "values", common.format);
         }
         Command::CriticalSpeeds { common, max_speed } => {
@@ -311,6 +338,18 @@ fn print_sweep(system: &System, sweep: &modes::Sweep, key: &str, format: Format)
         }
         obj.insert(key.into(), json!(sweep.values));
         obj.insert("eigenvalues".into(), Value::Array(eigs));
+        if !sweep.eigenvectors.is_empty() {
+            let pair = |z: &kane_runtime::Complex<f64>| json!([z.re, z.im]);
+            let vectors: Vec<Value> = sweep
+                .eigenvectors
+                .iter()
+                .map(|step| {
+                    json!(step.iter().map(|v| v.iter().map(pair).collect::<Vec<_>>()).collect::<Vec<_>>())
+                })
+                .collect();
+            obj.insert("states".into(), json!(sweep.states));
+            obj.insert("eigenvectors".into(), Value::Array(vectors));
+        }
         print_json(&Value::Object(obj));
         return;
     }
