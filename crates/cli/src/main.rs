@@ -112,11 +112,14 @@ enum Command {
         #[command(flatten)]
         common: Common,
         /// Forward speed [m/s].
-        #[arg(long, allow_hyphen_values = true)]
-        speed: f64,
+        #[arg(long, allow_hyphen_values = true, required_unless_present = "canonical")]
+        speed: Option<f64>,
         /// Keep every independent state (contact position, yaw, wheel angles, forward speed).
-        #[arg(long)]
+        #[arg(long, conflicts_with = "canonical")]
         full: bool,
+        /// Print the benchmark canonical matrices M, C1, K0, K2 instead (two-degree-of-freedom models).
+        #[arg(long)]
+        canonical: bool,
     },
     /// Eigenvalues of the linear model against speed.
     Eig {
@@ -260,8 +263,28 @@ fn run(cli: Cli) -> Result<()> {
                 t.print(common.format == Format::Csv);
             }
         }
-        Command::Linearize { common, speed, full } => {
+        Command::Linearize { common, canonical: true, .. } => {
             let system = common.system()?;
+            let c = linear::canonical(&system)?;
+            let mats = [("M", &c.m), ("C1", &c.c1), ("K0", &c.k0), ("K2", &c.k2)];
+            if common.format == Format::Json {
+                print_json(&Value::Object(
+                    mats.iter().map(|(n, m)| (n.to_string(), matrix_json(m))).collect(),
+                ));
+            } else {
+                let names = ["roll", "steer"];
+                let mut t = Table::new(&["matrix", "row", "roll", "steer"]);
+                for (n, m) in mats {
+                    for (i, row) in names.iter().enumerate() {
+                        t.row(vec![n.into(), row.to_string(), number(m[(i, 0)]), number(m[(i, 1)])]);
+                    }
+                }
+                t.print(common.format == Format::Csv);
+            }
+        }
+        Command::Linearize { common, speed, full, .. } => {
+            let system = common.system()?;
+            let speed = speed.expect("clap requires --speed unless --canonical is given");
             let lin = if full {
                 linear::linearize_full(&system, speed, &[])?
             } else {
@@ -282,7 +305,7 @@ fn run(cli: Cli) -> Result<()> {
                     let mut t = Table::owned(header);
                     for (i, s) in lin.states.iter().enumerate() {
                         let mut row = vec![s.clone()];
-                        row.extend((0..m.ncols()).map(|j| format!("{:.12e}", m[(i, j)])));
+                        row.extend((0..m.ncols()).map(|j| number(m[(i, j)])));
                         t.row(row);
                     }
                     t.print(csv);
@@ -321,6 +344,15 @@ fn run(cli: Cli) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// A number for a table: every digit that matters, zero as `0`.
+fn number(x: f64) -> String {
+    if x == 0.0 {
+        "0".to_string()
+    } else {
+        format!("{x:.15e}")
+    }
 }
 
 /// Print a sweep: JSON `{"model", key: [...], "eigenvalues": [[[re, im], ...], ...]}` or a table.

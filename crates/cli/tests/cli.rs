@@ -127,3 +127,13 @@ fn params_shows_a_set_in_moore_form() {
     assert_eq!(v["parameters"]["rr"], 0.3);
     assert!(v["source"].as_str().unwrap().contains("Meijaard"));
 }
+
+#[test]
+fn linearize_canonical_gives_the_benchmark_matrices() {
+    let v = json(&["linearize", "--canonical", "--format", "json"]);
+    // Meijaard et al. 2007, section 5.3.
+    assert!((v["M"][0][0].as_f64().unwrap() - 80.81722).abs() < 1e-10);
+    assert!((v["C1"][0][1].as_f64().unwrap() - 33.86641391492494).abs() < 1e-10);
+    assert!((v["K0"][1][1].as_f64().unwrap() + 0.80329488458618).abs() < 1e-12);
+    assert!((v["K2"][0][1].as_f64().unwrap() - 76.59734589573222).abs() < 1e-10);
+}

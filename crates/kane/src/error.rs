@@ -15,20 +15,21 @@ pub enum MechanicsError {
     #[error("point `{0}` has no velocity in frame `{1}`: set it or locate the point from one that has")]
     NoVelocity(String, String),
     /// A velocity constraint is not linear in the speeds.
-    #[error("velocity constraint {index} is not linear in the speeds: its coefficient of `{speed}` depends on `{other}`")]
+    #[error("{constraint} is not linear in the speeds: its coefficient of `{speed}` depends on `{other}`")]
     NonlinearConstraint {
-        /// Constraint number (0-based, in the order given).
-        index: usize,
+        /// Which constraint: `nonholonomic constraint 2` (counted from 1 in the order given) or
+        /// `the time derivative of holonomic constraint 1`.
+        constraint: String,
         /// The speed whose coefficient is not a function of the coordinates only.
         speed: String,
         /// The speed it depends on.
         other: String,
     },
     /// A velocity constraint has a part that does not vanish with the speeds.
-    #[error("velocity constraint {index} is not of the form B(q) u = 0: `{remainder}` does not vanish with the speeds")]
+    #[error("{constraint} is not of the form B(q) u = 0: `{remainder}` does not vanish with the speeds")]
     AffineConstraint {
-        /// Constraint number (0-based, in the order given).
-        index: usize,
+        /// Which constraint (as for `NonlinearConstraint`).
+        constraint: String,
         /// The offending remainder.
         remainder: String,
     },

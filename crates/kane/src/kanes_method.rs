@@ -203,12 +203,20 @@ impl KanesMethod {
         let zero_speeds: Vec<(Expr, Expr)> = self.speeds.iter().map(|&u| (u, Expr::zero())).collect();
         let mut constraint_matrix = Vec::with_capacity(nc);
         let mut constraint_bias = Vec::with_capacity(nc);
+        let nh = self.holonomic.len();
+        let describe = |index: usize| {
+            if index < nh {
+                format!("the time derivative of holonomic constraint {}", index + 1)
+            } else {
+                format!("nonholonomic constraint {}", index - nh + 1)
+            }
+        };
         for (index, &c) in rows.iter().enumerate() {
             let row: Vec<Expr> = self.speeds.iter().map(|&u| c.diff(u)).collect();
             for (j, coef) in row.iter().enumerate() {
                 if let Some(&other) = self.speeds.iter().find(|&&u| coef.depends_on(u)) {
                     return Err(MechanicsError::NonlinearConstraint {
-                        index,
+                        constraint: describe(index),
                         speed: name_of(self.speeds[j]),
                         other: name_of(other),
                     });
@@ -216,7 +224,10 @@ impl KanesMethod {
             }
             let remainder = c.subs(&zero_speeds);
             if !remainder.is_zero() {
-                return Err(MechanicsError::AffineConstraint { index, remainder: remainder.to_string() });
+                return Err(MechanicsError::AffineConstraint {
+                    constraint: describe(index),
+                    remainder: remainder.to_string(),
+                });
             }
             constraint_bias.push(drop_udot.apply(kde.apply(c.dt())));
             constraint_matrix.push(row);

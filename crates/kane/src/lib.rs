@@ -19,6 +19,30 @@
 //! let value = v2.eval(&[(l, 2.0), (q, 0.3), (q.dt(), 1.5)]);
 //! assert!((value - 9.0).abs() < 1e-12);
 //! ```
+//!
+//! On top of it, the mechanics vocabulary of SymPy: [`ReferenceFrame`], [`Vector`], [`Point`],
+//! [`RigidBody`], [`Load`] and [`KanesMethod`], which derives `M(q) u' = F(q, u, r)` together with the
+//! velocity and holonomic constraints (see [`EquationSet`]). A pendulum: a point mass on a massless
+//! rod of length `l`, swinging about `n3` with gravity along `n1`.
+//!
+//! ```
+//! use kane::{Expr, KanesMethod, Load, Particle, Point, ReferenceFrame, Vector};
+//!
+//! let (q, u) = (Expr::dynamic("q"), Expr::dynamic("u"));
+//! let (m, l, g) = (Expr::constant("m"), Expr::constant("l"), Expr::constant("g"));
+//! let n = ReferenceFrame::new("N");
+//! let b = ReferenceFrame::new("B").orient_simple(n, 3, q);
+//! let pivot = Point::new("O");
+//! pivot.set_vel(n, Vector::zero());
+//! let bob = pivot.locate_new("P", l * b.x());
+//! let mut kane = KanesMethod::new(n);
+//! kane.coordinates(&[q], &[]).speeds(&[u], &[]).kinematic(q, u);
+//! kane.particle(Particle::new("bob", bob, m)).load(Load::Force(bob, m * g * n.x()));
+//! kane.parameters(&[m, l, g]);
+//! let eqs = kane.equations().unwrap();
+//! assert_eq!(eqs.mass_matrix[0][0].to_string(), "m*l^2");
+//! assert_eq!(eqs.forcing[0].to_string(), "-m*l*g*sin(q)");
+//! ```
 #![warn(missing_docs)]
 
 mod arena;

@@ -17,7 +17,8 @@ fn write_term(a: &Arena, t: &Term, parent: u8, right: bool, out: &mut String) {
         }
         Term::Lit(n) => (if n.as_int().is_some() { POWER + 1 } else { PRODUCT }, n.to_string()),
         Term::Sym(s) => (POWER + 1, a.symbols[s.0 as usize].name.clone()),
-        Term::Neg(x) => (UNARY, format!("-{}", sub(a, x, UNARY, false))),
+        // -(a*b) = (-a)*b, so a product needs no brackets after a minus sign.
+        Term::Neg(x) => (UNARY, format!("-{}", sub(a, x, PRODUCT, false))),
         Term::Add(x, y) => (SUM, format!("{} + {}", sub(a, x, SUM, false), sub(a, y, SUM, false))),
         Term::Sub(x, y) => (SUM, format!("{} - {}", sub(a, x, SUM, false), sub(a, y, SUM, true))),
         Term::Mul(x, y) => (PRODUCT, format!("{}*{}", sub(a, x, PRODUCT, false), sub(a, y, PRODUCT, false))),

@@ -118,7 +118,7 @@ fn construction_order_does_not_matter() {
 fn rationals_fold_exactly() {
     check(|| Expr::rational(1, 3) + Expr::rational(1, 6), "1/2");
     check(|| Expr::rational(2, 4), "1/2");
-    check(|| Expr::rational(3, -6), "-(1/2)");
+    check(|| Expr::rational(3, -6), "-1/2");
     check(|| 2 * Expr::rational(1, 2), "1");
     check(|| Expr::int(4) * Expr::rational(1, 8) * x(), "1/2*x");
     check(|| Expr::int(2) / Expr::int(6), "1/3");
@@ -187,7 +187,7 @@ fn negative_powers_print_as_quotients() {
     check(|| x().recip(), "1/x");
     check(|| x().powi(-2), "1/x^2");
     check(|| y() / (x() * z()), "y/(x*z)");
-    check(|| -2 * x() / y(), "-(2*x/y)");
+    check(|| -2 * x() / y(), "-2*x/y");
 }
 
 #[test]
@@ -265,7 +265,7 @@ fn numeric_coefficients_distribute_only_over_a_lone_sum() {
 fn negated_sums_and_products() {
     // The printer brackets whatever a unary minus applies to unless it binds tighter than a product.
     check(|| -(x() + y()), "-x - y");
-    check(|| -(x() * y()), "-(x*y)");
+    check(|| -(x() * y()), "-x*y");
     check(|| -(-x()), "x");
     check(|| x() * (-1 - y()), "x*(-1 - y)");
     check(|| y() - x(), "y - x");
@@ -356,7 +356,7 @@ fn float_zero_is_zero() {
 #[test]
 fn non_finite_float_results_are_not_folded() {
     check(|| Expr::float(1000.0).exp(), "exp(1000.0)");
-    check(|| Expr::float(-1.0).ln(), "ln(-(1.0))");
+    check(|| Expr::float(-1.0).ln(), "ln(-1.0)");
 }
 
 #[test]
@@ -461,7 +461,7 @@ fn partial_derivatives() {
     check(|| (a() * x().powi(3)).diff(x()), "3*x^2*a");
     check(|| x().atan().diff(x()), "1/(1 + x^2)");
     check(|| x().asin().diff(x()), "1/(1 - x^2)^(1/2)");
-    check(|| x().acos().diff(x()), "-(1/(1 - x^2)^(1/2))");
+    check(|| x().acos().diff(x()), "-1/(1 - x^2)^(1/2)");
     check(|| x().pow(y()).diff(y()), "x^(y)*ln(x)");
     check(|| x().pow(y()).diff(x()), "y*x^(y)/x");
     check(|| (x().sin() * y()).diff(z()), "0");

@@ -595,8 +595,12 @@ fn error_constraint_product_of_speeds() {
             kane.speeds(&u, &[u[1]]).nonholonomic(u[0] * u[1]);
             kane
         },
-        MechanicsError::NonlinearConstraint { index: 0, speed: "u1".into(), other: "u2".into() },
-        "velocity constraint 0 is not linear in the speeds: its coefficient of `u1` depends on `u2`",
+        MechanicsError::NonlinearConstraint {
+            constraint: "nonholonomic constraint 1".into(),
+            speed: "u1".into(),
+            other: "u2".into(),
+        },
+        "nonholonomic constraint 1 is not linear in the speeds: its coefficient of `u1` depends on `u2`",
     );
 }
 
@@ -609,8 +613,12 @@ fn error_constraint_square_of_a_coordinate_rate() {
             kane.speeds(&u, &[u[2]]).nonholonomic(q[0].dt().powi(2) + u[2]);
             kane
         },
-        MechanicsError::NonlinearConstraint { index: 0, speed: "u1".into(), other: "u1".into() },
-        "velocity constraint 0 is not linear in the speeds: its coefficient of `u1` depends on `u1`",
+        MechanicsError::NonlinearConstraint {
+            constraint: "nonholonomic constraint 1".into(),
+            speed: "u1".into(),
+            other: "u1".into(),
+        },
+        "nonholonomic constraint 1 is not linear in the speeds: its coefficient of `u1` depends on `u1`",
     );
 }
 
@@ -622,8 +630,12 @@ fn error_names_the_second_constraint() {
             kane.speeds(&u, &[u[1], u[2]]).nonholonomic(u[0] - u[1]).nonholonomic(u[2] * u[0].sin());
             kane
         },
-        MechanicsError::NonlinearConstraint { index: 1, speed: "u1".into(), other: "u1".into() },
-        "velocity constraint 1 is not linear in the speeds: its coefficient of `u1` depends on `u1`",
+        MechanicsError::NonlinearConstraint {
+            constraint: "nonholonomic constraint 2".into(),
+            speed: "u1".into(),
+            other: "u1".into(),
+        },
+        "nonholonomic constraint 2 is not linear in the speeds: its coefficient of `u1` depends on `u1`",
     );
 }
 
@@ -635,8 +647,11 @@ fn error_constraint_not_vanishing_with_the_speeds() {
             kane.speeds(&u, &[u[0]]).nonholonomic(u[0] + q[1]);
             kane
         },
-        MechanicsError::AffineConstraint { index: 0, remainder: "q2".into() },
-        "velocity constraint 0 is not of the form B(q) u = 0: `q2` does not vanish with the speeds",
+        MechanicsError::AffineConstraint {
+            constraint: "nonholonomic constraint 1".into(),
+            remainder: "q2".into(),
+        },
+        "nonholonomic constraint 1 is not of the form B(q) u = 0: `q2` does not vanish with the speeds",
     );
 }
 
