@@ -137,3 +137,24 @@ fn linearize_canonical_gives_the_benchmark_matrices() {
     assert!((v["K0"][1][1].as_f64().unwrap() + 0.80329488458618).abs() < 1e-12);
     assert!((v["K2"][0][1].as_f64().unwrap() - 76.59734589573222).abs() < 1e-10);
 }
+
+#[test]
+fn params_accepts_a_bicycleparameters_text_file() {
+    // The benchmark bicycle in the BicycleParameters text form (BenchmarkBenchmark.txt, with the
+    // uncertainty notation), which must give the same critical speeds as the built-in set.
+    let text = "w = 1.02+/-0.01\nc = 0.08\nlam = 0.314159265358979323846\ng = 9.81\nrR = 0.3\nmR = 2.0\n\
+                IRxx = 0.0603\nIRyy = 0.12\nxB = 0.3\nzB = -0.9\nmB = 85.0\nIBxx = 9.2\nIByy = 11.0\n\
+                IBzz = 2.8\nIBxz = 2.4\nxH = 0.9\nzH = -0.7\nmH = 4.0\nIHxx = 0.05892\nIHyy = 0.06\n\
+                IHzz = 0.00708\nIHxz = -0.00756\nrF = 0.35\nmF = 3.0\nIFxx = 0.1405\nIFyy = 0.28\n";
+    let path = std::env::temp_dir().join(format!("bicycle-cli-test-{}.txt", std::process::id()));
+    std::fs::write(&path, text).unwrap();
+    let file = path.to_str().unwrap();
+    let from_file = json(&["critical-speeds", "--params", file, "--format", "json"]);
+    let builtin = json(&["critical-speeds", "--format", "json"]);
+    let (a, b) = (from_file["weave"].as_f64().unwrap(), builtin["weave"].as_f64().unwrap());
+    assert!((a - b).abs() < 1e-12, "weave speed from the file {a} vs built-in {b}");
+    // A typo in the file is reported with the file and line.
+    std::fs::write(&path, text.replace("mB = 85.0", "mB = 85.o")).unwrap();
+    check_error(&["critical-speeds", "--params", file], "line 11");
+    std::fs::remove_file(&path).unwrap();
+}
