@@ -15,6 +15,8 @@ pub const NP: usize = 26usize;
 pub const NC: usize = 5usize;
 /// Number of holonomic constraints.
 pub const NH: usize = 1usize;
+/// Number of named outputs.
+pub const NO: usize = 2usize;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "whipple",
@@ -209,6 +211,16 @@ pub static INFO: ModelInfo = ModelInfo {
     ],
     dependent_coordinates: &[4usize],
     dependent_speeds: &[0usize, 1usize, 2usize, 4usize, 7usize],
+    outputs: &[
+        Var {
+            name: "kinetic_energy",
+            doc: "kinetic energy of all bodies [J]",
+        },
+        Var {
+            name: "potential_energy",
+            doc: "gravitational potential energy above the ground plane [J]",
+        },
+    ],
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
@@ -217,6 +229,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("constraint_matrix", 153usize),
         ("constraint_bias", 438usize),
         ("state_terms", 1832usize),
+        ("outputs", 600usize),
         ("holonomic", 32usize),
         ("holonomic_jacobian", 91usize),
         ("dynamics_jacobian", 6659usize),
@@ -1922,6 +1935,212 @@ pub fn state_terms(
         + x3
             * (u4 * (x6 * (x55 - x62 + rf * (x8 * x289 - x287)) + u5 * x5 * x277)
                 + u4 * (x60 - x144 - u4 * x40)) + u7 * d3 * x283;
+}
+/// The named outputs of `INFO.outputs` at a state. 600 operations.
+#[inline(never)]
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
+    let q3 = q[2usize];
+    let q4 = q[3usize];
+    let q5 = q[4usize];
+    let q7 = q[6usize];
+    let u1 = u[0usize];
+    let u2 = u[1usize];
+    let u3 = u[2usize];
+    let u4 = u[3usize];
+    let u5 = u[4usize];
+    let u6 = u[5usize];
+    let u7 = u[6usize];
+    let u8 = u[7usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic22 = p[14usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie22 = p[20usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let x0 = q3.cos();
+    let x1 = q3.sin();
+    let x2 = q4.cos();
+    let x3 = q4.sin();
+    let x4 = q5.cos();
+    let x5 = q5.sin();
+    let x6 = q7.cos();
+    let x7 = q7.sin();
+    let x8 = x2 * x7 + x3 * x5 * x6;
+    let x9 = x3 * x7 - x2 * x5 * x6;
+    let x10 = x2 * x6;
+    let x11 = x3 * x5 * x7;
+    let x12 = x3 * x6 + x2 * x5 * x7;
+    let x13 = d2 * x5;
+    let x14 = d3 * x8;
+    let x15 = d1 * x5;
+    let x16 = d2 * x4;
+    let x17 = d3 * x6;
+    let x18 = l1 * x4;
+    let x19 = l2 * x5;
+    let x20 = x18 + x19;
+    let x21 = l2 * x4;
+    let x22 = l1 * x5;
+    let x23 = x21 - x22;
+    let x24 = rr - x21 + x22;
+    let x25 = -x18 - x19;
+    let x26 = rr.powi(2i32) * md;
+    let x27 = d2 + l4;
+    let x28 = d3 + l3;
+    let x29 = x4 * x27;
+    let x30 = x5 * x27;
+    let x31 = -d1 - x17;
+    let x32 = d3 * x3 * x7;
+    let x33 = x16 + x5 * x31;
+    let x34 = x4 * x31 - x13;
+    let x35 = ic31 * x5;
+    let x36 = ic31 * x4;
+    let x37 = ie11 * x9;
+    let x38 = ie31 * x2 * x4;
+    let x39 = x37 + x38;
+    let x40 = ie22 * x12;
+    let x41 = ie31 * x9;
+    let x42 = ie33 * x2 * x4;
+    let x43 = ie11 * x4 * x6;
+    let x44 = ie31 * x5;
+    let x45 = ie31 * x4 * x6;
+    let x46 = if22 * x12;
+    let x47 = mc + md + me + mf;
+    let x48 = x36 - ic11 * x5;
+    let x49 = x21 - rr - x22;
+    let x50 = x29 - rr - x15;
+    let x51 = x3 * x50 - x14 - l3 * x8;
+    let x52 = d1 + x6 * x28;
+    let x53 = x30 + x4 * x52;
+    let x54 = x16 - rr - x15;
+    let x55 = x3 * x54 - x14;
+    let x56 = d1 + x17;
+    let x57 = x13 + x4 * x56;
+    let x58 = rr + x5 * x52 + x4 * (-d2 - l4);
+    let x59 = x3 * x7 * x28;
+    let x60 = x2 * x58;
+    let x61 = rr - x16 + x5 * x56;
+    let x62 = x2 * x61;
+    let x63 = mc * x24;
+    let x64 = rr * md;
+    let x65 = x6 * (-d3 - l3) - d1;
+    let x66 = x29 + x5 * x65;
+    let x67 = x4 * x65 - x30;
+    let x68 = x3 * x5 * x7 * x28;
+    let x69 = x2 * x6 * x28;
+    let x70 = x2 * (ic33 * x4 - x35);
+    let x71 = ie33 + if11;
+    let x72 = ie22 + if22;
+    out[0usize] = 0.5 * (u1.powi(2i32) * x47) + 0.5 * (u2.powi(2i32) * x47)
+        + 0.5 * (u6.powi(2i32) * id22) + 0.5 * (u8.powi(2i32) * if22)
+        + u3
+            * (u6 * id22 * x3 + u8 * if22 * x12
+                + u1
+                    * (mc * (x0 * x3 * x49 - x1 * x20) - rr * md * x0 * x3
+                        + me * (x0 * x51 - x1 * x53) + mf * (x0 * x55 - x1 * x57))
+                + u2
+                    * (mc * (x0 * x20 + x1 * x3 * x49) - rr * md * x1 * x3
+                        + me * (x1 * x51 + x0 * x53) + mf * (x1 * x55 + x0 * x57))
+                + 0.5
+                    * (u3
+                        * (x9 * x39 + ie22 * x12.powi(2i32) + if11 * x9.powi(2i32)
+                            + if22 * x12.powi(2i32)
+                            + x2
+                                * (x4 * (x41 + x42 + if11 * x2 * x4 + x70) - x2 * x5 * x48
+                                    + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x26)
+                            + mc * (x20.powi(2i32) + x3.powi(2i32) * x49.powi(2i32))
+                            + me * (x51.powi(2i32) + x53.powi(2i32))
+                            + mf * (x55.powi(2i32) + x57.powi(2i32))))
+                + u4
+                    * (mc * x2 * x20 * x24
+                        + x4
+                            * (x6 * x39 + x2 * x48 + if11 * (x2 * x5 + x6 * x9)
+                                + x7 * (-x40 - x46)) + x5 * (x41 + x42 + x70)
+                        + me * (x2 * x53 * x58 - x3 * x7 * x28 * x53)
+                        + mf * (x2 * x57 * x61 - d3 * x3 * x7 * x57))
+                + u5
+                    * (x3 * (ic22 + id22) + x6 * (x40 + x46)
+                        + x7 * (x37 + x38 + if11 * x9)
+                        + mc * (x3 * x23 * x49 - x3 * x20 * x25)
+                        + me * (x51 * x66 - x3 * x53 * x67)
+                        + mf * (x33 * x55 - x3 * x34 * x57))
+                + u7
+                    * (x41 + x2 * x4 * x71
+                        + me
+                            * (x7 * (-(x4 * x28 * x51) - x3 * x5 * x28 * x53)
+                                + x2 * x6 * x28 * x53)
+                        + d3 * mf
+                            * (x7 * (-(x4 * x55) - x3 * x5 * x57) + x2 * x6 * x57)))
+        + u5
+            * (u6 * id22 + u8 * if22 * x6
+                + u1
+                    * (mc * (x0 * x23 + x1 * x3 * x25) + mf * (x0 * x33 + x1 * x3 * x34)
+                        + me * (x0 * x66 + x1 * x3 * x67))
+                + u2
+                    * (mc * (x1 * x23 - x0 * x3 * x25) + mf * (x1 * x33 - x0 * x3 * x34)
+                        + me * (x1 * x66 - x0 * x3 * x67))
+                + u4
+                    * (x7 * (x43 + x44 + x4 * x6 * (if11 - ie22 - if22) + d3 * mf * x34)
+                        + me * x7 * x28 * x67)
+                + 0.5
+                    * (u5
+                        * (ic22 + id22 + mc * (x23.powi(2i32) + x25.powi(2i32))
+                            + mf * (x33.powi(2i32) + x34.powi(2i32))
+                            + x6.powi(2i32) * x72 + x7.powi(2i32) * (ie11 + if11)
+                            + me * (x66.powi(2i32) + x67.powi(2i32))))
+                + u7
+                    * (ie31 * x7 + me * x7 * (x5 * x28 * x67 - x4 * x28 * x66)
+                        + d3 * mf * x7 * (x5 * x34 - x4 * x33)))
+        + u4
+            * (u1
+                * (x1 * x2 * (-x63 - x64) + me * x1 * (x59 - x60)
+                    + mf * x1 * (x32 - x62))
+                + u2
+                    * (x0 * x2 * (x63 + x64) + me * x0 * (x60 - x59)
+                        + mf * x0 * (x62 - x32))
+                + 0.5
+                    * (u4
+                        * (id11 + mc * x24.powi(2i32) + x26
+                            + x4
+                                * (ic11 * x4 + x35 + x6 * (x43 + x44)
+                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x72))
+                            + x5 * (x36 + ic33 * x5 + x45 + ie33 * x5 + if11 * x5)
+                            + me * (x7.powi(2i32) * x28.powi(2i32) + x58.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x61.powi(2i32))))
+                + u7
+                    * (x45 + x5 * x71
+                        + me * (x6 * x28 * x58 + x5 * x7.powi(2i32) * x28.powi(2i32))
+                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x61))
+                - u8 * if22 * x4 * x7)
+        + u7
+            * (0.5 * (u7 * (ie33 + if11 + me * x28.powi(2i32) + d3.powi(2i32) * mf))
+                + u1
+                    * (me * (x1 * (x68 - x69) - x0 * x4 * x7 * x28)
+                        + d3 * mf * (x1 * (x11 - x10) - x0 * x4 * x7))
+                + u2
+                    * (me * (x0 * (x69 - x68) - x1 * x4 * x7 * x28)
+                        + d3 * mf * (x0 * (x10 - x11) - x1 * x4 * x7)));
+    out[1usize] = g
+        * (rr * md * x2 - mc * x2 * x49 - me * (x9 * x28 + x2 * x50)
+            - mf * (d3 * x9 + x2 * x54));
 }
 /// Holonomic constraint residuals `f_h(q)`. 32 operations.
 #[inline(never)]
@@ -4889,6 +5108,16 @@ impl Model for Whipple {
             bias
                 .try_into()
                 .expect(concat!("`", stringify!(bias), "` has the model's length")),
+        )
+    }
+    fn outputs(&self, q: &[f64], u: &[f64], p: &[f64], out: &mut [f64]) {
+        outputs(
+            q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
+            u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
+            p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
+            out
+                .try_into()
+                .expect(concat!("`", stringify!(out), "` has the model's length")),
         )
     }
     fn holonomic(&self, q: &[f64], p: &[f64], fh: &mut [f64]) {

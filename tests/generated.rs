@@ -61,6 +61,7 @@ fn whipple_functions_equal_the_interpreter_at_random_states() {
         ("forcing", eqs.forcing.clone()),
         ("constraint_matrix", flat(&eqs.constraint_matrix)),
         ("constraint_bias", eqs.constraint_bias.clone()),
+        ("outputs", model.outputs.iter().map(|o| o.2).collect()),
         ("holonomic", eqs.holonomic.clone()),
         ("holonomic_jacobian", flat(&eqs.holonomic_jacobian())),
         ("dynamics_jacobian", [flat(&rq), flat(&ru), flat(&rr)].concat()),
@@ -120,6 +121,7 @@ fn whipple_functions_equal_the_interpreter_at_random_states() {
                 "forcing" => w.forcing(q, u, r, &p, &mut got),
                 "constraint_matrix" => w.constraint_matrix(q, &p, &mut got),
                 "constraint_bias" => w.constraint_bias(q, u, &p, &mut got),
+                "outputs" => w.outputs(q, u, &p, &mut got),
                 "holonomic" => w.holonomic(q, &p, &mut got),
                 "holonomic_jacobian" => w.holonomic_jacobian(q, &p, &mut got),
                 "dynamics_jacobian" => {

@@ -241,6 +241,30 @@ impl Whipple {
         }
     }
 
+    /// Gravitational potential energy of the bodies relative to the ground plane (`n3` points down,
+    /// so a mass centre's height is `-r . n3`).
+    pub fn potential_energy(&self) -> Expr {
+        let (origin, n) = (self.points.origin, self.frames.n);
+        let g = Expr::constant("g");
+        Expr::sum(self.bodies.iter().map(|b| {
+            let depth =
+                b.mass_center.pos_from(origin).and_then(|r| Ok(r.dot(&n.z())?)).expect("related points");
+            -(b.mass * g * depth)
+        }))
+    }
+
+    /// The energies as named outputs, for conservation checks and simulation reports.
+    pub fn energy_outputs(&self, equations: &kane::EquationSet) -> Vec<(String, String, Expr)> {
+        vec![
+            ("kinetic_energy".into(), "kinetic energy of all bodies [J]".into(), equations.kinetic_energy()),
+            (
+                "potential_energy".into(),
+                "gravitational potential energy above the ground plane [J]".into(),
+                self.potential_energy(),
+            ),
+        ]
+    }
+
     /// Kane's method set up for this bicycle (extensions add to it before deriving).
     pub fn kanes_method(&self) -> KanesMethod {
         let q = self.q;
@@ -286,6 +310,7 @@ pub fn model() -> ModelDescription {
         name: "whipple",
         doc: "The Carvallo-Whipple bicycle in Moore's (2012) formulation: four rigid bodies, knife-edge wheels rolling without slip.",
         source: "models/src/whipple.rs",
+        outputs: w.energy_outputs(&equations),
         equations,
         docs,
     }

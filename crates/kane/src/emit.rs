@@ -26,6 +26,9 @@ pub struct ModelDescription {
     pub equations: EquationSet,
     /// Doc line for each coordinate, speed, input and parameter, by name.
     pub docs: Vec<(String, String)>,
+    /// Named scalar outputs of the state `(name, doc, expression of q, u and parameters)`, such as the
+    /// energies (see [`EquationSet::kinetic_energy`]).
+    pub outputs: Vec<(String, String, Expr)>,
 }
 
 /// One input array of a generated function.
@@ -327,7 +330,7 @@ fn term_tokens(
     }
 }
 
-fn functions(eqs: &EquationSet) -> Vec<Function> {
+fn functions(eqs: &EquationSet, outputs: &[(String, String, Expr)]) -> Vec<Function> {
     use Arg::*;
     let (kq, ku) = eqs.kinematics_jacobian();
     let (rq, ru, rr) = eqs.dynamics_jacobian();
@@ -386,6 +389,12 @@ fn functions(eqs: &EquationSet) -> Vec<Function> {
                 o("b", flatten(&eqs.constraint_matrix)),
                 o("bias", eqs.constraint_bias.clone()),
             ],
+        ),
+        f(
+            "outputs",
+            "The named outputs of `INFO.outputs` at a state.",
+            vec![Q, U, P],
+            vec![o("out", outputs.iter().map(|o| o.2).collect())],
         ),
         f(
             "holonomic",
@@ -456,7 +465,7 @@ pub fn emit_model(model: &ModelDescription) -> String {
     let mut items = TokenStream::new();
     let mut counts = Vec::new();
     let mut trait_methods = TokenStream::new();
-    for f in functions(eqs) {
+    for f in functions(eqs, &model.outputs) {
         let (body, ops) = emit_function(&f, &table);
         counts.push((f.name, ops));
         let name = format_ident!("{}", f.name);
@@ -497,6 +506,8 @@ pub fn emit_model(model: &ModelDescription) -> String {
     let index_list = |idx: &[usize]| quote!(&[#(#idx),*]);
     let dep_q = index_list(&eqs.dependent_coordinates);
     let dep_u = index_list(&eqs.dependent_speeds);
+    let output_vars = model.outputs.iter().map(|(name, doc, _)| quote!(Var { name: #name, doc: #doc }));
+    let no = model.outputs.len();
     let (coords, speeds, inputs, params) = (
         var_list(&eqs.coordinates, &docs),
         var_list(&eqs.speeds, &docs),
@@ -521,6 +532,8 @@ pub fn emit_model(model: &ModelDescription) -> String {
         pub const NC: usize = #nc;
         /// Number of holonomic constraints.
         pub const NH: usize = #nh;
+        /// Number of named outputs.
+        pub const NO: usize = #no;
 
         /// Names, documentation and sizes of the model.
         pub static INFO: ModelInfo = ModelInfo {
@@ -532,6 +545,7 @@ pub fn emit_model(model: &ModelDescription) -> String {
             parameters: #params,
             dependent_coordinates: #dep_q,
             dependent_speeds: #dep_u,
+            outputs: &[#(#output_vars),*],
             operation_counts: &[#(#count_items),*],
         };
 

@@ -373,6 +373,15 @@ impl EquationSet {
         }
     }
 
+    /// Kinetic energy `u^T M(q) u / 2` (exact: velocities are linear in the speeds).
+    pub fn kinetic_energy(&self) -> Expr {
+        let n = self.speeds.len();
+        let terms = (0..n).flat_map(|r| (0..n).map(move |s| (r, s)));
+        let twice: Expr =
+            Expr::sum(terms.map(|(r, s)| self.speeds[r] * self.mass_matrix[r][s] * self.speeds[s]));
+        Expr::rational(1, 2) * twice
+    }
+
     /// The symbols standing for the accelerations `u'` in the Jacobians.
     pub fn accelerations(&self) -> Vec<Expr> {
         self.speeds.iter().map(|u| u.dt()).collect()

@@ -40,6 +40,8 @@ pub struct ModelInfo {
     pub dependent_coordinates: &'static [usize],
     /// Indices (into `speeds`) of the dependent speeds, one per velocity constraint.
     pub dependent_speeds: &'static [usize],
+    /// Named scalar outputs of the state (energies, positions), as computed by [`Model::outputs`].
+    pub outputs: &'static [Var],
     /// Operation counts of the generated functions, by function name.
     pub operation_counts: &'static [(&'static str, usize)],
 }
@@ -68,6 +70,10 @@ impl ModelInfo {
     /// Number of velocity constraints.
     pub fn nc(&self) -> usize {
         self.dependent_speeds.len()
+    }
+    /// Index of an output by name.
+    pub fn output(&self, name: &str) -> Option<usize> {
+        self.outputs.iter().position(|v| v.name == name)
     }
     /// Index of a coordinate by name.
     pub fn coordinate(&self, name: &str) -> Option<usize> {
@@ -135,6 +141,11 @@ pub trait Model {
         self.forcing(q, u, r, p, f);
         self.constraint_matrix(q, p, b);
         self.constraint_bias(q, u, p, bias);
+    }
+
+    /// The named outputs of `ModelInfo::outputs` at a state (nothing for a model without outputs).
+    fn outputs(&self, q: &[f64], u: &[f64], p: &[f64], out: &mut [f64]) {
+        let _ = (q, u, p, out);
     }
 
     /// Holonomic constraint residuals `f_h(q)`, length `nh`.

@@ -182,6 +182,7 @@ mod tests {
             parameters: &PARAMETERS,
             dependent_coordinates: &[],
             dependent_speeds: &[],
+            outputs: &[],
             operation_counts: &[],
         };
         assert_eq!(sample().model_vector(&info), Ok(vec![0.3, 9.81]));

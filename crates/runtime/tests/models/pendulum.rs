@@ -25,6 +25,7 @@ static INFO: ModelInfo = ModelInfo {
     parameters: &[var("m", "mass (kg)"), var("g", "gravity (m/s^2)"), var("l", "rod length (m)")],
     dependent_coordinates: &[1],
     dependent_speeds: &[1],
+    outputs: &[],
     operation_counts: &[],
 };
 

@@ -33,6 +33,7 @@ static INFO: ModelInfo = ModelInfo {
     ],
     dependent_coordinates: &[],
     dependent_speeds: &[2],
+    outputs: &[],
     operation_counts: &[],
 };
 

@@ -1,0 +1,50 @@
+//! Physics check of the nonlinear Whipple model and the runtime together: the unforced bicycle
+//! conserves energy along a trajectory, and the integrated state stays on its constraint manifold.
+
+use bicycle::linear::upright;
+use bicycle::modes::linspace;
+use bicycle::System;
+use kane_runtime::{integrate, project, projected_state_derivative, OdeOptions, Workspace};
+
+#[test]
+fn unforced_whipple_conserves_energy_for_five_seconds() {
+    let system = System::new("whipple", "benchmark", &[]).unwrap();
+    let (model, p, info) = (system.model, system.p.clone(), system.info());
+    let nq = info.nq();
+    // 4.6 m/s (inside the stable speed range) with a 0.5 rad/s roll rate kick.
+    let (q0, mut u0) = upright(&system, 4.6, &[]).unwrap();
+    u0[info.speed("u4").unwrap()] = 0.5;
+    let mut x0: Vec<f64> = q0.iter().chain(&u0).copied().collect();
+    let mut ws = Workspace::new(model);
+    project(model, &mut x0, &p, &mut ws).unwrap();
+
+    let r = vec![0.0; info.nr()];
+    let times = linspace(0.0, 5.0, 101);
+    let options = OdeOptions { rtol: 1e-11, atol: 1e-12, ..OdeOptions::default() };
+    let rhs = |_t: f64, x: &[f64], dx: &mut [f64]| projected_state_derivative(model, x, &r, &p, &mut ws, dx);
+    let solution = integrate(rhs, &x0, &times, &options, None).unwrap();
+    assert_eq!(solution.t.len(), times.len(), "the bicycle did not fall over in 5 s");
+
+    let mut ws = Workspace::new(model);
+    let energy = |x: &[f64], ws: &mut Workspace| -> f64 {
+        let mut y = x.to_vec();
+        project(model, &mut y, &p, ws).unwrap();
+        let mut out = vec![0.0; info.outputs.len()];
+        model.outputs(&y[..nq], &y[nq..], &p, &mut out);
+        out.iter().sum()
+    };
+    let e0 = energy(&x0, &mut ws);
+    let mut fh = vec![0.0; info.nh()];
+    let mut roll_max: f64 = 0.0;
+    for (t, x) in solution.t.iter().zip(&solution.x) {
+        let drift = (energy(x, &mut ws) - e0).abs() / e0.abs();
+        // Measured: 2e-13 after 5 s with these tolerances.
+        assert!(drift < 1e-11, "energy drifted by {drift:e} (relative) at t = {t}");
+        // The integrated pitch itself stays on the manifold (measured: 2e-14 after 5 s).
+        model.holonomic(&x[..nq], &p, &mut fh);
+        assert!(fh[0].abs() < 1e-12, "holonomic residual {} at t = {t}", fh[0]);
+        roll_max = roll_max.max(x[info.coordinate("q4").unwrap()].abs());
+    }
+    // The motion is a real, decaying weave: the roll angle did move.
+    assert!(roll_max > 0.02, "the roll kick produced no motion ({roll_max})");
+}
