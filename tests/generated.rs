@@ -144,3 +144,55 @@ fn whipple_functions_equal_the_interpreter_at_random_states() {
         }
     }
 }
+
+/// The operation count in each generated function's doc comment is what its body executes: count
+/// arithmetic operators, negations and `f64` method calls in the parsed source of `generated/`.
+#[test]
+fn documented_operation_counts_are_what_the_code_executes() {
+    use syn::visit::Visit;
+    struct Ops(usize);
+    impl<'a> Visit<'a> for Ops {
+        fn visit_expr(&mut self, e: &'a syn::Expr) {
+            match e {
+                syn::Expr::Binary(_) => self.0 += 1,
+                syn::Expr::Unary(u) if matches!(u.op, syn::UnOp::Neg(_)) => self.0 += 1,
+                syn::Expr::MethodCall(_) => self.0 += 1,
+                _ => {}
+            }
+            syn::visit::visit_expr(self, e);
+        }
+    }
+    for (file, text) in models::generate_all() {
+        let parsed = syn::parse_file(&text).expect("generated code parses");
+        let mut checked = 0;
+        for item in parsed.items {
+            let syn::Item::Fn(f) = item else { continue };
+            let doc: String = f
+                .attrs
+                .iter()
+                .filter_map(|a| match &a.meta {
+                    syn::Meta::NameValue(nv) if nv.path.is_ident("doc") => match &nv.value {
+                        syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(s), .. }) => Some(s.value()),
+                        _ => None,
+                    },
+                    _ => None,
+                })
+                .collect();
+            let documented: usize = doc
+                .trim_end_matches(" operations.")
+                .rsplit(' ')
+                .next()
+                .and_then(|n| n.parse().ok())
+                .unwrap_or_else(|| panic!("{file}: `{}` has no operation count in its doc", f.sig.ident));
+            let mut ops = Ops(0);
+            ops.visit_block(&f.block);
+            assert_eq!(
+                ops.0, documented,
+                "{file}: `{}` executes {} operations but documents {documented}",
+                f.sig.ident, ops.0
+            );
+            checked += 1;
+        }
+        assert!(checked >= 10, "{file}: only {checked} functions checked");
+    }
+}
