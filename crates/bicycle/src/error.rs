@@ -46,6 +46,24 @@ pub enum BicycleError {
         /// The missing parameter.
         missing: &'static str,
     },
+    /// A value that must be finite (a speed, a sweep value) is not.
+    #[error("{name} must be a finite number, not {value}")]
+    NotFinite {
+        /// What the value is.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// An analysis failed at one value of a sweep.
+    #[error("at {variable} = {value}: {source}")]
+    AtSweepValue {
+        /// The swept variable.
+        variable: String,
+        /// The value at which it failed.
+        value: f64,
+        /// What went wrong there.
+        source: Box<BicycleError>,
+    },
     /// A range `START:STOP:COUNT` could not be read.
     #[error("`{input}` is not a range START:STOP:COUNT: {reason}")]
     BadRange {

@@ -13,6 +13,9 @@ pub fn upright(
     v: f64,
     extra: &[(String, f64)],
 ) -> Result<(Vec<f64>, Vec<f64>), BicycleError> {
+    if !v.is_finite() {
+        return Err(BicycleError::NotFinite { name: "the speed", value: v });
+    }
     let info = system.info();
     let mut q = vec![0.0; info.nq()];
     let mut u = vec![0.0; info.nu()];

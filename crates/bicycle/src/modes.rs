@@ -54,7 +54,11 @@ fn sweep(
     let mut states = Vec::new();
     let (mut raw_values, mut raw_vectors) = (Vec::with_capacity(values.len()), Vec::new());
     for &x in values {
-        let lin = at(x)?;
+        let lin = at(x).map_err(|e| BicycleError::AtSweepValue {
+            variable: variable.to_string(),
+            value: x,
+            source: Box::new(e),
+        })?;
         match vectors {
             Vectors::None => raw_values.push(eigenvalues(&lin.a)?),
             Vectors::Phase(k) => {
@@ -96,6 +100,9 @@ pub fn parse_range(input: &str) -> Result<Vec<f64>, BicycleError> {
     };
     let (start, stop) = (number(start)?, number(stop)?);
     let count: usize = count.trim().parse().map_err(|_| bad(&format!("`{count}` is not a whole number")))?;
+    if count == 0 {
+        return Err(bad("COUNT must be at least 1"));
+    }
     Ok(linspace(start, stop, count))
 }
 

@@ -192,7 +192,7 @@ fn run(cli: Cli) -> Result<()> {
             }
             for m in models {
                 let i = m.info();
-                println!("{}: {}", i.name, i.doc);
+                output::line(&format!("{}: {}", i.name, i.doc));
                 let mut t = Table::new(&["kind", "name", "meaning"]);
                 for (kind, vars, dep) in [
                     ("coordinate", i.coordinates, i.dependent_coordinates),
@@ -230,7 +230,7 @@ fn run(cli: Cli) -> Result<()> {
                 ),
                 _ => {
                     if format == Format::Text {
-                        println!("# {}: {}", set.name, set.source);
+                        output::line(&format!("# {}: {}", set.name, set.source));
                     }
                     let mut t = Table::new(&["name", "value"]);
                     for (n, x) in values {
@@ -298,7 +298,7 @@ fn run(cli: Cli) -> Result<()> {
                 let csv = common.format == Format::Csv;
                 for (title, m, cols) in [("A", &lin.a, &lin.states), ("B", &lin.b, &lin.inputs)] {
                     if !csv {
-                        println!("{title}:");
+                        output::line(&format!("{title}:"));
                     }
                     let mut header = vec![title.to_string()];
                     header.extend(cols.iter().cloned());

@@ -1,6 +1,20 @@
 //! Output formats: aligned text tables, CSV and JSON, all deterministic.
 
 use serde_json::Value;
+use std::io::Write;
+
+/// Print one line to standard output. A closed pipe (`bicycle eig ... | head`) ends the program
+/// quietly instead of panicking.
+pub fn line(text: &str) {
+    let mut out = std::io::stdout().lock();
+    if let Err(e) = writeln!(out, "{text}") {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("error: cannot write the output: {e}");
+        std::process::exit(1);
+    }
+}
 
 /// A table of strings printed aligned (text) or comma-separated (CSV).
 pub struct Table {
@@ -28,7 +42,7 @@ impl Table {
     pub fn print(&self, csv: bool) {
         if csv {
             for r in std::iter::once(&self.header).chain(&self.rows) {
-                println!("{}", r.join(","));
+                line(&r.join(","));
             }
             return;
         }
@@ -41,12 +55,12 @@ impl Table {
         }
         for r in std::iter::once(&self.header).chain(&self.rows) {
             let cells: Vec<String> = r.iter().zip(&width).map(|(c, w)| format!("{c:<w$}")).collect();
-            println!("{}", cells.join("  ").trim_end());
+            line(cells.join("  ").trim_end());
         }
     }
 }
 
 /// Print one JSON value, pretty, with a trailing newline.
 pub fn print_json(v: &Value) {
-    println!("{}", serde_json::to_string_pretty(v).expect("JSON values always serialise"));
+    line(&serde_json::to_string_pretty(v).expect("JSON values always serialise"));
 }

@@ -116,6 +116,9 @@ fn bad_input_is_one_sentence_and_status_2() {
     check_error(&["eval", "--set", "rf=abc"], "rf");
     check_error(&["eval", "--set", "wheelbase=1"], "wheelbase");
     check_error(&["eig", "--speeds", "0:10"], "0:10");
+    check_error(&["eig", "--speeds", "0:10:0"], "COUNT");
+    check_error(&["linearize", "--speed", "nan"], "speed");
+    check_error(&["sweep", "--speed", "5", "--vary", "rr=0:1:3"], "rr = 0");
     check_error(&["sweep", "--speed", "5", "--vary", "mc"], "mc");
     // An impossible geometry: a front wheel far too large to touch the ground with the rear one.
     check_error(&["eval", "--set", "rf=50"], "q5");
