@@ -47,12 +47,10 @@ pub enum BicycleError {
         missing: &'static str,
     },
     /// A value that must be finite (a speed, a sweep value) is not.
-    #[error("{name} must be a finite number, not {value}")]
+    #[error("{name} must be a finite number")]
     NotFinite {
         /// What the value is.
         name: &'static str,
-        /// The value given.
-        value: f64,
     },
     /// An analysis failed at one value of a sweep.
     #[error("at {variable} = {value}: {source}")]

@@ -14,7 +14,7 @@ pub fn upright(
     extra: &[(String, f64)],
 ) -> Result<(Vec<f64>, Vec<f64>), BicycleError> {
     if !v.is_finite() {
-        return Err(BicycleError::NotFinite { name: "the speed", value: v });
+        return Err(BicycleError::NotFinite { name: "the speed" });
     }
     let info = system.info();
     let mut q = vec![0.0; info.nq()];
