@@ -8,6 +8,7 @@ pub mod linear;
 pub mod models;
 pub mod modes;
 pub mod params;
+pub mod plot;
 pub mod system;
 
 pub use error::BicycleError;

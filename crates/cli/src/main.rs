@@ -130,6 +130,9 @@ enum Command {
         speeds: String,
         #[command(flatten)]
         vectors: VectorArgs,
+        /// Also draw the eigenvalues against speed into this SVG file.
+        #[arg(long, value_name = "FILE.svg")]
+        plot: Option<String>,
     },
     /// Eigenvalues at one speed against a parameter (or a nominal speed such as `u9`).
     Sweep {
@@ -143,6 +146,9 @@ enum Command {
         vary: String,
         #[command(flatten)]
         vectors: VectorArgs,
+        /// Also draw the eigenvalues against the varied quantity into this SVG file.
+        #[arg(long, value_name = "FILE.svg")]
+        plot: Option<String>,
     },
     /// Bifurcation, weave and capsize speeds.
     CriticalSpeeds {
@@ -312,20 +318,29 @@ fn run(cli: Cli) -> Result<()> {
                 }
             }
         }
-        Command::Eig { common, speeds, vectors } => {
+        Command::Eig { common, speeds, vectors, plot } => {
             let system = common.system()?;
             let speeds = modes::parse_range(&speeds)?;
             let choice = vectors.choice(&system, speeds.first().copied().unwrap_or(0.0))?;
             let sweep = modes::speed_sweep(&system, &speeds, choice)?;
+            if let Some(file) = plot {
+                let title = format!("{} eigenvalues ({})", system.info().name, system.set.name);
+                write_plot(&file, &bicycle::plot::sweep_chart(&sweep, &title, "speed [m/s]"))?;
+            }
             print_sweep(&system, &sweep, "speeds", common.format);
         }
-        Command::Sweep { common, speed, vary, vectors } => {
+        Command::Sweep { common, speed, vary, vectors, plot } => {
             let system = common.system()?;
             let (name, range) = vary.split_once('=').ok_or_else(|| {
                 anyhow::anyhow!("`--vary {vary}` must be NAME=START:STOP:COUNT, for example k9=0:200:21")
             })?;
             let choice = vectors.choice(&system, speed)?;
             let sweep = modes::parameter_sweep(&system, speed, name, &modes::parse_range(range)?, choice)?;
+            if let Some(file) = plot {
+                let title =
+                    format!("{} eigenvalues at {speed} m/s ({})", system.info().name, system.set.name);
+                write_plot(&file, &bicycle::plot::sweep_chart(&sweep, &title, name))?;
+            }
             print_sweep(&system, &sweep, "values", common.format);
         }
         Command::CriticalSpeeds { common, max_speed } => {
@@ -344,6 +359,17 @@ fn run(cli: Cli) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// Write a chart to `file`, which must be an `.svg` file.
+fn write_plot(file: &str, chart: &bicycle::plot::Chart) -> Result<()> {
+    let is_svg = std::path::Path::new(file).extension().is_some_and(|e| e.eq_ignore_ascii_case("svg"));
+    if !is_svg {
+        anyhow::bail!(
+            "cannot plot to `{file}`: plots are written as SVG, so give a file name ending in .svg"
+        );
+    }
+    std::fs::write(file, chart.to_svg()).map_err(|e| anyhow::anyhow!("cannot write the plot `{file}`: {e}"))
 }
 
 /// A number for a table: every digit that matters, zero as `0`.

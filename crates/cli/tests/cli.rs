@@ -161,3 +161,24 @@ fn params_accepts_a_bicycleparameters_text_file() {
     check_error(&["critical-speeds", "--params", file], "line 11");
     std::fs::remove_file(&path).unwrap();
 }
+
+#[test]
+fn eig_plot_writes_a_deterministic_svg_with_named_modes() {
+    let dir = std::env::temp_dir();
+    let (a, b) = (
+        dir.join(format!("eig-a-{}.svg", std::process::id())),
+        dir.join(format!("eig-b-{}.svg", std::process::id())),
+    );
+    for path in [&a, &b] {
+        let (code, _, err) = bicycle(&["eig", "--speeds", "0:10:51", "--plot", path.to_str().unwrap()]);
+        assert_eq!(code, 0, "{err}");
+    }
+    let (sa, sb) = (std::fs::read_to_string(&a).unwrap(), std::fs::read_to_string(&b).unwrap());
+    assert_eq!(sa, sb, "the same plot twice is the same bytes");
+    for name in ["weave real", "weave imaginary", "capsize real", "castor real"] {
+        assert!(sa.contains(name), "legend has `{name}`");
+    }
+    std::fs::remove_file(a).unwrap();
+    std::fs::remove_file(b).unwrap();
+    check_error(&["eig", "--speeds", "0:10:11", "--plot", "eig.png"], "eig.png");
+}
