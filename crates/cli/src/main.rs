@@ -187,6 +187,7 @@ fn run(cli: Cli) -> Result<()> {
                             "name": i.name, "doc": i.doc,
                             "coordinates": vars_json(i.coordinates), "speeds": vars_json(i.speeds),
                             "inputs": vars_json(i.inputs), "parameters": vars_json(i.parameters),
+                            "outputs": vars_json(i.outputs),
                             "dependent_coordinates": i.dependent_coordinates.iter().map(|&k| i.coordinates[k].name).collect::<Vec<_>>(),
                             "dependent_speeds": i.dependent_speeds.iter().map(|&k| i.speeds[k].name).collect::<Vec<_>>(),
                             "operation_counts": Value::Object(i.operation_counts.iter().map(|(n, c)| (n.to_string(), json!(c))).collect()),
