@@ -1,7 +1,7 @@
 //! Linear models of a bicycle about its upright, straight-ahead motion at constant speed.
 
 use crate::error::BicycleError;
-use crate::system::{System, IGNORABLE};
+use crate::system::System;
 use kane_runtime::{
     dependent_speeds, linearize, solve_configuration, LinearSystem, SecondOrderSystem, Workspace,
 };
@@ -39,18 +39,15 @@ pub fn linearize_full(
     Ok(linearize(system.model, &q, &u, &r, &system.p)?)
 }
 
-/// The reduced linear model: independent states without the ignorable ones ([`IGNORABLE`]), and the
-/// inputs that act on the lateral dynamics (all but the rear wheel torque `T6`).
+/// The reduced linear model: the independent states that influence one another (for the Whipple
+/// bicycle roll, steer and their rates; the contact position, yaw, wheel angles and forward speed drop
+/// out) and the inputs that drive them (`T4`, `T7`, not `T6`). See [`LinearSystem::coupled`].
 pub fn linearize_reduced(
     system: &System,
     v: f64,
     extra: &[(String, f64)],
 ) -> Result<LinearSystem, BicycleError> {
-    let full = linearize_full(system, v, extra)?;
-    let states: Vec<&str> =
-        full.states.iter().map(String::as_str).filter(|s| !IGNORABLE.contains(s)).collect();
-    let inputs: Vec<&str> = full.inputs.iter().map(String::as_str).filter(|s| *s != "T6").collect();
-    Ok(full.select(&states, &inputs)?)
+    Ok(linearize_full(system, v, extra)?.coupled())
 }
 
 /// The benchmark canonical matrices `M q'' + v C1 q' + (g K0 + v^2 K2) q = f` of a model whose

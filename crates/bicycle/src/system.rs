@@ -5,11 +5,6 @@ use crate::models;
 use crate::params::ParameterSet;
 use kane_runtime::{Model, ModelInfo};
 
-/// Coordinates and speeds that do not enter the lateral dynamics of a bicycle on level ground: the
-/// contact position, yaw, wheel rotations and the forward speed itself (`u6`). They are dropped from
-/// reduced linear models (the runtime checks that they really do not feed the kept states).
-pub const IGNORABLE: [&str; 6] = ["q1", "q2", "q3", "q6", "q8", "u6"];
-
 /// A generated model together with a parameter set filled in its order.
 #[derive(Clone)]
 pub struct System {

@@ -254,6 +254,30 @@ impl LinearSystem {
         })
     }
 
+    /// The subsystem without its decoupled states: states that influence no other remaining state
+    /// (ignorable coordinates such as position, heading and wheel angles, then rates that only drive
+    /// them, such as the forward speed) are removed one by one, and then the inputs that drive none of
+    /// the remaining states. Entries below `1e-10 |A|` (or `|B|`) count as zero.
+    pub fn coupled(&self) -> LinearSystem {
+        let n = self.states.len();
+        let tol_a = NEGLIGIBLE * self.a.norm();
+        let mut keep: Vec<usize> = (0..n).collect();
+        while let Some(pos) =
+            keep.iter().position(|&j| keep.iter().all(|&i| i == j || self.a[(i, j)].abs() <= tol_a))
+        {
+            keep.remove(pos);
+        }
+        let tol_b = NEGLIGIBLE * self.b.norm();
+        let inputs: Vec<usize> =
+            (0..self.inputs.len()).filter(|&k| keep.iter().any(|&i| self.b[(i, k)].abs() > tol_b)).collect();
+        LinearSystem {
+            states: keep.iter().map(|&i| self.states[i].clone()).collect(),
+            inputs: inputs.iter().map(|&k| self.inputs[k].clone()).collect(),
+            a: self.a.select_rows(&keep).select_columns(&keep),
+            b: self.b.select_rows(&keep).select_columns(&inputs),
+        }
+    }
+
     /// `M, C, K` of `M q'' + C q' + K q = f` for states `[q_1..q_n, u_1..u_n]` with `q' = u` and one
     /// input per coordinate acting as its generalised force.
     ///
@@ -375,6 +399,15 @@ mod tests {
             ),
             b: DMatrix::from_row_slice(4, 2, &[0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 1.0]),
         }
+    }
+
+    #[test]
+    fn coupled_drops_states_that_feed_nothing_then_what_only_fed_them() {
+        // y feeds nothing; vy then only feeds y; g only drives vy.
+        let c = system().coupled();
+        assert_eq!(c.states, ["x", "vx"]);
+        assert_eq!(c.inputs, ["f"]);
+        assert_eq!(c, system().select(&["x", "vx"], &["f"]).unwrap());
     }
 
     #[test]
