@@ -218,7 +218,7 @@ pub static INFO: ModelInfo = ModelInfo {
         },
         Var {
             name: "potential_energy",
-            doc: "gravitational potential energy above the ground plane [J]",
+            doc: "potential energy: gravity above the ground plane, and springs [J]",
         },
     ],
     operation_counts: &[

@@ -13,28 +13,35 @@
 use crate::ModelDescription;
 use kane::{Expr, Inertia, KanesMethod, Load, Point, ReferenceFrame, RigidBody, Vector};
 
-/// Symbols, frames, points and bodies of the Whipple bicycle, ready to be extended.
+/// Symbols, frames, points and bodies of the Whipple bicycle, ready to be extended: an extension adds
+/// coordinates, inputs, parameters, bodies and loads, then calls [`Whipple::describe`].
 pub struct Whipple {
-    /// Coordinates `q1..q8`.
-    pub q: [Expr; 8],
-    /// Speeds `u1..u8`, `u_i = q_i'`.
-    pub u: [Expr; 8],
-    /// Inputs `T4`, `T6`, `T7`.
-    pub inputs: [Expr; 3],
-    /// Parameters in Moore's order (see [`PARAMETERS`]).
+    /// Coordinates: `q1..q8`, then any an extension adds.
+    pub q: Vec<Expr>,
+    /// Speeds `u_i = q_i'`, in the order of `q`.
+    pub u: Vec<Expr>,
+    /// Dependent coordinates (`q5`) and speeds (`u1, u2, u3, u5, u8`), plus any an extension adds.
+    pub dependent: Vec<Expr>,
+    /// Inputs: `T4`, `T6`, `T7`, then any an extension adds.
+    pub inputs: Vec<Expr>,
+    /// Parameters: Moore's Whipple parameters (see [`PARAMETERS`]), then any an extension adds.
     pub p: Vec<Expr>,
     /// Ground, yaw, roll, rear frame, rear wheel, front frame, front wheel.
     pub frames: Frames,
     /// Named points.
     pub points: Points,
-    /// Rear frame, rear wheel, front frame, front wheel.
+    /// Rear frame, rear wheel, front frame, front wheel, then any an extension adds.
     pub bodies: Vec<RigidBody>,
-    /// Gravity and the input torques.
+    /// Gravity and the input torques, then any an extension adds.
     pub loads: Vec<Load>,
-    /// Front contact point in the ground plane: the holonomic constraint.
-    pub holonomic: Expr,
+    /// Holonomic constraints: the front contact point in the ground plane.
+    pub holonomic: Vec<Expr>,
     /// No-slip constraints: rear contact along `a1`, `a2`, front contact along `a1`, `a2`.
     pub nonholonomic: Vec<Expr>,
+    /// Potential energy of conservative loads other than gravity (springs an extension adds).
+    pub spring_energy: Vec<Expr>,
+    /// Doc line of every coordinate, speed, input and parameter, by name.
+    pub docs: Vec<(String, String)>,
 }
 
 /// The Whipple model's reference frames.
@@ -133,9 +140,9 @@ fn sym(name: &str) -> Expr {
 impl Whipple {
     /// Build the Whipple bicycle.
     pub fn new() -> Whipple {
-        let q: [Expr; 8] = std::array::from_fn(|i| Expr::dynamic(&format!("q{}", i + 1)));
-        let u: [Expr; 8] = std::array::from_fn(|i| Expr::dynamic(&format!("u{}", i + 1)));
-        let inputs = [Expr::dynamic("T4"), Expr::dynamic("T6"), Expr::dynamic("T7")];
+        let q: Vec<Expr> = (1..=8).map(|i| Expr::dynamic(&format!("q{i}"))).collect();
+        let u: Vec<Expr> = (1..=8).map(|i| Expr::dynamic(&format!("u{i}"))).collect();
+        let inputs = vec![Expr::dynamic("T4"), Expr::dynamic("T6"), Expr::dynamic("T7")];
         let p: Vec<Expr> = PARAMETERS.iter().map(|(name, _)| sym(name)).collect();
         let s = |name: &str| sym(name);
         let (rf, rr, d1, d2, d3) = (s("rf"), s("rr"), s("d1"), s("d2"), s("d3"));
@@ -211,16 +218,23 @@ impl Whipple {
                 Inertia::diagonal(e, s("if11"), s("if22"), s("if11")),
             ),
         ];
-        let [t4, t6, t7] = inputs;
+        let (t4, t6, t7) = (inputs[0], inputs[1], inputs[2]);
         let mut loads: Vec<Load> =
             bodies.iter().map(|body| Load::Force(body.mass_center, body.mass * g * a.z())).collect();
         loads.push(Load::Torque(c, t4 * a.x() - t6 * c.y() - t7 * c.z()));
         loads.push(Load::Torque(d, t6 * c.y()));
         loads.push(Load::Torque(e, t7 * c.z()));
 
+        let mut docs: Vec<(String, String)> = Vec::new();
+        docs.extend(COORDINATES.iter().map(|(n, d)| (n.to_string(), d.to_string())));
+        docs.extend(COORDINATES.iter().map(|(n, d)| (n.replace('q', "u"), rate_doc(n, d))));
+        docs.extend(INPUTS.iter().map(|(n, d)| (n.to_string(), d.to_string())));
+        docs.extend(PARAMETERS.iter().map(|(n, d)| (n.to_string(), d.to_string())));
+        let dependent = vec![q[4], u[0], u[1], u[2], u[4], u[7]];
         Whipple {
             q,
             u,
+            dependent,
             inputs,
             p,
             frames: Frames { n, a, b, c, d, e, f },
@@ -236,8 +250,50 @@ impl Whipple {
             },
             bodies,
             loads,
-            holonomic,
+            holonomic: vec![holonomic],
             nonholonomic,
+            spring_energy: Vec::new(),
+            docs,
+        }
+    }
+
+    /// Add an independent coordinate `name` with its speed (`q9` gives `u9`, `u9 = q9'`).
+    pub fn add_coordinate(&mut self, name: &str, doc: &str) -> (Expr, Expr) {
+        let speed = name.replacen('q', "u", 1);
+        let (q, u) = (Expr::dynamic(name), Expr::dynamic(&speed));
+        self.q.push(q);
+        self.u.push(u);
+        self.docs.push((name.to_string(), doc.to_string()));
+        self.docs.push((speed, rate_doc(name, doc)));
+        (q, u)
+    }
+
+    /// Add a specified input (a force or torque).
+    pub fn add_input(&mut self, name: &str, doc: &str) -> Expr {
+        let r = Expr::dynamic(name);
+        self.inputs.push(r);
+        self.docs.push((name.to_string(), doc.to_string()));
+        r
+    }
+
+    /// Add a parameter.
+    pub fn add_parameter(&mut self, name: &str, doc: &str) -> Expr {
+        let p = Expr::constant(name);
+        self.p.push(p);
+        self.docs.push((name.to_string(), doc.to_string()));
+        p
+    }
+
+    /// Derive the equations and describe the model for code generation.
+    pub fn describe(&self, name: &'static str, doc: &'static str, source: &'static str) -> ModelDescription {
+        let equations = self.kanes_method().equations().unwrap_or_else(|e| panic!("model `{name}`: {e}"));
+        ModelDescription {
+            name,
+            doc,
+            source,
+            outputs: self.energy_outputs(&equations),
+            equations,
+            docs: self.docs.clone(),
         }
     }
 
@@ -259,7 +315,7 @@ impl Whipple {
             ("kinetic_energy".into(), "kinetic energy of all bodies [J]".into(), equations.kinetic_energy()),
             (
                 "potential_energy".into(),
-                "gravitational potential energy above the ground plane [J]".into(),
+                "potential energy: gravity above the ground plane, and springs [J]".into(),
                 self.potential_energy(),
             ),
         ]
@@ -267,14 +323,17 @@ impl Whipple {
 
     /// Kane's method set up for this bicycle (extensions add to it before deriving).
     pub fn kanes_method(&self) -> KanesMethod {
-        let q = self.q;
-        let u = self.u;
+        let dependent = |list: &[Expr]| -> Vec<Expr> {
+            list.iter().copied().filter(|x| self.dependent.contains(x)).collect()
+        };
         let mut km = KanesMethod::new(self.frames.n);
-        km.coordinates(&q, &[q[4]]).speeds(&u, &[u[0], u[1], u[2], u[4], u[7]]);
-        for i in 0..8 {
-            km.kinematic(q[i], u[i]);
+        km.coordinates(&self.q, &dependent(&self.q)).speeds(&self.u, &dependent(&self.u));
+        for (&q, &u) in self.q.iter().zip(&self.u) {
+            km.kinematic(q, u);
         }
-        km.holonomic(self.holonomic);
+        for &f in &self.holonomic {
+            km.holonomic(f);
+        }
         for &c in &self.nonholonomic {
             km.nonholonomic(c);
         }
@@ -295,23 +354,16 @@ impl Default for Whipple {
     }
 }
 
+/// `rate of q4: roll angle ... [rad/s]` from the coordinate's doc.
+fn rate_doc(name: &str, doc: &str) -> String {
+    format!("rate of {name}: {doc}").replace("[m]", "[m/s]").replace("[rad]", "[rad/s]")
+}
+
 /// The `whipple` model of the catalogue.
 pub fn model() -> ModelDescription {
-    let w = Whipple::new();
-    let equations = w.kanes_method().equations().expect("the Whipple model is well formed");
-    let mut docs: Vec<(String, String)> = Vec::new();
-    docs.extend(COORDINATES.iter().map(|(n, d)| (n.to_string(), d.to_string())));
-    docs.extend(COORDINATES.iter().map(|(n, d)| {
-        (n.replace('q', "u"), format!("rate of {n}: {d}").replace("[m]", "[m/s]").replace("[rad]", "[rad/s]"))
-    }));
-    docs.extend(INPUTS.iter().map(|(n, d)| (n.to_string(), d.to_string())));
-    docs.extend(PARAMETERS.iter().map(|(n, d)| (n.to_string(), d.to_string())));
-    ModelDescription {
-        name: "whipple",
-        doc: "The Carvallo-Whipple bicycle in Moore's (2012) formulation: four rigid bodies, knife-edge wheels rolling without slip.",
-        source: "models/src/whipple.rs",
-        outputs: w.energy_outputs(&equations),
-        equations,
-        docs,
-    }
+    Whipple::new().describe(
+        "whipple",
+        "The Carvallo-Whipple bicycle in Moore's (2012) formulation: four rigid bodies, knife-edge wheels rolling without slip.",
+        "models/src/whipple.rs",
+    )
 }
