@@ -1,8 +1,6 @@
 //! The checked-in `generated/` code: fresh, deterministic, and equal to the engine's interpreter.
 
-use bicycle::models::whipple::Whipple;
 use kane::Interpreter;
-use kane_runtime::Model;
 use std::path::Path;
 
 fn workspace() -> &'static Path {
@@ -44,31 +42,51 @@ fn close(a: f64, b: f64, scale: f64) -> bool {
     (a - b).abs() <= 1e-12 * scale.max(1.0)
 }
 
-/// Every generated function of the Whipple model against the interpreter of the engine's own graph,
-/// at 100 random states (random coordinates, speeds, inputs, accelerations, multipliers, parameters).
+/// Every generated function of every catalogue model against the interpreter of the engine's own
+/// graph, at 100 random states (random coordinates, speeds, inputs, accelerations, multipliers and
+/// parameters; parameters positive so square roots of the contact geometry stay real).
 #[test]
-fn whipple_functions_equal_the_interpreter_at_random_states() {
-    let model = models::whipple::model();
+fn generated_functions_equal_the_interpreter_at_random_states() {
+    for (name, derive) in models::catalogue() {
+        check_against_interpreter(name, derive);
+    }
+}
+
+fn check_against_interpreter(name: &str, derive: models::Derive) {
+    let model = derive();
+    let generated = bicycle::models::find(name).expect("every catalogue model is compiled in");
     let eqs = &model.equations;
     let flat = |m: &kane::ExprMatrix| m.iter().flatten().copied().collect::<Vec<_>>();
     let (kq, ku) = eqs.kinematics_jacobian();
     let (rq, ru, rr) = eqs.dynamics_jacobian();
     let (cq, cu) = eqs.acceleration_constraint_jacobian();
-    let groups: Vec<(&str, Vec<kane::Expr>)> = vec![
-        ("kinematics", eqs.kinematics.clone()),
-        ("kinematics_jacobian", [flat(&kq), flat(&ku)].concat()),
-        ("mass_matrix", flat(&eqs.mass_matrix)),
-        ("forcing", eqs.forcing.clone()),
-        ("constraint_matrix", flat(&eqs.constraint_matrix)),
-        ("constraint_bias", eqs.constraint_bias.clone()),
-        ("outputs", model.outputs.iter().map(|o| o.2).collect()),
-        ("holonomic", eqs.holonomic.clone()),
-        ("holonomic_jacobian", flat(&eqs.holonomic_jacobian())),
-        ("dynamics_jacobian", [flat(&rq), flat(&ru), flat(&rr)].concat()),
-        ("velocity_constraint_jacobian", flat(&eqs.velocity_constraint_jacobian())),
-        ("acceleration_constraint_jacobian", [flat(&cq), flat(&cu)].concat()),
+    let groups: Vec<(&str, Vec<Vec<kane::Expr>>)> = vec![
+        ("kinematics", vec![eqs.kinematics.clone()]),
+        ("kinematics_jacobian", vec![flat(&kq), flat(&ku)]),
+        (
+            "state_terms",
+            vec![
+                flat(&eqs.mass_matrix),
+                eqs.forcing.clone(),
+                flat(&eqs.constraint_matrix),
+                eqs.constraint_bias.clone(),
+            ],
+        ),
+        ("outputs", vec![model.outputs.iter().map(|o| o.2).collect()]),
+        ("holonomic", vec![eqs.holonomic.clone()]),
+        ("holonomic_jacobian", vec![flat(&eqs.holonomic_jacobian())]),
+        ("dynamics_jacobian", vec![flat(&rq), flat(&ru), flat(&rr)]),
+        ("velocity_constraint_jacobian", vec![flat(&eqs.velocity_constraint_jacobian())]),
+        ("acceleration_constraint_jacobian", vec![flat(&cq), flat(&cu)]),
     ];
-    let interpreters: Vec<Interpreter> = groups.iter().map(|(_, e)| Interpreter::new(e)).collect();
+    let interpreters: Vec<Interpreter> = groups.iter().map(|(_, e)| Interpreter::new(&e.concat())).collect();
+    let sizes = [
+        eqs.coordinates.len(),
+        eqs.speeds.len(),
+        eqs.speeds.len(),
+        eqs.constraint_matrix.len(),
+        eqs.inputs.len(),
+    ];
     let vars: Vec<kane::Expr> = [
         eqs.coordinates.clone(),
         eqs.speeds.clone(),
@@ -78,69 +96,66 @@ fn whipple_functions_equal_the_interpreter_at_random_states() {
         eqs.parameters.clone(),
     ]
     .concat();
+    let first_parameter: usize = sizes.iter().sum();
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
-    let w = Whipple;
     for _ in 0..100 {
-        let values: Vec<f64> = vars.iter().map(|_| rng.range(-1.5, 1.5)).collect();
-        let (q, rest) = values.split_at(8);
-        let (u, rest) = rest.split_at(8);
-        let (a, rest) = rest.split_at(8);
-        let (lam, rest) = rest.split_at(5);
-        let (r, p) = rest.split_at(3);
-        // Radii and masses positive keep the square root of the contact geometry real.
-        let p: Vec<f64> = p.iter().map(|x| x.abs() + 0.1).collect();
-        let lookup = |s: kane::Symbol| {
-            let i = vars.iter().position(|v| v.as_symbol() == Some(s)).expect("a variable");
-            if i >= 8 + 8 + 8 + 5 + 3 {
-                p[i - 32]
-            } else {
-                values[i]
-            }
-        };
-        // The combined function equals the separate ones.
-        let (mut m, mut f, mut b, mut bias) = (vec![0.0; 64], vec![0.0; 8], vec![0.0; 40], vec![0.0; 5]);
-        w.state_terms(q, u, r, &p, &mut m, &mut f, &mut b, &mut bias);
-        let (mut m2, mut f2, mut b2, mut bias2) = (vec![0.0; 64], vec![0.0; 8], vec![0.0; 40], vec![0.0; 5]);
-        w.mass_matrix(q, &p, &mut m2);
-        w.forcing(q, u, r, &p, &mut f2);
-        w.constraint_matrix(q, &p, &mut b2);
-        w.constraint_bias(q, u, &p, &mut bias2);
-        for (x, y) in [m, f, b, bias].concat().iter().zip([m2, f2, b2, bias2].concat()) {
-            assert!(close(*x, y, x.abs()), "state_terms {x} differs from the separate functions' {y}");
+        let values: Vec<f64> = (0..vars.len())
+            .map(|i| if i >= first_parameter { rng.range(0.1, 1.6) } else { rng.range(-1.5, 1.5) })
+            .collect();
+        let mut parts = Vec::new();
+        let mut at = 0;
+        for n in sizes {
+            parts.push(&values[at..at + n]);
+            at += n;
         }
-        for ((name, exprs), interp) in groups.iter().zip(&interpreters) {
+        let (q, u, a, lam, r, p) =
+            (parts[0], parts[1], parts[2], parts[3], parts[4], &values[first_parameter..]);
+        let lookup =
+            |s: kane::Symbol| values[vars.iter().position(|v| v.as_symbol() == Some(s)).expect("a variable")];
+        for ((function, outputs), interp) in groups.iter().zip(&interpreters) {
             let expected = interp.eval(lookup);
-            let mut got = vec![0.0; exprs.len()];
-            match *name {
-                "kinematics" => w.kinematics(q, u, &p, &mut got),
-                "kinematics_jacobian" => {
-                    let (dq, du) = got.split_at_mut(64);
-                    w.kinematics_jacobian(q, u, &p, dq, du)
-                }
-                "mass_matrix" => w.mass_matrix(q, &p, &mut got),
-                "forcing" => w.forcing(q, u, r, &p, &mut got),
-                "constraint_matrix" => w.constraint_matrix(q, &p, &mut got),
-                "constraint_bias" => w.constraint_bias(q, u, &p, &mut got),
-                "outputs" => w.outputs(q, u, &p, &mut got),
-                "holonomic" => w.holonomic(q, &p, &mut got),
-                "holonomic_jacobian" => w.holonomic_jacobian(q, &p, &mut got),
+            let mut bufs: Vec<Vec<f64>> = outputs.iter().map(|o| vec![0.0; o.len()]).collect();
+            let mut it = bufs.iter_mut();
+            let mut next = || it.next().expect("one buffer per output").as_mut_slice();
+            match *function {
+                "kinematics" => generated.kinematics(q, u, p, next()),
+                "kinematics_jacobian" => generated.kinematics_jacobian(q, u, p, next(), next()),
+                "state_terms" => generated.state_terms(q, u, r, p, next(), next(), next(), next()),
+                "outputs" => generated.outputs(q, u, p, next()),
+                "holonomic" => generated.holonomic(q, p, next()),
+                "holonomic_jacobian" => generated.holonomic_jacobian(q, p, next()),
                 "dynamics_jacobian" => {
-                    let (dq, rest) = got.split_at_mut(64);
-                    let (du, dr) = rest.split_at_mut(64);
-                    w.dynamics_jacobian(q, u, a, lam, r, &p, dq, du, dr)
+                    generated.dynamics_jacobian(q, u, a, lam, r, p, next(), next(), next())
                 }
-                "velocity_constraint_jacobian" => w.velocity_constraint_jacobian(q, u, &p, &mut got),
+                "velocity_constraint_jacobian" => generated.velocity_constraint_jacobian(q, u, p, next()),
                 "acceleration_constraint_jacobian" => {
-                    let (dq, du) = got.split_at_mut(40);
-                    w.acceleration_constraint_jacobian(q, u, a, &p, dq, du)
+                    generated.acceleration_constraint_jacobian(q, u, a, p, next(), next())
                 }
                 _ => unreachable!(),
             }
+            let got = bufs.concat();
             let scale = expected.iter().fold(0.0f64, |m, x| m.max(x.abs()));
             for (i, (e, g)) in expected.iter().zip(&got).enumerate() {
-                assert!(e.is_finite(), "{name}[{i}] is not finite at this state");
-                assert!(close(*e, *g, scale), "{name}[{i}]: generated {g} but interpreter {e}");
+                assert!(e.is_finite(), "{name}: {function}[{i}] is not finite at this state");
+                assert!(close(*e, *g, scale), "{name}: {function}[{i}]: generated {g} but interpreter {e}");
             }
+        }
+        // The separate functions equal the combined one.
+        let nu = sizes[1];
+        let nc = sizes[3];
+        let (mut m, mut f, mut b, mut bias) =
+            (vec![0.0; nu * nu], vec![0.0; nu], vec![0.0; nc * nu], vec![0.0; nc]);
+        generated.mass_matrix(q, p, &mut m);
+        generated.forcing(q, u, r, p, &mut f);
+        generated.constraint_matrix(q, p, &mut b);
+        generated.constraint_bias(q, u, p, &mut bias);
+        let (mut m2, mut f2, mut b2, mut bias2) = (m.clone(), f.clone(), b.clone(), bias.clone());
+        generated.state_terms(q, u, r, p, &mut m2, &mut f2, &mut b2, &mut bias2);
+        for (x, y) in [m, f, b, bias].concat().iter().zip([m2, f2, b2, bias2].concat()) {
+            assert!(
+                close(*x, y, x.abs()),
+                "{name}: state_terms {y} differs from the separate functions' {x}"
+            );
         }
     }
 }

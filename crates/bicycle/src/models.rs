@@ -4,11 +4,15 @@
 #[path = "../../../generated/whipple.rs"]
 pub mod whipple;
 
+#[rustfmt::skip]
+#[path = "../../../generated/lateral.rs"]
+pub mod lateral;
+
 use kane_runtime::Model;
 
 /// Every model by catalogue name.
 pub fn catalogue() -> Vec<&'static dyn Model> {
-    vec![&whipple::Whipple]
+    vec![&whipple::Whipple, &lateral::Lateral]
 }
 
 /// The model called `name`, if there is one.
