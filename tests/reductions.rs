@@ -55,3 +55,21 @@ fn lateral_force_at_the_seat_also_steers() {
         "the steer share differs from a roll torque's"
     );
 }
+
+#[test]
+fn flywheel_turning_with_the_front_wheel_is_extra_front_wheel_inertia() {
+    // With the flywheel not spinning relative to the front wheel (u9 = 0), the GyroBike's lateral
+    // dynamics are the Whipple model's with the flywheel's mass and inertia added to the front wheel.
+    let (mg, ig11, ig22) = (1.3, 0.05, 0.09);
+    let set = |pairs: &[(&str, f64)]| pairs.iter().map(|&(n, x)| (n.to_string(), x)).collect::<Vec<_>>();
+    let gyro = System::new("gyro", "benchmark", &set(&[("mg", mg), ("ig11", ig11), ("ig22", ig22)])).unwrap();
+    let heavier = set(&[("mf", 3.0 + mg), ("if11", 0.1405 + ig11), ("if22", 0.28 + ig22)]);
+    let whipple = System::new("whipple", "benchmark", &heavier).unwrap();
+    for v in [0.5, 3.0, 6.0] {
+        let (g, w) =
+            (linearize_reduced(&gyro, v, &[]).unwrap(), linearize_reduced(&whipple, v, &[]).unwrap());
+        assert_eq!(g.states, w.states, "the flywheel angle and rate decouple");
+        assert!(max_abs(&(&g.a - &w.a)) <= 1e-12 * max_abs(&w.a), "A differs at {v} m/s");
+        assert!(max_abs(&(g.b.columns(0, 2) - &w.b)) <= 1e-12 * max_abs(&w.b), "B differs at {v} m/s");
+    }
+}

@@ -4,6 +4,7 @@
 //! of [`catalogue`] into a file in `generated/`.
 #![warn(missing_docs)]
 
+pub mod gyro;
 pub mod lateral;
 pub mod whipple;
 
@@ -14,7 +15,7 @@ pub type Derive = fn() -> ModelDescription;
 
 /// Every model, by catalogue name, with the function that derives it.
 pub fn catalogue() -> Vec<(&'static str, Derive)> {
-    vec![("whipple", whipple::model), ("lateral", lateral::model)]
+    vec![("whipple", whipple::model), ("lateral", lateral::model), ("gyro", gyro::model)]
 }
 
 /// The generated Rust source of one catalogue model, derived in a fresh arena so the bytes depend

@@ -284,6 +284,13 @@ impl Whipple {
         p
     }
 
+    /// Add a rigid body and its weight.
+    pub fn add_body(&mut self, body: RigidBody) {
+        let weight = body.mass * Expr::constant("g") * self.frames.a.z();
+        self.loads.push(Load::Force(body.mass_center, weight));
+        self.bodies.push(body);
+    }
+
     /// Derive the equations and describe the model for code generation.
     pub fn describe(&self, name: &'static str, doc: &'static str, source: &'static str) -> ModelDescription {
         let equations = self.kanes_method().equations().unwrap_or_else(|e| panic!("model `{name}`: {e}"));

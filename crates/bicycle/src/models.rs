@@ -8,11 +8,15 @@ pub mod whipple;
 #[path = "../../../generated/lateral.rs"]
 pub mod lateral;
 
+#[rustfmt::skip]
+#[path = "../../../generated/gyro.rs"]
+pub mod gyro;
+
 use kane_runtime::Model;
 
 /// Every model by catalogue name.
 pub fn catalogue() -> Vec<&'static dyn Model> {
-    vec![&whipple::Whipple, &lateral::Lateral]
+    vec![&whipple::Whipple, &lateral::Lateral, &gyro::Gyro]
 }
 
 /// The model called `name`, if there is one.

@@ -189,25 +189,21 @@ pub struct CriticalSpeeds {
     pub capsize: Option<f64>,
 }
 
-fn modes_at(system: &System, v: f64) -> Result<WhippleModes, BicycleError> {
-    let eigs = eigenvalues_at(system, v, &[])?;
-    whipple_modes(&eigs)
-        .ok_or(BicycleError::NotABicycle { missing: "two lateral degrees of freedom (roll and steer)" })
-}
-
-/// Bisection of a sign change of `f` on `[lo, hi]` to the resolution of `f64`.
+/// Bisection of a sign change of `f` on `[lo, hi]` to the resolution of `f64`; `f` is defined on
+/// the whole bracket (checked on its ends by the caller).
 fn bisect(
     mut lo: f64,
     mut hi: f64,
-    f: &dyn Fn(f64) -> Result<f64, BicycleError>,
+    f: &dyn Fn(f64) -> Result<Option<f64>, BicycleError>,
 ) -> Result<f64, BicycleError> {
-    let f_lo = f(lo)?;
+    let positive = |x: Option<f64>| x.is_some_and(|y| y > 0.0);
+    let lo_positive = positive(f(lo)?);
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);
         if mid <= lo || mid >= hi {
             break;
         }
-        if (f(mid)? > 0.0) == (f_lo > 0.0) {
+        if positive(f(mid)?) == lo_positive {
             lo = mid;
         } else {
             hi = mid;
@@ -216,39 +212,60 @@ fn bisect(
     Ok(0.5 * (lo + hi))
 }
 
-/// Find the first sign change of `f` on the grid `speeds` and refine it by bisection.
-fn first_root(
-    speeds: &[f64],
-    f: &dyn Fn(f64) -> Result<f64, BicycleError>,
+/// The first speed of `grid` where `f` changes sign in the direction `rising` (negative to positive)
+/// or falling, refined by bisection; grid points where `f` is undefined break brackets.
+fn first_crossing(
+    grid: &[f64],
+    rising: bool,
+    f: &dyn Fn(f64) -> Result<Option<f64>, BicycleError>,
 ) -> Result<Option<f64>, BicycleError> {
     let mut previous: Option<(f64, f64)> = None;
-    for &v in speeds {
+    for &v in grid {
         let y = f(v)?;
-        if let Some((v0, y0)) = previous {
-            if (y0 > 0.0) != (y > 0.0) {
+        if let (Some((v0, y0)), Some(y)) = (previous, y) {
+            if (y0 <= 0.0 && y > 0.0 && rising) || (y0 > 0.0 && y <= 0.0 && !rising) {
                 return Ok(Some(bisect(v0, v, f)?));
             }
         }
-        previous = Some((v, y));
+        previous = y.map(|y| (v, y));
     }
     Ok(None)
 }
 
-/// Bifurcation, weave and capsize speeds of a two-degree-of-freedom bicycle, searched on `[0, max]`
-/// (bracketed on a 0.05 m/s grid, then bisected to machine precision).
+/// Largest real part among oscillatory (`complex`) or real eigenvalues; `None` if there are none.
+fn largest_real_part(eigs: &[Complex<f64>], complex: bool) -> Option<f64> {
+    eigs.iter().filter(|z| (z.im != 0.0) == complex).map(|z| z.re).reduce(f64::max)
+}
+
+/// Positive once the unstable roots include an oscillatory pair (its frequency), negative (minus half
+/// the smallest gap) while the unstable roots are two or more real ones that have not met.
+fn unstable_pair_split(eigs: &[Complex<f64>]) -> Option<f64> {
+    let frequency = eigs.iter().filter(|z| z.re > 0.0 && z.im != 0.0).map(|z| z.im.abs()).reduce(f64::max);
+    if frequency.is_some() {
+        return frequency;
+    }
+    let mut real: Vec<f64> = eigs.iter().filter(|z| z.re > 0.0 && z.im == 0.0).map(|z| z.re).collect();
+    real.sort_by(f64::total_cmp);
+    real.windows(2).map(|w| w[1] - w[0]).reduce(f64::min).map(|gap| -gap / 2.0)
+}
+
+/// Bifurcation, weave and capsize speeds, searched on `[0, max]` (bracketed on a 0.05 m/s grid, then
+/// bisected to machine precision), defined for any number of modes:
+/// - weave: the first speed where an oscillatory mode becomes stable (the largest real part of the
+///   complex eigenvalues falls through zero);
+/// - bifurcation: below it, where the unstable real roots meet and become an oscillatory pair;
+/// - capsize: above the weave speed, where a real root becomes unstable (the largest real
+///   eigenvalue rises through zero).
 pub fn critical_speeds(system: &System, max: f64) -> Result<CriticalSpeeds, BicycleError> {
+    if !max.is_finite() || max <= 0.0 {
+        return Err(BicycleError::NotFinite { name: "the highest speed searched (a positive number)" });
+    }
     let grid = linspace(0.0, max, ((max / 0.05).ceil() as usize).max(1) + 1);
-    // Negative while the weave roots are real and apart, positive (the frequency) once they are a pair.
-    let split = |v: f64| -> Result<f64, BicycleError> {
-        let m = modes_at(system, v)?;
-        Ok(if m.weave[0].im != 0.0 { m.weave[0].im.abs() } else { -(m.weave[1].re - m.weave[0].re).abs() })
-    };
-    let bifurcation = first_root(&grid, &split)?;
-    let after = |start: Option<f64>| -> Vec<f64> {
-        let s = start.unwrap_or(0.0);
-        grid.iter().copied().filter(|&v| v > s).collect()
-    };
-    let weave = first_root(&after(bifurcation), &|v| Ok(modes_at(system, v)?.weave[0].re))?;
-    let capsize = first_root(&after(weave), &|v| Ok(modes_at(system, v)?.capsize.re))?;
+    let eigs = |v: f64| eigenvalues_at(system, v, &[]);
+    let weave = first_crossing(&grid, false, &|v| Ok(largest_real_part(&eigs(v)?, true)))?;
+    let below: Vec<f64> = grid.iter().copied().filter(|&v| weave.is_none_or(|w| v < w)).collect();
+    let bifurcation = first_crossing(&below, true, &|v| Ok(unstable_pair_split(&eigs(v)?)))?;
+    let above: Vec<f64> = grid.iter().copied().filter(|&v| weave.is_some_and(|w| v > w)).collect();
+    let capsize = first_crossing(&above, true, &|v| Ok(largest_real_part(&eigs(v)?, false)))?;
     Ok(CriticalSpeeds { bifurcation, weave, capsize })
 }

@@ -4,7 +4,7 @@ use super::benchmark::{benchmark_to_moore, Benchmark, CONVERSION};
 use super::set::ParameterSet;
 
 /// Names of the built-in sets, as `--params` takes them.
-pub const BUILTIN_NAMES: [&str; 2] = ["benchmark", "rigid-jason"];
+pub const BUILTIN_NAMES: [&str; 4] = ["benchmark", "rigid-jason", "gyrobike", "gyrobike-child"];
 
 /// Where the `benchmark` set's numbers come from.
 const BENCHMARK_SOURCE: &str = "Meijaard, Papadopoulos, Ruina, Schwab 2007, Proc. R. Soc. A 463:1955-1982, \
@@ -50,6 +50,88 @@ fn rigid_jason() -> Benchmark {
     b
 }
 
+/// Where the GyroBike sets come from, and what to know about the flywheel mass.
+const GYROBIKE_SOURCE: &str =
+    "Moore 2012 GyroBike, moorepants/gyrobike@c2e56a9:src/matlab/gyrobike_constants_\
+     {}.txt (Moore form; parameters measured from a production GyroBike). Note: the flywheel mass mg = \
+     3.0390688 equals the frame mass to 7 digits and is probably a copy error there (BicycleParameters' \
+     measurements imply 2.4494 kg); it only enters through gravity and translation, since the flywheel's \
+     mass centre is the front wheel centre";
+
+/// The GyroBike without a rider, in Moore form.
+const GYROBIKE: [(&str, f64); 29] = [
+    ("rf", 0.147240789156),
+    ("rr", 0.150067927608),
+    ("d1", 0.5219340589994724),
+    ("d2", 0.1605255016731452),
+    ("d3", 5.247787974440636e-15),
+    ("l1", 0.2533881201842794),
+    ("l2", -0.048068070507565064),
+    ("l3", 0.01927316993475353),
+    ("l4", -0.30743612278494253),
+    ("mc", 3.03906888),
+    ("md", 1.54221406),
+    ("me", 1.36077711),
+    ("mf", 1.40613635),
+    ("ic11", 0.0352727999191259),
+    ("ic22", 0.0661150239028),
+    ("ic33", 0.0444047756103741),
+    ("ic31", 0.004411906401253999),
+    ("id11", 0.0072443572173),
+    ("id22", 0.0102105250726),
+    ("ie11", 0.05122608269864498),
+    ("ie22", 0.0439003453284),
+    ("ie33", 0.011895922717455017),
+    ("ie31", 0.0008959108856684667),
+    ("if11", 0.00852488210998),
+    ("if22", 0.013452246536),
+    ("g", 9.81),
+    ("mg", 3.0390688),
+    ("ig11", 0.00534374597494),
+    ("ig22", 0.00859468021442),
+];
+
+/// The GyroBike with the rigid child rider (Charlie's Yeadon model scaled to 1.016 m) in the rear frame.
+const GYROBIKE_CHILD: [(&str, f64); 29] = [
+    ("rf", 0.147240789156),
+    ("rr", 0.150067927608),
+    ("d1", 0.521934058999),
+    ("d2", 0.160525501673),
+    ("d3", 5.24778797444e-15),
+    ("l1", 0.31752109098),
+    ("l2", -0.299684967462),
+    ("l3", 0.0192731699348),
+    ("l4", -0.307436122785),
+    ("mc", 21.99906888),
+    ("md", 1.54221406),
+    ("me", 1.36077711),
+    ("mf", 1.40613635),
+    ("ic11", 0.844047309673),
+    ("ic22", 0.919659350575),
+    ("ic33", 0.19978486096),
+    ("ic31", 0.120262519773),
+    ("id11", 0.0072443572173),
+    ("id22", 0.0102105250726),
+    ("ie11", 0.0512260826986),
+    ("ie22", 0.0439003453284),
+    ("ie33", 0.0118959227175),
+    ("ie31", 0.000895910885668),
+    ("if11", 0.00852488210998),
+    ("if22", 0.013452246536),
+    ("g", 9.81),
+    ("mg", 3.0390688),
+    ("ig11", 0.00534374597494),
+    ("ig22", 0.00859468021442),
+];
+
+fn moore_set(name: &str, source: String, values: &[(&str, f64)]) -> ParameterSet {
+    let mut set = ParameterSet::new(name, source);
+    for &(k, v) in values {
+        set.set(k, v);
+    }
+    set
+}
+
 /// The built-in set called `name`, if there is one.
 pub fn builtin(name: &str) -> Option<ParameterSet> {
     match name {
@@ -65,6 +147,10 @@ pub fn builtin(name: &str) -> Option<ParameterSet> {
             set.source = format!("{RIGID_JASON_SOURCE}; {CONVERSION}");
             Some(set)
         }
+        "gyrobike" => Some(moore_set(name, GYROBIKE_SOURCE.replace("{}", "without_rider"), &GYROBIKE)),
+        "gyrobike-child" => {
+            Some(moore_set(name, GYROBIKE_SOURCE.replace("{}", "with_rider"), &GYROBIKE_CHILD))
+        }
         _ => None,
     }
 }
@@ -78,7 +164,7 @@ mod tests {
         for name in BUILTIN_NAMES {
             let set = builtin(name).unwrap();
             assert_eq!(set.name, name);
-            assert!(set.source.contains("@") && set.source.contains("DynamicistToolKit@95e401d"));
+            assert!(set.source.contains("@"), "{name} names a repository and commit");
             assert!(set.iter().all(|(_, v)| v.is_finite()));
         }
         assert_eq!(builtin("Benchmark"), None);
