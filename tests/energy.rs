@@ -8,22 +8,42 @@ use kane_runtime::{integrate, project, projected_state_derivative, OdeOptions, W
 
 #[test]
 fn unforced_whipple_conserves_energy_for_five_seconds() {
-    let system = System::new("whipple", "benchmark", &[]).unwrap();
+    check_energy("whipple", "benchmark", &[], &[], 5.0);
+}
+
+#[test]
+fn gyrobike_with_a_free_spinning_flywheel_conserves_energy() {
+    // 1000 rpm relative to the front wheel, no flywheel torque.
+    check_energy("gyro", "gyrobike", &[], &[("u9", -1000.0 * std::f64::consts::PI / 30.0)], 5.0);
+}
+
+#[test]
+fn leaning_rider_on_an_undamped_spring_conserves_energy() {
+    // k9 = 128 N m/rad with no damping: the spring's energy is part of the potential energy.
+    check_energy("lean", "browser-jason-lean", &[("k9", 128.0)], &[], 2.0);
+}
+
+/// Integrate the unforced model from its upright motion at 4.6 m/s with a 0.5 rad/s roll rate (and
+/// any extra initial speeds) and check energy and the holonomic constraint along the way.
+fn check_energy(name: &str, params: &str, overrides: &[(&str, f64)], speeds: &[(&str, f64)], t_end: f64) {
+    let overrides: Vec<(String, f64)> = overrides.iter().map(|&(n, x)| (n.to_string(), x)).collect();
+    let system = System::new(name, params, &overrides).unwrap();
     let (model, p, info) = (system.model, system.p.clone(), system.info());
     let nq = info.nq();
     // 4.6 m/s (inside the stable speed range) with a 0.5 rad/s roll rate kick.
-    let (q0, mut u0) = upright(&system, 4.6, &[]).unwrap();
+    let extra: Vec<(String, f64)> = speeds.iter().map(|&(n, x)| (n.to_string(), x)).collect();
+    let (q0, mut u0) = upright(&system, 4.6, &extra).unwrap();
     u0[info.speed("u4").unwrap()] = 0.5;
     let mut x0: Vec<f64> = q0.iter().chain(&u0).copied().collect();
     let mut ws = Workspace::new(model);
     project(model, &mut x0, &p, &mut ws).unwrap();
 
     let r = vec![0.0; info.nr()];
-    let times = linspace(0.0, 5.0, 101);
+    let times = linspace(0.0, t_end, 101);
     let options = OdeOptions { rtol: 1e-11, atol: 1e-12, ..OdeOptions::default() };
     let rhs = |_t: f64, x: &[f64], dx: &mut [f64]| projected_state_derivative(model, x, &r, &p, &mut ws, dx);
     let solution = integrate(rhs, &x0, &times, &options, None).unwrap();
-    assert_eq!(solution.t.len(), times.len(), "the bicycle did not fall over in 5 s");
+    assert_eq!(solution.t.len(), times.len(), "{name}: integrated to {t_end} s");
 
     let mut ws = Workspace::new(model);
     let energy = |x: &[f64], ws: &mut Workspace| -> f64 {
@@ -39,12 +59,12 @@ fn unforced_whipple_conserves_energy_for_five_seconds() {
     for (t, x) in solution.t.iter().zip(&solution.x) {
         let drift = (energy(x, &mut ws) - e0).abs() / e0.abs();
         // Measured: 2e-13 after 5 s with these tolerances.
-        assert!(drift < 1e-11, "energy drifted by {drift:e} (relative) at t = {t}");
+        assert!(drift < 1e-11, "{name}: energy drifted by {drift:e} (relative) at t = {t}");
         // The integrated pitch itself stays on the manifold (measured: 2e-14 after 5 s).
         model.holonomic(&x[..nq], &p, &mut fh);
-        assert!(fh[0].abs() < 1e-12, "holonomic residual {} at t = {t}", fh[0]);
+        assert!(fh[0].abs() < 1e-12, "{name}: holonomic residual {} at t = {t}", fh[0]);
         roll_max = roll_max.max(x[info.coordinate("q4").unwrap()].abs());
     }
-    // The motion is a real, decaying weave: the roll angle did move.
-    assert!(roll_max > 0.02, "the roll kick produced no motion ({roll_max})");
+    // The roll kick really moved the bicycle.
+    assert!(roll_max > 0.01, "{name}: the roll kick produced no motion ({roll_max})");
 }

@@ -6,6 +6,7 @@
 
 pub mod gyro;
 pub mod lateral;
+pub mod lean;
 pub mod whipple;
 
 pub use kane::ModelDescription;
@@ -15,7 +16,12 @@ pub type Derive = fn() -> ModelDescription;
 
 /// Every model, by catalogue name, with the function that derives it.
 pub fn catalogue() -> Vec<(&'static str, Derive)> {
-    vec![("whipple", whipple::model), ("lateral", lateral::model), ("gyro", gyro::model)]
+    vec![
+        ("whipple", whipple::model),
+        ("lateral", lateral::model),
+        ("gyro", gyro::model),
+        ("lean", lean::model),
+    ]
 }
 
 /// The generated Rust source of one catalogue model, derived in a fresh arena so the bytes depend

@@ -304,16 +304,17 @@ impl Whipple {
         }
     }
 
-    /// Gravitational potential energy of the bodies relative to the ground plane (`n3` points down,
-    /// so a mass centre's height is `-r . n3`).
+    /// Potential energy: gravity (heights above the ground plane; `n3` points down, so a mass
+    /// centre's height is `-r . n3`) plus the springs of [`Whipple::spring_energy`].
     pub fn potential_energy(&self) -> Expr {
         let (origin, n) = (self.points.origin, self.frames.n);
         let g = Expr::constant("g");
-        Expr::sum(self.bodies.iter().map(|b| {
+        let gravity = self.bodies.iter().map(|b| {
             let depth =
                 b.mass_center.pos_from(origin).and_then(|r| Ok(r.dot(&n.z())?)).expect("related points");
             -(b.mass * g * depth)
-        }))
+        });
+        Expr::sum(gravity.chain(self.spring_energy.iter().copied()))
     }
 
     /// The energies as named outputs, for conservation checks and simulation reports.

@@ -12,11 +12,15 @@ pub mod lateral;
 #[path = "../../../generated/gyro.rs"]
 pub mod gyro;
 
+#[rustfmt::skip]
+#[path = "../../../generated/lean.rs"]
+pub mod lean;
+
 use kane_runtime::Model;
 
 /// Every model by catalogue name.
 pub fn catalogue() -> Vec<&'static dyn Model> {
-    vec![&whipple::Whipple, &lateral::Lateral, &gyro::Gyro]
+    vec![&whipple::Whipple, &lateral::Lateral, &gyro::Gyro, &lean::Lean]
 }
 
 /// The model called `name`, if there is one.

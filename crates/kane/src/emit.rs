@@ -89,6 +89,18 @@ struct SymbolTable {
     names: HashMap<Symbol, Ident>,
 }
 
+/// Names of the generated functions' arguments and outputs, which symbol locals must not shadow.
+const RESERVED: [&str; 19] = [
+    "q", "u", "a", "lam", "r", "p", "qdot", "dq", "du", "dr", "m", "f", "b", "bias", "fh", "jac", "out",
+    "self", "_",
+];
+
+/// `x12` and `r3` are the emitter's temporaries and shared roots.
+fn is_temporary(name: &str) -> bool {
+    let mut chars = name.chars();
+    matches!(chars.next(), Some('x' | 'r')) && name.len() > 1 && chars.all(|c| c.is_ascii_digit())
+}
+
 fn sanitize(name: &str) -> String {
     let mut s: String =
         name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '_' { c } else { '_' }).collect();
@@ -102,12 +114,19 @@ impl SymbolTable {
     fn new(eqs: &EquationSet) -> SymbolTable {
         let mut slots = HashMap::new();
         let mut names = HashMap::new();
+        let mut taken: Vec<String> = RESERVED.iter().map(|s| s.to_string()).collect();
         let mut add = |list: &[Expr], arg: Arg, suffix: &str| {
             for (i, e) in list.iter().enumerate() {
                 let s = e.as_symbol().expect("equation variables are symbols");
                 slots.insert(s, (arg, i));
-                let base = s.name().replace('\'', "");
-                names.insert(s, format_ident!("{}", format!("{}{}", sanitize(&base), suffix)));
+                let base = format!("{}{}", sanitize(&s.name().replace('\'', "")), suffix);
+                // Never shadow an argument, an output or a temporary (`x3`, `r0`), nor another symbol.
+                let mut name = base.clone();
+                while taken.contains(&name) || is_temporary(&name) {
+                    name.push('_');
+                }
+                taken.push(name.clone());
+                names.insert(s, format_ident!("{}", name));
             }
         };
         add(&eqs.coordinates, Arg::Q, "");

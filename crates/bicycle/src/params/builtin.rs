@@ -4,7 +4,8 @@ use super::benchmark::{benchmark_to_moore, Benchmark, CONVERSION};
 use super::set::ParameterSet;
 
 /// Names of the built-in sets, as `--params` takes them.
-pub const BUILTIN_NAMES: [&str; 4] = ["benchmark", "rigid-jason", "gyrobike", "gyrobike-child"];
+pub const BUILTIN_NAMES: [&str; 5] =
+    ["benchmark", "rigid-jason", "gyrobike", "gyrobike-child", "browser-jason-lean"];
 
 /// Where the `benchmark` set's numbers come from.
 const BENCHMARK_SOURCE: &str = "Meijaard, Papadopoulos, Ruina, Schwab 2007, Proc. R. Soc. A 463:1955-1982, \
@@ -124,6 +125,55 @@ const GYROBIKE_CHILD: [(&str, f64); 29] = [
     ("ig22", 0.00859468021442),
 ];
 
+/// Where the leaning-rider set comes from.
+const BROWSER_JASON_LEAN_SOURCE: &str =
+    "Moore 2012 leaning rider: Batavus Browser with rider Jason's legs in \
+     the rear frame and his upper body as the leaning body, moorepants/BicycleParameters@e061bc9:\
+     bicycleparameters/parameter_dicts.py mooreriderlean2012_browser_jason (from moorepants/dissertation \
+     src/extensions/lean/riderlean.py); lam is the nominal pitch; k9 = c9 = 0 as in the chapter's \
+     Figure 4.15 (de Lorenzo's estimates k9 = 128, c9 = 50 give Figure 4.16)";
+
+/// The Browser bicycle with rider Jason for the leaning-rider model, in Moore form.
+const BROWSER_JASON_LEAN: [(&str, f64); 37] = [
+    ("rf", 0.34352982332),
+    ("rr", 0.340958858855),
+    ("d1", 0.9631492634872098),
+    ("d2", 0.4338396131640938),
+    ("d3", 0.0705000000001252),
+    ("l1", 0.47759794513190806),
+    ("l2", -0.1680324796714025),
+    ("l3", -0.07654646159268344),
+    ("l4", -0.47166687226492093),
+    ("mc", 33.044),
+    ("md", 3.11),
+    ("me", 3.22),
+    ("mf", 2.02),
+    ("ic11", 2.296859222953584),
+    ("ic22", 2.9922715238),
+    ("ic33", 1.5101858377464155),
+    ("ic31", 0.01594448114273473),
+    ("id11", 0.0904106601579),
+    ("id22", 0.152467620286),
+    ("ie11", 0.2811355367159554),
+    ("ie22", 0.246138810935),
+    ("ie33", 0.06782113764394461),
+    ("ie31", 0.0063377219110826045),
+    ("if11", 0.0883819364527),
+    ("if22", 0.149389340425),
+    ("g", 9.81),
+    ("d4", -0.6704626684911591),
+    ("l5", 0.231223496809401),
+    ("l6", -0.271613547251923),
+    ("mg", 48.816),
+    ("ig11", 2.038073562525466),
+    ("ig22", 1.692108544034995),
+    ("ig33", 1.100753962972129),
+    ("ig31", 0.002113501449812),
+    ("lam", 0.399680398707),
+    ("k9", 0.0),
+    ("c9", 0.0),
+];
+
 fn moore_set(name: &str, source: String, values: &[(&str, f64)]) -> ParameterSet {
     let mut set = ParameterSet::new(name, source);
     for &(k, v) in values {
@@ -148,6 +198,9 @@ pub fn builtin(name: &str) -> Option<ParameterSet> {
             Some(set)
         }
         "gyrobike" => Some(moore_set(name, GYROBIKE_SOURCE.replace("{}", "without_rider"), &GYROBIKE)),
+        "browser-jason-lean" => {
+            Some(moore_set(name, BROWSER_JASON_LEAN_SOURCE.to_string(), &BROWSER_JASON_LEAN))
+        }
         "gyrobike-child" => {
             Some(moore_set(name, GYROBIKE_SOURCE.replace("{}", "with_rider"), &GYROBIKE_CHILD))
         }
