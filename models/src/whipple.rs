@@ -147,7 +147,6 @@ impl Whipple {
         let s = |name: &str| sym(name);
         let (rf, rr, d1, d2, d3) = (s("rf"), s("rr"), s("d1"), s("d2"), s("d3"));
         let (l1, l2, l3, l4) = (s("l1"), s("l2"), s("l3"), s("l4"));
-        let g = s("g");
         let z = Expr::zero();
 
         let n = ReferenceFrame::new("N");
@@ -188,7 +187,7 @@ impl Whipple {
         ];
 
         let (mc, md, me, mf) = (s("mc"), s("md"), s("me"), s("mf"));
-        let bodies = vec![
+        let whipple_bodies = vec![
             RigidBody::new(
                 "rear frame",
                 rear_frame_center,
@@ -218,20 +217,13 @@ impl Whipple {
                 Inertia::diagonal(e, s("if11"), s("if22"), s("if11")),
             ),
         ];
-        let (t4, t6, t7) = (inputs[0], inputs[1], inputs[2]);
-        let mut loads: Vec<Load> =
-            bodies.iter().map(|body| Load::Force(body.mass_center, body.mass * g * a.z())).collect();
-        loads.push(Load::Torque(c, t4 * a.x() - t6 * c.y() - t7 * c.z()));
-        loads.push(Load::Torque(d, t6 * c.y()));
-        loads.push(Load::Torque(e, t7 * c.z()));
-
         let mut docs: Vec<(String, String)> = Vec::new();
         docs.extend(COORDINATES.iter().map(|(n, d)| (n.to_string(), d.to_string())));
         docs.extend(COORDINATES.iter().map(|(n, d)| (n.replace('q', "u"), rate_doc(n, d))));
         docs.extend(INPUTS.iter().map(|(n, d)| (n.to_string(), d.to_string())));
         docs.extend(PARAMETERS.iter().map(|(n, d)| (n.to_string(), d.to_string())));
         let dependent = vec![q[4], u[0], u[1], u[2], u[4], u[7]];
-        Whipple {
+        let mut w = Whipple {
             q,
             u,
             dependent,
@@ -248,13 +240,21 @@ impl Whipple {
                 front_frame_center,
                 front_contact,
             },
-            bodies,
-            loads,
+            bodies: Vec::new(),
+            loads: Vec::new(),
             holonomic: vec![holonomic],
             nonholonomic,
             spring_energy: Vec::new(),
             docs,
+        };
+        for body in whipple_bodies {
+            w.add_body(body);
         }
+        let (t4, t6, t7) = (w.inputs[0], w.inputs[1], w.inputs[2]);
+        w.loads.push(Load::Torque(c, t4 * a.x() - t6 * c.y() - t7 * c.z()));
+        w.loads.push(Load::Torque(d, t6 * c.y()));
+        w.loads.push(Load::Torque(e, t7 * c.z()));
+        w
     }
 
     /// Add an independent coordinate `name` with its speed (`q9` gives `u9`, `u9 = q9'`).
