@@ -32,7 +32,7 @@ fn check_energy(name: &str, params: &str, overrides: &[(&str, f64)], speeds: &[(
     let nq = info.nq();
     // 4.6 m/s (inside the stable speed range) with a 0.5 rad/s roll rate kick.
     let extra: Vec<(String, f64)> = speeds.iter().map(|&(n, x)| (n.to_string(), x)).collect();
-    let (q0, mut u0) = upright(&system, 4.6, &extra).unwrap();
+    let (q0, mut u0) = upright(&system.clone().with_nominal(&extra), 4.6).unwrap();
     u0[info.speed("u4").unwrap()] = 0.5;
     let mut x0: Vec<f64> = q0.iter().chain(&u0).copied().collect();
     let mut ws = Workspace::new(model);

@@ -10,7 +10,7 @@ fn rpm(r: f64) -> Vec<(String, f64)> {
 }
 
 fn most_unstable(system: &System, v: f64, flywheel_rpm: f64) -> f64 {
-    eigenvalues_at(system, v, &rpm(flywheel_rpm))
+    eigenvalues_at(&system.clone().with_nominal(&rpm(flywheel_rpm)), v)
         .unwrap()
         .iter()
         .map(|z| z.re)

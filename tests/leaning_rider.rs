@@ -5,7 +5,7 @@ use bicycle::modes::{critical_speeds, eigenvalues_at};
 use bicycle::System;
 
 fn largest_real_part(system: &System, v: f64) -> f64 {
-    eigenvalues_at(system, v, &[]).unwrap().iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max)
+    eigenvalues_at(system, v).unwrap().iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max)
 }
 
 #[test]

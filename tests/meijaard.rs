@@ -117,7 +117,7 @@ fn close(got: f64, expected: f64, tol: f64) -> bool {
 fn eigenvalues_equal_table_2_to_1e_11() {
     let system = benchmark();
     for (v, [castor, capsize, w1, w2], weave_im) in EIGENVALUES {
-        let modes = whipple_modes(&eigenvalues_at(&system, v, &[]).unwrap()).expect("four eigenvalues");
+        let modes = whipple_modes(&eigenvalues_at(&system, v).unwrap()).expect("four eigenvalues");
         let check = |what: &str, got: f64, expected: f64| {
             assert!(
                 close(got, expected, 1e-11),
@@ -147,7 +147,7 @@ fn critical_speeds_equal_table_2a_to_1e_10() {
 
 #[test]
 fn state_space_at_5_2_m_per_s_equals_the_printed_digits() {
-    let lin = linearize_reduced(&benchmark(), 5.2, &[]).unwrap();
+    let lin = linearize_reduced(&benchmark(), 5.2).unwrap();
     assert_eq!(lin.states, ["q4", "q7", "u4", "u7"]);
     assert_eq!(lin.inputs, ["T4", "T7"]);
     let a = [
@@ -180,8 +180,8 @@ fn exact_linearisation_agrees_with_constraint_solving_central_differences() {
     let info = system.info();
     let (nq, nu) = (info.nq(), info.nu());
     let v = 3.7;
-    let lin = linearize_full(&system, v, &[]).unwrap();
-    let (q0, u0) = bicycle::linear::upright(&system, v, &[]).unwrap();
+    let lin = linearize_full(&system, v).unwrap();
+    let (q0, u0) = bicycle::linear::upright(&system, v).unwrap();
     let x0: Vec<f64> = q0.iter().chain(&u0).copied().collect();
     let index = |name: &str| {
         info.coordinate(name).or_else(|| info.speed(name).map(|i| nq + i)).expect("a state of the model")
@@ -218,7 +218,7 @@ fn eigenvectors_are_unit_phase_fixed_and_tracked() {
     let system = benchmark();
     let roll = state_index(&system, 5.0, "q4").unwrap();
     let sweep = speed_sweep(&system, &[4.9, 5.0], Vectors::Phase(Some(roll))).unwrap();
-    let a = linearize_reduced(&system, 5.0, &[]).unwrap().a.map(|x| kane_runtime::Complex::new(x, 0.0));
+    let a = linearize_reduced(&system, 5.0).unwrap().a.map(|x| kane_runtime::Complex::new(x, 0.0));
     for (lambda, v) in sweep.eigenvalues[1].iter().zip(&sweep.eigenvectors[1]) {
         let residual = (&a * v - v * *lambda).norm();
         assert!(residual < 1e-12 * (1.0 + lambda.norm()), "A v - lambda v = {residual:e} for {lambda}");

@@ -9,7 +9,7 @@ use bicycle::System;
 fn nominal_pitch_is_the_steer_axis_tilt() {
     let system = System::new("whipple", "benchmark", &[]).unwrap();
     for v in [0.0, 5.0] {
-        let (q, u) = upright(&system, v, &[]).unwrap();
+        let (q, u) = upright(&system, v).unwrap();
         let pitch = q[system.info().coordinate("q5").unwrap()];
         let tilt = std::f64::consts::PI / 10.0;
         assert!((pitch - tilt).abs() < 1e-14, "pitch {pitch:.17} vs pi/10 = {tilt:.17}");

@@ -20,8 +20,7 @@ fn lateral_force_model_without_the_force_is_the_whipple_model() {
     let whipple = System::new("whipple", "benchmark", &[]).unwrap();
     let lateral = System::new("lateral", "benchmark", &one_metre_above_rear_contact()).unwrap();
     for v in [0.5, 3.0, 6.0] {
-        let (w, l) =
-            (linearize_reduced(&whipple, v, &[]).unwrap(), linearize_reduced(&lateral, v, &[]).unwrap());
+        let (w, l) = (linearize_reduced(&whipple, v).unwrap(), linearize_reduced(&lateral, v).unwrap());
         assert_eq!(l.states, w.states);
         assert!(max_abs(&(&l.a - &w.a)) <= 1e-12 * max_abs(&w.a), "A differs at {v} m/s");
     }
@@ -31,7 +30,7 @@ fn lateral_force_model_without_the_force_is_the_whipple_model() {
 fn lateral_force_one_metre_above_the_rear_contact_is_a_roll_torque() {
     let lateral = System::new("lateral", "benchmark", &one_metre_above_rear_contact()).unwrap();
     for v in [0.5, 3.0, 6.0] {
-        let l = linearize_reduced(&lateral, v, &[]).unwrap();
+        let l = linearize_reduced(&lateral, v).unwrap();
         assert_eq!(l.inputs, ["T4", "T7", "Fcl"]);
         let (t4, fcl) = (l.b.column(0), l.b.column(2));
         let diff = (t4 - fcl).abs().max();
@@ -44,7 +43,7 @@ fn lateral_force_at_the_seat_also_steers() {
     // Rider Jason's lateral-force point (Moore 2012): below 1 m and ahead of the rear contact, so a
     // unit force is less than a unit roll torque and its steer effect differs from the roll torque's.
     let lateral = System::new("lateral", "rigid-jason", &[]).unwrap();
-    let l = linearize_reduced(&lateral, 7.0, &[]).unwrap();
+    let l = linearize_reduced(&lateral, 7.0).unwrap();
     let (u4, u7) =
         (l.states.iter().position(|s| s == "u4").unwrap(), l.states.iter().position(|s| s == "u7").unwrap());
     let (t4, fcl) = (l.b.column(0), l.b.column(2));
@@ -66,8 +65,7 @@ fn flywheel_turning_with_the_front_wheel_is_extra_front_wheel_inertia() {
     let heavier = set(&[("mf", 3.0 + mg), ("if11", 0.1405 + ig11), ("if22", 0.28 + ig22)]);
     let whipple = System::new("whipple", "benchmark", &heavier).unwrap();
     for v in [0.5, 3.0, 6.0] {
-        let (g, w) =
-            (linearize_reduced(&gyro, v, &[]).unwrap(), linearize_reduced(&whipple, v, &[]).unwrap());
+        let (g, w) = (linearize_reduced(&gyro, v).unwrap(), linearize_reduced(&whipple, v).unwrap());
         assert_eq!(g.states, w.states, "the flywheel angle and rate decouple");
         assert!(max_abs(&(&g.a - &w.a)) <= 1e-12 * max_abs(&w.a), "A differs at {v} m/s");
         assert!(max_abs(&(g.b.columns(0, 2) - &w.b)) <= 1e-12 * max_abs(&w.b), "B differs at {v} m/s");
@@ -137,7 +135,7 @@ fn a_stiff_lean_joint_reproduces_the_whipple_model_with_the_rider_welded_on() {
     let error = |k9: f64, v: f64| -> f64 {
         let lean = System::new("lean", "browser-jason-lean", &[("k9".to_string(), k9)]).unwrap();
         let whipple = System::new("whipple", "benchmark", &weld_upper_body(&lean)).unwrap();
-        let (l, w) = (eigenvalues_at(&lean, v, &[]).unwrap(), eigenvalues_at(&whipple, v, &[]).unwrap());
+        let (l, w) = (eigenvalues_at(&lean, v).unwrap(), eigenvalues_at(&whipple, v).unwrap());
         let l = slowest(l, 4);
         l.iter().zip(&w).map(|(a, b)| (a - b).norm() / b.norm().max(1.0)).fold(0.0, f64::max)
     };

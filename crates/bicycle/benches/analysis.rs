@@ -28,7 +28,7 @@ fn baseline_lu_13(bencher: divan::Bencher) {
 #[divan::bench]
 fn state_terms(bencher: divan::Bencher) {
     let s = benchmark();
-    let (q, u) = upright(&s, 4.0, &[]).unwrap();
+    let (q, u) = upright(&s, 4.0).unwrap();
     let (mut m, mut f, mut b, mut bias) = ([0.0; 64], [0.0; 8], [0.0; 40], [0.0; 5]);
     bencher.bench_local(|| {
         s.model.state_terms(divan::black_box(&q), &u, &[0.0; 3], &s.p, &mut m, &mut f, &mut b, &mut bias);
@@ -40,7 +40,7 @@ fn state_terms(bencher: divan::Bencher) {
 #[divan::bench]
 fn accelerations_one_state(bencher: divan::Bencher) {
     let s = benchmark();
-    let (q, u) = upright(&s, 4.0, &[]).unwrap();
+    let (q, u) = upright(&s, 4.0).unwrap();
     let mut ws = Workspace::new(s.model);
     bencher.bench_local(|| {
         accelerations(s.model, divan::black_box(&q), &u, &[0.0; 3], &s.p, &mut ws).unwrap().0[3]
@@ -51,14 +51,14 @@ fn accelerations_one_state(bencher: divan::Bencher) {
 #[divan::bench]
 fn linearize_one_speed(bencher: divan::Bencher) {
     let s = benchmark();
-    bencher.bench_local(|| linearize_reduced(&s, divan::black_box(5.0), &[]).unwrap());
+    bencher.bench_local(|| linearize_reduced(&s, divan::black_box(5.0)).unwrap());
 }
 
 /// Exact linearisation and eigenvalues at one speed.
 #[divan::bench]
 fn linearize_and_eigenvalues_one_speed(bencher: divan::Bencher) {
     let s = benchmark();
-    bencher.bench_local(|| eigenvalues_at(&s, divan::black_box(5.0), &[]).unwrap());
+    bencher.bench_local(|| eigenvalues_at(&s, divan::black_box(5.0)).unwrap());
 }
 
 /// Eigenvalues over 1,000 speeds from 0 to 10 m/s, modes tracked.

@@ -6,13 +6,9 @@ use kane_runtime::{
     dependent_speeds, linearize, solve_configuration, LinearSystem, SecondOrderSystem, Workspace,
 };
 
-/// The upright operating point at forward speed `v`, with any extra nominal speeds (for example a
-/// spinning flywheel `u9`): returns the solved `(q, u)`.
-pub fn upright(
-    system: &System,
-    v: f64,
-    extra: &[(String, f64)],
-) -> Result<(Vec<f64>, Vec<f64>), BicycleError> {
+/// The upright operating point at forward speed `v`, with the system's other nominal speeds (for
+/// example a spinning flywheel `u9`): returns the solved `(q, u)`.
+pub fn upright(system: &System, v: f64) -> Result<(Vec<f64>, Vec<f64>), BicycleError> {
     if !v.is_finite() {
         return Err(BicycleError::NotFinite { name: "the speed" });
     }
@@ -21,7 +17,7 @@ pub fn upright(
     let mut u = vec![0.0; info.nu()];
     let u6 = info.speed("u6").ok_or(BicycleError::NotABicycle { missing: "u6" })?;
     u[u6] = system.rear_wheel_rate(v)?;
-    crate::evaluate::assign(system, info.speeds, "speed", extra, &mut u)?;
+    crate::evaluate::assign(system, info.speeds, "speed", &system.nominal, &mut u)?;
     let mut ws = Workspace::new(system.model);
     solve_configuration(system.model, &mut q, &system.p, &mut ws)?;
     dependent_speeds(system.model, &q, &mut u, &system.p, &mut ws)?;
@@ -29,12 +25,8 @@ pub fn upright(
 }
 
 /// The full linear model over the independent states at speed `v`.
-pub fn linearize_full(
-    system: &System,
-    v: f64,
-    extra: &[(String, f64)],
-) -> Result<LinearSystem, BicycleError> {
-    let (q, u) = upright(system, v, extra)?;
+pub fn linearize_full(system: &System, v: f64) -> Result<LinearSystem, BicycleError> {
+    let (q, u) = upright(system, v)?;
     let r = vec![0.0; system.info().nr()];
     Ok(linearize(system.model, &q, &u, &r, &system.p)?)
 }
@@ -42,12 +34,8 @@ pub fn linearize_full(
 /// The reduced linear model: the independent states that influence one another (for the Whipple
 /// bicycle roll, steer and their rates; the contact position, yaw, wheel angles and forward speed drop
 /// out) and the inputs that drive them (`T4`, `T7`, not `T6`). See [`LinearSystem::coupled`].
-pub fn linearize_reduced(
-    system: &System,
-    v: f64,
-    extra: &[(String, f64)],
-) -> Result<LinearSystem, BicycleError> {
-    Ok(linearize_full(system, v, extra)?.coupled())
+pub fn linearize_reduced(system: &System, v: f64) -> Result<LinearSystem, BicycleError> {
+    Ok(linearize_full(system, v)?.coupled())
 }
 
 /// The benchmark canonical matrices `M q'' + v C1 q' + (g K0 + v^2 K2) q = f` of a model whose
@@ -65,7 +53,7 @@ pub struct Canonical {
 }
 
 fn second_order(system: &System, v: f64) -> Result<SecondOrderSystem, BicycleError> {
-    Ok(linearize_reduced(system, v, &[])?.canonical_second_order()?)
+    Ok(linearize_reduced(system, v)?.canonical_second_order()?)
 }
 
 /// Extract `M, C1, K0, K2` from the exact linearisations at `v = 0` and `v = 1` (the Whipple model's

@@ -35,7 +35,7 @@ pub enum Vectors {
 
 /// Index of a state of the reduced linear model, for fixing eigenvector phases.
 pub fn state_index(system: &System, v: f64, state: &str) -> Result<usize, BicycleError> {
-    let lin = linearize_reduced(system, v, &[])?;
+    let lin = linearize_reduced(system, v)?;
     lin.states.iter().position(|s| s == state).ok_or_else(|| BicycleError::UnknownVariable {
         model: system.info().name.to_string(),
         kind: "state",
@@ -116,17 +116,13 @@ pub fn linspace(start: f64, stop: f64, count: usize) -> Vec<f64> {
 }
 
 /// Eigenvalues of the reduced linear model at speed `v`, sorted by real part.
-pub fn eigenvalues_at(
-    system: &System,
-    v: f64,
-    extra: &[(String, f64)],
-) -> Result<Vec<Complex<f64>>, BicycleError> {
-    Ok(eigenvalues(&linearize_reduced(system, v, extra)?.a)?)
+pub fn eigenvalues_at(system: &System, v: f64) -> Result<Vec<Complex<f64>>, BicycleError> {
+    Ok(eigenvalues(&linearize_reduced(system, v)?.a)?)
 }
 
 /// Eigenvalues (and eigenvectors, if asked) over a sweep of speeds.
 pub fn speed_sweep(system: &System, speeds: &[f64], vectors: Vectors) -> Result<Sweep, BicycleError> {
-    sweep("speed", speeds, vectors, |v| linearize_reduced(system, v, &[]))
+    sweep("speed", speeds, vectors, |v| linearize_reduced(system, v))
 }
 
 /// Eigenvalues at speed `v` over a sweep of one parameter or nominal speed (for example the flywheel
@@ -143,9 +139,14 @@ pub fn parameter_sweep(
             let mut s = system.clone();
             s.p[i] = x;
             s.set.set(name, x);
-            linearize_reduced(&s, v, &[])
+            linearize_reduced(&s, v)
         }),
-        None => sweep(name, values, vectors, |x| linearize_reduced(system, v, &[(name.to_string(), x)])),
+        None => sweep(name, values, vectors, |x| {
+            let mut nominal: Vec<(String, f64)> =
+                system.nominal.iter().filter(|(n, _)| n != name).cloned().collect();
+            nominal.push((name.to_string(), x));
+            linearize_reduced(&system.clone().with_nominal(&nominal), v)
+        }),
     }
 }
 
@@ -261,7 +262,7 @@ pub fn critical_speeds(system: &System, max: f64) -> Result<CriticalSpeeds, Bicy
         return Err(BicycleError::NotFinite { name: "the highest speed searched (a positive number)" });
     }
     let grid = linspace(0.0, max, ((max / 0.05).ceil() as usize).max(1) + 1);
-    let eigs = |v: f64| eigenvalues_at(system, v, &[]);
+    let eigs = |v: f64| eigenvalues_at(system, v);
     let weave = first_crossing(&grid, false, &|v| Ok(largest_real_part(&eigs(v)?, true)))?;
     let below: Vec<f64> = grid.iter().copied().filter(|&v| weave.is_none_or(|w| v < w)).collect();
     let bifurcation = first_crossing(&below, true, &|v| Ok(unstable_pair_split(&eigs(v)?)))?;

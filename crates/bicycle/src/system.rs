@@ -14,6 +14,8 @@ pub struct System {
     pub set: ParameterSet,
     /// The parameter vector in the model's order.
     pub p: Vec<f64>,
+    /// Nominal speeds of the operating point besides the forward speed (a flywheel rate `u9`).
+    pub nominal: Vec<(String, f64)>,
 }
 
 impl std::fmt::Debug for System {
@@ -34,7 +36,14 @@ impl System {
         let names: Vec<&str> = m.info().parameters.iter().map(|v| v.name).collect();
         set.apply_overrides(overrides, &names)?;
         let p = set.model_vector(m.info())?;
-        Ok(System { model: m, set, p })
+        Ok(System { model: m, set, p, nominal: Vec::new() })
+    }
+
+    /// The same system with these nominal speeds in the operating point (`u9 = -100`, ...); each
+    /// must be a speed of the model (checked when an operating point is built).
+    pub fn with_nominal(mut self, nominal: &[(String, f64)]) -> System {
+        self.nominal = nominal.to_vec();
+        self
     }
 
     /// The model's metadata.

@@ -42,6 +42,10 @@ struct Common {
     /// Override a parameter, NAME=VALUE (repeatable).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
+    /// Nominal speeds of the operating point besides the forward speed, e.g. a flywheel rate
+    /// u9=-104.7 [rad/s] (linearize, eig, sweep, critical-speeds).
+    #[arg(long, value_name = "NAME=VALUE,...", default_value = "", allow_hyphen_values = true)]
+    nominal: String,
     /// Output format.
     #[arg(long, value_enum, default_value_t)]
     format: Format,
@@ -50,7 +54,8 @@ struct Common {
 impl Common {
     fn system(&self) -> Result<System> {
         let overrides = self.set.iter().map(|s| params::parse_override(s)).collect::<Result<Vec<_>, _>>()?;
-        Ok(System::new(&self.model, &self.params, &overrides)?)
+        let nominal = parse_assignments(&self.nominal)?;
+        Ok(System::new(&self.model, &self.params, &overrides)?.with_nominal(&nominal))
     }
 }
 
@@ -293,9 +298,9 @@ fn run(cli: Cli) -> Result<()> {
             let system = common.system()?;
             let speed = speed.expect("clap requires --speed unless --canonical is given");
             let lin = if full {
-                linear::linearize_full(&system, speed, &[])?
+                linear::linearize_full(&system, speed)?
             } else {
-                linear::linearize_reduced(&system, speed, &[])?
+                linear::linearize_reduced(&system, speed)?
             };
             if common.format == Format::Json {
                 print_json(

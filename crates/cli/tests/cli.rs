@@ -182,3 +182,25 @@ fn eig_plot_writes_a_deterministic_svg_with_named_modes() {
     std::fs::remove_file(b).unwrap();
     check_error(&["eig", "--speeds", "0:10:11", "--plot", "eig.png"], "eig.png");
 }
+
+#[test]
+fn nominal_flywheel_rate_enters_the_operating_point() {
+    let still = json(&["critical-speeds", "--model", "gyro", "--params", "gyrobike", "--format", "json"]);
+    let spinning = json(&[
+        "critical-speeds",
+        "--model",
+        "gyro",
+        "--params",
+        "gyrobike",
+        "--nominal",
+        "u9=-104.7",
+        "--format",
+        "json",
+    ]);
+    // A flywheel at 1000 rpm lowers the GyroBike's weave speed (Moore 2012, Figure 4.11).
+    assert!(spinning["weave"].as_f64().unwrap() < still["weave"].as_f64().unwrap() - 1.0);
+    check_error(
+        &["linearize", "--model", "gyro", "--params", "gyrobike", "--speed", "1", "--nominal", "u10=1"],
+        "u10",
+    );
+}
