@@ -251,6 +251,30 @@ pub fn sweep_chart(sweep: &Sweep, title: &str, x_label: &str) -> Chart {
     }
 }
 
+/// The lateral coordinates of a simulation against time.
+pub fn simulation_chart(
+    sim: &crate::simulate::Simulation,
+    info: &kane_runtime::ModelInfo,
+    title: &str,
+) -> Chart {
+    let series = sim
+        .lateral
+        .iter()
+        .enumerate()
+        .filter_map(|(k, name)| {
+            let i = info.coordinate(name)?;
+            let points = sim.t.iter().zip(&sim.q).map(|(&t, q)| (t, q[i])).collect();
+            Some(Series { label: name.clone(), points, dashed: false, color: k })
+        })
+        .collect();
+    Chart {
+        title: title.to_string(),
+        x_label: "time [s]".to_string(),
+        y_label: "angle [rad]".to_string(),
+        series,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -3,7 +3,7 @@
 mod output;
 
 use anyhow::Result;
-use bicycle::{linear, modes, params, parse_assignments, System};
+use bicycle::{linear, modes, params, parse_assignments, simulate, System};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use output::{print_json, Table};
 use serde_json::{json, Map, Value};
@@ -152,6 +152,29 @@ enum Command {
         #[command(flatten)]
         vectors: VectorArgs,
         /// Also draw the eigenvalues against the varied quantity into this SVG file.
+        #[arg(long, value_name = "FILE.svg")]
+        plot: Option<String>,
+    },
+    /// Nonlinear simulation from the upright motion, with energy and constraint residuals.
+    Simulate {
+        #[command(flatten)]
+        common: Common,
+        /// Forward speed of the initial upright motion [m/s].
+        #[arg(long, allow_hyphen_values = true)]
+        speed: f64,
+        /// Duration [s].
+        #[arg(long)]
+        t_end: f64,
+        /// Changes to the initial state, e.g. u4=0.5 (a roll-rate kick); dependents are re-solved.
+        #[arg(long, default_value = "", allow_hyphen_values = true)]
+        init: String,
+        /// Number of output times from 0 to T.
+        #[arg(long, default_value_t = 101)]
+        outputs: usize,
+        /// Stop when the roll angle reaches this magnitude [rad].
+        #[arg(long, default_value_t = std::f64::consts::FRAC_PI_3)]
+        fall_angle: f64,
+        /// Also draw the lateral coordinates against time into this SVG file.
         #[arg(long, value_name = "FILE.svg")]
         plot: Option<String>,
     },
@@ -349,6 +372,23 @@ fn run(cli: Cli) -> Result<()> {
             }
             print_sweep(&system, &sweep, "values", common.format);
         }
+        Command::Simulate { common, speed, t_end, init, outputs, fall_angle, plot } => {
+            let system = common.system()?;
+            let config = simulate::SimulationConfig {
+                speed,
+                t_end,
+                outputs,
+                initial: parse_assignments(&init)?,
+                fall_angle,
+                ..Default::default()
+            };
+            let sim = simulate::simulate(&system, &config)?;
+            if let Some(file) = plot {
+                let title = format!("{} at {speed} m/s ({})", system.info().name, system.set.name);
+                write_plot(&file, &bicycle::plot::simulation_chart(&sim, system.info(), &title))?;
+            }
+            print_simulation(&system, &sim, common.format);
+        }
         Command::CriticalSpeeds { common, max_speed } => {
             let system = common.system()?;
             let c = modes::critical_speeds(&system, max_speed)?;
@@ -365,6 +405,45 @@ fn run(cli: Cli) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// Print a simulation: JSON `{"model", "t", "q": {name: [...]}, "u": {...}, "energy", "residual",
+/// "fell"}` or a table of time, coordinates, speeds, energy and residual.
+fn print_simulation(system: &System, sim: &simulate::Simulation, format: Format) {
+    let info = system.info();
+    let series = |vars: &[kane_runtime::Var], rows: &[Vec<f64>]| -> Value {
+        Value::Object(
+            vars.iter()
+                .enumerate()
+                .map(|(i, v)| (v.name.to_string(), json!(rows.iter().map(|r| r[i]).collect::<Vec<_>>())))
+                .collect(),
+        )
+    };
+    if format == Format::Json {
+        print_json(&json!({
+            "model": info.name, "t": sim.t,
+            "q": series(info.coordinates, &sim.q), "u": series(info.speeds, &sim.u),
+            "energy": sim.energy, "residual": sim.residual, "fell": sim.fell,
+        }));
+        return;
+    }
+    let mut header = vec!["t".to_string()];
+    header.extend(info.coordinates.iter().chain(info.speeds).map(|v| v.name.to_string()));
+    header.extend(["energy".to_string(), "residual".to_string()]);
+    let mut t = Table::owned(header);
+    for k in 0..sim.t.len() {
+        let mut row = vec![format!("{}", sim.t[k])];
+        row.extend(sim.q[k].iter().chain(&sim.u[k]).map(|x| format!("{x:.9}")));
+        row.push(format!("{:.9}", sim.energy[k]));
+        row.push(format!("{:.1e}", sim.residual[k]));
+        t.row(row);
+    }
+    t.print(format == Format::Csv);
+    if format == Format::Text {
+        if let Some(at) = sim.fell {
+            output::line(&format!("# the bicycle fell over (roll reached the fall angle) at t = {at:.6} s"));
+        }
+    }
 }
 
 /// Write a chart to `file`, which must be an `.svg` file.

@@ -204,3 +204,26 @@ fn nominal_flywheel_rate_enters_the_operating_point() {
         "u10",
     );
 }
+
+#[test]
+fn simulate_reports_the_trajectory_energy_and_residual() {
+    let v = json(&[
+        "simulate",
+        "--speed",
+        "5",
+        "--t-end",
+        "1",
+        "--init",
+        "u4=0.5",
+        "--outputs",
+        "11",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["t"].as_array().unwrap().len(), 11);
+    assert_eq!(v["q"]["q4"].as_array().unwrap().len(), 11);
+    assert!(v["fell"].is_null());
+    let e: Vec<f64> = v["energy"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    assert!((e[10] - e[0]).abs() < 1e-8 * e[0]);
+    check_error(&["simulate", "--speed", "5", "--t-end", "0"], "duration");
+}
