@@ -9,6 +9,7 @@ pub mod models;
 pub mod modes;
 pub mod params;
 pub mod plot;
+pub mod response;
 pub mod simulate;
 pub mod system;
 

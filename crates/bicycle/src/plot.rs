@@ -251,6 +251,43 @@ pub fn sweep_chart(sweep: &Sweep, title: &str, x_label: &str) -> Chart {
     }
 }
 
+/// Every state of a time response against time.
+pub fn time_response_chart(r: &crate::response::TimeResponse, title: &str) -> Chart {
+    let series = r
+        .states
+        .iter()
+        .enumerate()
+        .map(|(i, name)| Series {
+            label: name.clone(),
+            points: r.t.iter().zip(&r.x).map(|(&t, x)| (t, x[i])).collect(),
+            dashed: name.starts_with('u'),
+            color: i,
+        })
+        .collect();
+    Chart { title: title.to_string(), x_label: "time [s]".into(), y_label: "response".into(), series }
+}
+
+/// Bode magnitude of every state against log10 of the frequency.
+pub fn bode_chart(f: &crate::response::FrequencyResponse, title: &str) -> Chart {
+    let series = f
+        .states
+        .iter()
+        .enumerate()
+        .map(|(i, name)| Series {
+            label: name.clone(),
+            points: f.frequencies.iter().zip(&f.magnitude_db).map(|(&w, m)| (w.log10(), m[i])).collect(),
+            dashed: name.starts_with('u'),
+            color: i,
+        })
+        .collect();
+    Chart {
+        title: title.to_string(),
+        x_label: "log10 frequency [rad/s]".into(),
+        y_label: "magnitude [dB]".into(),
+        series,
+    }
+}
+
 /// The lateral coordinates of a simulation against time.
 pub fn simulation_chart(
     sim: &crate::simulate::Simulation,

@@ -3,7 +3,7 @@
 mod output;
 
 use anyhow::Result;
-use bicycle::{linear, modes, params, parse_assignments, simulate, System};
+use bicycle::{linear, modes, params, parse_assignments, response, simulate, System};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use output::{print_json, Table};
 use serde_json::{json, Map, Value};
@@ -57,6 +57,16 @@ impl Common {
         let nominal = parse_assignments(&self.nominal)?;
         Ok(System::new(&self.model, &self.params, &overrides)?.with_nominal(&nominal))
     }
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum ResponseKind {
+    /// Response to a unit impulse at t = 0.
+    Impulse,
+    /// Response to a unit step at t = 0.
+    Step,
+    /// Bode magnitude and phase of every state.
+    Frequency,
 }
 
 #[derive(Args)]
@@ -152,6 +162,32 @@ enum Command {
         #[command(flatten)]
         vectors: VectorArgs,
         /// Also draw the eigenvalues against the varied quantity into this SVG file.
+        #[arg(long, value_name = "FILE.svg")]
+        plot: Option<String>,
+    },
+    /// Impulse, step or frequency response of the linear model to one input.
+    Response {
+        /// Which response.
+        #[arg(value_enum)]
+        kind: ResponseKind,
+        #[command(flatten)]
+        common: Common,
+        /// Forward speed [m/s].
+        #[arg(long, allow_hyphen_values = true)]
+        speed: f64,
+        /// The input (`bicycle models` lists them), e.g. T4, T7, Fcl.
+        #[arg(long)]
+        input: String,
+        /// Duration of an impulse or step response [s].
+        #[arg(long, default_value_t = 5.0)]
+        t_end: f64,
+        /// Number of output times of an impulse or step response.
+        #[arg(long, default_value_t = 501)]
+        outputs: usize,
+        /// Frequencies START:STOP:COUNT [rad/s], logarithmically spaced.
+        #[arg(long, default_value = "0.1:100:200")]
+        frequencies: String,
+        /// Also draw the response into this SVG file (magnitude against log10 frequency for `frequency`).
         #[arg(long, value_name = "FILE.svg")]
         plot: Option<String>,
     },
@@ -372,6 +408,24 @@ fn run(cli: Cli) -> Result<()> {
             }
             print_sweep(&system, &sweep, "values", common.format);
         }
+        Command::Response { kind, common, speed, input, t_end, outputs, frequencies, plot } => {
+            let system = common.system()?;
+            let title = format!("{} {input} at {speed} m/s ({})", system.info().name, system.set.name);
+            if kind == ResponseKind::Frequency {
+                let f = response::bode(&system, speed, &input, &response::parse_log_range(&frequencies)?)?;
+                if let Some(file) = plot {
+                    write_plot(&file, &bicycle::plot::bode_chart(&f, &title))?;
+                }
+                print_frequency_response(&f, common.format);
+            } else {
+                let step = kind == ResponseKind::Step;
+                let r = response::time_response(&system, speed, &input, step, t_end, outputs)?;
+                if let Some(file) = plot {
+                    write_plot(&file, &bicycle::plot::time_response_chart(&r, &title))?;
+                }
+                print_time_response(&r, common.format);
+            }
+        }
         Command::Simulate { common, speed, t_end, init, outputs, fall_angle, plot } => {
             let system = common.system()?;
             let config = simulate::SimulationConfig {
@@ -405,6 +459,60 @@ fn run(cli: Cli) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// Print a time response: JSON `{"t", "states", "response": {state: [...]}}` or a table.
+fn print_time_response(r: &response::TimeResponse, format: Format) {
+    if format == Format::Json {
+        let columns: Map<String, Value> = r
+            .states
+            .iter()
+            .enumerate()
+            .map(|(i, s)| (s.clone(), json!(r.x.iter().map(|x| x[i]).collect::<Vec<_>>())))
+            .collect();
+        print_json(&json!({"t": r.t, "states": r.states, "response": columns}));
+        return;
+    }
+    let mut header = vec!["t".to_string()];
+    header.extend(r.states.iter().cloned());
+    let mut t = Table::owned(header);
+    for (time, x) in r.t.iter().zip(&r.x) {
+        let mut row = vec![format!("{time}")];
+        row.extend(x.iter().map(|v| number(*v)));
+        t.row(row);
+    }
+    t.print(format == Format::Csv);
+}
+
+/// Print a frequency response: JSON `{"frequencies", "states", "magnitude_db": {state: [...]},
+/// "phase_deg": {...}}` or a table.
+fn print_frequency_response(f: &response::FrequencyResponse, format: Format) {
+    let column = |rows: &[Vec<f64>], i: usize| json!(rows.iter().map(|r| r[i]).collect::<Vec<_>>());
+    if format == Format::Json {
+        let mag: Map<String, Value> =
+            f.states.iter().enumerate().map(|(i, s)| (s.clone(), column(&f.magnitude_db, i))).collect();
+        let phase: Map<String, Value> =
+            f.states.iter().enumerate().map(|(i, s)| (s.clone(), column(&f.phase_deg, i))).collect();
+        print_json(
+            &json!({"frequencies": f.frequencies, "states": f.states, "magnitude_db": mag, "phase_deg": phase}),
+        );
+        return;
+    }
+    let mut header = vec!["rad/s".to_string()];
+    for s in &f.states {
+        header.push(format!("{s} dB"));
+        header.push(format!("{s} deg"));
+    }
+    let mut t = Table::owned(header);
+    for (k, w) in f.frequencies.iter().enumerate() {
+        let mut row = vec![format!("{w:.6}")];
+        for i in 0..f.states.len() {
+            row.push(format!("{:.6}", f.magnitude_db[k][i]));
+            row.push(format!("{:.4}", f.phase_deg[k][i]));
+        }
+        t.row(row);
+    }
+    t.print(format == Format::Csv);
 }
 
 /// Print a simulation: JSON `{"model", "t", "q": {name: [...]}, "u": {...}, "energy", "residual",

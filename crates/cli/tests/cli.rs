@@ -227,3 +227,40 @@ fn simulate_reports_the_trajectory_energy_and_residual() {
     assert!((e[10] - e[0]).abs() < 1e-8 * e[0]);
     check_error(&["simulate", "--speed", "5", "--t-end", "0"], "duration");
 }
+
+#[test]
+fn response_commands_report_by_state() {
+    let v = json(&[
+        "response",
+        "impulse",
+        "--speed",
+        "5",
+        "--input",
+        "T7",
+        "--t-end",
+        "1",
+        "--outputs",
+        "11",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["states"], serde_json::json!(["q4", "q7", "u4", "u7"]));
+    assert_eq!(v["response"]["q4"].as_array().unwrap().len(), 11);
+    // At t = 0 an impulse has moved only the rates, not the angles.
+    assert_eq!(v["response"]["q4"][0], 0.0);
+    let f = json(&[
+        "response",
+        "frequency",
+        "--speed",
+        "5",
+        "--input",
+        "T4",
+        "--frequencies",
+        "0.1:10:5",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(f["frequencies"].as_array().unwrap().len(), 5);
+    assert_eq!(f["magnitude_db"]["q7"].as_array().unwrap().len(), 5);
+    check_error(&["response", "step", "--speed", "5", "--input", "T9"], "T9");
+}

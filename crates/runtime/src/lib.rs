@@ -42,6 +42,7 @@ mod linearize;
 mod lu;
 mod model;
 mod ode;
+mod response;
 mod workspace;
 
 pub use configuration::{solve_configuration, ConfigurationReport, NewtonOptions};
@@ -52,4 +53,5 @@ pub use linearize::{linearize, LinearSystem, SecondOrderSystem};
 pub use model::{Model, ModelInfo, Var};
 pub use nalgebra::{Complex, DMatrix, DVector};
 pub use ode::{integrate, EventFn, OdeEvent, OdeOptions, OdeSolution, OdeStats};
+pub use response::{frequency_response, impulse_response, step_response, Trajectory};
 pub use workspace::Workspace;

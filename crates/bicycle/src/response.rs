@@ -1,0 +1,93 @@
+//! Impulse, step and frequency responses of the reduced linear model at a speed, by state name.
+
+use crate::error::BicycleError;
+use crate::linear::linearize_reduced;
+use crate::modes::{linspace, parse_range};
+use crate::system::System;
+use kane_runtime::{frequency_response, impulse_response, step_response};
+
+/// A response in time: `x[step][state]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TimeResponse {
+    /// Output times [s].
+    pub t: Vec<f64>,
+    /// The states of the reduced linear model.
+    pub states: Vec<String>,
+    /// State values at each time.
+    pub x: Vec<Vec<f64>>,
+}
+
+/// A frequency response: Bode magnitude and phase of every state, `[frequency][state]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrequencyResponse {
+    /// Angular frequencies [rad/s].
+    pub frequencies: Vec<f64>,
+    /// The states of the reduced linear model.
+    pub states: Vec<String>,
+    /// `20 log10 |H|` [dB].
+    pub magnitude_db: Vec<Vec<f64>>,
+    /// Phase of `H` [deg], unwrapped along the frequencies.
+    pub phase_deg: Vec<Vec<f64>>,
+}
+
+/// Impulse (`step == false`) or step response to a unit `input` at speed `v`, from 0 to `t_end` at
+/// `outputs` evenly spaced times.
+pub fn time_response(
+    system: &System,
+    v: f64,
+    input: &str,
+    step: bool,
+    t_end: f64,
+    outputs: usize,
+) -> Result<TimeResponse, BicycleError> {
+    if !(t_end.is_finite() && t_end > 0.0) {
+        return Err(BicycleError::NotFinite { name: "the duration (a positive number)" });
+    }
+    let lin = linearize_reduced(system, v)?;
+    let t = linspace(0.0, t_end, outputs.max(2));
+    let x = if step { step_response(&lin, input, &t)? } else { impulse_response(&lin, input, &t)? };
+    Ok(TimeResponse { t, states: lin.states, x: x.iter().map(|s| s.iter().copied().collect()).collect() })
+}
+
+/// `COUNT` logarithmically spaced frequencies from `START` to `STOP` inclusive (`0.1:100:200`).
+pub fn parse_log_range(input: &str) -> Result<Vec<f64>, BicycleError> {
+    let ends = parse_range(input)?;
+    let (lo, hi) = (ends[0], *ends.last().expect("a range has a value"));
+    if !(lo > 0.0 && hi > 0.0) {
+        return Err(BicycleError::BadRange {
+            input: input.to_string(),
+            reason: "frequencies must be positive".into(),
+        });
+    }
+    Ok(linspace(lo.log10(), hi.log10(), ends.len()).into_iter().map(|e| 10f64.powf(e)).collect())
+}
+
+/// Frequency response of every state to a unit `input` at speed `v`.
+pub fn bode(
+    system: &System,
+    v: f64,
+    input: &str,
+    frequencies: &[f64],
+) -> Result<FrequencyResponse, BicycleError> {
+    let lin = linearize_reduced(system, v)?;
+    let h = frequency_response(&lin, input, frequencies)?;
+    let n = lin.states.len();
+    let magnitude_db = h.iter().map(|hk| hk.iter().map(|z| 20.0 * z.norm().log10()).collect()).collect();
+    let mut phase_deg: Vec<Vec<f64>> =
+        h.iter().map(|hk| hk.iter().map(|z| z.arg().to_degrees()).collect()).collect();
+    // Unwrap: no jump larger than 180 degrees between neighbouring frequencies.
+    for s in 0..n {
+        for k in 1..phase_deg.len() {
+            let previous = phase_deg[k - 1][s];
+            let mut p = phase_deg[k][s];
+            while p - previous > 180.0 {
+                p -= 360.0;
+            }
+            while p - previous < -180.0 {
+                p += 360.0;
+            }
+            phase_deg[k][s] = p;
+        }
+    }
+    Ok(FrequencyResponse { frequencies: frequencies.to_vec(), states: lin.states, magnitude_db, phase_deg })
+}
