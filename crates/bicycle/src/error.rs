@@ -62,6 +62,14 @@ pub enum BicycleError {
         /// What went wrong there.
         source: Box<BicycleError>,
     },
+    /// A file could not be written.
+    #[error("cannot write `{path}`: {reason}")]
+    Io {
+        /// The file.
+        path: String,
+        /// What the system said.
+        reason: String,
+    },
     /// A range `START:STOP:COUNT` could not be read.
     #[error("`{input}` is not a range START:STOP:COUNT: {reason}")]
     BadRange {

@@ -4,6 +4,7 @@
 
 pub mod error;
 pub mod evaluate;
+pub mod figures;
 pub mod linear;
 pub mod models;
 pub mod modes;

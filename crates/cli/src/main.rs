@@ -214,6 +214,12 @@ enum Command {
         #[arg(long, value_name = "FILE.svg")]
         plot: Option<String>,
     },
+    /// Every figure of the chapter the models can draw, as SVG with its data as CSV.
+    Figures {
+        /// Directory to write into (created if needed).
+        #[arg(long)]
+        out: String,
+    },
     /// Bifurcation, weave and capsize speeds.
     CriticalSpeeds {
         #[command(flatten)]
@@ -442,6 +448,11 @@ fn run(cli: Cli) -> Result<()> {
                 write_plot(&file, &bicycle::plot::simulation_chart(&sim, system.info(), &title))?;
             }
             print_simulation(&system, &sim, common.format);
+        }
+        Command::Figures { out } => {
+            for file in bicycle::figures::write_figures(std::path::Path::new(&out))? {
+                output::line(&file);
+            }
         }
         Command::CriticalSpeeds { common, max_speed } => {
             let system = common.system()?;

@@ -1,0 +1,264 @@
+//! The chapter's figures that the catalogue's models can draw, each as an SVG plot with its data as
+//! CSV. Figures of models not yet in the catalogue (the rider's arms, the de Lorenzo flexible rider)
+//! and the photographs and diagrams are listed as not drawn.
+
+use crate::error::BicycleError;
+use crate::modes::{linspace, parameter_sweep, speed_sweep, Sweep, Vectors};
+use crate::plot::{simulation_chart, sweep_chart, Chart, Series};
+use crate::response::{bode, parse_log_range, time_response};
+use crate::simulate::{simulate, SimulationConfig};
+use crate::system::System;
+use std::fmt::Write;
+use std::path::Path;
+
+/// One figure: its file stem, what it shows, and its chart and data.
+pub struct Figure {
+    /// File stem (`fig-4-10-gyrobike-speed`): `.svg` and `.csv` are written.
+    pub name: &'static str,
+    /// Caption, with the chapter's figure number.
+    pub caption: &'static str,
+    /// The plot.
+    pub chart: Chart,
+    /// The data, as CSV text.
+    pub csv: String,
+}
+
+/// The chapter's figures that are not drawn, and why.
+pub const NOT_DRAWN: [(&str, &str); 6] = [
+    ("4.3", "diagram of the rider's arms"),
+    (
+        "4.4-4.9",
+        "rider-arms model: its arm parameters were never published (see moore2012_parameter_sets.json)",
+    ),
+    ("4.17", "diagram of the de Lorenzo flexible rider"),
+    ("4.18-4.21", "de Lorenzo flexible-rider model: not in the catalogue yet"),
+    ("4.22", "motion-capture data of no-hands riding"),
+    ("videos", "the chapter's videos"),
+];
+
+fn sweep_csv(sweep: &Sweep, x_name: &str, x: &[f64]) -> String {
+    let n = sweep.eigenvalues.first().map_or(0, Vec::len);
+    let mut csv = String::from(x_name);
+    for k in 1..=n {
+        let _ = write!(csv, ",re{k},im{k}");
+    }
+    csv.push('\n');
+    for (xi, step) in x.iter().zip(&sweep.eigenvalues) {
+        let _ = write!(csv, "{xi:?}");
+        for z in step {
+            let _ = write!(csv, ",{:?},{:?}", z.re, z.im);
+        }
+        csv.push('\n');
+    }
+    csv
+}
+
+fn columns_csv(header: &[String], rows: impl Iterator<Item = Vec<f64>>) -> String {
+    let mut csv = header.join(",");
+    csv.push('\n');
+    for row in rows {
+        csv.push_str(&row.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(","));
+        csv.push('\n');
+    }
+    csv
+}
+
+/// rad/s of the flywheel relative to the front wheel for `rpm` (spinning like the front wheel).
+fn flywheel_rate(rpm: f64) -> f64 {
+    -rpm * 2.0 * std::f64::consts::PI / 60.0
+}
+
+fn speed_figure(name: &'static str, caption: &'static str, system: &System) -> Result<Figure, BicycleError> {
+    let speeds = linspace(0.0, 10.0, 101);
+    let sweep = speed_sweep(system, &speeds, Vectors::None)?;
+    Ok(Figure {
+        name,
+        caption,
+        chart: sweep_chart(&sweep, caption, "speed [m/s]"),
+        csv: sweep_csv(&sweep, "speed", &speeds),
+    })
+}
+
+fn flywheel_figure(
+    name: &'static str,
+    caption: &'static str,
+    system: &System,
+    max_rpm: f64,
+) -> Result<Figure, BicycleError> {
+    let rpm = linspace(0.0, max_rpm, 101);
+    let rates: Vec<f64> = rpm.iter().map(|&r| flywheel_rate(r)).collect();
+    let mut sweep = parameter_sweep(system, 0.5, "u9", &rates, Vectors::None)?;
+    sweep.values.clone_from(&rpm);
+    Ok(Figure {
+        name,
+        caption,
+        chart: sweep_chart(&sweep, caption, "flywheel speed [rpm]"),
+        csv: sweep_csv(&sweep, "rpm", &rpm),
+    })
+}
+
+/// Roll and steer responses of the Rigid bicycle with rider Jason at 7 m/s to a roll torque and to a
+/// lateral force at his seat (impulse in time, magnitude in frequency).
+fn lateral_figures() -> Result<[Figure; 2], BicycleError> {
+    let system = System::new("lateral", "rigid-jason", &[])?;
+    let (torque, force) = (
+        time_response(&system, 7.0, "T4", false, 5.0, 501)?,
+        time_response(&system, 7.0, "Fcl", false, 5.0, 501)?,
+    );
+    let (roll, steer) = (0, 1);
+    let mut series = Vec::new();
+    for (k, (label, r)) in [("roll torque", &torque), ("lateral force", &force)].into_iter().enumerate() {
+        for (s, what) in [(roll, "roll"), (steer, "steer")] {
+            let points = r.t.iter().zip(&r.x).map(|(&t, x)| (t, x[s])).collect();
+            series.push(Series { label: format!("{what}, {label}"), points, dashed: s == steer, color: k });
+        }
+    }
+    let caption = "Figure 4.1: impulse responses to a roll torque and a lateral force at the seat";
+    let impulse = Figure {
+        name: "fig-4-01-lateral-impulse",
+        caption,
+        chart: Chart {
+            title: caption.into(),
+            x_label: "time [s]".into(),
+            y_label: "angle [rad]".into(),
+            series,
+        },
+        csv: columns_csv(
+            &["t", "roll_T4", "steer_T4", "roll_Fcl", "steer_Fcl"].map(String::from),
+            (0..torque.t.len()).map(|i| {
+                vec![torque.t[i], torque.x[i][roll], torque.x[i][steer], force.x[i][roll], force.x[i][steer]]
+            }),
+        ),
+    };
+    let w = parse_log_range("0.1:100:200")?;
+    let (bt, bf) = (bode(&system, 7.0, "T4", &w)?, bode(&system, 7.0, "Fcl", &w)?);
+    let mut series = Vec::new();
+    for (k, (label, b)) in [("roll torque", &bt), ("lateral force", &bf)].into_iter().enumerate() {
+        for (s, what) in [(roll, "roll"), (steer, "steer")] {
+            let points = w.iter().zip(&b.magnitude_db).map(|(&x, m)| (x.log10(), m[s])).collect();
+            series.push(Series { label: format!("{what}, {label}"), points, dashed: s == steer, color: k });
+        }
+    }
+    let caption = "Figure 4.2: frequency responses to a roll torque and a lateral force at the seat";
+    let frequency = Figure {
+        name: "fig-4-02-lateral-frequency",
+        caption,
+        chart: Chart {
+            title: caption.into(),
+            x_label: "log10 frequency [rad/s]".into(),
+            y_label: "magnitude [dB]".into(),
+            series,
+        },
+        csv: columns_csv(
+            &["rad_per_s", "roll_T4_dB", "steer_T4_dB", "roll_Fcl_dB", "steer_Fcl_dB"].map(String::from),
+            (0..w.len()).map(|i| {
+                vec![
+                    w[i],
+                    bt.magnitude_db[i][roll],
+                    bt.magnitude_db[i][steer],
+                    bf.magnitude_db[i][roll],
+                    bf.magnitude_db[i][steer],
+                ]
+            }),
+        ),
+    };
+    Ok([impulse, frequency])
+}
+
+/// The GyroBike at 0.5 m/s with the flywheel at 5000 rpm and a 0.5 rad/s roll-rate kick.
+fn gyro_simulation() -> Result<Figure, BicycleError> {
+    let system =
+        System::new("gyro", "gyrobike", &[])?.with_nominal(&[("u9".to_string(), flywheel_rate(5000.0))]);
+    let config = SimulationConfig {
+        speed: 0.5,
+        t_end: 5.0,
+        outputs: 501,
+        initial: vec![("u4".into(), 0.5)],
+        ..Default::default()
+    };
+    let sim = simulate(&system, &config)?;
+    let caption = "Figure 4.14: the GyroBike at 0.5 m/s, flywheel at 5000 rpm, after a roll-rate kick";
+    let info = system.info();
+    let mut header = vec!["t".to_string()];
+    header.extend(info.coordinates.iter().chain(info.speeds).map(|v| v.name.to_string()));
+    header.push("energy".into());
+    let rows = (0..sim.t.len()).map(|k| {
+        let mut row = vec![sim.t[k]];
+        row.extend(sim.q[k].iter().chain(&sim.u[k]));
+        row.push(sim.energy[k]);
+        row
+    });
+    Ok(Figure {
+        name: "fig-4-14-gyrobike-simulation",
+        caption,
+        chart: simulation_chart(&sim, info, caption),
+        csv: columns_csv(&header, rows),
+    })
+}
+
+/// Every figure the catalogue can draw, in the chapter's order.
+pub fn figures() -> Result<Vec<Figure>, BicycleError> {
+    let gyro = System::new("gyro", "gyrobike", &[])?;
+    let child = System::new("gyro", "gyrobike-child", &[])?;
+    let lean = System::new("lean", "browser-jason-lean", &[])?;
+    let stiff = [("k9".to_string(), 128.0), ("c9".to_string(), 50.0)];
+    let lean_passive = System::new("lean", "browser-jason-lean", &stiff)?;
+    let [impulse, frequency] = lateral_figures()?;
+    Ok(vec![
+        impulse,
+        frequency,
+        speed_figure("fig-4-10-gyrobike-speed", "Figure 4.10: GyroBike eigenvalues, flywheel locked", &gyro)?,
+        flywheel_figure(
+            "fig-4-11-gyrobike-flywheel",
+            "Figure 4.11: GyroBike eigenvalues at 0.5 m/s",
+            &gyro,
+            10000.0,
+        )?,
+        speed_figure(
+            "fig-4-12-gyrobike-child-speed",
+            "Figure 4.12: GyroBike with child, flywheel locked",
+            &child,
+        )?,
+        flywheel_figure(
+            "fig-4-13-gyrobike-child-flywheel",
+            "Figure 4.13: GyroBike with child at 0.5 m/s",
+            &child,
+            10000.0,
+        )?,
+        gyro_simulation()?,
+        speed_figure("fig-4-15-leaning-rider", "Figure 4.15: leaning rider, no passive stiffness", &lean)?,
+        speed_figure(
+            "fig-4-16-leaning-rider-passive",
+            "Figure 4.16: leaning rider, k9 = 128, c9 = 50",
+            &lean_passive,
+        )?,
+    ])
+}
+
+/// Write every figure into `dir` (`NAME.svg`, `NAME.csv`) and an index `README.md` listing them and
+/// the figures not drawn; returns the files written.
+pub fn write_figures(dir: &Path) -> Result<Vec<String>, BicycleError> {
+    let io = |e: std::io::Error, what: &Path| BicycleError::Io {
+        path: what.display().to_string(),
+        reason: e.to_string(),
+    };
+    std::fs::create_dir_all(dir).map_err(|e| io(e, dir))?;
+    let mut written = Vec::new();
+    let mut index = String::from("# Figures of Moore (2012), \"Extensions of the Whipple Model\"\n\n");
+    for f in figures()? {
+        for (ext, text) in [("svg", f.chart.to_svg()), ("csv", f.csv.clone())] {
+            let path = dir.join(format!("{}.{ext}", f.name));
+            std::fs::write(&path, text).map_err(|e| io(e, &path))?;
+            written.push(path.display().to_string());
+        }
+        let _ = writeln!(index, "- `{}.svg` (data `{}.csv`): {}", f.name, f.name, f.caption);
+    }
+    index.push_str("\nNot drawn:\n");
+    for (figure, why) in NOT_DRAWN {
+        let _ = writeln!(index, "- {figure}: {why}");
+    }
+    let path = dir.join("README.md");
+    std::fs::write(&path, index).map_err(|e| io(e, &path))?;
+    written.push(path.display().to_string());
+    Ok(written)
+}
