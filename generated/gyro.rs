@@ -264,63 +264,63 @@ pub static INFO: ModelInfo = ModelInfo {
 /// The model's parameters by name; `to_array` gives the vector every function takes.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Parameters {
-    /// `rf`: front wheel radius [m]
+    /// `rf`: front wheel radius \[m\]
     pub rf: f64,
-    /// `rr`: rear wheel radius [m]
+    /// `rr`: rear wheel radius \[m\]
     pub rr: f64,
-    /// `d1`: perpendicular distance from the steer axis to the rear wheel centre [m]
+    /// `d1`: perpendicular distance from the steer axis to the rear wheel centre \[m\]
     pub d1: f64,
-    /// `d2`: distance along the steer axis between the rear and front offset lines [m]
+    /// `d2`: distance along the steer axis between the rear and front offset lines \[m\]
     pub d2: f64,
-    /// `d3`: perpendicular distance from the steer axis to the front wheel centre [m]
+    /// `d3`: perpendicular distance from the steer axis to the front wheel centre \[m\]
     pub d3: f64,
-    /// `l1`: rear frame mass centre from the rear wheel centre along c1 [m]
+    /// `l1`: rear frame mass centre from the rear wheel centre along c1 \[m\]
     pub l1: f64,
-    /// `l2`: rear frame mass centre from the rear wheel centre along c3 [m]
+    /// `l2`: rear frame mass centre from the rear wheel centre along c3 \[m\]
     pub l2: f64,
-    /// `l3`: front frame mass centre from the front wheel centre along e1 [m]
+    /// `l3`: front frame mass centre from the front wheel centre along e1 \[m\]
     pub l3: f64,
-    /// `l4`: front frame mass centre from the front wheel centre along e3 [m]
+    /// `l4`: front frame mass centre from the front wheel centre along e3 \[m\]
     pub l4: f64,
-    /// `mc`: rear frame mass [kg]
+    /// `mc`: rear frame mass \[kg\]
     pub mc: f64,
-    /// `md`: rear wheel mass [kg]
+    /// `md`: rear wheel mass \[kg\]
     pub md: f64,
-    /// `me`: front frame mass [kg]
+    /// `me`: front frame mass \[kg\]
     pub me: f64,
-    /// `mf`: front wheel mass [kg]
+    /// `mf`: front wheel mass \[kg\]
     pub mf: f64,
-    /// `ic11`: rear frame moment of inertia about c1 [kg m^2]
+    /// `ic11`: rear frame moment of inertia about c1 \[kg m^2\]
     pub ic11: f64,
-    /// `ic22`: rear frame moment of inertia about c2 [kg m^2]
+    /// `ic22`: rear frame moment of inertia about c2 \[kg m^2\]
     pub ic22: f64,
-    /// `ic33`: rear frame moment of inertia about c3 [kg m^2]
+    /// `ic33`: rear frame moment of inertia about c3 \[kg m^2\]
     pub ic33: f64,
-    /// `ic31`: rear frame product of inertia in c3, c1 [kg m^2]
+    /// `ic31`: rear frame product of inertia in c3, c1 \[kg m^2\]
     pub ic31: f64,
-    /// `id11`: rear wheel moment of inertia about a diameter [kg m^2]
+    /// `id11`: rear wheel moment of inertia about a diameter \[kg m^2\]
     pub id11: f64,
-    /// `id22`: rear wheel moment of inertia about its axle [kg m^2]
+    /// `id22`: rear wheel moment of inertia about its axle \[kg m^2\]
     pub id22: f64,
-    /// `ie11`: front frame moment of inertia about e1 [kg m^2]
+    /// `ie11`: front frame moment of inertia about e1 \[kg m^2\]
     pub ie11: f64,
-    /// `ie22`: front frame moment of inertia about e2 [kg m^2]
+    /// `ie22`: front frame moment of inertia about e2 \[kg m^2\]
     pub ie22: f64,
-    /// `ie33`: front frame moment of inertia about e3 [kg m^2]
+    /// `ie33`: front frame moment of inertia about e3 \[kg m^2\]
     pub ie33: f64,
-    /// `ie31`: front frame product of inertia in e3, e1 [kg m^2]
+    /// `ie31`: front frame product of inertia in e3, e1 \[kg m^2\]
     pub ie31: f64,
-    /// `if11`: front wheel moment of inertia about a diameter [kg m^2]
+    /// `if11`: front wheel moment of inertia about a diameter \[kg m^2\]
     pub if11: f64,
-    /// `if22`: front wheel moment of inertia about its axle [kg m^2]
+    /// `if22`: front wheel moment of inertia about its axle \[kg m^2\]
     pub if22: f64,
-    /// `g`: acceleration due to gravity [m/s^2]
+    /// `g`: acceleration due to gravity \[m/s^2\]
     pub g: f64,
-    /// `mg`: flywheel mass [kg]
+    /// `mg`: flywheel mass \[kg\]
     pub mg: f64,
-    /// `ig11`: flywheel moment of inertia about a diameter [kg m^2]
+    /// `ig11`: flywheel moment of inertia about a diameter \[kg m^2\]
     pub ig11: f64,
-    /// `ig22`: flywheel moment of inertia about its spin axis [kg m^2]
+    /// `ig22`: flywheel moment of inertia about its spin axis \[kg m^2\]
     pub ig22: f64,
 }
 impl Parameters {

@@ -9,7 +9,7 @@ use kane_runtime::{frequency_response, impulse_response, step_response};
 /// A response in time: `x[step][state]`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TimeResponse {
-    /// Output times [s].
+    /// Output times \[s\].
     pub t: Vec<f64>,
     /// The states of the reduced linear model.
     pub states: Vec<String>,
@@ -20,13 +20,13 @@ pub struct TimeResponse {
 /// A frequency response: Bode magnitude and phase of every state, `[frequency][state]`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FrequencyResponse {
-    /// Angular frequencies [rad/s].
+    /// Angular frequencies \[rad/s\].
     pub frequencies: Vec<f64>,
     /// The states of the reduced linear model.
     pub states: Vec<String>,
-    /// `20 log10 |H|` [dB].
+    /// `20 log10 |H|` \[dB\].
     pub magnitude_db: Vec<Vec<f64>>,
-    /// Phase of `H` [deg], unwrapped along the frequencies.
+    /// Phase of `H` \[deg\], unwrapped along the frequencies.
     pub phase_deg: Vec<Vec<f64>>,
 }
 

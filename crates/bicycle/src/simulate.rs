@@ -12,9 +12,9 @@ use kane_runtime::{integrate, project, projected_state_derivative, OdeOptions, W
 /// What to simulate.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SimulationConfig {
-    /// Forward speed of the initial upright motion [m/s].
+    /// Forward speed of the initial upright motion \[m/s\].
     pub speed: f64,
-    /// Duration [s].
+    /// Duration \[s\].
     pub t_end: f64,
     /// Number of output times, evenly spaced from 0 to `t_end`.
     pub outputs: usize,
@@ -23,7 +23,7 @@ pub struct SimulationConfig {
     pub initial: Vec<(String, f64)>,
     /// Relative and absolute error tolerances of the integrator.
     pub tolerance: (f64, f64),
-    /// The bicycle has fallen when the roll angle `q4` reaches this magnitude [rad] (default 60
+    /// The bicycle has fallen when the roll angle `q4` reaches this magnitude \[rad\] (default 60
     /// degrees; near 90 degrees the knife-edge contact geometry degenerates).
     pub fall_angle: f64,
 }
@@ -50,7 +50,7 @@ pub struct Simulation {
     pub q: Vec<Vec<f64>>,
     /// Every speed at each time, dependent ones solved.
     pub u: Vec<Vec<f64>>,
-    /// Total energy (the model's energy outputs summed) at each time [J].
+    /// Total energy (the model's energy outputs summed) at each time \[J\].
     pub energy: Vec<f64>,
     /// Largest constraint residual of the integrated state (holonomic and velocity) at each time.
     pub residual: Vec<f64>,

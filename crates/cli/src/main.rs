@@ -43,7 +43,7 @@ struct Common {
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
     /// Nominal speeds of the operating point besides the forward speed, e.g. a flywheel rate
-    /// u9=-104.7 [rad/s] (linearize, eig, sweep, critical-speeds).
+    /// u9=-104.7 (rad/s) (linearize, eig, sweep, critical-speeds).
     #[arg(long, value_name = "NAME=VALUE,...", default_value = "", allow_hyphen_values = true)]
     nominal: String,
     /// Output format.
@@ -126,7 +126,7 @@ enum Command {
     Linearize {
         #[command(flatten)]
         common: Common,
-        /// Forward speed [m/s].
+        /// Forward speed (m/s).
         #[arg(long, allow_hyphen_values = true, required_unless_present = "canonical")]
         speed: Option<f64>,
         /// Keep every independent state (contact position, yaw, wheel angles, forward speed).
@@ -153,7 +153,7 @@ enum Command {
     Sweep {
         #[command(flatten)]
         common: Common,
-        /// Forward speed [m/s].
+        /// Forward speed (m/s).
         #[arg(long, allow_hyphen_values = true)]
         speed: f64,
         /// NAME=START:STOP:COUNT.
@@ -172,19 +172,19 @@ enum Command {
         kind: ResponseKind,
         #[command(flatten)]
         common: Common,
-        /// Forward speed [m/s].
+        /// Forward speed (m/s).
         #[arg(long, allow_hyphen_values = true)]
         speed: f64,
         /// The input (`bicycle models` lists them), e.g. T4, T7, Fcl.
         #[arg(long)]
         input: String,
-        /// Duration of an impulse or step response [s].
+        /// Duration of an impulse or step response (s).
         #[arg(long, default_value_t = 5.0)]
         t_end: f64,
         /// Number of output times of an impulse or step response.
         #[arg(long, default_value_t = 501)]
         outputs: usize,
-        /// Frequencies START:STOP:COUNT [rad/s], logarithmically spaced.
+        /// Frequencies START:STOP:COUNT (rad/s), logarithmically spaced.
         #[arg(long, default_value = "0.1:100:200")]
         frequencies: String,
         /// Also draw the response into this SVG file (magnitude against log10 frequency for `frequency`).
@@ -195,10 +195,10 @@ enum Command {
     Simulate {
         #[command(flatten)]
         common: Common,
-        /// Forward speed of the initial upright motion [m/s].
+        /// Forward speed of the initial upright motion (m/s).
         #[arg(long, allow_hyphen_values = true)]
         speed: f64,
-        /// Duration [s].
+        /// Duration (s).
         #[arg(long)]
         t_end: f64,
         /// Changes to the initial state, e.g. u4=0.5 (a roll-rate kick); dependents are re-solved.
@@ -207,7 +207,7 @@ enum Command {
         /// Number of output times from 0 to T.
         #[arg(long, default_value_t = 101)]
         outputs: usize,
-        /// Stop when the roll angle reaches this magnitude [rad].
+        /// Stop when the roll angle reaches this magnitude (rad).
         #[arg(long, default_value_t = std::f64::consts::FRAC_PI_3)]
         fall_angle: f64,
         /// Also draw the lateral coordinates against time into this SVG file.
@@ -224,7 +224,7 @@ enum Command {
     CriticalSpeeds {
         #[command(flatten)]
         common: Common,
-        /// Highest speed searched [m/s].
+        /// Highest speed searched (m/s).
         #[arg(long, default_value_t = 10.0)]
         max_speed: f64,
     },

@@ -68,7 +68,8 @@ impl Func {
     }
 }
 
-/// The stored form of a node. Constructors in [`crate::expr`] keep every node canonical.
+/// The stored form of a node. The canonical constructors (`Expr::sum`, operators, ...) keep every node
+/// canonical.
 #[derive(Clone, PartialEq, Eq, Hash, Debug)]
 pub enum Node {
     /// A numeric constant.

@@ -597,8 +597,12 @@ fn parameters_struct(eqs: &EquationSet, docs: &HashMap<String, String>, table: &
         .map(|e| table.names[&e.as_symbol().expect("parameters are symbols")].clone())
         .collect();
     let names: Vec<String> = eqs.parameters.iter().map(|e| crate::symbols::name_of(*e)).collect();
-    let field_docs: Vec<String> =
-        names.iter().map(|n| format!(" `{n}`: {}", docs.get(n).cloned().unwrap_or_default())).collect();
+    // Units in brackets (`[m]`) would read as intra-doc links: escape them.
+    let escape = |d: String| d.replace('[', "\\[").replace(']', "\\]");
+    let field_docs: Vec<String> = names
+        .iter()
+        .map(|n| format!(" `{n}`: {}", escape(docs.get(n).cloned().unwrap_or_default())))
+        .collect();
     let index: Vec<usize> = (0..fields.len()).collect();
     quote! {
         /// The model's parameters by name; `to_array` gives the vector every function takes.

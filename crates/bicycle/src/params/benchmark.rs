@@ -29,61 +29,61 @@ pub const CONVERSION: &str = "converted to Moore (2012) form by benchmark_to_moo
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Benchmark {
-    /// Wheelbase [m].
+    /// Wheelbase \[m\].
     pub w: f64,
-    /// Trail [m].
+    /// Trail \[m\].
     pub c: f64,
-    /// Steer axis tilt from vertical [rad].
+    /// Steer axis tilt from vertical \[rad\].
     pub lam: f64,
-    /// Gravity [m/s^2].
+    /// Gravity \[m/s^2\].
     pub g: f64,
-    /// Rear wheel radius [m].
+    /// Rear wheel radius \[m\].
     pub rR: f64,
-    /// Rear wheel mass [kg].
+    /// Rear wheel mass \[kg\].
     pub mR: f64,
-    /// Rear wheel diametral inertia [kg m^2].
+    /// Rear wheel diametral inertia \[kg m^2\].
     pub IRxx: f64,
-    /// Rear wheel spin inertia [kg m^2].
+    /// Rear wheel spin inertia \[kg m^2\].
     pub IRyy: f64,
-    /// Rear body (frame and rider) mass centre, forward [m].
+    /// Rear body (frame and rider) mass centre, forward \[m\].
     pub xB: f64,
-    /// Rear body mass centre, down [m].
+    /// Rear body mass centre, down \[m\].
     pub zB: f64,
-    /// Rear body mass [kg].
+    /// Rear body mass \[kg\].
     pub mB: f64,
-    /// Rear body inertia about the mass centre, benchmark axes [kg m^2].
+    /// Rear body inertia about the mass centre, benchmark axes \[kg m^2\].
     pub IBxx: f64,
-    /// Rear body inertia, `yy` [kg m^2].
+    /// Rear body inertia, `yy` \[kg m^2\].
     pub IByy: f64,
-    /// Rear body inertia, `zz` [kg m^2].
+    /// Rear body inertia, `zz` \[kg m^2\].
     pub IBzz: f64,
-    /// Rear body product of inertia, `xz` [kg m^2].
+    /// Rear body product of inertia, `xz` \[kg m^2\].
     pub IBxz: f64,
-    /// Front frame (fork and handlebar) mass centre, forward [m].
+    /// Front frame (fork and handlebar) mass centre, forward \[m\].
     pub xH: f64,
-    /// Front frame mass centre, down [m].
+    /// Front frame mass centre, down \[m\].
     pub zH: f64,
-    /// Front frame mass [kg].
+    /// Front frame mass \[kg\].
     pub mH: f64,
-    /// Front frame inertia about its mass centre, benchmark axes [kg m^2].
+    /// Front frame inertia about its mass centre, benchmark axes \[kg m^2\].
     pub IHxx: f64,
-    /// Front frame inertia, `yy` [kg m^2].
+    /// Front frame inertia, `yy` \[kg m^2\].
     pub IHyy: f64,
-    /// Front frame inertia, `zz` [kg m^2].
+    /// Front frame inertia, `zz` \[kg m^2\].
     pub IHzz: f64,
-    /// Front frame product of inertia, `xz` [kg m^2].
+    /// Front frame product of inertia, `xz` \[kg m^2\].
     pub IHxz: f64,
-    /// Front wheel radius [m].
+    /// Front wheel radius \[m\].
     pub rF: f64,
-    /// Front wheel mass [kg].
+    /// Front wheel mass \[kg\].
     pub mF: f64,
-    /// Front wheel diametral inertia [kg m^2].
+    /// Front wheel diametral inertia \[kg m^2\].
     pub IFxx: f64,
-    /// Front wheel spin inertia [kg m^2].
+    /// Front wheel spin inertia \[kg m^2\].
     pub IFyy: f64,
-    /// Lateral-force point, forward [m] (Moore 2012 lateral force input), if given.
+    /// Lateral-force point, forward \[m\] (Moore 2012 lateral force input), if given.
     pub xcl: Option<f64>,
-    /// Lateral-force point, down [m], if given.
+    /// Lateral-force point, down \[m\], if given.
     pub zcl: Option<f64>,
 }
 
