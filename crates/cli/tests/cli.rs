@@ -57,11 +57,11 @@ fn eval_reproduces_basu_mandal_from_the_independent_state() {
         "json",
     ]);
     // Basu-Mandal et al. 2007 Table 1 in Moore's speeds (symbrim@47b954c); the input state has 13
-    // significant figures, so 1e-10 relative is what the data supports.
+    // significant figures and q5, u1, u2, u3, u5, u8 are re-solved from it: 1e-11 relative (measured 1e-14).
     let expected = [("u4", 7.855528112824374), ("u7", 4.6198904039391895), ("u3", -0.8353281706376822)];
     for (name, x) in expected {
         let got = v["udot"][name].as_f64().unwrap();
-        assert!((got - x).abs() < 1e-10 * x.abs(), "{name}' = {got}, expected {x}");
+        assert!((got - x).abs() < 1e-11 * x.abs(), "{name}' = {got}, expected {x}");
     }
     assert!((v["q"]["q5"].as_f64().unwrap() - 0.3300446174593725).abs() < 1e-12);
     assert!((v["u"]["u3"].as_f64().unwrap() + 0.7830033527065).abs() < 1e-12);
