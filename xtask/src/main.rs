@@ -61,6 +61,14 @@ fn main() -> Result<()> {
             if !status.success() {
                 bail!("cargo bench failed");
             }
+            // The SymPy baseline of the same Whipple derivation, when Python with SymPy is installed.
+            let script = workspace_root().join("xtask/scripts/sympy_whipple.py");
+            match std::process::Command::new("python3").arg(&script).status() {
+                Ok(s) if s.success() => {}
+                _ => {
+                    eprintln!("(SymPy baseline skipped: needs python3 with sympy, see {})", script.display())
+                }
+            }
             Ok(())
         }
         _ => bail!("usage: cargo xtask generate [--check] | cargo xtask bench [-- <filter>]"),
