@@ -12,6 +12,18 @@ pub enum BicycleError {
     /// A numerical problem (configuration, constraints, dynamics).
     #[error(transparent)]
     Runtime(#[from] RuntimeError),
+    /// A parameter set lacks a parameter the model needs.
+    #[error("parameter set `{set}` has no value for `{name}`, which model `{model}` needs (built-in sets that fit it: {fits}; or add it with --set {name}=VALUE)")]
+    MissingParameter {
+        /// The set.
+        set: String,
+        /// The missing parameter.
+        name: String,
+        /// The model.
+        model: String,
+        /// Built-in sets with every parameter of the model.
+        fits: String,
+    },
     /// No such model in the catalogue.
     #[error("there is no model `{name}` (the models are: {known})")]
     UnknownModel {

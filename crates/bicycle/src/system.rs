@@ -2,7 +2,7 @@
 
 use crate::error::BicycleError;
 use crate::models;
-use crate::params::ParameterSet;
+use crate::params::{builtin, ParamError, ParameterSet, BUILTIN_NAMES};
 use kane_runtime::{Model, ModelInfo};
 
 /// A generated model together with a parameter set filled in its order.
@@ -35,7 +35,18 @@ impl System {
         let mut set = ParameterSet::load(params)?;
         let names: Vec<&str> = m.info().parameters.iter().map(|v| v.name).collect();
         set.apply_overrides(overrides, &names)?;
-        let p = set.model_vector(m.info())?;
+        let p = set.model_vector(m.info()).map_err(|e| match e {
+            ParamError::Missing { set, name } => {
+                // Point at the built-in sets that do fit the model.
+                let fits: Vec<&str> = BUILTIN_NAMES
+                    .iter()
+                    .copied()
+                    .filter(|b| builtin(b).is_some_and(|s| s.model_vector(m.info()).is_ok()))
+                    .collect();
+                BicycleError::MissingParameter { set, name, model: model.to_string(), fits: fits.join(", ") }
+            }
+            other => other.into(),
+        })?;
         Ok(System { model: m, set, p, nominal: Vec::new() })
     }
 

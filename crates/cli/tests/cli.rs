@@ -122,6 +122,8 @@ fn bad_input_is_one_sentence_and_status_2() {
     check_error(&["sweep", "--speed", "5", "--vary", "mc"], "mc");
     // An impossible geometry: a front wheel far too large to touch the ground with the rear one.
     check_error(&["eval", "--set", "rf=50"], "q5");
+    // A model whose parameters the set lacks: name the parameter and the sets that fit.
+    check_error(&["eval", "--model", "gyro"], "gyrobike");
 }
 
 #[test]
