@@ -177,7 +177,8 @@ fn documented_operation_counts_are_what_the_code_executes() {
             syn::visit::visit_expr(self, e);
         }
     }
-    for (file, text) in models::generate_all() {
+    // Every model file (`mod.rs` is the catalogue, with no model functions).
+    for (file, text) in models::generate_all().into_iter().filter(|(file, _)| file != "mod.rs") {
         let parsed = syn::parse_file(&text).expect("generated code parses");
         let mut checked = 0;
         for item in parsed.items {

@@ -32,5 +32,10 @@ pub fn generate(derive: Derive) -> String {
 
 /// Every generated file of the catalogue: (file name under `generated/`, contents).
 pub fn generate_all() -> Vec<(String, String)> {
-    catalogue().into_iter().map(|(name, derive)| (format!("{name}.rs"), generate(derive))).collect()
+    let models = catalogue();
+    let mut files: Vec<(String, String)> =
+        models.iter().map(|&(name, derive)| (format!("{name}.rs"), generate(derive))).collect();
+    let names: Vec<&str> = models.iter().map(|m| m.0).collect();
+    files.push(("mod.rs".to_string(), kane::emit_catalogue(&names)));
+    files
 }

@@ -104,6 +104,9 @@ enum Command {
         /// Only the parameters of this model.
         #[arg(long)]
         model: Option<String>,
+        /// Print the set as a Moore-form TOML file (edit it and pass it back with --params FILE.toml).
+        #[arg(long)]
+        toml: bool,
         /// Output format.
         #[arg(long, value_enum, default_value_t)]
         format: Format,
@@ -286,8 +289,24 @@ fn run(cli: Cli) -> Result<()> {
                 t.print(format == Format::Csv);
             }
         }
-        Command::Params { set: source, model, format } => {
+        Command::Params { set: source, model, toml, format } => {
             let set = params::ParameterSet::load(&source)?;
+            if toml {
+                let mut set = set;
+                if let Some(name) = &model {
+                    // Keep the model's parameters only, in its order.
+                    let system = System::new(name, &source, &[])?;
+                    let mut only = params::ParameterSet::new(set.name.clone(), set.source.clone());
+                    for (v, &x) in system.info().parameters.iter().zip(&system.p) {
+                        only.set(v.name, x);
+                    }
+                    set = only;
+                }
+                for l in set.to_toml().lines() {
+                    output::line(l);
+                }
+                return Ok(());
+            }
             let values: Vec<(String, f64)> = match &model {
                 Some(name) => {
                     let system = System::new(name, &source, &[])?;

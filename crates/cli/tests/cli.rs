@@ -266,3 +266,16 @@ fn response_commands_report_by_state() {
     assert_eq!(f["magnitude_db"]["q7"].as_array().unwrap().len(), 5);
     check_error(&["response", "step", "--speed", "5", "--input", "T9"], "T9");
 }
+
+#[test]
+fn a_set_written_as_toml_reads_back_to_the_same_bicycle() {
+    let (code, toml, err) = bicycle(&["params", "gyrobike", "--model", "gyro", "--toml"]);
+    assert_eq!(code, 0, "{err}");
+    let path = std::env::temp_dir().join(format!("gyrobike-{}.toml", std::process::id()));
+    std::fs::write(&path, toml).unwrap();
+    let from_file =
+        json(&["critical-speeds", "--model", "gyro", "--params", path.to_str().unwrap(), "--format", "json"]);
+    let builtin = json(&["critical-speeds", "--model", "gyro", "--params", "gyrobike", "--format", "json"]);
+    assert_eq!(from_file, builtin, "the TOML round trip keeps every digit");
+    std::fs::remove_file(path).unwrap();
+}

@@ -73,7 +73,7 @@ mod point;
 mod vector;
 
 pub use body::{linear_spring_damper, torsional_spring_damper, Inertia, Load, Particle, RigidBody};
-pub use emit::{emit_model, ModelDescription};
+pub use emit::{emit_catalogue, emit_model, ModelDescription};
 pub use error::MechanicsError;
 pub use frame::{mat_mul, mat_vec, transpose, Mat3, ReferenceFrame, UnrelatedFrames};
 pub use kanes_method::{EquationSet, ExprMatrix, KanesMethod};
