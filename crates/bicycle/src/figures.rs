@@ -105,7 +105,14 @@ fn lateral_figures() -> Result<[Figure; 2], BicycleError> {
         time_response(&system, 7.0, "T4", false, 5.0, 501)?,
         time_response(&system, 7.0, "Fcl", false, 5.0, 501)?,
     );
-    let (roll, steer) = (0, 1);
+    let state = |name: &str| {
+        torque
+            .states
+            .iter()
+            .position(|s| s == name)
+            .ok_or(BicycleError::NotABicycle { missing: "q4 and q7 states" })
+    };
+    let (roll, steer) = (state("q4")?, state("q7")?);
     let mut series = Vec::new();
     for (k, (label, r)) in [("roll torque", &torque), ("lateral force", &force)].into_iter().enumerate() {
         for (s, what) in [(roll, "roll"), (steer, "steer")] {
