@@ -9,13 +9,22 @@ pub mod lateral;
 pub mod gyro;
 #[path = "lean.rs"]
 pub mod lean;
+#[path = "gyro_lean.rs"]
+pub mod gyro_lean;
+#[path = "lateral_lean.rs"]
+pub mod lateral_lean;
+#[path = "lateral_gyro.rs"]
+pub mod lateral_gyro;
 /// Every generated model, in catalogue order.
 pub fn catalogue() -> Vec<&'static dyn kane_runtime::Model> {
-    let models: [&'static dyn kane_runtime::Model; 4usize] = [
+    let models: [&'static dyn kane_runtime::Model; 7usize] = [
         &whipple::Whipple,
         &lateral::Lateral,
         &gyro::Gyro,
         &lean::Lean,
+        &gyro_lean::GyroLean,
+        &lateral_lean::LateralLean,
+        &lateral_gyro::LateralGyro,
     ];
     models.to_vec()
 }

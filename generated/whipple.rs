@@ -2,7 +2,7 @@
 //! The Carvallo-Whipple bicycle in Moore's (2012) formulation: four rigid bodies, knife-edge wheels rolling without slip.
 #![allow(unused_variables, clippy::all)]
 
-use kane_runtime::{Model, ModelInfo, Var};
+use kane_runtime::{ForwardSpeed, Model, ModelInfo, Roles, Var};
 /// Number of coordinates.
 pub const NQ: usize = 8usize;
 /// Number of speeds.
@@ -24,189 +24,324 @@ pub static INFO: ModelInfo = ModelInfo {
     coordinates: &[
         Var {
             name: "q1",
-            doc: "rear contact point along n1 [m]",
+            doc: "rear contact point along n1",
+            unit: "m",
+            component: "whipple",
+            local: "q1",
         },
         Var {
             name: "q2",
-            doc: "rear contact point along n2 [m]",
+            doc: "rear contact point along n2",
+            unit: "m",
+            component: "whipple",
+            local: "q2",
         },
         Var {
             name: "q3",
-            doc: "yaw angle of the rear frame [rad]",
+            doc: "yaw angle of the rear frame",
+            unit: "rad",
+            component: "whipple",
+            local: "q3",
         },
         Var {
             name: "q4",
-            doc: "roll angle of the rear frame [rad]",
+            doc: "roll angle of the rear frame",
+            unit: "rad",
+            component: "whipple",
+            local: "q4",
         },
         Var {
             name: "q5",
-            doc: "pitch angle of the rear frame (dependent) [rad]",
+            doc: "pitch angle of the rear frame (dependent)",
+            unit: "rad",
+            component: "whipple",
+            local: "q5",
         },
         Var {
             name: "q6",
-            doc: "rear wheel rotation angle relative to the rear frame [rad]",
+            doc: "rear wheel rotation angle relative to the rear frame",
+            unit: "rad",
+            component: "whipple",
+            local: "q6",
         },
         Var {
             name: "q7",
-            doc: "steer angle [rad]",
+            doc: "steer angle",
+            unit: "rad",
+            component: "whipple",
+            local: "q7",
         },
         Var {
             name: "q8",
-            doc: "front wheel rotation angle relative to the front frame [rad]",
+            doc: "front wheel rotation angle relative to the front frame",
+            unit: "rad",
+            component: "whipple",
+            local: "q8",
         },
     ],
     speeds: &[
         Var {
             name: "u1",
-            doc: "rate of q1: rear contact point along n1 [m/s]",
+            doc: "rate of q1: rear contact point along n1",
+            unit: "m/s",
+            component: "whipple",
+            local: "u1",
         },
         Var {
             name: "u2",
-            doc: "rate of q2: rear contact point along n2 [m/s]",
+            doc: "rate of q2: rear contact point along n2",
+            unit: "m/s",
+            component: "whipple",
+            local: "u2",
         },
         Var {
             name: "u3",
-            doc: "rate of q3: yaw angle of the rear frame [rad/s]",
+            doc: "rate of q3: yaw angle of the rear frame",
+            unit: "rad/s",
+            component: "whipple",
+            local: "u3",
         },
         Var {
             name: "u4",
-            doc: "rate of q4: roll angle of the rear frame [rad/s]",
+            doc: "rate of q4: roll angle of the rear frame",
+            unit: "rad/s",
+            component: "whipple",
+            local: "u4",
         },
         Var {
             name: "u5",
-            doc: "rate of q5: pitch angle of the rear frame (dependent) [rad/s]",
+            doc: "rate of q5: pitch angle of the rear frame (dependent)",
+            unit: "rad/s",
+            component: "whipple",
+            local: "u5",
         },
         Var {
             name: "u6",
-            doc: "rate of q6: rear wheel rotation angle relative to the rear frame [rad/s]",
+            doc: "rate of q6: rear wheel rotation angle relative to the rear frame",
+            unit: "rad/s",
+            component: "whipple",
+            local: "u6",
         },
         Var {
             name: "u7",
-            doc: "rate of q7: steer angle [rad/s]",
+            doc: "rate of q7: steer angle",
+            unit: "rad/s",
+            component: "whipple",
+            local: "u7",
         },
         Var {
             name: "u8",
-            doc: "rate of q8: front wheel rotation angle relative to the front frame [rad/s]",
+            doc: "rate of q8: front wheel rotation angle relative to the front frame",
+            unit: "rad/s",
+            component: "whipple",
+            local: "u8",
         },
     ],
     inputs: &[
         Var {
             name: "T4",
-            doc: "roll torque on the rear frame from the ground [N m]",
+            doc: "roll torque on the rear frame from the ground",
+            unit: "N m",
+            component: "whipple",
+            local: "T4",
         },
         Var {
             name: "T6",
-            doc: "rear wheel torque from the rear frame [N m]",
+            doc: "rear wheel torque from the rear frame",
+            unit: "N m",
+            component: "whipple",
+            local: "T6",
         },
         Var {
             name: "T7",
-            doc: "steer torque from the rear frame on the front frame [N m]",
+            doc: "steer torque from the rear frame on the front frame",
+            unit: "N m",
+            component: "whipple",
+            local: "T7",
         },
     ],
     parameters: &[
         Var {
             name: "rf",
-            doc: "front wheel radius [m]",
+            doc: "front wheel radius",
+            unit: "m",
+            component: "whipple",
+            local: "rf",
         },
         Var {
             name: "rr",
-            doc: "rear wheel radius [m]",
+            doc: "rear wheel radius",
+            unit: "m",
+            component: "whipple",
+            local: "rr",
         },
         Var {
             name: "d1",
-            doc: "perpendicular distance from the steer axis to the rear wheel centre [m]",
+            doc: "perpendicular distance from the steer axis to the rear wheel centre",
+            unit: "m",
+            component: "whipple",
+            local: "d1",
         },
         Var {
             name: "d2",
-            doc: "distance along the steer axis between the rear and front offset lines [m]",
+            doc: "distance along the steer axis between the rear and front offset lines",
+            unit: "m",
+            component: "whipple",
+            local: "d2",
         },
         Var {
             name: "d3",
-            doc: "perpendicular distance from the steer axis to the front wheel centre [m]",
+            doc: "perpendicular distance from the steer axis to the front wheel centre",
+            unit: "m",
+            component: "whipple",
+            local: "d3",
         },
         Var {
             name: "l1",
-            doc: "rear frame mass centre from the rear wheel centre along c1 [m]",
+            doc: "rear frame mass centre from the rear wheel centre along c1",
+            unit: "m",
+            component: "whipple",
+            local: "l1",
         },
         Var {
             name: "l2",
-            doc: "rear frame mass centre from the rear wheel centre along c3 [m]",
+            doc: "rear frame mass centre from the rear wheel centre along c3",
+            unit: "m",
+            component: "whipple",
+            local: "l2",
         },
         Var {
             name: "l3",
-            doc: "front frame mass centre from the front wheel centre along e1 [m]",
+            doc: "front frame mass centre from the front wheel centre along e1",
+            unit: "m",
+            component: "whipple",
+            local: "l3",
         },
         Var {
             name: "l4",
-            doc: "front frame mass centre from the front wheel centre along e3 [m]",
+            doc: "front frame mass centre from the front wheel centre along e3",
+            unit: "m",
+            component: "whipple",
+            local: "l4",
         },
         Var {
             name: "mc",
-            doc: "rear frame mass [kg]",
+            doc: "rear frame mass",
+            unit: "kg",
+            component: "whipple",
+            local: "mc",
         },
         Var {
             name: "md",
-            doc: "rear wheel mass [kg]",
+            doc: "rear wheel mass",
+            unit: "kg",
+            component: "whipple",
+            local: "md",
         },
         Var {
             name: "me",
-            doc: "front frame mass [kg]",
+            doc: "front frame mass",
+            unit: "kg",
+            component: "whipple",
+            local: "me",
         },
         Var {
             name: "mf",
-            doc: "front wheel mass [kg]",
+            doc: "front wheel mass",
+            unit: "kg",
+            component: "whipple",
+            local: "mf",
         },
         Var {
             name: "ic11",
-            doc: "rear frame moment of inertia about c1 [kg m^2]",
+            doc: "rear frame moment of inertia about c1",
+            unit: "kg m^2",
+            component: "whipple",
+            local: "ic11",
         },
         Var {
             name: "ic22",
-            doc: "rear frame moment of inertia about c2 [kg m^2]",
+            doc: "rear frame moment of inertia about c2",
+            unit: "kg m^2",
+            component: "whipple",
+            local: "ic22",
         },
         Var {
             name: "ic33",
-            doc: "rear frame moment of inertia about c3 [kg m^2]",
+            doc: "rear frame moment of inertia about c3",
+            unit: "kg m^2",
+            component: "whipple",
+            local: "ic33",
         },
         Var {
             name: "ic31",
-            doc: "rear frame product of inertia in c3, c1 [kg m^2]",
+            doc: "rear frame product of inertia in c3, c1",
+            unit: "kg m^2",
+            component: "whipple",
+            local: "ic31",
         },
         Var {
             name: "id11",
-            doc: "rear wheel moment of inertia about a diameter [kg m^2]",
+            doc: "rear wheel moment of inertia about a diameter",
+            unit: "kg m^2",
+            component: "whipple",
+            local: "id11",
         },
         Var {
             name: "id22",
-            doc: "rear wheel moment of inertia about its axle [kg m^2]",
+            doc: "rear wheel moment of inertia about its axle",
+            unit: "kg m^2",
+            component: "whipple",
+            local: "id22",
         },
         Var {
             name: "ie11",
-            doc: "front frame moment of inertia about e1 [kg m^2]",
+            doc: "front frame moment of inertia about e1",
+            unit: "kg m^2",
+            component: "whipple",
+            local: "ie11",
         },
         Var {
             name: "ie22",
-            doc: "front frame moment of inertia about e2 [kg m^2]",
+            doc: "front frame moment of inertia about e2",
+            unit: "kg m^2",
+            component: "whipple",
+            local: "ie22",
         },
         Var {
             name: "ie33",
-            doc: "front frame moment of inertia about e3 [kg m^2]",
+            doc: "front frame moment of inertia about e3",
+            unit: "kg m^2",
+            component: "whipple",
+            local: "ie33",
         },
         Var {
             name: "ie31",
-            doc: "front frame product of inertia in e3, e1 [kg m^2]",
+            doc: "front frame product of inertia in e3, e1",
+            unit: "kg m^2",
+            component: "whipple",
+            local: "ie31",
         },
         Var {
             name: "if11",
-            doc: "front wheel moment of inertia about a diameter [kg m^2]",
+            doc: "front wheel moment of inertia about a diameter",
+            unit: "kg m^2",
+            component: "whipple",
+            local: "if11",
         },
         Var {
             name: "if22",
-            doc: "front wheel moment of inertia about its axle [kg m^2]",
+            doc: "front wheel moment of inertia about its axle",
+            unit: "kg m^2",
+            component: "whipple",
+            local: "if22",
         },
         Var {
             name: "g",
-            doc: "acceleration due to gravity [m/s^2]",
+            doc: "acceleration due to gravity",
+            unit: "m/s^2",
+            component: "whipple",
+            local: "g",
         },
     ],
     dependent_coordinates: &[4usize],
@@ -214,11 +349,17 @@ pub static INFO: ModelInfo = ModelInfo {
     outputs: &[
         Var {
             name: "kinetic_energy",
-            doc: "kinetic energy of all bodies [J]",
+            doc: "kinetic energy of all bodies",
+            unit: "J",
+            component: "",
+            local: "kinetic_energy",
         },
         Var {
             name: "potential_energy",
-            doc: "potential energy: gravity above the ground plane, and springs [J]",
+            doc: "potential energy: gravity, and springs",
+            unit: "J",
+            component: "",
+            local: "potential_energy",
         },
     ],
     operation_counts: &[
@@ -229,13 +370,25 @@ pub static INFO: ModelInfo = ModelInfo {
         ("constraint_matrix", 153usize),
         ("constraint_bias", 438usize),
         ("state_terms", 1832usize),
-        ("outputs", 600usize),
+        ("outputs", 610usize),
         ("holonomic", 32usize),
         ("holonomic_jacobian", 91usize),
         ("dynamics_jacobian", 6659usize),
         ("velocity_constraint_jacobian", 728usize),
         ("acceleration_constraint_jacobian", 3195usize),
     ],
+    components: &["whipple"],
+    roles: Roles {
+        coordinates: &[("roll", 3usize), ("pitch", 4usize), ("steer", 6usize)],
+        forward_speed: Some(ForwardSpeed {
+            speed: 5usize,
+            parameter: 1usize,
+            coefficient: -1.0,
+        }),
+        nominal_rates: &[],
+        reduced_coordinates: &[3usize, 6usize],
+        reduced_inputs: &[0usize, 2usize],
+    },
 };
 /// The model's parameters by name; `to_array` gives the vector every function takes.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -810,13 +963,13 @@ pub fn forcing(
     f: &mut [f64; 8usize],
 ) {
     let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
     let u3 = u[2usize];
+    let q4 = q[3usize];
     let u4 = u[3usize];
+    let q5 = q[4usize];
     let u5 = u[4usize];
     let u6 = u[5usize];
+    let q7 = q[6usize];
     let u7 = u[6usize];
     let u8 = u[7usize];
     let t4 = r[0usize];
@@ -1209,15 +1362,15 @@ pub fn constraint_bias(
     p: &[f64; NP],
     bias: &mut [f64; 5usize],
 ) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
     let u1 = u[0usize];
     let u2 = u[1usize];
+    let q3 = q[2usize];
     let u3 = u[2usize];
+    let q4 = q[3usize];
     let u4 = u[3usize];
+    let q5 = q[4usize];
     let u5 = u[4usize];
+    let q7 = q[6usize];
     let u7 = u[6usize];
     let u8 = u[7usize];
     let rf = p[0usize];
@@ -1344,16 +1497,16 @@ pub fn state_terms(
     b: &mut [f64; 40usize],
     bias: &mut [f64; 5usize],
 ) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
     let u1 = u[0usize];
     let u2 = u[1usize];
+    let q3 = q[2usize];
     let u3 = u[2usize];
+    let q4 = q[3usize];
     let u4 = u[3usize];
+    let q5 = q[4usize];
     let u5 = u[4usize];
     let u6 = u[5usize];
+    let q7 = q[6usize];
     let u7 = u[6usize];
     let u8 = u[7usize];
     let t4 = r[0usize];
@@ -1936,19 +2089,19 @@ pub fn state_terms(
             * (u4 * (x6 * (x55 - x62 + rf * (x8 * x289 - x287)) + u5 * x5 * x277)
                 + u4 * (x60 - x144 - u4 * x40)) + u7 * d3 * x283;
 }
-/// The named outputs of `INFO.outputs` at a state. 600 operations.
+/// The named outputs of `INFO.outputs` at a state. 610 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
     let u1 = u[0usize];
     let u2 = u[1usize];
+    let q3 = q[2usize];
     let u3 = u[2usize];
+    let q4 = q[3usize];
     let u4 = u[3usize];
+    let q5 = q[4usize];
     let u5 = u[4usize];
     let u6 = u[5usize];
+    let q7 = q[6usize];
     let u7 = u[6usize];
     let u8 = u[7usize];
     let rr = p[1usize];
@@ -1989,158 +2142,158 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x10 = x2 * x6;
     let x11 = x3 * x5 * x7;
     let x12 = x3 * x6 + x2 * x5 * x7;
-    let x13 = d2 * x5;
-    let x14 = d3 * x8;
-    let x15 = d1 * x5;
-    let x16 = d2 * x4;
-    let x17 = d3 * x6;
-    let x18 = l1 * x4;
-    let x19 = l2 * x5;
-    let x20 = x18 + x19;
-    let x21 = l2 * x4;
-    let x22 = l1 * x5;
-    let x23 = x21 - x22;
-    let x24 = rr - x21 + x22;
-    let x25 = -x18 - x19;
-    let x26 = rr.powi(2i32) * md;
-    let x27 = d2 + l4;
-    let x28 = d3 + l3;
-    let x29 = x4 * x27;
-    let x30 = x5 * x27;
-    let x31 = -d1 - x17;
-    let x32 = d3 * x3 * x7;
-    let x33 = x16 + x5 * x31;
-    let x34 = x4 * x31 - x13;
-    let x35 = ic31 * x5;
-    let x36 = ic31 * x4;
-    let x37 = ie11 * x9;
-    let x38 = ie31 * x2 * x4;
-    let x39 = x37 + x38;
-    let x40 = ie22 * x12;
-    let x41 = ie31 * x9;
-    let x42 = ie33 * x2 * x4;
-    let x43 = ie11 * x4 * x6;
-    let x44 = ie31 * x5;
-    let x45 = ie31 * x4 * x6;
-    let x46 = if22 * x12;
-    let x47 = mc + md + me + mf;
-    let x48 = x36 - ic11 * x5;
-    let x49 = x21 - rr - x22;
-    let x50 = x29 - rr - x15;
-    let x51 = x3 * x50 - x14 - l3 * x8;
-    let x52 = d1 + x6 * x28;
-    let x53 = x30 + x4 * x52;
-    let x54 = x16 - rr - x15;
-    let x55 = x3 * x54 - x14;
-    let x56 = d1 + x17;
-    let x57 = x13 + x4 * x56;
-    let x58 = rr + x5 * x52 + x4 * (-d2 - l4);
-    let x59 = x3 * x7 * x28;
-    let x60 = x2 * x58;
-    let x61 = rr - x16 + x5 * x56;
-    let x62 = x2 * x61;
-    let x63 = mc * x24;
-    let x64 = rr * md;
-    let x65 = x6 * (-d3 - l3) - d1;
-    let x66 = x29 + x5 * x65;
-    let x67 = x4 * x65 - x30;
-    let x68 = x3 * x5 * x7 * x28;
-    let x69 = x2 * x6 * x28;
-    let x70 = x2 * (ic33 * x4 - x35);
-    let x71 = ie33 + if11;
-    let x72 = ie22 + if22;
-    out[0usize] = 0.5 * (u1.powi(2i32) * x47) + 0.5 * (u2.powi(2i32) * x47)
+    let x13 = rr * x2;
+    let x14 = d2 * x5;
+    let x15 = d3 * x8;
+    let x16 = d1 * x5;
+    let x17 = d2 * x4;
+    let x18 = d3 * x6;
+    let x19 = l1 * x4;
+    let x20 = l2 * x5;
+    let x21 = x19 + x20;
+    let x22 = l2 * x4;
+    let x23 = l1 * x5;
+    let x24 = x22 - x23;
+    let x25 = rr - x22 + x23;
+    let x26 = -x19 - x20;
+    let x27 = rr.powi(2i32) * md;
+    let x28 = d2 + l4;
+    let x29 = d3 + l3;
+    let x30 = x4 * x28;
+    let x31 = x5 * x28;
+    let x32 = -d1 - x18;
+    let x33 = d3 * x3 * x7;
+    let x34 = x17 + x5 * x32;
+    let x35 = x4 * x32 - x14;
+    let x36 = ic31 * x5;
+    let x37 = ic31 * x4;
+    let x38 = ie11 * x9;
+    let x39 = ie31 * x2 * x4;
+    let x40 = x38 + x39;
+    let x41 = ie22 * x12;
+    let x42 = ie31 * x9;
+    let x43 = ie33 * x2 * x4;
+    let x44 = ie11 * x4 * x6;
+    let x45 = ie31 * x5;
+    let x46 = ie31 * x4 * x6;
+    let x47 = if22 * x12;
+    let x48 = mc + md + me + mf;
+    let x49 = x37 - ic11 * x5;
+    let x50 = x22 - rr - x23;
+    let x51 = x3 * (x30 - rr - x16) - x15 - l3 * x8;
+    let x52 = d1 + x6 * x29;
+    let x53 = x31 + x4 * x52;
+    let x54 = x3 * (x17 - rr - x16) - x15;
+    let x55 = d1 + x18;
+    let x56 = x14 + x4 * x55;
+    let x57 = rr + x5 * x52 + x4 * (-d2 - l4);
+    let x58 = x3 * x7 * x29;
+    let x59 = x2 * x57;
+    let x60 = rr - x17 + x5 * x55;
+    let x61 = x2 * x60;
+    let x62 = mc * x25;
+    let x63 = rr * md;
+    let x64 = x6 * (-d3 - l3) - d1;
+    let x65 = x30 + x5 * x64;
+    let x66 = x4 * x64 - x31;
+    let x67 = x3 * x5 * x7 * x29;
+    let x68 = x2 * x6 * x29;
+    let x69 = x2 * (ic33 * x4 - x36);
+    let x70 = ie33 + if11;
+    let x71 = ie22 + if22;
+    let x72 = x2 * (x17 - x16);
+    out[0usize] = 0.5 * (u1.powi(2i32) * x48) + 0.5 * (u2.powi(2i32) * x48)
         + 0.5 * (u6.powi(2i32) * id22) + 0.5 * (u8.powi(2i32) * if22)
         + u3
             * (u6 * id22 * x3 + u8 * if22 * x12
                 + u1
-                    * (mc * (x0 * x3 * x49 - x1 * x20) - rr * md * x0 * x3
-                        + me * (x0 * x51 - x1 * x53) + mf * (x0 * x55 - x1 * x57))
+                    * (mc * (x0 * x3 * x50 - x1 * x21) - rr * md * x0 * x3
+                        + me * (x0 * x51 - x1 * x53) + mf * (x0 * x54 - x1 * x56))
                 + u2
-                    * (mc * (x0 * x20 + x1 * x3 * x49) - rr * md * x1 * x3
-                        + me * (x1 * x51 + x0 * x53) + mf * (x1 * x55 + x0 * x57))
+                    * (mc * (x0 * x21 + x1 * x3 * x50) - rr * md * x1 * x3
+                        + me * (x1 * x51 + x0 * x53) + mf * (x1 * x54 + x0 * x56))
                 + 0.5
                     * (u3
-                        * (x9 * x39 + ie22 * x12.powi(2i32) + if11 * x9.powi(2i32)
+                        * (x9 * x40 + ie22 * x12.powi(2i32) + if11 * x9.powi(2i32)
                             + if22 * x12.powi(2i32)
                             + x2
-                                * (x4 * (x41 + x42 + if11 * x2 * x4 + x70) - x2 * x5 * x48
-                                    + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x26)
-                            + mc * (x20.powi(2i32) + x3.powi(2i32) * x49.powi(2i32))
+                                * (x4 * (x42 + x43 + if11 * x2 * x4 + x69) - x2 * x5 * x49
+                                    + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x27)
+                            + mc * (x21.powi(2i32) + x3.powi(2i32) * x50.powi(2i32))
                             + me * (x51.powi(2i32) + x53.powi(2i32))
-                            + mf * (x55.powi(2i32) + x57.powi(2i32))))
+                            + mf * (x54.powi(2i32) + x56.powi(2i32))))
                 + u4
-                    * (mc * x2 * x20 * x24
+                    * (mc * x2 * x21 * x25
                         + x4
-                            * (x6 * x39 + x2 * x48 + if11 * (x2 * x5 + x6 * x9)
-                                + x7 * (-x40 - x46)) + x5 * (x41 + x42 + x70)
-                        + me * (x2 * x53 * x58 - x3 * x7 * x28 * x53)
-                        + mf * (x2 * x57 * x61 - d3 * x3 * x7 * x57))
+                            * (x6 * x40 + x2 * x49 + if11 * (x2 * x5 + x6 * x9)
+                                + x7 * (-x41 - x47)) + x5 * (x42 + x43 + x69)
+                        + me * (x2 * x53 * x57 - x3 * x7 * x29 * x53)
+                        + mf * (x2 * x56 * x60 - d3 * x3 * x7 * x56))
                 + u5
-                    * (x3 * (ic22 + id22) + x6 * (x40 + x46)
-                        + x7 * (x37 + x38 + if11 * x9)
-                        + mc * (x3 * x23 * x49 - x3 * x20 * x25)
-                        + me * (x51 * x66 - x3 * x53 * x67)
-                        + mf * (x33 * x55 - x3 * x34 * x57))
+                    * (x3 * (ic22 + id22) + x6 * (x41 + x47)
+                        + x7 * (x38 + x39 + if11 * x9)
+                        + mc * (x3 * x24 * x50 - x3 * x21 * x26)
+                        + me * (x51 * x65 - x3 * x53 * x66)
+                        + mf * (x34 * x54 - x3 * x35 * x56))
                 + u7
-                    * (x41 + x2 * x4 * x71
+                    * (x42 + x2 * x4 * x70
                         + me
-                            * (x7 * (-(x4 * x28 * x51) - x3 * x5 * x28 * x53)
-                                + x2 * x6 * x28 * x53)
+                            * (x7 * (-(x4 * x29 * x51) - x3 * x5 * x29 * x53)
+                                + x2 * x6 * x29 * x53)
                         + d3 * mf
-                            * (x7 * (-(x4 * x55) - x3 * x5 * x57) + x2 * x6 * x57)))
+                            * (x7 * (-(x4 * x54) - x3 * x5 * x56) + x2 * x6 * x56)))
         + u5
             * (u6 * id22 + u8 * if22 * x6
                 + u1
-                    * (mc * (x0 * x23 + x1 * x3 * x25) + mf * (x0 * x33 + x1 * x3 * x34)
-                        + me * (x0 * x66 + x1 * x3 * x67))
+                    * (mc * (x0 * x24 + x1 * x3 * x26) + mf * (x0 * x34 + x1 * x3 * x35)
+                        + me * (x0 * x65 + x1 * x3 * x66))
                 + u2
-                    * (mc * (x1 * x23 - x0 * x3 * x25) + mf * (x1 * x33 - x0 * x3 * x34)
-                        + me * (x1 * x66 - x0 * x3 * x67))
+                    * (mc * (x1 * x24 - x0 * x3 * x26) + mf * (x1 * x34 - x0 * x3 * x35)
+                        + me * (x1 * x65 - x0 * x3 * x66))
                 + u4
-                    * (x7 * (x43 + x44 + x4 * x6 * (if11 - ie22 - if22) + d3 * mf * x34)
-                        + me * x7 * x28 * x67)
+                    * (x7 * (x44 + x45 + x4 * x6 * (if11 - ie22 - if22) + d3 * mf * x35)
+                        + me * x7 * x29 * x66)
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x23.powi(2i32) + x25.powi(2i32))
-                            + mf * (x33.powi(2i32) + x34.powi(2i32))
-                            + x6.powi(2i32) * x72 + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x66.powi(2i32) + x67.powi(2i32))))
+                        * (ic22 + id22 + mc * (x24.powi(2i32) + x26.powi(2i32))
+                            + mf * (x34.powi(2i32) + x35.powi(2i32))
+                            + x6.powi(2i32) * x71 + x7.powi(2i32) * (ie11 + if11)
+                            + me * (x65.powi(2i32) + x66.powi(2i32))))
                 + u7
-                    * (ie31 * x7 + me * x7 * (x5 * x28 * x67 - x4 * x28 * x66)
-                        + d3 * mf * x7 * (x5 * x34 - x4 * x33)))
+                    * (ie31 * x7 + me * x7 * (x5 * x29 * x66 - x4 * x29 * x65)
+                        + d3 * mf * x7 * (x5 * x35 - x4 * x34)))
         + u4
             * (u1
-                * (x1 * x2 * (-x63 - x64) + me * x1 * (x59 - x60)
-                    + mf * x1 * (x32 - x62))
+                * (x1 * x2 * (-x62 - x63) + me * x1 * (x58 - x59)
+                    + mf * x1 * (x33 - x61))
                 + u2
-                    * (x0 * x2 * (x63 + x64) + me * x0 * (x60 - x59)
-                        + mf * x0 * (x62 - x32))
+                    * (x0 * x2 * (x62 + x63) + me * x0 * (x59 - x58)
+                        + mf * x0 * (x61 - x33))
                 + 0.5
                     * (u4
-                        * (id11 + mc * x24.powi(2i32) + x26
+                        * (id11 + mc * x25.powi(2i32) + x27
                             + x4
-                                * (ic11 * x4 + x35 + x6 * (x43 + x44)
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x72))
-                            + x5 * (x36 + ic33 * x5 + x45 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x28.powi(2i32) + x58.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x61.powi(2i32))))
+                                * (ic11 * x4 + x36 + x6 * (x44 + x45)
+                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x71))
+                            + x5 * (x37 + ic33 * x5 + x46 + ie33 * x5 + if11 * x5)
+                            + me * (x7.powi(2i32) * x29.powi(2i32) + x57.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x60.powi(2i32))))
                 + u7
-                    * (x45 + x5 * x71
-                        + me * (x6 * x28 * x58 + x5 * x7.powi(2i32) * x28.powi(2i32))
-                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x61))
+                    * (x46 + x5 * x70
+                        + me * (x6 * x29 * x57 + x5 * x7.powi(2i32) * x29.powi(2i32))
+                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x60))
                 - u8 * if22 * x4 * x7)
         + u7
-            * (0.5 * (u7 * (ie33 + if11 + me * x28.powi(2i32) + d3.powi(2i32) * mf))
+            * (0.5 * (u7 * (ie33 + if11 + me * x29.powi(2i32) + d3.powi(2i32) * mf))
                 + u1
-                    * (me * (x1 * (x68 - x69) - x0 * x4 * x7 * x28)
+                    * (me * (x1 * (x67 - x68) - x0 * x4 * x7 * x29)
                         + d3 * mf * (x1 * (x11 - x10) - x0 * x4 * x7))
                 + u2
-                    * (me * (x0 * (x69 - x68) - x1 * x4 * x7 * x28)
+                    * (me * (x0 * (x68 - x67) - x1 * x4 * x7 * x29)
                         + d3 * mf * (x0 * (x10 - x11) - x1 * x4 * x7)));
-    out[1usize] = g
-        * (rr * md * x2 - mc * x2 * x49 - me * (x9 * x28 + x2 * x50)
-            - mf * (d3 * x9 + x2 * x54));
+    out[1usize] = rr * md * g * x2 - mc * g * (x2 * x24 - x13)
+        - me * g * (l4 * x2 * x4 - x13 + x9 * x29 + x72)
+        - mf * g * (d3 * x9 - x13 + x72);
 }
 /// Holonomic constraint residuals `f_h(q)`. 32 operations.
 #[inline(never)]
@@ -2229,13 +2382,13 @@ pub fn dynamics_jacobian(
     dr: &mut [f64; 24usize],
 ) {
     let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
     let u3 = u[2usize];
+    let q4 = q[3usize];
     let u4 = u[3usize];
+    let q5 = q[4usize];
     let u5 = u[4usize];
     let u6 = u[5usize];
+    let q7 = q[6usize];
     let u7 = u[6usize];
     let u8 = u[7usize];
     let rf = p[0usize];
@@ -4016,15 +4169,15 @@ pub fn velocity_constraint_jacobian(
     p: &[f64; NP],
     dq: &mut [f64; 40usize],
 ) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
     let u1 = u[0usize];
     let u2 = u[1usize];
+    let q3 = q[2usize];
     let u3 = u[2usize];
+    let q4 = q[3usize];
     let u4 = u[3usize];
+    let q5 = q[4usize];
     let u5 = u[4usize];
+    let q7 = q[6usize];
     let u7 = u[6usize];
     let u8 = u[7usize];
     let rf = p[0usize];
@@ -4262,15 +4415,15 @@ pub fn acceleration_constraint_jacobian(
     dq: &mut [f64; 40usize],
     du: &mut [f64; 40usize],
 ) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
     let u1 = u[0usize];
     let u2 = u[1usize];
+    let q3 = q[2usize];
     let u3 = u[2usize];
+    let q4 = q[3usize];
     let u4 = u[3usize];
+    let q5 = q[4usize];
     let u5 = u[4usize];
+    let q7 = q[6usize];
     let u7 = u[6usize];
     let u8 = u[7usize];
     let rf = p[0usize];

@@ -9,7 +9,7 @@ fn workspace() -> &'static Path {
 
 #[test]
 fn generated_code_is_fresh() {
-    for (file, text) in models::generate_all() {
+    for (file, text) in models::generate_all().expect("the catalogue generates") {
         let path = workspace().join("generated").join(&file);
         let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
         assert!(on_disk == text, "generated/{file} is out of date: run `cargo xtask generate`");
@@ -18,8 +18,8 @@ fn generated_code_is_fresh() {
 
 #[test]
 fn generating_twice_gives_identical_bytes() {
-    let first = models::generate_all();
-    let second = models::generate_all();
+    let first = models::generate_all().expect("the catalogue generates");
+    let second = models::generate_all().expect("the catalogue generates");
     assert_eq!(first, second);
 }
 
@@ -38,6 +38,11 @@ impl Rng {
     }
 }
 
+/// How many times its first-order rounding bound (`f64::EPSILON` times the interpreter's magnitude,
+/// see `Interpreter::eval_with_magnitudes`) a generated value may differ from the interpreter's when it
+/// is not within 1e-12 of the output's scale: the chains of operations are a few dozen deep.
+const ROUNDING: f64 = 64.0;
+
 fn close(a: f64, b: f64, scale: f64) -> bool {
     (a - b).abs() <= 1e-12 * scale.max(1.0)
 }
@@ -47,13 +52,13 @@ fn close(a: f64, b: f64, scale: f64) -> bool {
 /// parameters; parameters positive so square roots of the contact geometry stay real).
 #[test]
 fn generated_functions_equal_the_interpreter_at_random_states() {
-    for (name, derive) in models::catalogue() {
-        check_against_interpreter(name, derive);
+    for name in models::CATALOGUE {
+        check_against_interpreter(name);
     }
 }
 
-fn check_against_interpreter(name: &str, derive: models::Derive) {
-    let model = derive();
+fn check_against_interpreter(name: &str) {
+    let model = models::derive(name).expect("every catalogue model derives");
     let generated = bicycle::models::find(name).expect("every catalogue model is compiled in");
     let eqs = &model.equations;
     let flat = |m: &kane::ExprMatrix| m.iter().flatten().copied().collect::<Vec<_>>();
@@ -72,7 +77,7 @@ fn check_against_interpreter(name: &str, derive: models::Derive) {
                 eqs.constraint_bias.clone(),
             ],
         ),
-        ("outputs", vec![model.outputs.iter().map(|o| o.2).collect()]),
+        ("outputs", vec![model.outputs.iter().map(|o| o.expr).collect()]),
         ("holonomic", vec![eqs.holonomic.clone()]),
         ("holonomic_jacobian", vec![flat(&eqs.holonomic_jacobian())]),
         ("dynamics_jacobian", vec![flat(&rq), flat(&ru), flat(&rr)]),
@@ -113,7 +118,7 @@ fn check_against_interpreter(name: &str, derive: models::Derive) {
         let lookup =
             |s: kane::Symbol| values[vars.iter().position(|v| v.as_symbol() == Some(s)).expect("a variable")];
         for ((function, outputs), interp) in groups.iter().zip(&interpreters) {
-            let expected = interp.eval(lookup);
+            let (expected, magnitudes) = interp.eval_with_magnitudes(lookup);
             let mut bufs: Vec<Vec<f64>> = outputs.iter().map(|o| vec![0.0; o.len()]).collect();
             let mut it = bufs.iter_mut();
             let mut next = || it.next().expect("one buffer per output").as_mut_slice();
@@ -137,7 +142,11 @@ fn check_against_interpreter(name: &str, derive: models::Derive) {
             let scale = expected.iter().fold(0.0f64, |m, x| m.max(x.abs()));
             for (i, (e, g)) in expected.iter().zip(&got).enumerate() {
                 assert!(e.is_finite(), "{name}: {function}[{i}] is not finite at this state");
-                assert!(close(*e, *g, scale), "{name}: {function}[{i}]: generated {g} but interpreter {e}");
+                let rounding = (e - g).abs() / (f64::EPSILON * magnitudes[i]);
+                assert!(
+                    close(*e, *g, scale) || rounding <= ROUNDING,
+                    "{name}: {function}[{i}]: generated {g} but interpreter {e} ({rounding:.0} times the rounding bound)"
+                );
             }
         }
         // The separate functions equal the combined one.
@@ -178,7 +187,8 @@ fn documented_operation_counts_are_what_the_code_executes() {
         }
     }
     // Every model file (`mod.rs` is the catalogue, with no model functions).
-    for (file, text) in models::generate_all().into_iter().filter(|(file, _)| file != "mod.rs") {
+    let files = models::generate_all().expect("the catalogue generates");
+    for (file, text) in files.into_iter().filter(|(file, _)| file != "mod.rs") {
         let parsed = syn::parse_file(&text).expect("generated code parses");
         let mut checked = 0;
         for item in parsed.items {

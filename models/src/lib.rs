@@ -1,7 +1,12 @@
 //! The model descriptions, written against `kane`'s mechanics API, and their catalogue.
 //!
-//! Each model is a function returning a [`ModelDescription`]; `cargo xtask generate` turns every entry
-//! of [`catalogue`] into a file in `generated/`.
+//! A model is the Whipple bicycle ([`whipple::Bicycle`]) plus a list of components, each a function
+//! that adds itself to the bicycle: `gyro+lean` is the bicycle with the flywheel, then the leaning
+//! rider. Components number their coordinates and inputs in order from `q9` (so in `gyro+lean` the
+//! flywheel is `q9`, `T9` and the lean `q10`, `T10`); parameters keep the chapter's names unless two
+//! components both declare one, which then carries its component's name in both (`mg_gyro`,
+//! `mg_lean`; see `kane::System`). `cargo xtask generate` turns every entry of [`CATALOGUE`] into a
+//! file in `generated/`.
 #![warn(missing_docs)]
 
 pub mod gyro;
@@ -9,33 +14,105 @@ pub mod lateral;
 pub mod lean;
 pub mod whipple;
 
+use kane::MechanicsError;
 pub use kane::ModelDescription;
+use whipple::Bicycle;
 
-/// A function that derives one model.
-pub type Derive = fn() -> ModelDescription;
-
-/// Every model, by catalogue name, with the function that derives it.
-pub fn catalogue() -> Vec<(&'static str, Derive)> {
-    vec![
-        ("whipple", whipple::model),
-        ("lateral", lateral::model),
-        ("gyro", gyro::model),
-        ("lean", lean::model),
-    ]
+/// An extension of the Whipple bicycle.
+#[derive(Clone, Copy)]
+pub struct Component {
+    /// Name, as written in a model name (`gyro`).
+    pub name: &'static str,
+    /// What it adds, as a phrase following "the Whipple bicycle with".
+    pub summary: &'static str,
+    /// The file it is described in.
+    pub source: &'static str,
+    /// Add it to a bicycle.
+    pub add: fn(&mut Bicycle) -> Result<(), MechanicsError>,
 }
 
-/// The generated Rust source of one catalogue model, derived in a fresh arena so the bytes depend
-/// only on the model description and the engine.
-pub fn generate(derive: Derive) -> String {
-    kane::with_new_arena(|| kane::emit_model(&derive()))
+/// Every component.
+pub const COMPONENTS: [Component; 3] = [lateral::COMPONENT, gyro::COMPONENT, lean::COMPONENT];
+
+/// The models that ship, by name: `whipple` alone, or components joined by `+` in the order they are
+/// added. Adding a combination is one line here and `cargo xtask generate`.
+pub const CATALOGUE: [&str; 7] =
+    ["whipple", "lateral", "gyro", "lean", "gyro+lean", "lateral+lean", "lateral+gyro"];
+
+/// What can be wrong with a model name.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum ModelError {
+    /// A part of the name is not a component.
+    #[error("model `{model}`: `{part}` is not a component (the components are: {known})")]
+    UnknownComponent {
+        /// The model name.
+        model: String,
+        /// The unknown part.
+        part: String,
+        /// The component names, comma separated.
+        known: String,
+    },
+    /// Deriving the model failed.
+    #[error("model `{model}`: {source}")]
+    Mechanics {
+        /// The model name.
+        model: String,
+        /// What went wrong.
+        source: MechanicsError,
+    },
+}
+
+/// The components of a model name (`gyro+lean`; `whipple` has none).
+pub fn components(model: &str) -> Result<Vec<Component>, ModelError> {
+    if model == "whipple" {
+        return Ok(Vec::new());
+    }
+    model
+        .split('+')
+        .map(|part| {
+            COMPONENTS.iter().copied().find(|c| c.name == part).ok_or_else(|| ModelError::UnknownComponent {
+                model: model.to_string(),
+                part: part.to_string(),
+                known: COMPONENTS.map(|c| c.name).join(", "),
+            })
+        })
+        .collect()
+}
+
+/// Derive the model `model` (any name of components joined by `+`, in or out of the catalogue).
+pub fn derive(model: &str) -> Result<ModelDescription, ModelError> {
+    let parts = components(model)?;
+    let mechanics = |source| ModelError::Mechanics { model: model.to_string(), source };
+    let mut bike = Bicycle::new().map_err(mechanics)?;
+    for part in &parts {
+        bike.system.begin_component(part.name);
+        (part.add)(&mut bike).map_err(mechanics)?;
+    }
+    let (doc, source) = if parts.is_empty() {
+        (whipple::DOC.to_string(), "models/src/whipple.rs".to_string())
+    } else {
+        let summaries: Vec<&str> = parts.iter().map(|c| c.summary).collect();
+        let sources: Vec<&str> = parts.iter().map(|c| c.source).collect();
+        (
+            format!("The Whipple bicycle with {} (Moore 2012).", summaries.join("; and ")),
+            format!("models/src/whipple.rs, {}", sources.join(", ")),
+        )
+    };
+    bike.system.describe(model, &doc, &source).map_err(mechanics)
+}
+
+/// The generated Rust source of a model, derived in a fresh arena so the bytes depend only on the
+/// model description and the engine.
+pub fn generate(model: &str) -> Result<String, ModelError> {
+    kane::with_new_arena(|| derive(model).map(|m| kane::emit_model(&m)))
 }
 
 /// Every generated file of the catalogue: (file name under `generated/`, contents).
-pub fn generate_all() -> Vec<(String, String)> {
-    let models = catalogue();
-    let mut files: Vec<(String, String)> =
-        models.iter().map(|&(name, derive)| (format!("{name}.rs"), generate(derive))).collect();
-    let names: Vec<&str> = models.iter().map(|m| m.0).collect();
-    files.push(("mod.rs".to_string(), kane::emit_catalogue(&names)));
-    files
+pub fn generate_all() -> Result<Vec<(String, String)>, ModelError> {
+    let mut files = Vec::new();
+    for name in CATALOGUE {
+        files.push((format!("{}.rs", kane::module_name(name)), generate(name)?));
+    }
+    files.push(("mod.rs".to_string(), kane::emit_catalogue(&CATALOGUE)));
+    Ok(files)
 }

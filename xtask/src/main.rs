@@ -8,12 +8,14 @@ fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the workspace").to_path_buf()
 }
 
-/// Print how long each model takes to derive and emit, and its operation counts.
-fn report() {
-    for (name, derive) in models::catalogue() {
-        kane::with_new_arena(|| {
+/// Print how long each catalogue model takes to derive and to emit, its operation counts, and the
+/// whole catalogue's time.
+fn report() -> Result<()> {
+    let all = Instant::now();
+    for name in models::CATALOGUE {
+        kane::with_new_arena(|| -> Result<()> {
             let start = Instant::now();
-            let model = derive();
+            let model = models::derive(name)?;
             let derived = start.elapsed();
             let _ = kane::emit_model(&model);
             eprintln!(
@@ -22,15 +24,32 @@ fn report() {
                 (start.elapsed() - derived).as_secs_f64(),
                 model.equations.state_derivative_ops()
             );
-        });
+            Ok(())
+        })?;
     }
+    eprintln!("catalogue: derived and emitted in {:.3} s", all.elapsed().as_secs_f64());
+    Ok(())
 }
 
 fn generate(check: bool) -> Result<()> {
     let dir = workspace_root().join("generated");
     let mut stale = Vec::new();
-    report();
-    for (file, text) in models::generate_all() {
+    report()?;
+    let files = models::generate_all()?;
+    // A file no catalogue model generates any more is stale too.
+    for entry in std::fs::read_dir(&dir).with_context(|| format!("reading {}", dir.display()))? {
+        let path = entry?.path();
+        let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        if name.ends_with(".rs") && !files.iter().any(|(f, _)| *f == name) {
+            if check {
+                stale.push(name);
+            } else {
+                std::fs::remove_file(&path).with_context(|| format!("removing {}", path.display()))?;
+                eprintln!("removed generated/{name}");
+            }
+        }
+    }
+    for (file, text) in files {
         let path = dir.join(&file);
         let old = std::fs::read_to_string(&path).unwrap_or_default();
         if old != text {

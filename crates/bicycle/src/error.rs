@@ -24,6 +24,18 @@ pub enum BicycleError {
         /// Built-in sets with every parameter of the model.
         fits: String,
     },
+    /// A parameter that others determine disagrees with them.
+    #[error("parameter `{name}` = {value} should be {expected}: {why}")]
+    Inconsistent {
+        /// The parameter.
+        name: String,
+        /// Its value.
+        value: f64,
+        /// The value the others give it.
+        expected: f64,
+        /// Why.
+        why: &'static str,
+    },
     /// No such model in the catalogue.
     #[error("there is no model `{name}` (the models are: {known})")]
     UnknownModel {
@@ -52,11 +64,19 @@ pub enum BicycleError {
         /// What is wrong with it.
         reason: String,
     },
-    /// The model lacks a parameter every bicycle analysis needs.
-    #[error("the model has no parameter `{missing}`, so it is not a bicycle this analysis understands")]
-    NotABicycle {
-        /// The missing parameter.
-        missing: &'static str,
+    /// The model declares no variable with a role the analysis needs.
+    #[error("the model has no {role} variable, so it is not a bicycle this analysis understands")]
+    NoRole {
+        /// The role (`forward speed`, `roll`).
+        role: &'static str,
+    },
+    /// A parameter that scales a role is zero.
+    #[error("parameter `{name}` must not be zero: it scales the {role}")]
+    ZeroParameter {
+        /// The parameter.
+        name: String,
+        /// The role it scales.
+        role: &'static str,
     },
     /// A value that must be finite (a speed, a sweep value) is not.
     #[error("{name} must be a finite number")]

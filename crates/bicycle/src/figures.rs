@@ -79,6 +79,13 @@ fn speed_figure(name: &'static str, caption: &'static str, system: &System) -> R
     })
 }
 
+/// The flywheel's spin rate: the model's nominal rate.
+fn flywheel(system: &System) -> Result<&'static str, BicycleError> {
+    let info = system.info();
+    let k = *info.roles.nominal_rates.first().ok_or(BicycleError::NoRole { role: "flywheel rate" })?;
+    Ok(info.speeds[k].name)
+}
+
 fn flywheel_figure(
     name: &'static str,
     caption: &'static str,
@@ -87,7 +94,7 @@ fn flywheel_figure(
 ) -> Result<Figure, BicycleError> {
     let rpm = linspace(0.0, max_rpm, 101);
     let rates: Vec<f64> = rpm.iter().map(|&r| flywheel_rate(r)).collect();
-    let mut sweep = parameter_sweep(system, 0.5, "u9", &rates, Vectors::None)?;
+    let mut sweep = parameter_sweep(system, 0.5, flywheel(system)?, &rates, Vectors::None)?;
     sweep.values.clone_from(&rpm);
     Ok(Figure {
         name,
@@ -105,14 +112,11 @@ fn lateral_figures() -> Result<[Figure; 2], BicycleError> {
         time_response(&system, 7.0, "T4", false, 5.0, 501)?,
         time_response(&system, 7.0, "Fcl", false, 5.0, 501)?,
     );
-    let state = |name: &str| {
-        torque
-            .states
-            .iter()
-            .position(|s| s == name)
-            .ok_or(BicycleError::NotABicycle { missing: "q4 and q7 states" })
+    let state = |role| -> Result<usize, BicycleError> {
+        let name = system.info().coordinates[system.role(role)?].name;
+        torque.states.iter().position(|s| s == name).ok_or(BicycleError::NoRole { role })
     };
-    let (roll, steer) = (state("q4")?, state("q7")?);
+    let (roll, steer) = (state("roll")?, state("steer")?);
     let mut series = Vec::new();
     for (k, (label, r)) in [("roll torque", &torque), ("lateral force", &force)].into_iter().enumerate() {
         for (s, what) in [(roll, "roll"), (steer, "steer")] {
@@ -174,13 +178,16 @@ fn lateral_figures() -> Result<[Figure; 2], BicycleError> {
 
 /// The GyroBike at 0.5 m/s with the flywheel at 5000 rpm and a 0.5 rad/s roll-rate kick.
 fn gyro_simulation() -> Result<Figure, BicycleError> {
-    let system =
-        System::new("gyro", "gyrobike", &[])?.with_nominal(&[("u9".to_string(), flywheel_rate(5000.0))]);
+    let system = System::new("gyro", "gyrobike", &[])?;
+    let spin = flywheel(&system)?.to_string();
+    let system = system.with_nominal(&[(spin, flywheel_rate(5000.0))]);
+    // Speeds follow their coordinates (`u_i = q_i'`), so the roll rate has the roll's index.
+    let roll_rate = system.info().speeds[system.role("roll")?].name.to_string();
     let config = SimulationConfig {
         speed: 0.5,
         t_end: 5.0,
         outputs: 501,
-        initial: vec![("u4".into(), 0.5)],
+        initial: vec![(roll_rate, 0.5)],
         ..Default::default()
     };
     let sim = simulate(&system, &config)?;

@@ -15,8 +15,8 @@ pub fn upright(system: &System, v: f64) -> Result<(Vec<f64>, Vec<f64>), BicycleE
     let info = system.info();
     let mut q = vec![0.0; info.nq()];
     let mut u = vec![0.0; info.nu()];
-    let u6 = info.speed("u6").ok_or(BicycleError::NotABicycle { missing: "u6" })?;
-    u[u6] = system.rear_wheel_rate(v)?;
+    let (speed, rate) = system.forward_rate(v)?;
+    u[speed] = rate;
     crate::evaluate::assign(system, info.speeds, "speed", &system.nominal, &mut u)?;
     let mut ws = Workspace::new(system.model);
     solve_configuration(system.model, &mut q, &system.p, &mut ws)?;
@@ -31,11 +31,26 @@ pub fn linearize_full(system: &System, v: f64) -> Result<LinearSystem, BicycleEr
     Ok(linearize(system.model, &q, &u, &r, &system.p)?)
 }
 
-/// The reduced linear model: the independent states that influence one another (for the Whipple
-/// bicycle roll, steer and their rates; the contact position, yaw, wheel angles and forward speed drop
-/// out) and the inputs that drive them (`T4`, `T7`, not `T6`). See [`LinearSystem::coupled`].
+/// The reduced linear model over the states and inputs the model declares (its roles): for the
+/// Whipple bicycle roll, steer and their rates with `T4`, `T7` (the contact position, yaw, wheel
+/// angles and forward speed decouple at the upright motion and drop out), and each extension's own.
+/// The shape is the model's, whatever the parameter values; a dropped state that does feed a kept
+/// one is an error (see [`LinearSystem::select`]).
 pub fn linearize_reduced(system: &System, v: f64) -> Result<LinearSystem, BicycleError> {
-    Ok(linearize_full(system, v)?.coupled())
+    let (states, inputs) = reduced_variables(system);
+    let states: Vec<&str> = states.iter().map(String::as_str).collect();
+    let inputs: Vec<&str> = inputs.iter().map(String::as_str).collect();
+    Ok(linearize_full(system, v)?.select(&states, &inputs)?)
+}
+
+/// The names of the reduced linear model's states (coordinates, then their speeds) and inputs.
+pub fn reduced_variables(system: &System) -> (Vec<String>, Vec<String>) {
+    let info = system.info();
+    let roles = &info.roles;
+    let coordinates = roles.reduced_coordinates.iter().map(|&i| info.coordinates[i].name);
+    let speeds = roles.reduced_coordinates.iter().map(|&i| info.speeds[i].name);
+    let inputs = roles.reduced_inputs.iter().map(|&i| info.inputs[i].name.to_string());
+    (coordinates.chain(speeds).map(str::to_string).collect(), inputs.collect())
 }
 
 /// The benchmark canonical matrices `M q'' + v C1 q' + (g K0 + v^2 K2) q = f` of a model whose
@@ -59,7 +74,7 @@ fn second_order(system: &System, v: f64) -> Result<SecondOrderSystem, BicycleErr
 /// Extract `M, C1, K0, K2` from the exact linearisations at `v = 0` and `v = 1` (the Whipple model's
 /// linear form is exactly quadratic in `v`, so two speeds determine it).
 pub fn canonical(system: &System) -> Result<Canonical, BicycleError> {
-    let g = system.parameter("g").ok_or(BicycleError::NotABicycle { missing: "g" })?;
+    let g = system.parameter("g").ok_or(BicycleError::NoRole { role: "gravity parameter `g`" })?;
     let at0 = second_order(system, 0.0)?;
     let at1 = second_order(system, 1.0)?;
     Ok(Canonical { m: at0.m, c1: at1.c, k0: &at0.k / g, k2: at1.k - at0.k })

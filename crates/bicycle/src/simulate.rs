@@ -4,7 +4,7 @@
 
 use crate::error::BicycleError;
 use crate::evaluate::assign;
-use crate::linear::{linearize_full, upright};
+use crate::linear::upright;
 use crate::modes::linspace;
 use crate::system::System;
 use kane_runtime::{integrate, project, projected_state_derivative, OdeOptions, Workspace};
@@ -81,7 +81,7 @@ pub fn simulate(system: &System, config: &SimulationConfig) -> Result<Simulation
     let mut ws = Workspace::new(model);
     project(model, &mut x0, p, &mut ws)?;
 
-    let roll = info.coordinate("q4").ok_or(BicycleError::NotABicycle { missing: "q4" })?;
+    let roll = system.role("roll")?;
     let r = vec![0.0; info.nr()];
     let times = linspace(0.0, config.t_end, config.outputs.max(2));
     let options = OdeOptions { rtol: config.tolerance.0, atol: config.tolerance.1, ..OdeOptions::default() };
@@ -116,7 +116,7 @@ pub fn simulate(system: &System, config: &SimulationConfig) -> Result<Simulation
         sim.q.push(y[..nq].to_vec());
         sim.u.push(y[nq..].to_vec());
     }
-    let coupled = linearize_full(system, config.speed)?.coupled();
-    sim.lateral = coupled.states.into_iter().filter(|s| info.coordinate(s).is_some()).collect();
+    sim.lateral =
+        info.roles.reduced_coordinates.iter().map(|&i| info.coordinates[i].name.to_string()).collect();
     Ok(sim)
 }

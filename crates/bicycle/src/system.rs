@@ -2,8 +2,8 @@
 
 use crate::error::BicycleError;
 use crate::models;
-use crate::params::{builtin, ParamError, ParameterSet, BUILTIN_NAMES};
-use kane_runtime::{Model, ModelInfo};
+use crate::params::{builtin, key, ParamError, ParameterSet, BUILTIN_NAMES};
+use kane_runtime::{solve_configuration, Model, ModelInfo, Workspace};
 
 /// A generated model together with a parameter set filled in its order.
 #[derive(Clone)]
@@ -25,27 +25,27 @@ impl std::fmt::Debug for System {
 }
 
 impl System {
-    /// The model called `model` with parameters from `params` (a built-in set or a file) and
-    /// `overrides` (`name = value`, each a parameter of the model or of the set).
+    /// The model called `model` with parameters from `params` (a built-in set, a file, or parts
+    /// joined by `+`) and `overrides` (`name = value`, each a parameter of the model or of the set).
     pub fn new(model: &str, params: &str, overrides: &[(String, f64)]) -> Result<System, BicycleError> {
         let m = models::find(model).ok_or_else(|| BicycleError::UnknownModel {
             name: model.to_string(),
             known: models::catalogue().iter().map(|m| m.info().name).collect::<Vec<_>>().join(", "),
         })?;
         let mut set = ParameterSet::load(params)?;
-        let names: Vec<&str> = m.info().parameters.iter().map(|v| v.name).collect();
-        set.apply_overrides(overrides, &names)?;
-        let p = set.model_vector(m.info()).map_err(|e| match e {
-            ParamError::Missing { set, name } => {
+        set.normalize(m.info());
+        set.apply_overrides(overrides, Some(m.info()))?;
+        let p = parameter_vector(&set, m.info()).map_err(|e| match e {
+            BicycleError::Params(ParamError::Missing { set, name }) => {
                 // Point at the built-in sets that do fit the model.
                 let fits: Vec<&str> = BUILTIN_NAMES
                     .iter()
                     .copied()
-                    .filter(|b| builtin(b).is_some_and(|s| s.model_vector(m.info()).is_ok()))
+                    .filter(|b| builtin(b).is_some_and(|s| parameter_vector(&s, m.info()).is_ok()))
                     .collect();
                 BicycleError::MissingParameter { set, name, model: model.to_string(), fits: fits.join(", ") }
             }
-            other => other.into(),
+            other => other,
         })?;
         Ok(System { model: m, set, p, nominal: Vec::new() })
     }
@@ -67,9 +67,85 @@ impl System {
         self.info().parameter(name).map(|i| self.p[i])
     }
 
-    /// The rear wheel rate for forward speed `v` (`v = -rr u6`).
-    pub fn rear_wheel_rate(&self, v: f64) -> Result<f64, BicycleError> {
-        let rr = self.parameter("rr").ok_or(BicycleError::NotABicycle { missing: "rr" })?;
-        Ok(-v / rr)
+    /// The speed that sets the forward motion and its value for forward speed `v`, from the model's
+    /// role (the bicycle: `u6 = -v / rr`).
+    pub fn forward_rate(&self, v: f64) -> Result<(usize, f64), BicycleError> {
+        let f = self.info().roles.forward_speed.ok_or(BicycleError::NoRole { role: "forward speed" })?;
+        let scale = f.coefficient * self.p[f.parameter];
+        if !(scale.is_finite() && scale != 0.0) {
+            let name = self.info().parameters[f.parameter].name.to_string();
+            return Err(BicycleError::ZeroParameter { name, role: "forward speed" });
+        }
+        Ok((f.speed, v / scale))
     }
+
+    /// The index of the coordinate with role `role` (`roll`, `steer`).
+    pub fn role(&self, role: &'static str) -> Result<usize, BicycleError> {
+        self.info().roles.coordinate(role).ok_or(BicycleError::NoRole { role })
+    }
+}
+
+/// The model's parameter vector from `set`, with the parameters the set may leave out derived from
+/// the others (see [`derive_missing`]).
+fn parameter_vector(set: &ParameterSet, info: &ModelInfo) -> Result<Vec<f64>, BicycleError> {
+    let mut set = set.clone();
+    set.normalize(info);
+    derive_missing(&mut set, info)?;
+    Ok(set.model_vector(info)?)
+}
+
+/// Largest difference [rad] accepted between a given `lam` and the nominal pitch it stands for.
+const PITCH_TOLERANCE: f64 = 1e-9;
+
+/// Parameters a set may leave out because the bicycle determines them, computed where missing:
+/// the leaning rider's `lam` is the bicycle's nominal pitch (and, where given, must equal it), and a
+/// lateral-force point given in the benchmark frame (`xcl`, `zcl`) gives the lateral component's
+/// `d4`, `d5` (the conversion of `benchmark_to_moore`, with the nominal pitch as the steer axis tilt).
+fn derive_missing(set: &mut ParameterSet, info: &ModelInfo) -> Result<(), BicycleError> {
+    let keys: Vec<String> = (0..info.np()).map(|i| key(info, i)).collect();
+    let wants = |k: &str| keys.iter().any(|x| x == k);
+    let lateral_point = (set.get("lateral.xcl"), set.get("lateral.zcl"));
+    let needs_pitch = wants("lean.lam") || (wants("lateral.d4") && !set.contains("lateral.d4"));
+    if !needs_pitch {
+        return Ok(());
+    }
+    let pitch = nominal_pitch(set, info)?;
+    if wants("lean.lam") {
+        match set.get("lean.lam") {
+            None => set.set("lean.lam", pitch),
+            Some(lam) if (lam - pitch).abs() > PITCH_TOLERANCE => {
+                return Err(BicycleError::Inconsistent {
+                    name: "lam".to_string(),
+                    value: lam,
+                    expected: pitch,
+                    why: "the leaning rider's lam is the bicycle's nominal pitch (leave it out to have it computed)",
+                });
+            }
+            Some(_) => {}
+        }
+    }
+    if let (true, false, (Some(x), Some(z))) =
+        (wants("lateral.d4"), set.contains("lateral.d4"), lateral_point)
+    {
+        let rr = set.get("rr").ok_or(ParamError::Missing { set: set.name.clone(), name: "rr".into() })?;
+        let (sin, cos) = pitch.sin_cos();
+        set.set("lateral.d4", x * cos - z * sin - rr * sin);
+        set.set("lateral.d5", x * sin + z * cos + rr * cos);
+    }
+    Ok(())
+}
+
+/// The nominal (upright, straight-ahead) pitch of the bicycle that `info`'s model is built on,
+/// solved from the base model's holonomic constraint with the set's values.
+fn nominal_pitch(set: &ParameterSet, info: &ModelInfo) -> Result<f64, BicycleError> {
+    let base = info
+        .components
+        .first()
+        .and_then(|b| models::find(b))
+        .ok_or(BicycleError::NoRole { role: "pitch" })?;
+    let pitch = base.info().roles.coordinate("pitch").ok_or(BicycleError::NoRole { role: "pitch" })?;
+    let p = set.model_vector(base.info())?;
+    let mut q = vec![0.0; base.info().nq()];
+    solve_configuration(base, &mut q, &p, &mut Workspace::new(base))?;
+    Ok(q[pitch])
 }

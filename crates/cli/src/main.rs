@@ -234,7 +234,11 @@ enum Command {
 }
 
 fn vars_json(vars: &[kane_runtime::Var]) -> Value {
-    Value::Array(vars.iter().map(|v| json!({"name": v.name, "doc": v.doc})).collect())
+    Value::Array(
+        vars.iter()
+            .map(|v| json!({"name": v.name, "doc": v.doc, "unit": v.unit, "component": v.component, "local": v.local}))
+            .collect(),
+    )
 }
 
 fn named_json(values: &[(String, f64)]) -> Value {
@@ -257,7 +261,7 @@ fn run(cli: Cli) -> Result<()> {
                     .map(|m| {
                         let i = m.info();
                         json!({
-                            "name": i.name, "doc": i.doc,
+                            "name": i.name, "doc": i.doc, "components": i.components,
                             "coordinates": vars_json(i.coordinates), "speeds": vars_json(i.speeds),
                             "inputs": vars_json(i.inputs), "parameters": vars_json(i.parameters),
                             "outputs": vars_json(i.outputs),
@@ -270,10 +274,21 @@ fn run(cli: Cli) -> Result<()> {
                 print_json(&json!({ "models": list }));
                 return Ok(());
             }
+            if format == Format::Text {
+                output::line(
+                    "# A parameter two components of a model both declare carries its component's name \
+                     (mg_gyro, mg_lean); parameter sets key it by component (gyro.mg, lean.mg).",
+                );
+            }
+            // Text: a table per model under its description; CSV: one table of every model.
+            let header = ["model", "kind", "name", "unit", "component", "set key", "meaning"];
+            let mut all = Table::new(&header);
             for m in models {
                 let i = m.info();
-                output::line(&format!("{}: {}", i.name, i.doc));
-                let mut t = Table::new(&["kind", "name", "meaning"]);
+                if format == Format::Text {
+                    output::line(&format!("{}: {}", i.name, i.doc));
+                }
+                let mut t = Table::new(&header);
                 for (kind, vars, dep) in [
                     ("coordinate", i.coordinates, i.dependent_coordinates),
                     ("speed", i.speeds, i.dependent_speeds),
@@ -283,10 +298,26 @@ fn run(cli: Cli) -> Result<()> {
                     for (k, v) in vars.iter().enumerate() {
                         let kind =
                             if dep.contains(&k) { format!("{kind} (dependent)") } else { kind.to_string() };
-                        t.row(vec![kind, v.name.to_string(), v.doc.to_string()]);
+                        let set_key = if kind == "parameter" { params::key(i, k) } else { String::new() };
+                        let row = vec![
+                            i.name.to_string(),
+                            kind,
+                            v.name.to_string(),
+                            v.unit.to_string(),
+                            v.component.to_string(),
+                            set_key,
+                            v.doc.to_string(),
+                        ];
+                        t.row(row.clone());
+                        all.row(row);
                     }
                 }
-                t.print(format == Format::Csv);
+                if format == Format::Text {
+                    t.print(false);
+                }
+            }
+            if format == Format::Csv {
+                all.print(true);
             }
         }
         Command::Params { set: source, model, toml, format } => {
@@ -297,8 +328,8 @@ fn run(cli: Cli) -> Result<()> {
                     // Keep the model's parameters only, in its order.
                     let system = System::new(name, &source, &[])?;
                     let mut only = params::ParameterSet::new(set.name.clone(), set.source.clone());
-                    for (v, &x) in system.info().parameters.iter().zip(&system.p) {
-                        only.set(v.name, x);
+                    for (k, &x) in system.p.iter().enumerate() {
+                        only.set(&params::key(system.info(), k), x);
                     }
                     set = only;
                 }

@@ -42,7 +42,7 @@ impl Table {
     pub fn print(&self, csv: bool) {
         if csv {
             for r in std::iter::once(&self.header).chain(&self.rows) {
-                line(&r.join(","));
+                line(&r.iter().map(|c| csv_field(c)).collect::<Vec<_>>().join(","));
             }
             return;
         }
@@ -63,4 +63,13 @@ impl Table {
 /// Print one JSON value, pretty, with a trailing newline.
 pub fn print_json(v: &Value) {
     line(&serde_json::to_string_pretty(v).expect("JSON values always serialise"));
+}
+
+/// A CSV field (RFC 4180): quoted, with quotes doubled, when it holds a comma, a quote or a line break.
+fn csv_field(cell: &str) -> std::borrow::Cow<'_, str> {
+    if cell.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", cell.replace('"', "\"\"")).into()
+    } else {
+        cell.into()
+    }
 }

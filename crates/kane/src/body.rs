@@ -97,33 +97,3 @@ pub enum Load {
     /// A torque (couple) applied to a frame.
     Torque(ReferenceFrame, Vector),
 }
-
-/// The forces of a linear spring-damper between two points: tension `k (l - rest) + c l'` pulling
-/// them together, where `l` is their distance.
-pub fn linear_spring_damper(
-    a: Point,
-    b: Point,
-    stiffness: Expr,
-    damping: Expr,
-    rest_length: Expr,
-) -> Result<[Load; 2], MechanicsError> {
-    let r = b.pos_from(a)?;
-    let length = r.magnitude()?;
-    let tension = stiffness * (length - rest_length) + damping * length.dt();
-    let unit = r.map(|x| x / length);
-    Ok([Load::Force(a, unit.clone() * tension), Load::Force(b, -(unit * tension))])
-}
-
-/// The torques of a torsional spring-damper about `axis` between frames `a` and `b`, for the relative
-/// angle `angle` of `b` in `a`: `-(k angle + c angle')` on `b` and the opposite on `a`.
-pub fn torsional_spring_damper(
-    a: ReferenceFrame,
-    b: ReferenceFrame,
-    axis: &Vector,
-    angle: Expr,
-    stiffness: Expr,
-    damping: Expr,
-) -> [Load; 2] {
-    let t = -(stiffness * angle + damping * angle.dt());
-    [Load::Torque(b, axis.clone() * t), Load::Torque(a, -(axis.clone() * t))]
-}

@@ -7,29 +7,13 @@
 //! deterministic Rust.
 
 use crate::arena::{self, Expr, Node};
+use crate::description::{ModelDescription, Output as NamedOutput, Variable};
 use crate::kanes_method::{EquationSet, ExprMatrix};
 use crate::lower::{children, lower_in, reachable_in, Term};
 use crate::Symbol;
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::{format_ident, quote};
 use std::collections::HashMap;
-
-/// A model ready for code generation: its equations and the text that documents them.
-pub struct ModelDescription {
-    /// Catalogue name (`whipple`), also the generated file's stem.
-    pub name: &'static str,
-    /// One paragraph describing the model.
-    pub doc: &'static str,
-    /// The file the model is described in (named in the generated header).
-    pub source: &'static str,
-    /// Kane's equations.
-    pub equations: EquationSet,
-    /// Doc line for each coordinate, speed, input and parameter, by name.
-    pub docs: Vec<(String, String)>,
-    /// Named scalar outputs of the state `(name, doc, expression of q, u and parameters)`, such as the
-    /// energies (see [`EquationSet::kinetic_energy`]).
-    pub outputs: Vec<(String, String, Expr)>,
-}
 
 /// One input array of a generated function.
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -349,7 +333,7 @@ fn term_tokens(
     }
 }
 
-fn functions(eqs: &EquationSet, outputs: &[(String, String, Expr)]) -> Vec<Function> {
+fn functions(eqs: &EquationSet, outputs: &[NamedOutput]) -> Vec<Function> {
     use Arg::*;
     let (kq, ku) = eqs.kinematics_jacobian();
     let (rq, ru, rr) = eqs.dynamics_jacobian();
@@ -413,7 +397,7 @@ fn functions(eqs: &EquationSet, outputs: &[(String, String, Expr)]) -> Vec<Funct
             "outputs",
             "The named outputs of `INFO.outputs` at a state.",
             vec![Q, U, P],
-            vec![o("out", outputs.iter().map(|o| o.2).collect())],
+            vec![o("out", outputs.iter().map(|o| o.expr).collect())],
         ),
         f(
             "holonomic",
@@ -459,19 +443,58 @@ fn arg_size(arg: Arg) -> TokenStream {
     }
 }
 
-fn var_list(eqs_vars: &[Expr], docs: &HashMap<String, String>) -> TokenStream {
+fn var_tokens(name: &str, doc: &str, unit: &str, component: &str, local: &str) -> TokenStream {
+    quote!(Var { name: #name, doc: #doc, unit: #unit, component: #component, local: #local })
+}
+
+fn var_list(eqs_vars: &[Expr], docs: &HashMap<String, Variable>) -> TokenStream {
     let items = eqs_vars.iter().map(|e| {
         let name = crate::symbols::name_of(*e);
-        let doc = docs.get(&name).cloned().unwrap_or_default();
-        quote!(Var { name: #name, doc: #doc })
+        match docs.get(&name) {
+            Some(v) => var_tokens(&name, &v.doc, &v.unit, &v.component, &v.local),
+            None => var_tokens(&name, "", "", "", &name),
+        }
     });
     quote!(&[#(#items),*])
+}
+
+/// The Rust module name of a catalogue model: `gyro+lean` is `gyro_lean`.
+pub fn module_name(model: &str) -> String {
+    model.replace(['+', '-'], "_")
+}
+
+/// `ModelInfo::roles` as tokens: indices into the model's variable lists.
+fn roles_tokens(model: &ModelDescription) -> TokenStream {
+    let eqs = &model.equations;
+    let index = |list: &[Expr], e: Expr| list.iter().position(|&x| x == e).expect("roles are validated");
+    let coordinates = model.roles.coordinates.iter().map(|(role, q)| {
+        let i = index(&eqs.coordinates, *q);
+        quote!((#role, #i))
+    });
+    let forward = match model.roles.forward_speed {
+        Some((u, p, c)) => {
+            let (u, p, c) = (index(&eqs.speeds, u), index(&eqs.parameters, p), float_lit(c));
+            quote!(Some(ForwardSpeed { speed: #u, parameter: #p, coefficient: #c }))
+        }
+        None => quote!(None),
+    };
+    let rates = model.roles.nominal_rates.iter().map(|&u| index(&eqs.speeds, u));
+    let reduced_q = model.roles.reduced_coordinates.iter().map(|&q| index(&eqs.coordinates, q));
+    let reduced_r = model.roles.reduced_inputs.iter().map(|&r| index(&eqs.inputs, r));
+    quote!(Roles {
+        coordinates: &[#(#coordinates),*],
+        forward_speed: #forward,
+        nominal_rates: &[#(#rates),*],
+        reduced_coordinates: &[#(#reduced_q),*],
+        reduced_inputs: &[#(#reduced_r),*],
+    })
 }
 
 /// Generate the Rust module for a model: deterministic text, formatted by `prettyplease`.
 pub fn emit_model(model: &ModelDescription) -> String {
     let eqs = &model.equations;
-    let docs: HashMap<String, String> = model.docs.iter().cloned().collect();
+    let docs: HashMap<String, Variable> =
+        model.variables.iter().map(|v| (v.name.clone(), v.clone())).collect();
     let table = SymbolTable::new(eqs);
     let (nq, nu, nr, np, nc, nh) = (
         eqs.coordinates.len(),
@@ -520,12 +543,14 @@ pub fn emit_model(model: &ModelDescription) -> String {
         });
     }
     let count_items = counts.iter().map(|(n, c)| quote!((#n, #c)));
-    let name = model.name;
-    let doc = model.doc;
+    let name = &model.name;
+    let doc = &model.doc;
     let index_list = |idx: &[usize]| quote!(&[#(#idx),*]);
     let dep_q = index_list(&eqs.dependent_coordinates);
     let dep_u = index_list(&eqs.dependent_speeds);
-    let output_vars = model.outputs.iter().map(|(name, doc, _)| quote!(Var { name: #name, doc: #doc }));
+    let output_vars = model.outputs.iter().map(|o| var_tokens(&o.name, &o.doc, &o.unit, "", &o.name));
+    let components = &model.components;
+    let roles = roles_tokens(model);
     let no = model.outputs.len();
     let (coords, speeds, inputs, params) = (
         var_list(&eqs.coordinates, &docs),
@@ -534,10 +559,10 @@ pub fn emit_model(model: &ModelDescription) -> String {
         var_list(&eqs.parameters, &docs),
     );
     let parameters = parameters_struct(eqs, &docs, &table);
-    let struct_name = format_ident!("{}", camel(model.name));
+    let struct_name = format_ident!("{}", camel(&module_name(&model.name)));
     let struct_doc = format!(" The `{}` model: {}", model.name, model.doc);
     let file = quote! {
-        use kane_runtime::{Model, ModelInfo, Var};
+        use kane_runtime::{ForwardSpeed, Model, ModelInfo, Roles, Var};
 
         /// Number of coordinates.
         pub const NQ: usize = #nq;
@@ -566,6 +591,8 @@ pub fn emit_model(model: &ModelDescription) -> String {
             dependent_speeds: #dep_u,
             outputs: &[#(#output_vars),*],
             operation_counts: &[#(#count_items),*],
+            components: &[#(#components),*],
+            roles: #roles,
         };
 
         #parameters
@@ -590,18 +617,25 @@ pub fn emit_model(model: &ModelDescription) -> String {
 }
 
 /// `Parameters`: the parameter vector as a struct with named, documented fields.
-fn parameters_struct(eqs: &EquationSet, docs: &HashMap<String, String>, table: &SymbolTable) -> TokenStream {
+fn parameters_struct(
+    eqs: &EquationSet,
+    docs: &HashMap<String, Variable>,
+    table: &SymbolTable,
+) -> TokenStream {
     let fields: Vec<Ident> = eqs
         .parameters
         .iter()
         .map(|e| table.names[&e.as_symbol().expect("parameters are symbols")].clone())
         .collect();
     let names: Vec<String> = eqs.parameters.iter().map(|e| crate::symbols::name_of(*e)).collect();
-    // Units in brackets (`[m]`) would read as intra-doc links: escape them.
-    let escape = |d: String| d.replace('[', "\\[").replace(']', "\\]");
+    // Units in brackets (`[m]`) would read as intra-doc links: they are escaped.
     let field_docs: Vec<String> = names
         .iter()
-        .map(|n| format!(" `{n}`: {}", escape(docs.get(n).cloned().unwrap_or_default())))
+        .map(|n| match docs.get(n) {
+            Some(v) if v.unit.is_empty() => format!(" `{n}`: {}", v.doc),
+            Some(v) => format!(" `{n}`: {} \\[{}\\]", v.doc, v.unit),
+            None => format!(" `{n}`"),
+        })
         .collect();
     let index: Vec<usize> = (0..fields.len()).collect();
     quote! {
@@ -633,12 +667,14 @@ fn parameters_struct(eqs: &EquationSet, docs: &HashMap<String, String>, table: &
 /// adding a model to `models::catalogue` and running `cargo xtask generate` is all it takes.
 pub fn emit_catalogue(names: &[&str]) -> String {
     let modules = names.iter().map(|n| {
-        let (module, file) = (format_ident!("{}", n), format!("{n}.rs"));
-        quote!(#[path = #file] pub mod #module;)
+        let module = module_name(n);
+        let (ident, file) = (format_ident!("{}", module), format!("{module}.rs"));
+        quote!(#[path = #file] pub mod #ident;)
     });
     let models = names.iter().map(|n| {
-        let (module, model) = (format_ident!("{}", n), format_ident!("{}", camel(n)));
-        quote!(&#module::#model)
+        let module = module_name(n);
+        let (ident, model) = (format_ident!("{}", module), format_ident!("{}", camel(&module)));
+        quote!(&#ident::#model)
     });
     let count = names.len();
     let file = quote! {

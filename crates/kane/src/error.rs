@@ -51,4 +51,50 @@ pub enum MechanicsError {
     /// A coordinate without a kinematic differential equation.
     #[error("coordinate `{0}` has no kinematic differential equation")]
     MissingKinematics(String),
+    /// A name declared twice in one model.
+    #[error("`{name}` is declared twice (by component `{first}` and by component `{second}`)")]
+    Duplicate {
+        /// The name.
+        name: String,
+        /// The component that declared it first.
+        first: String,
+        /// The component that declared it again.
+        second: String,
+    },
+    /// An extension declares a parameter its base model already has.
+    #[error(
+        "component `{component}` declares parameter `{name}`, which the base model `{base}` already has: \
+         look it up with `parameter(\"{name}\")` instead"
+    )]
+    BaseParameter {
+        /// The extension.
+        component: String,
+        /// The parameter.
+        name: String,
+        /// The base component.
+        base: String,
+    },
+    /// A named output depends on something it may not (an input, or an undeclared symbol).
+    #[error("output `{output}` depends on `{symbol}`, {why}")]
+    OutputDependsOn {
+        /// The output.
+        output: String,
+        /// The offending symbol.
+        symbol: String,
+        /// Why that is not allowed.
+        why: &'static str,
+    },
+    /// A role names something that is not a variable of the right kind.
+    #[error("role `{role}`: `{name}` is not {expected} of the model")]
+    BadRole {
+        /// The role.
+        role: String,
+        /// What it names.
+        name: String,
+        /// What it should be.
+        expected: &'static str,
+    },
+    /// No such parameter.
+    #[error("the model has no parameter `{0}`")]
+    UnknownParameter(String),
 }

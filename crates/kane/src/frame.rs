@@ -155,12 +155,6 @@ impl ReferenceFrame {
         self
     }
 
-    /// `orient_axis` about the parent's basis vector `1`, `2` or `3`.
-    pub fn orient_simple(self, parent: ReferenceFrame, axis: usize, angle: Expr) -> ReferenceFrame {
-        assert!((1..=3).contains(&axis), "axis must be 1, 2 or 3");
-        self.orient_axis(parent, &parent.unit(axis - 1), angle)
-    }
-
     /// Body-fixed rotation sequence such as `"123"` or `"313"` through `angles`, each about an axis of
     /// the frame produced by the previous rotations.
     pub fn orient_body_fixed(

@@ -124,9 +124,9 @@ fn check_body_fixed(sequence: &str, seed: u64) {
         let a = axes(sequence);
         let n = ReferenceFrame::new("N");
         let b = ReferenceFrame::new("B").orient_body_fixed(n, [q(1), q(2), q(3)], sequence);
-        let a1 = ReferenceFrame::new("A1").orient_simple(n, a[0], q(1));
-        let a2 = ReferenceFrame::new("A2").orient_simple(a1, a[1], q(2));
-        let a3 = ReferenceFrame::new("A3").orient_simple(a2, a[2], q(3));
+        let a1 = ReferenceFrame::new("A1").orient_axis(n, &n.unit(a[0] - 1), q(1));
+        let a2 = ReferenceFrame::new("A2").orient_axis(a1, &a1.unit(a[1] - 1), q(2));
+        let a3 = ReferenceFrame::new("A3").orient_axis(a2, &a2.unit(a[2] - 1), q(3));
         let dcm_body_fixed = b.dcm(n).unwrap();
         let dcm_chain = a3.dcm(n).unwrap();
         let dcm_between = b.dcm(a3).unwrap();
@@ -236,7 +236,7 @@ fn build_tree() -> Tree {
     let k = ["k1", "k2", "k3"].map(Expr::constant);
     let b = ReferenceFrame::new("B").orient_axis(a, &Vector::from_components(a, k), q(4));
     let c = ReferenceFrame::new("C").orient_body_fixed(n, [q(5), q(6), q(7)], "231");
-    let d = ReferenceFrame::new("D").orient_simple(b, 2, q(8));
+    let d = ReferenceFrame::new("D").orient_axis(b, &b.y(), q(8));
     Tree { frames: [n, a, b, c, d] }
 }
 
@@ -373,9 +373,9 @@ fn angular_velocity_across_branches_of_the_tree() {
 fn unrelated_frames_are_an_error() {
     kane::with_new_arena(|| {
         let n = ReferenceFrame::new("N");
-        let a = ReferenceFrame::new("A").orient_simple(n, 3, q(1));
+        let a = ReferenceFrame::new("A").orient_axis(n, &n.z(), q(1));
         let m = ReferenceFrame::new("M");
-        let e = ReferenceFrame::new("E").orient_simple(m, 1, q(2));
+        let e = ReferenceFrame::new("E").orient_axis(m, &m.x(), q(2));
         let want = |x: &str, y: &str| Err(UnrelatedFrames(x.into(), y.into()));
         assert_eq!(a.dcm(e).map(|_| ()), want("A", "E"));
         assert_eq!(e.dcm(n).map(|_| ()), want("E", "N"));
@@ -388,7 +388,7 @@ fn unrelated_frames_are_an_error() {
             "frames `A` and `E` are not related by any chain of orientations"
         );
         // Relating the two trees afterwards makes the same questions answerable.
-        m.orient_simple(n, 2, q(3));
+        m.orient_axis(n, &n.y(), q(3));
         let values = [(q(1), 0.3), (q(2), -1.1), (q(3), 0.6)];
         let own = mul(&mul(&simple(1, -1.1), &simple(2, 0.6)), &transpose(&simple(3, 0.3)));
         assert_m3("dcm(E, A) once related", &eval_m3(&e.dcm(a).unwrap(), &values), &own, 1e-13);
@@ -404,7 +404,7 @@ fn point_on_a_turning_arm() {
     // v = r q1' (-sin, cos, 0), a = r q1'' (-sin, cos, 0) - r q1'^2 (cos, sin, 0).
     kane::with_new_arena(|| {
         let n = ReferenceFrame::new("N");
-        let a = ReferenceFrame::new("A").orient_simple(n, 3, q(1));
+        let a = ReferenceFrame::new("A").orient_axis(n, &n.z(), q(1));
         let r = Expr::constant("r");
         let o = Point::new("O");
         o.set_vel(n, Vector::zero());

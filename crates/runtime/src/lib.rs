@@ -50,7 +50,7 @@ pub use dynamics::{accelerations, dependent_speeds, project, projected_state_der
 pub use eigen::{eigensystem, eigenvalues, mode_order, track_modes, Eigensystem, Phase};
 pub use error::RuntimeError;
 pub use linearize::{linearize, LinearSystem, SecondOrderSystem};
-pub use model::{Model, ModelInfo, Var};
+pub use model::{ForwardSpeed, Model, ModelInfo, Roles, Var};
 pub use nalgebra::{Complex, DMatrix, DVector};
 pub use ode::{integrate, EventFn, OdeEvent, OdeOptions, OdeSolution, OdeStats};
 pub use response::{frequency_response, impulse_response, step_response, Trajectory};

@@ -12,13 +12,72 @@
 //! symbolic elimination (and no division by a possibly vanishing pivot) happens in generated code.
 //! The Jacobians are those needed for exact linearisation.
 
-/// Name and meaning of one coordinate, speed, input or parameter.
+/// Name, meaning and unit of one coordinate, speed, input, parameter or output.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Var {
-    /// Name as used on the command line (`q4`, `u6`, `T7`, `rr`).
+    /// Name as used on the command line (`q4`, `u6`, `T7`, `rr`, `mg_lean`).
     pub name: &'static str,
-    /// One line saying what it is, with units.
+    /// One line saying what it is.
     pub doc: &'static str,
+    /// SI unit (`m`, `rad/s`, `kg m^2`), empty for a pure number.
+    pub unit: &'static str,
+    /// The component of the model that declared it (`whipple`, `gyro`, `lean`).
+    pub component: &'static str,
+    /// Its name within that component, which parameter sets use (`mg` for `mg_lean`).
+    pub local: &'static str,
+}
+
+impl Var {
+    /// A variable of a model's base component, whose local name is its name.
+    pub const fn new(name: &'static str, doc: &'static str, unit: &'static str) -> Var {
+        Var { name, doc, unit, component: "", local: name }
+    }
+}
+
+/// The steady forward motion of a vehicle model: `v = coefficient * p[parameter] * u[speed]`
+/// (the Whipple bicycle: `v = -rr u6`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ForwardSpeed {
+    /// Index of the speed that sets the forward motion.
+    pub speed: usize,
+    /// Index of the parameter that scales it (a wheel radius).
+    pub parameter: usize,
+    /// Numeric coefficient (the sign).
+    pub coefficient: f64,
+}
+
+/// What some variables mean, declared by the model so analyses need not match names.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Roles {
+    /// Coordinates with a role (`roll`, `steer`), as (role, index into `coordinates`).
+    pub coordinates: &'static [(&'static str, usize)],
+    /// How a forward speed maps to a speed of the model, for vehicles.
+    pub forward_speed: Option<ForwardSpeed>,
+    /// Speeds that may be nonzero at a steady operating point besides the forward speed (a
+    /// flywheel's spin rate), as indices into `speeds`.
+    pub nominal_rates: &'static [usize],
+    /// The coordinates of the reduced linear model about the steady operating point (the bicycle:
+    /// roll and steer, and each extension's own), as indices into `coordinates`; their speeds, with
+    /// the same indices into `speeds`, follow them.
+    pub reduced_coordinates: &'static [usize],
+    /// The inputs of the reduced linear model, as indices into `inputs`.
+    pub reduced_inputs: &'static [usize],
+}
+
+impl Roles {
+    /// No roles.
+    pub const NONE: Roles = Roles {
+        coordinates: &[],
+        forward_speed: None,
+        nominal_rates: &[],
+        reduced_coordinates: &[],
+        reduced_inputs: &[],
+    };
+
+    /// The coordinate with role `role`, if the model declares one.
+    pub fn coordinate(&self, role: &str) -> Option<usize> {
+        self.coordinates.iter().find(|c| c.0 == role).map(|c| c.1)
+    }
 }
 
 /// Everything about a model that is not a number: names, sizes, which variables are dependent.
@@ -44,6 +103,10 @@ pub struct ModelInfo {
     pub outputs: &'static [Var],
     /// Operation counts of the generated functions, by function name.
     pub operation_counts: &'static [(&'static str, usize)],
+    /// The components the model is made of, in order (`["whipple", "gyro", "lean"]`).
+    pub components: &'static [&'static str],
+    /// What some variables mean.
+    pub roles: Roles,
 }
 
 impl ModelInfo {

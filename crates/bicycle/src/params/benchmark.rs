@@ -186,7 +186,8 @@ pub(crate) fn benchmark_rule(name: &str) -> Option<(bool, &'static str)> {
 /// `conversion_benchmark_to_moore` (DynamicistToolKit `benchmark_to_moore`): offsets `d1, d2, d3`,
 /// mass centres `l1..l4` (`l3, l4` from the front wheel centre), masses, wheel inertias, and frame
 /// inertias rotated into the pitched frames, `I_C = R I_B R^T` with `R = y_rot(lam)`. With a
-/// lateral-force point, `d4, d5` locate it from the rear wheel centre along `c1, c3`.
+/// lateral-force point, the `lateral` component's `d4, d5` locate it from the rear wheel centre along
+/// `c1, c3`.
 ///
 /// The set is named `converted`; callers rename it and put the numbers' origin before [`CONVERSION`].
 pub fn benchmark_to_moore(b: &Benchmark) -> ParameterSet {
@@ -243,8 +244,8 @@ pub fn benchmark_to_moore(b: &Benchmark) -> ParameterSet {
         set.set(name, value);
     }
     if let (Some(xcl), Some(zcl)) = (b.xcl, b.zcl) {
-        set.set("d4", xcl * cos - zcl * sin - b.rR * sin);
-        set.set("d5", xcl * sin + zcl * cos + b.rR * cos);
+        set.set("lateral.d4", xcl * cos - zcl * sin - b.rR * sin);
+        set.set("lateral.d5", xcl * sin + zcl * cos + b.rR * cos);
     }
     set
 }
@@ -350,18 +351,18 @@ mod tests {
             ("l2", -0.5507937509458609),
             ("l3", -0.030119193600749803),
             ("l4", -0.694390920826937),
-            ("d4", 0.37909067323015344),
-            ("d5", -0.5179895845940161),
+            ("lateral.d4", 0.37909067323015344),
+            ("lateral.d5", -0.5179895845940161),
         ];
         for (name, want) in expected {
             let value = set.get(name).unwrap();
             assert!(((value - want) / want).abs() <= 1e-14, "{name}: got {value:?}, expected {want:?}");
         }
-        assert_eq!(set.names().last(), Some("d5"));
+        assert_eq!(set.names().last(), Some("lateral.d5"));
 
         // The figure's override zcl = -1 (lateral_force.m), same reference entry.
         let set = benchmark_to_moore(&Benchmark { zcl: Some(-1.0), ..rigid_jason() });
-        for (name, want) in [("d4", 0.39689285838776905), ("d5", -0.5721646049319355)] {
+        for (name, want) in [("lateral.d4", 0.39689285838776905), ("lateral.d5", -0.5721646049319355)] {
             let value = set.get(name).unwrap();
             assert!(((value - want) / want).abs() <= 1e-14, "{name}: got {value:?}, expected {want:?}");
         }
@@ -370,7 +371,7 @@ mod tests {
     #[test]
     fn lateral_force_point_needs_both_coordinates() {
         let set = benchmark_to_moore(&Benchmark { zcl: None, ..rigid_jason() });
-        assert!(!set.contains("d4") && !set.contains("d5"));
+        assert!(!set.contains("lateral.d4") && !set.contains("lateral.d5"));
         assert_eq!(set.len(), MOORE_NAMES.len());
     }
 

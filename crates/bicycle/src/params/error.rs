@@ -144,6 +144,24 @@ pub enum Problem {
         /// What it should have been.
         expected: &'static str,
     },
+    /// A TOML table that is neither `benchmark` nor a component.
+    #[error("`[{name}]` is not a component (the components are: {known}; and `[benchmark]`){hint}")]
+    UnknownTable {
+        /// The table name.
+        name: String,
+        /// The component names, comma separated.
+        known: String,
+        /// Empty, or ` (did you mean `x`?)`.
+        hint: String,
+    },
+    /// `base = "..."` names a set that cannot be loaded.
+    #[error("base set `{base}` cannot be used: {reason}")]
+    BadBase {
+        /// The base named.
+        base: String,
+        /// Why not.
+        reason: String,
+    },
     /// A TOML syntax error, as the `toml` crate words it.
     #[error("not valid TOML ({message})")]
     Toml {

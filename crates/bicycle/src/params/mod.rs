@@ -1,19 +1,24 @@
 //! Parameter sets: the numbers a model needs, in Moore (2012) form, and where they come from.
 //!
-//! A [`ParameterSet`] is an ordered list of named values. Sets come from the built-ins
-//! ([`BUILTIN_NAMES`]), from TOML files in Moore form, or from BicycleParameters benchmark text files,
-//! converted by [`benchmark_to_moore`]; [`ParameterSet::load`] takes any of them, as `--params` does.
-//! `--set NAME=VALUE` arguments go through [`parse_override`] and [`ParameterSet::apply_overrides`],
-//! and [`ParameterSet::to_vector`] fills a model's parameter vector in the order of its `ModelInfo`.
+//! A [`ParameterSet`] is an ordered list of named values. The base model's parameters (the Whipple
+//! bicycle's) are keyed by name (`rr`), an extension's by component and its own name (`lean.mg`), so
+//! a set's parts combine into any model: the model `gyro+lean` calls the flywheel's mass `mg_gyro`
+//! and finds it under `gyro.mg` (see [`key`]). Sets come from the built-ins ([`BUILTIN_NAMES`], data
+//! files in `crates/bicycle/data/params/`), from TOML files in Moore form, or from BicycleParameters
+//! benchmark text files, converted by [`benchmark_to_moore`]; [`ParameterSet::load`] takes any of
+//! them, and parts joined by `+`, as `--params` does. `--set NAME=VALUE` arguments go through
+//! [`parse_override`] and [`ParameterSet::apply_overrides`], and [`ParameterSet::model_vector`] fills
+//! a model's parameter vector in the order of its `ModelInfo`.
 //!
 //! ```
 //! use bicycle::params::{parse_override, ParameterSet};
 //!
-//! let mut set = ParameterSet::load("benchmark").unwrap();
-//! assert_eq!(set.get("rr"), Some(0.3));
-//! let overrides = [parse_override("k9=128").unwrap()];
-//! set.apply_overrides(&overrides, &["rr", "g", "k9"]).unwrap();
-//! assert_eq!(set.to_vector(&["k9", "g"]).unwrap(), [128.0, 9.81]);
+//! let mut set = ParameterSet::load("browser-jason-lean+gyrobike-flywheel").unwrap();
+//! assert_eq!(set.get("rr"), Some(0.340958858855));
+//! assert_eq!(set.get("gyro.mg"), Some(3.0390688));
+//! let overrides = [parse_override("rr=0.35").unwrap()];
+//! set.apply_overrides(&overrides, None).unwrap();
+//! assert_eq!(set.to_vector(&["lean.k9", "rr"]).unwrap(), [0.0, 0.35]);
 //! ```
 
 mod benchmark;
@@ -26,16 +31,31 @@ mod text;
 use std::path::Path;
 
 pub use benchmark::{benchmark_to_moore, Benchmark, BENCHMARK_NAMES, CONVERSION, MOORE_NAMES};
-pub use builtin::{builtin, BUILTIN_NAMES};
+pub use builtin::{builtin, components, BUILTIN_NAMES};
 pub use error::{ParamError, Problem};
-pub use moore_toml::{parse_moore_toml, write_moore_toml};
-pub use set::{parse_override, ParameterSet};
+pub use moore_toml::{parse_moore_toml, write_moore_toml, TomlContext};
+pub use set::{key, parse_override, ParameterSet};
 pub use text::parse_benchmark_text;
 
 impl ParameterSet {
     /// A built-in set by name (`benchmark`), or else a file: `.toml` is read as Moore-form TOML,
-    /// anything else as a BicycleParameters benchmark text file (converted to Moore form).
-    pub fn load(name_or_path: &str) -> Result<ParameterSet, ParamError> {
+    /// anything else as a BicycleParameters benchmark text file (converted to Moore form). Parts
+    /// joined by `+` are combined in order, a later part's values winning where both have one
+    /// (`browser-jason-lean+gyrobike-flywheel`).
+    pub fn load(spec: &str) -> Result<ParameterSet, ParamError> {
+        if builtin(spec).is_some() || Path::new(spec).exists() || !spec.contains('+') {
+            return Self::load_one(spec);
+        }
+        let parts: Vec<ParameterSet> = spec.split('+').map(Self::load_one).collect::<Result<_, _>>()?;
+        let mut set =
+            ParameterSet::new(spec, parts.iter().map(|p| p.source.as_str()).collect::<Vec<_>>().join(" + "));
+        for part in &parts {
+            set.merge(part);
+        }
+        Ok(set)
+    }
+
+    fn load_one(name_or_path: &str) -> Result<ParameterSet, ParamError> {
         if let Some(set) = builtin(name_or_path) {
             return Ok(set);
         }
@@ -55,9 +75,12 @@ impl ParameterSet {
         }
     }
 
-    /// Reads Moore-form TOML (see [`parse_moore_toml`]); `file` names it in errors.
+    /// Reads Moore-form TOML (see [`parse_moore_toml`]); `file` names it in errors, and a `base` it
+    /// names is loaded as `--params` would load it.
     pub fn from_toml(text: &str, file: &str) -> Result<ParameterSet, ParamError> {
-        parse_moore_toml(text, file)
+        let components = components();
+        let context = TomlContext { base: &|base| ParameterSet::load(base), components: &components };
+        parse_moore_toml(text, file, &context)
     }
 
     /// Writes the set as Moore-form TOML that [`from_toml`](Self::from_toml) reads back unchanged.
@@ -116,7 +139,7 @@ mod tests {
         let err = ParameterSet::load("no-such-bike.toml").unwrap_err();
         assert_eq!(
             err.to_string(),
-            "no built-in parameter set or file named `no-such-bike.toml` (the built-in sets are: benchmark, rigid-jason, gyrobike, gyrobike-child, browser-jason-lean)"
+            "no built-in parameter set or file named `no-such-bike.toml` (the built-in sets are: benchmark, rigid-jason, gyrobike, gyrobike-child, browser-jason-lean, gyrobike-frame, gyrobike-flywheel, lateral-1m)"
         );
     }
 

@@ -1,11 +1,16 @@
-//! Parameter sets as TOML in Moore form: top-level numbers are parameters (in file order), the optional
-//! strings `name` and `source` say what the set is and where its numbers come from.
+//! Parameter sets as TOML in Moore form. Top-level numbers are the base model's parameters (the
+//! Whipple bicycle's), in file order; a table named after a component holds that component's
+//! parameters by its own names; a `[benchmark]` table holds a bicycle in the benchmark form (converted
+//! by [`benchmark_to_moore`]). The optional strings `name` and `source` say what the set is and where
+//! its numbers come from, and `base` names a set this one starts from and changes.
 //!
 //! ```toml
-//! name = "benchmark"
-//! source = "Meijaard et al. 2007"
-//! rf = 0.35
+//! name = "browser-jason-lean-stiff"
+//! source = "the leaning rider with de Lorenzo's passive lean estimates"
+//! base = "browser-jason-lean"
+//! [lean]
 //! k9 = 128
+//! c9 = 50.0
 //! ```
 
 use std::fmt::{self, Write as _};
@@ -13,8 +18,10 @@ use std::fmt::{self, Write as _};
 use serde::de::{Deserialize, Deserializer, MapAccess, Visitor};
 use toml::{Spanned, Value};
 
-use super::error::{ParamError, Problem};
+use super::benchmark::benchmark_to_moore;
+use super::error::{did_you_mean, ParamError, Problem};
 use super::set::ParameterSet;
+use super::text::{benchmark_from_entries, Entry};
 
 /// The physical rule a Whipple parameter in Moore form must satisfy, if any: `Some((must_be_positive,
 /// rule))`, where a `false` flag means non-negative.
@@ -29,26 +36,57 @@ fn moore_rule(name: &str) -> Option<(bool, &'static str)> {
     }
 }
 
-/// The top-level entries of a TOML document in file order, each with its span.
-struct Entries(Vec<(Spanned<String>, Spanned<Value>)>);
+/// A TOML value, with tables kept as their entries in file order (so every key has its span).
+enum Item {
+    Value(Value),
+    Table(Vec<(Spanned<String>, Spanned<Item>)>),
+}
 
-impl<'de> Deserialize<'de> for Entries {
+impl<'de> Deserialize<'de> for Item {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        struct EntriesVisitor;
-        impl<'de> Visitor<'de> for EntriesVisitor {
-            type Value = Entries;
+        struct ItemVisitor;
+        impl<'de> Visitor<'de> for ItemVisitor {
+            type Value = Item;
             fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-                f.write_str("a table of parameters")
+                f.write_str("a TOML value")
             }
-            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Entries, A::Error> {
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Item, A::Error> {
                 let mut entries = Vec::new();
                 while let Some(entry) = map.next_entry()? {
                     entries.push(entry);
                 }
-                Ok(Entries(entries))
+                Ok(Item::Table(entries))
+            }
+            fn visit_bool<E>(self, v: bool) -> Result<Item, E> {
+                Ok(Item::Value(Value::Boolean(v)))
+            }
+            fn visit_i64<E>(self, v: i64) -> Result<Item, E> {
+                Ok(Item::Value(Value::Integer(v)))
+            }
+            fn visit_f64<E>(self, v: f64) -> Result<Item, E> {
+                Ok(Item::Value(Value::Float(v)))
+            }
+            fn visit_str<E>(self, v: &str) -> Result<Item, E> {
+                Ok(Item::Value(Value::String(v.to_string())))
+            }
+            fn visit_string<E>(self, v: String) -> Result<Item, E> {
+                Ok(Item::Value(Value::String(v)))
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Item, A::Error> {
+                while seq.next_element::<serde::de::IgnoredAny>()?.is_some() {}
+                Ok(Item::Value(Value::Array(Vec::new())))
             }
         }
-        deserializer.deserialize_map(EntriesVisitor)
+        deserializer.deserialize_any(ItemVisitor)
+    }
+}
+
+impl Item {
+    fn type_str(&self) -> &'static str {
+        match self {
+            Item::Value(v) => v.type_str(),
+            Item::Table(_) => "table",
+        }
     }
 }
 
@@ -57,10 +95,20 @@ fn line_of(text: &str, offset: usize) -> usize {
     text.as_bytes()[..offset.min(text.len())].iter().filter(|&&b| b == b'\n').count() + 1
 }
 
+/// What a Moore-form TOML file needs from its surroundings: the sets a `base` may name, and the
+/// component names a table may have.
+pub struct TomlContext<'a> {
+    /// The set called `name` (a built-in, or a file), for `base = "name"`.
+    pub base: &'a dyn Fn(&str) -> Result<ParameterSet, ParamError>,
+    /// The components whose parameters a table may hold.
+    pub components: &'a [&'a str],
+}
+
 /// Parses a Moore-form TOML parameter set. `file` names the file in error messages and, when the file
 /// gives no `name` or `source`, supplies them (its stem, and "file `file`").
-pub fn parse_moore_toml(text: &str, file: &str) -> Result<ParameterSet, ParamError> {
-    let entries = toml::from_str::<Entries>(text).map_err(|e| {
+pub fn parse_moore_toml(text: &str, file: &str, context: &TomlContext) -> Result<ParameterSet, ParamError> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let root = toml::from_str::<Item>(text).map_err(|e| {
         let message = e.message().trim().replace('\n', "; ");
         let problem = Problem::Toml { message };
         match e.span() {
@@ -70,60 +118,128 @@ pub fn parse_moore_toml(text: &str, file: &str) -> Result<ParameterSet, ParamErr
             None => ParamError::InFile { file: file.to_string(), problem },
         }
     })?;
+    let Item::Table(entries) = root else { unreachable!("a TOML document is a table") };
 
     let stem = std::path::Path::new(file).file_stem().map(|s| s.to_string_lossy().into_owned());
     let mut set = ParameterSet::new(stem.unwrap_or_else(|| file.to_string()), format!("file {file}"));
-    for (key, value) in entries.0 {
+    let mut values = ParameterSet::new("", "");
+    let number = |key: &str, item: Item, line: usize| -> Result<f64, ParamError> {
+        let at = |problem| ParamError::AtLine { file: file.to_string(), line, problem };
+        let found = item.type_str();
+        let x = match item {
+            Item::Value(Value::Float(x)) => x,
+            Item::Value(Value::Integer(i)) => i as f64,
+            _ => {
+                let problem = Problem::WrongType {
+                    key: key.to_string(),
+                    found,
+                    expected: "a parameter must be a number",
+                };
+                return Err(at(problem));
+            }
+        };
+        if !x.is_finite() {
+            return Err(at(Problem::NotFinite { name: key.to_string(), text: toml_float(x) }));
+        }
+        Ok(x)
+    };
+    for (key, item) in entries {
         let line = line_of(text, key.span().start);
         let at = |problem| ParamError::AtLine { file: file.to_string(), line, problem };
         let key = key.into_inner();
-        let value = value.into_inner();
-        let wrong_type =
-            |expected| Problem::WrongType { key: key.clone(), found: value.type_str(), expected };
-        match key.as_str() {
-            "name" | "source" => {
-                let Value::String(text) = &value else {
-                    return Err(at(wrong_type("`name` and `source` must be strings")));
-                };
-                if key == "name" {
-                    set.name = text.clone();
-                } else {
-                    set.source = text.clone();
+        let item = item.into_inner();
+        match (key.as_str(), item) {
+            ("name" | "source" | "base", Item::Value(Value::String(value))) => match key.as_str() {
+                "name" => set.name = value,
+                "source" => set.source = value,
+                _ => {
+                    let base = (context.base)(&value)
+                        .map_err(|e| at(Problem::BadBase { base: value.clone(), reason: e.to_string() }))?;
+                    values.merge(&base);
+                }
+            },
+            ("name" | "source" | "base", item) => {
+                let found = item.type_str();
+                let problem =
+                    Problem::WrongType { key, found, expected: "`name`, `source` and `base` are strings" };
+                return Err(at(problem));
+            }
+            ("benchmark", Item::Table(rows)) => {
+                let mut numbers = Vec::new();
+                for (k, v) in rows {
+                    let line = line_of(text, k.span().start);
+                    let k = k.into_inner();
+                    numbers.push((number(&k, v.into_inner(), line)?, k, line));
+                }
+                let entries: Vec<Entry> = numbers
+                    .iter()
+                    .map(|(value, name, line)| Entry { name, value: *value, line: *line })
+                    .collect();
+                values.merge(&benchmark_to_moore(&benchmark_from_entries(&entries, file)?));
+            }
+            (table, Item::Table(rows)) => {
+                if !context.components.contains(&table) {
+                    let hint = did_you_mean(table, context.components.iter().copied().chain(["benchmark"]));
+                    let known = context.components.join(", ");
+                    return Err(at(Problem::UnknownTable { name: table.to_string(), known, hint }));
+                }
+                for (k, v) in rows {
+                    let line = line_of(text, k.span().start);
+                    let k = k.into_inner();
+                    let x = number(&k, v.into_inner(), line)?;
+                    values.set(&format!("{table}.{k}"), x);
                 }
             }
-            _ => {
-                let number = match value {
-                    Value::Float(x) => x,
-                    Value::Integer(i) => i as f64,
-                    _ => return Err(at(wrong_type("a parameter must be a number"))),
-                };
-                if !number.is_finite() {
-                    return Err(at(Problem::NotFinite { name: key, text: toml_float(number) }));
-                }
+            (_, item) => {
+                let x = number(&key, item, line)?;
                 if let Some((positive, rule)) = moore_rule(&key) {
-                    if number < 0.0 || (positive && number == 0.0) {
-                        return Err(at(Problem::Unphysical { name: key, value: number, rule }));
+                    if x < 0.0 || (positive && x == 0.0) {
+                        return Err(at(Problem::Unphysical { name: key, value: x, rule }));
                     }
                 }
-                set.set(&key, number);
+                values.set(&key, x);
             }
         }
     }
+    set.merge(&values);
     Ok(set)
 }
 
-/// Writes a set as Moore-form TOML that [`parse_moore_toml`] reads back to an equal set: every value is
-/// printed with the shortest digits that round-trip.
+/// Writes a set as Moore-form TOML that [`parse_moore_toml`] reads back to an equal set: the base
+/// parameters at the top level, each component's in its table, every value with the shortest digits
+/// that round-trip.
 pub fn write_moore_toml(set: &ParameterSet) -> String {
     let mut out = String::from("# Parameter set in Moore (2012) form, SI units.\n");
     let _ = writeln!(out, "name = {}", Value::String(set.name.clone()));
     let _ = writeln!(out, "source = {}", Value::String(set.source.clone()));
-    out.push('\n');
-    for (name, value) in set.iter() {
+    let key = |name: &str| {
         let bare =
             !name.is_empty() && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
-        let key = if bare { name.to_string() } else { Value::String(name.to_string()).to_string() };
-        let _ = writeln!(out, "{key} = {}", toml_float(value));
+        if bare {
+            name.to_string()
+        } else {
+            Value::String(name.to_string()).to_string()
+        }
+    };
+    out.push('\n');
+    for (name, value) in set.iter().filter(|(n, _)| !n.contains('.')) {
+        let _ = writeln!(out, "{} = {}", key(name), toml_float(value));
+    }
+    let mut tables: Vec<&str> = Vec::new();
+    for (name, _) in set.iter() {
+        if let Some((table, _)) = name.split_once('.') {
+            if !tables.contains(&table) {
+                tables.push(table);
+            }
+        }
+    }
+    for table in tables {
+        let _ = writeln!(out, "\n[{}]", key(table));
+        for (name, value) in set.iter() {
+            if let Some(local) = name.strip_prefix(table).and_then(|r| r.strip_prefix('.')) {
+                let _ = writeln!(out, "{} = {}", key(local), toml_float(value));
+            }
+        }
     }
     out
 }
@@ -144,9 +260,60 @@ fn toml_float(value: f64) -> String {
 mod tests {
     use super::*;
 
+    /// Parses with the built-in sets as bases and the components `lateral`, `gyro`, `lean`.
+    fn parse(text: &str, file: &str) -> Result<ParameterSet, ParamError> {
+        let base = |name: &str| {
+            super::super::builtin(name)
+                .ok_or(ParamError::NotFound { name: name.into(), builtins: "benchmark".into() })
+        };
+        parse_moore_toml(text, file, &TomlContext { base: &base, components: &["lateral", "gyro", "lean"] })
+    }
+
     fn check(text: &str, expected: &str) {
-        let err = parse_moore_toml(text, "bike.toml").unwrap_err();
+        let err = parse(text, "bike.toml").unwrap_err();
         assert_eq!(err.to_string(), expected);
+    }
+
+    #[test]
+    fn tables_hold_components_and_benchmark_bicycles() {
+        let text = "rr = 0.3\n[lean]\nk9 = 128\nmg = 40.0\n[gyro]\nmg = 2.0\n";
+        let set = parse(text, "lean.toml").unwrap();
+        let pairs: Vec<(&str, f64)> = set.iter().collect();
+        assert_eq!(pairs, [("rr", 0.3), ("lean.k9", 128.0), ("lean.mg", 40.0), ("gyro.mg", 2.0)]);
+        assert_eq!(parse(&set.to_toml(), "x.toml").unwrap().iter().collect::<Vec<_>>(), pairs);
+
+        let benchmark = super::super::builtin("benchmark").unwrap();
+        let text = include_str!("../../data/params/benchmark.toml").replace("name = \"benchmark\"", "");
+        let set = parse(&text, "b.toml").unwrap();
+        assert_eq!(set.iter().collect::<Vec<_>>(), benchmark.iter().collect::<Vec<_>>());
+        check("[benchmark]\nw = 1.0\n", "bike.toml: required parameter `c` is missing");
+        check(
+            "[benchmark]\nw = 1.0\nmB = -2\n",
+            "bike.toml line 3: `mB = -2` is not physical: a mass must be positive",
+        );
+    }
+
+    #[test]
+    fn a_base_is_changed_by_the_file() {
+        let set = parse("base = \"gyrobike\"\nmc = 21.9\n[gyro]\nmg = 2.4\n", "child.toml").unwrap();
+        let gyro = super::super::builtin("gyrobike").unwrap();
+        assert_eq!(set.len(), gyro.len());
+        assert_eq!(
+            (set.get("mc"), set.get("gyro.mg"), set.get("rr")),
+            (Some(21.9), Some(2.4), gyro.get("rr"))
+        );
+        check(
+            "base = \"nothing\"\n",
+            "bike.toml line 1: base set `nothing` cannot be used: no built-in parameter set or file named `nothing` (the built-in sets are: benchmark)",
+        );
+    }
+
+    #[test]
+    fn unknown_tables_are_refused() {
+        check(
+            "rf = 0.35\n[leen]\nmc = 3\n",
+            "bike.toml line 2: `[leen]` is not a component (the components are: lateral, gyro, lean; and `[benchmark]`) (did you mean `lean`?)",
+        );
     }
 
     #[test]
@@ -154,7 +321,7 @@ mod tests {
         let text =
             "# lean model\nname = \"browser-jason\"\nsource = \"dissertation\"\nrr = 0.34\nrf = 0.343\n\
                     k9 = 128\nc9 = 50.0\nd4 = -0.67\n";
-        let set = parse_moore_toml(text, "dir/lean.toml").unwrap();
+        let set = parse(text, "dir/lean.toml").unwrap();
         assert_eq!((set.name.as_str(), set.source.as_str()), ("browser-jason", "dissertation"));
         let pairs: Vec<(&str, f64)> = set.iter().collect();
         assert_eq!(pairs, [("rr", 0.34), ("rf", 0.343), ("k9", 128.0), ("c9", 50.0), ("d4", -0.67)]);
@@ -162,7 +329,7 @@ mod tests {
 
     #[test]
     fn name_and_source_default_to_the_file() {
-        let set = parse_moore_toml("rf = 0.35", "dir/my-bike.toml").unwrap();
+        let set = parse("rf = 0.35", "dir/my-bike.toml").unwrap();
         assert_eq!((set.name.as_str(), set.source.as_str()), ("my-bike", "file dir/my-bike.toml"));
     }
 
@@ -183,7 +350,7 @@ mod tests {
             set.set(name, value);
         }
         let text = write_moore_toml(&set);
-        let back = parse_moore_toml(&text, "x.toml").unwrap();
+        let back = parse(&text, "x.toml").unwrap();
         assert_eq!(back, set, "{text}");
         assert!(back.get("negative_zero").unwrap().is_sign_negative());
     }
@@ -205,11 +372,7 @@ mod tests {
         );
         check(
             "name = 3\n",
-            "bike.toml line 1: `name` is an integer, but `name` and `source` must be strings",
-        );
-        check(
-            "rf = 0.35\n[frame]\nmc = 3\n",
-            "bike.toml line 2: `frame` is a table, but a parameter must be a number",
+            "bike.toml line 1: `name` is an integer, but `name`, `source` and `base` are strings",
         );
         check("rf = [0.35]\n", "bike.toml line 1: `rf` is an array, but a parameter must be a number");
     }
@@ -228,6 +391,6 @@ mod tests {
             "bike.toml line 1: `ie33 = -0.001` is not physical: a moment of inertia must not be negative",
         );
         // Products of inertia, offsets and extension parameters may be negative.
-        parse_moore_toml("ic31 = -1.0\nd4 = -0.6\nl6 = -0.3\n", "bike.toml").unwrap();
+        parse("ic31 = -1.0\nd4 = -0.6\nl6 = -0.3\n", "bike.toml").unwrap();
     }
 }

@@ -62,8 +62,7 @@ impl ParameterSet {
         self.values.iter().map(|(n, _)| n.as_str())
     }
 
-    /// The values of `names`, in that order: a model's parameter vector. Parameters of the set that
-    /// the model does not use are ignored; one the model needs and the set lacks is an error naming it.
+    /// The values of `names`, in that order. One that the set lacks is an error naming it.
     pub fn to_vector(&self, names: &[&str]) -> Result<Vec<f64>, ParamError> {
         names
             .iter()
@@ -74,38 +73,91 @@ impl ParameterSet {
             .collect()
     }
 
-    /// [`to_vector`](Self::to_vector) in the order of `info.parameters`.
+    /// A model's parameter vector, in the order of `info.parameters`: each parameter is looked up by
+    /// its key (see [`key`]). Parameters of the set that the model does not use are ignored; one the
+    /// model needs and the set lacks is an error naming it.
     pub fn model_vector(&self, info: &ModelInfo) -> Result<Vec<f64>, ParamError> {
-        let names: Vec<&str> = info.parameters.iter().map(|v| v.name).collect();
-        self.to_vector(&names)
+        let keys: Vec<String> = (0..info.np()).map(|i| key(info, i)).collect();
+        keys.iter()
+            .enumerate()
+            .map(|(i, k)| {
+                self.get(k).ok_or_else(|| ParamError::Missing {
+                    set: self.name.clone(),
+                    name: info.parameters[i].name.to_string(),
+                })
+            })
+            .collect()
+    }
+
+    /// Rewrites the keys written with a model's parameter names (`mg_lean`, or `k9` in a flat file
+    /// for the `lean` model) as the set's keys for them (`lean.mg`, `lean.k9`), so files written for
+    /// one model read the same as component-scoped sets.
+    pub fn normalize(&mut self, info: &ModelInfo) {
+        for i in 0..info.np() {
+            let (name, k) = (info.parameters[i].name, key(info, i));
+            if name == k {
+                continue;
+            }
+            let Some(at) = self.values.iter().position(|(n, _)| n == name) else { continue };
+            let (_, value) = self.values.remove(at);
+            self.set(&k, value);
+        }
+    }
+
+    /// Adds `other`'s values to this set; where both have a value, `other`'s wins.
+    pub fn merge(&mut self, other: &ParameterSet) {
+        for (name, value) in other.iter() {
+            self.set(name, value);
+        }
     }
 
     /// Applies `NAME=VALUE` overrides in order (a later one wins).
     ///
-    /// A name is known if it is in `allowed` (the model's parameters, which may add one the set lacks,
-    /// like `k9`) or already in the set (so a set can be edited without a model: pass `&[]`). An unknown
-    /// name or a non-finite value is an error, and then nothing is changed.
+    /// With a model, a name is one of its parameters (which may add one the set lacks, like `k9`)
+    /// and sets that parameter's key; a name already in the set is known too (so a set can be edited
+    /// without a model: pass `None`). An unknown name or a non-finite value is an error, and then
+    /// nothing is changed.
     pub fn apply_overrides(
         &mut self,
         overrides: &[(String, f64)],
-        allowed: &[&str],
+        model: Option<&ModelInfo>,
     ) -> Result<(), ParamError> {
-        for (name, value) in overrides {
-            if !allowed.contains(&name.as_str()) && !self.contains(name) {
-                let hint = did_you_mean(name, allowed.iter().copied().chain(self.names()));
-                return Err(ParamError::UnknownOverride { name: name.clone(), set: self.name.clone(), hint });
+        let resolve = |name: &str| -> Option<String> {
+            match model.and_then(|info| info.parameter(name)) {
+                Some(i) => Some(key(model.expect("found in the model"), i)),
+                None => self.contains(name).then(|| name.to_string()),
             }
+        };
+        let mut keys = Vec::with_capacity(overrides.len());
+        for (name, value) in overrides {
+            let Some(k) = resolve(name) else {
+                let model_names = model.map(|i| i.parameters.iter().map(|v| v.name)).into_iter().flatten();
+                let hint = did_you_mean(name, model_names.chain(self.names()));
+                return Err(ParamError::UnknownOverride { name: name.clone(), set: self.name.clone(), hint });
+            };
             if !value.is_finite() {
                 return Err(ParamError::BadOverride {
                     input: format!("{name}={value}"),
                     reason: "the value must be a finite number",
                 });
             }
+            keys.push(k);
         }
-        for (name, value) in overrides {
-            self.set(name, *value);
+        for (k, (_, value)) in keys.iter().zip(overrides) {
+            self.set(k, *value);
         }
         Ok(())
+    }
+}
+
+/// The key of a model's parameter `index` in a parameter set: its name for the model's base
+/// component (`rr`), `component.local` for an extension's (`lean.mg`, whatever the model calls it).
+pub fn key(info: &ModelInfo, index: usize) -> String {
+    let v = &info.parameters[index];
+    if info.components.first().is_none_or(|base| *base == v.component) || v.component.is_empty() {
+        v.local.to_string()
+    } else {
+        format!("{}.{}", v.component, v.local)
     }
 }
 
@@ -168,12 +220,17 @@ mod tests {
         assert_eq!(err.to_string(), "parameter set `sample` has no value for `k9`, which the model needs");
     }
 
-    #[test]
-    fn model_vector_uses_model_info() {
-        use kane_runtime::Var;
-        static PARAMETERS: [Var; 2] =
-            [Var { name: "rr", doc: "rear wheel radius [m]" }, Var { name: "g", doc: "gravity [m/s^2]" }];
-        let info = ModelInfo {
+    /// A model of `whipple` parameters `rr`, `g` and a `lean` extension whose `k9`, `mg` it calls
+    /// `k9`, `mg_lean`.
+    fn model() -> ModelInfo {
+        use kane_runtime::{Roles, Var};
+        static PARAMETERS: [Var; 4] = [
+            Var { name: "rr", doc: "rear wheel radius", unit: "m", component: "whipple", local: "rr" },
+            Var { name: "g", doc: "gravity", unit: "m/s^2", component: "whipple", local: "g" },
+            Var { name: "k9", doc: "lean stiffness", unit: "N m/rad", component: "lean", local: "k9" },
+            Var { name: "mg_lean", doc: "upper body mass", unit: "kg", component: "lean", local: "mg" },
+        ];
+        ModelInfo {
             name: "test",
             doc: "",
             coordinates: &[],
@@ -184,8 +241,50 @@ mod tests {
             dependent_speeds: &[],
             outputs: &[],
             operation_counts: &[],
-        };
-        assert_eq!(sample().model_vector(&info), Ok(vec![0.3, 9.81]));
+            components: &["whipple", "lean"],
+            roles: Roles::NONE,
+        }
+    }
+
+    #[test]
+    fn keys_name_extension_parameters_by_component() {
+        let info = model();
+        let keys: Vec<String> = (0..4).map(|i| key(&info, i)).collect();
+        assert_eq!(keys, ["rr", "g", "lean.k9", "lean.mg"]);
+    }
+
+    #[test]
+    fn model_vector_uses_the_keys() {
+        let mut set = sample();
+        set.set("lean.k9", 128.0);
+        set.set("lean.mg", 48.8);
+        assert_eq!(set.model_vector(&model()), Ok(vec![0.3, 9.81, 128.0, 48.8]));
+        let err = sample().model_vector(&model()).unwrap_err();
+        assert_eq!(err.to_string(), "parameter set `sample` has no value for `k9`, which the model needs");
+    }
+
+    #[test]
+    fn normalize_reads_model_names_as_keys() {
+        let mut set = sample();
+        set.set("k9", 128.0);
+        set.set("mg_lean", 48.8);
+        set.set("mg", 1.0);
+        set.normalize(&model());
+        let pairs: Vec<(&str, f64)> = set.iter().collect();
+        assert_eq!(
+            pairs,
+            [("rf", 0.35), ("rr", 0.3), ("g", 9.81), ("mg", 1.0), ("lean.k9", 128.0), ("lean.mg", 48.8)]
+        );
+    }
+
+    #[test]
+    fn merge_lets_the_later_set_win() {
+        let mut a = sample();
+        let mut b = ParameterSet::new("b", "");
+        b.set("rr", 0.5);
+        b.set("lean.k9", 1.0);
+        a.merge(&b);
+        assert_eq!(a.iter().collect::<Vec<_>>(), [("rf", 0.35), ("rr", 0.5), ("g", 9.81), ("lean.k9", 1.0)]);
     }
 
     fn check_override(input: &str, expected: Result<(&str, f64), &str>) {
@@ -219,13 +318,19 @@ mod tests {
     #[test]
     fn overrides_apply_and_add_model_parameters() {
         let mut set = sample();
-        let overrides = [("rr".to_string(), 0.33), ("k9".to_string(), 128.0), ("rr".to_string(), 0.34)];
-        set.apply_overrides(&overrides, &["rf", "rr", "g", "k9", "c9"]).unwrap();
+        let overrides = [
+            ("rr".to_string(), 0.33),
+            ("k9".to_string(), 128.0),
+            ("rr".to_string(), 0.34),
+            ("mg_lean".to_string(), 50.0),
+        ];
+        set.apply_overrides(&overrides, Some(&model())).unwrap();
         assert_eq!(set.get("rr"), Some(0.34));
-        assert_eq!(set.get("k9"), Some(128.0));
-        assert_eq!(set.get("c9"), None);
+        assert_eq!(set.get("lean.k9"), Some(128.0));
+        assert_eq!(set.get("lean.mg"), Some(50.0));
+        assert_eq!(set.get("k9"), None);
         // Without a model, the set's own names are the known ones.
-        set.apply_overrides(&[("g".to_string(), 3.71)], &[]).unwrap();
+        set.apply_overrides(&[("g".to_string(), 3.71)], None).unwrap();
         assert_eq!(set.get("g"), Some(3.71));
     }
 
@@ -233,14 +338,14 @@ mod tests {
     fn overrides_reject_unknown_names_and_change_nothing() {
         let mut set = sample();
         let overrides = [("rr".to_string(), 0.5), ("kk9".to_string(), 1.0)];
-        let err = set.apply_overrides(&overrides, &["rf", "rr", "g", "k9"]).unwrap_err();
+        let err = set.apply_overrides(&overrides, Some(&model())).unwrap_err();
         assert_eq!(
             err.to_string(),
             "cannot set `kk9`: it is neither a parameter of the model nor in parameter set `sample` \
              (did you mean `k9`?)"
         );
         assert_eq!(set, sample());
-        let err = set.apply_overrides(&[("rr".to_string(), f64::NAN)], &[]).unwrap_err();
+        let err = set.apply_overrides(&[("rr".to_string(), f64::NAN)], None).unwrap_err();
         assert_eq!(err.to_string(), "override `rr=NaN` is not valid: the value must be a finite number");
         assert_eq!(set, sample());
     }

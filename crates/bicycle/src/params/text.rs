@@ -15,11 +15,14 @@ const LATERAL_TOLERANCE: f64 = 1e-6;
 /// Optional names: the lateral-force point, and those the benchmark fixes.
 const OPTIONAL_NAMES: [&str; 6] = ["xcl", "zcl", "yB", "yH", "IRzz", "IFzz"];
 
-/// One `Name = value` line.
-struct Entry<'a> {
-    name: &'a str,
-    value: f64,
-    line: usize,
+/// One `Name = value` entry of a benchmark file, with its line.
+pub(crate) struct Entry<'a> {
+    /// The name.
+    pub name: &'a str,
+    /// The value (finite).
+    pub value: f64,
+    /// One-based line.
+    pub line: usize,
 }
 
 /// Parses the benchmark text form. `file` names the file in error messages.
@@ -45,11 +48,22 @@ pub fn parse_benchmark_text(text: &str, file: &str) -> Result<Benchmark, ParamEr
         if !value.is_finite() {
             return Err(at(line, Problem::NotFinite { name: name.to_string(), text: nominal.to_string() }));
         }
+        entries.push(Entry { name, value, line });
+    }
+    benchmark_from_entries(&entries, file)
+}
+
+/// A benchmark bicycle from named values (of a text file or a TOML `[benchmark]` table): every
+/// name known, none twice, each physical, the required ones present, the optional ones consistent.
+pub(crate) fn benchmark_from_entries(entries: &[Entry], file: &str) -> Result<Benchmark, ParamError> {
+    let at = |line, problem| ParamError::AtLine { file: file.to_string(), line, problem };
+    for (i, e) in entries.iter().enumerate() {
+        let (name, value, line) = (e.name, e.value, e.line);
         if !BENCHMARK_NAMES.contains(&name) && !OPTIONAL_NAMES.contains(&name) {
             let hint = did_you_mean(name, BENCHMARK_NAMES.iter().chain(&OPTIONAL_NAMES).copied());
             return Err(at(line, Problem::UnknownName { name: name.to_string(), hint }));
         }
-        if let Some(first) = entries.iter().find(|e| e.name == name) {
+        if let Some(first) = entries[..i].iter().find(|e| e.name == name) {
             return Err(at(line, Problem::Duplicate { name: name.to_string(), first: first.line }));
         }
         if let Some((positive, rule)) = benchmark_rule(name) {
@@ -57,7 +71,6 @@ pub fn parse_benchmark_text(text: &str, file: &str) -> Result<Benchmark, ParamEr
                 return Err(at(line, Problem::Unphysical { name: name.to_string(), value, rule }));
             }
         }
-        entries.push(Entry { name, value, line });
     }
 
     let find = |name: &str| entries.iter().find(|e| e.name == name);

@@ -6,10 +6,7 @@
 //! speeds `u1..` with `u_i = q_i'` unless the constructor says otherwise.
 #![allow(dead_code)]
 
-use kane::{
-    linear_spring_damper, torsional_spring_damper, Expr, Inertia, KanesMethod, Load, Particle, Point,
-    ReferenceFrame, RigidBody, Vector,
-};
+use kane::{Element, Expr, Inertia, KanesMethod, Load, Particle, Point, ReferenceFrame, RigidBody, Vector};
 
 /// A system ready for `equations()`, with its coordinates and speeds in order.
 pub struct System {
@@ -47,7 +44,7 @@ pub fn pendulum() -> System {
     let [m, l, g, k, c] = ["m", "l", "g", "k", "c"].map(Expr::constant);
     let (q, u, torque) = (Expr::dynamic("q1"), Expr::dynamic("u1"), Expr::dynamic("T"));
     let n = ReferenceFrame::new("N");
-    let a = ReferenceFrame::new("A").orient_simple(n, 3, q);
+    let a = ReferenceFrame::new("A").orient_axis(n, &n.z(), q);
     let bob = origin(n).locate_new("P", -(a.y() * l));
     let mut kane = KanesMethod::new(n);
     kane.coordinates(&[q], &[])
@@ -58,7 +55,9 @@ pub fn pendulum() -> System {
         .load(Load::Torque(a, n.z() * torque))
         .inputs(&[torque])
         .parameters(&[m, l, g, k, c]);
-    for load in torsional_spring_damper(n, a, &n.z(), q, k, c) {
+    let spring =
+        Element::TorsionalSpringDamper { stiffness: k, damping: c, angle: q, axis: n.z(), on: a, from: n };
+    for load in spring.loads().expect("related frames") {
         kane.load(load);
     }
     System { kane, q: vec![q], u: vec![u] }
@@ -89,12 +88,12 @@ pub fn double_pendulum(links: Links, angles: Angles) -> System {
     let q = dynamics("q", 2);
     let u = dynamics("u", 2);
     let n = ReferenceFrame::new("N");
-    let a = ReferenceFrame::new("A").orient_simple(n, 3, q[0]);
+    let a = ReferenceFrame::new("A").orient_axis(n, &n.z(), q[0]);
     let b_parent = match angles {
         Angles::Absolute => n,
         Angles::Relative => a,
     };
-    let b = ReferenceFrame::new("B").orient_simple(b_parent, 3, q[1]);
+    let b = ReferenceFrame::new("B").orient_axis(b_parent, &b_parent.z(), q[1]);
     let o = origin(n);
     let joint = o.locate_new("J", -(a.y() * l1));
     let tip = joint.locate_new("P2", -(b.y() * l2));
@@ -177,9 +176,9 @@ pub fn rolling_disc() -> System {
     let q = dynamics("q", 5);
     let u = dynamics("u", 5);
     let n = ReferenceFrame::new("N");
-    let y = ReferenceFrame::new("Y").orient_simple(n, 3, q[0]);
-    let l = ReferenceFrame::new("L").orient_simple(y, 1, q[1]);
-    let d = ReferenceFrame::new("D").orient_simple(l, 2, q[2]);
+    let y = ReferenceFrame::new("Y").orient_axis(n, &n.z(), q[0]);
+    let l = ReferenceFrame::new("L").orient_axis(y, &y.x(), q[1]);
+    let d = ReferenceFrame::new("D").orient_axis(l, &l.y(), q[2]);
     let contact = origin(n).locate_new("P", n.x() * q[3] + n.y() * q[4]);
     let centre = contact.locate_new("C", l.z() * r);
     let v_centre = centre.vel(n).expect("centre velocity");
@@ -212,7 +211,7 @@ pub fn four_bar() -> System {
     let frames: Vec<ReferenceFrame> = ["A", "B", "C"]
         .iter()
         .zip(&q)
-        .map(|(name, &qi)| ReferenceFrame::new(name).orient_simple(n, 3, qi))
+        .map(|(name, &qi)| ReferenceFrame::new(name).orient_axis(n, &n.z(), qi))
         .collect();
     let half = Expr::rational(1, 2);
     let o = origin(n);
@@ -265,7 +264,8 @@ pub fn spring_particle() -> System {
         .kinematic(q[1], u[1])
         .particle(Particle::new("P", p, m))
         .parameters(&[m, k, c, rest]);
-    for load in linear_spring_damper(o, p, k, c, rest).expect("spring") {
+    let spring = Element::LengthSpringDamper { stiffness: k, damping: c, rest_length: rest, a: o, b: p };
+    for load in spring.loads().expect("related points") {
         kane.load(load);
     }
     System { kane, q, u }

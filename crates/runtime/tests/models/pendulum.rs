@@ -7,13 +7,14 @@
 
 use kane_runtime::{
     accelerations, dependent_speeds, eigenvalues, integrate, linearize, projected_state_derivative,
-    solve_configuration, Model, ModelInfo, OdeOptions, RuntimeError, Var, Workspace,
+    solve_configuration, Model, ModelInfo, OdeOptions, Roles, RuntimeError, Var, Workspace,
 };
 
 use crate::check::{assert_matrix, check_linearization};
 
+/// A variable of this hand-written model (its unit is written in the doc).
 const fn var(name: &'static str, doc: &'static str) -> Var {
-    Var { name, doc }
+    Var::new(name, doc, "")
 }
 
 static INFO: ModelInfo = ModelInfo {
@@ -27,6 +28,8 @@ static INFO: ModelInfo = ModelInfo {
     dependent_speeds: &[1],
     outputs: &[],
     operation_counts: &[],
+    components: &[],
+    roles: Roles::NONE,
 };
 
 pub struct Pendulum;

@@ -8,12 +8,13 @@
 //! force `lam e2` at P gives, for the forward speed `V = v . e1` and `w = theta'`:
 //! `m (V' - a w^2) = Fp`, `(I + m a^2) w' = tau - m a V w`, `lam = m (V w + a w')`.
 
-use kane_runtime::{accelerations, dependent_speeds, eigenvalues, Model, ModelInfo, Var, Workspace};
+use kane_runtime::{accelerations, dependent_speeds, eigenvalues, Model, ModelInfo, Roles, Var, Workspace};
 
 use crate::check::check_linearization;
 
+/// A variable of this hand-written model (its unit is written in the doc).
 const fn var(name: &'static str, doc: &'static str) -> Var {
-    Var { name, doc }
+    Var::new(name, doc, "")
 }
 
 static INFO: ModelInfo = ModelInfo {
@@ -35,6 +36,8 @@ static INFO: ModelInfo = ModelInfo {
     dependent_speeds: &[2],
     outputs: &[],
     operation_counts: &[],
+    components: &[],
+    roles: Roles::NONE,
 };
 
 pub struct Sleigh;

@@ -1,0 +1,138 @@
+//! [`ModelDescription`]: a model's equations with everything that documents them (names, docs, units,
+//! components, roles, named outputs), checked so the emitter never meets a symbol it cannot place.
+
+use crate::arena::Expr;
+use crate::error::MechanicsError;
+use crate::kanes_method::EquationSet;
+use crate::symbols::name_of;
+use std::collections::HashSet;
+
+/// What a coordinate, speed, input or parameter is, by name.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Variable {
+    /// Its name in the model (`q9`, `mg_lean`).
+    pub name: String,
+    /// One line saying what it is.
+    pub doc: String,
+    /// SI unit (`m`, `rad/s`), empty for a pure number.
+    pub unit: String,
+    /// The component that declared it.
+    pub component: String,
+    /// Its name within that component (`mg` for `mg_lean`).
+    pub local: String,
+}
+
+/// A named scalar output of the state, such as an energy: an expression of `q`, `u` and parameters.
+#[derive(Clone, Debug)]
+pub struct Output {
+    /// Name (`kinetic_energy`).
+    pub name: String,
+    /// One line saying what it is.
+    pub doc: String,
+    /// SI unit.
+    pub unit: String,
+    /// The expression.
+    pub expr: Expr,
+}
+
+/// What some variables mean, for analyses that should not match names (see `kane_runtime::Roles`).
+#[derive(Clone, Debug, Default)]
+pub struct Roles {
+    /// Coordinates with a role (`roll`, `steer`).
+    pub coordinates: Vec<(String, Expr)>,
+    /// The forward speed `v = coefficient * parameter * speed`: (speed, parameter, coefficient).
+    pub forward_speed: Option<(Expr, Expr, f64)>,
+    /// Speeds that may be nonzero at a steady operating point (a flywheel's rate).
+    pub nominal_rates: Vec<Expr>,
+    /// Coordinates of the reduced linear model (their speeds follow them).
+    pub reduced_coordinates: Vec<Expr>,
+    /// Inputs of the reduced linear model.
+    pub reduced_inputs: Vec<Expr>,
+}
+
+/// A model ready for code generation.
+#[derive(Clone, Debug)]
+pub struct ModelDescription {
+    /// Catalogue name (`whipple`, `gyro+lean`).
+    pub name: String,
+    /// One paragraph describing the model.
+    pub doc: String,
+    /// The files the model is described in (named in the generated header).
+    pub source: String,
+    /// The components, in the order they were added (`whipple`, `gyro`, `lean`).
+    pub components: Vec<String>,
+    /// Kane's equations.
+    pub equations: EquationSet,
+    /// Docs of the coordinates, speeds, inputs and parameters.
+    pub variables: Vec<Variable>,
+    /// Named outputs of the state.
+    pub outputs: Vec<Output>,
+    /// Roles of variables.
+    pub roles: Roles,
+}
+
+impl ModelDescription {
+    /// Check what the equations do not: outputs and roles (the equations' own symbols are checked
+    /// when they are derived).
+    pub fn validate(&self) -> Result<(), MechanicsError> {
+        let eqs = &self.equations;
+        let state: HashSet<Expr> =
+            eqs.coordinates.iter().chain(&eqs.speeds).chain(&eqs.parameters).copied().collect();
+        let inputs: HashSet<Expr> = eqs.inputs.iter().copied().collect();
+        for output in &self.outputs {
+            for s in output.expr.free_symbols() {
+                if state.contains(&s.expr()) {
+                    continue;
+                }
+                let why = if inputs.contains(&s.expr()) {
+                    "an input, but outputs are functions of the state and the parameters only"
+                } else {
+                    "which is not a declared coordinate, speed or parameter"
+                };
+                return Err(MechanicsError::OutputDependsOn {
+                    output: output.name.clone(),
+                    symbol: s.name(),
+                    why,
+                });
+            }
+        }
+        let check = |role: &str, e: Expr, list: &[Expr], expected: &'static str| {
+            if list.contains(&e) {
+                Ok(())
+            } else {
+                Err(MechanicsError::BadRole { role: role.to_string(), name: e.to_string(), expected })
+            }
+        };
+        for (role, q) in &self.roles.coordinates {
+            check(role, *q, &eqs.coordinates, "a coordinate")?;
+        }
+        if let Some((u, p, _)) = self.roles.forward_speed {
+            check("forward speed", u, &eqs.speeds, "a speed")?;
+            check("forward speed", p, &eqs.parameters, "a parameter")?;
+        }
+        for &u in &self.roles.nominal_rates {
+            check("nominal rate", u, &eqs.speeds, "a speed")?;
+        }
+        for &q in &self.roles.reduced_coordinates {
+            check("reduced coordinate", q, &eqs.coordinates, "a coordinate")?;
+            let i = eqs.coordinates.iter().position(|&x| x == q).expect("checked");
+            if eqs.dependent_coordinates.contains(&i) || eqs.dependent_speeds.contains(&i) {
+                return Err(MechanicsError::BadRole {
+                    role: "reduced coordinate".into(),
+                    name: q.to_string(),
+                    expected: "an independent coordinate with an independent speed",
+                });
+            }
+        }
+        for &r in &self.roles.reduced_inputs {
+            check("reduced input", r, &eqs.inputs, "an input")?;
+        }
+        Ok(())
+    }
+
+    /// The documentation of the variable `e` (a symbol of the equations), if any.
+    pub fn variable(&self, e: Expr) -> Option<&Variable> {
+        let name = name_of(e);
+        self.variables.iter().find(|v| v.name == name)
+    }
+}

@@ -1,0 +1,397 @@
+//! [`System`]: a general model builder, after SymPy's `System`. It holds coordinates and speeds,
+//! inputs and parameters (each with a doc and a unit), bodies (each carrying its own weight once
+//! gravity is given), loads, force elements, constraints, named outputs and roles, and derives the
+//! model with Kane's method.
+//!
+//! A model is built from components: a base (the Whipple bicycle) and extensions, each declaring its
+//! own variables after [`System::begin_component`]. Names must be unique, with one exception: when two
+//! extensions declare a parameter of the same name (the flywheel's and the upper body's `mg`), both are
+//! qualified by their component (`mg_gyro`, `mg_lean`), while each keeps its component-local name for
+//! parameter sets. An extension looks up the base's parameters with [`System::parameter`].
+
+use crate::arena::{self, Expr};
+use crate::body::{Load, Particle, RigidBody};
+use crate::description::{ModelDescription, Output, Roles, Variable};
+use crate::element::Element;
+use crate::error::MechanicsError;
+use crate::frame::ReferenceFrame;
+use crate::kanes_method::KanesMethod;
+use crate::point::Point;
+use crate::vector::Vector;
+
+/// What a declared symbol is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    Coordinate,
+    Speed,
+    Input,
+    Parameter,
+}
+
+#[derive(Clone, Debug)]
+struct Declared {
+    expr: Expr,
+    kind: Kind,
+    variable: Variable,
+}
+
+/// A model under construction. See the module documentation.
+#[derive(Clone, Debug)]
+pub struct System {
+    frame: ReferenceFrame,
+    origin: Point,
+    components: Vec<String>,
+    declared: Vec<Declared>,
+    dependent: Vec<Expr>,
+    bodies: Vec<RigidBody>,
+    particles: Vec<Particle>,
+    gravity: Option<Vector>,
+    loads: Vec<Load>,
+    elements: Vec<Element>,
+    holonomic: Vec<Expr>,
+    nonholonomic: Vec<Expr>,
+    outputs: Vec<Output>,
+    roles: Roles,
+}
+
+/// The speed's name for a coordinate's: `q9` gives `u9`, any other `x` gives `u_x`.
+fn speed_name(coordinate: &str) -> String {
+    match coordinate.strip_prefix('q') {
+        Some(rest) => format!("u{rest}"),
+        None => format!("u_{coordinate}"),
+    }
+}
+
+impl System {
+    /// A system in the inertial `frame` with the fixed point `origin` (its velocity in `frame` is set
+    /// to zero); what is declared next belongs to the base component `base`.
+    pub fn new(base: &str, frame: ReferenceFrame, origin: Point) -> System {
+        origin.set_vel(frame, Vector::zero());
+        System {
+            frame,
+            origin,
+            components: vec![base.to_string()],
+            declared: Vec::new(),
+            dependent: Vec::new(),
+            bodies: Vec::new(),
+            particles: Vec::new(),
+            gravity: None,
+            loads: Vec::new(),
+            elements: Vec::new(),
+            holonomic: Vec::new(),
+            nonholonomic: Vec::new(),
+            outputs: Vec::new(),
+            roles: Roles::default(),
+        }
+    }
+
+    /// The inertial frame.
+    pub fn frame(&self) -> ReferenceFrame {
+        self.frame
+    }
+
+    /// The fixed origin.
+    pub fn origin(&self) -> Point {
+        self.origin
+    }
+
+    /// What is declared from now on belongs to the extension `name`.
+    pub fn begin_component(&mut self, name: &str) {
+        self.components.push(name.to_string());
+    }
+
+    /// The component being built.
+    pub fn component(&self) -> &str {
+        self.components.last().expect("a system always has its base component")
+    }
+
+    /// The components, base first.
+    pub fn components(&self) -> &[String] {
+        &self.components
+    }
+
+    fn find(&self, name: &str) -> Option<&Declared> {
+        self.declared.iter().find(|d| d.variable.name == name)
+    }
+
+    fn declare(&mut self, expr: Expr, kind: Kind, name: &str, local: &str, doc: &str, unit: &str) {
+        let variable = Variable {
+            name: name.to_string(),
+            doc: doc.to_string(),
+            unit: unit.to_string(),
+            component: self.component().to_string(),
+            local: local.to_string(),
+        };
+        self.declared.push(Declared { expr, kind, variable });
+    }
+
+    fn check_new(&self, name: &str) -> Result<(), MechanicsError> {
+        match self.find(name) {
+            Some(d) => Err(MechanicsError::Duplicate {
+                name: name.to_string(),
+                first: d.variable.component.clone(),
+                second: self.component().to_string(),
+            }),
+            None => Ok(()),
+        }
+    }
+
+    fn add_pair(&mut self, name: &str, doc: &str, unit: &str) -> Result<(Expr, Expr), MechanicsError> {
+        let speed = speed_name(name);
+        self.check_new(name)?;
+        self.check_new(&speed)?;
+        let (q, u) = (Expr::dynamic(name), Expr::dynamic(&speed));
+        self.declare(q, Kind::Coordinate, name, name, doc, unit);
+        let rate_unit = if unit.is_empty() { "1/s".to_string() } else { format!("{unit}/s") };
+        self.declare(u, Kind::Speed, &speed, &speed, &format!("rate of {name}: {doc}"), &rate_unit);
+        Ok((q, u))
+    }
+
+    /// An independent coordinate `name` and its speed (`q9` and `u9 = q9'`).
+    pub fn add_coordinate(
+        &mut self,
+        name: &str,
+        doc: &str,
+        unit: &str,
+    ) -> Result<(Expr, Expr), MechanicsError> {
+        self.add_pair(name, doc, unit)
+    }
+
+    /// A coordinate fixed by a holonomic constraint: it and its speed are dependent.
+    pub fn add_dependent_coordinate(
+        &mut self,
+        name: &str,
+        doc: &str,
+        unit: &str,
+    ) -> Result<(Expr, Expr), MechanicsError> {
+        let (q, u) = self.add_pair(name, doc, unit)?;
+        self.dependent.extend([q, u]);
+        Ok((q, u))
+    }
+
+    /// Make the speed `u` of an independent coordinate dependent (eliminated by a velocity constraint).
+    pub fn make_speed_dependent(&mut self, u: Expr) {
+        if !self.dependent.contains(&u) {
+            self.dependent.push(u);
+        }
+    }
+
+    /// The number of coordinates declared so far.
+    pub fn coordinate_count(&self) -> usize {
+        self.declared.iter().filter(|d| d.kind == Kind::Coordinate).count()
+    }
+
+    /// A specified input (a force or a torque).
+    pub fn add_input(&mut self, name: &str, doc: &str, unit: &str) -> Result<Expr, MechanicsError> {
+        self.check_new(name)?;
+        let r = Expr::dynamic(name);
+        self.declare(r, Kind::Input, name, name, doc, unit);
+        Ok(r)
+    }
+
+    /// A constant parameter. A name another extension already declared is qualified for both (see
+    /// the module documentation); a name of the base's parameters, or of any other variable, is an
+    /// error.
+    pub fn add_parameter(&mut self, name: &str, doc: &str, unit: &str) -> Result<Expr, MechanicsError> {
+        let here = self.component().to_string();
+        let base = self.components[0].clone();
+        let clash = self.declared.iter().position(|d| d.kind == Kind::Parameter && d.variable.local == name);
+        let mut model_name = name.to_string();
+        if let Some(i) = clash {
+            let other = self.declared[i].variable.component.clone();
+            if other == here {
+                return Err(MechanicsError::Duplicate { name: name.to_string(), first: other, second: here });
+            }
+            if other == base {
+                return Err(MechanicsError::BaseParameter { component: here, name: name.to_string(), base });
+            }
+            if self.declared[i].variable.name == name {
+                let qualified = format!("{name}_{other}");
+                self.check_new(&qualified)?;
+                let s = self.declared[i].expr.as_symbol().expect("parameters are symbols");
+                arena::with_mut(|a| a.rename_constant(s, &qualified));
+                self.declared[i].variable.name = qualified;
+            }
+            model_name = format!("{name}_{here}");
+        }
+        self.check_new(&model_name)?;
+        let p = Expr::constant(&model_name);
+        self.declare(p, Kind::Parameter, &model_name, name, doc, unit);
+        Ok(p)
+    }
+
+    /// A declared parameter by its model name, or by its local name in the base component.
+    pub fn parameter(&self, name: &str) -> Result<Expr, MechanicsError> {
+        let base = &self.components[0];
+        self.declared
+            .iter()
+            .find(|d| {
+                d.kind == Kind::Parameter
+                    && (d.variable.name == name
+                        || (d.variable.local == name && &d.variable.component == base))
+            })
+            .map(|d| d.expr)
+            .ok_or_else(|| MechanicsError::UnknownParameter(name.to_string()))
+    }
+
+    /// Uniform gravity (acceleration vector) acting on every body and particle, added before or after.
+    pub fn set_gravity(&mut self, gravity: Vector) {
+        self.gravity = Some(gravity);
+    }
+
+    /// A rigid body (its weight comes from [`System::set_gravity`]).
+    pub fn add_body(&mut self, body: RigidBody) {
+        self.bodies.push(body);
+    }
+
+    /// A particle (its weight comes from [`System::set_gravity`]).
+    pub fn add_particle(&mut self, particle: Particle) {
+        self.particles.push(particle);
+    }
+
+    /// A load with no reaction in the model (prefer an [`Element`], which applies its own).
+    pub fn add_load(&mut self, load: Load) {
+        self.loads.push(load);
+    }
+
+    /// An actuator or spring-damper: its loads and its potential energy.
+    pub fn add_element(&mut self, element: Element) {
+        self.elements.push(element);
+    }
+
+    /// A holonomic constraint `f(q) = 0` (one dependent coordinate each).
+    pub fn add_holonomic_constraint(&mut self, f: Expr) {
+        self.holonomic.push(f);
+    }
+
+    /// A velocity constraint, linear in the speeds (one dependent speed each).
+    pub fn add_nonholonomic_constraint(&mut self, c: Expr) {
+        self.nonholonomic.push(c);
+    }
+
+    /// A named output of the state (besides the energies, which every model has).
+    pub fn add_output(&mut self, name: &str, doc: &str, unit: &str, expr: Expr) {
+        let output = Output { name: name.to_string(), doc: doc.to_string(), unit: unit.to_string(), expr };
+        self.outputs.push(output);
+    }
+
+    /// Give the coordinate `q` the role `role` (`roll`, `steer`).
+    pub fn set_coordinate_role(&mut self, role: &str, q: Expr) {
+        self.roles.coordinates.push((role.to_string(), q));
+    }
+
+    /// The forward speed is `coefficient * parameter * speed` (the bicycle: `-1 * rr * u6`).
+    pub fn set_forward_speed(&mut self, speed: Expr, parameter: Expr, coefficient: f64) {
+        self.roles.forward_speed = Some((speed, parameter, coefficient));
+    }
+
+    /// The speed `u` may be nonzero at a steady operating point (a flywheel's spin rate).
+    pub fn add_nominal_rate(&mut self, u: Expr) {
+        self.roles.nominal_rates.push(u);
+    }
+
+    /// The reduced linear model about the steady operating point keeps the coordinate `q` and its
+    /// speed (the bicycle's roll and steer, a rider's lean).
+    pub fn add_reduced_coordinate(&mut self, q: Expr) {
+        self.roles.reduced_coordinates.push(q);
+    }
+
+    /// The reduced linear model keeps the input `r`.
+    pub fn add_reduced_input(&mut self, r: Expr) {
+        self.roles.reduced_inputs.push(r);
+    }
+
+    fn of_kind(&self, kind: Kind) -> Vec<Expr> {
+        self.declared.iter().filter(|d| d.kind == kind).map(|d| d.expr).collect()
+    }
+
+    /// Potential energy: gravity (`-m g . r` for each mass centre `r` from the origin) and the
+    /// elements' springs.
+    pub fn potential_energy(&self) -> Result<Expr, MechanicsError> {
+        let mut terms = Vec::new();
+        if let Some(g) = &self.gravity {
+            let masses = self.bodies.iter().map(|b| (b.mass_center, b.mass));
+            for (point, mass) in masses.chain(self.particles.iter().map(|p| (p.point, p.mass))) {
+                terms.push(-(mass * point.pos_from(self.origin)?.dot(g)?));
+            }
+        }
+        for e in &self.elements {
+            terms.push(e.potential_energy()?);
+        }
+        Ok(Expr::sum(terms))
+    }
+
+    /// Kane's method set up for the system as declared.
+    pub fn kanes_method(&self) -> Result<KanesMethod, MechanicsError> {
+        let (q, u) = (self.of_kind(Kind::Coordinate), self.of_kind(Kind::Speed));
+        let dependent = |list: &[Expr]| -> Vec<Expr> {
+            list.iter().copied().filter(|x| self.dependent.contains(x)).collect()
+        };
+        let mut km = KanesMethod::new(self.frame);
+        km.coordinates(&q, &dependent(&q)).speeds(&u, &dependent(&u));
+        for (&qi, &ui) in q.iter().zip(&u) {
+            km.kinematic(qi, ui);
+        }
+        for &f in &self.holonomic {
+            km.holonomic(f);
+        }
+        for &c in &self.nonholonomic {
+            km.nonholonomic(c);
+        }
+        for body in &self.bodies {
+            km.body(body.clone());
+        }
+        for particle in &self.particles {
+            km.particle(particle.clone());
+        }
+        if let Some(g) = &self.gravity {
+            let masses = self.bodies.iter().map(|b| (b.mass_center, b.mass));
+            for (point, mass) in masses.chain(self.particles.iter().map(|p| (p.point, p.mass))) {
+                km.load(Load::Force(point, g.clone() * mass));
+            }
+        }
+        for load in &self.loads {
+            km.load(load.clone());
+        }
+        for element in &self.elements {
+            for load in element.loads()? {
+                km.load(load);
+            }
+        }
+        km.inputs(&self.of_kind(Kind::Input)).parameters(&self.of_kind(Kind::Parameter));
+        Ok(km)
+    }
+
+    /// Derive the equations and describe the model for code generation, with the kinetic and
+    /// potential energies as outputs.
+    pub fn describe(&self, name: &str, doc: &str, source: &str) -> Result<ModelDescription, MechanicsError> {
+        let equations = self.kanes_method()?.equations()?;
+        let mut outputs = vec![
+            Output {
+                name: "kinetic_energy".into(),
+                doc: "kinetic energy of all bodies".into(),
+                unit: "J".into(),
+                expr: equations.kinetic_energy(),
+            },
+            Output {
+                name: "potential_energy".into(),
+                doc: "potential energy: gravity, and springs".into(),
+                unit: "J".into(),
+                expr: self.potential_energy()?,
+            },
+        ];
+        outputs.extend(self.outputs.iter().cloned());
+        let description = ModelDescription {
+            name: name.to_string(),
+            doc: doc.to_string(),
+            source: source.to_string(),
+            components: self.components.clone(),
+            equations,
+            variables: self.declared.iter().map(|d| d.variable.clone()).collect(),
+            outputs,
+            roles: self.roles.clone(),
+        };
+        description.validate()?;
+        Ok(description)
+    }
+}

@@ -1,0 +1,166 @@
+//! The general model builder: names and components, bodies with their weight, elements with their
+//! reactions and potential energy, and descriptions checked before emission.
+
+use kane::{Element, Expr, Inertia, MechanicsError, Particle, Point, ReferenceFrame, RigidBody, System};
+
+/// A planar pendulum on the builder: a rod of mass `m`, length `l` about `n3`, gravity `g` along `n1`.
+fn pendulum() -> (System, Expr, Expr, ReferenceFrame, Point) {
+    let n = ReferenceFrame::new("N");
+    let mut sys = System::new("pendulum", n, Point::new("O"));
+    let (q, u) = sys.add_coordinate("q", "angle from the vertical", "rad").unwrap();
+    let m = sys.add_parameter("m", "mass", "kg").unwrap();
+    let l = sys.add_parameter("l", "length", "m").unwrap();
+    let g = sys.add_parameter("g", "gravity", "m/s^2").unwrap();
+    let b = ReferenceFrame::new("B").orient_axis(n, &n.z(), q);
+    let bob = sys.origin().locate_new("P", l * b.x());
+    sys.add_particle(Particle::new("bob", bob, m));
+    sys.set_gravity(g * n.x());
+    (sys, q, u, b, bob)
+}
+
+#[test]
+fn bodies_carry_their_weight_and_its_potential_energy() {
+    kane::with_new_arena(|| {
+        let (sys, q, _, _, _) = pendulum();
+        let model = sys.describe("pendulum", "a pendulum", "test").unwrap();
+        assert_eq!(model.equations.forcing[0].to_string(), "-m*l*g*sin(q)");
+        assert_eq!(model.equations.speeds[0].to_string(), "u");
+        let potential = &model.outputs.iter().find(|o| o.name == "potential_energy").unwrap().expr;
+        let (m, l, g) = (Expr::constant("m"), Expr::constant("l"), Expr::constant("g"));
+        assert_eq!(*potential, -(m * g * l * q.cos()));
+        let var = model.variable(Expr::dynamic("u")).unwrap();
+        assert_eq!((var.doc.as_str(), var.unit.as_str()), ("rate of q: angle from the vertical", "rad/s"));
+    })
+}
+
+#[test]
+fn elements_apply_their_reaction_and_store_their_energy() {
+    kane::with_new_arena(|| {
+        let (mut sys, q, u, b, _) = pendulum();
+        let k = sys.add_parameter("k", "stiffness", "N m/rad").unwrap();
+        let c = sys.add_parameter("c", "damping", "N m s/rad").unwrap();
+        let t = sys.add_input("T", "motor torque", "N m").unwrap();
+        let n = sys.frame();
+        sys.add_element(Element::TorsionalSpringDamper {
+            stiffness: k,
+            damping: c,
+            angle: q,
+            axis: n.z(),
+            on: b,
+            from: n,
+        });
+        sys.add_element(Element::Torque { torque: t, axis: n.z(), on: b, from: n });
+        let model = sys.describe("pendulum", "a sprung pendulum", "test").unwrap();
+        let (m, l, g) = (Expr::constant("m"), Expr::constant("l"), Expr::constant("g"));
+        assert_eq!(model.equations.forcing[0], -(m * l * g * q.sin()) - k * q - c * u + t);
+        let potential = model.outputs.iter().find(|o| o.name == "potential_energy").unwrap().expr;
+        assert_eq!(potential, -(m * g * l * q.cos()) + Expr::rational(1, 2) * k * q * q);
+    })
+}
+
+#[test]
+fn reactions_on_a_moving_body_cancel_in_the_whole() {
+    // A torque between two bodies of a free double rotor about one axis: no net generalised force on
+    // the common rotation.
+    kane::with_new_arena(|| {
+        let n = ReferenceFrame::new("N");
+        let mut sys = System::new("rotor", n, Point::new("O"));
+        let (q1, _) = sys.add_coordinate("q1", "rotor angle", "rad").unwrap();
+        let (q2, _) = sys.add_coordinate("q2", "inner rotor angle relative to the rotor", "rad").unwrap();
+        let i = sys.add_parameter("i", "inertia", "kg m^2").unwrap();
+        let t = sys.add_input("T", "torque on the inner rotor from the rotor", "N m").unwrap();
+        let a = ReferenceFrame::new("A").orient_axis(n, &n.z(), q1);
+        let b = ReferenceFrame::new("B").orient_axis(a, &a.z(), q2);
+        let z = Expr::zero();
+        for (name, frame) in [("rotor", a), ("inner", b)] {
+            sys.add_body(RigidBody::new(name, sys.origin(), frame, i, Inertia::diagonal(frame, z, z, i)));
+        }
+        sys.add_element(Element::Torque { torque: t, axis: a.z(), on: b, from: a });
+        let model = sys.describe("rotor", "two rotors", "test").unwrap();
+        assert_eq!(model.equations.forcing[0], Expr::zero(), "no net torque on the whole");
+        assert_eq!(model.equations.forcing[1], t);
+    })
+}
+
+#[test]
+fn a_parameter_two_extensions_declare_is_qualified_in_both() {
+    kane::with_new_arena(|| {
+        let (mut sys, _, _, _, _) = pendulum();
+        sys.begin_component("spring");
+        let k1 = sys.add_parameter("k", "spring stiffness", "N/m").unwrap();
+        sys.begin_component("brake");
+        let k2 = sys.add_parameter("k", "brake gain", "N m s").unwrap();
+        let own = sys.add_parameter("kb", "brake offset", "N m").unwrap();
+        assert_eq!(
+            (k1.to_string(), k2.to_string(), own.to_string()),
+            ("k_spring".into(), "k_brake".into(), "kb".into())
+        );
+        assert_eq!(sys.parameter("k_spring").unwrap(), k1);
+        assert_eq!(sys.parameter("m").unwrap(), Expr::constant("m"), "base parameters by their name");
+        // A third component reuses the qualified rule.
+        sys.begin_component("motor");
+        assert_eq!(sys.add_parameter("k", "motor constant", "N m/A").unwrap().to_string(), "k_motor");
+    })
+}
+
+#[test]
+fn names_are_checked() {
+    let check = |result: Result<Expr, MechanicsError>, expected: &str| {
+        assert_eq!(result.unwrap_err().to_string(), expected);
+    };
+    kane::with_new_arena(|| {
+        let (mut sys, _, _, _, _) = pendulum();
+        check(
+            sys.add_parameter("m", "again", "kg"),
+            "`m` is declared twice (by component `pendulum` and by component `pendulum`)",
+        );
+        sys.begin_component("cart");
+        check(
+            sys.add_parameter("l", "cart length", "m"),
+            "component `cart` declares parameter `l`, which the base model `pendulum` already has: look it up with `parameter(\"l\")` instead",
+        );
+        check(
+            sys.add_input("q", "a clash", "N"),
+            "`q` is declared twice (by component `pendulum` and by component `cart`)",
+        );
+        let err = sys
+            .add_coordinate("x", "", "m")
+            .map(|_| ())
+            .and_then(|_| sys.add_coordinate("x", "", "m").map(|_| ()));
+        assert_eq!(
+            err.unwrap_err().to_string(),
+            "`x` is declared twice (by component `cart` and by component `cart`)"
+        );
+        assert_eq!(sys.parameter("zeta").unwrap_err().to_string(), "the model has no parameter `zeta`");
+    })
+}
+
+#[test]
+fn descriptions_refuse_what_the_emitter_cannot_place() {
+    kane::with_new_arena(|| {
+        let (mut sys, q, _, _, _) = pendulum();
+        sys.add_output("height", "bob height", "m", Expr::constant("h") * q.cos());
+        let err = sys.describe("pendulum", "", "test").unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "output `height` depends on `h`, which is not a declared coordinate, speed or parameter"
+        );
+    });
+    kane::with_new_arena(|| {
+        let (mut sys, q, _, _, _) = pendulum();
+        let t = sys.add_input("T", "torque", "N m").unwrap();
+        sys.add_output("power", "input power", "W", t * q);
+        let err = sys.describe("pendulum", "", "test").unwrap_err();
+        assert!(err.to_string().starts_with("output `power` depends on `T`, an input"), "{err}");
+    });
+    kane::with_new_arena(|| {
+        let (mut sys, _, _, _, bob) = pendulum();
+        let f = Expr::dynamic("F");
+        sys.add_element(Element::Force { force: f * sys.frame().y(), on: bob, from: sys.origin() });
+        let err = sys.describe("pendulum", "", "test").unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "the equations depend on `F`, which is not a declared coordinate, speed, input or parameter"
+        );
+    });
+}
