@@ -1,8 +1,10 @@
-//! Maintainer tasks: `cargo xtask generate [--check]` and `cargo xtask bench`.
+//! Maintainer tasks: `cargo xtask generate [--check]` and `cargo xtask bench [--peers]`.
 
 use anyhow::{bail, Context, Result};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
+
+mod peers;
 
 fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the workspace").to_path_buf()
@@ -52,6 +54,11 @@ fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
         Some("generate") => generate(args.iter().any(|a| a == "--check")),
+        Some("bench") if args.iter().any(|a| a == "--peers") => {
+            let rest: Vec<String> =
+                args[1..].iter().filter(|a| *a != "--peers" && *a != "--").cloned().collect();
+            peers::bench(&workspace_root(), &rest)
+        }
         Some("bench") => {
             let status = std::process::Command::new(env!("CARGO"))
                 .args(["bench", "--workspace"])
@@ -71,6 +78,6 @@ fn main() -> Result<()> {
             }
             Ok(())
         }
-        _ => bail!("usage: cargo xtask generate [--check] | cargo xtask bench [-- <filter>]"),
+        _ => bail!("usage: cargo xtask generate [--check] | cargo xtask bench [--peers] [-- <filter>]"),
     }
 }

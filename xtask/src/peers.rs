@@ -1,0 +1,301 @@
+//! `cargo xtask bench --peers`: our divan benches beside PyDy's generated C and Cython and SymPy on
+//! the same Whipple bicycle, measured in one run on this machine and printed as ratios.
+//!
+//! Runs `cargo bench -p bicycle --bench analysis` (its output shown as it comes and kept), then
+//! `xtask/scripts/peers/peers.py`, which writes `target/peers.json`, then prints one table.
+
+use anyhow::{bail, Context, Result};
+use serde_json::Value;
+use std::collections::BTreeMap;
+use std::io::{BufRead, BufReader, Write};
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::Instant;
+
+/// The peers script's exit status when this machine cannot provide the peers (no venv, no PyPI).
+const SCRIPT_CANNOT_RUN: i32 = 3;
+
+/// Run our benches and the peers, then print the comparison. `args` go to the divan bench.
+pub fn bench(root: &Path, args: &[String]) -> Result<()> {
+    let start = Instant::now();
+    let (stdout, stderr) = run_divan(root, args)?;
+    let ours = Ours::parse(&stdout, &stderr);
+    let missing: Vec<&str> = ["python3", "gcc"].into_iter().filter(|tool| !runs(tool)).collect();
+    if !missing.is_empty() {
+        eprintln!(
+            "(peers skipped: {} not found; `--peers` needs python3 and gcc to build and time PyDy's code)",
+            missing.join(" and ")
+        );
+        return Ok(());
+    }
+    let script = root.join("xtask/scripts/peers/peers.py");
+    let status = Command::new("python3").arg(&script).current_dir(root).status()?;
+    if status.code() == Some(SCRIPT_CANNOT_RUN) {
+        eprintln!("(peers skipped: see the line above)");
+        return Ok(());
+    }
+    if !status.success() {
+        bail!("{} failed", script.display());
+    }
+    let json = root.join("target/peers.json");
+    let text = std::fs::read_to_string(&json).with_context(|| format!("reading {}", json.display()))?;
+    let peers: Value = serde_json::from_str(&text).with_context(|| format!("parsing {}", json.display()))?;
+    print!("{}", table(&ours, &Peers(&peers), &ops_of_state_terms(root)));
+    println!("(whole --peers run: {:.0} s)", start.elapsed().as_secs_f64());
+    Ok(())
+}
+
+/// Whether `tool --version` runs.
+fn runs(tool: &str) -> bool {
+    Command::new(tool).arg("--version").stdout(Stdio::null()).stderr(Stdio::null()).status().is_ok()
+}
+
+/// `cargo bench -p bicycle --bench analysis -- args`, echoing its output as it comes; returns it.
+fn run_divan(root: &Path, args: &[String]) -> Result<(String, String)> {
+    let mut child = Command::new(env!("CARGO"))
+        .args(["bench", "-p", "bicycle", "--bench", "analysis", "--"])
+        .args(args)
+        .current_dir(root)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()?;
+    let err = child.stderr.take().expect("piped");
+    let err = std::thread::spawn(move || tee(err, std::io::stderr()));
+    let out = tee(child.stdout.take().expect("piped"), std::io::stdout());
+    let err = err.join().expect("stderr reader");
+    if !child.wait()?.success() {
+        bail!("cargo bench -p bicycle --bench analysis failed");
+    }
+    Ok((out, err))
+}
+
+fn tee(from: impl std::io::Read, mut to: impl Write) -> String {
+    let mut kept = String::new();
+    for line in BufReader::new(from).lines().map_while(Result::ok) {
+        let _ = writeln!(to, "{line}");
+        kept.push_str(&line);
+        kept.push('\n');
+    }
+    kept
+}
+
+/// Our figures: divan's medians by bench name [s], and the work of `simulate_10_s`.
+#[derive(Debug, Default)]
+struct Ours {
+    median: BTreeMap<String, f64>,
+    sim_evaluations: Option<f64>,
+    sim_q4_end: Option<f64>,
+}
+
+impl Ours {
+    fn parse(stdout: &str, stderr: &str) -> Ours {
+        let mut ours = Ours::default();
+        // Rows look like `├─ state_terms   211.4 ns │ 356.9 ns │ 215.1 ns │ 242.3 ns │ 100 │ 800`.
+        for line in stdout.lines() {
+            let Some(at) = line.find("─ ") else { continue };
+            let columns: Vec<&str> = line[at + "─ ".len()..].split('│').collect();
+            let name = columns[0].split_whitespace().next();
+            if let (Some(name), Some(median)) = (name, columns.get(2).and_then(|c| seconds(c))) {
+                ours.median.insert(name.to_string(), median);
+            }
+        }
+        // `simulate_10_s: 1142 derivative evaluations, 190 steps, q4(10 s) = 1.37e-3`
+        if let Some(line) = stderr.lines().find(|l| l.starts_with("simulate_10_s:")) {
+            let words: Vec<&str> = line.split_whitespace().collect();
+            ours.sim_evaluations = words.get(1).and_then(|w| w.parse().ok());
+            ours.sim_q4_end = words.last().and_then(|w| w.parse().ok());
+        }
+        ours
+    }
+}
+
+/// `1.167 µs` as seconds.
+fn seconds(text: &str) -> Option<f64> {
+    let mut words = text.split_whitespace();
+    let value: f64 = words.next()?.parse().ok()?;
+    let scale = match words.next()? {
+        "ps" => 1e-12,
+        "ns" => 1e-9,
+        "µs" | "us" => 1e-6,
+        "ms" => 1e-3,
+        "s" => 1.0,
+        _ => return None,
+    };
+    Some(value * scale)
+}
+
+/// The operation count our generated code documents for `state_terms`.
+fn ops_of_state_terms(root: &Path) -> Option<u64> {
+    let text = std::fs::read_to_string(root.join("generated/whipple.rs")).ok()?;
+    let line = text.lines().find(|l| l.starts_with("/// Everything one state derivative needs"))?;
+    line.trim_end_matches(" operations.").rsplit(' ').next()?.parse().ok()
+}
+
+/// `target/peers.json`.
+struct Peers<'a>(&'a Value);
+
+impl Peers<'_> {
+    fn num(&self, path: &str) -> Option<f64> {
+        path.split('.').try_fold(self.0, |v, key| v.get(key))?.as_f64()
+    }
+    fn text(&self, path: &str) -> String {
+        let v = path.split('.').try_fold(self.0, |v, key| v.get(key));
+        v.and_then(Value::as_str).unwrap_or("?").to_string()
+    }
+    /// A timing's median and spread, `{median, min, max}` in `unit` seconds.
+    fn time(&self, path: &str, unit: f64) -> Option<Timing> {
+        let get = |k: &str| self.num(&format!("{path}.{k}")).map(|x| x * unit);
+        Some(Timing { median: get("median")?, min: get("min")?, max: get("max")? })
+    }
+}
+
+#[derive(Clone, Copy)]
+struct Timing {
+    median: f64,
+    min: f64,
+    max: f64,
+}
+
+/// Seconds, readably.
+fn human(s: f64) -> String {
+    let (value, unit) = match s.abs() {
+        x if x < 1e-6 => (s * 1e9, "ns"),
+        x if x < 1e-3 => (s * 1e6, "us"),
+        x if x < 1.0 => (s * 1e3, "ms"),
+        _ => (s, "s"),
+    };
+    let digits = if value.abs() >= 100.0 {
+        0
+    } else if value.abs() >= 10.0 {
+        1
+    } else {
+        2
+    };
+    format!("{value:.digits$} {unit}")
+}
+
+fn table(ours: &Ours, peers: &Peers, our_ops: &Option<u64>) -> String {
+    let mut out = String::new();
+    let mut row = |what: &str, our: Option<f64>, peer_name: &str, peer: Option<Timing>| {
+        let our_text = our.map_or("n/a".to_string(), human);
+        let (peer_text, ratio) = match peer {
+            Some(t) if t.min == t.max => {
+                (human(t.median), our.map_or("n/a".to_string(), |o| format!("{:.2}", o / t.median)))
+            }
+            Some(t) => (
+                format!("{} [{} .. {}]", human(t.median), human(t.min), human(t.max)),
+                our.map_or("n/a".to_string(), |o| format!("{:.2}", o / t.median)),
+            ),
+            None => ("n/a".to_string(), "n/a".to_string()),
+        };
+        out.push_str(&format!("{what:<44} {our_text:>10}  {peer_name:<34} {peer_text:<32} {ratio:>6}\n"));
+    };
+    let ns = 1e-9;
+    let m = |name: &str| ours.median.get(name).copied();
+    let header =
+        format!("{:<44} {:>10}  {:<34} {:<32} {:>6}\n", "", "ours", "peer", "median [min .. max]", "ratio");
+    row("M, F (and B, b) at one state", m("state_terms"), "PyDy C M+F (gcc -O2)", peers.time("c.mf_ns", ns));
+    row(
+        "  same, SymPy's LU elimination, nudged 1e-12",
+        m("state_terms"),
+        "PyDy C M+F (gcc -O2)",
+        peers.time("c_lu_nudged.mf_ns", ns),
+    );
+    row(
+        "state derivative (constrained)",
+        m("accelerations_one_state"),
+        "PyDy C M+F+LU (gcc -O2)",
+        peers.time("c.mf_lu_ns", ns),
+    );
+    row(
+        "  same, SymPy's LU elimination, nudged 1e-12",
+        m("accelerations_one_state"),
+        "PyDy C M+F+LU (gcc -O2)",
+        peers.time("c_lu_nudged.mf_lu_ns", ns),
+    );
+    row(
+        "integrator right-hand side, one call",
+        m("projected_state_derivative_one_state"),
+        "PyDy Cython rhs from Python",
+        peers.time("cython_rhs_one_call_ns", ns),
+    );
+    row(
+        "10 s simulation at 5 m/s",
+        m("simulate_10_s"),
+        "solve_ivp RK45 + Cython rhs",
+        peers.time("simulation.wall_s", 1.0),
+    );
+    let peer_evals = peers.num("simulation.rhs_evaluations");
+    let per_eval = |total: Option<f64>, n: Option<f64>| Some(total? / n?);
+    let peer_per_eval = per_eval(peers.num("simulation.wall_s.median"), peer_evals).map(|median| Timing {
+        median,
+        min: median,
+        max: median,
+    });
+    row(
+        "  per right-hand side evaluation",
+        per_eval(m("simulate_10_s"), ours.sim_evaluations),
+        "solve_ivp RK45 + Cython rhs",
+        peer_per_eval,
+    );
+    let mut out = header + &out;
+    let count = |x: Option<f64>| x.map_or("n/a".to_string(), |x| format!("{x:.0}"));
+    out.push_str(&format!(
+        "  right-hand side evaluations in the 10 s: ours {}, solve_ivp {}; roll q4 at 10 s: ours {}, PyDy {} \
+         (PyDy's holonomic drift {})\n",
+        count(ours.sim_evaluations),
+        count(peer_evals),
+        ours.sim_q4_end.map_or("n/a".to_string(), |x| format!("{x:.6e}")),
+        peers.num("simulation.q4_end").map_or("n/a".to_string(), |x| format!("{x:.6e}")),
+        peers.num("simulation.holonomic_residual_end").map_or("n/a".to_string(), |x| format!("{x:.1e}")),
+    ));
+    for solver in ["CRAMER", "LU"] {
+        out.push_str(&format!(
+            "SymPy KanesMethod(constraint_solver={solver:?}): derivation {}, CSE of M and F {} count_ops\n",
+            peers.num(&format!("sympy.{solver}.derivation_s")).map_or("n/a".to_string(), human),
+            count(peers.num(&format!("sympy.{solver}.cse_ops"))),
+        ));
+    }
+    out.push_str(&format!(
+        "ours: state_terms {} operations (our lowering's count, not count_ops); ratio = ours / peer, \
+         same run; M is {}x{}; gcc {}, sympy {}, pydy {}, cython {}, numpy {}, scipy {}\n",
+        our_ops.map_or("n/a".to_string(), |n| n.to_string()),
+        count(peers.0.pointer("/mass_matrix_shape/0").and_then(Value::as_f64)),
+        count(peers.0.pointer("/mass_matrix_shape/1").and_then(Value::as_f64)),
+        peers.text("gcc_flags"),
+        peers.text("versions.sympy"),
+        peers.text("versions.pydy"),
+        peers.text("versions.cython"),
+        peers.text("versions.numpy"),
+        peers.text("versions.scipy"),
+    ));
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_divan_rows_and_the_simulation_line() {
+        let stdout = "Timer precision: 17 ns\n\
+            analysis                fastest       │ slowest       │ median        │ mean          │ samples │ iters\n\
+            ├─ accelerations_one_state  1.149 µs      │ 19.4 µs       │ 1.167 µs      │ 1.459 µs      │ 100     │ 100\n\
+            ╰─ sweep_1000_speeds        19.3 ms       │ 34.26 ms      │ 27.99 ms      │ 27.45 ms      │ 10      │ 10\n";
+        let stderr =
+            "simulate_10_s: 1142 derivative evaluations, 190 steps, q4(10 s) = 1.3718305706324667e-3\n";
+        let ours = Ours::parse(stdout, stderr);
+        assert_eq!(ours.median.len(), 2);
+        assert!((ours.median["accelerations_one_state"] - 1.167e-6).abs() < 1e-15);
+        assert!((ours.median["sweep_1000_speeds"] - 27.99e-3).abs() < 1e-12);
+        assert_eq!(ours.sim_evaluations, Some(1142.0));
+        assert_eq!(ours.sim_q4_end, Some(1.3718305706324667e-3));
+    }
+
+    #[test]
+    fn prints_times_readably() {
+        assert_eq!(human(394e-9), "394 ns");
+        assert_eq!(human(1.167e-6), "1.17 us");
+        assert_eq!(human(18.2e-3), "18.2 ms");
+    }
+}
