@@ -79,10 +79,11 @@ fn tee(from: impl std::io::Read, mut to: impl Write) -> String {
     kept
 }
 
-/// Our figures: divan's medians by bench name [s], and the work of `simulate_10_s`.
-#[derive(Debug, Default)]
+/// Our figures: divan's fastest, median and slowest sample by bench name [s], and the work of
+/// `simulate_10_s`.
+#[derive(Default)]
 struct Ours {
-    median: BTreeMap<String, f64>,
+    time: BTreeMap<String, Timing>,
     sim_evaluations: Option<f64>,
     sim_q4_end: Option<f64>,
 }
@@ -94,9 +95,12 @@ impl Ours {
         for line in stdout.lines() {
             let Some(at) = line.find("─ ") else { continue };
             let columns: Vec<&str> = line[at + "─ ".len()..].split('│').collect();
-            let name = columns[0].split_whitespace().next();
-            if let (Some(name), Some(median)) = (name, columns.get(2).and_then(|c| seconds(c))) {
-                ours.median.insert(name.to_string(), median);
+            let mut first = columns[0].split_whitespace();
+            let Some(name) = first.next() else { continue };
+            let fastest = first.collect::<Vec<_>>().join(" ");
+            let column = |i: usize| columns.get(i).and_then(|c| seconds(c));
+            if let (Some(min), Some(max), Some(median)) = (seconds(&fastest), column(1), column(2)) {
+                ours.time.insert(name.to_string(), Timing { median, min, max });
             }
         }
         // `simulate_10_s: 1142 derivative evaluations, 190 steps, q4(10 s) = 1.37e-3`
@@ -149,11 +153,19 @@ impl Peers<'_> {
     }
 }
 
-#[derive(Clone, Copy)]
+/// A median and the spread around it [s]: divan's fastest and slowest samples for ours, the fastest
+/// and slowest repetitions for a peer.
+#[derive(Clone, Copy, Debug, PartialEq)]
 struct Timing {
     median: f64,
     min: f64,
     max: f64,
+}
+
+impl Timing {
+    fn scaled(self, factor: f64) -> Timing {
+        Timing { median: self.median * factor, min: self.min * factor, max: self.max * factor }
+    }
 }
 
 /// Seconds, readably.
@@ -175,42 +187,45 @@ fn human(s: f64) -> String {
 }
 
 fn table(ours: &Ours, peers: &Peers, our_ops: &Option<u64>) -> String {
-    let mut out = String::new();
-    let mut row = |what: &str, our: Option<f64>, peer_name: &str, peer: Option<Timing>| {
-        let our_text = our.map_or("n/a".to_string(), human);
-        let (peer_text, ratio) = match peer {
-            Some(t) if t.min == t.max => {
-                (human(t.median), our.map_or("n/a".to_string(), |o| format!("{:.2}", o / t.median)))
-            }
-            Some(t) => (
-                format!("{} [{} .. {}]", human(t.median), human(t.min), human(t.max)),
-                our.map_or("n/a".to_string(), |o| format!("{:.2}", o / t.median)),
-            ),
-            None => ("n/a".to_string(), "n/a".to_string()),
+    let na = || "n/a".to_string();
+    let mut out = format!(
+        "{:<44} {:>9} {:>10}  {:<29} {:>9} {:<22} {:>6} {:>7}\n",
+        "", "ours", "(fastest)", "peer", "median", "[min .. max]", "ratio", "fastest"
+    );
+    let mut row = |what: &str, our: Option<Timing>, peer_name: &str, peer: Option<Timing>| {
+        let ratio = |f: fn(&Timing) -> f64| match (our, peer) {
+            (Some(o), Some(p)) => format!("{:.2}", f(&o) / f(&p)),
+            _ => na(),
         };
-        out.push_str(&format!("{what:<44} {our_text:>10}  {peer_name:<34} {peer_text:<32} {ratio:>6}\n"));
+        out.push_str(&format!(
+            "{what:<44} {:>9} {:>10}  {peer_name:<29} {:>9} {:<22} {:>6} {:>7}\n",
+            our.map_or_else(na, |t| human(t.median)),
+            our.map_or_else(na, |t| format!("({})", human(t.min))),
+            peer.map_or_else(na, |t| human(t.median)),
+            peer.map_or_else(String::new, |t| format!("[{} .. {}]", human(t.min), human(t.max))),
+            ratio(|t| t.median),
+            ratio(|t| t.min),
+        ));
     };
     let ns = 1e-9;
-    let m = |name: &str| ours.median.get(name).copied();
-    let header =
-        format!("{:<44} {:>10}  {:<34} {:<32} {:>6}\n", "", "ours", "peer", "median [min .. max]", "ratio");
-    row("M, F (and B, b) at one state", m("state_terms"), "PyDy C M+F (gcc -O2)", peers.time("c.mf_ns", ns));
+    let m = |name: &str| ours.time.get(name).copied();
+    row("M, F (and B, b) at one state", m("state_terms"), "PyDy C M+F", peers.time("c.mf_ns", ns));
     row(
         "  same, SymPy's LU elimination, nudged 1e-12",
         m("state_terms"),
-        "PyDy C M+F (gcc -O2)",
+        "PyDy C M+F",
         peers.time("c_lu_nudged.mf_ns", ns),
     );
     row(
         "state derivative (constrained)",
         m("accelerations_one_state"),
-        "PyDy C M+F+LU (gcc -O2)",
+        "PyDy C M+F+LU",
         peers.time("c.mf_lu_ns", ns),
     );
     row(
         "  same, SymPy's LU elimination, nudged 1e-12",
         m("accelerations_one_state"),
-        "PyDy C M+F+LU (gcc -O2)",
+        "PyDy C M+F+LU",
         peers.time("c_lu_nudged.mf_lu_ns", ns),
     );
     row(
@@ -219,47 +234,38 @@ fn table(ours: &Ours, peers: &Peers, our_ops: &Option<u64>) -> String {
         "PyDy Cython rhs from Python",
         peers.time("cython_rhs_one_call_ns", ns),
     );
-    row(
-        "10 s simulation at 5 m/s",
-        m("simulate_10_s"),
-        "solve_ivp RK45 + Cython rhs",
-        peers.time("simulation.wall_s", 1.0),
-    );
+    let peer_sim = peers.time("simulation.wall_s", 1.0);
+    row("10 s simulation at 5 m/s", m("simulate_10_s"), "solve_ivp RK45 + Cython rhs", peer_sim);
     let peer_evals = peers.num("simulation.rhs_evaluations");
-    let per_eval = |total: Option<f64>, n: Option<f64>| Some(total? / n?);
-    let peer_per_eval = per_eval(peers.num("simulation.wall_s.median"), peer_evals).map(|median| Timing {
-        median,
-        min: median,
-        max: median,
-    });
+    let per_eval = |t: Option<Timing>, n: Option<f64>| Some(t?.scaled(1.0 / n?));
     row(
         "  per right-hand side evaluation",
         per_eval(m("simulate_10_s"), ours.sim_evaluations),
         "solve_ivp RK45 + Cython rhs",
-        peer_per_eval,
+        per_eval(peer_sim, peer_evals),
     );
-    let mut out = header + &out;
-    let count = |x: Option<f64>| x.map_or("n/a".to_string(), |x| format!("{x:.0}"));
+    let count = |x: Option<f64>| x.map_or_else(na, |x| format!("{x:.0}"));
+    let sci = |x: Option<f64>, digits: usize| x.map_or_else(na, |x| format!("{x:.digits$e}"));
     out.push_str(&format!(
         "  right-hand side evaluations in the 10 s: ours {}, solve_ivp {}; roll q4 at 10 s: ours {}, PyDy {} \
          (PyDy's holonomic drift {})\n",
         count(ours.sim_evaluations),
         count(peer_evals),
-        ours.sim_q4_end.map_or("n/a".to_string(), |x| format!("{x:.6e}")),
-        peers.num("simulation.q4_end").map_or("n/a".to_string(), |x| format!("{x:.6e}")),
-        peers.num("simulation.holonomic_residual_end").map_or("n/a".to_string(), |x| format!("{x:.1e}")),
+        sci(ours.sim_q4_end, 6),
+        sci(peers.num("simulation.q4_end"), 6),
+        sci(peers.num("simulation.holonomic_residual_end"), 1),
     ));
     for solver in ["CRAMER", "LU"] {
         out.push_str(&format!(
             "SymPy KanesMethod(constraint_solver={solver:?}): derivation {}, CSE of M and F {} count_ops\n",
-            peers.num(&format!("sympy.{solver}.derivation_s")).map_or("n/a".to_string(), human),
+            peers.num(&format!("sympy.{solver}.derivation_s")).map_or_else(na, human),
             count(peers.num(&format!("sympy.{solver}.cse_ops"))),
         ));
     }
     out.push_str(&format!(
-        "ours: state_terms {} operations (our lowering's count, not count_ops); ratio = ours / peer, \
-         same run; M is {}x{}; gcc {}, sympy {}, pydy {}, cython {}, numpy {}, scipy {}\n",
-        our_ops.map_or("n/a".to_string(), |n| n.to_string()),
+        "ours: state_terms {} operations (our lowering's count, not count_ops). ratio = ours / peer, of the \
+         medians and of the fastest; M is {}x{}; gcc {}, sympy {}, pydy {}, cython {}, numpy {}, scipy {}\n",
+        our_ops.map_or_else(na, |n| n.to_string()),
         count(peers.0.pointer("/mass_matrix_shape/0").and_then(Value::as_f64)),
         count(peers.0.pointer("/mass_matrix_shape/1").and_then(Value::as_f64)),
         peers.text("gcc_flags"),
@@ -285,9 +291,11 @@ mod tests {
         let stderr =
             "simulate_10_s: 1142 derivative evaluations, 190 steps, q4(10 s) = 1.3718305706324667e-3\n";
         let ours = Ours::parse(stdout, stderr);
-        assert_eq!(ours.median.len(), 2);
-        assert!((ours.median["accelerations_one_state"] - 1.167e-6).abs() < 1e-15);
-        assert!((ours.median["sweep_1000_speeds"] - 27.99e-3).abs() < 1e-12);
+        assert_eq!(ours.time.len(), 2);
+        let t = ours.time["accelerations_one_state"];
+        assert!((t.median - 1.167e-6).abs() < 1e-15 && (t.min - 1.149e-6).abs() < 1e-15);
+        assert!((t.max - 19.4e-6).abs() < 1e-15);
+        assert!((ours.time["sweep_1000_speeds"].median - 27.99e-3).abs() < 1e-12);
         assert_eq!(ours.sim_evaluations, Some(1142.0));
         assert_eq!(ours.sim_q4_end, Some(1.3718305706324667e-3));
     }
