@@ -192,12 +192,12 @@ fn table(ours: &Ours, peers: &Peers, our_ops: &Option<u64>) -> String {
         "{:<44} {:>9} {:>10}  {:<29} {:>9} {:<22} {:>6} {:>7}\n",
         "", "ours", "(fastest)", "peer", "median", "[min .. max]", "ratio", "fastest"
     );
-    let mut row = |what: &str, our: Option<Timing>, peer_name: &str, peer: Option<Timing>| {
+    let row = |what: &str, our: Option<Timing>, peer_name: &str, peer: Option<Timing>| {
         let ratio = |f: fn(&Timing) -> f64| match (our, peer) {
             (Some(o), Some(p)) => format!("{:.2}", f(&o) / f(&p)),
             _ => na(),
         };
-        out.push_str(&format!(
+        format!(
             "{what:<44} {:>9} {:>10}  {peer_name:<29} {:>9} {:<22} {:>6} {:>7}\n",
             our.map_or_else(na, |t| human(t.median)),
             our.map_or_else(na, |t| format!("({})", human(t.min))),
@@ -205,47 +205,53 @@ fn table(ours: &Ours, peers: &Peers, our_ops: &Option<u64>) -> String {
             peer.map_or_else(String::new, |t| format!("[{} .. {}]", human(t.min), human(t.max))),
             ratio(|t| t.median),
             ratio(|t| t.min),
-        ));
+        )
     };
     let ns = 1e-9;
     let m = |name: &str| ours.time.get(name).copied();
-    row("M, F (and B, b) at one state", m("state_terms"), "PyDy C M+F", peers.time("c.mf_ns", ns));
-    row(
-        "  same, SymPy's LU elimination, nudged 1e-12",
-        m("state_terms"),
-        "PyDy C M+F",
-        peers.time("c_lu_nudged.mf_ns", ns),
-    );
-    row(
+    let sci = |x: Option<f64>, digits: usize| x.map_or_else(na, |x| format!("{x:.digits$e}"));
+    out += &row("M, F (and B, b) at one state", m("state_terms"), "PyDy C M+F", peers.time("c.mf_ns", ns));
+    out += &row(
         "state derivative (constrained)",
         m("accelerations_one_state"),
         "PyDy C M+F+LU",
         peers.time("c.mf_lu_ns", ns),
     );
-    row(
-        "  same, SymPy's LU elimination, nudged 1e-12",
+    out += &row(
+        "  M, F: SymPy's default LU, nudged 1e-12",
+        m("state_terms"),
+        "PyDy C M+F",
+        peers.time("c_lu_nudged.mf_ns", ns),
+    );
+    out += &row(
+        "  state derivative: same",
         m("accelerations_one_state"),
         "PyDy C M+F+LU",
         peers.time("c_lu_nudged.mf_lu_ns", ns),
     );
-    row(
+    let nudged = |solver: &str| peers.num(&format!("c_lu_nudged.max_abs_udot_nudged.{solver}"));
+    out += &format!(
+        "  (nudged, LU's u' is wrong: max |u'| {} where the motion is steady, CRAMER's {}: a cost, not a result)\n",
+        sci(nudged("LU"), 2),
+        sci(nudged("CRAMER"), 1)
+    );
+    out += &row(
         "integrator right-hand side, one call",
         m("projected_state_derivative_one_state"),
         "PyDy Cython rhs from Python",
         peers.time("cython_rhs_one_call_ns", ns),
     );
     let peer_sim = peers.time("simulation.wall_s", 1.0);
-    row("10 s simulation at 5 m/s", m("simulate_10_s"), "solve_ivp RK45 + Cython rhs", peer_sim);
+    out += &row("10 s simulation at 5 m/s", m("simulate_10_s"), "solve_ivp RK45 + Cython rhs", peer_sim);
     let peer_evals = peers.num("simulation.rhs_evaluations");
     let per_eval = |t: Option<Timing>, n: Option<f64>| Some(t?.scaled(1.0 / n?));
-    row(
+    out += &row(
         "  per right-hand side evaluation",
         per_eval(m("simulate_10_s"), ours.sim_evaluations),
         "solve_ivp RK45 + Cython rhs",
         per_eval(peer_sim, peer_evals),
     );
     let count = |x: Option<f64>| x.map_or_else(na, |x| format!("{x:.0}"));
-    let sci = |x: Option<f64>, digits: usize| x.map_or_else(na, |x| format!("{x:.digits$e}"));
     out.push_str(&format!(
         "  right-hand side evaluations in the 10 s: ours {}, solve_ivp {}; roll q4 at 10 s: ours {}, PyDy {} \
          (PyDy's holonomic drift {})\n",
@@ -298,6 +304,18 @@ mod tests {
         assert!((ours.time["sweep_1000_speeds"].median - 27.99e-3).abs() < 1e-12);
         assert_eq!(ours.sim_evaluations, Some(1142.0));
         assert_eq!(ours.sim_q4_end, Some(1.3718305706324667e-3));
+    }
+
+    #[test]
+    fn tabulates_ours_over_the_peer() {
+        let mut ours = Ours::default();
+        ours.time.insert("state_terms".into(), Timing { median: 200e-9, min: 150e-9, max: 900e-9 });
+        let json = serde_json::json!({"c": {"mf_ns": {"median": 100.0, "min": 75.0, "max": 120.0}}});
+        let text = table(&ours, &Peers(&json), &Some(1832));
+        let line = text.lines().find(|l| l.starts_with("M, F")).unwrap();
+        assert!(line.contains("200 ns") && line.contains("[75.0 ns .. 120 ns]"), "{line}");
+        assert!(line.trim_end().ends_with("2.00    2.00"), "{line}");
+        assert!(text.lines().find(|l| l.starts_with("state derivative")).unwrap().contains("n/a"));
     }
 
     #[test]

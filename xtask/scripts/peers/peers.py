@@ -20,7 +20,9 @@ elimination of the dependent speeds (constraint_solver="LU") divides by pivots t
 upright state, so 27 of the 72 entries of its M and F are NaN there. The timed peers use
 constraint_solver="CRAMER" (what SymPy's own bicycle test uses); LU is also derived, counted and
 timed, at the state nudged by 1e-12 in yaw, roll and steer as PyDy's Carvallo-Whipple example nudges
-its initial conditions. PyDy takes the rest as PyDy's System would: KanesMethod's mass_matrix and
+its initial conditions; there its M and F are finite but reach 1e11 and cancel, so its u' is wrong
+(about 13 where the steady motion has zero; CRAMER's is 1e-11): the nudge makes LU evaluable, not
+right, and its figures are a cost only. PyDy takes the rest as PyDy's System would: KanesMethod's mass_matrix and
 forcing over all eight speeds (five rows are the differentiated velocity constraints) with
 q' = u, integrated over all 16 states (the constraints drift; the drift at 10 s is reported).
 """
@@ -220,9 +222,10 @@ def main():
             "max_abs_diff_udot_vs_numpy_solve": float(np.abs(udot_c - udot_ref).max()),
             "max_abs_udot": float(np.abs(udot_ref).max()),
             "lu_status": c["lu_status"],
+            "lu_known_solution_error": c["lu_known_solution_error"],
         }
         check["ok"] = bool(
-            check["finite"] and check["lu_status"] == 0
+            check["finite"] and check["lu_status"] == 0 and check["lu_known_solution_error"] <= 1e-9
             and check["max_abs_diff_M_F_vs_lambdify"] <= 1e-10 * max(scale, 1.0)
             and check["max_abs_diff_udot_vs_numpy_solve"] <= 1e-9 * max(check["max_abs_udot"], 1.0))
         if not check["ok"]:
@@ -237,7 +240,7 @@ def main():
         }
         log(f"{solver}: C matches lambdify (max diff {check['max_abs_diff_M_F_vs_lambdify']:.1e}); "
             f"M+F {result['mf_ns']['median']:.0f} ns, M+F+LU {result['mf_lu_ns']['median']:.0f} ns")
-        return result, udot_ref
+        return result
 
     # LU's M and F at the exact state, for the record.
     lu_num = sm.lambdify((q_all, u_all, w.r, w.p), [derived["LU"].kane.mass_matrix, derived["LU"].kane.forcing])
@@ -245,10 +248,18 @@ def main():
         lu_nan = int(sum(np.isnan(np.array(x, dtype=float)).sum() for x in lu_num(q, u, r, p)))
     sympy_figures["LU"]["nan_entries_of_M_F_at_the_state"] = lu_nan
     log(f"LU: {lu_nan} of the {M.shape[0] * (M.shape[0] + 1)} entries of M and F are NaN at the state")
-    c_cramer, udot_ref = c_peer("CRAMER", q, u)
+    c_cramer = c_peer("CRAMER", q, u)
     nudge = 1e-12
-    c_lu, _ = c_peer("LU", *upright(4.0, nudge=nudge))
+    q_nudged, u_nudged = upright(4.0, nudge=nudge)
+    c_lu = c_peer("LU", q_nudged, u_nudged)
     c_lu["nudge"] = {"q3 q4 q7": nudge}
+    # The nudged state is as steady as the exact one, so u' there should be about zero: LU's is not
+    # (its M and F reach 1/nudge and cancel), CRAMER's is.
+    cramer_num = sm.lambdify((q_all, u_all, w.r, w.p), [M, F], cse=True)
+    m_n, f_n = (np.array(v, dtype=float) for v in cramer_num(q_nudged, u_nudged, r, p))
+    c_lu["max_abs_udot_nudged"] = {"LU": float(np.abs(c_lu["udot"]).max()),
+                                   "CRAMER": float(np.abs(np.linalg.solve(m_n, f_n.ravel())).max())}
+    log(f"max |u'| at the nudged (steady) state: {c_lu['max_abs_udot_nudged']}")
 
     # PyDy's Cython right-hand side, as pydy.system.System sets it up for KanesMethod: the minimal
     # mass-matrix form M(q) u' = F(q, u, r), q' = G(q, u) with KanesMethod's mass_matrix and forcing
@@ -268,11 +279,20 @@ def main():
     def to_x(q, u):
         return np.ascontiguousarray(np.r_[q[q_order], u[u_order]])
 
+    # Check it at the state (where u' = 0: steady upright motion) and where u' is not zero, the
+    # simulation's start, against numpy's solve of SymPy's lambdified M and F.
+    mf_num = sm.lambdify((q_all, u_all, w.r, w.p), [M, F], cse=True)
+    q0, u0 = upright(5.0, roll_rate=0.5)
+    rhs_check = {}
+    for label, (qc, uc) in [("state", (q, u)), ("simulation_start", (q0, u0))]:
+        m_ref, f_ref = (np.array(v, dtype=float) for v in mf_num(qc, uc, r, p))
+        udot = np.linalg.solve(m_ref, f_ref.ravel())  # in KanesMethod's speed order, as xdot[8:]
+        xdot = rhs(to_x(qc, uc), 0.0, r, p)
+        diff = float(np.abs(xdot[8:] - udot).max())
+        rhs_check[label] = {"max_abs_diff_udot": diff, "max_abs_udot": float(np.abs(udot).max())}
+        if not (np.isfinite(xdot).all() and diff <= 1e-9 * max(np.abs(udot).max(), 1.0)):
+            sys.exit(f"peers: PyDy's Cython right-hand side disagrees with numpy's solve by {diff} at the {label}")
     x = to_x(q, u)
-    xdot = rhs(x, 0.0, r, p)
-    rhs_diff = float(np.abs(xdot[8:] - udot_ref).max())
-    if not (np.isfinite(xdot).all() and rhs_diff <= 1e-9 * max(np.abs(udot_ref).max(), 1.0)):
-        sys.exit(f"peers: PyDy's Cython right-hand side disagrees with the C solve by {rhs_diff}")
     timer = timeit.Timer("rhs(x, 0.0, r, p)", globals={"rhs": rhs, "x": x, "r": r, "p": p})
     calls, _ = timer.autorange()
     calls = max(calls, int(calls * 0.2 / max(timer.timeit(calls), 1e-9)))
@@ -280,7 +300,6 @@ def main():
     log(f"Cython rhs built in {cython_codegen:.1f} s; one call {spread(rhs_ns)['median']:.0f} ns")
 
     log("solve_ivp RK45, 10 s at 5 m/s from u4 = 0.5 rad/s")
-    q0, u0 = upright(5.0, roll_rate=0.5)
     x0 = to_x(q0, u0)
     runs, sol = [], None
     for _ in range(5):
@@ -325,6 +344,7 @@ def main():
         "c_lu_nudged": c_lu,
         "cython_codegen_s": cython_codegen,
         "cython_rhs_one_call_ns": spread(rhs_ns),
+        "cython_rhs_check": rhs_check,
         "cython_rhs_calls_per_repetition": calls,
         "simulation": simulation,
         "script_s": time.perf_counter() - started,

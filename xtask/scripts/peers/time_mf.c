@@ -6,7 +6,8 @@
  * The generated code is a separate translation unit, so the compiler cannot hoist or drop calls.
  *
  * Prints one JSON object: ns per call of M+F and of M+F followed by a dense LU solve with partial
- * pivoting, for every repetition, and M, F and the solved accelerations at the state for checking. */
+ * pivoting, for every repetition, and M, F and the solved accelerations at the state for checking,
+ * with the error of the solve of a system whose solution is known. */
 #include <math.h>
 #include <stdio.h>
 #include <time.h>
@@ -103,8 +104,21 @@ int main(void) {
     evaluate(Q, U, R, P, mass, forcing);
     print_array("M", mass, NU * NU, ",");
     print_array("F", forcing, NU, ",");
-    int status = lu_solve(NU, mass, forcing);
+    /* The solve of M x = M [1 2 .. NU]^T, a check of lu_solve where u' = 0 makes the first trivial. */
+    double known[NU], rhs[NU], m_copy[NU * NU];
+    for (int i = 0; i < NU; i++) {
+        rhs[i] = 0.0;
+        for (int j = 0; j < NU; j++) rhs[i] += mass[i * NU + j] * (double)(j + 1);
+    }
+    for (int i = 0; i < NU * NU; i++) m_copy[i] = mass[i];
+    int status = lu_solve(NU, mass, forcing) | lu_solve(NU, m_copy, rhs);
+    double error = 0.0;
+    for (int i = 0; i < NU; i++) {
+        known[i] = fabs(rhs[i] - (double)(i + 1));
+        if (known[i] > error) error = known[i];
+    }
     printf("  \"lu_status\": %d,\n", status);
+    printf("  \"lu_known_solution_error\": %.3e,\n", error);
     print_array("udot", forcing, NU, "");
     printf("}\n");
     return 0;
