@@ -1,0 +1,123 @@
+//! The yeadon package's own regression numbers (yeadon/tests/test_human.py at
+//! chrisdembia/yeadon@9740437) on its sample subject male1, reproduced with
+//! [`Emulation::Yeadon15`], and what this crate's exact model gives instead.
+#![allow(clippy::excessive_precision)] // the package's numbers, digit for digit as published
+
+use nalgebra::{Matrix3, Vector3};
+use yeadon::{Configuration, DensitySet, Emulation, Human, Measurements, Options};
+
+fn male1() -> Measurements {
+    Measurements::parse(include_str!("data/male1.txt"), "male1.txt").unwrap()
+}
+
+fn human(density: DensitySet, emulation: Emulation, cfg: &Configuration) -> Human {
+    Human::new(&male1(), cfg, &Options { density, symmetric: true, emulation }).unwrap()
+}
+
+/// Mass, mass centre and inertia (about the mass centre, Yeadon frame) within `tol` (absolute).
+fn check(h: &Human, mass: f64, center: [f64; 3], inertia: [[f64; 3]; 3], tol: f64) {
+    assert!((h.mass() - mass).abs() <= tol, "mass {} vs {mass}", h.mass());
+    let c = h.center_of_mass() - Vector3::from(center);
+    assert!(c.abs().max() <= tol, "center {:?} vs {center:?}", h.center_of_mass());
+    let want = Matrix3::from_row_slice(&inertia.concat());
+    let d = h.inertia() - want;
+    assert!(d.abs().max() <= tol, "inertia {} vs {want}", h.inertia());
+}
+
+fn diagonal(x: f64, y: f64, z: f64) -> [[f64; 3]; 3] {
+    [[x, 0.0, 0.0], [0.0, y, 0.0], [0.0, 0.0, z]]
+}
+
+#[test]
+fn male1_dempster_zero_configuration() {
+    let h = human(DensitySet::Dempster, Emulation::Yeadon15, &Configuration::zero());
+    check(
+        &h,
+        58.200488588422544,
+        [0.0, 0.0, 0.0119967938],
+        diagonal(9.63093850, 9.99497872, 0.545117742),
+        1e-8,
+    );
+}
+
+#[test]
+fn male1_chandler_and_clauser() {
+    let h = human(DensitySet::Chandler, Emulation::Yeadon15, &Configuration::zero());
+    check(
+        &h,
+        54.639701113740323,
+        [0.0, 0.0, 2.08057425e-03],
+        diagonal(9.26910316, 9.61346162, 0.512454528),
+        1e-8,
+    );
+    let h = human(DensitySet::Clauser, Emulation::Yeadon15, &Configuration::zero());
+    check(
+        &h,
+        59.061501074879487,
+        [0.0, 0.0, 0.0176605046],
+        diagonal(9.6382444, 10.002298, 0.550455953),
+        1e-7,
+    );
+}
+
+/// yeadon/tests/test_human.py `test_crazy_CFG_regression`: all 21 angles nonzero.
+fn crazy() -> Configuration {
+    let pi = std::f64::consts::PI;
+    let mut cfg = Configuration::zero();
+    for (name, fraction) in [
+        ("somersault", 0.20),
+        ("tilt", 0.10),
+        ("twist", 0.30),
+        ("PTsagittalFlexion", 0.35),
+        ("PTbending", -0.18),
+        ("TCspinalTorsion", -0.08),
+        ("TCsagittalSpinalFlexion", 0.13),
+        ("CA1extension", -0.42),
+        ("CA1adduction", 0.19),
+        ("CA1rotation", 0.38),
+        ("CB1extension", -0.13),
+        ("CB1abduction", 0.32),
+        ("CB1rotation", 0.48),
+        ("A1A2extension", -0.45),
+        ("B1B2extension", -0.31),
+        ("PJ1extension", 0.26),
+        ("PJ1adduction", 0.37),
+        ("PK1extension", -0.21),
+        ("PK1abduction", 0.29),
+        ("J1J2flexion", 0.23),
+        ("K1K2flexion", 0.41),
+    ] {
+        cfg.set(name, fraction * pi).unwrap();
+    }
+    cfg
+}
+
+const CRAZY_CENTER: [f64; 3] = [-0.04602766, -0.17716871, -0.05332974];
+const CRAZY_INERTIA: [[f64; 3]; 3] = [
+    [2.89276755, 0.43049026, -0.80508996],
+    [0.43049026, 4.37335248, 0.17229662],
+    [-0.80508996, 0.17229662, 4.13153827],
+];
+
+#[test]
+fn male1_in_a_configuration_with_every_angle_nonzero() {
+    let h = human(DensitySet::Dempster, Emulation::Yeadon15, &crazy());
+    check(&h, 58.2004885884, CRAZY_CENTER, CRAZY_INERTIA, 1e-8);
+}
+
+/// This crate's exact model on the same subject: mass and the axial moment agree with the package;
+/// the mass centre and the transverse moments differ by the package's mirrored cone mass centres
+/// and its x-moment term (see `Emulation`).
+#[test]
+fn male1_exact_model_differs_where_the_package_slips() {
+    let h = human(DensitySet::Dempster, Emulation::None, &Configuration::zero());
+    check(
+        &h,
+        58.200488588422544,
+        [0.0, 0.0, 0.017041100839],
+        diagonal(9.460449042080, 9.809604041474, 0.545117742),
+        1e-8,
+    );
+    let package = human(DensitySet::Dempster, Emulation::Yeadon15, &Configuration::zero());
+    assert!((h.center_of_mass().z - package.center_of_mass().z - 0.005044307).abs() < 1e-8);
+}
