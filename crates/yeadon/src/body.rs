@@ -25,12 +25,53 @@ pub enum Emulation {
     /// `t = 0.6 w(Ls4)/2 - r`; the published x-moment term; a solid whose origin-end stadium is a
     /// circle lofted as a cone.
     Yeadon095,
+    /// yeadon 1.0 (2013, before 1.1): the published x-moment term and the mirrored mass centres of
+    /// circle-to-circle solids (below), inertias rotated correctly.
+    Yeadon10,
     /// yeadon 1.1-1.5 (2014 on): the published x-moment term; the mass centre of every
     /// circle-to-circle solid mirrored about its mid-height; and every solid's and segment's inertia
     /// rotated into the Yeadon frame as `R^T I R` (yeadon 1.1 changed `rotate_inertia` and its
     /// callers kept passing `v_yeadon = R v_segment` matrices), which is wrong unless a segment's
     /// rotation is a half turn or its inertia is axisymmetric about the rotation axis.
     Yeadon15,
+    /// Any combination of the slips, to see what each one does.
+    Custom(Quirks),
+}
+
+/// The yeadon package's departures from the exact model, one by one.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Quirks {
+    /// Acromion stadium `r = 0.6 r(Ls4)`, `t = 0.6 w(Ls4)/2 - r` (yeadon 0.8-0.95) instead of
+    /// `r = 0.57 r(Ls4)`, `t = w(Ls4)/2 - r`.
+    pub acromion_06: bool,
+    /// Solid arithmetic: see [`Arithmetic`].
+    pub arithmetic: Arithmetic,
+    /// Solid and segment inertias rotated into the Yeadon frame as `R^T I R` (yeadon 1.1-1.5).
+    pub transposed_rotation: bool,
+}
+
+impl Emulation {
+    /// The slips this emulation reproduces.
+    pub fn quirks(self) -> Quirks {
+        let published = |cone_from_circle, mirrored_cone_center| Arithmetic {
+            yeadon_x_moment: true,
+            cone_from_circle,
+            mirrored_cone_center,
+        };
+        match self {
+            Emulation::None => Quirks::default(),
+            Emulation::Yeadon095 => {
+                Quirks { acromion_06: true, arithmetic: published(true, false), transposed_rotation: false }
+            }
+            Emulation::Yeadon10 => {
+                Quirks { acromion_06: false, arithmetic: published(false, true), transposed_rotation: false }
+            }
+            Emulation::Yeadon15 => {
+                Quirks { acromion_06: false, arithmetic: published(false, true), transposed_rotation: true }
+            }
+            Emulation::Custom(q) => q,
+        }
+    }
 }
 
 /// How to build a body.
@@ -47,21 +88,6 @@ pub struct Options {
 impl Default for Options {
     fn default() -> Self {
         Options { density: DensitySet::Dempster, symmetric: true, emulation: Emulation::None }
-    }
-}
-
-impl Options {
-    /// The solid arithmetic this emulation uses.
-    fn arithmetic(&self) -> Arithmetic {
-        match self.emulation {
-            Emulation::None => Arithmetic::default(),
-            Emulation::Yeadon095 => {
-                Arithmetic { yeadon_x_moment: true, cone_from_circle: true, mirrored_cone_center: false }
-            }
-            Emulation::Yeadon15 => {
-                Arithmetic { yeadon_x_moment: true, cone_from_circle: false, mirrored_cone_center: true }
-            }
-        }
     }
 }
 
@@ -294,7 +320,7 @@ impl Body {
         let measurements = if options.symmetric { measurements.averaged() } else { measurements.clone() };
         let mut b = Builder {
             m: &measurements,
-            arithmetic: options.arithmetic(),
+            arithmetic: options.emulation.quirks().arithmetic,
             density: options.density,
             warnings: Vec::new(),
         };
@@ -306,15 +332,12 @@ impl Body {
         let ls2 = b.stadium("Ls2: lowest front rib", "Ls2p", "Ls2w")?;
         let ls3 = b.stadium("Ls3: nipple", "Ls3p", "Ls3w")?;
         let ls4 = b.stadium_dw("Ls4: shoulder joint centre", "Ls4d", "Ls4w")?;
-        let acromion = match options.emulation {
-            Emulation::Yeadon095 => {
-                let radius = 0.6 * ls4.radius;
-                Stadium::new(0.6 * ls4.width() / 2.0 - radius, radius)
-            }
-            _ => {
-                let radius = 0.57 * ls4.radius;
-                Stadium::new(ls4.width() / 2.0 - radius, radius)
-            }
+        let acromion = if options.emulation.quirks().acromion_06 {
+            let radius = 0.6 * ls4.radius;
+            Stadium::new(0.6 * ls4.width() / 2.0 - radius, radius)
+        } else {
+            let radius = 0.57 * ls4.radius;
+            Stadium::new(ls4.width() / 2.0 - radius, radius)
         };
         let (neck, nose, ear) = (b.circle("Ls5p"), b.circle("Ls6p"), b.circle("Ls7p"));
         let h = [

@@ -229,6 +229,14 @@ impl Configuration {
         Ok(())
     }
 
+    /// Sets angle `name` without checking its range (for a solver's intermediate iterates); unknown
+    /// names are ignored.
+    pub fn set_unchecked(&mut self, name: &str, value: f64) {
+        if let Some(i) = index_of(name) {
+            self.angles[i] = value;
+        }
+    }
+
     /// The angles in [`ANGLE_NAMES`] order.
     pub fn iter(&self) -> impl Iterator<Item = (&'static str, f64)> + '_ {
         ANGLE_NAMES.iter().copied().zip(self.angles.iter().copied())

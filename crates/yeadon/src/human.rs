@@ -5,7 +5,7 @@ use std::path::Path;
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::body::{Body, Emulation, Options, Warning};
+use crate::body::{Body, Options, Warning};
 use crate::configuration::Configuration;
 use crate::error::YeadonError;
 use crate::inertia::MassProperties;
@@ -52,7 +52,7 @@ impl Human {
     /// Poses an already built body.
     pub fn posed(body: Body, configuration: Configuration) -> Human {
         let pose = Pose::new(&body, &configuration);
-        let transposed = body.options().emulation == Emulation::Yeadon15;
+        let transposed = body.options().emulation.quirks().transposed_rotation;
         let to_yeadon = |local: &MassProperties, origin: &Vector3<f64>, r: &Matrix3<f64>| {
             let mut global = local.transformed(r, origin);
             if transposed {

@@ -35,7 +35,7 @@ pub mod solid;
 pub mod stadium;
 mod text;
 
-pub use body::{Body, Emulation, Options, Warning};
+pub use body::{Body, Emulation, Options, Quirks, Warning};
 pub use configuration::{Configuration, ANGLE_NAMES};
 pub use density::{DensitySet, Group};
 pub use error::{Problem, YeadonError};
@@ -44,6 +44,6 @@ pub use inertia::{euler_123, MassProperties};
 pub use measurements::{Measurements, MEASUREMENT_NAMES};
 pub use pose::Pose;
 pub use segment::{Landmark, Segment, SegmentId, Side};
-pub use solid::{Shape, Solid};
+pub use solid::{Arithmetic, Shape, Solid};
 pub use stadium::{Alignment, Stadium};
 pub use text::Separator;

@@ -121,3 +121,24 @@ fn male1_exact_model_differs_where_the_package_slips() {
     let package = human(DensitySet::Dempster, Emulation::Yeadon15, &Configuration::zero());
     assert!((h.center_of_mass().z - package.center_of_mass().z - 0.005044307).abs() < 1e-8);
 }
+
+#[test]
+fn the_emulations_are_their_quirks() {
+    for e in [Emulation::Yeadon095, Emulation::Yeadon10, Emulation::Yeadon15] {
+        let a = human(DensitySet::Dempster, e, &crazy());
+        let b = human(DensitySet::Dempster, Emulation::Custom(e.quirks()), &crazy());
+        assert_eq!((a.mass(), a.center_of_mass(), a.inertia()), (b.mass(), b.center_of_mass(), b.inertia()));
+    }
+    // yeadon 1.0 differs from 1.5 only in the rotation, which a zero configuration does not see.
+    let (a, b) = (
+        human(DensitySet::Dempster, Emulation::Yeadon10, &Configuration::zero()),
+        human(DensitySet::Dempster, Emulation::Yeadon15, &Configuration::zero()),
+    );
+    assert_eq!(a.inertia(), b.inertia());
+    let (a, b) = (
+        human(DensitySet::Dempster, Emulation::Yeadon10, &crazy()),
+        human(DensitySet::Dempster, Emulation::Yeadon15, &crazy()),
+    );
+    assert_eq!(a.center_of_mass(), b.center_of_mass());
+    assert!((a.inertia() - b.inertia()).abs().max() > 1e-2);
+}
