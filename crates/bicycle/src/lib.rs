@@ -11,6 +11,7 @@ pub mod modes;
 pub mod params;
 pub mod plot;
 pub mod response;
+pub mod rider;
 pub mod simulate;
 pub mod system;
 

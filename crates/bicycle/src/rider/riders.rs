@@ -1,0 +1,110 @@
+//! Riders: a Yeadon body (measurements and options) with the configuration file that gives its
+//! hunch (somersault) on a bicycle. The built-in riders are those of BicycleParameters.
+
+use std::path::Path;
+
+use yeadon::{Configuration, Measurements, Options};
+
+use super::error::RiderError;
+
+/// The built-in riders.
+pub const BUILTIN_RIDERS: [&str; 3] = ["jason", "charlie", "child"];
+
+/// A rider: body measurements, the configuration whose torso angles (somersault = hunch) are kept
+/// when seated, and how to build the body.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rider {
+    /// Name used in messages, e.g. `jason`.
+    pub name: String,
+    /// The 95 Yeadon measurements and the total mass.
+    pub measurements: Measurements,
+    /// The configuration file's angles; seating keeps its somersault, tilt, twist and spine angles
+    /// and solves the arm and leg angles.
+    pub configuration: Configuration,
+    /// Density set, symmetry and emulation of the yeadon package.
+    pub options: Options,
+}
+
+impl Rider {
+    /// A built-in rider with its default configuration: `jason` (hunched for `rigid`), `charlie`
+    /// (`rigidcl`), `child` (`gyro`).
+    pub fn builtin(name: &str) -> Result<Rider, RiderError> {
+        let (meas, meas_file, cfg, cfg_file) = match name {
+            "jason" => (
+                include_str!("../../data/riders/JasonYeadonMeas.txt"),
+                "JasonYeadonMeas.txt",
+                include_str!("../../data/riders/JasonRigidYeadonCFG.txt"),
+                "JasonRigidYeadonCFG.txt",
+            ),
+            "charlie" => (
+                include_str!("../../data/riders/CharlieYeadonMeas.txt"),
+                "CharlieYeadonMeas.txt",
+                include_str!("../../data/riders/CharlieRigidclYeadonCFG.txt"),
+                "CharlieRigidclYeadonCFG.txt",
+            ),
+            "child" => (
+                include_str!("../../data/riders/ChildYeadonMeas.txt"),
+                "ChildYeadonMeas.txt",
+                include_str!("../../data/riders/ChildGyroYeadonCFG.txt"),
+                "ChildGyroYeadonCFG.txt",
+            ),
+            _ => {
+                return Err(RiderError::UnknownRider {
+                    name: name.to_string(),
+                    known: BUILTIN_RIDERS.join(", "),
+                })
+            }
+        };
+        Rider::from_text(name, meas, meas_file, cfg, cfg_file)
+    }
+
+    /// Jason's configuration for the Browser bicycle (`JasonBrowserYeadonCFG.txt`, hunch 0.175 rad).
+    pub fn jason_on_browser() -> Result<Rider, RiderError> {
+        let cfg = include_str!("../../data/riders/JasonBrowserYeadonCFG.txt");
+        Ok(Rider::builtin("jason")?
+            .with_configuration(Configuration::parse(cfg, "JasonBrowserYeadonCFG.txt")?))
+    }
+
+    /// A rider from the text of a measurement file and a configuration file; the names are used in
+    /// errors.
+    pub fn from_text(
+        name: &str,
+        measurements: &str,
+        measurements_file: &str,
+        configuration: &str,
+        configuration_file: &str,
+    ) -> Result<Rider, RiderError> {
+        Ok(Rider {
+            name: name.to_string(),
+            measurements: Measurements::parse(measurements, measurements_file)?,
+            configuration: Configuration::parse(configuration, configuration_file)?,
+            options: Options::default(),
+        })
+    }
+
+    /// A rider from a measurement file and a configuration file, named after the measurement file.
+    pub fn from_files(
+        measurements: impl AsRef<Path>,
+        configuration: impl AsRef<Path>,
+    ) -> Result<Rider, RiderError> {
+        let path = measurements.as_ref();
+        let name =
+            path.file_stem().map_or_else(|| path.display().to_string(), |s| s.to_string_lossy().into_owned());
+        Ok(Rider {
+            name,
+            measurements: Measurements::from_file(path)?,
+            configuration: Configuration::from_file(configuration)?,
+            options: Options::default(),
+        })
+    }
+
+    /// The same rider with other body options (density set, symmetry, emulation).
+    pub fn with_options(self, options: Options) -> Rider {
+        Rider { options, ..self }
+    }
+
+    /// The same rider with another configuration (another hunch).
+    pub fn with_configuration(self, configuration: Configuration) -> Rider {
+        Rider { configuration, ..self }
+    }
+}
