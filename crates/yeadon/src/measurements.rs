@@ -188,10 +188,6 @@ impl Measurements {
             if let Some(partner) = mirror_name(name) {
                 let j = index_of(&partner).expect("every limb measurement has a partner");
                 out.values[i] = 0.5 * (self.values[i] + self.values[j]);
-                // A left value and its right partner are sums in a different order; keep them equal.
-                if i > j {
-                    out.values[i] = out.values[j];
-                }
             }
         }
         out

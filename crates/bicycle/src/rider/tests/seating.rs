@@ -166,3 +166,21 @@ fn a_bicycle_too_big_for_the_rider_is_one_sentence() {
         .to_string()
         .contains("do not meet"));
 }
+
+#[test]
+fn riders_from_files_are_the_builtins() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/riders");
+    let jason =
+        Rider::from_files(dir.join("JasonYeadonMeas.txt"), dir.join("JasonRigidYeadonCFG.txt")).unwrap();
+    assert_eq!(jason.name, "JasonYeadonMeas");
+    let builtin = Rider::builtin("jason").unwrap();
+    assert_eq!((&jason.configuration, jason.measurements.total_mass), (&builtin.configuration, Some(83.5)));
+    assert_eq!(
+        jason.measurements.iter().collect::<Vec<_>>(),
+        builtin.measurements.iter().collect::<Vec<_>>()
+    );
+    let err = Rider::from_files(dir.join("NoSuch.txt"), dir.join("JasonRigidYeadonCFG.txt"))
+        .unwrap_err()
+        .to_string();
+    assert!(err.starts_with("cannot read ") && err.contains("NoSuch.txt"), "{err}");
+}
