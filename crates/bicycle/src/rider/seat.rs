@@ -195,11 +195,16 @@ pub fn seat_with(rider: &Rider, bicycle: &BicycleGeometry, seating: &Seating) ->
         Solver { body: &body, contacts: &contacts, rider: &rider.name, bicycle: &bicycle.name, seating };
     let mut cfg = rider.configuration.clone();
     let mut warnings = Vec::new();
+    let cfg0 = cfg.clone();
+    let angle = |name| cfg0.get(name).expect("angle");
+    // A left-right symmetric body in a symmetric torso pose: the right side mirrors the left exactly
+    // (as BicycleParameters sets it); otherwise the right side is solved too.
     let mirror =
         body.measurements().iter().all(|(name, value)| match yeadon::measurements::mirror_name(name) {
             Some(other) => body.measurements().get(&other) == Some(value),
             None => true,
-        });
+        }) && ["tilt", "twist", "PTbending", "TCspinalTorsion"].iter().all(|n| angle(n) == 0.0)
+            && angle("PK1abduction") == -angle("PJ1adduction");
     for side in [Side::Left, Side::Right] {
         if side == Side::Right && mirror {
             for (right, left, sign) in MIRROR {

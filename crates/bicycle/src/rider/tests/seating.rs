@@ -184,3 +184,12 @@ fn riders_from_files_are_the_builtins() {
         .to_string();
     assert!(err.starts_with("cannot read ") && err.contains("NoSuch.txt"), "{err}");
 }
+
+#[test]
+fn a_tilted_rider_gets_each_side_solved() {
+    let mut jason = Rider::builtin("jason").unwrap();
+    jason.configuration.set("tilt", 0.05).unwrap();
+    let s = seat(&jason, &BicycleGeometry::builtin("rigid").unwrap()).unwrap();
+    check_contacts(&s);
+    assert!(s.rider.yB.abs() > 1e-4);
+}
