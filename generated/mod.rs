@@ -9,22 +9,28 @@ pub mod lateral;
 pub mod gyro;
 #[path = "lean.rs"]
 pub mod lean;
+#[path = "flexible_rider.rs"]
+pub mod flexible_rider;
 #[path = "gyro_lean.rs"]
 pub mod gyro_lean;
 #[path = "lateral_lean.rs"]
 pub mod lateral_lean;
 #[path = "lateral_gyro.rs"]
 pub mod lateral_gyro;
+#[path = "lateral_flexible_rider.rs"]
+pub mod lateral_flexible_rider;
 /// Every generated model, in catalogue order.
 pub fn catalogue() -> Vec<&'static dyn kane_runtime::Model> {
-    let models: [&'static dyn kane_runtime::Model; 7usize] = [
+    let models: [&'static dyn kane_runtime::Model; 9usize] = [
         &whipple::Whipple,
         &lateral::Lateral,
         &gyro::Gyro,
         &lean::Lean,
+        &flexible_rider::FlexibleRider,
         &gyro_lean::GyroLean,
         &lateral_lean::LateralLean,
         &lateral_gyro::LateralGyro,
+        &lateral_flexible_rider::LateralFlexibleRider,
     ];
     models.to_vec()
 }

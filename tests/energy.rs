@@ -23,6 +23,13 @@ fn leaning_rider_on_an_undamped_spring_conserves_energy() {
     check_energy("lean", "browser-jason-lean", &[("k9", 128.0)], &[], 2.0);
 }
 
+#[test]
+fn flexible_rider_with_the_dampers_off_conserves_energy() {
+    // The seat, lean and twist springs store their energy; the rider's static instability (see
+    // tests/flexible_rider.rs) only grows the motion over 1 s.
+    check_energy("flexible_rider", "delorenzo", &[("damping_factor", 0.0)], &[], 1.0);
+}
+
 /// Integrate the unforced model from its upright motion at 4.6 m/s with a 0.5 rad/s roll rate (and
 /// any extra initial speeds) and check energy and the holonomic constraint along the way.
 fn check_energy(name: &str, params: &str, overrides: &[(&str, f64)], speeds: &[(&str, f64)], t_end: f64) {

@@ -9,6 +9,7 @@
 //! file in `generated/`.
 #![warn(missing_docs)]
 
+pub mod flexible_rider;
 pub mod gyro;
 pub mod lateral;
 pub mod lean;
@@ -32,12 +33,22 @@ pub struct Component {
 }
 
 /// Every component.
-pub const COMPONENTS: [Component; 3] = [lateral::COMPONENT, gyro::COMPONENT, lean::COMPONENT];
+pub const COMPONENTS: [Component; 4] =
+    [lateral::COMPONENT, gyro::COMPONENT, lean::COMPONENT, flexible_rider::COMPONENT];
 
 /// The models that ship, by name: `whipple` alone, or components joined by `+` in the order they are
 /// added. Adding a combination is one line here and `cargo xtask generate`.
-pub const CATALOGUE: [&str; 7] =
-    ["whipple", "lateral", "gyro", "lean", "gyro+lean", "lateral+lean", "lateral+gyro"];
+pub const CATALOGUE: [&str; 9] = [
+    "whipple",
+    "lateral",
+    "gyro",
+    "lean",
+    "flexible_rider",
+    "gyro+lean",
+    "lateral+lean",
+    "lateral+gyro",
+    "lateral+flexible_rider",
+];
 
 /// What can be wrong with a model name.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]

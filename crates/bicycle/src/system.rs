@@ -98,27 +98,30 @@ fn parameter_vector(set: &ParameterSet, info: &ModelInfo) -> Result<Vec<f64>, Bi
 const PITCH_TOLERANCE: f64 = 1e-9;
 
 /// Parameters a set may leave out because the bicycle determines them, computed where missing:
-/// the leaning rider's `lam` is the bicycle's nominal pitch (and, where given, must equal it), and a
+/// a rider component's `lam` is the bicycle's nominal pitch (and, where given, must equal it), and a
 /// lateral-force point given in the benchmark frame (`xcl`, `zcl`) gives the lateral component's
 /// `d4`, `d5` (the conversion of `benchmark_to_moore`, with the nominal pitch as the steer axis tilt).
 fn derive_missing(set: &mut ParameterSet, info: &ModelInfo) -> Result<(), BicycleError> {
     let keys: Vec<String> = (0..info.np()).map(|i| key(info, i)).collect();
     let wants = |k: &str| keys.iter().any(|x| x == k);
     let lateral_point = (set.get("lateral.xcl"), set.get("lateral.zcl"));
-    let needs_pitch = wants("lean.lam") || (wants("lateral.d4") && !set.contains("lateral.d4"));
+    // A rider component's `lam` (the leaning and the flexible rider's) is the nominal pitch.
+    let pitches: Vec<(usize, &String)> =
+        keys.iter().enumerate().filter(|(_, k)| k.ends_with(".lam")).collect();
+    let needs_pitch = !pitches.is_empty() || (wants("lateral.d4") && !set.contains("lateral.d4"));
     if !needs_pitch {
         return Ok(());
     }
     let pitch = nominal_pitch(set, info)?;
-    if wants("lean.lam") {
-        match set.get("lean.lam") {
-            None => set.set("lean.lam", pitch),
+    for (i, k) in pitches {
+        match set.get(k) {
+            None => set.set(k, pitch),
             Some(lam) if (lam - pitch).abs() > PITCH_TOLERANCE => {
                 return Err(BicycleError::Inconsistent {
-                    name: "lam".to_string(),
+                    name: info.parameters[i].name.to_string(),
                     value: lam,
                     expected: pitch,
-                    why: "the leaning rider's lam is the bicycle's nominal pitch (leave it out to have it computed)",
+                    why: "a rider's lam is the bicycle's nominal pitch (leave it out to have it computed)",
                 });
             }
             Some(_) => {}

@@ -7,7 +7,7 @@ use super::moore_toml::{parse_moore_toml, TomlContext};
 use super::set::ParameterSet;
 
 /// The built-in sets: name and TOML text.
-const BUILTINS: [(&str, &str); 8] = [
+const BUILTINS: [(&str, &str); 9] = [
     ("benchmark", include_str!("../../data/params/benchmark.toml")),
     ("rigid-jason", include_str!("../../data/params/rigid-jason.toml")),
     ("gyrobike", include_str!("../../data/params/gyrobike.toml")),
@@ -16,6 +16,7 @@ const BUILTINS: [(&str, &str); 8] = [
     ("gyrobike-frame", include_str!("../../data/params/gyrobike-frame.toml")),
     ("gyrobike-flywheel", include_str!("../../data/params/gyrobike-flywheel.toml")),
     ("lateral-1m", include_str!("../../data/params/lateral-1m.toml")),
+    ("delorenzo", include_str!("../../data/params/delorenzo.toml")),
 ];
 
 /// Names of the built-in sets, as `--params` takes them.
@@ -74,7 +75,8 @@ mod tests {
         for name in BUILTIN_NAMES {
             let set = builtin(name).unwrap();
             assert_eq!(set.name, name);
-            assert!(set.source.contains('@'), "{name} names a repository and commit");
+            let cited = set.source.contains('@') || set.source.contains("records no commit");
+            assert!(cited, "{name} names a repository and commit, or says none is recorded");
             assert!(set.iter().all(|(_, v)| v.is_finite()));
         }
         assert_eq!(builtin("Benchmark"), None);
