@@ -95,6 +95,7 @@ pub fn derive(model: &str) -> Result<ModelDescription, ModelError> {
     let parts = components(model)?;
     let mechanics = |source| ModelError::Mechanics { model: model.to_string(), source };
     let mut bike = Bicycle::new().map_err(mechanics)?;
+    bike.system.qualify(&shared_parameters(&parts).map_err(mechanics)?);
     for part in &parts {
         bike.system.begin_component(part.name);
         (part.add)(&mut bike).map_err(mechanics)?;
@@ -110,6 +111,29 @@ pub fn derive(model: &str) -> Result<ModelDescription, ModelError> {
         )
     };
     bike.system.describe(model, &doc, &source).map_err(mechanics)
+}
+
+/// The parameter names more than one of `parts` declares, found by adding each alone to a bicycle
+/// (in a scratch arena, so the model's own symbols are untouched).
+fn shared_parameters(parts: &[Component]) -> Result<Vec<String>, MechanicsError> {
+    let mut seen: Vec<String> = Vec::new();
+    let mut shared: Vec<String> = Vec::new();
+    for part in parts {
+        let names = kane::with_new_arena(|| -> Result<Vec<String>, MechanicsError> {
+            let mut bike = Bicycle::new()?;
+            bike.system.begin_component(part.name);
+            (part.add)(&mut bike)?;
+            Ok(bike.system.parameters_of(part.name))
+        })?;
+        for name in names {
+            if seen.contains(&name) && !shared.contains(&name) {
+                shared.push(name);
+            } else {
+                seen.push(name);
+            }
+        }
+    }
+    Ok(shared)
 }
 
 /// The generated Rust source of a model, derived in a fresh arena so the bytes depend only on the

@@ -205,17 +205,6 @@ impl Arena {
         s
     }
 
-    /// Give a constant symbol a new, unused name (for qualifying a parameter name that two
-    /// components of a model declare). Expressions keep their ids; only printing changes.
-    pub(crate) fn rename_constant(&mut self, s: Symbol, name: &str) {
-        let data = &self.symbols[s.0 as usize];
-        assert!(data.kind == SymbolKind::Constant, "only constant symbols are renamed");
-        assert!(!self.symbol_index.contains_key(name), "symbol `{name}` already exists");
-        let old = std::mem::replace(&mut self.symbols[s.0 as usize].name, name.to_string());
-        self.symbol_index.remove(&old);
-        self.symbol_index.insert(name.to_string(), s);
-    }
-
     /// The time derivative of a dynamic symbol (created on first use), or `None` for a constant.
     pub(crate) fn derivative_symbol(&mut self, s: Symbol) -> Option<Symbol> {
         let data = &self.symbols[s.0 as usize];

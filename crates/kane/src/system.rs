@@ -4,12 +4,13 @@
 //! model with Kane's method.
 //!
 //! A model is built from components: a base (the Whipple bicycle) and extensions, each declaring its
-//! own variables after [`System::begin_component`]. Names must be unique, with one exception: when two
-//! extensions declare a parameter of the same name (the flywheel's and the upper body's `mg`), both are
-//! qualified by their component (`mg_gyro`, `mg_lean`), while each keeps its component-local name for
-//! parameter sets. An extension looks up the base's parameters with [`System::parameter`].
+//! own variables after [`System::begin_component`]. Names must be unique, with one exception: a
+//! parameter name that two extensions both declare (the flywheel's and the upper body's `mg`) is
+//! declared shared with [`System::qualify`] first, and then each extension's is named after its
+//! component (`mg_gyro`, `mg_lean`), while keeping its component-local name for parameter sets. An
+//! extension looks up the base's parameters with [`System::parameter`].
 
-use crate::arena::{self, Expr};
+use crate::arena::Expr;
 use crate::body::{Load, Particle, RigidBody};
 use crate::description::{ModelDescription, Output, Roles, Variable};
 use crate::element::Element;
@@ -41,6 +42,7 @@ pub struct System {
     frame: ReferenceFrame,
     origin: Point,
     components: Vec<String>,
+    qualified: Vec<String>,
     declared: Vec<Declared>,
     dependent: Vec<Expr>,
     bodies: Vec<RigidBody>,
@@ -71,6 +73,7 @@ impl System {
             frame,
             origin,
             components: vec![base.to_string()],
+            qualified: Vec::new(),
             declared: Vec::new(),
             dependent: Vec::new(),
             bodies: Vec::new(),
@@ -189,35 +192,44 @@ impl System {
         Ok(r)
     }
 
-    /// A constant parameter. A name another extension already declared is qualified for both (see
-    /// the module documentation); a name of the base's parameters, or of any other variable, is an
-    /// error.
+    /// Parameters of these names, which more than one extension declares, are named
+    /// `name_component` in every extension (the base's names are never shared).
+    pub fn qualify(&mut self, names: &[String]) {
+        self.qualified.extend(names.iter().cloned());
+    }
+
+    /// A constant parameter. In an extension, a name given to [`System::qualify`] becomes
+    /// `name_component`; a name another extension or the base already declared is an error.
     pub fn add_parameter(&mut self, name: &str, doc: &str, unit: &str) -> Result<Expr, MechanicsError> {
         let here = self.component().to_string();
         let base = self.components[0].clone();
-        let clash = self.declared.iter().position(|d| d.kind == Kind::Parameter && d.variable.local == name);
-        let mut model_name = name.to_string();
-        if let Some(i) = clash {
-            let other = self.declared[i].variable.component.clone();
-            if other == here {
-                return Err(MechanicsError::Duplicate { name: name.to_string(), first: other, second: here });
-            }
-            if other == base {
+        let in_extension = self.components.len() > 1;
+        let model_name = if in_extension && self.qualified.iter().any(|q| q == name) {
+            format!("{name}_{here}")
+        } else {
+            name.to_string()
+        };
+        if let Some(d) = self.declared.iter().find(|d| d.kind == Kind::Parameter && d.variable.local == name)
+        {
+            let other = d.variable.component.clone();
+            if other == base && in_extension {
                 return Err(MechanicsError::BaseParameter { component: here, name: name.to_string(), base });
             }
-            if self.declared[i].variable.name == name {
-                let qualified = format!("{name}_{other}");
-                self.check_new(&qualified)?;
-                let s = self.declared[i].expr.as_symbol().expect("parameters are symbols");
-                arena::with_mut(|a| a.rename_constant(s, &qualified));
-                self.declared[i].variable.name = qualified;
+            if model_name == name {
+                return Err(MechanicsError::Duplicate { name: name.to_string(), first: other, second: here });
             }
-            model_name = format!("{name}_{here}");
         }
         self.check_new(&model_name)?;
         let p = Expr::constant(&model_name);
         self.declare(p, Kind::Parameter, &model_name, name, doc, unit);
         Ok(p)
+    }
+
+    /// The local names of the parameters a component declared (`component` as given to
+    /// [`System::begin_component`]).
+    pub fn parameters_of(&self, component: &str) -> Vec<String> {
+        let of = |d: &&Declared| d.kind == Kind::Parameter && d.variable.component == component;
+        self.declared.iter().filter(of).map(|d| d.variable.local.clone()).collect()
     }
 
     /// A declared parameter by its model name, or by its local name in the base component.

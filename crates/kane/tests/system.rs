@@ -83,9 +83,10 @@ fn reactions_on_a_moving_body_cancel_in_the_whole() {
 }
 
 #[test]
-fn a_parameter_two_extensions_declare_is_qualified_in_both() {
+fn a_parameter_two_extensions_share_is_qualified_in_both() {
     kane::with_new_arena(|| {
         let (mut sys, _, _, _, _) = pendulum();
+        sys.qualify(&["k".to_string()]);
         sys.begin_component("spring");
         let k1 = sys.add_parameter("k", "spring stiffness", "N/m").unwrap();
         sys.begin_component("brake");
@@ -97,9 +98,11 @@ fn a_parameter_two_extensions_declare_is_qualified_in_both() {
         );
         assert_eq!(sys.parameter("k_spring").unwrap(), k1);
         assert_eq!(sys.parameter("m").unwrap(), Expr::constant("m"), "base parameters by their name");
-        // A third component reuses the qualified rule.
+        assert_eq!(sys.parameters_of("brake"), ["k", "kb"]);
+        // Not declared shared, a second `kb` is an error.
         sys.begin_component("motor");
-        assert_eq!(sys.add_parameter("k", "motor constant", "N m/A").unwrap().to_string(), "k_motor");
+        let err = sys.add_parameter("kb", "motor constant", "N m/A").unwrap_err();
+        assert_eq!(err.to_string(), "`kb` is declared twice (by component `brake` and by component `motor`)");
     })
 }
 
