@@ -36,6 +36,17 @@ pub enum BicycleError {
         /// Why.
         why: &'static str,
     },
+    /// A rider named in `--params` without a bicycle to seat it on.
+    #[error("rider `{rider}` needs a bicycle to sit on: write BICYCLE+RIDER (the bicycles are: {bicycles})")]
+    RiderWithoutBicycle {
+        /// The rider.
+        rider: String,
+        /// The built-in bicycles.
+        bicycles: String,
+    },
+    /// Seating a rider failed.
+    #[error(transparent)]
+    Rider(#[from] crate::rider::RiderError),
     /// No such model in the catalogue.
     #[error("there is no model `{name}` (the models are: {known})")]
     UnknownModel {

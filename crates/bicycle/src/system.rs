@@ -2,7 +2,8 @@
 
 use crate::error::BicycleError;
 use crate::models;
-use crate::params::{builtin, key, ParamError, ParameterSet, BUILTIN_NAMES};
+use crate::params::{benchmark_to_moore, builtin, key, ParamError, ParameterSet, BUILTIN_NAMES, CONVERSION};
+use crate::rider;
 use kane_runtime::{solve_configuration, Model, ModelInfo, Workspace};
 
 /// A generated model together with a parameter set filled in its order.
@@ -32,7 +33,7 @@ impl System {
             name: model.to_string(),
             known: models::catalogue().iter().map(|m| m.info().name).collect::<Vec<_>>().join(", "),
         })?;
-        let mut set = ParameterSet::load(params)?;
+        let mut set = load_parameters(params, Some(m.info()))?;
         set.normalize(m.info());
         set.apply_overrides(overrides, Some(m.info()))?;
         let p = parameter_vector(&set, m.info()).map_err(|e| match e {
@@ -83,6 +84,59 @@ impl System {
     pub fn role(&self, role: &'static str) -> Result<usize, BicycleError> {
         self.info().roles.coordinate(role).ok_or(BicycleError::NoRole { role })
     }
+}
+
+/// The parameter set `spec` names for a model (any model's Whipple bicycle when `None`): a built-in
+/// set or a file (see [`ParameterSet::load`]), a built-in bicycle's geometry (`rigid`), a built-in
+/// bicycle with a built-in rider seated on it (`rigid+jason`, see [`rider::seated_set`]), or parts of
+/// these joined by `+`, a later part winning where two overlap (`rigid+jason+lateral-1m`).
+pub fn load_parameters(spec: &str, model: Option<&ModelInfo>) -> Result<ParameterSet, BicycleError> {
+    let components: Vec<&str> = model.map_or_else(|| vec!["whipple"], |m| m.components.to_vec());
+    let is_bicycle = |p: &str| rider::BUILTIN_BICYCLES.contains(&p);
+    let is_rider = |p: &str| rider::BUILTIN_RIDERS.contains(&p);
+    if builtin(spec).is_some()
+        || (!spec.contains('+') && !is_bicycle(spec) && !is_rider(spec))
+        || std::path::Path::new(spec).exists()
+    {
+        return Ok(ParameterSet::load(spec)?);
+    }
+    let parts: Vec<&str> = spec.split('+').collect();
+    let mut sets = Vec::new();
+    let mut i = 0;
+    while i < parts.len() {
+        let part = parts[i];
+        if is_bicycle(part) && parts.get(i + 1).is_some_and(|r| is_rider(r)) {
+            sets.push(rider::seated_set(part, parts[i + 1], &components)?);
+            i += 2;
+            continue;
+        }
+        if is_bicycle(part) {
+            let bicycle = rider::BicycleGeometry::builtin(part)?;
+            let mut set = benchmark_to_moore(&bicycle.benchmark);
+            set.name = part.to_string();
+            set.source = format!(
+                "bicycle geometry {part} without a rider (crates/bicycle/data/bicycles); {CONVERSION}"
+            );
+            sets.push(set);
+        } else if is_rider(part) {
+            return Err(BicycleError::RiderWithoutBicycle {
+                rider: part.to_string(),
+                bicycles: rider::BUILTIN_BICYCLES.join(", "),
+            });
+        } else {
+            sets.push(ParameterSet::load(part)?);
+        }
+        i += 1;
+    }
+    if let [one] = sets.as_slice() {
+        return Ok(one.clone());
+    }
+    let source = sets.iter().map(|s| s.source.as_str()).collect::<Vec<_>>().join(" + ");
+    let mut set = ParameterSet::new(spec, source);
+    for part in &sets {
+        set.merge(part);
+    }
+    Ok(set)
 }
 
 /// The model's parameter vector from `set`, with the parameters the set may leave out derived from

@@ -59,6 +59,18 @@ impl Common {
     }
 }
 
+/// Yeadon's density sets.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+enum Densities {
+    /// Dempster (1955).
+    #[default]
+    Dempster,
+    /// Chandler et al. (1975).
+    Chandler,
+    /// Clauser et al. (1969).
+    Clauser,
+}
+
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum ResponseKind {
     /// Response to a unit impulse at t = 0.
@@ -223,6 +235,23 @@ enum Command {
         #[arg(long)]
         out: String,
     },
+    /// A rider's body from Yeadon's inertia model: whole body and segments, or seated on a bicycle.
+    Rider {
+        /// A built-in rider (jason, charlie, child) or a Yeadon measurement file.
+        rider: String,
+        /// A Yeadon configuration file (joint angles; its somersault is the hunch when seated).
+        #[arg(long, value_name = "FILE")]
+        cfg: Option<String>,
+        /// Segment densities.
+        #[arg(long, value_enum, default_value_t)]
+        densities: Densities,
+        /// Seat the rider on this built-in bicycle (rigid, rigidcl, gyro, browser).
+        #[arg(long, value_name = "BICYCLE")]
+        seat_on: Option<String>,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t)]
+        format: Format,
+    },
     /// Bifurcation, weave and capsize speeds.
     CriticalSpeeds {
         #[command(flatten)]
@@ -321,7 +350,10 @@ fn run(cli: Cli) -> Result<()> {
             }
         }
         Command::Params { set: source, model, toml, format } => {
-            let set = params::ParameterSet::load(&source)?;
+            let set = match &model {
+                Some(name) => System::new(name, &source, &[])?.set,
+                None => bicycle::system::load_parameters(&source, None)?,
+            };
             if toml {
                 let mut set = set;
                 if let Some(name) = &model {
@@ -504,6 +536,20 @@ fn run(cli: Cli) -> Result<()> {
                 output::line(&file);
             }
         }
+        Command::Rider { rider, cfg, densities, seat_on, format } => {
+            let density = match densities {
+                Densities::Dempster => yeadon::DensitySet::Dempster,
+                Densities::Chandler => yeadon::DensitySet::Chandler,
+                Densities::Clauser => yeadon::DensitySet::Clauser,
+            };
+            let rider = bicycle::rider::Rider::load(&rider, cfg.as_deref(), seat_on.as_deref())?;
+            let options = yeadon::Options { density, ..rider.options };
+            let rider = rider.with_options(options);
+            match seat_on {
+                None => print_body(&rider, format)?,
+                Some(bicycle) => print_seated(&rider, &bicycle, format)?,
+            }
+        }
         Command::CriticalSpeeds { common, max_speed } => {
             let system = common.system()?;
             let c = modes::critical_speeds(&system, max_speed)?;
@@ -519,6 +565,129 @@ fn run(cli: Cli) -> Result<()> {
             }
         }
     }
+    Ok(())
+}
+
+fn vector_json(v: &nalgebra::Vector3<f64>) -> Value {
+    json!([v.x, v.y, v.z])
+}
+
+fn matrix3_json(m: &nalgebra::Matrix3<f64>) -> Value {
+    json!((0..3).map(|i| (0..3).map(|j| m[(i, j)]).collect::<Vec<_>>()).collect::<Vec<_>>())
+}
+
+fn mass_json(p: &yeadon::MassProperties) -> Value {
+    json!({"mass": p.mass, "com": vector_json(&p.center), "inertia": matrix3_json(&p.inertia)})
+}
+
+/// Print a rider's body in its configuration: JSON `{"mass", "com", "inertia", "segments": {"P":
+/// {"mass", "com", "inertia"}, ...}}` in the Yeadon frame, or a table.
+fn print_body(rider: &bicycle::rider::Rider, format: Format) -> Result<()> {
+    let human = yeadon::Human::new(&rider.measurements, &rider.configuration, &rider.options)?;
+    for w in human.warnings() {
+        eprintln!("warning: {w}");
+    }
+    let whole = human.mass_properties();
+    if format == Format::Json {
+        let mut obj = match mass_json(whole) {
+            Value::Object(map) => map,
+            _ => unreachable!("mass_json builds an object"),
+        };
+        let segments: Map<String, Value> =
+            human.segments().iter().map(|s| (s.id.name().to_string(), mass_json(&s.global))).collect();
+        obj.insert("segments".into(), Value::Object(segments));
+        print_json(&Value::Object(obj));
+        return Ok(());
+    }
+    let mut t = Table::new(&["segment", "mass", "x", "y", "z", "Ixx", "Iyy", "Izz", "Ixy", "Iyz", "Izx"]);
+    let row = |name: &str, p: &yeadon::MassProperties| {
+        let i = p.inertia;
+        let mut r = vec![name.to_string()];
+        r.extend(
+            [
+                p.mass,
+                p.center.x,
+                p.center.y,
+                p.center.z,
+                i[(0, 0)],
+                i[(1, 1)],
+                i[(2, 2)],
+                i[(0, 1)],
+                i[(1, 2)],
+                i[(2, 0)],
+            ]
+            .map(number),
+        );
+        r
+    };
+    for s in human.segments() {
+        t.row(row(s.id.name(), &s.global));
+    }
+    t.row(row("whole body", whole));
+    if format == Format::Text {
+        output::line(&format!("# {} in the Yeadon frame [kg, m, kg m^2]", rider.name));
+    }
+    t.print(format == Format::Csv);
+    Ok(())
+}
+
+/// Print a rider seated on a bicycle: JSON `{"configuration", "rider", "combined", "arms"}` (the
+/// rider and the combined bicycle in the benchmark form, the arms by the arms model's names), or a
+/// table of the same.
+fn print_seated(rider: &bicycle::rider::Rider, bicycle: &str, format: Format) -> Result<()> {
+    let geometry = bicycle::rider::BicycleGeometry::builtin(bicycle)?;
+    let seated = bicycle::rider::seat(rider, &geometry)?;
+    for w in &seated.warnings {
+        eprintln!("warning: {w}");
+    }
+    for w in seated.human.warnings() {
+        eprintln!("warning: {w}");
+    }
+    let r = &seated.rider;
+    let rider_values = [
+        ("mB", r.mB),
+        ("xB", r.xB),
+        ("yB", r.yB),
+        ("zB", r.zB),
+        ("IBxx", r.IBxx),
+        ("IByy", r.IByy),
+        ("IBzz", r.IBzz),
+        ("IBxz", r.IBxz),
+    ];
+    let combined: Vec<(&str, f64)> =
+        params::BENCHMARK_NAMES.iter().copied().zip(seated.combined.values()).collect();
+    let arms: Vec<(&str, f64)> =
+        seated.arms.moore(&geometry.benchmark).into_iter().map(|(n, x, _)| (n, x)).collect();
+    let configuration: Vec<(&str, f64)> = seated.configuration.iter().collect();
+    let object =
+        |pairs: &[(&str, f64)]| Value::Object(pairs.iter().map(|(n, x)| (n.to_string(), json!(x))).collect());
+    if format == Format::Json {
+        print_json(&json!({
+            "configuration": object(&configuration),
+            "rider": object(&rider_values),
+            "combined": object(&combined),
+            "arms": object(&arms),
+        }));
+        return Ok(());
+    }
+    let mut t = Table::new(&["group", "name", "value"]);
+    for (group, pairs) in [
+        ("configuration", &configuration),
+        ("rider", &rider_values.to_vec()),
+        ("combined", &combined),
+        ("arms", &arms),
+    ] {
+        for (n, x) in pairs.iter() {
+            t.row(vec![group.to_string(), n.to_string(), number(*x)]);
+        }
+    }
+    if format == Format::Text {
+        output::line(&format!(
+            "# {} seated on {} (benchmark frame: x forward, z down, from the rear contact) [kg, m, kg m^2, rad]",
+            rider.name, bicycle
+        ));
+    }
+    t.print(format == Format::Csv);
     Ok(())
 }
 

@@ -279,3 +279,44 @@ fn a_set_written_as_toml_reads_back_to_the_same_bicycle() {
     assert_eq!(from_file, builtin, "the TOML round trip keeps every digit");
     std::fs::remove_file(path).unwrap();
 }
+
+#[test]
+fn rider_reports_the_body_and_its_segments_in_the_yeadon_frame() {
+    let v = json(&["rider", "jason", "--format", "json"]);
+    assert!((v["mass"].as_f64().unwrap() - 83.5).abs() < 1e-9, "scaled to the file's totalmass");
+    assert_eq!(v["com"].as_array().unwrap().len(), 3);
+    assert_eq!(v["inertia"].as_array().unwrap().len(), 3);
+    let segments = v["segments"].as_object().unwrap();
+    let names: Vec<&str> = segments.keys().map(String::as_str).collect();
+    assert_eq!(names, ["P", "T", "C", "A1", "A2", "B1", "B2", "J1", "J2", "K1", "K2"]);
+    let total: f64 = segments.values().map(|s| s["mass"].as_f64().unwrap()).sum();
+    assert!((total - 83.5).abs() < 1e-9);
+    // Another density set changes the body, and a measurement file works as a name does.
+    let chandler = json(&["rider", "jason", "--densities", "chandler", "--format", "json"]);
+    assert!((chandler["mass"].as_f64().unwrap() - 83.5).abs() < 1e-9, "totalmass fixes the mass");
+    assert_ne!(chandler["com"], v["com"]);
+}
+
+#[test]
+fn rider_seated_on_a_bicycle_gives_the_benchmark_rider_and_the_arms() {
+    let v = json(&["rider", "jason", "--seat-on", "rigid", "--format", "json"]);
+    assert_eq!(v["configuration"].as_object().unwrap().len(), 21);
+    assert!((v["rider"]["mB"].as_f64().unwrap() - 83.5).abs() < 1e-9);
+    assert!((v["combined"]["mB"].as_f64().unwrap() - 106.4).abs() < 1e-9);
+    assert_eq!(v["configuration"]["somersault"], 0.284488668, "the hunch of Jason's Rigid file");
+    for name in ["d6", "d7", "d8", "d9", "d10", "d11", "d12", "d13", "l5", "l6", "mg", "mh", "mi", "mj"] {
+        assert!(v["arms"][name].is_number(), "arms parameter {name}");
+    }
+    check_error(&["rider", "nobody"], "`nobody`");
+    check_error(&["rider", "jason", "--seat-on", "tandem"], "`tandem`");
+}
+
+#[test]
+fn params_seat_a_rider_computed_from_measurements() {
+    let seated = json(&["critical-speeds", "--params", "rigid+jason", "--format", "json"]);
+    let published = json(&["critical-speeds", "--params", "rigid-jason", "--format", "json"]);
+    // Today's seating rules against the 2011 ones behind the published set (see crates/bicycle/src/rider).
+    let (a, b) = (seated["weave"].as_f64().unwrap(), published["weave"].as_f64().unwrap());
+    assert!((a - b).abs() < 0.1, "weave {a} from measurements, {b} published");
+    check_error(&["eig", "--params", "jason", "--speeds", "0:1:2"], "`jason`");
+}

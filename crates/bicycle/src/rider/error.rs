@@ -16,8 +16,14 @@ pub enum RiderError {
         /// What is wrong, e.g. "`[measured] lst` is missing".
         problem: String,
     },
+    /// A model component that a seated rider cannot parameterise.
+    #[error("a seated rider does not give the `{component}` component's parameters (give a parameter set for it instead)")]
+    NotForModel {
+        /// The component.
+        component: &'static str,
+    },
     /// No built-in rider of that name.
-    #[error("there is no built-in rider `{name}` (the built-in riders are: {known})")]
+    #[error("there is no built-in rider or measurement file `{name}` (the built-in riders are: {known})")]
     UnknownRider {
         /// The name asked for.
         name: String,

@@ -98,6 +98,39 @@ impl Rider {
         })
     }
 
+    /// A built-in rider by name or a measurement file, with its configuration: the file `cfg` if
+    /// given; otherwise a built-in rider's own configuration for `bicycle` (Jason has one for `rigid`
+    /// and one for `browser`) or its default one, and for a measurement file the zero configuration.
+    pub fn load(name_or_file: &str, cfg: Option<&str>, bicycle: Option<&str>) -> Result<Rider, RiderError> {
+        let rider = if BUILTIN_RIDERS.contains(&name_or_file) {
+            match (name_or_file, bicycle) {
+                ("jason", Some("browser")) => Rider::jason_on_browser()?,
+                _ => Rider::builtin(name_or_file)?,
+            }
+        } else {
+            let path = Path::new(name_or_file);
+            if !path.exists() {
+                return Err(RiderError::UnknownRider {
+                    name: name_or_file.to_string(),
+                    known: BUILTIN_RIDERS.join(", "),
+                });
+            }
+            let name = path
+                .file_stem()
+                .map_or_else(|| name_or_file.to_string(), |s| s.to_string_lossy().into_owned());
+            Rider {
+                name,
+                measurements: Measurements::from_file(path)?,
+                configuration: Configuration::zero(),
+                options: Options::default(),
+            }
+        };
+        Ok(match cfg {
+            Some(file) => rider.with_configuration(Configuration::from_file(file)?),
+            None => rider,
+        })
+    }
+
     /// The same rider with other body options (density set, symmetry, emulation).
     pub fn with_options(self, options: Options) -> Rider {
         Rider { options, ..self }

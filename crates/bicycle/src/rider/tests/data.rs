@@ -216,6 +216,6 @@ fn every_builtin_loads_and_names_its_sources() {
     }
     assert_eq!(
         Rider::builtin("luke").unwrap_err().to_string(),
-        "there is no built-in rider `luke` (the built-in riders are: jason, charlie, child)"
+        "there is no built-in rider or measurement file `luke` (the built-in riders are: jason, charlie, child)"
     );
 }
