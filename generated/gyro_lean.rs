@@ -528,6 +528,7 @@ pub static INFO: ModelInfo = ModelInfo {
         nominal_rates: &[8usize],
         reduced_coordinates: &[3usize, 6usize, 9usize],
         reduced_inputs: &[0usize, 2usize, 4usize],
+        guesses: &[],
     },
 };
 /// The model's parameters by name; `to_array` gives the vector every function takes.

@@ -409,6 +409,7 @@ pub static INFO: ModelInfo = ModelInfo {
         nominal_rates: &[],
         reduced_coordinates: &[3usize, 6usize],
         reduced_inputs: &[0usize, 2usize, 3usize],
+        guesses: &[],
     },
 };
 /// The model's parameters by name; `to_array` gives the vector every function takes.

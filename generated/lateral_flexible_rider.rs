@@ -647,6 +647,7 @@ pub static INFO: ModelInfo = ModelInfo {
         nominal_rates: &[],
         reduced_coordinates: &[3usize, 6usize, 8usize, 9usize, 10usize],
         reduced_inputs: &[0usize, 2usize, 3usize, 4usize, 5usize, 6usize],
+        guesses: &[],
     },
 };
 /// The model's parameters by name; `to_array` gives the vector every function takes.

@@ -19,9 +19,11 @@ pub mod lateral_lean;
 pub mod lateral_gyro;
 #[path = "lateral_flexible_rider.rs"]
 pub mod lateral_flexible_rider;
+#[path = "lateral_arms.rs"]
+pub mod lateral_arms;
 /// Every generated model, in catalogue order.
 pub fn catalogue() -> Vec<&'static dyn kane_runtime::Model> {
-    let models: [&'static dyn kane_runtime::Model; 9usize] = [
+    let models: [&'static dyn kane_runtime::Model; 10usize] = [
         &whipple::Whipple,
         &lateral::Lateral,
         &gyro::Gyro,
@@ -31,6 +33,7 @@ pub fn catalogue() -> Vec<&'static dyn kane_runtime::Model> {
         &lateral_lean::LateralLean,
         &lateral_gyro::LateralGyro,
         &lateral_flexible_rider::LateralFlexibleRider,
+        &lateral_arms::LateralArms,
     ];
     models.to_vec()
 }

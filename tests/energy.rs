@@ -30,6 +30,13 @@ fn flexible_rider_with_the_dampers_off_conserves_energy() {
     check_energy("flexible_rider", "delorenzo", &[("damping_factor", 0.0)], &[], 1.0);
 }
 
+#[test]
+fn rider_arms_conserve_energy() {
+    // Eight dependent arm coordinates, re-solved at every step. The model has no stable speed: after
+    // the kick it falls over (roll passes 60 degrees at 1.22 s), so the first second is checked.
+    check_energy("arms", "rigid+jason", &[], &[], 1.0);
+}
+
 /// Integrate the unforced model from its upright motion at 4.6 m/s with a 0.5 rad/s roll rate (and
 /// any extra initial speeds) and check energy and the holonomic constraint along the way.
 fn check_energy(name: &str, params: &str, overrides: &[(&str, f64)], speeds: &[(&str, f64)], t_end: f64) {

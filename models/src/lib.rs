@@ -9,6 +9,7 @@
 //! file in `generated/`.
 #![warn(missing_docs)]
 
+pub mod arms;
 pub mod flexible_rider;
 pub mod gyro;
 pub mod lateral;
@@ -33,12 +34,12 @@ pub struct Component {
 }
 
 /// Every component.
-pub const COMPONENTS: [Component; 4] =
-    [lateral::COMPONENT, gyro::COMPONENT, lean::COMPONENT, flexible_rider::COMPONENT];
+pub const COMPONENTS: [Component; 5] =
+    [lateral::COMPONENT, gyro::COMPONENT, lean::COMPONENT, flexible_rider::COMPONENT, arms::COMPONENT];
 
 /// The models that ship, by name: `whipple` alone, or components joined by `+` in the order they are
 /// added. Adding a combination is one line here and `cargo xtask generate`.
-pub const CATALOGUE: [&str; 9] = [
+pub const CATALOGUE: [&str; 10] = [
     "whipple",
     "lateral",
     "gyro",
@@ -48,6 +49,7 @@ pub const CATALOGUE: [&str; 9] = [
     "lateral+lean",
     "lateral+gyro",
     "lateral+flexible_rider",
+    "lateral+arms",
 ];
 
 /// What can be wrong with a model name.

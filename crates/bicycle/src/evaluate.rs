@@ -67,7 +67,8 @@ fn named(vars: &[Var], values: &[f64]) -> Vec<(String, f64)> {
 }
 
 /// Evaluate the state derivative: `q` and `u` give the independent (and any ignorable) coordinates
-/// and speeds; values given for dependent ones are only starting guesses, unspecified ones are zero.
+/// and speeds; values given for dependent ones are only starting guesses, unspecified ones start from the
+/// model's guesses (zero unless it declares one).
 pub fn evaluate(
     system: &System,
     q: &[(String, f64)],
@@ -76,6 +77,9 @@ pub fn evaluate(
 ) -> Result<Evaluation, BicycleError> {
     let info = system.info();
     let (mut qv, mut uv, mut rv) = (vec![0.0; info.nq()], vec![0.0; info.nu()], vec![0.0; info.nr()]);
+    for &(i, x) in info.roles.guesses {
+        qv[i] = x;
+    }
     assign(system, info.coordinates, "coordinate", q, &mut qv)?;
     assign(system, info.speeds, "speed", u, &mut uv)?;
     assign(system, info.inputs, "input", r, &mut rv)?;

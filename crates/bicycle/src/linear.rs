@@ -14,6 +14,9 @@ pub fn upright(system: &System, v: f64) -> Result<(Vec<f64>, Vec<f64>), BicycleE
     }
     let info = system.info();
     let mut q = vec![0.0; info.nq()];
+    for &(i, x) in info.roles.guesses {
+        q[i] = x;
+    }
     let mut u = vec![0.0; info.nu()];
     let (speed, rate) = system.forward_rate(v)?;
     u[speed] = rate;

@@ -48,6 +48,8 @@ pub struct Roles {
     pub reduced_coordinates: Vec<Expr>,
     /// Inputs of the reduced linear model.
     pub reduced_inputs: Vec<Expr>,
+    /// Starting values of dependent coordinates for solving the nominal configuration.
+    pub guesses: Vec<(Expr, f64)>,
 }
 
 /// A model ready for code generation.
@@ -123,6 +125,9 @@ impl ModelDescription {
                     expected: "an independent coordinate with an independent speed",
                 });
             }
+        }
+        for &(q, _) in &self.roles.guesses {
+            check("starting guess", q, &eqs.coordinates, "a coordinate")?;
         }
         for &r in &self.roles.reduced_inputs {
             check("reduced input", r, &eqs.inputs, "an input")?;

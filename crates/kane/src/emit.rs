@@ -481,12 +481,17 @@ fn roles_tokens(model: &ModelDescription) -> TokenStream {
     let rates = model.roles.nominal_rates.iter().map(|&u| index(&eqs.speeds, u));
     let reduced_q = model.roles.reduced_coordinates.iter().map(|&q| index(&eqs.coordinates, q));
     let reduced_r = model.roles.reduced_inputs.iter().map(|&r| index(&eqs.inputs, r));
+    let guesses = model.roles.guesses.iter().map(|&(q, x)| {
+        let (i, x) = (index(&eqs.coordinates, q), float_lit(x));
+        quote!((#i, #x))
+    });
     quote!(Roles {
         coordinates: &[#(#coordinates),*],
         forward_speed: #forward,
         nominal_rates: &[#(#rates),*],
         reduced_coordinates: &[#(#reduced_q),*],
         reduced_inputs: &[#(#reduced_r),*],
+        guesses: &[#(#guesses),*],
     })
 }
 

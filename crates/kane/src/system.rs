@@ -313,6 +313,12 @@ impl System {
         self.roles.reduced_inputs.push(r);
     }
 
+    /// Start Newton's method for the nominal configuration from `value` for the dependent coordinate
+    /// `q` (zero otherwise).
+    pub fn set_guess(&mut self, q: Expr, value: f64) {
+        self.roles.guesses.push((q, value));
+    }
+
     fn of_kind(&self, kind: Kind) -> Vec<Expr> {
         self.declared.iter().filter(|d| d.kind == kind).map(|d| d.expr).collect()
     }

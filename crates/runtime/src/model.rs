@@ -62,6 +62,9 @@ pub struct Roles {
     pub reduced_coordinates: &'static [usize],
     /// The inputs of the reduced linear model, as indices into `inputs`.
     pub reduced_inputs: &'static [usize],
+    /// Starting values for dependent coordinates when the nominal configuration is solved (an elbow's
+    /// bend, so Newton's method finds the arm that reaches forward): (index into `coordinates`, value).
+    pub guesses: &'static [(usize, f64)],
 }
 
 impl Roles {
@@ -72,6 +75,7 @@ impl Roles {
         nominal_rates: &[],
         reduced_coordinates: &[],
         reduced_inputs: &[],
+        guesses: &[],
     };
 
     /// The coordinate with role `role`, if the model declares one.

@@ -1,0 +1,125 @@
+//! The chapter's rider-arms model (Moore 2012, "Rider Arms") with Jason seated on the Rigid bicycle,
+//! computed from his body measurements (`--params rigid+jason`).
+
+use bicycle::linear::{linearize_full, upright};
+use bicycle::modes::{eigenvalues_at, linspace};
+use bicycle::System;
+use kane_runtime::{projected_state_derivative, Complex, Workspace};
+
+fn arms(overrides: &[(&str, f64)]) -> System {
+    let set: Vec<(String, f64)> = overrides.iter().map(|&(n, x)| (n.to_string(), x)).collect();
+    System::new("arms", "rigid+jason", &set).unwrap()
+}
+
+/// Real eigenvalues and complex pairs (one of each pair) at `v`.
+fn modes(system: &System, v: f64) -> (Vec<f64>, Vec<Complex<f64>>) {
+    let e = eigenvalues_at(system, v).unwrap();
+    let real = e.iter().filter(|z| z.im == 0.0).map(|z| z.re).collect();
+    let pairs = e.iter().filter(|z| z.im > 0.0).copied().collect();
+    (real, pairs)
+}
+
+#[test]
+fn three_modes_two_real_one_oscillatory_and_no_stable_speed() {
+    // "There are three distinct modes for all speeds shown, two of which are real and one that is
+    // complex. The oscillatory mode is always stable ... one real mode is always unstable and the
+    // other is always stable."
+    let system = arms(&[]);
+    for v in linspace(0.0, 10.0, 41) {
+        let (real, pairs) = modes(&system, v);
+        assert_eq!((real.len(), pairs.len()), (2, 1), "at {v} m/s: {real:?} {pairs:?}");
+        assert!(pairs[0].re < 0.0, "the oscillatory mode is stable at {v} m/s: {}", pairs[0]);
+        let (low, high) = (real[0].min(real[1]), real[0].max(real[1]));
+        assert!(low < 0.0 && high > 0.0, "one real mode stable, one unstable at {v} m/s: {real:?}");
+    }
+}
+
+#[test]
+fn massless_arms_are_the_whipple_bicycle_with_the_rest_of_the_rider() {
+    let massless: Vec<(&str, f64)> =
+        ["mg", "mh", "mi", "mj", "ig11", "ig33", "ih11", "ih33", "ii11", "ii33", "ij11", "ij33"]
+            .iter()
+            .map(|&n| (n, 0.0))
+            .collect();
+    let system = arms(&massless);
+    // The rear frame of the arms model is the bicycle with the armless rider: the same numbers make a
+    // Whipple bicycle.
+    let whipple_names = [
+        "rf", "rr", "d1", "d2", "d3", "l1", "l2", "l3", "l4", "mc", "md", "me", "mf", "ic11", "ic22", "ic33",
+        "ic31", "id11", "id22", "ie11", "ie22", "ie33", "ie31", "if11", "if22", "g",
+    ];
+    let set: Vec<(String, f64)> =
+        whipple_names.iter().map(|&n| (n.to_string(), system.parameter(n).unwrap())).collect();
+    let whipple = System::new("whipple", "benchmark", &set).unwrap();
+    for v in [0.5, 3.0, 5.0, 8.0] {
+        let (mut a, mut w) = (eigenvalues_at(&system, v).unwrap(), eigenvalues_at(&whipple, v).unwrap());
+        let key = |z: &Complex<f64>| (z.re, z.im);
+        a.sort_by(|x, y| key(x).partial_cmp(&key(y)).unwrap());
+        w.sort_by(|x, y| key(x).partial_cmp(&key(y)).unwrap());
+        for (x, y) in a.iter().zip(&w) {
+            assert!((x - y).norm() <= 1e-10 * y.norm().max(1.0), "at {v} m/s: arms {x}, Whipple {y}");
+        }
+    }
+}
+
+#[test]
+fn the_nominal_arms_reach_the_grips_as_the_seated_rider_does() {
+    // Solving the eight arm constraints from the chapter's guesses lands on the seated pose's arm
+    // angles (bicycle::rider's right_arm_angles), and the left arm mirrors the right.
+    let system = arms(&[]);
+    let (q, _) = upright(&system, 5.0).unwrap();
+    let info = system.info();
+    let at = |name: &str| q[info.coordinate(name).unwrap()];
+    let seated = bicycle::rider::seat(
+        &bicycle::rider::Rider::builtin("jason").unwrap(),
+        &bicycle::rider::BicycleGeometry::builtin("rigid").unwrap(),
+    )
+    .unwrap();
+    let expected = seated.arms.right_arm_angles(at("q5"));
+    for (name, want) in ["q9", "q10", "q11", "q12"].iter().zip(expected) {
+        assert!((at(name) - want).abs() < 1e-9, "{name}: solved {} seated {want}", at(name));
+    }
+    for (right, left, sign) in
+        [("q9", "q13", -1.0), ("q10", "q14", 1.0), ("q11", "q15", -1.0), ("q12", "q16", 1.0)]
+    {
+        assert!((at(left) - sign * at(right)).abs() < 1e-12, "{left} mirrors {right}");
+    }
+}
+
+/// The exact linearisation with eight dependent arm coordinates against central differences of the
+/// nonlinear state derivative that re-solve all nine holonomic constraints after each perturbation.
+#[test]
+fn exact_linearisation_agrees_with_constraint_solving_central_differences() {
+    let system = arms(&[]);
+    let info = system.info();
+    let (nq, nu) = (info.nq(), info.nu());
+    let v = 4.0;
+    let lin = linearize_full(&system, v).unwrap();
+    let (q0, u0) = upright(&system, v).unwrap();
+    let x0: Vec<f64> = q0.iter().chain(&u0).copied().collect();
+    let index = |name: &str| {
+        info.coordinate(name).or_else(|| info.speed(name).map(|i| nq + i)).expect("a state of the model")
+    };
+    let mut ws = Workspace::new(system.model);
+    let r = vec![0.0; info.nr()];
+    let derivative = |x: &[f64], ws: &mut Workspace| {
+        let mut d = vec![0.0; nq + nu];
+        projected_state_derivative(system.model, x, &r, &system.p, ws, &mut d).unwrap();
+        d
+    };
+    let h = 1e-6;
+    for (j, sj) in lin.states.iter().enumerate() {
+        let (mut xp, mut xm) = (x0.clone(), x0.clone());
+        xp[index(sj)] += h;
+        xm[index(sj)] -= h;
+        let (dp, dm) = (derivative(&xp, &mut ws), derivative(&xm, &mut ws));
+        for (i, si) in lin.states.iter().enumerate() {
+            let fd = (dp[index(si)] - dm[index(si)]) / (2.0 * h);
+            let exact = lin.a[(i, j)];
+            assert!(
+                (fd - exact).abs() <= 1e-6 * (1.0 + exact.abs()),
+                "dA[{si}]/d{sj}: exact {exact} vs central {fd}"
+            );
+        }
+    }
+}
