@@ -123,3 +123,27 @@ fn exact_linearisation_agrees_with_constraint_solving_central_differences() {
         }
     }
 }
+
+#[test]
+fn seated_by_the_2011_rules_jason_gives_the_chapters_eigenvalues() {
+    // The eigenvalues printed on Figures 4.6-4.9. The dissertation's rider parameters come from the
+    // 2011 BicycleParameters (knuckles on the grips, arch on the bottom bracket): seated that way the
+    // model lands within 0.07 of every printed value (measured: largest 0.062, the fast real mode at
+    // 8 m/s). Today's rules (thumb on the grips, heel on the bottom bracket) move the oscillatory
+    // mode's frequency by up to 0.41 rad/s at 3 m/s: the mode is that sensitive to the arm geometry
+    // (crates/bicycle/examples/arms_chapter.rs prints the sensitivities).
+    let chapter = [
+        (0.5, [-2.958, 2.882], [-0.355, 1.875]),
+        (3.0, [-2.764, 2.253], [-2.106, 1.449]),
+        (5.0, [-5.147, 1.450], [-2.086, 1.860]),
+        (8.0, [-9.065, 0.596], [-2.061, 3.806]),
+    ];
+    let system = System::new("arms", "rigid+jason@2011", &[]).unwrap();
+    for (v, real, pair) in chapter {
+        let (mut ours, pairs) = modes(&system, v);
+        ours.sort_by(f64::total_cmp);
+        for (a, b) in ours.iter().zip(real).chain([(&pairs[0].re, pair[0]), (&pairs[0].im, pair[1])]) {
+            assert!((a - b).abs() < 0.07, "at {v} m/s: ours {a}, the chapter's {b}");
+        }
+    }
+}

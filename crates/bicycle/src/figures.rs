@@ -1,6 +1,5 @@
 //! The chapter's figures that the catalogue's models can draw, each as an SVG plot with its data as
-//! CSV. Figures of models not yet in the catalogue (the rider's arms, the de Lorenzo flexible rider)
-//! and the photographs and diagrams are listed as not drawn.
+//! CSV. The diagrams, the motion-capture data and the videos are listed as not drawn.
 
 use crate::error::BicycleError;
 use crate::modes::{linspace, parameter_sweep, speed_sweep, Sweep, Vectors};
@@ -24,14 +23,9 @@ pub struct Figure {
 }
 
 /// The chapter's figures that are not drawn, and why.
-pub const NOT_DRAWN: [(&str, &str); 6] = [
+pub const NOT_DRAWN: [(&str, &str); 4] = [
     ("4.3", "diagram of the rider's arms"),
-    (
-        "4.4-4.9",
-        "rider-arms model: its arm parameters were never published (see moore2012_parameter_sets.json)",
-    ),
     ("4.17", "diagram of the de Lorenzo flexible rider"),
-    ("4.18-4.21", "de Lorenzo flexible-rider model: not in the catalogue yet"),
     ("4.22", "motion-capture data of no-hands riding"),
     ("videos", "the chapter's videos"),
 ];
@@ -121,7 +115,8 @@ fn lateral_figures() -> Result<[Figure; 2], BicycleError> {
     for (k, (label, r)) in [("roll torque", &torque), ("lateral force", &force)].into_iter().enumerate() {
         for (s, what) in [(roll, "roll"), (steer, "steer")] {
             let points = r.t.iter().zip(&r.x).map(|(&t, x)| (t, x[s])).collect();
-            series.push(Series { label: format!("{what}, {label}"), points, dashed: s == steer, color: k });
+            let label = format!("{what}, {label}");
+            series.push(Series { label, points, dashed: s == steer, color: k, markers: false });
         }
     }
     let caption = "Figure 4.1: impulse responses to a roll torque and a lateral force at the seat";
@@ -147,7 +142,8 @@ fn lateral_figures() -> Result<[Figure; 2], BicycleError> {
     for (k, (label, b)) in [("roll torque", &bt), ("lateral force", &bf)].into_iter().enumerate() {
         for (s, what) in [(roll, "roll"), (steer, "steer")] {
             let points = w.iter().zip(&b.magnitude_db).map(|(&x, m)| (x.log10(), m[s])).collect();
-            series.push(Series { label: format!("{what}, {label}"), points, dashed: s == steer, color: k });
+            let label = format!("{what}, {label}");
+            series.push(Series { label, points, dashed: s == steer, color: k, markers: false });
         }
     }
     let caption = "Figure 4.2: frequency responses to a roll torque and a lateral force at the seat";
@@ -210,6 +206,176 @@ fn gyro_simulation() -> Result<Figure, BicycleError> {
     })
 }
 
+/// Speed bands a root locus is coloured by.
+const SPEED_BANDS: [(f64, f64); 5] = [(0.0, 2.0), (2.0, 4.0), (4.0, 6.0), (6.0, 8.0), (8.0, 10.0)];
+
+/// Every eigenvalue of a 0 to 10 m/s sweep in the complex plane, coloured by speed.
+fn root_locus(name: &'static str, caption: &'static str, system: &System) -> Result<Figure, BicycleError> {
+    let speeds = linspace(0.0, 10.0, 101);
+    let sweep = speed_sweep(system, &speeds, Vectors::None)?;
+    let series = SPEED_BANDS
+        .iter()
+        .enumerate()
+        .map(|(k, &(lo, hi))| {
+            let in_band = |v: f64| v >= lo && (v < hi || (hi == 10.0 && v <= hi));
+            let points = speeds
+                .iter()
+                .zip(&sweep.eigenvalues)
+                .filter(|(&v, _)| in_band(v))
+                .flat_map(|(_, e)| e.iter().map(|z| (z.re, z.im)))
+                .collect();
+            Series { label: format!("{lo}-{hi} m/s"), points, color: k, markers: true, ..Series::default() }
+        })
+        .collect();
+    let chart = Chart {
+        title: caption.into(),
+        x_label: "real [1/s]".into(),
+        y_label: "imaginary [1/s]".into(),
+        series,
+    };
+    Ok(Figure { name, caption, chart, csv: sweep_csv(&sweep, "speed", &speeds) })
+}
+
+/// Phasors of each mode's eigenvector at speed `v`: its component on each coordinate of the reduced
+/// model (phase fixed on the roll angle), one colour per mode, with the eigenvalue in the legend.
+fn phasor_figure(
+    name: &'static str,
+    caption: &'static str,
+    system: &System,
+    v: f64,
+) -> Result<Figure, BicycleError> {
+    let info = system.info();
+    let roll = info.coordinates[system.role("roll")?].name;
+    let k = crate::modes::state_index(system, v, roll)?;
+    let sweep = speed_sweep(system, &[v], Vectors::Phase(Some(k)))?;
+    let (values, vectors) = (&sweep.eigenvalues[0], &sweep.eigenvectors[0]);
+    let coordinates: Vec<usize> =
+        (0..sweep.states.len()).filter(|&i| info.coordinate(&sweep.states[i]).is_some()).collect();
+    let mut series = Vec::new();
+    let mut csv = String::from("mode,eigenvalue_re,eigenvalue_im,state,component_re,component_im\n");
+    let mut color = 0;
+    for (mode, (z, vector)) in values.iter().zip(vectors).enumerate() {
+        // One of each complex pair: the other's vector is the conjugate.
+        if z.im < 0.0 {
+            continue;
+        }
+        for (n, &i) in coordinates.iter().enumerate() {
+            let c = vector[i];
+            let label = if z.im == 0.0 {
+                format!("{:.3}: {}", z.re, sweep.states[i])
+            } else {
+                format!("{:.3}±{:.3}j: {}", z.re, z.im, sweep.states[i])
+            };
+            series.push(Series {
+                label,
+                points: vec![(0.0, 0.0), (c.re, c.im)],
+                dashed: n > 0,
+                color,
+                markers: false,
+            });
+            let _ =
+                writeln!(csv, "{},{:?},{:?},{},{:?},{:?}", mode + 1, z.re, z.im, sweep.states[i], c.re, c.im);
+        }
+        color += 1;
+    }
+    let chart = Chart { title: caption.into(), x_label: "real".into(), y_label: "imaginary".into(), series };
+    Ok(Figure { name, caption, chart, csv })
+}
+
+/// The real parts of the eigenvalues against speed.
+fn real_parts_figure(
+    name: &'static str,
+    caption: &'static str,
+    system: &System,
+) -> Result<Figure, BicycleError> {
+    let speeds = linspace(0.0, 10.0, 101);
+    let sweep = speed_sweep(system, &speeds, Vectors::None)?;
+    let mut chart = sweep_chart(&sweep, caption, "speed [m/s]");
+    chart.series.retain(|s| !s.dashed);
+    chart.y_label = "real part of the eigenvalues [1/s]".into();
+    Ok(Figure { name, caption, chart, csv: sweep_csv(&sweep, "speed", &speeds) })
+}
+
+/// Eigenvalues against speed with the stable speed range (if any) marked by two vertical lines.
+fn stable_range_figure(
+    name: &'static str,
+    caption: &'static str,
+    system: &System,
+) -> Result<Figure, BicycleError> {
+    let mut figure = speed_figure(name, caption, system)?;
+    let c = crate::modes::critical_speeds(system, 10.0)?;
+    if let (Some(lo), Some(hi)) = (c.weave, c.capsize) {
+        let (ylo, yhi) = figure
+            .chart
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.1))
+            .fold((0.0f64, 0.0f64), |(a, b), y| (a.min(y), b.max(y)));
+        for (k, v) in [lo, hi].into_iter().enumerate() {
+            let label = if k == 0 { format!("stable {lo:.2}-{hi:.2} m/s") } else { String::new() };
+            figure.chart.series.push(Series {
+                label,
+                points: vec![(v, ylo), (v, yhi)],
+                dashed: true,
+                color: 7,
+                markers: false,
+            });
+        }
+    }
+    Ok(figure)
+}
+
+/// The weave eigenvector at 5 m/s of the Whipple model (the benchmark bicycle, which the chapter
+/// says the locked rider reproduces) beside the flexible rider's. Which flexible-rider mode is the
+/// weave is a choice: the oscillatory mode whose eigenvector has the largest share on roll and steer.
+fn weave_vectors_figure(flexible: &System) -> Result<Figure, BicycleError> {
+    let caption = "Figure 4.20: weave eigenvectors at 5 m/s, Whipple (benchmark) and flexible rider (the oscillatory mode most in roll and steer)";
+    let whipple = System::new("whipple", "benchmark", &[])?;
+    let mut series = Vec::new();
+    let mut csv = String::from("model,eigenvalue_re,eigenvalue_im,state,component_re,component_im\n");
+    for (color, (label, system)) in
+        [("Whipple", &whipple), ("flexible rider", flexible)].into_iter().enumerate()
+    {
+        let info = system.info();
+        let (roll, steer) =
+            (info.coordinates[system.role("roll")?].name, info.coordinates[system.role("steer")?].name);
+        let k = crate::modes::state_index(system, 5.0, roll)?;
+        let sweep = speed_sweep(system, &[5.0], Vectors::Phase(Some(k)))?;
+        let coordinates: Vec<usize> =
+            (0..sweep.states.len()).filter(|&i| info.coordinate(&sweep.states[i]).is_some()).collect();
+        let share = |mode: usize| -> f64 {
+            let v = &sweep.eigenvectors[0][mode];
+            let total: f64 = coordinates.iter().map(|&i| v[i].norm()).sum();
+            let lateral: f64 = coordinates
+                .iter()
+                .filter(|&&i| [roll, steer].contains(&sweep.states[i].as_str()))
+                .map(|&i| v[i].norm())
+                .sum();
+            lateral / total
+        };
+        let (mode, z) = sweep.eigenvalues[0]
+            .iter()
+            .enumerate()
+            .filter(|(_, z)| z.im > 0.0)
+            .max_by(|a, b| share(a.0).total_cmp(&share(b.0)))
+            .ok_or(BicycleError::NoRole { role: "weave mode" })?;
+        for (n, &i) in coordinates.iter().enumerate() {
+            let c = sweep.eigenvectors[0][mode][i];
+            let entry = format!("{label} {:.2}±{:.2}j: {}", z.re, z.im, sweep.states[i]);
+            series.push(Series {
+                label: entry,
+                points: vec![(0.0, 0.0), (c.re, c.im)],
+                dashed: n > 0,
+                color,
+                markers: false,
+            });
+            let _ = writeln!(csv, "{label},{:?},{:?},{},{:?},{:?}", z.re, z.im, sweep.states[i], c.re, c.im);
+        }
+    }
+    let chart = Chart { title: caption.into(), x_label: "real".into(), y_label: "imaginary".into(), series };
+    Ok(Figure { name: "fig-4-20-flexible-rider-weave-vectors", caption, chart, csv })
+}
+
 /// Every figure the catalogue can draw, in the chapter's order.
 pub fn figures() -> Result<Vec<Figure>, BicycleError> {
     let gyro = System::new("gyro", "gyrobike", &[])?;
@@ -218,9 +384,44 @@ pub fn figures() -> Result<Vec<Figure>, BicycleError> {
     let stiff = [("k9".to_string(), 128.0), ("c9".to_string(), 50.0)];
     let lean_passive = System::new("lean", "browser-jason-lean", &stiff)?;
     let [impulse, frequency] = lateral_figures()?;
+    // The dissertation's arm parameters came from the 2011 seating rules.
+    let arms = System::new("arms", "rigid+jason@2011", &[])?;
+    let flexible = System::new("flexible_rider", "delorenzo", &[])?;
+    let factors = [("stiffness_factor".to_string(), 1000.0), ("damping_factor".to_string(), 30.0)];
+    let stiff_rider = System::new("flexible_rider", "delorenzo", &factors)?;
     Ok(vec![
         impulse,
         frequency,
+        root_locus(
+            "fig-4-04-arms-root-locus",
+            "Figure 4.4: rider arms, eigenvalues from 0 to 10 m/s",
+            &arms,
+        )?,
+        speed_figure("fig-4-05-arms-speed", "Figure 4.5: rider arms, eigenvalues against speed", &arms)?,
+        phasor_figure(
+            "fig-4-06-arms-phasors-0.5",
+            "Figure 4.6: rider arms, eigenvectors at 0.5 m/s",
+            &arms,
+            0.5,
+        )?,
+        phasor_figure(
+            "fig-4-07-arms-phasors-3",
+            "Figure 4.7: rider arms, eigenvectors at 3 m/s",
+            &arms,
+            3.0,
+        )?,
+        phasor_figure(
+            "fig-4-08-arms-phasors-5",
+            "Figure 4.8: rider arms, eigenvectors at 5 m/s",
+            &arms,
+            5.0,
+        )?,
+        phasor_figure(
+            "fig-4-09-arms-phasors-8",
+            "Figure 4.9: rider arms, eigenvectors at 8 m/s",
+            &arms,
+            8.0,
+        )?,
         speed_figure("fig-4-10-gyrobike-speed", "Figure 4.10: GyroBike eigenvalues, flywheel locked", &gyro)?,
         flywheel_figure(
             "fig-4-11-gyrobike-flywheel",
@@ -245,6 +446,22 @@ pub fn figures() -> Result<Vec<Figure>, BicycleError> {
             "fig-4-16-leaning-rider-passive",
             "Figure 4.16: leaning rider, k9 = 128, c9 = 50",
             &lean_passive,
+        )?,
+        real_parts_figure(
+            "fig-4-18-flexible-rider-real-parts",
+            "Figure 4.18: flexible rider, real parts of the eigenvalues",
+            &flexible,
+        )?,
+        root_locus(
+            "fig-4-19-flexible-rider-root-locus",
+            "Figure 4.19: flexible rider, eigenvalues from 0 to 10 m/s",
+            &flexible,
+        )?,
+        weave_vectors_figure(&flexible)?,
+        stable_range_figure(
+            "fig-4-21-flexible-rider-stiff",
+            "Figure 4.21: flexible rider, stiffness x1000 and damping x30",
+            &stiff_rider,
         )?,
     ])
 }

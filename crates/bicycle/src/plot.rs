@@ -6,8 +6,8 @@
 use crate::modes::{whipple_modes, Sweep};
 use std::fmt::Write;
 
-/// One line of a chart.
-#[derive(Clone, Debug, PartialEq)]
+/// One line (or set of markers) of a chart.
+#[derive(Clone, Debug, PartialEq, Default)]
 pub struct Series {
     /// Legend entry.
     pub label: String,
@@ -17,6 +17,8 @@ pub struct Series {
     pub dashed: bool,
     /// Index into the colour palette.
     pub color: usize,
+    /// A dot at each point instead of a line through them (a root locus).
+    pub markers: bool,
 }
 
 /// A line chart.
@@ -166,22 +168,37 @@ impl Chart {
                 .filter(|p| p.0.is_finite() && p.1.is_finite())
                 .map(|&(x, y)| format!("{:.2},{:.2}", sx(x), sy(y)))
                 .collect();
-            let _ = writeln!(
-                w,
-                r#"<polyline fill="none" stroke="{color}" stroke-width="1.8"{dash} points="{}"/>"#,
-                points.join(" ")
-            );
+            if s.markers {
+                for p in s.points.iter().filter(|p| p.0.is_finite() && p.1.is_finite()) {
+                    let _ = writeln!(
+                        w,
+                        r#"<circle cx="{:.2}" cy="{:.2}" r="2.2" fill="{color}"/>"#,
+                        sx(p.0),
+                        sy(p.1)
+                    );
+                }
+            } else {
+                let _ = writeln!(
+                    w,
+                    r#"<polyline fill="none" stroke="{color}" stroke-width="1.8"{dash} points="{}"/>"#,
+                    points.join(" ")
+                );
+            }
             if s.label.is_empty() {
                 continue;
             }
             let ly = TOP + 10.0 + 18.0 * legend_row as f64;
             legend_row += 1;
             let lx = LEFT + pw + 14.0;
-            let _ = writeln!(
-                w,
-                r#"<line x1="{lx:.2}" y1="{ly:.2}" x2="{:.2}" y2="{ly:.2}" stroke="{color}" stroke-width="1.8"{dash}/>"#,
-                lx + 26.0
-            );
+            if s.markers {
+                let _ = writeln!(w, r#"<circle cx="{:.2}" cy="{ly:.2}" r="3" fill="{color}"/>"#, lx + 13.0);
+            } else {
+                let _ = writeln!(
+                    w,
+                    r#"<line x1="{lx:.2}" y1="{ly:.2}" x2="{:.2}" y2="{ly:.2}" stroke="{color}" stroke-width="1.8"{dash}/>"#,
+                    lx + 26.0
+                );
+            }
             let _ =
                 writeln!(w, r#"<text x="{:.2}" y="{:.2}">{}</text>"#, lx + 32.0, ly + 4.0, escape(&s.label));
         }
@@ -234,7 +251,7 @@ pub fn sweep_chart(sweep: &Sweep, title: &str, x_label: &str) -> Chart {
             let seen = series.iter().any(|s: &Series| s.color == color && s.dashed == dashed);
             let what = if dashed { "imaginary" } else { "real" };
             let label = if seen { String::new() } else { format!("{name} {what}") };
-            series.push(Series { label, points, dashed, color });
+            series.push(Series { label, points, dashed, color, markers: false });
         };
         push(line(|z| z.re), false);
         let im = line(|z| z.im);
@@ -262,6 +279,7 @@ pub fn time_response_chart(r: &crate::response::TimeResponse, title: &str) -> Ch
             points: r.t.iter().zip(&r.x).map(|(&t, x)| (t, x[i])).collect(),
             dashed: name.starts_with('u'),
             color: i,
+            markers: false,
         })
         .collect();
     Chart { title: title.to_string(), x_label: "time [s]".into(), y_label: "response".into(), series }
@@ -278,6 +296,7 @@ pub fn bode_chart(f: &crate::response::FrequencyResponse, title: &str) -> Chart 
             points: f.frequencies.iter().zip(&f.magnitude_db).map(|(&w, m)| (w.log10(), m[i])).collect(),
             dashed: name.starts_with('u'),
             color: i,
+            markers: false,
         })
         .collect();
     Chart {
@@ -301,7 +320,7 @@ pub fn simulation_chart(
         .filter_map(|(k, name)| {
             let i = info.coordinate(name)?;
             let points = sim.t.iter().zip(&sim.q).map(|(&t, q)| (t, q[i])).collect();
-            Some(Series { label: name.clone(), points, dashed: false, color: k })
+            Some(Series { label: name.clone(), points, color: k, ..Series::default() })
         })
         .collect();
     Chart {
@@ -337,6 +356,7 @@ mod tests {
                 points: vec![(0.0, 1.0), (1.0, 2.0)],
                 dashed: true,
                 color: 0,
+                markers: false,
             }],
         };
         let svg = chart.to_svg();

@@ -88,12 +88,19 @@ impl System {
 
 /// The parameter set `spec` names for a model (any model's Whipple bicycle when `None`): a built-in
 /// set or a file (see [`ParameterSet::load`]), a built-in bicycle's geometry (`rigid`), a built-in
-/// bicycle with a built-in rider seated on it (`rigid+jason`, see [`rider::seated_set`]), or parts of
+/// bicycle with a built-in rider seated on it (`rigid+jason`, or `rigid+jason@2011` with the 2011
+/// seating rules, see [`rider::seated_set`]), or parts of
 /// these joined by `+`, a later part winning where two overlap (`rigid+jason+lateral-1m`).
 pub fn load_parameters(spec: &str, model: Option<&ModelInfo>) -> Result<ParameterSet, BicycleError> {
     let components: Vec<&str> = model.map_or_else(|| vec!["whipple"], |m| m.components.to_vec());
     let is_bicycle = |p: &str| rider::BUILTIN_BICYCLES.contains(&p);
-    let is_rider = |p: &str| rider::BUILTIN_RIDERS.contains(&p);
+    // A rider may name the seating rules: `jason@2011` seats Jason as BicycleParameters did in 2011
+    // (the dissertation's numbers), `jason` as it does today.
+    let seating = |p: &str| match p.split_once('@') {
+        Some((name, "2011")) => (name.to_string(), rider::Seating::bicycleparameters_2011()),
+        _ => (p.to_string(), rider::Seating::bicycleparameters()),
+    };
+    let is_rider = |p: &str| rider::BUILTIN_RIDERS.contains(&seating(p).0.as_str());
     if builtin(spec).is_some()
         || (!spec.contains('+') && !is_bicycle(spec) && !is_rider(spec))
         || std::path::Path::new(spec).exists()
@@ -106,7 +113,8 @@ pub fn load_parameters(spec: &str, model: Option<&ModelInfo>) -> Result<Paramete
     while i < parts.len() {
         let part = parts[i];
         if is_bicycle(part) && parts.get(i + 1).is_some_and(|r| is_rider(r)) {
-            sets.push(rider::seated_set(part, parts[i + 1], &components)?);
+            let (name, rules) = seating(parts[i + 1]);
+            sets.push(rider::seated_set_with(part, &name, &components, &rules)?);
             i += 2;
             continue;
         }

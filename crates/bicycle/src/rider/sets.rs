@@ -9,7 +9,7 @@ use super::error::RiderError;
 use super::frames::lump_into_rear_frame;
 use super::geometry::BicycleGeometry;
 use super::riders::Rider;
-use super::seat::{seat, Seated};
+use super::seat::{seat_with, Seated, Seating};
 use crate::params::{benchmark_to_moore, ParameterSet, CONVERSION};
 
 /// The segments the leaning rider's upper body is made of: thorax, chest and head, and the arms.
@@ -23,8 +23,18 @@ const LOWER_BODY: [SegmentId; 5] = [SegmentId::P, SegmentId::J1, SegmentId::J2, 
 /// The built-in rider `rider` seated on the built-in bicycle `bicycle`, as the parameters of a model
 /// with `components` (the first is the base, the Whipple bicycle).
 pub fn seated_set(bicycle: &str, rider: &str, components: &[&str]) -> Result<ParameterSet, RiderError> {
+    seated_set_with(bicycle, rider, components, &Seating::default())
+}
+
+/// [`seated_set`] with other seating rules (the 2011 ones behind the dissertation's numbers).
+pub fn seated_set_with(
+    bicycle: &str,
+    rider: &str,
+    components: &[&str],
+    seating: &Seating,
+) -> Result<ParameterSet, RiderError> {
     let geometry = BicycleGeometry::builtin(bicycle)?;
-    let seated = seat(&Rider::builtin(rider)?, &geometry)?;
+    let seated = seat_with(&Rider::builtin(rider)?, &geometry, seating)?;
     let has = |c: &str| components.contains(&c);
     if has("flexible_rider") {
         return Err(RiderError::NotForModel { component: "flexible_rider" });
@@ -41,7 +51,8 @@ pub fn seated_set(bicycle: &str, rider: &str, components: &[&str]) -> Result<Par
     } else {
         (benchmark_to_moore(&seated.combined), "the rider lumped into the rear frame")
     };
-    set.name = format!("{bicycle}+{rider}");
+    let rules = if *seating == Seating::bicycleparameters_2011() { "@2011" } else { "" };
+    set.name = format!("{bicycle}+{rider}{rules}");
     set.source = format!(
         "rider {rider} (Yeadon measurements) seated on bicycle {bicycle} by bicycle::rider as \
          BicycleParameters does, {how}; the sources are in crates/bicycle/data/riders and \
