@@ -659,15 +659,16 @@ pub static INFO: ModelInfo = ModelInfo {
         ("kinematics_jacobian", 0usize),
         ("mass_matrix", 2640usize),
         ("forcing", 3948usize),
-        ("constraint_matrix", 370usize),
-        ("constraint_bias", 988usize),
-        ("state_terms", 6913usize),
+        ("constraint_matrix", 371usize),
+        ("constraint_bias", 989usize),
+        ("state_terms", 6914usize),
         ("outputs", 2906usize),
         ("holonomic", 158usize),
-        ("holonomic_jacobian", 308usize),
-        ("dynamics_jacobian", 42065usize),
-        ("velocity_constraint_jacobian", 1292usize),
-        ("acceleration_constraint_jacobian", 5479usize),
+        ("holonomic_jacobian", 309usize),
+        ("dynamics_jacobian", 42064usize),
+        ("velocity_constraint_jacobian", 1291usize),
+        ("acceleration_constraint_jacobian", 5478usize),
+        ("constrained_accelerations", 1473usize),
     ],
     components: &["whipple", "lateral", "arms"],
     roles: Roles {
@@ -3463,7 +3464,7 @@ pub fn forcing(
     f[15usize] = x331 + mj * (g * l6 * x113 - l6 * (x54 * x581 - x55 * x591))
         + ij11 * (x174 - x326 + x327 - x524 - x687 - x688 - x689 - x690);
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 370 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 371 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 208usize]) {
     let q3 = q[2usize];
@@ -3508,13 +3509,14 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 208usize]) 
     let x18 = -x15 - x16;
     let x19 = 1.0 - x17.powi(2i32);
     let r0 = x19.sqrt();
+    let ir0 = 1.0 / r0;
     let x20 = d2 * x6;
     let x21 = d3 * x9;
     let x22 = d1 * x6;
     let x23 = d2 * x5;
     let x24 = d3 * x8;
     let x25 = d3 * x7;
-    let x26 = rf * x8 * x18 / r0;
+    let x26 = rf * x8 * x18 * ir0;
     let x27 = q9.cos();
     let x28 = q9.sin();
     let x29 = q10.cos();
@@ -3560,18 +3562,18 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 208usize]) 
     b[2usize] = 0.0;
     b[3usize] = x21
         + rf
-            * (x14 * x18 / r0 + x14 * x17 / r0.powi(3i32) + x17 * (x13 - x12) / r0
-                + x14 * x17.powi(2i32) * x18 / r0.powi(3i32)) + x4 * (rr + x22 - x23);
+            * (x14 * x18 * ir0 + x14 * x17 * ir0.powi(3i32) + x17 * (x13 - x12) * ir0
+                + x14 * x17.powi(2i32) * x18 * ir0.powi(3i32)) + x4 * (rr + x22 - x23);
     b[4usize] = x3
         * (x5
             * (rf * x8
-                * (x18 / r0 + x17 / r0.powi(3i32) - x17 / r0
-                    + x17.powi(2i32) * x18 / r0.powi(3i32)) - d1 - x25) - x20);
+                * (x18 * ir0 + x17 * ir0.powi(3i32) - x17 * ir0
+                    + x17.powi(2i32) * x18 * ir0.powi(3i32)) - d1 - x25) - x20);
     b[5usize] = 0.0;
     b[6usize] = d3 * x17
         + rf
-            * (x17 * x62 / r0.powi(3i32) + x18 * x62 / r0 + (x10 - x11) * x17 / r0
-                + x17.powi(2i32) * x18 * x62 / r0.powi(3i32));
+            * (x17 * x62 * ir0.powi(3i32) + x18 * x62 * ir0 + (x10 - x11) * x17 * ir0
+                + x17.powi(2i32) * x18 * x62 * ir0.powi(3i32));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = 0.0;
@@ -3743,12 +3745,12 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 208usize]) 
     b[175usize] = 0.0;
     b[176usize] = x0;
     b[177usize] = x1;
-    b[178usize] = x4 * (x23 - rr - x22) - x21 - rf * x14 * x18 / r0;
+    b[178usize] = x4 * (x23 - rr - x22) - x21 - rf * x14 * x18 * ir0;
     b[179usize] = 0.0;
-    b[180usize] = x23 + rf * x3 / r0 + x6 * x65;
+    b[180usize] = x23 + rf * x3 * ir0 + x6 * x65;
     b[181usize] = 0.0;
-    b[182usize] = x5 * (rf * (-(x4 / r0) - x7 * x18 / r0) - x24);
-    b[183usize] = rf * x14 / r0;
+    b[182usize] = x5 * (rf * (-(x4 * ir0) - x7 * x18 * ir0) - x24);
+    b[183usize] = rf * x14 * ir0;
     b[184usize] = 0.0;
     b[185usize] = 0.0;
     b[186usize] = 0.0;
@@ -3760,11 +3762,12 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 208usize]) 
     b[192usize] = x2;
     b[193usize] = x0;
     b[194usize] = x20 + x5 * x66;
-    b[195usize] = x3 * (rr - x23 + x6 * x66) - rf / r0 - x4 * (x24 + rf * x7 * x18 / r0);
+    b[195usize] = x3 * (rr - x23 + x6 * x66) - rf * ir0
+        - x4 * (x24 + rf * x7 * x18 * ir0);
     b[196usize] = x4 * (x20 - x5 * x65);
     b[197usize] = 0.0;
-    b[198usize] = d3 * x14 + rf * (-(x6 / r0) - x9 * x18 / r0);
-    b[199usize] = rf * x5 * x8 / r0;
+    b[198usize] = d3 * x14 + rf * (-(x6 * ir0) - x9 * x18 * ir0);
+    b[199usize] = rf * x5 * x8 * ir0;
     b[200usize] = 0.0;
     b[201usize] = 0.0;
     b[202usize] = 0.0;
@@ -3774,7 +3777,7 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 208usize]) 
     b[206usize] = 0.0;
     b[207usize] = 0.0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 988 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 989 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -3834,12 +3837,13 @@ pub fn constraint_bias(
     let x13 = -x10 - x11;
     let x14 = 1.0 - x12.powi(2i32);
     let r0 = x14.sqrt();
+    let ir0 = 1.0 / r0;
     let x15 = d1 * x4;
     let x16 = d2 * x5;
     let x17 = d1 * x5;
     let x18 = d2 * x4;
     let x19 = d3 * x6;
-    let x20 = rf * x7 * x13 / r0;
+    let x20 = rf * x7 * x13 * ir0;
     let x21 = q9.cos();
     let x22 = q9.sin();
     let x23 = q10.cos();
@@ -3930,24 +3934,25 @@ pub fn constraint_bias(
     let x107 = u13 * (x84 + 2.0 * x85) + u14.powi(2i32) * x41 * x42;
     let x108 = u13 * (2.0 * x71 - x70) - u14.powi(2i32) * x40 * x42;
     let x109 = x3 * x95 + x2 * x7 * x90;
-    let x110 = x96 / r0;
-    let x111 = x12 * x13 * x91 / r0.powi(3i32);
+    let x110 = x96 * ir0;
+    let x111 = x12 * x13 * x91 * ir0.powi(3i32);
     let x112 = x110 + x111;
-    let x113 = u7 * x6 * x13 / r0;
+    let x113 = u7 * x6 * x13 * ir0;
     let x114 = x62 + rf * (x7 * x112 + x113);
     let x115 = -x110 - x111;
-    let x116 = u7 * x7 * x13 / r0;
+    let x116 = u7 * x7 * x13 * ir0;
     bias[0usize] = rf
-        * (x91.powi(2i32) / r0.powi(3i32)
-            + 3.0 * (x12.powi(2i32) * x91.powi(2i32) / r0.powi(5i32))
-            + 2.0 * (x91 * x96 / r0) + 3.0 * (x12 * x13 * x91.powi(2i32) / r0.powi(3i32))
-            + 2.0 * (x12.powi(2i32) * x91 * x96 / r0.powi(3i32))
-            + 3.0 * (x12.powi(3i32) * x13 * x91.powi(2i32) / r0.powi(5i32))
-            + x12 * x97 / r0.powi(3i32) + x13 * x97 / r0
+        * (x91.powi(2i32) * ir0.powi(3i32)
+            + 3.0 * (x12.powi(2i32) * x91.powi(2i32) * ir0.powi(5i32))
+            + 2.0 * (x91 * x96 * ir0)
+            + 3.0 * (x12 * x13 * x91.powi(2i32) * ir0.powi(3i32))
+            + 2.0 * (x12.powi(2i32) * x91 * x96 * ir0.powi(3i32))
+            + 3.0 * (x12.powi(3i32) * x13 * x91.powi(2i32) * ir0.powi(5i32))
+            + x12 * x97 * ir0.powi(3i32) + x13 * x97 * ir0
             + x12
                 * (x59 + u4 * (x3 * (2.0 * x89 + x6 * (u4 + 2.0 * x73)) + x2 * x7 * x98)
-                    + u7 * (u7 * x12 - 2.0 * x54)) / r0
-            + x12.powi(2i32) * x13 * x97 / r0.powi(3i32))
+                    + u7 * (u7 * x12 - 2.0 * x54)) * ir0
+            + x12.powi(2i32) * x13 * x97 * ir0.powi(3i32))
         + u4 * (u4 * x2 * (rr + x17 - x18) + u5 * x3 * (2.0 * x15 + 2.0 * x16))
         + u5.powi(2i32) * x2 * (x17 - x18)
         + d3
@@ -4040,26 +4045,26 @@ pub fn constraint_bias(
     bias[10usize] = u3 * (-x55 - x56);
     bias[11usize] = rf
         * (u7
-            * (x4 * (x6 * x115 - u4 * x2 / r0 - x3 * x12 * x91 / r0.powi(3i32) + x116)
-                + u5 * x5 * (x3 / r0 + x6 * x13 / r0))
+            * (x4 * (x6 * x115 - u4 * x2 * ir0 - x3 * x12 * x91 * ir0.powi(3i32) + x116)
+                + u5 * x5 * (x3 * ir0 + x6 * x13 * ir0))
             + u3
-                * (-(x13 * x109 / r0) - x9 * x96 / r0
-                    - x9 * x12 * x13 * x91 / r0.powi(3i32))
-            + u5 * (x2 * x12 * x91 / r0.powi(3i32) - u4 * x3 / r0)
-            + u8 * (x109 / r0 + x9 * x12 * x91 / r0.powi(3i32)))
+                * (-(x13 * x109 * ir0) - x9 * x96 * ir0
+                    - x9 * x12 * x13 * x91 * ir0.powi(3i32))
+            + u5 * (x2 * x12 * x91 * ir0.powi(3i32) - u4 * x3 * ir0)
+            + u8 * (x109 * ir0 + x9 * x12 * x91 * ir0.powi(3i32)))
         - u7.powi(2i32) * d3 * x4 * x6
         + u3
             * (x57 - x58 + u4 * x2 * (x18 - rr - x17) + u5 * x3 * (-x15 - x16)
                 - d3 * x77) + u5 * (x72 + x5 * (x62 - x61)) + u5 * x5 * x114;
     bias[12usize] = rf
         * (u7
-            * (x4 * (x6 * (u8 / r0 - u3 * x13 / r0) - u5 / r0)
-                - x5 * x12 * x91 / r0.powi(3i32) - x13 * x77 / r0 - x8 * x96 / r0
-                - x8 * x12 * x13 * x91 / r0.powi(3i32))
+            * (x4 * (x6 * (u8 * ir0 - u3 * x13 * ir0) - u5 * ir0)
+                - x5 * x12 * x91 * ir0.powi(3i32) - x13 * x77 * ir0 - x8 * x96 * ir0
+                - x8 * x12 * x13 * x91 * ir0.powi(3i32))
             + x7
-                * (u3 * (x4 * x115 + u5 * x5 * x13 / r0)
-                    + u8 * (x4 * x12 * x91 / r0.powi(3i32) - u5 * x5 / r0))
-            - u4 * x12 * x91 / r0.powi(3i32))
+                * (u3 * (x4 * x115 + u5 * x5 * x13 * ir0)
+                    + u8 * (x4 * x12 * x91 * ir0.powi(3i32) - u5 * x5 * ir0))
+            - u4 * x12 * x91 * ir0.powi(3i32))
         + u3 * (u5 * (x18 + x5 * (-d1 - x19)) - x55 - x56 - u7 * d3 * x4 * x7)
         + x3
             * (u5 * (u5 * d2 * x4 + u5 * x5 * x60)
@@ -4067,10 +4072,10 @@ pub fn constraint_bias(
                 - u4.powi(2i32) * (rr - x18 + x5 * x94) - u5 * x4 * x114)
         + x2
             * (u4 * (x5 * (x61 - x62 + rf * (x7 * x115 - x113)) + u5 * x4 * x94)
-                + u4 * (u5 * d2 * x5 - x72 - u4 * (d3 * x7 + rf * x6 * x13 / r0)))
+                + u4 * (u5 * d2 * x5 - x72 - u4 * (d3 * x7 + rf * x6 * x13 * ir0)))
         + u7 * d3 * x109;
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 6913 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 6914 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -4185,6 +4190,7 @@ pub fn state_terms(
     let x19 = -x16 - x17;
     let x20 = 1.0 - x18.powi(2i32);
     let r0 = x20.sqrt();
+    let ir0 = 1.0 / r0;
     let x21 = rr * x4;
     let x22 = d1 * x5;
     let x23 = d2 * x6;
@@ -4193,7 +4199,7 @@ pub fn state_terms(
     let x26 = d2 * x5;
     let x27 = d3 * x8;
     let x28 = d3 * x7;
-    let x29 = rf * x8 * x19 / r0;
+    let x29 = rf * x8 * x19 * ir0;
     let x30 = q9.cos();
     let x31 = q9.sin();
     let x32 = q10.cos();
@@ -4294,7 +4300,7 @@ pub fn state_terms(
     let x127 = -x51 - 1.0 * x52;
     let x128 = x85 - x84;
     let x129 = x29 - d1 - x28;
-    let x130 = x27 + rf * x7 * x19 / r0;
+    let x130 = x27 + rf * x7 * x19 * ir0;
     let x131 = l1 * x5;
     let x132 = l2 * x6;
     let x133 = x131 + x132;
@@ -5362,8 +5368,8 @@ pub fn state_terms(
     let x958 = x338 - x337 + x358 - x869 - x870 - x883;
     let x959 = if22 * x884;
     let x960 = rr + x25 - x26;
-    let x961 = x4 / r0;
-    let x962 = x7 * x19 / r0;
+    let x961 = x4 * ir0;
+    let x962 = x7 * x19 * ir0;
     let x963 = d1 + x28 - x29;
     let x964 = rr - x26 + x6 * x963;
     let x965 = x7 * x632 - x871;
@@ -5382,13 +5388,13 @@ pub fn state_terms(
     let x977 = u13 * (x759 + 2.0 * x770) + u14.powi(2i32) * x76 * x77;
     let x978 = u13 * (2.0 * x488 - x487) - u14.powi(2i32) * x75 * x77;
     let x979 = x4 * x965 + x3 * x8 * x873;
-    let x980 = x966 / r0;
-    let x981 = x18 * x19 * x875 / r0.powi(3i32);
+    let x980 = x966 * ir0;
+    let x981 = x18 * x19 * x875 * ir0.powi(3i32);
     let x982 = x980 + x981;
-    let x983 = u7 * x7 * x19 / r0;
+    let x983 = u7 * x7 * x19 * ir0;
     let x984 = x205 + rf * (x8 * x982 + x983);
     let x985 = -x980 - x981;
-    let x986 = u7 * x8 * x19 / r0;
+    let x986 = u7 * x8 * x19 * ir0;
     m[0usize] = mc + md + me + mf + mg + mi
         + mh * (x145.powi(2i32) + x147.powi(2i32) + x149.powi(2i32))
         + mj * (x171.powi(2i32) + x173.powi(2i32) + x175.powi(2i32));
@@ -5840,18 +5846,18 @@ pub fn state_terms(
     b[2usize] = 0.0;
     b[3usize] = x24
         + rf
-            * (x15 * x19 / r0 + x15 * x18 / r0.powi(3i32) + x18 * x122 / r0
-                + x15 * x18.powi(2i32) * x19 / r0.powi(3i32)) + x4 * x960;
+            * (x15 * x19 * ir0 + x15 * x18 * ir0.powi(3i32) + x18 * x122 * ir0
+                + x15 * x18.powi(2i32) * x19 * ir0.powi(3i32)) + x4 * x960;
     b[4usize] = x3
         * (x5
             * (rf * x8
-                * (x19 / r0 + x18 / r0.powi(3i32) - x18 / r0
-                    + x18.powi(2i32) * x19 / r0.powi(3i32)) - d1 - x28) - x23);
+                * (x19 * ir0 + x18 * ir0.powi(3i32) - x18 * ir0
+                    + x18.powi(2i32) * x19 * ir0.powi(3i32)) - d1 - x28) - x23);
     b[5usize] = 0.0;
     b[6usize] = d3 * x18
         + rf
-            * (x18 * x123 / r0.powi(3i32) + x19 * x123 / r0 + x12 * x18 / r0
-                + x18.powi(2i32) * x19 * x123 / r0.powi(3i32));
+            * (x18 * x123 * ir0.powi(3i32) + x19 * x123 * ir0 + x12 * x18 * ir0
+                + x18.powi(2i32) * x19 * x123 * ir0.powi(3i32));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = 0.0;
@@ -6023,12 +6029,12 @@ pub fn state_terms(
     b[175usize] = 0.0;
     b[176usize] = x0;
     b[177usize] = x1;
-    b[178usize] = x501 - x24 - rf * x15 * x19 / r0;
+    b[178usize] = x501 - x24 - rf * x15 * x19 * ir0;
     b[179usize] = 0.0;
-    b[180usize] = x26 + rf * x3 / r0 + x6 * x129;
+    b[180usize] = x26 + rf * x3 * ir0 + x6 * x129;
     b[181usize] = 0.0;
     b[182usize] = x5 * (rf * (-x961 - x962) - x27);
-    b[183usize] = rf * x15 / r0;
+    b[183usize] = rf * x15 * ir0;
     b[184usize] = 0.0;
     b[185usize] = 0.0;
     b[186usize] = 0.0;
@@ -6040,11 +6046,11 @@ pub fn state_terms(
     b[192usize] = x2;
     b[193usize] = x0;
     b[194usize] = x23 + x5 * x963;
-    b[195usize] = x3 * x964 - rf / r0 - x4 * x130;
+    b[195usize] = x3 * x964 - rf * ir0 - x4 * x130;
     b[196usize] = x4 * (x23 - x5 * x129);
     b[197usize] = 0.0;
-    b[198usize] = d3 * x15 + rf * (-(x6 / r0) - x9 * x19 / r0);
-    b[199usize] = rf * x5 * x8 / r0;
+    b[198usize] = d3 * x15 + rf * (-(x6 * ir0) - x9 * x19 * ir0);
+    b[199usize] = rf * x5 * x8 * ir0;
     b[200usize] = 0.0;
     b[201usize] = 0.0;
     b[202usize] = 0.0;
@@ -6054,18 +6060,18 @@ pub fn state_terms(
     b[206usize] = 0.0;
     b[207usize] = 0.0;
     bias[0usize] = rf
-        * (x875.powi(2i32) / r0.powi(3i32)
-            + 3.0 * (x18.powi(2i32) * x875.powi(2i32) / r0.powi(5i32))
-            + 2.0 * (x875 * x966 / r0)
-            + 3.0 * (x18 * x19 * x875.powi(2i32) / r0.powi(3i32))
-            + 2.0 * (x18.powi(2i32) * x875 * x966 / r0.powi(3i32))
-            + 3.0 * (x18.powi(3i32) * x19 * x875.powi(2i32) / r0.powi(5i32))
-            + x18 * x967 / r0.powi(3i32) + x19 * x967 / r0
+        * (x875.powi(2i32) * ir0.powi(3i32)
+            + 3.0 * (x18.powi(2i32) * x875.powi(2i32) * ir0.powi(5i32))
+            + 2.0 * (x875 * x966 * ir0)
+            + 3.0 * (x18 * x19 * x875.powi(2i32) * ir0.powi(3i32))
+            + 2.0 * (x18.powi(2i32) * x875 * x966 * ir0.powi(3i32))
+            + 3.0 * (x18.powi(3i32) * x19 * x875.powi(2i32) * ir0.powi(5i32))
+            + x18 * x967 * ir0.powi(3i32) + x19 * x967 * ir0
             + x18
                 * (x124
                     + u4 * (x4 * (2.0 * x871 + x7 * (u4 + 2.0 * x631)) + x3 * x8 * x968)
-                    + u7 * (u7 * x18 - 2.0 * x115)) / r0
-            + x18.powi(2i32) * x19 * x967 / r0.powi(3i32))
+                    + u7 * (u7 * x18 - 2.0 * x115)) * ir0
+            + x18.powi(2i32) * x19 * x967 * ir0.powi(3i32))
         + u4 * (u4 * x3 * x960 + u5 * x4 * (2.0 * x22 + 2.0 * x23))
         + u5.powi(2i32) * x3 * (x25 - x26)
         + d3
@@ -6142,24 +6148,24 @@ pub fn state_terms(
     bias[10usize] = u3 * (-x116 - x117);
     bias[11usize] = rf
         * (u7
-            * (x5 * (x7 * x985 - u4 * x3 / r0 - x4 * x18 * x875 / r0.powi(3i32) + x986)
+            * (x5 * (x7 * x985 - u4 * x3 * ir0 - x4 * x18 * x875 * ir0.powi(3i32) + x986)
                 + u5 * x6 * (x961 + x962))
             + u3
-                * (-(x19 * x979 / r0) - x15 * x966 / r0
-                    - x15 * x18 * x19 * x875 / r0.powi(3i32))
-            + u5 * (x3 * x18 * x875 / r0.powi(3i32) - u4 * x4 / r0)
-            + u8 * (x979 / r0 + x15 * x18 * x875 / r0.powi(3i32)))
+                * (-(x19 * x979 * ir0) - x15 * x966 * ir0
+                    - x15 * x18 * x19 * x875 * ir0.powi(3i32))
+            + u5 * (x3 * x18 * x875 * ir0.powi(3i32) - u4 * x4 * ir0)
+            + u8 * (x979 * ir0 + x15 * x18 * x875 * ir0.powi(3i32)))
         - u7.powi(2i32) * d3 * x5 * x7 + u3 * (x118 - x119 + x642 + x643 - x644)
         + u5 * (x495 + x6 * (x205 - x198)) + u5 * x6 * x984;
     bias[12usize] = rf
         * (u7
-            * (x5 * (x7 * (u8 / r0 - u3 * x19 / r0) - u5 / r0)
-                - x6 * x18 * x875 / r0.powi(3i32) - x19 * x637 / r0 - x9 * x966 / r0
-                - x9 * x18 * x19 * x875 / r0.powi(3i32))
+            * (x5 * (x7 * (u8 * ir0 - u3 * x19 * ir0) - u5 * ir0)
+                - x6 * x18 * x875 * ir0.powi(3i32) - x19 * x637 * ir0 - x9 * x966 * ir0
+                - x9 * x18 * x19 * x875 * ir0.powi(3i32))
             + x8
-                * (u3 * (x5 * x985 + u5 * x6 * x19 / r0)
-                    + u8 * (x5 * x18 * x875 / r0.powi(3i32) - u5 * x6 / r0))
-            - u4 * x18 * x875 / r0.powi(3i32)) + u3 * (x648 - x116 - x117 - x121)
+                * (u3 * (x5 * x985 + u5 * x6 * x19 * ir0)
+                    + u8 * (x5 * x18 * x875 * ir0.powi(3i32) - u5 * x6 * ir0))
+            - u4 * x18 * x875 * ir0.powi(3i32)) + u3 * (x648 - x116 - x117 - x121)
         + x4
             * (u5 * (x120 + u5 * x6 * x129) - u4 * (x204 + rf * (x7 * x982 - x986))
                 - u4.powi(2i32) * x964 - u5 * x5 * x984)
@@ -6998,6 +7004,7 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 9usize]) {
     let x8 = x6 + x7;
     let x9 = 1.0 - x8.powi(2i32);
     let r0 = x9.sqrt();
+    let ir0 = 1.0 / r0;
     let x10 = q9.cos();
     let x11 = q9.sin();
     let x12 = q10.cos();
@@ -7020,7 +7027,7 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 9usize]) {
     let x29 = q16.cos();
     let x30 = q16.sin();
     fh[0usize] = d3 * (x1 * x5 - x0 * x3 * x4) + x0 * (d2 * x2 - rr - d1 * x3)
-        + rf * (1.0 / r0 + x8 * (-x6 - x7) / r0);
+        + rf * (ir0 + x8 * (-x6 - x7) * ir0);
     fh[1usize] = d6 - d1 + x19 + 1.0 * x20 + d12 * x13
         + d13 * (x12 * x14 * x17 + x13 * x16);
     fh[2usize] = 1.0 * d7 + x21 - 1.0 * x22 - d12 * x11 * x12
@@ -7036,7 +7043,7 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 9usize]) {
         + d13 * ((x24 * x28 - x23 * x26 * x27) * x30 + x23 * x25 * x29);
     fh[8usize] = x3 * x25 * x28 + x2 * (x23 * x26 * x28 + x24 * x27);
 }
-/// `df_h/dq`, row-major. 308 operations.
+/// `df_h/dq`, row-major. 309 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 144usize]) {
     let q4 = q[3usize];
@@ -7076,6 +7083,7 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 144usize
     let x14 = -x11 - x12;
     let x15 = 1.0 - x13.powi(2i32);
     let r0 = x15.sqrt();
+    let ir0 = 1.0 / r0;
     let x16 = q9.cos();
     let x17 = q9.sin();
     let x18 = q10.cos();
@@ -7119,19 +7127,19 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 144usize
     jac[2usize] = 0.0;
     jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4)
         + rf
-            * (x10 * x14 / r0 + x10 * x13 / r0.powi(3i32) + x13 * (x9 - x8) / r0
-                + x10 * x13.powi(2i32) * x14 / r0.powi(3i32))
+            * (x10 * x14 * ir0 + x10 * x13 * ir0.powi(3i32) + x13 * (x9 - x8) * ir0
+                + x10 * x13.powi(2i32) * x14 * ir0.powi(3i32))
         + x1 * (rr + d1 * x3 - d2 * x2);
     jac[4usize] = x0
         * (x2
             * (rf * x5
-                * (x14 / r0 + x13 / r0.powi(3i32) - x13 / r0
-                    + x13.powi(2i32) * x14 / r0.powi(3i32)) - d1 - d3 * x4) - d2 * x3);
+                * (x14 * ir0 + x13 * ir0.powi(3i32) - x13 * ir0
+                    + x13.powi(2i32) * x14 * ir0.powi(3i32)) - d1 - d3 * x4) - d2 * x3);
     jac[5usize] = 0.0;
     jac[6usize] = d3 * x13
         + rf
-            * (x13 * x51 / r0.powi(3i32) + x14 * x51 / r0 + (x6 - x7) * x13 / r0
-                + x13.powi(2i32) * x14 * x51 / r0.powi(3i32));
+            * (x13 * x51 * ir0.powi(3i32) + x14 * x51 * ir0 + (x6 - x7) * x13 * ir0
+                + x13.powi(2i32) * x14 * x51 * ir0.powi(3i32));
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
     jac[9usize] = 0.0;
@@ -7270,7 +7278,7 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 144usize
     jac[142usize] = x3 * x38 * x40 + x2 * x53;
     jac[143usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 42065 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 42064 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -7411,8 +7419,9 @@ pub fn dynamics_jacobian(
     let x20 = -x17 - x18;
     let x21 = 1.0 - x19.powi(2i32);
     let r0 = x21.sqrt();
-    let x22 = 1.0 / r0;
-    let x23 = x20 / r0;
+    let ir0 = 1.0 / r0;
+    let x22 = ir0;
+    let x23 = x20 * ir0;
     let x24 = rr * x3;
     let x25 = rr * x2;
     let x26 = x3 * x5;
@@ -7424,7 +7433,7 @@ pub fn dynamics_jacobian(
     let x32 = d2 * x4;
     let x33 = d3 * x7;
     let x34 = d3 * x6;
-    let x35 = rf * x7 * x20 / r0;
+    let x35 = rf * x7 * x20 * ir0;
     let x36 = q9.cos();
     let x37 = q9.sin();
     let x38 = q10.cos();
@@ -10127,11 +10136,11 @@ pub fn dynamics_jacobian(
     let x2629 = x117 * x2613;
     let x2630 = ij33 * x118 * x2618;
     let x2631 = rr + x31 - x32;
-    let x2632 = x19 / r0.powi(3i32);
-    let x2633 = x19 / r0;
-    let x2634 = x19.powi(2i32) * x20 / r0.powi(3i32);
-    let x2635 = x3 / r0;
-    let x2636 = x6 * x20 / r0;
+    let x2632 = x19 * ir0.powi(3i32);
+    let x2633 = x19 * ir0;
+    let x2634 = x19.powi(2i32) * x20 * ir0.powi(3i32);
+    let x2635 = x3 * ir0;
+    let x2636 = x6 * x20 * ir0;
     let x2637 = u12 * x965;
     let x2638 = u11 * x39 * x40;
     let x2639 = u16 * x1047;
@@ -11998,11 +12007,11 @@ pub fn dynamics_jacobian(
     let x3895 = ii33 * x280 + ij33 * x117 * x318
         + x118 * (l6 * mj * x2744 - ij11 * x312);
     let x3896 = x1064 + l6 * mj * (x117 * x2743 - x118 * x2745);
-    let x3897 = x20.powi(2i32) / r0;
-    let x3898 = x16 * x161 / r0;
-    let x3899 = x16.powi(2i32) * x19 * x20 / r0.powi(3i32);
-    let x3900 = x161 / r0;
-    let x3901 = x16 * x19 * x20 / r0.powi(3i32);
+    let x3897 = x20.powi(2i32) * ir0;
+    let x3898 = x16 * x161 * ir0;
+    let x3899 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
+    let x3900 = x161 * ir0;
+    let x3901 = x16 * x19 * x20 * ir0.powi(3i32);
     let x3902 = -x3900 - x3901;
     let x3903 = u3 * (ic22 * (x3 * x5 * x558 + x3758) - x2 * x568) + u3 * ic31 * x3755
         + u3 * ic33 * x3757 - u3 * x3 * x558 * x3745
@@ -12307,8 +12316,8 @@ pub fn dynamics_jacobian(
     let x4040 = x2 * (ii33 * x844 + ij33 * x117 * x847 - ij11 * x118 * x848)
         + l6 * mj * x118 * x2911;
     let x4041 = x2 * ij11 * x184 + l6 * mj * (x117 * x2910 - x118 * x2912);
-    let x4042 = x16 / r0;
-    let x4043 = x19 * x20 / r0.powi(3i32);
+    let x4042 = x16 * ir0;
+    let x4043 = x19 * x20 * ir0.powi(3i32);
     let x4044 = x22 - x4043;
     let x4045 = x574 - x573 + x584 + ic22 * x558 * x1065 - x558 * x1068
         + id22 * x582 * x1065 - x2423 - x2424 - x2432
@@ -12393,11 +12402,11 @@ pub fn dynamics_jacobian(
                     * (-(x2 * x336 * x1833) - x4 * x336 * x888
                         - x3 * x4 * x5 * x7 * x336 * x1876))
         + d3 * mf * (-(x2 * x7 * x1839) - x3 * x5 * x6 * x1839 - x4 * x6 * x1836);
-    let x4081 = x20 * x886 / r0;
-    let x4082 = x13 * x16 / r0;
-    let x4083 = x16 * x19 * x20 * x162 / r0.powi(3i32);
-    let x4084 = x13 / r0;
-    let x4085 = x19 * x20 * x162 / r0.powi(3i32);
+    let x4081 = x20 * x886 * ir0;
+    let x4082 = x13 * x16 * ir0;
+    let x4083 = x16 * x19 * x20 * x162 * ir0.powi(3i32);
+    let x4084 = x13 * ir0;
+    let x4085 = x19 * x20 * x162 * ir0.powi(3i32);
     let x4086 = -x4084 - x4085;
     let x4087 = rf * (x7 * x4086 - x2636) - x33;
     let x4088 = x4060 - x1164 - x1165 + x4061 + x4062 + x4072 + x4073;
@@ -13471,8 +13480,8 @@ pub fn dynamics_jacobian(
     let x4553 = x117 * (l6 * mj * x1855 - ij11 * x315 + ij33 * x315)
         + x118 * (l6.powi(2i32) * mj * x3632 - ij33 * x321 - ij11 * x1337);
     let x4554 = x4551 + x117 * (l6 * x3629 - x532 - x1856);
-    let x4555 = x19.powi(2i32) / r0;
-    let x4556 = x19.powi(2i32) * x20.powi(2i32) / r0.powi(3i32);
+    let x4555 = x19.powi(2i32) * ir0;
+    let x4556 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
     let x4557 = x3900 + x3901;
     let x4558 = x3782 + x3783 + x3784 + x3785 + x3799 + x3800;
     let x4559 = if22 * x3802;
@@ -13514,11 +13523,11 @@ pub fn dynamics_jacobian(
             + x4
                 * (rf * x7
                     * (x2
-                        * (x3900 + 3.0 * x3901 - x4042 + x16 / r0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(2i32) / r0.powi(5i32))
-                            + x19.powi(2i32) * x161 / r0.powi(3i32)
-                            - x16 * x19.powi(2i32) / r0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(3i32) * x20 / r0.powi(5i32)))
+                        * (x3900 + 3.0 * x3901 - x4042 + x16 * ir0.powi(3i32)
+                            + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
+                            + x19.powi(2i32) * x161 * ir0.powi(3i32)
+                            - x16 * x19.powi(2i32) * ir0.powi(3i32)
+                            + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
                         + x3 * x4570) + x3 * x1837));
     let x4575 = x4
         * (x7.powi(2i32) * (ie22 - ie11 - if11 + if22 + d3.powi(2i32) * mf)
@@ -13530,20 +13539,20 @@ pub fn dynamics_jacobian(
             + 2.0 * (x5 * x6 * x7 * x336.powi(2i32))) - ie31 * x4 * x7
         + d3 * mf * x7 * (x32 - rr + d3 * x5 * x6 - x1866);
     let x4577 = x4084 + x4085;
-    let x4578 = x7 * x20 / r0;
+    let x4578 = x7 * x20 * ir0;
     let x4579 = if22 * (-u8d - x608 - x2470 - x2472 - x2473);
     let x4580 = if22 * x4070;
     let x4581 = d3 * g * x16;
     let x4582 = lam_1
         * (x189
             + rf
-                * (x4081 + x4082 + 3.0 * x4083 + x19 * x886 / r0.powi(3i32)
-                    + x16 * x162 / r0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x162 / r0.powi(5i32))
-                    + x161 * x162 / r0 + x19.powi(2i32) * x161 * x162 / r0.powi(3i32)
-                    + x10 * x19 / r0 + x19.powi(2i32) * x20 * x886 / r0.powi(3i32)
-                    + x13 * x16 * x19.powi(2i32) / r0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(3i32) * x20 * x162 / r0.powi(5i32))));
+                * (x4081 + x4082 + 3.0 * x4083 + x19 * x886 * ir0.powi(3i32)
+                    + x16 * x162 * ir0.powi(3i32)
+                    + 3.0 * (x16 * x19.powi(2i32) * x162 * ir0.powi(5i32))
+                    + x161 * x162 * ir0 + x19.powi(2i32) * x161 * x162 * ir0.powi(3i32)
+                    + x10 * x19 * ir0 + x19.powi(2i32) * x20 * x886 * ir0.powi(3i32)
+                    + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
+                    + 3.0 * (x16 * x19.powi(3i32) * x20 * x162 * ir0.powi(5i32))));
     let x4583 = x88 * x891;
     let x4584 = l5 * mg * x391;
     let x4585 = ih33 * x169 * x250
@@ -13766,11 +13775,11 @@ pub fn dynamics_jacobian(
         * (x33
             + rf
                 * (x7
-                    * (x4084 + 3.0 * x4085 + x162 / r0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x162 / r0.powi(5i32)) - x162 / r0
-                        - x19.powi(2i32) * x162 / r0.powi(3i32)
-                        + x13 * x19.powi(2i32) / r0.powi(3i32)
-                        + 3.0 * (x19.powi(3i32) * x20 * x162 / r0.powi(5i32)))
+                    * (x4084 + 3.0 * x4085 + x162 * ir0.powi(3i32)
+                        + 3.0 * (x19.powi(2i32) * x162 * ir0.powi(5i32)) - x162 * ir0
+                        - x19.powi(2i32) * x162 * ir0.powi(3i32)
+                        + x13 * x19.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x19.powi(3i32) * x20 * x162 * ir0.powi(5i32)))
                     + x6 * (x23 + x2632 - x2633 + x2634)));
     let x4659 = x51 * x891;
     let x4660 = ih11 * x67 * x898 + ih33 * x73 * x169
@@ -15456,10 +15465,11 @@ pub fn dynamics_jacobian(
         + u5d * x4030 + u7d * x4033 + u9d * x4034 + u10d * x4035 + u11d * x4036
         + u12d * x4037 + u13d * x4038 + u14d * x4039 + u15d * x4040 + u16d * x4041
         - lam_12
-            * (x4 * (rf * x7 * (x2 * (x4042 - x3901) + x3 * x20 / r0) + x3 * x342)
+            * (x4 * (rf * x7 * (x2 * (x4042 - x3901) + x3 * x20 * ir0) + x3 * x342)
                 - x188)
         - lam_13
-            * (x32 + x345 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x4044 + x5 * x20 / r0));
+            * (x32 + x345
+                + rf * x7 * (x2 * x4.powi(2i32) * x7 * x4044 + x5 * x20 * ir0));
     dq[37usize] = 0.0;
     dq[38usize] = if22 * (x162 * x2474 + x19 * x4070 + u8d * x162) + x2 * x4 * x4088
         + me
@@ -15638,14 +15648,15 @@ pub fn dynamics_jacobian(
             * (x828 + x2 * x2631
                 + rf
                     * (x3897 + 2.0 * x3898 + 3.0 * x3899 + x4043
-                        + x16.powi(2i32) / r0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) / r0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x161 / r0.powi(3i32)) + x4555
+                        + x16.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
+                        + 2.0 * (x16 * x19.powi(2i32) * x161 * ir0.powi(3i32)) + x4555
                         + x4556
-                        + 3.0 * (x16.powi(2i32) * x19.powi(3i32) * x20 / r0.powi(5i32))))
+                        + 3.0
+                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
         - lam_13
-            * (x2 * (rf * x5 * x7 * x3902 - x33 - rf * x6 * x20 / r0)
-                - rf * x16 * x19 / r0.powi(3i32)
+            * (x2 * (rf * x5 * x7 * x3902 - x33 - rf * x6 * x20 * ir0)
+                - rf * x16 * x19 * ir0.powi(3i32)
                 + x3 * (x32 - rr - x5 * (d1 + x34 - x35) - rf * x6 * x4557));
     dq[52usize] = x5 * x4045 - x1358
         + x4
@@ -15690,7 +15701,7 @@ pub fn dynamics_jacobian(
         - lam_13
             * (x2
                 * (x29 + x4 * (d1 + x34 + rf * x7 * (x2 * x5 * x7 * x4044 - x23))
-                    - rf * x4 * x7 * x19 / r0.powi(3i32))
+                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
                 - rf * x2 * x3 * x4 * x6 * x7 * x4571);
     dq[53usize] = 0.0;
     dq[54usize] = x4
@@ -15714,7 +15725,7 @@ pub fn dynamics_jacobian(
                 + d3 * mf * x7 * (2.0 * x34 - 2.0 * (x5 * x1867))) + u5d * x4575
         + u7d * x4576 - x4582
         - lam_13
-            * (x2 * x5 * x4087 - rf * x19 * x162 / r0.powi(3i32)
+            * (x2 * x5 * x4087 - rf * x19 * x162 * ir0.powi(3i32)
                 - x3 * (x34 + rf * (x6 * x4577 - x4578)));
     dq[55usize] = 0.0;
     dq[56usize] = x5
@@ -15864,7 +15875,8 @@ pub fn dynamics_jacobian(
         - ig33 * x37 * x38 * x3828 + x68 * x3839 + x51 * x3842 + ih33 * x76 * x3843
         + x107 * x3856 + x113 * x3864 - ii33 * x99 * x100 * x3865 + x125 * x3876
         + x113 * x3879 + ij33 * x133 * x3880 + u1d * x2769 + u2d * x3667 + u3d * x3885
-        - lam_12 * (rf * (x2 * x16 * x19 / r0.powi(3i32) - x2635) + rf * x5 * x7 * x4557)
+        - lam_12
+            * (rf * (x2 * x16 * x19 * ir0.powi(3i32) - x2635) + rf * x5 * x7 * x4557)
         - lam_13 * (x2 * (x29 - x4 * x187) - rf * x3 * x4 * x7 * x4557);
     dq[68usize] = x1066 + x1069 - x1070 - x1073 - fcl * (d5 * (x205 - x204) - d4 * x202)
         - lam_5 * (-x89 - x90) - lam_9 * (-x146 - x147)
@@ -15897,13 +15909,13 @@ pub fn dynamics_jacobian(
             * (x1866 - x32
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x4043 - 2.0 * x22 + 1.0 / r0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) / r0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) / r0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 / r0.powi(5i32)))
+                        * (3.0 * x4043 - 2.0 * x22 + ir0.powi(3i32)
+                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
+                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
+                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
                         + x5 * x4570))
         - lam_12
-            * (x4 * (x35 - d1 - x34 + rf * x2.powi(2i32) * x7 * x19 / r0.powi(3i32))
+            * (x4 * (x35 - d1 - x34 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
                 + x5 * (x4654 - d2)) - x3 * lam_13 * (x5 * x187 + x4 * (d2 - x4654));
     dq[69usize] = 0.0;
     dq[70usize] = x7
@@ -15919,7 +15931,7 @@ pub fn dynamics_jacobian(
             * (x6 * x7 * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22)
                 + me * x7 * x336 * (2.0 * (x5 * x1879) + 2.0 * (x4 * x1881))
                 + d3 * mf * x7 * (2.0 * x4031 + 2.0 * (x4 * x349))) + u7d * x4655 - x4658
-        - lam_12 * (rf * x2 * x19 * x162 / r0.powi(3i32) + x5 * x4656)
+        - lam_12 * (rf * x2 * x19 * x162 * ir0.powi(3i32) + x5 * x4656)
         + x3 * x4 * lam_13 * x4656;
     dq[71usize] = 0.0;
     dq[72usize] = x5 * (g * x2 * (mh * x909 - l5 * mg * x37 * x38) + x51 * lam_5)
@@ -16072,12 +16084,12 @@ pub fn dynamics_jacobian(
                 - g * x16 * x336)
         + mf * (d3 * (x7 * (x5 * x2675 - u3 * x4 * x2672) + x6 * x2677) - x4581)
         + u1d * x2773 + u2d * x3669 + u3d * x3888
-        - rf * x4 * lam_12 * (x6 * x3902 - x2 / r0 - x3 * x16 * x19 / r0.powi(3i32))
+        - rf * x4 * lam_12 * (x6 * x3902 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32))
         - lam_13
             * (d3 * x20
                 + rf
-                    * (-(x20 * x162 / r0) - x5 * x16 * x19 / r0.powi(3i32)
-                        - x10 * x161 / r0 - x10 * x16 * x19 * x20 / r0.powi(3i32)));
+                    * (-(x20 * x162 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
+                        - x10 * x161 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
     dq[100usize] = x3948 + x3949 - x3950 - x4658 + x7 * x557 * x4706 + x6 * x1065 * x4707
         + me
             * (x7
@@ -16095,12 +16107,12 @@ pub fn dynamics_jacobian(
                 + rf
                     * (x5 * (x2635 + x2636)
                         + x2 * x4.powi(2i32) * x7
-                            * (x6 * x4044 - x3 * x19 / r0.powi(3i32))))
+                            * (x6 * x4044 - x3 * x19 * ir0.powi(3i32))))
         - x4 * lam_13
             * (rf
                 * (x2 * x7
-                    * (x10 / r0 - x5 * x19 / r0.powi(3i32)
-                        - x10 * x19 * x20 / r0.powi(3i32)) - x22 - x3 * x6 * x20 / r0)
+                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
+                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
                 - x344);
     dq[101usize] = 0.0;
     dq[102usize] = x4060 - x1164 - x1165 - lam_2 * (-x58 - 1.0 * x59)
@@ -16119,20 +16131,20 @@ pub fn dynamics_jacobian(
         - lam_1
             * (x828
                 + rf
-                    * (x3897 + x4043 + x4555 + x4556 + x162.powi(2i32) / r0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x162.powi(2i32) / r0.powi(5i32))
-                        + 2.0 * (x13 * x162 / r0)
-                        + 3.0 * (x19 * x20 * x162.powi(2i32) / r0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x162 / r0.powi(3i32))
+                    * (x3897 + x4043 + x4555 + x4556 + x162.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x19.powi(2i32) * x162.powi(2i32) * ir0.powi(5i32))
+                        + 2.0 * (x13 * x162 * ir0)
+                        + 3.0 * (x19 * x20 * x162.powi(2i32) * ir0.powi(3i32))
+                        + 2.0 * (x13 * x19.powi(2i32) * x162 * ir0.powi(3i32))
                         + 3.0
-                            * (x19.powi(3i32) * x20 * x162.powi(2i32) / r0.powi(5i32))))
+                            * (x19.powi(3i32) * x20 * x162.powi(2i32) * ir0.powi(5i32))))
         - x4 * lam_12
-            * (rf * (x4578 + x6 * x4086 - x3 * x19 * x162 / r0.powi(3i32)) - x34)
+            * (rf * (x4578 + x6 * x4086 - x3 * x19 * x162 * ir0.powi(3i32)) - x34)
         - lam_13
             * (d3 * x886
                 + rf
-                    * (-(x16 * x20 / r0) - x5 * x19 * x162 / r0.powi(3i32)
-                        - x10 * x13 / r0 - x10 * x19 * x20 * x162 / r0.powi(3i32)));
+                    * (-(x16 * x20 * ir0) - x5 * x19 * x162 * ir0.powi(3i32)
+                        - x10 * x13 * ir0 - x10 * x19 * x20 * x162 * ir0.powi(3i32)));
     dq[103usize] = 0.0;
     dq[104usize] = 0.0;
     dq[105usize] = 0.0;
@@ -16146,21 +16158,22 @@ pub fn dynamics_jacobian(
     dq[113usize] = 0.0;
     dq[114usize] = 0.0;
     dq[115usize] = rf
-        * (lam_12 * (-x23 - x16.powi(2i32) * x19 / r0.powi(3i32))
-            - x4 * x7 * x16 * x19 * lam_13 / r0.powi(3i32))
+        * (lam_12 * (-x23 - x16.powi(2i32) * x19 * ir0.powi(3i32))
+            - x4 * x7 * x16 * x19 * lam_13 * ir0.powi(3i32))
         + if22 * (x3788 + x3801 + x16 * u3d);
     dq[116usize] = x4573
         + x7
             * (rf
                 * (x4
                     * (x2
-                        * (-(x16 * x19 * lam_12 / r0.powi(3i32))
-                            - x4 * x7 * x19 * lam_13 / r0.powi(3i32)) + x3 * lam_12 / r0)
-                    + x5 * lam_13 / r0) + if22 * (x2 * x4 * u3d + x5 * u4d));
+                        * (-(x16 * x19 * lam_12 * ir0.powi(3i32))
+                            - x4 * x7 * x19 * lam_13 * ir0.powi(3i32))
+                        + x3 * lam_12 * ir0) + x5 * lam_13 * ir0)
+                + if22 * (x2 * x4 * u3d + x5 * u4d));
     dq[117usize] = 0.0;
     dq[118usize] = rf
-        * (x4 * lam_13 * (-(x6 / r0) - x7 * x19 * x162 / r0.powi(3i32))
-            + lam_12 * (-(x886 / r0) - x16 * x19 * x162 / r0.powi(3i32)))
+        * (x4 * lam_13 * (-(x6 * ir0) - x7 * x19 * x162 * ir0.powi(3i32))
+            + lam_12 * (-(x886 * ir0) - x16 * x19 * x162 * ir0.powi(3i32)))
         + if22 * (x607 - x4 * x6 * u4d - x7 * u5d + x4057 + x4068 + x4069 + u3d * x162);
     dq[119usize] = 0.0;
     dq[120usize] = 0.0;
@@ -17473,7 +17486,7 @@ pub fn dynamics_jacobian(
     dr[62usize] = 0.0;
     dr[63usize] = 0.0;
 }
-/// `d(B u)/dq`, row-major. 1292 operations.
+/// `d(B u)/dq`, row-major. 1291 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -17540,14 +17553,15 @@ pub fn velocity_constraint_jacobian(
     let x20 = -x17 - x18;
     let x21 = 1.0 - x19.powi(2i32);
     let r0 = x21.sqrt();
-    let x22 = 1.0 / r0;
-    let x23 = x20 / r0;
+    let ir0 = 1.0 / r0;
+    let x22 = ir0;
+    let x23 = x20 * ir0;
     let x24 = d2 * x5;
     let x25 = d1 * x5;
     let x26 = d2 * x4;
     let x27 = d3 * x7;
     let x28 = d3 * x6;
-    let x29 = rf * x7 * x20 / r0;
+    let x29 = rf * x7 * x20 * ir0;
     let x30 = q9.cos();
     let x31 = q9.sin();
     let x32 = q10.cos();
@@ -17646,65 +17660,65 @@ pub fn velocity_constraint_jacobian(
     let x125 = d1 + x28;
     let x126 = x55 - x54;
     let x127 = x85 - x84;
-    let x128 = x19 / r0.powi(3i32);
-    let x129 = x19 / r0;
-    let x130 = x19.powi(2i32) * x20 / r0.powi(3i32);
+    let x128 = x19 * ir0.powi(3i32);
+    let x129 = x19 * ir0;
+    let x130 = x19.powi(2i32) * x20 * ir0.powi(3i32);
     let x131 = d12 * x31 * x33 + d13 * x31 * x60;
     let x132 = d12 * x66 * x68 + d13 * x66 * x90;
-    let x133 = x3 / r0;
-    let x134 = x6 * x20 / r0;
-    let x135 = x20.powi(2i32) / r0;
-    let x136 = x16 * x96 / r0;
-    let x137 = x16.powi(2i32) * x19 * x20 / r0.powi(3i32);
-    let x138 = x96 / r0;
-    let x139 = x16 * x19 * x20 / r0.powi(3i32);
+    let x133 = x3 * ir0;
+    let x134 = x6 * x20 * ir0;
+    let x135 = x20.powi(2i32) * ir0;
+    let x136 = x16 * x96 * ir0;
+    let x137 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
+    let x138 = x96 * ir0;
+    let x139 = x16 * x19 * x20 * ir0.powi(3i32);
     let x140 = -x138 - x139;
-    let x141 = x16 / r0;
-    let x142 = x19 * x20 / r0.powi(3i32);
+    let x141 = x16 * ir0;
+    let x142 = x19 * x20 * ir0.powi(3i32);
     let x143 = x22 - x142;
-    let x144 = x20 * x111 / r0;
-    let x145 = x13 * x16 / r0;
-    let x146 = x16 * x19 * x20 * x97 / r0.powi(3i32);
-    let x147 = x13 / r0;
-    let x148 = x19 * x20 * x97 / r0.powi(3i32);
+    let x144 = x20 * x111 * ir0;
+    let x145 = x13 * x16 * ir0;
+    let x146 = x16 * x19 * x20 * x97 * ir0.powi(3i32);
+    let x147 = x13 * ir0;
+    let x148 = x19 * x20 * x97 * ir0.powi(3i32);
     let x149 = -x147 - x148;
     let x150 = rf * (x7 * x149 - x134) - x27;
-    let x151 = x19.powi(2i32) / r0;
-    let x152 = x19.powi(2i32) * x20.powi(2i32) / r0.powi(3i32);
+    let x151 = x19.powi(2i32) * ir0;
+    let x152 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
     let x153 = x138 + x139;
     let x154 = x129 - x23 - x128 - x130;
     let x155 = x105
         + x4
             * (rf * x7
                 * (x2
-                    * (x138 + 3.0 * x139 - x141 + x16 / r0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) / r0.powi(5i32))
-                        + x19.powi(2i32) * x96 / r0.powi(3i32)
-                        - x16 * x19.powi(2i32) / r0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 / r0.powi(5i32)))
+                    * (x138 + 3.0 * x139 - x141 + x16 * ir0.powi(3i32)
+                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
+                        + x19.powi(2i32) * x96 * ir0.powi(3i32)
+                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
                     + x3 * x154) + x3 * x125);
     let x156 = x142 - x22;
     let x157 = x106
         + rf
-            * (x144 + x145 + 3.0 * x146 + x19 * x111 / r0.powi(3i32)
-                + x16 * x97 / r0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x97 / r0.powi(5i32)) + x96 * x97 / r0
-                + x19.powi(2i32) * x96 * x97 / r0.powi(3i32) + x10 * x19 / r0
-                + x19.powi(2i32) * x20 * x111 / r0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) / r0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x97 / r0.powi(5i32)));
+            * (x144 + x145 + 3.0 * x146 + x19 * x111 * ir0.powi(3i32)
+                + x16 * x97 * ir0.powi(3i32)
+                + 3.0 * (x16 * x19.powi(2i32) * x97 * ir0.powi(5i32)) + x96 * x97 * ir0
+                + x19.powi(2i32) * x96 * x97 * ir0.powi(3i32) + x10 * x19 * ir0
+                + x19.powi(2i32) * x20 * x111 * ir0.powi(3i32)
+                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x16 * x19.powi(3i32) * x20 * x97 * ir0.powi(5i32)));
     let x158 = x147 + x148;
-    let x159 = x7 * x20 / r0;
-    let x160 = x2 * x16 * x19 / r0.powi(3i32) - x133;
+    let x159 = x7 * x20 * ir0;
+    let x160 = x2 * x16 * x19 * ir0.powi(3i32) - x133;
     let x161 = rf * x2 * x4 * x7.powi(2i32) * x156;
     let x162 = x27
         + rf
             * (x7
-                * (x147 + 3.0 * x148 + x97 / r0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x97 / r0.powi(5i32)) - x97 / r0
-                    - x19.powi(2i32) * x97 / r0.powi(3i32)
-                    + x13 * x19.powi(2i32) / r0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x97 / r0.powi(5i32)))
+                * (x147 + 3.0 * x148 + x97 * ir0.powi(3i32)
+                    + 3.0 * (x19.powi(2i32) * x97 * ir0.powi(5i32)) - x97 * ir0
+                    - x19.powi(2i32) * x97 * ir0.powi(3i32)
+                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
+                    + 3.0 * (x19.powi(3i32) * x20 * x97 * ir0.powi(5i32)))
                 + x6 * (x23 + x128 - x129 + x130));
     let x163 = x27 + rf * (x134 + x7 * x158);
     let x164 = d12 * x30 * x33 + d13 * x30 * x60;
@@ -17717,33 +17731,34 @@ pub fn velocity_constraint_jacobian(
     dq[3usize] = u4
         * (x108 + x2 * (rr + x25 - x26)
             + rf
-                * (x135 + 2.0 * x136 + 3.0 * x137 + x142 + x16.powi(2i32) / r0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) / r0.powi(5i32))
-                    + 2.0 * (x16 * x19.powi(2i32) * x96 / r0.powi(3i32)) + x151 + x152
-                    + 3.0 * (x16.powi(2i32) * x19.powi(3i32) * x20 / r0.powi(5i32))))
+                * (x135 + 2.0 * x136 + 3.0 * x137 + x142
+                    + x16.powi(2i32) * ir0.powi(3i32)
+                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
+                    + 2.0 * (x16 * x19.powi(2i32) * x96 * ir0.powi(3i32)) + x151 + x152
+                    + 3.0 * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
         + u5 * x155 + u7 * x157;
     dq[4usize] = u4 * x155
         + u5 * x2
             * (x5 * x125 - x26
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x142 - 2.0 * x22 + 1.0 / r0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) / r0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) / r0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 / r0.powi(5i32))) + x5 * x154))
-        + u7 * x2 * x4 * x162;
+                        * (3.0 * x142 - 2.0 * x22 + ir0.powi(3i32)
+                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
+                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
+                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
+                        + x5 * x154)) + u7 * x2 * x4 * x162;
     dq[5usize] = 0.0;
     dq[6usize] = u4 * x157 + u5 * x2 * x4 * x162
         + u7
             * (x108
                 + rf
-                    * (x135 + x142 + x151 + x152 + x97.powi(2i32) / r0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x97.powi(2i32) / r0.powi(5i32))
-                        + 2.0 * (x13 * x97 / r0)
-                        + 3.0 * (x19 * x20 * x97.powi(2i32) / r0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x97 / r0.powi(3i32))
+                    * (x135 + x142 + x151 + x152 + x97.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x19.powi(2i32) * x97.powi(2i32) * ir0.powi(5i32))
+                        + 2.0 * (x13 * x97 * ir0)
+                        + 3.0 * (x19 * x20 * x97.powi(2i32) * ir0.powi(3i32))
+                        + 2.0 * (x13 * x19.powi(2i32) * x97 * ir0.powi(3i32))
                         + 3.0
-                            * (x19.powi(3i32) * x20 * x97.powi(2i32) / r0.powi(5i32))));
+                            * (x19.powi(3i32) * x20 * x97.powi(2i32) * ir0.powi(5i32))));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
@@ -17940,26 +17955,27 @@ pub fn velocity_constraint_jacobian(
     dq[176usize] = 0.0;
     dq[177usize] = 0.0;
     dq[178usize] = x95;
-    dq[179usize] = u8 * rf * (x23 + x16.powi(2i32) * x19 / r0.powi(3i32))
+    dq[179usize] = u8 * rf * (x23 + x16.powi(2i32) * x19 * ir0.powi(3i32))
         + u3 * (x2 * (x26 - rr - x25) - x108 + rf * (-x135 - x136 - x137))
         + u5 * (rf * x160 + rf * x5 * x7 * x153)
-        + u7 * rf * x4 * (x6 * x140 - x2 / r0 - x3 * x16 * x19 / r0.powi(3i32));
+        + u7 * rf * x4 * (x6 * x140 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32));
     dq[180usize] = u8 * rf * x4 * x7 * x160
-        + u3 * (x4 * (rf * x7 * (x2 * (x141 - x139) + x3 * x20 / r0) + x3 * x107) - x105)
+        + u3
+            * (x4 * (rf * x7 * (x2 * (x141 - x139) + x3 * x20 * ir0) + x3 * x107) - x105)
         + u5
-            * (x4 * (x29 - d1 - x28 + rf * x2.powi(2i32) * x7 * x19 / r0.powi(3i32))
+            * (x4 * (x29 - d1 - x28 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
                 + x5 * (x161 - d2))
         + u7
             * (d3 * x5 * x7
                 + rf
                     * (x5 * (x133 + x134)
                         + x2 * x4.powi(2i32) * x7
-                            * (x6 * x143 - x3 * x19 / r0.powi(3i32))));
+                            * (x6 * x143 - x3 * x19 * ir0.powi(3i32))));
     dq[181usize] = 0.0;
-    dq[182usize] = u8 * rf * (x111 / r0 + x16 * x19 * x97 / r0.powi(3i32))
+    dq[182usize] = u8 * rf * (x111 * ir0 + x16 * x19 * x97 * ir0.powi(3i32))
         + u3 * (rf * (-x144 - x145 - x146) - x106)
-        + u5 * (rf * x2 * x19 * x97 / r0.powi(3i32) + x5 * x163)
-        + u7 * x4 * (rf * (x159 + x6 * x149 - x3 * x19 * x97 / r0.powi(3i32)) - x28);
+        + u5 * (rf * x2 * x19 * x97 * ir0.powi(3i32) + x5 * x163)
+        + u7 * x4 * (rf * (x159 + x6 * x149 - x3 * x19 * x97 * ir0.powi(3i32)) - x28);
     dq[183usize] = 0.0;
     dq[184usize] = 0.0;
     dq[185usize] = 0.0;
@@ -17972,47 +17988,47 @@ pub fn velocity_constraint_jacobian(
     dq[192usize] = 0.0;
     dq[193usize] = 0.0;
     dq[194usize] = x124;
-    dq[195usize] = u8 * rf * x4 * x7 * x16 * x19 / r0.powi(3i32)
+    dq[195usize] = u8 * rf * x4 * x7 * x16 * x19 * ir0.powi(3i32)
         + u3 * rf * x4 * x7 * x140
         + u4
-            * (x2 * (rf * x5 * x7 * x140 - x27 - rf * x6 * x20 / r0)
-                - rf * x16 * x19 / r0.powi(3i32)
+            * (x2 * (rf * x5 * x7 * x140 - x27 - rf * x6 * x20 * ir0)
+                - rf * x16 * x19 * ir0.powi(3i32)
                 + x3 * (x26 - rr - x5 * (d1 + x28 - x29) - rf * x6 * x153))
         + u5 * (x2 * (x24 - x4 * x104) - rf * x3 * x4 * x7 * x153)
         + u7
             * (d3 * x20
                 + rf
-                    * (-(x20 * x97 / r0) - x5 * x16 * x19 / r0.powi(3i32)
-                        - x10 * x96 / r0 - x10 * x16 * x19 * x20 / r0.powi(3i32)));
+                    * (-(x20 * x97 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
+                        - x10 * x96 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
     dq[196usize] = u8 * rf * x7
-        * (x2 * x4.powi(2i32) * x7 * x19 / r0.powi(3i32) - x5 / r0)
+        * (x2 * x4.powi(2i32) * x7 * x19 * ir0.powi(3i32) - x5 * ir0)
         + u3
             * (x26 + x5 * x107
-                + rf * x7 * (x2 * x4.powi(2i32) * x7 * x143 + x5 * x20 / r0))
+                + rf * x7 * (x2 * x4.powi(2i32) * x7 * x143 + x5 * x20 * ir0))
         + u4
             * (x2
                 * (x24 + x4 * (d1 + x28 + rf * x7 * (x2 * x5 * x7 * x143 - x23))
-                    - rf * x4 * x7 * x19 / r0.powi(3i32))
+                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
                 - rf * x2 * x3 * x4 * x6 * x7 * x156)
         + u5 * x3 * (x5 * x104 + x4 * (d2 - x161))
         + u7 * x4
             * (rf
                 * (x2 * x7
-                    * (x10 / r0 - x5 * x19 / r0.powi(3i32)
-                        - x10 * x19 * x20 / r0.powi(3i32)) - x22 - x3 * x6 * x20 / r0)
+                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
+                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
                 - d3 * x3 * x7);
     dq[197usize] = 0.0;
     dq[198usize] = x4
-        * (u8 * rf * (x6 / r0 + x7 * x19 * x97 / r0.powi(3i32)) - u5 * x3 * x163)
+        * (u8 * rf * (x6 * ir0 + x7 * x19 * x97 * ir0.powi(3i32)) - u5 * x3 * x163)
         + u3 * x4 * x150
         + u4
-            * (x2 * x5 * x150 - rf * x19 * x97 / r0.powi(3i32)
+            * (x2 * x5 * x150 - rf * x19 * x97 * ir0.powi(3i32)
                 - x3 * (x28 + rf * (x6 * x158 - x159)))
         + u7
             * (d3 * x111
                 + rf
-                    * (-(x16 * x20 / r0) - x5 * x19 * x97 / r0.powi(3i32)
-                        - x10 * x13 / r0 - x10 * x19 * x20 * x97 / r0.powi(3i32)));
+                    * (-(x16 * x20 * ir0) - x5 * x19 * x97 * ir0.powi(3i32)
+                        - x10 * x13 * ir0 - x10 * x19 * x20 * x97 * ir0.powi(3i32)));
     dq[199usize] = 0.0;
     dq[200usize] = 0.0;
     dq[201usize] = 0.0;
@@ -18023,7 +18039,7 @@ pub fn velocity_constraint_jacobian(
     dq[206usize] = 0.0;
     dq[207usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 5479 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 5478 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -18107,8 +18123,9 @@ pub fn acceleration_constraint_jacobian(
     let x20 = -x17 - x18;
     let x21 = 1.0 - x19.powi(2i32);
     let r0 = x21.sqrt();
-    let x22 = 1.0 / r0;
-    let x23 = x20 / r0;
+    let ir0 = 1.0 / r0;
+    let x22 = ir0;
+    let x23 = x20 * ir0;
     let x24 = d1 * x4;
     let x25 = d2 * x5;
     let x26 = x24 + x25;
@@ -18116,8 +18133,8 @@ pub fn acceleration_constraint_jacobian(
     let x28 = d2 * x4;
     let x29 = d3 * x7;
     let x30 = d3 * x6;
-    let x31 = rf * x6 * x20 / r0;
-    let x32 = rf * x7 * x20 / r0;
+    let x31 = rf * x6 * x20 * ir0;
+    let x32 = rf * x7 * x20 * ir0;
     let x33 = q9.cos();
     let x34 = q9.sin();
     let x35 = q10.cos();
@@ -18365,13 +18382,13 @@ pub fn acceleration_constraint_jacobian(
     let x277 = u5 * x75 * x78;
     let x278 = u15 * x78 * x91;
     let x279 = rr + x27 - x28;
-    let x280 = x19 / r0.powi(3i32);
-    let x281 = x19 / r0;
-    let x282 = x19.powi(2i32) * x20 / r0.powi(3i32);
+    let x280 = x19 * ir0.powi(3i32);
+    let x281 = x19 * ir0;
+    let x282 = x19.powi(2i32) * x20 * ir0.powi(3i32);
     let x283 = d12 * x34 * x36 + d13 * x34 * x66;
     let x284 = d12 * x74 * x76 + d13 * x74 * x101;
-    let x285 = x3 / r0;
-    let x286 = x6 * x20 / r0;
+    let x285 = x3 * ir0;
+    let x286 = x6 * x20 * ir0;
     let x287 = d1 + x30 - x32;
     let x288 = x5 * x287;
     let x289 = x6 * x216 - x261;
@@ -18415,28 +18432,28 @@ pub fn acceleration_constraint_jacobian(
     let x325 = x2 * x7 * x263;
     let x326 = x324 + x325;
     let x327 = u5 * x132;
-    let x328 = x290 / r0;
-    let x329 = x19 * x20 * x264 / r0.powi(3i32);
+    let x328 = x290 * ir0;
+    let x329 = x19 * x20 * x264 * ir0.powi(3i32);
     let x330 = x328 + x329;
-    let x331 = u7 * x6 * x20 / r0;
+    let x331 = u7 * x6 * x20 * ir0;
     let x332 = x139 + rf * (x7 * x330 + x331);
     let x333 = -x328 - x329;
-    let x334 = u4 * x2 / r0;
-    let x335 = x3 * x19 * x264 / r0.powi(3i32);
-    let x336 = u7 * x7 * x20 / r0;
+    let x334 = u4 * x2 * ir0;
+    let x335 = x3 * x19 * x264 * ir0.powi(3i32);
+    let x336 = u7 * x7 * x20 * ir0;
     let x337 = x285 + x286;
     let x338 = x5 * x337;
-    let x339 = x20 * x326 / r0;
-    let x340 = x16 * x290 / r0;
-    let x341 = x16 * x19 * x20 * x264 / r0.powi(3i32);
-    let x342 = x326 / r0;
-    let x343 = x16 * x19 * x264 / r0.powi(3i32);
+    let x339 = x20 * x326 * ir0;
+    let x340 = x16 * x290 * ir0;
+    let x341 = x16 * x19 * x20 * x264 * ir0.powi(3i32);
+    let x342 = x326 * ir0;
+    let x343 = x16 * x19 * x264 * ir0.powi(3i32);
     let x344 = u4 * (rr - x28 + x288);
     let x345 = u4 * (x29 + x31);
     let x346 = x136 - x139 + rf * (x7 * x333 - x331);
     let x347 = u5 * x4 * x287;
     let x348 = x6 * x330;
-    let x349 = u5 / r0;
+    let x349 = u5 * ir0;
     let x350 = u5 * x5 * x132;
     let x351 = u5 * x4 * x332;
     let x352 = x2 * x218 + x3 * x6 * x263;
@@ -18461,94 +18478,94 @@ pub fn acceleration_constraint_jacobian(
     let x371 = u14 * x74 * x75;
     let x372 = u14 * x73 * x75;
     let x373 = u15 * x77 * x92;
-    let x374 = x20.powi(2i32) / r0;
-    let x375 = x16 * x118 / r0;
-    let x376 = x16.powi(2i32) * x19 * x20 / r0.powi(3i32);
+    let x374 = x20.powi(2i32) * ir0;
+    let x375 = x16 * x118 * ir0;
+    let x376 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
     let x377 = -x374 - x375 - x376;
-    let x378 = x118 / r0;
-    let x379 = x16 * x19 * x20 / r0.powi(3i32);
+    let x378 = x118 * ir0;
+    let x379 = x16 * x19 * x20 * ir0.powi(3i32);
     let x380 = -x378 - x379;
     let x381 = x2 * (x189 - x190) - x170;
-    let x382 = x16 / r0;
+    let x382 = x16 * ir0;
     let x383 = x382 - x379;
-    let x384 = x19 * x20 / r0.powi(3i32);
+    let x384 = x19 * x20 * ir0.powi(3i32);
     let x385 = x22 - x384;
-    let x386 = x20 * x155 / r0;
-    let x387 = x13 * x16 / r0;
-    let x388 = x16 * x19 * x20 * x119 / r0.powi(3i32);
+    let x386 = x20 * x155 * ir0;
+    let x387 = x13 * x16 * ir0;
+    let x388 = x16 * x19 * x20 * x119 * ir0.powi(3i32);
     let x389 = -x386 - x387 - x388;
-    let x390 = x13 / r0;
-    let x391 = x19 * x20 * x119 / r0.powi(3i32);
+    let x390 = x13 * ir0;
+    let x391 = x19 * x20 * x119 * ir0.powi(3i32);
     let x392 = -x390 - x391;
     let x393 = x7 * x392 - x286;
     let x394 = rf * x393 - x29;
     let x395 = x122 - x123;
     let x396 = x127 - x128;
-    let x397 = x19.powi(2i32) / r0;
-    let x398 = x19.powi(2i32) * x20.powi(2i32) / r0.powi(3i32);
+    let x397 = x19.powi(2i32) * ir0;
+    let x398 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
     let x399 = x378 + x379;
     let x400 = x281 - x23 - x280 - x282;
     let x401 = x134
         + x4
             * (rf * x7
                 * (x2
-                    * (x378 + 3.0 * x379 - x382 + x16 / r0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) / r0.powi(5i32))
-                        + x19.powi(2i32) * x118 / r0.powi(3i32)
-                        - x16 * x19.powi(2i32) / r0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 / r0.powi(5i32)))
+                    * (x378 + 3.0 * x379 - x382 + x16 * ir0.powi(3i32)
+                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
+                        + x19.powi(2i32) * x118 * ir0.powi(3i32)
+                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
                     + x3 * x400) + x3 * x211);
     let x402 = x4 * (d1 + x30 + rf * x7 * (x2 * x5 * x7 * x385 - x23));
     let x403 = x25 + x402;
     let x404 = x384 - x22;
     let x405 = x135
         + rf
-            * (x386 + x387 + 3.0 * x388 + x19 * x155 / r0.powi(3i32)
-                + x16 * x119 / r0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x119 / r0.powi(5i32)) + x118 * x119 / r0
-                + x19.powi(2i32) * x118 * x119 / r0.powi(3i32) + x10 * x19 / r0
-                + x19.powi(2i32) * x20 * x155 / r0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) / r0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x119 / r0.powi(5i32)));
+            * (x386 + x387 + 3.0 * x388 + x19 * x155 * ir0.powi(3i32)
+                + x16 * x119 * ir0.powi(3i32)
+                + 3.0 * (x16 * x19.powi(2i32) * x119 * ir0.powi(5i32))
+                + x118 * x119 * ir0 + x19.powi(2i32) * x118 * x119 * ir0.powi(3i32)
+                + x10 * x19 * ir0 + x19.powi(2i32) * x20 * x155 * ir0.powi(3i32)
+                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x16 * x19.powi(3i32) * x20 * x119 * ir0.powi(5i32)));
     let x406 = x390 + x391;
     let x407 = x6 * x406;
-    let x408 = x7 * x20 / r0;
+    let x408 = x7 * x20 * ir0;
     let x409 = x30 + rf * (x407 - x408);
-    let x410 = x2 * x16 * x19 / r0.powi(3i32) - x285;
+    let x410 = x2 * x16 * x19 * ir0.powi(3i32) - x285;
     let x411 = rf * x2 * x4 * x7.powi(2i32) * x404;
     let x412 = x29
         + rf
             * (x7
-                * (x390 + 3.0 * x391 + x119 / r0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x119 / r0.powi(5i32)) - x119 / r0
-                    - x19.powi(2i32) * x119 / r0.powi(3i32)
-                    + x13 * x19.powi(2i32) / r0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x119 / r0.powi(5i32)))
+                * (x390 + 3.0 * x391 + x119 * ir0.powi(3i32)
+                    + 3.0 * (x19.powi(2i32) * x119 * ir0.powi(5i32)) - x119 * ir0
+                    - x19.powi(2i32) * x119 * ir0.powi(3i32)
+                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
+                    + 3.0 * (x19.powi(3i32) * x20 * x119 * ir0.powi(5i32)))
                 + x6 * (x23 + x280 - x281 + x282));
     let x413 = x286 + x7 * x406;
     let x414 = x29 + rf * x413;
-    let x415 = x2 / r0;
-    let x416 = x3 * x16 * x19 / r0.powi(3i32);
+    let x415 = x2 * ir0;
+    let x416 = x3 * x16 * x19 * ir0.powi(3i32);
     let x417 = x6 * x380 - x415 - x416;
-    let x418 = -(x20 * x119 / r0) - x5 * x16 * x19 / r0.powi(3i32) - x10 * x118 / r0
-        - x10 * x16 * x19 * x20 / r0.powi(3i32);
-    let x419 = x3 * x19 / r0.powi(3i32);
+    let x418 = -(x20 * x119 * ir0) - x5 * x16 * x19 * ir0.powi(3i32) - x10 * x118 * ir0
+        - x10 * x16 * x19 * x20 * ir0.powi(3i32);
+    let x419 = x3 * x19 * ir0.powi(3i32);
     let x420 = x6 * x385 - x419;
-    let x421 = x10 / r0 - x5 * x19 / r0.powi(3i32) - x10 * x19 * x20 / r0.powi(3i32);
-    let x422 = x3 * x6 * x20 / r0;
+    let x421 = x10 * ir0 - x5 * x19 * ir0.powi(3i32) - x10 * x19 * x20 * ir0.powi(3i32);
+    let x422 = x3 * x6 * x20 * ir0;
     let x423 = x6 * x392;
-    let x424 = x3 * x19 * x119 / r0.powi(3i32);
-    let x425 = -(x16 * x20 / r0) - x5 * x19 * x119 / r0.powi(3i32) - x10 * x13 / r0
-        - x10 * x19 * x20 * x119 / r0.powi(3i32);
-    let x426 = x6 / r0;
-    let x427 = x7 * x19 * x119 / r0.powi(3i32);
+    let x424 = x3 * x19 * x119 * ir0.powi(3i32);
+    let x425 = -(x16 * x20 * ir0) - x5 * x19 * x119 * ir0.powi(3i32) - x10 * x13 * ir0
+        - x10 * x19 * x20 * x119 * ir0.powi(3i32);
+    let x426 = x6 * ir0;
+    let x427 = x7 * x19 * x119 * ir0.powi(3i32);
     let x428 = d12 * x33 * x36 + d13 * x33 * x66;
     let x429 = d12 * x73 * x76 + d13 * x73 * x101;
     let x430 = u4 * d2 * x2;
     let x431 = -(2.0 * u4) - 2.0 * x215;
     let x432 = 2.0 * u4 + 2.0 * x215;
-    let x433 = x23 + x16.powi(2i32) * x19 / r0.powi(3i32);
-    let x434 = x155 / r0 + x16 * x19 * x119 / r0.powi(3i32);
+    let x433 = x23 + x16.powi(2i32) * x19 * ir0.powi(3i32);
+    let x434 = x155 * ir0 + x16 * x19 * x119 * ir0.powi(3i32);
     let x435 = x3 * x262 + x2 * x7 * x219;
     let x436 = x201 + u4 * (x2 * x291 + x3 * x7 * x295) + u7 * (u7 * x118 - 2.0 * x133);
     let x437 = x170 + x2 * x354;
@@ -18595,69 +18612,69 @@ pub fn acceleration_constraint_jacobian(
     let x477 = x87 * u13d;
     let x478 = x0 * u2d - x1 * u1d + u3 * x208;
     let x479 = u3 * (x117 - x116) - x0 * u1d - x1 * u2d;
-    let x480 = x16 * x19 * x290 / r0.powi(3i32);
-    let x481 = x435 / r0;
-    let x482 = x16 * x20 * x264 / r0.powi(3i32);
-    let x483 = x19 * x118 * x264 / r0.powi(3i32);
-    let x484 = x19 * x20 * x326 / r0.powi(3i32);
-    let x485 = x16 * x19.powi(2i32) * x20 * x264 / r0.powi(5i32);
+    let x480 = x16 * x19 * x290 * ir0.powi(3i32);
+    let x481 = x435 * ir0;
+    let x482 = x16 * x20 * x264 * ir0.powi(3i32);
+    let x483 = x19 * x118 * x264 * ir0.powi(3i32);
+    let x484 = x19 * x20 * x326 * ir0.powi(3i32);
+    let x485 = x16 * x19.powi(2i32) * x20 * x264 * ir0.powi(5i32);
     let x486 = x480 + x481 + x482 + x483 + x484 + 3.0 * x485;
     let x487 = x7 * x486 + u7 * x6 * x399;
     let x488 = -x480 - x481 - x482 - x483 - x484 - 3.0 * x485;
-    let x489 = u4 / r0;
-    let x490 = x16 * x264 / r0.powi(3i32);
-    let x491 = x19 * x326 / r0.powi(3i32);
-    let x492 = x16 * x19.powi(2i32) * x264 / r0.powi(5i32);
-    let x493 = u4 * x16 * x19 / r0.powi(3i32);
-    let x494 = x19 * x264 / r0.powi(3i32);
+    let x489 = u4 * ir0;
+    let x490 = x16 * x264 * ir0.powi(3i32);
+    let x491 = x19 * x326 * ir0.powi(3i32);
+    let x492 = x16 * x19.powi(2i32) * x264 * ir0.powi(5i32);
+    let x493 = u4 * x16 * x19 * ir0.powi(3i32);
+    let x494 = x19 * x264 * ir0.powi(3i32);
     let x495 = -x493 - x494;
     let x496 = x3 * x354;
     let x497 = x496 - x204;
-    let x498 = x19 * x290 / r0.powi(3i32);
-    let x499 = x20 * x264 / r0.powi(3i32);
-    let x500 = x19.powi(2i32) * x20 * x264 / r0.powi(5i32);
+    let x498 = x19 * x290 * ir0.powi(3i32);
+    let x499 = x20 * x264 * ir0.powi(3i32);
+    let x500 = x19.powi(2i32) * x20 * x264 * ir0.powi(5i32);
     let x501 = x498 - x494 + x499 + 3.0 * x500;
-    let x502 = x437 / r0;
-    let x503 = x19 * x20 * x381 / r0.powi(3i32);
+    let x502 = x437 * ir0;
+    let x503 = x19 * x20 * x381 * ir0.powi(3i32);
     let x504 = x2 * x4 * (x7 * x501 + u7 * x6 * x404) + x502 + x503;
     let x505 = x494 - x498 - x499 - 3.0 * x500;
-    let x506 = x264 / r0.powi(3i32);
-    let x507 = x19.powi(2i32) * x264 / r0.powi(5i32);
+    let x506 = x264 * ir0.powi(3i32);
+    let x507 = x19.powi(2i32) * x264 * ir0.powi(5i32);
     let x508 = -x506 - 3.0 * x507;
     let x509 = x506 + 3.0 * x507;
     let x510 = u8 * (x490 + x491 + 3.0 * x492);
-    let x511 = x16 * x19 * u8d / r0.powi(3i32);
-    let x512 = u8d / r0;
-    let x513 = u8 * x19 * x264 / r0.powi(3i32);
+    let x511 = x16 * x19 * u8d * ir0.powi(3i32);
+    let x512 = u8d * ir0;
+    let x513 = u8 * x19 * x264 * ir0.powi(3i32);
     let x514 = u3 * x330 - x512 - x513;
-    let x515 = u5 * x20 / r0 - x502 - x503;
-    let x516 = x19 * x381 / r0.powi(3i32);
+    let x515 = u5 * x20 * ir0 - x502 - x503;
+    let x516 = x19 * x381 * ir0.powi(3i32);
     let x517 = x3 * x259 + x2 * x6 * x263;
-    let x518 = u7 * x20 / r0;
-    let x519 = x19 * x119 * x290 / r0.powi(3i32);
-    let x520 = x260 / r0;
-    let x521 = x20 * x119 * x264 / r0.powi(3i32);
-    let x522 = x13 * x19 * x264 / r0.powi(3i32);
-    let x523 = x19 * x20 * x352 / r0.powi(3i32);
-    let x524 = x19.powi(2i32) * x20 * x119 * x264 / r0.powi(5i32);
+    let x518 = u7 * x20 * ir0;
+    let x519 = x19 * x119 * x290 * ir0.powi(3i32);
+    let x520 = x260 * ir0;
+    let x521 = x20 * x119 * x264 * ir0.powi(3i32);
+    let x522 = x13 * x19 * x264 * ir0.powi(3i32);
+    let x523 = x19 * x20 * x352 * ir0.powi(3i32);
+    let x524 = x19.powi(2i32) * x20 * x119 * x264 * ir0.powi(5i32);
     let x525 = x519 - x518 + x520 + x521 + x522 + x523 + 3.0 * x524;
     let x526 = x328 + x329 + u7 * x406;
     let x527 = x138 + rf * (x7 * x525 + x6 * x526);
     let x528 = x518 - x519 - x520 - x521 - x522 - x523 - 3.0 * x524;
-    let x529 = x119 * x264 / r0.powi(3i32);
-    let x530 = x19 * x352 / r0.powi(3i32);
-    let x531 = x19.powi(2i32) * x119 * x264 / r0.powi(5i32);
+    let x529 = x119 * x264 * ir0.powi(3i32);
+    let x530 = x19 * x352 * ir0.powi(3i32);
+    let x531 = x19.powi(2i32) * x119 * x264 * ir0.powi(5i32);
     let x532 = -x529 - x530 - 3.0 * x531;
     let x533 = x529 + x530 + 3.0 * x531;
-    let x534 = u8 * x16 * x19 / r0.powi(3i32);
+    let x534 = u8 * x16 * x19 * ir0.powi(3i32);
     let x535 = u3 * x380 + x534;
     let x536 = -x490 - x491 - 3.0 * x492;
-    let x537 = x119 * x290 / r0;
-    let x538 = x19 * x20 * x119 * x264 / r0.powi(3i32);
+    let x537 = x119 * x290 * ir0;
+    let x538 = x19 * x20 * x119 * x264 * ir0.powi(3i32);
     let x539 = u5 * rf * x4 * x7 * x399;
-    let x540 = u8 * x19 / r0.powi(3i32);
+    let x540 = u8 * x19 * ir0.powi(3i32);
     let x541 = u3 * x385 + x540;
-    let x542 = u3 * x20 / r0 - u8 / r0;
+    let x542 = u3 * x20 * ir0 - u8 * ir0;
     let x543 = u5 * x3 * x132;
     let x544 = u7 * x392 - x328 - x329;
     let x545 = -(u4 * x409) - u5 * x4 * x414;
@@ -18689,32 +18706,32 @@ pub fn acceleration_constraint_jacobian(
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
     dq[3usize] = rf
-        * (9.0 * (x16 * x19 * x264.powi(2i32) / r0.powi(5i32))
-            + 2.0 * (x264 * x326 / r0.powi(3i32))
-            + 15.0 * (x16 * x19.powi(3i32) * x264.powi(2i32) / r0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x264 * x326 / r0.powi(5i32))
-            + 6.0 * (x16 * x19 * x264 * x290 / r0.powi(3i32)) + 2.0 * (x290 * x326 / r0)
-            + 2.0 * (x264 * x435 / r0)
-            + 3.0 * (x16 * x20 * x264.powi(2i32) / r0.powi(3i32))
-            + 3.0 * (x19 * x118 * x264.powi(2i32) / r0.powi(3i32))
-            + 18.0 * (x16 * x19.powi(2i32) * x20 * x264.powi(2i32) / r0.powi(5i32))
-            + 6.0 * (x19 * x20 * x264 * x326 / r0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x290 * x326 / r0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x264 * x435 / r0.powi(3i32))
-            + 6.0 * (x16 * x19.powi(3i32) * x264 * x290 / r0.powi(5i32))
-            + 3.0 * (x19.powi(3i32) * x118 * x264.powi(2i32) / r0.powi(5i32))
-            + 15.0 * (x16 * x19.powi(4i32) * x20 * x264.powi(2i32) / r0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x264 * x326 / r0.powi(5i32))
-            + x16 * x293 / r0.powi(3i32) + x19 * x436 / r0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(2i32) * x293 / r0.powi(5i32)) + x118 * x293 / r0
-            + 3.0 * (x16 * x19 * x20 * x293 / r0.powi(3i32)) + x20 * x436 / r0
-            + x16 * x298 / r0 + x16 * x19.powi(2i32) * x298 / r0.powi(3i32)
+        * (9.0 * (x16 * x19 * x264.powi(2i32) * ir0.powi(5i32))
+            + 2.0 * (x264 * x326 * ir0.powi(3i32))
+            + 15.0 * (x16 * x19.powi(3i32) * x264.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x19.powi(2i32) * x264 * x326 * ir0.powi(5i32))
+            + 6.0 * (x16 * x19 * x264 * x290 * ir0.powi(3i32))
+            + 2.0 * (x290 * x326 * ir0) + 2.0 * (x264 * x435 * ir0)
+            + 3.0 * (x16 * x20 * x264.powi(2i32) * ir0.powi(3i32))
+            + 3.0 * (x19 * x118 * x264.powi(2i32) * ir0.powi(3i32))
+            + 18.0 * (x16 * x19.powi(2i32) * x20 * x264.powi(2i32) * ir0.powi(5i32))
+            + 6.0 * (x19 * x20 * x264 * x326 * ir0.powi(3i32))
+            + 2.0 * (x19.powi(2i32) * x290 * x326 * ir0.powi(3i32))
+            + 2.0 * (x19.powi(2i32) * x264 * x435 * ir0.powi(3i32))
+            + 6.0 * (x16 * x19.powi(3i32) * x264 * x290 * ir0.powi(5i32))
+            + 3.0 * (x19.powi(3i32) * x118 * x264.powi(2i32) * ir0.powi(5i32))
+            + 15.0 * (x16 * x19.powi(4i32) * x20 * x264.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x19.powi(3i32) * x20 * x264 * x326 * ir0.powi(5i32))
+            + x16 * x293 * ir0.powi(3i32) + x19 * x436 * ir0.powi(3i32)
+            + 3.0 * (x16 * x19.powi(2i32) * x293 * ir0.powi(5i32)) + x118 * x293 * ir0
+            + 3.0 * (x16 * x19 * x20 * x293 * ir0.powi(3i32)) + x20 * x436 * ir0
+            + x16 * x298 * ir0 + x16 * x19.powi(2i32) * x298 * ir0.powi(3i32)
             + x19
                 * (u4 * (x2 * x297 + x3 * x7 * x292) - x201
-                    + u7 * (2.0 * x133 + u7 * x16)) / r0
-            + x19.powi(2i32) * x118 * x293 / r0.powi(3i32)
-            + x19.powi(2i32) * x20 * x436 / r0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(3i32) * x20 * x293 / r0.powi(5i32)))
+                    + u7 * (2.0 * x133 + u7 * x16)) * ir0
+            + x19.powi(2i32) * x118 * x293 * ir0.powi(3i32)
+            + x19.powi(2i32) * x20 * x436 * ir0.powi(3i32)
+            + 3.0 * (x16 * x19.powi(3i32) * x20 * x293 * ir0.powi(5i32)))
         + u4 * (u4 * x3 * x210 + u5 * x2 * x299) + u5.powi(2i32) * x3 * (x28 - x27)
         + d3
             * (u4 * (x2 * x294 + x3 * x6 * x292) - u5.powi(2i32) * x3 * x5 * x6
@@ -18723,38 +18740,39 @@ pub fn acceleration_constraint_jacobian(
             * (x152 + x2 * x279
                 + rf
                     * (x374 + 2.0 * x375 + 3.0 * x376 + x384
-                        + x16.powi(2i32) / r0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) / r0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x118 / r0.powi(3i32)) + x397
+                        + x16.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
+                        + 2.0 * (x16 * x19.powi(2i32) * x118 * ir0.powi(3i32)) + x397
                         + x398
-                        + 3.0 * (x16.powi(2i32) * x19.powi(3i32) * x20 / r0.powi(5i32))))
+                        + 3.0
+                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
         + u5d * x401 + u7d * x405;
     dq[4usize] = rf
         * (x2 * x4 * x7
-            * (9.0 * (x19 * x264.powi(2i32) / r0.powi(5i32))
-                + 15.0 * (x19.powi(3i32) * x264.powi(2i32) / r0.powi(7i32))
-                + 6.0 * (x19 * x264 * x290 / r0.powi(3i32))
-                + 3.0 * (x20 * x264.powi(2i32) / r0.powi(3i32))
-                - 3.0 * (x19 * x264.powi(2i32) / r0.powi(3i32))
-                + 18.0 * (x19.powi(2i32) * x20 * x264.powi(2i32) / r0.powi(5i32))
-                + 6.0 * (x19.powi(3i32) * x264 * x290 / r0.powi(5i32))
-                - 3.0 * (x19.powi(3i32) * x264.powi(2i32) / r0.powi(5i32))
-                + 15.0 * (x19.powi(4i32) * x20 * x264.powi(2i32) / r0.powi(7i32))
-                + x293 / r0.powi(3i32) + 3.0 * (x19.powi(2i32) * x293 / r0.powi(5i32))
-                + 3.0 * (x19 * x20 * x293 / r0.powi(3i32)) - x293 / r0 + x298 / r0
-                + x19.powi(2i32) * x298 / r0.powi(3i32)
-                - x19.powi(2i32) * x293 / r0.powi(3i32)
-                + 3.0 * (x19.powi(3i32) * x20 * x293 / r0.powi(5i32)))
-            + 2.0 * (x264 * x381 / r0.powi(3i32))
-            + 6.0 * (x19.powi(2i32) * x264 * x381 / r0.powi(5i32))
-            + 2.0 * (x290 * x381 / r0) + 2.0 * (x264 * x437 / r0)
-            + 6.0 * (x19 * x20 * x264 * x381 / r0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x290 * x381 / r0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x264 * x437 / r0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x264 * x381 / r0.powi(5i32))
-            + x19 * x440 / r0.powi(3i32) + x20 * x440 / r0
-            + x19 * (x2 * (2.0 * x438 + x4 * x7 * x441) + u4 * x3 * x442) / r0
-            + x19.powi(2i32) * x20 * x440 / r0.powi(3i32))
+            * (9.0 * (x19 * x264.powi(2i32) * ir0.powi(5i32))
+                + 15.0 * (x19.powi(3i32) * x264.powi(2i32) * ir0.powi(7i32))
+                + 6.0 * (x19 * x264 * x290 * ir0.powi(3i32))
+                + 3.0 * (x20 * x264.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x19 * x264.powi(2i32) * ir0.powi(3i32))
+                + 18.0 * (x19.powi(2i32) * x20 * x264.powi(2i32) * ir0.powi(5i32))
+                + 6.0 * (x19.powi(3i32) * x264 * x290 * ir0.powi(5i32))
+                - 3.0 * (x19.powi(3i32) * x264.powi(2i32) * ir0.powi(5i32))
+                + 15.0 * (x19.powi(4i32) * x20 * x264.powi(2i32) * ir0.powi(7i32))
+                + x293 * ir0.powi(3i32) + 3.0 * (x19.powi(2i32) * x293 * ir0.powi(5i32))
+                + 3.0 * (x19 * x20 * x293 * ir0.powi(3i32)) - x293 * ir0 + x298 * ir0
+                + x19.powi(2i32) * x298 * ir0.powi(3i32)
+                - x19.powi(2i32) * x293 * ir0.powi(3i32)
+                + 3.0 * (x19.powi(3i32) * x20 * x293 * ir0.powi(5i32)))
+            + 2.0 * (x264 * x381 * ir0.powi(3i32))
+            + 6.0 * (x19.powi(2i32) * x264 * x381 * ir0.powi(5i32))
+            + 2.0 * (x290 * x381 * ir0) + 2.0 * (x264 * x437 * ir0)
+            + 6.0 * (x19 * x20 * x264 * x381 * ir0.powi(3i32))
+            + 2.0 * (x19.powi(2i32) * x290 * x381 * ir0.powi(3i32))
+            + 2.0 * (x19.powi(2i32) * x264 * x437 * ir0.powi(3i32))
+            + 6.0 * (x19.powi(3i32) * x20 * x264 * x381 * ir0.powi(5i32))
+            + x19 * x440 * ir0.powi(3i32) + x20 * x440 * ir0
+            + x19 * (x2 * (2.0 * x438 + x4 * x7 * x441) + u4 * x3 * x442) * ir0
+            + x19.powi(2i32) * x20 * x440 * ir0.powi(3i32))
         + u4 * (u4 * x2 * x26 + u5 * x3 * (2.0 * x28 - 2.0 * x27))
         + u5.powi(2i32) * x2 * x26
         + d3
@@ -18764,50 +18782,51 @@ pub fn acceleration_constraint_jacobian(
             * (x5 * x211 - x28
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x384 - 2.0 * x22 + 1.0 / r0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) / r0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) / r0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 / r0.powi(5i32))) + x5 * x400))
-        + x2 * x4 * u7d * x412;
+                        * (3.0 * x384 - 2.0 * x22 + ir0.powi(3i32)
+                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
+                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
+                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
+                        + x5 * x400)) + x2 * x4 * u7d * x412;
     dq[5usize] = 0.0;
     dq[6usize] = rf
-        * (9.0 * (x19 * x119 * x264.powi(2i32) / r0.powi(5i32))
-            + 2.0 * (x264 * x352 / r0.powi(3i32))
-            + 15.0 * (x19.powi(3i32) * x119 * x264.powi(2i32) / r0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x264 * x352 / r0.powi(5i32))
-            + 6.0 * (x19 * x119 * x264 * x290 / r0.powi(3i32)) + 2.0 * (x290 * x352 / r0)
-            + 2.0 * (x260 * x264 / r0)
-            + 3.0 * (x20 * x119 * x264.powi(2i32) / r0.powi(3i32))
-            + 3.0 * (x13 * x19 * x264.powi(2i32) / r0.powi(3i32))
-            + 18.0 * (x19.powi(2i32) * x20 * x119 * x264.powi(2i32) / r0.powi(5i32))
-            + 6.0 * (x19 * x20 * x264 * x352 / r0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x290 * x352 / r0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x260 * x264 / r0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x119 * x264 * x290 / r0.powi(5i32))
-            + 3.0 * (x13 * x19.powi(3i32) * x264.powi(2i32) / r0.powi(5i32))
-            + 15.0 * (x19.powi(4i32) * x20 * x119 * x264.powi(2i32) / r0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x264 * x352 / r0.powi(5i32))
-            + x119 * x293 / r0.powi(3i32) + x19 * x443 / r0.powi(3i32)
-            + 3.0 * (x19.powi(2i32) * x119 * x293 / r0.powi(5i32)) + x13 * x293 / r0
-            + 3.0 * (x19 * x20 * x119 * x293 / r0.powi(3i32)) + x20 * x443 / r0
-            + x119 * x298 / r0 + x19.powi(2i32) * x119 * x298 / r0.powi(3i32)
+        * (9.0 * (x19 * x119 * x264.powi(2i32) * ir0.powi(5i32))
+            + 2.0 * (x264 * x352 * ir0.powi(3i32))
+            + 15.0 * (x19.powi(3i32) * x119 * x264.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x19.powi(2i32) * x264 * x352 * ir0.powi(5i32))
+            + 6.0 * (x19 * x119 * x264 * x290 * ir0.powi(3i32))
+            + 2.0 * (x290 * x352 * ir0) + 2.0 * (x260 * x264 * ir0)
+            + 3.0 * (x20 * x119 * x264.powi(2i32) * ir0.powi(3i32))
+            + 3.0 * (x13 * x19 * x264.powi(2i32) * ir0.powi(3i32))
+            + 18.0 * (x19.powi(2i32) * x20 * x119 * x264.powi(2i32) * ir0.powi(5i32))
+            + 6.0 * (x19 * x20 * x264 * x352 * ir0.powi(3i32))
+            + 2.0 * (x19.powi(2i32) * x290 * x352 * ir0.powi(3i32))
+            + 2.0 * (x19.powi(2i32) * x260 * x264 * ir0.powi(3i32))
+            + 6.0 * (x19.powi(3i32) * x119 * x264 * x290 * ir0.powi(5i32))
+            + 3.0 * (x13 * x19.powi(3i32) * x264.powi(2i32) * ir0.powi(5i32))
+            + 15.0 * (x19.powi(4i32) * x20 * x119 * x264.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x19.powi(3i32) * x20 * x264 * x352 * ir0.powi(5i32))
+            + x119 * x293 * ir0.powi(3i32) + x19 * x443 * ir0.powi(3i32)
+            + 3.0 * (x19.powi(2i32) * x119 * x293 * ir0.powi(5i32)) + x13 * x293 * ir0
+            + 3.0 * (x19 * x20 * x119 * x293 * ir0.powi(3i32)) + x20 * x443 * ir0
+            + x119 * x298 * ir0 + x19.powi(2i32) * x119 * x298 * ir0.powi(3i32)
             + x19
                 * (x121 + u4 * (x3 * x294 + x2 * x6 * x295)
-                    + u7 * (2.0 * x108 + u7 * x119)) / r0
-            + x13 * x19.powi(2i32) * x293 / r0.powi(3i32)
-            + x19.powi(2i32) * x20 * x443 / r0.powi(3i32)
-            + 3.0 * (x19.powi(3i32) * x20 * x119 * x293 / r0.powi(5i32))) + d3 * x293
+                    + u7 * (2.0 * x108 + u7 * x119)) * ir0
+            + x13 * x19.powi(2i32) * x293 * ir0.powi(3i32)
+            + x19.powi(2i32) * x20 * x443 * ir0.powi(3i32)
+            + 3.0 * (x19.powi(3i32) * x20 * x119 * x293 * ir0.powi(5i32))) + d3 * x293
         + u4d * x405 + x2 * x4 * u5d * x412
         + u7d
             * (x152
                 + rf
-                    * (x374 + x384 + x397 + x398 + x119.powi(2i32) / r0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x119.powi(2i32) / r0.powi(5i32))
-                        + 2.0 * (x13 * x119 / r0)
-                        + 3.0 * (x19 * x20 * x119.powi(2i32) / r0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x119 / r0.powi(3i32))
+                    * (x374 + x384 + x397 + x398 + x119.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x19.powi(2i32) * x119.powi(2i32) * ir0.powi(5i32))
+                        + 2.0 * (x13 * x119 * ir0)
+                        + 3.0 * (x19 * x20 * x119.powi(2i32) * ir0.powi(3i32))
+                        + 2.0 * (x13 * x19.powi(2i32) * x119 * ir0.powi(3i32))
                         + 3.0
-                            * (x19.powi(3i32) * x20 * x119.powi(2i32) / r0.powi(5i32))));
+                            * (x19.powi(3i32) * x20 * x119.powi(2i32)
+                                * ir0.powi(5i32))));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
@@ -19140,19 +19159,20 @@ pub fn acceleration_constraint_jacobian(
                 * (x6 * x488 + x3 * (x489 - x490 - x491 - 3.0 * x492) + u7 * x7 * x399
                     + x2 * x495) + u5 * x5 * (x6 * x399 + x415 + x416))
             + u3
-                * (-(x118 * x326 / r0) - 2.0 * (x16 * x19 * x20 * x326 / r0.powi(3i32))
-                    - 2.0 * (x20 * x290 / r0)
-                    - x16.powi(2i32) * x19 * x290 / r0.powi(3i32) - x16 * x435 / r0
-                    - x19 * x20.powi(2i32) * x264 / r0.powi(3i32)
-                    - x16.powi(2i32) * x20 * x264 / r0.powi(3i32)
-                    - x16 * x19 * x118 * x264 / r0.powi(3i32)
+                * (-(x118 * x326 * ir0) - 2.0 * (x16 * x19 * x20 * x326 * ir0.powi(3i32))
+                    - 2.0 * (x20 * x290 * ir0)
+                    - x16.powi(2i32) * x19 * x290 * ir0.powi(3i32) - x16 * x435 * ir0
+                    - x19 * x20.powi(2i32) * x264 * ir0.powi(3i32)
+                    - x16.powi(2i32) * x20 * x264 * ir0.powi(3i32)
+                    - x16 * x19 * x118 * x264 * ir0.powi(3i32)
                     - 3.0
-                        * (x16.powi(2i32) * x19.powi(2i32) * x20 * x264 / r0.powi(5i32)))
+                        * (x16.powi(2i32) * x19.powi(2i32) * x20 * x264
+                            * ir0.powi(5i32)))
             + u5 * (x2 * (x490 - x489 + x491 + 3.0 * x492) + x3 * x495)
             + u8
-                * (x328 + x329 + 2.0 * (x16 * x19 * x326 / r0.powi(3i32))
-                    + x16.powi(2i32) * x264 / r0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * x264 / r0.powi(5i32)))
+                * (x328 + x329 + 2.0 * (x16 * x19 * x326 * ir0.powi(3i32))
+                    + x16.powi(2i32) * x264 * ir0.powi(3i32)
+                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * x264 * ir0.powi(5i32)))
             + u8d * x433) + u3 * (u4 * x3 * x279 + u5 * x2 * x222 - d3 * x352)
         + u5.powi(2i32) * rf * x4 * x7 * x399 + u5 * rf * x5 * x487
         + u3d * (x221 - x152 + rf * x377) + u5d * (rf * x410 + rf * x5 * x7 * x399)
@@ -19165,24 +19185,24 @@ pub fn acceleration_constraint_jacobian(
                         * (u7
                             * (x4
                                 * (x6 * x505 + u7 * x7 * x404 + x3 * x508
-                                    - u4 * x2 * x19 / r0.powi(3i32))
+                                    - u4 * x2 * x19 * ir0.powi(3i32))
                                 + u5 * x5 * (x419 + x6 * x404))
                             + u3 * (x342 + x343 - x480 - x482 - x484 - 3.0 * x485)
-                            + u5 * (x2 * x509 - u4 * x3 * x19 / r0.powi(3i32)) + x510
+                            + u5 * (x2 * x509 - u4 * x3 * x19 * ir0.powi(3i32)) + x510
                             + x511) + x3 * x514) + u7 * (x6 * x515 + x3 * (x349 - x516)))
                 + u7 * x5 * (x334 + x335 - x336 + x348)
                 + u3
-                    * (-(x20 * x497 / r0) - x16 * x437 / r0
-                        - x16 * x19 * x20 * x381 / r0.powi(3i32))
-                + u8 * (x497 / r0 + x16 * x19 * x381 / r0.powi(3i32))
-                + u5 * x2 * x19 * x381 / r0.powi(3i32))
+                    * (-(x20 * x497 * ir0) - x16 * x437 * ir0
+                        - x16 * x19 * x20 * x381 * ir0.powi(3i32))
+                + u8 * (x497 * ir0 + x16 * x19 * x381 * ir0.powi(3i32))
+                + u5 * x2 * x19 * x381 * ir0.powi(3i32))
         + u5
             * (x4 * (x139 + u5 * rf * x2 * x4 * x7.powi(2i32) * x404 + d2 * (-u5 - x148))
                 + x5 * (u3 * d1 * x3 - x327)) + u3 * (u4 * x2 * x222 - d3 * x353)
         + x5 * (u7.powi(2i32) * d3 * x6 + u5 * rf * x7 * x504)
-        + u3d * (x4 * (rf * x7 * (x2 * x383 + x3 * x20 / r0) + x3 * x140) - x134)
+        + u3d * (x4 * (rf * x7 * (x2 * x383 + x3 * x20 * ir0) + x3 * x140) - x134)
         + u5d
-            * (x4 * (x32 - d1 - x30 + rf * x2.powi(2i32) * x7 * x19 / r0.powi(3i32))
+            * (x4 * (x32 - d1 - x30 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
                 + x5 * (x411 - d2))
         + u7d * (d3 * x5 * x7 + rf * (x338 + x2 * x4.powi(2i32) * x7 * x420));
     dq[181usize] = 0.0;
@@ -19190,27 +19210,27 @@ pub fn acceleration_constraint_jacobian(
         * (u7
             * (x4
                 * (x6 * x528 + x7 * x526 + x3 * x532
-                    - u4 * x2 * x19 * x119 / r0.powi(3i32))
+                    - u4 * x2 * x19 * x119 * ir0.powi(3i32))
                 + u5 * x5 * (x407 - x408 + x424))
             + u3
-                * (-(x13 * x326 / r0) - x19 * x20 * x119 * x326 / r0.powi(3i32)
-                    - x20 * x517 / r0 - x155 * x290 / r0
-                    - x16 * x19 * x119 * x290 / r0.powi(3i32) - x16 * x260 / r0
-                    - x19 * x20 * x155 * x264 / r0.powi(3i32)
-                    - x16 * x20 * x119 * x264 / r0.powi(3i32)
-                    - x13 * x16 * x19 * x264 / r0.powi(3i32)
-                    - x16 * x19 * x20 * x352 / r0.powi(3i32)
-                    - 3.0 * (x16 * x19.powi(2i32) * x20 * x119 * x264 / r0.powi(5i32)))
+                * (-(x13 * x326 * ir0) - x19 * x20 * x119 * x326 * ir0.powi(3i32)
+                    - x20 * x517 * ir0 - x155 * x290 * ir0
+                    - x16 * x19 * x119 * x290 * ir0.powi(3i32) - x16 * x260 * ir0
+                    - x19 * x20 * x155 * x264 * ir0.powi(3i32)
+                    - x16 * x20 * x119 * x264 * ir0.powi(3i32)
+                    - x13 * x16 * x19 * x264 * ir0.powi(3i32)
+                    - x16 * x19 * x20 * x352 * ir0.powi(3i32)
+                    - 3.0 * (x16 * x19.powi(2i32) * x20 * x119 * x264 * ir0.powi(5i32)))
             + u8
-                * (x19 * x119 * x326 / r0.powi(3i32) + x517 / r0
-                    + x19 * x155 * x264 / r0.powi(3i32)
-                    + x16 * x119 * x264 / r0.powi(3i32)
-                    + x16 * x19 * x352 / r0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x119 * x264 / r0.powi(5i32)))
-            + u5 * (x2 * x533 - u4 * x3 * x19 * x119 / r0.powi(3i32)) + u8d * x434)
+                * (x19 * x119 * x326 * ir0.powi(3i32) + x517 * ir0
+                    + x19 * x155 * x264 * ir0.powi(3i32)
+                    + x16 * x119 * x264 * ir0.powi(3i32)
+                    + x16 * x19 * x352 * ir0.powi(3i32)
+                    + 3.0 * (x16 * x19.powi(2i32) * x119 * x264 * ir0.powi(5i32)))
+            + u5 * (x2 * x533 - u4 * x3 * x19 * x119 * ir0.powi(3i32)) + u8d * x434)
         + d3 * (u7 * (x187 + x188) - u3 * x326) + u5.powi(2i32) * x4 * x414
         + u5 * x5 * x527 + u3d * (rf * x389 - x135)
-        + u5d * (rf * x2 * x19 * x119 / r0.powi(3i32) + x5 * x414)
+        + u5d * (rf * x2 * x19 * x119 * ir0.powi(3i32) + x5 * x414)
         + x4 * u7d * (rf * (x408 + x423 - x424) - x30);
     dq[183usize] = 0.0;
     dq[184usize] = 0.0;
@@ -19226,13 +19246,13 @@ pub fn acceleration_constraint_jacobian(
     dq[194usize] = x479;
     dq[195usize] = rf
         * (u7
-            * (x4 * (x6 * x535 - u5 * x16 * x19 / r0.powi(3i32)) + x5 * x536
-                - x118 * x220 / r0 - x16 * x19 * x20 * x220 / r0.powi(3i32)
-                - x20 * x352 / r0 - x537 - x10 * x16 * x19 * x290 / r0.powi(3i32)
-                - x10 * x435 / r0 - x538 - x10 * x16 * x20 * x264 / r0.powi(3i32)
-                - x10 * x19 * x118 * x264 / r0.powi(3i32)
-                - x10 * x19 * x20 * x326 / r0.powi(3i32)
-                - 3.0 * (x10 * x16 * x19.powi(2i32) * x20 * x264 / r0.powi(5i32)))
+            * (x4 * (x6 * x535 - u5 * x16 * x19 * ir0.powi(3i32)) + x5 * x536
+                - x118 * x220 * ir0 - x16 * x19 * x20 * x220 * ir0.powi(3i32)
+                - x20 * x352 * ir0 - x537 - x10 * x16 * x19 * x290 * ir0.powi(3i32)
+                - x10 * x435 * ir0 - x538 - x10 * x16 * x20 * x264 * ir0.powi(3i32)
+                - x10 * x19 * x118 * x264 * ir0.powi(3i32)
+                - x10 * x19 * x20 * x326 * ir0.powi(3i32)
+                - 3.0 * (x10 * x16 * x19.powi(2i32) * x20 * x264 * ir0.powi(5i32)))
             + x7 * (x4 * (x510 + x511 + u3 * x488) + u5 * x5 * (u3 * x399 - x534))
             + u4 * x536)
         + x2
@@ -19245,7 +19265,7 @@ pub fn acceleration_constraint_jacobian(
                 + u5.powi(2i32) * rf * x5 * x7 * x399 - u5 * rf * x4 * x487)
         + u7 * d3 * x290 + rf * x4 * x7 * u3d * x380
         + u4d
-            * (x2 * (rf * x5 * x7 * x380 - x29 - x31) - rf * x16 * x19 / r0.powi(3i32)
+            * (x2 * (rf * x5 * x7 * x380 - x29 - x31) - rf * x16 * x19 * ir0.powi(3i32)
                 + x3 * (x28 - rr - x288 - rf * x6 * x399))
         + u5d * (x2 * (x25 - x4 * x132) - rf * x3 * x4 * x7 * x399)
         + u7d * (d3 * x20 + rf * x418);
@@ -19254,21 +19274,21 @@ pub fn acceleration_constraint_jacobian(
             * (x4
                 * (x2
                     * (u7
-                        * (x4 * (x6 * x541 - u5 * x19 / r0.powi(3i32)) + x5 * x508
-                            - x19 * x20 * x220 / r0.powi(3i32) + x220 / r0
-                            - x10 * x19 * x290 / r0.powi(3i32)
-                            - x10 * x20 * x264 / r0.powi(3i32)
-                            + x10 * x19 * x264 / r0.powi(3i32)
-                            - 3.0 * (x10 * x19.powi(2i32) * x20 * x264 / r0.powi(5i32)))
+                        * (x4 * (x6 * x541 - u5 * x19 * ir0.powi(3i32)) + x5 * x508
+                            - x19 * x20 * x220 * ir0.powi(3i32) + x220 * ir0
+                            - x10 * x19 * x290 * ir0.powi(3i32)
+                            - x10 * x20 * x264 * ir0.powi(3i32)
+                            + x10 * x19 * x264 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x19.powi(2i32) * x20 * x264 * ir0.powi(5i32)))
                         + x7
-                            * (x4 * (u3 * x505 + u8 * x509 + x19 * u8d / r0.powi(3i32))
+                            * (x4 * (u3 * x505 + u8 * x509 + x19 * u8d * ir0.powi(3i32))
                                 + u5 * x5 * (u3 * x404 - x540)) + u4 * x508) + u3 * x515
                     + u8 * (x516 - x349)) + x5 * x514)
             + u7
                 * (x5 * (x349 - x516 + x6 * x542) + x4 * (x3 * x6 * x333 - x494)
-                    - x20 * x353 / r0 - x10 * x437 / r0
-                    - x10 * x19 * x20 * x381 / r0.powi(3i32))
-            - u4 * x19 * x381 / r0.powi(3i32))
+                    - x20 * x353 * ir0 - x10 * x437 * ir0
+                    - x10 * x19 * x20 * x381 * ir0.powi(3i32))
+            - u4 * x19 * x381 * ir0.powi(3i32))
         + u5
             * (x4 * (u3 * x140 + x430 + x543)
                 + x5
@@ -19291,10 +19311,11 @@ pub fn acceleration_constraint_jacobian(
                         * (x4
                             * (x2
                                 * (x5 * (x7 * x505 + u7 * x6 * x385) + u5 * x4 * x7 * x385)
-                                - x328 - x329) + x5 * x515) - u7 * x4 * x6 * x20 / r0))
-        + u3d * (x28 + x141 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x385 + x5 * x20 / r0))
+                                - x328 - x329) + x5 * x515) - u7 * x4 * x6 * x20 * ir0))
+        + u3d
+            * (x28 + x141 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x385 + x5 * x20 * ir0))
         + u4d
-            * (x2 * (x25 + x402 - rf * x4 * x7 * x19 / r0.powi(3i32))
+            * (x2 * (x25 + x402 - rf * x4 * x7 * x19 * ir0.powi(3i32))
                 - rf * x2 * x3 * x4 * x6 * x7 * x404)
         + x3 * u5d * (x5 * x132 + x4 * (d2 - x411))
         + x4 * u7d * (rf * (x2 * x7 * x421 - x22 - x422) - d3 * x3 * x7);
@@ -19302,18 +19323,19 @@ pub fn acceleration_constraint_jacobian(
     dq[198usize] = rf
         * (u7
             * (x4
-                * (u3 * (x408 + x423) + u8 * (x6 * x19 * x119 / r0.powi(3i32) - x7 / r0)
-                    - u5 * x19 * x119 / r0.powi(3i32)) - x339 - x340 - x341 + x5 * x532
-                - x13 * x220 / r0 - x19 * x20 * x119 * x220 / r0.powi(3i32)
-                - x10 * x19 * x119 * x290 / r0.powi(3i32) - x10 * x260 / r0
-                - x10 * x20 * x119 * x264 / r0.powi(3i32)
-                - x10 * x13 * x19 * x264 / r0.powi(3i32)
-                - x10 * x19 * x20 * x352 / r0.powi(3i32)
-                - 3.0 * (x10 * x19.powi(2i32) * x20 * x119 * x264 / r0.powi(5i32)))
+                * (u3 * (x408 + x423)
+                    + u8 * (x6 * x19 * x119 * ir0.powi(3i32) - x7 * ir0)
+                    - u5 * x19 * x119 * ir0.powi(3i32)) - x339 - x340 - x341 + x5 * x532
+                - x13 * x220 * ir0 - x19 * x20 * x119 * x220 * ir0.powi(3i32)
+                - x10 * x19 * x119 * x290 * ir0.powi(3i32) - x10 * x260 * ir0
+                - x10 * x20 * x119 * x264 * ir0.powi(3i32)
+                - x10 * x13 * x19 * x264 * ir0.powi(3i32)
+                - x10 * x19 * x20 * x352 * ir0.powi(3i32)
+                - 3.0 * (x10 * x19.powi(2i32) * x20 * x119 * x264 * ir0.powi(5i32)))
             + x4
                 * (x7
                     * (u3 * (-x519 - x520 - x521 - x522 - x523 - 3.0 * x524) + u8 * x533
-                        + x19 * u8d * x119 / r0.powi(3i32))
+                        + x19 * u8d * x119 * ir0.powi(3i32))
                     + x6 * (x512 + x513 + u3 * x333))
             + u5 * x5 * (u3 * x413 + u8 * (-x426 - x427)) + u4 * x532)
         + x3
@@ -19325,7 +19347,7 @@ pub fn acceleration_constraint_jacobian(
                 * (d3 * (-x261 - u7 * x5 * x6)
                     + rf * (x5 * (x7 * x528 + x6 * x544) + u5 * x4 * x393)) + u4 * x545)
         + x4 * u3d * x394
-        + u4d * (x2 * x5 * x394 - rf * x19 * x119 / r0.powi(3i32) - x3 * x409)
+        + u4d * (x2 * x5 * x394 - rf * x19 * x119 * ir0.powi(3i32) - x3 * x409)
         + u7d * (d3 * x155 + rf * x425);
     dq[199usize] = 0.0;
     dq[200usize] = 0.0;
@@ -19342,35 +19364,35 @@ pub fn acceleration_constraint_jacobian(
     du[3usize] = u5 * x3 * x299
         + rf
             * (2.0 * x340 + 6.0 * x341 + 2.0 * x490 + 6.0 * x492
-                + 2.0 * (x118 * x264 / r0)
-                + 2.0 * (x16 * x19.powi(2i32) * x290 / r0.powi(3i32))
-                + 2.0 * (x19.powi(2i32) * x118 * x264 / r0.powi(3i32))
-                + 6.0 * (x16 * x19.powi(3i32) * x20 * x264 / r0.powi(5i32))
-                + x19 * x547 / r0.powi(3i32) + x20 * x547 / r0
-                + x19 * (x3 * x550 + x2 * x7 * x549) / r0
-                + x19.powi(2i32) * x20 * x547 / r0.powi(3i32))
+                + 2.0 * (x118 * x264 * ir0)
+                + 2.0 * (x16 * x19.powi(2i32) * x290 * ir0.powi(3i32))
+                + 2.0 * (x19.powi(2i32) * x118 * x264 * ir0.powi(3i32))
+                + 6.0 * (x16 * x19.powi(3i32) * x20 * x264 * ir0.powi(5i32))
+                + x19 * x547 * ir0.powi(3i32) + x20 * x547 * ir0
+                + x19 * (x3 * x550 + x2 * x7 * x549) * ir0
+                + x19.powi(2i32) * x20 * x547 * ir0.powi(3i32))
         + u4 * x2 * (2.0 * rr + 2.0 * x27 - 2.0 * x28)
         + d3 * (x3 * x548 + x2 * x6 * x549);
     du[4usize] = rf
         * (x2 * x4 * x7
-            * (2.0 * x328 + 6.0 * x329 + 2.0 * x506 + 6.0 * x507 - 2.0 * (x264 / r0)
-                + 2.0 * (x19.powi(2i32) * x290 / r0.powi(3i32))
-                - 2.0 * (x19.powi(2i32) * x264 / r0.powi(3i32))
-                + 6.0 * (x19.powi(3i32) * x20 * x264 / r0.powi(5i32)))
-            + x19 * x551 / r0.powi(3i32) + x20 * x551 / r0
-            + x19 * (2.0 * x170 + x2 * x439) / r0
-            + x19.powi(2i32) * x20 * x551 / r0.powi(3i32)) + u4 * x3 * x299
+            * (2.0 * x328 + 6.0 * x329 + 2.0 * x506 + 6.0 * x507 - 2.0 * (x264 * ir0)
+                + 2.0 * (x19.powi(2i32) * x290 * ir0.powi(3i32))
+                - 2.0 * (x19.powi(2i32) * x264 * ir0.powi(3i32))
+                + 6.0 * (x19.powi(3i32) * x20 * x264 * ir0.powi(5i32)))
+            + x19 * x551 * ir0.powi(3i32) + x20 * x551 * ir0
+            + x19 * (2.0 * x170 + x2 * x439) * ir0
+            + x19.powi(2i32) * x20 * x551 * ir0.powi(3i32)) + u4 * x3 * x299
         + u5 * x2 * (2.0 * x27 - 2.0 * x28)
         + d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * (2.0 * x187 + 2.0 * x188));
     du[5usize] = 0.0;
     du[6usize] = rf
-        * (2.0 * x529 + 6.0 * x531 + 2.0 * x537 + 6.0 * x538 + 2.0 * (x13 * x264 / r0)
-            + 2.0 * (x19.powi(2i32) * x119 * x290 / r0.powi(3i32))
-            + 2.0 * (x13 * x19.powi(2i32) * x264 / r0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x119 * x264 / r0.powi(5i32))
-            + x19 * x552 / r0.powi(3i32) + x20 * x552 / r0
-            + x19 * (x2 * (x7 * x432 - 2.0 * x217) + x3 * x6 * x549) / r0
-            + x19.powi(2i32) * x20 * x552 / r0.powi(3i32))
+        * (2.0 * x529 + 6.0 * x531 + 2.0 * x537 + 6.0 * x538 + 2.0 * (x13 * x264 * ir0)
+            + 2.0 * (x19.powi(2i32) * x119 * x290 * ir0.powi(3i32))
+            + 2.0 * (x13 * x19.powi(2i32) * x264 * ir0.powi(3i32))
+            + 6.0 * (x19.powi(3i32) * x20 * x119 * x264 * ir0.powi(5i32))
+            + x19 * x552 * ir0.powi(3i32) + x20 * x552 * ir0
+            + x19 * (x2 * (x7 * x432 - 2.0 * x217) + x3 * x6 * x549) * ir0
+            + x19.powi(2i32) * x20 * x552 * ir0.powi(3i32))
         + d3 * (x2 * x550 + x3 * x7 * x546);
     du[7usize] = 0.0;
     du[8usize] = 0.0;
@@ -19605,16 +19627,17 @@ pub fn acceleration_constraint_jacobian(
         + rf * (u7 * x4 * x417 + u3 * x377 + u5 * x410 + u8 * x433)
         + u5 * rf * x5 * x7 * x399;
     du[180usize] = rf
-        * (x2 * x19 * x264 / r0.powi(3i32) - u4 * x3 / r0
+        * (x2 * x19 * x264 * ir0.powi(3i32) - u4 * x3 * ir0
             + x4 * x7
                 * (x2
-                    * (x534 + u7 * x4 * x420 + u3 * x383 + u5 * x2 * x19 / r0.powi(3i32))
-                    + x3 * x542) + u7 * x5 * x337) + x4 * (2.0 * x327 + u3 * x3 * x140)
+                    * (x534 + u7 * x4 * x420 + u3 * x383
+                        + u5 * x2 * x19 * ir0.powi(3i32)) + x3 * x542) + u7 * x5 * x337)
+        + x4 * (2.0 * x327 + u3 * x3 * x140)
         + x5 * (2.0 * x139 + x569 + d2 * (-(2.0 * u5) - x148));
     du[181usize] = 0.0;
     du[182usize] = rf
         * (x4 * (x6 * x333 - x334 - x335 + u7 * (2.0 * x408 + x423 - x424)) + u3 * x389
-            + u5 * (x338 + x2 * x19 * x119 / r0.powi(3i32)) + u8 * x434)
+            + u5 * (x338 + x2 * x19 * x119 * ir0.powi(3i32)) + u8 * x434)
         + d3 * (x190 - u3 * x16 - 2.0 * x189) + u5 * x5 * x414;
     du[183usize] = rf * (x342 + x343);
     du[184usize] = 0.0;
@@ -19636,18 +19659,19 @@ pub fn acceleration_constraint_jacobian(
             * (-x138 - 2.0 * x344 - x539 - rf * (x6 * (x328 + x329 + u4 * x399) - x336));
     du[196usize] = x4
         * (rf
-            * (x2 * x7 * (u7 * x421 + x4 * x7 * x541 - u4 * x19 / r0.powi(3i32))
+            * (x2 * x7 * (u7 * x421 + x4 * x7 * x541 - u4 * x19 * ir0.powi(3i32))
                 + u7 * (-x22 - x422)) + x3 * (2.0 * x136 - 2.0 * x139 - x569) + u3 * d2
-            - u4 * x2 * x132) + x5 * (x430 + 2.0 * x543 + u3 * x132 - u8 * rf * x7 / r0)
+            - u4 * x2 * x132) + x5 * (x430 + 2.0 * x543 + u3 * x132 - u8 * rf * x7 * ir0)
         + u4 * x2 * x403 - u4 * rf * x2 * x3 * x4 * x6 * x7 * x404;
     du[197usize] = 0.0;
     du[198usize] = rf
-        * (x4 * (u3 * x393 - x349 + u8 * (x426 + x427)) - x5 * x19 * x264 / r0.powi(3i32)
-            - x20 * x220 / r0 - x10 * x290 / r0 - x10 * x19 * x20 * x264 / r0.powi(3i32)
-            + u7 * x425 - u4 * x19 * x119 / r0.powi(3i32))
+        * (x4 * (u3 * x393 - x349 + u8 * (x426 + x427))
+            - x5 * x19 * x264 * ir0.powi(3i32) - x20 * x220 * ir0 - x10 * x290 * ir0
+            - x10 * x19 * x20 * x264 * ir0.powi(3i32) + u7 * x425
+            - u4 * x19 * x119 * ir0.powi(3i32))
         + d3 * (x324 + x325 + x355 - u3 * x4 * x7) + x3 * x545 + u4 * x2 * x5 * x394;
     du[199usize] = rf
-        * (x4 * (u7 * x6 / r0 + x7 * x19 * x264 / r0.powi(3i32)) - u5 * x5 * x7 / r0);
+        * (x4 * (u7 * x6 * ir0 + x7 * x19 * x264 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
     du[200usize] = 0.0;
     du[201usize] = 0.0;
     du[202usize] = 0.0;
@@ -19656,6 +19680,753 @@ pub fn acceleration_constraint_jacobian(
     du[205usize] = 0.0;
     du[206usize] = 0.0;
     du[207usize] = 0.0;
+}
+/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 1473 operations.
+#[inline(never)]
+pub fn constrained_accelerations(
+    m: &[f64; NU * NU],
+    f: &[f64; NU],
+    b: &[f64; NC * NU],
+    bias: &[f64; NC],
+    acc: &mut [f64; 16usize],
+    pivots: &mut [f64; 19usize],
+) {
+    let m_0_0_ = m[0usize];
+    let m_0_1_ = m[1usize];
+    let m_0_2_ = m[2usize];
+    let m_0_3_ = m[3usize];
+    let m_0_4_ = m[4usize];
+    let m_0_6_ = m[6usize];
+    let m_0_8_ = m[8usize];
+    let m_0_9_ = m[9usize];
+    let m_0_10_ = m[10usize];
+    let m_0_11_ = m[11usize];
+    let m_0_12_ = m[12usize];
+    let m_0_13_ = m[13usize];
+    let m_0_14_ = m[14usize];
+    let m_0_15_ = m[15usize];
+    let m_1_1_ = m[17usize];
+    let m_1_2_ = m[18usize];
+    let m_1_3_ = m[19usize];
+    let m_1_4_ = m[20usize];
+    let m_1_6_ = m[22usize];
+    let m_1_8_ = m[24usize];
+    let m_1_9_ = m[25usize];
+    let m_1_10_ = m[26usize];
+    let m_1_11_ = m[27usize];
+    let m_1_12_ = m[28usize];
+    let m_1_13_ = m[29usize];
+    let m_1_14_ = m[30usize];
+    let m_1_15_ = m[31usize];
+    let m_2_2_ = m[34usize];
+    let m_2_3_ = m[35usize];
+    let m_2_4_ = m[36usize];
+    let m_2_5_ = m[37usize];
+    let m_2_6_ = m[38usize];
+    let m_2_7_ = m[39usize];
+    let m_2_8_ = m[40usize];
+    let m_2_9_ = m[41usize];
+    let m_2_10_ = m[42usize];
+    let m_2_11_ = m[43usize];
+    let m_2_12_ = m[44usize];
+    let m_2_13_ = m[45usize];
+    let m_2_14_ = m[46usize];
+    let m_2_15_ = m[47usize];
+    let m_3_3_ = m[51usize];
+    let m_3_4_ = m[52usize];
+    let m_3_6_ = m[54usize];
+    let m_3_7_ = m[55usize];
+    let m_3_8_ = m[56usize];
+    let m_3_9_ = m[57usize];
+    let m_3_10_ = m[58usize];
+    let m_3_11_ = m[59usize];
+    let m_3_12_ = m[60usize];
+    let m_3_13_ = m[61usize];
+    let m_3_14_ = m[62usize];
+    let m_3_15_ = m[63usize];
+    let m_4_4_ = m[68usize];
+    let m_4_5_ = m[69usize];
+    let m_4_6_ = m[70usize];
+    let m_4_7_ = m[71usize];
+    let m_4_8_ = m[72usize];
+    let m_4_9_ = m[73usize];
+    let m_4_10_ = m[74usize];
+    let m_4_11_ = m[75usize];
+    let m_4_12_ = m[76usize];
+    let m_4_13_ = m[77usize];
+    let m_4_14_ = m[78usize];
+    let m_4_15_ = m[79usize];
+    let m_5_5_ = m[85usize];
+    let m_6_6_ = m[102usize];
+    let m_7_7_ = m[119usize];
+    let m_8_8_ = m[136usize];
+    let m_8_9_ = m[137usize];
+    let m_8_10_ = m[138usize];
+    let m_8_11_ = m[139usize];
+    let m_9_9_ = m[153usize];
+    let m_9_10_ = m[154usize];
+    let m_9_11_ = m[155usize];
+    let m_10_10_ = m[170usize];
+    let m_11_11_ = m[187usize];
+    let m_12_12_ = m[204usize];
+    let m_12_13_ = m[205usize];
+    let m_12_14_ = m[206usize];
+    let m_12_15_ = m[207usize];
+    let m_13_13_ = m[221usize];
+    let m_13_14_ = m[222usize];
+    let m_13_15_ = m[223usize];
+    let m_14_14_ = m[238usize];
+    let m_15_15_ = m[255usize];
+    let f_0_ = f[0usize];
+    let f_1_ = f[1usize];
+    let f_2_ = f[2usize];
+    let f_3_ = f[3usize];
+    let f_4_ = f[4usize];
+    let f_5_ = f[5usize];
+    let f_6_ = f[6usize];
+    let f_7_ = f[7usize];
+    let f_8_ = f[8usize];
+    let f_9_ = f[9usize];
+    let f_10_ = f[10usize];
+    let f_11_ = f[11usize];
+    let f_12_ = f[12usize];
+    let f_13_ = f[13usize];
+    let f_14_ = f[14usize];
+    let f_15_ = f[15usize];
+    let b_0_3_ = b[3usize];
+    let b_0_4_ = b[4usize];
+    let b_0_6_ = b[6usize];
+    let b_1_6_ = b[22usize];
+    let b_1_9_ = b[25usize];
+    let b_1_10_ = b[26usize];
+    let b_1_11_ = b[27usize];
+    let b_2_6_ = b[38usize];
+    let b_2_8_ = b[40usize];
+    let b_2_9_ = b[41usize];
+    let b_2_10_ = b[42usize];
+    let b_2_11_ = b[43usize];
+    let b_3_8_ = b[56usize];
+    let b_3_9_ = b[57usize];
+    let b_3_10_ = b[58usize];
+    let b_3_11_ = b[59usize];
+    let b_4_4_ = b[68usize];
+    let b_4_8_ = b[72usize];
+    let b_4_9_ = b[73usize];
+    let b_4_10_ = b[74usize];
+    let b_5_6_ = b[86usize];
+    let b_5_13_ = b[93usize];
+    let b_5_14_ = b[94usize];
+    let b_5_15_ = b[95usize];
+    let b_6_6_ = b[102usize];
+    let b_6_12_ = b[108usize];
+    let b_6_13_ = b[109usize];
+    let b_6_14_ = b[110usize];
+    let b_6_15_ = b[111usize];
+    let b_7_12_ = b[124usize];
+    let b_7_13_ = b[125usize];
+    let b_7_14_ = b[126usize];
+    let b_7_15_ = b[127usize];
+    let b_8_4_ = b[132usize];
+    let b_8_12_ = b[140usize];
+    let b_8_13_ = b[141usize];
+    let b_8_14_ = b[142usize];
+    let b_9_0_ = b[144usize];
+    let b_9_1_ = b[145usize];
+    let b_9_4_ = b[148usize];
+    let b_9_5_ = b[149usize];
+    let b_10_0_ = b[160usize];
+    let b_10_1_ = b[161usize];
+    let b_11_0_ = b[176usize];
+    let b_11_1_ = b[177usize];
+    let b_11_2_ = b[178usize];
+    let b_11_4_ = b[180usize];
+    let b_11_6_ = b[182usize];
+    let b_11_7_ = b[183usize];
+    let b_12_0_ = b[192usize];
+    let b_12_1_ = b[193usize];
+    let b_12_2_ = b[194usize];
+    let b_12_3_ = b[195usize];
+    let b_12_4_ = b[196usize];
+    let b_12_6_ = b[198usize];
+    let b_12_7_ = b[199usize];
+    let b_0_ = bias[0usize];
+    let b_1_ = bias[1usize];
+    let b_2_ = bias[2usize];
+    let b_3_ = bias[3usize];
+    let b_4_ = bias[4usize];
+    let b_5_ = bias[5usize];
+    let b_6_ = bias[6usize];
+    let b_7_ = bias[7usize];
+    let b_8_ = bias[8usize];
+    let b_9_ = bias[9usize];
+    let b_10_ = bias[10usize];
+    let b_11_ = bias[11usize];
+    let b_12_ = bias[12usize];
+    let x0 = 1.0 / b_0_4_;
+    let elimination_0 = x0;
+    let elimination_1 = b_4_4_ * elimination_0;
+    let elimination_2 = b_0_3_ * elimination_1;
+    let elimination_3 = b_0_6_ * elimination_1;
+    let elimination_4 = b_0_ * elimination_1 - b_4_;
+    let elimination_5 = b_8_4_ * elimination_0;
+    let elimination_6 = b_0_3_ * elimination_5;
+    let elimination_7 = b_0_6_ * elimination_5;
+    let elimination_8 = b_0_ * elimination_5 - b_8_;
+    let elimination_9 = b_9_4_ * elimination_0;
+    let elimination_10 = b_0_3_ * elimination_9;
+    let elimination_11 = b_0_6_ * elimination_9;
+    let elimination_12 = b_0_ * elimination_9 - b_9_;
+    let elimination_13 = b_11_4_ * elimination_0;
+    let elimination_14 = b_0_3_ * elimination_13;
+    let elimination_15 = b_0_6_ * elimination_13 - b_11_6_;
+    let elimination_16 = b_0_ * elimination_13 - b_11_;
+    let elimination_17 = b_12_4_ * elimination_0;
+    let elimination_18 = b_0_3_ * elimination_17 - b_12_3_;
+    let elimination_19 = b_0_6_ * elimination_17 - b_12_6_;
+    let elimination_20 = b_0_ * elimination_17 - b_12_;
+    let x1 = 1.0 / b_1_9_;
+    let elimination_21 = x1;
+    let elimination_22 = b_2_9_ * elimination_21;
+    let elimination_23 = b_2_10_ - b_1_10_ * elimination_22;
+    let elimination_24 = b_2_11_ - b_1_11_ * elimination_22;
+    let elimination_25 = b_1_6_ * elimination_22 - b_2_6_;
+    let elimination_26 = b_1_ * elimination_22 - b_2_;
+    let elimination_27 = b_3_9_ * elimination_21;
+    let elimination_28 = b_3_10_ - b_1_10_ * elimination_27;
+    let elimination_29 = b_3_11_ - b_1_11_ * elimination_27;
+    let elimination_30 = b_1_6_ * elimination_27;
+    let elimination_31 = b_1_ * elimination_27 - b_3_;
+    let elimination_32 = b_4_9_ * elimination_21;
+    let elimination_33 = b_4_10_ - b_1_10_ * elimination_32;
+    let elimination_34 = -(b_1_11_ * elimination_32);
+    let elimination_35 = elimination_3 + b_1_6_ * elimination_32;
+    let elimination_36 = elimination_4 + b_1_ * elimination_32;
+    let x2 = 1.0 / b_2_8_;
+    let elimination_37 = x2;
+    let elimination_38 = b_3_8_ * elimination_37;
+    let elimination_39 = elimination_28 - elimination_23 * elimination_38;
+    let elimination_40 = elimination_29 - elimination_24 * elimination_38;
+    let elimination_41 = elimination_30 - elimination_25 * elimination_38;
+    let elimination_42 = elimination_31 - elimination_26 * elimination_38;
+    let elimination_43 = b_4_8_ * elimination_37;
+    let elimination_44 = elimination_33 - elimination_23 * elimination_43;
+    let elimination_45 = elimination_34 - elimination_24 * elimination_43;
+    let elimination_46 = elimination_35 - elimination_25 * elimination_43;
+    let elimination_47 = elimination_36 - elimination_26 * elimination_43;
+    let x3 = 1.0 / b_5_13_;
+    let elimination_48 = x3;
+    let elimination_49 = b_6_13_ * elimination_48;
+    let elimination_50 = b_6_14_ - b_5_14_ * elimination_49;
+    let elimination_51 = b_6_15_ - b_5_15_ * elimination_49;
+    let elimination_52 = b_5_6_ * elimination_49 - b_6_6_;
+    let elimination_53 = b_5_ * elimination_49 - b_6_;
+    let elimination_54 = b_7_13_ * elimination_48;
+    let elimination_55 = b_7_14_ - b_5_14_ * elimination_54;
+    let elimination_56 = b_7_15_ - b_5_15_ * elimination_54;
+    let elimination_57 = b_5_6_ * elimination_54;
+    let elimination_58 = b_5_ * elimination_54 - b_7_;
+    let elimination_59 = b_8_13_ * elimination_48;
+    let elimination_60 = b_8_14_ - b_5_14_ * elimination_59;
+    let elimination_61 = -(b_5_15_ * elimination_59);
+    let elimination_62 = elimination_7 + b_5_6_ * elimination_59;
+    let elimination_63 = elimination_8 + b_5_ * elimination_59;
+    let x4 = 1.0 / b_6_12_;
+    let elimination_64 = x4;
+    let elimination_65 = b_7_12_ * elimination_64;
+    let elimination_66 = elimination_55 - elimination_50 * elimination_65;
+    let elimination_67 = elimination_56 - elimination_51 * elimination_65;
+    let elimination_68 = elimination_57 - elimination_52 * elimination_65;
+    let elimination_69 = elimination_58 - elimination_53 * elimination_65;
+    let elimination_70 = b_8_12_ * elimination_64;
+    let elimination_71 = elimination_60 - elimination_50 * elimination_70;
+    let elimination_72 = elimination_61 - elimination_51 * elimination_70;
+    let elimination_73 = elimination_62 - elimination_52 * elimination_70;
+    let elimination_74 = elimination_63 - elimination_53 * elimination_70;
+    let x5 = 1.0 / b_9_0_;
+    let elimination_75 = x5;
+    let elimination_76 = b_10_0_ * elimination_75;
+    let elimination_77 = b_10_1_ - b_9_1_ * elimination_76;
+    let elimination_78 = -(elimination_10 * elimination_76);
+    let elimination_79 = b_9_5_ * elimination_76;
+    let elimination_80 = -(elimination_11 * elimination_76);
+    let elimination_81 = -b_10_ - elimination_12 * elimination_76;
+    let elimination_82 = b_11_0_ * elimination_75;
+    let elimination_83 = b_11_1_ - b_9_1_ * elimination_82;
+    let elimination_84 = elimination_14 - elimination_10 * elimination_82;
+    let elimination_85 = b_9_5_ * elimination_82;
+    let elimination_86 = elimination_15 - elimination_11 * elimination_82;
+    let elimination_87 = elimination_16 - elimination_12 * elimination_82;
+    let elimination_88 = b_12_0_ * elimination_75;
+    let elimination_89 = b_12_1_ - b_9_1_ * elimination_88;
+    let elimination_90 = elimination_18 - elimination_10 * elimination_88;
+    let elimination_91 = b_9_5_ * elimination_88;
+    let elimination_92 = elimination_19 - elimination_11 * elimination_88;
+    let elimination_93 = elimination_20 - elimination_12 * elimination_88;
+    let x6 = 1.0 / elimination_77;
+    let elimination_94 = x6;
+    let elimination_95 = elimination_83 * elimination_94;
+    let elimination_96 = elimination_84 - elimination_78 * elimination_95;
+    let elimination_97 = elimination_85 - elimination_79 * elimination_95;
+    let elimination_98 = elimination_86 - elimination_80 * elimination_95;
+    let elimination_99 = elimination_87 - elimination_81 * elimination_95;
+    let elimination_100 = elimination_89 * elimination_94;
+    let elimination_101 = elimination_90 - elimination_78 * elimination_100;
+    let elimination_102 = elimination_91 - elimination_79 * elimination_100;
+    let elimination_103 = elimination_92 - elimination_80 * elimination_100;
+    let elimination_104 = elimination_93 - elimination_81 * elimination_100;
+    let x7 = 1.0 / b_11_7_;
+    let elimination_105 = x7;
+    let elimination_106 = b_12_7_ * elimination_105;
+    let elimination_107 = b_12_2_ - b_11_2_ * elimination_106;
+    let elimination_108 = elimination_101 - elimination_96 * elimination_106;
+    let elimination_109 = elimination_102 - elimination_97 * elimination_106;
+    let elimination_110 = elimination_103 - elimination_98 * elimination_106;
+    let elimination_111 = elimination_104 - elimination_99 * elimination_106;
+    let x8 = 1.0 / elimination_107;
+    let x9 = 1.0 / elimination_40;
+    let elimination_113 = x9;
+    let elimination_114 = elimination_45 * elimination_113;
+    let elimination_115 = elimination_44 - elimination_39 * elimination_114;
+    let elimination_116 = elimination_46 - elimination_41 * elimination_114;
+    let elimination_117 = elimination_47 - elimination_42 * elimination_114;
+    let x10 = 1.0 / elimination_115;
+    let x11 = 1.0 / elimination_67;
+    let elimination_119 = x11;
+    let elimination_120 = elimination_72 * elimination_119;
+    let elimination_121 = elimination_71 - elimination_66 * elimination_120;
+    let elimination_122 = elimination_73 - elimination_68 * elimination_120;
+    let elimination_123 = elimination_74 - elimination_69 * elimination_120;
+    let x12 = 1.0 / elimination_121;
+    let elimination_125 = x12;
+    let elimination_126 = elimination_6 * elimination_125;
+    let elimination_127 = elimination_122 * elimination_125;
+    let elimination_128 = elimination_123 * elimination_125;
+    let elimination_129 = x11;
+    let elimination_130 = -(elimination_66 * elimination_126 * elimination_129);
+    let elimination_131 = elimination_129
+        * (elimination_68 - elimination_66 * elimination_127);
+    let elimination_132 = elimination_129
+        * (elimination_69 - elimination_66 * elimination_128);
+    let elimination_133 = x10;
+    let elimination_134 = elimination_2 * elimination_133;
+    let elimination_135 = elimination_116 * elimination_133;
+    let elimination_136 = elimination_117 * elimination_133;
+    let elimination_137 = x9;
+    let elimination_138 = -(elimination_39 * elimination_134 * elimination_137);
+    let elimination_139 = elimination_137
+        * (elimination_41 - elimination_39 * elimination_135);
+    let elimination_140 = elimination_137
+        * (elimination_42 - elimination_39 * elimination_136);
+    let elimination_141 = x8;
+    let elimination_142 = elimination_108 * elimination_141;
+    let elimination_143 = elimination_109 * elimination_141;
+    let elimination_144 = elimination_110 * elimination_141;
+    let elimination_145 = elimination_111 * elimination_141;
+    let elimination_146 = x7;
+    let elimination_147 = elimination_146 * (elimination_96 - b_11_2_ * elimination_142);
+    let elimination_148 = elimination_146 * (elimination_97 - b_11_2_ * elimination_143);
+    let elimination_149 = elimination_146 * (elimination_98 - b_11_2_ * elimination_144);
+    let elimination_150 = elimination_146 * (elimination_99 - b_11_2_ * elimination_145);
+    let elimination_151 = x6;
+    let elimination_152 = elimination_78 * elimination_151;
+    let elimination_153 = elimination_79 * elimination_151;
+    let elimination_154 = elimination_80 * elimination_151;
+    let elimination_155 = elimination_81 * elimination_151;
+    let elimination_156 = x5;
+    let elimination_157 = elimination_156 * (elimination_10 - b_9_1_ * elimination_152);
+    let elimination_158 = elimination_156 * (-b_9_5_ - b_9_1_ * elimination_153);
+    let elimination_159 = elimination_156 * (elimination_11 - b_9_1_ * elimination_154);
+    let elimination_160 = elimination_156 * (elimination_12 - b_9_1_ * elimination_155);
+    let elimination_161 = x4;
+    let elimination_162 = elimination_161
+        * (-(elimination_51 * elimination_130) - elimination_50 * elimination_126);
+    let elimination_163 = elimination_161
+        * (elimination_52 - elimination_51 * elimination_131
+            - elimination_50 * elimination_127);
+    let elimination_164 = elimination_161
+        * (elimination_53 - elimination_51 * elimination_132
+            - elimination_50 * elimination_128);
+    let elimination_165 = x3;
+    let elimination_166 = elimination_165
+        * (-(b_5_15_ * elimination_130) - b_5_14_ * elimination_126);
+    let elimination_167 = elimination_165
+        * (-b_5_6_ - b_5_15_ * elimination_131 - b_5_14_ * elimination_127);
+    let elimination_168 = elimination_165
+        * (-b_5_ - b_5_15_ * elimination_132 - b_5_14_ * elimination_128);
+    let elimination_169 = x2;
+    let elimination_170 = elimination_169
+        * (-(elimination_24 * elimination_138) - elimination_23 * elimination_134);
+    let elimination_171 = elimination_169
+        * (elimination_25 - elimination_24 * elimination_139
+            - elimination_23 * elimination_135);
+    let elimination_172 = elimination_169
+        * (elimination_26 - elimination_24 * elimination_140
+            - elimination_23 * elimination_136);
+    let elimination_173 = x1;
+    let elimination_174 = elimination_173
+        * (-(b_1_11_ * elimination_138) - b_1_10_ * elimination_134);
+    let elimination_175 = elimination_173
+        * (-b_1_6_ - b_1_11_ * elimination_139 - b_1_10_ * elimination_135);
+    let elimination_176 = elimination_173
+        * (-b_1_ - b_1_11_ * elimination_140 - b_1_10_ * elimination_136);
+    let elimination_177 = x0;
+    let elimination_178 = -(b_0_3_ * elimination_177);
+    let elimination_179 = -(b_0_6_ * elimination_177);
+    let elimination_180 = -(b_0_ * elimination_177);
+    let x13 = m_0_0_ * elimination_158 + m_0_1_ * elimination_153
+        + m_0_2_ * elimination_143;
+    let x14 = m_0_6_ + m_0_0_ * elimination_159 + m_0_1_ * elimination_154
+        + m_0_2_ * elimination_144 + m_0_4_ * elimination_179 + m_0_8_ * elimination_171
+        + m_0_9_ * elimination_175 + m_0_10_ * elimination_135
+        + m_0_11_ * elimination_139 + m_0_12_ * elimination_163
+        + m_0_13_ * elimination_167 + m_0_14_ * elimination_127
+        + m_0_15_ * elimination_131;
+    let x15 = m_0_1_ * elimination_158 + m_1_1_ * elimination_153
+        + m_1_2_ * elimination_143;
+    let x16 = m_1_6_ + m_0_1_ * elimination_159 + m_1_1_ * elimination_154
+        + m_1_2_ * elimination_144 + m_1_4_ * elimination_179 + m_1_8_ * elimination_171
+        + m_1_9_ * elimination_175 + m_1_10_ * elimination_135
+        + m_1_11_ * elimination_139 + m_1_12_ * elimination_163
+        + m_1_13_ * elimination_167 + m_1_14_ * elimination_127
+        + m_1_15_ * elimination_131;
+    let x17 = m_2_5_ + m_0_2_ * elimination_158 + m_1_2_ * elimination_153
+        + m_2_2_ * elimination_143 + m_2_7_ * elimination_148;
+    let x18 = m_2_6_ + m_0_2_ * elimination_159 + m_1_2_ * elimination_154
+        + m_2_2_ * elimination_144 + m_2_4_ * elimination_179 + m_2_7_ * elimination_149
+        + m_2_8_ * elimination_171 + m_2_9_ * elimination_175 + m_2_10_ * elimination_135
+        + m_2_11_ * elimination_139 + m_2_12_ * elimination_163
+        + m_2_13_ * elimination_167 + m_2_14_ * elimination_127
+        + m_2_15_ * elimination_131;
+    let x19 = m_4_6_ + m_0_4_ * elimination_159 + m_1_4_ * elimination_154
+        + m_2_4_ * elimination_144 + m_4_4_ * elimination_179 + m_4_7_ * elimination_149
+        + m_4_8_ * elimination_171 + m_4_9_ * elimination_175 + m_4_10_ * elimination_135
+        + m_4_11_ * elimination_139 + m_4_12_ * elimination_163
+        + m_4_13_ * elimination_167 + m_4_14_ * elimination_127
+        + m_4_15_ * elimination_131;
+    let x20 = m_2_5_ * elimination_143;
+    let x21 = m_0_6_ * elimination_159;
+    let x22 = m_1_6_ * elimination_154;
+    let x23 = m_2_6_ * elimination_144;
+    let x24 = m_4_6_ * elimination_179;
+    let x25 = m_2_7_ * elimination_143 + m_7_7_ * elimination_148;
+    let x26 = m_2_7_ * elimination_144 + m_4_7_ * elimination_179
+        + m_7_7_ * elimination_149;
+    let x27 = m_0_8_ * elimination_159 + m_1_8_ * elimination_154
+        + m_2_8_ * elimination_144 + m_4_8_ * elimination_179 + m_8_8_ * elimination_171
+        + m_8_9_ * elimination_175 + m_8_10_ * elimination_135
+        + m_8_11_ * elimination_139;
+    let x28 = m_0_9_ * elimination_159 + m_1_9_ * elimination_154
+        + m_2_9_ * elimination_144 + m_4_9_ * elimination_179 + m_8_9_ * elimination_171
+        + m_9_9_ * elimination_175 + m_9_10_ * elimination_135
+        + m_9_11_ * elimination_139;
+    let x29 = m_0_10_ * elimination_159 + m_1_10_ * elimination_154
+        + m_2_10_ * elimination_144 + m_4_10_ * elimination_179
+        + m_8_10_ * elimination_171 + m_9_10_ * elimination_175
+        + m_10_10_ * elimination_135;
+    let x30 = m_0_11_ * elimination_159 + m_1_11_ * elimination_154
+        + m_2_11_ * elimination_144 + m_4_11_ * elimination_179
+        + m_8_11_ * elimination_171 + m_9_11_ * elimination_175
+        + m_11_11_ * elimination_139;
+    let x31 = m_0_12_ * elimination_159 + m_1_12_ * elimination_154
+        + m_2_12_ * elimination_144 + m_4_12_ * elimination_179
+        + m_12_12_ * elimination_163 + m_12_13_ * elimination_167
+        + m_12_14_ * elimination_127 + m_12_15_ * elimination_131;
+    let x32 = m_0_13_ * elimination_159 + m_1_13_ * elimination_154
+        + m_2_13_ * elimination_144 + m_4_13_ * elimination_179
+        + m_12_13_ * elimination_163 + m_13_13_ * elimination_167
+        + m_13_14_ * elimination_127 + m_13_15_ * elimination_131;
+    let x33 = m_0_14_ * elimination_159 + m_1_14_ * elimination_154
+        + m_2_14_ * elimination_144 + m_4_14_ * elimination_179
+        + m_12_14_ * elimination_163 + m_13_14_ * elimination_167
+        + m_14_14_ * elimination_127;
+    let x34 = m_0_15_ * elimination_159 + m_1_15_ * elimination_154
+        + m_2_15_ * elimination_144 + m_4_15_ * elimination_179
+        + m_12_15_ * elimination_163 + m_13_15_ * elimination_167
+        + m_15_15_ * elimination_131;
+    let x35 = f_0_ - m_0_0_ * elimination_160 - m_0_1_ * elimination_155
+        - m_0_2_ * elimination_145 - m_0_4_ * elimination_180 - m_0_8_ * elimination_172
+        - m_0_9_ * elimination_176 - m_0_10_ * elimination_136
+        - m_0_11_ * elimination_140 - m_0_12_ * elimination_164
+        - m_0_13_ * elimination_168 - m_0_14_ * elimination_128
+        - m_0_15_ * elimination_132;
+    let x36 = f_1_ - m_0_1_ * elimination_160 - m_1_1_ * elimination_155
+        - m_1_2_ * elimination_145 - m_1_4_ * elimination_180 - m_1_8_ * elimination_172
+        - m_1_9_ * elimination_176 - m_1_10_ * elimination_136
+        - m_1_11_ * elimination_140 - m_1_12_ * elimination_164
+        - m_1_13_ * elimination_168 - m_1_14_ * elimination_128
+        - m_1_15_ * elimination_132;
+    let x37 = f_2_ - m_0_2_ * elimination_160 - m_1_2_ * elimination_155
+        - m_2_2_ * elimination_145 - m_2_4_ * elimination_180 - m_2_7_ * elimination_150
+        - m_2_8_ * elimination_172 - m_2_9_ * elimination_176 - m_2_10_ * elimination_136
+        - m_2_11_ * elimination_140 - m_2_12_ * elimination_164
+        - m_2_13_ * elimination_168 - m_2_14_ * elimination_128
+        - m_2_15_ * elimination_132;
+    let x38 = f_4_ - m_0_4_ * elimination_160 - m_1_4_ * elimination_155
+        - m_2_4_ * elimination_145 - m_4_4_ * elimination_180 - m_4_7_ * elimination_150
+        - m_4_8_ * elimination_172 - m_4_9_ * elimination_176 - m_4_10_ * elimination_136
+        - m_4_11_ * elimination_140 - m_4_12_ * elimination_164
+        - m_4_13_ * elimination_168 - m_4_14_ * elimination_128
+        - m_4_15_ * elimination_132;
+    let x39 = f_7_ - m_2_7_ * elimination_145 - m_4_7_ * elimination_180
+        - m_7_7_ * elimination_150;
+    let x40 = f_8_ - m_0_8_ * elimination_160 - m_1_8_ * elimination_155
+        - m_2_8_ * elimination_145 - m_4_8_ * elimination_180 - m_8_8_ * elimination_172
+        - m_8_9_ * elimination_176 - m_8_10_ * elimination_136
+        - m_8_11_ * elimination_140;
+    let x41 = f_9_ - m_0_9_ * elimination_160 - m_1_9_ * elimination_155
+        - m_2_9_ * elimination_145 - m_4_9_ * elimination_180 - m_8_9_ * elimination_172
+        - m_9_9_ * elimination_176 - m_9_10_ * elimination_136
+        - m_9_11_ * elimination_140;
+    let x42 = f_10_ - m_0_10_ * elimination_160 - m_1_10_ * elimination_155
+        - m_2_10_ * elimination_145 - m_4_10_ * elimination_180
+        - m_8_10_ * elimination_172 - m_9_10_ * elimination_176
+        - m_10_10_ * elimination_136;
+    let x43 = f_11_ - m_0_11_ * elimination_160 - m_1_11_ * elimination_155
+        - m_2_11_ * elimination_145 - m_4_11_ * elimination_180
+        - m_8_11_ * elimination_172 - m_9_11_ * elimination_176
+        - m_11_11_ * elimination_140;
+    let x44 = f_12_ - m_0_12_ * elimination_160 - m_1_12_ * elimination_155
+        - m_2_12_ * elimination_145 - m_4_12_ * elimination_180
+        - m_12_12_ * elimination_164 - m_12_13_ * elimination_168
+        - m_12_14_ * elimination_128 - m_12_15_ * elimination_132;
+    let x45 = f_13_ - m_0_13_ * elimination_160 - m_1_13_ * elimination_155
+        - m_2_13_ * elimination_145 - m_4_13_ * elimination_180
+        - m_12_13_ * elimination_164 - m_13_13_ * elimination_168
+        - m_13_14_ * elimination_128 - m_13_15_ * elimination_132;
+    let x46 = f_14_ - m_0_14_ * elimination_160 - m_1_14_ * elimination_155
+        - m_2_14_ * elimination_145 - m_4_14_ * elimination_180
+        - m_12_14_ * elimination_164 - m_13_14_ * elimination_168
+        - m_14_14_ * elimination_128;
+    let x47 = f_15_ - m_0_15_ * elimination_160 - m_1_15_ * elimination_155
+        - m_2_15_ * elimination_145 - m_4_15_ * elimination_180
+        - m_12_15_ * elimination_164 - m_13_15_ * elimination_168
+        - m_15_15_ * elimination_132;
+    let x48 = m_3_3_ + m_0_3_ * elimination_157 + m_1_3_ * elimination_152
+        + m_2_3_ * elimination_142 + m_3_4_ * elimination_178 + m_3_7_ * elimination_147
+        + m_3_8_ * elimination_170 + m_3_9_ * elimination_174 + m_3_10_ * elimination_134
+        + m_3_11_ * elimination_138 + m_3_12_ * elimination_162
+        + m_3_13_ * elimination_166 + m_3_14_ * elimination_126
+        + m_3_15_ * elimination_130
+        + elimination_157
+            * (m_0_3_ + m_0_0_ * elimination_157 + m_0_1_ * elimination_152
+                + m_0_2_ * elimination_142 + m_0_4_ * elimination_178
+                + m_0_8_ * elimination_170 + m_0_9_ * elimination_174
+                + m_0_10_ * elimination_134 + m_0_11_ * elimination_138
+                + m_0_12_ * elimination_162 + m_0_13_ * elimination_166
+                + m_0_14_ * elimination_126 + m_0_15_ * elimination_130)
+        + elimination_152
+            * (m_1_3_ + m_0_1_ * elimination_157 + m_1_1_ * elimination_152
+                + m_1_2_ * elimination_142 + m_1_4_ * elimination_178
+                + m_1_8_ * elimination_170 + m_1_9_ * elimination_174
+                + m_1_10_ * elimination_134 + m_1_11_ * elimination_138
+                + m_1_12_ * elimination_162 + m_1_13_ * elimination_166
+                + m_1_14_ * elimination_126 + m_1_15_ * elimination_130)
+        + elimination_142
+            * (m_2_3_ + m_0_2_ * elimination_157 + m_1_2_ * elimination_152
+                + m_2_2_ * elimination_142 + m_2_4_ * elimination_178
+                + m_2_7_ * elimination_147 + m_2_8_ * elimination_170
+                + m_2_9_ * elimination_174 + m_2_10_ * elimination_134
+                + m_2_11_ * elimination_138 + m_2_12_ * elimination_162
+                + m_2_13_ * elimination_166 + m_2_14_ * elimination_126
+                + m_2_15_ * elimination_130)
+        + elimination_178
+            * (m_3_4_ + m_0_4_ * elimination_157 + m_1_4_ * elimination_152
+                + m_2_4_ * elimination_142 + m_4_4_ * elimination_178
+                + m_4_7_ * elimination_147 + m_4_8_ * elimination_170
+                + m_4_9_ * elimination_174 + m_4_10_ * elimination_134
+                + m_4_11_ * elimination_138 + m_4_12_ * elimination_162
+                + m_4_13_ * elimination_166 + m_4_14_ * elimination_126
+                + m_4_15_ * elimination_130)
+        + elimination_147
+            * (m_3_7_ + m_2_7_ * elimination_142 + m_4_7_ * elimination_178
+                + m_7_7_ * elimination_147)
+        + elimination_170
+            * (m_3_8_ + m_0_8_ * elimination_157 + m_1_8_ * elimination_152
+                + m_2_8_ * elimination_142 + m_4_8_ * elimination_178
+                + m_8_8_ * elimination_170 + m_8_9_ * elimination_174
+                + m_8_10_ * elimination_134 + m_8_11_ * elimination_138)
+        + elimination_174
+            * (m_3_9_ + m_0_9_ * elimination_157 + m_1_9_ * elimination_152
+                + m_2_9_ * elimination_142 + m_4_9_ * elimination_178
+                + m_8_9_ * elimination_170 + m_9_9_ * elimination_174
+                + m_9_10_ * elimination_134 + m_9_11_ * elimination_138)
+        + elimination_134
+            * (m_3_10_ + m_0_10_ * elimination_157 + m_1_10_ * elimination_152
+                + m_2_10_ * elimination_142 + m_4_10_ * elimination_178
+                + m_8_10_ * elimination_170 + m_9_10_ * elimination_174
+                + m_10_10_ * elimination_134)
+        + elimination_138
+            * (m_3_11_ + m_0_11_ * elimination_157 + m_1_11_ * elimination_152
+                + m_2_11_ * elimination_142 + m_4_11_ * elimination_178
+                + m_8_11_ * elimination_170 + m_9_11_ * elimination_174
+                + m_11_11_ * elimination_138)
+        + elimination_162
+            * (m_3_12_ + m_0_12_ * elimination_157 + m_1_12_ * elimination_152
+                + m_2_12_ * elimination_142 + m_4_12_ * elimination_178
+                + m_12_12_ * elimination_162 + m_12_13_ * elimination_166
+                + m_12_14_ * elimination_126 + m_12_15_ * elimination_130)
+        + elimination_166
+            * (m_3_13_ + m_0_13_ * elimination_157 + m_1_13_ * elimination_152
+                + m_2_13_ * elimination_142 + m_4_13_ * elimination_178
+                + m_12_13_ * elimination_162 + m_13_13_ * elimination_166
+                + m_13_14_ * elimination_126 + m_13_15_ * elimination_130)
+        + elimination_126
+            * (m_3_14_ + m_0_14_ * elimination_157 + m_1_14_ * elimination_152
+                + m_2_14_ * elimination_142 + m_4_14_ * elimination_178
+                + m_12_14_ * elimination_162 + m_13_14_ * elimination_166
+                + m_14_14_ * elimination_126)
+        + elimination_130
+            * (m_3_15_ + m_0_15_ * elimination_157 + m_1_15_ * elimination_152
+                + m_2_15_ * elimination_142 + m_4_15_ * elimination_178
+                + m_12_15_ * elimination_162 + m_13_15_ * elimination_166
+                + m_15_15_ * elimination_130);
+    let x49 = elimination_158 * x13;
+    let x50 = elimination_153 * x15;
+    let x51 = elimination_143 * x17;
+    let x52 = elimination_148 * x25;
+    let x53 = elimination_159 * x14;
+    let x54 = elimination_154 * x16;
+    let x55 = elimination_144 * x18;
+    let x56 = elimination_179 * x19;
+    let x57 = elimination_149 * x26;
+    let x58 = elimination_171 * x27;
+    let x59 = elimination_175 * x28;
+    let x60 = elimination_135 * x29;
+    let x61 = elimination_139 * x30;
+    let x62 = elimination_163 * x31;
+    let x63 = elimination_167 * x32;
+    let x64 = elimination_127 * x33;
+    let x65 = elimination_131 * x34;
+    let elimination_181 = x48;
+    let i0 = 1.0 / elimination_181;
+    let elimination_182 = i0;
+    let elimination_183 = (m_0_3_ * elimination_158 + m_1_3_ * elimination_153
+        + m_2_3_ * elimination_143 + m_3_7_ * elimination_148 + elimination_157 * x13
+        + elimination_152 * x15 + elimination_142 * x17
+        + elimination_178
+            * (m_4_5_ + m_0_4_ * elimination_158 + m_1_4_ * elimination_153
+                + m_2_4_ * elimination_143 + m_4_7_ * elimination_148)
+        + elimination_147 * x25
+        + elimination_170
+            * (m_0_8_ * elimination_158 + m_1_8_ * elimination_153
+                + m_2_8_ * elimination_143)
+        + elimination_174
+            * (m_0_9_ * elimination_158 + m_1_9_ * elimination_153
+                + m_2_9_ * elimination_143)
+        + elimination_134
+            * (m_0_10_ * elimination_158 + m_1_10_ * elimination_153
+                + m_2_10_ * elimination_143)
+        + elimination_138
+            * (m_0_11_ * elimination_158 + m_1_11_ * elimination_153
+                + m_2_11_ * elimination_143)
+        + elimination_162
+            * (m_0_12_ * elimination_158 + m_1_12_ * elimination_153
+                + m_2_12_ * elimination_143)
+        + elimination_166
+            * (m_0_13_ * elimination_158 + m_1_13_ * elimination_153
+                + m_2_13_ * elimination_143)
+        + elimination_126
+            * (m_0_14_ * elimination_158 + m_1_14_ * elimination_153
+                + m_2_14_ * elimination_143)
+        + elimination_130
+            * (m_0_15_ * elimination_158 + m_1_15_ * elimination_153
+                + m_2_15_ * elimination_143)) * elimination_182;
+    let elimination_184 = (m_3_6_ + m_0_3_ * elimination_159 + m_1_3_ * elimination_154
+        + m_2_3_ * elimination_144 + m_3_4_ * elimination_179 + m_3_7_ * elimination_149
+        + m_3_8_ * elimination_171 + m_3_9_ * elimination_175 + m_3_10_ * elimination_135
+        + m_3_11_ * elimination_139 + m_3_12_ * elimination_163
+        + m_3_13_ * elimination_167 + m_3_14_ * elimination_127
+        + m_3_15_ * elimination_131 + elimination_157 * x14 + elimination_152 * x16
+        + elimination_142 * x18 + elimination_178 * x19 + elimination_147 * x26
+        + elimination_170 * x27 + elimination_174 * x28 + elimination_134 * x29
+        + elimination_138 * x30 + elimination_162 * x31 + elimination_166 * x32
+        + elimination_126 * x33 + elimination_130 * x34) * elimination_182;
+    let elimination_185 = m_5_5_ + x20 + x49 + x50 + x51 + x52
+        - elimination_181 * elimination_183.powi(2i32);
+    let i1 = 1.0 / elimination_185;
+    let elimination_186 = i1;
+    let elimination_187 = elimination_186
+        * (m_2_5_ * elimination_144 + m_4_5_ * elimination_179 + elimination_158 * x14
+            + elimination_153 * x16 + elimination_143 * x18 + elimination_148 * x26
+            - elimination_181 * elimination_183 * elimination_184);
+    let elimination_188 = m_6_6_ + x21 + x22 + x23 + x24 + x53 + x54 + x55 + x56 + x57
+        + x58 + x59 + x60 + x61 + x62 + x63 + x64 + x65
+        - elimination_181 * elimination_184.powi(2i32)
+        - elimination_185 * elimination_187.powi(2i32);
+    let i2 = 1.0 / elimination_188;
+    let elimination_190 = f_3_ - m_0_3_ * elimination_160 - m_1_3_ * elimination_155
+        - m_2_3_ * elimination_145 - m_3_4_ * elimination_180 - m_3_7_ * elimination_150
+        - m_3_8_ * elimination_172 - m_3_9_ * elimination_176 - m_3_10_ * elimination_136
+        - m_3_11_ * elimination_140 - m_3_12_ * elimination_164
+        - m_3_13_ * elimination_168 - m_3_14_ * elimination_128
+        - m_3_15_ * elimination_132 + elimination_157 * x35 + elimination_152 * x36
+        + elimination_142 * x37 + elimination_178 * x38 + elimination_147 * x39
+        + elimination_170 * x40 + elimination_174 * x41 + elimination_134 * x42
+        + elimination_138 * x43 + elimination_162 * x44 + elimination_166 * x45
+        + elimination_126 * x46 + elimination_130 * x47;
+    let elimination_191 = f_5_ - m_2_5_ * elimination_145 - m_4_5_ * elimination_180
+        + elimination_158 * x35 + elimination_153 * x36 + elimination_143 * x37
+        + elimination_148 * x39 - elimination_183 * elimination_190;
+    let elimination_192 = f_6_ - m_0_6_ * elimination_160 - m_1_6_ * elimination_155
+        - m_2_6_ * elimination_145 - m_4_6_ * elimination_180 + elimination_159 * x35
+        + elimination_154 * x36 + elimination_144 * x37 + elimination_179 * x38
+        + elimination_149 * x39 + elimination_171 * x40 + elimination_175 * x41
+        + elimination_135 * x42 + elimination_139 * x43 + elimination_163 * x44
+        + elimination_167 * x45 + elimination_127 * x46 + elimination_131 * x47
+        - elimination_184 * elimination_190 - elimination_187 * elimination_191;
+    let elimination_193 = elimination_192 * i2;
+    let elimination_194 = elimination_191 * i1 - elimination_187 * elimination_193;
+    let elimination_195 = elimination_190 * i0 - elimination_183 * elimination_194
+        - elimination_184 * elimination_193;
+    acc[0usize] = elimination_160 + elimination_157 * elimination_195
+        + elimination_158 * elimination_194 + elimination_159 * elimination_193;
+    acc[1usize] = elimination_155 + elimination_152 * elimination_195
+        + elimination_153 * elimination_194 + elimination_154 * elimination_193;
+    acc[2usize] = elimination_145 + elimination_142 * elimination_195
+        + elimination_143 * elimination_194 + elimination_144 * elimination_193;
+    acc[3usize] = elimination_195;
+    acc[4usize] = elimination_180 + elimination_178 * elimination_195
+        + elimination_179 * elimination_193;
+    acc[5usize] = elimination_194;
+    acc[6usize] = elimination_193;
+    acc[7usize] = elimination_150 + elimination_147 * elimination_195
+        + elimination_148 * elimination_194 + elimination_149 * elimination_193;
+    acc[8usize] = elimination_172 + elimination_170 * elimination_195
+        + elimination_171 * elimination_193;
+    acc[9usize] = elimination_176 + elimination_174 * elimination_195
+        + elimination_175 * elimination_193;
+    acc[10usize] = elimination_136 + elimination_134 * elimination_195
+        + elimination_135 * elimination_193;
+    acc[11usize] = elimination_140 + elimination_138 * elimination_195
+        + elimination_139 * elimination_193;
+    acc[12usize] = elimination_164 + elimination_162 * elimination_195
+        + elimination_163 * elimination_193;
+    acc[13usize] = elimination_168 + elimination_166 * elimination_195
+        + elimination_167 * elimination_193;
+    acc[14usize] = elimination_128 + elimination_126 * elimination_195
+        + elimination_127 * elimination_193;
+    acc[15usize] = elimination_132 + elimination_130 * elimination_195
+        + elimination_131 * elimination_193;
+    pivots[0usize] = b_0_4_;
+    pivots[1usize] = b_1_9_;
+    pivots[2usize] = b_2_8_;
+    pivots[3usize] = b_5_13_;
+    pivots[4usize] = b_6_12_;
+    pivots[5usize] = b_9_0_;
+    pivots[6usize] = elimination_77;
+    pivots[7usize] = b_11_7_;
+    pivots[8usize] = elimination_107;
+    pivots[9usize] = elimination_40;
+    pivots[10usize] = elimination_115;
+    pivots[11usize] = elimination_67;
+    pivots[12usize] = elimination_121;
+    pivots[13usize] = elimination_181;
+    pivots[14usize] = elimination_185;
+    pivots[15usize] = elimination_188;
+    pivots[16usize] = x48;
+    pivots[17usize] = m_5_5_ + x20 + x49 + x50 + x51 + x52;
+    pivots[18usize] = m_6_6_ + x21 + x22 + x23 + x24 + x53 + x54 + x55 + x56 + x57 + x58
+        + x59 + x60 + x61 + x62 + x63 + x64 + x65;
 }
 /// The `lateral+arms` model: The Whipple bicycle with a lateral force Fcl along n2 at a point c_l of the rear frame; and the rider's arms from the shoulders to the handlebar grips (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
@@ -19847,6 +20618,46 @@ impl Model for LateralArms {
             du
                 .try_into()
                 .expect(concat!("`", stringify!(du), "` has the model's length")),
+        )
+    }
+    fn fixed_accelerations(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        r: &[f64],
+        p: &[f64],
+        acc: &mut [f64],
+    ) -> Option<bool> {
+        let (mut m, mut f, mut b, mut bias) = (
+            [0.0; NU * NU],
+            [0.0; NU],
+            [0.0; NC * NU],
+            [0.0; NC],
+        );
+        state_terms(
+            q.try_into().ok()?,
+            u.try_into().ok()?,
+            r.try_into().ok()?,
+            p.try_into().ok()?,
+            &mut m,
+            &mut f,
+            &mut b,
+            &mut bias,
+        );
+        let mut pivots = [0.0; 19usize];
+        constrained_accelerations(&m, &f, &b, &bias, acc.try_into().ok()?, &mut pivots);
+        Some(
+            kane_runtime::fixed::pivots_are_safe::<
+                NU,
+                NC,
+            >(
+                &b,
+                &pivots,
+                &[
+                    0usize, 1usize, 2usize, 5usize, 6usize, 9usize, 10usize, 11usize,
+                    12usize, 3usize, 4usize, 7usize, 8usize,
+                ],
+            ),
         )
     }
 }

@@ -626,15 +626,16 @@ pub static INFO: ModelInfo = ModelInfo {
         ("kinematics_jacobian", 0usize),
         ("mass_matrix", 1238usize),
         ("forcing", 2360usize),
-        ("constraint_matrix", 153usize),
-        ("constraint_bias", 438usize),
-        ("state_terms", 3740usize),
+        ("constraint_matrix", 154usize),
+        ("constraint_bias", 439usize),
+        ("state_terms", 3741usize),
         ("outputs", 1412usize),
         ("holonomic", 32usize),
-        ("holonomic_jacobian", 91usize),
-        ("dynamics_jacobian", 17159usize),
-        ("velocity_constraint_jacobian", 728usize),
-        ("acceleration_constraint_jacobian", 3195usize),
+        ("holonomic_jacobian", 92usize),
+        ("dynamics_jacobian", 17158usize),
+        ("velocity_constraint_jacobian", 727usize),
+        ("acceleration_constraint_jacobian", 3194usize),
+        ("constrained_accelerations", 724usize),
     ],
     components: &["whipple", "lateral", "flexible_rider"],
     roles: Roles {
@@ -2402,7 +2403,7 @@ pub fn forcing(
     f[10usize] = t11 - x27 - x159 - x410 - x411 - x412 + x413
         + mj * (g * l7 * x225 - l7 * (x216 * x307 + x23 * x46 * x316 + x217 * x315));
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 153 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 154 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     let q3 = q[2usize];
@@ -2435,13 +2436,14 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     let x18 = -x15 - x16;
     let x19 = 1.0 - x17.powi(2i32);
     let r0 = x19.sqrt();
+    let ir0 = 1.0 / r0;
     let x20 = d2 * x6;
     let x21 = d3 * x9;
     let x22 = d1 * x6;
     let x23 = d2 * x5;
     let x24 = d3 * x8;
     let x25 = d3 * x7;
-    let x26 = rf * x8 * x18 / r0;
+    let x26 = rf * x8 * x18 * ir0;
     let x27 = x11 - x10;
     let x28 = x26 - d1 - x25;
     let x29 = d1 + x25 - x26;
@@ -2450,18 +2452,18 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     b[2usize] = 0.0;
     b[3usize] = x21
         + rf
-            * (x14 * x18 / r0 + x14 * x17 / r0.powi(3i32) + x17 * (x13 - x12) / r0
-                + x14 * x17.powi(2i32) * x18 / r0.powi(3i32)) + x4 * (rr + x22 - x23);
+            * (x14 * x18 * ir0 + x14 * x17 * ir0.powi(3i32) + x17 * (x13 - x12) * ir0
+                + x14 * x17.powi(2i32) * x18 * ir0.powi(3i32)) + x4 * (rr + x22 - x23);
     b[4usize] = x3
         * (x5
             * (rf * x8
-                * (x18 / r0 + x17 / r0.powi(3i32) - x17 / r0
-                    + x17.powi(2i32) * x18 / r0.powi(3i32)) - d1 - x25) - x20);
+                * (x18 * ir0 + x17 * ir0.powi(3i32) - x17 * ir0
+                    + x17.powi(2i32) * x18 * ir0.powi(3i32)) - d1 - x25) - x20);
     b[5usize] = 0.0;
     b[6usize] = d3 * x17
         + rf
-            * (x17 * x27 / r0.powi(3i32) + x18 * x27 / r0 + (x10 - x11) * x17 / r0
-                + x17.powi(2i32) * x18 * x27 / r0.powi(3i32));
+            * (x17 * x27 * ir0.powi(3i32) + x18 * x27 * ir0 + (x10 - x11) * x17 * ir0
+                + x17.powi(2i32) * x18 * x27 * ir0.powi(3i32));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = 0.0;
@@ -2490,28 +2492,29 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     b[32usize] = 0.0;
     b[33usize] = x0;
     b[34usize] = x1;
-    b[35usize] = x4 * (x23 - rr - x22) - x21 - rf * x14 * x18 / r0;
+    b[35usize] = x4 * (x23 - rr - x22) - x21 - rf * x14 * x18 * ir0;
     b[36usize] = 0.0;
-    b[37usize] = x23 + rf * x3 / r0 + x6 * x28;
+    b[37usize] = x23 + rf * x3 * ir0 + x6 * x28;
     b[38usize] = 0.0;
-    b[39usize] = x5 * (rf * (-(x4 / r0) - x7 * x18 / r0) - x24);
-    b[40usize] = rf * x14 / r0;
+    b[39usize] = x5 * (rf * (-(x4 * ir0) - x7 * x18 * ir0) - x24);
+    b[40usize] = rf * x14 * ir0;
     b[41usize] = 0.0;
     b[42usize] = 0.0;
     b[43usize] = 0.0;
     b[44usize] = x2;
     b[45usize] = x0;
     b[46usize] = x20 + x5 * x29;
-    b[47usize] = x3 * (rr - x23 + x6 * x29) - rf / r0 - x4 * (x24 + rf * x7 * x18 / r0);
+    b[47usize] = x3 * (rr - x23 + x6 * x29) - rf * ir0
+        - x4 * (x24 + rf * x7 * x18 * ir0);
     b[48usize] = x4 * (x20 - x5 * x28);
     b[49usize] = 0.0;
-    b[50usize] = d3 * x14 + rf * (-(x6 / r0) - x9 * x18 / r0);
-    b[51usize] = rf * x5 * x8 / r0;
+    b[50usize] = d3 * x14 + rf * (-(x6 * ir0) - x9 * x18 * ir0);
+    b[51usize] = rf * x5 * x8 * ir0;
     b[52usize] = 0.0;
     b[53usize] = 0.0;
     b[54usize] = 0.0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 438 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 439 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -2551,12 +2554,13 @@ pub fn constraint_bias(
     let x13 = -x10 - x11;
     let x14 = 1.0 - x12.powi(2i32);
     let r0 = x14.sqrt();
+    let ir0 = 1.0 / r0;
     let x15 = d1 * x4;
     let x16 = d2 * x5;
     let x17 = d1 * x5;
     let x18 = d2 * x4;
     let x19 = d3 * x6;
-    let x20 = rf * x7 * x13 / r0;
+    let x20 = rf * x7 * x13 * ir0;
     let x21 = u5 * x2 * x4 * x6;
     let x22 = u1 * x0;
     let x23 = u2 * x1;
@@ -2584,24 +2588,25 @@ pub fn constraint_bias(
         + u7 * (2.0 * x21 + u7 * x13);
     let x45 = 2.0 * u7 + x30;
     let x46 = x3 * x42 + x2 * x7 * x39;
-    let x47 = x43 / r0;
-    let x48 = x12 * x13 * x40 / r0.powi(3i32);
+    let x47 = x43 * ir0;
+    let x48 = x12 * x13 * x40 * ir0.powi(3i32);
     let x49 = x47 + x48;
-    let x50 = u7 * x6 * x13 / r0;
+    let x50 = u7 * x6 * x13 * ir0;
     let x51 = x29 + rf * (x7 * x49 + x50);
     let x52 = -x47 - x48;
-    let x53 = u7 * x7 * x13 / r0;
+    let x53 = u7 * x7 * x13 * ir0;
     bias[0usize] = rf
-        * (x40.powi(2i32) / r0.powi(3i32)
-            + 3.0 * (x12.powi(2i32) * x40.powi(2i32) / r0.powi(5i32))
-            + 2.0 * (x40 * x43 / r0) + 3.0 * (x12 * x13 * x40.powi(2i32) / r0.powi(3i32))
-            + 2.0 * (x12.powi(2i32) * x40 * x43 / r0.powi(3i32))
-            + 3.0 * (x12.powi(3i32) * x13 * x40.powi(2i32) / r0.powi(5i32))
-            + x12 * x44 / r0.powi(3i32) + x13 * x44 / r0
+        * (x40.powi(2i32) * ir0.powi(3i32)
+            + 3.0 * (x12.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
+            + 2.0 * (x40 * x43 * ir0)
+            + 3.0 * (x12 * x13 * x40.powi(2i32) * ir0.powi(3i32))
+            + 2.0 * (x12.powi(2i32) * x40 * x43 * ir0.powi(3i32))
+            + 3.0 * (x12.powi(3i32) * x13 * x40.powi(2i32) * ir0.powi(5i32))
+            + x12 * x44 * ir0.powi(3i32) + x13 * x44 * ir0
             + x12
                 * (x26 + u4 * (x3 * (2.0 * x38 + x6 * (u4 + 2.0 * x32)) + x2 * x7 * x45)
-                    + u7 * (u7 * x12 - 2.0 * x21)) / r0
-            + x12.powi(2i32) * x13 * x44 / r0.powi(3i32))
+                    + u7 * (u7 * x12 - 2.0 * x21)) * ir0
+            + x12.powi(2i32) * x13 * x44 * ir0.powi(3i32))
         + u4 * (u4 * x2 * (rr + x17 - x18) + u5 * x3 * (2.0 * x15 + 2.0 * x16))
         + u5.powi(2i32) * x2 * (x17 - x18)
         + d3
@@ -2612,26 +2617,26 @@ pub fn constraint_bias(
     bias[2usize] = u3 * (-x22 - x23);
     bias[3usize] = rf
         * (u7
-            * (x4 * (x6 * x52 - u4 * x2 / r0 - x3 * x12 * x40 / r0.powi(3i32) + x53)
-                + u5 * x5 * (x3 / r0 + x6 * x13 / r0))
+            * (x4 * (x6 * x52 - u4 * x2 * ir0 - x3 * x12 * x40 * ir0.powi(3i32) + x53)
+                + u5 * x5 * (x3 * ir0 + x6 * x13 * ir0))
             + u3
-                * (-(x13 * x46 / r0) - x9 * x43 / r0
-                    - x9 * x12 * x13 * x40 / r0.powi(3i32))
-            + u5 * (x2 * x12 * x40 / r0.powi(3i32) - u4 * x3 / r0)
-            + u8 * (x46 / r0 + x9 * x12 * x40 / r0.powi(3i32)))
+                * (-(x13 * x46 * ir0) - x9 * x43 * ir0
+                    - x9 * x12 * x13 * x40 * ir0.powi(3i32))
+            + u5 * (x2 * x12 * x40 * ir0.powi(3i32) - u4 * x3 * ir0)
+            + u8 * (x46 * ir0 + x9 * x12 * x40 * ir0.powi(3i32)))
         - u7.powi(2i32) * d3 * x4 * x6
         + u3
             * (x24 - x25 + u4 * x2 * (x18 - rr - x17) + u5 * x3 * (-x15 - x16)
                 - d3 * x36) + u5 * (x31 + x5 * (x29 - x28)) + u5 * x5 * x51;
     bias[4usize] = rf
         * (u7
-            * (x4 * (x6 * (u8 / r0 - u3 * x13 / r0) - u5 / r0)
-                - x5 * x12 * x40 / r0.powi(3i32) - x13 * x36 / r0 - x8 * x43 / r0
-                - x8 * x12 * x13 * x40 / r0.powi(3i32))
+            * (x4 * (x6 * (u8 * ir0 - u3 * x13 * ir0) - u5 * ir0)
+                - x5 * x12 * x40 * ir0.powi(3i32) - x13 * x36 * ir0 - x8 * x43 * ir0
+                - x8 * x12 * x13 * x40 * ir0.powi(3i32))
             + x7
-                * (u3 * (x4 * x52 + u5 * x5 * x13 / r0)
-                    + u8 * (x4 * x12 * x40 / r0.powi(3i32) - u5 * x5 / r0))
-            - u4 * x12 * x40 / r0.powi(3i32))
+                * (u3 * (x4 * x52 + u5 * x5 * x13 * ir0)
+                    + u8 * (x4 * x12 * x40 * ir0.powi(3i32) - u5 * x5 * ir0))
+            - u4 * x12 * x40 * ir0.powi(3i32))
         + u3 * (u5 * (x18 + x5 * (-d1 - x19)) - x22 - x23 - u7 * d3 * x4 * x7)
         + x3
             * (u5 * (u5 * d2 * x4 + u5 * x5 * x27)
@@ -2639,10 +2644,10 @@ pub fn constraint_bias(
                 - u4.powi(2i32) * (rr - x18 + x5 * x41) - u5 * x4 * x51)
         + x2
             * (u4 * (x5 * (x28 - x29 + rf * (x7 * x52 - x50)) + u5 * x4 * x41)
-                + u4 * (u5 * d2 * x5 - x31 - u4 * (d3 * x7 + rf * x6 * x13 / r0)))
+                + u4 * (u5 * d2 * x5 - x31 - u4 * (d3 * x7 + rf * x6 * x13 * ir0)))
         + u7 * d3 * x46;
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 3740 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 3741 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -2754,6 +2759,7 @@ pub fn state_terms(
     let x19 = -x16 - x17;
     let x20 = 1.0 - x18.powi(2i32);
     let r0 = x20.sqrt();
+    let ir0 = 1.0 / r0;
     let x21 = d1 * x5;
     let x22 = d2 * x6;
     let x23 = d3 * x9;
@@ -2761,7 +2767,7 @@ pub fn state_terms(
     let x25 = d2 * x5;
     let x26 = d3 * x8;
     let x27 = d3 * x7;
-    let x28 = rf * x8 * x19 / r0;
+    let x28 = rf * x8 * x19 * ir0;
     let x29 = lam_.cos();
     let x30 = lam_.sin();
     let x31 = q9.cos();
@@ -2784,7 +2790,7 @@ pub fn state_terms(
     let x48 = x11 - x10;
     let x49 = u5.powi(2i32) * x3 * x6 * x8;
     let x50 = x28 - d1 - x27;
-    let x51 = x26 + rf * x7 * x19 / r0;
+    let x51 = x26 + rf * x7 * x19 * ir0;
     let x52 = l1 * x5;
     let x53 = l2 * x6;
     let x54 = x52 + x53;
@@ -3423,8 +3429,8 @@ pub fn state_terms(
     let x564 = x35 * x547;
     let x565 = x36 * x554;
     let x566 = rr + x24 - x25;
-    let x567 = x4 / r0;
-    let x568 = x7 * x19 / r0;
+    let x567 = x4 * ir0;
+    let x568 = x7 * x19 * ir0;
     let x569 = d1 + x27 - x28;
     let x570 = rr - x25 + x6 * x569;
     let x571 = x7 * x373 - x493;
@@ -3433,13 +3439,13 @@ pub fn state_terms(
         - x49 + u7 * (2.0 * x40 + u7 * x19);
     let x574 = 2.0 * u7 + x126;
     let x575 = x4 * x571 + x3 * x8 * x495;
-    let x576 = x572 / r0;
-    let x577 = x18 * x19 * x497 / r0.powi(3i32);
+    let x576 = x572 * ir0;
+    let x577 = x18 * x19 * x497 * ir0.powi(3i32);
     let x578 = x576 + x577;
-    let x579 = u7 * x7 * x19 / r0;
+    let x579 = u7 * x7 * x19 * ir0;
     let x580 = x99 + rf * (x8 * x578 + x579);
     let x581 = -x576 - x577;
-    let x582 = u7 * x8 * x19 / r0;
+    let x582 = u7 * x8 * x19 * ir0;
     m[0usize] = x218;
     m[1usize] = 0.0;
     m[2usize] = x255;
@@ -3669,18 +3675,18 @@ pub fn state_terms(
     b[2usize] = 0.0;
     b[3usize] = x23
         + rf
-            * (x15 * x19 / r0 + x15 * x18 / r0.powi(3i32) + x18 * x47 / r0
-                + x15 * x18.powi(2i32) * x19 / r0.powi(3i32)) + x4 * x566;
+            * (x15 * x19 * ir0 + x15 * x18 * ir0.powi(3i32) + x18 * x47 * ir0
+                + x15 * x18.powi(2i32) * x19 * ir0.powi(3i32)) + x4 * x566;
     b[4usize] = x3
         * (x5
             * (rf * x8
-                * (x19 / r0 + x18 / r0.powi(3i32) - x18 / r0
-                    + x18.powi(2i32) * x19 / r0.powi(3i32)) - d1 - x27) - x22);
+                * (x19 * ir0 + x18 * ir0.powi(3i32) - x18 * ir0
+                    + x18.powi(2i32) * x19 * ir0.powi(3i32)) - d1 - x27) - x22);
     b[5usize] = 0.0;
     b[6usize] = d3 * x18
         + rf
-            * (x18 * x48 / r0.powi(3i32) + x19 * x48 / r0 + x12 * x18 / r0
-                + x18.powi(2i32) * x19 * x48 / r0.powi(3i32));
+            * (x18 * x48 * ir0.powi(3i32) + x19 * x48 * ir0 + x12 * x18 * ir0
+                + x18.powi(2i32) * x19 * x48 * ir0.powi(3i32));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = 0.0;
@@ -3709,39 +3715,39 @@ pub fn state_terms(
     b[32usize] = 0.0;
     b[33usize] = x0;
     b[34usize] = x1;
-    b[35usize] = x235 - x23 - rf * x15 * x19 / r0;
+    b[35usize] = x235 - x23 - rf * x15 * x19 * ir0;
     b[36usize] = 0.0;
-    b[37usize] = x25 + rf * x3 / r0 + x6 * x50;
+    b[37usize] = x25 + rf * x3 * ir0 + x6 * x50;
     b[38usize] = 0.0;
     b[39usize] = x5 * (rf * (-x567 - x568) - x26);
-    b[40usize] = rf * x15 / r0;
+    b[40usize] = rf * x15 * ir0;
     b[41usize] = 0.0;
     b[42usize] = 0.0;
     b[43usize] = 0.0;
     b[44usize] = x2;
     b[45usize] = x0;
     b[46usize] = x22 + x5 * x569;
-    b[47usize] = x3 * x570 - rf / r0 - x4 * x51;
+    b[47usize] = x3 * x570 - rf * ir0 - x4 * x51;
     b[48usize] = x4 * (x22 - x5 * x50);
     b[49usize] = 0.0;
-    b[50usize] = d3 * x15 + rf * (-(x6 / r0) - x9 * x19 / r0);
-    b[51usize] = rf * x5 * x8 / r0;
+    b[50usize] = d3 * x15 + rf * (-(x6 * ir0) - x9 * x19 * ir0);
+    b[51usize] = rf * x5 * x8 * ir0;
     b[52usize] = 0.0;
     b[53usize] = 0.0;
     b[54usize] = 0.0;
     bias[0usize] = rf
-        * (x497.powi(2i32) / r0.powi(3i32)
-            + 3.0 * (x18.powi(2i32) * x497.powi(2i32) / r0.powi(5i32))
-            + 2.0 * (x497 * x572 / r0)
-            + 3.0 * (x18 * x19 * x497.powi(2i32) / r0.powi(3i32))
-            + 2.0 * (x18.powi(2i32) * x497 * x572 / r0.powi(3i32))
-            + 3.0 * (x18.powi(3i32) * x19 * x497.powi(2i32) / r0.powi(5i32))
-            + x18 * x573 / r0.powi(3i32) + x19 * x573 / r0
+        * (x497.powi(2i32) * ir0.powi(3i32)
+            + 3.0 * (x18.powi(2i32) * x497.powi(2i32) * ir0.powi(5i32))
+            + 2.0 * (x497 * x572 * ir0)
+            + 3.0 * (x18 * x19 * x497.powi(2i32) * ir0.powi(3i32))
+            + 2.0 * (x18.powi(2i32) * x497 * x572 * ir0.powi(3i32))
+            + 3.0 * (x18.powi(3i32) * x19 * x497.powi(2i32) * ir0.powi(5i32))
+            + x18 * x573 * ir0.powi(3i32) + x19 * x573 * ir0
             + x18
                 * (x49
                     + u4 * (x4 * (2.0 * x493 + x7 * (u4 + 2.0 * x372)) + x3 * x8 * x574)
-                    + u7 * (u7 * x18 - 2.0 * x40)) / r0
-            + x18.powi(2i32) * x19 * x573 / r0.powi(3i32))
+                    + u7 * (u7 * x18 - 2.0 * x40)) * ir0
+            + x18.powi(2i32) * x19 * x573 * ir0.powi(3i32))
         + u4 * (u4 * x3 * x566 + u5 * x4 * (2.0 * x21 + 2.0 * x22))
         + u5.powi(2i32) * x3 * (x24 - x25)
         + d3
@@ -3752,24 +3758,24 @@ pub fn state_terms(
     bias[2usize] = u3 * (-x41 - x42);
     bias[3usize] = rf
         * (u7
-            * (x5 * (x7 * x581 - u4 * x3 / r0 - x4 * x18 * x497 / r0.powi(3i32) + x582)
+            * (x5 * (x7 * x581 - u4 * x3 * ir0 - x4 * x18 * x497 * ir0.powi(3i32) + x582)
                 + u5 * x6 * (x567 + x568))
             + u3
-                * (-(x19 * x575 / r0) - x15 * x572 / r0
-                    - x15 * x18 * x19 * x497 / r0.powi(3i32))
-            + u5 * (x3 * x18 * x497 / r0.powi(3i32) - u4 * x4 / r0)
-            + u8 * (x575 / r0 + x15 * x18 * x497 / r0.powi(3i32)))
+                * (-(x19 * x575 * ir0) - x15 * x572 * ir0
+                    - x15 * x18 * x19 * x497 * ir0.powi(3i32))
+            + u5 * (x3 * x18 * x497 * ir0.powi(3i32) - u4 * x4 * ir0)
+            + u8 * (x575 * ir0 + x15 * x18 * x497 * ir0.powi(3i32)))
         - u7.powi(2i32) * d3 * x5 * x7 + u3 * (x43 - x44 + x383 + x384 - x385)
         + u5 * (x229 + x6 * (x99 - x92)) + u5 * x6 * x580;
     bias[4usize] = rf
         * (u7
-            * (x5 * (x7 * (u8 / r0 - u3 * x19 / r0) - u5 / r0)
-                - x6 * x18 * x497 / r0.powi(3i32) - x19 * x378 / r0 - x9 * x572 / r0
-                - x9 * x18 * x19 * x497 / r0.powi(3i32))
+            * (x5 * (x7 * (u8 * ir0 - u3 * x19 * ir0) - u5 * ir0)
+                - x6 * x18 * x497 * ir0.powi(3i32) - x19 * x378 * ir0 - x9 * x572 * ir0
+                - x9 * x18 * x19 * x497 * ir0.powi(3i32))
             + x8
-                * (u3 * (x5 * x581 + u5 * x6 * x19 / r0)
-                    + u8 * (x5 * x18 * x497 / r0.powi(3i32) - u5 * x6 / r0))
-            - u4 * x18 * x497 / r0.powi(3i32)) + u3 * (x389 - x41 - x42 - x46)
+                * (u3 * (x5 * x581 + u5 * x6 * x19 * ir0)
+                    + u8 * (x5 * x18 * x497 * ir0.powi(3i32) - u5 * x6 * ir0))
+            - u4 * x18 * x497 * ir0.powi(3i32)) + u3 * (x389 - x41 - x42 - x46)
         + x4
             * (u5 * (x45 + u5 * x6 * x50) - u4 * (x98 + rf * (x7 * x578 - x582))
                 - u4.powi(2i32) * x570 - u5 * x5 * x580)
@@ -4235,10 +4241,11 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x7 = x5 + x6;
     let x8 = 1.0 - x7.powi(2i32);
     let r0 = x8.sqrt();
+    let ir0 = 1.0 / r0;
     fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) + x0 * (d2 * q5.cos() - rr - d1 * x2)
-        + rf * (1.0 / r0 + x7 * (-x5 - x6) / r0);
+        + rf * (ir0 + x7 * (-x5 - x6) * ir0);
 }
-/// `df_h/dq`, row-major. 91 operations.
+/// `df_h/dq`, row-major. 92 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]) {
     let q4 = q[3usize];
@@ -4266,31 +4273,32 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]
     let x14 = -x11 - x12;
     let x15 = 1.0 - x13.powi(2i32);
     let r0 = x15.sqrt();
+    let ir0 = 1.0 / r0;
     let x16 = x7 - x6;
     jac[0usize] = 0.0;
     jac[1usize] = 0.0;
     jac[2usize] = 0.0;
     jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4)
         + rf
-            * (x10 * x14 / r0 + x10 * x13 / r0.powi(3i32) + x13 * (x9 - x8) / r0
-                + x10 * x13.powi(2i32) * x14 / r0.powi(3i32))
+            * (x10 * x14 * ir0 + x10 * x13 * ir0.powi(3i32) + x13 * (x9 - x8) * ir0
+                + x10 * x13.powi(2i32) * x14 * ir0.powi(3i32))
         + x1 * (rr + d1 * x3 - d2 * x2);
     jac[4usize] = x0
         * (x2
             * (rf * x5
-                * (x14 / r0 + x13 / r0.powi(3i32) - x13 / r0
-                    + x13.powi(2i32) * x14 / r0.powi(3i32)) - d1 - d3 * x4) - d2 * x3);
+                * (x14 * ir0 + x13 * ir0.powi(3i32) - x13 * ir0
+                    + x13.powi(2i32) * x14 * ir0.powi(3i32)) - d1 - d3 * x4) - d2 * x3);
     jac[5usize] = 0.0;
     jac[6usize] = d3 * x13
         + rf
-            * (x13 * x16 / r0.powi(3i32) + x14 * x16 / r0 + (x6 - x7) * x13 / r0
-                + x13.powi(2i32) * x14 * x16 / r0.powi(3i32));
+            * (x13 * x16 * ir0.powi(3i32) + x14 * x16 * ir0 + (x6 - x7) * x13 * ir0
+                + x13.powi(2i32) * x14 * x16 * ir0.powi(3i32));
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
     jac[9usize] = 0.0;
     jac[10usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 17159 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 17158 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -4412,8 +4420,9 @@ pub fn dynamics_jacobian(
     let x20 = -x17 - x18;
     let x21 = 1.0 - x19.powi(2i32);
     let r0 = x21.sqrt();
-    let x22 = 1.0 / r0;
-    let x23 = x20 / r0;
+    let ir0 = 1.0 / r0;
+    let x22 = ir0;
+    let x23 = x20 * ir0;
     let x24 = rr * x3;
     let x25 = x3 * x5;
     let x26 = x2 * x5;
@@ -4424,7 +4433,7 @@ pub fn dynamics_jacobian(
     let x31 = d2 * x4;
     let x32 = d3 * x7;
     let x33 = d3 * x6;
-    let x34 = rf * x7 * x20 / r0;
+    let x34 = rf * x7 * x20 * ir0;
     let x35 = lam_.cos();
     let x36 = lam_.sin();
     let x37 = q9.cos();
@@ -5590,11 +5599,11 @@ pub fn dynamics_jacobian(
     let x1156 = x3 * x593;
     let x1157 = x2 * x591;
     let x1158 = rr + x30 - x31;
-    let x1159 = x19 / r0.powi(3i32);
-    let x1160 = x19 / r0;
-    let x1161 = x19.powi(2i32) * x20 / r0.powi(3i32);
-    let x1162 = x3 / r0;
-    let x1163 = x6 * x20 / r0;
+    let x1159 = x19 * ir0.powi(3i32);
+    let x1160 = x19 * ir0;
+    let x1161 = x19.powi(2i32) * x20 * ir0.powi(3i32);
+    let x1162 = x3 * ir0;
+    let x1163 = x6 * x20 * ir0;
     let x1164 = x3 * (x6 * x707 - x972);
     let x1165 = x2 * x7 * x974;
     let x1166 = x1164 + x1165;
@@ -6324,11 +6333,11 @@ pub fn dynamics_jacobian(
         + mj * (x180 * x1215 - x3 * x189 * x574 - x2 * x192 * x574);
     let x1708 = x393 + x1684
         + l7 * mj * (x654 * x1215 - x3 * x41 * x84 * x574 - x2 * x574 * x657);
-    let x1709 = x20.powi(2i32) / r0;
-    let x1710 = x16 * x50 / r0;
-    let x1711 = x16.powi(2i32) * x19 * x20 / r0.powi(3i32);
-    let x1712 = x50 / r0;
-    let x1713 = x16 * x19 * x20 / r0.powi(3i32);
+    let x1709 = x20.powi(2i32) * ir0;
+    let x1710 = x16 * x50 * ir0;
+    let x1711 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
+    let x1712 = x50 * ir0;
+    let x1713 = x16 * x19 * x20 * ir0.powi(3i32);
     let x1714 = -x1712 - x1713;
     let x1715 = id22 * x209;
     let x1716 = u4 * rr.powi(2i32) * md;
@@ -6564,8 +6573,8 @@ pub fn dynamics_jacobian(
         + l7 * mj
             * (x3 * (-(x574 * x1126) - x657 * x1290) + x569 * x657 + x3 * x654 * x1307
                 + x2 * x41 * x84 * x1290);
-    let x1852 = x16 / r0;
-    let x1853 = x19 * x20 / r0.powi(3i32);
+    let x1852 = x16 * ir0;
+    let x1853 = x19 * x20 * ir0.powi(3i32);
     let x1854 = x22 - x1853;
     let x1855 = x222 - x221 + x232 + ic22 * x206 * x394 - x206 * x397
         + id22 * x230 * x394 - x943 - x944 - x952
@@ -6646,11 +6655,11 @@ pub fn dynamics_jacobian(
                     * (-(x2 * x122 * x541) - x4 * x122 * x359
                         - x3 * x4 * x5 * x7 * x122 * x601))
         + d3 * mf * (-(x2 * x7 * x547) - x3 * x5 * x6 * x547 - x4 * x6 * x544);
-    let x1891 = x20 * x357 / r0;
-    let x1892 = x13 * x16 / r0;
-    let x1893 = x16 * x19 * x20 * x51 / r0.powi(3i32);
-    let x1894 = x13 / r0;
-    let x1895 = x19 * x20 * x51 / r0.powi(3i32);
+    let x1891 = x20 * x357 * ir0;
+    let x1892 = x13 * x16 * ir0;
+    let x1893 = x16 * x19 * x20 * x51 * ir0.powi(3i32);
+    let x1894 = x13 * ir0;
+    let x1895 = x19 * x20 * x51 * ir0.powi(3i32);
     let x1896 = -x1894 - x1895;
     let x1897 = rf * (x7 * x1896 - x1163) - x32;
     let x1898 = x1870 - x430 - x431 + x1871 + x1872 + x1882 + x1883;
@@ -6946,8 +6955,8 @@ pub fn dynamics_jacobian(
         + l7 * mj
             * (l7 * (x2 * x41 * x84 * x654 - x1669 - x3 * x654 * x657) + x569 * x1528
                 + x2 * x42 * x361 * x574 - x3 * x574 * x1510);
-    let x2087 = x19.powi(2i32) / r0;
-    let x2088 = x19.powi(2i32) * x20.powi(2i32) / r0.powi(3i32);
+    let x2087 = x19.powi(2i32) * ir0;
+    let x2088 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
     let x2089 = x1712 + x1713;
     let x2090 = x1620 + x1621 + x1622 + x1623 + x1637 + x1638;
     let x2091 = if22 * x1640;
@@ -6978,11 +6987,11 @@ pub fn dynamics_jacobian(
             + x4
                 * (rf * x7
                     * (x2
-                        * (x1712 + 3.0 * x1713 - x1852 + x16 / r0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(2i32) / r0.powi(5i32))
-                            + x19.powi(2i32) * x50 / r0.powi(3i32)
-                            - x16 * x19.powi(2i32) / r0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(3i32) * x20 / r0.powi(5i32)))
+                        * (x1712 + 3.0 * x1713 - x1852 + x16 * ir0.powi(3i32)
+                            + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
+                            + x19.powi(2i32) * x50 * ir0.powi(3i32)
+                            - x16 * x19.powi(2i32) * ir0.powi(3i32)
+                            + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
                         + x3 * x2104) + x3 * x545));
     let x2109 = x4
         * (x7.powi(2i32) * (ie22 - ie11 - if11 + if22 + d3.powi(2i32) * mf)
@@ -6994,20 +7003,20 @@ pub fn dynamics_jacobian(
             + 2.0 * (x5 * x6 * x7 * x122.powi(2i32))) - ie31 * x4 * x7
         + d3 * mf * x7 * (x31 - rr + d3 * x5 * x6 - x583);
     let x2111 = x1894 + x1895;
-    let x2112 = x7 * x20 / r0;
+    let x2112 = x7 * x20 * ir0;
     let x2113 = if22 * (-u8d - x256 - x990 - x992 - x993);
     let x2114 = if22 * x1880;
     let x2115 = d3 * g * x16;
     let x2116 = lam_1
         * (x54
             + rf
-                * (x1891 + x1892 + 3.0 * x1893 + x19 * x357 / r0.powi(3i32)
-                    + x16 * x51 / r0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x51 / r0.powi(5i32)) + x50 * x51 / r0
-                    + x19.powi(2i32) * x50 * x51 / r0.powi(3i32) + x10 * x19 / r0
-                    + x19.powi(2i32) * x20 * x357 / r0.powi(3i32)
-                    + x13 * x16 * x19.powi(2i32) / r0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(3i32) * x20 * x51 / r0.powi(5i32))));
+                * (x1891 + x1892 + 3.0 * x1893 + x19 * x357 * ir0.powi(3i32)
+                    + x16 * x51 * ir0.powi(3i32)
+                    + 3.0 * (x16 * x19.powi(2i32) * x51 * ir0.powi(5i32))
+                    + x50 * x51 * ir0 + x19.powi(2i32) * x50 * x51 * ir0.powi(3i32)
+                    + x10 * x19 * ir0 + x19.powi(2i32) * x20 * x357 * ir0.powi(3i32)
+                    + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
+                    + 3.0 * (x16 * x19.powi(3i32) * x20 * x51 * ir0.powi(5i32))));
     let x2117 = ij31 * x365 + ij11 * x42 * x77 * x84;
     let x2118 = ij31 * x42 * x77 * x84;
     let x2119 = x459 + x2118;
@@ -7082,11 +7091,11 @@ pub fn dynamics_jacobian(
         * (x32
             + rf
                 * (x7
-                    * (x1894 + 3.0 * x1895 + x51 / r0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x51 / r0.powi(5i32)) - x51 / r0
-                        - x19.powi(2i32) * x51 / r0.powi(3i32)
-                        + x13 * x19.powi(2i32) / r0.powi(3i32)
-                        + 3.0 * (x19.powi(3i32) * x20 * x51 / r0.powi(5i32)))
+                    * (x1894 + 3.0 * x1895 + x51 * ir0.powi(3i32)
+                        + 3.0 * (x19.powi(2i32) * x51 * ir0.powi(5i32)) - x51 * ir0
+                        - x19.powi(2i32) * x51 * ir0.powi(3i32)
+                        + x13 * x19.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x19.powi(3i32) * x20 * x51 * ir0.powi(5i32)))
                     + x6 * (x23 + x1159 - x1160 + x1161)));
     let x2171 = ij31 * x361 + ij11 * x42 * x88;
     let x2172 = ij31 * x42 * x88;
@@ -7887,9 +7896,11 @@ pub fn dynamics_jacobian(
                 + x2 * x105 * x1839) + u4d * x1840 + u5d * x1843 + u7d * x1846
         + u9d * x1849 + u10d * x1850 + u11d * x1851
         - lam_4
-            * (x4 * (rf * x7 * (x2 * (x1852 - x1713) + x3 * x20 / r0) + x3 * x128) - x53)
+            * (x4 * (rf * x7 * (x2 * (x1852 - x1713) + x3 * x20 * ir0) + x3 * x128)
+                - x53)
         - lam_5
-            * (x31 + x131 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x1854 + x5 * x20 / r0));
+            * (x31 + x131
+                + rf * x7 * (x2 * x4.powi(2i32) * x7 * x1854 + x5 * x20 * ir0));
     dq[27usize] = 0.0;
     dq[28usize] = if22 * (x51 * x994 + x19 * x1880 + u8d * x51) + x2 * x4 * x1898
         + me
@@ -7970,14 +7981,15 @@ pub fn dynamics_jacobian(
             * (x342 + x2 * x1158
                 + rf
                     * (x1709 + 2.0 * x1710 + 3.0 * x1711 + x1853
-                        + x16.powi(2i32) / r0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) / r0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x50 / r0.powi(3i32)) + x2087
+                        + x16.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
+                        + 2.0 * (x16 * x19.powi(2i32) * x50 * ir0.powi(3i32)) + x2087
                         + x2088
-                        + 3.0 * (x16.powi(2i32) * x19.powi(3i32) * x20 / r0.powi(5i32))))
+                        + 3.0
+                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
         - lam_5
-            * (x2 * (rf * x5 * x7 * x1714 - x32 - rf * x6 * x20 / r0)
-                - rf * x16 * x19 / r0.powi(3i32)
+            * (x2 * (rf * x5 * x7 * x1714 - x32 - rf * x6 * x20 * ir0)
+                - rf * x16 * x19 * ir0.powi(3i32)
                 + x3 * (x31 - rr - x5 * (d1 + x33 - x34) - rf * x6 * x2089));
     dq[37usize] = x1151 - x331 - x333 - x98 * x335 - x98 * x336 - x444 + x5 * x1855
         + x4
@@ -8010,7 +8022,7 @@ pub fn dynamics_jacobian(
         - lam_5
             * (x2
                 * (x28 + x4 * (d1 + x33 + rf * x7 * (x2 * x5 * x7 * x1854 - x23))
-                    - rf * x4 * x7 * x19 / r0.powi(3i32))
+                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
                 - rf * x2 * x3 * x4 * x6 * x7 * x2105);
     dq[38usize] = 0.0;
     dq[39usize] = x4
@@ -8031,7 +8043,7 @@ pub fn dynamics_jacobian(
                 + d3 * mf * x7 * (2.0 * x33 - 2.0 * (x5 * x584))) + u5d * x2109
         + u7d * x2110 - x2116
         - lam_5
-            * (x2 * x5 * x1897 - rf * x19 * x51 / r0.powi(3i32)
+            * (x2 * x5 * x1897 - rf * x19 * x51 * ir0.powi(3i32)
                 - x3 * (x33 + rf * (x6 * x2111 - x2112)));
     dq[40usize] = 0.0;
     dq[41usize] = g * (-(l6 * mh * x1366) - mj * (x3 * x1392 + x2 * x1394)) - x457 - x458
@@ -8083,7 +8095,7 @@ pub fn dynamics_jacobian(
         + mj * (u3 * x628 * x1212 + x631 * x1217) + x37 * x1667 - x38 * x1668
         + x42 * x84 * x1686 + x41 * x84 * x1688 + x88 * x1695 + x1 * x2 * u1d * x1229
         + x0 * x2 * u2d * x1548 + u3d * x1700
-        - lam_4 * (rf * (x2 * x16 * x19 / r0.powi(3i32) - x1162) + rf * x5 * x7 * x2089)
+        - lam_4 * (rf * (x2 * x16 * x19 * ir0.powi(3i32) - x1162) + rf * x5 * x7 * x2089)
         - lam_5 * (x2 * (x28 - x4 * x52) - rf * x3 * x4 * x7 * x2089);
     dq[48usize] = x395 + x398 - x399 - x402
         - fcl * (d5_lateral * (x66 - x65) - d4_lateral * x63)
@@ -8111,13 +8123,13 @@ pub fn dynamics_jacobian(
             * (x583 - x31
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x1853 - 2.0 * x22 + 1.0 / r0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) / r0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) / r0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 / r0.powi(5i32)))
+                        * (3.0 * x1853 - 2.0 * x22 + ir0.powi(3i32)
+                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
+                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
+                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
                         + x5 * x2104))
         - lam_4
-            * (x4 * (x34 - d1 - x33 + rf * x2.powi(2i32) * x7 * x19 / r0.powi(3i32))
+            * (x4 * (x34 - d1 - x33 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
                 + x5 * (x2166 - d2)) - x3 * lam_5 * (x5 * x52 + x4 * (d2 - x2166));
     dq[49usize] = 0.0;
     dq[50usize] = x7
@@ -8132,7 +8144,7 @@ pub fn dynamics_jacobian(
             * (x6 * x7 * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22)
                 + me * x7 * x122 * (2.0 * (x5 * x604) + 2.0 * (x4 * x606))
                 + d3 * mf * x7 * (2.0 * x1844 + 2.0 * (x4 * x135))) + u7d * x2167 - x2170
-        - lam_4 * (rf * x2 * x19 * x51 / r0.powi(3i32) + x5 * x2168)
+        - lam_4 * (rf * x2 * x19 * x51 * ir0.powi(3i32) + x5 * x2168)
         + x3 * x4 * lam_5 * x2168;
     dq[51usize] = 0.0;
     dq[52usize] = g * (-(x2 * l6 * mh * x38 * x77) - x2 * mj * x1460) - x462 - x463
@@ -8189,12 +8201,12 @@ pub fn dynamics_jacobian(
                 - g * x16 * x122)
         + mf * (d3 * (x7 * (x5 * x1195 - u3 * x4 * x1192) + x6 * x1197) - x2115)
         + u1d * x1233 + u2d * x1550 + u3d * x1703
-        - rf * x4 * lam_4 * (x6 * x1714 - x2 / r0 - x3 * x16 * x19 / r0.powi(3i32))
+        - rf * x4 * lam_4 * (x6 * x1714 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32))
         - lam_5
             * (d3 * x20
                 + rf
-                    * (-(x20 * x51 / r0) - x5 * x16 * x19 / r0.powi(3i32)
-                        - x10 * x50 / r0 - x10 * x16 * x19 * x20 / r0.powi(3i32)));
+                    * (-(x20 * x51 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
+                        - x10 * x50 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
     dq[70usize] = x1760 + x1761 - x1762 - x2170 + x7 * x205 * x2201 + x6 * x394 * x2202
         + me
             * (x7
@@ -8212,12 +8224,12 @@ pub fn dynamics_jacobian(
                 + rf
                     * (x5 * (x1162 + x1163)
                         + x2 * x4.powi(2i32) * x7
-                            * (x6 * x1854 - x3 * x19 / r0.powi(3i32))))
+                            * (x6 * x1854 - x3 * x19 * ir0.powi(3i32))))
         - x4 * lam_5
             * (rf
                 * (x2 * x7
-                    * (x10 / r0 - x5 * x19 / r0.powi(3i32)
-                        - x10 * x19 * x20 / r0.powi(3i32)) - x22 - x3 * x6 * x20 / r0)
+                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
+                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
                 - x130);
     dq[71usize] = 0.0;
     dq[72usize] = x1870 - x430 - x431 + x1871 + x1872 + x1882 + x1883
@@ -8234,18 +8246,20 @@ pub fn dynamics_jacobian(
         - lam_1
             * (x342
                 + rf
-                    * (x1709 + x1853 + x2087 + x2088 + x51.powi(2i32) / r0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x51.powi(2i32) / r0.powi(5i32))
-                        + 2.0 * (x13 * x51 / r0)
-                        + 3.0 * (x19 * x20 * x51.powi(2i32) / r0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x51 / r0.powi(3i32))
-                        + 3.0 * (x19.powi(3i32) * x20 * x51.powi(2i32) / r0.powi(5i32))))
-        - x4 * lam_4 * (rf * (x2112 + x6 * x1896 - x3 * x19 * x51 / r0.powi(3i32)) - x33)
+                    * (x1709 + x1853 + x2087 + x2088 + x51.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x19.powi(2i32) * x51.powi(2i32) * ir0.powi(5i32))
+                        + 2.0 * (x13 * x51 * ir0)
+                        + 3.0 * (x19 * x20 * x51.powi(2i32) * ir0.powi(3i32))
+                        + 2.0 * (x13 * x19.powi(2i32) * x51 * ir0.powi(3i32))
+                        + 3.0
+                            * (x19.powi(3i32) * x20 * x51.powi(2i32) * ir0.powi(5i32))))
+        - x4 * lam_4
+            * (rf * (x2112 + x6 * x1896 - x3 * x19 * x51 * ir0.powi(3i32)) - x33)
         - lam_5
             * (d3 * x357
                 + rf
-                    * (-(x16 * x20 / r0) - x5 * x19 * x51 / r0.powi(3i32)
-                        - x10 * x13 / r0 - x10 * x19 * x20 * x51 / r0.powi(3i32)));
+                    * (-(x16 * x20 * ir0) - x5 * x19 * x51 * ir0.powi(3i32)
+                        - x10 * x13 * ir0 - x10 * x19 * x20 * x51 * ir0.powi(3i32)));
     dq[73usize] = 0.0;
     dq[74usize] = 0.0;
     dq[75usize] = 0.0;
@@ -8254,21 +8268,21 @@ pub fn dynamics_jacobian(
     dq[78usize] = 0.0;
     dq[79usize] = 0.0;
     dq[80usize] = rf
-        * (lam_4 * (-x23 - x16.powi(2i32) * x19 / r0.powi(3i32))
-            - x4 * x7 * x16 * x19 * lam_5 / r0.powi(3i32))
+        * (lam_4 * (-x23 - x16.powi(2i32) * x19 * ir0.powi(3i32))
+            - x4 * x7 * x16 * x19 * lam_5 * ir0.powi(3i32))
         + if22 * (x1626 + x1639 + x16 * u3d);
     dq[81usize] = x2107
         + x7
             * (rf
                 * (x4
                     * (x2
-                        * (-(x16 * x19 * lam_4 / r0.powi(3i32))
-                            - x4 * x7 * x19 * lam_5 / r0.powi(3i32)) + x3 * lam_4 / r0)
-                    + x5 * lam_5 / r0) + if22 * (x2 * x4 * u3d + x5 * u4d));
+                        * (-(x16 * x19 * lam_4 * ir0.powi(3i32))
+                            - x4 * x7 * x19 * lam_5 * ir0.powi(3i32)) + x3 * lam_4 * ir0)
+                    + x5 * lam_5 * ir0) + if22 * (x2 * x4 * u3d + x5 * u4d));
     dq[82usize] = 0.0;
     dq[83usize] = rf
-        * (x4 * lam_5 * (-(x6 / r0) - x7 * x19 * x51 / r0.powi(3i32))
-            + lam_4 * (-(x357 / r0) - x16 * x19 * x51 / r0.powi(3i32)))
+        * (x4 * lam_5 * (-(x6 * ir0) - x7 * x19 * x51 * ir0.powi(3i32))
+            + lam_4 * (-(x357 * ir0) - x16 * x19 * x51 * ir0.powi(3i32)))
         + if22 * (x255 - x4 * x6 * u4d - x7 * u5d + x1867 + x1878 + x1879 + u3d * x51);
     dq[84usize] = 0.0;
     dq[85usize] = 0.0;
@@ -8760,7 +8774,7 @@ pub fn dynamics_jacobian(
     dr[75usize] = 0.0;
     dr[76usize] = -1.0;
 }
-/// `d(B u)/dq`, row-major. 728 operations.
+/// `d(B u)/dq`, row-major. 727 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -8807,14 +8821,15 @@ pub fn velocity_constraint_jacobian(
     let x20 = -x17 - x18;
     let x21 = 1.0 - x19.powi(2i32);
     let r0 = x21.sqrt();
-    let x22 = 1.0 / r0;
-    let x23 = x20 / r0;
+    let ir0 = 1.0 / r0;
+    let x22 = ir0;
+    let x23 = x20 * ir0;
     let x24 = d2 * x5;
     let x25 = d1 * x5;
     let x26 = d2 * x4;
     let x27 = d3 * x7;
     let x28 = d3 * x6;
-    let x29 = rf * x7 * x20 / r0;
+    let x29 = rf * x7 * x20 * ir0;
     let x30 = u2 * x0 - u1 * x1;
     let x31 = x15 - x14;
     let x32 = x12 - x11;
@@ -8826,63 +8841,63 @@ pub fn velocity_constraint_jacobian(
     let x38 = -x8 - x9;
     let x39 = -(u1 * x0) - u2 * x1;
     let x40 = d1 + x28;
-    let x41 = x19 / r0.powi(3i32);
-    let x42 = x19 / r0;
-    let x43 = x19.powi(2i32) * x20 / r0.powi(3i32);
-    let x44 = x3 / r0;
-    let x45 = x6 * x20 / r0;
-    let x46 = x20.powi(2i32) / r0;
-    let x47 = x16 * x31 / r0;
-    let x48 = x16.powi(2i32) * x19 * x20 / r0.powi(3i32);
-    let x49 = x31 / r0;
-    let x50 = x16 * x19 * x20 / r0.powi(3i32);
+    let x41 = x19 * ir0.powi(3i32);
+    let x42 = x19 * ir0;
+    let x43 = x19.powi(2i32) * x20 * ir0.powi(3i32);
+    let x44 = x3 * ir0;
+    let x45 = x6 * x20 * ir0;
+    let x46 = x20.powi(2i32) * ir0;
+    let x47 = x16 * x31 * ir0;
+    let x48 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
+    let x49 = x31 * ir0;
+    let x50 = x16 * x19 * x20 * ir0.powi(3i32);
     let x51 = -x49 - x50;
-    let x52 = x16 / r0;
-    let x53 = x19 * x20 / r0.powi(3i32);
+    let x52 = x16 * ir0;
+    let x53 = x19 * x20 * ir0.powi(3i32);
     let x54 = x22 - x53;
-    let x55 = x20 * x38 / r0;
-    let x56 = x13 * x16 / r0;
-    let x57 = x16 * x19 * x20 * x32 / r0.powi(3i32);
-    let x58 = x13 / r0;
-    let x59 = x19 * x20 * x32 / r0.powi(3i32);
+    let x55 = x20 * x38 * ir0;
+    let x56 = x13 * x16 * ir0;
+    let x57 = x16 * x19 * x20 * x32 * ir0.powi(3i32);
+    let x58 = x13 * ir0;
+    let x59 = x19 * x20 * x32 * ir0.powi(3i32);
     let x60 = -x58 - x59;
     let x61 = rf * (x7 * x60 - x45) - x27;
-    let x62 = x19.powi(2i32) / r0;
-    let x63 = x19.powi(2i32) * x20.powi(2i32) / r0.powi(3i32);
+    let x62 = x19.powi(2i32) * ir0;
+    let x63 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
     let x64 = x49 + x50;
     let x65 = x42 - x23 - x41 - x43;
     let x66 = x34
         + x4
             * (rf * x7
                 * (x2
-                    * (x49 + 3.0 * x50 - x52 + x16 / r0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) / r0.powi(5i32))
-                        + x19.powi(2i32) * x31 / r0.powi(3i32)
-                        - x16 * x19.powi(2i32) / r0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 / r0.powi(5i32))) + x3 * x65)
-                + x3 * x40);
+                    * (x49 + 3.0 * x50 - x52 + x16 * ir0.powi(3i32)
+                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
+                        + x19.powi(2i32) * x31 * ir0.powi(3i32)
+                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
+                    + x3 * x65) + x3 * x40);
     let x67 = x53 - x22;
     let x68 = x35
         + rf
-            * (x55 + x56 + 3.0 * x57 + x19 * x38 / r0.powi(3i32)
-                + x16 * x32 / r0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x32 / r0.powi(5i32)) + x31 * x32 / r0
-                + x19.powi(2i32) * x31 * x32 / r0.powi(3i32) + x10 * x19 / r0
-                + x19.powi(2i32) * x20 * x38 / r0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) / r0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x32 / r0.powi(5i32)));
+            * (x55 + x56 + 3.0 * x57 + x19 * x38 * ir0.powi(3i32)
+                + x16 * x32 * ir0.powi(3i32)
+                + 3.0 * (x16 * x19.powi(2i32) * x32 * ir0.powi(5i32)) + x31 * x32 * ir0
+                + x19.powi(2i32) * x31 * x32 * ir0.powi(3i32) + x10 * x19 * ir0
+                + x19.powi(2i32) * x20 * x38 * ir0.powi(3i32)
+                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x16 * x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)));
     let x69 = x58 + x59;
-    let x70 = x7 * x20 / r0;
-    let x71 = x2 * x16 * x19 / r0.powi(3i32) - x44;
+    let x70 = x7 * x20 * ir0;
+    let x71 = x2 * x16 * x19 * ir0.powi(3i32) - x44;
     let x72 = rf * x2 * x4 * x7.powi(2i32) * x67;
     let x73 = x27
         + rf
             * (x7
-                * (x58 + 3.0 * x59 + x32 / r0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x32 / r0.powi(5i32)) - x32 / r0
-                    - x19.powi(2i32) * x32 / r0.powi(3i32)
-                    + x13 * x19.powi(2i32) / r0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x32 / r0.powi(5i32)))
+                * (x58 + 3.0 * x59 + x32 * ir0.powi(3i32)
+                    + 3.0 * (x19.powi(2i32) * x32 * ir0.powi(5i32)) - x32 * ir0
+                    - x19.powi(2i32) * x32 * ir0.powi(3i32)
+                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
+                    + 3.0 * (x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)))
                 + x6 * (x23 + x41 - x42 + x43));
     let x74 = x27 + rf * (x45 + x7 * x69);
     dq[0usize] = 0.0;
@@ -8891,33 +8906,33 @@ pub fn velocity_constraint_jacobian(
     dq[3usize] = u4
         * (x37 + x2 * (rr + x25 - x26)
             + rf
-                * (x46 + 2.0 * x47 + 3.0 * x48 + x53 + x16.powi(2i32) / r0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) / r0.powi(5i32))
-                    + 2.0 * (x16 * x19.powi(2i32) * x31 / r0.powi(3i32)) + x62 + x63
-                    + 3.0 * (x16.powi(2i32) * x19.powi(3i32) * x20 / r0.powi(5i32))))
+                * (x46 + 2.0 * x47 + 3.0 * x48 + x53 + x16.powi(2i32) * ir0.powi(3i32)
+                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
+                    + 2.0 * (x16 * x19.powi(2i32) * x31 * ir0.powi(3i32)) + x62 + x63
+                    + 3.0 * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
         + u5 * x66 + u7 * x68;
     dq[4usize] = u4 * x66
         + u5 * x2
             * (x5 * x40 - x26
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x53 - 2.0 * x22 + 1.0 / r0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) / r0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) / r0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 / r0.powi(5i32))) + x5 * x65))
+                        * (3.0 * x53 - 2.0 * x22 + ir0.powi(3i32)
+                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
+                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
+                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32))) + x5 * x65))
         + u7 * x2 * x4 * x73;
     dq[5usize] = 0.0;
     dq[6usize] = u4 * x68 + u5 * x2 * x4 * x73
         + u7
             * (x37
                 + rf
-                    * (x46 + x53 + x62 + x63 + x32.powi(2i32) / r0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x32.powi(2i32) / r0.powi(5i32))
-                        + 2.0 * (x13 * x32 / r0)
-                        + 3.0 * (x19 * x20 * x32.powi(2i32) / r0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x32 / r0.powi(3i32))
+                    * (x46 + x53 + x62 + x63 + x32.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x19.powi(2i32) * x32.powi(2i32) * ir0.powi(5i32))
+                        + 2.0 * (x13 * x32 * ir0)
+                        + 3.0 * (x19 * x20 * x32.powi(2i32) * ir0.powi(3i32))
+                        + 2.0 * (x13 * x19.powi(2i32) * x32 * ir0.powi(3i32))
                         + 3.0
-                            * (x19.powi(3i32) * x20 * x32.powi(2i32) / r0.powi(5i32))));
+                            * (x19.powi(3i32) * x20 * x32.powi(2i32) * ir0.powi(5i32))));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
@@ -8947,26 +8962,26 @@ pub fn velocity_constraint_jacobian(
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
     dq[35usize] = x30;
-    dq[36usize] = u8 * rf * (x23 + x16.powi(2i32) * x19 / r0.powi(3i32))
+    dq[36usize] = u8 * rf * (x23 + x16.powi(2i32) * x19 * ir0.powi(3i32))
         + u3 * (x2 * (x26 - rr - x25) - x37 + rf * (-x46 - x47 - x48))
         + u5 * (rf * x71 + rf * x5 * x7 * x64)
-        + u7 * rf * x4 * (x6 * x51 - x2 / r0 - x3 * x16 * x19 / r0.powi(3i32));
+        + u7 * rf * x4 * (x6 * x51 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32));
     dq[37usize] = u8 * rf * x4 * x7 * x71
-        + u3 * (x4 * (rf * x7 * (x2 * (x52 - x50) + x3 * x20 / r0) + x3 * x36) - x34)
+        + u3 * (x4 * (rf * x7 * (x2 * (x52 - x50) + x3 * x20 * ir0) + x3 * x36) - x34)
         + u5
-            * (x4 * (x29 - d1 - x28 + rf * x2.powi(2i32) * x7 * x19 / r0.powi(3i32))
+            * (x4 * (x29 - d1 - x28 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
                 + x5 * (x72 - d2))
         + u7
             * (d3 * x5 * x7
                 + rf
                     * (x5 * (x44 + x45)
                         + x2 * x4.powi(2i32) * x7
-                            * (x6 * x54 - x3 * x19 / r0.powi(3i32))));
+                            * (x6 * x54 - x3 * x19 * ir0.powi(3i32))));
     dq[38usize] = 0.0;
-    dq[39usize] = u8 * rf * (x38 / r0 + x16 * x19 * x32 / r0.powi(3i32))
+    dq[39usize] = u8 * rf * (x38 * ir0 + x16 * x19 * x32 * ir0.powi(3i32))
         + u3 * (rf * (-x55 - x56 - x57) - x35)
-        + u5 * (rf * x2 * x19 * x32 / r0.powi(3i32) + x5 * x74)
-        + u7 * x4 * (rf * (x70 + x6 * x60 - x3 * x19 * x32 / r0.powi(3i32)) - x28);
+        + u5 * (rf * x2 * x19 * x32 * ir0.powi(3i32) + x5 * x74)
+        + u7 * x4 * (rf * (x70 + x6 * x60 - x3 * x19 * x32 * ir0.powi(3i32)) - x28);
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
     dq[42usize] = 0.0;
@@ -8974,52 +8989,53 @@ pub fn velocity_constraint_jacobian(
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
     dq[46usize] = x39;
-    dq[47usize] = u8 * rf * x4 * x7 * x16 * x19 / r0.powi(3i32) + u3 * rf * x4 * x7 * x51
+    dq[47usize] = u8 * rf * x4 * x7 * x16 * x19 * ir0.powi(3i32)
+        + u3 * rf * x4 * x7 * x51
         + u4
-            * (x2 * (rf * x5 * x7 * x51 - x27 - rf * x6 * x20 / r0)
-                - rf * x16 * x19 / r0.powi(3i32)
+            * (x2 * (rf * x5 * x7 * x51 - x27 - rf * x6 * x20 * ir0)
+                - rf * x16 * x19 * ir0.powi(3i32)
                 + x3 * (x26 - rr - x5 * (d1 + x28 - x29) - rf * x6 * x64))
         + u5 * (x2 * (x24 - x4 * x33) - rf * x3 * x4 * x7 * x64)
         + u7
             * (d3 * x20
                 + rf
-                    * (-(x20 * x32 / r0) - x5 * x16 * x19 / r0.powi(3i32)
-                        - x10 * x31 / r0 - x10 * x16 * x19 * x20 / r0.powi(3i32)));
+                    * (-(x20 * x32 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
+                        - x10 * x31 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
     dq[48usize] = u8 * rf * x7
-        * (x2 * x4.powi(2i32) * x7 * x19 / r0.powi(3i32) - x5 / r0)
+        * (x2 * x4.powi(2i32) * x7 * x19 * ir0.powi(3i32) - x5 * ir0)
         + u3
             * (x26 + x5 * x36
-                + rf * x7 * (x2 * x4.powi(2i32) * x7 * x54 + x5 * x20 / r0))
+                + rf * x7 * (x2 * x4.powi(2i32) * x7 * x54 + x5 * x20 * ir0))
         + u4
             * (x2
                 * (x24 + x4 * (d1 + x28 + rf * x7 * (x2 * x5 * x7 * x54 - x23))
-                    - rf * x4 * x7 * x19 / r0.powi(3i32))
+                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
                 - rf * x2 * x3 * x4 * x6 * x7 * x67)
         + u5 * x3 * (x5 * x33 + x4 * (d2 - x72))
         + u7 * x4
             * (rf
                 * (x2 * x7
-                    * (x10 / r0 - x5 * x19 / r0.powi(3i32)
-                        - x10 * x19 * x20 / r0.powi(3i32)) - x22 - x3 * x6 * x20 / r0)
+                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
+                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
                 - d3 * x3 * x7);
     dq[49usize] = 0.0;
     dq[50usize] = x4
-        * (u8 * rf * (x6 / r0 + x7 * x19 * x32 / r0.powi(3i32)) - u5 * x3 * x74)
+        * (u8 * rf * (x6 * ir0 + x7 * x19 * x32 * ir0.powi(3i32)) - u5 * x3 * x74)
         + u3 * x4 * x61
         + u4
-            * (x2 * x5 * x61 - rf * x19 * x32 / r0.powi(3i32)
+            * (x2 * x5 * x61 - rf * x19 * x32 * ir0.powi(3i32)
                 - x3 * (x28 + rf * (x6 * x69 - x70)))
         + u7
             * (d3 * x38
                 + rf
-                    * (-(x16 * x20 / r0) - x5 * x19 * x32 / r0.powi(3i32)
-                        - x10 * x13 / r0 - x10 * x19 * x20 * x32 / r0.powi(3i32)));
+                    * (-(x16 * x20 * ir0) - x5 * x19 * x32 * ir0.powi(3i32)
+                        - x10 * x13 * ir0 - x10 * x19 * x20 * x32 * ir0.powi(3i32)));
     dq[51usize] = 0.0;
     dq[52usize] = 0.0;
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 3195 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 3194 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -9075,8 +9091,9 @@ pub fn acceleration_constraint_jacobian(
     let x20 = -x17 - x18;
     let x21 = 1.0 - x19.powi(2i32);
     let r0 = x21.sqrt();
-    let x22 = 1.0 / r0;
-    let x23 = x20 / r0;
+    let ir0 = 1.0 / r0;
+    let x22 = ir0;
+    let x23 = x20 * ir0;
     let x24 = d1 * x4;
     let x25 = d2 * x5;
     let x26 = x24 + x25;
@@ -9084,8 +9101,8 @@ pub fn acceleration_constraint_jacobian(
     let x28 = d2 * x4;
     let x29 = d3 * x7;
     let x30 = d3 * x6;
-    let x31 = rf * x6 * x20 / r0;
-    let x32 = rf * x7 * x20 / r0;
+    let x31 = rf * x6 * x20 * ir0;
+    let x32 = rf * x7 * x20 * ir0;
     let x33 = u5 * x2 * x4 * x7;
     let x34 = u5 * x2 * x4 * x6;
     let x35 = u1 * x0;
@@ -9142,11 +9159,11 @@ pub fn acceleration_constraint_jacobian(
     let x86 = -u7 - x54;
     let x87 = x2 * x85 + x3 * x7 * x86;
     let x88 = rr + x27 - x28;
-    let x89 = x19 / r0.powi(3i32);
-    let x90 = x19 / r0;
-    let x91 = x19.powi(2i32) * x20 / r0.powi(3i32);
-    let x92 = x3 / r0;
-    let x93 = x6 * x20 / r0;
+    let x89 = x19 * ir0.powi(3i32);
+    let x90 = x19 * ir0;
+    let x91 = x19.powi(2i32) * x20 * ir0.powi(3i32);
+    let x92 = x3 * ir0;
+    let x93 = x6 * x20 * ir0;
     let x94 = d1 + x30 - x32;
     let x95 = x5 * x94;
     let x96 = x6 * x73 - x84;
@@ -9164,28 +9181,28 @@ pub fn acceleration_constraint_jacobian(
     let x108 = x2 * x7 * x86;
     let x109 = x107 + x108;
     let x110 = u5 * x43;
-    let x111 = x97 / r0;
-    let x112 = x19 * x20 * x87 / r0.powi(3i32);
+    let x111 = x97 * ir0;
+    let x112 = x19 * x20 * x87 * ir0.powi(3i32);
     let x113 = x111 + x112;
-    let x114 = u7 * x6 * x20 / r0;
+    let x114 = u7 * x6 * x20 * ir0;
     let x115 = x50 + rf * (x7 * x113 + x114);
     let x116 = -x111 - x112;
-    let x117 = u4 * x2 / r0;
-    let x118 = x3 * x19 * x87 / r0.powi(3i32);
-    let x119 = u7 * x7 * x20 / r0;
+    let x117 = u4 * x2 * ir0;
+    let x118 = x3 * x19 * x87 * ir0.powi(3i32);
+    let x119 = u7 * x7 * x20 * ir0;
     let x120 = x92 + x93;
     let x121 = x5 * x120;
-    let x122 = x20 * x109 / r0;
-    let x123 = x16 * x97 / r0;
-    let x124 = x16 * x19 * x20 * x87 / r0.powi(3i32);
-    let x125 = x109 / r0;
-    let x126 = x16 * x19 * x87 / r0.powi(3i32);
+    let x122 = x20 * x109 * ir0;
+    let x123 = x16 * x97 * ir0;
+    let x124 = x16 * x19 * x20 * x87 * ir0.powi(3i32);
+    let x125 = x109 * ir0;
+    let x126 = x16 * x19 * x87 * ir0.powi(3i32);
     let x127 = u4 * (rr - x28 + x95);
     let x128 = u4 * (x29 + x31);
     let x129 = x47 - x50 + rf * (x7 * x116 - x114);
     let x130 = u5 * x4 * x94;
     let x131 = x6 * x113;
-    let x132 = u5 / r0;
+    let x132 = u5 * ir0;
     let x133 = u5 * x5 * x43;
     let x134 = u5 * x4 * x115;
     let x135 = x2 * x75 + x3 * x6 * x86;
@@ -9194,90 +9211,90 @@ pub fn acceleration_constraint_jacobian(
     let x138 = u7 * x56;
     let x139 = u5.powi(2i32);
     let x140 = u7.powi(2i32);
-    let x141 = x20.powi(2i32) / r0;
-    let x142 = x16 * x39 / r0;
-    let x143 = x16.powi(2i32) * x19 * x20 / r0.powi(3i32);
+    let x141 = x20.powi(2i32) * ir0;
+    let x142 = x16 * x39 * ir0;
+    let x143 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
     let x144 = -x141 - x142 - x143;
-    let x145 = x39 / r0;
-    let x146 = x16 * x19 * x20 / r0.powi(3i32);
+    let x145 = x39 * ir0;
+    let x146 = x16 * x19 * x20 * ir0.powi(3i32);
     let x147 = -x145 - x146;
     let x148 = x2 * (x60 - x61) - x57;
-    let x149 = x16 / r0;
+    let x149 = x16 * ir0;
     let x150 = x149 - x146;
-    let x151 = x19 * x20 / r0.powi(3i32);
+    let x151 = x19 * x20 * ir0.powi(3i32);
     let x152 = x22 - x151;
-    let x153 = x20 * x56 / r0;
-    let x154 = x13 * x16 / r0;
-    let x155 = x16 * x19 * x20 * x40 / r0.powi(3i32);
+    let x153 = x20 * x56 * ir0;
+    let x154 = x13 * x16 * ir0;
+    let x155 = x16 * x19 * x20 * x40 * ir0.powi(3i32);
     let x156 = -x153 - x154 - x155;
-    let x157 = x13 / r0;
-    let x158 = x19 * x20 * x40 / r0.powi(3i32);
+    let x157 = x13 * ir0;
+    let x158 = x19 * x20 * x40 * ir0.powi(3i32);
     let x159 = -x157 - x158;
     let x160 = x7 * x159 - x93;
     let x161 = rf * x160 - x29;
-    let x162 = x19.powi(2i32) / r0;
-    let x163 = x19.powi(2i32) * x20.powi(2i32) / r0.powi(3i32);
+    let x162 = x19.powi(2i32) * ir0;
+    let x163 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
     let x164 = x145 + x146;
     let x165 = x90 - x23 - x89 - x91;
     let x166 = x45
         + x4
             * (rf * x7
                 * (x2
-                    * (x145 + 3.0 * x146 - x149 + x16 / r0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) / r0.powi(5i32))
-                        + x19.powi(2i32) * x39 / r0.powi(3i32)
-                        - x16 * x19.powi(2i32) / r0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 / r0.powi(5i32)))
+                    * (x145 + 3.0 * x146 - x149 + x16 * ir0.powi(3i32)
+                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
+                        + x19.powi(2i32) * x39 * ir0.powi(3i32)
+                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
                     + x3 * x165) + x3 * x70);
     let x167 = x4 * (d1 + x30 + rf * x7 * (x2 * x5 * x7 * x152 - x23));
     let x168 = x25 + x167;
     let x169 = x151 - x22;
     let x170 = x46
         + rf
-            * (x153 + x154 + 3.0 * x155 + x19 * x56 / r0.powi(3i32)
-                + x16 * x40 / r0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x40 / r0.powi(5i32)) + x39 * x40 / r0
-                + x19.powi(2i32) * x39 * x40 / r0.powi(3i32) + x10 * x19 / r0
-                + x19.powi(2i32) * x20 * x56 / r0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) / r0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x40 / r0.powi(5i32)));
+            * (x153 + x154 + 3.0 * x155 + x19 * x56 * ir0.powi(3i32)
+                + x16 * x40 * ir0.powi(3i32)
+                + 3.0 * (x16 * x19.powi(2i32) * x40 * ir0.powi(5i32)) + x39 * x40 * ir0
+                + x19.powi(2i32) * x39 * x40 * ir0.powi(3i32) + x10 * x19 * ir0
+                + x19.powi(2i32) * x20 * x56 * ir0.powi(3i32)
+                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x16 * x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)));
     let x171 = x157 + x158;
     let x172 = x6 * x171;
-    let x173 = x7 * x20 / r0;
+    let x173 = x7 * x20 * ir0;
     let x174 = x30 + rf * (x172 - x173);
-    let x175 = x2 * x16 * x19 / r0.powi(3i32) - x92;
+    let x175 = x2 * x16 * x19 * ir0.powi(3i32) - x92;
     let x176 = rf * x2 * x4 * x7.powi(2i32) * x169;
     let x177 = x29
         + rf
             * (x7
-                * (x157 + 3.0 * x158 + x40 / r0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x40 / r0.powi(5i32)) - x40 / r0
-                    - x19.powi(2i32) * x40 / r0.powi(3i32)
-                    + x13 * x19.powi(2i32) / r0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x40 / r0.powi(5i32)))
+                * (x157 + 3.0 * x158 + x40 * ir0.powi(3i32)
+                    + 3.0 * (x19.powi(2i32) * x40 * ir0.powi(5i32)) - x40 * ir0
+                    - x19.powi(2i32) * x40 * ir0.powi(3i32)
+                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
+                    + 3.0 * (x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)))
                 + x6 * (x23 + x89 - x90 + x91));
     let x178 = x93 + x7 * x171;
     let x179 = x29 + rf * x178;
-    let x180 = x2 / r0;
-    let x181 = x3 * x16 * x19 / r0.powi(3i32);
+    let x180 = x2 * ir0;
+    let x181 = x3 * x16 * x19 * ir0.powi(3i32);
     let x182 = x6 * x147 - x180 - x181;
-    let x183 = -(x20 * x40 / r0) - x5 * x16 * x19 / r0.powi(3i32) - x10 * x39 / r0
-        - x10 * x16 * x19 * x20 / r0.powi(3i32);
-    let x184 = x3 * x19 / r0.powi(3i32);
+    let x183 = -(x20 * x40 * ir0) - x5 * x16 * x19 * ir0.powi(3i32) - x10 * x39 * ir0
+        - x10 * x16 * x19 * x20 * ir0.powi(3i32);
+    let x184 = x3 * x19 * ir0.powi(3i32);
     let x185 = x6 * x152 - x184;
-    let x186 = x10 / r0 - x5 * x19 / r0.powi(3i32) - x10 * x19 * x20 / r0.powi(3i32);
-    let x187 = x3 * x6 * x20 / r0;
+    let x186 = x10 * ir0 - x5 * x19 * ir0.powi(3i32) - x10 * x19 * x20 * ir0.powi(3i32);
+    let x187 = x3 * x6 * x20 * ir0;
     let x188 = x6 * x159;
-    let x189 = x3 * x19 * x40 / r0.powi(3i32);
-    let x190 = -(x16 * x20 / r0) - x5 * x19 * x40 / r0.powi(3i32) - x10 * x13 / r0
-        - x10 * x19 * x20 * x40 / r0.powi(3i32);
-    let x191 = x6 / r0;
-    let x192 = x7 * x19 * x40 / r0.powi(3i32);
+    let x189 = x3 * x19 * x40 * ir0.powi(3i32);
+    let x190 = -(x16 * x20 * ir0) - x5 * x19 * x40 * ir0.powi(3i32) - x10 * x13 * ir0
+        - x10 * x19 * x20 * x40 * ir0.powi(3i32);
+    let x191 = x6 * ir0;
+    let x192 = x7 * x19 * x40 * ir0.powi(3i32);
     let x193 = u4 * d2 * x2;
     let x194 = -(2.0 * u4) - 2.0 * x72;
     let x195 = 2.0 * u4 + 2.0 * x72;
-    let x196 = x23 + x16.powi(2i32) * x19 / r0.powi(3i32);
-    let x197 = x56 / r0 + x16 * x19 * x40 / r0.powi(3i32);
+    let x196 = x23 + x16.powi(2i32) * x19 * ir0.powi(3i32);
+    let x197 = x56 * ir0 + x16 * x19 * x40 * ir0.powi(3i32);
     let x198 = x3 * x85 + x2 * x7 * x76;
     let x199 = x62 + u4 * (x2 * x98 + x3 * x7 * x102) + u7 * (u7 * x39 - 2.0 * x44);
     let x200 = x57 + x2 * x137;
@@ -9290,69 +9307,69 @@ pub fn acceleration_constraint_jacobian(
         + u7 * (u7 * x13 - 2.0 * x33);
     let x207 = x0 * u2d - x1 * u1d + u3 * x67;
     let x208 = u3 * (x38 - x37) - x0 * u1d - x1 * u2d;
-    let x209 = x16 * x19 * x97 / r0.powi(3i32);
-    let x210 = x198 / r0;
-    let x211 = x16 * x20 * x87 / r0.powi(3i32);
-    let x212 = x19 * x39 * x87 / r0.powi(3i32);
-    let x213 = x19 * x20 * x109 / r0.powi(3i32);
-    let x214 = x16 * x19.powi(2i32) * x20 * x87 / r0.powi(5i32);
+    let x209 = x16 * x19 * x97 * ir0.powi(3i32);
+    let x210 = x198 * ir0;
+    let x211 = x16 * x20 * x87 * ir0.powi(3i32);
+    let x212 = x19 * x39 * x87 * ir0.powi(3i32);
+    let x213 = x19 * x20 * x109 * ir0.powi(3i32);
+    let x214 = x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
     let x215 = x209 + x210 + x211 + x212 + x213 + 3.0 * x214;
     let x216 = x7 * x215 + u7 * x6 * x164;
     let x217 = -x209 - x210 - x211 - x212 - x213 - 3.0 * x214;
-    let x218 = u4 / r0;
-    let x219 = x16 * x87 / r0.powi(3i32);
-    let x220 = x19 * x109 / r0.powi(3i32);
-    let x221 = x16 * x19.powi(2i32) * x87 / r0.powi(5i32);
-    let x222 = u4 * x16 * x19 / r0.powi(3i32);
-    let x223 = x19 * x87 / r0.powi(3i32);
+    let x218 = u4 * ir0;
+    let x219 = x16 * x87 * ir0.powi(3i32);
+    let x220 = x19 * x109 * ir0.powi(3i32);
+    let x221 = x16 * x19.powi(2i32) * x87 * ir0.powi(5i32);
+    let x222 = u4 * x16 * x19 * ir0.powi(3i32);
+    let x223 = x19 * x87 * ir0.powi(3i32);
     let x224 = -x222 - x223;
     let x225 = x3 * x137;
     let x226 = x225 - x63;
-    let x227 = x19 * x97 / r0.powi(3i32);
-    let x228 = x20 * x87 / r0.powi(3i32);
-    let x229 = x19.powi(2i32) * x20 * x87 / r0.powi(5i32);
+    let x227 = x19 * x97 * ir0.powi(3i32);
+    let x228 = x20 * x87 * ir0.powi(3i32);
+    let x229 = x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
     let x230 = x227 - x223 + x228 + 3.0 * x229;
-    let x231 = x200 / r0;
-    let x232 = x19 * x20 * x148 / r0.powi(3i32);
+    let x231 = x200 * ir0;
+    let x232 = x19 * x20 * x148 * ir0.powi(3i32);
     let x233 = x2 * x4 * (x7 * x230 + u7 * x6 * x169) + x231 + x232;
     let x234 = x223 - x227 - x228 - 3.0 * x229;
-    let x235 = x87 / r0.powi(3i32);
-    let x236 = x19.powi(2i32) * x87 / r0.powi(5i32);
+    let x235 = x87 * ir0.powi(3i32);
+    let x236 = x19.powi(2i32) * x87 * ir0.powi(5i32);
     let x237 = -x235 - 3.0 * x236;
     let x238 = x235 + 3.0 * x236;
     let x239 = u8 * (x219 + x220 + 3.0 * x221);
-    let x240 = x16 * x19 * u8d / r0.powi(3i32);
-    let x241 = u8d / r0;
-    let x242 = u8 * x19 * x87 / r0.powi(3i32);
+    let x240 = x16 * x19 * u8d * ir0.powi(3i32);
+    let x241 = u8d * ir0;
+    let x242 = u8 * x19 * x87 * ir0.powi(3i32);
     let x243 = u3 * x113 - x241 - x242;
-    let x244 = u5 * x20 / r0 - x231 - x232;
-    let x245 = x19 * x148 / r0.powi(3i32);
+    let x244 = u5 * x20 * ir0 - x231 - x232;
+    let x245 = x19 * x148 * ir0.powi(3i32);
     let x246 = x3 * x82 + x2 * x6 * x86;
-    let x247 = u7 * x20 / r0;
-    let x248 = x19 * x40 * x97 / r0.powi(3i32);
-    let x249 = x83 / r0;
-    let x250 = x20 * x40 * x87 / r0.powi(3i32);
-    let x251 = x13 * x19 * x87 / r0.powi(3i32);
-    let x252 = x19 * x20 * x135 / r0.powi(3i32);
-    let x253 = x19.powi(2i32) * x20 * x40 * x87 / r0.powi(5i32);
+    let x247 = u7 * x20 * ir0;
+    let x248 = x19 * x40 * x97 * ir0.powi(3i32);
+    let x249 = x83 * ir0;
+    let x250 = x20 * x40 * x87 * ir0.powi(3i32);
+    let x251 = x13 * x19 * x87 * ir0.powi(3i32);
+    let x252 = x19 * x20 * x135 * ir0.powi(3i32);
+    let x253 = x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32);
     let x254 = x248 - x247 + x249 + x250 + x251 + x252 + 3.0 * x253;
     let x255 = x111 + x112 + u7 * x171;
     let x256 = x49 + rf * (x7 * x254 + x6 * x255);
     let x257 = x247 - x248 - x249 - x250 - x251 - x252 - 3.0 * x253;
-    let x258 = x40 * x87 / r0.powi(3i32);
-    let x259 = x19 * x135 / r0.powi(3i32);
-    let x260 = x19.powi(2i32) * x40 * x87 / r0.powi(5i32);
+    let x258 = x40 * x87 * ir0.powi(3i32);
+    let x259 = x19 * x135 * ir0.powi(3i32);
+    let x260 = x19.powi(2i32) * x40 * x87 * ir0.powi(5i32);
     let x261 = -x258 - x259 - 3.0 * x260;
     let x262 = x258 + x259 + 3.0 * x260;
-    let x263 = u8 * x16 * x19 / r0.powi(3i32);
+    let x263 = u8 * x16 * x19 * ir0.powi(3i32);
     let x264 = u3 * x147 + x263;
     let x265 = -x219 - x220 - 3.0 * x221;
-    let x266 = x40 * x97 / r0;
-    let x267 = x19 * x20 * x40 * x87 / r0.powi(3i32);
+    let x266 = x40 * x97 * ir0;
+    let x267 = x19 * x20 * x40 * x87 * ir0.powi(3i32);
     let x268 = u5 * rf * x4 * x7 * x164;
-    let x269 = u8 * x19 / r0.powi(3i32);
+    let x269 = u8 * x19 * ir0.powi(3i32);
     let x270 = u3 * x152 + x269;
-    let x271 = u3 * x20 / r0 - u8 / r0;
+    let x271 = u3 * x20 * ir0 - u8 * ir0;
     let x272 = u5 * x3 * x43;
     let x273 = u7 * x159 - x111 - x112;
     let x274 = -(u4 * x174) - u5 * x4 * x179;
@@ -9368,31 +9385,31 @@ pub fn acceleration_constraint_jacobian(
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
     dq[3usize] = rf
-        * (9.0 * (x16 * x19 * x87.powi(2i32) / r0.powi(5i32))
-            + 2.0 * (x87 * x109 / r0.powi(3i32))
-            + 15.0 * (x16 * x19.powi(3i32) * x87.powi(2i32) / r0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x109 / r0.powi(5i32))
-            + 6.0 * (x16 * x19 * x87 * x97 / r0.powi(3i32)) + 2.0 * (x97 * x109 / r0)
-            + 2.0 * (x87 * x198 / r0)
-            + 3.0 * (x16 * x20 * x87.powi(2i32) / r0.powi(3i32))
-            + 3.0 * (x19 * x39 * x87.powi(2i32) / r0.powi(3i32))
-            + 18.0 * (x16 * x19.powi(2i32) * x20 * x87.powi(2i32) / r0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x109 / r0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x109 / r0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x198 / r0.powi(3i32))
-            + 6.0 * (x16 * x19.powi(3i32) * x87 * x97 / r0.powi(5i32))
-            + 3.0 * (x19.powi(3i32) * x39 * x87.powi(2i32) / r0.powi(5i32))
-            + 15.0 * (x16 * x19.powi(4i32) * x20 * x87.powi(2i32) / r0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x109 / r0.powi(5i32))
-            + x16 * x100 / r0.powi(3i32) + x19 * x199 / r0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(2i32) * x100 / r0.powi(5i32)) + x39 * x100 / r0
-            + 3.0 * (x16 * x19 * x20 * x100 / r0.powi(3i32)) + x20 * x199 / r0
-            + x16 * x105 / r0 + x16 * x19.powi(2i32) * x105 / r0.powi(3i32)
+        * (9.0 * (x16 * x19 * x87.powi(2i32) * ir0.powi(5i32))
+            + 2.0 * (x87 * x109 * ir0.powi(3i32))
+            + 15.0 * (x16 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x19.powi(2i32) * x87 * x109 * ir0.powi(5i32))
+            + 6.0 * (x16 * x19 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x109 * ir0)
+            + 2.0 * (x87 * x198 * ir0)
+            + 3.0 * (x16 * x20 * x87.powi(2i32) * ir0.powi(3i32))
+            + 3.0 * (x19 * x39 * x87.powi(2i32) * ir0.powi(3i32))
+            + 18.0 * (x16 * x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
+            + 6.0 * (x19 * x20 * x87 * x109 * ir0.powi(3i32))
+            + 2.0 * (x19.powi(2i32) * x97 * x109 * ir0.powi(3i32))
+            + 2.0 * (x19.powi(2i32) * x87 * x198 * ir0.powi(3i32))
+            + 6.0 * (x16 * x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
+            + 3.0 * (x19.powi(3i32) * x39 * x87.powi(2i32) * ir0.powi(5i32))
+            + 15.0 * (x16 * x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x19.powi(3i32) * x20 * x87 * x109 * ir0.powi(5i32))
+            + x16 * x100 * ir0.powi(3i32) + x19 * x199 * ir0.powi(3i32)
+            + 3.0 * (x16 * x19.powi(2i32) * x100 * ir0.powi(5i32)) + x39 * x100 * ir0
+            + 3.0 * (x16 * x19 * x20 * x100 * ir0.powi(3i32)) + x20 * x199 * ir0
+            + x16 * x105 * ir0 + x16 * x19.powi(2i32) * x105 * ir0.powi(3i32)
             + x19
                 * (u4 * (x2 * x104 + x3 * x7 * x99) - x62 + u7 * (2.0 * x44 + u7 * x16))
-                / r0 + x19.powi(2i32) * x39 * x100 / r0.powi(3i32)
-            + x19.powi(2i32) * x20 * x199 / r0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(3i32) * x20 * x100 / r0.powi(5i32)))
+                * ir0 + x19.powi(2i32) * x39 * x100 * ir0.powi(3i32)
+            + x19.powi(2i32) * x20 * x199 * ir0.powi(3i32)
+            + 3.0 * (x16 * x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
         + u4 * (u4 * x3 * x69 + u5 * x2 * x106) + u5.powi(2i32) * x3 * (x28 - x27)
         + d3
             * (u4 * (x2 * x101 + x3 * x6 * x99) - u5.powi(2i32) * x3 * x5 * x6
@@ -9401,38 +9418,39 @@ pub fn acceleration_constraint_jacobian(
             * (x55 + x2 * x88
                 + rf
                     * (x141 + 2.0 * x142 + 3.0 * x143 + x151
-                        + x16.powi(2i32) / r0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) / r0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x39 / r0.powi(3i32)) + x162
+                        + x16.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
+                        + 2.0 * (x16 * x19.powi(2i32) * x39 * ir0.powi(3i32)) + x162
                         + x163
-                        + 3.0 * (x16.powi(2i32) * x19.powi(3i32) * x20 / r0.powi(5i32))))
+                        + 3.0
+                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
         + u5d * x166 + u7d * x170;
     dq[4usize] = rf
         * (x2 * x4 * x7
-            * (9.0 * (x19 * x87.powi(2i32) / r0.powi(5i32))
-                + 15.0 * (x19.powi(3i32) * x87.powi(2i32) / r0.powi(7i32))
-                + 6.0 * (x19 * x87 * x97 / r0.powi(3i32))
-                + 3.0 * (x20 * x87.powi(2i32) / r0.powi(3i32))
-                - 3.0 * (x19 * x87.powi(2i32) / r0.powi(3i32))
-                + 18.0 * (x19.powi(2i32) * x20 * x87.powi(2i32) / r0.powi(5i32))
-                + 6.0 * (x19.powi(3i32) * x87 * x97 / r0.powi(5i32))
-                - 3.0 * (x19.powi(3i32) * x87.powi(2i32) / r0.powi(5i32))
-                + 15.0 * (x19.powi(4i32) * x20 * x87.powi(2i32) / r0.powi(7i32))
-                + x100 / r0.powi(3i32) + 3.0 * (x19.powi(2i32) * x100 / r0.powi(5i32))
-                + 3.0 * (x19 * x20 * x100 / r0.powi(3i32)) - x100 / r0 + x105 / r0
-                + x19.powi(2i32) * x105 / r0.powi(3i32)
-                - x19.powi(2i32) * x100 / r0.powi(3i32)
-                + 3.0 * (x19.powi(3i32) * x20 * x100 / r0.powi(5i32)))
-            + 2.0 * (x87 * x148 / r0.powi(3i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x148 / r0.powi(5i32))
-            + 2.0 * (x97 * x148 / r0) + 2.0 * (x87 * x200 / r0)
-            + 6.0 * (x19 * x20 * x87 * x148 / r0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x148 / r0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x200 / r0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x148 / r0.powi(5i32))
-            + x19 * x203 / r0.powi(3i32) + x20 * x203 / r0
-            + x19 * (x2 * (2.0 * x201 + x4 * x7 * x204) + u4 * x3 * x205) / r0
-            + x19.powi(2i32) * x20 * x203 / r0.powi(3i32))
+            * (9.0 * (x19 * x87.powi(2i32) * ir0.powi(5i32))
+                + 15.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
+                + 6.0 * (x19 * x87 * x97 * ir0.powi(3i32))
+                + 3.0 * (x20 * x87.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x19 * x87.powi(2i32) * ir0.powi(3i32))
+                + 18.0 * (x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
+                + 6.0 * (x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
+                - 3.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
+                + 15.0 * (x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
+                + x100 * ir0.powi(3i32) + 3.0 * (x19.powi(2i32) * x100 * ir0.powi(5i32))
+                + 3.0 * (x19 * x20 * x100 * ir0.powi(3i32)) - x100 * ir0 + x105 * ir0
+                + x19.powi(2i32) * x105 * ir0.powi(3i32)
+                - x19.powi(2i32) * x100 * ir0.powi(3i32)
+                + 3.0 * (x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
+            + 2.0 * (x87 * x148 * ir0.powi(3i32))
+            + 6.0 * (x19.powi(2i32) * x87 * x148 * ir0.powi(5i32))
+            + 2.0 * (x97 * x148 * ir0) + 2.0 * (x87 * x200 * ir0)
+            + 6.0 * (x19 * x20 * x87 * x148 * ir0.powi(3i32))
+            + 2.0 * (x19.powi(2i32) * x97 * x148 * ir0.powi(3i32))
+            + 2.0 * (x19.powi(2i32) * x87 * x200 * ir0.powi(3i32))
+            + 6.0 * (x19.powi(3i32) * x20 * x87 * x148 * ir0.powi(5i32))
+            + x19 * x203 * ir0.powi(3i32) + x20 * x203 * ir0
+            + x19 * (x2 * (2.0 * x201 + x4 * x7 * x204) + u4 * x3 * x205) * ir0
+            + x19.powi(2i32) * x20 * x203 * ir0.powi(3i32))
         + u4 * (u4 * x2 * x26 + u5 * x3 * (2.0 * x28 - 2.0 * x27))
         + u5.powi(2i32) * x2 * x26
         + d3
@@ -9442,48 +9460,49 @@ pub fn acceleration_constraint_jacobian(
             * (x5 * x70 - x28
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x151 - 2.0 * x22 + 1.0 / r0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) / r0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) / r0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 / r0.powi(5i32))) + x5 * x165))
-        + x2 * x4 * u7d * x177;
+                        * (3.0 * x151 - 2.0 * x22 + ir0.powi(3i32)
+                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
+                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
+                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
+                        + x5 * x165)) + x2 * x4 * u7d * x177;
     dq[5usize] = 0.0;
     dq[6usize] = rf
-        * (9.0 * (x19 * x40 * x87.powi(2i32) / r0.powi(5i32))
-            + 2.0 * (x87 * x135 / r0.powi(3i32))
-            + 15.0 * (x19.powi(3i32) * x40 * x87.powi(2i32) / r0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x135 / r0.powi(5i32))
-            + 6.0 * (x19 * x40 * x87 * x97 / r0.powi(3i32)) + 2.0 * (x97 * x135 / r0)
-            + 2.0 * (x83 * x87 / r0) + 3.0 * (x20 * x40 * x87.powi(2i32) / r0.powi(3i32))
-            + 3.0 * (x13 * x19 * x87.powi(2i32) / r0.powi(3i32))
-            + 18.0 * (x19.powi(2i32) * x20 * x40 * x87.powi(2i32) / r0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x135 / r0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x135 / r0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x83 * x87 / r0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x40 * x87 * x97 / r0.powi(5i32))
-            + 3.0 * (x13 * x19.powi(3i32) * x87.powi(2i32) / r0.powi(5i32))
-            + 15.0 * (x19.powi(4i32) * x20 * x40 * x87.powi(2i32) / r0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x135 / r0.powi(5i32))
-            + x40 * x100 / r0.powi(3i32) + x19 * x206 / r0.powi(3i32)
-            + 3.0 * (x19.powi(2i32) * x40 * x100 / r0.powi(5i32)) + x13 * x100 / r0
-            + 3.0 * (x19 * x20 * x40 * x100 / r0.powi(3i32)) + x20 * x206 / r0
-            + x40 * x105 / r0 + x19.powi(2i32) * x40 * x105 / r0.powi(3i32)
+        * (9.0 * (x19 * x40 * x87.powi(2i32) * ir0.powi(5i32))
+            + 2.0 * (x87 * x135 * ir0.powi(3i32))
+            + 15.0 * (x19.powi(3i32) * x40 * x87.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x19.powi(2i32) * x87 * x135 * ir0.powi(5i32))
+            + 6.0 * (x19 * x40 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x135 * ir0)
+            + 2.0 * (x83 * x87 * ir0)
+            + 3.0 * (x20 * x40 * x87.powi(2i32) * ir0.powi(3i32))
+            + 3.0 * (x13 * x19 * x87.powi(2i32) * ir0.powi(3i32))
+            + 18.0 * (x19.powi(2i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(5i32))
+            + 6.0 * (x19 * x20 * x87 * x135 * ir0.powi(3i32))
+            + 2.0 * (x19.powi(2i32) * x97 * x135 * ir0.powi(3i32))
+            + 2.0 * (x19.powi(2i32) * x83 * x87 * ir0.powi(3i32))
+            + 6.0 * (x19.powi(3i32) * x40 * x87 * x97 * ir0.powi(5i32))
+            + 3.0 * (x13 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
+            + 15.0 * (x19.powi(4i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x19.powi(3i32) * x20 * x87 * x135 * ir0.powi(5i32))
+            + x40 * x100 * ir0.powi(3i32) + x19 * x206 * ir0.powi(3i32)
+            + 3.0 * (x19.powi(2i32) * x40 * x100 * ir0.powi(5i32)) + x13 * x100 * ir0
+            + 3.0 * (x19 * x20 * x40 * x100 * ir0.powi(3i32)) + x20 * x206 * ir0
+            + x40 * x105 * ir0 + x19.powi(2i32) * x40 * x105 * ir0.powi(3i32)
             + x19
                 * (x42 + u4 * (x3 * x101 + x2 * x6 * x102) + u7 * (2.0 * x33 + u7 * x40))
-                / r0 + x13 * x19.powi(2i32) * x100 / r0.powi(3i32)
-            + x19.powi(2i32) * x20 * x206 / r0.powi(3i32)
-            + 3.0 * (x19.powi(3i32) * x20 * x40 * x100 / r0.powi(5i32))) + d3 * x100
+                * ir0 + x13 * x19.powi(2i32) * x100 * ir0.powi(3i32)
+            + x19.powi(2i32) * x20 * x206 * ir0.powi(3i32)
+            + 3.0 * (x19.powi(3i32) * x20 * x40 * x100 * ir0.powi(5i32))) + d3 * x100
         + u4d * x170 + x2 * x4 * u5d * x177
         + u7d
             * (x55
                 + rf
-                    * (x141 + x151 + x162 + x163 + x40.powi(2i32) / r0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x40.powi(2i32) / r0.powi(5i32))
-                        + 2.0 * (x13 * x40 / r0)
-                        + 3.0 * (x19 * x20 * x40.powi(2i32) / r0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x40 / r0.powi(3i32))
+                    * (x141 + x151 + x162 + x163 + x40.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x19.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
+                        + 2.0 * (x13 * x40 * ir0)
+                        + 3.0 * (x19 * x20 * x40.powi(2i32) * ir0.powi(3i32))
+                        + 2.0 * (x13 * x19.powi(2i32) * x40 * ir0.powi(3i32))
                         + 3.0
-                            * (x19.powi(3i32) * x20 * x40.powi(2i32) / r0.powi(5i32))));
+                            * (x19.powi(3i32) * x20 * x40.powi(2i32) * ir0.powi(5i32))));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
@@ -9519,18 +9538,19 @@ pub fn acceleration_constraint_jacobian(
                 * (x6 * x217 + x3 * (x218 - x219 - x220 - 3.0 * x221) + u7 * x7 * x164
                     + x2 * x224) + u5 * x5 * (x6 * x164 + x180 + x181))
             + u3
-                * (-(x39 * x109 / r0) - 2.0 * (x16 * x19 * x20 * x109 / r0.powi(3i32))
-                    - 2.0 * (x20 * x97 / r0) - x16.powi(2i32) * x19 * x97 / r0.powi(3i32)
-                    - x16 * x198 / r0 - x19 * x20.powi(2i32) * x87 / r0.powi(3i32)
-                    - x16.powi(2i32) * x20 * x87 / r0.powi(3i32)
-                    - x16 * x19 * x39 * x87 / r0.powi(3i32)
+                * (-(x39 * x109 * ir0) - 2.0 * (x16 * x19 * x20 * x109 * ir0.powi(3i32))
+                    - 2.0 * (x20 * x97 * ir0)
+                    - x16.powi(2i32) * x19 * x97 * ir0.powi(3i32) - x16 * x198 * ir0
+                    - x19 * x20.powi(2i32) * x87 * ir0.powi(3i32)
+                    - x16.powi(2i32) * x20 * x87 * ir0.powi(3i32)
+                    - x16 * x19 * x39 * x87 * ir0.powi(3i32)
                     - 3.0
-                        * (x16.powi(2i32) * x19.powi(2i32) * x20 * x87 / r0.powi(5i32)))
+                        * (x16.powi(2i32) * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
             + u5 * (x2 * (x219 - x218 + x220 + 3.0 * x221) + x3 * x224)
             + u8
-                * (x111 + x112 + 2.0 * (x16 * x19 * x109 / r0.powi(3i32))
-                    + x16.powi(2i32) * x87 / r0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * x87 / r0.powi(5i32)))
+                * (x111 + x112 + 2.0 * (x16 * x19 * x109 * ir0.powi(3i32))
+                    + x16.powi(2i32) * x87 * ir0.powi(3i32)
+                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * x87 * ir0.powi(5i32)))
             + u8d * x196) + u3 * (u4 * x3 * x88 + u5 * x2 * x79 - d3 * x135)
         + u5.powi(2i32) * rf * x4 * x7 * x164 + u5 * rf * x5 * x216
         + u3d * (x78 - x55 + rf * x144) + u5d * (rf * x175 + rf * x5 * x7 * x164)
@@ -9543,24 +9563,24 @@ pub fn acceleration_constraint_jacobian(
                         * (u7
                             * (x4
                                 * (x6 * x234 + u7 * x7 * x169 + x3 * x237
-                                    - u4 * x2 * x19 / r0.powi(3i32))
+                                    - u4 * x2 * x19 * ir0.powi(3i32))
                                 + u5 * x5 * (x184 + x6 * x169))
                             + u3 * (x125 + x126 - x209 - x211 - x213 - 3.0 * x214)
-                            + u5 * (x2 * x238 - u4 * x3 * x19 / r0.powi(3i32)) + x239
+                            + u5 * (x2 * x238 - u4 * x3 * x19 * ir0.powi(3i32)) + x239
                             + x240) + x3 * x243) + u7 * (x6 * x244 + x3 * (x132 - x245)))
                 + u7 * x5 * (x117 + x118 - x119 + x131)
                 + u3
-                    * (-(x20 * x226 / r0) - x16 * x200 / r0
-                        - x16 * x19 * x20 * x148 / r0.powi(3i32))
-                + u8 * (x226 / r0 + x16 * x19 * x148 / r0.powi(3i32))
-                + u5 * x2 * x19 * x148 / r0.powi(3i32))
+                    * (-(x20 * x226 * ir0) - x16 * x200 * ir0
+                        - x16 * x19 * x20 * x148 * ir0.powi(3i32))
+                + u8 * (x226 * ir0 + x16 * x19 * x148 * ir0.powi(3i32))
+                + u5 * x2 * x19 * x148 * ir0.powi(3i32))
         + u5
             * (x4 * (x50 + u5 * rf * x2 * x4 * x7.powi(2i32) * x169 + d2 * (-u5 - x53))
                 + x5 * (u3 * d1 * x3 - x110)) + u3 * (u4 * x2 * x79 - d3 * x136)
         + x5 * (u7.powi(2i32) * d3 * x6 + u5 * rf * x7 * x233)
-        + u3d * (x4 * (rf * x7 * (x2 * x150 + x3 * x20 / r0) + x3 * x51) - x45)
+        + u3d * (x4 * (rf * x7 * (x2 * x150 + x3 * x20 * ir0) + x3 * x51) - x45)
         + u5d
-            * (x4 * (x32 - d1 - x30 + rf * x2.powi(2i32) * x7 * x19 / r0.powi(3i32))
+            * (x4 * (x32 - d1 - x30 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
                 + x5 * (x176 - d2))
         + u7d * (d3 * x5 * x7 + rf * (x121 + x2 * x4.powi(2i32) * x7 * x185));
     dq[38usize] = 0.0;
@@ -9568,26 +9588,26 @@ pub fn acceleration_constraint_jacobian(
         * (u7
             * (x4
                 * (x6 * x257 + x7 * x255 + x3 * x261
-                    - u4 * x2 * x19 * x40 / r0.powi(3i32))
+                    - u4 * x2 * x19 * x40 * ir0.powi(3i32))
                 + u5 * x5 * (x172 - x173 + x189))
             + u3
-                * (-(x13 * x109 / r0) - x19 * x20 * x40 * x109 / r0.powi(3i32)
-                    - x20 * x246 / r0 - x56 * x97 / r0
-                    - x16 * x19 * x40 * x97 / r0.powi(3i32) - x16 * x83 / r0
-                    - x19 * x20 * x56 * x87 / r0.powi(3i32)
-                    - x16 * x20 * x40 * x87 / r0.powi(3i32)
-                    - x13 * x16 * x19 * x87 / r0.powi(3i32)
-                    - x16 * x19 * x20 * x135 / r0.powi(3i32)
-                    - 3.0 * (x16 * x19.powi(2i32) * x20 * x40 * x87 / r0.powi(5i32)))
+                * (-(x13 * x109 * ir0) - x19 * x20 * x40 * x109 * ir0.powi(3i32)
+                    - x20 * x246 * ir0 - x56 * x97 * ir0
+                    - x16 * x19 * x40 * x97 * ir0.powi(3i32) - x16 * x83 * ir0
+                    - x19 * x20 * x56 * x87 * ir0.powi(3i32)
+                    - x16 * x20 * x40 * x87 * ir0.powi(3i32)
+                    - x13 * x16 * x19 * x87 * ir0.powi(3i32)
+                    - x16 * x19 * x20 * x135 * ir0.powi(3i32)
+                    - 3.0 * (x16 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
             + u8
-                * (x19 * x40 * x109 / r0.powi(3i32) + x246 / r0
-                    + x19 * x56 * x87 / r0.powi(3i32) + x16 * x40 * x87 / r0.powi(3i32)
-                    + x16 * x19 * x135 / r0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x40 * x87 / r0.powi(5i32)))
-            + u5 * (x2 * x262 - u4 * x3 * x19 * x40 / r0.powi(3i32)) + u8d * x197)
+                * (x19 * x40 * x109 * ir0.powi(3i32) + x246 * ir0
+                    + x19 * x56 * x87 * ir0.powi(3i32) + x16 * x40 * x87 * ir0.powi(3i32)
+                    + x16 * x19 * x135 * ir0.powi(3i32)
+                    + 3.0 * (x16 * x19.powi(2i32) * x40 * x87 * ir0.powi(5i32)))
+            + u5 * (x2 * x262 - u4 * x3 * x19 * x40 * ir0.powi(3i32)) + u8d * x197)
         + d3 * (u7 * (x58 + x59) - u3 * x109) + u5.powi(2i32) * x4 * x179
         + u5 * x5 * x256 + u3d * (rf * x156 - x46)
-        + u5d * (rf * x2 * x19 * x40 / r0.powi(3i32) + x5 * x179)
+        + u5d * (rf * x2 * x19 * x40 * ir0.powi(3i32) + x5 * x179)
         + x4 * u7d * (rf * (x173 + x188 - x189) - x30);
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
@@ -9598,13 +9618,13 @@ pub fn acceleration_constraint_jacobian(
     dq[46usize] = x208;
     dq[47usize] = rf
         * (u7
-            * (x4 * (x6 * x264 - u5 * x16 * x19 / r0.powi(3i32)) + x5 * x265
-                - x39 * x77 / r0 - x16 * x19 * x20 * x77 / r0.powi(3i32)
-                - x20 * x135 / r0 - x266 - x10 * x16 * x19 * x97 / r0.powi(3i32)
-                - x10 * x198 / r0 - x267 - x10 * x16 * x20 * x87 / r0.powi(3i32)
-                - x10 * x19 * x39 * x87 / r0.powi(3i32)
-                - x10 * x19 * x20 * x109 / r0.powi(3i32)
-                - 3.0 * (x10 * x16 * x19.powi(2i32) * x20 * x87 / r0.powi(5i32)))
+            * (x4 * (x6 * x264 - u5 * x16 * x19 * ir0.powi(3i32)) + x5 * x265
+                - x39 * x77 * ir0 - x16 * x19 * x20 * x77 * ir0.powi(3i32)
+                - x20 * x135 * ir0 - x266 - x10 * x16 * x19 * x97 * ir0.powi(3i32)
+                - x10 * x198 * ir0 - x267 - x10 * x16 * x20 * x87 * ir0.powi(3i32)
+                - x10 * x19 * x39 * x87 * ir0.powi(3i32)
+                - x10 * x19 * x20 * x109 * ir0.powi(3i32)
+                - 3.0 * (x10 * x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
             + x7 * (x4 * (x239 + x240 + u3 * x217) + u5 * x5 * (u3 * x164 - x263))
             + u4 * x265)
         + x2
@@ -9617,7 +9637,7 @@ pub fn acceleration_constraint_jacobian(
                 + u5.powi(2i32) * rf * x5 * x7 * x164 - u5 * rf * x4 * x216)
         + u7 * d3 * x97 + rf * x4 * x7 * u3d * x147
         + u4d
-            * (x2 * (rf * x5 * x7 * x147 - x29 - x31) - rf * x16 * x19 / r0.powi(3i32)
+            * (x2 * (rf * x5 * x7 * x147 - x29 - x31) - rf * x16 * x19 * ir0.powi(3i32)
                 + x3 * (x28 - rr - x95 - rf * x6 * x164))
         + u5d * (x2 * (x25 - x4 * x43) - rf * x3 * x4 * x7 * x164)
         + u7d * (d3 * x20 + rf * x183);
@@ -9626,21 +9646,21 @@ pub fn acceleration_constraint_jacobian(
             * (x4
                 * (x2
                     * (u7
-                        * (x4 * (x6 * x270 - u5 * x19 / r0.powi(3i32)) + x5 * x237
-                            - x19 * x20 * x77 / r0.powi(3i32) + x77 / r0
-                            - x10 * x19 * x97 / r0.powi(3i32)
-                            - x10 * x20 * x87 / r0.powi(3i32)
-                            + x10 * x19 * x87 / r0.powi(3i32)
-                            - 3.0 * (x10 * x19.powi(2i32) * x20 * x87 / r0.powi(5i32)))
+                        * (x4 * (x6 * x270 - u5 * x19 * ir0.powi(3i32)) + x5 * x237
+                            - x19 * x20 * x77 * ir0.powi(3i32) + x77 * ir0
+                            - x10 * x19 * x97 * ir0.powi(3i32)
+                            - x10 * x20 * x87 * ir0.powi(3i32)
+                            + x10 * x19 * x87 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
                         + x7
-                            * (x4 * (u3 * x234 + u8 * x238 + x19 * u8d / r0.powi(3i32))
+                            * (x4 * (u3 * x234 + u8 * x238 + x19 * u8d * ir0.powi(3i32))
                                 + u5 * x5 * (u3 * x169 - x269)) + u4 * x237) + u3 * x244
                     + u8 * (x245 - x132)) + x5 * x243)
             + u7
                 * (x5 * (x132 - x245 + x6 * x271) + x4 * (x3 * x6 * x116 - x223)
-                    - x20 * x136 / r0 - x10 * x200 / r0
-                    - x10 * x19 * x20 * x148 / r0.powi(3i32))
-            - u4 * x19 * x148 / r0.powi(3i32))
+                    - x20 * x136 * ir0 - x10 * x200 * ir0
+                    - x10 * x19 * x20 * x148 * ir0.powi(3i32))
+            - u4 * x19 * x148 * ir0.powi(3i32))
         + u5
             * (x4 * (u3 * x51 + x193 + x272)
                 + x5
@@ -9663,10 +9683,10 @@ pub fn acceleration_constraint_jacobian(
                         * (x4
                             * (x2
                                 * (x5 * (x7 * x234 + u7 * x6 * x152) + u5 * x4 * x7 * x152)
-                                - x111 - x112) + x5 * x244) - u7 * x4 * x6 * x20 / r0))
-        + u3d * (x28 + x52 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x152 + x5 * x20 / r0))
+                                - x111 - x112) + x5 * x244) - u7 * x4 * x6 * x20 * ir0))
+        + u3d * (x28 + x52 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x152 + x5 * x20 * ir0))
         + u4d
-            * (x2 * (x25 + x167 - rf * x4 * x7 * x19 / r0.powi(3i32))
+            * (x2 * (x25 + x167 - rf * x4 * x7 * x19 * ir0.powi(3i32))
                 - rf * x2 * x3 * x4 * x6 * x7 * x169)
         + x3 * u5d * (x5 * x43 + x4 * (d2 - x176))
         + x4 * u7d * (rf * (x2 * x7 * x186 - x22 - x187) - d3 * x3 * x7);
@@ -9674,18 +9694,18 @@ pub fn acceleration_constraint_jacobian(
     dq[50usize] = rf
         * (u7
             * (x4
-                * (u3 * (x173 + x188) + u8 * (x6 * x19 * x40 / r0.powi(3i32) - x7 / r0)
-                    - u5 * x19 * x40 / r0.powi(3i32)) - x122 - x123 - x124 + x5 * x261
-                - x13 * x77 / r0 - x19 * x20 * x40 * x77 / r0.powi(3i32)
-                - x10 * x19 * x40 * x97 / r0.powi(3i32) - x10 * x83 / r0
-                - x10 * x20 * x40 * x87 / r0.powi(3i32)
-                - x10 * x13 * x19 * x87 / r0.powi(3i32)
-                - x10 * x19 * x20 * x135 / r0.powi(3i32)
-                - 3.0 * (x10 * x19.powi(2i32) * x20 * x40 * x87 / r0.powi(5i32)))
+                * (u3 * (x173 + x188) + u8 * (x6 * x19 * x40 * ir0.powi(3i32) - x7 * ir0)
+                    - u5 * x19 * x40 * ir0.powi(3i32)) - x122 - x123 - x124 + x5 * x261
+                - x13 * x77 * ir0 - x19 * x20 * x40 * x77 * ir0.powi(3i32)
+                - x10 * x19 * x40 * x97 * ir0.powi(3i32) - x10 * x83 * ir0
+                - x10 * x20 * x40 * x87 * ir0.powi(3i32)
+                - x10 * x13 * x19 * x87 * ir0.powi(3i32)
+                - x10 * x19 * x20 * x135 * ir0.powi(3i32)
+                - 3.0 * (x10 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
             + x4
                 * (x7
                     * (u3 * (-x248 - x249 - x250 - x251 - x252 - 3.0 * x253) + u8 * x262
-                        + x19 * u8d * x40 / r0.powi(3i32))
+                        + x19 * u8d * x40 * ir0.powi(3i32))
                     + x6 * (x241 + x242 + u3 * x116))
             + u5 * x5 * (u3 * x178 + u8 * (-x191 - x192)) + u4 * x261)
         + x3
@@ -9697,7 +9717,7 @@ pub fn acceleration_constraint_jacobian(
                 * (d3 * (-x84 - u7 * x5 * x6)
                     + rf * (x5 * (x7 * x257 + x6 * x273) + u5 * x4 * x160)) + u4 * x274)
         + x4 * u3d * x161
-        + u4d * (x2 * x5 * x161 - rf * x19 * x40 / r0.powi(3i32) - x3 * x174)
+        + u4d * (x2 * x5 * x161 - rf * x19 * x40 * ir0.powi(3i32) - x3 * x174)
         + u7d * (d3 * x56 + rf * x190);
     dq[51usize] = 0.0;
     dq[52usize] = 0.0;
@@ -9708,35 +9728,36 @@ pub fn acceleration_constraint_jacobian(
     du[2usize] = 0.0;
     du[3usize] = u5 * x3 * x106
         + rf
-            * (2.0 * x123 + 6.0 * x124 + 2.0 * x219 + 6.0 * x221 + 2.0 * (x39 * x87 / r0)
-                + 2.0 * (x16 * x19.powi(2i32) * x97 / r0.powi(3i32))
-                + 2.0 * (x19.powi(2i32) * x39 * x87 / r0.powi(3i32))
-                + 6.0 * (x16 * x19.powi(3i32) * x20 * x87 / r0.powi(5i32))
-                + x19 * x276 / r0.powi(3i32) + x20 * x276 / r0
-                + x19 * (x3 * x279 + x2 * x7 * x278) / r0
-                + x19.powi(2i32) * x20 * x276 / r0.powi(3i32))
+            * (2.0 * x123 + 6.0 * x124 + 2.0 * x219 + 6.0 * x221
+                + 2.0 * (x39 * x87 * ir0)
+                + 2.0 * (x16 * x19.powi(2i32) * x97 * ir0.powi(3i32))
+                + 2.0 * (x19.powi(2i32) * x39 * x87 * ir0.powi(3i32))
+                + 6.0 * (x16 * x19.powi(3i32) * x20 * x87 * ir0.powi(5i32))
+                + x19 * x276 * ir0.powi(3i32) + x20 * x276 * ir0
+                + x19 * (x3 * x279 + x2 * x7 * x278) * ir0
+                + x19.powi(2i32) * x20 * x276 * ir0.powi(3i32))
         + u4 * x2 * (2.0 * rr + 2.0 * x27 - 2.0 * x28)
         + d3 * (x3 * x277 + x2 * x6 * x278);
     du[4usize] = rf
         * (x2 * x4 * x7
-            * (2.0 * x111 + 6.0 * x112 + 2.0 * x235 + 6.0 * x236 - 2.0 * (x87 / r0)
-                + 2.0 * (x19.powi(2i32) * x97 / r0.powi(3i32))
-                - 2.0 * (x19.powi(2i32) * x87 / r0.powi(3i32))
-                + 6.0 * (x19.powi(3i32) * x20 * x87 / r0.powi(5i32)))
-            + x19 * x280 / r0.powi(3i32) + x20 * x280 / r0
-            + x19 * (2.0 * x57 + x2 * x202) / r0
-            + x19.powi(2i32) * x20 * x280 / r0.powi(3i32)) + u4 * x3 * x106
+            * (2.0 * x111 + 6.0 * x112 + 2.0 * x235 + 6.0 * x236 - 2.0 * (x87 * ir0)
+                + 2.0 * (x19.powi(2i32) * x97 * ir0.powi(3i32))
+                - 2.0 * (x19.powi(2i32) * x87 * ir0.powi(3i32))
+                + 6.0 * (x19.powi(3i32) * x20 * x87 * ir0.powi(5i32)))
+            + x19 * x280 * ir0.powi(3i32) + x20 * x280 * ir0
+            + x19 * (2.0 * x57 + x2 * x202) * ir0
+            + x19.powi(2i32) * x20 * x280 * ir0.powi(3i32)) + u4 * x3 * x106
         + u5 * x2 * (2.0 * x27 - 2.0 * x28)
         + d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * (2.0 * x58 + 2.0 * x59));
     du[5usize] = 0.0;
     du[6usize] = rf
-        * (2.0 * x258 + 6.0 * x260 + 2.0 * x266 + 6.0 * x267 + 2.0 * (x13 * x87 / r0)
-            + 2.0 * (x19.powi(2i32) * x40 * x97 / r0.powi(3i32))
-            + 2.0 * (x13 * x19.powi(2i32) * x87 / r0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x40 * x87 / r0.powi(5i32))
-            + x19 * x281 / r0.powi(3i32) + x20 * x281 / r0
-            + x19 * (x2 * (x7 * x195 - 2.0 * x74) + x3 * x6 * x278) / r0
-            + x19.powi(2i32) * x20 * x281 / r0.powi(3i32))
+        * (2.0 * x258 + 6.0 * x260 + 2.0 * x266 + 6.0 * x267 + 2.0 * (x13 * x87 * ir0)
+            + 2.0 * (x19.powi(2i32) * x40 * x97 * ir0.powi(3i32))
+            + 2.0 * (x13 * x19.powi(2i32) * x87 * ir0.powi(3i32))
+            + 6.0 * (x19.powi(3i32) * x20 * x40 * x87 * ir0.powi(5i32))
+            + x19 * x281 * ir0.powi(3i32) + x20 * x281 * ir0
+            + x19 * (x2 * (x7 * x195 - 2.0 * x74) + x3 * x6 * x278) * ir0
+            + x19.powi(2i32) * x20 * x281 * ir0.powi(3i32))
         + d3 * (x2 * x279 + x3 * x7 * x275);
     du[7usize] = 0.0;
     du[8usize] = 0.0;
@@ -9772,16 +9793,17 @@ pub fn acceleration_constraint_jacobian(
         + rf * (u7 * x4 * x182 + u3 * x144 + u5 * x175 + u8 * x196)
         + u5 * rf * x5 * x7 * x164;
     du[37usize] = rf
-        * (x2 * x19 * x87 / r0.powi(3i32) - u4 * x3 / r0
+        * (x2 * x19 * x87 * ir0.powi(3i32) - u4 * x3 * ir0
             + x4 * x7
                 * (x2
-                    * (x263 + u7 * x4 * x185 + u3 * x150 + u5 * x2 * x19 / r0.powi(3i32))
-                    + x3 * x271) + u7 * x5 * x120) + x4 * (2.0 * x110 + u3 * x3 * x51)
+                    * (x263 + u7 * x4 * x185 + u3 * x150
+                        + u5 * x2 * x19 * ir0.powi(3i32)) + x3 * x271) + u7 * x5 * x120)
+        + x4 * (2.0 * x110 + u3 * x3 * x51)
         + x5 * (2.0 * x50 + x282 + d2 * (-(2.0 * u5) - x53));
     du[38usize] = 0.0;
     du[39usize] = rf
         * (x4 * (x6 * x116 - x117 - x118 + u7 * (2.0 * x173 + x188 - x189)) + u3 * x156
-            + u5 * (x121 + x2 * x19 * x40 / r0.powi(3i32)) + u8 * x197)
+            + u5 * (x121 + x2 * x19 * x40 * ir0.powi(3i32)) + u8 * x197)
         + d3 * (x61 - u3 * x16 - 2.0 * x60) + u5 * x5 * x179;
     du[40usize] = rf * (x125 + x126);
     du[41usize] = 0.0;
@@ -9797,21 +9819,409 @@ pub fn acceleration_constraint_jacobian(
         + x3 * (-x49 - 2.0 * x127 - x268 - rf * (x6 * (x111 + x112 + u4 * x164) - x119));
     du[48usize] = x4
         * (rf
-            * (x2 * x7 * (u7 * x186 + x4 * x7 * x270 - u4 * x19 / r0.powi(3i32))
+            * (x2 * x7 * (u7 * x186 + x4 * x7 * x270 - u4 * x19 * ir0.powi(3i32))
                 + u7 * (-x22 - x187)) + x3 * (2.0 * x47 - 2.0 * x50 - x282) + u3 * d2
-            - u4 * x2 * x43) + x5 * (x193 + 2.0 * x272 + u3 * x43 - u8 * rf * x7 / r0)
+            - u4 * x2 * x43) + x5 * (x193 + 2.0 * x272 + u3 * x43 - u8 * rf * x7 * ir0)
         + u4 * x2 * x168 - u4 * rf * x2 * x3 * x4 * x6 * x7 * x169;
     du[49usize] = 0.0;
     du[50usize] = rf
-        * (x4 * (u3 * x160 - x132 + u8 * (x191 + x192)) - x5 * x19 * x87 / r0.powi(3i32)
-            - x20 * x77 / r0 - x10 * x97 / r0 - x10 * x19 * x20 * x87 / r0.powi(3i32)
-            + u7 * x190 - u4 * x19 * x40 / r0.powi(3i32))
+        * (x4 * (u3 * x160 - x132 + u8 * (x191 + x192)) - x5 * x19 * x87 * ir0.powi(3i32)
+            - x20 * x77 * ir0 - x10 * x97 * ir0 - x10 * x19 * x20 * x87 * ir0.powi(3i32)
+            + u7 * x190 - u4 * x19 * x40 * ir0.powi(3i32))
         + d3 * (x107 + x108 + x138 - u3 * x4 * x7) + x3 * x274 + u4 * x2 * x5 * x161;
     du[51usize] = rf
-        * (x4 * (u7 * x6 / r0 + x7 * x19 * x87 / r0.powi(3i32)) - u5 * x5 * x7 / r0);
+        * (x4 * (u7 * x6 * ir0 + x7 * x19 * x87 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
     du[52usize] = 0.0;
     du[53usize] = 0.0;
     du[54usize] = 0.0;
+}
+/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 724 operations.
+#[inline(never)]
+pub fn constrained_accelerations(
+    m: &[f64; NU * NU],
+    f: &[f64; NU],
+    b: &[f64; NC * NU],
+    bias: &[f64; NC],
+    acc: &mut [f64; 11usize],
+    pivots: &mut [f64; 17usize],
+) {
+    let m_0_0_ = m[0usize];
+    let m_0_2_ = m[2usize];
+    let m_0_3_ = m[3usize];
+    let m_0_4_ = m[4usize];
+    let m_0_6_ = m[6usize];
+    let m_0_8_ = m[8usize];
+    let m_0_9_ = m[9usize];
+    let m_0_10_ = m[10usize];
+    let m_1_1_ = m[12usize];
+    let m_1_2_ = m[13usize];
+    let m_1_3_ = m[14usize];
+    let m_1_4_ = m[15usize];
+    let m_1_6_ = m[17usize];
+    let m_1_8_ = m[19usize];
+    let m_1_9_ = m[20usize];
+    let m_1_10_ = m[21usize];
+    let m_2_2_ = m[24usize];
+    let m_2_3_ = m[25usize];
+    let m_2_4_ = m[26usize];
+    let m_2_5_ = m[27usize];
+    let m_2_6_ = m[28usize];
+    let m_2_7_ = m[29usize];
+    let m_2_8_ = m[30usize];
+    let m_2_9_ = m[31usize];
+    let m_2_10_ = m[32usize];
+    let m_3_3_ = m[36usize];
+    let m_3_4_ = m[37usize];
+    let m_3_6_ = m[39usize];
+    let m_3_7_ = m[40usize];
+    let m_3_8_ = m[41usize];
+    let m_3_9_ = m[42usize];
+    let m_3_10_ = m[43usize];
+    let m_4_4_ = m[48usize];
+    let m_4_5_ = m[49usize];
+    let m_4_6_ = m[50usize];
+    let m_4_7_ = m[51usize];
+    let m_4_8_ = m[52usize];
+    let m_4_9_ = m[53usize];
+    let m_4_10_ = m[54usize];
+    let m_5_5_ = m[60usize];
+    let m_6_6_ = m[72usize];
+    let m_7_7_ = m[84usize];
+    let m_8_8_ = m[96usize];
+    let m_8_9_ = m[97usize];
+    let m_8_10_ = m[98usize];
+    let m_9_9_ = m[108usize];
+    let m_9_10_ = m[109usize];
+    let m_10_10_ = m[120usize];
+    let f_0_ = f[0usize];
+    let f_1_ = f[1usize];
+    let f_2_ = f[2usize];
+    let f_3_ = f[3usize];
+    let f_4_ = f[4usize];
+    let f_5_ = f[5usize];
+    let f_6_ = f[6usize];
+    let f_7_ = f[7usize];
+    let f_8_ = f[8usize];
+    let f_9_ = f[9usize];
+    let f_10_ = f[10usize];
+    let b_0_3_ = b[3usize];
+    let b_0_4_ = b[4usize];
+    let b_0_6_ = b[6usize];
+    let b_1_0_ = b[11usize];
+    let b_1_1_ = b[12usize];
+    let b_1_4_ = b[15usize];
+    let b_1_5_ = b[16usize];
+    let b_2_0_ = b[22usize];
+    let b_2_1_ = b[23usize];
+    let b_3_0_ = b[33usize];
+    let b_3_1_ = b[34usize];
+    let b_3_2_ = b[35usize];
+    let b_3_4_ = b[37usize];
+    let b_3_6_ = b[39usize];
+    let b_3_7_ = b[40usize];
+    let b_4_0_ = b[44usize];
+    let b_4_1_ = b[45usize];
+    let b_4_2_ = b[46usize];
+    let b_4_3_ = b[47usize];
+    let b_4_4_ = b[48usize];
+    let b_4_6_ = b[50usize];
+    let b_4_7_ = b[51usize];
+    let b_0_ = bias[0usize];
+    let b_1_ = bias[1usize];
+    let b_2_ = bias[2usize];
+    let b_3_ = bias[3usize];
+    let b_4_ = bias[4usize];
+    let x0 = 1.0 / b_0_4_;
+    let elimination_0 = x0;
+    let elimination_1 = b_1_4_ * elimination_0;
+    let elimination_2 = b_0_3_ * elimination_1;
+    let elimination_3 = b_0_6_ * elimination_1;
+    let elimination_4 = b_0_ * elimination_1 - b_1_;
+    let elimination_5 = b_3_4_ * elimination_0;
+    let elimination_6 = b_0_3_ * elimination_5;
+    let elimination_7 = b_0_6_ * elimination_5 - b_3_6_;
+    let elimination_8 = b_0_ * elimination_5 - b_3_;
+    let elimination_9 = b_4_4_ * elimination_0;
+    let elimination_10 = b_0_3_ * elimination_9 - b_4_3_;
+    let elimination_11 = b_0_6_ * elimination_9 - b_4_6_;
+    let elimination_12 = b_0_ * elimination_9 - b_4_;
+    let x1 = 1.0 / b_1_0_;
+    let elimination_13 = x1;
+    let elimination_14 = b_2_0_ * elimination_13;
+    let elimination_15 = b_2_1_ - b_1_1_ * elimination_14;
+    let elimination_16 = -(elimination_2 * elimination_14);
+    let elimination_17 = b_1_5_ * elimination_14;
+    let elimination_18 = -(elimination_3 * elimination_14);
+    let elimination_19 = -b_2_ - elimination_4 * elimination_14;
+    let elimination_20 = b_3_0_ * elimination_13;
+    let elimination_21 = b_3_1_ - b_1_1_ * elimination_20;
+    let elimination_22 = elimination_6 - elimination_2 * elimination_20;
+    let elimination_23 = b_1_5_ * elimination_20;
+    let elimination_24 = elimination_7 - elimination_3 * elimination_20;
+    let elimination_25 = elimination_8 - elimination_4 * elimination_20;
+    let elimination_26 = b_4_0_ * elimination_13;
+    let elimination_27 = b_4_1_ - b_1_1_ * elimination_26;
+    let elimination_28 = elimination_10 - elimination_2 * elimination_26;
+    let elimination_29 = b_1_5_ * elimination_26;
+    let elimination_30 = elimination_11 - elimination_3 * elimination_26;
+    let elimination_31 = elimination_12 - elimination_4 * elimination_26;
+    let x2 = 1.0 / elimination_15;
+    let elimination_32 = x2;
+    let elimination_33 = elimination_21 * elimination_32;
+    let elimination_34 = elimination_22 - elimination_16 * elimination_33;
+    let elimination_35 = elimination_23 - elimination_17 * elimination_33;
+    let elimination_36 = elimination_24 - elimination_18 * elimination_33;
+    let elimination_37 = elimination_25 - elimination_19 * elimination_33;
+    let elimination_38 = elimination_27 * elimination_32;
+    let elimination_39 = elimination_28 - elimination_16 * elimination_38;
+    let elimination_40 = elimination_29 - elimination_17 * elimination_38;
+    let elimination_41 = elimination_30 - elimination_18 * elimination_38;
+    let elimination_42 = elimination_31 - elimination_19 * elimination_38;
+    let x3 = 1.0 / b_3_7_;
+    let elimination_43 = x3;
+    let elimination_44 = b_4_7_ * elimination_43;
+    let elimination_45 = b_4_2_ - b_3_2_ * elimination_44;
+    let elimination_46 = elimination_39 - elimination_34 * elimination_44;
+    let elimination_47 = elimination_40 - elimination_35 * elimination_44;
+    let elimination_48 = elimination_41 - elimination_36 * elimination_44;
+    let elimination_49 = elimination_42 - elimination_37 * elimination_44;
+    let x4 = 1.0 / elimination_45;
+    let elimination_51 = x4;
+    let elimination_52 = elimination_46 * elimination_51;
+    let elimination_53 = elimination_47 * elimination_51;
+    let elimination_54 = elimination_48 * elimination_51;
+    let elimination_55 = elimination_49 * elimination_51;
+    let elimination_56 = x3;
+    let elimination_57 = elimination_56 * (elimination_34 - b_3_2_ * elimination_52);
+    let elimination_58 = elimination_56 * (elimination_35 - b_3_2_ * elimination_53);
+    let elimination_59 = elimination_56 * (elimination_36 - b_3_2_ * elimination_54);
+    let elimination_60 = elimination_56 * (elimination_37 - b_3_2_ * elimination_55);
+    let elimination_61 = x2;
+    let elimination_62 = elimination_16 * elimination_61;
+    let elimination_63 = elimination_17 * elimination_61;
+    let elimination_64 = elimination_18 * elimination_61;
+    let elimination_65 = elimination_19 * elimination_61;
+    let elimination_66 = x1;
+    let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
+    let elimination_68 = elimination_66 * (-b_1_5_ - b_1_1_ * elimination_63);
+    let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
+    let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
+    let elimination_71 = x0;
+    let elimination_72 = -(b_0_3_ * elimination_71);
+    let elimination_73 = -(b_0_6_ * elimination_71);
+    let elimination_74 = -(b_0_ * elimination_71);
+    let x5 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
+    let x6 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
+        + m_0_4_ * elimination_73;
+    let x7 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
+    let x8 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
+        + m_1_4_ * elimination_73;
+    let x9 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
+        + m_2_2_ * elimination_53 + m_2_7_ * elimination_58;
+    let x10 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
+        + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
+    let x11 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
+        + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
+    let x12 = m_2_5_ * elimination_53;
+    let x13 = m_0_6_ * elimination_69;
+    let x14 = m_1_6_ * elimination_64;
+    let x15 = m_2_6_ * elimination_54;
+    let x16 = m_4_6_ * elimination_73;
+    let x17 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
+    let x18 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
+        + m_7_7_ * elimination_59;
+    let x19 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
+        - m_0_4_ * elimination_74;
+    let x20 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
+        - m_1_4_ * elimination_74;
+    let x21 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
+        - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
+    let x22 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
+        - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
+    let x23 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
+        - m_7_7_ * elimination_60;
+    let x24 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
+        + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
+        + elimination_67
+            * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
+                + m_0_4_ * elimination_72)
+        + elimination_62
+            * (m_1_3_ + m_1_1_ * elimination_62 + m_1_2_ * elimination_52
+                + m_1_4_ * elimination_72)
+        + elimination_52
+            * (m_2_3_ + m_0_2_ * elimination_67 + m_1_2_ * elimination_62
+                + m_2_2_ * elimination_52 + m_2_4_ * elimination_72
+                + m_2_7_ * elimination_57)
+        + elimination_72
+            * (m_3_4_ + m_0_4_ * elimination_67 + m_1_4_ * elimination_62
+                + m_2_4_ * elimination_52 + m_4_4_ * elimination_72
+                + m_4_7_ * elimination_57)
+        + elimination_57
+            * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
+                + m_7_7_ * elimination_57);
+    let x25 = elimination_68 * x5;
+    let x26 = elimination_63 * x7;
+    let x27 = elimination_53 * x9;
+    let x28 = elimination_58 * x17;
+    let x29 = elimination_69 * x6;
+    let x30 = elimination_64 * x8;
+    let x31 = elimination_54 * x10;
+    let x32 = elimination_73 * x11;
+    let x33 = elimination_59 * x18;
+    let elimination_75 = x24;
+    let i0 = 1.0 / elimination_75;
+    let elimination_76 = i0;
+    let elimination_77 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
+        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x5
+        + elimination_62 * x7 + elimination_52 * x9
+        + elimination_72
+            * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
+                + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
+        + elimination_57 * x17) * elimination_76;
+    let elimination_78 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
+        + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
+        + elimination_67 * x6 + elimination_62 * x8 + elimination_52 * x10
+        + elimination_72 * x11 + elimination_57 * x18) * elimination_76;
+    let elimination_79 = (m_3_8_ + m_0_8_ * elimination_67 + m_1_8_ * elimination_62
+        + m_2_8_ * elimination_52 + m_4_8_ * elimination_72) * elimination_76;
+    let elimination_80 = (m_3_9_ + m_0_9_ * elimination_67 + m_1_9_ * elimination_62
+        + m_2_9_ * elimination_52 + m_4_9_ * elimination_72) * elimination_76;
+    let elimination_81 = (m_3_10_ + m_0_10_ * elimination_67 + m_1_10_ * elimination_62
+        + m_2_10_ * elimination_52 + m_4_10_ * elimination_72) * elimination_76;
+    let elimination_82 = m_5_5_ + x12 + x25 + x26 + x27 + x28
+        - elimination_75 * elimination_77.powi(2i32);
+    let i1 = 1.0 / elimination_82;
+    let elimination_83 = i1;
+    let elimination_84 = elimination_83
+        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x6
+            + elimination_63 * x8 + elimination_53 * x10 + elimination_58 * x18
+            - elimination_75 * elimination_77 * elimination_78);
+    let elimination_85 = elimination_83
+        * (m_0_8_ * elimination_68 + m_1_8_ * elimination_63 + m_2_8_ * elimination_53
+            - elimination_75 * elimination_77 * elimination_79);
+    let elimination_86 = elimination_83
+        * (m_0_9_ * elimination_68 + m_1_9_ * elimination_63 + m_2_9_ * elimination_53
+            - elimination_75 * elimination_77 * elimination_80);
+    let elimination_87 = elimination_83
+        * (m_0_10_ * elimination_68 + m_1_10_ * elimination_63 + m_2_10_ * elimination_53
+            - elimination_75 * elimination_77 * elimination_81);
+    let elimination_88 = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33
+        - elimination_75 * elimination_78.powi(2i32)
+        - elimination_82 * elimination_84.powi(2i32);
+    let i2 = 1.0 / elimination_88;
+    let elimination_89 = i2;
+    let elimination_90 = elimination_89
+        * (m_0_8_ * elimination_69 + m_1_8_ * elimination_64 + m_2_8_ * elimination_54
+            + m_4_8_ * elimination_73 - elimination_75 * elimination_78 * elimination_79
+            - elimination_82 * elimination_84 * elimination_85);
+    let elimination_91 = elimination_89
+        * (m_0_9_ * elimination_69 + m_1_9_ * elimination_64 + m_2_9_ * elimination_54
+            + m_4_9_ * elimination_73 - elimination_75 * elimination_78 * elimination_80
+            - elimination_82 * elimination_84 * elimination_86);
+    let elimination_92 = elimination_89
+        * (m_0_10_ * elimination_69 + m_1_10_ * elimination_64 + m_2_10_ * elimination_54
+            + m_4_10_ * elimination_73 - elimination_75 * elimination_78 * elimination_81
+            - elimination_82 * elimination_84 * elimination_87);
+    let elimination_93 = m_8_8_ - elimination_75 * elimination_79.powi(2i32)
+        - elimination_82 * elimination_85.powi(2i32)
+        - elimination_88 * elimination_90.powi(2i32);
+    let i3 = 1.0 / elimination_93;
+    let elimination_94 = i3;
+    let elimination_95 = elimination_94
+        * (m_8_9_ - elimination_75 * elimination_79 * elimination_80
+            - elimination_82 * elimination_85 * elimination_86
+            - elimination_88 * elimination_90 * elimination_91);
+    let elimination_96 = elimination_94
+        * (m_8_10_ - elimination_75 * elimination_79 * elimination_81
+            - elimination_82 * elimination_85 * elimination_87
+            - elimination_88 * elimination_90 * elimination_92);
+    let elimination_97 = m_9_9_ - elimination_75 * elimination_80.powi(2i32)
+        - elimination_82 * elimination_86.powi(2i32)
+        - elimination_88 * elimination_91.powi(2i32)
+        - elimination_93 * elimination_95.powi(2i32);
+    let i4 = 1.0 / elimination_97;
+    let elimination_98 = i4;
+    let elimination_99 = elimination_98
+        * (m_9_10_ - elimination_75 * elimination_80 * elimination_81
+            - elimination_82 * elimination_86 * elimination_87
+            - elimination_88 * elimination_91 * elimination_92
+            - elimination_93 * elimination_95 * elimination_96);
+    let elimination_100 = m_10_10_ - elimination_75 * elimination_81.powi(2i32)
+        - elimination_82 * elimination_87.powi(2i32)
+        - elimination_88 * elimination_92.powi(2i32)
+        - elimination_93 * elimination_96.powi(2i32)
+        - elimination_97 * elimination_99.powi(2i32);
+    let i5 = 1.0 / elimination_100;
+    let elimination_102 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
+        - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
+        + elimination_67 * x19 + elimination_62 * x20 + elimination_52 * x21
+        + elimination_72 * x22 + elimination_57 * x23;
+    let elimination_103 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
+        + elimination_68 * x19 + elimination_63 * x20 + elimination_53 * x21
+        + elimination_58 * x23 - elimination_77 * elimination_102;
+    let elimination_104 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
+        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x19
+        + elimination_64 * x20 + elimination_54 * x21 + elimination_73 * x22
+        + elimination_59 * x23 - elimination_78 * elimination_102
+        - elimination_84 * elimination_103;
+    let elimination_105 = f_8_ - m_0_8_ * elimination_70 - m_1_8_ * elimination_65
+        - m_2_8_ * elimination_55 - m_4_8_ * elimination_74
+        - elimination_79 * elimination_102 - elimination_85 * elimination_103
+        - elimination_90 * elimination_104;
+    let elimination_106 = f_9_ - m_0_9_ * elimination_70 - m_1_9_ * elimination_65
+        - m_2_9_ * elimination_55 - m_4_9_ * elimination_74
+        - elimination_80 * elimination_102 - elimination_86 * elimination_103
+        - elimination_91 * elimination_104 - elimination_95 * elimination_105;
+    let elimination_107 = f_10_ - m_0_10_ * elimination_70 - m_1_10_ * elimination_65
+        - m_2_10_ * elimination_55 - m_4_10_ * elimination_74
+        - elimination_81 * elimination_102 - elimination_87 * elimination_103
+        - elimination_92 * elimination_104 - elimination_96 * elimination_105
+        - elimination_99 * elimination_106;
+    let elimination_108 = elimination_107 * i5;
+    let elimination_109 = elimination_106 * i4 - elimination_99 * elimination_108;
+    let elimination_110 = elimination_105 * i3 - elimination_95 * elimination_109
+        - elimination_96 * elimination_108;
+    let elimination_111 = elimination_104 * i2 - elimination_90 * elimination_110
+        - elimination_91 * elimination_109 - elimination_92 * elimination_108;
+    let elimination_112 = elimination_103 * i1 - elimination_84 * elimination_111
+        - elimination_85 * elimination_110 - elimination_86 * elimination_109
+        - elimination_87 * elimination_108;
+    let elimination_113 = elimination_102 * i0 - elimination_77 * elimination_112
+        - elimination_78 * elimination_111 - elimination_79 * elimination_110
+        - elimination_80 * elimination_109 - elimination_81 * elimination_108;
+    acc[0usize] = elimination_70 + elimination_67 * elimination_113
+        + elimination_68 * elimination_112 + elimination_69 * elimination_111;
+    acc[1usize] = elimination_65 + elimination_62 * elimination_113
+        + elimination_63 * elimination_112 + elimination_64 * elimination_111;
+    acc[2usize] = elimination_55 + elimination_52 * elimination_113
+        + elimination_53 * elimination_112 + elimination_54 * elimination_111;
+    acc[3usize] = elimination_113;
+    acc[4usize] = elimination_74 + elimination_72 * elimination_113
+        + elimination_73 * elimination_111;
+    acc[5usize] = elimination_112;
+    acc[6usize] = elimination_111;
+    acc[7usize] = elimination_60 + elimination_57 * elimination_113
+        + elimination_58 * elimination_112 + elimination_59 * elimination_111;
+    acc[8usize] = elimination_110;
+    acc[9usize] = elimination_109;
+    acc[10usize] = elimination_108;
+    pivots[0usize] = b_0_4_;
+    pivots[1usize] = b_1_0_;
+    pivots[2usize] = elimination_15;
+    pivots[3usize] = b_3_7_;
+    pivots[4usize] = elimination_45;
+    pivots[5usize] = elimination_75;
+    pivots[6usize] = elimination_82;
+    pivots[7usize] = elimination_88;
+    pivots[8usize] = elimination_93;
+    pivots[9usize] = elimination_97;
+    pivots[10usize] = elimination_100;
+    pivots[11usize] = x24;
+    pivots[12usize] = m_5_5_ + x12 + x25 + x26 + x27 + x28;
+    pivots[13usize] = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33;
+    pivots[14usize] = m_8_8_;
+    pivots[15usize] = m_9_9_;
+    pivots[16usize] = m_10_10_;
 }
 /// The `lateral+flexible_rider` model: The Whipple bicycle with a lateral force Fcl along n2 at a point c_l of the rear frame; and the de Lorenzo flexible rider: lower body leaning on a foot pivot with a lateral seat spring, upper body leaning and twisting at the hip (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
@@ -10003,6 +10413,39 @@ impl Model for LateralFlexibleRider {
             du
                 .try_into()
                 .expect(concat!("`", stringify!(du), "` has the model's length")),
+        )
+    }
+    fn fixed_accelerations(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        r: &[f64],
+        p: &[f64],
+        acc: &mut [f64],
+    ) -> Option<bool> {
+        let (mut m, mut f, mut b, mut bias) = (
+            [0.0; NU * NU],
+            [0.0; NU],
+            [0.0; NC * NU],
+            [0.0; NC],
+        );
+        state_terms(
+            q.try_into().ok()?,
+            u.try_into().ok()?,
+            r.try_into().ok()?,
+            p.try_into().ok()?,
+            &mut m,
+            &mut f,
+            &mut b,
+            &mut bias,
+        );
+        let mut pivots = [0.0; 17usize];
+        constrained_accelerations(&m, &f, &b, &bias, acc.try_into().ok()?, &mut pivots);
+        Some(
+            kane_runtime::fixed::pivots_are_safe::<
+                NU,
+                NC,
+            >(&b, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
         )
     }
 }

@@ -222,3 +222,43 @@ fn documented_operation_counts_are_what_the_code_executes() {
         assert!(checked >= 10, "{file}: only {checked} functions checked");
     }
 }
+
+/// Each model's own elimination (pivots fixed at generation) agrees with the runtime's partial
+/// pivoting wherever it reports its pivots safe, at random states and parameters.
+#[test]
+fn generated_eliminations_equal_the_general_solve() {
+    for name in models::CATALOGUE {
+        let model = bicycle::models::find(name).expect("every catalogue model is compiled in");
+        let info = model.info();
+        let mut rng = Rng(0x51ab_7e00_0000_0001);
+        let mut ws = kane_runtime::Workspace::new(model);
+        let (mut compared, mut refused) = (0, 0);
+        for _ in 0..200 {
+            let mut draw =
+                |n: usize, lo: f64, hi: f64| (0..n).map(|_| rng.range(lo, hi)).collect::<Vec<f64>>();
+            let (q, u, r, p) = (
+                draw(info.nq(), -1.0, 1.0),
+                draw(info.nu(), -1.0, 1.0),
+                draw(info.nr(), -1.0, 1.0),
+                draw(info.np(), 0.2, 1.5),
+            );
+            let Ok((general, _)) = kane_runtime::accelerations(model, &q, &u, &r, &p, &mut ws) else {
+                continue;
+            };
+            let general = general.to_vec();
+            let mut fast = vec![0.0; info.nu()];
+            match model.fixed_accelerations(&q, &u, &r, &p, &mut fast) {
+                Some(true) => {
+                    compared += 1;
+                    let scale = general.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+                    for (i, (g, f)) in general.iter().zip(&fast).enumerate() {
+                        assert!((g - f).abs() <= 1e-9 * scale, "{name}: u{i}' general {g}, fixed {f}");
+                    }
+                }
+                Some(false) => refused += 1,
+                None => panic!("{name} has no elimination of its own"),
+            }
+        }
+        assert!(compared > 0, "{name}: the fixed pivots were never safe ({refused} refused)");
+    }
+}

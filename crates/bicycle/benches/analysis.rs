@@ -109,6 +109,21 @@ fn simulate_10_s(bencher: divan::Bencher) {
     bencher.bench_local(|| simulate_10_s_run(&s, divan::black_box(&x0), &mut ws));
 }
 
+/// One constrained state derivative (`q'` and `u'`) as simulation and PyDy's right-hand side compute it.
+#[divan::bench]
+fn state_derivative_one_state(bencher: divan::Bencher) {
+    let s = benchmark();
+    let (q, u) = upright(&s, 4.0).unwrap();
+    let x: Vec<f64> = q.iter().chain(&u).copied().collect();
+    let mut ws = Workspace::new(s.model);
+    let mut dx = vec![0.0; x.len()];
+    bencher.bench_local(|| {
+        kane_runtime::state_derivative(s.model, divan::black_box(&x), &[0.0; 3], &s.p, &mut ws, &mut dx)
+            .unwrap();
+        dx[11]
+    });
+}
+
 /// Exact linearisation at one speed.
 #[divan::bench]
 fn linearize_one_speed(bencher: divan::Bencher) {

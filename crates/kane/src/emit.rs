@@ -8,8 +8,9 @@
 
 use crate::arena::{self, Expr, Node};
 use crate::description::{ModelDescription, Output as NamedOutput, Variable};
+use crate::elimination::Elimination;
 use crate::kanes_method::{EquationSet, ExprMatrix};
-use crate::lower::{children, lower_in, reachable_in, Term};
+use crate::lower::{children, lower_for_code, reachable_in, shared_divisors, Divisor, Term};
 use crate::Symbol;
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::{format_ident, quote};
@@ -24,6 +25,11 @@ enum Arg {
     Lam,
     R,
     P,
+    /// The numbers of `M`, `F`, `B`, `b` (for the elimination).
+    Mass,
+    Forcing,
+    Constraint,
+    Bias,
 }
 
 impl Arg {
@@ -37,6 +43,10 @@ impl Arg {
                 Arg::Lam => "lam",
                 Arg::R => "r",
                 Arg::P => "p",
+                Arg::Mass => "m",
+                Arg::Forcing => "f",
+                Arg::Constraint => "b",
+                Arg::Bias => "bias",
             }
         )
     }
@@ -54,6 +64,11 @@ struct Function {
     doc: String,
     args: Vec<Arg>,
     outputs: Vec<Output>,
+    /// A method of `kane_runtime::Model` (the elimination is not: `fixed_accelerations` calls it).
+    in_trait: bool,
+    /// Intermediate values bound to symbols, in order, before the outputs (the elimination's steps);
+    /// such a function is emitted as written, without Horner factoring.
+    lets: Vec<(Expr, Expr)>,
 }
 
 fn flatten(m: &ExprMatrix) -> Vec<Expr> {
@@ -79,10 +94,12 @@ const RESERVED: [&str; 19] = [
     "self", "_",
 ];
 
-/// `x12` and `r3` are the emitter's temporaries and shared roots.
+/// `x12`, `r3`, `i0` and `ir1` are the emitter's temporaries, shared roots and reciprocals.
 fn is_temporary(name: &str) -> bool {
-    let mut chars = name.chars();
-    matches!(chars.next(), Some('x' | 'r')) && name.len() > 1 && chars.all(|c| c.is_ascii_digit())
+    ["x", "r", "i", "ir"].iter().any(|prefix| {
+        name.strip_prefix(prefix)
+            .is_some_and(|digits| !digits.is_empty() && digits.chars().all(|c| c.is_ascii_digit()))
+    })
 }
 
 fn sanitize(name: &str) -> String {
@@ -95,13 +112,18 @@ fn sanitize(name: &str) -> String {
 }
 
 impl SymbolTable {
-    fn new(eqs: &EquationSet) -> SymbolTable {
+    fn new(eqs: &EquationSet, elimination: Option<&Elimination>) -> SymbolTable {
         let mut slots = HashMap::new();
         let mut names = HashMap::new();
         let mut taken: Vec<String> = RESERVED.iter().map(|s| s.to_string()).collect();
         let mut add = |list: &[Expr], arg: Arg, suffix: &str| {
             for (i, e) in list.iter().enumerate() {
-                let s = e.as_symbol().expect("equation variables are symbols");
+                // The elimination's arrays hold zeros where the matrices are structurally zero, and
+                // one symbol for both halves of the symmetric mass matrix.
+                let Some(s) = e.as_symbol() else { continue };
+                if slots.contains_key(&s) {
+                    continue;
+                }
                 slots.insert(s, (arg, i));
                 let base = format!("{}{}", sanitize(&s.name().replace('\'', "")), suffix);
                 // Never shadow an argument, an output or a temporary (`x3`, `r0`), nor another symbol.
@@ -119,18 +141,33 @@ impl SymbolTable {
         add(&eqs.multipliers(), Arg::Lam, "");
         add(&eqs.inputs, Arg::R, "");
         add(&eqs.parameters, Arg::P, "");
+        if let Some(e) = elimination {
+            add(&e.m, Arg::Mass, "");
+            add(&e.f, Arg::Forcing, "");
+            add(&e.b, Arg::Constraint, "");
+            add(&e.bias, Arg::Bias, "");
+            // Intermediates get names but no argument slot.
+            let symbols: Vec<Expr> = e.lets.iter().map(|l| l.0).collect();
+            add(&symbols, Arg::Mass, "");
+            for l in &e.lets {
+                slots.remove(&l.0.as_symbol().expect("lets bind symbols"));
+            }
+        }
         SymbolTable { slots, names }
     }
 }
 
 /// Emit the body of one function: loads of the symbols it uses, `let`s for shared nodes, outputs.
 fn emit_function(f: &Function, table: &SymbolTable) -> (TokenStream, usize) {
-    let roots: Vec<Expr> = crate::optimize::factor_sums(
-        &f.outputs.iter().flat_map(|o| o.values.iter().copied()).collect::<Vec<_>>(),
-    );
+    let values: Vec<Expr> = f.outputs.iter().flat_map(|o| o.values.iter().copied()).collect();
+    let mut roots: Vec<Expr> = if f.lets.is_empty() { crate::optimize::factor_sums(&values) } else { values };
     let mut next = roots.iter().copied();
     let outputs: Vec<Vec<Expr>> =
         f.outputs.iter().map(|o| next.by_ref().take(o.values.len()).collect()).collect();
+    // A let's value is computed where its symbol is first needed (its nodes come before the symbol).
+    let lets: HashMap<Symbol, Expr> =
+        f.lets.iter().map(|&(s, v)| (s.as_symbol().expect("lets bind symbols"), v)).collect();
+    roots.extend(f.lets.iter().map(|l| l.1));
     arena::with(|a| {
         let order = reachable_in(a, &roots);
         let mut uses: HashMap<Expr, usize> = HashMap::new();
@@ -145,29 +182,44 @@ fn emit_function(f: &Function, table: &SymbolTable) -> (TokenStream, usize) {
         for &r in &roots {
             *uses.entry(r).or_insert(0) += 1;
         }
-        // Bases of shared square roots are bound so their root can follow them.
-        let mut root_bases = Vec::new();
+        // Bases of shared square roots and reciprocals are bound so their root and reciprocal can
+        // follow them.
+        let (mut root_bases, mut inv_bases, mut inv_root_bases) = (Vec::new(), Vec::new(), Vec::new());
+        let divisors = shared_divisors(a, &order);
         for &e in &order {
-            lower_in(a, e).roots(&mut root_bases);
+            let t = lower_for_code(a, e, &divisors);
+            t.roots(&mut root_bases);
+            t.inverses(&mut inv_bases, &mut inv_root_bases);
         }
-        root_bases.sort();
-        root_bases.dedup();
-        for &b in &root_bases {
+        for v in [&mut root_bases, &mut inv_bases, &mut inv_root_bases] {
+            v.sort();
+            v.dedup();
+        }
+        for &b in root_bases.iter().chain(&inv_bases) {
             *uses.entry(b).or_insert(0) += 2;
         }
-        let mut root_names: HashMap<Expr, TokenStream> = HashMap::new();
-        let bind_root = |e: Expr,
-                         code: &TokenStream,
-                         body: &mut TokenStream,
-                         ops: &mut usize,
-                         root_names: &mut HashMap<Expr, TokenStream>| {
-            if root_bases.binary_search(&e).is_ok() {
-                let name = format_ident!("r{}", root_names.len());
-                body.extend(quote!(let #name = #code.sqrt();));
-                root_names.insert(e, quote!(#name));
-                *ops += 1;
-            }
-        };
+        let mut shared = Shared { divisors, ..Shared::default() };
+        let bind_root =
+            |e: Expr, code: &TokenStream, body: &mut TokenStream, ops: &mut usize, shared: &mut Shared| {
+                if root_bases.binary_search(&e).is_ok() {
+                    let name = format_ident!("r{}", shared.roots.len());
+                    body.extend(quote!(let #name = #code.sqrt();));
+                    shared.roots.insert(e, quote!(#name));
+                    *ops += 1;
+                    if inv_root_bases.binary_search(&e).is_ok() {
+                        let inv = format_ident!("ir{}", shared.inverse_roots.len());
+                        body.extend(quote!(let #inv = 1.0 / #name;));
+                        shared.inverse_roots.insert(e, quote!(#inv));
+                        *ops += 1;
+                    }
+                }
+                if inv_bases.binary_search(&e).is_ok() {
+                    let inv = format_ident!("i{}", shared.inverses.len());
+                    body.extend(quote!(let #inv = 1.0 / #code;));
+                    shared.inverses.insert(e, quote!(#inv));
+                    *ops += 1;
+                }
+            };
         let mut ops = 0usize;
         let mut bound: HashMap<Expr, TokenStream> = HashMap::new();
         let mut body = TokenStream::new();
@@ -175,6 +227,7 @@ fn emit_function(f: &Function, table: &SymbolTable) -> (TokenStream, usize) {
         let mut syms: Vec<Symbol> = order
             .iter()
             .filter_map(|&e| if let Node::Sym(s) = a.node(e) { Some(*s) } else { None })
+            .filter(|s| !lets.contains_key(s))
             .collect();
         syms.sort();
         for s in syms {
@@ -186,28 +239,38 @@ fn emit_function(f: &Function, table: &SymbolTable) -> (TokenStream, usize) {
             body.extend(quote!(let #name = #arr[#i];));
             let e = a.symbols[s.0 as usize].expr;
             bound.insert(e, quote!(#name));
-            bind_root(e, &quote!(#name), &mut body, &mut ops, &mut root_names);
+            bind_root(e, &quote!(#name), &mut body, &mut ops, &mut shared);
         }
         let mut temp = 0usize;
         for &e in &order {
-            if matches!(a.node(e), Node::Sym(_) | Node::Num(_)) {
+            if let Node::Sym(s) = a.node(e) {
+                if let Some(&value) = lets.get(s) {
+                    let code = expr_tokens(a, value, &bound, &shared, &mut ops, 0);
+                    let name = &table.names[s];
+                    body.extend(quote!(let #name = #code;));
+                    bound.insert(e, quote!(#name));
+                    bind_root(e, &quote!(#name), &mut body, &mut ops, &mut shared);
+                }
                 continue;
             }
-            let term = lower_in(a, e);
+            if matches!(a.node(e), Node::Num(_)) {
+                continue;
+            }
+            let term = lower_for_code(a, e, &shared.divisors);
             if uses.get(&e).copied().unwrap_or(0) > 1 {
                 ops += term.ops();
-                let code = term_tokens(a, &term, &bound, &root_names, &mut ops, 0);
+                let code = term_tokens(a, &term, &bound, &shared, &mut ops, 0);
                 let name = format_ident!("x{}", temp);
                 temp += 1;
                 body.extend(quote!(let #name = #code;));
                 bound.insert(e, quote!(#name));
-                bind_root(e, &quote!(#name), &mut body, &mut ops, &mut root_names);
+                bind_root(e, &quote!(#name), &mut body, &mut ops, &mut shared);
             }
         }
         for (out, values) in f.outputs.iter().zip(&outputs) {
             let arr = format_ident!("{}", out.name);
             for (i, &e) in values.iter().enumerate() {
-                let code = expr_tokens(a, e, &bound, &root_names, &mut ops, 0);
+                let code = expr_tokens(a, e, &bound, &shared, &mut ops, 0);
                 body.extend(quote!(#arr[#i] = #code;));
             }
         }
@@ -220,21 +283,31 @@ const PRODUCT: u8 = 2;
 const UNARY: u8 = 3;
 const POSTFIX: u8 = 4;
 
+/// The names bound to shared square roots and reciprocals, by base node.
+#[derive(Default)]
+struct Shared {
+    /// The divisors that get a shared reciprocal.
+    divisors: std::collections::HashSet<Divisor>,
+    roots: HashMap<Expr, TokenStream>,
+    inverses: HashMap<Expr, TokenStream>,
+    inverse_roots: HashMap<Expr, TokenStream>,
+}
+
 /// Tokens for a node reference: its binding if it has one, else its inlined lowering.
 fn expr_tokens(
     a: &arena::Arena,
     e: Expr,
     bound: &HashMap<Expr, TokenStream>,
-    roots: &HashMap<Expr, TokenStream>,
+    shared: &Shared,
     ops: &mut usize,
     parent: u8,
 ) -> TokenStream {
     if let Some(t) = bound.get(&e) {
         return t.clone();
     }
-    let term = lower_in(a, e);
+    let term = lower_for_code(a, e, &shared.divisors);
     *ops += term.ops();
-    term_tokens(a, &term, bound, roots, ops, parent)
+    term_tokens(a, &term, bound, shared, ops, parent)
 }
 
 fn paren(t: TokenStream, prec: u8, parent: u8) -> TokenStream {
@@ -249,14 +322,17 @@ fn term_tokens(
     a: &arena::Arena,
     t: &Term,
     bound: &HashMap<Expr, TokenStream>,
-    roots: &HashMap<Expr, TokenStream>,
+    shared: &Shared,
     ops: &mut usize,
     parent: u8,
 ) -> TokenStream {
-    let sub = |x: &Term, p: u8, ops: &mut usize| term_tokens(a, x, bound, roots, ops, p);
+    let sub = |x: &Term, p: u8, ops: &mut usize| term_tokens(a, x, bound, shared, ops, p);
+    let bound_after_base = "shared roots and reciprocals are bound after their base";
     match t {
-        Term::Ref(e) => expr_tokens(a, *e, bound, roots, ops, parent),
-        Term::Root(e) => roots.get(e).cloned().expect("shared roots are bound after their base"),
+        Term::Ref(e) => expr_tokens(a, *e, bound, shared, ops, parent),
+        Term::Root(e) => shared.roots.get(e).cloned().expect(bound_after_base),
+        Term::Inv(e) => shared.inverses.get(e).cloned().expect(bound_after_base),
+        Term::InvRoot(e) => shared.inverse_roots.get(e).cloned().expect(bound_after_base),
         Term::Lit(n) => {
             let lit = float_lit(n.to_f64());
             if parent >= POSTFIX {
@@ -333,7 +409,7 @@ fn term_tokens(
     }
 }
 
-fn functions(eqs: &EquationSet, outputs: &[NamedOutput]) -> Vec<Function> {
+fn functions(eqs: &EquationSet, outputs: &[NamedOutput], elimination: Option<&Elimination>) -> Vec<Function> {
     use Arg::*;
     let (kq, ku) = eqs.kinematics_jacobian();
     let (rq, ru, rr) = eqs.dynamics_jacobian();
@@ -343,9 +419,11 @@ fn functions(eqs: &EquationSet, outputs: &[NamedOutput]) -> Vec<Function> {
         doc: doc.to_string(),
         args,
         outputs,
+        in_trait: true,
+        lets: Vec::new(),
     };
     let o = |name, values| Output { name, values };
-    vec![
+    let mut functions = vec![
         f(
             "kinematics",
             "Kinematic differential equations `q' = k(q, u)`.",
@@ -429,7 +507,21 @@ fn functions(eqs: &EquationSet, outputs: &[NamedOutput]) -> Vec<Function> {
             vec![Q, U, A, P],
             vec![o("dq", flatten(&cq)), o("du", flatten(&cu))],
         ),
-    ]
+    ];
+    if let Some(e) = elimination {
+        functions.push(Function {
+            name: "constrained_accelerations",
+            doc: "The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at \
+                  generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the \
+                  `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large."
+                .to_string(),
+            args: vec![Mass, Forcing, Constraint, Bias],
+            outputs: vec![o("acc", e.acc.clone()), o("pivots", e.pivots.clone())],
+            in_trait: false,
+            lets: e.lets.clone(),
+        });
+    }
+    functions
 }
 
 /// The size constant of an argument array.
@@ -440,6 +532,10 @@ fn arg_size(arg: Arg) -> TokenStream {
         Arg::Lam => quote!(NC),
         Arg::R => quote!(NR),
         Arg::P => quote!(NP),
+        Arg::Mass => quote!(NU * NU),
+        Arg::Forcing => quote!(NU),
+        Arg::Constraint => quote!(NC * NU),
+        Arg::Bias => quote!(NC),
     }
 }
 
@@ -500,7 +596,8 @@ pub fn emit_model(model: &ModelDescription) -> String {
     let eqs = &model.equations;
     let docs: HashMap<String, Variable> =
         model.variables.iter().map(|v| (v.name.clone(), v.clone())).collect();
-    let table = SymbolTable::new(eqs);
+    let elimination = crate::elimination::eliminate(eqs);
+    let table = SymbolTable::new(eqs, elimination.as_ref());
     let (nq, nu, nr, np, nc, nh) = (
         eqs.coordinates.len(),
         eqs.speeds.len(),
@@ -512,7 +609,7 @@ pub fn emit_model(model: &ModelDescription) -> String {
     let mut items = TokenStream::new();
     let mut counts = Vec::new();
     let mut trait_methods = TokenStream::new();
-    for f in functions(eqs, &model.outputs) {
+    for f in functions(eqs, &model.outputs, elimination.as_ref()) {
         let (body, ops) = emit_function(&f, &table);
         counts.push((f.name, ops));
         let name = format_ident!("{}", f.name);
@@ -543,10 +640,35 @@ pub fn emit_model(model: &ModelDescription) -> String {
             #[inline(never)]
             pub fn #name(#(#params),*) { #body }
         });
-        trait_methods.extend(quote! {
-            fn #name(&self, #(#trait_params),*) { #name(#(#call_args),*) }
-        });
+        if f.in_trait {
+            trait_methods.extend(quote! {
+                fn #name(&self, #(#trait_params),*) { #name(#(#call_args),*) }
+            });
+        }
     }
+    let fixed = match &elimination {
+        Some(e) => {
+            let rows = &e.pivot_rows;
+            let np = e.pivots.len();
+            quote! {
+                fn fixed_accelerations(
+                    &self,
+                    q: &[f64],
+                    u: &[f64],
+                    r: &[f64],
+                    p: &[f64],
+                    acc: &mut [f64],
+                ) -> Option<bool> {
+                    let (mut m, mut f, mut b, mut bias) = ([0.0; NU * NU], [0.0; NU], [0.0; NC * NU], [0.0; NC]);
+                    state_terms(q.try_into().ok()?, u.try_into().ok()?, r.try_into().ok()?, p.try_into().ok()?, &mut m, &mut f, &mut b, &mut bias);
+                    let mut pivots = [0.0; #np];
+                    constrained_accelerations(&m, &f, &b, &bias, acc.try_into().ok()?, &mut pivots);
+                    Some(kane_runtime::fixed::pivots_are_safe::<NU, NC>(&b, &pivots, &[#(#rows),*]))
+                }
+            }
+        }
+        None => TokenStream::new(),
+    };
     let count_items = counts.iter().map(|(n, c)| quote!((#n, #c)));
     let name = &model.name;
     let doc = &model.doc;
@@ -579,6 +701,7 @@ pub fn emit_model(model: &ModelDescription) -> String {
         pub const NP: usize = #np;
         /// Number of velocity constraints.
         pub const NC: usize = #nc;
+
         /// Number of holonomic constraints.
         pub const NH: usize = #nh;
         /// Number of named outputs.
@@ -611,6 +734,7 @@ pub fn emit_model(model: &ModelDescription) -> String {
         impl Model for #struct_name {
             fn info(&self) -> &'static ModelInfo { &INFO }
             #trait_methods
+            #fixed
         }
     };
     let parsed: syn::File = syn::parse2(file).expect("the emitter produces valid Rust");

@@ -33,6 +33,10 @@ pub enum Term {
     Sqrt(Box<Term>),
     /// Square root of a node, computed once wherever it is used (`x^(n/2)` shares one `sqrt(x)`).
     Root(Expr),
+    /// `1 / x` of a node, computed once wherever it is used (code only: see [`lower_for_code`]).
+    Inv(Expr),
+    /// `1 / sqrt(x)` of a node, computed once from its shared square root (code only).
+    InvRoot(Expr),
     /// Real power.
     Powf(Box<Term>, Box<Term>),
     /// Elementary function.
@@ -46,7 +50,10 @@ impl Term {
     pub fn ops(&self) -> usize {
         let mut n = 0;
         self.visit(&mut |t| {
-            if !matches!(t, Term::Ref(_) | Term::Lit(_) | Term::Sym(_) | Term::Root(_)) {
+            if !matches!(
+                t,
+                Term::Ref(_) | Term::Lit(_) | Term::Sym(_) | Term::Root(_) | Term::Inv(_) | Term::InvRoot(_)
+            ) {
                 n += 1;
             }
         });
@@ -57,7 +64,7 @@ impl Term {
     fn visit(&self, f: &mut impl FnMut(&Term)) {
         f(self);
         match self {
-            Term::Ref(_) | Term::Root(_) | Term::Lit(_) | Term::Sym(_) => {}
+            Term::Ref(_) | Term::Root(_) | Term::Inv(_) | Term::InvRoot(_) | Term::Lit(_) | Term::Sym(_) => {}
             Term::Neg(a) | Term::Powi(a, _) | Term::Sqrt(a) | Term::Call(_, a) => a.visit(f),
             Term::Add(a, b)
             | Term::Sub(a, b)
@@ -71,19 +78,28 @@ impl Term {
         }
     }
 
-    /// The nodes whose shared square roots this term uses.
+    /// The nodes whose shared square roots this term uses (a shared `1/sqrt(x)` uses `sqrt(x)`).
     pub fn roots(&self, out: &mut Vec<Expr>) {
         self.visit(&mut |t| {
-            if let Term::Root(e) = t {
+            if let Term::Root(e) | Term::InvRoot(e) = t {
                 out.push(*e)
             }
         });
     }
 
-    /// The nodes this term refers to (including the bases of shared roots).
+    /// The nodes whose shared reciprocals (`inverse_roots`: of their square roots) this term uses.
+    pub fn inverses(&self, inverses: &mut Vec<Expr>, inverse_roots: &mut Vec<Expr>) {
+        self.visit(&mut |t| match t {
+            Term::Inv(e) => inverses.push(*e),
+            Term::InvRoot(e) => inverse_roots.push(*e),
+            _ => {}
+        });
+    }
+
+    /// The nodes this term refers to (including the bases of shared roots and reciprocals).
     pub fn refs(&self, out: &mut Vec<Expr>) {
         self.visit(&mut |t| {
-            if let Term::Ref(e) | Term::Root(e) = t {
+            if let Term::Ref(e) | Term::Root(e) | Term::Inv(e) | Term::InvRoot(e) = t {
                 out.push(*e)
             }
         });
@@ -186,6 +202,77 @@ pub(crate) fn lower_in(a: &Arena, e: Expr) -> Term {
     }
 }
 
+/// The divisors (a node, or its square root) that more than one division among `nodes` uses: those
+/// generated code divides by through a shared reciprocal (see [`lower_for_code`]).
+pub(crate) fn shared_divisors(a: &Arena, nodes: &[Expr]) -> HashSet<Divisor> {
+    let mut count: std::collections::HashMap<Divisor, usize> = std::collections::HashMap::new();
+    for &e in nodes {
+        if let Term::Div(_, den) = strip_neg(lower_in(a, e)) {
+            let mut found = Vec::new();
+            divisors(&den, &mut found);
+            for d in found {
+                *count.entry(d).or_insert(0) += 1;
+            }
+        }
+    }
+    count.into_iter().filter(|&(_, n)| n > 1).map(|(d, _)| d).collect()
+}
+
+/// A divisor: a node (`false`) or its square root (`true`).
+pub(crate) type Divisor = (Expr, bool);
+
+fn strip_neg(t: Term) -> Term {
+    match t {
+        Term::Neg(x) => *x,
+        other => other,
+    }
+}
+
+fn divisors(d: &Term, out: &mut Vec<Divisor>) {
+    match d {
+        Term::Ref(e) => out.push((*e, false)),
+        Term::Root(e) => out.push((*e, true)),
+        Term::Powi(x, _) => divisors(x, out),
+        Term::Mul(x, y) => {
+            divisors(x, out);
+            divisors(y, out);
+        }
+        _ => {}
+    }
+}
+
+/// [`lower_in`] as generated code computes it: a division whose every divisor (a node, its square
+/// root, or their integer powers) is `shared` is a multiplication by the shared reciprocals
+/// (`1 / x`, `1 / sqrt(x)`, computed once per function), since many products divide by the same
+/// contact-geometry root.
+pub(crate) fn lower_for_code(a: &Arena, e: Expr, shared: &HashSet<Divisor>) -> Term {
+    match lower_in(a, e) {
+        Term::Neg(x) => Term::Neg(bx(invert_division(a, *x, shared))),
+        t => invert_division(a, t, shared),
+    }
+}
+
+fn invert_division(a: &Arena, t: Term, shared: &HashSet<Divisor>) -> Term {
+    let Term::Div(num, den) = t else { return t };
+    match reciprocal(a, &den, shared) {
+        Some(inv) if *num == Term::Lit(Num::ONE) => inv,
+        Some(inv) => Term::Mul(num, bx(inv)),
+        None => Term::Div(num, den),
+    }
+}
+
+/// `1 / d` as shared reciprocals, if every divisor of `d` is shared (and not a number).
+fn reciprocal(a: &Arena, d: &Term, shared: &HashSet<Divisor>) -> Option<Term> {
+    let ok = |e: &Expr, root: bool| !matches!(a.node(*e), Node::Num(_)) && shared.contains(&(*e, root));
+    Some(match d {
+        Term::Ref(e) if ok(e, false) => Term::Inv(*e),
+        Term::Root(e) if ok(e, true) => Term::InvRoot(*e),
+        Term::Powi(x, n) => Term::Powi(bx(reciprocal(a, x, shared)?), *n),
+        Term::Mul(x, y) => Term::Mul(bx(reciprocal(a, x, shared)?), bx(reciprocal(a, y, shared)?)),
+        _ => return None,
+    })
+}
+
 /// All nodes reachable from `roots`, in increasing id order (a topological order).
 pub fn reachable(roots: &[Expr]) -> Vec<Expr> {
     arena::with(|a| reachable_in(a, roots))
@@ -218,15 +305,21 @@ pub(crate) fn children(n: &Node, out: &mut Vec<Expr>) {
 /// The number of operations needed to evaluate all of `roots`, each shared node counted once.
 pub fn count_ops(roots: &[Expr]) -> usize {
     arena::with(|a| {
-        let mut shared_roots = Vec::new();
+        let (mut shared_roots, mut inverses, mut inverse_roots) = (Vec::new(), Vec::new(), Vec::new());
         let mut ops = 0;
-        for e in reachable_in(a, roots) {
-            let t = lower_in(a, e);
+        let nodes = reachable_in(a, roots);
+        let shared = shared_divisors(a, &nodes);
+        for e in nodes {
+            let t = lower_for_code(a, e, &shared);
             ops += t.ops();
             t.roots(&mut shared_roots);
+            t.inverses(&mut inverses, &mut inverse_roots);
         }
-        shared_roots.sort();
-        shared_roots.dedup();
-        ops + shared_roots.len()
+        let unique = |v: &mut Vec<Expr>| {
+            v.sort();
+            v.dedup();
+            v.len()
+        };
+        ops + unique(&mut shared_roots) + unique(&mut inverses) + unique(&mut inverse_roots)
     })
 }

@@ -1,15 +1,15 @@
 //! Dependent speeds, constrained accelerations and the state derivative of a model.
 //!
 //! Dependent speeds solve `B_d u_d = -B_i u_i` (the dependent columns of the velocity constraint
-//! matrix). Accelerations `a = u'` and multipliers `lam` solve the saddle-point system
+//! matrix). Accelerations `a = u'` and multipliers `lam` solve
 //!
 //! ```text
-//! [ M  -B^T ] [ a   ]   [  F ]
-//! [ B    0  ] [ lam ] = [ -b ]
+//! M a - B^T lam = F,   B a = -b,
 //! ```
 //!
-//! by LU with partial pivoting, so no symbolic elimination is needed and nothing divides by a pivot
-//! that may vanish. All functions work in a [`Workspace`] and do not allocate.
+//! numerically, by eliminating the dependent accelerations with an LU of `B_d` (partial pivoting) and
+//! solving the small system of the independent ones, so no symbolic elimination is needed and nothing
+//! divides by a pivot that may vanish. All functions work in a [`Workspace`] and do not allocate.
 
 use crate::configuration::solve_configuration;
 use crate::error::{check_len, first_non_finite};
@@ -84,10 +84,26 @@ pub fn accelerations<'w, M: Model + ?Sized>(
     check_len("u", u, info.nu())?;
     check_len("r", r, info.nr())?;
     check_len("p", p, info.np())?;
-    let (nu, nc) = (info.nu(), info.nc());
-    let n = nu + nc;
     // One call computes M, F, B and b, sharing their common subexpressions.
     model.state_terms(q, u, r, p, &mut ws.mass, &mut ws.forcing, &mut ws.bmat, &mut ws.bias);
+    check_terms(info, ws)?;
+    eliminate(info, ws)?;
+    multipliers(ws);
+    if let Some(i) = first_non_finite(&ws.acc) {
+        return Err(RuntimeError::NonFinite { quantity: "acceleration", name: info.speeds[i].name.into() });
+    }
+    if let Some(k) = first_non_finite(&ws.lam) {
+        return Err(RuntimeError::NonFinite {
+            quantity: "constraint multiplier",
+            name: info.speeds[info.dependent_speeds[k]].name.into(),
+        });
+    }
+    Ok((&ws.acc, &ws.lam))
+}
+
+/// Fails on the first non-finite entry of `M`, `F`, `B` or `b`, naming its speed.
+fn check_terms(info: &ModelInfo, ws: &Workspace) -> Result<(), RuntimeError> {
+    let nu = info.nu();
     for (i, row) in ws.mass.chunks(nu.max(1)).enumerate() {
         if first_non_finite(row).is_some() {
             return Err(RuntimeError::NonFinite {
@@ -106,38 +122,110 @@ pub fn accelerations<'w, M: Model + ?Sized>(
             name: info.speeds[info.dependent_speeds[i]].name.into(),
         });
     }
+    Ok(())
+}
 
-    let s = &mut ws.lu_s.a;
-    for i in 0..nu {
-        s[i * n..i * n + nu].copy_from_slice(&ws.mass[i * nu..(i + 1) * nu]);
-        for k in 0..nc {
-            s[i * n + nu + k] = -ws.bmat[k * nu + i];
+/// The constrained accelerations from `M, F, B, b` in the workspace, by eliminating the dependent
+/// speeds: with `B = [B_i B_d]`, the accelerations are `a = T a_i + t` with `T = [I; C]`,
+/// `C = -B_d^-1 B_i`, `t = [0; -B_d^-1 b]`, and the independent ones solve the reduced system
+/// `T^T M T a_i = T^T (F - M t)`. For the Whipple bicycle that is a 5 x 5 and a 3 x 3 solve where the
+/// saddle-point form `[[M, -B^T], [B, 0]]` needs a 13 x 13 one.
+#[allow(clippy::needless_range_loop)] // numeric kernels read best with indices
+fn eliminate(info: &ModelInfo, ws: &mut Workspace) -> Result<(), RuntimeError> {
+    let (nu, nc) = (info.nu(), info.nc());
+    let ni = nu - nc;
+    let (ind, dep) = (&ws.independent, info.dependent_speeds);
+    // B_d and its LU, each row judged against the whole row of B.
+    for i in 0..nc {
+        let row = &ws.bmat[i * nu..(i + 1) * nu];
+        for (k, &d) in dep.iter().enumerate() {
+            ws.lu_c.a[i * nc + k] = row[d];
         }
-        ws.rhs[i] = ws.forcing[i];
+        ws.lu_c.scale[i] = row.iter().fold(0.0, |m, v| f64::max(m, v.abs()));
     }
-    for k in 0..nc {
-        let row = nu + k;
-        s[row * n..row * n + nu].copy_from_slice(&ws.bmat[k * nu..(k + 1) * nu]);
-        s[row * n + nu..(row + 1) * n].fill(0.0);
-        ws.rhs[row] = -ws.bias[k];
+    if nc > 0 && ws.lu_c.factor().is_err() {
+        return Err(RuntimeError::SingularConstraintMatrix { speeds: names(info.speeds, dep) });
     }
-    ws.lu_s.scale_by_rows();
-    if ws.lu_s.factor().is_err() {
-        return Err(RuntimeError::SingularDynamics { speeds: names(info.speeds, info.dependent_speeds) });
+    // C (nc x ni, column by column) and c0 = -B_d^-1 b.
+    for (j, &i_col) in ind.iter().enumerate() {
+        let col = &mut ws.column[..nc];
+        for (i, c) in col.iter_mut().enumerate() {
+            *c = -ws.bmat[i * nu + i_col];
+        }
+        ws.lu_c.solve(col);
+        for i in 0..nc {
+            ws.cmat[i * ni + j] = col[i];
+        }
     }
-    ws.lu_s.solve(&mut ws.rhs);
-    if let Some(i) = first_non_finite(&ws.rhs) {
-        return Err(if i < nu {
-            RuntimeError::NonFinite { quantity: "acceleration", name: info.speeds[i].name.into() }
-        } else {
-            RuntimeError::NonFinite {
-                quantity: "constraint multiplier",
-                name: info.speeds[info.dependent_speeds[i - nu]].name.into(),
+    for i in 0..nc {
+        ws.c0[i] = -ws.bias[i];
+    }
+    if nc > 0 {
+        ws.lu_c.solve(&mut ws.c0);
+    }
+    // MT = M T (nu x ni) and M t (nu).
+    let m = &ws.mass;
+    for row in 0..nu {
+        let mrow = &m[row * nu..(row + 1) * nu];
+        for (j, &i_col) in ind.iter().enumerate() {
+            let mut sum = mrow[i_col];
+            for (k, &d) in dep.iter().enumerate() {
+                sum += mrow[d] * ws.cmat[k * ni + j];
             }
-        });
+            ws.mt[row * ni + j] = sum;
+        }
+        let mut mt0 = 0.0;
+        for (k, &d) in dep.iter().enumerate() {
+            mt0 += mrow[d] * ws.c0[k];
+        }
+        ws.column[row] = ws.forcing[row] - mt0;
     }
-    let (a, lam) = ws.rhs.split_at(nu);
-    Ok((a, lam))
+    // T^T M T and T^T (F - M t), then the independent accelerations.
+    for a in 0..ni {
+        for b in 0..ni {
+            let mut sum = ws.mt[ind[a] * ni + b];
+            for (k, &d) in dep.iter().enumerate() {
+                sum += ws.cmat[k * ni + a] * ws.mt[d * ni + b];
+            }
+            ws.lu_r.a[a * ni + b] = sum;
+        }
+        let mut f = ws.column[ind[a]];
+        for (k, &d) in dep.iter().enumerate() {
+            f += ws.cmat[k * ni + a] * ws.column[d];
+        }
+        ws.fr[a] = f;
+    }
+    ws.lu_r.scale_by_rows();
+    if ni > 0 && ws.lu_r.factor().is_err() {
+        return Err(RuntimeError::SingularDynamics { speeds: names(info.speeds, dep) });
+    }
+    ws.lu_r.solve(&mut ws.fr);
+    for (a, &i) in ind.iter().enumerate() {
+        ws.acc[i] = ws.fr[a];
+    }
+    for (k, &d) in dep.iter().enumerate() {
+        let mut sum = ws.c0[k];
+        for a in 0..ni {
+            sum += ws.cmat[k * ni + a] * ws.fr[a];
+        }
+        ws.acc[d] = sum;
+    }
+    Ok(())
+}
+
+/// The constraint multipliers from `M a - F = B^T lam`, whose dependent rows give
+/// `B_d^T lam = (M a - F)_d` (with the LU of `B_d` that [`eliminate`] left in the workspace).
+fn multipliers(ws: &mut Workspace) {
+    let info = ws.info;
+    let (nu, nc) = (info.nu(), info.nc());
+    for (k, &d) in info.dependent_speeds.iter().enumerate() {
+        let row = &ws.mass[d * nu..(d + 1) * nu];
+        let ma: f64 = row.iter().zip(&ws.acc).map(|(m, a)| m * a).sum();
+        ws.lam[k] = ma - ws.forcing[d];
+    }
+    if nc > 0 {
+        ws.lu_c.solve_transposed(&mut ws.lam);
+    }
 }
 
 /// Time derivative of the full state `x = [q..., u...]` into `dxdt`: `q' = k(q, u)`, `u' = a`.
@@ -157,8 +245,13 @@ pub fn state_derivative<M: Model + ?Sized>(
     check_len("dxdt", dxdt, nq + info.nu())?;
     let (q, u) = x.split_at(nq);
     let (qdot, udot) = dxdt.split_at_mut(nq);
-    let (a, _) = accelerations(model, q, u, r, p, ws)?;
-    udot.copy_from_slice(a);
+    // The model's own elimination when its pivots are safe; else partial pivoting, which also names
+    // the culprit of a failure.
+    let fast = model.fixed_accelerations(q, u, r, p, udot) == Some(true) && first_non_finite(udot).is_none();
+    if !fast {
+        let (a, _) = accelerations(model, q, u, r, p, ws)?;
+        udot.copy_from_slice(a);
+    }
     model.kinematics(q, u, p, qdot);
     if let Some(i) = first_non_finite(qdot) {
         return Err(RuntimeError::NonFinite {

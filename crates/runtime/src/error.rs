@@ -39,7 +39,7 @@ pub enum RuntimeError {
         /// Names of the dependent speeds.
         speeds: Vec<String>,
     },
-    /// The saddle-point matrix `[[M, -B^T], [B, 0]]` of the constrained dynamics is singular.
+    /// The mass matrix reduced to the independent speeds (`T^T M T`) is singular.
     #[error(
         "constrained dynamics are singular at this state: the mass matrix is degenerate on the allowed \
          motions or the constraints on the dependent speeds {} are not independent",

@@ -4,7 +4,8 @@
 //! derivatives, linearises them exactly and analyses the result. It knows nothing of symbolic algebra.
 //!
 //! The pipeline for one model: [`solve_configuration`] (dependent coordinates), [`dependent_speeds`],
-//! [`accelerations`] / [`state_derivative`] (constrained dynamics through a saddle-point solve),
+//! [`accelerations`] / [`state_derivative`] (constrained dynamics: the dependent accelerations
+//! eliminated numerically through the LU of the dependent constraint block),
 //! [`linearize`] (exact `A`, `B` over the independent states), [`eigensystem`] and [`track_modes`]
 //! (modes across a sweep), and [`integrate`] (adaptive Dormand-Prince with a stop event). Hot-path
 //! functions take a [`Workspace`] so they never allocate.
@@ -38,6 +39,7 @@ mod configuration;
 mod dynamics;
 mod eigen;
 mod error;
+pub mod fixed;
 mod linearize;
 mod lu;
 mod model;

@@ -9,7 +9,7 @@
 use nalgebra::DMatrix;
 
 /// Pivots below this many `n * epsilon` (after row scaling) count as zero.
-const PIVOT_TOLERANCE: f64 = 100.0 * f64::EPSILON;
+pub(crate) const PIVOT_TOLERANCE: f64 = 100.0 * f64::EPSILON;
 
 /// A reusable `n x n` LU factorisation, row-major.
 #[derive(Clone, Debug)]
@@ -109,6 +109,33 @@ impl Lu {
         }
     }
 
+    /// Solves `A^T x = b` in place with the factors from [`Lu::factor`]: with the rows scaled by `S`,
+    /// `P S^-1 A = L U`, so `A^T = U^T L^T P S` and `x = S^-1 P^T (L^T)^-1 (U^T)^-1 b`.
+    pub(crate) fn solve_transposed(&self, b: &mut [f64]) {
+        let n = self.n;
+        let a = &self.a;
+        for i in 0..n {
+            let mut s = b[i];
+            for j in 0..i {
+                s -= a[j * n + i] * b[j];
+            }
+            b[i] = s / a[i * n + i];
+        }
+        for i in (0..n).rev() {
+            let mut s = b[i];
+            for j in i + 1..n {
+                s -= a[j * n + i] * b[j];
+            }
+            b[i] = s;
+        }
+        for k in (0..n).rev() {
+            b.swap(k, self.perm[k]);
+        }
+        for (bi, s) in b.iter_mut().zip(&self.scale) {
+            *bi /= s;
+        }
+    }
+
     /// Solves `A X = B` in place, column by column.
     pub(crate) fn solve_columns(&self, rhs: &mut DMatrix<f64>) {
         for mut col in rhs.column_iter_mut() {
@@ -148,6 +175,21 @@ mod tests {
             Ok(&[1.0, -2.0, 3.0]),
         );
         check(&[1e-20, 1.0, 1.0, 1.0], &[1.0, 2.0], Ok(&[1.0 / (1.0 - 1e-20), 1.0 - 1e-20 / (1.0 - 1e-20)]));
+    }
+
+    #[test]
+    fn solves_the_transposed_system_with_the_same_factors() {
+        let a = [0.0, 2.0, 1.0, 3.0, -1.0, 4.0, 1.0, 5.0, -2.0];
+        let mut lu = Lu::new(3);
+        lu.a.copy_from_slice(&a);
+        lu.scale.copy_from_slice(&[2.0, 4.0, 5.0]);
+        lu.factor().unwrap();
+        let x = [1.0, -2.0, 0.5];
+        let mut b: Vec<f64> = (0..3).map(|i| (0..3).map(|j| a[j * 3 + i] * x[j]).sum()).collect();
+        lu.solve_transposed(&mut b);
+        for (bi, xi) in b.iter().zip(x) {
+            assert!((bi - xi).abs() < 1e-14, "{b:?} != {x:?}");
+        }
     }
 
     #[test]

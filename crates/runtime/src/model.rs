@@ -210,6 +210,22 @@ pub trait Model {
         self.constraint_bias(q, u, p, bias);
     }
 
+    /// The constrained accelerations (length `nu`) by the model's own elimination with pivots fixed at
+    /// generation (see [`crate::fixed`]): `Some(true)` when every pivot was safe, `Some(false)` when
+    /// the result must not be used, `None` for a model without one (then the runtime's general path
+    /// solves, as it does after `Some(false)`).
+    fn fixed_accelerations(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        r: &[f64],
+        p: &[f64],
+        acc: &mut [f64],
+    ) -> Option<bool> {
+        let _ = (q, u, r, p, acc);
+        None
+    }
+
     /// The named outputs of `ModelInfo::outputs` at a state (nothing for a model without outputs).
     fn outputs(&self, q: &[f64], u: &[f64], p: &[f64], out: &mut [f64]) {
         let _ = (q, u, p, out);

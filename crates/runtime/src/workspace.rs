@@ -9,7 +9,7 @@ use crate::RuntimeError;
 /// Scratch space sized for one model: create it once with [`Workspace::new`] and pass it to every call.
 ///
 /// It holds the model's matrices (row-major, as the model writes them), the LU factorisations of the
-/// holonomic Jacobian block, the dependent-speed block and the saddle-point matrix, and the latest
+/// holonomic Jacobian block, the dependent-speed block and the reduced mass matrix, and the latest
 /// accelerations and multipliers. Nothing in it carries meaning between calls except as a buffer.
 #[derive(Clone, Debug)]
 pub struct Workspace {
@@ -26,9 +26,21 @@ pub struct Workspace {
     pub(crate) mass: Vec<f64>,
     pub(crate) forcing: Vec<f64>,
     pub(crate) bias: Vec<f64>,
-    pub(crate) lu_s: Lu,
     pub(crate) rhs: Vec<f64>,
     pub(crate) x: Vec<f64>,
+    /// Indices of the independent speeds.
+    pub(crate) independent: Vec<usize>,
+    /// `C = -B_d^-1 B_i` (nc x ni) and `c0 = -B_d^-1 b`.
+    pub(crate) cmat: Vec<f64>,
+    pub(crate) c0: Vec<f64>,
+    /// `M T` (nu x ni), a column buffer (nu), the reduced system's LU and right-hand side (ni).
+    pub(crate) mt: Vec<f64>,
+    pub(crate) column: Vec<f64>,
+    pub(crate) lu_r: Lu,
+    pub(crate) fr: Vec<f64>,
+    /// The latest accelerations (nu) and multipliers (nc).
+    pub(crate) acc: Vec<f64>,
+    pub(crate) lam: Vec<f64>,
 }
 
 impl Workspace {
@@ -49,9 +61,17 @@ impl Workspace {
             mass: vec![0.0; nu * nu],
             forcing: vec![0.0; nu],
             bias: vec![0.0; nc],
-            lu_s: Lu::new(nu + nc),
             rhs: vec![0.0; nu + nc],
             x: vec![0.0; nq + nu],
+            independent: info.independent_speeds(),
+            cmat: vec![0.0; nc * (nu - nc)],
+            c0: vec![0.0; nc],
+            mt: vec![0.0; nu * (nu - nc)],
+            column: vec![0.0; nu],
+            lu_r: Lu::new(nu - nc),
+            fr: vec![0.0; nu - nc],
+            acc: vec![0.0; nu],
+            lam: vec![0.0; nc],
         }
     }
 
