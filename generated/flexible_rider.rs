@@ -603,18 +603,18 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 1238usize),
-        ("forcing", 2327usize),
-        ("constraint_matrix", 154usize),
-        ("constraint_bias", 439usize),
-        ("state_terms", 3708usize),
-        ("outputs", 1412usize),
-        ("holonomic", 32usize),
-        ("holonomic_jacobian", 92usize),
-        ("dynamics_jacobian", 17086usize),
-        ("velocity_constraint_jacobian", 727usize),
-        ("acceleration_constraint_jacobian", 3194usize),
-        ("constrained_accelerations", 724usize),
+        ("mass_matrix", 1198usize),
+        ("forcing", 2156usize),
+        ("constraint_matrix", 137usize),
+        ("constraint_bias", 382usize),
+        ("state_terms", 3459usize),
+        ("outputs", 1365usize),
+        ("holonomic", 31usize),
+        ("holonomic_jacobian", 82usize),
+        ("dynamics_jacobian", 15007usize),
+        ("velocity_constraint_jacobian", 623usize),
+        ("acceleration_constraint_jacobian", 2478usize),
+        ("constrained_accelerations", 730usize),
     ],
     components: &["whipple", "flexible_rider"],
     roles: Roles {
@@ -1248,7 +1248,7 @@ pub fn kinematics_jacobian(
     du[119usize] = 0.0;
     du[120usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 1238 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 1198 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let q3 = q[2usize];
@@ -1309,328 +1309,300 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6;
-    let x11 = x3 * x5 * x7;
-    let x12 = x3 * x6 + x2 * x5 * x7;
-    let x13 = d2 * x5;
-    let x14 = d3 * x8;
-    let x15 = d1 * x5;
-    let x16 = d2 * x4;
-    let x17 = d3 * x6;
-    let x18 = lam_.cos();
-    let x19 = lam_.sin();
-    let x20 = q9.cos();
-    let x21 = q9.sin();
-    let x22 = q10.cos();
-    let x23 = q10.sin();
-    let x24 = q11.cos();
-    let x25 = q11.sin();
-    let x26 = l1 * x4;
-    let x27 = l2 * x5;
-    let x28 = x26 + x27;
-    let x29 = l2 * x4;
-    let x30 = l1 * x5;
-    let x31 = x29 - x30;
-    let x32 = rr - x29 + x30;
-    let x33 = -x26 - x27;
-    let x34 = x4 * x18 + x5 * x19;
-    let x35 = x4 * x19;
-    let x36 = x5 * x18;
-    let x37 = x35 - x36;
-    let x38 = x36 - x35;
-    let x39 = x2 * x20;
-    let x40 = x20 * x22 - x21 * x23;
-    let x41 = x21 * x22;
-    let x42 = x20 * x23;
-    let x43 = x41 + x42;
-    let x44 = -x41 - x42;
-    let x45 = x5 * x18 * x40 - x4 * x19 * x40;
-    let x46 = x5 * x19 * x40 + x4 * x18 * x40;
-    let x47 = x3 * x44 + x2 * x46;
-    let x48 = rr.powi(2i32) * md;
-    let x49 = d2 + l4;
-    let x50 = d3 + l3;
-    let x51 = x4 * x49;
-    let x52 = x5 * x49;
-    let x53 = -d1 - x17;
-    let x54 = d3 * x3 * x7;
-    let x55 = x16 + x5 * x53;
-    let x56 = x4 * x53 - x13;
-    let x57 = d4 * x38;
-    let x58 = d4 * x34;
-    let x59 = l5 * x37;
-    let x60 = x3 * l6 * x21;
-    let x61 = l7 * x22 * x25 - l8 * x23;
-    let x62 = -d5 - l7 * x23 * x25 - l8 * x22;
-    let x63 = l7 * x25 * x45 - l8 * (x5 * x18 * x43 - x4 * x19 * x43);
-    let x64 = x20 * x62 - x21 * x61;
-    let x65 = l8 * x40;
-    let x66 = l7 * x25 * x44 - x65;
-    let x67 = l7 * x25 * x46 - l8 * (x5 * x19 * x43 + x4 * x18 * x43);
-    let x68 = ic31 * x5;
-    let x69 = ic31 * x4;
-    let x70 = id22 * x3;
-    let x71 = ie11 * x9;
-    let x72 = ie31 * x2 * x4;
-    let x73 = x71 + x72;
-    let x74 = ie22 * x12;
-    let x75 = ie31 * x9;
-    let x76 = ie33 * x2 * x4;
-    let x77 = ie11 * x4 * x6;
-    let x78 = ie31 * x5;
-    let x79 = ie31 * x4 * x6;
-    let x80 = if22 * x12;
-    let x81 = -(if22 * x4 * x7);
-    let x82 = if22 * x6;
-    let x83 = x2 * ih11 * x37;
-    let x84 = ih11 * x34;
-    let x85 = ih31 * x34;
-    let x86 = ij33 * x47;
-    let x87 = ij33 * x45;
-    let x88 = ij33 * x44;
-    let x89 = ij31 * x24;
-    let x90 = ij11 * x24.powi(2i32);
-    let x91 = ij22 * x25.powi(2i32);
-    let x92 = mc + md + me + mf + mh + mj;
-    let x93 = x69 - ic11 * x5;
-    let x94 = x29 - rr - x30;
-    let x95 = x3 * (x51 - rr - x15) - x14 - l3 * x8;
-    let x96 = d1 + x6 * x50;
-    let x97 = x52 + x4 * x96;
-    let x98 = x3 * (x16 - rr - x15) - x14;
-    let x99 = d1 + x17;
-    let x100 = x13 + x4 * x99;
-    let x101 = -(x2 * x21) - x3 * x20 * x34;
-    let x102 = x3 * (x58 - rr + x59) - l6 * x101;
-    let x103 = x57 + l5 * x34 + l6 * x20 * x38;
-    let x104 = x19 * x24 + x18 * x25 * x43;
-    let x105 = x18 * x24 - x19 * x25 * x43;
-    let x106 = x4 * x104 - x5 * x105;
-    let x107 = x3 * (x58 - rr) - l8 * (x2 * x44 - x3 * x46) - d5 * x101
-        - l7 * (x2 * x25 * x40 - x3 * x106);
-    let x108 = x4 * x105 + x5 * x104;
-    let x109 = x57 + l8 * x45 + d5 * x20 * x38 + l7 * x108;
-    let x110 = mc * (x0 * x3 * x94 - x1 * x28) - rr * md * x0 * x3
-        + me * (x0 * x95 - x1 * x97) + mf * (x0 * x98 - x1 * x100)
-        + mh * (x0 * x102 - x1 * x103) + mj * (x0 * x107 - x1 * x109);
-    let x111 = rr + x5 * x96 + x4 * (-d2 - l4);
-    let x112 = x3 * x7 * x50;
-    let x113 = x2 * x111;
-    let x114 = rr - x16 + x5 * x99;
-    let x115 = x2 * x114;
-    let x116 = rr - x58 - x59 - l6 * x20 * x34;
-    let x117 = x2 * x116;
-    let x118 = l8 * x44 - d5 * x21 + l7 * x25 * x40;
-    let x119 = rr - x58 - l8 * x46 - d5 * x20 * x34 - l7 * x106;
-    let x120 = x3 * x118;
-    let x121 = x2 * x119;
-    let x122 = mc * x32;
-    let x123 = rr * md;
-    let x124 = x1 * x2 * (-x122 - x123) + me * x1 * (x112 - x113)
-        + mf * x1 * (x54 - x115) + x1 * mh * (-x60 - x117) + x1 * mj * (x120 - x121);
-    let x125 = x6 * (-d3 - l3) - d1;
-    let x126 = x51 + x5 * x125;
-    let x127 = x4 * x125 - x52;
-    let x128 = d4 + l6 * x20;
-    let x129 = l5 * x19 + x18 * x128;
-    let x130 = x19 * x128 - l5 * x18;
-    let x131 = x4 * x129 + x5 * x130;
-    let x132 = x4 * x130 - x5 * x129;
-    let x133 = d4 + d5 * x20 + x65;
-    let x134 = x18 * x133 + l7 * x104;
-    let x135 = x19 * x133 - l7 * x105;
-    let x136 = x4 * x134 + x5 * x135;
-    let x137 = x4 * x135 - x5 * x134;
-    let x138 = mc * (x0 * x31 + x1 * x3 * x33) + mf * (x0 * x55 + x1 * x3 * x56)
-        + me * (x0 * x126 + x1 * x3 * x127) + mh * (x0 * x131 + x1 * x3 * x132)
-        + mj * (x0 * x136 + x1 * x3 * x137);
-    let x139 = x3 * x5 * x7 * x50;
-    let x140 = x2 * x6 * x50;
-    let x141 = me * (x1 * (x139 - x140) - x0 * x4 * x7 * x50)
-        + d3 * mf * (x1 * (x11 - x10) - x0 * x4 * x7);
-    let x142 = x3 * x21 * x34;
-    let x143 = x21 * x38 * x62 + x20 * x38 * x61;
-    let x144 = x21 * x34 * x62 + x20 * x34 * x61;
-    let x145 = x3 * x144;
-    let x146 = x2 * x64;
-    let x147 = l6 * mh * (x1 * (x39 - x142) - x0 * x21 * x38)
-        + mj * (x1 * (x145 - x146) + x0 * x143);
-    let x148 = x3 * x67;
-    let x149 = x2 * x66;
-    let x150 = mj * (x0 * x63 + x1 * (x148 - x149));
-    let x151 = -(x18 * x25) - x19 * x24 * x43;
-    let x152 = x18 * x24 * x43 - x19 * x25;
-    let x153 = x4 * x151 + x5 * x152;
-    let x154 = x4 * x152 - x5 * x151;
-    let x155 = x3 * x154;
-    let x156 = x2 * x24 * x40;
-    let x157 = l7 * mj * (x1 * (x155 - x156) + x0 * x153);
-    let x158 = mc * (x0 * x28 + x1 * x3 * x94) - rr * md * x1 * x3
-        + me * (x1 * x95 + x0 * x97) + mf * (x1 * x98 + x0 * x100)
-        + mh * (x1 * x102 + x0 * x103) + mj * (x1 * x107 + x0 * x109);
-    let x159 = x0 * x2 * (x122 + x123) + me * x0 * (x113 - x112) + mf * x0 * (x115 - x54)
-        + x0 * mh * (x60 + x117) + x0 * mj * (x121 - x120);
-    let x160 = mc * (x1 * x31 - x0 * x3 * x33) + mf * (x1 * x55 - x0 * x3 * x56)
-        + me * (x1 * x126 - x0 * x3 * x127) + mh * (x1 * x131 - x0 * x3 * x132)
-        + mj * (x1 * x136 - x0 * x3 * x137);
-    let x161 = me * (x0 * (x140 - x139) - x1 * x4 * x7 * x50)
-        + d3 * mf * (x0 * (x10 - x11) - x1 * x4 * x7);
-    let x162 = l6 * mh * (x0 * (x142 - x39) - x1 * x21 * x38)
-        + mj * (x0 * (x146 - x145) + x1 * x143);
-    let x163 = mj * (x1 * x63 + x0 * (x149 - x148));
-    let x164 = l7 * mj * (x0 * (x156 - x155) + x1 * x153);
-    let x165 = x2 * (ic33 * x4 - x68);
-    let x166 = x2 * x20 * x34 - x3 * x21;
-    let x167 = ih31 * x166;
-    let x168 = x83 + x167;
-    let x169 = x3 * x20 + x2 * x21 * x34;
-    let x170 = x2 * ih31 * x37 + ih33 * x166;
-    let x171 = x3 * x25 * x40 + x2 * x106;
-    let x172 = ij31 * x47 + ij11 * x171;
-    let x173 = x3 * x24 * x40 + x2 * x154;
-    let x174 = ij31 * x171;
-    let x175 = x86 + x174;
-    let x176 = mc * x2 * x28 * x32
-        + x4 * (x6 * x73 + x2 * x93 + if11 * (x2 * x5 + x6 * x9) + x7 * (-x74 - x80))
-        + x5 * (x75 + x76 + x165) + me * (x2 * x97 * x111 - x3 * x7 * x50 * x97)
-        + mf * (x2 * x100 * x114 - d3 * x3 * x7 * x100)
-        + mh * (x2 * x103 * x116 + x3 * l6 * x21 * x103)
-        + mj * (x2 * x109 * x119 - x3 * x109 * x118) + x34 * x168
-        + ih22 * x21 * x38 * x169 + x20 * x38 * x170 + x108 * x172 + ij22 * x153 * x173
-        + x45 * x175;
-    let x177 = x3 * (ic22 + id22) + x6 * (x74 + x80) + x7 * (x71 + x72 + if11 * x9)
-        + mc * (x3 * x31 * x94 - x3 * x28 * x33) + me * (x95 * x126 - x3 * x97 * x127)
-        + mf * (x55 * x98 - x3 * x56 * x100) + mh * (x102 * x131 - x3 * x103 * x132)
-        + mj * (x107 * x136 - x3 * x109 * x137) + ih22 * x20 * x169 - x21 * x170
-        + x25 * x40 * x172 + ij22 * x24 * x40 * x173 + x44 * x175;
-    let x178 = ie33 + if11;
-    let x179 = x75 + x2 * x4 * x178
-        + me * (x7 * (-(x4 * x50 * x95) - x3 * x5 * x50 * x97) + x2 * x6 * x50 * x97)
-        + d3 * mf * (x7 * (-(x4 * x98) - x3 * x5 * x100) + x2 * x6 * x100);
-    let x180 = x24 * x172;
-    let x181 = ij22 * x25 * x173;
-    let x182 = x83 + x167
-        + l6 * mh * (x3 * x21 * x34 * x103 - x21 * x38 * x102 - x2 * x20 * x103)
-        + mj * (x107 * x143 + x2 * x64 * x109 - x3 * x109 * x144) + x180 - x181;
-    let x183 = x180 - x181 + mj * (x63 * x107 + x2 * x66 * x109 - x3 * x67 * x109);
-    let x184 = x86 + x174
-        + l7 * mj * (x107 * x153 + x2 * x24 * x40 * x109 - x3 * x109 * x154);
-    let x185 = ih31 * x20 * x38;
-    let x186 = ih33 * x20 * x38;
-    let x187 = ij31 * x45 + ij11 * x108;
-    let x188 = ij31 * x108;
-    let x189 = x87 + x188;
-    let x190 = ie22 + if22;
-    let x191 = x7 * (x77 + x78 + x4 * x6 * (if11 - ie22 - if22) + d3 * mf * x56)
-        + x21 * (-x85 - x186 - l6 * mh * x132) + me * x7 * x50 * x127 + mj * x118 * x137
-        + ih22 * x20 * x21 * x38 + x25 * x40 * x187 + ij22 * x24 * x40 * x153
-        + x44 * x189;
-    let x192 = x79 + x5 * x178
-        + me * (x6 * x50 * x111 + x5 * x7.powi(2i32) * x50.powi(2i32))
-        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x114);
-    let x193 = x24 * x187;
-    let x194 = ij22 * x25 * x153;
-    let x195 = x84 + x185 + l6 * mh * (l6 * x21.powi(2i32) * x34 - x20 * x116)
-        + mj * (x64 * x119 + x118 * x144) + x193 - x194;
-    let x196 = x193 - x194 + mj * (x66 * x119 + x67 * x118);
-    let x197 = x87 + x188 + l7 * mj * (x24 * x40 * x119 + x118 * x154);
-    let x198 = ij31 * x44 + ij11 * x25 * x40;
-    let x199 = ij31 * x25 * x40;
-    let x200 = ie31 * x7 + me * x7 * (x5 * x50 * x127 - x4 * x50 * x126)
-        + d3 * mf * x7 * (x5 * x56 - x4 * x55);
-    let x201 = x24 * x198;
-    let x202 = ij22 * x24 * x25 * x40;
-    let x203 = l6 * mh * (-(x21 * x38 * x131) - x21 * x34 * x132) - ih31 * x21
-        + mj * (x136 * x143 + x137 * x144) + x201 - x202;
-    let x204 = x201 - x202 + mj * (x63 * x136 + x67 * x137);
-    let x205 = x88 + x199 + l7 * mj * (x136 * x153 + x137 * x154);
-    let x206 = x90 + x91 + mj * (x64 * x66 + x63 * x143 + x67 * x144);
-    let x207 = x89 + l7 * mj * (x143 * x153 + x24 * x40 * x64 + x144 * x154);
-    let x208 = x89 + l7 * mj * (x63 * x153 + x24 * x40 * x66 + x67 * x154);
-    m[0usize] = x92;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = d3 * x8;
+    let x13 = d1 * x5;
+    let x14 = d2 * x4;
+    let x15 = lam_.cos();
+    let x16 = lam_.sin();
+    let x17 = q9.cos();
+    let x18 = q9.sin();
+    let x19 = q10.cos();
+    let x20 = q10.sin();
+    let x21 = q11.cos();
+    let x22 = q11.sin();
+    let x23 = l1 * x4 + l2 * x5;
+    let x24 = l2 * x4;
+    let x25 = l1 * x5;
+    let x26 = x24 - x25;
+    let x27 = rr - x24 + x25;
+    let x28 = x4 * x15 + x5 * x16;
+    let x29 = x4 * x16 - x5 * x15;
+    let x30 = x17 * x19 - x18 * x20;
+    let x31 = x18 * x19 + x17 * x20;
+    let x32 = x5 * x15 * x30 - x4 * x16 * x30;
+    let x33 = x5 * x16 * x30 + x4 * x15 * x30;
+    let x34 = x2 * x33 - x3 * x31;
+    let x35 = x23.powi(2i32);
+    let x36 = rr.powi(2i32) * md;
+    let x37 = d2 + l4;
+    let x38 = d3 + l3;
+    let x39 = x4 * x37;
+    let x40 = d1 + d3 * x6;
+    let x41 = x5 * x40;
+    let x42 = x14 - x41;
+    let x43 = d2 * x5 + x4 * x40;
+    let x44 = x43.powi(2i32);
+    let x45 = d4 * x29;
+    let x46 = d4 * x28;
+    let x47 = l5 * x29;
+    let x48 = l7 * x19 * x22 - l8 * x20;
+    let x49 = d5 + l7 * x20 * x22 + l8 * x19;
+    let x50 = l7 * x22 * x32 - l8 * (x5 * x15 * x31 - x4 * x16 * x31);
+    let x51 = x17 * x49 + x18 * x48;
+    let x52 = l8 * x30;
+    let x53 = x52 + l7 * x22 * x31;
+    let x54 = l7 * x22 * x33 - l8 * (x5 * x16 * x31 + x4 * x15 * x31);
+    let x55 = ic31 * x5;
+    let x56 = ic31 * x4;
+    let x57 = id22 * x3;
+    let x58 = ie11 * x9;
+    let x59 = ie31 * x2 * x4;
+    let x60 = x58 + x59;
+    let x61 = ie31 * x9;
+    let x62 = ie33 * x2 * x4;
+    let x63 = ie11 * x4 * x6;
+    let x64 = ie31 * x5;
+    let x65 = ie31 * x4 * x6;
+    let x66 = if22 * x11;
+    let x67 = -(if22 * x4 * x7);
+    let x68 = if22 * x6;
+    let x69 = x2 * ih11 * x29;
+    let x70 = ih11 * x28;
+    let x71 = ih31 * x28;
+    let x72 = ij33 * x34;
+    let x73 = ij33 * x32;
+    let x74 = ij33 * x31;
+    let x75 = ij31 * x21;
+    let x76 = ij11 * x21.powi(2i32);
+    let x77 = ij22 * x22.powi(2i32);
+    let x78 = mc + md + me + mf + mh + mj;
+    let x79 = x56 - ic11 * x5;
+    let x80 = x45 - l5 * x28 + l6 * x17 * x29;
+    let x81 = x2 * x18 + x3 * x17 * x28;
+    let x82 = x3 * (rr - x46 - x47) - l6 * x81;
+    let x83 = x15 * x21 - x16 * x22 * x31;
+    let x84 = x16 * x21 + x15 * x22 * x31;
+    let x85 = x4 * x83 + x5 * x84;
+    let x86 = x45 - l8 * x32 + d5 * x17 * x29 - l7 * x85;
+    let x87 = x4 * x84 - x5 * x83;
+    let x88 = l8 * (x2 * x31 + x3 * x33) - x3 * (rr - x46) + d5 * x81
+        - l7 * (x2 * x22 * x30 - x3 * x87);
+    let x89 = x12 + l3 * x8 + x3 * (rr + x13 - x39);
+    let x90 = d1 + x6 * x38;
+    let x91 = x5 * x37 + x4 * x90;
+    let x92 = x12 + x3 * (rr + x13 - x14);
+    let x93 = -(rr * md * x0 * x3 - mh * (x1 * x80 - x0 * x82)
+        - mj * (x1 * x86 + x0 * x88) + mc * (x1 * x23 + x0 * x3 * x27)
+        + me * (x0 * x89 + x1 * x91) + mf * (x1 * x43 + x0 * x92));
+    let x94 = x5 * x90;
+    let x95 = rr - x39 + x94;
+    let x96 = x3 * x7 * x38 - x2 * x95;
+    let x97 = rr - x14 + x41;
+    let x98 = d3 * x3 * x7 - x2 * x97;
+    let x99 = rr - x46 - x47 - l6 * x17 * x28;
+    let x100 = x3 * l6 * x18 + x2 * x99;
+    let x101 = rr - x46 - l8 * x33 - d5 * x17 * x28 - l7 * x87;
+    let x102 = d5 * x18 + l8 * x31 - l7 * x22 * x30;
+    let x103 = x2 * x101 + x3 * x102;
+    let x104 = mc * x27 + rr * md;
+    let x105 = me * x1 * x96 + mf * x1 * x98 - x1 * mh * x100 - x1 * mj * x103
+        - x1 * x2 * x104;
+    let x106 = x39 - x94;
+    let x107 = d4 + l6 * x17;
+    let x108 = l5 * x16 + x15 * x107;
+    let x109 = l5 * x15 - x16 * x107;
+    let x110 = x4 * x108 - x5 * x109;
+    let x111 = x5 * x108 + x4 * x109;
+    let x112 = d4 + d5 * x17 + x52;
+    let x113 = x15 * x112 + l7 * x84;
+    let x114 = x16 * x112 - l7 * x83;
+    let x115 = x4 * x113 + x5 * x114;
+    let x116 = x4 * x114 - x5 * x113;
+    let x117 = mc * (x0 * x26 - x1 * x3 * x23) + mf * (x0 * x42 - x1 * x3 * x43)
+        + me * (x0 * x106 - x1 * x3 * x91) + mh * (x0 * x110 - x1 * x3 * x111)
+        + mj * (x0 * x115 + x1 * x3 * x116);
+    let x118 = x3 * x5 * x7 * x38 - x2 * x6 * x38;
+    let x119 = -(me * (x0 * x4 * x7 * x38 - x1 * x118)
+        + d3 * mf * (x0 * x4 * x7 + x1 * x10));
+    let x120 = x2 * x17 - x3 * x18 * x28;
+    let x121 = x17 * x29 * x48 - x18 * x29 * x49;
+    let x122 = x17 * x28 * x48 - x18 * x28 * x49;
+    let x123 = x2 * x51 + x3 * x122;
+    let x124 = l6 * mh * (x1 * x120 + x0 * x18 * x29) + mj * (x1 * x123 - x0 * x121);
+    let x125 = x2 * x53 + x3 * x54;
+    let x126 = mj * (x0 * x50 + x1 * x125);
+    let x127 = x16 * x22 - x15 * x21 * x31;
+    let x128 = x15 * x22 + x16 * x21 * x31;
+    let x129 = x4 * x128 + x5 * x127;
+    let x130 = x5 * x128 - x4 * x127;
+    let x131 = x3 * x130 - x2 * x21 * x30;
+    let x132 = l7 * mj * (x1 * x131 - x0 * x129);
+    let x133 = -(rr * md * x1 * x3 - mc * (x0 * x23 - x1 * x3 * x27)
+        - me * (x0 * x91 - x1 * x89) - mf * (x0 * x43 - x1 * x92)
+        + mh * (x1 * x82 + x0 * x80) + mj * (x0 * x86 - x1 * x88));
+    let x134 = x0 * x2 * x104 + x0 * mh * x100 + x0 * mj * x103 - me * x0 * x96
+        - mf * x0 * x98;
+    let x135 = mc * (x1 * x26 + x0 * x3 * x23) + mf * (x1 * x42 + x0 * x3 * x43)
+        + me * (x1 * x106 + x0 * x3 * x91) + mh * (x1 * x110 + x0 * x3 * x111)
+        + mj * (x1 * x115 - x0 * x3 * x116);
+    let x136 = d3 * mf * (x0 * x10 - x1 * x4 * x7)
+        - me * (x1 * x4 * x7 * x38 + x0 * x118);
+    let x137 = l6 * mh * (x1 * x18 * x29 - x0 * x120) - mj * (x1 * x121 + x0 * x123);
+    let x138 = mj * (x1 * x50 - x0 * x125);
+    let x139 = -(l7 * mj * (x1 * x129 + x0 * x131));
+    let x140 = x91.powi(2i32);
+    let x141 = x2 * (x55 - ic33 * x4);
+    let x142 = x3 * x18 - x2 * x17 * x28;
+    let x143 = ih31 * x142;
+    let x144 = x69 - x143;
+    let x145 = x3 * x17 + x2 * x18 * x28;
+    let x146 = x2 * ih31 * x29 - ih33 * x142;
+    let x147 = x3 * x22 * x30 + x2 * x87;
+    let x148 = ij31 * x34 + ij11 * x147;
+    let x149 = x3 * x21 * x30 + x2 * x130;
+    let x150 = ij31 * x147;
+    let x151 = x72 + x150;
+    let x152 = ie22 * x11 + x66;
+    let x153 = mc * x2 * x23 * x27
+        + x4 * (x6 * x60 + x2 * x79 + if11 * (x2 * x5 + x6 * x9) - x7 * x152)
+        + x5 * (x61 + x62 - x141) + me * (x2 * x91 * x95 - x3 * x7 * x38 * x91)
+        + mf * (x2 * x43 * x97 - d3 * x3 * x7 * x43) + x28 * x144 + x85 * x148
+        + x32 * x151 - mh * (x2 * x80 * x99 + x3 * l6 * x18 * x80)
+        - mj * (x2 * x86 * x101 + x3 * x86 * x102) - ih22 * x18 * x29 * x145
+        - x17 * x29 * x146 - ij22 * x129 * x149;
+    let x154 = x3 * (ic22 + id22) + x6 * x152 + x7 * (x58 + x59 + if11 * x9)
+        + mc * (x3 * x23.powi(2i32) - x3 * x26 * x27)
+        + me * (x3 * x91.powi(2i32) - x89 * x106)
+        + mf * (x3 * x43.powi(2i32) - x42 * x92) + mj * (x3 * x86 * x116 + x88 * x115)
+        + ih22 * x17 * x145 - x18 * x146 + x22 * x30 * x148 + ij22 * x21 * x30 * x149
+        - x31 * x151 - mh * (x82 * x110 + x3 * x80 * x111);
+    let x155 = ie33 + if11;
+    let x156 = x61 + x2 * x4 * x155
+        + me * (x7 * (x4 * x38 * x89 - x3 * x5 * x38 * x91) + x2 * x6 * x38 * x91)
+        + d3 * mf * (x7 * (x4 * x92 - x3 * x5 * x43) + x2 * x6 * x43);
+    let x157 = x21 * x148;
+    let x158 = ij22 * x22 * x149;
+    let x159 = x69 - x143
+        + l6 * mh * (x2 * x17 * x80 - x3 * x18 * x28 * x80 - x18 * x29 * x82)
+        + mj * (x2 * x51 * x86 + x3 * x86 * x122 - x88 * x121) + x157 - x158;
+    let x160 = x157 - x158 + mj * (x2 * x53 * x86 + x3 * x54 * x86 + x50 * x88);
+    let x161 = x72 + x150
+        + l7 * mj * (x3 * x86 * x130 - x88 * x129 - x2 * x21 * x30 * x86);
+    let x162 = ih31 * x17 * x29;
+    let x163 = ih33 * x17 * x29;
+    let x164 = ij31 * x32 + ij11 * x85;
+    let x165 = ij31 * x85;
+    let x166 = x73 + x165;
+    let x167 = ie22 + if22;
+    let x168 = x7 * (x63 + x64 - d3 * mf * x43 - x4 * x6 * (ie22 - if11 + if22))
+        + x22 * x30 * x164 - x31 * x166 - me * x7 * x38 * x91 - mj * x102 * x116
+        - ih22 * x17 * x18 * x29 - ij22 * x21 * x30 * x129
+        - x18 * (x71 - x163 - l6 * mh * x111);
+    let x169 = x65 + x5 * x155
+        + me * (x6 * x38 * x95 + x5 * x7.powi(2i32) * x38.powi(2i32))
+        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x97);
+    let x170 = x21 * x164;
+    let x171 = ij22 * x22 * x129;
+    let x172 = x70 - x162 + l6 * mh * (l6 * x18.powi(2i32) * x28 - x17 * x99) + x170
+        - mj * (x51 * x101 + x102 * x122) + x171;
+    let x173 = x170 + x171 - mj * (x53 * x101 + x54 * x102);
+    let x174 = x73 + x165 + l7 * mj * (x21 * x30 * x101 - x102 * x130);
+    let x175 = ij31 * x31 - ij11 * x22 * x30;
+    let x176 = ij31 * x22 * x30;
+    let x177 = ie31 * x7 - me * x7 * (x4 * x38 * x106 + x5 * x38 * x91)
+        - d3 * mf * x7 * (x4 * x42 + x5 * x43);
+    let x178 = ij22 * x21 * x22 * x30;
+    let x179 = x21 * x175;
+    let x180 = -(ih31 * x18 - mj * (x116 * x122 - x115 * x121) + x178 + x179
+        - l6 * mh * (x18 * x29 * x110 + x18 * x28 * x111));
+    let x181 = -(x178 + x179 - mj * (x50 * x115 + x54 * x116));
+    let x182 = -(x74 - x176 - l7 * mj * (x116 * x130 - x115 * x129));
+    let x183 = x76 + x77 + mj * (x51 * x53 + x54 * x122 - x50 * x121);
+    let x184 = x75 + l7 * mj * (x121 * x129 + x122 * x130 - x21 * x30 * x51);
+    let x185 = x75 + l7 * mj * (x54 * x130 - x21 * x30 * x53 - x50 * x129);
+    m[0usize] = x78;
     m[1usize] = 0.0;
-    m[2usize] = x110;
-    m[3usize] = x124;
-    m[4usize] = x138;
+    m[2usize] = x93;
+    m[3usize] = x105;
+    m[4usize] = x117;
     m[5usize] = 0.0;
-    m[6usize] = x141;
+    m[6usize] = x119;
     m[7usize] = 0.0;
-    m[8usize] = x147;
-    m[9usize] = x150;
-    m[10usize] = x157;
+    m[8usize] = x124;
+    m[9usize] = x126;
+    m[10usize] = x132;
     m[11usize] = 0.0;
-    m[12usize] = x92;
-    m[13usize] = x158;
-    m[14usize] = x159;
-    m[15usize] = x160;
+    m[12usize] = x78;
+    m[13usize] = x133;
+    m[14usize] = x134;
+    m[15usize] = x135;
     m[16usize] = 0.0;
-    m[17usize] = x161;
+    m[17usize] = x136;
     m[18usize] = 0.0;
-    m[19usize] = x162;
-    m[20usize] = x163;
-    m[21usize] = x164;
-    m[22usize] = x110;
-    m[23usize] = x158;
-    m[24usize] = x9 * x73 + ie22 * x12.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x12.powi(2i32)
+    m[19usize] = x137;
+    m[20usize] = x138;
+    m[21usize] = x139;
+    m[22usize] = x93;
+    m[23usize] = x133;
+    m[24usize] = x9 * x60 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+        + if22 * x11.powi(2i32)
         + x2
-            * (x4 * (x75 + x76 + if11 * x2 * x4 + x165) - x2 * x5 * x93 + id11 * x2
-                + x37 * x168) + x3.powi(2i32) * (ic22 + id22 + x48)
-        + mc * (x28.powi(2i32) + x3.powi(2i32) * x94.powi(2i32))
-        + me * (x95.powi(2i32) + x97.powi(2i32))
-        + mf * (x98.powi(2i32) + x100.powi(2i32))
-        + mh * (x102.powi(2i32) + x103.powi(2i32))
-        + mj * (x107.powi(2i32) + x109.powi(2i32)) + ih22 * x169.powi(2i32) + x166 * x170
-        + x171 * x172 + ij22 * x173.powi(2i32) + x47 * x175;
-    m[25usize] = x176;
-    m[26usize] = x177;
-    m[27usize] = x70;
-    m[28usize] = x179;
-    m[29usize] = x80;
-    m[30usize] = x182;
-    m[31usize] = x183;
-    m[32usize] = x184;
-    m[33usize] = x124;
-    m[34usize] = x159;
-    m[35usize] = x176;
-    m[36usize] = id11 + mc * x32.powi(2i32) + x48
+            * (x4 * (x61 + x62 + if11 * x2 * x4 - x141) - x2 * x5 * x79 + id11 * x2
+                + x29 * x144) + x3.powi(2i32) * (ic22 + id22 + x36)
+        + mc * (x35 + x3.powi(2i32) * x27.powi(2i32)) + me * (x89.powi(2i32) + x140)
+        + mf * (x44 + x92.powi(2i32)) + mh * (x82.powi(2i32) + x80.powi(2i32))
+        + mj * (x88.powi(2i32) + x86.powi(2i32)) + ih22 * x145.powi(2i32) + x147 * x148
+        + ij22 * x149.powi(2i32) + x34 * x151 - x142 * x146;
+    m[25usize] = x153;
+    m[26usize] = x154;
+    m[27usize] = x57;
+    m[28usize] = x156;
+    m[29usize] = x66;
+    m[30usize] = x159;
+    m[31usize] = x160;
+    m[32usize] = x161;
+    m[33usize] = x105;
+    m[34usize] = x134;
+    m[35usize] = x153;
+    m[36usize] = id11 + mc * x27.powi(2i32) + x36
         + x4
-            * (ic11 * x4 + x68 + x6 * (x77 + x78)
-                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x190))
-        + x5 * (x69 + ic33 * x5 + x79 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x50.powi(2i32) + x111.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x114.powi(2i32))
-        + mh * (l6.powi(2i32) * x21.powi(2i32) + x116.powi(2i32))
-        + mj * (x119.powi(2i32) + x118.powi(2i32)) + x34 * (x84 + x185)
-        + ih22 * x21.powi(2i32) * x38.powi(2i32) + x20 * x38 * (x85 + x186) + x108 * x187
-        + ij22 * x153.powi(2i32) + x45 * x189;
-    m[37usize] = x191;
+            * (ic11 * x4 + x55 + x6 * (x63 + x64)
+                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x167))
+        + x5 * (x56 + ic33 * x5 + x65 + ie33 * x5 + if11 * x5)
+        + me * (x7.powi(2i32) * x38.powi(2i32) + x95.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x97.powi(2i32))
+        + mh * (l6.powi(2i32) * x18.powi(2i32) + x99.powi(2i32))
+        + mj * (x101.powi(2i32) + x102.powi(2i32)) + x28 * (x70 - x162)
+        + ih22 * x18.powi(2i32) * x29.powi(2i32) + x85 * x164 + ij22 * x129.powi(2i32)
+        + x32 * x166 - x17 * x29 * (x71 - x163);
+    m[37usize] = x168;
     m[38usize] = 0.0;
-    m[39usize] = x192;
-    m[40usize] = x81;
-    m[41usize] = x195;
-    m[42usize] = x196;
-    m[43usize] = x197;
-    m[44usize] = x138;
-    m[45usize] = x160;
-    m[46usize] = x177;
-    m[47usize] = x191;
-    m[48usize] = ic22 + id22 + mc * (x31.powi(2i32) + x33.powi(2i32))
-        + mf * (x55.powi(2i32) + x56.powi(2i32)) + ih22 * x20.powi(2i32)
-        + ih33 * x21.powi(2i32) + x6.powi(2i32) * x190 + x7.powi(2i32) * (ie11 + if11)
-        + me * (x126.powi(2i32) + x127.powi(2i32))
-        + mh * (x131.powi(2i32) + x132.powi(2i32))
-        + mj * (x136.powi(2i32) + x137.powi(2i32)) + x25 * x40 * x198
-        + ij22 * x24.powi(2i32) * x40.powi(2i32) + x44 * (x88 + x199);
+    m[39usize] = x169;
+    m[40usize] = x67;
+    m[41usize] = x172;
+    m[42usize] = x173;
+    m[43usize] = x174;
+    m[44usize] = x117;
+    m[45usize] = x135;
+    m[46usize] = x154;
+    m[47usize] = x168;
+    m[48usize] = ic22 + id22 + mc * (x35 + x26.powi(2i32)) + mf * (x42.powi(2i32) + x44)
+        + ih22 * x17.powi(2i32) + ih33 * x18.powi(2i32) + x6.powi(2i32) * x167
+        + x7.powi(2i32) * (ie11 + if11) + me * (x140 + x106.powi(2i32))
+        + mh * (x110.powi(2i32) + x111.powi(2i32))
+        + mj * (x115.powi(2i32) + x116.powi(2i32))
+        + ij22 * x21.powi(2i32) * x30.powi(2i32) - x22 * x30 * x175 + x31 * (x74 - x176);
     m[49usize] = id22;
-    m[50usize] = x200;
-    m[51usize] = x82;
-    m[52usize] = x203;
-    m[53usize] = x204;
-    m[54usize] = x205;
+    m[50usize] = x177;
+    m[51usize] = x68;
+    m[52usize] = x180;
+    m[53usize] = x181;
+    m[54usize] = x182;
     m[55usize] = 0.0;
     m[56usize] = 0.0;
-    m[57usize] = x70;
+    m[57usize] = x57;
     m[58usize] = 0.0;
     m[59usize] = id22;
     m[60usize] = id22;
@@ -1639,69 +1611,69 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[63usize] = 0.0;
     m[64usize] = 0.0;
     m[65usize] = 0.0;
-    m[66usize] = x141;
-    m[67usize] = x161;
-    m[68usize] = x179;
-    m[69usize] = x192;
-    m[70usize] = x200;
+    m[66usize] = x119;
+    m[67usize] = x136;
+    m[68usize] = x156;
+    m[69usize] = x169;
+    m[70usize] = x177;
     m[71usize] = 0.0;
-    m[72usize] = ie33 + if11 + me * x50.powi(2i32) + d3.powi(2i32) * mf;
+    m[72usize] = ie33 + if11 + me * x38.powi(2i32) + d3.powi(2i32) * mf;
     m[73usize] = 0.0;
     m[74usize] = 0.0;
     m[75usize] = 0.0;
     m[76usize] = 0.0;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
-    m[79usize] = x80;
-    m[80usize] = x81;
-    m[81usize] = x82;
+    m[79usize] = x66;
+    m[80usize] = x67;
+    m[81usize] = x68;
     m[82usize] = 0.0;
     m[83usize] = 0.0;
     m[84usize] = if22;
     m[85usize] = 0.0;
     m[86usize] = 0.0;
     m[87usize] = 0.0;
-    m[88usize] = x147;
-    m[89usize] = x162;
-    m[90usize] = x182;
-    m[91usize] = x195;
-    m[92usize] = x203;
+    m[88usize] = x124;
+    m[89usize] = x137;
+    m[90usize] = x159;
+    m[91usize] = x172;
+    m[92usize] = x180;
     m[93usize] = 0.0;
     m[94usize] = 0.0;
     m[95usize] = 0.0;
-    m[96usize] = ih11 + x90 + x91
+    m[96usize] = ih11 + x76 + x77
         + l6.powi(2i32) * mh
-            * (x20.powi(2i32) + x21.powi(2i32) * x38.powi(2i32)
-                + x21.powi(2i32) * x34.powi(2i32))
-        + mj * (x64.powi(2i32) + x143.powi(2i32) + x144.powi(2i32));
-    m[97usize] = x206;
-    m[98usize] = x207;
-    m[99usize] = x150;
-    m[100usize] = x163;
-    m[101usize] = x183;
-    m[102usize] = x196;
-    m[103usize] = x204;
+            * (x17.powi(2i32) + x18.powi(2i32) * x29.powi(2i32)
+                + x18.powi(2i32) * x28.powi(2i32))
+        + mj * (x51.powi(2i32) + x121.powi(2i32) + x122.powi(2i32));
+    m[97usize] = x183;
+    m[98usize] = x184;
+    m[99usize] = x126;
+    m[100usize] = x138;
+    m[101usize] = x160;
+    m[102usize] = x173;
+    m[103usize] = x181;
     m[104usize] = 0.0;
     m[105usize] = 0.0;
     m[106usize] = 0.0;
-    m[107usize] = x206;
-    m[108usize] = mj * (x63.powi(2i32) + x66.powi(2i32) + x67.powi(2i32)) + x90 + x91;
-    m[109usize] = x208;
-    m[110usize] = x157;
-    m[111usize] = x164;
-    m[112usize] = x184;
-    m[113usize] = x197;
-    m[114usize] = x205;
+    m[107usize] = x183;
+    m[108usize] = mj * (x50.powi(2i32) + x53.powi(2i32) + x54.powi(2i32)) + x76 + x77;
+    m[109usize] = x185;
+    m[110usize] = x132;
+    m[111usize] = x139;
+    m[112usize] = x161;
+    m[113usize] = x174;
+    m[114usize] = x182;
     m[115usize] = 0.0;
     m[116usize] = 0.0;
     m[117usize] = 0.0;
-    m[118usize] = x207;
-    m[119usize] = x208;
+    m[118usize] = x184;
+    m[119usize] = x185;
     m[120usize] = ij33
         + l7.powi(2i32) * mj
-            * (x153.powi(2i32) + x24.powi(2i32) * x40.powi(2i32) + x154.powi(2i32));
+            * (x129.powi(2i32) + x21.powi(2i32) * x30.powi(2i32) + x130.powi(2i32));
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 2327 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 2156 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1798,565 +1770,487 @@ pub fn forcing(
     let x13 = d3 * x8;
     let x14 = d1 * x5;
     let x15 = d2 * x4;
-    let x16 = d3 * x6;
-    let x17 = lam_.cos();
-    let x18 = lam_.sin();
-    let x19 = q9.cos();
-    let x20 = q9.sin();
-    let x21 = q10.cos();
-    let x22 = q10.sin();
-    let x23 = q11.cos();
-    let x24 = q11.sin();
-    let x25 = d5 * x19;
-    let x26 = q10 * k10 * stiffness_factor;
-    let x27 = q11 * k11 * stiffness_factor;
-    let x28 = l1 * x4;
-    let x29 = l2 * x5;
-    let x30 = x28 + x29;
-    let x31 = l2 * x4;
-    let x32 = l1 * x5;
-    let x33 = x31 - x32;
-    let x34 = rr - x31 + x32;
-    let x35 = -x28 - x29;
-    let x36 = x4 * x17;
-    let x37 = x5 * x18;
-    let x38 = x36 + x37;
-    let x39 = x4 * x18;
-    let x40 = x5 * x17;
-    let x41 = x39 - x40;
-    let x42 = x40 - x39;
-    let x43 = x3 * x20;
-    let x44 = x19 * x21;
-    let x45 = x20 * x22;
-    let x46 = x44 - x45;
-    let x47 = x20 * x21;
-    let x48 = x19 * x22;
-    let x49 = x47 + x48;
-    let x50 = -x47 - x48;
-    let x51 = x5 * x17 * x49 - x4 * x18 * x49;
-    let x52 = x5 * x18 * x49 + x4 * x17 * x49;
-    let x53 = x5 * x17 * x46;
-    let x54 = x4 * x18 * x46;
-    let x55 = x53 - x54;
-    let x56 = x5 * x18 * x46 + x4 * x17 * x46;
-    let x57 = x2 * x50 - x3 * x56;
-    let x58 = x3 * x50;
-    let x59 = x2 * x56;
-    let x60 = x58 + x59;
-    let x61 = l3 * x4 * x6;
-    let x62 = l4 * x5;
-    let x63 = l3 * x8;
-    let x64 = l4 * x4;
-    let x65 = l3 * x5 * x6;
-    let x66 = d2 + l4;
-    let x67 = d3 + l3;
-    let x68 = x4 * x66;
-    let x69 = x5 * x66;
-    let x70 = u5 * d2 * x5;
-    let x71 = -d1 - x16;
-    let x72 = x15 + x5 * x71;
-    let x73 = x4 * x71 - x12;
-    let x74 = u7.powi(2i32) * d3 * x6;
-    let x75 = d4 * x42;
-    let x76 = d4 * x38;
-    let x77 = l5 * x41;
-    let x78 = l5 * x17;
-    let x79 = l5 * x18;
-    let x80 = d4 * x17 + x79 + l6 * x17 * x19;
-    let x81 = d4 * x18 - x78 + l6 * x18 * x19;
-    let x82 = l7 * x21 * x24 - l8 * x22;
-    let x83 = l7 * x22 * x24;
-    let x84 = l8 * x21;
-    let x85 = -d5 - x83 - x84;
-    let x86 = l7 * x24 * x55 - l8 * x51;
-    let x87 = l8 * x46;
-    let x88 = l7 * x24 * x50 - x87;
-    let x89 = l7 * x24 * x56 - l8 * x52;
-    let x90 = l7 * x24 * x46;
-    let x91 = l8 * x49;
-    let x92 = u3 * x3;
-    let x93 = u3 * x2 * x4;
-    let x94 = u4 * x5;
-    let x95 = u4 * x4 - u3 * x2 * x5;
-    let x96 = x93 + x94;
-    let x97 = u5 + x92;
-    let x98 = x4 * x95;
-    let x99 = x5 * x96;
-    let x100 = x4 * x96;
-    let x101 = x5 * x95;
-    let x102 = u5 * x96;
-    let x103 = u5 * x95;
-    let x104 = ic11 * x95 + ic31 * x96;
-    let x105 = ic31 * x95 + ic33 * x96;
-    let x106 = x97 * x105;
-    let x107 = ic22 * x96 * x97;
-    let x108 = x96 * x104;
-    let x109 = x95 * x105;
-    let x110 = u5 + u6 + x92;
-    let x111 = id22 * x96 * x110;
-    let x112 = u3 * x11;
-    let x113 = u4 * x4 * x7;
-    let x114 = u5 * x6;
-    let x115 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
-    let x116 = x112 - x113 + x114;
-    let x117 = u7 + x93 + x94;
-    let x118 = x5 * x117;
-    let x119 = x8 * x115;
-    let x120 = x10 * x116;
-    let x121 = x3 * x4 * x117;
-    let x122 = x7 * x115;
-    let x123 = x6 * x116;
-    let x124 = x4 * x117;
-    let x125 = x6 * x115;
-    let x126 = x7 * x116;
-    let x127 = x125 - x126;
-    let x128 = u7 * x115;
-    let x129 = ie11 * x115 + ie31 * x117;
-    let x130 = ie31 * x115 + ie33 * x117;
-    let x131 = x116 * x130;
-    let x132 = ie22 * x116 * x117;
-    let x133 = x117 * x129;
-    let x134 = x115 * x130;
-    let x135 = ie22 * x115 * x116;
-    let x136 = x116 * x129;
-    let x137 = u8 + x112 - x113 + x114;
-    let x138 = x10 * x137;
-    let x139 = x6 * x137;
-    let x140 = x7 * x137;
-    let x141 = x125 - x140;
-    let x142 = u5 * x141;
-    let x143 = if22 * x117 * x137;
-    let x144 = if22 * x115 * x137;
-    let x145 = u9 + u3 * x2 * x41 + u4 * x38;
-    let x146 = u3 * x60;
-    let x147 = u4 * x55;
-    let x148 = u5 * x50;
-    let x149 = u11 + x146 + x147 + x148;
-    let x150 = d5 * x19 * x42;
-    let x151 = d5 * x19 * x38;
-    let x152 = x75 + x150;
-    let x153 = rr - x76 - x151;
-    let x154 = u10 * c10 * damping_factor;
-    let x155 = -x26 - x154;
-    let x156 = x26 + x154;
-    let x157 = u11 * c11 * damping_factor;
-    let x158 = -x27 - x157;
-    let x159 = x27 + x157;
-    let x160 = -x36 - x37;
-    let x161 = x32 - x31;
-    let x162 = x45 - x44;
-    let x163 = u9 * x19 * x82;
-    let x164 = u3 * x4 * (x119 + x120 - x121);
-    let x165 = u4 * x5 * (x122 + x123);
-    let x166 = u3 * x4 * (x119 - x121 + x138);
-    let x167 = u4 * x5 * (x122 + x139);
-    let x168 = u5 * x4 * x71;
-    let x169 = d1 + x6 * x67;
-    let x170 = x69 + x4 * x169;
-    let x171 = x15 - rr - x14;
-    let x172 = x3 * x171;
-    let x173 = x172 - x13;
-    let x174 = d1 + x16;
-    let x175 = x4 * x174;
-    let x176 = x12 + x175;
-    let x177 = -(x2 * x20) - x3 * x19 * x38;
-    let x178 = l6 * x177;
-    let x179 = x75 + l5 * x38 + l6 * x19 * x42;
-    let x180 = x18 * x23 + x17 * x24 * x49;
-    let x181 = x17 * x23 - x18 * x24 * x49;
-    let x182 = x4 * x180 - x5 * x181;
-    let x183 = x2 * x24 * x46 - x3 * x182;
-    let x184 = x76 - rr;
-    let x185 = x3 * x184;
-    let x186 = x185 - l8 * x57 - d5 * x177 - l7 * x183;
-    let x187 = x4 * x181;
-    let x188 = x5 * x180;
-    let x189 = x187 + x188;
-    let x190 = x75 + l8 * x55 + x150 + l7 * x189;
-    let x191 = rr + x5 * x169 + x4 * (-d2 - l4);
-    let x192 = x5 * x174;
-    let x193 = rr - x15 + x192;
-    let x194 = rr - x76 - x77 - l6 * x19 * x38;
-    let x195 = l8 * x50 - d5 * x20 + x90;
-    let x196 = rr - x76 - l8 * x56 - x151 - l7 * x182;
-    let x197 = x6 * (-d3 - l3) - d1;
-    let x198 = x4 * x197 - x69;
-    let x199 = d4 + l6 * x19;
-    let x200 = x79 + x17 * x199;
-    let x201 = x18 * x199 - x78;
-    let x202 = x4 * x201 - x5 * x200;
-    let x203 = d4 + x25 + x87;
-    let x204 = l7 * x180;
-    let x205 = x17 * x203 + x204;
-    let x206 = l7 * x181;
-    let x207 = x18 * x203 - x206;
-    let x208 = x4 * x207 - x5 * x205;
-    let x209 = x2 * x19 - x3 * x20 * x38;
-    let x210 = -(x17 * x24) - x18 * x23 * x49;
-    let x211 = x17 * x23 * x49 - x18 * x24;
-    let x212 = x4 * x210;
-    let x213 = x5 * x211;
-    let x214 = x212 + x213;
-    let x215 = x4 * x211 - x5 * x210;
-    let x216 = x2 * x23 * x46 - x3 * x215;
-    let x217 = x2 * x19 * x38;
-    let x218 = x217 - x43;
-    let x219 = x3 * x19 + x2 * x20 * x38;
-    let x220 = x3 * x24 * x46;
-    let x221 = x2 * x182;
-    let x222 = x220 + x221;
-    let x223 = x3 * x23 * x46 + x2 * x215;
-    let x224 = u3
-        * (x2 * (-(u4 * rr) - u4 * x34) - u3 * x30 - u4 * x2 * x161
-            - 2.0 * (u5 * x3 * x30)) + u5.powi(2i32) * x35;
-    let x225 = 2.0 * (u5 * x33) + u3 * (-(rr * x3) - x3 * x161);
-    let x226 = u5.powi(2i32) * x161 + u4.powi(2i32) * x34 - u3 * x3 * x225;
-    let x227 = u3 * x2 * x225 - 2.0 * (u4 * u5 * x35);
-    let x228 = x3 * x226;
-    let x229 = x2 * x227;
-    let x230 = -u3.powi(2i32) - u4.powi(2i32);
-    let x231 = u7 * x5;
-    let x232 = u5 * x4 * x6;
-    let x233 = x3 * (x7 * (-u4 - x231) + x232);
-    let x234 = u7 + x94;
-    let x235 = x2 * x6 * x234;
-    let x236 = x233 + x235;
-    let x237 = rr - x15 - x64 + x65 + x192;
-    let x238 = u5 * x5 * x66;
-    let x239 = u5 * x4 * x197;
-    let x240 = 2.0 * (u7 * x7 * x67) - u5 * x66;
-    let x241 = u4 * x2 * x171;
-    let x242 = u5 * x3 * (-(d1 * x4) - x12);
-    let x243 = u5.powi(2i32) * x197;
-    let x244 = u7.powi(2i32) * x6 * x67;
-    let x245 = u3
-        * (u4 * x3 * x7 * x67 - l4 * (u5 * x3 * x5 - u4 * x2 * x4) - l3 * x236
-            - u3 * (x12 + x61 + x62 + x175) - u4 * x2 * x237 - x3 * (x238 - x239) + x241
-            + x242 - d3 * x236 - u7 * x10 * x67) + x4 * (x243 - x244) + u5 * x5 * x240;
-    let x246 = u5 * x72;
-    let x247 = -(u7 * d3) - u7 * x67;
-    let x248 = u5 * (x64 - x65) - u7 * l3 * x4 * x7
-        + u3 * (l4 * x3 * x4 - x13 - x63 + x172) + u5 * x4 * x66 + u5 * x5 * x197 + x246
-        + x4 * x7 * x247;
-    let x249 = u4 * (u4 * x237 + 2.0 * (u7 * x6 * x67)) + x5 * (x244 - x243)
-        - u3 * x3 * x248 + u5 * x4 * x240;
-    let x250 = u5 * x176;
-    let x251 = u4
-        * (x238 - u7 * l3 * x5 * x7 - u4 * x7 * x67 - x239 - u5 * (-x61 - x62) + x250
-            + x5 * x7 * x247) + u3 * x2 * x248 - u7.powi(2i32) * x7 * x67;
-    let x252 = x3 * x249;
-    let x253 = x2 * x251;
-    let x254 = 2.0 * (u7 * d3 * x7) - u5 * d2;
-    let x255 = u5.powi(2i32) * x71;
-    let x256 = u3
-        * (u4 * d3 * x3 * x7 + x241 + x242 - u3 * x176 - u4 * x2 * x193
-            - x3 * (x70 - x168) + d3 * (-x233 - x235 - u7 * x10)) + x4 * (x255 - x74)
-        + u5 * x5 * x254;
-    let x257 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) + u5 * x5 * x71 + x246
-        + u3 * x173;
-    let x258 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x193) + x5 * (x74 - x255)
-        - u3 * x3 * x257 + u5 * x4 * x254;
-    let x259 = u4 * (x70 - x168 + x250 + d3 * x7 * (-u4 - 2.0 * x231))
-        - u7.powi(2i32) * d3 * x7 + u3 * x2 * x257;
-    let x260 = x3 * x258;
-    let x261 = x2 * x259;
-    let x262 = u5 * x19 * x41 + u9 * x20 * x160;
-    let x263 = u4 * (x43 - x217) - x2 * u9 * x19 - x3 * x262;
-    let x264 = u5 * x5 * x80;
-    let x265 = u5 * x4 * x81;
-    let x266 = u5 * x81 - 2.0 * (u9 * l6 * x17 * x20);
-    let x267 = -(2.0 * (u9 * l6 * x18 * x20)) - u5 * x80;
-    let x268 = u4 * x2 * x184;
-    let x269 = u5 * x3 * d4 * x41;
-    let x270 = u3
-        * (x268 - u4 * x3 * l6 * x20 - l5 * (-(u4 * x2 * x41) - u5 * x3 * x160)
-            - l6 * x263 - u3 * x179 - u4 * x2 * x194 - x3 * (x264 - x265) + x269
-            + u9 * l6 * x209) + u5 * x4 * x266 + u5 * x5 * x267
-        - u9.powi(2i32) * l6 * x19 * x42;
-    let x271 = u5 * x19 * x38;
-    let x272 = u9 * x20 * x41;
-    let x273 = x271 + x272;
-    let x274 = u5 * d4 * x38;
-    let x275 = u5 * l5 * x41 + l6 * x273 + u3 * (x3 * l5 * x41 - x178 + x185)
-        + u5 * x4 * x80 + u5 * x5 * x81 + x274 - u9 * l6 * x20 * x42;
-    let x276 = u4 * (u4 * x194 - 2.0 * (u9 * l6 * x19)) - u3 * x3 * x275 + u5 * x4 * x267
-        - u5 * x5 * x266 - u9.powi(2i32) * l6 * x19 * x38;
-    let x277 = u5 * d4 * x41;
-    let x278 = u9.powi(2i32) * l6 * x20
+    let x16 = lam_.cos();
+    let x17 = lam_.sin();
+    let x18 = q9.cos();
+    let x19 = q9.sin();
+    let x20 = q10.cos();
+    let x21 = q10.sin();
+    let x22 = q11.cos();
+    let x23 = q11.sin();
+    let x24 = d5 * x18;
+    let x25 = l1 * x4 + l2 * x5;
+    let x26 = l2 * x4;
+    let x27 = l1 * x5;
+    let x28 = x26 - x27;
+    let x29 = rr - x26 + x27;
+    let x30 = x4 * x16 + x5 * x17;
+    let x31 = x4 * x17 - x5 * x16;
+    let x32 = x18 * x20 - x19 * x21;
+    let x33 = x19 * x20 + x18 * x21;
+    let x34 = x5 * x16 * x33 - x4 * x17 * x33;
+    let x35 = x5 * x17 * x33 + x4 * x16 * x33;
+    let x36 = x5 * x16 * x32 - x4 * x17 * x32;
+    let x37 = x5 * x17 * x32 + x4 * x16 * x32;
+    let x38 = x2 * x33 + x3 * x37;
+    let x39 = x2 * x37 - x3 * x33;
+    let x40 = l3 * x4 * x6;
+    let x41 = l4 * x5;
+    let x42 = l3 * x8;
+    let x43 = l4 * x4;
+    let x44 = l3 * x5 * x6;
+    let x45 = d2 + l4;
+    let x46 = d3 + l3;
+    let x47 = x4 * x45;
+    let x48 = u5 * d2 * x5;
+    let x49 = d1 + d3 * x6;
+    let x50 = x5 * x49;
+    let x51 = x15 - x50;
+    let x52 = x4 * x49;
+    let x53 = x12 + x52;
+    let x54 = d4 * x31;
+    let x55 = d4 * x30;
+    let x56 = l5 * x31;
+    let x57 = l5 * x16;
+    let x58 = l5 * x17;
+    let x59 = d4 * x16 + x58 + l6 * x16 * x18;
+    let x60 = d4 * x17 - x57 + l6 * x17 * x18;
+    let x61 = l8 * x33;
+    let x62 = l7 * x20 * x23 - l8 * x21;
+    let x63 = l7 * x21 * x23;
+    let x64 = l8 * x20;
+    let x65 = d5 + x63 + x64;
+    let x66 = l7 * x23 * x36 - l8 * x34;
+    let x67 = l8 * x32;
+    let x68 = x67 + l7 * x23 * x33;
+    let x69 = l7 * x23 * x37 - l8 * x35;
+    let x70 = l7 * x23 * x32;
+    let x71 = x61 - x70;
+    let x72 = u3 * x3;
+    let x73 = u3 * x2 * x4;
+    let x74 = u4 * x5;
+    let x75 = u3 * x2 * x5 - u4 * x4;
+    let x76 = x73 + x74;
+    let x77 = u5 + x72;
+    let x78 = x5 * x75 + x4 * x76;
+    let x79 = u5 * x76;
+    let x80 = u5 * x75;
+    let x81 = ic31 * x76 - ic11 * x75;
+    let x82 = ic33 * x76 - ic31 * x75;
+    let x83 = x77 * x82;
+    let x84 = ic22 * x76 * x77;
+    let x85 = x76 * x81;
+    let x86 = x75 * x82;
+    let x87 = u5 + u6 + x72;
+    let x88 = id22 * x76 * x87;
+    let x89 = u3 * x11;
+    let x90 = u4 * x4 * x7;
+    let x91 = u5 * x6;
+    let x92 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
+    let x93 = x89 - x90 + x91;
+    let x94 = u7 + x73 + x74;
+    let x95 = x5 * x94;
+    let x96 = x8 * x92;
+    let x97 = x10 * x93;
+    let x98 = x3 * x4 * x94;
+    let x99 = x7 * x92;
+    let x100 = x6 * x93;
+    let x101 = x4 * x94;
+    let x102 = x6 * x92;
+    let x103 = x102 - x7 * x93;
+    let x104 = u7 * x92;
+    let x105 = ie11 * x92 + ie31 * x94;
+    let x106 = ie31 * x92 + ie33 * x94;
+    let x107 = x93 * x106;
+    let x108 = ie22 * x93 * x94;
+    let x109 = x94 * x105;
+    let x110 = x92 * x106;
+    let x111 = ie22 * x92 * x93;
+    let x112 = x93 * x105;
+    let x113 = u8 + x89 - x90 + x91;
+    let x114 = x10 * x113;
+    let x115 = x6 * x113;
+    let x116 = x102 - x7 * x113;
+    let x117 = if22 * x94 * x113;
+    let x118 = if22 * x92 * x113;
+    let x119 = u9 + u3 * x2 * x31 + u4 * x30;
+    let x120 = u3 * x39;
+    let x121 = u4 * x36;
+    let x122 = u5 * x33;
+    let x123 = u11 + x120 + x121 - x122;
+    let x124 = u5 * x4 * x49;
+    let x125 = x54 - l5 * x30 + l6 * x18 * x31;
+    let x126 = x2 * x19 + x3 * x18 * x30;
+    let x127 = l6 * x126;
+    let x128 = x16 * x22 - x17 * x23 * x33;
+    let x129 = x17 * x22 + x16 * x23 * x33;
+    let x130 = x4 * x128 + x5 * x129;
+    let x131 = x54 - l8 * x36 + d5 * x18 * x31 - l7 * x130;
+    let x132 = x4 * x129 - x5 * x128;
+    let x133 = x2 * x23 * x32 - x3 * x132;
+    let x134 = rr - x55;
+    let x135 = x3 * x134;
+    let x136 = l8 * x38 - x135 + d5 * x126 - l7 * x133;
+    let x137 = d1 + x6 * x46;
+    let x138 = x5 * x45 + x4 * x137;
+    let x139 = rr + x14 - x15;
+    let x140 = x3 * x139;
+    let x141 = x13 + x140;
+    let x142 = x5 * x137;
+    let x143 = rr - x47 + x142;
+    let x144 = rr - x15 + x50;
+    let x145 = rr - x55 - x56 - l6 * x18 * x30;
+    let x146 = rr - x55 - l8 * x37 - d5 * x18 * x30 - l7 * x132;
+    let x147 = d5 * x19 + x61 - x70;
+    let x148 = d4 + l6 * x18;
+    let x149 = x58 + x16 * x148;
+    let x150 = x57 - x17 * x148;
+    let x151 = x5 * x149 + x4 * x150;
+    let x152 = d4 + x24 + x67;
+    let x153 = l7 * x129;
+    let x154 = x16 * x152 + x153;
+    let x155 = l7 * x128;
+    let x156 = x17 * x152 - x155;
+    let x157 = x4 * x156 - x5 * x154;
+    let x158 = x2 * x18 - x3 * x19 * x30;
+    let x159 = x17 * x23 - x16 * x22 * x33;
+    let x160 = x16 * x23 + x17 * x22 * x33;
+    let x161 = x4 * x160 + x5 * x159;
+    let x162 = x5 * x160 - x4 * x159;
+    let x163 = x3 * x162 - x2 * x22 * x32;
+    let x164 = x3 * x19 - x2 * x18 * x30;
+    let x165 = x3 * x18 + x2 * x19 * x30;
+    let x166 = x3 * x23 * x32 + x2 * x132;
+    let x167 = x3 * x22 * x32 + x2 * x162;
+    let x168 = u3 * (rr * x3 - x3 * x28) - 2.0 * (u5 * x28);
+    let x169 = u4.powi(2i32) * x29 + u3 * x3 * x168 - u5.powi(2i32) * x28;
+    let x170 = u3
+        * (u3 * x25 + 2.0 * (u5 * x3 * x25) - u4 * x2 * x28 + x2 * (u4 * rr + u4 * x29))
+        + u5.powi(2i32) * x25;
+    let x171 = 2.0 * (u4 * u5 * x25) - u3 * x2 * x168;
+    let x172 = x3 * x169 - x2 * x171;
+    let x173 = u3.powi(2i32) + u4.powi(2i32);
+    let x174 = rr - x15 - x43 + x44 + x50;
+    let x175 = u7 * d3 + u7 * x46;
+    let x176 = u5 * x51;
+    let x177 = u7 * l3 * x4 * x7 - u5 * (x43 - x44)
+        + u3 * (x13 + x42 - l4 * x3 * x4 + x140) - u5 * x4 * x45 + u5 * x5 * x137
+        + x4 * x7 * x175 - x176;
+    let x178 = u5 * x45 - 2.0 * (u7 * x7 * x46);
+    let x179 = u5.powi(2i32) * x137 + u7.powi(2i32) * x6 * x46;
+    let x180 = u4 * (u4 * x174 + 2.0 * (u7 * x6 * x46)) + x5 * x179 + u3 * x3 * x177
+        - u5 * x4 * x178;
+    let x181 = u7 * x5;
+    let x182 = u4 + x181;
+    let x183 = u5 * x4 * x6 - x7 * x182;
+    let x184 = x3 * x183;
+    let x185 = u7 + x74;
+    let x186 = x2 * x6 * x185;
+    let x187 = x184 + x186;
+    let x188 = u5 * x5 * x45;
+    let x189 = u5 * x4 * x137;
+    let x190 = u4 * x2 * x139;
+    let x191 = u5 * x3 * (d1 * x4 + x12);
+    let x192 = u3
+        * (l3 * x187 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * (x12 + x40 + x41 + x52)
+            + u4 * x2 * x174 - u4 * x3 * x7 * x46 + x3 * (x188 + x189) + x190 + x191
+            + d3 * x187 + u7 * x10 * x46) + x4 * x179 + u5 * x5 * x178;
+    let x193 = u5 * x53;
+    let x194 = u3 * x2 * x177 + u7.powi(2i32) * x7 * x46
         + u4
-            * (x264 - x265 - u5 * l5 * x160 - l6 * x262
-                + l6 * (u4 * x20 + u9 * x20 * x38) - x277) + u3 * x2 * x275;
-    let x279 = x3 * x276;
-    let x280 = x2 * x278;
-    let x281 = u9 * x50 + u10 * x50;
-    let x282 = x24 * x281;
-    let x283 = u11 * x23 * x46;
-    let x284 = x282 + x283;
-    let x285 = u9 * x46 + u10 * x46;
-    let x286 = x24 * x285 + u11 * x23 * x49;
-    let x287 = x17 * x286 - u11 * x18 * x24;
-    let x288 = -(u11 * x17 * x24) - x18 * x286;
-    let x289 = u5 * (-x187 - x188) + x4 * x287 - x5 * x288;
-    let x290 = u9 * x162;
-    let x291 = u10 * x162;
-    let x292 = x290 + x291;
-    let x293 = u5 * (x54 - x53) + x5 * x18 * x281 + x4 * x17 * x281;
-    let x294 = d4 + x25;
-    let x295 = l8 * x17 * x46 + x204 + x17 * x294;
-    let x296 = l8 * x18 * x46 - x206 + x18 * x294;
-    let x297 = u5 * x5 * x295;
-    let x298 = u5 * x4 * x296;
-    let x299 = u9 * x20 * x85;
-    let x300 = u5 * x296 - u9 * d5 * x17 * x20 + l7 * x287 + l8 * x17 * x281
-        + x17 * (x163 + x299) + u10 * x17 * (x90 - x91) + u11 * l7 * x211;
-    let x301 = l8 * x18 * x281 - u9 * d5 * x18 * x20 - u5 * x295 - l7 * x288
-        - x18 * (-x163 - x299) - u10 * x18 * (x91 - x90) - u11 * l7 * x210;
-    let x302 = -(u9 * x82) - 2.0 * (u11 * l7 * x22 * x23) - 2.0 * (u10 * x82);
-    let x303 = 2.0 * (u11 * l7 * x21 * x23) + u9 * x85 + 2.0 * (u10 * (-x83 - x84));
-    let x304 = 2.0 * (u11 * l7 * x23) - u10 * l8;
-    let x305 = u3
-        * (x268 + x269 - l7 * (u4 * (-x220 - x221) + x2 * x284 - x3 * x289)
-            - l8 * (u4 * (-x58 - x59) + x2 * x292 - x3 * x293) - u3 * x190
-            - u4 * x2 * x196 + u4 * x3 * x195 - x3 * (x297 - x298) - u9 * x85 * x209
-            - u9 * x82 * x177 - u10 * (l7 * x24 * x57 - l8 * (x2 * x46 - x3 * x52))
-            - d5 * x263 - u11 * l7 * x216)
-        + l7 * (-(u10.powi(2i32) * x24 * x51) - u11.powi(2i32) * x189) + u5 * x4 * x300
-        + u5 * x5 * x301 + u9 * x20 * x42 * x302 + u9 * x19 * x42 * x303
-        + u10 * x55 * x304;
-    let x306 = u5 * x182;
-    let x307 = x4 * x288;
-    let x308 = x5 * x287;
-    let x309 = u5 * x56;
-    let x310 = x5 * x17 * x281;
-    let x311 = x4 * x18 * x281;
-    let x312 = x274 + l7 * (x306 + x307 + x308) + l8 * (x309 + x310 - x311) + u3 * x186
-        + u5 * x4 * x295 + u5 * x5 * x296 + u9 * x20 * x42 * x85 + u9 * x19 * x42 * x82
-        + u10 * x86 + d5 * x273 + u11 * l7 * x214;
-    let x313 = u4
-        * (u4 * x196 - u9 * x20 * x82 - u9 * d5 * x19 + l7 * x284 + l8 * x292
-            + u9 * x19 * x85 + u10 * x88 + u11 * l7 * x23 * x46)
-        + l7 * (-(u10.powi(2i32) * x24 * x52) - u11.powi(2i32) * x182) - u3 * x3 * x312
-        + u5 * x4 * x301 - u5 * x5 * x300 + u9 * x20 * x38 * x302 + u9 * x19 * x38 * x303
-        + u10 * x56 * x304;
-    let x314 = u4
-        * (x297 - x277 - u4 * x195 - x298 - l7 * x289 - l8 * x293 - u9 * x20 * x38 * x85
-            - u9 * x19 * x38 * x82 - u10 * x89 - d5 * x262 - u11 * l7 * x215)
-        + l7 * (-(u10.powi(2i32) * x24 * x46) - u11.powi(2i32) * x24 * x46)
-        + u3 * x2 * x312 + u9 * x19 * x302 - u9 * x20 * x303 + u10 * x50 * x304;
-    let x315 = x3 * x313;
-    let x316 = x2 * x314;
-    let x317 = k9 * stiffness_factor * x20;
-    let x318 = u9 * c9 * damping_factor * x19;
-    let x319 = x317 + x318;
-    let x320 = d5 * x319;
-    let x321 = -x317 - x318;
-    let x322 = d5 * x321;
-    let x323 = u4 + x98 + x99;
-    let x324 = u3 * x2 * x323 - u4 * (x100 - x101);
-    let x325 = ic22 * x324;
-    let x326 = x3 * (x101 - x100);
-    let x327 = x3 * x5 * x323;
-    let x328 = u5 * x2;
-    let x329 = -(x2 * x97) - x326 - x328;
-    let x330 = x102 + u3 * (x327 + x4 * x329) + u4 * x5 * (-(2.0 * u5) - x92);
-    let x331 = x3 * x4 * (-u4 - x98 - x99);
-    let x332 = u3 * (x331 + x5 * x329) - x103 + u4 * x4 * (2.0 * u5 + x92);
-    let x333 = ic11 * x330;
-    let x334 = ic31 * x332;
-    let x335 = -(x2 * x110) - x326 - x328;
-    let x336 = id11
-        * (x102 + u3 * (x327 + x4 * x335) + u4 * x5 * (-(2.0 * u5) - u6 - x92)
-            + x96 * x110);
-    let x337 = u4 + x231;
-    let x338 = x2 * (x7 * x337 - x232);
-    let x339 = x3 * x6 * x234;
-    let x340 = x4 * x127;
-    let x341 = x118 + x340;
-    let x342 = u5 * (2.0 * u7 + x93);
-    let x343 = u7 * x4;
-    let x344 = -x124 - x5 * (x126 - x125) - x343;
-    let x345 = x6 * (x342 - x164 - x165) - u7 * x116 + u3 * (x338 + x339 + x8 * x341)
-        + u4 * x7 * x344;
-    let x346 = u3 * (x3 * x4 * (-u4 - x118 - x340) + x5 * (x121 - x119 - x120 - x328))
-        - u5 * x127 + u4 * x4 * (u5 + x122 + x123);
-    let x347 = ie11 * x345;
-    let x348 = ie31 * x346;
-    let x349 = x2 * (x6 * x337 + u5 * x4 * x7);
-    let x350 = x3 * x7 * (-u7 - x94);
-    let x351 = u5 * (-(2.0 * u7) - x93);
-    let x352 = ie22
-        * (x128 + x7 * (x164 + x165 + x351) + u3 * (x349 + x350 + x10 * x341)
-            + u4 * x6 * x344);
-    let x353 = ie31 * x345;
-    let x354 = ie33 * x346;
-    let x355 = x4 * x141;
-    let x356 = x118 + x355;
-    let x357 = -x124 - x343 - x5 * (x140 - x125);
-    let x358 = if11
-        * (x6 * (x342 - x166 - x167) - u7 * x137 + u3 * (x338 + x339 + x8 * x356)
-            + u4 * x7 * x357 + x117 * x137);
-    let x359 = x128 + x7 * (x166 + x167 + x351) + u3 * (x349 + x350 + x10 * x356)
-        + u4 * x6 * x357;
-    let x360 = u3 * (x3 * x4 * (-u4 - x118 - x355) + x5 * (x121 - x119 - x138 - x328));
-    let x361 = u4 * x4 * (u5 + x122 + x139);
-    let x362 = x115 * x137;
-    let x363 = u5 * x19 + u3 * x219 + u4 * x20 * x42;
-    let x364 = u3 * x218 - u5 * x20 + u4 * x19 * x42;
-    let x365 = x209 * x363 - x3 * x41 * x145 + x177 * x364;
-    let x366 = x38 * x145 + x20 * x42 * x363 + x19 * x42 * x364;
-    let x367 = x19 * x363 - x20 * x364;
-    let x368 = x20 * x363;
-    let x369 = x19 * x364;
-    let x370 = x18 * x145 + x17 * (x368 + x369);
-    let x371 = x17 * x145 + x18 * (-x368 - x369);
-    let x372 = u3 * (x3 * (-(u4 * x41) - x41 * x366) + u5 * x2 * x160 - x38 * x365)
-        + u4 * (u5 * x41 + x41 * x367) + u5 * (x17 * x370 - x18 * x371);
-    let x373 = x41 * x145 + x20 * x38 * x363 + x19 * x38 * x364;
-    let x374 = -u9 - x18 * x370 - x17 * x371;
-    let x375 = u3
-        * (u4 * x177 - x3 * u9 * x19 + x2 * x262 + x177 * x366 - x19 * x42 * x365)
-        + u4 * (x271 + x272 + x20 * x373 + x19 * x38 * x367) + u5 * x19 * x374
-        + u9 * x363;
-    let x376 = ih31 * x145 + ih33 * x364;
-    let x377 = ih11 * x372;
-    let x378 = ih31 * x375;
-    let x379 = x363 * x376;
-    let x380 = ih22 * x363 * x364;
-    let x381 = x377 + x378 + x379 - x380;
-    let x382 = ih11 * x145 + ih31 * x364;
-    let x383 = ih22
-        * (u3
-            * (u4 * x209 - x3 * u9 * x20 + x2 * (u5 * x20 * x41 + u9 * x19 * x38)
-                + x209 * x366 - x20 * x42 * x365)
-            + u4 * (u5 * x20 * x38 + u9 * x19 * x42 + x20 * x38 * x367 - x19 * x373)
-            + u5 * x20 * x374 - u9 * x364) + x364 * x382 - x145 * x376;
-    let x384 = ih31 * x372 + ih33 * x375 + ih22 * x145 * x363 - x363 * x382;
-    let x385 = x24 * (-u9 - u10) + u3 * x223 + u4 * x214 + u5 * x23 * x46;
-    let x386 = x23 * (u9 + u10) + u3 * x222 + u4 * x189 + u5 * x24 * x46;
-    let x387 = x55 * x149 + x189 * x386 + x214 * x385;
-    let x388 = x57 * x149 + x183 * x386 + x216 * x385;
-    let x389 = x50 * x149 + x24 * x46 * x386 + x23 * x46 * x385;
-    let x390 = x56 * x149 + x182 * x386 + x215 * x385;
-    let x391 = x17 * x46 * x149 + x180 * x386 + x211 * x385;
-    let x392 = x181 * x386 - x18 * x46 * x149 + x210 * x385;
-    let x393 = x24 * x386 + x23 * x385;
-    let x394 = x21 * x393 - x22 * x149;
-    let x395 = x21 * x149 + x22 * x393;
-    let x396 = u9 * (x22 * x394 - u11 - x21 * x395)
-        + u10 * (-(2.0 * u11) - x146 - x147 - x148);
-    let x397 = x24 * x396
-        + u3 * (u4 * x183 + x3 * x284 + x2 * x289 + x183 * x387 - x189 * x388)
-        + u4 * (x306 + x307 + x308 + x182 * x389 - x24 * x46 * x390)
-        + u5 * (x282 + x283 + x181 * x391 - x180 * x392) - u11 * x385;
-    let x398 = u3 * (u4 * x57 + x3 * x292 + x2 * x293 + x57 * x387 - x55 * x388)
-        + u4 * (x309 + x310 - x311 + x56 * x389 - x50 * x390)
-        + u5 * (x290 + x291 - x18 * x46 * x391 - x17 * x46 * x392)
-        + u9 * (x22 * x395 + x21 * x394) + u10 * x393;
-    let x399 = ij33 * x149 + ij31 * x386;
-    let x400 = ij11 * x397 + ij31 * x398 + x385 * x399 - ij22 * x149 * x385;
-    let x401 = x23 * x281;
-    let x402 = u11 * x24 * x162;
-    let x403 = x23 * x285 + u11 * x24 * x50;
-    let x404 = x17 * x403 - u11 * x18 * x23;
-    let x405 = -(u11 * x17 * x23) - x18 * x403;
-    let x406 = ij31 * x149 + ij11 * x386;
-    let x407 = ij22
-        * (x23 * x396
-            + u3
-                * (u4 * x216 + x3 * (x401 + x402)
-                    + x2 * (u5 * (-x212 - x213) + x4 * x404 - x5 * x405) + x216 * x387
-                    - x214 * x388)
-            + u4 * (u5 * x215 + x4 * x405 + x5 * x404 + x215 * x389 - x23 * x46 * x390)
-            + u5 * (x401 + x402 + x210 * x391 - x211 * x392) + u11 * x386) + x149 * x406
-        - x386 * x399;
-    let x408 = ij31 * x397;
-    let x409 = ij33 * x398;
-    let x410 = ij22 * x385 * x386;
-    let x411 = x385 * x406;
-    let x412 = x408 + x409 + x410 - x411;
-    let x413 = x97 * x104 - ic22 * x95 * x97 - id22 * x95 * x110 - x135 + x136 - x144
-        - ic31 * x330 - ic33 * x332
-        - id11
-            * (u3 * (x331 + x5 * x335) - x103 + u4 * x4 * (2.0 * u5 + u6 + x92)
-                - x95 * x110) - x353 - x354 - if11 * (x360 - x142 + x361 - x362);
-    let x414 = id22 * x324;
-    let x415 = x132 - x131 + x143 - x347 - x348 - x358;
-    let x416 = if22 * x359;
-    let x417 = x23 * x400;
-    let x418 = x24 * x407;
-    f[0usize] = x1 * x2 * (-x320 - x322) - mc * (x1 * (x228 - x229) + x0 * x224)
-        - md * (-(2.0 * (u3 * u4 * rr * x0 * x2)) - rr * x1 * x3 * x230)
-        - me * (x1 * (x252 - x253) + x0 * x245) - mf * (x1 * (x260 - x261) + x0 * x256)
-        - mh * (x1 * (x279 - x280) + x0 * x270) - mj * (x1 * (x315 - x316) + x0 * x305);
-    f[1usize] = x0 * x2 * (x320 + x322) - mc * (x0 * (x229 - x228) + x1 * x224)
-        - md * (rr * x0 * x3 * x230 - 2.0 * (u3 * u4 * rr * x1 * x2))
-        - me * (x0 * (x253 - x252) + x1 * x245) - mf * (x0 * (x261 - x260) + x1 * x256)
-        - mh * (x0 * (x280 - x279) + x1 * x270) - mj * (x0 * (x316 - x315) + x1 * x305);
-    f[2usize] = x60 * x158 + x60 * x159
-        + x2
-            * (x41 * x155 + x41 * x156 + x4 * x413
-                + x5 * (x106 - x107 - x111 + x333 + x334 + x336) - x41 * x381
-                + d5 * x152 * x319 + d5 * x152 * x321
-                - 2.0 * (u3 * u4 * rr.powi(2i32) * md * x3))
-        + x3 * (x109 - x108 - x325 - x414)
-        - mc * (x3 * (x31 - rr - x32) * x224 + x2 * x30 * x227 - x3 * x30 * x226)
-        - me
-            * ((x3 * (x68 - rr - x14) - x13 - x63) * x245 + x2 * x170 * x251
-                - x3 * x170 * x249)
-        - mf * (x173 * x256 + x2 * x176 * x259 - x3 * x176 * x258)
-        - mh
-            * ((x3 * (x76 - rr + x77) - x178) * x270 + x2 * x179 * x278
-                - x3 * x179 * x276)
-        - mj * (x186 * x305 + x2 * x190 * x314 - x3 * x190 * x313)
-        - x9 * (x131 - x132 + x347 + x348) - x11 * (x133 - x134 + x352)
-        - x9 * (x358 - x143) - if22 * x11 * x359 - x219 * x383 - x218 * x384
-        - x222 * x400 - x223 * x407 - x60 * x412;
-    f[3usize] = t4 + x38 * x155 + x38 * x156 + x55 * x158 + x55 * x159
-        + g
-            * (x3 * (mc * x34 + rr * md) + me * (x3 * x191 + x2 * x7 * x67)
-                + mf * (d3 * x2 * x7 + x3 * x193) + mh * (x3 * x194 - x2 * l6 * x20)
-                + mj * (x3 * x196 + x2 * x195))
-        + x4
-            * (x107 - x106 + x111 - x333 - x334 - x336 + x6 * x415
-                + x7 * (x133 - x134 + x352 + x416)) + x5 * x413 - mc * x34 * x227
-        - rr * md * x2 * (u4.powi(2i32) * rr * x3 + rr * x3 * x230)
-        - me * (x191 * x251 + x7 * x67 * x249) - mf * (x193 * x259 + d3 * x7 * x258)
-        - mh * (x194 * x278 - l6 * x20 * x276) - mj * (x196 * x314 + x195 * x313)
-        - x38 * x381 - x20 * x42 * x383 - x19 * x42 * x384 - x189 * x400 - x214 * x407
-        - x55 * x412 + d5 * x153 * x319 + d5 * x153 * x321;
-    f[4usize] = x109 - x108 + x50 * x158 + x50 * x159 - x325 - x414
-        + g
-            * (mc * x2 * x35 + me * x2 * x198 + mf * x2 * x73 + x2 * mh * x202
-                + x2 * mj * x208) + x6 * (x134 - x133 - x352 - x416) + x7 * x415
-        - mc * (x33 * x224 + x35 * x226) - me * ((x68 + x5 * x197) * x245 + x198 * x249)
-        - mf * (x72 * x256 + x73 * x258)
-        - mh * ((x4 * x200 + x5 * x201) * x270 + x202 * x276)
-        - mj * ((x4 * x205 + x5 * x207) * x305 + x208 * x313) - x19 * x383 + x20 * x384
-        - x24 * x46 * x400 - x23 * x46 * x407 - x50 * x412;
-    f[5usize] = t6 - x414;
-    f[6usize] = t7 - x135 + x136 - x144 - x353 - x354
+            * (u7 * l3 * x5 * x7 + u4 * x7 * x46 - x188 - x189 - u5 * (x40 + x41) - x193
+                + x5 * x7 * x175);
+    let x195 = x3 * x180 + x2 * x194;
+    let x196 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) - u5 * x5 * x49 + x176
+        - u3 * x141;
+    let x197 = u5 * d2 - 2.0 * (u7 * d3 * x7);
+    let x198 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x49;
+    let x199 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x144) + x5 * x198 - u3 * x3 * x196
+        - u5 * x4 * x197;
+    let x200 = x4 * x198 + u5 * x5 * x197
+        - u3
+            * (u4 * d3 * x3 * x7 - x190 - x191 - u3 * x53 - u4 * x2 * x144
+                - x3 * (x48 + x124) - d3 * (x184 + x186 + u7 * x10));
+    let x201 = u7.powi(2i32) * d3 * x7
+        - u4 * (x48 + x124 + x193 - d3 * x7 * (u4 + 2.0 * x181)) - u3 * x2 * x196;
+    let x202 = x3 * x199 + x2 * x201;
+    let x203 = u9 * x19 * x30;
+    let x204 = u5 * x18 * x31 - x203;
+    let x205 = x2 * u9 * x18 + x3 * x204 - u4 * x164;
+    let x206 = u5 * x5 * x59;
+    let x207 = u5 * x4 * x60;
+    let x208 = 2.0 * (u9 * l6 * x16 * x19) - u5 * x60;
+    let x209 = 2.0 * (u9 * l6 * x17 * x19) + u5 * x59;
+    let x210 = u4 * x2 * x134;
+    let x211 = u5 * x3 * d4 * x31;
+    let x212 = u3
+        * (u4 * x3 * l6 * x19 - l5 * (u4 * x2 * x31 - u5 * x3 * x30) - l6 * x205
+            - u3 * x125 + u4 * x2 * x145 + x3 * (x206 - x207) + x210 - u9 * l6 * x158
+            - x211) + u5 * x4 * x208 + u5 * x5 * x209 - u9.powi(2i32) * l6 * x18 * x31;
+    let x213 = u5 * x18 * x30;
+    let x214 = u9 * x19 * x31;
+    let x215 = x213 + x214;
+    let x216 = u5 * d4 * x30;
+    let x217 = l6 * x215 + u5 * l5 * x31 + u3 * (x3 * l5 * x31 + x127 - x135)
+        + u5 * x4 * x59 + u5 * x5 * x60 + x216 + u9 * l6 * x19 * x31;
+    let x218 = u5 * d4 * x31;
+    let x219 = u9.powi(2i32) * l6 * x19
+        + u4 * (x206 - x207 + u5 * l5 * x30 - l6 * x204 + l6 * (x203 + u4 * x19) - x218)
+        + u3 * x2 * x217;
+    let x220 = u4 * (2.0 * (u9 * l6 * x18) - u4 * x145) + u3 * x3 * x217 - u5 * x5 * x208
+        + u5 * x4 * x209 + u9.powi(2i32) * l6 * x18 * x30;
+    let x221 = x2 * x219 + x3 * x220;
+    let x222 = u9 * x33 + u10 * x33;
+    let x223 = u11 * x22 * x32;
+    let x224 = x23 * x222;
+    let x225 = x223 - x224;
+    let x226 = u9 * x32;
+    let x227 = u10 * x32;
+    let x228 = x226 + x227;
+    let x229 = x23 * x228 + u11 * x22 * x33;
+    let x230 = u11 * x17 * x23 - x16 * x229;
+    let x231 = u11 * x16 * x23 + x17 * x229;
+    let x232 = u5 * x130 + x4 * x230 - x5 * x231;
+    let x233 = x5 * x17 * x222 + x4 * x16 * x222 + u5 * x36;
+    let x234 = d4 + x24;
+    let x235 = l8 * x16 * x32 + x153 + x16 * x234;
+    let x236 = l8 * x17 * x32 - x155 + x17 * x234;
+    let x237 = u5 * x5 * x235;
+    let x238 = u5 * x4 * x236;
+    let x239 = u9 * x18 * x62 - u9 * x19 * x65;
+    let x240 = u9 * d5 * x16 * x19 - u5 * x236 + l7 * x230 + l8 * x16 * x222 - x16 * x239
+        + u10 * x16 * x71 + u11 * l7 * x159;
+    let x241 = u9 * d5 * x17 * x19 + u5 * x235 - l7 * x231 + l8 * x17 * x222 - x17 * x239
+        + u10 * x17 * x71 - u11 * l7 * x160;
+    let x242 = u9 * x62 + 2.0 * (u11 * l7 * x21 * x22) + 2.0 * (u10 * x62);
+    let x243 = 2.0 * (u11 * l7 * x20 * x22) - u9 * x65 - 2.0 * (u10 * (x63 + x64));
+    let x244 = 2.0 * (u11 * l7 * x22) - u10 * l8;
+    let x245 = u3
+        * (x210 - x211 + l7 * (x2 * x225 + x3 * x232 - u4 * x166)
+            - l8 * (u4 * x39 + x2 * x228 - x3 * x233) - u3 * x131 + u4 * x2 * x146
+            + u4 * x3 * x147 + x3 * (x237 - x238) - u9 * x65 * x158 - u9 * x62 * x126
+            - u10 * (l8 * (x2 * x32 - x3 * x35) + l7 * x23 * x38) - d5 * x205
+            - u11 * l7 * x163)
+        + l7 * (u10.powi(2i32) * x23 * x34 + u11.powi(2i32) * x130) + u5 * x4 * x240
+        + u5 * x5 * x241 + u9 * x18 * x31 * x243 - u10 * x36 * x244
+        - u9 * x19 * x31 * x242;
+    let x246 = x4 * x231;
+    let x247 = x5 * x230;
+    let x248 = u5 * x132;
+    let x249 = u5 * x37;
+    let x250 = x5 * x16 * x222;
+    let x251 = x4 * x17 * x222;
+    let x252 = x216 - l7 * (x246 + x247 - x248) + l8 * (x249 - x250 + x251) + u3 * x136
+        + u5 * x4 * x235 + u5 * x5 * x236 - u9 * x18 * x31 * x62 + u9 * x19 * x31 * x65
+        + u10 * x66 + d5 * x215 - u11 * l7 * x161;
+    let x253 = u3 * x2 * x252 - u9 * x18 * x242 - u10 * x33 * x244 - u9 * x19 * x243
+        - l7 * (u10.powi(2i32) * x23 * x32 + u11.powi(2i32) * x23 * x32)
+        - u4
+            * (x218 - u4 * x147 - x237 + x238 - l7 * x232 - l8 * x233
+                + u9 * x18 * x30 * x62 - u9 * x19 * x30 * x65 + u10 * x69 + d5 * x204
+                + u11 * l7 * x162);
+    let x254 = u4
+        * (u9 * x19 * x62 + u9 * d5 * x18 - u4 * x146 - l7 * x225 + l8 * x228
+            + u9 * x18 * x65 + u10 * x68 - u11 * l7 * x22 * x32)
+        + l7 * (u10.powi(2i32) * x23 * x35 + u11.powi(2i32) * x132) + u3 * x3 * x252
+        - u5 * x5 * x240 + u5 * x4 * x241 + u9 * x19 * x30 * x242 - u10 * x37 * x244
+        - u9 * x18 * x30 * x243;
+    let x255 = x2 * x253 + x3 * x254;
+    let x256 = x3 * x78;
+    let x257 = u4 + x5 * x76 - x4 * x75;
+    let x258 = u5 * x2;
+    let x259 = x2 * x77 - x256 + x258;
+    let x260 = x3 * x5 * x257;
+    let x261 = 2.0 * u5 + x72;
+    let x262 = x79 - u3 * (x4 * x259 - x260) - u4 * x5 * x261;
+    let x263 = x3 * x4 * x257;
+    let x264 = x80 - u3 * (x263 + x5 * x259) + u4 * x4 * x261;
+    let x265 = ic11 * x262;
+    let x266 = ic31 * x264;
+    let x267 = u4 * x78 - u3 * x2 * x257;
+    let x268 = x2 * x87 - x256 + x258;
+    let x269 = 2.0 * u5 + u6 + x72;
+    let x270 = id11 * (x79 - u4 * x5 * x269 + u3 * (x260 - x4 * x268) + x76 * x87);
+    let x271 = x3 * x6 * x185;
+    let x272 = x2 * x183;
+    let x273 = x4 * x103;
+    let x274 = x95 + x273;
+    let x275 = u5 * (2.0 * u7 + x73);
+    let x276 = u3 * x4 * (x96 + x97 - x98) + u4 * x5 * (x99 + x100) - x275;
+    let x277 = u7 * x4;
+    let x278 = x101 - x5 * x103 + x277;
+    let x279 = u7 * x93 - u3 * (x271 - x272 + x8 * x274) + u4 * x7 * x278 + x6 * x276;
+    let x280 = u5 * x103
+        + u3 * (x3 * x4 * (u4 + x95 + x273) + x5 * (x96 + x97 - x98 + x258))
+        - u4 * x4 * (u5 + x99 + x100);
+    let x281 = ie31 * x280;
+    let x282 = ie11 * x279;
+    let x283 = x2 * (x6 * x182 + u5 * x4 * x7);
+    let x284 = x3 * x7 * x185;
+    let x285 = ie22
+        * (x104 + x7 * x276 + u3 * (x283 - x284 + x10 * x274) - u4 * x6 * x278);
+    let x286 = ie33 * x280;
+    let x287 = ie31 * x279;
+    let x288 = x4 * x116;
+    let x289 = x95 + x288;
+    let x290 = u3 * x4 * (x96 - x98 + x114) + u4 * x5 * (x99 + x115) - x275;
+    let x291 = x101 + x277 - x5 * x116;
+    let x292 = if11
+        * (u7 * x113 - u3 * (x271 - x272 + x8 * x289) + u4 * x7 * x291 + x6 * x290
+            - x94 * x113);
+    let x293 = x104 + x7 * x290 + u3 * (x283 - x284 + x10 * x289) - u4 * x6 * x291;
+    let x294 = if11
+        * (u5 * x116
+            + u3 * (x3 * x4 * (u4 + x95 + x288) + x5 * (x96 - x98 + x114 + x258))
+            - u4 * x4 * (u5 + x99 + x115) + x92 * x113);
+    let x295 = u5 * x18 - u4 * x19 * x31 + u3 * x165;
+    let x296 = u5 * x19 + u4 * x18 * x31 + u3 * x164;
+    let x297 = x3 * x31 * x119 - x158 * x295 - x126 * x296;
+    let x298 = x30 * x119 + x18 * x31 * x296 - x19 * x31 * x295;
+    let x299 = x31 * x119 + x19 * x30 * x295 - x18 * x30 * x296;
+    let x300 = x18 * x295 + x19 * x296;
+    let x301 = x19 * x295 - x18 * x296;
+    let x302 = x17 * x119 + x16 * x301;
+    let x303 = x16 * x119 - x17 * x301;
+    let x304 = u9 + x17 * x302 + x16 * x303;
+    let x305 = u4 * (x213 + x214 + x19 * x299 + x18 * x30 * x300) + u9 * x295
+        - u5 * x18 * x304
+        - u3 * (x3 * u9 * x18 - x2 * x204 + u4 * x126 + x18 * x31 * x297 + x126 * x298);
+    let x306 = u3 * (x3 * (u4 * x31 + x31 * x298) + u5 * x2 * x30 - x30 * x297)
+        - u4 * (u5 * x31 + x31 * x300) - u5 * (x16 * x302 - x17 * x303);
+    let x307 = ih31 * x119 - ih33 * x296;
+    let x308 = ih31 * x305;
+    let x309 = ih11 * x306;
+    let x310 = x295 * x307;
+    let x311 = ih22 * x295 * x296;
+    let x312 = x308 - x309 + x310 + x311;
+    let x313 = ih11 * x119 - ih31 * x296;
+    let x314 = ih22
+        * (u4 * (u5 * x19 * x30 - u9 * x18 * x31 + x19 * x30 * x300 - x18 * x299)
+            + u9 * x296 - u5 * x19 * x304
+            - u3
+                * (x3 * u9 * x19 - u4 * x158 - x2 * (u5 * x19 * x31 + u9 * x18 * x30)
+                    - x158 * x298 + x19 * x31 * x297)) - x119 * x307 - x296 * x313;
+    let x315 = ih33 * x305 - ih31 * x306 + ih22 * x119 * x295 - x295 * x313;
+    let x316 = u9 + u10;
+    let x317 = u3 * x167 + u5 * x22 * x32 - u4 * x161 - x23 * x316;
+    let x318 = x22 * x316 + u3 * x166 + u4 * x130 + u5 * x23 * x32;
+    let x319 = x36 * x123 + x130 * x318 - x161 * x317;
+    let x320 = x38 * x123 - x133 * x318 + x163 * x317;
+    let x321 = x33 * x123 - x23 * x32 * x318 - x22 * x32 * x317;
+    let x322 = x37 * x123 + x132 * x318 + x162 * x317;
+    let x323 = x16 * x32 * x123 + x129 * x318 - x159 * x317;
+    let x324 = x17 * x32 * x123 - x128 * x318 + x160 * x317;
+    let x325 = x23 * x318 + x22 * x317;
+    let x326 = x21 * x123 - x20 * x325;
+    let x327 = x20 * x123 + x21 * x325;
+    let x328 = u9 * (u11 + x20 * x327 + x21 * x326)
+        + u10 * (2.0 * u11 + x120 + x121 - x122);
+    let x329 = u3 * (u4 * x133 + x3 * x225 - x2 * x232 + x133 * x319 + x130 * x320)
+        + u5 * (x223 - x224 + x128 * x323 + x129 * x324) - u11 * x317
+        - u4 * (x246 + x247 - x248 + x23 * x32 * x322 + x132 * x321) - x23 * x328;
+    let x330 = u4 * (x249 - x250 + x251 + x33 * x322 - x37 * x321)
+        + u9 * (x21 * x327 - x20 * x326) + u10 * x325
+        - u5 * (x226 + x227 + x17 * x32 * x323 - x16 * x32 * x324)
+        - u3 * (x3 * x228 + x2 * x233 + u4 * x38 + x38 * x319 - x36 * x320);
+    let x331 = ij33 * x123 + ij31 * x318;
+    let x332 = ij11 * x329 + ij31 * x330 + x317 * x331 - ij22 * x123 * x317;
+    let x333 = x22 * x222;
+    let x334 = u11 * x23 * x32;
+    let x335 = x22 * x228 - u11 * x23 * x33;
+    let x336 = u11 * x16 * x22 + x17 * x335;
+    let x337 = u11 * x17 * x22 - x16 * x335;
+    let x338 = ij31 * x123 + ij11 * x318;
+    let x339 = ij22
+        * (u4 * (u5 * x162 - x4 * x336 - x5 * x337 - x22 * x32 * x322 - x162 * x321)
+            + u11 * x318 - u5 * (x333 + x334 + x160 * x323 + x159 * x324)
+            - u3
+                * (x3 * (x333 + x334) - x2 * (u5 * x161 + x5 * x336 - x4 * x337)
+                    + u4 * x163 + x161 * x320 + x163 * x319) - x22 * x328) + x123 * x338
+        - x318 * x331;
+    let x340 = ij31 * x329;
+    let x341 = ij33 * x330;
+    let x342 = ij22 * x317 * x318;
+    let x343 = x317 * x338;
+    let x344 = x340 + x341 + x342 - x343;
+    let x345 = x77 * x81 + ic22 * x75 * x77 + id22 * x75 * x87 - x111 + x112 - x118
+        - ic31 * x262 - ic33 * x264
+        - id11 * (x80 - u3 * (x263 + x5 * x268) + u4 * x4 * x269 + x75 * x87) + x286
+        + x287 + x294;
+    let x346 = id22 * x267;
+    let x347 = x107 - x108 - x117 - x281 - x282 - x292;
+    let x348 = x109 - x110 + x285 + if22 * x293;
+    let x349 = x22 * x332;
+    let x350 = x23 * x339;
+    f[0usize] = -(mc * (x1 * x172 - x0 * x170)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x173)
+        + me * (x1 * x195 - x0 * x192) + mf * (x1 * x202 - x0 * x200)
+        - mh * (x1 * x221 + x0 * x212) - mj * (x1 * x255 + x0 * x245));
+    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x173)
+        - mh * (x0 * x221 - x1 * x212) - mj * (x0 * x255 - x1 * x245)
+        + mc * (x1 * x170 + x0 * x172) + me * (x1 * x192 + x0 * x195)
+        + mf * (x1 * x200 + x0 * x202);
+    f[2usize] = -(x2
+        * (x31 * x312 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)
+            - x5 * (x83 - x84 - x88 + x265 + x266 + x270) - x4 * x345)
+        + x3 * (x85 + x86 - ic22 * x267 - x346)
+        + mc * (x3 * x29 * x170 + x2 * x25 * x171 - x3 * x25 * x169)
         + me
-            * (g * x11 * x67 - x7 * (x5 * x67 * x249 - x4 * x67 * x245)
-                - x6 * x67 * x251)
-        + mf * (d3 * g * x11 - d3 * (x7 * (x5 * x258 - x4 * x256) + x6 * x259))
-        + if11 * (x142 - x360 - x361 + x362);
-    f[7usize] = -(if22 * x359);
-    f[8usize] = t9 - x377 - x378 - x379 + x380
-        + g * (mj * (x85 * x219 + x82 * x218) - l6 * mh * x219)
-        - l6 * mh * (-(x20 * x42 * x270) - x19 * x278 - x20 * x38 * x276)
-        - mj
-            * ((x20 * x42 * x85 + x19 * x42 * x82) * x305
-                + (x19 * x85 - x20 * x82) * x314
-                + (x20 * x38 * x85 + x19 * x38 * x82) * x313) - x417 + x418
-        - d5.powi(2i32) * x19 * x319;
-    f[9usize] = t10 - x26 - x154 - x417 + x418
+            * ((x13 + x42 + x3 * (rr + x14 - x47)) * x192 - x3 * x138 * x180
+                - x2 * x138 * x194)
+        + mf * (x141 * x200 - x3 * x53 * x199 - x2 * x53 * x201)
+        + mh
+            * ((x3 * (rr - x55 - x56) - x127) * x212 - x2 * x125 * x219
+                - x3 * x125 * x220) + x9 * (x107 - x108 - x281 - x282)
+        + x11 * (x109 - x110 + x285) + if22 * x11 * x293 + x165 * x314 + x166 * x332
+        + x167 * x339 + x39 * x344
+        - mj * (x2 * x131 * x253 + x3 * x131 * x254 + x136 * x245) - x9 * (x117 + x292)
+        - x164 * x315);
+    f[3usize] = t4
+        + g
+            * (x3 * (mc * x29 + rr * md) + me * (x3 * x143 + x2 * x7 * x46)
+                + mf * (d3 * x2 * x7 + x3 * x144) + mj * (x3 * x146 - x2 * x147)
+                - mh * (x2 * l6 * x19 - x3 * x145)) + x5 * x345 - mc * x29 * x171
+        - rr * md * x2 * (u4.powi(2i32) * rr * x3 - rr * x3 * x173)
+        - me * (x7 * x46 * x180 - x143 * x194) - mf * (d3 * x7 * x199 - x144 * x201)
+        - mh * (x145 * x219 + l6 * x19 * x220) - mj * (x146 * x253 + x147 * x254)
+        - x30 * x312 - x130 * x332 - x36 * x344 + x19 * x31 * x314 + x18 * x31 * x315
+        + x161 * x339
+        - x4 * (x83 - x84 - x88 + x265 + x266 + x270 - x7 * x348 + x6 * x347);
+    f[4usize] = -(x85 + x86 - (ic22 + id22) * x267 - mc * (x28 * x170 + x25 * x169)
+        - me * ((x47 - x142) * x192 + x138 * x180) - mf * (x51 * x200 + x53 * x199)
+        - mh * ((x4 * x149 - x5 * x150) * x212 - x151 * x220)
+        - mj * ((x4 * x154 + x5 * x156) * x245 + x157 * x254) + x18 * x314 - x19 * x315
+        + x23 * x32 * x332 + x22 * x32 * x339 - x33 * x344 + x7 * x347 + x6 * x348
+        + g
+            * (mc * x2 * x25 + me * x2 * x138 + mf * x2 * x53 - x2 * mj * x157
+                + x2 * mh * x151));
+    f[5usize] = t6 + x346;
+    f[6usize] = t7 - x111 + x112 - x118 + x286 + x287 + x294
+        - mf * (d3 * (x7 * (x4 * x200 + x5 * x199) - x6 * x201) - d3 * g * x11)
+        - me
+            * (x7 * (x4 * x46 * x192 + x5 * x46 * x180) - x6 * x46 * x194
+                - g * x11 * x46);
+    f[7usize] = -(if22 * x293);
+    f[8usize] = t9 - x308 + x309 - x310 - x311
+        - l6 * mh * (x19 * x30 * x220 - x18 * x219 - x19 * x31 * x212)
         + mj
-            * (g * (l7 * x24 * x60 - l8 * (x3 * x46 + x2 * x52)) - x86 * x305
-                - x88 * x314 - x89 * x313);
-    f[10usize] = t11 - x27 - x157 - x408 - x409 - x410 + x411
-        + mj * (g * l7 * x223 - l7 * (x214 * x305 + x23 * x46 * x314 + x215 * x313));
+            * ((x18 * x65 + x19 * x62) * x253
+                + (x18 * x30 * x62 - x19 * x30 * x65) * x254
+                - (x18 * x31 * x62 - x19 * x31 * x65) * x245) - x349 + x350
+        - d5.powi(2i32) * x18
+            * (k9 * stiffness_factor * x19 + u9 * c9 * damping_factor * x18)
+        - g * (l6 * mh * x165 + mj * (x65 * x165 + x62 * x164));
+    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x349
+        + x350
+        + mj
+            * (x66 * x245 + x68 * x253 + x69 * x254
+                + g * (l7 * x23 * x39 - l8 * (x3 * x32 + x2 * x35)));
+    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x340
+        - x341 - x342 + x343
+        - mj * (l7 * (x22 * x32 * x253 - x162 * x254 + x161 * x245) - g * l7 * x167);
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 154 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 137 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     let q3 = q[2usize];
@@ -2378,45 +2272,40 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     let x7 = q7.cos();
     let x8 = q7.sin();
     let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8;
-    let x11 = x3 * x6 * x7;
-    let x12 = x3 * x7;
-    let x13 = x4 * x6 * x8;
-    let x14 = x12 - x13;
-    let x15 = x4 * x7;
-    let x16 = x3 * x6 * x8;
-    let x17 = x15 + x16;
-    let x18 = -x15 - x16;
-    let x19 = 1.0 - x17.powi(2i32);
-    let r0 = x19.sqrt();
+    let x10 = x4 * x8 - x3 * x6 * x7;
+    let x11 = x3 * x7 - x4 * x6 * x8;
+    let x12 = x4 * x7 + x3 * x6 * x8;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x20 = d2 * x6;
-    let x21 = d3 * x9;
-    let x22 = d1 * x6;
-    let x23 = d2 * x5;
-    let x24 = d3 * x8;
-    let x25 = d3 * x7;
-    let x26 = rf * x8 * x18 * ir0;
-    let x27 = x11 - x10;
-    let x28 = x26 - d1 - x25;
-    let x29 = d1 + x25 - x26;
+    let x14 = d2 * x6;
+    let x15 = d3 * x9;
+    let x16 = d2 * x5;
+    let x17 = d3 * x8;
+    let x18 = d3 * x7;
+    let x19 = d1 + x18 + rf * x8 * x12 * ir0;
+    let x20 = x6 * x19;
+    let x21 = x4 * (rr + d1 * x6 - x16);
+    let x22 = x14 + x5 * x19;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    b[3usize] = x21
-        + rf
-            * (x14 * x18 * ir0 + x14 * x17 * ir0.powi(3i32) + x17 * (x13 - x12) * ir0
-                + x14 * x17.powi(2i32) * x18 * ir0.powi(3i32)) + x4 * (rr + x22 - x23);
-    b[4usize] = x3
-        * (x5
-            * (rf * x8
-                * (x18 * ir0 + x17 * ir0.powi(3i32) - x17 * ir0
-                    + x17.powi(2i32) * x18 * ir0.powi(3i32)) - d1 - x25) - x20);
+    b[3usize] = x15 + x21
+        - rf
+            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    b[4usize] = -(x3
+        * (x14
+            + x5
+                * (d1 + x18
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x17
-        + rf
-            * (x17 * x27 * ir0.powi(3i32) + x18 * x27 * ir0 + (x10 - x11) * x17 * ir0
-                + x17.powi(2i32) * x18 * x27 * ir0.powi(3i32));
+    b[6usize] = d3 * x12
+        - rf
+            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x10 * x12 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = 0.0;
@@ -2445,29 +2334,28 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     b[32usize] = 0.0;
     b[33usize] = x0;
     b[34usize] = x1;
-    b[35usize] = x4 * (x23 - rr - x22) - x21 - rf * x14 * x18 * ir0;
+    b[35usize] = -(x15 - rf * x11 * x12 * ir0 + x21);
     b[36usize] = 0.0;
-    b[37usize] = x23 + rf * x3 * ir0 + x6 * x28;
+    b[37usize] = x16 + rf * x3 * ir0 - x20;
     b[38usize] = 0.0;
-    b[39usize] = x5 * (rf * (-(x4 * ir0) - x7 * x18 * ir0) - x24);
-    b[40usize] = rf * x14 * ir0;
+    b[39usize] = -(x5 * (x17 + rf * (x4 * ir0 - x7 * x12 * ir0)));
+    b[40usize] = rf * x11 * ir0;
     b[41usize] = 0.0;
     b[42usize] = 0.0;
     b[43usize] = 0.0;
     b[44usize] = x2;
     b[45usize] = x0;
-    b[46usize] = x20 + x5 * x29;
-    b[47usize] = x3 * (rr - x23 + x6 * x29) - rf * ir0
-        - x4 * (x24 + rf * x7 * x18 * ir0);
-    b[48usize] = x4 * (x20 - x5 * x28);
+    b[46usize] = x22;
+    b[47usize] = -(rf * ir0 + x4 * (x17 - rf * x7 * x12 * ir0) - x3 * (rr - x16 + x20));
+    b[48usize] = x4 * x22;
     b[49usize] = 0.0;
-    b[50usize] = d3 * x14 + rf * (-(x6 * ir0) - x9 * x18 * ir0);
+    b[50usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[51usize] = rf * x5 * x8 * ir0;
     b[52usize] = 0.0;
     b[53usize] = 0.0;
     b[54usize] = 0.0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 439 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 382 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -2501,106 +2389,89 @@ pub fn constraint_bias(
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x2 * x6 - x3 * x5 * x7;
-    let x10 = x3 * x6;
-    let x11 = x2 * x5 * x7;
-    let x12 = x10 + x11;
-    let x13 = -x10 - x11;
-    let x14 = 1.0 - x12.powi(2i32);
-    let r0 = x14.sqrt();
+    let x10 = x3 * x6 + x2 * x5 * x7;
+    let x11 = -(x10.powi(2i32) - 1.0);
+    let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
-    let x15 = d1 * x4;
-    let x16 = d2 * x5;
-    let x17 = d1 * x5;
-    let x18 = d2 * x4;
-    let x19 = d3 * x6;
-    let x20 = rf * x7 * x13 * ir0;
-    let x21 = u5 * x2 * x4 * x6;
-    let x22 = u1 * x0;
-    let x23 = u2 * x1;
-    let x24 = u2 * x0;
-    let x25 = u1 * x1;
-    let x26 = u5.powi(2i32) * x2 * x5 * x7;
-    let x27 = x20 - d1 - x19;
-    let x28 = u5 * d2;
-    let x29 = u7 * d3 * x7;
-    let x30 = u4 * x5;
-    let x31 = u5 * x4 * x27;
-    let x32 = u7 * x5;
-    let x33 = -u4 - x32;
-    let x34 = u5 * x4 * x6;
-    let x35 = u7 + x30;
-    let x36 = x3 * (x7 * x33 + x34) + x2 * x6 * x35;
-    let x37 = -u4 - 2.0 * x32;
-    let x38 = u5 * x4 * x7;
-    let x39 = -u7 - x30;
-    let x40 = x2 * (x6 * (u4 + x32) + x38) + x3 * x7 * x39;
-    let x41 = d1 + x19 - x20;
-    let x42 = x6 * x33 - x38;
-    let x43 = x2 * x42 + x3 * x7 * x35;
-    let x44 = u4 * (x3 * (x6 * x37 - 2.0 * x38) + x2 * x7 * (-(2.0 * u7) - x30)) - x26
-        + u7 * (2.0 * x21 + u7 * x13);
-    let x45 = 2.0 * u7 + x30;
-    let x46 = x3 * x42 + x2 * x7 * x39;
-    let x47 = x43 * ir0;
-    let x48 = x12 * x13 * x40 * ir0.powi(3i32);
-    let x49 = x47 + x48;
-    let x50 = u7 * x6 * x13 * ir0;
-    let x51 = x29 + rf * (x7 * x49 + x50);
-    let x52 = -x47 - x48;
-    let x53 = u7 * x7 * x13 * ir0;
-    bias[0usize] = rf
-        * (x40.powi(2i32) * ir0.powi(3i32)
-            + 3.0 * (x12.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x40 * x43 * ir0)
-            + 3.0 * (x12 * x13 * x40.powi(2i32) * ir0.powi(3i32))
-            + 2.0 * (x12.powi(2i32) * x40 * x43 * ir0.powi(3i32))
-            + 3.0 * (x12.powi(3i32) * x13 * x40.powi(2i32) * ir0.powi(5i32))
-            + x12 * x44 * ir0.powi(3i32) + x13 * x44 * ir0
-            + x12
-                * (x26 + u4 * (x3 * (2.0 * x38 + x6 * (u4 + 2.0 * x32)) + x2 * x7 * x45)
-                    + u7 * (u7 * x12 - 2.0 * x21)) * ir0
-            + x12.powi(2i32) * x13 * x44 * ir0.powi(3i32))
-        + u4 * (u4 * x2 * (rr + x17 - x18) + u5 * x3 * (2.0 * x15 + 2.0 * x16))
-        + u5.powi(2i32) * x2 * (x17 - x18)
-        + d3
-            * (u5.powi(2i32) * x2 * x5 * x6
-                + u4 * (x3 * (2.0 * x34 + x7 * x37) + x2 * x6 * x45)
-                + u7 * (2.0 * (u5 * x2 * x4 * x7) + u7 * (x2 * x5 * x6 - x3 * x7)));
-    bias[1usize] = u3 * (x24 - x25);
-    bias[2usize] = u3 * (-x22 - x23);
-    bias[3usize] = rf
+    let x12 = d1 * x4;
+    let x13 = d2 * x5;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = d3 * x6;
+    let x17 = u1 * x0;
+    let x18 = u2 * x1;
+    let x19 = u2 * x0;
+    let x20 = u1 * x1;
+    let x21 = d1 + x16 + rf * x7 * x10 * ir0;
+    let x22 = u5 * d2;
+    let x23 = u7 * d3 * x7;
+    let x24 = u4 * x5;
+    let x25 = u5 * x4 * x21;
+    let x26 = u7 * x5;
+    let x27 = u4 + x26;
+    let x28 = u5 * x4 * x6;
+    let x29 = u7 + x24;
+    let x30 = x3 * (x28 - x7 * x27) + x2 * x6 * x29;
+    let x31 = u4 * x2 * (rr + x14 - x15);
+    let x32 = u4 + 2.0 * x26;
+    let x33 = u5 * x4 * x7;
+    let x34 = x6 * x27 + x33;
+    let x35 = x2 * x34 - x3 * x7 * x29;
+    let x36 = 2.0 * u7 + x24;
+    let x37 = u5.powi(2i32) * x2 * x5 * x7
+        + u4 * (x3 * (2.0 * x33 + x6 * x32) + x2 * x7 * x36)
+        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x10);
+    let x38 = x3 * x34 + x2 * x7 * x29;
+    let x39 = x35 * ir0 + x10.powi(2i32) * x35 * ir0.powi(3i32);
+    let x40 = rf * (u7 * x6 * x10 * ir0 + x7 * x39);
+    let x41 = x23 - x40;
+    let x42 = u7 * x7 * x10 * ir0;
+    let x43 = x6 * x39;
+    bias[0usize] = d3
+        * (u5.powi(2i32) * x2 * x5 * x6
+            + u4 * (x3 * (2.0 * x28 - x7 * x32) + x2 * x6 * x36)
+            + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * (x3 * x7 - x2 * x5 * x6)))
+        + u5.powi(2i32) * x2 * (x14 - x15)
+        + u4 * (x31 + u5 * x3 * (2.0 * x12 + 2.0 * x13))
+        + rf
+            * (x35.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(5i32))
+                - 5.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x35.powi(2i32) * ir0) - x10 * x37 * ir0.powi(3i32)
+                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (x10 * x37 * ir0));
+    bias[1usize] = u3 * (x19 - x20);
+    bias[2usize] = -(u3 * (x17 + x18));
+    bias[3usize] = -(u7.powi(2i32) * d3 * x4 * x6
+        + rf
+            * (u7
+                * (x4 * (u4 * x2 * ir0 + x3 * x10 * x35 * ir0.powi(3i32) + x42 - x43)
+                    - u5 * x5 * (x3 * ir0 - x6 * x10 * ir0))
+                - u5 * (x2 * x10 * x35 * ir0.powi(3i32) - u4 * x3 * ir0)
+                - u8 * (x9 * x10 * x35 * ir0.powi(3i32) - x38 * ir0)
+                - u3
+                    * (x9 * x35 * ir0 + x9 * x10.powi(2i32) * x35 * ir0.powi(3i32)
+                        - x10 * x38 * ir0)) + u5 * (x25 + x5 * (x22 - x23))
+        - u5 * x5 * x41 - u3 * (x19 - x20 - x31 - u5 * x3 * (x12 + x13) - d3 * x30));
+    bias[4usize] = -(rf
         * (u7
-            * (x4 * (x6 * x52 - u4 * x2 * ir0 - x3 * x12 * x40 * ir0.powi(3i32) + x53)
-                + u5 * x5 * (x3 * ir0 + x6 * x13 * ir0))
-            + u3
-                * (-(x13 * x46 * ir0) - x9 * x43 * ir0
-                    - x9 * x12 * x13 * x40 * ir0.powi(3i32))
-            + u5 * (x2 * x12 * x40 * ir0.powi(3i32) - u4 * x3 * ir0)
-            + u8 * (x46 * ir0 + x9 * x12 * x40 * ir0.powi(3i32)))
-        - u7.powi(2i32) * d3 * x4 * x6
-        + u3
-            * (x24 - x25 + u4 * x2 * (x18 - rr - x17) + u5 * x3 * (-x15 - x16)
-                - d3 * x36) + u5 * (x31 + x5 * (x29 - x28)) + u5 * x5 * x51;
-    bias[4usize] = rf
-        * (u7
-            * (x4 * (x6 * (u8 * ir0 - u3 * x13 * ir0) - u5 * ir0)
-                - x5 * x12 * x40 * ir0.powi(3i32) - x13 * x36 * ir0 - x8 * x43 * ir0
-                - x8 * x12 * x13 * x40 * ir0.powi(3i32))
+            * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
+                + x5 * x10 * x35 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                - x8 * x10.powi(2i32) * x35 * ir0.powi(3i32))
             + x7
-                * (u3 * (x4 * x52 + u5 * x5 * x13 * ir0)
-                    + u8 * (x4 * x12 * x40 * ir0.powi(3i32) - u5 * x5 * ir0))
-            - u4 * x12 * x40 * ir0.powi(3i32))
-        + u3 * (u5 * (x18 + x5 * (-d1 - x19)) - x22 - x23 - u7 * d3 * x4 * x7)
+                * (u3 * (u5 * x5 * x10 * ir0 - x4 * x39)
+                    - u8 * (x4 * x10 * x35 * ir0.powi(3i32) - u5 * x5 * ir0))
+            + u4 * x10 * x35 * ir0.powi(3i32))
+        + u3 * (x17 + x18 + u7 * d3 * x4 * x7 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u5 * (u5 * d2 * x4 + u5 * x5 * x27)
-                - u4 * (u7 * d3 * x6 + rf * (x6 * x49 - x53))
-                - u4.powi(2i32) * (rr - x18 + x5 * x41) - u5 * x4 * x51)
-        + x2
-            * (u4 * (x5 * (x28 - x29 + rf * (x7 * x52 - x50)) + u5 * x4 * x41)
-                + u4 * (u5 * d2 * x5 - x31 - u4 * (d3 * x7 + rf * x6 * x13 * ir0)))
-        + u7 * d3 * x46;
+            * (u4 * (u7 * d3 * x6 + rf * (x42 - x43))
+                + u4.powi(2i32) * (rr - x15 + x5 * x21) + u5 * x4 * x41
+                - u5 * (u5 * d2 * x4 - u5 * x5 * x21)) + u7 * d3 * x38
+        - x2
+            * (u4 * (x25 + x5 * (x22 - x23 + x40))
+                + u4 * (u5 * d2 * x5 + x25 - u4 * (d3 * x7 - rf * x6 * x10 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 3708 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 3459 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -2697,785 +2568,681 @@ pub fn state_terms(
     let x7 = q7.cos();
     let x8 = q7.sin();
     let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8;
-    let x11 = x3 * x6 * x7;
-    let x12 = x10 - x11;
-    let x13 = x3 * x7;
-    let x14 = x4 * x6 * x8;
-    let x15 = x13 - x14;
-    let x16 = x4 * x7;
-    let x17 = x3 * x6 * x8;
-    let x18 = x16 + x17;
-    let x19 = -x16 - x17;
-    let x20 = 1.0 - x18.powi(2i32);
-    let r0 = x20.sqrt();
+    let x10 = x4 * x8 - x3 * x6 * x7;
+    let x11 = x3 * x7 - x4 * x6 * x8;
+    let x12 = x4 * x7 + x3 * x6 * x8;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x21 = d1 * x5;
-    let x22 = d2 * x6;
-    let x23 = d3 * x9;
-    let x24 = d1 * x6;
-    let x25 = d2 * x5;
-    let x26 = d3 * x8;
-    let x27 = d3 * x7;
-    let x28 = rf * x8 * x19 * ir0;
-    let x29 = lam_.cos();
-    let x30 = lam_.sin();
-    let x31 = q9.cos();
-    let x32 = q9.sin();
-    let x33 = q10.cos();
-    let x34 = q10.sin();
-    let x35 = q11.cos();
-    let x36 = q11.sin();
-    let x37 = d5 * x31;
-    let x38 = q10 * k10 * stiffness_factor;
-    let x39 = q11 * k11 * stiffness_factor;
-    let x40 = u5 * x3 * x5 * x7;
-    let x41 = u1 * x0;
-    let x42 = u2 * x1;
-    let x43 = u2 * x0;
-    let x44 = u1 * x1;
-    let x45 = u5 * d2 * x5;
-    let x46 = u7 * d3 * x5 * x8;
-    let x47 = x14 - x13;
-    let x48 = x11 - x10;
-    let x49 = u5.powi(2i32) * x3 * x6 * x8;
-    let x50 = x28 - d1 - x27;
-    let x51 = x26 + rf * x7 * x19 * ir0;
-    let x52 = l1 * x5;
-    let x53 = l2 * x6;
-    let x54 = x52 + x53;
-    let x55 = l2 * x5;
-    let x56 = l1 * x6;
-    let x57 = x55 - x56;
-    let x58 = rr - x55 + x56;
-    let x59 = -x52 - x53;
-    let x60 = x5 * x29;
-    let x61 = x6 * x30;
-    let x62 = x60 + x61;
-    let x63 = x5 * x30;
-    let x64 = x6 * x29;
-    let x65 = x63 - x64;
-    let x66 = x64 - x63;
-    let x67 = x3 * x31;
-    let x68 = x4 * x32;
-    let x69 = x31 * x33;
-    let x70 = x32 * x34;
-    let x71 = x69 - x70;
-    let x72 = x32 * x33;
-    let x73 = x31 * x34;
-    let x74 = x72 + x73;
-    let x75 = -x72 - x73;
-    let x76 = x6 * x29 * x74 - x5 * x30 * x74;
-    let x77 = x6 * x30 * x74 + x5 * x29 * x74;
-    let x78 = x6 * x29 * x71;
-    let x79 = x5 * x30 * x71;
-    let x80 = x78 - x79;
-    let x81 = x6 * x30 * x71 + x5 * x29 * x71;
-    let x82 = x3 * x75 - x4 * x81;
-    let x83 = x4 * x75;
-    let x84 = x3 * x81;
-    let x85 = x83 + x84;
-    let x86 = rr.powi(2i32) * md;
-    let x87 = l3 * x5 * x7;
-    let x88 = l4 * x6;
-    let x89 = l3 * x9;
-    let x90 = l4 * x5;
-    let x91 = l3 * x6 * x7;
-    let x92 = u5 * d2;
-    let x93 = d2 + l4;
-    let x94 = d3 + l3;
-    let x95 = x5 * x93;
-    let x96 = x6 * x93;
-    let x97 = u5 * d2 * x6;
-    let x98 = u7 * d3 * x7;
-    let x99 = u7 * d3 * x8;
-    let x100 = -d1 - x27;
-    let x101 = d3 * x4 * x8;
-    let x102 = x25 + x6 * x100;
-    let x103 = x5 * x100 - x22;
-    let x104 = u7.powi(2i32) * d3 * x7;
-    let x105 = d4 * x66;
-    let x106 = d4 * x62;
-    let x107 = l5 * x65;
-    let x108 = l5 * x29;
-    let x109 = l5 * x30;
-    let x110 = d4 * x29 + x109 + l6 * x29 * x31;
-    let x111 = d4 * x30 - x108 + l6 * x30 * x31;
-    let x112 = x4 * l6 * x32;
-    let x113 = l7 * x33 * x36 - l8 * x34;
-    let x114 = l7 * x34 * x36;
-    let x115 = l8 * x33;
-    let x116 = -d5 - x114 - x115;
-    let x117 = l7 * x36 * x80 - l8 * x76;
-    let x118 = x31 * x116 - x32 * x113;
-    let x119 = l8 * x71;
-    let x120 = l7 * x36 * x75 - x119;
-    let x121 = l7 * x36 * x81 - l8 * x77;
-    let x122 = l7 * x36 * x71;
-    let x123 = l8 * x74;
-    let x124 = u3 * x4;
-    let x125 = u3 * x3 * x5;
-    let x126 = u4 * x6;
-    let x127 = u4 * x5 - u3 * x3 * x6;
-    let x128 = x125 + x126;
-    let x129 = u5 + x124;
-    let x130 = x5 * x127;
-    let x131 = x6 * x128;
-    let x132 = x5 * x128;
-    let x133 = x6 * x127;
-    let x134 = u5 * x128;
-    let x135 = u5 * x127;
-    let x136 = ic11 * x127 + ic31 * x128;
-    let x137 = ic31 * x127 + ic33 * x128;
-    let x138 = x129 * x137;
-    let x139 = ic22 * x128 * x129;
-    let x140 = x128 * x136;
-    let x141 = x127 * x137;
-    let x142 = ic31 * x6;
-    let x143 = ic31 * x5;
-    let x144 = u5 + u6 + x124;
-    let x145 = id22 * x128 * x144;
-    let x146 = id22 * x4;
-    let x147 = u3 * x18;
-    let x148 = u4 * x5 * x8;
-    let x149 = u5 * x7;
-    let x150 = u3 * x12 + u4 * x5 * x7 + u5 * x8;
-    let x151 = x147 - x148 + x149;
-    let x152 = u7 + x125 + x126;
-    let x153 = x6 * x152;
-    let x154 = x9 * x150;
-    let x155 = x15 * x151;
-    let x156 = x4 * x5 * x152;
-    let x157 = x8 * x150;
-    let x158 = x7 * x151;
-    let x159 = x5 * x152;
-    let x160 = x7 * x150;
-    let x161 = x8 * x151;
-    let x162 = x160 - x161;
-    let x163 = u7 * x150;
-    let x164 = ie11 * x150 + ie31 * x152;
-    let x165 = ie31 * x150 + ie33 * x152;
-    let x166 = x151 * x165;
-    let x167 = ie22 * x151 * x152;
-    let x168 = x152 * x164;
-    let x169 = x150 * x165;
-    let x170 = ie22 * x150 * x151;
-    let x171 = x151 * x164;
-    let x172 = ie11 * x12;
-    let x173 = ie31 * x3 * x5;
-    let x174 = x172 + x173;
-    let x175 = ie22 * x18;
-    let x176 = ie31 * x12;
-    let x177 = ie33 * x3 * x5;
-    let x178 = ie11 * x5 * x7;
-    let x179 = ie31 * x6;
-    let x180 = ie31 * x5 * x7;
-    let x181 = u8 + x147 - x148 + x149;
-    let x182 = x15 * x181;
-    let x183 = x7 * x181;
-    let x184 = x8 * x181;
-    let x185 = x160 - x184;
-    let x186 = u5 * x185;
-    let x187 = if22 * x152 * x181;
-    let x188 = if22 * x150 * x181;
-    let x189 = if22 * x18;
-    let x190 = -(if22 * x5 * x8);
-    let x191 = if22 * x7;
-    let x192 = u9 + u3 * x3 * x65 + u4 * x62;
-    let x193 = x3 * ih11 * x65;
-    let x194 = ih11 * x62;
-    let x195 = ih31 * x62;
-    let x196 = u3 * x85;
-    let x197 = u4 * x80;
-    let x198 = u5 * x75;
-    let x199 = u11 + x196 + x197 + x198;
-    let x200 = ij33 * x85;
-    let x201 = ij33 * x80;
-    let x202 = ij33 * x75;
-    let x203 = ij31 * x35;
-    let x204 = ij11 * x35.powi(2i32);
-    let x205 = ij22 * x36.powi(2i32);
-    let x206 = d5 * x31 * x66;
-    let x207 = d5 * x31 * x62;
-    let x208 = x105 + x206;
-    let x209 = rr - x106 - x207;
-    let x210 = u10 * c10 * damping_factor;
-    let x211 = -x38 - x210;
-    let x212 = x38 + x210;
-    let x213 = u11 * c11 * damping_factor;
-    let x214 = -x39 - x213;
-    let x215 = x39 + x213;
-    let x216 = mc + md + me + mf + mh + mj;
-    let x217 = -x60 - x61;
-    let x218 = x56 - x55;
-    let x219 = x70 - x69;
-    let x220 = u9 * x31 * x113;
-    let x221 = u3 * x5 * (x154 + x155 - x156);
-    let x222 = u4 * x6 * (x157 + x158);
-    let x223 = u3 * x5 * (x154 - x156 + x182);
-    let x224 = u4 * x6 * (x157 + x183);
-    let x225 = x143 - ic11 * x6;
-    let x226 = u5 * x5 * x100;
-    let x227 = u5 * x5 * x50;
-    let x228 = x55 - rr - x56;
-    let x229 = x4 * (x95 - rr - x24) - x23 - x89;
-    let x230 = d1 + x7 * x94;
-    let x231 = x96 + x5 * x230;
-    let x232 = x25 - rr - x24;
-    let x233 = x4 * x232;
-    let x234 = x233 - x23;
-    let x235 = d1 + x27;
-    let x236 = x5 * x235;
-    let x237 = x22 + x236;
-    let x238 = -(x3 * x32) - x4 * x31 * x62;
-    let x239 = l6 * x238;
-    let x240 = x4 * (x106 - rr + x107) - x239;
-    let x241 = x105 + l5 * x62 + l6 * x31 * x66;
-    let x242 = x30 * x35 + x29 * x36 * x74;
-    let x243 = x29 * x35 - x30 * x36 * x74;
-    let x244 = x5 * x242 - x6 * x243;
-    let x245 = x3 * x36 * x71 - x4 * x244;
-    let x246 = x106 - rr;
-    let x247 = x4 * x246;
-    let x248 = x247 - l8 * x82 - d5 * x238 - l7 * x245;
-    let x249 = x5 * x243;
-    let x250 = x6 * x242;
-    let x251 = x249 + x250;
-    let x252 = x105 + l8 * x80 + x206 + l7 * x251;
-    let x253 = mc * (x0 * x4 * x228 - x1 * x54) - rr * md * x0 * x4
-        + me * (x0 * x229 - x1 * x231) + mf * (x0 * x234 - x1 * x237)
-        + mh * (x0 * x240 - x1 * x241) + mj * (x0 * x248 - x1 * x252);
-    let x254 = rr + x6 * x230 + x5 * (-d2 - l4);
-    let x255 = x4 * x8 * x94;
-    let x256 = x3 * x254;
-    let x257 = x6 * x235;
-    let x258 = rr - x25 + x257;
-    let x259 = x3 * x258;
-    let x260 = rr - x106 - x107 - l6 * x31 * x62;
-    let x261 = x3 * x260;
-    let x262 = l8 * x75 - d5 * x32 + x122;
-    let x263 = rr - x106 - l8 * x81 - x207 - l7 * x244;
-    let x264 = x4 * x262;
-    let x265 = x3 * x263;
-    let x266 = mc * x58;
-    let x267 = rr * md;
-    let x268 = x1 * x3 * (-x266 - x267) + me * x1 * (x255 - x256)
-        + mf * x1 * (x101 - x259) + x1 * mh * (-x112 - x261) + x1 * mj * (x264 - x265);
-    let x269 = x7 * (-d3 - l3) - d1;
-    let x270 = x95 + x6 * x269;
-    let x271 = x5 * x269 - x96;
-    let x272 = d4 + l6 * x31;
-    let x273 = x109 + x29 * x272;
-    let x274 = x30 * x272 - x108;
-    let x275 = x5 * x273 + x6 * x274;
-    let x276 = x5 * x274 - x6 * x273;
-    let x277 = d4 + x37 + x119;
-    let x278 = l7 * x242;
-    let x279 = x29 * x277 + x278;
-    let x280 = l7 * x243;
-    let x281 = x30 * x277 - x280;
-    let x282 = x5 * x279 + x6 * x281;
-    let x283 = x5 * x281 - x6 * x279;
-    let x284 = mc * (x0 * x57 + x1 * x4 * x59) + mf * (x0 * x102 + x1 * x4 * x103)
-        + me * (x0 * x270 + x1 * x4 * x271) + mh * (x0 * x275 + x1 * x4 * x276)
-        + mj * (x0 * x282 + x1 * x4 * x283);
-    let x285 = x4 * x6 * x8 * x94;
-    let x286 = x3 * x7 * x94;
-    let x287 = me * (x1 * (x285 - x286) - x0 * x5 * x8 * x94)
-        + d3 * mf * (x1 * x47 - x0 * x5 * x8);
-    let x288 = x4 * x32 * x62;
-    let x289 = x67 - x288;
-    let x290 = x32 * x66 * x116 + x31 * x66 * x113;
-    let x291 = x32 * x62 * x116 + x31 * x62 * x113;
-    let x292 = x4 * x291;
-    let x293 = x3 * x118;
-    let x294 = l6 * mh * (x1 * x289 - x0 * x32 * x66)
-        + mj * (x1 * (x292 - x293) + x0 * x290);
-    let x295 = x4 * x121;
-    let x296 = x3 * x120;
-    let x297 = mj * (x0 * x117 + x1 * (x295 - x296));
-    let x298 = -(x29 * x36) - x30 * x35 * x74;
-    let x299 = x29 * x35 * x74 - x30 * x36;
-    let x300 = x5 * x298;
-    let x301 = x6 * x299;
-    let x302 = x300 + x301;
-    let x303 = x5 * x299 - x6 * x298;
+    let x14 = d1 * x5;
+    let x15 = d2 * x6;
+    let x16 = d3 * x9;
+    let x17 = d1 * x6;
+    let x18 = d2 * x5;
+    let x19 = d3 * x8;
+    let x20 = d3 * x7;
+    let x21 = lam_.cos();
+    let x22 = lam_.sin();
+    let x23 = q9.cos();
+    let x24 = q9.sin();
+    let x25 = q10.cos();
+    let x26 = q10.sin();
+    let x27 = q11.cos();
+    let x28 = q11.sin();
+    let x29 = d5 * x23;
+    let x30 = u1 * x0;
+    let x31 = u2 * x1;
+    let x32 = u2 * x0;
+    let x33 = u1 * x1;
+    let x34 = u5 * d2 * x5;
+    let x35 = u7 * d3 * x5 * x8;
+    let x36 = d1 + x20 + rf * x8 * x12 * ir0;
+    let x37 = x6 * x36;
+    let x38 = x19 - rf * x7 * x12 * ir0;
+    let x39 = l1 * x5 + l2 * x6;
+    let x40 = l2 * x5;
+    let x41 = l1 * x6;
+    let x42 = x40 - x41;
+    let x43 = rr - x40 + x41;
+    let x44 = x5 * x21 + x6 * x22;
+    let x45 = x5 * x22 - x6 * x21;
+    let x46 = x23 * x25 - x24 * x26;
+    let x47 = x24 * x25 + x23 * x26;
+    let x48 = x6 * x21 * x47 - x5 * x22 * x47;
+    let x49 = x6 * x22 * x47 + x5 * x21 * x47;
+    let x50 = x6 * x21 * x46 - x5 * x22 * x46;
+    let x51 = x6 * x22 * x46 + x5 * x21 * x46;
+    let x52 = x3 * x47 + x4 * x51;
+    let x53 = x3 * x51 - x4 * x47;
+    let x54 = x39.powi(2i32);
+    let x55 = rr.powi(2i32) * md;
+    let x56 = l3 * x5 * x7;
+    let x57 = l4 * x6;
+    let x58 = l3 * x9;
+    let x59 = l4 * x5;
+    let x60 = l3 * x6 * x7;
+    let x61 = u5 * d2;
+    let x62 = d2 + l4;
+    let x63 = d3 + l3;
+    let x64 = x5 * x62;
+    let x65 = u5 * d2 * x6;
+    let x66 = u7 * d3 * x7;
+    let x67 = u7 * d3 * x8;
+    let x68 = d1 + x20;
+    let x69 = x6 * x68;
+    let x70 = x18 - x69;
+    let x71 = x5 * x68;
+    let x72 = x15 + x71;
+    let x73 = x72.powi(2i32);
+    let x74 = d4 * x45;
+    let x75 = d4 * x44;
+    let x76 = l5 * x45;
+    let x77 = l5 * x21;
+    let x78 = l5 * x22;
+    let x79 = d4 * x21 + x78 + l6 * x21 * x23;
+    let x80 = d4 * x22 - x77 + l6 * x22 * x23;
+    let x81 = l8 * x47;
+    let x82 = l7 * x25 * x28 - l8 * x26;
+    let x83 = l7 * x26 * x28;
+    let x84 = l8 * x25;
+    let x85 = d5 + x83 + x84;
+    let x86 = l7 * x28 * x50 - l8 * x48;
+    let x87 = x23 * x85 + x24 * x82;
+    let x88 = l8 * x46;
+    let x89 = x88 + l7 * x28 * x47;
+    let x90 = l7 * x28 * x51 - l8 * x49;
+    let x91 = l7 * x28 * x46;
+    let x92 = x81 - x91;
+    let x93 = u3 * x4;
+    let x94 = u3 * x3 * x5;
+    let x95 = u4 * x6;
+    let x96 = u3 * x3 * x6 - u4 * x5;
+    let x97 = x94 + x95;
+    let x98 = u5 + x93;
+    let x99 = x6 * x96 + x5 * x97;
+    let x100 = u5 * x97;
+    let x101 = u5 * x96;
+    let x102 = ic31 * x97 - ic11 * x96;
+    let x103 = ic33 * x97 - ic31 * x96;
+    let x104 = x98 * x103;
+    let x105 = ic22 * x97 * x98;
+    let x106 = x97 * x102;
+    let x107 = x96 * x103;
+    let x108 = ic31 * x6;
+    let x109 = ic31 * x5;
+    let x110 = u5 + u6 + x93;
+    let x111 = id22 * x97 * x110;
+    let x112 = id22 * x4;
+    let x113 = u3 * x12;
+    let x114 = u4 * x5 * x8;
+    let x115 = u5 * x7;
+    let x116 = u3 * x10 + u4 * x5 * x7 + u5 * x8;
+    let x117 = x113 - x114 + x115;
+    let x118 = u7 + x94 + x95;
+    let x119 = x6 * x118;
+    let x120 = x9 * x116;
+    let x121 = x11 * x117;
+    let x122 = x4 * x5 * x118;
+    let x123 = x8 * x116;
+    let x124 = x7 * x117;
+    let x125 = x5 * x118;
+    let x126 = x7 * x116;
+    let x127 = x126 - x8 * x117;
+    let x128 = u7 * x116;
+    let x129 = ie11 * x116 + ie31 * x118;
+    let x130 = ie31 * x116 + ie33 * x118;
+    let x131 = x117 * x130;
+    let x132 = ie22 * x117 * x118;
+    let x133 = x118 * x129;
+    let x134 = x116 * x130;
+    let x135 = ie22 * x116 * x117;
+    let x136 = x117 * x129;
+    let x137 = ie11 * x10;
+    let x138 = ie31 * x3 * x5;
+    let x139 = x137 + x138;
+    let x140 = ie31 * x10;
+    let x141 = ie33 * x3 * x5;
+    let x142 = ie11 * x5 * x7;
+    let x143 = ie31 * x6;
+    let x144 = ie31 * x5 * x7;
+    let x145 = u8 + x113 - x114 + x115;
+    let x146 = x11 * x145;
+    let x147 = x7 * x145;
+    let x148 = x126 - x8 * x145;
+    let x149 = if22 * x118 * x145;
+    let x150 = if22 * x116 * x145;
+    let x151 = if22 * x12;
+    let x152 = -(if22 * x5 * x8);
+    let x153 = if22 * x7;
+    let x154 = u9 + u3 * x3 * x45 + u4 * x44;
+    let x155 = x3 * ih11 * x45;
+    let x156 = ih11 * x44;
+    let x157 = ih31 * x44;
+    let x158 = u3 * x53;
+    let x159 = u4 * x50;
+    let x160 = u5 * x47;
+    let x161 = u11 + x158 + x159 - x160;
+    let x162 = ij33 * x53;
+    let x163 = ij33 * x50;
+    let x164 = ij33 * x47;
+    let x165 = ij31 * x27;
+    let x166 = ij11 * x27.powi(2i32);
+    let x167 = ij22 * x28.powi(2i32);
+    let x168 = mc + md + me + mf + mh + mj;
+    let x169 = x109 - ic11 * x6;
+    let x170 = u5 * x5 * x68;
+    let x171 = u5 * x5 * x36;
+    let x172 = x74 - l5 * x44 + l6 * x23 * x45;
+    let x173 = x3 * x24 + x4 * x23 * x44;
+    let x174 = l6 * x173;
+    let x175 = x4 * (rr - x75 - x76) - x174;
+    let x176 = x21 * x27 - x22 * x28 * x47;
+    let x177 = x22 * x27 + x21 * x28 * x47;
+    let x178 = x5 * x176 + x6 * x177;
+    let x179 = x74 - l8 * x50 + d5 * x23 * x45 - l7 * x178;
+    let x180 = x5 * x177 - x6 * x176;
+    let x181 = x3 * x28 * x46 - x4 * x180;
+    let x182 = rr - x75;
+    let x183 = x4 * x182;
+    let x184 = l8 * x52 - x183 + d5 * x173 - l7 * x181;
+    let x185 = x16 + x58 + x4 * (rr + x17 - x64);
+    let x186 = d1 + x7 * x63;
+    let x187 = x6 * x62 + x5 * x186;
+    let x188 = rr + x17 - x18;
+    let x189 = x4 * x188;
+    let x190 = x16 + x189;
+    let x191 = -(rr * md * x0 * x4 - mh * (x1 * x172 - x0 * x175)
+        - mj * (x1 * x179 + x0 * x184) + mc * (x1 * x39 + x0 * x4 * x43)
+        + me * (x0 * x185 + x1 * x187) + mf * (x1 * x72 + x0 * x190));
+    let x192 = x6 * x186;
+    let x193 = rr - x64 + x192;
+    let x194 = x4 * x8 * x63 - x3 * x193;
+    let x195 = rr - x18 + x69;
+    let x196 = d3 * x4 * x8 - x3 * x195;
+    let x197 = rr - x75 - x76 - l6 * x23 * x44;
+    let x198 = x4 * l6 * x24 + x3 * x197;
+    let x199 = rr - x75 - l8 * x51 - d5 * x23 * x44 - l7 * x180;
+    let x200 = d5 * x24 + x81 - x91;
+    let x201 = x3 * x199 + x4 * x200;
+    let x202 = mc * x43 + rr * md;
+    let x203 = me * x1 * x194 + mf * x1 * x196 - x1 * mh * x198 - x1 * mj * x201
+        - x1 * x3 * x202;
+    let x204 = x64 - x192;
+    let x205 = d4 + l6 * x23;
+    let x206 = x78 + x21 * x205;
+    let x207 = x77 - x22 * x205;
+    let x208 = x5 * x206 - x6 * x207;
+    let x209 = x6 * x206 + x5 * x207;
+    let x210 = d4 + x29 + x88;
+    let x211 = l7 * x177;
+    let x212 = x21 * x210 + x211;
+    let x213 = l7 * x176;
+    let x214 = x22 * x210 - x213;
+    let x215 = x5 * x212 + x6 * x214;
+    let x216 = x5 * x214 - x6 * x212;
+    let x217 = mc * (x0 * x42 - x1 * x4 * x39) + mf * (x0 * x70 - x1 * x4 * x72)
+        + me * (x0 * x204 - x1 * x4 * x187) + mh * (x0 * x208 - x1 * x4 * x209)
+        + mj * (x0 * x215 + x1 * x4 * x216);
+    let x218 = x4 * x6 * x8 * x63 - x3 * x7 * x63;
+    let x219 = -(me * (x0 * x5 * x8 * x63 - x1 * x218)
+        + d3 * mf * (x0 * x5 * x8 + x1 * x11));
+    let x220 = x3 * x23 - x4 * x24 * x44;
+    let x221 = x23 * x45 * x82 - x24 * x45 * x85;
+    let x222 = x23 * x44 * x82 - x24 * x44 * x85;
+    let x223 = x3 * x87 + x4 * x222;
+    let x224 = l6 * mh * (x1 * x220 + x0 * x24 * x45) + mj * (x1 * x223 - x0 * x221);
+    let x225 = x3 * x89 + x4 * x90;
+    let x226 = mj * (x0 * x86 + x1 * x225);
+    let x227 = x22 * x28 - x21 * x27 * x47;
+    let x228 = x21 * x28 + x22 * x27 * x47;
+    let x229 = x5 * x228 + x6 * x227;
+    let x230 = x6 * x228 - x5 * x227;
+    let x231 = x4 * x230 - x3 * x27 * x46;
+    let x232 = l7 * mj * (x1 * x231 - x0 * x229);
+    let x233 = -(rr * md * x1 * x4 - mc * (x0 * x39 - x1 * x4 * x43)
+        - me * (x0 * x187 - x1 * x185) - mf * (x0 * x72 - x1 * x190)
+        + mh * (x1 * x175 + x0 * x172) + mj * (x0 * x179 - x1 * x184));
+    let x234 = x0 * x3 * x202 + x0 * mh * x198 + x0 * mj * x201 - me * x0 * x194
+        - mf * x0 * x196;
+    let x235 = mc * (x1 * x42 + x0 * x4 * x39) + mf * (x1 * x70 + x0 * x4 * x72)
+        + me * (x1 * x204 + x0 * x4 * x187) + mh * (x1 * x208 + x0 * x4 * x209)
+        + mj * (x1 * x215 - x0 * x4 * x216);
+    let x236 = d3 * mf * (x0 * x11 - x1 * x5 * x8)
+        - me * (x1 * x5 * x8 * x63 + x0 * x218);
+    let x237 = l6 * mh * (x1 * x24 * x45 - x0 * x220) - mj * (x1 * x221 + x0 * x223);
+    let x238 = mj * (x1 * x86 - x0 * x225);
+    let x239 = -(l7 * mj * (x1 * x229 + x0 * x231));
+    let x240 = x187.powi(2i32);
+    let x241 = x3 * (x108 - ic33 * x5);
+    let x242 = x4 * x24 - x3 * x23 * x44;
+    let x243 = ih31 * x242;
+    let x244 = x155 - x243;
+    let x245 = x4 * x23 + x3 * x24 * x44;
+    let x246 = x3 * ih31 * x45 - ih33 * x242;
+    let x247 = x4 * x28 * x46 + x3 * x180;
+    let x248 = ij31 * x53 + ij11 * x247;
+    let x249 = x4 * x27 * x46 + x3 * x230;
+    let x250 = ij31 * x247;
+    let x251 = x162 + x250;
+    let x252 = ie22 * x12 + x151;
+    let x253 = mc * x3 * x39 * x43
+        + x5 * (x7 * x139 + x3 * x169 + if11 * (x3 * x6 + x7 * x10) - x8 * x252)
+        + x6 * (x140 + x141 - x241) + me * (x3 * x187 * x193 - x4 * x8 * x63 * x187)
+        + mf * (x3 * x72 * x195 - d3 * x4 * x8 * x72) + x44 * x244 + x178 * x248
+        + x50 * x251 - mh * (x3 * x172 * x197 + x4 * l6 * x24 * x172)
+        - mj * (x3 * x179 * x199 + x4 * x179 * x200) - ih22 * x24 * x45 * x245
+        - x23 * x45 * x246 - ij22 * x229 * x249;
+    let x254 = ic22 + id22;
+    let x255 = x4 * x254 + x7 * x252 + x8 * (x137 + x138 + if11 * x10)
+        + mc * (x4 * x39.powi(2i32) - x4 * x42 * x43)
+        + me * (x4 * x187.powi(2i32) - x185 * x204)
+        + mf * (x4 * x72.powi(2i32) - x70 * x190) + mj * (x4 * x179 * x216 + x184 * x215)
+        + ih22 * x23 * x245 - x24 * x246 + x28 * x46 * x248 + ij22 * x27 * x46 * x249
+        - x47 * x251 - mh * (x175 * x208 + x4 * x172 * x209);
+    let x256 = ie33 + if11;
+    let x257 = x140 + x3 * x5 * x256
+        + me * (x8 * (x5 * x63 * x185 - x4 * x6 * x63 * x187) + x3 * x7 * x63 * x187)
+        + d3 * mf * (x8 * (x5 * x190 - x4 * x6 * x72) + x3 * x7 * x72);
+    let x258 = x27 * x248;
+    let x259 = ij22 * x28 * x249;
+    let x260 = x155 - x243
+        + l6 * mh * (x3 * x23 * x172 - x4 * x24 * x44 * x172 - x24 * x45 * x175)
+        + mj * (x3 * x87 * x179 + x4 * x179 * x222 - x184 * x221) + x258 - x259;
+    let x261 = x258 - x259 + mj * (x3 * x89 * x179 + x4 * x90 * x179 + x86 * x184);
+    let x262 = x162 + x250
+        + l7 * mj * (x4 * x179 * x230 - x184 * x229 - x3 * x27 * x46 * x179);
+    let x263 = ih31 * x23 * x45;
+    let x264 = ih33 * x23 * x45;
+    let x265 = ij31 * x50 + ij11 * x178;
+    let x266 = ij31 * x178;
+    let x267 = x163 + x266;
+    let x268 = ie22 + if22;
+    let x269 = x8 * (x142 + x143 - d3 * mf * x72 - x5 * x7 * (ie22 - if11 + if22))
+        + x28 * x46 * x265 - x47 * x267 - me * x8 * x63 * x187 - mj * x200 * x216
+        - ih22 * x23 * x24 * x45 - ij22 * x27 * x46 * x229
+        - x24 * (x157 - x264 - l6 * mh * x209);
+    let x270 = x144 + x6 * x256
+        + me * (x7 * x63 * x193 + x6 * x8.powi(2i32) * x63.powi(2i32))
+        + d3 * mf * (d3 * x6 * x8.powi(2i32) + x7 * x195);
+    let x271 = x27 * x265;
+    let x272 = ij22 * x28 * x229;
+    let x273 = x156 - x263 + l6 * mh * (l6 * x24.powi(2i32) * x44 - x23 * x197) + x271
+        - mj * (x87 * x199 + x200 * x222) + x272;
+    let x274 = x271 + x272 - mj * (x89 * x199 + x90 * x200);
+    let x275 = x163 + x266 + l7 * mj * (x27 * x46 * x199 - x200 * x230);
+    let x276 = ij31 * x47 - ij11 * x28 * x46;
+    let x277 = ij31 * x28 * x46;
+    let x278 = ie31 * x8 - me * x8 * (x5 * x63 * x204 + x6 * x63 * x187)
+        - d3 * mf * x8 * (x5 * x70 + x6 * x72);
+    let x279 = ij22 * x27 * x28 * x46;
+    let x280 = x27 * x276;
+    let x281 = -(ih31 * x24 - mj * (x216 * x222 - x215 * x221) + x279 + x280
+        - l6 * mh * (x24 * x45 * x208 + x24 * x44 * x209));
+    let x282 = -(x279 + x280 - mj * (x86 * x215 + x90 * x216));
+    let x283 = -(x164 - x277 - l7 * mj * (x216 * x230 - x215 * x229));
+    let x284 = x166 + x167 + mj * (x87 * x89 + x90 * x222 - x86 * x221);
+    let x285 = x165 + l7 * mj * (x221 * x229 + x222 * x230 - x27 * x46 * x87);
+    let x286 = x165 + l7 * mj * (x90 * x230 - x27 * x46 * x89 - x86 * x229);
+    let x287 = u3 * (rr * x4 - x4 * x42) - 2.0 * (u5 * x42);
+    let x288 = u4.powi(2i32) * x43 + u3 * x4 * x287 - u5.powi(2i32) * x42;
+    let x289 = u3
+        * (u3 * x39 + 2.0 * (u5 * x4 * x39) - u4 * x3 * x42 + x3 * (u4 * rr + u4 * x43))
+        + u5.powi(2i32) * x39;
+    let x290 = 2.0 * (u4 * u5 * x39) - u3 * x3 * x287;
+    let x291 = x4 * x288 - x3 * x290;
+    let x292 = u3.powi(2i32) + u4.powi(2i32);
+    let x293 = rr - x18 - x59 + x60 + x69;
+    let x294 = u7 * d3 + u7 * x63;
+    let x295 = u5 * x70;
+    let x296 = u7 * l3 * x5 * x8 - u5 * (x59 - x60)
+        + u3 * (x16 + x58 - l4 * x4 * x5 + x189) - u5 * x5 * x62 + u5 * x6 * x186
+        + x5 * x8 * x294 - x295;
+    let x297 = u5 * x62 - 2.0 * (u7 * x8 * x63);
+    let x298 = u5.powi(2i32) * x186 + u7.powi(2i32) * x7 * x63;
+    let x299 = u4 * (u4 * x293 + 2.0 * (u7 * x7 * x63)) + x6 * x298 + u3 * x4 * x296
+        - u5 * x5 * x297;
+    let x300 = u7 * x6;
+    let x301 = u4 + x300;
+    let x302 = u5 * x5 * x7;
+    let x303 = x302 - x8 * x301;
     let x304 = x4 * x303;
-    let x305 = x3 * x35 * x71;
-    let x306 = l7 * mj * (x1 * (x304 - x305) + x0 * x302);
-    let x307 = mc * (x0 * x54 + x1 * x4 * x228) - rr * md * x1 * x4
-        + me * (x1 * x229 + x0 * x231) + mf * (x1 * x234 + x0 * x237)
-        + mh * (x1 * x240 + x0 * x241) + mj * (x1 * x248 + x0 * x252);
-    let x308 = x266 + x267;
-    let x309 = x0 * x3 * x308 + me * x0 * (x256 - x255) + mf * x0 * (x259 - x101)
-        + x0 * mh * (x112 + x261) + x0 * mj * (x265 - x264);
-    let x310 = mc * (x1 * x57 - x0 * x4 * x59) + mf * (x1 * x102 - x0 * x4 * x103)
-        + me * (x1 * x270 - x0 * x4 * x271) + mh * (x1 * x275 - x0 * x4 * x276)
-        + mj * (x1 * x282 - x0 * x4 * x283);
-    let x311 = me * (x0 * (x286 - x285) - x1 * x5 * x8 * x94)
-        + d3 * mf * (x0 * x15 - x1 * x5 * x8);
-    let x312 = l6 * mh * (x0 * (x288 - x67) - x1 * x32 * x66)
-        + mj * (x0 * (x293 - x292) + x1 * x290);
-    let x313 = mj * (x1 * x117 + x0 * (x296 - x295));
-    let x314 = x305 - x304;
-    let x315 = l7 * mj * (x0 * x314 + x1 * x302);
-    let x316 = x3 * (ic33 * x5 - x142);
-    let x317 = x3 * x31 * x62;
-    let x318 = x317 - x68;
-    let x319 = ih31 * x318;
-    let x320 = x193 + x319;
-    let x321 = x4 * x31 + x3 * x32 * x62;
-    let x322 = x3 * ih31 * x65 + ih33 * x318;
-    let x323 = x4 * x36 * x71;
-    let x324 = x3 * x244;
-    let x325 = x323 + x324;
-    let x326 = ij31 * x85 + ij11 * x325;
-    let x327 = x4 * x35 * x71 + x3 * x303;
-    let x328 = ij31 * x325;
-    let x329 = x200 + x328;
-    let x330 = mc * x3 * x54 * x58
-        + x5
-            * (x7 * x174 + x3 * x225 + if11 * (x3 * x6 + x7 * x12) + x8 * (-x175 - x189))
-        + x6 * (x176 + x177 + x316) + me * (x3 * x231 * x254 - x4 * x8 * x94 * x231)
-        + mf * (x3 * x237 * x258 - d3 * x4 * x8 * x237)
-        + mh * (x3 * x241 * x260 + x4 * l6 * x32 * x241)
-        + mj * (x3 * x252 * x263 - x4 * x252 * x262) + x62 * x320
-        + ih22 * x32 * x66 * x321 + x31 * x66 * x322 + x251 * x326 + ij22 * x302 * x327
-        + x80 * x329;
-    let x331 = x4 * (ic22 + id22) + x7 * (x175 + x189) + x8 * (x172 + x173 + if11 * x12)
-        + mc * (x4 * x57 * x228 - x4 * x54 * x59) + me * (x229 * x270 - x4 * x231 * x271)
-        + mf * (x102 * x234 - x4 * x103 * x237) + mh * (x240 * x275 - x4 * x241 * x276)
-        + mj * (x248 * x282 - x4 * x252 * x283) + ih22 * x31 * x321 - x32 * x322
-        + x36 * x71 * x326 + ij22 * x35 * x71 * x327 + x75 * x329;
-    let x332 = ie33 + if11;
-    let x333 = x176 + x3 * x5 * x332
-        + me * (x8 * (-(x5 * x94 * x229) - x4 * x6 * x94 * x231) + x3 * x7 * x94 * x231)
-        + d3 * mf * (x8 * (-(x5 * x234) - x4 * x6 * x237) + x3 * x7 * x237);
-    let x334 = x35 * x326;
-    let x335 = ij22 * x36 * x327;
-    let x336 = x193 + x319
-        + l6 * mh * (x4 * x32 * x62 * x241 - x32 * x66 * x240 - x3 * x31 * x241)
-        + mj * (x248 * x290 + x3 * x118 * x252 - x4 * x252 * x291) + x334 - x335;
-    let x337 = x334 - x335 + mj * (x117 * x248 + x3 * x120 * x252 - x4 * x121 * x252);
-    let x338 = x200 + x328
-        + l7 * mj * (x248 * x302 + x3 * x35 * x71 * x252 - x4 * x252 * x303);
-    let x339 = ih31 * x31 * x66;
-    let x340 = ih33 * x31 * x66;
-    let x341 = ij31 * x80 + ij11 * x251;
-    let x342 = ij31 * x251;
-    let x343 = x201 + x342;
-    let x344 = ie22 + if22;
-    let x345 = x8 * (x178 + x179 + x5 * x7 * (if11 - ie22 - if22) + d3 * mf * x103)
-        + x32 * (-x195 - x340 - l6 * mh * x276) + me * x8 * x94 * x271 + mj * x262 * x283
-        + ih22 * x31 * x32 * x66 + x36 * x71 * x341 + ij22 * x35 * x71 * x302
-        + x75 * x343;
-    let x346 = x180 + x6 * x332
-        + me * (x7 * x94 * x254 + x6 * x8.powi(2i32) * x94.powi(2i32))
-        + d3 * mf * (d3 * x6 * x8.powi(2i32) + x7 * x258);
-    let x347 = x35 * x341;
-    let x348 = ij22 * x36 * x302;
-    let x349 = x194 + x339 + l6 * mh * (l6 * x32.powi(2i32) * x62 - x31 * x260)
-        + mj * (x118 * x263 + x262 * x291) + x347 - x348;
-    let x350 = x347 - x348 + mj * (x120 * x263 + x121 * x262);
-    let x351 = x201 + x342 + l7 * mj * (x35 * x71 * x263 + x262 * x303);
-    let x352 = ij31 * x75 + ij11 * x36 * x71;
-    let x353 = ij31 * x36 * x71;
-    let x354 = ie31 * x8 + me * x8 * (x6 * x94 * x271 - x5 * x94 * x270)
-        + d3 * mf * x8 * (x6 * x103 - x5 * x102);
-    let x355 = x35 * x352;
-    let x356 = ij22 * x35 * x36 * x71;
-    let x357 = l6 * mh * (-(x32 * x66 * x275) - x32 * x62 * x276) - ih31 * x32
-        + mj * (x282 * x290 + x283 * x291) + x355 - x356;
-    let x358 = x355 - x356 + mj * (x117 * x282 + x121 * x283);
-    let x359 = x202 + x353 + l7 * mj * (x282 * x302 + x283 * x303);
-    let x360 = x204 + x205 + mj * (x118 * x120 + x117 * x290 + x121 * x291);
-    let x361 = x203 + l7 * mj * (x290 * x302 + x35 * x71 * x118 + x291 * x303);
-    let x362 = x203 + l7 * mj * (x117 * x302 + x35 * x71 * x120 + x121 * x303);
-    let x363 = u3
-        * (x3 * (-(u4 * rr) - u4 * x58) - u3 * x54 - u4 * x3 * x218
-            - 2.0 * (u5 * x4 * x54)) + u5.powi(2i32) * x59;
-    let x364 = 2.0 * (u5 * x57) + u3 * (-(rr * x4) - x4 * x218);
-    let x365 = u5.powi(2i32) * x218 + u4.powi(2i32) * x58 - u3 * x4 * x364;
-    let x366 = u3 * x3 * x364 - 2.0 * (u4 * u5 * x59);
-    let x367 = x4 * x365;
-    let x368 = x3 * x366;
-    let x369 = -u3.powi(2i32) - u4.powi(2i32);
-    let x370 = u7 * x6;
-    let x371 = -u4 - x370;
-    let x372 = u5 * x5 * x7;
-    let x373 = x4 * (x8 * x371 + x372);
-    let x374 = u7 + x126;
-    let x375 = x3 * x7 * x374;
-    let x376 = x373 + x375;
-    let x377 = rr - x25 - x90 + x91 + x257;
-    let x378 = u5 * x6 * x93;
-    let x379 = u5 * x5 * x269;
-    let x380 = 2.0 * (u7 * x8 * x94) - u5 * x93;
-    let x381 = u4 * x3 * x232;
-    let x382 = u5 * x4 * (-x21 - x22);
-    let x383 = d3 * x376;
-    let x384 = u5.powi(2i32) * x269;
-    let x385 = u7.powi(2i32) * x7 * x94;
-    let x386 = u3
-        * (u4 * x4 * x8 * x94 - l4 * (u5 * x4 * x6 - u4 * x3 * x5) - l3 * x376
-            - u3 * (x22 + x87 + x88 + x236) - u4 * x3 * x377 - x4 * (x378 - x379) + x381
-            + x382 - x383 - u7 * x15 * x94) + x5 * (x384 - x385) + u5 * x6 * x380;
-    let x387 = u5 * x102;
-    let x388 = -(u7 * d3) - u7 * x94;
-    let x389 = u5 * (x90 - x91) - u7 * l3 * x5 * x8
-        + u3 * (l4 * x4 * x5 - x23 - x89 + x233) + u5 * x5 * x93 + u5 * x6 * x269 + x387
-        + x5 * x8 * x388;
-    let x390 = u4 * (u4 * x377 + 2.0 * (u7 * x7 * x94)) + x6 * (x385 - x384)
-        - u3 * x4 * x389 + u5 * x5 * x380;
-    let x391 = u5 * x237;
-    let x392 = u4
-        * (x378 - u7 * l3 * x6 * x8 - u4 * x8 * x94 - x379 - u5 * (-x87 - x88) + x391
-            + x6 * x8 * x388) + u3 * x3 * x389 - u7.powi(2i32) * x8 * x94;
-    let x393 = x4 * x390;
-    let x394 = x3 * x392;
-    let x395 = 2.0 * x99 - x92;
-    let x396 = u5.powi(2i32) * x100;
-    let x397 = u3
-        * (u4 * d3 * x4 * x8 + x381 + x382 - u3 * x237 - u4 * x3 * x258
-            - x4 * (x97 - x226) + d3 * (-x373 - x375 - u7 * x15)) + x5 * (x396 - x104)
-        + u5 * x6 * x395;
-    let x398 = x45 - 2.0 * x46 + u5 * x6 * x100 + x387 + u3 * x234;
-    let x399 = u4 * (2.0 * x98 + u4 * x258) + x6 * (x104 - x396) - u3 * x4 * x398
-        + u5 * x5 * x395;
-    let x400 = -u4 - 2.0 * x370;
-    let x401 = u4 * (x97 - x226 + x391 + d3 * x8 * x400) - u7.powi(2i32) * d3 * x8
-        + u3 * x3 * x398;
-    let x402 = x4 * x399;
-    let x403 = x3 * x401;
-    let x404 = u5 * x31 * x65 + u9 * x32 * x217;
-    let x405 = u4 * (x68 - x317) - x3 * u9 * x31 - x4 * x404;
-    let x406 = u5 * x6 * x110;
-    let x407 = u5 * x5 * x111;
-    let x408 = u5 * x111 - 2.0 * (u9 * l6 * x29 * x32);
-    let x409 = -(2.0 * (u9 * l6 * x30 * x32)) - u5 * x110;
-    let x410 = u4 * x3 * x246;
-    let x411 = u5 * x4 * d4 * x65;
-    let x412 = u3
-        * (x410 - u4 * x4 * l6 * x32 - l5 * (-(u4 * x3 * x65) - u5 * x4 * x217)
-            - l6 * x405 - u3 * x241 - u4 * x3 * x260 - x4 * (x406 - x407) + x411
-            + u9 * l6 * x289) + u5 * x5 * x408 + u5 * x6 * x409
-        - u9.powi(2i32) * l6 * x31 * x66;
-    let x413 = u5 * x31 * x62;
-    let x414 = u9 * x32 * x65;
-    let x415 = x413 + x414;
-    let x416 = u5 * d4 * x62;
-    let x417 = u5 * l5 * x65 + l6 * x415 + u3 * (x4 * l5 * x65 - x239 + x247)
-        + u5 * x5 * x110 + u5 * x6 * x111 + x416 - u9 * l6 * x32 * x66;
-    let x418 = u4 * (u4 * x260 - 2.0 * (u9 * l6 * x31)) - u3 * x4 * x417 + u5 * x5 * x409
-        - u5 * x6 * x408 - u9.powi(2i32) * l6 * x31 * x62;
-    let x419 = u5 * d4 * x65;
-    let x420 = u9.powi(2i32) * l6 * x32
+    let x305 = u7 + x95;
+    let x306 = x3 * x7 * x305;
+    let x307 = x304 + x306;
+    let x308 = u5 * x6 * x62;
+    let x309 = u5 * x5 * x186;
+    let x310 = u4 * x3 * x188;
+    let x311 = u5 * x4 * (x14 + x15);
+    let x312 = d3 * x307;
+    let x313 = u3
+        * (l3 * x307 - l4 * (u4 * x3 * x5 - u5 * x4 * x6) + u3 * (x15 + x56 + x57 + x71)
+            + u4 * x3 * x293 - u4 * x4 * x8 * x63 + x4 * (x308 + x309) + x310 + x311
+            + x312 + u7 * x11 * x63) + x5 * x298 + u5 * x6 * x297;
+    let x314 = u5 * x72;
+    let x315 = u3 * x3 * x296 + u7.powi(2i32) * x8 * x63
         + u4
-            * (x406 - x407 - u5 * l5 * x217 - l6 * x404
-                + l6 * (u4 * x32 + u9 * x32 * x62) - x419) + u3 * x3 * x417;
-    let x421 = x4 * x418;
-    let x422 = x3 * x420;
-    let x423 = u9 * x75 + u10 * x75;
-    let x424 = x36 * x423;
-    let x425 = u11 * x35 * x71;
-    let x426 = x424 + x425;
-    let x427 = u9 * x71 + u10 * x71;
-    let x428 = x36 * x427 + u11 * x35 * x74;
-    let x429 = x29 * x428 - u11 * x30 * x36;
-    let x430 = -(u11 * x29 * x36) - x30 * x428;
-    let x431 = u5 * (-x249 - x250) + x5 * x429 - x6 * x430;
-    let x432 = u9 * x219;
-    let x433 = u10 * x219;
-    let x434 = x432 + x433;
-    let x435 = u5 * (x79 - x78) + x6 * x30 * x423 + x5 * x29 * x423;
-    let x436 = d4 + x37;
-    let x437 = l8 * x29 * x71 + x278 + x29 * x436;
-    let x438 = l8 * x30 * x71 - x280 + x30 * x436;
-    let x439 = u5 * x6 * x437;
-    let x440 = u5 * x5 * x438;
-    let x441 = u9 * x32 * x116;
-    let x442 = u5 * x438 - u9 * d5 * x29 * x32 + l7 * x429 + l8 * x29 * x423
-        + x29 * (x220 + x441) + u10 * x29 * (x122 - x123) + u11 * l7 * x299;
-    let x443 = l8 * x30 * x423 - u9 * d5 * x30 * x32 - u5 * x437 - l7 * x430
-        - x30 * (-x220 - x441) - u10 * x30 * (x123 - x122) - u11 * l7 * x298;
-    let x444 = -(u9 * x113) - 2.0 * (u11 * l7 * x34 * x35) - 2.0 * (u10 * x113);
-    let x445 = 2.0 * (u11 * l7 * x33 * x35) + u9 * x116 + 2.0 * (u10 * (-x114 - x115));
-    let x446 = 2.0 * (u11 * l7 * x35) - u10 * l8;
-    let x447 = u3
-        * (x410 + x411 - l7 * (u4 * (-x323 - x324) + x3 * x426 - x4 * x431)
-            - l8 * (u4 * (-x83 - x84) + x3 * x434 - x4 * x435) - u3 * x252
-            - u4 * x3 * x263 + u4 * x4 * x262 - x4 * (x439 - x440) - u9 * x116 * x289
-            - u9 * x113 * x238 - u10 * (l7 * x36 * x82 - l8 * (x3 * x71 - x4 * x77))
-            - d5 * x405 - u11 * l7 * x314)
-        + l7 * (-(u10.powi(2i32) * x36 * x76) - u11.powi(2i32) * x251) + u5 * x5 * x442
-        + u5 * x6 * x443 + u9 * x32 * x66 * x444 + u9 * x31 * x66 * x445
-        + u10 * x80 * x446;
-    let x448 = u5 * x244;
-    let x449 = x5 * x430;
-    let x450 = x6 * x429;
-    let x451 = u5 * x81;
-    let x452 = x6 * x29 * x423;
-    let x453 = x5 * x30 * x423;
-    let x454 = x416 + l7 * (x448 + x449 + x450) + l8 * (x451 + x452 - x453) + u3 * x248
-        + u5 * x5 * x437 + u5 * x6 * x438 + u9 * x32 * x66 * x116 + u9 * x31 * x66 * x113
-        + u10 * x117 + d5 * x415 + u11 * l7 * x302;
-    let x455 = u4
-        * (u4 * x263 - u9 * x32 * x113 - u9 * d5 * x31 + l7 * x426 + l8 * x434
-            + u9 * x31 * x116 + u10 * x120 + u11 * l7 * x35 * x71)
-        + l7 * (-(u10.powi(2i32) * x36 * x77) - u11.powi(2i32) * x244) - u3 * x4 * x454
-        + u5 * x5 * x443 - u5 * x6 * x442 + u9 * x32 * x62 * x444 + u9 * x31 * x62 * x445
-        + u10 * x81 * x446;
-    let x456 = u4
-        * (x439 - x419 - u4 * x262 - x440 - l7 * x431 - l8 * x435 - u9 * x32 * x62 * x116
-            - u9 * x31 * x62 * x113 - u10 * x121 - d5 * x404 - u11 * l7 * x303)
-        + l7 * (-(u10.powi(2i32) * x36 * x71) - u11.powi(2i32) * x36 * x71)
-        + u3 * x3 * x454 + u9 * x31 * x444 - u9 * x32 * x445 + u10 * x75 * x446;
-    let x457 = x4 * x455;
-    let x458 = x3 * x456;
-    let x459 = k9 * stiffness_factor * x32;
-    let x460 = u9 * c9 * damping_factor * x31;
-    let x461 = x459 + x460;
-    let x462 = d5 * x461;
-    let x463 = -x459 - x460;
-    let x464 = d5 * x463;
-    let x465 = u4 + x130 + x131;
-    let x466 = u3 * x3 * x465 - u4 * (x132 - x133);
-    let x467 = ic22 * x466;
-    let x468 = x4 * (x133 - x132);
-    let x469 = x4 * x6 * x465;
-    let x470 = u5 * x3;
-    let x471 = -(x3 * x129) - x468 - x470;
-    let x472 = x134 + u3 * (x469 + x5 * x471) + u4 * x6 * (-(2.0 * u5) - x124);
-    let x473 = x4 * x5 * (-u4 - x130 - x131);
-    let x474 = u3 * (x473 + x6 * x471) - x135 + u4 * x5 * (2.0 * u5 + x124);
-    let x475 = ic11 * x472;
-    let x476 = ic31 * x474;
-    let x477 = -(x3 * x144) - x468 - x470;
-    let x478 = id11
-        * (x134 + u3 * (x469 + x5 * x477) + u4 * x6 * (-(2.0 * u5) - u6 - x124)
-            + x128 * x144);
-    let x479 = u4 + x370;
-    let x480 = x3 * (x8 * x479 - x372);
-    let x481 = x4 * x7 * x374;
-    let x482 = x5 * x162;
-    let x483 = x153 + x482;
-    let x484 = u5 * (2.0 * u7 + x125);
-    let x485 = u7 * x5;
-    let x486 = -x159 - x6 * (x161 - x160) - x485;
-    let x487 = x7 * (x484 - x221 - x222) - u7 * x151 + u3 * (x480 + x481 + x9 * x483)
-        + u4 * x8 * x486;
-    let x488 = u3 * (x4 * x5 * (-u4 - x153 - x482) + x6 * (x156 - x154 - x155 - x470))
-        - u5 * x162 + u4 * x5 * (u5 + x157 + x158);
-    let x489 = ie11 * x487;
-    let x490 = ie31 * x488;
-    let x491 = u5 * x5 * x8;
-    let x492 = x3 * (x7 * x479 + x491);
-    let x493 = -u7 - x126;
-    let x494 = x4 * x8 * x493;
-    let x495 = x492 + x494;
-    let x496 = u5 * (-(2.0 * u7) - x125);
-    let x497 = ie22
-        * (x163 + x8 * (x221 + x222 + x496) + u3 * (x492 + x494 + x15 * x483)
-            + u4 * x7 * x486);
-    let x498 = ie31 * x487;
-    let x499 = ie33 * x488;
-    let x500 = x5 * x185;
-    let x501 = x153 + x500;
-    let x502 = -x159 - x485 - x6 * (x184 - x160);
-    let x503 = if11
-        * (x7 * (x484 - x223 - x224) - u7 * x181 + u3 * (x480 + x481 + x9 * x501)
-            + u4 * x8 * x502 + x152 * x181);
-    let x504 = x163 + x8 * (x223 + x224 + x496) + u3 * (x492 + x494 + x15 * x501)
-        + u4 * x7 * x502;
-    let x505 = u3 * (x4 * x5 * (-u4 - x153 - x500) + x6 * (x156 - x154 - x182 - x470));
-    let x506 = u4 * x5 * (u5 + x157 + x183);
-    let x507 = x150 * x181;
-    let x508 = u5 * x31 + u3 * x321 + u4 * x32 * x66;
-    let x509 = u3 * x318 - u5 * x32 + u4 * x31 * x66;
-    let x510 = x289 * x508 - x4 * x65 * x192 + x238 * x509;
-    let x511 = x62 * x192 + x32 * x66 * x508 + x31 * x66 * x509;
-    let x512 = x31 * x508 - x32 * x509;
-    let x513 = x32 * x508;
-    let x514 = x31 * x509;
-    let x515 = x30 * x192 + x29 * (x513 + x514);
-    let x516 = x29 * x192 + x30 * (-x513 - x514);
-    let x517 = u3 * (x4 * (-(u4 * x65) - x65 * x511) + u5 * x3 * x217 - x62 * x510)
-        + u4 * (u5 * x65 + x65 * x512) + u5 * (x29 * x515 - x30 * x516);
-    let x518 = x65 * x192 + x32 * x62 * x508 + x31 * x62 * x509;
-    let x519 = -u9 - x30 * x515 - x29 * x516;
-    let x520 = u3
-        * (u4 * x238 - x4 * u9 * x31 + x3 * x404 + x238 * x511 - x31 * x66 * x510)
-        + u4 * (x413 + x414 + x32 * x518 + x31 * x62 * x512) + u5 * x31 * x519
-        + u9 * x508;
-    let x521 = ih31 * x192 + ih33 * x509;
-    let x522 = ih11 * x517;
-    let x523 = ih31 * x520;
-    let x524 = x508 * x521;
-    let x525 = ih22 * x508 * x509;
-    let x526 = x522 + x523 + x524 - x525;
-    let x527 = ih11 * x192 + ih31 * x509;
-    let x528 = ih22
-        * (u3
-            * (u4 * x289 - x4 * u9 * x32 + x3 * (u5 * x32 * x65 + u9 * x31 * x62)
-                + x289 * x511 - x32 * x66 * x510)
-            + u4 * (u5 * x32 * x62 + u9 * x31 * x66 + x32 * x62 * x512 - x31 * x518)
-            + u5 * x32 * x519 - u9 * x509) + x509 * x527 - x192 * x521;
-    let x529 = ih31 * x517 + ih33 * x520 + ih22 * x192 * x508 - x508 * x527;
-    let x530 = x36 * (-u9 - u10) + u3 * x327 + u4 * x302 + u5 * x35 * x71;
-    let x531 = x35 * (u9 + u10) + u3 * x325 + u4 * x251 + u5 * x36 * x71;
-    let x532 = x80 * x199 + x251 * x531 + x302 * x530;
-    let x533 = x82 * x199 + x245 * x531 + x314 * x530;
-    let x534 = x75 * x199 + x36 * x71 * x531 + x35 * x71 * x530;
-    let x535 = x81 * x199 + x244 * x531 + x303 * x530;
-    let x536 = x29 * x71 * x199 + x242 * x531 + x299 * x530;
-    let x537 = x243 * x531 - x30 * x71 * x199 + x298 * x530;
-    let x538 = x36 * x531 + x35 * x530;
-    let x539 = x33 * x538 - x34 * x199;
-    let x540 = x33 * x199 + x34 * x538;
-    let x541 = u9 * (x34 * x539 - u11 - x33 * x540)
-        + u10 * (-(2.0 * u11) - x196 - x197 - x198);
-    let x542 = x36 * x541
-        + u3 * (u4 * x245 + x4 * x426 + x3 * x431 + x245 * x532 - x251 * x533)
-        + u4 * (x448 + x449 + x450 + x244 * x534 - x36 * x71 * x535)
-        + u5 * (x424 + x425 + x243 * x536 - x242 * x537) - u11 * x530;
-    let x543 = u3 * (u4 * x82 + x4 * x434 + x3 * x435 + x82 * x532 - x80 * x533)
-        + u4 * (x451 + x452 - x453 + x81 * x534 - x75 * x535)
-        + u5 * (x432 + x433 - x30 * x71 * x536 - x29 * x71 * x537)
-        + u9 * (x34 * x540 + x33 * x539) + u10 * x538;
-    let x544 = ij33 * x199 + ij31 * x531;
-    let x545 = ij11 * x542 + ij31 * x543 + x530 * x544 - ij22 * x199 * x530;
-    let x546 = x35 * x423;
-    let x547 = u11 * x36 * x219;
-    let x548 = x35 * x427 + u11 * x36 * x75;
-    let x549 = x29 * x548 - u11 * x30 * x35;
-    let x550 = -(u11 * x29 * x35) - x30 * x548;
-    let x551 = ij31 * x199 + ij11 * x531;
-    let x552 = ij22
-        * (x35 * x541
-            + u3
-                * (u4 * x314 + x4 * (x546 + x547)
-                    + x3 * (u5 * (-x300 - x301) + x5 * x549 - x6 * x550) + x314 * x532
-                    - x302 * x533)
-            + u4 * (u5 * x303 + x5 * x550 + x6 * x549 + x303 * x534 - x35 * x71 * x535)
-            + u5 * (x546 + x547 + x298 * x536 - x299 * x537) + u11 * x531) + x199 * x551
-        - x531 * x544;
-    let x553 = ij31 * x542;
-    let x554 = ij33 * x543;
-    let x555 = ij22 * x530 * x531;
-    let x556 = x530 * x551;
-    let x557 = x553 + x554 + x555 - x556;
-    let x558 = x129 * x136 - ic22 * x127 * x129 - id22 * x127 * x144 - x170 + x171 - x188
-        - ic31 * x472 - ic33 * x474
-        - id11
-            * (u3 * (x473 + x6 * x477) - x135 + u4 * x5 * (2.0 * u5 + u6 + x124)
-                - x127 * x144) - x498 - x499 - if11 * (x505 - x186 + x506 - x507);
-    let x559 = id22 * x466;
-    let x560 = x167 - x166 + x187 - x489 - x490 - x503;
-    let x561 = if22 * x504;
-    let x562 = x35 * x545;
-    let x563 = x36 * x552;
-    let x564 = rr + x24 - x25;
-    let x565 = x4 * ir0;
-    let x566 = x7 * x19 * ir0;
-    let x567 = d1 + x27 - x28;
-    let x568 = rr - x25 + x6 * x567;
-    let x569 = x7 * x371 - x491;
-    let x570 = x3 * x569 + x4 * x8 * x374;
-    let x571 = u4 * (x4 * (x7 * x400 - 2.0 * x491) + x3 * x8 * (-(2.0 * u7) - x126))
-        - x49 + u7 * (2.0 * x40 + u7 * x19);
-    let x572 = 2.0 * u7 + x126;
-    let x573 = x4 * x569 + x3 * x8 * x493;
-    let x574 = x570 * ir0;
-    let x575 = x18 * x19 * x495 * ir0.powi(3i32);
-    let x576 = x574 + x575;
-    let x577 = u7 * x7 * x19 * ir0;
-    let x578 = x99 + rf * (x8 * x576 + x577);
-    let x579 = -x574 - x575;
-    let x580 = u7 * x8 * x19 * ir0;
-    m[0usize] = x216;
+            * (u7 * l3 * x6 * x8 + u4 * x8 * x63 - x308 - x309 - u5 * (x56 + x57) - x314
+                + x6 * x8 * x294);
+    let x316 = x4 * x299 + x3 * x315;
+    let x317 = x34 - 2.0 * x35 - u5 * x6 * x68 + x295 - u3 * x190;
+    let x318 = x61 - 2.0 * x67;
+    let x319 = u7.powi(2i32) * d3 * x7 + u5.powi(2i32) * x68;
+    let x320 = u4 * (2.0 * x66 + u4 * x195) + x6 * x319 - u3 * x4 * x317
+        - u5 * x5 * x318;
+    let x321 = x5 * x319 + u5 * x6 * x318
+        - u3
+            * (u4 * d3 * x4 * x8 - x310 - x311 - u3 * x72 - u4 * x3 * x195
+                - x4 * (x65 + x170) - d3 * (x304 + x306 + u7 * x11));
+    let x322 = u4 + 2.0 * x300;
+    let x323 = u7.powi(2i32) * d3 * x8 - u4 * (x65 + x170 + x314 - d3 * x8 * x322)
+        - u3 * x3 * x317;
+    let x324 = x4 * x320 + x3 * x323;
+    let x325 = u9 * x24 * x44;
+    let x326 = u5 * x23 * x45 - x325;
+    let x327 = x3 * u9 * x23 + x4 * x326 - u4 * x242;
+    let x328 = u5 * x6 * x79;
+    let x329 = u5 * x5 * x80;
+    let x330 = 2.0 * (u9 * l6 * x21 * x24) - u5 * x80;
+    let x331 = 2.0 * (u9 * l6 * x22 * x24) + u5 * x79;
+    let x332 = u4 * x3 * x182;
+    let x333 = u5 * x4 * d4 * x45;
+    let x334 = u3
+        * (u4 * x4 * l6 * x24 - l5 * (u4 * x3 * x45 - u5 * x4 * x44) - l6 * x327
+            - u3 * x172 + u4 * x3 * x197 + x4 * (x328 - x329) + x332 - u9 * l6 * x220
+            - x333) + u5 * x5 * x330 + u5 * x6 * x331 - u9.powi(2i32) * l6 * x23 * x45;
+    let x335 = u5 * x23 * x44;
+    let x336 = u9 * x24 * x45;
+    let x337 = x335 + x336;
+    let x338 = u5 * d4 * x44;
+    let x339 = l6 * x337 + u5 * l5 * x45 + u3 * (x4 * l5 * x45 + x174 - x183)
+        + u5 * x5 * x79 + u5 * x6 * x80 + x338 + u9 * l6 * x24 * x45;
+    let x340 = u5 * d4 * x45;
+    let x341 = u9.powi(2i32) * l6 * x24
+        + u4 * (x328 - x329 + u5 * l5 * x44 - l6 * x326 + l6 * (x325 + u4 * x24) - x340)
+        + u3 * x3 * x339;
+    let x342 = u4 * (2.0 * (u9 * l6 * x23) - u4 * x197) + u3 * x4 * x339 - u5 * x6 * x330
+        + u5 * x5 * x331 + u9.powi(2i32) * l6 * x23 * x44;
+    let x343 = x3 * x341 + x4 * x342;
+    let x344 = u9 * x47 + u10 * x47;
+    let x345 = u11 * x27 * x46;
+    let x346 = x28 * x344;
+    let x347 = x345 - x346;
+    let x348 = u9 * x46;
+    let x349 = u10 * x46;
+    let x350 = x348 + x349;
+    let x351 = x28 * x350 + u11 * x27 * x47;
+    let x352 = u11 * x22 * x28 - x21 * x351;
+    let x353 = u11 * x21 * x28 + x22 * x351;
+    let x354 = u5 * x178 + x5 * x352 - x6 * x353;
+    let x355 = x6 * x22 * x344 + x5 * x21 * x344 + u5 * x50;
+    let x356 = d4 + x29;
+    let x357 = l8 * x21 * x46 + x211 + x21 * x356;
+    let x358 = l8 * x22 * x46 - x213 + x22 * x356;
+    let x359 = u5 * x6 * x357;
+    let x360 = u5 * x5 * x358;
+    let x361 = u9 * x23 * x82 - u9 * x24 * x85;
+    let x362 = u9 * d5 * x21 * x24 - u5 * x358 + l7 * x352 + l8 * x21 * x344 - x21 * x361
+        + u10 * x21 * x92 + u11 * l7 * x227;
+    let x363 = u9 * d5 * x22 * x24 + u5 * x357 - l7 * x353 + l8 * x22 * x344 - x22 * x361
+        + u10 * x22 * x92 - u11 * l7 * x228;
+    let x364 = u9 * x82 + 2.0 * (u11 * l7 * x26 * x27) + 2.0 * (u10 * x82);
+    let x365 = 2.0 * (u11 * l7 * x25 * x27) - u9 * x85 - 2.0 * (u10 * (x83 + x84));
+    let x366 = 2.0 * (u11 * l7 * x27) - u10 * l8;
+    let x367 = u3
+        * (x332 - x333 + l7 * (x3 * x347 + x4 * x354 - u4 * x247)
+            - l8 * (u4 * x53 + x3 * x350 - x4 * x355) - u3 * x179 + u4 * x3 * x199
+            + u4 * x4 * x200 + x4 * (x359 - x360) - u9 * x85 * x220 - u9 * x82 * x173
+            - u10 * (l8 * (x3 * x46 - x4 * x49) + l7 * x28 * x52) - d5 * x327
+            - u11 * l7 * x231)
+        + l7 * (u10.powi(2i32) * x28 * x48 + u11.powi(2i32) * x178) + u5 * x5 * x362
+        + u5 * x6 * x363 + u9 * x23 * x45 * x365 - u10 * x50 * x366
+        - u9 * x24 * x45 * x364;
+    let x368 = x5 * x353;
+    let x369 = x6 * x352;
+    let x370 = u5 * x180;
+    let x371 = u5 * x51;
+    let x372 = x6 * x21 * x344;
+    let x373 = x5 * x22 * x344;
+    let x374 = x338 - l7 * (x368 + x369 - x370) + l8 * (x371 - x372 + x373) + u3 * x184
+        + u5 * x5 * x357 + u5 * x6 * x358 - u9 * x23 * x45 * x82 + u9 * x24 * x45 * x85
+        + u10 * x86 + d5 * x337 - u11 * l7 * x229;
+    let x375 = u3 * x3 * x374 - u9 * x23 * x364 - u10 * x47 * x366 - u9 * x24 * x365
+        - l7 * (u10.powi(2i32) * x28 * x46 + u11.powi(2i32) * x28 * x46)
+        - u4
+            * (x340 - u4 * x200 - x359 + x360 - l7 * x354 - l8 * x355
+                + u9 * x23 * x44 * x82 - u9 * x24 * x44 * x85 + u10 * x90 + d5 * x326
+                + u11 * l7 * x230);
+    let x376 = u4
+        * (u9 * x24 * x82 + u9 * d5 * x23 - u4 * x199 - l7 * x347 + l8 * x350
+            + u9 * x23 * x85 + u10 * x89 - u11 * l7 * x27 * x46)
+        + l7 * (u10.powi(2i32) * x28 * x49 + u11.powi(2i32) * x180) + u3 * x4 * x374
+        - u5 * x6 * x362 + u5 * x5 * x363 + u9 * x24 * x44 * x364 - u10 * x51 * x366
+        - u9 * x23 * x44 * x365;
+    let x377 = x3 * x375 + x4 * x376;
+    let x378 = x4 * x99;
+    let x379 = u4 + x6 * x97 - x5 * x96;
+    let x380 = u5 * x3;
+    let x381 = x3 * x98 - x378 + x380;
+    let x382 = x4 * x6 * x379;
+    let x383 = 2.0 * u5 + x93;
+    let x384 = x100 - u3 * (x5 * x381 - x382) - u4 * x6 * x383;
+    let x385 = x4 * x5 * x379;
+    let x386 = x101 - u3 * (x385 + x6 * x381) + u4 * x5 * x383;
+    let x387 = ic11 * x384;
+    let x388 = ic31 * x386;
+    let x389 = u4 * x99 - u3 * x3 * x379;
+    let x390 = x3 * x110 - x378 + x380;
+    let x391 = 2.0 * u5 + u6 + x93;
+    let x392 = id11 * (x100 - u4 * x6 * x391 + u3 * (x382 - x5 * x390) + x97 * x110);
+    let x393 = x4 * x7 * x305;
+    let x394 = x3 * x303;
+    let x395 = x5 * x127;
+    let x396 = x119 + x395;
+    let x397 = u5 * (2.0 * u7 + x94);
+    let x398 = u3 * x5 * (x120 + x121 - x122) + u4 * x6 * (x123 + x124) - x397;
+    let x399 = u7 * x5;
+    let x400 = x125 - x6 * x127 + x399;
+    let x401 = u7 * x117 - u3 * (x393 - x394 + x9 * x396) + u4 * x8 * x400 + x7 * x398;
+    let x402 = u5 * x127
+        + u3 * (x4 * x5 * (u4 + x119 + x395) + x6 * (x120 + x121 - x122 + x380))
+        - u4 * x5 * (u5 + x123 + x124);
+    let x403 = ie31 * x402;
+    let x404 = ie11 * x401;
+    let x405 = u5 * x5 * x8;
+    let x406 = x7 * x301 + x405;
+    let x407 = x3 * x406;
+    let x408 = x4 * x8 * x305;
+    let x409 = x407 - x408;
+    let x410 = ie22
+        * (x128 + x8 * x398 + u3 * (x407 - x408 + x11 * x396) - u4 * x7 * x400);
+    let x411 = ie33 * x402;
+    let x412 = ie31 * x401;
+    let x413 = x5 * x148;
+    let x414 = x119 + x413;
+    let x415 = u3 * x5 * (x120 - x122 + x146) + u4 * x6 * (x123 + x147) - x397;
+    let x416 = x125 + x399 - x6 * x148;
+    let x417 = if11
+        * (u7 * x145 - u3 * (x393 - x394 + x9 * x414) + u4 * x8 * x416 + x7 * x415
+            - x118 * x145);
+    let x418 = x128 + x8 * x415 + u3 * (x407 - x408 + x11 * x414) - u4 * x7 * x416;
+    let x419 = if11
+        * (u5 * x148
+            + u3 * (x4 * x5 * (u4 + x119 + x413) + x6 * (x120 - x122 + x146 + x380))
+            - u4 * x5 * (u5 + x123 + x147) + x116 * x145);
+    let x420 = u5 * x23 - u4 * x24 * x45 + u3 * x245;
+    let x421 = u5 * x24 + u4 * x23 * x45 + u3 * x242;
+    let x422 = x4 * x45 * x154 - x220 * x420 - x173 * x421;
+    let x423 = x44 * x154 + x23 * x45 * x421 - x24 * x45 * x420;
+    let x424 = x45 * x154 + x24 * x44 * x420 - x23 * x44 * x421;
+    let x425 = x23 * x420 + x24 * x421;
+    let x426 = x24 * x420 - x23 * x421;
+    let x427 = x22 * x154 + x21 * x426;
+    let x428 = x21 * x154 - x22 * x426;
+    let x429 = u9 + x22 * x427 + x21 * x428;
+    let x430 = u4 * (x335 + x336 + x24 * x424 + x23 * x44 * x425) + u9 * x420
+        - u5 * x23 * x429
+        - u3 * (x4 * u9 * x23 - x3 * x326 + u4 * x173 + x23 * x45 * x422 + x173 * x423);
+    let x431 = u3 * (x4 * (u4 * x45 + x45 * x423) + u5 * x3 * x44 - x44 * x422)
+        - u4 * (u5 * x45 + x45 * x425) - u5 * (x21 * x427 - x22 * x428);
+    let x432 = ih31 * x154 - ih33 * x421;
+    let x433 = ih31 * x430;
+    let x434 = ih11 * x431;
+    let x435 = x420 * x432;
+    let x436 = ih22 * x420 * x421;
+    let x437 = x433 - x434 + x435 + x436;
+    let x438 = ih11 * x154 - ih31 * x421;
+    let x439 = ih22
+        * (u4 * (u5 * x24 * x44 - u9 * x23 * x45 + x24 * x44 * x425 - x23 * x424)
+            + u9 * x421 - u5 * x24 * x429
+            - u3
+                * (x4 * u9 * x24 - u4 * x220 - x3 * (u5 * x24 * x45 + u9 * x23 * x44)
+                    - x220 * x423 + x24 * x45 * x422)) - x154 * x432 - x421 * x438;
+    let x440 = ih33 * x430 - ih31 * x431 + ih22 * x154 * x420 - x420 * x438;
+    let x441 = u9 + u10;
+    let x442 = u3 * x249 + u5 * x27 * x46 - u4 * x229 - x28 * x441;
+    let x443 = x27 * x441 + u3 * x247 + u4 * x178 + u5 * x28 * x46;
+    let x444 = x50 * x161 + x178 * x443 - x229 * x442;
+    let x445 = x52 * x161 - x181 * x443 + x231 * x442;
+    let x446 = x47 * x161 - x28 * x46 * x443 - x27 * x46 * x442;
+    let x447 = x51 * x161 + x180 * x443 + x230 * x442;
+    let x448 = x21 * x46 * x161 + x177 * x443 - x227 * x442;
+    let x449 = x22 * x46 * x161 - x176 * x443 + x228 * x442;
+    let x450 = x28 * x443 + x27 * x442;
+    let x451 = x26 * x161 - x25 * x450;
+    let x452 = x25 * x161 + x26 * x450;
+    let x453 = u9 * (u11 + x25 * x452 + x26 * x451)
+        + u10 * (2.0 * u11 + x158 + x159 - x160);
+    let x454 = u3 * (u4 * x181 + x4 * x347 - x3 * x354 + x181 * x444 + x178 * x445)
+        + u5 * (x345 - x346 + x176 * x448 + x177 * x449) - u11 * x442
+        - u4 * (x368 + x369 - x370 + x28 * x46 * x447 + x180 * x446) - x28 * x453;
+    let x455 = u4 * (x371 - x372 + x373 + x47 * x447 - x51 * x446)
+        + u9 * (x26 * x452 - x25 * x451) + u10 * x450
+        - u5 * (x348 + x349 + x22 * x46 * x448 - x21 * x46 * x449)
+        - u3 * (x4 * x350 + x3 * x355 + u4 * x52 + x52 * x444 - x50 * x445);
+    let x456 = ij33 * x161 + ij31 * x443;
+    let x457 = ij11 * x454 + ij31 * x455 + x442 * x456 - ij22 * x161 * x442;
+    let x458 = x27 * x344;
+    let x459 = u11 * x28 * x46;
+    let x460 = x27 * x350 - u11 * x28 * x47;
+    let x461 = u11 * x21 * x27 + x22 * x460;
+    let x462 = u11 * x22 * x27 - x21 * x460;
+    let x463 = ij31 * x161 + ij11 * x443;
+    let x464 = ij22
+        * (u4 * (u5 * x230 - x5 * x461 - x6 * x462 - x27 * x46 * x447 - x230 * x446)
+            + u11 * x443 - u5 * (x458 + x459 + x228 * x448 + x227 * x449)
+            - u3
+                * (x4 * (x458 + x459) - x3 * (u5 * x229 + x6 * x461 - x5 * x462)
+                    + u4 * x231 + x229 * x445 + x231 * x444) - x27 * x453) + x161 * x463
+        - x443 * x456;
+    let x465 = ij31 * x454;
+    let x466 = ij33 * x455;
+    let x467 = ij22 * x442 * x443;
+    let x468 = x442 * x463;
+    let x469 = x465 + x466 + x467 - x468;
+    let x470 = x98 * x102 + ic22 * x96 * x98 + id22 * x96 * x110 - x135 + x136 - x150
+        - ic31 * x384 - ic33 * x386
+        - id11 * (x101 - u3 * (x385 + x6 * x390) + u4 * x5 * x391 + x96 * x110) + x411
+        + x412 + x419;
+    let x471 = id22 * x389;
+    let x472 = x131 - x132 - x149 - x403 - x404 - x417;
+    let x473 = x133 - x134 + x410 + if22 * x418;
+    let x474 = x27 * x457;
+    let x475 = x28 * x464;
+    let x476 = x4 * ir0 - x7 * x12 * ir0;
+    let x477 = x15 + x5 * x36;
+    let x478 = rr - x18 + x37;
+    let x479 = 2.0 * u7 + x95;
+    let x480 = u5.powi(2i32) * x3 * x6 * x8
+        + u4 * (x4 * (2.0 * x405 + x7 * x322) + x3 * x8 * x479)
+        - u7 * (2.0 * (u5 * x3 * x5 * x7) - u7 * x12);
+    let x481 = x4 * x406 + x3 * x8 * x305;
+    let x482 = x409 * ir0 + x12.powi(2i32) * x409 * ir0.powi(3i32);
+    let x483 = rf * (u7 * x7 * x12 * ir0 + x8 * x482);
+    let x484 = x67 - x483;
+    let x485 = u7 * x8 * x12 * ir0;
+    let x486 = x7 * x482;
+    m[0usize] = x168;
     m[1usize] = 0.0;
-    m[2usize] = x253;
-    m[3usize] = x268;
-    m[4usize] = x284;
+    m[2usize] = x191;
+    m[3usize] = x203;
+    m[4usize] = x217;
     m[5usize] = 0.0;
-    m[6usize] = x287;
+    m[6usize] = x219;
     m[7usize] = 0.0;
-    m[8usize] = x294;
-    m[9usize] = x297;
-    m[10usize] = x306;
+    m[8usize] = x224;
+    m[9usize] = x226;
+    m[10usize] = x232;
     m[11usize] = 0.0;
-    m[12usize] = x216;
-    m[13usize] = x307;
-    m[14usize] = x309;
-    m[15usize] = x310;
+    m[12usize] = x168;
+    m[13usize] = x233;
+    m[14usize] = x234;
+    m[15usize] = x235;
     m[16usize] = 0.0;
-    m[17usize] = x311;
+    m[17usize] = x236;
     m[18usize] = 0.0;
-    m[19usize] = x312;
-    m[20usize] = x313;
-    m[21usize] = x315;
-    m[22usize] = x253;
-    m[23usize] = x307;
-    m[24usize] = x12 * x174 + ie22 * x18.powi(2i32) + if11 * x12.powi(2i32)
-        + if22 * x18.powi(2i32)
+    m[19usize] = x237;
+    m[20usize] = x238;
+    m[21usize] = x239;
+    m[22usize] = x191;
+    m[23usize] = x233;
+    m[24usize] = x10 * x139 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
+        + if22 * x12.powi(2i32)
         + x3
-            * (x5 * (x176 + x177 + if11 * x3 * x5 + x316) - x3 * x6 * x225 + id11 * x3
-                + x65 * x320) + x4.powi(2i32) * (ic22 + id22 + x86)
-        + mc * (x54.powi(2i32) + x4.powi(2i32) * x228.powi(2i32))
-        + me * (x229.powi(2i32) + x231.powi(2i32))
-        + mf * (x234.powi(2i32) + x237.powi(2i32))
-        + mh * (x240.powi(2i32) + x241.powi(2i32))
-        + mj * (x248.powi(2i32) + x252.powi(2i32)) + ih22 * x321.powi(2i32) + x318 * x322
-        + x325 * x326 + ij22 * x327.powi(2i32) + x85 * x329;
-    m[25usize] = x330;
-    m[26usize] = x331;
-    m[27usize] = x146;
-    m[28usize] = x333;
-    m[29usize] = x189;
-    m[30usize] = x336;
-    m[31usize] = x337;
-    m[32usize] = x338;
-    m[33usize] = x268;
-    m[34usize] = x309;
-    m[35usize] = x330;
-    m[36usize] = id11 + mc * x58.powi(2i32) + x86
+            * (x5 * (x140 + x141 + if11 * x3 * x5 - x241) - x3 * x6 * x169 + id11 * x3
+                + x45 * x244) + x4.powi(2i32) * (ic22 + id22 + x55)
+        + mc * (x54 + x4.powi(2i32) * x43.powi(2i32)) + me * (x185.powi(2i32) + x240)
+        + mf * (x73 + x190.powi(2i32)) + mh * (x175.powi(2i32) + x172.powi(2i32))
+        + mj * (x184.powi(2i32) + x179.powi(2i32)) + ih22 * x245.powi(2i32) + x247 * x248
+        + ij22 * x249.powi(2i32) + x53 * x251 - x242 * x246;
+    m[25usize] = x253;
+    m[26usize] = x255;
+    m[27usize] = x112;
+    m[28usize] = x257;
+    m[29usize] = x151;
+    m[30usize] = x260;
+    m[31usize] = x261;
+    m[32usize] = x262;
+    m[33usize] = x203;
+    m[34usize] = x234;
+    m[35usize] = x253;
+    m[36usize] = id11 + mc * x43.powi(2i32) + x55
         + x5
-            * (ic11 * x5 + x142 + x7 * (x178 + x179)
-                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x344))
-        + x6 * (x143 + ic33 * x6 + x180 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x94.powi(2i32) + x254.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x258.powi(2i32))
-        + mh * (l6.powi(2i32) * x32.powi(2i32) + x260.powi(2i32))
-        + mj * (x263.powi(2i32) + x262.powi(2i32)) + x62 * (x194 + x339)
-        + ih22 * x32.powi(2i32) * x66.powi(2i32) + x31 * x66 * (x195 + x340)
-        + x251 * x341 + ij22 * x302.powi(2i32) + x80 * x343;
-    m[37usize] = x345;
+            * (ic11 * x5 + x108 + x7 * (x142 + x143)
+                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x268))
+        + x6 * (x109 + ic33 * x6 + x144 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2i32) * x63.powi(2i32) + x193.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x195.powi(2i32))
+        + mh * (l6.powi(2i32) * x24.powi(2i32) + x197.powi(2i32))
+        + mj * (x199.powi(2i32) + x200.powi(2i32)) + x44 * (x156 - x263)
+        + ih22 * x24.powi(2i32) * x45.powi(2i32) + x178 * x265 + ij22 * x229.powi(2i32)
+        + x50 * x267 - x23 * x45 * (x157 - x264);
+    m[37usize] = x269;
     m[38usize] = 0.0;
-    m[39usize] = x346;
-    m[40usize] = x190;
-    m[41usize] = x349;
-    m[42usize] = x350;
-    m[43usize] = x351;
-    m[44usize] = x284;
-    m[45usize] = x310;
-    m[46usize] = x331;
-    m[47usize] = x345;
-    m[48usize] = ic22 + id22 + mc * (x57.powi(2i32) + x59.powi(2i32))
-        + mf * (x102.powi(2i32) + x103.powi(2i32)) + ih22 * x31.powi(2i32)
-        + ih33 * x32.powi(2i32) + x7.powi(2i32) * x344 + x8.powi(2i32) * (ie11 + if11)
-        + me * (x270.powi(2i32) + x271.powi(2i32))
-        + mh * (x275.powi(2i32) + x276.powi(2i32))
-        + mj * (x282.powi(2i32) + x283.powi(2i32)) + x36 * x71 * x352
-        + ij22 * x35.powi(2i32) * x71.powi(2i32) + x75 * (x202 + x353);
+    m[39usize] = x270;
+    m[40usize] = x152;
+    m[41usize] = x273;
+    m[42usize] = x274;
+    m[43usize] = x275;
+    m[44usize] = x217;
+    m[45usize] = x235;
+    m[46usize] = x255;
+    m[47usize] = x269;
+    m[48usize] = ic22 + id22 + mc * (x54 + x42.powi(2i32)) + mf * (x70.powi(2i32) + x73)
+        + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x268
+        + x8.powi(2i32) * (ie11 + if11) + me * (x240 + x204.powi(2i32))
+        + mh * (x208.powi(2i32) + x209.powi(2i32))
+        + mj * (x215.powi(2i32) + x216.powi(2i32))
+        + ij22 * x27.powi(2i32) * x46.powi(2i32) - x28 * x46 * x276
+        + x47 * (x164 - x277);
     m[49usize] = id22;
-    m[50usize] = x354;
-    m[51usize] = x191;
-    m[52usize] = x357;
-    m[53usize] = x358;
-    m[54usize] = x359;
+    m[50usize] = x278;
+    m[51usize] = x153;
+    m[52usize] = x281;
+    m[53usize] = x282;
+    m[54usize] = x283;
     m[55usize] = 0.0;
     m[56usize] = 0.0;
-    m[57usize] = x146;
+    m[57usize] = x112;
     m[58usize] = 0.0;
     m[59usize] = id22;
     m[60usize] = id22;
@@ -3484,148 +3251,146 @@ pub fn state_terms(
     m[63usize] = 0.0;
     m[64usize] = 0.0;
     m[65usize] = 0.0;
-    m[66usize] = x287;
-    m[67usize] = x311;
-    m[68usize] = x333;
-    m[69usize] = x346;
-    m[70usize] = x354;
+    m[66usize] = x219;
+    m[67usize] = x236;
+    m[68usize] = x257;
+    m[69usize] = x270;
+    m[70usize] = x278;
     m[71usize] = 0.0;
-    m[72usize] = ie33 + if11 + me * x94.powi(2i32) + d3.powi(2i32) * mf;
+    m[72usize] = ie33 + if11 + me * x63.powi(2i32) + d3.powi(2i32) * mf;
     m[73usize] = 0.0;
     m[74usize] = 0.0;
     m[75usize] = 0.0;
     m[76usize] = 0.0;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
-    m[79usize] = x189;
-    m[80usize] = x190;
-    m[81usize] = x191;
+    m[79usize] = x151;
+    m[80usize] = x152;
+    m[81usize] = x153;
     m[82usize] = 0.0;
     m[83usize] = 0.0;
     m[84usize] = if22;
     m[85usize] = 0.0;
     m[86usize] = 0.0;
     m[87usize] = 0.0;
-    m[88usize] = x294;
-    m[89usize] = x312;
-    m[90usize] = x336;
-    m[91usize] = x349;
-    m[92usize] = x357;
+    m[88usize] = x224;
+    m[89usize] = x237;
+    m[90usize] = x260;
+    m[91usize] = x273;
+    m[92usize] = x281;
     m[93usize] = 0.0;
     m[94usize] = 0.0;
     m[95usize] = 0.0;
-    m[96usize] = ih11 + x204 + x205
+    m[96usize] = ih11 + x166 + x167
         + l6.powi(2i32) * mh
-            * (x31.powi(2i32) + x32.powi(2i32) * x66.powi(2i32)
-                + x32.powi(2i32) * x62.powi(2i32))
-        + mj * (x118.powi(2i32) + x290.powi(2i32) + x291.powi(2i32));
-    m[97usize] = x360;
-    m[98usize] = x361;
-    m[99usize] = x297;
-    m[100usize] = x313;
-    m[101usize] = x337;
-    m[102usize] = x350;
-    m[103usize] = x358;
+            * (x23.powi(2i32) + x24.powi(2i32) * x45.powi(2i32)
+                + x24.powi(2i32) * x44.powi(2i32))
+        + mj * (x87.powi(2i32) + x221.powi(2i32) + x222.powi(2i32));
+    m[97usize] = x284;
+    m[98usize] = x285;
+    m[99usize] = x226;
+    m[100usize] = x238;
+    m[101usize] = x261;
+    m[102usize] = x274;
+    m[103usize] = x282;
     m[104usize] = 0.0;
     m[105usize] = 0.0;
     m[106usize] = 0.0;
-    m[107usize] = x360;
-    m[108usize] = mj * (x117.powi(2i32) + x120.powi(2i32) + x121.powi(2i32)) + x204
-        + x205;
-    m[109usize] = x362;
-    m[110usize] = x306;
-    m[111usize] = x315;
-    m[112usize] = x338;
-    m[113usize] = x351;
-    m[114usize] = x359;
+    m[107usize] = x284;
+    m[108usize] = mj * (x86.powi(2i32) + x89.powi(2i32) + x90.powi(2i32)) + x166 + x167;
+    m[109usize] = x286;
+    m[110usize] = x232;
+    m[111usize] = x239;
+    m[112usize] = x262;
+    m[113usize] = x275;
+    m[114usize] = x283;
     m[115usize] = 0.0;
     m[116usize] = 0.0;
     m[117usize] = 0.0;
-    m[118usize] = x361;
-    m[119usize] = x362;
+    m[118usize] = x285;
+    m[119usize] = x286;
     m[120usize] = ij33
         + l7.powi(2i32) * mj
-            * (x302.powi(2i32) + x35.powi(2i32) * x71.powi(2i32) + x303.powi(2i32));
-    f[0usize] = x1 * x3 * (-x462 - x464) - mc * (x1 * (x367 - x368) + x0 * x363)
-        - md * (-(2.0 * (u3 * u4 * rr * x0 * x3)) - rr * x1 * x4 * x369)
-        - me * (x1 * (x393 - x394) + x0 * x386) - mf * (x1 * (x402 - x403) + x0 * x397)
-        - mh * (x1 * (x421 - x422) + x0 * x412) - mj * (x1 * (x457 - x458) + x0 * x447);
-    f[1usize] = x0 * x3 * (x462 + x464) - mc * (x0 * (x368 - x367) + x1 * x363)
-        - md * (rr * x0 * x4 * x369 - 2.0 * (u3 * u4 * rr * x1 * x3))
-        - me * (x0 * (x394 - x393) + x1 * x386) - mf * (x0 * (x403 - x402) + x1 * x397)
-        - mh * (x0 * (x422 - x421) + x1 * x412) - mj * (x0 * (x458 - x457) + x1 * x447);
-    f[2usize] = x85 * x214 + x85 * x215
-        + x3
-            * (x65 * x211 + x65 * x212 + x5 * x558
-                + x6 * (x138 - x139 - x145 + x475 + x476 + x478) - x65 * x526
-                + d5 * x208 * x461 + d5 * x208 * x463
-                - 2.0 * (u3 * u4 * rr.powi(2i32) * md * x4))
-        + x4 * (x141 - x140 - x467 - x559)
-        - mc * (x4 * x228 * x363 + x3 * x54 * x366 - x4 * x54 * x365)
-        - me * (x229 * x386 + x3 * x231 * x392 - x4 * x231 * x390)
-        - mf * (x234 * x397 + x3 * x237 * x401 - x4 * x237 * x399)
-        - mh * (x240 * x412 + x3 * x241 * x420 - x4 * x241 * x418)
-        - mj * (x248 * x447 + x3 * x252 * x456 - x4 * x252 * x455)
-        - x12 * (x166 - x167 + x489 + x490) - x18 * (x168 - x169 + x497)
-        - x12 * (x503 - x187) - if22 * x18 * x504 - x321 * x528 - x318 * x529
-        - x325 * x545 - x327 * x552 - x85 * x557;
-    f[3usize] = t4 + x62 * x211 + x62 * x212 + x80 * x214 + x80 * x215
+            * (x229.powi(2i32) + x27.powi(2i32) * x46.powi(2i32) + x230.powi(2i32));
+    f[0usize] = -(mc * (x1 * x291 - x0 * x289)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x4 * x292)
+        + me * (x1 * x316 - x0 * x313) + mf * (x1 * x324 - x0 * x321)
+        - mh * (x1 * x343 + x0 * x334) - mj * (x1 * x377 + x0 * x367));
+    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x4 * x292)
+        - mh * (x0 * x343 - x1 * x334) - mj * (x0 * x377 - x1 * x367)
+        + mc * (x1 * x289 + x0 * x291) + me * (x1 * x313 + x0 * x316)
+        + mf * (x1 * x321 + x0 * x324);
+    f[2usize] = -(x3
+        * (x45 * x437 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)
+            - x6 * (x104 - x105 - x111 + x387 + x388 + x392) - x5 * x470)
+        + x4 * (x106 + x107 - ic22 * x389 - x471)
+        + mc * (x4 * x43 * x289 + x3 * x39 * x290 - x4 * x39 * x288)
+        + me * (x185 * x313 - x4 * x187 * x299 - x3 * x187 * x315)
+        + mf * (x190 * x321 - x4 * x72 * x320 - x3 * x72 * x323)
+        + mh * (x175 * x334 - x3 * x172 * x341 - x4 * x172 * x342)
+        + x10 * (x131 - x132 - x403 - x404) + x12 * (x133 - x134 + x410)
+        + if22 * x12 * x418 + x245 * x439 + x247 * x457 + x249 * x464 + x53 * x469
+        - mj * (x3 * x179 * x375 + x4 * x179 * x376 + x184 * x367) - x10 * (x149 + x417)
+        - x242 * x440);
+    f[3usize] = t4
         + g
-            * (x4 * x308 + me * (x4 * x254 + x3 * x8 * x94)
-                + mf * (d3 * x3 * x8 + x4 * x258) + mh * (x4 * x260 - x3 * l6 * x32)
-                + mj * (x4 * x263 + x3 * x262))
-        + x5
-            * (x139 - x138 + x145 - x475 - x476 - x478 + x7 * x560
-                + x8 * (x168 - x169 + x497 + x561)) + x6 * x558 - mc * x58 * x366
-        - rr * md * x3 * (u4.powi(2i32) * rr * x4 + rr * x4 * x369)
-        - me * (x254 * x392 + x8 * x94 * x390) - mf * (x258 * x401 + d3 * x8 * x399)
-        - mh * (x260 * x420 - l6 * x32 * x418) - mj * (x263 * x456 + x262 * x455)
-        - x62 * x526 - x32 * x66 * x528 - x31 * x66 * x529 - x251 * x545 - x302 * x552
-        - x80 * x557 + d5 * x209 * x461 + d5 * x209 * x463;
-    f[4usize] = x141 - x140 + x75 * x214 + x75 * x215 - x467 - x559
+            * (x4 * x202 + me * (x4 * x193 + x3 * x8 * x63)
+                + mf * (d3 * x3 * x8 + x4 * x195) + mj * (x4 * x199 - x3 * x200)
+                - mh * (x3 * l6 * x24 - x4 * x197)) + x6 * x470 - mc * x43 * x290
+        - rr * md * x3 * (u4.powi(2i32) * rr * x4 - rr * x4 * x292)
+        - me * (x8 * x63 * x299 - x193 * x315) - mf * (d3 * x8 * x320 - x195 * x323)
+        - mh * (x197 * x341 + l6 * x24 * x342) - mj * (x199 * x375 + x200 * x376)
+        - x44 * x437 - x178 * x457 - x50 * x469 + x24 * x45 * x439 + x23 * x45 * x440
+        + x229 * x464
+        - x5 * (x104 - x105 - x111 + x387 + x388 + x392 - x8 * x473 + x7 * x472);
+    f[4usize] = -(x106 + x107 - x254 * x389 - mc * (x42 * x289 + x39 * x288)
+        - me * (x204 * x313 + x187 * x299) - mf * (x70 * x321 + x72 * x320)
+        - mh * (x208 * x334 - x209 * x342) - mj * (x215 * x367 + x216 * x376)
+        + x23 * x439 - x24 * x440 + x28 * x46 * x457 + x27 * x46 * x464 - x47 * x469
+        + x8 * x472 + x7 * x473
         + g
-            * (mc * x3 * x59 + me * x3 * x271 + mf * x3 * x103 + x3 * mh * x276
-                + x3 * mj * x283) + x7 * (x169 - x168 - x497 - x561) + x8 * x560
-        - mc * (x57 * x363 + x59 * x365) - me * (x270 * x386 + x271 * x390)
-        - mf * (x102 * x397 + x103 * x399) - mh * (x275 * x412 + x276 * x418)
-        - mj * (x282 * x447 + x283 * x455) - x31 * x528 + x32 * x529 - x36 * x71 * x545
-        - x35 * x71 * x552 - x75 * x557;
-    f[5usize] = t6 - x559;
-    f[6usize] = t7 - x170 + x171 - x188 - x498 - x499
-        + me
-            * (g * x18 * x94 - x8 * (x6 * x94 * x390 - x5 * x94 * x386)
-                - x7 * x94 * x392)
-        + mf * (d3 * g * x18 - d3 * (x8 * (x6 * x399 - x5 * x397) + x7 * x401))
-        + if11 * (x186 - x505 - x506 + x507);
-    f[7usize] = -(if22 * x504);
-    f[8usize] = t9 - x522 - x523 - x524 + x525
-        + g * (mj * (x116 * x321 + x113 * x318) - l6 * mh * x321)
-        - l6 * mh * (-(x32 * x66 * x412) - x31 * x420 - x32 * x62 * x418)
-        - mj * (x290 * x447 + x118 * x456 + x291 * x455) - x562 + x563
-        - d5.powi(2i32) * x31 * x461;
-    f[9usize] = t10 - x38 - x210 - x562 + x563
+            * (mc * x3 * x39 + me * x3 * x187 + mf * x3 * x72 - x3 * mj * x216
+                + x3 * mh * x209));
+    f[5usize] = t6 + x471;
+    f[6usize] = t7 - x135 + x136 - x150 + x411 + x412 + x419
+        - mf * (d3 * (x8 * (x5 * x321 + x6 * x320) - x7 * x323) - d3 * g * x12)
+        - me
+            * (x8 * (x5 * x63 * x313 + x6 * x63 * x299) - x7 * x63 * x315
+                - g * x12 * x63);
+    f[7usize] = -(if22 * x418);
+    f[8usize] = t9 - x433 + x434 - x435 - x436
+        - l6 * mh * (x24 * x44 * x342 - x23 * x341 - x24 * x45 * x334)
+        + mj * (x87 * x375 + x222 * x376 - x221 * x367) - x474 + x475
+        - d5.powi(2i32) * x23
+            * (k9 * stiffness_factor * x24 + u9 * c9 * damping_factor * x23)
+        - g * (l6 * mh * x245 + mj * (x85 * x245 + x82 * x242));
+    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x474
+        + x475
         + mj
-            * (g * (l7 * x36 * x85 - l8 * (x4 * x71 + x3 * x77)) - x117 * x447
-                - x120 * x456 - x121 * x455);
-    f[10usize] = t11 - x39 - x213 - x553 - x554 - x555 + x556
-        + mj * (g * l7 * x327 - l7 * (x302 * x447 + x35 * x71 * x456 + x303 * x455));
+            * (x86 * x367 + x89 * x375 + x90 * x376
+                + g * (l7 * x28 * x53 - l8 * (x4 * x46 + x3 * x49)));
+    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x465
+        - x466 - x467 + x468
+        - mj * (l7 * (x27 * x46 * x375 - x230 * x376 + x229 * x367) - g * l7 * x249);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    b[3usize] = x23
-        + rf
-            * (x15 * x19 * ir0 + x15 * x18 * ir0.powi(3i32) + x18 * x47 * ir0
-                + x15 * x18.powi(2i32) * x19 * ir0.powi(3i32)) + x4 * x564;
-    b[4usize] = x3
-        * (x5
-            * (rf * x8
-                * (x19 * ir0 + x18 * ir0.powi(3i32) - x18 * ir0
-                    + x18.powi(2i32) * x19 * ir0.powi(3i32)) - d1 - x27) - x22);
+    b[3usize] = x16 + x189
+        - rf
+            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    b[4usize] = -(x3
+        * (x15
+            + x5
+                * (d1 + x20
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x18
-        + rf
-            * (x18 * x48 * ir0.powi(3i32) + x19 * x48 * ir0 + x12 * x18 * ir0
-                + x18.powi(2i32) * x19 * x48 * ir0.powi(3i32));
+    b[6usize] = d3 * x12
+        - rf
+            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x10 * x12 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = 0.0;
@@ -3654,75 +3419,67 @@ pub fn state_terms(
     b[32usize] = 0.0;
     b[33usize] = x0;
     b[34usize] = x1;
-    b[35usize] = x233 - x23 - rf * x15 * x19 * ir0;
+    b[35usize] = -(x16 - rf * x11 * x12 * ir0 + x189);
     b[36usize] = 0.0;
-    b[37usize] = x25 + rf * x3 * ir0 + x6 * x50;
+    b[37usize] = x18 + rf * x3 * ir0 - x37;
     b[38usize] = 0.0;
-    b[39usize] = x5 * (rf * (-x565 - x566) - x26);
-    b[40usize] = rf * x15 * ir0;
+    b[39usize] = -(x5 * (x19 + rf * x476));
+    b[40usize] = rf * x11 * ir0;
     b[41usize] = 0.0;
     b[42usize] = 0.0;
     b[43usize] = 0.0;
     b[44usize] = x2;
     b[45usize] = x0;
-    b[46usize] = x22 + x5 * x567;
-    b[47usize] = x3 * x568 - rf * ir0 - x4 * x51;
-    b[48usize] = x4 * (x22 - x5 * x50);
+    b[46usize] = x477;
+    b[47usize] = -(rf * ir0 + x4 * x38 - x3 * x478);
+    b[48usize] = x4 * x477;
     b[49usize] = 0.0;
-    b[50usize] = d3 * x15 + rf * (-(x6 * ir0) - x9 * x19 * ir0);
+    b[50usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[51usize] = rf * x5 * x8 * ir0;
     b[52usize] = 0.0;
     b[53usize] = 0.0;
     b[54usize] = 0.0;
-    bias[0usize] = rf
-        * (x495.powi(2i32) * ir0.powi(3i32)
-            + 3.0 * (x18.powi(2i32) * x495.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x495 * x570 * ir0)
-            + 3.0 * (x18 * x19 * x495.powi(2i32) * ir0.powi(3i32))
-            + 2.0 * (x18.powi(2i32) * x495 * x570 * ir0.powi(3i32))
-            + 3.0 * (x18.powi(3i32) * x19 * x495.powi(2i32) * ir0.powi(5i32))
-            + x18 * x571 * ir0.powi(3i32) + x19 * x571 * ir0
-            + x18
-                * (x49
-                    + u4 * (x4 * (2.0 * x491 + x7 * (u4 + 2.0 * x370)) + x3 * x8 * x572)
-                    + u7 * (u7 * x18 - 2.0 * x40)) * ir0
-            + x18.powi(2i32) * x19 * x571 * ir0.powi(3i32))
-        + u4 * (u4 * x3 * x564 + u5 * x4 * (2.0 * x21 + 2.0 * x22))
-        + u5.powi(2i32) * x3 * (x24 - x25)
-        + d3
-            * (u5.powi(2i32) * x3 * x6 * x7
-                + u4 * (x4 * (2.0 * x372 + x8 * x400) + x3 * x7 * x572)
-                + u7 * (2.0 * (u5 * x3 * x5 * x8) + u7 * x48));
-    bias[1usize] = u3 * (x43 - x44);
-    bias[2usize] = u3 * (-x41 - x42);
-    bias[3usize] = rf
+    bias[0usize] = d3
+        * (u5.powi(2i32) * x3 * x6 * x7
+            + u4 * (x4 * (2.0 * x302 - x8 * x322) + x3 * x7 * x479)
+            + u7 * (2.0 * (u5 * x3 * x5 * x8) - u7 * x10))
+        + u5.powi(2i32) * x3 * (x17 - x18)
+        + u4 * (x310 + u5 * x4 * (2.0 * x14 + 2.0 * x15))
+        + rf
+            * (x409.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x12.powi(2i32) * x409.powi(2i32) * ir0.powi(5i32))
+                - 5.0 * (x12.powi(2i32) * x409.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x12.powi(4i32) * x409.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x409.powi(2i32) * ir0) - x12 * x480 * ir0.powi(3i32)
+                + x12.powi(3i32) * x480 * ir0.powi(3i32) + 2.0 * (x12 * x480 * ir0));
+    bias[1usize] = u3 * (x32 - x33);
+    bias[2usize] = -(u3 * (x30 + x31));
+    bias[3usize] = -(u7.powi(2i32) * d3 * x5 * x7
+        + rf
+            * (u7
+                * (x5 * (u4 * x3 * ir0 + x4 * x12 * x409 * ir0.powi(3i32) + x485 - x486)
+                    - u5 * x6 * x476)
+                - u5 * (x3 * x12 * x409 * ir0.powi(3i32) - u4 * x4 * ir0)
+                - u8 * (x11 * x12 * x409 * ir0.powi(3i32) - x481 * ir0)
+                - u3
+                    * (x11 * x409 * ir0 + x11 * x12.powi(2i32) * x409 * ir0.powi(3i32)
+                        - x12 * x481 * ir0)) + u5 * (x171 + x6 * (x61 - x67))
+        - u5 * x6 * x484 - u3 * (x32 - x33 - x310 - x311 - x312));
+    bias[4usize] = -(rf
         * (u7
-            * (x5 * (x7 * x579 - u4 * x3 * ir0 - x4 * x18 * x495 * ir0.powi(3i32) + x580)
-                + u5 * x6 * (x565 + x566))
-            + u3
-                * (-(x19 * x573 * ir0) - x15 * x570 * ir0
-                    - x15 * x18 * x19 * x495 * ir0.powi(3i32))
-            + u5 * (x3 * x18 * x495 * ir0.powi(3i32) - u4 * x4 * ir0)
-            + u8 * (x573 * ir0 + x15 * x18 * x495 * ir0.powi(3i32)))
-        - u7.powi(2i32) * d3 * x5 * x7 + u3 * (x43 - x44 + x381 + x382 - x383)
-        + u5 * (x227 + x6 * (x99 - x92)) + u5 * x6 * x578;
-    bias[4usize] = rf
-        * (u7
-            * (x5 * (x7 * (u8 * ir0 - u3 * x19 * ir0) - u5 * ir0)
-                - x6 * x18 * x495 * ir0.powi(3i32) - x19 * x376 * ir0 - x9 * x570 * ir0
-                - x9 * x18 * x19 * x495 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (u3 * x12 * ir0 + u8 * ir0))
+                + x6 * x12 * x409 * ir0.powi(3i32) - x12 * x307 * ir0 - x9 * x409 * ir0
+                - x9 * x12.powi(2i32) * x409 * ir0.powi(3i32))
             + x8
-                * (u3 * (x5 * x579 + u5 * x6 * x19 * ir0)
-                    + u8 * (x5 * x18 * x495 * ir0.powi(3i32) - u5 * x6 * ir0))
-            - u4 * x18 * x495 * ir0.powi(3i32)) + u3 * (x387 - x41 - x42 - x46)
+                * (u3 * (u5 * x6 * x12 * ir0 - x5 * x482)
+                    - u8 * (x5 * x12 * x409 * ir0.powi(3i32) - u5 * x6 * ir0))
+            + u4 * x12 * x409 * ir0.powi(3i32)) + u3 * (x30 + x31 + x35 - x295)
         + x4
-            * (u5 * (x45 + u5 * x6 * x50) - u4 * (x98 + rf * (x7 * x576 - x580))
-                - u4.powi(2i32) * x568 - u5 * x5 * x578)
-        + x3
-            * (u4 * (x6 * (x92 - x99 + rf * (x8 * x579 - x577)) + u5 * x5 * x567)
-                + u4 * (x97 - x227 - u4 * x51)) + u7 * d3 * x573;
+            * (u4 * (x66 + rf * (x485 - x486)) + u4.powi(2i32) * x478 + u5 * x5 * x484
+                - u5 * (x34 - u5 * x6 * x36)) + u7 * d3 * x481
+        - x3 * (u4 * (x171 + x6 * (x61 - x67 + x483)) + u4 * (x65 + x171 - u4 * x38)));
 }
-/// The named outputs of `INFO.outputs` at a state. 1412 operations.
+/// The named outputs of `INFO.outputs` at a state. 1365 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -3799,367 +3556,335 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6;
-    let x11 = x3 * x5 * x7;
-    let x12 = x3 * x6 + x2 * x5 * x7;
-    let x13 = rr * x2;
-    let x14 = d2 * x5;
-    let x15 = d3 * x8;
-    let x16 = d1 * x5;
-    let x17 = d2 * x4;
-    let x18 = d3 * x6;
-    let x19 = lam_.cos();
-    let x20 = lam_.sin();
-    let x21 = q9.cos();
-    let x22 = q9.sin();
-    let x23 = q10.cos();
-    let x24 = q10.sin();
-    let x25 = q11.cos();
-    let x26 = q11.sin();
-    let x27 = l1 * x4;
-    let x28 = l2 * x5;
-    let x29 = x27 + x28;
-    let x30 = l2 * x4;
-    let x31 = l1 * x5;
-    let x32 = x30 - x31;
-    let x33 = rr - x30 + x31;
-    let x34 = -x27 - x28;
-    let x35 = x4 * x19 + x5 * x20;
-    let x36 = x4 * x20;
-    let x37 = x5 * x19;
-    let x38 = x36 - x37;
-    let x39 = x37 - x36;
-    let x40 = x2 * x21;
-    let x41 = x21 * x23 - x22 * x24;
-    let x42 = x22 * x23;
-    let x43 = x21 * x24;
-    let x44 = x42 + x43;
-    let x45 = -x42 - x43;
-    let x46 = x5 * x19 * x41 - x4 * x20 * x41;
-    let x47 = x5 * x20 * x41 + x4 * x19 * x41;
-    let x48 = x3 * x45 + x2 * x47;
-    let x49 = rr.powi(2i32) * md;
-    let x50 = d2 + l4;
-    let x51 = d3 + l3;
-    let x52 = x4 * x50;
-    let x53 = x5 * x50;
-    let x54 = -d1 - x18;
-    let x55 = d3 * x3 * x7;
-    let x56 = x17 + x5 * x54;
-    let x57 = x4 * x54 - x14;
-    let x58 = d4 * x39;
-    let x59 = d4 * x35;
-    let x60 = l5 * x38;
-    let x61 = x3 * l6 * x22;
-    let x62 = l7 * x23 * x26 - l8 * x24;
-    let x63 = -d5 - l7 * x24 * x26 - l8 * x23;
-    let x64 = l7 * x26 * x46 - l8 * (x5 * x19 * x44 - x4 * x20 * x44);
-    let x65 = x21 * x63 - x22 * x62;
-    let x66 = l8 * x41;
-    let x67 = l7 * x26 * x45 - x66;
-    let x68 = l7 * x26 * x47 - l8 * (x5 * x20 * x44 + x4 * x19 * x44);
-    let x69 = ic31 * x5;
-    let x70 = ic31 * x4;
-    let x71 = ie11 * x9;
-    let x72 = ie31 * x2 * x4;
-    let x73 = x71 + x72;
-    let x74 = ie22 * x12;
-    let x75 = ie31 * x9;
-    let x76 = ie33 * x2 * x4;
-    let x77 = ie11 * x4 * x6;
-    let x78 = ie31 * x5;
-    let x79 = ie31 * x4 * x6;
-    let x80 = if22 * x12;
-    let x81 = x2 * ih11 * x38;
-    let x82 = ih11 * x35;
-    let x83 = ih31 * x35;
-    let x84 = ij33 * x48;
-    let x85 = ij33 * x46;
-    let x86 = ij33 * x45;
-    let x87 = ij31 * x25;
-    let x88 = ij11 * x25.powi(2i32);
-    let x89 = ij22 * x26.powi(2i32);
-    let x90 = mc + md + me + mf + mh + mj;
-    let x91 = x70 - ic11 * x5;
-    let x92 = x30 - rr - x31;
-    let x93 = x3 * (x52 - rr - x16) - x15 - l3 * x8;
-    let x94 = d1 + x6 * x51;
-    let x95 = x53 + x4 * x94;
-    let x96 = x3 * (x17 - rr - x16) - x15;
-    let x97 = d1 + x18;
-    let x98 = x14 + x4 * x97;
-    let x99 = -(x2 * x22) - x3 * x21 * x35;
-    let x100 = x3 * (x59 - rr + x60) - l6 * x99;
-    let x101 = x58 + l5 * x35 + l6 * x21 * x39;
-    let x102 = x20 * x25 + x19 * x26 * x44;
-    let x103 = x19 * x25 - x20 * x26 * x44;
-    let x104 = x4 * x102 - x5 * x103;
-    let x105 = x59 - rr;
-    let x106 = x3 * x105 - l8 * (x2 * x45 - x3 * x47) - d5 * x99
-        - l7 * (x2 * x26 * x41 - x3 * x104);
-    let x107 = x4 * x103 + x5 * x102;
-    let x108 = x58 + l8 * x46 + d5 * x21 * x39 + l7 * x107;
-    let x109 = rr + x5 * x94 + x4 * (-d2 - l4);
-    let x110 = x3 * x7 * x51;
-    let x111 = x2 * x109;
-    let x112 = rr - x17 + x5 * x97;
-    let x113 = x2 * x112;
-    let x114 = rr - x59 - x60 - l6 * x21 * x35;
-    let x115 = x2 * x114;
-    let x116 = l8 * x45 - d5 * x22 + l7 * x26 * x41;
-    let x117 = rr - x59 - l8 * x47 - d5 * x21 * x35 - l7 * x104;
-    let x118 = x3 * x116;
-    let x119 = x2 * x117;
-    let x120 = mc * x33;
-    let x121 = rr * md;
-    let x122 = x6 * (-d3 - l3) - d1;
-    let x123 = x52 + x5 * x122;
-    let x124 = x4 * x122 - x53;
-    let x125 = d4 + l6 * x21;
-    let x126 = l5 * x20 + x19 * x125;
-    let x127 = x20 * x125 - l5 * x19;
-    let x128 = x4 * x126 + x5 * x127;
-    let x129 = x4 * x127 - x5 * x126;
-    let x130 = d4 + d5 * x21 + x66;
-    let x131 = x19 * x130 + l7 * x102;
-    let x132 = x20 * x130 - l7 * x103;
-    let x133 = x4 * x131 + x5 * x132;
-    let x134 = x4 * x132 - x5 * x131;
-    let x135 = x3 * x5 * x7 * x51;
-    let x136 = x2 * x6 * x51;
-    let x137 = x3 * x22 * x35;
-    let x138 = x22 * x39 * x63 + x21 * x39 * x62;
-    let x139 = x22 * x35 * x63 + x21 * x35 * x62;
-    let x140 = x3 * x139;
-    let x141 = x2 * x65;
-    let x142 = x3 * x68;
-    let x143 = x2 * x67;
-    let x144 = -(x19 * x26) - x20 * x25 * x44;
-    let x145 = x19 * x25 * x44 - x20 * x26;
-    let x146 = x4 * x144 + x5 * x145;
-    let x147 = x4 * x145 - x5 * x144;
-    let x148 = x3 * x147;
-    let x149 = x2 * x25 * x41;
-    let x150 = x2 * (ic33 * x4 - x69);
-    let x151 = x2 * x21 * x35 - x3 * x22;
-    let x152 = ih31 * x151;
-    let x153 = x81 + x152;
-    let x154 = x3 * x21 + x2 * x22 * x35;
-    let x155 = x2 * ih31 * x38 + ih33 * x151;
-    let x156 = x3 * x26 * x41 + x2 * x104;
-    let x157 = ij31 * x48 + ij11 * x156;
-    let x158 = x3 * x25 * x41 + x2 * x147;
-    let x159 = ij31 * x156;
-    let x160 = x84 + x159;
-    let x161 = ie33 + if11;
-    let x162 = x25 * x157;
-    let x163 = ij22 * x26 * x158;
-    let x164 = ih31 * x21 * x39;
-    let x165 = ih33 * x21 * x39;
-    let x166 = ij31 * x46 + ij11 * x107;
-    let x167 = ij31 * x107;
-    let x168 = x85 + x167;
-    let x169 = ie22 + if22;
-    let x170 = x25 * x166;
-    let x171 = ij22 * x26 * x146;
-    let x172 = ij31 * x45 + ij11 * x26 * x41;
-    let x173 = ij31 * x26 * x41;
-    let x174 = x25 * x172;
-    let x175 = ij22 * x25 * x26 * x41;
-    let x176 = x2 * x105;
-    let x177 = x2 * (x17 - x16);
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = rr * x2;
+    let x13 = d3 * x8;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = lam_.cos();
+    let x17 = lam_.sin();
+    let x18 = q9.cos();
+    let x19 = q9.sin();
+    let x20 = q10.cos();
+    let x21 = q10.sin();
+    let x22 = q11.cos();
+    let x23 = q11.sin();
+    let x24 = l1 * x4 + l2 * x5;
+    let x25 = l2 * x4;
+    let x26 = l1 * x5;
+    let x27 = x25 - x26;
+    let x28 = rr - x25 + x26;
+    let x29 = x4 * x16 + x5 * x17;
+    let x30 = x4 * x17 - x5 * x16;
+    let x31 = x18 * x20 - x19 * x21;
+    let x32 = x19 * x20 + x18 * x21;
+    let x33 = x5 * x16 * x31 - x4 * x17 * x31;
+    let x34 = x5 * x17 * x31 + x4 * x16 * x31;
+    let x35 = x2 * x34 - x3 * x32;
+    let x36 = x24.powi(2i32);
+    let x37 = rr.powi(2i32) * md;
+    let x38 = d2 + l4;
+    let x39 = d3 + l3;
+    let x40 = x4 * x38;
+    let x41 = d1 + d3 * x6;
+    let x42 = x5 * x41;
+    let x43 = x15 - x42;
+    let x44 = d2 * x5 + x4 * x41;
+    let x45 = x44.powi(2i32);
+    let x46 = d4 * x30;
+    let x47 = d4 * x29;
+    let x48 = l5 * x30;
+    let x49 = l7 * x20 * x23 - l8 * x21;
+    let x50 = d5 + l7 * x21 * x23 + l8 * x20;
+    let x51 = l7 * x23 * x33 - l8 * (x5 * x16 * x32 - x4 * x17 * x32);
+    let x52 = x18 * x50 + x19 * x49;
+    let x53 = l8 * x31;
+    let x54 = x53 + l7 * x23 * x32;
+    let x55 = l7 * x23 * x34 - l8 * (x5 * x17 * x32 + x4 * x16 * x32);
+    let x56 = ic31 * x5;
+    let x57 = ic31 * x4;
+    let x58 = ie11 * x9;
+    let x59 = ie31 * x2 * x4;
+    let x60 = x58 + x59;
+    let x61 = ie31 * x9;
+    let x62 = ie33 * x2 * x4;
+    let x63 = ie11 * x4 * x6;
+    let x64 = ie31 * x5;
+    let x65 = ie31 * x4 * x6;
+    let x66 = x2 * ih11 * x30;
+    let x67 = ih11 * x29;
+    let x68 = ih31 * x29;
+    let x69 = ij33 * x35;
+    let x70 = ij33 * x33;
+    let x71 = ij33 * x32;
+    let x72 = ij31 * x22;
+    let x73 = ij11 * x22.powi(2i32);
+    let x74 = ij22 * x23.powi(2i32);
+    let x75 = mc + md + me + mf + mh + mj;
+    let x76 = x57 - ic11 * x5;
+    let x77 = x46 - l5 * x29 + l6 * x18 * x30;
+    let x78 = x2 * x19 + x3 * x18 * x29;
+    let x79 = x3 * (rr - x47 - x48) - l6 * x78;
+    let x80 = x16 * x22 - x17 * x23 * x32;
+    let x81 = x17 * x22 + x16 * x23 * x32;
+    let x82 = x4 * x80 + x5 * x81;
+    let x83 = x46 - l8 * x33 + d5 * x18 * x30 - l7 * x82;
+    let x84 = x4 * x81 - x5 * x80;
+    let x85 = rr - x47;
+    let x86 = l8 * (x2 * x32 + x3 * x34) - x3 * x85 + d5 * x78
+        - l7 * (x2 * x23 * x31 - x3 * x84);
+    let x87 = x13 + l3 * x8 + x3 * (rr + x14 - x40);
+    let x88 = d1 + x6 * x39;
+    let x89 = x5 * x38 + x4 * x88;
+    let x90 = x13 + x3 * (rr + x14 - x15);
+    let x91 = x5 * x88;
+    let x92 = rr - x40 + x91;
+    let x93 = x3 * x7 * x39 - x2 * x92;
+    let x94 = rr - x15 + x42;
+    let x95 = d3 * x3 * x7 - x2 * x94;
+    let x96 = rr - x47 - x48 - l6 * x18 * x29;
+    let x97 = x3 * l6 * x19 + x2 * x96;
+    let x98 = rr - x47 - l8 * x34 - d5 * x18 * x29 - l7 * x84;
+    let x99 = d5 * x19 + l8 * x32 - l7 * x23 * x31;
+    let x100 = x2 * x98 + x3 * x99;
+    let x101 = mc * x28 + rr * md;
+    let x102 = x40 - x91;
+    let x103 = d4 + l6 * x18;
+    let x104 = l5 * x17 + x16 * x103;
+    let x105 = l5 * x16 - x17 * x103;
+    let x106 = x4 * x104 - x5 * x105;
+    let x107 = x5 * x104 + x4 * x105;
+    let x108 = d4 + d5 * x18 + x53;
+    let x109 = x16 * x108 + l7 * x81;
+    let x110 = x17 * x108 - l7 * x80;
+    let x111 = x4 * x109 + x5 * x110;
+    let x112 = x4 * x110 - x5 * x109;
+    let x113 = x3 * x5 * x7 * x39 - x2 * x6 * x39;
+    let x114 = x2 * x18 - x3 * x19 * x29;
+    let x115 = x18 * x30 * x49 - x19 * x30 * x50;
+    let x116 = x18 * x29 * x49 - x19 * x29 * x50;
+    let x117 = x2 * x52 + x3 * x116;
+    let x118 = x2 * x54 + x3 * x55;
+    let x119 = x17 * x23 - x16 * x22 * x32;
+    let x120 = x16 * x23 + x17 * x22 * x32;
+    let x121 = x4 * x120 + x5 * x119;
+    let x122 = x5 * x120 - x4 * x119;
+    let x123 = x3 * x122 - x2 * x22 * x31;
+    let x124 = x89.powi(2i32);
+    let x125 = x2 * (x56 - ic33 * x4);
+    let x126 = x3 * x19 - x2 * x18 * x29;
+    let x127 = ih31 * x126;
+    let x128 = x66 - x127;
+    let x129 = x3 * x18 + x2 * x19 * x29;
+    let x130 = x2 * ih31 * x30 - ih33 * x126;
+    let x131 = x3 * x23 * x31 + x2 * x84;
+    let x132 = ij31 * x35 + ij11 * x131;
+    let x133 = x3 * x22 * x31 + x2 * x122;
+    let x134 = ij31 * x131;
+    let x135 = x69 + x134;
+    let x136 = ie22 * x11 + if22 * x11;
+    let x137 = ie33 + if11;
+    let x138 = x22 * x132;
+    let x139 = ij22 * x23 * x133;
+    let x140 = ih31 * x18 * x30;
+    let x141 = ih33 * x18 * x30;
+    let x142 = ij31 * x33 + ij11 * x82;
+    let x143 = ij31 * x82;
+    let x144 = x70 + x143;
+    let x145 = ie22 + if22;
+    let x146 = x22 * x142;
+    let x147 = ij22 * x23 * x121;
+    let x148 = ij31 * x32 - ij11 * x23 * x31;
+    let x149 = ij31 * x23 * x31;
+    let x150 = ij22 * x22 * x23 * x31;
+    let x151 = x22 * x148;
+    let x152 = x2 * x85;
+    let x153 = x2 * (x14 - x15);
     out[0usize] = 0.5 * (u6.powi(2i32) * id22)
         + 0.5
-            * (u7.powi(2i32) * (ie33 + if11 + me * x51.powi(2i32) + d3.powi(2i32) * mf))
+            * (u7.powi(2i32) * (ie33 + if11 + me * x39.powi(2i32) + d3.powi(2i32) * mf))
         + 0.5 * (u8.powi(2i32) * if22)
         + u3
-            * (u6 * id22 * x3 + u8 * if22 * x12
-                + u1
-                    * (mc * (x0 * x3 * x92 - x1 * x29) - rr * md * x0 * x3
-                        + me * (x0 * x93 - x1 * x95) + mf * (x0 * x96 - x1 * x98)
-                        + mh * (x0 * x100 - x1 * x101) + mj * (x0 * x106 - x1 * x108))
-                + u2
-                    * (mc * (x0 * x29 + x1 * x3 * x92) - rr * md * x1 * x3
-                        + me * (x1 * x93 + x0 * x95) + mf * (x1 * x96 + x0 * x98)
-                        + mh * (x1 * x100 + x0 * x101) + mj * (x1 * x106 + x0 * x108))
+            * (u6 * id22 * x3 + u8 * if22 * x11
                 + 0.5
                     * (u3
-                        * (x9 * x73 + ie22 * x12.powi(2i32) + if11 * x9.powi(2i32)
-                            + if22 * x12.powi(2i32)
+                        * (x9 * x60 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+                            + if22 * x11.powi(2i32)
                             + x2
-                                * (x4 * (x75 + x76 + if11 * x2 * x4 + x150) - x2 * x5 * x91
-                                    + id11 * x2 + x38 * x153)
-                            + x3.powi(2i32) * (ic22 + id22 + x49)
-                            + mc * (x29.powi(2i32) + x3.powi(2i32) * x92.powi(2i32))
-                            + me * (x93.powi(2i32) + x95.powi(2i32))
-                            + mf * (x96.powi(2i32) + x98.powi(2i32))
-                            + mh * (x100.powi(2i32) + x101.powi(2i32))
-                            + mj * (x106.powi(2i32) + x108.powi(2i32))
-                            + ih22 * x154.powi(2i32) + x151 * x155 + x156 * x157
-                            + ij22 * x158.powi(2i32) + x48 * x160))
+                                * (x4 * (x61 + x62 + if11 * x2 * x4 - x125) - x2 * x5 * x76
+                                    + id11 * x2 + x30 * x128)
+                            + x3.powi(2i32) * (ic22 + id22 + x37)
+                            + mc * (x36 + x3.powi(2i32) * x28.powi(2i32))
+                            + me * (x87.powi(2i32) + x124) + mf * (x45 + x90.powi(2i32))
+                            + mh * (x79.powi(2i32) + x77.powi(2i32))
+                            + mj * (x86.powi(2i32) + x83.powi(2i32))
+                            + ih22 * x129.powi(2i32) + x131 * x132
+                            + ij22 * x133.powi(2i32) + x35 * x135 - x126 * x130))
                 + u4
-                    * (mc * x2 * x29 * x33
+                    * (mc * x2 * x24 * x28
                         + x4
-                            * (x6 * x73 + x2 * x91 + if11 * (x2 * x5 + x6 * x9)
-                                + x7 * (-x74 - x80)) + x5 * (x75 + x76 + x150)
-                        + me * (x2 * x95 * x109 - x3 * x7 * x51 * x95)
-                        + mf * (x2 * x98 * x112 - d3 * x3 * x7 * x98)
-                        + mh * (x2 * x101 * x114 + x3 * l6 * x22 * x101)
-                        + mj * (x2 * x108 * x117 - x3 * x108 * x116) + x35 * x153
-                        + ih22 * x22 * x39 * x154 + x21 * x39 * x155 + x107 * x157
-                        + ij22 * x146 * x158 + x46 * x160)
+                            * (x6 * x60 + x2 * x76 + if11 * (x2 * x5 + x6 * x9)
+                                - x7 * x136) + x5 * (x61 + x62 - x125)
+                        + me * (x2 * x89 * x92 - x3 * x7 * x39 * x89)
+                        + mf * (x2 * x44 * x94 - d3 * x3 * x7 * x44) + x29 * x128
+                        + x82 * x132 + x33 * x135
+                        - mh * (x2 * x77 * x96 + x3 * l6 * x19 * x77)
+                        - mj * (x2 * x83 * x98 + x3 * x83 * x99)
+                        - ih22 * x19 * x30 * x129 - x18 * x30 * x130
+                        - ij22 * x121 * x133)
                 + u5
-                    * (x3 * (ic22 + id22) + x6 * (x74 + x80)
-                        + x7 * (x71 + x72 + if11 * x9)
-                        + mc * (x3 * x32 * x92 - x3 * x29 * x34)
-                        + me * (x93 * x123 - x3 * x95 * x124)
-                        + mf * (x56 * x96 - x3 * x57 * x98)
-                        + mh * (x100 * x128 - x3 * x101 * x129)
-                        + mj * (x106 * x133 - x3 * x108 * x134) + ih22 * x21 * x154
-                        - x22 * x155 + x26 * x41 * x157 + ij22 * x25 * x41 * x158
-                        + x45 * x160)
+                    * (x3 * (ic22 + id22) + x6 * x136 + x7 * (x58 + x59 + if11 * x9)
+                        + mc * (x3 * x24.powi(2i32) - x3 * x27 * x28)
+                        + me * (x3 * x89.powi(2i32) - x87 * x102)
+                        + mf * (x3 * x44.powi(2i32) - x43 * x90)
+                        + mj * (x3 * x83 * x112 + x86 * x111) + ih22 * x18 * x129
+                        - x19 * x130 + x23 * x31 * x132 + ij22 * x22 * x31 * x133
+                        - x32 * x135 - mh * (x79 * x106 + x3 * x77 * x107))
                 + u7
-                    * (x75 + x2 * x4 * x161
+                    * (x61 + x2 * x4 * x137
                         + me
-                            * (x7 * (-(x4 * x51 * x93) - x3 * x5 * x51 * x95)
-                                + x2 * x6 * x51 * x95)
-                        + d3 * mf * (x7 * (-(x4 * x96) - x3 * x5 * x98) + x2 * x6 * x98))
+                            * (x7 * (x4 * x39 * x87 - x3 * x5 * x39 * x89)
+                                + x2 * x6 * x39 * x89)
+                        + d3 * mf * (x7 * (x4 * x90 - x3 * x5 * x44) + x2 * x6 * x44))
                 + u9
-                    * (x81 + x152
+                    * (x66 - x127
                         + l6 * mh
-                            * (x3 * x22 * x35 * x101 - x22 * x39 * x100
-                                - x2 * x21 * x101)
-                        + mj * (x106 * x138 + x2 * x65 * x108 - x3 * x108 * x139) + x162
-                        - x163)
+                            * (x2 * x18 * x77 - x3 * x19 * x29 * x77 - x19 * x30 * x79)
+                        + mj * (x2 * x52 * x83 + x3 * x83 * x116 - x86 * x115) + x138
+                        - x139)
                 + u10
-                    * (x162 - x163
-                        + mj * (x64 * x106 + x2 * x67 * x108 - x3 * x68 * x108))
+                    * (x138 - x139 + mj * (x2 * x54 * x83 + x3 * x55 * x83 + x51 * x86))
                 + u11
-                    * (x84 + x159
+                    * (x69 + x134
                         + l7 * mj
-                            * (x106 * x146 + x2 * x25 * x41 * x108 - x3 * x108 * x147)))
+                            * (x3 * x83 * x122 - x86 * x121 - x2 * x22 * x31 * x83))
+                - u1
+                    * (rr * md * x0 * x3 - mh * (x1 * x77 - x0 * x79)
+                        - mj * (x1 * x83 + x0 * x86) + mc * (x1 * x24 + x0 * x3 * x28)
+                        + me * (x0 * x87 + x1 * x89) + mf * (x1 * x44 + x0 * x90))
+                - u2
+                    * (rr * md * x1 * x3 - mc * (x0 * x24 - x1 * x3 * x28)
+                        - me * (x0 * x89 - x1 * x87) - mf * (x0 * x44 - x1 * x90)
+                        + mh * (x1 * x79 + x0 * x77) + mj * (x0 * x83 - x1 * x86)))
         + u5
             * (u6 * id22 + u8 * if22 * x6
                 + u1
-                    * (mc * (x0 * x32 + x1 * x3 * x34) + mf * (x0 * x56 + x1 * x3 * x57)
-                        + me * (x0 * x123 + x1 * x3 * x124)
-                        + mh * (x0 * x128 + x1 * x3 * x129)
-                        + mj * (x0 * x133 + x1 * x3 * x134))
+                    * (mc * (x0 * x27 - x1 * x3 * x24) + mf * (x0 * x43 - x1 * x3 * x44)
+                        + me * (x0 * x102 - x1 * x3 * x89)
+                        + mh * (x0 * x106 - x1 * x3 * x107)
+                        + mj * (x0 * x111 + x1 * x3 * x112))
                 + u2
-                    * (mc * (x1 * x32 - x0 * x3 * x34) + mf * (x1 * x56 - x0 * x3 * x57)
-                        + me * (x1 * x123 - x0 * x3 * x124)
-                        + mh * (x1 * x128 - x0 * x3 * x129)
-                        + mj * (x1 * x133 - x0 * x3 * x134))
+                    * (mc * (x1 * x27 + x0 * x3 * x24) + mf * (x1 * x43 + x0 * x3 * x44)
+                        + me * (x1 * x102 + x0 * x3 * x89)
+                        + mh * (x1 * x106 + x0 * x3 * x107)
+                        + mj * (x1 * x111 - x0 * x3 * x112))
                 + u4
-                    * (x7 * (x77 + x78 + x4 * x6 * (if11 - ie22 - if22) + d3 * mf * x57)
-                        + x22 * (-x83 - x165 - l6 * mh * x129) + me * x7 * x51 * x124
-                        + mj * x116 * x134 + ih22 * x21 * x22 * x39 + x26 * x41 * x166
-                        + ij22 * x25 * x41 * x146 + x45 * x168)
+                    * (x7 * (x63 + x64 - d3 * mf * x44 - x4 * x6 * (ie22 - if11 + if22))
+                        + x23 * x31 * x142 - x32 * x144 - me * x7 * x39 * x89
+                        - mj * x99 * x112 - ih22 * x18 * x19 * x30
+                        - ij22 * x22 * x31 * x121 - x19 * (x68 - x141 - l6 * mh * x107))
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x32.powi(2i32) + x34.powi(2i32))
-                            + mf * (x56.powi(2i32) + x57.powi(2i32))
-                            + ih22 * x21.powi(2i32) + ih33 * x22.powi(2i32)
-                            + x6.powi(2i32) * x169 + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x123.powi(2i32) + x124.powi(2i32))
-                            + mh * (x128.powi(2i32) + x129.powi(2i32))
-                            + mj * (x133.powi(2i32) + x134.powi(2i32)) + x26 * x41 * x172
-                            + ij22 * x25.powi(2i32) * x41.powi(2i32)
-                            + x45 * (x86 + x173)))
+                        * (ic22 + id22 + mc * (x36 + x27.powi(2i32))
+                            + mf * (x43.powi(2i32) + x45) + ih22 * x18.powi(2i32)
+                            + ih33 * x19.powi(2i32) + x6.powi(2i32) * x145
+                            + x7.powi(2i32) * (ie11 + if11)
+                            + me * (x124 + x102.powi(2i32))
+                            + mh * (x106.powi(2i32) + x107.powi(2i32))
+                            + mj * (x111.powi(2i32) + x112.powi(2i32))
+                            + ij22 * x22.powi(2i32) * x31.powi(2i32) - x23 * x31 * x148
+                            + x32 * (x71 - x149)))
                 + u7
-                    * (ie31 * x7 + me * x7 * (x5 * x51 * x124 - x4 * x51 * x123)
-                        + d3 * mf * x7 * (x5 * x57 - x4 * x56))
-                + u9
-                    * (l6 * mh * (-(x22 * x39 * x128) - x22 * x35 * x129) - ih31 * x22
-                        + mj * (x133 * x138 + x134 * x139) + x174 - x175)
-                + u10 * (x174 - x175 + mj * (x64 * x133 + x68 * x134))
-                + u11 * (x86 + x173 + l7 * mj * (x133 * x146 + x134 * x147)))
+                    * (ie31 * x7 - me * x7 * (x4 * x39 * x102 + x5 * x39 * x89)
+                        - d3 * mf * x7 * (x4 * x43 + x5 * x44))
+                - u9
+                    * (ih31 * x19 - mj * (x112 * x116 - x111 * x115) + x150 + x151
+                        - l6 * mh * (x19 * x30 * x106 + x19 * x29 * x107))
+                - u10 * (x150 + x151 - mj * (x51 * x111 + x55 * x112))
+                - u11 * (x71 - x149 - l7 * mj * (x112 * x122 - x111 * x121)))
         + u4
             * (u1
-                * (x1 * x2 * (-x120 - x121) + me * x1 * (x110 - x111)
-                    + mf * x1 * (x55 - x113) + x1 * mh * (-x61 - x115)
-                    + x1 * mj * (x118 - x119))
+                * (me * x1 * x93 + mf * x1 * x95 - x1 * mh * x97 - x1 * mj * x100
+                    - x1 * x2 * x101)
                 + u2
-                    * (x0 * x2 * (x120 + x121) + me * x0 * (x111 - x110)
-                        + mf * x0 * (x113 - x55) + x0 * mh * (x61 + x115)
-                        + x0 * mj * (x119 - x118))
+                    * (x0 * x2 * x101 + x0 * mh * x97 + x0 * mj * x100 - me * x0 * x93
+                        - mf * x0 * x95)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x33.powi(2i32) + x49
+                        * (id11 + mc * x28.powi(2i32) + x37
                             + x4
-                                * (ic11 * x4 + x69 + x6 * (x77 + x78)
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x169))
-                            + x5 * (x70 + ic33 * x5 + x79 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x51.powi(2i32) + x109.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x112.powi(2i32))
-                            + mh * (l6.powi(2i32) * x22.powi(2i32) + x114.powi(2i32))
-                            + mj * (x117.powi(2i32) + x116.powi(2i32))
-                            + x35 * (x82 + x164) + ih22 * x22.powi(2i32) * x39.powi(2i32)
-                            + x21 * x39 * (x83 + x165) + x107 * x166
-                            + ij22 * x146.powi(2i32) + x46 * x168))
+                                * (ic11 * x4 + x56 + x6 * (x63 + x64)
+                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x145))
+                            + x5 * (x57 + ic33 * x5 + x65 + ie33 * x5 + if11 * x5)
+                            + me * (x7.powi(2i32) * x39.powi(2i32) + x92.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x94.powi(2i32))
+                            + mh * (l6.powi(2i32) * x19.powi(2i32) + x96.powi(2i32))
+                            + mj * (x98.powi(2i32) + x99.powi(2i32)) + x29 * (x67 - x140)
+                            + ih22 * x19.powi(2i32) * x30.powi(2i32) + x82 * x142
+                            + ij22 * x121.powi(2i32) + x33 * x144
+                            - x18 * x30 * (x68 - x141)))
                 + u7
-                    * (x79 + x5 * x161
-                        + me * (x6 * x51 * x109 + x5 * x7.powi(2i32) * x51.powi(2i32))
-                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x112))
+                    * (x65 + x5 * x137
+                        + me * (x6 * x39 * x92 + x5 * x7.powi(2i32) * x39.powi(2i32))
+                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x94))
                 + u9
-                    * (x82 + x164 + l6 * mh * (l6 * x22.powi(2i32) * x35 - x21 * x114)
-                        + mj * (x65 * x117 + x116 * x139) + x170 - x171)
-                + u10 * (x170 - x171 + mj * (x67 * x117 + x68 * x116))
-                + u11 * (x85 + x167 + l7 * mj * (x25 * x41 * x117 + x116 * x147))
+                    * (x67 - x140 + l6 * mh * (l6 * x19.powi(2i32) * x29 - x18 * x96)
+                        + x146 - mj * (x52 * x98 + x99 * x116) + x147)
+                + u10 * (x146 + x147 - mj * (x54 * x98 + x55 * x99))
+                + u11 * (x70 + x143 + l7 * mj * (x22 * x31 * x98 - x99 * x122))
                 - u8 * if22 * x4 * x7)
         + u1
-            * (0.5 * (u1 * x90)
+            * (0.5 * (u1 * x75)
                 + mj
-                    * (u10 * (x0 * x64 + x1 * (x142 - x143))
-                        + u11 * l7 * (x1 * (x148 - x149) + x0 * x146))
-                + u7
-                    * (me * (x1 * (x135 - x136) - x0 * x4 * x7 * x51)
-                        + d3 * mf * (x1 * (x11 - x10) - x0 * x4 * x7))
+                    * (u10 * (x0 * x51 + x1 * x118) + u11 * l7 * (x1 * x123 - x0 * x121))
                 + u9
-                    * (l6 * mh * (x1 * (x40 - x137) - x0 * x22 * x39)
-                        + mj * (x1 * (x140 - x141) + x0 * x138)))
+                    * (l6 * mh * (x1 * x114 + x0 * x19 * x30)
+                        + mj * (x1 * x117 - x0 * x115))
+                - u7
+                    * (me * (x0 * x4 * x7 * x39 - x1 * x113)
+                        + d3 * mf * (x0 * x4 * x7 + x1 * x10)))
         + u2
-            * (0.5 * (u2 * x90)
+            * (0.5 * (u2 * x75)
                 + mj
-                    * (u10 * (x1 * x64 + x0 * (x143 - x142))
-                        + u11 * l7 * (x0 * (x149 - x148) + x1 * x146))
+                    * (u10 * (x1 * x51 - x0 * x118) - u11 * l7 * (x1 * x121 + x0 * x123))
                 + u7
-                    * (me * (x0 * (x136 - x135) - x1 * x4 * x7 * x51)
-                        + d3 * mf * (x0 * (x10 - x11) - x1 * x4 * x7))
+                    * (d3 * mf * (x0 * x10 - x1 * x4 * x7)
+                        - me * (x1 * x4 * x7 * x39 + x0 * x113))
                 + u9
-                    * (l6 * mh * (x0 * (x137 - x40) - x1 * x22 * x39)
-                        + mj * (x0 * (x141 - x140) + x1 * x138)))
+                    * (l6 * mh * (x1 * x19 * x30 - x0 * x114)
+                        - mj * (x1 * x115 + x0 * x117)))
         + u9
             * (0.5
                 * (u9
-                    * (ih11 + x88 + x89
+                    * (ih11 + x73 + x74
                         + l6.powi(2i32) * mh
-                            * (x21.powi(2i32) + x22.powi(2i32) * x39.powi(2i32)
-                                + x22.powi(2i32) * x35.powi(2i32))
-                        + mj * (x65.powi(2i32) + x138.powi(2i32) + x139.powi(2i32))))
-                + u10 * (x88 + x89 + mj * (x65 * x67 + x64 * x138 + x68 * x139))
-                + u11 * (x87 + l7 * mj * (x138 * x146 + x25 * x41 * x65 + x139 * x147)))
+                            * (x18.powi(2i32) + x19.powi(2i32) * x30.powi(2i32)
+                                + x19.powi(2i32) * x29.powi(2i32))
+                        + mj * (x52.powi(2i32) + x115.powi(2i32) + x116.powi(2i32))))
+                + u10 * (x73 + x74 + mj * (x52 * x54 + x55 * x116 - x51 * x115))
+                + u11 * (x72 + l7 * mj * (x115 * x121 + x116 * x122 - x22 * x31 * x52)))
         + u10
             * (0.5
                 * (u10
-                    * (mj * (x64.powi(2i32) + x67.powi(2i32) + x68.powi(2i32)) + x88
-                        + x89))
-                + u11 * (x87 + l7 * mj * (x64 * x146 + x25 * x41 * x67 + x68 * x147)))
+                    * (mj * (x51.powi(2i32) + x54.powi(2i32) + x55.powi(2i32)) + x73
+                        + x74))
+                + u11 * (x72 + l7 * mj * (x55 * x122 - x22 * x31 * x54 - x51 * x121)))
         + 0.5
             * (u11.powi(2i32)
                 * (ij33
                     + l7.powi(2i32) * mj
-                        * (x146.powi(2i32) + x25.powi(2i32) * x41.powi(2i32)
-                            + x147.powi(2i32))));
+                        * (x121.powi(2i32) + x22.powi(2i32) * x31.powi(2i32)
+                            + x122.powi(2i32))));
     out[1usize] = rr * md * g * x2
         + stiffness_factor
-            * (0.5 * (d5.powi(2i32) * k9 * x22.powi(2i32)) + 0.5 * (q10.powi(2i32) * k10)
-                + 0.5 * (q11.powi(2i32) * k11)) - mc * g * (x2 * x32 - x13)
-        - me * g * (l4 * x2 * x4 - x13 + x9 * x51 + x177)
-        - mf * g * (d3 * x9 - x13 + x177) - g * mh * (x2 * l5 * x38 + x176 + l6 * x151)
-        - g * mj * (l8 * x48 + x176 + l7 * x156 + d5 * x151);
+            * (0.5 * (d5.powi(2i32) * k9 * x19.powi(2i32)) + 0.5 * (q10.powi(2i32) * k10)
+                + 0.5 * (q11.powi(2i32) * k11)) + mc * g * (x12 - x2 * x27)
+        + me * g * (x12 - l4 * x2 * x4 - x9 * x39 + x153)
+        + mf * g * (x12 - d3 * x9 + x153) - g * mh * (x2 * l5 * x30 - x152 - l6 * x126)
+        - g * mj * (l8 * x35 - x152 + l7 * x131 - d5 * x126);
 }
-/// Holonomic constraint residuals `f_h(q)`. 32 operations.
+/// Holonomic constraint residuals `f_h(q)`. 31 operations.
 #[inline(never)]
 pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let q4 = q[3usize];
@@ -4175,16 +3900,14 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x2 = q5.sin();
     let x3 = q7.cos();
     let x4 = q7.sin();
-    let x5 = x1 * x3;
-    let x6 = x0 * x2 * x4;
-    let x7 = x5 + x6;
-    let x8 = 1.0 - x7.powi(2i32);
-    let r0 = x8.sqrt();
+    let x5 = x1 * x3 + x0 * x2 * x4;
+    let x6 = -(x5.powi(2i32) - 1.0);
+    let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) + x0 * (d2 * q5.cos() - rr - d1 * x2)
-        + rf * (ir0 + x7 * (-x5 - x6) * ir0);
+    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+        + rf * (ir0 - x5.powi(2i32) * ir0);
 }
-/// `df_h/dq`, row-major. 92 operations.
+/// `df_h/dq`, row-major. 82 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]) {
     let q4 = q[3usize];
@@ -4201,43 +3924,37 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]
     let x3 = q5.sin();
     let x4 = q7.cos();
     let x5 = q7.sin();
-    let x6 = x1 * x5;
-    let x7 = x0 * x3 * x4;
-    let x8 = x0 * x4;
-    let x9 = x1 * x3 * x5;
-    let x10 = x8 - x9;
-    let x11 = x1 * x4;
-    let x12 = x0 * x3 * x5;
-    let x13 = x11 + x12;
-    let x14 = -x11 - x12;
-    let x15 = 1.0 - x13.powi(2i32);
-    let r0 = x15.sqrt();
+    let x6 = x1 * x5 - x0 * x3 * x4;
+    let x7 = x0 * x4 - x1 * x3 * x5;
+    let x8 = x1 * x4 + x0 * x3 * x5;
+    let x9 = -(x8.powi(2i32) - 1.0);
+    let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
-    let x16 = x7 - x6;
     jac[0usize] = 0.0;
     jac[1usize] = 0.0;
     jac[2usize] = 0.0;
-    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4)
-        + rf
-            * (x10 * x14 * ir0 + x10 * x13 * ir0.powi(3i32) + x13 * (x9 - x8) * ir0
-                + x10 * x13.powi(2i32) * x14 * ir0.powi(3i32))
-        + x1 * (rr + d1 * x3 - d2 * x2);
-    jac[4usize] = x0
-        * (x2
-            * (rf * x5
-                * (x14 * ir0 + x13 * ir0.powi(3i32) - x13 * ir0
-                    + x13.powi(2i32) * x14 * ir0.powi(3i32)) - d1 - d3 * x4) - d2 * x3);
+    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4) + x1 * (rr + d1 * x3 - d2 * x2)
+        - rf
+            * (2.0 * (x7 * x8 * ir0) - x7 * x8 * ir0.powi(3i32)
+                + x7 * x8.powi(3i32) * ir0.powi(3i32));
+    jac[4usize] = -(x0
+        * (d2 * x3
+            + x2
+                * (d1 + d3 * x4
+                    - rf * x5
+                        * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x8 * ir0)))));
     jac[5usize] = 0.0;
-    jac[6usize] = d3 * x13
-        + rf
-            * (x13 * x16 * ir0.powi(3i32) + x14 * x16 * ir0 + (x6 - x7) * x13 * ir0
-                + x13.powi(2i32) * x14 * x16 * ir0.powi(3i32));
+    jac[6usize] = d3 * x8
+        - rf
+            * (x6 * x8 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x6 * x8 * ir0));
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
     jac[9usize] = 0.0;
     jac[10usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 17086 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 15007 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -4344,3754 +4061,3256 @@ pub fn dynamics_jacobian(
     let x8 = x2 * x7;
     let x9 = x3 * x5 * x6;
     let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x11 = x3 * x7 - x2 * x5 * x6;
+    let x12 = x2 * x6;
+    let x13 = x3 * x5 * x7;
+    let x14 = x12 - x13;
+    let x15 = x3 * x6 + x2 * x5 * x7;
+    let x16 = -(x15.powi(2i32) - 1.0);
+    let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = rr * x3;
-    let x25 = x3 * x5;
-    let x26 = x2 * x5;
-    let x27 = d1 * x4;
-    let x28 = d2 * x5;
-    let x29 = d3 * x10;
-    let x30 = d1 * x5;
-    let x31 = d2 * x4;
-    let x32 = d3 * x7;
-    let x33 = d3 * x6;
-    let x34 = rf * x7 * x20 * ir0;
-    let x35 = lam_.cos();
-    let x36 = lam_.sin();
-    let x37 = q9.cos();
-    let x38 = q9.sin();
-    let x39 = q10.cos();
-    let x40 = q10.sin();
-    let x41 = q11.cos();
-    let x42 = q11.sin();
-    let x43 = d5 * x38;
-    let x44 = d5 * x37;
-    let x45 = q10 * k10 * stiffness_factor;
-    let x46 = q11 * k11 * stiffness_factor;
-    let x47 = u5 * d2 * x4;
-    let x48 = u7 * d3 * x4 * x7;
-    let x49 = u4 * rr;
-    let x50 = x15 - x14;
-    let x51 = x12 - x11;
-    let x52 = x34 - d1 - x33;
-    let x53 = d2 * x3 * x5;
-    let x54 = d3 * x16;
-    let x55 = l1 * x4;
-    let x56 = l2 * x5;
-    let x57 = x55 + x56;
-    let x58 = l2 * x4;
-    let x59 = l1 * x5;
-    let x60 = x58 - x59;
-    let x61 = u3 * x57;
-    let x62 = rr - x58 + x59;
-    let x63 = x0 * x5 + x1 * x3 * x4;
-    let x64 = x1 * x5 - x0 * x3 * x4;
-    let x65 = -x55 - x56;
-    let x66 = x0 * x4 * x7;
-    let x67 = x1 * x4 * x7;
-    let x68 = x4 * x35;
-    let x69 = x5 * x36;
-    let x70 = x68 + x69;
-    let x71 = x4 * x36;
-    let x72 = x5 * x35;
-    let x73 = x71 - x72;
-    let x74 = x72 - x71;
-    let x75 = x2 * x37;
-    let x76 = x3 * x37;
-    let x77 = x2 * x38;
-    let x78 = x3 * x38;
-    let x79 = x37 * x39;
-    let x80 = x38 * x40;
-    let x81 = x79 - x80;
-    let x82 = x38 * x39;
-    let x83 = x37 * x40;
+    let x17 = ir0;
+    let x18 = rr * x3;
+    let x19 = x3 * x5;
+    let x20 = x2 * x5;
+    let x21 = d1 * x4;
+    let x22 = d2 * x5;
+    let x23 = x21 + x22;
+    let x24 = d3 * x10;
+    let x25 = d3 * x11;
+    let x26 = d1 * x5;
+    let x27 = d2 * x4;
+    let x28 = d3 * x7;
+    let x29 = d3 * x6;
+    let x30 = rf * x7 * x15 * ir0;
+    let x31 = lam_.cos();
+    let x32 = lam_.sin();
+    let x33 = q9.cos();
+    let x34 = q9.sin();
+    let x35 = q10.cos();
+    let x36 = q10.sin();
+    let x37 = q11.cos();
+    let x38 = q11.sin();
+    let x39 = d5 * x34;
+    let x40 = d5 * x33;
+    let x41 = u5 * d2 * x4;
+    let x42 = u7 * d3 * x4 * x7;
+    let x43 = d1 + x29 + x30;
+    let x44 = x5 * x43;
+    let x45 = d2 * x3 * x5;
+    let x46 = d3 * x14;
+    let x47 = l1 * x4;
+    let x48 = l2 * x5;
+    let x49 = x47 + x48;
+    let x50 = l2 * x4;
+    let x51 = l1 * x5;
+    let x52 = x50 - x51;
+    let x53 = u3 * x49;
+    let x54 = rr - x50 + x51;
+    let x55 = x0 * x5 + x1 * x3 * x4;
+    let x56 = x1 * x5 - x0 * x3 * x4;
+    let x57 = x1 * x49;
+    let x58 = x0 * x49;
+    let x59 = x4 * x31;
+    let x60 = x5 * x32;
+    let x61 = x59 + x60;
+    let x62 = x4 * x32;
+    let x63 = x5 * x31;
+    let x64 = x62 - x63;
+    let x65 = x2 * x33;
+    let x66 = x2 * x34;
+    let x67 = x33 * x35;
+    let x68 = x34 * x36;
+    let x69 = x67 - x68;
+    let x70 = x34 * x35;
+    let x71 = x33 * x36;
+    let x72 = x70 + x71;
+    let x73 = x5 * x31 * x72;
+    let x74 = x4 * x32 * x72;
+    let x75 = x73 - x74;
+    let x76 = x5 * x32 * x72 + x4 * x31 * x72;
+    let x77 = x5 * x31 * x69 - x4 * x32 * x69;
+    let x78 = x5 * x32 * x69;
+    let x79 = x4 * x31 * x69;
+    let x80 = x78 + x79;
+    let x81 = x2 * x69 - x3 * x76;
+    let x82 = x3 * x69;
+    let x83 = x2 * x76;
     let x84 = x82 + x83;
-    let x85 = -x82 - x83;
-    let x86 = x5 * x35 * x84;
-    let x87 = x4 * x36 * x84;
-    let x88 = x86 - x87;
-    let x89 = x5 * x36 * x84 + x4 * x35 * x84;
-    let x90 = x5 * x35 * x81;
-    let x91 = x4 * x36 * x81;
-    let x92 = x90 - x91;
-    let x93 = x5 * x36 * x81;
-    let x94 = x4 * x35 * x81;
+    let x85 = x2 * x72;
+    let x86 = x3 * x80;
+    let x87 = x85 + x86;
+    let x88 = x2 * x80 - x3 * x72;
+    let x89 = x0 * x77 + x1 * x87;
+    let x90 = x1 * x77 - x0 * x87;
+    let x91 = mc * (x0 * x52 - x1 * x3 * x49);
+    let x92 = mc * (x1 * x52 + x0 * x3 * x49);
+    let x93 = l3 * x4 * x6;
+    let x94 = l4 * x5;
     let x95 = x93 + x94;
-    let x96 = x2 * x81 - x3 * x89;
-    let x97 = x2 * x85;
-    let x98 = x3 * x95;
-    let x99 = x97 - x98;
-    let x100 = x3 * x85;
-    let x101 = x2 * x95;
-    let x102 = x100 + x101;
-    let x103 = x1 * x92 + x0 * x99;
-    let x104 = x35 * x41;
-    let x105 = x36 * x41;
-    let x106 = mc * (x0 * x60 + x1 * x3 * x65);
-    let x107 = l3 * x4 * x6;
-    let x108 = l4 * x5;
-    let x109 = l3 * x10;
-    let x110 = l4 * x3 * x4;
-    let x111 = l4 * x2 * x4;
-    let x112 = l4 * x4;
-    let x113 = l3 * x5 * x6;
-    let x114 = u5 * d2;
-    let x115 = u7 * d3;
-    let x116 = u7 * l3 * x4 * x7;
-    let x117 = u7 * l3 * x5 * x7;
-    let x118 = d2 + l4;
-    let x119 = d3 + l3;
-    let x120 = x4 * x118;
-    let x121 = x5 * x118;
-    let x122 = u5 * d2 * x5;
-    let x123 = u7 * d3 * x6;
-    let x124 = u7 * d3 * x7;
-    let x125 = -d1 - x33;
-    let x126 = d3 * x2 * x7;
-    let x127 = d3 * x3 * x7;
-    let x128 = x5 * x125;
-    let x129 = x31 + x128;
-    let x130 = u7.powi(2i32) * d3 * x7;
-    let x131 = x4 * x125;
-    let x132 = x131 - x28;
-    let x133 = u7.powi(2i32) * d3 * x6;
-    let x134 = mf * (x0 * x129 + x1 * x3 * x132);
-    let x135 = d4 * x74;
-    let x136 = d4 * x70;
-    let x137 = d4 * x36;
-    let x138 = d4 * x35;
-    let x139 = l5 * x70;
-    let x140 = x3 * l5 * x73;
-    let x141 = x2 * l5 * x73;
-    let x142 = l5 * x73;
-    let x143 = l5 * x35;
-    let x144 = l6 * x36 * x37;
-    let x145 = l5 * x36;
-    let x146 = l6 * x35 * x37;
-    let x147 = u9 * l6 * x37;
-    let x148 = u9 * l6 * x36 * x38;
-    let x149 = u9 * l6 * x35 * x38;
-    let x150 = x2 * u9 * x37;
-    let x151 = x138 + x145 + x146;
-    let x152 = x137 - x143 + x144;
-    let x153 = x2 * l6 * x38;
-    let x154 = x3 * l6 * x38;
-    let x155 = u9.powi(2i32) * l6 * x38;
-    let x156 = l8 * x92;
-    let x157 = l8 * x99;
-    let x158 = l8 * x85;
-    let x159 = l8 * x95;
-    let x160 = l8 * x36 * x81;
-    let x161 = l8 * x35 * x81;
-    let x162 = l7 * x39 * x42;
-    let x163 = l8 * x40;
-    let x164 = x162 - x163;
-    let x165 = l7 * x40 * x42;
-    let x166 = l8 * x39;
-    let x167 = u9 * x164;
-    let x168 = u9 * x38 * x164;
-    let x169 = u11 * l7 * x39 * x41;
-    let x170 = u11 * l7 * x40 * x41;
-    let x171 = u11 * l7 * x41;
-    let x172 = u11 * x36 * x42;
-    let x173 = u11 * x35 * x42;
-    let x174 = -d5 - x165 - x166;
-    let x175 = l7 * x42 * x92;
-    let x176 = l8 * x88;
-    let x177 = x175 - x176;
-    let x178 = l7 * x42 * x99;
-    let x179 = l8 * x96;
-    let x180 = x178 - x179;
-    let x181 = x37 * x174;
-    let x182 = x38 * x164;
-    let x183 = x181 - x182;
-    let x184 = l7 * x42 * x85;
-    let x185 = l8 * x81;
-    let x186 = x184 - x185;
-    let x187 = l7 * x42 * x95;
-    let x188 = l8 * x89;
-    let x189 = x187 - x188;
-    let x190 = x38 * x174;
-    let x191 = x37 * x164;
-    let x192 = l7 * x42 * x81;
-    let x193 = l8 * x84;
-    let x194 = x192 - x193;
-    let x195 = -x165 - x166;
-    let x196 = u3 * x2 * x5;
-    let x197 = u3 * x3;
-    let x198 = u3 * x2 * x4;
-    let x199 = u4 * x4;
-    let x200 = u4 * x5;
-    let x201 = x199 - x196;
-    let x202 = x198 + x200;
-    let x203 = u5 + x197;
-    let x204 = x4 * x201;
-    let x205 = x5 * x202;
-    let x206 = x204 + x205;
-    let x207 = x2 * x203;
-    let x208 = x4 * x202;
-    let x209 = x5 * x201;
-    let x210 = u5 * x202;
-    let x211 = u5 * x201;
-    let x212 = ic11 * x201;
-    let x213 = x212 + ic31 * x202;
-    let x214 = ic31 * x201;
-    let x215 = ic33 * x202;
-    let x216 = x214 + x215;
-    let x217 = u4 * (x208 - x209);
-    let x218 = x203 * x216;
-    let x219 = ic22 * x202 * x203;
-    let x220 = x203 * x213;
-    let x221 = ic11 * x4;
-    let x222 = ic31 * x5;
-    let x223 = x221 + x222;
-    let x224 = ic31 * x4;
-    let x225 = ic33 * x5;
-    let x226 = x224 + x225;
-    let x227 = u5 + u6 + x197;
-    let x228 = x2 * x227;
-    let x229 = id22 * x202 * x227;
-    let x230 = u3 * x13;
-    let x231 = u3 * x19;
-    let x232 = u4 * x4 * x6;
-    let x233 = u4 * x4 * x7;
-    let x234 = u5 * x7;
-    let x235 = u5 * x6;
-    let x236 = x230 + x232 + x234;
-    let x237 = x231 - x233 + x235;
-    let x238 = u7 + x198 + x200;
-    let x239 = x5 * x238;
-    let x240 = x10 * x236;
-    let x241 = x16 * x237;
-    let x242 = x3 * x4 * x238;
-    let x243 = x240 + x241 - x242;
-    let x244 = x2 * x4 * x238;
-    let x245 = x7 * x236;
-    let x246 = x6 * x237;
-    let x247 = x245 + x246;
-    let x248 = x4 * x238;
-    let x249 = x6 * x236;
-    let x250 = x7 * x237;
-    let x251 = x249 - x250;
-    let x252 = u7 * x237;
-    let x253 = u7 * x236;
-    let x254 = ie11 * x236;
-    let x255 = ie31 * x238;
-    let x256 = x254 + x255;
-    let x257 = ie22 * x237;
-    let x258 = ie31 * x236;
-    let x259 = ie33 * x238;
-    let x260 = x258 + x259;
-    let x261 = x237 * x260;
-    let x262 = ie22 * x237 * x238;
-    let x263 = x238 * x256;
-    let x264 = x236 * x260;
-    let x265 = ie22 * x236 * x237;
-    let x266 = x237 * x256;
-    let x267 = ie11 * x13;
-    let x268 = ie31 * x2 * x4;
-    let x269 = x267 + x268;
-    let x270 = ie22 * x19;
-    let x271 = ie31 * x13;
-    let x272 = ie33 * x2 * x4;
-    let x273 = x271 + x272;
-    let x274 = ie11 * x4 * x6;
-    let x275 = ie31 * x5;
-    let x276 = x274 + x275;
-    let x277 = ie31 * x4 * x6;
-    let x278 = ie33 * x5;
-    let x279 = x277 + x278;
-    let x280 = u8 + x231 - x233 + x235;
-    let x281 = x16 * x280;
-    let x282 = x240 - x242 + x281;
-    let x283 = x6 * x280;
-    let x284 = x245 + x283;
-    let x285 = x7 * x280;
-    let x286 = x249 - x285;
-    let x287 = if11 * x236;
-    let x288 = if22 * x280;
-    let x289 = if22 * x238 * x280;
-    let x290 = if22 * x236 * x280;
-    let x291 = if11 * x13;
-    let x292 = if22 * x19;
-    let x293 = u5 * x37;
-    let x294 = u5 * x38;
-    let x295 = u9 + u3 * x2 * x73 + u4 * x70;
-    let x296 = x73 * x295;
-    let x297 = x3 * u9 * x38;
-    let x298 = x3 * u9 * x37;
-    let x299 = ih11 * x295;
-    let x300 = ih31 * x295;
-    let x301 = ih31 * x70;
-    let x302 = u3 * x102;
-    let x303 = u4 * x92;
-    let x304 = u5 * x85;
-    let x305 = u11 + x302 + x303 + x304;
-    let x306 = x85 * x305;
-    let x307 = x95 * x305;
-    let x308 = x40 * x305;
-    let x309 = x39 * x305;
-    let x310 = u11 * x36 * x41;
-    let x311 = u11 * x35 * x41;
-    let x312 = ij31 * x305;
-    let x313 = ij33 * x305;
-    let x314 = ij31 * x92;
-    let x315 = ij31 * x85;
-    let x316 = d5 * x37 * x74;
-    let x317 = d5 * x37 * x70;
-    let x318 = x135 + x316;
-    let x319 = rr - x136 - x317;
-    let x320 = u10 * c10 * damping_factor;
-    let x321 = -x45 - x320;
-    let x322 = x73 * x321;
-    let x323 = x45 + x320;
-    let x324 = x73 * x323;
-    let x325 = u11 * c11 * damping_factor;
-    let x326 = -x46 - x325;
-    let x327 = x46 + x325;
-    let x328 = mc * (x0 * x3 * x65 - x1 * x60);
-    let x329 = mf * (x0 * x3 * x132 - x1 * x129);
-    let x330 = l3 * x51;
-    let x331 = -x100 - x101;
-    let x332 = l8 * x331;
-    let x333 = d3 * x51;
-    let x334 = -x68 - x69;
-    let x335 = u4 * d4 * x73;
-    let x336 = l5 * x334;
-    let x337 = x91 - x90;
-    let x338 = l8 * x337;
-    let x339 = x87 - x86;
-    let x340 = x3 * d4 * x73;
-    let x341 = d4 * x73;
-    let x342 = x59 - x58;
-    let x343 = -x31 - x128;
-    let x344 = l7 * x42 * x337;
-    let x345 = l8 * x339;
-    let x346 = x344 - x345;
-    let x347 = x0 * x189 + x1 * x3 * x346;
-    let x348 = -x8 - x9;
-    let x349 = l3 * x16;
-    let x350 = -x54 - x349;
-    let x351 = x2 * u9 * x38;
-    let x352 = x80 - x79;
-    let x353 = x5 * x36 * x85 + x4 * x35 * x85;
-    let x354 = x5 * x35 * x85;
-    let x355 = x4 * x36 * x85;
-    let x356 = x354 - x355;
-    let x357 = l8 * x356;
-    let x358 = l8 * x353;
-    let x359 = l8 * x352;
-    let x360 = x2 * x352 - x3 * x353;
-    let x361 = u9 * x37 * x164;
-    let x362 = l8 * x360;
-    let x363 = d5 * x35 * x38;
-    let x364 = d5 * x36 * x38;
-    let x365 = -x190 - x191;
-    let x366 = l7 * x42 * x356 - x156;
-    let x367 = l7 * x42 * x353 - x159;
-    let x368 = l7 * x42 * x352 - x158;
-    let x369 = x163 - x162;
-    let x370 = x38 * x195;
-    let x371 = x37 * x369 - x370;
-    let x372 = x1 * x189 - x0 * x3 * x346;
-    let x373 = u3 * x16;
-    let x374 = x51 * x236;
-    let x375 = x20 * x237;
-    let x376 = x20 * x280;
-    let x377 = ie11 * x10;
-    let x378 = ie31 * x3 * x4;
-    let x379 = x377 - x378;
-    let x380 = ie31 * x10;
-    let x381 = ie33 * x3 * x4;
-    let x382 = x380 - x381;
-    let x383 = x3 * ih11 * x73;
-    let x384 = ij33 * x99;
-    let x385 = -x198 - x200;
-    let x386 = x201 * x213;
-    let x387 = ic11 * x385;
-    let x388 = x214 + x387;
-    let x389 = x202 * x388;
-    let x390 = x216 * x385;
-    let x391 = ic33 * x201;
-    let x392 = ic31 * x385 + x391;
-    let x393 = x201 * x392;
-    let x394 = u5 * x385;
-    let x395 = x203 * x392;
-    let x396 = u4 * x3 * x4 * x6;
-    let x397 = u3 * x4 * x243;
-    let x398 = u4 * x5 * x247;
-    let x399 = u4 * x3 * x4 * x7;
-    let x400 = x201 * x256;
-    let x401 = u3 * x4 * x282;
-    let x402 = u4 * x5 * x284;
-    let x403 = u4 * x73;
-    let x404 = u3 * x2 * x334 + x403;
-    let x405 = x295 * x334;
-    let x406 = x73 * x404;
-    let x407 = u3 * x2 * x337 + u4 * x95;
-    let x408 = x305 * x337;
-    let x409 = x136 + x317;
-    let x410 = u3 * x51;
-    let x411 = x410 - x232 - x234;
-    let x412 = u7 * x411;
-    let x413 = x16 * x236;
-    let x414 = x10 * x237;
-    let x415 = x16 * x411;
-    let x416 = x413 + x414 + x237 * x348 + x415;
-    let x417 = x260 * x411;
-    let x418 = ie22 * x238 * x411;
-    let x419 = ie11 * x237 * x238;
-    let x420 = ie31 * x236 * x237;
-    let x421 = x256 * x411;
-    let x422 = ie11 * x237.powi(2i32);
-    let x423 = x413 + x414 + x415 + x280 * x348;
-    let x424 = if22 * x238 * x411;
-    let x425 = x3 * x352;
-    let x426 = x2 * x353;
-    let x427 = x425 + x426;
-    let x428 = u3 * x427;
-    let x429 = u4 * x356;
-    let x430 = u5 * x352;
-    let x431 = x428 + x429 + x430;
-    let x432 = x326 * x427;
-    let x433 = x327 * x427;
-    let x434 = ij33 * x427;
-    let x435 = d5 * x37 * x73;
-    let x436 = -x341 - x435;
-    let x437 = ic11 * x5;
-    let x438 = x224 - x437;
-    let x439 = ic33 * x4;
-    let x440 = x439 - x222;
-    let x441 = ie11 * x5 * x6;
-    let x442 = ie31 * x4;
-    let x443 = ie31 * x5 * x6;
-    let x444 = ih11 * x73;
-    let x445 = ih31 * x73;
-    let x446 = ij33 * x95;
-    let x447 = x326 * x356;
-    let x448 = x327 * x356;
-    let x449 = ij33 * x356;
-    let x450 = x60 * x65;
-    let x451 = x129 * x132;
-    let x452 = x326 * x352;
-    let x453 = x327 * x352;
-    let x454 = ij33 * x352;
-    let x455 = x183 * x368;
-    let x456 = ij31 * x42;
-    let x457 = u4 * x62;
-    let x458 = u9 * d5 * x37;
-    let x459 = 2.0 * (u3 * x2 * x60) - 2.0 * (u4 * x65);
-    let x460 = u5 * x118;
-    let x461 = u5 * x4 * x125;
-    let x462 = 2.0 * x124 - 2.0 * x114;
-    let x463 = u5 * x5 * x125;
-    let x464 = u7 * x4 * x6 * x119;
-    let x465 = u7 * x7 * x119;
-    let x466 = u10 * l8;
-    let x467 = 2.0 * x171 - 2.0 * x466;
-    let x468 = x3 * x5 * x206;
-    let x469 = x3 * x4 * x206;
-    let x470 = x3 * x216;
-    let x471 = u7 * x19;
-    let x472 = x7 * x13;
-    let x473 = x6 * x19;
-    let x474 = x6 * x13;
-    let x475 = x7 * x19;
-    let x476 = u5 * (x474 - x475);
-    let x477 = x19 * x260;
-    let x478 = x237 * x273;
-    let x479 = u7 * x13;
-    let x480 = x2 * x4 * x256;
-    let x481 = x238 * x269;
-    let x482 = x13 * x260;
-    let x483 = x236 * x273;
-    let x484 = x19 * x256;
-    let x485 = x237 * x269;
-    let x486 = x2 * x73.powi(2i32);
-    let x487 = x95 * x102;
-    let x488 = x209 - x208 + 2.0 * (u3 * x2);
-    let x489 = ic22 * x488;
-    let x490 = x5 * x213;
-    let x491 = x202 * x223;
-    let x492 = x4 * x216;
-    let x493 = x201 * x226;
-    let x494 = x203 * x226;
-    let x495 = ic22 * x5 * x203;
-    let x496 = id22 * x5 * x227;
-    let x497 = u5 * x5 * x6;
-    let x498 = u7 * x4 * x7;
-    let x499 = x237 * x279;
-    let x500 = x4 * x7 * x260;
-    let x501 = u7 * x4 * x6;
-    let x502 = u5 * x5 * x7;
-    let x503 = x5 * x256;
-    let x504 = x238 * x276;
-    let x505 = x4 * x6 * x260;
-    let x506 = x236 * x279;
-    let x507 = x237 * x276;
-    let x508 = x36 * x70;
-    let x509 = ic22 * x202;
-    let x510 = id22 * x202;
-    let x511 = x7 * x10;
-    let x512 = x6 * x16;
-    let x513 = x511 + x512;
-    let x514 = x6.powi(2i32);
-    let x515 = if22 * x6 * x238;
-    let x516 = u9 * x38;
-    let x517 = x39 * x85;
-    let x518 = ie33 * x237;
-    let x519 = ie33 * x236;
-    let x520 = if11 * x280;
-    let x521 = if22 * x236;
-    let x522 = u4 * x38 * x73;
-    let x523 = id22 * x488;
-    let x524 = x58 - rr - x59;
-    let x525 = -rr - x30;
-    let x526 = x120 - rr - x30;
-    let x527 = x3 * x526;
-    let x528 = x527 - x29 - x109;
-    let x529 = d1 + x6 * x119;
-    let x530 = x4 * x529;
-    let x531 = x121 + x530;
-    let x532 = x31 - rr - x30;
-    let x533 = x3 * x532;
-    let x534 = x533 - x29;
-    let x535 = d1 + x33;
-    let x536 = x4 * x535;
-    let x537 = x28 + x536;
-    let x538 = x3 * x37 * x70;
-    let x539 = -x77 - x538;
-    let x540 = x136 - rr + x142;
-    let x541 = x3 * x540;
-    let x542 = l6 * x539;
+    let x96 = l3 * x10;
+    let x97 = l4 * x3 * x4;
+    let x98 = l3 * x11;
+    let x99 = l4 * x2 * x4;
+    let x100 = l4 * x4;
+    let x101 = l3 * x5 * x6;
+    let x102 = u5 * d2;
+    let x103 = u7 * l3 * x4 * x7;
+    let x104 = u7 * l3 * x5 * x7;
+    let x105 = d2 + l4;
+    let x106 = d3 + l3;
+    let x107 = x4 * x105;
+    let x108 = x5 * x105;
+    let x109 = x0 * x4 * x7 * x106;
+    let x110 = x1 * x4 * x7 * x106;
+    let x111 = u5 * d2 * x5;
+    let x112 = u7 * d3 * x6;
+    let x113 = u7 * d3 * x7;
+    let x114 = d1 + x29;
+    let x115 = d3 * x3 * x7;
+    let x116 = x5 * x114;
+    let x117 = x27 - x116;
+    let x118 = u7.powi(2i32) * d3 * x7;
+    let x119 = x4 * x114;
+    let x120 = x22 + x119;
+    let x121 = mf * (x0 * x117 - x1 * x3 * x120);
+    let x122 = mf * (x1 * x117 + x0 * x3 * x120);
+    let x123 = d4 * x64;
+    let x124 = d4 * x61;
+    let x125 = d4 * x32;
+    let x126 = d4 * x31;
+    let x127 = l5 * x61;
+    let x128 = x3 * l5 * x64;
+    let x129 = x2 * l5 * x64;
+    let x130 = l5 * x64;
+    let x131 = l5 * x31;
+    let x132 = l6 * x32 * x33;
+    let x133 = l5 * x32;
+    let x134 = l6 * x31 * x33;
+    let x135 = u9 * l6 * x33;
+    let x136 = u9 * l6 * x32 * x34;
+    let x137 = u9 * l6 * x31 * x34;
+    let x138 = x2 * u9 * x33;
+    let x139 = x126 + x133 + x134;
+    let x140 = x125 - x131 + x132;
+    let x141 = x3 * l6 * x34;
+    let x142 = u9.powi(2i32) * l6 * x34;
+    let x143 = l8 * x77;
+    let x144 = l8 * x87;
+    let x145 = l8 * x88;
+    let x146 = l8 * x72;
+    let x147 = l8 * x80;
+    let x148 = l8 * x32 * x69;
+    let x149 = l8 * x31 * x69;
+    let x150 = l7 * x35 * x38;
+    let x151 = l8 * x36;
+    let x152 = x150 - x151;
+    let x153 = l7 * x36 * x38;
+    let x154 = l8 * x35;
+    let x155 = x153 + x154;
+    let x156 = u9 * x152;
+    let x157 = u9 * x34 * x152;
+    let x158 = u11 * l7 * x35 * x37;
+    let x159 = u11 * l7 * x36 * x37;
+    let x160 = u11 * l7 * x37;
+    let x161 = u11 * x32 * x38;
+    let x162 = u11 * x31 * x38;
+    let x163 = d5 + x153 + x154;
+    let x164 = l7 * x38 * x77;
+    let x165 = l8 * x75;
+    let x166 = x164 - x165;
+    let x167 = l8 * x81;
+    let x168 = l7 * x38 * x87;
+    let x169 = x167 + x168;
+    let x170 = x33 * x163;
+    let x171 = x34 * x152;
+    let x172 = x170 + x171;
+    let x173 = l8 * x69;
+    let x174 = l7 * x38 * x72;
+    let x175 = x173 + x174;
+    let x176 = l7 * x38 * x80;
+    let x177 = l8 * x76;
+    let x178 = x176 - x177;
+    let x179 = x33 * x152;
+    let x180 = x179 - x34 * x163;
+    let x181 = l7 * x38 * x69;
+    let x182 = x146 - x181;
+    let x183 = u3 * x2 * x5;
+    let x184 = u3 * x3;
+    let x185 = u3 * x2 * x4;
+    let x186 = u4 * x4;
+    let x187 = u4 * x5;
+    let x188 = x183 - x186;
+    let x189 = x185 + x187;
+    let x190 = u5 + x184;
+    let x191 = x5 * x189;
+    let x192 = x4 * x188;
+    let x193 = x191 - x192;
+    let x194 = x2 * x190;
+    let x195 = x5 * x188;
+    let x196 = x4 * x189;
+    let x197 = x195 + x196;
+    let x198 = u5 * x189;
+    let x199 = u5 * x188;
+    let x200 = ic31 * x189;
+    let x201 = ic11 * x188;
+    let x202 = x200 - x201;
+    let x203 = ic33 * x189;
+    let x204 = ic31 * x188;
+    let x205 = x203 - x204;
+    let x206 = u4 * x197;
+    let x207 = x190 * x205;
+    let x208 = x190 * x202;
+    let x209 = ic11 * x4;
+    let x210 = ic31 * x5;
+    let x211 = x209 + x210;
+    let x212 = ic31 * x4;
+    let x213 = ic33 * x5;
+    let x214 = x212 + x213;
+    let x215 = u5 + u6 + x184;
+    let x216 = x2 * x215;
+    let x217 = u3 * x11;
+    let x218 = u3 * x15;
+    let x219 = u4 * x4 * x6;
+    let x220 = u4 * x4 * x7;
+    let x221 = u5 * x7;
+    let x222 = u5 * x6;
+    let x223 = x217 + x219 + x221;
+    let x224 = x218 - x220 + x222;
+    let x225 = u7 + x185 + x187;
+    let x226 = x5 * x225;
+    let x227 = x10 * x223;
+    let x228 = x14 * x224;
+    let x229 = x3 * x4 * x225;
+    let x230 = x227 + x228 - x229;
+    let x231 = x11 * x223;
+    let x232 = x15 * x224;
+    let x233 = x2 * x4 * x225;
+    let x234 = x7 * x223;
+    let x235 = x6 * x224;
+    let x236 = x234 + x235;
+    let x237 = x4 * x225;
+    let x238 = x6 * x223;
+    let x239 = x7 * x224;
+    let x240 = x238 - x239;
+    let x241 = u7 * x224;
+    let x242 = u7 * x223;
+    let x243 = ie11 * x223;
+    let x244 = ie31 * x225;
+    let x245 = x243 + x244;
+    let x246 = ie22 * x224;
+    let x247 = ie31 * x223;
+    let x248 = ie33 * x225;
+    let x249 = x247 + x248;
+    let x250 = x224 * x249;
+    let x251 = ie22 * x224 * x225;
+    let x252 = x225 * x245;
+    let x253 = x223 * x249;
+    let x254 = ie22 * x223 * x224;
+    let x255 = x224 * x245;
+    let x256 = ie11 * x11;
+    let x257 = ie31 * x2 * x4;
+    let x258 = x256 + x257;
+    let x259 = ie22 * x15;
+    let x260 = ie31 * x11;
+    let x261 = ie33 * x2 * x4;
+    let x262 = x260 + x261;
+    let x263 = ie11 * x4 * x6;
+    let x264 = ie31 * x5;
+    let x265 = x263 + x264;
+    let x266 = ie31 * x4 * x6;
+    let x267 = ie33 * x5;
+    let x268 = x266 + x267;
+    let x269 = u8 + x218 - x220 + x222;
+    let x270 = x14 * x269;
+    let x271 = x227 - x229 + x270;
+    let x272 = x15 * x269;
+    let x273 = x6 * x269;
+    let x274 = x234 + x273;
+    let x275 = x7 * x269;
+    let x276 = x238 - x275;
+    let x277 = if22 * x269;
+    let x278 = if22 * x225 * x269;
+    let x279 = if22 * x223 * x269;
+    let x280 = if11 * x11;
+    let x281 = if22 * x15;
+    let x282 = u4 * x61;
+    let x283 = u5 * x33;
+    let x284 = u5 * x34;
+    let x285 = u9 + u3 * x2 * x64 + x282;
+    let x286 = x61 * x285;
+    let x287 = x64 * x285;
+    let x288 = x3 * u9 * x33;
+    let x289 = ih11 * x285;
+    let x290 = ih31 * x285;
+    let x291 = ih11 * x61;
+    let x292 = ih31 * x61;
+    let x293 = u3 * x88;
+    let x294 = u4 * x77;
+    let x295 = u5 * x72;
+    let x296 = u11 + x293 + x294 - x295;
+    let x297 = x77 * x296;
+    let x298 = x72 * x296;
+    let x299 = x80 * x296;
+    let x300 = x36 * x296;
+    let x301 = x35 * x296;
+    let x302 = u11 * x31 * x37;
+    let x303 = u11 * x32 * x37;
+    let x304 = ij31 * x296;
+    let x305 = ij33 * x296;
+    let x306 = ij31 * x77;
+    let x307 = ij31 * x72;
+    let x308 = d5 * x33 * x64;
+    let x309 = d5 * x33 * x61;
+    let x310 = u4 * d4 * x64;
+    let x311 = x3 * d4 * x64;
+    let x312 = x0 * x120;
+    let x313 = x0 * x178 - x1 * x3 * x166;
+    let x314 = l3 * x14;
+    let x315 = x46 + x314;
+    let x316 = x2 * u9 * x34;
+    let x317 = u9 * x33 * x152;
+    let x318 = d5 * x31 * x34;
+    let x319 = d5 * x32 * x34;
+    let x320 = x143 + l7 * x38 * x75;
+    let x321 = x147 + l7 * x38 * x76;
+    let x322 = x34 * x155;
+    let x323 = x179 - x322;
+    let x324 = x1 * x120;
+    let x325 = x1 * x178 + x0 * x3 * x166;
+    let x326 = u3 * x14;
+    let x327 = ie11 * x10;
+    let x328 = ie31 * x3 * x4;
+    let x329 = x327 - x328;
+    let x330 = ie31 * x10;
+    let x331 = ie33 * x3 * x4;
+    let x332 = x330 - x331;
+    let x333 = x3 * ih11 * x64;
+    let x334 = ij33 * x87;
+    let x335 = ic33 * x188;
+    let x336 = x200 + x335;
+    let x337 = x190 * x336;
+    let x338 = ic11 * x189;
+    let x339 = x204 + x338;
+    let x340 = x188 * x202;
+    let x341 = x189 * x339;
+    let x342 = x189 * x205;
+    let x343 = x188 * x336;
+    let x344 = u4 * x3 * x4 * x6;
+    let x345 = u4 * x3 * x4 * x7;
+    let x346 = x188 * x245;
+    let x347 = u4 * x64;
+    let x348 = u3 * x2 * x61 - x347;
+    let x349 = x64 * x348;
+    let x350 = u3 * x2 * x77 - u4 * x80;
+    let x351 = x87 * x350;
+    let x352 = x14 * x223;
+    let x353 = x10 * x224;
+    let x354 = ie31 * x224.powi(2i32);
+    let x355 = ie22 * x223 * x225;
+    let x356 = ie11 * x224 * x225;
+    let x357 = ie31 * x223 * x224;
+    let x358 = ie11 * x224.powi(2i32);
+    let x359 = x223 * x245;
+    let x360 = x10 * x269;
+    let x361 = x352 + x360;
+    let x362 = x353 - x360;
+    let x363 = if22 * x223 * x225;
+    let x364 = x234 - x273;
+    let x365 = u3 * x84;
+    let x366 = u4 * x75;
+    let x367 = u5 * x69;
+    let x368 = x365 + x366 + x367;
+    let x369 = d5 * x34 * x64;
+    let x370 = ij33 * x84;
+    let x371 = ic11 * x5;
+    let x372 = x212 - x371;
+    let x373 = ic33 * x4;
+    let x374 = x210 - x373;
+    let x375 = ie11 * x5 * x6;
+    let x376 = ie31 * x4;
+    let x377 = ie31 * x5 * x6;
+    let x378 = ih11 * x64;
+    let x379 = ih31 * x64;
+    let x380 = ij33 * x80;
+    let x381 = d5 * x34 * x61;
+    let x382 = ij33 * x75;
+    let x383 = ij33 * x69;
+    let x384 = x172 * x182;
+    let x385 = ij31 * x38;
+    let x386 = u9 * d5 * x33;
+    let x387 = 2.0 * (u4 * x49) + 2.0 * (u3 * x2 * x52);
+    let x388 = u5 * x105;
+    let x389 = u5 * x5 * x114;
+    let x390 = 2.0 * x102 - 2.0 * x113;
+    let x391 = u5 * x4 * x114;
+    let x392 = u7 * x4 * x6 * x106;
+    let x393 = u7 * x7 * x106;
+    let x394 = u10 * l8;
+    let x395 = 2.0 * x160 - 2.0 * x394;
+    let x396 = x3 * x5 * x193;
+    let x397 = x3 * x4 * x193;
+    let x398 = x3 * x205;
+    let x399 = u7 * x15;
+    let x400 = x7 * x11;
+    let x401 = x6 * x15;
+    let x402 = x6 * x11;
+    let x403 = x7 * x15;
+    let x404 = x402 - x403;
+    let x405 = u5 * x404;
+    let x406 = x15 * x249;
+    let x407 = x224 * x262;
+    let x408 = u7 * x11;
+    let x409 = x2 * x4 * x245;
+    let x410 = x225 * x258;
+    let x411 = x11 * x249;
+    let x412 = x223 * x262;
+    let x413 = x15 * x245;
+    let x414 = x224 * x258;
+    let x415 = x80 * x88;
+    let x416 = x190 * x214;
+    let x417 = ic22 * x5 * x190;
+    let x418 = x195 + x196 - 2.0 * (u3 * x2);
+    let x419 = ic22 * x418;
+    let x420 = x5 * x202;
+    let x421 = x189 * x211;
+    let x422 = x188 * x214;
+    let x423 = x4 * x205;
+    let x424 = id22 * x5 * x215;
+    let x425 = x224 * x268;
+    let x426 = x4 * x7 * x249;
+    let x427 = u7 * x4 * x6;
+    let x428 = u5 * x5 * x7;
+    let x429 = x5 * x245;
+    let x430 = x225 * x265;
+    let x431 = x4 * x6 * x249;
+    let x432 = x223 * x268;
+    let x433 = x224 * x265;
+    let x434 = x77.powi(2i32);
+    let x435 = x32 * x69 * x77;
+    let x436 = ic22 * x189;
+    let x437 = id22 * x189;
+    let x438 = x7 * x10;
+    let x439 = x6 * x14;
+    let x440 = x438 + x439;
+    let x441 = x6.powi(2i32);
+    let x442 = if22 * x6 * x225;
+    let x443 = u9 * x34;
+    let x444 = x72 * x87;
+    let x445 = ie33 * x224;
+    let x446 = ie33 * x223;
+    let x447 = if11 * x269;
+    let x448 = if22 * x223;
+    let x449 = u4 * x34 * x64;
+    let x450 = u4 * x33 * x64;
+    let x451 = id22 * x2 * x193;
+    let x452 = id22 * x418;
+    let x453 = l6 * x33 * x64;
+    let x454 = x123 - x127 + x453;
+    let x455 = x3 * x33 * x61;
+    let x456 = x66 + x455;
+    let x457 = rr - x124 - x130;
+    let x458 = x3 * x457;
+    let x459 = l6 * x456;
+    let x460 = x458 - x459;
+    let x461 = x31 * x37 - x32 * x38 * x72;
+    let x462 = x32 * x37 + x31 * x38 * x72;
+    let x463 = x4 * x461 + x5 * x462;
+    let x464 = l7 * x463;
+    let x465 = x123 - x143 + x308 - x464;
+    let x466 = x4 * x462;
+    let x467 = x5 * x461;
+    let x468 = x466 - x467;
+    let x469 = x2 * x38 * x69;
+    let x470 = x3 * x468;
+    let x471 = x469 - x470;
+    let x472 = rr - x124;
+    let x473 = x3 * x472;
+    let x474 = d5 * x456;
+    let x475 = l7 * x471;
+    let x476 = x144 - x473 + x474 - x475;
+    let x477 = rr + x26;
+    let x478 = rr + x26 - x107;
+    let x479 = x3 * x478;
+    let x480 = x24 + x96 + x479;
+    let x481 = d1 + x6 * x106;
+    let x482 = x4 * x481;
+    let x483 = x108 + x482;
+    let x484 = x1 * x483;
+    let x485 = rr + x26 - x27;
+    let x486 = x3 * x485;
+    let x487 = x24 + x486;
+    let x488 = rr * md * x0 * x3 - mh * (x1 * x454 - x0 * x460)
+        - mj * (x1 * x465 + x0 * x476) + mc * (x57 + x0 * x3 * x54)
+        + me * (x0 * x480 + x484) + mf * (x324 + x0 * x487);
+    let x489 = x5 * x481;
+    let x490 = rr - x107 + x489;
+    let x491 = x3 * x7 * x106;
+    let x492 = x2 * x490;
+    let x493 = x491 - x492;
+    let x494 = rr - x27 + x116;
+    let x495 = x2 * x494;
+    let x496 = x115 - x495;
+    let x497 = l6 * x33 * x61;
+    let x498 = rr - x124 - x130 - x497;
+    let x499 = x2 * x498;
+    let x500 = x141 + x499;
+    let x501 = l7 * x468;
+    let x502 = rr - x124 - x147 - x309 - x501;
+    let x503 = x39 + x146 - x181;
+    let x504 = x2 * x502;
+    let x505 = x3 * x503;
+    let x506 = x504 + x505;
+    let x507 = mc * x54 + rr * md;
+    let x508 = me * x1 * x493 + mf * x1 * x496 - x1 * mh * x500 - x1 * mj * x506
+        - x1 * x2 * x507;
+    let x509 = x107 - x489;
+    let x510 = d4 + l6 * x33;
+    let x511 = x31 * x510;
+    let x512 = x133 + x511;
+    let x513 = x32 * x510;
+    let x514 = x131 - x513;
+    let x515 = x4 * x512;
+    let x516 = x5 * x514;
+    let x517 = x515 - x516;
+    let x518 = x5 * x512;
+    let x519 = x4 * x514;
+    let x520 = x518 + x519;
+    let x521 = d4 + x40 + x173;
+    let x522 = x31 * x521;
+    let x523 = l7 * x462;
+    let x524 = x522 + x523;
+    let x525 = x32 * x521;
+    let x526 = l7 * x461;
+    let x527 = x525 - x526;
+    let x528 = x4 * x524;
+    let x529 = x5 * x527;
+    let x530 = x528 + x529;
+    let x531 = x4 * x527;
+    let x532 = x5 * x524;
+    let x533 = x531 - x532;
+    let x534 = me * (x0 * x509 - x1 * x3 * x483);
+    let x535 = x91 + x121 + x534 + mh * (x0 * x517 - x1 * x3 * x520)
+        + mj * (x0 * x530 + x1 * x3 * x533);
+    let x536 = x3 * x5 * x7 * x106 - x2 * x6 * x106;
+    let x537 = d3 * mf * (x0 * x4 * x7 + x1 * x14);
+    let x538 = me * (x109 - x1 * x536) + x537;
+    let x539 = x3 * x34 * x61;
+    let x540 = x65 - x539;
+    let x541 = x33 * x64 * x152;
+    let x542 = x34 * x64 * x163;
     let x543 = x541 - x542;
-    let x544 = l6 * x37 * x74;
-    let x545 = x135 + x139 + x544;
-    let x546 = x42 * x81;
-    let x547 = x105 + x35 * x42 * x84;
-    let x548 = x104 - x36 * x42 * x84;
-    let x549 = x4 * x547;
-    let x550 = x5 * x548;
-    let x551 = x549 - x550;
-    let x552 = x2 * x42 * x81;
-    let x553 = x3 * x551;
-    let x554 = x552 - x553;
-    let x555 = x136 - rr;
-    let x556 = x3 * x555;
-    let x557 = d5 * x539;
-    let x558 = l7 * x554;
-    let x559 = x556 - x157 - x557 - x558;
-    let x560 = x4 * x548;
-    let x561 = x5 * x547;
-    let x562 = x560 + x561;
-    let x563 = l7 * x562;
-    let x564 = x135 + x156 + x316 + x563;
-    let x565 = mc * (x0 * x3 * x524 - x1 * x57) - rr * md * x0 * x3
-        + me * (x0 * x528 - x1 * x531) + mf * (x0 * x534 - x1 * x537)
-        + mh * (x0 * x543 - x1 * x545) + mj * (x0 * x559 - x1 * x564);
-    let x566 = x5 * x529;
-    let x567 = -d2 - l4;
-    let x568 = x4 * x567;
-    let x569 = rr + x566 + x568;
-    let x570 = x3 * x7 * x119;
-    let x571 = x2 * x569;
-    let x572 = x570 - x571;
-    let x573 = x5 * x535;
-    let x574 = rr - x31 + x573;
-    let x575 = x2 * x574;
-    let x576 = x127 - x575;
-    let x577 = l6 * x37 * x70;
-    let x578 = rr - x136 - x142 - x577;
-    let x579 = x2 * x578;
-    let x580 = -x154 - x579;
-    let x581 = x158 - x43 + x192;
-    let x582 = l7 * x551;
-    let x583 = rr - x136 - x159 - x317 - x582;
-    let x584 = x3 * x581;
-    let x585 = x2 * x583;
-    let x586 = x584 - x585;
-    let x587 = mc * x62;
-    let x588 = rr * md;
-    let x589 = -x587 - x588;
-    let x590 = x1 * x2 * x589 + me * x1 * x572 + mf * x1 * x576 + x1 * mh * x580
-        + x1 * mj * x586;
-    let x591 = -d3 - l3;
-    let x592 = x6 * x591 - d1;
-    let x593 = x5 * x592;
-    let x594 = x120 + x593;
-    let x595 = x4 * x592;
-    let x596 = x595 - x121;
-    let x597 = x0 * x594;
-    let x598 = d4 + l6 * x37;
-    let x599 = x35 * x598;
-    let x600 = x145 + x599;
-    let x601 = x36 * x598;
-    let x602 = x601 - x143;
-    let x603 = x4 * x600;
-    let x604 = x5 * x602;
-    let x605 = x603 + x604;
-    let x606 = x4 * x602;
-    let x607 = x5 * x600;
-    let x608 = x606 - x607;
-    let x609 = d4 + x44 + x185;
-    let x610 = x35 * x609;
-    let x611 = l7 * x547;
-    let x612 = x610 + x611;
-    let x613 = x36 * x609;
-    let x614 = l7 * x548;
-    let x615 = x613 - x614;
-    let x616 = x4 * x612;
-    let x617 = x5 * x615;
-    let x618 = x616 + x617;
-    let x619 = x4 * x615;
-    let x620 = x5 * x612;
-    let x621 = x619 - x620;
-    let x622 = x106 + x134 + me * (x597 + x1 * x3 * x596)
-        + mh * (x0 * x605 + x1 * x3 * x608) + mj * (x0 * x618 + x1 * x3 * x621);
-    let x623 = x2 * x6 * x119;
-    let x624 = x3 * x5 * x7 * x119 - x623;
-    let x625 = me * (x1 * x624 - x0 * x4 * x7 * x119) + d3 * mf * (x1 * x50 - x66);
-    let x626 = x38 * x74;
-    let x627 = x38 * x70;
-    let x628 = x3 * x38 * x70;
-    let x629 = x75 - x628;
-    let x630 = x38 * x74 * x174;
-    let x631 = x37 * x74 * x164;
-    let x632 = x630 + x631;
-    let x633 = x38 * x70 * x174;
-    let x634 = x37 * x70 * x164;
-    let x635 = x633 + x634;
-    let x636 = x3 * x635 - x2 * x183;
-    let x637 = l6 * mh * (x1 * x629 - x0 * x38 * x74) + mj * (x1 * x636 + x0 * x632);
-    let x638 = x3 * x189 - x2 * x186;
-    let x639 = x0 * x177 + x1 * x638;
-    let x640 = -(x35 * x42) - x36 * x41 * x84;
-    let x641 = x35 * x41 * x84 - x36 * x42;
-    let x642 = x4 * x640;
-    let x643 = x5 * x641;
-    let x644 = x642 + x643;
-    let x645 = x4 * x641;
-    let x646 = x5 * x640;
-    let x647 = x645 - x646;
-    let x648 = x3 * x647;
-    let x649 = x2 * x41 * x81;
-    let x650 = x648 - x649;
-    let x651 = x0 * x644;
-    let x652 = x1 * x650 + x651;
-    let x653 = x1 * x594;
-    let x654 = x649 - x648;
-    let x655 = x1 * x644;
-    let x656 = x2 * x440;
-    let x657 = x2 * x438;
-    let x658 = x2 * x37 * x70;
-    let x659 = x658 - x78;
-    let x660 = x2 * ih11 * x73 + ih31 * x659;
-    let x661 = x2 * x38 * x70;
-    let x662 = x76 + x661;
-    let x663 = x2 * ih31 * x73 + ih33 * x659;
-    let x664 = x3 * x42 * x81;
-    let x665 = x2 * x551;
-    let x666 = x664 + x665;
-    let x667 = ij31 * x102 + ij11 * x666;
-    let x668 = x3 * x41 * x81;
-    let x669 = x2 * x647;
-    let x670 = x668 + x669;
-    let x671 = ij33 * x102 + ij31 * x666;
-    let x672 = x73 * x660;
-    let x673 = ih11 * x70 + ih31 * x37 * x74;
-    let x674 = ih33 * x37 * x74;
-    let x675 = x301 + x674;
-    let x676 = ij11 * x562;
-    let x677 = x314 + x676;
-    let x678 = ij33 * x92 + ij31 * x562;
-    let x679 = ij11 * x42 * x81;
-    let x680 = x315 + x679;
-    let x681 = ij33 * x85 + ij31 * x42 * x81;
-    let x682 = x2 * x342;
-    let x683 = u3 * (x2 * (-x49 - x457) - x61 - u4 * x2 * x342 - 2.0 * (u5 * x3 * x57))
-        + u5.powi(2i32) * x65;
-    let x684 = x3 * x342;
-    let x685 = 2.0 * (u5 * x60) + u3 * (-x24 - x684);
-    let x686 = u5.powi(2i32) * x342;
-    let x687 = u4.powi(2i32) * x62;
-    let x688 = u3 * x3 * x685;
-    let x689 = x686 + x687 - x688;
-    let x690 = u4 * u5 * x65;
-    let x691 = u3 * x2 * x685;
-    let x692 = x691 - 2.0 * x690;
-    let x693 = x3 * x689 - x2 * x692;
-    let x694 = u4.powi(2i32);
-    let x695 = -u3.powi(2i32) - x694;
-    let x696 = u7 * x5;
-    let x697 = -u4 - x696;
-    let x698 = u5 * x4 * x6;
-    let x699 = x7 * x697 + x698;
-    let x700 = x3 * x699;
-    let x701 = u7 + x200;
-    let x702 = x2 * x6 * x701;
-    let x703 = x700 + x702;
-    let x704 = l3 * x703;
-    let x705 = x28 + x107 + x108 + x536;
-    let x706 = rr - x31 - x112 + x113 + x573;
-    let x707 = u4 * x706;
-    let x708 = u4 * x7 * x119;
-    let x709 = u5 * x5 * x118;
-    let x710 = u5 * x4 * x592;
-    let x711 = x709 - x710;
-    let x712 = u7 * x119;
-    let x713 = 2.0 * x465 - x460;
-    let x714 = x2 * x532;
-    let x715 = u4 * x2 * x532;
-    let x716 = -x27 - x28;
-    let x717 = u5 * x3 * x716;
-    let x718 = d3 * x703;
-    let x719 = u7 * x16 * x119;
-    let x720 = u5.powi(2i32) * x592;
-    let x721 = u7.powi(2i32) * x6 * x119;
-    let x722 = u5 * x5 * x713;
-    let x723 = u3
-        * (u4 * x3 * x7 * x119 - l4 * (u5 * x3 * x5 - u4 * x2 * x4) - x704 - u3 * x705
-            - u4 * x2 * x706 - x3 * x711 + x715 + x717 - x718 - x719)
-        + x4 * (x720 - x721) + x722;
-    let x724 = u5 * x4 * x118;
-    let x725 = u5 * x5 * x592;
-    let x726 = u5 * x129;
-    let x727 = -x115 - x712;
-    let x728 = x4 * x7 * x727;
-    let x729 = u5 * (x112 - x113) - x116 + u3 * (x110 - x29 - x109 + x533) + x724 + x725
-        + x726 + x728;
-    let x730 = u7 * x6 * x119;
-    let x731 = u4 * (x707 + 2.0 * x730);
-    let x732 = x721 - x720;
-    let x733 = x5 * x732;
-    let x734 = u3 * x3 * x729;
-    let x735 = u5 * x4 * x713;
-    let x736 = x731 + x733 - x734 + x735;
-    let x737 = u5 * (-x107 - x108);
-    let x738 = u5 * x537;
-    let x739 = u4 * (x709 - x117 - x708 - x710 - x737 + x738 + x5 * x7 * x727);
-    let x740 = u3 * x2 * x729;
-    let x741 = u7.powi(2i32) * x7 * x119;
-    let x742 = x739 + x740 - x741;
-    let x743 = x3 * x736 - x2 * x742;
-    let x744 = u4 * x2 * x574;
-    let x745 = x122 - x461;
-    let x746 = 2.0 * x124 - x114;
-    let x747 = u7 * x16;
-    let x748 = d3 * (-x700 - x702 - x747);
-    let x749 = u3
-        * (u4 * d3 * x3 * x7 + x715 + x717 - u3 * x537 - x744 - x3 * x745 + x748);
-    let x750 = u5.powi(2i32) * x125;
-    let x751 = x4 * (x750 - x133);
-    let x752 = u5 * x5 * x746;
-    let x753 = x749 + x751 + x752;
-    let x754 = x47 - 2.0 * x48 + x463 + x726 + u3 * x534;
-    let x755 = u4 * (2.0 * x123 + u4 * x574);
-    let x756 = x133 - x750;
-    let x757 = x5 * x756;
-    let x758 = u3 * x3 * x754;
-    let x759 = u5 * x4 * x746;
-    let x760 = x755 + x757 - x758 + x759;
-    let x761 = -u4 - 2.0 * x696;
-    let x762 = u4 * (x122 - x461 + x738 + d3 * x7 * x761);
-    let x763 = u3 * x2 * x754;
-    let x764 = x762 - x130 + x763;
-    let x765 = x3 * x760 - x2 * x764;
-    let x766 = u5 * x37 * x73;
-    let x767 = x38 * x334;
-    let x768 = u9 * x38 * x334;
-    let x769 = x766 + x768;
-    let x770 = x78 - x658;
-    let x771 = u4 * x770;
-    let x772 = x3 * x769;
-    let x773 = x771 - x150 - x772;
-    let x774 = u5 * x334;
-    let x775 = u4 * x578;
-    let x776 = u5 * x5 * x151;
-    let x777 = u5 * x4 * x152;
-    let x778 = x776 - x777;
-    let x779 = u5 * x152 - 2.0 * x149;
-    let x780 = -(2.0 * x148) - u5 * x151;
-    let x781 = x2 * x555;
-    let x782 = u4 * x2 * x555;
-    let x783 = u5 * x3 * d4 * x73;
-    let x784 = u3
-        * (x782 - u4 * x3 * l6 * x38 - l5 * (-(u4 * x2 * x73) - u5 * x3 * x334)
-            - l6 * x773 - u3 * x545 - u4 * x2 * x578 - x3 * x778 + x783
-            + u9 * l6 * x629);
-    let x785 = u5 * x4 * x779;
-    let x786 = u5 * x5 * x780;
-    let x787 = u9.powi(2i32) * l6 * x37 * x74;
-    let x788 = x784 + x785 + x786 - x787;
-    let x789 = u5 * x37 * x70;
-    let x790 = x38 * x73;
-    let x791 = u9 * x38 * x73;
-    let x792 = x789 + x791;
-    let x793 = u5 * l5 * x73;
-    let x794 = u5 * x4 * x151;
-    let x795 = u5 * x5 * x152;
-    let x796 = u5 * d4 * x70;
-    let x797 = x793 + l6 * x792 + u3 * (x140 - x542 + x556) + x794 + x795 + x796
-        - u9 * l6 * x38 * x74;
-    let x798 = u4 * (x775 - 2.0 * x147);
-    let x799 = u3 * x3 * x797;
-    let x800 = u5 * x4 * x780;
-    let x801 = u5 * x5 * x779;
-    let x802 = u9.powi(2i32) * l6 * x37 * x70;
-    let x803 = x798 - x799 + x800 - x801 - x802;
-    let x804 = u5 * l5 * x334;
-    let x805 = l6 * x769;
-    let x806 = u4 * x38;
-    let x807 = u9 * x38 * x70;
-    let x808 = u5 * d4 * x73;
-    let x809 = u4 * (x776 - x777 - x804 - x805 + l6 * (x806 + x807) - x808);
-    let x810 = u3 * x2 * x797;
-    let x811 = x155 + x809 + x810;
-    let x812 = x3 * x803;
-    let x813 = x2 * x811;
-    let x814 = x812 - x813;
-    let x815 = u10 * x85;
-    let x816 = u9 * x85 + x815;
-    let x817 = x42 * x816;
-    let x818 = u11 * x41 * x81;
-    let x819 = x817 + x818;
-    let x820 = u10 * x81;
-    let x821 = u9 * x81 + x820;
-    let x822 = x42 * x821 + u11 * x41 * x84;
-    let x823 = x35 * x822;
-    let x824 = x823 - x172;
-    let x825 = x36 * x822;
-    let x826 = -x173 - x825;
-    let x827 = -x560 - x561;
-    let x828 = u5 * x827;
-    let x829 = x4 * x824;
-    let x830 = x5 * x826;
-    let x831 = x828 + x829 - x830;
-    let x832 = -x664 - x665;
-    let x833 = u4 * x832;
-    let x834 = x2 * x819;
-    let x835 = x3 * x831;
-    let x836 = u9 * x352;
-    let x837 = u10 * x352;
-    let x838 = x836 + x837;
-    let x839 = u5 * x337;
-    let x840 = x5 * x36 * x816;
-    let x841 = x4 * x35 * x816;
-    let x842 = x839 + x840 + x841;
-    let x843 = u4 * x331;
-    let x844 = x2 * x838;
-    let x845 = x3 * x842;
-    let x846 = u4 * x583;
-    let x847 = x158 + x192;
-    let x848 = u4 * x581;
-    let x849 = d4 + x44;
-    let x850 = x161 + x611 + x35 * x849;
-    let x851 = x36 * x849;
-    let x852 = x160 - x614 + x851;
-    let x853 = u5 * x5 * x850;
-    let x854 = u5 * x4 * x852;
-    let x855 = x853 - x854;
-    let x856 = u9 * x174 * x629;
-    let x857 = u9 * x164 * x539;
-    let x858 = u9 * x38 * x174;
-    let x859 = u5 * x852 - u9 * d5 * x35 * x38 + l7 * x824 + l8 * x35 * x816
-        + x35 * (x361 + x858) + u10 * x35 * x194 + u11 * l7 * x641;
-    let x860 = x193 - x192;
-    let x861 = l8 * x36 * x816 - u9 * d5 * x36 * x38 - u5 * x850 - l7 * x826
-        - x36 * (-x361 - x858) - u10 * x36 * x860 - u11 * l7 * x640;
-    let x862 = -x167 - 2.0 * x170 - 2.0 * (u10 * x164);
-    let x863 = u10 * x195;
-    let x864 = 2.0 * x169 + u9 * x174 + 2.0 * x863;
-    let x865 = 2.0 * x171 - x466;
-    let x866 = d5 * x773;
-    let x867 = u5 * x4 * x859;
-    let x868 = u5 * x5 * x861;
-    let x869 = u3
-        * (x782 + x783 - l7 * (x833 + x834 - x835) - l8 * (x843 + x844 - x845)
-            - u3 * x564 - u4 * x2 * x583 + u4 * x3 * x581 - x3 * x855 - x856 - x857
-            - u10 * x180 - x866 - u11 * l7 * x654)
-        + l7 * (-(u10.powi(2i32) * x42 * x88) - u11.powi(2i32) * x562) + x867 + x868
-        + u9 * x38 * x74 * x862 + u9 * x37 * x74 * x864 + u10 * x92 * x865;
-    let x870 = l7 * x819;
-    let x871 = l8 * x838;
-    let x872 = u9 * x37 * x174;
-    let x873 = u5 * x551;
-    let x874 = x4 * x826;
-    let x875 = x5 * x824;
-    let x876 = u5 * x95;
-    let x877 = x5 * x35 * x816;
-    let x878 = x4 * x36 * x816;
-    let x879 = u5 * x4 * x850;
-    let x880 = u5 * x5 * x852;
-    let x881 = u9 * x38 * x74 * x174;
-    let x882 = u9 * x37 * x74 * x164;
-    let x883 = d5 * x792;
-    let x884 = x796 + l7 * (x873 + x874 + x875) + l8 * (x876 + x877 - x878) + u3 * x559
-        + x879 + x880 + x881 + x882 + u10 * x177 + x883 + u11 * l7 * x644;
-    let x885 = u11 * l7 * x41 * x81;
-    let x886 = u4 * (x846 - x168 - x458 + x870 + x871 + x872 + u10 * x186 + x885);
-    let x887 = l7 * (-(u10.powi(2i32) * x42 * x89) - u11.powi(2i32) * x551);
-    let x888 = u3 * x3 * x884;
-    let x889 = u5 * x4 * x861;
-    let x890 = u5 * x5 * x859;
-    let x891 = u9 * x38 * x70 * x862;
-    let x892 = u9 * x37 * x70 * x864;
-    let x893 = u10 * x95 * x865;
-    let x894 = x886 + x887 - x888 + x889 - x890 + x891 + x892 + x893;
-    let x895 = l7 * x831;
-    let x896 = l8 * x842;
-    let x897 = u9 * x38 * x70 * x174;
-    let x898 = u9 * x37 * x70 * x164;
-    let x899 = u10 * x189;
-    let x900 = d5 * x769;
-    let x901 = u11 * l7 * x647;
-    let x902 = u4
-        * (x853 - x808 - x848 - x854 - x895 - x896 - x897 - x898 - x899 - x900 - x901);
-    let x903 = l7 * (-(u10.powi(2i32) * x42 * x81) - u11.powi(2i32) * x42 * x81);
-    let x904 = u3 * x2 * x884;
-    let x905 = u9 * x37 * x862;
-    let x906 = u9 * x38 * x864;
-    let x907 = u10 * x85 * x865;
-    let x908 = x902 + x903 + x904 + x905 - x906 + x907;
-    let x909 = x3 * x894 - x2 * x908;
-    let x910 = k9 * stiffness_factor * x38;
-    let x911 = u9 * c9 * damping_factor * x37;
-    let x912 = x910 + x911;
-    let x913 = d5 * x912;
-    let x914 = -x910 - x911;
-    let x915 = d5 * x914;
-    let x916 = x913 + x915;
-    let x917 = u4 + x204 + x205;
-    let x918 = u3 * x2 * x917;
-    let x919 = x209 - x208;
-    let x920 = x3 * x919;
-    let x921 = x207 + x920;
-    let x922 = x3 * x5 * x917;
-    let x923 = u5 * x2;
-    let x924 = -x207 - x920 - x923;
-    let x925 = u3 * (x922 + x4 * x924);
-    let x926 = -(2.0 * u5) - x197;
-    let x927 = u4 * x5 * x926;
-    let x928 = x210 + x925 + x927;
-    let x929 = x3 * x4 * (-u4 - x204 - x205);
-    let x930 = u3 * (x929 + x5 * x924) - x211 + u4 * x4 * (2.0 * u5 + x197);
-    let x931 = ic31 * x928;
-    let x932 = ic33 * x930;
-    let x933 = ic11 * x928;
-    let x934 = ic31 * x930;
-    let x935 = x228 + x920;
-    let x936 = -x228 - x920 - x923;
-    let x937 = x201 * x227;
-    let x938 = id11
-        * (u3 * (x929 + x5 * x936) - x211 + u4 * x4 * (2.0 * u5 + u6 + x197) - x937);
-    let x939 = u3 * (x922 + x4 * x936);
-    let x940 = -(2.0 * u5) - u6 - x197;
-    let x941 = u4 * x5 * x940;
-    let x942 = id11 * (x210 + x939 + x941 + x202 * x227);
-    let x943 = u4 + x696;
-    let x944 = x2 * (x7 * x943 - x698);
-    let x945 = x3 * x6 * x701;
-    let x946 = x4 * x251;
-    let x947 = x239 + x946;
-    let x948 = x5 * (x250 - x249);
-    let x949 = x248 + x948;
-    let x950 = u5 * (2.0 * u7 + x198);
-    let x951 = x10 * x947;
-    let x952 = u7 * x4;
-    let x953 = -x248 - x948 - x952;
-    let x954 = x6 * (x950 - x397 - x398) - x252 + u3 * (x944 + x945 + x951)
-        + u4 * x7 * x953;
-    let x955 = -u4 - x239 - x946;
-    let x956 = x242 - x240 - x241 - x923;
-    let x957 = u5 + x245 + x246;
-    let x958 = u3 * (x3 * x4 * x955 + x5 * x956) - u5 * x251 + u4 * x4 * x957;
-    let x959 = ie11 * x954;
-    let x960 = ie31 * x958;
-    let x961 = x261 - x262 + x959 + x960;
-    let x962 = u5 * x4 * x7;
-    let x963 = x2 * (x6 * x943 + x962);
-    let x964 = -u7 - x200;
-    let x965 = x3 * x7 * x964;
-    let x966 = u5 * (-(2.0 * u7) - x198);
-    let x967 = x16 * x947;
-    let x968 = ie22
-        * (x253 + x7 * (x397 + x398 + x966) + u3 * (x963 + x965 + x967)
-            + u4 * x6 * x953);
-    let x969 = x263 - x264 + x968;
-    let x970 = ie31 * x954;
-    let x971 = ie33 * x958;
-    let x972 = x4 * x286;
-    let x973 = x239 + x972;
-    let x974 = x5 * (x285 - x249);
-    let x975 = x248 + x974;
-    let x976 = x10 * x973;
-    let x977 = -x248 - x952 - x974;
-    let x978 = if11
-        * (x6 * (x950 - x401 - x402) - u7 * x280 + u3 * (x944 + x945 + x976)
-            + u4 * x7 * x977 + x238 * x280);
-    let x979 = x978 - x289;
-    let x980 = x7 * (x401 + x402 + x966);
-    let x981 = x16 * x973;
-    let x982 = u3 * (x963 + x965 + x981);
-    let x983 = u4 * x6 * x977;
-    let x984 = x253 + x980 + x982 + x983;
-    let x985 = -u4 - x239 - x972;
-    let x986 = x242 - x240 - x281 - x923;
-    let x987 = u5 + x245 + x283;
-    let x988 = if11
-        * (u3 * (x3 * x4 * x985 + x5 * x986) - u5 * x286 + u4 * x4 * x987 - x236 * x280);
-    let x989 = u3 * x662;
-    let x990 = u4 * x38 * x74;
-    let x991 = x293 + x989 + x990;
-    let x992 = u3 * x659 - x294 + u4 * x37 * x74;
-    let x993 = x629 * x991 - x3 * x73 * x295 + x539 * x992;
-    let x994 = x70 * x295 + x38 * x74 * x991 + x37 * x74 * x992;
-    let x995 = x37 * x991 - x38 * x992;
-    let x996 = x38 * x991;
-    let x997 = x37 * x992;
-    let x998 = x36 * x295 + x35 * (x996 + x997);
-    let x999 = x35 * x295 + x36 * (-x996 - x997);
-    let x1000 = x73 * x994;
-    let x1001 = -x403 - x1000;
-    let x1002 = u5 * x2 * x334;
-    let x1003 = x70 * x993;
-    let x1004 = x73 * x995;
-    let x1005 = x35 * x998;
-    let x1006 = x36 * x999;
-    let x1007 = u3 * (x3 * x1001 + x1002 - x1003) + u4 * (u5 * x73 + x1004)
-        + u5 * (x1005 - x1006);
-    let x1008 = u4 * x539;
-    let x1009 = x2 * x769;
-    let x1010 = x38 * x70 * x991;
-    let x1011 = x37 * x70 * x992;
-    let x1012 = x296 + x1010 + x1011;
-    let x1013 = x539 * x994;
-    let x1014 = x37 * x74 * x993;
-    let x1015 = x38 * x1012;
-    let x1016 = x37 * x70 * x995;
-    let x1017 = x36 * x998;
-    let x1018 = x35 * x999;
-    let x1019 = -u9 - x1017 - x1018;
-    let x1020 = u3 * (x1008 - x298 + x1009 + x1013 - x1014)
-        + u4 * (x789 + x791 + x1015 + x1016) + u5 * x37 * x1019 + u9 * x991;
-    let x1021 = ih33 * x992;
-    let x1022 = x300 + x1021;
-    let x1023 = ih11 * x1007 + ih31 * x1020 + x991 * x1022 - ih22 * x991 * x992;
-    let x1024 = u5 * x38 * x73;
-    let x1025 = u9 * x37 * x70;
-    let x1026 = x1024 + x1025;
-    let x1027 = x2 * x1026;
-    let x1028 = u9 * x37 * x74;
-    let x1029 = x629 * x994;
-    let x1030 = x38 * x74 * x993;
-    let x1031 = x38 * x70 * x995;
-    let x1032 = x37 * x1012;
-    let x1033 = u9 * x992;
-    let x1034 = ih31 * x992;
-    let x1035 = x299 + x1034;
-    let x1036 = ih22
-        * (u3 * (u4 * x629 - x297 + x1027 + x1029 - x1030)
-            + u4 * (u5 * x38 * x70 + x1028 + x1031 - x1032) + u5 * x38 * x1019 - x1033);
-    let x1037 = x992 * x1035;
-    let x1038 = x295 * x1022;
-    let x1039 = x1036 + x1037 - x1038;
-    let x1040 = ih31 * x1007;
-    let x1041 = ih33 * x1020;
-    let x1042 = ih22 * x295 * x991;
-    let x1043 = x991 * x1035;
-    let x1044 = x1040 + x1041 + x1042 - x1043;
-    let x1045 = x3 * x819;
-    let x1046 = x2 * x831;
-    let x1047 = -u9 - u10;
-    let x1048 = x42 * x1047;
-    let x1049 = u3 * x670;
-    let x1050 = u4 * x644;
-    let x1051 = u5 * x41 * x81;
-    let x1052 = x1048 + x1049 + x1050 + x1051;
-    let x1053 = x41 * (u9 + u10);
-    let x1054 = u3 * x666;
-    let x1055 = u4 * x562;
-    let x1056 = u5 * x42 * x81;
-    let x1057 = x1053 + x1054 + x1055 + x1056;
-    let x1058 = x92 * x305 + x562 * x1057 + x644 * x1052;
-    let x1059 = x99 * x305 + x554 * x1057 + x654 * x1052;
-    let x1060 = x42 * x81 * x1057;
-    let x1061 = x41 * x81 * x1052;
-    let x1062 = x306 + x1060 + x1061;
-    let x1063 = x551 * x1057;
-    let x1064 = x647 * x1052;
-    let x1065 = x307 + x1063 + x1064;
-    let x1066 = x35 * x81 * x305 + x547 * x1057 + x641 * x1052;
-    let x1067 = x548 * x1057 - x36 * x81 * x305 + x640 * x1052;
-    let x1068 = x42 * x1057;
-    let x1069 = x41 * x1052;
-    let x1070 = x1068 + x1069;
-    let x1071 = x39 * x1070;
-    let x1072 = x1071 - x308;
-    let x1073 = x40 * x1070;
-    let x1074 = x309 + x1073;
-    let x1075 = x40 * x1072;
-    let x1076 = x39 * x1074;
-    let x1077 = x1075 - u11 - x1076;
-    let x1078 = -(2.0 * u11) - x302 - x303 - x304;
-    let x1079 = u9 * x1077 + u10 * x1078;
-    let x1080 = x554 * x1058;
-    let x1081 = x562 * x1059;
-    let x1082 = x551 * x1062;
-    let x1083 = x42 * x81 * x1065;
-    let x1084 = x548 * x1066;
-    let x1085 = x547 * x1067;
-    let x1086 = u11 * x1052;
-    let x1087 = x42 * x1079 + u3 * (u4 * x554 + x1045 + x1046 + x1080 - x1081)
-        + u4 * (x873 + x874 + x875 + x1082 - x1083) + u5 * (x817 + x818 + x1084 - x1085)
-        - x1086;
-    let x1088 = x3 * x838;
-    let x1089 = x2 * x842;
-    let x1090 = x99 * x1058;
-    let x1091 = x92 * x1059;
-    let x1092 = x95 * x1062;
-    let x1093 = x85 * x1065;
-    let x1094 = x36 * x81 * x1066;
-    let x1095 = x35 * x81 * x1067;
-    let x1096 = x40 * x1074;
-    let x1097 = x39 * x1072;
-    let x1098 = u3 * (u4 * x99 + x1088 + x1089 + x1090 - x1091)
-        + u4 * (x876 + x877 - x878 + x1092 - x1093) + u5 * (x836 + x837 - x1094 - x1095)
-        + u9 * (x1096 + x1097) + u10 * x1070;
-    let x1099 = ij31 * x1057;
-    let x1100 = x313 + x1099;
-    let x1101 = ij11 * x1087;
-    let x1102 = ij31 * x1098;
-    let x1103 = x1052 * x1100;
-    let x1104 = ij22 * x305 * x1052;
-    let x1105 = x1101 + x1102 + x1103 - x1104;
-    let x1106 = x41 * x816;
-    let x1107 = x42 * x352;
-    let x1108 = u11 * x42 * x352;
-    let x1109 = x1106 + x1108;
-    let x1110 = u11 * x42 * x85;
-    let x1111 = x41 * x821 + x1110;
-    let x1112 = x35 * x1111;
-    let x1113 = x1112 - x310;
-    let x1114 = x36 * x1111;
-    let x1115 = -x311 - x1114;
-    let x1116 = -x642 - x643;
-    let x1117 = u5 * x1116;
-    let x1118 = x4 * x1113;
-    let x1119 = x5 * x1115;
-    let x1120 = x1117 + x1118 - x1119;
-    let x1121 = u4 * x654;
-    let x1122 = x3 * x1109;
-    let x1123 = x2 * x1120;
-    let x1124 = u5 * x647;
-    let x1125 = x4 * x1115;
-    let x1126 = x5 * x1113;
-    let x1127 = x654 * x1058;
-    let x1128 = x644 * x1059;
-    let x1129 = x647 * x1062;
-    let x1130 = x41 * x81 * x1065;
-    let x1131 = x640 * x1066;
-    let x1132 = x641 * x1067;
-    let x1133 = ij11 * x1057;
-    let x1134 = x312 + x1133;
-    let x1135 = ij22
-        * (x41 * x1079 + u3 * (x1121 + x1122 + x1123 + x1127 - x1128)
-            + u4 * (x1124 + x1125 + x1126 + x1129 - x1130)
-            + u5 * (x1106 + x1108 + x1131 - x1132) + u11 * x1057);
-    let x1136 = x305 * x1134;
-    let x1137 = x1057 * x1100;
-    let x1138 = x1135 + x1136 - x1137;
-    let x1139 = ij31 * x1087 + ij33 * x1098 + ij22 * x1052 * x1057 - x1052 * x1134;
-    let x1140 = x73 * x1023;
-    let x1141 = x3 * x569;
-    let x1142 = x2 * x7 * x119;
-    let x1143 = x3 * x574;
-    let x1144 = x3 * x578;
-    let x1145 = x3 * x583;
-    let x1146 = x2 * x581;
-    let x1147 = rr + x30 - x31;
-    let x1148 = x19 * ir0.powi(3i32);
-    let x1149 = x19 * ir0;
-    let x1150 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x1151 = x3 * ir0;
-    let x1152 = x6 * x20 * ir0;
-    let x1153 = x3 * (x6 * x697 - x962);
-    let x1154 = x2 * x7 * x964;
-    let x1155 = x1153 + x1154;
-    let x1156 = rr * md * x1 * x3 + mc * (-(x0 * x57) - x1 * x3 * x524)
-        + me * (-(x1 * x528) - x0 * x531) + mf * (-(x1 * x534) - x0 * x537)
-        + mh * (-(x1 * x543) - x0 * x545) + mj * (-(x1 * x559) - x0 * x564);
-    let x1157 = x0 * x2 * x589 + me * x0 * x572 + mf * x0 * x576 + x0 * mh * x580
-        + x0 * mj * x586;
-    let x1158 = x328 + x329 + me * (x0 * x3 * x596 - x653)
-        + mh * (x0 * x3 * x608 - x1 * x605) + mj * (x0 * x3 * x621 - x1 * x618);
-    let x1159 = me * (x1 * x4 * x7 * x119 + x0 * x624) + d3 * mf * (x67 + x0 * x50);
-    let x1160 = l6 * mh * (x1 * x38 * x74 + x0 * x629) + mj * (x0 * x636 - x1 * x632);
-    let x1161 = x0 * x638 - x1 * x177;
-    let x1162 = x0 * x650 - x655;
-    let x1163 = lam_3 + lam_5 + x2 * x916;
-    let x1164 = x3 * (x49 + x457) - u4 * x3 * x60 - 2.0 * (u5 * x2 * x57);
-    let x1165 = -(rr * x2) - x682;
-    let x1166 = u3.powi(2i32) * x3 * x1165;
-    let x1167 = -x691 - x1166;
-    let x1168 = u3.powi(2i32) * x2 * x1165;
-    let x1169 = x1168 - x688;
-    let x1170 = x2 * x699;
-    let x1171 = x3 * x6 * x964;
-    let x1172 = x1170 + x1171;
-    let x1173 = u4 * x3 * x1147;
-    let x1174 = u5 * x2 * x716;
-    let x1175 = u4 * x3 * x706 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) - l3 * x1172
-        + u4 * x2 * x7 * x119 - x2 * x711 + x1173 + x1174 - d3 * x1172 - u7 * x20 * x119;
-    let x1176 = x111 - x330 - x333 + x714;
-    let x1177 = u3.powi(2i32) * x3 * x1176;
-    let x1178 = -x740 - x1177;
-    let x1179 = u3.powi(2i32) * x2 * x1176;
-    let x1180 = x1179 - x734;
-    let x1181 = u4 * d3 * x2 * x7 + x1173 + x1174 + u4 * x3 * x574 - x2 * x745
-        + d3 * (-(u7 * x20) - x1170 - x1171);
-    let x1182 = x714 - x333;
-    let x1183 = u3.powi(2i32) * x3 * x1182;
-    let x1184 = -x763 - x1183;
-    let x1185 = u3.powi(2i32) * x2 * x1182;
-    let x1186 = x1185 - x758;
-    let x1187 = x77 + x538;
-    let x1188 = x298 - x1009 + u4 * x1187;
-    let x1189 = -x76 - x661;
-    let x1190 = u4 * x3 * (rr - x136);
-    let x1191 = u5 * x2 * d4 * x73;
-    let x1192 = u4 * x3 * x578 - u4 * x2 * l6 * x38 - l5 * (u4 * x3 * x73 - x1002)
-        - l6 * x1188 - x2 * x778 + x1190 + x1191 + u9 * l6 * x1189;
-    let x1193 = l6 * x770;
-    let x1194 = x141 + x781 - x1193;
-    let x1195 = u3.powi(2i32) * x3 * x1194;
-    let x1196 = -x810 - x1195;
-    let x1197 = u3.powi(2i32) * x2 * x1194;
-    let x1198 = x1197 - x799;
-    let x1199 = x98 - x97;
-    let x1200 = -x668 - x669;
-    let x1201 = x1190 + x1191 - l7 * (u4 * (x553 - x552) - x1045 - x1046)
-        - l8 * (u4 * x1199 - x1088 - x1089) + u4 * x3 * x583 + u4 * x2 * x581 - x2 * x855
-        - u9 * x174 * x1189 - u9 * x164 * x770
-        - u10 * (l7 * x42 * x331 - l8 * (-(x3 * x81) - x2 * x89)) - d5 * x1188
-        - u11 * l7 * x1200;
-    let x1202 = l7 * x832;
-    let x1203 = d5 * x770;
-    let x1204 = x781 - x332 - x1202 - x1203;
-    let x1205 = u3.powi(2i32) * x3 * x1204;
-    let x1206 = -x904 - x1205;
-    let x1207 = u3.powi(2i32) * x2 * x1204;
-    let x1208 = x1207 - x888;
-    let x1209 = x2 * x526 - x330 - x333;
-    let x1210 = x2 * x540 - x1193;
-    let x1211 = mc * x2 * x524 - rr * md * x2 + me * x1209 + mf * x1182 + mh * x1210
-        + mj * x1204;
-    let x1212 = x1 * x3 * (x587 + x588) + me * x1 * (x1141 + x1142)
-        + mf * x1 * (x126 + x1143) + x1 * mh * (x1144 - x153)
-        + x1 * mj * (x1145 + x1146);
-    let x1213 = mc * x65;
-    let x1214 = me * x596;
-    let x1215 = mf * x132;
-    let x1216 = mh * x608;
-    let x1217 = mj * x621;
-    let x1218 = x1213 + x1214 + x1215 + x1216 + x1217;
-    let x1219 = x2 * x5 * x7 * x119;
-    let x1220 = x3 * x6 * x119;
-    let x1221 = d3 * mf * x1 * x19;
-    let x1222 = me * x1 * (x1219 + x1220) + x1221;
-    let x1223 = x2 * x635;
-    let x1224 = x3 * x183;
-    let x1225 = x1 * l6 * mh * x1189 + x1 * mj * (x1223 + x1224);
-    let x1226 = x2 * x189;
-    let x1227 = x3 * x186;
-    let x1228 = x1226 + x1227;
-    let x1229 = x686
-        + u3 * (u4 * x2 * x65 - u3 * x60 - u4 * x2 * x57 - 2.0 * (u5 * x3 * x60));
-    let x1230 = u3 * x3 * x57;
-    let x1231 = 2.0 * (u5 * x65) - x1230;
-    let x1232 = u5.powi(2i32) * x57 - u4.powi(2i32) * x65 - u3 * x3 * x1231;
-    let x1233 = u3 * x2 * x1231 - 2.0 * (u4 * u5 * x342);
-    let x1234 = x3 * x1232;
-    let x1235 = x2 * x1233;
-    let x1236 = u4 * x2 * x4 * x6 + x3 * (-x497 - x498);
-    let x1237 = u4 * x716;
-    let x1238 = u5 * (x30 - x31);
-    let x1239 = d3 * x1236;
-    let x1240 = x733 + x735
-        + u3
-            * (x2 * (x1237 - u4 * x705) - l4 * (u4 * x2 * x5 + u5 * x3 * x4) - l3 * x1236
-                - u3 * (x31 + x112 - x113 + x128) - x3 * (x724 + x725)
-                + x3 * (x1238 + u7 * x4 * x7 * x119) - x1239);
-    let x1241 = x3 * (x107 + x108);
-    let x1242 = x3 * x132;
-    let x1243 = u5 * x132;
-    let x1244 = x117 - x709 + x710 + x737 + u3 * (x1242 - x1241) + x1243
-        + x5 * x7 * (x115 + x712);
-    let x1245 = x4 * x732 - x722 + u4.powi(2i32) * x705 - u3 * x3 * x1244;
-    let x1246 = u4 * (x724 - x116 + x725 + x726 + x728 - u5 * (x113 - x112))
-        + u3 * x2 * x1244;
-    let x1247 = x3 * x1245;
-    let x1248 = x2 * x1246;
-    let x1249 = u3
-        * (x2 * (x1237 - u4 * x537) - u3 * x129 - x1239 - x3 * (x47 + x463)
-            + x3 * (x48 + x1238));
-    let x1250 = x757 + x759 + x1249;
-    let x1251 = 2.0 * (u7 * d3 * x5 * x7) - x122 + x461 + x1243 + u3 * x3 * x132;
-    let x1252 = x4 * x756;
-    let x1253 = u4.powi(2i32) * x537;
-    let x1254 = u3 * x3 * x1251;
-    let x1255 = x1252 - x752 + x1253 - x1254;
-    let x1256 = u4 * (x47 - 2.0 * x48 + x463 + x726) + u3 * x2 * x1251;
-    let x1257 = x3 * x1255;
-    let x1258 = x2 * x1256;
-    let x1259 = u9 * x38 * x74;
-    let x1260 = u5 * x37 * x334 + x1259;
-    let x1261 = -(u4 * x2 * x37 * x73) - x3 * x1260;
-    let x1262 = x136 + x142 + x577;
-    let x1263 = l6 * x37 * x73;
-    let x1264 = -x336 - x341 - x1263;
-    let x1265 = u5 * d4 * x334;
-    let x1266 = u9 * l6 * x38 * x73;
-    let x1267 = x800 - x801 - x802
-        + u3
-            * (x2 * (x335 - u4 * x1264) - l5 * (-(u4 * x2 * x334) - u5 * x3 * x74)
-                - l6 * x1261 - u3 * x1262 - x3 * (x794 + x795) + x3 * (x1265 - x1266));
-    let x1268 = x3 * (-x336 - x1263);
-    let x1269 = x777 - x776 + x804 + x805 + x808 + u3 * (x340 - x1268)
-        - u9 * l6 * x38 * x70;
-    let x1270 = u4.powi(2i32) * x1264;
-    let x1271 = u3 * x3 * x1269;
-    let x1272 = u9.powi(2i32) * l6 * x37 * x73;
-    let x1273 = x1270 - x785 - x786 - x1271 - x1272;
-    let x1274 = u4 * (x794 + x795 - x1265 + x1266 - u5 * l5 * x74 - l6 * x1260)
-        + u3 * x2 * x1269;
-    let x1275 = x3 * x1273;
-    let x1276 = x2 * x1274;
-    let x1277 = u5 * (x550 - x549) - x874 - x875;
-    let x1278 = x878 - x877 + u5 * (-x93 - x94);
-    let x1279 = x136 + x159 + x317 + x582;
-    let x1280 = l7 * x827;
-    let x1281 = -x338 - x341 - x435 - x1280;
-    let x1282 = u9 * x38 * x73 * x174;
-    let x1283 = u9 * x37 * x73 * x164;
-    let x1284 = u11 * l7 * x1116;
-    let x1285 = x887 + x889 - x890 + x891 + x892 + x893
-        + u3
-            * (x2 * (x335 - u4 * x1281) - l7 * (-(u4 * x2 * x827) - x3 * x1277)
-                - l8 * (-(u4 * x2 * x337) - x3 * x1278) - u3 * x1279 - x3 * (x879 + x880)
-                - x3 * (-x1282 - x1283) - x3 * u10 * (x345 - x344) + x3 * (x1265 + x1284)
-                - d5 * x1261);
-    let x1286 = x3 * (-x338 - x1280);
-    let x1287 = x3 * (x341 + x435);
-    let x1288 = x808 - x853 + x854 + x895 + x896 + x897 + x898 + x899 + x900 + x901
-        + u3 * (x1287 - x1286);
-    let x1289 = l7 * (-(u10.powi(2i32) * x42 * x339) - u11.powi(2i32) * x827) - x867
-        - x868 + u4.powi(2i32) * x1281 - u3 * x3 * x1288 + u9 * x38 * x73 * x862
-        + u9 * x37 * x73 * x864 + u10 * x337 * x865;
-    let x1290 = u4
-        * (x879 + x880 - x1265 - x1282 - x1283 - x1284 - l7 * x1277 - l8 * x1278
-            - u10 * x346 - d5 * x1260) + u3 * x2 * x1288;
-    let x1291 = x3 * x1289;
-    let x1292 = x2 * x1290;
-    let x1293 = x5 * x567;
-    let x1294 = x595 + x1293;
-    let x1295 = x336 + x341 + x1263;
-    let x1296 = x338 + x341 + x435 + x1280;
-    let x1297 = x328 + x329 + me * (x0 * x3 * x1294 - x653)
-        + mh * (x0 * x3 * x1295 - x1 * x1262) + mj * (x0 * x3 * x1296 - x1 * x1279);
-    let x1298 = me * x531;
-    let x1299 = mf * x537;
-    let x1300 = mh * x1264;
-    let x1301 = mj * x1281;
-    let x1302 = mc * x57;
-    let x1303 = -x1298 - x1299 - x1300 - x1301 - x1302;
-    let x1304 = -x120 - x593;
-    let x1305 = -x603 - x604;
-    let x1306 = -x616 - x617;
-    let x1307 = mc * (x0 * x65 + x1 * x3 * x342) + mf * (x0 * x132 + x1 * x3 * x343)
-        + me * (x0 * x596 + x1 * x3 * x1304) + mh * (x0 * x608 + x1 * x3 * x1305)
-        + mj * (x0 * x621 + x1 * x3 * x1306);
-    let x1308 = d3 * mf * x7 * x63;
-    let x1309 = me * x7 * (x1 * x3 * x4 * x119 + x0 * x5 * x119) + x1308;
-    let x1310 = x38 * x73 * x174 + x37 * x73 * x164;
-    let x1311 = l6 * mh * (-(x0 * x38 * x70) - x1 * x3 * x38 * x73)
-        + mj * (x0 * x635 + x1 * x3 * x1310);
-    let x1312 = x0 * x647 + x1 * x3 * x1116;
-    let x1313 = u5.powi(2i32) * x7 * x119;
-    let x1314 = u3
-        * (u4 * x3 * x6 * x119 - u3 * x4 * x7 * x591 - u4 * x2 * x5 * x7 * x591
-            - d3 * x1155 - l3 * x1155 + u5 * x3 * x4 * x7 * x119 - u7 * x119 * x348)
-        + x4 * (x741 + x1313) + 2.0 * (u5 * u7 * x5 * x6 * x119);
-    let x1315 = x502 - x501;
-    let x1316 = l3 * x1315 - x464 + u3 * x350 + d3 * x1315 + u5 * x5 * x7 * x119;
-    let x1317 = x7 * (u7 * x591 - x712);
-    let x1318 = u4 * (u4 * x5 * x7 * x591 + x1317) + x5 * (-x741 - x1313)
-        - u3 * x3 * x1316 + 2.0 * (u5 * u7 * x4 * x6 * x119);
-    let x1319 = u7 * x5 * x6;
-    let x1320 = u4
-        * (d3 * (-x962 - x1319) - u4 * x6 * x119 - u7 * x5 * x6 * x119
-            - l3 * (x962 + x1319) - u5 * x4 * x7 * x119) - x721 + u3 * x2 * x1316;
-    let x1321 = x3 * x1318;
-    let x1322 = x2 * x1320;
-    let x1323 = u5 * x3;
-    let x1324 = d3
-        * (u3 * (x4 * x7 * (u3 + x1323) - x1153 - x1154 - u7 * x348)
-            + u5 * (x962 + 2.0 * x1319) + u7.powi(2i32) * x4 * x7) - u3 * u4 * d3 * x20;
-    let x1325 = 2.0 * x502 - x373 - 2.0 * x501;
-    let x1326 = d3
-        * (x7 * (x5 * (-x694 - u5.powi(2i32) - u7.powi(2i32)) - 2.0 * (u4 * u7))
-            + 2.0 * (u5 * u7 * x4 * x6));
-    let x1327 = u3 * d3 * x3 * x1325;
-    let x1328 = x1326 - x1327;
-    let x1329 = d3 * (u4 * (x6 * x761 - 2.0 * x962) - u7.powi(2i32) * x6);
-    let x1330 = u3 * d3 * x2 * x1325;
-    let x1331 = x1329 + x1330;
-    let x1332 = x3 * x1328;
-    let x1333 = x2 * x1331;
-    let x1334 = me * (x0 * x350 - x1 * x4 * x7 * x591) + d3 * mf * (x67 - x0 * x16);
-    let x1335 = x2 * x5 * x7 * x591;
-    let x1336 = x1221 + me * x1 * (x1220 - x1335);
-    let x1337 = x1308 + me * x7 * x63 * x119;
-    let x1338 = x3 * x5 * x6 * x119;
-    let x1339 = me * (x1 * (x1142 + x1338) - x0 * x4 * x6 * x119)
-        + d3 * mf * (x1 * x10 - x0 * x4 * x6);
-    let x1340 = u5 * x38 * x74;
-    let x1341 = u9 * x37 * x334;
-    let x1342 = x1340 + x1341;
-    let x1343 = x2 * x38 * x334;
-    let x1344 = x76 - x1343;
-    let x1345 = u4 * x1344;
-    let x1346 = x3 * x1342;
-    let x1347 = -(2.0 * (u9 * x35 * x37)) - u5 * x36 * x38;
-    let x1348 = u5 * x35 * x38 - 2.0 * (u9 * x36 * x37);
-    let x1349 = u9 * x539;
-    let x1350 = u3
-        * (l6 * (x1346 - x351 - x1345 - u3 * x38 * x73 + x1349) - u4 * l6 * x1344
-            - u5 * x3 * l6 * x38 * x73) + u5 * x4 * l6 * x1347 + u5 * x5 * l6 * x1348
-        - u9.powi(2i32) * l6 * x38 * x73;
-    let x1351 = u5 * x38 * x334;
-    let x1352 = u9 * x37 * x73;
-    let x1353 = x1351 + x1352;
-    let x1354 = x3 * x38 * x334;
-    let x1355 = -x75 - x1354;
-    let x1356 = u5 * l6 * x38 * x334 + l6 * (x1351 - x1028 + x1352 - u3 * x1355);
-    let x1357 = l6 * (u4 * (2.0 * x516 - u4 * x38 * x334) - u9.powi(2i32) * x38 * x334)
-        - u3 * x3 * x1356 + u5 * x4 * l6 * x1348 - u5 * x5 * l6 * x1347;
-    let x1358 = u4 * x37;
-    let x1359 = u9.powi(2i32) * l6 * x37
-        + u4 * (l6 * (x1025 - x1340 - x1341 + x1358) - u5 * l6 * x38 * x74)
-        + u3 * x2 * x1356;
-    let x1360 = x3 * x1357;
-    let x1361 = x2 * x1359;
-    let x1362 = x42 * x838;
-    let x1363 = u11 * x41 * x85;
-    let x1364 = x1362 + x1363;
-    let x1365 = u5 * x42 * x73 * x81 + x4 * x35 * x819 + x5 * x36 * x819;
-    let x1366 = x3 * x42 * x85;
-    let x1367 = x2 * x42 * x70 * x81;
-    let x1368 = u9 * x84;
-    let x1369 = u10 * x84;
-    let x1370 = x1368 + x1369;
-    let x1371 = u5 * (x355 - x354) + x5 * x36 * x838 + x4 * x35 * x838;
-    let x1372 = l7 * (u4 * (-x1366 - x1367) + x2 * x1364 - x3 * x1365);
-    let x1373 = l8 * (u4 * (-x425 - x426) + x2 * x1370 - x3 * x1371);
-    let x1374 = l7 * x42 * x74 * x81;
-    let x1375 = x357 + x1374;
-    let x1376 = d5 * x38 * x73;
-    let x1377 = x357 + x1374 + x1376;
-    let x1378 = l7 * x42 * x70 * x81;
-    let x1379 = x358 + x1378;
-    let x1380 = d5 * x38 * x334;
-    let x1381 = -x358 - x1378 - x1380;
-    let x1382 = x184 + x359;
-    let x1383 = x184 - x44 + x359;
-    let x1384 = x35 * x847;
-    let x1385 = x1384 - x363;
-    let x1386 = -x158 - x192;
-    let x1387 = x36 * x1386;
-    let x1388 = -x364 - x1387;
-    let x1389 = u5 * x5 * x1385;
-    let x1390 = u5 * x4 * x1388;
-    let x1391 = u10 * (l7 * x42 * x360 - x157);
-    let x1392 = x2 * x41 * x85;
-    let x1393 = x3 * x41 * x70 * x81;
-    let x1394 = x1392 - x1393;
-    let x1395 = x35 * (x870 + x871);
-    let x1396 = u10 * x35 * x186;
-    let x1397 = x885 - x458;
-    let x1398 = u5 * x1388 + x1395 + x35 * (x872 - x168) + x1396 + x35 * x1397;
-    let x1399 = x36 * (-x870 - x871);
-    let x1400 = u10 * x36 * (x185 - x184);
-    let x1401 = x36 * x1397 - u5 * x1385 - x1399 - x36 * (x168 - x872) - x1400;
-    let x1402 = u11 * l7 * x1394;
-    let x1403 = l7 * (-(u10.powi(2i32) * x42 * x92) - u11.powi(2i32) * x42 * x74 * x81);
-    let x1404 = u10 * x356 * x865;
-    let x1405 = u3
-        * (u4 * x3 * x1383 - x1372 - x1373 - u3 * x1377 - u4 * x2 * x1381
-            - x3 * (x1389 - x1390) - u9 * x174 * x539 - u9 * x164 * x1355 - x1391
-            - d5 * (x351 + x1345 - x1346) - x1402) + x1403 + u5 * x4 * x1398
-        + u5 * x5 * x1401 + u9 * x37 * x74 * x862 + u9 * x38 * x73 * x864 + x1404;
-    let x1406 = l7 * x1364;
-    let x1407 = l8 * x1370;
-    let x1408 = u10 * x368;
-    let x1409 = u5 * x42 * x70 * x81;
-    let x1410 = x4 * x36 * x819;
-    let x1411 = x5 * x35 * x819;
-    let x1412 = u5 * x353;
-    let x1413 = x5 * x35 * x838;
-    let x1414 = x4 * x36 * x838;
-    let x1415 = l7 * (x1409 - x1410 + x1411);
-    let x1416 = l8 * (x1412 + x1413 - x1414);
-    let x1417 = x2 * x42 * x85 - x3 * x42 * x70 * x81;
-    let x1418 = l7 * x1417;
-    let x1419 = d5 * x1355;
-    let x1420 = -x362 - x1418 - x1419;
-    let x1421 = u10 * x366;
-    let x1422 = u11 * l7 * x41 * x74 * x81;
-    let x1423 = x1415 + x1416 + u3 * x1420 + u5 * x4 * x1385 + u5 * x5 * x1388
-        + u9 * x37 * x74 * x174 + u9 * x38 * x73 * x164 + x1421 + d5 * x1353 + x1422;
-    let x1424 = u11 * l7 * x41 * x85;
-    let x1425 = l7 * (-(u10.powi(2i32) * x42 * x95) - u11.powi(2i32) * x42 * x70 * x81);
-    let x1426 = u10 * x353 * x865;
-    let x1427 = u4
-        * (u4 * x1381 - x361 - x858 + x1406 + x1407 + x1408 + u9 * d5 * x38 + x1424)
-        + x1425 - u3 * x3 * x1423 + u5 * x4 * x1401 - u5 * x5 * x1398
-        + u9 * x37 * x70 * x862 + u9 * x38 * x334 * x864 + x1426;
-    let x1428 = l7 * x1365;
-    let x1429 = l8 * x1371;
-    let x1430 = u10 * x367;
-    let x1431 = u11 * l7 * x41 * x70 * x81;
-    let x1432 = l7 * (-(u10.powi(2i32) * x42 * x85) - u11.powi(2i32) * x42 * x85);
-    let x1433 = u10 * x352 * x865;
-    let x1434 = u4
-        * (x1389 - u4 * x1383 - x1390 - x1428 - x1429 - u9 * x37 * x70 * x174
-            - u9 * x38 * x164 * x334 - x1430 - d5 * x1342 - x1431) + x1432
-        - u9 * x38 * x862 - u9 * x37 * x864 + u3 * x2 * x1423 + x1433;
-    let x1435 = x3 * x1427;
-    let x1436 = x2 * x1434;
-    let x1437 = k9 * stiffness_factor * x37;
-    let x1438 = u9 * c9 * damping_factor * x38;
-    let x1439 = x1437 - x1438;
-    let x1440 = d5 * x1439;
-    let x1441 = x1438 - x1437;
-    let x1442 = d5 * x1441;
-    let x1443 = l6 * mh * (-(x0 * x1355) - x1 * x38 * x73)
-        + mj * (x0 * x1420 - x1 * x1377);
-    let x1444 = x1343 - x76;
-    let x1445 = x3 * x1383;
-    let x1446 = x2 * x1381;
-    let x1447 = x1 * l6 * mh * x1444 + x1 * mj * (x1445 - x1446);
-    let x1448 = x4 * x35 * x581 + x5 * x36 * x581;
-    let x1449 = x4 * x36 * x581 - x5 * x35 * x581;
-    let x1450 = mh * (x0 * l6 * x38 * x334 + x1 * x3 * l6 * x38 * x74)
-        + mj * (x0 * x1448 + x1 * x3 * x1449);
-    let x1451 = x37 * x74 * x174 + x38 * x73 * x164;
-    let x1452 = x37 * x70 * x174 + x38 * x164 * x334;
-    let x1453 = x3 * x1452;
-    let x1454 = x2 * x365;
-    let x1455 = l6 * mh * (x1 * x539 - x0 * x37 * x74)
-        + mj * (x1 * (x1453 - x1454) + x0 * x1451);
-    let x1456 = x3 * x367;
-    let x1457 = x2 * x368;
-    let x1458 = x0 * x366 + x1 * (x1456 - x1457);
-    let x1459 = x1 * (x1393 - x1392) + x0 * x41 * x74 * x81;
-    let x1460 = u10d * x1458;
-    let x1461 = l7 * u11d * x1459;
-    let x1462 = x3 * x1382;
-    let x1463 = x5 * x35 * x847;
-    let x1464 = x4 * x36 * x1386;
-    let x1465 = x37 * x195;
-    let x1466 = x1395 + x1396 + u9 * x35 * (x1465 - x182) + u11 * l7 * x35 * x41 * x81
-        - u5 * x36 * x1386;
-    let x1467 = u11 * l7 * x36 * x41 * x81 - x1399 - x1400 - u9 * x36 * (x182 - x1465)
-        - u5 * x35 * x847;
-    let x1468 = -(2.0 * x169) - u9 * x195 - 2.0 * x863;
-    let x1469 = 2.0 * (u10 * x369) - x167 - 2.0 * x170;
-    let x1470 = x1403 + x1404
-        + u3
-            * (-x1372 - x1373 - x1391 - x1402 - u4 * (-(x2 * x1379) - x1462)
-                - u5 * x3 * (x1463 + x1464) - u9 * (x195 * x539 - x164 * x629)
-                - u3 * x1375) + u5 * x4 * x1466 + u5 * x5 * x1467
-        + u9 * x38 * x74 * x1468 + u9 * x37 * x74 * x1469;
-    let x1471 = x4 * x35 * x847;
-    let x1472 = x38 * x74 * x164;
-    let x1473 = x37 * x74 * x195;
-    let x1474 = x1415 + x1416 + x1421 + x1422 + u5 * (x1471 - x5 * x36 * x1386)
-        + u9 * (x1473 - x1472) - u3 * (x362 + x1418);
-    let x1475 = x1425 + x1426
-        + u4 * (x1406 + x1407 + x1408 + x1424 + u9 * (-x191 - x370) - u4 * x1379)
-        - u3 * x3 * x1474 + u5 * x4 * x1467 - u5 * x5 * x1466 + u9 * x38 * x70 * x1468
-        + u9 * x37 * x70 * x1469;
-    let x1476 = x38 * x70 * x164;
-    let x1477 = x37 * x70 * x195;
-    let x1478 = x1432 + x1433
+    let x544 = x33 * x61 * x152;
+    let x545 = x34 * x61 * x163;
+    let x546 = x544 - x545;
+    let x547 = x2 * x172 + x3 * x546;
+    let x548 = l6 * mh * (x1 * x540 + x0 * x34 * x64);
+    let x549 = x548 + mj * (x1 * x547 - x0 * x543);
+    let x550 = x2 * x175;
+    let x551 = x550 + x3 * x178;
+    let x552 = x0 * x166 + x1 * x551;
+    let x553 = x32 * x38 - x31 * x37 * x72;
+    let x554 = x31 * x38 + x32 * x37 * x72;
+    let x555 = x4 * x554;
+    let x556 = x5 * x553;
+    let x557 = x555 + x556;
+    let x558 = x5 * x554;
+    let x559 = x4 * x553;
+    let x560 = x558 - x559;
+    let x561 = x3 * x560;
+    let x562 = x561 - x2 * x37 * x69;
+    let x563 = x1 * x562 - x0 * x557;
+    let x564 = x0 * x483;
+    let x565 = rr * md * x1 * x3 - mc * (x58 - x1 * x3 * x54) - me * (x564 - x1 * x480)
+        - mf * (x312 - x1 * x487) + mh * (x1 * x460 + x0 * x454)
+        + mj * (x0 * x465 - x1 * x476);
+    let x566 = x0 * x2 * x507 + x0 * mh * x500 + x0 * mj * x506 - me * x0 * x493
+        - mf * x0 * x496;
+    let x567 = me * (x1 * x509 + x0 * x3 * x483);
+    let x568 = x92 + x122 + x567 + mh * (x1 * x517 + x0 * x3 * x520)
+        + mj * (x1 * x530 - x0 * x3 * x533);
+    let x569 = d3 * mf * (x0 * x14 - x1 * x4 * x7);
+    let x570 = x569 - me * (x110 + x0 * x536);
+    let x571 = l6 * mh * (x1 * x34 * x64 - x0 * x540);
+    let x572 = x571 - mj * (x1 * x543 + x0 * x547);
+    let x573 = x1 * x166 - x0 * x551;
+    let x574 = x1 * x557 + x0 * x562;
+    let x575 = x2 * x374;
+    let x576 = x2 * x372;
+    let x577 = x3 * x34 - x2 * x33 * x61;
+    let x578 = x2 * ih11 * x64 - ih31 * x577;
+    let x579 = x3 * x33 + x2 * x34 * x61;
+    let x580 = x2 * ih31 * x64 - ih33 * x577;
+    let x581 = x3 * x38 * x69 + x2 * x468;
+    let x582 = ij31 * x88 + ij11 * x581;
+    let x583 = x3 * x37 * x69 + x2 * x560;
+    let x584 = ij33 * x88 + ij31 * x581;
+    let x585 = x64 * x578;
+    let x586 = ie33 + if11;
+    let x587 = ih31 * x33 * x64;
+    let x588 = x291 - x587;
+    let x589 = ih33 * x33 * x64;
+    let x590 = x292 - x589;
+    let x591 = ij11 * x463;
+    let x592 = x306 + x591;
+    let x593 = ij33 * x77 + ij31 * x463;
+    let x594 = ie22 - if11 + if22;
+    let x595 = ij11 * x38 * x69;
+    let x596 = x307 - x595;
+    let x597 = ij33 * x72 - ij31 * x38 * x69;
+    let x598 = x5 * x120;
+    let x599 = x557.powi(2i32);
+    let x600 = x3 * x52;
+    let x601 = u3 * (x18 - x600) - 2.0 * (u5 * x52);
+    let x602 = u4.powi(2i32) * x54;
+    let x603 = u3 * x3 * x601;
+    let x604 = u5.powi(2i32) * x52;
+    let x605 = x602 + x603 - x604;
+    let x606 = u4 * rr + u4 * x54;
+    let x607 = u5.powi(2i32) * x49;
+    let x608 = u3 * (x53 + 2.0 * (u5 * x3 * x49) - u4 * x2 * x52 + x2 * x606) + x607;
+    let x609 = u4 * u5 * x49;
+    let x610 = u3 * x2 * x601;
+    let x611 = 2.0 * x609 - x610;
+    let x612 = x3 * x605 - x2 * x611;
+    let x613 = u4.powi(2i32);
+    let x614 = u3.powi(2i32) + x613;
+    let x615 = rr - x27 - x100 + x101 + x116;
+    let x616 = u4 * x615;
+    let x617 = u7 * x106;
+    let x618 = u5 * (x100 - x101);
+    let x619 = u5 * x4 * x105;
+    let x620 = u5 * x5 * x481;
+    let x621 = u7 * d3 + x617;
+    let x622 = x4 * x7 * x621;
+    let x623 = u5 * x117;
+    let x624 = x103 - x618 + u3 * (x24 + x96 - x97 + x486) - x619 + x620 + x622 - x623;
+    let x625 = x388 - 2.0 * x393;
+    let x626 = u7 * x6 * x106;
+    let x627 = u4 * (x616 + 2.0 * x626);
+    let x628 = u7.powi(2i32) * x6 * x106;
+    let x629 = u5.powi(2i32) * x481 + x628;
+    let x630 = x5 * x629;
+    let x631 = u3 * x3 * x624;
+    let x632 = u5 * x4 * x625;
+    let x633 = x627 + x630 + x631 - x632;
+    let x634 = u7 * x5;
+    let x635 = u4 + x634;
+    let x636 = u5 * x4 * x6 - x7 * x635;
+    let x637 = x3 * x636;
+    let x638 = u7 + x187;
+    let x639 = x2 * x6 * x638;
+    let x640 = x637 + x639;
+    let x641 = l3 * x640;
+    let x642 = x22 + x93 + x94 + x119;
+    let x643 = u4 * x7 * x106;
+    let x644 = u5 * x5 * x105;
+    let x645 = u5 * x4 * x481;
+    let x646 = x644 + x645;
+    let x647 = x2 * x485;
+    let x648 = u4 * x2 * x485;
+    let x649 = u5 * x3 * x23;
+    let x650 = d3 * x640;
+    let x651 = u7 * x14 * x106;
+    let x652 = x4 * x629;
+    let x653 = u5 * x5 * x625;
+    let x654 = u3
+        * (x641 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * x642 + u4 * x2 * x615
+            - u4 * x3 * x7 * x106 + x3 * x646 + x648 + x649 + x650 + x651) + x652 + x653;
+    let x655 = u5 * x95;
+    let x656 = u5 * x120;
+    let x657 = x5 * x7 * x621;
+    let x658 = u3 * x2 * x624;
+    let x659 = u7.powi(2i32) * x7 * x106;
+    let x660 = u4 * (x104 + x643 - x644 - x645 - x655 - x656 + x657);
+    let x661 = x658 + x659 + x660;
+    let x662 = x3 * x633 + x2 * x661;
+    let x663 = x41 - 2.0 * x42 - x389 + x623 - u3 * x487;
+    let x664 = x102 - 2.0 * x113;
+    let x665 = u4 * (2.0 * x112 + u4 * x494);
+    let x666 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x114;
+    let x667 = x5 * x666;
+    let x668 = u3 * x3 * x663;
+    let x669 = u5 * x4 * x664;
+    let x670 = x665 + x667 - x668 - x669;
+    let x671 = u4 * x2 * x494;
+    let x672 = x111 + x391;
+    let x673 = u7 * x14;
+    let x674 = d3 * (x637 + x639 + x673);
+    let x675 = x4 * x666;
+    let x676 = u5 * x5 * x664;
+    let x677 = u3
+        * (u4 * d3 * x3 * x7 - x648 - x649 - u3 * x120 - x671 - x3 * x672 - x674);
+    let x678 = x675 + x676 - x677;
+    let x679 = u4 + 2.0 * x634;
+    let x680 = u4 * (x111 + x391 + x656 - d3 * x7 * x679);
+    let x681 = u3 * x2 * x663;
+    let x682 = x118 - x680 - x681;
+    let x683 = x3 * x670 + x2 * x682;
+    let x684 = u5 * x61;
+    let x685 = u5 * x33 * x64;
+    let x686 = u9 * x34 * x61;
+    let x687 = x685 - x686;
+    let x688 = x3 * x687;
+    let x689 = u4 * x577;
+    let x690 = x138 + x688 - x689;
+    let x691 = u4 * x498;
+    let x692 = u5 * x5 * x139;
+    let x693 = u5 * x4 * x140;
+    let x694 = x692 - x693;
+    let x695 = 2.0 * x137 - u5 * x140;
+    let x696 = 2.0 * x136 + u5 * x139;
+    let x697 = x2 * x472;
+    let x698 = u4 * x2 * x472;
+    let x699 = u5 * x3 * d4 * x64;
+    let x700 = u3
+        * (u4 * x3 * l6 * x34 - l5 * (u4 * x2 * x64 - u5 * x3 * x61) - l6 * x690
+            - u3 * x454 + u4 * x2 * x498 + x3 * x694 + x698 - u9 * l6 * x540 - x699);
+    let x701 = u5 * x4 * x695;
+    let x702 = u5 * x5 * x696;
+    let x703 = u9.powi(2i32) * l6 * x33 * x64;
+    let x704 = x700 + x701 + x702 - x703;
+    let x705 = u5 * l5 * x61;
+    let x706 = l6 * x687;
+    let x707 = u5 * x33 * x61;
+    let x708 = u9 * x34 * x64;
+    let x709 = x707 + x708;
+    let x710 = l6 * x709;
+    let x711 = u5 * l5 * x64;
+    let x712 = u5 * x4 * x139;
+    let x713 = u5 * x5 * x140;
+    let x714 = u5 * d4 * x61;
+    let x715 = u9 * l6 * x34 * x64;
+    let x716 = x710 + x711 + u3 * (x128 + x459 - x473) + x712 + x713 + x714 + x715;
+    let x717 = u4 * x34;
+    let x718 = u5 * d4 * x64;
+    let x719 = u4 * (x692 - x693 + x705 - x706 + l6 * (x686 + x717) - x718);
+    let x720 = u3 * x2 * x716;
+    let x721 = x142 + x719 + x720;
+    let x722 = u4 * (2.0 * x135 - x691);
+    let x723 = u3 * x3 * x716;
+    let x724 = u5 * x5 * x695;
+    let x725 = u5 * x4 * x696;
+    let x726 = u9.powi(2i32) * l6 * x33 * x61;
+    let x727 = x722 + x723 - x724 + x725 + x726;
+    let x728 = x2 * x721 + x3 * x727;
+    let x729 = u9 * x72;
+    let x730 = u10 * x72;
+    let x731 = x729 + x730;
+    let x732 = u11 * x37 * x69;
+    let x733 = x38 * x731;
+    let x734 = x732 - x733;
+    let x735 = u9 * x69;
+    let x736 = u10 * x69;
+    let x737 = x735 + x736;
+    let x738 = x38 * x737;
+    let x739 = u11 * x37 * x72;
+    let x740 = x738 + x739;
+    let x741 = x31 * x740;
+    let x742 = x161 - x741;
+    let x743 = x32 * x740;
+    let x744 = x162 + x743;
+    let x745 = u5 * x463;
+    let x746 = x4 * x742;
+    let x747 = x5 * x744;
+    let x748 = x745 + x746 - x747;
+    let x749 = x2 * x734;
+    let x750 = x3 * x748;
+    let x751 = u4 * x581;
+    let x752 = x5 * x32 * x731;
+    let x753 = x4 * x31 * x731;
+    let x754 = u5 * x77;
+    let x755 = x752 + x753 + x754;
+    let x756 = u4 * x88;
+    let x757 = x2 * x737;
+    let x758 = x3 * x755;
+    let x759 = u4 * x502;
+    let x760 = u4 * x503;
+    let x761 = d4 + x40;
+    let x762 = x31 * x761;
+    let x763 = x149 + x523 + x762;
+    let x764 = x32 * x761;
+    let x765 = x148 - x526 + x764;
+    let x766 = u5 * x5 * x763;
+    let x767 = u5 * x4 * x765;
+    let x768 = x766 - x767;
+    let x769 = u9 * x163 * x540;
+    let x770 = u9 * x152 * x456;
+    let x771 = u9 * x34 * x163;
+    let x772 = x317 - x771;
+    let x773 = u9 * d5 * x31 * x34 - u5 * x765 + l7 * x742 + l8 * x31 * x731 - x31 * x772
+        + u10 * x31 * x182 + u11 * l7 * x553;
+    let x774 = x32 * x182;
+    let x775 = u9 * d5 * x32 * x34 + u5 * x763 - l7 * x744 + l8 * x32 * x731 - x32 * x772
+        + u10 * x32 * x182 - u11 * l7 * x554;
+    let x776 = x156 + 2.0 * x159 + 2.0 * (u10 * x152);
+    let x777 = u10 * x155;
+    let x778 = 2.0 * x158 - u9 * x163 - 2.0 * x777;
+    let x779 = 2.0 * x160 - x394;
+    let x780 = d5 * x690;
+    let x781 = l7 * (u10.powi(2i32) * x38 * x75 + u11.powi(2i32) * x463);
+    let x782 = u5 * x4 * x773;
+    let x783 = u5 * x5 * x775;
+    let x784 = u9 * x33 * x64 * x778;
+    let x785 = u10 * x77 * x779;
+    let x786 = u9 * x34 * x64 * x776;
+    let x787 = u3
+        * (x698 - x699 + l7 * (x749 + x750 - x751) - l8 * (x756 + x757 - x758)
+            - u3 * x465 + u4 * x2 * x502 + u4 * x3 * x503 + x3 * x768 - x769 - x770
+            - u10 * x169 - x780 - u11 * l7 * x562) + x781 + x782 + x783 + x784 - x785
+        - x786;
+    let x788 = l7 * x748;
+    let x789 = l8 * x755;
+    let x790 = u9 * x33 * x61 * x152;
+    let x791 = u9 * x34 * x61 * x163;
+    let x792 = u10 * x178;
+    let x793 = x4 * x744;
+    let x794 = x5 * x742;
+    let x795 = u5 * x468;
+    let x796 = x793 + x794 - x795;
+    let x797 = u5 * x80;
+    let x798 = x5 * x31 * x731;
+    let x799 = x4 * x32 * x731;
+    let x800 = x797 - x798 + x799;
+    let x801 = l7 * x796;
+    let x802 = l8 * x800;
+    let x803 = u5 * x4 * x763;
+    let x804 = u5 * x5 * x765;
+    let x805 = u9 * x33 * x64 * x152;
+    let x806 = u9 * x34 * x64 * x163;
+    let x807 = u10 * x166;
+    let x808 = d5 * x709;
+    let x809 = u11 * l7 * x557;
+    let x810 = x714 - x801 + x802 + u3 * x476 + x803 + x804 - x805 + x806 + x807 + x808
+        - x809;
+    let x811 = d5 * x687;
+    let x812 = u11 * l7 * x560;
+    let x813 = u3 * x2 * x810;
+    let x814 = u9 * x33 * x776;
+    let x815 = u10 * x72 * x779;
+    let x816 = u9 * x34 * x778;
+    let x817 = l7 * (u10.powi(2i32) * x38 * x69 + u11.powi(2i32) * x38 * x69);
+    let x818 = u4
+        * (x718 - x760 - x766 + x767 - x788 - x789 + x790 - x791 + x792 + x811 + x812);
+    let x819 = x813 - x814 - x815 - x816 - x817 - x818;
+    let x820 = l7 * x734;
+    let x821 = l8 * x737;
+    let x822 = x820 - x821;
+    let x823 = u9 * x33 * x163;
+    let x824 = x157 + x823;
+    let x825 = u11 * l7 * x37 * x69;
+    let x826 = u4 * (x157 + x386 - x759 - x820 + x821 + x823 + u10 * x175 - x825);
+    let x827 = l7 * (u10.powi(2i32) * x38 * x76 + u11.powi(2i32) * x468);
+    let x828 = u3 * x3 * x810;
+    let x829 = u5 * x5 * x773;
+    let x830 = u5 * x4 * x775;
+    let x831 = u9 * x34 * x61 * x776;
+    let x832 = u10 * x80 * x779;
+    let x833 = u9 * x33 * x61 * x778;
+    let x834 = x826 + x827 + x828 - x829 + x830 + x831 - x832 - x833;
+    let x835 = x2 * x819 + x3 * x834;
+    let x836 = x3 * x197;
+    let x837 = x194 - x836;
+    let x838 = u4 + x191 - x192;
+    let x839 = u5 * x2;
+    let x840 = x194 - x836 + x839;
+    let x841 = x3 * x5 * x838;
+    let x842 = 2.0 * u5 + x184;
+    let x843 = x198 - u3 * (x4 * x840 - x841) - u4 * x5 * x842;
+    let x844 = x3 * x4 * x838;
+    let x845 = x199 - u3 * (x844 + x5 * x840) + u4 * x4 * x842;
+    let x846 = ic11 * x843;
+    let x847 = ic31 * x845;
+    let x848 = u3 * x2 * x838;
+    let x849 = ic31 * x843;
+    let x850 = ic33 * x845;
+    let x851 = x216 - x836;
+    let x852 = x216 - x836 + x839;
+    let x853 = 2.0 * u5 + u6 + x184;
+    let x854 = x3 * x6 * x638;
+    let x855 = x2 * x636;
+    let x856 = x854 - x855;
+    let x857 = x4 * x240;
+    let x858 = x226 + x857;
+    let x859 = x5 * x240;
+    let x860 = x237 - x859;
+    let x861 = u5 * (2.0 * u7 + x185);
+    let x862 = u3 * x4 * x230 + u4 * x5 * x236 - x861;
+    let x863 = x10 * x858;
+    let x864 = u7 * x4;
+    let x865 = x237 - x859 + x864;
+    let x866 = x241 - u3 * (x854 - x855 + x863) + u4 * x7 * x865 + x6 * x862;
+    let x867 = u4 + x226 + x857;
+    let x868 = x227 + x228 - x229 + x839;
+    let x869 = u5 + x234 + x235;
+    let x870 = u5 * x240 + u3 * (x3 * x4 * x867 + x5 * x868) - u4 * x4 * x869;
+    let x871 = ie31 * x870;
+    let x872 = ie11 * x866;
+    let x873 = x250 - x251 - x871 - x872;
+    let x874 = u5 * x4 * x7;
+    let x875 = x6 * x635 + x874;
+    let x876 = x2 * x875;
+    let x877 = x3 * x7 * x638;
+    let x878 = x14 * x858;
+    let x879 = x242 + x7 * x862 + u3 * (x876 - x877 + x878) - u4 * x6 * x865;
+    let x880 = ie22 * x879;
+    let x881 = x252 - x253 + x880;
+    let x882 = ie33 * x870;
+    let x883 = ie31 * x866;
+    let x884 = x4 * x276;
+    let x885 = x226 + x884;
+    let x886 = x5 * x276;
+    let x887 = x237 - x886;
+    let x888 = u3 * x4 * x271 + u4 * x5 * x274 - x861;
+    let x889 = x10 * x885;
+    let x890 = x237 + x864 - x886;
+    let x891 = if11
+        * (u7 * x269 - u3 * (x854 - x855 + x889) + u4 * x7 * x890 + x6 * x888
+            - x225 * x269);
+    let x892 = x278 + x891;
+    let x893 = x7 * x888;
+    let x894 = x14 * x885;
+    let x895 = u3 * (x876 - x877 + x894);
+    let x896 = u4 * x6 * x890;
+    let x897 = x242 + x893 + x895 - x896;
+    let x898 = u4 + x226 + x884;
+    let x899 = x227 - x229 + x270 + x839;
+    let x900 = u5 + x234 + x273;
+    let x901 = if11
+        * (u5 * x276 + u3 * (x3 * x4 * x898 + x5 * x899) - u4 * x4 * x900 + x223 * x269);
+    let x902 = x2 * x687;
+    let x903 = u4 * x456;
+    let x904 = x288 - x902 + x903;
+    let x905 = u3 * x579;
+    let x906 = x283 - x449 + x905;
+    let x907 = x284 + x450 + u3 * x577;
+    let x908 = x3 * x64 * x285 - x540 * x906 - x456 * x907;
+    let x909 = x33 * x64 * x907;
+    let x910 = x34 * x64 * x906;
+    let x911 = x286 + x909 - x910;
+    let x912 = x34 * x61 * x906;
+    let x913 = x33 * x61 * x907;
+    let x914 = x287 + x912 - x913;
+    let x915 = x33 * x906 + x34 * x907;
+    let x916 = x34 * x906;
+    let x917 = x33 * x907;
+    let x918 = x916 - x917;
+    let x919 = x32 * x285 + x31 * x918;
+    let x920 = x31 * x285 - x32 * x918;
+    let x921 = x33 * x64 * x908;
+    let x922 = x456 * x911;
+    let x923 = x33 * x61 * x915;
+    let x924 = x32 * x919;
+    let x925 = x31 * x920;
+    let x926 = u9 + x924 + x925;
+    let x927 = u4 * (x707 + x708 + x34 * x914 + x923) + u9 * x906 - u5 * x33 * x926
+        - u3 * (x288 - x902 + x903 + x921 + x922);
+    let x928 = x64 * x911;
+    let x929 = x347 + x928;
+    let x930 = u5 * x2 * x61;
+    let x931 = x61 * x908;
+    let x932 = x64 * x915;
+    let x933 = x31 * x919;
+    let x934 = x32 * x920;
+    let x935 = u3 * (x3 * x929 + x930 - x931) - u4 * (u5 * x64 + x932)
+        - u5 * (x933 - x934);
+    let x936 = x290 - ih33 * x907;
+    let x937 = ih31 * x927 - ih11 * x935 + x906 * x936 + ih22 * x906 * x907;
+    let x938 = u5 * x34 * x64;
+    let x939 = u9 * x33 * x61;
+    let x940 = x938 + x939;
+    let x941 = x2 * x940;
+    let x942 = u5 * x34 * x61;
+    let x943 = u9 * x33 * x64;
+    let x944 = x942 - x943;
+    let x945 = x540 * x911;
+    let x946 = x34 * x64 * x908;
+    let x947 = x34 * x61 * x915;
+    let x948 = u4 * (x942 - x943 + x947 - x33 * x914) + u9 * x907 - u5 * x34 * x926
+        - u3 * (x3 * u9 * x34 - u4 * x540 - x941 - x945 + x946);
+    let x949 = ih31 * x907;
+    let x950 = x289 - x949;
+    let x951 = ih22 * x948;
+    let x952 = x285 * x936;
+    let x953 = x907 * x950;
+    let x954 = x951 - x952 - x953;
+    let x955 = ih33 * x927;
+    let x956 = ih31 * x935;
+    let x957 = ih22 * x285 * x906;
+    let x958 = x906 * x950;
+    let x959 = x955 - x956 + x957 - x958;
+    let x960 = u4 * x471;
+    let x961 = x3 * x734;
+    let x962 = x2 * x748;
+    let x963 = u9 + u10;
+    let x964 = u3 * x583;
+    let x965 = u5 * x37 * x69;
+    let x966 = u4 * x557;
+    let x967 = x38 * x963;
+    let x968 = x964 + x965 - x966 - x967;
+    let x969 = x37 * x963;
+    let x970 = x969 + u3 * x581 + u4 * x463 + u5 * x38 * x69;
+    let x971 = x463 * x970;
+    let x972 = x557 * x968;
+    let x973 = x297 + x971 - x972;
+    let x974 = x87 * x296 - x471 * x970 + x562 * x968;
+    let x975 = x38 * x69 * x970;
+    let x976 = x37 * x69 * x968;
+    let x977 = x298 - x975 - x976;
+    let x978 = x468 * x970;
+    let x979 = x560 * x968;
+    let x980 = x299 + x978 + x979;
+    let x981 = x31 * x69 * x296 + x462 * x970 - x553 * x968;
+    let x982 = x32 * x69 * x296 - x461 * x970 + x554 * x968;
+    let x983 = x38 * x970;
+    let x984 = x37 * x968;
+    let x985 = x983 + x984;
+    let x986 = x35 * x985;
+    let x987 = x300 - x986;
+    let x988 = x36 * x985;
+    let x989 = x301 + x988;
+    let x990 = x35 * x989;
+    let x991 = x36 * x987;
+    let x992 = u9 * (u11 + x990 + x991) + u10 * (2.0 * u11 + x293 + x294 - x295);
+    let x993 = x471 * x973;
+    let x994 = x463 * x974;
+    let x995 = x38 * x69 * x980;
+    let x996 = x468 * x977;
+    let x997 = x461 * x981;
+    let x998 = x462 * x982;
+    let x999 = u3 * (x960 + x961 - x962 + x993 + x994) + u5 * (x732 - x733 + x997 + x998)
+        - u11 * x968 - u4 * (x793 + x794 - x795 + x995 + x996) - x38 * x992;
+    let x1000 = x3 * x737;
+    let x1001 = x2 * x755;
+    let x1002 = u4 * x87;
+    let x1003 = x87 * x973;
+    let x1004 = x77 * x974;
+    let x1005 = x72 * x980;
+    let x1006 = x80 * x977;
+    let x1007 = x32 * x69 * x981;
+    let x1008 = x31 * x69 * x982;
+    let x1009 = x36 * x989;
+    let x1010 = x35 * x987;
+    let x1011 = u4 * (x797 - x798 + x799 + x1005 - x1006) + u9 * (x1009 - x1010)
+        + u10 * x985 - u5 * (x735 + x736 + x1007 - x1008)
+        - u3 * (x1000 + x1001 + x1002 + x1003 - x1004);
+    let x1012 = ij31 * x970;
+    let x1013 = x305 + x1012;
+    let x1014 = ij11 * x999;
+    let x1015 = ij31 * x1011;
+    let x1016 = x968 * x1013;
+    let x1017 = ij22 * x296 * x968;
+    let x1018 = x1014 + x1015 + x1016 - x1017;
+    let x1019 = x37 * x731;
+    let x1020 = u11 * x38 * x69;
+    let x1021 = x1019 + x1020;
+    let x1022 = x37 * x737;
+    let x1023 = u11 * x38 * x72;
+    let x1024 = x1022 - x1023;
+    let x1025 = x32 * x1024;
+    let x1026 = x302 + x1025;
+    let x1027 = x31 * x1024;
+    let x1028 = x303 - x1027;
+    let x1029 = u5 * x557;
+    let x1030 = x5 * x1026;
+    let x1031 = x4 * x1028;
+    let x1032 = x1029 + x1030 - x1031;
+    let x1033 = x3 * x1021;
+    let x1034 = x2 * x1032;
+    let x1035 = u5 * x560;
+    let x1036 = x4 * x1026;
+    let x1037 = x5 * x1028;
+    let x1038 = x557 * x974;
+    let x1039 = x562 * x973;
+    let x1040 = x37 * x69 * x980;
+    let x1041 = x560 * x977;
+    let x1042 = x554 * x981;
+    let x1043 = x553 * x982;
+    let x1044 = u4 * (x1035 - x1036 - x1037 - x1040 - x1041) + u11 * x970
+        - u5 * (x1019 + x1020 + x1042 + x1043)
+        - u3 * (x1033 - x1034 + u4 * x562 + x1038 + x1039) - x37 * x992;
+    let x1045 = ij11 * x970;
+    let x1046 = x304 + x1045;
+    let x1047 = ij22 * x1044;
+    let x1048 = x296 * x1046;
+    let x1049 = x970 * x1013;
+    let x1050 = x1047 + x1048 - x1049;
+    let x1051 = ij31 * x999 + ij33 * x1011 + ij22 * x968 * x970 - x968 * x1046;
+    let x1052 = x64 * x937;
+    let x1053 = x2 * x7 * x106;
+    let x1054 = x3 * x490 + x1053;
+    let x1055 = d3 * x2 * x7 + x3 * x494;
+    let x1056 = x2 * l6 * x34 - x3 * x498;
+    let x1057 = x3 * x502 - x2 * x503;
+    let x1058 = x15 * ir0;
+    let x1059 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x1058;
+    let x1060 = x3 * ir0;
+    let x1061 = x6 * x15 * ir0;
+    let x1062 = x10 * x15 * ir0;
+    let x1063 = x3 * x875;
+    let x1064 = x2 * x7 * x638;
+    let x1065 = x1063 + x1064;
+    let x1066 = x2 * x52;
+    let x1067 = rr * x2 - x1066;
+    let x1068 = l6 * x577;
+    let x1069 = x129 - x697 - x1068;
+    let x1070 = l7 * x581;
+    let x1071 = d5 * x577;
+    let x1072 = x145 - x697 + x1070 - x1071;
+    let x1073 = x15.powi(2i32) * ir0;
+    let x1074 = lam_3 + lam_5;
+    let x1075 = lam_2 + lam_4;
+    let x1076 = u3.powi(2i32) * x3 * x1067;
+    let x1077 = u4 * x3 * x52 + 2.0 * (u5 * x2 * x49) - x3 * x606;
+    let x1078 = u3.powi(2i32) * x2 * x1067;
+    let x1079 = x603 - x1078;
+    let x1080 = x2 * (x602 - x604 + x1078) + x3 * (2.0 * x609 + x1076);
+    let x1081 = x25 + x98 + x99 - x647;
+    let x1082 = u3.powi(2i32) * x3 * x1081;
+    let x1083 = x658 - x1082;
+    let x1084 = u4 * x3 * x485;
+    let x1085 = u5 * x2 * x23;
+    let x1086 = l3 * x856 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) + u4 * x3 * x615
+        + u4 * x2 * x7 * x106 - x2 * x646 + x1084 + d3 * x856 + u7 * x15 * x106 - x1085;
+    let x1087 = u3.powi(2i32) * x2 * x1081;
+    let x1088 = x631 + x1087;
+    let x1089 = x2 * (x627 + x630 - x632 - x1087) - x3 * (x659 + x660 + x1082);
+    let x1090 = x25 - x647;
+    let x1091 = u3.powi(2i32) * x3 * x1090;
+    let x1092 = x681 + x1091;
+    let x1093 = u4 * d3 * x2 * x7 + x1084 - x1085 + u4 * x3 * x494 - x2 * x672
+        + d3 * (x399 + x854 - x855);
+    let x1094 = u3.powi(2i32) * x2 * x1090;
+    let x1095 = x668 - x1094;
+    let x1096 = x2 * (x665 + x667 - x669 - x1094) - x3 * (x118 - x680 + x1091);
+    let x1097 = u4 * x3 * x472;
+    let x1098 = u5 * x2 * d4 * x64;
+    let x1099 = u4 * x2 * l6 * x34 + l5 * (u4 * x3 * x64 + x930) + l6 * x904
+        - u4 * x3 * x498 + x2 * x694 - x1097 + u9 * l6 * x579 - x1098;
+    let x1100 = u3.powi(2i32) * x2 * x1069;
+    let x1101 = x723 - x1100;
+    let x1102 = u3.powi(2i32) * x3 * x1069;
+    let x1103 = x720 + x1102;
+    let x1104 = x3 * (x142 + x719 - x1102) - x2 * (x722 - x724 + x725 + x726 + x1100);
+    let x1105 = x1097 + x1098 + l7 * (x960 + x961 - x962) - l8 * (x1000 + x1001 + x1002)
+        + u4 * x3 * x502 - u4 * x2 * x503 - x2 * x768 - u9 * x163 * x579
+        - u9 * x152 * x577 + u10 * (l7 * x38 * x88 - l8 * x84) + u11 * l7 * x583
+        - d5 * x904;
+    let x1106 = u3.powi(2i32) * x2 * x1072;
+    let x1107 = x828 - x1106;
+    let x1108 = u3.powi(2i32) * x3 * x1072;
+    let x1109 = x813 + x1108;
+    let x1110 = x2 * (x826 + x827 - x829 + x830 + x831 - x832 - x833 + x1106)
+        + x3 * (x814 + x815 + x816 + x817 + x818 + x1108);
+    let x1111 = x1068 + x2 * x457;
+    let x1112 = x25 + x98 - x2 * x478;
+    let x1113 = rr * md * x2 + mh * x1111 + mc * x2 * x54 - mj * x1072 - me * x1112
+        - mf * x1090;
+    let x1114 = x1 * x3 * x507 + me * x1 * x1054 + mf * x1 * x1055 + x1 * mj * x1057
+        - x1 * mh * x1056;
+    let x1115 = mc * x49;
+    let x1116 = me * x483;
+    let x1117 = mf * x120;
+    let x1118 = x1115 + x1116 + x1117 - mj * x533 + mh * x520;
+    let x1119 = x2 * x5 * x7 * x106 + x3 * x6 * x106;
+    let x1120 = me * x1 * x1119 + d3 * mf * x1 * x15;
+    let x1121 = x3 * x172 - x2 * x546;
+    let x1122 = x1 * l6 * mh * x579;
+    let x1123 = x1122 + x1 * mj * x1121;
+    let x1124 = x3 * x175;
+    let x1125 = x1124 - x2 * x178;
+    let x1126 = u3 * x3 * x49;
+    let x1127 = 2.0 * (u5 * x49) + x1126;
+    let x1128 = u4.powi(2i32) * x49 + x607 + u3 * x3 * x1127;
+    let x1129 = x604 + u3 * (u3 * x52 + 2.0 * (u4 * x2 * x49) + 2.0 * (u5 * x3 * x52));
+    let x1130 = 2.0 * (u4 * u5 * x52) - u3 * x2 * x1127;
+    let x1131 = x3 * x1128 - x2 * x1130;
+    let x1132 = x3 * x95;
+    let x1133 = x3 * x120;
+    let x1134 = x104 - x644 - x645 - x655 - x656 + x657 - u3 * (x1132 + x1133);
+    let x1135 = x652 + x653 + u4.powi(2i32) * x642 - u3 * x3 * x1134;
+    let x1136 = u5 * x5 * x6 + u7 * x4 * x7;
+    let x1137 = u4 * x2 * x4 * x6 - x3 * x1136;
+    let x1138 = u4 * x23;
+    let x1139 = u5 * (x26 - x27);
+    let x1140 = d3 * x1137;
+    let x1141 = x630 - x632
+        - u3
+            * (l4 * (u4 * x2 * x5 + u5 * x3 * x4) + l3 * x1137
+                + u3 * (x27 + x100 - x101 - x116) + x3 * (x619 - x620)
+                - x3 * (x1139 + u7 * x4 * x7 * x106) + x1140 + x2 * (u4 * x642 + x1138));
+    let x1142 = u4 * (x103 - x618 - x619 + x620 + x622 - x623) - u3 * x2 * x1134;
+    let x1143 = x2 * x1142 + x3 * x1135;
+    let x1144 = u3 * x3 * x120;
+    let x1145 = x111 - 2.0 * (u7 * d3 * x5 * x7) + x391 + x656 + x1144;
+    let x1146 = u4.powi(2i32) * x120;
+    let x1147 = u3 * x3 * x1145;
+    let x1148 = x675 + x676 + x1146 + x1147;
+    let x1149 = u3
+        * (u3 * x117 + x1140 + x3 * (x41 - x389) - x3 * (x42 + x1139)
+            + x2 * (u4 * x120 + x1138));
+    let x1150 = x667 - x669 - x1149;
+    let x1151 = u3 * x2 * x1145 - u4 * (x41 - 2.0 * x42 - x389 + x623);
+    let x1152 = x3 * x1148 + x2 * x1151;
+    let x1153 = x3 * x709 - u4 * x2 * x33 * x64;
+    let x1154 = x124 + x130 + x497;
+    let x1155 = u3
+        * (l5 * (u4 * x2 * x61 + u5 * x3 * x64) + l6 * x1153 + u3 * x1154
+            + x3 * (x712 + x713) - x2 * (x310 + u4 * x454) + x3 * (x714 + x715));
+    let x1156 = x724 - x725 - x726 - x1155;
+    let x1157 = x3 * (x127 - x453);
+    let x1158 = x692 - x693 + x705 - x706 - x718 - u3 * (x311 - x1157)
+        + u9 * l6 * x34 * x61;
+    let x1159 = u4 * (x710 + x711 + x712 + x713 + x714 + x715) - u3 * x2 * x1158;
+    let x1160 = u4.powi(2i32) * x454;
+    let x1161 = u3 * x3 * x1158;
+    let x1162 = x701 + x702 - x703 - x1160 + x1161;
+    let x1163 = x2 * x1159 - x3 * x1162;
+    let x1164 = x124 + x147 + x309 + x501;
+    let x1165 = u3
+        * (l7 * (u4 * x2 * x463 - x3 * x796) + l8 * (u4 * x2 * x77 + x3 * x800)
+            + u3 * x1164 + x3 * (x803 + x804) - x3 * (x805 - x806) + x3 * u10 * x166
+            - x2 * (x310 + u4 * x465) + d5 * x1153 + x3 * (x714 - x809));
+    let x1166 = x827 - x829 + x830 + x831 - x832 - x833 + x1165;
+    let x1167 = x3 * (x143 + x464);
+    let x1168 = x3 * (x123 + x308);
+    let x1169 = x718 - x766 + x767 - x788 - x789 + x790 - x791 + x792 + x811 + x812
+        - u3 * (x1167 - x1168);
+    let x1170 = u4
+        * (x714 - x801 + x802 + x803 + x804 - x805 + x806 + x807 + x808 - x809)
+        + u3 * x2 * x1169;
+    let x1171 = x781 + x782 + x783 + x784 - x785 - x786 - u4.powi(2i32) * x465
+        - u3 * x3 * x1169;
+    let x1172 = x2 * x1170 - x3 * x1171;
+    let x1173 = x92 + x122 + x567 + mh * (x1 * x1154 - x0 * x3 * x454)
+        + mj * (x1 * x1164 - x0 * x3 * x465);
+    let x1174 = x1115 + x1116 + x1117 - mh * x454 - mj * x465;
+    let x1175 = mc * (x58 + x1 * x3 * x52) + mf * (x312 + x1 * x3 * x117)
+        + me * (x564 + x1 * x3 * x509) - mj * (x0 * x533 - x1 * x3 * x530)
+        + mh * (x1 * x3 * x517 + x0 * x520);
+    let x1176 = d3 * mf * x7 * x55;
+    let x1177 = me * x7 * (x1 * x3 * x4 * x106 + x0 * x5 * x106) + x1176;
+    let x1178 = l6 * mh * (x0 * x34 * x61 + x1 * x3 * x34 * x64)
+        - mj * (x0 * x546 + x1 * x3 * x543);
+    let x1179 = x0 * x560 + x1 * x3 * x557;
+    let x1180 = x427 - x428;
+    let x1181 = x392 + l3 * x1180 + u3 * x315 - u5 * x5 * x7 * x106 + d3 * x1180;
+    let x1182 = x659 + u5.powi(2i32) * x7 * x106;
+    let x1183 = u4 * (u4 * x5 * x7 * x106 + 2.0 * x393) + x5 * x1182 - u3 * x3 * x1181
+        - 2.0 * (u5 * u7 * x4 * x6 * x106);
+    let x1184 = u3
+        * (u3 * x4 * x7 * x106 + u4 * x2 * x5 * x7 * x106 + u4 * x3 * x6 * x106
+            + d3 * x1065 + l3 * x1065 + u5 * x3 * x4 * x7 * x106 + u7 * x10 * x106)
+        + x4 * x1182 + 2.0 * (u5 * u7 * x5 * x6 * x106);
+    let x1185 = u7 * x5 * x6;
+    let x1186 = x874 + x1185;
+    let x1187 = x628
         + u4
-            * (-x1428 - x1429 - x1430 - x1431 - u5 * (-x1463 - x1464)
-                - u9 * (x1477 - x1476) - u4 * x1382) + u3 * x2 * x1474 + u9 * x37 * x1468
-        - u9 * x38 * x1469;
-    let x1479 = x3 * x1475;
-    let x1480 = x2 * x1478;
-    let x1481 = -x362 - x1418;
-    let x1482 = x0 * x1481 - x1 * x1375;
-    let x1483 = -x358 - x1378;
-    let x1484 = x2 * x1483;
-    let x1485 = x1462 - x1484;
-    let x1486 = x1471 + x5 * x36 * x847;
-    let x1487 = x4 * x36 * x847 - x1463;
-    let x1488 = x0 * x1486 + x1 * x3 * x1487;
-    let x1489 = x1473 + x38 * x74 * x369;
-    let x1490 = x1477 + x38 * x70 * x369;
-    let x1491 = x3 * x1490;
-    let x1492 = x2 * x371;
-    let x1493 = x1 * (x1491 - x1492) + x0 * x1489;
-    let x1494 = u4 * x1200;
-    let x1495 = x2 * x1109;
-    let x1496 = x3 * x1120;
-    let x1497 = x35 * x42 * x85 - x105;
-    let x1498 = -x104 - x36 * x42 * x85;
-    let x1499 = x4 * x1497 - x5 * x1498;
-    let x1500 = x2 * x42 * x352;
-    let x1501 = x3 * x1499;
-    let x1502 = x1500 - x1501;
-    let x1503 = u9 * l7 * x35 * x41 * x81
-        + l7 * (x1112 - x310 - u5 * x640 + u10 * x35 * x41 * x81 + u11 * x1497);
-    let x1504 = l7 * (x311 + x1114 - u5 * x641 + u10 * x36 * x41 * x81 - u11 * x1498)
-        - u9 * l7 * x36 * x41 * x352;
-    let x1505 = u11 * x40 * x42;
-    let x1506 = x41 * x1047;
-    let x1507 = l7 * (x1505 + x39 * x41 * x1047) - l7 * (u10 * x39 * x41 - x1505);
-    let x1508 = u11 * x39 * x42;
-    let x1509 = l7 * (-(u10 * x40 * x41) - x1508) + l7 * (x40 * x41 * x1047 - x1508);
-    let x1510 = u10 * x41 * x99;
-    let x1511 = u3
-        * (l7 * (x1496 - x1494 - x1495 - u3 * x644 - x1510 - u11 * x1502)
-            - u4 * l7 * x1200 - u5 * x3 * l7 * x644
-            - u9 * l7 * x41 * (x39 * x539 - x40 * x629))
+            * (u4 * x6 * x106 + u7 * x5 * x6 * x106 + l3 * x1186 + d3 * x1186
+                + u5 * x4 * x7 * x106) + u3 * x2 * x1181;
+    let x1188 = x3 * x1183 - x2 * x1187;
+    let x1189 = x326 + 2.0 * x427 - 2.0 * x428;
+    let x1190 = d3
+        * (x7 * (x5 * (x613 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+            - 2.0 * (u5 * u7 * x4 * x6));
+    let x1191 = u3 * d3 * x3 * x1189;
+    let x1192 = x1190 - x1191;
+    let x1193 = u5 * x3;
+    let x1194 = u7 * x10;
+    let x1195 = d3
+        * (u3 * (x1063 + x1064 + x4 * x7 * (u3 + x1193) + x1194)
+            + u5 * (x874 + 2.0 * x1185) + u7.powi(2i32) * x4 * x7) + u3 * u4 * d3 * x15;
+    let x1196 = d3 * (u4 * (2.0 * x874 + x6 * x679) + u7.powi(2i32) * x6);
+    let x1197 = u3 * d3 * x2 * x1189;
+    let x1198 = x1196 + x1197;
+    let x1199 = x3 * x1192 - x2 * x1198;
+    let x1200 = x569 - me * (x110 - x0 * x315);
+    let x1201 = x1176 + me * x7 * x55 * x106;
+    let x1202 = x1053 + x3 * x5 * x6 * x106;
+    let x1203 = me * (x0 * x4 * x6 * x106 - x1 * x1202)
+        + d3 * mf * (x0 * x4 * x6 - x1 * x10);
+    let x1204 = u4 * x579;
+    let x1205 = x3 * x940;
+    let x1206 = 2.0 * (u9 * x31 * x33) + u5 * x32 * x34;
+    let x1207 = 2.0 * (u9 * x32 * x33) - u5 * x31 * x34;
+    let x1208 = u9 * x456;
+    let x1209 = u3
+        * (u4 * l6 * x579 + u5 * x3 * l6 * x34 * x64
+            + l6 * (x316 + x1204 + x1205 + x1208 + u3 * x34 * x64))
+        + u5 * x4 * l6 * x1206 + u5 * x5 * l6 * x1207 + u9.powi(2i32) * l6 * x34 * x64;
+    let x1210 = u3 * x540;
+    let x1211 = u5 * l6 * x34 * x61 + l6 * (x942 - 2.0 * x943 - x1210);
+    let x1212 = u4 * x33;
+    let x1213 = u9.powi(2i32) * l6 * x33
+        + u4 * (u5 * l6 * x34 * x64 + l6 * (x938 + 2.0 * x939 + x1212))
+        - u3 * x2 * x1211;
+    let x1214 = u4 * x34 * x61;
+    let x1215 = l6 * (u4 * (2.0 * x443 + x1214) + u9.powi(2i32) * x34 * x61)
+        + u3 * x3 * x1211 + u5 * x5 * l6 * x1206 - u5 * x4 * l6 * x1207;
+    let x1216 = x2 * x1213 - x3 * x1215;
+    let x1217 = x4 * x31 * x734 + x5 * x32 * x734 + u5 * x38 * x64 * x69;
+    let x1218 = x3 * x38 * x72;
+    let x1219 = x2 * x38 * x61 * x69;
+    let x1220 = x1218 - x1219;
+    let x1221 = x5 * x32 * x737 + x4 * x31 * x737 - u5 * x75;
+    let x1222 = l7 * (x2 * x740 + x3 * x1217 - u4 * x1220);
+    let x1223 = l8 * (u4 * x84 + x2 * x731 + x3 * x1221);
+    let x1224 = l7 * x38 * x64 * x69;
+    let x1225 = x165 + x1224;
+    let x1226 = x165 - x369 + x1224;
+    let x1227 = l7 * x38 * x61 * x69;
+    let x1228 = x177 - x1227;
+    let x1229 = x177 + x381 - x1227;
+    let x1230 = x40 + x173 + x174;
+    let x1231 = x31 * x182;
+    let x1232 = x318 + x1231;
+    let x1233 = x319 + x774;
+    let x1234 = u5 * x5 * x1232;
+    let x1235 = u5 * x4 * x1233;
+    let x1236 = u10 * (x144 - l7 * x38 * x81);
+    let x1237 = x2 * x37 * x72 + x3 * x37 * x61 * x69;
+    let x1238 = x31 * x822;
+    let x1239 = u10 * x31 * x175;
+    let x1240 = x386 - x825;
+    let x1241 = u5 * x1233 - x1238 + x31 * x824 + x1239 + x31 * x1240;
+    let x1242 = x32 * x822;
+    let x1243 = u10 * x32 * x175;
+    let x1244 = u5 * x1232 + x1242 - x32 * x824 - x1243 - x32 * x1240;
+    let x1245 = u11 * l7 * x1237;
+    let x1246 = l7 * (u10.powi(2i32) * x38 * x77 - u11.powi(2i32) * x38 * x64 * x69);
+    let x1247 = u10 * x75 * x779;
+    let x1248 = u9 * x33 * x64 * x776;
+    let x1249 = x1246 + u5 * x4 * x1241 - u9 * x34 * x64 * x778 + x1247 - u5 * x5 * x1244
+        - x1248
+        - u3
+            * (x1222 - x1223 + u3 * x1226 - u4 * x2 * x1229 - u4 * x3 * x1230
+                + x3 * (x1234 - x1235) - u9 * x163 * x456 + u9 * x152 * x540 - x1236
+                - d5 * (x316 + x1204 + x1205) + x1245);
+    let x1250 = l8 * x1221;
+    let x1251 = l7 * x1217;
+    let x1252 = u10 * x321;
+    let x1253 = u5 * x38 * x61 * x69;
+    let x1254 = x4 * x32 * x734;
+    let x1255 = x5 * x31 * x734;
+    let x1256 = u5 * x76;
+    let x1257 = x5 * x31 * x737;
+    let x1258 = x4 * x32 * x737;
+    let x1259 = l7 * (x1253 - x1254 + x1255);
+    let x1260 = l8 * (x1256 + x1257 - x1258);
+    let x1261 = x2 * x38 * x72 + x3 * x38 * x61 * x69;
+    let x1262 = l7 * x1261;
+    let x1263 = x167 + x1262;
+    let x1264 = d5 * x540;
+    let x1265 = x167 + x1262 + x1264;
+    let x1266 = u10 * x320;
+    let x1267 = u11 * l7 * x37 * x64 * x69;
+    let x1268 = x1259 - x1260 + u3 * x1265 - u5 * x4 * x1232 - u5 * x5 * x1233
+        + u9 * x34 * x64 * x152 + u9 * x33 * x64 * x163 - x1266 - d5 * x944 - x1267;
+    let x1269 = u11 * l7 * x37 * x61 * x69;
+    let x1270 = l7 * (u10.powi(2i32) * x38 * x72 + u11.powi(2i32) * x38 * x72);
+    let x1271 = u9 * x34 * x776;
+    let x1272 = u10 * x69 * x779;
+    let x1273 = u4
+        * (u4 * x1230 - x1234 + x1235 + x1250 - x1251 + u9 * x34 * x61 * x152
+            + u9 * x33 * x61 * x163 + x1252 + d5 * x940 - x1269) + x1270 + x1271 - x1272
+        - u9 * x33 * x778 + u3 * x2 * x1268;
+    let x1274 = l7 * x740;
+    let x1275 = l8 * x731;
+    let x1276 = u10 * x182;
+    let x1277 = u11 * l7 * x37 * x72;
+    let x1278 = u9 * x33 * x61 * x776;
+    let x1279 = u10 * x76 * x779;
+    let x1280 = l7 * (u10.powi(2i32) * x38 * x80 + u11.powi(2i32) * x38 * x61 * x69);
+    let x1281 = u5 * x5 * x1241 - x1278 - x1279 - u3 * x3 * x1268 + u5 * x4 * x1244
+        - u9 * x34 * x61 * x778 - x1280
+        - u4
+            * (x317 - x771 - u4 * x1229 + x1274 - x1275 - x1276 - u9 * d5 * x34 + x1277);
+    let x1282 = x2 * x1273 - x3 * x1281;
+    let x1283 = x571 - mj * (x1 * x1226 + x0 * x1265);
+    let x1284 = x2 * x1229 + x3 * x1230;
+    let x1285 = x1122 + x1 * mj * x1284;
+    let x1286 = x4 * x31 * x503 + x5 * x32 * x503;
+    let x1287 = x4 * x32 * x503 - x5 * x31 * x503;
+    let x1288 = mh * (x0 * l6 * x34 * x61 + x1 * x3 * l6 * x34 * x64)
+        + mj * (x0 * x1286 + x1 * x3 * x1287);
+    let x1289 = x34 * x64 * x152;
+    let x1290 = x1289 + x33 * x64 * x163;
+    let x1291 = x34 * x61 * x152;
+    let x1292 = x1291 + x33 * x61 * x163;
+    let x1293 = x2 * x180 - x3 * x1292;
+    let x1294 = l6 * mh * (x1 * x456 - x0 * x33 * x64) - mj * (x0 * x1290 + x1 * x1293);
+    let x1295 = x2 * x182 + x3 * x321;
+    let x1296 = x0 * x320 + x1 * x1295;
+    let x1297 = x1 * x1237 - x0 * x37 * x64 * x69;
+    let x1298 = u10d * x1296;
+    let x1299 = l7 * u11d * x1297;
+    let x1300 = x1124 + x2 * x1228;
+    let x1301 = x5 * x31 * x182 - x4 * x32 * x182;
+    let x1302 = x171 + x33 * x155;
+    let x1303 = x1238 - x1239 - u9 * x31 * x1302 + u11 * l7 * x31 * x37 * x69
+        - u5 * x32 * x182;
+    let x1304 = x1242 - x1243 - u9 * x32 * x1302 + u11 * l7 * x32 * x37 * x69
+        + u5 * x31 * x182;
+    let x1305 = u9 * x155 - 2.0 * x158 + 2.0 * x777;
+    let x1306 = x1246 + x1247 - x1248
+        - u3
+            * (x1222 - x1223 - x1236 + x1245 - u4 * x1300 + u5 * x3 * x1301
+                + u9 * (x152 * x540 - x155 * x456) + u3 * x1225) - u5 * x4 * x1303
+        - u5 * x5 * x1304 + u9 * x34 * x64 * x1305;
+    let x1307 = x33 * x61 * x155;
+    let x1308 = x1291 + x1307;
+    let x1309 = x4 * x31 * x182 + x5 * x32 * x182;
+    let x1310 = x33 * x64 * x155;
+    let x1311 = x1289 + x1310;
+    let x1312 = x1259 - x1260 - x1266 - x1267 - u5 * x1309 + u9 * x1311 + u3 * x1263;
+    let x1313 = x1270 + x1271 - x1272
+        + u4 * (u4 * x175 + x1250 - x1251 + x1252 - x1269 - u5 * x1301 + u9 * x1308)
+        + u3 * x2 * x1312 + u9 * x33 * x1305;
+    let x1314 = x1278 + x1279 + x1280
+        + u4 * (x1274 - x1275 - x1276 + x1277 + u9 * x323 - u4 * x1228) + u3 * x3 * x1312
+        + u5 * x5 * x1303 - u5 * x4 * x1304 - u9 * x34 * x61 * x1305;
+    let x1315 = x2 * x1313 + x3 * x1314;
+    let x1316 = x1 * x1225 + x0 * x1263;
+    let x1317 = x0 * x1309 - x1 * x3 * x1301;
+    let x1318 = x2 * x323 - x3 * x1308;
+    let x1319 = x0 * x1311 + x1 * x1318;
+    let x1320 = u4 * x583;
+    let x1321 = x2 * x1021;
+    let x1322 = x3 * x1032;
+    let x1323 = u9 * l7 * x31 * x37 * x69
+        - l7 * (x303 - x1027 - u5 * x554 - u10 * x31 * x37 * x69 + u11 * x462);
+    let x1324 = u9 * l7 * x32 * x37 * x69
+        + l7 * (x302 + x1025 + u10 * x32 * x37 * x69 + u11 * x461 + u5 * x553);
+    let x1325 = u11 * x36 * x38;
+    let x1326 = l7 * (u10 * x35 * x37 - x1325) - l7 * (x1325 - x35 * x37 * x963);
+    let x1327 = u11 * x35 * x38;
+    let x1328 = l7 * (u10 * x36 * x37 + x1327) + l7 * (x1327 + x36 * x37 * x963);
+    let x1329 = u10 * x37 * x87;
+    let x1330 = u11 * x471;
+    let x1331 = u3
+        * (u4 * l7 * x583 + u5 * x3 * l7 * x557
+            + u9 * l7 * x37 * (x36 * x540 + x35 * x456)
+            + l7 * (x1320 + x1321 + x1322 + x1329 + x1330 + u3 * x557))
         + l7
-            * (u10 * (-(2.0 * (u11 * x42 * x92)) - u10 * x41 * x88)
-                - u11.powi(2i32) * x644) + u5 * x4 * x1503 + u5 * x5 * x1504
-        + u9 * x38 * x74 * x1507 + u9 * x37 * x74 * x1509;
-    let x1512 = x38 * x40 * x74;
-    let x1513 = x37 * x39 * x74;
-    let x1514 = x1513 - x1512;
-    let x1515 = x4 * x1498;
-    let x1516 = x5 * x1497;
-    let x1517 = x1515 + x1516;
-    let x1518 = u3 * x654;
-    let x1519 = u5 * l7 * x647 + u9 * l7 * x41 * x1514
-        + l7 * (u10 * x41 * x92 + x1124 + x1125 + x1126 - x1518 + u11 * x1517);
-    let x1520 = u4 * x647;
-    let x1521 = l7
-        * (u4 * (u10 * x41 * x85 + x1106 + 2.0 * x1108 - x1520)
-            + u10 * (-(2.0 * (u11 * x42 * x95)) - u10 * x41 * x89)
-            - u11.powi(2i32) * x647) + u4 * u9 * l7 * x41 * x85 - u3 * x3 * x1519
-        + u5 * x4 * x1504 - u5 * x5 * x1503 + u9 * x38 * x70 * x1507
-        + u9 * x37 * x70 * x1509;
-    let x1522 = x38 * x40 * x70;
-    let x1523 = x37 * x39 * x70;
-    let x1524 = x1523 - x1522;
-    let x1525 = u4 * x41 * x81;
-    let x1526 = l7
-        * (u4 * (x1119 - x1117 - x1118 - x1525 - u10 * x41 * x95 - u11 * x1499)
-            + u10 * (-(2.0 * x1110) - u10 * x41 * x81) - u11.powi(2i32) * x41 * x81)
-        + u4 * (-(u5 * l7 * x1116) - u9 * l7 * x41 * x1524) + u3 * x2 * x1519
-        + u9 * x37 * x1507 - u9 * x38 * x1509;
-    let x1527 = x3 * x1521;
-    let x1528 = x2 * x1526;
-    let x1529 = -(x0 * x654) - x655;
-    let x1530 = x0 * l7 * x647 + x1 * x3 * l7 * x1116;
-    let x1531 = x3 * l7 * x41 * x1524;
-    let x1532 = x2 * l7 * x41 * x85;
-    let x1533 = x1 * (x1531 - x1532) + x0 * l7 * x41 * x1514;
-    let x1534 = x0 * x92 + x1 * x1199;
-    let x1535 = x1 * (x1501 - x1500) + x0 * x1517;
-    let x1536 = x0 * x3 * x589 + me * x0 * (-x1141 - x1142) + mf * x0 * (-x126 - x1143)
-        + x0 * mh * (x153 - x1144) + x0 * mj * (-x1145 - x1146);
-    let x1537 = -x1213 - x1214 - x1215 - x1216 - x1217;
-    let x1538 = d3 * mf * x0 * x20;
-    let x1539 = me * x0 * (-x1219 - x1220) + x1538;
-    let x1540 = x0 * l6 * mh * x662 + x0 * mj * (-x1223 - x1224);
-    let x1541 = -x1226 - x1227;
-    let x1542 = x106 + x134 + me * (x597 + x1 * x3 * x1294)
-        + mh * (x1 * x3 * x1295 + x0 * x1262) + mj * (x1 * x3 * x1296 + x0 * x1279);
-    let x1543 = x1298 + x1299 + x1300 + x1301 + x1302;
-    let x1544 = mc * (x1 * x65 - x0 * x3 * x342) + mf * (x1 * x132 - x0 * x3 * x343)
-        + me * (x1 * x596 - x0 * x3 * x1304) + mh * (x1 * x608 - x0 * x3 * x1305)
-        + mj * (x1 * x621 - x0 * x3 * x1306);
-    let x1545 = d3 * mf * x7 * x64;
-    let x1546 = me * x7 * (x1 * x5 * x119 - x0 * x3 * x4 * x119) + x1545;
-    let x1547 = l6 * mh * (x0 * x3 * x38 * x73 - x1 * x38 * x70)
-        + mj * (x1 * x635 - x0 * x3 * x1310);
-    let x1548 = x1 * x647 - x0 * x3 * x1116;
-    let x1549 = me * (x1 * x350 + x0 * x4 * x7 * x591) + d3 * mf * (-x66 - x1 * x16);
-    let x1550 = x1538 + me * x0 * (x1335 - x1220);
-    let x1551 = x1545 + me * x7 * x64 * x119;
-    let x1552 = me * (x0 * (-x1142 - x1338) - x1 * x4 * x6 * x119)
-        + d3 * mf * (x0 * x348 - x1 * x4 * x6);
-    let x1553 = l6 * mh * (x0 * x38 * x73 - x1 * x1355) + mj * (x1 * x1420 + x0 * x1377);
-    let x1554 = x0 * l6 * mh * x1344 + x0 * mj * (x1446 - x1445);
-    let x1555 = mh * (x1 * l6 * x38 * x334 - x0 * x3 * l6 * x38 * x74)
-        + mj * (x1 * x1448 - x0 * x3 * x1449);
-    let x1556 = l6 * mh * (x0 * x1187 - x1 * x37 * x74)
-        + mj * (x0 * (x1454 - x1453) + x1 * x1451);
-    let x1557 = x1 * x366 + x0 * (x1457 - x1456);
-    let x1558 = x0 * x1394 + x1 * x41 * x74 * x81;
-    let x1559 = u10d * x1557;
-    let x1560 = l7 * u11d * x1558;
-    let x1561 = x1 * x1481 + x0 * x1375;
-    let x1562 = x1484 - x1462;
-    let x1563 = x1 * x1486 - x0 * x3 * x1487;
-    let x1564 = x0 * (x1492 - x1491) + x1 * x1489;
-    let x1565 = x651 - x1 * x654;
-    let x1566 = x1 * l7 * x647 - x0 * x3 * l7 * x1116;
-    let x1567 = x0 * (x1532 - x1531) + x1 * l7 * x41 * x1514;
-    let x1568 = x0 * x1502 + x1 * x1517;
-    let x1569 = x57 * x692;
-    let x1570 = x531 * x742;
-    let x1571 = x537 * x764;
-    let x1572 = x437 - x224;
-    let x1573 = x222 - x439;
-    let x1574 = ic22 * x206;
-    let x1575 = x4 * x213;
-    let x1576 = x5 * x216;
-    let x1577 = u3 * x3 * x202 * x1572;
-    let x1578 = u3 * x3 * x201 * x1573;
-    let x1579 = x2 * x919;
-    let x1580 = u3 - x3 * x203 + x1579;
-    let x1581 = x2 * x5 * x206;
-    let x1582 = x1581 - x4 * x1580;
-    let x1583 = x2 * x4 * x206;
-    let x1584 = -(x5 * x1580) - x1583;
-    let x1585 = x2 * x201;
-    let x1586 = x2 * x202;
-    let x1587 = u3 * (ic22 * (x3 * x4 * x203 - x1586) + x2 * x216);
-    let x1588 = u3 * ic11 * x1582;
-    let x1589 = u3 * ic31 * x1584;
-    let x1590 = u3 * x3 * x203 * x1573;
-    let x1591 = u3 - x3 * x227 + x1579;
-    let x1592 = x3 * x5 * x227;
-    let x1593 = x3 * x4 * x227;
-    let x1594 = u3 * (id11 * (x1586 - x1593) + id22 * (x1593 - x1586));
-    let x1595 = u3 * id11 * (x1581 - x4 * x1591);
-    let x1596 = x6 * x10;
-    let x1597 = x7 * x16;
-    let x1598 = x1596 - x25 - x1597;
-    let x1599 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x16.powi(2i32));
-    let x1600 = x5 * (x1597 - x1596) - x3 * x4.powi(2i32);
-    let x1601 = u3 * x4 * x10 * x1598;
-    let x1602 = u4 * (-(u3 * x7 * x1600) - u3 * x5 * x6 * x513);
-    let x1603 = u3
-        * (x700 + x702 - x747 + x4 * x6 * (x244 - x374 - x375 - x1323 - x1599)
-            + x51 * x947 + x1601) + x1602;
-    let x1604 = u3 * x3 * x4 * x1598;
-    let x1605 = u3 * u4 * x4 * x513;
-    let x1606 = u3 * u5 * (x1596 - x1597);
-    let x1607 = u3
-        * (x4 * (x2 * x955 - x1604) + x5 * (x244 - x374 - x375 + x1323 - x1599)) + x1605
-        - x1606;
-    let x1608 = x16 * x238;
-    let x1609 = u3 * (ie22 * (x3 * x4 * x237 - x1608) + x16 * x260);
-    let x1610 = ie11 * x1603;
-    let x1611 = ie31 * x1607;
-    let x1612 = u3 * x237 * x382;
-    let x1613 = u7 * x10;
-    let x1614 = u3 * x4 * x16 * x1598;
-    let x1615 = u4 * (u3 * x5 * x7 * x513 - u3 * x6 * x1600);
-    let x1616 = u3 * (-(x3 * x4 * x256) - x10 * x260);
-    let x1617 = ie22
-        * (u3
-            * (x1153 + x1154 + x4 * x7 * (x374 - x244 + x375 + x1323 + x1599) + x1613
-                + x20 * x947 + x1614) + x1615);
-    let x1618 = u3 * x238 * x379;
-    let x1619 = u3 * x236 * x382;
-    let x1620 = ie22 * (x413 + x414);
-    let x1621 = x16 * x256;
-    let x1622 = ie31 * x1603;
-    let x1623 = ie33 * x1607;
-    let x1624 = u3 * x237 * x379;
-    let x1625 = x3 * x4 * x280;
-    let x1626 = u3 * (if11 * (x1608 - x1625) + if22 * (x1625 - x1608));
-    let x1627 = if11
-        * (x1602
+            * (u11.powi(2i32) * x557 - u10 * (2.0 * (u11 * x38 * x77) + u10 * x37 * x75))
+        + u5 * x4 * x1323 + u5 * x5 * x1324 + u9 * x34 * x64 * x1326
+        + u9 * x33 * x64 * x1328;
+    let x1332 = x33 * x35 * x61;
+    let x1333 = x34 * x36 * x61;
+    let x1334 = x1332 - x1333;
+    let x1335 = x33 * x35 * x64;
+    let x1336 = x34 * x36 * x64;
+    let x1337 = x1335 - x1336;
+    let x1338 = u11 * x463;
+    let x1339 = u3 * x562;
+    let x1340 = u5 * l7 * x560 - u9 * l7 * x37 * x1337
+        + l7 * (u10 * x37 * x77 + x1035 - x1036 - x1037 - x1338 + x1339);
+    let x1341 = u4 * x37 * x69;
+    let x1342 = u11 * x468;
+    let x1343 = l7
+        * (u4 * (x1029 + x1030 - x1031 + x1341 + u10 * x37 * x80 - x1342)
+            + u11.powi(2i32) * x37 * x69 - u10 * (2.0 * x1023 - u10 * x37 * x69))
+        + u4 * (u5 * l7 * x557 + u9 * l7 * x37 * x1334) - u3 * x2 * x1340
+        - u9 * x34 * x1328 + u9 * x33 * x1326;
+    let x1344 = u4 * x560;
+    let x1345 = l7
+        * (u4 * (u10 * x37 * x72 + x1019 + 2.0 * x1020 + x1344)
+            + u10 * (2.0 * (u11 * x38 * x80) + u10 * x37 * x76) + u11.powi(2i32) * x560)
+        + u4 * u9 * l7 * x37 * x72 + u3 * x3 * x1340 + u5 * x5 * x1323 - u5 * x4 * x1324
+        + u9 * x34 * x61 * x1326 + u9 * x33 * x61 * x1328;
+    let x1346 = x2 * x1343 - x3 * x1345;
+    let x1347 = x0 * l7 * x560 + x1 * x3 * l7 * x557;
+    let x1348 = x2 * l7 * x37 * x72 + x3 * l7 * x37 * x1334;
+    let x1349 = x1 * x1348 - x0 * l7 * x37 * x1337;
+    let x1350 = x0 * x463 - x1 * x471;
+    let x1351 = x0 * x3 * x507 + me * x0 * x1054 + mf * x0 * x1055 + x0 * mj * x1057
+        - x0 * mh * x1056;
+    let x1352 = me * x0 * x1119 + d3 * mf * x0 * x15;
+    let x1353 = x0 * l6 * mh * x579;
+    let x1354 = x1353 + x0 * mj * x1121;
+    let x1355 = x91 + x121 + x534 + mh * (x0 * x1154 + x1 * x3 * x454)
+        + mj * (x0 * x1164 + x1 * x3 * x465);
+    let x1356 = mc * (x57 - x0 * x3 * x52) + mf * (x324 - x0 * x3 * x117)
+        + me * (x484 - x0 * x3 * x509) - mh * (x0 * x3 * x517 - x1 * x520)
+        - mj * (x1 * x533 + x0 * x3 * x530);
+    let x1357 = d3 * mf * x7 * x56;
+    let x1358 = me * x7 * (x1 * x5 * x106 - x0 * x3 * x4 * x106) + x1357;
+    let x1359 = l6 * mh * (x1 * x34 * x61 - x0 * x3 * x34 * x64)
+        - mj * (x1 * x546 - x0 * x3 * x543);
+    let x1360 = x1 * x560 - x0 * x3 * x557;
+    let x1361 = x537 + me * (x109 + x1 * x315);
+    let x1362 = x1357 + me * x7 * x56 * x106;
+    let x1363 = me * (x1 * x4 * x6 * x106 + x0 * x1202)
+        + d3 * mf * (x1 * x4 * x6 + x0 * x10);
+    let x1364 = x548 + mj * (x1 * x1265 - x0 * x1226);
+    let x1365 = x1353 + x0 * mj * x1284;
+    let x1366 = mh * (x1 * l6 * x34 * x61 - x0 * x3 * l6 * x34 * x64)
+        + mj * (x1 * x1286 - x0 * x3 * x1287);
+    let x1367 = l6 * mh * (x0 * x456 + x1 * x33 * x64) - mj * (x0 * x1293 - x1 * x1290);
+    let x1368 = x1 * x320 - x0 * x1295;
+    let x1369 = x1 * x37 * x64 * x69 + x0 * x1237;
+    let x1370 = u10d * x1368;
+    let x1371 = l7 * u11d * x1369;
+    let x1372 = x1 * x1263 - x0 * x1225;
+    let x1373 = x1 * x1309 + x0 * x3 * x1301;
+    let x1374 = x0 * x1318 - x1 * x1311;
+    let x1375 = x1 * l7 * x560 - x0 * x3 * l7 * x557;
+    let x1376 = x1 * l7 * x37 * x1337 + x0 * x1348;
+    let x1377 = x0 * x471 + x1 * x463;
+    let x1378 = x49 * x611;
+    let x1379 = x49 * (x610 + x1076);
+    let x1380 = x483 * x1083;
+    let x1381 = x483 * x661;
+    let x1382 = x120 * x682;
+    let x1383 = x120 * x1092;
+    let x1384 = x454 * x721;
+    let x1385 = x465 * x819;
+    let x1386 = x2 * x197;
+    let x1387 = u3 - x3 * x190 - x1386;
+    let x1388 = x2 * x5 * x193;
+    let x1389 = x1388 - x4 * x1387;
+    let x1390 = x2 * x4 * x193;
+    let x1391 = x5 * x1387 + x1390;
+    let x1392 = x2 * x189;
+    let x1393 = u3 * (x2 * x205 - ic22 * (x1392 - x3 * x4 * x190));
+    let x1394 = u3 * ic11 * x1389;
+    let x1395 = u3 * ic31 * x1391;
+    let x1396 = u3 * x3 * x190 * x374;
+    let x1397 = ic22 * x193;
+    let x1398 = x4 * x202;
+    let x1399 = x5 * x205;
+    let x1400 = x1397 + x1398 + x1399;
+    let x1401 = u3 * x3 * x189 * x372;
+    let x1402 = u3 * x3 * x188 * x374;
+    let x1403 = x2 * x188;
+    let x1404 = u3 - x3 * x215 - x1386;
+    let x1405 = x1392 - x3 * x4 * x215;
+    let x1406 = u3 * (id11 * x1405 - id22 * x1405);
+    let x1407 = u3 * id11 * (x1388 - x4 * x1404);
+    let x1408 = x1403 - x3 * x5 * x215;
+    let x1409 = x6 * x10;
+    let x1410 = x7 * x14;
+    let x1411 = x19 - x1409 + x1410;
+    let x1412 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
+    let x1413 = x1409 - x1410;
+    let x1414 = x5 * x1413 + x3 * x4.powi(2i32);
+    let x1415 = x231 + x232 + x233 - x1193 - x1412;
+    let x1416 = u3 * x4 * x10 * x1411;
+    let x1417 = u4 * (u3 * x7 * x1414 - u3 * x5 * x6 * x440);
+    let x1418 = u3 * (x637 + x639 - x673 + x4 * x6 * x1415 - x11 * x858 - x1416) + x1417;
+    let x1419 = u3 * x3 * x4 * x1411;
+    let x1420 = u3 * u4 * x4 * x440;
+    let x1421 = u3 * u5 * x1413;
+    let x1422 = u3
+        * (x4 * (x2 * x867 - x1419) - x5 * (x231 + x232 + x233 + x1193 - x1412)) - x1420
+        + x1421;
+    let x1423 = x14 * x225;
+    let x1424 = u3 * (x14 * x249 - ie22 * (x1423 - x3 * x4 * x224));
+    let x1425 = ie11 * x1418;
+    let x1426 = ie31 * x1422;
+    let x1427 = u3 * x224 * x332;
+    let x1428 = u3 * x4 * x14 * x1411;
+    let x1429 = u4 * (u3 * x5 * x7 * x440 + u3 * x6 * x1414);
+    let x1430 = u3 * (x3 * x4 * x245 + x10 * x249);
+    let x1431 = ie22
+        * (u3 * (x1063 + x1064 - x1194 + x4 * x7 * x1415 + x15 * x858 + x1428) - x1429);
+    let x1432 = u3 * x225 * x329;
+    let x1433 = u3 * x223 * x332;
+    let x1434 = ie22 * (x352 + x353);
+    let x1435 = x14 * x245;
+    let x1436 = ie31 * x1418;
+    let x1437 = ie33 * x1422;
+    let x1438 = u3 * x224 * x329;
+    let x1439 = x231 + x233 + x272 - x1193 - x1412;
+    let x1440 = x1423 - x3 * x4 * x269;
+    let x1441 = u3 * (if11 * x1440 - if22 * x1440);
+    let x1442 = if11
+        * (x1417 + u3 * (x637 + x639 - x673 - x1416 + x4 * x6 * x1439 - x11 * x885));
+    let x1443 = u3 * (x1063 + x1064 - x1194 + x1428 + x4 * x7 * x1439 + x15 * x885);
+    let x1444 = x1429 - x1443;
+    let x1445 = if11 * x361;
+    let x1446 = if22 * x361;
+    let x1447 = if11
+        * (x1420 - x1421
             + u3
-                * (x700 + x702 - x747 + x1601
-                    + x4 * x6 * (x244 - x374 - x376 - x1323 - x1599) + x51 * x973));
-    let x1628 = u3
-        * (x1153 + x1154 + x1613 + x1614 + x4 * x7 * (x374 - x244 + x376 + x1323 + x1599)
-            + x20 * x973);
-    let x1629 = x1615 + x1628;
-    let x1630 = x10 * x280;
-    let x1631 = if11 * (-x413 - x1630);
-    let x1632 = if22 * (x413 + x1630);
-    let x1633 = if11
-        * (x1605 - x1606
-            + u3
-                * (x4 * (x2 * x985 - x1604)
-                    + x5 * (x244 - x374 - x376 + x1323 - x1599)));
-    let x1634 = u3 * (x629.powi(2i32) + x539.powi(2i32) + x3.powi(2i32) * x73.powi(2i32))
-        - x2 * x73 * x295 + x991 * x1189 + x770 * x992;
-    let x1635 = x38 * x74 * x629 - x3 * x70 * x73 + x37 * x74 * x539;
-    let x1636 = x37 * x629 - x38 * x539;
-    let x1637 = x38 * x629;
-    let x1638 = x37 * x539;
-    let x1639 = x35 * (x1637 + x1638) - x3 * x36 * x73;
-    let x1640 = x36 * (-x1637 - x1638) - x3 * x35 * x73;
-    let x1641 = u3 * (x2 * x1001 + x3 * (-x774 - u3 * x73 * x1635) - x70 * x1634)
-        + u5 * (u3 * x35 * x1639 - u3 * x36 * x1640) + u3 * u4 * x73 * x1636;
-    let x1642 = x38 * x70 * x629 - x3 * x73.powi(2i32) + x37 * x70 * x539;
-    let x1643 = u9 * x629;
-    let x1644 = -(u3 * x36 * x1639) - u3 * x35 * x1640;
-    let x1645 = u3
-        * (x771 - x150 - x772 + x1643 + x770 * x994 + u3 * x539 * x1635
-            - x37 * x74 * x1634) + u4 * (u3 * x38 * x1642 + u3 * x37 * x70 * x1636)
-        + u5 * x37 * x1644;
-    let x1646 = ih33 * x539 - x3 * ih31 * x73;
-    let x1647 = x629 * x992;
-    let x1648 = x539 * x991;
-    let x1649 = u3 * (ih22 * (-x1647 - x1648) + x629 * x1022);
-    let x1650 = ih11 * x1641;
-    let x1651 = ih31 * x1645;
-    let x1652 = u3 * x991 * x1646;
-    let x1653 = x1649 + x1650 + x1651 + x1652;
-    let x1654 = ih31 * x539;
-    let x1655 = x1654 - x383;
-    let x1656 = u3 * (x539 * x1035 + x3 * x73 * x1022)
+                * (x4 * (x1419 - x2 * x898)
+                    + x5 * (x231 + x233 + x272 + x1193 - x1412)));
+    let x1448 = x2 * x64 * x285 + x579 * x906 + x577 * x907
+        - u3 * (x540.powi(2i32) + x3.powi(2i32) * x64.powi(2i32) + x456.powi(2i32));
+    let x1449 = x3 * x61 * x64 + x34 * x64 * x540 - x33 * x64 * x456;
+    let x1450 = x3 * x64.powi(2i32) - x34 * x61 * x540 + x33 * x61 * x456;
+    let x1451 = x33 * x540;
+    let x1452 = x34 * x456;
+    let x1453 = x1451 + x1452;
+    let x1454 = x34 * x540 - x33 * x456;
+    let x1455 = x3 * x32 * x64 - x31 * x1454;
+    let x1456 = x32 * x1454 + x3 * x31 * x64;
+    let x1457 = u9 * x540;
+    let x1458 = u3 * x32 * x1455 + u3 * x31 * x1456;
+    let x1459 = u3
+        * (x138 + x688 - x689 - x1457 - u3 * x456 * x1449 + x33 * x64 * x1448
+            - x577 * x911) + u4 * (u3 * x34 * x1450 - u3 * x33 * x61 * x1453)
+        - u5 * x33 * x1458;
+    let x1460 = u3 * (x2 * x929 - x61 * x1448 - x3 * (x684 + u3 * x64 * x1449))
+        + u5 * (u3 * x31 * x1455 - u3 * x32 * x1456) - u3 * u4 * x64 * x1453;
+    let x1461 = x3 * ih31 * x64 + ih33 * x456;
+    let x1462 = ih31 * x1459;
+    let x1463 = ih11 * x1460;
+    let x1464 = u3 * x906 * x1461;
+    let x1465 = u3 * (x540 * x936 + ih22 * (x456 * x906 + x540 * x907));
+    let x1466 = x1462 + x1463 + x1464 - x1465;
+    let x1467 = ih31 * x456;
+    let x1468 = x333 + x1467;
+    let x1469 = u3 * (x456 * x950 - x3 * x64 * x936)
         + ih22
             * (u3
-                * (u4 * x1189 - x351 - x1349 - x3 * x1026 + x994 * x1189
-                    + u3 * x629 * x1635 - x38 * x74 * x1634)
-                + u4 * (u3 * x38 * x70 * x1636 - u3 * x37 * x1642) + u5 * x38 * x1644)
-        + u3 * x992 * x1655 - u3 * x295 * x1646;
-    let x1657 = u3 * (ih22 * (x295 * x629 - x3 * x73 * x991) - x629 * x1035)
-        + ih31 * x1641 + ih33 * x1645 - u3 * x991 * x1655;
-    let x1658 = x644 * x654;
-    let x1659 = x92 * x99 + x554 * x562 + x1658;
-    let x1660 = x305 * x331 + u3 * (x554.powi(2i32) + x654.powi(2i32) + x99.powi(2i32))
-        + x832 * x1057 + x1052 * x1200;
-    let x1661 = x85 * x99 + x42 * x81 * x554 + x41 * x81 * x654;
-    let x1662 = x551 * x554 + x647 * x654 + x95 * x99;
-    let x1663 = x547 * x554 + x641 * x654 + x35 * x81 * x99;
-    let x1664 = x548 * x554 + x640 * x654 - x36 * x81 * x99;
-    let x1665 = x42 * x554 + x41 * x654;
-    let x1666 = x39 * x1665 - x40 * x99;
-    let x1667 = x40 * x1665 + x39 * x99;
-    let x1668 = u11 * x654;
-    let x1669 = u10 * x42 * x99;
-    let x1670 = u3 * x40 * x1666 - u3 * x39 * x1667;
-    let x1671 = u3
-        * (x833 + x834 - x835 - x1668 + x832 * x1058 + u3 * x554 * x1659 - x562 * x1660
-            - x1669) + u4 * (u3 * x551 * x1661 - u3 * x42 * x81 * x1662)
-        + u5 * (u3 * x548 * x1663 - u3 * x547 * x1664) + u9 * x42 * x1670;
-    let x1672 = u3 * (x843 + x844 - x845 + x331 * x1058 + u3 * x99 * x1659 - x92 * x1660)
-        + u4 * (u3 * x95 * x1661 - u3 * x85 * x1662)
-        + u5 * (-(u3 * x36 * x81 * x1663) - u3 * x35 * x81 * x1664)
-        + u9 * (u3 * x40 * x1667 + u3 * x39 * x1666) + u3 * u10 * x1665;
-    let x1673 = ij31 * x554;
-    let x1674 = x384 + x1673;
-    let x1675 = u3 * (ij22 * (-(x305 * x654) - x99 * x1052) + x654 * x1100)
-        + ij11 * x1671 + ij31 * x1672 + u3 * x1052 * x1674;
-    let x1676 = ij31 * x99 + ij11 * x554;
-    let x1677 = u3 * (x99 * x1134 - x554 * x1100)
+                * (x316 + x1204 + x1205 - x1208 + x579 * x911 + u3 * x540 * x1449
+                    + x34 * x64 * x1448)
+                - u4 * (u3 * x34 * x61 * x1453 + u3 * x33 * x1450) - u5 * x34 * x1458)
+        - u3 * x285 * x1461 - u3 * x907 * x1468;
+    let x1470 = u3 * (x540 * x950 - ih22 * (x285 * x540 - x3 * x64 * x906))
+        + ih33 * x1459 + ih31 * x1460 - u3 * x906 * x1468;
+    let x1471 = x77 * x87 - x463 * x471 - x557 * x562;
+    let x1472 = x88 * x296 + x581 * x970 + x583 * x968
+        - u3 * (x471.powi(2i32) + x562.powi(2i32) + x87.powi(2i32));
+    let x1473 = x38 * x69 * x471;
+    let x1474 = x37 * x69 * x562;
+    let x1475 = x444 + x1473 - x1474;
+    let x1476 = x468 * x471 - x80 * x87 - x560 * x562;
+    let x1477 = x462 * x471 + x553 * x562 - x31 * x69 * x87;
+    let x1478 = x461 * x471 + x32 * x69 * x87 + x554 * x562;
+    let x1479 = x38 * x471 - x37 * x562;
+    let x1480 = x35 * x1479 + x36 * x87;
+    let x1481 = x36 * x1479 - x35 * x87;
+    let x1482 = u10 * x38 * x87;
+    let x1483 = u11 * x562;
+    let x1484 = u3 * x36 * x1480 - u3 * x35 * x1481;
+    let x1485 = u3
+        * (x749 + x750 - x751 - x581 * x973 + x463 * x1472 + x1482 + x1483
+            - u3 * x471 * x1471) + u4 * (u3 * x468 * x1475 - u3 * x38 * x69 * x1476)
+        + u5 * (u3 * x461 * x1477 - u3 * x462 * x1478) + u9 * x38 * x1484;
+    let x1486 = u4 * (u3 * x72 * x1476 + u3 * x80 * x1475)
+        + u9 * (u3 * x36 * x1481 + u3 * x35 * x1480) + u3 * u10 * x1479
+        - u5 * (u3 * x32 * x69 * x1477 + u3 * x31 * x69 * x1478)
+        - u3 * (x756 + x757 - x758 - x77 * x1472 + x88 * x973 - u3 * x87 * x1471);
+    let x1487 = ij31 * x471;
+    let x1488 = x334 - x1487;
+    let x1489 = u3 * (ij22 * (x87 * x968 + x296 * x562) - x562 * x1013) + ij11 * x1485
+        + ij31 * x1486 - u3 * x968 * x1488;
+    let x1490 = ij31 * x87 - ij11 * x471;
+    let x1491 = u3 * (x87 * x1046 + x471 * x1013)
         + ij22
             * (u3
-                * (x1494 + x1495 - x1496 - x1510 + u11 * x554 + x1058 * x1200
-                    + u3 * x654 * x1659 - x644 * x1660)
-                + u4 * (u3 * x647 * x1661 - u3 * x41 * x81 * x1662)
-                + u5 * (u3 * x640 * x1663 - u3 * x641 * x1664) + u9 * x41 * x1670)
-        + u3 * x305 * x1676 - u3 * x1057 * x1674;
-    let x1678 = x554 * x1052;
-    let x1679 = x654 * x1057;
-    let x1680 = u3 * (ij22 * (x1678 + x1679) - x654 * x1134);
-    let x1681 = ij31 * x1671;
-    let x1682 = ij33 * x1672;
-    let x1683 = u3 * x1052 * x1676;
-    let x1684 = x1680 + x1681 + x1682 - x1683;
-    let x1685 = x380 - x381 + x3 * x1573;
-    let x1686 = ie22 * x16;
-    let x1687 = if22 * x16;
-    let x1688 = x4
-        * (x3 * x1572 + if11 * (x1596 - x25) + x7 * (-x1686 - x1687) + x6 * x379)
-        - mc * x3 * x57 * x62 + x5 * x1685
-        + me * (-(x3 * x531 * x569) - x2 * x7 * x119 * x531)
-        + mf * (-(x3 * x537 * x574) - d3 * x2 * x7 * x537)
-        + mh * (x2 * l6 * x38 * x545 - x3 * x545 * x578)
-        + mj * (-(x3 * x564 * x583) - x2 * x564 * x581) + x70 * x1655
-        + ih22 * x38 * x74 * x629 + x37 * x74 * x1646 + x562 * x1676 + ij22 * x644 * x654
-        + x92 * x1674;
-    let x1689 = x2 * (ic22 + id22) + x6 * (x1686 + x1687)
-        + x7 * (x377 - x378 + if11 * x10) + mc * (x2 * x60 * x524 - x2 * x57 * x65)
-        + me * (x594 * x1209 - x2 * x531 * x596) + mf * (x129 * x1182 - x2 * x132 * x537)
-        + mh * (x605 * x1210 - x2 * x545 * x608) + mj * (x618 * x1204 - x2 * x564 * x621)
-        + ih22 * x37 * x629 - x38 * x1646 + x42 * x81 * x1676 + ij22 * x41 * x81 * x654
-        + x85 * x1674;
-    let x1690 = x3 * x6 * x537;
-    let x1691 = -ie33 - if11;
-    let x1692 = x380 + x3 * x4 * x1691
-        + me
-            * (x7 * (-(x4 * x119 * x1209) - x2 * x5 * x119 * x531)
-                - x3 * x6 * x119 * x531)
-        + d3 * mf * (x7 * (-(x4 * x1182) - x2 * x5 * x537) - x1690);
-    let x1693 = x41 * x1676;
-    let x1694 = ij22 * x42 * x654;
-    let x1695 = x1654 - x383
-        + l6 * mh * (x2 * x38 * x70 * x545 - x38 * x74 * x1210 + x3 * x37 * x545)
-        + mj * (x632 * x1204 - x3 * x183 * x564 - x2 * x564 * x635) + x1693 - x1694;
-    let x1696 = x1693 - x1694
-        + mj * (x177 * x1204 - x3 * x186 * x564 - x2 * x189 * x564);
-    let x1697 = x384 + x1673
-        + l7 * mj * (x644 * x1204 - x3 * x41 * x81 * x564 - x2 * x564 * x647);
-    let x1698 = x20.powi(2i32) * ir0;
-    let x1699 = x16 * x50 * ir0;
-    let x1700 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x1701 = x50 * ir0;
-    let x1702 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x1703 = -x1701 - x1702;
-    let x1704 = id22 * x206;
-    let x1705 = u4 * rr.powi(2i32) * md;
-    let x1706 = u3 * (ic22 * (x3 * x5 * x203 + x1585) - x2 * x213) + u3 * ic31 * x1582
-        + u3 * ic33 * x1584 - u3 * x3 * x203 * x1572
-        + u3 * (id11 * (-x1585 - x1592) + id22 * (x1585 + x1592))
-        + u3 * id11 * (-x1583 - x5 * x1591) + u3 * (x1620 - x1621) + x1622 + x1623
-        - x1624 + u3 * (x1631 + x1632) + x1633;
-    let x1707 = x3 * x4 * x917;
-    let x1708 = x211 + u3 * (x1707 + x5 * (x207 + x920 + x923)) + u4 * x4 * x926;
-    let x1709 = x925 - x394 + x927;
-    let x1710 = ic11 * x1708;
-    let x1711 = ic31 * x1709;
-    let x1712 = id11
-        * (x211 + x937 + u3 * (x1707 + x5 * (x228 + x920 + x923)) + u4 * x4 * x940);
-    let x1713 = x2 * (x497 + x498);
-    let x1714 = x6.powi(2i32) * x385;
-    let x1715 = x7.powi(2i32) * x202;
-    let x1716 = x4 * (u7 + x198 + x200 + x1714 - x1715);
-    let x1717 = x199 - x196 - x249 + x250;
-    let x1718 = x1716 + x5 * x1717;
-    let x1719 = x3 * (x239 + x4 * (x196 - x199 + x249 - x250));
-    let x1720 = x6 * x10 * x385;
-    let x1721 = x7 * x16 * x202;
-    let x1722 = x5 * (x1715 - u7 - x198 - x200 - x1714);
-    let x1723 = x6 * x7 * x385 + x6 * x7 * x202;
-    let x1724 = x3 * x947;
-    let x1725 = -u5 - x245 - x246;
-    let x1726 = u3 * x243;
-    let x1727 = u4 * x1723;
-    let x1728 = x696 - x4 * x1717 - x1722;
-    let x1729 = u7 * x7 * x202;
-    let x1730 = x6
-        * (x211 + x4 * (u3 * (x1724 - x1719 - x1720 - x1721) + u4 * x1725)
-            + x5 * (x1726 - x1727)) + u3 * (x396 + x1713 + x10 * x1718) + u4 * x7 * x1728
-        - x1729;
-    let x1731 = x4 * x1723;
-    let x1732 = u5 * (x1714 - x1715);
-    let x1733 = u3
-        * (x3 * (x5 * (u4 + x239 + x946) - x4 * x1718) + x4 * x956
-            - x5 * (x1719 + x1720 + x1721)) + u4 * (x5 * x1725 + x1731) - x1732;
-    let x1734 = ie33 * x201 + ie31 * x6 * x385;
-    let x1735 = x7 * x202 * x238;
-    let x1736 = ie22 * (-x1735 - x201 * x237);
-    let x1737 = ie11 * x1730;
-    let x1738 = ie31 * x1733;
-    let x1739 = x7 * x202 * x260;
-    let x1740 = x237 * x1734;
-    let x1741 = x2 * (x501 - x502);
-    let x1742 = u7 * x6 * x385;
-    let x1743 = ie31 * x201 + ie11 * x6 * x385;
-    let x1744 = ie22
-        * (x7
-            * (x4 * (u3 * (x1719 + x1720 + x1721 - x1724) + u4 * x957) - x211
-                + x5 * (x1727 - x1726)) + u3 * (x1741 - x399 + x16 * x1718)
-            + u4 * x6 * x1728 + x1742);
-    let x1745 = x238 * x1743;
-    let x1746 = x6 * x260 * x385;
-    let x1747 = x236 * x1734;
-    let x1748 = x7 * x202 * x236;
-    let x1749 = ie31 * x1730;
-    let x1750 = ie33 * x1733;
-    let x1751 = x237 * x1743;
-    let x1752 = x199 - x196 - x249 + x285;
-    let x1753 = x1716 + x5 * x1752;
-    let x1754 = x3 * (x239 + x4 * (x196 - x199 + x249 - x285));
-    let x1755 = x3 * x973;
-    let x1756 = -u5 - x245 - x283;
-    let x1757 = u3 * x282;
-    let x1758 = x696 - x1722 - x4 * x1752;
-    let x1759 = x201 * x280;
-    let x1760 = if11
-        * (x1735 - x1729
-            + x6
-                * (x211 + x4 * (u3 * (x1755 - x1720 - x1721 - x1754) + u4 * x1756)
-                    + x5 * (x1757 - x1727)) + u3 * (x396 + x1713 + x10 * x1753)
-            + u4 * x7 * x1758 + x1759);
-    let x1761 = if22 * (-x1735 - x1759);
-    let x1762 = x1742
-        + x7
-            * (x4 * (u3 * (x1720 + x1721 + x1754 - x1755) + u4 * x987) - x211
-                + x5 * (x1727 - x1757)) + u3 * (x1741 - x399 + x16 * x1753)
-        + u4 * x6 * x1758;
-    let x1763 = u3
-        * (x3 * (x5 * (u4 + x239 + x972) - x4 * x1753) + x4 * x986
-            - x5 * (x1720 + x1721 + x1754));
-    let x1764 = u4 * (x1731 + x5 * x1756);
-    let x1765 = x6 * x280 * x385;
-    let x1766 = u4 * x38 * x70;
-    let x1767 = u3 * x2 * x38 * x73 + x1766;
-    let x1768 = u4 * x37 * x70;
-    let x1769 = u3 * x2 * x37 * x73 + x1768;
-    let x1770 = x38 * x73 * x991;
-    let x1771 = x37 * x73 * x992;
-    let x1772 = x3 * (-x405 - x406 - x1770 - x1771) + x629 * x1767 + x539 * x1769;
-    let x1773 = x296 + x70 * x404 + x1010 + x1011 + x38 * x74 * x1767
-        + x37 * x74 * x1769;
-    let x1774 = x37 * x1767 - x38 * x1769;
-    let x1775 = x38 * x1767;
-    let x1776 = x37 * x1769;
-    let x1777 = x36 * x404 + x35 * (x1775 + x1776);
-    let x1778 = x35 * x404 + x36 * (-x1775 - x1776);
-    let x1779 = u3
-        * (x3 * (-(u4 * x334) - x334 * x994 - x73 * x1773) + u5 * x2 * x74 - x73 * x993
-            - x70 * x1772) + u4 * (x774 + x334 * x995 + x73 * x1774)
-        + u5 * (x35 * x1777 - x36 * x1778);
-    let x1780 = x405 + x406 + x1770 + x1771 + x38 * x70 * x1767 + x37 * x70 * x1769;
-    let x1781 = -(x36 * x1777) - x35 * x1778;
-    let x1782 = u3
-        * (x2 * x1260 - u4 * x3 * x37 * x73 + x539 * x1773 - x3 * x37 * x73 * x994
-            - x37 * x70 * x993 - x37 * x74 * x1772)
-        + u4 * (x766 + x768 + x38 * x1780 + x37 * x73 * x995 + x37 * x70 * x1774)
-        + u5 * x37 * x1781 + u9 * x1767;
-    let x1783 = ih31 * x404 + ih33 * x1769;
-    let x1784 = ih22 * (-(x992 * x1767) - x991 * x1769);
-    let x1785 = ih11 * x1779;
-    let x1786 = ih31 * x1782;
-    let x1787 = x1022 * x1767;
-    let x1788 = x991 * x1783;
-    let x1789 = x1784 + x1785 + x1786 + x1787 + x1788;
-    let x1790 = ih11 * x404 + ih31 * x1769;
-    let x1791 = ih22
+                * (x1320 + x1321 + x1322 - x1329 - x1330 - u3 * x562 * x1471
+                    + x583 * x973 + x557 * x1472)
+                + u5 * (u3 * x554 * x1477 - u3 * x553 * x1478) - u9 * x37 * x1484
+                - u4 * (u3 * x560 * x1475 - u3 * x37 * x69 * x1476)) + u3 * x296 * x1490
+        - u3 * x970 * x1488;
+    let x1492 = u3 * (ij22 * (x471 * x968 - x562 * x970) + x562 * x1046);
+    let x1493 = ij31 * x1485;
+    let x1494 = ij33 * x1486;
+    let x1495 = u3 * x968 * x1490;
+    let x1496 = x1492 + x1493 + x1494 + x1495;
+    let x1497 = x330 - x331 + x3 * x374;
+    let x1498 = ie22 * x14 + if22 * x14;
+    let x1499 = mc * x3 * x49 * x54
+        + x4 * (x3 * x372 + if11 * (x19 - x1409) + x7 * x1498 - x6 * x329)
+        + me * (x3 * x483 * x490 + x2 * x7 * x106 * x483)
+        + mf * (x3 * x120 * x494 + d3 * x2 * x7 * x120) + x61 * x1468
+        - ij22 * x557 * x562 - mh * (x3 * x454 * x498 - x2 * l6 * x34 * x454)
+        - mj * (x3 * x465 * x502 - x2 * x465 * x503) + ih22 * x34 * x64 * x540
+        - x33 * x64 * x1461 + x463 * x1490 + x77 * x1488 - x5 * x1497;
+    let x1500 = x2 * (ic22 + id22) + x6 * x1498 + x7 * (x327 - x328 + if11 * x10)
+        + mc * (x2 * x49.powi(2i32) - x2 * x52 * x54)
+        + me * (x2 * x483.powi(2i32) + x509 * x1112)
+        + mf * (x2 * x120.powi(2i32) + x117 * x1090)
+        + mj * (x2 * x465 * x533 + x530 * x1072) + ih22 * x33 * x540 + x34 * x1461
+        - mh * (x517 * x1111 + x2 * x454 * x520) - x38 * x69 * x1490
+        - ij22 * x37 * x69 * x562 + x72 * x1488;
+    let x1501 = x3 * x6 * x120;
+    let x1502 = x330
+        - me * (x3 * x6 * x106 * x483 + x7 * (x2 * x5 * x106 * x483 + x4 * x106 * x1112))
+        - d3 * mf * (x1501 + x7 * (x2 * x5 * x120 + x4 * x1090)) - x3 * x4 * x586;
+    let x1503 = x37 * x1490;
+    let x1504 = ij22 * x38 * x562;
+    let x1505 = x333 + x1467 + mj * (x3 * x172 * x465 - x2 * x465 * x546 + x543 * x1072)
+        + l6 * mh * (x3 * x33 * x454 + x2 * x34 * x61 * x454 + x34 * x64 * x1111) + x1503
+        - x1504;
+    let x1506 = x1503 - x1504
+        + mj * (x3 * x175 * x465 - x2 * x178 * x465 - x166 * x1072);
+    let x1507 = x334 - x1487
+        - l7 * mj * (x2 * x465 * x560 - x557 * x1072 + x3 * x37 * x69 * x465);
+    let x1508 = x14.powi(2i32) * ir0;
+    let x1509 = x14.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32);
+    let x1510 = x14 * ir0;
+    let x1511 = x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let x1512 = x1510 + x1511;
+    let x1513 = id22 * x193;
+    let x1514 = x1513 + 2.0 * (u4 * rr.powi(2i32) * md);
+    let x1515 = u3 * ic31 * x1389 - u3 * ic33 * x1391 + u3 * x3 * x190 * x372
+        - u3 * (x2 * x202 + ic22 * (x1403 - x3 * x5 * x190))
+        - u3 * (id22 * x1408 - id11 * x1408) - u3 * id11 * (x1390 + x5 * x1404)
+        + u3 * (x1434 - x1435) + x1436 - x1437 - x1438 - u3 * (x1445 - x1446) + x1447;
+    let x1516 = x52 * x605;
+    let x1517 = x49 * x1128;
+    let x1518 = x509 * x633;
+    let x1519 = x483 * x1135;
+    let x1520 = x120 * x1148;
+    let x1521 = x117 * x670;
+    let x1522 = ic11 * x845;
+    let x1523 = x2 * x1136;
+    let x1524 = u7 + x185 + x187 - x189;
+    let x1525 = x183 - x186 + x238 - x239;
+    let x1526 = x4 * x1524;
+    let x1527 = x5 * x1525 - x1526;
+    let x1528 = x4 * x1525;
+    let x1529 = x3 * (x226 + x1528);
+    let x1530 = x6 * x10 * x189;
+    let x1531 = x7 * x14 * x189;
+    let x1532 = x5 * x1524;
+    let x1533 = x199 - u3 * x5 * x230
+        + x4 * (u3 * (x1529 - x1530 + x1531 - x3 * x858) + u4 * x869);
+    let x1534 = x634 + x1528 + x1532;
+    let x1535 = u7 * x7 * x189;
+    let x1536 = u3 * (x344 + x1523 - x10 * x1527) + u4 * x7 * x1534 - x1535 - x6 * x1533;
+    let x1537 = x198
+        - u3 * (x4 * x868 + x5 * (x1529 - x1530 + x1531) - x3 * (x4 * x1527 + x5 * x867))
+        - u4 * x5 * x869;
+    let x1538 = ie33 * x188 + ie31 * x6 * x189;
+    let x1539 = x7 * x189 * x225;
+    let x1540 = ie11 * x1536;
+    let x1541 = x7 * x189 * x249;
+    let x1542 = x224 * x1538;
+    let x1543 = ie31 * x1537;
+    let x1544 = ie22 * (x1539 - x188 * x224);
+    let x1545 = x2 * x1180;
+    let x1546 = u7 * x6 * x189;
+    let x1547 = ie31 * x188 + ie11 * x6 * x189;
+    let x1548 = ie22
+        * (u3 * (x345 - x1545 + x14 * x1527) + x1546 - u4 * x6 * x1534 - x7 * x1533);
+    let x1549 = x225 * x1547;
+    let x1550 = x6 * x189 * x249;
+    let x1551 = x223 * x1538;
+    let x1552 = x7 * x189 * x223;
+    let x1553 = ie31 * x1536;
+    let x1554 = x224 * x1547;
+    let x1555 = ie33 * x1537;
+    let x1556 = x183 - x186 + x238 - x275;
+    let x1557 = x1526 - x5 * x1556;
+    let x1558 = x4 * x1556;
+    let x1559 = x3 * (x226 + x1558);
+    let x1560 = x199 - u3 * x5 * x271
+        - x4 * (u3 * (x1530 - x1531 - x1559 + x3 * x885) - u4 * x900);
+    let x1561 = x634 + x1532 + x1558;
+    let x1562 = x188 * x269;
+    let x1563 = if11
+        * (x1535 - x1539 - u3 * (x344 + x1523 + x10 * x1557) - u4 * x7 * x1561
+            + x6 * x1560 + x1562);
+    let x1564 = if22 * (x1539 - x1562);
+    let x1565 = x1546 + u3 * (x345 - x1545 - x14 * x1557) - u4 * x6 * x1561 - x7 * x1560;
+    let x1566 = u3
+        * (x3 * (x4 * x1557 - x5 * x898) + x4 * x899 - x5 * (x1530 - x1531 - x1559));
+    let x1567 = u4 * x5 * x900;
+    let x1568 = x6 * x189 * x269;
+    let x1569 = u3 * x2 * x34 * x64;
+    let x1570 = x1214 + x1569;
+    let x1571 = u4 * x33 * x61;
+    let x1572 = x1571 + u3 * x2 * x33 * x64;
+    let x1573 = x3 * (x286 + x349 + x909 - x910);
+    let x1574 = x540 * x1570;
+    let x1575 = x456 * x1572;
+    let x1576 = x287 - x61 * x348 + x912 - x913 - x34 * x64 * x1570 - x33 * x64 * x1572;
+    let x1577 = x286 + x349 + x909 - x910 - x34 * x61 * x1570 - x33 * x61 * x1572;
+    let x1578 = x33 * x1570 - x34 * x1572;
+    let x1579 = x34 * x1570 + x33 * x1572;
+    let x1580 = x32 * x348 - x31 * x1579;
+    let x1581 = x31 * x348 + x32 * x1579;
+    let x1582 = x1573 + x1574 - x1575 - x3 * x911;
+    let x1583 = x32 * x1580 + x31 * x1581;
+    let x1584 = u3
+        * (x2 * x709 + u4 * x3 * x33 * x64 + x456 * x1576 - x33 * x61 * x908
+            - x33 * x64 * x1582) - u9 * x1570 - u5 * x33 * x1583
+        - u4 * (x685 - x686 - x34 * x1577 + x33 * x64 * x915 + x33 * x61 * x1578);
+    let x1585 = u3
+        * (x3 * (x282 - x64 * x1576 + x61 * x911) - x61 * (x1573 + x1574 - x1575)
+            - u5 * x2 * x64 + x64 * x908) - u4 * (x684 + x61 * x915 - x64 * x1578)
+        - u5 * (x31 * x1580 - x32 * x1581);
+    let x1586 = ih31 * x348 - ih33 * x1572;
+    let x1587 = ih31 * x1584;
+    let x1588 = ih11 * x1585;
+    let x1589 = x906 * x1586;
+    let x1590 = x936 * x1570;
+    let x1591 = ih22 * (x907 * x1570 - x906 * x1572);
+    let x1592 = x1587 - x1588 + x1589 - x1590 - x1591;
+    let x1593 = ih11 * x348 - ih31 * x1572;
+    let x1594 = ih22
         * (u3
-            * (x2 * x1353 - u4 * x3 * x38 * x73 + x629 * x1773 - x3 * x38 * x73 * x994
-                - x38 * x70 * x993 - x38 * x74 * x1772)
-            + u4 * (x1024 + x1025 + x38 * x73 * x995 + x38 * x70 * x1774 - x37 * x1780)
-            + u5 * x38 * x1781 - u9 * x1769) + x1035 * x1769 + x992 * x1790
-        - x404 * x1022 - x295 * x1783;
-    let x1792 = ih22 * (x295 * x1767 + x404 * x991) + ih31 * x1779 + ih33 * x1782
-        - x1035 * x1767 - x991 * x1790;
-    let x1793 = x1520 + u3 * x2 * x1116;
-    let x1794 = u3 * x2 * x827 + u4 * x551;
-    let x1795 = x307 + x92 * x407 + x1063 + x1064 + x562 * x1794 + x644 * x1793;
-    let x1796 = x827 * x1057;
-    let x1797 = x1052 * x1116;
-    let x1798 = x99 * x407 + x3 * (-x408 - x1796 - x1797) + x554 * x1794 + x654 * x1793;
-    let x1799 = x85 * x407 + x42 * x81 * x1794 + x41 * x81 * x1793;
-    let x1800 = x408 + x95 * x407 + x1796 + x1797 + x551 * x1794 + x647 * x1793;
-    let x1801 = x35 * x81 * x407 + x547 * x1794 + x641 * x1793;
-    let x1802 = x548 * x1794 - x36 * x81 * x407 + x640 * x1793;
-    let x1803 = x42 * x1794 + x41 * x1793;
-    let x1804 = x39 * x1803 - x40 * x407;
-    let x1805 = x39 * x407 + x40 * x1803;
-    let x1806 = u9 * (x40 * x1804 - x39 * x1805) - u10 * x407;
-    let x1807 = u3
-        * (x2 * x1277 - u4 * x3 * x827 + x554 * x1795 - x3 * x827 * x1058 - x551 * x1059
-            - x562 * x1798)
-        + u4 * (x828 + x829 - x830 + x827 * x1062 + x551 * x1799 - x42 * x81 * x1800)
-        + x42 * x1806 + u5 * (x548 * x1801 - x547 * x1802) - u11 * x1793;
-    let x1808 = u3
-        * (x2 * x1278 - u4 * x3 * x337 + x99 * x1795 - x3 * x337 * x1058 - x95 * x1059
-            - x92 * x1798)
-        + u4 * (x839 + x840 + x841 + x337 * x1062 + x95 * x1799 - x85 * x1800)
-        + u5 * (-(x36 * x81 * x1801) - x35 * x81 * x1802)
-        + u9 * (x40 * x1805 + x39 * x1804) + u10 * x1803;
-    let x1809 = ij33 * x407 + ij31 * x1794;
-    let x1810 = ij22 * (-(x305 * x1793) - x407 * x1052) + ij11 * x1807 + ij31 * x1808
-        + x1100 * x1793 + x1052 * x1809;
-    let x1811 = ij31 * x407 + ij11 * x1794;
-    let x1812 = ij22
+            * (x2 * x944 + u4 * x3 * x34 * x64 - x540 * x1576 - x34 * x61 * x908
+                - x34 * x64 * x1582) + u9 * x1572 - u5 * x34 * x1583
+            - u4 * (x938 + x939 + x33 * x1577 + x34 * x64 * x915 + x34 * x61 * x1578))
+        - x348 * x936 - x285 * x1586 - x950 * x1572 - x907 * x1593;
+    let x1595 = ih22 * (x348 * x906 - x285 * x1570) + ih33 * x1584 - ih31 * x1585
+        - x906 * x1593 + x950 * x1570;
+    let x1596 = u3 * x2 * x557;
+    let x1597 = x1344 + x1596;
+    let x1598 = u3 * x2 * x463 - u4 * x468;
+    let x1599 = x299 - x77 * x350 + x978 + x979 - x463 * x1598 - x557 * x1597;
+    let x1600 = x471 * x1598;
+    let x1601 = x562 * x1597;
+    let x1602 = x351 + x3 * x973 - x1600 - x1601;
+    let x1603 = x72 * x350 - x38 * x69 * x1598 + x37 * x69 * x1597;
+    let x1604 = x297 + x80 * x350 + x971 - x972 + x468 * x1598 - x560 * x1597;
+    let x1605 = x31 * x69 * x350 + x462 * x1598 + x553 * x1597;
+    let x1606 = x32 * x69 * x350 - x461 * x1598 - x554 * x1597;
+    let x1607 = x38 * x1598 - x37 * x1597;
+    let x1608 = x36 * x350 - x35 * x1607;
+    let x1609 = x35 * x350 + x36 * x1607;
+    let x1610 = u9 * (x35 * x1609 + x36 * x1608) + u10 * x350;
+    let x1611 = u3
+        * (u4 * x3 * x463 + x2 * x796 + x3 * x463 * x973 + x471 * x1599 - x463 * x1602
+            + x468 * x974) + x38 * x1610 - u11 * x1597
+        - u5 * (x461 * x1605 + x462 * x1606)
+        - u4 * (x745 + x746 - x747 - x38 * x69 * x1604 - x463 * x977 - x468 * x1603);
+    let x1612 = u4 * (x752 + x753 + x754 + x72 * x1604 - x77 * x977 - x80 * x1603)
+        + u9 * (x36 * x1609 - x35 * x1608) + u10 * x1607
+        - u5 * (x32 * x69 * x1605 - x31 * x69 * x1606)
+        - u3
+            * (u4 * x3 * x77 - x2 * x800 - x77 * x1602 - x87 * x1599 + x3 * x77 * x973
+                + x80 * x974);
+    let x1613 = ij33 * x350 + ij31 * x1598;
+    let x1614 = ij22 * (x350 * x968 - x296 * x1597) + ij11 * x1611 - ij31 * x1612
+        - x968 * x1613 + x1013 * x1597;
+    let x1615 = ij31 * x350 + ij11 * x1598;
+    let x1616 = ij22
         * (u3
-            * (x2 * (u5 * (x646 - x645) - x1125 - x1126) - u4 * x3 * x1116 + x654 * x1795
-                - x3 * x1058 * x1116 - x647 * x1059 - x644 * x1798)
-            + u4
-                * (x1117 + x1118 - x1119 + x1062 * x1116 + x647 * x1799
-                    - x41 * x81 * x1800) + x41 * x1806
-            + u5 * (x640 * x1801 - x641 * x1802) + u11 * x1794) + x407 * x1134
-        + x305 * x1811 - x1100 * x1794 - x1057 * x1809;
-    let x1813 = ij22 * (x1052 * x1794 + x1057 * x1793);
-    let x1814 = ij31 * x1807;
-    let x1815 = ij33 * x1808;
-    let x1816 = x1134 * x1793;
-    let x1817 = x1052 * x1811;
-    let x1818 = x1813 + x1814 + x1815 - x1816 - x1817;
-    let x1819 = x2 * (-x224 - x225);
-    let x1820 = x2 * (-x221 - x222);
-    let x1821 = -x274 - x275;
-    let x1822 = x2 * (-x277 - x278);
-    let x1823 = ih11 * x334;
-    let x1824 = ih31 * x37 * x73;
-    let x1825 = x1823 + x1824;
-    let x1826 = ih31 * x334 + ih33 * x37 * x73;
-    let x1827 = ij11 * x827 + ij31 * x337;
-    let x1828 = ij31 * x827 + ij33 * x337;
-    let x1829 = x672
-        + x2
-            * (x4.powi(2i32) * (if11 * (1.0 - x514) + x7.powi(2i32) * (-ie22 - if22))
-                - if11 * x5.powi(2i32) + mc * (x57.powi(2i32) + x60 * x62)
-                + ih22 * x38.powi(2i32) * x73 * x74 + ij22 * x644 * x1116)
-        + x5 * (x1819 - x657 + x1822 + x6 * (-x267 - x268 - x291) + x7 * (x270 + x292))
-        + x4 * (x271 + x272 + x656 + x1820 + x2 * x6 * x1821)
-        + me * (x2 * (x531.powi(2i32) + x569 * x594) - x3 * x7 * x119 * x594)
-        + mf * (x2 * (x537.powi(2i32) + x129 * x574) - d3 * x3 * x7 * x129)
-        + mh * (x2 * (x578 * x1262 + x545 * x1264) + x3 * l6 * x38 * x1262)
-        + mj * (x2 * (x583 * x1279 + x564 * x1281) - x3 * x581 * x1279)
-        + x2 * x70 * x1825 + ih22 * x38 * x70 * x662 + x37 * x70 * x663
-        + x2 * x37 * x74 * x1826 + x551 * x667 + x2 * x562 * x1827 + ij22 * x647 * x670
-        + x95 * x671 + x2 * x92 * x1828;
-    let x1830 = x594 * x596;
-    let x1831 = ie22 - if11 + if22;
-    let x1832 = x2
-        * (x4 * x6 * x7 * x1831 + ih22 * x37 * x38 * x73 + ij22 * x41 * x81 * x1116)
-        + mc * (x3 * x60 * x65 + x3 * (-x450 - x57 * x342) + x3 * x65 * x524)
-        + me * (x3 * (-x1830 - x531 * x1304) + x3 * x594 * x1294 + x528 * x596)
-        + mf * (x3 * (-x451 - x343 * x537) + x3 * x129 * x132 + x132 * x534)
-        + mh * (x3 * (-(x608 * x1262) - x545 * x1305) + x3 * x605 * x1295 + x543 * x608)
-        + mj * (x3 * (-(x621 * x1279) - x564 * x1306) + x3 * x618 * x1296 + x559 * x621)
-        + x2 * x7 * x1821 - x2 * x38 * x1826 + x2 * x42 * x81 * x1827 + x2 * x85 * x1828;
-    let x1833 = x5 * x129;
-    let x1834 = x5 * x534;
-    let x1835 = x2 * (x5 * x1691 - x277)
-        + me
+            * (x2 * (x1035 - x1036 - x1037) + u4 * x3 * x557 + x562 * x1599 - x560 * x974
+                - x557 * (x351 - x1600 - x1601)) + u11 * x1598
+            - u5 * (x554 * x1605 + x553 * x1606) - x37 * x1610
+            - u4
+                * (x1029 + x1030 - x1031 - x557 * x977 + x37 * x69 * x1604
+                    + x560 * x1603)) + x350 * x1046 + x296 * x1615 - x1013 * x1598
+        - x970 * x1613;
+    let x1617 = ij31 * x1611;
+    let x1618 = ij33 * x1612;
+    let x1619 = x968 * x1615;
+    let x1620 = x1046 * x1597;
+    let x1621 = ij22 * (x968 * x1598 - x970 * x1597);
+    let x1622 = x1617 - x1618 + x1619 - x1620 - x1621;
+    let x1623 = x2 * x214;
+    let x1624 = x2 * x211;
+    let x1625 = x2 * x268;
+    let x1626 = x585 + x4 * (x260 + x261 - x575 - x1624 - x2 * x6 * x265)
+        + me * (x2 * (x483.powi(2i32) + x490 * x509) - x3 * x7 * x106 * x509)
+        + mf * (x2 * (x120.powi(2i32) + x117 * x494) - d3 * x3 * x7 * x117)
+        - x2 * x61 * x588 + ih22 * x34 * x61 * x579 + x33 * x61 * x580 + x468 * x582
+        - x2 * x463 * x592 + ij22 * x560 * x583 + x80 * x584 - x2 * x77 * x593
+        + mh * (x2 * (x454.powi(2i32) + x498 * x1154) + x3 * l6 * x34 * x1154)
+        + mj * (x2 * (x465.powi(2i32) + x502 * x1164) + x3 * x503 * x1164)
+        + x2 * x33 * x64 * x590
+        - x5 * (x576 - x7 * (x259 + x281) + x1623 + x1625 + x6 * (x256 + x257 + x280))
+        - x2
+            * (if11 * x5.powi(2i32) + ih22 * x34.powi(2i32) * x64.powi(2i32)
+                + ij22 * x557.powi(2i32) - mc * (x49.powi(2i32) + x52 * x54)
+                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x441 - 1.0)));
+    let x1627 = x2
+        * (ih22 * x33 * x34 * x64 + ij22 * x37 * x69 * x557 + x4 * x6 * x7 * x594)
+        + mc * (x3 * x49 * x52 + x3 * x49 * x54) + me * (x3 * x483 * x509 + x480 * x483)
+        + mf * (x3 * x117 * x120 + x120 * x487)
+        - mh * (x3 * (x454 * x517 - x520 * x1154) - x3 * x454 * x517 - x460 * x520)
+        - mj * (x3 * (x533 * x1164 + x465 * x530) - x3 * x465 * x530 - x476 * x533)
+        - x2 * x7 * x265 + x2 * x34 * x590 - x2 * x38 * x69 * x592 + x2 * x72 * x593;
+    let x1628 = x4 * x120;
+    let x1629 = x5 * x117;
+    let x1630 = x5 * x487;
+    let x1631 = x2 * (x266 + x5 * x586)
+        - me
             * (x7
-                * (x3 * (-(x4 * x119 * x531) - x5 * x119 * x594) - x3 * x4 * x119 * x1294
-                    + x5 * x119 * x528) + x2 * x6 * x119 * x594)
-        + d3 * mf
-            * (x7 * (x3 * (-(x4 * x537) - x1833) - x3 * x4 * x132 + x1834)
-                + x2 * x6 * x129);
-    let x1836 = x38 * x73 * x545;
-    let x1837 = x2 * x41 * x1827;
-    let x1838 = x2 * (x1823 + x1824 - ij22 * x42 * x1116)
-        + l6 * mh
-            * (x3 * (x1836 + x38 * x70 * x1262) - x38 * x70 * x543
-                - x3 * x38 * x74 * x1295 - x2 * x37 * x1262)
+                * (x3 * x4 * x106 * x483 - x5 * x106 * x480
+                    - x3 * (x4 * x106 * x483 + x5 * x106 * x509))
+                + x2 * x6 * x106 * x509)
+        - d3 * mf
+            * (x7 * (x3 * x4 * x120 - x1630 - x3 * (x1628 + x1629)) + x2 * x6 * x117);
+    let x1632 = x34 * x64 * x454;
+    let x1633 = x2 * x37 * x592;
+    let x1634 = x2 * (x291 - x587 + ij22 * x38 * x557)
+        - l6 * mh
+            * (x3 * (x34 * x61 * x1154 - x1632) + x34 * x61 * x460
+                + x3 * x34 * x64 * x454 - x2 * x33 * x1154)
         + mj
-            * (x3 * (-(x635 * x1279) - x564 * x1310) + x3 * x632 * x1296 + x559 * x635
-                + x2 * x183 * x1279) + x1837;
-    let x1839 = x1837 - x2 * ij22 * x42 * x1116
+            * (x3 * (x546 * x1164 - x465 * x543) + x2 * x172 * x1164 + x3 * x465 * x543
+                - x476 * x546) + x1633;
+    let x1635 = x1633
         + mj
-            * (x3 * (-(x189 * x1279) - x346 * x564) + x3 * x177 * x1296 + x189 * x559
-                + x2 * x186 * x1279);
-    let x1840 = x2 * x1828
+            * (x3 * (x178 * x1164 + x166 * x465) + x2 * x175 * x1164 - x3 * x166 * x465
+                - x178 * x476) + x2 * ij22 * x38 * x557;
+    let x1636 = x465 * x557;
+    let x1637 = x2 * x593
         + l7 * mj
-            * (x3 * (-(x564 * x1116) - x647 * x1279) + x559 * x647 + x3 * x644 * x1296
-                + x2 * x41 * x81 * x1279);
-    let x1841 = x16 * ir0;
-    let x1842 = x19 * x20 * ir0.powi(3i32);
-    let x1843 = x22 - x1842;
-    let x1844 = x219 - x218 + x229 + ic22 * x203 * x385 - x203 * x388
-        + id22 * x227 * x385 - x933 - x934 - x942
-        + x6 * (x262 - x261 + x289 - x959 - x960 - x978) + ic31 * x1708 + ic33 * x1709
-        + id11 * (x939 - x394 + x941 - x227 * x385) + ie22 * (x6 * x237 * x385 + x1748)
-        + x1749 + x1750 - x7 * x202 * x256 - x1751
-        + if11 * (x1763 - x1732 - x1748 + x1764 - x1765) + if22 * (x1748 + x1765)
-        + x7 * (x263 - x264 + x968 + if22 * (u8d + x253 + x980 + x982 + x983));
-    let x1845 = -x230 - x410;
-    let x1846 = x230 + x410;
-    let x1847 = -(2.0 * u7) - x198 - x200;
-    let x1848 = u5 * x7 * x1847;
-    let x1849 = u4
-        * (x6 * x953 + x5 * (x7 * x957 - x6.powi(2i32) * x1846)
-            - x5 * x7.powi(2i32) * x1846) - x412
-        + u3
-            * (x963 + x965 + x967 + x4 * (x7 * x243 - x6 * x416) + x4 * x7 * x10 * x1845)
-        + x1848;
-    let x1850 = u3 * (-(x5 * x416) - x3 * x4.powi(2i32) * x7 * x1845);
-    let x1851 = u4 * x4 * x6 * x1846;
-    let x1852 = u5 * x7 * x1845;
-    let x1853 = x237.powi(2i32);
-    let x1854 = ie31 * (x1850 + x1851 - x1852 + x1853);
-    let x1855 = ie11 * x1849;
-    let x1856 = u5 * x6 * x1847;
-    let x1857 = ie22
-        * (x252
-            + u4
-                * (x5 * (x6 * x957 + x6 * x7 * x1846) + x7 * (x248 + x948 + x952)
-                    - x5 * x6 * x7 * x1846)
+            * (x3 * (x560 * x1164 - x1636) + x3 * x465 * x557 - x2 * x37 * x69 * x1164
+                - x476 * x560);
+    let x1638 = x3 * x114;
+    let x1639 = x15.powi(2i32) * ir0.powi(3i32);
+    let x1640 = x17 + x1639;
+    let x1641 = if22 * (u8d + x242 + x893 + x895 - x896);
+    let x1642 = x207 - x190 * x339 + x846 + 2.0 * x847
+        + x6 * (x250 - x251 - x278 - x871 - x872 - x891) - ic33 * x843
+        - ie22 * (x1552 - x6 * x189 * x224) - x1553 + x7 * x189 * x245 - x1554 - x1555
+        - if11 * (x198 - x1552 - x1566 - x1567 + x1568) - if22 * (x1552 - x1568)
+        - x7 * (x252 - x253 + x880 + x1641);
+    let x1643 = x483 * x1183;
+    let x1644 = ie11 * x879;
+    let x1645 = ie22 * x866;
+    let x1646 = x223.powi(2i32);
+    let x1647 = ie22 * (x224.powi(2i32) - x1646);
+    let x1648 = ie31 * x879;
+    let x1649 = 2.0 * u7 + x185 + x187;
+    let x1650 = if11
+        * (x242 + u4 * (x5 * (x7 * x900 + u8 * x6 * x7) - u8 * x5 * x6 * x7 - x6 * x890)
             + u3
-                * (x1170 + x1171 + x4 * (x6 * x243 + x7 * x416) + x348 * x947
-                    + x4 * x7 * x16 * x1845) + x1856);
-    let x1858 = x236 * x411;
-    let x1859 = ie22 * (x1853 + x1858);
-    let x1860 = ie31 * x1849;
-    let x1861 = ie33 * (x1850 + x1851 - x1852);
-    let x1862 = u8 * x6;
-    let x1863 = x7 * x1845 - x1862;
-    let x1864 = x7 * x1846 + x1862;
-    let x1865 = x6 * x1846 - u8 * x7;
-    let x1866 = if11
-        * (x1848 - x412
-            + u4 * (x6 * x977 + x5 * (x7 * x987 - x6 * x1865) - x5 * x7 * x1864)
-            + u3 * (x963 + x965 + x981 + x4 * (x7 * x282 - x6 * x423) + x4 * x10 * x1863)
-            + x238 * x411);
-    let x1867 = u4
-        * (x5 * (x6 * x987 + x7 * x1865) + x7 * (x248 + x952 + x974) - x5 * x6 * x1864);
-    let x1868 = u3
-        * (x1170 + x1171 + x4 * (x6 * x282 + x7 * x423) + x348 * x973
-            + x4 * x16 * x1863);
-    let x1869 = x252 + x1856 + x1867 + x1868;
-    let x1870 = x237 * x280;
-    let x1871 = if11
-        * (u3 * (-(x5 * x423) - x3 * x4.powi(2i32) * x1863) - x1858 + u4 * x4 * x1865
-            - u5 * x1863 - x1870);
-    let x1872 = if22 * (x1858 + x1870);
-    let x1873 = x6 * x119 * x531;
-    let x1874 = ie11 * x19 - x270 - x292 + if11 * x19;
-    let x1875 = ie22 * x51;
-    let x1876 = if22 * x51;
-    let x1877 = ie31 * x5 * x19
-        + x4 * (x6 * x1874 + x7 * (-x267 - x268 - x291 - x1875 - x1876))
-        + me
-            * (x2 * (x4 * x7 * x569 * x591 + x5 * x7 * x531 * x591)
-                + x3 * (-(x4 * x7.powi(2i32) * x119 * x591) - x1873))
-        + d3 * mf * (x7 * (d3 * x3 * x4 * x7 + x2 * (-(x5 * x537) - x4 * x574)) - x1690);
-    let x1878 = x6 * (x267 + x268 + x291 + x1875 + x1876) + x7 * x1874
-        + me
-            * (x3 * (-(x4 * x7 * x591 * x596) - x4 * x7 * x119 * x531) + x350 * x594
-                + x5 * x7 * x119 * x528)
-        + d3 * mf * (x7 * (x1834 + x3 * x4 * (x131 - 2.0 * x28 - x536)) - x16 * x129);
-    let x1879 = ie31 * x19
+                * (x876 - x877 + x894 + x4 * (x7 * x271 - x6 * x362)
+                    - u8 * x4 * x6 * x10) - u5 * x7 * x1649 - x223 * x225);
+    let x1651 = u4
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x900) + u8 * x5 * x6.powi(2i32) - x7 * x890);
+    let x1652 = u3
+        * (x854 - x855 + x889 + u8 * x4 * x6 * x14 - x4 * (x6 * x271 + x7 * x362));
+    let x1653 = u5 * x6 * x1649;
+    let x1654 = x241 - x1651 - x1652 - x1653;
+    let x1655 = x224 * x269;
+    let x1656 = if22 * (x1646 - x1655);
+    let x1657 = if11
+        * (x1646 - u3 * (x5 * x362 - u8 * x3 * x4.powi(2i32) * x6) - u4 * u8 * x4 * x7
+            + u5 * u8 * x6 - x1655);
+    let x1658 = x6 * x106 * x483;
+    let x1659 = x4 * x7.powi(2i32) * x106.powi(2i32);
+    let x1660 = x259 + x281 - ie11 * x15 - if11 * x15;
+    let x1661 = x256 + x257 + x280 - ie22 * x11 - if22 * x11;
+    let x1662 = ie31 * x5 * x15 - x4 * (x6 * x1660 + x7 * x1661)
+        - me
+            * (x2 * (x4 * x7 * x106 * x490 + x5 * x7 * x106 * x483)
+                + x3 * (x1658 - x1659))
+        - d3 * mf * (x1501 - x7 * (d3 * x3 * x4 * x7 - x2 * (x598 + x4 * x494)));
+    let x1663 = 2.0 * x22 + 2.0 * x119;
+    let x1664 = x7 * x1660
+        + me * (x315 * x509 + x5 * x7 * x106 * x480 + 2.0 * (x3 * x4 * x7 * x106 * x483))
+        + d3 * mf * (x7 * (x1630 + x3 * x4 * x1663) + x14 * x117) - x6 * x1661;
+    let x1665 = ie31 * x15
         + me
             * (x6
-                * (x2 * x4 * x7 * x119 * x591 - x4 * x119 * x528 - x3 * x5 * x119 * x531)
+                * (x4 * x106 * x480 - x3 * x5 * x106 * x483
+                    - x2 * x4 * x7 * x106.powi(2i32))
                 + x7
-                    * (-(x2 * x119 * x531) - x4 * x119 * x350
-                        - x3 * x4 * x5 * x7 * x119 * x591))
-        + d3 * mf * (-(x2 * x7 * x537) - x3 * x5 * x6 * x537 - x4 * x6 * x534);
-    let x1880 = x20 * x348 * ir0;
-    let x1881 = x13 * x16 * ir0;
-    let x1882 = x16 * x19 * x20 * x51 * ir0.powi(3i32);
-    let x1883 = x13 * ir0;
-    let x1884 = x19 * x20 * x51 * ir0.powi(3i32);
-    let x1885 = -x1883 - x1884;
-    let x1886 = rf * (x7 * x1885 - x1152) - x32;
-    let x1887 = x1859 - x421 - x422 + x1860 + x1861 + x1871 + x1872;
-    let x1888 = u3 * x1444;
-    let x1889 = x522 - x293 + x1888;
-    let x1890 = x1647 + x1648 + x992 * x1355 + x539 * x1889;
-    let x1891 = x522 + x989 + x990 + x1888;
-    let x1892 = x38 * x74 * x992;
-    let x1893 = x37 * x74 * x1891 + x1892 + x38 * x73 * x992;
-    let x1894 = -x522 - x989 - x990 - x1888;
-    let x1895 = u3 * (-(x70 * x1890) - x3 * x73 * x1893);
-    let x1896 = u5 * (x35.powi(2i32) * x37 * x1891 - x36.powi(2i32) * x37 * x1894);
-    let x1897 = u4 * x38 * x73 * x1894;
-    let x1898 = x37 * x70 * x1891 + x38 * x70 * x992 + x38 * x334 * x992;
-    let x1899 = -(x35 * x36 * x37 * x1891) - x35 * x36 * x37 * x1894;
-    let x1900 = x1033
-        + u3
-            * (x297 + u4 * x1355 + x2 * x1342 + x994 * x1355 + x539 * x1893
-                - x38 * x73 * x993 - x37 * x74 * x1890)
-        + u4
-            * (x1032 + x1351 + x1352 + x38 * x1898 + x38 * x334 * x995
-                + x37 * x38 * x70 * x1894)
-        + u5 * (x38 * (u9 + x1017 + x1018) + x37 * x1899);
-    let x1901 = x991 * x1889;
-    let x1902 = ih22 * (-x992.powi(2i32) - x1901);
-    let x1903 = ih11 * (x1895 + x1896 + x1897);
-    let x1904 = ih31 * x1900;
-    let x1905 = x992 * x1022;
-    let x1906 = ih33 * x991 * x1889;
-    let x1907 = x1902 + x1903 + x1904 + x1905 + x1906;
-    let x1908 = ih22
-        * (u3 * (x1008 - x298 + x1009 + x1013 - x1014 + x629 * x1893 - x38 * x74 * x1890)
-            + u4
-                * (x789 + x791 + x1015 + x1016 + x38.powi(2i32) * x70 * x1894
-                    - x37 * x1898) + u5 * (x37 * x1019 + x38 * x1899) - u9 * x1889);
-    let x1909 = x1035 * x1889;
-    let x1910 = ih31 * x992 * x1889;
-    let x1911 = ih33 * x295 * x1889;
-    let x1912 = x1908 + x1909 + x1910 - x1911;
-    let x1913 = ih31 * (x1895 + x1896 + x1897 - x1901);
-    let x1914 = ih33 * x1900;
-    let x1915 = ih22 * x295 * x992;
-    let x1916 = x1366 + x1367;
-    let x1917 = x3 * x41 * x85;
-    let x1918 = x2 * x41 * x70 * x81;
-    let x1919 = x1917 + x1918;
-    let x1920 = u3 * x1919 + u4 * x41 * x74 * x81 + u5 * x41 * x85;
-    let x1921 = u3 * x1916 + u4 * x42 * x74 * x81 + u5 * x42 * x85;
-    let x1922 = x305 * x356 + x92 * x431 + x42 * x74 * x81 * x1057 + x562 * x1921
-        + x41 * x74 * x81 * x1052 + x644 * x1920;
-    let x1923 = x305 * x360 + x99 * x431 + x1057 * x1417 + x554 * x1921 + x1052 * x1394
-        + x654 * x1920;
-    let x1924 = x305 * x352 + x85 * x431 + x42 * x85 * x1057 + x42 * x81 * x1921
-        + x41 * x85 * x1052 + x41 * x81 * x1920;
-    let x1925 = x305 * x353 + x95 * x431 + x42 * x70 * x81 * x1057 + x551 * x1921
-        + x41 * x70 * x81 * x1052 + x647 * x1920;
-    let x1926 = x81 * x431;
-    let x1927 = x35 * (x306 + x1060 + x1061 + x1926) + x547 * x1921 + x641 * x1920;
-    let x1928 = x36 * (-x306 - x1060 - x1061 - x1926) + x548 * x1921 + x640 * x1920;
-    let x1929 = x42 * x1921;
-    let x1930 = x41 * x1920;
-    let x1931 = x1929 + x1930;
-    let x1932 = x39 * x1931 - x40 * x431;
-    let x1933 = x39 * x431 + x40 * x1931;
-    let x1934 = u3
-        * (u4 * x1417 + x3 * x1364 + x2 * x1365 + x1058 * x1417 + x554 * x1922
-            - x42 * x74 * x81 * x1059 - x562 * x1923);
-    let x1935 = u4
-        * (x1409 - x1410 + x1411 + x42 * x70 * x81 * x1062 + x551 * x1924
-            - x42 * x85 * x1065 - x42 * x81 * x1925);
-    let x1936 = -(x36 * x1066) - x35 * x1067;
-    let x1937 = u5 * (x1362 + x1363 + x42 * x81 * x1936 + x548 * x1927 - x547 * x1928);
-    let x1938 = u10 * x431;
-    let x1939 = u9 * (x40 * x1932 - x39 * x1933) - x1938;
-    let x1940 = u11 * x1920;
-    let x1941 = x1934 + x1935 + x1937 + x42 * x1939 - x1940;
-    let x1942 = u3
-        * (u4 * x360 + x3 * x1370 + x2 * x1371 + x360 * x1058 + x99 * x1922
-            - x356 * x1059 - x92 * x1923);
-    let x1943 = u4
-        * (x1412 + x1413 - x1414 + x353 * x1062 + x95 * x1924 - x352 * x1065
-            - x85 * x1925);
-    let x1944 = u5
-        * (x1368 + x1369 + x35 * (-(x85 * x1067) - x81 * x1928)
-            + x36 * (-(x85 * x1066) - x81 * x1927));
-    let x1945 = u10 * x1931;
-    let x1946 = x1942 + x1943 + x1944 + u9 * (x40 * x1933 + x39 * x1932) + x1945;
-    let x1947 = ij33 * x431 + ij31 * x1921;
-    let x1948 = ij22 * (-(x305 * x1920) - x431 * x1052);
-    let x1949 = x1100 * x1920;
-    let x1950 = x1052 * x1947;
-    let x1951 = x1948 + ij11 * x1941 + ij31 * x1946 + x1949 + x1950;
-    let x1952 = x41 * x838;
-    let x1953 = u11 * x42 * x84;
-    let x1954 = u3
-        * (u4 * x1394 + x3 * (x1952 + x1953)
-            + x2 * (u5 * x41 * x73 * x81 + x4 * x35 * x1109 + x5 * x36 * x1109)
-            + x1058 * x1394 + x654 * x1922 - x41 * x74 * x81 * x1059 - x644 * x1923);
-    let x1955 = u4
-        * (u5 * x41 * x70 * x81 - x4 * x36 * x1109 + x5 * x35 * x1109
-            + x41 * x70 * x81 * x1062 + x647 * x1924 - x41 * x85 * x1065
-            - x41 * x81 * x1925);
-    let x1956 = u5 * (x1952 + x1953 + x41 * x81 * x1936 + x640 * x1927 - x641 * x1928);
-    let x1957 = u11 * x1921;
-    let x1958 = ij31 * x431 + ij11 * x1921;
-    let x1959 = x431 * x1134;
-    let x1960 = x305 * x1958;
-    let x1961 = x1100 * x1921;
-    let x1962 = x1057 * x1947;
-    let x1963 = ij22 * (x1954 + x1955 + x1956 + x41 * x1939 + x1957) + x1959 + x1960
-        - x1961 - x1962;
-    let x1964 = ij22 * (x1052 * x1921 + x1057 * x1920);
-    let x1965 = ij31 * x1941;
-    let x1966 = ij33 * x1946;
-    let x1967 = x1134 * x1920;
-    let x1968 = x1052 * x1958;
-    let x1969 = x1964 + x1965 + x1966 - x1967 - x1968;
-    let x1970 = ij31 * x427 + ij11 * x1916;
-    let x1971 = ij31 * x1916;
-    let x1972 = x434 + x1971;
-    let x1973 = x667 * x1916;
-    let x1974 = x666 * x1970;
-    let x1975 = ij22 * x670 * x1919;
-    let x1976 = x427 * x671;
-    let x1977 = x102 * x1972;
-    let x1978 = l6 * x38.powi(2i32) * x73;
-    let x1979 = ij22 * (x41 * x74 * x81 * x670 + x644 * x1919);
-    let x1980 = x42 * x74 * x81 * x667;
-    let x1981 = x562 * x1970;
-    let x1982 = x356 * x671;
-    let x1983 = x92 * x1972;
-    let x1984 = ih22 * (x37 * x74 * x662 + x38 * x74 * x659) + x1979
-        + l6 * mh
-            * (x2 * (x38 * x73 * x578 - x38 * x334 * x545) + x3 * (x37 * x545 + x1978))
+                    * (x4 * x106 * x315 - x2 * x106 * x483
+                        + x3 * x4 * x5 * x7 * x106.powi(2i32)))
+        - d3 * mf * (x2 * x7 * x120 + x3 * x5 * x6 * x120 - x4 * x6 * x487);
+    let x1666 = x11 * x14 * ir0;
+    let x1667 = x11 * x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let x1668 = x11 * ir0;
+    let x1669 = x11 * x15.powi(2i32) * ir0.powi(3i32);
+    let x1670 = x1668 + x1669;
+    let x1671 = x28 - rf * (x1061 - x7 * x1670);
+    let x1672 = x358 - x359 - x1647 - x1648 + x1656 - x1657;
+    let x1673 = ih22 * (x907.powi(2i32) - x906.powi(2i32));
+    let x1674 = ih31 * x948;
+    let x1675 = ih33 * x906.powi(2i32);
+    let x1676 = x907 * x936;
+    let x1677 = x1673 + x1674 + x1675 + x1676;
+    let x1678 = ih22 * x927;
+    let x1679 = ih33 * x285 * x906;
+    let x1680 = ih31 * x906 * x907;
+    let x1681 = x289 - x949 - ih22 * x285;
+    let x1682 = x3 * x37 * x72;
+    let x1683 = x2 * x37 * x61 * x69;
+    let x1684 = x1682 - x1683;
+    let x1685 = u3 * x1684 + u5 * x37 * x72 + u4 * x37 * x64 * x69;
+    let x1686 = u3 * x1220 + u4 * x38 * x64 * x69 + u5 * x38 * x72;
+    let x1687 = x75 * x296 + x77 * x368 + x38 * x64 * x69 * x970 + x463 * x1686
+        + x37 * x64 * x69 * x968 - x557 * x1685;
+    let x1688 = x81 * x296 - x87 * x368 + x970 * x1261 + x471 * x1686 + x968 * x1237
+        - x562 * x1685;
+    let x1689 = x69 * x296 - x72 * x368 + x38 * x72 * x970 + x38 * x69 * x1686
+        + x37 * x72 * x968 + x37 * x69 * x1685;
+    let x1690 = x76 * x296 + x80 * x368 - x38 * x61 * x69 * x970 + x468 * x1686
+        - x37 * x61 * x69 * x968 + x560 * x1685;
+    let x1691 = x298 - x975 - x976 + x69 * x368;
+    let x1692 = x462 * x1686 - x553 * x1685 + x31 * x1691;
+    let x1693 = x461 * x1686 - x554 * x1685 - x32 * x1691;
+    let x1694 = x38 * x1686;
+    let x1695 = x37 * x1685;
+    let x1696 = x1694 + x1695;
+    let x1697 = x36 * x368 - x35 * x1696;
+    let x1698 = x35 * x368 + x36 * x1696;
+    let x1699 = u3
+        * (u4 * x1261 + x3 * x740 - x2 * x1217 + x973 * x1261 + x471 * x1687
+            - x463 * x1688 + x38 * x64 * x69 * x974);
+    let x1700 = x32 * x981 - x31 * x982;
+    let x1701 = u5 * (x738 + x739 + x38 * x69 * x1700 - x462 * x1693 + x461 * x1692);
+    let x1702 = u10 * x368;
+    let x1703 = x1702 + u9 * (x35 * x1698 + x36 * x1697);
+    let x1704 = u11 * x1685;
+    let x1705 = u4
+        * (x1253 - x1254 + x1255 - x468 * x1689 + x38 * x72 * x980
+            - x38 * x61 * x69 * x977 + x38 * x69 * x1690);
+    let x1706 = x1699 + x1701 - x1704 - x38 * x1703 - x1705;
+    let x1707 = u3
+        * (u4 * x81 + x2 * x1221 - x3 * x731 - x77 * x1688 + x81 * x973 - x87 * x1687
+            + x75 * x974);
+    let x1708 = u4
+        * (x1256 + x1257 - x1258 - x69 * x980 + x80 * x1689 + x72 * x1690 - x76 * x977);
+    let x1709 = u10 * x1696;
+    let x1710 = u5
+        * (x729 + x730 + x32 * (x72 * x981 + x69 * x1692)
+            + x31 * (x69 * x1693 - x72 * x982));
+    let x1711 = x1707 + x1708 + u9 * (x36 * x1698 - x35 * x1697) + x1709 - x1710;
+    let x1712 = ij33 * x368 + ij31 * x1686;
+    let x1713 = x1013 * x1685;
+    let x1714 = x968 * x1712;
+    let x1715 = ij22 * (x296 * x1685 + x368 * x968);
+    let x1716 = ij11 * x1706 + ij31 * x1711 + x1713 + x1714 - x1715;
+    let x1717 = u3
+        * (u4 * x1237 + x3 * x1024
+            - x2 * (u5 * x37 * x64 * x69 - x5 * x32 * x1021 - x4 * x31 * x1021)
+            + x973 * x1237 + x37 * x64 * x69 * x974 - x562 * x1687 + x557 * x1688);
+    let x1718 = u5 * (x1022 - x1023 + x37 * x69 * x1700 - x554 * x1692 + x553 * x1693);
+    let x1719 = u11 * x1686;
+    let x1720 = u4
+        * (u5 * x37 * x61 * x69 - x5 * x31 * x1021 + x4 * x32 * x1021 - x560 * x1689
+            + x37 * x72 * x980 - x37 * x61 * x69 * x977 + x37 * x69 * x1690);
+    let x1721 = ij31 * x368 + ij11 * x1686;
+    let x1722 = x368 * x1046;
+    let x1723 = x296 * x1721;
+    let x1724 = x1013 * x1686;
+    let x1725 = x970 * x1712;
+    let x1726 = ij22 * (x1717 + x1718 + x1719 - x37 * x1703 - x1720) + x1722 + x1723
+        - x1724 - x1725;
+    let x1727 = ij22 * (x968 * x1686 + x970 * x1685);
+    let x1728 = ij31 * x1706;
+    let x1729 = ij33 * x1711;
+    let x1730 = x1046 * x1685;
+    let x1731 = x968 * x1721;
+    let x1732 = x1727 + x1728 + x1729 - x1730 - x1731;
+    let x1733 = ij31 * x84 + ij11 * x1220;
+    let x1734 = ij31 * x1220;
+    let x1735 = x370 + x1734;
+    let x1736 = x582 * x1220;
+    let x1737 = x581 * x1733;
+    let x1738 = ij22 * x583 * x1684;
+    let x1739 = x84 * x584;
+    let x1740 = x88 * x1735;
+    let x1741 = x33 * x454;
+    let x1742 = l6 * x34.powi(2i32) * x64;
+    let x1743 = ij22 * (x37 * x64 * x69 * x583 - x557 * x1684);
+    let x1744 = x38 * x64 * x69 * x582;
+    let x1745 = x463 * x1733;
+    let x1746 = x75 * x584;
+    let x1747 = x77 * x1735;
+    let x1748 = x1743 + ih31 * x61 * x579 + x1744 + x1745 + x1746 + x1747
+        + l6 * mh * (x2 * (x34 * x61 * x454 - x34 * x64 * x498) + x3 * (x1741 - x1742))
+        + mj * (x2 * (x502 * x1226 + x465 * x1229) + x3 * (x503 * x1226 + x465 * x1230))
+        - x34 * x64 * x580 - ih33 * x33 * x64 * x579
+        - ih22 * (x34 * x64 * x577 - x33 * x64 * x579);
+    let x1749 = l6 * x34 * x64 * x520;
+    let x1750 = x34 * x579;
+    let x1751 = x33 * x577;
+    let x1752 = x38 * x72 * x582;
+    let x1753 = x38 * x69 * x1733;
+    let x1754 = x69 * x584;
+    let x1755 = x72 * x1735;
+    let x1756 = ij22 * (x37 * x72 * x583 + x37 * x69 * x1684);
+    let x1757 = mh
+        * (x3 * (x1749 - l6 * x34 * x64 * x454) + l6 * x517 * x540
+            + l6 * x34 * x61 * x460)
+        + mj * (x3 * (x533 * x1226 - x465 * x1287) + x530 * x1265 - x476 * x1286)
+        - x33 * x580 + ih33 * x34 * x579 - x1752 - x1753 - x1754 + x1755 - x1756
+        - ih22 * (x1750 + x1751);
+    let x1758 = x37 * x1733;
+    let x1759 = ij22 * x38 * x1684;
+    let x1760 = ih31 * x579
+        + l6 * mh * (x2 * x34 * x454 + x3 * x33 * x61 * x454 + x33 * x64 * x460)
+        - mj
+            * (x2 * (x172 * x1226 + x180 * x465) + x3 * (x546 * x1226 - x465 * x1292)
+                + x476 * x1290 - x543 * x1265) + x1758 - x1759;
+    let x1761 = x182 * x465;
+    let x1762 = x321 * x465;
+    let x1763 = x320 * x476;
+    let x1764 = x1758 - x1759
+        - mj
+            * (x2 * (x175 * x1226 - x1761) + x3 * (x178 * x1226 - x1762) + x166 * x1265
+                - x1763);
+    let x1765 = x37 * x72 * x465;
+    let x1766 = x37 * x61 * x69 * x465;
+    let x1767 = x37 * x64 * x69 * x476;
+    let x1768 = x370 + x1734
+        - l7 * mj
+            * (x3 * (x1766 + x560 * x1226) - x1767 - x557 * x1265
+                - x2 * (x37 * x69 * x1226 - x1765));
+    let x1769 = x951 - x952 - x953 - ih33 * x948 + ih31 * x906.powi(2i32) + x907 * x1681;
+    let x1770 = x1018 * x1220;
+    let x1771 = x1050 * x1684;
+    let x1772 = x84 * x1051;
+    let x1773 = u11 + x293 + x294 - x295 + x1694 + x1695;
+    let x1774 = x365 + x366 + x367 - x983 - x984;
+    let x1775 = x300 - x986 - x35 * x1774 - x36 * x1773;
+    let x1776 = x301 + x988 - x35 * x1773 + x36 * x1774;
+    let x1777 = x1702 - u9 * (x35 * x1775 - x36 * x1776);
+    let x1778 = x1699 + x1701 - x1704 - x1705 - x38 * x1777;
+    let x1779 = x1707 + x1708 + x1709 - x1710 - u9 * (x35 * x1776 + x36 * x1775);
+    let x1780 = x1713 + x1714 - x1715 + ij11 * x1778 + ij31 * x1779;
+    let x1781 = x1722 + x1723 - x1724 - x1725
+        + ij22 * (x1717 + x1718 + x1719 - x1720 - x37 * x1777);
+    let x1782 = ij31 * x1778;
+    let x1783 = ij33 * x1779;
+    let x1784 = x1727 - x1730 - x1731 + x1782 + x1783;
+    let x1785 = x175 * x465;
+    let x1786 = x1743 + x1744 + x1745 + x1746 + x1747
+        + mj * (x2 * (x502 * x1225 + x465 * x1228) + x3 * (x503 * x1225 + x1785));
+    let x1787 = x1752 + x1753 + x1754 - x1755 + x1756
+        - mj * (x3 * (x533 * x1225 + x465 * x1301) + x530 * x1263 - x476 * x1309);
+    let x1788 = x1758 - x1759
+        - mj
+            * (x2 * (x172 * x1225 + x323 * x465) + x3 * (x546 * x1225 - x465 * x1308)
+                + x476 * x1311 - x543 * x1263);
+    let x1789 = x1758 - x1759
         + mj
-            * (x2 * (x583 * x1377 + x564 * x1381)
-                + x3 * (-(x581 * x1377) - x564 * x1383)) + ih31 * x70 * x1444
-        + x38 * x73 * x663 + ih33 * x37 * x74 * x1444 + x1980 + x1981 + x1982 + x1983;
-    let x1985 = x37 * x659;
-    let x1986 = x38 * x662;
-    let x1987 = ij22 * (x41 * x85 * x670 + x41 * x81 * x1919);
-    let x1988 = x42 * x85 * x667;
-    let x1989 = x42 * x81 * x1970;
-    let x1990 = x352 * x671;
-    let x1991 = x85 * x1972;
-    let x1992 = ih22 * (x1985 - x1986) + x1987
-        + mh
-            * (x3 * (-(l6 * x38 * x73 * x608) - l6 * x38 * x74 * x545)
-                + l6 * x38 * x334 * x543 - l6 * x605 * x1355)
-        + mj * (x3 * (-(x621 * x1377) - x564 * x1449) + x618 * x1420 + x559 * x1448)
-        - x37 * x663 - ih33 * x38 * x1444 + x1988 + x1989 + x1990 + x1991;
-    let x1993 = x41 * x1970;
-    let x1994 = ij22 * x42 * x1919;
-    let x1995 = ih31 * x1444
-        + l6 * mh
-            * (l6 * (x38 * x73 * (x628 - x75) + x38 * x74 * x1355) + x2 * x38 * x545
-                + x3 * x37 * x70 * x545 - x37 * x74 * x543)
-        + mj
-            * (x2 * (x183 * x1377 + x365 * x564) + x3 * (-(x635 * x1377) - x564 * x1452)
-                + x632 * x1420 + x559 * x1451) + x1993 - x1994;
-    let x1996 = x368 * x564;
-    let x1997 = x367 * x564;
-    let x1998 = x366 * x559;
-    let x1999 = x1993 - x1994
-        + mj
-            * (x2 * (x186 * x1377 + x1996) + x3 * (-(x189 * x1377) - x1997)
-                + x177 * x1420 + x1998);
-    let x2000 = x41 * x85 * x564;
-    let x2001 = x41 * x70 * x81 * x564;
-    let x2002 = x41 * x74 * x81 * x559;
-    let x2003 = x434 + x1971
+            * (x1763 + x2 * (x1761 - x175 * x1225) + x3 * (x1762 - x178 * x1225)
+                - x166 * x1263);
+    let x1790 = x370 + x1734
         + l7 * mj
-            * (x2 * (x2000 + x41 * x81 * x1377) + x3 * (-x2001 - x647 * x1377) + x2002
-                + x644 * x1420);
-    let x2004 = x1105 * x1916;
-    let x2005 = x1138 * x1919;
-    let x2006 = x427 * x1139;
-    let x2007 = x1929 - u11 - x302 - x303 - x304 + x1930;
-    let x2008 = x39 * (x428 + x429 + x430 + x1068 + x1069);
-    let x2009 = x40 * x2007;
-    let x2010 = x309 + x1073 + x39 * x2007 + x40 * (-x428 - x429 - x430 - x1068 - x1069);
-    let x2011 = u9 * (x39 * (x1071 - x308 - x2008 - x2009) + x40 * x2010) - x1938;
-    let x2012 = x1934 + x1935 + x1937 - x1940 + x42 * x2011;
-    let x2013 = x1942 + x1943 + x1944 + x1945
-        + u9 * (x39 * x2010 + x40 * (x308 - x1071 + x2008 + x2009));
-    let x2014 = x1948 + x1949 + x1950 + ij11 * x2012 + ij31 * x2013;
-    let x2015 = x1959 + x1960 - x1961 - x1962
-        + ij22 * (x1954 + x1955 + x1956 + x1957 + x41 * x2011);
-    let x2016 = ij31 * x2012;
-    let x2017 = ij33 * x2013;
-    let x2018 = x1964 - x1967 - x1968 + x2016 + x2017;
-    let x2019 = x1979 + x1980 + x1981 + x1982 + x1983
-        + mj
-            * (x2 * (x583 * x1375 + x564 * x1483)
-                + x3 * (-(x581 * x1375) - x564 * x1382));
-    let x2020 = x1987 + x1988 + x1989 + x1990 + x1991
-        + mj * (x3 * (-(x621 * x1375) - x564 * x1487) + x618 * x1481 + x559 * x1486);
-    let x2021 = x1993 - x1994
-        + mj
-            * (x2 * (x183 * x1375 + x371 * x564) + x3 * (-(x635 * x1375) - x564 * x1490)
-                + x632 * x1481 + x559 * x1489);
-    let x2022 = x1993 - x1994
-        + mj
-            * (x1998 + x2 * (x1996 + x186 * x1375) + x3 * (-x1997 - x189 * x1375)
-                + x177 * x1481);
-    let x2023 = x434 + x1971
+            * (x1767 - x2 * (x1765 - x37 * x69 * x1225) - x3 * (x1766 + x560 * x1225)
+                + x557 * x1263);
+    let x1791 = ij11 * x1044;
+    let x1792 = ij31 * x968.powi(2i32);
+    let x1793 = ij22 * x296 * x970;
+    let x1794 = x1049 - x1791 - x1792 - x1793;
+    let x1795 = ij22 * x999;
+    let x1796 = ij11 * x296 * x968;
+    let x1797 = ij31 * x968 * x970;
+    let x1798 = ij22 * (x968.powi(2i32) - x970.powi(2i32));
+    let x1799 = ij31 * x1044;
+    let x1800 = ij11 * x968.powi(2i32);
+    let x1801 = x970 * x1046;
+    let x1802 = x1798 + x1799 - x1800 + x1801;
+    let x1803 = x37 * x69 * x465;
+    let x1804 = x503 * x557;
+    let x1805 = ij11 * x463 * x583 + ij31 * x77 * x583
+        + l7 * mj * (x2 * (x465 * x560 - x502 * x557) + x3 * (x1803 - x1804))
+        - x557 * x582 - ij22 * (x463 * x583 - x557 * x581);
+    let x1806 = l7 * x533 * x557;
+    let x1807 = mj
+        * (x3 * (l7 * x465 * x557 + x1806) + l7 * x530 * x562 + l7 * x476 * x560)
+        + x37 * x69 * x582 + ij11 * x38 * x69 * x583 - ij31 * x72 * x583
+        - ij22 * (x38 * x69 * x583 + x37 * x69 * x581);
+    let x1808 = x37 * x583;
+    let x1809 = x38 * x581;
+    let x1810 = ij11 * x37 * x583;
+    let x1811 = x38 * x582;
+    let x1812 = ij22 * (x1808 - x1809);
+    let x1813 = mj
+        * (l7 * (x547 * x557 - x543 * x562) + x2 * l7 * x37 * x72 * x465
+            + x3 * l7 * x37 * x465 * x1334 - l7 * x37 * x476 * x1337) + x1810 - x1811
+        - x1812;
+    let x1814 = x1810 - x1811 - x1812
         + l7 * mj
-            * (x2002 + x2 * (x2000 + x41 * x81 * x1375) + x3 * (-x2001 - x647 * x1375)
-                + x644 * x1481);
-    let x2024 = x3 * x42 * x352;
-    let x2025 = x2 * x1499;
-    let x2026 = x2024 + x2025;
-    let x2027 = u3 * x2026;
-    let x2028 = u4 * x1517;
-    let x2029 = u5 * x42 * x352;
-    let x2030 = x1506 + x2027 + x2028 + x2029;
-    let x2031 = x644 * x1057;
-    let x2032 = x562 * x1052;
-    let x2033 = x2031 + x2032 + x1052 * x1517 + x644 * x2030;
-    let x2034 = x1678 + x1679 + x1052 * x1502 + x654 * x2030;
-    let x2035 = x1053 + x1054 + x1055 + x1056 + x1506 + x2027 + x2028 + x2029;
-    let x2036 = x42 * x81 * x1052;
-    let x2037 = x41 * x81 * x2035 + x2036 + x42 * x352 * x1052;
-    let x2038 = x647 * x1057 + x551 * x1052 + x1052 * x1499 + x647 * x2030;
-    let x2039 = x641 * x1057 + x547 * x1052 + x1052 * x1497 + x641 * x2030;
-    let x2040 = x640 * x1057 + x548 * x1052 + x1052 * x1498 + x640 * x2030;
-    let x2041 = u3
-        * (x1121 + x1122 + x1123 + x1127 - x1128 + x554 * x2033 - x562 * x2034)
-        + u4 * (x1124 + x1125 + x1126 + x1129 - x1130 + x551 * x2037 - x42 * x81 * x2038)
-        + u5 * (x1106 + x1108 + x1131 - x1132 + x548 * x2039 - x547 * x2040)
-        + u9 * x41 * x1077 + u10 * x41 * x1078 - u11 * x2030;
-    let x2042 = u3 * (x99 * x2033 - x92 * x2034);
-    let x2043 = u4 * (x95 * x2037 - x85 * x2038);
-    let x2044 = u5 * (-(x36 * x81 * x2039) - x35 * x81 * x2040);
-    let x2045 = u9 * x41 * x2035;
-    let x2046 = u10 * x41 * x2035;
-    let x2047 = x1052.powi(2i32);
-    let x2048 = ij31 * (x2042 + x2043 + x2044 + x2045 + x2046 + x2047);
-    let x2049 = ij11 * x2041;
-    let x2050 = x1100 * x2030;
-    let x2051 = ij22 * x305 * x2030;
-    let x2052 = x2048 + x2049 + x2050 - x2051;
-    let x2053 = x42 * x1370;
-    let x2054 = u11 * x41 * x352;
-    let x2055 = x172 + x35 * x1364;
-    let x2056 = x173 - x36 * x1364;
-    let x2057 = ij22
-        * (x1086
-            + u3
-                * (u4 * x1502 + x3 * (x2053 + x2054)
-                    + x2 * (u5 * (-x1515 - x1516) + x4 * x2055 - x5 * x2056)
-                    + x1058 * x1502 + x654 * x2033 - x1059 * x1517 - x644 * x2034)
-            + u4
-                * (u5 * x1499 + x4 * x2056 + x5 * x2055 + x1062 * x1499 + x647 * x2037
-                    - x42 * x352 * x1065 - x41 * x81 * x2038)
-            + u5
-                * (x2053 + x2054 + x1066 * x1498 + x640 * x2039 - x1067 * x1497
-                    - x641 * x2040) + u9 * x42 * (u11 - x1075 + x1076)
-            + u10 * x42 * (2.0 * u11 + x302 + x303 + x304));
-    let x2058 = ij11 * x305 * x1052;
-    let x2059 = ij31 * x1052 * x1057;
-    let x2060 = x2057 - x1103 + x2058 - x2059;
-    let x2061 = ij22 * (x2047 + x1057 * x2030);
-    let x2062 = ij31 * x2041;
-    let x2063 = ij33 * (x2042 + x2043 + x2044 + x2045 + x2046);
-    let x2064 = x1134 * x2030;
-    let x2065 = ij11 * x1052.powi(2i32);
-    let x2066 = x2061 + x2062 + x2063 - x2064 - x2065;
-    let x2067 = ij22 * (x670 * x1517 + x644 * x2026)
-        + l7 * mj
-            * (x2 * (x583 * x644 - x564 * x647)
-                + x3 * (-(x41 * x81 * x564) - x581 * x644)) + x644 * x667
-        + ij11 * x562 * x670 + ij31 * x92 * x670;
-    let x2068 = ij22 * (x42 * x352 * x670 + x41 * x81 * x2026)
-        + mj
-            * (x3 * (-(l7 * x621 * x644) - l7 * x564 * x1116) + l7 * x559 * x647
-                - l7 * x618 * x654) + x41 * x81 * x667 + ij11 * x42 * x81 * x670
-        + ij31 * x85 * x670;
-    let x2069 = x41 * x670;
-    let x2070 = ij22 * (-x2069 - x42 * x2026);
-    let x2071 = ij11 * x41 * x670;
-    let x2072 = x42 * x667;
-    let x2073 = x2070
-        + mj
-            * (l7 * (x2 * x183 * x644 - x632 * x654 - x3 * x635 * x644)
-                + l7 * x41 * x559 * x1514 + x2 * l7 * x41 * x85 * x564
-                - x3 * l7 * x41 * x564 * x1524) + x2071 - x2072;
-    let x2074 = x2070 + x2071 - x2072
-        + l7 * mj
-            * (x41 * (x92 * x559 + x2 * x85 * x564 - x3 * x95 * x564) - x177 * x654
-                + x2 * x186 * x644 - x3 * x189 * x644);
-    let x2075 = ij31 * x670
-        + l7 * mj
-            * (l7 * (x2 * x41 * x81 * x644 - x1658 - x3 * x644 * x647) + x559 * x1517
-                + x2 * x42 * x352 * x564 - x3 * x564 * x1499);
-    let x2076 = x19.powi(2i32) * ir0;
-    let x2077 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x2078 = x1701 + x1702;
-    let x2079 = x1609 + x1610 + x1611 + x1612 + x1626 + x1627;
-    let x2080 = if22 * x1629;
-    let x2081 = ih31 * x37 * x70;
-    let x2082 = ih33 * x37 * x70;
-    let x2083 = ij31 * x95 + ij11 * x551;
-    let x2084 = ij31 * x551;
-    let x2085 = x446 + x2084;
-    let x2086 = x7 * (x442 - x441 + x5 * x6 * x1831 + d3 * mf * x343)
-        + x38 * (-x445 - x2082 - l6 * mh * x1305) + me * x7 * x119 * x1304
-        + mj * x581 * x1306 + ih22 * x37 * x38 * x70 + x42 * x81 * x2083
-        + ij22 * x41 * x81 * x647 + x85 * x2085;
-    let x2087 = x4 * (ie33 + if11) - x443
-        + me * (x1873 + x4 * x7.powi(2i32) * x119.powi(2i32))
-        + d3 * mf * (x6 * x537 + d3 * x4 * x7.powi(2i32));
-    let x2088 = x41 * x2083;
-    let x2089 = ij22 * x42 * x647;
-    let x2090 = x444 + x2081 + l6 * mh * (x1978 - x37 * x1264)
-        + mj * (x183 * x1281 + x581 * x1310) + x2088 - x2089;
-    let x2091 = x2088 - x2089 + mj * (x186 * x1281 + x346 * x581);
-    let x2092 = x446 + x2084 + l7 * mj * (x41 * x81 * x1281 + x581 * x1116);
-    let x2093 = x1149 - x23 - x1148 - x1150;
-    let x2094 = x1842 - x22;
-    let x2095 = x1736 + x1737 + x1738 + x1739 + x1740 + x1760 + x1761;
-    let x2096 = if22 * x1762;
-    let x2097 = lam_1
-        * (x53
+            * (x37 * (x2 * x72 * x465 + x3 * x80 * x465 + x77 * x476) + x551 * x557
+                + x166 * x562);
+    let x1815 = ij31 * x583
+        - l7 * mj * (x3 * x465 * x468 - x2 * x38 * x69 * x465 + x463 * x476);
+    let x1816 = l7 * u2d * x563;
+    let x1817 = l7 * u1d * x574;
+    let x1818 = x15.powi(4i32) * ir0.powi(3i32);
+    let x1819 = rf * x5 * x7 * x1512;
+    let x1820 = x1424 + x1425 - x1426 + x1427 + x1441 + x1442;
+    let x1821 = x1430 + x1431 - x1432 + x1433 - if22 * x1444;
+    let x1822 = ih31 * x33 * x61;
+    let x1823 = ih33 * x33 * x61;
+    let x1824 = ij31 * x80 + ij11 * x468;
+    let x1825 = ij31 * x468;
+    let x1826 = x380 + x1825;
+    let x1827 = x7 * (x375 - x376 + d3 * mf * x117 - x5 * x6 * x594)
+        + x34 * (x379 + x1823 - l6 * mh * x517) - ih22 * x33 * x34 * x61
+        - x38 * x69 * x1824 - ij22 * x37 * x69 * x560 + x72 * x1826
+        + me * x7 * x106 * x509 - mj * x503 * x530;
+    let x1828 = x377 - x4 * x586 - me * (x1658 + x1659)
+        - d3 * mf * (x6 * x120 + d3 * x4 * x7.powi(2i32));
+    let x1829 = x37 * x1824;
+    let x1830 = ij22 * x38 * x560;
+    let x1831 = x378 + x1822 + x1829 - x1830 + mj * (x172 * x465 - x503 * x543)
+        + l6 * mh * (x1741 + x1742);
+    let x1832 = x1829 - x1830 + mj * (x1785 + x166 * x503);
+    let x1833 = x380 + x1825 - l7 * mj * (x1803 + x1804);
+    let x1834 = x1540 + x1541 - x1542 + x1543 - x1544 - x1563 - x1564;
+    let x1835 = if22 * x1565;
+    let x1836 = x346 + x1548 + x1549 - x1550 - x1551 + x1835;
+    let x1837 = lam_1
+        * (x45
             + x4
-                * (rf * x7
-                    * (x2
-                        * (x1701 + 3.0 * x1702 - x1841 + x16 * ir0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                            + x19.powi(2i32) * x50 * ir0.powi(3i32)
-                            - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x3 * x2093) + x3 * x535));
-    let x2098 = x4
-        * (x7.powi(2i32) * (ie22 - ie11 - if11 + if22 + d3.powi(2i32) * mf)
-            + x6.powi(2i32) * (if11 - ie22 - if22)
-            + me * x7.powi(2i32) * x119.powi(2i32)) + x6 * (x274 + x275 + d3 * mf * x132)
-        + me * x6 * x119 * x596;
-    let x2099 = me
-        * (x5 * x6 * x7 * x119 * x591 - x7 * x119 * x569
-            + 2.0 * (x5 * x6 * x7 * x119.powi(2i32))) - ie31 * x4 * x7
-        + d3 * mf * x7 * (x31 - rr + d3 * x5 * x6 - x573);
-    let x2100 = x1883 + x1884;
-    let x2101 = x7 * x20 * ir0;
-    let x2102 = if22 * (-u8d - x253 - x980 - x982 - x983);
-    let x2103 = if22 * x1869;
-    let x2104 = d3 * g * x16;
-    let x2105 = lam_1
-        * (x54
+                * (x1638
+                    - rf * x7
+                        * (x2
+                            * (2.0 * x1510 + 5.0 * x1511 - x14 * ir0.powi(3i32)
+                                - 3.0 * (x14 * x15.powi(2i32) * ir0.powi(5i32))
+                                + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
+                            + x3 * x1059)));
+    let x1838 = x4
+        * (me * x7.powi(2i32) * x106.powi(2i32) - x6.powi(2i32) * x594
+            - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
+        + x6 * (x263 + x264 - d3 * mf * x120) - me * x6 * x106 * x483;
+    let x1839 = ie31 * x4 * x7 + me * (x7 * x106 * x490 - x5 * x6 * x7 * x106.powi(2i32))
+        + d3 * mf * x7 * (rr - x27 - d3 * x5 * x6 + x116);
+    let x1840 = x6 * x1670;
+    let x1841 = x7 * x15 * ir0;
+    let x1842 = x251 + x278 - x356 + x357 + x871 + x872 + x891 - x1645 - if22 * x1654;
+    let x1843 = d3 * g * x14;
+    let x1844 = u1d * x1120;
+    let x1845 = u2d * x1352;
+    let x1846 = lam_1
+        * (x46
             + rf
-                * (x1880 + x1881 + 3.0 * x1882 + x19 * x348 * ir0.powi(3i32)
-                    + x16 * x51 * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x51 * ir0.powi(5i32))
-                    + x50 * x51 * ir0 + x19.powi(2i32) * x50 * x51 * ir0.powi(3i32)
-                    + x10 * x19 * ir0 + x19.powi(2i32) * x20 * x348 * ir0.powi(3i32)
-                    + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(3i32) * x20 * x51 * ir0.powi(5i32))));
-    let x2106 = ij31 * x356 + ij11 * x42 * x74 * x81;
-    let x2107 = ij31 * x42 * x74 * x81;
-    let x2108 = x449 + x2107;
-    let x2109 = x42 * x74 * x81 * x677;
-    let x2110 = x562 * x2106;
-    let x2111 = ij22 * x41 * x74 * x81 * x644;
-    let x2112 = x356 * x678;
-    let x2113 = x92 * x2108;
-    let x2114 = ij22 * (x41 * x85 * x644 + x41.powi(2i32) * x74 * x81.powi(2i32));
-    let x2115 = x42 * x85 * x677;
-    let x2116 = x42 * x81 * x2106;
-    let x2117 = x352 * x678;
-    let x2118 = x85 * x2108;
-    let x2119 = x37 * (ih22 * x37 * x74 - x301 - x674 - l6 * mh * x608)
-        + x38 * (-(ih22 * x38 * x74) - ih33 * x38 * x73 - l6.powi(2i32) * mh * x38 * x74)
-        + mj * (x621 * x1383 + x581 * x1449) + x2114 + x2115 + x2116 + x2117 + x2118;
-    let x2120 = x41 * x2106;
-    let x2121 = ij22 * x41 * x42 * x74 * x81;
-    let x2122 = ih31 * x38 * x73
-        + l6 * mh * (l6 * (x37 * (x627 + x767) + x37 * x38 * x70) + x38 * x578)
-        + mj * (x183 * x1381 + x365 * x583 + x635 * x1383 + x581 * x1452) + x2120
-        - x2121;
-    let x2123 = x368 * x583;
-    let x2124 = x367 * x581;
-    let x2125 = x2120 - x2121 + mj * (x186 * x1381 + x2123 + x189 * x1383 + x2124);
-    let x2126 = x41 * x85 * x583;
-    let x2127 = x41 * x70 * x81 * x581;
-    let x2128 = x449 + x2107
-        + l7 * mj * (x2126 + x41 * x81 * x1381 + x2127 + x647 * x1383);
-    let x2129 = x42 * x74 * x81 * x1105;
-    let x2130 = x41 * x74 * x81 * x1138;
-    let x2131 = x356 * x1139;
-    let x2132 = x2114 + x2115 + x2116 + x2117 + x2118
-        + mj * (x621 * x1382 + x581 * x1487);
-    let x2133 = x2120 - x2121
-        + mj * (x183 * x1483 + x371 * x583 + x635 * x1382 + x581 * x1490);
-    let x2134 = x2120 - x2121 + mj * (x2123 + x2124 + x186 * x1483 + x189 * x1382);
-    let x2135 = x449 + x2107
-        + l7 * mj * (x2126 + x2127 + x41 * x81 * x1483 + x647 * x1382);
-    let x2136 = x41 * x81 * (x314 + x676 + l7 * mj * x621 + ij22 * x1517)
-        + l7 * mj * x581 * x1116 + ij11 * x42 * x81 * x644 + ij22 * x42 * x352 * x644
-        + ij31 * x85 * x644;
-    let x2137 = x41 * x644;
-    let x2138 = ij22 * (-x2137 - x42 * x1517);
-    let x2139 = ij11 * x41 * x644;
-    let x2140 = x42 * x677;
-    let x2141 = x2138
-        + mj
-            * (l7 * (x41 * x81 * x635 - x183 * x647) + l7 * x41 * x85 * x583
-                + l7 * x41 * x581 * x1524) + x2139 - x2140;
-    let x2142 = x2138 + x2139 - x2140
-        + l7 * mj * (x41 * (x85 * x583 + x95 * x581) - x186 * x647 + x41 * x81 * x189);
-    let x2143 = ij31 * x644 + l7 * mj * (x42 * x352 * x583 + x581 * x1499);
-    let x2144 = g * l7 * x654;
-    let x2145 = x1 * l7 * u1d * x670;
-    let x2146 = x0 * l7 * u2d * x1200;
-    let x2147 = x121 - x595;
-    let x2148 = x28 - x131;
-    let x2149 = x607 - x606;
-    let x2150 = x620 - x619;
-    let x2151 = x119 * x1304 + x119 * x594;
-    let x2152 = l6 * mh * (-(x38 * x74 * x608) - x38 * x73 * x608)
-        + mj * (x621 * x632 + x618 * x635 + x635 * x1306 + x621 * x1310);
-    let x2153 = x177 * x621 + x189 * x618 + x189 * x1306 + x346 * x621;
-    let x2154 = x618 * x647 + x621 * x644 + x621 * x1116 + x647 * x1306;
-    let x2155 = rf * x2 * x4 * x7.powi(2i32) * x2094;
-    let x2156 = ie31 * x6 + me * x6 * (x5 * x119 * x596 - x4 * x119 * x594)
-        + d3 * mf * x6 * (x5 * x132 - x4 * x129);
-    let x2157 = x32 + rf * (x1152 + x7 * x2100);
-    let x2158 = g * x2 * x4 * x7 * x119;
-    let x2159 = x2 * x4 * lam_1
-        * (x32
+                * (2.0 * x1062 + 2.0 * x1666 + 5.0 * x1667 - x10 * x15 * ir0.powi(3i32)
+                    - x11 * x14 * ir0.powi(3i32)
+                    - 3.0 * (x11 * x14 * x15.powi(2i32) * ir0.powi(5i32))
+                    + x10 * x15.powi(3i32) * ir0.powi(3i32)
+                    + 3.0 * (x11 * x14 * x15.powi(4i32) * ir0.powi(5i32))));
+    let x1847 = ij31 * x75 + ij11 * x38 * x64 * x69;
+    let x1848 = ij31 * x38 * x64 * x69;
+    let x1849 = x382 + x1848;
+    let x1850 = x38 * x64 * x69 * x592;
+    let x1851 = x463 * x1847;
+    let x1852 = ij22 * x37 * x64 * x69 * x557;
+    let x1853 = x75 * x593;
+    let x1854 = x77 * x1849;
+    let x1855 = x38 * x72 * x592;
+    let x1856 = x38 * x69 * x1847;
+    let x1857 = x69 * x593;
+    let x1858 = x72 * x1849;
+    let x1859 = ij22 * (x37.powi(2i32) * x64 * x69.powi(2i32) - x37 * x72 * x557);
+    let x1860 = x34 * (x34 * x64 * (ih22 - ih33) + l6.powi(2i32) * mh * x34 * x64)
+        - x1855 - x1856 - x1857 + x1858 - x1859 - mj * (x533 * x1230 - x503 * x1287)
+        - x33 * (x292 - x589 - l6 * mh * x520 + ih22 * x33 * x64);
+    let x1861 = x37 * x1847;
+    let x1862 = ij22 * x37 * x38 * x64 * x69;
+    let x1863 = l6 * mh * x34 * x457 - x1861
+        - mj * (x172 * x1229 + x180 * x502 + x546 * x1230 - x503 * x1292)
+        + ih31 * x34 * x64 + x1862;
+    let x1864 = x182 * x502;
+    let x1865 = x321 * x503;
+    let x1866 = x1861 - x1862 + mj * (x175 * x1229 - x1864 + x178 * x1230 - x1865);
+    let x1867 = x37 * x72 * x502;
+    let x1868 = x37 * x61 * x69 * x503;
+    let x1869 = x382 + x1848
+        - l7 * mj * (x37 * x69 * x1229 - x1867 - x1868 - x560 * x1230);
+    let x1870 = l6 * mh * x540;
+    let x1871 = x955 - x956 + x957 - x1678 - x1679 - x1680;
+    let x1872 = x38 * x64 * x69 * x1018;
+    let x1873 = x75 * x1051;
+    let x1874 = x37 * x64 * x69 * x1050;
+    let x1875 = x1855 + x1856 + x1857 - x1858 + x1859
+        + mj * (x175 * x533 + x503 * x1301);
+    let x1876 = x1861 - x1862
+        + mj * (x172 * x1228 + x323 * x502 + x175 * x546 - x503 * x1308);
+    let x1877 = x1861 - x1862 - mj * (x1864 + x1865 - x175 * x1228 - x175 * x178);
+    let x1878 = x175 * x560;
+    let x1879 = x382 + x1848 + l7 * mj * (x1867 + x1868 - x37 * x69 * x1228 + x1878);
+    let x1880 = ij22 * x463;
+    let x1881 = x557 * (x307 - x38 * x69 * (ij11 - ij22))
+        + x37 * x69 * (x306 + x591 - x1880 + l7 * mj * x533) - l7 * mj * x503 * x557;
+    let x1882 = x38 * x463;
+    let x1883 = x37 * x557;
+    let x1884 = ij22 * (x1882 + x1883);
+    let x1885 = x38 * x592;
+    let x1886 = ij11 * x37 * x557;
+    let x1887 = x1884 - x1885
+        - mj
+            * (l7 * x37 * x72 * x502 + l7 * x37 * x503 * x1334
+                - l7 * (x172 * x560 + x37 * x69 * x546)) - x1886;
+    let x1888 = x1884 - x1885 - x1886
+        + l7 * mj * (x1878 - x37 * (x72 * x502 + x80 * x503) + x37 * x69 * x178);
+    let x1889 = l7 * mj * (x38 * x69 * x502 - x468 * x503) + ij31 * x557;
+    let x1890 = g * l7 * x562;
+    let x1891 = x1 * l7 * u1d * x583;
+    let x1892 = x0 * l7 * u2d * x583;
+    let x1893 = x1014 + x1015 - x1017 - x1795 + x1796 - x1797;
+    let x1894 = x1397 + x1398 + x1399 + x1513;
+    let x1895 = x700 + x1160 - x1161;
+    let x1896 = d2 + rf * x2 * x4 * x7.powi(2i32) * x1640;
+    let x1897 = ie31 * x6 - me * x6 * (x4 * x106 * x509 + x5 * x106 * x483)
+        - d3 * mf * x6 * (x4 * x117 + x598);
+    let x1898 = g * x2 * x4 * x7 * x106;
+    let x1899 = x2 * x4 * lam_1
+        * (x28
             + rf
                 * (x7
-                    * (x1883 + 3.0 * x1884 + x51 * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x51 * ir0.powi(5i32)) - x51 * ir0
-                        - x19.powi(2i32) * x51 * ir0.powi(3i32)
-                        + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(3i32) * x20 * x51 * ir0.powi(5i32)))
-                    + x6 * (x23 + x1148 - x1149 + x1150)));
-    let x2160 = ij31 * x352 + ij11 * x42 * x85;
-    let x2161 = ij31 * x42 * x85;
-    let x2162 = x42 * x85 * x680;
-    let x2163 = x42 * x81 * x2160;
-    let x2164 = ij22 * x41.powi(2i32) * x81 * x85;
-    let x2165 = x352 * x681;
-    let x2166 = x85 * (x454 + x2161);
-    let x2167 = x41 * x2160;
-    let x2168 = ij22 * x41 * x42 * x85;
-    let x2169 = l6 * mh
-        * (-(x37 * x74 * x605) - l6 * x38.powi(2i32) * x74 * x334 - x37 * x70 * x608
-            - l6 * x38.powi(2i32) * x70 * x74) - ih31 * x37
-        + mj * (x632 * x1448 + x618 * x1451 + x635 * x1449 + x621 * x1452) + x2167
-        - x2168;
-    let x2170 = x366 * x618;
-    let x2171 = x367 * x621;
-    let x2172 = x2167 - x2168 + mj * (x177 * x1448 + x2170 + x189 * x1449 + x2171);
-    let x2173 = x41 * x74 * x81 * x618;
-    let x2174 = x41 * x70 * x81 * x621;
-    let x2175 = x454 + x2161 + l7 * mj * (x2173 + x644 * x1448 + x2174 + x647 * x1449);
-    let x2176 = x42 * x85 * x1105;
-    let x2177 = x41 * x85 * x1138;
-    let x2178 = x352 * x1139;
-    let x2179 = x2167 - x2168
-        + mj * (x632 * x1486 + x618 * x1489 + x635 * x1487 + x621 * x1490);
-    let x2180 = x2167 - x2168 + mj * (x2170 + x2171 + x177 * x1486 + x189 * x1487);
-    let x2181 = x454 + x2161 + l7 * mj * (x2173 + x2174 + x644 * x1486 + x647 * x1487);
-    let x2182 = ij22 * (-(x41.powi(2i32) * x81) - x42.powi(2i32) * x352);
-    let x2183 = ij11 * x41.powi(2i32) * x81;
-    let x2184 = x42 * x680;
-    let x2185 = x2182
+                    * (2.0 * x1668 + 5.0 * x1669 - x11 * ir0.powi(3i32)
+                        - 3.0 * (x11 * x15.powi(2i32) * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x1059));
+    let x1900 = ij31 * x69 + ij11 * x38 * x72;
+    let x1901 = ij31 * x38 * x72;
+    let x1902 = x38 * x69 * x1900;
+    let x1903 = ij22 * x37.powi(2i32) * x69 * x72;
+    let x1904 = x72 * (x383 + x1901);
+    let x1905 = x38 * x72 * x596;
+    let x1906 = x69 * x597;
+    let x1907 = x37 * x1900;
+    let x1908 = ij22 * x37 * x38 * x72;
+    let x1909 = ih31 * x33
+        + mj * (x546 * x1287 + x533 * x1292 - x543 * x1286 - x530 * x1290) + x1907
+        - x1908 - l6 * mh * (x33 * x64 * x517 + x33 * x61 * x520);
+    let x1910 = x320 * x530;
+    let x1911 = x321 * x533;
+    let x1912 = x1907 - x1908 + mj * (x166 * x1286 + x1910 + x178 * x1287 + x1911);
+    let x1913 = x37 * x61 * x69 * x533;
+    let x1914 = x37 * x64 * x69 * x530;
+    let x1915 = x383 + x1901 - l7 * mj * (x1913 - x560 * x1287 - x1914 + x557 * x1286);
+    let x1916 = x2 * l6 * mh * x34 * x64;
+    let x1917 = x38 * x72 * x1018;
+    let x1918 = x37 * x72 * x1050;
+    let x1919 = x69 * x1051;
+    let x1920 = x1907 - x1908
+        + mj * (x533 * x1308 - x543 * x1309 - x530 * x1311 - x546 * x1301);
+    let x1921 = x1907 - x1908 + mj * (x1910 + x1911 + x166 * x1309 - x178 * x1301);
+    let x1922 = x383 + x1901 - l7 * mj * (x1913 - x1914 + x557 * x1309 + x560 * x1301);
+    let x1923 = ij11 * x37.powi(2i32) * x69;
+    let x1924 = x38 * x596;
+    let x1925 = ij22 * (x37.powi(2i32) * x69 - x38.powi(2i32) * x69);
+    let x1926 = mj
+        * (l7 * x546 * x557 + l7 * x37 * x533 * x1334 - l7 * x543 * x560
+            - l7 * x37 * x530 * x1337) + x1923 + x1924 - x1925;
+    let x1927 = x1923 + x1924 - x1925
         + mj
-            * (l7 * x632 * x647 + l7 * x41 * x618 * x1514 + l7 * x635 * x1116
-                + l7 * x41 * x621 * x1524) + x2183 - x2184;
-    let x2186 = x2182 + x2183 - x2184
-        + mj
-            * (l7 * x41 * (x92 * x618 + x95 * x621) + l7 * x177 * x647
-                + l7 * x189 * x1116);
-    let x2187 = ij31 * x41 * x81
-        + l7 * mj * (x618 * x1517 + l7 * x644 * x647 + x621 * x1499 + l7 * x647 * x1116);
-    let x2188 = g * x2 * l7 * x1116;
-    let x2189 = ie22 * x236;
-    let x2190 = x521 - x254 - x255 - x287 + x2189;
-    let x2191 = x257 + x288 - x520;
-    let x2192 = x174 * x629;
-    let x2193 = x164 * x539;
-    let x2194 = x41 * x1675;
-    let x2195 = x42 * x1677;
-    let x2196 = x177 * x635 + x189 * x632 + x189 * x1310 + x346 * x635;
-    let x2197 = x632 * x647 + x635 * x644 + x635 * x1116 + x647 * x1310;
-    let x2198 = x41 * x1810;
-    let x2199 = x42 * x1812;
-    let x2200 = x366 * x632;
-    let x2201 = x367 * x635;
-    let x2202 = x186 * x365 + x455 + x177 * x1451 + x2200 + x189 * x1452 + x2201;
-    let x2203 = x41 * x74 * x81 * x632;
-    let x2204 = x41 * x85 * x183;
-    let x2205 = x41 * x70 * x81 * x635;
-    let x2206 = x2203 + x644 * x1451 + x2204 + x41 * x81 * x365 + x2205 + x647 * x1452;
-    let x2207 = x41 * x1951;
-    let x2208 = x42 * x1963;
-    let x2209 = x455 + x186 * x371 + x2200 + x2201 + x177 * x1489 + x189 * x1490;
-    let x2210 = x2203 + x2204 + x2205 + x644 * x1489 + x41 * x81 * x371 + x647 * x1490;
-    let x2211 = x41 * x2014;
-    let x2212 = x42 * x2015;
-    let x2213 = x41 * x42 * (2.0 * ij22 - 2.0 * ij11);
-    let x2214 = x2213
-        + mj
-            * (l7 * x41 * x85 * x186 + l7 * x41 * (x92 * x632 + x85 * x183 + x95 * x635)
-                + l7 * x41 * x177 * x1514 + l7 * x41 * x189 * x1524);
-    let x2215 = l7 * mj
-        * (x632 * x1517 + l7 * x41 * x644 * x1514 + x42 * x183 * x352
-            + l7 * x41.powi(2i32) * x81 * x85 + x635 * x1499 + l7 * x41 * x647 * x1524)
-        - x456;
-    let x2216 = x41 * (x1137 - x1135 - x1136 + x2048 + x2049 + x2050 - x2051);
-    let x2217 = x42 * (x1104 - x1101 - x1102 - x2057 - x2058 + x2059);
-    let x2218 = x177 * x647 + x189 * x644 + x189 * x1116 + x346 * x647;
-    let x2219 = x366 * x869;
-    let x2220 = x368 * x908;
-    let x2221 = x367 * x894;
-    let x2222 = x41 * x74 * x81 * x177 + x366 * x644 + x41 * x85 * x186
-        + x41 * x81 * x368 + x41 * x70 * x81 * x189 + x367 * x647;
-    let x2223 = g * (l7 * x42 * x427 - l8 * x102);
-    let x2224 = u1d * x1458;
-    let x2225 = u2d * x1557;
-    let x2226 = u10d * (2.0 * (x177 * x366) + 2.0 * (x186 * x368) + 2.0 * (x189 * x367));
-    let x2227 = l7 * u11d * x2222;
-    let x2228 = l7 * mj
-        * (l7 * x41 * (x92 * x644 + x41 * x81 * x85 + x95 * x647) + x177 * x1517
-            + x42 * x186 * x352 + x189 * x1499) - x456;
-    let x2229 = x644 * x647;
-    let x2230 = x41 * x74 * x81 * x869;
-    let x2231 = x41 * x85 * x908;
-    let x2232 = x41 * x70 * x81 * x894;
-    let x2233 = g * l7 * x1919;
-    let x2234 = l7 * u1d * x1459;
-    let x2235 = l7 * u2d * x1558;
-    let x2236 = l7 * u10d * x2222;
-    let x2237 = l7.powi(2i32) * u11d
-        * (2.0 * (x41 * x74 * x81 * x644) + 2.0 * (x41.powi(2i32) * x81 * x85)
-            + 2.0 * (x41 * x70 * x81 * x647));
-    let x2238 = -(2.0 * x55) - 2.0 * x56;
-    let x2239 = x2 * (u4 * x524 - x457) - 2.0 * x61 + u5 * x3 * x2238;
-    let x2240 = u3 * (x3 * x524 - x24 - x684) + u5 * (2.0 * x58 - 2.0 * x59);
-    let x2241 = x3 * (x708 - x709 + x710 + u5 * (x1293 - x27)) - x704 - x718 - x719
-        + u3 * (x131 - x28 - x107 - x108 - x121 - x530) + x2 * (u4 * x526 - x707);
-    let x2242 = 2.0 * x725 + x4 * (2.0 * x460 + x1317 + u3 * d2 * x3)
-        + u3 * (x110 - 2.0 * x29 - 2.0 * x109 + x527 + x3 * x525);
-    let x2243 = x748 - 2.0 * (u5 * d2 * x3 * x5) - x744
-        + x4 * (u3 * x125 + x3 * (u5 * x125 - u5 * d1) + u4 * d2 * x2)
-        + u4 * (x127 + x2 * x525) + u3 * (-(2.0 * x28) - x536);
-    let x2244 = x463 - 2.0 * x48 + u3 * (2.0 * x533 - 2.0 * x29)
-        + u5 * (2.0 * x31 + x128);
-    let x2245 = x3 * (x777 - u4 * l6 * x38 - x776 + x804 + x808)
-        + x2 * (u4 * x540 - x775) + u3 * (-(2.0 * x135) - 2.0 * x139 - 2.0 * x544)
-        + l6 * (x150 - x771 + x772 + x1643);
-    let x2246 = x793 + x794 + x795 + x796 + u3 * (x140 + x541 - 2.0 * x542 + x556)
-        + l6 * (x789 + x791 - x1259);
-    let x2247 = u3 * (-(2.0 * x135) - 2.0 * x156 - 2.0 * x316 - 2.0 * x563) - x856 - x857
-        - x866 + x3 * (x808 + x848 - x853 + x854) + x2 * (u4 * x555 - x846)
-        + l7 * (x835 - x833 - x834 - x1668 - x1669)
-        + l8 * (x845 - x843 - x844 + u10 * x96);
-    let x2248 = u11 * x644;
-    let x2249 = x796 + x879 + x880 + x881 + x882 + x883
-        + u3 * (2.0 * x556 - 2.0 * x157 - 2.0 * x557 - 2.0 * x558)
-        + l7 * (u10 * x42 * x92 + x873 + x874 + x875 + x2248)
-        + l8 * (x876 + x877 - x878 - u10 * x88);
-    let x2250 = x2 * (x58 - 2.0 * rr - x59) - x682;
-    let x2251 = 2.0 * rr - 2.0 * x58 + 2.0 * x59;
-    let x2252 = 2.0 * x55 + 2.0 * x56;
-    let x2253 = u4 * x3 * x2251;
-    let x2254 = u5 * x2 * x2252;
-    let x2255 = x111 - x330 - x333 + x570 - x571 + x714;
-    let x2256 = 2.0 * x730 + u4 * (2.0 * rr - x31 - x112 + x113 + x566 + x568 + x573);
-    let x2257 = x5 * (2.0 * x460 + x1317) + x4 * (u5 * x529 - u5 * x592)
-        + u4 * (x7 * x591 - x7 * x119);
-    let x2258 = x3 * x2256;
-    let x2259 = x2 * x2257;
-    let x2260 = x127 - x333 - x575 + x714;
-    let x2261 = 2.0 * x123 + u4 * (2.0 * rr - 2.0 * x31 + 2.0 * x573);
-    let x2262 = u5 * (2.0 * x28 + x536) - x461 + d3 * x7 * (-(2.0 * u4) - 2.0 * x696);
-    let x2263 = x3 * x2261;
-    let x2264 = x2 * x2262;
-    let x2265 = x141 - x154 - x579 + x781 - x1193;
-    let x2266 = u4 * (2.0 * rr - 2.0 * x136 - 2.0 * x142 - 2.0 * x577) - 2.0 * x147;
-    let x2267 = x776 - x777 - x804 - x808 + l6 * (2.0 * x806 - x766 - x768 + x807);
-    let x2268 = x3 * x2266;
-    let x2269 = x2 * x2267;
-    let x2270 = x584 - x332 - x585 + x781 - x1202 - x1203;
-    let x2271 = x872
-        + u4 * (2.0 * rr - 2.0 * x136 - 2.0 * x159 - 2.0 * x317 - 2.0 * x582)
-        + l7 * (u10 * x42 * x85 + x817 + 2.0 * x818) + u9 * (-x44 - x182)
-        + l8 * (x836 - x820 + x837);
-    let x2272 = x853 - x808 - x854 - x897 - x898 - x900
-        + u4 * (2.0 * x43 - 2.0 * x158 - 2.0 * x192)
-        + l7 * (x830 - x828 - x829 - u10 * x42 * x95 - u11 * x647)
-        + l8 * (u10 * x89 - x839 - x840 - x841);
-    let x2273 = x3 * x2271;
-    let x2274 = x2 * x2272;
-    let x2275 = u5 * x2238 - 2.0 * x1230;
-    let x2276 = u5 * (2.0 * x59 - 2.0 * x58) - 2.0 * (u3 * x3 * x60);
-    let x2277 = x3 * x2276;
-    let x2278 = x2 * x459;
-    let x2279 = 2.0 * x465 + u5 * (-(2.0 * d2) - 2.0 * l4);
-    let x2280 = 2.0 * x710 + u3 * (x1242 - x1241 - x3 * x2147) + x5 * x2279;
-    let x2281 = x31 + x112 - x113 + x120 + x128 + x593;
-    let x2282 = x4 * x2279 - 2.0 * x725 - u3 * x3 * x2281;
-    let x2283 = u4 * (x28 + x107 + x108 + x121 + x536 - x595) + u3 * x2 * x2281;
-    let x2284 = x3 * x2282;
-    let x2285 = x2 * x2283;
-    let x2286 = 2.0 * x461 + x5 * x462 + u3 * (x1242 - x3 * x2148);
-    let x2287 = 2.0 * x31 + 2.0 * x128;
-    let x2288 = x4 * x462 - 2.0 * x463 - u3 * x3 * x2287;
-    let x2289 = u4 * (2.0 * x28 - x131 + x536) + u3 * x2 * x2287;
-    let x2290 = x3 * x2288;
-    let x2291 = x2 * x2289;
-    let x2292 = u5 * (x137 - 2.0 * x143 + x144 + x601) - 2.0 * x149;
-    let x2293 = u5 * (-x138 - 2.0 * x145 - x146 - x599) - 2.0 * x148;
-    let x2294 = u3 * (x340 - x1268 - x3 * x2149) + x4 * x2292 + x5 * x2293;
-    let x2295 = x136 + x142 + x577 + x603 + x604;
-    let x2296 = x4 * x2293 - u3 * x3 * x2295 - x5 * x2292;
-    let x2297 = u4 * (x607 - x336 - x341 - x606 - x1263) + u3 * x2 * x2295;
-    let x2298 = x3 * x2296;
-    let x2299 = x2 * x2297;
-    let x2300 = x858 + u9 * (x191 - x43) + u10 * x194 + l8 * x816;
-    let x2301 = x35 * x2300 + u5 * (x160 + x613 - 2.0 * x614 + x851)
-        + l7 * (x823 - x172 + u11 * x641);
-    let x2302 = x36 * x2300 + u5 * (x35 * (-d4 - x44) - x161 - x610 - 2.0 * x611)
-        + l7 * (x173 + x825 - u11 * x640);
-    let x2303 = u3 * (x1287 - x1286 - x3 * x2150) + x4 * x2301 + x5 * x2302;
-    let x2304 = x136 + x159 + x317 + x582 + x616 + x617;
-    let x2305 = x4 * x2302 - u3 * x3 * x2304 - x5 * x2301;
-    let x2306 = u4 * (x620 - x338 - x341 - x435 - x619 - x1280) + u3 * x2 * x2304;
-    let x2307 = x3 * x2305;
-    let x2308 = x2 * x2306;
-    let x2309 = 2.0 * d3 + 2.0 * l3;
-    let x2310 = u3 * (-x54 - x16 * x119 - x349) - 2.0 * x464 + u5 * x5 * x7 * x2309;
-    let x2311 = -(2.0 * d3) - 2.0 * l3;
-    let x2312 = x6 * (u4 * x2309 + 2.0 * (u7 * x5 * x119)) - u3 * x3 * x4 * x7 * x2311
-        + u5 * x4 * x7 * x2309;
-    let x2313 = x7 * (u4 * x5 * x2311 - 2.0 * x712) + u3 * x2 * x4 * x7 * x2311;
-    let x2314 = x3 * x2312;
-    let x2315 = x2 * x2313;
-    let x2316 = 2.0 * x502 - 2.0 * x373 - 2.0 * x501;
-    let x2317 = x4 * x7 * (2.0 * u5 + 2.0 * x197) + x6 * (2.0 * u4 + 2.0 * x696);
-    let x2318 = -(2.0 * u7) - 2.0 * x198 - 2.0 * x200;
-    let x2319 = d3 * x3 * x2317;
-    let x2320 = d3 * x2 * x7 * x2318;
-    let x2321 = u3 * (2.0 * x75 - x628 + x1354) - 2.0 * x1028
-        + u5 * x38 * (-(2.0 * x68) - 2.0 * x69);
-    let x2322 = x790 - x626;
-    let x2323 = l6 * (u5 * x38 * (2.0 * x72 - 2.0 * x71) - 2.0 * x1025 - 2.0 * x1358)
-        - u3 * x3 * l6 * x2322;
-    let x2324 = l6 * (2.0 * x516 + u4 * (x627 - x767)) + u3 * x2 * l6 * x2322;
-    let x2325 = x3 * x2323;
-    let x2326 = x2 * x2324;
-    let x2327 = x1384 - x363 + x35 * (x190 + x191);
-    let x2328 = -x364 - x1387 - x36 * x365;
-    let x2329 = u10 * (2.0 * x163 - 2.0 * x162) - 2.0 * x167 - 2.0 * x170;
-    let x2330 = 2.0 * x169 + u9 * (-(2.0 * d5) - 2.0 * x165 - 2.0 * x166)
-        + u10 * (-(2.0 * x165) - 2.0 * x166);
-    let x2331 = u3 * (-x362 - x1418 - x1419 - x2192 - x2193) + u5 * x4 * x2327
-        + u5 * x5 * x2328 + x38 * x74 * x2329 + x37 * x74 * x2330;
-    let x2332 = x357 + x630 + x631 + x1374 + x1376;
-    let x2333 = u4 * (x181 - x44 - x182 + x184 + x359) - u3 * x3 * x2332
-        + u5 * x4 * x2328 - u5 * x5 * x2327 + x38 * x70 * x2329 + x37 * x70 * x2330;
-    let x2334 = u4 * (-x358 - x633 - x634 - x1378 - x1380) + u3 * x2 * x2332
-        + x37 * x2329 - x38 * x2330;
-    let x2335 = x3 * x2333;
-    let x2336 = x2 * x2334;
-    let x2337 = x35 * x194 + x1384;
-    let x2338 = -(x36 * x860) - x1387;
-    let x2339 = x92 * x467 - 2.0 * (u10 * l7 * x42 * x88)
-        + u3 * (x179 - x178 - x362 - x1418) + u9 * (2.0 * x1473 - 2.0 * x1472)
-        + u5 * x4 * x2337 + u5 * x5 * x2338;
-    let x2340 = x175 - x176 + x357 + x1374;
-    let x2341 = x95 * x467 - 2.0 * (u10 * l7 * x42 * x89)
-        + u4 * (2.0 * x184 - x185 + x359) + u9 * (2.0 * x1477 - 2.0 * x1476)
-        - u3 * x3 * x2340 + u5 * x4 * x2338 - u5 * x5 * x2337;
-    let x2342 = x85 * x467 - 2.0 * (u10 * l7 * x42 * x81)
-        + u4 * (x188 - x187 - x358 - x1378) + u9 * (-(2.0 * x191) - 2.0 * x370)
-        + u3 * x2 * x2340;
-    let x2343 = x3 * x2341;
-    let x2344 = x2 * x2342;
-    let x2345 = u10 * x92;
-    let x2346 = u11 * x562;
-    let x2347 = x41 * (u9 * (2.0 * x1513 - 2.0 * x1512) + 2.0 * x2345) - 2.0 * x1518
-        + u5 * (2.0 * x645 - 2.0 * x646) - 2.0 * x2346;
-    let x2348 = 2.0 * x1525
-        + x41 * (u9 * (2.0 * x1523 - 2.0 * x1522) + 2.0 * (u10 * x95))
-        + u5 * (-(2.0 * x642) - 2.0 * x643) - 2.0 * (u3 * x3 * x644)
-        - 2.0 * (u11 * x551);
-    let x2349 = x41 * (2.0 * x815 + u9 * (-(2.0 * x82) - 2.0 * x83)) - 2.0 * x1520
-        + 2.0 * (u3 * x2 * x644) - 2.0 * (u11 * x42 * x81);
-    let x2350 = x3 * l7 * x2348;
-    let x2351 = x2 * l7 * x2349;
-    let x2352 = x2 * x202 * x438;
-    let x2353 = x2 * x201 * x440;
-    let x2354 = x468 - x4 * x921;
-    let x2355 = -x469 - x5 * x921;
-    let x2356 = x3 * x201;
-    let x2357 = x3 * x202;
-    let x2358 = ic22 * (-(x2 * x4 * x203) - x2357);
-    let x2359 = ic11 * x2354;
-    let x2360 = ic31 * x2355;
-    let x2361 = x2 * x203 * x440;
-    let x2362 = x2 * x5 * x227;
-    let x2363 = x2 * x4 * x227;
-    let x2364 = id11 * (x468 + x2357 - x4 * x935 + x2363);
-    let x2365 = id22 * (-x2357 - x2363);
-    let x2366 = x26 + x474 - x475;
-    let x2367 = u4 * x5 * (x3 - x472 - x473);
-    let x2368 = u3 * (x16 * x19 - x2 * x3 * x4.powi(2i32) + x10 * x13);
-    let x2369 = u7 * x3;
-    let x2370 = u4 * (x2 - x2 * x4.powi(2i32) - x5 * (x475 - x474)) + u7 * x2 * x5;
-    let x2371 = x7 * x2370;
-    let x2372 = u3 * x4 * x10 * x2366;
-    let x2373 = x951 - x471 + x6 * (x2367 + x4 * (x242 - x240 - x241 - x2368) + x2369)
-        + x2371 + x2372;
-    let x2374 = u3 * x4 * x2366;
-    let x2375 = u4 * (x472 + x473);
-    let x2376 = x4 * (x3 * (-u4 - x239 - x946 - x2374) + x2375) - x476
-        + x5 * (x242 - x240 - x241 - x923 - x2368);
-    let x2377 = x19 * x238;
-    let x2378 = ie22 * (-x2377 - x2 * x4 * x237);
-    let x2379 = ie11 * x2373;
-    let x2380 = ie31 * x2376;
-    let x2381 = u4 * x5 * (x472 - x3 + x473);
-    let x2382 = x6 * x2370;
-    let x2383 = u3 * x4 * x16 * x2366;
-    let x2384 = ie22
-        * (x479 + x967 + x7 * (x2381 - x2369 + x4 * (x240 + x241 - x242 + x2368)) + x2382
-            + x2383);
-    let x2385 = x19 * x236;
-    let x2386 = ie22 * (x13 * x237 + x2385);
-    let x2387 = ie31 * x2373;
-    let x2388 = ie33 * x2376;
-    let x2389 = x2 * x4 * x280;
-    let x2390 = if11
-        * (x976 - x471 + x2371 + x2372 + x2377
-            + x6 * (x2367 + x2369 + x4 * (x242 - x240 - x281 - x2368)) + x2389);
-    let x2391 = if22 * (-x2377 - x2389);
-    let x2392 = x479 + x981 + x2382 + x2383
-        + x7 * (x2381 - x2369 + x4 * (x240 - x242 + x281 + x2368));
-    let x2393 = x13 * x280;
-    let x2394 = if11
-        * (x4 * (x2375 + x3 * (-u4 - x239 - x972 - x2374)) - x476 - x2385
-            + x5 * (x242 - x240 - x281 - x923 - x2368) - x2393);
-    let x2395 = if22 * (x2385 + x2393);
-    let x2396 = x629 * x662 - x2 * x3 * x73.powi(2i32) + x539 * x659;
-    let x2397 = x2 * x70 * x73 + x38 * x74 * x662 + x37 * x74 * x659;
-    let x2398 = x37 * x662;
-    let x2399 = x38 * x659;
-    let x2400 = x2 * x36 * x73 + x35 * (x1985 + x1986);
-    let x2401 = x2 * x35 * x73 + x36 * (-x1985 - x1986);
-    let x2402 = x1002 - x1003 + x3 * (-x403 - x1000 - u3 * x73 * x2397)
-        + u5 * (x35 * x2400 - x36 * x2401) - u3 * x70 * x2396
-        + u4 * x73 * (x2398 - x2399);
-    let x2403 = x38 * x70 * x662;
-    let x2404 = x37 * x70 * x659;
-    let x2405 = x2398 - x3 - x2399;
-    let x2406 = u5 * (-(x36 * x2400) - x35 * x2401) - x3 * u9;
-    let x2407 = x1009 + x1013 - x1014
-        + u4 * (x38 * (x486 - x2 + x2403 + x2404) + x37 * x70 * x2405) + x37 * x2406
-        + u3 * (x539 * x2397 - x37 * x74 * x2396) + u9 * x662;
-    let x2408 = ih22 * (-(x662 * x992) - x659 * x991);
-    let x2409 = ih11 * x2402;
-    let x2410 = ih31 * x2407;
-    let x2411 = x662 * x1022;
-    let x2412 = x663 * x991;
-    let x2413 = x2408 + x2409 + x2410 + x2411 + x2412;
-    let x2414 = ih22
-        * (x1027 + x1029 - x1030
-            + u4 * (x37 * (x2 - x486 - x2403 - x2404) + x38 * x70 * x2405) + x38 * x2406
-            + u3 * (x629 * x2397 - x38 * x74 * x2396) - u9 * x659) + x659 * x1035
-        + x660 * x992 - x2 * x73 * x1022 - x295 * x663;
-    let x2415 = ih22 * (x295 * x662 + x2 * x73 * x991) + ih31 * x2402 + ih33 * x2407
-        - x662 * x1035 - x660 * x991;
-    let x2416 = x92 * x102 + x562 * x666 + x644 * x670;
-    let x2417 = x99 * x102 + x554 * x666 + x654 * x670;
-    let x2418 = x85 * x102 + x42 * x81 * x666 + x41 * x81 * x670;
-    let x2419 = x551 * x666;
-    let x2420 = x647 * x670;
-    let x2421 = x35 * x81 * x102 + x547 * x666 + x641 * x670;
-    let x2422 = x548 * x666 - x36 * x81 * x102 + x640 * x670;
-    let x2423 = x2069 + x42 * x666;
-    let x2424 = x39 * x2423 - x40 * x102;
-    let x2425 = x39 * x102 + x40 * x2423;
-    let x2426 = x2 - x487 - x2419 - x2420;
-    let x2427 = u9 * (x40 * x2424 - x39 * x2425) - u10 * x102;
-    let x2428 = x1045 + x1046 + x1080 - x1081
-        + u4 * (x42 * x81 * x2426 - x553 + x551 * x2418) + x42 * x2427
-        + u3 * (x554 * x2416 - x562 * x2417) + u5 * (x548 * x2421 - x547 * x2422)
-        - u11 * x670;
-    let x2429 = x1088 + x1089 + x1090 - x1091
-        + u4 * (x97 - x98 + x95 * x2418 - x85 * (x487 + x2419 + x2420))
-        + u3 * (x99 * x2416 - x92 * x2417)
-        + u5 * (-(x36 * x81 * x2421) - x35 * x81 * x2422)
-        + u9 * (x40 * x2425 + x39 * x2424) + u10 * x2423;
-    let x2430 = ij22 * (-(x305 * x670) - x102 * x1052) + ij11 * x2428 + ij31 * x2429
-        + x670 * x1100 + x671 * x1052;
-    let x2431 = ij22
-        * (x1122 + x1123 + x1127 - x1128 + u4 * (x41 * x81 * x2426 - x648 + x647 * x2418)
-            + x41 * x2427 + u3 * (x654 * x2416 - x644 * x2417)
-            + u5 * (x640 * x2421 - x641 * x2422) + u11 * x666) + x102 * x1134
-        + x305 * x667 - x666 * x1100 - x671 * x1057;
-    let x2432 = ij22 * (x666 * x1052 + x670 * x1057);
-    let x2433 = ij31 * x2428;
-    let x2434 = ij33 * x2429;
-    let x2435 = x670 * x1134;
-    let x2436 = x667 * x1052;
-    let x2437 = x2432 + x2433 + x2434 - x2435 - x2436;
-    let x2438 = ic22 * (x2356 - x2 * x5 * x203) - x3 * x213 - x484 - x485 + ic31 * x2354
-        + ic33 * x2355 - x2 * x203 * x438 + id11 * (x2362 - x469 - x2356 - x5 * x935)
-        + id22 * (x2356 - x2362) + x2386 + x2387 + x2388 + x2394 + x2395;
-    let x2439 = x197 - u5;
-    let x2440 = u5 - x197;
-    let x2441 = ic11 * x5 * x2439;
-    let x2442 = ic31 * x4 * x2440;
-    let x2443 = id11 * (x5 * x227 + x5 * (x197 - u5 - u6));
-    let x2444 = u3 * (2.0 * x8 + 2.0 * x9 - x4.powi(2i32) * x6 * x1598);
-    let x2445 = x2444 - x5 * x6 * x247 - x7 * x949;
-    let x2446 = u3 * (-(2.0 * (x3 * x4)) - x4 * x5 * x1598);
-    let x2447 = x4 * x247 + x2446;
-    let x2448 = x4 * x7 * x238;
-    let x2449 = ie22 * (x2448 - x5 * x237);
-    let x2450 = ie11 * x2445;
-    let x2451 = ie31 * x2447;
-    let x2452 = u3 * (2.0 * x14 - 2.0 * x15 + x4.powi(2i32) * x7 * x1598);
-    let x2453 = ie22 * (x5 * x7 * x247 + x2452 - x6 * x949);
-    let x2454 = ie31 * x2445;
-    let x2455 = ie33 * x2447;
-    let x2456 = x5 * x280;
-    let x2457 = if11 * (x2444 - x5 * x6 * x284 - x2448 - x7 * x975 + x2456);
-    let x2458 = if22 * (x2448 - x2456);
-    let x2459 = x5 * x7 * x284 + x2452 - x6 * x975;
-    let x2460 = if11 * (x4 * x284 + x2446);
-    let x2461 = x70.powi(2i32) + x74.powi(2i32);
-    let x2462 = x35 * x74;
-    let x2463 = x4 - x35 * x70 + x36 * x74;
-    let x2464 = x1004 + u5 * (x35 * (x508 - x5 + x2462) + x36 * x2463)
-        + u3 * (x3 * (x72 - x71 - x73 * x2461) - x70 * x1635);
-    let x2465 = x35 * x2463 + x36 * (x5 - x508 - x2462);
-    let x2466 = u4 * (x70 * x73 + x70 * x74);
-    let x2467 = x1016 + x1259 + u5 * x37 * x2465
-        + x38 * (x296 + x1010 + x1011 + u9 * x73 + x2466)
-        + u3 * (x539 * x2461 - x77 - x538 - x37 * x74 * x1635);
-    let x2468 = ih22 * (-x1892 - x37 * x74 * x991);
-    let x2469 = ih11 * x2464;
-    let x2470 = ih31 * x2467;
-    let x2471 = x38 * x74 * x1022;
-    let x2472 = x675 * x991;
-    let x2473 = x2468 + x2469 + x2470 + x2471 + x2472;
-    let x2474 = ih22
-        * (x1031 - x1028 + u5 * x38 * x2465
-            + x37 * (u9 * x74 - x296 - x1010 - x1011 - x2466)
-            + u3 * (x75 - x628 + x629 * x2461 - x38 * x74 * x1635)) + x37 * x74 * x1035
-        + x673 * x992 - x70 * x1022 - x295 * x675;
-    let x2475 = ih22 * (x38 * x74 * x295 + x70 * x991) + ih31 * x2464 + ih33 * x2467
-        - x38 * x74 * x1035 - x673 * x991;
-    let x2476 = x92.powi(2i32) + x644.powi(2i32) + x562.powi(2i32);
-    let x2477 = x85 * x92 + x42 * x81 * x562 + x41 * x81 * x644;
-    let x2478 = x92 * x95 + x2229 + x551 * x562;
-    let x2479 = x35 * x81 * x92 + x547 * x562 + x641 * x644;
-    let x2480 = x548 * x562 - x36 * x81 * x92 + x640 * x644;
-    let x2481 = x2137 + x42 * x562;
-    let x2482 = x39 * x2481 - x40 * x92;
-    let x2483 = x39 * x92 + x40 * x2481;
-    let x2484 = u9 * (x40 * x2482 - x39 * x2483) - x2345;
-    let x2485 = x874 + x875 + x1082 - x1083 - x2248
-        + u5 * (x549 - x550 + x548 * x2479 - x547 * x2480)
-        + u3 * (x552 - x553 + x554 * x2476 - x562 * x1659) + x42 * x2484
-        + u4 * (x551 * x2477 - x42 * x81 * x2478);
-    let x2486 = x877 - x878 + x1092 - x1093
-        + u5 * (x35 * (x4 * x81 - x81 * x2480) + x36 * (x5 * x81 - x81 * x2479))
-        + u3 * (x97 - x98 + x99 * x2476 - x92 * x1659) + u4 * (x95 * x2477 - x85 * x2478)
-        + u9 * (x40 * x2483 + x39 * x2482) + u10 * x2481;
-    let x2487 = ij22 * (-(x305 * x644) - x92 * x1052) + ij11 * x2485 + ij31 * x2486
-        + x644 * x1100 + x678 * x1052;
-    let x2488 = ij22
-        * (x1125 + x1126 + x1129 - x1130 + x2346
-            + u5 * (x645 - x646 + x640 * x2479 - x641 * x2480)
-            + u3 * (x649 - x648 + x654 * x2476 - x644 * x1659) + x41 * x2484
-            + u4 * (x647 * x2477 - x41 * x81 * x2478)) + x92 * x1134 + x305 * x677
-        - x562 * x1100 - x678 * x1057;
-    let x2489 = ij22 * (x2031 + x2032);
-    let x2490 = ij31 * x2485;
-    let x2491 = ij33 * x2486;
-    let x2492 = x644 * x1134;
-    let x2493 = x677 * x1052;
-    let x2494 = x2489 + x2490 + x2491 - x2492 - x2493;
-    let x2495 = ic22 * x4 * x203 - x203 * x223 + id22 * x4 * x227 - x507
-        + ic31 * x5 * x2439 + ic33 * x4 * x2440
-        + id11 * (x4 * (u5 + u6 - x197) - x4 * x227)
-        + x4 * (ie22 * (x246 - x245) + x7 * x256) + x2454 + x2455
-        + x4 * (if11 * (x245 - x283) + if22 * (x283 - x245)) + x2460;
-    let x2496 = u3 * rr.powi(2i32) * md * x3;
-    let x2497 = -x2 - x511 - x512;
-    let x2498 = u7 + x198 - x200 + u3 * x4 * x2497;
-    let x2499 = u3 * x5 * x2497;
-    let x2500 = ie31 * (2.0 * x199 - x249 + 2.0 * x250 + x2499);
-    let x2501 = x6 * (x258 + x259 - ie22 * x238);
-    let x2502 = ie11 * x6 * x2498;
-    let x2503 = x200 - u7 - x198 + u3 * x4 * (x2 + x511 + x512);
-    let x2504 = x7 * (ie11 * x238 - 2.0 * x258 - x259);
-    let x2505 = ie22 * x7 * x2503;
-    let x2506 = ie31 * x6 * x2498;
-    let x2507 = ie33 * (2.0 * x199 - x249 + x250 + x2499);
-    let x2508 = if11 * (x6 * x238 + x6 * x2498);
-    let x2509 = u3 * (x2 * x334 - x70 * x1636);
-    let x2510 = -x1017 - x1018;
-    let x2511 = 2.0 * x1768 + u3 * (x2 * x37 * x73 - x37 * x74 * x1636) + x37 * x2510;
-    let x2512 = ih22 * (x996 - x997);
-    let x2513 = ih11 * (2.0 * x403 + x1005 - x1006 + x2509);
-    let x2514 = ih31 * x2511;
-    let x2515 = x37 * x1022;
-    let x2516 = ih33 * x38 * x991;
-    let x2517 = x2512 + x2513 + x2514 + x2515 - x2516;
-    let x2518 = x38 * (ih33 * x295 - x299 - 2.0 * x1034)
-        + ih22 * (2.0 * x1766 + u3 * (x2 * x38 * x73 - x38 * x74 * x1636) + x38 * x2510);
-    let x2519 = ih31 * (2.0 * x403 + x996 + x1005 - x1006 + x2509)
-        + x37 * (ih22 * x295 - x299 - x1034) + ih33 * x2511;
-    let x2520 = x85.powi(2i32) + x81.powi(2i32);
-    let x2521 = x85 * x95 + x42 * x81 * x551 + x41 * x81 * x647;
-    let x2522 = x35 * x81 * x85 + x42 * x81 * x547 + x41 * x81 * x641;
-    let x2523 = x42 * x81 * x548 - x36 * x81 * x85 + x41 * x81 * x640;
-    let x2524 = x40 * x81;
-    let x2525 = x39 * x81 - x37 - x40 * x85;
-    let x2526 = x39 * (-x38 - x517 - x2524) + x40 * x2525;
-    let x2527 = x1084 - x1085 + u9 * x42 * x2526
-        + u3 * (x2 * x827 + x554 * x2477 - x562 * x1661)
-        + u4 * (x549 - x550 + x551 * x2520 - x42 * x81 * x2521)
-        + u5 * (x548 * x2522 - x547 * x2523);
-    let x2528 = u9 * (x39 * x2525 + x40 * (x38 + x517 + x2524)) - x1094 - x1095
-        + u3 * (x2 * x337 + x99 * x2477 - x92 * x1661)
-        + u4 * (x93 + x94 + x95 * x2520 - x85 * x2521)
-        + u5 * (-(x36 * x81 * x2522) - x35 * x81 * x2523);
-    let x2529 = ij22 * (-(x41 * x81 * x305) - x85 * x1052) + ij11 * x2527 + ij31 * x2528
-        + x41 * x81 * x1100 + x681 * x1052;
-    let x2530 = ij22
-        * (x1131 - x1132 + u9 * x41 * x2526
-            + u3 * (x2 * x1116 + x654 * x2477 - x644 * x1661)
-            + u4 * (x645 - x646 + x647 * x2520 - x41 * x81 * x2521)
-            + u11 * (x546 + x1107) + u5 * (x640 * x2522 - x641 * x2523)) + x85 * x1134
-        + x305 * x680 - x42 * x81 * x1100 - x681 * x1057;
-    let x2531 = ij22 * (x2036 + x41 * x81 * x1057);
-    let x2532 = ij31 * x2527;
-    let x2533 = ij33 * x2528;
-    let x2534 = x41 * x81 * x1134;
-    let x2535 = x680 * x1052;
-    let x2536 = x2531 + x2532 + x2533 - x2534 - x2535;
-    let x2537 = x391 - x212 + ic22 * x201 + id22 * x201 - x6 * x256 - ie11 * x7 * x237
-        + ic31 * (-(2.0 * x198) - 2.0 * x200) + ie22 * (x249 + x250) + x2506 + x2507
-        + if11 * (2.0 * x199 - 2.0 * x249 + x2499) + if22 * (x249 + x285);
-    let x2538 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
-    let x2539 = ie11 * (x235 - x233 + x2538);
-    let x2540 = x3 * x4.powi(2i32) * x7;
-    let x2541 = x5 * x16;
-    let x2542 = u3 * (x2541 - x2540) - x232 - x234;
-    let x2543 = ie22 * x2542;
-    let x2544 = x2538 - x231;
-    let x2545 = if11 * (x231 - 2.0 * x233 + 2.0 * x235 + x2538);
-    let x2546 = if11 * (x198 + u3 * x4 * (-x511 - x512)) - if22 * x238;
-    let x2547 = x521 + if11 * (u3 * (x2540 - x2541) - x230);
-    let x2548 = u3 * (x661 + x1343 + x70 * x539 + x3 * x37 * x73 * x74);
-    let x2549 = u4 * (x626 + 2.0 * x790);
-    let x2550 = x989 + x990 + x2548 + x2549;
-    let x2551 = ih22 * (u3 * (x70 * x629 + x3 * x38 * x73 * x74) - x294 - u4 * x37 * x73)
-        - 2.0 * x300 - x1021 + ih11 * x992;
-    let x2552 = ih22 * x991 + ih33 * (x2548 - x293 + x2549) - ih11 * x991;
-    let x2553 = x41 * x562 - x42 * x644;
-    let x2554 = x41 * x554 - x42 * x654;
-    let x2555 = x41 * x551 - x42 * x647;
-    let x2556 = x41 * x547 - x42 * x641;
-    let x2557 = x41 * x548 - x42 * x640;
-    let x2558 = u3 * (x1366 + x1367 + x554 * x2553 - x562 * x2554);
-    let x2559 = u4 * (x42 * x74 * x81 - x42 * x81 * x2555);
-    let x2560 = u5 * (x42 * x85 + x548 * x2556 - x547 * x2557);
-    let x2561 = x1075 - x1076;
-    let x2562 = x2558 + x2559 + x2560 + x42 * x2561;
-    let x2563 = u3 * (x425 + x426 + x99 * x2553 - x92 * x2554);
-    let x2564 = u4 * (x354 - x355 - x85 * x2555);
-    let x2565 = u5 * (x80 - x79 - x36 * x81 * x2556 - x35 * x81 * x2557);
-    let x2566 = x42 * (ij22 * x305 - x313 - x1099);
-    let x2567 = ij31 * (x1069 + x1096 + x1097 + x2563 + x2564 + x2565) + x2566
-        + ij11 * x2562;
-    let x2568 = u3 * (x1917 + x1918 + x654 * x2553 - x644 * x2554);
-    let x2569 = u4 * (x41 * x74 * x81 - x41 * x81 * x2555);
-    let x2570 = u5 * (x41 * x85 + x640 * x2556 - x641 * x2557);
-    let x2571 = x41 * (ij11 * x305 - x313 - 2.0 * x1099);
-    let x2572 = x2571 + ij22 * (x2568 + x2569 + x2570 + x41 * x2561);
-    let x2573 = ij22 * (x1069 - x1068);
-    let x2574 = ij31 * x2562;
-    let x2575 = ij33 * (x1096 + x1097 + x2563 + x2564 + x2565);
-    let x2576 = ij11 * x41 * x1052;
-    let x2577 = x42 * x1134;
-    let x2578 = x2573 + x2574 + x2575 - x2576 + x2577;
-    let x2579 = x2558 - x42 * x305 + x2559 + x2560;
-    let x2580 = x2566 + ij31 * (x1068 + 2.0 * x1069 + x2563 + x2564 + x2565)
-        + ij11 * x2579;
-    let x2581 = x2571 + ij22 * (x2568 - x41 * x305 + x2569 + x2570);
-    let x2582 = ij31 * x2579;
-    let x2583 = ij33 * (x1068 + x1069 + x2563 + x2564 + x2565);
-    let x2584 = x2573 - x2576 + x2577 + x2582 + x2583;
-    let x2585 = u3 * (x92 * x554 - x99 * x562);
-    let x2586 = u4 * (x85 * x551 - x42 * x81 * x95);
-    let x2587 = u5 * (x35 * x81 * x548 + x36 * x81 * x547);
-    let x2588 = ij11 * (x1048 + x2585 + x2586 + x2587) - ij22 * x1052 + ij33 * x1052;
-    let x2589 = 2.0 * x312 + x1133
-        + ij22
-            * (x1506 + u3 * (x664 + x665 + x2024 + x2025 + x92 * x654 - x99 * x644)
-                + u4 * (x560 + x561 + x1515 + x1516 + x85 * x647 - x41 * x81 * x95)
-                + u5 * (x546 + x1107 + x35 * x81 * x640 + x36 * x81 * x641))
-        - ij33 * x1057;
-    let x2590 = x2585 - x1049 - x1050 - x1051 + x2586 + x2587;
-    let x2591 = x477 + x478 + x2378 + x2379 + x2380 + x2390 + x2391;
-    let x2592 = if22 * x2392;
-    let x2593 = x499 - x500 + x2449 + x2450 + x2451 + x2457 + x2458;
-    let x2594 = if22 * x2459;
-    let x2595 = x2500 - x515 + x2501 + x2502 + x2508;
-    let x2596 = if22 * x7 * x2503;
-    let x2597 = x518 - x257 - x288 + x2539 + x2545;
-    let x2598 = if22 * x2542;
-    let x2599 = x41 * x2430;
-    let x2600 = x42 * x2431;
-    let x2601 = x41 * x2487;
-    let x2602 = x42 * x2488;
-    let x2603 = x41 * x2529;
-    let x2604 = x42 * x2530;
-    let x2605 = x41 * x2567;
-    let x2606 = x42 * x2572;
-    let x2607 = x41 * x2580;
-    let x2608 = x42 * x2581;
-    let x2609 = x41 * x2588;
-    let x2610 = x42 * x2589;
+            * (l7 * x37 * (x77 * x530 + x80 * x533) + l7 * x166 * x560
+                + l7 * x178 * x557);
+    let x1928 = ij31 * x37 * x69 - l7 * mj * (x463 * x530 + x468 * x533);
+    let x1929 = g * x2 * l7 * x557;
+    let x1930 = x1047 + x1048 - x1791 - x1792 - x1793;
+    let x1931 = x10 * ir0;
+    let x1932 = x243 + x244 + if11 * x223 - x448 - ie22 * x223;
+    let x1933 = x246 + x277 - x447;
+    let x1934 = x163 * x540;
+    let x1935 = x152 * x456;
+    let x1936 = x37 * x1489;
+    let x1937 = x38 * x1491;
+    let x1938 = x826 + x828 - x1165;
+    let x1939 = x37 * x1614;
+    let x1940 = x38 * x1616;
+    let x1941 = x152 * x579;
+    let x1942 = x321 * x546;
+    let x1943 = x320 * x543;
+    let x1944 = x175 * x180 - x384 - x178 * x1292 - x1942 + x166 * x1290 + x1943;
+    let x1945 = x37 * x64 * x69 * x543;
+    let x1946 = x37 * x61 * x69 * x546;
+    let x1947 = x37 * x72 * x172;
+    let x1948 = x1945 - x557 * x1290 + x1946 - x560 * x1292 - x37 * x69 * x180 + x1947;
+    let x1949 = x37 * x1716;
+    let x1950 = x38 * x1726;
+    let x1951 = x384 - x175 * x323 + x1942 - x1943 + x178 * x1308 - x166 * x1311;
+    let x1952 = x1945 + x1946 + x1947 - x557 * x1311 - x560 * x1308 - x37 * x69 * x323;
+    let x1953 = x37 * x1780;
+    let x1954 = x38 * x1781;
+    let x1955 = x37 * x38 * (2.0 * ij11 - 2.0 * ij22);
+    let x1956 = x1955
+        - mj
+            * (l7 * x37 * x72 * x175 + l7 * x37 * (x72 * x172 + x80 * x546 - x77 * x543)
+                + l7 * x37 * x178 * x1334 - l7 * x37 * x166 * x1337);
+    let x1957 = x385
+        - l7 * mj
+            * (l7 * x37 * x557 * x1337 + l7 * x37 * x560 * x1334 - x468 * x546
+                - l7 * x37.powi(2i32) * x69 * x72 + x38 * x69 * x172 + x463 * x543);
+    let x1958 = x37 * x1930;
+    let x1959 = x38 * x1893;
+    let x1960 = x320 * x787;
+    let x1961 = x182 * x819;
+    let x1962 = x321 * x834;
+    let x1963 = x37 * x61 * x69 * x178 - x321 * x560 + x37 * x72 * x175
+        + x37 * x69 * x182 - x37 * x64 * x69 * x166 + x320 * x557;
+    let x1964 = g * (x145 + l7 * x38 * x84);
+    let x1965 = u1d * x1296;
+    let x1966 = u2d * x1368;
+    let x1967 = u10d * (2.0 * (x166 * x320) + 2.0 * (x175 * x182) + 2.0 * (x178 * x321));
+    let x1968 = l7 * u11d * x1963;
+    let x1969 = x385
+        - l7 * mj
+            * (l7 * x37 * (x80 * x560 - x37 * x69 * x72 - x77 * x557) - x166 * x463
+                - x178 * x468 + x38 * x69 * x175);
+    let x1970 = x37 * x72 * x819;
+    let x1971 = x37 * x61 * x69 * x834;
+    let x1972 = x37 * x64 * x69 * x787;
+    let x1973 = g * l7 * x1684;
+    let x1974 = l7 * u1d * x1297;
+    let x1975 = l7 * u10d * x1963;
+    let x1976 = l7.powi(2i32) * u11d
+        * (2.0 * (x37 * x64 * x69 * x557) - 2.0 * (x37.powi(2i32) * x69 * x72)
+            + 2.0 * (x37 * x61 * x69 * x560));
+    let x1977 = l7 * u2d * x1369;
+    let x1978 = u5 * (2.0 * x50 - 2.0 * x51);
+    let x1979 = u3 * (x18 + x3 * x54 - x600) - x1978;
+    let x1980 = 2.0 * x47 + 2.0 * x48;
+    let x1981 = 2.0 * x53 + u5 * x3 * x1980 + 2.0 * (u4 * x2 * x54);
+    let x1982 = 2.0 * x620 + u3 * (2.0 * x24 + 2.0 * x96 - x97 + x479 + x3 * x477)
+        - x4 * (2.0 * x388 - 2.0 * x393 + u3 * d2 * x3);
+    let x1983 = x22 + x93 + x94 + x108 + x119 + x482;
+    let x1984 = x641 + x650 + x651 + u3 * x1983 + x2 * (x616 + u4 * x478)
+        - x3 * (x643 - x644 - x645 - u5 * (x21 + x108));
+    let x1985 = 2.0 * x42 + x389 + u3 * (2.0 * x24 + 2.0 * x486)
+        - u5 * (2.0 * x27 - x116);
+    let x1986 = 2.0 * x22 + x119;
+    let x1987 = 2.0 * (u5 * d2 * x3 * x5) + x671 + x674
+        + x4 * (u3 * x114 + x3 * (u5 * d1 + u5 * x114) - u4 * d2 * x2) + u3 * x1986
+        - u4 * (x115 - x2 * x477);
+    let x1988 = x3 * (u4 * l6 * x34 + x692 - x693 + x705 - x718)
+        + x2 * (x691 + u4 * x457) - u3 * (2.0 * x123 - 2.0 * x127 + 2.0 * x453)
+        - l6 * (x138 + x688 - x689 + x1457);
+    let x1989 = x711 + x712 + x713 + x714 + l6 * (x707 + 2.0 * x708)
+        + u3 * (x128 - x458 + 2.0 * x459 - x473);
+    let x1990 = x769 + x770 + x780 - x2 * (x759 + u4 * x472)
+        - l7 * (x749 + x750 - x751 - x1482 - x1483)
+        + l8 * (x756 + x757 - x758 + u10 * x81) + x3 * (x718 - x760 - x766 + x767)
+        + u3 * (2.0 * x123 - 2.0 * x143 + 2.0 * x308 - 2.0 * x464);
+    let x1991 = u11 * x557;
+    let x1992 = x714 + x803 + x804 - x805 + x806 + x808
+        + l8 * (x797 - x798 + x799 - u10 * x75)
+        + l7 * (u10 * x38 * x77 - x793 - x794 + x795 - x1991)
+        + u3 * (2.0 * x144 - 2.0 * x473 + 2.0 * x474 - 2.0 * x475);
+    let x1993 = 2.0 * rr - 2.0 * x50 + 2.0 * x51;
+    let x1994 = x1066 - x2 * (2.0 * rr - x50 + x51);
+    let x1995 = u4 * x3 * x1993 - u5 * x2 * x1980;
+    let x1996 = 2.0 * x626 + u4 * (2.0 * rr - x27 - x100 + x101 - x107 + x116 + x489);
+    let x1997 = x25 + x98 + x99 + x491 - x492 - x647;
+    let x1998 = 2.0 * x643 - 2.0 * x645 - x5 * (2.0 * x388 - 2.0 * x393);
+    let x1999 = x3 * x1996 + x2 * x1998;
+    let x2000 = 2.0 * x112 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x116);
+    let x2001 = x25 + x115 - x495 - x647;
+    let x2002 = 2.0 * u4 + 2.0 * x634;
+    let x2003 = x391 - d3 * x7 * x2002 + u5 * x1986;
+    let x2004 = x3 * x2000 - x2 * x2003;
+    let x2005 = x129 - x141 - x499 - x697 - x1068;
+    let x2006 = x692 - x693 + x705 - x718 - l6 * (x685 - 2.0 * x686 - 2.0 * x717);
+    let x2007 = 2.0 * x135 - u4 * (2.0 * rr - 2.0 * x124 - 2.0 * x130 - 2.0 * x497);
+    let x2008 = x2 * x2006 + x3 * x2007;
+    let x2009 = x145 - x504 - x505 - x697 + x1070 - x1071;
+    let x2010 = x718 - x766 + x767 + x790 - x791 + x811
+        - u4 * (2.0 * x39 + 2.0 * x146 - 2.0 * x181)
+        - l7 * (x745 + x746 - x747 - u10 * x38 * x80 - u11 * x560)
+        - l8 * (x752 + x753 + x754 + u10 * x76);
+    let x2011 = x823
+        - u4 * (2.0 * rr - 2.0 * x124 - 2.0 * x147 - 2.0 * x309 - 2.0 * x501)
+        + l8 * (x735 + 2.0 * x736) + u9 * (x40 + x171)
+        + l7 * (u10 * x38 * x72 - 2.0 * x732 + x733);
+    let x2012 = x2 * x2010 - x3 * x2011;
+    let x2013 = 2.0 * (u3 * x3 * x52) + x1978;
+    let x2014 = 2.0 * x1126 + u5 * x1980;
+    let x2015 = x3 * x2013 + x2 * x387;
+    let x2016 = x27 + x100 - x101 + x107 - x116 - x489;
+    let x2017 = 2.0 * x393 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x2018 = 2.0 * x620 - u3 * x3 * x2016 + x4 * x2017;
+    let x2019 = 2.0 * x645 + u3 * (x1132 + x1133 + x3 * x483) - x5 * x2017;
+    let x2020 = u4 * x1983 + u3 * x2 * x2016;
+    let x2021 = x3 * x2018 - x2 * x2020;
+    let x2022 = 2.0 * x27 - 2.0 * x116;
+    let x2023 = 2.0 * x389 - x4 * x390 - u3 * x3 * x2022;
+    let x2024 = x5 * x390 + 2.0 * x391 + 2.0 * x1144;
+    let x2025 = u4 * x1663 + u3 * x2 * x2022;
+    let x2026 = x3 * x2023 - x2 * x2025;
+    let x2027 = 2.0 * x137 - u5 * (x125 - 2.0 * x131 + x132 + x513);
+    let x2028 = 2.0 * x136 + u5 * (x126 + 2.0 * x133 + x134 + x511);
+    let x2029 = u3 * (x311 - x1157 - x3 * x520) - x5 * x2028 - x4 * x2027;
+    let x2030 = x124 + x130 + x497 + x515 - x516;
+    let x2031 = u4 * (x123 - x127 + x453 - x518 - x519) - u3 * x2 * x2030;
+    let x2032 = u3 * x3 * x2030 + x4 * x2028 - x5 * x2027;
+    let x2033 = x2 * x2031 - x3 * x2032;
+    let x2034 = x771 + x1275 + x1276 + u9 * (x39 - x179);
+    let x2035 = u5 * (x148 + x525 - 2.0 * x526 + x764) - l7 * (x161 - x741 + u11 * x553)
+        - x31 * x2034;
+    let x2036 = x32 * x2034 + u5 * (x149 + x522 + 2.0 * x523 + x762)
+        - l7 * (x162 + x743 + u11 * x554);
+    let x2037 = x4 * x2035 - x5 * x2036 - u3 * (x1167 - x1168 - x3 * x533);
+    let x2038 = x124 + x147 + x309 + x501 + x528 + x529;
+    let x2039 = u4 * (x123 - x143 + x308 - x464 + x531 - x532) - u3 * x2 * x2038;
+    let x2040 = u3 * x3 * x2038 + x5 * x2035 + x4 * x2036;
+    let x2041 = x2 * x2039 - x3 * x2040;
+    let x2042 = 2.0 * d3 + 2.0 * l3;
+    let x2043 = x6 * (u4 * x2042 + 2.0 * (u7 * x5 * x106)) + u3 * x3 * x4 * x7 * x2042
+        + u5 * x4 * x7 * x2042;
+    let x2044 = 2.0 * x392 + u3 * (x46 + x14 * x106 + x314) - u5 * x5 * x7 * x2042;
+    let x2045 = x7 * (2.0 * x617 + u4 * x5 * x2042) + u3 * x2 * x4 * x7 * x2042;
+    let x2046 = x3 * x2043 + x2 * x2045;
+    let x2047 = x4 * x7 * (2.0 * u5 + 2.0 * x184) + x6 * x2002;
+    let x2048 = 2.0 * x326 + 2.0 * x427 - 2.0 * x428;
+    let x2049 = 2.0 * u7 + 2.0 * x185 + 2.0 * x187;
+    let x2050 = d3 * x3 * x2047 + d3 * x2 * x7 * x2049;
+    let x2051 = 2.0 * x943 + 2.0 * x1210 - u5 * x34 * (2.0 * x59 + 2.0 * x60);
+    let x2052 = 2.0 * x443 + 2.0 * x1214 + 2.0 * x1569;
+    let x2053 = 2.0 * x939 + 2.0 * x1212 + u5 * x34 * (2.0 * x62 - 2.0 * x63)
+        + 2.0 * (u3 * x3 * x34 * x64);
+    let x2054 = x2 * l6 * x2052 + x3 * l6 * x2053;
+    let x2055 = x318 + x1231 - x31 * x180;
+    let x2056 = x319 + x774 - x32 * x180;
+    let x2057 = 2.0 * x156 + 2.0 * x159 + u10 * (2.0 * x150 - 2.0 * x151);
+    let x2058 = 2.0 * x158 - u9 * (2.0 * d5 + 2.0 * x153 + 2.0 * x154)
+        - u10 * (2.0 * x153 + 2.0 * x154);
+    let x2059 = u3 * (x167 + x1262 + x1264 + x1934 + x1935) - u5 * x4 * x2055
+        - u5 * x5 * x2056 - x33 * x64 * x2058 + x34 * x64 * x2057;
+    let x2060 = x165 - x369 + x541 - x542 + x1224;
+    let x2061 = u4 * (x177 + x381 - x544 + x545 - x1227) - u3 * x2 * x2060 - x33 * x2057
+        - x34 * x2058;
+    let x2062 = u4 * (x40 + x170 + x171 + x173 + x174) - u3 * x3 * x2060
+        - u5 * x5 * x2055 + u5 * x4 * x2056 + x34 * x61 * x2057 - x33 * x61 * x2058;
+    let x2063 = x2 * x2061 + x3 * x2062;
+    let x2064 = 2.0 * (u10 * l7 * x38 * x75) - x77 * x395
+        - u3 * (2.0 * x167 + x168 + x1262) - u9 * (2.0 * x1289 + 2.0 * x1310)
+        + 2.0 * (u5 * x4 * x31 * x182) + 2.0 * (u5 * x5 * x32 * x182);
+    let x2065 = x164 - 2.0 * x165 - x1224;
+    let x2066 = 2.0 * (u10 * l7 * x38 * x69) + x72 * x395 - u3 * x2 * x2065
+        + u9 * (2.0 * x179 - 2.0 * x322) + u4 * (x176 - 2.0 * x177 + x1227);
+    let x2067 = 2.0 * (u10 * l7 * x38 * x76) - x80 * x395
+        + u4 * (2.0 * x173 + 2.0 * x174) + u9 * (2.0 * x1291 + 2.0 * x1307)
+        + u3 * x3 * x2065 - 2.0 * (u5 * x5 * x31 * x182) + 2.0 * (u5 * x4 * x32 * x182);
+    let x2068 = x3 * x2067 - x2 * x2066;
+    let x2069 = u10 * x77;
+    let x2070 = 2.0 * x1338 - 2.0 * x1339
+        + x37 * (u9 * (2.0 * x1335 - 2.0 * x1336) - 2.0 * x2069)
+        - u5 * (2.0 * x558 - 2.0 * x559);
+    let x2071 = 2.0 * x1020 + 2.0 * x1344 + 2.0 * x1596
+        + x37 * (2.0 * x730 + u9 * (2.0 * x70 + 2.0 * x71));
+    let x2072 = 2.0 * x1341 - 2.0 * x1342
+        + x37 * (u9 * (2.0 * x1332 - 2.0 * x1333) + 2.0 * (u10 * x80))
+        + u5 * (2.0 * x555 + 2.0 * x556) + 2.0 * (u3 * x3 * x557);
+    let x2073 = x2 * l7 * x2071 + x3 * l7 * x2072;
+    let x2074 = x396 - x4 * x837;
+    let x2075 = x397 + x5 * x837;
+    let x2076 = x3 * x189;
+    let x2077 = ic11 * x2074;
+    let x2078 = ic31 * x2075;
+    let x2079 = x2 * x190 * x374;
+    let x2080 = ic22 * (x2 * x4 * x190 + x2076);
+    let x2081 = x2 * x189 * x372;
+    let x2082 = x2 * x188 * x374;
+    let x2083 = x3 * x188;
+    let x2084 = x2 * x4 * x215;
+    let x2085 = id11 * (x396 + x2076 - x4 * x851 + x2084);
+    let x2086 = id22 * (x2076 + x2084);
+    let x2087 = x2 * x5 * x215;
+    let x2088 = x20 + x402 - x403;
+    let x2089 = u4 * x5 * (x3 - x400 - x401);
+    let x2090 = u3 * (x14 * x15 - x2 * x3 * x4.powi(2i32) + x10 * x11);
+    let x2091 = u7 * x3;
+    let x2092 = x2089 + x2091 - x4 * (x227 + x228 - x229 + x2090);
+    let x2093 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x404) + u7 * x2 * x5;
+    let x2094 = x7 * x2093;
+    let x2095 = u3 * x4 * x10 * x2088;
+    let x2096 = x399 - x863 - x6 * x2092 - x2094 - x2095;
+    let x2097 = u3 * x4 * x2088;
+    let x2098 = u4 * (x400 + x401);
+    let x2099 = x405 + x4 * (x3 * (u4 + x226 + x857 + x2097) - x2098)
+        + x5 * (x227 + x228 - x229 + x839 + x2090);
+    let x2100 = x15 * x225;
+    let x2101 = ie31 * x2099;
+    let x2102 = ie11 * x2096;
+    let x2103 = ie22 * (x2100 + x2 * x4 * x224);
+    let x2104 = x6 * x2093;
+    let x2105 = u3 * x4 * x14 * x2088;
+    let x2106 = ie22 * (x408 + x878 + x2104 + x2105 - x7 * x2092);
+    let x2107 = x15 * x223;
+    let x2108 = ie22 * (x11 * x224 + x2107);
+    let x2109 = ie33 * x2099;
+    let x2110 = ie31 * x2096;
+    let x2111 = x2089 + x2091 - x4 * (x227 - x229 + x270 + x2090);
+    let x2112 = x2 * x4 * x269;
+    let x2113 = if11 * (x399 - x889 - x2094 - x2095 - x2100 - x6 * x2111 - x2112);
+    let x2114 = if22 * (x2100 + x2112);
+    let x2115 = x408 + x894 + x2104 + x2105 - x7 * x2111;
+    let x2116 = x11 * x269;
+    let x2117 = if11
+        * (x405 + x2107 + x5 * (x227 - x229 + x270 + x839 + x2090)
+            - x4 * (x2098 - x3 * (u4 + x226 + x884 + x2097)) + x2116);
+    let x2118 = if22 * (x2107 + x2116);
+    let x2119 = x2 * x3 * x64.powi(2i32) - x540 * x579 - x456 * x577;
+    let x2120 = x2 * x61 * x64 + x33 * x64 * x577 - x34 * x64 * x579;
+    let x2121 = x33 * x579;
+    let x2122 = x34 * x577;
+    let x2123 = x1750 - x1751;
+    let x2124 = x2 * x32 * x64 + x31 * x2123;
+    let x2125 = x2 * x31 * x64 - x32 * x2123;
+    let x2126 = x2 - x2 * x64.powi(2i32) - x34 * x61 * x579 + x33 * x61 * x577;
+    let x2127 = x3 - x2121 - x2122;
+    let x2128 = x3 * u9 + u5 * (x32 * x2124 + x31 * x2125);
+    let x2129 = x902 - x921 - x922 + u9 * x579 - u3 * (x33 * x64 * x2119 + x456 * x2120)
+        - x33 * x2128 - u4 * (x34 * x2126 + x33 * x61 * x2127);
+    let x2130 = x930 - x931 + x3 * (x347 + x928 + u3 * x64 * x2120)
+        - u4 * x64 * (x2121 + x2122) - u3 * x61 * x2119
+        - u5 * (x31 * x2124 - x32 * x2125);
+    let x2131 = ih22 * (x579 * x907 + x577 * x906);
+    let x2132 = ih31 * x2129;
+    let x2133 = ih11 * x2130;
+    let x2134 = x579 * x936;
+    let x2135 = x580 * x906;
+    let x2136 = x2131 + x2132 - x2133 + x2134 + x2135;
+    let x2137 = ih22
+        * (x941 + x945 - x946 + u4 * (x33 * x2126 - x34 * x61 * x2127)
+            + u3 * (x540 * x2120 - x34 * x64 * x2119) + u9 * x577 - x34 * x2128)
+        - x2 * x64 * x936 - x285 * x580 - x577 * x950 - x578 * x907;
+    let x2138 = ih22 * (x285 * x579 + x2 * x64 * x906) + ih33 * x2129 - ih31 * x2130
+        - x579 * x950 - x578 * x906;
+    let x2139 = x77 * x88 + x463 * x581 - x557 * x583;
+    let x2140 = x87 * x88 - x471 * x581 + x562 * x583;
+    let x2141 = x72 * x88 - x38 * x69 * x581 - x37 * x69 * x583;
+    let x2142 = x468 * x581;
+    let x2143 = x560 * x583;
+    let x2144 = x31 * x69 * x88 + x462 * x581 - x553 * x583;
+    let x2145 = x32 * x69 * x88 - x461 * x581 + x554 * x583;
+    let x2146 = x1808 + x1809;
+    let x2147 = x36 * x88 - x35 * x2146;
+    let x2148 = x35 * x88 + x36 * x2146;
+    let x2149 = x2 - x415 - x2142 - x2143;
+    let x2150 = u10 * x88 + u9 * (x35 * x2148 + x36 * x2147);
+    let x2151 = x961 - x962 + x993 + x994 + u3 * (x471 * x2139 + x463 * x2140)
+        + u5 * (x461 * x2144 + x462 * x2145) - u11 * x583 - x38 * x2150
+        - u4 * (x470 - x38 * x69 * x2149 + x468 * x2141);
+    let x2152 = x1000 + x1001 + x1003 - x1004 - u9 * (x36 * x2148 - x35 * x2147)
+        - u10 * x2146 + u5 * (x32 * x69 * x2144 - x31 * x69 * x2145)
+        + u3 * (x87 * x2139 - x77 * x2140)
+        + u4 * (x85 + x86 - x72 * (x415 + x2142 + x2143) + x80 * x2141);
+    let x2153 = ij11 * x2151 + x583 * x1013 + x584 * x968 - ij31 * x2152
+        - ij22 * (x296 * x583 + x88 * x968);
+    let x2154 = x88 * x1046 + x296 * x582 - x581 * x1013 - x584 * x970
+        - ij22
+            * (x1033 - x1034 + x1038 + x1039 - u11 * x581
+                + u5 * (x554 * x2144 + x553 * x2145) + u3 * (x557 * x2140 + x562 * x2139)
+                + x37 * x2150 + u4 * (x561 - x37 * x69 * x2149 + x560 * x2141));
+    let x2155 = ij22 * (x581 * x968 + x583 * x970);
+    let x2156 = ij31 * x2151;
+    let x2157 = x583 * x1046;
+    let x2158 = x582 * x968;
+    let x2159 = ij33 * x2152;
+    let x2160 = x2155 + x2156 - x2157 - x2158 - x2159;
+    let x2161 = x3 * x202 + x413 + x414 - ic31 * x2074 + ic33 * x2075 + x2 * x190 * x372
+        + ic22 * (x2 * x5 * x190 + x2083) + id11 * (x397 - x2083 + x5 * x851 - x2087)
+        + id22 * (x2083 + x2087) - x2108 + x2109 + x2110 + x2117 - x2118;
+    let x2162 = u5 - x184;
+    let x2163 = ic11 * x5 * x2162;
+    let x2164 = ic31 * x4 * x2162;
+    let x2165 = u5 + u6 - x184;
+    let x2166 = id11 * (x5 * x215 - x5 * x2165);
+    let x2167 = u3 * (2.0 * x8 + 2.0 * x9 + x4.powi(2i32) * x6 * x1411);
+    let x2168 = x5 * x6 * x236 - x2167 + x7 * x860;
+    let x2169 = u3 * (2.0 * (x3 * x4) - x4 * x5 * x1411);
+    let x2170 = x4 * x236 - x2169;
+    let x2171 = x4 * x7 * x225;
+    let x2172 = ie11 * x2168;
+    let x2173 = ie31 * x2170;
+    let x2174 = ie22 * (x5 * x224 - x2171);
+    let x2175 = u3 * (2.0 * x12 - 2.0 * x13 - x4.powi(2i32) * x7 * x1411);
+    let x2176 = ie22 * (x5 * x7 * x236 + x2175 - x6 * x860);
+    let x2177 = ie31 * x2168;
+    let x2178 = ie33 * x2170;
+    let x2179 = x5 * x269;
+    let x2180 = if22 * (x2171 - x2179);
+    let x2181 = if11 * (x5 * x6 * x274 - x2167 + x2171 + x7 * x887 - x2179);
+    let x2182 = x5 * x7 * x274 + x2175 - x6 * x887;
+    let x2183 = if11 * (x4 * x274 - x2169);
+    let x2184 = x61.powi(2i32) + x64.powi(2i32);
+    let x2185 = x4 - x31 * x61 - x32 * x64;
+    let x2186 = x5 - x32 * x61 + x31 * x64;
+    let x2187 = x31 * x2185 + x32 * x2186;
+    let x2188 = x287 + x912 - x913 + u9 * x64;
+    let x2189 = x708 - x923 - u5 * x33 * x2187 - x34 * x2188
+        + u3 * (x66 + x455 + x33 * x64 * x1449 + x456 * x2184);
+    let x2190 = x932 - u5 * (x31 * x2186 - x32 * x2185)
+        - u3 * (x3 * (x62 - x63 + x64 * x2184) - x61 * x1449);
+    let x2191 = x590 * x906;
+    let x2192 = ih31 * x2189;
+    let x2193 = ih11 * x2190;
+    let x2194 = x34 * x64 * x936;
+    let x2195 = ih22 * (x34 * x64 * x907 - x33 * x64 * x906);
+    let x2196 = x2191 - x2192 + x2193 - x2194 - x2195;
+    let x2197 = ih22
+        * (x943 + x947 + u5 * x34 * x2187
+            + u3 * (x65 - x539 + x540 * x2184 - x34 * x64 * x1449) - x33 * x2188)
+        - x61 * x936 - x285 * x590 - x33 * x64 * x950 - x588 * x907;
+    let x2198 = ih22 * (x61 * x906 - x34 * x64 * x285) - x588 * x906 - ih33 * x2189
+        + ih31 * x2190 + x34 * x64 * x950;
+    let x2199 = x463.powi(2i32);
+    let x2200 = x434 + x599 + x2199;
+    let x2201 = x72 * x77 - x38 * x69 * x463 + x37 * x69 * x557;
+    let x2202 = x77 * x80 + x463 * x468 - x557 * x560;
+    let x2203 = x31 * x69 * x77 + x462 * x463 + x553 * x557;
+    let x2204 = x461 * x463;
+    let x2205 = x554 * x557;
+    let x2206 = x435 - x2204 - x2205;
+    let x2207 = x1882 - x1883;
+    let x2208 = x36 * x77 - x35 * x2207;
+    let x2209 = x35 * x77 + x36 * x2207;
+    let x2210 = x2069 + u9 * (x35 * x2209 + x36 * x2208);
+    let x2211 = x793 + x794 + x995 + x996 - x1991 + x38 * x2210
+        + u4 * (x38 * x69 * x2202 + x468 * x2201)
+        - u3 * (x469 - x470 + x471 * x2200 + x463 * x1471)
+        - u5 * (x466 - x467 + x461 * x2203 + x462 * x2206);
+    let x2212 = x798 - x799 - x1005 + x1006
+        - u5 * (x31 * (x4 * x69 + x69 * x2206) + x32 * (x5 * x69 - x69 * x2203))
+        - u4 * (x72 * x2202 - x80 * x2201) - u9 * (x36 * x2209 - x35 * x2208)
+        - u10 * x2207 + u3 * (x85 + x86 + x87 * x2200 - x77 * x1471);
+    let x2213 = ij22 * (x77 * x968 - x296 * x557) + ij11 * x2211 - x593 * x968
+        + ij31 * x2212 + x557 * x1013;
+    let x2214 = x77 * x1046 + x296 * x592 - x463 * x1013 - x593 * x970
+        - ij22
+            * (x1036 + x1037 + x1040 + x1041 - x1338
+                - u5 * (x558 - x554 * x2203 - x553 * (x4 + x435 - x2204 - x2205))
+                + u4 * (x37 * x69 * x2202 + x560 * x2201) + x37 * x2210
+                + u3 * (x557 * x1471 + x562 * (1.0 + x434 + x599 + x2199)));
+    let x2215 = ij31 * x2211;
+    let x2216 = x592 * x968;
+    let x2217 = ij33 * x2212;
+    let x2218 = x557 * x1046;
+    let x2219 = ij22 * (x463 * x968 - x557 * x970);
+    let x2220 = x2215 + x2216 + x2217 - x2218 - x2219;
+    let x2221 = x190 * x211 - ic22 * x4 * x190 - id22 * x4 * x215 + x433
+        + ic31 * x5 * x2162 - ic33 * x4 * x2162 + id11 * (x4 * x215 - x4 * x2165)
+        - x4 * (x7 * x245 - ie22 * (x234 - x235)) + x2177 - x2178
+        + x4 * (if22 * x364 - if11 * x364) - x2183;
+    let x2222 = u3 * rr.powi(2i32) * md * x3;
+    let x2223 = x2 + x438 + x439;
+    let x2224 = u7 + x185 - x187 - u3 * x4 * x2223;
+    let x2225 = u3 * x5 * x2223;
+    let x2226 = ie11 * x6 * x2224;
+    let x2227 = x6 * (x247 + x248 - ie22 * x225);
+    let x2228 = ie31 * (2.0 * x186 - x238 + 2.0 * x239 - x2225);
+    let x2229 = ie22 * x7 * x2224;
+    let x2230 = x7 * (2.0 * x247 + x248 - ie11 * x225);
+    let x2231 = ie31 * x6 * x2224;
+    let x2232 = ie33 * (2.0 * x186 - x238 + x239 - x2225);
+    let x2233 = if11 * (x6 * x225 + x6 * x2224);
+    let x2234 = x2 + x1451 + x1452;
+    let x2235 = x924 + x925;
+    let x2236 = 2.0 * x1571 - x33 * x2235 + u3 * x33 * x64 * x2234;
+    let x2237 = u3 * (x2 * x61 + x61 * x1453);
+    let x2238 = x33 * x936;
+    let x2239 = ih33 * x34 * x906;
+    let x2240 = ih31 * x2236;
+    let x2241 = ih11 * (2.0 * x347 + x933 - x934 - x2237);
+    let x2242 = ih22 * (x916 + x917);
+    let x2243 = x2238 - x2239 + x2240 + x2241 + x2242;
+    let x2244 = x34 * (x289 - 2.0 * x949 - ih33 * x285)
+        - ih22 * (2.0 * x1214 - x34 * x2235 + u3 * x34 * x64 * x2234);
+    let x2245 = x33 * x1681 - ih33 * x2236
+        - ih31 * (2.0 * x347 + x916 + x933 - x934 - x2237);
+    let x2246 = x72.powi(2i32) + x69.powi(2i32);
+    let x2247 = x72 * x80 - x38 * x69 * x468 - x37 * x69 * x560;
+    let x2248 = x31 * x69 * x72 - x38 * x69 * x462 + x37 * x69 * x553;
+    let x2249 = x32 * x69 * x72 + x38 * x69 * x461 - x37 * x69 * x554;
+    let x2250 = x34 - x35 * x72 + x36 * x69;
+    let x2251 = x33 - x36 * x72 - x35 * x69;
+    let x2252 = x35 * x2250 + x36 * x2251;
+    let x2253 = x997 + x998 + u4 * (x466 - x467 + x468 * x2246 + x38 * x69 * x2247)
+        - u5 * (x462 * x2249 + x461 * x2248)
+        - u3 * (x2 * x463 + x463 * x1475 + x471 * x2201) - u9 * x38 * x2252;
+    let x2254 = x1007 - x1008 + u9 * (x35 * x2251 - x36 * x2250)
+        + u3 * (x2 * x77 + x77 * x1475 - x87 * x2201)
+        + u5 * (x31 * x69 * x2249 - x32 * x69 * x2248)
+        - u4 * (x78 + x79 + x80 * x2246 - x72 * x2247);
+    let x2255 = ij11 * x2253 - ij31 * x2254 + x37 * x69 * x1013 - x597 * x968
+        - ij22 * (x37 * x69 * x296 - x72 * x968);
+    let x2256 = ij22
+        * (x1042 + x1043 + u9 * x37 * x2252 - u5 * (x554 * x2248 + x553 * x2249)
+            - u4 * (x558 - x559 + x560 * x2246 + x37 * x69 * x2247)
+            - u3 * (x562 * x2201 + x557 * (x2 + x444 + x1473 - x1474))) + x72 * x1046
+        + x38 * x69 * x1013 + x296 * x596 - x597 * x970;
+    let x2257 = ij22 * (x38 * x69 * x968 + x37 * x69 * x970);
+    let x2258 = ij31 * x2253;
+    let x2259 = ij33 * x2254;
+    let x2260 = x37 * x69 * x1046;
+    let x2261 = x596 * x968;
+    let x2262 = x2257 + x2258 - x2259 - x2260 + x2261;
+    let x2263 = 2.0 * x200 - x201 + x335 + ic22 * x188 + id22 * x188 + x6 * x245
+        + ie11 * x7 * x224 - x2231 - x2232 - ie22 * (x238 + x239)
+        - if11 * (2.0 * x186 - 2.0 * x238 - x2225) - if22 * (x238 + x275);
+    let x2264 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
+    let x2265 = ie11 * (x220 - x222 - x2264);
+    let x2266 = u3 * (x3 * x4.powi(2i32) * x7 - x5 * x14);
+    let x2267 = x219 + x221 + x2266;
+    let x2268 = ie22 * x2267;
+    let x2269 = x218 - x2264;
+    let x2270 = if11 * (x218 - 2.0 * x220 + 2.0 * x222 + x2264);
+    let x2271 = if22 * x225 - if11 * (x185 - u3 * x4 * x440);
+    let x2272 = x448 - if11 * (x217 - x2266);
+    let x2273 = u3 * (x61 * x456 + x3 * x33 * x64.powi(2i32));
+    let x2274 = x905 - x2273;
+    let x2275 = 2.0 * x290 + x907 * (ih11 - ih33)
+        + ih22 * (x284 + x450 - u3 * (x61 * x540 - x3 * x34 * x64.powi(2i32)));
+    let x2276 = ih22 * x906 - ih33 * (x283 - x449 + x2273) - ih11 * x906;
+    let x2277 = x37 * x463 + x38 * x557;
+    let x2278 = x37 * x471 + x38 * x562;
+    let x2279 = x37 * x468 - x38 * x560;
+    let x2280 = x37 * x462 + x38 * x553;
+    let x2281 = x37 * x461 + x38 * x554;
+    let x2282 = u3 * (x1218 - x1219 - x471 * x2277 + x463 * x2278);
+    let x2283 = u4 * (x38 * x64 * x69 + x38 * x69 * x2279);
+    let x2284 = u5 * (x38 * x72 - x461 * x2280 + x462 * x2281);
+    let x2285 = x990 + x991;
+    let x2286 = x2282 + x2283 + x2284 + x38 * x2285;
+    let x2287 = u3 * (x82 + x83 + x77 * x2278 + x87 * x2277);
+    let x2288 = u4 * (x73 - x74 - x72 * x2279);
+    let x2289 = u5 * (x67 - x68 + x32 * x69 * x2280 + x31 * x69 * x2281);
+    let x2290 = x38 * (x305 + x1012 - ij22 * x296);
+    let x2291 = x2290 + ij11 * x2286
+        - ij31 * (x984 + x1009 - x1010 - x2287 - x2288 - x2289);
+    let x2292 = u3 * (x1682 - x1683 + x562 * x2277 - x557 * x2278);
+    let x2293 = u4 * (x37 * x64 * x69 + x37 * x69 * x2279);
+    let x2294 = u5 * (x37 * x72 + x554 * x2280 - x553 * x2281);
+    let x2295 = x37 * (x305 + 2.0 * x1012 - ij11 * x296);
+    let x2296 = x2295 + ij22 * (x2292 + x2293 + x2294 + x37 * x2285);
+    let x2297 = ij22 * (x983 - x984);
+    let x2298 = ij31 * x2286;
+    let x2299 = ij11 * x37 * x968;
+    let x2300 = x38 * x1046;
+    let x2301 = ij33 * (x1009 - x1010 - x2287 - x2288 - x2289);
+    let x2302 = x2297 + x2298 + x2299 - x2300 - x2301;
+    let x2303 = x38 * x296 + x2282 + x2283 + x2284;
+    let x2304 = x2290 - ij31 * (x983 + 2.0 * x984 - x2287 - x2288 - x2289)
+        + ij11 * x2303;
+    let x2305 = x2295 + ij22 * (x37 * x296 + x2292 + x2293 + x2294);
+    let x2306 = ij31 * x2303;
+    let x2307 = ij33 * (x983 + x984 - x2287 - x2288 - x2289);
+    let x2308 = x2297 + x2299 - x2300 + x2306 - x2307;
+    let x2309 = u4 * (x72 * x468 + x38 * x69 * x80);
+    let x2310 = u5 * (x31 * x69 * x461 + x32 * x69 * x462);
+    let x2311 = u3 * (x77 * x471 + x87 * x463);
+    let x2312 = ij22 * x968 + ij11 * (x967 + x2309 - x2310 - x2311) - ij33 * x968;
+    let x2313 = 2.0 * x304 + x1045
+        - ij22
+            * (x969 + u3 * (x77 * x562 + x87 * x557)
+                + u4 * (x72 * x560 + x37 * x69 * x80)
+                + u5 * (x31 * x69 * x554 + x32 * x69 * x553)) - ij33 * x970;
+    let x2314 = x964 + x965 - x966 + x2309 - x2310 - x2311;
+    let x2315 = x406 + x407 - x2101 - x2102 - x2103 - x2113 - x2114;
+    let x2316 = if22 * x2115;
+    let x2317 = x409 + x410 - x411 - x412 + x2106 + x2316;
+    let x2318 = x425 - x426 - x2172 + x2173 - x2174 + x2180 - x2181;
+    let x2319 = if22 * x2182;
+    let x2320 = x429 + x430 - x431 - x432 + x2176 + x2319;
+    let x2321 = x442 - x2226 - x2227 - x2228 - x2233;
+    let x2322 = x2229 + x2230 + if22 * x7 * x2224;
+    let x2323 = x246 + x277 - x445 + x2265 - x2270;
+    let x2324 = x243 + 2.0 * x244 - x446 - x2268 - if22 * x2267;
+    let x2325 = x37 * x2153;
+    let x2326 = x38 * x2154;
+    let x2327 = x37 * x2213;
+    let x2328 = x38 * x2214;
+    let x2329 = x37 * x2255;
+    let x2330 = x38 * x2256;
+    let x2331 = x37 * x2291;
+    let x2332 = x38 * x2296;
+    let x2333 = x37 * x2304;
+    let x2334 = x38 * x2305;
+    let x2335 = x37 * x2312;
+    let x2336 = x38 * x2313;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
-    dq[2usize] = x0 * x1163
-        + mj * (x0 * x909 - x1 * x869 + u10d * x1161 + l7 * u11d * x1162)
-        + x1 * (lam_2 + lam_4) + mc * (x0 * x693 - x1 * x683)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x2) - rr * x0 * x3 * x695)
-        + me * (x0 * x743 - x1 * x723) + mf * (x0 * x765 - x1 * x753)
-        + mh * (x0 * x814 - x1 * x788) + u3d * x1156 + u4d * x1157 + u5d * x1158
-        + u7d * x1159 + u9d * x1160;
+    dq[2usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x614)
+        - mh * (x0 * x728 - x1 * x704) + mc * (x1 * x608 + x0 * x612)
+        + me * (x1 * x654 + x0 * x662) + mf * (x1 * x678 + x0 * x683)
+        - mj * (x0 * x835 - x1 * x787 + u10d * x573 - l7 * u11d * x574) - u4d * x566
+        - u5d * x568 - u7d * x570 - u9d * x572 + u3d * x565 + x1 * x1075 + x0 * x1074;
     dq[3usize] = mj
-        * (x1
-            * (x2 * (x886 + x887 + x889 - x890 + x891 + x892 + x893 - x1207)
-                + x3 * (x902 + x903 + x905 - x906 + x907 - x1205)) + u3 * x0 * x1201
-            + x1 * u10d * x1228 + x1 * l7 * u11d * x670) + x1 * x3 * (-x913 - x915)
-        + mc
-            * (x1 * (x2 * (x686 + x687 - x1168) + x3 * (-(2.0 * x690) - x1166))
-                + u3 * x0 * x1164)
-        + md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x2 * x695)
-        + me
-            * (x1 * (x2 * (x731 + x733 + x735 - x1179) + x3 * (x739 - x741 - x1177))
-                + u3 * x0 * x1175)
-        + mf
-            * (x1 * (x2 * (x755 + x757 + x759 - x1185) + x3 * (x762 - x130 - x1183))
-                + u3 * x0 * x1181)
-        + mh
-            * (x1
-                * (x2 * (x798 + x800 - x801 - x802 - x1197) + x3 * (x155 + x809 - x1195))
-                + u3 * x0 * x1192) + x0 * u3d * x1211 + u4d * x1212
-        + x1 * x2 * u5d * x1218 + u7d * x1222 + u9d * x1225;
-    dq[4usize] = mj
-        * (x1 * (x1291 - x1292) + x0 * x1285 + u10d * x347 + l7 * u11d * x1312)
-        + mc * (x1 * (x1234 - x1235) + x0 * x1229)
-        + me * (x1 * (x1247 - x1248) + x0 * x1240)
-        + mf * (x1 * (x1257 - x1258) + x0 * x1250)
-        + mh * (x1 * (x1275 - x1276) + x0 * x1267) + u3d * x1297 + x1 * x2 * u4d * x1303
-        + u5d * x1307 + u7d * x1309 + u9d * x1311;
+        * (u3 * x0 * x1105 - x1 * x1110 - x1 * u10d * x1125 + x1 * l7 * u11d * x583)
+        + mc * (x1 * x1080 - u3 * x0 * x1077)
+        + md * (2.0 * (u3 * u4 * rr * x0 * x3) + rr * x1 * x2 * x614)
+        + me * (x1 * x1089 + u3 * x0 * x1086) + mf * (x1 * x1096 + u3 * x0 * x1093)
+        + mh * (x1 * x1104 - u3 * x0 * x1099) - x0 * u3d * x1113 + u4d * x1114
+        - x1 * x2 * u5d * x1118 + u7d * x1120 - u9d * x1123;
+    dq[4usize] = mc * (x1 * x1131 - x0 * x1129) + mf * (x1 * x1152 + x0 * x1150)
+        + mh * (x0 * x1156 - x1 * x1163) - u3d * x1173 - x1 * x2 * u4d * x1174
+        - u5d * x1175 + u7d * x1177 - u9d * x1178 + me * (x0 * x1141 + x1 * x1143)
+        - mj * (x0 * x1166 + x1 * x1172 - u10d * x313 - l7 * u11d * x1179);
     dq[5usize] = 0.0;
-    dq[6usize] = me * (x1 * (x1321 - x1322) + x0 * x1314)
-        + mf * (x1 * (x1332 - x1333) + x0 * x1324) + u3d * x1334 + u4d * x1336
-        + u5d * x1337 + u7d * x1339;
+    dq[6usize] = -(me * (x1 * x1188 - x0 * x1184) + mf * (x1 * x1199 - x0 * x1195)
+        + u3d * x1200 - u4d * x1120 - u5d * x1201 + u7d * x1203);
     dq[7usize] = 0.0;
-    dq[8usize] = mj * (x1 * (x1435 - x1436) + x0 * x1405 + x1460 + x1461)
-        + x1 * x2 * (x1440 + x1442) + mh * (x1 * (x1360 - x1361) + x0 * x1350)
-        + u3d * x1443 + u4d * x1447 + u5d * x1450 + u9d * x1455;
-    dq[9usize] = mj
-        * (x1460 + x1461 + x1 * (x1479 - x1480) + x0 * x1470 + u3d * x1482
-            + x1 * u4d * x1485 + u5d * x1488 + u9d * x1493);
+    dq[8usize] = -(mj * (x1 * x1282 + x0 * x1249 + x1298 - x1299)
+        + mh * (x1 * x1216 + x0 * x1209) + u4d * x1285 + u5d * x1288 + u9d * x1294
+        + u3d * x1283);
+    dq[9usize] = -(mj
+        * (x1298 - x1299 + x0 * x1306 + x1 * x1315 - u3d * x1316 + x1 * u4d * x1300
+            + u5d * x1317 - u9d * x1319));
     dq[10usize] = mj
-        * (x1 * (x1527 - x1528) + x0 * x1511 + l7 * u3d * x1529 + x1 * l7 * u4d * x670
-            + u5d * x1530 + u9d * x1533 + l7 * x41 * u10d * x1534 + l7 * u11d * x1535);
+        * (x1 * x1346 + x0 * x1331 + x1 * l7 * u4d * x583 + u5d * x1347 + u9d * x1349
+            + l7 * x37 * u10d * x89 - l7 * u11d * x1350 + l7 * u3d * x574);
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
-    dq[13usize] = mc * (x1 * x693 + x0 * x683)
-        + md * (-(2.0 * (u3 * u4 * rr * x0 * x2)) - rr * x1 * x3 * x695)
-        + me * (x1 * x743 + x0 * x723) + mf * (x1 * x765 + x0 * x753)
-        + mh * (x1 * x814 + x0 * x788) + x1 * x1163
-        + mj * (x1 * x909 + x0 * x869 + u10d * x639 + l7 * u11d * x652)
-        + x0 * (-lam_2 - lam_4) + u3d * x565 + u4d * x590 + u5d * x622 + u7d * x625
-        + u9d * x637;
+    dq[13usize] = mc * (x1 * x612 - x0 * x608)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x614)
+        + me * (x1 * x662 - x0 * x654) + mf * (x1 * x683 - x0 * x678)
+        - mh * (x1 * x728 + x0 * x704) + x1 * x1074 + u4d * x508 + u5d * x535
+        + u9d * x549 - u3d * x488 - u7d * x538 - x0 * x1075
+        - mj * (x1 * x835 + x0 * x787 - u10d * x552 - l7 * u11d * x563);
     dq[14usize] = mj
-        * (x0
-            * (x2 * (x890 - x886 - x887 - x889 - x891 - x892 - x893 + x1207)
-                + x3 * (x906 - x902 - x903 - x905 - x907 + x1205)) + u3 * x1 * x1201
-            + x0 * u10d * x1541 + x0 * l7 * u11d * x1200) + x0 * x3 * x916
-        + mc
-            * (x0 * (x2 * (x1168 - x686 - x687) + x3 * (2.0 * x690 + x1166))
-                + u3 * x1 * x1164)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x2 * x695)
-        + me
-            * (x0 * (x2 * (x1179 - x731 - x733 - x735) + x3 * (x741 - x739 + x1177))
-                + u3 * x1 * x1175)
-        + mf
-            * (x0 * (x2 * (x1185 - x755 - x757 - x759) + x3 * (x130 - x762 + x1183))
-                + u3 * x1 * x1181)
-        + mh
-            * (x0
-                * (x2 * (x801 - x798 - x800 + x802 + x1197) + x3 * (x1195 - x155 - x809))
-                + u3 * x1 * x1192) + x1 * u3d * x1211 + u4d * x1536
-        + x0 * x2 * u5d * x1537 + u7d * x1539 + u9d * x1540;
-    dq[15usize] = mj
-        * (x0 * (x1292 - x1291) + x1 * x1285 + u10d * x372 + l7 * u11d * x1548)
-        + mc * (x0 * (x1235 - x1234) + x1 * x1229)
-        + me * (x0 * (x1248 - x1247) + x1 * x1240)
-        + mf * (x0 * (x1258 - x1257) + x1 * x1250)
-        + mh * (x0 * (x1276 - x1275) + x1 * x1267) + u3d * x1542 + x0 * x2 * u4d * x1543
-        + u5d * x1544 + u7d * x1546 + u9d * x1547;
+        * (u3 * x1 * x1105 + x0 * x1110 + x0 * u10d * x1125 - x0 * l7 * u11d * x583)
+        + md * (2.0 * (u3 * u4 * rr * x1 * x3) - rr * x0 * x2 * x614)
+        + me * (u3 * x1 * x1086 - x0 * x1089) + mf * (u3 * x1 * x1093 - x0 * x1096)
+        - mh * (x0 * x1104 + u3 * x1 * x1099) - x1 * u3d * x1113 - u4d * x1351
+        + x0 * x2 * u5d * x1118 - u7d * x1352 + u9d * x1354
+        - mc * (u3 * x1 * x1077 + x0 * x1080);
+    dq[15usize] = mj * (x0 * x1172 - x1 * x1166 + u10d * x325 + l7 * u11d * x1360)
+        - me * (x0 * x1143 - x1 * x1141) - mf * (x0 * x1152 - x1 * x1150)
+        + mh * (x0 * x1163 + x1 * x1156) + u3d * x1355 + x0 * x2 * u4d * x1174
+        - u5d * x1356 + u7d * x1358 - u9d * x1359 - mc * (x1 * x1129 + x0 * x1131);
     dq[16usize] = 0.0;
-    dq[17usize] = me * (x0 * (x1322 - x1321) + x1 * x1314)
-        + mf * (x0 * (x1333 - x1332) + x1 * x1324) + u3d * x1549 + u4d * x1550
-        + u5d * x1551 + u7d * x1552;
+    dq[17usize] = -(u3d * x1361 + u4d * x1352 - u5d * x1362 + u7d * x1363
+        - me * (x1 * x1184 + x0 * x1188) - mf * (x1 * x1195 + x0 * x1199));
     dq[18usize] = 0.0;
-    dq[19usize] = mj * (x0 * (x1436 - x1435) + x1 * x1405 + x1559 + x1560)
-        + x0 * x2 * (-x1440 - x1442) + mh * (x0 * (x1361 - x1360) + x1 * x1350)
-        + u3d * x1553 + u4d * x1554 + u5d * x1555 + u9d * x1556;
-    dq[20usize] = mj
-        * (x1559 + x1560 + x0 * (x1480 - x1479) + x1 * x1470 + u3d * x1561
-            + x0 * u4d * x1562 + u5d * x1563 + u9d * x1564);
-    dq[21usize] = mj
-        * (x0 * (x1528 - x1527) + x1 * x1511 + l7 * u3d * x1565 + x0 * l7 * u4d * x1200
-            + u5d * x1566 + u9d * x1567 + l7 * x41 * u10d * x103 + l7 * u11d * x1568);
+    dq[19usize] = mj * (x0 * x1282 - x1 * x1249 - x1370 - x1371)
+        + mh * (x0 * x1216 - x1 * x1209) + u4d * x1365 - u5d * x1366 + u9d * x1367
+        + u3d * x1364;
+    dq[20usize] = -(mj
+        * (x1370 + x1371 - x0 * x1315 + x1 * x1306 - u3d * x1372 - x0 * u4d * x1300
+            + u5d * x1373 + u9d * x1374));
+    dq[21usize] = -(mj
+        * (x0 * x1346 - x1 * x1331 - l7 * u3d * x563 + x0 * l7 * u4d * x583 - u5d * x1375
+            - l7 * x37 * u10d * x90 + l7 * u11d * x1377 + u9d * x1376));
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
-    dq[24usize] = u1d * x1156 + u2d * x565;
-    dq[25usize] = x3
-        * (x322 + x324
-            + x4
-                * (x220 - ic22 * x201 * x203 - id22 * x201 * x227 - x265 + x266 - x290
-                    - x931 - x932 - x938 - x970 - x971 - x988)
-            + x5 * (x218 - x219 - x229 + x933 + x934 + x942) - x1140 + d5 * x318 * x912
-            + d5 * x318 * x914 + u3 * x3 * (-x1574 - x1575 - x1576) + x1577 - x1578
-            + u3 * x3 * (-x1704 - 2.0 * x1705)) - x99 * x326 - x99 * x327
-        + x2
-            * (x202 * x213 - x201 * x216 + ic22 * (x918 - x217) + x4 * x1706
-                + id22 * (u6d - x217 + x918)
-                + x5 * (-x1587 - x1588 - x1589 - x1590 - x1594 - x1595) + x73 * x1653
-                + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2))
-        + if22 * (x16 * x984 + x19 * x1629 + x16 * u8d)
+    dq[24usize] = u1d * x565 - u2d * x488;
+    dq[25usize] = x2
+        * (x189 * x202 + x188 * x205 - ic22 * (x206 - x848) + x4 * x1515
+            + id22 * (u6d - x206 + x848) - x64 * x1466
+            + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2)
+            - x5 * (x1393 + x1394 - x1395 + x1396 + x1406 + x1407))
+        + if22 * (x14 * x897 + x14 * u8d + x15 * x1444)
         + mc
-            * (x2 * (x57 * x1169 - x57 * x689) + x3 * (-x1569 - x57 * x1167)
-                + x2 * x524 * x683 + u3 * x3 * x524 * x1164)
-        + me
-            * (x2 * (x531 * x1180 - x531 * x736) + x3 * (-x1570 - x531 * x1178)
-                + x723 * x1209 + u3 * x528 * x1175)
+            * (x2 * x54 * x608 + u3 * x3 * x54 * x1077 - x3 * (x1378 + x1379)
+                - x2 * (x49 * x605 - x49 * x1079))
         + mf
-            * (x2 * (x537 * x1186 - x537 * x760) + x3 * (-x1571 - x537 * x1184)
-                + x753 * x1182 + u3 * x534 * x1181)
+            * (x3 * (x1382 + x1383) - u3 * x487 * x1093 - x678 * x1090
+                - x2 * (x120 * x670 + x120 * x1095))
         + mh
-            * (x2 * (x545 * x1198 - x545 * x803) + x3 * (-(x545 * x811) - x545 * x1196)
-                + x788 * x1210 + u3 * x543 * x1192)
+            * (x2 * (x454 * x1101 - x454 * x727) + x3 * (x1384 - x454 * x1103)
+                + x704 * x1111 + u3 * x460 * x1099)
         + mj
-            * (x2 * (x564 * x1208 - x564 * x894) + x3 * (-(x564 * x908) - x564 * x1206)
-                + x869 * x1204 + u3 * x559 * x1201) + x10 * x961
-        + x13 * (x1609 + x1610 + x1611 + x1612) + x16 * x969
-        + x19 * (x1616 + x1617 + x1618 - x1619) + x10 * x979 + x13 * (x1626 + x1627)
-        + x629 * x1039 + x662 * x1656 + x539 * x1044 + x659 * x1657 + x554 * x1105
-        + x666 * x1675 + x654 * x1138 + x670 * x1677 + x99 * x1139 + x102 * x1684
-        + x0 * u1d * x1211 + x1 * u2d * x1211
+            * (x2 * (x465 * x1107 - x465 * x834) + x3 * (x1385 - x465 * x1109)
+                - x787 * x1072 + u3 * x476 * x1105) + x10 * x873
+        + x11 * (x1424 + x1425 - x1426 + x1427) + x14 * x881
+        - x15 * (x1430 + x1431 - x1432 + x1433) + x11 * (x1441 + x1442) + x540 * x954
+        - x579 * x1469 - x456 * x959 + x471 * x1018 + x581 * x1489 - x583 * x1491
+        + x88 * x1496 - x87 * x1051 - x0 * u1d * x1113 - x1 * u2d * x1113
         + u3d
-            * (x10 * x269 + x13 * x379 + 2.0 * (ie22 * x16 * x19)
-                + 2.0 * (if11 * x10 * x13) + 2.0 * (if22 * x16 * x19)
+            * (x10 * x258 + x11 * x329 + 2.0 * (ie22 * x14 * x15)
+                + 2.0 * (if11 * x10 * x11) + 2.0 * (if22 * x14 * x15)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22
                             + 2.0 * (rr.powi(2i32) * md) - 2.0 * (if11 * x4.powi(2i32)))
-                        + x4 * x1685 - x3 * x5 * x1572 + x73 * x1655)
-                + x3 * (x2 * x5 * x438 - x672 + x4 * (-x271 - x272 - x656))
-                + 2.0 * (mc * x2 * x3 * x524.powi(2i32)) + 2.0 * (me * x528 * x1209)
-                + 2.0 * (mf * x534 * x1182) + 2.0 * (mh * x543 * x1210)
-                + 2.0 * (mj * x559 * x1204) + 2.0 * (ih22 * x629 * x662) + x539 * x663
-                + x659 * x1646 + x554 * x667 + x666 * x1676 + 2.0 * (ij22 * x654 * x670)
-                + x99 * x671 + x102 * x1674) + u4d * x1688 + u5d * x1689 + u7d * x1692
-        + u9d * x1695 + u10d * x1696 + u11d * x1697
-        - lam_4 * (x714 - x333 + rf * (-x1698 - x1699 - x1700))
-        - rf * x4 * x7 * lam_5 * x1703;
-    dq[26usize] = x2
-        * (x4 * x1844
-            + x5
-                * (x220 - x265 + x266 - x290 - x395 - x931 - x932 - x938 - x970 - x971
-                    - x988 - x1710 - x1711 - x1712) + x334 * x1023 + x73 * x1789
-            + x38 * x73 * x1039 + x37 * x73 * x1044 + x827 * x1105 + x1116 * x1138
-            + x337 * x1139 - d5 * x409 * x912 - d5 * x409 * x914 - x321 * x334
-            - x323 * x334 - x326 * x337 - x327 * x337) + x3 * (x386 + x389 - x390 - x393)
-        + mc
-            * (x2 * (x60 * x692 + x57 * x1233) + x3 * (-(x60 * x689) - x57 * x1232)
-                + x3 * x65 * x683 + x3 * x524 * x1229)
-        + me
-            * (x2 * (x594 * x742 + x531 * x1246) + x3 * (-(x594 * x736) - x531 * x1245)
-                + x3 * x723 * x1294 + x528 * x1240)
-        + mf
-            * (x2 * (x129 * x764 + x537 * x1256) + x3 * (-(x129 * x760) - x537 * x1255)
-                + x3 * x132 * x753 + x534 * x1250)
-        + mh
-            * (x2 * (x811 * x1262 + x545 * x1274) + x3 * (-(x803 * x1262) - x545 * x1273)
-                + x3 * x788 * x1295 + x543 * x1267)
-        + mj
-            * (x2 * (x908 * x1279 + x564 * x1290) + x3 * (-(x894 * x1279) - x564 * x1289)
-                + x3 * x869 * x1296 + x559 * x1285)
-        + x13 * (x1736 + x1737 + x1738 + x1739 + x1740)
-        + x19 * (x400 + x1744 + x1745 - x1746 - x1747) + x13 * (x1760 + x1761)
-        + if22 * x19 * x1762 + x662 * x1791 + x659 * x1792 + x666 * x1810 + x670 * x1812
-        + x102 * x1818 + u1d * x1297 + u2d * x1542
-        + u3d
-            * (x2
-                * (x4
-                    * (x1819 - x6 * x269 - x657 + x1822
-                        + if11 * (-(2.0 * x26) - 2.0 * x474)
-                        + x7 * (2.0 * x270 + 2.0 * x292))
-                    + x5 * (-x271 - x272 - x656 - x1820) + x334 * x660 + x2 * x73 * x1825
-                    + 2.0 * (ih22 * x38 * x73 * x662) + x37 * x73 * x663 + x667 * x827
-                    + 2.0 * (ij22 * x670 * x1116) + x337 * x671)
-                + mc * (2.0 * (x57 * x60) + 2.0 * (x3.powi(2i32) * x65 * x524))
-                + me * (2.0 * (x3 * x528 * x1294) + 2.0 * (x531 * x594))
-                + mf * (2.0 * (x3 * x132 * x534) + 2.0 * (x129 * x537))
-                + mh * (2.0 * (x3 * x543 * x1295) + 2.0 * (x545 * x1262))
-                + mj * (2.0 * (x3 * x559 * x1296) + 2.0 * (x564 * x1279))
-                + x2 * x13 * x1821 + x2 * x659 * x1826 + x2 * x666 * x1827
-                + x2 * x102 * x1828) + u4d * x1829 + u5d * x1832 + u7d * x1835
-        + u9d * x1838 + u10d * x1839 + u11d * x1840
-        - lam_4
-            * (x4 * (rf * x7 * (x2 * (x1841 - x1702) + x3 * x20 * ir0) + x3 * x125)
-                - x53)
-        - lam_5
-            * (x31 + x128
-                + rf * x7 * (x2 * x4.powi(2i32) * x7 * x1843 + x5 * x20 * ir0));
+                        + x4 * x1497 + x3 * x5 * x372 - x64 * x1468)
+                + x3 * (x2 * x5 * x372 - x585 - x4 * (x260 + x261 - x575))
+                + 2.0 * (mc * x2 * x3 * x54.powi(2i32)) + 2.0 * (mh * x460 * x1111)
+                + 2.0 * (mj * x476 * x1072) + 2.0 * (ih22 * x540 * x579) - x456 * x580
+                + x471 * x582 - x87 * x584 - 2.0 * (me * x480 * x1112)
+                - 2.0 * (mf * x487 * x1090) + x577 * x1461 - x581 * x1490
+                - 2.0 * (ij22 * x562 * x583) - x88 * x1488) - u4d * x1499 + u5d * x1500
+        + u7d * x1502 - u9d * x1505 - rf * x4 * x7 * lam_5 * x1512
+        - me
+            * (u3 * x480 * x1086 + x654 * x1112 + x3 * (x1380 - x1381)
+                + x2 * (x483 * x633 - x483 * x1088)) - x10 * x892 + x577 * x1470
+        - x562 * x1050 - u10d * x1506 - u11d * x1507
+        - lam_4 * (x25 - x647 - rf * (x1073 - x1508 - x1509))
+        - x3
+            * (x1052
+                - x5
+                    * (x207 - ic22 * x189 * x190 - id22 * x189 * x215 + x846 + x847
+                        + id11
+                            * (x198 - u4 * x5 * x853 + u3 * (x841 - x4 * x852)
+                                + x189 * x215))
+                - x4
+                    * (x208 + ic22 * x188 * x190 + id22 * x188 * x215 - x254 + x255
+                        - x279 - x849 - x850
+                        - id11
+                            * (x199 - u3 * (x844 + x5 * x852) + u4 * x4 * x853
+                                + x188 * x215) + x882 + x883 + x901) + u3 * x3 * x1400
+                + x1401 - x1402 + u3 * x3 * x1514);
+    dq[26usize] = -(x3 * (x340 + x341 - x342 + x343)
+        - mc
+            * (x2 * (x52 * x611 + x49 * x1130) + x3 * x49 * x608 + x3 * x54 * x1129
+                - x3 * (x1516 + x1517))
+        - me
+            * (x3 * x483 * x654 - x480 * x1141 - x3 * (x1518 + x1519)
+                - x2 * (x509 * x661 + x483 * x1142))
+        - mf
+            * (x3 * x120 * x678 - x487 * x1150 - x3 * (x1520 + x1521)
+                - x2 * (x117 * x682 + x120 * x1151))
+        - mh
+            * (x3 * (x727 * x1154 + x454 * x1162) - x460 * x1156 - x3 * x454 * x704
+                - x2 * (x454 * x1159 - x721 * x1154))
+        - mj
+            * (x3 * (x834 * x1164 + x465 * x1171) - x476 * x1166 - x3 * x465 * x787
+                - x2 * (x465 * x1170 - x819 * x1164))
+        - x11 * (x1540 + x1541 - x1542 + x1543 - x1544)
+        + x15 * (x346 + x1548 + x1549 - x1550 - x1551) + if22 * x15 * x1565
+        + x579 * x1594 - x581 * x1614 + x583 * x1616 - x88 * x1622 + u1d * x1173
+        - u2d * x1355
+        - u3d
+            * (mc * (2.0 * (x49 * x52) + 2.0 * (x3.powi(2i32) * x49 * x54))
+                + me * (2.0 * (x3 * x480 * x483) + 2.0 * (x483 * x509))
+                + mf * (2.0 * (x117 * x120) + 2.0 * (x3 * x120 * x487))
+                + mj * (2.0 * (x3 * x465 * x476) - 2.0 * (x465 * x1164))
+                - x2 * x11 * x265 - x2 * x581 * x592 - x2 * x88 * x593
+                - mh * (2.0 * (x454 * x1154) + 2.0 * (x3 * x454 * x460))
+                + x2 * x577 * x590
+                - x2
+                    * (x61 * x578 + x463 * x582 + x77 * x584
+                        - 2.0 * (ih22 * x34 * x64 * x579) - x33 * x64 * x580
+                        - 2.0 * (ij22 * x557 * x583) + x2 * x64 * x588
+                        + x5 * (x260 + x261 - x575 - x1624)
+                        + x4
+                            * (x6 * x258 + x576 + x1623 + x1625
+                                - x7 * (2.0 * x259 + 2.0 * x281)
+                                + if11 * (2.0 * x20 + 2.0 * x402)))) - u4d * x1626
+        - u5d * x1627 + u7d * x1631 + u9d * x1634 + u10d * x1635 + u11d * x1637
+        - lam_4 * (x45 + x4 * (rf * x7 * (x3 * x15 * ir0 - x2 * x1512) + x1638))
+        + x11 * (x1563 + x1564) - x577 * x1595
+        + lam_5
+            * (x27 - x116 - rf * x7 * (x5 * x15 * ir0 - x2 * x4.powi(2i32) * x7 * x1640))
+        + x2
+            * (x61 * x937 + x463 * x1018 + x77 * x1051 - x34 * x64 * x954
+                - x33 * x64 * x959 - x557 * x1050
+                - x5
+                    * (x208 - x254 + x255 - x279 + x337 - 2.0 * x849 - x850 + x882 + x883
+                        + x901 + x1522) + x64 * x1592 + x4 * x1642));
     dq[27usize] = 0.0;
-    dq[28usize] = if22 * (x51 * x984 + x19 * x1869 + u8d * x51) + x2 * x4 * x1887
-        + me
-            * (x2 * (x4 * x7 * x591 * x742 + x531 * x1320)
-                + x3 * (-(x4 * x7 * x591 * x736) - x531 * x1318) + x350 * x723
-                + x528 * x1314)
+    dq[28usize] = me
+        * (x3 * (x4 * x7 * x106 * x633 + x1643) + x315 * x654 - x480 * x1184
+            - x2 * (x483 * x1187 - x4 * x7 * x106 * x661))
         + mf
-            * (d3 * (x4 * x7 * x765 - x16 * x753) + x534 * x1324 + x2 * x537 * x1331
-                - x3 * x537 * x1328) + x19 * x961 + x13 * (x417 - x418 + x1854 + x1855)
-        + x51 * x969 + x19 * (x419 - x261 - x420 + x1857) + x19 * x979
-        + x13 * (x1866 - x424) + u1d * x1334 + u2d * x1549
+            * (d3 * (x4 * x7 * x683 + x14 * x678) - x487 * x1195 - x2 * x120 * x1198
+                + x3 * x120 * x1192) + x15 * x873 - x11 * (x253 - x354 - x355 - x1644)
+        - x11 * x881 - x15 * (x250 - x356 + x357 - x1645) - u1d * x1200 - u2d * x1361
         + u3d
-            * (x19 * x269 + ie11 * x13 * x19 + 2.0 * (ie22 * x19 * x51)
-                + ie31 * x2 * x4 * x19 + 2.0 * (if11 * x13 * x19)
-                + 2.0 * (if22 * x19 * x51)
-                + me * (2.0 * (x350 * x528) + 2.0 * (x4 * x7 * x531 * x591))
-                + d3 * mf * (-(2.0 * (x16 * x534)) - 2.0 * (x4 * x7 * x537)))
-        + u4d * x1877 + u5d * x1878 + u7d * x1879
-        - lam_4 * (rf * (-x1880 - x1881 - x1882) - x54) - x4 * lam_5 * x1886;
+            * (x15 * x258 + ie11 * x11 * x15 - 2.0 * (ie22 * x11 * x15)
+                + ie31 * x2 * x4 * x15 + 2.0 * (if11 * x11 * x15)
+                - 2.0 * (if22 * x11 * x15)
+                + me * (2.0 * (x315 * x480) - 2.0 * (x4 * x7 * x106 * x483))
+                + d3 * mf * (2.0 * (x14 * x487) - 2.0 * (x4 * x7 * x120))) - u5d * x1664
+        + u7d * x1665 + lam_4 * (x46 + rf * (x1062 + x1666 + x1667)) - x15 * x892
+        + x11 * (x363 + x1650) + u4d * x1662 + x4 * lam_5 * x1671 - x2 * x4 * x1672
+        - if22 * (x11 * x897 + x11 * u8d - x15 * x1654);
     dq[29usize] = 0.0;
-    dq[30usize] = x2
-        * (d5 * (d5 * x38 * x74 * x914 - d5 * x38 * x73 * x912) + x73 * x1907
-            - d5 * x318 * x1439 - d5 * x318 * x1441) - x432 - x433
-        + mh
-            * (l6 * (x38 * x73 * (x813 - x812) - x788 * x1355) + x543 * x1350
-                + x2 * x545 * x1359 - x3 * x545 * x1357)
+    dq[30usize] = mh
+        * (l6 * (x34 * x64 * x728 - x540 * x704) + x460 * x1209 - x2 * x454 * x1213
+            + x3 * x454 * x1215) - x579 * (x958 - x1678 - x1679 - x1680) - x579 * x959
+        - x1770 - x581 * x1716 - x1771 - x583 * x1726 - x1772 - x88 * x1732
+        - u3d
+            * (x577 * (2.0 * (ih22 * x579) - ih33 * x579)
+                + l6 * mh * (2.0 * x1632 + 2.0 * (x460 * x540)) + x2 * ih31 * x64 * x579
+                + x579 * x580 + x1736 + x1737 + 2.0 * x1738 + x1739 + x1740
+                - mj * (2.0 * (x465 * x1226) + 2.0 * (x476 * x1265))) - u4d * x1748
+        + u5d * x1757 - u9d * x1760 - u10d * x1764 - u11d * x1768
+        - mj
+            * (x787 * x1265 + x476 * x1249 + x3 * (x834 * x1226 - x465 * x1281)
+                + x2 * (x819 * x1226 + x465 * x1273)) - u1d * x1283 + u2d * x1364
+        - x577 * x1769 - x2 * x64 * x1677;
+    dq[31usize] = -(x1770 + x1771 + x1772
         + mj
-            * (x2 * (x908 * x1377 + x564 * x1434) + x3 * (-(x894 * x1377) - x564 * x1427)
-                + x869 * x1420 + x559 * x1405) + x659 * x1039 + x662 * x1912
-        + x1044 * x1444 + x659 * (x1913 - x1037 + x1914 + x1915) + x2004 + x666 * x1951
-        + x2005 + x670 * x1963 + x2006 + x102 * x1969 + u1d * x1443 + u2d * x1553
+            * (x2 * (x819 * x1225 + x465 * x1313) + x3 * (x834 * x1225 + x465 * x1314)
+                + x787 * x1263 + x476 * x1306 - u1d * x1316 - u2d * x1372) + x581 * x1780
+        + x583 * x1781 + x88 * x1784
         + u3d
-            * (l6 * mh * (2.0 * x1836 - 2.0 * (x543 * x1355))
-                + mj * (2.0 * (x559 * x1420) + 2.0 * (x564 * x1377))
-                + x2 * ih31 * x73 * x1444 + 2.0 * (ih22 * x659 * x662) + x663 * x1444
-                + ih33 * x659 * x1444 + x1973 + x1974 + 2.0 * x1975 + x1976 + x1977)
-        + u4d * x1984 + u5d * x1992 + u9d * x1995 + u10d * x1999 + u11d * x2003;
-    dq[31usize] = x2004 - x432 - x433 + x2005 + x2006
-        + mj
-            * (x2 * (x908 * x1375 + x564 * x1478) + x3 * (-(x894 * x1375) - x564 * x1475)
-                + x869 * x1481 + x559 * x1470 + u1d * x1482 + u2d * x1561) + x666 * x2014
-        + x670 * x2015 + x102 * x2018
-        + u3d
-            * (x1973 + x1974 + 2.0 * x1975 + x1976 + x1977
-                + mj * (2.0 * (x559 * x1481) + 2.0 * (x564 * x1375))) + u4d * x2019
-        + u5d * x2020 + u9d * x2021 + u10d * x2022 + u11d * x2023;
+            * (x1736 + x1737 + 2.0 * x1738 + x1739 + x1740
+                - mj * (2.0 * (x465 * x1225) + 2.0 * (x476 * x1263))) + u4d * x1786
+        + u5d * x1787 + u9d * x1788 + u10d * x1789 + u11d * x1790);
     dq[32usize] = mj
-        * (l7 * (x2 * x644 * x908 - x654 * x869 - x3 * x644 * x894) + x559 * x1511
-            + x2 * x564 * x1526 - x3 * x564 * x1521 + l7 * u1d * x1529
-            + l7 * u2d * x1565) + x670 * x1105 + x666 * x2052 + x1138 * x2026
-        + x670 * x2060 + x102 * x2066
+        * (x2 * x465 * x1343 - x3 * x465 * x1345 + x476 * x1331
+            - l7 * (x562 * x787 + x557 * x835) + x1816 + x1817) + x583 * x1018
+        - x581 * x1794 - x581 * x1050 - x583 * (x1016 + x1795 - x1796 + x1797)
+        + x88 * x1802
         + u3d
-            * (l7 * mj * (2.0 * (x564 * x644) - 2.0 * (x559 * x654)) + x667 * x670
-                + ij11 * x666 * x670 + 2.0 * (ij22 * x670 * x2026) + ij31 * x102 * x670)
-        + u4d * x2067 + u5d * x2068 + u9d * x2073 + u10d * x2074 + u11d * x2075;
+            * (l7 * mj * (2.0 * x1636 + 2.0 * (x476 * x562)) + x582 * x583
+                + ij11 * x581 * x583 - 2.0 * (ij22 * x581 * x583) + ij31 * x88 * x583)
+        + u4d * x1805 + u5d * x1807 + u9d * x1813 + u10d * x1814 + u11d * x1815;
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
-    dq[35usize] = u1d * x1157 + u2d * x590;
-    dq[36usize] = g
-        * (x2 * x589 - me * (x571 - x570) - mf * (x575 - x127) - mh * (x154 + x579)
-            - mj * (x585 - x584))
-        + x4
-            * (x1587 + x1588 + x1589 + x1590 + x1594 + x1595 + x6 * x2079
-                + x7 * (x1619 - x1616 - x1617 - x1618 - x2080)) + x5 * x1706
-        + mc * x62 * x1169
-        + rr * md
+    dq[35usize] = -(u1d * x566 - u2d * x508);
+    dq[36usize] = -(g * (x2 * x507 + mh * x500 + mj * x506 - me * x493 - mf * x496)
+        - mc * x54 * x1079
+        - rr * md
             * (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32))
-                + rr * x2.powi(2i32) * x695 - rr * x3.powi(2i32) * x695)
-        + me * (x569 * x1180 + x7 * x119 * x1178) + mf * (x574 * x1186 + d3 * x7 * x1184)
-        + mh * (x578 * x1198 - l6 * x38 * x1196) + mj * (x583 * x1208 + x581 * x1206)
-        + x70 * x1653 + x38 * x74 * x1656 + x37 * x74 * x1657 + x562 * x1675
-        + x644 * x1677 + x92 * x1684 + u1d * x1212 + u2d * x1536 + u3d * x1688
+                - rr * x2.powi(2i32) * x614 + rr * x3.powi(2i32) * x614)
+        - me * (x490 * x1088 + x7 * x106 * x1083)
+        + mh * (x498 * x1101 - l6 * x34 * x1103) + mj * (x502 * x1107 - x503 * x1109)
+        + x61 * x1466 - x463 * x1489 - x77 * x1496 - u1d * x1114 + u2d * x1351
+        + u3d * x1499
+        - lam_5
+            * (rf * x14 * x15 * ir0.powi(3i32) + x2 * (x28 - rf * x6 * x15 * ir0 - x1819)
+                + x3 * (rr - x27 + x44 - rf * x6 * x1512))
+        + mf * (x494 * x1095 + d3 * x7 * x1092) - x34 * x64 * x1469 - x33 * x64 * x1470
+        - x557 * x1491
         - lam_1
-            * (x333 + x2 * x1147
-                + rf
-                    * (x1698 + 2.0 * x1699 + 3.0 * x1700 + x1842
-                        + x16.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x50 * ir0.powi(3i32)) + x2076
-                        + x2077
-                        + 3.0
-                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        - lam_5
-            * (x2 * (rf * x5 * x7 * x1703 - x32 - rf * x6 * x20 * ir0)
-                - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x31 - rr - x5 * (d1 + x33 - x34) - rf * x6 * x2078));
-    dq[37usize] = x1140 - x322 - x324 - x95 * x326 - x95 * x327 + x5 * x1844
-        + x4
-            * (x265 - x220 - x266 + x290 + x395 + x931 + x932 + x938 + x970 + x971 + x988
-                + x1710 + x1711 + x1712 + x6 * x2095
-                + x7 * (x1746 - x400 - x1744 - x1745 + x1747 - x2096)) + g * x3 * x1303
-        + mc * (x1569 + x62 * x1233) + me * (x1570 + x569 * x1246 + x7 * x119 * x1245)
-        + mf * (x1571 + x574 * x1256 + d3 * x7 * x1255)
-        + mh * (x811 * x1264 + x578 * x1274 - l6 * x38 * x1273)
-        + mj * (x908 * x1281 + x583 * x1290 + x581 * x1289) + x70 * x1789
-        + x38 * x70 * x1039 + x38 * x74 * x1791 + x37 * x70 * x1044 + x37 * x74 * x1792
-        + x551 * x1105 + x562 * x1810 + x647 * x1138 + x644 * x1812 + x95 * x1139
-        + x92 * x1818 - d5 * x436 * x912 - d5 * x436 * x914 + x1 * x2 * u1d * x1303
-        + x0 * x2 * u2d * x1543 + u3d * x1829
+            * (x25 - x647
+                - rf
+                    * (2.0 * x1073 - 2.0 * x1508 - 5.0 * x1509 - x1639
+                        + x14.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x14.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
+                        + x1818
+                        - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
+        - x5 * x1515
+        - x4
+            * (x1393 + x1394 - x1395 + x1396 + x1406 + x1407 + x7 * x1821 + x6 * x1820));
+    dq[37usize] = x1052 + mc * (x1378 + x54 * x1130) - x61 * x1592 + x34 * x61 * x954
+        + x33 * x61 * x959 + x468 * x1018 + x463 * x1614 + x560 * x1050 + x80 * x1051
+        + x77 * x1622 - x1 * x2 * u1d * x1174 + x0 * x2 * u2d * x1174 + u3d * x1626
         + u4d
-            * (2.0 * (mc * x57 * x62)
+            * (2.0 * (mc * x49 * x54)
                 + x4
-                    * (2.0 * x224 + x225 + x277 + x278 - x437
-                        + x5
-                            * (if11 * (2.0 - 2.0 * x514)
-                                + x7.powi(2i32) * (-(2.0 * ie22) - 2.0 * if22))
-                        + x6 * (x442 - x441))
-                + x5 * (x439 - x221 - 2.0 * x222 - x443 + ie33 * x4 - x6 * x276)
-                + 2.0 * (me * x531 * x569) + 2.0 * (mf * x537 * x574)
-                + 2.0 * (mh * x578 * x1264) + 2.0 * (mj * x583 * x1281) + x73 * x673
-                + x70 * (x444 + x2081) + 2.0 * (ih22 * x38.powi(2i32) * x70 * x74)
-                + x37 * x70 * x675 + x37 * x74 * (x445 + x2082) + x551 * x677
-                + x562 * x2083 + 2.0 * (ij22 * x644 * x647) + x95 * x678 + x92 * x2085)
-        + u5d * x2086 + u7d * x2087 + u9d * x2090 + u10d * x2091 + u11d * x2092 - x2097
+                    * (2.0 * x212 + x213 + x266 + x267 - x371 - x6 * (x375 - x376)
+                        - x5
+                            * (if11 * (2.0 * x441 - 2.0)
+                                + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
+                + 2.0 * (me * x483 * x490) + 2.0 * (mf * x120 * x494)
+                - 2.0 * (mh * x454 * x498) - 2.0 * (mj * x465 * x502) + x64 * x588
+                + x61 * (x378 + x1822) + x33 * x61 * x590 + x468 * x592 + x463 * x1824
+                + x80 * x593 + x77 * x1826 - 2.0 * (ih22 * x34.powi(2i32) * x61 * x64)
+                - x33 * x64 * (x379 + x1823) - 2.0 * (ij22 * x557 * x560)
+                - x5 * (x209 + 2.0 * x210 - x373 + x377 - ie33 * x4 + x6 * x265))
+        - u5d * x1827 - u7d * x1828 + u9d * x1831 + u10d * x1832 + u11d * x1833 - x1837
+        - me * (x1381 + x490 * x1142 - x7 * x106 * x1135)
+        - mf * (x1382 + x494 * x1151 - d3 * x7 * x1148)
+        - mh * (x1384 - x498 * x1159 + l6 * x34 * x1162)
+        - mj * (x1385 - x502 * x1170 + x503 * x1171) + x34 * x64 * x1594
+        + x33 * x64 * x1595 + x557 * x1616
         - lam_5
-            * (x2
-                * (x28 + x4 * (d1 + x33 + rf * x7 * (x2 * x5 * x7 * x1843 - x23))
-                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x2094);
+            * (rf * x2 * x3 * x4 * x6 * x7 * x1640
+                + x2
+                    * (x22 + x4 * (d1 + x29 + rf * x7 * (x1058 + x2 * x5 * x7 * x1640))
+                        - rf * x4 * x7 * x15 * ir0.powi(3i32))) - g * x3 * x1174
+        - x4
+            * (x208 - x254 + x255 - x279 + x337 - 2.0 * x849 - x850 + x882 + x883 + x901
+                + x1522 - x6 * x1834 - x7 * x1836) - x5 * x1642;
     dq[38usize] = 0.0;
-    dq[39usize] = x4
-        * (x6 * (x264 - x263 + x417 - x418 - x424 - x968 + x1854 + x1855 + x1866 + x2102)
-            + x7 * (x262 + x289 - x419 + x420 - x959 - x960 - x978 - x1857 - x2103))
+    dq[39usize] = -(x4
+        * (x6 * (x252 - x354 - x355 - x363 + x880 + x1641 - x1644 - x1650) - x7 * x1842)
         + me
-            * (x5 * x7 * x591 * x742 + x569 * x1320 + x6 * x119 * x736
-                + x7 * x119 * x1318 - g * (x623 + x3 * x5 * x7 * x591))
+            * (x490 * x1187 - x6 * x106 * x633 + x7 * x106 * x1183
+                - x5 * x7 * x106 * x661 - g * x536)
         + mf
-            * (d3 * (x7 * (x1326 - x1327 - x5 * x764) + x6 * x760) + x574 * x1331
-                - x2104) + x5 * x1887 + u1d * x1336 + u2d * x1550 + u3d * x1877
+            * (d3 * (x7 * (x1190 - x1191 - x5 * x682) - x6 * x670) + x494 * x1198
+                + x1843) + x5 * x1672 - x1844 + x1845
         + u4d
             * (x4 * x7
-                * (x4 * x6 * (2.0 * ie22 - ie11 - 2.0 * if11 + 2.0 * if22) - x274
-                    - 2.0 * x275)
+                * (x263 + 2.0 * x264
+                    + x4 * x6 * (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22))
                 + me
-                    * (2.0 * (x5 * x7 * x569 * x591) + 2.0 * (x6 * x7 * x119.powi(2i32)))
-                + d3 * mf * x7 * (2.0 * x33 - 2.0 * (x5 * x574))) + u5d * x2098
-        + u7d * x2099 - x2105
-        - lam_5
-            * (x2 * x5 * x1886 - rf * x19 * x51 * ir0.powi(3i32)
-                - x3 * (x33 + rf * (x6 * x2100 - x2101)));
+                    * (2.0 * (x5 * x7 * x106 * x490) - 2.0 * (x6 * x7 * x106.powi(2i32)))
+                - d3 * mf * x7 * (2.0 * x29 - 2.0 * (x5 * x494))) - u5d * x1838
+        + u7d * x1839 + x1846
+        + lam_5
+            * (rf * x11 * x15 * ir0.powi(3i32) - x2 * x5 * x1671
+                - x3 * (x29 + rf * (x1840 + x1841))) - u3d * x1662);
     dq[40usize] = 0.0;
-    dq[41usize] = g * (-(l6 * mh * x1355) - mj * (x3 * x1381 + x2 * x1383)) - x447 - x448
-        + d5 * (d5 * x38 * x334 * x912 - d5 * x38 * x70 * x914)
-        + x37 * x74 * (x1036 - x1038 + x1913 + x1914 + x1915)
-        + mh * (l6 * (-(x38 * x334 * x811) - x37 * x803 - x38 * x1357) + x578 * x1359)
-        + mj * (x908 * x1381 + x583 * x1434 + x894 * x1383 + x581 * x1427) + x70 * x1907
-        + x38 * x74 * x1912 + x38 * x73 * x1044 + x2129 + x562 * x1951 + x2130
-        + x644 * x1963 + x2131 + x92 * x1969 - d5 * x319 * x1439 - d5 * x319 * x1441
-        + u1d * x1447 + u2d * x1554 + u3d * x1984
+    dq[41usize] = x34 * x64 * x1871
+        + mh * (l6 * (x34 * x61 * x721 + x33 * x727 - x34 * x1215) + x498 * x1213)
+        + mj * (x819 * x1229 + x502 * x1273 + x834 * x1230 - x503 * x1281) - x61 * x1677
+        - x1872 - x463 * x1716 - x1873 - x77 * x1732 - u1d * x1285 + u2d * x1365
+        - u3d * x1748
         + u4d
-            * (x38 * x73 * (2.0 * x301 + 2.0 * x674)
-                + l6 * mh * (2.0 * (l6 * x37 * x38) - 2.0 * (x38 * x334 * x578))
-                + mj * (2.0 * (x583 * x1381) + 2.0 * (x581 * x1383))
-                + 2.0 * (ih22 * x37 * x38 * x74.powi(2i32)) + x2109 + x2110 + 2.0 * x2111
-                + x2112 + x2113) + u5d * x2119 + u9d * x2122 + u10d * x2125
-        + u11d * x2128;
-    dq[42usize] = x2129 - x447 - x448 + x2130 + x2131
-        + mj
-            * (x908 * x1483 + x583 * x1478 + x894 * x1382 + x581 * x1475
-                - g * (x3 * x1483 + x2 * x1382) + x1 * u1d * x1485 + x0 * u2d * x1562)
-        + x562 * x2014 + x644 * x2015 + x92 * x2018 + u3d * x2019
+            * (x34 * x64 * (2.0 * x292 - x589 + x33 * x64 * (2.0 * ih22 - ih33))
+                + l6 * mh * (2.0 * (x34 * x61 * x498) + 2.0 * (l6 * x33 * x34))
+                + mj * (2.0 * (x502 * x1229) + 2.0 * (x503 * x1230)) - x1850 - x1851
+                + 2.0 * x1852 - x1853 - x1854) + u5d * x1860 - u10d * x1866
+        - u11d * x1869 - x1874 + x557 * x1726 + u9d * x1863 - x33 * x64 * x1769
+        - g * (mj * (x3 * x1229 - x2 * x1230) - x1870);
+    dq[42usize] = -(x1872 + x1873 + x1874 + x463 * x1780 + x77 * x1784 + u3d * x1786
         + u4d
-            * (x2109 + x2110 + 2.0 * x2111 + x2112 + x2113
-                + mj * (2.0 * (x583 * x1483) + 2.0 * (x581 * x1382))) + u5d * x2132
-        + u9d * x2133 + u10d * x2134 + u11d * x2135;
-    dq[43usize] = mj
-        * (l7 * (x41 * x81 * x894 - x647 * x908) + x583 * x1526 + x581 * x1521 - x2144
-            + x2145 + x2146) + x644 * x1105 + x562 * x2052 + x1138 * x1517 + x644 * x2060
-        + x92 * x2066 + u3d * x2067
+            * (x1850 + x1851 - 2.0 * x1852 + x1853 + x1854
+                - mj * (2.0 * (x502 * x1228) + 2.0 * (x175 * x503))) + u5d * x1875
+        + u9d * x1876 + u10d * x1877 + u11d * x1879 - x557 * x1781
+        - mj
+            * (x819 * x1228 + x502 * x1313 + x175 * x834 + x503 * x1314
+                - x1 * u1d * x1300 + x0 * u2d * x1300 + g * (x550 - x3 * x1228)));
+    dq[43usize] = -(mj
+        * (l7 * (x560 * x819 + x37 * x69 * x834) + x502 * x1343 - x503 * x1345 - x1890
+            - x1891 + x1892) + x557 * x1893 + x463 * x1794 + x463 * x1050 - x77 * x1802
+        - u3d * x1805
         + u4d
-            * (l7 * mj * (2.0 * (x41 * x81 * x581) - 2.0 * (x583 * x647)) + x644 * x677
-                + ij11 * x562 * x644 + 2.0 * (ij22 * x644 * x1517) + ij31 * x92 * x644)
-        + u5d * x2136 + u9d * x2141 + u10d * x2142 + u11d * x2143;
+            * (x557 * (2.0 * x306 + 2.0 * x591 - 2.0 * x1880)
+                + l7 * mj * (2.0 * (x502 * x560) + 2.0 * (x37 * x69 * x503)))
+        - u5d * x1881 - u9d * x1887 - u10d * x1888 + u11d * x1889);
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
-    dq[46usize] = u1d * x1158 + u2d * x622;
-    dq[47usize] = x1577 - x1578 - x2097
+    dq[46usize] = -(u1d * x568 - u2d * x535);
+    dq[47usize] = -(x1401 - x1402 + x1837
         + g
-            * (-(mc * x3 * x57) - me * x3 * x2147 - mf * x3 * x2148 - x3 * mh * x2149
-                - x3 * mj * x2150) + u3 * x3 * (-x1574 - x1575 - x1576 - x1704)
-        + x6 * (x1616 + x1617 + x1618 - x1619 + x2080) + x7 * x2079
-        + mc * (u3 * x60 * x1164 + x65 * x1167) + me * (u3 * x594 * x1175 + x596 * x1178)
-        + mf * (u3 * x129 * x1181 + x132 * x1184)
-        + mh * (u3 * x605 * x1192 + x608 * x1196)
-        + mj * (u3 * x618 * x1201 + x621 * x1206) + x37 * x1656 - x38 * x1657
-        + x42 * x81 * x1675 + x41 * x81 * x1677 + x85 * x1684 + x1 * x2 * u1d * x1218
-        + x0 * x2 * u2d * x1537 + u3d * x1689
-        - lam_4 * (rf * (x2 * x16 * x19 * ir0.powi(3i32) - x1151) + rf * x5 * x7 * x2078)
-        - lam_5 * (x2 * (x28 - x4 * x52) - rf * x3 * x4 * x7 * x2078);
-    dq[48usize] = x386 + x389 - x390 - x393
-        + g
-            * (-(mc * x2 * x342) - me * x2 * x1304 - mf * x2 * x343 - x2 * mh * x1305
-                - x2 * mj * x1306)
-        + mj
-            * (x618 * x1285 + x621 * x869 + x621 * x1289 + x894 * x1306 + u10d * x2153
-                + l7 * u11d * x2154)
-        + x6 * (x400 + x1744 + x1745 - x1746 - x1747 + x2096) + x7 * x2095
-        + mc * (x65 * x683 + x60 * x1229 + x65 * x1232 + x342 * x689)
-        + me * (x594 * x1240 + x596 * x723 + x596 * x1245 + x736 * x1304)
-        + mf * (x129 * x1250 + x132 * x753 + x132 * x1255 + x343 * x760)
-        + mh * (x605 * x1267 + x608 * x788 + x608 * x1273 + x803 * x1305) + x37 * x1791
-        - x38 * x1792 + x42 * x81 * x1810 + x41 * x81 * x1812 + x85 * x1818 + u1d * x1307
-        + u2d * x1544 + u3d * x1832 + u4d * x2086
-        + u5d
-            * (mc * (2.0 * x450 + 2.0 * (x65 * x342))
-                + mf * (2.0 * x451 + 2.0 * (x132 * x343))
-                + me * (2.0 * x1830 + 2.0 * (x596 * x1304))
-                + mh * (2.0 * (x605 * x608) + 2.0 * (x608 * x1305))
-                + mj * (2.0 * (x618 * x621) + 2.0 * (x621 * x1306)))
-        + me * x5 * x7 * u7d * x2151 + u9d * x2152
+            * (mc * x3 * x49 + me * x3 * x483 + mf * x3 * x120 + x3 * mh * x520
+                - x3 * mj * x533) + u3 * x3 * x1894 + x6 * x1821
+        - mf * (x1383 + u3 * x117 * x1093) - mj * (u3 * x530 * x1105 - x533 * x1109)
+        + x33 * x1469 - x34 * x1470 - x38 * x69 * x1489 + x37 * x69 * x1491 + x72 * x1496
+        + x1 * x2 * u1d * x1118 - x0 * x2 * u2d * x1118 - u3d * x1500
+        + lam_5 * (x2 * (x22 + x4 * x43) + rf * x3 * x4 * x7 * x1512)
+        + mc * (x1379 + u3 * x52 * x1077) + me * (x1380 - u3 * x509 * x1086)
+        + mh * (u3 * x517 * x1099 - x520 * x1103)
+        - lam_4 * (x1819 + rf * (x1060 - x2 * x14 * x15 * ir0.powi(3i32))) - x7 * x1820);
+    dq[48usize] = -(x340 + x341 - x342 + x343 + x6 * x1836
+        + mj * (x533 * x787 - x533 * x1171 - x530 * x834 + x530 * x1166) + x33 * x1594
+        - x34 * x1595 - x38 * x69 * x1614 + x37 * x69 * x1616 + x72 * x1622 + u1d * x1175
+        + u2d * x1356 - u3d * x1627 + u4d * x1827
         - x2 * lam_1
-            * (x573 - x31
+            * (x27 - x116
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x1842 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x5 * x2093))
+                        * (2.0 * x17 + 5.0 * x1639 - ir0.powi(3i32)
+                            - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) + x5 * x1059))
         - lam_4
-            * (x4 * (x34 - d1 - x33 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x2155 - d2)) - x3 * lam_5 * (x5 * x52 + x4 * (d2 - x2155));
+            * (x4 * (d1 + x29 + x30 - rf * x2.powi(2i32) * x7 * x15 * ir0.powi(3i32))
+                + x5 * x1896) + mc * (x1516 + x1517 - x49 * x608 + x52 * x1129)
+        + me * (x1518 + x1519 - x509 * x1141 - x483 * x654)
+        + mf * (x1520 + x1521 - x117 * x1150 - x120 * x678)
+        - mh * (x517 * x1156 + x517 * x727 + x520 * x1895)
+        - x3 * lam_5 * (x44 - x4 * x1896) - x7 * x1834
+        - g
+            * (mc * x2 * x52 + me * x2 * x509 + mf * x2 * x117 + x2 * mh * x517
+                + x2 * mj * x530));
     dq[49usize] = 0.0;
-    dq[50usize] = x7
-        * (x264 - x263 + x417 - x418 - x424 - x968 + x1854 + x1855 + x1866 + x2102
-            - d3 * mf * g * x2 * x4)
-        + x6 * (x419 - x262 - x289 - x420 + x959 + x960 + x978 + x1857 + x2103)
-        + me
-            * (x7 * x119 * (x5 * x723 + x4 * x736) + x594 * x1314 + x596 * x1318 - x2158)
-        + mf * (d3 * x7 * (x5 * x753 + x4 * x760) + x129 * x1324 + x132 * x1328)
-        + u1d * x1337 + u2d * x1551 + u3d * x1878 + u4d * x2098
-        + u5d
+    dq[50usize] = -(x7
+        * (x252 - x354 - x355 - x363 + x880 + x1641 - x1644 - x1650
+            + d3 * mf * g * x2 * x4) + x6 * x1842
+        + mf * (d3 * x7 * (x5 * x678 - x4 * x670) - x117 * x1195 - x120 * x1192)
+        - u1d * x1201 - u2d * x1362 + u3d * x1664 - u4d * x1838
+        - u5d
             * (x6 * x7 * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22)
-                + me * x7 * x119 * (2.0 * (x5 * x594) + 2.0 * (x4 * x596))
-                + d3 * mf * x7 * (2.0 * x1833 + 2.0 * (x4 * x132))) + u7d * x2156 - x2159
-        - lam_4 * (rf * x2 * x19 * x51 * ir0.powi(3i32) + x5 * x2157)
-        + x3 * x4 * lam_5 * x2157;
+                + me * x7 * x106 * (2.0 * (x5 * x509) - 2.0 * (x4 * x483))
+                - d3 * mf * x7 * (2.0 * x1628 - 2.0 * x1629)) - u7d * x1897 + x1899
+        - lam_4 * (rf * x2 * x11 * x15 * ir0.powi(3i32) - x5 * x1671)
+        - x3 * x4 * lam_5 * x1671
+        - me * (x1643 - x7 * x106 * (x5 * x654 - x4 * x633) + x509 * x1184 - x1898));
     dq[51usize] = 0.0;
-    dq[52usize] = g * (-(x2 * l6 * mh * x38 * x74) - x2 * mj * x1449) - x452 - x453
-        + x37 * (x1043 - x1040 - x1041 - x1042 + x1908 + x1909 + x1910 - x1911)
-        + x38 * (x1038 - x1036 - x1913 - x1914 - x1915)
+    dq[52usize] = -(x33 * x1871 + x34 * x1769
         + mh
-            * (x605 * x1350 + l6 * x38 * x334 * x788 + x608 * x1357
-                + l6 * x38 * x74 * x803)
-        + mj * (x618 * x1405 + x869 * x1448 + x621 * x1427 + x894 * x1449) + x2176
-        + x42 * x81 * x1951 + x2177 + x41 * x81 * x1963 + x2178 + x85 * x1969
-        + u1d * x1450 + u2d * x1555 + u3d * x1992 + u4d * x2119
+            * (x517 * x1209 - l6 * x34 * x61 * x704 - l6 * x34 * x64 * x727
+                + x520 * x1215)
+        + mj * (x530 * x1249 - x787 * x1286 - x533 * x1281 - x834 * x1287) + x1917
+        + x38 * x69 * x1716 + x1918 + x37 * x69 * x1726 + x1919 - x72 * x1732
+        + u1d * x1288 + u2d * x1366 - u3d * x1757 - u4d * x1860
         + u5d
-            * (x37 * x38 * (2.0 * ih33 - 2.0 * ih22)
-                + mh * (2.0 * (l6 * x38 * x334 * x605) + 2.0 * (l6 * x38 * x74 * x608))
-                + mj * (2.0 * (x618 * x1448) + 2.0 * (x621 * x1449)) + x2162 + x2163
-                + 2.0 * x2164 + x2165 + x2166) + u9d * x2169 + u10d * x2172
-        + u11d * x2175;
-    dq[53usize] = x2176 - x452 - x453 + x2177 + x2178
-        + mj
-            * (x618 * x1470 + x869 * x1486 + x621 * x1475 + x894 * x1487 - g * x2 * x1487
-                + u1d * x1488 + u2d * x1563) + x42 * x81 * x2014 + x41 * x81 * x2015
-        + x85 * x2018 + u3d * x2020 + u4d * x2132
+            * (x33 * x34 * (2.0 * ih22 - 2.0 * ih33)
+                + mj * (2.0 * (x530 * x1286) + 2.0 * (x533 * x1287)) + x1902
+                + 2.0 * x1903 - x1904
+                - mh * (2.0 * x1749 - 2.0 * (l6 * x34 * x61 * x517)) - x1905 - x1906)
+        + u9d * x1909 + u10d * x1912 + u11d * x1915 - g * (x1916 + x2 * mj * x1287));
+    dq[53usize] = -(x1917 + x1918 + x1919 + x38 * x69 * x1780 + x37 * x69 * x1781
+        - x72 * x1784 + u3d * x1787 + u4d * x1875
         + u5d
-            * (x2162 + x2163 + 2.0 * x2164 + x2165 + x2166
-                + mj * (2.0 * (x618 * x1486) + 2.0 * (x621 * x1487))) + u9d * x2179
-        + u10d * x2180 + u11d * x2181;
-    dq[54usize] = mj
-        * (x618 * x1511 + l7 * x647 * x869 + x621 * x1521 + l7 * x894 * x1116 - x2188
-            + u1d * x1530 + u2d * x1566)
-        + x41 * x81 * (x1101 + x1102 - x1104 + x2057 + x2058 - x2059) + x42 * x81 * x2052
-        + x42 * x352 * x1138 + x85 * x2066 + u3d * x2068 + u4d * x2136
-        + u5d
-            * (x41 * x81 * (2.0 * x315 + 2.0 * x679 + 2.0 * (ij22 * x42 * x352))
-                + mj * (2.0 * (l7 * x618 * x647) + 2.0 * (l7 * x621 * x1116)))
-        + u9d * x2185 + u10d * x2186 + u11d * x2187;
+            * (x1902 + 2.0 * x1903 - x1904 - x1905 - x1906
+                + mj * (2.0 * (x530 * x1309) - 2.0 * (x533 * x1301))) + u9d * x1920
+        + u10d * x1921 + u11d * x1922
+        - mj
+            * (x787 * x1309 - x533 * x1314 - x530 * x1306 - x834 * x1301 - u1d * x1317
+                - u2d * x1373 - g * x2 * x1301));
+    dq[54usize] = -(mj
+        * (l7 * x560 * x787 - x530 * x1331 + x533 * x1345 + l7 * x557 * x834 + x1929
+            - u1d * x1347 - u2d * x1375) + x38 * x69 * x1930 + x72 * x1802 - u3d * x1807
+        - u4d * x1881
+        - u5d
+            * (mj * (2.0 * x1806 + 2.0 * (l7 * x530 * x560))
+                - x37 * x69 * (2.0 * x307 - x595 - x38 * x69 * (ij11 - 2.0 * ij22)))
+        - u9d * x1926 - u10d * x1927 - u11d * x1928 - x37 * x69 * x1893);
     dq[55usize] = 0.0;
     dq[56usize] = 0.0;
     dq[57usize] = 0.0;
-    dq[58usize] = id22 * (x2 * u3d - u3 * x3 * x206);
+    dq[58usize] = -(id22 * (u3 * x3 * x193 - x2 * u3d));
     dq[59usize] = 0.0;
     dq[60usize] = 0.0;
     dq[61usize] = 0.0;
@@ -8101,73 +7320,72 @@ pub fn dynamics_jacobian(
     dq[65usize] = 0.0;
     dq[66usize] = 0.0;
     dq[67usize] = 0.0;
-    dq[68usize] = u1d * x1159 + u2d * x625;
-    dq[69usize] = x1622 + x1623 - x1624 + x1633 - x2105
-        + u3 * (x1620 - x1621 + x1631 + x1632)
-        + me
-            * (x7 * (x5 * x119 * x1178 - u3 * x4 * x119 * x1175) + x6 * x119 * x1180
-                - g * x16 * x119)
-        + mf * (d3 * (x7 * (x5 * x1184 - u3 * x4 * x1181) + x6 * x1186) - x2104)
-        + u1d * x1222 + u2d * x1539 + u3d * x1692
-        - rf * x4 * lam_4 * (x6 * x1703 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32))
-        - lam_5
-            * (d3 * x20
+    dq[68usize] = -(u1d * x570 + u2d * x538);
+    dq[69usize] = x1436 - x1437 - x1438 + x1447 + x1844 - x1845 - x1846
+        + u3 * (x1434 - x1435 - x1445 + x1446) + u3d * x1502
+        + lam_5
+            * (d3 * x15
                 + rf
-                    * (-(x20 * x51 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
-                        - x10 * x50 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
-    dq[70usize] = x1749 + x1750 - x1751 - x2159 + x7 * x202 * x2190 + x6 * x385 * x2191
-        + me
-            * (x7
-                * (x4 * (x119 * x736 - x119 * x1240) + x5 * (x119 * x1245 + x119 * x723))
-                - x2158 + x6 * x119 * x1246)
-        + mf
-            * (d3
-                * (x7
-                    * (x4 * (x755 - x758 - x1249)
-                        + x5 * (x749 + x751 + x1252 + x1253 - x1254)) + x6 * x1256)
-                - d3 * g * x2 * x4 * x7) + if11 * (x1763 - x1732 + x1764) + u1d * x1309
-        + u2d * x1546 + u3d * x1835 + u4d * x2087 + me * x5 * x7 * u5d * x2151
+                    * (x11 * x15 * ir0 + x5 * x14 * x15 * ir0.powi(3i32)
+                        - x10 * x14 * ir0 - x10 * x14 * x15.powi(2i32) * ir0.powi(3i32)))
+        - rf * x4 * lam_4 * (x6 * x1512 - x2 * ir0 - x3 * x14 * x15 * ir0.powi(3i32))
+        - mf * (x1843 + d3 * (x7 * (u3 * x4 * x1093 + x5 * x1092) + x6 * x1095))
+        - me
+            * (x7 * (u3 * x4 * x106 * x1086 - x5 * x106 * x1083) - x6 * x106 * x1088
+                + g * x14 * x106);
+    dq[70usize] = x1553 + x1554 + x1555 - x1899 + u1d * x1177 + u2d * x1358 - u3d * x1631
+        - u4d * x1828
         - lam_4
             * (d3 * x5 * x7
                 + rf
-                    * (x5 * (x1151 + x1152)
-                        + x2 * x4.powi(2i32) * x7
-                            * (x6 * x1843 - x3 * x19 * ir0.powi(3i32))))
-        - x4 * lam_5
-            * (rf
-                * (x2 * x7
-                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
-                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
-                - x127);
-    dq[71usize] = 0.0;
-    dq[72usize] = x1859 - x421 - x422 + x1860 + x1861 + x1871 + x1872
-        + me
-            * (x6 * (x5 * x119 * x736 - x4 * x119 * x723 + x119 * x1320)
-                + x7 * (x5 * x119 * x1318 - x119 * x742 - x4 * x119 * x1314)
-                - g * x51 * x119)
-        + mf
+                    * (x2 * x4.powi(2i32) * x7 * (x6 * x1640 - x3 * x15 * ir0.powi(3i32))
+                        + x5 * (x1060 - x1061)))
+        + x4 * lam_5
+            * (x115
+                + rf
+                    * (x17
+                        + x2 * x7
+                            * (x5 * x15 * ir0.powi(3i32) - x1931
+                                - x10 * x15.powi(2i32) * ir0.powi(3i32))
+                        - x3 * x6 * x15 * ir0)) + if11 * (x198 - x1566 - x1567)
+        - mf
             * (d3
-                * (x6 * (x5 * x760 - x4 * x753 + x1329 + x1330)
-                    + x7 * (x130 - x762 - x763 + x5 * x1328 - x4 * x1324))
-                - d3 * g * x51) + u1d * x1339 + u2d * x1552 + u3d * x1879 + u4d * x2099
-        + u5d * x2156
+                * (x6 * x1151
+                    - x7 * (x4 * (x665 - x668 + x1149) + x5 * (x677 + x1146 + x1147)))
+                + d3 * g * x2 * x4 * x7)
+        - me
+            * (x1898
+                + x7
+                    * (x4 * (x106 * x1141 - x106 * x633)
+                        + x5 * (x106 * x654 - x106 * x1135)) + x6 * x106 * x1142)
+        - x6 * x189 * x1933 - x7 * x189 * x1932;
+    dq[71usize] = 0.0;
+    dq[72usize] = -(x358 - x359 - x1647 - x1648 + x1656 - x1657
+        - me
+            * (x6 * (x4 * x106 * x654 + x5 * x106 * x633 - x106 * x1187)
+                - x7 * (x4 * x106 * x1184 + x5 * x106 * x1183 - x106 * x661)
+                + g * x11 * x106)
+        - mf
+            * (d3 * g * x11
+                + d3
+                    * (x6 * (x4 * x678 + x5 * x670 - x1196 - x1197)
+                        + x7 * (x118 - x680 - x681 - x4 * x1195 - x5 * x1192)))
+        + u2d * x1363 - u3d * x1665 + u4d * x1839 - u5d * x1897
         - lam_1
-            * (x333
-                + rf
-                    * (x1698 + x1842 + x2076 + x2077 + x51.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x51.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x51 * ir0)
-                        + 3.0 * (x19 * x20 * x51.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x51 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x51.powi(2i32) * ir0.powi(5i32))))
-        - x4 * lam_4
-            * (rf * (x2101 + x6 * x1885 - x3 * x19 * x51 * ir0.powi(3i32)) - x33)
+            * (x25
+                - rf
+                    * (2.0 * x1073 - x1639 + x1818 + x11.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x11.powi(2i32) * ir0)))
+        - x4 * lam_4 * (x29 + rf * (x1840 + x1841 - x3 * x11 * x15 * ir0.powi(3i32)))
         - lam_5
-            * (d3 * x348
-                + rf
-                    * (-(x16 * x20 * ir0) - x5 * x19 * x51 * ir0.powi(3i32)
-                        - x10 * x13 * ir0 - x10 * x19 * x20 * x51 * ir0.powi(3i32)));
+            * (x24
+                - rf
+                    * (x14 * x15 * ir0 + x5 * x11 * x15 * ir0.powi(3i32)
+                        - x10 * x11 * ir0 - x10 * x11 * x15.powi(2i32) * ir0.powi(3i32)))
+        + u1d * x1203);
     dq[73usize] = 0.0;
     dq[74usize] = 0.0;
     dq[75usize] = 0.0;
@@ -8175,339 +7393,313 @@ pub fn dynamics_jacobian(
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
     dq[79usize] = 0.0;
-    dq[80usize] = rf
-        * (lam_4 * (-x23 - x16.powi(2i32) * x19 * ir0.powi(3i32))
-            - x4 * x7 * x16 * x19 * lam_5 * ir0.powi(3i32))
-        + if22 * (x1615 + x1628 + x16 * u3d);
-    dq[81usize] = x2096
+    dq[80usize] = -(rf
+        * (x4 * x7 * x14 * x15 * lam_5 * ir0.powi(3i32)
+            - lam_4 * (x1058 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+        - if22 * (x1429 - x1443 + x14 * u3d));
+    dq[81usize] = -(x1835
         + x7
             * (rf
                 * (x4
                     * (x2
-                        * (-(x16 * x19 * lam_4 * ir0.powi(3i32))
-                            - x4 * x7 * x19 * lam_5 * ir0.powi(3i32)) + x3 * lam_4 * ir0)
-                    + x5 * lam_5 * ir0) + if22 * (x2 * x4 * u3d + x5 * u4d));
+                        * (x14 * x15 * lam_4 * ir0.powi(3i32)
+                            + x4 * x7 * x15 * lam_5 * ir0.powi(3i32)) - x3 * lam_4 * ir0)
+                    - x5 * lam_5 * ir0) - if22 * (x2 * x4 * u3d + x5 * u4d)));
     dq[82usize] = 0.0;
-    dq[83usize] = rf
-        * (x4 * lam_5 * (-(x6 * ir0) - x7 * x19 * x51 * ir0.powi(3i32))
-            + lam_4 * (-(x348 * ir0) - x16 * x19 * x51 * ir0.powi(3i32)))
-        + if22 * (x252 - x4 * x6 * u4d - x7 * u5d + x1856 + x1867 + x1868 + u3d * x51);
+    dq[83usize] = -(rf
+        * (x4 * lam_5 * (x6 * ir0 - x7 * x11 * x15 * ir0.powi(3i32))
+            - lam_4 * (x1931 + x11 * x14 * x15 * ir0.powi(3i32)))
+        + if22 * (x11 * u3d + x4 * x6 * u4d + x7 * u5d - x241 + x1651 + x1652 + x1653));
     dq[84usize] = 0.0;
     dq[85usize] = 0.0;
     dq[86usize] = 0.0;
     dq[87usize] = 0.0;
     dq[88usize] = 0.0;
     dq[89usize] = 0.0;
-    dq[90usize] = u1d * x1160 + u2d * x637;
-    dq[91usize] = x1649 + x1650 + x1651 + x1652
-        + g * (l6 * mh * x629 - mj * (x2192 + x2193))
-        + l6 * mh * (-(u3 * x38 * x74 * x1192) - x37 * x1198 - x38 * x70 * x1196)
-        + mj * (u3 * x632 * x1201 + x183 * x1208 + x635 * x1206) + x2194 - x2195
-        + u1d * x1225 + u2d * x1540 + u3d * x1695;
-    dq[92usize] = x1784 + x1785 + x1786 + x1787 + x1788
-        + mj
-            * (x632 * x1285 + x635 * x869 + x183 * x1290 + x635 * x1289 + x894 * x1310
-                - g * x2 * x1310 + u10d * x2196 + l7 * u11d * x2197)
-        + mh
-            * (l6
-                * (x38 * x70 * (x787 - x784 - x1270 + x1271 + x1272) - x38 * x74 * x1267
-                    - x37 * x1274 - x38 * x73 * x803) + g * x2 * l6 * x38 * x73) + x2198
-        - x2199 + u1d * x1311 + u2d * x1547 + u3d * x1838 + u4d * x2090 + u5d * x2152
-        + u9d
-            * (l6.powi(2i32) * mh * x38 * x70 * (2.0 * x626 + 2.0 * x790)
-                + mj * (2.0 * (x632 * x635) + 2.0 * (x635 * x1310)));
+    dq[90usize] = -(u1d * x572 - u2d * x549);
+    dq[91usize] = -(x1462 + x1463 + x1464 - x1465
+        + l6 * mh * (u3 * x34 * x64 * x1099 - x34 * x61 * x1103 - x33 * x1101)
+        - mj * (x172 * x1107 - x546 * x1109 - u3 * x543 * x1105) - x1936 - x1937
+        + u1d * x1123 - u2d * x1354 + u3d * x1505 - g * (x1870 + mj * (x1934 + x1935)));
+    dq[92usize] = -(x1587 - x1588 + x1589 - x1590 - x1591
+        - l6 * mh * (x34 * x64 * (x722 + x723 - x1155) + x34 * x61 * x1895 - x33 * x1159)
+        + mj * (x543 * x1938 + x546 * x787 + x172 * x1170 - x546 * x1171) - x1939 - x1940
+        + u1d * x1178 + u2d * x1359 + u3d * x1634 - u4d * x1831
+        - g * (x1916 - x2 * mj * x543));
     dq[93usize] = 0.0;
     dq[94usize] = 0.0;
     dq[95usize] = 0.0;
-    dq[96usize] = x1902 + x1903 + x1904 + x1905 + x1906
+    dq[96usize] = -(x1673 + x1674 + x1675 + x1676
         + mj
-            * (x632 * x1405 + x869 * x1451 + x183 * x1434 + x365 * x908 + x635 * x1427
-                + x894 * x1452 - g * (x174 * x659 + x164 * x1444) + u10d * x2202
-                + l7 * u11d * x2206) + d5 * (d5 * x37 * x1439 - d5 * x38 * x912)
-        + mh
-            * (l6
-                * (x38 * x811 - x37 * x74 * x788 - x38 * x74 * x1350 - x37 * x1359
-                    - x37 * x70 * x803 - x38 * x70 * x1357) + g * l6 * x659) + x2207
-        - x2208 + u1d * x1455 + u2d * x1556 + u3d * x1995 + u4d * x2122 + u5d * x2169
+            * (x172 * x1273 + x180 * x819 - x546 * x1281 - x834 * x1292 - x543 * x1249
+                + x787 * x1290 - g * (x1941 - x163 * x577) - l7 * u11d * x1948
+                - u10d * x1944) + x1949 - x1950 + u1d * x1294 - u2d * x1367 + u3d * x1760
+        + u5d * x1909
         + u9d
             * (l6.powi(2i32) * mh
-                * (2.0 * (x37 * x38 * x74.powi(2i32)) - 2.0 * (x37 * x38)
-                    + 2.0 * (x37 * x38 * x70.powi(2i32)))
-                + mj
-                    * (2.0 * (x183 * x365) + 2.0 * (x632 * x1451)
-                        + 2.0 * (x635 * x1452)));
+                * (2.0 * (x33 * x34) - 2.0 * (x33 * x34 * x64.powi(2i32))
+                    - 2.0 * (x33 * x34 * x61.powi(2i32)))
+                - mj
+                    * (2.0 * (x172 * x180) - 2.0 * (x543 * x1290)
+                        - 2.0 * (x546 * x1292))) - u4d * x1863
+        - mh
+            * (l6
+                * (x33 * x61 * x727 - x34 * x61 * x1215 - x33 * x1213 + x34 * x721
+                    - x33 * x64 * x704 - x34 * x64 * x1209) - g * l6 * x577)
+        - d5
+            * (d5 * x33 * (k9 * stiffness_factor * x33 - u9 * c9 * damping_factor * x34)
+                - d5 * x34
+                    * (k9 * stiffness_factor * x34 + u9 * c9 * damping_factor * x33)));
     dq[97usize] = mj
-        * (x632 * x1470 + x869 * x1489 + x183 * x1478 + x371 * x908 + x635 * x1475
-            + x894 * x1490 - g * (x369 * x662 + x195 * x659) + u1d * x1493 + u2d * x1564
-            + u9d * (2.0 * (x183 * x371) + 2.0 * (x632 * x1489) + 2.0 * (x635 * x1490))
-            + u10d * x2209 + l7 * u11d * x2210) + x2211 - x2212 + u3d * x2021
-        + u4d * x2133 + u5d * x2179;
-    dq[98usize] = mj
-        * (x632 * x1511 + l7 * x41 * x869 * x1514 + x183 * x1526 + l7 * x41 * x85 * x908
-            + x635 * x1521 + l7 * x41 * x894 * x1524
-            - g * l7 * x41 * (x39 * x659 - x40 * x662) + u1d * x1533 + u2d * x1567)
-        + x2216 + x2217 + u3d * x2073 + u4d * x2141 + u5d * x2185
-        + u9d
-            * (x2213
-                + mj
-                    * (2.0 * (l7 * x41 * x85 * x183) + 2.0 * (l7 * x41 * x632 * x1514)
-                        + 2.0 * (l7 * x41 * x635 * x1524))) + u10d * x2214
-        + u11d * x2215;
+        * (x543 * x1306 - x172 * x1313 - x323 * x819 - x546 * x1314 + x834 * x1308
+            - x787 * x1311 + g * (x1941 - x155 * x577) - u2d * x1374 - u10d * x1951
+            + l7 * u11d * x1952 + u1d * x1319
+            + u9d * (2.0 * (x172 * x323) - 2.0 * (x543 * x1311) - 2.0 * (x546 * x1308)))
+        - x1953 + x1954 - u3d * x1788 - u4d * x1876 - u5d * x1920;
+    dq[98usize] = -(mj
+        * (l7 * x37 * x72 * x819 - x172 * x1343 + x546 * x1345 + l7 * x37 * x834 * x1334
+            - l7 * x37 * x787 * x1337 + x543 * x1331 - u1d * x1349
+            - g * l7 * x37 * (x36 * x579 + x35 * x577) + u2d * x1376) + x1958 + x1959
+        - u3d * x1813 - u4d * x1887 - u5d * x1926
+        - u9d
+            * (mj
+                * (2.0 * (l7 * x37 * x72 * x172) + 2.0 * (l7 * x37 * x543 * x1337)
+                    + 2.0 * (l7 * x37 * x546 * x1334)) - x1955) + u10d * x1956
+        + u11d * x1957);
     dq[99usize] = 0.0;
     dq[100usize] = 0.0;
-    dq[101usize] = mj * (u1d * x1161 + u2d * x639);
-    dq[102usize] = x2194 - x2195
+    dq[101usize] = -(mj * (u1d * x573 - u2d * x552));
+    dq[102usize] = x1936 + x1937
         + mj
-            * (u3 * x177 * x1201 + x186 * x1208 + x189 * x1206 - g * x180
-                + x1 * u1d * x1228 + x0 * u2d * x1541) + u3d * x1696;
-    dq[103usize] = x2198 - x2199
-        + mj
-            * (x177 * x1285 + x189 * x869 + x186 * x1290 + x189 * x1289 + x346 * x894
-                - g * x2 * x346 + u1d * x347 + u2d * x372 + u5d * x2153 + u9d * x2196
-                + u10d * (2.0 * (x177 * x189) + 2.0 * (x189 * x346)) + l7 * u11d * x2218)
-        + u3d * x1839 + u4d * x2091;
+            * (u3 * x166 * x1105 + x175 * x1107 - x178 * x1109 + g * x169
+                - x1 * u1d * x1125 + x0 * u2d * x1125) - u3d * x1506;
+    dq[103usize] = x1939 + x1940 - u3d * x1635 + u4d * x1832
+        - mj
+            * (x178 * x787 + x175 * x1170 - x178 * x1171 - x166 * x834 + x166 * x1166
+                - g * x2 * x166 - u1d * x313 - u2d * x325);
     dq[104usize] = 0.0;
     dq[105usize] = 0.0;
     dq[106usize] = 0.0;
-    dq[107usize] = x2207 - x2208
+    dq[107usize] = -(x1949 - x1950
         + mj
-            * (x177 * x1405 + x2219 + x186 * x1434 + x2220 + x189 * x1427 + x2221 - x2223
-                + x2224 + x2225 + u9d * x2202 + x2226 + x2227) + u3d * x1999
-        + u4d * x2125 + u5d * x2172;
-    dq[108usize] = k10 * stiffness_factor + x2211 - x2212
+            * (x166 * x1249 - x1960 + x175 * x1273 - x1961 - x178 * x1281 - x1962 - x1964
+                + x1965 + x1966 + x1967 - x1968 - u9d * x1944) + u3d * x1764
+        + u4d * x1866 + u5d * x1912);
+    dq[108usize] = k10 * stiffness_factor - x1953 + x1954
         + mj
-            * (x2219 + x2220 + x2221 - x2223 + x2224 + x2225 + x2226 + x2227
-                + x177 * x1470 + x186 * x1478 + x189 * x1475 + u9d * x2209) + u3d * x2022
-        + u4d * x2134 + u5d * x2180;
-    dq[109usize] = x2216 + x2217
+            * (x1960 + x1961 + x1962 + x1964 - x1965 - x1966 - x1967 + x1968
+                - x175 * x1313 - x178 * x1314 - x166 * x1306 - u9d * x1951) - u3d * x1789
+        - u4d * x1877 - u5d * x1921;
+    dq[109usize] = -(x1958 + x1959
         + mj
-            * (l7 * x41 * (x92 * x869 + x85 * x908 + x95 * x894) + x177 * x1511
-                + x186 * x1526 + x189 * x1521 - g * l7 * x41 * x102
-                + l7 * x41 * u1d * x1534 + l7 * x41 * u2d * x103) + u3d * x2074
-        + u4d * x2142 + u5d * x2186 + u9d * x2214
+            * (l7 * x37 * (x77 * x787 + x72 * x819 + x80 * x834) - x166 * x1331
+                - x175 * x1343 + x178 * x1345 + g * l7 * x37 * x88 - l7 * x37 * u1d * x89
+                - l7 * x37 * u2d * x90) - u3d * x1814 - u4d * x1888 - u5d * x1927
+        + u9d * x1956
         + u10d
-            * (x2213
-                + l7 * mj * x41
-                    * (2.0 * (x92 * x177) + 2.0 * (x85 * x186) + 2.0 * (x95 * x189)))
-        + u11d * x2228;
+            * (x1955
+                - l7 * mj * x37
+                    * (2.0 * (x77 * x166) + 2.0 * (x72 * x175) + 2.0 * (x80 * x178)))
+        + u11d * x1969);
     dq[110usize] = 0.0;
     dq[111usize] = 0.0;
-    dq[112usize] = mj * (l7 * u1d * x1162 + l7 * u2d * x652);
-    dq[113usize] = x1680 + x1681 + x1682 - x1683
+    dq[112usize] = mj * (x1816 + x1817);
+    dq[113usize] = x1492 + x1493 + x1494 + x1495
         + mj
-            * (x2145 - x2144 + x2146
-                + l7 * (u3 * x644 * x1201 + x41 * x81 * x1208 + x647 * x1206))
-        + u3d * x1697;
-    dq[114usize] = x1813 + x1814 + x1815 - x1816 - x1817
-        + mj
-            * (l7
-                * (x647 * x869 + x644 * x1285 + x41 * x81 * x1290 + x894 * x1116
-                    + x647 * x1289) - x2188 + l7 * u1d * x1312 + l7 * u2d * x1548
-                + l7 * u5d * x2154 + l7 * u9d * x2197 + l7 * u10d * x2218
-                + l7.powi(2i32) * u11d * (2.0 * x2229 + 2.0 * (x647 * x1116)))
-        + u3d * x1840 + u4d * x2092;
+            * (x1890 + x1891 - x1892
+                - l7 * (x37 * x69 * x1107 + x560 * x1109 + u3 * x557 * x1105))
+        - u3d * x1507;
+    dq[114usize] = x1617 - x1618 + x1619 - x1620 - x1621 - u3d * x1637 + u4d * x1833
+        - mj
+            * (x1929
+                - l7 * (x37 * x69 * x1170 - x560 * x787 + x560 * x1171 - x557 * x1938)
+                - l7 * u1d * x1179 - l7 * u2d * x1360);
     dq[115usize] = 0.0;
     dq[116usize] = 0.0;
     dq[117usize] = 0.0;
-    dq[118usize] = x1964 + x1965 + x1966 - x1967 - x1968
-        + mj
+    dq[118usize] = -(x1727 + x1728 + x1729 - x1730 - x1731 + u3d * x1768 + u4d * x1869
+        + u5d * x1915
+        - mj
             * (l7
-                * (x2230 + x644 * x1405 + x2231 + x41 * x81 * x1434 + x2232
-                    + x647 * x1427) - x2233 + x2234 + x2235 + l7 * u9d * x2206 + x2236
-                + x2237) + u3d * x2003 + u4d * x2128 + u5d * x2175;
-    dq[119usize] = x1964 - x1967 - x1968 + x2016 + x2017
-        + mj
-            * (x2234 - x2233 + x2235 + x2236 + x2237
-                + l7
-                    * (x2230 + x2231 + x2232 + x644 * x1470 + x41 * x81 * x1478
-                        + x647 * x1475) + l7 * u9d * x2210) + u3d * x2023 + u4d * x2135
-        + u5d * x2181;
-    dq[120usize] = k11 * stiffness_factor + x2061 + x2062 + x2063 - x2064 - x2065
-        + mj
+                * (x37 * x69 * x1273 - x1970 - x1971 + x560 * x1281 + x1972
+                    + x557 * x1249) + x1973 + x1974 + l7 * u9d * x1948 + x1975 + x1976
+                - x1977));
+    dq[119usize] = -(x1727 - x1730 - x1731 + x1782 + x1783 + u3d * x1790 + u4d * x1879
+        + u5d * x1922
+        - mj
+            * (x1973 + x1974 + x1975 + x1976 - x1977
+                - l7
+                    * (x1970 + x1971 - x1972 - x37 * x69 * x1313 - x557 * x1306
+                        + x560 * x1314) + l7 * u9d * x1952));
+    dq[120usize] = k11 * stiffness_factor + x1798 + x1799 - x1800 + x1801 + u3d * x1815
+        + u5d * x1928 - u10d * x1969 - u4d * x1889 - u9d * x1957
+        - mj
             * (l7
-                * (x869 * x1517 + x644 * x1511 + x42 * x352 * x908 + x41 * x81 * x1526
-                    + x894 * x1499 + x647 * x1521) - g * l7 * x2026 + l7 * u1d * x1535
-                + l7 * u2d * x1568
+                * (x38 * x69 * x819 + x37 * x69 * x1343 - x463 * x787 + x560 * x1345
+                    - x468 * x834 + x557 * x1331) - g * l7 * x581 + l7 * u1d * x1350
+                + l7 * u2d * x1377
                 + l7.powi(2i32) * u11d
-                    * (2.0 * (x644 * x1517) + 2.0 * (x41 * x42 * x81 * x352)
-                        + 2.0 * (x647 * x1499))) + u3d * x2075 + u4d * x2143
-        + u5d * x2187 + u9d * x2215 + u10d * x2228;
+                    * (2.0 * (x37 * x38 * x69.powi(2i32)) + 2.0 * (x468 * x560)
+                        - 2.0 * (x463 * x557)));
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x0 * x2239 - x1 * x2240)
-        + rr * md * (2.0 * (u3 * x1 * x3) - 2.0 * (u4 * x0 * x2))
-        + me * (x0 * x2241 - x1 * x2242) + mf * (x0 * x2243 - x1 * x2244)
-        + mh * (x0 * x2245 - x1 * x2246) + mj * (x0 * x2247 - x1 * x2249);
-    du[3usize] = mc * (x1 * (x2253 - x2254) + u3 * x0 * x2250)
-        + rr * md * (2.0 * (u4 * x1 * x3) - 2.0 * (u3 * x0 * x2))
-        + me * (x1 * (x2258 - x2259) + u3 * x0 * x2255)
-        + mf * (x1 * (x2263 - x2264) + u3 * x0 * x2260)
-        + mh * (x1 * (x2268 - x2269) + u3 * x0 * x2265)
-        + mj * (x1 * (x2273 - x2274) + u3 * x0 * x2270);
-    du[4usize] = mc * (x1 * (x2277 - x2278) + x0 * x2275)
-        + me * (x1 * (x2284 - x2285) + x0 * x2280)
-        + mf * (x1 * (x2290 - x2291) + x0 * x2286)
-        + mh * (x1 * (x2298 - x2299) + x0 * x2294)
-        + mj * (x1 * (x2307 - x2308) + x0 * x2303);
+    du[2usize] = mc * (x1 * x1979 - x0 * x1981)
+        - rr * md * (2.0 * (u4 * x0 * x2) - 2.0 * (u3 * x1 * x3))
+        + me * (x1 * x1982 - x0 * x1984) + mf * (x1 * x1985 - x0 * x1987)
+        - mh * (x0 * x1988 + x1 * x1989) + mj * (x0 * x1990 - x1 * x1992);
+    du[3usize] = mc * (x1 * x1995 + u3 * x0 * x1994)
+        - rr * md * (2.0 * (u3 * x0 * x2) - 2.0 * (u4 * x1 * x3))
+        + me * (x1 * x1999 + u3 * x0 * x1997) + mf * (x1 * x2004 + u3 * x0 * x2001)
+        - mh * (x1 * x2008 - u3 * x0 * x2005) + mj * (u3 * x0 * x2009 + x1 * x2012);
+    du[4usize] = -(mc * (x1 * x2015 + x0 * x2014) - me * (x1 * x2021 - x0 * x2019)
+        - mf * (x1 * x2026 - x0 * x2024) - mh * (x1 * x2033 + x0 * x2029)
+        - mj * (x1 * x2041 + x0 * x2037));
     du[5usize] = 0.0;
-    du[6usize] = me * (x1 * (x2314 - x2315) + x0 * x2310)
-        + mf * (x1 * (x2319 - x2320) + d3 * x0 * x2316);
+    du[6usize] = me * (x1 * x2046 - x0 * x2044) + mf * (x1 * x2050 - d3 * x0 * x2048);
     du[7usize] = 0.0;
-    du[8usize] = mh * (x1 * (x2325 - x2326) + x0 * l6 * x2321)
-        + mj * (x1 * (x2335 - x2336) + x0 * x2331);
-    du[9usize] = mj * (x1 * (x2343 - x2344) + x0 * x2339);
-    du[10usize] = mj * (x1 * (x2350 - x2351) + x0 * l7 * x2347);
+    du[8usize] = mh * (x0 * l6 * x2051 - x1 * x2054) + mj * (x0 * x2059 - x1 * x2063);
+    du[9usize] = -(mj * (x0 * x2064 + x1 * x2068));
+    du[10usize] = -(mj * (x0 * l7 * x2070 - x1 * x2073));
     du[11usize] = 0.0;
     du[12usize] = 0.0;
-    du[13usize] = mc * (x1 * x2239 + x0 * x2240)
-        + rr * md * (-(2.0 * (u4 * x1 * x2)) - 2.0 * (u3 * x0 * x3))
-        + me * (x1 * x2241 + x0 * x2242) + mf * (x1 * x2243 + x0 * x2244)
-        + mh * (x1 * x2245 + x0 * x2246) + mj * (x1 * x2247 + x0 * x2249);
-    du[14usize] = mc * (x0 * (x2254 - x2253) + u3 * x1 * x2250)
-        + rr * md * (-(2.0 * (u3 * x1 * x2)) - 2.0 * (u4 * x0 * x3))
-        + me * (x0 * (x2259 - x2258) + u3 * x1 * x2255)
-        + mf * (x0 * (x2264 - x2263) + u3 * x1 * x2260)
-        + mh * (x0 * (x2269 - x2268) + u3 * x1 * x2265)
-        + mj * (x0 * (x2274 - x2273) + u3 * x1 * x2270);
-    du[15usize] = mc * (x0 * (x2278 - x2277) + x1 * x2275)
-        + me * (x0 * (x2285 - x2284) + x1 * x2280)
-        + mf * (x0 * (x2291 - x2290) + x1 * x2286)
-        + mh * (x0 * (x2299 - x2298) + x1 * x2294)
-        + mj * (x0 * (x2308 - x2307) + x1 * x2303);
+    du[13usize] = -(mc * (x1 * x1981 + x0 * x1979)
+        + rr * md * (2.0 * (u4 * x1 * x2) + 2.0 * (u3 * x0 * x3))
+        + me * (x1 * x1984 + x0 * x1982) + mf * (x1 * x1987 + x0 * x1985)
+        + mh * (x1 * x1988 - x0 * x1989) - mj * (x0 * x1992 + x1 * x1990));
+    du[14usize] = mc * (u3 * x1 * x1994 - x0 * x1995)
+        - rr * md * (2.0 * (u3 * x1 * x2) + 2.0 * (u4 * x0 * x3))
+        - me * (x0 * x1999 - u3 * x1 * x1997) - mf * (x0 * x2004 - u3 * x1 * x2001)
+        + mj * (u3 * x1 * x2009 - x0 * x2012) + mh * (u3 * x1 * x2005 + x0 * x2008);
+    du[15usize] = mc * (x0 * x2015 - x1 * x2014) - mh * (x0 * x2033 - x1 * x2029)
+        - mj * (x0 * x2041 - x1 * x2037) - me * (x1 * x2019 + x0 * x2021)
+        - mf * (x1 * x2024 + x0 * x2026);
     du[16usize] = 0.0;
-    du[17usize] = me * (x0 * (x2315 - x2314) + x1 * x2310)
-        + mf * (x0 * (x2320 - x2319) + d3 * x1 * x2316);
+    du[17usize] = -(me * (x0 * x2046 + x1 * x2044)
+        + mf * (x0 * x2050 + d3 * x1 * x2048));
     du[18usize] = 0.0;
-    du[19usize] = mh * (x0 * (x2326 - x2325) + x1 * l6 * x2321)
-        + mj * (x0 * (x2336 - x2335) + x1 * x2331);
-    du[20usize] = mj * (x0 * (x2344 - x2343) + x1 * x2339);
-    du[21usize] = mj * (x0 * (x2351 - x2350) + x1 * l7 * x2347);
+    du[19usize] = mh * (x0 * x2054 + x1 * l6 * x2051) + mj * (x0 * x2063 + x1 * x2059);
+    du[20usize] = mj * (x0 * x2068 - x1 * x2064);
+    du[21usize] = -(mj * (x0 * x2073 + x1 * l7 * x2070));
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = x2
-        * (x4 * x2438 + x3 * (x1704 + 2.0 * x1705)
-            + x5 * (-x470 - x2358 - x2359 - x2360 - x2361 - x2364 - x2365) + x73 * x2413)
-        + mc * (x3 * x524 * x2239 + x57 * x2240) + me * (x528 * x2241 + x531 * x2242)
-        + mf * (x534 * x2243 + x537 * x2244) + mh * (x543 * x2245 + x545 * x2246)
-        + mj * (x559 * x2247 + x564 * x2249)
-        + x3 * (x2 * (x1574 + x1575 + x1576) + x2352 - x2353)
-        + x13 * (x477 + x478 + x2378 + x2379 + x2380)
-        + x19 * (x480 + x481 - x482 - x483 + x2384) + x13 * (x2390 + x2391)
-        + if22 * x19 * x2392 + x662 * x2414 + x659 * x2415 + x666 * x2430 + x670 * x2431
-        + x102 * x2437;
+        * (x3 * x1514 + x64 * x2136
+            - x5 * (x398 + x2077 - x2078 - x2079 - x2080 + x2085 - x2086) - x4 * x2161)
+        + mc * (x3 * x54 * x1981 - x49 * x1979) + me * (x480 * x1984 - x483 * x1982)
+        + mf * (x487 * x1987 - x120 * x1985) + mh * (x460 * x1988 - x454 * x1989)
+        + mj * (x476 * x1990 - x465 * x1992) + x3 * (x2 * x1400 + x2081 - x2082)
+        + x11 * (x406 + x407 - x2101 - x2102 - x2103)
+        + x15 * (x409 + x410 - x411 - x412 + x2106) + if22 * x15 * x2115 + x579 * x2137
+        + x581 * x2153 + x583 * x2154 + x88 * x2160 - x11 * (x2113 + x2114)
+        - x577 * x2138;
     du[25usize] = x2
-        * (x4 * x2495 + x5 * (x495 - x494 + x496 - x2441 - x2442 - x2443) + x73 * x2473
-            + 2.0 * x2496) + x3 * (x489 + x490 + x491 - x492 - x493 + x523)
-        + mc * (u3 * x3 * x524 * x2250 + u5 * x2 * x57 * x2252 - u4 * x3 * x57 * x2251)
-        + me * (u3 * x528 * x2255 + x2 * x531 * x2257 - x3 * x531 * x2256)
-        + mf * (u3 * x534 * x2260 + x2 * x537 * x2262 - x3 * x537 * x2261)
-        + mh * (u3 * x543 * x2265 + x2 * x545 * x2267 - x3 * x545 * x2266)
-        + mj * (u3 * x559 * x2270 + x2 * x564 * x2272 - x3 * x564 * x2271)
-        + x13 * (x499 - x500 + x2449 + x2450 + x2451)
-        + x19 * (x503 + x504 - x505 - x506 + x2453) + x13 * (x2457 + x2458)
-        + if22 * x19 * x2459 + x662 * x2474 + x659 * x2475 + x666 * x2487 + x670 * x2488
-        + x102 * x2494;
+        * (x64 * x2196 + 2.0 * x2222 - x5 * (x416 - x417 - x424 - x2163 + x2164 + x2166)
+            - x4 * x2221)
+        + mc * (u5 * x2 * x49 * x1980 - u4 * x3 * x49 * x1993 - u3 * x3 * x54 * x1994)
+        + mj * (u3 * x476 * x2009 + x2 * x465 * x2010 - x3 * x465 * x2011)
+        + x11 * (x425 - x426 - x2172 + x2173 - x2174)
+        + x15 * (x429 + x430 - x431 - x432 + x2176) + x11 * (x2180 - x2181)
+        + if22 * x15 * x2182 + x579 * x2197 - x581 * x2213 + x583 * x2214 - x88 * x2220
+        - me * (x2 * x483 * x1998 + x3 * x483 * x1996 + u3 * x480 * x1997)
+        - mf * (x3 * x120 * x2000 + u3 * x487 * x2001 - x2 * x120 * x2003)
+        - mh * (u3 * x460 * x2005 + x2 * x454 * x2006 + x3 * x454 * x2007) - x577 * x2198
+        - x3 * (x419 - x420 - x421 - x422 + x423 + x452);
     du[26usize] = x2
-        * (x4 * x2537 + x5 * (x509 - 2.0 * x214 - x215 - x387 + x510) + x73 * x2517)
-        + mc * (x2 * x57 * x459 + x3 * x524 * x2275 - x3 * x57 * x2276)
-        + me * (x528 * x2280 + x2 * x531 * x2283 - x3 * x531 * x2282)
-        + mf * (x534 * x2286 + x2 * x537 * x2289 - x3 * x537 * x2288)
-        + mh * (x543 * x2294 + x2 * x545 * x2297 - x3 * x545 * x2296)
-        + mj * (x559 * x2303 + x2 * x564 * x2306 - x3 * x564 * x2305)
-        + x13 * (x2500 + x2501 + x2502) + x19 * (x2504 + x2505) + x13 * (x2508 - x515)
-        + if22 * x7 * x19 * x2503 + x662 * x2518 + x659 * x2519 + x666 * x2529
-        + x670 * x2530 + x102 * x2536;
-    du[27usize] = x2 * (id22 * x4 * x201 + id22 * x5 * x202);
-    du[28usize] = me * (x528 * x2310 + x2 * x531 * x2313 - x3 * x531 * x2312)
-        + mf * (d3 * x534 * x2316 + d3 * x2 * x7 * x537 * x2318 - d3 * x3 * x537 * x2317)
-        + x13 * (x518 - x257 + x2539) + x19 * (x254 + 2.0 * x255 - x519 + x2543)
-        + ie31 * x2 * x4 * x2544 + x13 * (x2545 - x288) + if22 * x19 * x2542;
-    du[29usize] = x13 * x2546 + x2 * x4 * x2547;
-    du[30usize] = x2 * ih31 * x73 * x2550
-        + mh * (l6 * x543 * x2321 + x2 * x545 * x2324 - x3 * x545 * x2323)
-        + mj * (x559 * x2331 + x2 * x564 * x2334 - x3 * x564 * x2333) + x662 * x2551
-        + x659 * x2552 + x666 * x2567 + x670 * x2572 + x102 * x2578;
-    du[31usize] = mj * (x559 * x2339 + x2 * x564 * x2342 - x3 * x564 * x2341)
-        + x666 * x2580 + x670 * x2581 + x102 * x2584;
+        * (x64 * x2243 - x5 * (x203 - 2.0 * x204 - x338 - x436 - x437) - x4 * x2263)
+        + mc * (x2 * x49 * x387 + x3 * x54 * x2014 + x3 * x49 * x2013)
+        + me * (x480 * x2019 + x2 * x483 * x2020 - x3 * x483 * x2018)
+        + mf * (x487 * x2024 + x2 * x120 * x2025 - x3 * x120 * x2023)
+        - mh * (x460 * x2029 - x2 * x454 * x2031 + x3 * x454 * x2032)
+        - x11 * (x442 - x2233) - x579 * x2244 + x581 * x2255 - x583 * x2256 + x88 * x2262
+        + mj * (x2 * x465 * x2039 - x3 * x465 * x2040 + x476 * x2037)
+        + x11 * (x2226 + x2227 + x2228) - x15 * (x2229 + x2230) - if22 * x7 * x15 * x2224
+        + x577 * x2245;
+    du[27usize] = x451;
+    du[28usize] = me * (x480 * x2044 - x2 * x483 * x2045 - x3 * x483 * x2043)
+        + mf * (d3 * x487 * x2048 - d3 * x2 * x7 * x120 * x2049 - d3 * x3 * x120 * x2047)
+        - x11 * (x246 - x445 + x2265) + x15 * (x243 + 2.0 * x244 - x446 - x2268)
+        - ie31 * x2 * x4 * x2269 - x11 * (x277 - x2270) - if22 * x15 * x2267;
+    du[29usize] = -(x11 * x2271 - x2 * x4 * x2272);
+    du[30usize] = -(mh
+        * (l6 * x460 * x2051 + x2 * l6 * x454 * x2052 + x3 * l6 * x454 * x2053)
+        + mj * (x2 * x465 * x2061 + x3 * x465 * x2062 - x476 * x2059) + x579 * x2275
+        + x581 * x2291 + x583 * x2296 + x88 * x2302 + x577 * x2276
+        - x2 * ih31 * x64 * x2274);
+    du[31usize] = -(mj * (x476 * x2064 + x3 * x465 * x2067 - x2 * x465 * x2066)
+        + x581 * x2304 + x583 * x2305 + x88 * x2308);
     du[32usize] = mj
-        * (l7 * x559 * x2347 + x2 * l7 * x564 * x2349 - x3 * l7 * x564 * x2348)
-        + x666 * x2588 + x670 * x2589 + ij31 * x102 * x2590;
+        * (x2 * l7 * x465 * x2071 + x3 * l7 * x465 * x2072 - l7 * x476 * x2070)
+        - x581 * x2312 + x583 * x2313 - ij31 * x88 * x2314;
     du[33usize] = 0.0;
     du[34usize] = 0.0;
-    du[35usize] = x4
-        * (x470 + x2358 + x2359 + x2360 + x2361 + x2364 + x2365 + x6 * x2591
-            + x7 * (x482 - x480 - x481 + x483 - x2384 - x2592)) + x5 * x2438
-        + x2 * (mc * x62 * x2240 - 2.0 * x2496)
-        + me * (x2 * x569 * x2242 - x3 * x7 * x119 * x2242)
-        + mf * (x2 * x574 * x2244 - d3 * x3 * x7 * x2244)
-        + mh * (x2 * x578 * x2246 + x3 * l6 * x38 * x2246)
-        + mj * (x2 * x583 * x2249 - x3 * x581 * x2249) + x70 * x2413 + x38 * x74 * x2414
-        + x37 * x74 * x2415 + x562 * x2430 + x644 * x2431 + x92 * x2437;
+    du[35usize] = -(x5 * x2161 + x2 * (2.0 * x2222 + mc * x54 * x1979)
+        + me * (x2 * x490 * x1982 - x3 * x7 * x106 * x1982)
+        + mf * (x2 * x494 * x1985 - d3 * x3 * x7 * x1985) - x61 * x2136 - x463 * x2153
+        - x77 * x2160 - mh * x500 * x1989 - mj * x506 * x1992 + x34 * x64 * x2137
+        + x33 * x64 * x2138 + x557 * x2154
+        - x4
+            * (x398 + x2077 - x2078 - x2079 - x2080 + x2085 - x2086 - x7 * x2317
+                + x6 * x2315));
     du[36usize] = x4
-        * (x494 - x495 - x496 + x2441 + x2442 + x2443 + x6 * x2593
-            + x7 * (x505 - x503 - x504 + x506 - x2453 - x2594)) + x5 * x2495
-        + u5 * mc * x62 * x2252 + me * (x569 * x2257 + x7 * x119 * x2256)
-        + mf * (x574 * x2262 + d3 * x7 * x2261) + mh * (x578 * x2267 - l6 * x38 * x2266)
-        + mj * (x583 * x2272 + x581 * x2271) + x70 * x2473 + x38 * x74 * x2474
-        + x37 * x74 * x2475 + x562 * x2487 + x644 * x2488 + x92 * x2494;
-    du[37usize] = mc * x62 * x459
-        + x4
-            * (2.0 * x214 + x215 + x387 - x509 - x510 + x6 * x2595
-                + x7 * (-x2504 - x2505 - x2596)) + x5 * x2537
-        + me * (x569 * x2283 + x7 * x119 * x2282) + mf * (x574 * x2289 + d3 * x7 * x2288)
-        + mh * (x578 * x2297 - l6 * x38 * x2296) + mj * (x583 * x2306 + x581 * x2305)
-        + x70 * x2517 + x38 * x74 * x2518 + x37 * x74 * x2519 + x562 * x2529
-        + x644 * x2530 + x92 * x2536;
-    du[38usize] = id22 * x5 * x201 - id22 * x4 * x202;
-    du[39usize] = x4 * (x6 * x2597 + x7 * (x519 - x254 - 2.0 * x255 - x2543 - x2598))
-        + me * (x569 * x2313 + x7 * x119 * x2312)
-        + mf * (d3 * x7 * x574 * x2318 + d3.powi(2i32) * x7 * x2317) + ie31 * x5 * x2544;
-    du[40usize] = x4 * x6 * x2546 + x5 * x2547;
-    du[41usize] = mh * (x578 * x2324 - l6 * x38 * x2323)
-        + mj * (x583 * x2334 + x581 * x2333) + ih31 * x70 * x2550 + x38 * x74 * x2551
-        + x37 * x74 * x2552 + x562 * x2567 + x644 * x2572 + x92 * x2578;
-    du[42usize] = mj * (x583 * x2342 + x581 * x2341) + x562 * x2580 + x644 * x2581
-        + x92 * x2584;
-    du[43usize] = mj * (l7 * x583 * x2349 + l7 * x581 * x2348) + x562 * x2588
-        + x644 * x2589 + ij31 * x92 * x2590;
+        * (x416 - x417 - x424 - x2163 + x2164 + x2166 + x6 * x2318 - x7 * x2320)
+        + u5 * mc * x54 * x1980 - me * (x490 * x1998 - x7 * x106 * x1996) + x61 * x2196
+        - x463 * x2213 - x77 * x2220 + mf * (d3 * x7 * x2000 + x494 * x2003)
+        + mh * (x498 * x2006 + l6 * x34 * x2007) - mj * (x502 * x2010 - x503 * x2011)
+        - x34 * x64 * x2197 - x33 * x64 * x2198 - x557 * x2214 - x5 * x2221;
+    du[37usize] = mc * x54 * x387
+        + x4 * (x203 - 2.0 * x204 - x338 - x436 - x437 + x7 * x2322 - x6 * x2321)
+        + me * (x490 * x2020 + x7 * x106 * x2018) + mf * (x494 * x2025 + d3 * x7 * x2023)
+        - mh * (x498 * x2031 - l6 * x34 * x2032) - mj * (x502 * x2039 - x503 * x2040)
+        + x463 * x2255 + x77 * x2262 + x61 * x2243 + x34 * x64 * x2244
+        + x33 * x64 * x2245 + x557 * x2256 - x5 * x2263;
+    du[38usize] = -(id22 * x197);
+    du[39usize] = -(x4 * (x6 * x2323 + x7 * x2324)
+        + me * (x490 * x2045 - x7 * x106 * x2043)
+        + mf * (d3 * x7 * x494 * x2049 - d3.powi(2i32) * x7 * x2047)
+        + ie31 * x5 * x2269);
+    du[40usize] = -(x4 * x6 * x2271 - x5 * x2272);
+    du[41usize] = mh * (l6 * x498 * x2052 + l6.powi(2i32) * x34 * x2053)
+        + mj * (x502 * x2061 + x503 * x2062) + ih31 * x61 * x2274 - x463 * x2291
+        - x77 * x2302 + x34 * x64 * x2275 - x33 * x64 * x2276 + x557 * x2296;
+    du[42usize] = mj * (x503 * x2067 - x502 * x2066) + x557 * x2305 - x463 * x2304
+        - x77 * x2308;
+    du[43usize] = -(mj * (l7 * x502 * x2071 + l7 * x503 * x2072) + x463 * x2312
+        + ij31 * x77 * x2314 + x557 * x2313);
     du[44usize] = 0.0;
     du[45usize] = 0.0;
-    du[46usize] = x2352 - x2353 + x2 * (x1574 + x1575 + x1576 + x1704)
-        + x6 * (x480 + x481 - x482 - x483 + x2384 + x2592) + x7 * x2591
-        + mc * (x60 * x2239 - x3 * x65 * x2240) + me * (x594 * x2241 - x3 * x596 * x2242)
-        + mf * (x129 * x2243 - x3 * x132 * x2244)
-        + mh * (x605 * x2245 - x3 * x608 * x2246)
-        + mj * (x618 * x2247 - x3 * x621 * x2249) + x37 * x2414 - x38 * x2415
-        + x42 * x81 * x2430 + x41 * x81 * x2431 + x85 * x2437;
-    du[47usize] = x489 + x490 + x491 - x492 - x493 + x523
-        + x6 * (x503 + x504 - x505 - x506 + x2453 + x2594) + x7 * x2593
-        + mc * (u3 * x60 * x2250 + u4 * x65 * x2251)
-        + me * (u3 * x594 * x2255 + x596 * x2256)
-        + mf * (u3 * x129 * x2260 + x132 * x2261)
-        + mh * (u3 * x605 * x2265 + x608 * x2266)
-        + mj * (u3 * x618 * x2270 + x621 * x2271) + x37 * x2474 - x38 * x2475
-        + x42 * x81 * x2487 + x41 * x81 * x2488 + x85 * x2494;
-    du[48usize] = x6 * (x2504 + x2505 + x2596) + x7 * x2595
-        + mc * (x60 * x2275 + x65 * x2276) + me * (x594 * x2280 + x596 * x2282)
-        + mf * (x129 * x2286 + x132 * x2288) + mh * (x605 * x2294 + x608 * x2296)
-        + mj * (x618 * x2303 + x621 * x2305) + x37 * x2518 - x38 * x2519
-        + x42 * x81 * x2529 + x41 * x81 * x2530 + x85 * x2536;
+    du[46usize] = x2081 - x2082 + x2 * x1894 + x6 * x2317 + x7 * x2315
+        - mc * (x52 * x1981 + x3 * x49 * x1979) - me * (x509 * x1984 + x3 * x483 * x1982)
+        - mf * (x117 * x1987 + x3 * x120 * x1985)
+        - mh * (x517 * x1988 - x3 * x520 * x1989) + x33 * x2137 - x34 * x2138
+        + x38 * x69 * x2153 + x37 * x69 * x2154 - x72 * x2160
+        + mj * (x530 * x1990 - x3 * x533 * x1992);
+    du[47usize] = -(x419 - x420 - x421 - x422 + x423 + x452
+        + mc * (u4 * x49 * x1993 - u3 * x52 * x1994)
+        + me * (x483 * x1996 - u3 * x509 * x1997)
+        + mf * (x120 * x2000 - u3 * x117 * x2001) - x33 * x2197 + x34 * x2198
+        + x38 * x69 * x2213 - x37 * x69 * x2214 - x72 * x2220
+        - mh * (x520 * x2007 + u3 * x517 * x2005)
+        - mj * (u3 * x530 * x2009 - x533 * x2011) - x7 * x2318 - x6 * x2320);
+    du[48usize] = -(x6 * x2322 + x7 * x2321 + mc * (x52 * x2014 - x49 * x2013)
+        + me * (x509 * x2019 + x483 * x2018) + mf * (x117 * x2024 + x120 * x2023)
+        - mh * (x517 * x2029 + x520 * x2032) - mj * (x530 * x2037 - x533 * x2040)
+        + x33 * x2244 - x34 * x2245 - x38 * x69 * x2255 + x37 * x69 * x2256
+        + x72 * x2262);
     du[49usize] = 0.0;
-    du[50usize] = x6 * (x254 + 2.0 * x255 - x519 + x2543 + x2598) + x7 * x2597
-        + me * (x594 * x2310 + x596 * x2312)
-        + mf * (d3 * x129 * x2316 + d3 * x132 * x2317);
-    du[51usize] = x7 * x2546;
-    du[52usize] = mh * (l6 * x605 * x2321 + x608 * x2323)
-        + mj * (x618 * x2331 + x621 * x2333) + x37 * x2551 - x38 * x2552
-        + x42 * x81 * x2567 + x41 * x81 * x2572 + x85 * x2578;
-    du[53usize] = mj * (x618 * x2339 + x621 * x2341) + x42 * x81 * x2580
-        + x41 * x81 * x2581 + x85 * x2584;
-    du[54usize] = mj * (l7 * x618 * x2347 + l7 * x621 * x2348) + x42 * x81 * x2588
-        + x41 * x81 * x2589 + ij31 * x85 * x2590;
+    du[50usize] = -(x7 * x2323 + me * (x509 * x2044 + x483 * x2043)
+        + mf * (d3 * x117 * x2048 + d3 * x120 * x2047) - x6 * x2324);
+    du[51usize] = -(x7 * x2271);
+    du[52usize] = mh * (l6 * x517 * x2051 + l6 * x520 * x2053)
+        + mj * (x530 * x2059 - x533 * x2062) - x33 * x2275 - x34 * x2276
+        - x38 * x69 * x2291 - x37 * x69 * x2296 + x72 * x2302;
+    du[53usize] = -(mj * (x533 * x2067 + x530 * x2064) + x38 * x69 * x2304
+        + x37 * x69 * x2305 - x72 * x2308);
+    du[54usize] = -(mj * (l7 * x530 * x2070 - l7 * x533 * x2072) + x38 * x69 * x2312
+        - x37 * x69 * x2313 - ij31 * x72 * x2314);
     du[55usize] = 0.0;
     du[56usize] = 0.0;
-    du[57usize] = id22 * x2 * x206;
-    du[58usize] = x523;
+    du[57usize] = x451;
+    du[58usize] = -(id22 * x418);
     du[59usize] = 0.0;
     du[60usize] = 0.0;
     du[61usize] = 0.0;
@@ -8517,90 +7709,90 @@ pub fn dynamics_jacobian(
     du[65usize] = 0.0;
     du[66usize] = 0.0;
     du[67usize] = 0.0;
-    du[68usize] = x2386 - x484 - x485 + x2387 + x2388 + x2394 + x2395
-        + me
-            * (x7 * (-(x3 * x5 * x119 * x2242) - x4 * x119 * x2241)
-                + x2 * x6 * x119 * x2242)
-        + d3 * mf * (x7 * (-(x3 * x5 * x2244) - x4 * x2243) + x2 * x6 * x2244);
-    du[69usize] = x2454 - x507 + x2455 + x2460
-        + x4 * (x7 * (x254 + x255 + x287 - x521 - x2189) + x6 * x2191)
-        + me * (x7 * (x5 * x119 * x2256 - u3 * x4 * x119 * x2255) + x6 * x119 * x2257)
-        + d3 * mf * (x7 * (x5 * x2261 - u3 * x4 * x2260) + x6 * x2262);
-    du[70usize] = x2506 + x2507 + x6 * x2190 + x7 * (x257 + x288 - ie11 * x237 - x520)
-        + if11 * (2.0 * x199 - x249 + x285 + x2499)
-        + me * (x7 * (x5 * x119 * x2282 - x4 * x119 * x2280) + x6 * x119 * x2283)
-        + d3 * mf * (x7 * (x5 * x2288 - x4 * x2286) + x6 * x2289);
+    du[68usize] = -(x413 + x414 - x2108 + x2109 + x2110 + x2117 - x2118
+        - me
+            * (x7 * (x4 * x106 * x1984 + x3 * x5 * x106 * x1982)
+                - x2 * x6 * x106 * x1982)
+        - d3 * mf * (x7 * (x4 * x1987 + x3 * x5 * x1985) - x2 * x6 * x1985));
+    du[69usize] = -(x433 + x2177 - x2178 - x2183 - x4 * (x7 * x1932 + x6 * x1933)
+        - me * (x7 * (x5 * x106 * x1996 - u3 * x4 * x106 * x1997) - x6 * x106 * x1998)
+        - d3 * mf * (x7 * (x5 * x2000 - u3 * x4 * x2001) + x6 * x2003));
+    du[70usize] = x2231 + x2232 - x6 * x1932
+        + me * (x7 * (x4 * x106 * x2019 + x5 * x106 * x2018) + x6 * x106 * x2020)
+        + d3 * mf * (x7 * (x4 * x2024 + x5 * x2023) + x6 * x2025)
+        + if11 * (2.0 * x186 - x238 + x275 - x2225)
+        + x7 * (x246 + x277 - ie11 * x224 - x447);
     du[71usize] = 0.0;
-    du[72usize] = ie31 * x2544
-        + me * (x7 * (x5 * x119 * x2312 - x4 * x119 * x2310) + x6 * x119 * x2313)
-        + d3 * mf * (x7 * (d3 * x5 * x2317 - d3 * x4 * x2316) + d3 * x6 * x7 * x2318);
-    du[73usize] = x2547;
+    du[72usize] = -(ie31 * x2269
+        - me * (x7 * (x4 * x106 * x2044 + x5 * x106 * x2043) - x6 * x106 * x2045)
+        - d3 * mf * (x7 * (d3 * x4 * x2048 + d3 * x5 * x2047) - d3 * x6 * x7 * x2049));
+    du[73usize] = x2272;
     du[74usize] = 0.0;
     du[75usize] = 0.0;
     du[76usize] = 0.0;
     du[77usize] = 0.0;
     du[78usize] = 0.0;
-    du[79usize] = x2592;
-    du[80usize] = x2594;
-    du[81usize] = x2596;
+    du[79usize] = x2316;
+    du[80usize] = x2319;
+    du[81usize] = -(if22 * x7 * x2224);
     du[82usize] = 0.0;
-    du[83usize] = x2598;
+    du[83usize] = -(if22 * x2267);
     du[84usize] = 0.0;
     du[85usize] = 0.0;
     du[86usize] = 0.0;
     du[87usize] = 0.0;
     du[88usize] = 0.0;
     du[89usize] = 0.0;
-    du[90usize] = x2408 + x2409 + x2410 + x2411 + x2412
-        + l6 * mh * (x3 * x38 * x70 * x2246 - x38 * x74 * x2245 - x2 * x37 * x2246)
-        + mj * (x632 * x2247 + x2 * x183 * x2249 - x3 * x635 * x2249) + x2599 - x2600;
-    du[91usize] = x2468 + x2469 + x2470 + x2471 + x2472
-        + l6 * mh * (-(u3 * x38 * x74 * x2265) - x37 * x2267 - x38 * x70 * x2266)
-        + mj * (u3 * x632 * x2270 + x183 * x2272 + x635 * x2271) + x2601 - x2602;
-    du[92usize] = x2512 + x2513 + x2514 + x2515 - x2516
-        + l6 * mh * (-(x38 * x74 * x2294) - x37 * x2297 - x38 * x70 * x2296)
-        + mj * (x632 * x2303 + x183 * x2306 + x635 * x2305) + x2603 - x2604;
+    du[90usize] = x2131 + x2132 - x2133 + x2134 + x2135
+        - mj * (x547 * x1992 + x543 * x1990) + x2325 - x2326
+        - l6 * mh * (x34 * x64 * x1988 + x540 * x1989);
+    du[91usize] = x2191 - x2192 + x2193 - x2194 - x2195
+        + l6 * mh * (u3 * x34 * x64 * x2005 + x34 * x61 * x2007 - x33 * x2006)
+        - mj * (u3 * x543 * x2009 - x172 * x2010 + x546 * x2011) - x2327 - x2328;
+    du[92usize] = x2238 - x2239 + x2240 + x2241 + x2242
+        + mj * (x172 * x2039 - x546 * x2040 - x543 * x2037) + x2329 + x2330
+        + l6 * mh * (x34 * x61 * x2032 + x33 * x2031 + x34 * x64 * x2029);
     du[93usize] = 0.0;
     du[94usize] = 0.0;
     du[95usize] = 0.0;
-    du[96usize] = d5.powi(2i32) * c9 * damping_factor * x37.powi(2i32) + ih31 * x2550
-        + l6 * mh * (-(l6 * x38 * x74 * x2321) - x37 * x2324 - x38 * x70 * x2323)
-        + mj * (x632 * x2331 + x183 * x2334 + x635 * x2333) + x2605 - x2606;
-    du[97usize] = mj * (x632 * x2339 + x183 * x2342 + x635 * x2341) + x2607 - x2608;
-    du[98usize] = mj * (l7 * x632 * x2347 + l7 * x183 * x2349 + l7 * x635 * x2348)
-        + x2609 - x2610;
+    du[96usize] = d5.powi(2i32) * c9 * damping_factor * x33.powi(2i32) + ih31 * x2274
+        - x2331 + x2332
+        + l6 * mh * (l6 * x34 * x61 * x2053 - l6 * x33 * x2052 + l6 * x34 * x64 * x2051)
+        - mj * (x172 * x2061 + x546 * x2062 + x543 * x2059);
+    du[97usize] = mj * (x543 * x2064 - x546 * x2067 + x172 * x2066) - x2333 + x2334;
+    du[98usize] = -(x2335 + x2336
+        - mj * (l7 * x172 * x2071 + l7 * x546 * x2072 + l7 * x543 * x2070));
     du[99usize] = 0.0;
     du[100usize] = 0.0;
-    du[101usize] = x2599 - x2600
-        + mj * (x177 * x2247 + x2 * x186 * x2249 - x3 * x189 * x2249);
-    du[102usize] = x2601 - x2602
-        + mj * (u3 * x177 * x2270 + x186 * x2272 + x189 * x2271);
-    du[103usize] = x2603 - x2604 + mj * (x177 * x2303 + x186 * x2306 + x189 * x2305);
+    du[101usize] = x2325 - x2326 - mj * (x551 * x1992 - x166 * x1990);
+    du[102usize] = -(x2327 + x2328
+        - mj * (u3 * x166 * x2009 + x175 * x2010 - x178 * x2011));
+    du[103usize] = x2329 + x2330 + mj * (x166 * x2037 + x175 * x2039 - x178 * x2040);
     du[104usize] = 0.0;
     du[105usize] = 0.0;
     du[106usize] = 0.0;
-    du[107usize] = x2605 - x2606 + mj * (x177 * x2331 + x186 * x2334 + x189 * x2333);
-    du[108usize] = c10 * damping_factor + x2607 - x2608
-        + mj * (x177 * x2339 + x186 * x2342 + x189 * x2341);
-    du[109usize] = x2609 - x2610
-        + mj * (l7 * x177 * x2347 + l7 * x186 * x2349 + l7 * x189 * x2348);
+    du[107usize] = -(x2331 - x2332 - mj * (x166 * x2059 - x175 * x2061 - x178 * x2062));
+    du[108usize] = c10 * damping_factor - x2333 + x2334
+        - mj * (x178 * x2067 + x166 * x2064 - x175 * x2066);
+    du[109usize] = -(x2335 + x2336
+        + mj * (l7 * x166 * x2070 - l7 * x175 * x2071 - l7 * x178 * x2072));
     du[110usize] = 0.0;
     du[111usize] = 0.0;
-    du[112usize] = x2432 + x2433 + x2434 - x2435 - x2436
-        + l7 * mj * (x644 * x2247 + x2 * x41 * x81 * x2249 - x3 * x647 * x2249);
-    du[113usize] = x2489 + x2490 + x2491 - x2492 - x2493
-        + l7 * mj * (u3 * x644 * x2270 + x41 * x81 * x2272 + x647 * x2271);
-    du[114usize] = x2531 + x2532 + x2533 - x2534 - x2535
-        + l7 * mj * (x644 * x2303 + x41 * x81 * x2306 + x647 * x2305);
+    du[112usize] = x2155 + x2156 - x2157 - x2158 - x2159
+        - l7 * mj * (x562 * x1992 + x557 * x1990);
+    du[113usize] = -(x2215 + x2216 + x2217 - x2218 - x2219
+        + l7 * mj * (u3 * x557 * x2009 + x37 * x69 * x2010 + x560 * x2011));
+    du[114usize] = x2257 + x2258 - x2259 - x2260 + x2261
+        - l7 * mj * (x37 * x69 * x2039 + x560 * x2040 + x557 * x2037);
     du[115usize] = 0.0;
     du[116usize] = 0.0;
     du[117usize] = 0.0;
-    du[118usize] = x2573 + x2574 + x2575 - x2576 + x2577
-        + l7 * mj * (x644 * x2331 + x41 * x81 * x2334 + x647 * x2333);
-    du[119usize] = x2573 - x2576 + x2577 + x2582 + x2583
-        + l7 * mj * (x644 * x2339 + x41 * x81 * x2342 + x647 * x2341);
-    du[120usize] = c11 * damping_factor + ij31 * x2590
-        + l7 * mj * (l7 * x644 * x2347 + l7 * x41 * x81 * x2349 + l7 * x647 * x2348);
+    du[118usize] = -(x2297 + x2298 + x2299 - x2300 - x2301
+        - l7 * mj * (x37 * x69 * x2061 - x560 * x2062 - x557 * x2059));
+    du[119usize] = -(x2297 + x2299 - x2300 + x2306 - x2307
+        - l7 * mj * (x557 * x2064 - x560 * x2067 - x37 * x69 * x2066));
+    du[120usize] = c11 * damping_factor - ij31 * x2314
+        - l7 * mj * (l7 * x37 * x69 * x2071 - l7 * x560 * x2072 - l7 * x557 * x2070);
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -8668,7 +7860,7 @@ pub fn dynamics_jacobian(
     dr[64usize] = 0.0;
     dr[65usize] = -1.0;
 }
-/// `d(B u)/dq`, row-major. 727 operations.
+/// `d(B u)/dq`, row-major. 623 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -8700,140 +7892,115 @@ pub fn velocity_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
-    let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x8 = x2 * x7 + x3 * x5 * x6;
+    let x9 = x3 * x7 - x2 * x5 * x6;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = d2 * x5;
-    let x25 = d1 * x5;
-    let x26 = d2 * x4;
-    let x27 = d3 * x7;
-    let x28 = d3 * x6;
-    let x29 = rf * x7 * x20 * ir0;
-    let x30 = u2 * x0 - u1 * x1;
-    let x31 = x15 - x14;
-    let x32 = x12 - x11;
-    let x33 = x29 - d1 - x28;
-    let x34 = d2 * x3 * x5;
-    let x35 = d3 * x16;
-    let x36 = -d1 - x28;
-    let x37 = d3 * x32;
-    let x38 = -x8 - x9;
-    let x39 = -(u1 * x0) - u2 * x1;
-    let x40 = d1 + x28;
-    let x41 = x19 * ir0.powi(3i32);
-    let x42 = x19 * ir0;
-    let x43 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x44 = x3 * ir0;
-    let x45 = x6 * x20 * ir0;
-    let x46 = x20.powi(2i32) * ir0;
-    let x47 = x16 * x31 * ir0;
-    let x48 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x49 = x31 * ir0;
-    let x50 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x51 = -x49 - x50;
-    let x52 = x16 * ir0;
-    let x53 = x19 * x20 * ir0.powi(3i32);
-    let x54 = x22 - x53;
-    let x55 = x20 * x38 * ir0;
-    let x56 = x13 * x16 * ir0;
-    let x57 = x16 * x19 * x20 * x32 * ir0.powi(3i32);
-    let x58 = x13 * ir0;
-    let x59 = x19 * x20 * x32 * ir0.powi(3i32);
-    let x60 = -x58 - x59;
-    let x61 = rf * (x7 * x60 - x45) - x27;
-    let x62 = x19.powi(2i32) * ir0;
-    let x63 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x64 = x49 + x50;
-    let x65 = x42 - x23 - x41 - x43;
-    let x66 = x34
+    let x13 = ir0;
+    let x14 = d2 * x5;
+    let x15 = d3 * x9;
+    let x16 = d2 * x4;
+    let x17 = d3 * x7;
+    let x18 = d3 * x6;
+    let x19 = rf * x7 * x11 * ir0;
+    let x20 = u2 * x0 - u1 * x1;
+    let x21 = d1 + x18 + x19;
+    let x22 = x5 * x21;
+    let x23 = d2 * x3 * x5;
+    let x24 = d3 * x10;
+    let x25 = d1 + x18;
+    let x26 = x5 * x25;
+    let x27 = -(u1 * x0 + u2 * x1);
+    let x28 = x2 * (rr + d1 * x5 - x16);
+    let x29 = x11 * ir0;
+    let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
+    let x31 = x3 * ir0;
+    let x32 = x6 * x11 * ir0;
+    let x33 = x8 * x11 * ir0;
+    let x34 = x11.powi(2i32) * ir0;
+    let x35 = x10.powi(2i32) * ir0;
+    let x36 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let x37 = x10 * ir0;
+    let x38 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x39 = x37 + x38;
+    let x40 = x3 * x25;
+    let x41 = x11.powi(2i32) * ir0.powi(3i32);
+    let x42 = x13 + x41;
+    let x43 = x9 * x10 * ir0;
+    let x44 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x45 = x9 * ir0;
+    let x46 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x47 = x45 + x46;
+    let x48 = x17 - rf * (x32 - x7 * x47);
+    let x49 = x11.powi(4i32) * ir0.powi(3i32);
+    let x50 = rf * x5 * x7 * x39;
+    let x51 = x23
         + x4
-            * (rf * x7
-                * (x2
-                    * (x49 + 3.0 * x50 - x52 + x16 * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                        + x19.powi(2i32) * x31 * ir0.powi(3i32)
-                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                    + x3 * x65) + x3 * x40);
-    let x67 = x53 - x22;
-    let x68 = x35
+            * (x40
+                - rf * x7
+                    * (x2
+                        * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x30));
+    let x52 = x24
         + rf
-            * (x55 + x56 + 3.0 * x57 + x19 * x38 * ir0.powi(3i32)
-                + x16 * x32 * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x32 * ir0.powi(5i32)) + x31 * x32 * ir0
-                + x19.powi(2i32) * x31 * x32 * ir0.powi(3i32) + x10 * x19 * ir0
-                + x19.powi(2i32) * x20 * x38 * ir0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)));
-    let x69 = x58 + x59;
-    let x70 = x7 * x20 * ir0;
-    let x71 = x2 * x16 * x19 * ir0.powi(3i32) - x44;
-    let x72 = rf * x2 * x4 * x7.powi(2i32) * x67;
-    let x73 = x27
+            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - x8 * x11 * ir0.powi(3i32)
+                - x9 * x10 * ir0.powi(3i32)
+                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+                + x8 * x11.powi(3i32) * ir0.powi(3i32)
+                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+    let x53 = x6 * x47;
+    let x54 = x7 * x11 * ir0;
+    let x55 = x31 - x2 * x10 * x11 * ir0.powi(3i32);
+    let x56 = d2 + rf * x2 * x4 * x7.powi(2i32) * x42;
+    let x57 = x17
         + rf
             * (x7
-                * (x58 + 3.0 * x59 + x32 * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x32 * ir0.powi(5i32)) - x32 * ir0
-                    - x19.powi(2i32) * x32 * ir0.powi(3i32)
-                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)))
-                + x6 * (x23 + x41 - x42 + x43));
-    let x74 = x27 + rf * (x45 + x7 * x69);
+                * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
+                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
+    let x58 = x8 * ir0;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    dq[3usize] = u4
-        * (x37 + x2 * (rr + x25 - x26)
-            + rf
-                * (x46 + 2.0 * x47 + 3.0 * x48 + x53 + x16.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                    + 2.0 * (x16 * x19.powi(2i32) * x31 * ir0.powi(3i32)) + x62 + x63
-                    + 3.0 * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        + u5 * x66 + u7 * x68;
-    dq[4usize] = u4 * x66
-        + u5 * x2
-            * (x5 * x40 - x26
+    dq[3usize] = u5 * x51 + u7 * x52
+        - u4
+            * (x15 - x28
+                - rf
+                    * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
+                        + x10.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x49
+                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
+    dq[4usize] = u4 * x51
+        - u5 * x2
+            * (x16 - x26
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x53 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32))) + x5 * x65))
-        + u7 * x2 * x4 * x73;
+                        * (2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
+                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x30))
+        + u7 * x2 * x4 * x57;
     dq[5usize] = 0.0;
-    dq[6usize] = u4 * x68 + u5 * x2 * x4 * x73
-        + u7
-            * (x37
-                + rf
-                    * (x46 + x53 + x62 + x63 + x32.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x32.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x32 * ir0)
-                        + 3.0 * (x19 * x20 * x32.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x32 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x32.powi(2i32) * ir0.powi(5i32))));
+    dq[6usize] = u4 * x52 + u5 * x2 * x4 * x57
+        - u7
+            * (x15
+                - rf
+                    * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x9.powi(2i32) * ir0)));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
-    dq[13usize] = x30;
+    dq[13usize] = x20;
     dq[14usize] = 0.0;
     dq[15usize] = 0.0;
     dq[16usize] = 0.0;
@@ -8844,7 +8011,7 @@ pub fn velocity_constraint_jacobian(
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
-    dq[24usize] = x39;
+    dq[24usize] = x27;
     dq[25usize] = 0.0;
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
@@ -8855,81 +8022,74 @@ pub fn velocity_constraint_jacobian(
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
-    dq[35usize] = x30;
-    dq[36usize] = u8 * rf * (x23 + x16.powi(2i32) * x19 * ir0.powi(3i32))
-        + u3 * (x2 * (x26 - rr - x25) - x37 + rf * (-x46 - x47 - x48))
-        + u5 * (rf * x71 + rf * x5 * x7 * x64)
-        + u7 * rf * x4 * (x6 * x51 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32));
-    dq[37usize] = u8 * rf * x4 * x7 * x71
-        + u3 * (x4 * (rf * x7 * (x2 * (x52 - x50) + x3 * x20 * ir0) + x3 * x36) - x34)
-        + u5
-            * (x4 * (x29 - d1 - x28 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x72 - d2))
-        + u7
+    dq[35usize] = x20;
+    dq[36usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
+        - u7 * rf * x4 * (x6 * x39 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32))
+        + u8 * rf * (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)));
+    dq[37usize] = -(u5
+        * (x4 * (d1 + x18 + x19 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
+            + x5 * x56) + u3 * (x23 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x39) + x40))
+        - u7
             * (d3 * x5 * x7
                 + rf
-                    * (x5 * (x44 + x45)
-                        + x2 * x4.powi(2i32) * x7
-                            * (x6 * x54 - x3 * x19 * ir0.powi(3i32))));
+                    * (x2 * x4.powi(2i32) * x7 * (x6 * x42 - x3 * x11 * ir0.powi(3i32))
+                        + x5 * (x31 - x32))) + u8 * rf * x4 * x7 * x55);
     dq[38usize] = 0.0;
-    dq[39usize] = u8 * rf * (x38 * ir0 + x16 * x19 * x32 * ir0.powi(3i32))
-        + u3 * (rf * (-x55 - x56 - x57) - x35)
-        + u5 * (rf * x2 * x19 * x32 * ir0.powi(3i32) + x5 * x74)
-        + u7 * x4 * (rf * (x70 + x6 * x60 - x3 * x19 * x32 * ir0.powi(3i32)) - x28);
+    dq[39usize] = -(u8 * rf * (x58 + x9 * x10 * x11 * ir0.powi(3i32))
+        + u5 * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x48)
+        + u3 * (x24 + rf * (x33 + x43 + x44))
+        + u7 * x4 * (x18 + rf * (x53 + x54 - x3 * x9 * x11 * ir0.powi(3i32))));
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
     dq[42usize] = 0.0;
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
-    dq[46usize] = x39;
-    dq[47usize] = u8 * rf * x4 * x7 * x16 * x19 * ir0.powi(3i32)
-        + u3 * rf * x4 * x7 * x51
-        + u4
-            * (x2 * (rf * x5 * x7 * x51 - x27 - rf * x6 * x20 * ir0)
-                - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x26 - rr - x5 * (d1 + x28 - x29) - rf * x6 * x64))
-        + u5 * (x2 * (x24 - x4 * x33) - rf * x3 * x4 * x7 * x64)
-        + u7
-            * (d3 * x20
+    dq[46usize] = x27;
+    dq[47usize] = u8 * rf * x4 * x7 * x10 * x11 * ir0.powi(3i32)
+        + u3 * rf * x4 * x7 * x39
+        + u5 * (x2 * (x14 + x4 * x21) + rf * x3 * x4 * x7 * x39)
+        - u4
+            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x17 - rf * x6 * x11 * ir0 - x50)
+                + x3 * (rr - x16 + x22 - rf * x6 * x39))
+        - u7
+            * (d3 * x11
                 + rf
-                    * (-(x20 * x32 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
-                        - x10 * x31 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
-    dq[48usize] = u8 * rf * x7
-        * (x2 * x4.powi(2i32) * x7 * x19 * ir0.powi(3i32) - x5 * ir0)
-        + u3
-            * (x26 + x5 * x36
-                + rf * x7 * (x2 * x4.powi(2i32) * x7 * x54 + x5 * x20 * ir0))
-        + u4
-            * (x2
-                * (x24 + x4 * (d1 + x28 + rf * x7 * (x2 * x5 * x7 * x54 - x23))
-                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x67)
-        + u5 * x3 * (x5 * x33 + x4 * (d2 - x72))
-        + u7 * x4
-            * (rf
-                * (x2 * x7
-                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
-                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
-                - d3 * x3 * x7);
+                    * (x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
+                        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32)));
+    dq[48usize] = -(u7 * x4
+        * (d3 * x3 * x7
+            + rf
+                * (x13
+                    + x2 * x7
+                        * (x5 * x11 * ir0.powi(3i32) - x58
+                            - x8 * x11.powi(2i32) * ir0.powi(3i32))
+                    - x3 * x6 * x11 * ir0))
+        - u3 * (x16 - x26 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x42))
+        + u5 * x3 * (x22 - x4 * x56)
+        - u4
+            * (rf * x2 * x3 * x4 * x6 * x7 * x42
+                + x2
+                    * (x14 + x4 * (d1 + x18 + rf * x7 * (x29 + x2 * x5 * x7 * x42))
+                        - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        + u8 * rf * x7 * (x5 * ir0 - x2 * x4.powi(2i32) * x7 * x11 * ir0.powi(3i32)));
     dq[49usize] = 0.0;
     dq[50usize] = x4
-        * (u8 * rf * (x6 * ir0 + x7 * x19 * x32 * ir0.powi(3i32)) - u5 * x3 * x74)
-        + u3 * x4 * x61
+        * (u8 * rf * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32)) - u5 * x3 * x48)
         + u4
-            * (x2 * x5 * x61 - rf * x19 * x32 * ir0.powi(3i32)
-                - x3 * (x28 + rf * (x6 * x69 - x70)))
-        + u7
-            * (d3 * x38
-                + rf
-                    * (-(x16 * x20 * ir0) - x5 * x19 * x32 * ir0.powi(3i32)
-                        - x10 * x13 * ir0 - x10 * x19 * x20 * x32 * ir0.powi(3i32)));
+            * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x48
+                - x3 * (x18 + rf * (x53 + x54)))
+        - u7
+            * (d3 * x8
+                - rf
+                    * (x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
+                        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32))) - u3 * x4 * x48;
     dq[51usize] = 0.0;
     dq[52usize] = 0.0;
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 3194 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2478 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -8970,440 +8130,347 @@ pub fn acceleration_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
-    let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x8 = x2 * x7 + x3 * x5 * x6;
+    let x9 = x3 * x7 - x2 * x5 * x6;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = d1 * x4;
-    let x25 = d2 * x5;
-    let x26 = x24 + x25;
-    let x27 = d1 * x5;
-    let x28 = d2 * x4;
-    let x29 = d3 * x7;
-    let x30 = d3 * x6;
-    let x31 = rf * x6 * x20 * ir0;
-    let x32 = rf * x7 * x20 * ir0;
-    let x33 = u5 * x2 * x4 * x7;
-    let x34 = u5 * x2 * x4 * x6;
-    let x35 = u1 * x0;
-    let x36 = u2 * x1;
-    let x37 = u2 * x0;
-    let x38 = u1 * x1;
-    let x39 = x15 - x14;
-    let x40 = x12 - x11;
-    let x41 = u5.powi(2i32) * x2 * x5 * x7;
-    let x42 = u5.powi(2i32) * x2 * x5 * x6;
-    let x43 = x32 - d1 - x30;
-    let x44 = u5 * x3 * x4 * x6;
-    let x45 = d2 * x3 * x5;
-    let x46 = d3 * x16;
-    let x47 = u5 * d2;
-    let x48 = u5 * d2 * x5;
-    let x49 = u7 * d3 * x6;
-    let x50 = u7 * d3 * x7;
-    let x51 = -d1 - x30;
-    let x52 = x5 * x51;
-    let x53 = u3 * x3;
-    let x54 = u4 * x5;
-    let x55 = d3 * x40;
-    let x56 = -x8 - x9;
-    let x57 = u4 * x3 * x4 * x7;
-    let x58 = u5 * x5 * x6;
-    let x59 = u7 * x4 * x7;
-    let x60 = u7 * x4 * x6;
-    let x61 = u5 * x5 * x7;
-    let x62 = u5.powi(2i32) * x3 * x5 * x7;
-    let x63 = u4 * x2 * x4 * x7;
-    let x64 = -(u3 * x1);
-    let x65 = u3 * x0;
-    let x66 = -(u3 * x0);
-    let x67 = -x35 - x36;
-    let x68 = u5 * x4 * x43;
-    let x69 = x28 - rr - x27;
-    let x70 = d1 + x30;
-    let x71 = u4.powi(2i32);
-    let x72 = u7 * x5;
-    let x73 = -u4 - x72;
-    let x74 = u5 * x4 * x6;
-    let x75 = x7 * x73 + x74;
-    let x76 = u7 + x54;
-    let x77 = x3 * x75 + x2 * x6 * x76;
-    let x78 = x2 * x69;
-    let x79 = -x24 - x25;
-    let x80 = -u4 - 2.0 * x72;
-    let x81 = u4 + x72;
-    let x82 = x7 * x81 - x74;
-    let x83 = x2 * x82 + x3 * x6 * x76;
-    let x84 = u5 * x4 * x7;
-    let x85 = x6 * x81 + x84;
-    let x86 = -u7 - x54;
-    let x87 = x2 * x85 + x3 * x7 * x86;
-    let x88 = rr + x27 - x28;
-    let x89 = x19 * ir0.powi(3i32);
-    let x90 = x19 * ir0;
-    let x91 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x92 = x3 * ir0;
-    let x93 = x6 * x20 * ir0;
-    let x94 = d1 + x30 - x32;
-    let x95 = x5 * x94;
-    let x96 = x6 * x73 - x84;
-    let x97 = x2 * x96 + x3 * x7 * x76;
-    let x98 = x6 * x80 - 2.0 * x84;
-    let x99 = -(2.0 * u7) - x54;
-    let x100 = u4 * (x3 * x98 + x2 * x7 * x99) - x41 + u7 * (2.0 * x34 + u7 * x20);
-    let x101 = 2.0 * x74 + x7 * x80;
-    let x102 = 2.0 * u7 + x54;
-    let x103 = u4 + 2.0 * x72;
-    let x104 = 2.0 * x84 + x6 * x103;
-    let x105 = x41 + u4 * (x3 * x104 + x2 * x7 * x102) + u7 * (u7 * x19 - 2.0 * x34);
-    let x106 = 2.0 * x24 + 2.0 * x25;
-    let x107 = x3 * x96;
-    let x108 = x2 * x7 * x86;
-    let x109 = x107 + x108;
-    let x110 = u5 * x43;
-    let x111 = x97 * ir0;
-    let x112 = x19 * x20 * x87 * ir0.powi(3i32);
-    let x113 = x111 + x112;
-    let x114 = u7 * x6 * x20 * ir0;
-    let x115 = x50 + rf * (x7 * x113 + x114);
-    let x116 = -x111 - x112;
-    let x117 = u4 * x2 * ir0;
-    let x118 = x3 * x19 * x87 * ir0.powi(3i32);
-    let x119 = u7 * x7 * x20 * ir0;
-    let x120 = x92 + x93;
-    let x121 = x5 * x120;
-    let x122 = x20 * x109 * ir0;
-    let x123 = x16 * x97 * ir0;
-    let x124 = x16 * x19 * x20 * x87 * ir0.powi(3i32);
-    let x125 = x109 * ir0;
-    let x126 = x16 * x19 * x87 * ir0.powi(3i32);
-    let x127 = u4 * (rr - x28 + x95);
-    let x128 = u4 * (x29 + x31);
-    let x129 = x47 - x50 + rf * (x7 * x116 - x114);
-    let x130 = u5 * x4 * x94;
-    let x131 = x6 * x113;
-    let x132 = u5 * ir0;
-    let x133 = u5 * x5 * x43;
-    let x134 = u5 * x4 * x115;
-    let x135 = x2 * x75 + x3 * x6 * x86;
-    let x136 = u4 * x2 * x4 * x6 + x3 * (-x58 - x59);
-    let x137 = x61 - x60;
-    let x138 = u7 * x56;
-    let x139 = u5.powi(2i32);
-    let x140 = u7.powi(2i32);
-    let x141 = x20.powi(2i32) * ir0;
-    let x142 = x16 * x39 * ir0;
-    let x143 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x144 = -x141 - x142 - x143;
-    let x145 = x39 * ir0;
-    let x146 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x147 = -x145 - x146;
-    let x148 = x2 * (x60 - x61) - x57;
-    let x149 = x16 * ir0;
-    let x150 = x149 - x146;
-    let x151 = x19 * x20 * ir0.powi(3i32);
-    let x152 = x22 - x151;
-    let x153 = x20 * x56 * ir0;
-    let x154 = x13 * x16 * ir0;
-    let x155 = x16 * x19 * x20 * x40 * ir0.powi(3i32);
-    let x156 = -x153 - x154 - x155;
-    let x157 = x13 * ir0;
-    let x158 = x19 * x20 * x40 * ir0.powi(3i32);
-    let x159 = -x157 - x158;
-    let x160 = x7 * x159 - x93;
-    let x161 = rf * x160 - x29;
-    let x162 = x19.powi(2i32) * ir0;
-    let x163 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x164 = x145 + x146;
-    let x165 = x90 - x23 - x89 - x91;
-    let x166 = x45
+    let x13 = ir0;
+    let x14 = d1 * x4;
+    let x15 = d2 * x5;
+    let x16 = x14 + x15;
+    let x17 = d3 * x9;
+    let x18 = d1 * x5;
+    let x19 = d2 * x4;
+    let x20 = d3 * x7;
+    let x21 = d3 * x6;
+    let x22 = rf * x6 * x11 * ir0;
+    let x23 = rf * x7 * x11 * ir0;
+    let x24 = u1 * x0;
+    let x25 = u2 * x1;
+    let x26 = u2 * x0;
+    let x27 = u1 * x1;
+    let x28 = x26 - x27;
+    let x29 = d1 + x21 + x23;
+    let x30 = x5 * x29;
+    let x31 = d2 * x3 * x5;
+    let x32 = d3 * x10;
+    let x33 = u5 * d2;
+    let x34 = u5 * d2 * x5;
+    let x35 = u7 * d3 * x6;
+    let x36 = u7 * d3 * x7;
+    let x37 = d1 + x21;
+    let x38 = x5 * x37;
+    let x39 = u3 * x3;
+    let x40 = u4 * x5;
+    let x41 = u4 * x3 * x4 * x7;
+    let x42 = u5 * x5 * x6;
+    let x43 = u7 * x4 * x7;
+    let x44 = u7 * x4 * x6;
+    let x45 = u5 * x5 * x7;
+    let x46 = u4 * x2 * x4 * x7;
+    let x47 = -(u3 * x1);
+    let x48 = u3 * x0;
+    let x49 = -(u3 * x0);
+    let x50 = x24 + x25;
+    let x51 = u5 * x4 * x29;
+    let x52 = rr + x18 - x19;
+    let x53 = u7 * x5;
+    let x54 = u4 + x53;
+    let x55 = u5 * x4 * x6;
+    let x56 = x55 - x7 * x54;
+    let x57 = u7 + x40;
+    let x58 = x3 * x56 + x2 * x6 * x57;
+    let x59 = x2 * x52;
+    let x60 = u4 + 2.0 * x53;
+    let x61 = x3 * x6 * x57 - x2 * x56;
+    let x62 = u5 * x4 * x7;
+    let x63 = x6 * x54 + x62;
+    let x64 = x2 * x63 - x3 * x7 * x57;
+    let x65 = x11 * ir0;
+    let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
+    let x67 = x3 * ir0;
+    let x68 = x6 * x11 * ir0;
+    let x69 = x67 - x68;
+    let x70 = x8 * x11 * ir0;
+    let x71 = 2.0 * x55 - x7 * x60;
+    let x72 = 2.0 * u7 + x40;
+    let x73 = u5.powi(2i32) * x2 * x5 * x6 + u4 * (x3 * x71 + x2 * x6 * x72)
+        + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * x9);
+    let x74 = 2.0 * x62 + x6 * x60;
+    let x75 = u5.powi(2i32) * x2 * x5 * x7 + u4 * (x3 * x74 + x2 * x7 * x72)
+        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x11);
+    let x76 = 2.0 * x14 + 2.0 * x15;
+    let x77 = x3 * x63;
+    let x78 = x2 * x7 * x57;
+    let x79 = x77 + x78;
+    let x80 = u5 * x29;
+    let x81 = x64 * ir0;
+    let x82 = x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x83 = x81 + x82;
+    let x84 = u7 * x6 * x11 * ir0;
+    let x85 = rf * (x84 + x7 * x83);
+    let x86 = x36 - x85;
+    let x87 = u4 * x2 * ir0;
+    let x88 = x3 * x11 * x64 * ir0.powi(3i32);
+    let x89 = u7 * x7 * x11 * ir0;
+    let x90 = x6 * x83;
+    let x91 = x10 * x64 * ir0;
+    let x92 = x10 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x93 = x11 * x79 * ir0;
+    let x94 = x10 * x11 * x64 * ir0.powi(3i32);
+    let x95 = x79 * ir0;
+    let x96 = u4 * (rr - x19 + x30);
+    let x97 = u4 * (x20 - x22);
+    let x98 = x33 - x36 + x85;
+    let x99 = u3 * x11 * ir0 + u8 * ir0;
+    let x100 = u5 * ir0;
+    let x101 = x11 * x58 * ir0;
+    let x102 = x8 * x64 * ir0;
+    let x103 = x8 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x104 = u5 * x5 * x29;
+    let x105 = u5 * x4 * x86;
+    let x106 = x11.powi(2i32) * ir0;
+    let x107 = u4 * x3 * x52;
+    let x108 = x42 + x43;
+    let x109 = u4 * x2 * x4 * x6 - x3 * x108;
+    let x110 = x44 - x45;
+    let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
+    let x112 = u7 * x8;
+    let x113 = x10.powi(2i32) * ir0;
+    let x114 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let x115 = x106 - x113 - x114;
+    let x116 = x10 * ir0;
+    let x117 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x118 = x116 + x117;
+    let x119 = x41 - x2 * x110;
+    let x120 = x3 * x37;
+    let x121 = x11.powi(2i32) * ir0.powi(3i32);
+    let x122 = x13 + x121;
+    let x123 = x9 * x10 * ir0;
+    let x124 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x125 = x70 + x123 + x124;
+    let x126 = x9 * ir0;
+    let x127 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x128 = x126 + x127;
+    let x129 = x68 - x7 * x128;
+    let x130 = x20 - rf * x129;
+    let x131 = x11.powi(4i32) * ir0.powi(3i32);
+    let x132 = rf * x5 * x7 * x118;
+    let x133 = x31
         + x4
-            * (rf * x7
-                * (x2
-                    * (x145 + 3.0 * x146 - x149 + x16 * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                        + x19.powi(2i32) * x39 * ir0.powi(3i32)
-                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                    + x3 * x165) + x3 * x70);
-    let x167 = x4 * (d1 + x30 + rf * x7 * (x2 * x5 * x7 * x152 - x23));
-    let x168 = x25 + x167;
-    let x169 = x151 - x22;
-    let x170 = x46
+            * (x120
+                - rf * x7
+                    * (x2
+                        * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x66));
+    let x134 = x4 * (d1 + x21 + rf * x7 * (x65 + x2 * x5 * x7 * x122));
+    let x135 = x15 + x134;
+    let x136 = x32
         + rf
-            * (x153 + x154 + 3.0 * x155 + x19 * x56 * ir0.powi(3i32)
-                + x16 * x40 * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x40 * ir0.powi(5i32)) + x39 * x40 * ir0
-                + x19.powi(2i32) * x39 * x40 * ir0.powi(3i32) + x10 * x19 * ir0
-                + x19.powi(2i32) * x20 * x56 * ir0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)));
-    let x171 = x157 + x158;
-    let x172 = x6 * x171;
-    let x173 = x7 * x20 * ir0;
-    let x174 = x30 + rf * (x172 - x173);
-    let x175 = x2 * x16 * x19 * ir0.powi(3i32) - x92;
-    let x176 = rf * x2 * x4 * x7.powi(2i32) * x169;
-    let x177 = x29
+            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - x8 * x11 * ir0.powi(3i32)
+                - x9 * x10 * ir0.powi(3i32)
+                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+                + x8 * x11.powi(3i32) * ir0.powi(3i32)
+                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+    let x137 = x6 * x128;
+    let x138 = x7 * x11 * ir0;
+    let x139 = x137 + x138;
+    let x140 = x21 + rf * x139;
+    let x141 = x67 - x2 * x10 * x11 * ir0.powi(3i32);
+    let x142 = d2 + rf * x2 * x4 * x7.powi(2i32) * x122;
+    let x143 = x20
         + rf
             * (x7
-                * (x157 + 3.0 * x158 + x40 * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x40 * ir0.powi(5i32)) - x40 * ir0
-                    - x19.powi(2i32) * x40 * ir0.powi(3i32)
-                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)))
-                + x6 * (x23 + x89 - x90 + x91));
-    let x178 = x93 + x7 * x171;
-    let x179 = x29 + rf * x178;
-    let x180 = x2 * ir0;
-    let x181 = x3 * x16 * x19 * ir0.powi(3i32);
-    let x182 = x6 * x147 - x180 - x181;
-    let x183 = -(x20 * x40 * ir0) - x5 * x16 * x19 * ir0.powi(3i32) - x10 * x39 * ir0
-        - x10 * x16 * x19 * x20 * ir0.powi(3i32);
-    let x184 = x3 * x19 * ir0.powi(3i32);
-    let x185 = x6 * x152 - x184;
-    let x186 = x10 * ir0 - x5 * x19 * ir0.powi(3i32) - x10 * x19 * x20 * ir0.powi(3i32);
-    let x187 = x3 * x6 * x20 * ir0;
-    let x188 = x6 * x159;
-    let x189 = x3 * x19 * x40 * ir0.powi(3i32);
-    let x190 = -(x16 * x20 * ir0) - x5 * x19 * x40 * ir0.powi(3i32) - x10 * x13 * ir0
-        - x10 * x19 * x20 * x40 * ir0.powi(3i32);
-    let x191 = x6 * ir0;
-    let x192 = x7 * x19 * x40 * ir0.powi(3i32);
-    let x193 = u4 * d2 * x2;
-    let x194 = -(2.0 * u4) - 2.0 * x72;
-    let x195 = 2.0 * u4 + 2.0 * x72;
-    let x196 = x23 + x16.powi(2i32) * x19 * ir0.powi(3i32);
-    let x197 = x56 * ir0 + x16 * x19 * x40 * ir0.powi(3i32);
-    let x198 = x3 * x85 + x2 * x7 * x76;
-    let x199 = x62 + u4 * (x2 * x98 + x3 * x7 * x102) + u7 * (u7 * x39 - 2.0 * x44);
-    let x200 = x57 + x2 * x137;
-    let x201 = u5 * u7 * x5 * x6;
-    let x202 = 2.0 * x61 - 2.0 * x60;
-    let x203 = x2 * (x4 * x7 * (-x71 - x139 - x140) - 2.0 * x201) + u4 * x3 * x202;
-    let x204 = x71 + x139 + x140;
-    let x205 = 2.0 * x60 - 2.0 * x61;
-    let x206 = u4 * (x3 * (x7 * x103 - 2.0 * x74) + x2 * x6 * x99) - x42
-        + u7 * (u7 * x13 - 2.0 * x33);
-    let x207 = x0 * u2d - x1 * u1d + u3 * x67;
-    let x208 = u3 * (x38 - x37) - x0 * u1d - x1 * u2d;
-    let x209 = x16 * x19 * x97 * ir0.powi(3i32);
-    let x210 = x198 * ir0;
-    let x211 = x16 * x20 * x87 * ir0.powi(3i32);
-    let x212 = x19 * x39 * x87 * ir0.powi(3i32);
-    let x213 = x19 * x20 * x109 * ir0.powi(3i32);
-    let x214 = x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
-    let x215 = x209 + x210 + x211 + x212 + x213 + 3.0 * x214;
-    let x216 = x7 * x215 + u7 * x6 * x164;
-    let x217 = -x209 - x210 - x211 - x212 - x213 - 3.0 * x214;
-    let x218 = u4 * ir0;
-    let x219 = x16 * x87 * ir0.powi(3i32);
-    let x220 = x19 * x109 * ir0.powi(3i32);
-    let x221 = x16 * x19.powi(2i32) * x87 * ir0.powi(5i32);
-    let x222 = u4 * x16 * x19 * ir0.powi(3i32);
-    let x223 = x19 * x87 * ir0.powi(3i32);
-    let x224 = -x222 - x223;
-    let x225 = x3 * x137;
-    let x226 = x225 - x63;
-    let x227 = x19 * x97 * ir0.powi(3i32);
-    let x228 = x20 * x87 * ir0.powi(3i32);
-    let x229 = x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
-    let x230 = x227 - x223 + x228 + 3.0 * x229;
-    let x231 = x200 * ir0;
-    let x232 = x19 * x20 * x148 * ir0.powi(3i32);
-    let x233 = x2 * x4 * (x7 * x230 + u7 * x6 * x169) + x231 + x232;
-    let x234 = x223 - x227 - x228 - 3.0 * x229;
-    let x235 = x87 * ir0.powi(3i32);
-    let x236 = x19.powi(2i32) * x87 * ir0.powi(5i32);
-    let x237 = -x235 - 3.0 * x236;
-    let x238 = x235 + 3.0 * x236;
-    let x239 = u8 * (x219 + x220 + 3.0 * x221);
-    let x240 = x16 * x19 * u8d * ir0.powi(3i32);
-    let x241 = u8d * ir0;
-    let x242 = u8 * x19 * x87 * ir0.powi(3i32);
-    let x243 = u3 * x113 - x241 - x242;
-    let x244 = u5 * x20 * ir0 - x231 - x232;
-    let x245 = x19 * x148 * ir0.powi(3i32);
-    let x246 = x3 * x82 + x2 * x6 * x86;
-    let x247 = u7 * x20 * ir0;
-    let x248 = x19 * x40 * x97 * ir0.powi(3i32);
-    let x249 = x83 * ir0;
-    let x250 = x20 * x40 * x87 * ir0.powi(3i32);
-    let x251 = x13 * x19 * x87 * ir0.powi(3i32);
-    let x252 = x19 * x20 * x135 * ir0.powi(3i32);
-    let x253 = x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32);
-    let x254 = x248 - x247 + x249 + x250 + x251 + x252 + 3.0 * x253;
-    let x255 = x111 + x112 + u7 * x171;
-    let x256 = x49 + rf * (x7 * x254 + x6 * x255);
-    let x257 = x247 - x248 - x249 - x250 - x251 - x252 - 3.0 * x253;
-    let x258 = x40 * x87 * ir0.powi(3i32);
-    let x259 = x19 * x135 * ir0.powi(3i32);
-    let x260 = x19.powi(2i32) * x40 * x87 * ir0.powi(5i32);
-    let x261 = -x258 - x259 - 3.0 * x260;
-    let x262 = x258 + x259 + 3.0 * x260;
-    let x263 = u8 * x16 * x19 * ir0.powi(3i32);
-    let x264 = u3 * x147 + x263;
-    let x265 = -x219 - x220 - 3.0 * x221;
-    let x266 = x40 * x97 * ir0;
-    let x267 = x19 * x20 * x40 * x87 * ir0.powi(3i32);
-    let x268 = u5 * rf * x4 * x7 * x164;
-    let x269 = u8 * x19 * ir0.powi(3i32);
-    let x270 = u3 * x152 + x269;
-    let x271 = u3 * x20 * ir0 - u8 * ir0;
-    let x272 = u5 * x3 * x43;
-    let x273 = u7 * x159 - x111 - x112;
-    let x274 = -(u4 * x174) - u5 * x4 * x179;
-    let x275 = -(2.0 * u7) - 2.0 * x54;
-    let x276 = x3 * (x6 * x194 - 2.0 * x84) + x2 * x7 * x275;
-    let x277 = 2.0 * x74 + x7 * x194;
-    let x278 = 2.0 * u7 + 2.0 * x54;
-    let x279 = 2.0 * x84 + x6 * x195;
-    let x280 = x2 * x205 - 2.0 * x57;
-    let x281 = x2 * x277 + x3 * x6 * x275;
-    let x282 = rf * (x114 + x7 * (x111 + x112 + u5 * x2 * x4 * x7 * x169));
+                * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
+                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
+    let x144 = x6 * x118 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32);
+    let x145 = x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
+        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x146 = x6 * x122 - x3 * x11 * ir0.powi(3i32);
+    let x147 = x5 * x69;
+    let x148 = x8 * ir0;
+    let x149 = x5 * x11 * ir0.powi(3i32) - x148 - x8 * x11.powi(2i32) * ir0.powi(3i32);
+    let x150 = x3 * x6 * x11 * ir0;
+    let x151 = x3 * x9 * x11 * ir0.powi(3i32);
+    let x152 = x137 + x138 - x151;
+    let x153 = x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
+        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x155 = x148 + x9 * x10 * x11 * ir0.powi(3i32);
+    let x156 = u4 * d2 * x2;
+    let x157 = 2.0 * u4 + 2.0 * x53;
+    let x158 = 2.0 * x42 + 2.0 * x43;
+    let x159 = 2.0 * x44 - 2.0 * x45;
+    let x160 = x2 * (x4 * x7 * x111 + 2.0 * (u5 * u7 * x5 * x6)) + u4 * x3 * x159;
+    let x161 = u4 * x2 * x16;
+    let x162 = 2.0 * x18 - 2.0 * x19;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x50;
+    let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
+    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+        - x11.powi(2i32) * x79 * ir0.powi(3i32);
+    let x166 = x7 * x165 + u7 * x6 * x118;
+    let x167 = x10 * x64 * ir0.powi(3i32);
+    let x168 = x10 * x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x169 = x11 * x79 * ir0.powi(3i32);
+    let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
+    let x171 = x6 * x165;
+    let x172 = u4 * x10 * x11 * ir0.powi(3i32);
+    let x173 = x11 * x64 * ir0.powi(3i32);
+    let x174 = x172 + x173;
+    let x175 = u7 * x7 * x118;
+    let x176 = x3 * x110;
+    let x177 = x46 + x176;
+    let x178 = 3.0 * x173 + 3.0 * (x11.powi(3i32) * x64 * ir0.powi(5i32));
+    let x179 = u7 * x6 * x122 + x7 * x178;
+    let x180 = x119 * ir0;
+    let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
+    let x182 = x2 * x4 * x179 - x180 - x181;
+    let x183 = x64 * ir0.powi(3i32);
+    let x184 = x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x185 = x183 + 3.0 * x184;
+    let x186 = x6 * x178;
+    let x187 = u7 * x7 * x122;
+    let x188 = u3 * x165;
+    let x189 = x167 + 3.0 * x168 - x169;
+    let x190 = u8 * x189;
+    let x191 = x10 * x11 * u8d * ir0.powi(3i32);
+    let x192 = u8d * ir0 + u8 * x11 * x64 * ir0.powi(3i32) + u3 * x83;
+    let x193 = x180 + x181 + u5 * x11 * ir0;
+    let x194 = x11 * x119 * ir0.powi(3i32);
+    let x195 = x100 + x194;
+    let x196 = x9 * x11 * x64 * ir0.powi(3i32);
+    let x197 = x61 * ir0;
+    let x198 = x9 * x11.powi(3i32) * x64 * ir0.powi(5i32);
+    let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
+    let x200 = u7 * x11 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
+    let x201 = x81 + x82 - u7 * x128;
+    let x202 = x7 * x200 - x6 * x201;
+    let x203 = x35 + rf * x202;
+    let x204 = x9 * x64 * ir0.powi(3i32);
+    let x205 = x9 * x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x206 = x204 + 3.0 * x205 + x11 * x61 * ir0.powi(3i32);
+    let x207 = x7 * x201;
+    let x208 = x6 * x200;
+    let x209 = x8 * x11 * x64 * ir0.powi(3i32);
+    let x210 = x58 * ir0;
+    let x211 = u3 * x118;
+    let x212 = u8 * x10 * x11 * ir0.powi(3i32);
+    let x213 = x211 + x212;
+    let x214 = x9 * x64 * ir0;
+    let x215 = x9 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x216 = u5 * rf * x4 * x7 * x118;
+    let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
+    let x218 = u5 * x3 * x29;
+    let x219 = u3 * x129;
+    let x220 = u8 * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32));
+    let x221 = u4 * x140 + u5 * x4 * x130;
+    let x222 = 2.0 * x55 - x7 * x157;
+    let x223 = 2.0 * u7 + 2.0 * x40;
+    let x224 = 2.0 * x62 + x6 * x157;
+    let x225 = x3 * x224 + x2 * x7 * x223;
+    let x226 = 2.0 * x41 - x2 * x159;
+    let x227 = x3 * x6 * x223 - x2 * x222;
+    let x228 = rf * (x84 + x7 * (x81 + x82 + u5 * x2 * x4 * x7 * x122));
+    let x229 = x81 + x82 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
     dq[3usize] = rf
-        * (9.0 * (x16 * x19 * x87.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x87 * x109 * ir0.powi(3i32))
-            + 15.0 * (x16 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x109 * ir0.powi(5i32))
-            + 6.0 * (x16 * x19 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x109 * ir0)
-            + 2.0 * (x87 * x198 * ir0)
-            + 3.0 * (x16 * x20 * x87.powi(2i32) * ir0.powi(3i32))
-            + 3.0 * (x19 * x39 * x87.powi(2i32) * ir0.powi(3i32))
-            + 18.0 * (x16 * x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x109 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x109 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x198 * ir0.powi(3i32))
-            + 6.0 * (x16 * x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
-            + 3.0 * (x19.powi(3i32) * x39 * x87.powi(2i32) * ir0.powi(5i32))
-            + 15.0 * (x16 * x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x109 * ir0.powi(5i32))
-            + x16 * x100 * ir0.powi(3i32) + x19 * x199 * ir0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(2i32) * x100 * ir0.powi(5i32)) + x39 * x100 * ir0
-            + 3.0 * (x16 * x19 * x20 * x100 * ir0.powi(3i32)) + x20 * x199 * ir0
-            + x16 * x105 * ir0 + x16 * x19.powi(2i32) * x105 * ir0.powi(3i32)
-            + x19
-                * (u4 * (x2 * x104 + x3 * x7 * x99) - x62 + u7 * (2.0 * x44 + u7 * x16))
-                * ir0 + x19.powi(2i32) * x39 * x100 * ir0.powi(3i32)
-            + x19.powi(2i32) * x20 * x199 * ir0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
-        + u4 * (u4 * x3 * x69 + u5 * x2 * x106) + u5.powi(2i32) * x3 * (x28 - x27)
-        + d3
-            * (u4 * (x2 * x101 + x3 * x6 * x99) - u5.powi(2i32) * x3 * x5 * x6
-                + u7 * (x138 - 2.0 * (u5 * x3 * x4 * x7)))
-        + u4d
-            * (x55 + x2 * x88
-                + rf
-                    * (x141 + 2.0 * x142 + 3.0 * x143 + x151
-                        + x16.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x39 * ir0.powi(3i32)) + x162
-                        + x163
-                        + 3.0
-                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        + u5d * x166 + u7d * x170;
+        * (x66
+            * (u5.powi(2i32) * x3 * x5 * x7 - u4 * (x2 * x74 - x3 * x7 * x72)
+                - u7 * (2.0 * (u5 * x3 * x4 * x6) + u7 * x10))
+            + 9.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(5i32))
+            - 2.0 * (x64 * x79 * ir0.powi(3i32))
+            + 15.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+            - 6.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(5i32))
+            - 12.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(3i32))
+            - 27.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+            + 10.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(3i32))
+            - 15.0 * (x10 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x11.powi(4i32) * x64 * x79 * ir0.powi(5i32))
+            + 4.0 * (x64 * x79 * ir0) - x10 * x75 * ir0.powi(3i32)
+            - 3.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(5i32))
+            + 5.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(3i32))
+            + 3.0 * (x10 * x11.powi(4i32) * x75 * ir0.powi(5i32))
+            + 2.0 * (x10 * x75 * ir0))
+        - d3
+            * (u5.powi(2i32) * x3 * x5 * x6 + u4 * (x3 * x6 * x72 - x2 * x71)
+                + u7 * (2.0 * (u5 * x3 * x4 * x7) + x112)) + u5d * x133 + u7d * x136
+        - u4d
+            * (x17 - x59
+                - rf
+                    * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
+                        + x10.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x131
+                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - u5 * x2 * x76);
     dq[4usize] = rf
         * (x2 * x4 * x7
-            * (9.0 * (x19 * x87.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
-                + 6.0 * (x19 * x87 * x97 * ir0.powi(3i32))
-                + 3.0 * (x20 * x87.powi(2i32) * ir0.powi(3i32))
-                - 3.0 * (x19 * x87.powi(2i32) * ir0.powi(3i32))
-                + 18.0 * (x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
-                + 6.0 * (x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
-                - 3.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
-                + x100 * ir0.powi(3i32) + 3.0 * (x19.powi(2i32) * x100 * ir0.powi(5i32))
-                + 3.0 * (x19 * x20 * x100 * ir0.powi(3i32)) - x100 * ir0 + x105 * ir0
-                + x19.powi(2i32) * x105 * ir0.powi(3i32)
-                - x19.powi(2i32) * x100 * ir0.powi(3i32)
-                + 3.0 * (x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
-            + 2.0 * (x87 * x148 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x148 * ir0.powi(5i32))
-            + 2.0 * (x97 * x148 * ir0) + 2.0 * (x87 * x200 * ir0)
-            + 6.0 * (x19 * x20 * x87 * x148 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x148 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x200 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x148 * ir0.powi(5i32))
-            + x19 * x203 * ir0.powi(3i32) + x20 * x203 * ir0
-            + x19 * (x2 * (2.0 * x201 + x4 * x7 * x204) + u4 * x3 * x205) * ir0
-            + x19.powi(2i32) * x20 * x203 * ir0.powi(3i32))
-        + u4 * (u4 * x2 * x26 + u5 * x3 * (2.0 * x28 - 2.0 * x27))
-        + u5.powi(2i32) * x2 * x26
-        + d3
-            * (x2 * (x4 * x6 * x204 - 2.0 * (u5 * u7 * x5 * x7))
-                + u4 * x3 * (-(2.0 * x58) - 2.0 * x59)) + u4d * x166
-        + x2 * u5d
-            * (x5 * x70 - x28
+            * (9.0 * (x11 * x64.powi(2i32) * ir0.powi(5i32))
+                + 15.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+                - 12.0 * (x11 * x64.powi(2i32) * ir0.powi(3i32))
+                - 27.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+                - 15.0 * (x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+                - x75 * ir0.powi(3i32) - 3.0 * (x11.powi(2i32) * x75 * ir0.powi(5i32))
+                + 5.0 * (x11.powi(2i32) * x75 * ir0.powi(3i32))
+                + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0))
+            - 2.0 * (x64 * x119 * ir0.powi(3i32))
+            - 6.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(5i32))
+            + 10.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(3i32))
+            + 6.0 * (x11.powi(4i32) * x64 * x119 * ir0.powi(5i32))
+            + 4.0 * (x64 * x119 * ir0) - x11 * x160 * ir0.powi(3i32)
+            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (x11 * x160 * ir0))
+        + u4 * (x161 - u5 * x3 * x162) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (u5 * u7 * x5 * x7) - x4 * x6 * x111) + u4 * x3 * x158)
+        + u4d * x133
+        - x2 * u5d
+            * (x19 - x38
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x151 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x5 * x165)) + x2 * x4 * u7d * x177;
+                        * (2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x66))
+        + x2 * x4 * u7d * x143;
     dq[5usize] = 0.0;
-    dq[6usize] = rf
-        * (9.0 * (x19 * x40 * x87.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x87 * x135 * ir0.powi(3i32))
-            + 15.0 * (x19.powi(3i32) * x40 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x135 * ir0.powi(5i32))
-            + 6.0 * (x19 * x40 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x135 * ir0)
-            + 2.0 * (x83 * x87 * ir0)
-            + 3.0 * (x20 * x40 * x87.powi(2i32) * ir0.powi(3i32))
-            + 3.0 * (x13 * x19 * x87.powi(2i32) * ir0.powi(3i32))
-            + 18.0 * (x19.powi(2i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x135 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x135 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x83 * x87 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x40 * x87 * x97 * ir0.powi(5i32))
-            + 3.0 * (x13 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
-            + 15.0 * (x19.powi(4i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x135 * ir0.powi(5i32))
-            + x40 * x100 * ir0.powi(3i32) + x19 * x206 * ir0.powi(3i32)
-            + 3.0 * (x19.powi(2i32) * x40 * x100 * ir0.powi(5i32)) + x13 * x100 * ir0
-            + 3.0 * (x19 * x20 * x40 * x100 * ir0.powi(3i32)) + x20 * x206 * ir0
-            + x40 * x105 * ir0 + x19.powi(2i32) * x40 * x105 * ir0.powi(3i32)
-            + x19
-                * (x42 + u4 * (x3 * x101 + x2 * x6 * x102) + u7 * (2.0 * x33 + u7 * x40))
-                * ir0 + x13 * x19.powi(2i32) * x100 * ir0.powi(3i32)
-            + x19.powi(2i32) * x20 * x206 * ir0.powi(3i32)
-            + 3.0 * (x19.powi(3i32) * x20 * x40 * x100 * ir0.powi(5i32))) + d3 * x100
-        + u4d * x170 + x2 * x4 * u5d * x177
+    dq[6usize] = -(rf
+        * (9.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(5i32))
+            + 2.0 * (x61 * x64 * ir0.powi(3i32))
+            + 15.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(5i32))
+            - 12.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(3i32))
+            - 27.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+            - 10.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(3i32))
+            - 15.0 * (x9 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+            - 6.0 * (x11.powi(4i32) * x61 * x64 * ir0.powi(5i32))
+            - 4.0 * (x61 * x64 * ir0) + x11 * x73 * ir0.powi(3i32)
+            - x9 * x75 * ir0.powi(3i32)
+            - 3.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(5i32))
+            - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            + 5.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(3i32))
+            + 3.0 * (x9 * x11.powi(4i32) * x75 * ir0.powi(5i32))
+            - 2.0 * (x11 * x73 * ir0) + 2.0 * (x9 * x75 * ir0)) + d3 * x75 - u4d * x136
+        - x2 * x4 * u5d * x143
         + u7d
-            * (x55
-                + rf
-                    * (x141 + x151 + x162 + x163 + x40.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x40 * ir0)
-                        + 3.0 * (x19 * x20 * x40.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x40 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x40.powi(2i32) * ir0.powi(5i32))));
+            * (x17
+                - rf
+                    * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x9.powi(2i32) * ir0))));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
-    dq[13usize] = x207;
+    dq[13usize] = x163;
     dq[14usize] = 0.0;
     dq[15usize] = 0.0;
     dq[16usize] = 0.0;
@@ -9414,7 +8481,7 @@ pub fn acceleration_constraint_jacobian(
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
-    dq[24usize] = x208;
+    dq[24usize] = x164;
     dq[25usize] = 0.0;
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
@@ -9425,194 +8492,168 @@ pub fn acceleration_constraint_jacobian(
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
-    dq[35usize] = x207;
+    dq[35usize] = x163;
     dq[36usize] = rf
-        * (u7
-            * (x4
-                * (x6 * x217 + x3 * (x218 - x219 - x220 - 3.0 * x221) + u7 * x7 * x164
-                    + x2 * x224) + u5 * x5 * (x6 * x164 + x180 + x181))
+        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - u5 * x5 * x144)
             + u3
-                * (-(x39 * x109 * ir0) - 2.0 * (x16 * x19 * x20 * x109 * ir0.powi(3i32))
-                    - 2.0 * (x20 * x97 * ir0)
-                    - x16.powi(2i32) * x19 * x97 * ir0.powi(3i32) - x16 * x198 * ir0
-                    - x19 * x20.powi(2i32) * x87 * ir0.powi(3i32)
-                    - x16.powi(2i32) * x20 * x87 * ir0.powi(3i32)
-                    - x16 * x19 * x39 * x87 * ir0.powi(3i32)
-                    - 3.0
-                        * (x16.powi(2i32) * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-            + u5 * (x2 * (x219 - x218 + x220 + 3.0 * x221) + x3 * x224)
-            + u8
-                * (x111 + x112 + 2.0 * (x16 * x19 * x109 * ir0.powi(3i32))
-                    + x16.powi(2i32) * x87 * ir0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * x87 * ir0.powi(5i32)))
-            + u8d * x196) + u3 * (u4 * x3 * x88 + u5 * x2 * x79 - d3 * x135)
-        + u5.powi(2i32) * rf * x4 * x7 * x164 + u5 * rf * x5 * x216
-        + u3d * (x78 - x55 + rf * x144) + u5d * (rf * x175 + rf * x5 * x7 * x164)
-        + rf * x4 * u7d * x182;
-    dq[37usize] = x134
+                * (3.0 * (x10.powi(2i32) * x11 * x64 * ir0.powi(3i32))
+                    - 2.0 * (x11 * x64 * ir0) - 2.0 * (x10 * x79 * ir0)
+                    - x11.powi(3i32) * x64 * ir0.powi(3i32)
+                    + 3.0 * (x10.powi(2i32) * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                    - 2.0 * (x10 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+            - u8
+                * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
+                    - 3.0 * (x10.powi(2i32) * x11.powi(2i32) * x64 * ir0.powi(5i32))
+                    + 2.0 * (x10 * x11 * x79 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - u5 * x2 * x16)
+        - u5.powi(2i32) * rf * x4 * x7 * x118 - u5 * rf * x5 * x166
+        - u5d * (x132 + rf * x141) + u3d * (x17 - x59 - rf * x115)
+        + rf * x4 * u7d * x144;
+    dq[37usize] = x105
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
                             * (x4
-                                * (x6 * x234 + u7 * x7 * x169 + x3 * x237
-                                    - u4 * x2 * x19 * ir0.powi(3i32))
-                                + u5 * x5 * (x184 + x6 * x169))
-                            + u3 * (x125 + x126 - x209 - x211 - x213 - 3.0 * x214)
-                            + u5 * (x2 * x238 - u4 * x3 * x19 * ir0.powi(3i32)) + x239
-                            + x240) + x3 * x243) + u7 * (x6 * x244 + x3 * (x132 - x245)))
-                + u7 * x5 * (x117 + x118 - x119 + x131)
-                + u3
-                    * (-(x20 * x226 * ir0) - x16 * x200 * ir0
-                        - x16 * x19 * x20 * x148 * ir0.powi(3i32))
-                + u8 * (x226 * ir0 + x16 * x19 * x148 * ir0.powi(3i32))
-                + u5 * x2 * x19 * x148 * ir0.powi(3i32))
+                                * (x186 - u4 * x2 * x11 * ir0.powi(3i32) - x3 * x185 - x187)
+                                - u5 * x5 * x146) + x188
+                            + u5 * (x2 * x185 - u4 * x3 * x11 * ir0.powi(3i32)) + x190
+                            + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
+                + u7 * x5 * (x87 + x88 + x89 - x90)
+                - u5 * x2 * x11 * x119 * ir0.powi(3i32)
+                - u8 * (x10 * x11 * x119 * ir0.powi(3i32) + x177 * ir0)
+                - u3
+                    * (x10 * x119 * ir0 + x10 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                        + x11 * x177 * ir0))
         + u5
-            * (x4 * (x50 + u5 * rf * x2 * x4 * x7.powi(2i32) * x169 + d2 * (-u5 - x53))
-                + x5 * (u3 * d1 * x3 - x110)) + u3 * (u4 * x2 * x79 - d3 * x136)
-        + x5 * (u7.powi(2i32) * d3 * x6 + u5 * rf * x7 * x233)
-        + u3d * (x4 * (rf * x7 * (x2 * x150 + x3 * x20 * ir0) + x3 * x51) - x45)
-        + u5d
-            * (x4 * (x32 - d1 - x30 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x176 - d2))
-        + u7d * (d3 * x5 * x7 + rf * (x121 + x2 * x4.powi(2i32) * x7 * x185));
+            * (x4 * (x36 - u5 * rf * x2 * x4 * x7.powi(2i32) * x122 - d2 * (u5 + x39))
+                + x5 * (x80 + u3 * d1 * x3))
+        + x5 * (u7.powi(2i32) * d3 * x6 - u5 * rf * x7 * x182)
+        - u5d
+            * (x4 * (d1 + x21 + x23 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
+                + x5 * x142)
+        - u3d * (x31 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x118) + x120))
+        + u7d * (d3 * x5 * x7 + rf * (x2 * x4.powi(2i32) * x7 * x146 + x147))
+        - u3 * (d3 * x109 + x161);
     dq[38usize] = 0.0;
     dq[39usize] = rf
         * (u7
-            * (x4
-                * (x6 * x257 + x7 * x255 + x3 * x261
-                    - u4 * x2 * x19 * x40 * ir0.powi(3i32))
-                + u5 * x5 * (x172 - x173 + x189))
-            + u3
-                * (-(x13 * x109 * ir0) - x19 * x20 * x40 * x109 * ir0.powi(3i32)
-                    - x20 * x246 * ir0 - x56 * x97 * ir0
-                    - x16 * x19 * x40 * x97 * ir0.powi(3i32) - x16 * x83 * ir0
-                    - x19 * x20 * x56 * x87 * ir0.powi(3i32)
-                    - x16 * x20 * x40 * x87 * ir0.powi(3i32)
-                    - x13 * x16 * x19 * x87 * ir0.powi(3i32)
-                    - x16 * x19 * x20 * x135 * ir0.powi(3i32)
-                    - 3.0 * (x16 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
-            + u8
-                * (x19 * x40 * x109 * ir0.powi(3i32) + x246 * ir0
-                    + x19 * x56 * x87 * ir0.powi(3i32) + x16 * x40 * x87 * ir0.powi(3i32)
-                    + x16 * x19 * x135 * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x40 * x87 * ir0.powi(5i32)))
-            + u5 * (x2 * x262 - u4 * x3 * x19 * x40 * ir0.powi(3i32)) + u8d * x197)
-        + d3 * (u7 * (x58 + x59) - u3 * x109) + u5.powi(2i32) * x4 * x179
-        + u5 * x5 * x256 + u3d * (rf * x156 - x46)
-        + u5d * (rf * x2 * x19 * x40 * ir0.powi(3i32) + x5 * x179)
-        + x4 * u7d * (rf * (x173 + x188 - x189) - x30);
+            * (x4 * (x3 * x206 + u4 * x2 * x9 * x11 * ir0.powi(3i32) - x207 - x208)
+                + u5 * x5 * x152)
+            + u5 * (u4 * x3 * x9 * x11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            - u8
+                * (x209 + x9 * x10 * x64 * ir0.powi(3i32)
+                    + 3.0 * (x9 * x10 * x11.powi(2i32) * x64 * ir0.powi(5i32))
+                    + x10 * x11 * x61 * ir0.powi(3i32) + x210
+                    - x9 * x11 * x79 * ir0.powi(3i32))
+            - u3
+                * (x101 + x102 + x103 + 3.0 * (x9 * x10 * x11 * x64 * ir0.powi(3i32))
+                    + x10 * x61 * ir0
+                    + 3.0 * (x9 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                    + x10 * x11.powi(2i32) * x61 * ir0.powi(3i32) - x9 * x79 * ir0
+                    - x9 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+        + d3 * (u7 * x108 + u3 * x79) + u5.powi(2i32) * x4 * x130 + u5 * x5 * x203
+        - u5d * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x130)
+        - u3d * (x32 + rf * x125) - x4 * u7d * (x21 + rf * x152);
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
     dq[42usize] = 0.0;
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
-    dq[46usize] = x208;
+    dq[46usize] = x164;
     dq[47usize] = rf
         * (u7
-            * (x4 * (x6 * x264 - u5 * x16 * x19 * ir0.powi(3i32)) + x5 * x265
-                - x39 * x77 * ir0 - x16 * x19 * x20 * x77 * ir0.powi(3i32)
-                - x20 * x135 * ir0 - x266 - x10 * x16 * x19 * x97 * ir0.powi(3i32)
-                - x10 * x198 * ir0 - x267 - x10 * x16 * x20 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x39 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x20 * x109 * ir0.powi(3i32)
-                - 3.0 * (x10 * x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-            + x7 * (x4 * (x239 + x240 + u3 * x217) + u5 * x5 * (u3 * x164 - x263))
-            + u4 * x265)
-        + x2
-            * (u5 * (u5 * d2 * x4 + x133) - u4 * (x49 + rf * (x131 - x119)) - x134
-                + u4 * rf * (x5 * (x7 * x217 + u7 * x6 * x147) + u5 * x4 * x7 * x147)
-                + u4 * (-x127 - u4 * rf * x6 * x164 - x268))
-        + x3
-            * (u4 * (x68 - x48 + x128 - u4 * rf * x5 * x7 * x147)
-                - u4 * (x5 * x129 + x130) - u4 * rf * (x6 * x215 + u7 * x7 * x147)
-                + u5.powi(2i32) * rf * x5 * x7 * x164 - u5 * rf * x4 * x216)
-        + u7 * d3 * x97 + rf * x4 * x7 * u3d * x147
-        + u4d
-            * (x2 * (rf * x5 * x7 * x147 - x29 - x31) - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x28 - rr - x95 - rf * x6 * x164))
-        + u5d * (x2 * (x25 - x4 * x43) - rf * x3 * x4 * x7 * x164)
-        + u7d * (d3 * x20 + rf * x183);
-    dq[48usize] = rf
+            * (x4 * (x6 * x213 - u5 * x10 * x11 * ir0.powi(3i32)) + x10 * x58 * ir0
+                + x10 * x11.powi(2i32) * x58 * ir0.powi(3i32) - x11 * x61 * ir0
+                + 3.0 * (x8 * x10 * x11 * x64 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0
+                - x215 + 3.0 * (x8 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                - x8 * x11.powi(2i32) * x79 * ir0.powi(3i32) - x5 * x189)
+            + x7 * (x4 * (x188 + x190 + x191) - u5 * x5 * x213) - u4 * x189)
+        - u7 * d3 * x64 + rf * x4 * x7 * u3d * x118
+        + u5d * (x2 * (x15 + x4 * x29) + rf * x3 * x4 * x7 * x118)
+        - u4d
+            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
+                + x3 * (rr - x19 + x30 - rf * x6 * x118)) - u7d * (d3 * x11 + rf * x145)
+        - x3
+            * (u4 * (x51 + x5 * x98) - u4 * rf * (x171 - x175)
+                + u5.powi(2i32) * rf * x5 * x7 * x118 - u5 * rf * x4 * x166
+                + u4 * (x34 + x51 - x97 + u4 * rf * x5 * x7 * x118))
+        - x2
+            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (u5 * d2 * x4 - x104)
+                - u4 * rf * (x5 * x166 + u5 * x4 * x7 * x118)
+                + u4 * (x96 - u4 * rf * x6 * x118 - x216));
+    dq[48usize] = -(rf
         * (x7
             * (x4
                 * (x2
-                    * (u7
-                        * (x4 * (x6 * x270 - u5 * x19 * ir0.powi(3i32)) + x5 * x237
-                            - x19 * x20 * x77 * ir0.powi(3i32) + x77 * ir0
-                            - x10 * x19 * x97 * ir0.powi(3i32)
-                            - x10 * x20 * x87 * ir0.powi(3i32)
-                            + x10 * x19 * x87 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-                        + x7
-                            * (x4 * (u3 * x234 + u8 * x238 + x19 * u8d * ir0.powi(3i32))
-                                + u5 * x5 * (u3 * x169 - x269)) + u4 * x237) + u3 * x244
-                    + u8 * (x245 - x132)) + x5 * x243)
+                    * (x7
+                        * (u5 * x5 * x217
+                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
+                        + u4 * x185
+                        - u7
+                            * (3.0 * x209 + x210
+                                - x4 * (u5 * x11 * ir0.powi(3i32) - x6 * x217) - x5 * x185
+                                + x11.powi(2i32) * x58 * ir0.powi(3i32)
+                                + 3.0 * (x8 * x11.powi(3i32) * x64 * ir0.powi(5i32))))
+                    + u3 * x193 + u8 * x195) + x5 * x192)
             + u7
-                * (x5 * (x132 - x245 + x6 * x271) + x4 * (x3 * x6 * x116 - x223)
-                    - x20 * x136 * ir0 - x10 * x200 * ir0
-                    - x10 * x19 * x20 * x148 * ir0.powi(3i32))
-            - u4 * x19 * x148 * ir0.powi(3i32))
+                * (x4 * (x173 - x3 * x6 * x83) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x8 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                    - x5 * (x100 - x6 * x99 + x194)) - u4 * x11 * x119 * ir0.powi(3i32))
         + u5
-            * (x4 * (u3 * x51 + x193 + x272)
+            * (x4 * (u3 * x37 - x156 + x218)
                 + x5
-                    * (d2 * (-u3 - u5 * x3)
-                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x169))
+                    * (d2 * (u3 + u5 * x3)
+                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x122))
         + u4
             * (x2
-                * (x133 - u4 * rf * x2 * x4 * x6 * x7 * x169
-                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x169)
-                - u4 * x3 * x168)
-        + x3
-            * (u5 * x5 * x115
-                - u4 * rf
-                    * (x2 * x4 * x7 * (x6 * x230 + u7 * x7 * x152) + x6 * (x231 + x232))
-                - u5 * rf * x4 * x7 * x233) + u7 * d3 * (x225 - x63 + u3 * x5 * x7)
+                * (x104 - u4 * rf * x2 * x4 * x6 * x7 * x122
+                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x122)
+                + u4 * x3 * x135) + u7 * d3 * (x46 + x176 - u3 * x5 * x7)
         + u4 * x2
-            * (u5 * (x28 + x52) - u7 * d3 * x4 * x7
+            * (u7 * d3 * x4 * x7 - u5 * (x19 - x38)
                 + rf
                     * (x7
-                        * (x4
-                            * (x2
-                                * (x5 * (x7 * x234 + u7 * x6 * x152) + u5 * x4 * x7 * x152)
-                                - x111 - x112) + x5 * x244) - u7 * x4 * x6 * x20 * ir0))
-        + u3d * (x28 + x52 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x152 + x5 * x20 * ir0))
-        + u4d
-            * (x2 * (x25 + x167 - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x169)
-        + x3 * u5d * (x5 * x43 + x4 * (d2 - x176))
-        + x4 * u7d * (rf * (x2 * x7 * x186 - x22 - x187) - d3 * x3 * x7);
+                        * (x5 * x193
+                            - x4 * (x81 + x82 + x2 * (x5 * x179 + u5 * x4 * x7 * x122)))
+                        - u7 * x4 * x6 * x11 * ir0))
+        + x4 * u7d * (d3 * x3 * x7 + rf * (x13 + x2 * x7 * x149 - x150))
+        - u3d * (x19 - x38 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x122))
+        + x3 * u5d * (x30 - x4 * x142)
+        - u4d
+            * (rf * x2 * x3 * x4 * x6 * x7 * x122
+                + x2 * (x15 + x134 - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        - x3
+            * (u5 * x5 * x86
+                + u4 * rf * (x2 * x4 * x7 * (x186 - x187) - x6 * (x180 + x181))
+                + u5 * rf * x4 * x7 * x182));
     dq[49usize] = 0.0;
     dq[50usize] = rf
         * (u7
-            * (x4
-                * (u3 * (x173 + x188) + u8 * (x6 * x19 * x40 * ir0.powi(3i32) - x7 * ir0)
-                    - u5 * x19 * x40 * ir0.powi(3i32)) - x122 - x123 - x124 + x5 * x261
-                - x13 * x77 * ir0 - x19 * x20 * x40 * x77 * ir0.powi(3i32)
-                - x10 * x19 * x40 * x97 * ir0.powi(3i32) - x10 * x83 * ir0
-                - x10 * x20 * x40 * x87 * ir0.powi(3i32)
-                - x10 * x13 * x19 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x20 * x135 * ir0.powi(3i32)
-                - 3.0 * (x10 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
+            * (x91 + x92 - x93
+                + x4
+                    * (u5 * x9 * x11 * ir0.powi(3i32)
+                        - u8 * (x7 * ir0 + x6 * x9 * x11 * ir0.powi(3i32)) - u3 * x139)
+                + x5 * x206 - x9 * x58 * ir0 - x9 * x11.powi(2i32) * x58 * ir0.powi(3i32)
+                - 3.0 * (x8 * x9 * x11 * x64 * ir0.powi(3i32)) - x8 * x61 * ir0
+                - 3.0 * (x8 * x9 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                - x8 * x11.powi(2i32) * x61 * ir0.powi(3i32))
             + x4
-                * (x7
-                    * (u3 * (-x248 - x249 - x250 - x251 - x252 - 3.0 * x253) + u8 * x262
-                        + x19 * u8d * x40 * ir0.powi(3i32))
-                    + x6 * (x241 + x242 + u3 * x116))
-            + u5 * x5 * (u3 * x178 + u8 * (-x191 - x192)) + u4 * x261)
+                * (x6 * x192
+                    - x7
+                        * (x9 * x11 * u8d * ir0.powi(3i32) + u8 * x206
+                            + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
+            - u5 * x5 * (x219 + x220))
         + x3
-            * (x4 * (-(u5 * x256) - u5d * x179)
-                - u4 * (rf * (x6 * x254 + x7 * x273) - x50) - u4.powi(2i32) * x5 * x161
-                + u5.powi(2i32) * x5 * x179) + d3 * (u3 * x137 + u7 * x246)
-        + x2
-            * (u4
-                * (d3 * (-x84 - u7 * x5 * x6)
-                    + rf * (x5 * (x7 * x257 + x6 * x273) + u5 * x4 * x160)) + u4 * x274)
-        + x4 * u3d * x161
-        + u4d * (x2 * x5 * x161 - rf * x19 * x40 * ir0.powi(3i32) - x3 * x174)
-        + u7d * (d3 * x56 + rf * x190);
+            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * x5 * x130
+                + u5.powi(2i32) * x5 * x130 - x4 * (u5 * x203 + u5d * x130))
+        + u4d * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x130 - x3 * x140)
+        - u7d * (d3 * x8 - rf * x153) - x4 * u3d * x130
+        - x2
+            * (u4 * (d3 * (x62 + u7 * x5 * x6) + rf * (x5 * x202 - u5 * x4 * x129))
+                + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
     dq[51usize] = 0.0;
     dq[52usize] = 0.0;
     dq[53usize] = 0.0;
@@ -9620,46 +8661,33 @@ pub fn acceleration_constraint_jacobian(
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
-    du[3usize] = u5 * x3 * x106
-        + rf
-            * (2.0 * x123 + 6.0 * x124 + 2.0 * x219 + 6.0 * x221
-                + 2.0 * (x39 * x87 * ir0)
-                + 2.0 * (x16 * x19.powi(2i32) * x97 * ir0.powi(3i32))
-                + 2.0 * (x19.powi(2i32) * x39 * x87 * ir0.powi(3i32))
-                + 6.0 * (x16 * x19.powi(3i32) * x20 * x87 * ir0.powi(5i32))
-                + x19 * x276 * ir0.powi(3i32) + x20 * x276 * ir0
-                + x19 * (x3 * x279 + x2 * x7 * x278) * ir0
-                + x19.powi(2i32) * x20 * x276 * ir0.powi(3i32))
-        + u4 * x2 * (2.0 * rr + 2.0 * x27 - 2.0 * x28)
-        + d3 * (x3 * x277 + x2 * x6 * x278);
-    du[4usize] = rf
+    du[3usize] = u5 * x3 * x76 + u4 * x2 * (2.0 * rr + 2.0 * x18 - 2.0 * x19)
+        + d3 * (x3 * x222 + x2 * x6 * x223)
+        - rf
+            * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
+                + 6.0 * (x10 * x11.powi(4i32) * x64 * ir0.powi(5i32))
+                + x11 * x225 * ir0.powi(3i32) - x11.powi(3i32) * x225 * ir0.powi(3i32)
+                - 2.0 * (x11 * x225 * ir0));
+    du[4usize] = -(rf
         * (x2 * x4 * x7
-            * (2.0 * x111 + 6.0 * x112 + 2.0 * x235 + 6.0 * x236 - 2.0 * (x87 * ir0)
-                + 2.0 * (x19.powi(2i32) * x97 * ir0.powi(3i32))
-                - 2.0 * (x19.powi(2i32) * x87 * ir0.powi(3i32))
-                + 6.0 * (x19.powi(3i32) * x20 * x87 * ir0.powi(5i32)))
-            + x19 * x280 * ir0.powi(3i32) + x20 * x280 * ir0
-            + x19 * (2.0 * x57 + x2 * x202) * ir0
-            + x19.powi(2i32) * x20 * x280 * ir0.powi(3i32)) + u4 * x3 * x106
-        + u5 * x2 * (2.0 * x27 - 2.0 * x28)
-        + d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * (2.0 * x58 + 2.0 * x59));
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+                + 6.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)))
+            + x11 * x226 * ir0.powi(3i32) - x11.powi(3i32) * x226 * ir0.powi(3i32)
+            - 2.0 * (x11 * x226 * ir0)) - d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * x158)
+        - u5 * x2 * x162 - u4 * x3 * x76);
     du[5usize] = 0.0;
-    du[6usize] = rf
-        * (2.0 * x258 + 6.0 * x260 + 2.0 * x266 + 6.0 * x267 + 2.0 * (x13 * x87 * ir0)
-            + 2.0 * (x19.powi(2i32) * x40 * x97 * ir0.powi(3i32))
-            + 2.0 * (x13 * x19.powi(2i32) * x87 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x40 * x87 * ir0.powi(5i32))
-            + x19 * x281 * ir0.powi(3i32) + x20 * x281 * ir0
-            + x19 * (x2 * (x7 * x195 - 2.0 * x74) + x3 * x6 * x278) * ir0
-            + x19.powi(2i32) * x20 * x281 * ir0.powi(3i32))
-        + d3 * (x2 * x279 + x3 * x7 * x275);
+    du[6usize] = -(rf
+        * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
+            - 6.0 * (x9 * x11.powi(4i32) * x64 * ir0.powi(5i32))
+            + x11 * x227 * ir0.powi(3i32) - x11.powi(3i32) * x227 * ir0.powi(3i32)
+            - 2.0 * (x11 * x227 * ir0)) - d3 * (x2 * x224 - x3 * x7 * x223));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
     du[9usize] = 0.0;
     du[10usize] = 0.0;
-    du[11usize] = x64;
-    du[12usize] = x65;
-    du[13usize] = x37 - x38;
+    du[11usize] = x47;
+    du[12usize] = x48;
+    du[13usize] = x28;
     du[14usize] = 0.0;
     du[15usize] = 0.0;
     du[16usize] = 0.0;
@@ -9668,9 +8696,9 @@ pub fn acceleration_constraint_jacobian(
     du[19usize] = 0.0;
     du[20usize] = 0.0;
     du[21usize] = 0.0;
-    du[22usize] = x66;
-    du[23usize] = x64;
-    du[24usize] = x67;
+    du[22usize] = x49;
+    du[23usize] = x47;
+    du[24usize] = -x50;
     du[25usize] = 0.0;
     du[26usize] = 0.0;
     du[27usize] = 0.0;
@@ -9679,57 +8707,57 @@ pub fn acceleration_constraint_jacobian(
     du[30usize] = 0.0;
     du[31usize] = 0.0;
     du[32usize] = 0.0;
-    du[33usize] = x64;
-    du[34usize] = x65;
-    du[35usize] = x37 - x38 + u4 * x2 * x69 + u5 * x3 * x79 - d3 * x77
-        + rf * (-x122 - x123 - x124);
-    du[36usize] = u3 * (x78 - x55)
-        + rf * (u7 * x4 * x182 + u3 * x144 + u5 * x175 + u8 * x196)
-        + u5 * rf * x5 * x7 * x164;
-    du[37usize] = rf
-        * (x2 * x19 * x87 * ir0.powi(3i32) - u4 * x3 * ir0
-            + x4 * x7
-                * (x2
-                    * (x263 + u7 * x4 * x185 + u3 * x150
-                        + u5 * x2 * x19 * ir0.powi(3i32)) + x3 * x271) + u7 * x5 * x120)
-        + x4 * (2.0 * x110 + u3 * x3 * x51)
-        + x5 * (2.0 * x50 + x282 + d2 * (-(2.0 * u5) - x53));
+    du[33usize] = x47;
+    du[34usize] = x48;
+    du[35usize] = x26 - x27 - u4 * x2 * x52 - u5 * x3 * x16 - d3 * x58
+        + rf * (x91 + x92 - x93);
+    du[36usize] = u3 * (x17 - x59)
+        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - u7 * x4 * x144)
+        - u5 * rf * x5 * x7 * x118;
+    du[37usize] = -(x4 * (2.0 * x80 + u3 * x3 * x37)
+        - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
+        - rf
+            * (x2 * x11 * x64 * ir0.powi(3i32) - u4 * x3 * ir0
+                - x4 * x7
+                    * (x3 * x99
+                        - x2
+                            * (x211 + x212 + u5 * x2 * x11 * ir0.powi(3i32)
+                                + u7 * x4 * x146)) + u7 * x5 * x69));
     du[38usize] = 0.0;
-    du[39usize] = rf
-        * (x4 * (x6 * x116 - x117 - x118 + u7 * (2.0 * x173 + x188 - x189)) + u3 * x156
-            + u5 * (x121 + x2 * x19 * x40 * ir0.powi(3i32)) + u8 * x197)
-        + d3 * (x61 - u3 * x16 - 2.0 * x60) + u5 * x5 * x179;
-    du[40usize] = rf * (x125 + x126);
+    du[39usize] = -(rf
+        * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
+            + u8 * x155 - u5 * (x147 - x2 * x9 * x11 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x44 - x45) - u5 * x5 * x130);
+    du[40usize] = rf * (x94 - x95);
     du[41usize] = 0.0;
     du[42usize] = 0.0;
     du[43usize] = 0.0;
-    du[44usize] = x66;
-    du[45usize] = x64;
-    du[46usize] = x133 - x35 - x36 + x4 * x129;
-    du[47usize] = u7 * d3 * x20 + rf * (u7 * x183 - x222 - x223 + x4 * x7 * x264)
-        + x2
-            * (x48 - x68 - 2.0 * x128 + x130
-                + x5 * (x47 - x50 + rf * (x7 * (u4 * x147 - x111 - x112) - x114)))
-        + x3 * (-x49 - 2.0 * x127 - x268 - rf * (x6 * (x111 + x112 + u4 * x164) - x119));
-    du[48usize] = x4
+    du[44usize] = x49;
+    du[45usize] = x47;
+    du[46usize] = -(x24 + x25 + x104 - x4 * x98);
+    du[47usize] = -(u7 * d3 * x11
+        - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
+        + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
+        + rf * (x172 + x173 - x4 * x7 * x213 + u7 * x145));
+    du[48usize] = -(x4
         * (rf
-            * (x2 * x7 * (u7 * x186 + x4 * x7 * x270 - u4 * x19 * ir0.powi(3i32))
-                + u7 * (-x22 - x187)) + x3 * (2.0 * x47 - 2.0 * x50 - x282) + u3 * d2
-            - u4 * x2 * x43) + x5 * (x193 + 2.0 * x272 + u3 * x43 - u8 * rf * x7 * ir0)
-        + u4 * x2 * x168 - u4 * rf * x2 * x3 * x4 * x6 * x7 * x169;
+            * (x2 * x7 * (u7 * x149 + u4 * x11 * ir0.powi(3i32) - x4 * x7 * x217)
+                + u7 * (x13 - x150)) - u3 * d2 - u4 * x2 * x29
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - u4 * x2 * x135
+        - u4 * rf * x2 * x3 * x4 * x6 * x7 * x122
+        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * rf * x7 * ir0));
     du[49usize] = 0.0;
-    du[50usize] = rf
-        * (x4 * (u3 * x160 - x132 + u8 * (x191 + x192)) - x5 * x19 * x87 * ir0.powi(3i32)
-            - x20 * x77 * ir0 - x10 * x97 * ir0 - x10 * x19 * x20 * x87 * ir0.powi(3i32)
-            + u7 * x190 - u4 * x19 * x40 * ir0.powi(3i32))
-        + d3 * (x107 + x108 + x138 - u3 * x4 * x7) + x3 * x274 + u4 * x2 * x5 * x161;
+    du[50usize] = -(rf
+        * (x5 * x11 * x64 * ir0.powi(3i32) - x101 - x102 - x103
+            + x4 * (x100 - x219 - x220) - u4 * x9 * x11 * ir0.powi(3i32) - u7 * x153)
+        + d3 * (x77 + x78 + x112 + u3 * x4 * x7) + x3 * x221 + u4 * x2 * x5 * x130);
     du[51usize] = rf
-        * (x4 * (u7 * x6 * ir0 + x7 * x19 * x87 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
+        * (x4 * (u7 * x6 * ir0 + x7 * x11 * x64 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
     du[52usize] = 0.0;
     du[53usize] = 0.0;
     du[54usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 724 operations.
+/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 730 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
     m: &[f64; NU * NU],
@@ -9830,15 +8858,15 @@ pub fn constrained_accelerations(
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
-    let elimination_4 = b_0_ * elimination_1 - b_1_;
+    let elimination_4 = -(b_1_ - b_0_ * elimination_1);
     let elimination_5 = b_3_4_ * elimination_0;
     let elimination_6 = b_0_3_ * elimination_5;
-    let elimination_7 = b_0_6_ * elimination_5 - b_3_6_;
-    let elimination_8 = b_0_ * elimination_5 - b_3_;
+    let elimination_7 = -(b_3_6_ - b_0_6_ * elimination_5);
+    let elimination_8 = -(b_3_ - b_0_ * elimination_5);
     let elimination_9 = b_4_4_ * elimination_0;
-    let elimination_10 = b_0_3_ * elimination_9 - b_4_3_;
-    let elimination_11 = b_0_6_ * elimination_9 - b_4_6_;
-    let elimination_12 = b_0_ * elimination_9 - b_4_;
+    let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
+    let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
+    let elimination_12 = -(b_4_ - b_0_ * elimination_9);
     let x1 = 1.0 / b_1_0_;
     let elimination_13 = x1;
     let elimination_14 = b_2_0_ * elimination_13;
@@ -9846,7 +8874,7 @@ pub fn constrained_accelerations(
     let elimination_16 = -(elimination_2 * elimination_14);
     let elimination_17 = b_1_5_ * elimination_14;
     let elimination_18 = -(elimination_3 * elimination_14);
-    let elimination_19 = -b_2_ - elimination_4 * elimination_14;
+    let elimination_19 = -(b_2_ + elimination_4 * elimination_14);
     let elimination_20 = b_3_0_ * elimination_13;
     let elimination_21 = b_3_1_ - b_1_1_ * elimination_20;
     let elimination_22 = elimination_6 - elimination_2 * elimination_20;
@@ -9897,7 +8925,7 @@ pub fn constrained_accelerations(
     let elimination_65 = elimination_19 * elimination_61;
     let elimination_66 = x1;
     let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
-    let elimination_68 = elimination_66 * (-b_1_5_ - b_1_1_ * elimination_63);
+    let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
     let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
     let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
     let elimination_71 = x0;

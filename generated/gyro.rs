@@ -407,18 +407,18 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 560usize),
-        ("forcing", 1066usize),
-        ("constraint_matrix", 154usize),
-        ("constraint_bias", 439usize),
-        ("state_terms", 1990usize),
-        ("outputs", 669usize),
-        ("holonomic", 32usize),
-        ("holonomic_jacobian", 92usize),
-        ("dynamics_jacobian", 7473usize),
-        ("velocity_constraint_jacobian", 727usize),
-        ("acceleration_constraint_jacobian", 3194usize),
-        ("constrained_accelerations", 536usize),
+        ("mass_matrix", 529usize),
+        ("forcing", 980usize),
+        ("constraint_matrix", 137usize),
+        ("constraint_bias", 382usize),
+        ("state_terms", 1829usize),
+        ("outputs", 632usize),
+        ("holonomic", 31usize),
+        ("holonomic_jacobian", 82usize),
+        ("dynamics_jacobian", 6569usize),
+        ("velocity_constraint_jacobian", 623usize),
+        ("acceleration_constraint_jacobian", 2478usize),
+        ("constrained_accelerations", 542usize),
     ],
     components: &["whipple", "gyro"],
     roles: Roles {
@@ -836,7 +836,7 @@ pub fn kinematics_jacobian(
     du[79usize] = 0.0;
     du[80usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 560 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 529 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let q3 = q[2usize];
@@ -880,212 +880,200 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6;
-    let x11 = x3 * x5 * x7;
-    let x12 = x3 * x6 + x2 * x5 * x7;
-    let x13 = d2 * x5;
-    let x14 = d3 * x8;
-    let x15 = d1 * x5;
-    let x16 = d2 * x4;
-    let x17 = d3 * x6;
-    let x18 = l1 * x4;
-    let x19 = l2 * x5;
-    let x20 = x18 + x19;
-    let x21 = l2 * x4;
-    let x22 = l1 * x5;
-    let x23 = x21 - x22;
-    let x24 = rr - x21 + x22;
-    let x25 = -x18 - x19;
-    let x26 = rr.powi(2i32) * md;
-    let x27 = d2 + l4;
-    let x28 = d3 + l3;
-    let x29 = x4 * x27;
-    let x30 = x5 * x27;
-    let x31 = -d1 - x17;
-    let x32 = d3 * x3 * x7;
-    let x33 = x16 + x5 * x31;
-    let x34 = x4 * x31 - x13;
-    let x35 = x0 * x33 + x1 * x3 * x34;
-    let x36 = x1 * x33 - x0 * x3 * x34;
-    let x37 = x33.powi(2i32) + x34.powi(2i32);
-    let x38 = ic31 * x5;
-    let x39 = ic31 * x4;
-    let x40 = id22 * x3;
-    let x41 = ie11 * x9;
-    let x42 = ie31 * x2 * x4;
-    let x43 = ie22 * x12;
-    let x44 = ie31 * x9;
-    let x45 = ie33 * x2 * x4;
-    let x46 = ie11 * x4 * x6;
-    let x47 = ie31 * x5;
-    let x48 = ie31 * x4 * x6;
-    let x49 = if22 * x12;
-    let x50 = x12 * ig22;
-    let x51 = -(x4 * x7 * ig22);
-    let x52 = x6 * ig22;
-    let x53 = mc + md + me + mf + mg;
-    let x54 = x49 + x50;
-    let x55 = if22 + ig22;
-    let x56 = x39 - ic11 * x5;
-    let x57 = x21 - rr - x22;
-    let x58 = x3 * (x29 - rr - x15) - x14 - l3 * x8;
-    let x59 = d1 + x6 * x28;
-    let x60 = x30 + x4 * x59;
-    let x61 = x3 * (x16 - rr - x15) - x14;
-    let x62 = d1 + x17;
-    let x63 = x13 + x4 * x62;
-    let x64 = x0 * x61 - x1 * x63;
-    let x65 = mc * (x0 * x3 * x57 - x1 * x20) - rr * md * x0 * x3
-        + me * (x0 * x58 - x1 * x60) + mf * x64 + mg * x64;
-    let x66 = rr + x5 * x59 + x4 * (-d2 - l4);
-    let x67 = x3 * x7 * x28;
-    let x68 = x2 * x66;
-    let x69 = rr - x16 + x5 * x62;
-    let x70 = x2 * x69;
-    let x71 = mc * x24;
-    let x72 = rr * md;
-    let x73 = mf + mg;
-    let x74 = x1 * x2 * (-x71 - x72) + x1 * (x32 - x70) * x73 + me * x1 * (x67 - x68);
-    let x75 = x6 * (-d3 - l3) - d1;
-    let x76 = x29 + x5 * x75;
-    let x77 = x4 * x75 - x30;
-    let x78 = mc * (x0 * x23 + x1 * x3 * x25) + mf * x35 + mg * x35
-        + me * (x0 * x76 + x1 * x3 * x77);
-    let x79 = x3 * x5 * x7 * x28;
-    let x80 = x2 * x6 * x28;
-    let x81 = d3 * x73 * (x1 * (x11 - x10) - x0 * x4 * x7)
-        + me * (x1 * (x79 - x80) - x0 * x4 * x7 * x28);
-    let x82 = x1 * x61 + x0 * x63;
-    let x83 = mc * (x0 * x20 + x1 * x3 * x57) - rr * md * x1 * x3
-        + me * (x1 * x58 + x0 * x60) + mf * x82 + mg * x82;
-    let x84 = x0 * x2 * (x71 + x72) + x0 * x73 * (x70 - x32) + me * x0 * (x68 - x67);
-    let x85 = mc * (x1 * x23 - x0 * x3 * x25) + mf * x36 + mg * x36
-        + me * (x1 * x76 - x0 * x3 * x77);
-    let x86 = d3 * (x0 * (x10 - x11) - x1 * x4 * x7) * x73
-        + me * (x0 * (x80 - x79) - x1 * x4 * x7 * x28);
-    let x87 = x61.powi(2i32) + x63.powi(2i32);
-    let x88 = x2 * (ic33 * x4 - x38);
-    let x89 = if11 + ig11;
-    let x90 = x2 * x63 * x69 - d3 * x3 * x7 * x63;
-    let x91 = x41 + x42 + if11 * x9 + x9 * ig11;
-    let x92 = mc * x2 * x20 * x24
-        + x4 * (x2 * x56 + x6 * x91 + x7 * (-x43 - x49 - x50) + x2 * x5 * x89)
-        + x5 * (x44 + x45 + x88) + me * (x2 * x60 * x66 - x3 * x7 * x28 * x60) + mf * x90
-        + mg * x90;
-    let x93 = x33 * x61 - x3 * x34 * x63;
-    let x94 = x6 * (x43 + x49 + x50) + x7 * x91 + x3 * (ic22 + id22)
-        + mc * (x3 * x23 * x57 - x3 * x20 * x25) + me * (x58 * x76 - x3 * x60 * x77)
-        + mf * x93 + mg * x93;
-    let x95 = ie33 + if11 + ig11;
-    let x96 = x44 + x2 * x4 * x95
-        + d3 * x73 * (x7 * (-(x4 * x61) - x3 * x5 * x63) + x2 * x6 * x63)
-        + me * (x7 * (-(x4 * x28 * x58) - x3 * x5 * x28 * x60) + x2 * x6 * x28 * x60);
-    let x97 = d3.powi(2i32) * x7.powi(2i32) + x69.powi(2i32);
-    let x98 = ie22 + if22 + ig22;
-    let x99 = x7
-        * (x46 + x47 + x4 * x6 * (if11 - ie22 - if22 + ig11 - ig22)
-            + d3 * (mf * x34 + mg * x34)) + me * x7 * x28 * x77;
-    let x100 = x48 + x5 * x95 + d3 * x73 * (d3 * x5 * x7.powi(2i32) + x6 * x69)
-        + me * (x6 * x28 * x66 + x5 * x7.powi(2i32) * x28.powi(2i32));
-    let x101 = x4 * x7 * (-if22 - ig22);
-    let x102 = ie31 * x7 + d3 * x7 * x73 * (x5 * x34 - x4 * x33)
-        + me * x7 * (x5 * x28 * x77 - x4 * x28 * x76);
-    let x103 = x6 * x55;
-    m[0usize] = x53;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = d3 * x8;
+    let x13 = d1 * x5;
+    let x14 = d2 * x4;
+    let x15 = l1 * x4 + l2 * x5;
+    let x16 = l2 * x4;
+    let x17 = l1 * x5;
+    let x18 = x16 - x17;
+    let x19 = rr - x16 + x17;
+    let x20 = x15.powi(2i32);
+    let x21 = rr.powi(2i32) * md;
+    let x22 = d2 + l4;
+    let x23 = d3 + l3;
+    let x24 = x4 * x22;
+    let x25 = d1 + d3 * x6;
+    let x26 = x5 * x25;
+    let x27 = x14 - x26;
+    let x28 = d2 * x5 + x4 * x25;
+    let x29 = x0 * x27 - x1 * x3 * x28;
+    let x30 = x1 * x27 + x0 * x3 * x28;
+    let x31 = x28.powi(2i32);
+    let x32 = x27.powi(2i32) + x31;
+    let x33 = ic31 * x5;
+    let x34 = ic31 * x4;
+    let x35 = id22 * x3;
+    let x36 = ie11 * x9;
+    let x37 = ie31 * x2 * x4;
+    let x38 = ie31 * x9;
+    let x39 = ie33 * x2 * x4;
+    let x40 = ie11 * x4 * x6;
+    let x41 = ie31 * x5;
+    let x42 = ie31 * x4 * x6;
+    let x43 = if22 * x11;
+    let x44 = x11 * ig22;
+    let x45 = -(x4 * x7 * ig22);
+    let x46 = x6 * ig22;
+    let x47 = mc + md + me + mf + mg;
+    let x48 = x43 + x44;
+    let x49 = if22 + ig22;
+    let x50 = x34 - ic11 * x5;
+    let x51 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
+    let x52 = d1 + x6 * x23;
+    let x53 = x5 * x22 + x4 * x52;
+    let x54 = x12 + x3 * (rr + x13 - x14);
+    let x55 = x1 * x28 + x0 * x54;
+    let x56 = -(rr * md * x0 * x3 + mc * (x1 * x15 + x0 * x3 * x19)
+        + me * (x0 * x51 + x1 * x53) + mf * x55 + mg * x55);
+    let x57 = x5 * x52;
+    let x58 = rr - x24 + x57;
+    let x59 = x3 * x7 * x23 - x2 * x58;
+    let x60 = rr - x14 + x26;
+    let x61 = d3 * x3 * x7 - x2 * x60;
+    let x62 = mc * x19 + rr * md;
+    let x63 = mf + mg;
+    let x64 = x1 * x61 * x63 + me * x1 * x59 - x1 * x2 * x62;
+    let x65 = x24 - x57;
+    let x66 = mc * (x0 * x18 - x1 * x3 * x15) + mf * x29 + mg * x29
+        + me * (x0 * x65 - x1 * x3 * x53);
+    let x67 = x3 * x5 * x7 * x23 - x2 * x6 * x23;
+    let x68 = -(me * (x0 * x4 * x7 * x23 - x1 * x67)
+        + d3 * (x0 * x4 * x7 + x1 * x10) * x63);
+    let x69 = x0 * x28 - x1 * x54;
+    let x70 = -(rr * md * x1 * x3 - mc * (x0 * x15 - x1 * x3 * x19)
+        - me * (x0 * x53 - x1 * x51) - mf * x69 - mg * x69);
+    let x71 = x0 * x2 * x62 - me * x0 * x59 - x0 * x61 * x63;
+    let x72 = mc * (x1 * x18 + x0 * x3 * x15) + mf * x30 + mg * x30
+        + me * (x1 * x65 + x0 * x3 * x53);
+    let x73 = d3 * (x0 * x10 - x1 * x4 * x7) * x63
+        - me * (x1 * x4 * x7 * x23 + x0 * x67);
+    let x74 = x53.powi(2i32);
+    let x75 = x31 + x54.powi(2i32);
+    let x76 = x2 * (x33 - ic33 * x4);
+    let x77 = if11 + ig11;
+    let x78 = x2 * x28 * x60 - d3 * x3 * x7 * x28;
+    let x79 = x36 + x37 + if11 * x9 + x9 * ig11;
+    let x80 = ie22 * x11 + x43 + x44;
+    let x81 = mc * x2 * x15 * x19 + x4 * (x2 * x50 + x6 * x79 + x2 * x5 * x77 - x7 * x80)
+        + x5 * (x38 + x39 - x76) + me * (x2 * x53 * x58 - x3 * x7 * x23 * x53) + mf * x78
+        + mg * x78;
+    let x82 = x3 * x28.powi(2i32) - x27 * x54;
+    let x83 = x6 * x80 + x7 * x79 + x3 * (ic22 + id22)
+        + mc * (x3 * x15.powi(2i32) - x3 * x18 * x19)
+        + me * (x3 * x53.powi(2i32) - x51 * x65) + mf * x82 + mg * x82;
+    let x84 = ie33 + if11 + ig11;
+    let x85 = x38 + x2 * x4 * x84
+        + d3 * x63 * (x7 * (x4 * x54 - x3 * x5 * x28) + x2 * x6 * x28)
+        + me * (x7 * (x4 * x23 * x51 - x3 * x5 * x23 * x53) + x2 * x6 * x23 * x53);
+    let x86 = d3.powi(2i32) * x7.powi(2i32) + x60.powi(2i32);
+    let x87 = ie22 + if22 + ig22;
+    let x88 = x7
+        * (x40 + x41 - d3 * (mf * x28 + mg * x28)
+            - x4 * x6 * (ie22 - if11 + if22 - ig11 + ig22)) - me * x7 * x23 * x53;
+    let x89 = x42 + x5 * x84 + d3 * x63 * (d3 * x5 * x7.powi(2i32) + x6 * x60)
+        + me * (x6 * x23 * x58 + x5 * x7.powi(2i32) * x23.powi(2i32));
+    let x90 = -(x4 * x7 * x49);
+    let x91 = ie31 * x7 - me * x7 * (x4 * x23 * x65 + x5 * x23 * x53)
+        - d3 * x7 * x63 * (x4 * x27 + x5 * x28);
+    let x92 = x6 * x49;
+    m[0usize] = x47;
     m[1usize] = 0.0;
-    m[2usize] = x65;
-    m[3usize] = x74;
-    m[4usize] = x78;
+    m[2usize] = x56;
+    m[3usize] = x64;
+    m[4usize] = x66;
     m[5usize] = 0.0;
-    m[6usize] = x81;
+    m[6usize] = x68;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
     m[9usize] = 0.0;
-    m[10usize] = x53;
-    m[11usize] = x83;
-    m[12usize] = x84;
-    m[13usize] = x85;
+    m[10usize] = x47;
+    m[11usize] = x70;
+    m[12usize] = x71;
+    m[13usize] = x72;
     m[14usize] = 0.0;
-    m[15usize] = x86;
+    m[15usize] = x73;
     m[16usize] = 0.0;
     m[17usize] = 0.0;
-    m[18usize] = x65;
-    m[19usize] = x83;
-    m[20usize] = x9 * (x41 + x42) + ie22 * x12.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x12.powi(2i32) + x9.powi(2i32) * ig11 + x12.powi(2i32) * ig22
-        + x2 * (x4 * (x44 + x45 + x88 + x2 * x4 * x89) - x2 * x5 * x56 + id11 * x2)
-        + x3.powi(2i32) * (ic22 + id22 + x26)
-        + mc * (x20.powi(2i32) + x3.powi(2i32) * x57.powi(2i32))
-        + me * (x58.powi(2i32) + x60.powi(2i32)) + mf * x87 + mg * x87;
-    m[21usize] = x92;
-    m[22usize] = x94;
-    m[23usize] = x40;
-    m[24usize] = x96;
-    m[25usize] = x54;
-    m[26usize] = x50;
-    m[27usize] = x74;
-    m[28usize] = x84;
-    m[29usize] = x92;
-    m[30usize] = id11 + mc * x24.powi(2i32) + x26
+    m[18usize] = x56;
+    m[19usize] = x70;
+    m[20usize] = x9 * (x36 + x37) + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+        + if22 * x11.powi(2i32) + x9.powi(2i32) * ig11 + x11.powi(2i32) * ig22
+        + x2 * (x4 * (x38 + x39 - x76 + x2 * x4 * x77) - x2 * x5 * x50 + id11 * x2)
+        + x3.powi(2i32) * (ic22 + id22 + x21)
+        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x51.powi(2i32) + x74)
+        + mf * x75 + mg * x75;
+    m[21usize] = x81;
+    m[22usize] = x83;
+    m[23usize] = x35;
+    m[24usize] = x85;
+    m[25usize] = x48;
+    m[26usize] = x44;
+    m[27usize] = x64;
+    m[28usize] = x71;
+    m[29usize] = x81;
+    m[30usize] = id11 + mc * x19.powi(2i32) + x21
         + x4
-            * (ic11 * x4 + x38 + x6 * (x46 + x47)
-                + x4 * (x7.powi(2i32) * x98 + x6.powi(2i32) * x89))
-        + x5 * (x39 + ic33 * x5 + x48 + ie33 * x5 + x5 * x89)
-        + me * (x7.powi(2i32) * x28.powi(2i32) + x66.powi(2i32)) + mf * x97 + mg * x97;
-    m[31usize] = x99;
+            * (ic11 * x4 + x33 + x6 * (x40 + x41)
+                + x4 * (x7.powi(2i32) * x87 + x6.powi(2i32) * x77))
+        + x5 * (x34 + ic33 * x5 + x42 + ie33 * x5 + x5 * x77)
+        + me * (x7.powi(2i32) * x23.powi(2i32) + x58.powi(2i32)) + mf * x86 + mg * x86;
+    m[31usize] = x88;
     m[32usize] = 0.0;
-    m[33usize] = x100;
-    m[34usize] = x101;
-    m[35usize] = x51;
-    m[36usize] = x78;
-    m[37usize] = x85;
-    m[38usize] = x94;
-    m[39usize] = x99;
-    m[40usize] = ic22 + id22 + mc * (x23.powi(2i32) + x25.powi(2i32)) + mf * x37
-        + mg * x37 + x6.powi(2i32) * x98 + x7.powi(2i32) * (ie11 + if11 + ig11)
-        + me * (x76.powi(2i32) + x77.powi(2i32));
+    m[33usize] = x89;
+    m[34usize] = x90;
+    m[35usize] = x45;
+    m[36usize] = x66;
+    m[37usize] = x72;
+    m[38usize] = x83;
+    m[39usize] = x88;
+    m[40usize] = ic22 + id22 + mc * (x20 + x18.powi(2i32)) + mf * x32 + mg * x32
+        + x6.powi(2i32) * x87 + x7.powi(2i32) * (ie11 + if11 + ig11)
+        + me * (x74 + x65.powi(2i32));
     m[41usize] = id22;
-    m[42usize] = x102;
-    m[43usize] = x103;
-    m[44usize] = x52;
+    m[42usize] = x91;
+    m[43usize] = x92;
+    m[44usize] = x46;
     m[45usize] = 0.0;
     m[46usize] = 0.0;
-    m[47usize] = x40;
+    m[47usize] = x35;
     m[48usize] = 0.0;
     m[49usize] = id22;
     m[50usize] = id22;
     m[51usize] = 0.0;
     m[52usize] = 0.0;
     m[53usize] = 0.0;
-    m[54usize] = x81;
-    m[55usize] = x86;
-    m[56usize] = x96;
-    m[57usize] = x100;
-    m[58usize] = x102;
+    m[54usize] = x68;
+    m[55usize] = x73;
+    m[56usize] = x85;
+    m[57usize] = x89;
+    m[58usize] = x91;
     m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + ig11 + me * x28.powi(2i32) + d3.powi(2i32) * x73;
+    m[60usize] = ie33 + if11 + ig11 + me * x23.powi(2i32) + d3.powi(2i32) * x63;
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = 0.0;
     m[64usize] = 0.0;
-    m[65usize] = x54;
-    m[66usize] = x101;
-    m[67usize] = x103;
+    m[65usize] = x48;
+    m[66usize] = x90;
+    m[67usize] = x92;
     m[68usize] = 0.0;
     m[69usize] = 0.0;
-    m[70usize] = x55;
+    m[70usize] = x49;
     m[71usize] = ig22;
     m[72usize] = 0.0;
     m[73usize] = 0.0;
-    m[74usize] = x50;
-    m[75usize] = x51;
-    m[76usize] = x52;
+    m[74usize] = x44;
+    m[75usize] = x45;
+    m[76usize] = x46;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
     m[79usize] = ig22;
     m[80usize] = ig22;
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 1066 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 980 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1153,280 +1141,246 @@ pub fn forcing(
     let x13 = d3 * x8;
     let x14 = d1 * x5;
     let x15 = d2 * x4;
-    let x16 = d3 * x6;
-    let x17 = l1 * x4;
-    let x18 = l2 * x5;
-    let x19 = x17 + x18;
-    let x20 = l2 * x4;
-    let x21 = l1 * x5;
-    let x22 = x20 - x21;
-    let x23 = rr - x20 + x21;
-    let x24 = -x17 - x18;
-    let x25 = l3 * x4 * x6;
-    let x26 = l4 * x5;
-    let x27 = l3 * x8;
-    let x28 = l4 * x4;
-    let x29 = l3 * x5 * x6;
-    let x30 = d2 + l4;
-    let x31 = d3 + l3;
-    let x32 = x4 * x30;
-    let x33 = x5 * x30;
-    let x34 = u5 * d2 * x5;
-    let x35 = -d1 - x16;
-    let x36 = x15 + x5 * x35;
-    let x37 = x4 * x35 - x12;
-    let x38 = u7.powi(2i32) * d3 * x6;
-    let x39 = u3 * x3;
-    let x40 = u3 * x2 * x4;
-    let x41 = u4 * x5;
-    let x42 = u4 * x4 - u3 * x2 * x5;
-    let x43 = x40 + x41;
-    let x44 = u5 + x39;
-    let x45 = x4 * x42;
-    let x46 = x5 * x43;
-    let x47 = x4 * x43;
-    let x48 = x5 * x42;
-    let x49 = u5 * x43;
-    let x50 = u5 * x42;
-    let x51 = ic11 * x42 + ic31 * x43;
-    let x52 = ic31 * x42 + ic33 * x43;
-    let x53 = x44 * x52;
-    let x54 = ic22 * x43 * x44;
-    let x55 = x43 * x51;
-    let x56 = x42 * x52;
-    let x57 = u5 + u6 + x39;
-    let x58 = id22 * x43 * x57;
-    let x59 = u3 * x11;
-    let x60 = u4 * x4 * x7;
-    let x61 = u5 * x6;
-    let x62 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
-    let x63 = x59 - x60 + x61;
-    let x64 = u7 + x40 + x41;
-    let x65 = x5 * x64;
-    let x66 = x8 * x62;
-    let x67 = x10 * x63;
-    let x68 = x3 * x4 * x64;
-    let x69 = x7 * x62;
-    let x70 = x6 * x63;
-    let x71 = x4 * x64;
-    let x72 = x6 * x62;
-    let x73 = x7 * x63;
-    let x74 = x72 - x73;
-    let x75 = u7 * x62;
-    let x76 = ie11 * x62 + ie31 * x64;
-    let x77 = ie31 * x62 + ie33 * x64;
-    let x78 = x63 * x77;
-    let x79 = ie22 * x63 * x64;
-    let x80 = x64 * x76;
-    let x81 = x62 * x77;
-    let x82 = ie22 * x62 * x63;
-    let x83 = x63 * x76;
-    let x84 = u8 + x59 - x60 + x61;
-    let x85 = x10 * x84;
-    let x86 = x6 * x84;
-    let x87 = x7 * x84;
-    let x88 = x72 - x87;
-    let x89 = u5 * x88;
-    let x90 = if22 * x64 * x84;
-    let x91 = if22 * x62 * x84;
-    let x92 = u8 + u9 + x59 - x60 + x61;
-    let x93 = x10 * x92;
-    let x94 = x6 * x92;
-    let x95 = x7 * x92;
-    let x96 = x72 - x95;
-    let x97 = u5 * x96;
-    let x98 = ig22 * x64 * x92;
-    let x99 = ig22 * x62 * x92;
-    let x100 = x21 - x20;
-    let x101 = u3 * x4 * (x66 + x67 - x68);
-    let x102 = u4 * x5 * (x69 + x70);
-    let x103 = u3 * x4 * (x66 - x68 + x85);
-    let x104 = u4 * x5 * (x69 + x86);
-    let x105 = u3 * x4 * (x66 - x68 + x93);
-    let x106 = u4 * x5 * (x69 + x94);
-    let x107 = u5 * x4 * x35;
-    let x108 = d1 + x6 * x31;
-    let x109 = x33 + x4 * x108;
-    let x110 = x15 - rr - x14;
-    let x111 = x3 * x110;
-    let x112 = x111 - x13;
-    let x113 = d1 + x16;
-    let x114 = x4 * x113;
-    let x115 = x12 + x114;
-    let x116 = rr + x5 * x108 + x4 * (-d2 - l4);
-    let x117 = x5 * x113;
-    let x118 = rr - x15 + x117;
-    let x119 = x6 * (-d3 - l3) - d1;
-    let x120 = x4 * x119 - x33;
-    let x121 = u3
-        * (x2 * (-(u4 * rr) - u4 * x23) - u3 * x19 - u4 * x2 * x100
-            - 2.0 * (u5 * x3 * x19)) + u5.powi(2i32) * x24;
-    let x122 = 2.0 * (u5 * x22) + u3 * (-(rr * x3) - x3 * x100);
-    let x123 = u5.powi(2i32) * x100 + u4.powi(2i32) * x23 - u3 * x3 * x122;
-    let x124 = u3 * x2 * x122 - 2.0 * (u4 * u5 * x24);
-    let x125 = x3 * x123;
-    let x126 = x2 * x124;
-    let x127 = -u3.powi(2i32) - u4.powi(2i32);
-    let x128 = u7 * x5;
-    let x129 = u5 * x4 * x6;
-    let x130 = x3 * (x7 * (-u4 - x128) + x129);
-    let x131 = u7 + x41;
-    let x132 = x2 * x6 * x131;
-    let x133 = x130 + x132;
-    let x134 = rr - x15 - x28 + x29 + x117;
-    let x135 = u5 * x5 * x30;
-    let x136 = u5 * x4 * x119;
-    let x137 = 2.0 * (u7 * x7 * x31) - u5 * x30;
-    let x138 = u4 * x2 * x110;
-    let x139 = u5 * x3 * (-(d1 * x4) - x12);
-    let x140 = u5.powi(2i32) * x119;
-    let x141 = u7.powi(2i32) * x6 * x31;
-    let x142 = u3
-        * (u4 * x3 * x7 * x31 - l4 * (u5 * x3 * x5 - u4 * x2 * x4) - l3 * x133
-            - u3 * (x12 + x25 + x26 + x114) - u4 * x2 * x134 - x3 * (x135 - x136) + x138
-            + x139 - d3 * x133 - u7 * x10 * x31) + x4 * (x140 - x141) + u5 * x5 * x137;
-    let x143 = u5 * x36;
-    let x144 = -(u7 * d3) - u7 * x31;
-    let x145 = u5 * (x28 - x29) - u7 * l3 * x4 * x7
-        + u3 * (l4 * x3 * x4 - x13 - x27 + x111) + u5 * x4 * x30 + u5 * x5 * x119 + x143
-        + x4 * x7 * x144;
-    let x146 = u4 * (u4 * x134 + 2.0 * (u7 * x6 * x31)) + x5 * (x141 - x140)
-        - u3 * x3 * x145 + u5 * x4 * x137;
-    let x147 = u5 * x115;
-    let x148 = u4
-        * (x135 - u7 * l3 * x5 * x7 - u4 * x7 * x31 - x136 - u5 * (-x25 - x26) + x147
-            + x5 * x7 * x144) + u3 * x2 * x145 - u7.powi(2i32) * x7 * x31;
-    let x149 = x3 * x146;
-    let x150 = x2 * x148;
-    let x151 = 2.0 * (u7 * d3 * x7) - u5 * d2;
-    let x152 = u5.powi(2i32) * x35;
-    let x153 = u3
-        * (u4 * d3 * x3 * x7 + x138 + x139 - u3 * x115 - u4 * x2 * x118
-            - x3 * (x34 - x107) + d3 * (-x130 - x132 - u7 * x10)) + x4 * (x152 - x38)
-        + u5 * x5 * x151;
-    let x154 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) + u5 * x5 * x35 + x143
-        + u3 * x112;
-    let x155 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x118) + x5 * (x38 - x152)
-        - u3 * x3 * x154 + u5 * x4 * x151;
-    let x156 = u4 * (x34 - x107 + x147 + d3 * x7 * (-u4 - 2.0 * x128))
-        - u7.powi(2i32) * d3 * x7 + u3 * x2 * x154;
-    let x157 = x3 * x155;
-    let x158 = x2 * x156;
-    let x159 = x1 * (x157 - x158) + x0 * x153;
-    let x160 = x0 * (x158 - x157) + x1 * x153;
-    let x161 = x112 * x153 + x2 * x115 * x156 - x3 * x115 * x155;
-    let x162 = u4 + x45 + x46;
-    let x163 = u3 * x2 * x162 - u4 * (x47 - x48);
-    let x164 = ic22 * x163;
-    let x165 = x3 * (x48 - x47);
-    let x166 = x3 * x5 * x162;
-    let x167 = u5 * x2;
-    let x168 = -(x2 * x44) - x165 - x167;
-    let x169 = x49 + u3 * (x166 + x4 * x168) + u4 * x5 * (-(2.0 * u5) - x39);
-    let x170 = x3 * x4 * (-u4 - x45 - x46);
-    let x171 = u3 * (x170 + x5 * x168) - x50 + u4 * x4 * (2.0 * u5 + x39);
-    let x172 = ic11 * x169;
-    let x173 = ic31 * x171;
-    let x174 = -(x2 * x57) - x165 - x167;
-    let x175 = id11
-        * (x49 + u3 * (x166 + x4 * x174) + u4 * x5 * (-(2.0 * u5) - u6 - x39)
-            + x43 * x57);
-    let x176 = u4 + x128;
-    let x177 = x2 * (x7 * x176 - x129);
-    let x178 = x3 * x6 * x131;
-    let x179 = x4 * x74;
-    let x180 = x65 + x179;
-    let x181 = u5 * (2.0 * u7 + x40);
-    let x182 = u7 * x4;
-    let x183 = -x71 - x5 * (x73 - x72) - x182;
-    let x184 = x6 * (x181 - x101 - x102) - u7 * x63 + u3 * (x177 + x178 + x8 * x180)
-        + u4 * x7 * x183;
-    let x185 = u3 * (x3 * x4 * (-u4 - x65 - x179) + x5 * (x68 - x66 - x67 - x167))
-        - u5 * x74 + u4 * x4 * (u5 + x69 + x70);
-    let x186 = ie11 * x184;
-    let x187 = ie31 * x185;
-    let x188 = x2 * (x6 * x176 + u5 * x4 * x7);
-    let x189 = x3 * x7 * (-u7 - x41);
-    let x190 = u5 * (-(2.0 * u7) - x40);
-    let x191 = ie22
-        * (x75 + x7 * (x101 + x102 + x190) + u3 * (x188 + x189 + x10 * x180)
-            + u4 * x6 * x183);
-    let x192 = ie31 * x184;
-    let x193 = ie33 * x185;
-    let x194 = x4 * x88;
-    let x195 = x65 + x194;
-    let x196 = -x71 - x182 - x5 * (x87 - x72);
-    let x197 = if11
-        * (x6 * (x181 - x103 - x104) - u7 * x84 + u3 * (x177 + x178 + x8 * x195)
-            + u4 * x7 * x196 + x64 * x84);
-    let x198 = x75 + x7 * (x103 + x104 + x190) + u3 * (x188 + x189 + x10 * x195)
-        + u4 * x6 * x196;
-    let x199 = u3 * (x3 * x4 * (-u4 - x65 - x194) + x5 * (x68 - x66 - x85 - x167));
-    let x200 = u4 * x4 * (u5 + x69 + x86);
-    let x201 = x62 * x84;
-    let x202 = x4 * x96;
-    let x203 = x65 + x202;
-    let x204 = -x71 - x182 - x5 * (x95 - x72);
-    let x205 = ig11
-        * (x6 * (x181 - x105 - x106) - u7 * x92 + u3 * (x177 + x178 + x8 * x203)
-            + u4 * x7 * x204 + x64 * x92);
-    let x206 = x75 + x7 * (x105 + x106 + x190) + u3 * (x188 + x189 + x10 * x203)
-        + u4 * x6 * x204;
-    let x207 = u3 * (x3 * x4 * (-u4 - x65 - x202) + x5 * (x68 - x66 - x93 - x167));
-    let x208 = u4 * x4 * (u5 + x69 + x94);
-    let x209 = x62 * x92;
-    let x210 = x44 * x51 - ic22 * x42 * x44 - id22 * x42 * x57 - x82 + x83 - x91 - x99
-        - ic31 * x169 - ic33 * x171
-        - id11
-            * (u3 * (x170 + x5 * x174) - x50 + u4 * x4 * (2.0 * u5 + u6 + x39)
-                - x42 * x57) - x192 - x193 - if11 * (x199 - x89 + x200 - x201)
-        - ig11 * (x207 - x97 + x208 - x209);
-    let x211 = id22 * x163;
-    let x212 = x118 * x156 + d3 * x7 * x155;
-    let x213 = d3 * x2 * x7 + x3 * x118;
-    let x214 = x79 - x78 + x90 + x98 - x186 - x187 - x197 - x205;
-    let x215 = if22 * x198;
-    let x216 = ig22 * x206;
-    let x217 = x36 * x153 + x37 * x155;
-    f[0usize] = -(mc * (x1 * (x125 - x126) + x0 * x121))
-        - md * (-(2.0 * (u3 * u4 * rr * x0 * x2)) - rr * x1 * x3 * x127)
-        - me * (x1 * (x149 - x150) + x0 * x142) - mf * x159 - mg * x159;
-    f[1usize] = -(mc * (x0 * (x126 - x125) + x1 * x121))
-        - md * (rr * x0 * x3 * x127 - 2.0 * (u3 * u4 * rr * x1 * x2))
-        - me * (x0 * (x150 - x149) + x1 * x142) - mf * x160 - mg * x160;
-    f[2usize] = x2
-        * (x4 * x210 + x5 * (x53 - x54 - x58 + x172 + x173 + x175)
-            - 2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)) + x3 * (x56 - x55 - x164 - x211)
-        - mc * (x3 * (x20 - rr - x21) * x121 + x2 * x19 * x124 - x3 * x19 * x123)
-        - me
-            * ((x3 * (x32 - rr - x14) - x13 - x27) * x142 + x2 * x109 * x148
-                - x3 * x109 * x146) - mf * x161 - mg * x161
-        - x9 * (x78 - x79 + x186 + x187) - x11 * (x80 - x81 + x191) - x9 * (x197 - x90)
-        - if22 * x11 * x198 - x9 * (x205 - x98) - x11 * ig22 * x206;
+    let x16 = l1 * x4 + l2 * x5;
+    let x17 = l2 * x4;
+    let x18 = l1 * x5;
+    let x19 = x17 - x18;
+    let x20 = rr - x17 + x18;
+    let x21 = l3 * x4 * x6;
+    let x22 = l4 * x5;
+    let x23 = l3 * x8;
+    let x24 = l4 * x4;
+    let x25 = l3 * x5 * x6;
+    let x26 = d2 + l4;
+    let x27 = d3 + l3;
+    let x28 = x4 * x26;
+    let x29 = u5 * d2 * x5;
+    let x30 = d1 + d3 * x6;
+    let x31 = x5 * x30;
+    let x32 = x15 - x31;
+    let x33 = x4 * x30;
+    let x34 = x12 + x33;
+    let x35 = u3 * x3;
+    let x36 = u3 * x2 * x4;
+    let x37 = u4 * x5;
+    let x38 = u3 * x2 * x5 - u4 * x4;
+    let x39 = x36 + x37;
+    let x40 = u5 + x35;
+    let x41 = x5 * x38 + x4 * x39;
+    let x42 = u5 * x39;
+    let x43 = u5 * x38;
+    let x44 = ic31 * x39 - ic11 * x38;
+    let x45 = ic33 * x39 - ic31 * x38;
+    let x46 = x40 * x45;
+    let x47 = ic22 * x39 * x40;
+    let x48 = x39 * x44;
+    let x49 = x38 * x45;
+    let x50 = u5 + u6 + x35;
+    let x51 = id22 * x39 * x50;
+    let x52 = u3 * x11;
+    let x53 = u4 * x4 * x7;
+    let x54 = u5 * x6;
+    let x55 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
+    let x56 = x52 - x53 + x54;
+    let x57 = u7 + x36 + x37;
+    let x58 = x5 * x57;
+    let x59 = x8 * x55;
+    let x60 = x10 * x56;
+    let x61 = x3 * x4 * x57;
+    let x62 = x7 * x55;
+    let x63 = x6 * x56;
+    let x64 = x4 * x57;
+    let x65 = x6 * x55;
+    let x66 = x65 - x7 * x56;
+    let x67 = u7 * x55;
+    let x68 = ie11 * x55 + ie31 * x57;
+    let x69 = ie31 * x55 + ie33 * x57;
+    let x70 = x56 * x69;
+    let x71 = ie22 * x56 * x57;
+    let x72 = x57 * x68;
+    let x73 = x55 * x69;
+    let x74 = ie22 * x55 * x56;
+    let x75 = x56 * x68;
+    let x76 = u8 + x52 - x53 + x54;
+    let x77 = x10 * x76;
+    let x78 = x6 * x76;
+    let x79 = x65 - x7 * x76;
+    let x80 = if22 * x57 * x76;
+    let x81 = if22 * x55 * x76;
+    let x82 = u8 + u9 + x52 - x53 + x54;
+    let x83 = x10 * x82;
+    let x84 = x6 * x82;
+    let x85 = x65 - x7 * x82;
+    let x86 = ig22 * x57 * x82;
+    let x87 = ig22 * x55 * x82;
+    let x88 = u5 * x4 * x30;
+    let x89 = d1 + x6 * x27;
+    let x90 = x5 * x26 + x4 * x89;
+    let x91 = rr + x14 - x15;
+    let x92 = x3 * x91;
+    let x93 = x13 + x92;
+    let x94 = x5 * x89;
+    let x95 = rr - x28 + x94;
+    let x96 = rr - x15 + x31;
+    let x97 = mf + mg;
+    let x98 = u3 * (rr * x3 - x3 * x19) - 2.0 * (u5 * x19);
+    let x99 = u4.powi(2i32) * x20 + u3 * x3 * x98 - u5.powi(2i32) * x19;
+    let x100 = u3
+        * (u3 * x16 + 2.0 * (u5 * x3 * x16) - u4 * x2 * x19 + x2 * (u4 * rr + u4 * x20))
+        + u5.powi(2i32) * x16;
+    let x101 = 2.0 * (u4 * u5 * x16) - u3 * x2 * x98;
+    let x102 = x3 * x99 - x2 * x101;
+    let x103 = u3.powi(2i32) + u4.powi(2i32);
+    let x104 = rr - x15 - x24 + x25 + x31;
+    let x105 = u7 * d3 + u7 * x27;
+    let x106 = u5 * x32;
+    let x107 = u7 * l3 * x4 * x7 - u5 * (x24 - x25)
+        + u3 * (x13 + x23 - l4 * x3 * x4 + x92) - u5 * x4 * x26 + u5 * x5 * x89
+        + x4 * x7 * x105 - x106;
+    let x108 = u5 * x26 - 2.0 * (u7 * x7 * x27);
+    let x109 = u5.powi(2i32) * x89 + u7.powi(2i32) * x6 * x27;
+    let x110 = u4 * (u4 * x104 + 2.0 * (u7 * x6 * x27)) + x5 * x109 + u3 * x3 * x107
+        - u5 * x4 * x108;
+    let x111 = u7 * x5;
+    let x112 = u4 + x111;
+    let x113 = u5 * x4 * x6 - x7 * x112;
+    let x114 = x3 * x113;
+    let x115 = u7 + x37;
+    let x116 = x2 * x6 * x115;
+    let x117 = x114 + x116;
+    let x118 = u5 * x5 * x26;
+    let x119 = u5 * x4 * x89;
+    let x120 = u4 * x2 * x91;
+    let x121 = u5 * x3 * (d1 * x4 + x12);
+    let x122 = u3
+        * (l3 * x117 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * (x12 + x21 + x22 + x33)
+            + u4 * x2 * x104 - u4 * x3 * x7 * x27 + x3 * (x118 + x119) + x120 + x121
+            + d3 * x117 + u7 * x10 * x27) + x4 * x109 + u5 * x5 * x108;
+    let x123 = u5 * x34;
+    let x124 = u3 * x2 * x107 + u7.powi(2i32) * x7 * x27
+        + u4
+            * (u7 * l3 * x5 * x7 + u4 * x7 * x27 - x118 - x119 - u5 * (x21 + x22) - x123
+                + x5 * x7 * x105);
+    let x125 = x3 * x110 + x2 * x124;
+    let x126 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) - u5 * x5 * x30 + x106
+        - u3 * x93;
+    let x127 = u5 * d2 - 2.0 * (u7 * d3 * x7);
+    let x128 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x30;
+    let x129 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x96) + x5 * x128 - u3 * x3 * x126
+        - u5 * x4 * x127;
+    let x130 = x4 * x128 + u5 * x5 * x127
+        - u3
+            * (u4 * d3 * x3 * x7 - x120 - x121 - u3 * x34 - u4 * x2 * x96
+                - x3 * (x29 + x88) - d3 * (x114 + x116 + u7 * x10));
+    let x131 = u7.powi(2i32) * d3 * x7
+        - u4 * (x29 + x88 + x123 - d3 * x7 * (u4 + 2.0 * x111)) - u3 * x2 * x126;
+    let x132 = x3 * x129 + x2 * x131;
+    let x133 = x1 * x132 - x0 * x130;
+    let x134 = x93 * x130 - x3 * x34 * x129 - x2 * x34 * x131;
+    let x135 = x3 * x41;
+    let x136 = u4 + x5 * x39 - x4 * x38;
+    let x137 = u5 * x2;
+    let x138 = x2 * x40 - x135 + x137;
+    let x139 = x3 * x5 * x136;
+    let x140 = 2.0 * u5 + x35;
+    let x141 = x42 - u3 * (x4 * x138 - x139) - u4 * x5 * x140;
+    let x142 = x3 * x4 * x136;
+    let x143 = x43 - u3 * (x142 + x5 * x138) + u4 * x4 * x140;
+    let x144 = ic11 * x141;
+    let x145 = ic31 * x143;
+    let x146 = u4 * x41 - u3 * x2 * x136;
+    let x147 = x2 * x50 - x135 + x137;
+    let x148 = 2.0 * u5 + u6 + x35;
+    let x149 = id11 * (x42 - u4 * x5 * x148 + u3 * (x139 - x4 * x147) + x39 * x50);
+    let x150 = x3 * x6 * x115;
+    let x151 = x2 * x113;
+    let x152 = x4 * x66;
+    let x153 = x58 + x152;
+    let x154 = u5 * (2.0 * u7 + x36);
+    let x155 = u3 * x4 * (x59 + x60 - x61) + u4 * x5 * (x62 + x63) - x154;
+    let x156 = u7 * x4;
+    let x157 = x64 - x5 * x66 + x156;
+    let x158 = u7 * x56 - u3 * (x150 - x151 + x8 * x153) + u4 * x7 * x157 + x6 * x155;
+    let x159 = u5 * x66
+        + u3 * (x3 * x4 * (u4 + x58 + x152) + x5 * (x59 + x60 - x61 + x137))
+        - u4 * x4 * (u5 + x62 + x63);
+    let x160 = ie31 * x159;
+    let x161 = ie11 * x158;
+    let x162 = x2 * (x6 * x112 + u5 * x4 * x7);
+    let x163 = x3 * x7 * x115;
+    let x164 = ie22
+        * (x67 + x7 * x155 + u3 * (x162 - x163 + x10 * x153) - u4 * x6 * x157);
+    let x165 = ie33 * x159;
+    let x166 = ie31 * x158;
+    let x167 = x4 * x79;
+    let x168 = x58 + x167;
+    let x169 = u3 * x4 * (x59 - x61 + x77) + u4 * x5 * (x62 + x78) - x154;
+    let x170 = x64 + x156 - x5 * x79;
+    let x171 = if11
+        * (u7 * x76 - u3 * (x150 - x151 + x8 * x168) + u4 * x7 * x170 + x6 * x169
+            - x57 * x76);
+    let x172 = x67 + x7 * x169 + u3 * (x162 - x163 + x10 * x168) - u4 * x6 * x170;
+    let x173 = if11
+        * (u5 * x79 + u3 * (x3 * x4 * (u4 + x58 + x167) + x5 * (x59 - x61 + x77 + x137))
+            - u4 * x4 * (u5 + x62 + x78) + x55 * x76);
+    let x174 = x4 * x85;
+    let x175 = x58 + x174;
+    let x176 = u3 * x4 * (x59 - x61 + x83) + u4 * x5 * (x62 + x84) - x154;
+    let x177 = x64 + x156 - x5 * x85;
+    let x178 = ig11
+        * (u7 * x82 - u3 * (x150 - x151 + x8 * x175) + u4 * x7 * x177 + x6 * x176
+            - x57 * x82);
+    let x179 = x67 + x7 * x176 + u3 * (x162 - x163 + x10 * x175) - u4 * x6 * x177;
+    let x180 = ig11
+        * (u5 * x85 + u3 * (x3 * x4 * (u4 + x58 + x174) + x5 * (x59 - x61 + x83 + x137))
+            - u4 * x4 * (u5 + x62 + x84) + x55 * x82);
+    let x181 = x40 * x44 + ic22 * x38 * x40 + id22 * x38 * x50 - x74 + x75 - x81 - x87
+        - ic31 * x141 - ic33 * x143
+        - id11 * (x43 - u3 * (x142 + x5 * x147) + u4 * x4 * x148 + x38 * x50) + x165
+        + x166 + x173 + x180;
+    let x182 = id22 * x146;
+    let x183 = d3 * x7 * x129 - x96 * x131;
+    let x184 = d3 * x2 * x7 + x3 * x96;
+    let x185 = x70 - x71 - x80 - x86 - x160 - x161 - x171 - x178;
+    let x186 = if22 * x172;
+    let x187 = ig22 * x179;
+    let x188 = x72 - x73 + x164 + x186 + x187;
+    let x189 = x32 * x130 + x34 * x129;
+    f[0usize] = -(mc * (x1 * x102 - x0 * x100)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x103)
+        + me * (x1 * x125 - x0 * x122) + mf * x133 + mg * x133);
+    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x103)
+        + mc * (x1 * x100 + x0 * x102) + me * (x1 * x122 + x0 * x125)
+        + x97 * (x1 * x130 + x0 * x132);
+    f[2usize] = -(x2
+        * (2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)
+            - x5 * (x46 - x47 - x51 + x144 + x145 + x149) - x4 * x181)
+        + x3 * (x48 + x49 - ic22 * x146 - x182)
+        + mc * (x3 * x20 * x100 + x2 * x16 * x101 - x3 * x16 * x99)
+        + me
+            * ((x13 + x23 + x3 * (rr + x14 - x28)) * x122 - x3 * x90 * x110
+                - x2 * x90 * x124) + mf * x134 + mg * x134
+        + x9 * (x70 - x71 - x160 - x161) + x11 * (x72 - x73 + x164) + if22 * x11 * x172
+        + x11 * ig22 * x179 - x9 * (x80 + x171) - x9 * (x86 + x178));
     f[3usize] = t4
-        + x4
-            * (x54 - x53 + x58 - x172 - x173 - x175 + x6 * x214
-                + x7 * (x80 - x81 + x191 + x215 + x216))
         + g
-            * (x3 * (mc * x23 + rr * md) + me * (x3 * x116 + x2 * x7 * x31) + mf * x213
-                + mg * x213) + x5 * x210 - mc * x23 * x124
-        - rr * md * x2 * (u4.powi(2i32) * rr * x3 + rr * x3 * x127)
-        - me * (x116 * x148 + x7 * x31 * x146) - mf * x212 - mg * x212;
-    f[4usize] = x56 - x55 - x164 - x211
-        + g * (x2 * x37 * (mf + mg) + mc * x2 * x24 + me * x2 * x120)
-        + x6 * (x81 - x80 - x191 - x215 - x216) + x7 * x214
-        - mc * (x22 * x121 + x24 * x123) - me * ((x32 + x5 * x119) * x142 + x120 * x146)
-        - mf * x217 - mg * x217;
-    f[5usize] = t6 - x211;
-    f[6usize] = t7 - x82 + x83 - x91 - x99 - x192 - x193
-        + g * (d3 * (mf * x11 + x11 * mg) + me * x11 * x31)
-        + if11 * (x89 - x199 - x200 + x201) + ig11 * (x97 - x207 - x208 + x209)
-        + d3 * (x7 * (x5 * x155 - x4 * x153) + x6 * x156) * (-mf - mg)
-        - me * (x7 * (x5 * x31 * x146 - x4 * x31 * x142) + x6 * x31 * x148);
-    f[7usize] = -x215 - x216;
-    f[8usize] = t9 - x216;
+            * (x3 * (mc * x20 + rr * md) + me * (x3 * x95 + x2 * x7 * x27) + mf * x184
+                + mg * x184) + x5 * x181 - mc * x20 * x101
+        - rr * md * x2 * (u4.powi(2i32) * rr * x3 - rr * x3 * x103)
+        - me * (x7 * x27 * x110 - x95 * x124) - mf * x183 - mg * x183
+        - x4 * (x46 - x47 - x51 + x144 + x145 + x149 - x7 * x188 + x6 * x185);
+    f[4usize] = -(x48 + x49 - (ic22 + id22) * x146 - mc * (x19 * x100 + x16 * x99)
+        - me * ((x28 - x94) * x122 + x90 * x110) - mf * x189 - mg * x189 + x7 * x185
+        + x6 * x188 + g * (mc * x2 * x16 + me * x2 * x90 + x2 * x34 * x97));
+    f[5usize] = t6 + x182;
+    f[6usize] = t7 - x74 + x75 - x81 - x87 + x165 + x166 + x173 + x180
+        + g * (d3 * (mf * x11 + x11 * mg) + me * x11 * x27)
+        - me * (x7 * (x4 * x27 * x122 + x5 * x27 * x110) - x6 * x27 * x124)
+        - d3 * x97 * (x7 * (x4 * x130 + x5 * x129) - x6 * x131);
+    f[7usize] = -(x186 + x187);
+    f[8usize] = t9 - x187;
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 154 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 137 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let q3 = q[2usize];
@@ -1448,45 +1402,40 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x7 = q7.cos();
     let x8 = q7.sin();
     let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8;
-    let x11 = x3 * x6 * x7;
-    let x12 = x3 * x7;
-    let x13 = x4 * x6 * x8;
-    let x14 = x12 - x13;
-    let x15 = x4 * x7;
-    let x16 = x3 * x6 * x8;
-    let x17 = x15 + x16;
-    let x18 = -x15 - x16;
-    let x19 = 1.0 - x17.powi(2i32);
-    let r0 = x19.sqrt();
+    let x10 = x4 * x8 - x3 * x6 * x7;
+    let x11 = x3 * x7 - x4 * x6 * x8;
+    let x12 = x4 * x7 + x3 * x6 * x8;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x20 = d2 * x6;
-    let x21 = d3 * x9;
-    let x22 = d1 * x6;
-    let x23 = d2 * x5;
-    let x24 = d3 * x8;
-    let x25 = d3 * x7;
-    let x26 = rf * x8 * x18 * ir0;
-    let x27 = x11 - x10;
-    let x28 = x26 - d1 - x25;
-    let x29 = d1 + x25 - x26;
+    let x14 = d2 * x6;
+    let x15 = d3 * x9;
+    let x16 = d2 * x5;
+    let x17 = d3 * x8;
+    let x18 = d3 * x7;
+    let x19 = d1 + x18 + rf * x8 * x12 * ir0;
+    let x20 = x6 * x19;
+    let x21 = x4 * (rr + d1 * x6 - x16);
+    let x22 = x14 + x5 * x19;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    b[3usize] = x21
-        + rf
-            * (x14 * x18 * ir0 + x14 * x17 * ir0.powi(3i32) + x17 * (x13 - x12) * ir0
-                + x14 * x17.powi(2i32) * x18 * ir0.powi(3i32)) + x4 * (rr + x22 - x23);
-    b[4usize] = x3
-        * (x5
-            * (rf * x8
-                * (x18 * ir0 + x17 * ir0.powi(3i32) - x17 * ir0
-                    + x17.powi(2i32) * x18 * ir0.powi(3i32)) - d1 - x25) - x20);
+    b[3usize] = x15 + x21
+        - rf
+            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    b[4usize] = -(x3
+        * (x14
+            + x5
+                * (d1 + x18
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x17
-        + rf
-            * (x17 * x27 * ir0.powi(3i32) + x18 * x27 * ir0 + (x10 - x11) * x17 * ir0
-                + x17.powi(2i32) * x18 * x27 * ir0.powi(3i32));
+    b[6usize] = d3 * x12
+        - rf
+            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x10 * x12 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = x0;
@@ -1509,25 +1458,24 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = x4 * (x23 - rr - x22) - x21 - rf * x14 * x18 * ir0;
+    b[29usize] = -(x15 - rf * x11 * x12 * ir0 + x21);
     b[30usize] = 0.0;
-    b[31usize] = x23 + rf * x3 * ir0 + x6 * x28;
+    b[31usize] = x16 + rf * x3 * ir0 - x20;
     b[32usize] = 0.0;
-    b[33usize] = x5 * (rf * (-(x4 * ir0) - x7 * x18 * ir0) - x24);
-    b[34usize] = rf * x14 * ir0;
+    b[33usize] = -(x5 * (x17 + rf * (x4 * ir0 - x7 * x12 * ir0)));
+    b[34usize] = rf * x11 * ir0;
     b[35usize] = 0.0;
     b[36usize] = x2;
     b[37usize] = x0;
-    b[38usize] = x20 + x5 * x29;
-    b[39usize] = x3 * (rr - x23 + x6 * x29) - rf * ir0
-        - x4 * (x24 + rf * x7 * x18 * ir0);
-    b[40usize] = x4 * (x20 - x5 * x28);
+    b[38usize] = x22;
+    b[39usize] = -(rf * ir0 + x4 * (x17 - rf * x7 * x12 * ir0) - x3 * (rr - x16 + x20));
+    b[40usize] = x4 * x22;
     b[41usize] = 0.0;
-    b[42usize] = d3 * x14 + rf * (-(x6 * ir0) - x9 * x18 * ir0);
+    b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[43usize] = rf * x5 * x8 * ir0;
     b[44usize] = 0.0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 439 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 382 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -1561,106 +1509,89 @@ pub fn constraint_bias(
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x2 * x6 - x3 * x5 * x7;
-    let x10 = x3 * x6;
-    let x11 = x2 * x5 * x7;
-    let x12 = x10 + x11;
-    let x13 = -x10 - x11;
-    let x14 = 1.0 - x12.powi(2i32);
-    let r0 = x14.sqrt();
+    let x10 = x3 * x6 + x2 * x5 * x7;
+    let x11 = -(x10.powi(2i32) - 1.0);
+    let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
-    let x15 = d1 * x4;
-    let x16 = d2 * x5;
-    let x17 = d1 * x5;
-    let x18 = d2 * x4;
-    let x19 = d3 * x6;
-    let x20 = rf * x7 * x13 * ir0;
-    let x21 = u5 * x2 * x4 * x6;
-    let x22 = u1 * x0;
-    let x23 = u2 * x1;
-    let x24 = u2 * x0;
-    let x25 = u1 * x1;
-    let x26 = u5.powi(2i32) * x2 * x5 * x7;
-    let x27 = x20 - d1 - x19;
-    let x28 = u5 * d2;
-    let x29 = u7 * d3 * x7;
-    let x30 = u4 * x5;
-    let x31 = u5 * x4 * x27;
-    let x32 = u7 * x5;
-    let x33 = -u4 - x32;
-    let x34 = u5 * x4 * x6;
-    let x35 = u7 + x30;
-    let x36 = x3 * (x7 * x33 + x34) + x2 * x6 * x35;
-    let x37 = -u4 - 2.0 * x32;
-    let x38 = u5 * x4 * x7;
-    let x39 = -u7 - x30;
-    let x40 = x2 * (x6 * (u4 + x32) + x38) + x3 * x7 * x39;
-    let x41 = d1 + x19 - x20;
-    let x42 = x6 * x33 - x38;
-    let x43 = x2 * x42 + x3 * x7 * x35;
-    let x44 = u4 * (x3 * (x6 * x37 - 2.0 * x38) + x2 * x7 * (-(2.0 * u7) - x30)) - x26
-        + u7 * (2.0 * x21 + u7 * x13);
-    let x45 = 2.0 * u7 + x30;
-    let x46 = x3 * x42 + x2 * x7 * x39;
-    let x47 = x43 * ir0;
-    let x48 = x12 * x13 * x40 * ir0.powi(3i32);
-    let x49 = x47 + x48;
-    let x50 = u7 * x6 * x13 * ir0;
-    let x51 = x29 + rf * (x7 * x49 + x50);
-    let x52 = -x47 - x48;
-    let x53 = u7 * x7 * x13 * ir0;
-    bias[0usize] = rf
-        * (x40.powi(2i32) * ir0.powi(3i32)
-            + 3.0 * (x12.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x40 * x43 * ir0)
-            + 3.0 * (x12 * x13 * x40.powi(2i32) * ir0.powi(3i32))
-            + 2.0 * (x12.powi(2i32) * x40 * x43 * ir0.powi(3i32))
-            + 3.0 * (x12.powi(3i32) * x13 * x40.powi(2i32) * ir0.powi(5i32))
-            + x12 * x44 * ir0.powi(3i32) + x13 * x44 * ir0
-            + x12
-                * (x26 + u4 * (x3 * (2.0 * x38 + x6 * (u4 + 2.0 * x32)) + x2 * x7 * x45)
-                    + u7 * (u7 * x12 - 2.0 * x21)) * ir0
-            + x12.powi(2i32) * x13 * x44 * ir0.powi(3i32))
-        + u4 * (u4 * x2 * (rr + x17 - x18) + u5 * x3 * (2.0 * x15 + 2.0 * x16))
-        + u5.powi(2i32) * x2 * (x17 - x18)
-        + d3
-            * (u5.powi(2i32) * x2 * x5 * x6
-                + u4 * (x3 * (2.0 * x34 + x7 * x37) + x2 * x6 * x45)
-                + u7 * (2.0 * (u5 * x2 * x4 * x7) + u7 * (x2 * x5 * x6 - x3 * x7)));
-    bias[1usize] = u3 * (x24 - x25);
-    bias[2usize] = u3 * (-x22 - x23);
-    bias[3usize] = rf
+    let x12 = d1 * x4;
+    let x13 = d2 * x5;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = d3 * x6;
+    let x17 = u1 * x0;
+    let x18 = u2 * x1;
+    let x19 = u2 * x0;
+    let x20 = u1 * x1;
+    let x21 = d1 + x16 + rf * x7 * x10 * ir0;
+    let x22 = u5 * d2;
+    let x23 = u7 * d3 * x7;
+    let x24 = u4 * x5;
+    let x25 = u5 * x4 * x21;
+    let x26 = u7 * x5;
+    let x27 = u4 + x26;
+    let x28 = u5 * x4 * x6;
+    let x29 = u7 + x24;
+    let x30 = x3 * (x28 - x7 * x27) + x2 * x6 * x29;
+    let x31 = u4 * x2 * (rr + x14 - x15);
+    let x32 = u4 + 2.0 * x26;
+    let x33 = u5 * x4 * x7;
+    let x34 = x6 * x27 + x33;
+    let x35 = x2 * x34 - x3 * x7 * x29;
+    let x36 = 2.0 * u7 + x24;
+    let x37 = u5.powi(2i32) * x2 * x5 * x7
+        + u4 * (x3 * (2.0 * x33 + x6 * x32) + x2 * x7 * x36)
+        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x10);
+    let x38 = x3 * x34 + x2 * x7 * x29;
+    let x39 = x35 * ir0 + x10.powi(2i32) * x35 * ir0.powi(3i32);
+    let x40 = rf * (u7 * x6 * x10 * ir0 + x7 * x39);
+    let x41 = x23 - x40;
+    let x42 = u7 * x7 * x10 * ir0;
+    let x43 = x6 * x39;
+    bias[0usize] = d3
+        * (u5.powi(2i32) * x2 * x5 * x6
+            + u4 * (x3 * (2.0 * x28 - x7 * x32) + x2 * x6 * x36)
+            + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * (x3 * x7 - x2 * x5 * x6)))
+        + u5.powi(2i32) * x2 * (x14 - x15)
+        + u4 * (x31 + u5 * x3 * (2.0 * x12 + 2.0 * x13))
+        + rf
+            * (x35.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(5i32))
+                - 5.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x35.powi(2i32) * ir0) - x10 * x37 * ir0.powi(3i32)
+                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (x10 * x37 * ir0));
+    bias[1usize] = u3 * (x19 - x20);
+    bias[2usize] = -(u3 * (x17 + x18));
+    bias[3usize] = -(u7.powi(2i32) * d3 * x4 * x6
+        + rf
+            * (u7
+                * (x4 * (u4 * x2 * ir0 + x3 * x10 * x35 * ir0.powi(3i32) + x42 - x43)
+                    - u5 * x5 * (x3 * ir0 - x6 * x10 * ir0))
+                - u5 * (x2 * x10 * x35 * ir0.powi(3i32) - u4 * x3 * ir0)
+                - u8 * (x9 * x10 * x35 * ir0.powi(3i32) - x38 * ir0)
+                - u3
+                    * (x9 * x35 * ir0 + x9 * x10.powi(2i32) * x35 * ir0.powi(3i32)
+                        - x10 * x38 * ir0)) + u5 * (x25 + x5 * (x22 - x23))
+        - u5 * x5 * x41 - u3 * (x19 - x20 - x31 - u5 * x3 * (x12 + x13) - d3 * x30));
+    bias[4usize] = -(rf
         * (u7
-            * (x4 * (x6 * x52 - u4 * x2 * ir0 - x3 * x12 * x40 * ir0.powi(3i32) + x53)
-                + u5 * x5 * (x3 * ir0 + x6 * x13 * ir0))
-            + u3
-                * (-(x13 * x46 * ir0) - x9 * x43 * ir0
-                    - x9 * x12 * x13 * x40 * ir0.powi(3i32))
-            + u5 * (x2 * x12 * x40 * ir0.powi(3i32) - u4 * x3 * ir0)
-            + u8 * (x46 * ir0 + x9 * x12 * x40 * ir0.powi(3i32)))
-        - u7.powi(2i32) * d3 * x4 * x6
-        + u3
-            * (x24 - x25 + u4 * x2 * (x18 - rr - x17) + u5 * x3 * (-x15 - x16)
-                - d3 * x36) + u5 * (x31 + x5 * (x29 - x28)) + u5 * x5 * x51;
-    bias[4usize] = rf
-        * (u7
-            * (x4 * (x6 * (u8 * ir0 - u3 * x13 * ir0) - u5 * ir0)
-                - x5 * x12 * x40 * ir0.powi(3i32) - x13 * x36 * ir0 - x8 * x43 * ir0
-                - x8 * x12 * x13 * x40 * ir0.powi(3i32))
+            * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
+                + x5 * x10 * x35 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                - x8 * x10.powi(2i32) * x35 * ir0.powi(3i32))
             + x7
-                * (u3 * (x4 * x52 + u5 * x5 * x13 * ir0)
-                    + u8 * (x4 * x12 * x40 * ir0.powi(3i32) - u5 * x5 * ir0))
-            - u4 * x12 * x40 * ir0.powi(3i32))
-        + u3 * (u5 * (x18 + x5 * (-d1 - x19)) - x22 - x23 - u7 * d3 * x4 * x7)
+                * (u3 * (u5 * x5 * x10 * ir0 - x4 * x39)
+                    - u8 * (x4 * x10 * x35 * ir0.powi(3i32) - u5 * x5 * ir0))
+            + u4 * x10 * x35 * ir0.powi(3i32))
+        + u3 * (x17 + x18 + u7 * d3 * x4 * x7 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u5 * (u5 * d2 * x4 + u5 * x5 * x27)
-                - u4 * (u7 * d3 * x6 + rf * (x6 * x49 - x53))
-                - u4.powi(2i32) * (rr - x18 + x5 * x41) - u5 * x4 * x51)
-        + x2
-            * (u4 * (x5 * (x28 - x29 + rf * (x7 * x52 - x50)) + u5 * x4 * x41)
-                + u4 * (u5 * d2 * x5 - x31 - u4 * (d3 * x7 + rf * x6 * x13 * ir0)))
-        + u7 * d3 * x46;
+            * (u4 * (u7 * d3 * x6 + rf * (x42 - x43))
+                + u4.powi(2i32) * (rr - x15 + x5 * x21) + u5 * x4 * x41
+                - u5 * (u5 * d2 * x4 - u5 * x5 * x21)) + u7 * d3 * x38
+        - x2
+            * (u4 * (x25 + x5 * (x22 - x23 + x40))
+                + u4 * (u5 * d2 * x5 + x25 - u4 * (d3 * x7 - rf * x6 * x10 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1990 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1829 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -1728,527 +1659,478 @@ pub fn state_terms(
     let x7 = q7.cos();
     let x8 = q7.sin();
     let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8;
-    let x11 = x3 * x6 * x7;
-    let x12 = x10 - x11;
-    let x13 = x3 * x7;
-    let x14 = x4 * x6 * x8;
-    let x15 = x13 - x14;
-    let x16 = x4 * x7;
-    let x17 = x3 * x6 * x8;
-    let x18 = x16 + x17;
-    let x19 = -x16 - x17;
-    let x20 = 1.0 - x18.powi(2i32);
-    let r0 = x20.sqrt();
+    let x10 = x4 * x8 - x3 * x6 * x7;
+    let x11 = x3 * x7 - x4 * x6 * x8;
+    let x12 = x4 * x7 + x3 * x6 * x8;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x21 = d1 * x5;
-    let x22 = d2 * x6;
-    let x23 = d3 * x9;
-    let x24 = d1 * x6;
-    let x25 = d2 * x5;
-    let x26 = d3 * x8;
-    let x27 = d3 * x7;
-    let x28 = rf * x8 * x19 * ir0;
-    let x29 = u5 * x3 * x5 * x7;
-    let x30 = u1 * x0;
-    let x31 = u2 * x1;
-    let x32 = u2 * x0;
-    let x33 = u1 * x1;
-    let x34 = u5 * d2 * x5;
-    let x35 = u7 * d3 * x5 * x8;
-    let x36 = x14 - x13;
-    let x37 = x11 - x10;
-    let x38 = u5.powi(2i32) * x3 * x6 * x8;
-    let x39 = x28 - d1 - x27;
-    let x40 = x26 + rf * x7 * x19 * ir0;
-    let x41 = l1 * x5;
-    let x42 = l2 * x6;
-    let x43 = x41 + x42;
-    let x44 = l2 * x5;
-    let x45 = l1 * x6;
-    let x46 = x44 - x45;
-    let x47 = rr - x44 + x45;
-    let x48 = -x41 - x42;
-    let x49 = rr.powi(2i32) * md;
-    let x50 = l3 * x5 * x7;
-    let x51 = l4 * x6;
-    let x52 = l3 * x9;
-    let x53 = l4 * x5;
-    let x54 = l3 * x6 * x7;
-    let x55 = u5 * d2;
-    let x56 = d2 + l4;
-    let x57 = d3 + l3;
-    let x58 = x5 * x56;
-    let x59 = x6 * x56;
-    let x60 = u5 * d2 * x6;
-    let x61 = u7 * d3 * x7;
-    let x62 = u7 * d3 * x8;
-    let x63 = -d1 - x27;
-    let x64 = d3 * x4 * x8;
-    let x65 = x25 + x6 * x63;
-    let x66 = x5 * x63 - x22;
-    let x67 = u7.powi(2i32) * d3 * x7;
-    let x68 = x0 * x65 + x1 * x4 * x66;
-    let x69 = x1 * x65 - x0 * x4 * x66;
-    let x70 = x65.powi(2i32) + x66.powi(2i32);
-    let x71 = u3 * x4;
-    let x72 = u3 * x3 * x5;
-    let x73 = u4 * x6;
-    let x74 = u4 * x5 - u3 * x3 * x6;
-    let x75 = x72 + x73;
-    let x76 = u5 + x71;
-    let x77 = x5 * x74;
-    let x78 = x6 * x75;
-    let x79 = x5 * x75;
-    let x80 = x6 * x74;
-    let x81 = u5 * x75;
-    let x82 = u5 * x74;
-    let x83 = ic11 * x74 + ic31 * x75;
-    let x84 = ic31 * x74 + ic33 * x75;
-    let x85 = x76 * x84;
-    let x86 = ic22 * x75 * x76;
-    let x87 = x75 * x83;
-    let x88 = x74 * x84;
-    let x89 = ic31 * x6;
-    let x90 = ic31 * x5;
-    let x91 = u5 + u6 + x71;
-    let x92 = id22 * x75 * x91;
-    let x93 = id22 * x4;
-    let x94 = u3 * x18;
-    let x95 = u4 * x5 * x8;
-    let x96 = u5 * x7;
-    let x97 = u3 * x12 + u4 * x5 * x7 + u5 * x8;
-    let x98 = x94 - x95 + x96;
-    let x99 = u7 + x72 + x73;
-    let x100 = x6 * x99;
-    let x101 = x9 * x97;
-    let x102 = x15 * x98;
-    let x103 = x4 * x5 * x99;
-    let x104 = x8 * x97;
-    let x105 = x7 * x98;
-    let x106 = x5 * x99;
-    let x107 = x7 * x97;
-    let x108 = x8 * x98;
-    let x109 = x107 - x108;
-    let x110 = u7 * x97;
-    let x111 = ie11 * x97 + ie31 * x99;
-    let x112 = ie31 * x97 + ie33 * x99;
-    let x113 = x98 * x112;
-    let x114 = ie22 * x98 * x99;
-    let x115 = x99 * x111;
-    let x116 = x97 * x112;
-    let x117 = ie22 * x97 * x98;
-    let x118 = x98 * x111;
-    let x119 = ie11 * x12;
-    let x120 = ie31 * x3 * x5;
-    let x121 = ie22 * x18;
-    let x122 = ie31 * x12;
-    let x123 = ie33 * x3 * x5;
-    let x124 = ie11 * x5 * x7;
-    let x125 = ie31 * x6;
-    let x126 = ie31 * x5 * x7;
-    let x127 = u8 + x94 - x95 + x96;
-    let x128 = x15 * x127;
-    let x129 = x7 * x127;
-    let x130 = x8 * x127;
-    let x131 = x107 - x130;
-    let x132 = u5 * x131;
-    let x133 = if22 * x99 * x127;
-    let x134 = if22 * x97 * x127;
-    let x135 = if22 * x18;
-    let x136 = u8 + u9 + x94 - x95 + x96;
-    let x137 = x15 * x136;
-    let x138 = x7 * x136;
-    let x139 = x8 * x136;
-    let x140 = x107 - x139;
-    let x141 = u5 * x140;
-    let x142 = ig22 * x99 * x136;
-    let x143 = ig22 * x97 * x136;
-    let x144 = x18 * ig22;
-    let x145 = -(x5 * x8 * ig22);
-    let x146 = x7 * ig22;
-    let x147 = mc + md + me + mf + mg;
-    let x148 = x135 + x144;
-    let x149 = if22 + ig22;
-    let x150 = x45 - x44;
-    let x151 = u3 * x5 * (x101 + x102 - x103);
-    let x152 = u4 * x6 * (x104 + x105);
-    let x153 = u3 * x5 * (x101 - x103 + x128);
-    let x154 = u4 * x6 * (x104 + x129);
-    let x155 = u3 * x5 * (x101 - x103 + x137);
-    let x156 = u4 * x6 * (x104 + x138);
-    let x157 = x90 - ic11 * x6;
-    let x158 = u5 * x5 * x63;
-    let x159 = u5 * x5 * x39;
-    let x160 = x44 - rr - x45;
-    let x161 = x4 * (x58 - rr - x24) - x23 - x52;
-    let x162 = d1 + x7 * x57;
-    let x163 = x59 + x5 * x162;
-    let x164 = x25 - rr - x24;
-    let x165 = x4 * x164;
-    let x166 = x165 - x23;
-    let x167 = d1 + x27;
-    let x168 = x5 * x167;
-    let x169 = x22 + x168;
-    let x170 = x0 * x166 - x1 * x169;
-    let x171 = mc * (x0 * x4 * x160 - x1 * x43) - rr * md * x0 * x4
-        + me * (x0 * x161 - x1 * x163) + mf * x170 + mg * x170;
-    let x172 = rr + x6 * x162 + x5 * (-d2 - l4);
-    let x173 = x4 * x8 * x57;
-    let x174 = x3 * x172;
-    let x175 = x6 * x167;
-    let x176 = rr - x25 + x175;
-    let x177 = x3 * x176;
-    let x178 = mc * x47;
-    let x179 = rr * md;
-    let x180 = mf + mg;
-    let x181 = x1 * x3 * (-x178 - x179) + x1 * (x64 - x177) * x180
-        + me * x1 * (x173 - x174);
-    let x182 = x7 * (-d3 - l3) - d1;
-    let x183 = x58 + x6 * x182;
-    let x184 = x5 * x182 - x59;
-    let x185 = mc * (x0 * x46 + x1 * x4 * x48) + mf * x68 + mg * x68
-        + me * (x0 * x183 + x1 * x4 * x184);
-    let x186 = x4 * x6 * x8 * x57;
-    let x187 = x3 * x7 * x57;
-    let x188 = d3 * x180 * (x1 * x36 - x0 * x5 * x8)
-        + me * (x1 * (x186 - x187) - x0 * x5 * x8 * x57);
-    let x189 = x1 * x166 + x0 * x169;
-    let x190 = mc * (x0 * x43 + x1 * x4 * x160) - rr * md * x1 * x4
-        + me * (x1 * x161 + x0 * x163) + mf * x189 + mg * x189;
-    let x191 = x178 + x179;
-    let x192 = x0 * x3 * x191 + x0 * x180 * (x177 - x64) + me * x0 * (x174 - x173);
-    let x193 = mc * (x1 * x46 - x0 * x4 * x48) + mf * x69 + mg * x69
-        + me * (x1 * x183 - x0 * x4 * x184);
-    let x194 = d3 * (x0 * x15 - x1 * x5 * x8) * x180
-        + me * (x0 * (x187 - x186) - x1 * x5 * x8 * x57);
-    let x195 = x166.powi(2i32) + x169.powi(2i32);
-    let x196 = x3 * (ic33 * x5 - x89);
-    let x197 = if11 + ig11;
-    let x198 = x3 * x169 * x176 - d3 * x4 * x8 * x169;
-    let x199 = x119 + x120 + if11 * x12 + x12 * ig11;
-    let x200 = mc * x3 * x43 * x47
-        + x5 * (x3 * x157 + x7 * x199 + x8 * (-x121 - x135 - x144) + x3 * x6 * x197)
-        + x6 * (x122 + x123 + x196) + me * (x3 * x163 * x172 - x4 * x8 * x57 * x163)
-        + mf * x198 + mg * x198;
-    let x201 = x65 * x166 - x4 * x66 * x169;
-    let x202 = x7 * (x121 + x135 + x144) + x8 * x199 + x4 * (ic22 + id22)
-        + mc * (x4 * x46 * x160 - x4 * x43 * x48) + me * (x161 * x183 - x4 * x163 * x184)
-        + mf * x201 + mg * x201;
-    let x203 = ie33 + if11 + ig11;
-    let x204 = x122 + x3 * x5 * x203
-        + d3 * x180 * (x8 * (-(x5 * x166) - x4 * x6 * x169) + x3 * x7 * x169)
-        + me * (x8 * (-(x5 * x57 * x161) - x4 * x6 * x57 * x163) + x3 * x7 * x57 * x163);
-    let x205 = d3.powi(2i32) * x8.powi(2i32) + x176.powi(2i32);
-    let x206 = ie22 + if22 + ig22;
-    let x207 = x8
-        * (x124 + x125 + x5 * x7 * (if11 - ie22 - if22 + ig11 - ig22)
-            + d3 * (mf * x66 + mg * x66)) + me * x8 * x57 * x184;
-    let x208 = x126 + x6 * x203 + d3 * x180 * (d3 * x6 * x8.powi(2i32) + x7 * x176)
-        + me * (x7 * x57 * x172 + x6 * x8.powi(2i32) * x57.powi(2i32));
-    let x209 = x5 * x8 * (-if22 - ig22);
-    let x210 = ie31 * x8 + d3 * x8 * x180 * (x6 * x66 - x5 * x65)
-        + me * x8 * (x6 * x57 * x184 - x5 * x57 * x183);
-    let x211 = x7 * x149;
-    let x212 = u3
-        * (x3 * (-(u4 * rr) - u4 * x47) - u3 * x43 - u4 * x3 * x150
-            - 2.0 * (u5 * x4 * x43)) + u5.powi(2i32) * x48;
-    let x213 = 2.0 * (u5 * x46) + u3 * (-(rr * x4) - x4 * x150);
-    let x214 = u5.powi(2i32) * x150 + u4.powi(2i32) * x47 - u3 * x4 * x213;
-    let x215 = u3 * x3 * x213 - 2.0 * (u4 * u5 * x48);
-    let x216 = x4 * x214;
-    let x217 = x3 * x215;
-    let x218 = -u3.powi(2i32) - u4.powi(2i32);
-    let x219 = u7 * x6;
-    let x220 = -u4 - x219;
-    let x221 = u5 * x5 * x7;
-    let x222 = x4 * (x8 * x220 + x221);
-    let x223 = u7 + x73;
-    let x224 = x3 * x7 * x223;
-    let x225 = x222 + x224;
-    let x226 = rr - x25 - x53 + x54 + x175;
-    let x227 = u5 * x6 * x56;
-    let x228 = u5 * x5 * x182;
-    let x229 = 2.0 * (u7 * x8 * x57) - u5 * x56;
-    let x230 = u4 * x3 * x164;
-    let x231 = u5 * x4 * (-x21 - x22);
-    let x232 = d3 * x225;
-    let x233 = u5.powi(2i32) * x182;
-    let x234 = u7.powi(2i32) * x7 * x57;
-    let x235 = u3
-        * (u4 * x4 * x8 * x57 - l4 * (u5 * x4 * x6 - u4 * x3 * x5) - l3 * x225
-            - u3 * (x22 + x50 + x51 + x168) - u4 * x3 * x226 - x4 * (x227 - x228) + x230
-            + x231 - x232 - u7 * x15 * x57) + x5 * (x233 - x234) + u5 * x6 * x229;
-    let x236 = u5 * x65;
-    let x237 = -(u7 * d3) - u7 * x57;
-    let x238 = u5 * (x53 - x54) - u7 * l3 * x5 * x8
-        + u3 * (l4 * x4 * x5 - x23 - x52 + x165) + u5 * x5 * x56 + u5 * x6 * x182 + x236
-        + x5 * x8 * x237;
-    let x239 = u4 * (u4 * x226 + 2.0 * (u7 * x7 * x57)) + x6 * (x234 - x233)
-        - u3 * x4 * x238 + u5 * x5 * x229;
-    let x240 = u5 * x169;
-    let x241 = u4
-        * (x227 - u7 * l3 * x6 * x8 - u4 * x8 * x57 - x228 - u5 * (-x50 - x51) + x240
-            + x6 * x8 * x237) + u3 * x3 * x238 - u7.powi(2i32) * x8 * x57;
-    let x242 = x4 * x239;
-    let x243 = x3 * x241;
-    let x244 = 2.0 * x62 - x55;
-    let x245 = u5.powi(2i32) * x63;
-    let x246 = u3
-        * (u4 * d3 * x4 * x8 + x230 + x231 - u3 * x169 - u4 * x3 * x176
-            - x4 * (x60 - x158) + d3 * (-x222 - x224 - u7 * x15)) + x5 * (x245 - x67)
-        + u5 * x6 * x244;
-    let x247 = x34 - 2.0 * x35 + u5 * x6 * x63 + x236 + u3 * x166;
-    let x248 = u4 * (2.0 * x61 + u4 * x176) + x6 * (x67 - x245) - u3 * x4 * x247
-        + u5 * x5 * x244;
-    let x249 = -u4 - 2.0 * x219;
-    let x250 = u4 * (x60 - x158 + x240 + d3 * x8 * x249) - u7.powi(2i32) * d3 * x8
-        + u3 * x3 * x247;
-    let x251 = x4 * x248;
-    let x252 = x3 * x250;
-    let x253 = x1 * (x251 - x252) + x0 * x246;
-    let x254 = x0 * (x252 - x251) + x1 * x246;
-    let x255 = x166 * x246 + x3 * x169 * x250 - x4 * x169 * x248;
-    let x256 = u4 + x77 + x78;
-    let x257 = u3 * x3 * x256 - u4 * (x79 - x80);
-    let x258 = ic22 * x257;
-    let x259 = x4 * (x80 - x79);
-    let x260 = x4 * x6 * x256;
-    let x261 = u5 * x3;
-    let x262 = -(x3 * x76) - x259 - x261;
-    let x263 = x81 + u3 * (x260 + x5 * x262) + u4 * x6 * (-(2.0 * u5) - x71);
-    let x264 = x4 * x5 * (-u4 - x77 - x78);
-    let x265 = u3 * (x264 + x6 * x262) - x82 + u4 * x5 * (2.0 * u5 + x71);
-    let x266 = ic11 * x263;
-    let x267 = ic31 * x265;
-    let x268 = -(x3 * x91) - x259 - x261;
-    let x269 = id11
-        * (x81 + u3 * (x260 + x5 * x268) + u4 * x6 * (-(2.0 * u5) - u6 - x71)
-            + x75 * x91);
-    let x270 = u4 + x219;
-    let x271 = x3 * (x8 * x270 - x221);
-    let x272 = x4 * x7 * x223;
-    let x273 = x5 * x109;
-    let x274 = x100 + x273;
-    let x275 = u5 * (2.0 * u7 + x72);
-    let x276 = u7 * x5;
-    let x277 = -x106 - x6 * (x108 - x107) - x276;
-    let x278 = x7 * (x275 - x151 - x152) - u7 * x98 + u3 * (x271 + x272 + x9 * x274)
-        + u4 * x8 * x277;
-    let x279 = u3 * (x4 * x5 * (-u4 - x100 - x273) + x6 * (x103 - x101 - x102 - x261))
-        - u5 * x109 + u4 * x5 * (u5 + x104 + x105);
-    let x280 = ie11 * x278;
-    let x281 = ie31 * x279;
-    let x282 = u5 * x5 * x8;
-    let x283 = x3 * (x7 * x270 + x282);
-    let x284 = -u7 - x73;
-    let x285 = x4 * x8 * x284;
-    let x286 = x283 + x285;
-    let x287 = u5 * (-(2.0 * u7) - x72);
-    let x288 = ie22
-        * (x110 + x8 * (x151 + x152 + x287) + u3 * (x283 + x285 + x15 * x274)
-            + u4 * x7 * x277);
-    let x289 = ie31 * x278;
-    let x290 = ie33 * x279;
-    let x291 = x5 * x131;
-    let x292 = x100 + x291;
-    let x293 = -x106 - x276 - x6 * (x130 - x107);
-    let x294 = if11
-        * (x7 * (x275 - x153 - x154) - u7 * x127 + u3 * (x271 + x272 + x9 * x292)
-            + u4 * x8 * x293 + x99 * x127);
-    let x295 = x110 + x8 * (x153 + x154 + x287) + u3 * (x283 + x285 + x15 * x292)
-        + u4 * x7 * x293;
-    let x296 = u3 * (x4 * x5 * (-u4 - x100 - x291) + x6 * (x103 - x101 - x128 - x261));
-    let x297 = u4 * x5 * (u5 + x104 + x129);
-    let x298 = x97 * x127;
-    let x299 = x5 * x140;
-    let x300 = x100 + x299;
-    let x301 = -x106 - x276 - x6 * (x139 - x107);
-    let x302 = ig11
-        * (x7 * (x275 - x155 - x156) - u7 * x136 + u3 * (x271 + x272 + x9 * x300)
-            + u4 * x8 * x301 + x99 * x136);
-    let x303 = x110 + x8 * (x155 + x156 + x287) + u3 * (x283 + x285 + x15 * x300)
-        + u4 * x7 * x301;
-    let x304 = u3 * (x4 * x5 * (-u4 - x100 - x299) + x6 * (x103 - x101 - x137 - x261));
-    let x305 = u4 * x5 * (u5 + x104 + x138);
-    let x306 = x97 * x136;
-    let x307 = x76 * x83 - ic22 * x74 * x76 - id22 * x74 * x91 - x117 + x118 - x134
-        - x143 - ic31 * x263 - ic33 * x265
-        - id11
-            * (u3 * (x264 + x6 * x268) - x82 + u4 * x5 * (2.0 * u5 + u6 + x71)
-                - x74 * x91) - x289 - x290 - if11 * (x296 - x132 + x297 - x298)
-        - ig11 * (x304 - x141 + x305 - x306);
-    let x308 = id22 * x257;
-    let x309 = x176 * x250 + d3 * x8 * x248;
-    let x310 = d3 * x3 * x8 + x4 * x176;
-    let x311 = x114 - x113 + x133 + x142 - x280 - x281 - x294 - x302;
-    let x312 = if22 * x295;
-    let x313 = ig22 * x303;
-    let x314 = x65 * x246 + x66 * x248;
-    let x315 = rr + x24 - x25;
-    let x316 = x4 * ir0;
-    let x317 = x7 * x19 * ir0;
-    let x318 = d1 + x27 - x28;
-    let x319 = rr - x25 + x6 * x318;
-    let x320 = x7 * x220 - x282;
-    let x321 = x3 * x320 + x4 * x8 * x223;
-    let x322 = u4 * (x4 * (x7 * x249 - 2.0 * x282) + x3 * x8 * (-(2.0 * u7) - x73)) - x38
-        + u7 * (2.0 * x29 + u7 * x19);
-    let x323 = 2.0 * u7 + x73;
-    let x324 = x4 * x320 + x3 * x8 * x284;
-    let x325 = x321 * ir0;
-    let x326 = x18 * x19 * x286 * ir0.powi(3i32);
-    let x327 = x325 + x326;
-    let x328 = u7 * x7 * x19 * ir0;
-    let x329 = x62 + rf * (x8 * x327 + x328);
-    let x330 = -x325 - x326;
-    let x331 = u7 * x8 * x19 * ir0;
-    m[0usize] = x147;
+    let x14 = d1 * x5;
+    let x15 = d2 * x6;
+    let x16 = d3 * x9;
+    let x17 = d1 * x6;
+    let x18 = d2 * x5;
+    let x19 = d3 * x8;
+    let x20 = d3 * x7;
+    let x21 = u1 * x0;
+    let x22 = u2 * x1;
+    let x23 = u2 * x0;
+    let x24 = u1 * x1;
+    let x25 = u5 * d2 * x5;
+    let x26 = u7 * d3 * x5 * x8;
+    let x27 = d1 + x20 + rf * x8 * x12 * ir0;
+    let x28 = x6 * x27;
+    let x29 = x19 - rf * x7 * x12 * ir0;
+    let x30 = l1 * x5 + l2 * x6;
+    let x31 = l2 * x5;
+    let x32 = l1 * x6;
+    let x33 = x31 - x32;
+    let x34 = rr - x31 + x32;
+    let x35 = x30.powi(2i32);
+    let x36 = rr.powi(2i32) * md;
+    let x37 = l3 * x5 * x7;
+    let x38 = l4 * x6;
+    let x39 = l3 * x9;
+    let x40 = l4 * x5;
+    let x41 = l3 * x6 * x7;
+    let x42 = u5 * d2;
+    let x43 = d2 + l4;
+    let x44 = d3 + l3;
+    let x45 = x5 * x43;
+    let x46 = u5 * d2 * x6;
+    let x47 = u7 * d3 * x7;
+    let x48 = u7 * d3 * x8;
+    let x49 = d1 + x20;
+    let x50 = x6 * x49;
+    let x51 = x18 - x50;
+    let x52 = x5 * x49;
+    let x53 = x15 + x52;
+    let x54 = x0 * x51 - x1 * x4 * x53;
+    let x55 = x1 * x51 + x0 * x4 * x53;
+    let x56 = x53.powi(2i32);
+    let x57 = x51.powi(2i32) + x56;
+    let x58 = u3 * x4;
+    let x59 = u3 * x3 * x5;
+    let x60 = u4 * x6;
+    let x61 = u3 * x3 * x6 - u4 * x5;
+    let x62 = x59 + x60;
+    let x63 = u5 + x58;
+    let x64 = x6 * x61 + x5 * x62;
+    let x65 = u5 * x62;
+    let x66 = u5 * x61;
+    let x67 = ic31 * x62 - ic11 * x61;
+    let x68 = ic33 * x62 - ic31 * x61;
+    let x69 = x63 * x68;
+    let x70 = ic22 * x62 * x63;
+    let x71 = x62 * x67;
+    let x72 = x61 * x68;
+    let x73 = ic31 * x6;
+    let x74 = ic31 * x5;
+    let x75 = u5 + u6 + x58;
+    let x76 = id22 * x62 * x75;
+    let x77 = id22 * x4;
+    let x78 = u3 * x12;
+    let x79 = u4 * x5 * x8;
+    let x80 = u5 * x7;
+    let x81 = u3 * x10 + u4 * x5 * x7 + u5 * x8;
+    let x82 = x78 - x79 + x80;
+    let x83 = u7 + x59 + x60;
+    let x84 = x6 * x83;
+    let x85 = x9 * x81;
+    let x86 = x11 * x82;
+    let x87 = x4 * x5 * x83;
+    let x88 = x8 * x81;
+    let x89 = x7 * x82;
+    let x90 = x5 * x83;
+    let x91 = x7 * x81;
+    let x92 = x91 - x8 * x82;
+    let x93 = u7 * x81;
+    let x94 = ie11 * x81 + ie31 * x83;
+    let x95 = ie31 * x81 + ie33 * x83;
+    let x96 = x82 * x95;
+    let x97 = ie22 * x82 * x83;
+    let x98 = x83 * x94;
+    let x99 = x81 * x95;
+    let x100 = ie22 * x81 * x82;
+    let x101 = x82 * x94;
+    let x102 = ie11 * x10;
+    let x103 = ie31 * x3 * x5;
+    let x104 = ie31 * x10;
+    let x105 = ie33 * x3 * x5;
+    let x106 = ie11 * x5 * x7;
+    let x107 = ie31 * x6;
+    let x108 = ie31 * x5 * x7;
+    let x109 = u8 + x78 - x79 + x80;
+    let x110 = x11 * x109;
+    let x111 = x7 * x109;
+    let x112 = x91 - x8 * x109;
+    let x113 = if22 * x83 * x109;
+    let x114 = if22 * x81 * x109;
+    let x115 = if22 * x12;
+    let x116 = u8 + u9 + x78 - x79 + x80;
+    let x117 = x11 * x116;
+    let x118 = x7 * x116;
+    let x119 = x91 - x8 * x116;
+    let x120 = ig22 * x83 * x116;
+    let x121 = ig22 * x81 * x116;
+    let x122 = x12 * ig22;
+    let x123 = -(x5 * x8 * ig22);
+    let x124 = x7 * ig22;
+    let x125 = mc + md + me + mf + mg;
+    let x126 = x115 + x122;
+    let x127 = if22 + ig22;
+    let x128 = x74 - ic11 * x6;
+    let x129 = u5 * x5 * x49;
+    let x130 = u5 * x5 * x27;
+    let x131 = x16 + x39 + x4 * (rr + x17 - x45);
+    let x132 = d1 + x7 * x44;
+    let x133 = x6 * x43 + x5 * x132;
+    let x134 = rr + x17 - x18;
+    let x135 = x4 * x134;
+    let x136 = x16 + x135;
+    let x137 = x1 * x53 + x0 * x136;
+    let x138 = -(rr * md * x0 * x4 + mc * (x1 * x30 + x0 * x4 * x34)
+        + me * (x0 * x131 + x1 * x133) + mf * x137 + mg * x137);
+    let x139 = x6 * x132;
+    let x140 = rr - x45 + x139;
+    let x141 = x4 * x8 * x44 - x3 * x140;
+    let x142 = rr - x18 + x50;
+    let x143 = d3 * x4 * x8 - x3 * x142;
+    let x144 = mc * x34 + rr * md;
+    let x145 = mf + mg;
+    let x146 = x1 * x143 * x145 + me * x1 * x141 - x1 * x3 * x144;
+    let x147 = x45 - x139;
+    let x148 = mc * (x0 * x33 - x1 * x4 * x30) + mf * x54 + mg * x54
+        + me * (x0 * x147 - x1 * x4 * x133);
+    let x149 = x4 * x6 * x8 * x44 - x3 * x7 * x44;
+    let x150 = -(me * (x0 * x5 * x8 * x44 - x1 * x149)
+        + d3 * (x0 * x5 * x8 + x1 * x11) * x145);
+    let x151 = x0 * x53 - x1 * x136;
+    let x152 = -(rr * md * x1 * x4 - mc * (x0 * x30 - x1 * x4 * x34)
+        - me * (x0 * x133 - x1 * x131) - mf * x151 - mg * x151);
+    let x153 = x0 * x3 * x144 - me * x0 * x141 - x0 * x143 * x145;
+    let x154 = mc * (x1 * x33 + x0 * x4 * x30) + mf * x55 + mg * x55
+        + me * (x1 * x147 + x0 * x4 * x133);
+    let x155 = d3 * (x0 * x11 - x1 * x5 * x8) * x145
+        - me * (x1 * x5 * x8 * x44 + x0 * x149);
+    let x156 = x133.powi(2i32);
+    let x157 = x56 + x136.powi(2i32);
+    let x158 = x3 * (x73 - ic33 * x5);
+    let x159 = if11 + ig11;
+    let x160 = x3 * x53 * x142 - d3 * x4 * x8 * x53;
+    let x161 = x102 + x103 + if11 * x10 + x10 * ig11;
+    let x162 = ie22 * x12 + x115 + x122;
+    let x163 = mc * x3 * x30 * x34
+        + x5 * (x3 * x128 + x7 * x161 + x3 * x6 * x159 - x8 * x162)
+        + x6 * (x104 + x105 - x158) + me * (x3 * x133 * x140 - x4 * x8 * x44 * x133)
+        + mf * x160 + mg * x160;
+    let x164 = x4 * x53.powi(2i32) - x51 * x136;
+    let x165 = ic22 + id22;
+    let x166 = x7 * x162 + x8 * x161 + x4 * x165
+        + mc * (x4 * x30.powi(2i32) - x4 * x33 * x34)
+        + me * (x4 * x133.powi(2i32) - x131 * x147) + mf * x164 + mg * x164;
+    let x167 = ie33 + if11 + ig11;
+    let x168 = x104 + x3 * x5 * x167
+        + d3 * x145 * (x8 * (x5 * x136 - x4 * x6 * x53) + x3 * x7 * x53)
+        + me * (x8 * (x5 * x44 * x131 - x4 * x6 * x44 * x133) + x3 * x7 * x44 * x133);
+    let x169 = d3.powi(2i32) * x8.powi(2i32) + x142.powi(2i32);
+    let x170 = ie22 + if22 + ig22;
+    let x171 = x8
+        * (x106 + x107 - d3 * (mf * x53 + mg * x53)
+            - x5 * x7 * (ie22 - if11 + if22 - ig11 + ig22)) - me * x8 * x44 * x133;
+    let x172 = x108 + x6 * x167 + d3 * x145 * (d3 * x6 * x8.powi(2i32) + x7 * x142)
+        + me * (x7 * x44 * x140 + x6 * x8.powi(2i32) * x44.powi(2i32));
+    let x173 = -(x5 * x8 * x127);
+    let x174 = ie31 * x8 - me * x8 * (x5 * x44 * x147 + x6 * x44 * x133)
+        - d3 * x8 * x145 * (x5 * x51 + x6 * x53);
+    let x175 = x7 * x127;
+    let x176 = u3 * (rr * x4 - x4 * x33) - 2.0 * (u5 * x33);
+    let x177 = u4.powi(2i32) * x34 + u3 * x4 * x176 - u5.powi(2i32) * x33;
+    let x178 = u3
+        * (u3 * x30 + 2.0 * (u5 * x4 * x30) - u4 * x3 * x33 + x3 * (u4 * rr + u4 * x34))
+        + u5.powi(2i32) * x30;
+    let x179 = 2.0 * (u4 * u5 * x30) - u3 * x3 * x176;
+    let x180 = x4 * x177 - x3 * x179;
+    let x181 = u3.powi(2i32) + u4.powi(2i32);
+    let x182 = rr - x18 - x40 + x41 + x50;
+    let x183 = u7 * d3 + u7 * x44;
+    let x184 = u5 * x51;
+    let x185 = u7 * l3 * x5 * x8 - u5 * (x40 - x41)
+        + u3 * (x16 + x39 - l4 * x4 * x5 + x135) - u5 * x5 * x43 + u5 * x6 * x132
+        + x5 * x8 * x183 - x184;
+    let x186 = u5 * x43 - 2.0 * (u7 * x8 * x44);
+    let x187 = u5.powi(2i32) * x132 + u7.powi(2i32) * x7 * x44;
+    let x188 = u4 * (u4 * x182 + 2.0 * (u7 * x7 * x44)) + x6 * x187 + u3 * x4 * x185
+        - u5 * x5 * x186;
+    let x189 = u7 * x6;
+    let x190 = u4 + x189;
+    let x191 = u5 * x5 * x7;
+    let x192 = x191 - x8 * x190;
+    let x193 = x4 * x192;
+    let x194 = u7 + x60;
+    let x195 = x3 * x7 * x194;
+    let x196 = x193 + x195;
+    let x197 = u5 * x6 * x43;
+    let x198 = u5 * x5 * x132;
+    let x199 = u4 * x3 * x134;
+    let x200 = u5 * x4 * (x14 + x15);
+    let x201 = d3 * x196;
+    let x202 = u3
+        * (l3 * x196 - l4 * (u4 * x3 * x5 - u5 * x4 * x6) + u3 * (x15 + x37 + x38 + x52)
+            + u4 * x3 * x182 - u4 * x4 * x8 * x44 + x4 * (x197 + x198) + x199 + x200
+            + x201 + u7 * x11 * x44) + x5 * x187 + u5 * x6 * x186;
+    let x203 = u5 * x53;
+    let x204 = u3 * x3 * x185 + u7.powi(2i32) * x8 * x44
+        + u4
+            * (u7 * l3 * x6 * x8 + u4 * x8 * x44 - x197 - x198 - u5 * (x37 + x38) - x203
+                + x6 * x8 * x183);
+    let x205 = x4 * x188 + x3 * x204;
+    let x206 = x25 - 2.0 * x26 - u5 * x6 * x49 + x184 - u3 * x136;
+    let x207 = x42 - 2.0 * x48;
+    let x208 = u7.powi(2i32) * d3 * x7 + u5.powi(2i32) * x49;
+    let x209 = u4 * (2.0 * x47 + u4 * x142) + x6 * x208 - u3 * x4 * x206
+        - u5 * x5 * x207;
+    let x210 = x5 * x208 + u5 * x6 * x207
+        - u3
+            * (u4 * d3 * x4 * x8 - x199 - x200 - u3 * x53 - u4 * x3 * x142
+                - x4 * (x46 + x129) - d3 * (x193 + x195 + u7 * x11));
+    let x211 = u4 + 2.0 * x189;
+    let x212 = u7.powi(2i32) * d3 * x8 - u4 * (x46 + x129 + x203 - d3 * x8 * x211)
+        - u3 * x3 * x206;
+    let x213 = x4 * x209 + x3 * x212;
+    let x214 = x1 * x213 - x0 * x210;
+    let x215 = x136 * x210 - x4 * x53 * x209 - x3 * x53 * x212;
+    let x216 = x4 * x64;
+    let x217 = u4 + x6 * x62 - x5 * x61;
+    let x218 = u5 * x3;
+    let x219 = x3 * x63 - x216 + x218;
+    let x220 = x4 * x6 * x217;
+    let x221 = 2.0 * u5 + x58;
+    let x222 = x65 - u3 * (x5 * x219 - x220) - u4 * x6 * x221;
+    let x223 = x4 * x5 * x217;
+    let x224 = x66 - u3 * (x223 + x6 * x219) + u4 * x5 * x221;
+    let x225 = ic11 * x222;
+    let x226 = ic31 * x224;
+    let x227 = u4 * x64 - u3 * x3 * x217;
+    let x228 = x3 * x75 - x216 + x218;
+    let x229 = 2.0 * u5 + u6 + x58;
+    let x230 = id11 * (x65 - u4 * x6 * x229 + u3 * (x220 - x5 * x228) + x62 * x75);
+    let x231 = x4 * x7 * x194;
+    let x232 = x3 * x192;
+    let x233 = x5 * x92;
+    let x234 = x84 + x233;
+    let x235 = u5 * (2.0 * u7 + x59);
+    let x236 = u3 * x5 * (x85 + x86 - x87) + u4 * x6 * (x88 + x89) - x235;
+    let x237 = u7 * x5;
+    let x238 = x90 - x6 * x92 + x237;
+    let x239 = u7 * x82 - u3 * (x231 - x232 + x9 * x234) + u4 * x8 * x238 + x7 * x236;
+    let x240 = u5 * x92
+        + u3 * (x4 * x5 * (u4 + x84 + x233) + x6 * (x85 + x86 - x87 + x218))
+        - u4 * x5 * (u5 + x88 + x89);
+    let x241 = ie31 * x240;
+    let x242 = ie11 * x239;
+    let x243 = u5 * x5 * x8;
+    let x244 = x7 * x190 + x243;
+    let x245 = x3 * x244;
+    let x246 = x4 * x8 * x194;
+    let x247 = x245 - x246;
+    let x248 = ie22
+        * (x93 + x8 * x236 + u3 * (x245 - x246 + x11 * x234) - u4 * x7 * x238);
+    let x249 = ie33 * x240;
+    let x250 = ie31 * x239;
+    let x251 = x5 * x112;
+    let x252 = x84 + x251;
+    let x253 = u3 * x5 * (x85 - x87 + x110) + u4 * x6 * (x88 + x111) - x235;
+    let x254 = x90 + x237 - x6 * x112;
+    let x255 = if11
+        * (u7 * x109 - u3 * (x231 - x232 + x9 * x252) + u4 * x8 * x254 + x7 * x253
+            - x83 * x109);
+    let x256 = x93 + x8 * x253 + u3 * (x245 - x246 + x11 * x252) - u4 * x7 * x254;
+    let x257 = if11
+        * (u5 * x112
+            + u3 * (x4 * x5 * (u4 + x84 + x251) + x6 * (x85 - x87 + x110 + x218))
+            - u4 * x5 * (u5 + x88 + x111) + x81 * x109);
+    let x258 = x5 * x119;
+    let x259 = x84 + x258;
+    let x260 = u3 * x5 * (x85 - x87 + x117) + u4 * x6 * (x88 + x118) - x235;
+    let x261 = x90 + x237 - x6 * x119;
+    let x262 = ig11
+        * (u7 * x116 - u3 * (x231 - x232 + x9 * x259) + u4 * x8 * x261 + x7 * x260
+            - x83 * x116);
+    let x263 = x93 + x8 * x260 + u3 * (x245 - x246 + x11 * x259) - u4 * x7 * x261;
+    let x264 = ig11
+        * (u5 * x119
+            + u3 * (x4 * x5 * (u4 + x84 + x258) + x6 * (x85 - x87 + x117 + x218))
+            - u4 * x5 * (u5 + x88 + x118) + x81 * x116);
+    let x265 = x63 * x67 + ic22 * x61 * x63 + id22 * x61 * x75 - x100 + x101 - x114
+        - x121 - ic31 * x222 - ic33 * x224
+        - id11 * (x66 - u3 * (x223 + x6 * x228) + u4 * x5 * x229 + x61 * x75) + x249
+        + x250 + x257 + x264;
+    let x266 = id22 * x227;
+    let x267 = d3 * x8 * x209 - x142 * x212;
+    let x268 = d3 * x3 * x8 + x4 * x142;
+    let x269 = x96 - x97 - x113 - x120 - x241 - x242 - x255 - x262;
+    let x270 = if22 * x256;
+    let x271 = ig22 * x263;
+    let x272 = x98 - x99 + x248 + x270 + x271;
+    let x273 = x51 * x210 + x53 * x209;
+    let x274 = x4 * ir0 - x7 * x12 * ir0;
+    let x275 = x15 + x5 * x27;
+    let x276 = rr - x18 + x28;
+    let x277 = 2.0 * u7 + x60;
+    let x278 = u5.powi(2i32) * x3 * x6 * x8
+        + u4 * (x4 * (2.0 * x243 + x7 * x211) + x3 * x8 * x277)
+        - u7 * (2.0 * (u5 * x3 * x5 * x7) - u7 * x12);
+    let x279 = x4 * x244 + x3 * x8 * x194;
+    let x280 = x247 * ir0 + x12.powi(2i32) * x247 * ir0.powi(3i32);
+    let x281 = rf * (u7 * x7 * x12 * ir0 + x8 * x280);
+    let x282 = x48 - x281;
+    let x283 = u7 * x8 * x12 * ir0;
+    let x284 = x7 * x280;
+    m[0usize] = x125;
     m[1usize] = 0.0;
-    m[2usize] = x171;
-    m[3usize] = x181;
-    m[4usize] = x185;
+    m[2usize] = x138;
+    m[3usize] = x146;
+    m[4usize] = x148;
     m[5usize] = 0.0;
-    m[6usize] = x188;
+    m[6usize] = x150;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
     m[9usize] = 0.0;
-    m[10usize] = x147;
-    m[11usize] = x190;
-    m[12usize] = x192;
-    m[13usize] = x193;
+    m[10usize] = x125;
+    m[11usize] = x152;
+    m[12usize] = x153;
+    m[13usize] = x154;
     m[14usize] = 0.0;
-    m[15usize] = x194;
+    m[15usize] = x155;
     m[16usize] = 0.0;
     m[17usize] = 0.0;
-    m[18usize] = x171;
-    m[19usize] = x190;
-    m[20usize] = x12 * (x119 + x120) + ie22 * x18.powi(2i32) + if11 * x12.powi(2i32)
-        + if22 * x18.powi(2i32) + x12.powi(2i32) * ig11 + x18.powi(2i32) * ig22
-        + x3 * (x5 * (x122 + x123 + x196 + x3 * x5 * x197) - x3 * x6 * x157 + id11 * x3)
-        + x4.powi(2i32) * (ic22 + id22 + x49)
-        + mc * (x43.powi(2i32) + x4.powi(2i32) * x160.powi(2i32))
-        + me * (x161.powi(2i32) + x163.powi(2i32)) + mf * x195 + mg * x195;
-    m[21usize] = x200;
-    m[22usize] = x202;
-    m[23usize] = x93;
-    m[24usize] = x204;
-    m[25usize] = x148;
-    m[26usize] = x144;
-    m[27usize] = x181;
-    m[28usize] = x192;
-    m[29usize] = x200;
-    m[30usize] = id11 + mc * x47.powi(2i32) + x49
+    m[18usize] = x138;
+    m[19usize] = x152;
+    m[20usize] = x10 * (x102 + x103) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
+        + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11 + x12.powi(2i32) * ig22
+        + x3 * (x5 * (x104 + x105 - x158 + x3 * x5 * x159) - x3 * x6 * x128 + id11 * x3)
+        + x4.powi(2i32) * (ic22 + id22 + x36)
+        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x131.powi(2i32) + x156)
+        + mf * x157 + mg * x157;
+    m[21usize] = x163;
+    m[22usize] = x166;
+    m[23usize] = x77;
+    m[24usize] = x168;
+    m[25usize] = x126;
+    m[26usize] = x122;
+    m[27usize] = x146;
+    m[28usize] = x153;
+    m[29usize] = x163;
+    m[30usize] = id11 + mc * x34.powi(2i32) + x36
         + x5
-            * (ic11 * x5 + x89 + x7 * (x124 + x125)
-                + x5 * (x8.powi(2i32) * x206 + x7.powi(2i32) * x197))
-        + x6 * (x90 + ic33 * x6 + x126 + ie33 * x6 + x6 * x197)
-        + me * (x8.powi(2i32) * x57.powi(2i32) + x172.powi(2i32)) + mf * x205
-        + mg * x205;
-    m[31usize] = x207;
+            * (ic11 * x5 + x73 + x7 * (x106 + x107)
+                + x5 * (x8.powi(2i32) * x170 + x7.powi(2i32) * x159))
+        + x6 * (x74 + ic33 * x6 + x108 + ie33 * x6 + x6 * x159)
+        + me * (x8.powi(2i32) * x44.powi(2i32) + x140.powi(2i32)) + mf * x169
+        + mg * x169;
+    m[31usize] = x171;
     m[32usize] = 0.0;
-    m[33usize] = x208;
-    m[34usize] = x209;
-    m[35usize] = x145;
-    m[36usize] = x185;
-    m[37usize] = x193;
-    m[38usize] = x202;
-    m[39usize] = x207;
-    m[40usize] = ic22 + id22 + mc * (x46.powi(2i32) + x48.powi(2i32)) + mf * x70
-        + mg * x70 + x7.powi(2i32) * x206 + x8.powi(2i32) * (ie11 + if11 + ig11)
-        + me * (x183.powi(2i32) + x184.powi(2i32));
+    m[33usize] = x172;
+    m[34usize] = x173;
+    m[35usize] = x123;
+    m[36usize] = x148;
+    m[37usize] = x154;
+    m[38usize] = x166;
+    m[39usize] = x171;
+    m[40usize] = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * x57 + mg * x57
+        + x7.powi(2i32) * x170 + x8.powi(2i32) * (ie11 + if11 + ig11)
+        + me * (x156 + x147.powi(2i32));
     m[41usize] = id22;
-    m[42usize] = x210;
-    m[43usize] = x211;
-    m[44usize] = x146;
+    m[42usize] = x174;
+    m[43usize] = x175;
+    m[44usize] = x124;
     m[45usize] = 0.0;
     m[46usize] = 0.0;
-    m[47usize] = x93;
+    m[47usize] = x77;
     m[48usize] = 0.0;
     m[49usize] = id22;
     m[50usize] = id22;
     m[51usize] = 0.0;
     m[52usize] = 0.0;
     m[53usize] = 0.0;
-    m[54usize] = x188;
-    m[55usize] = x194;
-    m[56usize] = x204;
-    m[57usize] = x208;
-    m[58usize] = x210;
+    m[54usize] = x150;
+    m[55usize] = x155;
+    m[56usize] = x168;
+    m[57usize] = x172;
+    m[58usize] = x174;
     m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + ig11 + me * x57.powi(2i32) + d3.powi(2i32) * x180;
+    m[60usize] = ie33 + if11 + ig11 + me * x44.powi(2i32) + d3.powi(2i32) * x145;
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = 0.0;
     m[64usize] = 0.0;
-    m[65usize] = x148;
-    m[66usize] = x209;
-    m[67usize] = x211;
+    m[65usize] = x126;
+    m[66usize] = x173;
+    m[67usize] = x175;
     m[68usize] = 0.0;
     m[69usize] = 0.0;
-    m[70usize] = x149;
+    m[70usize] = x127;
     m[71usize] = ig22;
     m[72usize] = 0.0;
     m[73usize] = 0.0;
-    m[74usize] = x144;
-    m[75usize] = x145;
-    m[76usize] = x146;
+    m[74usize] = x122;
+    m[75usize] = x123;
+    m[76usize] = x124;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
     m[79usize] = ig22;
     m[80usize] = ig22;
-    f[0usize] = -(mc * (x1 * (x216 - x217) + x0 * x212))
-        - md * (-(2.0 * (u3 * u4 * rr * x0 * x3)) - rr * x1 * x4 * x218)
-        - me * (x1 * (x242 - x243) + x0 * x235) - mf * x253 - mg * x253;
-    f[1usize] = -(mc * (x0 * (x217 - x216) + x1 * x212))
-        - md * (rr * x0 * x4 * x218 - 2.0 * (u3 * u4 * rr * x1 * x3))
-        - me * (x0 * (x243 - x242) + x1 * x235) - mf * x254 - mg * x254;
-    f[2usize] = x3
-        * (x5 * x307 + x6 * (x85 - x86 - x92 + x266 + x267 + x269)
-            - 2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)) + x4 * (x88 - x87 - x258 - x308)
-        - mc * (x4 * x160 * x212 + x3 * x43 * x215 - x4 * x43 * x214)
-        - me * (x161 * x235 + x3 * x163 * x241 - x4 * x163 * x239) - mf * x255
-        - mg * x255 - x12 * (x113 - x114 + x280 + x281) - x18 * (x115 - x116 + x288)
-        - x12 * (x294 - x133) - if22 * x18 * x295 - x12 * (x302 - x142)
-        - x18 * ig22 * x303;
+    f[0usize] = -(mc * (x1 * x180 - x0 * x178)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x4 * x181)
+        + me * (x1 * x205 - x0 * x202) + mf * x214 + mg * x214);
+    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x4 * x181)
+        + mc * (x1 * x178 + x0 * x180) + me * (x1 * x202 + x0 * x205)
+        + x145 * (x1 * x210 + x0 * x213);
+    f[2usize] = -(x3
+        * (2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)
+            - x6 * (x69 - x70 - x76 + x225 + x226 + x230) - x5 * x265)
+        + x4 * (x71 + x72 - ic22 * x227 - x266)
+        + mc * (x4 * x34 * x178 + x3 * x30 * x179 - x4 * x30 * x177)
+        + me * (x131 * x202 - x4 * x133 * x188 - x3 * x133 * x204) + mf * x215
+        + mg * x215 + x10 * (x96 - x97 - x241 - x242) + x12 * (x98 - x99 + x248)
+        + if22 * x12 * x256 + x12 * ig22 * x263 - x10 * (x113 + x255)
+        - x10 * (x120 + x262));
     f[3usize] = t4
-        + x5
-            * (x86 - x85 + x92 - x266 - x267 - x269 + x7 * x311
-                + x8 * (x115 - x116 + x288 + x312 + x313))
-        + g * (x4 * x191 + me * (x4 * x172 + x3 * x8 * x57) + mf * x310 + mg * x310)
-        + x6 * x307 - mc * x47 * x215
-        - rr * md * x3 * (u4.powi(2i32) * rr * x4 + rr * x4 * x218)
-        - me * (x172 * x241 + x8 * x57 * x239) - mf * x309 - mg * x309;
-    f[4usize] = x88 - x87 - x258 - x308
-        + g * (x3 * x66 * x180 + mc * x3 * x48 + me * x3 * x184)
-        + x7 * (x116 - x115 - x288 - x312 - x313) + x8 * x311
-        - mc * (x46 * x212 + x48 * x214) - me * (x183 * x235 + x184 * x239) - mf * x314
-        - mg * x314;
-    f[5usize] = t6 - x308;
-    f[6usize] = t7 - x117 + x118 - x134 - x143 - x289 - x290
-        + g * (d3 * (mf * x18 + x18 * mg) + me * x18 * x57)
-        + if11 * (x132 - x296 - x297 + x298) + ig11 * (x141 - x304 - x305 + x306)
-        + d3 * (x8 * (x6 * x248 - x5 * x246) + x7 * x250) * (-mf - mg)
-        - me * (x8 * (x6 * x57 * x239 - x5 * x57 * x235) + x7 * x57 * x241);
-    f[7usize] = -x312 - x313;
-    f[8usize] = t9 - x313;
+        + g * (x4 * x144 + me * (x4 * x140 + x3 * x8 * x44) + mf * x268 + mg * x268)
+        + x6 * x265 - mc * x34 * x179
+        - rr * md * x3 * (u4.powi(2i32) * rr * x4 - rr * x4 * x181)
+        - me * (x8 * x44 * x188 - x140 * x204) - mf * x267 - mg * x267
+        - x5 * (x69 - x70 - x76 + x225 + x226 + x230 - x8 * x272 + x7 * x269);
+    f[4usize] = -(x71 + x72 - x165 * x227 - mc * (x33 * x178 + x30 * x177)
+        - me * (x147 * x202 + x133 * x188) - mf * x273 - mg * x273 + x8 * x269
+        + x7 * x272 + g * (mc * x3 * x30 + me * x3 * x133 + x3 * x53 * x145));
+    f[5usize] = t6 + x266;
+    f[6usize] = t7 - x100 + x101 - x114 - x121 + x249 + x250 + x257 + x264
+        + g * (d3 * (mf * x12 + x12 * mg) + me * x12 * x44)
+        - me * (x8 * (x5 * x44 * x202 + x6 * x44 * x188) - x7 * x44 * x204)
+        - d3 * x145 * (x8 * (x5 * x210 + x6 * x209) - x7 * x212);
+    f[7usize] = -(x270 + x271);
+    f[8usize] = t9 - x271;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    b[3usize] = x23
-        + rf
-            * (x15 * x19 * ir0 + x15 * x18 * ir0.powi(3i32) + x18 * x36 * ir0
-                + x15 * x18.powi(2i32) * x19 * ir0.powi(3i32)) + x4 * x315;
-    b[4usize] = x3
-        * (x5
-            * (rf * x8
-                * (x19 * ir0 + x18 * ir0.powi(3i32) - x18 * ir0
-                    + x18.powi(2i32) * x19 * ir0.powi(3i32)) - d1 - x27) - x22);
+    b[3usize] = x16 + x135
+        - rf
+            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    b[4usize] = -(x3
+        * (x15
+            + x5
+                * (d1 + x20
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x18
-        + rf
-            * (x18 * x37 * ir0.powi(3i32) + x19 * x37 * ir0 + x12 * x18 * ir0
-                + x18.powi(2i32) * x19 * x37 * ir0.powi(3i32));
+    b[6usize] = d3 * x12
+        - rf
+            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x10 * x12 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = x0;
@@ -2271,71 +2153,63 @@ pub fn state_terms(
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = x165 - x23 - rf * x15 * x19 * ir0;
+    b[29usize] = -(x16 - rf * x11 * x12 * ir0 + x135);
     b[30usize] = 0.0;
-    b[31usize] = x25 + rf * x3 * ir0 + x6 * x39;
+    b[31usize] = x18 + rf * x3 * ir0 - x28;
     b[32usize] = 0.0;
-    b[33usize] = x5 * (rf * (-x316 - x317) - x26);
-    b[34usize] = rf * x15 * ir0;
+    b[33usize] = -(x5 * (x19 + rf * x274));
+    b[34usize] = rf * x11 * ir0;
     b[35usize] = 0.0;
     b[36usize] = x2;
     b[37usize] = x0;
-    b[38usize] = x22 + x5 * x318;
-    b[39usize] = x3 * x319 - rf * ir0 - x4 * x40;
-    b[40usize] = x4 * (x22 - x5 * x39);
+    b[38usize] = x275;
+    b[39usize] = -(rf * ir0 + x4 * x29 - x3 * x276);
+    b[40usize] = x4 * x275;
     b[41usize] = 0.0;
-    b[42usize] = d3 * x15 + rf * (-(x6 * ir0) - x9 * x19 * ir0);
+    b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[43usize] = rf * x5 * x8 * ir0;
     b[44usize] = 0.0;
-    bias[0usize] = rf
-        * (x286.powi(2i32) * ir0.powi(3i32)
-            + 3.0 * (x18.powi(2i32) * x286.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x286 * x321 * ir0)
-            + 3.0 * (x18 * x19 * x286.powi(2i32) * ir0.powi(3i32))
-            + 2.0 * (x18.powi(2i32) * x286 * x321 * ir0.powi(3i32))
-            + 3.0 * (x18.powi(3i32) * x19 * x286.powi(2i32) * ir0.powi(5i32))
-            + x18 * x322 * ir0.powi(3i32) + x19 * x322 * ir0
-            + x18
-                * (x38
-                    + u4 * (x4 * (2.0 * x282 + x7 * (u4 + 2.0 * x219)) + x3 * x8 * x323)
-                    + u7 * (u7 * x18 - 2.0 * x29)) * ir0
-            + x18.powi(2i32) * x19 * x322 * ir0.powi(3i32))
-        + u4 * (u4 * x3 * x315 + u5 * x4 * (2.0 * x21 + 2.0 * x22))
-        + u5.powi(2i32) * x3 * (x24 - x25)
-        + d3
-            * (u5.powi(2i32) * x3 * x6 * x7
-                + u4 * (x4 * (2.0 * x221 + x8 * x249) + x3 * x7 * x323)
-                + u7 * (2.0 * (u5 * x3 * x5 * x8) + u7 * x37));
-    bias[1usize] = u3 * (x32 - x33);
-    bias[2usize] = u3 * (-x30 - x31);
-    bias[3usize] = rf
+    bias[0usize] = d3
+        * (u5.powi(2i32) * x3 * x6 * x7
+            + u4 * (x4 * (2.0 * x191 - x8 * x211) + x3 * x7 * x277)
+            + u7 * (2.0 * (u5 * x3 * x5 * x8) - u7 * x10))
+        + u5.powi(2i32) * x3 * (x17 - x18)
+        + u4 * (x199 + u5 * x4 * (2.0 * x14 + 2.0 * x15))
+        + rf
+            * (x247.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x12.powi(2i32) * x247.powi(2i32) * ir0.powi(5i32))
+                - 5.0 * (x12.powi(2i32) * x247.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x12.powi(4i32) * x247.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x247.powi(2i32) * ir0) - x12 * x278 * ir0.powi(3i32)
+                + x12.powi(3i32) * x278 * ir0.powi(3i32) + 2.0 * (x12 * x278 * ir0));
+    bias[1usize] = u3 * (x23 - x24);
+    bias[2usize] = -(u3 * (x21 + x22));
+    bias[3usize] = -(u7.powi(2i32) * d3 * x5 * x7
+        + rf
+            * (u7
+                * (x5 * (u4 * x3 * ir0 + x4 * x12 * x247 * ir0.powi(3i32) + x283 - x284)
+                    - u5 * x6 * x274)
+                - u5 * (x3 * x12 * x247 * ir0.powi(3i32) - u4 * x4 * ir0)
+                - u8 * (x11 * x12 * x247 * ir0.powi(3i32) - x279 * ir0)
+                - u3
+                    * (x11 * x247 * ir0 + x11 * x12.powi(2i32) * x247 * ir0.powi(3i32)
+                        - x12 * x279 * ir0)) + u5 * (x130 + x6 * (x42 - x48))
+        - u5 * x6 * x282 - u3 * (x23 - x24 - x199 - x200 - x201));
+    bias[4usize] = -(rf
         * (u7
-            * (x5 * (x7 * x330 - u4 * x3 * ir0 - x4 * x18 * x286 * ir0.powi(3i32) + x331)
-                + u5 * x6 * (x316 + x317))
-            + u3
-                * (-(x19 * x324 * ir0) - x15 * x321 * ir0
-                    - x15 * x18 * x19 * x286 * ir0.powi(3i32))
-            + u5 * (x3 * x18 * x286 * ir0.powi(3i32) - u4 * x4 * ir0)
-            + u8 * (x324 * ir0 + x15 * x18 * x286 * ir0.powi(3i32)))
-        - u7.powi(2i32) * d3 * x5 * x7 + u3 * (x32 - x33 + x230 + x231 - x232)
-        + u5 * (x159 + x6 * (x62 - x55)) + u5 * x6 * x329;
-    bias[4usize] = rf
-        * (u7
-            * (x5 * (x7 * (u8 * ir0 - u3 * x19 * ir0) - u5 * ir0)
-                - x6 * x18 * x286 * ir0.powi(3i32) - x19 * x225 * ir0 - x9 * x321 * ir0
-                - x9 * x18 * x19 * x286 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (u3 * x12 * ir0 + u8 * ir0))
+                + x6 * x12 * x247 * ir0.powi(3i32) - x12 * x196 * ir0 - x9 * x247 * ir0
+                - x9 * x12.powi(2i32) * x247 * ir0.powi(3i32))
             + x8
-                * (u3 * (x5 * x330 + u5 * x6 * x19 * ir0)
-                    + u8 * (x5 * x18 * x286 * ir0.powi(3i32) - u5 * x6 * ir0))
-            - u4 * x18 * x286 * ir0.powi(3i32)) + u3 * (x236 - x30 - x31 - x35)
+                * (u3 * (u5 * x6 * x12 * ir0 - x5 * x280)
+                    - u8 * (x5 * x12 * x247 * ir0.powi(3i32) - u5 * x6 * ir0))
+            + u4 * x12 * x247 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x184)
         + x4
-            * (u5 * (x34 + u5 * x6 * x39) - u4 * (x61 + rf * (x7 * x327 - x331))
-                - u4.powi(2i32) * x319 - u5 * x5 * x329)
-        + x3
-            * (u4 * (x6 * (x55 - x62 + rf * (x8 * x330 - x328)) + u5 * x5 * x318)
-                + u4 * (x60 - x159 - u4 * x40)) + u7 * d3 * x324;
+            * (u4 * (x47 + rf * (x283 - x284)) + u4.powi(2i32) * x276 + u5 * x5 * x282
+                - u5 * (x25 - u5 * x6 * x27)) + u7 * d3 * x279
+        - x3 * (u4 * (x130 + x6 * (x42 - x48 + x281)) + u4 * (x46 + x130 - u4 * x29)));
 }
-/// The named outputs of `INFO.outputs` at a state. 669 operations.
+/// The named outputs of `INFO.outputs` at a state. 632 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -2389,177 +2263,161 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6;
-    let x11 = x3 * x5 * x7;
-    let x12 = x3 * x6 + x2 * x5 * x7;
-    let x13 = rr * x2;
-    let x14 = d2 * x5;
-    let x15 = d3 * x8;
-    let x16 = d1 * x5;
-    let x17 = d2 * x4;
-    let x18 = d3 * x6;
-    let x19 = l1 * x4;
-    let x20 = l2 * x5;
-    let x21 = x19 + x20;
-    let x22 = l2 * x4;
-    let x23 = l1 * x5;
-    let x24 = x22 - x23;
-    let x25 = rr - x22 + x23;
-    let x26 = -x19 - x20;
-    let x27 = rr.powi(2i32) * md;
-    let x28 = d2 + l4;
-    let x29 = d3 + l3;
-    let x30 = x4 * x28;
-    let x31 = x5 * x28;
-    let x32 = -d1 - x18;
-    let x33 = d3 * x3 * x7;
-    let x34 = x17 + x5 * x32;
-    let x35 = x4 * x32 - x14;
-    let x36 = x0 * x34 + x1 * x3 * x35;
-    let x37 = x1 * x34 - x0 * x3 * x35;
-    let x38 = x34.powi(2i32) + x35.powi(2i32);
-    let x39 = ic31 * x5;
-    let x40 = ic31 * x4;
-    let x41 = ie11 * x9;
-    let x42 = ie31 * x2 * x4;
-    let x43 = ie22 * x12;
-    let x44 = ie31 * x9;
-    let x45 = ie33 * x2 * x4;
-    let x46 = ie11 * x4 * x6;
-    let x47 = ie31 * x5;
-    let x48 = ie31 * x4 * x6;
-    let x49 = if22 * x12;
-    let x50 = x12 * ig22;
-    let x51 = mc + md + me + mf + mg;
-    let x52 = if22 + ig22;
-    let x53 = x40 - ic11 * x5;
-    let x54 = x22 - rr - x23;
-    let x55 = x3 * (x30 - rr - x16) - x15 - l3 * x8;
-    let x56 = d1 + x6 * x29;
-    let x57 = x31 + x4 * x56;
-    let x58 = x3 * (x17 - rr - x16) - x15;
-    let x59 = d1 + x18;
-    let x60 = x14 + x4 * x59;
-    let x61 = x0 * x58 - x1 * x60;
-    let x62 = rr + x5 * x56 + x4 * (-d2 - l4);
-    let x63 = x3 * x7 * x29;
-    let x64 = x2 * x62;
-    let x65 = rr - x17 + x5 * x59;
-    let x66 = x2 * x65;
-    let x67 = mc * x25;
-    let x68 = rr * md;
-    let x69 = mf + mg;
-    let x70 = x6 * (-d3 - l3) - d1;
-    let x71 = x30 + x5 * x70;
-    let x72 = x4 * x70 - x31;
-    let x73 = x3 * x5 * x7 * x29;
-    let x74 = x2 * x6 * x29;
-    let x75 = x1 * x58 + x0 * x60;
-    let x76 = x58.powi(2i32) + x60.powi(2i32);
-    let x77 = x2 * (ic33 * x4 - x39);
-    let x78 = if11 + ig11;
-    let x79 = x2 * x60 * x65 - d3 * x3 * x7 * x60;
-    let x80 = x41 + x42 + if11 * x9 + x9 * ig11;
-    let x81 = x34 * x58 - x3 * x35 * x60;
-    let x82 = ie33 + if11 + ig11;
-    let x83 = d3.powi(2i32) * x7.powi(2i32) + x65.powi(2i32);
-    let x84 = ie22 + if22 + ig22;
-    let x85 = x2 * (x17 - x16);
-    out[0usize] = 0.5 * (u1.powi(2i32) * x51) + 0.5 * (u2.powi(2i32) * x51)
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = rr * x2;
+    let x13 = d3 * x8;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = l1 * x4 + l2 * x5;
+    let x17 = l2 * x4;
+    let x18 = l1 * x5;
+    let x19 = x17 - x18;
+    let x20 = rr - x17 + x18;
+    let x21 = x16.powi(2i32);
+    let x22 = rr.powi(2i32) * md;
+    let x23 = d2 + l4;
+    let x24 = d3 + l3;
+    let x25 = x4 * x23;
+    let x26 = d1 + d3 * x6;
+    let x27 = x5 * x26;
+    let x28 = x15 - x27;
+    let x29 = d2 * x5 + x4 * x26;
+    let x30 = x0 * x28 - x1 * x3 * x29;
+    let x31 = x1 * x28 + x0 * x3 * x29;
+    let x32 = x29.powi(2i32);
+    let x33 = x28.powi(2i32) + x32;
+    let x34 = ic31 * x5;
+    let x35 = ic31 * x4;
+    let x36 = ie11 * x9;
+    let x37 = ie31 * x2 * x4;
+    let x38 = ie31 * x9;
+    let x39 = ie33 * x2 * x4;
+    let x40 = ie11 * x4 * x6;
+    let x41 = ie31 * x5;
+    let x42 = ie31 * x4 * x6;
+    let x43 = if22 * x11;
+    let x44 = x11 * ig22;
+    let x45 = mc + md + me + mf + mg;
+    let x46 = if22 + ig22;
+    let x47 = x35 - ic11 * x5;
+    let x48 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
+    let x49 = d1 + x6 * x24;
+    let x50 = x5 * x23 + x4 * x49;
+    let x51 = x13 + x3 * (rr + x14 - x15);
+    let x52 = x1 * x29 + x0 * x51;
+    let x53 = x5 * x49;
+    let x54 = rr - x25 + x53;
+    let x55 = x3 * x7 * x24 - x2 * x54;
+    let x56 = rr - x15 + x27;
+    let x57 = d3 * x3 * x7 - x2 * x56;
+    let x58 = mc * x20 + rr * md;
+    let x59 = mf + mg;
+    let x60 = x25 - x53;
+    let x61 = x3 * x5 * x7 * x24 - x2 * x6 * x24;
+    let x62 = x0 * x29 - x1 * x51;
+    let x63 = x50.powi(2i32);
+    let x64 = x32 + x51.powi(2i32);
+    let x65 = x2 * (x34 - ic33 * x4);
+    let x66 = if11 + ig11;
+    let x67 = x2 * x29 * x56 - d3 * x3 * x7 * x29;
+    let x68 = x36 + x37 + if11 * x9 + x9 * ig11;
+    let x69 = ie22 * x11 + x43 + x44;
+    let x70 = x3 * x29.powi(2i32) - x28 * x51;
+    let x71 = ie33 + if11 + ig11;
+    let x72 = d3.powi(2i32) * x7.powi(2i32) + x56.powi(2i32);
+    let x73 = ie22 + if22 + ig22;
+    let x74 = x2 * (x14 - x15);
+    out[0usize] = 0.5 * (u1.powi(2i32) * x45) + 0.5 * (u2.powi(2i32) * x45)
         + 0.5 * (u6.powi(2i32) * id22) + 0.5 * (u9.powi(2i32) * ig22)
         + u3
-            * (u6 * id22 * x3 + u8 * (x49 + x50) + x12 * u9 * ig22
-                + u1
-                    * (mc * (x0 * x3 * x54 - x1 * x21) - rr * md * x0 * x3
-                        + me * (x0 * x55 - x1 * x57) + mf * x61 + mg * x61)
-                + u2
-                    * (mc * (x0 * x21 + x1 * x3 * x54) - rr * md * x1 * x3
-                        + me * (x1 * x55 + x0 * x57) + mf * x75 + mg * x75)
+            * (u6 * id22 * x3 + u8 * (x43 + x44) + x11 * u9 * ig22
                 + 0.5
                     * (u3
-                        * (x9 * (x41 + x42) + ie22 * x12.powi(2i32)
-                            + if11 * x9.powi(2i32) + if22 * x12.powi(2i32)
-                            + x9.powi(2i32) * ig11 + x12.powi(2i32) * ig22
+                        * (x9 * (x36 + x37) + ie22 * x11.powi(2i32)
+                            + if11 * x9.powi(2i32) + if22 * x11.powi(2i32)
+                            + x9.powi(2i32) * ig11 + x11.powi(2i32) * ig22
                             + x2
-                                * (x4 * (x44 + x45 + x77 + x2 * x4 * x78) - x2 * x5 * x53
-                                    + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x27)
-                            + mc * (x21.powi(2i32) + x3.powi(2i32) * x54.powi(2i32))
-                            + me * (x55.powi(2i32) + x57.powi(2i32)) + mf * x76
-                            + mg * x76))
+                                * (x4 * (x38 + x39 - x65 + x2 * x4 * x66) - x2 * x5 * x47
+                                    + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x22)
+                            + mc * (x21 + x3.powi(2i32) * x20.powi(2i32))
+                            + me * (x48.powi(2i32) + x63) + mf * x64 + mg * x64))
                 + u4
-                    * (mc * x2 * x21 * x25
-                        + x4
-                            * (x2 * x53 + x6 * x80 + x7 * (-x43 - x49 - x50)
-                                + x2 * x5 * x78) + x5 * (x44 + x45 + x77)
-                        + me * (x2 * x57 * x62 - x3 * x7 * x29 * x57) + mf * x79
-                        + mg * x79)
+                    * (mc * x2 * x16 * x20
+                        + x4 * (x2 * x47 + x6 * x68 + x2 * x5 * x66 - x7 * x69)
+                        + x5 * (x38 + x39 - x65)
+                        + me * (x2 * x50 * x54 - x3 * x7 * x24 * x50) + mf * x67
+                        + mg * x67)
                 + u5
-                    * (x6 * (x43 + x49 + x50) + x7 * x80 + x3 * (ic22 + id22)
-                        + mc * (x3 * x24 * x54 - x3 * x21 * x26)
-                        + me * (x55 * x71 - x3 * x57 * x72) + mf * x81 + mg * x81)
+                    * (x6 * x69 + x7 * x68 + x3 * (ic22 + id22)
+                        + mc * (x3 * x16.powi(2i32) - x3 * x19 * x20)
+                        + me * (x3 * x50.powi(2i32) - x48 * x60) + mf * x70 + mg * x70)
                 + u7
-                    * (x44 + x2 * x4 * x82
-                        + d3 * x69 * (x7 * (-(x4 * x58) - x3 * x5 * x60) + x2 * x6 * x60)
+                    * (x38 + x2 * x4 * x71
+                        + d3 * x59 * (x7 * (x4 * x51 - x3 * x5 * x29) + x2 * x6 * x29)
                         + me
-                            * (x7 * (-(x4 * x29 * x55) - x3 * x5 * x29 * x57)
-                                + x2 * x6 * x29 * x57)))
+                            * (x7 * (x4 * x24 * x48 - x3 * x5 * x24 * x50)
+                                + x2 * x6 * x24 * x50))
+                - u1
+                    * (rr * md * x0 * x3 + mc * (x1 * x16 + x0 * x3 * x20)
+                        + me * (x0 * x48 + x1 * x50) + mf * x52 + mg * x52)
+                - u2
+                    * (rr * md * x1 * x3 - mc * (x0 * x16 - x1 * x3 * x20)
+                        - me * (x0 * x50 - x1 * x48) - mf * x62 - mg * x62))
         + u5
             * (u6 * id22 + x6 * u9 * ig22
                 + u1
-                    * (mc * (x0 * x24 + x1 * x3 * x26) + mf * x36 + mg * x36
-                        + me * (x0 * x71 + x1 * x3 * x72))
+                    * (mc * (x0 * x19 - x1 * x3 * x16) + mf * x30 + mg * x30
+                        + me * (x0 * x60 - x1 * x3 * x50))
                 + u2
-                    * (mc * (x1 * x24 - x0 * x3 * x26) + mf * x37 + mg * x37
-                        + me * (x1 * x71 - x0 * x3 * x72))
+                    * (mc * (x1 * x19 + x0 * x3 * x16) + mf * x31 + mg * x31
+                        + me * (x1 * x60 + x0 * x3 * x50))
                 + u4
                     * (x7
-                        * (x46 + x47 + x4 * x6 * (if11 - ie22 - if22 + ig11 - ig22)
-                            + d3 * (mf * x35 + mg * x35)) + me * x7 * x29 * x72)
+                        * (x40 + x41 - d3 * (mf * x29 + mg * x29)
+                            - x4 * x6 * (ie22 - if11 + if22 - ig11 + ig22))
+                        - me * x7 * x24 * x50)
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x24.powi(2i32) + x26.powi(2i32))
-                            + mf * x38 + mg * x38 + x6.powi(2i32) * x84
+                        * (ic22 + id22 + mc * (x21 + x19.powi(2i32)) + mf * x33
+                            + mg * x33 + x6.powi(2i32) * x73
                             + x7.powi(2i32) * (ie11 + if11 + ig11)
-                            + me * (x71.powi(2i32) + x72.powi(2i32))))
+                            + me * (x63 + x60.powi(2i32))))
                 + u7
-                    * (ie31 * x7 + d3 * x7 * x69 * (x5 * x35 - x4 * x34)
-                        + me * x7 * (x5 * x29 * x72 - x4 * x29 * x71)) + u8 * x6 * x52)
+                    * (ie31 * x7 - me * x7 * (x4 * x24 * x60 + x5 * x24 * x50)
+                        - d3 * x7 * x59 * (x4 * x28 + x5 * x29)) + u8 * x6 * x46)
         + u4
-            * (u1
-                * (x1 * x2 * (-x67 - x68) + x1 * (x33 - x66) * x69
-                    + me * x1 * (x63 - x64))
-                + u2
-                    * (x0 * x2 * (x67 + x68) + x0 * x69 * (x66 - x33)
-                        + me * x0 * (x64 - x63))
+            * (u1 * (x1 * x57 * x59 + me * x1 * x55 - x1 * x2 * x58)
+                + u2 * (x0 * x2 * x58 - me * x0 * x55 - x0 * x57 * x59)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x25.powi(2i32) + x27
+                        * (id11 + mc * x20.powi(2i32) + x22
                             + x4
-                                * (ic11 * x4 + x39 + x6 * (x46 + x47)
-                                    + x4 * (x7.powi(2i32) * x84 + x6.powi(2i32) * x78))
-                            + x5 * (x40 + ic33 * x5 + x48 + ie33 * x5 + x5 * x78)
-                            + me * (x7.powi(2i32) * x29.powi(2i32) + x62.powi(2i32))
-                            + mf * x83 + mg * x83))
+                                * (ic11 * x4 + x34 + x6 * (x40 + x41)
+                                    + x4 * (x7.powi(2i32) * x73 + x6.powi(2i32) * x66))
+                            + x5 * (x35 + ic33 * x5 + x42 + ie33 * x5 + x5 * x66)
+                            + me * (x7.powi(2i32) * x24.powi(2i32) + x54.powi(2i32))
+                            + mf * x72 + mg * x72))
                 + u7
-                    * (x48 + x5 * x82 + d3 * x69 * (d3 * x5 * x7.powi(2i32) + x6 * x65)
-                        + me * (x6 * x29 * x62 + x5 * x7.powi(2i32) * x29.powi(2i32)))
-                + u8 * x4 * x7 * (-if22 - ig22) - x4 * x7 * u9 * ig22)
+                    * (x42 + x5 * x71 + d3 * x59 * (d3 * x5 * x7.powi(2i32) + x6 * x56)
+                        + me * (x6 * x24 * x54 + x5 * x7.powi(2i32) * x24.powi(2i32)))
+                - u8 * x4 * x7 * x46 - x4 * x7 * u9 * ig22)
         + u7
-            * (u1
-                * (d3 * x69 * (x1 * (x11 - x10) - x0 * x4 * x7)
-                    + me * (x1 * (x73 - x74) - x0 * x4 * x7 * x29))
-                + u2
-                    * (d3 * (x0 * (x10 - x11) - x1 * x4 * x7) * x69
-                        + me * (x0 * (x74 - x73) - x1 * x4 * x7 * x29))
+            * (u2
+                * (d3 * (x0 * x10 - x1 * x4 * x7) * x59
+                    - me * (x1 * x4 * x7 * x24 + x0 * x61))
                 + 0.5
                     * (u7
-                        * (ie33 + if11 + ig11 + me * x29.powi(2i32)
-                            + d3.powi(2i32) * x69)))
-        + u8 * (0.5 * (u8 * x52) + u9 * ig22);
-    out[1usize] = rr * md * g * x2 + g * (-mf - mg) * (d3 * x9 - x13 + x85)
-        - mc * g * (x2 * x24 - x13) - me * g * (l4 * x2 * x4 - x13 + x9 * x29 + x85);
+                        * (ie33 + if11 + ig11 + me * x24.powi(2i32)
+                            + d3.powi(2i32) * x59))
+                - u1
+                    * (me * (x0 * x4 * x7 * x24 - x1 * x61)
+                        + d3 * (x0 * x4 * x7 + x1 * x10) * x59))
+        + u8 * (0.5 * (u8 * x46) + u9 * ig22);
+    out[1usize] = rr * md * g * x2 + g * x59 * (x12 - d3 * x9 + x74)
+        + mc * g * (x12 - x2 * x19) + me * g * (x12 - l4 * x2 * x4 - x9 * x24 + x74);
 }
-/// Holonomic constraint residuals `f_h(q)`. 32 operations.
+/// Holonomic constraint residuals `f_h(q)`. 31 operations.
 #[inline(never)]
 pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let q4 = q[3usize];
@@ -2575,16 +2433,14 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x2 = q5.sin();
     let x3 = q7.cos();
     let x4 = q7.sin();
-    let x5 = x1 * x3;
-    let x6 = x0 * x2 * x4;
-    let x7 = x5 + x6;
-    let x8 = 1.0 - x7.powi(2i32);
-    let r0 = x8.sqrt();
+    let x5 = x1 * x3 + x0 * x2 * x4;
+    let x6 = -(x5.powi(2i32) - 1.0);
+    let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) + x0 * (d2 * q5.cos() - rr - d1 * x2)
-        + rf * (ir0 + x7 * (-x5 - x6) * ir0);
+    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+        + rf * (ir0 - x5.powi(2i32) * ir0);
 }
-/// `df_h/dq`, row-major. 92 operations.
+/// `df_h/dq`, row-major. 82 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize]) {
     let q4 = q[3usize];
@@ -2601,41 +2457,35 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize])
     let x3 = q5.sin();
     let x4 = q7.cos();
     let x5 = q7.sin();
-    let x6 = x1 * x5;
-    let x7 = x0 * x3 * x4;
-    let x8 = x0 * x4;
-    let x9 = x1 * x3 * x5;
-    let x10 = x8 - x9;
-    let x11 = x1 * x4;
-    let x12 = x0 * x3 * x5;
-    let x13 = x11 + x12;
-    let x14 = -x11 - x12;
-    let x15 = 1.0 - x13.powi(2i32);
-    let r0 = x15.sqrt();
+    let x6 = x1 * x5 - x0 * x3 * x4;
+    let x7 = x0 * x4 - x1 * x3 * x5;
+    let x8 = x1 * x4 + x0 * x3 * x5;
+    let x9 = -(x8.powi(2i32) - 1.0);
+    let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
-    let x16 = x7 - x6;
     jac[0usize] = 0.0;
     jac[1usize] = 0.0;
     jac[2usize] = 0.0;
-    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4)
-        + rf
-            * (x10 * x14 * ir0 + x10 * x13 * ir0.powi(3i32) + x13 * (x9 - x8) * ir0
-                + x10 * x13.powi(2i32) * x14 * ir0.powi(3i32))
-        + x1 * (rr + d1 * x3 - d2 * x2);
-    jac[4usize] = x0
-        * (x2
-            * (rf * x5
-                * (x14 * ir0 + x13 * ir0.powi(3i32) - x13 * ir0
-                    + x13.powi(2i32) * x14 * ir0.powi(3i32)) - d1 - d3 * x4) - d2 * x3);
+    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4) + x1 * (rr + d1 * x3 - d2 * x2)
+        - rf
+            * (2.0 * (x7 * x8 * ir0) - x7 * x8 * ir0.powi(3i32)
+                + x7 * x8.powi(3i32) * ir0.powi(3i32));
+    jac[4usize] = -(x0
+        * (d2 * x3
+            + x2
+                * (d1 + d3 * x4
+                    - rf * x5
+                        * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x8 * ir0)))));
     jac[5usize] = 0.0;
-    jac[6usize] = d3 * x13
-        + rf
-            * (x13 * x16 * ir0.powi(3i32) + x14 * x16 * ir0 + (x6 - x7) * x13 * ir0
-                + x13.powi(2i32) * x14 * x16 * ir0.powi(3i32));
+    jac[6usize] = d3 * x8
+        - rf
+            * (x6 * x8 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x6 * x8 * ir0));
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 7473 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 6569 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -2713,1697 +2563,1492 @@ pub fn dynamics_jacobian(
     let x8 = x2 * x7;
     let x9 = x3 * x5 * x6;
     let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x11 = x3 * x7 - x2 * x5 * x6;
+    let x12 = x2 * x6;
+    let x13 = x3 * x5 * x7;
+    let x14 = x12 - x13;
+    let x15 = x3 * x6 + x2 * x5 * x7;
+    let x16 = -(x15.powi(2i32) - 1.0);
+    let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = rr * x3;
-    let x25 = d1 * x4;
-    let x26 = d2 * x5;
-    let x27 = d3 * x10;
-    let x28 = d1 * x5;
-    let x29 = d2 * x4;
-    let x30 = d3 * x7;
-    let x31 = d3 * x6;
-    let x32 = rf * x7 * x20 * ir0;
-    let x33 = u5 * d2 * x4;
-    let x34 = u7 * d3 * x4 * x7;
-    let x35 = u4 * rr;
-    let x36 = x15 - x14;
-    let x37 = x12 - x11;
-    let x38 = x32 - d1 - x31;
-    let x39 = d2 * x3 * x5;
-    let x40 = d3 * x16;
-    let x41 = l1 * x4;
-    let x42 = l2 * x5;
-    let x43 = x41 + x42;
-    let x44 = l2 * x4;
-    let x45 = l1 * x5;
-    let x46 = x44 - x45;
-    let x47 = u3 * x43;
-    let x48 = rr - x44 + x45;
-    let x49 = x0 * x5 + x1 * x3 * x4;
-    let x50 = x1 * x5 - x0 * x3 * x4;
-    let x51 = -x41 - x42;
-    let x52 = x0 * x4 * x7;
-    let x53 = x1 * x4 * x7;
-    let x54 = mc * (x0 * x46 + x1 * x3 * x51);
-    let x55 = l3 * x4 * x6;
-    let x56 = l4 * x5;
-    let x57 = l3 * x10;
-    let x58 = l4 * x3 * x4;
-    let x59 = l4 * x2 * x4;
-    let x60 = l4 * x4;
-    let x61 = l3 * x5 * x6;
-    let x62 = u5 * d2;
-    let x63 = u7 * d3;
-    let x64 = u7 * l3 * x4 * x7;
-    let x65 = u7 * l3 * x5 * x7;
-    let x66 = d2 + l4;
-    let x67 = d3 + l3;
-    let x68 = x4 * x66;
-    let x69 = x5 * x66;
-    let x70 = u5 * d2 * x5;
-    let x71 = u7 * d3 * x6;
-    let x72 = u7 * d3 * x7;
-    let x73 = -d1 - x31;
-    let x74 = d3 * x2 * x7;
-    let x75 = d3 * x3 * x7;
-    let x76 = x5 * x73;
-    let x77 = x29 + x76;
-    let x78 = u7.powi(2i32) * d3 * x7;
-    let x79 = x4 * x73;
-    let x80 = x79 - x26;
-    let x81 = u7.powi(2i32) * d3 * x6;
-    let x82 = x0 * x77 + x1 * x3 * x80;
-    let x83 = mf * x82;
-    let x84 = mg * x82;
-    let x85 = u3 * x2 * x5;
-    let x86 = u3 * x3;
-    let x87 = u3 * x2 * x4;
-    let x88 = u4 * x4;
-    let x89 = u4 * x5;
-    let x90 = x88 - x85;
-    let x91 = x87 + x89;
-    let x92 = u5 + x86;
-    let x93 = x4 * x90;
-    let x94 = x5 * x91;
-    let x95 = x93 + x94;
-    let x96 = x2 * x92;
-    let x97 = x4 * x91;
-    let x98 = x5 * x90;
-    let x99 = u5 * x91;
-    let x100 = u5 * x90;
-    let x101 = ic11 * x90;
-    let x102 = x101 + ic31 * x91;
-    let x103 = ic31 * x90;
-    let x104 = ic33 * x91;
-    let x105 = x103 + x104;
-    let x106 = u4 * (x97 - x98);
-    let x107 = x92 * x105;
-    let x108 = ic22 * x91 * x92;
-    let x109 = x92 * x102;
-    let x110 = ic11 * x4;
-    let x111 = ic31 * x5;
-    let x112 = x110 + x111;
-    let x113 = ic31 * x4;
-    let x114 = ic33 * x5;
-    let x115 = x113 + x114;
-    let x116 = u5 + u6 + x86;
-    let x117 = x2 * x116;
-    let x118 = id22 * x91 * x116;
-    let x119 = u3 * x13;
-    let x120 = u3 * x19;
-    let x121 = u4 * x4 * x6;
-    let x122 = u4 * x4 * x7;
-    let x123 = u5 * x7;
-    let x124 = u5 * x6;
-    let x125 = x119 + x121 + x123;
-    let x126 = x120 - x122 + x124;
-    let x127 = u7 + x87 + x89;
-    let x128 = x5 * x127;
-    let x129 = x10 * x125;
-    let x130 = x16 * x126;
-    let x131 = x3 * x4 * x127;
-    let x132 = x129 + x130 - x131;
-    let x133 = x2 * x4 * x127;
-    let x134 = x7 * x125;
-    let x135 = x6 * x126;
-    let x136 = x134 + x135;
-    let x137 = x4 * x127;
-    let x138 = x6 * x125;
-    let x139 = x7 * x126;
-    let x140 = x138 - x139;
-    let x141 = u7 * x126;
-    let x142 = u7 * x125;
-    let x143 = ie11 * x125;
-    let x144 = ie31 * x127;
-    let x145 = x143 + x144;
-    let x146 = ie22 * x126;
-    let x147 = ie31 * x125;
-    let x148 = ie33 * x127;
-    let x149 = x147 + x148;
-    let x150 = x126 * x149;
-    let x151 = ie22 * x126 * x127;
-    let x152 = x127 * x145;
-    let x153 = x125 * x149;
-    let x154 = ie22 * x125 * x126;
-    let x155 = x126 * x145;
-    let x156 = ie11 * x13;
-    let x157 = ie31 * x2 * x4;
-    let x158 = x156 + x157;
-    let x159 = ie22 * x19;
-    let x160 = ie31 * x13;
-    let x161 = ie33 * x2 * x4;
-    let x162 = x160 + x161;
-    let x163 = ie11 * x4 * x6;
-    let x164 = ie31 * x5;
-    let x165 = x163 + x164;
-    let x166 = ie31 * x4 * x6;
-    let x167 = ie33 * x5;
-    let x168 = x166 + x167;
-    let x169 = u8 + x120 - x122 + x124;
-    let x170 = x16 * x169;
-    let x171 = x129 - x131 + x170;
-    let x172 = x6 * x169;
-    let x173 = x134 + x172;
-    let x174 = x7 * x169;
-    let x175 = x138 - x174;
-    let x176 = if11 * x125;
-    let x177 = if22 * x169;
-    let x178 = if22 * x127 * x169;
-    let x179 = if22 * x125 * x169;
-    let x180 = if11 * x13;
-    let x181 = if22 * x19;
-    let x182 = u8 + u9 + x120 - x122 + x124;
-    let x183 = x16 * x182;
-    let x184 = x129 - x131 + x183;
-    let x185 = x6 * x182;
-    let x186 = x134 + x185;
-    let x187 = x7 * x182;
-    let x188 = x138 - x187;
-    let x189 = ig11 * x125;
-    let x190 = ig22 * x182;
-    let x191 = ig22 * x127 * x182;
-    let x192 = ig22 * x125 * x182;
-    let x193 = x13 * ig11;
-    let x194 = x19 * ig22;
-    let x195 = if22 + ig22;
-    let x196 = mc * (x0 * x3 * x51 - x1 * x46);
-    let x197 = x0 * x3 * x80 - x1 * x77;
-    let x198 = mf * x197;
-    let x199 = mg * x197;
-    let x200 = l3 * x37;
-    let x201 = d3 * x37;
-    let x202 = x45 - x44;
-    let x203 = -x29 - x76;
-    let x204 = x0 * x80 + x1 * x3 * x203;
-    let x205 = -x8 - x9;
-    let x206 = l3 * x16;
-    let x207 = -x40 - x206;
-    let x208 = x1 * x80 - x0 * x3 * x203;
-    let x209 = u3 * x16;
-    let x210 = x37 * x125;
-    let x211 = x20 * x126;
-    let x212 = x20 * x169;
-    let x213 = x20 * x182;
-    let x214 = ie11 * x10;
-    let x215 = ie31 * x3 * x4;
-    let x216 = x214 - x215;
-    let x217 = ie31 * x10;
-    let x218 = ie33 * x3 * x4;
-    let x219 = x217 - x218;
-    let x220 = if22 * x16;
-    let x221 = x16 * ig22;
-    let x222 = x220 + x221;
-    let x223 = -x87 - x89;
-    let x224 = x90 * x102;
-    let x225 = ic11 * x223;
-    let x226 = x103 + x225;
-    let x227 = x91 * x226;
-    let x228 = x105 * x223;
-    let x229 = ic33 * x90;
-    let x230 = ic31 * x223 + x229;
-    let x231 = x90 * x230;
-    let x232 = u5 * x223;
-    let x233 = x92 * x230;
-    let x234 = u4 * x3 * x4 * x6;
-    let x235 = u3 * x4 * x132;
-    let x236 = u4 * x5 * x136;
-    let x237 = u4 * x3 * x4 * x7;
-    let x238 = x90 * x145;
-    let x239 = u3 * x4 * x171;
-    let x240 = u4 * x5 * x173;
-    let x241 = u3 * x4 * x184;
-    let x242 = u4 * x5 * x186;
-    let x243 = u3 * x37;
-    let x244 = x243 - x121 - x123;
-    let x245 = u7 * x244;
-    let x246 = x16 * x125;
-    let x247 = x10 * x126;
-    let x248 = x16 * x244;
-    let x249 = x246 + x247 + x126 * x205 + x248;
-    let x250 = x149 * x244;
-    let x251 = ie22 * x127 * x244;
-    let x252 = ie11 * x126 * x127;
-    let x253 = ie31 * x125 * x126;
-    let x254 = x145 * x244;
-    let x255 = ie11 * x126.powi(2i32);
-    let x256 = x246 + x247 + x248 + x169 * x205;
-    let x257 = if22 * x127 * x244;
-    let x258 = x246 + x247 + x248 + x182 * x205;
-    let x259 = ig22 * x127 * x244;
-    let x260 = if22 * x37;
-    let x261 = ig22 * x37;
-    let x262 = x260 + x261;
-    let x263 = ic11 * x5;
-    let x264 = x113 - x263;
-    let x265 = ic33 * x4;
-    let x266 = x265 - x111;
-    let x267 = ie11 * x5 * x6;
-    let x268 = ie31 * x4;
-    let x269 = ie31 * x5 * x6;
-    let x270 = x46 * x51;
-    let x271 = x77 * x80;
-    let x272 = 2.0 * x271 + 2.0 * (x80 * x203);
-    let x273 = u4 * x48;
-    let x274 = 2.0 * (u3 * x2 * x46) - 2.0 * (u4 * x51);
-    let x275 = u5 * x66;
-    let x276 = u5 * x4 * x73;
-    let x277 = 2.0 * x72 - 2.0 * x62;
-    let x278 = u5 * x5 * x73;
-    let x279 = u7 * x4 * x6 * x67;
-    let x280 = u7 * x7 * x67;
-    let x281 = x3 * x5 * x95;
-    let x282 = x3 * x4 * x95;
-    let x283 = x3 * x105;
-    let x284 = u7 * x19;
-    let x285 = x7 * x13;
-    let x286 = x6 * x19;
-    let x287 = x6 * x13;
-    let x288 = x7 * x19;
-    let x289 = u5 * (x287 - x288);
-    let x290 = x19 * x149;
-    let x291 = x126 * x162;
-    let x292 = u7 * x13;
-    let x293 = x2 * x4 * x145;
-    let x294 = x127 * x158;
-    let x295 = x13 * x149;
-    let x296 = x125 * x162;
-    let x297 = x19 * x145;
-    let x298 = x126 * x158;
-    let x299 = x98 - x97 + 2.0 * (u3 * x2);
-    let x300 = ic22 * x299;
-    let x301 = x5 * x102;
-    let x302 = x91 * x112;
-    let x303 = x4 * x105;
-    let x304 = x90 * x115;
-    let x305 = x92 * x115;
-    let x306 = ic22 * x5 * x92;
-    let x307 = id22 * x5 * x116;
-    let x308 = u5 * x5 * x6;
-    let x309 = u7 * x4 * x7;
-    let x310 = x126 * x168;
-    let x311 = x4 * x7 * x149;
-    let x312 = u7 * x4 * x6;
-    let x313 = u5 * x5 * x7;
-    let x314 = x5 * x145;
-    let x315 = x127 * x165;
-    let x316 = x4 * x6 * x149;
-    let x317 = x125 * x168;
-    let x318 = x126 * x165;
-    let x319 = ic22 * x91;
-    let x320 = id22 * x91;
-    let x321 = x7 * x10;
-    let x322 = x6 * x16;
-    let x323 = x321 + x322;
-    let x324 = x6.powi(2i32);
-    let x325 = if22 * x6 * x127;
-    let x326 = ie33 * x126;
-    let x327 = ie33 * x125;
-    let x328 = if11 * x169;
-    let x329 = ig11 * x182;
-    let x330 = if22 * x127;
-    let x331 = if22 * x125;
-    let x332 = ig22 * x127;
-    let x333 = ig22 * x125;
-    let x334 = id22 * x299;
-    let x335 = x44 - rr - x45;
-    let x336 = -rr - x28;
-    let x337 = x68 - rr - x28;
-    let x338 = x3 * x337;
-    let x339 = x338 - x27 - x57;
-    let x340 = d1 + x6 * x67;
-    let x341 = x4 * x340;
-    let x342 = x69 + x341;
-    let x343 = x29 - rr - x28;
-    let x344 = x3 * x343;
-    let x345 = x344 - x27;
-    let x346 = d1 + x31;
-    let x347 = x4 * x346;
-    let x348 = x26 + x347;
-    let x349 = x0 * x345 - x1 * x348;
-    let x350 = mc * (x0 * x3 * x335 - x1 * x43) - rr * md * x0 * x3
-        + me * (x0 * x339 - x1 * x342) + mf * x349 + mg * x349;
-    let x351 = x5 * x340;
-    let x352 = -d2 - l4;
-    let x353 = x4 * x352;
-    let x354 = rr + x351 + x353;
-    let x355 = x3 * x7 * x67;
-    let x356 = x2 * x354;
-    let x357 = x355 - x356;
-    let x358 = x5 * x346;
-    let x359 = rr - x29 + x358;
-    let x360 = x2 * x359;
-    let x361 = x75 - x360;
-    let x362 = mc * x48;
-    let x363 = rr * md;
-    let x364 = -x362 - x363;
-    let x365 = mf + mg;
-    let x366 = x1 * x2 * x364 + x1 * x361 * x365 + me * x1 * x357;
-    let x367 = -d3 - l3;
-    let x368 = x6 * x367 - d1;
-    let x369 = x5 * x368;
-    let x370 = x68 + x369;
-    let x371 = x4 * x368;
-    let x372 = x371 - x69;
-    let x373 = x0 * x370;
-    let x374 = x54 + x83 + x84 + me * (x373 + x1 * x3 * x372);
-    let x375 = x2 * x6 * x67;
-    let x376 = x3 * x5 * x7 * x67 - x375;
-    let x377 = d3 * x365 * (x1 * x36 - x52) + me * (x1 * x376 - x0 * x4 * x7 * x67);
-    let x378 = x360 - x75;
-    let x379 = x1 * x370;
-    let x380 = x2 * x266;
-    let x381 = x2 * x264;
-    let x382 = mf * x80;
-    let x383 = mg * x80;
-    let x384 = -if22 - ig22;
-    let x385 = x2 * x202;
-    let x386 = u3 * (x2 * (-x35 - x273) - x47 - u4 * x2 * x202 - 2.0 * (u5 * x3 * x43))
-        + u5.powi(2i32) * x51;
-    let x387 = x3 * x202;
-    let x388 = 2.0 * (u5 * x46) + u3 * (-x24 - x387);
-    let x389 = u5.powi(2i32) * x202;
-    let x390 = u4.powi(2i32) * x48;
-    let x391 = u3 * x3 * x388;
-    let x392 = x389 + x390 - x391;
-    let x393 = u4 * u5 * x51;
-    let x394 = u3 * x2 * x388;
-    let x395 = x394 - 2.0 * x393;
-    let x396 = x3 * x392 - x2 * x395;
-    let x397 = u4.powi(2i32);
-    let x398 = -u3.powi(2i32) - x397;
-    let x399 = u7 * x5;
-    let x400 = -u4 - x399;
-    let x401 = u5 * x4 * x6;
-    let x402 = x7 * x400 + x401;
-    let x403 = x3 * x402;
-    let x404 = u7 + x89;
-    let x405 = x2 * x6 * x404;
-    let x406 = x403 + x405;
-    let x407 = l3 * x406;
-    let x408 = x26 + x55 + x56 + x347;
-    let x409 = rr - x29 - x60 + x61 + x358;
-    let x410 = u4 * x409;
-    let x411 = u4 * x7 * x67;
-    let x412 = u5 * x5 * x66;
-    let x413 = u5 * x4 * x368;
-    let x414 = x412 - x413;
-    let x415 = u7 * x67;
-    let x416 = 2.0 * x280 - x275;
-    let x417 = x2 * x343;
-    let x418 = u4 * x2 * x343;
-    let x419 = -x25 - x26;
-    let x420 = u5 * x3 * x419;
-    let x421 = d3 * x406;
-    let x422 = u7 * x16 * x67;
-    let x423 = u5.powi(2i32) * x368;
-    let x424 = u7.powi(2i32) * x6 * x67;
-    let x425 = u5 * x5 * x416;
-    let x426 = u3
-        * (u4 * x3 * x7 * x67 - l4 * (u5 * x3 * x5 - u4 * x2 * x4) - x407 - u3 * x408
-            - u4 * x2 * x409 - x3 * x414 + x418 + x420 - x421 - x422)
-        + x4 * (x423 - x424) + x425;
-    let x427 = u5 * x4 * x66;
-    let x428 = u5 * x5 * x368;
-    let x429 = u5 * x77;
-    let x430 = -x63 - x415;
-    let x431 = x4 * x7 * x430;
-    let x432 = u5 * (x60 - x61) - x64 + u3 * (x58 - x27 - x57 + x344) + x427 + x428
-        + x429 + x431;
-    let x433 = u7 * x6 * x67;
-    let x434 = u4 * (x410 + 2.0 * x433);
-    let x435 = x424 - x423;
-    let x436 = x5 * x435;
-    let x437 = u3 * x3 * x432;
-    let x438 = u5 * x4 * x416;
-    let x439 = x434 + x436 - x437 + x438;
-    let x440 = u5 * (-x55 - x56);
-    let x441 = u5 * x348;
-    let x442 = u4 * (x412 - x65 - x411 - x413 - x440 + x441 + x5 * x7 * x430);
-    let x443 = u3 * x2 * x432;
-    let x444 = u7.powi(2i32) * x7 * x67;
-    let x445 = x442 + x443 - x444;
-    let x446 = x3 * x439 - x2 * x445;
-    let x447 = u4 * x2 * x359;
-    let x448 = x70 - x276;
-    let x449 = 2.0 * x72 - x62;
-    let x450 = u7 * x16;
-    let x451 = d3 * (-x403 - x405 - x450);
-    let x452 = u3
-        * (u4 * d3 * x3 * x7 + x418 + x420 - u3 * x348 - x447 - x3 * x448 + x451);
-    let x453 = u5.powi(2i32) * x73;
-    let x454 = x4 * (x453 - x81);
-    let x455 = u5 * x5 * x449;
-    let x456 = x452 + x454 + x455;
-    let x457 = x33 - 2.0 * x34 + x278 + x429 + u3 * x345;
-    let x458 = u4 * (2.0 * x71 + u4 * x359);
-    let x459 = x81 - x453;
-    let x460 = x5 * x459;
-    let x461 = u3 * x3 * x457;
-    let x462 = u5 * x4 * x449;
-    let x463 = x458 + x460 - x461 + x462;
-    let x464 = -u4 - 2.0 * x399;
-    let x465 = u4 * (x70 - x276 + x441 + d3 * x7 * x464);
-    let x466 = u3 * x2 * x457;
-    let x467 = x465 - x78 + x466;
-    let x468 = x3 * x463 - x2 * x467;
-    let x469 = x1 * x468 + x0 * x456;
-    let x470 = u4 + x93 + x94;
-    let x471 = u3 * x2 * x470;
-    let x472 = x98 - x97;
-    let x473 = x3 * x472;
-    let x474 = x96 + x473;
-    let x475 = x3 * x5 * x470;
-    let x476 = u5 * x2;
-    let x477 = -x96 - x473 - x476;
-    let x478 = u3 * (x475 + x4 * x477);
-    let x479 = -(2.0 * u5) - x86;
-    let x480 = u4 * x5 * x479;
-    let x481 = x99 + x478 + x480;
-    let x482 = x3 * x4 * (-u4 - x93 - x94);
-    let x483 = u3 * (x482 + x5 * x477) - x100 + u4 * x4 * (2.0 * u5 + x86);
-    let x484 = ic31 * x481;
-    let x485 = ic33 * x483;
-    let x486 = ic11 * x481;
-    let x487 = ic31 * x483;
-    let x488 = x117 + x473;
-    let x489 = -x117 - x473 - x476;
-    let x490 = x90 * x116;
-    let x491 = id11
-        * (u3 * (x482 + x5 * x489) - x100 + u4 * x4 * (2.0 * u5 + u6 + x86) - x490);
-    let x492 = u3 * (x475 + x4 * x489);
-    let x493 = -(2.0 * u5) - u6 - x86;
-    let x494 = u4 * x5 * x493;
-    let x495 = id11 * (x99 + x492 + x494 + x91 * x116);
-    let x496 = u4 + x399;
-    let x497 = x2 * (x7 * x496 - x401);
-    let x498 = x3 * x6 * x404;
-    let x499 = x4 * x140;
-    let x500 = x128 + x499;
-    let x501 = x5 * (x139 - x138);
-    let x502 = x137 + x501;
-    let x503 = u5 * (2.0 * u7 + x87);
-    let x504 = x10 * x500;
-    let x505 = u7 * x4;
-    let x506 = -x137 - x501 - x505;
-    let x507 = x6 * (x503 - x235 - x236) - x141 + u3 * (x497 + x498 + x504)
-        + u4 * x7 * x506;
-    let x508 = -u4 - x128 - x499;
-    let x509 = x131 - x129 - x130 - x476;
-    let x510 = u5 + x134 + x135;
-    let x511 = u3 * (x3 * x4 * x508 + x5 * x509) - u5 * x140 + u4 * x4 * x510;
-    let x512 = ie11 * x507;
-    let x513 = ie31 * x511;
-    let x514 = x150 - x151 + x512 + x513;
-    let x515 = u5 * x4 * x7;
-    let x516 = x2 * (x6 * x496 + x515);
-    let x517 = -u7 - x89;
-    let x518 = x3 * x7 * x517;
-    let x519 = u5 * (-(2.0 * u7) - x87);
-    let x520 = x16 * x500;
-    let x521 = ie22
-        * (x142 + x7 * (x235 + x236 + x519) + u3 * (x516 + x518 + x520)
-            + u4 * x6 * x506);
-    let x522 = x152 - x153 + x521;
-    let x523 = ie31 * x507;
-    let x524 = ie33 * x511;
-    let x525 = x4 * x175;
-    let x526 = x128 + x525;
-    let x527 = x5 * (x174 - x138);
-    let x528 = x137 + x527;
-    let x529 = x10 * x526;
-    let x530 = -x137 - x505 - x527;
-    let x531 = if11
-        * (x6 * (x503 - x239 - x240) - u7 * x169 + u3 * (x497 + x498 + x529)
-            + u4 * x7 * x530 + x127 * x169);
-    let x532 = x531 - x178;
-    let x533 = x16 * x526;
-    let x534 = x142 + x7 * (x239 + x240 + x519) + u3 * (x516 + x518 + x533)
-        + u4 * x6 * x530;
-    let x535 = -u4 - x128 - x525;
-    let x536 = x131 - x129 - x170 - x476;
-    let x537 = u5 + x134 + x172;
-    let x538 = if11
-        * (u3 * (x3 * x4 * x535 + x5 * x536) - u5 * x175 + u4 * x4 * x537 - x125 * x169);
-    let x539 = x4 * x188;
-    let x540 = x128 + x539;
-    let x541 = x5 * (x187 - x138);
-    let x542 = x137 + x541;
-    let x543 = x10 * x540;
-    let x544 = -x137 - x505 - x541;
-    let x545 = ig11
-        * (x6 * (x503 - x241 - x242) - u7 * x182 + u3 * (x497 + x498 + x543)
-            + u4 * x7 * x544 + x127 * x182);
-    let x546 = x545 - x191;
-    let x547 = x7 * (x241 + x242 + x519);
-    let x548 = x16 * x540;
-    let x549 = u3 * (x516 + x518 + x548);
-    let x550 = u4 * x6 * x544;
-    let x551 = x142 + x547 + x549 + x550;
-    let x552 = -u4 - x128 - x539;
-    let x553 = x131 - x129 - x183 - x476;
-    let x554 = u5 + x134 + x185;
-    let x555 = ig11
-        * (u3 * (x3 * x4 * x552 + x5 * x553) - u5 * x188 + u4 * x4 * x554 - x125 * x182);
-    let x556 = x3 * x354;
-    let x557 = x2 * x7 * x67;
-    let x558 = x3 * x359;
-    let x559 = if22 * x534;
-    let x560 = -mf - mg;
-    let x561 = rr + x28 - x29;
-    let x562 = x19 * ir0.powi(3i32);
-    let x563 = x19 * ir0;
-    let x564 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x565 = x3 * ir0;
-    let x566 = x6 * x20 * ir0;
-    let x567 = x3 * (x6 * x400 - x515);
-    let x568 = x2 * x7 * x517;
-    let x569 = x567 + x568;
-    let x570 = x0 * x468 - x1 * x456;
-    let x571 = -(x1 * x345) - x0 * x348;
-    let x572 = rr * md * x1 * x3 + mc * (-(x0 * x43) - x1 * x3 * x335)
-        + me * (-(x1 * x339) - x0 * x342) + mf * x571 + mg * x571;
-    let x573 = x0 * x2 * x364 + x0 * x361 * x365 + me * x0 * x357;
-    let x574 = x196 + x198 + x199 + me * (x0 * x3 * x372 - x379);
-    let x575 = d3 * x365 * (x53 + x0 * x36) + me * (x1 * x4 * x7 * x67 + x0 * x376);
-    let x576 = lam_3 + lam_5;
-    let x577 = x3 * (x35 + x273) - u4 * x3 * x46 - 2.0 * (u5 * x2 * x43);
-    let x578 = -(rr * x2) - x385;
-    let x579 = u3.powi(2i32) * x3 * x578;
-    let x580 = -x394 - x579;
-    let x581 = u3.powi(2i32) * x2 * x578;
-    let x582 = x581 - x391;
-    let x583 = x2 * x402;
-    let x584 = x3 * x6 * x517;
-    let x585 = x583 + x584;
-    let x586 = u4 * x3 * x561;
-    let x587 = u5 * x2 * x419;
-    let x588 = u4 * x3 * x409 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) - l3 * x585
-        + u4 * x2 * x7 * x67 - x2 * x414 + x586 + x587 - d3 * x585 - u7 * x20 * x67;
-    let x589 = x59 - x200 - x201 + x417;
-    let x590 = u3.powi(2i32) * x3 * x589;
-    let x591 = -x443 - x590;
-    let x592 = u3.powi(2i32) * x2 * x589;
-    let x593 = x592 - x437;
-    let x594 = u4 * d3 * x2 * x7 + x586 + x587 + u4 * x3 * x359 - x2 * x448
-        + d3 * (-(u7 * x20) - x583 - x584);
-    let x595 = x417 - x201;
-    let x596 = u3.powi(2i32) * x3 * x595;
-    let x597 = -x466 - x596;
-    let x598 = u3.powi(2i32) * x2 * x595;
-    let x599 = x598 - x461;
-    let x600 = x1 * (x2 * (x458 + x460 + x462 - x598) + x3 * (x465 - x78 - x596))
-        + u3 * x0 * x594;
-    let x601 = x2 * x337 - x200 - x201;
-    let x602 = mc * x2 * x335 - rr * md * x2 + me * x601 + mf * x595 + mg * x595;
-    let x603 = x1 * x3 * (x362 + x363) + x1 * x365 * (x74 + x558)
-        + me * x1 * (x556 + x557);
-    let x604 = mc * x51;
-    let x605 = me * x372;
-    let x606 = x382 + x383 + x604 + x605;
-    let x607 = x2 * x5 * x7 * x67;
-    let x608 = x3 * x6 * x67;
-    let x609 = d3 * x1 * x19 * x365;
-    let x610 = x609 + me * x1 * (x607 + x608);
-    let x611 = x389
-        + u3 * (u4 * x2 * x51 - u3 * x46 - u4 * x2 * x43 - 2.0 * (u5 * x3 * x46));
-    let x612 = u3 * x3 * x43;
-    let x613 = 2.0 * (u5 * x51) - x612;
-    let x614 = u5.powi(2i32) * x43 - u4.powi(2i32) * x51 - u3 * x3 * x613;
-    let x615 = u3 * x2 * x613 - 2.0 * (u4 * u5 * x202);
-    let x616 = x3 * x614;
-    let x617 = x2 * x615;
-    let x618 = u4 * x2 * x4 * x6 + x3 * (-x308 - x309);
-    let x619 = u4 * x419;
-    let x620 = u5 * (x28 - x29);
-    let x621 = d3 * x618;
-    let x622 = x436 + x438
-        + u3
-            * (x2 * (x619 - u4 * x408) - l4 * (u4 * x2 * x5 + u5 * x3 * x4) - l3 * x618
-                - u3 * (x29 + x60 - x61 + x76) - x3 * (x427 + x428)
-                + x3 * (x620 + u7 * x4 * x7 * x67) - x621);
-    let x623 = x3 * (x55 + x56);
-    let x624 = x3 * x80;
-    let x625 = u5 * x80;
-    let x626 = x65 - x412 + x413 + x440 + u3 * (x624 - x623) + x625
-        + x5 * x7 * (x63 + x415);
-    let x627 = x4 * x435 - x425 + u4.powi(2i32) * x408 - u3 * x3 * x626;
-    let x628 = u4 * (x427 - x64 + x428 + x429 + x431 - u5 * (x61 - x60))
-        + u3 * x2 * x626;
-    let x629 = x3 * x627;
-    let x630 = x2 * x628;
-    let x631 = u3
-        * (x2 * (x619 - u4 * x348) - u3 * x77 - x621 - x3 * (x33 + x278)
-            + x3 * (x34 + x620));
-    let x632 = x460 + x462 + x631;
-    let x633 = 2.0 * (u7 * d3 * x5 * x7) - x70 + x276 + x625 + u3 * x3 * x80;
-    let x634 = x4 * x459;
-    let x635 = u4.powi(2i32) * x348;
-    let x636 = u3 * x3 * x633;
-    let x637 = x634 - x455 + x635 - x636;
-    let x638 = u4 * (x33 - 2.0 * x34 + x278 + x429) + u3 * x2 * x633;
-    let x639 = x3 * x637;
-    let x640 = x2 * x638;
-    let x641 = x1 * (x639 - x640) + x0 * x632;
-    let x642 = x5 * x352;
-    let x643 = x371 + x642;
-    let x644 = x196 + x198 + x199 + me * (x0 * x3 * x643 - x379);
-    let x645 = me * x342;
-    let x646 = mf * x348;
-    let x647 = mg * x348;
-    let x648 = mc * x43;
-    let x649 = -x645 - x646 - x647 - x648;
-    let x650 = -x68 - x369;
-    let x651 = mc * (x0 * x51 + x1 * x3 * x202) + mf * x204 + mg * x204
-        + me * (x0 * x372 + x1 * x3 * x650);
-    let x652 = d3 * x7 * x49 * x365;
-    let x653 = x652 + me * x7 * (x1 * x3 * x4 * x67 + x0 * x5 * x67);
-    let x654 = u5.powi(2i32) * x7 * x67;
-    let x655 = u3
-        * (u4 * x3 * x6 * x67 - u3 * x4 * x7 * x367 - u4 * x2 * x5 * x7 * x367
-            - d3 * x569 - l3 * x569 + u5 * x3 * x4 * x7 * x67 - u7 * x67 * x205)
-        + x4 * (x444 + x654) + 2.0 * (u5 * u7 * x5 * x6 * x67);
-    let x656 = x313 - x312;
-    let x657 = l3 * x656 - x279 + u3 * x207 + d3 * x656 + u5 * x5 * x7 * x67;
-    let x658 = x7 * (u7 * x367 - x415);
-    let x659 = u4 * (u4 * x5 * x7 * x367 + x658) + x5 * (-x444 - x654) - u3 * x3 * x657
-        + 2.0 * (u5 * u7 * x4 * x6 * x67);
-    let x660 = u7 * x5 * x6;
-    let x661 = u4
-        * (d3 * (-x515 - x660) - u4 * x6 * x67 - u7 * x5 * x6 * x67 - l3 * (x515 + x660)
-            - u5 * x4 * x7 * x67) - x424 + u3 * x2 * x657;
-    let x662 = x3 * x659;
-    let x663 = x2 * x661;
-    let x664 = u5 * x3;
-    let x665 = d3
-        * (u3 * (x4 * x7 * (u3 + x664) - x567 - x568 - u7 * x205)
-            + u5 * (x515 + 2.0 * x660) + u7.powi(2i32) * x4 * x7) - u3 * u4 * d3 * x20;
-    let x666 = 2.0 * x313 - x209 - 2.0 * x312;
-    let x667 = d3
-        * (x7 * (x5 * (-x397 - u5.powi(2i32) - u7.powi(2i32)) - 2.0 * (u4 * u7))
-            + 2.0 * (u5 * u7 * x4 * x6));
-    let x668 = u3 * d3 * x3 * x666;
-    let x669 = x667 - x668;
-    let x670 = d3 * (u4 * (x6 * x464 - 2.0 * x515) - u7.powi(2i32) * x6);
-    let x671 = u3 * d3 * x2 * x666;
-    let x672 = x670 + x671;
-    let x673 = x3 * x669;
-    let x674 = x2 * x672;
-    let x675 = x1 * (x673 - x674) + x0 * x665;
-    let x676 = d3 * x365 * (x53 - x0 * x16) + me * (x0 * x207 - x1 * x4 * x7 * x367);
-    let x677 = x2 * x5 * x7 * x367;
-    let x678 = x609 + me * x1 * (x608 - x677);
-    let x679 = x652 + me * x7 * x49 * x67;
-    let x680 = x3 * x5 * x6 * x67;
-    let x681 = d3 * x365 * (x1 * x10 - x0 * x4 * x6)
-        + me * (x1 * (x557 + x680) - x0 * x4 * x6 * x67);
-    let x682 = x0 * (x2 * (x598 - x458 - x460 - x462) + x3 * (x78 - x465 + x596))
-        + u3 * x1 * x594;
-    let x683 = x0 * x3 * x364 + x0 * x365 * (-x74 - x558) + me * x0 * (-x556 - x557);
-    let x684 = -x382 - x383 - x604 - x605;
-    let x685 = d3 * x0 * x20 * x365;
-    let x686 = x685 + me * x0 * (-x607 - x608);
-    let x687 = x0 * (x640 - x639) + x1 * x632;
-    let x688 = x54 + x83 + x84 + me * (x373 + x1 * x3 * x643);
-    let x689 = x645 + x646 + x647 + x648;
-    let x690 = mc * (x1 * x51 - x0 * x3 * x202) + mf * x208 + mg * x208
-        + me * (x1 * x372 - x0 * x3 * x650);
-    let x691 = d3 * x7 * x50 * x365;
-    let x692 = x691 + me * x7 * (x1 * x5 * x67 - x0 * x3 * x4 * x67);
-    let x693 = x0 * (x674 - x673) + x1 * x665;
-    let x694 = d3 * (-x52 - x1 * x16) * x365 + me * (x1 * x207 + x0 * x4 * x7 * x367);
-    let x695 = x685 + me * x0 * (x677 - x608);
-    let x696 = x691 + me * x7 * x50 * x67;
-    let x697 = d3 * x365 * (x0 * x205 - x1 * x4 * x6)
-        + me * (x0 * (-x557 - x680) - x1 * x4 * x6 * x67);
-    let x698 = x43 * x395;
-    let x699 = x342 * x445;
-    let x700 = x348 * x467;
-    let x701 = x2 * (x348 * x599 - x348 * x463) + x3 * (-x700 - x348 * x597)
-        + x456 * x595 + u3 * x345 * x594;
-    let x702 = x263 - x113;
-    let x703 = x111 - x265;
-    let x704 = ic22 * x95;
-    let x705 = x4 * x102;
-    let x706 = x5 * x105;
-    let x707 = u3 * x3 * x91 * x702;
-    let x708 = u3 * x3 * x90 * x703;
-    let x709 = x2 * x472;
-    let x710 = u3 - x3 * x92 + x709;
-    let x711 = x2 * x5 * x95;
-    let x712 = x711 - x4 * x710;
-    let x713 = x2 * x4 * x95;
-    let x714 = -(x5 * x710) - x713;
-    let x715 = x2 * x90;
-    let x716 = x2 * x91;
-    let x717 = u3 * (ic22 * (x3 * x4 * x92 - x716) + x2 * x105);
-    let x718 = u3 * ic11 * x712;
-    let x719 = u3 * ic31 * x714;
-    let x720 = u3 * x3 * x92 * x703;
-    let x721 = u3 - x3 * x116 + x709;
-    let x722 = x3 * x5 * x116;
-    let x723 = x3 * x4 * x116;
-    let x724 = u3 * (id11 * (x716 - x723) + id22 * (x723 - x716));
-    let x725 = u3 * id11 * (x711 - x4 * x721);
-    let x726 = x6 * x10;
-    let x727 = x7 * x16;
-    let x728 = x726 - x3 * x5 - x727;
-    let x729 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x16.powi(2i32));
-    let x730 = x5 * (x727 - x726) - x3 * x4.powi(2i32);
-    let x731 = u3 * x4 * x10 * x728;
-    let x732 = u4 * (-(u3 * x7 * x730) - u3 * x5 * x6 * x323);
-    let x733 = u3
-        * (x403 + x405 - x450 + x4 * x6 * (x133 - x210 - x211 - x664 - x729) + x37 * x500
-            + x731) + x732;
-    let x734 = u3 * x3 * x4 * x728;
-    let x735 = u3 * u4 * x4 * x323;
-    let x736 = u3 * u5 * (x726 - x727);
-    let x737 = u3 * (x4 * (x2 * x508 - x734) + x5 * (x133 - x210 - x211 + x664 - x729))
-        + x735 - x736;
-    let x738 = x16 * x127;
-    let x739 = u3 * (ie22 * (x3 * x4 * x126 - x738) + x16 * x149);
-    let x740 = ie11 * x733;
-    let x741 = ie31 * x737;
-    let x742 = u3 * x126 * x219;
-    let x743 = u7 * x10;
-    let x744 = u3 * x4 * x16 * x728;
-    let x745 = u4 * (u3 * x5 * x7 * x323 - u3 * x6 * x730);
-    let x746 = u3 * (-(x3 * x4 * x145) - x10 * x149);
-    let x747 = ie22
-        * (u3
-            * (x567 + x568 + x4 * x7 * (x210 - x133 + x211 + x664 + x729) + x743
-                + x20 * x500 + x744) + x745);
-    let x748 = u3 * x127 * x216;
-    let x749 = u3 * x125 * x219;
-    let x750 = ie22 * (x246 + x247);
-    let x751 = x16 * x145;
-    let x752 = ie31 * x733;
-    let x753 = ie33 * x737;
-    let x754 = u3 * x126 * x216;
-    let x755 = x3 * x4 * x169;
-    let x756 = u3 * (if11 * (x738 - x755) + if22 * (x755 - x738));
-    let x757 = if11
-        * (x732
-            + u3
-                * (x403 + x405 - x450 + x731
-                    + x4 * x6 * (x133 - x210 - x212 - x664 - x729) + x37 * x526));
-    let x758 = x745
-        + u3
-            * (x567 + x568 + x743 + x744 + x4 * x7 * (x210 - x133 + x212 + x664 + x729)
-                + x20 * x526);
-    let x759 = x10 * x169;
-    let x760 = if11 * (-x246 - x759);
-    let x761 = if22 * (x246 + x759);
-    let x762 = if11
-        * (x735 - x736
-            + u3 * (x4 * (x2 * x535 - x734) + x5 * (x133 - x210 - x212 + x664 - x729)));
-    let x763 = x190 - x329;
-    let x764 = u3 * (x3 * x4 * x763 + x16 * ig11 * x127 - x16 * ig22 * x127);
-    let x765 = ig11
-        * (x732
-            + u3
-                * (x403 + x405 - x450 + x731
-                    + x4 * x6 * (x133 - x210 - x213 - x664 - x729) + x37 * x540));
-    let x766 = u3
-        * (x567 + x568 + x743 + x744 + x4 * x7 * (x210 - x133 + x213 + x664 + x729)
-            + x20 * x540);
-    let x767 = x745 + x766;
-    let x768 = x10 * x182;
-    let x769 = ig11 * (-x246 - x768);
-    let x770 = ig22 * (x246 + x768);
-    let x771 = ig11
-        * (x735 - x736
-            + u3 * (x4 * (x2 * x552 - x734) + x5 * (x133 - x210 - x213 + x664 - x729)));
-    let x772 = -(2.0 * if11) - 2.0 * ig11;
-    let x773 = x217 - x218 + x3 * x703;
-    let x774 = -(x3 * x348 * x359) - d3 * x2 * x7 * x348;
-    let x775 = x214 - x215 + if11 * x10 + x10 * ig11;
-    let x776 = ie22 * x16;
-    let x777 = -if11 - ig11;
-    let x778 = x4 * (x3 * x702 + x6 * x775 + x7 * (-x220 - x221 - x776) + x3 * x5 * x777)
-        - mc * x3 * x43 * x48 + x5 * x773
-        + me * (-(x3 * x342 * x354) - x2 * x7 * x67 * x342) + mf * x774 + mg * x774;
-    let x779 = x77 * x595 - x2 * x80 * x348;
-    let x780 = x6 * (x220 + x221 + x776) + x7 * x775 + x2 * (ic22 + id22)
-        + mc * (x2 * x46 * x335 - x2 * x43 * x51) + me * (x370 * x601 - x2 * x342 * x372)
-        + mf * x779 + mg * x779;
-    let x781 = x3 * x6 * x348;
-    let x782 = -ie33 - if11 - ig11;
-    let x783 = x217 + x3 * x4 * x782
-        + d3 * x365 * (x7 * (-(x4 * x595) - x2 * x5 * x348) - x781)
-        + me * (x7 * (-(x4 * x67 * x601) - x2 * x5 * x67 * x342) - x3 * x6 * x67 * x342);
-    let x784 = x20.powi(2i32) * ir0;
-    let x785 = x16 * x36 * ir0;
-    let x786 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x787 = x36 * ir0;
-    let x788 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x789 = -x787 - x788;
-    let x790 = u3 * (ic22 * (x3 * x5 * x92 + x715) - x2 * x102) + u3 * ic31 * x712
-        + u3 * ic33 * x714 - u3 * x3 * x92 * x702
-        + u3 * (id11 * (-x715 - x722) + id22 * (x715 + x722))
-        + u3 * id11 * (-x713 - x5 * x721) + u3 * (x750 - x751) + x752 + x753 - x754
-        + u3 * (x760 + x761) + x762 + u3 * (x769 + x770) + x771;
-    let x791 = id22 * x95;
-    let x792 = u4 * rr.powi(2i32) * md;
-    let x793 = x2 * (x77 * x467 + x348 * x638) + x3 * (-(x77 * x463) - x348 * x637)
-        + x3 * x80 * x456 + x345 * x632;
-    let x794 = x3 * x4 * x470;
-    let x795 = x100 + u3 * (x794 + x5 * (x96 + x473 + x476)) + u4 * x4 * x479;
-    let x796 = x478 - x232 + x480;
-    let x797 = ic11 * x795;
-    let x798 = ic31 * x796;
-    let x799 = id11
-        * (x100 + x490 + u3 * (x794 + x5 * (x117 + x473 + x476)) + u4 * x4 * x493);
-    let x800 = x2 * (x308 + x309);
-    let x801 = x6.powi(2i32) * x223;
-    let x802 = x7.powi(2i32) * x91;
-    let x803 = x4 * (u7 + x87 + x89 + x801 - x802);
-    let x804 = x88 - x85 - x138 + x139;
-    let x805 = x803 + x5 * x804;
-    let x806 = x3 * (x128 + x4 * (x85 - x88 + x138 - x139));
-    let x807 = x6 * x10 * x223;
-    let x808 = x7 * x16 * x91;
-    let x809 = x5 * (x802 - u7 - x87 - x89 - x801);
-    let x810 = x6 * x7 * x223 + x6 * x7 * x91;
-    let x811 = x3 * x500;
-    let x812 = -u5 - x134 - x135;
-    let x813 = u3 * x132;
-    let x814 = u4 * x810;
-    let x815 = x399 - x4 * x804 - x809;
-    let x816 = u7 * x7 * x91;
-    let x817 = x6
-        * (x100 + x4 * (u3 * (x811 - x806 - x807 - x808) + u4 * x812)
-            + x5 * (x813 - x814)) + u3 * (x234 + x800 + x10 * x805) + u4 * x7 * x815
-        - x816;
-    let x818 = x4 * x810;
-    let x819 = u5 * (x801 - x802);
-    let x820 = u3
-        * (x3 * (x5 * (u4 + x128 + x499) - x4 * x805) + x4 * x509
-            - x5 * (x806 + x807 + x808)) + u4 * (x5 * x812 + x818) - x819;
-    let x821 = ie33 * x90 + ie31 * x6 * x223;
-    let x822 = x7 * x91 * x127;
-    let x823 = ie22 * (-x822 - x90 * x126);
-    let x824 = ie11 * x817;
-    let x825 = ie31 * x820;
-    let x826 = x7 * x91 * x149;
-    let x827 = x126 * x821;
-    let x828 = x2 * (x312 - x313);
-    let x829 = u7 * x6 * x223;
-    let x830 = ie31 * x90 + ie11 * x6 * x223;
-    let x831 = ie22
-        * (x7
-            * (x4 * (u3 * (x806 + x807 + x808 - x811) + u4 * x510) - x100
-                + x5 * (x814 - x813)) + u3 * (x828 - x237 + x16 * x805) + u4 * x6 * x815
-            + x829);
-    let x832 = x127 * x830;
-    let x833 = x6 * x149 * x223;
-    let x834 = x125 * x821;
-    let x835 = x7 * x91 * x125;
-    let x836 = ie31 * x817;
-    let x837 = ie33 * x820;
-    let x838 = x126 * x830;
-    let x839 = x88 - x85 - x138 + x174;
-    let x840 = x803 + x5 * x839;
-    let x841 = x3 * (x128 + x4 * (x85 - x88 + x138 - x174));
-    let x842 = x3 * x526;
-    let x843 = -u5 - x134 - x172;
-    let x844 = u3 * x171;
-    let x845 = x399 - x809 - x4 * x839;
-    let x846 = x90 * x169;
-    let x847 = if11
-        * (x822 - x816
-            + x6
-                * (x100 + x4 * (u3 * (x842 - x807 - x808 - x841) + u4 * x843)
-                    + x5 * (x844 - x814)) + u3 * (x234 + x800 + x10 * x840)
-            + u4 * x7 * x845 + x846);
-    let x848 = if22 * (-x822 - x846);
-    let x849 = x829
-        + x7
-            * (x4 * (u3 * (x807 + x808 + x841 - x842) + u4 * x537) - x100
-                + x5 * (x814 - x844)) + u3 * (x828 - x237 + x16 * x840) + u4 * x6 * x845;
-    let x850 = u3
-        * (x3 * (x5 * (u4 + x128 + x525) - x4 * x840) + x4 * x536
-            - x5 * (x807 + x808 + x841));
-    let x851 = u4 * (x818 + x5 * x843);
-    let x852 = x6 * x169 * x223;
-    let x853 = x88 - x85 - x138 + x187;
-    let x854 = x803 + x5 * x853;
-    let x855 = x3 * (x128 + x4 * (x85 - x88 + x138 - x187));
-    let x856 = x3 * x540;
-    let x857 = -u5 - x134 - x185;
-    let x858 = u3 * x184;
-    let x859 = x399 - x809 - x4 * x853;
-    let x860 = x90 * x182;
-    let x861 = ig11
-        * (x822 - x816
-            + x6
-                * (x100 + x4 * (u3 * (x856 - x807 - x808 - x855) + u4 * x857)
-                    + x5 * (x858 - x814)) + u3 * (x234 + x800 + x10 * x854)
-            + u4 * x7 * x859 + x860);
-    let x862 = ig22 * (-x822 - x860);
-    let x863 = x7
-        * (x4 * (u3 * (x807 + x808 + x855 - x856) + u4 * x554) - x100
-            + x5 * (x814 - x858));
-    let x864 = u3 * (x828 - x237 + x16 * x854);
-    let x865 = u4 * x6 * x859;
-    let x866 = x829 + x863 + x864 + x865;
-    let x867 = u3
-        * (x3 * (x5 * (u4 + x128 + x539) - x4 * x854) + x4 * x553
-            - x5 * (x807 + x808 + x855));
-    let x868 = u4 * (x818 + x5 * x857);
-    let x869 = x6 * x182 * x223;
-    let x870 = 2.0 * (x3 * x80 * x345) + 2.0 * (x77 * x348);
-    let x871 = x2 * (-x113 - x114);
-    let x872 = x2 * (-x110 - x111);
-    let x873 = -x163 - x164;
-    let x874 = x2 * (-x166 - x167);
-    let x875 = x2 * (x348.powi(2i32) + x77 * x359) - d3 * x3 * x7 * x77;
-    let x876 = 1.0 - x324;
-    let x877 = x2
-        * (x4.powi(2i32)
-            * (x7.powi(2i32) * (-ie22 - if22 - ig22) + if11 * x876 + ig11 * x876)
-            + mc * (x43.powi(2i32) + x46 * x48) + x5.powi(2i32) * x777)
-        + x5
-            * (x871 - x381 + x874 + x6 * (-x156 - x157 - x180 - x193)
-                + x7 * (x159 + x181 + x194))
-        + x4 * (x160 + x161 + x380 + x872 + x2 * x6 * x873)
-        + me * (x2 * (x342.powi(2i32) + x354 * x370) - x3 * x7 * x67 * x370) + mf * x875
-        + mg * x875;
-    let x878 = x370 * x372;
-    let x879 = x3 * (-x271 - x203 * x348) + x3 * x77 * x80 + x80 * x345;
-    let x880 = ie22 - if11 + if22 - ig11 + ig22;
-    let x881 = x7 * (x2 * x873 + x2 * x4 * x6 * x880)
-        + mc * (x3 * x46 * x51 + x3 * (-x270 - x43 * x202) + x3 * x51 * x335)
-        + me * (x3 * (-x878 - x342 * x650) + x3 * x370 * x643 + x339 * x372) + mf * x879
-        + mg * x879;
-    let x882 = x5 * x77;
-    let x883 = x5 * x345;
-    let x884 = x2 * (x5 * x782 - x166)
-        + d3 * x365
-            * (x7 * (x3 * (-(x4 * x348) - x882) - x3 * x4 * x80 + x883) + x2 * x6 * x77)
-        + me
-            * (x7
-                * (x3 * (-(x4 * x67 * x342) - x5 * x67 * x370) - x3 * x4 * x67 * x643
-                    + x5 * x67 * x339) + x2 * x6 * x67 * x370);
-    let x885 = x16 * ir0;
-    let x886 = x19 * x20 * ir0.powi(3i32);
-    let x887 = x22 - x886;
-    let x888 = x108 - x107 + x118 + ic22 * x92 * x223 - x92 * x226 + id22 * x116 * x223
-        - x486 - x487 - x495
-        + x6 * (x151 - x150 + x178 + x191 - x512 - x513 - x531 - x545) + ic31 * x795
-        + ic33 * x796 + id11 * (x492 - x232 + x494 - x116 * x223)
-        + ie22 * (x6 * x126 * x223 + x835) + x836 + x837 - x7 * x91 * x145 - x838
-        + if11 * (x850 - x819 - x835 + x851 - x852) + if22 * (x835 + x852)
-        + ig11 * (x867 - x819 - x835 + x868 - x869) + ig22 * (x835 + x869)
-        + x7 * (x152 - x153 + x521 + x559 + ig22 * (u9d + x142 + x547 + x549 + x550));
-    let x889 = d3 * (x4 * x7 * x468 - x16 * x456) + x345 * x665 + x2 * x348 * x672
-        - x3 * x348 * x669;
-    let x890 = -x119 - x243;
-    let x891 = x7 * x890;
-    let x892 = x119 + x243;
-    let x893 = x7 * x892;
-    let x894 = x6 * x892;
-    let x895 = -(2.0 * u7) - x87 - x89;
-    let x896 = u5 * x7 * x895;
-    let x897 = u4
-        * (x6 * x506 + x5 * (x7 * x510 - x6.powi(2i32) * x892)
-            - x5 * x7.powi(2i32) * x892) - x245
-        + u3 * (x516 + x518 + x520 + x4 * (x7 * x132 - x6 * x249) + x4 * x7 * x10 * x890)
-        + x896;
-    let x898 = u3 * (-(x5 * x249) - x3 * x4.powi(2i32) * x7 * x890);
-    let x899 = u4 * x4 * x6 * x892;
-    let x900 = u5 * x7 * x890;
-    let x901 = x126.powi(2i32);
-    let x902 = ie31 * (x898 + x899 - x900 + x901);
-    let x903 = ie11 * x897;
-    let x904 = u5 * x6 * x895;
-    let x905 = ie22
-        * (x141
-            + u4
-                * (x5 * (x6 * x510 + x6 * x7 * x892) + x7 * (x137 + x501 + x505)
-                    - x5 * x6 * x7 * x892)
-            + u3
-                * (x583 + x584 + x4 * (x6 * x132 + x7 * x249) + x205 * x500
-                    + x4 * x7 * x16 * x890) + x904);
-    let x906 = x125 * x244;
-    let x907 = ie22 * (x901 + x906);
-    let x908 = ie31 * x897;
-    let x909 = ie33 * (x898 + x899 - x900);
-    let x910 = u8 * x6;
-    let x911 = x891 - x910;
-    let x912 = x893 + x910;
-    let x913 = x894 - u8 * x7;
-    let x914 = x127 * x244;
-    let x915 = if11
-        * (x896 - x245 + u4 * (x6 * x530 + x5 * (x7 * x537 - x6 * x913) - x5 * x7 * x912)
-            + u3 * (x516 + x518 + x533 + x4 * (x7 * x171 - x6 * x256) + x4 * x10 * x911)
-            + x914);
-    let x916 = x141 + x904
+    let x17 = ir0;
+    let x18 = rr * x3;
+    let x19 = d1 * x4;
+    let x20 = d2 * x5;
+    let x21 = x19 + x20;
+    let x22 = d3 * x10;
+    let x23 = d3 * x11;
+    let x24 = d1 * x5;
+    let x25 = d2 * x4;
+    let x26 = d3 * x7;
+    let x27 = d3 * x6;
+    let x28 = rf * x7 * x15 * ir0;
+    let x29 = u5 * d2 * x4;
+    let x30 = u7 * d3 * x4 * x7;
+    let x31 = d1 + x27 + x28;
+    let x32 = x5 * x31;
+    let x33 = d2 * x3 * x5;
+    let x34 = d3 * x14;
+    let x35 = l1 * x4;
+    let x36 = l2 * x5;
+    let x37 = x35 + x36;
+    let x38 = l2 * x4;
+    let x39 = l1 * x5;
+    let x40 = x38 - x39;
+    let x41 = u3 * x37;
+    let x42 = rr - x38 + x39;
+    let x43 = x0 * x5 + x1 * x3 * x4;
+    let x44 = x1 * x5 - x0 * x3 * x4;
+    let x45 = x1 * x37;
+    let x46 = x0 * x37;
+    let x47 = mc * (x0 * x40 - x1 * x3 * x37);
+    let x48 = l3 * x4 * x6;
+    let x49 = l4 * x5;
+    let x50 = x48 + x49;
+    let x51 = l3 * x10;
+    let x52 = l4 * x3 * x4;
+    let x53 = l3 * x11;
+    let x54 = l4 * x2 * x4;
+    let x55 = l4 * x4;
+    let x56 = l3 * x5 * x6;
+    let x57 = u5 * d2;
+    let x58 = u7 * l3 * x4 * x7;
+    let x59 = u7 * l3 * x5 * x7;
+    let x60 = d2 + l4;
+    let x61 = d3 + l3;
+    let x62 = x4 * x60;
+    let x63 = x5 * x60;
+    let x64 = x0 * x4 * x7 * x61;
+    let x65 = x1 * x4 * x7 * x61;
+    let x66 = u5 * d2 * x5;
+    let x67 = u7 * d3 * x6;
+    let x68 = u7 * d3 * x7;
+    let x69 = d1 + x27;
+    let x70 = d3 * x3 * x7;
+    let x71 = x5 * x69;
+    let x72 = x25 - x71;
+    let x73 = u7.powi(2i32) * d3 * x7;
+    let x74 = x4 * x69;
+    let x75 = x20 + x74;
+    let x76 = x0 * x72 - x1 * x3 * x75;
+    let x77 = x1 * x72 + x0 * x3 * x75;
+    let x78 = u3 * x2 * x5;
+    let x79 = u3 * x3;
+    let x80 = u3 * x2 * x4;
+    let x81 = u4 * x4;
+    let x82 = u4 * x5;
+    let x83 = x78 - x81;
+    let x84 = x80 + x82;
+    let x85 = u5 + x79;
+    let x86 = x5 * x84;
+    let x87 = x4 * x83;
+    let x88 = x86 - x87;
+    let x89 = x2 * x85;
+    let x90 = x5 * x83;
+    let x91 = x4 * x84;
+    let x92 = x90 + x91;
+    let x93 = u5 * x84;
+    let x94 = u5 * x83;
+    let x95 = ic31 * x84;
+    let x96 = ic11 * x83;
+    let x97 = x95 - x96;
+    let x98 = ic33 * x84;
+    let x99 = ic31 * x83;
+    let x100 = x98 - x99;
+    let x101 = u4 * x92;
+    let x102 = x85 * x100;
+    let x103 = x85 * x97;
+    let x104 = ic11 * x4;
+    let x105 = ic31 * x5;
+    let x106 = x104 + x105;
+    let x107 = ic31 * x4;
+    let x108 = ic33 * x5;
+    let x109 = x107 + x108;
+    let x110 = u5 + u6 + x79;
+    let x111 = x2 * x110;
+    let x112 = u3 * x11;
+    let x113 = u3 * x15;
+    let x114 = u4 * x4 * x6;
+    let x115 = u4 * x4 * x7;
+    let x116 = u5 * x7;
+    let x117 = u5 * x6;
+    let x118 = x112 + x114 + x116;
+    let x119 = x113 - x115 + x117;
+    let x120 = u7 + x80 + x82;
+    let x121 = x5 * x120;
+    let x122 = x10 * x118;
+    let x123 = x14 * x119;
+    let x124 = x3 * x4 * x120;
+    let x125 = x122 + x123 - x124;
+    let x126 = x11 * x118;
+    let x127 = x15 * x119;
+    let x128 = x2 * x4 * x120;
+    let x129 = x7 * x118;
+    let x130 = x6 * x119;
+    let x131 = x129 + x130;
+    let x132 = x4 * x120;
+    let x133 = x6 * x118;
+    let x134 = x7 * x119;
+    let x135 = x133 - x134;
+    let x136 = u7 * x119;
+    let x137 = u7 * x118;
+    let x138 = ie11 * x118;
+    let x139 = ie31 * x120;
+    let x140 = x138 + x139;
+    let x141 = ie22 * x119;
+    let x142 = ie31 * x118;
+    let x143 = ie33 * x120;
+    let x144 = x142 + x143;
+    let x145 = x119 * x144;
+    let x146 = ie22 * x119 * x120;
+    let x147 = x120 * x140;
+    let x148 = x118 * x144;
+    let x149 = ie22 * x118 * x119;
+    let x150 = x119 * x140;
+    let x151 = ie11 * x11;
+    let x152 = ie31 * x2 * x4;
+    let x153 = x151 + x152;
+    let x154 = ie22 * x15;
+    let x155 = ie31 * x11;
+    let x156 = ie33 * x2 * x4;
+    let x157 = x155 + x156;
+    let x158 = ie11 * x4 * x6;
+    let x159 = ie31 * x5;
+    let x160 = x158 + x159;
+    let x161 = ie31 * x4 * x6;
+    let x162 = ie33 * x5;
+    let x163 = x161 + x162;
+    let x164 = u8 + x113 - x115 + x117;
+    let x165 = x14 * x164;
+    let x166 = x122 - x124 + x165;
+    let x167 = x15 * x164;
+    let x168 = x6 * x164;
+    let x169 = x129 + x168;
+    let x170 = x7 * x164;
+    let x171 = x133 - x170;
+    let x172 = if22 * x164;
+    let x173 = if22 * x120 * x164;
+    let x174 = if22 * x118 * x164;
+    let x175 = if11 * x11;
+    let x176 = if22 * x15;
+    let x177 = u8 + u9 + x113 - x115 + x117;
+    let x178 = x14 * x177;
+    let x179 = x122 - x124 + x178;
+    let x180 = x15 * x177;
+    let x181 = x6 * x177;
+    let x182 = x129 + x181;
+    let x183 = x7 * x177;
+    let x184 = x133 - x183;
+    let x185 = ig11 * x118;
+    let x186 = ig22 * x177;
+    let x187 = ig22 * x120 * x177;
+    let x188 = ig22 * x118 * x177;
+    let x189 = x11 * ig11;
+    let x190 = x15 * ig22;
+    let x191 = if22 + ig22;
+    let x192 = x0 * x75;
+    let x193 = x192 + x1 * x3 * x72;
+    let x194 = l3 * x14;
+    let x195 = x34 + x194;
+    let x196 = x1 * x75;
+    let x197 = x196 - x0 * x3 * x72;
+    let x198 = u3 * x14;
+    let x199 = ie11 * x10;
+    let x200 = ie31 * x3 * x4;
+    let x201 = x199 - x200;
+    let x202 = ie31 * x10;
+    let x203 = ie33 * x3 * x4;
+    let x204 = x202 - x203;
+    let x205 = if22 * x14;
+    let x206 = x14 * ig22;
+    let x207 = x205 + x206;
+    let x208 = ic33 * x83;
+    let x209 = x95 + x208;
+    let x210 = x85 * x209;
+    let x211 = ic11 * x84;
+    let x212 = x99 + x211;
+    let x213 = x83 * x97;
+    let x214 = x84 * x212;
+    let x215 = x84 * x100;
+    let x216 = x83 * x209;
+    let x217 = u4 * x3 * x4 * x6;
+    let x218 = u4 * x3 * x4 * x7;
+    let x219 = x83 * x140;
+    let x220 = x14 * x118;
+    let x221 = x10 * x119;
+    let x222 = ie31 * x119.powi(2i32);
+    let x223 = ie22 * x118 * x120;
+    let x224 = ie11 * x119 * x120;
+    let x225 = ie31 * x118 * x119;
+    let x226 = ie11 * x119.powi(2i32);
+    let x227 = x118 * x140;
+    let x228 = x10 * x164;
+    let x229 = x220 + x228;
+    let x230 = x221 - x228;
+    let x231 = if22 * x118 * x120;
+    let x232 = x129 - x168;
+    let x233 = x10 * x177;
+    let x234 = x220 + x233;
+    let x235 = x221 - x233;
+    let x236 = ig22 * x118 * x120;
+    let x237 = if22 * x11;
+    let x238 = x11 * ig22;
+    let x239 = x237 + x238;
+    let x240 = ic11 * x5;
+    let x241 = x107 - x240;
+    let x242 = ic33 * x4;
+    let x243 = x105 - x242;
+    let x244 = ie11 * x5 * x6;
+    let x245 = ie31 * x4;
+    let x246 = ie31 * x5 * x6;
+    let x247 = 2.0 * (u4 * x37) + 2.0 * (u3 * x2 * x40);
+    let x248 = u5 * x60;
+    let x249 = u5 * x5 * x69;
+    let x250 = 2.0 * x57 - 2.0 * x68;
+    let x251 = u5 * x4 * x69;
+    let x252 = u7 * x4 * x6 * x61;
+    let x253 = u7 * x7 * x61;
+    let x254 = x3 * x5 * x88;
+    let x255 = x3 * x4 * x88;
+    let x256 = x3 * x100;
+    let x257 = u7 * x15;
+    let x258 = x7 * x11;
+    let x259 = x6 * x15;
+    let x260 = x6 * x11;
+    let x261 = x7 * x15;
+    let x262 = x260 - x261;
+    let x263 = u5 * x262;
+    let x264 = x15 * x144;
+    let x265 = x119 * x157;
+    let x266 = u7 * x11;
+    let x267 = x2 * x4 * x140;
+    let x268 = x120 * x153;
+    let x269 = x11 * x144;
+    let x270 = x118 * x157;
+    let x271 = x15 * x140;
+    let x272 = x119 * x153;
+    let x273 = x85 * x109;
+    let x274 = ic22 * x5 * x85;
+    let x275 = x90 + x91 - 2.0 * (u3 * x2);
+    let x276 = ic22 * x275;
+    let x277 = x5 * x97;
+    let x278 = x84 * x106;
+    let x279 = x83 * x109;
+    let x280 = x4 * x100;
+    let x281 = id22 * x5 * x110;
+    let x282 = x119 * x163;
+    let x283 = x4 * x7 * x144;
+    let x284 = u7 * x4 * x6;
+    let x285 = u5 * x5 * x7;
+    let x286 = x5 * x140;
+    let x287 = x120 * x160;
+    let x288 = x4 * x6 * x144;
+    let x289 = x118 * x163;
+    let x290 = x119 * x160;
+    let x291 = ic22 * x84;
+    let x292 = id22 * x84;
+    let x293 = x7 * x10;
+    let x294 = x6 * x14;
+    let x295 = x293 + x294;
+    let x296 = x6.powi(2i32);
+    let x297 = if22 * x6 * x120;
+    let x298 = ie33 * x119;
+    let x299 = ie33 * x118;
+    let x300 = if11 * x164;
+    let x301 = ig11 * x177;
+    let x302 = if22 * x120;
+    let x303 = if22 * x118;
+    let x304 = ig22 * x120;
+    let x305 = ig22 * x118;
+    let x306 = id22 * x2 * x88;
+    let x307 = id22 * x275;
+    let x308 = rr + x24;
+    let x309 = rr + x24 - x62;
+    let x310 = x3 * x309;
+    let x311 = x22 + x51 + x310;
+    let x312 = d1 + x6 * x61;
+    let x313 = x4 * x312;
+    let x314 = x63 + x313;
+    let x315 = x1 * x314;
+    let x316 = rr + x24 - x25;
+    let x317 = x3 * x316;
+    let x318 = x22 + x317;
+    let x319 = x196 + x0 * x318;
+    let x320 = rr * md * x0 * x3 + mc * (x45 + x0 * x3 * x42) + me * (x0 * x311 + x315)
+        + mf * x319 + mg * x319;
+    let x321 = x5 * x312;
+    let x322 = rr - x62 + x321;
+    let x323 = x3 * x7 * x61;
+    let x324 = x2 * x322;
+    let x325 = x323 - x324;
+    let x326 = rr - x25 + x71;
+    let x327 = x2 * x326;
+    let x328 = x70 - x327;
+    let x329 = mc * x42 + rr * md;
+    let x330 = mf + mg;
+    let x331 = x1 * x328 * x330 + me * x1 * x325 - x1 * x2 * x329;
+    let x332 = x62 - x321;
+    let x333 = me * (x0 * x332 - x1 * x3 * x314);
+    let x334 = x47 + mf * x76 + mg * x76 + x333;
+    let x335 = x3 * x5 * x7 * x61 - x2 * x6 * x61;
+    let x336 = d3 * (x0 * x4 * x7 + x1 * x14) * x330;
+    let x337 = me * (x64 - x1 * x335) + x336;
+    let x338 = x0 * x314;
+    let x339 = x192 - x1 * x318;
+    let x340 = rr * md * x1 * x3 - mc * (x46 - x1 * x3 * x42) - me * (x338 - x1 * x311)
+        - mf * x339 - mg * x339;
+    let x341 = x0 * x2 * x329 - me * x0 * x325 - x0 * x328 * x330;
+    let x342 = mc * (x1 * x40 + x0 * x3 * x37) + mf * x77 + mg * x77
+        + me * (x1 * x332 + x0 * x3 * x314);
+    let x343 = d3 * (x0 * x14 - x1 * x4 * x7) * x330;
+    let x344 = x343 - me * (x65 + x0 * x335);
+    let x345 = x2 * x243;
+    let x346 = x2 * x241;
+    let x347 = if11 + ig11;
+    let x348 = ie33 + if11 + ig11;
+    let x349 = ie22 - if11 + if22 - ig11 + ig22;
+    let x350 = mf * x75;
+    let x351 = mg * x75;
+    let x352 = x5 * x75;
+    let x353 = x3 * x40;
+    let x354 = u3 * (x18 - x353) - 2.0 * (u5 * x40);
+    let x355 = u4.powi(2i32) * x42;
+    let x356 = u3 * x3 * x354;
+    let x357 = u5.powi(2i32) * x40;
+    let x358 = x355 + x356 - x357;
+    let x359 = u4 * rr + u4 * x42;
+    let x360 = u5.powi(2i32) * x37;
+    let x361 = u3 * (x41 + 2.0 * (u5 * x3 * x37) - u4 * x2 * x40 + x2 * x359) + x360;
+    let x362 = u4 * u5 * x37;
+    let x363 = u3 * x2 * x354;
+    let x364 = 2.0 * x362 - x363;
+    let x365 = x3 * x358 - x2 * x364;
+    let x366 = u4.powi(2i32);
+    let x367 = u3.powi(2i32) + x366;
+    let x368 = rr - x25 - x55 + x56 + x71;
+    let x369 = u4 * x368;
+    let x370 = u7 * x61;
+    let x371 = u5 * (x55 - x56);
+    let x372 = u5 * x4 * x60;
+    let x373 = u5 * x5 * x312;
+    let x374 = u7 * d3 + x370;
+    let x375 = x4 * x7 * x374;
+    let x376 = u5 * x72;
+    let x377 = x58 - x371 + u3 * (x22 + x51 - x52 + x317) - x372 + x373 + x375 - x376;
+    let x378 = x248 - 2.0 * x253;
+    let x379 = u7 * x6 * x61;
+    let x380 = u4 * (x369 + 2.0 * x379);
+    let x381 = u7.powi(2i32) * x6 * x61;
+    let x382 = u5.powi(2i32) * x312 + x381;
+    let x383 = x5 * x382;
+    let x384 = u3 * x3 * x377;
+    let x385 = u5 * x4 * x378;
+    let x386 = x380 + x383 + x384 - x385;
+    let x387 = u7 * x5;
+    let x388 = u4 + x387;
+    let x389 = u5 * x4 * x6 - x7 * x388;
+    let x390 = x3 * x389;
+    let x391 = u7 + x82;
+    let x392 = x2 * x6 * x391;
+    let x393 = x390 + x392;
+    let x394 = l3 * x393;
+    let x395 = x20 + x48 + x49 + x74;
+    let x396 = u4 * x7 * x61;
+    let x397 = u5 * x5 * x60;
+    let x398 = u5 * x4 * x312;
+    let x399 = x397 + x398;
+    let x400 = x2 * x316;
+    let x401 = u4 * x2 * x316;
+    let x402 = u5 * x3 * x21;
+    let x403 = d3 * x393;
+    let x404 = u7 * x14 * x61;
+    let x405 = x4 * x382;
+    let x406 = u5 * x5 * x378;
+    let x407 = u3
+        * (x394 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * x395 + u4 * x2 * x368
+            - u4 * x3 * x7 * x61 + x3 * x399 + x401 + x402 + x403 + x404) + x405 + x406;
+    let x408 = u5 * x50;
+    let x409 = u5 * x75;
+    let x410 = x5 * x7 * x374;
+    let x411 = u3 * x2 * x377;
+    let x412 = u7.powi(2i32) * x7 * x61;
+    let x413 = u4 * (x59 + x396 - x397 - x398 - x408 - x409 + x410);
+    let x414 = x411 + x412 + x413;
+    let x415 = x3 * x386 + x2 * x414;
+    let x416 = x29 - 2.0 * x30 - x249 + x376 - u3 * x318;
+    let x417 = x57 - 2.0 * x68;
+    let x418 = u4 * (2.0 * x67 + u4 * x326);
+    let x419 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x69;
+    let x420 = x5 * x419;
+    let x421 = u3 * x3 * x416;
+    let x422 = u5 * x4 * x417;
+    let x423 = x418 + x420 - x421 - x422;
+    let x424 = u4 * x2 * x326;
+    let x425 = x66 + x251;
+    let x426 = u7 * x14;
+    let x427 = d3 * (x390 + x392 + x426);
+    let x428 = x4 * x419;
+    let x429 = u5 * x5 * x417;
+    let x430 = u3
+        * (u4 * d3 * x3 * x7 - x401 - x402 - u3 * x75 - x424 - x3 * x425 - x427);
+    let x431 = x428 + x429 - x430;
+    let x432 = u4 + 2.0 * x387;
+    let x433 = u4 * (x66 + x251 + x409 - d3 * x7 * x432);
+    let x434 = u3 * x2 * x416;
+    let x435 = x73 - x433 - x434;
+    let x436 = x3 * x423 + x2 * x435;
+    let x437 = x1 * x436 - x0 * x431;
+    let x438 = x3 * x92;
+    let x439 = x89 - x438;
+    let x440 = u4 + x86 - x87;
+    let x441 = u5 * x2;
+    let x442 = x89 - x438 + x441;
+    let x443 = x3 * x5 * x440;
+    let x444 = 2.0 * u5 + x79;
+    let x445 = x93 - u3 * (x4 * x442 - x443) - u4 * x5 * x444;
+    let x446 = x3 * x4 * x440;
+    let x447 = x94 - u3 * (x446 + x5 * x442) + u4 * x4 * x444;
+    let x448 = ic11 * x445;
+    let x449 = ic31 * x447;
+    let x450 = u3 * x2 * x440;
+    let x451 = ic31 * x445;
+    let x452 = ic33 * x447;
+    let x453 = x111 - x438;
+    let x454 = x111 - x438 + x441;
+    let x455 = 2.0 * u5 + u6 + x79;
+    let x456 = x3 * x6 * x391;
+    let x457 = x2 * x389;
+    let x458 = x456 - x457;
+    let x459 = x4 * x135;
+    let x460 = x121 + x459;
+    let x461 = x5 * x135;
+    let x462 = x132 - x461;
+    let x463 = u5 * (2.0 * u7 + x80);
+    let x464 = u3 * x4 * x125 + u4 * x5 * x131 - x463;
+    let x465 = x10 * x460;
+    let x466 = u7 * x4;
+    let x467 = x132 - x461 + x466;
+    let x468 = x136 - u3 * (x456 - x457 + x465) + u4 * x7 * x467 + x6 * x464;
+    let x469 = u4 + x121 + x459;
+    let x470 = x122 + x123 - x124 + x441;
+    let x471 = u5 + x129 + x130;
+    let x472 = u5 * x135 + u3 * (x3 * x4 * x469 + x5 * x470) - u4 * x4 * x471;
+    let x473 = ie31 * x472;
+    let x474 = ie11 * x468;
+    let x475 = x145 - x146 - x473 - x474;
+    let x476 = u5 * x4 * x7;
+    let x477 = x6 * x388 + x476;
+    let x478 = x2 * x477;
+    let x479 = x3 * x7 * x391;
+    let x480 = x14 * x460;
+    let x481 = x137 + x7 * x464 + u3 * (x478 - x479 + x480) - u4 * x6 * x467;
+    let x482 = ie22 * x481;
+    let x483 = x147 - x148 + x482;
+    let x484 = ie33 * x472;
+    let x485 = ie31 * x468;
+    let x486 = x4 * x171;
+    let x487 = x121 + x486;
+    let x488 = x5 * x171;
+    let x489 = x132 - x488;
+    let x490 = u3 * x4 * x166 + u4 * x5 * x169 - x463;
+    let x491 = x10 * x487;
+    let x492 = x132 + x466 - x488;
+    let x493 = if11
+        * (u7 * x164 - u3 * (x456 - x457 + x491) + u4 * x7 * x492 + x6 * x490
+            - x120 * x164);
+    let x494 = x173 + x493;
+    let x495 = x14 * x487;
+    let x496 = x137 + x7 * x490 + u3 * (x478 - x479 + x495) - u4 * x6 * x492;
+    let x497 = u4 + x121 + x486;
+    let x498 = x122 - x124 + x165 + x441;
+    let x499 = u5 + x129 + x168;
+    let x500 = if11
+        * (u5 * x171 + u3 * (x3 * x4 * x497 + x5 * x498) - u4 * x4 * x499 + x118 * x164);
+    let x501 = x4 * x184;
+    let x502 = x121 + x501;
+    let x503 = x5 * x184;
+    let x504 = x132 - x503;
+    let x505 = u3 * x4 * x179 + u4 * x5 * x182 - x463;
+    let x506 = x10 * x502;
+    let x507 = x132 + x466 - x503;
+    let x508 = ig11
+        * (u7 * x177 - u3 * (x456 - x457 + x506) + u4 * x7 * x507 + x6 * x505
+            - x120 * x177);
+    let x509 = x187 + x508;
+    let x510 = x7 * x505;
+    let x511 = x14 * x502;
+    let x512 = u3 * (x478 - x479 + x511);
+    let x513 = u4 * x6 * x507;
+    let x514 = x137 + x510 + x512 - x513;
+    let x515 = u4 + x121 + x501;
+    let x516 = x122 - x124 + x178 + x441;
+    let x517 = u5 + x129 + x181;
+    let x518 = ig11
+        * (u5 * x184 + u3 * (x3 * x4 * x515 + x5 * x516) - u4 * x4 * x517 + x118 * x177);
+    let x519 = x2 * x7 * x61;
+    let x520 = x3 * x322 + x519;
+    let x521 = d3 * x2 * x7 + x3 * x326;
+    let x522 = if22 * x496;
+    let x523 = x15 * ir0;
+    let x524 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x523;
+    let x525 = x3 * ir0;
+    let x526 = x6 * x15 * ir0;
+    let x527 = x10 * x15 * ir0;
+    let x528 = x3 * x477;
+    let x529 = x2 * x7 * x391;
+    let x530 = x528 + x529;
+    let x531 = x2 * x40;
+    let x532 = rr * x2 - x531;
+    let x533 = x15.powi(2i32) * ir0;
+    let x534 = lam_3 + lam_5;
+    let x535 = lam_2 + lam_4;
+    let x536 = u3.powi(2i32) * x3 * x532;
+    let x537 = u4 * x3 * x40 + 2.0 * (u5 * x2 * x37) - x3 * x359;
+    let x538 = u3.powi(2i32) * x2 * x532;
+    let x539 = x356 - x538;
+    let x540 = x2 * (x355 - x357 + x538) + x3 * (2.0 * x362 + x536);
+    let x541 = x23 + x53 + x54 - x400;
+    let x542 = u3.powi(2i32) * x3 * x541;
+    let x543 = x411 - x542;
+    let x544 = u4 * x3 * x316;
+    let x545 = u5 * x2 * x21;
+    let x546 = l3 * x458 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) + u4 * x3 * x368
+        + u4 * x2 * x7 * x61 - x2 * x399 + x544 + d3 * x458 + u7 * x15 * x61 - x545;
+    let x547 = u3.powi(2i32) * x2 * x541;
+    let x548 = x384 + x547;
+    let x549 = x2 * (x380 + x383 - x385 - x547) - x3 * (x412 + x413 + x542);
+    let x550 = x23 - x400;
+    let x551 = u3.powi(2i32) * x3 * x550;
+    let x552 = x434 + x551;
+    let x553 = u4 * d3 * x2 * x7 + x544 - x545 + u4 * x3 * x326 - x2 * x425
+        + d3 * (x257 + x456 - x457);
+    let x554 = u3.powi(2i32) * x2 * x550;
+    let x555 = x421 - x554;
+    let x556 = x2 * (x418 + x420 - x422 - x554) - x3 * (x73 - x433 + x551);
+    let x557 = x1 * x556 + u3 * x0 * x553;
+    let x558 = x1 * x3 * x329 + x1 * x330 * x521 + me * x1 * x520;
+    let x559 = x350 + x351 + mc * x37 + me * x314;
+    let x560 = x2 * x5 * x7 * x61 + x3 * x6 * x61;
+    let x561 = d3 * x1 * x15 * x330 + me * x1 * x560;
+    let x562 = x23 + x53 - x2 * x309;
+    let x563 = rr * md * x2 + mc * x2 * x42 - me * x562 - x330 * x550;
+    let x564 = u3 * x3 * x37;
+    let x565 = 2.0 * (u5 * x37) + x564;
+    let x566 = u4.powi(2i32) * x37 + x360 + u3 * x3 * x565;
+    let x567 = x357 + u3 * (u3 * x40 + 2.0 * (u4 * x2 * x37) + 2.0 * (u5 * x3 * x40));
+    let x568 = 2.0 * (u4 * u5 * x40) - u3 * x2 * x565;
+    let x569 = x3 * x566 - x2 * x568;
+    let x570 = x3 * x50;
+    let x571 = x3 * x75;
+    let x572 = x59 - x397 - x398 - x408 - x409 + x410 - u3 * (x570 + x571);
+    let x573 = x405 + x406 + u4.powi(2i32) * x395 - u3 * x3 * x572;
+    let x574 = u5 * x5 * x6 + u7 * x4 * x7;
+    let x575 = u4 * x2 * x4 * x6 - x3 * x574;
+    let x576 = u4 * x21;
+    let x577 = u5 * (x24 - x25);
+    let x578 = d3 * x575;
+    let x579 = x383 - x385
+        - u3
+            * (l4 * (u4 * x2 * x5 + u5 * x3 * x4) + l3 * x575
+                + u3 * (x25 + x55 - x56 - x71) + x3 * (x372 - x373)
+                - x3 * (x577 + u7 * x4 * x7 * x61) + x578 + x2 * (u4 * x395 + x576));
+    let x580 = u4 * (x58 - x371 - x372 + x373 + x375 - x376) - u3 * x2 * x572;
+    let x581 = x2 * x580 + x3 * x573;
+    let x582 = u3 * x3 * x75;
+    let x583 = x66 - 2.0 * (u7 * d3 * x5 * x7) + x251 + x409 + x582;
+    let x584 = u4.powi(2i32) * x75;
+    let x585 = u3 * x3 * x583;
+    let x586 = x428 + x429 + x584 + x585;
+    let x587 = u3
+        * (u3 * x72 + x578 + x3 * (x29 - x249) - x3 * (x30 + x577)
+            + x2 * (u4 * x75 + x576));
+    let x588 = x420 - x422 - x587;
+    let x589 = u3 * x2 * x583 - u4 * (x29 - 2.0 * x30 - x249 + x376);
+    let x590 = x3 * x586 + x2 * x589;
+    let x591 = x1 * x590 + x0 * x588;
+    let x592 = mc * (x46 + x1 * x3 * x40) + mf * x193 + mg * x193
+        + me * (x338 + x1 * x3 * x332);
+    let x593 = d3 * x7 * x43 * x330;
+    let x594 = x593 + me * x7 * (x1 * x3 * x4 * x61 + x0 * x5 * x61);
+    let x595 = x284 - x285;
+    let x596 = x252 + l3 * x595 + u3 * x195 - u5 * x5 * x7 * x61 + d3 * x595;
+    let x597 = x412 + u5.powi(2i32) * x7 * x61;
+    let x598 = u4 * (u4 * x5 * x7 * x61 + 2.0 * x253) + x5 * x597 - u3 * x3 * x596
+        - 2.0 * (u5 * u7 * x4 * x6 * x61);
+    let x599 = u3
+        * (u3 * x4 * x7 * x61 + u4 * x2 * x5 * x7 * x61 + u4 * x3 * x6 * x61 + d3 * x530
+            + l3 * x530 + u5 * x3 * x4 * x7 * x61 + u7 * x10 * x61) + x4 * x597
+        + 2.0 * (u5 * u7 * x5 * x6 * x61);
+    let x600 = u7 * x5 * x6;
+    let x601 = x476 + x600;
+    let x602 = x381
         + u4
-            * (x5 * (x6 * x537 + x7 * x913) + x7 * (x137 + x505 + x527) - x5 * x6 * x912)
-        + u3
-            * (x583 + x584 + x4 * (x6 * x171 + x7 * x256) + x205 * x526
-                + x4 * x16 * x911);
-    let x917 = x126 * x169;
-    let x918 = if11
-        * (u3 * (-(x5 * x256) - x3 * x4.powi(2i32) * x911) - x906 + u4 * x4 * x913
-            - u5 * x911 - x917);
-    let x919 = if22 * (x906 + x917);
-    let x920 = -u8 - u9;
-    let x921 = x891 + x6 * x920;
-    let x922 = x893 + x6 * (u8 + u9);
-    let x923 = x894 + x7 * x920;
-    let x924 = ig11
-        * (x896 - x245 + x914
-            + u4 * (x6 * x544 + x5 * (x7 * x554 - x6 * x923) - x5 * x7 * x922)
+            * (u4 * x6 * x61 + u7 * x5 * x6 * x61 + l3 * x601 + d3 * x601
+                + u5 * x4 * x7 * x61) + u3 * x2 * x596;
+    let x603 = x3 * x598 - x2 * x602;
+    let x604 = x198 + 2.0 * x284 - 2.0 * x285;
+    let x605 = d3
+        * (x7 * (x5 * (x366 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+            - 2.0 * (u5 * u7 * x4 * x6));
+    let x606 = u3 * d3 * x3 * x604;
+    let x607 = x605 - x606;
+    let x608 = u5 * x3;
+    let x609 = u7 * x10;
+    let x610 = d3
+        * (u3 * (x528 + x529 + x4 * x7 * (u3 + x608) + x609) + u5 * (x476 + 2.0 * x600)
+            + u7.powi(2i32) * x4 * x7) + u3 * u4 * d3 * x15;
+    let x611 = d3 * (u4 * (2.0 * x476 + x6 * x432) + u7.powi(2i32) * x6);
+    let x612 = u3 * d3 * x2 * x604;
+    let x613 = x611 + x612;
+    let x614 = x3 * x607 - x2 * x613;
+    let x615 = x1 * x614 - x0 * x610;
+    let x616 = x593 + me * x7 * x43 * x61;
+    let x617 = x519 + x3 * x5 * x6 * x61;
+    let x618 = me * (x0 * x4 * x6 * x61 - x1 * x617)
+        + d3 * (x0 * x4 * x6 - x1 * x10) * x330;
+    let x619 = x343 - me * (x65 - x0 * x195);
+    let x620 = u3 * x1 * x553 - x0 * x556;
+    let x621 = x0 * x3 * x329 + x0 * x330 * x521 + me * x0 * x520;
+    let x622 = d3 * x0 * x15 * x330 + me * x0 * x560;
+    let x623 = x0 * x590 - x1 * x588;
+    let x624 = x47 + x333 + x76 * x330;
+    let x625 = mc * (x45 - x0 * x3 * x40) + mf * x197 + mg * x197
+        + me * (x315 - x0 * x3 * x332);
+    let x626 = d3 * x7 * x44 * x330;
+    let x627 = x626 + me * x7 * (x1 * x5 * x61 - x0 * x3 * x4 * x61);
+    let x628 = x336 + me * (x64 + x1 * x195);
+    let x629 = x626 + me * x7 * x44 * x61;
+    let x630 = d3 * (x1 * x4 * x6 + x0 * x10) * x330
+        + me * (x1 * x4 * x6 * x61 + x0 * x617);
+    let x631 = x37 * x364;
+    let x632 = x37 * (x363 + x536);
+    let x633 = x314 * x543;
+    let x634 = x314 * x414;
+    let x635 = x75 * x435;
+    let x636 = x75 * x552;
+    let x637 = x3 * (x635 + x636) - u3 * x318 * x553 - x431 * x550
+        - x2 * (x75 * x423 + x75 * x555);
+    let x638 = x2 * x92;
+    let x639 = u3 - x3 * x85 - x638;
+    let x640 = x2 * x5 * x88;
+    let x641 = x640 - x4 * x639;
+    let x642 = x2 * x4 * x88;
+    let x643 = x5 * x639 + x642;
+    let x644 = x2 * x84;
+    let x645 = u3 * (x2 * x100 - ic22 * (x644 - x3 * x4 * x85));
+    let x646 = u3 * ic11 * x641;
+    let x647 = u3 * ic31 * x643;
+    let x648 = u3 * x3 * x85 * x243;
+    let x649 = ic22 * x88;
+    let x650 = x4 * x97;
+    let x651 = x5 * x100;
+    let x652 = x649 + x650 + x651;
+    let x653 = u3 * x3 * x84 * x241;
+    let x654 = u3 * x3 * x83 * x243;
+    let x655 = x2 * x83;
+    let x656 = u3 - x3 * x110 - x638;
+    let x657 = x644 - x3 * x4 * x110;
+    let x658 = u3 * (id11 * x657 - id22 * x657);
+    let x659 = u3 * id11 * (x640 - x4 * x656);
+    let x660 = x655 - x3 * x5 * x110;
+    let x661 = x6 * x10;
+    let x662 = x7 * x14;
+    let x663 = x3 * x5 - x661 + x662;
+    let x664 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
+    let x665 = x661 - x662;
+    let x666 = x5 * x665 + x3 * x4.powi(2i32);
+    let x667 = x126 + x127 + x128 - x608 - x664;
+    let x668 = u3 * x4 * x10 * x663;
+    let x669 = u4 * (u3 * x7 * x666 - u3 * x5 * x6 * x295);
+    let x670 = u3 * (x390 + x392 - x426 + x4 * x6 * x667 - x11 * x460 - x668) + x669;
+    let x671 = u3 * x3 * x4 * x663;
+    let x672 = u3 * u4 * x4 * x295;
+    let x673 = u3 * u5 * x665;
+    let x674 = u3 * (x4 * (x2 * x469 - x671) - x5 * (x126 + x127 + x128 + x608 - x664))
+        - x672 + x673;
+    let x675 = x14 * x120;
+    let x676 = u3 * (x14 * x144 - ie22 * (x675 - x3 * x4 * x119));
+    let x677 = ie11 * x670;
+    let x678 = ie31 * x674;
+    let x679 = u3 * x119 * x204;
+    let x680 = u3 * x4 * x14 * x663;
+    let x681 = u4 * (u3 * x5 * x7 * x295 + u3 * x6 * x666);
+    let x682 = u3 * (x3 * x4 * x140 + x10 * x144);
+    let x683 = ie22
+        * (u3 * (x528 + x529 - x609 + x4 * x7 * x667 + x15 * x460 + x680) - x681);
+    let x684 = u3 * x120 * x201;
+    let x685 = u3 * x118 * x204;
+    let x686 = ie22 * (x220 + x221);
+    let x687 = x14 * x140;
+    let x688 = ie31 * x670;
+    let x689 = ie33 * x674;
+    let x690 = u3 * x119 * x201;
+    let x691 = x126 + x128 + x167 - x608 - x664;
+    let x692 = x675 - x3 * x4 * x164;
+    let x693 = u3 * (if11 * x692 - if22 * x692);
+    let x694 = if11
+        * (x669 + u3 * (x390 + x392 - x426 - x668 + x4 * x6 * x691 - x11 * x487));
+    let x695 = x681 - u3 * (x528 + x529 - x609 + x680 + x4 * x7 * x691 + x15 * x487);
+    let x696 = if11 * x229;
+    let x697 = if22 * x229;
+    let x698 = if11
+        * (x672 - x673
+            + u3 * (x4 * (x671 - x2 * x497) + x5 * (x126 + x128 + x167 + x608 - x664)));
+    let x699 = x126 + x128 + x180 - x608 - x664;
+    let x700 = x186 - x301;
+    let x701 = u3 * (x3 * x4 * x700 + x14 * ig11 * x120 - x14 * ig22 * x120);
+    let x702 = ig11
+        * (x669 + u3 * (x390 + x392 - x426 - x668 + x4 * x6 * x699 - x11 * x502));
+    let x703 = u3 * (x528 + x529 - x609 + x680 + x4 * x7 * x699 + x15 * x502);
+    let x704 = x681 - x703;
+    let x705 = ig11 * x234;
+    let x706 = ig22 * x234;
+    let x707 = ig11
+        * (x672 - x673
+            + u3 * (x4 * (x671 - x2 * x515) + x5 * (x126 + x128 + x180 + x608 - x664)));
+    let x708 = 2.0 * if11 + 2.0 * ig11;
+    let x709 = x202 - x203 + x3 * x243;
+    let x710 = x3 * x75 * x326 + d3 * x2 * x7 * x75;
+    let x711 = x199 - x200 + if11 * x10 + x10 * ig11;
+    let x712 = x205 + x206 + ie22 * x14;
+    let x713 = mc * x3 * x37 * x42
+        + x4 * (x3 * x241 + x7 * x712 + x3 * x5 * x347 - x6 * x711)
+        + me * (x3 * x314 * x322 + x2 * x7 * x61 * x314) + mf * x710 + mg * x710
+        - x5 * x709;
+    let x714 = x2 * x75.powi(2i32) + x72 * x550;
+    let x715 = x6 * x712 + x7 * x711 + x2 * (ic22 + id22)
+        + mc * (x2 * x37.powi(2i32) - x2 * x40 * x42)
+        + me * (x2 * x314.powi(2i32) + x332 * x562) + mf * x714 + mg * x714;
+    let x716 = x3 * x6 * x75;
+    let x717 = x202
+        - me * (x3 * x6 * x61 * x314 + x7 * (x2 * x5 * x61 * x314 + x4 * x61 * x562))
+        - d3 * x330 * (x716 + x7 * (x2 * x5 * x75 + x4 * x550)) - x3 * x4 * x348;
+    let x718 = x14.powi(2i32) * ir0;
+    let x719 = x14.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32);
+    let x720 = x14 * ir0;
+    let x721 = x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let x722 = x720 + x721;
+    let x723 = u3 * ic31 * x641 - u3 * ic33 * x643 + u3 * x3 * x85 * x241
+        - u3 * (x2 * x97 + ic22 * (x655 - x3 * x5 * x85))
+        - u3 * (id22 * x660 - id11 * x660) - u3 * id11 * (x642 + x5 * x656)
+        + u3 * (x686 - x687) + x688 - x689 - x690 - u3 * (x696 - x697) + x698
+        - u3 * (x705 - x706) + x707;
+    let x724 = id22 * x88;
+    let x725 = x724 + 2.0 * (u4 * rr.powi(2i32) * md);
+    let x726 = x40 * x358;
+    let x727 = x37 * x566;
+    let x728 = x332 * x386;
+    let x729 = x314 * x573;
+    let x730 = x75 * x586;
+    let x731 = x72 * x423;
+    let x732 = x3 * x75 * x431 - x318 * x588 - x3 * (x730 + x731)
+        - x2 * (x72 * x435 + x75 * x589);
+    let x733 = ic11 * x447;
+    let x734 = x2 * x574;
+    let x735 = u7 + x80 + x82 - x84;
+    let x736 = x78 - x81 + x133 - x134;
+    let x737 = x4 * x735;
+    let x738 = x5 * x736 - x737;
+    let x739 = x4 * x736;
+    let x740 = x3 * (x121 + x739);
+    let x741 = x6 * x10 * x84;
+    let x742 = x7 * x14 * x84;
+    let x743 = x5 * x735;
+    let x744 = x94 - u3 * x5 * x125
+        + x4 * (u3 * (x740 - x741 + x742 - x3 * x460) + u4 * x471);
+    let x745 = x387 + x739 + x743;
+    let x746 = u7 * x7 * x84;
+    let x747 = u3 * (x217 + x734 - x10 * x738) + u4 * x7 * x745 - x746 - x6 * x744;
+    let x748 = x93
+        - u3 * (x4 * x470 + x5 * (x740 - x741 + x742) - x3 * (x4 * x738 + x5 * x469))
+        - u4 * x5 * x471;
+    let x749 = ie33 * x83 + ie31 * x6 * x84;
+    let x750 = x7 * x84 * x120;
+    let x751 = ie11 * x747;
+    let x752 = x7 * x84 * x144;
+    let x753 = x119 * x749;
+    let x754 = ie31 * x748;
+    let x755 = ie22 * (x750 - x83 * x119);
+    let x756 = x2 * x595;
+    let x757 = u7 * x6 * x84;
+    let x758 = ie31 * x83 + ie11 * x6 * x84;
+    let x759 = ie22
+        * (u3 * (x218 - x756 + x14 * x738) + x757 - u4 * x6 * x745 - x7 * x744);
+    let x760 = x120 * x758;
+    let x761 = x6 * x84 * x144;
+    let x762 = x118 * x749;
+    let x763 = x7 * x84 * x118;
+    let x764 = ie31 * x747;
+    let x765 = x119 * x758;
+    let x766 = ie33 * x748;
+    let x767 = x78 - x81 + x133 - x170;
+    let x768 = x737 - x5 * x767;
+    let x769 = x4 * x767;
+    let x770 = x3 * (x121 + x769);
+    let x771 = x94 - u3 * x5 * x166
+        - x4 * (u3 * (x741 - x742 - x770 + x3 * x487) - u4 * x499);
+    let x772 = x387 + x743 + x769;
+    let x773 = x83 * x164;
+    let x774 = if11
+        * (x746 - x750 - u3 * (x217 + x734 + x10 * x768) - u4 * x7 * x772 + x6 * x771
+            + x773);
+    let x775 = if22 * (x750 - x773);
+    let x776 = x757 + u3 * (x218 - x756 - x14 * x768) - u4 * x6 * x772 - x7 * x771;
+    let x777 = u3
+        * (x3 * (x4 * x768 - x5 * x497) + x4 * x498 - x5 * (x741 - x742 - x770));
+    let x778 = u4 * x5 * x499;
+    let x779 = x6 * x84 * x164;
+    let x780 = x78 - x81 + x133 - x183;
+    let x781 = x737 - x5 * x780;
+    let x782 = x4 * x780;
+    let x783 = x3 * (x121 + x782);
+    let x784 = x94 - u3 * x5 * x179
+        - x4 * (u3 * (x741 - x742 - x783 + x3 * x502) - u4 * x517);
+    let x785 = x387 + x743 + x782;
+    let x786 = x83 * x177;
+    let x787 = ig11
+        * (x746 - x750 - u3 * (x217 + x734 + x10 * x781) - u4 * x7 * x785 + x6 * x784
+            + x786);
+    let x788 = ig22 * (x750 - x786);
+    let x789 = u3 * (x218 - x756 - x14 * x781);
+    let x790 = u4 * x6 * x785;
+    let x791 = x7 * x784;
+    let x792 = x757 + x789 - x790 - x791;
+    let x793 = u3
+        * (x3 * (x4 * x781 - x5 * x515) + x4 * x516 - x5 * (x741 - x742 - x783));
+    let x794 = u4 * x5 * x517;
+    let x795 = x6 * x84 * x177;
+    let x796 = 2.0 * (x72 * x75) + 2.0 * (x3 * x75 * x318);
+    let x797 = x2 * x109;
+    let x798 = x2 * x106;
+    let x799 = x2 * x163;
+    let x800 = x2 * (x75.powi(2i32) + x72 * x326) - d3 * x3 * x7 * x72;
+    let x801 = x296 - 1.0;
+    let x802 = x2
+        * (mc * (x37.powi(2i32) + x40 * x42) - x5.powi(2i32) * x347
+            - x4.powi(2i32)
+                * (x7.powi(2i32) * (ie22 + if22 + ig22) + if11 * x801 + ig11 * x801))
+        + x4 * (x155 + x156 - x345 - x798 - x2 * x6 * x160)
+        + me * (x2 * (x314.powi(2i32) + x322 * x332) - x3 * x7 * x61 * x332) + mf * x800
+        + mg * x800
+        - x5
+            * (x346 + x6 * (x151 + x152 + x175 + x189) - x7 * (x154 + x176 + x190) + x797
+                + x799);
+    let x803 = x3 * x72 * x75 + x75 * x318;
+    let x804 = mc * (x3 * x37 * x40 + x3 * x37 * x42)
+        + me * (x3 * x314 * x332 + x311 * x314) + mf * x803 + mg * x803
+        - x7 * (x2 * x160 - x2 * x4 * x6 * x349);
+    let x805 = x4 * x75;
+    let x806 = x5 * x72;
+    let x807 = x5 * x318;
+    let x808 = x2 * (x161 + x5 * x348)
+        - me
+            * (x7
+                * (x3 * x4 * x61 * x314 - x5 * x61 * x311
+                    - x3 * (x4 * x61 * x314 + x5 * x61 * x332)) + x2 * x6 * x61 * x332)
+        - d3 * x330 * (x7 * (x3 * x4 * x75 - x807 - x3 * (x805 + x806)) + x2 * x6 * x72);
+    let x809 = x3 * x69;
+    let x810 = x15.powi(2i32) * ir0.powi(3i32);
+    let x811 = x17 + x810;
+    let x812 = ig22 * (u9d + x137 + x510 + x512 - x513);
+    let x813 = x102 - x85 * x212 + x448 + 2.0 * x449
+        + x6 * (x145 - x146 - x173 - x187 - x473 - x474 - x493 - x508) - ic33 * x445
+        - ie22 * (x763 - x6 * x84 * x119) - x764 + x7 * x84 * x140 - x765 - x766
+        - if11 * (x93 - x763 - x777 - x778 + x779) - if22 * (x763 - x779)
+        - ig11 * (x93 - x763 - x793 - x794 + x795) - ig22 * (x763 - x795)
+        - x7 * (x147 - x148 + x482 + x522 + x812);
+    let x814 = u1d * x342;
+    let x815 = x314 * x598;
+    let x816 = d3 * (x4 * x7 * x436 + x14 * x431) - x318 * x610 - x2 * x75 * x613
+        + x3 * x75 * x607;
+    let x817 = ie11 * x481;
+    let x818 = ie22 * x468;
+    let x819 = x118.powi(2i32);
+    let x820 = ie22 * (x119.powi(2i32) - x819);
+    let x821 = ie31 * x481;
+    let x822 = 2.0 * u7 + x80 + x82;
+    let x823 = u5 * x7 * x822;
+    let x824 = x118 * x120;
+    let x825 = if11
+        * (x137 + u4 * (x5 * (x7 * x499 + u8 * x6 * x7) - u8 * x5 * x6 * x7 - x6 * x492)
             + u3
-                * (x516 + x518 + x548 + x4 * (x7 * x184 - x6 * x258) + x4 * x10 * x921));
-    let x925 = u4
-        * (x5 * (x6 * x554 + x7 * x923) + x7 * (x137 + x505 + x541) - x5 * x6 * x922);
-    let x926 = u3
-        * (x583 + x584 + x4 * (x6 * x184 + x7 * x258) + x205 * x540 + x4 * x16 * x921);
-    let x927 = x141 + x904 + x925 + x926;
-    let x928 = x126 * x182;
-    let x929 = ig11
-        * (u3 * (-(x5 * x258) - x3 * x4.powi(2i32) * x921) - x906 + u4 * x4 * x923
-            - u5 * x921 - x928);
-    let x930 = ig22 * (x906 + x928);
-    let x931 = x6 * x67 * x342;
-    let x932 = ie11 * x19 - x159 - x181 - x194 + if11 * x19 + x19 * ig11;
-    let x933 = ie22 * x37;
-    let x934 = ie31 * x5 * x19
-        + x4 * (x6 * x932 + x7 * (-x156 - x157 - x180 - x193 - x260 - x261 - x933))
-        + d3 * x365 * (x7 * (d3 * x3 * x4 * x7 + x2 * (-(x5 * x348) - x4 * x359)) - x781)
+                * (x478 - x479 + x495 + x4 * (x7 * x166 - x6 * x230)
+                    - u8 * x4 * x6 * x10) - x823 - x824);
+    let x826 = u5 * x6 * x822;
+    let x827 = x136
+        - u4
+            * (x5 * (u8 * x7.powi(2i32) - x6 * x499) + u8 * x5 * x6.powi(2i32)
+                - x7 * x492)
+        - u3 * (x456 - x457 + x491 + u8 * x4 * x6 * x14 - x4 * (x6 * x166 + x7 * x230))
+        - x826;
+    let x828 = x119 * x164;
+    let x829 = if22 * (x819 - x828);
+    let x830 = if11
+        * (x819 - u3 * (x5 * x230 - u8 * x3 * x4.powi(2i32) * x6) - u4 * u8 * x4 * x7
+            + u5 * u8 * x6 - x828);
+    let x831 = u8 + u9;
+    let x832 = ig11
+        * (x137 - x823 - x824
+            + u4 * (x5 * (x7 * x517 + x6 * x7 * x831) - x5 * x6 * x7 * x831 - x6 * x507)
+            + u3
+                * (x478 - x479 + x511 + x4 * (x7 * x179 - x6 * x235)
+                    - x4 * x6 * x10 * x831));
+    let x833 = u4
+        * (x5 * (x7.powi(2i32) * x831 - x6 * x517) + x5 * x6.powi(2i32) * x831
+            - x7 * x507);
+    let x834 = u3
+        * (x456 - x457 + x506 + x4 * x6 * x14 * x831 - x4 * (x6 * x179 + x7 * x235));
+    let x835 = x136 - x826 - x833 - x834;
+    let x836 = x119 * x177;
+    let x837 = ig22 * (x819 - x836);
+    let x838 = ig11
+        * (x819 - u3 * (x5 * x235 - x3 * x4.powi(2i32) * x6 * x831) - u4 * x4 * x7 * x831
+            + u5 * x6 * x831 - x836);
+    let x839 = x6 * x61 * x314;
+    let x840 = x4 * x7.powi(2i32) * x61.powi(2i32);
+    let x841 = x154 + x176 + x190 - ie11 * x15 - if11 * x15 - x15 * ig11;
+    let x842 = x151 + x152 + x175 + x189 - x237 - x238 - ie22 * x11;
+    let x843 = ie31 * x5 * x15 - x4 * (x6 * x841 + x7 * x842)
+        - d3 * x330 * (x716 - x7 * (d3 * x3 * x4 * x7 - x2 * (x352 + x4 * x326)))
+        - me * (x2 * (x4 * x7 * x61 * x322 + x5 * x7 * x61 * x314) + x3 * (x839 - x840));
+    let x844 = 2.0 * x20 + 2.0 * x74;
+    let x845 = x7 * x841 + d3 * x330 * (x7 * (x807 + x3 * x4 * x844) + x14 * x72)
+        + me * (x195 * x332 + x5 * x7 * x61 * x311 + 2.0 * (x3 * x4 * x7 * x61 * x314))
+        - x6 * x842;
+    let x846 = ie31 * x15
         + me
-            * (x2 * (x4 * x7 * x354 * x367 + x5 * x7 * x342 * x367)
-                + x3 * (-(x4 * x7.powi(2i32) * x67 * x367) - x931));
-    let x935 = x6 * (x156 + x157 + x180 + x193 + x260 + x261 + x933) + x7 * x932
-        + d3 * x365 * (x7 * (x883 + x3 * x4 * (x79 - 2.0 * x26 - x347)) - x16 * x77)
-        + me
-            * (x3 * (-(x4 * x7 * x367 * x372) - x4 * x7 * x67 * x342) + x207 * x370
-                + x5 * x7 * x67 * x339);
-    let x936 = ie31 * x19
-        + d3 * x365 * (-(x2 * x7 * x348) - x3 * x5 * x6 * x348 - x4 * x6 * x345)
-        + me
-            * (x6 * (x2 * x4 * x7 * x67 * x367 - x4 * x67 * x339 - x3 * x5 * x67 * x342)
+            * (x6
+                * (x4 * x61 * x311 - x3 * x5 * x61 * x314
+                    - x2 * x4 * x7 * x61.powi(2i32))
                 + x7
-                    * (-(x2 * x67 * x342) - x4 * x67 * x207
-                        - x3 * x4 * x5 * x7 * x67 * x367));
-    let x937 = x20 * x205 * ir0;
-    let x938 = x13 * x16 * ir0;
-    let x939 = x16 * x19 * x20 * x37 * ir0.powi(3i32);
-    let x940 = x13 * ir0;
-    let x941 = x19 * x20 * x37 * ir0.powi(3i32);
-    let x942 = -x940 - x941;
-    let x943 = rf * (x7 * x942 - x566) - x30;
-    let x944 = x907 - x254 - x255 + x908 + x909 + x918 + x919 + x929 + x930;
-    let x945 = x359 * x599 + d3 * x7 * x597;
-    let x946 = x19.powi(2i32) * ir0;
-    let x947 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x948 = x787 + x788;
-    let x949 = x739 + x740 + x741 + x742 + x756 + x757 + x764 + x765;
-    let x950 = if22 * x758;
-    let x951 = ig22 * x767;
-    let x952 = x700 + x359 * x638 + d3 * x7 * x637;
-    let x953 = 2.0 - 2.0 * x324;
-    let x954 = x7 * (x268 - x267 + x5 * x6 * x880 + d3 * (mf * x203 + mg * x203))
-        + me * x7 * x67 * x650;
-    let x955 = x4 * (ie33 + if11 + ig11) - x269
-        + d3 * x365 * (x6 * x348 + d3 * x4 * x7.powi(2i32))
-        + me * (x931 + x4 * x7.powi(2i32) * x67.powi(2i32));
-    let x956 = x563 - x23 - x562 - x564;
-    let x957 = x886 - x22;
-    let x958 = x823 + x824 + x825 + x826 + x827 + x847 + x848 + x861 + x862;
-    let x959 = if22 * x849;
-    let x960 = ig22 * x866;
-    let x961 = lam_1
-        * (x39
+                    * (x4 * x61 * x195 - x2 * x61 * x314
+                        + x3 * x4 * x5 * x7 * x61.powi(2i32)))
+        - d3 * x330 * (x2 * x7 * x75 + x3 * x5 * x6 * x75 - x4 * x6 * x318);
+    let x847 = x11 * x14 * ir0;
+    let x848 = x11 * x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let x849 = x11 * ir0;
+    let x850 = x11 * x15.powi(2i32) * ir0.powi(3i32);
+    let x851 = x849 + x850;
+    let x852 = x26 - rf * (x526 - x7 * x851);
+    let x853 = x226 - x227 - x820 - x821 + x829 - x830 + x837 - x838;
+    let x854 = x15.powi(4i32) * ir0.powi(3i32);
+    let x855 = rf * x5 * x7 * x722;
+    let x856 = x676 + x677 - x678 + x679 + x693 + x694 + x701 + x702;
+    let x857 = if22 * x695;
+    let x858 = ig22 * x704;
+    let x859 = x682 + x683 - x684 + x685 - x857 - x858;
+    let x860 = 2.0 * x296 - 2.0;
+    let x861 = x7 * (x244 - x245 + d3 * (mf * x72 + mg * x72) - x5 * x6 * x349)
+        + me * x7 * x61 * x332;
+    let x862 = x246 - x4 * x348 - me * (x839 + x840)
+        - d3 * x330 * (x6 * x75 + d3 * x4 * x7.powi(2i32));
+    let x863 = x751 + x752 - x753 + x754 - x755 - x774 - x775 - x787 - x788;
+    let x864 = if22 * x776;
+    let x865 = ig22 * x792;
+    let x866 = x219 + x759 + x760 - x761 - x762 + x864 + x865;
+    let x867 = x1 * x2 * u1d * x559;
+    let x868 = x0 * x2 * u2d * x559;
+    let x869 = lam_1
+        * (x33
             + x4
-                * (rf * x7
-                    * (x2
-                        * (x787 + 3.0 * x788 - x885 + x16 * ir0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                            + x19.powi(2i32) * x36 * ir0.powi(3i32)
-                            - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x3 * x956) + x3 * x346));
-    let x962 = d3 * (x7 * (x667 - x668 - x5 * x467) + x6 * x463) + x359 * x672;
-    let x963 = x4
-        * (x7.powi(2i32)
-            * (ie22 - ie11 - if11 + if22 - ig11 + ig22 + d3.powi(2i32) * x365)
-            + x6.powi(2i32) * (if11 - ie22 - if22 + ig11 - ig22)
-            + me * x7.powi(2i32) * x67.powi(2i32))
-        + x6 * (x163 + x164 + d3 * (x382 + x383)) + me * x6 * x67 * x372;
-    let x964 = d3 * x7 * x365 * (x29 - rr + d3 * x5 * x6 - x358) - ie31 * x4 * x7
-        + me
-            * (x5 * x6 * x7 * x67 * x367 - x7 * x67 * x354
-                + 2.0 * (x5 * x6 * x7 * x67.powi(2i32)));
-    let x965 = x940 + x941;
-    let x966 = x7 * x20 * ir0;
-    let x967 = ig22 * (-u9d - x142 - x547 - x549 - x550);
-    let x968 = if22 * x916;
-    let x969 = ig22 * x927;
-    let x970 = lam_1
-        * (x40
+                * (x809
+                    - rf * x7
+                        * (x2
+                            * (2.0 * x720 + 5.0 * x721 - x14 * ir0.powi(3i32)
+                                - 3.0 * (x14 * x15.powi(2i32) * ir0.powi(5i32))
+                                + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
+                            + x3 * x524)));
+    let x870 = d3 * (x7 * (x605 - x606 - x5 * x435) - x6 * x423) + x326 * x613;
+    let x871 = x4
+        * (me * x7.powi(2i32) * x61.powi(2i32) - x6.powi(2i32) * x349
+            - x7.powi(2i32)
+                * (ie11 - ie22 + if11 - if22 + ig11 - ig22 - d3.powi(2i32) * x330))
+        + x6 * (x158 + x159 - d3 * (x350 + x351)) - me * x6 * x61 * x314;
+    let x872 = ie31 * x4 * x7 + d3 * x7 * x330 * (rr - x25 - d3 * x5 * x6 + x71)
+        + me * (x7 * x61 * x322 - x5 * x6 * x7 * x61.powi(2i32));
+    let x873 = x6 * x851;
+    let x874 = x7 * x15 * ir0;
+    let x875 = if22 * x827;
+    let x876 = ig22 * x835;
+    let x877 = x146 + x173 + x187 - x224 + x225 + x473 + x474 + x493 + x508 - x818 - x875
+        - x876;
+    let x878 = u1d * x561;
+    let x879 = u2d * x622;
+    let x880 = lam_1
+        * (x34
             + rf
-                * (x937 + x938 + 3.0 * x939 + x19 * x205 * ir0.powi(3i32)
-                    + x16 * x37 * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x37 * ir0.powi(5i32))
-                    + x36 * x37 * ir0 + x19.powi(2i32) * x36 * x37 * ir0.powi(3i32)
-                    + x10 * x19 * ir0 + x19.powi(2i32) * x20 * x205 * ir0.powi(3i32)
-                    + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(3i32) * x20 * x37 * ir0.powi(5i32))));
-    let x971 = u3 * x77 * x594 + x80 * x597;
-    let x972 = x69 - x371;
-    let x973 = x26 - x79;
-    let x974 = x77 * x632 + x80 * x456 + x80 * x637 + x203 * x463;
-    let x975 = x67 * x650 + x67 * x370;
-    let x976 = rf * x2 * x4 * x7.powi(2i32) * x957;
-    let x977 = d3 * x7 * (x5 * x456 + x4 * x463) + x77 * x665 + x80 * x669;
-    let x978 = ie31 * x6 + d3 * x6 * x365 * (x5 * x80 - x4 * x77)
-        + me * x6 * (x5 * x67 * x372 - x4 * x67 * x370);
-    let x979 = x30 + rf * (x566 + x7 * x965);
-    let x980 = x2 * x4 * lam_1
-        * (x30
+                * (2.0 * x527 + 2.0 * x847 + 5.0 * x848 - x10 * x15 * ir0.powi(3i32)
+                    - x11 * x14 * ir0.powi(3i32)
+                    - 3.0 * (x11 * x14 * x15.powi(2i32) * ir0.powi(5i32))
+                    + x10 * x15.powi(3i32) * ir0.powi(3i32)
+                    + 3.0 * (x11 * x14 * x15.powi(4i32) * ir0.powi(5i32))));
+    let x881 = x636 + u3 * x72 * x553;
+    let x882 = x649 + x650 + x651 + x724;
+    let x883 = d2 + rf * x2 * x4 * x7.powi(2i32) * x811;
+    let x884 = d3 * x7 * (x5 * x431 - x4 * x423) - x72 * x610 - x75 * x607;
+    let x885 = ie31 * x6 - me * x6 * (x4 * x61 * x332 + x5 * x61 * x314)
+        - d3 * x6 * x330 * (x4 * x72 + x352);
+    let x886 = x2 * x4 * lam_1
+        * (x26
             + rf
                 * (x7
-                    * (x940 + 3.0 * x941 + x37 * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x37 * ir0.powi(5i32)) - x37 * ir0
-                        - x19.powi(2i32) * x37 * ir0.powi(3i32)
-                        + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(3i32) * x20 * x37 * ir0.powi(5i32)))
-                    + x6 * (x23 + x562 - x563 + x564)));
-    let x981 = ie22 * x125;
-    let x982 = x331 - x143 - x144 - x176 - x189 + x333 + x981;
-    let x983 = x146 + x177 + x190 - x328 - x329;
-    let x984 = -(2.0 * x41) - 2.0 * x42;
-    let x985 = x2 * (u4 * x335 - x273) - 2.0 * x47 + u5 * x3 * x984;
-    let x986 = u3 * (x3 * x335 - x24 - x387) + u5 * (2.0 * x44 - 2.0 * x45);
-    let x987 = x3 * (x411 - x412 + x413 + u5 * (x642 - x25)) - x407 - x421 - x422
-        + u3 * (x79 - x26 - x55 - x56 - x69 - x341) + x2 * (u4 * x337 - x410);
-    let x988 = 2.0 * x428 + x4 * (2.0 * x275 + x658 + u3 * d2 * x3)
-        + u3 * (x58 - 2.0 * x27 - 2.0 * x57 + x338 + x3 * x336);
-    let x989 = x451 - 2.0 * (u5 * d2 * x3 * x5) - x447
-        + x4 * (u3 * x73 + x3 * (u5 * x73 - u5 * d1) + u4 * d2 * x2)
-        + u4 * (x75 + x2 * x336) + u3 * (-(2.0 * x26) - x347);
-    let x990 = x278 - 2.0 * x34 + u3 * (2.0 * x344 - 2.0 * x27) + u5 * (2.0 * x29 + x76);
-    let x991 = x0 * x989 - x1 * x990;
-    let x992 = x2 * (x44 - 2.0 * rr - x45) - x385;
-    let x993 = 2.0 * rr - 2.0 * x44 + 2.0 * x45;
-    let x994 = 2.0 * x41 + 2.0 * x42;
-    let x995 = u4 * x3 * x993;
-    let x996 = u5 * x2 * x994;
-    let x997 = x59 - x200 - x201 + x355 - x356 + x417;
-    let x998 = 2.0 * x433 + u4 * (2.0 * rr - x29 - x60 + x61 + x351 + x353 + x358);
-    let x999 = x5 * (2.0 * x275 + x658) + x4 * (u5 * x340 - u5 * x368)
-        + u4 * (x7 * x367 - x7 * x67);
-    let x1000 = x3 * x998;
-    let x1001 = x2 * x999;
-    let x1002 = x75 - x201 - x360 + x417;
-    let x1003 = 2.0 * x71 + u4 * (2.0 * rr - 2.0 * x29 + 2.0 * x358);
-    let x1004 = u5 * (2.0 * x26 + x347) - x276 + d3 * x7 * (-(2.0 * u4) - 2.0 * x399);
-    let x1005 = x3 * x1003;
-    let x1006 = x2 * x1004;
-    let x1007 = x1 * (x1005 - x1006) + u3 * x0 * x1002;
-    let x1008 = u5 * x984 - 2.0 * x612;
-    let x1009 = u5 * (2.0 * x45 - 2.0 * x44) - 2.0 * (u3 * x3 * x46);
-    let x1010 = x3 * x1009;
-    let x1011 = x2 * x274;
-    let x1012 = 2.0 * x280 + u5 * (-(2.0 * d2) - 2.0 * l4);
-    let x1013 = 2.0 * x413 + u3 * (x624 - x623 - x3 * x972) + x5 * x1012;
-    let x1014 = x29 + x60 - x61 + x68 + x76 + x369;
-    let x1015 = x4 * x1012 - 2.0 * x428 - u3 * x3 * x1014;
-    let x1016 = u4 * (x26 + x55 + x56 + x69 + x347 - x371) + u3 * x2 * x1014;
-    let x1017 = x3 * x1015;
-    let x1018 = x2 * x1016;
-    let x1019 = 2.0 * x276 + x5 * x277 + u3 * (x624 - x3 * x973);
-    let x1020 = 2.0 * x29 + 2.0 * x76;
-    let x1021 = x4 * x277 - 2.0 * x278 - u3 * x3 * x1020;
-    let x1022 = u4 * (2.0 * x26 - x79 + x347) + u3 * x2 * x1020;
-    let x1023 = x3 * x1021;
-    let x1024 = x2 * x1022;
-    let x1025 = x1 * (x1023 - x1024) + x0 * x1019;
-    let x1026 = 2.0 * d3 + 2.0 * l3;
-    let x1027 = u3 * (-x40 - x16 * x67 - x206) - 2.0 * x279 + u5 * x5 * x7 * x1026;
-    let x1028 = -(2.0 * d3) - 2.0 * l3;
-    let x1029 = x6 * (u4 * x1026 + 2.0 * (u7 * x5 * x67)) - u3 * x3 * x4 * x7 * x1028
-        + u5 * x4 * x7 * x1026;
-    let x1030 = x7 * (u4 * x5 * x1028 - 2.0 * x415) + u3 * x2 * x4 * x7 * x1028;
-    let x1031 = x3 * x1029;
-    let x1032 = x2 * x1030;
-    let x1033 = 2.0 * x313 - 2.0 * x209 - 2.0 * x312;
-    let x1034 = x4 * x7 * (2.0 * u5 + 2.0 * x86) + x6 * (2.0 * u4 + 2.0 * x399);
-    let x1035 = -(2.0 * u7) - 2.0 * x87 - 2.0 * x89;
-    let x1036 = d3 * x3 * x1034;
-    let x1037 = d3 * x2 * x7 * x1035;
-    let x1038 = x1 * (x1036 - x1037) + d3 * x0 * x1033;
-    let x1039 = x1 * x989 + x0 * x990;
-    let x1040 = x0 * (x1006 - x1005) + u3 * x1 * x1002;
-    let x1041 = x0 * (x1024 - x1023) + x1 * x1019;
-    let x1042 = x0 * (x1037 - x1036) + d3 * x1 * x1033;
-    let x1043 = x345 * x989 + x348 * x990;
-    let x1044 = x2 * x91 * x264;
-    let x1045 = x2 * x90 * x266;
-    let x1046 = x281 - x4 * x474;
-    let x1047 = -x282 - x5 * x474;
-    let x1048 = x3 * x90;
-    let x1049 = x3 * x91;
-    let x1050 = ic22 * (-(x2 * x4 * x92) - x1049);
-    let x1051 = ic11 * x1046;
-    let x1052 = ic31 * x1047;
-    let x1053 = x2 * x92 * x266;
-    let x1054 = x2 * x5 * x116;
-    let x1055 = x2 * x4 * x116;
-    let x1056 = id11 * (x281 + x1049 - x4 * x488 + x1055);
-    let x1057 = id22 * (-x1049 - x1055);
-    let x1058 = x2 * x5 + x287 - x288;
-    let x1059 = u4 * x5 * (x3 - x285 - x286);
-    let x1060 = u3 * (x16 * x19 - x2 * x3 * x4.powi(2i32) + x10 * x13);
-    let x1061 = u7 * x3;
-    let x1062 = u4 * (x2 - x2 * x4.powi(2i32) - x5 * (x288 - x287)) + u7 * x2 * x5;
-    let x1063 = x7 * x1062;
-    let x1064 = u3 * x4 * x10 * x1058;
-    let x1065 = x504 - x284 + x6 * (x1059 + x4 * (x131 - x129 - x130 - x1060) + x1061)
-        + x1063 + x1064;
-    let x1066 = u3 * x4 * x1058;
-    let x1067 = u4 * (x285 + x286);
-    let x1068 = x4 * (x3 * (-u4 - x128 - x499 - x1066) + x1067) - x289
-        + x5 * (x131 - x129 - x130 - x476 - x1060);
-    let x1069 = x19 * x127;
-    let x1070 = ie22 * (-x1069 - x2 * x4 * x126);
-    let x1071 = ie11 * x1065;
-    let x1072 = ie31 * x1068;
-    let x1073 = u4 * x5 * (x285 - x3 + x286);
-    let x1074 = x6 * x1062;
-    let x1075 = u3 * x4 * x16 * x1058;
-    let x1076 = ie22
-        * (x292 + x520 + x7 * (x1073 - x1061 + x4 * (x129 + x130 - x131 + x1060)) + x1074
-            + x1075);
-    let x1077 = x19 * x125;
-    let x1078 = ie22 * (x13 * x126 + x1077);
-    let x1079 = ie31 * x1065;
-    let x1080 = ie33 * x1068;
-    let x1081 = x2 * x4 * x169;
-    let x1082 = if11
-        * (x529 - x284 + x1063 + x1064 + x1069
-            + x6 * (x1059 + x1061 + x4 * (x131 - x129 - x170 - x1060)) + x1081);
-    let x1083 = if22 * (-x1069 - x1081);
-    let x1084 = x292 + x533 + x1074 + x1075
-        + x7 * (x1073 - x1061 + x4 * (x129 - x131 + x170 + x1060));
-    let x1085 = x13 * x169;
-    let x1086 = if11
-        * (x4 * (x1067 + x3 * (-u4 - x128 - x525 - x1066)) - x289 - x1077
-            + x5 * (x131 - x129 - x170 - x476 - x1060) - x1085);
-    let x1087 = if22 * (x1077 + x1085);
-    let x1088 = x2 * x4 * x182;
-    let x1089 = ig11
-        * (x543 - x284 + x1063 + x1064 + x1069
-            + x6 * (x1059 + x1061 + x4 * (x131 - x129 - x183 - x1060)) + x1088);
-    let x1090 = ig22 * (-x1069 - x1088);
-    let x1091 = x292 + x548 + x1074 + x1075
-        + x7 * (x1073 - x1061 + x4 * (x129 - x131 + x183 + x1060));
-    let x1092 = x13 * x182;
-    let x1093 = ig11
-        * (x4 * (x1067 + x3 * (-u4 - x128 - x539 - x1066)) - x289 - x1077
-            + x5 * (x131 - x129 - x183 - x476 - x1060) - x1092);
-    let x1094 = ig22 * (x1077 + x1092);
-    let x1095 = ic22 * (x1048 - x2 * x5 * x92) - x3 * x102 - x297 - x298 + ic31 * x1046
-        + ic33 * x1047 - x2 * x92 * x264 + id11 * (x1054 - x282 - x1048 - x5 * x488)
-        + id22 * (x1048 - x1054) + x1078 + x1079 + x1080 + x1086 + x1087 + x1093 + x1094;
-    let x1096 = u3 * x345 * x1002 + x2 * x348 * x1004 - x3 * x348 * x1003;
-    let x1097 = x86 - u5;
-    let x1098 = u5 - x86;
-    let x1099 = ic11 * x5 * x1097;
-    let x1100 = ic31 * x4 * x1098;
-    let x1101 = id11 * (x5 * x116 + x5 * (x86 - u5 - u6));
-    let x1102 = u3 * (2.0 * x8 + 2.0 * x9 - x4.powi(2i32) * x6 * x728);
-    let x1103 = x1102 - x5 * x6 * x136 - x7 * x502;
-    let x1104 = u3 * (-(2.0 * (x3 * x4)) - x4 * x5 * x728);
-    let x1105 = x4 * x136 + x1104;
-    let x1106 = x4 * x7 * x127;
-    let x1107 = ie22 * (x1106 - x5 * x126);
-    let x1108 = ie11 * x1103;
-    let x1109 = ie31 * x1105;
-    let x1110 = u3 * (2.0 * x14 - 2.0 * x15 + x4.powi(2i32) * x7 * x728);
-    let x1111 = ie22 * (x5 * x7 * x136 + x1110 - x6 * x502);
-    let x1112 = ie31 * x1103;
-    let x1113 = ie33 * x1105;
-    let x1114 = x5 * x169;
-    let x1115 = if11 * (x1102 - x5 * x6 * x173 - x1106 - x7 * x528 + x1114);
-    let x1116 = if22 * (x1106 - x1114);
-    let x1117 = x5 * x7 * x173 + x1110 - x6 * x528;
-    let x1118 = if11 * (x4 * x173 + x1104);
-    let x1119 = x5 * x182;
-    let x1120 = ig11 * (x1102 - x5 * x6 * x186 - x1106 - x7 * x542 + x1119);
-    let x1121 = ig22 * (x1106 - x1119);
-    let x1122 = x5 * x7 * x186 + x1110 - x6 * x542;
-    let x1123 = ig11 * (x4 * x186 + x1104);
-    let x1124 = ic22 * x4 * x92 - x92 * x112 + id22 * x4 * x116 - x318
-        + ic31 * x5 * x1097 + ic33 * x4 * x1098
-        + id11 * (x4 * (u5 + u6 - x86) - x4 * x116)
-        + x4 * (ie22 * (x135 - x134) + x7 * x145) + x1112 + x1113
-        + x4 * (if11 * (x134 - x172) + if22 * (x172 - x134)) + x1118
-        + x4 * (x6 * x763 + x7 * (x189 - x333)) + x1123;
-    let x1125 = u3 * rr.powi(2i32) * md * x3;
-    let x1126 = x345 * x1019 + x2 * x348 * x1022 - x3 * x348 * x1021;
-    let x1127 = -x2 - x321 - x322;
-    let x1128 = u7 + x87 - x89 + u3 * x4 * x1127;
-    let x1129 = u3 * x5 * x1127;
-    let x1130 = ie31 * (2.0 * x88 - x138 + 2.0 * x139 + x1129);
-    let x1131 = x6 * (x147 + x148 - ie22 * x127);
-    let x1132 = ie11 * x6 * x1128;
-    let x1133 = x89 - u7 - x87 + u3 * x4 * (x2 + x321 + x322);
-    let x1134 = x7 * (ie11 * x127 - 2.0 * x147 - x148);
-    let x1135 = ie22 * x7 * x1133;
-    let x1136 = ie31 * x6 * x1128;
-    let x1137 = ie33 * (2.0 * x88 - x138 + x139 + x1129);
-    let x1138 = if11 * (x6 * x127 + x6 * x1128);
-    let x1139 = 2.0 * x88 - 2.0 * x138 + x1129;
-    let x1140 = x6 * (ig11 * x127 - x332);
-    let x1141 = x6 * ig11 * x1128;
-    let x1142 = x229 - x101 + ic22 * x90 + id22 * x90 - x6 * x145 - ie11 * x7 * x126
-        + ic31 * (-(2.0 * x87) - 2.0 * x89) + ie22 * (x138 + x139) + x1136 + x1137
-        + if11 * x1139 + if22 * (x138 + x174) + ig11 * x1139 + ig22 * (x138 + x187);
-    let x1143 = d3 * x345 * x1033 + d3 * x2 * x7 * x348 * x1035 - d3 * x3 * x348 * x1034;
-    let x1144 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
-    let x1145 = ie11 * (x124 - x122 + x1144);
-    let x1146 = x3 * x4.powi(2i32) * x7;
-    let x1147 = x5 * x16;
-    let x1148 = u3 * (x1147 - x1146) - x121 - x123;
-    let x1149 = ie22 * x1148;
-    let x1150 = x1144 - x120;
-    let x1151 = x120 - 2.0 * x122 + 2.0 * x124 + x1144;
-    let x1152 = if11 * x1151;
-    let x1153 = ig11 * x1151;
-    let x1154 = x87 + u3 * x4 * (-x321 - x322);
-    let x1155 = if11 * x1154;
-    let x1156 = u3 * (x1146 - x1147) - x119;
-    let x1157 = ig11 * x1154;
-    let x1158 = x1157 - x332;
-    let x1159 = ig11 * x1156;
-    let x1160 = x333 + x1159;
-    let x1161 = x331 + x333 + if11 * x1156 + x1159;
-    let x1162 = x13 * x1158;
-    let x1163 = x2 * x359 * x990 - d3 * x3 * x7 * x990;
-    let x1164 = x290 + x291 + x1070 + x1071 + x1072 + x1082 + x1083 + x1089 + x1090;
-    let x1165 = if22 * x1084;
-    let x1166 = ig22 * x1091;
-    let x1167 = x359 * x1004 + d3 * x7 * x1003;
-    let x1168 = x310 - x311 + x1107 + x1108 + x1109 + x1115 + x1116 + x1120 + x1121;
-    let x1169 = if22 * x1117;
-    let x1170 = ig22 * x1122;
-    let x1171 = x359 * x1022 + d3 * x7 * x1021;
-    let x1172 = x1130 - x325 + x1131 + x1132 + x1138 + x1140 + x1141;
-    let x1173 = d3 * x7 * x359 * x1035 + d3.powi(2i32) * x7 * x1034;
-    let x1174 = x326 - x146 - x177 - x190 + x1145 + x1152 + x1153;
-    let x1175 = if22 * x1148;
-    let x1176 = ig22 * x1148;
-    let x1177 = x1155 - x330 - x332 + x1157;
-    let x1178 = x77 * x989 - x3 * x80 * x990;
-    let x1179 = u3 * x77 * x1002 + x80 * x1003;
-    let x1180 = x77 * x1019 + x80 * x1021;
-    let x1181 = x7 * x195 * x1133;
-    let x1182 = d3 * x77 * x1033 + d3 * x80 * x1034;
+                    * (2.0 * x849 + 5.0 * x850 - x11 * ir0.powi(3i32)
+                        - 3.0 * (x11 * x15.powi(2i32) * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x524));
+    let x887 = x10 * ir0;
+    let x888 = x138 + x139 + if11 * x118 + x185 - x303 - x305 - ie22 * x118;
+    let x889 = x141 + x172 + x186 - x300 - x301;
+    let x890 = u5 * (2.0 * x38 - 2.0 * x39);
+    let x891 = u3 * (x18 + x3 * x42 - x353) - x890;
+    let x892 = 2.0 * x35 + 2.0 * x36;
+    let x893 = 2.0 * x41 + u5 * x3 * x892 + 2.0 * (u4 * x2 * x42);
+    let x894 = 2.0 * x373 + u3 * (2.0 * x22 + 2.0 * x51 - x52 + x310 + x3 * x308)
+        - x4 * (2.0 * x248 - 2.0 * x253 + u3 * d2 * x3);
+    let x895 = x20 + x48 + x49 + x63 + x74 + x313;
+    let x896 = x394 + x403 + x404 + u3 * x895 + x2 * (x369 + u4 * x309)
+        - x3 * (x396 - x397 - x398 - u5 * (x19 + x63));
+    let x897 = 2.0 * x30 + x249 + u3 * (2.0 * x22 + 2.0 * x317) - u5 * (2.0 * x25 - x71);
+    let x898 = 2.0 * x20 + x74;
+    let x899 = 2.0 * (u5 * d2 * x3 * x5) + x424 + x427
+        + x4 * (u3 * x69 + x3 * (u5 * d1 + u5 * x69) - u4 * d2 * x2) + u3 * x898
+        - u4 * (x70 - x2 * x308);
+    let x900 = x1 * x897 - x0 * x899;
+    let x901 = 2.0 * rr - 2.0 * x38 + 2.0 * x39;
+    let x902 = x531 - x2 * (2.0 * rr - x38 + x39);
+    let x903 = u4 * x3 * x901 - u5 * x2 * x892;
+    let x904 = 2.0 * x379 + u4 * (2.0 * rr - x25 - x55 + x56 - x62 + x71 + x321);
+    let x905 = x23 + x53 + x54 + x323 - x324 - x400;
+    let x906 = 2.0 * x396 - 2.0 * x398 - x5 * (2.0 * x248 - 2.0 * x253);
+    let x907 = x3 * x904 + x2 * x906;
+    let x908 = 2.0 * x67 + u4 * (2.0 * rr - 2.0 * x25 + 2.0 * x71);
+    let x909 = x23 + x70 - x327 - x400;
+    let x910 = 2.0 * u4 + 2.0 * x387;
+    let x911 = x251 - d3 * x7 * x910 + u5 * x898;
+    let x912 = x3 * x908 - x2 * x911;
+    let x913 = x1 * x912 + u3 * x0 * x909;
+    let x914 = 2.0 * (u3 * x3 * x40) + x890;
+    let x915 = 2.0 * x564 + u5 * x892;
+    let x916 = x3 * x914 + x2 * x247;
+    let x917 = x25 + x55 - x56 + x62 - x71 - x321;
+    let x918 = 2.0 * x253 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x919 = 2.0 * x373 - u3 * x3 * x917 + x4 * x918;
+    let x920 = 2.0 * x398 + u3 * (x570 + x571 + x3 * x314) - x5 * x918;
+    let x921 = u4 * x895 + u3 * x2 * x917;
+    let x922 = x3 * x919 - x2 * x921;
+    let x923 = 2.0 * x25 - 2.0 * x71;
+    let x924 = 2.0 * x249 - x4 * x250 - u3 * x3 * x923;
+    let x925 = x5 * x250 + 2.0 * x251 + 2.0 * x582;
+    let x926 = u4 * x844 + u3 * x2 * x923;
+    let x927 = x3 * x924 - x2 * x926;
+    let x928 = x1 * x927 - x0 * x925;
+    let x929 = 2.0 * d3 + 2.0 * l3;
+    let x930 = x6 * (u4 * x929 + 2.0 * (u7 * x5 * x61)) + u3 * x3 * x4 * x7 * x929
+        + u5 * x4 * x7 * x929;
+    let x931 = 2.0 * x252 + u3 * (x34 + x14 * x61 + x194) - u5 * x5 * x7 * x929;
+    let x932 = x7 * (2.0 * x370 + u4 * x5 * x929) + u3 * x2 * x4 * x7 * x929;
+    let x933 = x3 * x930 + x2 * x932;
+    let x934 = x4 * x7 * (2.0 * u5 + 2.0 * x79) + x6 * x910;
+    let x935 = 2.0 * x198 + 2.0 * x284 - 2.0 * x285;
+    let x936 = 2.0 * u7 + 2.0 * x80 + 2.0 * x82;
+    let x937 = d3 * x3 * x934 + d3 * x2 * x7 * x936;
+    let x938 = x1 * x937 - d3 * x0 * x935;
+    let x939 = x1 * x899 + x0 * x897;
+    let x940 = x0 * x912 - u3 * x1 * x909;
+    let x941 = x0 * x937 + d3 * x1 * x935;
+    let x942 = x318 * x899 - x75 * x897;
+    let x943 = x254 - x4 * x439;
+    let x944 = x255 + x5 * x439;
+    let x945 = x3 * x84;
+    let x946 = ic11 * x943;
+    let x947 = ic31 * x944;
+    let x948 = x2 * x85 * x243;
+    let x949 = ic22 * (x2 * x4 * x85 + x945);
+    let x950 = x2 * x84 * x241;
+    let x951 = x2 * x83 * x243;
+    let x952 = x3 * x83;
+    let x953 = x2 * x4 * x110;
+    let x954 = id11 * (x254 + x945 - x4 * x453 + x953);
+    let x955 = id22 * (x945 + x953);
+    let x956 = x2 * x5 * x110;
+    let x957 = x2 * x5 + x260 - x261;
+    let x958 = u4 * x5 * (x3 - x258 - x259);
+    let x959 = u3 * (x14 * x15 - x2 * x3 * x4.powi(2i32) + x10 * x11);
+    let x960 = u7 * x3;
+    let x961 = x958 + x960 - x4 * (x122 + x123 - x124 + x959);
+    let x962 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x262) + u7 * x2 * x5;
+    let x963 = x7 * x962;
+    let x964 = u3 * x4 * x10 * x957;
+    let x965 = x257 - x465 - x6 * x961 - x963 - x964;
+    let x966 = u3 * x4 * x957;
+    let x967 = u4 * (x258 + x259);
+    let x968 = x263 + x4 * (x3 * (u4 + x121 + x459 + x966) - x967)
+        + x5 * (x122 + x123 - x124 + x441 + x959);
+    let x969 = x15 * x120;
+    let x970 = ie31 * x968;
+    let x971 = ie11 * x965;
+    let x972 = ie22 * (x969 + x2 * x4 * x119);
+    let x973 = x6 * x962;
+    let x974 = u3 * x4 * x14 * x957;
+    let x975 = ie22 * (x266 + x480 + x973 + x974 - x7 * x961);
+    let x976 = x15 * x118;
+    let x977 = ie22 * (x11 * x119 + x976);
+    let x978 = ie33 * x968;
+    let x979 = ie31 * x965;
+    let x980 = x958 + x960 - x4 * (x122 - x124 + x165 + x959);
+    let x981 = x2 * x4 * x164;
+    let x982 = if11 * (x257 - x491 - x963 - x964 - x969 - x6 * x980 - x981);
+    let x983 = if22 * (x969 + x981);
+    let x984 = x266 + x495 + x973 + x974 - x7 * x980;
+    let x985 = x11 * x164;
+    let x986 = if11
+        * (x263 + x976 + x5 * (x122 - x124 + x165 + x441 + x959)
+            - x4 * (x967 - x3 * (u4 + x121 + x486 + x966)) + x985);
+    let x987 = if22 * (x976 + x985);
+    let x988 = x958 + x960 - x4 * (x122 - x124 + x178 + x959);
+    let x989 = x2 * x4 * x177;
+    let x990 = ig11 * (x257 - x506 - x963 - x964 - x969 - x6 * x988 - x989);
+    let x991 = ig22 * (x969 + x989);
+    let x992 = x266 + x511 + x973 + x974 - x7 * x988;
+    let x993 = x11 * x177;
+    let x994 = ig11
+        * (x263 + x976 + x5 * (x122 - x124 + x178 + x441 + x959)
+            - x4 * (x967 - x3 * (u4 + x121 + x501 + x966)) + x993);
+    let x995 = ig22 * (x976 + x993);
+    let x996 = x3 * x97 + x271 + x272 - ic31 * x943 + ic33 * x944 + x2 * x85 * x241
+        + ic22 * (x2 * x5 * x85 + x952) + id11 * (x255 - x952 + x5 * x453 - x956)
+        + id22 * (x952 + x956) - x977 + x978 + x979 + x986 - x987 + x994 - x995;
+    let x997 = u5 - x79;
+    let x998 = ic11 * x5 * x997;
+    let x999 = ic31 * x4 * x997;
+    let x1000 = u5 + u6 - x79;
+    let x1001 = id11 * (x5 * x110 - x5 * x1000);
+    let x1002 = u3 * (2.0 * x8 + 2.0 * x9 + x4.powi(2i32) * x6 * x663);
+    let x1003 = x5 * x6 * x131 - x1002 + x7 * x462;
+    let x1004 = u3 * (2.0 * (x3 * x4) - x4 * x5 * x663);
+    let x1005 = x4 * x131 - x1004;
+    let x1006 = x4 * x7 * x120;
+    let x1007 = ie11 * x1003;
+    let x1008 = ie31 * x1005;
+    let x1009 = ie22 * (x5 * x119 - x1006);
+    let x1010 = u3 * (2.0 * x12 - 2.0 * x13 - x4.powi(2i32) * x7 * x663);
+    let x1011 = ie22 * (x5 * x7 * x131 + x1010 - x6 * x462);
+    let x1012 = ie31 * x1003;
+    let x1013 = ie33 * x1005;
+    let x1014 = x5 * x164;
+    let x1015 = if22 * (x1006 - x1014);
+    let x1016 = if11 * (x5 * x6 * x169 - x1002 + x1006 + x7 * x489 - x1014);
+    let x1017 = x5 * x7 * x169 + x1010 - x6 * x489;
+    let x1018 = if11 * (x4 * x169 - x1004);
+    let x1019 = x5 * x177;
+    let x1020 = ig22 * (x1006 - x1019);
+    let x1021 = ig11 * (x5 * x6 * x182 - x1002 + x1006 + x7 * x504 - x1019);
+    let x1022 = x5 * x7 * x182 + x1010 - x6 * x504;
+    let x1023 = ig11 * (x4 * x182 - x1004);
+    let x1024 = x85 * x106 - ic22 * x4 * x85 - id22 * x4 * x110 + x290 + ic31 * x5 * x997
+        - ic33 * x4 * x997 + id11 * (x4 * x110 - x4 * x1000)
+        - x4 * (x7 * x140 - ie22 * (x129 - x130)) + x1012 - x1013
+        + x4 * (if22 * x232 - if11 * x232) - x1018 - x1023
+        - x4 * (x6 * x700 + x7 * (x185 - x305));
+    let x1025 = u3 * rr.powi(2i32) * md * x3;
+    let x1026 = x318 * x925 + x2 * x75 * x926 - x3 * x75 * x924;
+    let x1027 = x2 + x293 + x294;
+    let x1028 = u7 + x80 - x82 - u3 * x4 * x1027;
+    let x1029 = u3 * x5 * x1027;
+    let x1030 = ie11 * x6 * x1028;
+    let x1031 = x6 * (x142 + x143 - ie22 * x120);
+    let x1032 = ie31 * (2.0 * x81 - x133 + 2.0 * x134 - x1029);
+    let x1033 = ie22 * x7 * x1028;
+    let x1034 = x7 * (2.0 * x142 + x143 - ie11 * x120);
+    let x1035 = ie31 * x6 * x1028;
+    let x1036 = ie33 * (2.0 * x81 - x133 + x134 - x1029);
+    let x1037 = if11 * (x6 * x120 + x6 * x1028);
+    let x1038 = 2.0 * x81 - 2.0 * x133 - x1029;
+    let x1039 = x6 * ig11 * x1028;
+    let x1040 = x6 * (ig11 * x120 - x304);
+    let x1041 = 2.0 * x95 - x96 + x208 + ic22 * x83 + id22 * x83 + x6 * x140
+        + ie11 * x7 * x119 - x1035 - x1036 - ie22 * (x133 + x134) - if11 * x1038
+        - if22 * (x133 + x170) - ig11 * x1038 - ig22 * (x133 + x183);
+    let x1042 = d3 * x318 * x935 - d3 * x2 * x7 * x75 * x936 - d3 * x3 * x75 * x934;
+    let x1043 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
+    let x1044 = ie11 * (x115 - x117 - x1043);
+    let x1045 = u3 * (x3 * x4.powi(2i32) * x7 - x5 * x14);
+    let x1046 = x114 + x116 + x1045;
+    let x1047 = ie22 * x1046;
+    let x1048 = x113 - x1043;
+    let x1049 = x113 - 2.0 * x115 + 2.0 * x117 + x1043;
+    let x1050 = if11 * x1049;
+    let x1051 = ig11 * x1049;
+    let x1052 = x80 - u3 * x4 * x295;
+    let x1053 = if11 * x1052;
+    let x1054 = x112 - x1045;
+    let x1055 = ig11 * x1052;
+    let x1056 = x304 - x1055;
+    let x1057 = ig11 * x1054;
+    let x1058 = x305 - x1057;
+    let x1059 = x303 + x305 - if11 * x1054 - x1057;
+    let x1060 = x11 * x1056;
+    let x1061 = x2 * x326 * x897 - d3 * x3 * x7 * x897;
+    let x1062 = x264 + x265 - x970 - x971 - x972 - x982 - x983 - x990 - x991;
+    let x1063 = if22 * x984;
+    let x1064 = ig22 * x992;
+    let x1065 = x267 + x268 - x269 - x270 + x975 + x1063 + x1064;
+    let x1066 = x282 - x283 - x1007 + x1008 - x1009 + x1015 - x1016 + x1020 - x1021;
+    let x1067 = if22 * x1017;
+    let x1068 = ig22 * x1022;
+    let x1069 = x286 + x287 - x288 - x289 + x1011 + x1067 + x1068;
+    let x1070 = x326 * x926 + d3 * x7 * x924;
+    let x1071 = x297 - x1030 - x1031 - x1032 - x1037 - x1039 - x1040;
+    let x1072 = x1033 + x1034 + x7 * x191 * x1028;
+    let x1073 = d3 * x7 * x326 * x936 - d3.powi(2i32) * x7 * x934;
+    let x1074 = x141 + x172 + x186 - x298 + x1044 - x1050 - x1051;
+    let x1075 = if22 * x1046;
+    let x1076 = ig22 * x1046;
+    let x1077 = x138 + 2.0 * x139 - x299 - x1047 - x1075 - x1076;
+    let x1078 = x302 + x304 - x1053 - x1055;
+    let x1079 = x72 * x899 + x3 * x75 * x897;
+    let x1080 = x75 * x908 - u3 * x72 * x909;
+    let x1081 = x72 * x925 + x75 * x924;
+    let x1082 = d3 * x72 * x935 + d3 * x75 * x934;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
-    dq[2usize] = x0 * x576 + x1 * (lam_2 + lam_4) + mc * (x0 * x396 - x1 * x386)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x2) - rr * x0 * x3 * x398)
-        + me * (x0 * x446 - x1 * x426) + mf * x570 + mg * x570 + u3d * x572 + u4d * x573
-        + u5d * x574 + u7d * x575;
-    dq[3usize] = mc
-        * (x1 * (x2 * (x389 + x390 - x581) + x3 * (-(2.0 * x393) - x579))
-            + u3 * x0 * x577)
-        + md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x2 * x398)
-        + me
-            * (x1 * (x2 * (x434 + x436 + x438 - x592) + x3 * (x442 - x444 - x590))
-                + u3 * x0 * x588) + mf * x600 + mg * x600 + x0 * u3d * x602 + u4d * x603
-        + x1 * x2 * u5d * x606 + u7d * x610;
-    dq[4usize] = mc * (x1 * (x616 - x617) + x0 * x611)
-        + me * (x1 * (x629 - x630) + x0 * x622) + mf * x641 + mg * x641 + u3d * x644
-        + x1 * x2 * u4d * x649 + u5d * x651 + u7d * x653;
+    dq[2usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x367)
+        + mc * (x1 * x361 + x0 * x365) + me * (x1 * x407 + x0 * x415)
+        + x330 * (x1 * x431 + x0 * x436) - u4d * x341 - u5d * x342 - u7d * x344
+        + u3d * x340 + x1 * x535 + x0 * x534;
+    dq[3usize] = mc * (x1 * x540 - u3 * x0 * x537)
+        + md * (2.0 * (u3 * u4 * rr * x0 * x3) + rr * x1 * x2 * x367)
+        + me * (x1 * x549 + u3 * x0 * x546) + mf * x557 + mg * x557 + u4d * x558
+        - x1 * x2 * u5d * x559 + u7d * x561 - x0 * u3d * x563;
+    dq[4usize] = mc * (x1 * x569 - x0 * x567) + mf * x591 + mg * x591
+        - x1 * x2 * u4d * x559 - u5d * x592 + u7d * x594 - u3d * x342
+        + me * (x0 * x579 + x1 * x581);
     dq[5usize] = 0.0;
-    dq[6usize] = me * (x1 * (x662 - x663) + x0 * x655) + mf * x675 + mg * x675
-        + u3d * x676 + u4d * x678 + u5d * x679 + u7d * x681;
+    dq[6usize] = -(me * (x1 * x603 - x0 * x599) + mf * x615 + mg * x615 - u4d * x561
+        - u5d * x616 + u3d * x619 + u7d * x618);
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
-    dq[11usize] = mc * (x1 * x396 + x0 * x386)
-        + md * (-(2.0 * (u3 * u4 * rr * x0 * x2)) - rr * x1 * x3 * x398)
-        + me * (x1 * x446 + x0 * x426) + mf * x469 + mg * x469 + x0 * (-lam_2 - lam_4)
-        + x1 * x576 + u3d * x350 + u4d * x366 + u5d * x374 + u7d * x377;
-    dq[12usize] = mc
-        * (x0 * (x2 * (x581 - x389 - x390) + x3 * (2.0 * x393 + x579)) + u3 * x1 * x577)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x2 * x398)
-        + me
-            * (x0 * (x2 * (x592 - x434 - x436 - x438) + x3 * (x444 - x442 + x590))
-                + u3 * x1 * x588) + mf * x682 + mg * x682 + x1 * u3d * x602 + u4d * x683
-        + x0 * x2 * u5d * x684 + u7d * x686;
-    dq[13usize] = mc * (x0 * (x617 - x616) + x1 * x611)
-        + me * (x0 * (x630 - x629) + x1 * x622) + mf * x687 + mg * x687 + u3d * x688
-        + x0 * x2 * u4d * x689 + u5d * x690 + u7d * x692;
+    dq[11usize] = mc * (x1 * x365 - x0 * x361)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x367)
+        + me * (x1 * x415 - x0 * x407) + mf * x437 + mg * x437 + x1 * x534 + u4d * x331
+        + u5d * x334 - u3d * x320 - u7d * x337 - x0 * x535;
+    dq[12usize] = md * (2.0 * (u3 * u4 * rr * x1 * x3) - rr * x0 * x2 * x367)
+        + me * (u3 * x1 * x546 - x0 * x549) + mf * x620 + mg * x620 - x1 * u3d * x563
+        - u4d * x621 + x0 * x2 * u5d * x559 - u7d * x622
+        - mc * (u3 * x1 * x537 + x0 * x540);
+    dq[13usize] = -(me * (x0 * x581 - x1 * x579) + mf * x623 + mg * x623 - u3d * x624
+        - x0 * x2 * u4d * x559 + u5d * x625 - u7d * x627 + mc * (x1 * x567 + x0 * x569));
     dq[14usize] = 0.0;
-    dq[15usize] = me * (x0 * (x663 - x662) + x1 * x655) + mf * x693 + mg * x693
-        + u3d * x694 + u4d * x695 + u5d * x696 + u7d * x697;
+    dq[15usize] = -(u3d * x628 + u4d * x622 - u5d * x629 + u7d * x630
+        - me * (x1 * x599 + x0 * x603) - x330 * (x1 * x610 + x0 * x614));
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = u1d * x572 + u2d * x350;
-    dq[21usize] = u8d * x222
+    dq[20usize] = -(u2d * x320 - u1d * x340);
+    dq[21usize] = u8d * x207
         + x2
-            * (x91 * x102 - x90 * x105 + ic22 * (x471 - x106) + x4 * x790
-                + id22 * (u6d - x106 + x471)
-                + x5 * (-x717 - x718 - x719 - x720 - x724 - x725)
-                + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2))
+            * (x84 * x97 + x83 * x100 - ic22 * (x101 - x450) + x4 * x723
+                + id22 * (u6d - x101 + x450) + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2)
+                - x5 * (x645 + x646 - x647 + x648 + x658 + x659))
         + x3
-            * (x4
-                * (x109 - ic22 * x90 * x92 - id22 * x90 * x116 - x154 + x155 - x179
-                    - x192 - x484 - x485 - x491 - x523 - x524 - x538 - x555)
-                + x5 * (x107 - x108 - x118 + x486 + x487 + x495)
-                + u3 * x3 * (-x704 - x705 - x706) + x707 - x708
-                + u3 * x3 * (-x791 - 2.0 * x792))
-        + ig22 * (x16 * x551 + x19 * x767 + x16 * u9d) + if22 * (x16 * x534 + x19 * x758)
+            * (x5
+                * (x102 - ic22 * x84 * x85 - id22 * x84 * x110 + x448 + x449
+                    + id11
+                        * (x93 - u4 * x5 * x455 + u3 * (x443 - x4 * x454) + x84 * x110))
+                + x4
+                    * (x103 + ic22 * x83 * x85 + id22 * x83 * x110 - x149 + x150 - x174
+                        - x188 - x451 - x452
+                        - id11
+                            * (x94 - u3 * (x446 + x5 * x454) + u4 * x4 * x455
+                                + x83 * x110) + x484 + x485 + x500 + x518) - u3 * x3 * x652
+                - x653 + x654 - u3 * x3 * x725)
+        + ig22 * (x14 * x514 + x14 * u9d + x15 * x704) + if22 * (x14 * x496 + x15 * x695)
         + mc
-            * (x2 * (x43 * x582 - x43 * x392) + x3 * (-x698 - x43 * x580)
-                + x2 * x335 * x386 + u3 * x3 * x335 * x577)
-        + me
-            * (x2 * (x342 * x593 - x342 * x439) + x3 * (-x699 - x342 * x591)
-                + x426 * x601 + u3 * x339 * x588) + mf * x701 + mg * x701 + x10 * x514
-        + x13 * (x739 + x740 + x741 + x742) + x16 * x522
-        + x19 * (x746 + x747 + x748 - x749) + x10 * x532 + x13 * (x756 + x757)
-        + x10 * x546 + x13 * (x764 + x765) + x0 * u1d * x602 + x1 * u2d * x602
+            * (x2 * x42 * x361 + u3 * x3 * x42 * x537 - x3 * (x631 + x632)
+                - x2 * (x37 * x358 - x37 * x539)) + mf * x637 + mg * x637 + x10 * x475
+        + x11 * (x676 + x677 - x678 + x679) + x14 * x483
+        - x15 * (x682 + x683 - x684 + x685) + x11 * (x693 + x694) + x11 * (x701 + x702)
+        - x1 * u2d * x563
         + u3d
-            * (x10 * x158 + x13 * x216 + 2.0 * (ie22 * x16 * x19)
-                + 2.0 * (if11 * x10 * x13) + 2.0 * (if22 * x16 * x19)
-                + 2.0 * (x10 * x13 * ig11) + 2.0 * (x16 * x19 * ig22)
+            * (x10 * x153 + x11 * x201 + 2.0 * (ie22 * x14 * x15)
+                + 2.0 * (if11 * x10 * x11) + 2.0 * (if22 * x14 * x15)
+                + 2.0 * (x10 * x11 * ig11) + 2.0 * (x14 * x15 * ig22)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22
-                            + 2.0 * (rr.powi(2i32) * md) + x4.powi(2i32) * x772)
-                        + x4 * x773 - x3 * x5 * x702)
-                + x3 * (x2 * x5 * x264 + x4 * (-x160 - x161 - x380))
-                + 2.0 * (mc * x2 * x3 * x335.powi(2i32)) + 2.0 * (me * x339 * x601)
-                + 2.0 * (mf * x345 * x595) + 2.0 * (mg * x345 * x595)) + u4d * x778
-        + u5d * x780 + u7d * x783 - lam_4 * (x417 - x201 + rf * (-x784 - x785 - x786))
-        - rf * x4 * x7 * lam_5 * x789;
-    dq[22usize] = x2
-        * (x4 * x888
-            + x5
-                * (x109 - x154 + x155 - x179 - x192 - x233 - x484 - x485 - x491 - x523
-                    - x524 - x538 - x555 - x797 - x798 - x799))
-        + x3 * (x224 + x227 - x228 - x231)
-        + mc
-            * (x2 * (x46 * x395 + x43 * x615) + x3 * (-(x46 * x392) - x43 * x614)
-                + x3 * x51 * x386 + x3 * x335 * x611)
-        + me
-            * (x2 * (x370 * x445 + x342 * x628) + x3 * (-(x370 * x439) - x342 * x627)
-                + x3 * x426 * x643 + x339 * x622) + mf * x793 + mg * x793
-        + x13 * (x823 + x824 + x825 + x826 + x827)
-        + x19 * (x238 + x831 + x832 - x833 - x834) + x13 * (x847 + x848)
-        + if22 * x19 * x849 + x13 * (x861 + x862) + x19 * ig22 * x866 + u1d * x644
-        + u2d * x688
-        + u3d
-            * (x2
-                * (x4
-                    * (x871 - x381 + x874 + x6 * (-x156 - x157 - 2.0 * x180 - 2.0 * x193)
-                        + x7 * (2.0 * x159 + 2.0 * x181 + 2.0 * x194) + x2 * x5 * x772)
-                    + x5 * (-x160 - x161 - x380 - x872))
-                + mc * (2.0 * (x43 * x46) + 2.0 * (x3.powi(2i32) * x51 * x335))
-                + me * (2.0 * (x3 * x339 * x643) + 2.0 * (x342 * x370)) + mf * x870
-                + mg * x870 + x2 * x13 * x873) + u4d * x877 + u5d * x881 + u7d * x884
-        + x2 * x4 * x7 * u8d * x195
-        - lam_4
-            * (x4 * (rf * x7 * (x2 * (x885 - x788) + x3 * x20 * ir0) + x3 * x73) - x39)
-        - lam_5
-            * (x29 + x76 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x887 + x5 * x20 * ir0));
+                            + 2.0 * (rr.powi(2i32) * md) - x4.powi(2i32) * x708)
+                        + x4 * x709 + x3 * x5 * x241)
+                + x3 * (x2 * x5 * x241 - x4 * (x155 + x156 - x345))
+                + 2.0 * (mc * x2 * x3 * x42.powi(2i32)) - 2.0 * (me * x311 * x562)
+                - x550 * (2.0 * (mf * x318) + 2.0 * (mg * x318))) - u4d * x713
+        + u5d * x715 + u7d * x717 - rf * x4 * x7 * lam_5 * x722 - x0 * u1d * x563
+        - me
+            * (u3 * x311 * x546 + x407 * x562 + x3 * (x633 - x634)
+                + x2 * (x314 * x386 - x314 * x548)) - x10 * x494 - x10 * x509
+        - lam_4 * (x23 - x400 - rf * (x533 - x718 - x719));
+    dq[22usize] = -(x3 * (x213 + x214 - x215 + x216)
+        - x2
+            * (x5
+                * (x103 - x149 + x150 - x174 - x188 + x210 - 2.0 * x451 - x452 + x484
+                    + x485 + x500 + x518 + x733) - x4 * x813)
+        - mc
+            * (x2 * (x40 * x364 + x37 * x568) + x3 * x37 * x361 + x3 * x42 * x567
+                - x3 * (x726 + x727))
+        - me
+            * (x3 * x314 * x407 - x311 * x579 - x3 * (x728 + x729)
+                - x2 * (x332 * x414 + x314 * x580)) - mf * x732 - mg * x732
+        - x11 * (x751 + x752 - x753 + x754 - x755)
+        + x15 * (x219 + x759 + x760 - x761 - x762) + if22 * x15 * x776
+        + x15 * ig22 * x792 - u2d * x624
+        - u3d
+            * (mc * (2.0 * (x37 * x40) + 2.0 * (x3.powi(2i32) * x37 * x42))
+                + me * (2.0 * (x3 * x311 * x314) + 2.0 * (x314 * x332)) + mf * x796
+                + mg * x796 - x2 * x11 * x160
+                - x2
+                    * (x4
+                        * (x346 + x797 + x799
+                            - x7 * (2.0 * x154 + 2.0 * x176 + 2.0 * x190)
+                            + x2 * x5 * x708
+                            + x6 * (x151 + x152 + 2.0 * x175 + 2.0 * x189))
+                        + x5 * (x155 + x156 - x345 - x798))) - u4d * x802 - u5d * x804
+        + u7d * x808 - x2 * x4 * x7 * u8d * x191
+        - lam_4 * (x33 + x4 * (rf * x7 * (x3 * x15 * ir0 - x2 * x722) + x809)) + x814
+        + x11 * (x774 + x775) + x11 * (x787 + x788)
+        + lam_5
+            * (x25 - x71 - rf * x7 * (x5 * x15 * ir0 - x2 * x4.powi(2i32) * x7 * x811)));
     dq[23usize] = 0.0;
-    dq[24usize] = u8d * x262 + x2 * x4 * x944
-        + ig22 * (x37 * x551 + x19 * x927 + u9d * x37) + if22 * (x37 * x534 + x19 * x916)
-        + me
-            * (x2 * (x4 * x7 * x367 * x445 + x342 * x661)
-                + x3 * (-(x4 * x7 * x367 * x439) - x342 * x659) + x207 * x426
-                + x339 * x655) + mf * x889 + mg * x889 + x19 * x514
-        + x13 * (x250 - x251 + x902 + x903) + x37 * x522
-        + x19 * (x252 - x150 - x253 + x905) + x19 * x532 + x13 * (x915 - x257)
-        + x19 * x546 + x13 * (x924 - x259) + u1d * x676 + u2d * x694
-        + u3d
-            * (x19 * x158 + ie11 * x13 * x19 + 2.0 * (ie22 * x19 * x37)
-                + ie31 * x2 * x4 * x19 + 2.0 * (if11 * x13 * x19)
-                + 2.0 * (if22 * x19 * x37) + 2.0 * (x13 * x19 * ig11)
-                + 2.0 * (x19 * ig22 * x37)
-                + d3 * x365 * (-(2.0 * (x16 * x345)) - 2.0 * (x4 * x7 * x348))
-                + me * (2.0 * (x207 * x339) + 2.0 * (x4 * x7 * x342 * x367)))
-        + u4d * x934 + u5d * x935 + u7d * x936
-        - lam_4 * (rf * (-x937 - x938 - x939) - x40) - x4 * lam_5 * x943;
+    dq[24usize] = -(u8d * x239
+        - me
+            * (x3 * (x4 * x7 * x61 * x386 + x815) + x195 * x407 - x311 * x599
+                - x2 * (x314 * x602 - x4 * x7 * x61 * x414)) - mf * x816 - mg * x816
+        - x15 * x475 + x11 * (x148 - x222 - x223 - x817) + x11 * x483
+        + x15 * (x145 - x224 + x225 - x818) + u2d * x628
+        - u3d
+            * (x15 * x153 + ie11 * x11 * x15 - 2.0 * (ie22 * x11 * x15)
+                + ie31 * x2 * x4 * x15 + 2.0 * (if11 * x11 * x15)
+                - 2.0 * (if22 * x11 * x15) + 2.0 * (x11 * x15 * ig11)
+                - 2.0 * (x11 * x15 * ig22)
+                + d3 * x330 * (2.0 * (x14 * x318) - 2.0 * (x4 * x7 * x75))
+                + me * (2.0 * (x195 * x311) - 2.0 * (x4 * x7 * x61 * x314))) + u5d * x845
+        - u7d * x846 - lam_4 * (x34 + rf * (x527 + x847 + x848)) + u1d * x619
+        + x15 * x494 - x11 * (x231 + x825) + x15 * x509 - x11 * (x236 + x832)
+        - u4d * x843 - x4 * lam_5 * x852 + if22 * (x11 * x496 - x15 * x827)
+        + ig22 * (x11 * x514 + x11 * u9d - x15 * x835) + x2 * x4 * x853);
     dq[25usize] = 0.0;
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = u1d * x573 + u2d * x366;
-    dq[30usize] = x4
-        * (x717 + x718 + x719 + x720 + x724 + x725 + x6 * x949
-            + x7 * (x749 - x746 - x747 - x748 - x950 - x951))
-        + g * (x2 * x364 - me * (x356 - x355) - mf * x378 - mg * x378) + x5 * x790
-        + mc * x48 * x582
-        + rr * md
+    dq[29usize] = -(u1d * x341 - u2d * x331);
+    dq[30usize] = -(g * (x2 * x329 - me * x325 - x328 * x330)
+        + x330 * (x326 * x555 + d3 * x7 * x552) - mc * x42 * x539
+        - rr * md
             * (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32))
-                + rr * x2.powi(2i32) * x398 - rr * x3.powi(2i32) * x398)
-        + me * (x354 * x593 + x7 * x67 * x591) + mf * x945 + mg * x945 + u1d * x603
-        + u2d * x683 + u3d * x778
+                - rr * x2.powi(2i32) * x367 + rr * x3.powi(2i32) * x367)
+        - me * (x322 * x548 + x7 * x61 * x543) - u1d * x558 + u2d * x621 + u3d * x713
+        - lam_5
+            * (rf * x14 * x15 * ir0.powi(3i32) + x2 * (x26 - rf * x6 * x15 * ir0 - x855)
+                + x3 * (rr - x25 + x32 - rf * x6 * x722))
         - lam_1
-            * (x201 + x2 * x561
-                + rf
-                    * (x784 + 2.0 * x785 + 3.0 * x786 + x886
-                        + x16.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x36 * ir0.powi(3i32)) + x946
-                        + x947
-                        + 3.0
-                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        - lam_5
-            * (x2 * (rf * x5 * x7 * x789 - x30 - rf * x6 * x20 * ir0)
-                - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x29 - rr - x5 * (d1 + x31 - x32) - rf * x6 * x948));
-    dq[31usize] = x5 * x888
-        + x4
-            * (x154 - x109 - x155 + x179 + x192 + x233 + x484 + x485 + x491 + x523 + x524
-                + x538 + x555 + x797 + x798 + x799 + x6 * x958
-                + x7 * (x833 - x238 - x831 - x832 + x834 - x959 - x960)) + g * x3 * x649
-        + mc * (x698 + x48 * x615) + me * (x699 + x354 * x628 + x7 * x67 * x627)
-        + mf * x952 + mg * x952 + x1 * x2 * u1d * x649 + x0 * x2 * u2d * x689
-        + u3d * x877
+            * (x23 - x400
+                - rf
+                    * (2.0 * x533 - 2.0 * x718 - 5.0 * x719 - x810
+                        + x14.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x14.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32)) + x854
+                        - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
+        - x5 * x723
+        - x4 * (x645 + x646 - x647 + x648 + x658 + x659 + x7 * x859 + x6 * x856));
+    dq[31usize] = mc * (x631 + x42 * x568) - x867 + x868 + u3d * x802
         + u4d
-            * (2.0 * (mc * x43 * x48)
+            * (2.0 * (mc * x37 * x42)
                 + x4
-                    * (2.0 * x113 + x114 + x166 + x167 - x263
-                        + x5
-                            * (x7.powi(2i32) * (-(2.0 * ie22) - 2.0 * if22 - 2.0 * ig22)
-                                + if11 * x953 + ig11 * x953) + x6 * (x268 - x267))
-                + x5 * (x265 - x110 - 2.0 * x111 - x269 + ie33 * x4 - x6 * x165)
-                + 2.0 * (me * x342 * x354) + 2.0 * (mf * x348 * x359)
-                + 2.0 * (mg * x348 * x359)) + u5d * x954 + u7d * x955
-        + x5 * x7 * u8d * x195 - x961
+                    * (2.0 * x107 + x108 + x161 + x162 - x240 - x6 * (x244 - x245)
+                        - x5
+                            * (if11 * x860 + ig11 * x860
+                                + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22)))
+                + 2.0 * (me * x314 * x322) + 2.0 * (mf * x75 * x326)
+                + 2.0 * (mg * x75 * x326)
+                - x5 * (x104 + 2.0 * x105 - x242 + x246 - ie33 * x4 + x6 * x160))
+        - u5d * x861 - u7d * x862 - x869 + x5 * x7 * u8d * x191
+        - me * (x634 + x322 * x580 - x7 * x61 * x573)
         - lam_5
-            * (x2
-                * (x26 + x4 * (d1 + x31 + rf * x7 * (x2 * x5 * x7 * x887 - x23))
-                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x957);
+            * (rf * x2 * x3 * x4 * x6 * x7 * x811
+                + x2
+                    * (x20 + x4 * (d1 + x27 + rf * x7 * (x523 + x2 * x5 * x7 * x811))
+                        - rf * x4 * x7 * x15 * ir0.powi(3i32)))
+        - x330 * (x635 + x326 * x589 - d3 * x7 * x586) - g * x3 * x559
+        - x4
+            * (x103 - x149 + x150 - x174 - x188 + x210 - 2.0 * x451 - x452 + x484 + x485
+                + x500 + x518 + x733 - x6 * x863 - x7 * x866) - x5 * x813;
     dq[32usize] = 0.0;
-    dq[33usize] = x4
+    dq[33usize] = -(x4
         * (x6
-            * (x153 - x152 + x250 - x251 - x257 - x259 - x521 - x559 + x902 + x903 + x915
-                + x924 + x967)
-            + x7
-                * (x151 + x178 + x191 - x252 + x253 - x512 - x513 - x531 - x545 - x905
-                    - x968 - x969))
-        + g * (d3 * x16 * x560 - me * (x375 + x3 * x5 * x7 * x367)) + x5 * x944
-        + me * (x5 * x7 * x367 * x445 + x354 * x661 + x6 * x67 * x439 + x7 * x67 * x659)
-        + mf * x962 + mg * x962 + u1d * x678 + u2d * x695 + u3d * x934
+            * (x147 - x222 - x223 - x231 - x236 + x482 + x522 + x812 - x817 - x825
+                - x832) - x7 * x877) + g * (d3 * x14 * x330 - me * x335) + x5 * x853
+        + me * (x322 * x602 - x6 * x61 * x386 + x7 * x61 * x598 - x5 * x7 * x61 * x414)
+        + mf * x870 + mg * x870 - x878 + x879
         + u4d
             * (x4 * x7
-                * (x4 * x6
-                    * (2.0 * ie22 - ie11 - 2.0 * if11 + 2.0 * if22 - 2.0 * ig11
-                        + 2.0 * ig22) - x163 - 2.0 * x164)
-                + d3 * x7 * x365 * (2.0 * x31 - 2.0 * (x5 * x359))
-                + me
-                    * (2.0 * (x5 * x7 * x354 * x367) + 2.0 * (x6 * x7 * x67.powi(2i32))))
-        + u5d * x963 + u7d * x964 + x4 * x6 * u8d * x384 - x970
-        - lam_5
-            * (x2 * x5 * x943 - rf * x19 * x37 * ir0.powi(3i32)
-                - x3 * (x31 + rf * (x6 * x965 - x966)));
+                * (x158 + 2.0 * x159
+                    + x4 * x6
+                        * (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11
+                            - 2.0 * ig22))
+                + me * (2.0 * (x5 * x7 * x61 * x322) - 2.0 * (x6 * x7 * x61.powi(2i32)))
+                - d3 * x7 * x330 * (2.0 * x27 - 2.0 * (x5 * x326))) - u5d * x871
+        + u7d * x872 + x880
+        + lam_5
+            * (rf * x11 * x15 * ir0.powi(3i32) - x2 * x5 * x852
+                - x3 * (x27 + rf * (x873 + x874))) + x4 * x6 * u8d * x191 - u3d * x843);
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = u1d * x574 + u2d * x374;
-    dq[39usize] = x707 - x708 - x961 + u3 * x3 * (-x704 - x705 - x706 - x791)
-        + g * (x3 * x560 * x973 - mc * x3 * x43 - me * x3 * x972)
-        + x6 * (x746 + x747 + x748 - x749 + x950 + x951) + x7 * x949
-        + mc * (u3 * x46 * x577 + x51 * x580) + me * (u3 * x370 * x588 + x372 * x591)
-        + mf * x971 + mg * x971 + x1 * x2 * u1d * x606 + x0 * x2 * u2d * x684
-        + u3d * x780
-        - lam_4 * (rf * (x2 * x16 * x19 * ir0.powi(3i32) - x565) + rf * x5 * x7 * x948)
-        - lam_5 * (x2 * (x26 - x4 * x38) - rf * x3 * x4 * x7 * x948);
-    dq[40usize] = x224 + x227 - x228 - x231
-        + g * (x2 * x203 * x560 - mc * x2 * x202 - me * x2 * x650)
-        + x6 * (x238 + x831 + x832 - x833 - x834 + x959 + x960) + x7 * x958
-        + mc * (x51 * x386 + x46 * x611 + x51 * x614 + x202 * x392)
-        + me * (x370 * x622 + x372 * x426 + x372 * x627 + x439 * x650) + mf * x974
-        + mg * x974 + u1d * x651 + u2d * x690 + u3d * x881 + u4d * x954
-        + u5d
-            * (mc * (2.0 * x270 + 2.0 * (x51 * x202)) + mf * x272 + mg * x272
-                + me * (2.0 * x878 + 2.0 * (x372 * x650))) + me * x5 * x7 * u7d * x975
+    dq[38usize] = -(x814 - u2d * x334);
+    dq[39usize] = -(x653 - x654 + x867 - x868 + x869 + u3 * x3 * x882
+        + g * (x3 * x75 * x330 + mc * x3 * x37 + me * x3 * x314) + x6 * x859 - mf * x881
+        - mg * x881 - u3d * x715
+        + lam_5 * (x2 * (x20 + x4 * x31) + rf * x3 * x4 * x7 * x722)
+        + mc * (x632 + u3 * x40 * x537) + me * (x633 - u3 * x332 * x546)
+        - lam_4 * (x855 + rf * (x525 - x2 * x14 * x15 * ir0.powi(3i32))) - x7 * x856);
+    dq[40usize] = -(x213 + x214 - x215 + x216 + x6 * x866
+        + x330 * (x730 + x731 - x72 * x588 - x75 * x431) + u1d * x592 + u2d * x625
+        - u3d * x804 + u4d * x861
         - x2 * lam_1
-            * (x358 - x29
+            * (x25 - x71
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x886 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x5 * x956))
+                        * (2.0 * x17 + 5.0 * x810 - ir0.powi(3i32)
+                            - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) + x5 * x524))
         - lam_4
-            * (x4 * (x32 - d1 - x31 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x976 - d2)) - x3 * lam_5 * (x5 * x38 + x4 * (d2 - x976));
+            * (x4 * (d1 + x27 + x28 - rf * x2.powi(2i32) * x7 * x15 * ir0.powi(3i32))
+                + x5 * x883) + mc * (x726 + x727 - x37 * x361 + x40 * x567)
+        + me * (x728 + x729 - x332 * x579 - x314 * x407) - x3 * lam_5 * (x32 - x4 * x883)
+        - x7 * x863 - g * (mc * x2 * x40 + me * x2 * x332 + x2 * x72 * x330));
     dq[41usize] = 0.0;
-    dq[42usize] = x7
-        * (x153 - x152 + x250 - x251 - x257 - x259 - x521 - x559 + x902 + x903 + x915
-            + x924 + x967 + d3 * g * x2 * x4 * x560)
-        + x6
-            * (x252 - x151 - x178 - x191 - x253 + x512 + x513 + x531 + x545 + x905 + x968
-                + x969)
-        + me
-            * (x7 * x67 * (x5 * x426 + x4 * x439) + x370 * x655 + x372 * x659
-                - g * x2 * x4 * x7 * x67) + mf * x977 + mg * x977 + u1d * x679
-        + u2d * x696 + u3d * x935 + u4d * x963
-        + u5d
+    dq[42usize] = -(x7
+        * (x147 - x222 - x223 - x231 - x236 + x482 + x522 + x812 - x817 - x825 - x832
+            + d3 * g * x2 * x4 * x330) + x6 * x877 + mf * x884 + mg * x884 - u1d * x616
+        - u2d * x629 + u3d * x845 - u4d * x871
+        - u5d
             * (x6 * x7
                 * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11
-                    - 2.0 * ig22) + d3 * x7 * x365 * (2.0 * x882 + 2.0 * (x4 * x80))
-                + me * x7 * x67 * (2.0 * (x5 * x370) + 2.0 * (x4 * x372))) + u7d * x978
-        + x7 * u8d * x384 - x980
-        - lam_4 * (rf * x2 * x19 * x37 * ir0.powi(3i32) + x5 * x979)
-        + x3 * x4 * lam_5 * x979;
+                    - 2.0 * ig22)
+                + me * x7 * x61 * (2.0 * (x5 * x332) - 2.0 * (x4 * x314))
+                - d3 * x7 * x330 * (2.0 * x805 - 2.0 * x806)) - u7d * x885
+        + x7 * u8d * x191 + x886
+        - lam_4 * (rf * x2 * x11 * x15 * ir0.powi(3i32) - x5 * x852)
+        - x3 * x4 * lam_5 * x852
+        - me
+            * (x815 - x7 * x61 * (x5 * x407 - x4 * x386) + x332 * x599
+                - g * x2 * x4 * x7 * x61));
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
     dq[46usize] = 0.0;
     dq[47usize] = 0.0;
-    dq[48usize] = id22 * (x2 * u3d - u3 * x3 * x95);
+    dq[48usize] = -(id22 * (u3 * x3 * x88 - x2 * u3d));
     dq[49usize] = 0.0;
     dq[50usize] = 0.0;
     dq[51usize] = 0.0;
@@ -4411,206 +4056,198 @@ pub fn dynamics_jacobian(
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
-    dq[56usize] = u1d * x575 + u2d * x377;
-    dq[57usize] = x752 + x753 - x754 + x762 + x771 - x970
-        + u3 * (x750 - x751 + x760 + x761 + x769 + x770)
-        + g * (d3 * (-(mf * x16) - x16 * mg) - me * x16 * x67)
-        + d3 * x365 * (x7 * (x5 * x597 - u3 * x4 * x594) + x6 * x599)
-        + me * (x7 * (x5 * x67 * x591 - u3 * x4 * x67 * x588) + x6 * x67 * x593)
-        + u1d * x610 + u2d * x686 + u3d * x783
-        - rf * x4 * lam_4 * (x6 * x789 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32))
-        - lam_5
-            * (d3 * x20
+    dq[56usize] = -(u1d * x344 + u2d * x337);
+    dq[57usize] = x688 - x689 - x690 + x698 + x707 + x878 - x879 - x880
+        + u3 * (x686 - x687 - x696 + x697 - x705 + x706)
+        - me * (x7 * (u3 * x4 * x61 * x546 - x5 * x61 * x543) - x6 * x61 * x548)
+        + u3d * x717
+        + lam_5
+            * (d3 * x15
                 + rf
-                    * (-(x20 * x37 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
-                        - x10 * x36 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
-    dq[58usize] = x836 + x837 - x838 - x980 + x7 * x91 * x982 + x6 * x223 * x983
-        + g * x2 * x4 * x7 * (d3 * x560 - me * x67)
-        + d3 * x365
-            * (x7 * (x4 * (x458 - x461 - x631) + x5 * (x452 + x454 + x634 + x635 - x636))
-                + x6 * x638) + if11 * (x850 - x819 + x851) + ig11 * (x867 - x819 + x868)
-        + me
-            * (x7 * (x4 * (x67 * x439 - x67 * x622) + x5 * (x67 * x627 + x67 * x426))
-                + x6 * x67 * x628) + u1d * x653 + u2d * x692 + u3d * x884 + u4d * x955
-        + me * x5 * x7 * u5d * x975
+                    * (x11 * x15 * ir0 + x5 * x14 * x15 * ir0.powi(3i32)
+                        - x10 * x14 * ir0 - x10 * x14 * x15.powi(2i32) * ir0.powi(3i32)))
+        - rf * x4 * lam_4 * (x6 * x722 - x2 * ir0 - x3 * x14 * x15 * ir0.powi(3i32))
+        - d3 * x330 * (x7 * (u3 * x4 * x553 + x5 * x552) + x6 * x555)
+        - g * (me * x14 * x61 + d3 * (mf * x14 + x14 * mg));
+    dq[58usize] = x764 + x765 + x766 - x886
+        - me
+            * (x7 * (x4 * (x61 * x579 - x61 * x386) + x5 * (x61 * x407 - x61 * x573))
+                + x6 * x61 * x580) + u1d * x594 + u2d * x627 - u3d * x808 - u4d * x862
         - lam_4
             * (d3 * x5 * x7
                 + rf
-                    * (x5 * (x565 + x566)
-                        + x2 * x4.powi(2i32) * x7
-                            * (x6 * x887 - x3 * x19 * ir0.powi(3i32))))
-        - x4 * lam_5
-            * (rf
-                * (x2 * x7
-                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
-                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
-                - x75);
+                    * (x2 * x4.powi(2i32) * x7 * (x6 * x811 - x3 * x15 * ir0.powi(3i32))
+                        + x5 * (x525 - x526)))
+        + x4 * lam_5
+            * (x70
+                + rf
+                    * (x17
+                        + x2 * x7
+                            * (x5 * x15 * ir0.powi(3i32) - x887
+                                - x10 * x15.powi(2i32) * ir0.powi(3i32))
+                        - x3 * x6 * x15 * ir0)) + if11 * (x93 - x777 - x778)
+        + ig11 * (x93 - x793 - x794)
+        - d3 * x330
+            * (x6 * x589 - x7 * (x4 * (x418 - x421 + x587) + x5 * (x430 + x584 + x585)))
+        - g * x2 * x4 * x7 * (d3 * x330 + me * x61) - x6 * x84 * x889 - x7 * x84 * x888;
     dq[59usize] = 0.0;
-    dq[60usize] = x907 - x254 - x255 + x908 + x909 + x918 + x919 + x929 + x930
-        + g * (d3 * (-(mf * x37) - mg * x37) - me * x37 * x67)
-        + d3 * x365
-            * (x6 * (x5 * x463 - x4 * x456 + x670 + x671)
-                + x7 * (x78 - x465 - x466 + x5 * x669 - x4 * x665))
-        + me
-            * (x6 * (x5 * x67 * x439 - x4 * x67 * x426 + x67 * x661)
-                + x7 * (x5 * x67 * x659 - x67 * x445 - x4 * x67 * x655)) + u1d * x681
-        + u2d * x697 + u3d * x936 + u4d * x964 + u5d * x978
+    dq[60usize] = -(x226 - x227 - x820 - x821 + x829 - x830 + x837 - x838
+        - g * (d3 * (mf * x11 + x11 * mg) + me * x11 * x61)
+        - d3 * x330
+            * (x6 * (x4 * x431 + x5 * x423 - x611 - x612)
+                + x7 * (x73 - x433 - x434 - x4 * x610 - x5 * x607))
+        - me
+            * (x6 * (x4 * x61 * x407 + x5 * x61 * x386 - x61 * x602)
+                - x7 * (x4 * x61 * x599 + x5 * x61 * x598 - x61 * x414)) + u2d * x630
+        - u3d * x846 + u4d * x872 - u5d * x885
         - lam_1
-            * (x201
-                + rf
-                    * (x784 + x886 + x946 + x947 + x37.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x37.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x37 * ir0)
-                        + 3.0 * (x19 * x20 * x37.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x37 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x37.powi(2i32) * ir0.powi(5i32))))
-        - x4 * lam_4 * (rf * (x966 + x6 * x942 - x3 * x19 * x37 * ir0.powi(3i32)) - x31)
+            * (x23
+                - rf
+                    * (2.0 * x533 - x810 + x854 + x11.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x11.powi(2i32) * ir0)))
+        - x4 * lam_4 * (x27 + rf * (x873 + x874 - x3 * x11 * x15 * ir0.powi(3i32)))
         - lam_5
-            * (d3 * x205
-                + rf
-                    * (-(x16 * x20 * ir0) - x5 * x19 * x37 * ir0.powi(3i32)
-                        - x10 * x13 * ir0 - x10 * x19 * x20 * x37 * ir0.powi(3i32)));
+            * (x22
+                - rf
+                    * (x14 * x15 * ir0 + x5 * x11 * x15 * ir0.powi(3i32)
+                        - x10 * x11 * ir0 - x10 * x11 * x15.powi(2i32) * ir0.powi(3i32)))
+        + u1d * x618);
     dq[61usize] = 0.0;
     dq[62usize] = 0.0;
     dq[63usize] = 0.0;
     dq[64usize] = 0.0;
     dq[65usize] = 0.0;
-    dq[66usize] = u3d * x222 + x950 + x951
-        + rf
-            * (lam_4 * (-x23 - x16.powi(2i32) * x19 * ir0.powi(3i32))
-                - x4 * x7 * x16 * x19 * lam_5 * ir0.powi(3i32));
-    dq[67usize] = x959 + x960
+    dq[66usize] = u3d * x207 + x857 + x858
+        - rf
+            * (x4 * x7 * x14 * x15 * lam_5 * ir0.powi(3i32)
+                - lam_4 * (x523 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
+    dq[67usize] = -(x864 + x865
         + rf * x7
             * (x4
                 * (x2
-                    * (-(x16 * x19 * lam_4 * ir0.powi(3i32))
-                        - x4 * x7 * x19 * lam_5 * ir0.powi(3i32)) + x3 * lam_4 * ir0)
-                + x5 * lam_5 * ir0) + x2 * x4 * x7 * u3d * x195 + x5 * x7 * u4d * x195;
+                    * (x14 * x15 * lam_4 * ir0.powi(3i32)
+                        + x4 * x7 * x15 * lam_5 * ir0.powi(3i32)) - x3 * lam_4 * ir0)
+                - x5 * lam_5 * ir0) - x2 * x4 * x7 * u3d * x191 - x5 * x7 * u4d * x191);
     dq[68usize] = 0.0;
-    dq[69usize] = u3d * x262 + x968 + x969
+    dq[69usize] = -(u3d * x239 - x875 - x876
         + rf
-            * (x4 * lam_5 * (-(x6 * ir0) - x7 * x19 * x37 * ir0.powi(3i32))
-                + lam_4 * (-(x205 * ir0) - x16 * x19 * x37 * ir0.powi(3i32)))
-        + x4 * x6 * u4d * x384 + x7 * u5d * x384;
+            * (x4 * lam_5 * (x6 * ir0 - x7 * x11 * x15 * ir0.powi(3i32))
+                - lam_4 * (x887 + x11 * x14 * x15 * ir0.powi(3i32))) + x7 * u5d * x191
+        + x4 * x6 * u4d * x191);
     dq[70usize] = 0.0;
     dq[71usize] = 0.0;
     dq[72usize] = 0.0;
     dq[73usize] = 0.0;
     dq[74usize] = 0.0;
-    dq[75usize] = ig22 * (x745 + x766 + x16 * u3d);
-    dq[76usize] = ig22 * (x829 + x863 + x864 + x865 + x7 * (x2 * x4 * u3d + x5 * u4d));
+    dq[75usize] = ig22 * (x681 - x703 + x14 * u3d);
+    dq[76usize] = -(ig22
+        * (x757 + x789 - x790 - x791 - x7 * (x2 * x4 * u3d + x5 * u4d)));
     dq[77usize] = 0.0;
-    dq[78usize] = ig22
-        * (x141 - x4 * x6 * u4d - x7 * u5d + x904 + x925 + x926 + u3d * x37);
+    dq[78usize] = -(ig22
+        * (x11 * u3d + x4 * x6 * u4d + x7 * u5d - x136 + x826 + x833 + x834));
     dq[79usize] = 0.0;
     dq[80usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x0 * x985 - x1 * x986)
-        + rr * md * (2.0 * (u3 * x1 * x3) - 2.0 * (u4 * x0 * x2))
-        + me * (x0 * x987 - x1 * x988) + mf * x991 + mg * x991;
-    du[3usize] = mc * (x1 * (x995 - x996) + u3 * x0 * x992)
-        + rr * md * (2.0 * (u4 * x1 * x3) - 2.0 * (u3 * x0 * x2))
-        + me * (x1 * (x1000 - x1001) + u3 * x0 * x997) + mf * x1007 + mg * x1007;
-    du[4usize] = mc * (x1 * (x1010 - x1011) + x0 * x1008)
-        + me * (x1 * (x1017 - x1018) + x0 * x1013) + mf * x1025 + mg * x1025;
+    du[2usize] = mc * (x1 * x891 - x0 * x893)
+        - rr * md * (2.0 * (u4 * x0 * x2) - 2.0 * (u3 * x1 * x3))
+        + me * (x1 * x894 - x0 * x896) + mf * x900 + mg * x900;
+    du[3usize] = mc * (x1 * x903 + u3 * x0 * x902)
+        - rr * md * (2.0 * (u3 * x0 * x2) - 2.0 * (u4 * x1 * x3))
+        + me * (x1 * x907 + u3 * x0 * x905) + mf * x913 + mg * x913;
+    du[4usize] = -(mc * (x1 * x916 + x0 * x915) - me * (x1 * x922 - x0 * x920)
+        - mf * x928 - mg * x928);
     du[5usize] = 0.0;
-    du[6usize] = me * (x1 * (x1031 - x1032) + x0 * x1027) + mf * x1038 + mg * x1038;
+    du[6usize] = me * (x1 * x933 - x0 * x931) + mf * x938 + mg * x938;
     du[7usize] = 0.0;
     du[8usize] = 0.0;
     du[9usize] = 0.0;
     du[10usize] = 0.0;
-    du[11usize] = mc * (x1 * x985 + x0 * x986)
-        + rr * md * (-(2.0 * (u4 * x1 * x2)) - 2.0 * (u3 * x0 * x3))
-        + me * (x1 * x987 + x0 * x988) + mf * x1039 + mg * x1039;
-    du[12usize] = mc * (x0 * (x996 - x995) + u3 * x1 * x992)
-        + rr * md * (-(2.0 * (u3 * x1 * x2)) - 2.0 * (u4 * x0 * x3))
-        + me * (x0 * (x1001 - x1000) + u3 * x1 * x997) + mf * x1040 + mg * x1040;
-    du[13usize] = mc * (x0 * (x1011 - x1010) + x1 * x1008)
-        + me * (x0 * (x1018 - x1017) + x1 * x1013) + mf * x1041 + mg * x1041;
+    du[11usize] = -(mc * (x1 * x893 + x0 * x891)
+        + rr * md * (2.0 * (u4 * x1 * x2) + 2.0 * (u3 * x0 * x3))
+        + me * (x1 * x896 + x0 * x894) + mf * x939 + mg * x939);
+    du[12usize] = mc * (u3 * x1 * x902 - x0 * x903)
+        - rr * md * (2.0 * (u3 * x1 * x2) + 2.0 * (u4 * x0 * x3))
+        - me * (x0 * x907 - u3 * x1 * x905) - mf * x940 - mg * x940;
+    du[13usize] = mc * (x0 * x916 - x1 * x915) - me * (x1 * x920 + x0 * x922)
+        - x330 * (x1 * x925 + x0 * x927);
     du[14usize] = 0.0;
-    du[15usize] = me * (x0 * (x1032 - x1031) + x1 * x1027) + mf * x1042 + mg * x1042;
+    du[15usize] = -(me * (x0 * x933 + x1 * x931) + mf * x941 + mg * x941);
     du[16usize] = 0.0;
     du[17usize] = 0.0;
     du[18usize] = 0.0;
     du[19usize] = 0.0;
     du[20usize] = x2
-        * (x4 * x1095 + x3 * (x791 + 2.0 * x792)
-            + x5 * (-x283 - x1050 - x1051 - x1052 - x1053 - x1056 - x1057))
-        + mc * (x3 * x335 * x985 + x43 * x986) + me * (x339 * x987 + x342 * x988)
-        + mf * x1043 + mg * x1043 + x3 * (x2 * (x704 + x705 + x706) + x1044 - x1045)
-        + x13 * (x290 + x291 + x1070 + x1071 + x1072)
-        + x19 * (x293 + x294 - x295 - x296 + x1076) + x13 * (x1082 + x1083)
-        + if22 * x19 * x1084 + x13 * (x1089 + x1090) + x19 * ig22 * x1091;
+        * (x3 * x725 - x5 * (x256 + x946 - x947 - x948 - x949 + x954 - x955) - x4 * x996)
+        + mc * (x3 * x42 * x893 - x37 * x891) + me * (x311 * x896 - x314 * x894)
+        + mf * x942 + mg * x942 + x3 * (x2 * x652 + x950 - x951)
+        + x11 * (x264 + x265 - x970 - x971 - x972)
+        + x15 * (x267 + x268 - x269 - x270 + x975) + if22 * x15 * x984
+        + x15 * ig22 * x992 - x11 * (x982 + x983) - x11 * (x990 + x991);
     du[21usize] = x2
-        * (x4 * x1124 + x5 * (x306 - x305 + x307 - x1099 - x1100 - x1101) + 2.0 * x1125)
-        + x3 * (x300 + x301 + x302 - x303 - x304 + x334)
-        + mc * (u3 * x3 * x335 * x992 + u5 * x2 * x43 * x994 - u4 * x3 * x43 * x993)
-        + me * (u3 * x339 * x997 + x2 * x342 * x999 - x3 * x342 * x998) + mf * x1096
-        + mg * x1096 + x13 * (x310 - x311 + x1107 + x1108 + x1109)
-        + x19 * (x314 + x315 - x316 - x317 + x1111) + x13 * (x1115 + x1116)
-        + if22 * x19 * x1117 + x13 * (x1120 + x1121) + x19 * ig22 * x1122;
-    du[22usize] = x2 * (x4 * x1142 + x5 * (x319 - 2.0 * x103 - x104 - x225 + x320))
-        + x7 * (x181 + x194) * x1133
-        + mc * (x2 * x43 * x274 + x3 * x335 * x1008 - x3 * x43 * x1009)
-        + me * (x339 * x1013 + x2 * x342 * x1016 - x3 * x342 * x1015) + mf * x1126
-        + mg * x1126 + x13 * (x1130 + x1131 + x1132) + x19 * (x1134 + x1135)
-        + x13 * (x1138 - x325) + x13 * (x1140 + x1141);
-    du[23usize] = x2 * (id22 * x4 * x90 + id22 * x5 * x91);
-    du[24usize] = me * (x339 * x1027 + x2 * x342 * x1030 - x3 * x342 * x1029)
-        + mf * x1143 + mg * x1143 + x13 * (x326 - x146 + x1145)
-        + x19 * (x143 + 2.0 * x144 - x327 + x1149) + ie31 * x2 * x4 * x1150
-        + x13 * (x1152 - x177) + if22 * x19 * x1148 + x13 * (x1153 - x190)
-        + x19 * ig22 * x1148;
-    du[25usize] = x2 * x4 * x1161 + x13 * (x1155 - x330) + x1162;
-    du[26usize] = x1162 + x2 * x4 * x1160;
+        * (2.0 * x1025 - x5 * (x273 - x274 - x281 - x998 + x999 + x1001) - x4 * x1024)
+        + mc * (u5 * x2 * x37 * x892 - u4 * x3 * x37 * x901 - u3 * x3 * x42 * x902)
+        + x11 * (x282 - x283 - x1007 + x1008 - x1009)
+        + x15 * (x286 + x287 - x288 - x289 + x1011) + x11 * (x1015 - x1016)
+        + if22 * x15 * x1017 + x11 * (x1020 - x1021) + x15 * ig22 * x1022
+        - me * (x2 * x314 * x906 + x3 * x314 * x904 + u3 * x311 * x905)
+        - x330 * (x3 * x75 * x908 + u3 * x318 * x909 - x2 * x75 * x911)
+        - x3 * (x276 - x277 - x278 - x279 + x280 + x307);
+    du[22usize] = mc * (x2 * x37 * x247 + x3 * x42 * x915 + x3 * x37 * x914)
+        + me * (x311 * x920 + x2 * x314 * x921 - x3 * x314 * x919) + mf * x1026
+        + mg * x1026 - x11 * (x297 - x1037) + x11 * (x1030 + x1031 + x1032)
+        - x15 * (x1033 + x1034) + x11 * (x1039 + x1040) - x7 * (x176 + x190) * x1028
+        - x2 * (x4 * x1041 + x5 * (x98 - 2.0 * x99 - x211 - x291 - x292));
+    du[23usize] = x306;
+    du[24usize] = me * (x311 * x931 - x2 * x314 * x932 - x3 * x314 * x930) + mf * x1042
+        + mg * x1042 - x11 * (x141 - x298 + x1044)
+        + x15 * (x138 + 2.0 * x139 - x299 - x1047) - ie31 * x2 * x4 * x1048
+        - x11 * (x172 - x1050) - if22 * x15 * x1046 - x11 * (x186 - x1051)
+        - x15 * ig22 * x1046;
+    du[25usize] = x2 * x4 * x1059 - x11 * (x302 - x1053) - x1060;
+    du[26usize] = -(x1060 - x2 * x4 * x1058);
     du[27usize] = 0.0;
     du[28usize] = 0.0;
-    du[29usize] = x4
-        * (x283 + x1050 + x1051 + x1052 + x1053 + x1056 + x1057 + x6 * x1164
-            + x7 * (x295 - x293 - x294 + x296 - x1076 - x1165 - x1166)) + x5 * x1095
-        + x2 * (mc * x48 * x986 - 2.0 * x1125)
-        + me * (x2 * x354 * x988 - x3 * x7 * x67 * x988) + mf * x1163 + mg * x1163;
+    du[29usize] = -(x5 * x996 + x2 * (2.0 * x1025 + mc * x42 * x891)
+        + me * (x2 * x322 * x894 - x3 * x7 * x61 * x894) + mf * x1061 + mg * x1061
+        - x4
+            * (x256 + x946 - x947 - x948 - x949 + x954 - x955 - x7 * x1065
+                + x6 * x1062));
     du[30usize] = x4
-        * (x305 - x306 - x307 + x1099 + x1100 + x1101 + x6 * x1168
-            + x7 * (x316 - x314 - x315 + x317 - x1111 - x1169 - x1170)) + x5 * x1124
-        + u5 * mc * x48 * x994 + me * (x354 * x999 + x7 * x67 * x998) + mf * x1167
-        + mg * x1167;
-    du[31usize] = mc * x48 * x274
-        + x4
-            * (2.0 * x103 + x104 + x225 - x319 - x320 + x6 * x1172
-                + x7 * (x7 * x384 * x1133 - x1134 - x1135)) + x5 * x1142
-        + me * (x354 * x1016 + x7 * x67 * x1015) + mf * x1171 + mg * x1171;
-    du[32usize] = id22 * x5 * x90 - id22 * x4 * x91;
-    du[33usize] = x4
-        * (x6 * x1174 + x7 * (x327 - x143 - 2.0 * x144 - x1149 - x1175 - x1176))
-        + me * (x354 * x1030 + x7 * x67 * x1029) + mf * x1173 + mg * x1173
-        + ie31 * x5 * x1150;
-    du[34usize] = x4 * x6 * x1177 + x5 * x1161;
-    du[35usize] = x4 * x6 * x1158 + x5 * x1160;
+        * (x273 - x274 - x281 - x998 + x999 + x1001 + x6 * x1066 - x7 * x1069)
+        + x330 * (d3 * x7 * x908 + x326 * x911) + u5 * mc * x42 * x892
+        - me * (x322 * x906 - x7 * x61 * x904) - x5 * x1024;
+    du[31usize] = mc * x42 * x247
+        + x4 * (x98 - 2.0 * x99 - x211 - x291 - x292 + x7 * x1072 - x6 * x1071)
+        + me * (x322 * x921 + x7 * x61 * x919) + mf * x1070 + mg * x1070 - x5 * x1041;
+    du[32usize] = -(id22 * x92);
+    du[33usize] = -(x4 * (x6 * x1074 + x7 * x1077) + me * (x322 * x932 - x7 * x61 * x930)
+        + mf * x1073 + mg * x1073 + ie31 * x5 * x1048);
+    du[34usize] = x5 * x1059 - x4 * x6 * x1078;
+    du[35usize] = -(x4 * x6 * x1056 - x5 * x1058);
     du[36usize] = 0.0;
     du[37usize] = 0.0;
-    du[38usize] = x1044 - x1045 + x2 * (x704 + x705 + x706 + x791)
-        + x6 * (x293 + x294 - x295 - x296 + x1076 + x1165 + x1166) + x7 * x1164
-        + mc * (x46 * x985 - x3 * x51 * x986) + me * (x370 * x987 - x3 * x372 * x988)
-        + mf * x1178 + mg * x1178;
-    du[39usize] = x300 + x301 + x302 - x303 - x304 + x334
-        + x6 * (x314 + x315 - x316 - x317 + x1111 + x1169 + x1170) + x7 * x1168
-        + mc * (u3 * x46 * x992 + u4 * x51 * x993)
-        + me * (u3 * x370 * x997 + x372 * x998) + mf * x1179 + mg * x1179;
-    du[40usize] = x6 * (x1134 + x1135 + x1181) + x7 * x1172
-        + mc * (x46 * x1008 + x51 * x1009) + me * (x370 * x1013 + x372 * x1015)
-        + mf * x1180 + mg * x1180;
+    du[38usize] = x950 - x951 + x2 * x882 + x6 * x1065 + x7 * x1062
+        - mc * (x40 * x893 + x3 * x37 * x891) - me * (x332 * x896 + x3 * x314 * x894)
+        - mf * x1079 - mg * x1079;
+    du[39usize] = -(x276 - x277 - x278 - x279 + x280 + x307
+        + mc * (u4 * x37 * x901 - u3 * x40 * x902)
+        + me * (x314 * x904 - u3 * x332 * x905) + mf * x1080 + mg * x1080 - x7 * x1066
+        - x6 * x1069);
+    du[40usize] = -(x6 * x1072 + x7 * x1071 + mc * (x40 * x915 - x37 * x914)
+        + me * (x332 * x920 + x314 * x919) + mf * x1081 + mg * x1081);
     du[41usize] = 0.0;
-    du[42usize] = x6 * (x143 + 2.0 * x144 - x327 + x1149 + x1175 + x1176) + x7 * x1174
-        + me * (x370 * x1027 + x372 * x1029) + mf * x1182 + mg * x1182;
-    du[43usize] = x7 * x1177;
-    du[44usize] = x7 * x1158;
+    du[42usize] = -(x7 * x1074 + me * (x332 * x931 + x314 * x930) + mf * x1082
+        + mg * x1082 - x6 * x1077);
+    du[43usize] = -(x7 * x1078);
+    du[44usize] = -(x7 * x1056);
     du[45usize] = 0.0;
     du[46usize] = 0.0;
-    du[47usize] = id22 * x2 * x95;
-    du[48usize] = x334;
+    du[47usize] = x306;
+    du[48usize] = -(id22 * x275);
     du[49usize] = 0.0;
     du[50usize] = 0.0;
     du[51usize] = 0.0;
@@ -4618,41 +4255,40 @@ pub fn dynamics_jacobian(
     du[53usize] = 0.0;
     du[54usize] = 0.0;
     du[55usize] = 0.0;
-    du[56usize] = x1078 - x297 - x298 + x1079 + x1080 + x1086 + x1087 + x1093 + x1094
-        + d3 * x365 * (x7 * (-(x3 * x5 * x990) - x4 * x989) + x2 * x6 * x990)
-        + me * (x7 * (-(x3 * x5 * x67 * x988) - x4 * x67 * x987) + x2 * x6 * x67 * x988);
-    du[57usize] = x1112 - x318 + x1113 + x1118 + x1123
-        + x4 * (x7 * (x143 + x144 + x176 + x189 - x331 - x333 - x981) + x6 * x983)
-        + d3 * x365 * (x7 * (x5 * x1003 - u3 * x4 * x1002) + x6 * x1004)
-        + me * (x7 * (x5 * x67 * x998 - u3 * x4 * x67 * x997) + x6 * x67 * x999);
-    du[58usize] = x1136 + x1137 + x6 * x982
-        + x7 * (x146 + x177 + x190 - ie11 * x126 - x328 - x329)
-        + d3 * x365 * (x7 * (x5 * x1021 - x4 * x1019) + x6 * x1022)
-        + if11 * (2.0 * x88 - x138 + x174 + x1129)
-        + ig11 * (2.0 * x88 - x138 + x187 + x1129)
-        + me * (x7 * (x5 * x67 * x1015 - x4 * x67 * x1013) + x6 * x67 * x1016);
+    du[56usize] = -(x271 + x272 - x977 + x978 + x979 + x986 - x987 + x994 - x995
+        - d3 * x330 * (x7 * (x4 * x899 + x3 * x5 * x897) - x2 * x6 * x897)
+        - me * (x7 * (x4 * x61 * x896 + x3 * x5 * x61 * x894) - x2 * x6 * x61 * x894));
+    du[57usize] = -(x290 + x1012 - x1013 - x1018 - x1023 - x4 * (x7 * x888 + x6 * x889)
+        - d3 * x330 * (x7 * (x5 * x908 - u3 * x4 * x909) + x6 * x911)
+        - me * (x7 * (x5 * x61 * x904 - u3 * x4 * x61 * x905) - x6 * x61 * x906));
+    du[58usize] = x1035 + x1036 - x6 * x888
+        + me * (x7 * (x4 * x61 * x920 + x5 * x61 * x919) + x6 * x61 * x921)
+        + if11 * (2.0 * x81 - x133 + x170 - x1029)
+        + ig11 * (2.0 * x81 - x133 + x183 - x1029)
+        + d3 * x330 * (x7 * (x4 * x925 + x5 * x924) + x6 * x926)
+        + x7 * (x141 + x172 + x186 - ie11 * x119 - x300 - x301);
     du[59usize] = 0.0;
-    du[60usize] = ie31 * x1150
-        + d3 * x365 * (x7 * (d3 * x5 * x1034 - d3 * x4 * x1033) + d3 * x6 * x7 * x1035)
-        + me * (x7 * (x5 * x67 * x1029 - x4 * x67 * x1027) + x6 * x67 * x1030);
-    du[61usize] = x1161;
-    du[62usize] = x1160;
+    du[60usize] = -(ie31 * x1048
+        - me * (x7 * (x4 * x61 * x931 + x5 * x61 * x930) - x6 * x61 * x932)
+        - d3 * x330 * (x7 * (d3 * x4 * x935 + d3 * x5 * x934) - d3 * x6 * x7 * x936));
+    du[61usize] = x1059;
+    du[62usize] = x1058;
     du[63usize] = 0.0;
     du[64usize] = 0.0;
-    du[65usize] = x1165 + x1166;
-    du[66usize] = x1169 + x1170;
-    du[67usize] = x1181;
+    du[65usize] = x1063 + x1064;
+    du[66usize] = x1067 + x1068;
+    du[67usize] = -(x7 * x191 * x1028);
     du[68usize] = 0.0;
-    du[69usize] = x1175 + x1176;
+    du[69usize] = -(x1075 + x1076);
     du[70usize] = 0.0;
     du[71usize] = 0.0;
     du[72usize] = 0.0;
     du[73usize] = 0.0;
-    du[74usize] = x1166;
-    du[75usize] = x1170;
-    du[76usize] = x7 * ig22 * x1133;
+    du[74usize] = x1064;
+    du[75usize] = x1068;
+    du[76usize] = -(x7 * ig22 * x1028);
     du[77usize] = 0.0;
-    du[78usize] = x1176;
+    du[78usize] = -(ig22 * x1046);
     du[79usize] = 0.0;
     du[80usize] = 0.0;
     dr[0usize] = 0.0;
@@ -4692,7 +4328,7 @@ pub fn dynamics_jacobian(
     dr[34usize] = 0.0;
     dr[35usize] = -1.0;
 }
-/// `d(B u)/dq`, row-major. 727 operations.
+/// `d(B u)/dq`, row-major. 623 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -4724,138 +4360,113 @@ pub fn velocity_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
-    let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x8 = x2 * x7 + x3 * x5 * x6;
+    let x9 = x3 * x7 - x2 * x5 * x6;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = d2 * x5;
-    let x25 = d1 * x5;
-    let x26 = d2 * x4;
-    let x27 = d3 * x7;
-    let x28 = d3 * x6;
-    let x29 = rf * x7 * x20 * ir0;
-    let x30 = u2 * x0 - u1 * x1;
-    let x31 = x15 - x14;
-    let x32 = x12 - x11;
-    let x33 = x29 - d1 - x28;
-    let x34 = d2 * x3 * x5;
-    let x35 = d3 * x16;
-    let x36 = -d1 - x28;
-    let x37 = d3 * x32;
-    let x38 = -x8 - x9;
-    let x39 = -(u1 * x0) - u2 * x1;
-    let x40 = d1 + x28;
-    let x41 = x19 * ir0.powi(3i32);
-    let x42 = x19 * ir0;
-    let x43 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x44 = x3 * ir0;
-    let x45 = x6 * x20 * ir0;
-    let x46 = x20.powi(2i32) * ir0;
-    let x47 = x16 * x31 * ir0;
-    let x48 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x49 = x31 * ir0;
-    let x50 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x51 = -x49 - x50;
-    let x52 = x16 * ir0;
-    let x53 = x19 * x20 * ir0.powi(3i32);
-    let x54 = x22 - x53;
-    let x55 = x20 * x38 * ir0;
-    let x56 = x13 * x16 * ir0;
-    let x57 = x16 * x19 * x20 * x32 * ir0.powi(3i32);
-    let x58 = x13 * ir0;
-    let x59 = x19 * x20 * x32 * ir0.powi(3i32);
-    let x60 = -x58 - x59;
-    let x61 = rf * (x7 * x60 - x45) - x27;
-    let x62 = x19.powi(2i32) * ir0;
-    let x63 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x64 = x49 + x50;
-    let x65 = x42 - x23 - x41 - x43;
-    let x66 = x34
+    let x13 = ir0;
+    let x14 = d2 * x5;
+    let x15 = d3 * x9;
+    let x16 = d2 * x4;
+    let x17 = d3 * x7;
+    let x18 = d3 * x6;
+    let x19 = rf * x7 * x11 * ir0;
+    let x20 = u2 * x0 - u1 * x1;
+    let x21 = d1 + x18 + x19;
+    let x22 = x5 * x21;
+    let x23 = d2 * x3 * x5;
+    let x24 = d3 * x10;
+    let x25 = d1 + x18;
+    let x26 = x5 * x25;
+    let x27 = -(u1 * x0 + u2 * x1);
+    let x28 = x2 * (rr + d1 * x5 - x16);
+    let x29 = x11 * ir0;
+    let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
+    let x31 = x3 * ir0;
+    let x32 = x6 * x11 * ir0;
+    let x33 = x8 * x11 * ir0;
+    let x34 = x11.powi(2i32) * ir0;
+    let x35 = x10.powi(2i32) * ir0;
+    let x36 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let x37 = x10 * ir0;
+    let x38 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x39 = x37 + x38;
+    let x40 = x3 * x25;
+    let x41 = x11.powi(2i32) * ir0.powi(3i32);
+    let x42 = x13 + x41;
+    let x43 = x9 * x10 * ir0;
+    let x44 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x45 = x9 * ir0;
+    let x46 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x47 = x45 + x46;
+    let x48 = x17 - rf * (x32 - x7 * x47);
+    let x49 = x11.powi(4i32) * ir0.powi(3i32);
+    let x50 = rf * x5 * x7 * x39;
+    let x51 = x23
         + x4
-            * (rf * x7
-                * (x2
-                    * (x49 + 3.0 * x50 - x52 + x16 * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                        + x19.powi(2i32) * x31 * ir0.powi(3i32)
-                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                    + x3 * x65) + x3 * x40);
-    let x67 = x53 - x22;
-    let x68 = x35
+            * (x40
+                - rf * x7
+                    * (x2
+                        * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x30));
+    let x52 = x24
         + rf
-            * (x55 + x56 + 3.0 * x57 + x19 * x38 * ir0.powi(3i32)
-                + x16 * x32 * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x32 * ir0.powi(5i32)) + x31 * x32 * ir0
-                + x19.powi(2i32) * x31 * x32 * ir0.powi(3i32) + x10 * x19 * ir0
-                + x19.powi(2i32) * x20 * x38 * ir0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)));
-    let x69 = x58 + x59;
-    let x70 = x7 * x20 * ir0;
-    let x71 = x2 * x16 * x19 * ir0.powi(3i32) - x44;
-    let x72 = rf * x2 * x4 * x7.powi(2i32) * x67;
-    let x73 = x27
+            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - x8 * x11 * ir0.powi(3i32)
+                - x9 * x10 * ir0.powi(3i32)
+                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+                + x8 * x11.powi(3i32) * ir0.powi(3i32)
+                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+    let x53 = x6 * x47;
+    let x54 = x7 * x11 * ir0;
+    let x55 = x31 - x2 * x10 * x11 * ir0.powi(3i32);
+    let x56 = d2 + rf * x2 * x4 * x7.powi(2i32) * x42;
+    let x57 = x17
         + rf
             * (x7
-                * (x58 + 3.0 * x59 + x32 * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x32 * ir0.powi(5i32)) - x32 * ir0
-                    - x19.powi(2i32) * x32 * ir0.powi(3i32)
-                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)))
-                + x6 * (x23 + x41 - x42 + x43));
-    let x74 = x27 + rf * (x45 + x7 * x69);
+                * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
+                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
+    let x58 = x8 * ir0;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    dq[3usize] = u4
-        * (x37 + x2 * (rr + x25 - x26)
-            + rf
-                * (x46 + 2.0 * x47 + 3.0 * x48 + x53 + x16.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                    + 2.0 * (x16 * x19.powi(2i32) * x31 * ir0.powi(3i32)) + x62 + x63
-                    + 3.0 * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        + u5 * x66 + u7 * x68;
-    dq[4usize] = u4 * x66
-        + u5 * x2
-            * (x5 * x40 - x26
+    dq[3usize] = u5 * x51 + u7 * x52
+        - u4
+            * (x15 - x28
+                - rf
+                    * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
+                        + x10.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x49
+                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
+    dq[4usize] = u4 * x51
+        - u5 * x2
+            * (x16 - x26
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x53 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32))) + x5 * x65))
-        + u7 * x2 * x4 * x73;
+                        * (2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
+                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x30))
+        + u7 * x2 * x4 * x57;
     dq[5usize] = 0.0;
-    dq[6usize] = u4 * x68 + u5 * x2 * x4 * x73
-        + u7
-            * (x37
-                + rf
-                    * (x46 + x53 + x62 + x63 + x32.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x32.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x32 * ir0)
-                        + 3.0 * (x19 * x20 * x32.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x32 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x32.powi(2i32) * ir0.powi(5i32))));
+    dq[6usize] = u4 * x52 + u5 * x2 * x4 * x57
+        - u7
+            * (x15
+                - rf
+                    * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x9.powi(2i32) * ir0)));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
-    dq[11usize] = x30;
+    dq[11usize] = x20;
     dq[12usize] = 0.0;
     dq[13usize] = 0.0;
     dq[14usize] = 0.0;
@@ -4864,7 +4475,7 @@ pub fn velocity_constraint_jacobian(
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = x39;
+    dq[20usize] = x27;
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
@@ -4873,77 +4484,70 @@ pub fn velocity_constraint_jacobian(
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = x30;
-    dq[30usize] = u8 * rf * (x23 + x16.powi(2i32) * x19 * ir0.powi(3i32))
-        + u3 * (x2 * (x26 - rr - x25) - x37 + rf * (-x46 - x47 - x48))
-        + u5 * (rf * x71 + rf * x5 * x7 * x64)
-        + u7 * rf * x4 * (x6 * x51 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32));
-    dq[31usize] = u8 * rf * x4 * x7 * x71
-        + u3 * (x4 * (rf * x7 * (x2 * (x52 - x50) + x3 * x20 * ir0) + x3 * x36) - x34)
-        + u5
-            * (x4 * (x29 - d1 - x28 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x72 - d2))
-        + u7
+    dq[29usize] = x20;
+    dq[30usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
+        - u7 * rf * x4 * (x6 * x39 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32))
+        + u8 * rf * (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)));
+    dq[31usize] = -(u5
+        * (x4 * (d1 + x18 + x19 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
+            + x5 * x56) + u3 * (x23 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x39) + x40))
+        - u7
             * (d3 * x5 * x7
                 + rf
-                    * (x5 * (x44 + x45)
-                        + x2 * x4.powi(2i32) * x7
-                            * (x6 * x54 - x3 * x19 * ir0.powi(3i32))));
+                    * (x2 * x4.powi(2i32) * x7 * (x6 * x42 - x3 * x11 * ir0.powi(3i32))
+                        + x5 * (x31 - x32))) + u8 * rf * x4 * x7 * x55);
     dq[32usize] = 0.0;
-    dq[33usize] = u8 * rf * (x38 * ir0 + x16 * x19 * x32 * ir0.powi(3i32))
-        + u3 * (rf * (-x55 - x56 - x57) - x35)
-        + u5 * (rf * x2 * x19 * x32 * ir0.powi(3i32) + x5 * x74)
-        + u7 * x4 * (rf * (x70 + x6 * x60 - x3 * x19 * x32 * ir0.powi(3i32)) - x28);
+    dq[33usize] = -(u8 * rf * (x58 + x9 * x10 * x11 * ir0.powi(3i32))
+        + u5 * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x48)
+        + u3 * (x24 + rf * (x33 + x43 + x44))
+        + u7 * x4 * (x18 + rf * (x53 + x54 - x3 * x9 * x11 * ir0.powi(3i32))));
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = x39;
-    dq[39usize] = u8 * rf * x4 * x7 * x16 * x19 * ir0.powi(3i32)
-        + u3 * rf * x4 * x7 * x51
-        + u4
-            * (x2 * (rf * x5 * x7 * x51 - x27 - rf * x6 * x20 * ir0)
-                - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x26 - rr - x5 * (d1 + x28 - x29) - rf * x6 * x64))
-        + u5 * (x2 * (x24 - x4 * x33) - rf * x3 * x4 * x7 * x64)
-        + u7
-            * (d3 * x20
+    dq[38usize] = x27;
+    dq[39usize] = u8 * rf * x4 * x7 * x10 * x11 * ir0.powi(3i32)
+        + u3 * rf * x4 * x7 * x39
+        + u5 * (x2 * (x14 + x4 * x21) + rf * x3 * x4 * x7 * x39)
+        - u4
+            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x17 - rf * x6 * x11 * ir0 - x50)
+                + x3 * (rr - x16 + x22 - rf * x6 * x39))
+        - u7
+            * (d3 * x11
                 + rf
-                    * (-(x20 * x32 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
-                        - x10 * x31 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
-    dq[40usize] = u8 * rf * x7
-        * (x2 * x4.powi(2i32) * x7 * x19 * ir0.powi(3i32) - x5 * ir0)
-        + u3
-            * (x26 + x5 * x36
-                + rf * x7 * (x2 * x4.powi(2i32) * x7 * x54 + x5 * x20 * ir0))
-        + u4
-            * (x2
-                * (x24 + x4 * (d1 + x28 + rf * x7 * (x2 * x5 * x7 * x54 - x23))
-                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x67)
-        + u5 * x3 * (x5 * x33 + x4 * (d2 - x72))
-        + u7 * x4
-            * (rf
-                * (x2 * x7
-                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
-                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
-                - d3 * x3 * x7);
+                    * (x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
+                        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32)));
+    dq[40usize] = -(u7 * x4
+        * (d3 * x3 * x7
+            + rf
+                * (x13
+                    + x2 * x7
+                        * (x5 * x11 * ir0.powi(3i32) - x58
+                            - x8 * x11.powi(2i32) * ir0.powi(3i32))
+                    - x3 * x6 * x11 * ir0))
+        - u3 * (x16 - x26 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x42))
+        + u5 * x3 * (x22 - x4 * x56)
+        - u4
+            * (rf * x2 * x3 * x4 * x6 * x7 * x42
+                + x2
+                    * (x14 + x4 * (d1 + x18 + rf * x7 * (x29 + x2 * x5 * x7 * x42))
+                        - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        + u8 * rf * x7 * (x5 * ir0 - x2 * x4.powi(2i32) * x7 * x11 * ir0.powi(3i32)));
     dq[41usize] = 0.0;
     dq[42usize] = x4
-        * (u8 * rf * (x6 * ir0 + x7 * x19 * x32 * ir0.powi(3i32)) - u5 * x3 * x74)
-        + u3 * x4 * x61
+        * (u8 * rf * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32)) - u5 * x3 * x48)
         + u4
-            * (x2 * x5 * x61 - rf * x19 * x32 * ir0.powi(3i32)
-                - x3 * (x28 + rf * (x6 * x69 - x70)))
-        + u7
-            * (d3 * x38
-                + rf
-                    * (-(x16 * x20 * ir0) - x5 * x19 * x32 * ir0.powi(3i32)
-                        - x10 * x13 * ir0 - x10 * x19 * x20 * x32 * ir0.powi(3i32)));
+            * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x48
+                - x3 * (x18 + rf * (x53 + x54)))
+        - u7
+            * (d3 * x8
+                - rf
+                    * (x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
+                        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32))) - u3 * x4 * x48;
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 3194 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2478 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -4984,438 +4588,345 @@ pub fn acceleration_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
-    let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x8 = x2 * x7 + x3 * x5 * x6;
+    let x9 = x3 * x7 - x2 * x5 * x6;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = d1 * x4;
-    let x25 = d2 * x5;
-    let x26 = x24 + x25;
-    let x27 = d1 * x5;
-    let x28 = d2 * x4;
-    let x29 = d3 * x7;
-    let x30 = d3 * x6;
-    let x31 = rf * x6 * x20 * ir0;
-    let x32 = rf * x7 * x20 * ir0;
-    let x33 = u5 * x2 * x4 * x7;
-    let x34 = u5 * x2 * x4 * x6;
-    let x35 = u1 * x0;
-    let x36 = u2 * x1;
-    let x37 = u2 * x0;
-    let x38 = u1 * x1;
-    let x39 = x15 - x14;
-    let x40 = x12 - x11;
-    let x41 = u5.powi(2i32) * x2 * x5 * x7;
-    let x42 = u5.powi(2i32) * x2 * x5 * x6;
-    let x43 = x32 - d1 - x30;
-    let x44 = u5 * x3 * x4 * x6;
-    let x45 = d2 * x3 * x5;
-    let x46 = d3 * x16;
-    let x47 = u5 * d2;
-    let x48 = u5 * d2 * x5;
-    let x49 = u7 * d3 * x6;
-    let x50 = u7 * d3 * x7;
-    let x51 = -d1 - x30;
-    let x52 = x5 * x51;
-    let x53 = u3 * x3;
-    let x54 = u4 * x5;
-    let x55 = d3 * x40;
-    let x56 = -x8 - x9;
-    let x57 = u4 * x3 * x4 * x7;
-    let x58 = u5 * x5 * x6;
-    let x59 = u7 * x4 * x7;
-    let x60 = u7 * x4 * x6;
-    let x61 = u5 * x5 * x7;
-    let x62 = u5.powi(2i32) * x3 * x5 * x7;
-    let x63 = u4 * x2 * x4 * x7;
-    let x64 = -(u3 * x1);
-    let x65 = u3 * x0;
-    let x66 = -(u3 * x0);
-    let x67 = -x35 - x36;
-    let x68 = u5 * x4 * x43;
-    let x69 = x28 - rr - x27;
-    let x70 = d1 + x30;
-    let x71 = u4.powi(2i32);
-    let x72 = u7 * x5;
-    let x73 = -u4 - x72;
-    let x74 = u5 * x4 * x6;
-    let x75 = x7 * x73 + x74;
-    let x76 = u7 + x54;
-    let x77 = x3 * x75 + x2 * x6 * x76;
-    let x78 = x2 * x69;
-    let x79 = -x24 - x25;
-    let x80 = -u4 - 2.0 * x72;
-    let x81 = u4 + x72;
-    let x82 = x7 * x81 - x74;
-    let x83 = x2 * x82 + x3 * x6 * x76;
-    let x84 = u5 * x4 * x7;
-    let x85 = x6 * x81 + x84;
-    let x86 = -u7 - x54;
-    let x87 = x2 * x85 + x3 * x7 * x86;
-    let x88 = rr + x27 - x28;
-    let x89 = x19 * ir0.powi(3i32);
-    let x90 = x19 * ir0;
-    let x91 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x92 = x3 * ir0;
-    let x93 = x6 * x20 * ir0;
-    let x94 = d1 + x30 - x32;
-    let x95 = x5 * x94;
-    let x96 = x6 * x73 - x84;
-    let x97 = x2 * x96 + x3 * x7 * x76;
-    let x98 = x6 * x80 - 2.0 * x84;
-    let x99 = -(2.0 * u7) - x54;
-    let x100 = u4 * (x3 * x98 + x2 * x7 * x99) - x41 + u7 * (2.0 * x34 + u7 * x20);
-    let x101 = 2.0 * x74 + x7 * x80;
-    let x102 = 2.0 * u7 + x54;
-    let x103 = u4 + 2.0 * x72;
-    let x104 = 2.0 * x84 + x6 * x103;
-    let x105 = x41 + u4 * (x3 * x104 + x2 * x7 * x102) + u7 * (u7 * x19 - 2.0 * x34);
-    let x106 = 2.0 * x24 + 2.0 * x25;
-    let x107 = x3 * x96;
-    let x108 = x2 * x7 * x86;
-    let x109 = x107 + x108;
-    let x110 = u5 * x43;
-    let x111 = x97 * ir0;
-    let x112 = x19 * x20 * x87 * ir0.powi(3i32);
-    let x113 = x111 + x112;
-    let x114 = u7 * x6 * x20 * ir0;
-    let x115 = x50 + rf * (x7 * x113 + x114);
-    let x116 = -x111 - x112;
-    let x117 = u4 * x2 * ir0;
-    let x118 = x3 * x19 * x87 * ir0.powi(3i32);
-    let x119 = u7 * x7 * x20 * ir0;
-    let x120 = x92 + x93;
-    let x121 = x5 * x120;
-    let x122 = x20 * x109 * ir0;
-    let x123 = x16 * x97 * ir0;
-    let x124 = x16 * x19 * x20 * x87 * ir0.powi(3i32);
-    let x125 = x109 * ir0;
-    let x126 = x16 * x19 * x87 * ir0.powi(3i32);
-    let x127 = u4 * (rr - x28 + x95);
-    let x128 = u4 * (x29 + x31);
-    let x129 = x47 - x50 + rf * (x7 * x116 - x114);
-    let x130 = u5 * x4 * x94;
-    let x131 = x6 * x113;
-    let x132 = u5 * ir0;
-    let x133 = u5 * x5 * x43;
-    let x134 = u5 * x4 * x115;
-    let x135 = x2 * x75 + x3 * x6 * x86;
-    let x136 = u4 * x2 * x4 * x6 + x3 * (-x58 - x59);
-    let x137 = x61 - x60;
-    let x138 = u7 * x56;
-    let x139 = u5.powi(2i32);
-    let x140 = u7.powi(2i32);
-    let x141 = x20.powi(2i32) * ir0;
-    let x142 = x16 * x39 * ir0;
-    let x143 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x144 = -x141 - x142 - x143;
-    let x145 = x39 * ir0;
-    let x146 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x147 = -x145 - x146;
-    let x148 = x2 * (x60 - x61) - x57;
-    let x149 = x16 * ir0;
-    let x150 = x149 - x146;
-    let x151 = x19 * x20 * ir0.powi(3i32);
-    let x152 = x22 - x151;
-    let x153 = x20 * x56 * ir0;
-    let x154 = x13 * x16 * ir0;
-    let x155 = x16 * x19 * x20 * x40 * ir0.powi(3i32);
-    let x156 = -x153 - x154 - x155;
-    let x157 = x13 * ir0;
-    let x158 = x19 * x20 * x40 * ir0.powi(3i32);
-    let x159 = -x157 - x158;
-    let x160 = x7 * x159 - x93;
-    let x161 = rf * x160 - x29;
-    let x162 = x19.powi(2i32) * ir0;
-    let x163 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x164 = x145 + x146;
-    let x165 = x90 - x23 - x89 - x91;
-    let x166 = x45
+    let x13 = ir0;
+    let x14 = d1 * x4;
+    let x15 = d2 * x5;
+    let x16 = x14 + x15;
+    let x17 = d3 * x9;
+    let x18 = d1 * x5;
+    let x19 = d2 * x4;
+    let x20 = d3 * x7;
+    let x21 = d3 * x6;
+    let x22 = rf * x6 * x11 * ir0;
+    let x23 = rf * x7 * x11 * ir0;
+    let x24 = u1 * x0;
+    let x25 = u2 * x1;
+    let x26 = u2 * x0;
+    let x27 = u1 * x1;
+    let x28 = x26 - x27;
+    let x29 = d1 + x21 + x23;
+    let x30 = x5 * x29;
+    let x31 = d2 * x3 * x5;
+    let x32 = d3 * x10;
+    let x33 = u5 * d2;
+    let x34 = u5 * d2 * x5;
+    let x35 = u7 * d3 * x6;
+    let x36 = u7 * d3 * x7;
+    let x37 = d1 + x21;
+    let x38 = x5 * x37;
+    let x39 = u3 * x3;
+    let x40 = u4 * x5;
+    let x41 = u4 * x3 * x4 * x7;
+    let x42 = u5 * x5 * x6;
+    let x43 = u7 * x4 * x7;
+    let x44 = u7 * x4 * x6;
+    let x45 = u5 * x5 * x7;
+    let x46 = u4 * x2 * x4 * x7;
+    let x47 = -(u3 * x1);
+    let x48 = u3 * x0;
+    let x49 = -(u3 * x0);
+    let x50 = x24 + x25;
+    let x51 = u5 * x4 * x29;
+    let x52 = rr + x18 - x19;
+    let x53 = u7 * x5;
+    let x54 = u4 + x53;
+    let x55 = u5 * x4 * x6;
+    let x56 = x55 - x7 * x54;
+    let x57 = u7 + x40;
+    let x58 = x3 * x56 + x2 * x6 * x57;
+    let x59 = x2 * x52;
+    let x60 = u4 + 2.0 * x53;
+    let x61 = x3 * x6 * x57 - x2 * x56;
+    let x62 = u5 * x4 * x7;
+    let x63 = x6 * x54 + x62;
+    let x64 = x2 * x63 - x3 * x7 * x57;
+    let x65 = x11 * ir0;
+    let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
+    let x67 = x3 * ir0;
+    let x68 = x6 * x11 * ir0;
+    let x69 = x67 - x68;
+    let x70 = x8 * x11 * ir0;
+    let x71 = 2.0 * x55 - x7 * x60;
+    let x72 = 2.0 * u7 + x40;
+    let x73 = u5.powi(2i32) * x2 * x5 * x6 + u4 * (x3 * x71 + x2 * x6 * x72)
+        + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * x9);
+    let x74 = 2.0 * x62 + x6 * x60;
+    let x75 = u5.powi(2i32) * x2 * x5 * x7 + u4 * (x3 * x74 + x2 * x7 * x72)
+        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x11);
+    let x76 = 2.0 * x14 + 2.0 * x15;
+    let x77 = x3 * x63;
+    let x78 = x2 * x7 * x57;
+    let x79 = x77 + x78;
+    let x80 = u5 * x29;
+    let x81 = x64 * ir0;
+    let x82 = x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x83 = x81 + x82;
+    let x84 = u7 * x6 * x11 * ir0;
+    let x85 = rf * (x84 + x7 * x83);
+    let x86 = x36 - x85;
+    let x87 = u4 * x2 * ir0;
+    let x88 = x3 * x11 * x64 * ir0.powi(3i32);
+    let x89 = u7 * x7 * x11 * ir0;
+    let x90 = x6 * x83;
+    let x91 = x10 * x64 * ir0;
+    let x92 = x10 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x93 = x11 * x79 * ir0;
+    let x94 = x10 * x11 * x64 * ir0.powi(3i32);
+    let x95 = x79 * ir0;
+    let x96 = u4 * (rr - x19 + x30);
+    let x97 = u4 * (x20 - x22);
+    let x98 = x33 - x36 + x85;
+    let x99 = u3 * x11 * ir0 + u8 * ir0;
+    let x100 = u5 * ir0;
+    let x101 = x11 * x58 * ir0;
+    let x102 = x8 * x64 * ir0;
+    let x103 = x8 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x104 = u5 * x5 * x29;
+    let x105 = u5 * x4 * x86;
+    let x106 = x11.powi(2i32) * ir0;
+    let x107 = u4 * x3 * x52;
+    let x108 = x42 + x43;
+    let x109 = u4 * x2 * x4 * x6 - x3 * x108;
+    let x110 = x44 - x45;
+    let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
+    let x112 = u7 * x8;
+    let x113 = x10.powi(2i32) * ir0;
+    let x114 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let x115 = x106 - x113 - x114;
+    let x116 = x10 * ir0;
+    let x117 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x118 = x116 + x117;
+    let x119 = x41 - x2 * x110;
+    let x120 = x3 * x37;
+    let x121 = x11.powi(2i32) * ir0.powi(3i32);
+    let x122 = x13 + x121;
+    let x123 = x9 * x10 * ir0;
+    let x124 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x125 = x70 + x123 + x124;
+    let x126 = x9 * ir0;
+    let x127 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x128 = x126 + x127;
+    let x129 = x68 - x7 * x128;
+    let x130 = x20 - rf * x129;
+    let x131 = x11.powi(4i32) * ir0.powi(3i32);
+    let x132 = rf * x5 * x7 * x118;
+    let x133 = x31
         + x4
-            * (rf * x7
-                * (x2
-                    * (x145 + 3.0 * x146 - x149 + x16 * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                        + x19.powi(2i32) * x39 * ir0.powi(3i32)
-                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                    + x3 * x165) + x3 * x70);
-    let x167 = x4 * (d1 + x30 + rf * x7 * (x2 * x5 * x7 * x152 - x23));
-    let x168 = x25 + x167;
-    let x169 = x151 - x22;
-    let x170 = x46
+            * (x120
+                - rf * x7
+                    * (x2
+                        * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x66));
+    let x134 = x4 * (d1 + x21 + rf * x7 * (x65 + x2 * x5 * x7 * x122));
+    let x135 = x15 + x134;
+    let x136 = x32
         + rf
-            * (x153 + x154 + 3.0 * x155 + x19 * x56 * ir0.powi(3i32)
-                + x16 * x40 * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x40 * ir0.powi(5i32)) + x39 * x40 * ir0
-                + x19.powi(2i32) * x39 * x40 * ir0.powi(3i32) + x10 * x19 * ir0
-                + x19.powi(2i32) * x20 * x56 * ir0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)));
-    let x171 = x157 + x158;
-    let x172 = x6 * x171;
-    let x173 = x7 * x20 * ir0;
-    let x174 = x30 + rf * (x172 - x173);
-    let x175 = x2 * x16 * x19 * ir0.powi(3i32) - x92;
-    let x176 = rf * x2 * x4 * x7.powi(2i32) * x169;
-    let x177 = x29
+            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - x8 * x11 * ir0.powi(3i32)
+                - x9 * x10 * ir0.powi(3i32)
+                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+                + x8 * x11.powi(3i32) * ir0.powi(3i32)
+                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+    let x137 = x6 * x128;
+    let x138 = x7 * x11 * ir0;
+    let x139 = x137 + x138;
+    let x140 = x21 + rf * x139;
+    let x141 = x67 - x2 * x10 * x11 * ir0.powi(3i32);
+    let x142 = d2 + rf * x2 * x4 * x7.powi(2i32) * x122;
+    let x143 = x20
         + rf
             * (x7
-                * (x157 + 3.0 * x158 + x40 * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x40 * ir0.powi(5i32)) - x40 * ir0
-                    - x19.powi(2i32) * x40 * ir0.powi(3i32)
-                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)))
-                + x6 * (x23 + x89 - x90 + x91));
-    let x178 = x93 + x7 * x171;
-    let x179 = x29 + rf * x178;
-    let x180 = x2 * ir0;
-    let x181 = x3 * x16 * x19 * ir0.powi(3i32);
-    let x182 = x6 * x147 - x180 - x181;
-    let x183 = -(x20 * x40 * ir0) - x5 * x16 * x19 * ir0.powi(3i32) - x10 * x39 * ir0
-        - x10 * x16 * x19 * x20 * ir0.powi(3i32);
-    let x184 = x3 * x19 * ir0.powi(3i32);
-    let x185 = x6 * x152 - x184;
-    let x186 = x10 * ir0 - x5 * x19 * ir0.powi(3i32) - x10 * x19 * x20 * ir0.powi(3i32);
-    let x187 = x3 * x6 * x20 * ir0;
-    let x188 = x6 * x159;
-    let x189 = x3 * x19 * x40 * ir0.powi(3i32);
-    let x190 = -(x16 * x20 * ir0) - x5 * x19 * x40 * ir0.powi(3i32) - x10 * x13 * ir0
-        - x10 * x19 * x20 * x40 * ir0.powi(3i32);
-    let x191 = x6 * ir0;
-    let x192 = x7 * x19 * x40 * ir0.powi(3i32);
-    let x193 = u4 * d2 * x2;
-    let x194 = -(2.0 * u4) - 2.0 * x72;
-    let x195 = 2.0 * u4 + 2.0 * x72;
-    let x196 = x23 + x16.powi(2i32) * x19 * ir0.powi(3i32);
-    let x197 = x56 * ir0 + x16 * x19 * x40 * ir0.powi(3i32);
-    let x198 = x3 * x85 + x2 * x7 * x76;
-    let x199 = x62 + u4 * (x2 * x98 + x3 * x7 * x102) + u7 * (u7 * x39 - 2.0 * x44);
-    let x200 = x57 + x2 * x137;
-    let x201 = u5 * u7 * x5 * x6;
-    let x202 = 2.0 * x61 - 2.0 * x60;
-    let x203 = x2 * (x4 * x7 * (-x71 - x139 - x140) - 2.0 * x201) + u4 * x3 * x202;
-    let x204 = x71 + x139 + x140;
-    let x205 = 2.0 * x60 - 2.0 * x61;
-    let x206 = u4 * (x3 * (x7 * x103 - 2.0 * x74) + x2 * x6 * x99) - x42
-        + u7 * (u7 * x13 - 2.0 * x33);
-    let x207 = x0 * u2d - x1 * u1d + u3 * x67;
-    let x208 = u3 * (x38 - x37) - x0 * u1d - x1 * u2d;
-    let x209 = x16 * x19 * x97 * ir0.powi(3i32);
-    let x210 = x198 * ir0;
-    let x211 = x16 * x20 * x87 * ir0.powi(3i32);
-    let x212 = x19 * x39 * x87 * ir0.powi(3i32);
-    let x213 = x19 * x20 * x109 * ir0.powi(3i32);
-    let x214 = x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
-    let x215 = x209 + x210 + x211 + x212 + x213 + 3.0 * x214;
-    let x216 = x7 * x215 + u7 * x6 * x164;
-    let x217 = -x209 - x210 - x211 - x212 - x213 - 3.0 * x214;
-    let x218 = u4 * ir0;
-    let x219 = x16 * x87 * ir0.powi(3i32);
-    let x220 = x19 * x109 * ir0.powi(3i32);
-    let x221 = x16 * x19.powi(2i32) * x87 * ir0.powi(5i32);
-    let x222 = u4 * x16 * x19 * ir0.powi(3i32);
-    let x223 = x19 * x87 * ir0.powi(3i32);
-    let x224 = -x222 - x223;
-    let x225 = x3 * x137;
-    let x226 = x225 - x63;
-    let x227 = x19 * x97 * ir0.powi(3i32);
-    let x228 = x20 * x87 * ir0.powi(3i32);
-    let x229 = x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
-    let x230 = x227 - x223 + x228 + 3.0 * x229;
-    let x231 = x200 * ir0;
-    let x232 = x19 * x20 * x148 * ir0.powi(3i32);
-    let x233 = x2 * x4 * (x7 * x230 + u7 * x6 * x169) + x231 + x232;
-    let x234 = x223 - x227 - x228 - 3.0 * x229;
-    let x235 = x87 * ir0.powi(3i32);
-    let x236 = x19.powi(2i32) * x87 * ir0.powi(5i32);
-    let x237 = -x235 - 3.0 * x236;
-    let x238 = x235 + 3.0 * x236;
-    let x239 = u8 * (x219 + x220 + 3.0 * x221);
-    let x240 = x16 * x19 * u8d * ir0.powi(3i32);
-    let x241 = u8d * ir0;
-    let x242 = u8 * x19 * x87 * ir0.powi(3i32);
-    let x243 = u3 * x113 - x241 - x242;
-    let x244 = u5 * x20 * ir0 - x231 - x232;
-    let x245 = x19 * x148 * ir0.powi(3i32);
-    let x246 = x3 * x82 + x2 * x6 * x86;
-    let x247 = u7 * x20 * ir0;
-    let x248 = x19 * x40 * x97 * ir0.powi(3i32);
-    let x249 = x83 * ir0;
-    let x250 = x20 * x40 * x87 * ir0.powi(3i32);
-    let x251 = x13 * x19 * x87 * ir0.powi(3i32);
-    let x252 = x19 * x20 * x135 * ir0.powi(3i32);
-    let x253 = x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32);
-    let x254 = x248 - x247 + x249 + x250 + x251 + x252 + 3.0 * x253;
-    let x255 = x111 + x112 + u7 * x171;
-    let x256 = x49 + rf * (x7 * x254 + x6 * x255);
-    let x257 = x247 - x248 - x249 - x250 - x251 - x252 - 3.0 * x253;
-    let x258 = x40 * x87 * ir0.powi(3i32);
-    let x259 = x19 * x135 * ir0.powi(3i32);
-    let x260 = x19.powi(2i32) * x40 * x87 * ir0.powi(5i32);
-    let x261 = -x258 - x259 - 3.0 * x260;
-    let x262 = x258 + x259 + 3.0 * x260;
-    let x263 = u8 * x16 * x19 * ir0.powi(3i32);
-    let x264 = u3 * x147 + x263;
-    let x265 = -x219 - x220 - 3.0 * x221;
-    let x266 = x40 * x97 * ir0;
-    let x267 = x19 * x20 * x40 * x87 * ir0.powi(3i32);
-    let x268 = u5 * rf * x4 * x7 * x164;
-    let x269 = u8 * x19 * ir0.powi(3i32);
-    let x270 = u3 * x152 + x269;
-    let x271 = u3 * x20 * ir0 - u8 * ir0;
-    let x272 = u5 * x3 * x43;
-    let x273 = u7 * x159 - x111 - x112;
-    let x274 = -(u4 * x174) - u5 * x4 * x179;
-    let x275 = -(2.0 * u7) - 2.0 * x54;
-    let x276 = x3 * (x6 * x194 - 2.0 * x84) + x2 * x7 * x275;
-    let x277 = 2.0 * x74 + x7 * x194;
-    let x278 = 2.0 * u7 + 2.0 * x54;
-    let x279 = 2.0 * x84 + x6 * x195;
-    let x280 = x2 * x205 - 2.0 * x57;
-    let x281 = x2 * x277 + x3 * x6 * x275;
-    let x282 = rf * (x114 + x7 * (x111 + x112 + u5 * x2 * x4 * x7 * x169));
+                * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
+                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
+    let x144 = x6 * x118 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32);
+    let x145 = x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
+        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x146 = x6 * x122 - x3 * x11 * ir0.powi(3i32);
+    let x147 = x5 * x69;
+    let x148 = x8 * ir0;
+    let x149 = x5 * x11 * ir0.powi(3i32) - x148 - x8 * x11.powi(2i32) * ir0.powi(3i32);
+    let x150 = x3 * x6 * x11 * ir0;
+    let x151 = x3 * x9 * x11 * ir0.powi(3i32);
+    let x152 = x137 + x138 - x151;
+    let x153 = x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
+        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x155 = x148 + x9 * x10 * x11 * ir0.powi(3i32);
+    let x156 = u4 * d2 * x2;
+    let x157 = 2.0 * u4 + 2.0 * x53;
+    let x158 = 2.0 * x42 + 2.0 * x43;
+    let x159 = 2.0 * x44 - 2.0 * x45;
+    let x160 = x2 * (x4 * x7 * x111 + 2.0 * (u5 * u7 * x5 * x6)) + u4 * x3 * x159;
+    let x161 = u4 * x2 * x16;
+    let x162 = 2.0 * x18 - 2.0 * x19;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x50;
+    let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
+    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+        - x11.powi(2i32) * x79 * ir0.powi(3i32);
+    let x166 = x7 * x165 + u7 * x6 * x118;
+    let x167 = x10 * x64 * ir0.powi(3i32);
+    let x168 = x10 * x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x169 = x11 * x79 * ir0.powi(3i32);
+    let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
+    let x171 = x6 * x165;
+    let x172 = u4 * x10 * x11 * ir0.powi(3i32);
+    let x173 = x11 * x64 * ir0.powi(3i32);
+    let x174 = x172 + x173;
+    let x175 = u7 * x7 * x118;
+    let x176 = x3 * x110;
+    let x177 = x46 + x176;
+    let x178 = 3.0 * x173 + 3.0 * (x11.powi(3i32) * x64 * ir0.powi(5i32));
+    let x179 = u7 * x6 * x122 + x7 * x178;
+    let x180 = x119 * ir0;
+    let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
+    let x182 = x2 * x4 * x179 - x180 - x181;
+    let x183 = x64 * ir0.powi(3i32);
+    let x184 = x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x185 = x183 + 3.0 * x184;
+    let x186 = x6 * x178;
+    let x187 = u7 * x7 * x122;
+    let x188 = u3 * x165;
+    let x189 = x167 + 3.0 * x168 - x169;
+    let x190 = u8 * x189;
+    let x191 = x10 * x11 * u8d * ir0.powi(3i32);
+    let x192 = u8d * ir0 + u8 * x11 * x64 * ir0.powi(3i32) + u3 * x83;
+    let x193 = x180 + x181 + u5 * x11 * ir0;
+    let x194 = x11 * x119 * ir0.powi(3i32);
+    let x195 = x100 + x194;
+    let x196 = x9 * x11 * x64 * ir0.powi(3i32);
+    let x197 = x61 * ir0;
+    let x198 = x9 * x11.powi(3i32) * x64 * ir0.powi(5i32);
+    let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
+    let x200 = u7 * x11 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
+    let x201 = x81 + x82 - u7 * x128;
+    let x202 = x7 * x200 - x6 * x201;
+    let x203 = x35 + rf * x202;
+    let x204 = x9 * x64 * ir0.powi(3i32);
+    let x205 = x9 * x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x206 = x204 + 3.0 * x205 + x11 * x61 * ir0.powi(3i32);
+    let x207 = x7 * x201;
+    let x208 = x6 * x200;
+    let x209 = x8 * x11 * x64 * ir0.powi(3i32);
+    let x210 = x58 * ir0;
+    let x211 = u3 * x118;
+    let x212 = u8 * x10 * x11 * ir0.powi(3i32);
+    let x213 = x211 + x212;
+    let x214 = x9 * x64 * ir0;
+    let x215 = x9 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x216 = u5 * rf * x4 * x7 * x118;
+    let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
+    let x218 = u5 * x3 * x29;
+    let x219 = u3 * x129;
+    let x220 = u8 * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32));
+    let x221 = u4 * x140 + u5 * x4 * x130;
+    let x222 = 2.0 * x55 - x7 * x157;
+    let x223 = 2.0 * u7 + 2.0 * x40;
+    let x224 = 2.0 * x62 + x6 * x157;
+    let x225 = x3 * x224 + x2 * x7 * x223;
+    let x226 = 2.0 * x41 - x2 * x159;
+    let x227 = x3 * x6 * x223 - x2 * x222;
+    let x228 = rf * (x84 + x7 * (x81 + x82 + u5 * x2 * x4 * x7 * x122));
+    let x229 = x81 + x82 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
     dq[3usize] = rf
-        * (9.0 * (x16 * x19 * x87.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x87 * x109 * ir0.powi(3i32))
-            + 15.0 * (x16 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x109 * ir0.powi(5i32))
-            + 6.0 * (x16 * x19 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x109 * ir0)
-            + 2.0 * (x87 * x198 * ir0)
-            + 3.0 * (x16 * x20 * x87.powi(2i32) * ir0.powi(3i32))
-            + 3.0 * (x19 * x39 * x87.powi(2i32) * ir0.powi(3i32))
-            + 18.0 * (x16 * x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x109 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x109 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x198 * ir0.powi(3i32))
-            + 6.0 * (x16 * x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
-            + 3.0 * (x19.powi(3i32) * x39 * x87.powi(2i32) * ir0.powi(5i32))
-            + 15.0 * (x16 * x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x109 * ir0.powi(5i32))
-            + x16 * x100 * ir0.powi(3i32) + x19 * x199 * ir0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(2i32) * x100 * ir0.powi(5i32)) + x39 * x100 * ir0
-            + 3.0 * (x16 * x19 * x20 * x100 * ir0.powi(3i32)) + x20 * x199 * ir0
-            + x16 * x105 * ir0 + x16 * x19.powi(2i32) * x105 * ir0.powi(3i32)
-            + x19
-                * (u4 * (x2 * x104 + x3 * x7 * x99) - x62 + u7 * (2.0 * x44 + u7 * x16))
-                * ir0 + x19.powi(2i32) * x39 * x100 * ir0.powi(3i32)
-            + x19.powi(2i32) * x20 * x199 * ir0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
-        + u4 * (u4 * x3 * x69 + u5 * x2 * x106) + u5.powi(2i32) * x3 * (x28 - x27)
-        + d3
-            * (u4 * (x2 * x101 + x3 * x6 * x99) - u5.powi(2i32) * x3 * x5 * x6
-                + u7 * (x138 - 2.0 * (u5 * x3 * x4 * x7)))
-        + u4d
-            * (x55 + x2 * x88
-                + rf
-                    * (x141 + 2.0 * x142 + 3.0 * x143 + x151
-                        + x16.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x39 * ir0.powi(3i32)) + x162
-                        + x163
-                        + 3.0
-                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        + u5d * x166 + u7d * x170;
+        * (x66
+            * (u5.powi(2i32) * x3 * x5 * x7 - u4 * (x2 * x74 - x3 * x7 * x72)
+                - u7 * (2.0 * (u5 * x3 * x4 * x6) + u7 * x10))
+            + 9.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(5i32))
+            - 2.0 * (x64 * x79 * ir0.powi(3i32))
+            + 15.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+            - 6.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(5i32))
+            - 12.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(3i32))
+            - 27.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+            + 10.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(3i32))
+            - 15.0 * (x10 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x11.powi(4i32) * x64 * x79 * ir0.powi(5i32))
+            + 4.0 * (x64 * x79 * ir0) - x10 * x75 * ir0.powi(3i32)
+            - 3.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(5i32))
+            + 5.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(3i32))
+            + 3.0 * (x10 * x11.powi(4i32) * x75 * ir0.powi(5i32))
+            + 2.0 * (x10 * x75 * ir0))
+        - d3
+            * (u5.powi(2i32) * x3 * x5 * x6 + u4 * (x3 * x6 * x72 - x2 * x71)
+                + u7 * (2.0 * (u5 * x3 * x4 * x7) + x112)) + u5d * x133 + u7d * x136
+        - u4d
+            * (x17 - x59
+                - rf
+                    * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
+                        + x10.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x131
+                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - u5 * x2 * x76);
     dq[4usize] = rf
         * (x2 * x4 * x7
-            * (9.0 * (x19 * x87.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
-                + 6.0 * (x19 * x87 * x97 * ir0.powi(3i32))
-                + 3.0 * (x20 * x87.powi(2i32) * ir0.powi(3i32))
-                - 3.0 * (x19 * x87.powi(2i32) * ir0.powi(3i32))
-                + 18.0 * (x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
-                + 6.0 * (x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
-                - 3.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
-                + x100 * ir0.powi(3i32) + 3.0 * (x19.powi(2i32) * x100 * ir0.powi(5i32))
-                + 3.0 * (x19 * x20 * x100 * ir0.powi(3i32)) - x100 * ir0 + x105 * ir0
-                + x19.powi(2i32) * x105 * ir0.powi(3i32)
-                - x19.powi(2i32) * x100 * ir0.powi(3i32)
-                + 3.0 * (x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
-            + 2.0 * (x87 * x148 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x148 * ir0.powi(5i32))
-            + 2.0 * (x97 * x148 * ir0) + 2.0 * (x87 * x200 * ir0)
-            + 6.0 * (x19 * x20 * x87 * x148 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x148 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x200 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x148 * ir0.powi(5i32))
-            + x19 * x203 * ir0.powi(3i32) + x20 * x203 * ir0
-            + x19 * (x2 * (2.0 * x201 + x4 * x7 * x204) + u4 * x3 * x205) * ir0
-            + x19.powi(2i32) * x20 * x203 * ir0.powi(3i32))
-        + u4 * (u4 * x2 * x26 + u5 * x3 * (2.0 * x28 - 2.0 * x27))
-        + u5.powi(2i32) * x2 * x26
-        + d3
-            * (x2 * (x4 * x6 * x204 - 2.0 * (u5 * u7 * x5 * x7))
-                + u4 * x3 * (-(2.0 * x58) - 2.0 * x59)) + u4d * x166
-        + x2 * u5d
-            * (x5 * x70 - x28
+            * (9.0 * (x11 * x64.powi(2i32) * ir0.powi(5i32))
+                + 15.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+                - 12.0 * (x11 * x64.powi(2i32) * ir0.powi(3i32))
+                - 27.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+                - 15.0 * (x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+                - x75 * ir0.powi(3i32) - 3.0 * (x11.powi(2i32) * x75 * ir0.powi(5i32))
+                + 5.0 * (x11.powi(2i32) * x75 * ir0.powi(3i32))
+                + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0))
+            - 2.0 * (x64 * x119 * ir0.powi(3i32))
+            - 6.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(5i32))
+            + 10.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(3i32))
+            + 6.0 * (x11.powi(4i32) * x64 * x119 * ir0.powi(5i32))
+            + 4.0 * (x64 * x119 * ir0) - x11 * x160 * ir0.powi(3i32)
+            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (x11 * x160 * ir0))
+        + u4 * (x161 - u5 * x3 * x162) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (u5 * u7 * x5 * x7) - x4 * x6 * x111) + u4 * x3 * x158)
+        + u4d * x133
+        - x2 * u5d
+            * (x19 - x38
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x151 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x5 * x165)) + x2 * x4 * u7d * x177;
+                        * (2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x66))
+        + x2 * x4 * u7d * x143;
     dq[5usize] = 0.0;
-    dq[6usize] = rf
-        * (9.0 * (x19 * x40 * x87.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x87 * x135 * ir0.powi(3i32))
-            + 15.0 * (x19.powi(3i32) * x40 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x135 * ir0.powi(5i32))
-            + 6.0 * (x19 * x40 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x135 * ir0)
-            + 2.0 * (x83 * x87 * ir0)
-            + 3.0 * (x20 * x40 * x87.powi(2i32) * ir0.powi(3i32))
-            + 3.0 * (x13 * x19 * x87.powi(2i32) * ir0.powi(3i32))
-            + 18.0 * (x19.powi(2i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x135 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x135 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x83 * x87 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x40 * x87 * x97 * ir0.powi(5i32))
-            + 3.0 * (x13 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
-            + 15.0 * (x19.powi(4i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x135 * ir0.powi(5i32))
-            + x40 * x100 * ir0.powi(3i32) + x19 * x206 * ir0.powi(3i32)
-            + 3.0 * (x19.powi(2i32) * x40 * x100 * ir0.powi(5i32)) + x13 * x100 * ir0
-            + 3.0 * (x19 * x20 * x40 * x100 * ir0.powi(3i32)) + x20 * x206 * ir0
-            + x40 * x105 * ir0 + x19.powi(2i32) * x40 * x105 * ir0.powi(3i32)
-            + x19
-                * (x42 + u4 * (x3 * x101 + x2 * x6 * x102) + u7 * (2.0 * x33 + u7 * x40))
-                * ir0 + x13 * x19.powi(2i32) * x100 * ir0.powi(3i32)
-            + x19.powi(2i32) * x20 * x206 * ir0.powi(3i32)
-            + 3.0 * (x19.powi(3i32) * x20 * x40 * x100 * ir0.powi(5i32))) + d3 * x100
-        + u4d * x170 + x2 * x4 * u5d * x177
+    dq[6usize] = -(rf
+        * (9.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(5i32))
+            + 2.0 * (x61 * x64 * ir0.powi(3i32))
+            + 15.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(5i32))
+            - 12.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(3i32))
+            - 27.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+            - 10.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(3i32))
+            - 15.0 * (x9 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+            - 6.0 * (x11.powi(4i32) * x61 * x64 * ir0.powi(5i32))
+            - 4.0 * (x61 * x64 * ir0) + x11 * x73 * ir0.powi(3i32)
+            - x9 * x75 * ir0.powi(3i32)
+            - 3.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(5i32))
+            - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            + 5.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(3i32))
+            + 3.0 * (x9 * x11.powi(4i32) * x75 * ir0.powi(5i32))
+            - 2.0 * (x11 * x73 * ir0) + 2.0 * (x9 * x75 * ir0)) + d3 * x75 - u4d * x136
+        - x2 * x4 * u5d * x143
         + u7d
-            * (x55
-                + rf
-                    * (x141 + x151 + x162 + x163 + x40.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x40 * ir0)
-                        + 3.0 * (x19 * x20 * x40.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x40 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x40.powi(2i32) * ir0.powi(5i32))));
+            * (x17
+                - rf
+                    * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x9.powi(2i32) * ir0))));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
-    dq[11usize] = x207;
+    dq[11usize] = x163;
     dq[12usize] = 0.0;
     dq[13usize] = 0.0;
     dq[14usize] = 0.0;
@@ -5424,7 +4935,7 @@ pub fn acceleration_constraint_jacobian(
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = x208;
+    dq[20usize] = x164;
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
@@ -5433,297 +4944,258 @@ pub fn acceleration_constraint_jacobian(
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = x207;
+    dq[29usize] = x163;
     dq[30usize] = rf
-        * (u7
-            * (x4
-                * (x6 * x217 + x3 * (x218 - x219 - x220 - 3.0 * x221) + u7 * x7 * x164
-                    + x2 * x224) + u5 * x5 * (x6 * x164 + x180 + x181))
+        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - u5 * x5 * x144)
             + u3
-                * (-(x39 * x109 * ir0) - 2.0 * (x16 * x19 * x20 * x109 * ir0.powi(3i32))
-                    - 2.0 * (x20 * x97 * ir0)
-                    - x16.powi(2i32) * x19 * x97 * ir0.powi(3i32) - x16 * x198 * ir0
-                    - x19 * x20.powi(2i32) * x87 * ir0.powi(3i32)
-                    - x16.powi(2i32) * x20 * x87 * ir0.powi(3i32)
-                    - x16 * x19 * x39 * x87 * ir0.powi(3i32)
-                    - 3.0
-                        * (x16.powi(2i32) * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-            + u5 * (x2 * (x219 - x218 + x220 + 3.0 * x221) + x3 * x224)
-            + u8
-                * (x111 + x112 + 2.0 * (x16 * x19 * x109 * ir0.powi(3i32))
-                    + x16.powi(2i32) * x87 * ir0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * x87 * ir0.powi(5i32)))
-            + u8d * x196) + u3 * (u4 * x3 * x88 + u5 * x2 * x79 - d3 * x135)
-        + u5.powi(2i32) * rf * x4 * x7 * x164 + u5 * rf * x5 * x216
-        + u3d * (x78 - x55 + rf * x144) + u5d * (rf * x175 + rf * x5 * x7 * x164)
-        + rf * x4 * u7d * x182;
-    dq[31usize] = x134
+                * (3.0 * (x10.powi(2i32) * x11 * x64 * ir0.powi(3i32))
+                    - 2.0 * (x11 * x64 * ir0) - 2.0 * (x10 * x79 * ir0)
+                    - x11.powi(3i32) * x64 * ir0.powi(3i32)
+                    + 3.0 * (x10.powi(2i32) * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                    - 2.0 * (x10 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+            - u8
+                * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
+                    - 3.0 * (x10.powi(2i32) * x11.powi(2i32) * x64 * ir0.powi(5i32))
+                    + 2.0 * (x10 * x11 * x79 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - u5 * x2 * x16)
+        - u5.powi(2i32) * rf * x4 * x7 * x118 - u5 * rf * x5 * x166
+        - u5d * (x132 + rf * x141) + u3d * (x17 - x59 - rf * x115)
+        + rf * x4 * u7d * x144;
+    dq[31usize] = x105
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
                             * (x4
-                                * (x6 * x234 + u7 * x7 * x169 + x3 * x237
-                                    - u4 * x2 * x19 * ir0.powi(3i32))
-                                + u5 * x5 * (x184 + x6 * x169))
-                            + u3 * (x125 + x126 - x209 - x211 - x213 - 3.0 * x214)
-                            + u5 * (x2 * x238 - u4 * x3 * x19 * ir0.powi(3i32)) + x239
-                            + x240) + x3 * x243) + u7 * (x6 * x244 + x3 * (x132 - x245)))
-                + u7 * x5 * (x117 + x118 - x119 + x131)
-                + u3
-                    * (-(x20 * x226 * ir0) - x16 * x200 * ir0
-                        - x16 * x19 * x20 * x148 * ir0.powi(3i32))
-                + u8 * (x226 * ir0 + x16 * x19 * x148 * ir0.powi(3i32))
-                + u5 * x2 * x19 * x148 * ir0.powi(3i32))
+                                * (x186 - u4 * x2 * x11 * ir0.powi(3i32) - x3 * x185 - x187)
+                                - u5 * x5 * x146) + x188
+                            + u5 * (x2 * x185 - u4 * x3 * x11 * ir0.powi(3i32)) + x190
+                            + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
+                + u7 * x5 * (x87 + x88 + x89 - x90)
+                - u5 * x2 * x11 * x119 * ir0.powi(3i32)
+                - u8 * (x10 * x11 * x119 * ir0.powi(3i32) + x177 * ir0)
+                - u3
+                    * (x10 * x119 * ir0 + x10 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                        + x11 * x177 * ir0))
         + u5
-            * (x4 * (x50 + u5 * rf * x2 * x4 * x7.powi(2i32) * x169 + d2 * (-u5 - x53))
-                + x5 * (u3 * d1 * x3 - x110)) + u3 * (u4 * x2 * x79 - d3 * x136)
-        + x5 * (u7.powi(2i32) * d3 * x6 + u5 * rf * x7 * x233)
-        + u3d * (x4 * (rf * x7 * (x2 * x150 + x3 * x20 * ir0) + x3 * x51) - x45)
-        + u5d
-            * (x4 * (x32 - d1 - x30 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x176 - d2))
-        + u7d * (d3 * x5 * x7 + rf * (x121 + x2 * x4.powi(2i32) * x7 * x185));
+            * (x4 * (x36 - u5 * rf * x2 * x4 * x7.powi(2i32) * x122 - d2 * (u5 + x39))
+                + x5 * (x80 + u3 * d1 * x3))
+        + x5 * (u7.powi(2i32) * d3 * x6 - u5 * rf * x7 * x182)
+        - u5d
+            * (x4 * (d1 + x21 + x23 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
+                + x5 * x142)
+        - u3d * (x31 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x118) + x120))
+        + u7d * (d3 * x5 * x7 + rf * (x2 * x4.powi(2i32) * x7 * x146 + x147))
+        - u3 * (d3 * x109 + x161);
     dq[32usize] = 0.0;
     dq[33usize] = rf
         * (u7
-            * (x4
-                * (x6 * x257 + x7 * x255 + x3 * x261
-                    - u4 * x2 * x19 * x40 * ir0.powi(3i32))
-                + u5 * x5 * (x172 - x173 + x189))
-            + u3
-                * (-(x13 * x109 * ir0) - x19 * x20 * x40 * x109 * ir0.powi(3i32)
-                    - x20 * x246 * ir0 - x56 * x97 * ir0
-                    - x16 * x19 * x40 * x97 * ir0.powi(3i32) - x16 * x83 * ir0
-                    - x19 * x20 * x56 * x87 * ir0.powi(3i32)
-                    - x16 * x20 * x40 * x87 * ir0.powi(3i32)
-                    - x13 * x16 * x19 * x87 * ir0.powi(3i32)
-                    - x16 * x19 * x20 * x135 * ir0.powi(3i32)
-                    - 3.0 * (x16 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
-            + u8
-                * (x19 * x40 * x109 * ir0.powi(3i32) + x246 * ir0
-                    + x19 * x56 * x87 * ir0.powi(3i32) + x16 * x40 * x87 * ir0.powi(3i32)
-                    + x16 * x19 * x135 * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x40 * x87 * ir0.powi(5i32)))
-            + u5 * (x2 * x262 - u4 * x3 * x19 * x40 * ir0.powi(3i32)) + u8d * x197)
-        + d3 * (u7 * (x58 + x59) - u3 * x109) + u5.powi(2i32) * x4 * x179
-        + u5 * x5 * x256 + u3d * (rf * x156 - x46)
-        + u5d * (rf * x2 * x19 * x40 * ir0.powi(3i32) + x5 * x179)
-        + x4 * u7d * (rf * (x173 + x188 - x189) - x30);
+            * (x4 * (x3 * x206 + u4 * x2 * x9 * x11 * ir0.powi(3i32) - x207 - x208)
+                + u5 * x5 * x152)
+            + u5 * (u4 * x3 * x9 * x11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            - u8
+                * (x209 + x9 * x10 * x64 * ir0.powi(3i32)
+                    + 3.0 * (x9 * x10 * x11.powi(2i32) * x64 * ir0.powi(5i32))
+                    + x10 * x11 * x61 * ir0.powi(3i32) + x210
+                    - x9 * x11 * x79 * ir0.powi(3i32))
+            - u3
+                * (x101 + x102 + x103 + 3.0 * (x9 * x10 * x11 * x64 * ir0.powi(3i32))
+                    + x10 * x61 * ir0
+                    + 3.0 * (x9 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                    + x10 * x11.powi(2i32) * x61 * ir0.powi(3i32) - x9 * x79 * ir0
+                    - x9 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+        + d3 * (u7 * x108 + u3 * x79) + u5.powi(2i32) * x4 * x130 + u5 * x5 * x203
+        - u5d * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x130)
+        - u3d * (x32 + rf * x125) - x4 * u7d * (x21 + rf * x152);
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = x208;
+    dq[38usize] = x164;
     dq[39usize] = rf
         * (u7
-            * (x4 * (x6 * x264 - u5 * x16 * x19 * ir0.powi(3i32)) + x5 * x265
-                - x39 * x77 * ir0 - x16 * x19 * x20 * x77 * ir0.powi(3i32)
-                - x20 * x135 * ir0 - x266 - x10 * x16 * x19 * x97 * ir0.powi(3i32)
-                - x10 * x198 * ir0 - x267 - x10 * x16 * x20 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x39 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x20 * x109 * ir0.powi(3i32)
-                - 3.0 * (x10 * x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-            + x7 * (x4 * (x239 + x240 + u3 * x217) + u5 * x5 * (u3 * x164 - x263))
-            + u4 * x265)
-        + x2
-            * (u5 * (u5 * d2 * x4 + x133) - u4 * (x49 + rf * (x131 - x119)) - x134
-                + u4 * rf * (x5 * (x7 * x217 + u7 * x6 * x147) + u5 * x4 * x7 * x147)
-                + u4 * (-x127 - u4 * rf * x6 * x164 - x268))
-        + x3
-            * (u4 * (x68 - x48 + x128 - u4 * rf * x5 * x7 * x147)
-                - u4 * (x5 * x129 + x130) - u4 * rf * (x6 * x215 + u7 * x7 * x147)
-                + u5.powi(2i32) * rf * x5 * x7 * x164 - u5 * rf * x4 * x216)
-        + u7 * d3 * x97 + rf * x4 * x7 * u3d * x147
-        + u4d
-            * (x2 * (rf * x5 * x7 * x147 - x29 - x31) - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x28 - rr - x95 - rf * x6 * x164))
-        + u5d * (x2 * (x25 - x4 * x43) - rf * x3 * x4 * x7 * x164)
-        + u7d * (d3 * x20 + rf * x183);
-    dq[40usize] = rf
+            * (x4 * (x6 * x213 - u5 * x10 * x11 * ir0.powi(3i32)) + x10 * x58 * ir0
+                + x10 * x11.powi(2i32) * x58 * ir0.powi(3i32) - x11 * x61 * ir0
+                + 3.0 * (x8 * x10 * x11 * x64 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0
+                - x215 + 3.0 * (x8 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                - x8 * x11.powi(2i32) * x79 * ir0.powi(3i32) - x5 * x189)
+            + x7 * (x4 * (x188 + x190 + x191) - u5 * x5 * x213) - u4 * x189)
+        - u7 * d3 * x64 + rf * x4 * x7 * u3d * x118
+        + u5d * (x2 * (x15 + x4 * x29) + rf * x3 * x4 * x7 * x118)
+        - u4d
+            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
+                + x3 * (rr - x19 + x30 - rf * x6 * x118)) - u7d * (d3 * x11 + rf * x145)
+        - x3
+            * (u4 * (x51 + x5 * x98) - u4 * rf * (x171 - x175)
+                + u5.powi(2i32) * rf * x5 * x7 * x118 - u5 * rf * x4 * x166
+                + u4 * (x34 + x51 - x97 + u4 * rf * x5 * x7 * x118))
+        - x2
+            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (u5 * d2 * x4 - x104)
+                - u4 * rf * (x5 * x166 + u5 * x4 * x7 * x118)
+                + u4 * (x96 - u4 * rf * x6 * x118 - x216));
+    dq[40usize] = -(rf
         * (x7
             * (x4
                 * (x2
-                    * (u7
-                        * (x4 * (x6 * x270 - u5 * x19 * ir0.powi(3i32)) + x5 * x237
-                            - x19 * x20 * x77 * ir0.powi(3i32) + x77 * ir0
-                            - x10 * x19 * x97 * ir0.powi(3i32)
-                            - x10 * x20 * x87 * ir0.powi(3i32)
-                            + x10 * x19 * x87 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-                        + x7
-                            * (x4 * (u3 * x234 + u8 * x238 + x19 * u8d * ir0.powi(3i32))
-                                + u5 * x5 * (u3 * x169 - x269)) + u4 * x237) + u3 * x244
-                    + u8 * (x245 - x132)) + x5 * x243)
+                    * (x7
+                        * (u5 * x5 * x217
+                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
+                        + u4 * x185
+                        - u7
+                            * (3.0 * x209 + x210
+                                - x4 * (u5 * x11 * ir0.powi(3i32) - x6 * x217) - x5 * x185
+                                + x11.powi(2i32) * x58 * ir0.powi(3i32)
+                                + 3.0 * (x8 * x11.powi(3i32) * x64 * ir0.powi(5i32))))
+                    + u3 * x193 + u8 * x195) + x5 * x192)
             + u7
-                * (x5 * (x132 - x245 + x6 * x271) + x4 * (x3 * x6 * x116 - x223)
-                    - x20 * x136 * ir0 - x10 * x200 * ir0
-                    - x10 * x19 * x20 * x148 * ir0.powi(3i32))
-            - u4 * x19 * x148 * ir0.powi(3i32))
+                * (x4 * (x173 - x3 * x6 * x83) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x8 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                    - x5 * (x100 - x6 * x99 + x194)) - u4 * x11 * x119 * ir0.powi(3i32))
         + u5
-            * (x4 * (u3 * x51 + x193 + x272)
+            * (x4 * (u3 * x37 - x156 + x218)
                 + x5
-                    * (d2 * (-u3 - u5 * x3)
-                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x169))
+                    * (d2 * (u3 + u5 * x3)
+                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x122))
         + u4
             * (x2
-                * (x133 - u4 * rf * x2 * x4 * x6 * x7 * x169
-                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x169)
-                - u4 * x3 * x168)
-        + x3
-            * (u5 * x5 * x115
-                - u4 * rf
-                    * (x2 * x4 * x7 * (x6 * x230 + u7 * x7 * x152) + x6 * (x231 + x232))
-                - u5 * rf * x4 * x7 * x233) + u7 * d3 * (x225 - x63 + u3 * x5 * x7)
+                * (x104 - u4 * rf * x2 * x4 * x6 * x7 * x122
+                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x122)
+                + u4 * x3 * x135) + u7 * d3 * (x46 + x176 - u3 * x5 * x7)
         + u4 * x2
-            * (u5 * (x28 + x52) - u7 * d3 * x4 * x7
+            * (u7 * d3 * x4 * x7 - u5 * (x19 - x38)
                 + rf
                     * (x7
-                        * (x4
-                            * (x2
-                                * (x5 * (x7 * x234 + u7 * x6 * x152) + u5 * x4 * x7 * x152)
-                                - x111 - x112) + x5 * x244) - u7 * x4 * x6 * x20 * ir0))
-        + u3d * (x28 + x52 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x152 + x5 * x20 * ir0))
-        + u4d
-            * (x2 * (x25 + x167 - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x169)
-        + x3 * u5d * (x5 * x43 + x4 * (d2 - x176))
-        + x4 * u7d * (rf * (x2 * x7 * x186 - x22 - x187) - d3 * x3 * x7);
+                        * (x5 * x193
+                            - x4 * (x81 + x82 + x2 * (x5 * x179 + u5 * x4 * x7 * x122)))
+                        - u7 * x4 * x6 * x11 * ir0))
+        + x4 * u7d * (d3 * x3 * x7 + rf * (x13 + x2 * x7 * x149 - x150))
+        - u3d * (x19 - x38 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x122))
+        + x3 * u5d * (x30 - x4 * x142)
+        - u4d
+            * (rf * x2 * x3 * x4 * x6 * x7 * x122
+                + x2 * (x15 + x134 - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        - x3
+            * (u5 * x5 * x86
+                + u4 * rf * (x2 * x4 * x7 * (x186 - x187) - x6 * (x180 + x181))
+                + u5 * rf * x4 * x7 * x182));
     dq[41usize] = 0.0;
     dq[42usize] = rf
         * (u7
-            * (x4
-                * (u3 * (x173 + x188) + u8 * (x6 * x19 * x40 * ir0.powi(3i32) - x7 * ir0)
-                    - u5 * x19 * x40 * ir0.powi(3i32)) - x122 - x123 - x124 + x5 * x261
-                - x13 * x77 * ir0 - x19 * x20 * x40 * x77 * ir0.powi(3i32)
-                - x10 * x19 * x40 * x97 * ir0.powi(3i32) - x10 * x83 * ir0
-                - x10 * x20 * x40 * x87 * ir0.powi(3i32)
-                - x10 * x13 * x19 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x20 * x135 * ir0.powi(3i32)
-                - 3.0 * (x10 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
+            * (x91 + x92 - x93
+                + x4
+                    * (u5 * x9 * x11 * ir0.powi(3i32)
+                        - u8 * (x7 * ir0 + x6 * x9 * x11 * ir0.powi(3i32)) - u3 * x139)
+                + x5 * x206 - x9 * x58 * ir0 - x9 * x11.powi(2i32) * x58 * ir0.powi(3i32)
+                - 3.0 * (x8 * x9 * x11 * x64 * ir0.powi(3i32)) - x8 * x61 * ir0
+                - 3.0 * (x8 * x9 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                - x8 * x11.powi(2i32) * x61 * ir0.powi(3i32))
             + x4
-                * (x7
-                    * (u3 * (-x248 - x249 - x250 - x251 - x252 - 3.0 * x253) + u8 * x262
-                        + x19 * u8d * x40 * ir0.powi(3i32))
-                    + x6 * (x241 + x242 + u3 * x116))
-            + u5 * x5 * (u3 * x178 + u8 * (-x191 - x192)) + u4 * x261)
+                * (x6 * x192
+                    - x7
+                        * (x9 * x11 * u8d * ir0.powi(3i32) + u8 * x206
+                            + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
+            - u5 * x5 * (x219 + x220))
         + x3
-            * (x4 * (-(u5 * x256) - u5d * x179)
-                - u4 * (rf * (x6 * x254 + x7 * x273) - x50) - u4.powi(2i32) * x5 * x161
-                + u5.powi(2i32) * x5 * x179) + d3 * (u3 * x137 + u7 * x246)
-        + x2
-            * (u4
-                * (d3 * (-x84 - u7 * x5 * x6)
-                    + rf * (x5 * (x7 * x257 + x6 * x273) + u5 * x4 * x160)) + u4 * x274)
-        + x4 * u3d * x161
-        + u4d * (x2 * x5 * x161 - rf * x19 * x40 * ir0.powi(3i32) - x3 * x174)
-        + u7d * (d3 * x56 + rf * x190);
+            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * x5 * x130
+                + u5.powi(2i32) * x5 * x130 - x4 * (u5 * x203 + u5d * x130))
+        + u4d * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x130 - x3 * x140)
+        - u7d * (d3 * x8 - rf * x153) - x4 * u3d * x130
+        - x2
+            * (u4 * (d3 * (x62 + u7 * x5 * x6) + rf * (x5 * x202 - u5 * x4 * x129))
+                + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
-    du[3usize] = u5 * x3 * x106
-        + rf
-            * (2.0 * x123 + 6.0 * x124 + 2.0 * x219 + 6.0 * x221
-                + 2.0 * (x39 * x87 * ir0)
-                + 2.0 * (x16 * x19.powi(2i32) * x97 * ir0.powi(3i32))
-                + 2.0 * (x19.powi(2i32) * x39 * x87 * ir0.powi(3i32))
-                + 6.0 * (x16 * x19.powi(3i32) * x20 * x87 * ir0.powi(5i32))
-                + x19 * x276 * ir0.powi(3i32) + x20 * x276 * ir0
-                + x19 * (x3 * x279 + x2 * x7 * x278) * ir0
-                + x19.powi(2i32) * x20 * x276 * ir0.powi(3i32))
-        + u4 * x2 * (2.0 * rr + 2.0 * x27 - 2.0 * x28)
-        + d3 * (x3 * x277 + x2 * x6 * x278);
-    du[4usize] = rf
+    du[3usize] = u5 * x3 * x76 + u4 * x2 * (2.0 * rr + 2.0 * x18 - 2.0 * x19)
+        + d3 * (x3 * x222 + x2 * x6 * x223)
+        - rf
+            * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
+                + 6.0 * (x10 * x11.powi(4i32) * x64 * ir0.powi(5i32))
+                + x11 * x225 * ir0.powi(3i32) - x11.powi(3i32) * x225 * ir0.powi(3i32)
+                - 2.0 * (x11 * x225 * ir0));
+    du[4usize] = -(rf
         * (x2 * x4 * x7
-            * (2.0 * x111 + 6.0 * x112 + 2.0 * x235 + 6.0 * x236 - 2.0 * (x87 * ir0)
-                + 2.0 * (x19.powi(2i32) * x97 * ir0.powi(3i32))
-                - 2.0 * (x19.powi(2i32) * x87 * ir0.powi(3i32))
-                + 6.0 * (x19.powi(3i32) * x20 * x87 * ir0.powi(5i32)))
-            + x19 * x280 * ir0.powi(3i32) + x20 * x280 * ir0
-            + x19 * (2.0 * x57 + x2 * x202) * ir0
-            + x19.powi(2i32) * x20 * x280 * ir0.powi(3i32)) + u4 * x3 * x106
-        + u5 * x2 * (2.0 * x27 - 2.0 * x28)
-        + d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * (2.0 * x58 + 2.0 * x59));
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+                + 6.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)))
+            + x11 * x226 * ir0.powi(3i32) - x11.powi(3i32) * x226 * ir0.powi(3i32)
+            - 2.0 * (x11 * x226 * ir0)) - d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * x158)
+        - u5 * x2 * x162 - u4 * x3 * x76);
     du[5usize] = 0.0;
-    du[6usize] = rf
-        * (2.0 * x258 + 6.0 * x260 + 2.0 * x266 + 6.0 * x267 + 2.0 * (x13 * x87 * ir0)
-            + 2.0 * (x19.powi(2i32) * x40 * x97 * ir0.powi(3i32))
-            + 2.0 * (x13 * x19.powi(2i32) * x87 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x40 * x87 * ir0.powi(5i32))
-            + x19 * x281 * ir0.powi(3i32) + x20 * x281 * ir0
-            + x19 * (x2 * (x7 * x195 - 2.0 * x74) + x3 * x6 * x278) * ir0
-            + x19.powi(2i32) * x20 * x281 * ir0.powi(3i32))
-        + d3 * (x2 * x279 + x3 * x7 * x275);
+    du[6usize] = -(rf
+        * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
+            - 6.0 * (x9 * x11.powi(4i32) * x64 * ir0.powi(5i32))
+            + x11 * x227 * ir0.powi(3i32) - x11.powi(3i32) * x227 * ir0.powi(3i32)
+            - 2.0 * (x11 * x227 * ir0)) - d3 * (x2 * x224 - x3 * x7 * x223));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
-    du[9usize] = x64;
-    du[10usize] = x65;
-    du[11usize] = x37 - x38;
+    du[9usize] = x47;
+    du[10usize] = x48;
+    du[11usize] = x28;
     du[12usize] = 0.0;
     du[13usize] = 0.0;
     du[14usize] = 0.0;
     du[15usize] = 0.0;
     du[16usize] = 0.0;
     du[17usize] = 0.0;
-    du[18usize] = x66;
-    du[19usize] = x64;
-    du[20usize] = x67;
+    du[18usize] = x49;
+    du[19usize] = x47;
+    du[20usize] = -x50;
     du[21usize] = 0.0;
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = 0.0;
     du[25usize] = 0.0;
     du[26usize] = 0.0;
-    du[27usize] = x64;
-    du[28usize] = x65;
-    du[29usize] = x37 - x38 + u4 * x2 * x69 + u5 * x3 * x79 - d3 * x77
-        + rf * (-x122 - x123 - x124);
-    du[30usize] = u3 * (x78 - x55)
-        + rf * (u7 * x4 * x182 + u3 * x144 + u5 * x175 + u8 * x196)
-        + u5 * rf * x5 * x7 * x164;
-    du[31usize] = rf
-        * (x2 * x19 * x87 * ir0.powi(3i32) - u4 * x3 * ir0
-            + x4 * x7
-                * (x2
-                    * (x263 + u7 * x4 * x185 + u3 * x150
-                        + u5 * x2 * x19 * ir0.powi(3i32)) + x3 * x271) + u7 * x5 * x120)
-        + x4 * (2.0 * x110 + u3 * x3 * x51)
-        + x5 * (2.0 * x50 + x282 + d2 * (-(2.0 * u5) - x53));
+    du[27usize] = x47;
+    du[28usize] = x48;
+    du[29usize] = x26 - x27 - u4 * x2 * x52 - u5 * x3 * x16 - d3 * x58
+        + rf * (x91 + x92 - x93);
+    du[30usize] = u3 * (x17 - x59)
+        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - u7 * x4 * x144)
+        - u5 * rf * x5 * x7 * x118;
+    du[31usize] = -(x4 * (2.0 * x80 + u3 * x3 * x37)
+        - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
+        - rf
+            * (x2 * x11 * x64 * ir0.powi(3i32) - u4 * x3 * ir0
+                - x4 * x7
+                    * (x3 * x99
+                        - x2
+                            * (x211 + x212 + u5 * x2 * x11 * ir0.powi(3i32)
+                                + u7 * x4 * x146)) + u7 * x5 * x69));
     du[32usize] = 0.0;
-    du[33usize] = rf
-        * (x4 * (x6 * x116 - x117 - x118 + u7 * (2.0 * x173 + x188 - x189)) + u3 * x156
-            + u5 * (x121 + x2 * x19 * x40 * ir0.powi(3i32)) + u8 * x197)
-        + d3 * (x61 - u3 * x16 - 2.0 * x60) + u5 * x5 * x179;
-    du[34usize] = rf * (x125 + x126);
+    du[33usize] = -(rf
+        * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
+            + u8 * x155 - u5 * (x147 - x2 * x9 * x11 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x44 - x45) - u5 * x5 * x130);
+    du[34usize] = rf * (x94 - x95);
     du[35usize] = 0.0;
-    du[36usize] = x66;
-    du[37usize] = x64;
-    du[38usize] = x133 - x35 - x36 + x4 * x129;
-    du[39usize] = u7 * d3 * x20 + rf * (u7 * x183 - x222 - x223 + x4 * x7 * x264)
-        + x2
-            * (x48 - x68 - 2.0 * x128 + x130
-                + x5 * (x47 - x50 + rf * (x7 * (u4 * x147 - x111 - x112) - x114)))
-        + x3 * (-x49 - 2.0 * x127 - x268 - rf * (x6 * (x111 + x112 + u4 * x164) - x119));
-    du[40usize] = x4
+    du[36usize] = x49;
+    du[37usize] = x47;
+    du[38usize] = -(x24 + x25 + x104 - x4 * x98);
+    du[39usize] = -(u7 * d3 * x11
+        - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
+        + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
+        + rf * (x172 + x173 - x4 * x7 * x213 + u7 * x145));
+    du[40usize] = -(x4
         * (rf
-            * (x2 * x7 * (u7 * x186 + x4 * x7 * x270 - u4 * x19 * ir0.powi(3i32))
-                + u7 * (-x22 - x187)) + x3 * (2.0 * x47 - 2.0 * x50 - x282) + u3 * d2
-            - u4 * x2 * x43) + x5 * (x193 + 2.0 * x272 + u3 * x43 - u8 * rf * x7 * ir0)
-        + u4 * x2 * x168 - u4 * rf * x2 * x3 * x4 * x6 * x7 * x169;
+            * (x2 * x7 * (u7 * x149 + u4 * x11 * ir0.powi(3i32) - x4 * x7 * x217)
+                + u7 * (x13 - x150)) - u3 * d2 - u4 * x2 * x29
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - u4 * x2 * x135
+        - u4 * rf * x2 * x3 * x4 * x6 * x7 * x122
+        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * rf * x7 * ir0));
     du[41usize] = 0.0;
-    du[42usize] = rf
-        * (x4 * (u3 * x160 - x132 + u8 * (x191 + x192)) - x5 * x19 * x87 * ir0.powi(3i32)
-            - x20 * x77 * ir0 - x10 * x97 * ir0 - x10 * x19 * x20 * x87 * ir0.powi(3i32)
-            + u7 * x190 - u4 * x19 * x40 * ir0.powi(3i32))
-        + d3 * (x107 + x108 + x138 - u3 * x4 * x7) + x3 * x274 + u4 * x2 * x5 * x161;
+    du[42usize] = -(rf
+        * (x5 * x11 * x64 * ir0.powi(3i32) - x101 - x102 - x103
+            + x4 * (x100 - x219 - x220) - u4 * x9 * x11 * ir0.powi(3i32) - u7 * x153)
+        + d3 * (x77 + x78 + x112 + u3 * x4 * x7) + x3 * x221 + u4 * x2 * x5 * x130);
     du[43usize] = rf
-        * (x4 * (u7 * x6 * ir0 + x7 * x19 * x87 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
+        * (x4 * (u7 * x6 * ir0 + x7 * x11 * x64 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
     du[44usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 536 operations.
+/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 542 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
     m: &[f64; NU * NU],
@@ -5806,15 +5278,15 @@ pub fn constrained_accelerations(
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
-    let elimination_4 = b_0_ * elimination_1 - b_1_;
+    let elimination_4 = -(b_1_ - b_0_ * elimination_1);
     let elimination_5 = b_3_4_ * elimination_0;
     let elimination_6 = b_0_3_ * elimination_5;
-    let elimination_7 = b_0_6_ * elimination_5 - b_3_6_;
-    let elimination_8 = b_0_ * elimination_5 - b_3_;
+    let elimination_7 = -(b_3_6_ - b_0_6_ * elimination_5);
+    let elimination_8 = -(b_3_ - b_0_ * elimination_5);
     let elimination_9 = b_4_4_ * elimination_0;
-    let elimination_10 = b_0_3_ * elimination_9 - b_4_3_;
-    let elimination_11 = b_0_6_ * elimination_9 - b_4_6_;
-    let elimination_12 = b_0_ * elimination_9 - b_4_;
+    let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
+    let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
+    let elimination_12 = -(b_4_ - b_0_ * elimination_9);
     let x1 = 1.0 / b_1_0_;
     let elimination_13 = x1;
     let elimination_14 = b_2_0_ * elimination_13;
@@ -5822,7 +5294,7 @@ pub fn constrained_accelerations(
     let elimination_16 = -(elimination_2 * elimination_14);
     let elimination_17 = b_1_5_ * elimination_14;
     let elimination_18 = -(elimination_3 * elimination_14);
-    let elimination_19 = -b_2_ - elimination_4 * elimination_14;
+    let elimination_19 = -(b_2_ + elimination_4 * elimination_14);
     let elimination_20 = b_3_0_ * elimination_13;
     let elimination_21 = b_3_1_ - b_1_1_ * elimination_20;
     let elimination_22 = elimination_6 - elimination_2 * elimination_20;
@@ -5873,7 +5345,7 @@ pub fn constrained_accelerations(
     let elimination_65 = elimination_19 * elimination_61;
     let elimination_66 = x1;
     let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
-    let elimination_68 = elimination_66 * (-b_1_5_ - b_1_1_ * elimination_63);
+    let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
     let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
     let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
     let elimination_71 = x0;

@@ -505,18 +505,18 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 811usize),
-        ("forcing", 1549usize),
-        ("constraint_matrix", 154usize),
-        ("constraint_bias", 439usize),
-        ("state_terms", 2661usize),
-        ("outputs", 949usize),
-        ("holonomic", 32usize),
-        ("holonomic_jacobian", 92usize),
-        ("dynamics_jacobian", 10512usize),
-        ("velocity_constraint_jacobian", 727usize),
-        ("acceleration_constraint_jacobian", 3194usize),
-        ("constrained_accelerations", 616usize),
+        ("mass_matrix", 771usize),
+        ("forcing", 1432usize),
+        ("constraint_matrix", 137usize),
+        ("constraint_bias", 382usize),
+        ("state_terms", 2465usize),
+        ("outputs", 902usize),
+        ("holonomic", 31usize),
+        ("holonomic_jacobian", 82usize),
+        ("dynamics_jacobian", 9173usize),
+        ("velocity_constraint_jacobian", 623usize),
+        ("acceleration_constraint_jacobian", 2478usize),
+        ("constrained_accelerations", 622usize),
     ],
     components: &["whipple", "gyro", "lean"],
     roles: Roles {
@@ -1040,7 +1040,7 @@ pub fn kinematics_jacobian(
     du[98usize] = 0.0;
     du[99usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 811 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 771 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     let q3 = q[2usize];
@@ -1094,238 +1094,217 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6;
-    let x11 = x3 * x5 * x7;
-    let x12 = x3 * x6 + x2 * x5 * x7;
-    let x13 = d2 * x5;
-    let x14 = d3 * x8;
-    let x15 = d1 * x5;
-    let x16 = d2 * x4;
-    let x17 = d3 * x6;
-    let x18 = lam_.cos();
-    let x19 = lam_.sin();
-    let x20 = q10.cos();
-    let x21 = q10.sin();
-    let x22 = l1 * x4;
-    let x23 = l2 * x5;
-    let x24 = x22 + x23;
-    let x25 = l2 * x4;
-    let x26 = l1 * x5;
-    let x27 = x25 - x26;
-    let x28 = rr - x25 + x26;
-    let x29 = -x22 - x23;
-    let x30 = x4 * x18;
-    let x31 = x5 * x19;
-    let x32 = x30 + x31;
-    let x33 = x4 * x19;
-    let x34 = x5 * x18;
-    let x35 = x33 - x34;
-    let x36 = x34 - x33;
-    let x37 = x2 * x20;
-    let x38 = rr.powi(2i32) * md;
-    let x39 = d2 + l4;
-    let x40 = d3 + l3;
-    let x41 = x4 * x39;
-    let x42 = x5 * x39;
-    let x43 = -d1 - x17;
-    let x44 = d3 * x3 * x7;
-    let x45 = x16 + x5 * x43;
-    let x46 = x4 * x43 - x13;
-    let x47 = x0 * x45 + x1 * x3 * x46;
-    let x48 = x1 * x45 - x0 * x3 * x46;
-    let x49 = x45.powi(2i32) + x46.powi(2i32);
-    let x50 = l5 * x35;
-    let x51 = x3 * l6 * x21;
-    let x52 = ic31 * x5;
-    let x53 = ic31 * x4;
-    let x54 = id22 * x3;
-    let x55 = ie11 * x9;
-    let x56 = ie31 * x2 * x4;
-    let x57 = ie22 * x12;
-    let x58 = ie31 * x9;
-    let x59 = ie33 * x2 * x4;
-    let x60 = ie11 * x4 * x6;
-    let x61 = ie31 * x5;
-    let x62 = ie31 * x4 * x6;
-    let x63 = if22 * x12;
-    let x64 = x12 * ig22_gyro;
-    let x65 = -(x4 * x7 * ig22_gyro);
-    let x66 = x6 * ig22_gyro;
-    let x67 = x2 * ig11_lean * x35;
-    let x68 = ig11_lean * x32;
-    let x69 = ig31 * x32;
-    let x70 = mc + md + me + mf + mg_gyro + mg_lean;
-    let x71 = x63 + x64;
-    let x72 = if22 + ig22_gyro;
-    let x73 = x53 - ic11 * x5;
-    let x74 = x25 - rr - x26;
-    let x75 = x3 * (x41 - rr - x15) - x14 - l3 * x8;
-    let x76 = d1 + x6 * x40;
-    let x77 = x42 + x4 * x76;
-    let x78 = x3 * (x16 - rr - x15) - x14;
-    let x79 = d1 + x17;
-    let x80 = x13 + x4 * x79;
-    let x81 = x0 * x78 - x1 * x80;
-    let x82 = x3 * (x50 - rr + d4 * x32) - l6 * (-(x2 * x21) - x3 * x20 * x32);
-    let x83 = l5 * x32 + d4 * x36 + l6 * x20 * x36;
-    let x84 = mc * (x0 * x3 * x74 - x1 * x24) - rr * md * x0 * x3
-        + me * (x0 * x75 - x1 * x77) + mf * x81 + mg_gyro * x81
-        + mg_lean * (x0 * x82 - x1 * x83);
-    let x85 = rr + x5 * x76 + x4 * (-d2 - l4);
-    let x86 = x3 * x7 * x40;
-    let x87 = x2 * x85;
-    let x88 = rr - x16 + x5 * x79;
-    let x89 = x2 * x88;
-    let x90 = rr - x50 + d4 * (-x30 - x31) - l6 * x20 * x32;
-    let x91 = x2 * x90;
-    let x92 = mc * x28;
-    let x93 = rr * md;
-    let x94 = mf + mg_gyro;
-    let x95 = x1 * x2 * (-x92 - x93) + x1 * (x44 - x89) * x94 + me * x1 * (x86 - x87)
-        + x1 * mg_lean * (-x51 - x91);
-    let x96 = x6 * (-d3 - l3) - d1;
-    let x97 = x41 + x5 * x96;
-    let x98 = x4 * x96 - x42;
-    let x99 = d4 + l6 * x20;
-    let x100 = l5 * x19 + x18 * x99;
-    let x101 = x19 * x99 - l5 * x18;
-    let x102 = x4 * x100 + x5 * x101;
-    let x103 = x4 * x101 - x5 * x100;
-    let x104 = mc * (x0 * x27 + x1 * x3 * x29) + mf * x47 + mg_gyro * x47
-        + me * (x0 * x97 + x1 * x3 * x98) + mg_lean * (x0 * x102 + x1 * x3 * x103);
-    let x105 = x3 * x5 * x7 * x40;
-    let x106 = x2 * x6 * x40;
-    let x107 = d3 * x94 * (x1 * (x11 - x10) - x0 * x4 * x7)
-        + me * (x1 * (x105 - x106) - x0 * x4 * x7 * x40);
-    let x108 = x3 * x21 * x32;
-    let x109 = l6 * mg_lean * (x1 * (x37 - x108) - x0 * x21 * x36);
-    let x110 = x1 * x78 + x0 * x80;
-    let x111 = mc * (x0 * x24 + x1 * x3 * x74) - rr * md * x1 * x3
-        + me * (x1 * x75 + x0 * x77) + mf * x110 + mg_gyro * x110
-        + mg_lean * (x1 * x82 + x0 * x83);
-    let x112 = x0 * x2 * (x92 + x93) + x0 * x94 * (x89 - x44) + me * x0 * (x87 - x86)
-        + x0 * mg_lean * (x51 + x91);
-    let x113 = mc * (x1 * x27 - x0 * x3 * x29) + mf * x48 + mg_gyro * x48
-        + me * (x1 * x97 - x0 * x3 * x98) + mg_lean * (x1 * x102 - x0 * x3 * x103);
-    let x114 = d3 * (x0 * (x10 - x11) - x1 * x4 * x7) * x94
-        + me * (x0 * (x106 - x105) - x1 * x4 * x7 * x40);
-    let x115 = l6 * mg_lean * (x0 * (x108 - x37) - x1 * x21 * x36);
-    let x116 = x78.powi(2i32) + x80.powi(2i32);
-    let x117 = x2 * (ic33 * x4 - x52);
-    let x118 = x2 * x20 * x32 - x3 * x21;
-    let x119 = ig31 * x118;
-    let x120 = x67 + x119;
-    let x121 = x3 * x20 + x2 * x21 * x32;
-    let x122 = x2 * ig31 * x35 + ig33 * x118;
-    let x123 = if11 + ig11_gyro;
-    let x124 = x2 * x80 * x88 - d3 * x3 * x7 * x80;
-    let x125 = x55 + x56 + if11 * x9 + x9 * ig11_gyro;
-    let x126 = mc * x2 * x24 * x28
-        + x4 * (x2 * x73 + x6 * x125 + x7 * (-x57 - x63 - x64) + x2 * x5 * x123)
-        + x5 * (x58 + x59 + x117) + me * (x2 * x77 * x85 - x3 * x7 * x40 * x77)
-        + mf * x124 + mg_gyro * x124 + mg_lean * (x2 * x83 * x90 + x3 * l6 * x21 * x83)
-        + x32 * x120 + ig22_lean * x21 * x36 * x121 + x20 * x36 * x122;
-    let x127 = x45 * x78 - x3 * x46 * x80;
-    let x128 = x6 * (x57 + x63 + x64) + x7 * x125 + x3 * (ic22 + id22)
-        + mc * (x3 * x27 * x74 - x3 * x24 * x29) + me * (x75 * x97 - x3 * x77 * x98)
-        + mf * x127 + mg_gyro * x127 + mg_lean * (x82 * x102 - x3 * x83 * x103)
-        + ig22_lean * x20 * x121 - x21 * x122;
-    let x129 = ie33 + if11 + ig11_gyro;
-    let x130 = x58 + x2 * x4 * x129
-        + d3 * x94 * (x7 * (-(x4 * x78) - x3 * x5 * x80) + x2 * x6 * x80)
-        + me * (x7 * (-(x4 * x40 * x75) - x3 * x5 * x40 * x77) + x2 * x6 * x40 * x77);
-    let x131 = x67 + x119
-        + l6 * mg_lean * (x3 * x21 * x32 * x83 - x21 * x36 * x82 - x2 * x20 * x83);
-    let x132 = d3.powi(2i32) * x7.powi(2i32) + x88.powi(2i32);
-    let x133 = ig31 * x20 * x36;
-    let x134 = ig33 * x20 * x36;
-    let x135 = ie22 + if22 + ig22_gyro;
-    let x136 = x7
-        * (x60 + x61 + x4 * x6 * (if11 - ie22 - if22 + ig11_gyro - ig22_gyro)
-            + d3 * (mf * x46 + mg_gyro * x46))
-        + x21 * (-x69 - x134 - l6 * mg_lean * x103) + me * x7 * x40 * x98
-        + ig22_lean * x20 * x21 * x36;
-    let x137 = x62 + x5 * x129 + d3 * x94 * (d3 * x5 * x7.powi(2i32) + x6 * x88)
-        + me * (x6 * x40 * x85 + x5 * x7.powi(2i32) * x40.powi(2i32));
-    let x138 = x4 * x7 * (-if22 - ig22_gyro);
-    let x139 = x68 + x133 + l6 * mg_lean * (l6 * x21.powi(2i32) * x32 - x20 * x90);
-    let x140 = ie31 * x7 + d3 * x7 * x94 * (x5 * x46 - x4 * x45)
-        + me * x7 * (x5 * x40 * x98 - x4 * x40 * x97);
-    let x141 = x6 * x72;
-    let x142 = l6 * mg_lean * (-(x21 * x36 * x102) - x21 * x32 * x103) - ig31 * x21;
-    m[0usize] = x70;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = d3 * x8;
+    let x13 = d1 * x5;
+    let x14 = d2 * x4;
+    let x15 = lam_.cos();
+    let x16 = lam_.sin();
+    let x17 = q10.cos();
+    let x18 = q10.sin();
+    let x19 = l1 * x4 + l2 * x5;
+    let x20 = l2 * x4;
+    let x21 = l1 * x5;
+    let x22 = x20 - x21;
+    let x23 = rr - x20 + x21;
+    let x24 = x4 * x15 + x5 * x16;
+    let x25 = x4 * x16 - x5 * x15;
+    let x26 = x19.powi(2i32);
+    let x27 = rr.powi(2i32) * md;
+    let x28 = d2 + l4;
+    let x29 = d3 + l3;
+    let x30 = x4 * x28;
+    let x31 = d1 + d3 * x6;
+    let x32 = x5 * x31;
+    let x33 = x14 - x32;
+    let x34 = d2 * x5 + x4 * x31;
+    let x35 = x0 * x33 - x1 * x3 * x34;
+    let x36 = x1 * x33 + x0 * x3 * x34;
+    let x37 = x34.powi(2i32);
+    let x38 = x33.powi(2i32) + x37;
+    let x39 = l5 * x25;
+    let x40 = ic31 * x5;
+    let x41 = ic31 * x4;
+    let x42 = id22 * x3;
+    let x43 = ie11 * x9;
+    let x44 = ie31 * x2 * x4;
+    let x45 = ie31 * x9;
+    let x46 = ie33 * x2 * x4;
+    let x47 = ie11 * x4 * x6;
+    let x48 = ie31 * x5;
+    let x49 = ie31 * x4 * x6;
+    let x50 = if22 * x11;
+    let x51 = x11 * ig22_gyro;
+    let x52 = -(x4 * x7 * ig22_gyro);
+    let x53 = x6 * ig22_gyro;
+    let x54 = x2 * ig11_lean * x25;
+    let x55 = ig11_lean * x24;
+    let x56 = ig31 * x24;
+    let x57 = mc + md + me + mf + mg_gyro + mg_lean;
+    let x58 = x50 + x51;
+    let x59 = if22 + ig22_gyro;
+    let x60 = x41 - ic11 * x5;
+    let x61 = x12 + l3 * x8 + x3 * (rr + x13 - x30);
+    let x62 = d1 + x6 * x29;
+    let x63 = x5 * x28 + x4 * x62;
+    let x64 = x12 + x3 * (rr + x13 - x14);
+    let x65 = x1 * x34 + x0 * x64;
+    let x66 = d4 * x24;
+    let x67 = x3 * (rr - x39 - x66) - l6 * (x2 * x18 + x3 * x17 * x24);
+    let x68 = l5 * x24 - l6 * x17 * x25 - d4 * x25;
+    let x69 = -(rr * md * x0 * x3 + mc * (x1 * x19 + x0 * x3 * x23)
+        + me * (x0 * x61 + x1 * x63) + mf * x65 + mg_gyro * x65
+        + mg_lean * (x0 * x67 + x1 * x68));
+    let x70 = x5 * x62;
+    let x71 = rr - x30 + x70;
+    let x72 = x3 * x7 * x29 - x2 * x71;
+    let x73 = rr - x14 + x32;
+    let x74 = d3 * x3 * x7 - x2 * x73;
+    let x75 = rr - x39 - x66 - l6 * x17 * x24;
+    let x76 = x3 * l6 * x18 + x2 * x75;
+    let x77 = mc * x23 + rr * md;
+    let x78 = mf + mg_gyro;
+    let x79 = x1 * x74 * x78 + me * x1 * x72 - x1 * mg_lean * x76 - x1 * x2 * x77;
+    let x80 = x30 - x70;
+    let x81 = d4 + l6 * x17;
+    let x82 = l5 * x16 + x15 * x81;
+    let x83 = l5 * x15 - x16 * x81;
+    let x84 = x4 * x82 - x5 * x83;
+    let x85 = x5 * x82 + x4 * x83;
+    let x86 = mc * (x0 * x22 - x1 * x3 * x19) + mf * x35 + mg_gyro * x35
+        + me * (x0 * x80 - x1 * x3 * x63) + mg_lean * (x0 * x84 - x1 * x3 * x85);
+    let x87 = x3 * x5 * x7 * x29 - x2 * x6 * x29;
+    let x88 = -(me * (x0 * x4 * x7 * x29 - x1 * x87)
+        + d3 * (x0 * x4 * x7 + x1 * x10) * x78);
+    let x89 = x2 * x17 - x3 * x18 * x24;
+    let x90 = l6 * mg_lean * (x1 * x89 + x0 * x18 * x25);
+    let x91 = x0 * x34 - x1 * x64;
+    let x92 = -(rr * md * x1 * x3 - mc * (x0 * x19 - x1 * x3 * x23)
+        - me * (x0 * x63 - x1 * x61) - mf * x91 - mg_gyro * x91
+        - mg_lean * (x0 * x68 - x1 * x67));
+    let x93 = x0 * x2 * x77 + x0 * mg_lean * x76 - me * x0 * x72 - x0 * x74 * x78;
+    let x94 = mc * (x1 * x22 + x0 * x3 * x19) + mf * x36 + mg_gyro * x36
+        + me * (x1 * x80 + x0 * x3 * x63) + mg_lean * (x1 * x84 + x0 * x3 * x85);
+    let x95 = d3 * (x0 * x10 - x1 * x4 * x7) * x78
+        - me * (x1 * x4 * x7 * x29 + x0 * x87);
+    let x96 = l6 * mg_lean * (x1 * x18 * x25 - x0 * x89);
+    let x97 = x63.powi(2i32);
+    let x98 = x37 + x64.powi(2i32);
+    let x99 = x2 * (x40 - ic33 * x4);
+    let x100 = x3 * x18 - x2 * x17 * x24;
+    let x101 = ig31 * x100;
+    let x102 = x54 - x101;
+    let x103 = x3 * x17 + x2 * x18 * x24;
+    let x104 = x2 * ig31 * x25 - ig33 * x100;
+    let x105 = if11 + ig11_gyro;
+    let x106 = x2 * x34 * x73 - d3 * x3 * x7 * x34;
+    let x107 = x43 + x44 + if11 * x9 + x9 * ig11_gyro;
+    let x108 = ie22 * x11 + x50 + x51;
+    let x109 = mc * x2 * x19 * x23
+        + x4 * (x2 * x60 + x6 * x107 + x2 * x5 * x105 - x7 * x108)
+        + x5 * (x45 + x46 - x99) + me * (x2 * x63 * x71 - x3 * x7 * x29 * x63)
+        + mf * x106 + mg_gyro * x106 + mg_lean * (x2 * x68 * x75 + x3 * l6 * x18 * x68)
+        + x24 * x102 - ig22_lean * x18 * x25 * x103 - x17 * x25 * x104;
+    let x110 = x3 * x34.powi(2i32) - x33 * x64;
+    let x111 = x6 * x108 + x7 * x107 + x3 * (ic22 + id22)
+        + mc * (x3 * x19.powi(2i32) - x3 * x22 * x23)
+        + me * (x3 * x63.powi(2i32) - x61 * x80) + mf * x110 + mg_gyro * x110
+        + ig22_lean * x17 * x103 - x18 * x104 - mg_lean * (x67 * x84 - x3 * x68 * x85);
+    let x112 = ie33 + if11 + ig11_gyro;
+    let x113 = x45 + x2 * x4 * x112
+        + d3 * x78 * (x7 * (x4 * x64 - x3 * x5 * x34) + x2 * x6 * x34)
+        + me * (x7 * (x4 * x29 * x61 - x3 * x5 * x29 * x63) + x2 * x6 * x29 * x63);
+    let x114 = x54 - x101
+        + l6 * mg_lean * (x3 * x18 * x24 * x68 - x2 * x17 * x68 - x18 * x25 * x67);
+    let x115 = d3.powi(2i32) * x7.powi(2i32) + x73.powi(2i32);
+    let x116 = ig31 * x17 * x25;
+    let x117 = ig33 * x17 * x25;
+    let x118 = ie22 + if22 + ig22_gyro;
+    let x119 = x7
+        * (x47 + x48 - d3 * (mf * x34 + mg_gyro * x34)
+            - x4 * x6 * (ie22 - if11 + if22 - ig11_gyro + ig22_gyro))
+        - me * x7 * x29 * x63 - ig22_lean * x17 * x18 * x25
+        - x18 * (x56 - x117 - l6 * mg_lean * x85);
+    let x120 = x49 + x5 * x112 + d3 * x78 * (d3 * x5 * x7.powi(2i32) + x6 * x73)
+        + me * (x6 * x29 * x71 + x5 * x7.powi(2i32) * x29.powi(2i32));
+    let x121 = -(x4 * x7 * x59);
+    let x122 = x55 - x116 + l6 * mg_lean * (l6 * x18.powi(2i32) * x24 - x17 * x75);
+    let x123 = ie31 * x7 - me * x7 * (x4 * x29 * x80 + x5 * x29 * x63)
+        - d3 * x7 * x78 * (x4 * x33 + x5 * x34);
+    let x124 = x6 * x59;
+    let x125 = -(ig31 * x18 - l6 * mg_lean * (x18 * x25 * x84 + x18 * x24 * x85));
+    m[0usize] = x57;
     m[1usize] = 0.0;
-    m[2usize] = x84;
-    m[3usize] = x95;
-    m[4usize] = x104;
+    m[2usize] = x69;
+    m[3usize] = x79;
+    m[4usize] = x86;
     m[5usize] = 0.0;
-    m[6usize] = x107;
+    m[6usize] = x88;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
-    m[9usize] = x109;
+    m[9usize] = x90;
     m[10usize] = 0.0;
-    m[11usize] = x70;
-    m[12usize] = x111;
-    m[13usize] = x112;
-    m[14usize] = x113;
+    m[11usize] = x57;
+    m[12usize] = x92;
+    m[13usize] = x93;
+    m[14usize] = x94;
     m[15usize] = 0.0;
-    m[16usize] = x114;
+    m[16usize] = x95;
     m[17usize] = 0.0;
     m[18usize] = 0.0;
-    m[19usize] = x115;
-    m[20usize] = x84;
-    m[21usize] = x111;
-    m[22usize] = x9 * (x55 + x56) + ie22 * x12.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x12.powi(2i32) + x9.powi(2i32) * ig11_gyro + x12.powi(2i32) * ig22_gyro
+    m[19usize] = x96;
+    m[20usize] = x69;
+    m[21usize] = x92;
+    m[22usize] = x9 * (x43 + x44) + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+        + if22 * x11.powi(2i32) + x9.powi(2i32) * ig11_gyro + x11.powi(2i32) * ig22_gyro
         + x2
-            * (x4 * (x58 + x59 + x117 + x2 * x4 * x123) - x2 * x5 * x73 + id11 * x2
-                + x35 * x120) + x3.powi(2i32) * (ic22 + id22 + x38)
-        + mc * (x24.powi(2i32) + x3.powi(2i32) * x74.powi(2i32))
-        + me * (x75.powi(2i32) + x77.powi(2i32)) + mf * x116 + mg_gyro * x116
-        + mg_lean * (x82.powi(2i32) + x83.powi(2i32)) + ig22_lean * x121.powi(2i32)
-        + x118 * x122;
-    m[23usize] = x126;
-    m[24usize] = x128;
-    m[25usize] = x54;
-    m[26usize] = x130;
-    m[27usize] = x71;
-    m[28usize] = x64;
-    m[29usize] = x131;
-    m[30usize] = x95;
-    m[31usize] = x112;
-    m[32usize] = x126;
-    m[33usize] = id11 + mc * x28.powi(2i32) + x38
+            * (x4 * (x45 + x46 - x99 + x2 * x4 * x105) - x2 * x5 * x60 + id11 * x2
+                + x25 * x102) + x3.powi(2i32) * (ic22 + id22 + x27)
+        + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x61.powi(2i32) + x97)
+        + mf * x98 + mg_gyro * x98 + mg_lean * (x67.powi(2i32) + x68.powi(2i32))
+        + ig22_lean * x103.powi(2i32) - x100 * x104;
+    m[23usize] = x109;
+    m[24usize] = x111;
+    m[25usize] = x42;
+    m[26usize] = x113;
+    m[27usize] = x58;
+    m[28usize] = x51;
+    m[29usize] = x114;
+    m[30usize] = x79;
+    m[31usize] = x93;
+    m[32usize] = x109;
+    m[33usize] = id11 + mc * x23.powi(2i32) + x27
         + x4
-            * (ic11 * x4 + x52 + x6 * (x60 + x61)
-                + x4 * (x7.powi(2i32) * x135 + x6.powi(2i32) * x123))
-        + x5 * (x53 + ic33 * x5 + x62 + ie33 * x5 + x5 * x123)
-        + me * (x7.powi(2i32) * x40.powi(2i32) + x85.powi(2i32)) + mf * x132
-        + mg_gyro * x132 + mg_lean * (l6.powi(2i32) * x21.powi(2i32) + x90.powi(2i32))
-        + x32 * (x68 + x133) + ig22_lean * x21.powi(2i32) * x36.powi(2i32)
-        + x20 * x36 * (x69 + x134);
-    m[34usize] = x136;
+            * (ic11 * x4 + x40 + x6 * (x47 + x48)
+                + x4 * (x7.powi(2i32) * x118 + x6.powi(2i32) * x105))
+        + x5 * (x41 + ic33 * x5 + x49 + ie33 * x5 + x5 * x105)
+        + me * (x7.powi(2i32) * x29.powi(2i32) + x71.powi(2i32)) + mf * x115
+        + mg_gyro * x115 + mg_lean * (l6.powi(2i32) * x18.powi(2i32) + x75.powi(2i32))
+        + x24 * (x55 - x116) + ig22_lean * x18.powi(2i32) * x25.powi(2i32)
+        - x17 * x25 * (x56 - x117);
+    m[34usize] = x119;
     m[35usize] = 0.0;
-    m[36usize] = x137;
-    m[37usize] = x138;
-    m[38usize] = x65;
-    m[39usize] = x139;
-    m[40usize] = x104;
-    m[41usize] = x113;
-    m[42usize] = x128;
-    m[43usize] = x136;
-    m[44usize] = ic22 + id22 + mc * (x27.powi(2i32) + x29.powi(2i32)) + mf * x49
-        + mg_gyro * x49 + ig22_lean * x20.powi(2i32) + ig33 * x21.powi(2i32)
-        + x6.powi(2i32) * x135 + x7.powi(2i32) * (ie11 + if11 + ig11_gyro)
-        + me * (x97.powi(2i32) + x98.powi(2i32))
-        + mg_lean * (x102.powi(2i32) + x103.powi(2i32));
+    m[36usize] = x120;
+    m[37usize] = x121;
+    m[38usize] = x52;
+    m[39usize] = x122;
+    m[40usize] = x86;
+    m[41usize] = x94;
+    m[42usize] = x111;
+    m[43usize] = x119;
+    m[44usize] = ic22 + id22 + mc * (x26 + x22.powi(2i32)) + mf * x38 + mg_gyro * x38
+        + ig22_lean * x17.powi(2i32) + ig33 * x18.powi(2i32) + x6.powi(2i32) * x118
+        + x7.powi(2i32) * (ie11 + if11 + ig11_gyro) + me * (x97 + x80.powi(2i32))
+        + mg_lean * (x84.powi(2i32) + x85.powi(2i32));
     m[45usize] = id22;
-    m[46usize] = x140;
-    m[47usize] = x141;
-    m[48usize] = x66;
-    m[49usize] = x142;
+    m[46usize] = x123;
+    m[47usize] = x124;
+    m[48usize] = x53;
+    m[49usize] = x125;
     m[50usize] = 0.0;
     m[51usize] = 0.0;
-    m[52usize] = x54;
+    m[52usize] = x42;
     m[53usize] = 0.0;
     m[54usize] = id22;
     m[55usize] = id22;
@@ -1333,51 +1312,51 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     m[57usize] = 0.0;
     m[58usize] = 0.0;
     m[59usize] = 0.0;
-    m[60usize] = x107;
-    m[61usize] = x114;
-    m[62usize] = x130;
-    m[63usize] = x137;
-    m[64usize] = x140;
+    m[60usize] = x88;
+    m[61usize] = x95;
+    m[62usize] = x113;
+    m[63usize] = x120;
+    m[64usize] = x123;
     m[65usize] = 0.0;
-    m[66usize] = ie33 + if11 + ig11_gyro + me * x40.powi(2i32) + d3.powi(2i32) * x94;
+    m[66usize] = ie33 + if11 + ig11_gyro + me * x29.powi(2i32) + d3.powi(2i32) * x78;
     m[67usize] = 0.0;
     m[68usize] = 0.0;
     m[69usize] = 0.0;
     m[70usize] = 0.0;
     m[71usize] = 0.0;
-    m[72usize] = x71;
-    m[73usize] = x138;
-    m[74usize] = x141;
+    m[72usize] = x58;
+    m[73usize] = x121;
+    m[74usize] = x124;
     m[75usize] = 0.0;
     m[76usize] = 0.0;
-    m[77usize] = x72;
+    m[77usize] = x59;
     m[78usize] = ig22_gyro;
     m[79usize] = 0.0;
     m[80usize] = 0.0;
     m[81usize] = 0.0;
-    m[82usize] = x64;
-    m[83usize] = x65;
-    m[84usize] = x66;
+    m[82usize] = x51;
+    m[83usize] = x52;
+    m[84usize] = x53;
     m[85usize] = 0.0;
     m[86usize] = 0.0;
     m[87usize] = ig22_gyro;
     m[88usize] = ig22_gyro;
     m[89usize] = 0.0;
-    m[90usize] = x109;
-    m[91usize] = x115;
-    m[92usize] = x131;
-    m[93usize] = x139;
-    m[94usize] = x142;
+    m[90usize] = x90;
+    m[91usize] = x96;
+    m[92usize] = x114;
+    m[93usize] = x122;
+    m[94usize] = x125;
     m[95usize] = 0.0;
     m[96usize] = 0.0;
     m[97usize] = 0.0;
     m[98usize] = 0.0;
     m[99usize] = ig11_lean
         + l6.powi(2i32) * mg_lean
-            * (x20.powi(2i32) + x21.powi(2i32) * x36.powi(2i32)
-                + x21.powi(2i32) * x32.powi(2i32));
+            * (x17.powi(2i32) + x18.powi(2i32) * x25.powi(2i32)
+                + x18.powi(2i32) * x24.powi(2i32));
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 1549 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 1432 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1460,389 +1439,334 @@ pub fn forcing(
     let x14 = d3 * x8;
     let x15 = d1 * x5;
     let x16 = d2 * x4;
-    let x17 = d3 * x6;
-    let x18 = lam_.cos();
-    let x19 = lam_.sin();
-    let x20 = q10.cos();
-    let x21 = q10.sin();
-    let x22 = q10 * k9;
-    let x23 = l1 * x4;
-    let x24 = l2 * x5;
-    let x25 = x23 + x24;
-    let x26 = l2 * x4;
-    let x27 = l1 * x5;
-    let x28 = x26 - x27;
-    let x29 = rr - x26 + x27;
-    let x30 = -x23 - x24;
-    let x31 = x4 * x18;
-    let x32 = x5 * x19;
-    let x33 = x31 + x32;
-    let x34 = x4 * x19;
-    let x35 = x5 * x18;
-    let x36 = x34 - x35;
-    let x37 = x35 - x34;
-    let x38 = x3 * x21;
-    let x39 = l3 * x4 * x6;
-    let x40 = l4 * x5;
-    let x41 = l3 * x8;
-    let x42 = l4 * x4;
-    let x43 = l3 * x5 * x6;
-    let x44 = d2 + l4;
-    let x45 = d3 + l3;
-    let x46 = x4 * x44;
-    let x47 = x5 * x44;
-    let x48 = u5 * d2 * x5;
-    let x49 = -d1 - x17;
-    let x50 = x16 + x5 * x49;
-    let x51 = x4 * x49 - x13;
-    let x52 = u7.powi(2i32) * d3 * x6;
-    let x53 = l5 * x36;
-    let x54 = l5 * x18;
-    let x55 = l5 * x19;
-    let x56 = d4 * x18 + x55 + l6 * x18 * x20;
-    let x57 = d4 * x19 - x54 + l6 * x19 * x20;
-    let x58 = u3 * x3;
-    let x59 = u3 * x2 * x4;
-    let x60 = u4 * x5;
-    let x61 = u4 * x4 - u3 * x2 * x5;
-    let x62 = x59 + x60;
-    let x63 = u5 + x58;
-    let x64 = x4 * x61;
-    let x65 = x5 * x62;
-    let x66 = x4 * x62;
-    let x67 = x5 * x61;
-    let x68 = u5 * x62;
-    let x69 = u5 * x61;
-    let x70 = ic11 * x61 + ic31 * x62;
-    let x71 = ic31 * x61 + ic33 * x62;
-    let x72 = x63 * x71;
-    let x73 = ic22 * x62 * x63;
-    let x74 = x62 * x70;
-    let x75 = x61 * x71;
-    let x76 = u5 + u6 + x58;
-    let x77 = id22 * x62 * x76;
-    let x78 = u3 * x11;
-    let x79 = u4 * x4 * x7;
-    let x80 = u5 * x6;
-    let x81 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
-    let x82 = x78 - x79 + x80;
-    let x83 = u7 + x59 + x60;
-    let x84 = x5 * x83;
-    let x85 = x8 * x81;
-    let x86 = x10 * x82;
-    let x87 = x3 * x4 * x83;
-    let x88 = x7 * x81;
-    let x89 = x6 * x82;
-    let x90 = x4 * x83;
-    let x91 = x6 * x81;
-    let x92 = x7 * x82;
-    let x93 = x91 - x92;
-    let x94 = u7 * x81;
-    let x95 = ie11 * x81 + ie31 * x83;
-    let x96 = ie31 * x81 + ie33 * x83;
-    let x97 = x82 * x96;
-    let x98 = ie22 * x82 * x83;
-    let x99 = x83 * x95;
-    let x100 = x81 * x96;
-    let x101 = ie22 * x81 * x82;
-    let x102 = x82 * x95;
-    let x103 = u8 + x78 - x79 + x80;
-    let x104 = x10 * x103;
-    let x105 = x6 * x103;
-    let x106 = x7 * x103;
-    let x107 = x91 - x106;
-    let x108 = u5 * x107;
-    let x109 = if22 * x83 * x103;
-    let x110 = if22 * x81 * x103;
-    let x111 = u8 + u9 + x78 - x79 + x80;
-    let x112 = x10 * x111;
-    let x113 = x6 * x111;
-    let x114 = x7 * x111;
-    let x115 = x91 - x114;
-    let x116 = u5 * x115;
-    let x117 = ig22_gyro * x83 * x111;
-    let x118 = ig22_gyro * x81 * x111;
-    let x119 = u10 + u3 * x2 * x36 + u4 * x33;
-    let x120 = u10 * c9;
-    let x121 = -x22 - x120;
-    let x122 = x22 + x120;
-    let x123 = -x31 - x32;
-    let x124 = x27 - x26;
-    let x125 = u3 * x4 * (x85 + x86 - x87);
-    let x126 = u4 * x5 * (x88 + x89);
-    let x127 = u3 * x4 * (x85 - x87 + x104);
-    let x128 = u4 * x5 * (x88 + x105);
-    let x129 = u3 * x4 * (x85 - x87 + x112);
-    let x130 = u4 * x5 * (x88 + x113);
-    let x131 = u5 * x4 * x49;
-    let x132 = d1 + x6 * x45;
-    let x133 = x47 + x4 * x132;
-    let x134 = x16 - rr - x15;
-    let x135 = x3 * x134;
-    let x136 = x135 - x14;
-    let x137 = d1 + x17;
-    let x138 = x4 * x137;
-    let x139 = x13 + x138;
-    let x140 = -(x2 * x21) - x3 * x20 * x33;
-    let x141 = d4 * x33;
-    let x142 = l6 * x140;
-    let x143 = l5 * x33 + d4 * x37 + l6 * x20 * x37;
-    let x144 = rr + x5 * x132 + x4 * (-d2 - l4);
-    let x145 = x5 * x137;
-    let x146 = rr - x16 + x145;
-    let x147 = l6 * x20 * x33;
-    let x148 = rr - x53 + d4 * x123 - x147;
-    let x149 = x6 * (-d3 - l3) - d1;
-    let x150 = x4 * x149 - x47;
-    let x151 = d4 + l6 * x20;
-    let x152 = x55 + x18 * x151;
-    let x153 = x19 * x151 - x54;
-    let x154 = x4 * x153 - x5 * x152;
-    let x155 = x2 * x20 - x3 * x21 * x33;
-    let x156 = x2 * x20 * x33;
-    let x157 = x156 - x38;
-    let x158 = x3 * x20 + x2 * x21 * x33;
-    let x159 = u3
-        * (x2 * (-(u4 * rr) - u4 * x29) - u3 * x25 - u4 * x2 * x124
-            - 2.0 * (u5 * x3 * x25)) + u5.powi(2i32) * x30;
-    let x160 = 2.0 * (u5 * x28) + u3 * (-x12 - x3 * x124);
-    let x161 = u5.powi(2i32) * x124 + u4.powi(2i32) * x29 - u3 * x3 * x160;
-    let x162 = u3 * x2 * x160 - 2.0 * (u4 * u5 * x30);
-    let x163 = x3 * x161;
-    let x164 = x2 * x162;
-    let x165 = -u3.powi(2i32) - u4.powi(2i32);
-    let x166 = u7 * x5;
-    let x167 = u5 * x4 * x6;
-    let x168 = x3 * (x7 * (-u4 - x166) + x167);
-    let x169 = u7 + x60;
-    let x170 = x2 * x6 * x169;
-    let x171 = x168 + x170;
-    let x172 = rr - x16 - x42 + x43 + x145;
-    let x173 = u5 * x5 * x44;
-    let x174 = u5 * x4 * x149;
-    let x175 = 2.0 * (u7 * x7 * x45) - u5 * x44;
-    let x176 = u4 * x2 * x134;
-    let x177 = u5 * x3 * (-(d1 * x4) - x13);
-    let x178 = u5.powi(2i32) * x149;
-    let x179 = u7.powi(2i32) * x6 * x45;
-    let x180 = u3
-        * (u4 * x3 * x7 * x45 - l4 * (u5 * x3 * x5 - u4 * x2 * x4) - l3 * x171
-            - u3 * (x13 + x39 + x40 + x138) - u4 * x2 * x172 - x3 * (x173 - x174) + x176
-            + x177 - d3 * x171 - u7 * x10 * x45) + x4 * (x178 - x179) + u5 * x5 * x175;
-    let x181 = u5 * x50;
-    let x182 = -(u7 * d3) - u7 * x45;
-    let x183 = u5 * (x42 - x43) - u7 * l3 * x4 * x7
-        + u3 * (l4 * x3 * x4 - x14 - x41 + x135) + u5 * x4 * x44 + u5 * x5 * x149 + x181
-        + x4 * x7 * x182;
-    let x184 = u4 * (u4 * x172 + 2.0 * (u7 * x6 * x45)) + x5 * (x179 - x178)
-        - u3 * x3 * x183 + u5 * x4 * x175;
-    let x185 = u5 * x139;
-    let x186 = u4
-        * (x173 - u7 * l3 * x5 * x7 - u4 * x7 * x45 - x174 - u5 * (-x39 - x40) + x185
-            + x5 * x7 * x182) + u3 * x2 * x183 - u7.powi(2i32) * x7 * x45;
-    let x187 = x3 * x184;
-    let x188 = x2 * x186;
-    let x189 = 2.0 * (u7 * d3 * x7) - u5 * d2;
-    let x190 = u5.powi(2i32) * x49;
-    let x191 = u3
-        * (u4 * d3 * x3 * x7 + x176 + x177 - u3 * x139 - u4 * x2 * x146
-            - x3 * (x48 - x131) + d3 * (-x168 - x170 - u7 * x10)) + x4 * (x190 - x52)
-        + u5 * x5 * x189;
-    let x192 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) + u5 * x5 * x49 + x181
-        + u3 * x136;
-    let x193 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x146) + x5 * (x52 - x190)
-        - u3 * x3 * x192 + u5 * x4 * x189;
-    let x194 = u4 * (x48 - x131 + x185 + d3 * x7 * (-u4 - 2.0 * x166))
-        - u7.powi(2i32) * d3 * x7 + u3 * x2 * x192;
-    let x195 = x3 * x193;
-    let x196 = x2 * x194;
-    let x197 = x1 * (x195 - x196) + x0 * x191;
-    let x198 = u5 * x20 * x36 + u10 * x21 * x123;
-    let x199 = rr - x53 - x141 - x147;
-    let x200 = u5 * x5 * x56;
-    let x201 = u5 * x4 * x57;
-    let x202 = u5 * x57 - 2.0 * (u10 * l6 * x18 * x21);
-    let x203 = -(2.0 * (u10 * l6 * x19 * x21)) - u5 * x56;
-    let x204 = u3
-        * (u10 * l6 * x155 - u4 * rr * x2 - u4 * x3 * l6 * x21
-            - d4 * (u4 * x2 * x123 + u5 * x3 * x37)
-            - l5 * (-(u4 * x2 * x36) - u5 * x3 * x123)
-            - l6 * (u4 * (x38 - x156) - x2 * u10 * x20 - x3 * x198) - u3 * x143
-            - u4 * x2 * x199 - x3 * (x200 - x201)) + u5 * x4 * x202 + u5 * x5 * x203
-        - u10.powi(2i32) * l6 * x20 * x37;
-    let x205 = u5 * x20 * x33;
-    let x206 = u10 * x21 * x36;
-    let x207 = u5 * d4 * x33 + u5 * l5 * x36 + l6 * (x205 + x206)
-        + u3 * (x3 * l5 * x36 - x12 - x142 - x3 * d4 * x123) + u5 * x4 * x56
-        + u5 * x5 * x57 - u10 * l6 * x21 * x37;
-    let x208 = u4 * (u4 * x199 - 2.0 * (u10 * l6 * x20)) - u3 * x3 * x207
-        + u5 * x4 * x203 - u5 * x5 * x202 - u10.powi(2i32) * l6 * x20 * x33;
-    let x209 = u10.powi(2i32) * l6 * x21
+    let x17 = lam_.cos();
+    let x18 = lam_.sin();
+    let x19 = q10.cos();
+    let x20 = q10.sin();
+    let x21 = l1 * x4 + l2 * x5;
+    let x22 = l2 * x4;
+    let x23 = l1 * x5;
+    let x24 = x22 - x23;
+    let x25 = rr - x22 + x23;
+    let x26 = x4 * x17 + x5 * x18;
+    let x27 = x4 * x18 - x5 * x17;
+    let x28 = l3 * x4 * x6;
+    let x29 = l4 * x5;
+    let x30 = l3 * x8;
+    let x31 = l4 * x4;
+    let x32 = l3 * x5 * x6;
+    let x33 = d2 + l4;
+    let x34 = d3 + l3;
+    let x35 = x4 * x33;
+    let x36 = u5 * d2 * x5;
+    let x37 = d1 + d3 * x6;
+    let x38 = x5 * x37;
+    let x39 = x16 - x38;
+    let x40 = x4 * x37;
+    let x41 = x13 + x40;
+    let x42 = l5 * x27;
+    let x43 = l5 * x17;
+    let x44 = l5 * x18;
+    let x45 = d4 * x17 + x44 + l6 * x17 * x19;
+    let x46 = d4 * x18 - x43 + l6 * x18 * x19;
+    let x47 = u3 * x3;
+    let x48 = u3 * x2 * x4;
+    let x49 = u4 * x5;
+    let x50 = u3 * x2 * x5 - u4 * x4;
+    let x51 = x48 + x49;
+    let x52 = u5 + x47;
+    let x53 = x5 * x50 + x4 * x51;
+    let x54 = u5 * x51;
+    let x55 = u5 * x50;
+    let x56 = ic31 * x51 - ic11 * x50;
+    let x57 = ic33 * x51 - ic31 * x50;
+    let x58 = x52 * x57;
+    let x59 = ic22 * x51 * x52;
+    let x60 = x51 * x56;
+    let x61 = x50 * x57;
+    let x62 = u5 + u6 + x47;
+    let x63 = id22 * x51 * x62;
+    let x64 = u3 * x11;
+    let x65 = u4 * x4 * x7;
+    let x66 = u5 * x6;
+    let x67 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
+    let x68 = x64 - x65 + x66;
+    let x69 = u7 + x48 + x49;
+    let x70 = x5 * x69;
+    let x71 = x8 * x67;
+    let x72 = x10 * x68;
+    let x73 = x3 * x4 * x69;
+    let x74 = x7 * x67;
+    let x75 = x6 * x68;
+    let x76 = x4 * x69;
+    let x77 = x6 * x67;
+    let x78 = x77 - x7 * x68;
+    let x79 = u7 * x67;
+    let x80 = ie11 * x67 + ie31 * x69;
+    let x81 = ie31 * x67 + ie33 * x69;
+    let x82 = x68 * x81;
+    let x83 = ie22 * x68 * x69;
+    let x84 = x69 * x80;
+    let x85 = x67 * x81;
+    let x86 = ie22 * x67 * x68;
+    let x87 = x68 * x80;
+    let x88 = u8 + x64 - x65 + x66;
+    let x89 = x10 * x88;
+    let x90 = x6 * x88;
+    let x91 = x77 - x7 * x88;
+    let x92 = if22 * x69 * x88;
+    let x93 = if22 * x67 * x88;
+    let x94 = u8 + u9 + x64 - x65 + x66;
+    let x95 = x10 * x94;
+    let x96 = x6 * x94;
+    let x97 = x77 - x7 * x94;
+    let x98 = ig22_gyro * x69 * x94;
+    let x99 = ig22_gyro * x67 * x94;
+    let x100 = u10 + u3 * x2 * x27 + u4 * x26;
+    let x101 = u5 * x4 * x37;
+    let x102 = d1 + x6 * x34;
+    let x103 = x5 * x33 + x4 * x102;
+    let x104 = rr + x15 - x16;
+    let x105 = x3 * x104;
+    let x106 = x14 + x105;
+    let x107 = x2 * x20 + x3 * x19 * x26;
+    let x108 = d4 * x26;
+    let x109 = l6 * x107;
+    let x110 = l5 * x26 - l6 * x19 * x27 - d4 * x27;
+    let x111 = x5 * x102;
+    let x112 = rr - x35 + x111;
+    let x113 = rr - x16 + x38;
+    let x114 = rr - x42 - x108 - l6 * x19 * x26;
+    let x115 = mf + mg_gyro;
+    let x116 = d4 + l6 * x19;
+    let x117 = x44 + x17 * x116;
+    let x118 = x43 - x18 * x116;
+    let x119 = x5 * x117 + x4 * x118;
+    let x120 = x2 * x19 - x3 * x20 * x26;
+    let x121 = x3 * x20 - x2 * x19 * x26;
+    let x122 = x3 * x19 + x2 * x20 * x26;
+    let x123 = u3 * (x12 - x3 * x24) - 2.0 * (u5 * x24);
+    let x124 = u4.powi(2i32) * x25 + u3 * x3 * x123 - u5.powi(2i32) * x24;
+    let x125 = u3
+        * (u3 * x21 + 2.0 * (u5 * x3 * x21) - u4 * x2 * x24 + x2 * (u4 * rr + u4 * x25))
+        + u5.powi(2i32) * x21;
+    let x126 = 2.0 * (u4 * u5 * x21) - u3 * x2 * x123;
+    let x127 = x3 * x124 - x2 * x126;
+    let x128 = u3.powi(2i32) + u4.powi(2i32);
+    let x129 = rr - x16 - x31 + x32 + x38;
+    let x130 = u7 * d3 + u7 * x34;
+    let x131 = u5 * x39;
+    let x132 = u7 * l3 * x4 * x7 - u5 * (x31 - x32)
+        + u3 * (x14 + x30 - l4 * x3 * x4 + x105) - u5 * x4 * x33 + u5 * x5 * x102
+        + x4 * x7 * x130 - x131;
+    let x133 = u5 * x33 - 2.0 * (u7 * x7 * x34);
+    let x134 = u5.powi(2i32) * x102 + u7.powi(2i32) * x6 * x34;
+    let x135 = u4 * (u4 * x129 + 2.0 * (u7 * x6 * x34)) + x5 * x134 + u3 * x3 * x132
+        - u5 * x4 * x133;
+    let x136 = u7 * x5;
+    let x137 = u4 + x136;
+    let x138 = u5 * x4 * x6 - x7 * x137;
+    let x139 = x3 * x138;
+    let x140 = u7 + x49;
+    let x141 = x2 * x6 * x140;
+    let x142 = x139 + x141;
+    let x143 = u5 * x5 * x33;
+    let x144 = u5 * x4 * x102;
+    let x145 = u4 * x2 * x104;
+    let x146 = u5 * x3 * (d1 * x4 + x13);
+    let x147 = u3
+        * (l3 * x142 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * (x13 + x28 + x29 + x40)
+            + u4 * x2 * x129 - u4 * x3 * x7 * x34 + x3 * (x143 + x144) + x145 + x146
+            + d3 * x142 + u7 * x10 * x34) + x4 * x134 + u5 * x5 * x133;
+    let x148 = u5 * x41;
+    let x149 = u3 * x2 * x132 + u7.powi(2i32) * x7 * x34
         + u4
-            * (x200 - x201 - u5 * d4 * x36 - u5 * l5 * x123 - l6 * x198
-                + l6 * (u4 * x21 + u10 * x21 * x33)) + u3 * x2 * x207;
-    let x210 = x3 * x208;
-    let x211 = x2 * x209;
-    let x212 = x0 * (x196 - x195) + x1 * x191;
-    let x213 = x136 * x191 + x2 * x139 * x194 - x3 * x139 * x193;
-    let x214 = u4 + x64 + x65;
-    let x215 = u3 * x2 * x214 - u4 * (x66 - x67);
-    let x216 = ic22 * x215;
-    let x217 = x3 * (x67 - x66);
-    let x218 = x3 * x5 * x214;
-    let x219 = u5 * x2;
-    let x220 = -(x2 * x63) - x217 - x219;
-    let x221 = x68 + u3 * (x218 + x4 * x220) + u4 * x5 * (-(2.0 * u5) - x58);
-    let x222 = x3 * x4 * (-u4 - x64 - x65);
-    let x223 = u3 * (x222 + x5 * x220) - x69 + u4 * x4 * (2.0 * u5 + x58);
-    let x224 = ic11 * x221;
-    let x225 = ic31 * x223;
-    let x226 = -(x2 * x76) - x217 - x219;
-    let x227 = id11
-        * (x68 + u3 * (x218 + x4 * x226) + u4 * x5 * (-(2.0 * u5) - u6 - x58)
-            + x62 * x76);
-    let x228 = u4 + x166;
-    let x229 = x2 * (x7 * x228 - x167);
-    let x230 = x3 * x6 * x169;
-    let x231 = x4 * x93;
-    let x232 = x84 + x231;
-    let x233 = u5 * (2.0 * u7 + x59);
-    let x234 = u7 * x4;
-    let x235 = -x90 - x5 * (x92 - x91) - x234;
-    let x236 = x6 * (x233 - x125 - x126) - u7 * x82 + u3 * (x229 + x230 + x8 * x232)
-        + u4 * x7 * x235;
-    let x237 = u3 * (x3 * x4 * (-u4 - x84 - x231) + x5 * (x87 - x85 - x86 - x219))
-        - u5 * x93 + u4 * x4 * (u5 + x88 + x89);
-    let x238 = ie11 * x236;
-    let x239 = ie31 * x237;
-    let x240 = x2 * (x6 * x228 + u5 * x4 * x7);
-    let x241 = x3 * x7 * (-u7 - x60);
-    let x242 = u5 * (-(2.0 * u7) - x59);
-    let x243 = ie22
-        * (x94 + x7 * (x125 + x126 + x242) + u3 * (x240 + x241 + x10 * x232)
-            + u4 * x6 * x235);
-    let x244 = ie31 * x236;
-    let x245 = ie33 * x237;
-    let x246 = x4 * x107;
-    let x247 = x84 + x246;
-    let x248 = -x90 - x234 - x5 * (x106 - x91);
-    let x249 = if11
-        * (x6 * (x233 - x127 - x128) - u7 * x103 + u3 * (x229 + x230 + x8 * x247)
-            + u4 * x7 * x248 + x83 * x103);
-    let x250 = x94 + x7 * (x127 + x128 + x242) + u3 * (x240 + x241 + x10 * x247)
-        + u4 * x6 * x248;
-    let x251 = u3 * (x3 * x4 * (-u4 - x84 - x246) + x5 * (x87 - x85 - x104 - x219));
-    let x252 = u4 * x4 * (u5 + x88 + x105);
-    let x253 = x81 * x103;
-    let x254 = x4 * x115;
-    let x255 = x84 + x254;
-    let x256 = -x90 - x234 - x5 * (x114 - x91);
-    let x257 = ig11_gyro
-        * (x6 * (x233 - x129 - x130) - u7 * x111 + u3 * (x229 + x230 + x8 * x255)
-            + u4 * x7 * x256 + x83 * x111);
-    let x258 = x94 + x7 * (x129 + x130 + x242) + u3 * (x240 + x241 + x10 * x255)
-        + u4 * x6 * x256;
-    let x259 = u3 * (x3 * x4 * (-u4 - x84 - x254) + x5 * (x87 - x85 - x112 - x219));
-    let x260 = u4 * x4 * (u5 + x88 + x113);
-    let x261 = x81 * x111;
-    let x262 = u5 * x20 + u3 * x158 + u4 * x21 * x37;
-    let x263 = u3 * x157 - u5 * x21 + u4 * x20 * x37;
-    let x264 = x155 * x262 - x3 * x36 * x119 + x140 * x263;
-    let x265 = x33 * x119 + x21 * x37 * x262 + x20 * x37 * x263;
-    let x266 = x20 * x262 - x21 * x263;
-    let x267 = x21 * x262;
-    let x268 = x20 * x263;
-    let x269 = x19 * x119 + x18 * (x267 + x268);
-    let x270 = x18 * x119 + x19 * (-x267 - x268);
-    let x271 = u3 * (x3 * (-(u4 * x36) - x36 * x265) + u5 * x2 * x123 - x33 * x264)
-        + u4 * (u5 * x36 + x36 * x266) + u5 * (x18 * x269 - x19 * x270);
-    let x272 = x36 * x119 + x21 * x33 * x262 + x20 * x33 * x263;
-    let x273 = -u10 - x19 * x269 - x18 * x270;
-    let x274 = u3
-        * (u4 * x140 - x3 * u10 * x20 + x2 * x198 + x140 * x265 - x20 * x37 * x264)
-        + u4 * (x205 + x206 + x21 * x272 + x20 * x33 * x266) + u5 * x20 * x273
-        + u10 * x262;
-    let x275 = ig31 * x119 + ig33 * x263;
-    let x276 = ig11_lean * x271;
-    let x277 = ig31 * x274;
-    let x278 = x262 * x275;
-    let x279 = ig22_lean * x262 * x263;
-    let x280 = x276 + x277 + x278 - x279;
-    let x281 = ig11_lean * x119 + ig31 * x263;
-    let x282 = ig22_lean
-        * (u3
-            * (u4 * x155 - x3 * u10 * x21 + x2 * (u5 * x21 * x36 + u10 * x20 * x33)
-                + x155 * x265 - x21 * x37 * x264)
-            + u4 * (u5 * x21 * x33 + u10 * x20 * x37 + x21 * x33 * x266 - x20 * x272)
-            + u5 * x21 * x273 - u10 * x263) + x263 * x281 - x119 * x275;
-    let x283 = ig31 * x271 + ig33 * x274 + ig22_lean * x119 * x262 - x262 * x281;
-    let x284 = x63 * x70 - ic22 * x61 * x63 - id22 * x61 * x76 - x101 + x102 - x110
-        - x118 - ic31 * x221 - ic33 * x223
-        - id11
-            * (u3 * (x222 + x5 * x226) - x69 + u4 * x4 * (2.0 * u5 + u6 + x58)
-                - x61 * x76) - x244 - x245 - if11 * (x251 - x108 + x252 - x253)
-        - ig11_gyro * (x259 - x116 + x260 - x261);
-    let x285 = id22 * x215;
-    let x286 = x146 * x194 + d3 * x7 * x193;
-    let x287 = d3 * x2 * x7 + x3 * x146;
-    let x288 = x98 - x97 + x109 + x117 - x238 - x239 - x249 - x257;
-    let x289 = if22 * x250;
-    let x290 = ig22_gyro * x258;
-    let x291 = x50 * x191 + x51 * x193;
-    f[0usize] = -(mc * (x1 * (x163 - x164) + x0 * x159))
-        - md * (-(2.0 * (u3 * u4 * rr * x0 * x2)) - rr * x1 * x3 * x165)
-        - me * (x1 * (x187 - x188) + x0 * x180) - mf * x197 - mg_gyro * x197
-        - mg_lean * (x1 * (x210 - x211) + x0 * x204);
-    f[1usize] = -(mc * (x0 * (x164 - x163) + x1 * x159))
-        - md * (rr * x0 * x3 * x165 - 2.0 * (u3 * u4 * rr * x1 * x2))
-        - me * (x0 * (x188 - x187) + x1 * x180) - mf * x212 - mg_gyro * x212
-        - mg_lean * (x0 * (x211 - x210) + x1 * x204);
-    f[2usize] = x2
-        * (x36 * x121 + x36 * x122 + x4 * x284
-            + x5 * (x72 - x73 - x77 + x224 + x225 + x227) - x36 * x280
-            - 2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)) + x3 * (x75 - x74 - x216 - x285)
-        - mc * (x3 * (x26 - rr - x27) * x159 + x2 * x25 * x162 - x3 * x25 * x161)
-        - me
-            * ((x3 * (x46 - rr - x15) - x14 - x41) * x180 + x2 * x133 * x186
-                - x3 * x133 * x184) - mf * x213 - mg_gyro * x213
-        - mg_lean
-            * ((x3 * (x53 - rr + x141) - x142) * x204 + x2 * x143 * x209
-                - x3 * x143 * x208) - x9 * (x97 - x98 + x238 + x239)
-        - x11 * (x99 - x100 + x243) - x9 * (x249 - x109) - if22 * x11 * x250
-        - x9 * (x257 - x117) - x11 * ig22_gyro * x258 - x158 * x282 - x157 * x283;
-    f[3usize] = t4 + x33 * x121 + x33 * x122
-        + x4
-            * (x73 - x72 + x77 - x224 - x225 - x227 + x6 * x288
-                + x7 * (x99 - x100 + x243 + x289 + x290))
-        + g
-            * (x3 * (mc * x29 + rr * md) + me * (x3 * x144 + x2 * x7 * x45) + mf * x287
-                + mg_gyro * x287 + mg_lean * (x3 * x148 - x2 * l6 * x21)) + x5 * x284
-        - mc * x29 * x162 - rr * md * x2 * (u4.powi(2i32) * rr * x3 + rr * x3 * x165)
-        - me * (x144 * x186 + x7 * x45 * x184) - mf * x286 - mg_gyro * x286
-        - mg_lean * (x148 * x209 - l6 * x21 * x208) - x33 * x280 - x21 * x37 * x282
-        - x20 * x37 * x283;
-    f[4usize] = x75 - x74 - x216 - x285
-        + g
-            * (x2 * x51 * (mf + mg_gyro) + mc * x2 * x30 + me * x2 * x150
-                + x2 * mg_lean * x154) + x6 * (x100 - x99 - x243 - x289 - x290)
-        + x7 * x288 - mc * (x28 * x159 + x30 * x161)
-        - me * ((x46 + x5 * x149) * x180 + x150 * x184) - mf * x291 - mg_gyro * x291
-        - mg_lean * ((x4 * x152 + x5 * x153) * x204 + x154 * x208) - x20 * x282
-        + x21 * x283;
-    f[5usize] = t6 - x285;
-    f[6usize] = t7 - x101 + x102 - x110 - x118 - x244 - x245
-        + g * (d3 * (mf * x11 + x11 * mg_gyro) + me * x11 * x45)
-        + if11 * (x108 - x251 - x252 + x253) + ig11_gyro * (x116 - x259 - x260 + x261)
-        + d3 * (x7 * (x5 * x193 - x4 * x191) + x6 * x194) * (-mf - mg_gyro)
-        - me * (x7 * (x5 * x45 * x184 - x4 * x45 * x180) + x6 * x45 * x186);
-    f[7usize] = -x289 - x290;
-    f[8usize] = t9 - x290;
-    f[9usize] = t10 - x22 - x120 - x276 - x277 - x278 + x279
+            * (u7 * l3 * x5 * x7 + u4 * x7 * x34 - x143 - x144 - u5 * (x28 + x29) - x148
+                + x5 * x7 * x130);
+    let x150 = x3 * x135 + x2 * x149;
+    let x151 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) - u5 * x5 * x37 + x131
+        - u3 * x106;
+    let x152 = u5 * d2 - 2.0 * (u7 * d3 * x7);
+    let x153 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x37;
+    let x154 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x113) + x5 * x153 - u3 * x3 * x151
+        - u5 * x4 * x152;
+    let x155 = x4 * x153 + u5 * x5 * x152
+        - u3
+            * (u4 * d3 * x3 * x7 - x145 - x146 - u3 * x41 - u4 * x2 * x113
+                - x3 * (x36 + x101) - d3 * (x139 + x141 + u7 * x10));
+    let x156 = u7.powi(2i32) * d3 * x7
+        - u4 * (x36 + x101 + x148 - d3 * x7 * (u4 + 2.0 * x136)) - u3 * x2 * x151;
+    let x157 = x3 * x154 + x2 * x156;
+    let x158 = x1 * x157 - x0 * x155;
+    let x159 = u10 * x20 * x26;
+    let x160 = u5 * x19 * x27 - x159;
+    let x161 = u5 * x4 * x46;
+    let x162 = u5 * x5 * x45;
+    let x163 = u5 * x19 * x26;
+    let x164 = u10 * x20 * x27;
+    let x165 = u5 * d4 * x26 + l6 * (x163 + x164) + u5 * l5 * x27
+        - u3 * (x12 - x3 * l5 * x27 - x109 - x3 * d4 * x26) + u5 * x4 * x45
+        + u5 * x5 * x46 + u10 * l6 * x20 * x27;
+    let x166 = u10.powi(2i32) * l6 * x20
+        - u4
+            * (u5 * d4 * x27 - u5 * l5 * x26 + l6 * x160 + x161 - x162
+                - l6 * (x159 + u4 * x20)) + u3 * x2 * x165;
+    let x167 = 2.0 * (u10 * l6 * x17 * x20) - u5 * x46;
+    let x168 = 2.0 * (u10 * l6 * x18 * x20) + u5 * x45;
+    let x169 = u3
+        * (u4 * rr * x2 + u4 * x3 * l6 * x20 - d4 * (u4 * x2 * x26 + u5 * x3 * x27)
+            - l5 * (u4 * x2 * x27 - u5 * x3 * x26)
+            - l6 * (x2 * u10 * x19 + x3 * x160 - u4 * x121) + u3 * x110 + u4 * x2 * x114
+            - x3 * (x161 - x162) - u10 * l6 * x120) + u5 * x4 * x167 + u5 * x5 * x168
+        - u10.powi(2i32) * l6 * x19 * x27;
+    let x170 = u4 * (2.0 * (u10 * l6 * x19) - u4 * x114) + u3 * x3 * x165
+        - u5 * x5 * x167 + u5 * x4 * x168 + u10.powi(2i32) * l6 * x19 * x26;
+    let x171 = x3 * x170 + x2 * x166;
+    let x172 = x106 * x155 - x3 * x41 * x154 - x2 * x41 * x156;
+    let x173 = x3 * x53;
+    let x174 = u4 + x5 * x51 - x4 * x50;
+    let x175 = u5 * x2;
+    let x176 = x2 * x52 - x173 + x175;
+    let x177 = x3 * x5 * x174;
+    let x178 = 2.0 * u5 + x47;
+    let x179 = x54 - u3 * (x4 * x176 - x177) - u4 * x5 * x178;
+    let x180 = x3 * x4 * x174;
+    let x181 = x55 - u3 * (x180 + x5 * x176) + u4 * x4 * x178;
+    let x182 = ic11 * x179;
+    let x183 = ic31 * x181;
+    let x184 = u4 * x53 - u3 * x2 * x174;
+    let x185 = x2 * x62 - x173 + x175;
+    let x186 = 2.0 * u5 + u6 + x47;
+    let x187 = id11 * (x54 - u4 * x5 * x186 + u3 * (x177 - x4 * x185) + x51 * x62);
+    let x188 = x3 * x6 * x140;
+    let x189 = x2 * x138;
+    let x190 = x4 * x78;
+    let x191 = x70 + x190;
+    let x192 = u5 * (2.0 * u7 + x48);
+    let x193 = u3 * x4 * (x71 + x72 - x73) + u4 * x5 * (x74 + x75) - x192;
+    let x194 = u7 * x4;
+    let x195 = x76 - x5 * x78 + x194;
+    let x196 = u7 * x68 - u3 * (x188 - x189 + x8 * x191) + u4 * x7 * x195 + x6 * x193;
+    let x197 = u5 * x78
+        + u3 * (x3 * x4 * (u4 + x70 + x190) + x5 * (x71 + x72 - x73 + x175))
+        - u4 * x4 * (u5 + x74 + x75);
+    let x198 = ie31 * x197;
+    let x199 = ie11 * x196;
+    let x200 = x2 * (x6 * x137 + u5 * x4 * x7);
+    let x201 = x3 * x7 * x140;
+    let x202 = ie22
+        * (x79 + x7 * x193 + u3 * (x200 - x201 + x10 * x191) - u4 * x6 * x195);
+    let x203 = ie33 * x197;
+    let x204 = ie31 * x196;
+    let x205 = x4 * x91;
+    let x206 = x70 + x205;
+    let x207 = u3 * x4 * (x71 - x73 + x89) + u4 * x5 * (x74 + x90) - x192;
+    let x208 = x76 + x194 - x5 * x91;
+    let x209 = if11
+        * (u7 * x88 - u3 * (x188 - x189 + x8 * x206) + u4 * x7 * x208 + x6 * x207
+            - x69 * x88);
+    let x210 = x79 + x7 * x207 + u3 * (x200 - x201 + x10 * x206) - u4 * x6 * x208;
+    let x211 = if11
+        * (u5 * x91 + u3 * (x3 * x4 * (u4 + x70 + x205) + x5 * (x71 - x73 + x89 + x175))
+            - u4 * x4 * (u5 + x74 + x90) + x67 * x88);
+    let x212 = x4 * x97;
+    let x213 = x70 + x212;
+    let x214 = u3 * x4 * (x71 - x73 + x95) + u4 * x5 * (x74 + x96) - x192;
+    let x215 = x76 + x194 - x5 * x97;
+    let x216 = ig11_gyro
+        * (u7 * x94 - u3 * (x188 - x189 + x8 * x213) + u4 * x7 * x215 + x6 * x214
+            - x69 * x94);
+    let x217 = x79 + x7 * x214 + u3 * (x200 - x201 + x10 * x213) - u4 * x6 * x215;
+    let x218 = ig11_gyro
+        * (u5 * x97 + u3 * (x3 * x4 * (u4 + x70 + x212) + x5 * (x71 - x73 + x95 + x175))
+            - u4 * x4 * (u5 + x74 + x96) + x67 * x94);
+    let x219 = u5 * x19 - u4 * x20 * x27 + u3 * x122;
+    let x220 = u5 * x20 + u4 * x19 * x27 + u3 * x121;
+    let x221 = x3 * x27 * x100 - x120 * x219 - x107 * x220;
+    let x222 = x26 * x100 + x19 * x27 * x220 - x20 * x27 * x219;
+    let x223 = x27 * x100 + x20 * x26 * x219 - x19 * x26 * x220;
+    let x224 = x19 * x219 + x20 * x220;
+    let x225 = x20 * x219 - x19 * x220;
+    let x226 = x18 * x100 + x17 * x225;
+    let x227 = x17 * x100 - x18 * x225;
+    let x228 = u10 + x18 * x226 + x17 * x227;
+    let x229 = u4 * (x163 + x164 + x20 * x223 + x19 * x26 * x224) + u10 * x219
+        - u5 * x19 * x228
+        - u3 * (x3 * u10 * x19 - x2 * x160 + u4 * x107 + x19 * x27 * x221 + x107 * x222);
+    let x230 = u3 * (x3 * (u4 * x27 + x27 * x222) + u5 * x2 * x26 - x26 * x221)
+        - u4 * (u5 * x27 + x27 * x224) - u5 * (x17 * x226 - x18 * x227);
+    let x231 = ig31 * x100 - ig33 * x220;
+    let x232 = ig31 * x229;
+    let x233 = ig11_lean * x230;
+    let x234 = x219 * x231;
+    let x235 = ig22_lean * x219 * x220;
+    let x236 = x232 - x233 + x234 + x235;
+    let x237 = ig11_lean * x100 - ig31 * x220;
+    let x238 = ig22_lean
+        * (u4 * (u5 * x20 * x26 - u10 * x19 * x27 + x20 * x26 * x224 - x19 * x223)
+            + u10 * x220 - u5 * x20 * x228
+            - u3
+                * (x3 * u10 * x20 - u4 * x120 - x2 * (u5 * x20 * x27 + u10 * x19 * x26)
+                    - x120 * x222 + x20 * x27 * x221)) - x100 * x231 - x220 * x237;
+    let x239 = ig33 * x229 - ig31 * x230 + ig22_lean * x100 * x219 - x219 * x237;
+    let x240 = x52 * x56 + ic22 * x50 * x52 + id22 * x50 * x62 - x86 + x87 - x93 - x99
+        - ic31 * x179 - ic33 * x181
+        - id11 * (x55 - u3 * (x180 + x5 * x185) + u4 * x4 * x186 + x50 * x62) + x203
+        + x204 + x211 + x218;
+    let x241 = id22 * x184;
+    let x242 = d3 * x7 * x154 - x113 * x156;
+    let x243 = d3 * x2 * x7 + x3 * x113;
+    let x244 = x82 - x83 - x92 - x98 - x198 - x199 - x209 - x216;
+    let x245 = if22 * x210;
+    let x246 = ig22_gyro * x217;
+    let x247 = x84 - x85 + x202 + x245 + x246;
+    let x248 = x39 * x155 + x41 * x154;
+    f[0usize] = -(mc * (x1 * x127 - x0 * x125)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x128)
+        + me * (x1 * x150 - x0 * x147) + mf * x158 + mg_gyro * x158
+        - mg_lean * (x0 * x169 + x1 * x171));
+    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x128)
+        - mg_lean * (x0 * x171 - x1 * x169) + mc * (x1 * x125 + x0 * x127)
+        + me * (x1 * x147 + x0 * x150) + x115 * (x1 * x155 + x0 * x157);
+    f[2usize] = -(x2
+        * (x27 * x236 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)
+            - x5 * (x58 - x59 - x63 + x182 + x183 + x187) - x4 * x240)
+        + x3 * (x60 + x61 - ic22 * x184 - x241)
+        + mc * (x3 * x25 * x125 + x2 * x21 * x126 - x3 * x21 * x124)
+        + me
+            * ((x14 + x30 + x3 * (rr + x15 - x35)) * x147 - x3 * x103 * x135
+                - x2 * x103 * x149) + mf * x172 + mg_gyro * x172
         + mg_lean
-            * (-(l6 * (-(x21 * x37 * x204) - x20 * x209 - x21 * x33 * x208))
-                - g * l6 * x158);
+            * ((x3 * (rr - x42 - x108) - x109) * x169 + x3 * x110 * x170
+                + x2 * x110 * x166) + x9 * (x82 - x83 - x198 - x199)
+        + x11 * (x84 - x85 + x202) + if22 * x11 * x210 + x11 * ig22_gyro * x217
+        + x122 * x238 - x9 * (x92 + x209) - x9 * (x98 + x216) - x121 * x239);
+    f[3usize] = t4
+        + g
+            * (x3 * (mc * x25 + rr * md) + me * (x3 * x112 + x2 * x7 * x34) + mf * x243
+                + mg_gyro * x243 - mg_lean * (x2 * l6 * x20 - x3 * x114)) + x5 * x240
+        - mc * x25 * x126 - rr * md * x2 * (u4.powi(2i32) * rr * x3 - rr * x3 * x128)
+        - me * (x7 * x34 * x135 - x112 * x149) - mf * x242 - mg_gyro * x242
+        - mg_lean * (l6 * x20 * x170 + x114 * x166) - x26 * x236 + x20 * x27 * x238
+        + x19 * x27 * x239
+        - x4 * (x58 - x59 - x63 + x182 + x183 + x187 - x7 * x247 + x6 * x244);
+    f[4usize] = -(x60 + x61 - (ic22 + id22) * x184 - mc * (x24 * x125 + x21 * x124)
+        - me * ((x35 - x111) * x147 + x103 * x135) - mf * x248 - mg_gyro * x248
+        - mg_lean * ((x4 * x117 - x5 * x118) * x169 - x119 * x170) + x19 * x238
+        - x20 * x239 + x7 * x244 + x6 * x247
+        + g * (mc * x2 * x21 + me * x2 * x103 + x2 * mg_lean * x119 + x2 * x41 * x115));
+    f[5usize] = t6 + x241;
+    f[6usize] = t7 - x86 + x87 - x93 - x99 + x203 + x204 + x211 + x218
+        + g * (d3 * (mf * x11 + x11 * mg_gyro) + me * x11 * x34)
+        - me * (x7 * (x4 * x34 * x147 + x5 * x34 * x135) - x6 * x34 * x149)
+        - d3 * x115 * (x7 * (x4 * x155 + x5 * x154) - x6 * x156);
+    f[7usize] = -(x245 + x246);
+    f[8usize] = t9 - x246;
+    f[9usize] = t10 - q10 * k9 - u10 * c9 - x232 + x233 - x234 - x235
+        - mg_lean
+            * (l6 * (x20 * x26 * x170 - x20 * x27 * x169 - x19 * x166) + g * l6 * x122);
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 154 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 137 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 50usize]) {
     let q3 = q[2usize];
@@ -1864,45 +1788,40 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 50usize]) {
     let x7 = q7.cos();
     let x8 = q7.sin();
     let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8;
-    let x11 = x3 * x6 * x7;
-    let x12 = x3 * x7;
-    let x13 = x4 * x6 * x8;
-    let x14 = x12 - x13;
-    let x15 = x4 * x7;
-    let x16 = x3 * x6 * x8;
-    let x17 = x15 + x16;
-    let x18 = -x15 - x16;
-    let x19 = 1.0 - x17.powi(2i32);
-    let r0 = x19.sqrt();
+    let x10 = x4 * x8 - x3 * x6 * x7;
+    let x11 = x3 * x7 - x4 * x6 * x8;
+    let x12 = x4 * x7 + x3 * x6 * x8;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x20 = d2 * x6;
-    let x21 = d3 * x9;
-    let x22 = d1 * x6;
-    let x23 = d2 * x5;
-    let x24 = d3 * x8;
-    let x25 = d3 * x7;
-    let x26 = rf * x8 * x18 * ir0;
-    let x27 = x11 - x10;
-    let x28 = x26 - d1 - x25;
-    let x29 = d1 + x25 - x26;
+    let x14 = d2 * x6;
+    let x15 = d3 * x9;
+    let x16 = d2 * x5;
+    let x17 = d3 * x8;
+    let x18 = d3 * x7;
+    let x19 = d1 + x18 + rf * x8 * x12 * ir0;
+    let x20 = x6 * x19;
+    let x21 = x4 * (rr + d1 * x6 - x16);
+    let x22 = x14 + x5 * x19;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    b[3usize] = x21
-        + rf
-            * (x14 * x18 * ir0 + x14 * x17 * ir0.powi(3i32) + x17 * (x13 - x12) * ir0
-                + x14 * x17.powi(2i32) * x18 * ir0.powi(3i32)) + x4 * (rr + x22 - x23);
-    b[4usize] = x3
-        * (x5
-            * (rf * x8
-                * (x18 * ir0 + x17 * ir0.powi(3i32) - x17 * ir0
-                    + x17.powi(2i32) * x18 * ir0.powi(3i32)) - d1 - x25) - x20);
+    b[3usize] = x15 + x21
+        - rf
+            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    b[4usize] = -(x3
+        * (x14
+            + x5
+                * (d1 + x18
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x17
-        + rf
-            * (x17 * x27 * ir0.powi(3i32) + x18 * x27 * ir0 + (x10 - x11) * x17 * ir0
-                + x17.powi(2i32) * x18 * x27 * ir0.powi(3i32));
+    b[6usize] = d3 * x12
+        - rf
+            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x10 * x12 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = 0.0;
@@ -1928,27 +1847,26 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 50usize]) {
     b[29usize] = 0.0;
     b[30usize] = x0;
     b[31usize] = x1;
-    b[32usize] = x4 * (x23 - rr - x22) - x21 - rf * x14 * x18 * ir0;
+    b[32usize] = -(x15 - rf * x11 * x12 * ir0 + x21);
     b[33usize] = 0.0;
-    b[34usize] = x23 + rf * x3 * ir0 + x6 * x28;
+    b[34usize] = x16 + rf * x3 * ir0 - x20;
     b[35usize] = 0.0;
-    b[36usize] = x5 * (rf * (-(x4 * ir0) - x7 * x18 * ir0) - x24);
-    b[37usize] = rf * x14 * ir0;
+    b[36usize] = -(x5 * (x17 + rf * (x4 * ir0 - x7 * x12 * ir0)));
+    b[37usize] = rf * x11 * ir0;
     b[38usize] = 0.0;
     b[39usize] = 0.0;
     b[40usize] = x2;
     b[41usize] = x0;
-    b[42usize] = x20 + x5 * x29;
-    b[43usize] = x3 * (rr - x23 + x6 * x29) - rf * ir0
-        - x4 * (x24 + rf * x7 * x18 * ir0);
-    b[44usize] = x4 * (x20 - x5 * x28);
+    b[42usize] = x22;
+    b[43usize] = -(rf * ir0 + x4 * (x17 - rf * x7 * x12 * ir0) - x3 * (rr - x16 + x20));
+    b[44usize] = x4 * x22;
     b[45usize] = 0.0;
-    b[46usize] = d3 * x14 + rf * (-(x6 * ir0) - x9 * x18 * ir0);
+    b[46usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[47usize] = rf * x5 * x8 * ir0;
     b[48usize] = 0.0;
     b[49usize] = 0.0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 439 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 382 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -1982,106 +1900,89 @@ pub fn constraint_bias(
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x2 * x6 - x3 * x5 * x7;
-    let x10 = x3 * x6;
-    let x11 = x2 * x5 * x7;
-    let x12 = x10 + x11;
-    let x13 = -x10 - x11;
-    let x14 = 1.0 - x12.powi(2i32);
-    let r0 = x14.sqrt();
+    let x10 = x3 * x6 + x2 * x5 * x7;
+    let x11 = -(x10.powi(2i32) - 1.0);
+    let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
-    let x15 = d1 * x4;
-    let x16 = d2 * x5;
-    let x17 = d1 * x5;
-    let x18 = d2 * x4;
-    let x19 = d3 * x6;
-    let x20 = rf * x7 * x13 * ir0;
-    let x21 = u5 * x2 * x4 * x6;
-    let x22 = u1 * x0;
-    let x23 = u2 * x1;
-    let x24 = u2 * x0;
-    let x25 = u1 * x1;
-    let x26 = u5.powi(2i32) * x2 * x5 * x7;
-    let x27 = x20 - d1 - x19;
-    let x28 = u5 * d2;
-    let x29 = u7 * d3 * x7;
-    let x30 = u4 * x5;
-    let x31 = u5 * x4 * x27;
-    let x32 = u7 * x5;
-    let x33 = -u4 - x32;
-    let x34 = u5 * x4 * x6;
-    let x35 = u7 + x30;
-    let x36 = x3 * (x7 * x33 + x34) + x2 * x6 * x35;
-    let x37 = -u4 - 2.0 * x32;
-    let x38 = u5 * x4 * x7;
-    let x39 = -u7 - x30;
-    let x40 = x2 * (x6 * (u4 + x32) + x38) + x3 * x7 * x39;
-    let x41 = d1 + x19 - x20;
-    let x42 = x6 * x33 - x38;
-    let x43 = x2 * x42 + x3 * x7 * x35;
-    let x44 = u4 * (x3 * (x6 * x37 - 2.0 * x38) + x2 * x7 * (-(2.0 * u7) - x30)) - x26
-        + u7 * (2.0 * x21 + u7 * x13);
-    let x45 = 2.0 * u7 + x30;
-    let x46 = x3 * x42 + x2 * x7 * x39;
-    let x47 = x43 * ir0;
-    let x48 = x12 * x13 * x40 * ir0.powi(3i32);
-    let x49 = x47 + x48;
-    let x50 = u7 * x6 * x13 * ir0;
-    let x51 = x29 + rf * (x7 * x49 + x50);
-    let x52 = -x47 - x48;
-    let x53 = u7 * x7 * x13 * ir0;
-    bias[0usize] = rf
-        * (x40.powi(2i32) * ir0.powi(3i32)
-            + 3.0 * (x12.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x40 * x43 * ir0)
-            + 3.0 * (x12 * x13 * x40.powi(2i32) * ir0.powi(3i32))
-            + 2.0 * (x12.powi(2i32) * x40 * x43 * ir0.powi(3i32))
-            + 3.0 * (x12.powi(3i32) * x13 * x40.powi(2i32) * ir0.powi(5i32))
-            + x12 * x44 * ir0.powi(3i32) + x13 * x44 * ir0
-            + x12
-                * (x26 + u4 * (x3 * (2.0 * x38 + x6 * (u4 + 2.0 * x32)) + x2 * x7 * x45)
-                    + u7 * (u7 * x12 - 2.0 * x21)) * ir0
-            + x12.powi(2i32) * x13 * x44 * ir0.powi(3i32))
-        + u4 * (u4 * x2 * (rr + x17 - x18) + u5 * x3 * (2.0 * x15 + 2.0 * x16))
-        + u5.powi(2i32) * x2 * (x17 - x18)
-        + d3
-            * (u5.powi(2i32) * x2 * x5 * x6
-                + u4 * (x3 * (2.0 * x34 + x7 * x37) + x2 * x6 * x45)
-                + u7 * (2.0 * (u5 * x2 * x4 * x7) + u7 * (x2 * x5 * x6 - x3 * x7)));
-    bias[1usize] = u3 * (x24 - x25);
-    bias[2usize] = u3 * (-x22 - x23);
-    bias[3usize] = rf
+    let x12 = d1 * x4;
+    let x13 = d2 * x5;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = d3 * x6;
+    let x17 = u1 * x0;
+    let x18 = u2 * x1;
+    let x19 = u2 * x0;
+    let x20 = u1 * x1;
+    let x21 = d1 + x16 + rf * x7 * x10 * ir0;
+    let x22 = u5 * d2;
+    let x23 = u7 * d3 * x7;
+    let x24 = u4 * x5;
+    let x25 = u5 * x4 * x21;
+    let x26 = u7 * x5;
+    let x27 = u4 + x26;
+    let x28 = u5 * x4 * x6;
+    let x29 = u7 + x24;
+    let x30 = x3 * (x28 - x7 * x27) + x2 * x6 * x29;
+    let x31 = u4 * x2 * (rr + x14 - x15);
+    let x32 = u4 + 2.0 * x26;
+    let x33 = u5 * x4 * x7;
+    let x34 = x6 * x27 + x33;
+    let x35 = x2 * x34 - x3 * x7 * x29;
+    let x36 = 2.0 * u7 + x24;
+    let x37 = u5.powi(2i32) * x2 * x5 * x7
+        + u4 * (x3 * (2.0 * x33 + x6 * x32) + x2 * x7 * x36)
+        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x10);
+    let x38 = x3 * x34 + x2 * x7 * x29;
+    let x39 = x35 * ir0 + x10.powi(2i32) * x35 * ir0.powi(3i32);
+    let x40 = rf * (u7 * x6 * x10 * ir0 + x7 * x39);
+    let x41 = x23 - x40;
+    let x42 = u7 * x7 * x10 * ir0;
+    let x43 = x6 * x39;
+    bias[0usize] = d3
+        * (u5.powi(2i32) * x2 * x5 * x6
+            + u4 * (x3 * (2.0 * x28 - x7 * x32) + x2 * x6 * x36)
+            + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * (x3 * x7 - x2 * x5 * x6)))
+        + u5.powi(2i32) * x2 * (x14 - x15)
+        + u4 * (x31 + u5 * x3 * (2.0 * x12 + 2.0 * x13))
+        + rf
+            * (x35.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(5i32))
+                - 5.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x35.powi(2i32) * ir0) - x10 * x37 * ir0.powi(3i32)
+                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (x10 * x37 * ir0));
+    bias[1usize] = u3 * (x19 - x20);
+    bias[2usize] = -(u3 * (x17 + x18));
+    bias[3usize] = -(u7.powi(2i32) * d3 * x4 * x6
+        + rf
+            * (u7
+                * (x4 * (u4 * x2 * ir0 + x3 * x10 * x35 * ir0.powi(3i32) + x42 - x43)
+                    - u5 * x5 * (x3 * ir0 - x6 * x10 * ir0))
+                - u5 * (x2 * x10 * x35 * ir0.powi(3i32) - u4 * x3 * ir0)
+                - u8 * (x9 * x10 * x35 * ir0.powi(3i32) - x38 * ir0)
+                - u3
+                    * (x9 * x35 * ir0 + x9 * x10.powi(2i32) * x35 * ir0.powi(3i32)
+                        - x10 * x38 * ir0)) + u5 * (x25 + x5 * (x22 - x23))
+        - u5 * x5 * x41 - u3 * (x19 - x20 - x31 - u5 * x3 * (x12 + x13) - d3 * x30));
+    bias[4usize] = -(rf
         * (u7
-            * (x4 * (x6 * x52 - u4 * x2 * ir0 - x3 * x12 * x40 * ir0.powi(3i32) + x53)
-                + u5 * x5 * (x3 * ir0 + x6 * x13 * ir0))
-            + u3
-                * (-(x13 * x46 * ir0) - x9 * x43 * ir0
-                    - x9 * x12 * x13 * x40 * ir0.powi(3i32))
-            + u5 * (x2 * x12 * x40 * ir0.powi(3i32) - u4 * x3 * ir0)
-            + u8 * (x46 * ir0 + x9 * x12 * x40 * ir0.powi(3i32)))
-        - u7.powi(2i32) * d3 * x4 * x6
-        + u3
-            * (x24 - x25 + u4 * x2 * (x18 - rr - x17) + u5 * x3 * (-x15 - x16)
-                - d3 * x36) + u5 * (x31 + x5 * (x29 - x28)) + u5 * x5 * x51;
-    bias[4usize] = rf
-        * (u7
-            * (x4 * (x6 * (u8 * ir0 - u3 * x13 * ir0) - u5 * ir0)
-                - x5 * x12 * x40 * ir0.powi(3i32) - x13 * x36 * ir0 - x8 * x43 * ir0
-                - x8 * x12 * x13 * x40 * ir0.powi(3i32))
+            * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
+                + x5 * x10 * x35 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                - x8 * x10.powi(2i32) * x35 * ir0.powi(3i32))
             + x7
-                * (u3 * (x4 * x52 + u5 * x5 * x13 * ir0)
-                    + u8 * (x4 * x12 * x40 * ir0.powi(3i32) - u5 * x5 * ir0))
-            - u4 * x12 * x40 * ir0.powi(3i32))
-        + u3 * (u5 * (x18 + x5 * (-d1 - x19)) - x22 - x23 - u7 * d3 * x4 * x7)
+                * (u3 * (u5 * x5 * x10 * ir0 - x4 * x39)
+                    - u8 * (x4 * x10 * x35 * ir0.powi(3i32) - u5 * x5 * ir0))
+            + u4 * x10 * x35 * ir0.powi(3i32))
+        + u3 * (x17 + x18 + u7 * d3 * x4 * x7 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u5 * (u5 * d2 * x4 + u5 * x5 * x27)
-                - u4 * (u7 * d3 * x6 + rf * (x6 * x49 - x53))
-                - u4.powi(2i32) * (rr - x18 + x5 * x41) - u5 * x4 * x51)
-        + x2
-            * (u4 * (x5 * (x28 - x29 + rf * (x7 * x52 - x50)) + u5 * x4 * x41)
-                + u4 * (u5 * d2 * x5 - x31 - u4 * (d3 * x7 + rf * x6 * x13 * ir0)))
-        + u7 * d3 * x46;
+            * (u4 * (u7 * d3 * x6 + rf * (x42 - x43))
+                + u4.powi(2i32) * (rr - x15 + x5 * x21) + u5 * x4 * x41
+                - u5 * (u5 * d2 * x4 - u5 * x5 * x21)) + u7 * d3 * x38
+        - x2
+            * (u4 * (x25 + x5 * (x22 - x23 + x40))
+                + u4 * (u5 * d2 * x5 + x25 - u4 * (d3 * x7 - rf * x6 * x10 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 2661 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 2465 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -2163,577 +2064,508 @@ pub fn state_terms(
     let x7 = q7.cos();
     let x8 = q7.sin();
     let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8;
-    let x11 = x3 * x6 * x7;
-    let x12 = x10 - x11;
-    let x13 = x3 * x7;
-    let x14 = x4 * x6 * x8;
-    let x15 = x13 - x14;
-    let x16 = x4 * x7;
-    let x17 = x3 * x6 * x8;
-    let x18 = x16 + x17;
-    let x19 = -x16 - x17;
-    let x20 = 1.0 - x18.powi(2i32);
-    let r0 = x20.sqrt();
+    let x10 = x4 * x8 - x3 * x6 * x7;
+    let x11 = x3 * x7 - x4 * x6 * x8;
+    let x12 = x4 * x7 + x3 * x6 * x8;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x21 = rr * x4;
-    let x22 = d1 * x5;
-    let x23 = d2 * x6;
-    let x24 = d3 * x9;
-    let x25 = d1 * x6;
-    let x26 = d2 * x5;
-    let x27 = d3 * x8;
-    let x28 = d3 * x7;
-    let x29 = rf * x8 * x19 * ir0;
-    let x30 = lam_.cos();
-    let x31 = lam_.sin();
-    let x32 = q10.cos();
-    let x33 = q10.sin();
-    let x34 = q10 * k9;
-    let x35 = u5 * x3 * x5 * x7;
-    let x36 = u1 * x0;
-    let x37 = u2 * x1;
-    let x38 = u2 * x0;
-    let x39 = u1 * x1;
-    let x40 = u5 * d2 * x5;
-    let x41 = u7 * d3 * x5 * x8;
-    let x42 = x14 - x13;
-    let x43 = x11 - x10;
-    let x44 = u5.powi(2i32) * x3 * x6 * x8;
-    let x45 = x29 - d1 - x28;
-    let x46 = x27 + rf * x7 * x19 * ir0;
-    let x47 = l1 * x5;
-    let x48 = l2 * x6;
-    let x49 = x47 + x48;
-    let x50 = l2 * x5;
-    let x51 = l1 * x6;
-    let x52 = x50 - x51;
-    let x53 = rr - x50 + x51;
-    let x54 = -x47 - x48;
-    let x55 = x5 * x30;
-    let x56 = x6 * x31;
-    let x57 = x55 + x56;
-    let x58 = x5 * x31;
-    let x59 = x6 * x30;
-    let x60 = x58 - x59;
-    let x61 = x59 - x58;
-    let x62 = x3 * x32;
-    let x63 = x4 * x33;
-    let x64 = rr.powi(2i32) * md;
-    let x65 = l3 * x5 * x7;
-    let x66 = l4 * x6;
-    let x67 = l3 * x9;
-    let x68 = l4 * x5;
-    let x69 = l3 * x6 * x7;
-    let x70 = u5 * d2;
-    let x71 = d2 + l4;
-    let x72 = d3 + l3;
-    let x73 = x5 * x71;
-    let x74 = x6 * x71;
-    let x75 = u5 * d2 * x6;
-    let x76 = u7 * d3 * x7;
-    let x77 = u7 * d3 * x8;
-    let x78 = -d1 - x28;
-    let x79 = d3 * x4 * x8;
-    let x80 = x26 + x6 * x78;
-    let x81 = x5 * x78 - x23;
-    let x82 = u7.powi(2i32) * d3 * x7;
-    let x83 = x0 * x80 + x1 * x4 * x81;
-    let x84 = x1 * x80 - x0 * x4 * x81;
-    let x85 = x80.powi(2i32) + x81.powi(2i32);
-    let x86 = l5 * x60;
-    let x87 = l5 * x30;
-    let x88 = l5 * x31;
-    let x89 = d4 * x30 + x88 + l6 * x30 * x32;
-    let x90 = d4 * x31 - x87 + l6 * x31 * x32;
-    let x91 = x4 * l6 * x33;
-    let x92 = u3 * x4;
-    let x93 = u3 * x3 * x5;
-    let x94 = u4 * x6;
-    let x95 = u4 * x5 - u3 * x3 * x6;
-    let x96 = x93 + x94;
-    let x97 = u5 + x92;
-    let x98 = x5 * x95;
-    let x99 = x6 * x96;
-    let x100 = x5 * x96;
-    let x101 = x6 * x95;
-    let x102 = u5 * x96;
-    let x103 = u5 * x95;
-    let x104 = ic11 * x95 + ic31 * x96;
-    let x105 = ic31 * x95 + ic33 * x96;
-    let x106 = x97 * x105;
-    let x107 = ic22 * x96 * x97;
-    let x108 = x96 * x104;
-    let x109 = x95 * x105;
-    let x110 = ic31 * x6;
-    let x111 = ic31 * x5;
-    let x112 = u5 + u6 + x92;
-    let x113 = id22 * x96 * x112;
-    let x114 = id22 * x4;
-    let x115 = u3 * x18;
-    let x116 = u4 * x5 * x8;
-    let x117 = u5 * x7;
-    let x118 = u3 * x12 + u4 * x5 * x7 + u5 * x8;
-    let x119 = x115 - x116 + x117;
-    let x120 = u7 + x93 + x94;
-    let x121 = x6 * x120;
-    let x122 = x9 * x118;
-    let x123 = x15 * x119;
-    let x124 = x4 * x5 * x120;
-    let x125 = x8 * x118;
-    let x126 = x7 * x119;
-    let x127 = x5 * x120;
-    let x128 = x7 * x118;
-    let x129 = x8 * x119;
-    let x130 = x128 - x129;
-    let x131 = u7 * x118;
-    let x132 = ie11 * x118 + ie31 * x120;
-    let x133 = ie31 * x118 + ie33 * x120;
-    let x134 = x119 * x133;
-    let x135 = ie22 * x119 * x120;
-    let x136 = x120 * x132;
-    let x137 = x118 * x133;
-    let x138 = ie22 * x118 * x119;
-    let x139 = x119 * x132;
-    let x140 = ie11 * x12;
-    let x141 = ie31 * x3 * x5;
-    let x142 = ie22 * x18;
-    let x143 = ie31 * x12;
-    let x144 = ie33 * x3 * x5;
-    let x145 = ie11 * x5 * x7;
-    let x146 = ie31 * x6;
-    let x147 = ie31 * x5 * x7;
-    let x148 = u8 + x115 - x116 + x117;
-    let x149 = x15 * x148;
-    let x150 = x7 * x148;
-    let x151 = x8 * x148;
-    let x152 = x128 - x151;
-    let x153 = u5 * x152;
-    let x154 = if22 * x120 * x148;
-    let x155 = if22 * x118 * x148;
-    let x156 = if22 * x18;
-    let x157 = u8 + u9 + x115 - x116 + x117;
-    let x158 = x15 * x157;
-    let x159 = x7 * x157;
-    let x160 = x8 * x157;
-    let x161 = x128 - x160;
-    let x162 = u5 * x161;
-    let x163 = ig22_gyro * x120 * x157;
-    let x164 = ig22_gyro * x118 * x157;
-    let x165 = x18 * ig22_gyro;
-    let x166 = -(x5 * x8 * ig22_gyro);
-    let x167 = x7 * ig22_gyro;
-    let x168 = u10 + u3 * x3 * x60 + u4 * x57;
-    let x169 = x3 * ig11_lean * x60;
-    let x170 = ig11_lean * x57;
-    let x171 = ig31 * x57;
-    let x172 = u10 * c9;
-    let x173 = -x34 - x172;
-    let x174 = x34 + x172;
-    let x175 = mc + md + me + mf + mg_gyro + mg_lean;
-    let x176 = x156 + x165;
-    let x177 = if22 + ig22_gyro;
-    let x178 = -x55 - x56;
-    let x179 = x51 - x50;
-    let x180 = u3 * x5 * (x122 + x123 - x124);
-    let x181 = u4 * x6 * (x125 + x126);
-    let x182 = u3 * x5 * (x122 - x124 + x149);
-    let x183 = u4 * x6 * (x125 + x150);
-    let x184 = u3 * x5 * (x122 - x124 + x158);
-    let x185 = u4 * x6 * (x125 + x159);
-    let x186 = x111 - ic11 * x6;
-    let x187 = u5 * x5 * x78;
-    let x188 = u5 * x5 * x45;
-    let x189 = x50 - rr - x51;
-    let x190 = x4 * (x73 - rr - x25) - x24 - x67;
-    let x191 = d1 + x7 * x72;
-    let x192 = x74 + x5 * x191;
-    let x193 = x26 - rr - x25;
-    let x194 = x4 * x193;
-    let x195 = x194 - x24;
-    let x196 = d1 + x28;
-    let x197 = x5 * x196;
-    let x198 = x23 + x197;
-    let x199 = x0 * x195 - x1 * x198;
-    let x200 = -(x3 * x33) - x4 * x32 * x57;
-    let x201 = d4 * x57;
-    let x202 = l6 * x200;
-    let x203 = x4 * (x86 - rr + x201) - x202;
-    let x204 = l5 * x57 + d4 * x61 + l6 * x32 * x61;
-    let x205 = mc * (x0 * x4 * x189 - x1 * x49) - rr * md * x0 * x4
-        + me * (x0 * x190 - x1 * x192) + mf * x199 + mg_gyro * x199
-        + mg_lean * (x0 * x203 - x1 * x204);
-    let x206 = rr + x6 * x191 + x5 * (-d2 - l4);
-    let x207 = x4 * x8 * x72;
-    let x208 = x3 * x206;
-    let x209 = x6 * x196;
-    let x210 = rr - x26 + x209;
-    let x211 = x3 * x210;
-    let x212 = l6 * x32 * x57;
-    let x213 = rr - x86 + d4 * x178 - x212;
-    let x214 = x3 * x213;
-    let x215 = mc * x53;
-    let x216 = rr * md;
-    let x217 = mf + mg_gyro;
-    let x218 = x1 * x3 * (-x215 - x216) + x1 * (x79 - x211) * x217
-        + me * x1 * (x207 - x208) + x1 * mg_lean * (-x91 - x214);
-    let x219 = x7 * (-d3 - l3) - d1;
-    let x220 = x73 + x6 * x219;
-    let x221 = x5 * x219 - x74;
-    let x222 = d4 + l6 * x32;
-    let x223 = x88 + x30 * x222;
-    let x224 = x31 * x222 - x87;
-    let x225 = x5 * x223 + x6 * x224;
-    let x226 = x5 * x224 - x6 * x223;
-    let x227 = mc * (x0 * x52 + x1 * x4 * x54) + mf * x83 + mg_gyro * x83
-        + me * (x0 * x220 + x1 * x4 * x221) + mg_lean * (x0 * x225 + x1 * x4 * x226);
-    let x228 = x4 * x6 * x8 * x72;
-    let x229 = x3 * x7 * x72;
-    let x230 = d3 * x217 * (x1 * x42 - x0 * x5 * x8)
-        + me * (x1 * (x228 - x229) - x0 * x5 * x8 * x72);
-    let x231 = x4 * x33 * x57;
-    let x232 = x62 - x231;
-    let x233 = l6 * mg_lean * (x1 * x232 - x0 * x33 * x61);
-    let x234 = x1 * x195 + x0 * x198;
-    let x235 = mc * (x0 * x49 + x1 * x4 * x189) - rr * md * x1 * x4
-        + me * (x1 * x190 + x0 * x192) + mf * x234 + mg_gyro * x234
-        + mg_lean * (x1 * x203 + x0 * x204);
-    let x236 = x215 + x216;
-    let x237 = x0 * x3 * x236 + x0 * x217 * (x211 - x79) + me * x0 * (x208 - x207)
-        + x0 * mg_lean * (x91 + x214);
-    let x238 = mc * (x1 * x52 - x0 * x4 * x54) + mf * x84 + mg_gyro * x84
-        + me * (x1 * x220 - x0 * x4 * x221) + mg_lean * (x1 * x225 - x0 * x4 * x226);
-    let x239 = d3 * (x0 * x15 - x1 * x5 * x8) * x217
-        + me * (x0 * (x229 - x228) - x1 * x5 * x8 * x72);
-    let x240 = l6 * mg_lean * (x0 * (x231 - x62) - x1 * x33 * x61);
-    let x241 = x195.powi(2i32) + x198.powi(2i32);
-    let x242 = x3 * (ic33 * x5 - x110);
-    let x243 = x3 * x32 * x57;
-    let x244 = x243 - x63;
-    let x245 = ig31 * x244;
-    let x246 = x169 + x245;
-    let x247 = x4 * x32 + x3 * x33 * x57;
-    let x248 = x3 * ig31 * x60 + ig33 * x244;
-    let x249 = if11 + ig11_gyro;
-    let x250 = x3 * x198 * x210 - d3 * x4 * x8 * x198;
-    let x251 = x140 + x141 + if11 * x12 + x12 * ig11_gyro;
-    let x252 = mc * x3 * x49 * x53
-        + x5 * (x3 * x186 + x7 * x251 + x8 * (-x142 - x156 - x165) + x3 * x6 * x249)
-        + x6 * (x143 + x144 + x242) + me * (x3 * x192 * x206 - x4 * x8 * x72 * x192)
-        + mf * x250 + mg_gyro * x250
-        + mg_lean * (x3 * x204 * x213 + x4 * l6 * x33 * x204) + x57 * x246
-        + ig22_lean * x33 * x61 * x247 + x32 * x61 * x248;
-    let x253 = x80 * x195 - x4 * x81 * x198;
-    let x254 = x7 * (x142 + x156 + x165) + x8 * x251 + x4 * (ic22 + id22)
-        + mc * (x4 * x52 * x189 - x4 * x49 * x54) + me * (x190 * x220 - x4 * x192 * x221)
-        + mf * x253 + mg_gyro * x253 + mg_lean * (x203 * x225 - x4 * x204 * x226)
-        + ig22_lean * x32 * x247 - x33 * x248;
-    let x255 = ie33 + if11 + ig11_gyro;
-    let x256 = x143 + x3 * x5 * x255
-        + d3 * x217 * (x8 * (-(x5 * x195) - x4 * x6 * x198) + x3 * x7 * x198)
-        + me * (x8 * (-(x5 * x72 * x190) - x4 * x6 * x72 * x192) + x3 * x7 * x72 * x192);
-    let x257 = x169 + x245
-        + l6 * mg_lean * (x4 * x33 * x57 * x204 - x33 * x61 * x203 - x3 * x32 * x204);
-    let x258 = d3.powi(2i32) * x8.powi(2i32) + x210.powi(2i32);
-    let x259 = ig31 * x32 * x61;
-    let x260 = ig33 * x32 * x61;
-    let x261 = ie22 + if22 + ig22_gyro;
-    let x262 = x8
-        * (x145 + x146 + x5 * x7 * (if11 - ie22 - if22 + ig11_gyro - ig22_gyro)
-            + d3 * (mf * x81 + mg_gyro * x81))
-        + x33 * (-x171 - x260 - l6 * mg_lean * x226) + me * x8 * x72 * x221
-        + ig22_lean * x32 * x33 * x61;
-    let x263 = x147 + x6 * x255 + d3 * x217 * (d3 * x6 * x8.powi(2i32) + x7 * x210)
-        + me * (x7 * x72 * x206 + x6 * x8.powi(2i32) * x72.powi(2i32));
-    let x264 = x5 * x8 * (-if22 - ig22_gyro);
-    let x265 = x170 + x259 + l6 * mg_lean * (l6 * x33.powi(2i32) * x57 - x32 * x213);
-    let x266 = ie31 * x8 + d3 * x8 * x217 * (x6 * x81 - x5 * x80)
-        + me * x8 * (x6 * x72 * x221 - x5 * x72 * x220);
-    let x267 = x7 * x177;
-    let x268 = l6 * mg_lean * (-(x33 * x61 * x225) - x33 * x57 * x226) - ig31 * x33;
-    let x269 = u3
-        * (x3 * (-(u4 * rr) - u4 * x53) - u3 * x49 - u4 * x3 * x179
-            - 2.0 * (u5 * x4 * x49)) + u5.powi(2i32) * x54;
-    let x270 = 2.0 * (u5 * x52) + u3 * (-x21 - x4 * x179);
-    let x271 = u5.powi(2i32) * x179 + u4.powi(2i32) * x53 - u3 * x4 * x270;
-    let x272 = u3 * x3 * x270 - 2.0 * (u4 * u5 * x54);
-    let x273 = x4 * x271;
-    let x274 = x3 * x272;
-    let x275 = -u3.powi(2i32) - u4.powi(2i32);
-    let x276 = u7 * x6;
-    let x277 = -u4 - x276;
-    let x278 = u5 * x5 * x7;
-    let x279 = x4 * (x8 * x277 + x278);
-    let x280 = u7 + x94;
-    let x281 = x3 * x7 * x280;
-    let x282 = x279 + x281;
-    let x283 = rr - x26 - x68 + x69 + x209;
-    let x284 = u5 * x6 * x71;
-    let x285 = u5 * x5 * x219;
-    let x286 = 2.0 * (u7 * x8 * x72) - u5 * x71;
-    let x287 = u4 * x3 * x193;
-    let x288 = u5 * x4 * (-x22 - x23);
-    let x289 = d3 * x282;
-    let x290 = u5.powi(2i32) * x219;
-    let x291 = u7.powi(2i32) * x7 * x72;
-    let x292 = u3
-        * (u4 * x4 * x8 * x72 - l4 * (u5 * x4 * x6 - u4 * x3 * x5) - l3 * x282
-            - u3 * (x23 + x65 + x66 + x197) - u4 * x3 * x283 - x4 * (x284 - x285) + x287
-            + x288 - x289 - u7 * x15 * x72) + x5 * (x290 - x291) + u5 * x6 * x286;
-    let x293 = u5 * x80;
-    let x294 = -(u7 * d3) - u7 * x72;
-    let x295 = u5 * (x68 - x69) - u7 * l3 * x5 * x8
-        + u3 * (l4 * x4 * x5 - x24 - x67 + x194) + u5 * x5 * x71 + u5 * x6 * x219 + x293
-        + x5 * x8 * x294;
-    let x296 = u4 * (u4 * x283 + 2.0 * (u7 * x7 * x72)) + x6 * (x291 - x290)
-        - u3 * x4 * x295 + u5 * x5 * x286;
-    let x297 = u5 * x198;
-    let x298 = u4
-        * (x284 - u7 * l3 * x6 * x8 - u4 * x8 * x72 - x285 - u5 * (-x65 - x66) + x297
-            + x6 * x8 * x294) + u3 * x3 * x295 - u7.powi(2i32) * x8 * x72;
-    let x299 = x4 * x296;
-    let x300 = x3 * x298;
-    let x301 = 2.0 * x77 - x70;
-    let x302 = u5.powi(2i32) * x78;
-    let x303 = u3
-        * (u4 * d3 * x4 * x8 + x287 + x288 - u3 * x198 - u4 * x3 * x210
-            - x4 * (x75 - x187) + d3 * (-x279 - x281 - u7 * x15)) + x5 * (x302 - x82)
-        + u5 * x6 * x301;
-    let x304 = x40 - 2.0 * x41 + u5 * x6 * x78 + x293 + u3 * x195;
-    let x305 = u4 * (2.0 * x76 + u4 * x210) + x6 * (x82 - x302) - u3 * x4 * x304
-        + u5 * x5 * x301;
-    let x306 = -u4 - 2.0 * x276;
-    let x307 = u4 * (x75 - x187 + x297 + d3 * x8 * x306) - u7.powi(2i32) * d3 * x8
-        + u3 * x3 * x304;
-    let x308 = x4 * x305;
-    let x309 = x3 * x307;
-    let x310 = x1 * (x308 - x309) + x0 * x303;
-    let x311 = u5 * x32 * x60 + u10 * x33 * x178;
-    let x312 = rr - x86 - x201 - x212;
-    let x313 = u5 * x6 * x89;
-    let x314 = u5 * x5 * x90;
-    let x315 = u5 * x90 - 2.0 * (u10 * l6 * x30 * x33);
-    let x316 = -(2.0 * (u10 * l6 * x31 * x33)) - u5 * x89;
-    let x317 = u3
-        * (u10 * l6 * x232 - u4 * rr * x3 - u4 * x4 * l6 * x33
-            - d4 * (u4 * x3 * x178 + u5 * x4 * x61)
-            - l5 * (-(u4 * x3 * x60) - u5 * x4 * x178)
-            - l6 * (u4 * (x63 - x243) - x3 * u10 * x32 - x4 * x311) - u3 * x204
-            - u4 * x3 * x312 - x4 * (x313 - x314)) + u5 * x5 * x315 + u5 * x6 * x316
-        - u10.powi(2i32) * l6 * x32 * x61;
-    let x318 = u5 * x32 * x57;
-    let x319 = u10 * x33 * x60;
-    let x320 = u5 * d4 * x57 + u5 * l5 * x60 + l6 * (x318 + x319)
-        + u3 * (x4 * l5 * x60 - x21 - x202 - x4 * d4 * x178) + u5 * x5 * x89
-        + u5 * x6 * x90 - u10 * l6 * x33 * x61;
-    let x321 = u4 * (u4 * x312 - 2.0 * (u10 * l6 * x32)) - u3 * x4 * x320
-        + u5 * x5 * x316 - u5 * x6 * x315 - u10.powi(2i32) * l6 * x32 * x57;
-    let x322 = u10.powi(2i32) * l6 * x33
+    let x14 = rr * x4;
+    let x15 = d1 * x5;
+    let x16 = d2 * x6;
+    let x17 = d3 * x9;
+    let x18 = d1 * x6;
+    let x19 = d2 * x5;
+    let x20 = d3 * x8;
+    let x21 = d3 * x7;
+    let x22 = lam_.cos();
+    let x23 = lam_.sin();
+    let x24 = q10.cos();
+    let x25 = q10.sin();
+    let x26 = u1 * x0;
+    let x27 = u2 * x1;
+    let x28 = u2 * x0;
+    let x29 = u1 * x1;
+    let x30 = u5 * d2 * x5;
+    let x31 = u7 * d3 * x5 * x8;
+    let x32 = d1 + x21 + rf * x8 * x12 * ir0;
+    let x33 = x6 * x32;
+    let x34 = x20 - rf * x7 * x12 * ir0;
+    let x35 = l1 * x5 + l2 * x6;
+    let x36 = l2 * x5;
+    let x37 = l1 * x6;
+    let x38 = x36 - x37;
+    let x39 = rr - x36 + x37;
+    let x40 = x5 * x22 + x6 * x23;
+    let x41 = x5 * x23 - x6 * x22;
+    let x42 = x35.powi(2i32);
+    let x43 = rr.powi(2i32) * md;
+    let x44 = l3 * x5 * x7;
+    let x45 = l4 * x6;
+    let x46 = l3 * x9;
+    let x47 = l4 * x5;
+    let x48 = l3 * x6 * x7;
+    let x49 = u5 * d2;
+    let x50 = d2 + l4;
+    let x51 = d3 + l3;
+    let x52 = x5 * x50;
+    let x53 = u5 * d2 * x6;
+    let x54 = u7 * d3 * x7;
+    let x55 = u7 * d3 * x8;
+    let x56 = d1 + x21;
+    let x57 = x6 * x56;
+    let x58 = x19 - x57;
+    let x59 = x5 * x56;
+    let x60 = x16 + x59;
+    let x61 = x0 * x58 - x1 * x4 * x60;
+    let x62 = x1 * x58 + x0 * x4 * x60;
+    let x63 = x60.powi(2i32);
+    let x64 = x58.powi(2i32) + x63;
+    let x65 = l5 * x41;
+    let x66 = l5 * x22;
+    let x67 = l5 * x23;
+    let x68 = d4 * x22 + x67 + l6 * x22 * x24;
+    let x69 = d4 * x23 - x66 + l6 * x23 * x24;
+    let x70 = u3 * x4;
+    let x71 = u3 * x3 * x5;
+    let x72 = u4 * x6;
+    let x73 = u3 * x3 * x6 - u4 * x5;
+    let x74 = x71 + x72;
+    let x75 = u5 + x70;
+    let x76 = x6 * x73 + x5 * x74;
+    let x77 = u5 * x74;
+    let x78 = u5 * x73;
+    let x79 = ic31 * x74 - ic11 * x73;
+    let x80 = ic33 * x74 - ic31 * x73;
+    let x81 = x75 * x80;
+    let x82 = ic22 * x74 * x75;
+    let x83 = x74 * x79;
+    let x84 = x73 * x80;
+    let x85 = ic31 * x6;
+    let x86 = ic31 * x5;
+    let x87 = u5 + u6 + x70;
+    let x88 = id22 * x74 * x87;
+    let x89 = id22 * x4;
+    let x90 = u3 * x12;
+    let x91 = u4 * x5 * x8;
+    let x92 = u5 * x7;
+    let x93 = u3 * x10 + u4 * x5 * x7 + u5 * x8;
+    let x94 = x90 - x91 + x92;
+    let x95 = u7 + x71 + x72;
+    let x96 = x6 * x95;
+    let x97 = x9 * x93;
+    let x98 = x11 * x94;
+    let x99 = x4 * x5 * x95;
+    let x100 = x8 * x93;
+    let x101 = x7 * x94;
+    let x102 = x5 * x95;
+    let x103 = x7 * x93;
+    let x104 = x103 - x8 * x94;
+    let x105 = u7 * x93;
+    let x106 = ie11 * x93 + ie31 * x95;
+    let x107 = ie31 * x93 + ie33 * x95;
+    let x108 = x94 * x107;
+    let x109 = ie22 * x94 * x95;
+    let x110 = x95 * x106;
+    let x111 = x93 * x107;
+    let x112 = ie22 * x93 * x94;
+    let x113 = x94 * x106;
+    let x114 = ie11 * x10;
+    let x115 = ie31 * x3 * x5;
+    let x116 = ie31 * x10;
+    let x117 = ie33 * x3 * x5;
+    let x118 = ie11 * x5 * x7;
+    let x119 = ie31 * x6;
+    let x120 = ie31 * x5 * x7;
+    let x121 = u8 + x90 - x91 + x92;
+    let x122 = x11 * x121;
+    let x123 = x7 * x121;
+    let x124 = x103 - x8 * x121;
+    let x125 = if22 * x95 * x121;
+    let x126 = if22 * x93 * x121;
+    let x127 = if22 * x12;
+    let x128 = u8 + u9 + x90 - x91 + x92;
+    let x129 = x11 * x128;
+    let x130 = x7 * x128;
+    let x131 = x103 - x8 * x128;
+    let x132 = ig22_gyro * x95 * x128;
+    let x133 = ig22_gyro * x93 * x128;
+    let x134 = x12 * ig22_gyro;
+    let x135 = -(x5 * x8 * ig22_gyro);
+    let x136 = x7 * ig22_gyro;
+    let x137 = u10 + u3 * x3 * x41 + u4 * x40;
+    let x138 = x3 * ig11_lean * x41;
+    let x139 = ig11_lean * x40;
+    let x140 = ig31 * x40;
+    let x141 = mc + md + me + mf + mg_gyro + mg_lean;
+    let x142 = x127 + x134;
+    let x143 = if22 + ig22_gyro;
+    let x144 = x86 - ic11 * x6;
+    let x145 = u5 * x5 * x56;
+    let x146 = u5 * x5 * x32;
+    let x147 = x17 + x46 + x4 * (rr + x18 - x52);
+    let x148 = d1 + x7 * x51;
+    let x149 = x6 * x50 + x5 * x148;
+    let x150 = rr + x18 - x19;
+    let x151 = x4 * x150;
+    let x152 = x17 + x151;
+    let x153 = x1 * x60 + x0 * x152;
+    let x154 = x3 * x25 + x4 * x24 * x40;
+    let x155 = d4 * x40;
+    let x156 = l6 * x154;
+    let x157 = x4 * (rr - x65 - x155) - x156;
+    let x158 = l5 * x40 - l6 * x24 * x41 - d4 * x41;
+    let x159 = -(rr * md * x0 * x4 + mc * (x1 * x35 + x0 * x4 * x39)
+        + me * (x0 * x147 + x1 * x149) + mf * x153 + mg_gyro * x153
+        + mg_lean * (x0 * x157 + x1 * x158));
+    let x160 = x6 * x148;
+    let x161 = rr - x52 + x160;
+    let x162 = x4 * x8 * x51 - x3 * x161;
+    let x163 = rr - x19 + x57;
+    let x164 = d3 * x4 * x8 - x3 * x163;
+    let x165 = rr - x65 - x155 - l6 * x24 * x40;
+    let x166 = x4 * l6 * x25 + x3 * x165;
+    let x167 = mc * x39 + rr * md;
+    let x168 = mf + mg_gyro;
+    let x169 = x1 * x164 * x168 + me * x1 * x162 - x1 * mg_lean * x166 - x1 * x3 * x167;
+    let x170 = x52 - x160;
+    let x171 = d4 + l6 * x24;
+    let x172 = x67 + x22 * x171;
+    let x173 = x66 - x23 * x171;
+    let x174 = x5 * x172 - x6 * x173;
+    let x175 = x6 * x172 + x5 * x173;
+    let x176 = mc * (x0 * x38 - x1 * x4 * x35) + mf * x61 + mg_gyro * x61
+        + me * (x0 * x170 - x1 * x4 * x149) + mg_lean * (x0 * x174 - x1 * x4 * x175);
+    let x177 = x4 * x6 * x8 * x51 - x3 * x7 * x51;
+    let x178 = -(me * (x0 * x5 * x8 * x51 - x1 * x177)
+        + d3 * (x0 * x5 * x8 + x1 * x11) * x168);
+    let x179 = x3 * x24 - x4 * x25 * x40;
+    let x180 = l6 * mg_lean * (x1 * x179 + x0 * x25 * x41);
+    let x181 = x0 * x60 - x1 * x152;
+    let x182 = -(rr * md * x1 * x4 - mc * (x0 * x35 - x1 * x4 * x39)
+        - me * (x0 * x149 - x1 * x147) - mf * x181 - mg_gyro * x181
+        - mg_lean * (x0 * x158 - x1 * x157));
+    let x183 = x0 * x3 * x167 + x0 * mg_lean * x166 - me * x0 * x162 - x0 * x164 * x168;
+    let x184 = mc * (x1 * x38 + x0 * x4 * x35) + mf * x62 + mg_gyro * x62
+        + me * (x1 * x170 + x0 * x4 * x149) + mg_lean * (x1 * x174 + x0 * x4 * x175);
+    let x185 = d3 * (x0 * x11 - x1 * x5 * x8) * x168
+        - me * (x1 * x5 * x8 * x51 + x0 * x177);
+    let x186 = l6 * mg_lean * (x1 * x25 * x41 - x0 * x179);
+    let x187 = x149.powi(2i32);
+    let x188 = x63 + x152.powi(2i32);
+    let x189 = x3 * (x85 - ic33 * x5);
+    let x190 = x4 * x25 - x3 * x24 * x40;
+    let x191 = ig31 * x190;
+    let x192 = x138 - x191;
+    let x193 = x4 * x24 + x3 * x25 * x40;
+    let x194 = x3 * ig31 * x41 - ig33 * x190;
+    let x195 = if11 + ig11_gyro;
+    let x196 = x3 * x60 * x163 - d3 * x4 * x8 * x60;
+    let x197 = x114 + x115 + if11 * x10 + x10 * ig11_gyro;
+    let x198 = ie22 * x12 + x127 + x134;
+    let x199 = mc * x3 * x35 * x39
+        + x5 * (x3 * x144 + x7 * x197 + x3 * x6 * x195 - x8 * x198)
+        + x6 * (x116 + x117 - x189) + me * (x3 * x149 * x161 - x4 * x8 * x51 * x149)
+        + mf * x196 + mg_gyro * x196
+        + mg_lean * (x3 * x158 * x165 + x4 * l6 * x25 * x158) + x40 * x192
+        - ig22_lean * x25 * x41 * x193 - x24 * x41 * x194;
+    let x200 = x4 * x60.powi(2i32) - x58 * x152;
+    let x201 = ic22 + id22;
+    let x202 = x7 * x198 + x8 * x197 + x4 * x201
+        + mc * (x4 * x35.powi(2i32) - x4 * x38 * x39)
+        + me * (x4 * x149.powi(2i32) - x147 * x170) + mf * x200 + mg_gyro * x200
+        + ig22_lean * x24 * x193 - x25 * x194
+        - mg_lean * (x157 * x174 - x4 * x158 * x175);
+    let x203 = ie33 + if11 + ig11_gyro;
+    let x204 = x116 + x3 * x5 * x203
+        + d3 * x168 * (x8 * (x5 * x152 - x4 * x6 * x60) + x3 * x7 * x60)
+        + me * (x8 * (x5 * x51 * x147 - x4 * x6 * x51 * x149) + x3 * x7 * x51 * x149);
+    let x205 = x138 - x191
+        + l6 * mg_lean * (x4 * x25 * x40 * x158 - x3 * x24 * x158 - x25 * x41 * x157);
+    let x206 = d3.powi(2i32) * x8.powi(2i32) + x163.powi(2i32);
+    let x207 = ig31 * x24 * x41;
+    let x208 = ig33 * x24 * x41;
+    let x209 = ie22 + if22 + ig22_gyro;
+    let x210 = x8
+        * (x118 + x119 - d3 * (mf * x60 + mg_gyro * x60)
+            - x5 * x7 * (ie22 - if11 + if22 - ig11_gyro + ig22_gyro))
+        - me * x8 * x51 * x149 - ig22_lean * x24 * x25 * x41
+        - x25 * (x140 - x208 - l6 * mg_lean * x175);
+    let x211 = x120 + x6 * x203 + d3 * x168 * (d3 * x6 * x8.powi(2i32) + x7 * x163)
+        + me * (x7 * x51 * x161 + x6 * x8.powi(2i32) * x51.powi(2i32));
+    let x212 = -(x5 * x8 * x143);
+    let x213 = x139 - x207 + l6 * mg_lean * (l6 * x25.powi(2i32) * x40 - x24 * x165);
+    let x214 = ie31 * x8 - me * x8 * (x5 * x51 * x170 + x6 * x51 * x149)
+        - d3 * x8 * x168 * (x5 * x58 + x6 * x60);
+    let x215 = x7 * x143;
+    let x216 = -(ig31 * x25 - l6 * mg_lean * (x25 * x41 * x174 + x25 * x40 * x175));
+    let x217 = u3 * (x14 - x4 * x38) - 2.0 * (u5 * x38);
+    let x218 = u4.powi(2i32) * x39 + u3 * x4 * x217 - u5.powi(2i32) * x38;
+    let x219 = u3
+        * (u3 * x35 + 2.0 * (u5 * x4 * x35) - u4 * x3 * x38 + x3 * (u4 * rr + u4 * x39))
+        + u5.powi(2i32) * x35;
+    let x220 = 2.0 * (u4 * u5 * x35) - u3 * x3 * x217;
+    let x221 = x4 * x218 - x3 * x220;
+    let x222 = u3.powi(2i32) + u4.powi(2i32);
+    let x223 = rr - x19 - x47 + x48 + x57;
+    let x224 = u7 * d3 + u7 * x51;
+    let x225 = u5 * x58;
+    let x226 = u7 * l3 * x5 * x8 - u5 * (x47 - x48)
+        + u3 * (x17 + x46 - l4 * x4 * x5 + x151) - u5 * x5 * x50 + u5 * x6 * x148
+        + x5 * x8 * x224 - x225;
+    let x227 = u5 * x50 - 2.0 * (u7 * x8 * x51);
+    let x228 = u5.powi(2i32) * x148 + u7.powi(2i32) * x7 * x51;
+    let x229 = u4 * (u4 * x223 + 2.0 * (u7 * x7 * x51)) + x6 * x228 + u3 * x4 * x226
+        - u5 * x5 * x227;
+    let x230 = u7 * x6;
+    let x231 = u4 + x230;
+    let x232 = u5 * x5 * x7;
+    let x233 = x232 - x8 * x231;
+    let x234 = x4 * x233;
+    let x235 = u7 + x72;
+    let x236 = x3 * x7 * x235;
+    let x237 = x234 + x236;
+    let x238 = u5 * x6 * x50;
+    let x239 = u5 * x5 * x148;
+    let x240 = u4 * x3 * x150;
+    let x241 = u5 * x4 * (x15 + x16);
+    let x242 = d3 * x237;
+    let x243 = u3
+        * (l3 * x237 - l4 * (u4 * x3 * x5 - u5 * x4 * x6) + u3 * (x16 + x44 + x45 + x59)
+            + u4 * x3 * x223 - u4 * x4 * x8 * x51 + x4 * (x238 + x239) + x240 + x241
+            + x242 + u7 * x11 * x51) + x5 * x228 + u5 * x6 * x227;
+    let x244 = u5 * x60;
+    let x245 = u3 * x3 * x226 + u7.powi(2i32) * x8 * x51
         + u4
-            * (x313 - x314 - u5 * d4 * x60 - u5 * l5 * x178 - l6 * x311
-                + l6 * (u4 * x33 + u10 * x33 * x57)) + u3 * x3 * x320;
-    let x323 = x4 * x321;
-    let x324 = x3 * x322;
-    let x325 = x0 * (x309 - x308) + x1 * x303;
-    let x326 = x195 * x303 + x3 * x198 * x307 - x4 * x198 * x305;
-    let x327 = u4 + x98 + x99;
-    let x328 = u3 * x3 * x327 - u4 * (x100 - x101);
-    let x329 = ic22 * x328;
-    let x330 = x4 * (x101 - x100);
-    let x331 = x4 * x6 * x327;
-    let x332 = u5 * x3;
-    let x333 = -(x3 * x97) - x330 - x332;
-    let x334 = x102 + u3 * (x331 + x5 * x333) + u4 * x6 * (-(2.0 * u5) - x92);
-    let x335 = x4 * x5 * (-u4 - x98 - x99);
-    let x336 = u3 * (x335 + x6 * x333) - x103 + u4 * x5 * (2.0 * u5 + x92);
-    let x337 = ic11 * x334;
-    let x338 = ic31 * x336;
-    let x339 = -(x3 * x112) - x330 - x332;
-    let x340 = id11
-        * (x102 + u3 * (x331 + x5 * x339) + u4 * x6 * (-(2.0 * u5) - u6 - x92)
-            + x96 * x112);
-    let x341 = u4 + x276;
-    let x342 = x3 * (x8 * x341 - x278);
-    let x343 = x4 * x7 * x280;
-    let x344 = x5 * x130;
-    let x345 = x121 + x344;
-    let x346 = u5 * (2.0 * u7 + x93);
-    let x347 = u7 * x5;
-    let x348 = -x127 - x6 * (x129 - x128) - x347;
-    let x349 = x7 * (x346 - x180 - x181) - u7 * x119 + u3 * (x342 + x343 + x9 * x345)
-        + u4 * x8 * x348;
-    let x350 = u3 * (x4 * x5 * (-u4 - x121 - x344) + x6 * (x124 - x122 - x123 - x332))
-        - u5 * x130 + u4 * x5 * (u5 + x125 + x126);
-    let x351 = ie11 * x349;
-    let x352 = ie31 * x350;
-    let x353 = u5 * x5 * x8;
-    let x354 = x3 * (x7 * x341 + x353);
-    let x355 = -u7 - x94;
-    let x356 = x4 * x8 * x355;
-    let x357 = x354 + x356;
-    let x358 = u5 * (-(2.0 * u7) - x93);
-    let x359 = ie22
-        * (x131 + x8 * (x180 + x181 + x358) + u3 * (x354 + x356 + x15 * x345)
-            + u4 * x7 * x348);
-    let x360 = ie31 * x349;
-    let x361 = ie33 * x350;
-    let x362 = x5 * x152;
-    let x363 = x121 + x362;
-    let x364 = -x127 - x347 - x6 * (x151 - x128);
-    let x365 = if11
-        * (x7 * (x346 - x182 - x183) - u7 * x148 + u3 * (x342 + x343 + x9 * x363)
-            + u4 * x8 * x364 + x120 * x148);
-    let x366 = x131 + x8 * (x182 + x183 + x358) + u3 * (x354 + x356 + x15 * x363)
-        + u4 * x7 * x364;
-    let x367 = u3 * (x4 * x5 * (-u4 - x121 - x362) + x6 * (x124 - x122 - x149 - x332));
-    let x368 = u4 * x5 * (u5 + x125 + x150);
-    let x369 = x118 * x148;
-    let x370 = x5 * x161;
-    let x371 = x121 + x370;
-    let x372 = -x127 - x347 - x6 * (x160 - x128);
-    let x373 = ig11_gyro
-        * (x7 * (x346 - x184 - x185) - u7 * x157 + u3 * (x342 + x343 + x9 * x371)
-            + u4 * x8 * x372 + x120 * x157);
-    let x374 = x131 + x8 * (x184 + x185 + x358) + u3 * (x354 + x356 + x15 * x371)
-        + u4 * x7 * x372;
-    let x375 = u3 * (x4 * x5 * (-u4 - x121 - x370) + x6 * (x124 - x122 - x158 - x332));
-    let x376 = u4 * x5 * (u5 + x125 + x159);
-    let x377 = x118 * x157;
-    let x378 = u5 * x32 + u3 * x247 + u4 * x33 * x61;
-    let x379 = u3 * x244 - u5 * x33 + u4 * x32 * x61;
-    let x380 = x232 * x378 - x4 * x60 * x168 + x200 * x379;
-    let x381 = x57 * x168 + x33 * x61 * x378 + x32 * x61 * x379;
-    let x382 = x32 * x378 - x33 * x379;
-    let x383 = x33 * x378;
-    let x384 = x32 * x379;
-    let x385 = x31 * x168 + x30 * (x383 + x384);
-    let x386 = x30 * x168 + x31 * (-x383 - x384);
-    let x387 = u3 * (x4 * (-(u4 * x60) - x60 * x381) + u5 * x3 * x178 - x57 * x380)
-        + u4 * (u5 * x60 + x60 * x382) + u5 * (x30 * x385 - x31 * x386);
-    let x388 = x60 * x168 + x33 * x57 * x378 + x32 * x57 * x379;
-    let x389 = -u10 - x31 * x385 - x30 * x386;
-    let x390 = u3
-        * (u4 * x200 - x4 * u10 * x32 + x3 * x311 + x200 * x381 - x32 * x61 * x380)
-        + u4 * (x318 + x319 + x33 * x388 + x32 * x57 * x382) + u5 * x32 * x389
-        + u10 * x378;
-    let x391 = ig31 * x168 + ig33 * x379;
-    let x392 = ig11_lean * x387;
-    let x393 = ig31 * x390;
-    let x394 = x378 * x391;
-    let x395 = ig22_lean * x378 * x379;
-    let x396 = x392 + x393 + x394 - x395;
-    let x397 = ig11_lean * x168 + ig31 * x379;
-    let x398 = ig22_lean
-        * (u3
-            * (u4 * x232 - x4 * u10 * x33 + x3 * (u5 * x33 * x60 + u10 * x32 * x57)
-                + x232 * x381 - x33 * x61 * x380)
-            + u4 * (u5 * x33 * x57 + u10 * x32 * x61 + x33 * x57 * x382 - x32 * x388)
-            + u5 * x33 * x389 - u10 * x379) + x379 * x397 - x168 * x391;
-    let x399 = ig31 * x387 + ig33 * x390 + ig22_lean * x168 * x378 - x378 * x397;
-    let x400 = x97 * x104 - ic22 * x95 * x97 - id22 * x95 * x112 - x138 + x139 - x155
-        - x164 - ic31 * x334 - ic33 * x336
-        - id11
-            * (u3 * (x335 + x6 * x339) - x103 + u4 * x5 * (2.0 * u5 + u6 + x92)
-                - x95 * x112) - x360 - x361 - if11 * (x367 - x153 + x368 - x369)
-        - ig11_gyro * (x375 - x162 + x376 - x377);
-    let x401 = id22 * x328;
-    let x402 = x210 * x307 + d3 * x8 * x305;
-    let x403 = d3 * x3 * x8 + x4 * x210;
-    let x404 = x135 - x134 + x154 + x163 - x351 - x352 - x365 - x373;
-    let x405 = if22 * x366;
-    let x406 = ig22_gyro * x374;
-    let x407 = x80 * x303 + x81 * x305;
-    let x408 = rr + x25 - x26;
-    let x409 = x4 * ir0;
-    let x410 = x7 * x19 * ir0;
-    let x411 = d1 + x28 - x29;
-    let x412 = rr - x26 + x6 * x411;
-    let x413 = x7 * x277 - x353;
-    let x414 = x3 * x413 + x4 * x8 * x280;
-    let x415 = u4 * (x4 * (x7 * x306 - 2.0 * x353) + x3 * x8 * (-(2.0 * u7) - x94)) - x44
-        + u7 * (2.0 * x35 + u7 * x19);
-    let x416 = 2.0 * u7 + x94;
-    let x417 = x4 * x413 + x3 * x8 * x355;
-    let x418 = x414 * ir0;
-    let x419 = x18 * x19 * x357 * ir0.powi(3i32);
-    let x420 = x418 + x419;
-    let x421 = u7 * x7 * x19 * ir0;
-    let x422 = x77 + rf * (x8 * x420 + x421);
-    let x423 = -x418 - x419;
-    let x424 = u7 * x8 * x19 * ir0;
-    m[0usize] = x175;
+            * (u7 * l3 * x6 * x8 + u4 * x8 * x51 - x238 - x239 - u5 * (x44 + x45) - x244
+                + x6 * x8 * x224);
+    let x246 = x4 * x229 + x3 * x245;
+    let x247 = x30 - 2.0 * x31 - u5 * x6 * x56 + x225 - u3 * x152;
+    let x248 = x49 - 2.0 * x55;
+    let x249 = u7.powi(2i32) * d3 * x7 + u5.powi(2i32) * x56;
+    let x250 = u4 * (2.0 * x54 + u4 * x163) + x6 * x249 - u3 * x4 * x247
+        - u5 * x5 * x248;
+    let x251 = x5 * x249 + u5 * x6 * x248
+        - u3
+            * (u4 * d3 * x4 * x8 - x240 - x241 - u3 * x60 - u4 * x3 * x163
+                - x4 * (x53 + x145) - d3 * (x234 + x236 + u7 * x11));
+    let x252 = u4 + 2.0 * x230;
+    let x253 = u7.powi(2i32) * d3 * x8 - u4 * (x53 + x145 + x244 - d3 * x8 * x252)
+        - u3 * x3 * x247;
+    let x254 = x4 * x250 + x3 * x253;
+    let x255 = x1 * x254 - x0 * x251;
+    let x256 = u10 * x25 * x40;
+    let x257 = u5 * x24 * x41 - x256;
+    let x258 = u5 * x5 * x69;
+    let x259 = u5 * x6 * x68;
+    let x260 = u5 * x24 * x40;
+    let x261 = u10 * x25 * x41;
+    let x262 = u5 * d4 * x40 + l6 * (x260 + x261) + u5 * l5 * x41
+        - u3 * (x14 - x4 * l5 * x41 - x156 - x4 * d4 * x40) + u5 * x5 * x68
+        + u5 * x6 * x69 + u10 * l6 * x25 * x41;
+    let x263 = u10.powi(2i32) * l6 * x25
+        - u4
+            * (u5 * d4 * x41 - u5 * l5 * x40 + l6 * x257 + x258 - x259
+                - l6 * (x256 + u4 * x25)) + u3 * x3 * x262;
+    let x264 = 2.0 * (u10 * l6 * x22 * x25) - u5 * x69;
+    let x265 = 2.0 * (u10 * l6 * x23 * x25) + u5 * x68;
+    let x266 = u3
+        * (u4 * rr * x3 + u4 * x4 * l6 * x25 - d4 * (u4 * x3 * x40 + u5 * x4 * x41)
+            - l5 * (u4 * x3 * x41 - u5 * x4 * x40)
+            - l6 * (x3 * u10 * x24 + x4 * x257 - u4 * x190) + u3 * x158 + u4 * x3 * x165
+            - x4 * (x258 - x259) - u10 * l6 * x179) + u5 * x5 * x264 + u5 * x6 * x265
+        - u10.powi(2i32) * l6 * x24 * x41;
+    let x267 = u4 * (2.0 * (u10 * l6 * x24) - u4 * x165) + u3 * x4 * x262
+        - u5 * x6 * x264 + u5 * x5 * x265 + u10.powi(2i32) * l6 * x24 * x40;
+    let x268 = x4 * x267 + x3 * x263;
+    let x269 = x152 * x251 - x4 * x60 * x250 - x3 * x60 * x253;
+    let x270 = x4 * x76;
+    let x271 = u4 + x6 * x74 - x5 * x73;
+    let x272 = u5 * x3;
+    let x273 = x3 * x75 - x270 + x272;
+    let x274 = x4 * x6 * x271;
+    let x275 = 2.0 * u5 + x70;
+    let x276 = x77 - u3 * (x5 * x273 - x274) - u4 * x6 * x275;
+    let x277 = x4 * x5 * x271;
+    let x278 = x78 - u3 * (x277 + x6 * x273) + u4 * x5 * x275;
+    let x279 = ic11 * x276;
+    let x280 = ic31 * x278;
+    let x281 = u4 * x76 - u3 * x3 * x271;
+    let x282 = x3 * x87 - x270 + x272;
+    let x283 = 2.0 * u5 + u6 + x70;
+    let x284 = id11 * (x77 - u4 * x6 * x283 + u3 * (x274 - x5 * x282) + x74 * x87);
+    let x285 = x4 * x7 * x235;
+    let x286 = x3 * x233;
+    let x287 = x5 * x104;
+    let x288 = x96 + x287;
+    let x289 = u5 * (2.0 * u7 + x71);
+    let x290 = u3 * x5 * (x97 + x98 - x99) + u4 * x6 * (x100 + x101) - x289;
+    let x291 = u7 * x5;
+    let x292 = x102 - x6 * x104 + x291;
+    let x293 = u7 * x94 - u3 * (x285 - x286 + x9 * x288) + u4 * x8 * x292 + x7 * x290;
+    let x294 = u5 * x104
+        + u3 * (x4 * x5 * (u4 + x96 + x287) + x6 * (x97 + x98 - x99 + x272))
+        - u4 * x5 * (u5 + x100 + x101);
+    let x295 = ie31 * x294;
+    let x296 = ie11 * x293;
+    let x297 = u5 * x5 * x8;
+    let x298 = x7 * x231 + x297;
+    let x299 = x3 * x298;
+    let x300 = x4 * x8 * x235;
+    let x301 = x299 - x300;
+    let x302 = ie22
+        * (x105 + x8 * x290 + u3 * (x299 - x300 + x11 * x288) - u4 * x7 * x292);
+    let x303 = ie33 * x294;
+    let x304 = ie31 * x293;
+    let x305 = x5 * x124;
+    let x306 = x96 + x305;
+    let x307 = u3 * x5 * (x97 - x99 + x122) + u4 * x6 * (x100 + x123) - x289;
+    let x308 = x102 + x291 - x6 * x124;
+    let x309 = if11
+        * (u7 * x121 - u3 * (x285 - x286 + x9 * x306) + u4 * x8 * x308 + x7 * x307
+            - x95 * x121);
+    let x310 = x105 + x8 * x307 + u3 * (x299 - x300 + x11 * x306) - u4 * x7 * x308;
+    let x311 = if11
+        * (u5 * x124
+            + u3 * (x4 * x5 * (u4 + x96 + x305) + x6 * (x97 - x99 + x122 + x272))
+            - u4 * x5 * (u5 + x100 + x123) + x93 * x121);
+    let x312 = x5 * x131;
+    let x313 = x96 + x312;
+    let x314 = u3 * x5 * (x97 - x99 + x129) + u4 * x6 * (x100 + x130) - x289;
+    let x315 = x102 + x291 - x6 * x131;
+    let x316 = ig11_gyro
+        * (u7 * x128 - u3 * (x285 - x286 + x9 * x313) + u4 * x8 * x315 + x7 * x314
+            - x95 * x128);
+    let x317 = x105 + x8 * x314 + u3 * (x299 - x300 + x11 * x313) - u4 * x7 * x315;
+    let x318 = ig11_gyro
+        * (u5 * x131
+            + u3 * (x4 * x5 * (u4 + x96 + x312) + x6 * (x97 - x99 + x129 + x272))
+            - u4 * x5 * (u5 + x100 + x130) + x93 * x128);
+    let x319 = u5 * x24 - u4 * x25 * x41 + u3 * x193;
+    let x320 = u5 * x25 + u4 * x24 * x41 + u3 * x190;
+    let x321 = x4 * x41 * x137 - x179 * x319 - x154 * x320;
+    let x322 = x40 * x137 + x24 * x41 * x320 - x25 * x41 * x319;
+    let x323 = x41 * x137 + x25 * x40 * x319 - x24 * x40 * x320;
+    let x324 = x24 * x319 + x25 * x320;
+    let x325 = x25 * x319 - x24 * x320;
+    let x326 = x23 * x137 + x22 * x325;
+    let x327 = x22 * x137 - x23 * x325;
+    let x328 = u10 + x23 * x326 + x22 * x327;
+    let x329 = u4 * (x260 + x261 + x25 * x323 + x24 * x40 * x324) + u10 * x319
+        - u5 * x24 * x328
+        - u3 * (x4 * u10 * x24 - x3 * x257 + u4 * x154 + x24 * x41 * x321 + x154 * x322);
+    let x330 = u3 * (x4 * (u4 * x41 + x41 * x322) + u5 * x3 * x40 - x40 * x321)
+        - u4 * (u5 * x41 + x41 * x324) - u5 * (x22 * x326 - x23 * x327);
+    let x331 = ig31 * x137 - ig33 * x320;
+    let x332 = ig31 * x329;
+    let x333 = ig11_lean * x330;
+    let x334 = x319 * x331;
+    let x335 = ig22_lean * x319 * x320;
+    let x336 = x332 - x333 + x334 + x335;
+    let x337 = ig11_lean * x137 - ig31 * x320;
+    let x338 = ig22_lean
+        * (u4 * (u5 * x25 * x40 - u10 * x24 * x41 + x25 * x40 * x324 - x24 * x323)
+            + u10 * x320 - u5 * x25 * x328
+            - u3
+                * (x4 * u10 * x25 - u4 * x179 - x3 * (u5 * x25 * x41 + u10 * x24 * x40)
+                    - x179 * x322 + x25 * x41 * x321)) - x137 * x331 - x320 * x337;
+    let x339 = ig33 * x329 - ig31 * x330 + ig22_lean * x137 * x319 - x319 * x337;
+    let x340 = x75 * x79 + ic22 * x73 * x75 + id22 * x73 * x87 - x112 + x113 - x126
+        - x133 - ic31 * x276 - ic33 * x278
+        - id11 * (x78 - u3 * (x277 + x6 * x282) + u4 * x5 * x283 + x73 * x87) + x303
+        + x304 + x311 + x318;
+    let x341 = id22 * x281;
+    let x342 = d3 * x8 * x250 - x163 * x253;
+    let x343 = d3 * x3 * x8 + x4 * x163;
+    let x344 = x108 - x109 - x125 - x132 - x295 - x296 - x309 - x316;
+    let x345 = if22 * x310;
+    let x346 = ig22_gyro * x317;
+    let x347 = x110 - x111 + x302 + x345 + x346;
+    let x348 = x58 * x251 + x60 * x250;
+    let x349 = x4 * ir0 - x7 * x12 * ir0;
+    let x350 = x16 + x5 * x32;
+    let x351 = rr - x19 + x33;
+    let x352 = 2.0 * u7 + x72;
+    let x353 = u5.powi(2i32) * x3 * x6 * x8
+        + u4 * (x4 * (2.0 * x297 + x7 * x252) + x3 * x8 * x352)
+        - u7 * (2.0 * (u5 * x3 * x5 * x7) - u7 * x12);
+    let x354 = x4 * x298 + x3 * x8 * x235;
+    let x355 = x301 * ir0 + x12.powi(2i32) * x301 * ir0.powi(3i32);
+    let x356 = rf * (u7 * x7 * x12 * ir0 + x8 * x355);
+    let x357 = x55 - x356;
+    let x358 = u7 * x8 * x12 * ir0;
+    let x359 = x7 * x355;
+    m[0usize] = x141;
     m[1usize] = 0.0;
-    m[2usize] = x205;
-    m[3usize] = x218;
-    m[4usize] = x227;
+    m[2usize] = x159;
+    m[3usize] = x169;
+    m[4usize] = x176;
     m[5usize] = 0.0;
-    m[6usize] = x230;
+    m[6usize] = x178;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
-    m[9usize] = x233;
+    m[9usize] = x180;
     m[10usize] = 0.0;
-    m[11usize] = x175;
-    m[12usize] = x235;
-    m[13usize] = x237;
-    m[14usize] = x238;
+    m[11usize] = x141;
+    m[12usize] = x182;
+    m[13usize] = x183;
+    m[14usize] = x184;
     m[15usize] = 0.0;
-    m[16usize] = x239;
+    m[16usize] = x185;
     m[17usize] = 0.0;
     m[18usize] = 0.0;
-    m[19usize] = x240;
-    m[20usize] = x205;
-    m[21usize] = x235;
-    m[22usize] = x12 * (x140 + x141) + ie22 * x18.powi(2i32) + if11 * x12.powi(2i32)
-        + if22 * x18.powi(2i32) + x12.powi(2i32) * ig11_gyro + x18.powi(2i32) * ig22_gyro
+    m[19usize] = x186;
+    m[20usize] = x159;
+    m[21usize] = x182;
+    m[22usize] = x10 * (x114 + x115) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
+        + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11_gyro + x12.powi(2i32) * ig22_gyro
         + x3
-            * (x5 * (x143 + x144 + x242 + x3 * x5 * x249) - x3 * x6 * x186 + id11 * x3
-                + x60 * x246) + x4.powi(2i32) * (ic22 + id22 + x64)
-        + mc * (x49.powi(2i32) + x4.powi(2i32) * x189.powi(2i32))
-        + me * (x190.powi(2i32) + x192.powi(2i32)) + mf * x241 + mg_gyro * x241
-        + mg_lean * (x203.powi(2i32) + x204.powi(2i32)) + ig22_lean * x247.powi(2i32)
-        + x244 * x248;
-    m[23usize] = x252;
-    m[24usize] = x254;
-    m[25usize] = x114;
-    m[26usize] = x256;
-    m[27usize] = x176;
-    m[28usize] = x165;
-    m[29usize] = x257;
-    m[30usize] = x218;
-    m[31usize] = x237;
-    m[32usize] = x252;
-    m[33usize] = id11 + mc * x53.powi(2i32) + x64
+            * (x5 * (x116 + x117 - x189 + x3 * x5 * x195) - x3 * x6 * x144 + id11 * x3
+                + x41 * x192) + x4.powi(2i32) * (ic22 + id22 + x43)
+        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x147.powi(2i32) + x187)
+        + mf * x188 + mg_gyro * x188 + mg_lean * (x157.powi(2i32) + x158.powi(2i32))
+        + ig22_lean * x193.powi(2i32) - x190 * x194;
+    m[23usize] = x199;
+    m[24usize] = x202;
+    m[25usize] = x89;
+    m[26usize] = x204;
+    m[27usize] = x142;
+    m[28usize] = x134;
+    m[29usize] = x205;
+    m[30usize] = x169;
+    m[31usize] = x183;
+    m[32usize] = x199;
+    m[33usize] = id11 + mc * x39.powi(2i32) + x43
         + x5
-            * (ic11 * x5 + x110 + x7 * (x145 + x146)
-                + x5 * (x8.powi(2i32) * x261 + x7.powi(2i32) * x249))
-        + x6 * (x111 + ic33 * x6 + x147 + ie33 * x6 + x6 * x249)
-        + me * (x8.powi(2i32) * x72.powi(2i32) + x206.powi(2i32)) + mf * x258
-        + mg_gyro * x258 + mg_lean * (l6.powi(2i32) * x33.powi(2i32) + x213.powi(2i32))
-        + x57 * (x170 + x259) + ig22_lean * x33.powi(2i32) * x61.powi(2i32)
-        + x32 * x61 * (x171 + x260);
-    m[34usize] = x262;
+            * (ic11 * x5 + x85 + x7 * (x118 + x119)
+                + x5 * (x8.powi(2i32) * x209 + x7.powi(2i32) * x195))
+        + x6 * (x86 + ic33 * x6 + x120 + ie33 * x6 + x6 * x195)
+        + me * (x8.powi(2i32) * x51.powi(2i32) + x161.powi(2i32)) + mf * x206
+        + mg_gyro * x206 + mg_lean * (l6.powi(2i32) * x25.powi(2i32) + x165.powi(2i32))
+        + x40 * (x139 - x207) + ig22_lean * x25.powi(2i32) * x41.powi(2i32)
+        - x24 * x41 * (x140 - x208);
+    m[34usize] = x210;
     m[35usize] = 0.0;
-    m[36usize] = x263;
-    m[37usize] = x264;
-    m[38usize] = x166;
-    m[39usize] = x265;
-    m[40usize] = x227;
-    m[41usize] = x238;
-    m[42usize] = x254;
-    m[43usize] = x262;
-    m[44usize] = ic22 + id22 + mc * (x52.powi(2i32) + x54.powi(2i32)) + mf * x85
-        + mg_gyro * x85 + ig22_lean * x32.powi(2i32) + ig33 * x33.powi(2i32)
-        + x7.powi(2i32) * x261 + x8.powi(2i32) * (ie11 + if11 + ig11_gyro)
-        + me * (x220.powi(2i32) + x221.powi(2i32))
-        + mg_lean * (x225.powi(2i32) + x226.powi(2i32));
+    m[36usize] = x211;
+    m[37usize] = x212;
+    m[38usize] = x135;
+    m[39usize] = x213;
+    m[40usize] = x176;
+    m[41usize] = x184;
+    m[42usize] = x202;
+    m[43usize] = x210;
+    m[44usize] = ic22 + id22 + mc * (x42 + x38.powi(2i32)) + mf * x64 + mg_gyro * x64
+        + ig22_lean * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x209
+        + x8.powi(2i32) * (ie11 + if11 + ig11_gyro) + me * (x187 + x170.powi(2i32))
+        + mg_lean * (x174.powi(2i32) + x175.powi(2i32));
     m[45usize] = id22;
-    m[46usize] = x266;
-    m[47usize] = x267;
-    m[48usize] = x167;
-    m[49usize] = x268;
+    m[46usize] = x214;
+    m[47usize] = x215;
+    m[48usize] = x136;
+    m[49usize] = x216;
     m[50usize] = 0.0;
     m[51usize] = 0.0;
-    m[52usize] = x114;
+    m[52usize] = x89;
     m[53usize] = 0.0;
     m[54usize] = id22;
     m[55usize] = id22;
@@ -2741,114 +2573,109 @@ pub fn state_terms(
     m[57usize] = 0.0;
     m[58usize] = 0.0;
     m[59usize] = 0.0;
-    m[60usize] = x230;
-    m[61usize] = x239;
-    m[62usize] = x256;
-    m[63usize] = x263;
-    m[64usize] = x266;
+    m[60usize] = x178;
+    m[61usize] = x185;
+    m[62usize] = x204;
+    m[63usize] = x211;
+    m[64usize] = x214;
     m[65usize] = 0.0;
-    m[66usize] = ie33 + if11 + ig11_gyro + me * x72.powi(2i32) + d3.powi(2i32) * x217;
+    m[66usize] = ie33 + if11 + ig11_gyro + me * x51.powi(2i32) + d3.powi(2i32) * x168;
     m[67usize] = 0.0;
     m[68usize] = 0.0;
     m[69usize] = 0.0;
     m[70usize] = 0.0;
     m[71usize] = 0.0;
-    m[72usize] = x176;
-    m[73usize] = x264;
-    m[74usize] = x267;
+    m[72usize] = x142;
+    m[73usize] = x212;
+    m[74usize] = x215;
     m[75usize] = 0.0;
     m[76usize] = 0.0;
-    m[77usize] = x177;
+    m[77usize] = x143;
     m[78usize] = ig22_gyro;
     m[79usize] = 0.0;
     m[80usize] = 0.0;
     m[81usize] = 0.0;
-    m[82usize] = x165;
-    m[83usize] = x166;
-    m[84usize] = x167;
+    m[82usize] = x134;
+    m[83usize] = x135;
+    m[84usize] = x136;
     m[85usize] = 0.0;
     m[86usize] = 0.0;
     m[87usize] = ig22_gyro;
     m[88usize] = ig22_gyro;
     m[89usize] = 0.0;
-    m[90usize] = x233;
-    m[91usize] = x240;
-    m[92usize] = x257;
-    m[93usize] = x265;
-    m[94usize] = x268;
+    m[90usize] = x180;
+    m[91usize] = x186;
+    m[92usize] = x205;
+    m[93usize] = x213;
+    m[94usize] = x216;
     m[95usize] = 0.0;
     m[96usize] = 0.0;
     m[97usize] = 0.0;
     m[98usize] = 0.0;
     m[99usize] = ig11_lean
         + l6.powi(2i32) * mg_lean
-            * (x32.powi(2i32) + x33.powi(2i32) * x61.powi(2i32)
-                + x33.powi(2i32) * x57.powi(2i32));
-    f[0usize] = -(mc * (x1 * (x273 - x274) + x0 * x269))
-        - md * (-(2.0 * (u3 * u4 * rr * x0 * x3)) - rr * x1 * x4 * x275)
-        - me * (x1 * (x299 - x300) + x0 * x292) - mf * x310 - mg_gyro * x310
-        - mg_lean * (x1 * (x323 - x324) + x0 * x317);
-    f[1usize] = -(mc * (x0 * (x274 - x273) + x1 * x269))
-        - md * (rr * x0 * x4 * x275 - 2.0 * (u3 * u4 * rr * x1 * x3))
-        - me * (x0 * (x300 - x299) + x1 * x292) - mf * x325 - mg_gyro * x325
-        - mg_lean * (x0 * (x324 - x323) + x1 * x317);
-    f[2usize] = x3
-        * (x60 * x173 + x60 * x174 + x5 * x400
-            + x6 * (x106 - x107 - x113 + x337 + x338 + x340) - x60 * x396
-            - 2.0 * (u3 * u4 * rr.powi(2i32) * md * x4))
-        + x4 * (x109 - x108 - x329 - x401)
-        - mc * (x4 * x189 * x269 + x3 * x49 * x272 - x4 * x49 * x271)
-        - me * (x190 * x292 + x3 * x192 * x298 - x4 * x192 * x296) - mf * x326
-        - mg_gyro * x326 - mg_lean * (x203 * x317 + x3 * x204 * x322 - x4 * x204 * x321)
-        - x12 * (x134 - x135 + x351 + x352) - x18 * (x136 - x137 + x359)
-        - x12 * (x365 - x154) - if22 * x18 * x366 - x12 * (x373 - x163)
-        - x18 * ig22_gyro * x374 - x247 * x398 - x244 * x399;
-    f[3usize] = t4 + x57 * x173 + x57 * x174
-        + x5
-            * (x107 - x106 + x113 - x337 - x338 - x340 + x7 * x404
-                + x8 * (x136 - x137 + x359 + x405 + x406))
+            * (x24.powi(2i32) + x25.powi(2i32) * x41.powi(2i32)
+                + x25.powi(2i32) * x40.powi(2i32));
+    f[0usize] = -(mc * (x1 * x221 - x0 * x219)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x4 * x222)
+        + me * (x1 * x246 - x0 * x243) + mf * x255 + mg_gyro * x255
+        - mg_lean * (x0 * x266 + x1 * x268));
+    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x4 * x222)
+        - mg_lean * (x0 * x268 - x1 * x266) + mc * (x1 * x219 + x0 * x221)
+        + me * (x1 * x243 + x0 * x246) + x168 * (x1 * x251 + x0 * x254);
+    f[2usize] = -(x3
+        * (x41 * x336 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)
+            - x6 * (x81 - x82 - x88 + x279 + x280 + x284) - x5 * x340)
+        + x4 * (x83 + x84 - ic22 * x281 - x341)
+        + mc * (x4 * x39 * x219 + x3 * x35 * x220 - x4 * x35 * x218)
+        + me * (x147 * x243 - x4 * x149 * x229 - x3 * x149 * x245) + mf * x269
+        + mg_gyro * x269 + mg_lean * (x157 * x266 + x4 * x158 * x267 + x3 * x158 * x263)
+        + x10 * (x108 - x109 - x295 - x296) + x12 * (x110 - x111 + x302)
+        + if22 * x12 * x310 + x12 * ig22_gyro * x317 + x193 * x338 - x10 * (x125 + x309)
+        - x10 * (x132 + x316) - x190 * x339);
+    f[3usize] = t4
         + g
-            * (x4 * x236 + me * (x4 * x206 + x3 * x8 * x72) + mf * x403 + mg_gyro * x403
-                + mg_lean * (x4 * x213 - x3 * l6 * x33)) + x6 * x400 - mc * x53 * x272
-        - rr * md * x3 * (u4.powi(2i32) * rr * x4 + rr * x4 * x275)
-        - me * (x206 * x298 + x8 * x72 * x296) - mf * x402 - mg_gyro * x402
-        - mg_lean * (x213 * x322 - l6 * x33 * x321) - x57 * x396 - x33 * x61 * x398
-        - x32 * x61 * x399;
-    f[4usize] = x109 - x108 - x329 - x401
-        + g * (x3 * x81 * x217 + mc * x3 * x54 + me * x3 * x221 + x3 * mg_lean * x226)
-        + x7 * (x137 - x136 - x359 - x405 - x406) + x8 * x404
-        - mc * (x52 * x269 + x54 * x271) - me * (x220 * x292 + x221 * x296) - mf * x407
-        - mg_gyro * x407 - mg_lean * (x225 * x317 + x226 * x321) - x32 * x398
-        + x33 * x399;
-    f[5usize] = t6 - x401;
-    f[6usize] = t7 - x138 + x139 - x155 - x164 - x360 - x361
-        + g * (d3 * (mf * x18 + x18 * mg_gyro) + me * x18 * x72)
-        + if11 * (x153 - x367 - x368 + x369) + ig11_gyro * (x162 - x375 - x376 + x377)
-        + d3 * (x8 * (x6 * x305 - x5 * x303) + x7 * x307) * (-mf - mg_gyro)
-        - me * (x8 * (x6 * x72 * x296 - x5 * x72 * x292) + x7 * x72 * x298);
-    f[7usize] = -x405 - x406;
-    f[8usize] = t9 - x406;
-    f[9usize] = t10 - x34 - x172 - x392 - x393 - x394 + x395
-        + mg_lean
-            * (-(l6 * (-(x33 * x61 * x317) - x32 * x322 - x33 * x57 * x321))
-                - g * l6 * x247);
+            * (x4 * x167 + me * (x4 * x161 + x3 * x8 * x51) + mf * x343 + mg_gyro * x343
+                - mg_lean * (x3 * l6 * x25 - x4 * x165)) + x6 * x340 - mc * x39 * x220
+        - rr * md * x3 * (u4.powi(2i32) * rr * x4 - rr * x4 * x222)
+        - me * (x8 * x51 * x229 - x161 * x245) - mf * x342 - mg_gyro * x342
+        - mg_lean * (l6 * x25 * x267 + x165 * x263) - x40 * x336 + x25 * x41 * x338
+        + x24 * x41 * x339
+        - x5 * (x81 - x82 - x88 + x279 + x280 + x284 - x8 * x347 + x7 * x344);
+    f[4usize] = -(x83 + x84 - x201 * x281 - mc * (x38 * x219 + x35 * x218)
+        - me * (x170 * x243 + x149 * x229) - mf * x348 - mg_gyro * x348
+        - mg_lean * (x174 * x266 - x175 * x267) + x24 * x338 - x25 * x339 + x8 * x344
+        + x7 * x347
+        + g * (mc * x3 * x35 + me * x3 * x149 + x3 * mg_lean * x175 + x3 * x60 * x168));
+    f[5usize] = t6 + x341;
+    f[6usize] = t7 - x112 + x113 - x126 - x133 + x303 + x304 + x311 + x318
+        + g * (d3 * (mf * x12 + x12 * mg_gyro) + me * x12 * x51)
+        - me * (x8 * (x5 * x51 * x243 + x6 * x51 * x229) - x7 * x51 * x245)
+        - d3 * x168 * (x8 * (x5 * x251 + x6 * x250) - x7 * x253);
+    f[7usize] = -(x345 + x346);
+    f[8usize] = t9 - x346;
+    f[9usize] = t10 - q10 * k9 - u10 * c9 - x332 + x333 - x334 - x335
+        - mg_lean
+            * (l6 * (x25 * x40 * x267 - x25 * x41 * x266 - x24 * x263) + g * l6 * x193);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    b[3usize] = x24
-        + rf
-            * (x15 * x19 * ir0 + x15 * x18 * ir0.powi(3i32) + x18 * x42 * ir0
-                + x15 * x18.powi(2i32) * x19 * ir0.powi(3i32)) + x4 * x408;
-    b[4usize] = x3
-        * (x5
-            * (rf * x8
-                * (x19 * ir0 + x18 * ir0.powi(3i32) - x18 * ir0
-                    + x18.powi(2i32) * x19 * ir0.powi(3i32)) - d1 - x28) - x23);
+    b[3usize] = x17 + x151
+        - rf
+            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    b[4usize] = -(x3
+        * (x16
+            + x5
+                * (d1 + x21
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x18
-        + rf
-            * (x18 * x43 * ir0.powi(3i32) + x19 * x43 * ir0 + x12 * x18 * ir0
-                + x18.powi(2i32) * x19 * x43 * ir0.powi(3i32));
+    b[6usize] = d3 * x12
+        - rf
+            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x10 * x12 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = 0.0;
@@ -2874,73 +2701,65 @@ pub fn state_terms(
     b[29usize] = 0.0;
     b[30usize] = x0;
     b[31usize] = x1;
-    b[32usize] = x194 - x24 - rf * x15 * x19 * ir0;
+    b[32usize] = -(x17 - rf * x11 * x12 * ir0 + x151);
     b[33usize] = 0.0;
-    b[34usize] = x26 + rf * x3 * ir0 + x6 * x45;
+    b[34usize] = x19 + rf * x3 * ir0 - x33;
     b[35usize] = 0.0;
-    b[36usize] = x5 * (rf * (-x409 - x410) - x27);
-    b[37usize] = rf * x15 * ir0;
+    b[36usize] = -(x5 * (x20 + rf * x349));
+    b[37usize] = rf * x11 * ir0;
     b[38usize] = 0.0;
     b[39usize] = 0.0;
     b[40usize] = x2;
     b[41usize] = x0;
-    b[42usize] = x23 + x5 * x411;
-    b[43usize] = x3 * x412 - rf * ir0 - x4 * x46;
-    b[44usize] = x4 * (x23 - x5 * x45);
+    b[42usize] = x350;
+    b[43usize] = -(rf * ir0 + x4 * x34 - x3 * x351);
+    b[44usize] = x4 * x350;
     b[45usize] = 0.0;
-    b[46usize] = d3 * x15 + rf * (-(x6 * ir0) - x9 * x19 * ir0);
+    b[46usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[47usize] = rf * x5 * x8 * ir0;
     b[48usize] = 0.0;
     b[49usize] = 0.0;
-    bias[0usize] = rf
-        * (x357.powi(2i32) * ir0.powi(3i32)
-            + 3.0 * (x18.powi(2i32) * x357.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x357 * x414 * ir0)
-            + 3.0 * (x18 * x19 * x357.powi(2i32) * ir0.powi(3i32))
-            + 2.0 * (x18.powi(2i32) * x357 * x414 * ir0.powi(3i32))
-            + 3.0 * (x18.powi(3i32) * x19 * x357.powi(2i32) * ir0.powi(5i32))
-            + x18 * x415 * ir0.powi(3i32) + x19 * x415 * ir0
-            + x18
-                * (x44
-                    + u4 * (x4 * (2.0 * x353 + x7 * (u4 + 2.0 * x276)) + x3 * x8 * x416)
-                    + u7 * (u7 * x18 - 2.0 * x35)) * ir0
-            + x18.powi(2i32) * x19 * x415 * ir0.powi(3i32))
-        + u4 * (u4 * x3 * x408 + u5 * x4 * (2.0 * x22 + 2.0 * x23))
-        + u5.powi(2i32) * x3 * (x25 - x26)
-        + d3
-            * (u5.powi(2i32) * x3 * x6 * x7
-                + u4 * (x4 * (2.0 * x278 + x8 * x306) + x3 * x7 * x416)
-                + u7 * (2.0 * (u5 * x3 * x5 * x8) + u7 * x43));
-    bias[1usize] = u3 * (x38 - x39);
-    bias[2usize] = u3 * (-x36 - x37);
-    bias[3usize] = rf
+    bias[0usize] = d3
+        * (u5.powi(2i32) * x3 * x6 * x7
+            + u4 * (x4 * (2.0 * x232 - x8 * x252) + x3 * x7 * x352)
+            + u7 * (2.0 * (u5 * x3 * x5 * x8) - u7 * x10))
+        + u5.powi(2i32) * x3 * (x18 - x19)
+        + u4 * (x240 + u5 * x4 * (2.0 * x15 + 2.0 * x16))
+        + rf
+            * (x301.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x12.powi(2i32) * x301.powi(2i32) * ir0.powi(5i32))
+                - 5.0 * (x12.powi(2i32) * x301.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x12.powi(4i32) * x301.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x301.powi(2i32) * ir0) - x12 * x353 * ir0.powi(3i32)
+                + x12.powi(3i32) * x353 * ir0.powi(3i32) + 2.0 * (x12 * x353 * ir0));
+    bias[1usize] = u3 * (x28 - x29);
+    bias[2usize] = -(u3 * (x26 + x27));
+    bias[3usize] = -(u7.powi(2i32) * d3 * x5 * x7
+        + rf
+            * (u7
+                * (x5 * (u4 * x3 * ir0 + x4 * x12 * x301 * ir0.powi(3i32) + x358 - x359)
+                    - u5 * x6 * x349)
+                - u5 * (x3 * x12 * x301 * ir0.powi(3i32) - u4 * x4 * ir0)
+                - u8 * (x11 * x12 * x301 * ir0.powi(3i32) - x354 * ir0)
+                - u3
+                    * (x11 * x301 * ir0 + x11 * x12.powi(2i32) * x301 * ir0.powi(3i32)
+                        - x12 * x354 * ir0)) + u5 * (x146 + x6 * (x49 - x55))
+        - u5 * x6 * x357 - u3 * (x28 - x29 - x240 - x241 - x242));
+    bias[4usize] = -(rf
         * (u7
-            * (x5 * (x7 * x423 - u4 * x3 * ir0 - x4 * x18 * x357 * ir0.powi(3i32) + x424)
-                + u5 * x6 * (x409 + x410))
-            + u3
-                * (-(x19 * x417 * ir0) - x15 * x414 * ir0
-                    - x15 * x18 * x19 * x357 * ir0.powi(3i32))
-            + u5 * (x3 * x18 * x357 * ir0.powi(3i32) - u4 * x4 * ir0)
-            + u8 * (x417 * ir0 + x15 * x18 * x357 * ir0.powi(3i32)))
-        - u7.powi(2i32) * d3 * x5 * x7 + u3 * (x38 - x39 + x287 + x288 - x289)
-        + u5 * (x188 + x6 * (x77 - x70)) + u5 * x6 * x422;
-    bias[4usize] = rf
-        * (u7
-            * (x5 * (x7 * (u8 * ir0 - u3 * x19 * ir0) - u5 * ir0)
-                - x6 * x18 * x357 * ir0.powi(3i32) - x19 * x282 * ir0 - x9 * x414 * ir0
-                - x9 * x18 * x19 * x357 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (u3 * x12 * ir0 + u8 * ir0))
+                + x6 * x12 * x301 * ir0.powi(3i32) - x12 * x237 * ir0 - x9 * x301 * ir0
+                - x9 * x12.powi(2i32) * x301 * ir0.powi(3i32))
             + x8
-                * (u3 * (x5 * x423 + u5 * x6 * x19 * ir0)
-                    + u8 * (x5 * x18 * x357 * ir0.powi(3i32) - u5 * x6 * ir0))
-            - u4 * x18 * x357 * ir0.powi(3i32)) + u3 * (x293 - x36 - x37 - x41)
+                * (u3 * (u5 * x6 * x12 * ir0 - x5 * x355)
+                    - u8 * (x5 * x12 * x301 * ir0.powi(3i32) - u5 * x6 * ir0))
+            + u4 * x12 * x301 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x225)
         + x4
-            * (u5 * (x40 + u5 * x6 * x45) - u4 * (x76 + rf * (x7 * x420 - x424))
-                - u4.powi(2i32) * x412 - u5 * x5 * x422)
-        + x3
-            * (u4 * (x6 * (x70 - x77 + rf * (x8 * x423 - x421)) + u5 * x5 * x411)
-                + u4 * (x75 - x188 - u4 * x46)) + u7 * d3 * x417;
+            * (u4 * (x54 + rf * (x358 - x359)) + u4.powi(2i32) * x351 + u5 * x5 * x357
+                - u5 * (x30 - u5 * x6 * x32)) + u7 * d3 * x354
+        - x3 * (u4 * (x146 + x6 * (x49 - x55 + x356)) + u4 * (x53 + x146 - u4 * x34)));
 }
-/// The named outputs of `INFO.outputs` at a state. 949 operations.
+/// The named outputs of `INFO.outputs` at a state. 902 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -3006,253 +2825,228 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6;
-    let x11 = x3 * x5 * x7;
-    let x12 = x3 * x6 + x2 * x5 * x7;
-    let x13 = rr * x2;
-    let x14 = d2 * x5;
-    let x15 = d3 * x8;
-    let x16 = d1 * x5;
-    let x17 = d2 * x4;
-    let x18 = d3 * x6;
-    let x19 = lam_.cos();
-    let x20 = lam_.sin();
-    let x21 = q10.cos();
-    let x22 = q10.sin();
-    let x23 = l1 * x4;
-    let x24 = l2 * x5;
-    let x25 = x23 + x24;
-    let x26 = l2 * x4;
-    let x27 = l1 * x5;
-    let x28 = x26 - x27;
-    let x29 = rr - x26 + x27;
-    let x30 = -x23 - x24;
-    let x31 = x4 * x19;
-    let x32 = x5 * x20;
-    let x33 = x31 + x32;
-    let x34 = x4 * x20;
-    let x35 = x5 * x19;
-    let x36 = x34 - x35;
-    let x37 = x35 - x34;
-    let x38 = x2 * x21;
-    let x39 = rr.powi(2i32) * md;
-    let x40 = d2 + l4;
-    let x41 = d3 + l3;
-    let x42 = x4 * x40;
-    let x43 = x5 * x40;
-    let x44 = -d1 - x18;
-    let x45 = d3 * x3 * x7;
-    let x46 = x17 + x5 * x44;
-    let x47 = x4 * x44 - x14;
-    let x48 = x0 * x46 + x1 * x3 * x47;
-    let x49 = x1 * x46 - x0 * x3 * x47;
-    let x50 = x46.powi(2i32) + x47.powi(2i32);
-    let x51 = l5 * x36;
-    let x52 = x3 * l6 * x22;
-    let x53 = ic31 * x5;
-    let x54 = ic31 * x4;
-    let x55 = ie11 * x9;
-    let x56 = ie31 * x2 * x4;
-    let x57 = ie22 * x12;
-    let x58 = ie31 * x9;
-    let x59 = ie33 * x2 * x4;
-    let x60 = ie11 * x4 * x6;
-    let x61 = ie31 * x5;
-    let x62 = ie31 * x4 * x6;
-    let x63 = if22 * x12;
-    let x64 = x12 * ig22_gyro;
-    let x65 = x2 * ig11_lean * x36;
-    let x66 = ig11_lean * x33;
-    let x67 = ig31 * x33;
-    let x68 = mc + md + me + mf + mg_gyro + mg_lean;
-    let x69 = if22 + ig22_gyro;
-    let x70 = x54 - ic11 * x5;
-    let x71 = x26 - rr - x27;
-    let x72 = x3 * (x42 - rr - x16) - x15 - l3 * x8;
-    let x73 = d1 + x6 * x41;
-    let x74 = x43 + x4 * x73;
-    let x75 = x3 * (x17 - rr - x16) - x15;
-    let x76 = d1 + x18;
-    let x77 = x14 + x4 * x76;
-    let x78 = x0 * x75 - x1 * x77;
-    let x79 = x3 * (x51 - rr + d4 * x33) - l6 * (-(x2 * x22) - x3 * x21 * x33);
-    let x80 = l5 * x33 + d4 * x37 + l6 * x21 * x37;
-    let x81 = rr + x5 * x73 + x4 * (-d2 - l4);
-    let x82 = x3 * x7 * x41;
-    let x83 = x2 * x81;
-    let x84 = rr - x17 + x5 * x76;
-    let x85 = x2 * x84;
-    let x86 = rr - x51 + d4 * (-x31 - x32) - l6 * x21 * x33;
-    let x87 = x2 * x86;
-    let x88 = mc * x29;
-    let x89 = rr * md;
-    let x90 = mf + mg_gyro;
-    let x91 = x6 * (-d3 - l3) - d1;
-    let x92 = x42 + x5 * x91;
-    let x93 = x4 * x91 - x43;
-    let x94 = d4 + l6 * x21;
-    let x95 = l5 * x20 + x19 * x94;
-    let x96 = x20 * x94 - l5 * x19;
-    let x97 = x4 * x95 + x5 * x96;
-    let x98 = x4 * x96 - x5 * x95;
-    let x99 = x3 * x5 * x7 * x41;
-    let x100 = x2 * x6 * x41;
-    let x101 = x3 * x22 * x33;
-    let x102 = x1 * x75 + x0 * x77;
-    let x103 = x75.powi(2i32) + x77.powi(2i32);
-    let x104 = x2 * (ic33 * x4 - x53);
-    let x105 = x2 * x21 * x33 - x3 * x22;
-    let x106 = ig31 * x105;
-    let x107 = x65 + x106;
-    let x108 = x3 * x21 + x2 * x22 * x33;
-    let x109 = x2 * ig31 * x36 + ig33 * x105;
-    let x110 = if11 + ig11_gyro;
-    let x111 = x2 * x77 * x84 - d3 * x3 * x7 * x77;
-    let x112 = x55 + x56 + if11 * x9 + x9 * ig11_gyro;
-    let x113 = x46 * x75 - x3 * x47 * x77;
-    let x114 = ie33 + if11 + ig11_gyro;
-    let x115 = d3.powi(2i32) * x7.powi(2i32) + x84.powi(2i32);
-    let x116 = ig31 * x21 * x37;
-    let x117 = ig33 * x21 * x37;
-    let x118 = ie22 + if22 + ig22_gyro;
-    let x119 = x2 * (x17 - x16);
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = rr * x2;
+    let x13 = d3 * x8;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = lam_.cos();
+    let x17 = lam_.sin();
+    let x18 = q10.cos();
+    let x19 = q10.sin();
+    let x20 = l1 * x4 + l2 * x5;
+    let x21 = l2 * x4;
+    let x22 = l1 * x5;
+    let x23 = x21 - x22;
+    let x24 = rr - x21 + x22;
+    let x25 = x4 * x16 + x5 * x17;
+    let x26 = x4 * x17 - x5 * x16;
+    let x27 = x20.powi(2i32);
+    let x28 = rr.powi(2i32) * md;
+    let x29 = d2 + l4;
+    let x30 = d3 + l3;
+    let x31 = x4 * x29;
+    let x32 = d1 + d3 * x6;
+    let x33 = x5 * x32;
+    let x34 = x15 - x33;
+    let x35 = d2 * x5 + x4 * x32;
+    let x36 = x0 * x34 - x1 * x3 * x35;
+    let x37 = x1 * x34 + x0 * x3 * x35;
+    let x38 = x35.powi(2i32);
+    let x39 = x34.powi(2i32) + x38;
+    let x40 = l5 * x26;
+    let x41 = ic31 * x5;
+    let x42 = ic31 * x4;
+    let x43 = ie11 * x9;
+    let x44 = ie31 * x2 * x4;
+    let x45 = ie31 * x9;
+    let x46 = ie33 * x2 * x4;
+    let x47 = ie11 * x4 * x6;
+    let x48 = ie31 * x5;
+    let x49 = ie31 * x4 * x6;
+    let x50 = if22 * x11;
+    let x51 = x11 * ig22_gyro;
+    let x52 = x2 * ig11_lean * x26;
+    let x53 = ig11_lean * x25;
+    let x54 = ig31 * x25;
+    let x55 = mc + md + me + mf + mg_gyro + mg_lean;
+    let x56 = if22 + ig22_gyro;
+    let x57 = x42 - ic11 * x5;
+    let x58 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
+    let x59 = d1 + x6 * x30;
+    let x60 = x5 * x29 + x4 * x59;
+    let x61 = x13 + x3 * (rr + x14 - x15);
+    let x62 = x1 * x35 + x0 * x61;
+    let x63 = d4 * x25;
+    let x64 = x3 * (rr - x40 - x63) - l6 * (x2 * x19 + x3 * x18 * x25);
+    let x65 = l5 * x25 - l6 * x18 * x26 - d4 * x26;
+    let x66 = x5 * x59;
+    let x67 = rr - x31 + x66;
+    let x68 = x3 * x7 * x30 - x2 * x67;
+    let x69 = rr - x15 + x33;
+    let x70 = d3 * x3 * x7 - x2 * x69;
+    let x71 = rr - x40 - x63 - l6 * x18 * x25;
+    let x72 = x3 * l6 * x19 + x2 * x71;
+    let x73 = mc * x24 + rr * md;
+    let x74 = mf + mg_gyro;
+    let x75 = x31 - x66;
+    let x76 = d4 + l6 * x18;
+    let x77 = l5 * x17 + x16 * x76;
+    let x78 = l5 * x16 - x17 * x76;
+    let x79 = x4 * x77 - x5 * x78;
+    let x80 = x5 * x77 + x4 * x78;
+    let x81 = x3 * x5 * x7 * x30 - x2 * x6 * x30;
+    let x82 = x2 * x18 - x3 * x19 * x25;
+    let x83 = x0 * x35 - x1 * x61;
+    let x84 = x60.powi(2i32);
+    let x85 = x38 + x61.powi(2i32);
+    let x86 = x2 * (x41 - ic33 * x4);
+    let x87 = x3 * x19 - x2 * x18 * x25;
+    let x88 = ig31 * x87;
+    let x89 = x52 - x88;
+    let x90 = x3 * x18 + x2 * x19 * x25;
+    let x91 = x2 * ig31 * x26 - ig33 * x87;
+    let x92 = if11 + ig11_gyro;
+    let x93 = x2 * x35 * x69 - d3 * x3 * x7 * x35;
+    let x94 = x43 + x44 + if11 * x9 + x9 * ig11_gyro;
+    let x95 = ie22 * x11 + x50 + x51;
+    let x96 = x3 * x35.powi(2i32) - x34 * x61;
+    let x97 = ie33 + if11 + ig11_gyro;
+    let x98 = d3.powi(2i32) * x7.powi(2i32) + x69.powi(2i32);
+    let x99 = ig31 * x18 * x26;
+    let x100 = ig33 * x18 * x26;
+    let x101 = ie22 + if22 + ig22_gyro;
+    let x102 = x2 * (x14 - x15);
     out[0usize] = 0.5 * (u6.powi(2i32) * id22) + 0.5 * (u9.powi(2i32) * ig22_gyro)
         + u3
-            * (u6 * id22 * x3 + u8 * (x63 + x64) + x12 * u9 * ig22_gyro
-                + u1
-                    * (mc * (x0 * x3 * x71 - x1 * x25) - rr * md * x0 * x3
-                        + me * (x0 * x72 - x1 * x74) + mf * x78 + mg_gyro * x78
-                        + mg_lean * (x0 * x79 - x1 * x80))
-                + u2
-                    * (mc * (x0 * x25 + x1 * x3 * x71) - rr * md * x1 * x3
-                        + me * (x1 * x72 + x0 * x74) + mf * x102 + mg_gyro * x102
-                        + mg_lean * (x1 * x79 + x0 * x80))
+            * (u6 * id22 * x3 + u8 * (x50 + x51) + x11 * u9 * ig22_gyro
                 + 0.5
                     * (u3
-                        * (x9 * (x55 + x56) + ie22 * x12.powi(2i32)
-                            + if11 * x9.powi(2i32) + if22 * x12.powi(2i32)
-                            + x9.powi(2i32) * ig11_gyro + x12.powi(2i32) * ig22_gyro
+                        * (x9 * (x43 + x44) + ie22 * x11.powi(2i32)
+                            + if11 * x9.powi(2i32) + if22 * x11.powi(2i32)
+                            + x9.powi(2i32) * ig11_gyro + x11.powi(2i32) * ig22_gyro
                             + x2
-                                * (x4 * (x58 + x59 + x104 + x2 * x4 * x110) - x2 * x5 * x70
-                                    + id11 * x2 + x36 * x107)
-                            + x3.powi(2i32) * (ic22 + id22 + x39)
-                            + mc * (x25.powi(2i32) + x3.powi(2i32) * x71.powi(2i32))
-                            + me * (x72.powi(2i32) + x74.powi(2i32)) + mf * x103
-                            + mg_gyro * x103
-                            + mg_lean * (x79.powi(2i32) + x80.powi(2i32))
-                            + ig22_lean * x108.powi(2i32) + x105 * x109))
+                                * (x4 * (x45 + x46 - x86 + x2 * x4 * x92) - x2 * x5 * x57
+                                    + id11 * x2 + x26 * x89)
+                            + x3.powi(2i32) * (ic22 + id22 + x28)
+                            + mc * (x27 + x3.powi(2i32) * x24.powi(2i32))
+                            + me * (x58.powi(2i32) + x84) + mf * x85 + mg_gyro * x85
+                            + mg_lean * (x64.powi(2i32) + x65.powi(2i32))
+                            + ig22_lean * x90.powi(2i32) - x87 * x91))
                 + u4
-                    * (mc * x2 * x25 * x29
-                        + x4
-                            * (x2 * x70 + x6 * x112 + x7 * (-x57 - x63 - x64)
-                                + x2 * x5 * x110) + x5 * (x58 + x59 + x104)
-                        + me * (x2 * x74 * x81 - x3 * x7 * x41 * x74) + mf * x111
-                        + mg_gyro * x111
-                        + mg_lean * (x2 * x80 * x86 + x3 * l6 * x22 * x80) + x33 * x107
-                        + ig22_lean * x22 * x37 * x108 + x21 * x37 * x109)
+                    * (mc * x2 * x20 * x24
+                        + x4 * (x2 * x57 + x6 * x94 + x2 * x5 * x92 - x7 * x95)
+                        + x5 * (x45 + x46 - x86)
+                        + me * (x2 * x60 * x67 - x3 * x7 * x30 * x60) + mf * x93
+                        + mg_gyro * x93
+                        + mg_lean * (x2 * x65 * x71 + x3 * l6 * x19 * x65) + x25 * x89
+                        - ig22_lean * x19 * x26 * x90 - x18 * x26 * x91)
                 + u5
-                    * (x6 * (x57 + x63 + x64) + x7 * x112 + x3 * (ic22 + id22)
-                        + mc * (x3 * x28 * x71 - x3 * x25 * x30)
-                        + me * (x72 * x92 - x3 * x74 * x93) + mf * x113 + mg_gyro * x113
-                        + mg_lean * (x79 * x97 - x3 * x80 * x98) + ig22_lean * x21 * x108
-                        - x22 * x109)
+                    * (x6 * x95 + x7 * x94 + x3 * (ic22 + id22)
+                        + mc * (x3 * x20.powi(2i32) - x3 * x23 * x24)
+                        + me * (x3 * x60.powi(2i32) - x58 * x75) + mf * x96
+                        + mg_gyro * x96 + ig22_lean * x18 * x90 - x19 * x91
+                        - mg_lean * (x64 * x79 - x3 * x65 * x80))
                 + u7
-                    * (x58 + x2 * x4 * x114
-                        + d3 * x90 * (x7 * (-(x4 * x75) - x3 * x5 * x77) + x2 * x6 * x77)
+                    * (x45 + x2 * x4 * x97
+                        + d3 * x74 * (x7 * (x4 * x61 - x3 * x5 * x35) + x2 * x6 * x35)
                         + me
-                            * (x7 * (-(x4 * x41 * x72) - x3 * x5 * x41 * x74)
-                                + x2 * x6 * x41 * x74))
+                            * (x7 * (x4 * x30 * x58 - x3 * x5 * x30 * x60)
+                                + x2 * x6 * x30 * x60))
                 + u10
-                    * (x65 + x106
+                    * (x52 - x88
                         + l6 * mg_lean
-                            * (x3 * x22 * x33 * x80 - x22 * x37 * x79 - x2 * x21 * x80)))
+                            * (x3 * x19 * x25 * x65 - x2 * x18 * x65 - x19 * x26 * x64))
+                - u1
+                    * (rr * md * x0 * x3 + mc * (x1 * x20 + x0 * x3 * x24)
+                        + me * (x0 * x58 + x1 * x60) + mf * x62 + mg_gyro * x62
+                        + mg_lean * (x0 * x64 + x1 * x65))
+                - u2
+                    * (rr * md * x1 * x3 - mc * (x0 * x20 - x1 * x3 * x24)
+                        - me * (x0 * x60 - x1 * x58) - mf * x83 - mg_gyro * x83
+                        - mg_lean * (x0 * x65 - x1 * x64)))
         + u5
             * (u6 * id22 + x6 * u9 * ig22_gyro
                 + u1
-                    * (mc * (x0 * x28 + x1 * x3 * x30) + mf * x48 + mg_gyro * x48
-                        + me * (x0 * x92 + x1 * x3 * x93)
-                        + mg_lean * (x0 * x97 + x1 * x3 * x98))
+                    * (mc * (x0 * x23 - x1 * x3 * x20) + mf * x36 + mg_gyro * x36
+                        + me * (x0 * x75 - x1 * x3 * x60)
+                        + mg_lean * (x0 * x79 - x1 * x3 * x80))
                 + u2
-                    * (mc * (x1 * x28 - x0 * x3 * x30) + mf * x49 + mg_gyro * x49
-                        + me * (x1 * x92 - x0 * x3 * x93)
-                        + mg_lean * (x1 * x97 - x0 * x3 * x98))
+                    * (mc * (x1 * x23 + x0 * x3 * x20) + mf * x37 + mg_gyro * x37
+                        + me * (x1 * x75 + x0 * x3 * x60)
+                        + mg_lean * (x1 * x79 + x0 * x3 * x80))
                 + u4
                     * (x7
-                        * (x60 + x61
-                            + x4 * x6 * (if11 - ie22 - if22 + ig11_gyro - ig22_gyro)
-                            + d3 * (mf * x47 + mg_gyro * x47))
-                        + x22 * (-x67 - x117 - l6 * mg_lean * x98) + me * x7 * x41 * x93
-                        + ig22_lean * x21 * x22 * x37)
+                        * (x47 + x48 - d3 * (mf * x35 + mg_gyro * x35)
+                            - x4 * x6 * (ie22 - if11 + if22 - ig11_gyro + ig22_gyro))
+                        - me * x7 * x30 * x60 - ig22_lean * x18 * x19 * x26
+                        - x19 * (x54 - x100 - l6 * mg_lean * x80))
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x28.powi(2i32) + x30.powi(2i32))
-                            + mf * x50 + mg_gyro * x50 + ig22_lean * x21.powi(2i32)
-                            + ig33 * x22.powi(2i32) + x6.powi(2i32) * x118
+                        * (ic22 + id22 + mc * (x27 + x23.powi(2i32)) + mf * x39
+                            + mg_gyro * x39 + ig22_lean * x18.powi(2i32)
+                            + ig33 * x19.powi(2i32) + x6.powi(2i32) * x101
                             + x7.powi(2i32) * (ie11 + if11 + ig11_gyro)
-                            + me * (x92.powi(2i32) + x93.powi(2i32))
-                            + mg_lean * (x97.powi(2i32) + x98.powi(2i32))))
+                            + me * (x84 + x75.powi(2i32))
+                            + mg_lean * (x79.powi(2i32) + x80.powi(2i32))))
                 + u7
-                    * (ie31 * x7 + d3 * x7 * x90 * (x5 * x47 - x4 * x46)
-                        + me * x7 * (x5 * x41 * x93 - x4 * x41 * x92)) + u8 * x6 * x69
-                + u10
-                    * (l6 * mg_lean * (-(x22 * x37 * x97) - x22 * x33 * x98)
-                        - ig31 * x22))
+                    * (ie31 * x7 - me * x7 * (x4 * x30 * x75 + x5 * x30 * x60)
+                        - d3 * x7 * x74 * (x4 * x34 + x5 * x35)) + u8 * x6 * x56
+                - u10
+                    * (ig31 * x19 - l6 * mg_lean * (x19 * x26 * x79 + x19 * x25 * x80)))
         + u4
-            * (u1
-                * (x1 * x2 * (-x88 - x89) + x1 * (x45 - x85) * x90
-                    + me * x1 * (x82 - x83) + x1 * mg_lean * (-x52 - x87))
+            * (u1 * (x1 * x70 * x74 + me * x1 * x68 - x1 * mg_lean * x72 - x1 * x2 * x73)
                 + u2
-                    * (x0 * x2 * (x88 + x89) + x0 * x90 * (x85 - x45)
-                        + me * x0 * (x83 - x82) + x0 * mg_lean * (x52 + x87))
+                    * (x0 * x2 * x73 + x0 * mg_lean * x72 - me * x0 * x68
+                        - x0 * x70 * x74)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x29.powi(2i32) + x39
+                        * (id11 + mc * x24.powi(2i32) + x28
                             + x4
-                                * (ic11 * x4 + x53 + x6 * (x60 + x61)
-                                    + x4 * (x7.powi(2i32) * x118 + x6.powi(2i32) * x110))
-                            + x5 * (x54 + ic33 * x5 + x62 + ie33 * x5 + x5 * x110)
-                            + me * (x7.powi(2i32) * x41.powi(2i32) + x81.powi(2i32))
-                            + mf * x115 + mg_gyro * x115
-                            + mg_lean * (l6.powi(2i32) * x22.powi(2i32) + x86.powi(2i32))
-                            + x33 * (x66 + x116)
-                            + ig22_lean * x22.powi(2i32) * x37.powi(2i32)
-                            + x21 * x37 * (x67 + x117)))
+                                * (ic11 * x4 + x41 + x6 * (x47 + x48)
+                                    + x4 * (x7.powi(2i32) * x101 + x6.powi(2i32) * x92))
+                            + x5 * (x42 + ic33 * x5 + x49 + ie33 * x5 + x5 * x92)
+                            + me * (x7.powi(2i32) * x30.powi(2i32) + x67.powi(2i32))
+                            + mf * x98 + mg_gyro * x98
+                            + mg_lean * (l6.powi(2i32) * x19.powi(2i32) + x71.powi(2i32))
+                            + x25 * (x53 - x99)
+                            + ig22_lean * x19.powi(2i32) * x26.powi(2i32)
+                            - x18 * x26 * (x54 - x100)))
                 + u7
-                    * (x62 + x5 * x114 + d3 * x90 * (d3 * x5 * x7.powi(2i32) + x6 * x84)
-                        + me * (x6 * x41 * x81 + x5 * x7.powi(2i32) * x41.powi(2i32)))
-                + u8 * x4 * x7 * (-if22 - ig22_gyro)
+                    * (x49 + x5 * x97 + d3 * x74 * (d3 * x5 * x7.powi(2i32) + x6 * x69)
+                        + me * (x6 * x30 * x67 + x5 * x7.powi(2i32) * x30.powi(2i32)))
                 + u10
-                    * (x66 + x116
-                        + l6 * mg_lean * (l6 * x22.powi(2i32) * x33 - x21 * x86))
-                - x4 * x7 * u9 * ig22_gyro)
+                    * (x53 - x99
+                        + l6 * mg_lean * (l6 * x19.powi(2i32) * x25 - x18 * x71))
+                - u8 * x4 * x7 * x56 - x4 * x7 * u9 * ig22_gyro)
         + u1
-            * (0.5 * (u1 * x68)
-                + u7
-                    * (d3 * x90 * (x1 * (x11 - x10) - x0 * x4 * x7)
-                        + me * (x1 * (x99 - x100) - x0 * x4 * x7 * x41))
-                + u10 * l6 * mg_lean * (x1 * (x38 - x101) - x0 * x22 * x37))
+            * (0.5 * (u1 * x55) + u10 * l6 * mg_lean * (x1 * x82 + x0 * x19 * x26)
+                - u7
+                    * (me * (x0 * x4 * x7 * x30 - x1 * x81)
+                        + d3 * (x0 * x4 * x7 + x1 * x10) * x74))
         + u2
-            * (0.5 * (u2 * x68)
+            * (0.5 * (u2 * x55)
                 + u7
-                    * (d3 * (x0 * (x10 - x11) - x1 * x4 * x7) * x90
-                        + me * (x0 * (x100 - x99) - x1 * x4 * x7 * x41))
-                + u10 * l6 * mg_lean * (x0 * (x101 - x38) - x1 * x22 * x37))
-        + u8 * (0.5 * (u8 * x69) + u9 * ig22_gyro)
+                    * (d3 * (x0 * x10 - x1 * x4 * x7) * x74
+                        - me * (x1 * x4 * x7 * x30 + x0 * x81))
+                + u10 * l6 * mg_lean * (x1 * x19 * x26 - x0 * x82))
+        + u8 * (0.5 * (u8 * x56) + u9 * ig22_gyro)
         + 0.5
             * (u7.powi(2i32)
-                * (ie33 + if11 + ig11_gyro + me * x41.powi(2i32) + d3.powi(2i32) * x90))
+                * (ie33 + if11 + ig11_gyro + me * x30.powi(2i32) + d3.powi(2i32) * x74))
         + 0.5
             * (u10.powi(2i32)
                 * (ig11_lean
                     + l6.powi(2i32) * mg_lean
-                        * (x21.powi(2i32) + x22.powi(2i32) * x37.powi(2i32)
-                            + x22.powi(2i32) * x33.powi(2i32))));
+                        * (x18.powi(2i32) + x19.powi(2i32) * x26.powi(2i32)
+                            + x19.powi(2i32) * x25.powi(2i32))));
     out[1usize] = rr * md * g * x2 + 0.5 * (q10.powi(2i32) * k9)
-        + g * (-mf - mg_gyro) * (d3 * x9 - x13 + x119) - mc * g * (x2 * x28 - x13)
-        - me * g * (l4 * x2 * x4 - x13 + x9 * x41 + x119)
-        - g * mg_lean * (x2 * l5 * x36 - x13 + x2 * d4 * x33 + l6 * x105);
+        + g * x74 * (x12 - d3 * x9 + x102) + mc * g * (x12 - x2 * x23)
+        + me * g * (x12 - l4 * x2 * x4 - x9 * x30 + x102)
+        + g * mg_lean * (x12 - x2 * l5 * x26 - x2 * d4 * x25 + l6 * x87);
 }
-/// Holonomic constraint residuals `f_h(q)`. 32 operations.
+/// Holonomic constraint residuals `f_h(q)`. 31 operations.
 #[inline(never)]
 pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let q4 = q[3usize];
@@ -3268,16 +3062,14 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x2 = q5.sin();
     let x3 = q7.cos();
     let x4 = q7.sin();
-    let x5 = x1 * x3;
-    let x6 = x0 * x2 * x4;
-    let x7 = x5 + x6;
-    let x8 = 1.0 - x7.powi(2i32);
-    let r0 = x8.sqrt();
+    let x5 = x1 * x3 + x0 * x2 * x4;
+    let x6 = -(x5.powi(2i32) - 1.0);
+    let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) + x0 * (d2 * q5.cos() - rr - d1 * x2)
-        + rf * (ir0 + x7 * (-x5 - x6) * ir0);
+    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+        + rf * (ir0 - x5.powi(2i32) * ir0);
 }
-/// `df_h/dq`, row-major. 92 operations.
+/// `df_h/dq`, row-major. 82 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 10usize]) {
     let q4 = q[3usize];
@@ -3294,42 +3086,36 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 10usize]
     let x3 = q5.sin();
     let x4 = q7.cos();
     let x5 = q7.sin();
-    let x6 = x1 * x5;
-    let x7 = x0 * x3 * x4;
-    let x8 = x0 * x4;
-    let x9 = x1 * x3 * x5;
-    let x10 = x8 - x9;
-    let x11 = x1 * x4;
-    let x12 = x0 * x3 * x5;
-    let x13 = x11 + x12;
-    let x14 = -x11 - x12;
-    let x15 = 1.0 - x13.powi(2i32);
-    let r0 = x15.sqrt();
+    let x6 = x1 * x5 - x0 * x3 * x4;
+    let x7 = x0 * x4 - x1 * x3 * x5;
+    let x8 = x1 * x4 + x0 * x3 * x5;
+    let x9 = -(x8.powi(2i32) - 1.0);
+    let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
-    let x16 = x7 - x6;
     jac[0usize] = 0.0;
     jac[1usize] = 0.0;
     jac[2usize] = 0.0;
-    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4)
-        + rf
-            * (x10 * x14 * ir0 + x10 * x13 * ir0.powi(3i32) + x13 * (x9 - x8) * ir0
-                + x10 * x13.powi(2i32) * x14 * ir0.powi(3i32))
-        + x1 * (rr + d1 * x3 - d2 * x2);
-    jac[4usize] = x0
-        * (x2
-            * (rf * x5
-                * (x14 * ir0 + x13 * ir0.powi(3i32) - x13 * ir0
-                    + x13.powi(2i32) * x14 * ir0.powi(3i32)) - d1 - d3 * x4) - d2 * x3);
+    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4) + x1 * (rr + d1 * x3 - d2 * x2)
+        - rf
+            * (2.0 * (x7 * x8 * ir0) - x7 * x8 * ir0.powi(3i32)
+                + x7 * x8.powi(3i32) * ir0.powi(3i32));
+    jac[4usize] = -(x0
+        * (d2 * x3
+            + x2
+                * (d1 + d3 * x4
+                    - rf * x5
+                        * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x8 * ir0)))));
     jac[5usize] = 0.0;
-    jac[6usize] = d3 * x13
-        + rf
-            * (x13 * x16 * ir0.powi(3i32) + x14 * x16 * ir0 + (x6 - x7) * x13 * ir0
-                + x13.powi(2i32) * x14 * x16 * ir0.powi(3i32));
+    jac[6usize] = d3 * x8
+        - rf
+            * (x6 * x8 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x6 * x8 * ir0));
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
     jac[9usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 10512 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 9173 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -3421,2366 +3207,2038 @@ pub fn dynamics_jacobian(
     let x8 = x2 * x7;
     let x9 = x3 * x5 * x6;
     let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x11 = x3 * x7 - x2 * x5 * x6;
+    let x12 = x2 * x6;
+    let x13 = x3 * x5 * x7;
+    let x14 = x12 - x13;
+    let x15 = x3 * x6 + x2 * x5 * x7;
+    let x16 = -(x15.powi(2i32) - 1.0);
+    let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = rr * x3;
-    let x25 = rr * x2;
-    let x26 = d1 * x4;
-    let x27 = d2 * x5;
-    let x28 = d3 * x10;
-    let x29 = d1 * x5;
-    let x30 = d2 * x4;
-    let x31 = d3 * x7;
-    let x32 = d3 * x6;
-    let x33 = rf * x7 * x20 * ir0;
-    let x34 = lam_.cos();
-    let x35 = lam_.sin();
-    let x36 = q10.cos();
-    let x37 = q10.sin();
-    let x38 = d4 * x35;
-    let x39 = d4 * x34;
-    let x40 = q10 * k9;
-    let x41 = u5 * d2 * x4;
-    let x42 = u7 * d3 * x4 * x7;
-    let x43 = u4 * rr;
-    let x44 = x15 - x14;
-    let x45 = x12 - x11;
-    let x46 = x33 - d1 - x32;
-    let x47 = d2 * x3 * x5;
-    let x48 = d3 * x16;
-    let x49 = l1 * x4;
-    let x50 = l2 * x5;
-    let x51 = x49 + x50;
-    let x52 = l2 * x4;
-    let x53 = l1 * x5;
-    let x54 = x52 - x53;
-    let x55 = u3 * x51;
-    let x56 = rr - x52 + x53;
-    let x57 = x0 * x5 + x1 * x3 * x4;
-    let x58 = x1 * x5 - x0 * x3 * x4;
-    let x59 = -x49 - x50;
-    let x60 = x0 * x4 * x7;
-    let x61 = x1 * x4 * x7;
-    let x62 = x4 * x34;
-    let x63 = x5 * x35;
-    let x64 = x62 + x63;
-    let x65 = x4 * x35;
-    let x66 = x5 * x34;
-    let x67 = x65 - x66;
-    let x68 = x66 - x65;
-    let x69 = x2 * x36;
-    let x70 = x3 * x36;
-    let x71 = x2 * x37;
-    let x72 = x3 * x37;
-    let x73 = mc * (x0 * x54 + x1 * x3 * x59);
-    let x74 = l3 * x4 * x6;
-    let x75 = l4 * x5;
-    let x76 = l3 * x10;
-    let x77 = l4 * x3 * x4;
-    let x78 = l4 * x2 * x4;
-    let x79 = l4 * x4;
-    let x80 = l3 * x5 * x6;
-    let x81 = u5 * d2;
-    let x82 = u7 * d3;
-    let x83 = u7 * l3 * x4 * x7;
-    let x84 = u7 * l3 * x5 * x7;
-    let x85 = d2 + l4;
-    let x86 = d3 + l3;
-    let x87 = x4 * x85;
-    let x88 = x5 * x85;
-    let x89 = u5 * d2 * x5;
-    let x90 = u7 * d3 * x6;
-    let x91 = u7 * d3 * x7;
-    let x92 = -d1 - x32;
-    let x93 = d3 * x2 * x7;
-    let x94 = d3 * x3 * x7;
-    let x95 = x5 * x92;
-    let x96 = x30 + x95;
-    let x97 = u7.powi(2i32) * d3 * x7;
-    let x98 = x4 * x92;
-    let x99 = x98 - x27;
-    let x100 = u7.powi(2i32) * d3 * x6;
-    let x101 = x0 * x96 + x1 * x3 * x99;
-    let x102 = mf * x101;
-    let x103 = mg_gyro * x101;
-    let x104 = l5 * x64;
-    let x105 = x3 * l5 * x67;
-    let x106 = x2 * l5 * x67;
-    let x107 = l5 * x67;
-    let x108 = l5 * x34;
-    let x109 = l6 * x35 * x36;
-    let x110 = l5 * x35;
-    let x111 = l6 * x34 * x36;
-    let x112 = u10 * l6 * x36;
-    let x113 = u10 * l6 * x35 * x37;
-    let x114 = u10 * l6 * x34 * x37;
-    let x115 = x2 * u10 * x36;
-    let x116 = x39 + x110 + x111;
-    let x117 = x38 - x108 + x109;
-    let x118 = x2 * l6 * x37;
-    let x119 = x3 * l6 * x37;
-    let x120 = u10.powi(2i32) * l6 * x37;
-    let x121 = u3 * x2 * x5;
-    let x122 = u3 * x3;
-    let x123 = u3 * x2 * x4;
-    let x124 = u4 * x4;
-    let x125 = u4 * x5;
-    let x126 = x124 - x121;
-    let x127 = x123 + x125;
-    let x128 = u5 + x122;
-    let x129 = x4 * x126;
-    let x130 = x5 * x127;
-    let x131 = x129 + x130;
-    let x132 = x2 * x128;
-    let x133 = x4 * x127;
-    let x134 = x5 * x126;
-    let x135 = u5 * x127;
-    let x136 = u5 * x126;
-    let x137 = ic11 * x126;
-    let x138 = x137 + ic31 * x127;
-    let x139 = ic31 * x126;
-    let x140 = ic33 * x127;
-    let x141 = x139 + x140;
-    let x142 = u4 * (x133 - x134);
-    let x143 = x128 * x141;
-    let x144 = ic22 * x127 * x128;
-    let x145 = x128 * x138;
-    let x146 = ic11 * x4;
-    let x147 = ic31 * x5;
-    let x148 = x146 + x147;
-    let x149 = ic31 * x4;
-    let x150 = ic33 * x5;
-    let x151 = x149 + x150;
-    let x152 = u5 + u6 + x122;
-    let x153 = x2 * x152;
-    let x154 = id22 * x127 * x152;
-    let x155 = u3 * x13;
-    let x156 = u3 * x19;
-    let x157 = u4 * x4 * x6;
-    let x158 = u4 * x4 * x7;
-    let x159 = u5 * x7;
-    let x160 = u5 * x6;
-    let x161 = x155 + x157 + x159;
-    let x162 = x156 - x158 + x160;
-    let x163 = u7 + x123 + x125;
-    let x164 = x5 * x163;
-    let x165 = x10 * x161;
-    let x166 = x16 * x162;
-    let x167 = x3 * x4 * x163;
-    let x168 = x165 + x166 - x167;
-    let x169 = x2 * x4 * x163;
-    let x170 = x7 * x161;
-    let x171 = x6 * x162;
-    let x172 = x170 + x171;
-    let x173 = x4 * x163;
-    let x174 = x6 * x161;
-    let x175 = x7 * x162;
-    let x176 = x174 - x175;
-    let x177 = u7 * x162;
-    let x178 = u7 * x161;
-    let x179 = ie11 * x161;
-    let x180 = ie31 * x163;
-    let x181 = x179 + x180;
-    let x182 = ie22 * x162;
-    let x183 = ie31 * x161;
-    let x184 = ie33 * x163;
-    let x185 = x183 + x184;
-    let x186 = x162 * x185;
-    let x187 = ie22 * x162 * x163;
-    let x188 = x163 * x181;
-    let x189 = x161 * x185;
-    let x190 = ie22 * x161 * x162;
-    let x191 = x162 * x181;
-    let x192 = ie11 * x13;
-    let x193 = ie31 * x2 * x4;
+    let x17 = ir0;
+    let x18 = rr * x3;
+    let x19 = rr * x2;
+    let x20 = d1 * x4;
+    let x21 = d2 * x5;
+    let x22 = x20 + x21;
+    let x23 = d3 * x10;
+    let x24 = d3 * x11;
+    let x25 = d1 * x5;
+    let x26 = d2 * x4;
+    let x27 = d3 * x7;
+    let x28 = d3 * x6;
+    let x29 = rf * x7 * x15 * ir0;
+    let x30 = lam_.cos();
+    let x31 = lam_.sin();
+    let x32 = q10.cos();
+    let x33 = q10.sin();
+    let x34 = d4 * x31;
+    let x35 = d4 * x30;
+    let x36 = u5 * d2 * x4;
+    let x37 = u7 * d3 * x4 * x7;
+    let x38 = d1 + x28 + x29;
+    let x39 = x5 * x38;
+    let x40 = d2 * x3 * x5;
+    let x41 = d3 * x14;
+    let x42 = l1 * x4;
+    let x43 = l2 * x5;
+    let x44 = x42 + x43;
+    let x45 = l2 * x4;
+    let x46 = l1 * x5;
+    let x47 = x45 - x46;
+    let x48 = u3 * x44;
+    let x49 = rr - x45 + x46;
+    let x50 = x0 * x5 + x1 * x3 * x4;
+    let x51 = x1 * x5 - x0 * x3 * x4;
+    let x52 = x1 * x44;
+    let x53 = x0 * x44;
+    let x54 = x4 * x30;
+    let x55 = x5 * x31;
+    let x56 = x54 + x55;
+    let x57 = x4 * x31;
+    let x58 = x5 * x30;
+    let x59 = x57 - x58;
+    let x60 = x2 * x32;
+    let x61 = x2 * x33;
+    let x62 = mc * (x0 * x47 - x1 * x3 * x44);
+    let x63 = mc * (x1 * x47 + x0 * x3 * x44);
+    let x64 = l3 * x4 * x6;
+    let x65 = l4 * x5;
+    let x66 = x64 + x65;
+    let x67 = l3 * x10;
+    let x68 = l4 * x3 * x4;
+    let x69 = l3 * x11;
+    let x70 = l4 * x2 * x4;
+    let x71 = l4 * x4;
+    let x72 = l3 * x5 * x6;
+    let x73 = u5 * d2;
+    let x74 = u7 * l3 * x4 * x7;
+    let x75 = u7 * l3 * x5 * x7;
+    let x76 = d2 + l4;
+    let x77 = d3 + l3;
+    let x78 = x4 * x76;
+    let x79 = x5 * x76;
+    let x80 = x0 * x4 * x7 * x77;
+    let x81 = x1 * x4 * x7 * x77;
+    let x82 = u5 * d2 * x5;
+    let x83 = u7 * d3 * x6;
+    let x84 = u7 * d3 * x7;
+    let x85 = d1 + x28;
+    let x86 = d3 * x3 * x7;
+    let x87 = x5 * x85;
+    let x88 = x26 - x87;
+    let x89 = u7.powi(2i32) * d3 * x7;
+    let x90 = x4 * x85;
+    let x91 = x21 + x90;
+    let x92 = x0 * x88 - x1 * x3 * x91;
+    let x93 = x1 * x88 + x0 * x3 * x91;
+    let x94 = mf * x93;
+    let x95 = mg_gyro * x93;
+    let x96 = l5 * x56;
+    let x97 = x3 * l5 * x59;
+    let x98 = x2 * l5 * x59;
+    let x99 = l5 * x59;
+    let x100 = l5 * x30;
+    let x101 = l6 * x31 * x32;
+    let x102 = l5 * x31;
+    let x103 = l6 * x30 * x32;
+    let x104 = u10 * l6 * x32;
+    let x105 = u10 * l6 * x31 * x33;
+    let x106 = u10 * l6 * x30 * x33;
+    let x107 = x2 * u10 * x32;
+    let x108 = x35 + x102 + x103;
+    let x109 = x34 - x100 + x101;
+    let x110 = x3 * l6 * x33;
+    let x111 = u10.powi(2i32) * l6 * x33;
+    let x112 = u3 * x2 * x5;
+    let x113 = u3 * x3;
+    let x114 = u3 * x2 * x4;
+    let x115 = u4 * x4;
+    let x116 = u4 * x5;
+    let x117 = x112 - x115;
+    let x118 = x114 + x116;
+    let x119 = u5 + x113;
+    let x120 = x5 * x118;
+    let x121 = x4 * x117;
+    let x122 = x120 - x121;
+    let x123 = x2 * x119;
+    let x124 = x5 * x117;
+    let x125 = x4 * x118;
+    let x126 = x124 + x125;
+    let x127 = u5 * x118;
+    let x128 = u5 * x117;
+    let x129 = ic31 * x118;
+    let x130 = ic11 * x117;
+    let x131 = x129 - x130;
+    let x132 = ic33 * x118;
+    let x133 = ic31 * x117;
+    let x134 = x132 - x133;
+    let x135 = u4 * x126;
+    let x136 = x119 * x134;
+    let x137 = x119 * x131;
+    let x138 = ic11 * x4;
+    let x139 = ic31 * x5;
+    let x140 = x138 + x139;
+    let x141 = ic31 * x4;
+    let x142 = ic33 * x5;
+    let x143 = x141 + x142;
+    let x144 = u5 + u6 + x113;
+    let x145 = x2 * x144;
+    let x146 = u3 * x11;
+    let x147 = u3 * x15;
+    let x148 = u4 * x4 * x6;
+    let x149 = u4 * x4 * x7;
+    let x150 = u5 * x7;
+    let x151 = u5 * x6;
+    let x152 = x146 + x148 + x150;
+    let x153 = x147 - x149 + x151;
+    let x154 = u7 + x114 + x116;
+    let x155 = x5 * x154;
+    let x156 = x10 * x152;
+    let x157 = x14 * x153;
+    let x158 = x3 * x4 * x154;
+    let x159 = x156 + x157 - x158;
+    let x160 = x11 * x152;
+    let x161 = x15 * x153;
+    let x162 = x2 * x4 * x154;
+    let x163 = x7 * x152;
+    let x164 = x6 * x153;
+    let x165 = x163 + x164;
+    let x166 = x4 * x154;
+    let x167 = x6 * x152;
+    let x168 = x7 * x153;
+    let x169 = x167 - x168;
+    let x170 = u7 * x153;
+    let x171 = u7 * x152;
+    let x172 = ie11 * x152;
+    let x173 = ie31 * x154;
+    let x174 = x172 + x173;
+    let x175 = ie22 * x153;
+    let x176 = ie31 * x152;
+    let x177 = ie33 * x154;
+    let x178 = x176 + x177;
+    let x179 = x153 * x178;
+    let x180 = ie22 * x153 * x154;
+    let x181 = x154 * x174;
+    let x182 = x152 * x178;
+    let x183 = ie22 * x152 * x153;
+    let x184 = x153 * x174;
+    let x185 = ie11 * x11;
+    let x186 = ie31 * x2 * x4;
+    let x187 = x185 + x186;
+    let x188 = ie22 * x15;
+    let x189 = ie31 * x11;
+    let x190 = ie33 * x2 * x4;
+    let x191 = x189 + x190;
+    let x192 = ie11 * x4 * x6;
+    let x193 = ie31 * x5;
     let x194 = x192 + x193;
-    let x195 = ie22 * x19;
-    let x196 = ie31 * x13;
-    let x197 = ie33 * x2 * x4;
-    let x198 = x196 + x197;
-    let x199 = ie11 * x4 * x6;
-    let x200 = ie31 * x5;
-    let x201 = x199 + x200;
-    let x202 = ie31 * x4 * x6;
-    let x203 = ie33 * x5;
-    let x204 = x202 + x203;
-    let x205 = u8 + x156 - x158 + x160;
-    let x206 = x16 * x205;
-    let x207 = x165 - x167 + x206;
-    let x208 = x6 * x205;
-    let x209 = x170 + x208;
-    let x210 = x7 * x205;
-    let x211 = x174 - x210;
-    let x212 = if11 * x161;
-    let x213 = if22 * x205;
-    let x214 = if22 * x163 * x205;
-    let x215 = if22 * x161 * x205;
-    let x216 = if11 * x13;
-    let x217 = if22 * x19;
-    let x218 = u8 + u9 + x156 - x158 + x160;
-    let x219 = x16 * x218;
-    let x220 = x165 - x167 + x219;
-    let x221 = x6 * x218;
-    let x222 = x170 + x221;
-    let x223 = x7 * x218;
-    let x224 = x174 - x223;
-    let x225 = ig11_gyro * x161;
-    let x226 = ig22_gyro * x218;
-    let x227 = ig22_gyro * x163 * x218;
-    let x228 = ig22_gyro * x161 * x218;
-    let x229 = x13 * ig11_gyro;
-    let x230 = x19 * ig22_gyro;
-    let x231 = u5 * x36;
-    let x232 = u5 * x37;
-    let x233 = u10 + u3 * x2 * x67 + u4 * x64;
-    let x234 = x67 * x233;
-    let x235 = x3 * u10 * x37;
-    let x236 = x3 * u10 * x36;
-    let x237 = ig11_lean * x233;
-    let x238 = ig31 * x233;
-    let x239 = ig31 * x64;
-    let x240 = u10 * c9;
-    let x241 = -x40 - x240;
-    let x242 = x67 * x241;
-    let x243 = x40 + x240;
-    let x244 = x67 * x243;
-    let x245 = if22 + ig22_gyro;
-    let x246 = mc * (x0 * x3 * x59 - x1 * x54);
-    let x247 = x0 * x3 * x99 - x1 * x96;
-    let x248 = mf * x247;
-    let x249 = mg_gyro * x247;
-    let x250 = l3 * x45;
-    let x251 = d3 * x45;
-    let x252 = -x62 - x63;
-    let x253 = l5 * x252;
-    let x254 = x53 - x52;
-    let x255 = -x30 - x95;
-    let x256 = x0 * x99 + x1 * x3 * x255;
-    let x257 = -x8 - x9;
-    let x258 = l3 * x16;
-    let x259 = -x48 - x258;
-    let x260 = x2 * u10 * x37;
-    let x261 = x1 * x99 - x0 * x3 * x255;
-    let x262 = u3 * x16;
-    let x263 = x45 * x161;
-    let x264 = x20 * x162;
-    let x265 = x20 * x205;
-    let x266 = x20 * x218;
-    let x267 = ie11 * x10;
-    let x268 = ie31 * x3 * x4;
-    let x269 = x267 - x268;
-    let x270 = ie31 * x10;
-    let x271 = ie33 * x3 * x4;
-    let x272 = x270 - x271;
-    let x273 = x3 * ig11_lean * x67;
-    let x274 = if22 * x16;
-    let x275 = x16 * ig22_gyro;
-    let x276 = x274 + x275;
-    let x277 = -x123 - x125;
-    let x278 = x126 * x138;
-    let x279 = ic11 * x277;
-    let x280 = x139 + x279;
-    let x281 = x127 * x280;
-    let x282 = x141 * x277;
-    let x283 = ic33 * x126;
-    let x284 = ic31 * x277 + x283;
-    let x285 = x126 * x284;
-    let x286 = u5 * x277;
-    let x287 = x128 * x284;
-    let x288 = u4 * x3 * x4 * x6;
-    let x289 = u3 * x4 * x168;
-    let x290 = u4 * x5 * x172;
-    let x291 = u4 * x3 * x4 * x7;
-    let x292 = x126 * x181;
-    let x293 = u3 * x4 * x207;
-    let x294 = u4 * x5 * x209;
-    let x295 = u3 * x4 * x220;
-    let x296 = u4 * x5 * x222;
-    let x297 = u4 * x67;
-    let x298 = u3 * x2 * x252 + x297;
-    let x299 = x233 * x252;
-    let x300 = x67 * x298;
-    let x301 = u3 * x45;
-    let x302 = x301 - x157 - x159;
-    let x303 = u7 * x302;
-    let x304 = x16 * x161;
-    let x305 = x10 * x162;
-    let x306 = x16 * x302;
-    let x307 = x304 + x305 + x162 * x257 + x306;
-    let x308 = x185 * x302;
-    let x309 = ie22 * x163 * x302;
-    let x310 = ie11 * x162 * x163;
-    let x311 = ie31 * x161 * x162;
-    let x312 = x181 * x302;
-    let x313 = ie11 * x162.powi(2i32);
-    let x314 = x304 + x305 + x306 + x205 * x257;
-    let x315 = if22 * x163 * x302;
-    let x316 = x304 + x305 + x306 + x218 * x257;
-    let x317 = ig22_gyro * x163 * x302;
-    let x318 = if22 * x45;
-    let x319 = ig22_gyro * x45;
-    let x320 = x318 + x319;
-    let x321 = ic11 * x5;
-    let x322 = x149 - x321;
-    let x323 = ic33 * x4;
-    let x324 = x323 - x147;
-    let x325 = ie11 * x5 * x6;
-    let x326 = ie31 * x4;
-    let x327 = ie31 * x5 * x6;
-    let x328 = ig11_lean * x67;
-    let x329 = ig31 * x67;
-    let x330 = x54 * x59;
-    let x331 = x96 * x99;
-    let x332 = 2.0 * x331 + 2.0 * (x99 * x255);
-    let x333 = u4 * x56;
-    let x334 = 2.0 * (u3 * x2 * x54) - 2.0 * (u4 * x59);
-    let x335 = u5 * x85;
-    let x336 = u5 * x4 * x92;
-    let x337 = 2.0 * x91 - 2.0 * x81;
-    let x338 = u5 * x5 * x92;
-    let x339 = u7 * x4 * x6 * x86;
-    let x340 = u7 * x7 * x86;
-    let x341 = x3 * x5 * x131;
-    let x342 = x3 * x4 * x131;
-    let x343 = x3 * x141;
-    let x344 = u7 * x19;
-    let x345 = x7 * x13;
-    let x346 = x6 * x19;
-    let x347 = x6 * x13;
-    let x348 = x7 * x19;
-    let x349 = u5 * (x347 - x348);
-    let x350 = x19 * x185;
-    let x351 = x162 * x198;
-    let x352 = u7 * x13;
-    let x353 = x2 * x4 * x181;
-    let x354 = x163 * x194;
-    let x355 = x13 * x185;
-    let x356 = x161 * x198;
-    let x357 = x19 * x181;
-    let x358 = x162 * x194;
-    let x359 = x2 * x67.powi(2i32);
-    let x360 = x134 - x133 + 2.0 * (u3 * x2);
-    let x361 = ic22 * x360;
-    let x362 = x5 * x138;
-    let x363 = x127 * x148;
-    let x364 = x4 * x141;
-    let x365 = x126 * x151;
-    let x366 = x128 * x151;
-    let x367 = ic22 * x5 * x128;
-    let x368 = id22 * x5 * x152;
-    let x369 = u5 * x5 * x6;
-    let x370 = u7 * x4 * x7;
-    let x371 = x162 * x204;
-    let x372 = x4 * x7 * x185;
-    let x373 = u7 * x4 * x6;
-    let x374 = u5 * x5 * x7;
-    let x375 = x5 * x181;
-    let x376 = x163 * x201;
-    let x377 = x4 * x6 * x185;
-    let x378 = x161 * x204;
-    let x379 = x162 * x201;
-    let x380 = x35 * x64;
-    let x381 = ic22 * x127;
-    let x382 = id22 * x127;
-    let x383 = x7 * x10;
-    let x384 = x6 * x16;
-    let x385 = x383 + x384;
-    let x386 = x6.powi(2i32);
-    let x387 = if22 * x6 * x163;
-    let x388 = u10 * x37;
-    let x389 = ie33 * x162;
-    let x390 = ie33 * x161;
-    let x391 = if11 * x205;
-    let x392 = ig11_gyro * x218;
-    let x393 = if22 * x163;
-    let x394 = if22 * x161;
-    let x395 = ig22_gyro * x163;
-    let x396 = ig22_gyro * x161;
-    let x397 = u4 * x37 * x67;
-    let x398 = id22 * x360;
-    let x399 = x52 - rr - x53;
-    let x400 = -rr - x29;
-    let x401 = x87 - rr - x29;
-    let x402 = x3 * x401;
-    let x403 = x402 - x28 - x76;
-    let x404 = d1 + x6 * x86;
-    let x405 = x4 * x404;
-    let x406 = x88 + x405;
-    let x407 = x30 - rr - x29;
-    let x408 = x3 * x407;
-    let x409 = x408 - x28;
-    let x410 = d1 + x32;
-    let x411 = x4 * x410;
-    let x412 = x27 + x411;
-    let x413 = x0 * x409 - x1 * x412;
-    let x414 = x3 * x36 * x64;
-    let x415 = -x71 - x414;
-    let x416 = d4 * x64;
-    let x417 = x107 - rr + x416;
-    let x418 = x3 * x417;
-    let x419 = l6 * x415;
-    let x420 = x418 - x419;
-    let x421 = d4 * x68;
-    let x422 = l6 * x36 * x68;
-    let x423 = x104 + x421 + x422;
-    let x424 = mc * (x0 * x3 * x399 - x1 * x51) - rr * md * x0 * x3
-        + me * (x0 * x403 - x1 * x406) + mf * x413 + mg_gyro * x413
-        + mg_lean * (x0 * x420 - x1 * x423);
-    let x425 = x5 * x404;
-    let x426 = -d2 - l4;
-    let x427 = x4 * x426;
-    let x428 = rr + x425 + x427;
-    let x429 = x3 * x7 * x86;
-    let x430 = x2 * x428;
-    let x431 = x429 - x430;
-    let x432 = x5 * x410;
-    let x433 = rr - x30 + x432;
-    let x434 = x2 * x433;
-    let x435 = x94 - x434;
-    let x436 = d4 * x252;
-    let x437 = l6 * x36 * x64;
-    let x438 = rr - x107 + x436 - x437;
-    let x439 = x2 * x438;
-    let x440 = -x119 - x439;
-    let x441 = mc * x56;
-    let x442 = rr * md;
-    let x443 = -x441 - x442;
-    let x444 = mf + mg_gyro;
-    let x445 = x1 * x2 * x443 + x1 * x435 * x444 + me * x1 * x431 + x1 * mg_lean * x440;
-    let x446 = -d3 - l3;
-    let x447 = x6 * x446 - d1;
-    let x448 = x5 * x447;
-    let x449 = x87 + x448;
-    let x450 = x4 * x447;
-    let x451 = x450 - x88;
-    let x452 = x0 * x449;
-    let x453 = d4 + l6 * x36;
-    let x454 = x34 * x453;
-    let x455 = x110 + x454;
-    let x456 = x35 * x453;
-    let x457 = x456 - x108;
-    let x458 = x4 * x455;
-    let x459 = x5 * x457;
-    let x460 = x458 + x459;
-    let x461 = x4 * x457;
-    let x462 = x5 * x455;
-    let x463 = x461 - x462;
-    let x464 = x73 + x102 + x103 + me * (x452 + x1 * x3 * x451)
-        + mg_lean * (x0 * x460 + x1 * x3 * x463);
-    let x465 = x2 * x6 * x86;
-    let x466 = x3 * x5 * x7 * x86 - x465;
-    let x467 = d3 * x444 * (x1 * x44 - x60) + me * (x1 * x466 - x0 * x4 * x7 * x86);
-    let x468 = x37 * x68;
-    let x469 = x37 * x64;
-    let x470 = x3 * x37 * x64;
-    let x471 = x69 - x470;
-    let x472 = x1 * x471 - x0 * x37 * x68;
-    let x473 = x434 - x94;
-    let x474 = x1 * x449;
-    let x475 = x2 * x324;
-    let x476 = x2 * x322;
-    let x477 = x2 * x36 * x64;
-    let x478 = x477 - x72;
-    let x479 = x2 * ig11_lean * x67 + ig31 * x478;
-    let x480 = x2 * x37 * x64;
-    let x481 = x70 + x480;
-    let x482 = x2 * ig31 * x67 + ig33 * x478;
-    let x483 = x67 * x479;
-    let x484 = ig11_lean * x64 + ig31 * x36 * x68;
-    let x485 = ig33 * x36 * x68;
-    let x486 = x239 + x485;
-    let x487 = mf * x99;
-    let x488 = mg_gyro * x99;
-    let x489 = -if22 - ig22_gyro;
-    let x490 = x2 * x254;
-    let x491 = u3 * (x2 * (-x43 - x333) - x55 - u4 * x2 * x254 - 2.0 * (u5 * x3 * x51))
-        + u5.powi(2i32) * x59;
-    let x492 = x3 * x254;
-    let x493 = 2.0 * (u5 * x54) + u3 * (-x24 - x492);
-    let x494 = u5.powi(2i32) * x254;
-    let x495 = u4.powi(2i32) * x56;
-    let x496 = u3 * x3 * x493;
-    let x497 = x494 + x495 - x496;
-    let x498 = u4 * u5 * x59;
-    let x499 = u3 * x2 * x493;
-    let x500 = x499 - 2.0 * x498;
-    let x501 = x3 * x497 - x2 * x500;
-    let x502 = u4.powi(2i32);
-    let x503 = -u3.powi(2i32) - x502;
-    let x504 = u7 * x5;
-    let x505 = -u4 - x504;
-    let x506 = u5 * x4 * x6;
-    let x507 = x7 * x505 + x506;
-    let x508 = x3 * x507;
-    let x509 = u7 + x125;
-    let x510 = x2 * x6 * x509;
-    let x511 = x508 + x510;
-    let x512 = l3 * x511;
-    let x513 = x27 + x74 + x75 + x411;
-    let x514 = rr - x30 - x79 + x80 + x432;
-    let x515 = u4 * x514;
-    let x516 = u4 * x7 * x86;
-    let x517 = u5 * x5 * x85;
-    let x518 = u5 * x4 * x447;
-    let x519 = x517 - x518;
-    let x520 = u7 * x86;
-    let x521 = 2.0 * x340 - x335;
-    let x522 = x2 * x407;
-    let x523 = u4 * x2 * x407;
-    let x524 = -x26 - x27;
-    let x525 = u5 * x3 * x524;
-    let x526 = d3 * x511;
-    let x527 = u7 * x16 * x86;
-    let x528 = u5.powi(2i32) * x447;
-    let x529 = u7.powi(2i32) * x6 * x86;
-    let x530 = u5 * x5 * x521;
-    let x531 = u3
-        * (u4 * x3 * x7 * x86 - l4 * (u5 * x3 * x5 - u4 * x2 * x4) - x512 - u3 * x513
-            - u4 * x2 * x514 - x3 * x519 + x523 + x525 - x526 - x527)
-        + x4 * (x528 - x529) + x530;
-    let x532 = u5 * x4 * x85;
-    let x533 = u5 * x5 * x447;
-    let x534 = u5 * x96;
-    let x535 = -x82 - x520;
-    let x536 = x4 * x7 * x535;
-    let x537 = u5 * (x79 - x80) - x83 + u3 * (x77 - x28 - x76 + x408) + x532 + x533
-        + x534 + x536;
-    let x538 = u7 * x6 * x86;
-    let x539 = u4 * (x515 + 2.0 * x538);
-    let x540 = x529 - x528;
-    let x541 = x5 * x540;
-    let x542 = u3 * x3 * x537;
-    let x543 = u5 * x4 * x521;
-    let x544 = x539 + x541 - x542 + x543;
-    let x545 = u5 * (-x74 - x75);
-    let x546 = u5 * x412;
-    let x547 = u4 * (x517 - x84 - x516 - x518 - x545 + x546 + x5 * x7 * x535);
-    let x548 = u3 * x2 * x537;
-    let x549 = u7.powi(2i32) * x7 * x86;
-    let x550 = x547 + x548 - x549;
-    let x551 = x3 * x544 - x2 * x550;
-    let x552 = u4 * x2 * x433;
-    let x553 = x89 - x336;
-    let x554 = 2.0 * x91 - x81;
-    let x555 = u7 * x16;
-    let x556 = d3 * (-x508 - x510 - x555);
-    let x557 = u3
-        * (u4 * d3 * x3 * x7 + x523 + x525 - u3 * x412 - x552 - x3 * x553 + x556);
-    let x558 = u5.powi(2i32) * x92;
-    let x559 = x4 * (x558 - x100);
-    let x560 = u5 * x5 * x554;
-    let x561 = x557 + x559 + x560;
-    let x562 = x41 - 2.0 * x42 + x338 + x534 + u3 * x409;
-    let x563 = u4 * (2.0 * x90 + u4 * x433);
-    let x564 = x100 - x558;
-    let x565 = x5 * x564;
-    let x566 = u3 * x3 * x562;
-    let x567 = u5 * x4 * x554;
-    let x568 = x563 + x565 - x566 + x567;
-    let x569 = -u4 - 2.0 * x504;
-    let x570 = u4 * (x89 - x336 + x546 + d3 * x7 * x569);
-    let x571 = u3 * x2 * x562;
-    let x572 = x570 - x97 + x571;
-    let x573 = x3 * x568 - x2 * x572;
-    let x574 = x1 * x573 + x0 * x561;
-    let x575 = u4 * x2 * x252;
-    let x576 = u5 * x3 * x68;
-    let x577 = u5 * x36 * x67;
-    let x578 = x37 * x252;
-    let x579 = u10 * x37 * x252;
-    let x580 = x577 + x579;
-    let x581 = x72 - x477;
-    let x582 = u4 * x581;
-    let x583 = x3 * x580;
-    let x584 = u5 * x252;
-    let x585 = rr - x107 - x416 - x437;
-    let x586 = u4 * x585;
-    let x587 = u5 * x5 * x116;
-    let x588 = u5 * x4 * x117;
-    let x589 = x587 - x588;
-    let x590 = u5 * x117 - 2.0 * x114;
-    let x591 = -(2.0 * x113) - u5 * x116;
-    let x592 = u3
-        * (u10 * l6 * x471 - u4 * rr * x2 - u4 * x3 * l6 * x37 - d4 * (x575 + x576)
-            - l5 * (-(u4 * x2 * x67) - u5 * x3 * x252) - l6 * (x582 - x115 - x583)
-            - u3 * x423 - u4 * x2 * x585 - x3 * x589);
-    let x593 = u5 * x4 * x590;
-    let x594 = u5 * x5 * x591;
-    let x595 = u10.powi(2i32) * l6 * x36 * x68;
-    let x596 = x592 + x593 + x594 - x595;
-    let x597 = u5 * d4 * x64;
-    let x598 = u5 * x36 * x64;
-    let x599 = x37 * x67;
-    let x600 = u10 * x37 * x67;
-    let x601 = u5 * l5 * x67;
-    let x602 = x3 * d4 * x252;
-    let x603 = u5 * x4 * x116;
-    let x604 = u5 * x5 * x117;
-    let x605 = x597 + x601 + l6 * (x598 + x600) + u3 * (x105 - x24 - x419 - x602) + x603
-        + x604 - u10 * l6 * x37 * x68;
-    let x606 = u4 * (x586 - 2.0 * x112);
-    let x607 = u3 * x3 * x605;
-    let x608 = u5 * x4 * x591;
-    let x609 = u5 * x5 * x590;
-    let x610 = u10.powi(2i32) * l6 * x36 * x64;
-    let x611 = x606 - x607 + x608 - x609 - x610;
-    let x612 = d4 * x67;
-    let x613 = u5 * d4 * x67;
-    let x614 = u5 * l5 * x252;
-    let x615 = l6 * x580;
-    let x616 = u4 * x37;
-    let x617 = u10 * x37 * x64;
-    let x618 = u4 * (x587 - x588 - x613 - x614 - x615 + l6 * (x616 + x617));
-    let x619 = u3 * x2 * x605;
-    let x620 = x120 + x618 + x619;
-    let x621 = x3 * x611;
-    let x622 = x2 * x620;
-    let x623 = x621 - x622;
-    let x624 = u4 + x129 + x130;
-    let x625 = u3 * x2 * x624;
-    let x626 = x134 - x133;
-    let x627 = x3 * x626;
-    let x628 = x132 + x627;
-    let x629 = x3 * x5 * x624;
-    let x630 = u5 * x2;
-    let x631 = -x132 - x627 - x630;
-    let x632 = u3 * (x629 + x4 * x631);
-    let x633 = -(2.0 * u5) - x122;
-    let x634 = u4 * x5 * x633;
-    let x635 = x135 + x632 + x634;
-    let x636 = x3 * x4 * (-u4 - x129 - x130);
-    let x637 = u3 * (x636 + x5 * x631) - x136 + u4 * x4 * (2.0 * u5 + x122);
-    let x638 = ic31 * x635;
-    let x639 = ic33 * x637;
-    let x640 = ic11 * x635;
-    let x641 = ic31 * x637;
-    let x642 = x153 + x627;
-    let x643 = -x153 - x627 - x630;
-    let x644 = x126 * x152;
-    let x645 = id11
-        * (u3 * (x636 + x5 * x643) - x136 + u4 * x4 * (2.0 * u5 + u6 + x122) - x644);
-    let x646 = u3 * (x629 + x4 * x643);
-    let x647 = -(2.0 * u5) - u6 - x122;
-    let x648 = u4 * x5 * x647;
-    let x649 = id11 * (x135 + x646 + x648 + x127 * x152);
-    let x650 = u4 + x504;
-    let x651 = x2 * (x7 * x650 - x506);
-    let x652 = x3 * x6 * x509;
-    let x653 = x4 * x176;
-    let x654 = x164 + x653;
-    let x655 = x5 * (x175 - x174);
-    let x656 = x173 + x655;
-    let x657 = u5 * (2.0 * u7 + x123);
-    let x658 = x10 * x654;
-    let x659 = u7 * x4;
-    let x660 = -x173 - x655 - x659;
-    let x661 = x6 * (x657 - x289 - x290) - x177 + u3 * (x651 + x652 + x658)
-        + u4 * x7 * x660;
-    let x662 = -u4 - x164 - x653;
-    let x663 = x167 - x165 - x166 - x630;
-    let x664 = u5 + x170 + x171;
-    let x665 = u3 * (x3 * x4 * x662 + x5 * x663) - u5 * x176 + u4 * x4 * x664;
-    let x666 = ie11 * x661;
-    let x667 = ie31 * x665;
-    let x668 = x186 - x187 + x666 + x667;
-    let x669 = u5 * x4 * x7;
-    let x670 = x2 * (x6 * x650 + x669);
-    let x671 = -u7 - x125;
-    let x672 = x3 * x7 * x671;
-    let x673 = u5 * (-(2.0 * u7) - x123);
-    let x674 = x16 * x654;
-    let x675 = ie22
-        * (x178 + x7 * (x289 + x290 + x673) + u3 * (x670 + x672 + x674)
-            + u4 * x6 * x660);
-    let x676 = x188 - x189 + x675;
-    let x677 = ie31 * x661;
-    let x678 = ie33 * x665;
-    let x679 = x4 * x211;
-    let x680 = x164 + x679;
-    let x681 = x5 * (x210 - x174);
-    let x682 = x173 + x681;
-    let x683 = x10 * x680;
-    let x684 = -x173 - x659 - x681;
-    let x685 = if11
-        * (x6 * (x657 - x293 - x294) - u7 * x205 + u3 * (x651 + x652 + x683)
-            + u4 * x7 * x684 + x163 * x205);
-    let x686 = x685 - x214;
-    let x687 = x16 * x680;
-    let x688 = x178 + x7 * (x293 + x294 + x673) + u3 * (x670 + x672 + x687)
-        + u4 * x6 * x684;
-    let x689 = -u4 - x164 - x679;
-    let x690 = x167 - x165 - x206 - x630;
-    let x691 = u5 + x170 + x208;
-    let x692 = if11
-        * (u3 * (x3 * x4 * x689 + x5 * x690) - u5 * x211 + u4 * x4 * x691 - x161 * x205);
-    let x693 = x4 * x224;
-    let x694 = x164 + x693;
-    let x695 = x5 * (x223 - x174);
-    let x696 = x173 + x695;
-    let x697 = x10 * x694;
-    let x698 = -x173 - x659 - x695;
-    let x699 = ig11_gyro
-        * (x6 * (x657 - x295 - x296) - u7 * x218 + u3 * (x651 + x652 + x697)
-            + u4 * x7 * x698 + x163 * x218);
-    let x700 = x699 - x227;
-    let x701 = x7 * (x295 + x296 + x673);
-    let x702 = x16 * x694;
-    let x703 = u3 * (x670 + x672 + x702);
-    let x704 = u4 * x6 * x698;
-    let x705 = x178 + x701 + x703 + x704;
-    let x706 = -u4 - x164 - x693;
-    let x707 = x167 - x165 - x219 - x630;
-    let x708 = u5 + x170 + x221;
-    let x709 = ig11_gyro
-        * (u3 * (x3 * x4 * x706 + x5 * x707) - u5 * x224 + u4 * x4 * x708 - x161 * x218);
-    let x710 = u3 * x481;
-    let x711 = u4 * x37 * x68;
-    let x712 = x231 + x710 + x711;
-    let x713 = u3 * x478 - x232 + u4 * x36 * x68;
-    let x714 = x471 * x712 - x3 * x67 * x233 + x415 * x713;
-    let x715 = x64 * x233 + x37 * x68 * x712 + x36 * x68 * x713;
-    let x716 = x36 * x712 - x37 * x713;
-    let x717 = x37 * x712;
-    let x718 = x36 * x713;
-    let x719 = x35 * x233 + x34 * (x717 + x718);
-    let x720 = x34 * x233 + x35 * (-x717 - x718);
-    let x721 = x67 * x715;
-    let x722 = -x297 - x721;
-    let x723 = u5 * x2 * x252;
-    let x724 = x64 * x714;
-    let x725 = x67 * x716;
-    let x726 = x34 * x719;
-    let x727 = x35 * x720;
-    let x728 = u3 * (x3 * x722 + x723 - x724) + u4 * (u5 * x67 + x725)
-        + u5 * (x726 - x727);
-    let x729 = u4 * x415;
-    let x730 = x2 * x580;
-    let x731 = x37 * x64 * x712;
-    let x732 = x36 * x64 * x713;
-    let x733 = x234 + x731 + x732;
-    let x734 = x415 * x715;
-    let x735 = x36 * x68 * x714;
-    let x736 = x37 * x733;
-    let x737 = x36 * x64 * x716;
-    let x738 = x35 * x719;
-    let x739 = x34 * x720;
-    let x740 = -u10 - x738 - x739;
-    let x741 = u3 * (x729 - x236 + x730 + x734 - x735) + u4 * (x598 + x600 + x736 + x737)
-        + u5 * x36 * x740 + u10 * x712;
-    let x742 = ig33 * x713;
-    let x743 = x238 + x742;
-    let x744 = ig11_lean * x728 + ig31 * x741 + x712 * x743 - ig22_lean * x712 * x713;
-    let x745 = u5 * x37 * x67;
-    let x746 = u10 * x36 * x64;
-    let x747 = x745 + x746;
-    let x748 = x2 * x747;
-    let x749 = u10 * x36 * x68;
-    let x750 = x471 * x715;
-    let x751 = x37 * x68 * x714;
-    let x752 = x37 * x64 * x716;
-    let x753 = x36 * x733;
-    let x754 = u10 * x713;
-    let x755 = ig31 * x713;
-    let x756 = x237 + x755;
-    let x757 = ig22_lean
-        * (u3 * (u4 * x471 - x235 + x748 + x750 - x751)
-            + u4 * (u5 * x37 * x64 + x749 + x752 - x753) + u5 * x37 * x740 - x754);
-    let x758 = x713 * x756;
-    let x759 = x233 * x743;
-    let x760 = x757 + x758 - x759;
-    let x761 = ig31 * x728;
-    let x762 = ig33 * x741;
-    let x763 = ig22_lean * x233 * x712;
-    let x764 = x712 * x756;
-    let x765 = x761 + x762 + x763 - x764;
-    let x766 = x67 * x744;
-    let x767 = x3 * x428;
-    let x768 = x2 * x7 * x86;
-    let x769 = x3 * x433;
-    let x770 = x3 * x438;
-    let x771 = if22 * x688;
-    let x772 = -mf - mg_gyro;
-    let x773 = rr + x29 - x30;
-    let x774 = x19 * ir0.powi(3i32);
-    let x775 = x19 * ir0;
-    let x776 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x777 = x3 * ir0;
-    let x778 = x6 * x20 * ir0;
-    let x779 = x3 * (x6 * x505 - x669);
-    let x780 = x2 * x7 * x671;
-    let x781 = x779 + x780;
-    let x782 = x0 * x573 - x1 * x561;
-    let x783 = -(x1 * x409) - x0 * x412;
-    let x784 = rr * md * x1 * x3 + mc * (-(x0 * x51) - x1 * x3 * x399)
-        + me * (-(x1 * x403) - x0 * x406) + mf * x783 + mg_gyro * x783
-        + mg_lean * (-(x1 * x420) - x0 * x423);
-    let x785 = x0 * x2 * x443 + x0 * x435 * x444 + me * x0 * x431 + x0 * mg_lean * x440;
-    let x786 = x246 + x248 + x249 + me * (x0 * x3 * x451 - x474)
-        + mg_lean * (x0 * x3 * x463 - x1 * x460);
-    let x787 = d3 * x444 * (x61 + x0 * x44) + me * (x1 * x4 * x7 * x86 + x0 * x466);
-    let x788 = x1 * x37 * x68 + x0 * x471;
-    let x789 = lam_3 + lam_5;
-    let x790 = x3 * (x43 + x333) - u4 * x3 * x54 - 2.0 * (u5 * x2 * x51);
-    let x791 = -x25 - x490;
-    let x792 = u3.powi(2i32) * x3 * x791;
-    let x793 = -x499 - x792;
-    let x794 = u3.powi(2i32) * x2 * x791;
-    let x795 = x794 - x496;
-    let x796 = x2 * x507;
-    let x797 = x3 * x6 * x671;
-    let x798 = x796 + x797;
-    let x799 = u4 * x3 * x773;
-    let x800 = u5 * x2 * x524;
-    let x801 = u4 * x3 * x514 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) - l3 * x798
-        + u4 * x2 * x7 * x86 - x2 * x519 + x799 + x800 - d3 * x798 - u7 * x20 * x86;
-    let x802 = x78 - x250 - x251 + x522;
-    let x803 = u3.powi(2i32) * x3 * x802;
-    let x804 = -x548 - x803;
-    let x805 = u3.powi(2i32) * x2 * x802;
-    let x806 = x805 - x542;
-    let x807 = u4 * d3 * x2 * x7 + x799 + x800 + u4 * x3 * x433 - x2 * x553
-        + d3 * (-(u7 * x20) - x796 - x797);
-    let x808 = x522 - x251;
-    let x809 = u3.powi(2i32) * x3 * x808;
-    let x810 = -x571 - x809;
-    let x811 = u3.powi(2i32) * x2 * x808;
-    let x812 = x811 - x566;
-    let x813 = x1 * (x2 * (x563 + x565 + x567 - x811) + x3 * (x570 - x97 - x809))
-        + u3 * x0 * x807;
-    let x814 = u5 * x2 * x68;
-    let x815 = x71 + x414;
-    let x816 = -x70 - x480;
-    let x817 = u4 * rr * x3 - u4 * x2 * l6 * x37 - d4 * (u4 * x3 * x64 + x814)
-        - l5 * (u4 * x3 * x67 - x723) - l6 * (x236 - x730 + u4 * x815) + u4 * x3 * x585
-        - x2 * x589 + u10 * l6 * x816;
-    let x818 = x2 * d4 * x252;
-    let x819 = l6 * x581;
-    let x820 = x106 - x25 - x818 - x819;
-    let x821 = u3.powi(2i32) * x3 * x820;
-    let x822 = -x619 - x821;
-    let x823 = u3.powi(2i32) * x2 * x820;
-    let x824 = x823 - x607;
-    let x825 = x2 * x401 - x250 - x251;
-    let x826 = x2 * x417 - x819;
-    let x827 = mc * x2 * x399 - rr * md * x2 + me * x825 + mf * x808 + mg_gyro * x808
-        + mg_lean * x826;
-    let x828 = x1 * x3 * (x441 + x442) + x1 * x444 * (x93 + x769)
-        + me * x1 * (x767 + x768) + x1 * mg_lean * (x770 - x118);
-    let x829 = mc * x59;
-    let x830 = me * x451;
-    let x831 = mg_lean * x463;
-    let x832 = x487 + x488 + x829 + x830 + x831;
-    let x833 = x2 * x5 * x7 * x86;
-    let x834 = x3 * x6 * x86;
-    let x835 = d3 * x1 * x19 * x444;
-    let x836 = x835 + me * x1 * (x833 + x834);
-    let x837 = x494
-        + u3 * (u4 * x2 * x59 - u3 * x54 - u4 * x2 * x51 - 2.0 * (u5 * x3 * x54));
-    let x838 = u3 * x3 * x51;
-    let x839 = 2.0 * (u5 * x59) - x838;
-    let x840 = u5.powi(2i32) * x51 - u4.powi(2i32) * x59 - u3 * x3 * x839;
-    let x841 = u3 * x2 * x839 - 2.0 * (u4 * u5 * x254);
-    let x842 = x3 * x840;
-    let x843 = x2 * x841;
-    let x844 = u4 * x2 * x4 * x6 + x3 * (-x369 - x370);
-    let x845 = u4 * x524;
-    let x846 = u5 * (x29 - x30);
-    let x847 = d3 * x844;
-    let x848 = x541 + x543
-        + u3
-            * (x2 * (x845 - u4 * x513) - l4 * (u4 * x2 * x5 + u5 * x3 * x4) - l3 * x844
-                - u3 * (x30 + x79 - x80 + x95) - x3 * (x532 + x533)
-                + x3 * (x846 + u7 * x4 * x7 * x86) - x847);
-    let x849 = x3 * (x74 + x75);
-    let x850 = x3 * x99;
-    let x851 = u5 * x99;
-    let x852 = x84 - x517 + x518 + x545 + u3 * (x850 - x849) + x851
-        + x5 * x7 * (x82 + x520);
-    let x853 = x4 * x540 - x530 + u4.powi(2i32) * x513 - u3 * x3 * x852;
-    let x854 = u4 * (x532 - x83 + x533 + x534 + x536 - u5 * (x80 - x79))
-        + u3 * x2 * x852;
-    let x855 = x3 * x853;
-    let x856 = x2 * x854;
-    let x857 = u3
-        * (x2 * (x845 - u4 * x412) - u3 * x96 - x847 - x3 * (x41 + x338)
-            + x3 * (x42 + x846));
-    let x858 = x565 + x567 + x857;
-    let x859 = 2.0 * (u7 * d3 * x5 * x7) - x89 + x336 + x851 + u3 * x3 * x99;
-    let x860 = x4 * x564;
-    let x861 = u4.powi(2i32) * x412;
-    let x862 = u3 * x3 * x859;
-    let x863 = x860 - x560 + x861 - x862;
-    let x864 = u4 * (x41 - 2.0 * x42 + x338 + x534) + u3 * x2 * x859;
-    let x865 = x3 * x863;
-    let x866 = x2 * x864;
-    let x867 = x1 * (x865 - x866) + x0 * x858;
-    let x868 = u10 * x37 * x68;
-    let x869 = u5 * x36 * x252 + x868;
-    let x870 = x107 + x416 + x437;
-    let x871 = l6 * x36 * x67;
-    let x872 = -x253 - x612 - x871;
-    let x873 = x608 - x609 - x610
-        + u3
-            * (-(d4 * (u4 * x2 * x68 + u5 * x3 * x64)) - l5 * (-x575 - x576)
-                - l6 * (-(u4 * x2 * x36 * x67) - x3 * x869) - u3 * x870
-                - x3 * (x603 + x604) - u4 * x2 * x872 - x3 * u10 * l6 * x37 * x67);
-    let x874 = x3 * d4 * x68;
-    let x875 = x3 * (-x253 - x871);
-    let x876 = x588 - x587 + x613 + x614 + x615 + u3 * (-x874 - x875)
-        - u10 * l6 * x37 * x64;
-    let x877 = u4.powi(2i32) * x872;
-    let x878 = u3 * x3 * x876;
-    let x879 = u10.powi(2i32) * l6 * x36 * x67;
-    let x880 = x877 - x593 - x594 - x878 - x879;
-    let x881 = u4
-        * (x603 + x604 - u5 * d4 * x252 - u5 * l5 * x68 - l6 * x869
-            + u10 * l6 * x37 * x67) + u3 * x2 * x876;
-    let x882 = x3 * x880;
-    let x883 = x2 * x881;
-    let x884 = x5 * x426;
-    let x885 = x450 + x884;
-    let x886 = x253 + x612 + x871;
-    let x887 = x246 + x248 + x249 + me * (x0 * x3 * x885 - x474)
-        + mg_lean * (x0 * x3 * x886 - x1 * x870);
-    let x888 = x421 - x253 - x871;
-    let x889 = me * x406;
-    let x890 = mf * x412;
-    let x891 = mg_gyro * x412;
-    let x892 = mg_lean * x888;
-    let x893 = mc * x51;
-    let x894 = -x889 - x890 - x891 - x892 - x893;
-    let x895 = -x87 - x448;
-    let x896 = -x458 - x459;
-    let x897 = mc * (x0 * x59 + x1 * x3 * x254) + mf * x256 + mg_gyro * x256
-        + me * (x0 * x451 + x1 * x3 * x895) + mg_lean * (x0 * x463 + x1 * x3 * x896);
-    let x898 = d3 * x7 * x57 * x444;
-    let x899 = x898 + me * x7 * (x1 * x3 * x4 * x86 + x0 * x5 * x86);
-    let x900 = -(x0 * x37 * x64) - x1 * x3 * x37 * x67;
-    let x901 = u5.powi(2i32) * x7 * x86;
-    let x902 = u3
-        * (u4 * x3 * x6 * x86 - u3 * x4 * x7 * x446 - u4 * x2 * x5 * x7 * x446
-            - d3 * x781 - l3 * x781 + u5 * x3 * x4 * x7 * x86 - u7 * x86 * x257)
-        + x4 * (x549 + x901) + 2.0 * (u5 * u7 * x5 * x6 * x86);
-    let x903 = x374 - x373;
-    let x904 = l3 * x903 - x339 + u3 * x259 + d3 * x903 + u5 * x5 * x7 * x86;
-    let x905 = x7 * (u7 * x446 - x520);
-    let x906 = u4 * (u4 * x5 * x7 * x446 + x905) + x5 * (-x549 - x901) - u3 * x3 * x904
-        + 2.0 * (u5 * u7 * x4 * x6 * x86);
-    let x907 = u7 * x5 * x6;
-    let x908 = u4
-        * (d3 * (-x669 - x907) - u4 * x6 * x86 - u7 * x5 * x6 * x86 - l3 * (x669 + x907)
-            - u5 * x4 * x7 * x86) - x529 + u3 * x2 * x904;
-    let x909 = x3 * x906;
-    let x910 = x2 * x908;
-    let x911 = u5 * x3;
-    let x912 = d3
-        * (u3 * (x4 * x7 * (u3 + x911) - x779 - x780 - u7 * x257)
-            + u5 * (x669 + 2.0 * x907) + u7.powi(2i32) * x4 * x7) - u3 * u4 * d3 * x20;
-    let x913 = 2.0 * x374 - x262 - 2.0 * x373;
-    let x914 = d3
-        * (x7 * (x5 * (-x502 - u5.powi(2i32) - u7.powi(2i32)) - 2.0 * (u4 * u7))
-            + 2.0 * (u5 * u7 * x4 * x6));
-    let x915 = u3 * d3 * x3 * x913;
-    let x916 = x914 - x915;
-    let x917 = d3 * (u4 * (x6 * x569 - 2.0 * x669) - u7.powi(2i32) * x6);
-    let x918 = u3 * d3 * x2 * x913;
-    let x919 = x917 + x918;
-    let x920 = x3 * x916;
-    let x921 = x2 * x919;
-    let x922 = x1 * (x920 - x921) + x0 * x912;
-    let x923 = d3 * x444 * (x61 - x0 * x16) + me * (x0 * x259 - x1 * x4 * x7 * x446);
-    let x924 = x2 * x5 * x7 * x446;
-    let x925 = x835 + me * x1 * (x834 - x924);
-    let x926 = x898 + me * x7 * x57 * x86;
-    let x927 = x3 * x5 * x6 * x86;
-    let x928 = d3 * x444 * (x1 * x10 - x0 * x4 * x6)
-        + me * (x1 * (x768 + x927) - x0 * x4 * x6 * x86);
-    let x929 = u5 * x37 * x68;
-    let x930 = u10 * x36 * x252;
-    let x931 = x929 + x930;
-    let x932 = x2 * x37 * x252;
-    let x933 = x70 - x932;
-    let x934 = -(2.0 * (u10 * x34 * x36)) - u5 * x35 * x37;
-    let x935 = u5 * x34 * x37 - 2.0 * (u10 * x35 * x36);
-    let x936 = u10 * x415;
-    let x937 = u3
-        * (l6 * (x3 * x931 - x260 - u4 * x933 - u3 * x37 * x67 + x936) - u4 * l6 * x933
-            - u5 * x3 * l6 * x37 * x67) + u5 * x4 * l6 * x934 + u5 * x5 * l6 * x935
-        - u10.powi(2i32) * l6 * x37 * x67;
-    let x938 = u5 * x37 * x252;
-    let x939 = u10 * x36 * x67;
-    let x940 = x3 * x37 * x252;
-    let x941 = -x69 - x940;
-    let x942 = u5 * l6 * x37 * x252 + l6 * (x938 - x749 + x939 - u3 * x941);
-    let x943 = l6 * (u4 * (2.0 * x388 - u4 * x37 * x252) - u10.powi(2i32) * x37 * x252)
-        - u3 * x3 * x942 + u5 * x4 * l6 * x935 - u5 * x5 * l6 * x934;
-    let x944 = u4 * x36;
-    let x945 = u10.powi(2i32) * l6 * x36
-        + u4 * (l6 * (x746 - x929 - x930 + x944) - u5 * l6 * x37 * x68) + u3 * x2 * x942;
-    let x946 = x3 * x943;
-    let x947 = x2 * x945;
-    let x948 = -(x0 * x941) - x1 * x37 * x67;
-    let x949 = x932 - x70;
-    let x950 = x0 * l6 * x37 * x252 + x1 * x3 * l6 * x37 * x68;
-    let x951 = x1 * x415 - x0 * x36 * x68;
-    let x952 = x0 * (x2 * (x811 - x563 - x565 - x567) + x3 * (x97 - x570 + x809))
-        + u3 * x1 * x807;
-    let x953 = x0 * x3 * x443 + x0 * x444 * (-x93 - x769) + me * x0 * (-x767 - x768)
-        + x0 * mg_lean * (x118 - x770);
-    let x954 = -x487 - x488 - x829 - x830 - x831;
-    let x955 = d3 * x0 * x20 * x444;
-    let x956 = x955 + me * x0 * (-x833 - x834);
-    let x957 = x0 * (x866 - x865) + x1 * x858;
-    let x958 = x73 + x102 + x103 + me * (x452 + x1 * x3 * x885)
-        + mg_lean * (x1 * x3 * x886 + x0 * x870);
-    let x959 = x889 + x890 + x891 + x892 + x893;
-    let x960 = mc * (x1 * x59 - x0 * x3 * x254) + mf * x261 + mg_gyro * x261
-        + me * (x1 * x451 - x0 * x3 * x895) + mg_lean * (x1 * x463 - x0 * x3 * x896);
-    let x961 = d3 * x7 * x58 * x444;
-    let x962 = x961 + me * x7 * (x1 * x5 * x86 - x0 * x3 * x4 * x86);
-    let x963 = x0 * x3 * x37 * x67 - x1 * x37 * x64;
-    let x964 = x0 * (x921 - x920) + x1 * x912;
-    let x965 = d3 * (-x60 - x1 * x16) * x444 + me * (x1 * x259 + x0 * x4 * x7 * x446);
-    let x966 = x955 + me * x0 * (x924 - x834);
-    let x967 = x961 + me * x7 * x58 * x86;
-    let x968 = d3 * x444 * (x0 * x257 - x1 * x4 * x6)
-        + me * (x0 * (-x768 - x927) - x1 * x4 * x6 * x86);
-    let x969 = x0 * x37 * x67 - x1 * x941;
-    let x970 = x1 * l6 * x37 * x252 - x0 * x3 * l6 * x37 * x68;
-    let x971 = x0 * x815 - x1 * x36 * x68;
-    let x972 = x51 * x500;
-    let x973 = x406 * x550;
-    let x974 = x412 * x572;
-    let x975 = x2 * (x412 * x812 - x412 * x568) + x3 * (-x974 - x412 * x810)
-        + x561 * x808 + u3 * x409 * x807;
-    let x976 = x321 - x149;
-    let x977 = x147 - x323;
-    let x978 = ic22 * x131;
-    let x979 = x4 * x138;
-    let x980 = x5 * x141;
-    let x981 = u3 * x3 * x127 * x976;
-    let x982 = u3 * x3 * x126 * x977;
-    let x983 = x2 * x626;
-    let x984 = u3 - x3 * x128 + x983;
-    let x985 = x2 * x5 * x131;
-    let x986 = x985 - x4 * x984;
-    let x987 = x2 * x4 * x131;
-    let x988 = -(x5 * x984) - x987;
-    let x989 = x2 * x126;
-    let x990 = x2 * x127;
-    let x991 = u3 * (ic22 * (x3 * x4 * x128 - x990) + x2 * x141);
-    let x992 = u3 * ic11 * x986;
-    let x993 = u3 * ic31 * x988;
-    let x994 = u3 * x3 * x128 * x977;
-    let x995 = u3 - x3 * x152 + x983;
-    let x996 = x3 * x5 * x152;
-    let x997 = x3 * x4 * x152;
-    let x998 = u3 * (id11 * (x990 - x997) + id22 * (x997 - x990));
-    let x999 = u3 * id11 * (x985 - x4 * x995);
-    let x1000 = x6 * x10;
-    let x1001 = x7 * x16;
-    let x1002 = x1000 - x3 * x5 - x1001;
-    let x1003 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x16.powi(2i32));
-    let x1004 = x5 * (x1001 - x1000) - x3 * x4.powi(2i32);
-    let x1005 = u3 * x4 * x10 * x1002;
-    let x1006 = u4 * (-(u3 * x7 * x1004) - u3 * x5 * x6 * x385);
-    let x1007 = u3
-        * (x508 + x510 - x555 + x4 * x6 * (x169 - x263 - x264 - x911 - x1003)
-            + x45 * x654 + x1005) + x1006;
-    let x1008 = u3 * x3 * x4 * x1002;
-    let x1009 = u3 * u4 * x4 * x385;
-    let x1010 = u3 * u5 * (x1000 - x1001);
-    let x1011 = u3
-        * (x4 * (x2 * x662 - x1008) + x5 * (x169 - x263 - x264 + x911 - x1003)) + x1009
-        - x1010;
-    let x1012 = x16 * x163;
-    let x1013 = u3 * (ie22 * (x3 * x4 * x162 - x1012) + x16 * x185);
-    let x1014 = ie11 * x1007;
-    let x1015 = ie31 * x1011;
-    let x1016 = u3 * x162 * x272;
-    let x1017 = u7 * x10;
-    let x1018 = u3 * x4 * x16 * x1002;
-    let x1019 = u4 * (u3 * x5 * x7 * x385 - u3 * x6 * x1004);
-    let x1020 = u3 * (-(x3 * x4 * x181) - x10 * x185);
-    let x1021 = ie22
-        * (u3
-            * (x779 + x780 + x4 * x7 * (x263 - x169 + x264 + x911 + x1003) + x1017
-                + x20 * x654 + x1018) + x1019);
-    let x1022 = u3 * x163 * x269;
-    let x1023 = u3 * x161 * x272;
-    let x1024 = ie22 * (x304 + x305);
-    let x1025 = x16 * x181;
-    let x1026 = ie31 * x1007;
-    let x1027 = ie33 * x1011;
-    let x1028 = u3 * x162 * x269;
-    let x1029 = x3 * x4 * x205;
-    let x1030 = u3 * (if11 * (x1012 - x1029) + if22 * (x1029 - x1012));
-    let x1031 = if11
-        * (x1006
-            + u3
-                * (x508 + x510 - x555 + x1005
-                    + x4 * x6 * (x169 - x263 - x265 - x911 - x1003) + x45 * x680));
-    let x1032 = x1019
-        + u3
-            * (x779 + x780 + x1017 + x1018
-                + x4 * x7 * (x263 - x169 + x265 + x911 + x1003) + x20 * x680);
-    let x1033 = x10 * x205;
-    let x1034 = if11 * (-x304 - x1033);
-    let x1035 = if22 * (x304 + x1033);
-    let x1036 = if11
-        * (x1009 - x1010
-            + u3
-                * (x4 * (x2 * x689 - x1008) + x5 * (x169 - x263 - x265 + x911 - x1003)));
-    let x1037 = x226 - x392;
-    let x1038 = u3 * (x3 * x4 * x1037 + x16 * ig11_gyro * x163 - x16 * ig22_gyro * x163);
-    let x1039 = ig11_gyro
-        * (x1006
-            + u3
-                * (x508 + x510 - x555 + x1005
-                    + x4 * x6 * (x169 - x263 - x266 - x911 - x1003) + x45 * x694));
-    let x1040 = u3
-        * (x779 + x780 + x1017 + x1018 + x4 * x7 * (x263 - x169 + x266 + x911 + x1003)
-            + x20 * x694);
-    let x1041 = x1019 + x1040;
-    let x1042 = x10 * x218;
-    let x1043 = ig11_gyro * (-x304 - x1042);
-    let x1044 = ig22_gyro * (x304 + x1042);
-    let x1045 = ig11_gyro
-        * (x1009 - x1010
-            + u3
-                * (x4 * (x2 * x706 - x1008) + x5 * (x169 - x263 - x266 + x911 - x1003)));
-    let x1046 = u3 * (x471.powi(2i32) + x415.powi(2i32) + x3.powi(2i32) * x67.powi(2i32))
-        - x2 * x67 * x233 + x712 * x816 + x581 * x713;
-    let x1047 = x37 * x68 * x471 - x3 * x64 * x67 + x36 * x68 * x415;
-    let x1048 = x36 * x471 - x37 * x415;
-    let x1049 = x37 * x471;
-    let x1050 = x36 * x415;
-    let x1051 = x34 * (x1049 + x1050) - x3 * x35 * x67;
-    let x1052 = x35 * (-x1049 - x1050) - x3 * x34 * x67;
-    let x1053 = u3 * (x2 * x722 + x3 * (-x584 - u3 * x67 * x1047) - x64 * x1046)
-        + u5 * (u3 * x34 * x1051 - u3 * x35 * x1052) + u3 * u4 * x67 * x1048;
-    let x1054 = x37 * x64 * x471 - x3 * x67.powi(2i32) + x36 * x64 * x415;
-    let x1055 = u10 * x471;
-    let x1056 = -(u3 * x35 * x1051) - u3 * x34 * x1052;
-    let x1057 = u3
-        * (x582 - x115 - x583 + x1055 + x581 * x715 + u3 * x415 * x1047
-            - x36 * x68 * x1046) + u4 * (u3 * x37 * x1054 + u3 * x36 * x64 * x1048)
-        + u5 * x36 * x1056;
-    let x1058 = ig33 * x415 - x3 * ig31 * x67;
-    let x1059 = x471 * x713;
-    let x1060 = x415 * x712;
-    let x1061 = u3 * (ig22_lean * (-x1059 - x1060) + x471 * x743);
-    let x1062 = ig11_lean * x1053;
-    let x1063 = ig31 * x1057;
-    let x1064 = u3 * x712 * x1058;
-    let x1065 = x1061 + x1062 + x1063 + x1064;
-    let x1066 = ig31 * x415;
-    let x1067 = x1066 - x273;
-    let x1068 = u3 * (x415 * x756 + x3 * x67 * x743)
+    let x195 = ie31 * x4 * x6;
+    let x196 = ie33 * x5;
+    let x197 = x195 + x196;
+    let x198 = u8 + x147 - x149 + x151;
+    let x199 = x14 * x198;
+    let x200 = x156 - x158 + x199;
+    let x201 = x15 * x198;
+    let x202 = x6 * x198;
+    let x203 = x163 + x202;
+    let x204 = x7 * x198;
+    let x205 = x167 - x204;
+    let x206 = if22 * x198;
+    let x207 = if22 * x154 * x198;
+    let x208 = if22 * x152 * x198;
+    let x209 = if11 * x11;
+    let x210 = if22 * x15;
+    let x211 = u8 + u9 + x147 - x149 + x151;
+    let x212 = x14 * x211;
+    let x213 = x156 - x158 + x212;
+    let x214 = x15 * x211;
+    let x215 = x6 * x211;
+    let x216 = x163 + x215;
+    let x217 = x7 * x211;
+    let x218 = x167 - x217;
+    let x219 = ig11_gyro * x152;
+    let x220 = ig22_gyro * x211;
+    let x221 = ig22_gyro * x154 * x211;
+    let x222 = ig22_gyro * x152 * x211;
+    let x223 = x11 * ig11_gyro;
+    let x224 = x15 * ig22_gyro;
+    let x225 = u4 * x56;
+    let x226 = u5 * x32;
+    let x227 = u5 * x33;
+    let x228 = u10 + u3 * x2 * x59 + x225;
+    let x229 = x56 * x228;
+    let x230 = x59 * x228;
+    let x231 = x3 * u10 * x32;
+    let x232 = ig11_lean * x228;
+    let x233 = ig31 * x228;
+    let x234 = ig31 * x56;
+    let x235 = if22 + ig22_gyro;
+    let x236 = x0 * x91;
+    let x237 = x236 + x1 * x3 * x88;
+    let x238 = l3 * x14;
+    let x239 = x41 + x238;
+    let x240 = x2 * u10 * x33;
+    let x241 = x1 * x91;
+    let x242 = x241 - x0 * x3 * x88;
+    let x243 = u3 * x14;
+    let x244 = ie11 * x10;
+    let x245 = ie31 * x3 * x4;
+    let x246 = x244 - x245;
+    let x247 = ie31 * x10;
+    let x248 = ie33 * x3 * x4;
+    let x249 = x247 - x248;
+    let x250 = x3 * ig11_lean * x59;
+    let x251 = if22 * x14;
+    let x252 = x14 * ig22_gyro;
+    let x253 = x251 + x252;
+    let x254 = ic33 * x117;
+    let x255 = x129 + x254;
+    let x256 = x119 * x255;
+    let x257 = ic11 * x118;
+    let x258 = x133 + x257;
+    let x259 = x117 * x131;
+    let x260 = x118 * x258;
+    let x261 = x118 * x134;
+    let x262 = x117 * x255;
+    let x263 = u4 * x3 * x4 * x6;
+    let x264 = u4 * x3 * x4 * x7;
+    let x265 = x117 * x174;
+    let x266 = u4 * x59;
+    let x267 = u3 * x2 * x56 - x266;
+    let x268 = x59 * x267;
+    let x269 = x14 * x152;
+    let x270 = x10 * x153;
+    let x271 = ie31 * x153.powi(2i32);
+    let x272 = ie22 * x152 * x154;
+    let x273 = ie11 * x153 * x154;
+    let x274 = ie31 * x152 * x153;
+    let x275 = ie11 * x153.powi(2i32);
+    let x276 = x152 * x174;
+    let x277 = x10 * x198;
+    let x278 = x269 + x277;
+    let x279 = x270 - x277;
+    let x280 = if22 * x152 * x154;
+    let x281 = x163 - x202;
+    let x282 = x10 * x211;
+    let x283 = x269 + x282;
+    let x284 = x270 - x282;
+    let x285 = ig22_gyro * x152 * x154;
+    let x286 = if22 * x11;
+    let x287 = x11 * ig22_gyro;
+    let x288 = x286 + x287;
+    let x289 = ic11 * x5;
+    let x290 = x141 - x289;
+    let x291 = ic33 * x4;
+    let x292 = x139 - x291;
+    let x293 = ie11 * x5 * x6;
+    let x294 = ie31 * x4;
+    let x295 = ie31 * x5 * x6;
+    let x296 = ig11_lean * x59;
+    let x297 = ig31 * x59;
+    let x298 = 2.0 * (u4 * x44) + 2.0 * (u3 * x2 * x47);
+    let x299 = u5 * x76;
+    let x300 = u5 * x5 * x85;
+    let x301 = 2.0 * x73 - 2.0 * x84;
+    let x302 = u5 * x4 * x85;
+    let x303 = u7 * x4 * x6 * x77;
+    let x304 = u7 * x7 * x77;
+    let x305 = x3 * x5 * x122;
+    let x306 = x3 * x4 * x122;
+    let x307 = x3 * x134;
+    let x308 = u7 * x15;
+    let x309 = x7 * x11;
+    let x310 = x6 * x15;
+    let x311 = x6 * x11;
+    let x312 = x7 * x15;
+    let x313 = x311 - x312;
+    let x314 = u5 * x313;
+    let x315 = x15 * x178;
+    let x316 = x153 * x191;
+    let x317 = u7 * x11;
+    let x318 = x2 * x4 * x174;
+    let x319 = x154 * x187;
+    let x320 = x11 * x178;
+    let x321 = x152 * x191;
+    let x322 = x15 * x174;
+    let x323 = x153 * x187;
+    let x324 = x119 * x143;
+    let x325 = ic22 * x5 * x119;
+    let x326 = x124 + x125 - 2.0 * (u3 * x2);
+    let x327 = ic22 * x326;
+    let x328 = x5 * x131;
+    let x329 = x118 * x140;
+    let x330 = x117 * x143;
+    let x331 = x4 * x134;
+    let x332 = id22 * x5 * x144;
+    let x333 = x153 * x197;
+    let x334 = x4 * x7 * x178;
+    let x335 = u7 * x4 * x6;
+    let x336 = u5 * x5 * x7;
+    let x337 = x5 * x174;
+    let x338 = x154 * x194;
+    let x339 = x4 * x6 * x178;
+    let x340 = x152 * x197;
+    let x341 = x153 * x194;
+    let x342 = ic22 * x118;
+    let x343 = id22 * x118;
+    let x344 = x7 * x10;
+    let x345 = x6 * x14;
+    let x346 = x344 + x345;
+    let x347 = x6.powi(2i32);
+    let x348 = if22 * x6 * x154;
+    let x349 = u10 * x33;
+    let x350 = ie33 * x153;
+    let x351 = ie33 * x152;
+    let x352 = if11 * x198;
+    let x353 = ig11_gyro * x211;
+    let x354 = if22 * x154;
+    let x355 = if22 * x152;
+    let x356 = ig22_gyro * x154;
+    let x357 = ig22_gyro * x152;
+    let x358 = u4 * x33 * x59;
+    let x359 = u4 * x32 * x59;
+    let x360 = id22 * x2 * x122;
+    let x361 = id22 * x326;
+    let x362 = rr + x25;
+    let x363 = rr + x25 - x78;
+    let x364 = x3 * x363;
+    let x365 = x23 + x67 + x364;
+    let x366 = d1 + x6 * x77;
+    let x367 = x4 * x366;
+    let x368 = x79 + x367;
+    let x369 = x1 * x368;
+    let x370 = rr + x25 - x26;
+    let x371 = x3 * x370;
+    let x372 = x23 + x371;
+    let x373 = x241 + x0 * x372;
+    let x374 = x3 * x32 * x56;
+    let x375 = x61 + x374;
+    let x376 = d4 * x56;
+    let x377 = rr - x99 - x376;
+    let x378 = x3 * x377;
+    let x379 = l6 * x375;
+    let x380 = x378 - x379;
+    let x381 = l6 * x32 * x59;
+    let x382 = d4 * x59;
+    let x383 = x96 - x381 - x382;
+    let x384 = rr * md * x0 * x3 + mc * (x52 + x0 * x3 * x49) + me * (x0 * x365 + x369)
+        + mf * x373 + mg_gyro * x373 + mg_lean * (x0 * x380 + x1 * x383);
+    let x385 = x5 * x366;
+    let x386 = rr - x78 + x385;
+    let x387 = x3 * x7 * x77;
+    let x388 = x2 * x386;
+    let x389 = x387 - x388;
+    let x390 = rr - x26 + x87;
+    let x391 = x2 * x390;
+    let x392 = x86 - x391;
+    let x393 = l6 * x32 * x56;
+    let x394 = rr - x99 - x376 - x393;
+    let x395 = x2 * x394;
+    let x396 = x110 + x395;
+    let x397 = mc * x49 + rr * md;
+    let x398 = mf + mg_gyro;
+    let x399 = x1 * x392 * x398 + me * x1 * x389 - x1 * mg_lean * x396 - x1 * x2 * x397;
+    let x400 = x78 - x385;
+    let x401 = d4 + l6 * x32;
+    let x402 = x30 * x401;
+    let x403 = x102 + x402;
+    let x404 = x31 * x401;
+    let x405 = x100 - x404;
+    let x406 = x4 * x403;
+    let x407 = x5 * x405;
+    let x408 = x406 - x407;
+    let x409 = x5 * x403;
+    let x410 = x4 * x405;
+    let x411 = x409 + x410;
+    let x412 = me * (x0 * x400 - x1 * x3 * x368);
+    let x413 = x62 + mf * x92 + mg_gyro * x92 + x412
+        + mg_lean * (x0 * x408 - x1 * x3 * x411);
+    let x414 = x3 * x5 * x7 * x77 - x2 * x6 * x77;
+    let x415 = d3 * (x0 * x4 * x7 + x1 * x14) * x398;
+    let x416 = me * (x80 - x1 * x414) + x415;
+    let x417 = x3 * x33 * x56;
+    let x418 = x60 - x417;
+    let x419 = x1 * x418 + x0 * x33 * x59;
+    let x420 = x0 * x368;
+    let x421 = x236 - x1 * x372;
+    let x422 = rr * md * x1 * x3 - mc * (x53 - x1 * x3 * x49) - me * (x420 - x1 * x365)
+        - mf * x421 - mg_gyro * x421 - mg_lean * (x0 * x383 - x1 * x380);
+    let x423 = x0 * x2 * x397 + x0 * mg_lean * x396 - me * x0 * x389 - x0 * x392 * x398;
+    let x424 = me * (x1 * x400 + x0 * x3 * x368);
+    let x425 = x63 + x94 + x95 + x424 + mg_lean * (x1 * x408 + x0 * x3 * x411);
+    let x426 = d3 * (x0 * x14 - x1 * x4 * x7) * x398;
+    let x427 = x426 - me * (x81 + x0 * x414);
+    let x428 = x1 * x33 * x59 - x0 * x418;
+    let x429 = x2 * x292;
+    let x430 = x2 * x290;
+    let x431 = x3 * x33 - x2 * x32 * x56;
+    let x432 = x2 * ig11_lean * x59 - ig31 * x431;
+    let x433 = x3 * x32 + x2 * x33 * x56;
+    let x434 = x2 * ig31 * x59 - ig33 * x431;
+    let x435 = if11 + ig11_gyro;
+    let x436 = x59 * x432;
+    let x437 = ie33 + if11 + ig11_gyro;
+    let x438 = ig11_lean * x56 - ig31 * x32 * x59;
+    let x439 = ig33 * x32 * x59;
+    let x440 = x234 - x439;
+    let x441 = ie22 - if11 + if22 - ig11_gyro + ig22_gyro;
+    let x442 = mf * x91;
+    let x443 = mg_gyro * x91;
+    let x444 = x5 * x91;
+    let x445 = x3 * x47;
+    let x446 = u3 * (x18 - x445) - 2.0 * (u5 * x47);
+    let x447 = u4.powi(2i32) * x49;
+    let x448 = u3 * x3 * x446;
+    let x449 = u5.powi(2i32) * x47;
+    let x450 = x447 + x448 - x449;
+    let x451 = u4 * rr + u4 * x49;
+    let x452 = u5.powi(2i32) * x44;
+    let x453 = u3 * (x48 + 2.0 * (u5 * x3 * x44) - u4 * x2 * x47 + x2 * x451) + x452;
+    let x454 = u4 * u5 * x44;
+    let x455 = u3 * x2 * x446;
+    let x456 = 2.0 * x454 - x455;
+    let x457 = x3 * x450 - x2 * x456;
+    let x458 = u4.powi(2i32);
+    let x459 = u3.powi(2i32) + x458;
+    let x460 = rr - x26 - x71 + x72 + x87;
+    let x461 = u4 * x460;
+    let x462 = u7 * x77;
+    let x463 = u5 * (x71 - x72);
+    let x464 = u5 * x4 * x76;
+    let x465 = u5 * x5 * x366;
+    let x466 = u7 * d3 + x462;
+    let x467 = x4 * x7 * x466;
+    let x468 = u5 * x88;
+    let x469 = x74 - x463 + u3 * (x23 + x67 - x68 + x371) - x464 + x465 + x467 - x468;
+    let x470 = x299 - 2.0 * x304;
+    let x471 = u7 * x6 * x77;
+    let x472 = u4 * (x461 + 2.0 * x471);
+    let x473 = u7.powi(2i32) * x6 * x77;
+    let x474 = u5.powi(2i32) * x366 + x473;
+    let x475 = x5 * x474;
+    let x476 = u3 * x3 * x469;
+    let x477 = u5 * x4 * x470;
+    let x478 = x472 + x475 + x476 - x477;
+    let x479 = u7 * x5;
+    let x480 = u4 + x479;
+    let x481 = u5 * x4 * x6 - x7 * x480;
+    let x482 = x3 * x481;
+    let x483 = u7 + x116;
+    let x484 = x2 * x6 * x483;
+    let x485 = x482 + x484;
+    let x486 = l3 * x485;
+    let x487 = x21 + x64 + x65 + x90;
+    let x488 = u4 * x7 * x77;
+    let x489 = u5 * x5 * x76;
+    let x490 = u5 * x4 * x366;
+    let x491 = x489 + x490;
+    let x492 = x2 * x370;
+    let x493 = u4 * x2 * x370;
+    let x494 = u5 * x3 * x22;
+    let x495 = d3 * x485;
+    let x496 = u7 * x14 * x77;
+    let x497 = x4 * x474;
+    let x498 = u5 * x5 * x470;
+    let x499 = u3
+        * (x486 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * x487 + u4 * x2 * x460
+            - u4 * x3 * x7 * x77 + x3 * x491 + x493 + x494 + x495 + x496) + x497 + x498;
+    let x500 = u5 * x66;
+    let x501 = u5 * x91;
+    let x502 = x5 * x7 * x466;
+    let x503 = u3 * x2 * x469;
+    let x504 = u7.powi(2i32) * x7 * x77;
+    let x505 = u4 * (x75 + x488 - x489 - x490 - x500 - x501 + x502);
+    let x506 = x503 + x504 + x505;
+    let x507 = x3 * x478 + x2 * x506;
+    let x508 = x36 - 2.0 * x37 - x300 + x468 - u3 * x372;
+    let x509 = x73 - 2.0 * x84;
+    let x510 = u4 * (2.0 * x83 + u4 * x390);
+    let x511 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x85;
+    let x512 = x5 * x511;
+    let x513 = u3 * x3 * x508;
+    let x514 = u5 * x4 * x509;
+    let x515 = x510 + x512 - x513 - x514;
+    let x516 = u4 * x2 * x390;
+    let x517 = x82 + x302;
+    let x518 = u7 * x14;
+    let x519 = d3 * (x482 + x484 + x518);
+    let x520 = x4 * x511;
+    let x521 = u5 * x5 * x509;
+    let x522 = u3
+        * (u4 * d3 * x3 * x7 - x493 - x494 - u3 * x91 - x516 - x3 * x517 - x519);
+    let x523 = x520 + x521 - x522;
+    let x524 = u4 + 2.0 * x479;
+    let x525 = u4 * (x82 + x302 + x501 - d3 * x7 * x524);
+    let x526 = u3 * x2 * x508;
+    let x527 = x89 - x525 - x526;
+    let x528 = x3 * x515 + x2 * x527;
+    let x529 = x1 * x528 - x0 * x523;
+    let x530 = u5 * d4 * x59;
+    let x531 = u5 * x56;
+    let x532 = u5 * x32 * x59;
+    let x533 = u10 * x33 * x56;
+    let x534 = x532 - x533;
+    let x535 = u5 * l5 * x56;
+    let x536 = l6 * x534;
+    let x537 = u5 * x4 * x109;
+    let x538 = u5 * x5 * x108;
+    let x539 = x537 - x538;
+    let x540 = u5 * d4 * x56;
+    let x541 = u5 * x32 * x56;
+    let x542 = u10 * x33 * x59;
+    let x543 = x541 + x542;
+    let x544 = l6 * x543;
+    let x545 = u5 * l5 * x59;
+    let x546 = x3 * d4 * x56;
+    let x547 = u5 * x4 * x108;
+    let x548 = u5 * x5 * x109;
+    let x549 = u10 * l6 * x33 * x59;
+    let x550 = x540 + x544 + x545 - u3 * (x18 - x97 - x379 - x546) + x547 + x548 + x549;
+    let x551 = u4 * x33;
+    let x552 = u4 * (x530 - x535 + x536 + x537 - x538 - l6 * (x533 + x551));
+    let x553 = u3 * x2 * x550;
+    let x554 = x111 - x552 + x553;
+    let x555 = u4 * x2 * x56 + u5 * x3 * x59;
+    let x556 = x3 * x534;
+    let x557 = u4 * x431;
+    let x558 = u4 * x2 * x59 - u5 * x3 * x56;
+    let x559 = u4 * x394;
+    let x560 = 2.0 * x106 - u5 * x109;
+    let x561 = 2.0 * x105 + u5 * x108;
+    let x562 = u3
+        * (u4 * rr * x2 + u4 * x3 * l6 * x33 - d4 * x555 - l5 * x558
+            - l6 * (x107 + x556 - x557) + u3 * x383 + u4 * x2 * x394 - x3 * x539
+            - u10 * l6 * x418);
+    let x563 = u5 * x4 * x560;
+    let x564 = u5 * x5 * x561;
+    let x565 = u10.powi(2i32) * l6 * x32 * x59;
+    let x566 = x562 + x563 + x564 - x565;
+    let x567 = u4 * (2.0 * x104 - x559);
+    let x568 = u3 * x3 * x550;
+    let x569 = u5 * x5 * x560;
+    let x570 = u5 * x4 * x561;
+    let x571 = u10.powi(2i32) * l6 * x32 * x56;
+    let x572 = x567 + x568 - x569 + x570 + x571;
+    let x573 = x3 * x572 + x2 * x554;
+    let x574 = x3 * x126;
+    let x575 = x123 - x574;
+    let x576 = u4 + x120 - x121;
+    let x577 = u5 * x2;
+    let x578 = x123 - x574 + x577;
+    let x579 = x3 * x5 * x576;
+    let x580 = 2.0 * u5 + x113;
+    let x581 = x127 - u3 * (x4 * x578 - x579) - u4 * x5 * x580;
+    let x582 = x3 * x4 * x576;
+    let x583 = x128 - u3 * (x582 + x5 * x578) + u4 * x4 * x580;
+    let x584 = ic11 * x581;
+    let x585 = ic31 * x583;
+    let x586 = u3 * x2 * x576;
+    let x587 = ic31 * x581;
+    let x588 = ic33 * x583;
+    let x589 = x145 - x574;
+    let x590 = x145 - x574 + x577;
+    let x591 = 2.0 * u5 + u6 + x113;
+    let x592 = x3 * x6 * x483;
+    let x593 = x2 * x481;
+    let x594 = x592 - x593;
+    let x595 = x4 * x169;
+    let x596 = x155 + x595;
+    let x597 = x5 * x169;
+    let x598 = x166 - x597;
+    let x599 = u5 * (2.0 * u7 + x114);
+    let x600 = u3 * x4 * x159 + u4 * x5 * x165 - x599;
+    let x601 = x10 * x596;
+    let x602 = u7 * x4;
+    let x603 = x166 - x597 + x602;
+    let x604 = x170 - u3 * (x592 - x593 + x601) + u4 * x7 * x603 + x6 * x600;
+    let x605 = u4 + x155 + x595;
+    let x606 = x156 + x157 - x158 + x577;
+    let x607 = u5 + x163 + x164;
+    let x608 = u5 * x169 + u3 * (x3 * x4 * x605 + x5 * x606) - u4 * x4 * x607;
+    let x609 = ie31 * x608;
+    let x610 = ie11 * x604;
+    let x611 = x179 - x180 - x609 - x610;
+    let x612 = u5 * x4 * x7;
+    let x613 = x6 * x480 + x612;
+    let x614 = x2 * x613;
+    let x615 = x3 * x7 * x483;
+    let x616 = x14 * x596;
+    let x617 = x171 + x7 * x600 + u3 * (x614 - x615 + x616) - u4 * x6 * x603;
+    let x618 = ie22 * x617;
+    let x619 = x181 - x182 + x618;
+    let x620 = ie33 * x608;
+    let x621 = ie31 * x604;
+    let x622 = x4 * x205;
+    let x623 = x155 + x622;
+    let x624 = x5 * x205;
+    let x625 = x166 - x624;
+    let x626 = u3 * x4 * x200 + u4 * x5 * x203 - x599;
+    let x627 = x10 * x623;
+    let x628 = x166 + x602 - x624;
+    let x629 = if11
+        * (u7 * x198 - u3 * (x592 - x593 + x627) + u4 * x7 * x628 + x6 * x626
+            - x154 * x198);
+    let x630 = x207 + x629;
+    let x631 = x14 * x623;
+    let x632 = x171 + x7 * x626 + u3 * (x614 - x615 + x631) - u4 * x6 * x628;
+    let x633 = u4 + x155 + x622;
+    let x634 = x156 - x158 + x199 + x577;
+    let x635 = u5 + x163 + x202;
+    let x636 = if11
+        * (u5 * x205 + u3 * (x3 * x4 * x633 + x5 * x634) - u4 * x4 * x635 + x152 * x198);
+    let x637 = x4 * x218;
+    let x638 = x155 + x637;
+    let x639 = x5 * x218;
+    let x640 = x166 - x639;
+    let x641 = u3 * x4 * x213 + u4 * x5 * x216 - x599;
+    let x642 = x10 * x638;
+    let x643 = x166 + x602 - x639;
+    let x644 = ig11_gyro
+        * (u7 * x211 - u3 * (x592 - x593 + x642) + u4 * x7 * x643 + x6 * x641
+            - x154 * x211);
+    let x645 = x221 + x644;
+    let x646 = x7 * x641;
+    let x647 = x14 * x638;
+    let x648 = u3 * (x614 - x615 + x647);
+    let x649 = u4 * x6 * x643;
+    let x650 = x171 + x646 + x648 - x649;
+    let x651 = u4 + x155 + x637;
+    let x652 = x156 - x158 + x212 + x577;
+    let x653 = u5 + x163 + x215;
+    let x654 = ig11_gyro
+        * (u5 * x218 + u3 * (x3 * x4 * x651 + x5 * x652) - u4 * x4 * x653 + x152 * x211);
+    let x655 = x2 * x534;
+    let x656 = u4 * x375;
+    let x657 = u3 * x433;
+    let x658 = x226 - x358 + x657;
+    let x659 = x227 + x359 + u3 * x431;
+    let x660 = x3 * x59 * x228 - x418 * x658 - x375 * x659;
+    let x661 = x32 * x59 * x659;
+    let x662 = x33 * x59 * x658;
+    let x663 = x229 + x661 - x662;
+    let x664 = x33 * x56 * x658;
+    let x665 = x32 * x56 * x659;
+    let x666 = x230 + x664 - x665;
+    let x667 = x32 * x658 + x33 * x659;
+    let x668 = x33 * x658;
+    let x669 = x32 * x659;
+    let x670 = x668 - x669;
+    let x671 = x31 * x228 + x30 * x670;
+    let x672 = x30 * x228 - x31 * x670;
+    let x673 = x32 * x59 * x660;
+    let x674 = x375 * x663;
+    let x675 = x32 * x56 * x667;
+    let x676 = x31 * x671;
+    let x677 = x30 * x672;
+    let x678 = u10 + x676 + x677;
+    let x679 = u4 * (x541 + x542 + x33 * x666 + x675) + u10 * x658 - u5 * x32 * x678
+        - u3 * (x231 - x655 + x656 + x673 + x674);
+    let x680 = x59 * x663;
+    let x681 = x266 + x680;
+    let x682 = u5 * x2 * x56;
+    let x683 = x56 * x660;
+    let x684 = x59 * x667;
+    let x685 = x30 * x671;
+    let x686 = x31 * x672;
+    let x687 = u3 * (x3 * x681 + x682 - x683) - u4 * (u5 * x59 + x684)
+        - u5 * (x685 - x686);
+    let x688 = x233 - ig33 * x659;
+    let x689 = ig31 * x679 - ig11_lean * x687 + x658 * x688 + ig22_lean * x658 * x659;
+    let x690 = u5 * x33 * x59;
+    let x691 = u10 * x32 * x56;
+    let x692 = x690 + x691;
+    let x693 = x2 * x692;
+    let x694 = u5 * x33 * x56;
+    let x695 = u10 * x32 * x59;
+    let x696 = x418 * x663;
+    let x697 = x33 * x59 * x660;
+    let x698 = x33 * x56 * x667;
+    let x699 = u4 * (x694 - x695 + x698 - x32 * x666) + u10 * x659 - u5 * x33 * x678
+        - u3 * (x3 * u10 * x33 - u4 * x418 - x693 - x696 + x697);
+    let x700 = ig31 * x659;
+    let x701 = x232 - x700;
+    let x702 = ig22_lean * x699;
+    let x703 = x228 * x688;
+    let x704 = x659 * x701;
+    let x705 = x702 - x703 - x704;
+    let x706 = ig33 * x679;
+    let x707 = ig31 * x687;
+    let x708 = ig22_lean * x228 * x658;
+    let x709 = x658 * x701;
+    let x710 = x706 - x707 + x708 - x709;
+    let x711 = x59 * x689;
+    let x712 = x2 * x7 * x77;
+    let x713 = x3 * x386 + x712;
+    let x714 = d3 * x2 * x7 + x3 * x390;
+    let x715 = x2 * l6 * x33 - x3 * x394;
+    let x716 = if22 * x632;
+    let x717 = x15 * ir0;
+    let x718 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x717;
+    let x719 = x3 * ir0;
+    let x720 = x6 * x15 * ir0;
+    let x721 = x10 * x15 * ir0;
+    let x722 = x3 * x613;
+    let x723 = x2 * x7 * x483;
+    let x724 = x722 + x723;
+    let x725 = x2 * x47;
+    let x726 = x19 - x725;
+    let x727 = x2 * d4 * x56;
+    let x728 = l6 * x431;
+    let x729 = x19 - x98 - x727 + x728;
+    let x730 = x15.powi(2i32) * ir0;
+    let x731 = lam_3 + lam_5;
+    let x732 = lam_2 + lam_4;
+    let x733 = u3.powi(2i32) * x3 * x726;
+    let x734 = u4 * x3 * x47 + 2.0 * (u5 * x2 * x44) - x3 * x451;
+    let x735 = u3.powi(2i32) * x2 * x726;
+    let x736 = x448 - x735;
+    let x737 = x2 * (x447 - x449 + x735) + x3 * (2.0 * x454 + x733);
+    let x738 = x24 + x69 + x70 - x492;
+    let x739 = u3.powi(2i32) * x3 * x738;
+    let x740 = x503 - x739;
+    let x741 = u4 * x3 * x370;
+    let x742 = u5 * x2 * x22;
+    let x743 = l3 * x594 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) + u4 * x3 * x460
+        + u4 * x2 * x7 * x77 - x2 * x491 + x741 + d3 * x594 + u7 * x15 * x77 - x742;
+    let x744 = u3.powi(2i32) * x2 * x738;
+    let x745 = x476 + x744;
+    let x746 = x2 * (x472 + x475 - x477 - x744) - x3 * (x504 + x505 + x739);
+    let x747 = x24 - x492;
+    let x748 = u3.powi(2i32) * x3 * x747;
+    let x749 = x526 + x748;
+    let x750 = u4 * d3 * x2 * x7 + x741 - x742 + u4 * x3 * x390 - x2 * x517
+        + d3 * (x308 + x592 - x593);
+    let x751 = u3.powi(2i32) * x2 * x747;
+    let x752 = x513 - x751;
+    let x753 = x2 * (x510 + x512 - x514 - x751) - x3 * (x89 - x525 + x748);
+    let x754 = x1 * x753 + u3 * x0 * x750;
+    let x755 = u3.powi(2i32) * x2 * x729;
+    let x756 = x568 + x755;
+    let x757 = u5 * x2 * x59;
+    let x758 = u4 * rr * x3 - u4 * x2 * l6 * x33 - d4 * (u4 * x3 * x56 - x757)
+        - l5 * (u4 * x3 * x59 + x682) - l6 * (x231 - x655 + x656) + u4 * x3 * x394
+        + x2 * x539 - u10 * l6 * x433;
+    let x759 = u3.powi(2i32) * x3 * x729;
+    let x760 = x553 - x759;
+    let x761 = x3 * (x111 - x552 + x759) - x2 * (x567 - x569 + x570 + x571 - x755);
+    let x762 = x1 * x3 * x397 + x1 * x398 * x714 + me * x1 * x713 - x1 * mg_lean * x715;
+    let x763 = mc * x44;
+    let x764 = me * x368;
+    let x765 = x442 + x443 + x763 + x764 + mg_lean * x411;
+    let x766 = x2 * x5 * x7 * x77 + x3 * x6 * x77;
+    let x767 = d3 * x1 * x15 * x398 + me * x1 * x766;
+    let x768 = x24 + x69 - x2 * x363;
+    let x769 = x728 + x2 * x377;
+    let x770 = rr * md * x2 + mc * x2 * x49 + mg_lean * x769 - me * x768 - x398 * x747;
+    let x771 = u3 * x3 * x44;
+    let x772 = 2.0 * (u5 * x44) + x771;
+    let x773 = u4.powi(2i32) * x44 + x452 + u3 * x3 * x772;
+    let x774 = x449 + u3 * (u3 * x47 + 2.0 * (u4 * x2 * x44) + 2.0 * (u5 * x3 * x47));
+    let x775 = 2.0 * (u4 * u5 * x47) - u3 * x2 * x772;
+    let x776 = x3 * x773 - x2 * x775;
+    let x777 = x3 * x66;
+    let x778 = x3 * x91;
+    let x779 = x75 - x489 - x490 - x500 - x501 + x502 - u3 * (x777 + x778);
+    let x780 = x497 + x498 + u4.powi(2i32) * x487 - u3 * x3 * x779;
+    let x781 = u5 * x5 * x6 + u7 * x4 * x7;
+    let x782 = u4 * x2 * x4 * x6 - x3 * x781;
+    let x783 = u4 * x22;
+    let x784 = u5 * (x25 - x26);
+    let x785 = d3 * x782;
+    let x786 = x475 - x477
+        - u3
+            * (l4 * (u4 * x2 * x5 + u5 * x3 * x4) + l3 * x782
+                + u3 * (x26 + x71 - x72 - x87) + x3 * (x464 - x465)
+                - x3 * (x784 + u7 * x4 * x7 * x77) + x785 + x2 * (u4 * x487 + x783));
+    let x787 = u4 * (x74 - x463 - x464 + x465 + x467 - x468) - u3 * x2 * x779;
+    let x788 = x2 * x787 + x3 * x780;
+    let x789 = u3 * x3 * x91;
+    let x790 = x82 - 2.0 * (u7 * d3 * x5 * x7) + x302 + x501 + x789;
+    let x791 = u4.powi(2i32) * x91;
+    let x792 = u3 * x3 * x790;
+    let x793 = x520 + x521 + x791 + x792;
+    let x794 = u3
+        * (u3 * x88 + x785 + x3 * (x36 - x300) - x3 * (x37 + x784)
+            + x2 * (u4 * x91 + x783));
+    let x795 = x512 - x514 - x794;
+    let x796 = u3 * x2 * x790 - u4 * (x36 - 2.0 * x37 - x300 + x468);
+    let x797 = x3 * x793 + x2 * x796;
+    let x798 = x1 * x797 + x0 * x795;
+    let x799 = x3 * d4 * x59;
+    let x800 = x3 * (x96 - x381);
+    let x801 = x530 - x535 + x536 + x537 - x538 + u3 * (x799 - x800)
+        - u10 * l6 * x33 * x56;
+    let x802 = u4 * (x540 + x544 + x545 + x547 + x548 + x549) + u3 * x2 * x801;
+    let x803 = x99 + x376 + x393;
+    let x804 = u3
+        * (d4 * x558 - l5 * x555 - l6 * (x3 * x543 - u4 * x2 * x32 * x59) - u3 * x803
+            - x3 * (x547 + x548) - u4 * x2 * x383 - x3 * u10 * l6 * x33 * x59);
+    let x805 = x569 - x570 - x571 + x804;
+    let x806 = u4.powi(2i32) * x383;
+    let x807 = u3 * x3 * x801;
+    let x808 = x563 + x564 - x565 + x806 - x807;
+    let x809 = x2 * x802 - x3 * x808;
+    let x810 = x442 + x443 + x763 + x764 + mg_lean * x383;
+    let x811 = mc * (x53 + x1 * x3 * x47) + mf * x237 + mg_gyro * x237
+        + me * (x420 + x1 * x3 * x400) + mg_lean * (x1 * x3 * x408 + x0 * x411);
+    let x812 = d3 * x7 * x50 * x398;
+    let x813 = x812 + me * x7 * (x1 * x3 * x4 * x77 + x0 * x5 * x77);
+    let x814 = x0 * x33 * x56 + x1 * x3 * x33 * x59;
+    let x815 = x63 + x94 + x95 + x424 + mg_lean * (x1 * x803 + x0 * x3 * x383);
+    let x816 = x335 - x336;
+    let x817 = x303 + l3 * x816 + u3 * x239 - u5 * x5 * x7 * x77 + d3 * x816;
+    let x818 = x504 + u5.powi(2i32) * x7 * x77;
+    let x819 = u4 * (u4 * x5 * x7 * x77 + 2.0 * x304) + x5 * x818 - u3 * x3 * x817
+        - 2.0 * (u5 * u7 * x4 * x6 * x77);
+    let x820 = u3
+        * (u3 * x4 * x7 * x77 + u4 * x2 * x5 * x7 * x77 + u4 * x3 * x6 * x77 + d3 * x724
+            + l3 * x724 + u5 * x3 * x4 * x7 * x77 + u7 * x10 * x77) + x4 * x818
+        + 2.0 * (u5 * u7 * x5 * x6 * x77);
+    let x821 = u7 * x5 * x6;
+    let x822 = x612 + x821;
+    let x823 = x473
+        + u4
+            * (u4 * x6 * x77 + u7 * x5 * x6 * x77 + l3 * x822 + d3 * x822
+                + u5 * x4 * x7 * x77) + u3 * x2 * x817;
+    let x824 = x3 * x819 - x2 * x823;
+    let x825 = x243 + 2.0 * x335 - 2.0 * x336;
+    let x826 = d3
+        * (x7 * (x5 * (x458 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+            - 2.0 * (u5 * u7 * x4 * x6));
+    let x827 = u3 * d3 * x3 * x825;
+    let x828 = x826 - x827;
+    let x829 = u5 * x3;
+    let x830 = u7 * x10;
+    let x831 = d3
+        * (u3 * (x722 + x723 + x4 * x7 * (u3 + x829) + x830) + u5 * (x612 + 2.0 * x821)
+            + u7.powi(2i32) * x4 * x7) + u3 * u4 * d3 * x15;
+    let x832 = d3 * (u4 * (2.0 * x612 + x6 * x524) + u7.powi(2i32) * x6);
+    let x833 = u3 * d3 * x2 * x825;
+    let x834 = x832 + x833;
+    let x835 = x3 * x828 - x2 * x834;
+    let x836 = x1 * x835 - x0 * x831;
+    let x837 = x812 + me * x7 * x50 * x77;
+    let x838 = x712 + x3 * x5 * x6 * x77;
+    let x839 = me * (x0 * x4 * x6 * x77 - x1 * x838)
+        + d3 * (x0 * x4 * x6 - x1 * x10) * x398;
+    let x840 = x426 - me * (x81 - x0 * x239);
+    let x841 = u3 * x418;
+    let x842 = u5 * l6 * x33 * x56 + l6 * (x694 - 2.0 * x695 - x841);
+    let x843 = u4 * x32;
+    let x844 = u10.powi(2i32) * l6 * x32
+        + u4 * (u5 * l6 * x33 * x59 + l6 * (x690 + 2.0 * x691 + x843)) - u3 * x2 * x842;
+    let x845 = u4 * x433;
+    let x846 = x3 * x692;
+    let x847 = 2.0 * (u10 * x30 * x32) + u5 * x31 * x33;
+    let x848 = 2.0 * (u10 * x31 * x32) - u5 * x30 * x33;
+    let x849 = u10 * x375;
+    let x850 = u3
+        * (u4 * l6 * x433 + u5 * x3 * l6 * x33 * x59
+            + l6 * (x240 + x845 + x846 + x849 + u3 * x33 * x59)) + u5 * x4 * l6 * x847
+        + u5 * x5 * l6 * x848 + u10.powi(2i32) * l6 * x33 * x59;
+    let x851 = u4 * x33 * x56;
+    let x852 = l6 * (u4 * (2.0 * x349 + x851) + u10.powi(2i32) * x33 * x56)
+        + u3 * x3 * x842 + u5 * x5 * l6 * x847 - u5 * x4 * l6 * x848;
+    let x853 = x2 * x844 - x3 * x852;
+    let x854 = x0 * l6 * x33 * x56 + x1 * x3 * l6 * x33 * x59;
+    let x855 = x1 * x375 - x0 * x32 * x59;
+    let x856 = u3 * x1 * x750 - x0 * x753;
+    let x857 = x0 * x3 * x397 + x0 * x398 * x714 + me * x0 * x713 - x0 * mg_lean * x715;
+    let x858 = d3 * x0 * x15 * x398 + me * x0 * x766;
+    let x859 = x0 * x797 - x1 * x795;
+    let x860 = x62 + x412 + x92 * x398 + mg_lean * (x0 * x803 - x1 * x3 * x383);
+    let x861 = mc * (x52 - x0 * x3 * x47) + mf * x242 + mg_gyro * x242
+        + me * (x369 - x0 * x3 * x400) - mg_lean * (x0 * x3 * x408 - x1 * x411);
+    let x862 = d3 * x7 * x51 * x398;
+    let x863 = x862 + me * x7 * (x1 * x5 * x77 - x0 * x3 * x4 * x77);
+    let x864 = x1 * x33 * x56 - x0 * x3 * x33 * x59;
+    let x865 = x415 + me * (x80 + x1 * x239);
+    let x866 = x862 + me * x7 * x51 * x77;
+    let x867 = d3 * (x1 * x4 * x6 + x0 * x10) * x398
+        + me * (x1 * x4 * x6 * x77 + x0 * x838);
+    let x868 = x1 * l6 * x33 * x56 - x0 * x3 * l6 * x33 * x59;
+    let x869 = x0 * x375 + x1 * x32 * x59;
+    let x870 = x44 * x456;
+    let x871 = x44 * (x455 + x733);
+    let x872 = x368 * x740;
+    let x873 = x368 * x506;
+    let x874 = x91 * x527;
+    let x875 = x91 * x749;
+    let x876 = x3 * (x874 + x875) - u3 * x372 * x750 - x523 * x747
+        - x2 * (x91 * x515 + x91 * x752);
+    let x877 = x383 * x554;
+    let x878 = x2 * x126;
+    let x879 = u3 - x3 * x119 - x878;
+    let x880 = x2 * x5 * x122;
+    let x881 = x880 - x4 * x879;
+    let x882 = x2 * x4 * x122;
+    let x883 = x5 * x879 + x882;
+    let x884 = x2 * x118;
+    let x885 = u3 * (x2 * x134 - ic22 * (x884 - x3 * x4 * x119));
+    let x886 = u3 * ic11 * x881;
+    let x887 = u3 * ic31 * x883;
+    let x888 = u3 * x3 * x119 * x292;
+    let x889 = ic22 * x122;
+    let x890 = x4 * x131;
+    let x891 = x5 * x134;
+    let x892 = x889 + x890 + x891;
+    let x893 = u3 * x3 * x118 * x290;
+    let x894 = u3 * x3 * x117 * x292;
+    let x895 = x2 * x117;
+    let x896 = u3 - x3 * x144 - x878;
+    let x897 = x884 - x3 * x4 * x144;
+    let x898 = u3 * (id11 * x897 - id22 * x897);
+    let x899 = u3 * id11 * (x880 - x4 * x896);
+    let x900 = x895 - x3 * x5 * x144;
+    let x901 = x6 * x10;
+    let x902 = x7 * x14;
+    let x903 = x3 * x5 - x901 + x902;
+    let x904 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
+    let x905 = x901 - x902;
+    let x906 = x5 * x905 + x3 * x4.powi(2i32);
+    let x907 = x160 + x161 + x162 - x829 - x904;
+    let x908 = u3 * x4 * x10 * x903;
+    let x909 = u4 * (u3 * x7 * x906 - u3 * x5 * x6 * x346);
+    let x910 = u3 * (x482 + x484 - x518 + x4 * x6 * x907 - x11 * x596 - x908) + x909;
+    let x911 = u3 * x3 * x4 * x903;
+    let x912 = u3 * u4 * x4 * x346;
+    let x913 = u3 * u5 * x905;
+    let x914 = u3 * (x4 * (x2 * x605 - x911) - x5 * (x160 + x161 + x162 + x829 - x904))
+        - x912 + x913;
+    let x915 = x14 * x154;
+    let x916 = u3 * (x14 * x178 - ie22 * (x915 - x3 * x4 * x153));
+    let x917 = ie11 * x910;
+    let x918 = ie31 * x914;
+    let x919 = u3 * x153 * x249;
+    let x920 = u3 * x4 * x14 * x903;
+    let x921 = u4 * (u3 * x5 * x7 * x346 + u3 * x6 * x906);
+    let x922 = u3 * (x3 * x4 * x174 + x10 * x178);
+    let x923 = ie22
+        * (u3 * (x722 + x723 - x830 + x4 * x7 * x907 + x15 * x596 + x920) - x921);
+    let x924 = u3 * x154 * x246;
+    let x925 = u3 * x152 * x249;
+    let x926 = ie22 * (x269 + x270);
+    let x927 = x14 * x174;
+    let x928 = ie31 * x910;
+    let x929 = ie33 * x914;
+    let x930 = u3 * x153 * x246;
+    let x931 = x160 + x162 + x201 - x829 - x904;
+    let x932 = x915 - x3 * x4 * x198;
+    let x933 = u3 * (if11 * x932 - if22 * x932);
+    let x934 = if11
+        * (x909 + u3 * (x482 + x484 - x518 - x908 + x4 * x6 * x931 - x11 * x623));
+    let x935 = x921 - u3 * (x722 + x723 - x830 + x920 + x4 * x7 * x931 + x15 * x623);
+    let x936 = if11 * x278;
+    let x937 = if22 * x278;
+    let x938 = if11
+        * (x912 - x913
+            + u3 * (x4 * (x911 - x2 * x633) + x5 * (x160 + x162 + x201 + x829 - x904)));
+    let x939 = x160 + x162 + x214 - x829 - x904;
+    let x940 = x220 - x353;
+    let x941 = u3 * (x3 * x4 * x940 + x14 * ig11_gyro * x154 - x14 * ig22_gyro * x154);
+    let x942 = ig11_gyro
+        * (x909 + u3 * (x482 + x484 - x518 - x908 + x4 * x6 * x939 - x11 * x638));
+    let x943 = u3 * (x722 + x723 - x830 + x920 + x4 * x7 * x939 + x15 * x638);
+    let x944 = x921 - x943;
+    let x945 = ig11_gyro * x283;
+    let x946 = ig22_gyro * x283;
+    let x947 = ig11_gyro
+        * (x912 - x913
+            + u3 * (x4 * (x911 - x2 * x651) + x5 * (x160 + x162 + x214 + x829 - x904)));
+    let x948 = x2 * x59 * x228 + x433 * x658 + x431 * x659
+        - u3 * (x418.powi(2i32) + x3.powi(2i32) * x59.powi(2i32) + x375.powi(2i32));
+    let x949 = x3 * x56 * x59 + x33 * x59 * x418 - x32 * x59 * x375;
+    let x950 = x3 * x59.powi(2i32) - x33 * x56 * x418 + x32 * x56 * x375;
+    let x951 = x32 * x418;
+    let x952 = x33 * x375;
+    let x953 = x951 + x952;
+    let x954 = x33 * x418 - x32 * x375;
+    let x955 = x3 * x31 * x59 - x30 * x954;
+    let x956 = x31 * x954 + x3 * x30 * x59;
+    let x957 = u10 * x418;
+    let x958 = u3 * x31 * x955 + u3 * x30 * x956;
+    let x959 = u3
+        * (x107 + x556 - x557 - x957 - u3 * x375 * x949 + x32 * x59 * x948 - x431 * x663)
+        + u4 * (u3 * x33 * x950 - u3 * x32 * x56 * x953) - u5 * x32 * x958;
+    let x960 = u3 * (x2 * x681 - x56 * x948 - x3 * (x531 + u3 * x59 * x949))
+        + u5 * (u3 * x30 * x955 - u3 * x31 * x956) - u3 * u4 * x59 * x953;
+    let x961 = x3 * ig31 * x59 + ig33 * x375;
+    let x962 = ig31 * x959;
+    let x963 = ig11_lean * x960;
+    let x964 = u3 * x658 * x961;
+    let x965 = u3 * (x418 * x688 + ig22_lean * (x375 * x658 + x418 * x659));
+    let x966 = x962 + x963 + x964 - x965;
+    let x967 = ig31 * x375;
+    let x968 = x250 + x967;
+    let x969 = u3 * (x375 * x701 - x3 * x59 * x688)
         + ig22_lean
             * (u3
-                * (u4 * x816 - x260 - x936 - x3 * x747 + x715 * x816 + u3 * x471 * x1047
-                    - x37 * x68 * x1046)
-                + u4 * (u3 * x37 * x64 * x1048 - u3 * x36 * x1054) + u5 * x37 * x1056)
-        + u3 * x713 * x1067 - u3 * x233 * x1058;
-    let x1069 = u3 * (ig22_lean * (x233 * x471 - x3 * x67 * x712) - x471 * x756)
-        + ig31 * x1053 + ig33 * x1057 - u3 * x712 * x1067;
-    let x1070 = -(2.0 * if11) - 2.0 * ig11_gyro;
-    let x1071 = x270 - x271 + x3 * x977;
-    let x1072 = -(x3 * x412 * x433) - d3 * x2 * x7 * x412;
-    let x1073 = x267 - x268 + if11 * x10 + x10 * ig11_gyro;
-    let x1074 = ie22 * x16;
-    let x1075 = -if11 - ig11_gyro;
-    let x1076 = x4
-        * (x3 * x976 + x6 * x1073 + x7 * (-x274 - x275 - x1074) + x3 * x5 * x1075)
-        - mc * x3 * x51 * x56 + x5 * x1071
-        + me * (-(x3 * x406 * x428) - x2 * x7 * x86 * x406) + mf * x1072
-        + mg_gyro * x1072 + mg_lean * (x2 * l6 * x37 * x423 - x3 * x423 * x438)
-        + x64 * x1067 + ig22_lean * x37 * x68 * x471 + x36 * x68 * x1058;
-    let x1077 = x96 * x808 - x2 * x99 * x412;
-    let x1078 = x6 * (x274 + x275 + x1074) + x7 * x1073 + x2 * (ic22 + id22)
-        + mc * (x2 * x54 * x399 - x2 * x51 * x59) + me * (x449 * x825 - x2 * x406 * x451)
-        + mf * x1077 + mg_gyro * x1077 + mg_lean * (x460 * x826 - x2 * x423 * x463)
-        + ig22_lean * x36 * x471 - x37 * x1058;
-    let x1079 = x3 * x6 * x412;
-    let x1080 = -ie33 - if11 - ig11_gyro;
-    let x1081 = x270 + x3 * x4 * x1080
-        + d3 * x444 * (x7 * (-(x4 * x808) - x2 * x5 * x412) - x1079)
-        + me * (x7 * (-(x4 * x86 * x825) - x2 * x5 * x86 * x406) - x3 * x6 * x86 * x406);
-    let x1082 = x1066 - x273
-        + l6 * mg_lean * (x2 * x37 * x64 * x423 - x37 * x68 * x826 + x3 * x36 * x423);
-    let x1083 = x20.powi(2i32) * ir0;
-    let x1084 = x16 * x44 * ir0;
-    let x1085 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x1086 = x44 * ir0;
-    let x1087 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x1088 = -x1086 - x1087;
-    let x1089 = id22 * x131;
-    let x1090 = u4 * rr.powi(2i32) * md;
-    let x1091 = u3 * (ic22 * (x3 * x5 * x128 + x989) - x2 * x138) + u3 * ic31 * x986
-        + u3 * ic33 * x988 - u3 * x3 * x128 * x976
-        + u3 * (id11 * (-x989 - x996) + id22 * (x989 + x996))
-        + u3 * id11 * (-x987 - x5 * x995) + u3 * (x1024 - x1025) + x1026 + x1027 - x1028
-        + u3 * (x1034 + x1035) + x1036 + u3 * (x1043 + x1044) + x1045;
-    let x1092 = x2 * (x96 * x572 + x412 * x864) + x3 * (-(x96 * x568) - x412 * x863)
-        + x3 * x99 * x561 + x409 * x858;
-    let x1093 = x3 * x4 * x624;
-    let x1094 = x136 + u3 * (x1093 + x5 * (x132 + x627 + x630)) + u4 * x4 * x633;
-    let x1095 = x632 - x286 + x634;
-    let x1096 = ic11 * x1094;
-    let x1097 = ic31 * x1095;
-    let x1098 = id11
-        * (x136 + x644 + u3 * (x1093 + x5 * (x153 + x627 + x630)) + u4 * x4 * x647);
-    let x1099 = x2 * (x369 + x370);
-    let x1100 = x6.powi(2i32) * x277;
-    let x1101 = x7.powi(2i32) * x127;
-    let x1102 = x4 * (u7 + x123 + x125 + x1100 - x1101);
-    let x1103 = x124 - x121 - x174 + x175;
-    let x1104 = x1102 + x5 * x1103;
-    let x1105 = x3 * (x164 + x4 * (x121 - x124 + x174 - x175));
-    let x1106 = x6 * x10 * x277;
-    let x1107 = x7 * x16 * x127;
-    let x1108 = x5 * (x1101 - u7 - x123 - x125 - x1100);
-    let x1109 = x6 * x7 * x277 + x6 * x7 * x127;
-    let x1110 = x3 * x654;
-    let x1111 = -u5 - x170 - x171;
-    let x1112 = u3 * x168;
-    let x1113 = u4 * x1109;
-    let x1114 = x504 - x4 * x1103 - x1108;
-    let x1115 = u7 * x7 * x127;
-    let x1116 = x6
-        * (x136 + x4 * (u3 * (x1110 - x1105 - x1106 - x1107) + u4 * x1111)
-            + x5 * (x1112 - x1113)) + u3 * (x288 + x1099 + x10 * x1104) + u4 * x7 * x1114
-        - x1115;
-    let x1117 = x4 * x1109;
-    let x1118 = u5 * (x1100 - x1101);
-    let x1119 = u3
-        * (x3 * (x5 * (u4 + x164 + x653) - x4 * x1104) + x4 * x663
-            - x5 * (x1105 + x1106 + x1107)) + u4 * (x5 * x1111 + x1117) - x1118;
-    let x1120 = ie33 * x126 + ie31 * x6 * x277;
-    let x1121 = x7 * x127 * x163;
-    let x1122 = ie22 * (-x1121 - x126 * x162);
-    let x1123 = ie11 * x1116;
-    let x1124 = ie31 * x1119;
-    let x1125 = x7 * x127 * x185;
-    let x1126 = x162 * x1120;
-    let x1127 = x2 * (x373 - x374);
-    let x1128 = u7 * x6 * x277;
-    let x1129 = ie31 * x126 + ie11 * x6 * x277;
-    let x1130 = ie22
-        * (x7
-            * (x4 * (u3 * (x1105 + x1106 + x1107 - x1110) + u4 * x664) - x136
-                + x5 * (x1113 - x1112)) + u3 * (x1127 - x291 + x16 * x1104)
-            + u4 * x6 * x1114 + x1128);
-    let x1131 = x163 * x1129;
-    let x1132 = x6 * x185 * x277;
-    let x1133 = x161 * x1120;
-    let x1134 = x7 * x127 * x161;
-    let x1135 = ie31 * x1116;
-    let x1136 = ie33 * x1119;
-    let x1137 = x162 * x1129;
-    let x1138 = x124 - x121 - x174 + x210;
-    let x1139 = x1102 + x5 * x1138;
-    let x1140 = x3 * (x164 + x4 * (x121 - x124 + x174 - x210));
-    let x1141 = x3 * x680;
-    let x1142 = -u5 - x170 - x208;
-    let x1143 = u3 * x207;
-    let x1144 = x504 - x1108 - x4 * x1138;
-    let x1145 = x126 * x205;
-    let x1146 = if11
-        * (x1121 - x1115
-            + x6
-                * (x136 + x4 * (u3 * (x1141 - x1106 - x1107 - x1140) + u4 * x1142)
-                    + x5 * (x1143 - x1113)) + u3 * (x288 + x1099 + x10 * x1139)
-            + u4 * x7 * x1144 + x1145);
-    let x1147 = if22 * (-x1121 - x1145);
-    let x1148 = x1128
-        + x7
-            * (x4 * (u3 * (x1106 + x1107 + x1140 - x1141) + u4 * x691) - x136
-                + x5 * (x1113 - x1143)) + u3 * (x1127 - x291 + x16 * x1139)
-        + u4 * x6 * x1144;
-    let x1149 = u3
-        * (x3 * (x5 * (u4 + x164 + x679) - x4 * x1139) + x4 * x690
-            - x5 * (x1106 + x1107 + x1140));
-    let x1150 = u4 * (x1117 + x5 * x1142);
-    let x1151 = x6 * x205 * x277;
-    let x1152 = x124 - x121 - x174 + x223;
-    let x1153 = x1102 + x5 * x1152;
-    let x1154 = x3 * (x164 + x4 * (x121 - x124 + x174 - x223));
-    let x1155 = x3 * x694;
-    let x1156 = -u5 - x170 - x221;
-    let x1157 = u3 * x220;
-    let x1158 = x504 - x1108 - x4 * x1152;
-    let x1159 = x126 * x218;
-    let x1160 = ig11_gyro
-        * (x1121 - x1115
-            + x6
-                * (x136 + x4 * (u3 * (x1155 - x1106 - x1107 - x1154) + u4 * x1156)
-                    + x5 * (x1157 - x1113)) + u3 * (x288 + x1099 + x10 * x1153)
-            + u4 * x7 * x1158 + x1159);
-    let x1161 = ig22_gyro * (-x1121 - x1159);
-    let x1162 = x7
-        * (x4 * (u3 * (x1106 + x1107 + x1154 - x1155) + u4 * x708) - x136
-            + x5 * (x1113 - x1157));
-    let x1163 = u3 * (x1127 - x291 + x16 * x1153);
-    let x1164 = u4 * x6 * x1158;
-    let x1165 = x1128 + x1162 + x1163 + x1164;
-    let x1166 = u3
-        * (x3 * (x5 * (u4 + x164 + x693) - x4 * x1153) + x4 * x707
-            - x5 * (x1106 + x1107 + x1154));
-    let x1167 = u4 * (x1117 + x5 * x1156);
-    let x1168 = x6 * x218 * x277;
-    let x1169 = u4 * x37 * x64;
-    let x1170 = u3 * x2 * x37 * x67 + x1169;
-    let x1171 = u4 * x36 * x64;
-    let x1172 = u3 * x2 * x36 * x67 + x1171;
-    let x1173 = x37 * x67 * x712;
-    let x1174 = x36 * x67 * x713;
-    let x1175 = x3 * (-x299 - x300 - x1173 - x1174) + x471 * x1170 + x415 * x1172;
-    let x1176 = x234 + x64 * x298 + x731 + x732 + x37 * x68 * x1170 + x36 * x68 * x1172;
-    let x1177 = x36 * x1170 - x37 * x1172;
-    let x1178 = x37 * x1170;
-    let x1179 = x36 * x1172;
-    let x1180 = x35 * x298 + x34 * (x1178 + x1179);
-    let x1181 = x34 * x298 + x35 * (-x1178 - x1179);
-    let x1182 = u3
-        * (x814 + x3 * (-(u4 * x252) - x252 * x715 - x67 * x1176) - x67 * x714
-            - x64 * x1175) + u4 * (x584 + x252 * x716 + x67 * x1177)
-        + u5 * (x34 * x1180 - x35 * x1181);
-    let x1183 = x299 + x300 + x1173 + x1174 + x37 * x64 * x1170 + x36 * x64 * x1172;
-    let x1184 = -(x35 * x1180) - x34 * x1181;
-    let x1185 = u3
-        * (x2 * x869 - u4 * x3 * x36 * x67 + x415 * x1176 - x3 * x36 * x67 * x715
-            - x36 * x64 * x714 - x36 * x68 * x1175)
-        + u4 * (x577 + x579 + x37 * x1183 + x36 * x67 * x716 + x36 * x64 * x1177)
-        + u5 * x36 * x1184 + u10 * x1170;
-    let x1186 = ig31 * x298 + ig33 * x1172;
-    let x1187 = ig22_lean * (-(x713 * x1170) - x712 * x1172);
-    let x1188 = ig11_lean * x1182;
-    let x1189 = ig31 * x1185;
-    let x1190 = x743 * x1170;
-    let x1191 = x712 * x1186;
-    let x1192 = x1187 + x1188 + x1189 + x1190 + x1191;
-    let x1193 = ig11_lean * x298 + ig31 * x1172;
-    let x1194 = ig22_lean
+                * (x240 + x845 + x846 - x849 + x433 * x663 + u3 * x418 * x949
+                    + x33 * x59 * x948) - u4 * (u3 * x33 * x56 * x953 + u3 * x32 * x950)
+                - u5 * x33 * x958) - u3 * x228 * x961 - u3 * x659 * x968;
+    let x970 = u3 * (x418 * x701 - ig22_lean * (x228 * x418 - x3 * x59 * x658))
+        + ig33 * x959 + ig31 * x960 - u3 * x658 * x968;
+    let x971 = 2.0 * if11 + 2.0 * ig11_gyro;
+    let x972 = x247 - x248 + x3 * x292;
+    let x973 = x3 * x91 * x390 + d3 * x2 * x7 * x91;
+    let x974 = x244 - x245 + if11 * x10 + x10 * ig11_gyro;
+    let x975 = x251 + x252 + ie22 * x14;
+    let x976 = mc * x3 * x44 * x49
+        + x4 * (x3 * x290 + x7 * x975 + x3 * x5 * x435 - x6 * x974)
+        + me * (x3 * x368 * x386 + x2 * x7 * x77 * x368) + mf * x973 + mg_gyro * x973
+        + mg_lean * (x3 * x383 * x394 - x2 * l6 * x33 * x383) + x56 * x968
+        + ig22_lean * x33 * x59 * x418 - x32 * x59 * x961 - x5 * x972;
+    let x977 = x2 * x91.powi(2i32) + x88 * x747;
+    let x978 = x6 * x975 + x7 * x974 + x2 * (ic22 + id22)
+        + mc * (x2 * x44.powi(2i32) - x2 * x47 * x49)
+        + me * (x2 * x368.powi(2i32) + x400 * x768) + mf * x977 + mg_gyro * x977
+        + ig22_lean * x32 * x418 + x33 * x961
+        - mg_lean * (x408 * x769 - x2 * x383 * x411);
+    let x979 = x3 * x6 * x91;
+    let x980 = x247
+        - me * (x3 * x6 * x77 * x368 + x7 * (x2 * x5 * x77 * x368 + x4 * x77 * x768))
+        - d3 * x398 * (x979 + x7 * (x2 * x5 * x91 + x4 * x747)) - x3 * x4 * x437;
+    let x981 = x250 + x967
+        - l6 * mg_lean * (x2 * x33 * x56 * x383 + x3 * x32 * x383 - x33 * x59 * x769);
+    let x982 = x14.powi(2i32) * ir0;
+    let x983 = x14.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32);
+    let x984 = x14 * ir0;
+    let x985 = x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let x986 = x984 + x985;
+    let x987 = u3 * ic31 * x881 - u3 * ic33 * x883 + u3 * x3 * x119 * x290
+        - u3 * (x2 * x131 + ic22 * (x895 - x3 * x5 * x119))
+        - u3 * (id22 * x900 - id11 * x900) - u3 * id11 * (x882 + x5 * x896)
+        + u3 * (x926 - x927) + x928 - x929 - x930 - u3 * (x936 - x937) + x938
+        - u3 * (x945 - x946) + x947;
+    let x988 = id22 * x122;
+    let x989 = x988 + 2.0 * (u4 * rr.powi(2i32) * md);
+    let x990 = x47 * x450;
+    let x991 = x44 * x773;
+    let x992 = x400 * x478;
+    let x993 = x368 * x780;
+    let x994 = x91 * x793;
+    let x995 = x88 * x515;
+    let x996 = x3 * x91 * x523 - x372 * x795 - x3 * (x994 + x995)
+        - x2 * (x88 * x527 + x91 * x796);
+    let x997 = ic11 * x583;
+    let x998 = x2 * x781;
+    let x999 = u7 + x114 + x116 - x118;
+    let x1000 = x112 - x115 + x167 - x168;
+    let x1001 = x4 * x999;
+    let x1002 = x5 * x1000 - x1001;
+    let x1003 = x4 * x1000;
+    let x1004 = x3 * (x155 + x1003);
+    let x1005 = x6 * x10 * x118;
+    let x1006 = x7 * x14 * x118;
+    let x1007 = x5 * x999;
+    let x1008 = x128 - u3 * x5 * x159
+        + x4 * (u3 * (x1004 - x1005 + x1006 - x3 * x596) + u4 * x607);
+    let x1009 = x479 + x1003 + x1007;
+    let x1010 = u7 * x7 * x118;
+    let x1011 = u3 * (x263 + x998 - x10 * x1002) + u4 * x7 * x1009 - x1010 - x6 * x1008;
+    let x1012 = x127
+        - u3 * (x4 * x606 + x5 * (x1004 - x1005 + x1006) - x3 * (x4 * x1002 + x5 * x605))
+        - u4 * x5 * x607;
+    let x1013 = ie33 * x117 + ie31 * x6 * x118;
+    let x1014 = x7 * x118 * x154;
+    let x1015 = ie11 * x1011;
+    let x1016 = x7 * x118 * x178;
+    let x1017 = x153 * x1013;
+    let x1018 = ie31 * x1012;
+    let x1019 = ie22 * (x1014 - x117 * x153);
+    let x1020 = x2 * x816;
+    let x1021 = u7 * x6 * x118;
+    let x1022 = ie31 * x117 + ie11 * x6 * x118;
+    let x1023 = ie22
+        * (u3 * (x264 - x1020 + x14 * x1002) + x1021 - u4 * x6 * x1009 - x7 * x1008);
+    let x1024 = x154 * x1022;
+    let x1025 = x6 * x118 * x178;
+    let x1026 = x152 * x1013;
+    let x1027 = x7 * x118 * x152;
+    let x1028 = ie31 * x1011;
+    let x1029 = x153 * x1022;
+    let x1030 = ie33 * x1012;
+    let x1031 = x112 - x115 + x167 - x204;
+    let x1032 = x1001 - x5 * x1031;
+    let x1033 = x4 * x1031;
+    let x1034 = x3 * (x155 + x1033);
+    let x1035 = x128 - u3 * x5 * x200
+        - x4 * (u3 * (x1005 - x1006 - x1034 + x3 * x623) - u4 * x635);
+    let x1036 = x479 + x1007 + x1033;
+    let x1037 = x117 * x198;
+    let x1038 = if11
+        * (x1010 - x1014 - u3 * (x263 + x998 + x10 * x1032) - u4 * x7 * x1036
+            + x6 * x1035 + x1037);
+    let x1039 = if22 * (x1014 - x1037);
+    let x1040 = x1021 + u3 * (x264 - x1020 - x14 * x1032) - u4 * x6 * x1036 - x7 * x1035;
+    let x1041 = u3
+        * (x3 * (x4 * x1032 - x5 * x633) + x4 * x634 - x5 * (x1005 - x1006 - x1034));
+    let x1042 = u4 * x5 * x635;
+    let x1043 = x6 * x118 * x198;
+    let x1044 = x112 - x115 + x167 - x217;
+    let x1045 = x1001 - x5 * x1044;
+    let x1046 = x4 * x1044;
+    let x1047 = x3 * (x155 + x1046);
+    let x1048 = x128 - u3 * x5 * x213
+        - x4 * (u3 * (x1005 - x1006 - x1047 + x3 * x638) - u4 * x653);
+    let x1049 = x479 + x1007 + x1046;
+    let x1050 = x117 * x211;
+    let x1051 = ig11_gyro
+        * (x1010 - x1014 - u3 * (x263 + x998 + x10 * x1045) - u4 * x7 * x1049
+            + x6 * x1048 + x1050);
+    let x1052 = ig22_gyro * (x1014 - x1050);
+    let x1053 = u3 * (x264 - x1020 - x14 * x1045);
+    let x1054 = u4 * x6 * x1049;
+    let x1055 = x7 * x1048;
+    let x1056 = x1021 + x1053 - x1054 - x1055;
+    let x1057 = u3
+        * (x3 * (x4 * x1045 - x5 * x651) + x4 * x652 - x5 * (x1005 - x1006 - x1047));
+    let x1058 = u4 * x5 * x653;
+    let x1059 = x6 * x118 * x211;
+    let x1060 = u3 * x2 * x33 * x59;
+    let x1061 = x851 + x1060;
+    let x1062 = u4 * x32 * x56;
+    let x1063 = x1062 + u3 * x2 * x32 * x59;
+    let x1064 = x3 * (x229 + x268 + x661 - x662);
+    let x1065 = x418 * x1061;
+    let x1066 = x375 * x1063;
+    let x1067 = x230 - x56 * x267 + x664 - x665 - x33 * x59 * x1061 - x32 * x59 * x1063;
+    let x1068 = x229 + x268 + x661 - x662 - x33 * x56 * x1061 - x32 * x56 * x1063;
+    let x1069 = x32 * x1061 - x33 * x1063;
+    let x1070 = x33 * x1061 + x32 * x1063;
+    let x1071 = x31 * x267 - x30 * x1070;
+    let x1072 = x30 * x267 + x31 * x1070;
+    let x1073 = x1064 + x1065 - x1066 - x3 * x663;
+    let x1074 = x31 * x1071 + x30 * x1072;
+    let x1075 = u3
+        * (x2 * x543 + u4 * x3 * x32 * x59 + x375 * x1067 - x32 * x56 * x660
+            - x32 * x59 * x1073) - u10 * x1061 - u5 * x32 * x1074
+        - u4 * (x532 - x533 - x33 * x1068 + x32 * x59 * x667 + x32 * x56 * x1069);
+    let x1076 = u4 * (x531 + x56 * x667 - x59 * x1069) + u5 * (x30 * x1071 - x31 * x1072)
+        + u3
+            * (x757 - x3 * (x225 - x59 * x1067 + x56 * x663)
+                + x56 * (x1064 + x1065 - x1066) - x59 * x660);
+    let x1077 = ig31 * x267 - ig33 * x1063;
+    let x1078 = ig31 * x1075;
+    let x1079 = x658 * x1077;
+    let x1080 = ig11_lean * x1076;
+    let x1081 = x688 * x1061;
+    let x1082 = ig22_lean * (x659 * x1061 - x658 * x1063);
+    let x1083 = x1078 + x1079 + x1080 - x1081 - x1082;
+    let x1084 = ig11_lean * x267 - ig31 * x1063;
+    let x1085 = ig22_lean
         * (u3
-            * (x2 * (x938 + x939) - u4 * x3 * x37 * x67 + x471 * x1176
-                - x3 * x37 * x67 * x715 - x37 * x64 * x714 - x37 * x68 * x1175)
-            + u4 * (x745 + x746 + x37 * x67 * x716 + x37 * x64 * x1177 - x36 * x1183)
-            + u5 * x37 * x1184 - u10 * x1172) + x756 * x1172 + x713 * x1193 - x298 * x743
-        - x233 * x1186;
-    let x1195 = ig22_lean * (x233 * x1170 + x298 * x712) + ig31 * x1182 + ig33 * x1185
-        - x756 * x1170 - x712 * x1193;
-    let x1196 = 2.0 * (x3 * x99 * x409) + 2.0 * (x96 * x412);
-    let x1197 = x2 * (-x149 - x150);
-    let x1198 = x2 * (-x146 - x147);
-    let x1199 = -x199 - x200;
-    let x1200 = x2 * (-x202 - x203);
-    let x1201 = ig11_lean * x252 + ig31 * x36 * x67;
-    let x1202 = ig31 * x252 + ig33 * x36 * x67;
-    let x1203 = x2 * (x412.powi(2i32) + x96 * x433) - d3 * x3 * x7 * x96;
-    let x1204 = 1.0 - x386;
-    let x1205 = x483
-        + x2
-            * (x4.powi(2i32)
-                * (x7.powi(2i32) * (-ie22 - if22 - ig22_gyro) + if11 * x1204
-                    + ig11_gyro * x1204) + mc * (x51.powi(2i32) + x54 * x56)
-                + x5.powi(2i32) * x1075 + ig22_lean * x37.powi(2i32) * x67 * x68)
-        + x5
-            * (x1197 - x476 + x1200 + x6 * (-x192 - x193 - x216 - x229)
-                + x7 * (x195 + x217 + x230))
-        + x4 * (x196 + x197 + x475 + x1198 + x2 * x6 * x1199)
-        + me * (x2 * (x406.powi(2i32) + x428 * x449) - x3 * x7 * x86 * x449) + mf * x1203
-        + mg_gyro * x1203
-        + mg_lean * (x2 * (x438 * x870 + x423 * x888) + x3 * l6 * x37 * x870)
-        + x2 * x64 * x1201 + ig22_lean * x37 * x64 * x481 + x36 * x64 * x482
-        + x2 * x36 * x68 * x1202;
-    let x1206 = x449 * x451;
-    let x1207 = x3 * (-x331 - x255 * x412) + x3 * x96 * x99 + x99 * x409;
-    let x1208 = ie22 - if11 + if22 - ig11_gyro + ig22_gyro;
-    let x1209 = x2 * (x4 * x6 * x7 * x1208 + ig22_lean * x36 * x37 * x67)
-        + mc * (x3 * x54 * x59 + x3 * (-x330 - x51 * x254) + x3 * x59 * x399)
-        + me * (x3 * (-x1206 - x406 * x895) + x3 * x449 * x885 + x403 * x451)
-        + mf * x1207 + mg_gyro * x1207
-        + mg_lean
-            * (x3 * (-(x463 * x870) - x423 * x896) + x3 * x460 * x886 + x420 * x463)
-        + x2 * x7 * x1199 - x2 * x37 * x1202;
-    let x1210 = x5 * x96;
-    let x1211 = x5 * x409;
-    let x1212 = x2 * (x5 * x1080 - x202)
-        + d3 * x444
-            * (x7 * (x3 * (-(x4 * x412) - x1210) - x3 * x4 * x99 + x1211)
-                + x2 * x6 * x96)
-        + me
+            * (x2 * (x694 - x695) + u4 * x3 * x33 * x59 - x418 * x1067 - x33 * x56 * x660
+                - x33 * x59 * x1073) + u10 * x1063 - u5 * x33 * x1074
+            - u4 * (x690 + x691 + x32 * x1068 + x33 * x59 * x667 + x33 * x56 * x1069))
+        - x267 * x688 - x228 * x1077 - x701 * x1063 - x659 * x1084;
+    let x1086 = ig22_lean * (x267 * x658 - x228 * x1061) + ig33 * x1075 - x658 * x1084
+        + ig31 * x1076 + x701 * x1061;
+    let x1087 = 2.0 * (x88 * x91) + 2.0 * (x3 * x91 * x372);
+    let x1088 = x2 * x143;
+    let x1089 = x2 * x140;
+    let x1090 = x2 * x197;
+    let x1091 = x2 * (x91.powi(2i32) + x88 * x390) - d3 * x3 * x7 * x88;
+    let x1092 = x347 - 1.0;
+    let x1093 = x436 + x4 * (x189 + x190 - x429 - x1089 - x2 * x6 * x194)
+        + me * (x2 * (x368.powi(2i32) + x386 * x400) - x3 * x7 * x77 * x400) + mf * x1091
+        + mg_gyro * x1091
+        + mg_lean * (x2 * (x383.powi(2i32) + x394 * x803) + x3 * l6 * x33 * x803)
+        - x2 * x56 * x438 + ig22_lean * x33 * x56 * x433 + x32 * x56 * x434
+        + x2 * x32 * x59 * x440
+        - x5
+            * (x430 + x6 * (x185 + x186 + x209 + x223) - x7 * (x188 + x210 + x224)
+                + x1088 + x1090)
+        - x2
+            * (ig22_lean * x33.powi(2i32) * x59.powi(2i32)
+                - mc * (x44.powi(2i32) + x47 * x49) + x5.powi(2i32) * x435
+                + x4.powi(2i32)
+                    * (x7.powi(2i32) * (ie22 + if22 + ig22_gyro) + if11 * x1092
+                        + ig11_gyro * x1092));
+    let x1094 = x3 * x88 * x91 + x91 * x372;
+    let x1095 = x2 * (ig22_lean * x32 * x33 * x59 + x4 * x6 * x7 * x441)
+        + mc * (x3 * x44 * x47 + x3 * x44 * x49) + me * (x3 * x368 * x400 + x365 * x368)
+        + mf * x1094 + mg_gyro * x1094 - x2 * x7 * x194 + x2 * x33 * x440
+        + mg_lean * (x380 * x411 - x3 * x383 * x408 + x3 * (x383 * x408 + x411 * x803));
+    let x1096 = x4 * x91;
+    let x1097 = x5 * x88;
+    let x1098 = x5 * x372;
+    let x1099 = x2 * (x195 + x5 * x437)
+        - me
             * (x7
-                * (x3 * (-(x4 * x86 * x406) - x5 * x86 * x449) - x3 * x4 * x86 * x885
-                    + x5 * x86 * x403) + x2 * x6 * x86 * x449);
-    let x1213 = x37 * x67 * x423;
-    let x1214 = x2 * x1201
-        + l6 * mg_lean
-            * (x3 * (x1213 + x37 * x64 * x870) - x37 * x64 * x420 - x3 * x37 * x68 * x886
-                - x2 * x36 * x870);
-    let x1215 = x16 * ir0;
-    let x1216 = x19 * x20 * ir0.powi(3i32);
-    let x1217 = x22 - x1216;
-    let x1218 = x144 - x143 + x154 + ic22 * x128 * x277 - x128 * x280
-        + id22 * x152 * x277 - x640 - x641 - x649
-        + x6 * (x187 - x186 + x214 + x227 - x666 - x667 - x685 - x699) + ic31 * x1094
-        + ic33 * x1095 + id11 * (x646 - x286 + x648 - x152 * x277)
-        + ie22 * (x6 * x162 * x277 + x1134) + x1135 + x1136 - x7 * x127 * x181 - x1137
-        + if11 * (x1149 - x1118 - x1134 + x1150 - x1151) + if22 * (x1134 + x1151)
-        + ig11_gyro * (x1166 - x1118 - x1134 + x1167 - x1168)
-        + ig22_gyro * (x1134 + x1168)
-        + x7
-            * (x188 - x189 + x675 + x771
-                + ig22_gyro * (u9d + x178 + x701 + x703 + x704));
-    let x1219 = d3 * (x4 * x7 * x573 - x16 * x561) + x409 * x912 + x2 * x412 * x919
-        - x3 * x412 * x916;
-    let x1220 = -x155 - x301;
-    let x1221 = x7 * x1220;
-    let x1222 = x155 + x301;
-    let x1223 = x7 * x1222;
-    let x1224 = x6 * x1222;
-    let x1225 = -(2.0 * u7) - x123 - x125;
-    let x1226 = u5 * x7 * x1225;
-    let x1227 = u4
-        * (x6 * x660 + x5 * (x7 * x664 - x6.powi(2i32) * x1222)
-            - x5 * x7.powi(2i32) * x1222) - x303
-        + u3
-            * (x670 + x672 + x674 + x4 * (x7 * x168 - x6 * x307) + x4 * x7 * x10 * x1220)
-        + x1226;
-    let x1228 = u3 * (-(x5 * x307) - x3 * x4.powi(2i32) * x7 * x1220);
-    let x1229 = u4 * x4 * x6 * x1222;
-    let x1230 = u5 * x7 * x1220;
-    let x1231 = x162.powi(2i32);
-    let x1232 = ie31 * (x1228 + x1229 - x1230 + x1231);
-    let x1233 = ie11 * x1227;
-    let x1234 = u5 * x6 * x1225;
-    let x1235 = ie22
-        * (x177
+                * (x3 * x4 * x77 * x368 - x5 * x77 * x365
+                    - x3 * (x4 * x77 * x368 + x5 * x77 * x400)) + x2 * x6 * x77 * x400)
+        - d3 * x398
+            * (x7 * (x3 * x4 * x91 - x1098 - x3 * (x1096 + x1097)) + x2 * x6 * x88);
+    let x1100 = x33 * x59 * x383;
+    let x1101 = x2 * x438
+        - l6 * mg_lean
+            * (x3 * (x33 * x56 * x803 + x1100) + x33 * x56 * x380 - x3 * x33 * x59 * x383
+                - x2 * x32 * x803);
+    let x1102 = x3 * x85;
+    let x1103 = x15.powi(2i32) * ir0.powi(3i32);
+    let x1104 = x17 + x1103;
+    let x1105 = ig22_gyro * (u9d + x171 + x646 + x648 - x649);
+    let x1106 = x136 - x119 * x258 + x584 + 2.0 * x585
+        + x6 * (x179 - x180 - x207 - x221 - x609 - x610 - x629 - x644) - ic33 * x581
+        - ie22 * (x1027 - x6 * x118 * x153) - x1028 + x7 * x118 * x174 - x1029 - x1030
+        - if11 * (x127 - x1027 - x1041 - x1042 + x1043) - if22 * (x1027 - x1043)
+        - ig11_gyro * (x127 - x1027 - x1057 - x1058 + x1059)
+        - ig22_gyro * (x1027 - x1059) - x7 * (x181 - x182 + x618 + x716 + x1105);
+    let x1107 = x368 * x819;
+    let x1108 = d3 * (x4 * x7 * x528 + x14 * x523) - x372 * x831 - x2 * x91 * x834
+        + x3 * x91 * x828;
+    let x1109 = ie11 * x617;
+    let x1110 = ie22 * x604;
+    let x1111 = x152.powi(2i32);
+    let x1112 = ie22 * (x153.powi(2i32) - x1111);
+    let x1113 = ie31 * x617;
+    let x1114 = 2.0 * u7 + x114 + x116;
+    let x1115 = u5 * x7 * x1114;
+    let x1116 = x152 * x154;
+    let x1117 = if11
+        * (x171 + u4 * (x5 * (x7 * x635 + u8 * x6 * x7) - u8 * x5 * x6 * x7 - x6 * x628)
+            + u3
+                * (x614 - x615 + x631 + x4 * (x7 * x200 - x6 * x279)
+                    - u8 * x4 * x6 * x10) - x1115 - x1116);
+    let x1118 = u5 * x6 * x1114;
+    let x1119 = x170
+        - u4
+            * (x5 * (u8 * x7.powi(2i32) - x6 * x635) + u8 * x5 * x6.powi(2i32)
+                - x7 * x628)
+        - u3 * (x592 - x593 + x627 + u8 * x4 * x6 * x14 - x4 * (x6 * x200 + x7 * x279))
+        - x1118;
+    let x1120 = x153 * x198;
+    let x1121 = if22 * (x1111 - x1120);
+    let x1122 = if11
+        * (x1111 - u3 * (x5 * x279 - u8 * x3 * x4.powi(2i32) * x6) - u4 * u8 * x4 * x7
+            + u5 * u8 * x6 - x1120);
+    let x1123 = u8 + u9;
+    let x1124 = ig11_gyro
+        * (x171 - x1115 - x1116
             + u4
-                * (x5 * (x6 * x664 + x6 * x7 * x1222) + x7 * (x173 + x655 + x659)
-                    - x5 * x6 * x7 * x1222)
+                * (x5 * (x7 * x653 + x6 * x7 * x1123) - x5 * x6 * x7 * x1123 - x6 * x643)
             + u3
-                * (x796 + x797 + x4 * (x6 * x168 + x7 * x307) + x257 * x654
-                    + x4 * x7 * x16 * x1220) + x1234);
-    let x1236 = x161 * x302;
-    let x1237 = ie22 * (x1231 + x1236);
-    let x1238 = ie31 * x1227;
-    let x1239 = ie33 * (x1228 + x1229 - x1230);
-    let x1240 = u8 * x6;
-    let x1241 = x1221 - x1240;
-    let x1242 = x1223 + x1240;
-    let x1243 = x1224 - u8 * x7;
-    let x1244 = x163 * x302;
-    let x1245 = if11
-        * (x1226 - x303
-            + u4 * (x6 * x684 + x5 * (x7 * x691 - x6 * x1243) - x5 * x7 * x1242)
-            + u3 * (x670 + x672 + x687 + x4 * (x7 * x207 - x6 * x314) + x4 * x10 * x1241)
-            + x1244);
-    let x1246 = x177 + x1234
-        + u4
-            * (x5 * (x6 * x691 + x7 * x1243) + x7 * (x173 + x659 + x681)
-                - x5 * x6 * x1242)
-        + u3
-            * (x796 + x797 + x4 * (x6 * x207 + x7 * x314) + x257 * x680
-                + x4 * x16 * x1241);
-    let x1247 = x162 * x205;
-    let x1248 = if11
-        * (u3 * (-(x5 * x314) - x3 * x4.powi(2i32) * x1241) - x1236 + u4 * x4 * x1243
-            - u5 * x1241 - x1247);
-    let x1249 = if22 * (x1236 + x1247);
-    let x1250 = -u8 - u9;
-    let x1251 = x1221 + x6 * x1250;
-    let x1252 = x1223 + x6 * (u8 + u9);
-    let x1253 = x1224 + x7 * x1250;
-    let x1254 = ig11_gyro
-        * (x1226 - x303 + x1244
-            + u4 * (x6 * x698 + x5 * (x7 * x708 - x6 * x1253) - x5 * x7 * x1252)
-            + u3
-                * (x670 + x672 + x702 + x4 * (x7 * x220 - x6 * x316)
-                    + x4 * x10 * x1251));
-    let x1255 = u4
-        * (x5 * (x6 * x708 + x7 * x1253) + x7 * (x173 + x659 + x695) - x5 * x6 * x1252);
-    let x1256 = u3
-        * (x796 + x797 + x4 * (x6 * x220 + x7 * x316) + x257 * x694 + x4 * x16 * x1251);
-    let x1257 = x177 + x1234 + x1255 + x1256;
-    let x1258 = x162 * x218;
-    let x1259 = ig11_gyro
-        * (u3 * (-(x5 * x316) - x3 * x4.powi(2i32) * x1251) - x1236 + u4 * x4 * x1253
-            - u5 * x1251 - x1258);
-    let x1260 = ig22_gyro * (x1236 + x1258);
-    let x1261 = x6 * x86 * x406;
-    let x1262 = ie11 * x19 - x195 - x217 - x230 + if11 * x19 + x19 * ig11_gyro;
-    let x1263 = ie22 * x45;
-    let x1264 = ie31 * x5 * x19
-        + x4 * (x6 * x1262 + x7 * (-x192 - x193 - x216 - x229 - x318 - x319 - x1263))
-        + d3 * x444
-            * (x7 * (d3 * x3 * x4 * x7 + x2 * (-(x5 * x412) - x4 * x433)) - x1079)
+                * (x614 - x615 + x647 + x4 * (x7 * x213 - x6 * x284)
+                    - x4 * x6 * x10 * x1123));
+    let x1125 = u4
+        * (x5 * (x7.powi(2i32) * x1123 - x6 * x653) + x5 * x6.powi(2i32) * x1123
+            - x7 * x643);
+    let x1126 = u3
+        * (x592 - x593 + x642 + x4 * x6 * x14 * x1123 - x4 * (x6 * x213 + x7 * x284));
+    let x1127 = x170 - x1118 - x1125 - x1126;
+    let x1128 = x153 * x211;
+    let x1129 = ig22_gyro * (x1111 - x1128);
+    let x1130 = ig11_gyro
+        * (x1111 - u3 * (x5 * x284 - x3 * x4.powi(2i32) * x6 * x1123)
+            - u4 * x4 * x7 * x1123 + u5 * x6 * x1123 - x1128);
+    let x1131 = x6 * x77 * x368;
+    let x1132 = x4 * x7.powi(2i32) * x77.powi(2i32);
+    let x1133 = x188 + x210 + x224 - ie11 * x15 - if11 * x15 - x15 * ig11_gyro;
+    let x1134 = x185 + x186 + x209 + x223 - x286 - x287 - ie22 * x11;
+    let x1135 = ie31 * x5 * x15 - x4 * (x6 * x1133 + x7 * x1134)
+        - d3 * x398 * (x979 - x7 * (d3 * x3 * x4 * x7 - x2 * (x444 + x4 * x390)))
+        - me
+            * (x2 * (x4 * x7 * x77 * x386 + x5 * x7 * x77 * x368)
+                + x3 * (x1131 - x1132));
+    let x1136 = 2.0 * x21 + 2.0 * x90;
+    let x1137 = x7 * x1133 + d3 * x398 * (x7 * (x1098 + x3 * x4 * x1136) + x14 * x88)
+        + me * (x239 * x400 + x5 * x7 * x77 * x365 + 2.0 * (x3 * x4 * x7 * x77 * x368))
+        - x6 * x1134;
+    let x1138 = ie31 * x15
         + me
-            * (x2 * (x4 * x7 * x428 * x446 + x5 * x7 * x406 * x446)
-                + x3 * (-(x4 * x7.powi(2i32) * x86 * x446) - x1261));
-    let x1265 = x6 * (x192 + x193 + x216 + x229 + x318 + x319 + x1263) + x7 * x1262
-        + d3 * x444 * (x7 * (x1211 + x3 * x4 * (x98 - 2.0 * x27 - x411)) - x16 * x96)
-        + me
-            * (x3 * (-(x4 * x7 * x446 * x451) - x4 * x7 * x86 * x406) + x259 * x449
-                + x5 * x7 * x86 * x403);
-    let x1266 = ie31 * x19
-        + d3 * x444 * (-(x2 * x7 * x412) - x3 * x5 * x6 * x412 - x4 * x6 * x409)
-        + me
-            * (x6 * (x2 * x4 * x7 * x86 * x446 - x4 * x86 * x403 - x3 * x5 * x86 * x406)
+            * (x6
+                * (x4 * x77 * x365 - x3 * x5 * x77 * x368
+                    - x2 * x4 * x7 * x77.powi(2i32))
                 + x7
-                    * (-(x2 * x86 * x406) - x4 * x86 * x259
-                        - x3 * x4 * x5 * x7 * x86 * x446));
-    let x1267 = x20 * x257 * ir0;
-    let x1268 = x13 * x16 * ir0;
-    let x1269 = x16 * x19 * x20 * x45 * ir0.powi(3i32);
-    let x1270 = x13 * ir0;
-    let x1271 = x19 * x20 * x45 * ir0.powi(3i32);
-    let x1272 = -x1270 - x1271;
-    let x1273 = rf * (x7 * x1272 - x778) - x31;
-    let x1274 = x1237 - x312 - x313 + x1238 + x1239 + x1248 + x1249 + x1259 + x1260;
-    let x1275 = u3 * x949;
-    let x1276 = x397 - x231 + x1275;
-    let x1277 = x1059 + x1060 + x713 * x941 + x415 * x1276;
-    let x1278 = x397 + x710 + x711 + x1275;
-    let x1279 = x37 * x68 * x713;
-    let x1280 = x36 * x68 * x1278 + x1279 + x37 * x67 * x713;
-    let x1281 = -x397 - x710 - x711 - x1275;
-    let x1282 = u3 * (-(x64 * x1277) - x3 * x67 * x1280);
-    let x1283 = u5 * (x34.powi(2i32) * x36 * x1278 - x35.powi(2i32) * x36 * x1281);
-    let x1284 = u4 * x37 * x67 * x1281;
-    let x1285 = x36 * x64 * x1278 + x37 * x64 * x713 + x37 * x252 * x713;
-    let x1286 = -(x34 * x35 * x36 * x1278) - x34 * x35 * x36 * x1281;
-    let x1287 = x754
-        + u3
-            * (x235 + u4 * x941 + x2 * x931 + x715 * x941 + x415 * x1280
-                - x37 * x67 * x714 - x36 * x68 * x1277)
-        + u4
-            * (x753 + x938 + x939 + x37 * x1285 + x37 * x252 * x716
-                + x36 * x37 * x64 * x1281)
-        + u5 * (x37 * (u10 + x738 + x739) + x36 * x1286);
-    let x1288 = x712 * x1276;
-    let x1289 = ig22_lean * (-x713.powi(2i32) - x1288);
-    let x1290 = ig11_lean * (x1282 + x1283 + x1284);
-    let x1291 = ig31 * x1287;
-    let x1292 = x713 * x743;
-    let x1293 = ig33 * x712 * x1276;
-    let x1294 = x1289 + x1290 + x1291 + x1292 + x1293;
-    let x1295 = ig22_lean
-        * (u3 * (x729 - x236 + x730 + x734 - x735 + x471 * x1280 - x37 * x68 * x1277)
-            + u4
-                * (x598 + x600 + x736 + x737 + x37.powi(2i32) * x64 * x1281
-                    - x36 * x1285) + u5 * (x36 * x740 + x37 * x1286) - u10 * x1276);
-    let x1296 = x756 * x1276;
-    let x1297 = ig31 * x713 * x1276;
-    let x1298 = ig33 * x233 * x1276;
-    let x1299 = x1295 + x1296 + x1297 - x1298;
-    let x1300 = ig31 * (x1282 + x1283 + x1284 - x1288);
-    let x1301 = ig33 * x1287;
-    let x1302 = ig22_lean * x233 * x713;
-    let x1303 = l6 * x37.powi(2i32) * x67;
-    let x1304 = ig22_lean * (x36 * x68 * x481 + x37 * x68 * x478)
+                    * (x4 * x77 * x239 - x2 * x77 * x368
+                        + x3 * x4 * x5 * x7 * x77.powi(2i32)))
+        - d3 * x398 * (x2 * x7 * x91 + x3 * x5 * x6 * x91 - x4 * x6 * x372);
+    let x1139 = x11 * x14 * ir0;
+    let x1140 = x11 * x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let x1141 = x11 * ir0;
+    let x1142 = x11 * x15.powi(2i32) * ir0.powi(3i32);
+    let x1143 = x1141 + x1142;
+    let x1144 = x27 - rf * (x720 - x7 * x1143);
+    let x1145 = x275 - x276 - x1112 - x1113 + x1121 - x1122 + x1129 - x1130;
+    let x1146 = ig22_lean * (x659.powi(2i32) - x658.powi(2i32));
+    let x1147 = ig31 * x699;
+    let x1148 = ig33 * x658.powi(2i32);
+    let x1149 = x659 * x688;
+    let x1150 = x1146 + x1147 + x1148 + x1149;
+    let x1151 = ig22_lean * x679;
+    let x1152 = ig33 * x228 * x658;
+    let x1153 = ig31 * x658 * x659;
+    let x1154 = x232 - x700 - ig22_lean * x228;
+    let x1155 = x32 * x383;
+    let x1156 = l6 * x33.powi(2i32) * x59;
+    let x1157 = ig22_lean * (x33 * x59 * x431 - x32 * x59 * x433)
         + l6 * mg_lean
-            * (x2 * (x37 * x67 * x438 - x37 * x252 * x423) + x3 * (x36 * x423 + x1303))
-        + ig31 * x64 * x949 + x37 * x67 * x482 + ig33 * x36 * x68 * x949;
-    let x1305 = x36 * x478;
-    let x1306 = x37 * x481;
-    let x1307 = ig22_lean * (x1305 - x1306)
-        + mg_lean
-            * (x3 * (-(l6 * x37 * x67 * x463) - l6 * x37 * x68 * x423)
-                + l6 * x37 * x252 * x420 - l6 * x460 * x941) - x36 * x482
-        - ig33 * x37 * x949;
-    let x1308 = ig31 * x949
-        + l6 * mg_lean
-            * (l6 * (x37 * x67 * (x470 - x69) + x37 * x68 * x941) + x2 * x37 * x423
-                + x3 * x36 * x64 * x423 - x36 * x68 * x420);
-    let x1309 = x433 * x812 + d3 * x7 * x810;
-    let x1310 = x19.powi(2i32) * ir0;
-    let x1311 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x1312 = x1086 + x1087;
-    let x1313 = x1013 + x1014 + x1015 + x1016 + x1030 + x1031 + x1038 + x1039;
-    let x1314 = if22 * x1032;
-    let x1315 = ig22_gyro * x1041;
-    let x1316 = x974 + x433 * x864 + d3 * x7 * x863;
-    let x1317 = ig31 * x36 * x64;
-    let x1318 = ig33 * x36 * x64;
-    let x1319 = 2.0 - 2.0 * x386;
-    let x1320 = x7 * (x326 - x325 + x5 * x6 * x1208 + d3 * (mf * x255 + mg_gyro * x255))
-        + x37 * (-x329 - x1318 - l6 * mg_lean * x896) + me * x7 * x86 * x895
-        + ig22_lean * x36 * x37 * x64;
-    let x1321 = x4 * (ie33 + if11 + ig11_gyro) - x327
-        + d3 * x444 * (x6 * x412 + d3 * x4 * x7.powi(2i32))
-        + me * (x1261 + x4 * x7.powi(2i32) * x86.powi(2i32));
-    let x1322 = x328 + x1317 + l6 * mg_lean * (x1303 - x36 * x888);
-    let x1323 = x775 - x23 - x774 - x776;
-    let x1324 = x1216 - x22;
-    let x1325 = x1122 + x1123 + x1124 + x1125 + x1126 + x1146 + x1147 + x1160 + x1161;
-    let x1326 = if22 * x1148;
-    let x1327 = ig22_gyro * x1165;
-    let x1328 = lam_1
-        * (x47
+            * (x2 * (x33 * x56 * x383 + x33 * x59 * x394) + x3 * (x1155 + x1156))
+        - ig31 * x56 * x433 + x33 * x59 * x434 + ig33 * x32 * x59 * x433;
+    let x1158 = l6 * x33 * x59 * x411;
+    let x1159 = x33 * x433;
+    let x1160 = x32 * x431;
+    let x1161 = x32 * x434 - ig33 * x33 * x433
+        - mg_lean
+            * (x3 * (x1158 + l6 * x33 * x59 * x383) + l6 * x408 * x418
+                + l6 * x33 * x56 * x380) + ig22_lean * (x1159 + x1160);
+    let x1162 = ig31 * x433
+        - l6 * mg_lean * (x2 * x33 * x383 + x3 * x32 * x56 * x383 - x32 * x59 * x380);
+    let x1163 = l6 * u2d * x419;
+    let x1164 = l6 * u1d * x428;
+    let x1165 = x702 - x703 - x704 - ig33 * x699 + ig31 * x658.powi(2i32) + x659 * x1154;
+    let x1166 = x15.powi(4i32) * ir0.powi(3i32);
+    let x1167 = rf * x5 * x7 * x986;
+    let x1168 = x916 + x917 - x918 + x919 + x933 + x934 + x941 + x942;
+    let x1169 = if22 * x935;
+    let x1170 = ig22_gyro * x944;
+    let x1171 = x922 + x923 - x924 + x925 - x1169 - x1170;
+    let x1172 = ig31 * x32 * x56;
+    let x1173 = ig33 * x32 * x56;
+    let x1174 = 2.0 * x347 - 2.0;
+    let x1175 = x7 * (x293 - x294 + d3 * (mf * x88 + mg_gyro * x88) - x5 * x6 * x441)
+        + x33 * (x297 + x1173 - l6 * mg_lean * x408) - ig22_lean * x32 * x33 * x56
+        + me * x7 * x77 * x400;
+    let x1176 = x295 - x4 * x437 - me * (x1131 + x1132)
+        - d3 * x398 * (x6 * x91 + d3 * x4 * x7.powi(2i32));
+    let x1177 = x296 + x1172 - l6 * mg_lean * (x1155 - x1156);
+    let x1178 = x1015 + x1016 - x1017 + x1018 - x1019 - x1038 - x1039 - x1051 - x1052;
+    let x1179 = if22 * x1040;
+    let x1180 = ig22_gyro * x1056;
+    let x1181 = x265 + x1023 + x1024 - x1025 - x1026 + x1179 + x1180;
+    let x1182 = lam_1
+        * (x40
             + x4
-                * (rf * x7
-                    * (x2
-                        * (x1086 + 3.0 * x1087 - x1215 + x16 * ir0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                            + x19.powi(2i32) * x44 * ir0.powi(3i32)
-                            - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x3 * x1323) + x3 * x410));
-    let x1329 = d3 * (x7 * (x914 - x915 - x5 * x572) + x6 * x568) + x433 * x919;
-    let x1330 = x4
-        * (x7.powi(2i32)
-            * (ie22 - ie11 - if11 + if22 - ig11_gyro + ig22_gyro + d3.powi(2i32) * x444)
-            + x6.powi(2i32) * (if11 - ie22 - if22 + ig11_gyro - ig22_gyro)
-            + me * x7.powi(2i32) * x86.powi(2i32))
-        + x6 * (x199 + x200 + d3 * (x487 + x488)) + me * x6 * x86 * x451;
-    let x1331 = d3 * x7 * x444 * (x30 - rr + d3 * x5 * x6 - x432) - ie31 * x4 * x7
-        + me
-            * (x5 * x6 * x7 * x86 * x446 - x7 * x86 * x428
-                + 2.0 * (x5 * x6 * x7 * x86.powi(2i32)));
-    let x1332 = x1270 + x1271;
-    let x1333 = x7 * x20 * ir0;
-    let x1334 = ig22_gyro * (-u9d - x178 - x701 - x703 - x704);
-    let x1335 = if22 * x1246;
-    let x1336 = ig22_gyro * x1257;
-    let x1337 = lam_1
-        * (x48
+                * (x1102
+                    - rf * x7
+                        * (x2
+                            * (2.0 * x984 + 5.0 * x985 - x14 * ir0.powi(3i32)
+                                - 3.0 * (x14 * x15.powi(2i32) * ir0.powi(5i32))
+                                + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
+                            + x3 * x718)));
+    let x1183 = d3 * (x7 * (x826 - x827 - x5 * x527) - x6 * x515) + x390 * x834;
+    let x1184 = x4
+        * (me * x7.powi(2i32) * x77.powi(2i32) - x6.powi(2i32) * x441
+            - x7.powi(2i32)
+                * (ie11 - ie22 + if11 - if22 + ig11_gyro - ig22_gyro
+                    - d3.powi(2i32) * x398)) + x6 * (x192 + x193 - d3 * (x442 + x443))
+        - me * x6 * x77 * x368;
+    let x1185 = ie31 * x4 * x7 + d3 * x7 * x398 * (rr - x26 - d3 * x5 * x6 + x87)
+        + me * (x7 * x77 * x386 - x5 * x6 * x7 * x77.powi(2i32));
+    let x1186 = x6 * x1143;
+    let x1187 = x7 * x15 * ir0;
+    let x1188 = if22 * x1119;
+    let x1189 = ig22_gyro * x1127;
+    let x1190 = x180 + x207 + x221 - x273 + x274 + x609 + x610 + x629 + x644 - x1110
+        - x1188 - x1189;
+    let x1191 = u1d * x767;
+    let x1192 = u2d * x858;
+    let x1193 = lam_1
+        * (x41
             + rf
-                * (x1267 + x1268 + 3.0 * x1269 + x19 * x257 * ir0.powi(3i32)
-                    + x16 * x45 * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x45 * ir0.powi(5i32))
-                    + x44 * x45 * ir0 + x19.powi(2i32) * x44 * x45 * ir0.powi(3i32)
-                    + x10 * x19 * ir0 + x19.powi(2i32) * x20 * x257 * ir0.powi(3i32)
-                    + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(3i32) * x20 * x45 * ir0.powi(5i32))));
-    let x1338 = x36 * (ig22_lean * x36 * x68 - x239 - x485 - l6 * mg_lean * x463)
-        + x37
-            * (-(ig22_lean * x37 * x68) - ig33 * x37 * x67
-                - l6.powi(2i32) * mg_lean * x37 * x68);
-    let x1339 = ig31 * x37 * x67
-        + l6 * mg_lean * (l6 * (x36 * (x469 + x578) + x36 * x37 * x64) + x37 * x438);
-    let x1340 = u3 * x96 * x807 + x99 * x810;
-    let x1341 = x88 - x450;
-    let x1342 = x27 - x98;
-    let x1343 = x462 - x461;
-    let x1344 = x96 * x858 + x99 * x561 + x99 * x863 + x255 * x568;
-    let x1345 = x86 * x895 + x86 * x449;
-    let x1346 = -(x37 * x68 * x463) - x37 * x67 * x463;
-    let x1347 = rf * x2 * x4 * x7.powi(2i32) * x1324;
-    let x1348 = d3 * x7 * (x5 * x561 + x4 * x568) + x96 * x912 + x99 * x916;
-    let x1349 = ie31 * x6 + d3 * x6 * x444 * (x5 * x99 - x4 * x96)
-        + me * x6 * (x5 * x86 * x451 - x4 * x86 * x449);
-    let x1350 = x31 + rf * (x778 + x7 * x1332);
-    let x1351 = x2 * x4 * lam_1
-        * (x31
+                * (2.0 * x721 + 2.0 * x1139 + 5.0 * x1140 - x10 * x15 * ir0.powi(3i32)
+                    - x11 * x14 * ir0.powi(3i32)
+                    - 3.0 * (x11 * x14 * x15.powi(2i32) * ir0.powi(5i32))
+                    + x10 * x15.powi(3i32) * ir0.powi(3i32)
+                    + 3.0 * (x11 * x14 * x15.powi(4i32) * ir0.powi(5i32))));
+    let x1194 = x33
+        * (x33 * x59 * (ig22_lean - ig33) + l6.powi(2i32) * mg_lean * x33 * x59)
+        - x32 * (x234 - x439 - l6 * mg_lean * x411 + ig22_lean * x32 * x59);
+    let x1195 = l6 * mg_lean * x33 * x377 + ig31 * x33 * x59;
+    let x1196 = x1 * l6 * u1d * x433;
+    let x1197 = x0 * l6 * u2d * x433;
+    let x1198 = g * l6 * x418;
+    let x1199 = x706 - x707 + x708 - x1151 - x1152 - x1153;
+    let x1200 = x875 + u3 * x88 * x750;
+    let x1201 = x889 + x890 + x891 + x988;
+    let x1202 = x562 - x806 + x807;
+    let x1203 = d2 + rf * x2 * x4 * x7.powi(2i32) * x1104;
+    let x1204 = d3 * x7 * (x5 * x523 - x4 * x515) - x88 * x831 - x91 * x828;
+    let x1205 = ie31 * x6 - me * x6 * (x4 * x77 * x400 + x5 * x77 * x368)
+        - d3 * x6 * x398 * (x4 * x88 + x444);
+    let x1206 = x2 * x4 * lam_1
+        * (x27
             + rf
                 * (x7
-                    * (x1270 + 3.0 * x1271 + x45 * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x45 * ir0.powi(5i32)) - x45 * ir0
-                        - x19.powi(2i32) * x45 * ir0.powi(3i32)
-                        + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(3i32) * x20 * x45 * ir0.powi(5i32)))
-                    + x6 * (x23 + x774 - x775 + x776)));
-    let x1352 = l6 * mg_lean
-        * (-(x36 * x68 * x460) - l6 * x37.powi(2i32) * x68 * x252 - x36 * x64 * x463
-            - l6 * x37.powi(2i32) * x64 * x68) - ig31 * x36;
-    let x1353 = ie22 * x161;
-    let x1354 = x394 - x179 - x180 - x212 - x225 + x396 + x1353;
-    let x1355 = x182 + x213 + x226 - x391 - x392;
-    let x1356 = -(2.0 * x49) - 2.0 * x50;
-    let x1357 = x2 * (u4 * x399 - x333) - 2.0 * x55 + u5 * x3 * x1356;
-    let x1358 = u3 * (x3 * x399 - x24 - x492) + u5 * (2.0 * x52 - 2.0 * x53);
-    let x1359 = x3 * (x516 - x517 + x518 + u5 * (x884 - x26)) - x512 - x526 - x527
-        + u3 * (x98 - x27 - x74 - x75 - x88 - x405) + x2 * (u4 * x401 - x515);
-    let x1360 = 2.0 * x533 + x4 * (2.0 * x335 + x905 + u3 * d2 * x3)
-        + u3 * (x77 - 2.0 * x28 - 2.0 * x76 + x402 + x3 * x400);
-    let x1361 = x556 - 2.0 * (u5 * d2 * x3 * x5) - x552
-        + x4 * (u3 * x92 + x3 * (u5 * x92 - u5 * d1) + u4 * d2 * x2)
-        + u4 * (x94 + x2 * x400) + u3 * (-(2.0 * x27) - x411);
-    let x1362 = x338 - 2.0 * x42 + u3 * (2.0 * x408 - 2.0 * x28)
-        + u5 * (2.0 * x30 + x95);
-    let x1363 = x0 * x1361 - x1 * x1362;
-    let x1364 = x3 * (x588 - u4 * l6 * x37 - x587 + x613 + x614)
-        + x2 * (u4 * x417 - x586) + u3 * (-(2.0 * x104) - 2.0 * x421 - 2.0 * x422)
-        + l6 * (x115 - x582 + x583 + x1055);
-    let x1365 = x597 + x601 + x603 + x604 + u3 * (x105 - x24 + x418 - 2.0 * x419 - x602)
-        + l6 * (x598 + x600 - x868);
-    let x1366 = x2 * (x52 - 2.0 * rr - x53) - x490;
-    let x1367 = 2.0 * rr - 2.0 * x52 + 2.0 * x53;
-    let x1368 = 2.0 * x49 + 2.0 * x50;
-    let x1369 = u4 * x3 * x1367;
-    let x1370 = u5 * x2 * x1368;
-    let x1371 = x78 - x250 - x251 + x429 - x430 + x522;
-    let x1372 = 2.0 * x538 + u4 * (2.0 * rr - x30 - x79 + x80 + x425 + x427 + x432);
-    let x1373 = x5 * (2.0 * x335 + x905) + x4 * (u5 * x404 - u5 * x447)
-        + u4 * (x7 * x446 - x7 * x86);
-    let x1374 = x3 * x1372;
-    let x1375 = x2 * x1373;
-    let x1376 = x94 - x251 - x434 + x522;
-    let x1377 = 2.0 * x90 + u4 * (2.0 * rr - 2.0 * x30 + 2.0 * x432);
-    let x1378 = u5 * (2.0 * x27 + x411) - x336 + d3 * x7 * (-(2.0 * u4) - 2.0 * x504);
-    let x1379 = x3 * x1377;
-    let x1380 = x2 * x1378;
-    let x1381 = x1 * (x1379 - x1380) + u3 * x0 * x1376;
-    let x1382 = x106 - x25 - x119 - x439 - x818 - x819;
-    let x1383 = u4 * (2.0 * rr - 2.0 * x107 - x416 + x436 - 2.0 * x437) - 2.0 * x112;
-    let x1384 = x587 - x588 - x614 + l6 * (2.0 * x616 - x577 - x579 + x617)
-        + u5 * d4 * x68;
-    let x1385 = x3 * x1383;
-    let x1386 = x2 * x1384;
-    let x1387 = u5 * x1356 - 2.0 * x838;
-    let x1388 = u5 * (2.0 * x53 - 2.0 * x52) - 2.0 * (u3 * x3 * x54);
-    let x1389 = x3 * x1388;
-    let x1390 = x2 * x334;
-    let x1391 = 2.0 * x340 + u5 * (-(2.0 * d2) - 2.0 * l4);
-    let x1392 = 2.0 * x518 + u3 * (x850 - x849 - x3 * x1341) + x5 * x1391;
-    let x1393 = x30 + x79 - x80 + x87 + x95 + x448;
-    let x1394 = x4 * x1391 - 2.0 * x533 - u3 * x3 * x1393;
-    let x1395 = u4 * (x27 + x74 + x75 + x88 + x411 - x450) + u3 * x2 * x1393;
-    let x1396 = x3 * x1394;
-    let x1397 = x2 * x1395;
-    let x1398 = 2.0 * x336 + x5 * x337 + u3 * (x850 - x3 * x1342);
-    let x1399 = 2.0 * x30 + 2.0 * x95;
-    let x1400 = x4 * x337 - 2.0 * x338 - u3 * x3 * x1399;
-    let x1401 = u4 * (2.0 * x27 - x98 + x411) + u3 * x2 * x1399;
-    let x1402 = x3 * x1400;
-    let x1403 = x2 * x1401;
-    let x1404 = x1 * (x1402 - x1403) + x0 * x1398;
-    let x1405 = u5 * (x38 - 2.0 * x108 + x109 + x456) - 2.0 * x114;
-    let x1406 = u5 * (-x39 - 2.0 * x110 - x111 - x454) - 2.0 * x113;
-    let x1407 = u3 * (-x874 - x875 - x3 * x1343) + x4 * x1405 + x5 * x1406;
-    let x1408 = x107 + x416 + x437 + x458 + x459;
-    let x1409 = x4 * x1406 - u3 * x3 * x1408 - x5 * x1405;
-    let x1410 = u4 * (x462 - x253 - x461 - x612 - x871) + u3 * x2 * x1408;
-    let x1411 = x3 * x1409;
-    let x1412 = x2 * x1410;
-    let x1413 = 2.0 * d3 + 2.0 * l3;
-    let x1414 = u3 * (-x48 - x16 * x86 - x258) - 2.0 * x339 + u5 * x5 * x7 * x1413;
-    let x1415 = -(2.0 * d3) - 2.0 * l3;
-    let x1416 = x6 * (u4 * x1413 + 2.0 * (u7 * x5 * x86)) - u3 * x3 * x4 * x7 * x1415
-        + u5 * x4 * x7 * x1413;
-    let x1417 = x7 * (u4 * x5 * x1415 - 2.0 * x520) + u3 * x2 * x4 * x7 * x1415;
-    let x1418 = x3 * x1416;
-    let x1419 = x2 * x1417;
-    let x1420 = 2.0 * x374 - 2.0 * x262 - 2.0 * x373;
-    let x1421 = x4 * x7 * (2.0 * u5 + 2.0 * x122) + x6 * (2.0 * u4 + 2.0 * x504);
-    let x1422 = -(2.0 * u7) - 2.0 * x123 - 2.0 * x125;
-    let x1423 = d3 * x3 * x1421;
-    let x1424 = d3 * x2 * x7 * x1422;
-    let x1425 = x1 * (x1423 - x1424) + d3 * x0 * x1420;
-    let x1426 = u3 * (2.0 * x69 - x470 + x940) - 2.0 * x749
-        + u5 * x37 * (-(2.0 * x62) - 2.0 * x63);
-    let x1427 = x599 - x468;
-    let x1428 = l6 * (u5 * x37 * (2.0 * x66 - 2.0 * x65) - 2.0 * x746 - 2.0 * x944)
-        - u3 * x3 * l6 * x1427;
-    let x1429 = l6 * (2.0 * x388 + u4 * (x469 - x578)) + u3 * x2 * l6 * x1427;
-    let x1430 = x3 * x1428;
-    let x1431 = x2 * x1429;
-    let x1432 = x1 * x1361 + x0 * x1362;
-    let x1433 = x0 * (x1380 - x1379) + u3 * x1 * x1376;
-    let x1434 = x0 * (x1403 - x1402) + x1 * x1398;
-    let x1435 = x0 * (x1424 - x1423) + d3 * x1 * x1420;
-    let x1436 = x409 * x1361 + x412 * x1362;
-    let x1437 = x2 * x127 * x322;
-    let x1438 = x2 * x126 * x324;
-    let x1439 = x341 - x4 * x628;
-    let x1440 = -x342 - x5 * x628;
-    let x1441 = x3 * x126;
-    let x1442 = x3 * x127;
-    let x1443 = ic22 * (-(x2 * x4 * x128) - x1442);
-    let x1444 = ic11 * x1439;
-    let x1445 = ic31 * x1440;
-    let x1446 = x2 * x128 * x324;
-    let x1447 = x2 * x5 * x152;
-    let x1448 = x2 * x4 * x152;
-    let x1449 = id11 * (x341 + x1442 - x4 * x642 + x1448);
-    let x1450 = id22 * (-x1442 - x1448);
-    let x1451 = x2 * x5 + x347 - x348;
-    let x1452 = u4 * x5 * (x3 - x345 - x346);
-    let x1453 = u3 * (x16 * x19 - x2 * x3 * x4.powi(2i32) + x10 * x13);
-    let x1454 = u7 * x3;
-    let x1455 = u4 * (x2 - x2 * x4.powi(2i32) - x5 * (x348 - x347)) + u7 * x2 * x5;
-    let x1456 = x7 * x1455;
-    let x1457 = u3 * x4 * x10 * x1451;
-    let x1458 = x658 - x344 + x6 * (x1452 + x4 * (x167 - x165 - x166 - x1453) + x1454)
-        + x1456 + x1457;
-    let x1459 = u3 * x4 * x1451;
-    let x1460 = u4 * (x345 + x346);
-    let x1461 = x4 * (x3 * (-u4 - x164 - x653 - x1459) + x1460) - x349
-        + x5 * (x167 - x165 - x166 - x630 - x1453);
-    let x1462 = x19 * x163;
-    let x1463 = ie22 * (-x1462 - x2 * x4 * x162);
-    let x1464 = ie11 * x1458;
-    let x1465 = ie31 * x1461;
-    let x1466 = u4 * x5 * (x345 - x3 + x346);
-    let x1467 = x6 * x1455;
-    let x1468 = u3 * x4 * x16 * x1451;
-    let x1469 = ie22
-        * (x352 + x674 + x7 * (x1466 - x1454 + x4 * (x165 + x166 - x167 + x1453)) + x1467
-            + x1468);
-    let x1470 = x19 * x161;
-    let x1471 = ie22 * (x13 * x162 + x1470);
-    let x1472 = ie31 * x1458;
-    let x1473 = ie33 * x1461;
-    let x1474 = x2 * x4 * x205;
-    let x1475 = if11
-        * (x683 - x344 + x1456 + x1457 + x1462
-            + x6 * (x1452 + x1454 + x4 * (x167 - x165 - x206 - x1453)) + x1474);
-    let x1476 = if22 * (-x1462 - x1474);
-    let x1477 = x352 + x687 + x1467 + x1468
-        + x7 * (x1466 - x1454 + x4 * (x165 - x167 + x206 + x1453));
-    let x1478 = x13 * x205;
-    let x1479 = if11
-        * (x4 * (x1460 + x3 * (-u4 - x164 - x679 - x1459)) - x349 - x1470
-            + x5 * (x167 - x165 - x206 - x630 - x1453) - x1478);
-    let x1480 = if22 * (x1470 + x1478);
-    let x1481 = x2 * x4 * x218;
-    let x1482 = ig11_gyro
-        * (x697 - x344 + x1456 + x1457 + x1462
-            + x6 * (x1452 + x1454 + x4 * (x167 - x165 - x219 - x1453)) + x1481);
-    let x1483 = ig22_gyro * (-x1462 - x1481);
-    let x1484 = x352 + x702 + x1467 + x1468
-        + x7 * (x1466 - x1454 + x4 * (x165 - x167 + x219 + x1453));
-    let x1485 = x13 * x218;
-    let x1486 = ig11_gyro
-        * (x4 * (x1460 + x3 * (-u4 - x164 - x693 - x1459)) - x349 - x1470
-            + x5 * (x167 - x165 - x219 - x630 - x1453) - x1485);
-    let x1487 = ig22_gyro * (x1470 + x1485);
-    let x1488 = x471 * x481 - x2 * x3 * x67.powi(2i32) + x415 * x478;
-    let x1489 = x2 * x64 * x67 + x37 * x68 * x481 + x36 * x68 * x478;
-    let x1490 = x36 * x481;
-    let x1491 = x37 * x478;
-    let x1492 = x2 * x35 * x67 + x34 * (x1305 + x1306);
-    let x1493 = x2 * x34 * x67 + x35 * (-x1305 - x1306);
-    let x1494 = x723 - x724 + x3 * (-x297 - x721 - u3 * x67 * x1489)
-        + u5 * (x34 * x1492 - x35 * x1493) - u3 * x64 * x1488
-        + u4 * x67 * (x1490 - x1491);
-    let x1495 = x37 * x64 * x481;
-    let x1496 = x36 * x64 * x478;
-    let x1497 = x1490 - x3 - x1491;
-    let x1498 = u5 * (-(x35 * x1492) - x34 * x1493) - x3 * u10;
-    let x1499 = x730 + x734 - x735
-        + u4 * (x37 * (x359 - x2 + x1495 + x1496) + x36 * x64 * x1497) + x36 * x1498
-        + u3 * (x415 * x1489 - x36 * x68 * x1488) + u10 * x481;
-    let x1500 = ig22_lean * (-(x481 * x713) - x478 * x712);
-    let x1501 = ig11_lean * x1494;
-    let x1502 = ig31 * x1499;
-    let x1503 = x481 * x743;
-    let x1504 = x482 * x712;
-    let x1505 = x1500 + x1501 + x1502 + x1503 + x1504;
-    let x1506 = ig22_lean
-        * (x748 + x750 - x751
-            + u4 * (x36 * (x2 - x359 - x1495 - x1496) + x37 * x64 * x1497) + x37 * x1498
-            + u3 * (x471 * x1489 - x37 * x68 * x1488) - u10 * x478) + x478 * x756
-        + x479 * x713 - x2 * x67 * x743 - x233 * x482;
-    let x1507 = ig22_lean * (x233 * x481 + x2 * x67 * x712) + ig31 * x1494 + ig33 * x1499
-        - x481 * x756 - x479 * x712;
-    let x1508 = ic22 * (x1441 - x2 * x5 * x128) - x3 * x138 - x357 - x358 + ic31 * x1439
-        + ic33 * x1440 - x2 * x128 * x322 + id11 * (x1447 - x342 - x1441 - x5 * x642)
-        + id22 * (x1441 - x1447) + x1471 + x1472 + x1473 + x1479 + x1480 + x1486 + x1487;
-    let x1509 = u3 * x409 * x1376 + x2 * x412 * x1378 - x3 * x412 * x1377;
-    let x1510 = x122 - u5;
-    let x1511 = u5 - x122;
-    let x1512 = ic11 * x5 * x1510;
-    let x1513 = ic31 * x4 * x1511;
-    let x1514 = id11 * (x5 * x152 + x5 * (x122 - u5 - u6));
-    let x1515 = u3 * (2.0 * x8 + 2.0 * x9 - x4.powi(2i32) * x6 * x1002);
-    let x1516 = x1515 - x5 * x6 * x172 - x7 * x656;
-    let x1517 = u3 * (-(2.0 * (x3 * x4)) - x4 * x5 * x1002);
-    let x1518 = x4 * x172 + x1517;
-    let x1519 = x4 * x7 * x163;
-    let x1520 = ie22 * (x1519 - x5 * x162);
-    let x1521 = ie11 * x1516;
-    let x1522 = ie31 * x1518;
-    let x1523 = u3 * (2.0 * x14 - 2.0 * x15 + x4.powi(2i32) * x7 * x1002);
-    let x1524 = ie22 * (x5 * x7 * x172 + x1523 - x6 * x656);
-    let x1525 = ie31 * x1516;
-    let x1526 = ie33 * x1518;
-    let x1527 = x5 * x205;
-    let x1528 = if11 * (x1515 - x5 * x6 * x209 - x1519 - x7 * x682 + x1527);
-    let x1529 = if22 * (x1519 - x1527);
-    let x1530 = x5 * x7 * x209 + x1523 - x6 * x682;
-    let x1531 = if11 * (x4 * x209 + x1517);
-    let x1532 = x5 * x218;
-    let x1533 = ig11_gyro * (x1515 - x5 * x6 * x222 - x1519 - x7 * x696 + x1532);
-    let x1534 = ig22_gyro * (x1519 - x1532);
-    let x1535 = x5 * x7 * x222 + x1523 - x6 * x696;
-    let x1536 = ig11_gyro * (x4 * x222 + x1517);
-    let x1537 = x64.powi(2i32) + x68.powi(2i32);
-    let x1538 = x34 * x68;
-    let x1539 = x4 - x34 * x64 + x35 * x68;
-    let x1540 = x725 + u5 * (x34 * (x380 - x5 + x1538) + x35 * x1539)
-        + u3 * (x3 * (x66 - x65 - x67 * x1537) - x64 * x1047);
-    let x1541 = x34 * x1539 + x35 * (x5 - x380 - x1538);
-    let x1542 = u4 * (x64 * x67 + x64 * x68);
-    let x1543 = x737 + x868 + u5 * x36 * x1541
-        + x37 * (x234 + x731 + x732 + u10 * x67 + x1542)
-        + u3 * (x415 * x1537 - x71 - x414 - x36 * x68 * x1047);
-    let x1544 = ig22_lean * (-x1279 - x36 * x68 * x712);
-    let x1545 = ig11_lean * x1540;
-    let x1546 = ig31 * x1543;
-    let x1547 = x37 * x68 * x743;
-    let x1548 = x486 * x712;
-    let x1549 = x1544 + x1545 + x1546 + x1547 + x1548;
-    let x1550 = ig22_lean
-        * (x752 - x749 + u5 * x37 * x1541
-            + x36 * (u10 * x68 - x234 - x731 - x732 - x1542)
-            + u3 * (x69 - x470 + x471 * x1537 - x37 * x68 * x1047)) + x36 * x68 * x756
-        + x484 * x713 - x64 * x743 - x233 * x486;
-    let x1551 = ig22_lean * (x37 * x68 * x233 + x64 * x712) + ig31 * x1540 + ig33 * x1543
-        - x37 * x68 * x756 - x484 * x712;
-    let x1552 = ic22 * x4 * x128 - x128 * x148 + id22 * x4 * x152 - x379
-        + ic31 * x5 * x1510 + ic33 * x4 * x1511
-        + id11 * (x4 * (u5 + u6 - x122) - x4 * x152)
-        + x4 * (ie22 * (x171 - x170) + x7 * x181) + x1525 + x1526
-        + x4 * (if11 * (x170 - x208) + if22 * (x208 - x170)) + x1531
-        + x4 * (x6 * x1037 + x7 * (x225 - x396)) + x1536;
-    let x1553 = u3 * rr.powi(2i32) * md * x3;
-    let x1554 = x409 * x1398 + x2 * x412 * x1401 - x3 * x412 * x1400;
-    let x1555 = -x2 - x383 - x384;
-    let x1556 = u7 + x123 - x125 + u3 * x4 * x1555;
-    let x1557 = u3 * x5 * x1555;
-    let x1558 = ie31 * (2.0 * x124 - x174 + 2.0 * x175 + x1557);
-    let x1559 = x6 * (x183 + x184 - ie22 * x163);
-    let x1560 = ie11 * x6 * x1556;
-    let x1561 = x125 - u7 - x123 + u3 * x4 * (x2 + x383 + x384);
-    let x1562 = x7 * (ie11 * x163 - 2.0 * x183 - x184);
-    let x1563 = ie22 * x7 * x1561;
-    let x1564 = ie31 * x6 * x1556;
-    let x1565 = ie33 * (2.0 * x124 - x174 + x175 + x1557);
-    let x1566 = if11 * (x6 * x163 + x6 * x1556);
-    let x1567 = 2.0 * x124 - 2.0 * x174 + x1557;
-    let x1568 = x6 * (ig11_gyro * x163 - x395);
-    let x1569 = x6 * ig11_gyro * x1556;
-    let x1570 = u3 * (x2 * x252 - x64 * x1048);
-    let x1571 = -x738 - x739;
-    let x1572 = 2.0 * x1171 + u3 * (x2 * x36 * x67 - x36 * x68 * x1048) + x36 * x1571;
-    let x1573 = ig22_lean * (x717 - x718);
-    let x1574 = ig11_lean * (2.0 * x297 + x726 - x727 + x1570);
-    let x1575 = ig31 * x1572;
-    let x1576 = x36 * x743;
-    let x1577 = ig33 * x37 * x712;
-    let x1578 = x1573 + x1574 + x1575 + x1576 - x1577;
-    let x1579 = x37 * (ig33 * x233 - x237 - 2.0 * x755)
-        + ig22_lean
-            * (2.0 * x1169 + u3 * (x2 * x37 * x67 - x37 * x68 * x1048) + x37 * x1571);
-    let x1580 = ig31 * (2.0 * x297 + x717 + x726 - x727 + x1570)
-        + x36 * (ig22_lean * x233 - x237 - x755) + ig33 * x1572;
-    let x1581 = x283 - x137 + ic22 * x126 + id22 * x126 - x6 * x181 - ie11 * x7 * x162
-        + ic31 * (-(2.0 * x123) - 2.0 * x125) + ie22 * (x174 + x175) + x1564 + x1565
-        + if11 * x1567 + if22 * (x174 + x210) + ig11_gyro * x1567
-        + ig22_gyro * (x174 + x223);
-    let x1582 = d3 * x409 * x1420 + d3 * x2 * x7 * x412 * x1422 - d3 * x3 * x412 * x1421;
-    let x1583 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
-    let x1584 = ie11 * (x160 - x158 + x1583);
-    let x1585 = x3 * x4.powi(2i32) * x7;
-    let x1586 = x5 * x16;
-    let x1587 = u3 * (x1586 - x1585) - x157 - x159;
-    let x1588 = ie22 * x1587;
-    let x1589 = x1583 - x156;
-    let x1590 = x156 - 2.0 * x158 + 2.0 * x160 + x1583;
-    let x1591 = if11 * x1590;
-    let x1592 = ig11_gyro * x1590;
-    let x1593 = x123 + u3 * x4 * (-x383 - x384);
-    let x1594 = if11 * x1593;
-    let x1595 = u3 * (x1585 - x1586) - x155;
-    let x1596 = ig11_gyro * x1593;
-    let x1597 = x1596 - x395;
-    let x1598 = ig11_gyro * x1595;
-    let x1599 = x396 + x1598;
-    let x1600 = x394 + x396 + if11 * x1595 + x1598;
-    let x1601 = x13 * x1597;
-    let x1602 = u3 * (x480 + x932 + x64 * x415 + x3 * x36 * x67 * x68);
-    let x1603 = u4 * (x468 + 2.0 * x599);
-    let x1604 = x710 + x711 + x1602 + x1603;
-    let x1605 = ig22_lean
-        * (u3 * (x64 * x471 + x3 * x37 * x67 * x68) - x232 - u4 * x36 * x67) - 2.0 * x238
-        - x742 + ig11_lean * x713;
-    let x1606 = ig22_lean * x712 + ig33 * (x1602 - x231 + x1603) - ig11_lean * x712;
-    let x1607 = x2 * x433 * x1362 - d3 * x3 * x7 * x1362;
-    let x1608 = x350 + x351 + x1463 + x1464 + x1465 + x1475 + x1476 + x1482 + x1483;
-    let x1609 = if22 * x1477;
-    let x1610 = ig22_gyro * x1484;
-    let x1611 = x433 * x1378 + d3 * x7 * x1377;
-    let x1612 = x371 - x372 + x1520 + x1521 + x1522 + x1528 + x1529 + x1533 + x1534;
-    let x1613 = if22 * x1530;
-    let x1614 = ig22_gyro * x1535;
-    let x1615 = x433 * x1401 + d3 * x7 * x1400;
-    let x1616 = x1558 - x387 + x1559 + x1560 + x1566 + x1568 + x1569;
-    let x1617 = d3 * x7 * x433 * x1422 + d3.powi(2i32) * x7 * x1421;
-    let x1618 = x389 - x182 - x213 - x226 + x1584 + x1591 + x1592;
-    let x1619 = if22 * x1587;
-    let x1620 = ig22_gyro * x1587;
-    let x1621 = x1594 - x393 - x395 + x1596;
-    let x1622 = x96 * x1361 - x3 * x99 * x1362;
-    let x1623 = u3 * x96 * x1376 + x99 * x1377;
-    let x1624 = x96 * x1398 + x99 * x1400;
-    let x1625 = x7 * x245 * x1561;
-    let x1626 = d3 * x96 * x1420 + d3 * x99 * x1421;
+                    * (2.0 * x1141 + 5.0 * x1142 - x11 * ir0.powi(3i32)
+                        - 3.0 * (x11 * x15.powi(2i32) * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x718));
+    let x1207 = ig31 * x32 - l6 * mg_lean * (x32 * x59 * x408 + x32 * x56 * x411);
+    let x1208 = g * x2 * l6 * x33 * x59;
+    let x1209 = x10 * ir0;
+    let x1210 = x172 + x173 + if11 * x152 + x219 - x355 - x357 - ie22 * x152;
+    let x1211 = x175 + x206 + x220 - x352 - x353;
+    let x1212 = u5 * (2.0 * x45 - 2.0 * x46);
+    let x1213 = u3 * (x18 + x3 * x49 - x445) - x1212;
+    let x1214 = 2.0 * x42 + 2.0 * x43;
+    let x1215 = 2.0 * x48 + u5 * x3 * x1214 + 2.0 * (u4 * x2 * x49);
+    let x1216 = 2.0 * x465 + u3 * (2.0 * x23 + 2.0 * x67 - x68 + x364 + x3 * x362)
+        - x4 * (2.0 * x299 - 2.0 * x304 + u3 * d2 * x3);
+    let x1217 = x21 + x64 + x65 + x79 + x90 + x367;
+    let x1218 = x486 + x495 + x496 + u3 * x1217 + x2 * (x461 + u4 * x363)
+        - x3 * (x488 - x489 - x490 - u5 * (x20 + x79));
+    let x1219 = 2.0 * x37 + x300 + u3 * (2.0 * x23 + 2.0 * x371)
+        - u5 * (2.0 * x26 - x87);
+    let x1220 = 2.0 * x21 + x90;
+    let x1221 = 2.0 * (u5 * d2 * x3 * x5) + x516 + x519
+        + x4 * (u3 * x85 + x3 * (u5 * d1 + u5 * x85) - u4 * d2 * x2) + u3 * x1220
+        - u4 * (x86 - x2 * x362);
+    let x1222 = x1 * x1219 - x0 * x1221;
+    let x1223 = x3 * (u4 * l6 * x33 - x530 + x535 - x537 + x538)
+        + x2 * (x559 + u4 * x377) + u3 * (2.0 * x96 - 2.0 * x381 - 2.0 * x382)
+        - l6 * (x107 + x556 - x557 + x957);
+    let x1224 = x540 + x545 + x547 + x548 - u3 * (x18 - x97 + x378 - 2.0 * x379 - x546)
+        + l6 * (x541 + 2.0 * x542);
+    let x1225 = 2.0 * rr - 2.0 * x45 + 2.0 * x46;
+    let x1226 = x725 - x2 * (2.0 * rr - x45 + x46);
+    let x1227 = u4 * x3 * x1225 - u5 * x2 * x1214;
+    let x1228 = 2.0 * x471 + u4 * (2.0 * rr - x26 - x71 + x72 - x78 + x87 + x385);
+    let x1229 = x24 + x69 + x70 + x387 - x388 - x492;
+    let x1230 = 2.0 * x488 - 2.0 * x490 - x5 * (2.0 * x299 - 2.0 * x304);
+    let x1231 = x3 * x1228 + x2 * x1230;
+    let x1232 = 2.0 * x83 + u4 * (2.0 * rr - 2.0 * x26 + 2.0 * x87);
+    let x1233 = x24 + x86 - x391 - x492;
+    let x1234 = 2.0 * u4 + 2.0 * x479;
+    let x1235 = x302 - d3 * x7 * x1234 + u5 * x1220;
+    let x1236 = x3 * x1232 - x2 * x1235;
+    let x1237 = x1 * x1236 + u3 * x0 * x1233;
+    let x1238 = x530 - x535 + x537 - x538 + l6 * (x532 - 2.0 * x533 - 2.0 * x551);
+    let x1239 = x19 - x98 + x110 + x395 - x727 + x728;
+    let x1240 = 2.0 * x104 - u4 * (2.0 * rr - 2.0 * x99 - 2.0 * x376 - 2.0 * x393);
+    let x1241 = x2 * x1238 - x3 * x1240;
+    let x1242 = 2.0 * (u3 * x3 * x47) + x1212;
+    let x1243 = 2.0 * x771 + u5 * x1214;
+    let x1244 = x3 * x1242 + x2 * x298;
+    let x1245 = x26 + x71 - x72 + x78 - x87 - x385;
+    let x1246 = 2.0 * x304 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x1247 = 2.0 * x465 - u3 * x3 * x1245 + x4 * x1246;
+    let x1248 = 2.0 * x490 + u3 * (x777 + x778 + x3 * x368) - x5 * x1246;
+    let x1249 = u4 * x1217 + u3 * x2 * x1245;
+    let x1250 = x3 * x1247 - x2 * x1249;
+    let x1251 = 2.0 * x26 - 2.0 * x87;
+    let x1252 = 2.0 * x300 - x4 * x301 - u3 * x3 * x1251;
+    let x1253 = x5 * x301 + 2.0 * x302 + 2.0 * x789;
+    let x1254 = u4 * x1136 + u3 * x2 * x1251;
+    let x1255 = x3 * x1252 - x2 * x1254;
+    let x1256 = x1 * x1255 - x0 * x1253;
+    let x1257 = x99 + x376 + x393 + x406 - x407;
+    let x1258 = u4 * (x96 - x381 - x382 + x409 + x410) + u3 * x2 * x1257;
+    let x1259 = 2.0 * x106 - u5 * (x34 - 2.0 * x100 + x101 + x404);
+    let x1260 = 2.0 * x105 + u5 * (x35 + 2.0 * x102 + x103 + x402);
+    let x1261 = u3 * (x799 - x800 - x3 * x411) - x5 * x1260 - x4 * x1259;
+    let x1262 = u3 * x3 * x1257 + x4 * x1260 - x5 * x1259;
+    let x1263 = x2 * x1258 + x3 * x1262;
+    let x1264 = 2.0 * d3 + 2.0 * l3;
+    let x1265 = x6 * (u4 * x1264 + 2.0 * (u7 * x5 * x77)) + u3 * x3 * x4 * x7 * x1264
+        + u5 * x4 * x7 * x1264;
+    let x1266 = 2.0 * x303 + u3 * (x41 + x14 * x77 + x238) - u5 * x5 * x7 * x1264;
+    let x1267 = x7 * (2.0 * x462 + u4 * x5 * x1264) + u3 * x2 * x4 * x7 * x1264;
+    let x1268 = x3 * x1265 + x2 * x1267;
+    let x1269 = x4 * x7 * (2.0 * u5 + 2.0 * x113) + x6 * x1234;
+    let x1270 = 2.0 * x243 + 2.0 * x335 - 2.0 * x336;
+    let x1271 = 2.0 * u7 + 2.0 * x114 + 2.0 * x116;
+    let x1272 = d3 * x3 * x1269 + d3 * x2 * x7 * x1271;
+    let x1273 = x1 * x1272 - d3 * x0 * x1270;
+    let x1274 = 2.0 * x349 + 2.0 * x851 + 2.0 * x1060;
+    let x1275 = 2.0 * x695 + 2.0 * x841 - u5 * x33 * (2.0 * x54 + 2.0 * x55);
+    let x1276 = 2.0 * x691 + 2.0 * x843 + u5 * x33 * (2.0 * x57 - 2.0 * x58)
+        + 2.0 * (u3 * x3 * x33 * x59);
+    let x1277 = x2 * l6 * x1274 + x3 * l6 * x1276;
+    let x1278 = x1 * x1221 + x0 * x1219;
+    let x1279 = x0 * x1236 - u3 * x1 * x1233;
+    let x1280 = x0 * x1272 + d3 * x1 * x1270;
+    let x1281 = x372 * x1221 - x91 * x1219;
+    let x1282 = x305 - x4 * x575;
+    let x1283 = x306 + x5 * x575;
+    let x1284 = x3 * x118;
+    let x1285 = ic11 * x1282;
+    let x1286 = ic31 * x1283;
+    let x1287 = x2 * x119 * x292;
+    let x1288 = ic22 * (x2 * x4 * x119 + x1284);
+    let x1289 = x2 * x118 * x290;
+    let x1290 = x2 * x117 * x292;
+    let x1291 = x3 * x117;
+    let x1292 = x2 * x4 * x144;
+    let x1293 = id11 * (x305 + x1284 - x4 * x589 + x1292);
+    let x1294 = id22 * (x1284 + x1292);
+    let x1295 = x2 * x5 * x144;
+    let x1296 = x2 * x5 + x311 - x312;
+    let x1297 = u4 * x5 * (x3 - x309 - x310);
+    let x1298 = u3 * (x14 * x15 - x2 * x3 * x4.powi(2i32) + x10 * x11);
+    let x1299 = u7 * x3;
+    let x1300 = x1297 + x1299 - x4 * (x156 + x157 - x158 + x1298);
+    let x1301 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x313) + u7 * x2 * x5;
+    let x1302 = x7 * x1301;
+    let x1303 = u3 * x4 * x10 * x1296;
+    let x1304 = x308 - x601 - x6 * x1300 - x1302 - x1303;
+    let x1305 = u3 * x4 * x1296;
+    let x1306 = u4 * (x309 + x310);
+    let x1307 = x314 + x4 * (x3 * (u4 + x155 + x595 + x1305) - x1306)
+        + x5 * (x156 + x157 - x158 + x577 + x1298);
+    let x1308 = x15 * x154;
+    let x1309 = ie31 * x1307;
+    let x1310 = ie11 * x1304;
+    let x1311 = ie22 * (x1308 + x2 * x4 * x153);
+    let x1312 = x6 * x1301;
+    let x1313 = u3 * x4 * x14 * x1296;
+    let x1314 = ie22 * (x317 + x616 + x1312 + x1313 - x7 * x1300);
+    let x1315 = x15 * x152;
+    let x1316 = ie22 * (x11 * x153 + x1315);
+    let x1317 = ie33 * x1307;
+    let x1318 = ie31 * x1304;
+    let x1319 = x1297 + x1299 - x4 * (x156 - x158 + x199 + x1298);
+    let x1320 = x2 * x4 * x198;
+    let x1321 = if11 * (x308 - x627 - x1302 - x1303 - x1308 - x6 * x1319 - x1320);
+    let x1322 = if22 * (x1308 + x1320);
+    let x1323 = x317 + x631 + x1312 + x1313 - x7 * x1319;
+    let x1324 = x11 * x198;
+    let x1325 = if11
+        * (x314 + x1315 + x5 * (x156 - x158 + x199 + x577 + x1298)
+            - x4 * (x1306 - x3 * (u4 + x155 + x622 + x1305)) + x1324);
+    let x1326 = if22 * (x1315 + x1324);
+    let x1327 = x1297 + x1299 - x4 * (x156 - x158 + x212 + x1298);
+    let x1328 = x2 * x4 * x211;
+    let x1329 = ig11_gyro * (x308 - x642 - x1302 - x1303 - x1308 - x6 * x1327 - x1328);
+    let x1330 = ig22_gyro * (x1308 + x1328);
+    let x1331 = x317 + x647 + x1312 + x1313 - x7 * x1327;
+    let x1332 = x11 * x211;
+    let x1333 = ig11_gyro
+        * (x314 + x1315 + x5 * (x156 - x158 + x212 + x577 + x1298)
+            - x4 * (x1306 - x3 * (u4 + x155 + x637 + x1305)) + x1332);
+    let x1334 = ig22_gyro * (x1315 + x1332);
+    let x1335 = x2 * x3 * x59.powi(2i32) - x418 * x433 - x375 * x431;
+    let x1336 = x2 * x56 * x59 + x32 * x59 * x431 - x33 * x59 * x433;
+    let x1337 = x32 * x433;
+    let x1338 = x33 * x431;
+    let x1339 = x1159 - x1160;
+    let x1340 = x2 * x31 * x59 + x30 * x1339;
+    let x1341 = x2 * x30 * x59 - x31 * x1339;
+    let x1342 = x2 - x2 * x59.powi(2i32) - x33 * x56 * x433 + x32 * x56 * x431;
+    let x1343 = x3 - x1337 - x1338;
+    let x1344 = x3 * u10 + u5 * (x31 * x1340 + x30 * x1341);
+    let x1345 = x655 - x673 - x674 + u10 * x433 - u3 * (x32 * x59 * x1335 + x375 * x1336)
+        - x32 * x1344 - u4 * (x33 * x1342 + x32 * x56 * x1343);
+    let x1346 = x682 - x683 + x3 * (x266 + x680 + u3 * x59 * x1336)
+        - u4 * x59 * (x1337 + x1338) - u3 * x56 * x1335
+        - u5 * (x30 * x1340 - x31 * x1341);
+    let x1347 = ig22_lean * (x433 * x659 + x431 * x658);
+    let x1348 = ig31 * x1345;
+    let x1349 = ig11_lean * x1346;
+    let x1350 = x433 * x688;
+    let x1351 = x434 * x658;
+    let x1352 = x1347 + x1348 - x1349 + x1350 + x1351;
+    let x1353 = ig22_lean
+        * (x693 + x696 - x697 + u4 * (x32 * x1342 - x33 * x56 * x1343)
+            + u3 * (x418 * x1336 - x33 * x59 * x1335) + u10 * x431 - x33 * x1344)
+        - x2 * x59 * x688 - x228 * x434 - x431 * x701 - x432 * x659;
+    let x1354 = ig22_lean * (x228 * x433 + x2 * x59 * x658) + ig33 * x1345 - ig31 * x1346
+        - x433 * x701 - x432 * x658;
+    let x1355 = x3 * x131 + x322 + x323 - ic31 * x1282 + ic33 * x1283 + x2 * x119 * x290
+        + ic22 * (x2 * x5 * x119 + x1291) + id11 * (x306 - x1291 + x5 * x589 - x1295)
+        + id22 * (x1291 + x1295) - x1316 + x1317 + x1318 + x1325 - x1326 + x1333 - x1334;
+    let x1356 = u5 - x113;
+    let x1357 = ic11 * x5 * x1356;
+    let x1358 = ic31 * x4 * x1356;
+    let x1359 = u5 + u6 - x113;
+    let x1360 = id11 * (x5 * x144 - x5 * x1359);
+    let x1361 = u3 * (2.0 * x8 + 2.0 * x9 + x4.powi(2i32) * x6 * x903);
+    let x1362 = x5 * x6 * x165 - x1361 + x7 * x598;
+    let x1363 = u3 * (2.0 * (x3 * x4) - x4 * x5 * x903);
+    let x1364 = x4 * x165 - x1363;
+    let x1365 = x4 * x7 * x154;
+    let x1366 = ie11 * x1362;
+    let x1367 = ie31 * x1364;
+    let x1368 = ie22 * (x5 * x153 - x1365);
+    let x1369 = u3 * (2.0 * x12 - 2.0 * x13 - x4.powi(2i32) * x7 * x903);
+    let x1370 = ie22 * (x5 * x7 * x165 + x1369 - x6 * x598);
+    let x1371 = ie31 * x1362;
+    let x1372 = ie33 * x1364;
+    let x1373 = x5 * x198;
+    let x1374 = if22 * (x1365 - x1373);
+    let x1375 = if11 * (x5 * x6 * x203 - x1361 + x1365 + x7 * x625 - x1373);
+    let x1376 = x5 * x7 * x203 + x1369 - x6 * x625;
+    let x1377 = if11 * (x4 * x203 - x1363);
+    let x1378 = x5 * x211;
+    let x1379 = ig22_gyro * (x1365 - x1378);
+    let x1380 = ig11_gyro * (x5 * x6 * x216 - x1361 + x1365 + x7 * x640 - x1378);
+    let x1381 = x5 * x7 * x216 + x1369 - x6 * x640;
+    let x1382 = ig11_gyro * (x4 * x216 - x1363);
+    let x1383 = x56.powi(2i32) + x59.powi(2i32);
+    let x1384 = x4 - x30 * x56 - x31 * x59;
+    let x1385 = x5 - x31 * x56 + x30 * x59;
+    let x1386 = x30 * x1384 + x31 * x1385;
+    let x1387 = x230 + x664 - x665 + u10 * x59;
+    let x1388 = x542 - x675 - u5 * x32 * x1386 - x33 * x1387
+        + u3 * (x61 + x374 + x32 * x59 * x949 + x375 * x1383);
+    let x1389 = x684 - u5 * (x30 * x1385 - x31 * x1384)
+        - u3 * (x3 * (x57 - x58 + x59 * x1383) - x56 * x949);
+    let x1390 = x440 * x658;
+    let x1391 = ig31 * x1388;
+    let x1392 = ig11_lean * x1389;
+    let x1393 = x33 * x59 * x688;
+    let x1394 = ig22_lean * (x33 * x59 * x659 - x32 * x59 * x658);
+    let x1395 = x1390 - x1391 + x1392 - x1393 - x1394;
+    let x1396 = ig22_lean
+        * (x695 + x698 + u5 * x33 * x1386
+            + u3 * (x60 - x417 + x418 * x1383 - x33 * x59 * x949) - x32 * x1387)
+        - x56 * x688 - x228 * x440 - x32 * x59 * x701 - x438 * x659;
+    let x1397 = ig22_lean * (x56 * x658 - x33 * x59 * x228) - x438 * x658 - ig33 * x1388
+        + ig31 * x1389 + x33 * x59 * x701;
+    let x1398 = x119 * x140 - ic22 * x4 * x119 - id22 * x4 * x144 + x341
+        + ic31 * x5 * x1356 - ic33 * x4 * x1356 + id11 * (x4 * x144 - x4 * x1359)
+        - x4 * (x7 * x174 - ie22 * (x163 - x164)) + x1371 - x1372
+        + x4 * (if22 * x281 - if11 * x281) - x1377 - x1382
+        - x4 * (x6 * x940 + x7 * (x219 - x357));
+    let x1399 = u3 * rr.powi(2i32) * md * x3;
+    let x1400 = x372 * x1253 + x2 * x91 * x1254 - x3 * x91 * x1252;
+    let x1401 = x2 + x344 + x345;
+    let x1402 = u7 + x114 - x116 - u3 * x4 * x1401;
+    let x1403 = u3 * x5 * x1401;
+    let x1404 = ie11 * x6 * x1402;
+    let x1405 = x6 * (x176 + x177 - ie22 * x154);
+    let x1406 = ie31 * (2.0 * x115 - x167 + 2.0 * x168 - x1403);
+    let x1407 = ie22 * x7 * x1402;
+    let x1408 = x7 * (2.0 * x176 + x177 - ie11 * x154);
+    let x1409 = ie31 * x6 * x1402;
+    let x1410 = ie33 * (2.0 * x115 - x167 + x168 - x1403);
+    let x1411 = if11 * (x6 * x154 + x6 * x1402);
+    let x1412 = 2.0 * x115 - 2.0 * x167 - x1403;
+    let x1413 = x6 * ig11_gyro * x1402;
+    let x1414 = x6 * (ig11_gyro * x154 - x356);
+    let x1415 = x2 + x951 + x952;
+    let x1416 = x676 + x677;
+    let x1417 = 2.0 * x1062 - x32 * x1416 + u3 * x32 * x59 * x1415;
+    let x1418 = u3 * (x2 * x56 + x56 * x953);
+    let x1419 = x32 * x688;
+    let x1420 = ig33 * x33 * x658;
+    let x1421 = ig31 * x1417;
+    let x1422 = ig11_lean * (2.0 * x266 + x685 - x686 - x1418);
+    let x1423 = ig22_lean * (x668 + x669);
+    let x1424 = x1419 - x1420 + x1421 + x1422 + x1423;
+    let x1425 = x33 * (x232 - 2.0 * x700 - ig33 * x228)
+        - ig22_lean * (2.0 * x851 - x33 * x1416 + u3 * x33 * x59 * x1415);
+    let x1426 = x32 * x1154 - ig33 * x1417
+        - ig31 * (2.0 * x266 + x668 + x685 - x686 - x1418);
+    let x1427 = 2.0 * x129 - x130 + x254 + ic22 * x117 + id22 * x117 + x6 * x174
+        + ie11 * x7 * x153 - x1409 - x1410 - ie22 * (x167 + x168) - if11 * x1412
+        - if22 * (x167 + x204) - ig11_gyro * x1412 - ig22_gyro * (x167 + x217);
+    let x1428 = d3 * x372 * x1270 - d3 * x2 * x7 * x91 * x1271 - d3 * x3 * x91 * x1269;
+    let x1429 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
+    let x1430 = ie11 * (x149 - x151 - x1429);
+    let x1431 = u3 * (x3 * x4.powi(2i32) * x7 - x5 * x14);
+    let x1432 = x148 + x150 + x1431;
+    let x1433 = ie22 * x1432;
+    let x1434 = x147 - x1429;
+    let x1435 = x147 - 2.0 * x149 + 2.0 * x151 + x1429;
+    let x1436 = if11 * x1435;
+    let x1437 = ig11_gyro * x1435;
+    let x1438 = x114 - u3 * x4 * x346;
+    let x1439 = if11 * x1438;
+    let x1440 = x146 - x1431;
+    let x1441 = ig11_gyro * x1438;
+    let x1442 = x356 - x1441;
+    let x1443 = ig11_gyro * x1440;
+    let x1444 = x357 - x1443;
+    let x1445 = x355 + x357 - if11 * x1440 - x1443;
+    let x1446 = x11 * x1442;
+    let x1447 = u3 * (x56 * x375 + x3 * x32 * x59.powi(2i32));
+    let x1448 = x657 - x1447;
+    let x1449 = 2.0 * x233 + x659 * (ig11_lean - ig33)
+        + ig22_lean * (x227 + x359 - u3 * (x56 * x418 - x3 * x33 * x59.powi(2i32)));
+    let x1450 = ig22_lean * x658 - ig33 * (x226 - x358 + x1447) - ig11_lean * x658;
+    let x1451 = x2 * x390 * x1219 - d3 * x3 * x7 * x1219;
+    let x1452 = x315 + x316 - x1309 - x1310 - x1311 - x1321 - x1322 - x1329 - x1330;
+    let x1453 = if22 * x1323;
+    let x1454 = ig22_gyro * x1331;
+    let x1455 = x318 + x319 - x320 - x321 + x1314 + x1453 + x1454;
+    let x1456 = x333 - x334 - x1366 + x1367 - x1368 + x1374 - x1375 + x1379 - x1380;
+    let x1457 = if22 * x1376;
+    let x1458 = ig22_gyro * x1381;
+    let x1459 = x337 + x338 - x339 - x340 + x1370 + x1457 + x1458;
+    let x1460 = x390 * x1254 + d3 * x7 * x1252;
+    let x1461 = x348 - x1404 - x1405 - x1406 - x1411 - x1413 - x1414;
+    let x1462 = x1407 + x1408 + x7 * x235 * x1402;
+    let x1463 = d3 * x7 * x390 * x1271 - d3.powi(2i32) * x7 * x1269;
+    let x1464 = x175 + x206 + x220 - x350 + x1430 - x1436 - x1437;
+    let x1465 = if22 * x1432;
+    let x1466 = ig22_gyro * x1432;
+    let x1467 = x172 + 2.0 * x173 - x351 - x1433 - x1465 - x1466;
+    let x1468 = x354 + x356 - x1439 - x1441;
+    let x1469 = x88 * x1221 + x3 * x91 * x1219;
+    let x1470 = x91 * x1232 - u3 * x88 * x1233;
+    let x1471 = x88 * x1253 + x91 * x1252;
+    let x1472 = d3 * x88 * x1270 + d3 * x91 * x1269;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
-    dq[2usize] = x0 * x789 + x1 * (lam_2 + lam_4)
-        + mg_lean * (x0 * x623 - x1 * x596 + l6 * u10d * x788)
-        + mc * (x0 * x501 - x1 * x491)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x2) - rr * x0 * x3 * x503)
-        + me * (x0 * x551 - x1 * x531) + mf * x782 + mg_gyro * x782 + u3d * x784
-        + u4d * x785 + u5d * x786 + u7d * x787;
-    dq[3usize] = mg_lean
-        * (x1 * (x2 * (x606 + x608 - x609 - x610 - x823) + x3 * (x120 + x618 - x821))
-            + u3 * x0 * x817 + x1 * l6 * u10d * x816)
-        + mc
-            * (x1 * (x2 * (x494 + x495 - x794) + x3 * (-(2.0 * x498) - x792))
-                + u3 * x0 * x790)
-        + md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x2 * x503)
-        + me
-            * (x1 * (x2 * (x539 + x541 + x543 - x805) + x3 * (x547 - x549 - x803))
-                + u3 * x0 * x801) + mf * x813 + mg_gyro * x813 + x0 * u3d * x827
-        + u4d * x828 + x1 * x2 * u5d * x832 + u7d * x836;
-    dq[4usize] = mg_lean * (x1 * (x882 - x883) + x0 * x873 + l6 * u10d * x900)
-        + mc * (x1 * (x842 - x843) + x0 * x837) + me * (x1 * (x855 - x856) + x0 * x848)
-        + mf * x867 + mg_gyro * x867 + u3d * x887 + x1 * x2 * u4d * x894 + u5d * x897
-        + u7d * x899;
+    dq[2usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x459)
+        + mc * (x1 * x453 + x0 * x457) + me * (x1 * x499 + x0 * x507)
+        + x398 * (x1 * x523 + x0 * x528)
+        - mg_lean * (x0 * x573 - x1 * x566 + l6 * u10d * x428) - u4d * x423 - u5d * x425
+        - u7d * x427 + u3d * x422 + x1 * x732 + x0 * x731;
+    dq[3usize] = mg_lean * (x1 * x761 + u3 * x0 * x758 - x1 * l6 * u10d * x433)
+        + mc * (x1 * x737 - u3 * x0 * x734)
+        + md * (2.0 * (u3 * u4 * rr * x0 * x3) + rr * x1 * x2 * x459)
+        + me * (x1 * x746 + u3 * x0 * x743) + mf * x754 + mg_gyro * x754 + u4d * x762
+        - x1 * x2 * u5d * x765 + u7d * x767 - x0 * u3d * x770;
+    dq[4usize] = mc * (x1 * x776 - x0 * x774) + mf * x798 + mg_gyro * x798
+        - x1 * x2 * u4d * x810 - u5d * x811 + u7d * x813 - u3d * x815
+        + me * (x0 * x786 + x1 * x788)
+        - mg_lean * (x1 * x809 - x0 * x805 + l6 * u10d * x814);
     dq[5usize] = 0.0;
-    dq[6usize] = me * (x1 * (x909 - x910) + x0 * x902) + mf * x922 + mg_gyro * x922
-        + u3d * x923 + u4d * x925 + u5d * x926 + u7d * x928;
+    dq[6usize] = -(me * (x1 * x824 - x0 * x820) + mf * x836 + mg_gyro * x836 - u4d * x767
+        - u5d * x837 + u3d * x840 + u7d * x839);
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
-    dq[9usize] = mg_lean
-        * (x1 * (x946 - x947) + x0 * x937 + l6 * u3d * x948 + x1 * l6 * u4d * x949
-            + u5d * x950 + l6 * u10d * x951);
+    dq[9usize] = -(mg_lean
+        * (x1 * x853 + x0 * x850 + x1 * l6 * u4d * x433 + u5d * x854 + l6 * u10d * x855
+            + l6 * u3d * x428));
     dq[10usize] = 0.0;
     dq[11usize] = 0.0;
-    dq[12usize] = mc * (x1 * x501 + x0 * x491)
-        + md * (-(2.0 * (u3 * u4 * rr * x0 * x2)) - rr * x1 * x3 * x503)
-        + me * (x1 * x551 + x0 * x531) + mf * x574 + mg_gyro * x574
-        + x0 * (-lam_2 - lam_4) + x1 * x789
-        + mg_lean * (x1 * x623 + x0 * x596 + l6 * u10d * x472) + u3d * x424 + u4d * x445
-        + u5d * x464 + u7d * x467;
-    dq[13usize] = mg_lean
-        * (x0 * (x2 * (x609 - x606 - x608 + x610 + x823) + x3 * (x821 - x120 - x618))
-            + u3 * x1 * x817 + x0 * l6 * u10d * x481)
-        + mc
-            * (x0 * (x2 * (x794 - x494 - x495) + x3 * (2.0 * x498 + x792))
-                + u3 * x1 * x790)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x2 * x503)
-        + me
-            * (x0 * (x2 * (x805 - x539 - x541 - x543) + x3 * (x549 - x547 + x803))
-                + u3 * x1 * x801) + mf * x952 + mg_gyro * x952 + x1 * u3d * x827
-        + u4d * x953 + x0 * x2 * u5d * x954 + u7d * x956;
-    dq[14usize] = mg_lean * (x0 * (x883 - x882) + x1 * x873 + l6 * u10d * x963)
-        + mc * (x0 * (x843 - x842) + x1 * x837) + me * (x0 * (x856 - x855) + x1 * x848)
-        + mf * x957 + mg_gyro * x957 + u3d * x958 + x0 * x2 * u4d * x959 + u5d * x960
-        + u7d * x962;
+    dq[12usize] = mc * (x1 * x457 - x0 * x453)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x459)
+        + me * (x1 * x507 - x0 * x499) + mf * x529 + mg_gyro * x529 + x1 * x731
+        + u4d * x399 + u5d * x413 - u3d * x384 - u7d * x416
+        - mg_lean * (x0 * x566 + x1 * x573 - l6 * u10d * x419) - x0 * x732;
+    dq[13usize] = mg_lean * (u3 * x1 * x758 - x0 * x761 + x0 * l6 * u10d * x433)
+        + md * (2.0 * (u3 * u4 * rr * x1 * x3) - rr * x0 * x2 * x459)
+        + me * (u3 * x1 * x743 - x0 * x746) + mf * x856 + mg_gyro * x856
+        - x1 * u3d * x770 - u4d * x857 + x0 * x2 * u5d * x765 - u7d * x858
+        - mc * (u3 * x1 * x734 + x0 * x737);
+    dq[14usize] = mg_lean * (x1 * x805 + x0 * x809 - l6 * u10d * x864)
+        - me * (x0 * x788 - x1 * x786) - mf * x859 - mg_gyro * x859 + u3d * x860
+        + x0 * x2 * u4d * x810 - u5d * x861 + u7d * x863 - mc * (x1 * x774 + x0 * x776);
     dq[15usize] = 0.0;
-    dq[16usize] = me * (x0 * (x910 - x909) + x1 * x902) + mf * x964 + mg_gyro * x964
-        + u3d * x965 + u4d * x966 + u5d * x967 + u7d * x968;
+    dq[16usize] = -(u3d * x865 + u4d * x858 - u5d * x866 + u7d * x867
+        - me * (x1 * x820 + x0 * x824) - x398 * (x1 * x831 + x0 * x835));
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
-    dq[19usize] = mg_lean
-        * (x0 * (x947 - x946) + x1 * x937 + l6 * u3d * x969 + x0 * l6 * u4d * x933
-            + u5d * x970 + l6 * u10d * x971);
+    dq[19usize] = -(mg_lean
+        * (x1 * x850 - x0 * x853 - x0 * l6 * u4d * x433 + u5d * x868 - l6 * u10d * x869
+            - l6 * u3d * x419));
     dq[20usize] = 0.0;
     dq[21usize] = 0.0;
-    dq[22usize] = u1d * x784 + u2d * x424;
-    dq[23usize] = u8d * x276
-        + x3
-            * (x242 + x244
-                + x4
-                    * (x145 - ic22 * x126 * x128 - id22 * x126 * x152 - x190 + x191
-                        - x215 - x228 - x638 - x639 - x645 - x677 - x678 - x692 - x709)
-                + x5 * (x143 - x144 - x154 + x640 + x641 + x649) - x766
-                + u3 * x3 * (-x978 - x979 - x980) + x981 - x982
-                + u3 * x3 * (-x1089 - 2.0 * x1090))
+    dq[22usize] = -(u2d * x384 - u1d * x422);
+    dq[23usize] = u8d * x253
         + x2
-            * (x127 * x138 - x126 * x141 + ic22 * (x625 - x142) + x4 * x1091
-                + id22 * (u6d - x142 + x625)
-                + x5 * (-x991 - x992 - x993 - x994 - x998 - x999) + x67 * x1065
-                + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2))
-        + ig22_gyro * (x16 * x705 + x19 * x1041 + x16 * u9d)
-        + if22 * (x16 * x688 + x19 * x1032)
+            * (x118 * x131 + x117 * x134 - ic22 * (x135 - x586) + x4 * x987
+                + id22 * (u6d - x135 + x586) - x59 * x966
+                + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2)
+                - x5 * (x885 + x886 - x887 + x888 + x898 + x899))
+        + ig22_gyro * (x14 * x650 + x14 * u9d + x15 * x944)
+        + if22 * (x14 * x632 + x15 * x935)
         + mc
-            * (x2 * (x51 * x795 - x51 * x497) + x3 * (-x972 - x51 * x793)
-                + x2 * x399 * x491 + u3 * x3 * x399 * x790)
-        + me
-            * (x2 * (x406 * x806 - x406 * x544) + x3 * (-x973 - x406 * x804)
-                + x531 * x825 + u3 * x403 * x801) + mf * x975 + mg_gyro * x975
+            * (x2 * x49 * x453 + u3 * x3 * x49 * x734 - x3 * (x870 + x871)
+                - x2 * (x44 * x450 - x44 * x736)) + mf * x876 + mg_gyro * x876
         + mg_lean
-            * (x2 * (x423 * x824 - x423 * x611) + x3 * (-(x423 * x620) - x423 * x822)
-                + x596 * x826 + u3 * x420 * x817) + x10 * x668
-        + x13 * (x1013 + x1014 + x1015 + x1016) + x16 * x676
-        + x19 * (x1020 + x1021 + x1022 - x1023) + x10 * x686 + x13 * (x1030 + x1031)
-        + x10 * x700 + x13 * (x1038 + x1039) + x471 * x760 + x481 * x1068 + x415 * x765
-        + x478 * x1069 + x0 * u1d * x827 + x1 * u2d * x827
+            * (x2 * (x383 * x572 - x383 * x756) + x3 * (x383 * x760 - x877) + x566 * x769
+                - u3 * x380 * x758) + x10 * x611 + x11 * (x916 + x917 - x918 + x919)
+        + x14 * x619 - x15 * (x922 + x923 - x924 + x925) + x11 * (x933 + x934)
+        + x11 * (x941 + x942) + x418 * x705 - x433 * x969 - x375 * x710 - x1 * u2d * x770
         + u3d
-            * (x10 * x194 + x13 * x269 + 2.0 * (ie22 * x16 * x19)
-                + 2.0 * (if11 * x10 * x13) + 2.0 * (if22 * x16 * x19)
-                + 2.0 * (x10 * x13 * ig11_gyro) + 2.0 * (x16 * x19 * ig22_gyro)
+            * (x10 * x187 + x11 * x246 + 2.0 * (ie22 * x14 * x15)
+                + 2.0 * (if11 * x10 * x11) + 2.0 * (if22 * x14 * x15)
+                + 2.0 * (x10 * x11 * ig11_gyro) + 2.0 * (x14 * x15 * ig22_gyro)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22
-                            + 2.0 * (rr.powi(2i32) * md) + x4.powi(2i32) * x1070)
-                        + x4 * x1071 - x3 * x5 * x976 + x67 * x1067)
-                + x3 * (x2 * x5 * x322 - x483 + x4 * (-x196 - x197 - x475))
-                + 2.0 * (mc * x2 * x3 * x399.powi(2i32)) + 2.0 * (me * x403 * x825)
-                + 2.0 * (mf * x409 * x808) + 2.0 * (mg_gyro * x409 * x808)
-                + 2.0 * (mg_lean * x420 * x826) + 2.0 * (ig22_lean * x471 * x481)
-                + x415 * x482 + x478 * x1058) + u4d * x1076 + u5d * x1078 + u7d * x1081
-        + u10d * x1082 - lam_4 * (x522 - x251 + rf * (-x1083 - x1084 - x1085))
-        - rf * x4 * x7 * lam_5 * x1088;
-    dq[24usize] = x2
-        * (x4 * x1218
-            + x5
-                * (x145 - x190 + x191 - x215 - x228 - x287 - x638 - x639 - x645 - x677
-                    - x678 - x692 - x709 - x1096 - x1097 - x1098) + x252 * x744
-            + x67 * x1192 + x37 * x67 * x760 + x36 * x67 * x765 - x241 * x252
-            - x243 * x252) + x3 * (x278 + x281 - x282 - x285)
-        + mc
-            * (x2 * (x54 * x500 + x51 * x841) + x3 * (-(x54 * x497) - x51 * x840)
-                + x3 * x59 * x491 + x3 * x399 * x837)
-        + me
-            * (x2 * (x449 * x550 + x406 * x854) + x3 * (-(x449 * x544) - x406 * x853)
-                + x3 * x531 * x885 + x403 * x848) + mf * x1092 + mg_gyro * x1092
+                            + 2.0 * (rr.powi(2i32) * md) - x4.powi(2i32) * x971)
+                        + x4 * x972 + x3 * x5 * x290 - x59 * x968)
+                + x3 * (x2 * x5 * x290 - x436 - x4 * (x189 + x190 - x429))
+                + 2.0 * (mc * x2 * x3 * x49.powi(2i32)) + 2.0 * (mg_lean * x380 * x769)
+                + 2.0 * (ig22_lean * x418 * x433) - x375 * x434
+                - 2.0 * (me * x365 * x768) + x431 * x961
+                - x747 * (2.0 * (mf * x372) + 2.0 * (mg_gyro * x372))) - u4d * x976
+        + u5d * x978 + u7d * x980 - u10d * x981 - rf * x4 * x7 * lam_5 * x986
+        - x0 * u1d * x770
+        - me
+            * (u3 * x365 * x743 + x499 * x768 + x3 * (x872 - x873)
+                + x2 * (x368 * x478 - x368 * x745)) - x10 * x630 - x10 * x645
+        + x431 * x970 - lam_4 * (x24 - x492 - rf * (x730 - x982 - x983))
+        - x3
+            * (x711
+                - x5
+                    * (x136 - ic22 * x118 * x119 - id22 * x118 * x144 + x584 + x585
+                        + id11
+                            * (x127 - u4 * x5 * x591 + u3 * (x579 - x4 * x590)
+                                + x118 * x144))
+                - x4
+                    * (x137 + ic22 * x117 * x119 + id22 * x117 * x144 - x183 + x184
+                        - x208 - x222 - x587 - x588
+                        - id11
+                            * (x128 - u3 * (x582 + x5 * x590) + u4 * x4 * x591
+                                + x117 * x144) + x620 + x621 + x636 + x654) + u3 * x3 * x892
+                + x893 - x894 + u3 * x3 * x989);
+    dq[24usize] = -(x3 * (x259 + x260 - x261 + x262)
+        - mc
+            * (x2 * (x47 * x456 + x44 * x775) + x3 * x44 * x453 + x3 * x49 * x774
+                - x3 * (x990 + x991))
+        - me
+            * (x3 * x368 * x499 - x365 * x786 - x3 * (x992 + x993)
+                - x2 * (x400 * x506 + x368 * x787)) - mf * x996 - mg_gyro * x996
         + mg_lean
-            * (x2 * (x620 * x870 + x423 * x881) + x3 * (-(x611 * x870) - x423 * x880)
-                + x3 * x596 * x886 + x420 * x873)
-        + x13 * (x1122 + x1123 + x1124 + x1125 + x1126)
-        + x19 * (x292 + x1130 + x1131 - x1132 - x1133) + x13 * (x1146 + x1147)
-        + if22 * x19 * x1148 + x13 * (x1160 + x1161) + x19 * ig22_gyro * x1165
-        + x481 * x1194 + x478 * x1195 + u1d * x887 + u2d * x958
-        + u3d
-            * (x2
-                * (x4
-                    * (x1197 - x476 + x1200
-                        + x6 * (-x192 - x193 - 2.0 * x216 - 2.0 * x229)
-                        + x7 * (2.0 * x195 + 2.0 * x217 + 2.0 * x230) + x2 * x5 * x1070)
-                    + x5 * (-x196 - x197 - x475 - x1198) + x252 * x479 + x2 * x67 * x1201
-                    + 2.0 * (ig22_lean * x37 * x67 * x481) + x36 * x67 * x482)
-                + mc * (2.0 * (x51 * x54) + 2.0 * (x3.powi(2i32) * x59 * x399))
-                + me * (2.0 * (x3 * x403 * x885) + 2.0 * (x406 * x449)) + mf * x1196
-                + mg_gyro * x1196
-                + mg_lean * (2.0 * (x3 * x420 * x886) + 2.0 * (x423 * x870))
-                + x2 * x13 * x1199 + x2 * x478 * x1202) + u4d * x1205 + u5d * x1209
-        + u7d * x1212 + x2 * x4 * x7 * u8d * x245 + u10d * x1214
-        - lam_4
-            * (x4 * (rf * x7 * (x2 * (x1215 - x1087) + x3 * x20 * ir0) + x3 * x92) - x47)
-        - lam_5
-            * (x30 + x95 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x1217 + x5 * x20 * ir0));
+            * (x380 * x805 - x3 * x383 * x566 - x3 * (x572 * x803 - x383 * x808)
+                - x2 * (x383 * x802 + x554 * x803))
+        - x11 * (x1015 + x1016 - x1017 + x1018 - x1019)
+        + x15 * (x265 + x1023 + x1024 - x1025 - x1026) + if22 * x15 * x1040
+        + x15 * ig22_gyro * x1056 + x433 * x1085 - u2d * x860
+        - u3d
+            * (mc * (2.0 * (x44 * x47) + 2.0 * (x3.powi(2i32) * x44 * x49))
+                + me * (2.0 * (x3 * x365 * x368) + 2.0 * (x368 * x400)) + mf * x1087
+                + mg_gyro * x1087 - x2 * x11 * x194
+                + mg_lean * (2.0 * (x383 * x803) + 2.0 * (x3 * x380 * x383))
+                + x2 * x431 * x440
+                - x2
+                    * (x56 * x432 - 2.0 * (ig22_lean * x33 * x59 * x433)
+                        - x32 * x59 * x434 + x2 * x59 * x438
+                        + x5 * (x189 + x190 - x429 - x1089)
+                        + x4
+                            * (x430 + x1088 + x1090
+                                - x7 * (2.0 * x188 + 2.0 * x210 + 2.0 * x224)
+                                + x2 * x5 * x971
+                                + x6 * (x185 + x186 + 2.0 * x209 + 2.0 * x223))))
+        - u4d * x1093 - u5d * x1095 + u7d * x1099 - x2 * x4 * x7 * u8d * x235
+        + u10d * x1101
+        - lam_4 * (x40 + x4 * (rf * x7 * (x3 * x15 * ir0 - x2 * x986) + x1102))
+        + u1d * x815 + x11 * (x1038 + x1039) + x11 * (x1051 + x1052) - x431 * x1086
+        + lam_5
+            * (x26 - x87 - rf * x7 * (x5 * x15 * ir0 - x2 * x4.powi(2i32) * x7 * x1104))
+        + x2
+            * (x56 * x689 - x33 * x59 * x705 - x32 * x59 * x710
+                - x5
+                    * (x137 - x183 + x184 - x208 - x222 + x256 - 2.0 * x587 - x588 + x620
+                        + x621 + x636 + x654 + x997) + x59 * x1083 + x4 * x1106));
     dq[25usize] = 0.0;
-    dq[26usize] = u8d * x320 + x2 * x4 * x1274
-        + ig22_gyro * (x45 * x705 + x19 * x1257 + u9d * x45)
-        + if22 * (x45 * x688 + x19 * x1246)
-        + me
-            * (x2 * (x4 * x7 * x446 * x550 + x406 * x908)
-                + x3 * (-(x4 * x7 * x446 * x544) - x406 * x906) + x259 * x531
-                + x403 * x902) + mf * x1219 + mg_gyro * x1219 + x19 * x668
-        + x13 * (x308 - x309 + x1232 + x1233) + x45 * x676
-        + x19 * (x310 - x186 - x311 + x1235) + x19 * x686 + x13 * (x1245 - x315)
-        + x19 * x700 + x13 * (x1254 - x317) + u1d * x923 + u2d * x965
-        + u3d
-            * (x19 * x194 + ie11 * x13 * x19 + 2.0 * (ie22 * x19 * x45)
-                + ie31 * x2 * x4 * x19 + 2.0 * (if11 * x13 * x19)
-                + 2.0 * (if22 * x19 * x45) + 2.0 * (x13 * x19 * ig11_gyro)
-                + 2.0 * (x19 * ig22_gyro * x45)
-                + d3 * x444 * (-(2.0 * (x16 * x409)) - 2.0 * (x4 * x7 * x412))
-                + me * (2.0 * (x259 * x403) + 2.0 * (x4 * x7 * x406 * x446)))
-        + u4d * x1264 + u5d * x1265 + u7d * x1266
-        - lam_4 * (rf * (-x1267 - x1268 - x1269) - x48) - x4 * lam_5 * x1273;
+    dq[26usize] = -(u8d * x288
+        - me
+            * (x3 * (x4 * x7 * x77 * x478 + x1107) + x239 * x499 - x365 * x820
+                - x2 * (x368 * x823 - x4 * x7 * x77 * x506)) - mf * x1108
+        - mg_gyro * x1108 - x15 * x611 + x11 * (x182 - x271 - x272 - x1109) + x11 * x619
+        + x15 * (x179 - x273 + x274 - x1110) + u2d * x865
+        - u3d
+            * (x15 * x187 + ie11 * x11 * x15 - 2.0 * (ie22 * x11 * x15)
+                + ie31 * x2 * x4 * x15 + 2.0 * (if11 * x11 * x15)
+                - 2.0 * (if22 * x11 * x15) + 2.0 * (x11 * x15 * ig11_gyro)
+                - 2.0 * (x11 * x15 * ig22_gyro)
+                + d3 * x398 * (2.0 * (x14 * x372) - 2.0 * (x4 * x7 * x91))
+                + me * (2.0 * (x239 * x365) - 2.0 * (x4 * x7 * x77 * x368)))
+        + u5d * x1137 - u7d * x1138 - lam_4 * (x41 + rf * (x721 + x1139 + x1140))
+        + u1d * x840 + x15 * x630 - x11 * (x280 + x1117) + x15 * x645
+        - x11 * (x285 + x1124) - u4d * x1135 - x4 * lam_5 * x1144
+        + if22 * (x11 * x632 - x15 * x1119)
+        + ig22_gyro * (x11 * x650 + x11 * u9d - x15 * x1127) + x2 * x4 * x1145);
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
     dq[29usize] = mg_lean
-        * (l6 * (x37 * x67 * (x622 - x621) - x596 * x941) + x420 * x937
-            + x2 * x423 * x945 - x3 * x423 * x943 + l6 * u1d * x948 + l6 * u2d * x969)
-        + x2 * x67 * x1294 + x478 * x760 + x481 * x1299 + x765 * x949
-        + x478 * (x1300 - x758 + x1301 + x1302)
-        + u3d
-            * (l6 * mg_lean * (2.0 * x1213 - 2.0 * (x420 * x941))
-                + x2 * ig31 * x67 * x949 + 2.0 * (ig22_lean * x478 * x481) + x482 * x949
-                + ig33 * x478 * x949) + u4d * x1304 + u5d * x1307 + u10d * x1308;
+        * (l6 * (x33 * x59 * x573 - x418 * x566) + x380 * x850 - x3 * x383 * x852
+            + x2 * x383 * x844 + x1163 - x1164) - x2 * x59 * x1150
+        - x433 * (x709 - x1151 - x1152 - x1153) - x433 * x710
+        - u3d
+            * (x431 * (2.0 * (ig22_lean * x433) - ig33 * x433) + x2 * ig31 * x59 * x433
+                + x433 * x434 - l6 * mg_lean * (2.0 * x1100 - 2.0 * (x380 * x418)))
+        + u4d * x1157 - u10d * x1162 - u5d * x1161 - x431 * x1165;
     dq[30usize] = 0.0;
     dq[31usize] = 0.0;
-    dq[32usize] = u1d * x785 + u2d * x445;
-    dq[33usize] = x4
-        * (x991 + x992 + x993 + x994 + x998 + x999 + x6 * x1313
-            + x7 * (x1023 - x1020 - x1021 - x1022 - x1314 - x1315))
-        + g
-            * (x2 * x443 - me * (x430 - x429) - mf * x473 - mg_gyro * x473
-                - mg_lean * (x119 + x439)) + x5 * x1091 + mc * x56 * x795
-        + rr * md
+    dq[32usize] = -(u1d * x423 - u2d * x399);
+    dq[33usize] = -(g * (x2 * x397 + mg_lean * x396 - me * x389 - x392 * x398)
+        + x398 * (x390 * x752 + d3 * x7 * x749) - mc * x49 * x736
+        - rr * md
             * (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32))
-                + rr * x2.powi(2i32) * x503 - rr * x3.powi(2i32) * x503)
-        + me * (x428 * x806 + x7 * x86 * x804) + mf * x1309 + mg_gyro * x1309
-        + mg_lean * (x438 * x824 - l6 * x37 * x822) + x64 * x1065 + x37 * x68 * x1068
-        + x36 * x68 * x1069 + u1d * x828 + u2d * x953 + u3d * x1076
+                - rr * x2.powi(2i32) * x459 + rr * x3.powi(2i32) * x459)
+        - me * (x386 * x745 + x7 * x77 * x740)
+        - mg_lean * (l6 * x33 * x760 - x394 * x756) + x56 * x966 - u1d * x762
+        + u2d * x857 + u3d * x976
+        - lam_5
+            * (rf * x14 * x15 * ir0.powi(3i32) + x2 * (x27 - rf * x6 * x15 * ir0 - x1167)
+                + x3 * (rr - x26 + x39 - rf * x6 * x986)) - x33 * x59 * x969
+        - x32 * x59 * x970
         - lam_1
-            * (x251 + x2 * x773
-                + rf
-                    * (x1083 + 2.0 * x1084 + 3.0 * x1085 + x1216
-                        + x16.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x44 * ir0.powi(3i32)) + x1310
-                        + x1311
-                        + 3.0
-                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        - lam_5
-            * (x2 * (rf * x5 * x7 * x1088 - x31 - rf * x6 * x20 * ir0)
-                - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x30 - rr - x5 * (d1 + x32 - x33) - rf * x6 * x1312));
-    dq[34usize] = x766 - x242 - x244 + x5 * x1218
-        + x4
-            * (x190 - x145 - x191 + x215 + x228 + x287 + x638 + x639 + x645 + x677 + x678
-                + x692 + x709 + x1096 + x1097 + x1098 + x6 * x1325
-                + x7 * (x1132 - x292 - x1130 - x1131 + x1133 - x1326 - x1327))
-        + g * x3 * x894 + mc * (x972 + x56 * x841)
-        + me * (x973 + x428 * x854 + x7 * x86 * x853) + mf * x1316 + mg_gyro * x1316
-        + mg_lean * (x620 * x888 + x438 * x881 - l6 * x37 * x880) + x64 * x1192
-        + x37 * x64 * x760 + x37 * x68 * x1194 + x36 * x64 * x765 + x36 * x68 * x1195
-        + x1 * x2 * u1d * x894 + x0 * x2 * u2d * x959 + u3d * x1205
+            * (x24 - x492
+                - rf
+                    * (2.0 * x730 - 2.0 * x982 - 5.0 * x983 - x1103
+                        + x14.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x14.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
+                        + x1166
+                        - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
+        - x5 * x987
+        - x4 * (x885 + x886 - x887 + x888 + x898 + x899 + x7 * x1171 + x6 * x1168));
+    dq[34usize] = x711 + mc * (x870 + x49 * x775) - x56 * x1083 + x33 * x56 * x705
+        + x32 * x56 * x710 - x1 * x2 * u1d * x810 + x0 * x2 * u2d * x810 + u3d * x1093
         + u4d
-            * (2.0 * (mc * x51 * x56)
+            * (2.0 * (mc * x44 * x49)
                 + x4
-                    * (2.0 * x149 + x150 + x202 + x203 - x321
-                        + x5
-                            * (x7.powi(2i32)
-                                * (-(2.0 * ie22) - 2.0 * if22 - 2.0 * ig22_gyro)
-                                + if11 * x1319 + ig11_gyro * x1319) + x6 * (x326 - x325))
-                + x5 * (x323 - x146 - 2.0 * x147 - x327 + ie33 * x4 - x6 * x201)
-                + 2.0 * (me * x406 * x428) + 2.0 * (mf * x412 * x433)
-                + 2.0 * (mg_gyro * x412 * x433) + 2.0 * (mg_lean * x438 * x888)
-                + x67 * x484 + x64 * (x328 + x1317)
-                + 2.0 * (ig22_lean * x37.powi(2i32) * x64 * x68) + x36 * x64 * x486
-                + x36 * x68 * (x329 + x1318)) + u5d * x1320 + u7d * x1321
-        + x5 * x7 * u8d * x245 + u10d * x1322 - x1328
+                    * (2.0 * x141 + x142 + x195 + x196 - x289 - x6 * (x293 - x294)
+                        - x5
+                            * (if11 * x1174 + ig11_gyro * x1174
+                                + x7.powi(2i32)
+                                    * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22_gyro)))
+                + 2.0 * (me * x368 * x386) + 2.0 * (mf * x91 * x390)
+                + 2.0 * (mg_gyro * x91 * x390) + 2.0 * (mg_lean * x383 * x394)
+                + x59 * x438 + x56 * (x296 + x1172) + x32 * x56 * x440
+                - 2.0 * (ig22_lean * x33.powi(2i32) * x56 * x59)
+                - x32 * x59 * (x297 + x1173)
+                - x5 * (x138 + 2.0 * x139 - x291 + x295 - ie33 * x4 + x6 * x194))
+        - u5d * x1175 - u7d * x1176 + u10d * x1177 - x1182 + x5 * x7 * u8d * x235
+        - me * (x873 + x386 * x787 - x7 * x77 * x780)
+        + mg_lean * (x877 - l6 * x33 * x808 + x394 * x802) + x33 * x59 * x1085
+        + x32 * x59 * x1086
         - lam_5
-            * (x2
-                * (x27 + x4 * (d1 + x32 + rf * x7 * (x2 * x5 * x7 * x1217 - x23))
-                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x1324);
+            * (rf * x2 * x3 * x4 * x6 * x7 * x1104
+                + x2
+                    * (x21 + x4 * (d1 + x28 + rf * x7 * (x717 + x2 * x5 * x7 * x1104))
+                        - rf * x4 * x7 * x15 * ir0.powi(3i32)))
+        - x398 * (x874 + x390 * x796 - d3 * x7 * x793) - g * x3 * x810
+        - x4
+            * (x137 - x183 + x184 - x208 - x222 + x256 - 2.0 * x587 - x588 + x620 + x621
+                + x636 + x654 + x997 - x6 * x1178 - x7 * x1181) - x5 * x1106;
     dq[35usize] = 0.0;
-    dq[36usize] = x4
+    dq[36usize] = -(x4
         * (x6
-            * (x189 - x188 + x308 - x309 - x315 - x317 - x675 - x771 + x1232 + x1233
-                + x1245 + x1254 + x1334)
-            + x7
-                * (x187 + x214 + x227 - x310 + x311 - x666 - x667 - x685 - x699 - x1235
-                    - x1335 - x1336))
-        + g * (d3 * x16 * x772 - me * (x465 + x3 * x5 * x7 * x446)) + x5 * x1274
-        + me * (x5 * x7 * x446 * x550 + x428 * x908 + x6 * x86 * x544 + x7 * x86 * x906)
-        + mf * x1329 + mg_gyro * x1329 + u1d * x925 + u2d * x966 + u3d * x1264
+            * (x181 - x271 - x272 - x280 - x285 + x618 + x716 + x1105 - x1109 - x1117
+                - x1124) - x7 * x1190) + g * (d3 * x14 * x398 - me * x414) + x5 * x1145
+        + me * (x386 * x823 - x6 * x77 * x478 + x7 * x77 * x819 - x5 * x7 * x77 * x506)
+        + mf * x1183 + mg_gyro * x1183 - x1191 + x1192
         + u4d
             * (x4 * x7
-                * (x4 * x6
-                    * (2.0 * ie22 - ie11 - 2.0 * if11 + 2.0 * if22 - 2.0 * ig11_gyro
-                        + 2.0 * ig22_gyro) - x199 - 2.0 * x200)
-                + d3 * x7 * x444 * (2.0 * x32 - 2.0 * (x5 * x433))
-                + me
-                    * (2.0 * (x5 * x7 * x428 * x446) + 2.0 * (x6 * x7 * x86.powi(2i32))))
-        + u5d * x1330 + u7d * x1331 + x4 * x6 * u8d * x489 - x1337
-        - lam_5
-            * (x2 * x5 * x1273 - rf * x19 * x45 * ir0.powi(3i32)
-                - x3 * (x32 + rf * (x6 * x1332 - x1333)));
+                * (x192 + 2.0 * x193
+                    + x4 * x6
+                        * (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11_gyro
+                            - 2.0 * ig22_gyro))
+                + me * (2.0 * (x5 * x7 * x77 * x386) - 2.0 * (x6 * x7 * x77.powi(2i32)))
+                - d3 * x7 * x398 * (2.0 * x28 - 2.0 * (x5 * x390))) - u5d * x1184
+        + u7d * x1185 + x1193
+        + lam_5
+            * (rf * x11 * x15 * ir0.powi(3i32) - x2 * x5 * x1144
+                - x3 * (x28 + rf * (x1186 + x1187))) + x4 * x6 * u8d * x235
+        - u3d * x1135);
     dq[37usize] = 0.0;
     dq[38usize] = 0.0;
     dq[39usize] = mg_lean
-        * (l6 * (-(x37 * x252 * x620) - x36 * x611 - x37 * x943) + x438 * x945
-            - g * l6 * x941 + x1 * l6 * u1d * x949 + x0 * l6 * u2d * x933)
-        + x36 * x68 * (x757 - x759 + x1300 + x1301 + x1302) + x64 * x1294
-        + x37 * x68 * x1299 + x37 * x67 * x765 + u3d * x1304
+        * (l6 * (x32 * x572 - x33 * x852 + x33 * x56 * x554) + x394 * x844 - x1196
+            + x1197 + x1198) + x33 * x59 * x1199 - x56 * x1150 + u3d * x1157
         + u4d
-            * (x37 * x67 * (2.0 * x239 + 2.0 * x485)
-                + l6 * mg_lean * (2.0 * (l6 * x36 * x37) - 2.0 * (x37 * x252 * x438))
-                + 2.0 * (ig22_lean * x36 * x37 * x68.powi(2i32))) + u5d * x1338
-        + u10d * x1339;
+            * (x33 * x59 * (2.0 * x234 - x439 + x32 * x59 * (2.0 * ig22_lean - ig33))
+                + l6 * mg_lean * (2.0 * (x33 * x56 * x394) + 2.0 * (l6 * x32 * x33)))
+        + u5d * x1194 + u10d * x1195 - x32 * x59 * x1165;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
-    dq[42usize] = u1d * x786 + u2d * x464;
-    dq[43usize] = x981 - x982 - x1328
-        + g
-            * (x3 * x772 * x1342 - mc * x3 * x51 - me * x3 * x1341
-                - x3 * mg_lean * x1343) + u3 * x3 * (-x978 - x979 - x980 - x1089)
-        + x6 * (x1020 + x1021 + x1022 - x1023 + x1314 + x1315) + x7 * x1313
-        + mc * (u3 * x54 * x790 + x59 * x793) + me * (u3 * x449 * x801 + x451 * x804)
-        + mf * x1340 + mg_gyro * x1340 + mg_lean * (u3 * x460 * x817 + x463 * x822)
-        + x36 * x1068 - x37 * x1069 + x1 * x2 * u1d * x832 + x0 * x2 * u2d * x954
-        + u3d * x1078
-        - lam_4 * (rf * (x2 * x16 * x19 * ir0.powi(3i32) - x777) + rf * x5 * x7 * x1312)
-        - lam_5 * (x2 * (x27 - x4 * x46) - rf * x3 * x4 * x7 * x1312);
-    dq[44usize] = x278 + x281 - x282 - x285
-        + g * (x2 * x255 * x772 - mc * x2 * x254 - me * x2 * x895 - x2 * mg_lean * x896)
-        + x6 * (x292 + x1130 + x1131 - x1132 - x1133 + x1326 + x1327) + x7 * x1325
-        + mg_lean
-            * (x460 * x873 + x463 * x596 + x463 * x880 + x611 * x896 + l6 * u10d * x1346)
-        + mc * (x59 * x491 + x54 * x837 + x59 * x840 + x254 * x497)
-        + me * (x449 * x848 + x451 * x531 + x451 * x853 + x544 * x895) + mf * x1344
-        + mg_gyro * x1344 + x36 * x1194 - x37 * x1195 + u1d * x897 + u2d * x960
-        + u3d * x1209 + u4d * x1320
-        + u5d
-            * (mc * (2.0 * x330 + 2.0 * (x59 * x254)) + mf * x332 + mg_gyro * x332
-                + me * (2.0 * x1206 + 2.0 * (x451 * x895))
-                + mg_lean * (2.0 * (x460 * x463) + 2.0 * (x463 * x896)))
-        + me * x5 * x7 * u7d * x1345
+    dq[42usize] = -(u1d * x425 - u2d * x413);
+    dq[43usize] = -(x893 - x894 + x1182
+        + g * (x3 * x91 * x398 + mc * x3 * x44 + me * x3 * x368 + x3 * mg_lean * x411)
+        + u3 * x3 * x1201 + x6 * x1171 - mf * x1200 - mg_gyro * x1200
+        - mg_lean * (u3 * x408 * x758 + x411 * x760) + x32 * x969 - x33 * x970
+        + x1 * x2 * u1d * x765 - x0 * x2 * u2d * x765 - u3d * x978
+        + lam_5 * (x2 * (x21 + x4 * x38) + rf * x3 * x4 * x7 * x986)
+        + mc * (x871 + u3 * x47 * x734) + me * (x872 - u3 * x400 * x743)
+        - lam_4 * (x1167 + rf * (x719 - x2 * x14 * x15 * ir0.powi(3i32))) - x7 * x1168);
+    dq[44usize] = -(x259 + x260 - x261 + x262 + x6 * x1181
+        + x398 * (x994 + x995 - x88 * x795 - x91 * x523) + x32 * x1085 - x33 * x1086
+        + u1d * x811 + u2d * x861 - u3d * x1095 + u4d * x1175
         - x2 * lam_1
-            * (x432 - x30
+            * (x26 - x87
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x1216 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x5 * x1323))
+                        * (2.0 * x17 + 5.0 * x1103 - ir0.powi(3i32)
+                            - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) + x5 * x718))
         - lam_4
-            * (x4 * (x33 - d1 - x32 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x1347 - d2)) - x3 * lam_5 * (x5 * x46 + x4 * (d2 - x1347));
+            * (x4 * (d1 + x28 + x29 - rf * x2.powi(2i32) * x7 * x15 * ir0.powi(3i32))
+                + x5 * x1203) + mc * (x990 + x991 - x44 * x453 + x47 * x774)
+        + me * (x992 + x993 - x400 * x786 - x368 * x499)
+        - mg_lean * (x408 * x805 + x408 * x572 + x411 * x1202)
+        - x3 * lam_5 * (x39 - x4 * x1203) - x7 * x1178
+        - g * (mc * x2 * x47 + me * x2 * x400 + x2 * mg_lean * x408 + x2 * x88 * x398));
     dq[45usize] = 0.0;
-    dq[46usize] = x7
-        * (x189 - x188 + x308 - x309 - x315 - x317 - x675 - x771 + x1232 + x1233 + x1245
-            + x1254 + x1334 + d3 * g * x2 * x4 * x772)
-        + x6
-            * (x310 - x187 - x214 - x227 - x311 + x666 + x667 + x685 + x699 + x1235
-                + x1335 + x1336)
-        + me
-            * (x7 * x86 * (x5 * x531 + x4 * x544) + x449 * x902 + x451 * x906
-                - g * x2 * x4 * x7 * x86) + mf * x1348 + mg_gyro * x1348 + u1d * x926
-        + u2d * x967 + u3d * x1265 + u4d * x1330
-        + u5d
+    dq[46usize] = -(x7
+        * (x181 - x271 - x272 - x280 - x285 + x618 + x716 + x1105 - x1109 - x1117 - x1124
+            + d3 * g * x2 * x4 * x398) + x6 * x1190 + mf * x1204 + mg_gyro * x1204
+        - u1d * x837 - u2d * x866 + u3d * x1137 - u4d * x1184
+        - u5d
             * (x6 * x7
                 * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11_gyro
                     - 2.0 * ig22_gyro)
-                + d3 * x7 * x444 * (2.0 * x1210 + 2.0 * (x4 * x99))
-                + me * x7 * x86 * (2.0 * (x5 * x449) + 2.0 * (x4 * x451))) + u7d * x1349
-        + x7 * u8d * x489 - x1351
-        - lam_4 * (rf * x2 * x19 * x45 * ir0.powi(3i32) + x5 * x1350)
-        + x3 * x4 * lam_5 * x1350;
+                + me * x7 * x77 * (2.0 * (x5 * x400) - 2.0 * (x4 * x368))
+                - d3 * x7 * x398 * (2.0 * x1096 - 2.0 * x1097)) - u7d * x1205
+        + x7 * u8d * x235 + x1206
+        - lam_4 * (rf * x2 * x11 * x15 * ir0.powi(3i32) - x5 * x1144)
+        - x3 * x4 * lam_5 * x1144
+        - me
+            * (x1107 - x7 * x77 * (x5 * x499 - x4 * x478) + x400 * x820
+                - g * x2 * x4 * x7 * x77));
     dq[47usize] = 0.0;
     dq[48usize] = 0.0;
-    dq[49usize] = mg_lean
-        * (x460 * x937 + l6 * x37 * x252 * x596 + x463 * x943 + l6 * x37 * x68 * x611
-            - g * x2 * l6 * x37 * x68 + u1d * x950 + u2d * x970)
-        + x36 * (x764 - x761 - x762 - x763 + x1295 + x1296 + x1297 - x1298)
-        + x37 * (x759 - x757 - x1300 - x1301 - x1302) + u3d * x1307 + u4d * x1338
+    dq[49usize] = -(mg_lean
+        * (x408 * x850 - l6 * x33 * x56 * x566 - l6 * x33 * x59 * x572 + x411 * x852
+            - x1208 + u1d * x854 + u2d * x868) + x32 * x1199 + x33 * x1165 - u4d * x1194
         + u5d
-            * (x36 * x37 * (2.0 * ig33 - 2.0 * ig22_lean)
-                + mg_lean
-                    * (2.0 * (l6 * x37 * x252 * x460) + 2.0 * (l6 * x37 * x68 * x463)))
-        + u10d * x1352;
+            * (x32 * x33 * (2.0 * ig22_lean - 2.0 * ig33)
+                - mg_lean * (2.0 * x1158 - 2.0 * (l6 * x33 * x56 * x408))) + u10d * x1207
+        + u3d * x1161);
     dq[50usize] = 0.0;
     dq[51usize] = 0.0;
     dq[52usize] = 0.0;
-    dq[53usize] = id22 * (x2 * u3d - u3 * x3 * x131);
+    dq[53usize] = -(id22 * (u3 * x3 * x122 - x2 * u3d));
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
     dq[56usize] = 0.0;
@@ -5789,273 +5247,259 @@ pub fn dynamics_jacobian(
     dq[59usize] = 0.0;
     dq[60usize] = 0.0;
     dq[61usize] = 0.0;
-    dq[62usize] = u1d * x787 + u2d * x467;
-    dq[63usize] = x1026 + x1027 - x1028 + x1036 + x1045 - x1337
-        + u3 * (x1024 - x1025 + x1034 + x1035 + x1043 + x1044)
-        + g * (d3 * (-(mf * x16) - x16 * mg_gyro) - me * x16 * x86)
-        + d3 * x444 * (x7 * (x5 * x810 - u3 * x4 * x807) + x6 * x812)
-        + me * (x7 * (x5 * x86 * x804 - u3 * x4 * x86 * x801) + x6 * x86 * x806)
-        + u1d * x836 + u2d * x956 + u3d * x1081
-        - rf * x4 * lam_4 * (x6 * x1088 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32))
-        - lam_5
-            * (d3 * x20
+    dq[62usize] = -(u1d * x427 + u2d * x416);
+    dq[63usize] = x928 - x929 - x930 + x938 + x947 + x1191 - x1192 - x1193
+        + u3 * (x926 - x927 - x936 + x937 - x945 + x946)
+        - me * (x7 * (u3 * x4 * x77 * x743 - x5 * x77 * x740) - x6 * x77 * x745)
+        + u3d * x980
+        + lam_5
+            * (d3 * x15
                 + rf
-                    * (-(x20 * x45 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
-                        - x10 * x44 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
-    dq[64usize] = x1135 + x1136 - x1137 - x1351 + x7 * x127 * x1354 + x6 * x277 * x1355
-        + g * x2 * x4 * x7 * (d3 * x772 - me * x86)
-        + d3 * x444
-            * (x7 * (x4 * (x563 - x566 - x857) + x5 * (x557 + x559 + x860 + x861 - x862))
-                + x6 * x864) + if11 * (x1149 - x1118 + x1150)
-        + ig11_gyro * (x1166 - x1118 + x1167)
-        + me
-            * (x7 * (x4 * (x86 * x544 - x86 * x848) + x5 * (x86 * x853 + x86 * x531))
-                + x6 * x86 * x854) + u1d * x899 + u2d * x962 + u3d * x1212 + u4d * x1321
-        + me * x5 * x7 * u5d * x1345
+                    * (x11 * x15 * ir0 + x5 * x14 * x15 * ir0.powi(3i32)
+                        - x10 * x14 * ir0 - x10 * x14 * x15.powi(2i32) * ir0.powi(3i32)))
+        - rf * x4 * lam_4 * (x6 * x986 - x2 * ir0 - x3 * x14 * x15 * ir0.powi(3i32))
+        - d3 * x398 * (x7 * (u3 * x4 * x750 + x5 * x749) + x6 * x752)
+        - g * (me * x14 * x77 + d3 * (mf * x14 + x14 * mg_gyro));
+    dq[64usize] = x1028 + x1029 + x1030 - x1206
+        - me
+            * (x7 * (x4 * (x77 * x786 - x77 * x478) + x5 * (x77 * x499 - x77 * x780))
+                + x6 * x77 * x787) + u1d * x813 + u2d * x863 - u3d * x1099 - u4d * x1176
         - lam_4
             * (d3 * x5 * x7
                 + rf
-                    * (x5 * (x777 + x778)
-                        + x2 * x4.powi(2i32) * x7
-                            * (x6 * x1217 - x3 * x19 * ir0.powi(3i32))))
-        - x4 * lam_5
-            * (rf
-                * (x2 * x7
-                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
-                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
-                - x94);
+                    * (x2 * x4.powi(2i32) * x7 * (x6 * x1104 - x3 * x15 * ir0.powi(3i32))
+                        + x5 * (x719 - x720)))
+        + x4 * lam_5
+            * (x86
+                + rf
+                    * (x17
+                        + x2 * x7
+                            * (x5 * x15 * ir0.powi(3i32) - x1209
+                                - x10 * x15.powi(2i32) * ir0.powi(3i32))
+                        - x3 * x6 * x15 * ir0)) + if11 * (x127 - x1041 - x1042)
+        + ig11_gyro * (x127 - x1057 - x1058)
+        - d3 * x398
+            * (x6 * x796 - x7 * (x4 * (x510 - x513 + x794) + x5 * (x522 + x791 + x792)))
+        - g * x2 * x4 * x7 * (d3 * x398 + me * x77) - x6 * x118 * x1211
+        - x7 * x118 * x1210;
     dq[65usize] = 0.0;
-    dq[66usize] = x1237 - x312 - x313 + x1238 + x1239 + x1248 + x1249 + x1259 + x1260
-        + g * (d3 * (-(mf * x45) - mg_gyro * x45) - me * x45 * x86)
-        + d3 * x444
-            * (x6 * (x5 * x568 - x4 * x561 + x917 + x918)
-                + x7 * (x97 - x570 - x571 + x5 * x916 - x4 * x912))
-        + me
-            * (x6 * (x5 * x86 * x544 - x4 * x86 * x531 + x86 * x908)
-                + x7 * (x5 * x86 * x906 - x86 * x550 - x4 * x86 * x902)) + u1d * x928
-        + u2d * x968 + u3d * x1266 + u4d * x1331 + u5d * x1349
+    dq[66usize] = -(x275 - x276 - x1112 - x1113 + x1121 - x1122 + x1129 - x1130
+        - g * (d3 * (mf * x11 + x11 * mg_gyro) + me * x11 * x77)
+        - d3 * x398
+            * (x6 * (x4 * x523 + x5 * x515 - x832 - x833)
+                + x7 * (x89 - x525 - x526 - x4 * x831 - x5 * x828))
+        - me
+            * (x6 * (x4 * x77 * x499 + x5 * x77 * x478 - x77 * x823)
+                - x7 * (x4 * x77 * x820 + x5 * x77 * x819 - x77 * x506)) + u2d * x867
+        - u3d * x1138 + u4d * x1185 - u5d * x1205
         - lam_1
-            * (x251
-                + rf
-                    * (x1083 + x1216 + x1310 + x1311 + x45.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x45.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x45 * ir0)
-                        + 3.0 * (x19 * x20 * x45.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x45 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x45.powi(2i32) * ir0.powi(5i32))))
-        - x4 * lam_4
-            * (rf * (x1333 + x6 * x1272 - x3 * x19 * x45 * ir0.powi(3i32)) - x32)
+            * (x24
+                - rf
+                    * (2.0 * x730 - x1103 + x1166 + x11.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x11.powi(2i32) * ir0)))
+        - x4 * lam_4 * (x28 + rf * (x1186 + x1187 - x3 * x11 * x15 * ir0.powi(3i32)))
         - lam_5
-            * (d3 * x257
-                + rf
-                    * (-(x16 * x20 * ir0) - x5 * x19 * x45 * ir0.powi(3i32)
-                        - x10 * x13 * ir0 - x10 * x19 * x20 * x45 * ir0.powi(3i32)));
+            * (x23
+                - rf
+                    * (x14 * x15 * ir0 + x5 * x11 * x15 * ir0.powi(3i32)
+                        - x10 * x11 * ir0 - x10 * x11 * x15.powi(2i32) * ir0.powi(3i32)))
+        + u1d * x839);
     dq[67usize] = 0.0;
     dq[68usize] = 0.0;
     dq[69usize] = 0.0;
     dq[70usize] = 0.0;
     dq[71usize] = 0.0;
     dq[72usize] = 0.0;
-    dq[73usize] = u3d * x276 + x1314 + x1315
-        + rf
-            * (lam_4 * (-x23 - x16.powi(2i32) * x19 * ir0.powi(3i32))
-                - x4 * x7 * x16 * x19 * lam_5 * ir0.powi(3i32));
-    dq[74usize] = x1326 + x1327
+    dq[73usize] = u3d * x253 + x1169 + x1170
+        - rf
+            * (x4 * x7 * x14 * x15 * lam_5 * ir0.powi(3i32)
+                - lam_4 * (x717 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
+    dq[74usize] = -(x1179 + x1180
         + rf * x7
             * (x4
                 * (x2
-                    * (-(x16 * x19 * lam_4 * ir0.powi(3i32))
-                        - x4 * x7 * x19 * lam_5 * ir0.powi(3i32)) + x3 * lam_4 * ir0)
-                + x5 * lam_5 * ir0) + x2 * x4 * x7 * u3d * x245 + x5 * x7 * u4d * x245;
+                    * (x14 * x15 * lam_4 * ir0.powi(3i32)
+                        + x4 * x7 * x15 * lam_5 * ir0.powi(3i32)) - x3 * lam_4 * ir0)
+                - x5 * lam_5 * ir0) - x2 * x4 * x7 * u3d * x235 - x5 * x7 * u4d * x235);
     dq[75usize] = 0.0;
-    dq[76usize] = u3d * x320 + x1335 + x1336
+    dq[76usize] = -(u3d * x288 - x1188 - x1189
         + rf
-            * (x4 * lam_5 * (-(x6 * ir0) - x7 * x19 * x45 * ir0.powi(3i32))
-                + lam_4 * (-(x257 * ir0) - x16 * x19 * x45 * ir0.powi(3i32)))
-        + x4 * x6 * u4d * x489 + x7 * u5d * x489;
+            * (x4 * lam_5 * (x6 * ir0 - x7 * x11 * x15 * ir0.powi(3i32))
+                - lam_4 * (x1209 + x11 * x14 * x15 * ir0.powi(3i32))) + x7 * u5d * x235
+        + x4 * x6 * u4d * x235);
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
     dq[79usize] = 0.0;
     dq[80usize] = 0.0;
     dq[81usize] = 0.0;
     dq[82usize] = 0.0;
-    dq[83usize] = ig22_gyro * (x1019 + x1040 + x16 * u3d);
-    dq[84usize] = ig22_gyro
-        * (x1128 + x1162 + x1163 + x1164 + x7 * (x2 * x4 * u3d + x5 * u4d));
+    dq[83usize] = ig22_gyro * (x921 - x943 + x14 * u3d);
+    dq[84usize] = -(ig22_gyro
+        * (x1021 + x1053 - x1054 - x1055 - x7 * (x2 * x4 * u3d + x5 * u4d)));
     dq[85usize] = 0.0;
-    dq[86usize] = ig22_gyro
-        * (x177 - x4 * x6 * u4d - x7 * u5d + x1234 + x1255 + x1256 + u3d * x45);
+    dq[86usize] = -(ig22_gyro
+        * (x11 * u3d + x4 * x6 * u4d + x7 * u5d - x170 + x1118 + x1125 + x1126));
     dq[87usize] = 0.0;
     dq[88usize] = 0.0;
     dq[89usize] = 0.0;
     dq[90usize] = 0.0;
     dq[91usize] = 0.0;
-    dq[92usize] = mg_lean * (l6 * u1d * x788 + l6 * u2d * x472);
-    dq[93usize] = x1061 + x1062 + x1063 + x1064
+    dq[92usize] = mg_lean * (x1163 - x1164);
+    dq[93usize] = -(x962 + x963 + x964 - x965
         + mg_lean
-            * (l6 * (-(u3 * x37 * x68 * x817) - x36 * x824 - x37 * x64 * x822)
-                + g * l6 * x471 + x1 * l6 * u1d * x816 + x0 * l6 * u2d * x481)
-        + u3d * x1082;
-    dq[94usize] = x1187 + x1188 + x1189 + x1190 + x1191
-        + mg_lean
-            * (l6
-                * (x37 * x64 * (x595 - x592 - x877 + x878 + x879) - x37 * x68 * x873
-                    - x36 * x881 - x37 * x67 * x611) + g * x2 * l6 * x37 * x67
-                + l6 * u1d * x900 + l6 * u2d * x963 + l6 * u5d * x1346
-                + l6.powi(2i32) * x37 * u10d * x64 * (2.0 * x468 + 2.0 * x599))
-        + u3d * x1214 + u4d * x1322;
+            * (x1196 - x1197 - x1198
+                - l6 * (x32 * x756 + x33 * x56 * x760 + u3 * x33 * x59 * x758))
+        + u3d * x981);
+    dq[94usize] = -(x1078 + x1079 + x1080 - x1081 - x1082 + u3d * x1101 - u4d * x1177
+        - mg_lean
+            * (x1208
+                + l6
+                    * (x33 * x59 * (x567 + x568 + x804) + x33 * x56 * x1202 - x32 * x802)
+                - l6 * u1d * x814 - l6 * u2d * x864));
     dq[95usize] = 0.0;
     dq[96usize] = 0.0;
     dq[97usize] = 0.0;
     dq[98usize] = 0.0;
-    dq[99usize] = k9 + x1289 + x1290 + x1291 + x1292 + x1293
-        + mg_lean
+    dq[99usize] = k9 - x1146 - x1147 - x1148 - x1149 - u3d * x1162 - u5d * x1207
+        + u4d * x1195
+        - mg_lean
             * (l6
-                * (x37 * x620 - x36 * x68 * x596 - x37 * x68 * x937 - x36 * x945
-                    - x36 * x64 * x611 - x37 * x64 * x943) + g * l6 * x478
-                + l6 * u1d * x951 + l6 * u2d * x971
+                * (x32 * x844 - x32 * x56 * x572 + x33 * x56 * x852 + x32 * x59 * x566
+                    + x33 * x59 * x850 - x33 * x554) + l6 * u1d * x855 - l6 * u2d * x869
                 + l6.powi(2i32) * u10d
-                    * (2.0 * (x36 * x37 * x68.powi(2i32)) - 2.0 * (x36 * x37)
-                        + 2.0 * (x36 * x37 * x64.powi(2i32)))) + u3d * x1308
-        + u4d * x1339 + u5d * x1352;
+                    * (2.0 * (x32 * x33) - 2.0 * (x32 * x33 * x59.powi(2i32))
+                        - 2.0 * (x32 * x33 * x56.powi(2i32))) + g * l6 * x431);
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x0 * x1357 - x1 * x1358)
-        + rr * md * (2.0 * (u3 * x1 * x3) - 2.0 * (u4 * x0 * x2))
-        + me * (x0 * x1359 - x1 * x1360) + mf * x1363 + mg_gyro * x1363
-        + mg_lean * (x0 * x1364 - x1 * x1365);
-    du[3usize] = mc * (x1 * (x1369 - x1370) + u3 * x0 * x1366)
-        + rr * md * (2.0 * (u4 * x1 * x3) - 2.0 * (u3 * x0 * x2))
-        + me * (x1 * (x1374 - x1375) + u3 * x0 * x1371) + mf * x1381 + mg_gyro * x1381
-        + mg_lean * (x1 * (x1385 - x1386) + u3 * x0 * x1382);
-    du[4usize] = mc * (x1 * (x1389 - x1390) + x0 * x1387)
-        + me * (x1 * (x1396 - x1397) + x0 * x1392) + mf * x1404 + mg_gyro * x1404
-        + mg_lean * (x1 * (x1411 - x1412) + x0 * x1407);
+    du[2usize] = mc * (x1 * x1213 - x0 * x1215)
+        - rr * md * (2.0 * (u4 * x0 * x2) - 2.0 * (u3 * x1 * x3))
+        + me * (x1 * x1216 - x0 * x1218) + mf * x1222 + mg_gyro * x1222
+        - mg_lean * (x0 * x1223 + x1 * x1224);
+    du[3usize] = mc * (x1 * x1227 + u3 * x0 * x1226)
+        - rr * md * (2.0 * (u3 * x0 * x2) - 2.0 * (u4 * x1 * x3))
+        + me * (x1 * x1231 + u3 * x0 * x1229) + mf * x1237 + mg_gyro * x1237
+        + mg_lean * (x1 * x1241 - u3 * x0 * x1239);
+    du[4usize] = -(mc * (x1 * x1244 + x0 * x1243) - me * (x1 * x1250 - x0 * x1248)
+        - mf * x1256 - mg_gyro * x1256 + mg_lean * (x1 * x1263 - x0 * x1261));
     du[5usize] = 0.0;
-    du[6usize] = me * (x1 * (x1418 - x1419) + x0 * x1414) + mf * x1425 + mg_gyro * x1425;
+    du[6usize] = me * (x1 * x1268 - x0 * x1266) + mf * x1273 + mg_gyro * x1273;
     du[7usize] = 0.0;
     du[8usize] = 0.0;
-    du[9usize] = mg_lean * (x1 * (x1430 - x1431) + x0 * l6 * x1426);
+    du[9usize] = -(mg_lean * (x1 * x1277 - x0 * l6 * x1275));
     du[10usize] = 0.0;
     du[11usize] = 0.0;
-    du[12usize] = mc * (x1 * x1357 + x0 * x1358)
-        + rr * md * (-(2.0 * (u4 * x1 * x2)) - 2.0 * (u3 * x0 * x3))
-        + me * (x1 * x1359 + x0 * x1360) + mf * x1432 + mg_gyro * x1432
-        + mg_lean * (x1 * x1364 + x0 * x1365);
-    du[13usize] = mc * (x0 * (x1370 - x1369) + u3 * x1 * x1366)
-        + rr * md * (-(2.0 * (u3 * x1 * x2)) - 2.0 * (u4 * x0 * x3))
-        + me * (x0 * (x1375 - x1374) + u3 * x1 * x1371) + mf * x1433 + mg_gyro * x1433
-        + mg_lean * (x0 * (x1386 - x1385) + u3 * x1 * x1382);
-    du[14usize] = mc * (x0 * (x1390 - x1389) + x1 * x1387)
-        + me * (x0 * (x1397 - x1396) + x1 * x1392) + mf * x1434 + mg_gyro * x1434
-        + mg_lean * (x0 * (x1412 - x1411) + x1 * x1407);
+    du[12usize] = -(mc * (x1 * x1215 + x0 * x1213)
+        + rr * md * (2.0 * (u4 * x1 * x2) + 2.0 * (u3 * x0 * x3))
+        + me * (x1 * x1218 + x0 * x1216) + mf * x1278 + mg_gyro * x1278
+        + mg_lean * (x1 * x1223 - x0 * x1224));
+    du[13usize] = mc * (u3 * x1 * x1226 - x0 * x1227)
+        - rr * md * (2.0 * (u3 * x1 * x2) + 2.0 * (u4 * x0 * x3))
+        - me * (x0 * x1231 - u3 * x1 * x1229) - mf * x1279 - mg_gyro * x1279
+        - mg_lean * (x0 * x1241 + u3 * x1 * x1239);
+    du[14usize] = mc * (x0 * x1244 - x1 * x1243) + mg_lean * (x0 * x1263 + x1 * x1261)
+        - me * (x1 * x1248 + x0 * x1250) - x398 * (x1 * x1253 + x0 * x1255);
     du[15usize] = 0.0;
-    du[16usize] = me * (x0 * (x1419 - x1418) + x1 * x1414) + mf * x1435
-        + mg_gyro * x1435;
+    du[16usize] = -(me * (x0 * x1268 + x1 * x1266) + mf * x1280 + mg_gyro * x1280);
     du[17usize] = 0.0;
     du[18usize] = 0.0;
-    du[19usize] = mg_lean * (x0 * (x1431 - x1430) + x1 * l6 * x1426);
+    du[19usize] = mg_lean * (x0 * x1277 + x1 * l6 * x1275);
     du[20usize] = 0.0;
     du[21usize] = 0.0;
     du[22usize] = x2
-        * (x4 * x1508 + x3 * (x1089 + 2.0 * x1090)
-            + x5 * (-x343 - x1443 - x1444 - x1445 - x1446 - x1449 - x1450) + x67 * x1505)
-        + mc * (x3 * x399 * x1357 + x51 * x1358) + me * (x403 * x1359 + x406 * x1360)
-        + mf * x1436 + mg_gyro * x1436 + mg_lean * (x420 * x1364 + x423 * x1365)
-        + x3 * (x2 * (x978 + x979 + x980) + x1437 - x1438)
-        + x13 * (x350 + x351 + x1463 + x1464 + x1465)
-        + x19 * (x353 + x354 - x355 - x356 + x1469) + x13 * (x1475 + x1476)
-        + if22 * x19 * x1477 + x13 * (x1482 + x1483) + x19 * ig22_gyro * x1484
-        + x481 * x1506 + x478 * x1507;
+        * (x3 * x989 + x59 * x1352
+            - x5 * (x307 + x1285 - x1286 - x1287 - x1288 + x1293 - x1294) - x4 * x1355)
+        + mc * (x3 * x49 * x1215 - x44 * x1213) + me * (x365 * x1218 - x368 * x1216)
+        + mf * x1281 + mg_gyro * x1281 + mg_lean * (x380 * x1223 + x383 * x1224)
+        + x3 * (x2 * x892 + x1289 - x1290) + x11 * (x315 + x316 - x1309 - x1310 - x1311)
+        + x15 * (x318 + x319 - x320 - x321 + x1314) + if22 * x15 * x1323
+        + x15 * ig22_gyro * x1331 + x433 * x1353 - x11 * (x1321 + x1322)
+        - x11 * (x1329 + x1330) - x431 * x1354;
     du[23usize] = x2
-        * (x4 * x1552 + x5 * (x367 - x366 + x368 - x1512 - x1513 - x1514) + x67 * x1549
-            + 2.0 * x1553) + x3 * (x361 + x362 + x363 - x364 - x365 + x398)
-        + mc * (u3 * x3 * x399 * x1366 + u5 * x2 * x51 * x1368 - u4 * x3 * x51 * x1367)
-        + me * (u3 * x403 * x1371 + x2 * x406 * x1373 - x3 * x406 * x1372) + mf * x1509
-        + mg_gyro * x1509
-        + mg_lean * (u3 * x420 * x1382 + x2 * x423 * x1384 - x3 * x423 * x1383)
-        + x13 * (x371 - x372 + x1520 + x1521 + x1522)
-        + x19 * (x375 + x376 - x377 - x378 + x1524) + x13 * (x1528 + x1529)
-        + if22 * x19 * x1530 + x13 * (x1533 + x1534) + x19 * ig22_gyro * x1535
-        + x481 * x1550 + x478 * x1551;
+        * (x59 * x1395 + 2.0 * x1399 - x5 * (x324 - x325 - x332 - x1357 + x1358 + x1360)
+            - x4 * x1398)
+        + mc * (u5 * x2 * x44 * x1214 - u4 * x3 * x44 * x1225 - u3 * x3 * x49 * x1226)
+        + mg_lean * (u3 * x380 * x1239 - x2 * x383 * x1238 + x3 * x383 * x1240)
+        + x11 * (x333 - x334 - x1366 + x1367 - x1368)
+        + x15 * (x337 + x338 - x339 - x340 + x1370) + x11 * (x1374 - x1375)
+        + if22 * x15 * x1376 + x11 * (x1379 - x1380) + x15 * ig22_gyro * x1381
+        + x433 * x1396 - me * (x2 * x368 * x1230 + x3 * x368 * x1228 + u3 * x365 * x1229)
+        - x431 * x1397 - x398 * (x3 * x91 * x1232 + u3 * x372 * x1233 - x2 * x91 * x1235)
+        - x3 * (x327 - x328 - x329 - x330 + x331 + x361);
     du[24usize] = x2
-        * (x4 * x1581 + x5 * (x381 - 2.0 * x139 - x140 - x279 + x382) + x67 * x1578)
-        + x7 * (x217 + x230) * x1561
-        + mc * (x2 * x51 * x334 + x3 * x399 * x1387 - x3 * x51 * x1388)
-        + me * (x403 * x1392 + x2 * x406 * x1395 - x3 * x406 * x1394) + mf * x1554
-        + mg_gyro * x1554
-        + mg_lean * (x420 * x1407 + x2 * x423 * x1410 - x3 * x423 * x1409)
-        + x13 * (x1558 + x1559 + x1560) + x19 * (x1562 + x1563) + x13 * (x1566 - x387)
-        + x13 * (x1568 + x1569) + x481 * x1579 + x478 * x1580;
-    du[25usize] = x2 * (id22 * x4 * x126 + id22 * x5 * x127);
-    du[26usize] = me * (x403 * x1414 + x2 * x406 * x1417 - x3 * x406 * x1416)
-        + mf * x1582 + mg_gyro * x1582 + x13 * (x389 - x182 + x1584)
-        + x19 * (x179 + 2.0 * x180 - x390 + x1588) + ie31 * x2 * x4 * x1589
-        + x13 * (x1591 - x213) + if22 * x19 * x1587 + x13 * (x1592 - x226)
-        + x19 * ig22_gyro * x1587;
-    du[27usize] = x2 * x4 * x1600 + x13 * (x1594 - x393) + x1601;
-    du[28usize] = x1601 + x2 * x4 * x1599;
-    du[29usize] = mg_lean * (l6 * x420 * x1426 + x2 * x423 * x1429 - x3 * x423 * x1428)
-        + x2 * ig31 * x67 * x1604 + x481 * x1605 + x478 * x1606;
+        * (x59 * x1424 - x5 * (x132 - 2.0 * x133 - x257 - x342 - x343) - x4 * x1427)
+        + mc * (x2 * x44 * x298 + x3 * x49 * x1243 + x3 * x44 * x1242)
+        + me * (x365 * x1248 + x2 * x368 * x1249 - x3 * x368 * x1247) + mf * x1400
+        + mg_gyro * x1400
+        - mg_lean * (x380 * x1261 - x3 * x383 * x1262 - x2 * x383 * x1258)
+        - x11 * (x348 - x1411) - x433 * x1425 + x11 * (x1404 + x1405 + x1406)
+        - x15 * (x1407 + x1408) + x11 * (x1413 + x1414) + x431 * x1426
+        - x7 * (x210 + x224) * x1402;
+    du[25usize] = x360;
+    du[26usize] = me * (x365 * x1266 - x2 * x368 * x1267 - x3 * x368 * x1265)
+        + mf * x1428 + mg_gyro * x1428 - x11 * (x175 - x350 + x1430)
+        + x15 * (x172 + 2.0 * x173 - x351 - x1433) - ie31 * x2 * x4 * x1434
+        - x11 * (x206 - x1436) - if22 * x15 * x1432 - x11 * (x220 - x1437)
+        - x15 * ig22_gyro * x1432;
+    du[27usize] = x2 * x4 * x1445 - x11 * (x354 - x1439) - x1446;
+    du[28usize] = -(x1446 - x2 * x4 * x1444);
+    du[29usize] = -(mg_lean
+        * (l6 * x380 * x1275 - x3 * l6 * x383 * x1276 - x2 * l6 * x383 * x1274)
+        - x2 * ig31 * x59 * x1448 + x433 * x1449 + x431 * x1450);
     du[30usize] = 0.0;
     du[31usize] = 0.0;
-    du[32usize] = x4
-        * (x343 + x1443 + x1444 + x1445 + x1446 + x1449 + x1450 + x6 * x1608
-            + x7 * (x355 - x353 - x354 + x356 - x1469 - x1609 - x1610)) + x5 * x1508
-        + x2 * (mc * x56 * x1358 - 2.0 * x1553)
-        + me * (x2 * x428 * x1360 - x3 * x7 * x86 * x1360) + mf * x1607 + mg_gyro * x1607
-        + mg_lean * (x2 * x438 * x1365 + x3 * l6 * x37 * x1365) + x64 * x1505
-        + x37 * x68 * x1506 + x36 * x68 * x1507;
+    du[32usize] = -(x5 * x1355 + x2 * (2.0 * x1399 + mc * x49 * x1213)
+        + me * (x2 * x386 * x1216 - x3 * x7 * x77 * x1216) + mf * x1451 + mg_gyro * x1451
+        - x56 * x1352 - mg_lean * x396 * x1224 + x33 * x59 * x1353 + x32 * x59 * x1354
+        - x4
+            * (x307 + x1285 - x1286 - x1287 - x1288 + x1293 - x1294 - x7 * x1455
+                + x6 * x1452));
     du[33usize] = x4
-        * (x366 - x367 - x368 + x1512 + x1513 + x1514 + x6 * x1612
-            + x7 * (x377 - x375 - x376 + x378 - x1524 - x1613 - x1614)) + x5 * x1552
-        + u5 * mc * x56 * x1368 + me * (x428 * x1373 + x7 * x86 * x1372) + mf * x1611
-        + mg_gyro * x1611 + mg_lean * (x438 * x1384 - l6 * x37 * x1383) + x64 * x1549
-        + x37 * x68 * x1550 + x36 * x68 * x1551;
-    du[34usize] = mc * x56 * x334
-        + x4
-            * (2.0 * x139 + x140 + x279 - x381 - x382 + x6 * x1616
-                + x7 * (x7 * x489 * x1561 - x1562 - x1563)) + x5 * x1581
-        + me * (x428 * x1395 + x7 * x86 * x1394) + mf * x1615 + mg_gyro * x1615
-        + mg_lean * (x438 * x1410 - l6 * x37 * x1409) + x64 * x1578 + x37 * x68 * x1579
-        + x36 * x68 * x1580;
-    du[35usize] = id22 * x5 * x126 - id22 * x4 * x127;
-    du[36usize] = x4
-        * (x6 * x1618 + x7 * (x390 - x179 - 2.0 * x180 - x1588 - x1619 - x1620))
-        + me * (x428 * x1417 + x7 * x86 * x1416) + mf * x1617 + mg_gyro * x1617
-        + ie31 * x5 * x1589;
-    du[37usize] = x4 * x6 * x1621 + x5 * x1600;
-    du[38usize] = x4 * x6 * x1597 + x5 * x1599;
-    du[39usize] = mg_lean * (x438 * x1429 - l6 * x37 * x1428) + ig31 * x64 * x1604
-        + x37 * x68 * x1605 + x36 * x68 * x1606;
+        * (x324 - x325 - x332 - x1357 + x1358 + x1360 + x6 * x1456 - x7 * x1459)
+        + x398 * (d3 * x7 * x1232 + x390 * x1235) + u5 * mc * x49 * x1214
+        - me * (x386 * x1230 - x7 * x77 * x1228)
+        - mg_lean * (x394 * x1238 - l6 * x33 * x1240) + x56 * x1395 - x33 * x59 * x1396
+        - x32 * x59 * x1397 - x5 * x1398;
+    du[34usize] = mc * x49 * x298
+        + x4 * (x132 - 2.0 * x133 - x257 - x342 - x343 + x7 * x1462 - x6 * x1461)
+        + me * (x386 * x1249 + x7 * x77 * x1247) + mf * x1460 + mg_gyro * x1460
+        + mg_lean * (l6 * x33 * x1262 + x394 * x1258) + x56 * x1424 + x33 * x59 * x1425
+        + x32 * x59 * x1426 - x5 * x1427;
+    du[35usize] = -(id22 * x126);
+    du[36usize] = -(x4 * (x6 * x1464 + x7 * x1467)
+        + me * (x386 * x1267 - x7 * x77 * x1265) + mf * x1463 + mg_gyro * x1463
+        + ie31 * x5 * x1434);
+    du[37usize] = x5 * x1445 - x4 * x6 * x1468;
+    du[38usize] = -(x4 * x6 * x1442 - x5 * x1444);
+    du[39usize] = mg_lean * (l6.powi(2i32) * x33 * x1276 + l6 * x394 * x1274)
+        + ig31 * x56 * x1448 + x33 * x59 * x1449 - x32 * x59 * x1450;
     du[40usize] = 0.0;
     du[41usize] = 0.0;
-    du[42usize] = x1437 - x1438 + x2 * (x978 + x979 + x980 + x1089)
-        + x6 * (x353 + x354 - x355 - x356 + x1469 + x1609 + x1610) + x7 * x1608
-        + mc * (x54 * x1357 - x3 * x59 * x1358) + me * (x449 * x1359 - x3 * x451 * x1360)
-        + mf * x1622 + mg_gyro * x1622 + mg_lean * (x460 * x1364 - x3 * x463 * x1365)
-        + x36 * x1506 - x37 * x1507;
-    du[43usize] = x361 + x362 + x363 - x364 - x365 + x398
-        + x6 * (x375 + x376 - x377 - x378 + x1524 + x1613 + x1614) + x7 * x1612
-        + mc * (u3 * x54 * x1366 + u4 * x59 * x1367)
-        + me * (u3 * x449 * x1371 + x451 * x1372) + mf * x1623 + mg_gyro * x1623
-        + mg_lean * (u3 * x460 * x1382 + x463 * x1383) + x36 * x1550 - x37 * x1551;
-    du[44usize] = x6 * (x1562 + x1563 + x1625) + x7 * x1616
-        + mc * (x54 * x1387 + x59 * x1388) + me * (x449 * x1392 + x451 * x1394)
-        + mf * x1624 + mg_gyro * x1624 + mg_lean * (x460 * x1407 + x463 * x1409)
-        + x36 * x1579 - x37 * x1580;
+    du[42usize] = x1289 - x1290 + x2 * x1201 + x6 * x1455 + x7 * x1452
+        - mc * (x47 * x1215 + x3 * x44 * x1213) - me * (x400 * x1218 + x3 * x368 * x1216)
+        - mf * x1469 - mg_gyro * x1469 - mg_lean * (x408 * x1223 - x3 * x411 * x1224)
+        + x32 * x1353 - x33 * x1354;
+    du[43usize] = -(x327 - x328 - x329 - x330 + x331 + x361
+        + mc * (u4 * x44 * x1225 - u3 * x47 * x1226)
+        + me * (x368 * x1228 - u3 * x400 * x1229) + mf * x1470 + mg_gyro * x1470
+        + mg_lean * (u3 * x408 * x1239 - x411 * x1240) - x32 * x1396 + x33 * x1397
+        - x7 * x1456 - x6 * x1459);
+    du[44usize] = -(x6 * x1462 + x7 * x1461 + mc * (x47 * x1243 - x44 * x1242)
+        + me * (x400 * x1248 + x368 * x1247) + mf * x1471 + mg_gyro * x1471
+        - mg_lean * (x408 * x1261 + x411 * x1262) + x32 * x1425 - x33 * x1426);
     du[45usize] = 0.0;
-    du[46usize] = x6 * (x179 + 2.0 * x180 - x390 + x1588 + x1619 + x1620) + x7 * x1618
-        + me * (x449 * x1414 + x451 * x1416) + mf * x1626 + mg_gyro * x1626;
-    du[47usize] = x7 * x1621;
-    du[48usize] = x7 * x1597;
-    du[49usize] = mg_lean * (l6 * x460 * x1426 + x463 * x1428) + x36 * x1605
-        - x37 * x1606;
+    du[46usize] = -(x7 * x1464 + me * (x400 * x1266 + x368 * x1265) + mf * x1472
+        + mg_gyro * x1472 - x6 * x1467);
+    du[47usize] = -(x7 * x1468);
+    du[48usize] = -(x7 * x1442);
+    du[49usize] = mg_lean * (l6 * x408 * x1275 + l6 * x411 * x1276) - x32 * x1449
+        - x33 * x1450;
     du[50usize] = 0.0;
     du[51usize] = 0.0;
-    du[52usize] = id22 * x2 * x131;
-    du[53usize] = x398;
+    du[52usize] = x360;
+    du[53usize] = -(id22 * x326);
     du[54usize] = 0.0;
     du[55usize] = 0.0;
     du[56usize] = 0.0;
@@ -6064,62 +5508,61 @@ pub fn dynamics_jacobian(
     du[59usize] = 0.0;
     du[60usize] = 0.0;
     du[61usize] = 0.0;
-    du[62usize] = x1471 - x357 - x358 + x1472 + x1473 + x1479 + x1480 + x1486 + x1487
-        + d3 * x444 * (x7 * (-(x3 * x5 * x1362) - x4 * x1361) + x2 * x6 * x1362)
-        + me
-            * (x7 * (-(x3 * x5 * x86 * x1360) - x4 * x86 * x1359)
-                + x2 * x6 * x86 * x1360);
-    du[63usize] = x1525 - x379 + x1526 + x1531 + x1536
-        + x4 * (x7 * (x179 + x180 + x212 + x225 - x394 - x396 - x1353) + x6 * x1355)
-        + d3 * x444 * (x7 * (x5 * x1377 - u3 * x4 * x1376) + x6 * x1378)
-        + me * (x7 * (x5 * x86 * x1372 - u3 * x4 * x86 * x1371) + x6 * x86 * x1373);
-    du[64usize] = x1564 + x1565 + x6 * x1354
-        + x7 * (x182 + x213 + x226 - ie11 * x162 - x391 - x392)
-        + d3 * x444 * (x7 * (x5 * x1400 - x4 * x1398) + x6 * x1401)
-        + if11 * (2.0 * x124 - x174 + x210 + x1557)
-        + ig11_gyro * (2.0 * x124 - x174 + x223 + x1557)
-        + me * (x7 * (x5 * x86 * x1394 - x4 * x86 * x1392) + x6 * x86 * x1395);
+    du[62usize] = -(x322 + x323 - x1316 + x1317 + x1318 + x1325 - x1326 + x1333 - x1334
+        - d3 * x398 * (x7 * (x4 * x1221 + x3 * x5 * x1219) - x2 * x6 * x1219)
+        - me
+            * (x7 * (x4 * x77 * x1218 + x3 * x5 * x77 * x1216) - x2 * x6 * x77 * x1216));
+    du[63usize] = -(x341 + x1371 - x1372 - x1377 - x1382 - x4 * (x7 * x1210 + x6 * x1211)
+        - d3 * x398 * (x7 * (x5 * x1232 - u3 * x4 * x1233) + x6 * x1235)
+        - me * (x7 * (x5 * x77 * x1228 - u3 * x4 * x77 * x1229) - x6 * x77 * x1230));
+    du[64usize] = x1409 + x1410 - x6 * x1210
+        + me * (x7 * (x4 * x77 * x1248 + x5 * x77 * x1247) + x6 * x77 * x1249)
+        + if11 * (2.0 * x115 - x167 + x204 - x1403)
+        + ig11_gyro * (2.0 * x115 - x167 + x217 - x1403)
+        + d3 * x398 * (x7 * (x4 * x1253 + x5 * x1252) + x6 * x1254)
+        + x7 * (x175 + x206 + x220 - ie11 * x153 - x352 - x353);
     du[65usize] = 0.0;
-    du[66usize] = ie31 * x1589
-        + d3 * x444 * (x7 * (d3 * x5 * x1421 - d3 * x4 * x1420) + d3 * x6 * x7 * x1422)
-        + me * (x7 * (x5 * x86 * x1416 - x4 * x86 * x1414) + x6 * x86 * x1417);
-    du[67usize] = x1600;
-    du[68usize] = x1599;
+    du[66usize] = -(ie31 * x1434
+        - me * (x7 * (x4 * x77 * x1266 + x5 * x77 * x1265) - x6 * x77 * x1267)
+        - d3 * x398 * (x7 * (d3 * x4 * x1270 + d3 * x5 * x1269) - d3 * x6 * x7 * x1271));
+    du[67usize] = x1445;
+    du[68usize] = x1444;
     du[69usize] = 0.0;
     du[70usize] = 0.0;
     du[71usize] = 0.0;
-    du[72usize] = x1609 + x1610;
-    du[73usize] = x1613 + x1614;
-    du[74usize] = x1625;
+    du[72usize] = x1453 + x1454;
+    du[73usize] = x1457 + x1458;
+    du[74usize] = -(x7 * x235 * x1402);
     du[75usize] = 0.0;
-    du[76usize] = x1619 + x1620;
+    du[76usize] = -(x1465 + x1466);
     du[77usize] = 0.0;
     du[78usize] = 0.0;
     du[79usize] = 0.0;
     du[80usize] = 0.0;
     du[81usize] = 0.0;
-    du[82usize] = x1610;
-    du[83usize] = x1614;
-    du[84usize] = x7 * ig22_gyro * x1561;
+    du[82usize] = x1454;
+    du[83usize] = x1458;
+    du[84usize] = -(x7 * ig22_gyro * x1402);
     du[85usize] = 0.0;
-    du[86usize] = x1620;
+    du[86usize] = -(ig22_gyro * x1432);
     du[87usize] = 0.0;
     du[88usize] = 0.0;
     du[89usize] = 0.0;
     du[90usize] = 0.0;
     du[91usize] = 0.0;
-    du[92usize] = x1500 + x1501 + x1502 + x1503 + x1504
-        + l6 * mg_lean * (x3 * x37 * x64 * x1365 - x37 * x68 * x1364 - x2 * x36 * x1365);
-    du[93usize] = x1544 + x1545 + x1546 + x1547 + x1548
-        + l6 * mg_lean * (-(u3 * x37 * x68 * x1382) - x36 * x1384 - x37 * x64 * x1383);
-    du[94usize] = x1573 + x1574 + x1575 + x1576 - x1577
-        + l6 * mg_lean * (-(x37 * x68 * x1407) - x36 * x1410 - x37 * x64 * x1409);
+    du[92usize] = x1347 + x1348 - x1349 + x1350 + x1351
+        - l6 * mg_lean * (x33 * x59 * x1223 + x418 * x1224);
+    du[93usize] = x1390 - x1391 + x1392 - x1393 - x1394
+        + l6 * mg_lean * (x32 * x1238 - u3 * x33 * x59 * x1239 + x33 * x56 * x1240);
+    du[94usize] = x1419 - x1420 + x1421 + x1422 + x1423
+        - l6 * mg_lean * (x32 * x1258 - x33 * x56 * x1262 - x33 * x59 * x1261);
     du[95usize] = 0.0;
     du[96usize] = 0.0;
     du[97usize] = 0.0;
     du[98usize] = 0.0;
-    du[99usize] = c9 + ig31 * x1604
-        + l6 * mg_lean * (-(l6 * x37 * x68 * x1426) - x36 * x1429 - x37 * x64 * x1428);
+    du[99usize] = c9 + ig31 * x1448
+        - l6 * mg_lean
+            * (l6 * x32 * x1274 - l6 * x33 * x56 * x1276 - l6 * x33 * x59 * x1275);
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -6171,7 +5614,7 @@ pub fn dynamics_jacobian(
     dr[48usize] = 0.0;
     dr[49usize] = -1.0;
 }
-/// `d(B u)/dq`, row-major. 727 operations.
+/// `d(B u)/dq`, row-major. 623 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -6203,139 +5646,114 @@ pub fn velocity_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
-    let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x8 = x2 * x7 + x3 * x5 * x6;
+    let x9 = x3 * x7 - x2 * x5 * x6;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = d2 * x5;
-    let x25 = d1 * x5;
-    let x26 = d2 * x4;
-    let x27 = d3 * x7;
-    let x28 = d3 * x6;
-    let x29 = rf * x7 * x20 * ir0;
-    let x30 = u2 * x0 - u1 * x1;
-    let x31 = x15 - x14;
-    let x32 = x12 - x11;
-    let x33 = x29 - d1 - x28;
-    let x34 = d2 * x3 * x5;
-    let x35 = d3 * x16;
-    let x36 = -d1 - x28;
-    let x37 = d3 * x32;
-    let x38 = -x8 - x9;
-    let x39 = -(u1 * x0) - u2 * x1;
-    let x40 = d1 + x28;
-    let x41 = x19 * ir0.powi(3i32);
-    let x42 = x19 * ir0;
-    let x43 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x44 = x3 * ir0;
-    let x45 = x6 * x20 * ir0;
-    let x46 = x20.powi(2i32) * ir0;
-    let x47 = x16 * x31 * ir0;
-    let x48 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x49 = x31 * ir0;
-    let x50 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x51 = -x49 - x50;
-    let x52 = x16 * ir0;
-    let x53 = x19 * x20 * ir0.powi(3i32);
-    let x54 = x22 - x53;
-    let x55 = x20 * x38 * ir0;
-    let x56 = x13 * x16 * ir0;
-    let x57 = x16 * x19 * x20 * x32 * ir0.powi(3i32);
-    let x58 = x13 * ir0;
-    let x59 = x19 * x20 * x32 * ir0.powi(3i32);
-    let x60 = -x58 - x59;
-    let x61 = rf * (x7 * x60 - x45) - x27;
-    let x62 = x19.powi(2i32) * ir0;
-    let x63 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x64 = x49 + x50;
-    let x65 = x42 - x23 - x41 - x43;
-    let x66 = x34
+    let x13 = ir0;
+    let x14 = d2 * x5;
+    let x15 = d3 * x9;
+    let x16 = d2 * x4;
+    let x17 = d3 * x7;
+    let x18 = d3 * x6;
+    let x19 = rf * x7 * x11 * ir0;
+    let x20 = u2 * x0 - u1 * x1;
+    let x21 = d1 + x18 + x19;
+    let x22 = x5 * x21;
+    let x23 = d2 * x3 * x5;
+    let x24 = d3 * x10;
+    let x25 = d1 + x18;
+    let x26 = x5 * x25;
+    let x27 = -(u1 * x0 + u2 * x1);
+    let x28 = x2 * (rr + d1 * x5 - x16);
+    let x29 = x11 * ir0;
+    let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
+    let x31 = x3 * ir0;
+    let x32 = x6 * x11 * ir0;
+    let x33 = x8 * x11 * ir0;
+    let x34 = x11.powi(2i32) * ir0;
+    let x35 = x10.powi(2i32) * ir0;
+    let x36 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let x37 = x10 * ir0;
+    let x38 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x39 = x37 + x38;
+    let x40 = x3 * x25;
+    let x41 = x11.powi(2i32) * ir0.powi(3i32);
+    let x42 = x13 + x41;
+    let x43 = x9 * x10 * ir0;
+    let x44 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x45 = x9 * ir0;
+    let x46 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x47 = x45 + x46;
+    let x48 = x17 - rf * (x32 - x7 * x47);
+    let x49 = x11.powi(4i32) * ir0.powi(3i32);
+    let x50 = rf * x5 * x7 * x39;
+    let x51 = x23
         + x4
-            * (rf * x7
-                * (x2
-                    * (x49 + 3.0 * x50 - x52 + x16 * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                        + x19.powi(2i32) * x31 * ir0.powi(3i32)
-                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                    + x3 * x65) + x3 * x40);
-    let x67 = x53 - x22;
-    let x68 = x35
+            * (x40
+                - rf * x7
+                    * (x2
+                        * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x30));
+    let x52 = x24
         + rf
-            * (x55 + x56 + 3.0 * x57 + x19 * x38 * ir0.powi(3i32)
-                + x16 * x32 * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x32 * ir0.powi(5i32)) + x31 * x32 * ir0
-                + x19.powi(2i32) * x31 * x32 * ir0.powi(3i32) + x10 * x19 * ir0
-                + x19.powi(2i32) * x20 * x38 * ir0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)));
-    let x69 = x58 + x59;
-    let x70 = x7 * x20 * ir0;
-    let x71 = x2 * x16 * x19 * ir0.powi(3i32) - x44;
-    let x72 = rf * x2 * x4 * x7.powi(2i32) * x67;
-    let x73 = x27
+            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - x8 * x11 * ir0.powi(3i32)
+                - x9 * x10 * ir0.powi(3i32)
+                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+                + x8 * x11.powi(3i32) * ir0.powi(3i32)
+                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+    let x53 = x6 * x47;
+    let x54 = x7 * x11 * ir0;
+    let x55 = x31 - x2 * x10 * x11 * ir0.powi(3i32);
+    let x56 = d2 + rf * x2 * x4 * x7.powi(2i32) * x42;
+    let x57 = x17
         + rf
             * (x7
-                * (x58 + 3.0 * x59 + x32 * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x32 * ir0.powi(5i32)) - x32 * ir0
-                    - x19.powi(2i32) * x32 * ir0.powi(3i32)
-                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)))
-                + x6 * (x23 + x41 - x42 + x43));
-    let x74 = x27 + rf * (x45 + x7 * x69);
+                * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
+                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
+    let x58 = x8 * ir0;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    dq[3usize] = u4
-        * (x37 + x2 * (rr + x25 - x26)
-            + rf
-                * (x46 + 2.0 * x47 + 3.0 * x48 + x53 + x16.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                    + 2.0 * (x16 * x19.powi(2i32) * x31 * ir0.powi(3i32)) + x62 + x63
-                    + 3.0 * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        + u5 * x66 + u7 * x68;
-    dq[4usize] = u4 * x66
-        + u5 * x2
-            * (x5 * x40 - x26
+    dq[3usize] = u5 * x51 + u7 * x52
+        - u4
+            * (x15 - x28
+                - rf
+                    * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
+                        + x10.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x49
+                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
+    dq[4usize] = u4 * x51
+        - u5 * x2
+            * (x16 - x26
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x53 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32))) + x5 * x65))
-        + u7 * x2 * x4 * x73;
+                        * (2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
+                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x30))
+        + u7 * x2 * x4 * x57;
     dq[5usize] = 0.0;
-    dq[6usize] = u4 * x68 + u5 * x2 * x4 * x73
-        + u7
-            * (x37
-                + rf
-                    * (x46 + x53 + x62 + x63 + x32.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x32.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x32 * ir0)
-                        + 3.0 * (x19 * x20 * x32.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x32 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x32.powi(2i32) * ir0.powi(5i32))));
+    dq[6usize] = u4 * x52 + u5 * x2 * x4 * x57
+        - u7
+            * (x15
+                - rf
+                    * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x9.powi(2i32) * ir0)));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
     dq[11usize] = 0.0;
-    dq[12usize] = x30;
+    dq[12usize] = x20;
     dq[13usize] = 0.0;
     dq[14usize] = 0.0;
     dq[15usize] = 0.0;
@@ -6345,7 +5763,7 @@ pub fn velocity_constraint_jacobian(
     dq[19usize] = 0.0;
     dq[20usize] = 0.0;
     dq[21usize] = 0.0;
-    dq[22usize] = x39;
+    dq[22usize] = x27;
     dq[23usize] = 0.0;
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
@@ -6355,79 +5773,72 @@ pub fn velocity_constraint_jacobian(
     dq[29usize] = 0.0;
     dq[30usize] = 0.0;
     dq[31usize] = 0.0;
-    dq[32usize] = x30;
-    dq[33usize] = u8 * rf * (x23 + x16.powi(2i32) * x19 * ir0.powi(3i32))
-        + u3 * (x2 * (x26 - rr - x25) - x37 + rf * (-x46 - x47 - x48))
-        + u5 * (rf * x71 + rf * x5 * x7 * x64)
-        + u7 * rf * x4 * (x6 * x51 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32));
-    dq[34usize] = u8 * rf * x4 * x7 * x71
-        + u3 * (x4 * (rf * x7 * (x2 * (x52 - x50) + x3 * x20 * ir0) + x3 * x36) - x34)
-        + u5
-            * (x4 * (x29 - d1 - x28 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x72 - d2))
-        + u7
+    dq[32usize] = x20;
+    dq[33usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
+        - u7 * rf * x4 * (x6 * x39 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32))
+        + u8 * rf * (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)));
+    dq[34usize] = -(u5
+        * (x4 * (d1 + x18 + x19 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
+            + x5 * x56) + u3 * (x23 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x39) + x40))
+        - u7
             * (d3 * x5 * x7
                 + rf
-                    * (x5 * (x44 + x45)
-                        + x2 * x4.powi(2i32) * x7
-                            * (x6 * x54 - x3 * x19 * ir0.powi(3i32))));
+                    * (x2 * x4.powi(2i32) * x7 * (x6 * x42 - x3 * x11 * ir0.powi(3i32))
+                        + x5 * (x31 - x32))) + u8 * rf * x4 * x7 * x55);
     dq[35usize] = 0.0;
-    dq[36usize] = u8 * rf * (x38 * ir0 + x16 * x19 * x32 * ir0.powi(3i32))
-        + u3 * (rf * (-x55 - x56 - x57) - x35)
-        + u5 * (rf * x2 * x19 * x32 * ir0.powi(3i32) + x5 * x74)
-        + u7 * x4 * (rf * (x70 + x6 * x60 - x3 * x19 * x32 * ir0.powi(3i32)) - x28);
+    dq[36usize] = -(u8 * rf * (x58 + x9 * x10 * x11 * ir0.powi(3i32))
+        + u5 * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x48)
+        + u3 * (x24 + rf * (x33 + x43 + x44))
+        + u7 * x4 * (x18 + rf * (x53 + x54 - x3 * x9 * x11 * ir0.powi(3i32))));
     dq[37usize] = 0.0;
     dq[38usize] = 0.0;
     dq[39usize] = 0.0;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
-    dq[42usize] = x39;
-    dq[43usize] = u8 * rf * x4 * x7 * x16 * x19 * ir0.powi(3i32)
-        + u3 * rf * x4 * x7 * x51
-        + u4
-            * (x2 * (rf * x5 * x7 * x51 - x27 - rf * x6 * x20 * ir0)
-                - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x26 - rr - x5 * (d1 + x28 - x29) - rf * x6 * x64))
-        + u5 * (x2 * (x24 - x4 * x33) - rf * x3 * x4 * x7 * x64)
-        + u7
-            * (d3 * x20
+    dq[42usize] = x27;
+    dq[43usize] = u8 * rf * x4 * x7 * x10 * x11 * ir0.powi(3i32)
+        + u3 * rf * x4 * x7 * x39
+        + u5 * (x2 * (x14 + x4 * x21) + rf * x3 * x4 * x7 * x39)
+        - u4
+            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x17 - rf * x6 * x11 * ir0 - x50)
+                + x3 * (rr - x16 + x22 - rf * x6 * x39))
+        - u7
+            * (d3 * x11
                 + rf
-                    * (-(x20 * x32 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
-                        - x10 * x31 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
-    dq[44usize] = u8 * rf * x7
-        * (x2 * x4.powi(2i32) * x7 * x19 * ir0.powi(3i32) - x5 * ir0)
-        + u3
-            * (x26 + x5 * x36
-                + rf * x7 * (x2 * x4.powi(2i32) * x7 * x54 + x5 * x20 * ir0))
-        + u4
-            * (x2
-                * (x24 + x4 * (d1 + x28 + rf * x7 * (x2 * x5 * x7 * x54 - x23))
-                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x67)
-        + u5 * x3 * (x5 * x33 + x4 * (d2 - x72))
-        + u7 * x4
-            * (rf
-                * (x2 * x7
-                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
-                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
-                - d3 * x3 * x7);
+                    * (x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
+                        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32)));
+    dq[44usize] = -(u7 * x4
+        * (d3 * x3 * x7
+            + rf
+                * (x13
+                    + x2 * x7
+                        * (x5 * x11 * ir0.powi(3i32) - x58
+                            - x8 * x11.powi(2i32) * ir0.powi(3i32))
+                    - x3 * x6 * x11 * ir0))
+        - u3 * (x16 - x26 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x42))
+        + u5 * x3 * (x22 - x4 * x56)
+        - u4
+            * (rf * x2 * x3 * x4 * x6 * x7 * x42
+                + x2
+                    * (x14 + x4 * (d1 + x18 + rf * x7 * (x29 + x2 * x5 * x7 * x42))
+                        - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        + u8 * rf * x7 * (x5 * ir0 - x2 * x4.powi(2i32) * x7 * x11 * ir0.powi(3i32)));
     dq[45usize] = 0.0;
     dq[46usize] = x4
-        * (u8 * rf * (x6 * ir0 + x7 * x19 * x32 * ir0.powi(3i32)) - u5 * x3 * x74)
-        + u3 * x4 * x61
+        * (u8 * rf * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32)) - u5 * x3 * x48)
         + u4
-            * (x2 * x5 * x61 - rf * x19 * x32 * ir0.powi(3i32)
-                - x3 * (x28 + rf * (x6 * x69 - x70)))
-        + u7
-            * (d3 * x38
-                + rf
-                    * (-(x16 * x20 * ir0) - x5 * x19 * x32 * ir0.powi(3i32)
-                        - x10 * x13 * ir0 - x10 * x19 * x20 * x32 * ir0.powi(3i32)));
+            * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x48
+                - x3 * (x18 + rf * (x53 + x54)))
+        - u7
+            * (d3 * x8
+                - rf
+                    * (x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
+                        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32))) - u3 * x4 * x48;
     dq[47usize] = 0.0;
     dq[48usize] = 0.0;
     dq[49usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 3194 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2478 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -6468,439 +5879,346 @@ pub fn acceleration_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
-    let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x8 = x2 * x7 + x3 * x5 * x6;
+    let x9 = x3 * x7 - x2 * x5 * x6;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = d1 * x4;
-    let x25 = d2 * x5;
-    let x26 = x24 + x25;
-    let x27 = d1 * x5;
-    let x28 = d2 * x4;
-    let x29 = d3 * x7;
-    let x30 = d3 * x6;
-    let x31 = rf * x6 * x20 * ir0;
-    let x32 = rf * x7 * x20 * ir0;
-    let x33 = u5 * x2 * x4 * x7;
-    let x34 = u5 * x2 * x4 * x6;
-    let x35 = u1 * x0;
-    let x36 = u2 * x1;
-    let x37 = u2 * x0;
-    let x38 = u1 * x1;
-    let x39 = x15 - x14;
-    let x40 = x12 - x11;
-    let x41 = u5.powi(2i32) * x2 * x5 * x7;
-    let x42 = u5.powi(2i32) * x2 * x5 * x6;
-    let x43 = x32 - d1 - x30;
-    let x44 = u5 * x3 * x4 * x6;
-    let x45 = d2 * x3 * x5;
-    let x46 = d3 * x16;
-    let x47 = u5 * d2;
-    let x48 = u5 * d2 * x5;
-    let x49 = u7 * d3 * x6;
-    let x50 = u7 * d3 * x7;
-    let x51 = -d1 - x30;
-    let x52 = x5 * x51;
-    let x53 = u3 * x3;
-    let x54 = u4 * x5;
-    let x55 = d3 * x40;
-    let x56 = -x8 - x9;
-    let x57 = u4 * x3 * x4 * x7;
-    let x58 = u5 * x5 * x6;
-    let x59 = u7 * x4 * x7;
-    let x60 = u7 * x4 * x6;
-    let x61 = u5 * x5 * x7;
-    let x62 = u5.powi(2i32) * x3 * x5 * x7;
-    let x63 = u4 * x2 * x4 * x7;
-    let x64 = -(u3 * x1);
-    let x65 = u3 * x0;
-    let x66 = -(u3 * x0);
-    let x67 = -x35 - x36;
-    let x68 = u5 * x4 * x43;
-    let x69 = x28 - rr - x27;
-    let x70 = d1 + x30;
-    let x71 = u4.powi(2i32);
-    let x72 = u7 * x5;
-    let x73 = -u4 - x72;
-    let x74 = u5 * x4 * x6;
-    let x75 = x7 * x73 + x74;
-    let x76 = u7 + x54;
-    let x77 = x3 * x75 + x2 * x6 * x76;
-    let x78 = x2 * x69;
-    let x79 = -x24 - x25;
-    let x80 = -u4 - 2.0 * x72;
-    let x81 = u4 + x72;
-    let x82 = x7 * x81 - x74;
-    let x83 = x2 * x82 + x3 * x6 * x76;
-    let x84 = u5 * x4 * x7;
-    let x85 = x6 * x81 + x84;
-    let x86 = -u7 - x54;
-    let x87 = x2 * x85 + x3 * x7 * x86;
-    let x88 = rr + x27 - x28;
-    let x89 = x19 * ir0.powi(3i32);
-    let x90 = x19 * ir0;
-    let x91 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x92 = x3 * ir0;
-    let x93 = x6 * x20 * ir0;
-    let x94 = d1 + x30 - x32;
-    let x95 = x5 * x94;
-    let x96 = x6 * x73 - x84;
-    let x97 = x2 * x96 + x3 * x7 * x76;
-    let x98 = x6 * x80 - 2.0 * x84;
-    let x99 = -(2.0 * u7) - x54;
-    let x100 = u4 * (x3 * x98 + x2 * x7 * x99) - x41 + u7 * (2.0 * x34 + u7 * x20);
-    let x101 = 2.0 * x74 + x7 * x80;
-    let x102 = 2.0 * u7 + x54;
-    let x103 = u4 + 2.0 * x72;
-    let x104 = 2.0 * x84 + x6 * x103;
-    let x105 = x41 + u4 * (x3 * x104 + x2 * x7 * x102) + u7 * (u7 * x19 - 2.0 * x34);
-    let x106 = 2.0 * x24 + 2.0 * x25;
-    let x107 = x3 * x96;
-    let x108 = x2 * x7 * x86;
-    let x109 = x107 + x108;
-    let x110 = u5 * x43;
-    let x111 = x97 * ir0;
-    let x112 = x19 * x20 * x87 * ir0.powi(3i32);
-    let x113 = x111 + x112;
-    let x114 = u7 * x6 * x20 * ir0;
-    let x115 = x50 + rf * (x7 * x113 + x114);
-    let x116 = -x111 - x112;
-    let x117 = u4 * x2 * ir0;
-    let x118 = x3 * x19 * x87 * ir0.powi(3i32);
-    let x119 = u7 * x7 * x20 * ir0;
-    let x120 = x92 + x93;
-    let x121 = x5 * x120;
-    let x122 = x20 * x109 * ir0;
-    let x123 = x16 * x97 * ir0;
-    let x124 = x16 * x19 * x20 * x87 * ir0.powi(3i32);
-    let x125 = x109 * ir0;
-    let x126 = x16 * x19 * x87 * ir0.powi(3i32);
-    let x127 = u4 * (rr - x28 + x95);
-    let x128 = u4 * (x29 + x31);
-    let x129 = x47 - x50 + rf * (x7 * x116 - x114);
-    let x130 = u5 * x4 * x94;
-    let x131 = x6 * x113;
-    let x132 = u5 * ir0;
-    let x133 = u5 * x5 * x43;
-    let x134 = u5 * x4 * x115;
-    let x135 = x2 * x75 + x3 * x6 * x86;
-    let x136 = u4 * x2 * x4 * x6 + x3 * (-x58 - x59);
-    let x137 = x61 - x60;
-    let x138 = u7 * x56;
-    let x139 = u5.powi(2i32);
-    let x140 = u7.powi(2i32);
-    let x141 = x20.powi(2i32) * ir0;
-    let x142 = x16 * x39 * ir0;
-    let x143 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x144 = -x141 - x142 - x143;
-    let x145 = x39 * ir0;
-    let x146 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x147 = -x145 - x146;
-    let x148 = x2 * (x60 - x61) - x57;
-    let x149 = x16 * ir0;
-    let x150 = x149 - x146;
-    let x151 = x19 * x20 * ir0.powi(3i32);
-    let x152 = x22 - x151;
-    let x153 = x20 * x56 * ir0;
-    let x154 = x13 * x16 * ir0;
-    let x155 = x16 * x19 * x20 * x40 * ir0.powi(3i32);
-    let x156 = -x153 - x154 - x155;
-    let x157 = x13 * ir0;
-    let x158 = x19 * x20 * x40 * ir0.powi(3i32);
-    let x159 = -x157 - x158;
-    let x160 = x7 * x159 - x93;
-    let x161 = rf * x160 - x29;
-    let x162 = x19.powi(2i32) * ir0;
-    let x163 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x164 = x145 + x146;
-    let x165 = x90 - x23 - x89 - x91;
-    let x166 = x45
+    let x13 = ir0;
+    let x14 = d1 * x4;
+    let x15 = d2 * x5;
+    let x16 = x14 + x15;
+    let x17 = d3 * x9;
+    let x18 = d1 * x5;
+    let x19 = d2 * x4;
+    let x20 = d3 * x7;
+    let x21 = d3 * x6;
+    let x22 = rf * x6 * x11 * ir0;
+    let x23 = rf * x7 * x11 * ir0;
+    let x24 = u1 * x0;
+    let x25 = u2 * x1;
+    let x26 = u2 * x0;
+    let x27 = u1 * x1;
+    let x28 = x26 - x27;
+    let x29 = d1 + x21 + x23;
+    let x30 = x5 * x29;
+    let x31 = d2 * x3 * x5;
+    let x32 = d3 * x10;
+    let x33 = u5 * d2;
+    let x34 = u5 * d2 * x5;
+    let x35 = u7 * d3 * x6;
+    let x36 = u7 * d3 * x7;
+    let x37 = d1 + x21;
+    let x38 = x5 * x37;
+    let x39 = u3 * x3;
+    let x40 = u4 * x5;
+    let x41 = u4 * x3 * x4 * x7;
+    let x42 = u5 * x5 * x6;
+    let x43 = u7 * x4 * x7;
+    let x44 = u7 * x4 * x6;
+    let x45 = u5 * x5 * x7;
+    let x46 = u4 * x2 * x4 * x7;
+    let x47 = -(u3 * x1);
+    let x48 = u3 * x0;
+    let x49 = -(u3 * x0);
+    let x50 = x24 + x25;
+    let x51 = u5 * x4 * x29;
+    let x52 = rr + x18 - x19;
+    let x53 = u7 * x5;
+    let x54 = u4 + x53;
+    let x55 = u5 * x4 * x6;
+    let x56 = x55 - x7 * x54;
+    let x57 = u7 + x40;
+    let x58 = x3 * x56 + x2 * x6 * x57;
+    let x59 = x2 * x52;
+    let x60 = u4 + 2.0 * x53;
+    let x61 = x3 * x6 * x57 - x2 * x56;
+    let x62 = u5 * x4 * x7;
+    let x63 = x6 * x54 + x62;
+    let x64 = x2 * x63 - x3 * x7 * x57;
+    let x65 = x11 * ir0;
+    let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
+    let x67 = x3 * ir0;
+    let x68 = x6 * x11 * ir0;
+    let x69 = x67 - x68;
+    let x70 = x8 * x11 * ir0;
+    let x71 = 2.0 * x55 - x7 * x60;
+    let x72 = 2.0 * u7 + x40;
+    let x73 = u5.powi(2i32) * x2 * x5 * x6 + u4 * (x3 * x71 + x2 * x6 * x72)
+        + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * x9);
+    let x74 = 2.0 * x62 + x6 * x60;
+    let x75 = u5.powi(2i32) * x2 * x5 * x7 + u4 * (x3 * x74 + x2 * x7 * x72)
+        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x11);
+    let x76 = 2.0 * x14 + 2.0 * x15;
+    let x77 = x3 * x63;
+    let x78 = x2 * x7 * x57;
+    let x79 = x77 + x78;
+    let x80 = u5 * x29;
+    let x81 = x64 * ir0;
+    let x82 = x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x83 = x81 + x82;
+    let x84 = u7 * x6 * x11 * ir0;
+    let x85 = rf * (x84 + x7 * x83);
+    let x86 = x36 - x85;
+    let x87 = u4 * x2 * ir0;
+    let x88 = x3 * x11 * x64 * ir0.powi(3i32);
+    let x89 = u7 * x7 * x11 * ir0;
+    let x90 = x6 * x83;
+    let x91 = x10 * x64 * ir0;
+    let x92 = x10 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x93 = x11 * x79 * ir0;
+    let x94 = x10 * x11 * x64 * ir0.powi(3i32);
+    let x95 = x79 * ir0;
+    let x96 = u4 * (rr - x19 + x30);
+    let x97 = u4 * (x20 - x22);
+    let x98 = x33 - x36 + x85;
+    let x99 = u3 * x11 * ir0 + u8 * ir0;
+    let x100 = u5 * ir0;
+    let x101 = x11 * x58 * ir0;
+    let x102 = x8 * x64 * ir0;
+    let x103 = x8 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x104 = u5 * x5 * x29;
+    let x105 = u5 * x4 * x86;
+    let x106 = x11.powi(2i32) * ir0;
+    let x107 = u4 * x3 * x52;
+    let x108 = x42 + x43;
+    let x109 = u4 * x2 * x4 * x6 - x3 * x108;
+    let x110 = x44 - x45;
+    let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
+    let x112 = u7 * x8;
+    let x113 = x10.powi(2i32) * ir0;
+    let x114 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let x115 = x106 - x113 - x114;
+    let x116 = x10 * ir0;
+    let x117 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x118 = x116 + x117;
+    let x119 = x41 - x2 * x110;
+    let x120 = x3 * x37;
+    let x121 = x11.powi(2i32) * ir0.powi(3i32);
+    let x122 = x13 + x121;
+    let x123 = x9 * x10 * ir0;
+    let x124 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x125 = x70 + x123 + x124;
+    let x126 = x9 * ir0;
+    let x127 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x128 = x126 + x127;
+    let x129 = x68 - x7 * x128;
+    let x130 = x20 - rf * x129;
+    let x131 = x11.powi(4i32) * ir0.powi(3i32);
+    let x132 = rf * x5 * x7 * x118;
+    let x133 = x31
         + x4
-            * (rf * x7
-                * (x2
-                    * (x145 + 3.0 * x146 - x149 + x16 * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                        + x19.powi(2i32) * x39 * ir0.powi(3i32)
-                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                    + x3 * x165) + x3 * x70);
-    let x167 = x4 * (d1 + x30 + rf * x7 * (x2 * x5 * x7 * x152 - x23));
-    let x168 = x25 + x167;
-    let x169 = x151 - x22;
-    let x170 = x46
+            * (x120
+                - rf * x7
+                    * (x2
+                        * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x66));
+    let x134 = x4 * (d1 + x21 + rf * x7 * (x65 + x2 * x5 * x7 * x122));
+    let x135 = x15 + x134;
+    let x136 = x32
         + rf
-            * (x153 + x154 + 3.0 * x155 + x19 * x56 * ir0.powi(3i32)
-                + x16 * x40 * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x40 * ir0.powi(5i32)) + x39 * x40 * ir0
-                + x19.powi(2i32) * x39 * x40 * ir0.powi(3i32) + x10 * x19 * ir0
-                + x19.powi(2i32) * x20 * x56 * ir0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)));
-    let x171 = x157 + x158;
-    let x172 = x6 * x171;
-    let x173 = x7 * x20 * ir0;
-    let x174 = x30 + rf * (x172 - x173);
-    let x175 = x2 * x16 * x19 * ir0.powi(3i32) - x92;
-    let x176 = rf * x2 * x4 * x7.powi(2i32) * x169;
-    let x177 = x29
+            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - x8 * x11 * ir0.powi(3i32)
+                - x9 * x10 * ir0.powi(3i32)
+                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+                + x8 * x11.powi(3i32) * ir0.powi(3i32)
+                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+    let x137 = x6 * x128;
+    let x138 = x7 * x11 * ir0;
+    let x139 = x137 + x138;
+    let x140 = x21 + rf * x139;
+    let x141 = x67 - x2 * x10 * x11 * ir0.powi(3i32);
+    let x142 = d2 + rf * x2 * x4 * x7.powi(2i32) * x122;
+    let x143 = x20
         + rf
             * (x7
-                * (x157 + 3.0 * x158 + x40 * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x40 * ir0.powi(5i32)) - x40 * ir0
-                    - x19.powi(2i32) * x40 * ir0.powi(3i32)
-                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)))
-                + x6 * (x23 + x89 - x90 + x91));
-    let x178 = x93 + x7 * x171;
-    let x179 = x29 + rf * x178;
-    let x180 = x2 * ir0;
-    let x181 = x3 * x16 * x19 * ir0.powi(3i32);
-    let x182 = x6 * x147 - x180 - x181;
-    let x183 = -(x20 * x40 * ir0) - x5 * x16 * x19 * ir0.powi(3i32) - x10 * x39 * ir0
-        - x10 * x16 * x19 * x20 * ir0.powi(3i32);
-    let x184 = x3 * x19 * ir0.powi(3i32);
-    let x185 = x6 * x152 - x184;
-    let x186 = x10 * ir0 - x5 * x19 * ir0.powi(3i32) - x10 * x19 * x20 * ir0.powi(3i32);
-    let x187 = x3 * x6 * x20 * ir0;
-    let x188 = x6 * x159;
-    let x189 = x3 * x19 * x40 * ir0.powi(3i32);
-    let x190 = -(x16 * x20 * ir0) - x5 * x19 * x40 * ir0.powi(3i32) - x10 * x13 * ir0
-        - x10 * x19 * x20 * x40 * ir0.powi(3i32);
-    let x191 = x6 * ir0;
-    let x192 = x7 * x19 * x40 * ir0.powi(3i32);
-    let x193 = u4 * d2 * x2;
-    let x194 = -(2.0 * u4) - 2.0 * x72;
-    let x195 = 2.0 * u4 + 2.0 * x72;
-    let x196 = x23 + x16.powi(2i32) * x19 * ir0.powi(3i32);
-    let x197 = x56 * ir0 + x16 * x19 * x40 * ir0.powi(3i32);
-    let x198 = x3 * x85 + x2 * x7 * x76;
-    let x199 = x62 + u4 * (x2 * x98 + x3 * x7 * x102) + u7 * (u7 * x39 - 2.0 * x44);
-    let x200 = x57 + x2 * x137;
-    let x201 = u5 * u7 * x5 * x6;
-    let x202 = 2.0 * x61 - 2.0 * x60;
-    let x203 = x2 * (x4 * x7 * (-x71 - x139 - x140) - 2.0 * x201) + u4 * x3 * x202;
-    let x204 = x71 + x139 + x140;
-    let x205 = 2.0 * x60 - 2.0 * x61;
-    let x206 = u4 * (x3 * (x7 * x103 - 2.0 * x74) + x2 * x6 * x99) - x42
-        + u7 * (u7 * x13 - 2.0 * x33);
-    let x207 = x0 * u2d - x1 * u1d + u3 * x67;
-    let x208 = u3 * (x38 - x37) - x0 * u1d - x1 * u2d;
-    let x209 = x16 * x19 * x97 * ir0.powi(3i32);
-    let x210 = x198 * ir0;
-    let x211 = x16 * x20 * x87 * ir0.powi(3i32);
-    let x212 = x19 * x39 * x87 * ir0.powi(3i32);
-    let x213 = x19 * x20 * x109 * ir0.powi(3i32);
-    let x214 = x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
-    let x215 = x209 + x210 + x211 + x212 + x213 + 3.0 * x214;
-    let x216 = x7 * x215 + u7 * x6 * x164;
-    let x217 = -x209 - x210 - x211 - x212 - x213 - 3.0 * x214;
-    let x218 = u4 * ir0;
-    let x219 = x16 * x87 * ir0.powi(3i32);
-    let x220 = x19 * x109 * ir0.powi(3i32);
-    let x221 = x16 * x19.powi(2i32) * x87 * ir0.powi(5i32);
-    let x222 = u4 * x16 * x19 * ir0.powi(3i32);
-    let x223 = x19 * x87 * ir0.powi(3i32);
-    let x224 = -x222 - x223;
-    let x225 = x3 * x137;
-    let x226 = x225 - x63;
-    let x227 = x19 * x97 * ir0.powi(3i32);
-    let x228 = x20 * x87 * ir0.powi(3i32);
-    let x229 = x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
-    let x230 = x227 - x223 + x228 + 3.0 * x229;
-    let x231 = x200 * ir0;
-    let x232 = x19 * x20 * x148 * ir0.powi(3i32);
-    let x233 = x2 * x4 * (x7 * x230 + u7 * x6 * x169) + x231 + x232;
-    let x234 = x223 - x227 - x228 - 3.0 * x229;
-    let x235 = x87 * ir0.powi(3i32);
-    let x236 = x19.powi(2i32) * x87 * ir0.powi(5i32);
-    let x237 = -x235 - 3.0 * x236;
-    let x238 = x235 + 3.0 * x236;
-    let x239 = u8 * (x219 + x220 + 3.0 * x221);
-    let x240 = x16 * x19 * u8d * ir0.powi(3i32);
-    let x241 = u8d * ir0;
-    let x242 = u8 * x19 * x87 * ir0.powi(3i32);
-    let x243 = u3 * x113 - x241 - x242;
-    let x244 = u5 * x20 * ir0 - x231 - x232;
-    let x245 = x19 * x148 * ir0.powi(3i32);
-    let x246 = x3 * x82 + x2 * x6 * x86;
-    let x247 = u7 * x20 * ir0;
-    let x248 = x19 * x40 * x97 * ir0.powi(3i32);
-    let x249 = x83 * ir0;
-    let x250 = x20 * x40 * x87 * ir0.powi(3i32);
-    let x251 = x13 * x19 * x87 * ir0.powi(3i32);
-    let x252 = x19 * x20 * x135 * ir0.powi(3i32);
-    let x253 = x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32);
-    let x254 = x248 - x247 + x249 + x250 + x251 + x252 + 3.0 * x253;
-    let x255 = x111 + x112 + u7 * x171;
-    let x256 = x49 + rf * (x7 * x254 + x6 * x255);
-    let x257 = x247 - x248 - x249 - x250 - x251 - x252 - 3.0 * x253;
-    let x258 = x40 * x87 * ir0.powi(3i32);
-    let x259 = x19 * x135 * ir0.powi(3i32);
-    let x260 = x19.powi(2i32) * x40 * x87 * ir0.powi(5i32);
-    let x261 = -x258 - x259 - 3.0 * x260;
-    let x262 = x258 + x259 + 3.0 * x260;
-    let x263 = u8 * x16 * x19 * ir0.powi(3i32);
-    let x264 = u3 * x147 + x263;
-    let x265 = -x219 - x220 - 3.0 * x221;
-    let x266 = x40 * x97 * ir0;
-    let x267 = x19 * x20 * x40 * x87 * ir0.powi(3i32);
-    let x268 = u5 * rf * x4 * x7 * x164;
-    let x269 = u8 * x19 * ir0.powi(3i32);
-    let x270 = u3 * x152 + x269;
-    let x271 = u3 * x20 * ir0 - u8 * ir0;
-    let x272 = u5 * x3 * x43;
-    let x273 = u7 * x159 - x111 - x112;
-    let x274 = -(u4 * x174) - u5 * x4 * x179;
-    let x275 = -(2.0 * u7) - 2.0 * x54;
-    let x276 = x3 * (x6 * x194 - 2.0 * x84) + x2 * x7 * x275;
-    let x277 = 2.0 * x74 + x7 * x194;
-    let x278 = 2.0 * u7 + 2.0 * x54;
-    let x279 = 2.0 * x84 + x6 * x195;
-    let x280 = x2 * x205 - 2.0 * x57;
-    let x281 = x2 * x277 + x3 * x6 * x275;
-    let x282 = rf * (x114 + x7 * (x111 + x112 + u5 * x2 * x4 * x7 * x169));
+                * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
+                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
+    let x144 = x6 * x118 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32);
+    let x145 = x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
+        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x146 = x6 * x122 - x3 * x11 * ir0.powi(3i32);
+    let x147 = x5 * x69;
+    let x148 = x8 * ir0;
+    let x149 = x5 * x11 * ir0.powi(3i32) - x148 - x8 * x11.powi(2i32) * ir0.powi(3i32);
+    let x150 = x3 * x6 * x11 * ir0;
+    let x151 = x3 * x9 * x11 * ir0.powi(3i32);
+    let x152 = x137 + x138 - x151;
+    let x153 = x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
+        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x155 = x148 + x9 * x10 * x11 * ir0.powi(3i32);
+    let x156 = u4 * d2 * x2;
+    let x157 = 2.0 * u4 + 2.0 * x53;
+    let x158 = 2.0 * x42 + 2.0 * x43;
+    let x159 = 2.0 * x44 - 2.0 * x45;
+    let x160 = x2 * (x4 * x7 * x111 + 2.0 * (u5 * u7 * x5 * x6)) + u4 * x3 * x159;
+    let x161 = u4 * x2 * x16;
+    let x162 = 2.0 * x18 - 2.0 * x19;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x50;
+    let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
+    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+        - x11.powi(2i32) * x79 * ir0.powi(3i32);
+    let x166 = x7 * x165 + u7 * x6 * x118;
+    let x167 = x10 * x64 * ir0.powi(3i32);
+    let x168 = x10 * x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x169 = x11 * x79 * ir0.powi(3i32);
+    let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
+    let x171 = x6 * x165;
+    let x172 = u4 * x10 * x11 * ir0.powi(3i32);
+    let x173 = x11 * x64 * ir0.powi(3i32);
+    let x174 = x172 + x173;
+    let x175 = u7 * x7 * x118;
+    let x176 = x3 * x110;
+    let x177 = x46 + x176;
+    let x178 = 3.0 * x173 + 3.0 * (x11.powi(3i32) * x64 * ir0.powi(5i32));
+    let x179 = u7 * x6 * x122 + x7 * x178;
+    let x180 = x119 * ir0;
+    let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
+    let x182 = x2 * x4 * x179 - x180 - x181;
+    let x183 = x64 * ir0.powi(3i32);
+    let x184 = x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x185 = x183 + 3.0 * x184;
+    let x186 = x6 * x178;
+    let x187 = u7 * x7 * x122;
+    let x188 = u3 * x165;
+    let x189 = x167 + 3.0 * x168 - x169;
+    let x190 = u8 * x189;
+    let x191 = x10 * x11 * u8d * ir0.powi(3i32);
+    let x192 = u8d * ir0 + u8 * x11 * x64 * ir0.powi(3i32) + u3 * x83;
+    let x193 = x180 + x181 + u5 * x11 * ir0;
+    let x194 = x11 * x119 * ir0.powi(3i32);
+    let x195 = x100 + x194;
+    let x196 = x9 * x11 * x64 * ir0.powi(3i32);
+    let x197 = x61 * ir0;
+    let x198 = x9 * x11.powi(3i32) * x64 * ir0.powi(5i32);
+    let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
+    let x200 = u7 * x11 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
+    let x201 = x81 + x82 - u7 * x128;
+    let x202 = x7 * x200 - x6 * x201;
+    let x203 = x35 + rf * x202;
+    let x204 = x9 * x64 * ir0.powi(3i32);
+    let x205 = x9 * x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x206 = x204 + 3.0 * x205 + x11 * x61 * ir0.powi(3i32);
+    let x207 = x7 * x201;
+    let x208 = x6 * x200;
+    let x209 = x8 * x11 * x64 * ir0.powi(3i32);
+    let x210 = x58 * ir0;
+    let x211 = u3 * x118;
+    let x212 = u8 * x10 * x11 * ir0.powi(3i32);
+    let x213 = x211 + x212;
+    let x214 = x9 * x64 * ir0;
+    let x215 = x9 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x216 = u5 * rf * x4 * x7 * x118;
+    let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
+    let x218 = u5 * x3 * x29;
+    let x219 = u3 * x129;
+    let x220 = u8 * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32));
+    let x221 = u4 * x140 + u5 * x4 * x130;
+    let x222 = 2.0 * x55 - x7 * x157;
+    let x223 = 2.0 * u7 + 2.0 * x40;
+    let x224 = 2.0 * x62 + x6 * x157;
+    let x225 = x3 * x224 + x2 * x7 * x223;
+    let x226 = 2.0 * x41 - x2 * x159;
+    let x227 = x3 * x6 * x223 - x2 * x222;
+    let x228 = rf * (x84 + x7 * (x81 + x82 + u5 * x2 * x4 * x7 * x122));
+    let x229 = x81 + x82 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
     dq[3usize] = rf
-        * (9.0 * (x16 * x19 * x87.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x87 * x109 * ir0.powi(3i32))
-            + 15.0 * (x16 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x109 * ir0.powi(5i32))
-            + 6.0 * (x16 * x19 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x109 * ir0)
-            + 2.0 * (x87 * x198 * ir0)
-            + 3.0 * (x16 * x20 * x87.powi(2i32) * ir0.powi(3i32))
-            + 3.0 * (x19 * x39 * x87.powi(2i32) * ir0.powi(3i32))
-            + 18.0 * (x16 * x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x109 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x109 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x198 * ir0.powi(3i32))
-            + 6.0 * (x16 * x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
-            + 3.0 * (x19.powi(3i32) * x39 * x87.powi(2i32) * ir0.powi(5i32))
-            + 15.0 * (x16 * x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x109 * ir0.powi(5i32))
-            + x16 * x100 * ir0.powi(3i32) + x19 * x199 * ir0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(2i32) * x100 * ir0.powi(5i32)) + x39 * x100 * ir0
-            + 3.0 * (x16 * x19 * x20 * x100 * ir0.powi(3i32)) + x20 * x199 * ir0
-            + x16 * x105 * ir0 + x16 * x19.powi(2i32) * x105 * ir0.powi(3i32)
-            + x19
-                * (u4 * (x2 * x104 + x3 * x7 * x99) - x62 + u7 * (2.0 * x44 + u7 * x16))
-                * ir0 + x19.powi(2i32) * x39 * x100 * ir0.powi(3i32)
-            + x19.powi(2i32) * x20 * x199 * ir0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
-        + u4 * (u4 * x3 * x69 + u5 * x2 * x106) + u5.powi(2i32) * x3 * (x28 - x27)
-        + d3
-            * (u4 * (x2 * x101 + x3 * x6 * x99) - u5.powi(2i32) * x3 * x5 * x6
-                + u7 * (x138 - 2.0 * (u5 * x3 * x4 * x7)))
-        + u4d
-            * (x55 + x2 * x88
-                + rf
-                    * (x141 + 2.0 * x142 + 3.0 * x143 + x151
-                        + x16.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x39 * ir0.powi(3i32)) + x162
-                        + x163
-                        + 3.0
-                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        + u5d * x166 + u7d * x170;
+        * (x66
+            * (u5.powi(2i32) * x3 * x5 * x7 - u4 * (x2 * x74 - x3 * x7 * x72)
+                - u7 * (2.0 * (u5 * x3 * x4 * x6) + u7 * x10))
+            + 9.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(5i32))
+            - 2.0 * (x64 * x79 * ir0.powi(3i32))
+            + 15.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+            - 6.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(5i32))
+            - 12.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(3i32))
+            - 27.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+            + 10.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(3i32))
+            - 15.0 * (x10 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x11.powi(4i32) * x64 * x79 * ir0.powi(5i32))
+            + 4.0 * (x64 * x79 * ir0) - x10 * x75 * ir0.powi(3i32)
+            - 3.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(5i32))
+            + 5.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(3i32))
+            + 3.0 * (x10 * x11.powi(4i32) * x75 * ir0.powi(5i32))
+            + 2.0 * (x10 * x75 * ir0))
+        - d3
+            * (u5.powi(2i32) * x3 * x5 * x6 + u4 * (x3 * x6 * x72 - x2 * x71)
+                + u7 * (2.0 * (u5 * x3 * x4 * x7) + x112)) + u5d * x133 + u7d * x136
+        - u4d
+            * (x17 - x59
+                - rf
+                    * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
+                        + x10.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x131
+                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - u5 * x2 * x76);
     dq[4usize] = rf
         * (x2 * x4 * x7
-            * (9.0 * (x19 * x87.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
-                + 6.0 * (x19 * x87 * x97 * ir0.powi(3i32))
-                + 3.0 * (x20 * x87.powi(2i32) * ir0.powi(3i32))
-                - 3.0 * (x19 * x87.powi(2i32) * ir0.powi(3i32))
-                + 18.0 * (x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
-                + 6.0 * (x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
-                - 3.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
-                + x100 * ir0.powi(3i32) + 3.0 * (x19.powi(2i32) * x100 * ir0.powi(5i32))
-                + 3.0 * (x19 * x20 * x100 * ir0.powi(3i32)) - x100 * ir0 + x105 * ir0
-                + x19.powi(2i32) * x105 * ir0.powi(3i32)
-                - x19.powi(2i32) * x100 * ir0.powi(3i32)
-                + 3.0 * (x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
-            + 2.0 * (x87 * x148 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x148 * ir0.powi(5i32))
-            + 2.0 * (x97 * x148 * ir0) + 2.0 * (x87 * x200 * ir0)
-            + 6.0 * (x19 * x20 * x87 * x148 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x148 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x200 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x148 * ir0.powi(5i32))
-            + x19 * x203 * ir0.powi(3i32) + x20 * x203 * ir0
-            + x19 * (x2 * (2.0 * x201 + x4 * x7 * x204) + u4 * x3 * x205) * ir0
-            + x19.powi(2i32) * x20 * x203 * ir0.powi(3i32))
-        + u4 * (u4 * x2 * x26 + u5 * x3 * (2.0 * x28 - 2.0 * x27))
-        + u5.powi(2i32) * x2 * x26
-        + d3
-            * (x2 * (x4 * x6 * x204 - 2.0 * (u5 * u7 * x5 * x7))
-                + u4 * x3 * (-(2.0 * x58) - 2.0 * x59)) + u4d * x166
-        + x2 * u5d
-            * (x5 * x70 - x28
+            * (9.0 * (x11 * x64.powi(2i32) * ir0.powi(5i32))
+                + 15.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+                - 12.0 * (x11 * x64.powi(2i32) * ir0.powi(3i32))
+                - 27.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+                - 15.0 * (x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+                - x75 * ir0.powi(3i32) - 3.0 * (x11.powi(2i32) * x75 * ir0.powi(5i32))
+                + 5.0 * (x11.powi(2i32) * x75 * ir0.powi(3i32))
+                + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0))
+            - 2.0 * (x64 * x119 * ir0.powi(3i32))
+            - 6.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(5i32))
+            + 10.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(3i32))
+            + 6.0 * (x11.powi(4i32) * x64 * x119 * ir0.powi(5i32))
+            + 4.0 * (x64 * x119 * ir0) - x11 * x160 * ir0.powi(3i32)
+            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (x11 * x160 * ir0))
+        + u4 * (x161 - u5 * x3 * x162) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (u5 * u7 * x5 * x7) - x4 * x6 * x111) + u4 * x3 * x158)
+        + u4d * x133
+        - x2 * u5d
+            * (x19 - x38
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x151 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x5 * x165)) + x2 * x4 * u7d * x177;
+                        * (2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x66))
+        + x2 * x4 * u7d * x143;
     dq[5usize] = 0.0;
-    dq[6usize] = rf
-        * (9.0 * (x19 * x40 * x87.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x87 * x135 * ir0.powi(3i32))
-            + 15.0 * (x19.powi(3i32) * x40 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x135 * ir0.powi(5i32))
-            + 6.0 * (x19 * x40 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x135 * ir0)
-            + 2.0 * (x83 * x87 * ir0)
-            + 3.0 * (x20 * x40 * x87.powi(2i32) * ir0.powi(3i32))
-            + 3.0 * (x13 * x19 * x87.powi(2i32) * ir0.powi(3i32))
-            + 18.0 * (x19.powi(2i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x135 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x135 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x83 * x87 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x40 * x87 * x97 * ir0.powi(5i32))
-            + 3.0 * (x13 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
-            + 15.0 * (x19.powi(4i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x135 * ir0.powi(5i32))
-            + x40 * x100 * ir0.powi(3i32) + x19 * x206 * ir0.powi(3i32)
-            + 3.0 * (x19.powi(2i32) * x40 * x100 * ir0.powi(5i32)) + x13 * x100 * ir0
-            + 3.0 * (x19 * x20 * x40 * x100 * ir0.powi(3i32)) + x20 * x206 * ir0
-            + x40 * x105 * ir0 + x19.powi(2i32) * x40 * x105 * ir0.powi(3i32)
-            + x19
-                * (x42 + u4 * (x3 * x101 + x2 * x6 * x102) + u7 * (2.0 * x33 + u7 * x40))
-                * ir0 + x13 * x19.powi(2i32) * x100 * ir0.powi(3i32)
-            + x19.powi(2i32) * x20 * x206 * ir0.powi(3i32)
-            + 3.0 * (x19.powi(3i32) * x20 * x40 * x100 * ir0.powi(5i32))) + d3 * x100
-        + u4d * x170 + x2 * x4 * u5d * x177
+    dq[6usize] = -(rf
+        * (9.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(5i32))
+            + 2.0 * (x61 * x64 * ir0.powi(3i32))
+            + 15.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(5i32))
+            - 12.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(3i32))
+            - 27.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+            - 10.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(3i32))
+            - 15.0 * (x9 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+            - 6.0 * (x11.powi(4i32) * x61 * x64 * ir0.powi(5i32))
+            - 4.0 * (x61 * x64 * ir0) + x11 * x73 * ir0.powi(3i32)
+            - x9 * x75 * ir0.powi(3i32)
+            - 3.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(5i32))
+            - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            + 5.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(3i32))
+            + 3.0 * (x9 * x11.powi(4i32) * x75 * ir0.powi(5i32))
+            - 2.0 * (x11 * x73 * ir0) + 2.0 * (x9 * x75 * ir0)) + d3 * x75 - u4d * x136
+        - x2 * x4 * u5d * x143
         + u7d
-            * (x55
-                + rf
-                    * (x141 + x151 + x162 + x163 + x40.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x40 * ir0)
-                        + 3.0 * (x19 * x20 * x40.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x40 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x40.powi(2i32) * ir0.powi(5i32))));
+            * (x17
+                - rf
+                    * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x9.powi(2i32) * ir0))));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
     dq[11usize] = 0.0;
-    dq[12usize] = x207;
+    dq[12usize] = x163;
     dq[13usize] = 0.0;
     dq[14usize] = 0.0;
     dq[15usize] = 0.0;
@@ -6910,7 +6228,7 @@ pub fn acceleration_constraint_jacobian(
     dq[19usize] = 0.0;
     dq[20usize] = 0.0;
     dq[21usize] = 0.0;
-    dq[22usize] = x208;
+    dq[22usize] = x164;
     dq[23usize] = 0.0;
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
@@ -6920,238 +6238,199 @@ pub fn acceleration_constraint_jacobian(
     dq[29usize] = 0.0;
     dq[30usize] = 0.0;
     dq[31usize] = 0.0;
-    dq[32usize] = x207;
+    dq[32usize] = x163;
     dq[33usize] = rf
-        * (u7
-            * (x4
-                * (x6 * x217 + x3 * (x218 - x219 - x220 - 3.0 * x221) + u7 * x7 * x164
-                    + x2 * x224) + u5 * x5 * (x6 * x164 + x180 + x181))
+        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - u5 * x5 * x144)
             + u3
-                * (-(x39 * x109 * ir0) - 2.0 * (x16 * x19 * x20 * x109 * ir0.powi(3i32))
-                    - 2.0 * (x20 * x97 * ir0)
-                    - x16.powi(2i32) * x19 * x97 * ir0.powi(3i32) - x16 * x198 * ir0
-                    - x19 * x20.powi(2i32) * x87 * ir0.powi(3i32)
-                    - x16.powi(2i32) * x20 * x87 * ir0.powi(3i32)
-                    - x16 * x19 * x39 * x87 * ir0.powi(3i32)
-                    - 3.0
-                        * (x16.powi(2i32) * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-            + u5 * (x2 * (x219 - x218 + x220 + 3.0 * x221) + x3 * x224)
-            + u8
-                * (x111 + x112 + 2.0 * (x16 * x19 * x109 * ir0.powi(3i32))
-                    + x16.powi(2i32) * x87 * ir0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * x87 * ir0.powi(5i32)))
-            + u8d * x196) + u3 * (u4 * x3 * x88 + u5 * x2 * x79 - d3 * x135)
-        + u5.powi(2i32) * rf * x4 * x7 * x164 + u5 * rf * x5 * x216
-        + u3d * (x78 - x55 + rf * x144) + u5d * (rf * x175 + rf * x5 * x7 * x164)
-        + rf * x4 * u7d * x182;
-    dq[34usize] = x134
+                * (3.0 * (x10.powi(2i32) * x11 * x64 * ir0.powi(3i32))
+                    - 2.0 * (x11 * x64 * ir0) - 2.0 * (x10 * x79 * ir0)
+                    - x11.powi(3i32) * x64 * ir0.powi(3i32)
+                    + 3.0 * (x10.powi(2i32) * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                    - 2.0 * (x10 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+            - u8
+                * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
+                    - 3.0 * (x10.powi(2i32) * x11.powi(2i32) * x64 * ir0.powi(5i32))
+                    + 2.0 * (x10 * x11 * x79 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - u5 * x2 * x16)
+        - u5.powi(2i32) * rf * x4 * x7 * x118 - u5 * rf * x5 * x166
+        - u5d * (x132 + rf * x141) + u3d * (x17 - x59 - rf * x115)
+        + rf * x4 * u7d * x144;
+    dq[34usize] = x105
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
                             * (x4
-                                * (x6 * x234 + u7 * x7 * x169 + x3 * x237
-                                    - u4 * x2 * x19 * ir0.powi(3i32))
-                                + u5 * x5 * (x184 + x6 * x169))
-                            + u3 * (x125 + x126 - x209 - x211 - x213 - 3.0 * x214)
-                            + u5 * (x2 * x238 - u4 * x3 * x19 * ir0.powi(3i32)) + x239
-                            + x240) + x3 * x243) + u7 * (x6 * x244 + x3 * (x132 - x245)))
-                + u7 * x5 * (x117 + x118 - x119 + x131)
-                + u3
-                    * (-(x20 * x226 * ir0) - x16 * x200 * ir0
-                        - x16 * x19 * x20 * x148 * ir0.powi(3i32))
-                + u8 * (x226 * ir0 + x16 * x19 * x148 * ir0.powi(3i32))
-                + u5 * x2 * x19 * x148 * ir0.powi(3i32))
+                                * (x186 - u4 * x2 * x11 * ir0.powi(3i32) - x3 * x185 - x187)
+                                - u5 * x5 * x146) + x188
+                            + u5 * (x2 * x185 - u4 * x3 * x11 * ir0.powi(3i32)) + x190
+                            + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
+                + u7 * x5 * (x87 + x88 + x89 - x90)
+                - u5 * x2 * x11 * x119 * ir0.powi(3i32)
+                - u8 * (x10 * x11 * x119 * ir0.powi(3i32) + x177 * ir0)
+                - u3
+                    * (x10 * x119 * ir0 + x10 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                        + x11 * x177 * ir0))
         + u5
-            * (x4 * (x50 + u5 * rf * x2 * x4 * x7.powi(2i32) * x169 + d2 * (-u5 - x53))
-                + x5 * (u3 * d1 * x3 - x110)) + u3 * (u4 * x2 * x79 - d3 * x136)
-        + x5 * (u7.powi(2i32) * d3 * x6 + u5 * rf * x7 * x233)
-        + u3d * (x4 * (rf * x7 * (x2 * x150 + x3 * x20 * ir0) + x3 * x51) - x45)
-        + u5d
-            * (x4 * (x32 - d1 - x30 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x176 - d2))
-        + u7d * (d3 * x5 * x7 + rf * (x121 + x2 * x4.powi(2i32) * x7 * x185));
+            * (x4 * (x36 - u5 * rf * x2 * x4 * x7.powi(2i32) * x122 - d2 * (u5 + x39))
+                + x5 * (x80 + u3 * d1 * x3))
+        + x5 * (u7.powi(2i32) * d3 * x6 - u5 * rf * x7 * x182)
+        - u5d
+            * (x4 * (d1 + x21 + x23 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
+                + x5 * x142)
+        - u3d * (x31 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x118) + x120))
+        + u7d * (d3 * x5 * x7 + rf * (x2 * x4.powi(2i32) * x7 * x146 + x147))
+        - u3 * (d3 * x109 + x161);
     dq[35usize] = 0.0;
     dq[36usize] = rf
         * (u7
-            * (x4
-                * (x6 * x257 + x7 * x255 + x3 * x261
-                    - u4 * x2 * x19 * x40 * ir0.powi(3i32))
-                + u5 * x5 * (x172 - x173 + x189))
-            + u3
-                * (-(x13 * x109 * ir0) - x19 * x20 * x40 * x109 * ir0.powi(3i32)
-                    - x20 * x246 * ir0 - x56 * x97 * ir0
-                    - x16 * x19 * x40 * x97 * ir0.powi(3i32) - x16 * x83 * ir0
-                    - x19 * x20 * x56 * x87 * ir0.powi(3i32)
-                    - x16 * x20 * x40 * x87 * ir0.powi(3i32)
-                    - x13 * x16 * x19 * x87 * ir0.powi(3i32)
-                    - x16 * x19 * x20 * x135 * ir0.powi(3i32)
-                    - 3.0 * (x16 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
-            + u8
-                * (x19 * x40 * x109 * ir0.powi(3i32) + x246 * ir0
-                    + x19 * x56 * x87 * ir0.powi(3i32) + x16 * x40 * x87 * ir0.powi(3i32)
-                    + x16 * x19 * x135 * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x40 * x87 * ir0.powi(5i32)))
-            + u5 * (x2 * x262 - u4 * x3 * x19 * x40 * ir0.powi(3i32)) + u8d * x197)
-        + d3 * (u7 * (x58 + x59) - u3 * x109) + u5.powi(2i32) * x4 * x179
-        + u5 * x5 * x256 + u3d * (rf * x156 - x46)
-        + u5d * (rf * x2 * x19 * x40 * ir0.powi(3i32) + x5 * x179)
-        + x4 * u7d * (rf * (x173 + x188 - x189) - x30);
+            * (x4 * (x3 * x206 + u4 * x2 * x9 * x11 * ir0.powi(3i32) - x207 - x208)
+                + u5 * x5 * x152)
+            + u5 * (u4 * x3 * x9 * x11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            - u8
+                * (x209 + x9 * x10 * x64 * ir0.powi(3i32)
+                    + 3.0 * (x9 * x10 * x11.powi(2i32) * x64 * ir0.powi(5i32))
+                    + x10 * x11 * x61 * ir0.powi(3i32) + x210
+                    - x9 * x11 * x79 * ir0.powi(3i32))
+            - u3
+                * (x101 + x102 + x103 + 3.0 * (x9 * x10 * x11 * x64 * ir0.powi(3i32))
+                    + x10 * x61 * ir0
+                    + 3.0 * (x9 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                    + x10 * x11.powi(2i32) * x61 * ir0.powi(3i32) - x9 * x79 * ir0
+                    - x9 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+        + d3 * (u7 * x108 + u3 * x79) + u5.powi(2i32) * x4 * x130 + u5 * x5 * x203
+        - u5d * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x130)
+        - u3d * (x32 + rf * x125) - x4 * u7d * (x21 + rf * x152);
     dq[37usize] = 0.0;
     dq[38usize] = 0.0;
     dq[39usize] = 0.0;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
-    dq[42usize] = x208;
+    dq[42usize] = x164;
     dq[43usize] = rf
         * (u7
-            * (x4 * (x6 * x264 - u5 * x16 * x19 * ir0.powi(3i32)) + x5 * x265
-                - x39 * x77 * ir0 - x16 * x19 * x20 * x77 * ir0.powi(3i32)
-                - x20 * x135 * ir0 - x266 - x10 * x16 * x19 * x97 * ir0.powi(3i32)
-                - x10 * x198 * ir0 - x267 - x10 * x16 * x20 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x39 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x20 * x109 * ir0.powi(3i32)
-                - 3.0 * (x10 * x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-            + x7 * (x4 * (x239 + x240 + u3 * x217) + u5 * x5 * (u3 * x164 - x263))
-            + u4 * x265)
-        + x2
-            * (u5 * (u5 * d2 * x4 + x133) - u4 * (x49 + rf * (x131 - x119)) - x134
-                + u4 * rf * (x5 * (x7 * x217 + u7 * x6 * x147) + u5 * x4 * x7 * x147)
-                + u4 * (-x127 - u4 * rf * x6 * x164 - x268))
-        + x3
-            * (u4 * (x68 - x48 + x128 - u4 * rf * x5 * x7 * x147)
-                - u4 * (x5 * x129 + x130) - u4 * rf * (x6 * x215 + u7 * x7 * x147)
-                + u5.powi(2i32) * rf * x5 * x7 * x164 - u5 * rf * x4 * x216)
-        + u7 * d3 * x97 + rf * x4 * x7 * u3d * x147
-        + u4d
-            * (x2 * (rf * x5 * x7 * x147 - x29 - x31) - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x28 - rr - x95 - rf * x6 * x164))
-        + u5d * (x2 * (x25 - x4 * x43) - rf * x3 * x4 * x7 * x164)
-        + u7d * (d3 * x20 + rf * x183);
-    dq[44usize] = rf
+            * (x4 * (x6 * x213 - u5 * x10 * x11 * ir0.powi(3i32)) + x10 * x58 * ir0
+                + x10 * x11.powi(2i32) * x58 * ir0.powi(3i32) - x11 * x61 * ir0
+                + 3.0 * (x8 * x10 * x11 * x64 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0
+                - x215 + 3.0 * (x8 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                - x8 * x11.powi(2i32) * x79 * ir0.powi(3i32) - x5 * x189)
+            + x7 * (x4 * (x188 + x190 + x191) - u5 * x5 * x213) - u4 * x189)
+        - u7 * d3 * x64 + rf * x4 * x7 * u3d * x118
+        + u5d * (x2 * (x15 + x4 * x29) + rf * x3 * x4 * x7 * x118)
+        - u4d
+            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
+                + x3 * (rr - x19 + x30 - rf * x6 * x118)) - u7d * (d3 * x11 + rf * x145)
+        - x3
+            * (u4 * (x51 + x5 * x98) - u4 * rf * (x171 - x175)
+                + u5.powi(2i32) * rf * x5 * x7 * x118 - u5 * rf * x4 * x166
+                + u4 * (x34 + x51 - x97 + u4 * rf * x5 * x7 * x118))
+        - x2
+            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (u5 * d2 * x4 - x104)
+                - u4 * rf * (x5 * x166 + u5 * x4 * x7 * x118)
+                + u4 * (x96 - u4 * rf * x6 * x118 - x216));
+    dq[44usize] = -(rf
         * (x7
             * (x4
                 * (x2
-                    * (u7
-                        * (x4 * (x6 * x270 - u5 * x19 * ir0.powi(3i32)) + x5 * x237
-                            - x19 * x20 * x77 * ir0.powi(3i32) + x77 * ir0
-                            - x10 * x19 * x97 * ir0.powi(3i32)
-                            - x10 * x20 * x87 * ir0.powi(3i32)
-                            + x10 * x19 * x87 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-                        + x7
-                            * (x4 * (u3 * x234 + u8 * x238 + x19 * u8d * ir0.powi(3i32))
-                                + u5 * x5 * (u3 * x169 - x269)) + u4 * x237) + u3 * x244
-                    + u8 * (x245 - x132)) + x5 * x243)
+                    * (x7
+                        * (u5 * x5 * x217
+                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
+                        + u4 * x185
+                        - u7
+                            * (3.0 * x209 + x210
+                                - x4 * (u5 * x11 * ir0.powi(3i32) - x6 * x217) - x5 * x185
+                                + x11.powi(2i32) * x58 * ir0.powi(3i32)
+                                + 3.0 * (x8 * x11.powi(3i32) * x64 * ir0.powi(5i32))))
+                    + u3 * x193 + u8 * x195) + x5 * x192)
             + u7
-                * (x5 * (x132 - x245 + x6 * x271) + x4 * (x3 * x6 * x116 - x223)
-                    - x20 * x136 * ir0 - x10 * x200 * ir0
-                    - x10 * x19 * x20 * x148 * ir0.powi(3i32))
-            - u4 * x19 * x148 * ir0.powi(3i32))
+                * (x4 * (x173 - x3 * x6 * x83) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x8 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                    - x5 * (x100 - x6 * x99 + x194)) - u4 * x11 * x119 * ir0.powi(3i32))
         + u5
-            * (x4 * (u3 * x51 + x193 + x272)
+            * (x4 * (u3 * x37 - x156 + x218)
                 + x5
-                    * (d2 * (-u3 - u5 * x3)
-                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x169))
+                    * (d2 * (u3 + u5 * x3)
+                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x122))
         + u4
             * (x2
-                * (x133 - u4 * rf * x2 * x4 * x6 * x7 * x169
-                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x169)
-                - u4 * x3 * x168)
-        + x3
-            * (u5 * x5 * x115
-                - u4 * rf
-                    * (x2 * x4 * x7 * (x6 * x230 + u7 * x7 * x152) + x6 * (x231 + x232))
-                - u5 * rf * x4 * x7 * x233) + u7 * d3 * (x225 - x63 + u3 * x5 * x7)
+                * (x104 - u4 * rf * x2 * x4 * x6 * x7 * x122
+                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x122)
+                + u4 * x3 * x135) + u7 * d3 * (x46 + x176 - u3 * x5 * x7)
         + u4 * x2
-            * (u5 * (x28 + x52) - u7 * d3 * x4 * x7
+            * (u7 * d3 * x4 * x7 - u5 * (x19 - x38)
                 + rf
                     * (x7
-                        * (x4
-                            * (x2
-                                * (x5 * (x7 * x234 + u7 * x6 * x152) + u5 * x4 * x7 * x152)
-                                - x111 - x112) + x5 * x244) - u7 * x4 * x6 * x20 * ir0))
-        + u3d * (x28 + x52 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x152 + x5 * x20 * ir0))
-        + u4d
-            * (x2 * (x25 + x167 - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x169)
-        + x3 * u5d * (x5 * x43 + x4 * (d2 - x176))
-        + x4 * u7d * (rf * (x2 * x7 * x186 - x22 - x187) - d3 * x3 * x7);
+                        * (x5 * x193
+                            - x4 * (x81 + x82 + x2 * (x5 * x179 + u5 * x4 * x7 * x122)))
+                        - u7 * x4 * x6 * x11 * ir0))
+        + x4 * u7d * (d3 * x3 * x7 + rf * (x13 + x2 * x7 * x149 - x150))
+        - u3d * (x19 - x38 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x122))
+        + x3 * u5d * (x30 - x4 * x142)
+        - u4d
+            * (rf * x2 * x3 * x4 * x6 * x7 * x122
+                + x2 * (x15 + x134 - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        - x3
+            * (u5 * x5 * x86
+                + u4 * rf * (x2 * x4 * x7 * (x186 - x187) - x6 * (x180 + x181))
+                + u5 * rf * x4 * x7 * x182));
     dq[45usize] = 0.0;
     dq[46usize] = rf
         * (u7
-            * (x4
-                * (u3 * (x173 + x188) + u8 * (x6 * x19 * x40 * ir0.powi(3i32) - x7 * ir0)
-                    - u5 * x19 * x40 * ir0.powi(3i32)) - x122 - x123 - x124 + x5 * x261
-                - x13 * x77 * ir0 - x19 * x20 * x40 * x77 * ir0.powi(3i32)
-                - x10 * x19 * x40 * x97 * ir0.powi(3i32) - x10 * x83 * ir0
-                - x10 * x20 * x40 * x87 * ir0.powi(3i32)
-                - x10 * x13 * x19 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x20 * x135 * ir0.powi(3i32)
-                - 3.0 * (x10 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
+            * (x91 + x92 - x93
+                + x4
+                    * (u5 * x9 * x11 * ir0.powi(3i32)
+                        - u8 * (x7 * ir0 + x6 * x9 * x11 * ir0.powi(3i32)) - u3 * x139)
+                + x5 * x206 - x9 * x58 * ir0 - x9 * x11.powi(2i32) * x58 * ir0.powi(3i32)
+                - 3.0 * (x8 * x9 * x11 * x64 * ir0.powi(3i32)) - x8 * x61 * ir0
+                - 3.0 * (x8 * x9 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                - x8 * x11.powi(2i32) * x61 * ir0.powi(3i32))
             + x4
-                * (x7
-                    * (u3 * (-x248 - x249 - x250 - x251 - x252 - 3.0 * x253) + u8 * x262
-                        + x19 * u8d * x40 * ir0.powi(3i32))
-                    + x6 * (x241 + x242 + u3 * x116))
-            + u5 * x5 * (u3 * x178 + u8 * (-x191 - x192)) + u4 * x261)
+                * (x6 * x192
+                    - x7
+                        * (x9 * x11 * u8d * ir0.powi(3i32) + u8 * x206
+                            + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
+            - u5 * x5 * (x219 + x220))
         + x3
-            * (x4 * (-(u5 * x256) - u5d * x179)
-                - u4 * (rf * (x6 * x254 + x7 * x273) - x50) - u4.powi(2i32) * x5 * x161
-                + u5.powi(2i32) * x5 * x179) + d3 * (u3 * x137 + u7 * x246)
-        + x2
-            * (u4
-                * (d3 * (-x84 - u7 * x5 * x6)
-                    + rf * (x5 * (x7 * x257 + x6 * x273) + u5 * x4 * x160)) + u4 * x274)
-        + x4 * u3d * x161
-        + u4d * (x2 * x5 * x161 - rf * x19 * x40 * ir0.powi(3i32) - x3 * x174)
-        + u7d * (d3 * x56 + rf * x190);
+            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * x5 * x130
+                + u5.powi(2i32) * x5 * x130 - x4 * (u5 * x203 + u5d * x130))
+        + u4d * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x130 - x3 * x140)
+        - u7d * (d3 * x8 - rf * x153) - x4 * u3d * x130
+        - x2
+            * (u4 * (d3 * (x62 + u7 * x5 * x6) + rf * (x5 * x202 - u5 * x4 * x129))
+                + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
     dq[47usize] = 0.0;
     dq[48usize] = 0.0;
     dq[49usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
-    du[3usize] = u5 * x3 * x106
-        + rf
-            * (2.0 * x123 + 6.0 * x124 + 2.0 * x219 + 6.0 * x221
-                + 2.0 * (x39 * x87 * ir0)
-                + 2.0 * (x16 * x19.powi(2i32) * x97 * ir0.powi(3i32))
-                + 2.0 * (x19.powi(2i32) * x39 * x87 * ir0.powi(3i32))
-                + 6.0 * (x16 * x19.powi(3i32) * x20 * x87 * ir0.powi(5i32))
-                + x19 * x276 * ir0.powi(3i32) + x20 * x276 * ir0
-                + x19 * (x3 * x279 + x2 * x7 * x278) * ir0
-                + x19.powi(2i32) * x20 * x276 * ir0.powi(3i32))
-        + u4 * x2 * (2.0 * rr + 2.0 * x27 - 2.0 * x28)
-        + d3 * (x3 * x277 + x2 * x6 * x278);
-    du[4usize] = rf
+    du[3usize] = u5 * x3 * x76 + u4 * x2 * (2.0 * rr + 2.0 * x18 - 2.0 * x19)
+        + d3 * (x3 * x222 + x2 * x6 * x223)
+        - rf
+            * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
+                + 6.0 * (x10 * x11.powi(4i32) * x64 * ir0.powi(5i32))
+                + x11 * x225 * ir0.powi(3i32) - x11.powi(3i32) * x225 * ir0.powi(3i32)
+                - 2.0 * (x11 * x225 * ir0));
+    du[4usize] = -(rf
         * (x2 * x4 * x7
-            * (2.0 * x111 + 6.0 * x112 + 2.0 * x235 + 6.0 * x236 - 2.0 * (x87 * ir0)
-                + 2.0 * (x19.powi(2i32) * x97 * ir0.powi(3i32))
-                - 2.0 * (x19.powi(2i32) * x87 * ir0.powi(3i32))
-                + 6.0 * (x19.powi(3i32) * x20 * x87 * ir0.powi(5i32)))
-            + x19 * x280 * ir0.powi(3i32) + x20 * x280 * ir0
-            + x19 * (2.0 * x57 + x2 * x202) * ir0
-            + x19.powi(2i32) * x20 * x280 * ir0.powi(3i32)) + u4 * x3 * x106
-        + u5 * x2 * (2.0 * x27 - 2.0 * x28)
-        + d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * (2.0 * x58 + 2.0 * x59));
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+                + 6.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)))
+            + x11 * x226 * ir0.powi(3i32) - x11.powi(3i32) * x226 * ir0.powi(3i32)
+            - 2.0 * (x11 * x226 * ir0)) - d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * x158)
+        - u5 * x2 * x162 - u4 * x3 * x76);
     du[5usize] = 0.0;
-    du[6usize] = rf
-        * (2.0 * x258 + 6.0 * x260 + 2.0 * x266 + 6.0 * x267 + 2.0 * (x13 * x87 * ir0)
-            + 2.0 * (x19.powi(2i32) * x40 * x97 * ir0.powi(3i32))
-            + 2.0 * (x13 * x19.powi(2i32) * x87 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x40 * x87 * ir0.powi(5i32))
-            + x19 * x281 * ir0.powi(3i32) + x20 * x281 * ir0
-            + x19 * (x2 * (x7 * x195 - 2.0 * x74) + x3 * x6 * x278) * ir0
-            + x19.powi(2i32) * x20 * x281 * ir0.powi(3i32))
-        + d3 * (x2 * x279 + x3 * x7 * x275);
+    du[6usize] = -(rf
+        * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
+            - 6.0 * (x9 * x11.powi(4i32) * x64 * ir0.powi(5i32))
+            + x11 * x227 * ir0.powi(3i32) - x11.powi(3i32) * x227 * ir0.powi(3i32)
+            - 2.0 * (x11 * x227 * ir0)) - d3 * (x2 * x224 - x3 * x7 * x223));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
     du[9usize] = 0.0;
-    du[10usize] = x64;
-    du[11usize] = x65;
-    du[12usize] = x37 - x38;
+    du[10usize] = x47;
+    du[11usize] = x48;
+    du[12usize] = x28;
     du[13usize] = 0.0;
     du[14usize] = 0.0;
     du[15usize] = 0.0;
@@ -7159,9 +6438,9 @@ pub fn acceleration_constraint_jacobian(
     du[17usize] = 0.0;
     du[18usize] = 0.0;
     du[19usize] = 0.0;
-    du[20usize] = x66;
-    du[21usize] = x64;
-    du[22usize] = x67;
+    du[20usize] = x49;
+    du[21usize] = x47;
+    du[22usize] = -x50;
     du[23usize] = 0.0;
     du[24usize] = 0.0;
     du[25usize] = 0.0;
@@ -7169,55 +6448,55 @@ pub fn acceleration_constraint_jacobian(
     du[27usize] = 0.0;
     du[28usize] = 0.0;
     du[29usize] = 0.0;
-    du[30usize] = x64;
-    du[31usize] = x65;
-    du[32usize] = x37 - x38 + u4 * x2 * x69 + u5 * x3 * x79 - d3 * x77
-        + rf * (-x122 - x123 - x124);
-    du[33usize] = u3 * (x78 - x55)
-        + rf * (u7 * x4 * x182 + u3 * x144 + u5 * x175 + u8 * x196)
-        + u5 * rf * x5 * x7 * x164;
-    du[34usize] = rf
-        * (x2 * x19 * x87 * ir0.powi(3i32) - u4 * x3 * ir0
-            + x4 * x7
-                * (x2
-                    * (x263 + u7 * x4 * x185 + u3 * x150
-                        + u5 * x2 * x19 * ir0.powi(3i32)) + x3 * x271) + u7 * x5 * x120)
-        + x4 * (2.0 * x110 + u3 * x3 * x51)
-        + x5 * (2.0 * x50 + x282 + d2 * (-(2.0 * u5) - x53));
+    du[30usize] = x47;
+    du[31usize] = x48;
+    du[32usize] = x26 - x27 - u4 * x2 * x52 - u5 * x3 * x16 - d3 * x58
+        + rf * (x91 + x92 - x93);
+    du[33usize] = u3 * (x17 - x59)
+        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - u7 * x4 * x144)
+        - u5 * rf * x5 * x7 * x118;
+    du[34usize] = -(x4 * (2.0 * x80 + u3 * x3 * x37)
+        - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
+        - rf
+            * (x2 * x11 * x64 * ir0.powi(3i32) - u4 * x3 * ir0
+                - x4 * x7
+                    * (x3 * x99
+                        - x2
+                            * (x211 + x212 + u5 * x2 * x11 * ir0.powi(3i32)
+                                + u7 * x4 * x146)) + u7 * x5 * x69));
     du[35usize] = 0.0;
-    du[36usize] = rf
-        * (x4 * (x6 * x116 - x117 - x118 + u7 * (2.0 * x173 + x188 - x189)) + u3 * x156
-            + u5 * (x121 + x2 * x19 * x40 * ir0.powi(3i32)) + u8 * x197)
-        + d3 * (x61 - u3 * x16 - 2.0 * x60) + u5 * x5 * x179;
-    du[37usize] = rf * (x125 + x126);
+    du[36usize] = -(rf
+        * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
+            + u8 * x155 - u5 * (x147 - x2 * x9 * x11 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x44 - x45) - u5 * x5 * x130);
+    du[37usize] = rf * (x94 - x95);
     du[38usize] = 0.0;
     du[39usize] = 0.0;
-    du[40usize] = x66;
-    du[41usize] = x64;
-    du[42usize] = x133 - x35 - x36 + x4 * x129;
-    du[43usize] = u7 * d3 * x20 + rf * (u7 * x183 - x222 - x223 + x4 * x7 * x264)
-        + x2
-            * (x48 - x68 - 2.0 * x128 + x130
-                + x5 * (x47 - x50 + rf * (x7 * (u4 * x147 - x111 - x112) - x114)))
-        + x3 * (-x49 - 2.0 * x127 - x268 - rf * (x6 * (x111 + x112 + u4 * x164) - x119));
-    du[44usize] = x4
+    du[40usize] = x49;
+    du[41usize] = x47;
+    du[42usize] = -(x24 + x25 + x104 - x4 * x98);
+    du[43usize] = -(u7 * d3 * x11
+        - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
+        + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
+        + rf * (x172 + x173 - x4 * x7 * x213 + u7 * x145));
+    du[44usize] = -(x4
         * (rf
-            * (x2 * x7 * (u7 * x186 + x4 * x7 * x270 - u4 * x19 * ir0.powi(3i32))
-                + u7 * (-x22 - x187)) + x3 * (2.0 * x47 - 2.0 * x50 - x282) + u3 * d2
-            - u4 * x2 * x43) + x5 * (x193 + 2.0 * x272 + u3 * x43 - u8 * rf * x7 * ir0)
-        + u4 * x2 * x168 - u4 * rf * x2 * x3 * x4 * x6 * x7 * x169;
+            * (x2 * x7 * (u7 * x149 + u4 * x11 * ir0.powi(3i32) - x4 * x7 * x217)
+                + u7 * (x13 - x150)) - u3 * d2 - u4 * x2 * x29
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - u4 * x2 * x135
+        - u4 * rf * x2 * x3 * x4 * x6 * x7 * x122
+        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * rf * x7 * ir0));
     du[45usize] = 0.0;
-    du[46usize] = rf
-        * (x4 * (u3 * x160 - x132 + u8 * (x191 + x192)) - x5 * x19 * x87 * ir0.powi(3i32)
-            - x20 * x77 * ir0 - x10 * x97 * ir0 - x10 * x19 * x20 * x87 * ir0.powi(3i32)
-            + u7 * x190 - u4 * x19 * x40 * ir0.powi(3i32))
-        + d3 * (x107 + x108 + x138 - u3 * x4 * x7) + x3 * x274 + u4 * x2 * x5 * x161;
+    du[46usize] = -(rf
+        * (x5 * x11 * x64 * ir0.powi(3i32) - x101 - x102 - x103
+            + x4 * (x100 - x219 - x220) - u4 * x9 * x11 * ir0.powi(3i32) - u7 * x153)
+        + d3 * (x77 + x78 + x112 + u3 * x4 * x7) + x3 * x221 + u4 * x2 * x5 * x130);
     du[47usize] = rf
-        * (x4 * (u7 * x6 * ir0 + x7 * x19 * x87 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
+        * (x4 * (u7 * x6 * ir0 + x7 * x11 * x64 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
     du[48usize] = 0.0;
     du[49usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 616 operations.
+/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 622 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
     m: &[f64; NU * NU],
@@ -7307,15 +6586,15 @@ pub fn constrained_accelerations(
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
-    let elimination_4 = b_0_ * elimination_1 - b_1_;
+    let elimination_4 = -(b_1_ - b_0_ * elimination_1);
     let elimination_5 = b_3_4_ * elimination_0;
     let elimination_6 = b_0_3_ * elimination_5;
-    let elimination_7 = b_0_6_ * elimination_5 - b_3_6_;
-    let elimination_8 = b_0_ * elimination_5 - b_3_;
+    let elimination_7 = -(b_3_6_ - b_0_6_ * elimination_5);
+    let elimination_8 = -(b_3_ - b_0_ * elimination_5);
     let elimination_9 = b_4_4_ * elimination_0;
-    let elimination_10 = b_0_3_ * elimination_9 - b_4_3_;
-    let elimination_11 = b_0_6_ * elimination_9 - b_4_6_;
-    let elimination_12 = b_0_ * elimination_9 - b_4_;
+    let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
+    let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
+    let elimination_12 = -(b_4_ - b_0_ * elimination_9);
     let x1 = 1.0 / b_1_0_;
     let elimination_13 = x1;
     let elimination_14 = b_2_0_ * elimination_13;
@@ -7323,7 +6602,7 @@ pub fn constrained_accelerations(
     let elimination_16 = -(elimination_2 * elimination_14);
     let elimination_17 = b_1_5_ * elimination_14;
     let elimination_18 = -(elimination_3 * elimination_14);
-    let elimination_19 = -b_2_ - elimination_4 * elimination_14;
+    let elimination_19 = -(b_2_ + elimination_4 * elimination_14);
     let elimination_20 = b_3_0_ * elimination_13;
     let elimination_21 = b_3_1_ - b_1_1_ * elimination_20;
     let elimination_22 = elimination_6 - elimination_2 * elimination_20;
@@ -7374,7 +6653,7 @@ pub fn constrained_accelerations(
     let elimination_65 = elimination_19 * elimination_61;
     let elimination_66 = x1;
     let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
-    let elimination_68 = elimination_66 * (-b_1_5_ - b_1_1_ * elimination_63);
+    let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
     let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
     let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
     let elimination_71 = x0;
@@ -7489,10 +6768,10 @@ pub fn constrained_accelerations(
         - elimination_86 * elimination_88.powi(2i32);
     let i3 = 1.0 / elimination_90;
     let elimination_91 = i3;
-    let elimination_92 = elimination_91
-        * (-(elimination_75 * elimination_79 * elimination_80)
-            - elimination_81 * elimination_84 * elimination_85
-            - elimination_86 * elimination_88 * elimination_89);
+    let elimination_92 = -(elimination_91
+        * (elimination_75 * elimination_79 * elimination_80
+            + elimination_81 * elimination_84 * elimination_85
+            + elimination_86 * elimination_88 * elimination_89));
     let elimination_93 = m_9_9_ - elimination_75 * elimination_80.powi(2i32)
         - elimination_81 * elimination_85.powi(2i32)
         - elimination_86 * elimination_89.powi(2i32)

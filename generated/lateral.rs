@@ -386,18 +386,18 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 515usize),
-        ("forcing", 985usize),
-        ("constraint_matrix", 154usize),
-        ("constraint_bias", 439usize),
-        ("state_terms", 1865usize),
-        ("outputs", 610usize),
-        ("holonomic", 32usize),
-        ("holonomic_jacobian", 92usize),
-        ("dynamics_jacobian", 6730usize),
-        ("velocity_constraint_jacobian", 727usize),
-        ("acceleration_constraint_jacobian", 3194usize),
-        ("constrained_accelerations", 481usize),
+        ("mass_matrix", 486usize),
+        ("forcing", 912usize),
+        ("constraint_matrix", 137usize),
+        ("constraint_bias", 382usize),
+        ("state_terms", 1719usize),
+        ("outputs", 578usize),
+        ("holonomic", 31usize),
+        ("holonomic_jacobian", 82usize),
+        ("dynamics_jacobian", 5908usize),
+        ("velocity_constraint_jacobian", 623usize),
+        ("acceleration_constraint_jacobian", 2478usize),
+        ("constrained_accelerations", 487usize),
     ],
     components: &["whipple", "lateral"],
     roles: Roles {
@@ -773,7 +773,7 @@ pub fn kinematics_jacobian(
     du[62usize] = 0.0;
     du[63usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 515 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 486 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let q3 = q[2usize];
@@ -814,181 +814,169 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6;
-    let x11 = x3 * x5 * x7;
-    let x12 = x3 * x6 + x2 * x5 * x7;
-    let x13 = d2 * x5;
-    let x14 = d3 * x8;
-    let x15 = d1 * x5;
-    let x16 = d2 * x4;
-    let x17 = d3 * x6;
-    let x18 = l1 * x4;
-    let x19 = l2 * x5;
-    let x20 = x18 + x19;
-    let x21 = l2 * x4;
-    let x22 = l1 * x5;
-    let x23 = x21 - x22;
-    let x24 = rr - x21 + x22;
-    let x25 = -x18 - x19;
-    let x26 = rr.powi(2i32) * md;
-    let x27 = d2 + l4;
-    let x28 = d3 + l3;
-    let x29 = x4 * x27;
-    let x30 = x5 * x27;
-    let x31 = -d1 - x17;
-    let x32 = d3 * x3 * x7;
-    let x33 = x16 + x5 * x31;
-    let x34 = x4 * x31 - x13;
-    let x35 = ic31 * x5;
-    let x36 = ic31 * x4;
-    let x37 = id22 * x3;
-    let x38 = ie11 * x9;
-    let x39 = ie31 * x2 * x4;
-    let x40 = x38 + x39;
-    let x41 = ie22 * x12;
-    let x42 = ie31 * x9;
-    let x43 = ie33 * x2 * x4;
-    let x44 = ie11 * x4 * x6;
-    let x45 = ie31 * x5;
-    let x46 = ie31 * x4 * x6;
-    let x47 = if22 * x12;
-    let x48 = -(if22 * x4 * x7);
-    let x49 = if22 * x6;
-    let x50 = mc + md + me + mf;
-    let x51 = x36 - ic11 * x5;
-    let x52 = x21 - rr - x22;
-    let x53 = x3 * (x29 - rr - x15) - x14 - l3 * x8;
-    let x54 = d1 + x6 * x28;
-    let x55 = x30 + x4 * x54;
-    let x56 = x3 * (x16 - rr - x15) - x14;
-    let x57 = d1 + x17;
-    let x58 = x13 + x4 * x57;
-    let x59 = mc * (x0 * x3 * x52 - x1 * x20) - rr * md * x0 * x3
-        + me * (x0 * x53 - x1 * x55) + mf * (x0 * x56 - x1 * x58);
-    let x60 = rr + x5 * x54 + x4 * (-d2 - l4);
-    let x61 = x3 * x7 * x28;
-    let x62 = x2 * x60;
-    let x63 = rr - x16 + x5 * x57;
-    let x64 = x2 * x63;
-    let x65 = mc * x24;
-    let x66 = rr * md;
-    let x67 = x1 * x2 * (-x65 - x66) + me * x1 * (x61 - x62) + mf * x1 * (x32 - x64);
-    let x68 = x6 * (-d3 - l3) - d1;
-    let x69 = x29 + x5 * x68;
-    let x70 = x4 * x68 - x30;
-    let x71 = mc * (x0 * x23 + x1 * x3 * x25) + mf * (x0 * x33 + x1 * x3 * x34)
-        + me * (x0 * x69 + x1 * x3 * x70);
-    let x72 = x3 * x5 * x7 * x28;
-    let x73 = x2 * x6 * x28;
-    let x74 = me * (x1 * (x72 - x73) - x0 * x4 * x7 * x28)
-        + d3 * mf * (x1 * (x11 - x10) - x0 * x4 * x7);
-    let x75 = mc * (x0 * x20 + x1 * x3 * x52) - rr * md * x1 * x3
-        + me * (x1 * x53 + x0 * x55) + mf * (x1 * x56 + x0 * x58);
-    let x76 = x0 * x2 * (x65 + x66) + me * x0 * (x62 - x61) + mf * x0 * (x64 - x32);
-    let x77 = mc * (x1 * x23 - x0 * x3 * x25) + mf * (x1 * x33 - x0 * x3 * x34)
-        + me * (x1 * x69 - x0 * x3 * x70);
-    let x78 = me * (x0 * (x73 - x72) - x1 * x4 * x7 * x28)
-        + d3 * mf * (x0 * (x10 - x11) - x1 * x4 * x7);
-    let x79 = x2 * (ic33 * x4 - x35);
-    let x80 = mc * x2 * x20 * x24
-        + x4 * (x6 * x40 + x2 * x51 + if11 * (x2 * x5 + x6 * x9) + x7 * (-x41 - x47))
-        + x5 * (x42 + x43 + x79) + me * (x2 * x55 * x60 - x3 * x7 * x28 * x55)
-        + mf * (x2 * x58 * x63 - d3 * x3 * x7 * x58);
-    let x81 = x3 * (ic22 + id22) + x6 * (x41 + x47) + x7 * (x38 + x39 + if11 * x9)
-        + mc * (x3 * x23 * x52 - x3 * x20 * x25) + me * (x53 * x69 - x3 * x55 * x70)
-        + mf * (x33 * x56 - x3 * x34 * x58);
-    let x82 = ie33 + if11;
-    let x83 = x42 + x2 * x4 * x82
-        + me * (x7 * (-(x4 * x28 * x53) - x3 * x5 * x28 * x55) + x2 * x6 * x28 * x55)
-        + d3 * mf * (x7 * (-(x4 * x56) - x3 * x5 * x58) + x2 * x6 * x58);
-    let x84 = ie22 + if22;
-    let x85 = x7 * (x44 + x45 + x4 * x6 * (if11 - ie22 - if22) + d3 * mf * x34)
-        + me * x7 * x28 * x70;
-    let x86 = x46 + x5 * x82
-        + me * (x6 * x28 * x60 + x5 * x7.powi(2i32) * x28.powi(2i32))
-        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x63);
-    let x87 = ie31 * x7 + me * x7 * (x5 * x28 * x70 - x4 * x28 * x69)
-        + d3 * mf * x7 * (x5 * x34 - x4 * x33);
-    m[0usize] = x50;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = d3 * x8;
+    let x13 = d1 * x5;
+    let x14 = d2 * x4;
+    let x15 = l1 * x4 + l2 * x5;
+    let x16 = l2 * x4;
+    let x17 = l1 * x5;
+    let x18 = x16 - x17;
+    let x19 = rr - x16 + x17;
+    let x20 = x15.powi(2i32);
+    let x21 = rr.powi(2i32) * md;
+    let x22 = d2 + l4;
+    let x23 = d3 + l3;
+    let x24 = x4 * x22;
+    let x25 = d1 + d3 * x6;
+    let x26 = x5 * x25;
+    let x27 = x14 - x26;
+    let x28 = d2 * x5 + x4 * x25;
+    let x29 = x28.powi(2i32);
+    let x30 = ic31 * x5;
+    let x31 = ic31 * x4;
+    let x32 = id22 * x3;
+    let x33 = ie11 * x9;
+    let x34 = ie31 * x2 * x4;
+    let x35 = x33 + x34;
+    let x36 = ie31 * x9;
+    let x37 = ie33 * x2 * x4;
+    let x38 = ie11 * x4 * x6;
+    let x39 = ie31 * x5;
+    let x40 = ie31 * x4 * x6;
+    let x41 = if22 * x11;
+    let x42 = -(if22 * x4 * x7);
+    let x43 = if22 * x6;
+    let x44 = mc + md + me + mf;
+    let x45 = x31 - ic11 * x5;
+    let x46 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
+    let x47 = d1 + x6 * x23;
+    let x48 = x5 * x22 + x4 * x47;
+    let x49 = x12 + x3 * (rr + x13 - x14);
+    let x50 = -(rr * md * x0 * x3 + mc * (x1 * x15 + x0 * x3 * x19)
+        + me * (x0 * x46 + x1 * x48) + mf * (x1 * x28 + x0 * x49));
+    let x51 = x5 * x47;
+    let x52 = rr - x24 + x51;
+    let x53 = x3 * x7 * x23 - x2 * x52;
+    let x54 = rr - x14 + x26;
+    let x55 = d3 * x3 * x7 - x2 * x54;
+    let x56 = mc * x19 + rr * md;
+    let x57 = me * x1 * x53 + mf * x1 * x55 - x1 * x2 * x56;
+    let x58 = x24 - x51;
+    let x59 = mc * (x0 * x18 - x1 * x3 * x15) + mf * (x0 * x27 - x1 * x3 * x28)
+        + me * (x0 * x58 - x1 * x3 * x48);
+    let x60 = x3 * x5 * x7 * x23 - x2 * x6 * x23;
+    let x61 = -(me * (x0 * x4 * x7 * x23 - x1 * x60)
+        + d3 * mf * (x0 * x4 * x7 + x1 * x10));
+    let x62 = -(rr * md * x1 * x3 - mc * (x0 * x15 - x1 * x3 * x19)
+        - me * (x0 * x48 - x1 * x46) - mf * (x0 * x28 - x1 * x49));
+    let x63 = x0 * x2 * x56 - me * x0 * x53 - mf * x0 * x55;
+    let x64 = mc * (x1 * x18 + x0 * x3 * x15) + mf * (x1 * x27 + x0 * x3 * x28)
+        + me * (x1 * x58 + x0 * x3 * x48);
+    let x65 = d3 * mf * (x0 * x10 - x1 * x4 * x7) - me * (x1 * x4 * x7 * x23 + x0 * x60);
+    let x66 = x48.powi(2i32);
+    let x67 = x2 * (x30 - ic33 * x4);
+    let x68 = ie22 * x11 + x41;
+    let x69 = mc * x2 * x15 * x19
+        + x4 * (x6 * x35 + x2 * x45 + if11 * (x2 * x5 + x6 * x9) - x7 * x68)
+        + x5 * (x36 + x37 - x67) + me * (x2 * x48 * x52 - x3 * x7 * x23 * x48)
+        + mf * (x2 * x28 * x54 - d3 * x3 * x7 * x28);
+    let x70 = x3 * (ic22 + id22) + x6 * x68 + x7 * (x33 + x34 + if11 * x9)
+        + mc * (x3 * x15.powi(2i32) - x3 * x18 * x19)
+        + me * (x3 * x48.powi(2i32) - x46 * x58)
+        + mf * (x3 * x28.powi(2i32) - x27 * x49);
+    let x71 = ie33 + if11;
+    let x72 = x36 + x2 * x4 * x71
+        + me * (x7 * (x4 * x23 * x46 - x3 * x5 * x23 * x48) + x2 * x6 * x23 * x48)
+        + d3 * mf * (x7 * (x4 * x49 - x3 * x5 * x28) + x2 * x6 * x28);
+    let x73 = ie22 + if22;
+    let x74 = x7 * (x38 + x39 - d3 * mf * x28 - x4 * x6 * (ie22 - if11 + if22))
+        - me * x7 * x23 * x48;
+    let x75 = x40 + x5 * x71
+        + me * (x6 * x23 * x52 + x5 * x7.powi(2i32) * x23.powi(2i32))
+        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x54);
+    let x76 = ie31 * x7 - me * x7 * (x4 * x23 * x58 + x5 * x23 * x48)
+        - d3 * mf * x7 * (x4 * x27 + x5 * x28);
+    m[0usize] = x44;
     m[1usize] = 0.0;
-    m[2usize] = x59;
-    m[3usize] = x67;
-    m[4usize] = x71;
+    m[2usize] = x50;
+    m[3usize] = x57;
+    m[4usize] = x59;
     m[5usize] = 0.0;
-    m[6usize] = x74;
+    m[6usize] = x61;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
-    m[9usize] = x50;
-    m[10usize] = x75;
-    m[11usize] = x76;
-    m[12usize] = x77;
+    m[9usize] = x44;
+    m[10usize] = x62;
+    m[11usize] = x63;
+    m[12usize] = x64;
     m[13usize] = 0.0;
-    m[14usize] = x78;
+    m[14usize] = x65;
     m[15usize] = 0.0;
-    m[16usize] = x59;
-    m[17usize] = x75;
-    m[18usize] = x9 * x40 + ie22 * x12.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x12.powi(2i32)
-        + x2 * (x4 * (x42 + x43 + if11 * x2 * x4 + x79) - x2 * x5 * x51 + id11 * x2)
-        + x3.powi(2i32) * (ic22 + id22 + x26)
-        + mc * (x20.powi(2i32) + x3.powi(2i32) * x52.powi(2i32))
-        + me * (x53.powi(2i32) + x55.powi(2i32))
-        + mf * (x56.powi(2i32) + x58.powi(2i32));
-    m[19usize] = x80;
-    m[20usize] = x81;
-    m[21usize] = x37;
-    m[22usize] = x83;
-    m[23usize] = x47;
-    m[24usize] = x67;
-    m[25usize] = x76;
-    m[26usize] = x80;
-    m[27usize] = id11 + mc * x24.powi(2i32) + x26
+    m[16usize] = x50;
+    m[17usize] = x62;
+    m[18usize] = x9 * x35 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+        + if22 * x11.powi(2i32)
+        + x2 * (x4 * (x36 + x37 + if11 * x2 * x4 - x67) - x2 * x5 * x45 + id11 * x2)
+        + x3.powi(2i32) * (ic22 + id22 + x21)
+        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x46.powi(2i32) + x66)
+        + mf * (x29 + x49.powi(2i32));
+    m[19usize] = x69;
+    m[20usize] = x70;
+    m[21usize] = x32;
+    m[22usize] = x72;
+    m[23usize] = x41;
+    m[24usize] = x57;
+    m[25usize] = x63;
+    m[26usize] = x69;
+    m[27usize] = id11 + mc * x19.powi(2i32) + x21
         + x4
-            * (ic11 * x4 + x35 + x6 * (x44 + x45)
-                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x84))
-        + x5 * (x36 + ic33 * x5 + x46 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x28.powi(2i32) + x60.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x63.powi(2i32));
-    m[28usize] = x85;
+            * (ic11 * x4 + x30 + x6 * (x38 + x39)
+                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x73))
+        + x5 * (x31 + ic33 * x5 + x40 + ie33 * x5 + if11 * x5)
+        + me * (x7.powi(2i32) * x23.powi(2i32) + x52.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x54.powi(2i32));
+    m[28usize] = x74;
     m[29usize] = 0.0;
-    m[30usize] = x86;
-    m[31usize] = x48;
-    m[32usize] = x71;
-    m[33usize] = x77;
-    m[34usize] = x81;
-    m[35usize] = x85;
-    m[36usize] = ic22 + id22 + mc * (x23.powi(2i32) + x25.powi(2i32))
-        + mf * (x33.powi(2i32) + x34.powi(2i32)) + x6.powi(2i32) * x84
-        + x7.powi(2i32) * (ie11 + if11) + me * (x69.powi(2i32) + x70.powi(2i32));
+    m[30usize] = x75;
+    m[31usize] = x42;
+    m[32usize] = x59;
+    m[33usize] = x64;
+    m[34usize] = x70;
+    m[35usize] = x74;
+    m[36usize] = ic22 + id22 + mc * (x20 + x18.powi(2i32)) + mf * (x27.powi(2i32) + x29)
+        + x6.powi(2i32) * x73 + x7.powi(2i32) * (ie11 + if11)
+        + me * (x66 + x58.powi(2i32));
     m[37usize] = id22;
-    m[38usize] = x87;
-    m[39usize] = x49;
+    m[38usize] = x76;
+    m[39usize] = x43;
     m[40usize] = 0.0;
     m[41usize] = 0.0;
-    m[42usize] = x37;
+    m[42usize] = x32;
     m[43usize] = 0.0;
     m[44usize] = id22;
     m[45usize] = id22;
     m[46usize] = 0.0;
     m[47usize] = 0.0;
-    m[48usize] = x74;
-    m[49usize] = x78;
-    m[50usize] = x83;
-    m[51usize] = x86;
-    m[52usize] = x87;
+    m[48usize] = x61;
+    m[49usize] = x65;
+    m[50usize] = x72;
+    m[51usize] = x75;
+    m[52usize] = x76;
     m[53usize] = 0.0;
-    m[54usize] = ie33 + if11 + me * x28.powi(2i32) + d3.powi(2i32) * mf;
+    m[54usize] = ie33 + if11 + me * x23.powi(2i32) + d3.powi(2i32) * mf;
     m[55usize] = 0.0;
     m[56usize] = 0.0;
     m[57usize] = 0.0;
-    m[58usize] = x47;
-    m[59usize] = x48;
-    m[60usize] = x49;
+    m[58usize] = x41;
+    m[59usize] = x42;
+    m[60usize] = x43;
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = if22;
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 985 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 912 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1054,255 +1042,225 @@ pub fn forcing(
     let x13 = d3 * x8;
     let x14 = d1 * x5;
     let x15 = d2 * x4;
-    let x16 = d3 * x6;
-    let x17 = l1 * x4;
-    let x18 = l2 * x5;
-    let x19 = x17 + x18;
-    let x20 = l2 * x4;
-    let x21 = l1 * x5;
-    let x22 = x20 - x21;
-    let x23 = rr - x20 + x21;
-    let x24 = -x17 - x18;
-    let x25 = l3 * x4 * x6;
-    let x26 = l4 * x5;
-    let x27 = l3 * x8;
-    let x28 = l4 * x4;
-    let x29 = l3 * x5 * x6;
-    let x30 = d2 + l4;
-    let x31 = d3 + l3;
-    let x32 = x4 * x30;
-    let x33 = x5 * x30;
-    let x34 = u5 * d2 * x5;
-    let x35 = -d1 - x16;
-    let x36 = x15 + x5 * x35;
-    let x37 = x4 * x35 - x12;
-    let x38 = u7.powi(2i32) * d3 * x6;
-    let x39 = u3 * x3;
-    let x40 = u3 * x2 * x4;
-    let x41 = u4 * x5;
-    let x42 = u4 * x4 - u3 * x2 * x5;
-    let x43 = x40 + x41;
-    let x44 = u5 + x39;
-    let x45 = x4 * x42;
-    let x46 = x5 * x43;
-    let x47 = x4 * x43;
-    let x48 = x5 * x42;
-    let x49 = u5 * x43;
-    let x50 = u5 * x42;
-    let x51 = ic11 * x42 + ic31 * x43;
-    let x52 = ic31 * x42 + ic33 * x43;
-    let x53 = x44 * x52;
-    let x54 = ic22 * x43 * x44;
-    let x55 = x43 * x51;
-    let x56 = x42 * x52;
-    let x57 = u5 + u6 + x39;
-    let x58 = id22 * x43 * x57;
-    let x59 = u3 * x11;
-    let x60 = u4 * x4 * x7;
-    let x61 = u5 * x6;
-    let x62 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
-    let x63 = x59 - x60 + x61;
-    let x64 = u7 + x40 + x41;
-    let x65 = x5 * x64;
-    let x66 = x8 * x62;
-    let x67 = x10 * x63;
-    let x68 = x3 * x4 * x64;
-    let x69 = x7 * x62;
-    let x70 = x6 * x63;
-    let x71 = x4 * x64;
-    let x72 = x6 * x62;
-    let x73 = x7 * x63;
-    let x74 = x72 - x73;
-    let x75 = u7 * x62;
-    let x76 = ie11 * x62 + ie31 * x64;
-    let x77 = ie31 * x62 + ie33 * x64;
-    let x78 = x63 * x77;
-    let x79 = ie22 * x63 * x64;
-    let x80 = x64 * x76;
-    let x81 = x62 * x77;
-    let x82 = ie22 * x62 * x63;
-    let x83 = x63 * x76;
-    let x84 = u8 + x59 - x60 + x61;
-    let x85 = x10 * x84;
-    let x86 = x6 * x84;
-    let x87 = x7 * x84;
-    let x88 = x72 - x87;
-    let x89 = u5 * x88;
-    let x90 = if22 * x64 * x84;
-    let x91 = if22 * x62 * x84;
-    let x92 = x4 * d5;
-    let x93 = x5 * d4;
-    let x94 = x21 - x20;
-    let x95 = u3 * x4 * (x66 + x67 - x68);
-    let x96 = u4 * x5 * (x69 + x70);
-    let x97 = u3 * x4 * (x66 - x68 + x85);
-    let x98 = u4 * x5 * (x69 + x86);
-    let x99 = u5 * x4 * x35;
-    let x100 = d1 + x6 * x31;
-    let x101 = x33 + x4 * x100;
-    let x102 = x15 - rr - x14;
-    let x103 = x3 * x102;
-    let x104 = x103 - x13;
-    let x105 = d1 + x16;
-    let x106 = x4 * x105;
-    let x107 = x12 + x106;
-    let x108 = rr + x5 * x100 + x4 * (-d2 - l4);
-    let x109 = x5 * x105;
-    let x110 = rr - x15 + x109;
-    let x111 = x6 * (-d3 - l3) - d1;
-    let x112 = x4 * x111 - x33;
-    let x113 = u3
-        * (x2 * (-(u4 * rr) - u4 * x23) - u3 * x19 - u4 * x2 * x94
-            - 2.0 * (u5 * x3 * x19)) + u5.powi(2i32) * x24;
-    let x114 = 2.0 * (u5 * x22) + u3 * (-(rr * x3) - x3 * x94);
-    let x115 = u5.powi(2i32) * x94 + u4.powi(2i32) * x23 - u3 * x3 * x114;
-    let x116 = u3 * x2 * x114 - 2.0 * (u4 * u5 * x24);
-    let x117 = x3 * x115;
-    let x118 = x2 * x116;
-    let x119 = -u3.powi(2i32) - u4.powi(2i32);
-    let x120 = u7 * x5;
-    let x121 = u5 * x4 * x6;
-    let x122 = x3 * (x7 * (-u4 - x120) + x121);
-    let x123 = u7 + x41;
-    let x124 = x2 * x6 * x123;
-    let x125 = x122 + x124;
-    let x126 = rr - x15 - x28 + x29 + x109;
-    let x127 = u5 * x5 * x30;
-    let x128 = u5 * x4 * x111;
-    let x129 = 2.0 * (u7 * x7 * x31) - u5 * x30;
-    let x130 = u4 * x2 * x102;
-    let x131 = u5 * x3 * (-(d1 * x4) - x12);
-    let x132 = u5.powi(2i32) * x111;
-    let x133 = u7.powi(2i32) * x6 * x31;
-    let x134 = u3
-        * (u4 * x3 * x7 * x31 - l4 * (u5 * x3 * x5 - u4 * x2 * x4) - l3 * x125
-            - u3 * (x12 + x25 + x26 + x106) - u4 * x2 * x126 - x3 * (x127 - x128) + x130
-            + x131 - d3 * x125 - u7 * x10 * x31) + x4 * (x132 - x133) + u5 * x5 * x129;
-    let x135 = u5 * x36;
-    let x136 = -(u7 * d3) - u7 * x31;
-    let x137 = u5 * (x28 - x29) - u7 * l3 * x4 * x7
-        + u3 * (l4 * x3 * x4 - x13 - x27 + x103) + u5 * x4 * x30 + u5 * x5 * x111 + x135
-        + x4 * x7 * x136;
-    let x138 = u4 * (u4 * x126 + 2.0 * (u7 * x6 * x31)) + x5 * (x133 - x132)
-        - u3 * x3 * x137 + u5 * x4 * x129;
-    let x139 = u5 * x107;
-    let x140 = u4
-        * (x127 - u7 * l3 * x5 * x7 - u4 * x7 * x31 - x128 - u5 * (-x25 - x26) + x139
-            + x5 * x7 * x136) + u3 * x2 * x137 - u7.powi(2i32) * x7 * x31;
-    let x141 = x3 * x138;
-    let x142 = x2 * x140;
-    let x143 = 2.0 * (u7 * d3 * x7) - u5 * d2;
-    let x144 = u5.powi(2i32) * x35;
-    let x145 = u3
-        * (u4 * d3 * x3 * x7 + x130 + x131 - u3 * x107 - u4 * x2 * x110
-            - x3 * (x34 - x99) + d3 * (-x122 - x124 - u7 * x10)) + x4 * (x144 - x38)
-        + u5 * x5 * x143;
-    let x146 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) + u5 * x5 * x35 + x135
-        + u3 * x104;
-    let x147 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x110) + x5 * (x38 - x144)
-        - u3 * x3 * x146 + u5 * x4 * x143;
-    let x148 = u4 * (x34 - x99 + x139 + d3 * x7 * (-u4 - 2.0 * x120))
-        - u7.powi(2i32) * d3 * x7 + u3 * x2 * x146;
-    let x149 = x3 * x147;
-    let x150 = x2 * x148;
-    let x151 = u4 + x45 + x46;
-    let x152 = u3 * x2 * x151 - u4 * (x47 - x48);
-    let x153 = ic22 * x152;
-    let x154 = x3 * (x48 - x47);
-    let x155 = x3 * x5 * x151;
-    let x156 = u5 * x2;
-    let x157 = -(x2 * x44) - x154 - x156;
-    let x158 = x49 + u3 * (x155 + x4 * x157) + u4 * x5 * (-(2.0 * u5) - x39);
-    let x159 = x3 * x4 * (-u4 - x45 - x46);
-    let x160 = u3 * (x159 + x5 * x157) - x50 + u4 * x4 * (2.0 * u5 + x39);
-    let x161 = ic11 * x158;
-    let x162 = ic31 * x160;
-    let x163 = -(x2 * x57) - x154 - x156;
-    let x164 = id11
-        * (x49 + u3 * (x155 + x4 * x163) + u4 * x5 * (-(2.0 * u5) - u6 - x39)
-            + x43 * x57);
-    let x165 = u4 + x120;
-    let x166 = x2 * (x7 * x165 - x121);
-    let x167 = x3 * x6 * x123;
-    let x168 = x4 * x74;
-    let x169 = x65 + x168;
-    let x170 = u5 * (2.0 * u7 + x40);
-    let x171 = u7 * x4;
-    let x172 = -x71 - x5 * (x73 - x72) - x171;
-    let x173 = x6 * (x170 - x95 - x96) - u7 * x63 + u3 * (x166 + x167 + x8 * x169)
-        + u4 * x7 * x172;
-    let x174 = u3 * (x3 * x4 * (-u4 - x65 - x168) + x5 * (x68 - x66 - x67 - x156))
-        - u5 * x74 + u4 * x4 * (u5 + x69 + x70);
-    let x175 = ie11 * x173;
-    let x176 = ie31 * x174;
-    let x177 = x2 * (x6 * x165 + u5 * x4 * x7);
-    let x178 = x3 * x7 * (-u7 - x41);
-    let x179 = u5 * (-(2.0 * u7) - x40);
-    let x180 = ie22
-        * (x75 + x7 * (x95 + x96 + x179) + u3 * (x177 + x178 + x10 * x169)
-            + u4 * x6 * x172);
-    let x181 = ie31 * x173;
-    let x182 = ie33 * x174;
-    let x183 = x4 * x88;
-    let x184 = x65 + x183;
-    let x185 = -x71 - x171 - x5 * (x87 - x72);
-    let x186 = if11
-        * (x6 * (x170 - x97 - x98) - u7 * x84 + u3 * (x166 + x167 + x8 * x184)
-            + u4 * x7 * x185 + x64 * x84);
-    let x187 = x75 + x7 * (x97 + x98 + x179) + u3 * (x177 + x178 + x10 * x184)
-        + u4 * x6 * x185;
-    let x188 = u3 * (x3 * x4 * (-u4 - x65 - x183) + x5 * (x68 - x66 - x85 - x156));
-    let x189 = u4 * x4 * (u5 + x69 + x86);
-    let x190 = x62 * x84;
-    let x191 = x44 * x51 - ic22 * x42 * x44 - id22 * x42 * x57 - x82 + x83 - x91
-        - ic31 * x158 - ic33 * x160
-        - id11
-            * (u3 * (x159 + x5 * x163) - x50 + u4 * x4 * (2.0 * u5 + u6 + x39)
-                - x42 * x57) - x181 - x182 - if11 * (x188 - x89 + x189 - x190);
-    let x192 = id22 * x152;
-    let x193 = x79 - x78 + x90 - x175 - x176 - x186;
-    let x194 = if22 * x187;
-    f[0usize] = -(mc * (x1 * (x117 - x118) + x0 * x113))
-        - md * (-(2.0 * (u3 * u4 * rr * x0 * x2)) - rr * x1 * x3 * x119)
-        - me * (x1 * (x141 - x142) + x0 * x134) - mf * (x1 * (x149 - x150) + x0 * x145);
-    f[1usize] = fcl - mc * (x0 * (x118 - x117) + x1 * x113)
-        - md * (rr * x0 * x3 * x119 - 2.0 * (u3 * u4 * rr * x1 * x2))
-        - me * (x0 * (x142 - x141) + x1 * x134) - mf * (x0 * (x150 - x149) + x1 * x145);
-    f[2usize] = x2
-        * (x4 * x191 + x5 * (x53 - x54 - x58 + x161 + x162 + x164)
-            - 2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)) + x3 * (x56 - x55 - x153 - x192)
-        - mc * (x3 * (x20 - rr - x21) * x113 + x2 * x19 * x116 - x3 * x19 * x115)
-        - me
-            * ((x3 * (x32 - rr - x14) - x13 - x27) * x134 + x2 * x101 * x140
-                - x3 * x101 * x138)
-        - mf * (x104 * x145 + x2 * x107 * x148 - x3 * x107 * x147)
-        - x9 * (x78 - x79 + x175 + x176) - x11 * (x80 - x81 + x180) - x9 * (x186 - x90)
-        - if22 * x11 * x187
-        + fcl * (x0 * (x4 * d4 + x5 * d5) + x1 * x3 * (x92 - rr - x93));
-    f[3usize] = t4 + x0 * x2 * fcl * (rr - x92 + x93)
-        + x4
-            * (x54 - x53 + x58 - x161 - x162 - x164 + x6 * x193
-                + x7 * (x80 - x81 + x180 + x194))
-        + g
-            * (x3 * (mc * x23 + rr * md) + me * (x3 * x108 + x2 * x7 * x31)
-                + mf * (d3 * x2 * x7 + x3 * x110)) + x5 * x191 - mc * x23 * x116
-        - rr * md * x2 * (u4.powi(2i32) * rr * x3 + rr * x3 * x119)
-        - me * (x108 * x140 + x7 * x31 * x138) - mf * (x110 * x148 + d3 * x7 * x147);
-    f[4usize] = x56 - x55
-        + fcl * (d5 * (x1 * x4 + x0 * x3 * x5) - d4 * (x1 * x5 - x0 * x3 * x4)) - x153
-        - x192 + g * (mc * x2 * x24 + me * x2 * x112 + mf * x2 * x37)
-        + x6 * (x81 - x80 - x180 - x194) + x7 * x193 - mc * (x22 * x113 + x24 * x115)
-        - me * ((x32 + x5 * x111) * x134 + x112 * x138) - mf * (x36 * x145 + x37 * x147);
-    f[5usize] = t6 - x192;
-    f[6usize] = t7 - x82 + x83 - x91 - x181 - x182
+    let x16 = l1 * x4 + l2 * x5;
+    let x17 = l2 * x4;
+    let x18 = l1 * x5;
+    let x19 = x17 - x18;
+    let x20 = rr - x17 + x18;
+    let x21 = l3 * x4 * x6;
+    let x22 = l4 * x5;
+    let x23 = l3 * x8;
+    let x24 = l4 * x4;
+    let x25 = l3 * x5 * x6;
+    let x26 = d2 + l4;
+    let x27 = d3 + l3;
+    let x28 = x4 * x26;
+    let x29 = u5 * d2 * x5;
+    let x30 = d1 + d3 * x6;
+    let x31 = x5 * x30;
+    let x32 = x15 - x31;
+    let x33 = x4 * x30;
+    let x34 = x12 + x33;
+    let x35 = u3 * x3;
+    let x36 = u3 * x2 * x4;
+    let x37 = u4 * x5;
+    let x38 = u3 * x2 * x5 - u4 * x4;
+    let x39 = x36 + x37;
+    let x40 = u5 + x35;
+    let x41 = x5 * x38 + x4 * x39;
+    let x42 = u5 * x39;
+    let x43 = u5 * x38;
+    let x44 = ic31 * x39 - ic11 * x38;
+    let x45 = ic33 * x39 - ic31 * x38;
+    let x46 = x40 * x45;
+    let x47 = ic22 * x39 * x40;
+    let x48 = x39 * x44;
+    let x49 = x38 * x45;
+    let x50 = u5 + u6 + x35;
+    let x51 = id22 * x39 * x50;
+    let x52 = u3 * x11;
+    let x53 = u4 * x4 * x7;
+    let x54 = u5 * x6;
+    let x55 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
+    let x56 = x52 - x53 + x54;
+    let x57 = u7 + x36 + x37;
+    let x58 = x5 * x57;
+    let x59 = x8 * x55;
+    let x60 = x10 * x56;
+    let x61 = x3 * x4 * x57;
+    let x62 = x7 * x55;
+    let x63 = x6 * x56;
+    let x64 = x4 * x57;
+    let x65 = x6 * x55;
+    let x66 = x65 - x7 * x56;
+    let x67 = u7 * x55;
+    let x68 = ie11 * x55 + ie31 * x57;
+    let x69 = ie31 * x55 + ie33 * x57;
+    let x70 = x56 * x69;
+    let x71 = ie22 * x56 * x57;
+    let x72 = x57 * x68;
+    let x73 = x55 * x69;
+    let x74 = ie22 * x55 * x56;
+    let x75 = x56 * x68;
+    let x76 = u8 + x52 - x53 + x54;
+    let x77 = x10 * x76;
+    let x78 = x6 * x76;
+    let x79 = x65 - x7 * x76;
+    let x80 = if22 * x57 * x76;
+    let x81 = if22 * x55 * x76;
+    let x82 = rr - x4 * d5 + x5 * d4;
+    let x83 = u5 * x4 * x30;
+    let x84 = d1 + x6 * x27;
+    let x85 = x5 * x26 + x4 * x84;
+    let x86 = rr + x14 - x15;
+    let x87 = x3 * x86;
+    let x88 = x13 + x87;
+    let x89 = x5 * x84;
+    let x90 = rr - x28 + x89;
+    let x91 = rr - x15 + x31;
+    let x92 = u3 * (rr * x3 - x3 * x19) - 2.0 * (u5 * x19);
+    let x93 = u4.powi(2i32) * x20 + u3 * x3 * x92 - u5.powi(2i32) * x19;
+    let x94 = u3
+        * (u3 * x16 + 2.0 * (u5 * x3 * x16) - u4 * x2 * x19 + x2 * (u4 * rr + u4 * x20))
+        + u5.powi(2i32) * x16;
+    let x95 = 2.0 * (u4 * u5 * x16) - u3 * x2 * x92;
+    let x96 = x3 * x93 - x2 * x95;
+    let x97 = u3.powi(2i32) + u4.powi(2i32);
+    let x98 = rr - x15 - x24 + x25 + x31;
+    let x99 = u7 * d3 + u7 * x27;
+    let x100 = u5 * x32;
+    let x101 = u7 * l3 * x4 * x7 - u5 * (x24 - x25)
+        + u3 * (x13 + x23 - l4 * x3 * x4 + x87) - u5 * x4 * x26 + u5 * x5 * x84
+        + x4 * x7 * x99 - x100;
+    let x102 = u5 * x26 - 2.0 * (u7 * x7 * x27);
+    let x103 = u5.powi(2i32) * x84 + u7.powi(2i32) * x6 * x27;
+    let x104 = u4 * (u4 * x98 + 2.0 * (u7 * x6 * x27)) + x5 * x103 + u3 * x3 * x101
+        - u5 * x4 * x102;
+    let x105 = u7 * x5;
+    let x106 = u4 + x105;
+    let x107 = u5 * x4 * x6 - x7 * x106;
+    let x108 = x3 * x107;
+    let x109 = u7 + x37;
+    let x110 = x2 * x6 * x109;
+    let x111 = x108 + x110;
+    let x112 = u5 * x5 * x26;
+    let x113 = u5 * x4 * x84;
+    let x114 = u4 * x2 * x86;
+    let x115 = u5 * x3 * (d1 * x4 + x12);
+    let x116 = u3
+        * (l3 * x111 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * (x12 + x21 + x22 + x33)
+            + u4 * x2 * x98 - u4 * x3 * x7 * x27 + x3 * (x112 + x113) + x114 + x115
+            + d3 * x111 + u7 * x10 * x27) + x4 * x103 + u5 * x5 * x102;
+    let x117 = u5 * x34;
+    let x118 = u3 * x2 * x101 + u7.powi(2i32) * x7 * x27
+        + u4
+            * (u7 * l3 * x5 * x7 + u4 * x7 * x27 - x112 - x113 - u5 * (x21 + x22) - x117
+                + x5 * x7 * x99);
+    let x119 = x3 * x104 + x2 * x118;
+    let x120 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) - u5 * x5 * x30 + x100
+        - u3 * x88;
+    let x121 = u5 * d2 - 2.0 * (u7 * d3 * x7);
+    let x122 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x30;
+    let x123 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x91) + x5 * x122 - u3 * x3 * x120
+        - u5 * x4 * x121;
+    let x124 = x4 * x122 + u5 * x5 * x121
+        - u3
+            * (u4 * d3 * x3 * x7 - x114 - x115 - u3 * x34 - u4 * x2 * x91
+                - x3 * (x29 + x83) - d3 * (x108 + x110 + u7 * x10));
+    let x125 = u7.powi(2i32) * d3 * x7
+        - u4 * (x29 + x83 + x117 - d3 * x7 * (u4 + 2.0 * x105)) - u3 * x2 * x120;
+    let x126 = x3 * x123 + x2 * x125;
+    let x127 = x3 * x41;
+    let x128 = u4 + x5 * x39 - x4 * x38;
+    let x129 = u5 * x2;
+    let x130 = x2 * x40 - x127 + x129;
+    let x131 = x3 * x5 * x128;
+    let x132 = 2.0 * u5 + x35;
+    let x133 = x42 - u3 * (x4 * x130 - x131) - u4 * x5 * x132;
+    let x134 = x3 * x4 * x128;
+    let x135 = x43 - u3 * (x134 + x5 * x130) + u4 * x4 * x132;
+    let x136 = ic11 * x133;
+    let x137 = ic31 * x135;
+    let x138 = u4 * x41 - u3 * x2 * x128;
+    let x139 = x2 * x50 - x127 + x129;
+    let x140 = 2.0 * u5 + u6 + x35;
+    let x141 = id11 * (x42 - u4 * x5 * x140 + u3 * (x131 - x4 * x139) + x39 * x50);
+    let x142 = x3 * x6 * x109;
+    let x143 = x2 * x107;
+    let x144 = x4 * x66;
+    let x145 = x58 + x144;
+    let x146 = u5 * (2.0 * u7 + x36);
+    let x147 = u3 * x4 * (x59 + x60 - x61) + u4 * x5 * (x62 + x63) - x146;
+    let x148 = u7 * x4;
+    let x149 = x64 - x5 * x66 + x148;
+    let x150 = u7 * x56 - u3 * (x142 - x143 + x8 * x145) + u4 * x7 * x149 + x6 * x147;
+    let x151 = u5 * x66
+        + u3 * (x3 * x4 * (u4 + x58 + x144) + x5 * (x59 + x60 - x61 + x129))
+        - u4 * x4 * (u5 + x62 + x63);
+    let x152 = ie31 * x151;
+    let x153 = ie11 * x150;
+    let x154 = x2 * (x6 * x106 + u5 * x4 * x7);
+    let x155 = x3 * x7 * x109;
+    let x156 = ie22
+        * (x67 + x7 * x147 + u3 * (x154 - x155 + x10 * x145) - u4 * x6 * x149);
+    let x157 = ie33 * x151;
+    let x158 = ie31 * x150;
+    let x159 = x4 * x79;
+    let x160 = x58 + x159;
+    let x161 = u3 * x4 * (x59 - x61 + x77) + u4 * x5 * (x62 + x78) - x146;
+    let x162 = x64 + x148 - x5 * x79;
+    let x163 = if11
+        * (u7 * x76 - u3 * (x142 - x143 + x8 * x160) + u4 * x7 * x162 + x6 * x161
+            - x57 * x76);
+    let x164 = x67 + x7 * x161 + u3 * (x154 - x155 + x10 * x160) - u4 * x6 * x162;
+    let x165 = if11
+        * (u5 * x79 + u3 * (x3 * x4 * (u4 + x58 + x159) + x5 * (x59 - x61 + x77 + x129))
+            - u4 * x4 * (u5 + x62 + x78) + x55 * x76);
+    let x166 = x40 * x44 + ic22 * x38 * x40 + id22 * x38 * x50 - x74 + x75 - x81
+        - ic31 * x133 - ic33 * x135
+        - id11 * (x43 - u3 * (x134 + x5 * x139) + u4 * x4 * x140 + x38 * x50) + x157
+        + x158 + x165;
+    let x167 = id22 * x138;
+    let x168 = x70 - x71 - x80 - x152 - x153 - x163;
+    let x169 = x72 - x73 + x156 + if22 * x164;
+    f[0usize] = -(mc * (x1 * x96 - x0 * x94)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x97)
+        + me * (x1 * x119 - x0 * x116) + mf * (x1 * x126 - x0 * x124));
+    f[1usize] = fcl + md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x97)
+        + mc * (x1 * x94 + x0 * x96) + me * (x1 * x116 + x0 * x119)
+        + mf * (x1 * x124 + x0 * x126);
+    f[2usize] = -(x2
+        * (2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)
+            - x5 * (x46 - x47 - x51 + x136 + x137 + x141) - x4 * x166)
+        + x3 * (x48 + x49 - ic22 * x138 - x167)
+        + mc * (x3 * x20 * x94 + x2 * x16 * x95 - x3 * x16 * x93)
         + me
-            * (g * x11 * x31 - x7 * (x5 * x31 * x138 - x4 * x31 * x134)
-                - x6 * x31 * x140)
-        + mf * (d3 * g * x11 - d3 * (x7 * (x5 * x147 - x4 * x145) + x6 * x148))
-        + if11 * (x89 - x188 - x189 + x190);
-    f[7usize] = -(if22 * x187);
+            * ((x13 + x23 + x3 * (rr + x14 - x28)) * x116 - x3 * x85 * x104
+                - x2 * x85 * x118)
+        + mf * (x88 * x124 - x3 * x34 * x123 - x2 * x34 * x125)
+        + x9 * (x70 - x71 - x152 - x153) + x11 * (x72 - x73 + x156) + if22 * x11 * x164
+        - fcl * (x0 * (x4 * d4 + x5 * d5) - x1 * x3 * x82) - x9 * (x80 + x163));
+    f[3usize] = t4 + x0 * x2 * fcl * x82
+        + g
+            * (x3 * (mc * x20 + rr * md) + me * (x3 * x90 + x2 * x7 * x27)
+                + mf * (d3 * x2 * x7 + x3 * x91)) + x5 * x166 - mc * x20 * x95
+        - rr * md * x2 * (u4.powi(2i32) * rr * x3 - rr * x3 * x97)
+        - me * (x7 * x27 * x104 - x90 * x118) - mf * (d3 * x7 * x123 - x91 * x125)
+        - x4 * (x46 - x47 - x51 + x136 + x137 + x141 - x7 * x169 + x6 * x168);
+    f[4usize] = -(x48 + x49
+        - fcl * (d5 * (x1 * x4 + x0 * x3 * x5) - d4 * (x1 * x5 - x0 * x3 * x4))
+        - (ic22 + id22) * x138 - mc * (x19 * x94 + x16 * x93)
+        - me * ((x28 - x89) * x116 + x85 * x104) - mf * (x32 * x124 + x34 * x123)
+        + x7 * x168 + x6 * x169 + g * (mc * x2 * x16 + me * x2 * x85 + mf * x2 * x34));
+    f[5usize] = t6 + x167;
+    f[6usize] = t7 - x74 + x75 - x81 + x157 + x158 + x165
+        - mf * (d3 * (x7 * (x4 * x124 + x5 * x123) - x6 * x125) - d3 * g * x11)
+        - me
+            * (x7 * (x4 * x27 * x116 + x5 * x27 * x104) - x6 * x27 * x118
+                - g * x11 * x27);
+    f[7usize] = -(if22 * x164);
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 154 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 137 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
     let q3 = q[2usize];
@@ -1324,45 +1282,40 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
     let x7 = q7.cos();
     let x8 = q7.sin();
     let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8;
-    let x11 = x3 * x6 * x7;
-    let x12 = x3 * x7;
-    let x13 = x4 * x6 * x8;
-    let x14 = x12 - x13;
-    let x15 = x4 * x7;
-    let x16 = x3 * x6 * x8;
-    let x17 = x15 + x16;
-    let x18 = -x15 - x16;
-    let x19 = 1.0 - x17.powi(2i32);
-    let r0 = x19.sqrt();
+    let x10 = x4 * x8 - x3 * x6 * x7;
+    let x11 = x3 * x7 - x4 * x6 * x8;
+    let x12 = x4 * x7 + x3 * x6 * x8;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x20 = d2 * x6;
-    let x21 = d3 * x9;
-    let x22 = d1 * x6;
-    let x23 = d2 * x5;
-    let x24 = d3 * x8;
-    let x25 = d3 * x7;
-    let x26 = rf * x8 * x18 * ir0;
-    let x27 = x11 - x10;
-    let x28 = x26 - d1 - x25;
-    let x29 = d1 + x25 - x26;
+    let x14 = d2 * x6;
+    let x15 = d3 * x9;
+    let x16 = d2 * x5;
+    let x17 = d3 * x8;
+    let x18 = d3 * x7;
+    let x19 = d1 + x18 + rf * x8 * x12 * ir0;
+    let x20 = x6 * x19;
+    let x21 = x4 * (rr + d1 * x6 - x16);
+    let x22 = x14 + x5 * x19;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    b[3usize] = x21
-        + rf
-            * (x14 * x18 * ir0 + x14 * x17 * ir0.powi(3i32) + x17 * (x13 - x12) * ir0
-                + x14 * x17.powi(2i32) * x18 * ir0.powi(3i32)) + x4 * (rr + x22 - x23);
-    b[4usize] = x3
-        * (x5
-            * (rf * x8
-                * (x18 * ir0 + x17 * ir0.powi(3i32) - x17 * ir0
-                    + x17.powi(2i32) * x18 * ir0.powi(3i32)) - d1 - x25) - x20);
+    b[3usize] = x15 + x21
+        - rf
+            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    b[4usize] = -(x3
+        * (x14
+            + x5
+                * (d1 + x18
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x17
-        + rf
-            * (x17 * x27 * ir0.powi(3i32) + x18 * x27 * ir0 + (x10 - x11) * x17 * ir0
-                + x17.powi(2i32) * x18 * x27 * ir0.powi(3i32));
+    b[6usize] = d3 * x12
+        - rf
+            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x10 * x12 * ir0));
     b[7usize] = 0.0;
     b[8usize] = x0;
     b[9usize] = x1;
@@ -1382,23 +1335,22 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
     b[23usize] = 0.0;
     b[24usize] = x0;
     b[25usize] = x1;
-    b[26usize] = x4 * (x23 - rr - x22) - x21 - rf * x14 * x18 * ir0;
+    b[26usize] = -(x15 - rf * x11 * x12 * ir0 + x21);
     b[27usize] = 0.0;
-    b[28usize] = x23 + rf * x3 * ir0 + x6 * x28;
+    b[28usize] = x16 + rf * x3 * ir0 - x20;
     b[29usize] = 0.0;
-    b[30usize] = x5 * (rf * (-(x4 * ir0) - x7 * x18 * ir0) - x24);
-    b[31usize] = rf * x14 * ir0;
+    b[30usize] = -(x5 * (x17 + rf * (x4 * ir0 - x7 * x12 * ir0)));
+    b[31usize] = rf * x11 * ir0;
     b[32usize] = x2;
     b[33usize] = x0;
-    b[34usize] = x20 + x5 * x29;
-    b[35usize] = x3 * (rr - x23 + x6 * x29) - rf * ir0
-        - x4 * (x24 + rf * x7 * x18 * ir0);
-    b[36usize] = x4 * (x20 - x5 * x28);
+    b[34usize] = x22;
+    b[35usize] = -(rf * ir0 + x4 * (x17 - rf * x7 * x12 * ir0) - x3 * (rr - x16 + x20));
+    b[36usize] = x4 * x22;
     b[37usize] = 0.0;
-    b[38usize] = d3 * x14 + rf * (-(x6 * ir0) - x9 * x18 * ir0);
+    b[38usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[39usize] = rf * x5 * x8 * ir0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 439 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 382 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -1432,106 +1384,89 @@ pub fn constraint_bias(
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x2 * x6 - x3 * x5 * x7;
-    let x10 = x3 * x6;
-    let x11 = x2 * x5 * x7;
-    let x12 = x10 + x11;
-    let x13 = -x10 - x11;
-    let x14 = 1.0 - x12.powi(2i32);
-    let r0 = x14.sqrt();
+    let x10 = x3 * x6 + x2 * x5 * x7;
+    let x11 = -(x10.powi(2i32) - 1.0);
+    let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
-    let x15 = d1 * x4;
-    let x16 = d2 * x5;
-    let x17 = d1 * x5;
-    let x18 = d2 * x4;
-    let x19 = d3 * x6;
-    let x20 = rf * x7 * x13 * ir0;
-    let x21 = u5 * x2 * x4 * x6;
-    let x22 = u1 * x0;
-    let x23 = u2 * x1;
-    let x24 = u2 * x0;
-    let x25 = u1 * x1;
-    let x26 = u5.powi(2i32) * x2 * x5 * x7;
-    let x27 = x20 - d1 - x19;
-    let x28 = u5 * d2;
-    let x29 = u7 * d3 * x7;
-    let x30 = u4 * x5;
-    let x31 = u5 * x4 * x27;
-    let x32 = u7 * x5;
-    let x33 = -u4 - x32;
-    let x34 = u5 * x4 * x6;
-    let x35 = u7 + x30;
-    let x36 = x3 * (x7 * x33 + x34) + x2 * x6 * x35;
-    let x37 = -u4 - 2.0 * x32;
-    let x38 = u5 * x4 * x7;
-    let x39 = -u7 - x30;
-    let x40 = x2 * (x6 * (u4 + x32) + x38) + x3 * x7 * x39;
-    let x41 = d1 + x19 - x20;
-    let x42 = x6 * x33 - x38;
-    let x43 = x2 * x42 + x3 * x7 * x35;
-    let x44 = u4 * (x3 * (x6 * x37 - 2.0 * x38) + x2 * x7 * (-(2.0 * u7) - x30)) - x26
-        + u7 * (2.0 * x21 + u7 * x13);
-    let x45 = 2.0 * u7 + x30;
-    let x46 = x3 * x42 + x2 * x7 * x39;
-    let x47 = x43 * ir0;
-    let x48 = x12 * x13 * x40 * ir0.powi(3i32);
-    let x49 = x47 + x48;
-    let x50 = u7 * x6 * x13 * ir0;
-    let x51 = x29 + rf * (x7 * x49 + x50);
-    let x52 = -x47 - x48;
-    let x53 = u7 * x7 * x13 * ir0;
-    bias[0usize] = rf
-        * (x40.powi(2i32) * ir0.powi(3i32)
-            + 3.0 * (x12.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x40 * x43 * ir0)
-            + 3.0 * (x12 * x13 * x40.powi(2i32) * ir0.powi(3i32))
-            + 2.0 * (x12.powi(2i32) * x40 * x43 * ir0.powi(3i32))
-            + 3.0 * (x12.powi(3i32) * x13 * x40.powi(2i32) * ir0.powi(5i32))
-            + x12 * x44 * ir0.powi(3i32) + x13 * x44 * ir0
-            + x12
-                * (x26 + u4 * (x3 * (2.0 * x38 + x6 * (u4 + 2.0 * x32)) + x2 * x7 * x45)
-                    + u7 * (u7 * x12 - 2.0 * x21)) * ir0
-            + x12.powi(2i32) * x13 * x44 * ir0.powi(3i32))
-        + u4 * (u4 * x2 * (rr + x17 - x18) + u5 * x3 * (2.0 * x15 + 2.0 * x16))
-        + u5.powi(2i32) * x2 * (x17 - x18)
-        + d3
-            * (u5.powi(2i32) * x2 * x5 * x6
-                + u4 * (x3 * (2.0 * x34 + x7 * x37) + x2 * x6 * x45)
-                + u7 * (2.0 * (u5 * x2 * x4 * x7) + u7 * (x2 * x5 * x6 - x3 * x7)));
-    bias[1usize] = u3 * (x24 - x25);
-    bias[2usize] = u3 * (-x22 - x23);
-    bias[3usize] = rf
+    let x12 = d1 * x4;
+    let x13 = d2 * x5;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = d3 * x6;
+    let x17 = u1 * x0;
+    let x18 = u2 * x1;
+    let x19 = u2 * x0;
+    let x20 = u1 * x1;
+    let x21 = d1 + x16 + rf * x7 * x10 * ir0;
+    let x22 = u5 * d2;
+    let x23 = u7 * d3 * x7;
+    let x24 = u4 * x5;
+    let x25 = u5 * x4 * x21;
+    let x26 = u7 * x5;
+    let x27 = u4 + x26;
+    let x28 = u5 * x4 * x6;
+    let x29 = u7 + x24;
+    let x30 = x3 * (x28 - x7 * x27) + x2 * x6 * x29;
+    let x31 = u4 * x2 * (rr + x14 - x15);
+    let x32 = u4 + 2.0 * x26;
+    let x33 = u5 * x4 * x7;
+    let x34 = x6 * x27 + x33;
+    let x35 = x2 * x34 - x3 * x7 * x29;
+    let x36 = 2.0 * u7 + x24;
+    let x37 = u5.powi(2i32) * x2 * x5 * x7
+        + u4 * (x3 * (2.0 * x33 + x6 * x32) + x2 * x7 * x36)
+        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x10);
+    let x38 = x3 * x34 + x2 * x7 * x29;
+    let x39 = x35 * ir0 + x10.powi(2i32) * x35 * ir0.powi(3i32);
+    let x40 = rf * (u7 * x6 * x10 * ir0 + x7 * x39);
+    let x41 = x23 - x40;
+    let x42 = u7 * x7 * x10 * ir0;
+    let x43 = x6 * x39;
+    bias[0usize] = d3
+        * (u5.powi(2i32) * x2 * x5 * x6
+            + u4 * (x3 * (2.0 * x28 - x7 * x32) + x2 * x6 * x36)
+            + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * (x3 * x7 - x2 * x5 * x6)))
+        + u5.powi(2i32) * x2 * (x14 - x15)
+        + u4 * (x31 + u5 * x3 * (2.0 * x12 + 2.0 * x13))
+        + rf
+            * (x35.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(5i32))
+                - 5.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x35.powi(2i32) * ir0) - x10 * x37 * ir0.powi(3i32)
+                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (x10 * x37 * ir0));
+    bias[1usize] = u3 * (x19 - x20);
+    bias[2usize] = -(u3 * (x17 + x18));
+    bias[3usize] = -(u7.powi(2i32) * d3 * x4 * x6
+        + rf
+            * (u7
+                * (x4 * (u4 * x2 * ir0 + x3 * x10 * x35 * ir0.powi(3i32) + x42 - x43)
+                    - u5 * x5 * (x3 * ir0 - x6 * x10 * ir0))
+                - u5 * (x2 * x10 * x35 * ir0.powi(3i32) - u4 * x3 * ir0)
+                - u8 * (x9 * x10 * x35 * ir0.powi(3i32) - x38 * ir0)
+                - u3
+                    * (x9 * x35 * ir0 + x9 * x10.powi(2i32) * x35 * ir0.powi(3i32)
+                        - x10 * x38 * ir0)) + u5 * (x25 + x5 * (x22 - x23))
+        - u5 * x5 * x41 - u3 * (x19 - x20 - x31 - u5 * x3 * (x12 + x13) - d3 * x30));
+    bias[4usize] = -(rf
         * (u7
-            * (x4 * (x6 * x52 - u4 * x2 * ir0 - x3 * x12 * x40 * ir0.powi(3i32) + x53)
-                + u5 * x5 * (x3 * ir0 + x6 * x13 * ir0))
-            + u3
-                * (-(x13 * x46 * ir0) - x9 * x43 * ir0
-                    - x9 * x12 * x13 * x40 * ir0.powi(3i32))
-            + u5 * (x2 * x12 * x40 * ir0.powi(3i32) - u4 * x3 * ir0)
-            + u8 * (x46 * ir0 + x9 * x12 * x40 * ir0.powi(3i32)))
-        - u7.powi(2i32) * d3 * x4 * x6
-        + u3
-            * (x24 - x25 + u4 * x2 * (x18 - rr - x17) + u5 * x3 * (-x15 - x16)
-                - d3 * x36) + u5 * (x31 + x5 * (x29 - x28)) + u5 * x5 * x51;
-    bias[4usize] = rf
-        * (u7
-            * (x4 * (x6 * (u8 * ir0 - u3 * x13 * ir0) - u5 * ir0)
-                - x5 * x12 * x40 * ir0.powi(3i32) - x13 * x36 * ir0 - x8 * x43 * ir0
-                - x8 * x12 * x13 * x40 * ir0.powi(3i32))
+            * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
+                + x5 * x10 * x35 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                - x8 * x10.powi(2i32) * x35 * ir0.powi(3i32))
             + x7
-                * (u3 * (x4 * x52 + u5 * x5 * x13 * ir0)
-                    + u8 * (x4 * x12 * x40 * ir0.powi(3i32) - u5 * x5 * ir0))
-            - u4 * x12 * x40 * ir0.powi(3i32))
-        + u3 * (u5 * (x18 + x5 * (-d1 - x19)) - x22 - x23 - u7 * d3 * x4 * x7)
+                * (u3 * (u5 * x5 * x10 * ir0 - x4 * x39)
+                    - u8 * (x4 * x10 * x35 * ir0.powi(3i32) - u5 * x5 * ir0))
+            + u4 * x10 * x35 * ir0.powi(3i32))
+        + u3 * (x17 + x18 + u7 * d3 * x4 * x7 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u5 * (u5 * d2 * x4 + u5 * x5 * x27)
-                - u4 * (u7 * d3 * x6 + rf * (x6 * x49 - x53))
-                - u4.powi(2i32) * (rr - x18 + x5 * x41) - u5 * x4 * x51)
-        + x2
-            * (u4 * (x5 * (x28 - x29 + rf * (x7 * x52 - x50)) + u5 * x4 * x41)
-                + u4 * (u5 * d2 * x5 - x31 - u4 * (d3 * x7 + rf * x6 * x13 * ir0)))
-        + u7 * d3 * x46;
+            * (u4 * (u7 * d3 * x6 + rf * (x42 - x43))
+                + u4.powi(2i32) * (rr - x15 + x5 * x21) + u5 * x4 * x41
+                - u5 * (u5 * d2 * x4 - u5 * x5 * x21)) + u7 * d3 * x38
+        - x2
+            * (u4 * (x25 + x5 * (x22 - x23 + x40))
+                + u4 * (u5 * d2 * x5 + x25 - u4 * (d3 * x7 - rf * x6 * x10 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1865 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1719 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -1597,471 +1532,425 @@ pub fn state_terms(
     let x7 = q7.cos();
     let x8 = q7.sin();
     let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8;
-    let x11 = x3 * x6 * x7;
-    let x12 = x10 - x11;
-    let x13 = x3 * x7;
-    let x14 = x4 * x6 * x8;
-    let x15 = x13 - x14;
-    let x16 = x4 * x7;
-    let x17 = x3 * x6 * x8;
-    let x18 = x16 + x17;
-    let x19 = -x16 - x17;
-    let x20 = 1.0 - x18.powi(2i32);
-    let r0 = x20.sqrt();
+    let x10 = x4 * x8 - x3 * x6 * x7;
+    let x11 = x3 * x7 - x4 * x6 * x8;
+    let x12 = x4 * x7 + x3 * x6 * x8;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x21 = d1 * x5;
-    let x22 = d2 * x6;
-    let x23 = d3 * x9;
-    let x24 = d1 * x6;
-    let x25 = d2 * x5;
-    let x26 = d3 * x8;
-    let x27 = d3 * x7;
-    let x28 = rf * x8 * x19 * ir0;
-    let x29 = u5 * x3 * x5 * x7;
-    let x30 = u1 * x0;
-    let x31 = u2 * x1;
-    let x32 = u2 * x0;
-    let x33 = u1 * x1;
-    let x34 = u5 * d2 * x5;
-    let x35 = u7 * d3 * x5 * x8;
-    let x36 = x14 - x13;
-    let x37 = x11 - x10;
-    let x38 = u5.powi(2i32) * x3 * x6 * x8;
-    let x39 = x28 - d1 - x27;
-    let x40 = x26 + rf * x7 * x19 * ir0;
-    let x41 = l1 * x5;
-    let x42 = l2 * x6;
-    let x43 = x41 + x42;
-    let x44 = l2 * x5;
-    let x45 = l1 * x6;
-    let x46 = x44 - x45;
-    let x47 = rr - x44 + x45;
-    let x48 = -x41 - x42;
-    let x49 = rr.powi(2i32) * md;
-    let x50 = l3 * x5 * x7;
-    let x51 = l4 * x6;
-    let x52 = l3 * x9;
-    let x53 = l4 * x5;
-    let x54 = l3 * x6 * x7;
-    let x55 = u5 * d2;
-    let x56 = d2 + l4;
-    let x57 = d3 + l3;
-    let x58 = x5 * x56;
-    let x59 = x6 * x56;
-    let x60 = u5 * d2 * x6;
-    let x61 = u7 * d3 * x7;
-    let x62 = u7 * d3 * x8;
-    let x63 = -d1 - x27;
-    let x64 = d3 * x4 * x8;
-    let x65 = x25 + x6 * x63;
-    let x66 = x5 * x63 - x22;
-    let x67 = u7.powi(2i32) * d3 * x7;
-    let x68 = u3 * x4;
-    let x69 = u3 * x3 * x5;
-    let x70 = u4 * x6;
-    let x71 = u4 * x5 - u3 * x3 * x6;
-    let x72 = x69 + x70;
-    let x73 = u5 + x68;
-    let x74 = x5 * x71;
-    let x75 = x6 * x72;
-    let x76 = x5 * x72;
-    let x77 = x6 * x71;
-    let x78 = u5 * x72;
-    let x79 = u5 * x71;
-    let x80 = ic11 * x71 + ic31 * x72;
-    let x81 = ic31 * x71 + ic33 * x72;
-    let x82 = x73 * x81;
-    let x83 = ic22 * x72 * x73;
-    let x84 = x72 * x80;
-    let x85 = x71 * x81;
-    let x86 = ic31 * x6;
-    let x87 = ic31 * x5;
-    let x88 = u5 + u6 + x68;
-    let x89 = id22 * x72 * x88;
-    let x90 = id22 * x4;
-    let x91 = u3 * x18;
-    let x92 = u4 * x5 * x8;
-    let x93 = u5 * x7;
-    let x94 = u3 * x12 + u4 * x5 * x7 + u5 * x8;
-    let x95 = x91 - x92 + x93;
-    let x96 = u7 + x69 + x70;
-    let x97 = x6 * x96;
-    let x98 = x9 * x94;
-    let x99 = x15 * x95;
-    let x100 = x4 * x5 * x96;
-    let x101 = x8 * x94;
-    let x102 = x7 * x95;
-    let x103 = x5 * x96;
-    let x104 = x7 * x94;
-    let x105 = x8 * x95;
-    let x106 = x104 - x105;
-    let x107 = u7 * x94;
-    let x108 = ie11 * x94 + ie31 * x96;
-    let x109 = ie31 * x94 + ie33 * x96;
-    let x110 = x95 * x109;
-    let x111 = ie22 * x95 * x96;
-    let x112 = x96 * x108;
-    let x113 = x94 * x109;
-    let x114 = ie22 * x94 * x95;
-    let x115 = x95 * x108;
-    let x116 = ie11 * x12;
-    let x117 = ie31 * x3 * x5;
-    let x118 = x116 + x117;
-    let x119 = ie22 * x18;
-    let x120 = ie31 * x12;
-    let x121 = ie33 * x3 * x5;
-    let x122 = ie11 * x5 * x7;
-    let x123 = ie31 * x6;
-    let x124 = ie31 * x5 * x7;
-    let x125 = u8 + x91 - x92 + x93;
-    let x126 = x15 * x125;
-    let x127 = x7 * x125;
-    let x128 = x8 * x125;
-    let x129 = x104 - x128;
-    let x130 = u5 * x129;
-    let x131 = if22 * x96 * x125;
-    let x132 = if22 * x94 * x125;
-    let x133 = if22 * x18;
-    let x134 = -(if22 * x5 * x8);
-    let x135 = if22 * x7;
-    let x136 = x5 * d5;
-    let x137 = x6 * d4;
-    let x138 = mc + md + me + mf;
-    let x139 = x45 - x44;
-    let x140 = u3 * x5 * (x98 + x99 - x100);
-    let x141 = u4 * x6 * (x101 + x102);
-    let x142 = u3 * x5 * (x98 - x100 + x126);
-    let x143 = u4 * x6 * (x101 + x127);
-    let x144 = x87 - ic11 * x6;
-    let x145 = u5 * x5 * x63;
-    let x146 = u5 * x5 * x39;
-    let x147 = x44 - rr - x45;
-    let x148 = x4 * (x58 - rr - x24) - x23 - x52;
-    let x149 = d1 + x7 * x57;
-    let x150 = x59 + x5 * x149;
-    let x151 = x25 - rr - x24;
-    let x152 = x4 * x151;
-    let x153 = x152 - x23;
-    let x154 = d1 + x27;
-    let x155 = x5 * x154;
-    let x156 = x22 + x155;
-    let x157 = mc * (x0 * x4 * x147 - x1 * x43) - rr * md * x0 * x4
-        + me * (x0 * x148 - x1 * x150) + mf * (x0 * x153 - x1 * x156);
-    let x158 = rr + x6 * x149 + x5 * (-d2 - l4);
-    let x159 = x4 * x8 * x57;
-    let x160 = x3 * x158;
-    let x161 = x6 * x154;
-    let x162 = rr - x25 + x161;
-    let x163 = x3 * x162;
-    let x164 = mc * x47;
-    let x165 = rr * md;
-    let x166 = x1 * x3 * (-x164 - x165) + me * x1 * (x159 - x160)
-        + mf * x1 * (x64 - x163);
-    let x167 = x7 * (-d3 - l3) - d1;
-    let x168 = x58 + x6 * x167;
-    let x169 = x5 * x167 - x59;
-    let x170 = mc * (x0 * x46 + x1 * x4 * x48) + mf * (x0 * x65 + x1 * x4 * x66)
-        + me * (x0 * x168 + x1 * x4 * x169);
-    let x171 = x4 * x6 * x8 * x57;
-    let x172 = x3 * x7 * x57;
-    let x173 = me * (x1 * (x171 - x172) - x0 * x5 * x8 * x57)
-        + d3 * mf * (x1 * x36 - x0 * x5 * x8);
-    let x174 = mc * (x0 * x43 + x1 * x4 * x147) - rr * md * x1 * x4
-        + me * (x1 * x148 + x0 * x150) + mf * (x1 * x153 + x0 * x156);
-    let x175 = x164 + x165;
-    let x176 = x0 * x3 * x175 + me * x0 * (x160 - x159) + mf * x0 * (x163 - x64);
-    let x177 = mc * (x1 * x46 - x0 * x4 * x48) + mf * (x1 * x65 - x0 * x4 * x66)
-        + me * (x1 * x168 - x0 * x4 * x169);
-    let x178 = me * (x0 * (x172 - x171) - x1 * x5 * x8 * x57)
-        + d3 * mf * (x0 * x15 - x1 * x5 * x8);
-    let x179 = x3 * (ic33 * x5 - x86);
-    let x180 = mc * x3 * x43 * x47
-        + x5
-            * (x7 * x118 + x3 * x144 + if11 * (x3 * x6 + x7 * x12) + x8 * (-x119 - x133))
-        + x6 * (x120 + x121 + x179) + me * (x3 * x150 * x158 - x4 * x8 * x57 * x150)
-        + mf * (x3 * x156 * x162 - d3 * x4 * x8 * x156);
-    let x181 = x4 * (ic22 + id22) + x7 * (x119 + x133) + x8 * (x116 + x117 + if11 * x12)
-        + mc * (x4 * x46 * x147 - x4 * x43 * x48) + me * (x148 * x168 - x4 * x150 * x169)
-        + mf * (x65 * x153 - x4 * x66 * x156);
-    let x182 = ie33 + if11;
-    let x183 = x120 + x3 * x5 * x182
-        + me * (x8 * (-(x5 * x57 * x148) - x4 * x6 * x57 * x150) + x3 * x7 * x57 * x150)
-        + d3 * mf * (x8 * (-(x5 * x153) - x4 * x6 * x156) + x3 * x7 * x156);
-    let x184 = ie22 + if22;
-    let x185 = x8 * (x122 + x123 + x5 * x7 * (if11 - ie22 - if22) + d3 * mf * x66)
-        + me * x8 * x57 * x169;
-    let x186 = x124 + x6 * x182
-        + me * (x7 * x57 * x158 + x6 * x8.powi(2i32) * x57.powi(2i32))
-        + d3 * mf * (d3 * x6 * x8.powi(2i32) + x7 * x162);
-    let x187 = ie31 * x8 + me * x8 * (x6 * x57 * x169 - x5 * x57 * x168)
-        + d3 * mf * x8 * (x6 * x66 - x5 * x65);
-    let x188 = u3
-        * (x3 * (-(u4 * rr) - u4 * x47) - u3 * x43 - u4 * x3 * x139
-            - 2.0 * (u5 * x4 * x43)) + u5.powi(2i32) * x48;
-    let x189 = 2.0 * (u5 * x46) + u3 * (-(rr * x4) - x4 * x139);
-    let x190 = u5.powi(2i32) * x139 + u4.powi(2i32) * x47 - u3 * x4 * x189;
-    let x191 = u3 * x3 * x189 - 2.0 * (u4 * u5 * x48);
-    let x192 = x4 * x190;
-    let x193 = x3 * x191;
-    let x194 = -u3.powi(2i32) - u4.powi(2i32);
-    let x195 = u7 * x6;
-    let x196 = -u4 - x195;
-    let x197 = u5 * x5 * x7;
-    let x198 = x4 * (x8 * x196 + x197);
-    let x199 = u7 + x70;
-    let x200 = x3 * x7 * x199;
-    let x201 = x198 + x200;
-    let x202 = rr - x25 - x53 + x54 + x161;
-    let x203 = u5 * x6 * x56;
-    let x204 = u5 * x5 * x167;
-    let x205 = 2.0 * (u7 * x8 * x57) - u5 * x56;
-    let x206 = u4 * x3 * x151;
-    let x207 = u5 * x4 * (-x21 - x22);
-    let x208 = d3 * x201;
-    let x209 = u5.powi(2i32) * x167;
-    let x210 = u7.powi(2i32) * x7 * x57;
-    let x211 = u3
-        * (u4 * x4 * x8 * x57 - l4 * (u5 * x4 * x6 - u4 * x3 * x5) - l3 * x201
-            - u3 * (x22 + x50 + x51 + x155) - u4 * x3 * x202 - x4 * (x203 - x204) + x206
-            + x207 - x208 - u7 * x15 * x57) + x5 * (x209 - x210) + u5 * x6 * x205;
-    let x212 = u5 * x65;
-    let x213 = -(u7 * d3) - u7 * x57;
-    let x214 = u5 * (x53 - x54) - u7 * l3 * x5 * x8
-        + u3 * (l4 * x4 * x5 - x23 - x52 + x152) + u5 * x5 * x56 + u5 * x6 * x167 + x212
-        + x5 * x8 * x213;
-    let x215 = u4 * (u4 * x202 + 2.0 * (u7 * x7 * x57)) + x6 * (x210 - x209)
-        - u3 * x4 * x214 + u5 * x5 * x205;
-    let x216 = u5 * x156;
-    let x217 = u4
-        * (x203 - u7 * l3 * x6 * x8 - u4 * x8 * x57 - x204 - u5 * (-x50 - x51) + x216
-            + x6 * x8 * x213) + u3 * x3 * x214 - u7.powi(2i32) * x8 * x57;
-    let x218 = x4 * x215;
-    let x219 = x3 * x217;
-    let x220 = 2.0 * x62 - x55;
-    let x221 = u5.powi(2i32) * x63;
-    let x222 = u3
-        * (u4 * d3 * x4 * x8 + x206 + x207 - u3 * x156 - u4 * x3 * x162
-            - x4 * (x60 - x145) + d3 * (-x198 - x200 - u7 * x15)) + x5 * (x221 - x67)
-        + u5 * x6 * x220;
-    let x223 = x34 - 2.0 * x35 + u5 * x6 * x63 + x212 + u3 * x153;
-    let x224 = u4 * (2.0 * x61 + u4 * x162) + x6 * (x67 - x221) - u3 * x4 * x223
-        + u5 * x5 * x220;
-    let x225 = -u4 - 2.0 * x195;
-    let x226 = u4 * (x60 - x145 + x216 + d3 * x8 * x225) - u7.powi(2i32) * d3 * x8
-        + u3 * x3 * x223;
-    let x227 = x4 * x224;
-    let x228 = x3 * x226;
-    let x229 = u4 + x74 + x75;
-    let x230 = u3 * x3 * x229 - u4 * (x76 - x77);
-    let x231 = ic22 * x230;
-    let x232 = x4 * (x77 - x76);
-    let x233 = x4 * x6 * x229;
-    let x234 = u5 * x3;
-    let x235 = -(x3 * x73) - x232 - x234;
-    let x236 = x78 + u3 * (x233 + x5 * x235) + u4 * x6 * (-(2.0 * u5) - x68);
-    let x237 = x4 * x5 * (-u4 - x74 - x75);
-    let x238 = u3 * (x237 + x6 * x235) - x79 + u4 * x5 * (2.0 * u5 + x68);
-    let x239 = ic11 * x236;
-    let x240 = ic31 * x238;
-    let x241 = -(x3 * x88) - x232 - x234;
-    let x242 = id11
-        * (x78 + u3 * (x233 + x5 * x241) + u4 * x6 * (-(2.0 * u5) - u6 - x68)
-            + x72 * x88);
-    let x243 = u4 + x195;
-    let x244 = x3 * (x8 * x243 - x197);
-    let x245 = x4 * x7 * x199;
-    let x246 = x5 * x106;
-    let x247 = x97 + x246;
-    let x248 = u5 * (2.0 * u7 + x69);
-    let x249 = u7 * x5;
-    let x250 = -x103 - x6 * (x105 - x104) - x249;
-    let x251 = x7 * (x248 - x140 - x141) - u7 * x95 + u3 * (x244 + x245 + x9 * x247)
-        + u4 * x8 * x250;
-    let x252 = u3 * (x4 * x5 * (-u4 - x97 - x246) + x6 * (x100 - x98 - x99 - x234))
-        - u5 * x106 + u4 * x5 * (u5 + x101 + x102);
-    let x253 = ie11 * x251;
-    let x254 = ie31 * x252;
-    let x255 = u5 * x5 * x8;
-    let x256 = x3 * (x7 * x243 + x255);
-    let x257 = -u7 - x70;
-    let x258 = x4 * x8 * x257;
-    let x259 = x256 + x258;
-    let x260 = u5 * (-(2.0 * u7) - x69);
-    let x261 = ie22
-        * (x107 + x8 * (x140 + x141 + x260) + u3 * (x256 + x258 + x15 * x247)
-            + u4 * x7 * x250);
-    let x262 = ie31 * x251;
-    let x263 = ie33 * x252;
-    let x264 = x5 * x129;
-    let x265 = x97 + x264;
-    let x266 = -x103 - x249 - x6 * (x128 - x104);
-    let x267 = if11
-        * (x7 * (x248 - x142 - x143) - u7 * x125 + u3 * (x244 + x245 + x9 * x265)
-            + u4 * x8 * x266 + x96 * x125);
-    let x268 = x107 + x8 * (x142 + x143 + x260) + u3 * (x256 + x258 + x15 * x265)
-        + u4 * x7 * x266;
-    let x269 = u3 * (x4 * x5 * (-u4 - x97 - x264) + x6 * (x100 - x98 - x126 - x234));
-    let x270 = u4 * x5 * (u5 + x101 + x127);
-    let x271 = x94 * x125;
-    let x272 = x73 * x80 - ic22 * x71 * x73 - id22 * x71 * x88 - x114 + x115 - x132
-        - ic31 * x236 - ic33 * x238
-        - id11
-            * (u3 * (x237 + x6 * x241) - x79 + u4 * x5 * (2.0 * u5 + u6 + x68)
-                - x71 * x88) - x262 - x263 - if11 * (x269 - x130 + x270 - x271);
-    let x273 = id22 * x230;
-    let x274 = x111 - x110 + x131 - x253 - x254 - x267;
-    let x275 = if22 * x268;
-    let x276 = rr + x24 - x25;
-    let x277 = x4 * ir0;
-    let x278 = x7 * x19 * ir0;
-    let x279 = d1 + x27 - x28;
-    let x280 = rr - x25 + x6 * x279;
-    let x281 = x7 * x196 - x255;
-    let x282 = x3 * x281 + x4 * x8 * x199;
-    let x283 = u4 * (x4 * (x7 * x225 - 2.0 * x255) + x3 * x8 * (-(2.0 * u7) - x70)) - x38
-        + u7 * (2.0 * x29 + u7 * x19);
-    let x284 = 2.0 * u7 + x70;
-    let x285 = x4 * x281 + x3 * x8 * x257;
-    let x286 = x282 * ir0;
-    let x287 = x18 * x19 * x259 * ir0.powi(3i32);
-    let x288 = x286 + x287;
-    let x289 = u7 * x7 * x19 * ir0;
-    let x290 = x62 + rf * (x8 * x288 + x289);
-    let x291 = -x286 - x287;
-    let x292 = u7 * x8 * x19 * ir0;
-    m[0usize] = x138;
+    let x14 = d1 * x5;
+    let x15 = d2 * x6;
+    let x16 = d3 * x9;
+    let x17 = d1 * x6;
+    let x18 = d2 * x5;
+    let x19 = d3 * x8;
+    let x20 = d3 * x7;
+    let x21 = u1 * x0;
+    let x22 = u2 * x1;
+    let x23 = u2 * x0;
+    let x24 = u1 * x1;
+    let x25 = u5 * d2 * x5;
+    let x26 = u7 * d3 * x5 * x8;
+    let x27 = d1 + x20 + rf * x8 * x12 * ir0;
+    let x28 = x6 * x27;
+    let x29 = x19 - rf * x7 * x12 * ir0;
+    let x30 = l1 * x5 + l2 * x6;
+    let x31 = l2 * x5;
+    let x32 = l1 * x6;
+    let x33 = x31 - x32;
+    let x34 = rr - x31 + x32;
+    let x35 = x30.powi(2i32);
+    let x36 = rr.powi(2i32) * md;
+    let x37 = l3 * x5 * x7;
+    let x38 = l4 * x6;
+    let x39 = l3 * x9;
+    let x40 = l4 * x5;
+    let x41 = l3 * x6 * x7;
+    let x42 = u5 * d2;
+    let x43 = d2 + l4;
+    let x44 = d3 + l3;
+    let x45 = x5 * x43;
+    let x46 = u5 * d2 * x6;
+    let x47 = u7 * d3 * x7;
+    let x48 = u7 * d3 * x8;
+    let x49 = d1 + x20;
+    let x50 = x6 * x49;
+    let x51 = x18 - x50;
+    let x52 = x5 * x49;
+    let x53 = x15 + x52;
+    let x54 = x53.powi(2i32);
+    let x55 = u3 * x4;
+    let x56 = u3 * x3 * x5;
+    let x57 = u4 * x6;
+    let x58 = u3 * x3 * x6 - u4 * x5;
+    let x59 = x56 + x57;
+    let x60 = u5 + x55;
+    let x61 = x6 * x58 + x5 * x59;
+    let x62 = u5 * x59;
+    let x63 = u5 * x58;
+    let x64 = ic31 * x59 - ic11 * x58;
+    let x65 = ic33 * x59 - ic31 * x58;
+    let x66 = x60 * x65;
+    let x67 = ic22 * x59 * x60;
+    let x68 = x59 * x64;
+    let x69 = x58 * x65;
+    let x70 = ic31 * x6;
+    let x71 = ic31 * x5;
+    let x72 = u5 + u6 + x55;
+    let x73 = id22 * x59 * x72;
+    let x74 = id22 * x4;
+    let x75 = u3 * x12;
+    let x76 = u4 * x5 * x8;
+    let x77 = u5 * x7;
+    let x78 = u3 * x10 + u4 * x5 * x7 + u5 * x8;
+    let x79 = x75 - x76 + x77;
+    let x80 = u7 + x56 + x57;
+    let x81 = x6 * x80;
+    let x82 = x9 * x78;
+    let x83 = x11 * x79;
+    let x84 = x4 * x5 * x80;
+    let x85 = x8 * x78;
+    let x86 = x7 * x79;
+    let x87 = x5 * x80;
+    let x88 = x7 * x78;
+    let x89 = x88 - x8 * x79;
+    let x90 = u7 * x78;
+    let x91 = ie11 * x78 + ie31 * x80;
+    let x92 = ie31 * x78 + ie33 * x80;
+    let x93 = x79 * x92;
+    let x94 = ie22 * x79 * x80;
+    let x95 = x80 * x91;
+    let x96 = x78 * x92;
+    let x97 = ie22 * x78 * x79;
+    let x98 = x79 * x91;
+    let x99 = ie11 * x10;
+    let x100 = ie31 * x3 * x5;
+    let x101 = x99 + x100;
+    let x102 = ie31 * x10;
+    let x103 = ie33 * x3 * x5;
+    let x104 = ie11 * x5 * x7;
+    let x105 = ie31 * x6;
+    let x106 = ie31 * x5 * x7;
+    let x107 = u8 + x75 - x76 + x77;
+    let x108 = x11 * x107;
+    let x109 = x7 * x107;
+    let x110 = x88 - x8 * x107;
+    let x111 = if22 * x80 * x107;
+    let x112 = if22 * x78 * x107;
+    let x113 = if22 * x12;
+    let x114 = -(if22 * x5 * x8);
+    let x115 = if22 * x7;
+    let x116 = rr - x5 * d5 + x6 * d4;
+    let x117 = mc + md + me + mf;
+    let x118 = x71 - ic11 * x6;
+    let x119 = u5 * x5 * x49;
+    let x120 = u5 * x5 * x27;
+    let x121 = x16 + x39 + x4 * (rr + x17 - x45);
+    let x122 = d1 + x7 * x44;
+    let x123 = x6 * x43 + x5 * x122;
+    let x124 = rr + x17 - x18;
+    let x125 = x4 * x124;
+    let x126 = x16 + x125;
+    let x127 = -(rr * md * x0 * x4 + mc * (x1 * x30 + x0 * x4 * x34)
+        + me * (x0 * x121 + x1 * x123) + mf * (x1 * x53 + x0 * x126));
+    let x128 = x6 * x122;
+    let x129 = rr - x45 + x128;
+    let x130 = x4 * x8 * x44 - x3 * x129;
+    let x131 = rr - x18 + x50;
+    let x132 = d3 * x4 * x8 - x3 * x131;
+    let x133 = mc * x34 + rr * md;
+    let x134 = me * x1 * x130 + mf * x1 * x132 - x1 * x3 * x133;
+    let x135 = x45 - x128;
+    let x136 = mc * (x0 * x33 - x1 * x4 * x30) + mf * (x0 * x51 - x1 * x4 * x53)
+        + me * (x0 * x135 - x1 * x4 * x123);
+    let x137 = x4 * x6 * x8 * x44 - x3 * x7 * x44;
+    let x138 = -(me * (x0 * x5 * x8 * x44 - x1 * x137)
+        + d3 * mf * (x0 * x5 * x8 + x1 * x11));
+    let x139 = -(rr * md * x1 * x4 - mc * (x0 * x30 - x1 * x4 * x34)
+        - me * (x0 * x123 - x1 * x121) - mf * (x0 * x53 - x1 * x126));
+    let x140 = x0 * x3 * x133 - me * x0 * x130 - mf * x0 * x132;
+    let x141 = mc * (x1 * x33 + x0 * x4 * x30) + mf * (x1 * x51 + x0 * x4 * x53)
+        + me * (x1 * x135 + x0 * x4 * x123);
+    let x142 = d3 * mf * (x0 * x11 - x1 * x5 * x8)
+        - me * (x1 * x5 * x8 * x44 + x0 * x137);
+    let x143 = x123.powi(2i32);
+    let x144 = x3 * (x70 - ic33 * x5);
+    let x145 = ie22 * x12 + x113;
+    let x146 = mc * x3 * x30 * x34
+        + x5 * (x7 * x101 + x3 * x118 + if11 * (x3 * x6 + x7 * x10) - x8 * x145)
+        + x6 * (x102 + x103 - x144) + me * (x3 * x123 * x129 - x4 * x8 * x44 * x123)
+        + mf * (x3 * x53 * x131 - d3 * x4 * x8 * x53);
+    let x147 = ic22 + id22;
+    let x148 = x4 * x147 + x7 * x145 + x8 * (x99 + x100 + if11 * x10)
+        + mc * (x4 * x30.powi(2i32) - x4 * x33 * x34)
+        + me * (x4 * x123.powi(2i32) - x121 * x135)
+        + mf * (x4 * x53.powi(2i32) - x51 * x126);
+    let x149 = ie33 + if11;
+    let x150 = x102 + x3 * x5 * x149
+        + me * (x8 * (x5 * x44 * x121 - x4 * x6 * x44 * x123) + x3 * x7 * x44 * x123)
+        + d3 * mf * (x8 * (x5 * x126 - x4 * x6 * x53) + x3 * x7 * x53);
+    let x151 = ie22 + if22;
+    let x152 = x8 * (x104 + x105 - d3 * mf * x53 - x5 * x7 * (ie22 - if11 + if22))
+        - me * x8 * x44 * x123;
+    let x153 = x106 + x6 * x149
+        + me * (x7 * x44 * x129 + x6 * x8.powi(2i32) * x44.powi(2i32))
+        + d3 * mf * (d3 * x6 * x8.powi(2i32) + x7 * x131);
+    let x154 = ie31 * x8 - me * x8 * (x5 * x44 * x135 + x6 * x44 * x123)
+        - d3 * mf * x8 * (x5 * x51 + x6 * x53);
+    let x155 = u3 * (rr * x4 - x4 * x33) - 2.0 * (u5 * x33);
+    let x156 = u4.powi(2i32) * x34 + u3 * x4 * x155 - u5.powi(2i32) * x33;
+    let x157 = u3
+        * (u3 * x30 + 2.0 * (u5 * x4 * x30) - u4 * x3 * x33 + x3 * (u4 * rr + u4 * x34))
+        + u5.powi(2i32) * x30;
+    let x158 = 2.0 * (u4 * u5 * x30) - u3 * x3 * x155;
+    let x159 = x4 * x156 - x3 * x158;
+    let x160 = u3.powi(2i32) + u4.powi(2i32);
+    let x161 = rr - x18 - x40 + x41 + x50;
+    let x162 = u7 * d3 + u7 * x44;
+    let x163 = u5 * x51;
+    let x164 = u7 * l3 * x5 * x8 - u5 * (x40 - x41)
+        + u3 * (x16 + x39 - l4 * x4 * x5 + x125) - u5 * x5 * x43 + u5 * x6 * x122
+        + x5 * x8 * x162 - x163;
+    let x165 = u5 * x43 - 2.0 * (u7 * x8 * x44);
+    let x166 = u5.powi(2i32) * x122 + u7.powi(2i32) * x7 * x44;
+    let x167 = u4 * (u4 * x161 + 2.0 * (u7 * x7 * x44)) + x6 * x166 + u3 * x4 * x164
+        - u5 * x5 * x165;
+    let x168 = u7 * x6;
+    let x169 = u4 + x168;
+    let x170 = u5 * x5 * x7;
+    let x171 = x170 - x8 * x169;
+    let x172 = x4 * x171;
+    let x173 = u7 + x57;
+    let x174 = x3 * x7 * x173;
+    let x175 = x172 + x174;
+    let x176 = u5 * x6 * x43;
+    let x177 = u5 * x5 * x122;
+    let x178 = u4 * x3 * x124;
+    let x179 = u5 * x4 * (x14 + x15);
+    let x180 = d3 * x175;
+    let x181 = u3
+        * (l3 * x175 - l4 * (u4 * x3 * x5 - u5 * x4 * x6) + u3 * (x15 + x37 + x38 + x52)
+            + u4 * x3 * x161 - u4 * x4 * x8 * x44 + x4 * (x176 + x177) + x178 + x179
+            + x180 + u7 * x11 * x44) + x5 * x166 + u5 * x6 * x165;
+    let x182 = u5 * x53;
+    let x183 = u3 * x3 * x164 + u7.powi(2i32) * x8 * x44
+        + u4
+            * (u7 * l3 * x6 * x8 + u4 * x8 * x44 - x176 - x177 - u5 * (x37 + x38) - x182
+                + x6 * x8 * x162);
+    let x184 = x4 * x167 + x3 * x183;
+    let x185 = x25 - 2.0 * x26 - u5 * x6 * x49 + x163 - u3 * x126;
+    let x186 = x42 - 2.0 * x48;
+    let x187 = u7.powi(2i32) * d3 * x7 + u5.powi(2i32) * x49;
+    let x188 = u4 * (2.0 * x47 + u4 * x131) + x6 * x187 - u3 * x4 * x185
+        - u5 * x5 * x186;
+    let x189 = x5 * x187 + u5 * x6 * x186
+        - u3
+            * (u4 * d3 * x4 * x8 - x178 - x179 - u3 * x53 - u4 * x3 * x131
+                - x4 * (x46 + x119) - d3 * (x172 + x174 + u7 * x11));
+    let x190 = u4 + 2.0 * x168;
+    let x191 = u7.powi(2i32) * d3 * x8 - u4 * (x46 + x119 + x182 - d3 * x8 * x190)
+        - u3 * x3 * x185;
+    let x192 = x4 * x188 + x3 * x191;
+    let x193 = x4 * x61;
+    let x194 = u4 + x6 * x59 - x5 * x58;
+    let x195 = u5 * x3;
+    let x196 = x3 * x60 - x193 + x195;
+    let x197 = x4 * x6 * x194;
+    let x198 = 2.0 * u5 + x55;
+    let x199 = x62 - u3 * (x5 * x196 - x197) - u4 * x6 * x198;
+    let x200 = x4 * x5 * x194;
+    let x201 = x63 - u3 * (x200 + x6 * x196) + u4 * x5 * x198;
+    let x202 = ic11 * x199;
+    let x203 = ic31 * x201;
+    let x204 = u4 * x61 - u3 * x3 * x194;
+    let x205 = x3 * x72 - x193 + x195;
+    let x206 = 2.0 * u5 + u6 + x55;
+    let x207 = id11 * (x62 - u4 * x6 * x206 + u3 * (x197 - x5 * x205) + x59 * x72);
+    let x208 = x4 * x7 * x173;
+    let x209 = x3 * x171;
+    let x210 = x5 * x89;
+    let x211 = x81 + x210;
+    let x212 = u5 * (2.0 * u7 + x56);
+    let x213 = u3 * x5 * (x82 + x83 - x84) + u4 * x6 * (x85 + x86) - x212;
+    let x214 = u7 * x5;
+    let x215 = x87 - x6 * x89 + x214;
+    let x216 = u7 * x79 - u3 * (x208 - x209 + x9 * x211) + u4 * x8 * x215 + x7 * x213;
+    let x217 = u5 * x89
+        + u3 * (x4 * x5 * (u4 + x81 + x210) + x6 * (x82 + x83 - x84 + x195))
+        - u4 * x5 * (u5 + x85 + x86);
+    let x218 = ie31 * x217;
+    let x219 = ie11 * x216;
+    let x220 = u5 * x5 * x8;
+    let x221 = x7 * x169 + x220;
+    let x222 = x3 * x221;
+    let x223 = x4 * x8 * x173;
+    let x224 = x222 - x223;
+    let x225 = ie22
+        * (x90 + x8 * x213 + u3 * (x222 - x223 + x11 * x211) - u4 * x7 * x215);
+    let x226 = ie33 * x217;
+    let x227 = ie31 * x216;
+    let x228 = x5 * x110;
+    let x229 = x81 + x228;
+    let x230 = u3 * x5 * (x82 - x84 + x108) + u4 * x6 * (x85 + x109) - x212;
+    let x231 = x87 + x214 - x6 * x110;
+    let x232 = if11
+        * (u7 * x107 - u3 * (x208 - x209 + x9 * x229) + u4 * x8 * x231 + x7 * x230
+            - x80 * x107);
+    let x233 = x90 + x8 * x230 + u3 * (x222 - x223 + x11 * x229) - u4 * x7 * x231;
+    let x234 = if11
+        * (u5 * x110
+            + u3 * (x4 * x5 * (u4 + x81 + x228) + x6 * (x82 - x84 + x108 + x195))
+            - u4 * x5 * (u5 + x85 + x109) + x78 * x107);
+    let x235 = x60 * x64 + ic22 * x58 * x60 + id22 * x58 * x72 - x97 + x98 - x112
+        - ic31 * x199 - ic33 * x201
+        - id11 * (x63 - u3 * (x200 + x6 * x205) + u4 * x5 * x206 + x58 * x72) + x226
+        + x227 + x234;
+    let x236 = id22 * x204;
+    let x237 = x93 - x94 - x111 - x218 - x219 - x232;
+    let x238 = x95 - x96 + x225 + if22 * x233;
+    let x239 = x4 * ir0 - x7 * x12 * ir0;
+    let x240 = x15 + x5 * x27;
+    let x241 = rr - x18 + x28;
+    let x242 = 2.0 * u7 + x57;
+    let x243 = u5.powi(2i32) * x3 * x6 * x8
+        + u4 * (x4 * (2.0 * x220 + x7 * x190) + x3 * x8 * x242)
+        - u7 * (2.0 * (u5 * x3 * x5 * x7) - u7 * x12);
+    let x244 = x4 * x221 + x3 * x8 * x173;
+    let x245 = x224 * ir0 + x12.powi(2i32) * x224 * ir0.powi(3i32);
+    let x246 = rf * (u7 * x7 * x12 * ir0 + x8 * x245);
+    let x247 = x48 - x246;
+    let x248 = u7 * x8 * x12 * ir0;
+    let x249 = x7 * x245;
+    m[0usize] = x117;
     m[1usize] = 0.0;
-    m[2usize] = x157;
-    m[3usize] = x166;
-    m[4usize] = x170;
+    m[2usize] = x127;
+    m[3usize] = x134;
+    m[4usize] = x136;
     m[5usize] = 0.0;
-    m[6usize] = x173;
+    m[6usize] = x138;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
-    m[9usize] = x138;
-    m[10usize] = x174;
-    m[11usize] = x176;
-    m[12usize] = x177;
+    m[9usize] = x117;
+    m[10usize] = x139;
+    m[11usize] = x140;
+    m[12usize] = x141;
     m[13usize] = 0.0;
-    m[14usize] = x178;
+    m[14usize] = x142;
     m[15usize] = 0.0;
-    m[16usize] = x157;
-    m[17usize] = x174;
-    m[18usize] = x12 * x118 + ie22 * x18.powi(2i32) + if11 * x12.powi(2i32)
-        + if22 * x18.powi(2i32)
-        + x3 * (x5 * (x120 + x121 + if11 * x3 * x5 + x179) - x3 * x6 * x144 + id11 * x3)
-        + x4.powi(2i32) * (ic22 + id22 + x49)
-        + mc * (x43.powi(2i32) + x4.powi(2i32) * x147.powi(2i32))
-        + me * (x148.powi(2i32) + x150.powi(2i32))
-        + mf * (x153.powi(2i32) + x156.powi(2i32));
-    m[19usize] = x180;
-    m[20usize] = x181;
-    m[21usize] = x90;
-    m[22usize] = x183;
-    m[23usize] = x133;
-    m[24usize] = x166;
-    m[25usize] = x176;
-    m[26usize] = x180;
-    m[27usize] = id11 + mc * x47.powi(2i32) + x49
+    m[16usize] = x127;
+    m[17usize] = x139;
+    m[18usize] = x10 * x101 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
+        + if22 * x12.powi(2i32)
+        + x3 * (x5 * (x102 + x103 + if11 * x3 * x5 - x144) - x3 * x6 * x118 + id11 * x3)
+        + x4.powi(2i32) * (ic22 + id22 + x36)
+        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x121.powi(2i32) + x143)
+        + mf * (x54 + x126.powi(2i32));
+    m[19usize] = x146;
+    m[20usize] = x148;
+    m[21usize] = x74;
+    m[22usize] = x150;
+    m[23usize] = x113;
+    m[24usize] = x134;
+    m[25usize] = x140;
+    m[26usize] = x146;
+    m[27usize] = id11 + mc * x34.powi(2i32) + x36
         + x5
-            * (ic11 * x5 + x86 + x7 * (x122 + x123)
-                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x184))
-        + x6 * (x87 + ic33 * x6 + x124 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x57.powi(2i32) + x158.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x162.powi(2i32));
-    m[28usize] = x185;
+            * (ic11 * x5 + x70 + x7 * (x104 + x105)
+                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x151))
+        + x6 * (x71 + ic33 * x6 + x106 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2i32) * x44.powi(2i32) + x129.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x131.powi(2i32));
+    m[28usize] = x152;
     m[29usize] = 0.0;
-    m[30usize] = x186;
-    m[31usize] = x134;
-    m[32usize] = x170;
-    m[33usize] = x177;
-    m[34usize] = x181;
-    m[35usize] = x185;
-    m[36usize] = ic22 + id22 + mc * (x46.powi(2i32) + x48.powi(2i32))
-        + mf * (x65.powi(2i32) + x66.powi(2i32)) + x7.powi(2i32) * x184
-        + x8.powi(2i32) * (ie11 + if11) + me * (x168.powi(2i32) + x169.powi(2i32));
+    m[30usize] = x153;
+    m[31usize] = x114;
+    m[32usize] = x136;
+    m[33usize] = x141;
+    m[34usize] = x148;
+    m[35usize] = x152;
+    m[36usize] = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * (x51.powi(2i32) + x54)
+        + x7.powi(2i32) * x151 + x8.powi(2i32) * (ie11 + if11)
+        + me * (x143 + x135.powi(2i32));
     m[37usize] = id22;
-    m[38usize] = x187;
-    m[39usize] = x135;
+    m[38usize] = x154;
+    m[39usize] = x115;
     m[40usize] = 0.0;
     m[41usize] = 0.0;
-    m[42usize] = x90;
+    m[42usize] = x74;
     m[43usize] = 0.0;
     m[44usize] = id22;
     m[45usize] = id22;
     m[46usize] = 0.0;
     m[47usize] = 0.0;
-    m[48usize] = x173;
-    m[49usize] = x178;
-    m[50usize] = x183;
-    m[51usize] = x186;
-    m[52usize] = x187;
+    m[48usize] = x138;
+    m[49usize] = x142;
+    m[50usize] = x150;
+    m[51usize] = x153;
+    m[52usize] = x154;
     m[53usize] = 0.0;
-    m[54usize] = ie33 + if11 + me * x57.powi(2i32) + d3.powi(2i32) * mf;
+    m[54usize] = ie33 + if11 + me * x44.powi(2i32) + d3.powi(2i32) * mf;
     m[55usize] = 0.0;
     m[56usize] = 0.0;
     m[57usize] = 0.0;
-    m[58usize] = x133;
-    m[59usize] = x134;
-    m[60usize] = x135;
+    m[58usize] = x113;
+    m[59usize] = x114;
+    m[60usize] = x115;
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = if22;
-    f[0usize] = -(mc * (x1 * (x192 - x193) + x0 * x188))
-        - md * (-(2.0 * (u3 * u4 * rr * x0 * x3)) - rr * x1 * x4 * x194)
-        - me * (x1 * (x218 - x219) + x0 * x211) - mf * (x1 * (x227 - x228) + x0 * x222);
-    f[1usize] = fcl - mc * (x0 * (x193 - x192) + x1 * x188)
-        - md * (rr * x0 * x4 * x194 - 2.0 * (u3 * u4 * rr * x1 * x3))
-        - me * (x0 * (x219 - x218) + x1 * x211) - mf * (x0 * (x228 - x227) + x1 * x222);
-    f[2usize] = x3
-        * (x5 * x272 + x6 * (x82 - x83 - x89 + x239 + x240 + x242)
-            - 2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)) + x4 * (x85 - x84 - x231 - x273)
-        - mc * (x4 * x147 * x188 + x3 * x43 * x191 - x4 * x43 * x190)
-        - me * (x148 * x211 + x3 * x150 * x217 - x4 * x150 * x215)
-        - mf * (x153 * x222 + x3 * x156 * x226 - x4 * x156 * x224)
-        - x12 * (x110 - x111 + x253 + x254) - x18 * (x112 - x113 + x261)
-        - x12 * (x267 - x131) - if22 * x18 * x268
-        + fcl * (x0 * (x5 * d4 + x6 * d5) + x1 * x4 * (x136 - rr - x137));
-    f[3usize] = t4 + x0 * x3 * fcl * (rr - x136 + x137)
-        + x5
-            * (x83 - x82 + x89 - x239 - x240 - x242 + x7 * x274
-                + x8 * (x112 - x113 + x261 + x275))
+    f[0usize] = -(mc * (x1 * x159 - x0 * x157)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x4 * x160)
+        + me * (x1 * x184 - x0 * x181) + mf * (x1 * x192 - x0 * x189));
+    f[1usize] = fcl + md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x4 * x160)
+        + mc * (x1 * x157 + x0 * x159) + me * (x1 * x181 + x0 * x184)
+        + mf * (x1 * x189 + x0 * x192);
+    f[2usize] = -(x3
+        * (2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)
+            - x6 * (x66 - x67 - x73 + x202 + x203 + x207) - x5 * x235)
+        + x4 * (x68 + x69 - ic22 * x204 - x236)
+        + mc * (x4 * x34 * x157 + x3 * x30 * x158 - x4 * x30 * x156)
+        + me * (x121 * x181 - x4 * x123 * x167 - x3 * x123 * x183)
+        + mf * (x126 * x189 - x4 * x53 * x188 - x3 * x53 * x191)
+        + x10 * (x93 - x94 - x218 - x219) + x12 * (x95 - x96 + x225) + if22 * x12 * x233
+        - fcl * (x0 * (x5 * d4 + x6 * d5) - x1 * x4 * x116) - x10 * (x111 + x232));
+    f[3usize] = t4 + x0 * x3 * fcl * x116
         + g
-            * (x4 * x175 + me * (x4 * x158 + x3 * x8 * x57)
-                + mf * (d3 * x3 * x8 + x4 * x162)) + x6 * x272 - mc * x47 * x191
-        - rr * md * x3 * (u4.powi(2i32) * rr * x4 + rr * x4 * x194)
-        - me * (x158 * x217 + x8 * x57 * x215) - mf * (x162 * x226 + d3 * x8 * x224);
-    f[4usize] = x85 - x84
-        + fcl * (d5 * (x1 * x5 + x0 * x4 * x6) - d4 * (x1 * x6 - x0 * x4 * x5)) - x231
-        - x273 + g * (mc * x3 * x48 + me * x3 * x169 + mf * x3 * x66)
-        + x7 * (x113 - x112 - x261 - x275) + x8 * x274 - mc * (x46 * x188 + x48 * x190)
-        - me * (x168 * x211 + x169 * x215) - mf * (x65 * x222 + x66 * x224);
-    f[5usize] = t6 - x273;
-    f[6usize] = t7 - x114 + x115 - x132 - x262 - x263
-        + me
-            * (g * x18 * x57 - x8 * (x6 * x57 * x215 - x5 * x57 * x211)
-                - x7 * x57 * x217)
-        + mf * (d3 * g * x18 - d3 * (x8 * (x6 * x224 - x5 * x222) + x7 * x226))
-        + if11 * (x130 - x269 - x270 + x271);
-    f[7usize] = -(if22 * x268);
+            * (x4 * x133 + me * (x4 * x129 + x3 * x8 * x44)
+                + mf * (d3 * x3 * x8 + x4 * x131)) + x6 * x235 - mc * x34 * x158
+        - rr * md * x3 * (u4.powi(2i32) * rr * x4 - rr * x4 * x160)
+        - me * (x8 * x44 * x167 - x129 * x183) - mf * (d3 * x8 * x188 - x131 * x191)
+        - x5 * (x66 - x67 - x73 + x202 + x203 + x207 - x8 * x238 + x7 * x237);
+    f[4usize] = -(x68 + x69
+        - fcl * (d5 * (x1 * x5 + x0 * x4 * x6) - d4 * (x1 * x6 - x0 * x4 * x5))
+        - x147 * x204 - mc * (x33 * x157 + x30 * x156) - me * (x135 * x181 + x123 * x167)
+        - mf * (x51 * x189 + x53 * x188) + x8 * x237 + x7 * x238
+        + g * (mc * x3 * x30 + me * x3 * x123 + mf * x3 * x53));
+    f[5usize] = t6 + x236;
+    f[6usize] = t7 - x97 + x98 - x112 + x226 + x227 + x234
+        - mf * (d3 * (x8 * (x5 * x189 + x6 * x188) - x7 * x191) - d3 * g * x12)
+        - me
+            * (x8 * (x5 * x44 * x181 + x6 * x44 * x167) - x7 * x44 * x183
+                - g * x12 * x44);
+    f[7usize] = -(if22 * x233);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    b[3usize] = x23
-        + rf
-            * (x15 * x19 * ir0 + x15 * x18 * ir0.powi(3i32) + x18 * x36 * ir0
-                + x15 * x18.powi(2i32) * x19 * ir0.powi(3i32)) + x4 * x276;
-    b[4usize] = x3
-        * (x5
-            * (rf * x8
-                * (x19 * ir0 + x18 * ir0.powi(3i32) - x18 * ir0
-                    + x18.powi(2i32) * x19 * ir0.powi(3i32)) - d1 - x27) - x22);
+    b[3usize] = x16 + x125
+        - rf
+            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    b[4usize] = -(x3
+        * (x15
+            + x5
+                * (d1 + x20
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x18
-        + rf
-            * (x18 * x37 * ir0.powi(3i32) + x19 * x37 * ir0 + x12 * x18 * ir0
-                + x18.powi(2i32) * x19 * x37 * ir0.powi(3i32));
+    b[6usize] = d3 * x12
+        - rf
+            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x10 * x12 * ir0));
     b[7usize] = 0.0;
     b[8usize] = x0;
     b[9usize] = x1;
@@ -2081,69 +1970,61 @@ pub fn state_terms(
     b[23usize] = 0.0;
     b[24usize] = x0;
     b[25usize] = x1;
-    b[26usize] = x152 - x23 - rf * x15 * x19 * ir0;
+    b[26usize] = -(x16 - rf * x11 * x12 * ir0 + x125);
     b[27usize] = 0.0;
-    b[28usize] = x25 + rf * x3 * ir0 + x6 * x39;
+    b[28usize] = x18 + rf * x3 * ir0 - x28;
     b[29usize] = 0.0;
-    b[30usize] = x5 * (rf * (-x277 - x278) - x26);
-    b[31usize] = rf * x15 * ir0;
+    b[30usize] = -(x5 * (x19 + rf * x239));
+    b[31usize] = rf * x11 * ir0;
     b[32usize] = x2;
     b[33usize] = x0;
-    b[34usize] = x22 + x5 * x279;
-    b[35usize] = x3 * x280 - rf * ir0 - x4 * x40;
-    b[36usize] = x4 * (x22 - x5 * x39);
+    b[34usize] = x240;
+    b[35usize] = -(rf * ir0 + x4 * x29 - x3 * x241);
+    b[36usize] = x4 * x240;
     b[37usize] = 0.0;
-    b[38usize] = d3 * x15 + rf * (-(x6 * ir0) - x9 * x19 * ir0);
+    b[38usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[39usize] = rf * x5 * x8 * ir0;
-    bias[0usize] = rf
-        * (x259.powi(2i32) * ir0.powi(3i32)
-            + 3.0 * (x18.powi(2i32) * x259.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x259 * x282 * ir0)
-            + 3.0 * (x18 * x19 * x259.powi(2i32) * ir0.powi(3i32))
-            + 2.0 * (x18.powi(2i32) * x259 * x282 * ir0.powi(3i32))
-            + 3.0 * (x18.powi(3i32) * x19 * x259.powi(2i32) * ir0.powi(5i32))
-            + x18 * x283 * ir0.powi(3i32) + x19 * x283 * ir0
-            + x18
-                * (x38
-                    + u4 * (x4 * (2.0 * x255 + x7 * (u4 + 2.0 * x195)) + x3 * x8 * x284)
-                    + u7 * (u7 * x18 - 2.0 * x29)) * ir0
-            + x18.powi(2i32) * x19 * x283 * ir0.powi(3i32))
-        + u4 * (u4 * x3 * x276 + u5 * x4 * (2.0 * x21 + 2.0 * x22))
-        + u5.powi(2i32) * x3 * (x24 - x25)
-        + d3
-            * (u5.powi(2i32) * x3 * x6 * x7
-                + u4 * (x4 * (2.0 * x197 + x8 * x225) + x3 * x7 * x284)
-                + u7 * (2.0 * (u5 * x3 * x5 * x8) + u7 * x37));
-    bias[1usize] = u3 * (x32 - x33);
-    bias[2usize] = u3 * (-x30 - x31);
-    bias[3usize] = rf
+    bias[0usize] = d3
+        * (u5.powi(2i32) * x3 * x6 * x7
+            + u4 * (x4 * (2.0 * x170 - x8 * x190) + x3 * x7 * x242)
+            + u7 * (2.0 * (u5 * x3 * x5 * x8) - u7 * x10))
+        + u5.powi(2i32) * x3 * (x17 - x18)
+        + u4 * (x178 + u5 * x4 * (2.0 * x14 + 2.0 * x15))
+        + rf
+            * (x224.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x12.powi(2i32) * x224.powi(2i32) * ir0.powi(5i32))
+                - 5.0 * (x12.powi(2i32) * x224.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x12.powi(4i32) * x224.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x224.powi(2i32) * ir0) - x12 * x243 * ir0.powi(3i32)
+                + x12.powi(3i32) * x243 * ir0.powi(3i32) + 2.0 * (x12 * x243 * ir0));
+    bias[1usize] = u3 * (x23 - x24);
+    bias[2usize] = -(u3 * (x21 + x22));
+    bias[3usize] = -(u7.powi(2i32) * d3 * x5 * x7
+        + rf
+            * (u7
+                * (x5 * (u4 * x3 * ir0 + x4 * x12 * x224 * ir0.powi(3i32) + x248 - x249)
+                    - u5 * x6 * x239)
+                - u5 * (x3 * x12 * x224 * ir0.powi(3i32) - u4 * x4 * ir0)
+                - u8 * (x11 * x12 * x224 * ir0.powi(3i32) - x244 * ir0)
+                - u3
+                    * (x11 * x224 * ir0 + x11 * x12.powi(2i32) * x224 * ir0.powi(3i32)
+                        - x12 * x244 * ir0)) + u5 * (x120 + x6 * (x42 - x48))
+        - u5 * x6 * x247 - u3 * (x23 - x24 - x178 - x179 - x180));
+    bias[4usize] = -(rf
         * (u7
-            * (x5 * (x7 * x291 - u4 * x3 * ir0 - x4 * x18 * x259 * ir0.powi(3i32) + x292)
-                + u5 * x6 * (x277 + x278))
-            + u3
-                * (-(x19 * x285 * ir0) - x15 * x282 * ir0
-                    - x15 * x18 * x19 * x259 * ir0.powi(3i32))
-            + u5 * (x3 * x18 * x259 * ir0.powi(3i32) - u4 * x4 * ir0)
-            + u8 * (x285 * ir0 + x15 * x18 * x259 * ir0.powi(3i32)))
-        - u7.powi(2i32) * d3 * x5 * x7 + u3 * (x32 - x33 + x206 + x207 - x208)
-        + u5 * (x146 + x6 * (x62 - x55)) + u5 * x6 * x290;
-    bias[4usize] = rf
-        * (u7
-            * (x5 * (x7 * (u8 * ir0 - u3 * x19 * ir0) - u5 * ir0)
-                - x6 * x18 * x259 * ir0.powi(3i32) - x19 * x201 * ir0 - x9 * x282 * ir0
-                - x9 * x18 * x19 * x259 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (u3 * x12 * ir0 + u8 * ir0))
+                + x6 * x12 * x224 * ir0.powi(3i32) - x12 * x175 * ir0 - x9 * x224 * ir0
+                - x9 * x12.powi(2i32) * x224 * ir0.powi(3i32))
             + x8
-                * (u3 * (x5 * x291 + u5 * x6 * x19 * ir0)
-                    + u8 * (x5 * x18 * x259 * ir0.powi(3i32) - u5 * x6 * ir0))
-            - u4 * x18 * x259 * ir0.powi(3i32)) + u3 * (x212 - x30 - x31 - x35)
+                * (u3 * (u5 * x6 * x12 * ir0 - x5 * x245)
+                    - u8 * (x5 * x12 * x224 * ir0.powi(3i32) - u5 * x6 * ir0))
+            + u4 * x12 * x224 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x163)
         + x4
-            * (u5 * (x34 + u5 * x6 * x39) - u4 * (x61 + rf * (x7 * x288 - x292))
-                - u4.powi(2i32) * x280 - u5 * x5 * x290)
-        + x3
-            * (u4 * (x6 * (x55 - x62 + rf * (x8 * x291 - x289)) + u5 * x5 * x279)
-                + u4 * (x60 - x146 - u4 * x40)) + u7 * d3 * x285;
+            * (u4 * (x47 + rf * (x248 - x249)) + u4.powi(2i32) * x241 + u5 * x5 * x247
+                - u5 * (x25 - u5 * x6 * x27)) + u7 * d3 * x244
+        - x3 * (u4 * (x120 + x6 * (x42 - x48 + x246)) + u4 * (x46 + x120 - u4 * x29)));
 }
-/// The named outputs of `INFO.outputs` at a state. 610 operations.
+/// The named outputs of `INFO.outputs` at a state. 578 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -2193,163 +2074,144 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6;
-    let x11 = x3 * x5 * x7;
-    let x12 = x3 * x6 + x2 * x5 * x7;
-    let x13 = rr * x2;
-    let x14 = d2 * x5;
-    let x15 = d3 * x8;
-    let x16 = d1 * x5;
-    let x17 = d2 * x4;
-    let x18 = d3 * x6;
-    let x19 = l1 * x4;
-    let x20 = l2 * x5;
-    let x21 = x19 + x20;
-    let x22 = l2 * x4;
-    let x23 = l1 * x5;
-    let x24 = x22 - x23;
-    let x25 = rr - x22 + x23;
-    let x26 = -x19 - x20;
-    let x27 = rr.powi(2i32) * md;
-    let x28 = d2 + l4;
-    let x29 = d3 + l3;
-    let x30 = x4 * x28;
-    let x31 = x5 * x28;
-    let x32 = -d1 - x18;
-    let x33 = d3 * x3 * x7;
-    let x34 = x17 + x5 * x32;
-    let x35 = x4 * x32 - x14;
-    let x36 = ic31 * x5;
-    let x37 = ic31 * x4;
-    let x38 = ie11 * x9;
-    let x39 = ie31 * x2 * x4;
-    let x40 = x38 + x39;
-    let x41 = ie22 * x12;
-    let x42 = ie31 * x9;
-    let x43 = ie33 * x2 * x4;
-    let x44 = ie11 * x4 * x6;
-    let x45 = ie31 * x5;
-    let x46 = ie31 * x4 * x6;
-    let x47 = if22 * x12;
-    let x48 = mc + md + me + mf;
-    let x49 = x37 - ic11 * x5;
-    let x50 = x22 - rr - x23;
-    let x51 = x3 * (x30 - rr - x16) - x15 - l3 * x8;
-    let x52 = d1 + x6 * x29;
-    let x53 = x31 + x4 * x52;
-    let x54 = x3 * (x17 - rr - x16) - x15;
-    let x55 = d1 + x18;
-    let x56 = x14 + x4 * x55;
-    let x57 = rr + x5 * x52 + x4 * (-d2 - l4);
-    let x58 = x3 * x7 * x29;
-    let x59 = x2 * x57;
-    let x60 = rr - x17 + x5 * x55;
-    let x61 = x2 * x60;
-    let x62 = mc * x25;
-    let x63 = rr * md;
-    let x64 = x6 * (-d3 - l3) - d1;
-    let x65 = x30 + x5 * x64;
-    let x66 = x4 * x64 - x31;
-    let x67 = x3 * x5 * x7 * x29;
-    let x68 = x2 * x6 * x29;
-    let x69 = x2 * (ic33 * x4 - x36);
-    let x70 = ie33 + if11;
-    let x71 = ie22 + if22;
-    let x72 = x2 * (x17 - x16);
-    out[0usize] = 0.5 * (u1.powi(2i32) * x48) + 0.5 * (u2.powi(2i32) * x48)
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = rr * x2;
+    let x13 = d3 * x8;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = l1 * x4 + l2 * x5;
+    let x17 = l2 * x4;
+    let x18 = l1 * x5;
+    let x19 = x17 - x18;
+    let x20 = rr - x17 + x18;
+    let x21 = x16.powi(2i32);
+    let x22 = rr.powi(2i32) * md;
+    let x23 = d2 + l4;
+    let x24 = d3 + l3;
+    let x25 = x4 * x23;
+    let x26 = d1 + d3 * x6;
+    let x27 = x5 * x26;
+    let x28 = x15 - x27;
+    let x29 = d2 * x5 + x4 * x26;
+    let x30 = x29.powi(2i32);
+    let x31 = ic31 * x5;
+    let x32 = ic31 * x4;
+    let x33 = ie11 * x9;
+    let x34 = ie31 * x2 * x4;
+    let x35 = x33 + x34;
+    let x36 = ie31 * x9;
+    let x37 = ie33 * x2 * x4;
+    let x38 = ie11 * x4 * x6;
+    let x39 = ie31 * x5;
+    let x40 = ie31 * x4 * x6;
+    let x41 = mc + md + me + mf;
+    let x42 = x32 - ic11 * x5;
+    let x43 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
+    let x44 = d1 + x6 * x24;
+    let x45 = x5 * x23 + x4 * x44;
+    let x46 = x13 + x3 * (rr + x14 - x15);
+    let x47 = x5 * x44;
+    let x48 = rr - x25 + x47;
+    let x49 = x3 * x7 * x24 - x2 * x48;
+    let x50 = rr - x15 + x27;
+    let x51 = d3 * x3 * x7 - x2 * x50;
+    let x52 = mc * x20 + rr * md;
+    let x53 = x25 - x47;
+    let x54 = x3 * x5 * x7 * x24 - x2 * x6 * x24;
+    let x55 = x45.powi(2i32);
+    let x56 = x2 * (x31 - ic33 * x4);
+    let x57 = ie22 * x11 + if22 * x11;
+    let x58 = ie33 + if11;
+    let x59 = ie22 + if22;
+    let x60 = x2 * (x14 - x15);
+    out[0usize] = 0.5 * (u1.powi(2i32) * x41) + 0.5 * (u2.powi(2i32) * x41)
         + 0.5 * (u6.powi(2i32) * id22) + 0.5 * (u8.powi(2i32) * if22)
         + u3
-            * (u6 * id22 * x3 + u8 * if22 * x12
-                + u1
-                    * (mc * (x0 * x3 * x50 - x1 * x21) - rr * md * x0 * x3
-                        + me * (x0 * x51 - x1 * x53) + mf * (x0 * x54 - x1 * x56))
-                + u2
-                    * (mc * (x0 * x21 + x1 * x3 * x50) - rr * md * x1 * x3
-                        + me * (x1 * x51 + x0 * x53) + mf * (x1 * x54 + x0 * x56))
+            * (u6 * id22 * x3 + u8 * if22 * x11
                 + 0.5
                     * (u3
-                        * (x9 * x40 + ie22 * x12.powi(2i32) + if11 * x9.powi(2i32)
-                            + if22 * x12.powi(2i32)
+                        * (x9 * x35 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+                            + if22 * x11.powi(2i32)
                             + x2
-                                * (x4 * (x42 + x43 + if11 * x2 * x4 + x69) - x2 * x5 * x49
-                                    + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x27)
-                            + mc * (x21.powi(2i32) + x3.powi(2i32) * x50.powi(2i32))
-                            + me * (x51.powi(2i32) + x53.powi(2i32))
-                            + mf * (x54.powi(2i32) + x56.powi(2i32))))
+                                * (x4 * (x36 + x37 + if11 * x2 * x4 - x56) - x2 * x5 * x42
+                                    + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x22)
+                            + mc * (x21 + x3.powi(2i32) * x20.powi(2i32))
+                            + me * (x43.powi(2i32) + x55) + mf * (x30 + x46.powi(2i32))))
                 + u4
-                    * (mc * x2 * x21 * x25
+                    * (mc * x2 * x16 * x20
                         + x4
-                            * (x6 * x40 + x2 * x49 + if11 * (x2 * x5 + x6 * x9)
-                                + x7 * (-x41 - x47)) + x5 * (x42 + x43 + x69)
-                        + me * (x2 * x53 * x57 - x3 * x7 * x29 * x53)
-                        + mf * (x2 * x56 * x60 - d3 * x3 * x7 * x56))
+                            * (x6 * x35 + x2 * x42 + if11 * (x2 * x5 + x6 * x9)
+                                - x7 * x57) + x5 * (x36 + x37 - x56)
+                        + me * (x2 * x45 * x48 - x3 * x7 * x24 * x45)
+                        + mf * (x2 * x29 * x50 - d3 * x3 * x7 * x29))
                 + u5
-                    * (x3 * (ic22 + id22) + x6 * (x41 + x47)
-                        + x7 * (x38 + x39 + if11 * x9)
-                        + mc * (x3 * x24 * x50 - x3 * x21 * x26)
-                        + me * (x51 * x65 - x3 * x53 * x66)
-                        + mf * (x34 * x54 - x3 * x35 * x56))
+                    * (x3 * (ic22 + id22) + x6 * x57 + x7 * (x33 + x34 + if11 * x9)
+                        + mc * (x3 * x16.powi(2i32) - x3 * x19 * x20)
+                        + me * (x3 * x45.powi(2i32) - x43 * x53)
+                        + mf * (x3 * x29.powi(2i32) - x28 * x46))
                 + u7
-                    * (x42 + x2 * x4 * x70
+                    * (x36 + x2 * x4 * x58
                         + me
-                            * (x7 * (-(x4 * x29 * x51) - x3 * x5 * x29 * x53)
-                                + x2 * x6 * x29 * x53)
-                        + d3 * mf
-                            * (x7 * (-(x4 * x54) - x3 * x5 * x56) + x2 * x6 * x56)))
+                            * (x7 * (x4 * x24 * x43 - x3 * x5 * x24 * x45)
+                                + x2 * x6 * x24 * x45)
+                        + d3 * mf * (x7 * (x4 * x46 - x3 * x5 * x29) + x2 * x6 * x29))
+                - u1
+                    * (rr * md * x0 * x3 + mc * (x1 * x16 + x0 * x3 * x20)
+                        + me * (x0 * x43 + x1 * x45) + mf * (x1 * x29 + x0 * x46))
+                - u2
+                    * (rr * md * x1 * x3 - mc * (x0 * x16 - x1 * x3 * x20)
+                        - me * (x0 * x45 - x1 * x43) - mf * (x0 * x29 - x1 * x46)))
         + u5
             * (u6 * id22 + u8 * if22 * x6
                 + u1
-                    * (mc * (x0 * x24 + x1 * x3 * x26) + mf * (x0 * x34 + x1 * x3 * x35)
-                        + me * (x0 * x65 + x1 * x3 * x66))
+                    * (mc * (x0 * x19 - x1 * x3 * x16) + mf * (x0 * x28 - x1 * x3 * x29)
+                        + me * (x0 * x53 - x1 * x3 * x45))
                 + u2
-                    * (mc * (x1 * x24 - x0 * x3 * x26) + mf * (x1 * x34 - x0 * x3 * x35)
-                        + me * (x1 * x65 - x0 * x3 * x66))
+                    * (mc * (x1 * x19 + x0 * x3 * x16) + mf * (x1 * x28 + x0 * x3 * x29)
+                        + me * (x1 * x53 + x0 * x3 * x45))
                 + u4
-                    * (x7 * (x44 + x45 + x4 * x6 * (if11 - ie22 - if22) + d3 * mf * x35)
-                        + me * x7 * x29 * x66)
+                    * (x7 * (x38 + x39 - d3 * mf * x29 - x4 * x6 * (ie22 - if11 + if22))
+                        - me * x7 * x24 * x45)
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x24.powi(2i32) + x26.powi(2i32))
-                            + mf * (x34.powi(2i32) + x35.powi(2i32))
-                            + x6.powi(2i32) * x71 + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x65.powi(2i32) + x66.powi(2i32))))
+                        * (ic22 + id22 + mc * (x21 + x19.powi(2i32))
+                            + mf * (x28.powi(2i32) + x30) + x6.powi(2i32) * x59
+                            + x7.powi(2i32) * (ie11 + if11)
+                            + me * (x55 + x53.powi(2i32))))
                 + u7
-                    * (ie31 * x7 + me * x7 * (x5 * x29 * x66 - x4 * x29 * x65)
-                        + d3 * mf * x7 * (x5 * x35 - x4 * x34)))
+                    * (ie31 * x7 - me * x7 * (x4 * x24 * x53 + x5 * x24 * x45)
+                        - d3 * mf * x7 * (x4 * x28 + x5 * x29)))
         + u4
-            * (u1
-                * (x1 * x2 * (-x62 - x63) + me * x1 * (x58 - x59)
-                    + mf * x1 * (x33 - x61))
-                + u2
-                    * (x0 * x2 * (x62 + x63) + me * x0 * (x59 - x58)
-                        + mf * x0 * (x61 - x33))
+            * (u1 * (me * x1 * x49 + mf * x1 * x51 - x1 * x2 * x52)
+                + u2 * (x0 * x2 * x52 - me * x0 * x49 - mf * x0 * x51)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x25.powi(2i32) + x27
+                        * (id11 + mc * x20.powi(2i32) + x22
                             + x4
-                                * (ic11 * x4 + x36 + x6 * (x44 + x45)
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x71))
-                            + x5 * (x37 + ic33 * x5 + x46 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x29.powi(2i32) + x57.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x60.powi(2i32))))
+                                * (ic11 * x4 + x31 + x6 * (x38 + x39)
+                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x59))
+                            + x5 * (x32 + ic33 * x5 + x40 + ie33 * x5 + if11 * x5)
+                            + me * (x7.powi(2i32) * x24.powi(2i32) + x48.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x50.powi(2i32))))
                 + u7
-                    * (x46 + x5 * x70
-                        + me * (x6 * x29 * x57 + x5 * x7.powi(2i32) * x29.powi(2i32))
-                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x60))
+                    * (x40 + x5 * x58
+                        + me * (x6 * x24 * x48 + x5 * x7.powi(2i32) * x24.powi(2i32))
+                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x50))
                 - u8 * if22 * x4 * x7)
         + u7
-            * (0.5 * (u7 * (ie33 + if11 + me * x29.powi(2i32) + d3.powi(2i32) * mf))
-                + u1
-                    * (me * (x1 * (x67 - x68) - x0 * x4 * x7 * x29)
-                        + d3 * mf * (x1 * (x11 - x10) - x0 * x4 * x7))
+            * (0.5 * (u7 * (ie33 + if11 + me * x24.powi(2i32) + d3.powi(2i32) * mf))
                 + u2
-                    * (me * (x0 * (x68 - x67) - x1 * x4 * x7 * x29)
-                        + d3 * mf * (x0 * (x10 - x11) - x1 * x4 * x7)));
-    out[1usize] = rr * md * g * x2 - mc * g * (x2 * x24 - x13)
-        - me * g * (l4 * x2 * x4 - x13 + x9 * x29 + x72)
-        - mf * g * (d3 * x9 - x13 + x72);
+                    * (d3 * mf * (x0 * x10 - x1 * x4 * x7)
+                        - me * (x1 * x4 * x7 * x24 + x0 * x54))
+                - u1
+                    * (me * (x0 * x4 * x7 * x24 - x1 * x54)
+                        + d3 * mf * (x0 * x4 * x7 + x1 * x10)));
+    out[1usize] = rr * md * g * x2 + mc * g * (x12 - x2 * x19)
+        + me * g * (x12 - l4 * x2 * x4 - x9 * x24 + x60)
+        + mf * g * (x12 - d3 * x9 + x60);
 }
-/// Holonomic constraint residuals `f_h(q)`. 32 operations.
+/// Holonomic constraint residuals `f_h(q)`. 31 operations.
 #[inline(never)]
 pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let q4 = q[3usize];
@@ -2365,16 +2227,14 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x2 = q5.sin();
     let x3 = q7.cos();
     let x4 = q7.sin();
-    let x5 = x1 * x3;
-    let x6 = x0 * x2 * x4;
-    let x7 = x5 + x6;
-    let x8 = 1.0 - x7.powi(2i32);
-    let r0 = x8.sqrt();
+    let x5 = x1 * x3 + x0 * x2 * x4;
+    let x6 = -(x5.powi(2i32) - 1.0);
+    let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) + x0 * (d2 * q5.cos() - rr - d1 * x2)
-        + rf * (ir0 + x7 * (-x5 - x6) * ir0);
+    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+        + rf * (ir0 - x5.powi(2i32) * ir0);
 }
-/// `df_h/dq`, row-major. 92 operations.
+/// `df_h/dq`, row-major. 82 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 8usize]) {
     let q4 = q[3usize];
@@ -2391,40 +2251,34 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 8usize])
     let x3 = q5.sin();
     let x4 = q7.cos();
     let x5 = q7.sin();
-    let x6 = x1 * x5;
-    let x7 = x0 * x3 * x4;
-    let x8 = x0 * x4;
-    let x9 = x1 * x3 * x5;
-    let x10 = x8 - x9;
-    let x11 = x1 * x4;
-    let x12 = x0 * x3 * x5;
-    let x13 = x11 + x12;
-    let x14 = -x11 - x12;
-    let x15 = 1.0 - x13.powi(2i32);
-    let r0 = x15.sqrt();
+    let x6 = x1 * x5 - x0 * x3 * x4;
+    let x7 = x0 * x4 - x1 * x3 * x5;
+    let x8 = x1 * x4 + x0 * x3 * x5;
+    let x9 = -(x8.powi(2i32) - 1.0);
+    let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
-    let x16 = x7 - x6;
     jac[0usize] = 0.0;
     jac[1usize] = 0.0;
     jac[2usize] = 0.0;
-    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4)
-        + rf
-            * (x10 * x14 * ir0 + x10 * x13 * ir0.powi(3i32) + x13 * (x9 - x8) * ir0
-                + x10 * x13.powi(2i32) * x14 * ir0.powi(3i32))
-        + x1 * (rr + d1 * x3 - d2 * x2);
-    jac[4usize] = x0
-        * (x2
-            * (rf * x5
-                * (x14 * ir0 + x13 * ir0.powi(3i32) - x13 * ir0
-                    + x13.powi(2i32) * x14 * ir0.powi(3i32)) - d1 - d3 * x4) - d2 * x3);
+    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4) + x1 * (rr + d1 * x3 - d2 * x2)
+        - rf
+            * (2.0 * (x7 * x8 * ir0) - x7 * x8 * ir0.powi(3i32)
+                + x7 * x8.powi(3i32) * ir0.powi(3i32));
+    jac[4usize] = -(x0
+        * (d2 * x3
+            + x2
+                * (d1 + d3 * x4
+                    - rf * x5
+                        * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x8 * ir0)))));
     jac[5usize] = 0.0;
-    jac[6usize] = d3 * x13
-        + rf
-            * (x13 * x16 * ir0.powi(3i32) + x14 * x16 * ir0 + (x6 - x7) * x13 * ir0
-                + x13.powi(2i32) * x14 * x16 * ir0.powi(3i32));
+    jac[6usize] = d3 * x8
+        - rf
+            * (x6 * x8 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x6 * x8 * ir0));
     jac[7usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 6730 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 5908 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -2500,1718 +2354,1509 @@ pub fn dynamics_jacobian(
     let x8 = x2 * x7;
     let x9 = x3 * x5 * x6;
     let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x11 = x3 * x7 - x2 * x5 * x6;
+    let x12 = x2 * x6;
+    let x13 = x3 * x5 * x7;
+    let x14 = x12 - x13;
+    let x15 = x3 * x6 + x2 * x5 * x7;
+    let x16 = -(x15.powi(2i32) - 1.0);
+    let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = rr * x3;
-    let x25 = x3 * x5;
-    let x26 = x2 * x5;
-    let x27 = d1 * x4;
-    let x28 = d2 * x5;
-    let x29 = d3 * x10;
-    let x30 = d1 * x5;
-    let x31 = d2 * x4;
-    let x32 = d3 * x7;
-    let x33 = d3 * x6;
-    let x34 = rf * x7 * x20 * ir0;
-    let x35 = u5 * d2 * x4;
-    let x36 = u7 * d3 * x4 * x7;
-    let x37 = u4 * rr;
-    let x38 = x15 - x14;
-    let x39 = x12 - x11;
-    let x40 = x34 - d1 - x33;
-    let x41 = d2 * x3 * x5;
-    let x42 = d3 * x16;
-    let x43 = l1 * x4;
-    let x44 = l2 * x5;
-    let x45 = x43 + x44;
-    let x46 = l2 * x4;
-    let x47 = l1 * x5;
-    let x48 = x46 - x47;
-    let x49 = u3 * x45;
-    let x50 = rr - x46 + x47;
-    let x51 = x1 * x4 + x0 * x3 * x5;
-    let x52 = x0 * x5 + x1 * x3 * x4;
-    let x53 = x1 * x5;
-    let x54 = x0 * x3 * x4;
-    let x55 = x53 - x54;
-    let x56 = -x43 - x44;
-    let x57 = x0 * x4 * x7;
-    let x58 = x1 * x4 * x7;
-    let x59 = mc * (x0 * x48 + x1 * x3 * x56);
-    let x60 = l3 * x4 * x6;
-    let x61 = l4 * x5;
-    let x62 = l3 * x10;
-    let x63 = l4 * x3 * x4;
-    let x64 = l4 * x2 * x4;
-    let x65 = l4 * x4;
-    let x66 = l3 * x5 * x6;
-    let x67 = u5 * d2;
-    let x68 = u7 * d3;
-    let x69 = u7 * l3 * x4 * x7;
-    let x70 = u7 * l3 * x5 * x7;
-    let x71 = d2 + l4;
-    let x72 = d3 + l3;
-    let x73 = x4 * x71;
-    let x74 = x5 * x71;
-    let x75 = u5 * d2 * x5;
-    let x76 = u7 * d3 * x6;
-    let x77 = u7 * d3 * x7;
-    let x78 = -d1 - x33;
-    let x79 = d3 * x2 * x7;
-    let x80 = d3 * x3 * x7;
-    let x81 = x5 * x78;
-    let x82 = x31 + x81;
-    let x83 = u7.powi(2i32) * d3 * x7;
-    let x84 = x4 * x78;
-    let x85 = x84 - x28;
-    let x86 = u7.powi(2i32) * d3 * x6;
-    let x87 = mf * (x0 * x82 + x1 * x3 * x85);
-    let x88 = u3 * x2 * x5;
-    let x89 = u3 * x3;
-    let x90 = u3 * x2 * x4;
-    let x91 = u4 * x4;
-    let x92 = u4 * x5;
-    let x93 = x91 - x88;
-    let x94 = x90 + x92;
-    let x95 = u5 + x89;
-    let x96 = x4 * x93;
-    let x97 = x5 * x94;
-    let x98 = x96 + x97;
-    let x99 = x2 * x95;
-    let x100 = x4 * x94;
-    let x101 = x5 * x93;
-    let x102 = u5 * x94;
-    let x103 = u5 * x93;
-    let x104 = ic11 * x93;
-    let x105 = x104 + ic31 * x94;
-    let x106 = ic31 * x93;
-    let x107 = ic33 * x94;
-    let x108 = x106 + x107;
-    let x109 = u4 * (x100 - x101);
-    let x110 = x95 * x108;
-    let x111 = ic22 * x94 * x95;
-    let x112 = x95 * x105;
-    let x113 = ic11 * x4;
-    let x114 = ic31 * x5;
-    let x115 = x113 + x114;
-    let x116 = ic31 * x4;
-    let x117 = ic33 * x5;
-    let x118 = x116 + x117;
-    let x119 = u5 + u6 + x89;
-    let x120 = x2 * x119;
-    let x121 = id22 * x94 * x119;
-    let x122 = u3 * x13;
-    let x123 = u3 * x19;
-    let x124 = u4 * x4 * x6;
-    let x125 = u4 * x4 * x7;
-    let x126 = u5 * x7;
-    let x127 = u5 * x6;
-    let x128 = x122 + x124 + x126;
-    let x129 = x123 - x125 + x127;
-    let x130 = u7 + x90 + x92;
-    let x131 = x5 * x130;
-    let x132 = x10 * x128;
-    let x133 = x16 * x129;
-    let x134 = x3 * x4 * x130;
-    let x135 = x132 + x133 - x134;
-    let x136 = x2 * x4 * x130;
-    let x137 = x7 * x128;
-    let x138 = x6 * x129;
-    let x139 = x137 + x138;
-    let x140 = x4 * x130;
-    let x141 = x6 * x128;
-    let x142 = x7 * x129;
-    let x143 = x141 - x142;
-    let x144 = u7 * x129;
-    let x145 = u7 * x128;
-    let x146 = ie11 * x128;
-    let x147 = ie31 * x130;
-    let x148 = x146 + x147;
-    let x149 = ie22 * x129;
-    let x150 = ie31 * x128;
-    let x151 = ie33 * x130;
-    let x152 = x150 + x151;
-    let x153 = x129 * x152;
-    let x154 = ie22 * x129 * x130;
-    let x155 = x130 * x148;
-    let x156 = x128 * x152;
-    let x157 = ie22 * x128 * x129;
-    let x158 = x129 * x148;
-    let x159 = ie11 * x13;
-    let x160 = ie31 * x2 * x4;
-    let x161 = x159 + x160;
-    let x162 = ie22 * x19;
-    let x163 = ie31 * x13;
-    let x164 = ie33 * x2 * x4;
-    let x165 = x163 + x164;
-    let x166 = ie11 * x4 * x6;
-    let x167 = ie31 * x5;
-    let x168 = x166 + x167;
-    let x169 = ie31 * x4 * x6;
-    let x170 = ie33 * x5;
-    let x171 = x169 + x170;
-    let x172 = u8 + x123 - x125 + x127;
-    let x173 = x16 * x172;
-    let x174 = x132 - x134 + x173;
-    let x175 = x6 * x172;
-    let x176 = x137 + x175;
-    let x177 = x7 * x172;
-    let x178 = x141 - x177;
-    let x179 = if11 * x128;
-    let x180 = if22 * x172;
-    let x181 = if22 * x130 * x172;
-    let x182 = if22 * x128 * x172;
-    let x183 = if11 * x13;
-    let x184 = if22 * x19;
-    let x185 = x4 * d4;
-    let x186 = x5 * d5;
-    let x187 = x185 + x186;
-    let x188 = x4 * d5;
-    let x189 = x5 * d4;
-    let x190 = rr - x188 + x189;
-    let x191 = mc * (x0 * x3 * x56 - x1 * x48);
-    let x192 = mf * (x0 * x3 * x85 - x1 * x82);
-    let x193 = l3 * x39;
-    let x194 = d3 * x39;
-    let x195 = x47 - x46;
-    let x196 = -x31 - x81;
-    let x197 = -x8 - x9;
-    let x198 = l3 * x16;
-    let x199 = -x42 - x198;
-    let x200 = u3 * x16;
-    let x201 = x39 * x128;
-    let x202 = x20 * x129;
-    let x203 = x20 * x172;
-    let x204 = ie11 * x10;
-    let x205 = ie31 * x3 * x4;
-    let x206 = x204 - x205;
-    let x207 = ie31 * x10;
-    let x208 = ie33 * x3 * x4;
-    let x209 = x207 - x208;
-    let x210 = -x90 - x92;
-    let x211 = x93 * x105;
-    let x212 = ic11 * x210;
-    let x213 = x106 + x212;
-    let x214 = x94 * x213;
-    let x215 = x108 * x210;
-    let x216 = ic33 * x93;
-    let x217 = ic31 * x210 + x216;
-    let x218 = x93 * x217;
-    let x219 = u5 * x210;
-    let x220 = x95 * x217;
-    let x221 = u4 * x3 * x4 * x6;
-    let x222 = u3 * x4 * x135;
-    let x223 = u4 * x5 * x139;
-    let x224 = u4 * x3 * x4 * x7;
-    let x225 = x93 * x148;
-    let x226 = u3 * x4 * x174;
-    let x227 = u4 * x5 * x176;
-    let x228 = u3 * x39;
-    let x229 = x228 - x124 - x126;
-    let x230 = u7 * x229;
-    let x231 = x16 * x128;
-    let x232 = x10 * x129;
-    let x233 = x16 * x229;
-    let x234 = x231 + x232 + x129 * x197 + x233;
-    let x235 = x152 * x229;
-    let x236 = ie22 * x130 * x229;
-    let x237 = ie11 * x129 * x130;
-    let x238 = ie31 * x128 * x129;
-    let x239 = x148 * x229;
-    let x240 = ie11 * x129.powi(2i32);
-    let x241 = x231 + x232 + x233 + x172 * x197;
-    let x242 = if22 * x130 * x229;
-    let x243 = x6 * x161;
-    let x244 = x0 * x2 * fcl * x187;
-    let x245 = ic11 * x5;
-    let x246 = x116 - x245;
-    let x247 = ic33 * x4;
-    let x248 = x247 - x114;
-    let x249 = ie11 * x5 * x6;
-    let x250 = ie31 * x4;
-    let x251 = ie31 * x5 * x6;
-    let x252 = x48 * x56;
-    let x253 = x82 * x85;
-    let x254 = u4 * x50;
-    let x255 = 2.0 * (u3 * x2 * x48) - 2.0 * (u4 * x56);
-    let x256 = u5 * x71;
-    let x257 = u5 * x4 * x78;
-    let x258 = 2.0 * x77 - 2.0 * x67;
-    let x259 = u5 * x5 * x78;
-    let x260 = u7 * x4 * x6 * x72;
-    let x261 = u7 * x7 * x72;
-    let x262 = x3 * x5 * x98;
-    let x263 = x3 * x4 * x98;
-    let x264 = x3 * x108;
-    let x265 = u7 * x19;
-    let x266 = x7 * x13;
-    let x267 = x6 * x19;
-    let x268 = x6 * x13;
-    let x269 = x7 * x19;
-    let x270 = u5 * (x268 - x269);
-    let x271 = x19 * x152;
-    let x272 = x129 * x165;
-    let x273 = u7 * x13;
-    let x274 = x2 * x4 * x148;
-    let x275 = x130 * x161;
-    let x276 = x13 * x152;
-    let x277 = x128 * x165;
-    let x278 = x19 * x148;
-    let x279 = x129 * x161;
-    let x280 = x101 - x100 + 2.0 * (u3 * x2);
-    let x281 = ic22 * x280;
-    let x282 = x5 * x105;
-    let x283 = x94 * x115;
-    let x284 = x4 * x108;
-    let x285 = x93 * x118;
-    let x286 = x95 * x118;
-    let x287 = ic22 * x5 * x95;
-    let x288 = id22 * x5 * x119;
-    let x289 = u5 * x5 * x6;
-    let x290 = u7 * x4 * x7;
-    let x291 = x129 * x171;
-    let x292 = x4 * x7 * x152;
-    let x293 = u7 * x4 * x6;
-    let x294 = u5 * x5 * x7;
-    let x295 = x5 * x148;
-    let x296 = x130 * x168;
-    let x297 = x4 * x6 * x152;
-    let x298 = x128 * x171;
-    let x299 = x129 * x168;
-    let x300 = ic22 * x94;
-    let x301 = id22 * x94;
-    let x302 = x7 * x10;
-    let x303 = x6 * x16;
-    let x304 = x302 + x303;
-    let x305 = x6.powi(2i32);
-    let x306 = if22 * x6 * x130;
-    let x307 = ie33 * x129;
-    let x308 = ie33 * x128;
-    let x309 = if11 * x172;
-    let x310 = if22 * x128;
-    let x311 = id22 * x280;
-    let x312 = x46 - rr - x47;
-    let x313 = -rr - x30;
-    let x314 = x73 - rr - x30;
-    let x315 = x3 * x314;
-    let x316 = x315 - x29 - x62;
-    let x317 = d1 + x6 * x72;
-    let x318 = x4 * x317;
-    let x319 = x74 + x318;
-    let x320 = x31 - rr - x30;
-    let x321 = x3 * x320;
-    let x322 = x321 - x29;
-    let x323 = d1 + x33;
-    let x324 = x4 * x323;
-    let x325 = x28 + x324;
-    let x326 = mc * (x0 * x3 * x312 - x1 * x45) - rr * md * x0 * x3
-        + me * (x0 * x316 - x1 * x319) + mf * (x0 * x322 - x1 * x325);
-    let x327 = x5 * x317;
-    let x328 = -d2 - l4;
-    let x329 = x4 * x328;
-    let x330 = rr + x327 + x329;
-    let x331 = x3 * x7 * x72;
-    let x332 = x2 * x330;
-    let x333 = x331 - x332;
-    let x334 = x5 * x323;
-    let x335 = rr - x31 + x334;
-    let x336 = x2 * x335;
-    let x337 = x80 - x336;
-    let x338 = mc * x50;
-    let x339 = rr * md;
-    let x340 = -x338 - x339;
-    let x341 = x1 * x2 * x340 + me * x1 * x333 + mf * x1 * x337;
-    let x342 = -d3 - l3;
-    let x343 = x6 * x342 - d1;
-    let x344 = x5 * x343;
-    let x345 = x73 + x344;
-    let x346 = x4 * x343;
-    let x347 = x346 - x74;
-    let x348 = x0 * x345;
-    let x349 = x59 + x87 + me * (x348 + x1 * x3 * x347);
-    let x350 = x2 * x6 * x72;
-    let x351 = x3 * x5 * x7 * x72 - x350;
-    let x352 = me * (x1 * x351 - x0 * x4 * x7 * x72) + d3 * mf * (x1 * x38 - x57);
-    let x353 = x1 * x345;
-    let x354 = x2 * x248;
-    let x355 = x2 * x246;
-    let x356 = x2 * x195;
-    let x357 = u3 * (x2 * (-x37 - x254) - x49 - u4 * x2 * x195 - 2.0 * (u5 * x3 * x45))
-        + u5.powi(2i32) * x56;
-    let x358 = x3 * x195;
-    let x359 = 2.0 * (u5 * x48) + u3 * (-x24 - x358);
-    let x360 = u5.powi(2i32) * x195;
-    let x361 = u4.powi(2i32) * x50;
-    let x362 = u3 * x3 * x359;
-    let x363 = x360 + x361 - x362;
-    let x364 = u4 * u5 * x56;
-    let x365 = u3 * x2 * x359;
-    let x366 = x365 - 2.0 * x364;
-    let x367 = x3 * x363 - x2 * x366;
-    let x368 = u4.powi(2i32);
-    let x369 = -u3.powi(2i32) - x368;
-    let x370 = u7 * x5;
-    let x371 = -u4 - x370;
-    let x372 = u5 * x4 * x6;
-    let x373 = x7 * x371 + x372;
-    let x374 = x3 * x373;
-    let x375 = u7 + x92;
-    let x376 = x2 * x6 * x375;
-    let x377 = x374 + x376;
-    let x378 = l3 * x377;
-    let x379 = x28 + x60 + x61 + x324;
-    let x380 = rr - x31 - x65 + x66 + x334;
-    let x381 = u4 * x380;
-    let x382 = u4 * x7 * x72;
-    let x383 = u5 * x5 * x71;
-    let x384 = u5 * x4 * x343;
-    let x385 = x383 - x384;
-    let x386 = u7 * x72;
-    let x387 = 2.0 * x261 - x256;
-    let x388 = x2 * x320;
-    let x389 = u4 * x2 * x320;
-    let x390 = -x27 - x28;
-    let x391 = u5 * x3 * x390;
-    let x392 = d3 * x377;
-    let x393 = u7 * x16 * x72;
-    let x394 = u5.powi(2i32) * x343;
-    let x395 = u7.powi(2i32) * x6 * x72;
-    let x396 = u5 * x5 * x387;
-    let x397 = u3
-        * (u4 * x3 * x7 * x72 - l4 * (u5 * x3 * x5 - u4 * x2 * x4) - x378 - u3 * x379
-            - u4 * x2 * x380 - x3 * x385 + x389 + x391 - x392 - x393)
-        + x4 * (x394 - x395) + x396;
-    let x398 = u5 * x4 * x71;
-    let x399 = u5 * x5 * x343;
-    let x400 = u5 * x82;
-    let x401 = -x68 - x386;
-    let x402 = x4 * x7 * x401;
-    let x403 = u5 * (x65 - x66) - x69 + u3 * (x63 - x29 - x62 + x321) + x398 + x399
-        + x400 + x402;
-    let x404 = u7 * x6 * x72;
-    let x405 = u4 * (x381 + 2.0 * x404);
-    let x406 = x395 - x394;
-    let x407 = x5 * x406;
-    let x408 = u3 * x3 * x403;
-    let x409 = u5 * x4 * x387;
-    let x410 = x405 + x407 - x408 + x409;
-    let x411 = u5 * (-x60 - x61);
-    let x412 = u5 * x325;
-    let x413 = u4 * (x383 - x70 - x382 - x384 - x411 + x412 + x5 * x7 * x401);
-    let x414 = u3 * x2 * x403;
-    let x415 = u7.powi(2i32) * x7 * x72;
-    let x416 = x413 + x414 - x415;
-    let x417 = x3 * x410 - x2 * x416;
-    let x418 = u4 * x2 * x335;
-    let x419 = x75 - x257;
-    let x420 = 2.0 * x77 - x67;
-    let x421 = u7 * x16;
-    let x422 = d3 * (-x374 - x376 - x421);
-    let x423 = u3
-        * (u4 * d3 * x3 * x7 + x389 + x391 - u3 * x325 - x418 - x3 * x419 + x422);
-    let x424 = u5.powi(2i32) * x78;
-    let x425 = x4 * (x424 - x86);
-    let x426 = u5 * x5 * x420;
-    let x427 = x423 + x425 + x426;
-    let x428 = x35 - 2.0 * x36 + x259 + x400 + u3 * x322;
-    let x429 = u4 * (2.0 * x76 + u4 * x335);
-    let x430 = x86 - x424;
-    let x431 = x5 * x430;
-    let x432 = u3 * x3 * x428;
-    let x433 = u5 * x4 * x420;
-    let x434 = x429 + x431 - x432 + x433;
-    let x435 = -u4 - 2.0 * x370;
-    let x436 = u4 * (x75 - x257 + x412 + d3 * x7 * x435);
-    let x437 = u3 * x2 * x428;
-    let x438 = x436 - x83 + x437;
-    let x439 = x3 * x434 - x2 * x438;
-    let x440 = u4 + x96 + x97;
-    let x441 = u3 * x2 * x440;
-    let x442 = x101 - x100;
-    let x443 = x3 * x442;
-    let x444 = x99 + x443;
-    let x445 = x3 * x5 * x440;
-    let x446 = u5 * x2;
-    let x447 = -x99 - x443 - x446;
-    let x448 = u3 * (x445 + x4 * x447);
-    let x449 = -(2.0 * u5) - x89;
-    let x450 = u4 * x5 * x449;
-    let x451 = x102 + x448 + x450;
-    let x452 = x3 * x4 * (-u4 - x96 - x97);
-    let x453 = u3 * (x452 + x5 * x447) - x103 + u4 * x4 * (2.0 * u5 + x89);
-    let x454 = ic31 * x451;
-    let x455 = ic33 * x453;
-    let x456 = ic11 * x451;
-    let x457 = ic31 * x453;
-    let x458 = x120 + x443;
-    let x459 = -x120 - x443 - x446;
-    let x460 = x93 * x119;
-    let x461 = id11
-        * (u3 * (x452 + x5 * x459) - x103 + u4 * x4 * (2.0 * u5 + u6 + x89) - x460);
-    let x462 = u3 * (x445 + x4 * x459);
-    let x463 = -(2.0 * u5) - u6 - x89;
-    let x464 = u4 * x5 * x463;
-    let x465 = id11 * (x102 + x462 + x464 + x94 * x119);
-    let x466 = u4 + x370;
-    let x467 = x2 * (x7 * x466 - x372);
-    let x468 = x3 * x6 * x375;
-    let x469 = x4 * x143;
-    let x470 = x131 + x469;
-    let x471 = x5 * (x142 - x141);
-    let x472 = x140 + x471;
-    let x473 = u5 * (2.0 * u7 + x90);
-    let x474 = x10 * x470;
-    let x475 = u7 * x4;
-    let x476 = -x140 - x471 - x475;
-    let x477 = x6 * (x473 - x222 - x223) - x144 + u3 * (x467 + x468 + x474)
-        + u4 * x7 * x476;
-    let x478 = -u4 - x131 - x469;
-    let x479 = x134 - x132 - x133 - x446;
-    let x480 = u5 + x137 + x138;
-    let x481 = u3 * (x3 * x4 * x478 + x5 * x479) - u5 * x143 + u4 * x4 * x480;
-    let x482 = ie11 * x477;
-    let x483 = ie31 * x481;
-    let x484 = x153 - x154 + x482 + x483;
-    let x485 = u5 * x4 * x7;
-    let x486 = x2 * (x6 * x466 + x485);
-    let x487 = -u7 - x92;
-    let x488 = x3 * x7 * x487;
-    let x489 = u5 * (-(2.0 * u7) - x90);
-    let x490 = x16 * x470;
-    let x491 = ie22
-        * (x145 + x7 * (x222 + x223 + x489) + u3 * (x486 + x488 + x490)
-            + u4 * x6 * x476);
-    let x492 = x155 - x156 + x491;
-    let x493 = ie31 * x477;
-    let x494 = ie33 * x481;
-    let x495 = x4 * x178;
-    let x496 = x131 + x495;
-    let x497 = x5 * (x177 - x141);
-    let x498 = x140 + x497;
-    let x499 = x10 * x496;
-    let x500 = -x140 - x475 - x497;
-    let x501 = if11
-        * (x6 * (x473 - x226 - x227) - u7 * x172 + u3 * (x467 + x468 + x499)
-            + u4 * x7 * x500 + x130 * x172);
-    let x502 = x501 - x181;
-    let x503 = x7 * (x226 + x227 + x489);
-    let x504 = x16 * x496;
-    let x505 = u3 * (x486 + x488 + x504);
-    let x506 = u4 * x6 * x500;
-    let x507 = x145 + x503 + x505 + x506;
-    let x508 = -u4 - x131 - x495;
-    let x509 = x134 - x132 - x173 - x446;
-    let x510 = u5 + x137 + x175;
-    let x511 = if11
-        * (u3 * (x3 * x4 * x508 + x5 * x509) - u5 * x178 + u4 * x4 * x510 - x128 * x172);
-    let x512 = x188 - rr - x189;
-    let x513 = x3 * x330;
-    let x514 = x2 * x7 * x72;
-    let x515 = x3 * x335;
-    let x516 = rr + x30 - x31;
-    let x517 = x19 * ir0.powi(3i32);
-    let x518 = x19 * ir0;
-    let x519 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x520 = x3 * ir0;
-    let x521 = x6 * x20 * ir0;
-    let x522 = x3 * (x6 * x371 - x485);
-    let x523 = x2 * x7 * x487;
-    let x524 = x522 + x523;
-    let x525 = rr * md * x1 * x3 + mc * (-(x0 * x45) - x1 * x3 * x312)
-        + me * (-(x1 * x316) - x0 * x319) + mf * (-(x1 * x322) - x0 * x325);
-    let x526 = x0 * x2 * x340 + me * x0 * x333 + mf * x0 * x337;
-    let x527 = x191 + x192 + me * (x0 * x3 * x347 - x353);
-    let x528 = me * (x1 * x4 * x7 * x72 + x0 * x351) + d3 * mf * (x58 + x0 * x38);
-    let x529 = lam_3 + lam_5;
-    let x530 = x3 * (x37 + x254) - u4 * x3 * x48 - 2.0 * (u5 * x2 * x45);
-    let x531 = -(rr * x2) - x356;
-    let x532 = u3.powi(2i32) * x3 * x531;
-    let x533 = -x365 - x532;
-    let x534 = u3.powi(2i32) * x2 * x531;
-    let x535 = x534 - x362;
-    let x536 = x2 * x373;
-    let x537 = x3 * x6 * x487;
-    let x538 = x536 + x537;
-    let x539 = u4 * x3 * x516;
-    let x540 = u5 * x2 * x390;
-    let x541 = u4 * x3 * x380 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) - l3 * x538
-        + u4 * x2 * x7 * x72 - x2 * x385 + x539 + x540 - d3 * x538 - u7 * x20 * x72;
-    let x542 = x64 - x193 - x194 + x388;
-    let x543 = u3.powi(2i32) * x3 * x542;
-    let x544 = -x414 - x543;
-    let x545 = u3.powi(2i32) * x2 * x542;
-    let x546 = x545 - x408;
-    let x547 = u4 * d3 * x2 * x7 + x539 + x540 + u4 * x3 * x335 - x2 * x419
-        + d3 * (-(u7 * x20) - x536 - x537);
-    let x548 = x388 - x194;
-    let x549 = u3.powi(2i32) * x3 * x548;
-    let x550 = -x437 - x549;
-    let x551 = u3.powi(2i32) * x2 * x548;
-    let x552 = x551 - x432;
-    let x553 = x2 * x314 - x193 - x194;
-    let x554 = mc * x2 * x312 - rr * md * x2 + me * x553 + mf * x548;
-    let x555 = x1 * x3 * (x338 + x339) + me * x1 * (x513 + x514)
-        + mf * x1 * (x79 + x515);
-    let x556 = mc * x56;
-    let x557 = me * x347;
-    let x558 = mf * x85;
-    let x559 = x556 + x557 + x558;
-    let x560 = x2 * x5 * x7 * x72;
-    let x561 = x3 * x6 * x72;
-    let x562 = d3 * mf * x1 * x19;
-    let x563 = me * x1 * (x560 + x561) + x562;
-    let x564 = x360
-        + u3 * (u4 * x2 * x56 - u3 * x48 - u4 * x2 * x45 - 2.0 * (u5 * x3 * x48));
-    let x565 = u3 * x3 * x45;
-    let x566 = 2.0 * (u5 * x56) - x565;
-    let x567 = u5.powi(2i32) * x45 - u4.powi(2i32) * x56 - u3 * x3 * x566;
-    let x568 = u3 * x2 * x566 - 2.0 * (u4 * u5 * x195);
-    let x569 = x3 * x567;
-    let x570 = x2 * x568;
-    let x571 = u4 * x2 * x4 * x6 + x3 * (-x289 - x290);
-    let x572 = u4 * x390;
-    let x573 = u5 * (x30 - x31);
-    let x574 = d3 * x571;
-    let x575 = x407 + x409
-        + u3
-            * (x2 * (x572 - u4 * x379) - l4 * (u4 * x2 * x5 + u5 * x3 * x4) - l3 * x571
-                - u3 * (x31 + x65 - x66 + x81) - x3 * (x398 + x399)
-                + x3 * (x573 + u7 * x4 * x7 * x72) - x574);
-    let x576 = x3 * (x60 + x61);
-    let x577 = x3 * x85;
-    let x578 = u5 * x85;
-    let x579 = x70 - x383 + x384 + x411 + u3 * (x577 - x576) + x578
-        + x5 * x7 * (x68 + x386);
-    let x580 = x4 * x406 - x396 + u4.powi(2i32) * x379 - u3 * x3 * x579;
-    let x581 = u4 * (x398 - x69 + x399 + x400 + x402 - u5 * (x66 - x65))
-        + u3 * x2 * x579;
-    let x582 = x3 * x580;
-    let x583 = x2 * x581;
-    let x584 = u3
-        * (x2 * (x572 - u4 * x325) - u3 * x82 - x574 - x3 * (x35 + x259)
-            + x3 * (x36 + x573));
-    let x585 = x431 + x433 + x584;
-    let x586 = 2.0 * (u7 * d3 * x5 * x7) - x75 + x257 + x578 + u3 * x3 * x85;
-    let x587 = x4 * x430;
-    let x588 = u4.powi(2i32) * x325;
-    let x589 = u3 * x3 * x586;
-    let x590 = x587 - x426 + x588 - x589;
-    let x591 = u4 * (x35 - 2.0 * x36 + x259 + x400) + u3 * x2 * x586;
-    let x592 = x3 * x590;
-    let x593 = x2 * x591;
-    let x594 = x5 * x328;
-    let x595 = x346 + x594;
-    let x596 = x191 + x192 + me * (x0 * x3 * x595 - x353);
-    let x597 = me * x319;
-    let x598 = mf * x325;
-    let x599 = mc * x45;
-    let x600 = -x597 - x598 - x599;
-    let x601 = -x73 - x344;
-    let x602 = mc * (x0 * x56 + x1 * x3 * x195) + mf * (x0 * x85 + x1 * x3 * x196)
-        + me * (x0 * x347 + x1 * x3 * x601);
-    let x603 = d3 * mf * x7 * x52;
-    let x604 = me * x7 * (x1 * x3 * x4 * x72 + x0 * x5 * x72) + x603;
-    let x605 = u5.powi(2i32) * x7 * x72;
-    let x606 = u3
-        * (u4 * x3 * x6 * x72 - u3 * x4 * x7 * x342 - u4 * x2 * x5 * x7 * x342
-            - d3 * x524 - l3 * x524 + u5 * x3 * x4 * x7 * x72 - u7 * x72 * x197)
-        + x4 * (x415 + x605) + 2.0 * (u5 * u7 * x5 * x6 * x72);
-    let x607 = x294 - x293;
-    let x608 = l3 * x607 - x260 + u3 * x199 + d3 * x607 + u5 * x5 * x7 * x72;
-    let x609 = x7 * (u7 * x342 - x386);
-    let x610 = u4 * (u4 * x5 * x7 * x342 + x609) + x5 * (-x415 - x605) - u3 * x3 * x608
-        + 2.0 * (u5 * u7 * x4 * x6 * x72);
-    let x611 = u7 * x5 * x6;
-    let x612 = u4
-        * (d3 * (-x485 - x611) - u4 * x6 * x72 - u7 * x5 * x6 * x72 - l3 * (x485 + x611)
-            - u5 * x4 * x7 * x72) - x395 + u3 * x2 * x608;
-    let x613 = x3 * x610;
-    let x614 = x2 * x612;
-    let x615 = u5 * x3;
-    let x616 = d3
-        * (u3 * (x4 * x7 * (u3 + x615) - x522 - x523 - u7 * x197)
-            + u5 * (x485 + 2.0 * x611) + u7.powi(2i32) * x4 * x7) - u3 * u4 * d3 * x20;
-    let x617 = 2.0 * x294 - x200 - 2.0 * x293;
-    let x618 = d3
-        * (x7 * (x5 * (-x368 - u5.powi(2i32) - u7.powi(2i32)) - 2.0 * (u4 * u7))
-            + 2.0 * (u5 * u7 * x4 * x6));
-    let x619 = u3 * d3 * x3 * x617;
-    let x620 = x618 - x619;
-    let x621 = d3 * (u4 * (x6 * x435 - 2.0 * x485) - u7.powi(2i32) * x6);
-    let x622 = u3 * d3 * x2 * x617;
-    let x623 = x621 + x622;
-    let x624 = x3 * x620;
-    let x625 = x2 * x623;
-    let x626 = me * (x0 * x199 - x1 * x4 * x7 * x342) + d3 * mf * (x58 - x0 * x16);
-    let x627 = x2 * x5 * x7 * x342;
-    let x628 = x562 + me * x1 * (x561 - x627);
-    let x629 = x603 + me * x7 * x52 * x72;
-    let x630 = x3 * x5 * x6 * x72;
-    let x631 = me * (x1 * (x514 + x630) - x0 * x4 * x6 * x72)
-        + d3 * mf * (x1 * x10 - x0 * x4 * x6);
-    let x632 = x0 * x3 * x340 + me * x0 * (-x513 - x514) + mf * x0 * (-x79 - x515);
-    let x633 = -x556 - x557 - x558;
-    let x634 = d3 * mf * x0 * x20;
-    let x635 = me * x0 * (-x560 - x561) + x634;
-    let x636 = x59 + x87 + me * (x348 + x1 * x3 * x595);
-    let x637 = x597 + x598 + x599;
-    let x638 = mc * (x1 * x56 - x0 * x3 * x195) + mf * (x1 * x85 - x0 * x3 * x196)
-        + me * (x1 * x347 - x0 * x3 * x601);
-    let x639 = d3 * mf * x7 * x55;
-    let x640 = me * x7 * (x1 * x5 * x72 - x0 * x3 * x4 * x72) + x639;
-    let x641 = me * (x1 * x199 + x0 * x4 * x7 * x342) + d3 * mf * (-x57 - x1 * x16);
-    let x642 = x634 + me * x0 * (x627 - x561);
-    let x643 = x639 + me * x7 * x55 * x72;
-    let x644 = me * (x0 * (-x514 - x630) - x1 * x4 * x6 * x72)
-        + d3 * mf * (x0 * x197 - x1 * x4 * x6);
-    let x645 = x45 * x366;
-    let x646 = x319 * x416;
-    let x647 = x325 * x438;
-    let x648 = x245 - x116;
-    let x649 = x114 - x247;
-    let x650 = ic22 * x98;
-    let x651 = x4 * x105;
-    let x652 = x5 * x108;
-    let x653 = u3 * x3 * x94 * x648;
-    let x654 = u3 * x3 * x93 * x649;
-    let x655 = x2 * x442;
-    let x656 = u3 - x3 * x95 + x655;
-    let x657 = x2 * x5 * x98;
-    let x658 = x657 - x4 * x656;
-    let x659 = x2 * x4 * x98;
-    let x660 = -(x5 * x656) - x659;
-    let x661 = x2 * x93;
-    let x662 = x2 * x94;
-    let x663 = u3 * (ic22 * (x3 * x4 * x95 - x662) + x2 * x108);
-    let x664 = u3 * ic11 * x658;
-    let x665 = u3 * ic31 * x660;
-    let x666 = u3 * x3 * x95 * x649;
-    let x667 = u3 - x3 * x119 + x655;
-    let x668 = x3 * x5 * x119;
-    let x669 = x3 * x4 * x119;
-    let x670 = u3 * (id11 * (x662 - x669) + id22 * (x669 - x662));
-    let x671 = u3 * id11 * (x657 - x4 * x667);
-    let x672 = x6 * x10;
-    let x673 = x7 * x16;
-    let x674 = x672 - x25 - x673;
-    let x675 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x16.powi(2i32));
-    let x676 = x5 * (x673 - x672) - x3 * x4.powi(2i32);
-    let x677 = u3 * x4 * x10 * x674;
-    let x678 = u4 * (-(u3 * x7 * x676) - u3 * x5 * x6 * x304);
-    let x679 = u3
-        * (x374 + x376 - x421 + x4 * x6 * (x136 - x201 - x202 - x615 - x675) + x39 * x470
-            + x677) + x678;
-    let x680 = u3 * x3 * x4 * x674;
-    let x681 = u3 * u4 * x4 * x304;
-    let x682 = u3 * u5 * (x672 - x673);
-    let x683 = u3 * (x4 * (x2 * x478 - x680) + x5 * (x136 - x201 - x202 + x615 - x675))
-        + x681 - x682;
-    let x684 = x16 * x130;
-    let x685 = u3 * (ie22 * (x3 * x4 * x129 - x684) + x16 * x152);
-    let x686 = ie11 * x679;
-    let x687 = ie31 * x683;
-    let x688 = u3 * x129 * x209;
-    let x689 = u7 * x10;
-    let x690 = u3 * x4 * x16 * x674;
-    let x691 = u4 * (u3 * x5 * x7 * x304 - u3 * x6 * x676);
-    let x692 = u3 * (-(x3 * x4 * x148) - x10 * x152);
-    let x693 = ie22
-        * (u3
-            * (x522 + x523 + x4 * x7 * (x201 - x136 + x202 + x615 + x675) + x689
-                + x20 * x470 + x690) + x691);
-    let x694 = u3 * x130 * x206;
-    let x695 = u3 * x128 * x209;
-    let x696 = ie22 * (x231 + x232);
-    let x697 = x16 * x148;
-    let x698 = ie31 * x679;
-    let x699 = ie33 * x683;
-    let x700 = u3 * x129 * x206;
-    let x701 = x3 * x4 * x172;
-    let x702 = u3 * (if11 * (x684 - x701) + if22 * (x701 - x684));
-    let x703 = if11
-        * (x678
-            + u3
-                * (x374 + x376 - x421 + x677
-                    + x4 * x6 * (x136 - x201 - x203 - x615 - x675) + x39 * x496));
-    let x704 = u3
-        * (x522 + x523 + x689 + x690 + x4 * x7 * (x201 - x136 + x203 + x615 + x675)
-            + x20 * x496);
-    let x705 = x691 + x704;
-    let x706 = x10 * x172;
-    let x707 = if11 * (-x231 - x706);
-    let x708 = if22 * (x231 + x706);
-    let x709 = if11
-        * (x681 - x682
-            + u3 * (x4 * (x2 * x508 - x680) + x5 * (x136 - x201 - x203 + x615 - x675)));
-    let x710 = x207 - x208 + x3 * x649;
-    let x711 = ie22 * x16;
-    let x712 = if22 * x16;
-    let x713 = x4 * (x3 * x648 + if11 * (x672 - x25) + x7 * (-x711 - x712) + x6 * x206)
-        - mc * x3 * x45 * x50 + x5 * x710
-        + me * (-(x3 * x319 * x330) - x2 * x7 * x72 * x319)
-        + mf * (-(x3 * x325 * x335) - d3 * x2 * x7 * x325);
-    let x714 = x2 * (ic22 + id22) + x6 * (x711 + x712) + x7 * (x204 - x205 + if11 * x10)
-        + mc * (x2 * x48 * x312 - x2 * x45 * x56) + me * (x345 * x553 - x2 * x319 * x347)
-        + mf * (x82 * x548 - x2 * x85 * x325);
-    let x715 = x3 * x6 * x325;
-    let x716 = -ie33 - if11;
-    let x717 = x207 + x3 * x4 * x716
-        + me * (x7 * (-(x4 * x72 * x553) - x2 * x5 * x72 * x319) - x3 * x6 * x72 * x319)
-        + d3 * mf * (x7 * (-(x4 * x548) - x2 * x5 * x325) - x715);
-    let x718 = x20.powi(2i32) * ir0;
-    let x719 = x16 * x38 * ir0;
-    let x720 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x721 = x38 * ir0;
-    let x722 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x723 = -x721 - x722;
-    let x724 = u3 * (ic22 * (x3 * x5 * x95 + x661) - x2 * x105) + u3 * ic31 * x658
-        + u3 * ic33 * x660 - u3 * x3 * x95 * x648
-        + u3 * (id11 * (-x661 - x668) + id22 * (x661 + x668))
-        + u3 * id11 * (-x659 - x5 * x667) + u3 * (x696 - x697) + x698 + x699 - x700
-        + u3 * (x707 + x708) + x709;
-    let x725 = id22 * x98;
-    let x726 = u4 * rr.powi(2i32) * md;
-    let x727 = x3 * x4 * x440;
-    let x728 = x103 + u3 * (x727 + x5 * (x99 + x443 + x446)) + u4 * x4 * x449;
-    let x729 = x448 - x219 + x450;
-    let x730 = ic11 * x728;
-    let x731 = ic31 * x729;
-    let x732 = id11
-        * (x103 + x460 + u3 * (x727 + x5 * (x120 + x443 + x446)) + u4 * x4 * x463);
-    let x733 = x2 * (x289 + x290);
-    let x734 = x6.powi(2i32) * x210;
-    let x735 = x7.powi(2i32) * x94;
-    let x736 = x4 * (u7 + x90 + x92 + x734 - x735);
-    let x737 = x91 - x88 - x141 + x142;
-    let x738 = x736 + x5 * x737;
-    let x739 = x3 * (x131 + x4 * (x88 - x91 + x141 - x142));
-    let x740 = x6 * x10 * x210;
-    let x741 = x7 * x16 * x94;
-    let x742 = x5 * (x735 - u7 - x90 - x92 - x734);
-    let x743 = x6 * x7 * x210 + x6 * x7 * x94;
-    let x744 = x3 * x470;
-    let x745 = -u5 - x137 - x138;
-    let x746 = u3 * x135;
-    let x747 = u4 * x743;
-    let x748 = x370 - x4 * x737 - x742;
-    let x749 = u7 * x7 * x94;
-    let x750 = x6
-        * (x103 + x4 * (u3 * (x744 - x739 - x740 - x741) + u4 * x745)
-            + x5 * (x746 - x747)) + u3 * (x221 + x733 + x10 * x738) + u4 * x7 * x748
-        - x749;
-    let x751 = x4 * x743;
-    let x752 = u5 * (x734 - x735);
-    let x753 = u3
-        * (x3 * (x5 * (u4 + x131 + x469) - x4 * x738) + x4 * x479
-            - x5 * (x739 + x740 + x741)) + u4 * (x5 * x745 + x751) - x752;
-    let x754 = ie33 * x93 + ie31 * x6 * x210;
-    let x755 = x7 * x94 * x130;
-    let x756 = ie22 * (-x755 - x93 * x129);
-    let x757 = ie11 * x750;
-    let x758 = ie31 * x753;
-    let x759 = x7 * x94 * x152;
-    let x760 = x129 * x754;
-    let x761 = x2 * (x293 - x294);
-    let x762 = u7 * x6 * x210;
-    let x763 = ie31 * x93 + ie11 * x6 * x210;
-    let x764 = ie22
-        * (x7
-            * (x4 * (u3 * (x739 + x740 + x741 - x744) + u4 * x480) - x103
-                + x5 * (x747 - x746)) + u3 * (x761 - x224 + x16 * x738) + u4 * x6 * x748
-            + x762);
-    let x765 = x130 * x763;
-    let x766 = x6 * x152 * x210;
-    let x767 = x128 * x754;
-    let x768 = x7 * x94 * x128;
-    let x769 = ie31 * x750;
-    let x770 = ie33 * x753;
-    let x771 = x129 * x763;
-    let x772 = x91 - x88 - x141 + x177;
-    let x773 = x736 + x5 * x772;
-    let x774 = x3 * (x131 + x4 * (x88 - x91 + x141 - x177));
-    let x775 = x3 * x496;
-    let x776 = -u5 - x137 - x175;
-    let x777 = u3 * x174;
-    let x778 = x370 - x742 - x4 * x772;
-    let x779 = x93 * x172;
-    let x780 = if11
-        * (x755 - x749
-            + x6
-                * (x103 + x4 * (u3 * (x775 - x740 - x741 - x774) + u4 * x776)
-                    + x5 * (x777 - x747)) + u3 * (x221 + x733 + x10 * x773)
-            + u4 * x7 * x778 + x779);
-    let x781 = if22 * (-x755 - x779);
-    let x782 = x762
-        + x7
-            * (x4 * (u3 * (x740 + x741 + x774 - x775) + u4 * x510) - x103
-                + x5 * (x747 - x777)) + u3 * (x761 - x224 + x16 * x773) + u4 * x6 * x778;
-    let x783 = u3
-        * (x3 * (x5 * (u4 + x131 + x495) - x4 * x773) + x4 * x509
-            - x5 * (x740 + x741 + x774));
-    let x784 = u4 * (x751 + x5 * x776);
-    let x785 = x6 * x172 * x210;
-    let x786 = x2 * (-x116 - x117);
-    let x787 = x2 * (-x113 - x114);
-    let x788 = -x166 - x167;
-    let x789 = x2 * (-x169 - x170);
-    let x790 = x4
-        * (x163 + x164 + x354 + x787
-            + x2 * x4 * (if11 * (1.0 - x305) + x7.powi(2i32) * (-ie22 - if22))
-            + x2 * x6 * x788)
-        + x5 * (x786 - x243 - x355 + x789 + if11 * (-x26 - x268) + x7 * (x162 + x184))
-        + mc * x2 * (x45.powi(2i32) + x48 * x50)
-        + me * (x2 * (x319.powi(2i32) + x330 * x345) - x3 * x7 * x72 * x345)
-        + mf * (x2 * (x325.powi(2i32) + x82 * x335) - d3 * x3 * x7 * x82);
-    let x791 = x345 * x347;
-    let x792 = ie22 - if11 + if22;
-    let x793 = x7 * (x2 * x788 + x2 * x4 * x6 * x792)
-        + mc * (x3 * x48 * x56 + x3 * (-x252 - x45 * x195) + x3 * x56 * x312)
-        + me * (x3 * (-x791 - x319 * x601) + x3 * x345 * x595 + x316 * x347)
-        + mf * (x3 * (-x253 - x196 * x325) + x3 * x82 * x85 + x85 * x322);
-    let x794 = x5 * x82;
-    let x795 = x5 * x322;
-    let x796 = x2 * (x5 * x716 - x169)
-        + me
+    let x17 = ir0;
+    let x18 = rr * x3;
+    let x19 = x3 * x5;
+    let x20 = x2 * x5;
+    let x21 = d1 * x4;
+    let x22 = d2 * x5;
+    let x23 = x21 + x22;
+    let x24 = d3 * x10;
+    let x25 = d3 * x11;
+    let x26 = d1 * x5;
+    let x27 = d2 * x4;
+    let x28 = d3 * x7;
+    let x29 = d3 * x6;
+    let x30 = rf * x7 * x15 * ir0;
+    let x31 = u5 * d2 * x4;
+    let x32 = u7 * d3 * x4 * x7;
+    let x33 = d1 + x29 + x30;
+    let x34 = x5 * x33;
+    let x35 = d2 * x3 * x5;
+    let x36 = d3 * x14;
+    let x37 = l1 * x4;
+    let x38 = l2 * x5;
+    let x39 = x37 + x38;
+    let x40 = l2 * x4;
+    let x41 = l1 * x5;
+    let x42 = x40 - x41;
+    let x43 = u3 * x39;
+    let x44 = rr - x40 + x41;
+    let x45 = x1 * x4 + x0 * x3 * x5;
+    let x46 = x0 * x5 + x1 * x3 * x4;
+    let x47 = x1 * x5 - x0 * x3 * x4;
+    let x48 = x1 * x39;
+    let x49 = x0 * x39;
+    let x50 = l3 * x4 * x6;
+    let x51 = l4 * x5;
+    let x52 = x50 + x51;
+    let x53 = l3 * x10;
+    let x54 = l4 * x3 * x4;
+    let x55 = l3 * x11;
+    let x56 = l4 * x2 * x4;
+    let x57 = l4 * x4;
+    let x58 = l3 * x5 * x6;
+    let x59 = u5 * d2;
+    let x60 = u7 * l3 * x4 * x7;
+    let x61 = u7 * l3 * x5 * x7;
+    let x62 = d2 + l4;
+    let x63 = d3 + l3;
+    let x64 = x4 * x62;
+    let x65 = x5 * x62;
+    let x66 = x0 * x4 * x7 * x63;
+    let x67 = x1 * x4 * x7 * x63;
+    let x68 = u5 * d2 * x5;
+    let x69 = u7 * d3 * x6;
+    let x70 = u7 * d3 * x7;
+    let x71 = d1 + x29;
+    let x72 = d3 * x3 * x7;
+    let x73 = x5 * x71;
+    let x74 = x27 - x73;
+    let x75 = u7.powi(2i32) * d3 * x7;
+    let x76 = x4 * x71;
+    let x77 = x22 + x76;
+    let x78 = u3 * x2 * x5;
+    let x79 = u3 * x3;
+    let x80 = u3 * x2 * x4;
+    let x81 = u4 * x4;
+    let x82 = u4 * x5;
+    let x83 = x78 - x81;
+    let x84 = x80 + x82;
+    let x85 = u5 + x79;
+    let x86 = x5 * x84;
+    let x87 = x4 * x83;
+    let x88 = x86 - x87;
+    let x89 = x2 * x85;
+    let x90 = x5 * x83;
+    let x91 = x4 * x84;
+    let x92 = x90 + x91;
+    let x93 = u5 * x84;
+    let x94 = u5 * x83;
+    let x95 = ic31 * x84;
+    let x96 = ic11 * x83;
+    let x97 = x95 - x96;
+    let x98 = ic33 * x84;
+    let x99 = ic31 * x83;
+    let x100 = x98 - x99;
+    let x101 = u4 * x92;
+    let x102 = x85 * x100;
+    let x103 = x85 * x97;
+    let x104 = ic11 * x4;
+    let x105 = ic31 * x5;
+    let x106 = x104 + x105;
+    let x107 = ic31 * x4;
+    let x108 = ic33 * x5;
+    let x109 = x107 + x108;
+    let x110 = u5 + u6 + x79;
+    let x111 = x2 * x110;
+    let x112 = u3 * x11;
+    let x113 = u3 * x15;
+    let x114 = u4 * x4 * x6;
+    let x115 = u4 * x4 * x7;
+    let x116 = u5 * x7;
+    let x117 = u5 * x6;
+    let x118 = x112 + x114 + x116;
+    let x119 = x113 - x115 + x117;
+    let x120 = u7 + x80 + x82;
+    let x121 = x5 * x120;
+    let x122 = x10 * x118;
+    let x123 = x14 * x119;
+    let x124 = x3 * x4 * x120;
+    let x125 = x122 + x123 - x124;
+    let x126 = x11 * x118;
+    let x127 = x15 * x119;
+    let x128 = x2 * x4 * x120;
+    let x129 = x7 * x118;
+    let x130 = x6 * x119;
+    let x131 = x129 + x130;
+    let x132 = x4 * x120;
+    let x133 = x6 * x118;
+    let x134 = x7 * x119;
+    let x135 = x133 - x134;
+    let x136 = u7 * x119;
+    let x137 = u7 * x118;
+    let x138 = ie11 * x118;
+    let x139 = ie31 * x120;
+    let x140 = x138 + x139;
+    let x141 = ie22 * x119;
+    let x142 = ie31 * x118;
+    let x143 = ie33 * x120;
+    let x144 = x142 + x143;
+    let x145 = x119 * x144;
+    let x146 = ie22 * x119 * x120;
+    let x147 = x120 * x140;
+    let x148 = x118 * x144;
+    let x149 = ie22 * x118 * x119;
+    let x150 = x119 * x140;
+    let x151 = ie11 * x11;
+    let x152 = ie31 * x2 * x4;
+    let x153 = x151 + x152;
+    let x154 = ie22 * x15;
+    let x155 = ie31 * x11;
+    let x156 = ie33 * x2 * x4;
+    let x157 = x155 + x156;
+    let x158 = ie11 * x4 * x6;
+    let x159 = ie31 * x5;
+    let x160 = x158 + x159;
+    let x161 = ie31 * x4 * x6;
+    let x162 = ie33 * x5;
+    let x163 = x161 + x162;
+    let x164 = u8 + x113 - x115 + x117;
+    let x165 = x14 * x164;
+    let x166 = x122 - x124 + x165;
+    let x167 = x15 * x164;
+    let x168 = x6 * x164;
+    let x169 = x129 + x168;
+    let x170 = x7 * x164;
+    let x171 = x133 - x170;
+    let x172 = if22 * x164;
+    let x173 = if22 * x120 * x164;
+    let x174 = if22 * x118 * x164;
+    let x175 = if22 * x15;
+    let x176 = x4 * d4 + x5 * d5;
+    let x177 = x4 * d5;
+    let x178 = x5 * d4;
+    let x179 = rr - x177 + x178;
+    let x180 = x0 * x77;
+    let x181 = l3 * x14;
+    let x182 = x36 + x181;
+    let x183 = x1 * x77;
+    let x184 = u3 * x14;
+    let x185 = ie11 * x10;
+    let x186 = ie31 * x3 * x4;
+    let x187 = x185 - x186;
+    let x188 = ie31 * x10;
+    let x189 = ie33 * x3 * x4;
+    let x190 = x188 - x189;
+    let x191 = ic33 * x83;
+    let x192 = x95 + x191;
+    let x193 = x85 * x192;
+    let x194 = ic11 * x84;
+    let x195 = x99 + x194;
+    let x196 = x83 * x97;
+    let x197 = x84 * x195;
+    let x198 = x84 * x100;
+    let x199 = x83 * x192;
+    let x200 = u4 * x3 * x4 * x6;
+    let x201 = u4 * x3 * x4 * x7;
+    let x202 = x83 * x140;
+    let x203 = x14 * x118;
+    let x204 = x10 * x119;
+    let x205 = ie31 * x119.powi(2i32);
+    let x206 = ie22 * x118 * x120;
+    let x207 = ie11 * x119 * x120;
+    let x208 = ie31 * x118 * x119;
+    let x209 = ie11 * x119.powi(2i32);
+    let x210 = x118 * x140;
+    let x211 = x10 * x164;
+    let x212 = x203 + x211;
+    let x213 = x204 - x211;
+    let x214 = if22 * x118 * x120;
+    let x215 = x129 - x168;
+    let x216 = x6 * x153;
+    let x217 = x1 * x2 * fcl * x179;
+    let x218 = x0 * x2 * fcl * x176;
+    let x219 = ic11 * x5;
+    let x220 = x107 - x219;
+    let x221 = ic33 * x4;
+    let x222 = x105 - x221;
+    let x223 = ie11 * x5 * x6;
+    let x224 = ie31 * x4;
+    let x225 = ie31 * x5 * x6;
+    let x226 = 2.0 * (u4 * x39) + 2.0 * (u3 * x2 * x42);
+    let x227 = u5 * x62;
+    let x228 = u5 * x5 * x71;
+    let x229 = 2.0 * x59 - 2.0 * x70;
+    let x230 = u5 * x4 * x71;
+    let x231 = u7 * x4 * x6 * x63;
+    let x232 = u7 * x7 * x63;
+    let x233 = x3 * x5 * x88;
+    let x234 = x3 * x4 * x88;
+    let x235 = x3 * x100;
+    let x236 = u7 * x15;
+    let x237 = x7 * x11;
+    let x238 = x6 * x15;
+    let x239 = x6 * x11;
+    let x240 = x7 * x15;
+    let x241 = x239 - x240;
+    let x242 = u5 * x241;
+    let x243 = x15 * x144;
+    let x244 = x119 * x157;
+    let x245 = u7 * x11;
+    let x246 = x2 * x4 * x140;
+    let x247 = x120 * x153;
+    let x248 = x11 * x144;
+    let x249 = x118 * x157;
+    let x250 = x15 * x140;
+    let x251 = x119 * x153;
+    let x252 = x85 * x109;
+    let x253 = ic22 * x5 * x85;
+    let x254 = x90 + x91 - 2.0 * (u3 * x2);
+    let x255 = ic22 * x254;
+    let x256 = x5 * x97;
+    let x257 = x84 * x106;
+    let x258 = x83 * x109;
+    let x259 = x4 * x100;
+    let x260 = id22 * x5 * x110;
+    let x261 = x119 * x163;
+    let x262 = x4 * x7 * x144;
+    let x263 = u7 * x4 * x6;
+    let x264 = u5 * x5 * x7;
+    let x265 = x5 * x140;
+    let x266 = x120 * x160;
+    let x267 = x4 * x6 * x144;
+    let x268 = x118 * x163;
+    let x269 = x119 * x160;
+    let x270 = ic22 * x84;
+    let x271 = id22 * x84;
+    let x272 = x7 * x10;
+    let x273 = x6 * x14;
+    let x274 = x272 + x273;
+    let x275 = x6.powi(2i32);
+    let x276 = if22 * x6 * x120;
+    let x277 = ie33 * x119;
+    let x278 = ie33 * x118;
+    let x279 = if11 * x164;
+    let x280 = if22 * x118;
+    let x281 = id22 * x2 * x88;
+    let x282 = id22 * x254;
+    let x283 = rr + x26;
+    let x284 = rr + x26 - x64;
+    let x285 = x3 * x284;
+    let x286 = x24 + x53 + x285;
+    let x287 = d1 + x6 * x63;
+    let x288 = x4 * x287;
+    let x289 = x65 + x288;
+    let x290 = x1 * x289;
+    let x291 = rr + x26 - x27;
+    let x292 = x3 * x291;
+    let x293 = x24 + x292;
+    let x294 = rr * md * x0 * x3 + mc * (x48 + x0 * x3 * x44) + me * (x0 * x286 + x290)
+        + mf * (x183 + x0 * x293);
+    let x295 = x5 * x287;
+    let x296 = rr - x64 + x295;
+    let x297 = x3 * x7 * x63;
+    let x298 = x2 * x296;
+    let x299 = x297 - x298;
+    let x300 = rr - x27 + x73;
+    let x301 = x2 * x300;
+    let x302 = x72 - x301;
+    let x303 = mc * x44 + rr * md;
+    let x304 = me * x1 * x299 + mf * x1 * x302 - x1 * x2 * x303;
+    let x305 = x64 - x295;
+    let x306 = mc * (x0 * x42 - x1 * x3 * x39) + mf * (x0 * x74 - x1 * x3 * x77)
+        + me * (x0 * x305 - x1 * x3 * x289);
+    let x307 = x3 * x5 * x7 * x63 - x2 * x6 * x63;
+    let x308 = d3 * mf * (x0 * x4 * x7 + x1 * x14);
+    let x309 = me * (x66 - x1 * x307) + x308;
+    let x310 = x0 * x289;
+    let x311 = rr * md * x1 * x3 - mc * (x49 - x1 * x3 * x44) - me * (x310 - x1 * x286)
+        - mf * (x180 - x1 * x293);
+    let x312 = x0 * x2 * x303 - me * x0 * x299 - mf * x0 * x302;
+    let x313 = mc * (x1 * x42 + x0 * x3 * x39) + mf * (x1 * x74 + x0 * x3 * x77)
+        + me * (x1 * x305 + x0 * x3 * x289);
+    let x314 = d3 * mf * (x0 * x14 - x1 * x4 * x7);
+    let x315 = x314 - me * (x67 + x0 * x307);
+    let x316 = x2 * x222;
+    let x317 = x2 * x220;
+    let x318 = ie33 + if11;
+    let x319 = ie22 - if11 + if22;
+    let x320 = x5 * x77;
+    let x321 = x3 * x42;
+    let x322 = u3 * (x18 - x321) - 2.0 * (u5 * x42);
+    let x323 = u4.powi(2i32) * x44;
+    let x324 = u3 * x3 * x322;
+    let x325 = u5.powi(2i32) * x42;
+    let x326 = x323 + x324 - x325;
+    let x327 = u4 * rr + u4 * x44;
+    let x328 = u5.powi(2i32) * x39;
+    let x329 = u3 * (x43 + 2.0 * (u5 * x3 * x39) - u4 * x2 * x42 + x2 * x327) + x328;
+    let x330 = u4 * u5 * x39;
+    let x331 = u3 * x2 * x322;
+    let x332 = 2.0 * x330 - x331;
+    let x333 = x3 * x326 - x2 * x332;
+    let x334 = u4.powi(2i32);
+    let x335 = u3.powi(2i32) + x334;
+    let x336 = rr - x27 - x57 + x58 + x73;
+    let x337 = u4 * x336;
+    let x338 = u7 * x63;
+    let x339 = u5 * (x57 - x58);
+    let x340 = u5 * x4 * x62;
+    let x341 = u5 * x5 * x287;
+    let x342 = u7 * d3 + x338;
+    let x343 = x4 * x7 * x342;
+    let x344 = u5 * x74;
+    let x345 = x60 - x339 + u3 * (x24 + x53 - x54 + x292) - x340 + x341 + x343 - x344;
+    let x346 = x227 - 2.0 * x232;
+    let x347 = u7 * x6 * x63;
+    let x348 = u4 * (x337 + 2.0 * x347);
+    let x349 = u7.powi(2i32) * x6 * x63;
+    let x350 = u5.powi(2i32) * x287 + x349;
+    let x351 = x5 * x350;
+    let x352 = u3 * x3 * x345;
+    let x353 = u5 * x4 * x346;
+    let x354 = x348 + x351 + x352 - x353;
+    let x355 = u7 * x5;
+    let x356 = u4 + x355;
+    let x357 = u5 * x4 * x6 - x7 * x356;
+    let x358 = x3 * x357;
+    let x359 = u7 + x82;
+    let x360 = x2 * x6 * x359;
+    let x361 = x358 + x360;
+    let x362 = l3 * x361;
+    let x363 = x22 + x50 + x51 + x76;
+    let x364 = u4 * x7 * x63;
+    let x365 = u5 * x5 * x62;
+    let x366 = u5 * x4 * x287;
+    let x367 = x365 + x366;
+    let x368 = x2 * x291;
+    let x369 = u4 * x2 * x291;
+    let x370 = u5 * x3 * x23;
+    let x371 = d3 * x361;
+    let x372 = u7 * x14 * x63;
+    let x373 = x4 * x350;
+    let x374 = u5 * x5 * x346;
+    let x375 = u3
+        * (x362 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * x363 + u4 * x2 * x336
+            - u4 * x3 * x7 * x63 + x3 * x367 + x369 + x370 + x371 + x372) + x373 + x374;
+    let x376 = u5 * x52;
+    let x377 = u5 * x77;
+    let x378 = x5 * x7 * x342;
+    let x379 = u3 * x2 * x345;
+    let x380 = u7.powi(2i32) * x7 * x63;
+    let x381 = u4 * (x61 + x364 - x365 - x366 - x376 - x377 + x378);
+    let x382 = x379 + x380 + x381;
+    let x383 = x3 * x354 + x2 * x382;
+    let x384 = x31 - 2.0 * x32 - x228 + x344 - u3 * x293;
+    let x385 = x59 - 2.0 * x70;
+    let x386 = u4 * (2.0 * x69 + u4 * x300);
+    let x387 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x71;
+    let x388 = x5 * x387;
+    let x389 = u3 * x3 * x384;
+    let x390 = u5 * x4 * x385;
+    let x391 = x386 + x388 - x389 - x390;
+    let x392 = u4 * x2 * x300;
+    let x393 = x68 + x230;
+    let x394 = u7 * x14;
+    let x395 = d3 * (x358 + x360 + x394);
+    let x396 = x4 * x387;
+    let x397 = u5 * x5 * x385;
+    let x398 = u3
+        * (u4 * d3 * x3 * x7 - x369 - x370 - u3 * x77 - x392 - x3 * x393 - x395);
+    let x399 = x396 + x397 - x398;
+    let x400 = u4 + 2.0 * x355;
+    let x401 = u4 * (x68 + x230 + x377 - d3 * x7 * x400);
+    let x402 = u3 * x2 * x384;
+    let x403 = x75 - x401 - x402;
+    let x404 = x3 * x391 + x2 * x403;
+    let x405 = x3 * x92;
+    let x406 = x89 - x405;
+    let x407 = u4 + x86 - x87;
+    let x408 = u5 * x2;
+    let x409 = x89 - x405 + x408;
+    let x410 = x3 * x5 * x407;
+    let x411 = 2.0 * u5 + x79;
+    let x412 = x93 - u3 * (x4 * x409 - x410) - u4 * x5 * x411;
+    let x413 = x3 * x4 * x407;
+    let x414 = x94 - u3 * (x413 + x5 * x409) + u4 * x4 * x411;
+    let x415 = ic11 * x412;
+    let x416 = ic31 * x414;
+    let x417 = u3 * x2 * x407;
+    let x418 = ic31 * x412;
+    let x419 = ic33 * x414;
+    let x420 = x111 - x405;
+    let x421 = x111 - x405 + x408;
+    let x422 = 2.0 * u5 + u6 + x79;
+    let x423 = x3 * x6 * x359;
+    let x424 = x2 * x357;
+    let x425 = x423 - x424;
+    let x426 = x4 * x135;
+    let x427 = x121 + x426;
+    let x428 = x5 * x135;
+    let x429 = x132 - x428;
+    let x430 = u5 * (2.0 * u7 + x80);
+    let x431 = u3 * x4 * x125 + u4 * x5 * x131 - x430;
+    let x432 = x10 * x427;
+    let x433 = u7 * x4;
+    let x434 = x132 - x428 + x433;
+    let x435 = x136 - u3 * (x423 - x424 + x432) + u4 * x7 * x434 + x6 * x431;
+    let x436 = u4 + x121 + x426;
+    let x437 = x122 + x123 - x124 + x408;
+    let x438 = u5 + x129 + x130;
+    let x439 = u5 * x135 + u3 * (x3 * x4 * x436 + x5 * x437) - u4 * x4 * x438;
+    let x440 = ie31 * x439;
+    let x441 = ie11 * x435;
+    let x442 = x145 - x146 - x440 - x441;
+    let x443 = u5 * x4 * x7;
+    let x444 = x6 * x356 + x443;
+    let x445 = x2 * x444;
+    let x446 = x3 * x7 * x359;
+    let x447 = x14 * x427;
+    let x448 = x137 + x7 * x431 + u3 * (x445 - x446 + x447) - u4 * x6 * x434;
+    let x449 = ie22 * x448;
+    let x450 = x147 - x148 + x449;
+    let x451 = ie33 * x439;
+    let x452 = ie31 * x435;
+    let x453 = x4 * x171;
+    let x454 = x121 + x453;
+    let x455 = x5 * x171;
+    let x456 = x132 - x455;
+    let x457 = u3 * x4 * x166 + u4 * x5 * x169 - x430;
+    let x458 = x10 * x454;
+    let x459 = x132 + x433 - x455;
+    let x460 = if11
+        * (u7 * x164 - u3 * (x423 - x424 + x458) + u4 * x7 * x459 + x6 * x457
+            - x120 * x164);
+    let x461 = x173 + x460;
+    let x462 = x7 * x457;
+    let x463 = x14 * x454;
+    let x464 = u3 * (x445 - x446 + x463);
+    let x465 = u4 * x6 * x459;
+    let x466 = x137 + x462 + x464 - x465;
+    let x467 = u4 + x121 + x453;
+    let x468 = x122 - x124 + x165 + x408;
+    let x469 = u5 + x129 + x168;
+    let x470 = if11
+        * (u5 * x171 + u3 * (x3 * x4 * x467 + x5 * x468) - u4 * x4 * x469 + x118 * x164);
+    let x471 = x2 * x7 * x63;
+    let x472 = x3 * x296 + x471;
+    let x473 = d3 * x2 * x7 + x3 * x300;
+    let x474 = x15 * ir0;
+    let x475 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x474;
+    let x476 = x3 * ir0;
+    let x477 = x6 * x15 * ir0;
+    let x478 = x10 * x15 * ir0;
+    let x479 = x3 * x444;
+    let x480 = x2 * x7 * x359;
+    let x481 = x479 + x480;
+    let x482 = x2 * x42;
+    let x483 = rr * x2 - x482;
+    let x484 = x15.powi(2i32) * ir0;
+    let x485 = lam_3 + lam_5;
+    let x486 = lam_2 + lam_4;
+    let x487 = u3.powi(2i32) * x3 * x483;
+    let x488 = u4 * x3 * x42 + 2.0 * (u5 * x2 * x39) - x3 * x327;
+    let x489 = u3.powi(2i32) * x2 * x483;
+    let x490 = x324 - x489;
+    let x491 = x2 * (x323 - x325 + x489) + x3 * (2.0 * x330 + x487);
+    let x492 = x25 + x55 + x56 - x368;
+    let x493 = u3.powi(2i32) * x3 * x492;
+    let x494 = x379 - x493;
+    let x495 = u4 * x3 * x291;
+    let x496 = u5 * x2 * x23;
+    let x497 = l3 * x425 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) + u4 * x3 * x336
+        + u4 * x2 * x7 * x63 - x2 * x367 + x495 + d3 * x425 + u7 * x15 * x63 - x496;
+    let x498 = u3.powi(2i32) * x2 * x492;
+    let x499 = x352 + x498;
+    let x500 = x2 * (x348 + x351 - x353 - x498) - x3 * (x380 + x381 + x493);
+    let x501 = x25 - x368;
+    let x502 = u3.powi(2i32) * x3 * x501;
+    let x503 = x402 + x502;
+    let x504 = u4 * d3 * x2 * x7 + x495 - x496 + u4 * x3 * x300 - x2 * x393
+        + d3 * (x236 + x423 - x424);
+    let x505 = u3.powi(2i32) * x2 * x501;
+    let x506 = x389 - x505;
+    let x507 = x2 * (x386 + x388 - x390 - x505) - x3 * (x75 - x401 + x502);
+    let x508 = x1 * x3 * x303 + me * x1 * x472 + mf * x1 * x473;
+    let x509 = mc * x39 + me * x289 + mf * x77;
+    let x510 = x2 * x5 * x7 * x63 + x3 * x6 * x63;
+    let x511 = me * x1 * x510 + d3 * mf * x1 * x15;
+    let x512 = x25 + x55 - x2 * x284;
+    let x513 = rr * md * x2 + mc * x2 * x44 - me * x512 - mf * x501;
+    let x514 = u3 * x3 * x39;
+    let x515 = 2.0 * (u5 * x39) + x514;
+    let x516 = u4.powi(2i32) * x39 + x328 + u3 * x3 * x515;
+    let x517 = x325 + u3 * (u3 * x42 + 2.0 * (u4 * x2 * x39) + 2.0 * (u5 * x3 * x42));
+    let x518 = 2.0 * (u4 * u5 * x42) - u3 * x2 * x515;
+    let x519 = x3 * x516 - x2 * x518;
+    let x520 = x3 * x52;
+    let x521 = x3 * x77;
+    let x522 = x61 - x365 - x366 - x376 - x377 + x378 - u3 * (x520 + x521);
+    let x523 = x373 + x374 + u4.powi(2i32) * x363 - u3 * x3 * x522;
+    let x524 = u5 * x5 * x6 + u7 * x4 * x7;
+    let x525 = u4 * x2 * x4 * x6 - x3 * x524;
+    let x526 = u4 * x23;
+    let x527 = u5 * (x26 - x27);
+    let x528 = d3 * x525;
+    let x529 = x351 - x353
+        - u3
+            * (l4 * (u4 * x2 * x5 + u5 * x3 * x4) + l3 * x525
+                + u3 * (x27 + x57 - x58 - x73) + x3 * (x340 - x341)
+                - x3 * (x527 + u7 * x4 * x7 * x63) + x528 + x2 * (u4 * x363 + x526));
+    let x530 = u4 * (x60 - x339 - x340 + x341 + x343 - x344) - u3 * x2 * x522;
+    let x531 = x2 * x530 + x3 * x523;
+    let x532 = u3 * x3 * x77;
+    let x533 = x68 - 2.0 * (u7 * d3 * x5 * x7) + x230 + x377 + x532;
+    let x534 = u4.powi(2i32) * x77;
+    let x535 = u3 * x3 * x533;
+    let x536 = x396 + x397 + x534 + x535;
+    let x537 = u3
+        * (u3 * x74 + x528 + x3 * (x31 - x228) - x3 * (x32 + x527)
+            + x2 * (u4 * x77 + x526));
+    let x538 = x388 - x390 - x537;
+    let x539 = u3 * x2 * x533 - u4 * (x31 - 2.0 * x32 - x228 + x344);
+    let x540 = x3 * x536 + x2 * x539;
+    let x541 = mc * (x49 + x1 * x3 * x42) + mf * (x180 + x1 * x3 * x74)
+        + me * (x310 + x1 * x3 * x305);
+    let x542 = d3 * mf * x7 * x46;
+    let x543 = me * x7 * (x1 * x3 * x4 * x63 + x0 * x5 * x63) + x542;
+    let x544 = x263 - x264;
+    let x545 = x231 + l3 * x544 + u3 * x182 - u5 * x5 * x7 * x63 + d3 * x544;
+    let x546 = x380 + u5.powi(2i32) * x7 * x63;
+    let x547 = u4 * (u4 * x5 * x7 * x63 + 2.0 * x232) + x5 * x546 - u3 * x3 * x545
+        - 2.0 * (u5 * u7 * x4 * x6 * x63);
+    let x548 = u3
+        * (u3 * x4 * x7 * x63 + u4 * x2 * x5 * x7 * x63 + u4 * x3 * x6 * x63 + d3 * x481
+            + l3 * x481 + u5 * x3 * x4 * x7 * x63 + u7 * x10 * x63) + x4 * x546
+        + 2.0 * (u5 * u7 * x5 * x6 * x63);
+    let x549 = u7 * x5 * x6;
+    let x550 = x443 + x549;
+    let x551 = x349
+        + u4
+            * (u4 * x6 * x63 + u7 * x5 * x6 * x63 + l3 * x550 + d3 * x550
+                + u5 * x4 * x7 * x63) + u3 * x2 * x545;
+    let x552 = x3 * x547 - x2 * x551;
+    let x553 = x184 + 2.0 * x263 - 2.0 * x264;
+    let x554 = d3
+        * (x7 * (x5 * (x334 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+            - 2.0 * (u5 * u7 * x4 * x6));
+    let x555 = u3 * d3 * x3 * x553;
+    let x556 = x554 - x555;
+    let x557 = u5 * x3;
+    let x558 = u7 * x10;
+    let x559 = d3
+        * (u3 * (x479 + x480 + x4 * x7 * (u3 + x557) + x558) + u5 * (x443 + 2.0 * x549)
+            + u7.powi(2i32) * x4 * x7) + u3 * u4 * d3 * x15;
+    let x560 = d3 * (u4 * (2.0 * x443 + x6 * x400) + u7.powi(2i32) * x6);
+    let x561 = u3 * d3 * x2 * x553;
+    let x562 = x560 + x561;
+    let x563 = x3 * x556 - x2 * x562;
+    let x564 = x542 + me * x7 * x46 * x63;
+    let x565 = x471 + x3 * x5 * x6 * x63;
+    let x566 = me * (x0 * x4 * x6 * x63 - x1 * x565)
+        + d3 * mf * (x0 * x4 * x6 - x1 * x10);
+    let x567 = x314 - me * (x67 - x0 * x182);
+    let x568 = x0 * x3 * x303 + me * x0 * x472 + mf * x0 * x473;
+    let x569 = me * x0 * x510 + d3 * mf * x0 * x15;
+    let x570 = mc * (x48 - x0 * x3 * x42) + mf * (x183 - x0 * x3 * x74)
+        + me * (x290 - x0 * x3 * x305);
+    let x571 = d3 * mf * x7 * x47;
+    let x572 = me * x7 * (x1 * x5 * x63 - x0 * x3 * x4 * x63) + x571;
+    let x573 = x308 + me * (x66 + x1 * x182);
+    let x574 = x571 + me * x7 * x47 * x63;
+    let x575 = me * (x1 * x4 * x6 * x63 + x0 * x565)
+        + d3 * mf * (x1 * x4 * x6 + x0 * x10);
+    let x576 = x39 * x332;
+    let x577 = x39 * (x331 + x487);
+    let x578 = x289 * x494;
+    let x579 = x289 * x382;
+    let x580 = x77 * x403;
+    let x581 = x77 * x503;
+    let x582 = x2 * x92;
+    let x583 = u3 - x3 * x85 - x582;
+    let x584 = x2 * x5 * x88;
+    let x585 = x584 - x4 * x583;
+    let x586 = x2 * x4 * x88;
+    let x587 = x5 * x583 + x586;
+    let x588 = x2 * x84;
+    let x589 = u3 * (x2 * x100 - ic22 * (x588 - x3 * x4 * x85));
+    let x590 = u3 * ic11 * x585;
+    let x591 = u3 * ic31 * x587;
+    let x592 = u3 * x3 * x85 * x222;
+    let x593 = ic22 * x88;
+    let x594 = x4 * x97;
+    let x595 = x5 * x100;
+    let x596 = x593 + x594 + x595;
+    let x597 = u3 * x3 * x84 * x220;
+    let x598 = u3 * x3 * x83 * x222;
+    let x599 = x2 * x83;
+    let x600 = u3 - x3 * x110 - x582;
+    let x601 = x588 - x3 * x4 * x110;
+    let x602 = u3 * (id11 * x601 - id22 * x601);
+    let x603 = u3 * id11 * (x584 - x4 * x600);
+    let x604 = x599 - x3 * x5 * x110;
+    let x605 = x6 * x10;
+    let x606 = x7 * x14;
+    let x607 = x19 - x605 + x606;
+    let x608 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
+    let x609 = x605 - x606;
+    let x610 = x5 * x609 + x3 * x4.powi(2i32);
+    let x611 = x126 + x127 + x128 - x557 - x608;
+    let x612 = u3 * x4 * x10 * x607;
+    let x613 = u4 * (u3 * x7 * x610 - u3 * x5 * x6 * x274);
+    let x614 = u3 * (x358 + x360 - x394 + x4 * x6 * x611 - x11 * x427 - x612) + x613;
+    let x615 = u3 * x3 * x4 * x607;
+    let x616 = u3 * u4 * x4 * x274;
+    let x617 = u3 * u5 * x609;
+    let x618 = u3 * (x4 * (x2 * x436 - x615) - x5 * (x126 + x127 + x128 + x557 - x608))
+        - x616 + x617;
+    let x619 = x14 * x120;
+    let x620 = u3 * (x14 * x144 - ie22 * (x619 - x3 * x4 * x119));
+    let x621 = ie11 * x614;
+    let x622 = ie31 * x618;
+    let x623 = u3 * x119 * x190;
+    let x624 = u3 * x4 * x14 * x607;
+    let x625 = u4 * (u3 * x5 * x7 * x274 + u3 * x6 * x610);
+    let x626 = u3 * (x3 * x4 * x140 + x10 * x144);
+    let x627 = ie22
+        * (u3 * (x479 + x480 - x558 + x4 * x7 * x611 + x15 * x427 + x624) - x625);
+    let x628 = u3 * x120 * x187;
+    let x629 = u3 * x118 * x190;
+    let x630 = ie22 * (x203 + x204);
+    let x631 = x14 * x140;
+    let x632 = ie31 * x614;
+    let x633 = ie33 * x618;
+    let x634 = u3 * x119 * x187;
+    let x635 = x126 + x128 + x167 - x557 - x608;
+    let x636 = x619 - x3 * x4 * x164;
+    let x637 = u3 * (if11 * x636 - if22 * x636);
+    let x638 = if11
+        * (x613 + u3 * (x358 + x360 - x394 - x612 + x4 * x6 * x635 - x11 * x454));
+    let x639 = u3 * (x479 + x480 - x558 + x624 + x4 * x7 * x635 + x15 * x454);
+    let x640 = x625 - x639;
+    let x641 = if11 * x212;
+    let x642 = if22 * x212;
+    let x643 = if11
+        * (x616 - x617
+            + u3 * (x4 * (x615 - x2 * x467) + x5 * (x126 + x128 + x167 + x557 - x608)));
+    let x644 = x188 - x189 + x3 * x222;
+    let x645 = ie22 * x14 + if22 * x14;
+    let x646 = mc * x3 * x39 * x44
+        + x4 * (x3 * x220 + if11 * (x19 - x605) + x7 * x645 - x6 * x187)
+        + me * (x3 * x289 * x296 + x2 * x7 * x63 * x289)
+        + mf * (x3 * x77 * x300 + d3 * x2 * x7 * x77) - x5 * x644;
+    let x647 = x2 * (ic22 + id22) + x6 * x645 + x7 * (x185 - x186 + if11 * x10)
+        + mc * (x2 * x39.powi(2i32) - x2 * x42 * x44)
+        + me * (x2 * x289.powi(2i32) + x305 * x512)
+        + mf * (x2 * x77.powi(2i32) + x74 * x501);
+    let x648 = x3 * x6 * x77;
+    let x649 = x188
+        - me * (x3 * x6 * x63 * x289 + x7 * (x2 * x5 * x63 * x289 + x4 * x63 * x512))
+        - d3 * mf * (x648 + x7 * (x2 * x5 * x77 + x4 * x501)) - x3 * x4 * x318;
+    let x650 = x14.powi(2i32) * ir0;
+    let x651 = x14.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32);
+    let x652 = x14 * ir0;
+    let x653 = x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let x654 = x652 + x653;
+    let x655 = u3 * ic31 * x585 - u3 * ic33 * x587 + u3 * x3 * x85 * x220
+        - u3 * (x2 * x97 + ic22 * (x599 - x3 * x5 * x85))
+        - u3 * (id22 * x604 - id11 * x604) - u3 * id11 * (x586 + x5 * x600)
+        + u3 * (x630 - x631) + x632 - x633 - x634 - u3 * (x641 - x642) + x643;
+    let x656 = id22 * x88;
+    let x657 = x656 + 2.0 * (u4 * rr.powi(2i32) * md);
+    let x658 = x42 * x326;
+    let x659 = x39 * x516;
+    let x660 = x305 * x354;
+    let x661 = x289 * x523;
+    let x662 = x77 * x536;
+    let x663 = x74 * x391;
+    let x664 = ic11 * x414;
+    let x665 = x2 * x524;
+    let x666 = u7 + x80 + x82 - x84;
+    let x667 = x78 - x81 + x133 - x134;
+    let x668 = x4 * x666;
+    let x669 = x5 * x667 - x668;
+    let x670 = x4 * x667;
+    let x671 = x3 * (x121 + x670);
+    let x672 = x6 * x10 * x84;
+    let x673 = x7 * x14 * x84;
+    let x674 = x5 * x666;
+    let x675 = x94 - u3 * x5 * x125
+        + x4 * (u3 * (x671 - x672 + x673 - x3 * x427) + u4 * x438);
+    let x676 = x355 + x670 + x674;
+    let x677 = u7 * x7 * x84;
+    let x678 = u3 * (x200 + x665 - x10 * x669) + u4 * x7 * x676 - x677 - x6 * x675;
+    let x679 = x93
+        - u3 * (x4 * x437 + x5 * (x671 - x672 + x673) - x3 * (x4 * x669 + x5 * x436))
+        - u4 * x5 * x438;
+    let x680 = ie33 * x83 + ie31 * x6 * x84;
+    let x681 = x7 * x84 * x120;
+    let x682 = ie11 * x678;
+    let x683 = x7 * x84 * x144;
+    let x684 = x119 * x680;
+    let x685 = ie31 * x679;
+    let x686 = ie22 * (x681 - x83 * x119);
+    let x687 = x2 * x544;
+    let x688 = u7 * x6 * x84;
+    let x689 = ie31 * x83 + ie11 * x6 * x84;
+    let x690 = ie22
+        * (u3 * (x201 - x687 + x14 * x669) + x688 - u4 * x6 * x676 - x7 * x675);
+    let x691 = x120 * x689;
+    let x692 = x6 * x84 * x144;
+    let x693 = x118 * x680;
+    let x694 = x7 * x84 * x118;
+    let x695 = ie31 * x678;
+    let x696 = x119 * x689;
+    let x697 = ie33 * x679;
+    let x698 = x78 - x81 + x133 - x170;
+    let x699 = x668 - x5 * x698;
+    let x700 = x4 * x698;
+    let x701 = x3 * (x121 + x700);
+    let x702 = x94 - u3 * x5 * x166
+        - x4 * (u3 * (x672 - x673 - x701 + x3 * x454) - u4 * x469);
+    let x703 = x355 + x674 + x700;
+    let x704 = x83 * x164;
+    let x705 = if11
+        * (x677 - x681 - u3 * (x200 + x665 + x10 * x699) - u4 * x7 * x703 + x6 * x702
+            + x704);
+    let x706 = if22 * (x681 - x704);
+    let x707 = x688 + u3 * (x201 - x687 - x14 * x699) - u4 * x6 * x703 - x7 * x702;
+    let x708 = u3
+        * (x3 * (x4 * x699 - x5 * x467) + x4 * x468 - x5 * (x672 - x673 - x701));
+    let x709 = u4 * x5 * x469;
+    let x710 = x6 * x84 * x164;
+    let x711 = x2 * x109;
+    let x712 = x2 * x106;
+    let x713 = x2 * x163;
+    let x714 = x4
+        * (x155 + x156 - x316 - x712 - x2 * x6 * x160
+            - x2 * x4 * (x7.powi(2i32) * (ie22 + if22) + if11 * (x275 - 1.0)))
+        + mc * x2 * (x39.powi(2i32) + x42 * x44)
+        + me * (x2 * (x289.powi(2i32) + x296 * x305) - x3 * x7 * x63 * x305)
+        + mf * (x2 * (x77.powi(2i32) + x74 * x300) - d3 * x3 * x7 * x74)
+        - x5 * (x216 + x317 + if11 * (x20 + x239) - x7 * (x154 + x175) + x711 + x713);
+    let x715 = mc * (x3 * x39 * x42 + x3 * x39 * x44)
+        + me * (x3 * x289 * x305 + x286 * x289) + mf * (x3 * x74 * x77 + x77 * x293)
+        - x7 * (x2 * x160 - x2 * x4 * x6 * x319);
+    let x716 = x4 * x77;
+    let x717 = x5 * x74;
+    let x718 = x5 * x293;
+    let x719 = x2 * (x161 + x5 * x318)
+        - me
             * (x7
-                * (x3 * (-(x4 * x72 * x319) - x5 * x72 * x345) - x3 * x4 * x72 * x595
-                    + x5 * x72 * x316) + x2 * x6 * x72 * x345)
-        + d3 * mf
-            * (x7 * (x3 * (-(x4 * x325) - x794) - x3 * x4 * x85 + x795) + x2 * x6 * x82);
-    let x797 = x16 * ir0;
-    let x798 = x19 * x20 * ir0.powi(3i32);
-    let x799 = x22 - x798;
-    let x800 = x111 - x110 + x121 + ic22 * x95 * x210 - x95 * x213 + id22 * x119 * x210
-        - x456 - x457 - x465 + x6 * (x154 - x153 + x181 - x482 - x483 - x501)
-        + ic31 * x728 + ic33 * x729 + id11 * (x462 - x219 + x464 - x119 * x210)
-        + ie22 * (x6 * x129 * x210 + x768) + x769 + x770 - x7 * x94 * x148 - x771
-        + if11 * (x783 - x752 - x768 + x784 - x785) + if22 * (x768 + x785)
-        + x7 * (x155 - x156 + x491 + if22 * (u8d + x145 + x503 + x505 + x506));
-    let x801 = -x122 - x228;
-    let x802 = x122 + x228;
-    let x803 = -(2.0 * u7) - x90 - x92;
-    let x804 = u5 * x7 * x803;
-    let x805 = u4
-        * (x6 * x476 + x5 * (x7 * x480 - x6.powi(2i32) * x802)
-            - x5 * x7.powi(2i32) * x802) - x230
-        + u3 * (x486 + x488 + x490 + x4 * (x7 * x135 - x6 * x234) + x4 * x7 * x10 * x801)
-        + x804;
-    let x806 = u3 * (-(x5 * x234) - x3 * x4.powi(2i32) * x7 * x801);
-    let x807 = u4 * x4 * x6 * x802;
-    let x808 = u5 * x7 * x801;
-    let x809 = x129.powi(2i32);
-    let x810 = ie31 * (x806 + x807 - x808 + x809);
-    let x811 = ie11 * x805;
-    let x812 = u5 * x6 * x803;
-    let x813 = ie22
-        * (x144
-            + u4
-                * (x5 * (x6 * x480 + x6 * x7 * x802) + x7 * (x140 + x471 + x475)
-                    - x5 * x6 * x7 * x802)
+                * (x3 * x4 * x63 * x289 - x5 * x63 * x286
+                    - x3 * (x4 * x63 * x289 + x5 * x63 * x305)) + x2 * x6 * x63 * x305)
+        - d3 * mf * (x7 * (x3 * x4 * x77 - x718 - x3 * (x716 + x717)) + x2 * x6 * x74);
+    let x720 = x3 * x71;
+    let x721 = x15.powi(2i32) * ir0.powi(3i32);
+    let x722 = x17 + x721;
+    let x723 = if22 * (u8d + x137 + x462 + x464 - x465);
+    let x724 = x102 - x85 * x195 + x415 + 2.0 * x416
+        + x6 * (x145 - x146 - x173 - x440 - x441 - x460) - ic33 * x412
+        - ie22 * (x694 - x6 * x84 * x119) - x695 + x7 * x84 * x140 - x696 - x697
+        - if11 * (x93 - x694 - x708 - x709 + x710) - if22 * (x694 - x710)
+        - x7 * (x147 - x148 + x449 + x723);
+    let x725 = u2d * x306;
+    let x726 = u1d * x313;
+    let x727 = x289 * x547;
+    let x728 = ie11 * x448;
+    let x729 = ie22 * x435;
+    let x730 = x118.powi(2i32);
+    let x731 = ie22 * (x119.powi(2i32) - x730);
+    let x732 = ie31 * x448;
+    let x733 = 2.0 * u7 + x80 + x82;
+    let x734 = if11
+        * (x137 + u4 * (x5 * (x7 * x469 + u8 * x6 * x7) - u8 * x5 * x6 * x7 - x6 * x459)
             + u3
-                * (x536 + x537 + x4 * (x6 * x135 + x7 * x234) + x197 * x470
-                    + x4 * x7 * x16 * x801) + x812);
-    let x814 = x128 * x229;
-    let x815 = ie22 * (x809 + x814);
-    let x816 = ie31 * x805;
-    let x817 = ie33 * (x806 + x807 - x808);
-    let x818 = u8 * x6;
-    let x819 = x7 * x801 - x818;
-    let x820 = x7 * x802 + x818;
-    let x821 = x6 * x802 - u8 * x7;
-    let x822 = if11
-        * (x804 - x230 + u4 * (x6 * x500 + x5 * (x7 * x510 - x6 * x821) - x5 * x7 * x820)
-            + u3 * (x486 + x488 + x504 + x4 * (x7 * x174 - x6 * x241) + x4 * x10 * x819)
-            + x130 * x229);
-    let x823 = u4
-        * (x5 * (x6 * x510 + x7 * x821) + x7 * (x140 + x475 + x497) - x5 * x6 * x820);
-    let x824 = u3
-        * (x536 + x537 + x4 * (x6 * x174 + x7 * x241) + x197 * x496 + x4 * x16 * x819);
-    let x825 = x144 + x812 + x823 + x824;
-    let x826 = x129 * x172;
-    let x827 = if11
-        * (u3 * (-(x5 * x241) - x3 * x4.powi(2i32) * x819) - x814 + u4 * x4 * x821
-            - u5 * x819 - x826);
-    let x828 = if22 * (x814 + x826);
-    let x829 = x6 * x72 * x319;
-    let x830 = ie11 * x19 - x162 - x184 + if11 * x19;
-    let x831 = ie22 * x39;
-    let x832 = if22 * x39;
-    let x833 = ie31 * x5 * x19
-        + x4 * (x6 * x830 + x7 * (-x159 - x160 - x183 - x831 - x832))
+                * (x445 - x446 + x463 + x4 * (x7 * x166 - x6 * x213)
+                    - u8 * x4 * x6 * x10) - u5 * x7 * x733 - x118 * x120);
+    let x735 = u4
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x469) + u8 * x5 * x6.powi(2i32) - x7 * x459);
+    let x736 = u3
+        * (x423 - x424 + x458 + u8 * x4 * x6 * x14 - x4 * (x6 * x166 + x7 * x213));
+    let x737 = u5 * x6 * x733;
+    let x738 = x136 - x735 - x736 - x737;
+    let x739 = x119 * x164;
+    let x740 = if22 * (x730 - x739);
+    let x741 = if11
+        * (x730 - u3 * (x5 * x213 - u8 * x3 * x4.powi(2i32) * x6) - u4 * u8 * x4 * x7
+            + u5 * u8 * x6 - x739);
+    let x742 = x6 * x63 * x289;
+    let x743 = x4 * x7.powi(2i32) * x63.powi(2i32);
+    let x744 = x154 + x175 - ie11 * x15 - if11 * x15;
+    let x745 = x151 + x152 + if11 * x11 - ie22 * x11 - if22 * x11;
+    let x746 = ie31 * x5 * x15 - x4 * (x6 * x744 + x7 * x745)
+        - me * (x2 * (x4 * x7 * x63 * x296 + x5 * x7 * x63 * x289) + x3 * (x742 - x743))
+        - d3 * mf * (x648 - x7 * (d3 * x3 * x4 * x7 - x2 * (x320 + x4 * x300)));
+    let x747 = 2.0 * x22 + 2.0 * x76;
+    let x748 = x7 * x744
+        + me * (x182 * x305 + x5 * x7 * x63 * x286 + 2.0 * (x3 * x4 * x7 * x63 * x289))
+        + d3 * mf * (x7 * (x718 + x3 * x4 * x747) + x14 * x74) - x6 * x745;
+    let x749 = ie31 * x15
         + me
-            * (x2 * (x4 * x7 * x330 * x342 + x5 * x7 * x319 * x342)
-                + x3 * (-(x4 * x7.powi(2i32) * x72 * x342) - x829))
-        + d3 * mf * (x7 * (d3 * x3 * x4 * x7 + x2 * (-(x5 * x325) - x4 * x335)) - x715);
-    let x834 = x6 * (x159 + x160 + x183 + x831 + x832) + x7 * x830
-        + me
-            * (x3 * (-(x4 * x7 * x342 * x347) - x4 * x7 * x72 * x319) + x199 * x345
-                + x5 * x7 * x72 * x316)
-        + d3 * mf * (x7 * (x795 + x3 * x4 * (x84 - 2.0 * x28 - x324)) - x16 * x82);
-    let x835 = ie31 * x19
-        + me
-            * (x6 * (x2 * x4 * x7 * x72 * x342 - x4 * x72 * x316 - x3 * x5 * x72 * x319)
+            * (x6
+                * (x4 * x63 * x286 - x3 * x5 * x63 * x289
+                    - x2 * x4 * x7 * x63.powi(2i32))
                 + x7
-                    * (-(x2 * x72 * x319) - x4 * x72 * x199
-                        - x3 * x4 * x5 * x7 * x72 * x342))
-        + d3 * mf * (-(x2 * x7 * x325) - x3 * x5 * x6 * x325 - x4 * x6 * x322);
-    let x836 = x20 * x197 * ir0;
-    let x837 = x13 * x16 * ir0;
-    let x838 = x16 * x19 * x20 * x39 * ir0.powi(3i32);
-    let x839 = x13 * ir0;
-    let x840 = x19 * x20 * x39 * ir0.powi(3i32);
-    let x841 = -x839 - x840;
-    let x842 = rf * (x7 * x841 - x521) - x32;
-    let x843 = x815 - x239 - x240 + x816 + x817 + x827 + x828;
-    let x844 = x19.powi(2i32) * ir0;
-    let x845 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x846 = x721 + x722;
-    let x847 = x685 + x686 + x687 + x688 + x702 + x703;
-    let x848 = if22 * x705;
-    let x849 = x7 * (x250 - x249 + x5 * x6 * x792 + d3 * mf * x196)
-        + me * x7 * x72 * x601;
-    let x850 = x4 * (ie33 + if11) - x251
-        + me * (x829 + x4 * x7.powi(2i32) * x72.powi(2i32))
-        + d3 * mf * (x6 * x325 + d3 * x4 * x7.powi(2i32));
-    let x851 = x518 - x23 - x517 - x519;
-    let x852 = x798 - x22;
-    let x853 = x756 + x757 + x758 + x759 + x760 + x780 + x781;
-    let x854 = if22 * x782;
-    let x855 = lam_1
-        * (x41
+                    * (x4 * x63 * x182 - x2 * x63 * x289
+                        + x3 * x4 * x5 * x7 * x63.powi(2i32)))
+        - d3 * mf * (x2 * x7 * x77 + x3 * x5 * x6 * x77 - x4 * x6 * x293);
+    let x750 = x11 * x14 * ir0;
+    let x751 = x11 * x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let x752 = x11 * ir0;
+    let x753 = x11 * x15.powi(2i32) * ir0.powi(3i32);
+    let x754 = x752 + x753;
+    let x755 = x28 - rf * (x477 - x7 * x754);
+    let x756 = x209 - x210 - x731 - x732 + x740 - x741;
+    let x757 = x15.powi(4i32) * ir0.powi(3i32);
+    let x758 = rf * x5 * x7 * x654;
+    let x759 = x620 + x621 - x622 + x623 + x637 + x638;
+    let x760 = x626 + x627 - x628 + x629 - if22 * x640;
+    let x761 = x7 * (x223 - x224 + d3 * mf * x74 - x5 * x6 * x319)
+        + me * x7 * x63 * x305;
+    let x762 = x225 - x4 * x318 - me * (x742 + x743)
+        - d3 * mf * (x6 * x77 + d3 * x4 * x7.powi(2i32));
+    let x763 = x682 + x683 - x684 + x685 - x686 - x705 - x706;
+    let x764 = if22 * x707;
+    let x765 = x202 + x690 + x691 - x692 - x693 + x764;
+    let x766 = x1 * x2 * u1d * x509;
+    let x767 = x0 * x2 * u2d * x509;
+    let x768 = lam_1
+        * (x35
             + x4
-                * (rf * x7
-                    * (x2
-                        * (x721 + 3.0 * x722 - x797 + x16 * ir0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                            + x19.powi(2i32) * x38 * ir0.powi(3i32)
-                            - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x3 * x851) + x3 * x323));
-    let x856 = x4
-        * (x7.powi(2i32) * (ie22 - ie11 - if11 + if22 + d3.powi(2i32) * mf)
-            + x6.powi(2i32) * (if11 - ie22 - if22) + me * x7.powi(2i32) * x72.powi(2i32))
-        + x6 * (x166 + x167 + d3 * mf * x85) + me * x6 * x72 * x347;
-    let x857 = me
-        * (x5 * x6 * x7 * x72 * x342 - x7 * x72 * x330
-            + 2.0 * (x5 * x6 * x7 * x72.powi(2i32))) - ie31 * x4 * x7
-        + d3 * mf * x7 * (x31 - rr + d3 * x5 * x6 - x334);
-    let x858 = x839 + x840;
-    let x859 = x7 * x20 * ir0;
-    let x860 = if22 * (-u8d - x145 - x503 - x505 - x506);
-    let x861 = if22 * x825;
-    let x862 = d3 * g * x16;
-    let x863 = lam_1
-        * (x42
+                * (x720
+                    - rf * x7
+                        * (x2
+                            * (2.0 * x652 + 5.0 * x653 - x14 * ir0.powi(3i32)
+                                - 3.0 * (x14 * x15.powi(2i32) * ir0.powi(5i32))
+                                + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
+                            + x3 * x475)));
+    let x769 = x4
+        * (me * x7.powi(2i32) * x63.powi(2i32) - x6.powi(2i32) * x319
+            - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
+        + x6 * (x158 + x159 - d3 * mf * x77) - me * x6 * x63 * x289;
+    let x770 = ie31 * x4 * x7 + me * (x7 * x63 * x296 - x5 * x6 * x7 * x63.powi(2i32))
+        + d3 * mf * x7 * (rr - x27 - d3 * x5 * x6 + x73);
+    let x771 = x6 * x754;
+    let x772 = x7 * x15 * ir0;
+    let x773 = x146 + x173 - x207 + x208 + x440 + x441 + x460 - x729 - if22 * x738;
+    let x774 = d3 * g * x14;
+    let x775 = u1d * x511;
+    let x776 = u2d * x569;
+    let x777 = lam_1
+        * (x36
             + rf
-                * (x836 + x837 + 3.0 * x838 + x19 * x197 * ir0.powi(3i32)
-                    + x16 * x39 * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x39 * ir0.powi(5i32))
-                    + x38 * x39 * ir0 + x19.powi(2i32) * x38 * x39 * ir0.powi(3i32)
-                    + x10 * x19 * ir0 + x19.powi(2i32) * x20 * x197 * ir0.powi(3i32)
-                    + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(3i32) * x20 * x39 * ir0.powi(5i32))));
-    let x864 = x74 - x346;
-    let x865 = x28 - x84;
-    let x866 = x72 * x601 + x72 * x345;
-    let x867 = rf * x2 * x4 * x7.powi(2i32) * x852;
-    let x868 = ie31 * x6 + me * x6 * (x5 * x72 * x347 - x4 * x72 * x345)
-        + d3 * mf * x6 * (x5 * x85 - x4 * x82);
-    let x869 = x32 + rf * (x521 + x7 * x858);
-    let x870 = g * x2 * x4 * x7 * x72;
-    let x871 = x2 * x4 * lam_1
-        * (x32
+                * (2.0 * x478 + 2.0 * x750 + 5.0 * x751 - x10 * x15 * ir0.powi(3i32)
+                    - x11 * x14 * ir0.powi(3i32)
+                    - 3.0 * (x11 * x14 * x15.powi(2i32) * ir0.powi(5i32))
+                    + x10 * x15.powi(3i32) * ir0.powi(3i32)
+                    + 3.0 * (x11 * x14 * x15.powi(4i32) * ir0.powi(5i32))));
+    let x778 = x593 + x594 + x595 + x656;
+    let x779 = d2 + rf * x2 * x4 * x7.powi(2i32) * x722;
+    let x780 = ie31 * x6 - me * x6 * (x4 * x63 * x305 + x5 * x63 * x289)
+        - d3 * mf * x6 * (x4 * x74 + x320);
+    let x781 = g * x2 * x4 * x7 * x63;
+    let x782 = x2 * x4 * lam_1
+        * (x28
             + rf
                 * (x7
-                    * (x839 + 3.0 * x840 + x39 * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x39 * ir0.powi(5i32)) - x39 * ir0
-                        - x19.powi(2i32) * x39 * ir0.powi(3i32)
-                        + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(3i32) * x20 * x39 * ir0.powi(5i32)))
-                    + x6 * (x23 + x517 - x518 + x519)));
-    let x872 = ie22 * x128;
-    let x873 = x310 - x146 - x147 - x179 + x872;
-    let x874 = x149 + x180 - x309;
-    let x875 = -(2.0 * x43) - 2.0 * x44;
-    let x876 = x2 * (u4 * x312 - x254) - 2.0 * x49 + u5 * x3 * x875;
-    let x877 = u3 * (x3 * x312 - x24 - x358) + u5 * (2.0 * x46 - 2.0 * x47);
-    let x878 = x3 * (x382 - x383 + x384 + u5 * (x594 - x27)) - x378 - x392 - x393
-        + u3 * (x84 - x28 - x60 - x61 - x74 - x318) + x2 * (u4 * x314 - x381);
-    let x879 = 2.0 * x399 + x4 * (2.0 * x256 + x609 + u3 * d2 * x3)
-        + u3 * (x63 - 2.0 * x29 - 2.0 * x62 + x315 + x3 * x313);
-    let x880 = x422 - 2.0 * (u5 * d2 * x3 * x5) - x418
-        + x4 * (u3 * x78 + x3 * (u5 * x78 - u5 * d1) + u4 * d2 * x2)
-        + u4 * (x80 + x2 * x313) + u3 * (-(2.0 * x28) - x324);
-    let x881 = x259 - 2.0 * x36 + u3 * (2.0 * x321 - 2.0 * x29) + u5 * (2.0 * x31 + x81);
-    let x882 = x2 * (x46 - 2.0 * rr - x47) - x356;
-    let x883 = 2.0 * rr - 2.0 * x46 + 2.0 * x47;
-    let x884 = 2.0 * x43 + 2.0 * x44;
-    let x885 = u4 * x3 * x883;
-    let x886 = u5 * x2 * x884;
-    let x887 = x64 - x193 - x194 + x331 - x332 + x388;
-    let x888 = 2.0 * x404 + u4 * (2.0 * rr - x31 - x65 + x66 + x327 + x329 + x334);
-    let x889 = x5 * (2.0 * x256 + x609) + x4 * (u5 * x317 - u5 * x343)
-        + u4 * (x7 * x342 - x7 * x72);
-    let x890 = x3 * x888;
-    let x891 = x2 * x889;
-    let x892 = x80 - x194 - x336 + x388;
-    let x893 = 2.0 * x76 + u4 * (2.0 * rr - 2.0 * x31 + 2.0 * x334);
-    let x894 = u5 * (2.0 * x28 + x324) - x257 + d3 * x7 * (-(2.0 * u4) - 2.0 * x370);
-    let x895 = x3 * x893;
-    let x896 = x2 * x894;
-    let x897 = u5 * x875 - 2.0 * x565;
-    let x898 = u5 * (2.0 * x47 - 2.0 * x46) - 2.0 * (u3 * x3 * x48);
-    let x899 = x3 * x898;
-    let x900 = x2 * x255;
-    let x901 = 2.0 * x261 + u5 * (-(2.0 * d2) - 2.0 * l4);
-    let x902 = 2.0 * x384 + u3 * (x577 - x576 - x3 * x864) + x5 * x901;
-    let x903 = x31 + x65 - x66 + x73 + x81 + x344;
-    let x904 = x4 * x901 - 2.0 * x399 - u3 * x3 * x903;
-    let x905 = u4 * (x28 + x60 + x61 + x74 + x324 - x346) + u3 * x2 * x903;
-    let x906 = x3 * x904;
-    let x907 = x2 * x905;
-    let x908 = 2.0 * x257 + x5 * x258 + u3 * (x577 - x3 * x865);
-    let x909 = 2.0 * x31 + 2.0 * x81;
-    let x910 = x4 * x258 - 2.0 * x259 - u3 * x3 * x909;
-    let x911 = u4 * (2.0 * x28 - x84 + x324) + u3 * x2 * x909;
-    let x912 = x3 * x910;
-    let x913 = x2 * x911;
-    let x914 = 2.0 * d3 + 2.0 * l3;
-    let x915 = u3 * (-x42 - x16 * x72 - x198) - 2.0 * x260 + u5 * x5 * x7 * x914;
-    let x916 = -(2.0 * d3) - 2.0 * l3;
-    let x917 = x6 * (u4 * x914 + 2.0 * (u7 * x5 * x72)) - u3 * x3 * x4 * x7 * x916
-        + u5 * x4 * x7 * x914;
-    let x918 = x7 * (u4 * x5 * x916 - 2.0 * x386) + u3 * x2 * x4 * x7 * x916;
-    let x919 = x3 * x917;
-    let x920 = x2 * x918;
-    let x921 = 2.0 * x294 - 2.0 * x200 - 2.0 * x293;
-    let x922 = x4 * x7 * (2.0 * u5 + 2.0 * x89) + x6 * (2.0 * u4 + 2.0 * x370);
-    let x923 = -(2.0 * u7) - 2.0 * x90 - 2.0 * x92;
-    let x924 = d3 * x3 * x922;
-    let x925 = d3 * x2 * x7 * x923;
-    let x926 = x2 * x94 * x246;
-    let x927 = x2 * x93 * x248;
-    let x928 = x262 - x4 * x444;
-    let x929 = -x263 - x5 * x444;
-    let x930 = x3 * x93;
-    let x931 = x3 * x94;
-    let x932 = ic22 * (-(x2 * x4 * x95) - x931);
-    let x933 = ic11 * x928;
-    let x934 = ic31 * x929;
-    let x935 = x2 * x95 * x248;
-    let x936 = x2 * x5 * x119;
-    let x937 = x2 * x4 * x119;
-    let x938 = id11 * (x262 + x931 - x4 * x458 + x937);
-    let x939 = id22 * (-x931 - x937);
-    let x940 = x26 + x268 - x269;
-    let x941 = u4 * x5 * (x3 - x266 - x267);
-    let x942 = u3 * (x16 * x19 - x2 * x3 * x4.powi(2i32) + x10 * x13);
-    let x943 = u7 * x3;
-    let x944 = u4 * (x2 - x2 * x4.powi(2i32) - x5 * (x269 - x268)) + u7 * x2 * x5;
-    let x945 = x7 * x944;
-    let x946 = u3 * x4 * x10 * x940;
-    let x947 = x474 - x265 + x6 * (x941 + x4 * (x134 - x132 - x133 - x942) + x943) + x945
-        + x946;
-    let x948 = u3 * x4 * x940;
-    let x949 = u4 * (x266 + x267);
-    let x950 = x4 * (x3 * (-u4 - x131 - x469 - x948) + x949) - x270
-        + x5 * (x134 - x132 - x133 - x446 - x942);
-    let x951 = x19 * x130;
-    let x952 = ie22 * (-x951 - x2 * x4 * x129);
-    let x953 = ie11 * x947;
-    let x954 = ie31 * x950;
-    let x955 = u4 * x5 * (x266 - x3 + x267);
-    let x956 = x6 * x944;
-    let x957 = u3 * x4 * x16 * x940;
-    let x958 = ie22
-        * (x273 + x490 + x7 * (x955 - x943 + x4 * (x132 + x133 - x134 + x942)) + x956
-            + x957);
-    let x959 = x19 * x128;
-    let x960 = ie22 * (x13 * x129 + x959);
-    let x961 = ie31 * x947;
-    let x962 = ie33 * x950;
-    let x963 = x2 * x4 * x172;
-    let x964 = if11
-        * (x499 - x265 + x945 + x946 + x951
-            + x6 * (x941 + x943 + x4 * (x134 - x132 - x173 - x942)) + x963);
-    let x965 = if22 * (-x951 - x963);
-    let x966 = x273 + x504 + x956 + x957
-        + x7 * (x955 - x943 + x4 * (x132 - x134 + x173 + x942));
-    let x967 = x13 * x172;
-    let x968 = if11
-        * (x4 * (x949 + x3 * (-u4 - x131 - x495 - x948)) - x270 - x959
-            + x5 * (x134 - x132 - x173 - x446 - x942) - x967);
-    let x969 = if22 * (x959 + x967);
-    let x970 = ic22 * (x930 - x2 * x5 * x95) - x3 * x105 - x278 - x279 + ic31 * x928
-        + ic33 * x929 - x2 * x95 * x246 + id11 * (x936 - x263 - x930 - x5 * x458)
-        + id22 * (x930 - x936) + x960 + x961 + x962 + x968 + x969;
-    let x971 = x89 - u5;
-    let x972 = u5 - x89;
-    let x973 = ic11 * x5 * x971;
-    let x974 = ic31 * x4 * x972;
-    let x975 = id11 * (x5 * x119 + x5 * (x89 - u5 - u6));
-    let x976 = u3 * (2.0 * x8 + 2.0 * x9 - x4.powi(2i32) * x6 * x674);
-    let x977 = x976 - x5 * x6 * x139 - x7 * x472;
-    let x978 = u3 * (-(2.0 * (x3 * x4)) - x4 * x5 * x674);
-    let x979 = x4 * x139 + x978;
-    let x980 = x4 * x7 * x130;
-    let x981 = ie22 * (x980 - x5 * x129);
-    let x982 = ie11 * x977;
-    let x983 = ie31 * x979;
-    let x984 = u3 * (2.0 * x14 - 2.0 * x15 + x4.powi(2i32) * x7 * x674);
-    let x985 = ie22 * (x5 * x7 * x139 + x984 - x6 * x472);
-    let x986 = ie31 * x977;
-    let x987 = ie33 * x979;
-    let x988 = x5 * x172;
-    let x989 = if11 * (x976 - x5 * x6 * x176 - x980 - x7 * x498 + x988);
-    let x990 = if22 * (x980 - x988);
-    let x991 = x5 * x7 * x176 + x984 - x6 * x498;
-    let x992 = if11 * (x4 * x176 + x978);
-    let x993 = ic22 * x4 * x95 - x95 * x115 + id22 * x4 * x119 - x299 + ic31 * x5 * x971
-        + ic33 * x4 * x972 + id11 * (x4 * (u5 + u6 - x89) - x4 * x119)
-        + x4 * (ie22 * (x138 - x137) + x7 * x148) + x986 + x987
-        + x4 * (if11 * (x137 - x175) + if22 * (x175 - x137)) + x992;
-    let x994 = u3 * rr.powi(2i32) * md * x3;
-    let x995 = -x2 - x302 - x303;
-    let x996 = u7 + x90 - x92 + u3 * x4 * x995;
-    let x997 = u3 * x5 * x995;
-    let x998 = ie31 * (2.0 * x91 - x141 + 2.0 * x142 + x997);
-    let x999 = x6 * (x150 + x151 - ie22 * x130);
-    let x1000 = ie11 * x6 * x996;
-    let x1001 = x92 - u7 - x90 + u3 * x4 * (x2 + x302 + x303);
-    let x1002 = x7 * (ie11 * x130 - 2.0 * x150 - x151);
-    let x1003 = ie22 * x7 * x1001;
-    let x1004 = ie31 * x6 * x996;
-    let x1005 = ie33 * (2.0 * x91 - x141 + x142 + x997);
-    let x1006 = if11 * (x6 * x130 + x6 * x996);
-    let x1007 = x216 - x104 + ic22 * x93 + id22 * x93 - x6 * x148 - ie11 * x7 * x129
-        + ic31 * (-(2.0 * x90) - 2.0 * x92) + ie22 * (x141 + x142) + x1004 + x1005
-        + if11 * (2.0 * x91 - 2.0 * x141 + x997) + if22 * (x141 + x177);
-    let x1008 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
-    let x1009 = ie11 * (x127 - x125 + x1008);
-    let x1010 = x3 * x4.powi(2i32) * x7;
-    let x1011 = x5 * x16;
-    let x1012 = u3 * (x1011 - x1010) - x124 - x126;
-    let x1013 = ie22 * x1012;
-    let x1014 = x1008 - x123;
-    let x1015 = if11 * (x123 - 2.0 * x125 + 2.0 * x127 + x1008);
-    let x1016 = if11 * (x90 + u3 * x4 * (-x302 - x303)) - if22 * x130;
-    let x1017 = x310 + if11 * (u3 * (x1010 - x1011) - x122);
-    let x1018 = x271 + x272 + x952 + x953 + x954 + x964 + x965;
-    let x1019 = if22 * x966;
-    let x1020 = x291 - x292 + x981 + x982 + x983 + x989 + x990;
-    let x1021 = if22 * x991;
-    let x1022 = x998 - x306 + x999 + x1000 + x1006;
-    let x1023 = if22 * x7 * x1001;
-    let x1024 = x307 - x149 - x180 + x1009 + x1015;
-    let x1025 = if22 * x1012;
+                    * (2.0 * x752 + 5.0 * x753 - x11 * ir0.powi(3i32)
+                        - 3.0 * (x11 * x15.powi(2i32) * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x475));
+    let x783 = x10 * ir0;
+    let x784 = x138 + x139 + if11 * x118 - x280 - ie22 * x118;
+    let x785 = x141 + x172 - x279;
+    let x786 = u5 * (2.0 * x40 - 2.0 * x41);
+    let x787 = u3 * (x18 + x3 * x44 - x321) - x786;
+    let x788 = 2.0 * x37 + 2.0 * x38;
+    let x789 = 2.0 * x43 + u5 * x3 * x788 + 2.0 * (u4 * x2 * x44);
+    let x790 = 2.0 * x341 + u3 * (2.0 * x24 + 2.0 * x53 - x54 + x285 + x3 * x283)
+        - x4 * (2.0 * x227 - 2.0 * x232 + u3 * d2 * x3);
+    let x791 = x22 + x50 + x51 + x65 + x76 + x288;
+    let x792 = x362 + x371 + x372 + u3 * x791 + x2 * (x337 + u4 * x284)
+        - x3 * (x364 - x365 - x366 - u5 * (x21 + x65));
+    let x793 = 2.0 * x32 + x228 + u3 * (2.0 * x24 + 2.0 * x292) - u5 * (2.0 * x27 - x73);
+    let x794 = 2.0 * x22 + x76;
+    let x795 = 2.0 * (u5 * d2 * x3 * x5) + x392 + x395
+        + x4 * (u3 * x71 + x3 * (u5 * d1 + u5 * x71) - u4 * d2 * x2) + u3 * x794
+        - u4 * (x72 - x2 * x283);
+    let x796 = 2.0 * rr - 2.0 * x40 + 2.0 * x41;
+    let x797 = x482 - x2 * (2.0 * rr - x40 + x41);
+    let x798 = u4 * x3 * x796 - u5 * x2 * x788;
+    let x799 = 2.0 * x347 + u4 * (2.0 * rr - x27 - x57 + x58 - x64 + x73 + x295);
+    let x800 = x25 + x55 + x56 + x297 - x298 - x368;
+    let x801 = 2.0 * x364 - 2.0 * x366 - x5 * (2.0 * x227 - 2.0 * x232);
+    let x802 = x3 * x799 + x2 * x801;
+    let x803 = 2.0 * x69 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x73);
+    let x804 = x25 + x72 - x301 - x368;
+    let x805 = 2.0 * u4 + 2.0 * x355;
+    let x806 = x230 - d3 * x7 * x805 + u5 * x794;
+    let x807 = x3 * x803 - x2 * x806;
+    let x808 = 2.0 * (u3 * x3 * x42) + x786;
+    let x809 = 2.0 * x514 + u5 * x788;
+    let x810 = x3 * x808 + x2 * x226;
+    let x811 = x27 + x57 - x58 + x64 - x73 - x295;
+    let x812 = 2.0 * x232 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x813 = 2.0 * x341 - u3 * x3 * x811 + x4 * x812;
+    let x814 = 2.0 * x366 + u3 * (x520 + x521 + x3 * x289) - x5 * x812;
+    let x815 = u4 * x791 + u3 * x2 * x811;
+    let x816 = x3 * x813 - x2 * x815;
+    let x817 = 2.0 * x27 - 2.0 * x73;
+    let x818 = 2.0 * x228 - x4 * x229 - u3 * x3 * x817;
+    let x819 = x5 * x229 + 2.0 * x230 + 2.0 * x532;
+    let x820 = u4 * x747 + u3 * x2 * x817;
+    let x821 = x3 * x818 - x2 * x820;
+    let x822 = 2.0 * d3 + 2.0 * l3;
+    let x823 = x6 * (u4 * x822 + 2.0 * (u7 * x5 * x63)) + u3 * x3 * x4 * x7 * x822
+        + u5 * x4 * x7 * x822;
+    let x824 = 2.0 * x231 + u3 * (x36 + x14 * x63 + x181) - u5 * x5 * x7 * x822;
+    let x825 = x7 * (2.0 * x338 + u4 * x5 * x822) + u3 * x2 * x4 * x7 * x822;
+    let x826 = x3 * x823 + x2 * x825;
+    let x827 = x4 * x7 * (2.0 * u5 + 2.0 * x79) + x6 * x805;
+    let x828 = 2.0 * x184 + 2.0 * x263 - 2.0 * x264;
+    let x829 = 2.0 * u7 + 2.0 * x80 + 2.0 * x82;
+    let x830 = d3 * x3 * x827 + d3 * x2 * x7 * x829;
+    let x831 = x233 - x4 * x406;
+    let x832 = x234 + x5 * x406;
+    let x833 = x3 * x84;
+    let x834 = ic11 * x831;
+    let x835 = ic31 * x832;
+    let x836 = x2 * x85 * x222;
+    let x837 = ic22 * (x2 * x4 * x85 + x833);
+    let x838 = x2 * x84 * x220;
+    let x839 = x2 * x83 * x222;
+    let x840 = x3 * x83;
+    let x841 = x2 * x4 * x110;
+    let x842 = id11 * (x233 + x833 - x4 * x420 + x841);
+    let x843 = id22 * (x833 + x841);
+    let x844 = x2 * x5 * x110;
+    let x845 = x20 + x239 - x240;
+    let x846 = u4 * x5 * (x3 - x237 - x238);
+    let x847 = u3 * (x14 * x15 - x2 * x3 * x4.powi(2i32) + x10 * x11);
+    let x848 = u7 * x3;
+    let x849 = x846 + x848 - x4 * (x122 + x123 - x124 + x847);
+    let x850 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x241) + u7 * x2 * x5;
+    let x851 = x7 * x850;
+    let x852 = u3 * x4 * x10 * x845;
+    let x853 = x236 - x432 - x6 * x849 - x851 - x852;
+    let x854 = u3 * x4 * x845;
+    let x855 = u4 * (x237 + x238);
+    let x856 = x242 + x4 * (x3 * (u4 + x121 + x426 + x854) - x855)
+        + x5 * (x122 + x123 - x124 + x408 + x847);
+    let x857 = x15 * x120;
+    let x858 = ie31 * x856;
+    let x859 = ie11 * x853;
+    let x860 = ie22 * (x857 + x2 * x4 * x119);
+    let x861 = x6 * x850;
+    let x862 = u3 * x4 * x14 * x845;
+    let x863 = ie22 * (x245 + x447 + x861 + x862 - x7 * x849);
+    let x864 = x15 * x118;
+    let x865 = ie22 * (x11 * x119 + x864);
+    let x866 = ie33 * x856;
+    let x867 = ie31 * x853;
+    let x868 = x846 + x848 - x4 * (x122 - x124 + x165 + x847);
+    let x869 = x2 * x4 * x164;
+    let x870 = if11 * (x236 - x458 - x851 - x852 - x857 - x6 * x868 - x869);
+    let x871 = if22 * (x857 + x869);
+    let x872 = x245 + x463 + x861 + x862 - x7 * x868;
+    let x873 = x11 * x164;
+    let x874 = if11
+        * (x242 + x864 + x5 * (x122 - x124 + x165 + x408 + x847)
+            - x4 * (x855 - x3 * (u4 + x121 + x453 + x854)) + x873);
+    let x875 = if22 * (x864 + x873);
+    let x876 = x3 * x97 + x250 + x251 - ic31 * x831 + ic33 * x832 + x2 * x85 * x220
+        + ic22 * (x2 * x5 * x85 + x840) + id11 * (x234 - x840 + x5 * x420 - x844)
+        + id22 * (x840 + x844) - x865 + x866 + x867 + x874 - x875;
+    let x877 = u5 - x79;
+    let x878 = ic11 * x5 * x877;
+    let x879 = ic31 * x4 * x877;
+    let x880 = u5 + u6 - x79;
+    let x881 = id11 * (x5 * x110 - x5 * x880);
+    let x882 = u3 * (2.0 * x8 + 2.0 * x9 + x4.powi(2i32) * x6 * x607);
+    let x883 = x5 * x6 * x131 - x882 + x7 * x429;
+    let x884 = u3 * (2.0 * (x3 * x4) - x4 * x5 * x607);
+    let x885 = x4 * x131 - x884;
+    let x886 = x4 * x7 * x120;
+    let x887 = ie11 * x883;
+    let x888 = ie31 * x885;
+    let x889 = ie22 * (x5 * x119 - x886);
+    let x890 = u3 * (2.0 * x12 - 2.0 * x13 - x4.powi(2i32) * x7 * x607);
+    let x891 = ie22 * (x5 * x7 * x131 + x890 - x6 * x429);
+    let x892 = ie31 * x883;
+    let x893 = ie33 * x885;
+    let x894 = x5 * x164;
+    let x895 = if22 * (x886 - x894);
+    let x896 = if11 * (x5 * x6 * x169 - x882 + x886 + x7 * x456 - x894);
+    let x897 = x5 * x7 * x169 + x890 - x6 * x456;
+    let x898 = if11 * (x4 * x169 - x884);
+    let x899 = x85 * x106 - ic22 * x4 * x85 - id22 * x4 * x110 + x269 + ic31 * x5 * x877
+        - ic33 * x4 * x877 + id11 * (x4 * x110 - x4 * x880)
+        - x4 * (x7 * x140 - ie22 * (x129 - x130)) + x892 - x893
+        + x4 * (if22 * x215 - if11 * x215) - x898;
+    let x900 = u3 * rr.powi(2i32) * md * x3;
+    let x901 = x2 + x272 + x273;
+    let x902 = u7 + x80 - x82 - u3 * x4 * x901;
+    let x903 = u3 * x5 * x901;
+    let x904 = ie11 * x6 * x902;
+    let x905 = x6 * (x142 + x143 - ie22 * x120);
+    let x906 = ie31 * (2.0 * x81 - x133 + 2.0 * x134 - x903);
+    let x907 = ie22 * x7 * x902;
+    let x908 = x7 * (2.0 * x142 + x143 - ie11 * x120);
+    let x909 = ie31 * x6 * x902;
+    let x910 = ie33 * (2.0 * x81 - x133 + x134 - x903);
+    let x911 = if11 * (x6 * x120 + x6 * x902);
+    let x912 = 2.0 * x95 - x96 + x191 + ic22 * x83 + id22 * x83 + x6 * x140
+        + ie11 * x7 * x119 - x909 - x910 - ie22 * (x133 + x134)
+        - if11 * (2.0 * x81 - 2.0 * x133 - x903) - if22 * (x133 + x170);
+    let x913 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
+    let x914 = ie11 * (x115 - x117 - x913);
+    let x915 = u3 * (x3 * x4.powi(2i32) * x7 - x5 * x14);
+    let x916 = x114 + x116 + x915;
+    let x917 = ie22 * x916;
+    let x918 = x113 - x913;
+    let x919 = if11 * (x113 - 2.0 * x115 + 2.0 * x117 + x913);
+    let x920 = if22 * x120 - if11 * (x80 - u3 * x4 * x274);
+    let x921 = x280 - if11 * (x112 - x915);
+    let x922 = x243 + x244 - x858 - x859 - x860 - x870 - x871;
+    let x923 = if22 * x872;
+    let x924 = x246 + x247 - x248 - x249 + x863 + x923;
+    let x925 = x261 - x262 - x887 + x888 - x889 + x895 - x896;
+    let x926 = if22 * x897;
+    let x927 = x265 + x266 - x267 - x268 + x891 + x926;
+    let x928 = x276 - x904 - x905 - x906 - x911;
+    let x929 = x907 + x908 + if22 * x7 * x902;
+    let x930 = x141 + x172 - x277 + x914 - x919;
+    let x931 = x138 + 2.0 * x139 - x278 - x917 - if22 * x916;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
-    dq[2usize] = x0 * x529 + x1 * (lam_2 + lam_4) + mc * (x0 * x367 - x1 * x357)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x2) - rr * x0 * x3 * x369)
-        + me * (x0 * x417 - x1 * x397) + mf * (x0 * x439 - x1 * x427) + u3d * x525
-        + u4d * x526 + u5d * x527 + u7d * x528;
-    dq[3usize] = mc
-        * (x1 * (x2 * (x360 + x361 - x534) + x3 * (-(2.0 * x364) - x532))
-            + u3 * x0 * x530)
-        + md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x2 * x369)
-        + me
-            * (x1 * (x2 * (x405 + x407 + x409 - x545) + x3 * (x413 - x415 - x543))
-                + u3 * x0 * x541)
-        + mf
-            * (x1 * (x2 * (x429 + x431 + x433 - x551) + x3 * (x436 - x83 - x549))
-                + u3 * x0 * x547) + x0 * u3d * x554 + u4d * x555 + x1 * x2 * u5d * x559
-        + u7d * x563;
-    dq[4usize] = mc * (x1 * (x569 - x570) + x0 * x564)
-        + me * (x1 * (x582 - x583) + x0 * x575) + mf * (x1 * (x592 - x593) + x0 * x585)
-        + u3d * x596 + x1 * x2 * u4d * x600 + u5d * x602 + u7d * x604;
+    dq[2usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x335)
+        + mc * (x1 * x329 + x0 * x333) + me * (x1 * x375 + x0 * x383)
+        + mf * (x1 * x399 + x0 * x404) - u4d * x312 - u5d * x313 - u7d * x315
+        + u3d * x311 + x1 * x486 + x0 * x485;
+    dq[3usize] = mc * (x1 * x491 - u3 * x0 * x488)
+        + md * (2.0 * (u3 * u4 * rr * x0 * x3) + rr * x1 * x2 * x335)
+        + me * (x1 * x500 + u3 * x0 * x497) + mf * (x1 * x507 + u3 * x0 * x504)
+        + u4d * x508 - x1 * x2 * u5d * x509 + u7d * x511 - x0 * u3d * x513;
+    dq[4usize] = mc * (x1 * x519 - x0 * x517) + mf * (x1 * x540 + x0 * x538)
+        - x1 * x2 * u4d * x509 - u5d * x541 + u7d * x543 - u3d * x313
+        + me * (x0 * x529 + x1 * x531);
     dq[5usize] = 0.0;
-    dq[6usize] = me * (x1 * (x613 - x614) + x0 * x606)
-        + mf * (x1 * (x624 - x625) + x0 * x616) + u3d * x626 + u4d * x628 + u5d * x629
-        + u7d * x631;
+    dq[6usize] = -(me * (x1 * x552 - x0 * x548) + mf * (x1 * x563 - x0 * x559)
+        - u4d * x511 - u5d * x564 + u3d * x567 + u7d * x566);
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
-    dq[10usize] = mc * (x1 * x367 + x0 * x357)
-        + md * (-(2.0 * (u3 * u4 * rr * x0 * x2)) - rr * x1 * x3 * x369)
-        + me * (x1 * x417 + x0 * x397) + mf * (x1 * x439 + x0 * x427)
-        + x0 * (-lam_2 - lam_4) + x1 * x529 + u3d * x326 + u4d * x341 + u5d * x349
-        + u7d * x352;
-    dq[11usize] = mc
-        * (x0 * (x2 * (x534 - x360 - x361) + x3 * (2.0 * x364 + x532)) + u3 * x1 * x530)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x2 * x369)
-        + me
-            * (x0 * (x2 * (x545 - x405 - x407 - x409) + x3 * (x415 - x413 + x543))
-                + u3 * x1 * x541)
-        + mf
-            * (x0 * (x2 * (x551 - x429 - x431 - x433) + x3 * (x83 - x436 + x549))
-                + u3 * x1 * x547) + x1 * u3d * x554 + u4d * x632 + x0 * x2 * u5d * x633
-        + u7d * x635;
-    dq[12usize] = mc * (x0 * (x570 - x569) + x1 * x564)
-        + me * (x0 * (x583 - x582) + x1 * x575) + mf * (x0 * (x593 - x592) + x1 * x585)
-        + u3d * x636 + x0 * x2 * u4d * x637 + u5d * x638 + u7d * x640;
+    dq[10usize] = mc * (x1 * x333 - x0 * x329)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x335)
+        + me * (x1 * x383 - x0 * x375) + mf * (x1 * x404 - x0 * x399) + x1 * x485
+        + u4d * x304 + u5d * x306 - u3d * x294 - u7d * x309 - x0 * x486;
+    dq[11usize] = md * (2.0 * (u3 * u4 * rr * x1 * x3) - rr * x0 * x2 * x335)
+        + me * (u3 * x1 * x497 - x0 * x500) + mf * (u3 * x1 * x504 - x0 * x507)
+        - x1 * u3d * x513 - u4d * x568 + x0 * x2 * u5d * x509 - u7d * x569
+        - mc * (u3 * x1 * x488 + x0 * x491);
+    dq[12usize] = -(me * (x0 * x531 - x1 * x529) + mf * (x0 * x540 - x1 * x538)
+        - u3d * x306 - x0 * x2 * u4d * x509 + u5d * x570 - u7d * x572
+        + mc * (x1 * x517 + x0 * x519));
     dq[13usize] = 0.0;
-    dq[14usize] = me * (x0 * (x614 - x613) + x1 * x606)
-        + mf * (x0 * (x625 - x624) + x1 * x616) + u3d * x641 + u4d * x642 + u5d * x643
-        + u7d * x644;
+    dq[14usize] = -(u3d * x573 + u4d * x569 - u5d * x574 + u7d * x575
+        - me * (x1 * x548 + x0 * x552) - mf * (x1 * x559 + x0 * x563));
     dq[15usize] = 0.0;
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
-    dq[18usize] = u1d * x525 - fcl * (x0 * x3 * x512 - x1 * x187) + u2d * x326;
-    dq[19usize] = x2
-        * (x94 * x105 - x93 * x108 + ic22 * (x441 - x109) + x4 * x724
-            + id22 * (u6d - x109 + x441)
-            + x5 * (-x663 - x664 - x665 - x666 - x670 - x671)
-            + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2))
+    dq[18usize] = fcl * (x1 * x176 + x0 * x3 * x179) - u2d * x294 + u1d * x311;
+    dq[19usize] = x217
+        + x2
+            * (x84 * x97 + x83 * x100 - ic22 * (x101 - x417) + x4 * x655
+                + id22 * (u6d - x101 + x417) + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2)
+                - x5 * (x589 + x590 - x591 + x592 + x602 + x603))
         + x3
-            * (x4
-                * (x112 - ic22 * x93 * x95 - id22 * x93 * x119 - x157 + x158 - x182
-                    - x454 - x455 - x461 - x493 - x494 - x511)
-                + x5 * (x110 - x111 - x121 + x456 + x457 + x465)
-                + u3 * x3 * (-x650 - x651 - x652) + x653 - x654
-                + u3 * x3 * (-x725 - 2.0 * x726))
-        + if22 * (x16 * x507 + x19 * x705 + x16 * u8d)
+            * (x5
+                * (x102 - ic22 * x84 * x85 - id22 * x84 * x110 + x415 + x416
+                    + id11
+                        * (x93 - u4 * x5 * x422 + u3 * (x410 - x4 * x421) + x84 * x110))
+                + x4
+                    * (x103 + ic22 * x83 * x85 + id22 * x83 * x110 - x149 + x150 - x174
+                        - x418 - x419
+                        - id11
+                            * (x94 - u3 * (x413 + x5 * x421) + u4 * x4 * x422
+                                + x83 * x110) + x451 + x452 + x470) - u3 * x3 * x596 - x597
+                + x598 - u3 * x3 * x657) + if22 * (x14 * x466 + x14 * u8d + x15 * x640)
         + mc
-            * (x2 * (x45 * x535 - x45 * x363) + x3 * (-x645 - x45 * x533)
-                + x2 * x312 * x357 + u3 * x3 * x312 * x530)
-        + me
-            * (x2 * (x319 * x546 - x319 * x410) + x3 * (-x646 - x319 * x544)
-                + x397 * x553 + u3 * x316 * x541)
+            * (x2 * x44 * x329 + u3 * x3 * x44 * x488 - x3 * (x576 + x577)
+                - x2 * (x39 * x326 - x39 * x490))
         + mf
-            * (x2 * (x325 * x552 - x325 * x434) + x3 * (-x647 - x325 * x550)
-                + x427 * x548 + u3 * x322 * x547) + x10 * x484
-        + x13 * (x685 + x686 + x687 + x688) + x16 * x492
-        + x19 * (x692 + x693 + x694 - x695) + x10 * x502 + x13 * (x702 + x703)
-        - x1 * x2 * fcl * x512 + x0 * u1d * x554 + x1 * u2d * x554
+            * (x3 * (x580 + x581) - u3 * x293 * x504 - x399 * x501
+                - x2 * (x77 * x391 + x77 * x506)) + x10 * x442
+        + x11 * (x620 + x621 - x622 + x623) + x14 * x450
+        - x15 * (x626 + x627 - x628 + x629) + x11 * (x637 + x638) - x1 * u2d * x513
         + u3d
-            * (x10 * x161 + x13 * x206 + 2.0 * (ie22 * x16 * x19)
-                + 2.0 * (if11 * x10 * x13) + 2.0 * (if22 * x16 * x19)
+            * (x10 * x153 + x11 * x187 + 2.0 * (ie22 * x14 * x15)
+                + 2.0 * (if11 * x10 * x11) + 2.0 * (if22 * x14 * x15)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22
                             + 2.0 * (rr.powi(2i32) * md) - 2.0 * (if11 * x4.powi(2i32)))
-                        + x4 * x710 - x3 * x5 * x648)
-                + x3 * (x2 * x5 * x246 + x4 * (-x163 - x164 - x354))
-                + 2.0 * (mc * x2 * x3 * x312.powi(2i32)) + 2.0 * (me * x316 * x553)
-                + 2.0 * (mf * x322 * x548)) + u4d * x713 + u5d * x714 + u7d * x717
-        - lam_4 * (x388 - x194 + rf * (-x718 - x719 - x720))
-        - rf * x4 * x7 * lam_5 * x723;
-    dq[20usize] = x2
-        * (x4 * x800
-            + x5
-                * (x112 - x157 + x158 - x182 - x220 - x454 - x455 - x461 - x493 - x494
-                    - x511 - x730 - x731 - x732)) + x3 * (x211 + x214 - x215 - x218)
-        + mc
-            * (x2 * (x48 * x366 + x45 * x568) + x3 * (-(x48 * x363) - x45 * x567)
-                + x3 * x56 * x357 + x3 * x312 * x564)
-        + me
-            * (x2 * (x345 * x416 + x319 * x581) + x3 * (-(x345 * x410) - x319 * x580)
-                + x3 * x397 * x595 + x316 * x575)
-        + mf
-            * (x2 * (x82 * x438 + x325 * x591) + x3 * (-(x82 * x434) - x325 * x590)
-                + x3 * x85 * x427 + x322 * x585)
-        + x13 * (x756 + x757 + x758 + x759 + x760)
-        + x19 * (x225 + x764 + x765 - x766 - x767) + x13 * (x780 + x781)
-        + if22 * x19 * x782 - fcl * (x0 * (x188 - x189) + x1 * x3 * (-x185 - x186))
-        + u1d * x596 + u2d * x636
-        + u3d
-            * (x2
-                * (x4
-                    * (x786 - x243 - x355 + x789 + if11 * (-(2.0 * x26) - 2.0 * x268)
-                        + x7 * (2.0 * x162 + 2.0 * x184))
-                    + x5 * (-x163 - x164 - x354 - x787))
-                + mc * (2.0 * (x45 * x48) + 2.0 * (x3.powi(2i32) * x56 * x312))
-                + me * (2.0 * (x3 * x316 * x595) + 2.0 * (x319 * x345))
-                + mf * (2.0 * (x3 * x85 * x322) + 2.0 * (x82 * x325)) + x2 * x13 * x788)
-        + u4d * x790 + u5d * x793 + u7d * x796
-        - lam_4
-            * (x4 * (rf * x7 * (x2 * (x797 - x722) + x3 * x20 * ir0) + x3 * x78) - x41)
-        - lam_5
-            * (x31 + x81 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x799 + x5 * x20 * ir0));
+                        + x4 * x644 + x3 * x5 * x220)
+                + x3 * (x2 * x5 * x220 - x4 * (x155 + x156 - x316))
+                + 2.0 * (mc * x2 * x3 * x44.powi(2i32)) - 2.0 * (me * x286 * x512)
+                - 2.0 * (mf * x293 * x501)) - u4d * x646 + u5d * x647 + u7d * x649
+        - rf * x4 * x7 * lam_5 * x654 - x0 * u1d * x513
+        - me
+            * (u3 * x286 * x497 + x375 * x512 + x3 * (x578 - x579)
+                + x2 * (x289 * x354 - x289 * x499)) - x10 * x461
+        - lam_4 * (x25 - x368 - rf * (x484 - x650 - x651));
+    dq[20usize] = -(x3 * (x196 + x197 - x198 + x199)
+        - x2
+            * (x5
+                * (x103 - x149 + x150 - x174 + x193 - 2.0 * x418 - x419 + x451 + x452
+                    + x470 + x664) - x4 * x724)
+        - mc
+            * (x2 * (x42 * x332 + x39 * x518) + x3 * x39 * x329 + x3 * x44 * x517
+                - x3 * (x658 + x659))
+        - me
+            * (x3 * x289 * x375 - x286 * x529 - x3 * (x660 + x661)
+                - x2 * (x305 * x382 + x289 * x530))
+        - mf
+            * (x3 * x77 * x399 - x293 * x538 - x3 * (x662 + x663)
+                - x2 * (x74 * x403 + x77 * x539))
+        - x11 * (x682 + x683 - x684 + x685 - x686)
+        + x15 * (x202 + x690 + x691 - x692 - x693) + if22 * x15 * x707
+        + fcl * (x0 * (x177 - x178) - x1 * x3 * x176) - x725
+        - u3d
+            * (mc * (2.0 * (x39 * x42) + 2.0 * (x3.powi(2i32) * x39 * x44))
+                + me * (2.0 * (x3 * x286 * x289) + 2.0 * (x289 * x305))
+                + mf * (2.0 * (x74 * x77) + 2.0 * (x3 * x77 * x293)) - x2 * x11 * x160
+                - x2
+                    * (x4
+                        * (x216 + x317 + x711 + x713 - x7 * (2.0 * x154 + 2.0 * x175)
+                            + if11 * (2.0 * x20 + 2.0 * x239))
+                        + x5 * (x155 + x156 - x316 - x712))) - u4d * x714 - u5d * x715
+        + u7d * x719
+        - lam_4 * (x35 + x4 * (rf * x7 * (x3 * x15 * ir0 - x2 * x654) + x720)) + x726
+        + x11 * (x705 + x706)
+        + lam_5
+            * (x27 - x73 - rf * x7 * (x5 * x15 * ir0 - x2 * x4.powi(2i32) * x7 * x722)));
     dq[21usize] = 0.0;
-    dq[22usize] = if22 * (x39 * x507 + x19 * x825 + u8d * x39) + x2 * x4 * x843
-        + me
-            * (x2 * (x4 * x7 * x342 * x416 + x319 * x612)
-                + x3 * (-(x4 * x7 * x342 * x410) - x319 * x610) + x199 * x397
-                + x316 * x606)
+    dq[22usize] = me
+        * (x3 * (x4 * x7 * x63 * x354 + x727) + x182 * x375 - x286 * x548
+            - x2 * (x289 * x551 - x4 * x7 * x63 * x382))
         + mf
-            * (d3 * (x4 * x7 * x439 - x16 * x427) + x322 * x616 + x2 * x325 * x623
-                - x3 * x325 * x620) + x19 * x484 + x13 * (x235 - x236 + x810 + x811)
-        + x39 * x492 + x19 * (x237 - x153 - x238 + x813) + x19 * x502
-        + x13 * (x822 - x242) + u1d * x626 + u2d * x641
+            * (d3 * (x4 * x7 * x404 + x14 * x399) - x293 * x559 - x2 * x77 * x562
+                + x3 * x77 * x556) + x15 * x442 - x11 * (x148 - x205 - x206 - x728)
+        - x11 * x450 - x15 * (x145 - x207 + x208 - x729) - u2d * x573
         + u3d
-            * (x19 * x161 + ie11 * x13 * x19 + 2.0 * (ie22 * x19 * x39)
-                + ie31 * x2 * x4 * x19 + 2.0 * (if11 * x13 * x19)
-                + 2.0 * (if22 * x19 * x39)
-                + me * (2.0 * (x199 * x316) + 2.0 * (x4 * x7 * x319 * x342))
-                + d3 * mf * (-(2.0 * (x16 * x322)) - 2.0 * (x4 * x7 * x325)))
-        + u4d * x833 + u5d * x834 + u7d * x835
-        - lam_4 * (rf * (-x836 - x837 - x838) - x42) - x4 * lam_5 * x842;
+            * (x15 * x153 + ie11 * x11 * x15 - 2.0 * (ie22 * x11 * x15)
+                + ie31 * x2 * x4 * x15 + 2.0 * (if11 * x11 * x15)
+                - 2.0 * (if22 * x11 * x15)
+                + me * (2.0 * (x182 * x286) - 2.0 * (x4 * x7 * x63 * x289))
+                + d3 * mf * (2.0 * (x14 * x293) - 2.0 * (x4 * x7 * x77))) - u5d * x748
+        + u7d * x749 + lam_4 * (x36 + rf * (x478 + x750 + x751)) - u1d * x567
+        - x15 * x461 + x11 * (x214 + x734) + u4d * x746 + x4 * lam_5 * x755
+        - x2 * x4 * x756 - if22 * (x11 * x466 + x11 * u8d - x15 * x738);
     dq[23usize] = 0.0;
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
-    dq[26usize] = x1 * x2 * fcl * x190 + u1d * x526 + u2d * x341;
-    dq[27usize] = x0 * x3 * fcl * x190
-        + x4
-            * (x663 + x664 + x665 + x666 + x670 + x671 + x6 * x847
-                + x7 * (x695 - x692 - x693 - x694 - x848))
-        + g * (x2 * x340 - me * (x332 - x331) - mf * (x336 - x80)) + x5 * x724
-        + mc * x50 * x535
+    dq[26usize] = x217 - u1d * x312 + u2d * x304;
+    dq[27usize] = x0 * x3 * fcl * x179 - g * (x2 * x303 - me * x299 - mf * x302)
+        + mc * x44 * x490
         + rr * md
             * (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32))
-                + rr * x2.powi(2i32) * x369 - rr * x3.powi(2i32) * x369)
-        + me * (x330 * x546 + x7 * x72 * x544) + mf * (x335 * x552 + d3 * x7 * x550)
-        + u1d * x555 + u2d * x632 + u3d * x713
-        - lam_1
-            * (x194 + x2 * x516
-                + rf
-                    * (x718 + 2.0 * x719 + 3.0 * x720 + x798
-                        + x16.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x38 * ir0.powi(3i32)) + x844
-                        + x845
-                        + 3.0
-                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        - lam_5
-            * (x2 * (rf * x5 * x7 * x723 - x32 - rf * x6 * x20 * ir0)
-                - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x31 - rr - x5 * (d1 + x33 - x34) - rf * x6 * x846));
-    dq[28usize] = x5 * x800 - x244
-        + x4
-            * (x157 - x112 - x158 + x182 + x220 + x454 + x455 + x461 + x493 + x494 + x511
-                + x730 + x731 + x732 + x6 * x853
-                + x7 * (x766 - x225 - x764 - x765 + x767 - x854))
-        + mc * (x645 + x50 * x568 - g * x3 * x45)
-        + me * (x646 + x330 * x581 + x7 * x72 * x580 - g * x3 * x319)
-        + mf * (x647 + x335 * x591 + d3 * x7 * x590 - g * x3 * x325)
-        + x1 * x2 * u1d * x600 + x0 * x2 * u2d * x637 + u3d * x790
-        + u4d
-            * (2.0 * (mc * x45 * x50)
+                - rr * x2.powi(2i32) * x335 + rr * x3.powi(2i32) * x335)
+        + me * (x296 * x499 + x7 * x63 * x494) + u1d * x508 - u2d * x568 - u3d * x646
+        + lam_5
+            * (rf * x14 * x15 * ir0.powi(3i32) + x2 * (x28 - rf * x6 * x15 * ir0 - x758)
+                + x3 * (rr - x27 + x34 - rf * x6 * x654))
+        - mf * (x300 * x506 + d3 * x7 * x503)
+        + lam_1
+            * (x25 - x368
+                - rf
+                    * (2.0 * x484 - 2.0 * x650 - 5.0 * x651 - x721
+                        + x14.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x14.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32)) + x757
+                        - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
+        + x5 * x655
+        + x4 * (x589 + x590 - x591 + x592 + x602 + x603 + x7 * x760 + x6 * x759);
+    dq[28usize] = -(x218 - mc * (x576 + x44 * x518 - g * x3 * x39) + x766 - x767
+        - u3d * x714
+        - u4d
+            * (2.0 * (mc * x39 * x44)
                 + x4
-                    * (2.0 * x116 + x117 + x169 + x170 - x245
-                        + x5
-                            * (if11 * (2.0 - 2.0 * x305)
-                                + x7.powi(2i32) * (-(2.0 * ie22) - 2.0 * if22))
-                        + x6 * (x250 - x249))
-                + x5 * (x247 - x113 - 2.0 * x114 - x251 + ie33 * x4 - x6 * x168)
-                + 2.0 * (me * x319 * x330) + 2.0 * (mf * x325 * x335)) + u5d * x849
-        + u7d * x850 - x855
-        - lam_5
-            * (x2
-                * (x28 + x4 * (d1 + x33 + rf * x7 * (x2 * x5 * x7 * x799 - x23))
-                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x852);
+                    * (2.0 * x107 + x108 + x161 + x162 - x219 - x6 * (x223 - x224)
+                        - x5
+                            * (if11 * (2.0 * x275 - 2.0)
+                                + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
+                + 2.0 * (me * x289 * x296) + 2.0 * (mf * x77 * x300)
+                - x5 * (x104 + 2.0 * x105 - x221 + x225 - ie33 * x4 + x6 * x160))
+        + u5d * x761 + u7d * x762 + x768
+        + lam_5
+            * (rf * x2 * x3 * x4 * x6 * x7 * x722
+                + x2
+                    * (x22 + x4 * (d1 + x29 + rf * x7 * (x474 + x2 * x5 * x7 * x722))
+                        - rf * x4 * x7 * x15 * ir0.powi(3i32)))
+        + mf * (x580 + x300 * x539 - d3 * x7 * x536 + g * x3 * x77)
+        + me * (x579 + x296 * x530 - x7 * x63 * x523 + g * x3 * x289)
+        + x4
+            * (x103 - x149 + x150 - x174 + x193 - 2.0 * x418 - x419 + x451 + x452 + x470
+                + x664 - x6 * x763 - x7 * x765) + x5 * x724);
     dq[29usize] = 0.0;
-    dq[30usize] = x4
-        * (x6 * (x156 - x155 + x235 - x236 - x242 - x491 + x810 + x811 + x822 + x860)
-            + x7 * (x154 + x181 - x237 + x238 - x482 - x483 - x501 - x813 - x861))
+    dq[30usize] = -(x4
+        * (x6 * (x147 - x205 - x206 - x214 + x449 + x723 - x728 - x734) - x7 * x773)
         + me
-            * (x5 * x7 * x342 * x416 + x330 * x612 + x6 * x72 * x410 + x7 * x72 * x610
-                - g * (x350 + x3 * x5 * x7 * x342))
-        + mf * (d3 * (x7 * (x618 - x619 - x5 * x438) + x6 * x434) + x335 * x623 - x862)
-        + x5 * x843 + u1d * x628 + u2d * x642 + u3d * x833
+            * (x296 * x551 - x6 * x63 * x354 + x7 * x63 * x547 - x5 * x7 * x63 * x382
+                - g * x307)
+        + mf * (d3 * (x7 * (x554 - x555 - x5 * x403) - x6 * x391) + x300 * x562 + x774)
+        + x5 * x756 - x775 + x776
         + u4d
             * (x4 * x7
-                * (x4 * x6 * (2.0 * ie22 - ie11 - 2.0 * if11 + 2.0 * if22) - x166
-                    - 2.0 * x167)
-                + me * (2.0 * (x5 * x7 * x330 * x342) + 2.0 * (x6 * x7 * x72.powi(2i32)))
-                + d3 * mf * x7 * (2.0 * x33 - 2.0 * (x5 * x335))) + u5d * x856
-        + u7d * x857 - x863
-        - lam_5
-            * (x2 * x5 * x842 - rf * x19 * x39 * ir0.powi(3i32)
-                - x3 * (x33 + rf * (x6 * x858 - x859)));
+                * (x158 + 2.0 * x159
+                    + x4 * x6 * (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22))
+                + me * (2.0 * (x5 * x7 * x63 * x296) - 2.0 * (x6 * x7 * x63.powi(2i32)))
+                - d3 * mf * x7 * (2.0 * x29 - 2.0 * (x5 * x300))) - u5d * x769
+        + u7d * x770 + x777
+        + lam_5
+            * (rf * x11 * x15 * ir0.powi(3i32) - x2 * x5 * x755
+                - x3 * (x29 + rf * (x771 + x772))) - u3d * x746);
     dq[31usize] = 0.0;
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
-    dq[34usize] = u1d * x527 - fcl * (d5 * (x0 * x4 - x1 * x3 * x5) - d4 * x52)
-        + u2d * x349;
-    dq[35usize] = x653 - x244 - x654 - x855 + u3 * x3 * (-x650 - x651 - x652 - x725)
-        + g * (-(mc * x3 * x45) - me * x3 * x864 - mf * x3 * x865)
-        + x6 * (x692 + x693 + x694 - x695 + x848) + x7 * x847
-        + mc * (u3 * x48 * x530 + x56 * x533) + me * (u3 * x345 * x541 + x347 * x544)
-        + mf * (u3 * x82 * x547 + x85 * x550) + x1 * x2 * u1d * x559
-        + x0 * x2 * u2d * x633 + u3d * x714
-        - lam_4 * (rf * (x2 * x16 * x19 * ir0.powi(3i32) - x520) + rf * x5 * x7 * x846)
-        - lam_5 * (x2 * (x28 - x4 * x40) - rf * x3 * x4 * x7 * x846);
-    dq[36usize] = x211 + x214 - x215 - x218 - fcl * (d5 * (x54 - x53) - d4 * x51)
-        + g * (-(mc * x2 * x195) - me * x2 * x601 - mf * x2 * x196)
-        + x6 * (x225 + x764 + x765 - x766 - x767 + x854) + x7 * x853
-        + mc * (x56 * x357 + x48 * x564 + x56 * x567 + x195 * x363)
-        + me * (x345 * x575 + x347 * x397 + x347 * x580 + x410 * x601)
-        + mf * (x82 * x585 + x85 * x427 + x85 * x590 + x196 * x434) + u1d * x602
-        + u2d * x638 + u3d * x793 + u4d * x849
-        + u5d
-            * (mc * (2.0 * x252 + 2.0 * (x56 * x195))
-                + mf * (2.0 * x253 + 2.0 * (x85 * x196))
-                + me * (2.0 * x791 + 2.0 * (x347 * x601))) + me * x5 * x7 * u7d * x866
+    dq[34usize] = -(fcl * (d5 * (x0 * x4 - x1 * x3 * x5) - d4 * x46) - x725 + x726);
+    dq[35usize] = -(x218 + x597 - x598 + x766 - x767 + x768 + u3 * x3 * x778
+        + g * (mc * x3 * x39 + me * x3 * x289 + mf * x3 * x77) + x6 * x760
+        - mf * (x581 + u3 * x74 * x504) - u3d * x647
+        + lam_5 * (x2 * (x22 + x4 * x33) + rf * x3 * x4 * x7 * x654)
+        + mc * (x577 + u3 * x42 * x488) + me * (x578 - u3 * x305 * x497)
+        - lam_4 * (x758 + rf * (x476 - x2 * x14 * x15 * ir0.powi(3i32))) - x7 * x759);
+    dq[36usize] = -(x196 + x197 - x198 + x199 - fcl * (d5 * x47 + d4 * x45) + x6 * x765
+        + u1d * x541 + u2d * x570 - u3d * x715 + u4d * x761
         - x2 * lam_1
-            * (x334 - x31
+            * (x27 - x73
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x798 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x5 * x851))
+                        * (2.0 * x17 + 5.0 * x721 - ir0.powi(3i32)
+                            - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) + x5 * x475))
         - lam_4
-            * (x4 * (x34 - d1 - x33 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x867 - d2)) - x3 * lam_5 * (x5 * x40 + x4 * (d2 - x867));
+            * (x4 * (d1 + x29 + x30 - rf * x2.powi(2i32) * x7 * x15 * ir0.powi(3i32))
+                + x5 * x779) + mc * (x658 + x659 - x39 * x329 + x42 * x517)
+        + me * (x660 + x661 - x305 * x529 - x289 * x375)
+        + mf * (x662 + x663 - x74 * x538 - x77 * x399) - x3 * lam_5 * (x34 - x4 * x779)
+        - x7 * x763 - g * (mc * x2 * x42 + me * x2 * x305 + mf * x2 * x74));
     dq[37usize] = 0.0;
-    dq[38usize] = x7
-        * (x156 - x155 + x235 - x236 - x242 - x491 + x810 + x811 + x822 + x860
-            - d3 * mf * g * x2 * x4)
-        + x6 * (x237 - x154 - x181 - x238 + x482 + x483 + x501 + x813 + x861)
-        + me * (x7 * x72 * (x5 * x397 + x4 * x410) + x345 * x606 + x347 * x610 - x870)
-        + mf * (d3 * x7 * (x5 * x427 + x4 * x434) + x82 * x616 + x85 * x620) + u1d * x629
-        + u2d * x643 + u3d * x834 + u4d * x856
-        + u5d
+    dq[38usize] = -(x7
+        * (x147 - x205 - x206 - x214 + x449 + x723 - x728 - x734 + d3 * mf * g * x2 * x4)
+        + x6 * x773 + mf * (d3 * x7 * (x5 * x399 - x4 * x391) - x74 * x559 - x77 * x556)
+        - u1d * x564 - u2d * x574 + u3d * x748 - u4d * x769
+        - u5d
             * (x6 * x7 * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22)
-                + me * x7 * x72 * (2.0 * (x5 * x345) + 2.0 * (x4 * x347))
-                + d3 * mf * x7 * (2.0 * x794 + 2.0 * (x4 * x85))) + u7d * x868 - x871
-        - lam_4 * (rf * x2 * x19 * x39 * ir0.powi(3i32) + x5 * x869)
-        + x3 * x4 * lam_5 * x869;
+                + me * x7 * x63 * (2.0 * (x5 * x305) - 2.0 * (x4 * x289))
+                - d3 * mf * x7 * (2.0 * x716 - 2.0 * x717)) - u7d * x780 + x782
+        - lam_4 * (rf * x2 * x11 * x15 * ir0.powi(3i32) - x5 * x755)
+        - x3 * x4 * lam_5 * x755
+        - me * (x727 - x7 * x63 * (x5 * x375 - x4 * x354) + x305 * x548 - x781));
     dq[39usize] = 0.0;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
     dq[42usize] = 0.0;
-    dq[43usize] = id22 * (x2 * u3d - u3 * x3 * x98);
+    dq[43usize] = -(id22 * (u3 * x3 * x88 - x2 * u3d));
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
     dq[46usize] = 0.0;
     dq[47usize] = 0.0;
     dq[48usize] = 0.0;
     dq[49usize] = 0.0;
-    dq[50usize] = u1d * x528 + u2d * x352;
-    dq[51usize] = x698 + x699 - x700 + x709 - x863 + u3 * (x696 - x697 + x707 + x708)
-        + me
-            * (x7 * (x5 * x72 * x544 - u3 * x4 * x72 * x541) + x6 * x72 * x546
-                - g * x16 * x72)
-        + mf * (d3 * (x7 * (x5 * x550 - u3 * x4 * x547) + x6 * x552) - x862) + u1d * x563
-        + u2d * x635 + u3d * x717
-        - rf * x4 * lam_4 * (x6 * x723 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32))
-        - lam_5
-            * (d3 * x20
+    dq[50usize] = -(u1d * x315 + u2d * x309);
+    dq[51usize] = x632 - x633 - x634 + x643 + x775 - x776 - x777
+        + u3 * (x630 - x631 - x641 + x642) + u3d * x649
+        + lam_5
+            * (d3 * x15
                 + rf
-                    * (-(x20 * x39 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
-                        - x10 * x38 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
-    dq[52usize] = x769 + x770 - x771 - x871 + x7 * x94 * x873 + x6 * x210 * x874
-        + me
-            * (x7 * (x4 * (x72 * x410 - x72 * x575) + x5 * (x72 * x580 + x72 * x397))
-                - x870 + x6 * x72 * x581)
-        + mf
-            * (d3
-                * (x7
-                    * (x4 * (x429 - x432 - x584)
-                        + x5 * (x423 + x425 + x587 + x588 - x589)) + x6 * x591)
-                - d3 * g * x2 * x4 * x7) + if11 * (x783 - x752 + x784) + u1d * x604
-        + u2d * x640 + u3d * x796 + u4d * x850 + me * x5 * x7 * u5d * x866
+                    * (x11 * x15 * ir0 + x5 * x14 * x15 * ir0.powi(3i32)
+                        - x10 * x14 * ir0 - x10 * x14 * x15.powi(2i32) * ir0.powi(3i32)))
+        - rf * x4 * lam_4 * (x6 * x654 - x2 * ir0 - x3 * x14 * x15 * ir0.powi(3i32))
+        - mf * (x774 + d3 * (x7 * (u3 * x4 * x504 + x5 * x503) + x6 * x506))
+        - me
+            * (x7 * (u3 * x4 * x63 * x497 - x5 * x63 * x494) - x6 * x63 * x499
+                + g * x14 * x63);
+    dq[52usize] = x695 + x696 + x697 - x782 + u1d * x543 + u2d * x572 - u3d * x719
+        - u4d * x762
         - lam_4
             * (d3 * x5 * x7
                 + rf
-                    * (x5 * (x520 + x521)
-                        + x2 * x4.powi(2i32) * x7
-                            * (x6 * x799 - x3 * x19 * ir0.powi(3i32))))
-        - x4 * lam_5
-            * (rf
-                * (x2 * x7
-                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
-                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
-                - x80);
-    dq[53usize] = 0.0;
-    dq[54usize] = x815 - x239 - x240 + x816 + x817 + x827 + x828
-        + me
-            * (x6 * (x5 * x72 * x410 - x4 * x72 * x397 + x72 * x612)
-                + x7 * (x5 * x72 * x610 - x72 * x416 - x4 * x72 * x606) - g * x39 * x72)
-        + mf
+                    * (x2 * x4.powi(2i32) * x7 * (x6 * x722 - x3 * x15 * ir0.powi(3i32))
+                        + x5 * (x476 - x477)))
+        + x4 * lam_5
+            * (x72
+                + rf
+                    * (x17
+                        + x2 * x7
+                            * (x5 * x15 * ir0.powi(3i32) - x783
+                                - x10 * x15.powi(2i32) * ir0.powi(3i32))
+                        - x3 * x6 * x15 * ir0)) + if11 * (x93 - x708 - x709)
+        - mf
             * (d3
-                * (x6 * (x5 * x434 - x4 * x427 + x621 + x622)
-                    + x7 * (x83 - x436 - x437 + x5 * x620 - x4 * x616)) - d3 * g * x39)
-        + u1d * x631 + u2d * x644 + u3d * x835 + u4d * x857 + u5d * x868
+                * (x6 * x539
+                    - x7 * (x4 * (x386 - x389 + x537) + x5 * (x398 + x534 + x535)))
+                + d3 * g * x2 * x4 * x7)
+        - me
+            * (x781
+                + x7 * (x4 * (x63 * x529 - x63 * x354) + x5 * (x63 * x375 - x63 * x523))
+                + x6 * x63 * x530) - x6 * x84 * x785 - x7 * x84 * x784;
+    dq[53usize] = 0.0;
+    dq[54usize] = -(x209 - x210 - x731 - x732 + x740 - x741
+        - me
+            * (x6 * (x4 * x63 * x375 + x5 * x63 * x354 - x63 * x551)
+                - x7 * (x4 * x63 * x548 + x5 * x63 * x547 - x63 * x382) + g * x11 * x63)
+        - mf
+            * (d3 * g * x11
+                + d3
+                    * (x6 * (x4 * x399 + x5 * x391 - x560 - x561)
+                        + x7 * (x75 - x401 - x402 - x4 * x559 - x5 * x556))) + u2d * x575
+        - u3d * x749 + u4d * x770 - u5d * x780
         - lam_1
-            * (x194
-                + rf
-                    * (x718 + x798 + x844 + x845 + x39.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x39.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x39 * ir0)
-                        + 3.0 * (x19 * x20 * x39.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x39 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x39.powi(2i32) * ir0.powi(5i32))))
-        - x4 * lam_4 * (rf * (x859 + x6 * x841 - x3 * x19 * x39 * ir0.powi(3i32)) - x33)
+            * (x25
+                - rf
+                    * (2.0 * x484 - x721 + x757 + x11.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x11.powi(2i32) * ir0)))
+        - x4 * lam_4 * (x29 + rf * (x771 + x772 - x3 * x11 * x15 * ir0.powi(3i32)))
         - lam_5
-            * (d3 * x197
-                + rf
-                    * (-(x16 * x20 * ir0) - x5 * x19 * x39 * ir0.powi(3i32)
-                        - x10 * x13 * ir0 - x10 * x19 * x20 * x39 * ir0.powi(3i32)));
+            * (x24
+                - rf
+                    * (x14 * x15 * ir0 + x5 * x11 * x15 * ir0.powi(3i32)
+                        - x10 * x11 * ir0 - x10 * x11 * x15.powi(2i32) * ir0.powi(3i32)))
+        + u1d * x566);
     dq[55usize] = 0.0;
     dq[56usize] = 0.0;
     dq[57usize] = 0.0;
     dq[58usize] = 0.0;
-    dq[59usize] = rf
-        * (lam_4 * (-x23 - x16.powi(2i32) * x19 * ir0.powi(3i32))
-            - x4 * x7 * x16 * x19 * lam_5 * ir0.powi(3i32))
-        + if22 * (x691 + x704 + x16 * u3d);
-    dq[60usize] = x854
+    dq[59usize] = -(rf
+        * (x4 * x7 * x14 * x15 * lam_5 * ir0.powi(3i32)
+            - lam_4 * (x474 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+        - if22 * (x625 - x639 + x14 * u3d));
+    dq[60usize] = -(x764
         + x7
             * (rf
                 * (x4
                     * (x2
-                        * (-(x16 * x19 * lam_4 * ir0.powi(3i32))
-                            - x4 * x7 * x19 * lam_5 * ir0.powi(3i32)) + x3 * lam_4 * ir0)
-                    + x5 * lam_5 * ir0) + if22 * (x2 * x4 * u3d + x5 * u4d));
+                        * (x14 * x15 * lam_4 * ir0.powi(3i32)
+                            + x4 * x7 * x15 * lam_5 * ir0.powi(3i32)) - x3 * lam_4 * ir0)
+                    - x5 * lam_5 * ir0) - if22 * (x2 * x4 * u3d + x5 * u4d)));
     dq[61usize] = 0.0;
-    dq[62usize] = rf
-        * (x4 * lam_5 * (-(x6 * ir0) - x7 * x19 * x39 * ir0.powi(3i32))
-            + lam_4 * (-(x197 * ir0) - x16 * x19 * x39 * ir0.powi(3i32)))
-        + if22 * (x144 - x4 * x6 * u4d - x7 * u5d + x812 + x823 + x824 + u3d * x39);
+    dq[62usize] = -(rf
+        * (x4 * lam_5 * (x6 * ir0 - x7 * x11 * x15 * ir0.powi(3i32))
+            - lam_4 * (x783 + x11 * x14 * x15 * ir0.powi(3i32)))
+        + if22 * (x11 * u3d + x4 * x6 * u4d + x7 * u5d - x136 + x735 + x736 + x737));
     dq[63usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x0 * x876 - x1 * x877)
-        + rr * md * (2.0 * (u3 * x1 * x3) - 2.0 * (u4 * x0 * x2))
-        + me * (x0 * x878 - x1 * x879) + mf * (x0 * x880 - x1 * x881);
-    du[3usize] = mc * (x1 * (x885 - x886) + u3 * x0 * x882)
-        + rr * md * (2.0 * (u4 * x1 * x3) - 2.0 * (u3 * x0 * x2))
-        + me * (x1 * (x890 - x891) + u3 * x0 * x887)
-        + mf * (x1 * (x895 - x896) + u3 * x0 * x892);
-    du[4usize] = mc * (x1 * (x899 - x900) + x0 * x897)
-        + me * (x1 * (x906 - x907) + x0 * x902) + mf * (x1 * (x912 - x913) + x0 * x908);
+    du[2usize] = mc * (x1 * x787 - x0 * x789)
+        - rr * md * (2.0 * (u4 * x0 * x2) - 2.0 * (u3 * x1 * x3))
+        + me * (x1 * x790 - x0 * x792) + mf * (x1 * x793 - x0 * x795);
+    du[3usize] = mc * (x1 * x798 + u3 * x0 * x797)
+        - rr * md * (2.0 * (u3 * x0 * x2) - 2.0 * (u4 * x1 * x3))
+        + me * (x1 * x802 + u3 * x0 * x800) + mf * (x1 * x807 + u3 * x0 * x804);
+    du[4usize] = -(mc * (x1 * x810 + x0 * x809) - me * (x1 * x816 - x0 * x814)
+        - mf * (x1 * x821 - x0 * x819));
     du[5usize] = 0.0;
-    du[6usize] = me * (x1 * (x919 - x920) + x0 * x915)
-        + mf * (x1 * (x924 - x925) + d3 * x0 * x921);
+    du[6usize] = me * (x1 * x826 - x0 * x824) + mf * (x1 * x830 - d3 * x0 * x828);
     du[7usize] = 0.0;
     du[8usize] = 0.0;
     du[9usize] = 0.0;
-    du[10usize] = mc * (x1 * x876 + x0 * x877)
-        + rr * md * (-(2.0 * (u4 * x1 * x2)) - 2.0 * (u3 * x0 * x3))
-        + me * (x1 * x878 + x0 * x879) + mf * (x1 * x880 + x0 * x881);
-    du[11usize] = mc * (x0 * (x886 - x885) + u3 * x1 * x882)
-        + rr * md * (-(2.0 * (u3 * x1 * x2)) - 2.0 * (u4 * x0 * x3))
-        + me * (x0 * (x891 - x890) + u3 * x1 * x887)
-        + mf * (x0 * (x896 - x895) + u3 * x1 * x892);
-    du[12usize] = mc * (x0 * (x900 - x899) + x1 * x897)
-        + me * (x0 * (x907 - x906) + x1 * x902) + mf * (x0 * (x913 - x912) + x1 * x908);
+    du[10usize] = -(mc * (x1 * x789 + x0 * x787)
+        + rr * md * (2.0 * (u4 * x1 * x2) + 2.0 * (u3 * x0 * x3))
+        + me * (x1 * x792 + x0 * x790) + mf * (x1 * x795 + x0 * x793));
+    du[11usize] = mc * (u3 * x1 * x797 - x0 * x798)
+        - rr * md * (2.0 * (u3 * x1 * x2) + 2.0 * (u4 * x0 * x3))
+        - me * (x0 * x802 - u3 * x1 * x800) - mf * (x0 * x807 - u3 * x1 * x804);
+    du[12usize] = mc * (x0 * x810 - x1 * x809) - me * (x1 * x814 + x0 * x816)
+        - mf * (x1 * x819 + x0 * x821);
     du[13usize] = 0.0;
-    du[14usize] = me * (x0 * (x920 - x919) + x1 * x915)
-        + mf * (x0 * (x925 - x924) + d3 * x1 * x921);
+    du[14usize] = -(me * (x0 * x826 + x1 * x824) + mf * (x0 * x830 + d3 * x1 * x828));
     du[15usize] = 0.0;
     du[16usize] = 0.0;
     du[17usize] = 0.0;
     du[18usize] = x2
-        * (x4 * x970 + x3 * (x725 + 2.0 * x726)
-            + x5 * (-x264 - x932 - x933 - x934 - x935 - x938 - x939))
-        + mc * (x3 * x312 * x876 + x45 * x877) + me * (x316 * x878 + x319 * x879)
-        + mf * (x322 * x880 + x325 * x881)
-        + x3 * (x2 * (x650 + x651 + x652) + x926 - x927)
-        + x13 * (x271 + x272 + x952 + x953 + x954)
-        + x19 * (x274 + x275 - x276 - x277 + x958) + x13 * (x964 + x965)
-        + if22 * x19 * x966;
+        * (x3 * x657 - x5 * (x235 + x834 - x835 - x836 - x837 + x842 - x843) - x4 * x876)
+        + mc * (x3 * x44 * x789 - x39 * x787) + me * (x286 * x792 - x289 * x790)
+        + mf * (x293 * x795 - x77 * x793) + x3 * (x2 * x596 + x838 - x839)
+        + x11 * (x243 + x244 - x858 - x859 - x860)
+        + x15 * (x246 + x247 - x248 - x249 + x863) + if22 * x15 * x872
+        - x11 * (x870 + x871);
     du[19usize] = x2
-        * (x4 * x993 + x5 * (x287 - x286 + x288 - x973 - x974 - x975) + 2.0 * x994)
-        + x3 * (x281 + x282 + x283 - x284 - x285 + x311)
-        + mc * (u3 * x3 * x312 * x882 + u5 * x2 * x45 * x884 - u4 * x3 * x45 * x883)
-        + me * (u3 * x316 * x887 + x2 * x319 * x889 - x3 * x319 * x888)
-        + mf * (u3 * x322 * x892 + x2 * x325 * x894 - x3 * x325 * x893)
-        + x13 * (x291 - x292 + x981 + x982 + x983)
-        + x19 * (x295 + x296 - x297 - x298 + x985) + x13 * (x989 + x990)
-        + if22 * x19 * x991;
-    du[20usize] = x2 * (x4 * x1007 + x5 * (x300 - 2.0 * x106 - x107 - x212 + x301))
-        + mc * (x2 * x45 * x255 + x3 * x312 * x897 - x3 * x45 * x898)
-        + me * (x316 * x902 + x2 * x319 * x905 - x3 * x319 * x904)
-        + mf * (x322 * x908 + x2 * x325 * x911 - x3 * x325 * x910)
-        + x13 * (x998 + x999 + x1000) + x19 * (x1002 + x1003) + x13 * (x1006 - x306)
-        + if22 * x7 * x19 * x1001;
-    du[21usize] = x2 * (id22 * x4 * x93 + id22 * x5 * x94);
-    du[22usize] = me * (x316 * x915 + x2 * x319 * x918 - x3 * x319 * x917)
-        + mf * (d3 * x322 * x921 + d3 * x2 * x7 * x325 * x923 - d3 * x3 * x325 * x922)
-        + x13 * (x307 - x149 + x1009) + x19 * (x146 + 2.0 * x147 - x308 + x1013)
-        + ie31 * x2 * x4 * x1014 + x13 * (x1015 - x180) + if22 * x19 * x1012;
-    du[23usize] = x13 * x1016 + x2 * x4 * x1017;
+        * (2.0 * x900 - x5 * (x252 - x253 - x260 - x878 + x879 + x881) - x4 * x899)
+        + mc * (u5 * x2 * x39 * x788 - u4 * x3 * x39 * x796 - u3 * x3 * x44 * x797)
+        + x11 * (x261 - x262 - x887 + x888 - x889)
+        + x15 * (x265 + x266 - x267 - x268 + x891) + x11 * (x895 - x896)
+        + if22 * x15 * x897
+        - me * (x2 * x289 * x801 + x3 * x289 * x799 + u3 * x286 * x800)
+        - mf * (x3 * x77 * x803 + u3 * x293 * x804 - x2 * x77 * x806)
+        - x3 * (x255 - x256 - x257 - x258 + x259 + x282);
+    du[20usize] = mc * (x2 * x39 * x226 + x3 * x44 * x809 + x3 * x39 * x808)
+        + me * (x286 * x814 + x2 * x289 * x815 - x3 * x289 * x813)
+        + mf * (x293 * x819 + x2 * x77 * x820 - x3 * x77 * x818) - x11 * (x276 - x911)
+        + x11 * (x904 + x905 + x906) - x15 * (x907 + x908) - if22 * x7 * x15 * x902
+        - x2 * (x4 * x912 + x5 * (x98 - 2.0 * x99 - x194 - x270 - x271));
+    du[21usize] = x281;
+    du[22usize] = me * (x286 * x824 - x2 * x289 * x825 - x3 * x289 * x823)
+        + mf * (d3 * x293 * x828 - d3 * x2 * x7 * x77 * x829 - d3 * x3 * x77 * x827)
+        - x11 * (x141 - x277 + x914) + x15 * (x138 + 2.0 * x139 - x278 - x917)
+        - ie31 * x2 * x4 * x918 - x11 * (x172 - x919) - if22 * x15 * x916;
+    du[23usize] = -(x11 * x920 - x2 * x4 * x921);
     du[24usize] = 0.0;
     du[25usize] = 0.0;
-    du[26usize] = x4
-        * (x264 + x932 + x933 + x934 + x935 + x938 + x939 + x6 * x1018
-            + x7 * (x276 - x274 - x275 + x277 - x958 - x1019)) + x5 * x970
-        + x2 * (mc * x50 * x877 - 2.0 * x994)
-        + me * (x2 * x330 * x879 - x3 * x7 * x72 * x879)
-        + mf * (x2 * x335 * x881 - d3 * x3 * x7 * x881);
-    du[27usize] = x4
-        * (x286 - x287 - x288 + x973 + x974 + x975 + x6 * x1020
-            + x7 * (x297 - x295 - x296 + x298 - x985 - x1021)) + x5 * x993
-        + u5 * mc * x50 * x884 + me * (x330 * x889 + x7 * x72 * x888)
-        + mf * (x335 * x894 + d3 * x7 * x893);
-    du[28usize] = mc * x50 * x255
-        + x4
-            * (2.0 * x106 + x107 + x212 - x300 - x301 + x6 * x1022
-                + x7 * (-x1002 - x1003 - x1023)) + x5 * x1007
-        + me * (x330 * x905 + x7 * x72 * x904) + mf * (x335 * x911 + d3 * x7 * x910);
-    du[29usize] = id22 * x5 * x93 - id22 * x4 * x94;
-    du[30usize] = x4 * (x6 * x1024 + x7 * (x308 - x146 - 2.0 * x147 - x1013 - x1025))
-        + me * (x330 * x918 + x7 * x72 * x917)
-        + mf * (d3 * x7 * x335 * x923 + d3.powi(2i32) * x7 * x922) + ie31 * x5 * x1014;
-    du[31usize] = x4 * x6 * x1016 + x5 * x1017;
+    du[26usize] = -(x5 * x876 + x2 * (2.0 * x900 + mc * x44 * x787)
+        + me * (x2 * x296 * x790 - x3 * x7 * x63 * x790)
+        + mf * (x2 * x300 * x793 - d3 * x3 * x7 * x793)
+        - x4 * (x235 + x834 - x835 - x836 - x837 + x842 - x843 - x7 * x924 + x6 * x922));
+    du[27usize] = x4 * (x252 - x253 - x260 - x878 + x879 + x881 + x6 * x925 - x7 * x927)
+        + u5 * mc * x44 * x788 - me * (x296 * x801 - x7 * x63 * x799)
+        + mf * (d3 * x7 * x803 + x300 * x806) - x5 * x899;
+    du[28usize] = mc * x44 * x226
+        + x4 * (x98 - 2.0 * x99 - x194 - x270 - x271 + x7 * x929 - x6 * x928)
+        + me * (x296 * x815 + x7 * x63 * x813) + mf * (x300 * x820 + d3 * x7 * x818)
+        - x5 * x912;
+    du[29usize] = -(id22 * x92);
+    du[30usize] = -(x4 * (x6 * x930 + x7 * x931) + me * (x296 * x825 - x7 * x63 * x823)
+        + mf * (d3 * x7 * x300 * x829 - d3.powi(2i32) * x7 * x827) + ie31 * x5 * x918);
+    du[31usize] = -(x4 * x6 * x920 - x5 * x921);
     du[32usize] = 0.0;
     du[33usize] = 0.0;
-    du[34usize] = x926 - x927 + x2 * (x650 + x651 + x652 + x725)
-        + x6 * (x274 + x275 - x276 - x277 + x958 + x1019) + x7 * x1018
-        + mc * (x48 * x876 - x3 * x56 * x877) + me * (x345 * x878 - x3 * x347 * x879)
-        + mf * (x82 * x880 - x3 * x85 * x881);
-    du[35usize] = x281 + x282 + x283 - x284 - x285 + x311
-        + x6 * (x295 + x296 - x297 - x298 + x985 + x1021) + x7 * x1020
-        + mc * (u3 * x48 * x882 + u4 * x56 * x883)
-        + me * (u3 * x345 * x887 + x347 * x888) + mf * (u3 * x82 * x892 + x85 * x893);
-    du[36usize] = x6 * (x1002 + x1003 + x1023) + x7 * x1022
-        + mc * (x48 * x897 + x56 * x898) + me * (x345 * x902 + x347 * x904)
-        + mf * (x82 * x908 + x85 * x910);
+    du[34usize] = x838 - x839 + x2 * x778 + x6 * x924 + x7 * x922
+        - mc * (x42 * x789 + x3 * x39 * x787) - me * (x305 * x792 + x3 * x289 * x790)
+        - mf * (x74 * x795 + x3 * x77 * x793);
+    du[35usize] = -(x255 - x256 - x257 - x258 + x259 + x282
+        + mc * (u4 * x39 * x796 - u3 * x42 * x797)
+        + me * (x289 * x799 - u3 * x305 * x800) + mf * (x77 * x803 - u3 * x74 * x804)
+        - x7 * x925 - x6 * x927);
+    du[36usize] = -(x6 * x929 + x7 * x928 + mc * (x42 * x809 - x39 * x808)
+        + me * (x305 * x814 + x289 * x813) + mf * (x74 * x819 + x77 * x818));
     du[37usize] = 0.0;
-    du[38usize] = x6 * (x146 + 2.0 * x147 - x308 + x1013 + x1025) + x7 * x1024
-        + me * (x345 * x915 + x347 * x917) + mf * (d3 * x82 * x921 + d3 * x85 * x922);
-    du[39usize] = x7 * x1016;
+    du[38usize] = -(x7 * x930 + me * (x305 * x824 + x289 * x823)
+        + mf * (d3 * x74 * x828 + d3 * x77 * x827) - x6 * x931);
+    du[39usize] = -(x7 * x920);
     du[40usize] = 0.0;
     du[41usize] = 0.0;
-    du[42usize] = id22 * x2 * x98;
-    du[43usize] = x311;
+    du[42usize] = x281;
+    du[43usize] = -(id22 * x254);
     du[44usize] = 0.0;
     du[45usize] = 0.0;
     du[46usize] = 0.0;
     du[47usize] = 0.0;
     du[48usize] = 0.0;
     du[49usize] = 0.0;
-    du[50usize] = x960 - x278 - x279 + x961 + x962 + x968 + x969
-        + me * (x7 * (-(x3 * x5 * x72 * x879) - x4 * x72 * x878) + x2 * x6 * x72 * x879)
-        + d3 * mf * (x7 * (-(x3 * x5 * x881) - x4 * x880) + x2 * x6 * x881);
-    du[51usize] = x986 - x299 + x987 + x992
-        + x4 * (x7 * (x146 + x147 + x179 - x310 - x872) + x6 * x874)
-        + me * (x7 * (x5 * x72 * x888 - u3 * x4 * x72 * x887) + x6 * x72 * x889)
-        + d3 * mf * (x7 * (x5 * x893 - u3 * x4 * x892) + x6 * x894);
-    du[52usize] = x1004 + x1005 + x6 * x873 + x7 * (x149 + x180 - ie11 * x129 - x309)
-        + if11 * (2.0 * x91 - x141 + x177 + x997)
-        + me * (x7 * (x5 * x72 * x904 - x4 * x72 * x902) + x6 * x72 * x905)
-        + d3 * mf * (x7 * (x5 * x910 - x4 * x908) + x6 * x911);
+    du[50usize] = -(x250 + x251 - x865 + x866 + x867 + x874 - x875
+        - me * (x7 * (x4 * x63 * x792 + x3 * x5 * x63 * x790) - x2 * x6 * x63 * x790)
+        - d3 * mf * (x7 * (x4 * x795 + x3 * x5 * x793) - x2 * x6 * x793));
+    du[51usize] = -(x269 + x892 - x893 - x898 - x4 * (x7 * x784 + x6 * x785)
+        - me * (x7 * (x5 * x63 * x799 - u3 * x4 * x63 * x800) - x6 * x63 * x801)
+        - d3 * mf * (x7 * (x5 * x803 - u3 * x4 * x804) + x6 * x806));
+    du[52usize] = x909 + x910 - x6 * x784
+        + me * (x7 * (x4 * x63 * x814 + x5 * x63 * x813) + x6 * x63 * x815)
+        + d3 * mf * (x7 * (x4 * x819 + x5 * x818) + x6 * x820)
+        + if11 * (2.0 * x81 - x133 + x170 - x903)
+        + x7 * (x141 + x172 - ie11 * x119 - x279);
     du[53usize] = 0.0;
-    du[54usize] = ie31 * x1014
-        + me * (x7 * (x5 * x72 * x917 - x4 * x72 * x915) + x6 * x72 * x918)
-        + d3 * mf * (x7 * (d3 * x5 * x922 - d3 * x4 * x921) + d3 * x6 * x7 * x923);
-    du[55usize] = x1017;
+    du[54usize] = -(ie31 * x918
+        - me * (x7 * (x4 * x63 * x824 + x5 * x63 * x823) - x6 * x63 * x825)
+        - d3 * mf * (x7 * (d3 * x4 * x828 + d3 * x5 * x827) - d3 * x6 * x7 * x829));
+    du[55usize] = x921;
     du[56usize] = 0.0;
     du[57usize] = 0.0;
-    du[58usize] = x1019;
-    du[59usize] = x1021;
-    du[60usize] = x1023;
+    du[58usize] = x923;
+    du[59usize] = x926;
+    du[60usize] = -(if22 * x7 * x902);
     du[61usize] = 0.0;
-    du[62usize] = x1025;
+    du[62usize] = -(if22 * x916);
     du[63usize] = 0.0;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
@@ -4224,15 +3869,15 @@ pub fn dynamics_jacobian(
     dr[8usize] = 0.0;
     dr[9usize] = 0.0;
     dr[10usize] = 0.0;
-    dr[11usize] = -(x0 * x187) - x1 * x3 * x512;
+    dr[11usize] = -(x0 * x176 - x1 * x3 * x179);
     dr[12usize] = -1.0;
     dr[13usize] = 0.0;
     dr[14usize] = 0.0;
-    dr[15usize] = -(x0 * x2 * x190);
+    dr[15usize] = -(x0 * x2 * x179);
     dr[16usize] = 0.0;
     dr[17usize] = 0.0;
     dr[18usize] = 0.0;
-    dr[19usize] = d4 * x55 - d5 * x51;
+    dr[19usize] = -(d5 * x45 - d4 * x47);
     dr[20usize] = 0.0;
     dr[21usize] = -1.0;
     dr[22usize] = 0.0;
@@ -4246,7 +3891,7 @@ pub fn dynamics_jacobian(
     dr[30usize] = 0.0;
     dr[31usize] = 0.0;
 }
-/// `d(B u)/dq`, row-major. 727 operations.
+/// `d(B u)/dq`, row-major. 623 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -4278,137 +3923,112 @@ pub fn velocity_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
-    let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x8 = x2 * x7 + x3 * x5 * x6;
+    let x9 = x3 * x7 - x2 * x5 * x6;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = d2 * x5;
-    let x25 = d1 * x5;
-    let x26 = d2 * x4;
-    let x27 = d3 * x7;
-    let x28 = d3 * x6;
-    let x29 = rf * x7 * x20 * ir0;
-    let x30 = u2 * x0 - u1 * x1;
-    let x31 = x15 - x14;
-    let x32 = x12 - x11;
-    let x33 = x29 - d1 - x28;
-    let x34 = d2 * x3 * x5;
-    let x35 = d3 * x16;
-    let x36 = -d1 - x28;
-    let x37 = d3 * x32;
-    let x38 = -x8 - x9;
-    let x39 = -(u1 * x0) - u2 * x1;
-    let x40 = d1 + x28;
-    let x41 = x19 * ir0.powi(3i32);
-    let x42 = x19 * ir0;
-    let x43 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x44 = x3 * ir0;
-    let x45 = x6 * x20 * ir0;
-    let x46 = x20.powi(2i32) * ir0;
-    let x47 = x16 * x31 * ir0;
-    let x48 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x49 = x31 * ir0;
-    let x50 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x51 = -x49 - x50;
-    let x52 = x16 * ir0;
-    let x53 = x19 * x20 * ir0.powi(3i32);
-    let x54 = x22 - x53;
-    let x55 = x20 * x38 * ir0;
-    let x56 = x13 * x16 * ir0;
-    let x57 = x16 * x19 * x20 * x32 * ir0.powi(3i32);
-    let x58 = x13 * ir0;
-    let x59 = x19 * x20 * x32 * ir0.powi(3i32);
-    let x60 = -x58 - x59;
-    let x61 = rf * (x7 * x60 - x45) - x27;
-    let x62 = x19.powi(2i32) * ir0;
-    let x63 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x64 = x49 + x50;
-    let x65 = x42 - x23 - x41 - x43;
-    let x66 = x34
+    let x13 = ir0;
+    let x14 = d2 * x5;
+    let x15 = d3 * x9;
+    let x16 = d2 * x4;
+    let x17 = d3 * x7;
+    let x18 = d3 * x6;
+    let x19 = rf * x7 * x11 * ir0;
+    let x20 = u2 * x0 - u1 * x1;
+    let x21 = d1 + x18 + x19;
+    let x22 = x5 * x21;
+    let x23 = d2 * x3 * x5;
+    let x24 = d3 * x10;
+    let x25 = d1 + x18;
+    let x26 = x5 * x25;
+    let x27 = -(u1 * x0 + u2 * x1);
+    let x28 = x2 * (rr + d1 * x5 - x16);
+    let x29 = x11 * ir0;
+    let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
+    let x31 = x3 * ir0;
+    let x32 = x6 * x11 * ir0;
+    let x33 = x8 * x11 * ir0;
+    let x34 = x11.powi(2i32) * ir0;
+    let x35 = x10.powi(2i32) * ir0;
+    let x36 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let x37 = x10 * ir0;
+    let x38 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x39 = x37 + x38;
+    let x40 = x3 * x25;
+    let x41 = x11.powi(2i32) * ir0.powi(3i32);
+    let x42 = x13 + x41;
+    let x43 = x9 * x10 * ir0;
+    let x44 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x45 = x9 * ir0;
+    let x46 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x47 = x45 + x46;
+    let x48 = x17 - rf * (x32 - x7 * x47);
+    let x49 = x11.powi(4i32) * ir0.powi(3i32);
+    let x50 = rf * x5 * x7 * x39;
+    let x51 = x23
         + x4
-            * (rf * x7
-                * (x2
-                    * (x49 + 3.0 * x50 - x52 + x16 * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                        + x19.powi(2i32) * x31 * ir0.powi(3i32)
-                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                    + x3 * x65) + x3 * x40);
-    let x67 = x53 - x22;
-    let x68 = x35
+            * (x40
+                - rf * x7
+                    * (x2
+                        * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x30));
+    let x52 = x24
         + rf
-            * (x55 + x56 + 3.0 * x57 + x19 * x38 * ir0.powi(3i32)
-                + x16 * x32 * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x32 * ir0.powi(5i32)) + x31 * x32 * ir0
-                + x19.powi(2i32) * x31 * x32 * ir0.powi(3i32) + x10 * x19 * ir0
-                + x19.powi(2i32) * x20 * x38 * ir0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)));
-    let x69 = x58 + x59;
-    let x70 = x7 * x20 * ir0;
-    let x71 = x2 * x16 * x19 * ir0.powi(3i32) - x44;
-    let x72 = rf * x2 * x4 * x7.powi(2i32) * x67;
-    let x73 = x27
+            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - x8 * x11 * ir0.powi(3i32)
+                - x9 * x10 * ir0.powi(3i32)
+                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+                + x8 * x11.powi(3i32) * ir0.powi(3i32)
+                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+    let x53 = x6 * x47;
+    let x54 = x7 * x11 * ir0;
+    let x55 = x31 - x2 * x10 * x11 * ir0.powi(3i32);
+    let x56 = d2 + rf * x2 * x4 * x7.powi(2i32) * x42;
+    let x57 = x17
         + rf
             * (x7
-                * (x58 + 3.0 * x59 + x32 * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x32 * ir0.powi(5i32)) - x32 * ir0
-                    - x19.powi(2i32) * x32 * ir0.powi(3i32)
-                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)))
-                + x6 * (x23 + x41 - x42 + x43));
-    let x74 = x27 + rf * (x45 + x7 * x69);
+                * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
+                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
+    let x58 = x8 * ir0;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    dq[3usize] = u4
-        * (x37 + x2 * (rr + x25 - x26)
-            + rf
-                * (x46 + 2.0 * x47 + 3.0 * x48 + x53 + x16.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                    + 2.0 * (x16 * x19.powi(2i32) * x31 * ir0.powi(3i32)) + x62 + x63
-                    + 3.0 * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        + u5 * x66 + u7 * x68;
-    dq[4usize] = u4 * x66
-        + u5 * x2
-            * (x5 * x40 - x26
+    dq[3usize] = u5 * x51 + u7 * x52
+        - u4
+            * (x15 - x28
+                - rf
+                    * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
+                        + x10.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x49
+                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
+    dq[4usize] = u4 * x51
+        - u5 * x2
+            * (x16 - x26
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x53 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32))) + x5 * x65))
-        + u7 * x2 * x4 * x73;
+                        * (2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
+                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x30))
+        + u7 * x2 * x4 * x57;
     dq[5usize] = 0.0;
-    dq[6usize] = u4 * x68 + u5 * x2 * x4 * x73
-        + u7
-            * (x37
-                + rf
-                    * (x46 + x53 + x62 + x63 + x32.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x32.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x32 * ir0)
-                        + 3.0 * (x19 * x20 * x32.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x32 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x32.powi(2i32) * ir0.powi(5i32))));
+    dq[6usize] = u4 * x52 + u5 * x2 * x4 * x57
+        - u7
+            * (x15
+                - rf
+                    * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x9.powi(2i32) * ir0)));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
-    dq[10usize] = x30;
+    dq[10usize] = x20;
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
     dq[13usize] = 0.0;
@@ -4416,7 +4036,7 @@ pub fn velocity_constraint_jacobian(
     dq[15usize] = 0.0;
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
-    dq[18usize] = x39;
+    dq[18usize] = x27;
     dq[19usize] = 0.0;
     dq[20usize] = 0.0;
     dq[21usize] = 0.0;
@@ -4424,75 +4044,68 @@ pub fn velocity_constraint_jacobian(
     dq[23usize] = 0.0;
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
-    dq[26usize] = x30;
-    dq[27usize] = u8 * rf * (x23 + x16.powi(2i32) * x19 * ir0.powi(3i32))
-        + u3 * (x2 * (x26 - rr - x25) - x37 + rf * (-x46 - x47 - x48))
-        + u5 * (rf * x71 + rf * x5 * x7 * x64)
-        + u7 * rf * x4 * (x6 * x51 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32));
-    dq[28usize] = u8 * rf * x4 * x7 * x71
-        + u3 * (x4 * (rf * x7 * (x2 * (x52 - x50) + x3 * x20 * ir0) + x3 * x36) - x34)
-        + u5
-            * (x4 * (x29 - d1 - x28 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x72 - d2))
-        + u7
+    dq[26usize] = x20;
+    dq[27usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
+        - u7 * rf * x4 * (x6 * x39 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32))
+        + u8 * rf * (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)));
+    dq[28usize] = -(u5
+        * (x4 * (d1 + x18 + x19 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
+            + x5 * x56) + u3 * (x23 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x39) + x40))
+        - u7
             * (d3 * x5 * x7
                 + rf
-                    * (x5 * (x44 + x45)
-                        + x2 * x4.powi(2i32) * x7
-                            * (x6 * x54 - x3 * x19 * ir0.powi(3i32))));
+                    * (x2 * x4.powi(2i32) * x7 * (x6 * x42 - x3 * x11 * ir0.powi(3i32))
+                        + x5 * (x31 - x32))) + u8 * rf * x4 * x7 * x55);
     dq[29usize] = 0.0;
-    dq[30usize] = u8 * rf * (x38 * ir0 + x16 * x19 * x32 * ir0.powi(3i32))
-        + u3 * (rf * (-x55 - x56 - x57) - x35)
-        + u5 * (rf * x2 * x19 * x32 * ir0.powi(3i32) + x5 * x74)
-        + u7 * x4 * (rf * (x70 + x6 * x60 - x3 * x19 * x32 * ir0.powi(3i32)) - x28);
+    dq[30usize] = -(u8 * rf * (x58 + x9 * x10 * x11 * ir0.powi(3i32))
+        + u5 * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x48)
+        + u3 * (x24 + rf * (x33 + x43 + x44))
+        + u7 * x4 * (x18 + rf * (x53 + x54 - x3 * x9 * x11 * ir0.powi(3i32))));
     dq[31usize] = 0.0;
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
-    dq[34usize] = x39;
-    dq[35usize] = u8 * rf * x4 * x7 * x16 * x19 * ir0.powi(3i32)
-        + u3 * rf * x4 * x7 * x51
-        + u4
-            * (x2 * (rf * x5 * x7 * x51 - x27 - rf * x6 * x20 * ir0)
-                - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x26 - rr - x5 * (d1 + x28 - x29) - rf * x6 * x64))
-        + u5 * (x2 * (x24 - x4 * x33) - rf * x3 * x4 * x7 * x64)
-        + u7
-            * (d3 * x20
+    dq[34usize] = x27;
+    dq[35usize] = u8 * rf * x4 * x7 * x10 * x11 * ir0.powi(3i32)
+        + u3 * rf * x4 * x7 * x39
+        + u5 * (x2 * (x14 + x4 * x21) + rf * x3 * x4 * x7 * x39)
+        - u4
+            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x17 - rf * x6 * x11 * ir0 - x50)
+                + x3 * (rr - x16 + x22 - rf * x6 * x39))
+        - u7
+            * (d3 * x11
                 + rf
-                    * (-(x20 * x32 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
-                        - x10 * x31 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
-    dq[36usize] = u8 * rf * x7
-        * (x2 * x4.powi(2i32) * x7 * x19 * ir0.powi(3i32) - x5 * ir0)
-        + u3
-            * (x26 + x5 * x36
-                + rf * x7 * (x2 * x4.powi(2i32) * x7 * x54 + x5 * x20 * ir0))
-        + u4
-            * (x2
-                * (x24 + x4 * (d1 + x28 + rf * x7 * (x2 * x5 * x7 * x54 - x23))
-                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x67)
-        + u5 * x3 * (x5 * x33 + x4 * (d2 - x72))
-        + u7 * x4
-            * (rf
-                * (x2 * x7
-                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
-                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
-                - d3 * x3 * x7);
+                    * (x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
+                        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32)));
+    dq[36usize] = -(u7 * x4
+        * (d3 * x3 * x7
+            + rf
+                * (x13
+                    + x2 * x7
+                        * (x5 * x11 * ir0.powi(3i32) - x58
+                            - x8 * x11.powi(2i32) * ir0.powi(3i32))
+                    - x3 * x6 * x11 * ir0))
+        - u3 * (x16 - x26 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x42))
+        + u5 * x3 * (x22 - x4 * x56)
+        - u4
+            * (rf * x2 * x3 * x4 * x6 * x7 * x42
+                + x2
+                    * (x14 + x4 * (d1 + x18 + rf * x7 * (x29 + x2 * x5 * x7 * x42))
+                        - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        + u8 * rf * x7 * (x5 * ir0 - x2 * x4.powi(2i32) * x7 * x11 * ir0.powi(3i32)));
     dq[37usize] = 0.0;
     dq[38usize] = x4
-        * (u8 * rf * (x6 * ir0 + x7 * x19 * x32 * ir0.powi(3i32)) - u5 * x3 * x74)
-        + u3 * x4 * x61
+        * (u8 * rf * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32)) - u5 * x3 * x48)
         + u4
-            * (x2 * x5 * x61 - rf * x19 * x32 * ir0.powi(3i32)
-                - x3 * (x28 + rf * (x6 * x69 - x70)))
-        + u7
-            * (d3 * x38
-                + rf
-                    * (-(x16 * x20 * ir0) - x5 * x19 * x32 * ir0.powi(3i32)
-                        - x10 * x13 * ir0 - x10 * x19 * x20 * x32 * ir0.powi(3i32)));
+            * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x48
+                - x3 * (x18 + rf * (x53 + x54)))
+        - u7
+            * (d3 * x8
+                - rf
+                    * (x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
+                        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32))) - u3 * x4 * x48;
     dq[39usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 3194 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2478 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -4533,437 +4146,344 @@ pub fn acceleration_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
-    let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x8 = x2 * x7 + x3 * x5 * x6;
+    let x9 = x3 * x7 - x2 * x5 * x6;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = d1 * x4;
-    let x25 = d2 * x5;
-    let x26 = x24 + x25;
-    let x27 = d1 * x5;
-    let x28 = d2 * x4;
-    let x29 = d3 * x7;
-    let x30 = d3 * x6;
-    let x31 = rf * x6 * x20 * ir0;
-    let x32 = rf * x7 * x20 * ir0;
-    let x33 = u5 * x2 * x4 * x7;
-    let x34 = u5 * x2 * x4 * x6;
-    let x35 = u1 * x0;
-    let x36 = u2 * x1;
-    let x37 = u2 * x0;
-    let x38 = u1 * x1;
-    let x39 = x15 - x14;
-    let x40 = x12 - x11;
-    let x41 = u5.powi(2i32) * x2 * x5 * x7;
-    let x42 = u5.powi(2i32) * x2 * x5 * x6;
-    let x43 = x32 - d1 - x30;
-    let x44 = u5 * x3 * x4 * x6;
-    let x45 = d2 * x3 * x5;
-    let x46 = d3 * x16;
-    let x47 = u5 * d2;
-    let x48 = u5 * d2 * x5;
-    let x49 = u7 * d3 * x6;
-    let x50 = u7 * d3 * x7;
-    let x51 = -d1 - x30;
-    let x52 = x5 * x51;
-    let x53 = u3 * x3;
-    let x54 = u4 * x5;
-    let x55 = d3 * x40;
-    let x56 = -x8 - x9;
-    let x57 = u4 * x3 * x4 * x7;
-    let x58 = u5 * x5 * x6;
-    let x59 = u7 * x4 * x7;
-    let x60 = u7 * x4 * x6;
-    let x61 = u5 * x5 * x7;
-    let x62 = u5.powi(2i32) * x3 * x5 * x7;
-    let x63 = u4 * x2 * x4 * x7;
-    let x64 = -(u3 * x1);
-    let x65 = u3 * x0;
-    let x66 = -(u3 * x0);
-    let x67 = -x35 - x36;
-    let x68 = u5 * x4 * x43;
-    let x69 = x28 - rr - x27;
-    let x70 = d1 + x30;
-    let x71 = u4.powi(2i32);
-    let x72 = u7 * x5;
-    let x73 = -u4 - x72;
-    let x74 = u5 * x4 * x6;
-    let x75 = x7 * x73 + x74;
-    let x76 = u7 + x54;
-    let x77 = x3 * x75 + x2 * x6 * x76;
-    let x78 = x2 * x69;
-    let x79 = -x24 - x25;
-    let x80 = -u4 - 2.0 * x72;
-    let x81 = u4 + x72;
-    let x82 = x7 * x81 - x74;
-    let x83 = x2 * x82 + x3 * x6 * x76;
-    let x84 = u5 * x4 * x7;
-    let x85 = x6 * x81 + x84;
-    let x86 = -u7 - x54;
-    let x87 = x2 * x85 + x3 * x7 * x86;
-    let x88 = rr + x27 - x28;
-    let x89 = x19 * ir0.powi(3i32);
-    let x90 = x19 * ir0;
-    let x91 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x92 = x3 * ir0;
-    let x93 = x6 * x20 * ir0;
-    let x94 = d1 + x30 - x32;
-    let x95 = x5 * x94;
-    let x96 = x6 * x73 - x84;
-    let x97 = x2 * x96 + x3 * x7 * x76;
-    let x98 = x6 * x80 - 2.0 * x84;
-    let x99 = -(2.0 * u7) - x54;
-    let x100 = u4 * (x3 * x98 + x2 * x7 * x99) - x41 + u7 * (2.0 * x34 + u7 * x20);
-    let x101 = 2.0 * x74 + x7 * x80;
-    let x102 = 2.0 * u7 + x54;
-    let x103 = u4 + 2.0 * x72;
-    let x104 = 2.0 * x84 + x6 * x103;
-    let x105 = x41 + u4 * (x3 * x104 + x2 * x7 * x102) + u7 * (u7 * x19 - 2.0 * x34);
-    let x106 = 2.0 * x24 + 2.0 * x25;
-    let x107 = x3 * x96;
-    let x108 = x2 * x7 * x86;
-    let x109 = x107 + x108;
-    let x110 = u5 * x43;
-    let x111 = x97 * ir0;
-    let x112 = x19 * x20 * x87 * ir0.powi(3i32);
-    let x113 = x111 + x112;
-    let x114 = u7 * x6 * x20 * ir0;
-    let x115 = x50 + rf * (x7 * x113 + x114);
-    let x116 = -x111 - x112;
-    let x117 = u4 * x2 * ir0;
-    let x118 = x3 * x19 * x87 * ir0.powi(3i32);
-    let x119 = u7 * x7 * x20 * ir0;
-    let x120 = x92 + x93;
-    let x121 = x5 * x120;
-    let x122 = x20 * x109 * ir0;
-    let x123 = x16 * x97 * ir0;
-    let x124 = x16 * x19 * x20 * x87 * ir0.powi(3i32);
-    let x125 = x109 * ir0;
-    let x126 = x16 * x19 * x87 * ir0.powi(3i32);
-    let x127 = u4 * (rr - x28 + x95);
-    let x128 = u4 * (x29 + x31);
-    let x129 = x47 - x50 + rf * (x7 * x116 - x114);
-    let x130 = u5 * x4 * x94;
-    let x131 = x6 * x113;
-    let x132 = u5 * ir0;
-    let x133 = u5 * x5 * x43;
-    let x134 = u5 * x4 * x115;
-    let x135 = x2 * x75 + x3 * x6 * x86;
-    let x136 = u4 * x2 * x4 * x6 + x3 * (-x58 - x59);
-    let x137 = x61 - x60;
-    let x138 = u7 * x56;
-    let x139 = u5.powi(2i32);
-    let x140 = u7.powi(2i32);
-    let x141 = x20.powi(2i32) * ir0;
-    let x142 = x16 * x39 * ir0;
-    let x143 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x144 = -x141 - x142 - x143;
-    let x145 = x39 * ir0;
-    let x146 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x147 = -x145 - x146;
-    let x148 = x2 * (x60 - x61) - x57;
-    let x149 = x16 * ir0;
-    let x150 = x149 - x146;
-    let x151 = x19 * x20 * ir0.powi(3i32);
-    let x152 = x22 - x151;
-    let x153 = x20 * x56 * ir0;
-    let x154 = x13 * x16 * ir0;
-    let x155 = x16 * x19 * x20 * x40 * ir0.powi(3i32);
-    let x156 = -x153 - x154 - x155;
-    let x157 = x13 * ir0;
-    let x158 = x19 * x20 * x40 * ir0.powi(3i32);
-    let x159 = -x157 - x158;
-    let x160 = x7 * x159 - x93;
-    let x161 = rf * x160 - x29;
-    let x162 = x19.powi(2i32) * ir0;
-    let x163 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x164 = x145 + x146;
-    let x165 = x90 - x23 - x89 - x91;
-    let x166 = x45
+    let x13 = ir0;
+    let x14 = d1 * x4;
+    let x15 = d2 * x5;
+    let x16 = x14 + x15;
+    let x17 = d3 * x9;
+    let x18 = d1 * x5;
+    let x19 = d2 * x4;
+    let x20 = d3 * x7;
+    let x21 = d3 * x6;
+    let x22 = rf * x6 * x11 * ir0;
+    let x23 = rf * x7 * x11 * ir0;
+    let x24 = u1 * x0;
+    let x25 = u2 * x1;
+    let x26 = u2 * x0;
+    let x27 = u1 * x1;
+    let x28 = x26 - x27;
+    let x29 = d1 + x21 + x23;
+    let x30 = x5 * x29;
+    let x31 = d2 * x3 * x5;
+    let x32 = d3 * x10;
+    let x33 = u5 * d2;
+    let x34 = u5 * d2 * x5;
+    let x35 = u7 * d3 * x6;
+    let x36 = u7 * d3 * x7;
+    let x37 = d1 + x21;
+    let x38 = x5 * x37;
+    let x39 = u3 * x3;
+    let x40 = u4 * x5;
+    let x41 = u4 * x3 * x4 * x7;
+    let x42 = u5 * x5 * x6;
+    let x43 = u7 * x4 * x7;
+    let x44 = u7 * x4 * x6;
+    let x45 = u5 * x5 * x7;
+    let x46 = u4 * x2 * x4 * x7;
+    let x47 = -(u3 * x1);
+    let x48 = u3 * x0;
+    let x49 = -(u3 * x0);
+    let x50 = x24 + x25;
+    let x51 = u5 * x4 * x29;
+    let x52 = rr + x18 - x19;
+    let x53 = u7 * x5;
+    let x54 = u4 + x53;
+    let x55 = u5 * x4 * x6;
+    let x56 = x55 - x7 * x54;
+    let x57 = u7 + x40;
+    let x58 = x3 * x56 + x2 * x6 * x57;
+    let x59 = x2 * x52;
+    let x60 = u4 + 2.0 * x53;
+    let x61 = x3 * x6 * x57 - x2 * x56;
+    let x62 = u5 * x4 * x7;
+    let x63 = x6 * x54 + x62;
+    let x64 = x2 * x63 - x3 * x7 * x57;
+    let x65 = x11 * ir0;
+    let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
+    let x67 = x3 * ir0;
+    let x68 = x6 * x11 * ir0;
+    let x69 = x67 - x68;
+    let x70 = x8 * x11 * ir0;
+    let x71 = 2.0 * x55 - x7 * x60;
+    let x72 = 2.0 * u7 + x40;
+    let x73 = u5.powi(2i32) * x2 * x5 * x6 + u4 * (x3 * x71 + x2 * x6 * x72)
+        + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * x9);
+    let x74 = 2.0 * x62 + x6 * x60;
+    let x75 = u5.powi(2i32) * x2 * x5 * x7 + u4 * (x3 * x74 + x2 * x7 * x72)
+        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x11);
+    let x76 = 2.0 * x14 + 2.0 * x15;
+    let x77 = x3 * x63;
+    let x78 = x2 * x7 * x57;
+    let x79 = x77 + x78;
+    let x80 = u5 * x29;
+    let x81 = x64 * ir0;
+    let x82 = x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x83 = x81 + x82;
+    let x84 = u7 * x6 * x11 * ir0;
+    let x85 = rf * (x84 + x7 * x83);
+    let x86 = x36 - x85;
+    let x87 = u4 * x2 * ir0;
+    let x88 = x3 * x11 * x64 * ir0.powi(3i32);
+    let x89 = u7 * x7 * x11 * ir0;
+    let x90 = x6 * x83;
+    let x91 = x10 * x64 * ir0;
+    let x92 = x10 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x93 = x11 * x79 * ir0;
+    let x94 = x10 * x11 * x64 * ir0.powi(3i32);
+    let x95 = x79 * ir0;
+    let x96 = u4 * (rr - x19 + x30);
+    let x97 = u4 * (x20 - x22);
+    let x98 = x33 - x36 + x85;
+    let x99 = u3 * x11 * ir0 + u8 * ir0;
+    let x100 = u5 * ir0;
+    let x101 = x11 * x58 * ir0;
+    let x102 = x8 * x64 * ir0;
+    let x103 = x8 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x104 = u5 * x5 * x29;
+    let x105 = u5 * x4 * x86;
+    let x106 = x11.powi(2i32) * ir0;
+    let x107 = u4 * x3 * x52;
+    let x108 = x42 + x43;
+    let x109 = u4 * x2 * x4 * x6 - x3 * x108;
+    let x110 = x44 - x45;
+    let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
+    let x112 = u7 * x8;
+    let x113 = x10.powi(2i32) * ir0;
+    let x114 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let x115 = x106 - x113 - x114;
+    let x116 = x10 * ir0;
+    let x117 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x118 = x116 + x117;
+    let x119 = x41 - x2 * x110;
+    let x120 = x3 * x37;
+    let x121 = x11.powi(2i32) * ir0.powi(3i32);
+    let x122 = x13 + x121;
+    let x123 = x9 * x10 * ir0;
+    let x124 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x125 = x70 + x123 + x124;
+    let x126 = x9 * ir0;
+    let x127 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x128 = x126 + x127;
+    let x129 = x68 - x7 * x128;
+    let x130 = x20 - rf * x129;
+    let x131 = x11.powi(4i32) * ir0.powi(3i32);
+    let x132 = rf * x5 * x7 * x118;
+    let x133 = x31
         + x4
-            * (rf * x7
-                * (x2
-                    * (x145 + 3.0 * x146 - x149 + x16 * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                        + x19.powi(2i32) * x39 * ir0.powi(3i32)
-                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                    + x3 * x165) + x3 * x70);
-    let x167 = x4 * (d1 + x30 + rf * x7 * (x2 * x5 * x7 * x152 - x23));
-    let x168 = x25 + x167;
-    let x169 = x151 - x22;
-    let x170 = x46
+            * (x120
+                - rf * x7
+                    * (x2
+                        * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x66));
+    let x134 = x4 * (d1 + x21 + rf * x7 * (x65 + x2 * x5 * x7 * x122));
+    let x135 = x15 + x134;
+    let x136 = x32
         + rf
-            * (x153 + x154 + 3.0 * x155 + x19 * x56 * ir0.powi(3i32)
-                + x16 * x40 * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x40 * ir0.powi(5i32)) + x39 * x40 * ir0
-                + x19.powi(2i32) * x39 * x40 * ir0.powi(3i32) + x10 * x19 * ir0
-                + x19.powi(2i32) * x20 * x56 * ir0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)));
-    let x171 = x157 + x158;
-    let x172 = x6 * x171;
-    let x173 = x7 * x20 * ir0;
-    let x174 = x30 + rf * (x172 - x173);
-    let x175 = x2 * x16 * x19 * ir0.powi(3i32) - x92;
-    let x176 = rf * x2 * x4 * x7.powi(2i32) * x169;
-    let x177 = x29
+            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - x8 * x11 * ir0.powi(3i32)
+                - x9 * x10 * ir0.powi(3i32)
+                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+                + x8 * x11.powi(3i32) * ir0.powi(3i32)
+                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+    let x137 = x6 * x128;
+    let x138 = x7 * x11 * ir0;
+    let x139 = x137 + x138;
+    let x140 = x21 + rf * x139;
+    let x141 = x67 - x2 * x10 * x11 * ir0.powi(3i32);
+    let x142 = d2 + rf * x2 * x4 * x7.powi(2i32) * x122;
+    let x143 = x20
         + rf
             * (x7
-                * (x157 + 3.0 * x158 + x40 * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x40 * ir0.powi(5i32)) - x40 * ir0
-                    - x19.powi(2i32) * x40 * ir0.powi(3i32)
-                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)))
-                + x6 * (x23 + x89 - x90 + x91));
-    let x178 = x93 + x7 * x171;
-    let x179 = x29 + rf * x178;
-    let x180 = x2 * ir0;
-    let x181 = x3 * x16 * x19 * ir0.powi(3i32);
-    let x182 = x6 * x147 - x180 - x181;
-    let x183 = -(x20 * x40 * ir0) - x5 * x16 * x19 * ir0.powi(3i32) - x10 * x39 * ir0
-        - x10 * x16 * x19 * x20 * ir0.powi(3i32);
-    let x184 = x3 * x19 * ir0.powi(3i32);
-    let x185 = x6 * x152 - x184;
-    let x186 = x10 * ir0 - x5 * x19 * ir0.powi(3i32) - x10 * x19 * x20 * ir0.powi(3i32);
-    let x187 = x3 * x6 * x20 * ir0;
-    let x188 = x6 * x159;
-    let x189 = x3 * x19 * x40 * ir0.powi(3i32);
-    let x190 = -(x16 * x20 * ir0) - x5 * x19 * x40 * ir0.powi(3i32) - x10 * x13 * ir0
-        - x10 * x19 * x20 * x40 * ir0.powi(3i32);
-    let x191 = x6 * ir0;
-    let x192 = x7 * x19 * x40 * ir0.powi(3i32);
-    let x193 = u4 * d2 * x2;
-    let x194 = -(2.0 * u4) - 2.0 * x72;
-    let x195 = 2.0 * u4 + 2.0 * x72;
-    let x196 = x23 + x16.powi(2i32) * x19 * ir0.powi(3i32);
-    let x197 = x56 * ir0 + x16 * x19 * x40 * ir0.powi(3i32);
-    let x198 = x3 * x85 + x2 * x7 * x76;
-    let x199 = x62 + u4 * (x2 * x98 + x3 * x7 * x102) + u7 * (u7 * x39 - 2.0 * x44);
-    let x200 = x57 + x2 * x137;
-    let x201 = u5 * u7 * x5 * x6;
-    let x202 = 2.0 * x61 - 2.0 * x60;
-    let x203 = x2 * (x4 * x7 * (-x71 - x139 - x140) - 2.0 * x201) + u4 * x3 * x202;
-    let x204 = x71 + x139 + x140;
-    let x205 = 2.0 * x60 - 2.0 * x61;
-    let x206 = u4 * (x3 * (x7 * x103 - 2.0 * x74) + x2 * x6 * x99) - x42
-        + u7 * (u7 * x13 - 2.0 * x33);
-    let x207 = x0 * u2d - x1 * u1d + u3 * x67;
-    let x208 = u3 * (x38 - x37) - x0 * u1d - x1 * u2d;
-    let x209 = x16 * x19 * x97 * ir0.powi(3i32);
-    let x210 = x198 * ir0;
-    let x211 = x16 * x20 * x87 * ir0.powi(3i32);
-    let x212 = x19 * x39 * x87 * ir0.powi(3i32);
-    let x213 = x19 * x20 * x109 * ir0.powi(3i32);
-    let x214 = x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
-    let x215 = x209 + x210 + x211 + x212 + x213 + 3.0 * x214;
-    let x216 = x7 * x215 + u7 * x6 * x164;
-    let x217 = -x209 - x210 - x211 - x212 - x213 - 3.0 * x214;
-    let x218 = u4 * ir0;
-    let x219 = x16 * x87 * ir0.powi(3i32);
-    let x220 = x19 * x109 * ir0.powi(3i32);
-    let x221 = x16 * x19.powi(2i32) * x87 * ir0.powi(5i32);
-    let x222 = u4 * x16 * x19 * ir0.powi(3i32);
-    let x223 = x19 * x87 * ir0.powi(3i32);
-    let x224 = -x222 - x223;
-    let x225 = x3 * x137;
-    let x226 = x225 - x63;
-    let x227 = x19 * x97 * ir0.powi(3i32);
-    let x228 = x20 * x87 * ir0.powi(3i32);
-    let x229 = x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
-    let x230 = x227 - x223 + x228 + 3.0 * x229;
-    let x231 = x200 * ir0;
-    let x232 = x19 * x20 * x148 * ir0.powi(3i32);
-    let x233 = x2 * x4 * (x7 * x230 + u7 * x6 * x169) + x231 + x232;
-    let x234 = x223 - x227 - x228 - 3.0 * x229;
-    let x235 = x87 * ir0.powi(3i32);
-    let x236 = x19.powi(2i32) * x87 * ir0.powi(5i32);
-    let x237 = -x235 - 3.0 * x236;
-    let x238 = x235 + 3.0 * x236;
-    let x239 = u8 * (x219 + x220 + 3.0 * x221);
-    let x240 = x16 * x19 * u8d * ir0.powi(3i32);
-    let x241 = u8d * ir0;
-    let x242 = u8 * x19 * x87 * ir0.powi(3i32);
-    let x243 = u3 * x113 - x241 - x242;
-    let x244 = u5 * x20 * ir0 - x231 - x232;
-    let x245 = x19 * x148 * ir0.powi(3i32);
-    let x246 = x3 * x82 + x2 * x6 * x86;
-    let x247 = u7 * x20 * ir0;
-    let x248 = x19 * x40 * x97 * ir0.powi(3i32);
-    let x249 = x83 * ir0;
-    let x250 = x20 * x40 * x87 * ir0.powi(3i32);
-    let x251 = x13 * x19 * x87 * ir0.powi(3i32);
-    let x252 = x19 * x20 * x135 * ir0.powi(3i32);
-    let x253 = x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32);
-    let x254 = x248 - x247 + x249 + x250 + x251 + x252 + 3.0 * x253;
-    let x255 = x111 + x112 + u7 * x171;
-    let x256 = x49 + rf * (x7 * x254 + x6 * x255);
-    let x257 = x247 - x248 - x249 - x250 - x251 - x252 - 3.0 * x253;
-    let x258 = x40 * x87 * ir0.powi(3i32);
-    let x259 = x19 * x135 * ir0.powi(3i32);
-    let x260 = x19.powi(2i32) * x40 * x87 * ir0.powi(5i32);
-    let x261 = -x258 - x259 - 3.0 * x260;
-    let x262 = x258 + x259 + 3.0 * x260;
-    let x263 = u8 * x16 * x19 * ir0.powi(3i32);
-    let x264 = u3 * x147 + x263;
-    let x265 = -x219 - x220 - 3.0 * x221;
-    let x266 = x40 * x97 * ir0;
-    let x267 = x19 * x20 * x40 * x87 * ir0.powi(3i32);
-    let x268 = u5 * rf * x4 * x7 * x164;
-    let x269 = u8 * x19 * ir0.powi(3i32);
-    let x270 = u3 * x152 + x269;
-    let x271 = u3 * x20 * ir0 - u8 * ir0;
-    let x272 = u5 * x3 * x43;
-    let x273 = u7 * x159 - x111 - x112;
-    let x274 = -(u4 * x174) - u5 * x4 * x179;
-    let x275 = -(2.0 * u7) - 2.0 * x54;
-    let x276 = x3 * (x6 * x194 - 2.0 * x84) + x2 * x7 * x275;
-    let x277 = 2.0 * x74 + x7 * x194;
-    let x278 = 2.0 * u7 + 2.0 * x54;
-    let x279 = 2.0 * x84 + x6 * x195;
-    let x280 = x2 * x205 - 2.0 * x57;
-    let x281 = x2 * x277 + x3 * x6 * x275;
-    let x282 = rf * (x114 + x7 * (x111 + x112 + u5 * x2 * x4 * x7 * x169));
+                * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
+                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
+    let x144 = x6 * x118 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32);
+    let x145 = x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
+        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x146 = x6 * x122 - x3 * x11 * ir0.powi(3i32);
+    let x147 = x5 * x69;
+    let x148 = x8 * ir0;
+    let x149 = x5 * x11 * ir0.powi(3i32) - x148 - x8 * x11.powi(2i32) * ir0.powi(3i32);
+    let x150 = x3 * x6 * x11 * ir0;
+    let x151 = x3 * x9 * x11 * ir0.powi(3i32);
+    let x152 = x137 + x138 - x151;
+    let x153 = x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
+        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x155 = x148 + x9 * x10 * x11 * ir0.powi(3i32);
+    let x156 = u4 * d2 * x2;
+    let x157 = 2.0 * u4 + 2.0 * x53;
+    let x158 = 2.0 * x42 + 2.0 * x43;
+    let x159 = 2.0 * x44 - 2.0 * x45;
+    let x160 = x2 * (x4 * x7 * x111 + 2.0 * (u5 * u7 * x5 * x6)) + u4 * x3 * x159;
+    let x161 = u4 * x2 * x16;
+    let x162 = 2.0 * x18 - 2.0 * x19;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x50;
+    let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
+    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+        - x11.powi(2i32) * x79 * ir0.powi(3i32);
+    let x166 = x7 * x165 + u7 * x6 * x118;
+    let x167 = x10 * x64 * ir0.powi(3i32);
+    let x168 = x10 * x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x169 = x11 * x79 * ir0.powi(3i32);
+    let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
+    let x171 = x6 * x165;
+    let x172 = u4 * x10 * x11 * ir0.powi(3i32);
+    let x173 = x11 * x64 * ir0.powi(3i32);
+    let x174 = x172 + x173;
+    let x175 = u7 * x7 * x118;
+    let x176 = x3 * x110;
+    let x177 = x46 + x176;
+    let x178 = 3.0 * x173 + 3.0 * (x11.powi(3i32) * x64 * ir0.powi(5i32));
+    let x179 = u7 * x6 * x122 + x7 * x178;
+    let x180 = x119 * ir0;
+    let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
+    let x182 = x2 * x4 * x179 - x180 - x181;
+    let x183 = x64 * ir0.powi(3i32);
+    let x184 = x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x185 = x183 + 3.0 * x184;
+    let x186 = x6 * x178;
+    let x187 = u7 * x7 * x122;
+    let x188 = u3 * x165;
+    let x189 = x167 + 3.0 * x168 - x169;
+    let x190 = u8 * x189;
+    let x191 = x10 * x11 * u8d * ir0.powi(3i32);
+    let x192 = u8d * ir0 + u8 * x11 * x64 * ir0.powi(3i32) + u3 * x83;
+    let x193 = x180 + x181 + u5 * x11 * ir0;
+    let x194 = x11 * x119 * ir0.powi(3i32);
+    let x195 = x100 + x194;
+    let x196 = x9 * x11 * x64 * ir0.powi(3i32);
+    let x197 = x61 * ir0;
+    let x198 = x9 * x11.powi(3i32) * x64 * ir0.powi(5i32);
+    let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
+    let x200 = u7 * x11 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
+    let x201 = x81 + x82 - u7 * x128;
+    let x202 = x7 * x200 - x6 * x201;
+    let x203 = x35 + rf * x202;
+    let x204 = x9 * x64 * ir0.powi(3i32);
+    let x205 = x9 * x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x206 = x204 + 3.0 * x205 + x11 * x61 * ir0.powi(3i32);
+    let x207 = x7 * x201;
+    let x208 = x6 * x200;
+    let x209 = x8 * x11 * x64 * ir0.powi(3i32);
+    let x210 = x58 * ir0;
+    let x211 = u3 * x118;
+    let x212 = u8 * x10 * x11 * ir0.powi(3i32);
+    let x213 = x211 + x212;
+    let x214 = x9 * x64 * ir0;
+    let x215 = x9 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x216 = u5 * rf * x4 * x7 * x118;
+    let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
+    let x218 = u5 * x3 * x29;
+    let x219 = u3 * x129;
+    let x220 = u8 * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32));
+    let x221 = u4 * x140 + u5 * x4 * x130;
+    let x222 = 2.0 * x55 - x7 * x157;
+    let x223 = 2.0 * u7 + 2.0 * x40;
+    let x224 = 2.0 * x62 + x6 * x157;
+    let x225 = x3 * x224 + x2 * x7 * x223;
+    let x226 = 2.0 * x41 - x2 * x159;
+    let x227 = x3 * x6 * x223 - x2 * x222;
+    let x228 = rf * (x84 + x7 * (x81 + x82 + u5 * x2 * x4 * x7 * x122));
+    let x229 = x81 + x82 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
     dq[3usize] = rf
-        * (9.0 * (x16 * x19 * x87.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x87 * x109 * ir0.powi(3i32))
-            + 15.0 * (x16 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x109 * ir0.powi(5i32))
-            + 6.0 * (x16 * x19 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x109 * ir0)
-            + 2.0 * (x87 * x198 * ir0)
-            + 3.0 * (x16 * x20 * x87.powi(2i32) * ir0.powi(3i32))
-            + 3.0 * (x19 * x39 * x87.powi(2i32) * ir0.powi(3i32))
-            + 18.0 * (x16 * x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x109 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x109 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x198 * ir0.powi(3i32))
-            + 6.0 * (x16 * x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
-            + 3.0 * (x19.powi(3i32) * x39 * x87.powi(2i32) * ir0.powi(5i32))
-            + 15.0 * (x16 * x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x109 * ir0.powi(5i32))
-            + x16 * x100 * ir0.powi(3i32) + x19 * x199 * ir0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(2i32) * x100 * ir0.powi(5i32)) + x39 * x100 * ir0
-            + 3.0 * (x16 * x19 * x20 * x100 * ir0.powi(3i32)) + x20 * x199 * ir0
-            + x16 * x105 * ir0 + x16 * x19.powi(2i32) * x105 * ir0.powi(3i32)
-            + x19
-                * (u4 * (x2 * x104 + x3 * x7 * x99) - x62 + u7 * (2.0 * x44 + u7 * x16))
-                * ir0 + x19.powi(2i32) * x39 * x100 * ir0.powi(3i32)
-            + x19.powi(2i32) * x20 * x199 * ir0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
-        + u4 * (u4 * x3 * x69 + u5 * x2 * x106) + u5.powi(2i32) * x3 * (x28 - x27)
-        + d3
-            * (u4 * (x2 * x101 + x3 * x6 * x99) - u5.powi(2i32) * x3 * x5 * x6
-                + u7 * (x138 - 2.0 * (u5 * x3 * x4 * x7)))
-        + u4d
-            * (x55 + x2 * x88
-                + rf
-                    * (x141 + 2.0 * x142 + 3.0 * x143 + x151
-                        + x16.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x39 * ir0.powi(3i32)) + x162
-                        + x163
-                        + 3.0
-                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        + u5d * x166 + u7d * x170;
+        * (x66
+            * (u5.powi(2i32) * x3 * x5 * x7 - u4 * (x2 * x74 - x3 * x7 * x72)
+                - u7 * (2.0 * (u5 * x3 * x4 * x6) + u7 * x10))
+            + 9.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(5i32))
+            - 2.0 * (x64 * x79 * ir0.powi(3i32))
+            + 15.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+            - 6.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(5i32))
+            - 12.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(3i32))
+            - 27.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+            + 10.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(3i32))
+            - 15.0 * (x10 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x11.powi(4i32) * x64 * x79 * ir0.powi(5i32))
+            + 4.0 * (x64 * x79 * ir0) - x10 * x75 * ir0.powi(3i32)
+            - 3.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(5i32))
+            + 5.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(3i32))
+            + 3.0 * (x10 * x11.powi(4i32) * x75 * ir0.powi(5i32))
+            + 2.0 * (x10 * x75 * ir0))
+        - d3
+            * (u5.powi(2i32) * x3 * x5 * x6 + u4 * (x3 * x6 * x72 - x2 * x71)
+                + u7 * (2.0 * (u5 * x3 * x4 * x7) + x112)) + u5d * x133 + u7d * x136
+        - u4d
+            * (x17 - x59
+                - rf
+                    * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
+                        + x10.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x131
+                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - u5 * x2 * x76);
     dq[4usize] = rf
         * (x2 * x4 * x7
-            * (9.0 * (x19 * x87.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
-                + 6.0 * (x19 * x87 * x97 * ir0.powi(3i32))
-                + 3.0 * (x20 * x87.powi(2i32) * ir0.powi(3i32))
-                - 3.0 * (x19 * x87.powi(2i32) * ir0.powi(3i32))
-                + 18.0 * (x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
-                + 6.0 * (x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
-                - 3.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
-                + x100 * ir0.powi(3i32) + 3.0 * (x19.powi(2i32) * x100 * ir0.powi(5i32))
-                + 3.0 * (x19 * x20 * x100 * ir0.powi(3i32)) - x100 * ir0 + x105 * ir0
-                + x19.powi(2i32) * x105 * ir0.powi(3i32)
-                - x19.powi(2i32) * x100 * ir0.powi(3i32)
-                + 3.0 * (x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
-            + 2.0 * (x87 * x148 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x148 * ir0.powi(5i32))
-            + 2.0 * (x97 * x148 * ir0) + 2.0 * (x87 * x200 * ir0)
-            + 6.0 * (x19 * x20 * x87 * x148 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x148 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x200 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x148 * ir0.powi(5i32))
-            + x19 * x203 * ir0.powi(3i32) + x20 * x203 * ir0
-            + x19 * (x2 * (2.0 * x201 + x4 * x7 * x204) + u4 * x3 * x205) * ir0
-            + x19.powi(2i32) * x20 * x203 * ir0.powi(3i32))
-        + u4 * (u4 * x2 * x26 + u5 * x3 * (2.0 * x28 - 2.0 * x27))
-        + u5.powi(2i32) * x2 * x26
-        + d3
-            * (x2 * (x4 * x6 * x204 - 2.0 * (u5 * u7 * x5 * x7))
-                + u4 * x3 * (-(2.0 * x58) - 2.0 * x59)) + u4d * x166
-        + x2 * u5d
-            * (x5 * x70 - x28
+            * (9.0 * (x11 * x64.powi(2i32) * ir0.powi(5i32))
+                + 15.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+                - 12.0 * (x11 * x64.powi(2i32) * ir0.powi(3i32))
+                - 27.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+                - 15.0 * (x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+                - x75 * ir0.powi(3i32) - 3.0 * (x11.powi(2i32) * x75 * ir0.powi(5i32))
+                + 5.0 * (x11.powi(2i32) * x75 * ir0.powi(3i32))
+                + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0))
+            - 2.0 * (x64 * x119 * ir0.powi(3i32))
+            - 6.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(5i32))
+            + 10.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(3i32))
+            + 6.0 * (x11.powi(4i32) * x64 * x119 * ir0.powi(5i32))
+            + 4.0 * (x64 * x119 * ir0) - x11 * x160 * ir0.powi(3i32)
+            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (x11 * x160 * ir0))
+        + u4 * (x161 - u5 * x3 * x162) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (u5 * u7 * x5 * x7) - x4 * x6 * x111) + u4 * x3 * x158)
+        + u4d * x133
+        - x2 * u5d
+            * (x19 - x38
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x151 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x5 * x165)) + x2 * x4 * u7d * x177;
+                        * (2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x66))
+        + x2 * x4 * u7d * x143;
     dq[5usize] = 0.0;
-    dq[6usize] = rf
-        * (9.0 * (x19 * x40 * x87.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x87 * x135 * ir0.powi(3i32))
-            + 15.0 * (x19.powi(3i32) * x40 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x135 * ir0.powi(5i32))
-            + 6.0 * (x19 * x40 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x135 * ir0)
-            + 2.0 * (x83 * x87 * ir0)
-            + 3.0 * (x20 * x40 * x87.powi(2i32) * ir0.powi(3i32))
-            + 3.0 * (x13 * x19 * x87.powi(2i32) * ir0.powi(3i32))
-            + 18.0 * (x19.powi(2i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x135 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x135 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x83 * x87 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x40 * x87 * x97 * ir0.powi(5i32))
-            + 3.0 * (x13 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
-            + 15.0 * (x19.powi(4i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x135 * ir0.powi(5i32))
-            + x40 * x100 * ir0.powi(3i32) + x19 * x206 * ir0.powi(3i32)
-            + 3.0 * (x19.powi(2i32) * x40 * x100 * ir0.powi(5i32)) + x13 * x100 * ir0
-            + 3.0 * (x19 * x20 * x40 * x100 * ir0.powi(3i32)) + x20 * x206 * ir0
-            + x40 * x105 * ir0 + x19.powi(2i32) * x40 * x105 * ir0.powi(3i32)
-            + x19
-                * (x42 + u4 * (x3 * x101 + x2 * x6 * x102) + u7 * (2.0 * x33 + u7 * x40))
-                * ir0 + x13 * x19.powi(2i32) * x100 * ir0.powi(3i32)
-            + x19.powi(2i32) * x20 * x206 * ir0.powi(3i32)
-            + 3.0 * (x19.powi(3i32) * x20 * x40 * x100 * ir0.powi(5i32))) + d3 * x100
-        + u4d * x170 + x2 * x4 * u5d * x177
+    dq[6usize] = -(rf
+        * (9.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(5i32))
+            + 2.0 * (x61 * x64 * ir0.powi(3i32))
+            + 15.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(5i32))
+            - 12.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(3i32))
+            - 27.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+            - 10.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(3i32))
+            - 15.0 * (x9 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+            - 6.0 * (x11.powi(4i32) * x61 * x64 * ir0.powi(5i32))
+            - 4.0 * (x61 * x64 * ir0) + x11 * x73 * ir0.powi(3i32)
+            - x9 * x75 * ir0.powi(3i32)
+            - 3.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(5i32))
+            - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            + 5.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(3i32))
+            + 3.0 * (x9 * x11.powi(4i32) * x75 * ir0.powi(5i32))
+            - 2.0 * (x11 * x73 * ir0) + 2.0 * (x9 * x75 * ir0)) + d3 * x75 - u4d * x136
+        - x2 * x4 * u5d * x143
         + u7d
-            * (x55
-                + rf
-                    * (x141 + x151 + x162 + x163 + x40.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x40 * ir0)
-                        + 3.0 * (x19 * x20 * x40.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x40 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x40.powi(2i32) * ir0.powi(5i32))));
+            * (x17
+                - rf
+                    * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x9.powi(2i32) * ir0))));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
-    dq[10usize] = x207;
+    dq[10usize] = x163;
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
     dq[13usize] = 0.0;
@@ -4971,7 +4491,7 @@ pub fn acceleration_constraint_jacobian(
     dq[15usize] = 0.0;
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
-    dq[18usize] = x208;
+    dq[18usize] = x164;
     dq[19usize] = 0.0;
     dq[20usize] = 0.0;
     dq[21usize] = 0.0;
@@ -4979,290 +4499,251 @@ pub fn acceleration_constraint_jacobian(
     dq[23usize] = 0.0;
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
-    dq[26usize] = x207;
+    dq[26usize] = x163;
     dq[27usize] = rf
-        * (u7
-            * (x4
-                * (x6 * x217 + x3 * (x218 - x219 - x220 - 3.0 * x221) + u7 * x7 * x164
-                    + x2 * x224) + u5 * x5 * (x6 * x164 + x180 + x181))
+        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - u5 * x5 * x144)
             + u3
-                * (-(x39 * x109 * ir0) - 2.0 * (x16 * x19 * x20 * x109 * ir0.powi(3i32))
-                    - 2.0 * (x20 * x97 * ir0)
-                    - x16.powi(2i32) * x19 * x97 * ir0.powi(3i32) - x16 * x198 * ir0
-                    - x19 * x20.powi(2i32) * x87 * ir0.powi(3i32)
-                    - x16.powi(2i32) * x20 * x87 * ir0.powi(3i32)
-                    - x16 * x19 * x39 * x87 * ir0.powi(3i32)
-                    - 3.0
-                        * (x16.powi(2i32) * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-            + u5 * (x2 * (x219 - x218 + x220 + 3.0 * x221) + x3 * x224)
-            + u8
-                * (x111 + x112 + 2.0 * (x16 * x19 * x109 * ir0.powi(3i32))
-                    + x16.powi(2i32) * x87 * ir0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * x87 * ir0.powi(5i32)))
-            + u8d * x196) + u3 * (u4 * x3 * x88 + u5 * x2 * x79 - d3 * x135)
-        + u5.powi(2i32) * rf * x4 * x7 * x164 + u5 * rf * x5 * x216
-        + u3d * (x78 - x55 + rf * x144) + u5d * (rf * x175 + rf * x5 * x7 * x164)
-        + rf * x4 * u7d * x182;
-    dq[28usize] = x134
+                * (3.0 * (x10.powi(2i32) * x11 * x64 * ir0.powi(3i32))
+                    - 2.0 * (x11 * x64 * ir0) - 2.0 * (x10 * x79 * ir0)
+                    - x11.powi(3i32) * x64 * ir0.powi(3i32)
+                    + 3.0 * (x10.powi(2i32) * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                    - 2.0 * (x10 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+            - u8
+                * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
+                    - 3.0 * (x10.powi(2i32) * x11.powi(2i32) * x64 * ir0.powi(5i32))
+                    + 2.0 * (x10 * x11 * x79 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - u5 * x2 * x16)
+        - u5.powi(2i32) * rf * x4 * x7 * x118 - u5 * rf * x5 * x166
+        - u5d * (x132 + rf * x141) + u3d * (x17 - x59 - rf * x115)
+        + rf * x4 * u7d * x144;
+    dq[28usize] = x105
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
                             * (x4
-                                * (x6 * x234 + u7 * x7 * x169 + x3 * x237
-                                    - u4 * x2 * x19 * ir0.powi(3i32))
-                                + u5 * x5 * (x184 + x6 * x169))
-                            + u3 * (x125 + x126 - x209 - x211 - x213 - 3.0 * x214)
-                            + u5 * (x2 * x238 - u4 * x3 * x19 * ir0.powi(3i32)) + x239
-                            + x240) + x3 * x243) + u7 * (x6 * x244 + x3 * (x132 - x245)))
-                + u7 * x5 * (x117 + x118 - x119 + x131)
-                + u3
-                    * (-(x20 * x226 * ir0) - x16 * x200 * ir0
-                        - x16 * x19 * x20 * x148 * ir0.powi(3i32))
-                + u8 * (x226 * ir0 + x16 * x19 * x148 * ir0.powi(3i32))
-                + u5 * x2 * x19 * x148 * ir0.powi(3i32))
+                                * (x186 - u4 * x2 * x11 * ir0.powi(3i32) - x3 * x185 - x187)
+                                - u5 * x5 * x146) + x188
+                            + u5 * (x2 * x185 - u4 * x3 * x11 * ir0.powi(3i32)) + x190
+                            + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
+                + u7 * x5 * (x87 + x88 + x89 - x90)
+                - u5 * x2 * x11 * x119 * ir0.powi(3i32)
+                - u8 * (x10 * x11 * x119 * ir0.powi(3i32) + x177 * ir0)
+                - u3
+                    * (x10 * x119 * ir0 + x10 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                        + x11 * x177 * ir0))
         + u5
-            * (x4 * (x50 + u5 * rf * x2 * x4 * x7.powi(2i32) * x169 + d2 * (-u5 - x53))
-                + x5 * (u3 * d1 * x3 - x110)) + u3 * (u4 * x2 * x79 - d3 * x136)
-        + x5 * (u7.powi(2i32) * d3 * x6 + u5 * rf * x7 * x233)
-        + u3d * (x4 * (rf * x7 * (x2 * x150 + x3 * x20 * ir0) + x3 * x51) - x45)
-        + u5d
-            * (x4 * (x32 - d1 - x30 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x176 - d2))
-        + u7d * (d3 * x5 * x7 + rf * (x121 + x2 * x4.powi(2i32) * x7 * x185));
+            * (x4 * (x36 - u5 * rf * x2 * x4 * x7.powi(2i32) * x122 - d2 * (u5 + x39))
+                + x5 * (x80 + u3 * d1 * x3))
+        + x5 * (u7.powi(2i32) * d3 * x6 - u5 * rf * x7 * x182)
+        - u5d
+            * (x4 * (d1 + x21 + x23 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
+                + x5 * x142)
+        - u3d * (x31 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x118) + x120))
+        + u7d * (d3 * x5 * x7 + rf * (x2 * x4.powi(2i32) * x7 * x146 + x147))
+        - u3 * (d3 * x109 + x161);
     dq[29usize] = 0.0;
     dq[30usize] = rf
         * (u7
-            * (x4
-                * (x6 * x257 + x7 * x255 + x3 * x261
-                    - u4 * x2 * x19 * x40 * ir0.powi(3i32))
-                + u5 * x5 * (x172 - x173 + x189))
-            + u3
-                * (-(x13 * x109 * ir0) - x19 * x20 * x40 * x109 * ir0.powi(3i32)
-                    - x20 * x246 * ir0 - x56 * x97 * ir0
-                    - x16 * x19 * x40 * x97 * ir0.powi(3i32) - x16 * x83 * ir0
-                    - x19 * x20 * x56 * x87 * ir0.powi(3i32)
-                    - x16 * x20 * x40 * x87 * ir0.powi(3i32)
-                    - x13 * x16 * x19 * x87 * ir0.powi(3i32)
-                    - x16 * x19 * x20 * x135 * ir0.powi(3i32)
-                    - 3.0 * (x16 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
-            + u8
-                * (x19 * x40 * x109 * ir0.powi(3i32) + x246 * ir0
-                    + x19 * x56 * x87 * ir0.powi(3i32) + x16 * x40 * x87 * ir0.powi(3i32)
-                    + x16 * x19 * x135 * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x40 * x87 * ir0.powi(5i32)))
-            + u5 * (x2 * x262 - u4 * x3 * x19 * x40 * ir0.powi(3i32)) + u8d * x197)
-        + d3 * (u7 * (x58 + x59) - u3 * x109) + u5.powi(2i32) * x4 * x179
-        + u5 * x5 * x256 + u3d * (rf * x156 - x46)
-        + u5d * (rf * x2 * x19 * x40 * ir0.powi(3i32) + x5 * x179)
-        + x4 * u7d * (rf * (x173 + x188 - x189) - x30);
+            * (x4 * (x3 * x206 + u4 * x2 * x9 * x11 * ir0.powi(3i32) - x207 - x208)
+                + u5 * x5 * x152)
+            + u5 * (u4 * x3 * x9 * x11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            - u8
+                * (x209 + x9 * x10 * x64 * ir0.powi(3i32)
+                    + 3.0 * (x9 * x10 * x11.powi(2i32) * x64 * ir0.powi(5i32))
+                    + x10 * x11 * x61 * ir0.powi(3i32) + x210
+                    - x9 * x11 * x79 * ir0.powi(3i32))
+            - u3
+                * (x101 + x102 + x103 + 3.0 * (x9 * x10 * x11 * x64 * ir0.powi(3i32))
+                    + x10 * x61 * ir0
+                    + 3.0 * (x9 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                    + x10 * x11.powi(2i32) * x61 * ir0.powi(3i32) - x9 * x79 * ir0
+                    - x9 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+        + d3 * (u7 * x108 + u3 * x79) + u5.powi(2i32) * x4 * x130 + u5 * x5 * x203
+        - u5d * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x130)
+        - u3d * (x32 + rf * x125) - x4 * u7d * (x21 + rf * x152);
     dq[31usize] = 0.0;
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
-    dq[34usize] = x208;
+    dq[34usize] = x164;
     dq[35usize] = rf
         * (u7
-            * (x4 * (x6 * x264 - u5 * x16 * x19 * ir0.powi(3i32)) + x5 * x265
-                - x39 * x77 * ir0 - x16 * x19 * x20 * x77 * ir0.powi(3i32)
-                - x20 * x135 * ir0 - x266 - x10 * x16 * x19 * x97 * ir0.powi(3i32)
-                - x10 * x198 * ir0 - x267 - x10 * x16 * x20 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x39 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x20 * x109 * ir0.powi(3i32)
-                - 3.0 * (x10 * x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-            + x7 * (x4 * (x239 + x240 + u3 * x217) + u5 * x5 * (u3 * x164 - x263))
-            + u4 * x265)
-        + x2
-            * (u5 * (u5 * d2 * x4 + x133) - u4 * (x49 + rf * (x131 - x119)) - x134
-                + u4 * rf * (x5 * (x7 * x217 + u7 * x6 * x147) + u5 * x4 * x7 * x147)
-                + u4 * (-x127 - u4 * rf * x6 * x164 - x268))
-        + x3
-            * (u4 * (x68 - x48 + x128 - u4 * rf * x5 * x7 * x147)
-                - u4 * (x5 * x129 + x130) - u4 * rf * (x6 * x215 + u7 * x7 * x147)
-                + u5.powi(2i32) * rf * x5 * x7 * x164 - u5 * rf * x4 * x216)
-        + u7 * d3 * x97 + rf * x4 * x7 * u3d * x147
-        + u4d
-            * (x2 * (rf * x5 * x7 * x147 - x29 - x31) - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x28 - rr - x95 - rf * x6 * x164))
-        + u5d * (x2 * (x25 - x4 * x43) - rf * x3 * x4 * x7 * x164)
-        + u7d * (d3 * x20 + rf * x183);
-    dq[36usize] = rf
+            * (x4 * (x6 * x213 - u5 * x10 * x11 * ir0.powi(3i32)) + x10 * x58 * ir0
+                + x10 * x11.powi(2i32) * x58 * ir0.powi(3i32) - x11 * x61 * ir0
+                + 3.0 * (x8 * x10 * x11 * x64 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0
+                - x215 + 3.0 * (x8 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                - x8 * x11.powi(2i32) * x79 * ir0.powi(3i32) - x5 * x189)
+            + x7 * (x4 * (x188 + x190 + x191) - u5 * x5 * x213) - u4 * x189)
+        - u7 * d3 * x64 + rf * x4 * x7 * u3d * x118
+        + u5d * (x2 * (x15 + x4 * x29) + rf * x3 * x4 * x7 * x118)
+        - u4d
+            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
+                + x3 * (rr - x19 + x30 - rf * x6 * x118)) - u7d * (d3 * x11 + rf * x145)
+        - x3
+            * (u4 * (x51 + x5 * x98) - u4 * rf * (x171 - x175)
+                + u5.powi(2i32) * rf * x5 * x7 * x118 - u5 * rf * x4 * x166
+                + u4 * (x34 + x51 - x97 + u4 * rf * x5 * x7 * x118))
+        - x2
+            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (u5 * d2 * x4 - x104)
+                - u4 * rf * (x5 * x166 + u5 * x4 * x7 * x118)
+                + u4 * (x96 - u4 * rf * x6 * x118 - x216));
+    dq[36usize] = -(rf
         * (x7
             * (x4
                 * (x2
-                    * (u7
-                        * (x4 * (x6 * x270 - u5 * x19 * ir0.powi(3i32)) + x5 * x237
-                            - x19 * x20 * x77 * ir0.powi(3i32) + x77 * ir0
-                            - x10 * x19 * x97 * ir0.powi(3i32)
-                            - x10 * x20 * x87 * ir0.powi(3i32)
-                            + x10 * x19 * x87 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-                        + x7
-                            * (x4 * (u3 * x234 + u8 * x238 + x19 * u8d * ir0.powi(3i32))
-                                + u5 * x5 * (u3 * x169 - x269)) + u4 * x237) + u3 * x244
-                    + u8 * (x245 - x132)) + x5 * x243)
+                    * (x7
+                        * (u5 * x5 * x217
+                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
+                        + u4 * x185
+                        - u7
+                            * (3.0 * x209 + x210
+                                - x4 * (u5 * x11 * ir0.powi(3i32) - x6 * x217) - x5 * x185
+                                + x11.powi(2i32) * x58 * ir0.powi(3i32)
+                                + 3.0 * (x8 * x11.powi(3i32) * x64 * ir0.powi(5i32))))
+                    + u3 * x193 + u8 * x195) + x5 * x192)
             + u7
-                * (x5 * (x132 - x245 + x6 * x271) + x4 * (x3 * x6 * x116 - x223)
-                    - x20 * x136 * ir0 - x10 * x200 * ir0
-                    - x10 * x19 * x20 * x148 * ir0.powi(3i32))
-            - u4 * x19 * x148 * ir0.powi(3i32))
+                * (x4 * (x173 - x3 * x6 * x83) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x8 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                    - x5 * (x100 - x6 * x99 + x194)) - u4 * x11 * x119 * ir0.powi(3i32))
         + u5
-            * (x4 * (u3 * x51 + x193 + x272)
+            * (x4 * (u3 * x37 - x156 + x218)
                 + x5
-                    * (d2 * (-u3 - u5 * x3)
-                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x169))
+                    * (d2 * (u3 + u5 * x3)
+                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x122))
         + u4
             * (x2
-                * (x133 - u4 * rf * x2 * x4 * x6 * x7 * x169
-                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x169)
-                - u4 * x3 * x168)
-        + x3
-            * (u5 * x5 * x115
-                - u4 * rf
-                    * (x2 * x4 * x7 * (x6 * x230 + u7 * x7 * x152) + x6 * (x231 + x232))
-                - u5 * rf * x4 * x7 * x233) + u7 * d3 * (x225 - x63 + u3 * x5 * x7)
+                * (x104 - u4 * rf * x2 * x4 * x6 * x7 * x122
+                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x122)
+                + u4 * x3 * x135) + u7 * d3 * (x46 + x176 - u3 * x5 * x7)
         + u4 * x2
-            * (u5 * (x28 + x52) - u7 * d3 * x4 * x7
+            * (u7 * d3 * x4 * x7 - u5 * (x19 - x38)
                 + rf
                     * (x7
-                        * (x4
-                            * (x2
-                                * (x5 * (x7 * x234 + u7 * x6 * x152) + u5 * x4 * x7 * x152)
-                                - x111 - x112) + x5 * x244) - u7 * x4 * x6 * x20 * ir0))
-        + u3d * (x28 + x52 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x152 + x5 * x20 * ir0))
-        + u4d
-            * (x2 * (x25 + x167 - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x169)
-        + x3 * u5d * (x5 * x43 + x4 * (d2 - x176))
-        + x4 * u7d * (rf * (x2 * x7 * x186 - x22 - x187) - d3 * x3 * x7);
+                        * (x5 * x193
+                            - x4 * (x81 + x82 + x2 * (x5 * x179 + u5 * x4 * x7 * x122)))
+                        - u7 * x4 * x6 * x11 * ir0))
+        + x4 * u7d * (d3 * x3 * x7 + rf * (x13 + x2 * x7 * x149 - x150))
+        - u3d * (x19 - x38 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x122))
+        + x3 * u5d * (x30 - x4 * x142)
+        - u4d
+            * (rf * x2 * x3 * x4 * x6 * x7 * x122
+                + x2 * (x15 + x134 - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        - x3
+            * (u5 * x5 * x86
+                + u4 * rf * (x2 * x4 * x7 * (x186 - x187) - x6 * (x180 + x181))
+                + u5 * rf * x4 * x7 * x182));
     dq[37usize] = 0.0;
     dq[38usize] = rf
         * (u7
-            * (x4
-                * (u3 * (x173 + x188) + u8 * (x6 * x19 * x40 * ir0.powi(3i32) - x7 * ir0)
-                    - u5 * x19 * x40 * ir0.powi(3i32)) - x122 - x123 - x124 + x5 * x261
-                - x13 * x77 * ir0 - x19 * x20 * x40 * x77 * ir0.powi(3i32)
-                - x10 * x19 * x40 * x97 * ir0.powi(3i32) - x10 * x83 * ir0
-                - x10 * x20 * x40 * x87 * ir0.powi(3i32)
-                - x10 * x13 * x19 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x20 * x135 * ir0.powi(3i32)
-                - 3.0 * (x10 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
+            * (x91 + x92 - x93
+                + x4
+                    * (u5 * x9 * x11 * ir0.powi(3i32)
+                        - u8 * (x7 * ir0 + x6 * x9 * x11 * ir0.powi(3i32)) - u3 * x139)
+                + x5 * x206 - x9 * x58 * ir0 - x9 * x11.powi(2i32) * x58 * ir0.powi(3i32)
+                - 3.0 * (x8 * x9 * x11 * x64 * ir0.powi(3i32)) - x8 * x61 * ir0
+                - 3.0 * (x8 * x9 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                - x8 * x11.powi(2i32) * x61 * ir0.powi(3i32))
             + x4
-                * (x7
-                    * (u3 * (-x248 - x249 - x250 - x251 - x252 - 3.0 * x253) + u8 * x262
-                        + x19 * u8d * x40 * ir0.powi(3i32))
-                    + x6 * (x241 + x242 + u3 * x116))
-            + u5 * x5 * (u3 * x178 + u8 * (-x191 - x192)) + u4 * x261)
+                * (x6 * x192
+                    - x7
+                        * (x9 * x11 * u8d * ir0.powi(3i32) + u8 * x206
+                            + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
+            - u5 * x5 * (x219 + x220))
         + x3
-            * (x4 * (-(u5 * x256) - u5d * x179)
-                - u4 * (rf * (x6 * x254 + x7 * x273) - x50) - u4.powi(2i32) * x5 * x161
-                + u5.powi(2i32) * x5 * x179) + d3 * (u3 * x137 + u7 * x246)
-        + x2
-            * (u4
-                * (d3 * (-x84 - u7 * x5 * x6)
-                    + rf * (x5 * (x7 * x257 + x6 * x273) + u5 * x4 * x160)) + u4 * x274)
-        + x4 * u3d * x161
-        + u4d * (x2 * x5 * x161 - rf * x19 * x40 * ir0.powi(3i32) - x3 * x174)
-        + u7d * (d3 * x56 + rf * x190);
+            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * x5 * x130
+                + u5.powi(2i32) * x5 * x130 - x4 * (u5 * x203 + u5d * x130))
+        + u4d * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x130 - x3 * x140)
+        - u7d * (d3 * x8 - rf * x153) - x4 * u3d * x130
+        - x2
+            * (u4 * (d3 * (x62 + u7 * x5 * x6) + rf * (x5 * x202 - u5 * x4 * x129))
+                + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
     dq[39usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
-    du[3usize] = u5 * x3 * x106
-        + rf
-            * (2.0 * x123 + 6.0 * x124 + 2.0 * x219 + 6.0 * x221
-                + 2.0 * (x39 * x87 * ir0)
-                + 2.0 * (x16 * x19.powi(2i32) * x97 * ir0.powi(3i32))
-                + 2.0 * (x19.powi(2i32) * x39 * x87 * ir0.powi(3i32))
-                + 6.0 * (x16 * x19.powi(3i32) * x20 * x87 * ir0.powi(5i32))
-                + x19 * x276 * ir0.powi(3i32) + x20 * x276 * ir0
-                + x19 * (x3 * x279 + x2 * x7 * x278) * ir0
-                + x19.powi(2i32) * x20 * x276 * ir0.powi(3i32))
-        + u4 * x2 * (2.0 * rr + 2.0 * x27 - 2.0 * x28)
-        + d3 * (x3 * x277 + x2 * x6 * x278);
-    du[4usize] = rf
+    du[3usize] = u5 * x3 * x76 + u4 * x2 * (2.0 * rr + 2.0 * x18 - 2.0 * x19)
+        + d3 * (x3 * x222 + x2 * x6 * x223)
+        - rf
+            * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
+                + 6.0 * (x10 * x11.powi(4i32) * x64 * ir0.powi(5i32))
+                + x11 * x225 * ir0.powi(3i32) - x11.powi(3i32) * x225 * ir0.powi(3i32)
+                - 2.0 * (x11 * x225 * ir0));
+    du[4usize] = -(rf
         * (x2 * x4 * x7
-            * (2.0 * x111 + 6.0 * x112 + 2.0 * x235 + 6.0 * x236 - 2.0 * (x87 * ir0)
-                + 2.0 * (x19.powi(2i32) * x97 * ir0.powi(3i32))
-                - 2.0 * (x19.powi(2i32) * x87 * ir0.powi(3i32))
-                + 6.0 * (x19.powi(3i32) * x20 * x87 * ir0.powi(5i32)))
-            + x19 * x280 * ir0.powi(3i32) + x20 * x280 * ir0
-            + x19 * (2.0 * x57 + x2 * x202) * ir0
-            + x19.powi(2i32) * x20 * x280 * ir0.powi(3i32)) + u4 * x3 * x106
-        + u5 * x2 * (2.0 * x27 - 2.0 * x28)
-        + d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * (2.0 * x58 + 2.0 * x59));
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+                + 6.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)))
+            + x11 * x226 * ir0.powi(3i32) - x11.powi(3i32) * x226 * ir0.powi(3i32)
+            - 2.0 * (x11 * x226 * ir0)) - d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * x158)
+        - u5 * x2 * x162 - u4 * x3 * x76);
     du[5usize] = 0.0;
-    du[6usize] = rf
-        * (2.0 * x258 + 6.0 * x260 + 2.0 * x266 + 6.0 * x267 + 2.0 * (x13 * x87 * ir0)
-            + 2.0 * (x19.powi(2i32) * x40 * x97 * ir0.powi(3i32))
-            + 2.0 * (x13 * x19.powi(2i32) * x87 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x40 * x87 * ir0.powi(5i32))
-            + x19 * x281 * ir0.powi(3i32) + x20 * x281 * ir0
-            + x19 * (x2 * (x7 * x195 - 2.0 * x74) + x3 * x6 * x278) * ir0
-            + x19.powi(2i32) * x20 * x281 * ir0.powi(3i32))
-        + d3 * (x2 * x279 + x3 * x7 * x275);
+    du[6usize] = -(rf
+        * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
+            - 6.0 * (x9 * x11.powi(4i32) * x64 * ir0.powi(5i32))
+            + x11 * x227 * ir0.powi(3i32) - x11.powi(3i32) * x227 * ir0.powi(3i32)
+            - 2.0 * (x11 * x227 * ir0)) - d3 * (x2 * x224 - x3 * x7 * x223));
     du[7usize] = 0.0;
-    du[8usize] = x64;
-    du[9usize] = x65;
-    du[10usize] = x37 - x38;
+    du[8usize] = x47;
+    du[9usize] = x48;
+    du[10usize] = x28;
     du[11usize] = 0.0;
     du[12usize] = 0.0;
     du[13usize] = 0.0;
     du[14usize] = 0.0;
     du[15usize] = 0.0;
-    du[16usize] = x66;
-    du[17usize] = x64;
-    du[18usize] = x67;
+    du[16usize] = x49;
+    du[17usize] = x47;
+    du[18usize] = -x50;
     du[19usize] = 0.0;
     du[20usize] = 0.0;
     du[21usize] = 0.0;
     du[22usize] = 0.0;
     du[23usize] = 0.0;
-    du[24usize] = x64;
-    du[25usize] = x65;
-    du[26usize] = x37 - x38 + u4 * x2 * x69 + u5 * x3 * x79 - d3 * x77
-        + rf * (-x122 - x123 - x124);
-    du[27usize] = u3 * (x78 - x55)
-        + rf * (u7 * x4 * x182 + u3 * x144 + u5 * x175 + u8 * x196)
-        + u5 * rf * x5 * x7 * x164;
-    du[28usize] = rf
-        * (x2 * x19 * x87 * ir0.powi(3i32) - u4 * x3 * ir0
-            + x4 * x7
-                * (x2
-                    * (x263 + u7 * x4 * x185 + u3 * x150
-                        + u5 * x2 * x19 * ir0.powi(3i32)) + x3 * x271) + u7 * x5 * x120)
-        + x4 * (2.0 * x110 + u3 * x3 * x51)
-        + x5 * (2.0 * x50 + x282 + d2 * (-(2.0 * u5) - x53));
+    du[24usize] = x47;
+    du[25usize] = x48;
+    du[26usize] = x26 - x27 - u4 * x2 * x52 - u5 * x3 * x16 - d3 * x58
+        + rf * (x91 + x92 - x93);
+    du[27usize] = u3 * (x17 - x59)
+        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - u7 * x4 * x144)
+        - u5 * rf * x5 * x7 * x118;
+    du[28usize] = -(x4 * (2.0 * x80 + u3 * x3 * x37)
+        - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
+        - rf
+            * (x2 * x11 * x64 * ir0.powi(3i32) - u4 * x3 * ir0
+                - x4 * x7
+                    * (x3 * x99
+                        - x2
+                            * (x211 + x212 + u5 * x2 * x11 * ir0.powi(3i32)
+                                + u7 * x4 * x146)) + u7 * x5 * x69));
     du[29usize] = 0.0;
-    du[30usize] = rf
-        * (x4 * (x6 * x116 - x117 - x118 + u7 * (2.0 * x173 + x188 - x189)) + u3 * x156
-            + u5 * (x121 + x2 * x19 * x40 * ir0.powi(3i32)) + u8 * x197)
-        + d3 * (x61 - u3 * x16 - 2.0 * x60) + u5 * x5 * x179;
-    du[31usize] = rf * (x125 + x126);
-    du[32usize] = x66;
-    du[33usize] = x64;
-    du[34usize] = x133 - x35 - x36 + x4 * x129;
-    du[35usize] = u7 * d3 * x20 + rf * (u7 * x183 - x222 - x223 + x4 * x7 * x264)
-        + x2
-            * (x48 - x68 - 2.0 * x128 + x130
-                + x5 * (x47 - x50 + rf * (x7 * (u4 * x147 - x111 - x112) - x114)))
-        + x3 * (-x49 - 2.0 * x127 - x268 - rf * (x6 * (x111 + x112 + u4 * x164) - x119));
-    du[36usize] = x4
+    du[30usize] = -(rf
+        * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
+            + u8 * x155 - u5 * (x147 - x2 * x9 * x11 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x44 - x45) - u5 * x5 * x130);
+    du[31usize] = rf * (x94 - x95);
+    du[32usize] = x49;
+    du[33usize] = x47;
+    du[34usize] = -(x24 + x25 + x104 - x4 * x98);
+    du[35usize] = -(u7 * d3 * x11
+        - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
+        + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
+        + rf * (x172 + x173 - x4 * x7 * x213 + u7 * x145));
+    du[36usize] = -(x4
         * (rf
-            * (x2 * x7 * (u7 * x186 + x4 * x7 * x270 - u4 * x19 * ir0.powi(3i32))
-                + u7 * (-x22 - x187)) + x3 * (2.0 * x47 - 2.0 * x50 - x282) + u3 * d2
-            - u4 * x2 * x43) + x5 * (x193 + 2.0 * x272 + u3 * x43 - u8 * rf * x7 * ir0)
-        + u4 * x2 * x168 - u4 * rf * x2 * x3 * x4 * x6 * x7 * x169;
+            * (x2 * x7 * (u7 * x149 + u4 * x11 * ir0.powi(3i32) - x4 * x7 * x217)
+                + u7 * (x13 - x150)) - u3 * d2 - u4 * x2 * x29
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - u4 * x2 * x135
+        - u4 * rf * x2 * x3 * x4 * x6 * x7 * x122
+        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * rf * x7 * ir0));
     du[37usize] = 0.0;
-    du[38usize] = rf
-        * (x4 * (u3 * x160 - x132 + u8 * (x191 + x192)) - x5 * x19 * x87 * ir0.powi(3i32)
-            - x20 * x77 * ir0 - x10 * x97 * ir0 - x10 * x19 * x20 * x87 * ir0.powi(3i32)
-            + u7 * x190 - u4 * x19 * x40 * ir0.powi(3i32))
-        + d3 * (x107 + x108 + x138 - u3 * x4 * x7) + x3 * x274 + u4 * x2 * x5 * x161;
+    du[38usize] = -(rf
+        * (x5 * x11 * x64 * ir0.powi(3i32) - x101 - x102 - x103
+            + x4 * (x100 - x219 - x220) - u4 * x9 * x11 * ir0.powi(3i32) - u7 * x153)
+        + d3 * (x77 + x78 + x112 + u3 * x4 * x7) + x3 * x221 + u4 * x2 * x5 * x130);
     du[39usize] = rf
-        * (x4 * (u7 * x6 * ir0 + x7 * x19 * x87 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
+        * (x4 * (u7 * x6 * ir0 + x7 * x11 * x64 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 481 operations.
+/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 487 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
     m: &[f64; NU * NU],
@@ -5339,15 +4820,15 @@ pub fn constrained_accelerations(
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
-    let elimination_4 = b_0_ * elimination_1 - b_1_;
+    let elimination_4 = -(b_1_ - b_0_ * elimination_1);
     let elimination_5 = b_3_4_ * elimination_0;
     let elimination_6 = b_0_3_ * elimination_5;
-    let elimination_7 = b_0_6_ * elimination_5 - b_3_6_;
-    let elimination_8 = b_0_ * elimination_5 - b_3_;
+    let elimination_7 = -(b_3_6_ - b_0_6_ * elimination_5);
+    let elimination_8 = -(b_3_ - b_0_ * elimination_5);
     let elimination_9 = b_4_4_ * elimination_0;
-    let elimination_10 = b_0_3_ * elimination_9 - b_4_3_;
-    let elimination_11 = b_0_6_ * elimination_9 - b_4_6_;
-    let elimination_12 = b_0_ * elimination_9 - b_4_;
+    let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
+    let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
+    let elimination_12 = -(b_4_ - b_0_ * elimination_9);
     let x1 = 1.0 / b_1_0_;
     let elimination_13 = x1;
     let elimination_14 = b_2_0_ * elimination_13;
@@ -5355,7 +4836,7 @@ pub fn constrained_accelerations(
     let elimination_16 = -(elimination_2 * elimination_14);
     let elimination_17 = b_1_5_ * elimination_14;
     let elimination_18 = -(elimination_3 * elimination_14);
-    let elimination_19 = -b_2_ - elimination_4 * elimination_14;
+    let elimination_19 = -(b_2_ + elimination_4 * elimination_14);
     let elimination_20 = b_3_0_ * elimination_13;
     let elimination_21 = b_3_1_ - b_1_1_ * elimination_20;
     let elimination_22 = elimination_6 - elimination_2 * elimination_20;
@@ -5406,7 +4887,7 @@ pub fn constrained_accelerations(
     let elimination_65 = elimination_19 * elimination_61;
     let elimination_66 = x1;
     let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
-    let elimination_68 = elimination_66 * (-b_1_5_ - b_1_1_ * elimination_63);
+    let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
     let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
     let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
     let elimination_71 = x0;

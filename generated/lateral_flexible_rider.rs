@@ -624,18 +624,18 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 1238usize),
-        ("forcing", 2360usize),
-        ("constraint_matrix", 154usize),
-        ("constraint_bias", 439usize),
-        ("state_terms", 3741usize),
-        ("outputs", 1412usize),
-        ("holonomic", 32usize),
-        ("holonomic_jacobian", 92usize),
-        ("dynamics_jacobian", 17158usize),
-        ("velocity_constraint_jacobian", 727usize),
-        ("acceleration_constraint_jacobian", 3194usize),
-        ("constrained_accelerations", 724usize),
+        ("mass_matrix", 1198usize),
+        ("forcing", 2187usize),
+        ("constraint_matrix", 137usize),
+        ("constraint_bias", 382usize),
+        ("state_terms", 3490usize),
+        ("outputs", 1365usize),
+        ("holonomic", 31usize),
+        ("holonomic_jacobian", 82usize),
+        ("dynamics_jacobian", 15071usize),
+        ("velocity_constraint_jacobian", 623usize),
+        ("acceleration_constraint_jacobian", 2478usize),
+        ("constrained_accelerations", 730usize),
     ],
     components: &["whipple", "lateral", "flexible_rider"],
     roles: Roles {
@@ -1281,7 +1281,7 @@ pub fn kinematics_jacobian(
     du[119usize] = 0.0;
     du[120usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 1238 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 1198 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let q3 = q[2usize];
@@ -1342,328 +1342,300 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6;
-    let x11 = x3 * x5 * x7;
-    let x12 = x3 * x6 + x2 * x5 * x7;
-    let x13 = d2 * x5;
-    let x14 = d3 * x8;
-    let x15 = d1 * x5;
-    let x16 = d2 * x4;
-    let x17 = d3 * x6;
-    let x18 = lam_.cos();
-    let x19 = lam_.sin();
-    let x20 = q9.cos();
-    let x21 = q9.sin();
-    let x22 = q10.cos();
-    let x23 = q10.sin();
-    let x24 = q11.cos();
-    let x25 = q11.sin();
-    let x26 = l1 * x4;
-    let x27 = l2 * x5;
-    let x28 = x26 + x27;
-    let x29 = l2 * x4;
-    let x30 = l1 * x5;
-    let x31 = x29 - x30;
-    let x32 = rr - x29 + x30;
-    let x33 = -x26 - x27;
-    let x34 = x4 * x18 + x5 * x19;
-    let x35 = x4 * x19;
-    let x36 = x5 * x18;
-    let x37 = x35 - x36;
-    let x38 = x36 - x35;
-    let x39 = x2 * x20;
-    let x40 = x20 * x22 - x21 * x23;
-    let x41 = x21 * x22;
-    let x42 = x20 * x23;
-    let x43 = x41 + x42;
-    let x44 = -x41 - x42;
-    let x45 = x5 * x18 * x40 - x4 * x19 * x40;
-    let x46 = x5 * x19 * x40 + x4 * x18 * x40;
-    let x47 = x3 * x44 + x2 * x46;
-    let x48 = rr.powi(2i32) * md;
-    let x49 = d2 + l4;
-    let x50 = d3 + l3;
-    let x51 = x4 * x49;
-    let x52 = x5 * x49;
-    let x53 = -d1 - x17;
-    let x54 = d3 * x3 * x7;
-    let x55 = x16 + x5 * x53;
-    let x56 = x4 * x53 - x13;
-    let x57 = d4_flexible_rider * x38;
-    let x58 = d4_flexible_rider * x34;
-    let x59 = l5 * x37;
-    let x60 = x3 * l6 * x21;
-    let x61 = l7 * x22 * x25 - l8 * x23;
-    let x62 = -d5_flexible_rider - l7 * x23 * x25 - l8 * x22;
-    let x63 = l7 * x25 * x45 - l8 * (x5 * x18 * x43 - x4 * x19 * x43);
-    let x64 = x20 * x62 - x21 * x61;
-    let x65 = l8 * x40;
-    let x66 = l7 * x25 * x44 - x65;
-    let x67 = l7 * x25 * x46 - l8 * (x5 * x19 * x43 + x4 * x18 * x43);
-    let x68 = ic31 * x5;
-    let x69 = ic31 * x4;
-    let x70 = id22 * x3;
-    let x71 = ie11 * x9;
-    let x72 = ie31 * x2 * x4;
-    let x73 = x71 + x72;
-    let x74 = ie22 * x12;
-    let x75 = ie31 * x9;
-    let x76 = ie33 * x2 * x4;
-    let x77 = ie11 * x4 * x6;
-    let x78 = ie31 * x5;
-    let x79 = ie31 * x4 * x6;
-    let x80 = if22 * x12;
-    let x81 = -(if22 * x4 * x7);
-    let x82 = if22 * x6;
-    let x83 = x2 * ih11 * x37;
-    let x84 = ih11 * x34;
-    let x85 = ih31 * x34;
-    let x86 = ij33 * x47;
-    let x87 = ij33 * x45;
-    let x88 = ij33 * x44;
-    let x89 = ij31 * x24;
-    let x90 = ij11 * x24.powi(2i32);
-    let x91 = ij22 * x25.powi(2i32);
-    let x92 = mc + md + me + mf + mh + mj;
-    let x93 = x69 - ic11 * x5;
-    let x94 = x29 - rr - x30;
-    let x95 = x3 * (x51 - rr - x15) - x14 - l3 * x8;
-    let x96 = d1 + x6 * x50;
-    let x97 = x52 + x4 * x96;
-    let x98 = x3 * (x16 - rr - x15) - x14;
-    let x99 = d1 + x17;
-    let x100 = x13 + x4 * x99;
-    let x101 = -(x2 * x21) - x3 * x20 * x34;
-    let x102 = x3 * (x58 - rr + x59) - l6 * x101;
-    let x103 = x57 + l5 * x34 + l6 * x20 * x38;
-    let x104 = x19 * x24 + x18 * x25 * x43;
-    let x105 = x18 * x24 - x19 * x25 * x43;
-    let x106 = x4 * x104 - x5 * x105;
-    let x107 = x3 * (x58 - rr) - l8 * (x2 * x44 - x3 * x46) - d5_flexible_rider * x101
-        - l7 * (x2 * x25 * x40 - x3 * x106);
-    let x108 = x4 * x105 + x5 * x104;
-    let x109 = x57 + l8 * x45 + d5_flexible_rider * x20 * x38 + l7 * x108;
-    let x110 = mc * (x0 * x3 * x94 - x1 * x28) - rr * md * x0 * x3
-        + me * (x0 * x95 - x1 * x97) + mf * (x0 * x98 - x1 * x100)
-        + mh * (x0 * x102 - x1 * x103) + mj * (x0 * x107 - x1 * x109);
-    let x111 = rr + x5 * x96 + x4 * (-d2 - l4);
-    let x112 = x3 * x7 * x50;
-    let x113 = x2 * x111;
-    let x114 = rr - x16 + x5 * x99;
-    let x115 = x2 * x114;
-    let x116 = rr - x58 - x59 - l6 * x20 * x34;
-    let x117 = x2 * x116;
-    let x118 = l8 * x44 - d5_flexible_rider * x21 + l7 * x25 * x40;
-    let x119 = rr - x58 - l8 * x46 - d5_flexible_rider * x20 * x34 - l7 * x106;
-    let x120 = x3 * x118;
-    let x121 = x2 * x119;
-    let x122 = mc * x32;
-    let x123 = rr * md;
-    let x124 = x1 * x2 * (-x122 - x123) + me * x1 * (x112 - x113)
-        + mf * x1 * (x54 - x115) + x1 * mh * (-x60 - x117) + x1 * mj * (x120 - x121);
-    let x125 = x6 * (-d3 - l3) - d1;
-    let x126 = x51 + x5 * x125;
-    let x127 = x4 * x125 - x52;
-    let x128 = d4_flexible_rider + l6 * x20;
-    let x129 = l5 * x19 + x18 * x128;
-    let x130 = x19 * x128 - l5 * x18;
-    let x131 = x4 * x129 + x5 * x130;
-    let x132 = x4 * x130 - x5 * x129;
-    let x133 = d4_flexible_rider + d5_flexible_rider * x20 + x65;
-    let x134 = x18 * x133 + l7 * x104;
-    let x135 = x19 * x133 - l7 * x105;
-    let x136 = x4 * x134 + x5 * x135;
-    let x137 = x4 * x135 - x5 * x134;
-    let x138 = mc * (x0 * x31 + x1 * x3 * x33) + mf * (x0 * x55 + x1 * x3 * x56)
-        + me * (x0 * x126 + x1 * x3 * x127) + mh * (x0 * x131 + x1 * x3 * x132)
-        + mj * (x0 * x136 + x1 * x3 * x137);
-    let x139 = x3 * x5 * x7 * x50;
-    let x140 = x2 * x6 * x50;
-    let x141 = me * (x1 * (x139 - x140) - x0 * x4 * x7 * x50)
-        + d3 * mf * (x1 * (x11 - x10) - x0 * x4 * x7);
-    let x142 = x3 * x21 * x34;
-    let x143 = x21 * x38 * x62 + x20 * x38 * x61;
-    let x144 = x21 * x34 * x62 + x20 * x34 * x61;
-    let x145 = x3 * x144;
-    let x146 = x2 * x64;
-    let x147 = l6 * mh * (x1 * (x39 - x142) - x0 * x21 * x38)
-        + mj * (x1 * (x145 - x146) + x0 * x143);
-    let x148 = x3 * x67;
-    let x149 = x2 * x66;
-    let x150 = mj * (x0 * x63 + x1 * (x148 - x149));
-    let x151 = -(x18 * x25) - x19 * x24 * x43;
-    let x152 = x18 * x24 * x43 - x19 * x25;
-    let x153 = x4 * x151 + x5 * x152;
-    let x154 = x4 * x152 - x5 * x151;
-    let x155 = x3 * x154;
-    let x156 = x2 * x24 * x40;
-    let x157 = l7 * mj * (x1 * (x155 - x156) + x0 * x153);
-    let x158 = mc * (x0 * x28 + x1 * x3 * x94) - rr * md * x1 * x3
-        + me * (x1 * x95 + x0 * x97) + mf * (x1 * x98 + x0 * x100)
-        + mh * (x1 * x102 + x0 * x103) + mj * (x1 * x107 + x0 * x109);
-    let x159 = x0 * x2 * (x122 + x123) + me * x0 * (x113 - x112) + mf * x0 * (x115 - x54)
-        + x0 * mh * (x60 + x117) + x0 * mj * (x121 - x120);
-    let x160 = mc * (x1 * x31 - x0 * x3 * x33) + mf * (x1 * x55 - x0 * x3 * x56)
-        + me * (x1 * x126 - x0 * x3 * x127) + mh * (x1 * x131 - x0 * x3 * x132)
-        + mj * (x1 * x136 - x0 * x3 * x137);
-    let x161 = me * (x0 * (x140 - x139) - x1 * x4 * x7 * x50)
-        + d3 * mf * (x0 * (x10 - x11) - x1 * x4 * x7);
-    let x162 = l6 * mh * (x0 * (x142 - x39) - x1 * x21 * x38)
-        + mj * (x0 * (x146 - x145) + x1 * x143);
-    let x163 = mj * (x1 * x63 + x0 * (x149 - x148));
-    let x164 = l7 * mj * (x0 * (x156 - x155) + x1 * x153);
-    let x165 = x2 * (ic33 * x4 - x68);
-    let x166 = x2 * x20 * x34 - x3 * x21;
-    let x167 = ih31 * x166;
-    let x168 = x83 + x167;
-    let x169 = x3 * x20 + x2 * x21 * x34;
-    let x170 = x2 * ih31 * x37 + ih33 * x166;
-    let x171 = x3 * x25 * x40 + x2 * x106;
-    let x172 = ij31 * x47 + ij11 * x171;
-    let x173 = x3 * x24 * x40 + x2 * x154;
-    let x174 = ij31 * x171;
-    let x175 = x86 + x174;
-    let x176 = mc * x2 * x28 * x32
-        + x4 * (x6 * x73 + x2 * x93 + if11 * (x2 * x5 + x6 * x9) + x7 * (-x74 - x80))
-        + x5 * (x75 + x76 + x165) + me * (x2 * x97 * x111 - x3 * x7 * x50 * x97)
-        + mf * (x2 * x100 * x114 - d3 * x3 * x7 * x100)
-        + mh * (x2 * x103 * x116 + x3 * l6 * x21 * x103)
-        + mj * (x2 * x109 * x119 - x3 * x109 * x118) + x34 * x168
-        + ih22 * x21 * x38 * x169 + x20 * x38 * x170 + x108 * x172 + ij22 * x153 * x173
-        + x45 * x175;
-    let x177 = x3 * (ic22 + id22) + x6 * (x74 + x80) + x7 * (x71 + x72 + if11 * x9)
-        + mc * (x3 * x31 * x94 - x3 * x28 * x33) + me * (x95 * x126 - x3 * x97 * x127)
-        + mf * (x55 * x98 - x3 * x56 * x100) + mh * (x102 * x131 - x3 * x103 * x132)
-        + mj * (x107 * x136 - x3 * x109 * x137) + ih22 * x20 * x169 - x21 * x170
-        + x25 * x40 * x172 + ij22 * x24 * x40 * x173 + x44 * x175;
-    let x178 = ie33 + if11;
-    let x179 = x75 + x2 * x4 * x178
-        + me * (x7 * (-(x4 * x50 * x95) - x3 * x5 * x50 * x97) + x2 * x6 * x50 * x97)
-        + d3 * mf * (x7 * (-(x4 * x98) - x3 * x5 * x100) + x2 * x6 * x100);
-    let x180 = x24 * x172;
-    let x181 = ij22 * x25 * x173;
-    let x182 = x83 + x167
-        + l6 * mh * (x3 * x21 * x34 * x103 - x21 * x38 * x102 - x2 * x20 * x103)
-        + mj * (x107 * x143 + x2 * x64 * x109 - x3 * x109 * x144) + x180 - x181;
-    let x183 = x180 - x181 + mj * (x63 * x107 + x2 * x66 * x109 - x3 * x67 * x109);
-    let x184 = x86 + x174
-        + l7 * mj * (x107 * x153 + x2 * x24 * x40 * x109 - x3 * x109 * x154);
-    let x185 = ih31 * x20 * x38;
-    let x186 = ih33 * x20 * x38;
-    let x187 = ij31 * x45 + ij11 * x108;
-    let x188 = ij31 * x108;
-    let x189 = x87 + x188;
-    let x190 = ie22 + if22;
-    let x191 = x7 * (x77 + x78 + x4 * x6 * (if11 - ie22 - if22) + d3 * mf * x56)
-        + x21 * (-x85 - x186 - l6 * mh * x132) + me * x7 * x50 * x127 + mj * x118 * x137
-        + ih22 * x20 * x21 * x38 + x25 * x40 * x187 + ij22 * x24 * x40 * x153
-        + x44 * x189;
-    let x192 = x79 + x5 * x178
-        + me * (x6 * x50 * x111 + x5 * x7.powi(2i32) * x50.powi(2i32))
-        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x114);
-    let x193 = x24 * x187;
-    let x194 = ij22 * x25 * x153;
-    let x195 = x84 + x185 + l6 * mh * (l6 * x21.powi(2i32) * x34 - x20 * x116)
-        + mj * (x64 * x119 + x118 * x144) + x193 - x194;
-    let x196 = x193 - x194 + mj * (x66 * x119 + x67 * x118);
-    let x197 = x87 + x188 + l7 * mj * (x24 * x40 * x119 + x118 * x154);
-    let x198 = ij31 * x44 + ij11 * x25 * x40;
-    let x199 = ij31 * x25 * x40;
-    let x200 = ie31 * x7 + me * x7 * (x5 * x50 * x127 - x4 * x50 * x126)
-        + d3 * mf * x7 * (x5 * x56 - x4 * x55);
-    let x201 = x24 * x198;
-    let x202 = ij22 * x24 * x25 * x40;
-    let x203 = l6 * mh * (-(x21 * x38 * x131) - x21 * x34 * x132) - ih31 * x21
-        + mj * (x136 * x143 + x137 * x144) + x201 - x202;
-    let x204 = x201 - x202 + mj * (x63 * x136 + x67 * x137);
-    let x205 = x88 + x199 + l7 * mj * (x136 * x153 + x137 * x154);
-    let x206 = x90 + x91 + mj * (x64 * x66 + x63 * x143 + x67 * x144);
-    let x207 = x89 + l7 * mj * (x143 * x153 + x24 * x40 * x64 + x144 * x154);
-    let x208 = x89 + l7 * mj * (x63 * x153 + x24 * x40 * x66 + x67 * x154);
-    m[0usize] = x92;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = d3 * x8;
+    let x13 = d1 * x5;
+    let x14 = d2 * x4;
+    let x15 = lam_.cos();
+    let x16 = lam_.sin();
+    let x17 = q9.cos();
+    let x18 = q9.sin();
+    let x19 = q10.cos();
+    let x20 = q10.sin();
+    let x21 = q11.cos();
+    let x22 = q11.sin();
+    let x23 = l1 * x4 + l2 * x5;
+    let x24 = l2 * x4;
+    let x25 = l1 * x5;
+    let x26 = x24 - x25;
+    let x27 = rr - x24 + x25;
+    let x28 = x4 * x15 + x5 * x16;
+    let x29 = x4 * x16 - x5 * x15;
+    let x30 = x17 * x19 - x18 * x20;
+    let x31 = x18 * x19 + x17 * x20;
+    let x32 = x5 * x15 * x30 - x4 * x16 * x30;
+    let x33 = x5 * x16 * x30 + x4 * x15 * x30;
+    let x34 = x2 * x33 - x3 * x31;
+    let x35 = x23.powi(2i32);
+    let x36 = rr.powi(2i32) * md;
+    let x37 = d2 + l4;
+    let x38 = d3 + l3;
+    let x39 = x4 * x37;
+    let x40 = d1 + d3 * x6;
+    let x41 = x5 * x40;
+    let x42 = x14 - x41;
+    let x43 = d2 * x5 + x4 * x40;
+    let x44 = x43.powi(2i32);
+    let x45 = d4_flexible_rider * x29;
+    let x46 = d4_flexible_rider * x28;
+    let x47 = l5 * x29;
+    let x48 = l7 * x19 * x22 - l8 * x20;
+    let x49 = d5_flexible_rider + l7 * x20 * x22 + l8 * x19;
+    let x50 = l7 * x22 * x32 - l8 * (x5 * x15 * x31 - x4 * x16 * x31);
+    let x51 = x17 * x49 + x18 * x48;
+    let x52 = l8 * x30;
+    let x53 = x52 + l7 * x22 * x31;
+    let x54 = l7 * x22 * x33 - l8 * (x5 * x16 * x31 + x4 * x15 * x31);
+    let x55 = ic31 * x5;
+    let x56 = ic31 * x4;
+    let x57 = id22 * x3;
+    let x58 = ie11 * x9;
+    let x59 = ie31 * x2 * x4;
+    let x60 = x58 + x59;
+    let x61 = ie31 * x9;
+    let x62 = ie33 * x2 * x4;
+    let x63 = ie11 * x4 * x6;
+    let x64 = ie31 * x5;
+    let x65 = ie31 * x4 * x6;
+    let x66 = if22 * x11;
+    let x67 = -(if22 * x4 * x7);
+    let x68 = if22 * x6;
+    let x69 = x2 * ih11 * x29;
+    let x70 = ih11 * x28;
+    let x71 = ih31 * x28;
+    let x72 = ij33 * x34;
+    let x73 = ij33 * x32;
+    let x74 = ij33 * x31;
+    let x75 = ij31 * x21;
+    let x76 = ij11 * x21.powi(2i32);
+    let x77 = ij22 * x22.powi(2i32);
+    let x78 = mc + md + me + mf + mh + mj;
+    let x79 = x56 - ic11 * x5;
+    let x80 = x45 - l5 * x28 + l6 * x17 * x29;
+    let x81 = x2 * x18 + x3 * x17 * x28;
+    let x82 = x3 * (rr - x46 - x47) - l6 * x81;
+    let x83 = x15 * x21 - x16 * x22 * x31;
+    let x84 = x16 * x21 + x15 * x22 * x31;
+    let x85 = x4 * x83 + x5 * x84;
+    let x86 = x45 - l8 * x32 + d5_flexible_rider * x17 * x29 - l7 * x85;
+    let x87 = x4 * x84 - x5 * x83;
+    let x88 = l8 * (x2 * x31 + x3 * x33) - x3 * (rr - x46) + d5_flexible_rider * x81
+        - l7 * (x2 * x22 * x30 - x3 * x87);
+    let x89 = x12 + l3 * x8 + x3 * (rr + x13 - x39);
+    let x90 = d1 + x6 * x38;
+    let x91 = x5 * x37 + x4 * x90;
+    let x92 = x12 + x3 * (rr + x13 - x14);
+    let x93 = -(rr * md * x0 * x3 - mh * (x1 * x80 - x0 * x82)
+        - mj * (x1 * x86 + x0 * x88) + mc * (x1 * x23 + x0 * x3 * x27)
+        + me * (x0 * x89 + x1 * x91) + mf * (x1 * x43 + x0 * x92));
+    let x94 = x5 * x90;
+    let x95 = rr - x39 + x94;
+    let x96 = x3 * x7 * x38 - x2 * x95;
+    let x97 = rr - x14 + x41;
+    let x98 = d3 * x3 * x7 - x2 * x97;
+    let x99 = rr - x46 - x47 - l6 * x17 * x28;
+    let x100 = x3 * l6 * x18 + x2 * x99;
+    let x101 = rr - x46 - l8 * x33 - d5_flexible_rider * x17 * x28 - l7 * x87;
+    let x102 = d5_flexible_rider * x18 + l8 * x31 - l7 * x22 * x30;
+    let x103 = x2 * x101 + x3 * x102;
+    let x104 = mc * x27 + rr * md;
+    let x105 = me * x1 * x96 + mf * x1 * x98 - x1 * mh * x100 - x1 * mj * x103
+        - x1 * x2 * x104;
+    let x106 = x39 - x94;
+    let x107 = d4_flexible_rider + l6 * x17;
+    let x108 = l5 * x16 + x15 * x107;
+    let x109 = l5 * x15 - x16 * x107;
+    let x110 = x4 * x108 - x5 * x109;
+    let x111 = x5 * x108 + x4 * x109;
+    let x112 = d4_flexible_rider + d5_flexible_rider * x17 + x52;
+    let x113 = x15 * x112 + l7 * x84;
+    let x114 = x16 * x112 - l7 * x83;
+    let x115 = x4 * x113 + x5 * x114;
+    let x116 = x4 * x114 - x5 * x113;
+    let x117 = mc * (x0 * x26 - x1 * x3 * x23) + mf * (x0 * x42 - x1 * x3 * x43)
+        + me * (x0 * x106 - x1 * x3 * x91) + mh * (x0 * x110 - x1 * x3 * x111)
+        + mj * (x0 * x115 + x1 * x3 * x116);
+    let x118 = x3 * x5 * x7 * x38 - x2 * x6 * x38;
+    let x119 = -(me * (x0 * x4 * x7 * x38 - x1 * x118)
+        + d3 * mf * (x0 * x4 * x7 + x1 * x10));
+    let x120 = x2 * x17 - x3 * x18 * x28;
+    let x121 = x17 * x29 * x48 - x18 * x29 * x49;
+    let x122 = x17 * x28 * x48 - x18 * x28 * x49;
+    let x123 = x2 * x51 + x3 * x122;
+    let x124 = l6 * mh * (x1 * x120 + x0 * x18 * x29) + mj * (x1 * x123 - x0 * x121);
+    let x125 = x2 * x53 + x3 * x54;
+    let x126 = mj * (x0 * x50 + x1 * x125);
+    let x127 = x16 * x22 - x15 * x21 * x31;
+    let x128 = x15 * x22 + x16 * x21 * x31;
+    let x129 = x4 * x128 + x5 * x127;
+    let x130 = x5 * x128 - x4 * x127;
+    let x131 = x3 * x130 - x2 * x21 * x30;
+    let x132 = l7 * mj * (x1 * x131 - x0 * x129);
+    let x133 = -(rr * md * x1 * x3 - mc * (x0 * x23 - x1 * x3 * x27)
+        - me * (x0 * x91 - x1 * x89) - mf * (x0 * x43 - x1 * x92)
+        + mh * (x1 * x82 + x0 * x80) + mj * (x0 * x86 - x1 * x88));
+    let x134 = x0 * x2 * x104 + x0 * mh * x100 + x0 * mj * x103 - me * x0 * x96
+        - mf * x0 * x98;
+    let x135 = mc * (x1 * x26 + x0 * x3 * x23) + mf * (x1 * x42 + x0 * x3 * x43)
+        + me * (x1 * x106 + x0 * x3 * x91) + mh * (x1 * x110 + x0 * x3 * x111)
+        + mj * (x1 * x115 - x0 * x3 * x116);
+    let x136 = d3 * mf * (x0 * x10 - x1 * x4 * x7)
+        - me * (x1 * x4 * x7 * x38 + x0 * x118);
+    let x137 = l6 * mh * (x1 * x18 * x29 - x0 * x120) - mj * (x1 * x121 + x0 * x123);
+    let x138 = mj * (x1 * x50 - x0 * x125);
+    let x139 = -(l7 * mj * (x1 * x129 + x0 * x131));
+    let x140 = x91.powi(2i32);
+    let x141 = x2 * (x55 - ic33 * x4);
+    let x142 = x3 * x18 - x2 * x17 * x28;
+    let x143 = ih31 * x142;
+    let x144 = x69 - x143;
+    let x145 = x3 * x17 + x2 * x18 * x28;
+    let x146 = x2 * ih31 * x29 - ih33 * x142;
+    let x147 = x3 * x22 * x30 + x2 * x87;
+    let x148 = ij31 * x34 + ij11 * x147;
+    let x149 = x3 * x21 * x30 + x2 * x130;
+    let x150 = ij31 * x147;
+    let x151 = x72 + x150;
+    let x152 = ie22 * x11 + x66;
+    let x153 = mc * x2 * x23 * x27
+        + x4 * (x6 * x60 + x2 * x79 + if11 * (x2 * x5 + x6 * x9) - x7 * x152)
+        + x5 * (x61 + x62 - x141) + me * (x2 * x91 * x95 - x3 * x7 * x38 * x91)
+        + mf * (x2 * x43 * x97 - d3 * x3 * x7 * x43) + x28 * x144 + x85 * x148
+        + x32 * x151 - mh * (x2 * x80 * x99 + x3 * l6 * x18 * x80)
+        - mj * (x2 * x86 * x101 + x3 * x86 * x102) - ih22 * x18 * x29 * x145
+        - x17 * x29 * x146 - ij22 * x129 * x149;
+    let x154 = x3 * (ic22 + id22) + x6 * x152 + x7 * (x58 + x59 + if11 * x9)
+        + mc * (x3 * x23.powi(2i32) - x3 * x26 * x27)
+        + me * (x3 * x91.powi(2i32) - x89 * x106)
+        + mf * (x3 * x43.powi(2i32) - x42 * x92) + mj * (x3 * x86 * x116 + x88 * x115)
+        + ih22 * x17 * x145 - x18 * x146 + x22 * x30 * x148 + ij22 * x21 * x30 * x149
+        - x31 * x151 - mh * (x82 * x110 + x3 * x80 * x111);
+    let x155 = ie33 + if11;
+    let x156 = x61 + x2 * x4 * x155
+        + me * (x7 * (x4 * x38 * x89 - x3 * x5 * x38 * x91) + x2 * x6 * x38 * x91)
+        + d3 * mf * (x7 * (x4 * x92 - x3 * x5 * x43) + x2 * x6 * x43);
+    let x157 = x21 * x148;
+    let x158 = ij22 * x22 * x149;
+    let x159 = x69 - x143
+        + l6 * mh * (x2 * x17 * x80 - x3 * x18 * x28 * x80 - x18 * x29 * x82)
+        + mj * (x2 * x51 * x86 + x3 * x86 * x122 - x88 * x121) + x157 - x158;
+    let x160 = x157 - x158 + mj * (x2 * x53 * x86 + x3 * x54 * x86 + x50 * x88);
+    let x161 = x72 + x150
+        + l7 * mj * (x3 * x86 * x130 - x88 * x129 - x2 * x21 * x30 * x86);
+    let x162 = ih31 * x17 * x29;
+    let x163 = ih33 * x17 * x29;
+    let x164 = ij31 * x32 + ij11 * x85;
+    let x165 = ij31 * x85;
+    let x166 = x73 + x165;
+    let x167 = ie22 + if22;
+    let x168 = x7 * (x63 + x64 - d3 * mf * x43 - x4 * x6 * (ie22 - if11 + if22))
+        + x22 * x30 * x164 - x31 * x166 - me * x7 * x38 * x91 - mj * x102 * x116
+        - ih22 * x17 * x18 * x29 - ij22 * x21 * x30 * x129
+        - x18 * (x71 - x163 - l6 * mh * x111);
+    let x169 = x65 + x5 * x155
+        + me * (x6 * x38 * x95 + x5 * x7.powi(2i32) * x38.powi(2i32))
+        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x97);
+    let x170 = x21 * x164;
+    let x171 = ij22 * x22 * x129;
+    let x172 = x70 - x162 + l6 * mh * (l6 * x18.powi(2i32) * x28 - x17 * x99) + x170
+        - mj * (x51 * x101 + x102 * x122) + x171;
+    let x173 = x170 + x171 - mj * (x53 * x101 + x54 * x102);
+    let x174 = x73 + x165 + l7 * mj * (x21 * x30 * x101 - x102 * x130);
+    let x175 = ij31 * x31 - ij11 * x22 * x30;
+    let x176 = ij31 * x22 * x30;
+    let x177 = ie31 * x7 - me * x7 * (x4 * x38 * x106 + x5 * x38 * x91)
+        - d3 * mf * x7 * (x4 * x42 + x5 * x43);
+    let x178 = ij22 * x21 * x22 * x30;
+    let x179 = x21 * x175;
+    let x180 = -(ih31 * x18 - mj * (x116 * x122 - x115 * x121) + x178 + x179
+        - l6 * mh * (x18 * x29 * x110 + x18 * x28 * x111));
+    let x181 = -(x178 + x179 - mj * (x50 * x115 + x54 * x116));
+    let x182 = -(x74 - x176 - l7 * mj * (x116 * x130 - x115 * x129));
+    let x183 = x76 + x77 + mj * (x51 * x53 + x54 * x122 - x50 * x121);
+    let x184 = x75 + l7 * mj * (x121 * x129 + x122 * x130 - x21 * x30 * x51);
+    let x185 = x75 + l7 * mj * (x54 * x130 - x21 * x30 * x53 - x50 * x129);
+    m[0usize] = x78;
     m[1usize] = 0.0;
-    m[2usize] = x110;
-    m[3usize] = x124;
-    m[4usize] = x138;
+    m[2usize] = x93;
+    m[3usize] = x105;
+    m[4usize] = x117;
     m[5usize] = 0.0;
-    m[6usize] = x141;
+    m[6usize] = x119;
     m[7usize] = 0.0;
-    m[8usize] = x147;
-    m[9usize] = x150;
-    m[10usize] = x157;
+    m[8usize] = x124;
+    m[9usize] = x126;
+    m[10usize] = x132;
     m[11usize] = 0.0;
-    m[12usize] = x92;
-    m[13usize] = x158;
-    m[14usize] = x159;
-    m[15usize] = x160;
+    m[12usize] = x78;
+    m[13usize] = x133;
+    m[14usize] = x134;
+    m[15usize] = x135;
     m[16usize] = 0.0;
-    m[17usize] = x161;
+    m[17usize] = x136;
     m[18usize] = 0.0;
-    m[19usize] = x162;
-    m[20usize] = x163;
-    m[21usize] = x164;
-    m[22usize] = x110;
-    m[23usize] = x158;
-    m[24usize] = x9 * x73 + ie22 * x12.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x12.powi(2i32)
+    m[19usize] = x137;
+    m[20usize] = x138;
+    m[21usize] = x139;
+    m[22usize] = x93;
+    m[23usize] = x133;
+    m[24usize] = x9 * x60 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+        + if22 * x11.powi(2i32)
         + x2
-            * (x4 * (x75 + x76 + if11 * x2 * x4 + x165) - x2 * x5 * x93 + id11 * x2
-                + x37 * x168) + x3.powi(2i32) * (ic22 + id22 + x48)
-        + mc * (x28.powi(2i32) + x3.powi(2i32) * x94.powi(2i32))
-        + me * (x95.powi(2i32) + x97.powi(2i32))
-        + mf * (x98.powi(2i32) + x100.powi(2i32))
-        + mh * (x102.powi(2i32) + x103.powi(2i32))
-        + mj * (x107.powi(2i32) + x109.powi(2i32)) + ih22 * x169.powi(2i32) + x166 * x170
-        + x171 * x172 + ij22 * x173.powi(2i32) + x47 * x175;
-    m[25usize] = x176;
-    m[26usize] = x177;
-    m[27usize] = x70;
-    m[28usize] = x179;
-    m[29usize] = x80;
-    m[30usize] = x182;
-    m[31usize] = x183;
-    m[32usize] = x184;
-    m[33usize] = x124;
-    m[34usize] = x159;
-    m[35usize] = x176;
-    m[36usize] = id11 + mc * x32.powi(2i32) + x48
+            * (x4 * (x61 + x62 + if11 * x2 * x4 - x141) - x2 * x5 * x79 + id11 * x2
+                + x29 * x144) + x3.powi(2i32) * (ic22 + id22 + x36)
+        + mc * (x35 + x3.powi(2i32) * x27.powi(2i32)) + me * (x89.powi(2i32) + x140)
+        + mf * (x44 + x92.powi(2i32)) + mh * (x82.powi(2i32) + x80.powi(2i32))
+        + mj * (x88.powi(2i32) + x86.powi(2i32)) + ih22 * x145.powi(2i32) + x147 * x148
+        + ij22 * x149.powi(2i32) + x34 * x151 - x142 * x146;
+    m[25usize] = x153;
+    m[26usize] = x154;
+    m[27usize] = x57;
+    m[28usize] = x156;
+    m[29usize] = x66;
+    m[30usize] = x159;
+    m[31usize] = x160;
+    m[32usize] = x161;
+    m[33usize] = x105;
+    m[34usize] = x134;
+    m[35usize] = x153;
+    m[36usize] = id11 + mc * x27.powi(2i32) + x36
         + x4
-            * (ic11 * x4 + x68 + x6 * (x77 + x78)
-                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x190))
-        + x5 * (x69 + ic33 * x5 + x79 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x50.powi(2i32) + x111.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x114.powi(2i32))
-        + mh * (l6.powi(2i32) * x21.powi(2i32) + x116.powi(2i32))
-        + mj * (x119.powi(2i32) + x118.powi(2i32)) + x34 * (x84 + x185)
-        + ih22 * x21.powi(2i32) * x38.powi(2i32) + x20 * x38 * (x85 + x186) + x108 * x187
-        + ij22 * x153.powi(2i32) + x45 * x189;
-    m[37usize] = x191;
+            * (ic11 * x4 + x55 + x6 * (x63 + x64)
+                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x167))
+        + x5 * (x56 + ic33 * x5 + x65 + ie33 * x5 + if11 * x5)
+        + me * (x7.powi(2i32) * x38.powi(2i32) + x95.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x97.powi(2i32))
+        + mh * (l6.powi(2i32) * x18.powi(2i32) + x99.powi(2i32))
+        + mj * (x101.powi(2i32) + x102.powi(2i32)) + x28 * (x70 - x162)
+        + ih22 * x18.powi(2i32) * x29.powi(2i32) + x85 * x164 + ij22 * x129.powi(2i32)
+        + x32 * x166 - x17 * x29 * (x71 - x163);
+    m[37usize] = x168;
     m[38usize] = 0.0;
-    m[39usize] = x192;
-    m[40usize] = x81;
-    m[41usize] = x195;
-    m[42usize] = x196;
-    m[43usize] = x197;
-    m[44usize] = x138;
-    m[45usize] = x160;
-    m[46usize] = x177;
-    m[47usize] = x191;
-    m[48usize] = ic22 + id22 + mc * (x31.powi(2i32) + x33.powi(2i32))
-        + mf * (x55.powi(2i32) + x56.powi(2i32)) + ih22 * x20.powi(2i32)
-        + ih33 * x21.powi(2i32) + x6.powi(2i32) * x190 + x7.powi(2i32) * (ie11 + if11)
-        + me * (x126.powi(2i32) + x127.powi(2i32))
-        + mh * (x131.powi(2i32) + x132.powi(2i32))
-        + mj * (x136.powi(2i32) + x137.powi(2i32)) + x25 * x40 * x198
-        + ij22 * x24.powi(2i32) * x40.powi(2i32) + x44 * (x88 + x199);
+    m[39usize] = x169;
+    m[40usize] = x67;
+    m[41usize] = x172;
+    m[42usize] = x173;
+    m[43usize] = x174;
+    m[44usize] = x117;
+    m[45usize] = x135;
+    m[46usize] = x154;
+    m[47usize] = x168;
+    m[48usize] = ic22 + id22 + mc * (x35 + x26.powi(2i32)) + mf * (x42.powi(2i32) + x44)
+        + ih22 * x17.powi(2i32) + ih33 * x18.powi(2i32) + x6.powi(2i32) * x167
+        + x7.powi(2i32) * (ie11 + if11) + me * (x140 + x106.powi(2i32))
+        + mh * (x110.powi(2i32) + x111.powi(2i32))
+        + mj * (x115.powi(2i32) + x116.powi(2i32))
+        + ij22 * x21.powi(2i32) * x30.powi(2i32) - x22 * x30 * x175 + x31 * (x74 - x176);
     m[49usize] = id22;
-    m[50usize] = x200;
-    m[51usize] = x82;
-    m[52usize] = x203;
-    m[53usize] = x204;
-    m[54usize] = x205;
+    m[50usize] = x177;
+    m[51usize] = x68;
+    m[52usize] = x180;
+    m[53usize] = x181;
+    m[54usize] = x182;
     m[55usize] = 0.0;
     m[56usize] = 0.0;
-    m[57usize] = x70;
+    m[57usize] = x57;
     m[58usize] = 0.0;
     m[59usize] = id22;
     m[60usize] = id22;
@@ -1672,69 +1644,69 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[63usize] = 0.0;
     m[64usize] = 0.0;
     m[65usize] = 0.0;
-    m[66usize] = x141;
-    m[67usize] = x161;
-    m[68usize] = x179;
-    m[69usize] = x192;
-    m[70usize] = x200;
+    m[66usize] = x119;
+    m[67usize] = x136;
+    m[68usize] = x156;
+    m[69usize] = x169;
+    m[70usize] = x177;
     m[71usize] = 0.0;
-    m[72usize] = ie33 + if11 + me * x50.powi(2i32) + d3.powi(2i32) * mf;
+    m[72usize] = ie33 + if11 + me * x38.powi(2i32) + d3.powi(2i32) * mf;
     m[73usize] = 0.0;
     m[74usize] = 0.0;
     m[75usize] = 0.0;
     m[76usize] = 0.0;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
-    m[79usize] = x80;
-    m[80usize] = x81;
-    m[81usize] = x82;
+    m[79usize] = x66;
+    m[80usize] = x67;
+    m[81usize] = x68;
     m[82usize] = 0.0;
     m[83usize] = 0.0;
     m[84usize] = if22;
     m[85usize] = 0.0;
     m[86usize] = 0.0;
     m[87usize] = 0.0;
-    m[88usize] = x147;
-    m[89usize] = x162;
-    m[90usize] = x182;
-    m[91usize] = x195;
-    m[92usize] = x203;
+    m[88usize] = x124;
+    m[89usize] = x137;
+    m[90usize] = x159;
+    m[91usize] = x172;
+    m[92usize] = x180;
     m[93usize] = 0.0;
     m[94usize] = 0.0;
     m[95usize] = 0.0;
-    m[96usize] = ih11 + x90 + x91
+    m[96usize] = ih11 + x76 + x77
         + l6.powi(2i32) * mh
-            * (x20.powi(2i32) + x21.powi(2i32) * x38.powi(2i32)
-                + x21.powi(2i32) * x34.powi(2i32))
-        + mj * (x64.powi(2i32) + x143.powi(2i32) + x144.powi(2i32));
-    m[97usize] = x206;
-    m[98usize] = x207;
-    m[99usize] = x150;
-    m[100usize] = x163;
-    m[101usize] = x183;
-    m[102usize] = x196;
-    m[103usize] = x204;
+            * (x17.powi(2i32) + x18.powi(2i32) * x29.powi(2i32)
+                + x18.powi(2i32) * x28.powi(2i32))
+        + mj * (x51.powi(2i32) + x121.powi(2i32) + x122.powi(2i32));
+    m[97usize] = x183;
+    m[98usize] = x184;
+    m[99usize] = x126;
+    m[100usize] = x138;
+    m[101usize] = x160;
+    m[102usize] = x173;
+    m[103usize] = x181;
     m[104usize] = 0.0;
     m[105usize] = 0.0;
     m[106usize] = 0.0;
-    m[107usize] = x206;
-    m[108usize] = mj * (x63.powi(2i32) + x66.powi(2i32) + x67.powi(2i32)) + x90 + x91;
-    m[109usize] = x208;
-    m[110usize] = x157;
-    m[111usize] = x164;
-    m[112usize] = x184;
-    m[113usize] = x197;
-    m[114usize] = x205;
+    m[107usize] = x183;
+    m[108usize] = mj * (x50.powi(2i32) + x53.powi(2i32) + x54.powi(2i32)) + x76 + x77;
+    m[109usize] = x185;
+    m[110usize] = x132;
+    m[111usize] = x139;
+    m[112usize] = x161;
+    m[113usize] = x174;
+    m[114usize] = x182;
     m[115usize] = 0.0;
     m[116usize] = 0.0;
     m[117usize] = 0.0;
-    m[118usize] = x207;
-    m[119usize] = x208;
+    m[118usize] = x184;
+    m[119usize] = x185;
     m[120usize] = ij33
         + l7.powi(2i32) * mj
-            * (x153.powi(2i32) + x24.powi(2i32) * x40.powi(2i32) + x154.powi(2i32));
+            * (x129.powi(2i32) + x21.powi(2i32) * x30.powi(2i32) + x130.powi(2i32));
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 2360 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 2187 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1834,576 +1806,493 @@ pub fn forcing(
     let x13 = d3 * x8;
     let x14 = d1 * x5;
     let x15 = d2 * x4;
-    let x16 = d3 * x6;
-    let x17 = lam_.cos();
-    let x18 = lam_.sin();
-    let x19 = q9.cos();
-    let x20 = q9.sin();
-    let x21 = q10.cos();
-    let x22 = q10.sin();
-    let x23 = q11.cos();
-    let x24 = q11.sin();
-    let x25 = d5_flexible_rider * x19;
-    let x26 = q10 * k10 * stiffness_factor;
-    let x27 = q11 * k11 * stiffness_factor;
-    let x28 = l1 * x4;
-    let x29 = l2 * x5;
-    let x30 = x28 + x29;
-    let x31 = l2 * x4;
-    let x32 = l1 * x5;
-    let x33 = x31 - x32;
-    let x34 = rr - x31 + x32;
-    let x35 = -x28 - x29;
-    let x36 = x4 * x17;
-    let x37 = x5 * x18;
-    let x38 = x36 + x37;
-    let x39 = x4 * x18;
-    let x40 = x5 * x17;
-    let x41 = x39 - x40;
-    let x42 = x40 - x39;
-    let x43 = x3 * x20;
-    let x44 = x19 * x21;
-    let x45 = x20 * x22;
-    let x46 = x44 - x45;
-    let x47 = x20 * x21;
-    let x48 = x19 * x22;
-    let x49 = x47 + x48;
-    let x50 = -x47 - x48;
-    let x51 = x5 * x17 * x49 - x4 * x18 * x49;
-    let x52 = x5 * x18 * x49 + x4 * x17 * x49;
-    let x53 = x5 * x17 * x46;
-    let x54 = x4 * x18 * x46;
-    let x55 = x53 - x54;
-    let x56 = x5 * x18 * x46 + x4 * x17 * x46;
-    let x57 = x2 * x50 - x3 * x56;
-    let x58 = x3 * x50;
-    let x59 = x2 * x56;
-    let x60 = x58 + x59;
-    let x61 = l3 * x4 * x6;
-    let x62 = l4 * x5;
-    let x63 = l3 * x8;
-    let x64 = l4 * x4;
-    let x65 = l3 * x5 * x6;
-    let x66 = d2 + l4;
-    let x67 = d3 + l3;
-    let x68 = x4 * x66;
-    let x69 = x5 * x66;
-    let x70 = u5 * d2 * x5;
-    let x71 = -d1 - x16;
-    let x72 = x15 + x5 * x71;
-    let x73 = x4 * x71 - x12;
-    let x74 = u7.powi(2i32) * d3 * x6;
-    let x75 = d4_flexible_rider * x42;
-    let x76 = d4_flexible_rider * x38;
-    let x77 = l5 * x41;
-    let x78 = l5 * x17;
-    let x79 = l5 * x18;
-    let x80 = d4_flexible_rider * x17 + x79 + l6 * x17 * x19;
-    let x81 = d4_flexible_rider * x18 - x78 + l6 * x18 * x19;
-    let x82 = l7 * x21 * x24 - l8 * x22;
-    let x83 = l7 * x22 * x24;
-    let x84 = l8 * x21;
-    let x85 = -d5_flexible_rider - x83 - x84;
-    let x86 = l7 * x24 * x55 - l8 * x51;
-    let x87 = l8 * x46;
-    let x88 = l7 * x24 * x50 - x87;
-    let x89 = l7 * x24 * x56 - l8 * x52;
-    let x90 = l7 * x24 * x46;
-    let x91 = l8 * x49;
-    let x92 = u3 * x3;
-    let x93 = u3 * x2 * x4;
-    let x94 = u4 * x5;
-    let x95 = u4 * x4 - u3 * x2 * x5;
-    let x96 = x93 + x94;
-    let x97 = u5 + x92;
-    let x98 = x4 * x95;
-    let x99 = x5 * x96;
-    let x100 = x4 * x96;
-    let x101 = x5 * x95;
-    let x102 = u5 * x96;
-    let x103 = u5 * x95;
-    let x104 = ic11 * x95 + ic31 * x96;
-    let x105 = ic31 * x95 + ic33 * x96;
-    let x106 = x97 * x105;
-    let x107 = ic22 * x96 * x97;
-    let x108 = x96 * x104;
-    let x109 = x95 * x105;
-    let x110 = u5 + u6 + x92;
-    let x111 = id22 * x96 * x110;
-    let x112 = u3 * x11;
-    let x113 = u4 * x4 * x7;
-    let x114 = u5 * x6;
-    let x115 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
-    let x116 = x112 - x113 + x114;
-    let x117 = u7 + x93 + x94;
-    let x118 = x5 * x117;
-    let x119 = x8 * x115;
-    let x120 = x10 * x116;
-    let x121 = x3 * x4 * x117;
-    let x122 = x7 * x115;
-    let x123 = x6 * x116;
-    let x124 = x4 * x117;
-    let x125 = x6 * x115;
-    let x126 = x7 * x116;
-    let x127 = x125 - x126;
-    let x128 = u7 * x115;
-    let x129 = ie11 * x115 + ie31 * x117;
-    let x130 = ie31 * x115 + ie33 * x117;
-    let x131 = x116 * x130;
-    let x132 = ie22 * x116 * x117;
-    let x133 = x117 * x129;
-    let x134 = x115 * x130;
-    let x135 = ie22 * x115 * x116;
-    let x136 = x116 * x129;
-    let x137 = u8 + x112 - x113 + x114;
-    let x138 = x10 * x137;
-    let x139 = x6 * x137;
-    let x140 = x7 * x137;
-    let x141 = x125 - x140;
-    let x142 = u5 * x141;
-    let x143 = if22 * x117 * x137;
-    let x144 = if22 * x115 * x137;
-    let x145 = u9 + u3 * x2 * x41 + u4 * x38;
-    let x146 = u3 * x60;
-    let x147 = u4 * x55;
-    let x148 = u5 * x50;
-    let x149 = u11 + x146 + x147 + x148;
-    let x150 = x4 * d5_lateral;
-    let x151 = x5 * d4_lateral;
-    let x152 = d5_flexible_rider * x19 * x42;
-    let x153 = d5_flexible_rider * x19 * x38;
-    let x154 = x75 + x152;
-    let x155 = rr - x76 - x153;
-    let x156 = u10 * c10 * damping_factor;
-    let x157 = -x26 - x156;
-    let x158 = x26 + x156;
-    let x159 = u11 * c11 * damping_factor;
-    let x160 = -x27 - x159;
-    let x161 = x27 + x159;
-    let x162 = -x36 - x37;
-    let x163 = x32 - x31;
-    let x164 = x45 - x44;
-    let x165 = u9 * x19 * x82;
-    let x166 = u3 * x4 * (x119 + x120 - x121);
-    let x167 = u4 * x5 * (x122 + x123);
-    let x168 = u3 * x4 * (x119 - x121 + x138);
-    let x169 = u4 * x5 * (x122 + x139);
-    let x170 = u5 * x4 * x71;
-    let x171 = d1 + x6 * x67;
-    let x172 = x69 + x4 * x171;
-    let x173 = x15 - rr - x14;
-    let x174 = x3 * x173;
-    let x175 = x174 - x13;
-    let x176 = d1 + x16;
-    let x177 = x4 * x176;
-    let x178 = x12 + x177;
-    let x179 = -(x2 * x20) - x3 * x19 * x38;
-    let x180 = l6 * x179;
-    let x181 = x75 + l5 * x38 + l6 * x19 * x42;
-    let x182 = x18 * x23 + x17 * x24 * x49;
-    let x183 = x17 * x23 - x18 * x24 * x49;
-    let x184 = x4 * x182 - x5 * x183;
-    let x185 = x2 * x24 * x46 - x3 * x184;
-    let x186 = x76 - rr;
-    let x187 = x3 * x186;
-    let x188 = x187 - l8 * x57 - d5_flexible_rider * x179 - l7 * x185;
-    let x189 = x4 * x183;
-    let x190 = x5 * x182;
-    let x191 = x189 + x190;
-    let x192 = x75 + l8 * x55 + x152 + l7 * x191;
-    let x193 = rr + x5 * x171 + x4 * (-d2 - l4);
-    let x194 = x5 * x176;
-    let x195 = rr - x15 + x194;
-    let x196 = rr - x76 - x77 - l6 * x19 * x38;
-    let x197 = l8 * x50 - d5_flexible_rider * x20 + x90;
-    let x198 = rr - x76 - l8 * x56 - x153 - l7 * x184;
-    let x199 = x6 * (-d3 - l3) - d1;
-    let x200 = x4 * x199 - x69;
-    let x201 = d4_flexible_rider + l6 * x19;
-    let x202 = x79 + x17 * x201;
-    let x203 = x18 * x201 - x78;
-    let x204 = x4 * x203 - x5 * x202;
-    let x205 = d4_flexible_rider + x25 + x87;
-    let x206 = l7 * x182;
-    let x207 = x17 * x205 + x206;
-    let x208 = l7 * x183;
-    let x209 = x18 * x205 - x208;
-    let x210 = x4 * x209 - x5 * x207;
-    let x211 = x2 * x19 - x3 * x20 * x38;
-    let x212 = -(x17 * x24) - x18 * x23 * x49;
-    let x213 = x17 * x23 * x49 - x18 * x24;
-    let x214 = x4 * x212;
-    let x215 = x5 * x213;
-    let x216 = x214 + x215;
-    let x217 = x4 * x213 - x5 * x212;
-    let x218 = x2 * x23 * x46 - x3 * x217;
-    let x219 = x2 * x19 * x38;
-    let x220 = x219 - x43;
-    let x221 = x3 * x19 + x2 * x20 * x38;
-    let x222 = x3 * x24 * x46;
-    let x223 = x2 * x184;
-    let x224 = x222 + x223;
-    let x225 = x3 * x23 * x46 + x2 * x217;
-    let x226 = u3
-        * (x2 * (-(u4 * rr) - u4 * x34) - u3 * x30 - u4 * x2 * x163
-            - 2.0 * (u5 * x3 * x30)) + u5.powi(2i32) * x35;
-    let x227 = 2.0 * (u5 * x33) + u3 * (-(rr * x3) - x3 * x163);
-    let x228 = u5.powi(2i32) * x163 + u4.powi(2i32) * x34 - u3 * x3 * x227;
-    let x229 = u3 * x2 * x227 - 2.0 * (u4 * u5 * x35);
-    let x230 = x3 * x228;
-    let x231 = x2 * x229;
-    let x232 = -u3.powi(2i32) - u4.powi(2i32);
-    let x233 = u7 * x5;
-    let x234 = u5 * x4 * x6;
-    let x235 = x3 * (x7 * (-u4 - x233) + x234);
-    let x236 = u7 + x94;
-    let x237 = x2 * x6 * x236;
-    let x238 = x235 + x237;
-    let x239 = rr - x15 - x64 + x65 + x194;
-    let x240 = u5 * x5 * x66;
-    let x241 = u5 * x4 * x199;
-    let x242 = 2.0 * (u7 * x7 * x67) - u5 * x66;
-    let x243 = u4 * x2 * x173;
-    let x244 = u5 * x3 * (-(d1 * x4) - x12);
-    let x245 = u5.powi(2i32) * x199;
-    let x246 = u7.powi(2i32) * x6 * x67;
-    let x247 = u3
-        * (u4 * x3 * x7 * x67 - l4 * (u5 * x3 * x5 - u4 * x2 * x4) - l3 * x238
-            - u3 * (x12 + x61 + x62 + x177) - u4 * x2 * x239 - x3 * (x240 - x241) + x243
-            + x244 - d3 * x238 - u7 * x10 * x67) + x4 * (x245 - x246) + u5 * x5 * x242;
-    let x248 = u5 * x72;
-    let x249 = -(u7 * d3) - u7 * x67;
-    let x250 = u5 * (x64 - x65) - u7 * l3 * x4 * x7
-        + u3 * (l4 * x3 * x4 - x13 - x63 + x174) + u5 * x4 * x66 + u5 * x5 * x199 + x248
-        + x4 * x7 * x249;
-    let x251 = u4 * (u4 * x239 + 2.0 * (u7 * x6 * x67)) + x5 * (x246 - x245)
-        - u3 * x3 * x250 + u5 * x4 * x242;
-    let x252 = u5 * x178;
-    let x253 = u4
-        * (x240 - u7 * l3 * x5 * x7 - u4 * x7 * x67 - x241 - u5 * (-x61 - x62) + x252
-            + x5 * x7 * x249) + u3 * x2 * x250 - u7.powi(2i32) * x7 * x67;
-    let x254 = x3 * x251;
-    let x255 = x2 * x253;
-    let x256 = 2.0 * (u7 * d3 * x7) - u5 * d2;
-    let x257 = u5.powi(2i32) * x71;
-    let x258 = u3
-        * (u4 * d3 * x3 * x7 + x243 + x244 - u3 * x178 - u4 * x2 * x195
-            - x3 * (x70 - x170) + d3 * (-x235 - x237 - u7 * x10)) + x4 * (x257 - x74)
-        + u5 * x5 * x256;
-    let x259 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) + u5 * x5 * x71 + x248
-        + u3 * x175;
-    let x260 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x195) + x5 * (x74 - x257)
-        - u3 * x3 * x259 + u5 * x4 * x256;
-    let x261 = u4 * (x70 - x170 + x252 + d3 * x7 * (-u4 - 2.0 * x233))
-        - u7.powi(2i32) * d3 * x7 + u3 * x2 * x259;
-    let x262 = x3 * x260;
-    let x263 = x2 * x261;
-    let x264 = u5 * x19 * x41 + u9 * x20 * x162;
-    let x265 = u4 * (x43 - x219) - x2 * u9 * x19 - x3 * x264;
-    let x266 = u5 * x5 * x80;
-    let x267 = u5 * x4 * x81;
-    let x268 = u5 * x81 - 2.0 * (u9 * l6 * x17 * x20);
-    let x269 = -(2.0 * (u9 * l6 * x18 * x20)) - u5 * x80;
-    let x270 = u4 * x2 * x186;
-    let x271 = u5 * x3 * d4_flexible_rider * x41;
-    let x272 = u3
-        * (x270 - u4 * x3 * l6 * x20 - l5 * (-(u4 * x2 * x41) - u5 * x3 * x162)
-            - l6 * x265 - u3 * x181 - u4 * x2 * x196 - x3 * (x266 - x267) + x271
-            + u9 * l6 * x211) + u5 * x4 * x268 + u5 * x5 * x269
-        - u9.powi(2i32) * l6 * x19 * x42;
-    let x273 = u5 * x19 * x38;
-    let x274 = u9 * x20 * x41;
-    let x275 = x273 + x274;
-    let x276 = u5 * d4_flexible_rider * x38;
-    let x277 = u5 * l5 * x41 + l6 * x275 + u3 * (x3 * l5 * x41 - x180 + x187)
-        + u5 * x4 * x80 + u5 * x5 * x81 + x276 - u9 * l6 * x20 * x42;
-    let x278 = u4 * (u4 * x196 - 2.0 * (u9 * l6 * x19)) - u3 * x3 * x277 + u5 * x4 * x269
-        - u5 * x5 * x268 - u9.powi(2i32) * l6 * x19 * x38;
-    let x279 = u5 * d4_flexible_rider * x41;
-    let x280 = u9.powi(2i32) * l6 * x20
+    let x16 = lam_.cos();
+    let x17 = lam_.sin();
+    let x18 = q9.cos();
+    let x19 = q9.sin();
+    let x20 = q10.cos();
+    let x21 = q10.sin();
+    let x22 = q11.cos();
+    let x23 = q11.sin();
+    let x24 = d5_flexible_rider * x18;
+    let x25 = l1 * x4 + l2 * x5;
+    let x26 = l2 * x4;
+    let x27 = l1 * x5;
+    let x28 = x26 - x27;
+    let x29 = rr - x26 + x27;
+    let x30 = x4 * x16 + x5 * x17;
+    let x31 = x4 * x17 - x5 * x16;
+    let x32 = x18 * x20 - x19 * x21;
+    let x33 = x19 * x20 + x18 * x21;
+    let x34 = x5 * x16 * x33 - x4 * x17 * x33;
+    let x35 = x5 * x17 * x33 + x4 * x16 * x33;
+    let x36 = x5 * x16 * x32 - x4 * x17 * x32;
+    let x37 = x5 * x17 * x32 + x4 * x16 * x32;
+    let x38 = x2 * x33 + x3 * x37;
+    let x39 = x2 * x37 - x3 * x33;
+    let x40 = l3 * x4 * x6;
+    let x41 = l4 * x5;
+    let x42 = l3 * x8;
+    let x43 = l4 * x4;
+    let x44 = l3 * x5 * x6;
+    let x45 = d2 + l4;
+    let x46 = d3 + l3;
+    let x47 = x4 * x45;
+    let x48 = u5 * d2 * x5;
+    let x49 = d1 + d3 * x6;
+    let x50 = x5 * x49;
+    let x51 = x15 - x50;
+    let x52 = x4 * x49;
+    let x53 = x12 + x52;
+    let x54 = d4_flexible_rider * x31;
+    let x55 = d4_flexible_rider * x30;
+    let x56 = l5 * x31;
+    let x57 = l5 * x16;
+    let x58 = l5 * x17;
+    let x59 = d4_flexible_rider * x16 + x58 + l6 * x16 * x18;
+    let x60 = d4_flexible_rider * x17 - x57 + l6 * x17 * x18;
+    let x61 = l8 * x33;
+    let x62 = l7 * x20 * x23 - l8 * x21;
+    let x63 = l7 * x21 * x23;
+    let x64 = l8 * x20;
+    let x65 = d5_flexible_rider + x63 + x64;
+    let x66 = l7 * x23 * x36 - l8 * x34;
+    let x67 = l8 * x32;
+    let x68 = x67 + l7 * x23 * x33;
+    let x69 = l7 * x23 * x37 - l8 * x35;
+    let x70 = l7 * x23 * x32;
+    let x71 = x61 - x70;
+    let x72 = u3 * x3;
+    let x73 = u3 * x2 * x4;
+    let x74 = u4 * x5;
+    let x75 = u3 * x2 * x5 - u4 * x4;
+    let x76 = x73 + x74;
+    let x77 = u5 + x72;
+    let x78 = x5 * x75 + x4 * x76;
+    let x79 = u5 * x76;
+    let x80 = u5 * x75;
+    let x81 = ic31 * x76 - ic11 * x75;
+    let x82 = ic33 * x76 - ic31 * x75;
+    let x83 = x77 * x82;
+    let x84 = ic22 * x76 * x77;
+    let x85 = x76 * x81;
+    let x86 = x75 * x82;
+    let x87 = u5 + u6 + x72;
+    let x88 = id22 * x76 * x87;
+    let x89 = u3 * x11;
+    let x90 = u4 * x4 * x7;
+    let x91 = u5 * x6;
+    let x92 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
+    let x93 = x89 - x90 + x91;
+    let x94 = u7 + x73 + x74;
+    let x95 = x5 * x94;
+    let x96 = x8 * x92;
+    let x97 = x10 * x93;
+    let x98 = x3 * x4 * x94;
+    let x99 = x7 * x92;
+    let x100 = x6 * x93;
+    let x101 = x4 * x94;
+    let x102 = x6 * x92;
+    let x103 = x102 - x7 * x93;
+    let x104 = u7 * x92;
+    let x105 = ie11 * x92 + ie31 * x94;
+    let x106 = ie31 * x92 + ie33 * x94;
+    let x107 = x93 * x106;
+    let x108 = ie22 * x93 * x94;
+    let x109 = x94 * x105;
+    let x110 = x92 * x106;
+    let x111 = ie22 * x92 * x93;
+    let x112 = x93 * x105;
+    let x113 = u8 + x89 - x90 + x91;
+    let x114 = x10 * x113;
+    let x115 = x6 * x113;
+    let x116 = x102 - x7 * x113;
+    let x117 = if22 * x94 * x113;
+    let x118 = if22 * x92 * x113;
+    let x119 = u9 + u3 * x2 * x31 + u4 * x30;
+    let x120 = u3 * x39;
+    let x121 = u4 * x36;
+    let x122 = u5 * x33;
+    let x123 = u11 + x120 + x121 - x122;
+    let x124 = rr - x4 * d5_lateral + x5 * d4_lateral;
+    let x125 = u5 * x4 * x49;
+    let x126 = x54 - l5 * x30 + l6 * x18 * x31;
+    let x127 = x2 * x19 + x3 * x18 * x30;
+    let x128 = l6 * x127;
+    let x129 = x16 * x22 - x17 * x23 * x33;
+    let x130 = x17 * x22 + x16 * x23 * x33;
+    let x131 = x4 * x129 + x5 * x130;
+    let x132 = x54 - l8 * x36 + d5_flexible_rider * x18 * x31 - l7 * x131;
+    let x133 = x4 * x130 - x5 * x129;
+    let x134 = x2 * x23 * x32 - x3 * x133;
+    let x135 = rr - x55;
+    let x136 = x3 * x135;
+    let x137 = l8 * x38 - x136 + d5_flexible_rider * x127 - l7 * x134;
+    let x138 = d1 + x6 * x46;
+    let x139 = x5 * x45 + x4 * x138;
+    let x140 = rr + x14 - x15;
+    let x141 = x3 * x140;
+    let x142 = x13 + x141;
+    let x143 = x5 * x138;
+    let x144 = rr - x47 + x143;
+    let x145 = rr - x15 + x50;
+    let x146 = rr - x55 - x56 - l6 * x18 * x30;
+    let x147 = rr - x55 - l8 * x37 - d5_flexible_rider * x18 * x30 - l7 * x133;
+    let x148 = d5_flexible_rider * x19 + x61 - x70;
+    let x149 = d4_flexible_rider + l6 * x18;
+    let x150 = x58 + x16 * x149;
+    let x151 = x57 - x17 * x149;
+    let x152 = x5 * x150 + x4 * x151;
+    let x153 = d4_flexible_rider + x24 + x67;
+    let x154 = l7 * x130;
+    let x155 = x16 * x153 + x154;
+    let x156 = l7 * x129;
+    let x157 = x17 * x153 - x156;
+    let x158 = x4 * x157 - x5 * x155;
+    let x159 = x2 * x18 - x3 * x19 * x30;
+    let x160 = x17 * x23 - x16 * x22 * x33;
+    let x161 = x16 * x23 + x17 * x22 * x33;
+    let x162 = x4 * x161 + x5 * x160;
+    let x163 = x5 * x161 - x4 * x160;
+    let x164 = x3 * x163 - x2 * x22 * x32;
+    let x165 = x3 * x19 - x2 * x18 * x30;
+    let x166 = x3 * x18 + x2 * x19 * x30;
+    let x167 = x3 * x23 * x32 + x2 * x133;
+    let x168 = x3 * x22 * x32 + x2 * x163;
+    let x169 = u3 * (rr * x3 - x3 * x28) - 2.0 * (u5 * x28);
+    let x170 = u4.powi(2i32) * x29 + u3 * x3 * x169 - u5.powi(2i32) * x28;
+    let x171 = u3
+        * (u3 * x25 + 2.0 * (u5 * x3 * x25) - u4 * x2 * x28 + x2 * (u4 * rr + u4 * x29))
+        + u5.powi(2i32) * x25;
+    let x172 = 2.0 * (u4 * u5 * x25) - u3 * x2 * x169;
+    let x173 = x3 * x170 - x2 * x172;
+    let x174 = u3.powi(2i32) + u4.powi(2i32);
+    let x175 = rr - x15 - x43 + x44 + x50;
+    let x176 = u7 * d3 + u7 * x46;
+    let x177 = u5 * x51;
+    let x178 = u7 * l3 * x4 * x7 - u5 * (x43 - x44)
+        + u3 * (x13 + x42 - l4 * x3 * x4 + x141) - u5 * x4 * x45 + u5 * x5 * x138
+        + x4 * x7 * x176 - x177;
+    let x179 = u5 * x45 - 2.0 * (u7 * x7 * x46);
+    let x180 = u5.powi(2i32) * x138 + u7.powi(2i32) * x6 * x46;
+    let x181 = u4 * (u4 * x175 + 2.0 * (u7 * x6 * x46)) + x5 * x180 + u3 * x3 * x178
+        - u5 * x4 * x179;
+    let x182 = u7 * x5;
+    let x183 = u4 + x182;
+    let x184 = u5 * x4 * x6 - x7 * x183;
+    let x185 = x3 * x184;
+    let x186 = u7 + x74;
+    let x187 = x2 * x6 * x186;
+    let x188 = x185 + x187;
+    let x189 = u5 * x5 * x45;
+    let x190 = u5 * x4 * x138;
+    let x191 = u4 * x2 * x140;
+    let x192 = u5 * x3 * (d1 * x4 + x12);
+    let x193 = u3
+        * (l3 * x188 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * (x12 + x40 + x41 + x52)
+            + u4 * x2 * x175 - u4 * x3 * x7 * x46 + x3 * (x189 + x190) + x191 + x192
+            + d3 * x188 + u7 * x10 * x46) + x4 * x180 + u5 * x5 * x179;
+    let x194 = u5 * x53;
+    let x195 = u3 * x2 * x178 + u7.powi(2i32) * x7 * x46
         + u4
-            * (x266 - x267 - u5 * l5 * x162 - l6 * x264
-                + l6 * (u4 * x20 + u9 * x20 * x38) - x279) + u3 * x2 * x277;
-    let x281 = x3 * x278;
-    let x282 = x2 * x280;
-    let x283 = u9 * x50 + u10 * x50;
-    let x284 = x24 * x283;
-    let x285 = u11 * x23 * x46;
-    let x286 = x284 + x285;
-    let x287 = u9 * x46 + u10 * x46;
-    let x288 = x24 * x287 + u11 * x23 * x49;
-    let x289 = x17 * x288 - u11 * x18 * x24;
-    let x290 = -(u11 * x17 * x24) - x18 * x288;
-    let x291 = u5 * (-x189 - x190) + x4 * x289 - x5 * x290;
-    let x292 = u9 * x164;
-    let x293 = u10 * x164;
-    let x294 = x292 + x293;
-    let x295 = u5 * (x54 - x53) + x5 * x18 * x283 + x4 * x17 * x283;
-    let x296 = d4_flexible_rider + x25;
-    let x297 = l8 * x17 * x46 + x206 + x17 * x296;
-    let x298 = l8 * x18 * x46 - x208 + x18 * x296;
-    let x299 = u5 * x5 * x297;
-    let x300 = u5 * x4 * x298;
-    let x301 = u9 * x20 * x85;
-    let x302 = u5 * x298 - u9 * d5_flexible_rider * x17 * x20 + l7 * x289
-        + l8 * x17 * x283 + x17 * (x165 + x301) + u10 * x17 * (x90 - x91)
-        + u11 * l7 * x213;
-    let x303 = l8 * x18 * x283 - u9 * d5_flexible_rider * x18 * x20 - u5 * x297
-        - l7 * x290 - x18 * (-x165 - x301) - u10 * x18 * (x91 - x90) - u11 * l7 * x212;
-    let x304 = -(u9 * x82) - 2.0 * (u11 * l7 * x22 * x23) - 2.0 * (u10 * x82);
-    let x305 = 2.0 * (u11 * l7 * x21 * x23) + u9 * x85 + 2.0 * (u10 * (-x83 - x84));
-    let x306 = 2.0 * (u11 * l7 * x23) - u10 * l8;
-    let x307 = u3
-        * (x270 + x271 - l7 * (u4 * (-x222 - x223) + x2 * x286 - x3 * x291)
-            - l8 * (u4 * (-x58 - x59) + x2 * x294 - x3 * x295) - u3 * x192
-            - u4 * x2 * x198 + u4 * x3 * x197 - x3 * (x299 - x300) - u9 * x85 * x211
-            - u9 * x82 * x179 - u10 * (l7 * x24 * x57 - l8 * (x2 * x46 - x3 * x52))
-            - d5_flexible_rider * x265 - u11 * l7 * x218)
-        + l7 * (-(u10.powi(2i32) * x24 * x51) - u11.powi(2i32) * x191) + u5 * x4 * x302
-        + u5 * x5 * x303 + u9 * x20 * x42 * x304 + u9 * x19 * x42 * x305
-        + u10 * x55 * x306;
-    let x308 = u5 * x184;
-    let x309 = x4 * x290;
-    let x310 = x5 * x289;
-    let x311 = u5 * x56;
-    let x312 = x5 * x17 * x283;
-    let x313 = x4 * x18 * x283;
-    let x314 = x276 + l7 * (x308 + x309 + x310) + l8 * (x311 + x312 - x313) + u3 * x188
-        + u5 * x4 * x297 + u5 * x5 * x298 + u9 * x20 * x42 * x85 + u9 * x19 * x42 * x82
-        + u10 * x86 + d5_flexible_rider * x275 + u11 * l7 * x216;
-    let x315 = u4
-        * (u4 * x198 - u9 * x20 * x82 - u9 * d5_flexible_rider * x19 + l7 * x286
-            + l8 * x294 + u9 * x19 * x85 + u10 * x88 + u11 * l7 * x23 * x46)
-        + l7 * (-(u10.powi(2i32) * x24 * x52) - u11.powi(2i32) * x184) - u3 * x3 * x314
-        + u5 * x4 * x303 - u5 * x5 * x302 + u9 * x20 * x38 * x304 + u9 * x19 * x38 * x305
-        + u10 * x56 * x306;
-    let x316 = u4
-        * (x299 - x279 - u4 * x197 - x300 - l7 * x291 - l8 * x295 - u9 * x20 * x38 * x85
-            - u9 * x19 * x38 * x82 - u10 * x89 - d5_flexible_rider * x264
-            - u11 * l7 * x217)
-        + l7 * (-(u10.powi(2i32) * x24 * x46) - u11.powi(2i32) * x24 * x46)
-        + u3 * x2 * x314 + u9 * x19 * x304 - u9 * x20 * x305 + u10 * x50 * x306;
-    let x317 = x3 * x315;
-    let x318 = x2 * x316;
-    let x319 = k9 * stiffness_factor * x20;
-    let x320 = u9 * c9 * damping_factor * x19;
-    let x321 = x319 + x320;
-    let x322 = d5_flexible_rider * x321;
-    let x323 = -x319 - x320;
-    let x324 = d5_flexible_rider * x323;
-    let x325 = u4 + x98 + x99;
-    let x326 = u3 * x2 * x325 - u4 * (x100 - x101);
-    let x327 = ic22 * x326;
-    let x328 = x3 * (x101 - x100);
-    let x329 = x3 * x5 * x325;
-    let x330 = u5 * x2;
-    let x331 = -(x2 * x97) - x328 - x330;
-    let x332 = x102 + u3 * (x329 + x4 * x331) + u4 * x5 * (-(2.0 * u5) - x92);
-    let x333 = x3 * x4 * (-u4 - x98 - x99);
-    let x334 = u3 * (x333 + x5 * x331) - x103 + u4 * x4 * (2.0 * u5 + x92);
-    let x335 = ic11 * x332;
-    let x336 = ic31 * x334;
-    let x337 = -(x2 * x110) - x328 - x330;
-    let x338 = id11
-        * (x102 + u3 * (x329 + x4 * x337) + u4 * x5 * (-(2.0 * u5) - u6 - x92)
-            + x96 * x110);
-    let x339 = u4 + x233;
-    let x340 = x2 * (x7 * x339 - x234);
-    let x341 = x3 * x6 * x236;
-    let x342 = x4 * x127;
-    let x343 = x118 + x342;
-    let x344 = u5 * (2.0 * u7 + x93);
-    let x345 = u7 * x4;
-    let x346 = -x124 - x5 * (x126 - x125) - x345;
-    let x347 = x6 * (x344 - x166 - x167) - u7 * x116 + u3 * (x340 + x341 + x8 * x343)
-        + u4 * x7 * x346;
-    let x348 = u3 * (x3 * x4 * (-u4 - x118 - x342) + x5 * (x121 - x119 - x120 - x330))
-        - u5 * x127 + u4 * x4 * (u5 + x122 + x123);
-    let x349 = ie11 * x347;
-    let x350 = ie31 * x348;
-    let x351 = x2 * (x6 * x339 + u5 * x4 * x7);
-    let x352 = x3 * x7 * (-u7 - x94);
-    let x353 = u5 * (-(2.0 * u7) - x93);
-    let x354 = ie22
-        * (x128 + x7 * (x166 + x167 + x353) + u3 * (x351 + x352 + x10 * x343)
-            + u4 * x6 * x346);
-    let x355 = ie31 * x347;
-    let x356 = ie33 * x348;
-    let x357 = x4 * x141;
-    let x358 = x118 + x357;
-    let x359 = -x124 - x345 - x5 * (x140 - x125);
-    let x360 = if11
-        * (x6 * (x344 - x168 - x169) - u7 * x137 + u3 * (x340 + x341 + x8 * x358)
-            + u4 * x7 * x359 + x117 * x137);
-    let x361 = x128 + x7 * (x168 + x169 + x353) + u3 * (x351 + x352 + x10 * x358)
-        + u4 * x6 * x359;
-    let x362 = u3 * (x3 * x4 * (-u4 - x118 - x357) + x5 * (x121 - x119 - x138 - x330));
-    let x363 = u4 * x4 * (u5 + x122 + x139);
-    let x364 = x115 * x137;
-    let x365 = u5 * x19 + u3 * x221 + u4 * x20 * x42;
-    let x366 = u3 * x220 - u5 * x20 + u4 * x19 * x42;
-    let x367 = x211 * x365 - x3 * x41 * x145 + x179 * x366;
-    let x368 = x38 * x145 + x20 * x42 * x365 + x19 * x42 * x366;
-    let x369 = x19 * x365 - x20 * x366;
-    let x370 = x20 * x365;
-    let x371 = x19 * x366;
-    let x372 = x18 * x145 + x17 * (x370 + x371);
-    let x373 = x17 * x145 + x18 * (-x370 - x371);
-    let x374 = u3 * (x3 * (-(u4 * x41) - x41 * x368) + u5 * x2 * x162 - x38 * x367)
-        + u4 * (u5 * x41 + x41 * x369) + u5 * (x17 * x372 - x18 * x373);
-    let x375 = x41 * x145 + x20 * x38 * x365 + x19 * x38 * x366;
-    let x376 = -u9 - x18 * x372 - x17 * x373;
-    let x377 = u3
-        * (u4 * x179 - x3 * u9 * x19 + x2 * x264 + x179 * x368 - x19 * x42 * x367)
-        + u4 * (x273 + x274 + x20 * x375 + x19 * x38 * x369) + u5 * x19 * x376
-        + u9 * x365;
-    let x378 = ih31 * x145 + ih33 * x366;
-    let x379 = ih11 * x374;
-    let x380 = ih31 * x377;
-    let x381 = x365 * x378;
-    let x382 = ih22 * x365 * x366;
-    let x383 = x379 + x380 + x381 - x382;
-    let x384 = ih11 * x145 + ih31 * x366;
-    let x385 = ih22
-        * (u3
-            * (u4 * x211 - x3 * u9 * x20 + x2 * (u5 * x20 * x41 + u9 * x19 * x38)
-                + x211 * x368 - x20 * x42 * x367)
-            + u4 * (u5 * x20 * x38 + u9 * x19 * x42 + x20 * x38 * x369 - x19 * x375)
-            + u5 * x20 * x376 - u9 * x366) + x366 * x384 - x145 * x378;
-    let x386 = ih31 * x374 + ih33 * x377 + ih22 * x145 * x365 - x365 * x384;
-    let x387 = x24 * (-u9 - u10) + u3 * x225 + u4 * x216 + u5 * x23 * x46;
-    let x388 = x23 * (u9 + u10) + u3 * x224 + u4 * x191 + u5 * x24 * x46;
-    let x389 = x55 * x149 + x191 * x388 + x216 * x387;
-    let x390 = x57 * x149 + x185 * x388 + x218 * x387;
-    let x391 = x50 * x149 + x24 * x46 * x388 + x23 * x46 * x387;
-    let x392 = x56 * x149 + x184 * x388 + x217 * x387;
-    let x393 = x17 * x46 * x149 + x182 * x388 + x213 * x387;
-    let x394 = x183 * x388 - x18 * x46 * x149 + x212 * x387;
-    let x395 = x24 * x388 + x23 * x387;
-    let x396 = x21 * x395 - x22 * x149;
-    let x397 = x21 * x149 + x22 * x395;
-    let x398 = u9 * (x22 * x396 - u11 - x21 * x397)
-        + u10 * (-(2.0 * u11) - x146 - x147 - x148);
-    let x399 = x24 * x398
-        + u3 * (u4 * x185 + x3 * x286 + x2 * x291 + x185 * x389 - x191 * x390)
-        + u4 * (x308 + x309 + x310 + x184 * x391 - x24 * x46 * x392)
-        + u5 * (x284 + x285 + x183 * x393 - x182 * x394) - u11 * x387;
-    let x400 = u3 * (u4 * x57 + x3 * x294 + x2 * x295 + x57 * x389 - x55 * x390)
-        + u4 * (x311 + x312 - x313 + x56 * x391 - x50 * x392)
-        + u5 * (x292 + x293 - x18 * x46 * x393 - x17 * x46 * x394)
-        + u9 * (x22 * x397 + x21 * x396) + u10 * x395;
-    let x401 = ij33 * x149 + ij31 * x388;
-    let x402 = ij11 * x399 + ij31 * x400 + x387 * x401 - ij22 * x149 * x387;
-    let x403 = x23 * x283;
-    let x404 = u11 * x24 * x164;
-    let x405 = x23 * x287 + u11 * x24 * x50;
-    let x406 = x17 * x405 - u11 * x18 * x23;
-    let x407 = -(u11 * x17 * x23) - x18 * x405;
-    let x408 = ij31 * x149 + ij11 * x388;
-    let x409 = ij22
-        * (x23 * x398
-            + u3
-                * (u4 * x218 + x3 * (x403 + x404)
-                    + x2 * (u5 * (-x214 - x215) + x4 * x406 - x5 * x407) + x218 * x389
-                    - x216 * x390)
-            + u4 * (u5 * x217 + x4 * x407 + x5 * x406 + x217 * x391 - x23 * x46 * x392)
-            + u5 * (x403 + x404 + x212 * x393 - x213 * x394) + u11 * x388) + x149 * x408
-        - x388 * x401;
-    let x410 = ij31 * x399;
-    let x411 = ij33 * x400;
-    let x412 = ij22 * x387 * x388;
-    let x413 = x387 * x408;
-    let x414 = x410 + x411 + x412 - x413;
-    let x415 = x97 * x104 - ic22 * x95 * x97 - id22 * x95 * x110 - x135 + x136 - x144
-        - ic31 * x332 - ic33 * x334
-        - id11
-            * (u3 * (x333 + x5 * x337) - x103 + u4 * x4 * (2.0 * u5 + u6 + x92)
-                - x95 * x110) - x355 - x356 - if11 * (x362 - x142 + x363 - x364);
-    let x416 = id22 * x326;
-    let x417 = x132 - x131 + x143 - x349 - x350 - x360;
-    let x418 = if22 * x361;
-    let x419 = x23 * x402;
-    let x420 = x24 * x409;
-    f[0usize] = x1 * x2 * (-x322 - x324) - mc * (x1 * (x230 - x231) + x0 * x226)
-        - md * (-(2.0 * (u3 * u4 * rr * x0 * x2)) - rr * x1 * x3 * x232)
-        - me * (x1 * (x254 - x255) + x0 * x247) - mf * (x1 * (x262 - x263) + x0 * x258)
-        - mh * (x1 * (x281 - x282) + x0 * x272) - mj * (x1 * (x317 - x318) + x0 * x307);
-    f[1usize] = fcl + x0 * x2 * (x322 + x324) - mc * (x0 * (x231 - x230) + x1 * x226)
-        - md * (rr * x0 * x3 * x232 - 2.0 * (u3 * u4 * rr * x1 * x2))
-        - me * (x0 * (x255 - x254) + x1 * x247) - mf * (x0 * (x263 - x262) + x1 * x258)
-        - mh * (x0 * (x282 - x281) + x1 * x272) - mj * (x0 * (x318 - x317) + x1 * x307);
-    f[2usize] = x60 * x160 + x60 * x161
-        + x2
-            * (x41 * x157 + x41 * x158 + x4 * x415
-                + x5 * (x106 - x107 - x111 + x335 + x336 + x338) - x41 * x383
-                + d5_flexible_rider * x154 * x321 + d5_flexible_rider * x154 * x323
-                - 2.0 * (u3 * u4 * rr.powi(2i32) * md * x3))
-        + x3 * (x109 - x108 - x327 - x416)
-        - mc * (x3 * (x31 - rr - x32) * x226 + x2 * x30 * x229 - x3 * x30 * x228)
-        - me
-            * ((x3 * (x68 - rr - x14) - x13 - x63) * x247 + x2 * x172 * x253
-                - x3 * x172 * x251)
-        - mf * (x175 * x258 + x2 * x178 * x261 - x3 * x178 * x260)
-        - mh
-            * ((x3 * (x76 - rr + x77) - x180) * x272 + x2 * x181 * x280
-                - x3 * x181 * x278)
-        - mj * (x188 * x307 + x2 * x192 * x316 - x3 * x192 * x315)
-        - x9 * (x131 - x132 + x349 + x350) - x11 * (x133 - x134 + x354)
-        - x9 * (x360 - x143) - if22 * x11 * x361 - x221 * x385 - x220 * x386
-        - x224 * x402 - x225 * x409 - x60 * x414
-        + fcl
-            * (x0 * (x4 * d4_lateral + x5 * d5_lateral) + x1 * x3 * (x150 - rr - x151));
-    f[3usize] = t4 + x0 * x2 * fcl * (rr - x150 + x151) + x38 * x157 + x38 * x158
-        + x55 * x160 + x55 * x161
-        + g
-            * (x3 * (mc * x34 + rr * md) + me * (x3 * x193 + x2 * x7 * x67)
-                + mf * (d3 * x2 * x7 + x3 * x195) + mh * (x3 * x196 - x2 * l6 * x20)
-                + mj * (x3 * x198 + x2 * x197))
-        + x4
-            * (x107 - x106 + x111 - x335 - x336 - x338 + x6 * x417
-                + x7 * (x133 - x134 + x354 + x418)) + x5 * x415 - mc * x34 * x229
-        - rr * md * x2 * (u4.powi(2i32) * rr * x3 + rr * x3 * x232)
-        - me * (x193 * x253 + x7 * x67 * x251) - mf * (x195 * x261 + d3 * x7 * x260)
-        - mh * (x196 * x280 - l6 * x20 * x278) - mj * (x198 * x316 + x197 * x315)
-        - x38 * x383 - x20 * x42 * x385 - x19 * x42 * x386 - x191 * x402 - x216 * x409
-        - x55 * x414 + d5_flexible_rider * x155 * x321 + d5_flexible_rider * x155 * x323;
-    f[4usize] = x109 - x108
-        + fcl
-            * (d5_lateral * (x1 * x4 + x0 * x3 * x5)
-                - d4_lateral * (x1 * x5 - x0 * x3 * x4)) + x50 * x160 + x50 * x161 - x327
-        - x416
-        + g
-            * (mc * x2 * x35 + me * x2 * x200 + mf * x2 * x73 + x2 * mh * x204
-                + x2 * mj * x210) + x6 * (x134 - x133 - x354 - x418) + x7 * x417
-        - mc * (x33 * x226 + x35 * x228) - me * ((x68 + x5 * x199) * x247 + x200 * x251)
-        - mf * (x72 * x258 + x73 * x260)
-        - mh * ((x4 * x202 + x5 * x203) * x272 + x204 * x278)
-        - mj * ((x4 * x207 + x5 * x209) * x307 + x210 * x315) - x19 * x385 + x20 * x386
-        - x24 * x46 * x402 - x23 * x46 * x409 - x50 * x414;
-    f[5usize] = t6 - x416;
-    f[6usize] = t7 - x135 + x136 - x144 - x355 - x356
+            * (u7 * l3 * x5 * x7 + u4 * x7 * x46 - x189 - x190 - u5 * (x40 + x41) - x194
+                + x5 * x7 * x176);
+    let x196 = x3 * x181 + x2 * x195;
+    let x197 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) - u5 * x5 * x49 + x177
+        - u3 * x142;
+    let x198 = u5 * d2 - 2.0 * (u7 * d3 * x7);
+    let x199 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x49;
+    let x200 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x145) + x5 * x199 - u3 * x3 * x197
+        - u5 * x4 * x198;
+    let x201 = x4 * x199 + u5 * x5 * x198
+        - u3
+            * (u4 * d3 * x3 * x7 - x191 - x192 - u3 * x53 - u4 * x2 * x145
+                - x3 * (x48 + x125) - d3 * (x185 + x187 + u7 * x10));
+    let x202 = u7.powi(2i32) * d3 * x7
+        - u4 * (x48 + x125 + x194 - d3 * x7 * (u4 + 2.0 * x182)) - u3 * x2 * x197;
+    let x203 = x3 * x200 + x2 * x202;
+    let x204 = u9 * x19 * x30;
+    let x205 = u5 * x18 * x31 - x204;
+    let x206 = x2 * u9 * x18 + x3 * x205 - u4 * x165;
+    let x207 = u5 * x5 * x59;
+    let x208 = u5 * x4 * x60;
+    let x209 = 2.0 * (u9 * l6 * x16 * x19) - u5 * x60;
+    let x210 = 2.0 * (u9 * l6 * x17 * x19) + u5 * x59;
+    let x211 = u4 * x2 * x135;
+    let x212 = u5 * x3 * d4_flexible_rider * x31;
+    let x213 = u3
+        * (u4 * x3 * l6 * x19 - l5 * (u4 * x2 * x31 - u5 * x3 * x30) - l6 * x206
+            - u3 * x126 + u4 * x2 * x146 + x3 * (x207 - x208) + x211 - u9 * l6 * x159
+            - x212) + u5 * x4 * x209 + u5 * x5 * x210 - u9.powi(2i32) * l6 * x18 * x31;
+    let x214 = u5 * x18 * x30;
+    let x215 = u9 * x19 * x31;
+    let x216 = x214 + x215;
+    let x217 = u5 * d4_flexible_rider * x30;
+    let x218 = l6 * x216 + u5 * l5 * x31 + u3 * (x3 * l5 * x31 + x128 - x136)
+        + u5 * x4 * x59 + u5 * x5 * x60 + x217 + u9 * l6 * x19 * x31;
+    let x219 = u5 * d4_flexible_rider * x31;
+    let x220 = u9.powi(2i32) * l6 * x19
+        + u4 * (x207 - x208 + u5 * l5 * x30 - l6 * x205 + l6 * (x204 + u4 * x19) - x219)
+        + u3 * x2 * x218;
+    let x221 = u4 * (2.0 * (u9 * l6 * x18) - u4 * x146) + u3 * x3 * x218 - u5 * x5 * x209
+        + u5 * x4 * x210 + u9.powi(2i32) * l6 * x18 * x30;
+    let x222 = x2 * x220 + x3 * x221;
+    let x223 = u9 * x33 + u10 * x33;
+    let x224 = u11 * x22 * x32;
+    let x225 = x23 * x223;
+    let x226 = x224 - x225;
+    let x227 = u9 * x32;
+    let x228 = u10 * x32;
+    let x229 = x227 + x228;
+    let x230 = x23 * x229 + u11 * x22 * x33;
+    let x231 = u11 * x17 * x23 - x16 * x230;
+    let x232 = u11 * x16 * x23 + x17 * x230;
+    let x233 = u5 * x131 + x4 * x231 - x5 * x232;
+    let x234 = x5 * x17 * x223 + x4 * x16 * x223 + u5 * x36;
+    let x235 = d4_flexible_rider + x24;
+    let x236 = l8 * x16 * x32 + x154 + x16 * x235;
+    let x237 = l8 * x17 * x32 - x156 + x17 * x235;
+    let x238 = u5 * x5 * x236;
+    let x239 = u5 * x4 * x237;
+    let x240 = u9 * x18 * x62 - u9 * x19 * x65;
+    let x241 = u9 * d5_flexible_rider * x16 * x19 - u5 * x237 + l7 * x231
+        + l8 * x16 * x223 - x16 * x240 + u10 * x16 * x71 + u11 * l7 * x160;
+    let x242 = u9 * d5_flexible_rider * x17 * x19 + u5 * x236 - l7 * x232
+        + l8 * x17 * x223 - x17 * x240 + u10 * x17 * x71 - u11 * l7 * x161;
+    let x243 = u9 * x62 + 2.0 * (u11 * l7 * x21 * x22) + 2.0 * (u10 * x62);
+    let x244 = 2.0 * (u11 * l7 * x20 * x22) - u9 * x65 - 2.0 * (u10 * (x63 + x64));
+    let x245 = 2.0 * (u11 * l7 * x22) - u10 * l8;
+    let x246 = u3
+        * (x211 - x212 + l7 * (x2 * x226 + x3 * x233 - u4 * x167)
+            - l8 * (u4 * x39 + x2 * x229 - x3 * x234) - u3 * x132 + u4 * x2 * x147
+            + u4 * x3 * x148 + x3 * (x238 - x239) - u9 * x65 * x159 - u9 * x62 * x127
+            - u10 * (l8 * (x2 * x32 - x3 * x35) + l7 * x23 * x38)
+            - d5_flexible_rider * x206 - u11 * l7 * x164)
+        + l7 * (u10.powi(2i32) * x23 * x34 + u11.powi(2i32) * x131) + u5 * x4 * x241
+        + u5 * x5 * x242 + u9 * x18 * x31 * x244 - u10 * x36 * x245
+        - u9 * x19 * x31 * x243;
+    let x247 = x4 * x232;
+    let x248 = x5 * x231;
+    let x249 = u5 * x133;
+    let x250 = u5 * x37;
+    let x251 = x5 * x16 * x223;
+    let x252 = x4 * x17 * x223;
+    let x253 = x217 - l7 * (x247 + x248 - x249) + l8 * (x250 - x251 + x252) + u3 * x137
+        + u5 * x4 * x236 + u5 * x5 * x237 - u9 * x18 * x31 * x62 + u9 * x19 * x31 * x65
+        + u10 * x66 + d5_flexible_rider * x216 - u11 * l7 * x162;
+    let x254 = u3 * x2 * x253 - u9 * x18 * x243 - u10 * x33 * x245 - u9 * x19 * x244
+        - l7 * (u10.powi(2i32) * x23 * x32 + u11.powi(2i32) * x23 * x32)
+        - u4
+            * (x219 - u4 * x148 - x238 + x239 - l7 * x233 - l8 * x234
+                + u9 * x18 * x30 * x62 - u9 * x19 * x30 * x65 + u10 * x69
+                + d5_flexible_rider * x205 + u11 * l7 * x163);
+    let x255 = u4
+        * (u9 * x19 * x62 + u9 * d5_flexible_rider * x18 - u4 * x147 - l7 * x226
+            + l8 * x229 + u9 * x18 * x65 + u10 * x68 - u11 * l7 * x22 * x32)
+        + l7 * (u10.powi(2i32) * x23 * x35 + u11.powi(2i32) * x133) + u3 * x3 * x253
+        - u5 * x5 * x241 + u5 * x4 * x242 + u9 * x19 * x30 * x243 - u10 * x37 * x245
+        - u9 * x18 * x30 * x244;
+    let x256 = x2 * x254 + x3 * x255;
+    let x257 = x3 * x78;
+    let x258 = u4 + x5 * x76 - x4 * x75;
+    let x259 = u5 * x2;
+    let x260 = x2 * x77 - x257 + x259;
+    let x261 = x3 * x5 * x258;
+    let x262 = 2.0 * u5 + x72;
+    let x263 = x79 - u3 * (x4 * x260 - x261) - u4 * x5 * x262;
+    let x264 = x3 * x4 * x258;
+    let x265 = x80 - u3 * (x264 + x5 * x260) + u4 * x4 * x262;
+    let x266 = ic11 * x263;
+    let x267 = ic31 * x265;
+    let x268 = u4 * x78 - u3 * x2 * x258;
+    let x269 = x2 * x87 - x257 + x259;
+    let x270 = 2.0 * u5 + u6 + x72;
+    let x271 = id11 * (x79 - u4 * x5 * x270 + u3 * (x261 - x4 * x269) + x76 * x87);
+    let x272 = x3 * x6 * x186;
+    let x273 = x2 * x184;
+    let x274 = x4 * x103;
+    let x275 = x95 + x274;
+    let x276 = u5 * (2.0 * u7 + x73);
+    let x277 = u3 * x4 * (x96 + x97 - x98) + u4 * x5 * (x99 + x100) - x276;
+    let x278 = u7 * x4;
+    let x279 = x101 - x5 * x103 + x278;
+    let x280 = u7 * x93 - u3 * (x272 - x273 + x8 * x275) + u4 * x7 * x279 + x6 * x277;
+    let x281 = u5 * x103
+        + u3 * (x3 * x4 * (u4 + x95 + x274) + x5 * (x96 + x97 - x98 + x259))
+        - u4 * x4 * (u5 + x99 + x100);
+    let x282 = ie31 * x281;
+    let x283 = ie11 * x280;
+    let x284 = x2 * (x6 * x183 + u5 * x4 * x7);
+    let x285 = x3 * x7 * x186;
+    let x286 = ie22
+        * (x104 + x7 * x277 + u3 * (x284 - x285 + x10 * x275) - u4 * x6 * x279);
+    let x287 = ie33 * x281;
+    let x288 = ie31 * x280;
+    let x289 = x4 * x116;
+    let x290 = x95 + x289;
+    let x291 = u3 * x4 * (x96 - x98 + x114) + u4 * x5 * (x99 + x115) - x276;
+    let x292 = x101 + x278 - x5 * x116;
+    let x293 = if11
+        * (u7 * x113 - u3 * (x272 - x273 + x8 * x290) + u4 * x7 * x292 + x6 * x291
+            - x94 * x113);
+    let x294 = x104 + x7 * x291 + u3 * (x284 - x285 + x10 * x290) - u4 * x6 * x292;
+    let x295 = if11
+        * (u5 * x116
+            + u3 * (x3 * x4 * (u4 + x95 + x289) + x5 * (x96 - x98 + x114 + x259))
+            - u4 * x4 * (u5 + x99 + x115) + x92 * x113);
+    let x296 = u5 * x18 - u4 * x19 * x31 + u3 * x166;
+    let x297 = u5 * x19 + u4 * x18 * x31 + u3 * x165;
+    let x298 = x3 * x31 * x119 - x159 * x296 - x127 * x297;
+    let x299 = x30 * x119 + x18 * x31 * x297 - x19 * x31 * x296;
+    let x300 = x31 * x119 + x19 * x30 * x296 - x18 * x30 * x297;
+    let x301 = x18 * x296 + x19 * x297;
+    let x302 = x19 * x296 - x18 * x297;
+    let x303 = x17 * x119 + x16 * x302;
+    let x304 = x16 * x119 - x17 * x302;
+    let x305 = u9 + x17 * x303 + x16 * x304;
+    let x306 = u4 * (x214 + x215 + x19 * x300 + x18 * x30 * x301) + u9 * x296
+        - u5 * x18 * x305
+        - u3 * (x3 * u9 * x18 - x2 * x205 + u4 * x127 + x18 * x31 * x298 + x127 * x299);
+    let x307 = u3 * (x3 * (u4 * x31 + x31 * x299) + u5 * x2 * x30 - x30 * x298)
+        - u4 * (u5 * x31 + x31 * x301) - u5 * (x16 * x303 - x17 * x304);
+    let x308 = ih31 * x119 - ih33 * x297;
+    let x309 = ih31 * x306;
+    let x310 = ih11 * x307;
+    let x311 = x296 * x308;
+    let x312 = ih22 * x296 * x297;
+    let x313 = x309 - x310 + x311 + x312;
+    let x314 = ih11 * x119 - ih31 * x297;
+    let x315 = ih22
+        * (u4 * (u5 * x19 * x30 - u9 * x18 * x31 + x19 * x30 * x301 - x18 * x300)
+            + u9 * x297 - u5 * x19 * x305
+            - u3
+                * (x3 * u9 * x19 - u4 * x159 - x2 * (u5 * x19 * x31 + u9 * x18 * x30)
+                    - x159 * x299 + x19 * x31 * x298)) - x119 * x308 - x297 * x314;
+    let x316 = ih33 * x306 - ih31 * x307 + ih22 * x119 * x296 - x296 * x314;
+    let x317 = u9 + u10;
+    let x318 = u3 * x168 + u5 * x22 * x32 - u4 * x162 - x23 * x317;
+    let x319 = x22 * x317 + u3 * x167 + u4 * x131 + u5 * x23 * x32;
+    let x320 = x36 * x123 + x131 * x319 - x162 * x318;
+    let x321 = x38 * x123 - x134 * x319 + x164 * x318;
+    let x322 = x33 * x123 - x23 * x32 * x319 - x22 * x32 * x318;
+    let x323 = x37 * x123 + x133 * x319 + x163 * x318;
+    let x324 = x16 * x32 * x123 + x130 * x319 - x160 * x318;
+    let x325 = x17 * x32 * x123 - x129 * x319 + x161 * x318;
+    let x326 = x23 * x319 + x22 * x318;
+    let x327 = x21 * x123 - x20 * x326;
+    let x328 = x20 * x123 + x21 * x326;
+    let x329 = u9 * (u11 + x20 * x328 + x21 * x327)
+        + u10 * (2.0 * u11 + x120 + x121 - x122);
+    let x330 = u3 * (u4 * x134 + x3 * x226 - x2 * x233 + x134 * x320 + x131 * x321)
+        + u5 * (x224 - x225 + x129 * x324 + x130 * x325) - u11 * x318
+        - u4 * (x247 + x248 - x249 + x23 * x32 * x323 + x133 * x322) - x23 * x329;
+    let x331 = u4 * (x250 - x251 + x252 + x33 * x323 - x37 * x322)
+        + u9 * (x21 * x328 - x20 * x327) + u10 * x326
+        - u5 * (x227 + x228 + x17 * x32 * x324 - x16 * x32 * x325)
+        - u3 * (x3 * x229 + x2 * x234 + u4 * x38 + x38 * x320 - x36 * x321);
+    let x332 = ij33 * x123 + ij31 * x319;
+    let x333 = ij11 * x330 + ij31 * x331 + x318 * x332 - ij22 * x123 * x318;
+    let x334 = x22 * x223;
+    let x335 = u11 * x23 * x32;
+    let x336 = x22 * x229 - u11 * x23 * x33;
+    let x337 = u11 * x16 * x22 + x17 * x336;
+    let x338 = u11 * x17 * x22 - x16 * x336;
+    let x339 = ij31 * x123 + ij11 * x319;
+    let x340 = ij22
+        * (u4 * (u5 * x163 - x4 * x337 - x5 * x338 - x22 * x32 * x323 - x163 * x322)
+            + u11 * x319 - u5 * (x334 + x335 + x161 * x324 + x160 * x325)
+            - u3
+                * (x3 * (x334 + x335) - x2 * (u5 * x162 + x5 * x337 - x4 * x338)
+                    + u4 * x164 + x162 * x321 + x164 * x320) - x22 * x329) + x123 * x339
+        - x319 * x332;
+    let x341 = ij31 * x330;
+    let x342 = ij33 * x331;
+    let x343 = ij22 * x318 * x319;
+    let x344 = x318 * x339;
+    let x345 = x341 + x342 + x343 - x344;
+    let x346 = x77 * x81 + ic22 * x75 * x77 + id22 * x75 * x87 - x111 + x112 - x118
+        - ic31 * x263 - ic33 * x265
+        - id11 * (x80 - u3 * (x264 + x5 * x269) + u4 * x4 * x270 + x75 * x87) + x287
+        + x288 + x295;
+    let x347 = id22 * x268;
+    let x348 = x107 - x108 - x117 - x282 - x283 - x293;
+    let x349 = x109 - x110 + x286 + if22 * x294;
+    let x350 = x22 * x333;
+    let x351 = x23 * x340;
+    f[0usize] = -(mc * (x1 * x173 - x0 * x171)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x174)
+        + me * (x1 * x196 - x0 * x193) + mf * (x1 * x203 - x0 * x201)
+        - mh * (x1 * x222 + x0 * x213) - mj * (x1 * x256 + x0 * x246));
+    f[1usize] = fcl + md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x174)
+        - mh * (x0 * x222 - x1 * x213) - mj * (x0 * x256 - x1 * x246)
+        + mc * (x1 * x171 + x0 * x173) + me * (x1 * x193 + x0 * x196)
+        + mf * (x1 * x201 + x0 * x203);
+    f[2usize] = -(x2
+        * (x31 * x313 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)
+            - x5 * (x83 - x84 - x88 + x266 + x267 + x271) - x4 * x346)
+        + x3 * (x85 + x86 - ic22 * x268 - x347)
+        + mc * (x3 * x29 * x171 + x2 * x25 * x172 - x3 * x25 * x170)
         + me
-            * (g * x11 * x67 - x7 * (x5 * x67 * x251 - x4 * x67 * x247)
-                - x6 * x67 * x253)
-        + mf * (d3 * g * x11 - d3 * (x7 * (x5 * x260 - x4 * x258) + x6 * x261))
-        + if11 * (x142 - x362 - x363 + x364);
-    f[7usize] = -(if22 * x361);
-    f[8usize] = t9 - x379 - x380 - x381 + x382
-        + g * (mj * (x85 * x221 + x82 * x220) - l6 * mh * x221)
-        - l6 * mh * (-(x20 * x42 * x272) - x19 * x280 - x20 * x38 * x278)
-        - mj
-            * ((x20 * x42 * x85 + x19 * x42 * x82) * x307
-                + (x19 * x85 - x20 * x82) * x316
-                + (x20 * x38 * x85 + x19 * x38 * x82) * x315) - x419 + x420
-        - d5_flexible_rider.powi(2i32) * x19 * x321;
-    f[9usize] = t10 - x26 - x156 - x419 + x420
+            * ((x13 + x42 + x3 * (rr + x14 - x47)) * x193 - x3 * x139 * x181
+                - x2 * x139 * x195)
+        + mf * (x142 * x201 - x3 * x53 * x200 - x2 * x53 * x202)
+        + mh
+            * ((x3 * (rr - x55 - x56) - x128) * x213 - x2 * x126 * x220
+                - x3 * x126 * x221) + x9 * (x107 - x108 - x282 - x283)
+        + x11 * (x109 - x110 + x286) + if22 * x11 * x294 + x166 * x315 + x167 * x333
+        + x168 * x340 + x39 * x345
+        - fcl * (x0 * (x4 * d4_lateral + x5 * d5_lateral) - x1 * x3 * x124)
+        - mj * (x2 * x132 * x254 + x3 * x132 * x255 + x137 * x246) - x9 * (x117 + x293)
+        - x165 * x316);
+    f[3usize] = t4 + x0 * x2 * fcl * x124
+        + g
+            * (x3 * (mc * x29 + rr * md) + me * (x3 * x144 + x2 * x7 * x46)
+                + mf * (d3 * x2 * x7 + x3 * x145) + mj * (x3 * x147 - x2 * x148)
+                - mh * (x2 * l6 * x19 - x3 * x146)) + x5 * x346 - mc * x29 * x172
+        - rr * md * x2 * (u4.powi(2i32) * rr * x3 - rr * x3 * x174)
+        - me * (x7 * x46 * x181 - x144 * x195) - mf * (d3 * x7 * x200 - x145 * x202)
+        - mh * (x146 * x220 + l6 * x19 * x221) - mj * (x147 * x254 + x148 * x255)
+        - x30 * x313 - x131 * x333 - x36 * x345 + x19 * x31 * x315 + x18 * x31 * x316
+        + x162 * x340
+        - x4 * (x83 - x84 - x88 + x266 + x267 + x271 - x7 * x349 + x6 * x348);
+    f[4usize] = -(x85 + x86
+        - fcl
+            * (d5_lateral * (x1 * x4 + x0 * x3 * x5)
+                - d4_lateral * (x1 * x5 - x0 * x3 * x4)) - (ic22 + id22) * x268
+        - mc * (x28 * x171 + x25 * x170) - me * ((x47 - x143) * x193 + x139 * x181)
+        - mf * (x51 * x201 + x53 * x200)
+        - mh * ((x4 * x150 - x5 * x151) * x213 - x152 * x221)
+        - mj * ((x4 * x155 + x5 * x157) * x246 + x158 * x255) + x18 * x315 - x19 * x316
+        + x23 * x32 * x333 + x22 * x32 * x340 - x33 * x345 + x7 * x348 + x6 * x349
+        + g
+            * (mc * x2 * x25 + me * x2 * x139 + mf * x2 * x53 - x2 * mj * x158
+                + x2 * mh * x152));
+    f[5usize] = t6 + x347;
+    f[6usize] = t7 - x111 + x112 - x118 + x287 + x288 + x295
+        - mf * (d3 * (x7 * (x4 * x201 + x5 * x200) - x6 * x202) - d3 * g * x11)
+        - me
+            * (x7 * (x4 * x46 * x193 + x5 * x46 * x181) - x6 * x46 * x195
+                - g * x11 * x46);
+    f[7usize] = -(if22 * x294);
+    f[8usize] = t9 - x309 + x310 - x311 - x312
+        - l6 * mh * (x19 * x30 * x221 - x18 * x220 - x19 * x31 * x213)
         + mj
-            * (g * (l7 * x24 * x60 - l8 * (x3 * x46 + x2 * x52)) - x86 * x307
-                - x88 * x316 - x89 * x315);
-    f[10usize] = t11 - x27 - x159 - x410 - x411 - x412 + x413
-        + mj * (g * l7 * x225 - l7 * (x216 * x307 + x23 * x46 * x316 + x217 * x315));
+            * ((x18 * x65 + x19 * x62) * x254
+                + (x18 * x30 * x62 - x19 * x30 * x65) * x255
+                - (x18 * x31 * x62 - x19 * x31 * x65) * x246) - x350 + x351
+        - d5_flexible_rider.powi(2i32) * x18
+            * (k9 * stiffness_factor * x19 + u9 * c9 * damping_factor * x18)
+        - g * (l6 * mh * x166 + mj * (x65 * x166 + x62 * x165));
+    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x350
+        + x351
+        + mj
+            * (x66 * x246 + x68 * x254 + x69 * x255
+                + g * (l7 * x23 * x39 - l8 * (x3 * x32 + x2 * x35)));
+    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x341
+        - x342 - x343 + x344
+        - mj * (l7 * (x22 * x32 * x254 - x163 * x255 + x162 * x246) - g * l7 * x168);
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 154 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 137 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     let q3 = q[2usize];
@@ -2425,45 +2314,40 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     let x7 = q7.cos();
     let x8 = q7.sin();
     let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8;
-    let x11 = x3 * x6 * x7;
-    let x12 = x3 * x7;
-    let x13 = x4 * x6 * x8;
-    let x14 = x12 - x13;
-    let x15 = x4 * x7;
-    let x16 = x3 * x6 * x8;
-    let x17 = x15 + x16;
-    let x18 = -x15 - x16;
-    let x19 = 1.0 - x17.powi(2i32);
-    let r0 = x19.sqrt();
+    let x10 = x4 * x8 - x3 * x6 * x7;
+    let x11 = x3 * x7 - x4 * x6 * x8;
+    let x12 = x4 * x7 + x3 * x6 * x8;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x20 = d2 * x6;
-    let x21 = d3 * x9;
-    let x22 = d1 * x6;
-    let x23 = d2 * x5;
-    let x24 = d3 * x8;
-    let x25 = d3 * x7;
-    let x26 = rf * x8 * x18 * ir0;
-    let x27 = x11 - x10;
-    let x28 = x26 - d1 - x25;
-    let x29 = d1 + x25 - x26;
+    let x14 = d2 * x6;
+    let x15 = d3 * x9;
+    let x16 = d2 * x5;
+    let x17 = d3 * x8;
+    let x18 = d3 * x7;
+    let x19 = d1 + x18 + rf * x8 * x12 * ir0;
+    let x20 = x6 * x19;
+    let x21 = x4 * (rr + d1 * x6 - x16);
+    let x22 = x14 + x5 * x19;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    b[3usize] = x21
-        + rf
-            * (x14 * x18 * ir0 + x14 * x17 * ir0.powi(3i32) + x17 * (x13 - x12) * ir0
-                + x14 * x17.powi(2i32) * x18 * ir0.powi(3i32)) + x4 * (rr + x22 - x23);
-    b[4usize] = x3
-        * (x5
-            * (rf * x8
-                * (x18 * ir0 + x17 * ir0.powi(3i32) - x17 * ir0
-                    + x17.powi(2i32) * x18 * ir0.powi(3i32)) - d1 - x25) - x20);
+    b[3usize] = x15 + x21
+        - rf
+            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    b[4usize] = -(x3
+        * (x14
+            + x5
+                * (d1 + x18
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x17
-        + rf
-            * (x17 * x27 * ir0.powi(3i32) + x18 * x27 * ir0 + (x10 - x11) * x17 * ir0
-                + x17.powi(2i32) * x18 * x27 * ir0.powi(3i32));
+    b[6usize] = d3 * x12
+        - rf
+            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x10 * x12 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = 0.0;
@@ -2492,29 +2376,28 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     b[32usize] = 0.0;
     b[33usize] = x0;
     b[34usize] = x1;
-    b[35usize] = x4 * (x23 - rr - x22) - x21 - rf * x14 * x18 * ir0;
+    b[35usize] = -(x15 - rf * x11 * x12 * ir0 + x21);
     b[36usize] = 0.0;
-    b[37usize] = x23 + rf * x3 * ir0 + x6 * x28;
+    b[37usize] = x16 + rf * x3 * ir0 - x20;
     b[38usize] = 0.0;
-    b[39usize] = x5 * (rf * (-(x4 * ir0) - x7 * x18 * ir0) - x24);
-    b[40usize] = rf * x14 * ir0;
+    b[39usize] = -(x5 * (x17 + rf * (x4 * ir0 - x7 * x12 * ir0)));
+    b[40usize] = rf * x11 * ir0;
     b[41usize] = 0.0;
     b[42usize] = 0.0;
     b[43usize] = 0.0;
     b[44usize] = x2;
     b[45usize] = x0;
-    b[46usize] = x20 + x5 * x29;
-    b[47usize] = x3 * (rr - x23 + x6 * x29) - rf * ir0
-        - x4 * (x24 + rf * x7 * x18 * ir0);
-    b[48usize] = x4 * (x20 - x5 * x28);
+    b[46usize] = x22;
+    b[47usize] = -(rf * ir0 + x4 * (x17 - rf * x7 * x12 * ir0) - x3 * (rr - x16 + x20));
+    b[48usize] = x4 * x22;
     b[49usize] = 0.0;
-    b[50usize] = d3 * x14 + rf * (-(x6 * ir0) - x9 * x18 * ir0);
+    b[50usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[51usize] = rf * x5 * x8 * ir0;
     b[52usize] = 0.0;
     b[53usize] = 0.0;
     b[54usize] = 0.0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 439 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 382 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -2548,106 +2431,89 @@ pub fn constraint_bias(
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x2 * x6 - x3 * x5 * x7;
-    let x10 = x3 * x6;
-    let x11 = x2 * x5 * x7;
-    let x12 = x10 + x11;
-    let x13 = -x10 - x11;
-    let x14 = 1.0 - x12.powi(2i32);
-    let r0 = x14.sqrt();
+    let x10 = x3 * x6 + x2 * x5 * x7;
+    let x11 = -(x10.powi(2i32) - 1.0);
+    let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
-    let x15 = d1 * x4;
-    let x16 = d2 * x5;
-    let x17 = d1 * x5;
-    let x18 = d2 * x4;
-    let x19 = d3 * x6;
-    let x20 = rf * x7 * x13 * ir0;
-    let x21 = u5 * x2 * x4 * x6;
-    let x22 = u1 * x0;
-    let x23 = u2 * x1;
-    let x24 = u2 * x0;
-    let x25 = u1 * x1;
-    let x26 = u5.powi(2i32) * x2 * x5 * x7;
-    let x27 = x20 - d1 - x19;
-    let x28 = u5 * d2;
-    let x29 = u7 * d3 * x7;
-    let x30 = u4 * x5;
-    let x31 = u5 * x4 * x27;
-    let x32 = u7 * x5;
-    let x33 = -u4 - x32;
-    let x34 = u5 * x4 * x6;
-    let x35 = u7 + x30;
-    let x36 = x3 * (x7 * x33 + x34) + x2 * x6 * x35;
-    let x37 = -u4 - 2.0 * x32;
-    let x38 = u5 * x4 * x7;
-    let x39 = -u7 - x30;
-    let x40 = x2 * (x6 * (u4 + x32) + x38) + x3 * x7 * x39;
-    let x41 = d1 + x19 - x20;
-    let x42 = x6 * x33 - x38;
-    let x43 = x2 * x42 + x3 * x7 * x35;
-    let x44 = u4 * (x3 * (x6 * x37 - 2.0 * x38) + x2 * x7 * (-(2.0 * u7) - x30)) - x26
-        + u7 * (2.0 * x21 + u7 * x13);
-    let x45 = 2.0 * u7 + x30;
-    let x46 = x3 * x42 + x2 * x7 * x39;
-    let x47 = x43 * ir0;
-    let x48 = x12 * x13 * x40 * ir0.powi(3i32);
-    let x49 = x47 + x48;
-    let x50 = u7 * x6 * x13 * ir0;
-    let x51 = x29 + rf * (x7 * x49 + x50);
-    let x52 = -x47 - x48;
-    let x53 = u7 * x7 * x13 * ir0;
-    bias[0usize] = rf
-        * (x40.powi(2i32) * ir0.powi(3i32)
-            + 3.0 * (x12.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x40 * x43 * ir0)
-            + 3.0 * (x12 * x13 * x40.powi(2i32) * ir0.powi(3i32))
-            + 2.0 * (x12.powi(2i32) * x40 * x43 * ir0.powi(3i32))
-            + 3.0 * (x12.powi(3i32) * x13 * x40.powi(2i32) * ir0.powi(5i32))
-            + x12 * x44 * ir0.powi(3i32) + x13 * x44 * ir0
-            + x12
-                * (x26 + u4 * (x3 * (2.0 * x38 + x6 * (u4 + 2.0 * x32)) + x2 * x7 * x45)
-                    + u7 * (u7 * x12 - 2.0 * x21)) * ir0
-            + x12.powi(2i32) * x13 * x44 * ir0.powi(3i32))
-        + u4 * (u4 * x2 * (rr + x17 - x18) + u5 * x3 * (2.0 * x15 + 2.0 * x16))
-        + u5.powi(2i32) * x2 * (x17 - x18)
-        + d3
-            * (u5.powi(2i32) * x2 * x5 * x6
-                + u4 * (x3 * (2.0 * x34 + x7 * x37) + x2 * x6 * x45)
-                + u7 * (2.0 * (u5 * x2 * x4 * x7) + u7 * (x2 * x5 * x6 - x3 * x7)));
-    bias[1usize] = u3 * (x24 - x25);
-    bias[2usize] = u3 * (-x22 - x23);
-    bias[3usize] = rf
+    let x12 = d1 * x4;
+    let x13 = d2 * x5;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = d3 * x6;
+    let x17 = u1 * x0;
+    let x18 = u2 * x1;
+    let x19 = u2 * x0;
+    let x20 = u1 * x1;
+    let x21 = d1 + x16 + rf * x7 * x10 * ir0;
+    let x22 = u5 * d2;
+    let x23 = u7 * d3 * x7;
+    let x24 = u4 * x5;
+    let x25 = u5 * x4 * x21;
+    let x26 = u7 * x5;
+    let x27 = u4 + x26;
+    let x28 = u5 * x4 * x6;
+    let x29 = u7 + x24;
+    let x30 = x3 * (x28 - x7 * x27) + x2 * x6 * x29;
+    let x31 = u4 * x2 * (rr + x14 - x15);
+    let x32 = u4 + 2.0 * x26;
+    let x33 = u5 * x4 * x7;
+    let x34 = x6 * x27 + x33;
+    let x35 = x2 * x34 - x3 * x7 * x29;
+    let x36 = 2.0 * u7 + x24;
+    let x37 = u5.powi(2i32) * x2 * x5 * x7
+        + u4 * (x3 * (2.0 * x33 + x6 * x32) + x2 * x7 * x36)
+        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x10);
+    let x38 = x3 * x34 + x2 * x7 * x29;
+    let x39 = x35 * ir0 + x10.powi(2i32) * x35 * ir0.powi(3i32);
+    let x40 = rf * (u7 * x6 * x10 * ir0 + x7 * x39);
+    let x41 = x23 - x40;
+    let x42 = u7 * x7 * x10 * ir0;
+    let x43 = x6 * x39;
+    bias[0usize] = d3
+        * (u5.powi(2i32) * x2 * x5 * x6
+            + u4 * (x3 * (2.0 * x28 - x7 * x32) + x2 * x6 * x36)
+            + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * (x3 * x7 - x2 * x5 * x6)))
+        + u5.powi(2i32) * x2 * (x14 - x15)
+        + u4 * (x31 + u5 * x3 * (2.0 * x12 + 2.0 * x13))
+        + rf
+            * (x35.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(5i32))
+                - 5.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x35.powi(2i32) * ir0) - x10 * x37 * ir0.powi(3i32)
+                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (x10 * x37 * ir0));
+    bias[1usize] = u3 * (x19 - x20);
+    bias[2usize] = -(u3 * (x17 + x18));
+    bias[3usize] = -(u7.powi(2i32) * d3 * x4 * x6
+        + rf
+            * (u7
+                * (x4 * (u4 * x2 * ir0 + x3 * x10 * x35 * ir0.powi(3i32) + x42 - x43)
+                    - u5 * x5 * (x3 * ir0 - x6 * x10 * ir0))
+                - u5 * (x2 * x10 * x35 * ir0.powi(3i32) - u4 * x3 * ir0)
+                - u8 * (x9 * x10 * x35 * ir0.powi(3i32) - x38 * ir0)
+                - u3
+                    * (x9 * x35 * ir0 + x9 * x10.powi(2i32) * x35 * ir0.powi(3i32)
+                        - x10 * x38 * ir0)) + u5 * (x25 + x5 * (x22 - x23))
+        - u5 * x5 * x41 - u3 * (x19 - x20 - x31 - u5 * x3 * (x12 + x13) - d3 * x30));
+    bias[4usize] = -(rf
         * (u7
-            * (x4 * (x6 * x52 - u4 * x2 * ir0 - x3 * x12 * x40 * ir0.powi(3i32) + x53)
-                + u5 * x5 * (x3 * ir0 + x6 * x13 * ir0))
-            + u3
-                * (-(x13 * x46 * ir0) - x9 * x43 * ir0
-                    - x9 * x12 * x13 * x40 * ir0.powi(3i32))
-            + u5 * (x2 * x12 * x40 * ir0.powi(3i32) - u4 * x3 * ir0)
-            + u8 * (x46 * ir0 + x9 * x12 * x40 * ir0.powi(3i32)))
-        - u7.powi(2i32) * d3 * x4 * x6
-        + u3
-            * (x24 - x25 + u4 * x2 * (x18 - rr - x17) + u5 * x3 * (-x15 - x16)
-                - d3 * x36) + u5 * (x31 + x5 * (x29 - x28)) + u5 * x5 * x51;
-    bias[4usize] = rf
-        * (u7
-            * (x4 * (x6 * (u8 * ir0 - u3 * x13 * ir0) - u5 * ir0)
-                - x5 * x12 * x40 * ir0.powi(3i32) - x13 * x36 * ir0 - x8 * x43 * ir0
-                - x8 * x12 * x13 * x40 * ir0.powi(3i32))
+            * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
+                + x5 * x10 * x35 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                - x8 * x10.powi(2i32) * x35 * ir0.powi(3i32))
             + x7
-                * (u3 * (x4 * x52 + u5 * x5 * x13 * ir0)
-                    + u8 * (x4 * x12 * x40 * ir0.powi(3i32) - u5 * x5 * ir0))
-            - u4 * x12 * x40 * ir0.powi(3i32))
-        + u3 * (u5 * (x18 + x5 * (-d1 - x19)) - x22 - x23 - u7 * d3 * x4 * x7)
+                * (u3 * (u5 * x5 * x10 * ir0 - x4 * x39)
+                    - u8 * (x4 * x10 * x35 * ir0.powi(3i32) - u5 * x5 * ir0))
+            + u4 * x10 * x35 * ir0.powi(3i32))
+        + u3 * (x17 + x18 + u7 * d3 * x4 * x7 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u5 * (u5 * d2 * x4 + u5 * x5 * x27)
-                - u4 * (u7 * d3 * x6 + rf * (x6 * x49 - x53))
-                - u4.powi(2i32) * (rr - x18 + x5 * x41) - u5 * x4 * x51)
-        + x2
-            * (u4 * (x5 * (x28 - x29 + rf * (x7 * x52 - x50)) + u5 * x4 * x41)
-                + u4 * (u5 * d2 * x5 - x31 - u4 * (d3 * x7 + rf * x6 * x13 * ir0)))
-        + u7 * d3 * x46;
+            * (u4 * (u7 * d3 * x6 + rf * (x42 - x43))
+                + u4.powi(2i32) * (rr - x15 + x5 * x21) + u5 * x4 * x41
+                - u5 * (u5 * d2 * x4 - u5 * x5 * x21)) + u7 * d3 * x38
+        - x2
+            * (u4 * (x25 + x5 * (x22 - x23 + x40))
+                + u4 * (u5 * d2 * x5 + x25 - u4 * (d3 * x7 - rf * x6 * x10 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 3741 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 3490 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -2747,789 +2613,682 @@ pub fn state_terms(
     let x7 = q7.cos();
     let x8 = q7.sin();
     let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8;
-    let x11 = x3 * x6 * x7;
-    let x12 = x10 - x11;
-    let x13 = x3 * x7;
-    let x14 = x4 * x6 * x8;
-    let x15 = x13 - x14;
-    let x16 = x4 * x7;
-    let x17 = x3 * x6 * x8;
-    let x18 = x16 + x17;
-    let x19 = -x16 - x17;
-    let x20 = 1.0 - x18.powi(2i32);
-    let r0 = x20.sqrt();
+    let x10 = x4 * x8 - x3 * x6 * x7;
+    let x11 = x3 * x7 - x4 * x6 * x8;
+    let x12 = x4 * x7 + x3 * x6 * x8;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x21 = d1 * x5;
-    let x22 = d2 * x6;
-    let x23 = d3 * x9;
-    let x24 = d1 * x6;
-    let x25 = d2 * x5;
-    let x26 = d3 * x8;
-    let x27 = d3 * x7;
-    let x28 = rf * x8 * x19 * ir0;
-    let x29 = lam_.cos();
-    let x30 = lam_.sin();
-    let x31 = q9.cos();
-    let x32 = q9.sin();
-    let x33 = q10.cos();
-    let x34 = q10.sin();
-    let x35 = q11.cos();
-    let x36 = q11.sin();
-    let x37 = d5_flexible_rider * x31;
-    let x38 = q10 * k10 * stiffness_factor;
-    let x39 = q11 * k11 * stiffness_factor;
-    let x40 = u5 * x3 * x5 * x7;
-    let x41 = u1 * x0;
-    let x42 = u2 * x1;
-    let x43 = u2 * x0;
-    let x44 = u1 * x1;
-    let x45 = u5 * d2 * x5;
-    let x46 = u7 * d3 * x5 * x8;
-    let x47 = x14 - x13;
-    let x48 = x11 - x10;
-    let x49 = u5.powi(2i32) * x3 * x6 * x8;
-    let x50 = x28 - d1 - x27;
-    let x51 = x26 + rf * x7 * x19 * ir0;
-    let x52 = l1 * x5;
-    let x53 = l2 * x6;
-    let x54 = x52 + x53;
-    let x55 = l2 * x5;
-    let x56 = l1 * x6;
-    let x57 = x55 - x56;
-    let x58 = rr - x55 + x56;
-    let x59 = -x52 - x53;
-    let x60 = x5 * x29;
-    let x61 = x6 * x30;
-    let x62 = x60 + x61;
-    let x63 = x5 * x30;
-    let x64 = x6 * x29;
-    let x65 = x63 - x64;
-    let x66 = x64 - x63;
-    let x67 = x3 * x31;
-    let x68 = x4 * x32;
-    let x69 = x31 * x33;
-    let x70 = x32 * x34;
-    let x71 = x69 - x70;
-    let x72 = x32 * x33;
-    let x73 = x31 * x34;
-    let x74 = x72 + x73;
-    let x75 = -x72 - x73;
-    let x76 = x6 * x29 * x74 - x5 * x30 * x74;
-    let x77 = x6 * x30 * x74 + x5 * x29 * x74;
-    let x78 = x6 * x29 * x71;
-    let x79 = x5 * x30 * x71;
-    let x80 = x78 - x79;
-    let x81 = x6 * x30 * x71 + x5 * x29 * x71;
-    let x82 = x3 * x75 - x4 * x81;
-    let x83 = x4 * x75;
-    let x84 = x3 * x81;
-    let x85 = x83 + x84;
-    let x86 = rr.powi(2i32) * md;
-    let x87 = l3 * x5 * x7;
-    let x88 = l4 * x6;
-    let x89 = l3 * x9;
-    let x90 = l4 * x5;
-    let x91 = l3 * x6 * x7;
-    let x92 = u5 * d2;
-    let x93 = d2 + l4;
-    let x94 = d3 + l3;
-    let x95 = x5 * x93;
-    let x96 = x6 * x93;
-    let x97 = u5 * d2 * x6;
-    let x98 = u7 * d3 * x7;
-    let x99 = u7 * d3 * x8;
-    let x100 = -d1 - x27;
-    let x101 = d3 * x4 * x8;
-    let x102 = x25 + x6 * x100;
-    let x103 = x5 * x100 - x22;
-    let x104 = u7.powi(2i32) * d3 * x7;
-    let x105 = d4_flexible_rider * x66;
-    let x106 = d4_flexible_rider * x62;
-    let x107 = l5 * x65;
-    let x108 = l5 * x29;
-    let x109 = l5 * x30;
-    let x110 = d4_flexible_rider * x29 + x109 + l6 * x29 * x31;
-    let x111 = d4_flexible_rider * x30 - x108 + l6 * x30 * x31;
-    let x112 = x4 * l6 * x32;
-    let x113 = l7 * x33 * x36 - l8 * x34;
-    let x114 = l7 * x34 * x36;
-    let x115 = l8 * x33;
-    let x116 = -d5_flexible_rider - x114 - x115;
-    let x117 = l7 * x36 * x80 - l8 * x76;
-    let x118 = x31 * x116 - x32 * x113;
-    let x119 = l8 * x71;
-    let x120 = l7 * x36 * x75 - x119;
-    let x121 = l7 * x36 * x81 - l8 * x77;
-    let x122 = l7 * x36 * x71;
-    let x123 = l8 * x74;
-    let x124 = u3 * x4;
-    let x125 = u3 * x3 * x5;
-    let x126 = u4 * x6;
-    let x127 = u4 * x5 - u3 * x3 * x6;
-    let x128 = x125 + x126;
-    let x129 = u5 + x124;
-    let x130 = x5 * x127;
-    let x131 = x6 * x128;
-    let x132 = x5 * x128;
-    let x133 = x6 * x127;
-    let x134 = u5 * x128;
-    let x135 = u5 * x127;
-    let x136 = ic11 * x127 + ic31 * x128;
-    let x137 = ic31 * x127 + ic33 * x128;
-    let x138 = x129 * x137;
-    let x139 = ic22 * x128 * x129;
-    let x140 = x128 * x136;
-    let x141 = x127 * x137;
-    let x142 = ic31 * x6;
-    let x143 = ic31 * x5;
-    let x144 = u5 + u6 + x124;
-    let x145 = id22 * x128 * x144;
-    let x146 = id22 * x4;
-    let x147 = u3 * x18;
-    let x148 = u4 * x5 * x8;
-    let x149 = u5 * x7;
-    let x150 = u3 * x12 + u4 * x5 * x7 + u5 * x8;
-    let x151 = x147 - x148 + x149;
-    let x152 = u7 + x125 + x126;
-    let x153 = x6 * x152;
-    let x154 = x9 * x150;
-    let x155 = x15 * x151;
-    let x156 = x4 * x5 * x152;
-    let x157 = x8 * x150;
-    let x158 = x7 * x151;
-    let x159 = x5 * x152;
-    let x160 = x7 * x150;
-    let x161 = x8 * x151;
-    let x162 = x160 - x161;
-    let x163 = u7 * x150;
-    let x164 = ie11 * x150 + ie31 * x152;
-    let x165 = ie31 * x150 + ie33 * x152;
-    let x166 = x151 * x165;
-    let x167 = ie22 * x151 * x152;
-    let x168 = x152 * x164;
-    let x169 = x150 * x165;
-    let x170 = ie22 * x150 * x151;
-    let x171 = x151 * x164;
-    let x172 = ie11 * x12;
-    let x173 = ie31 * x3 * x5;
-    let x174 = x172 + x173;
-    let x175 = ie22 * x18;
-    let x176 = ie31 * x12;
-    let x177 = ie33 * x3 * x5;
-    let x178 = ie11 * x5 * x7;
-    let x179 = ie31 * x6;
-    let x180 = ie31 * x5 * x7;
-    let x181 = u8 + x147 - x148 + x149;
-    let x182 = x15 * x181;
-    let x183 = x7 * x181;
-    let x184 = x8 * x181;
-    let x185 = x160 - x184;
-    let x186 = u5 * x185;
-    let x187 = if22 * x152 * x181;
-    let x188 = if22 * x150 * x181;
-    let x189 = if22 * x18;
-    let x190 = -(if22 * x5 * x8);
-    let x191 = if22 * x7;
-    let x192 = u9 + u3 * x3 * x65 + u4 * x62;
-    let x193 = x3 * ih11 * x65;
-    let x194 = ih11 * x62;
-    let x195 = ih31 * x62;
-    let x196 = u3 * x85;
-    let x197 = u4 * x80;
-    let x198 = u5 * x75;
-    let x199 = u11 + x196 + x197 + x198;
-    let x200 = ij33 * x85;
-    let x201 = ij33 * x80;
-    let x202 = ij33 * x75;
-    let x203 = ij31 * x35;
-    let x204 = ij11 * x35.powi(2i32);
-    let x205 = ij22 * x36.powi(2i32);
-    let x206 = x5 * d5_lateral;
-    let x207 = x6 * d4_lateral;
-    let x208 = d5_flexible_rider * x31 * x66;
-    let x209 = d5_flexible_rider * x31 * x62;
-    let x210 = x105 + x208;
-    let x211 = rr - x106 - x209;
-    let x212 = u10 * c10 * damping_factor;
-    let x213 = -x38 - x212;
-    let x214 = x38 + x212;
-    let x215 = u11 * c11 * damping_factor;
-    let x216 = -x39 - x215;
-    let x217 = x39 + x215;
-    let x218 = mc + md + me + mf + mh + mj;
-    let x219 = -x60 - x61;
-    let x220 = x56 - x55;
-    let x221 = x70 - x69;
-    let x222 = u9 * x31 * x113;
-    let x223 = u3 * x5 * (x154 + x155 - x156);
-    let x224 = u4 * x6 * (x157 + x158);
-    let x225 = u3 * x5 * (x154 - x156 + x182);
-    let x226 = u4 * x6 * (x157 + x183);
-    let x227 = x143 - ic11 * x6;
-    let x228 = u5 * x5 * x100;
-    let x229 = u5 * x5 * x50;
-    let x230 = x55 - rr - x56;
-    let x231 = x4 * (x95 - rr - x24) - x23 - x89;
-    let x232 = d1 + x7 * x94;
-    let x233 = x96 + x5 * x232;
-    let x234 = x25 - rr - x24;
-    let x235 = x4 * x234;
-    let x236 = x235 - x23;
-    let x237 = d1 + x27;
-    let x238 = x5 * x237;
-    let x239 = x22 + x238;
-    let x240 = -(x3 * x32) - x4 * x31 * x62;
-    let x241 = l6 * x240;
-    let x242 = x4 * (x106 - rr + x107) - x241;
-    let x243 = x105 + l5 * x62 + l6 * x31 * x66;
-    let x244 = x30 * x35 + x29 * x36 * x74;
-    let x245 = x29 * x35 - x30 * x36 * x74;
-    let x246 = x5 * x244 - x6 * x245;
-    let x247 = x3 * x36 * x71 - x4 * x246;
-    let x248 = x106 - rr;
-    let x249 = x4 * x248;
-    let x250 = x249 - l8 * x82 - d5_flexible_rider * x240 - l7 * x247;
-    let x251 = x5 * x245;
-    let x252 = x6 * x244;
-    let x253 = x251 + x252;
-    let x254 = x105 + l8 * x80 + x208 + l7 * x253;
-    let x255 = mc * (x0 * x4 * x230 - x1 * x54) - rr * md * x0 * x4
-        + me * (x0 * x231 - x1 * x233) + mf * (x0 * x236 - x1 * x239)
-        + mh * (x0 * x242 - x1 * x243) + mj * (x0 * x250 - x1 * x254);
-    let x256 = rr + x6 * x232 + x5 * (-d2 - l4);
-    let x257 = x4 * x8 * x94;
-    let x258 = x3 * x256;
-    let x259 = x6 * x237;
-    let x260 = rr - x25 + x259;
-    let x261 = x3 * x260;
-    let x262 = rr - x106 - x107 - l6 * x31 * x62;
-    let x263 = x3 * x262;
-    let x264 = l8 * x75 - d5_flexible_rider * x32 + x122;
-    let x265 = rr - x106 - l8 * x81 - x209 - l7 * x246;
-    let x266 = x4 * x264;
-    let x267 = x3 * x265;
-    let x268 = mc * x58;
-    let x269 = rr * md;
-    let x270 = x1 * x3 * (-x268 - x269) + me * x1 * (x257 - x258)
-        + mf * x1 * (x101 - x261) + x1 * mh * (-x112 - x263) + x1 * mj * (x266 - x267);
-    let x271 = x7 * (-d3 - l3) - d1;
-    let x272 = x95 + x6 * x271;
-    let x273 = x5 * x271 - x96;
-    let x274 = d4_flexible_rider + l6 * x31;
-    let x275 = x109 + x29 * x274;
-    let x276 = x30 * x274 - x108;
-    let x277 = x5 * x275 + x6 * x276;
-    let x278 = x5 * x276 - x6 * x275;
-    let x279 = d4_flexible_rider + x37 + x119;
-    let x280 = l7 * x244;
-    let x281 = x29 * x279 + x280;
-    let x282 = l7 * x245;
-    let x283 = x30 * x279 - x282;
-    let x284 = x5 * x281 + x6 * x283;
-    let x285 = x5 * x283 - x6 * x281;
-    let x286 = mc * (x0 * x57 + x1 * x4 * x59) + mf * (x0 * x102 + x1 * x4 * x103)
-        + me * (x0 * x272 + x1 * x4 * x273) + mh * (x0 * x277 + x1 * x4 * x278)
-        + mj * (x0 * x284 + x1 * x4 * x285);
-    let x287 = x4 * x6 * x8 * x94;
-    let x288 = x3 * x7 * x94;
-    let x289 = me * (x1 * (x287 - x288) - x0 * x5 * x8 * x94)
-        + d3 * mf * (x1 * x47 - x0 * x5 * x8);
-    let x290 = x4 * x32 * x62;
-    let x291 = x67 - x290;
-    let x292 = x32 * x66 * x116 + x31 * x66 * x113;
-    let x293 = x32 * x62 * x116 + x31 * x62 * x113;
-    let x294 = x4 * x293;
-    let x295 = x3 * x118;
-    let x296 = l6 * mh * (x1 * x291 - x0 * x32 * x66)
-        + mj * (x1 * (x294 - x295) + x0 * x292);
-    let x297 = x4 * x121;
-    let x298 = x3 * x120;
-    let x299 = mj * (x0 * x117 + x1 * (x297 - x298));
-    let x300 = -(x29 * x36) - x30 * x35 * x74;
-    let x301 = x29 * x35 * x74 - x30 * x36;
-    let x302 = x5 * x300;
-    let x303 = x6 * x301;
-    let x304 = x302 + x303;
-    let x305 = x5 * x301 - x6 * x300;
-    let x306 = x4 * x305;
-    let x307 = x3 * x35 * x71;
-    let x308 = l7 * mj * (x1 * (x306 - x307) + x0 * x304);
-    let x309 = mc * (x0 * x54 + x1 * x4 * x230) - rr * md * x1 * x4
-        + me * (x1 * x231 + x0 * x233) + mf * (x1 * x236 + x0 * x239)
-        + mh * (x1 * x242 + x0 * x243) + mj * (x1 * x250 + x0 * x254);
-    let x310 = x268 + x269;
-    let x311 = x0 * x3 * x310 + me * x0 * (x258 - x257) + mf * x0 * (x261 - x101)
-        + x0 * mh * (x112 + x263) + x0 * mj * (x267 - x266);
-    let x312 = mc * (x1 * x57 - x0 * x4 * x59) + mf * (x1 * x102 - x0 * x4 * x103)
-        + me * (x1 * x272 - x0 * x4 * x273) + mh * (x1 * x277 - x0 * x4 * x278)
-        + mj * (x1 * x284 - x0 * x4 * x285);
-    let x313 = me * (x0 * (x288 - x287) - x1 * x5 * x8 * x94)
-        + d3 * mf * (x0 * x15 - x1 * x5 * x8);
-    let x314 = l6 * mh * (x0 * (x290 - x67) - x1 * x32 * x66)
-        + mj * (x0 * (x295 - x294) + x1 * x292);
-    let x315 = mj * (x1 * x117 + x0 * (x298 - x297));
-    let x316 = x307 - x306;
-    let x317 = l7 * mj * (x0 * x316 + x1 * x304);
-    let x318 = x3 * (ic33 * x5 - x142);
-    let x319 = x3 * x31 * x62;
-    let x320 = x319 - x68;
-    let x321 = ih31 * x320;
-    let x322 = x193 + x321;
-    let x323 = x4 * x31 + x3 * x32 * x62;
-    let x324 = x3 * ih31 * x65 + ih33 * x320;
-    let x325 = x4 * x36 * x71;
-    let x326 = x3 * x246;
-    let x327 = x325 + x326;
-    let x328 = ij31 * x85 + ij11 * x327;
-    let x329 = x4 * x35 * x71 + x3 * x305;
-    let x330 = ij31 * x327;
-    let x331 = x200 + x330;
-    let x332 = mc * x3 * x54 * x58
-        + x5
-            * (x7 * x174 + x3 * x227 + if11 * (x3 * x6 + x7 * x12) + x8 * (-x175 - x189))
-        + x6 * (x176 + x177 + x318) + me * (x3 * x233 * x256 - x4 * x8 * x94 * x233)
-        + mf * (x3 * x239 * x260 - d3 * x4 * x8 * x239)
-        + mh * (x3 * x243 * x262 + x4 * l6 * x32 * x243)
-        + mj * (x3 * x254 * x265 - x4 * x254 * x264) + x62 * x322
-        + ih22 * x32 * x66 * x323 + x31 * x66 * x324 + x253 * x328 + ij22 * x304 * x329
-        + x80 * x331;
-    let x333 = x4 * (ic22 + id22) + x7 * (x175 + x189) + x8 * (x172 + x173 + if11 * x12)
-        + mc * (x4 * x57 * x230 - x4 * x54 * x59) + me * (x231 * x272 - x4 * x233 * x273)
-        + mf * (x102 * x236 - x4 * x103 * x239) + mh * (x242 * x277 - x4 * x243 * x278)
-        + mj * (x250 * x284 - x4 * x254 * x285) + ih22 * x31 * x323 - x32 * x324
-        + x36 * x71 * x328 + ij22 * x35 * x71 * x329 + x75 * x331;
-    let x334 = ie33 + if11;
-    let x335 = x176 + x3 * x5 * x334
-        + me * (x8 * (-(x5 * x94 * x231) - x4 * x6 * x94 * x233) + x3 * x7 * x94 * x233)
-        + d3 * mf * (x8 * (-(x5 * x236) - x4 * x6 * x239) + x3 * x7 * x239);
-    let x336 = x35 * x328;
-    let x337 = ij22 * x36 * x329;
-    let x338 = x193 + x321
-        + l6 * mh * (x4 * x32 * x62 * x243 - x32 * x66 * x242 - x3 * x31 * x243)
-        + mj * (x250 * x292 + x3 * x118 * x254 - x4 * x254 * x293) + x336 - x337;
-    let x339 = x336 - x337 + mj * (x117 * x250 + x3 * x120 * x254 - x4 * x121 * x254);
-    let x340 = x200 + x330
-        + l7 * mj * (x250 * x304 + x3 * x35 * x71 * x254 - x4 * x254 * x305);
-    let x341 = ih31 * x31 * x66;
-    let x342 = ih33 * x31 * x66;
-    let x343 = ij31 * x80 + ij11 * x253;
-    let x344 = ij31 * x253;
-    let x345 = x201 + x344;
-    let x346 = ie22 + if22;
-    let x347 = x8 * (x178 + x179 + x5 * x7 * (if11 - ie22 - if22) + d3 * mf * x103)
-        + x32 * (-x195 - x342 - l6 * mh * x278) + me * x8 * x94 * x273 + mj * x264 * x285
-        + ih22 * x31 * x32 * x66 + x36 * x71 * x343 + ij22 * x35 * x71 * x304
-        + x75 * x345;
-    let x348 = x180 + x6 * x334
-        + me * (x7 * x94 * x256 + x6 * x8.powi(2i32) * x94.powi(2i32))
-        + d3 * mf * (d3 * x6 * x8.powi(2i32) + x7 * x260);
-    let x349 = x35 * x343;
-    let x350 = ij22 * x36 * x304;
-    let x351 = x194 + x341 + l6 * mh * (l6 * x32.powi(2i32) * x62 - x31 * x262)
-        + mj * (x118 * x265 + x264 * x293) + x349 - x350;
-    let x352 = x349 - x350 + mj * (x120 * x265 + x121 * x264);
-    let x353 = x201 + x344 + l7 * mj * (x35 * x71 * x265 + x264 * x305);
-    let x354 = ij31 * x75 + ij11 * x36 * x71;
-    let x355 = ij31 * x36 * x71;
-    let x356 = ie31 * x8 + me * x8 * (x6 * x94 * x273 - x5 * x94 * x272)
-        + d3 * mf * x8 * (x6 * x103 - x5 * x102);
-    let x357 = x35 * x354;
-    let x358 = ij22 * x35 * x36 * x71;
-    let x359 = l6 * mh * (-(x32 * x66 * x277) - x32 * x62 * x278) - ih31 * x32
-        + mj * (x284 * x292 + x285 * x293) + x357 - x358;
-    let x360 = x357 - x358 + mj * (x117 * x284 + x121 * x285);
-    let x361 = x202 + x355 + l7 * mj * (x284 * x304 + x285 * x305);
-    let x362 = x204 + x205 + mj * (x118 * x120 + x117 * x292 + x121 * x293);
-    let x363 = x203 + l7 * mj * (x292 * x304 + x35 * x71 * x118 + x293 * x305);
-    let x364 = x203 + l7 * mj * (x117 * x304 + x35 * x71 * x120 + x121 * x305);
-    let x365 = u3
-        * (x3 * (-(u4 * rr) - u4 * x58) - u3 * x54 - u4 * x3 * x220
-            - 2.0 * (u5 * x4 * x54)) + u5.powi(2i32) * x59;
-    let x366 = 2.0 * (u5 * x57) + u3 * (-(rr * x4) - x4 * x220);
-    let x367 = u5.powi(2i32) * x220 + u4.powi(2i32) * x58 - u3 * x4 * x366;
-    let x368 = u3 * x3 * x366 - 2.0 * (u4 * u5 * x59);
-    let x369 = x4 * x367;
-    let x370 = x3 * x368;
-    let x371 = -u3.powi(2i32) - u4.powi(2i32);
-    let x372 = u7 * x6;
-    let x373 = -u4 - x372;
-    let x374 = u5 * x5 * x7;
-    let x375 = x4 * (x8 * x373 + x374);
-    let x376 = u7 + x126;
-    let x377 = x3 * x7 * x376;
-    let x378 = x375 + x377;
-    let x379 = rr - x25 - x90 + x91 + x259;
-    let x380 = u5 * x6 * x93;
-    let x381 = u5 * x5 * x271;
-    let x382 = 2.0 * (u7 * x8 * x94) - u5 * x93;
-    let x383 = u4 * x3 * x234;
-    let x384 = u5 * x4 * (-x21 - x22);
-    let x385 = d3 * x378;
-    let x386 = u5.powi(2i32) * x271;
-    let x387 = u7.powi(2i32) * x7 * x94;
-    let x388 = u3
-        * (u4 * x4 * x8 * x94 - l4 * (u5 * x4 * x6 - u4 * x3 * x5) - l3 * x378
-            - u3 * (x22 + x87 + x88 + x238) - u4 * x3 * x379 - x4 * (x380 - x381) + x383
-            + x384 - x385 - u7 * x15 * x94) + x5 * (x386 - x387) + u5 * x6 * x382;
-    let x389 = u5 * x102;
-    let x390 = -(u7 * d3) - u7 * x94;
-    let x391 = u5 * (x90 - x91) - u7 * l3 * x5 * x8
-        + u3 * (l4 * x4 * x5 - x23 - x89 + x235) + u5 * x5 * x93 + u5 * x6 * x271 + x389
-        + x5 * x8 * x390;
-    let x392 = u4 * (u4 * x379 + 2.0 * (u7 * x7 * x94)) + x6 * (x387 - x386)
-        - u3 * x4 * x391 + u5 * x5 * x382;
-    let x393 = u5 * x239;
-    let x394 = u4
-        * (x380 - u7 * l3 * x6 * x8 - u4 * x8 * x94 - x381 - u5 * (-x87 - x88) + x393
-            + x6 * x8 * x390) + u3 * x3 * x391 - u7.powi(2i32) * x8 * x94;
-    let x395 = x4 * x392;
-    let x396 = x3 * x394;
-    let x397 = 2.0 * x99 - x92;
-    let x398 = u5.powi(2i32) * x100;
-    let x399 = u3
-        * (u4 * d3 * x4 * x8 + x383 + x384 - u3 * x239 - u4 * x3 * x260
-            - x4 * (x97 - x228) + d3 * (-x375 - x377 - u7 * x15)) + x5 * (x398 - x104)
-        + u5 * x6 * x397;
-    let x400 = x45 - 2.0 * x46 + u5 * x6 * x100 + x389 + u3 * x236;
-    let x401 = u4 * (2.0 * x98 + u4 * x260) + x6 * (x104 - x398) - u3 * x4 * x400
-        + u5 * x5 * x397;
-    let x402 = -u4 - 2.0 * x372;
-    let x403 = u4 * (x97 - x228 + x393 + d3 * x8 * x402) - u7.powi(2i32) * d3 * x8
-        + u3 * x3 * x400;
-    let x404 = x4 * x401;
-    let x405 = x3 * x403;
-    let x406 = u5 * x31 * x65 + u9 * x32 * x219;
-    let x407 = u4 * (x68 - x319) - x3 * u9 * x31 - x4 * x406;
-    let x408 = u5 * x6 * x110;
-    let x409 = u5 * x5 * x111;
-    let x410 = u5 * x111 - 2.0 * (u9 * l6 * x29 * x32);
-    let x411 = -(2.0 * (u9 * l6 * x30 * x32)) - u5 * x110;
-    let x412 = u4 * x3 * x248;
-    let x413 = u5 * x4 * d4_flexible_rider * x65;
-    let x414 = u3
-        * (x412 - u4 * x4 * l6 * x32 - l5 * (-(u4 * x3 * x65) - u5 * x4 * x219)
-            - l6 * x407 - u3 * x243 - u4 * x3 * x262 - x4 * (x408 - x409) + x413
-            + u9 * l6 * x291) + u5 * x5 * x410 + u5 * x6 * x411
-        - u9.powi(2i32) * l6 * x31 * x66;
-    let x415 = u5 * x31 * x62;
-    let x416 = u9 * x32 * x65;
-    let x417 = x415 + x416;
-    let x418 = u5 * d4_flexible_rider * x62;
-    let x419 = u5 * l5 * x65 + l6 * x417 + u3 * (x4 * l5 * x65 - x241 + x249)
-        + u5 * x5 * x110 + u5 * x6 * x111 + x418 - u9 * l6 * x32 * x66;
-    let x420 = u4 * (u4 * x262 - 2.0 * (u9 * l6 * x31)) - u3 * x4 * x419 + u5 * x5 * x411
-        - u5 * x6 * x410 - u9.powi(2i32) * l6 * x31 * x62;
-    let x421 = u5 * d4_flexible_rider * x65;
-    let x422 = u9.powi(2i32) * l6 * x32
+    let x14 = d1 * x5;
+    let x15 = d2 * x6;
+    let x16 = d3 * x9;
+    let x17 = d1 * x6;
+    let x18 = d2 * x5;
+    let x19 = d3 * x8;
+    let x20 = d3 * x7;
+    let x21 = lam_.cos();
+    let x22 = lam_.sin();
+    let x23 = q9.cos();
+    let x24 = q9.sin();
+    let x25 = q10.cos();
+    let x26 = q10.sin();
+    let x27 = q11.cos();
+    let x28 = q11.sin();
+    let x29 = d5_flexible_rider * x23;
+    let x30 = u1 * x0;
+    let x31 = u2 * x1;
+    let x32 = u2 * x0;
+    let x33 = u1 * x1;
+    let x34 = u5 * d2 * x5;
+    let x35 = u7 * d3 * x5 * x8;
+    let x36 = d1 + x20 + rf * x8 * x12 * ir0;
+    let x37 = x6 * x36;
+    let x38 = x19 - rf * x7 * x12 * ir0;
+    let x39 = l1 * x5 + l2 * x6;
+    let x40 = l2 * x5;
+    let x41 = l1 * x6;
+    let x42 = x40 - x41;
+    let x43 = rr - x40 + x41;
+    let x44 = x5 * x21 + x6 * x22;
+    let x45 = x5 * x22 - x6 * x21;
+    let x46 = x23 * x25 - x24 * x26;
+    let x47 = x24 * x25 + x23 * x26;
+    let x48 = x6 * x21 * x47 - x5 * x22 * x47;
+    let x49 = x6 * x22 * x47 + x5 * x21 * x47;
+    let x50 = x6 * x21 * x46 - x5 * x22 * x46;
+    let x51 = x6 * x22 * x46 + x5 * x21 * x46;
+    let x52 = x3 * x47 + x4 * x51;
+    let x53 = x3 * x51 - x4 * x47;
+    let x54 = x39.powi(2i32);
+    let x55 = rr.powi(2i32) * md;
+    let x56 = l3 * x5 * x7;
+    let x57 = l4 * x6;
+    let x58 = l3 * x9;
+    let x59 = l4 * x5;
+    let x60 = l3 * x6 * x7;
+    let x61 = u5 * d2;
+    let x62 = d2 + l4;
+    let x63 = d3 + l3;
+    let x64 = x5 * x62;
+    let x65 = u5 * d2 * x6;
+    let x66 = u7 * d3 * x7;
+    let x67 = u7 * d3 * x8;
+    let x68 = d1 + x20;
+    let x69 = x6 * x68;
+    let x70 = x18 - x69;
+    let x71 = x5 * x68;
+    let x72 = x15 + x71;
+    let x73 = x72.powi(2i32);
+    let x74 = d4_flexible_rider * x45;
+    let x75 = d4_flexible_rider * x44;
+    let x76 = l5 * x45;
+    let x77 = l5 * x21;
+    let x78 = l5 * x22;
+    let x79 = d4_flexible_rider * x21 + x78 + l6 * x21 * x23;
+    let x80 = d4_flexible_rider * x22 - x77 + l6 * x22 * x23;
+    let x81 = l8 * x47;
+    let x82 = l7 * x25 * x28 - l8 * x26;
+    let x83 = l7 * x26 * x28;
+    let x84 = l8 * x25;
+    let x85 = d5_flexible_rider + x83 + x84;
+    let x86 = l7 * x28 * x50 - l8 * x48;
+    let x87 = x23 * x85 + x24 * x82;
+    let x88 = l8 * x46;
+    let x89 = x88 + l7 * x28 * x47;
+    let x90 = l7 * x28 * x51 - l8 * x49;
+    let x91 = l7 * x28 * x46;
+    let x92 = x81 - x91;
+    let x93 = u3 * x4;
+    let x94 = u3 * x3 * x5;
+    let x95 = u4 * x6;
+    let x96 = u3 * x3 * x6 - u4 * x5;
+    let x97 = x94 + x95;
+    let x98 = u5 + x93;
+    let x99 = x6 * x96 + x5 * x97;
+    let x100 = u5 * x97;
+    let x101 = u5 * x96;
+    let x102 = ic31 * x97 - ic11 * x96;
+    let x103 = ic33 * x97 - ic31 * x96;
+    let x104 = x98 * x103;
+    let x105 = ic22 * x97 * x98;
+    let x106 = x97 * x102;
+    let x107 = x96 * x103;
+    let x108 = ic31 * x6;
+    let x109 = ic31 * x5;
+    let x110 = u5 + u6 + x93;
+    let x111 = id22 * x97 * x110;
+    let x112 = id22 * x4;
+    let x113 = u3 * x12;
+    let x114 = u4 * x5 * x8;
+    let x115 = u5 * x7;
+    let x116 = u3 * x10 + u4 * x5 * x7 + u5 * x8;
+    let x117 = x113 - x114 + x115;
+    let x118 = u7 + x94 + x95;
+    let x119 = x6 * x118;
+    let x120 = x9 * x116;
+    let x121 = x11 * x117;
+    let x122 = x4 * x5 * x118;
+    let x123 = x8 * x116;
+    let x124 = x7 * x117;
+    let x125 = x5 * x118;
+    let x126 = x7 * x116;
+    let x127 = x126 - x8 * x117;
+    let x128 = u7 * x116;
+    let x129 = ie11 * x116 + ie31 * x118;
+    let x130 = ie31 * x116 + ie33 * x118;
+    let x131 = x117 * x130;
+    let x132 = ie22 * x117 * x118;
+    let x133 = x118 * x129;
+    let x134 = x116 * x130;
+    let x135 = ie22 * x116 * x117;
+    let x136 = x117 * x129;
+    let x137 = ie11 * x10;
+    let x138 = ie31 * x3 * x5;
+    let x139 = x137 + x138;
+    let x140 = ie31 * x10;
+    let x141 = ie33 * x3 * x5;
+    let x142 = ie11 * x5 * x7;
+    let x143 = ie31 * x6;
+    let x144 = ie31 * x5 * x7;
+    let x145 = u8 + x113 - x114 + x115;
+    let x146 = x11 * x145;
+    let x147 = x7 * x145;
+    let x148 = x126 - x8 * x145;
+    let x149 = if22 * x118 * x145;
+    let x150 = if22 * x116 * x145;
+    let x151 = if22 * x12;
+    let x152 = -(if22 * x5 * x8);
+    let x153 = if22 * x7;
+    let x154 = u9 + u3 * x3 * x45 + u4 * x44;
+    let x155 = x3 * ih11 * x45;
+    let x156 = ih11 * x44;
+    let x157 = ih31 * x44;
+    let x158 = u3 * x53;
+    let x159 = u4 * x50;
+    let x160 = u5 * x47;
+    let x161 = u11 + x158 + x159 - x160;
+    let x162 = ij33 * x53;
+    let x163 = ij33 * x50;
+    let x164 = ij33 * x47;
+    let x165 = ij31 * x27;
+    let x166 = ij11 * x27.powi(2i32);
+    let x167 = ij22 * x28.powi(2i32);
+    let x168 = rr - x5 * d5_lateral + x6 * d4_lateral;
+    let x169 = mc + md + me + mf + mh + mj;
+    let x170 = x109 - ic11 * x6;
+    let x171 = u5 * x5 * x68;
+    let x172 = u5 * x5 * x36;
+    let x173 = x74 - l5 * x44 + l6 * x23 * x45;
+    let x174 = x3 * x24 + x4 * x23 * x44;
+    let x175 = l6 * x174;
+    let x176 = x4 * (rr - x75 - x76) - x175;
+    let x177 = x21 * x27 - x22 * x28 * x47;
+    let x178 = x22 * x27 + x21 * x28 * x47;
+    let x179 = x5 * x177 + x6 * x178;
+    let x180 = x74 - l8 * x50 + d5_flexible_rider * x23 * x45 - l7 * x179;
+    let x181 = x5 * x178 - x6 * x177;
+    let x182 = x3 * x28 * x46 - x4 * x181;
+    let x183 = rr - x75;
+    let x184 = x4 * x183;
+    let x185 = l8 * x52 - x184 + d5_flexible_rider * x174 - l7 * x182;
+    let x186 = x16 + x58 + x4 * (rr + x17 - x64);
+    let x187 = d1 + x7 * x63;
+    let x188 = x6 * x62 + x5 * x187;
+    let x189 = rr + x17 - x18;
+    let x190 = x4 * x189;
+    let x191 = x16 + x190;
+    let x192 = -(rr * md * x0 * x4 - mh * (x1 * x173 - x0 * x176)
+        - mj * (x1 * x180 + x0 * x185) + mc * (x1 * x39 + x0 * x4 * x43)
+        + me * (x0 * x186 + x1 * x188) + mf * (x1 * x72 + x0 * x191));
+    let x193 = x6 * x187;
+    let x194 = rr - x64 + x193;
+    let x195 = x4 * x8 * x63 - x3 * x194;
+    let x196 = rr - x18 + x69;
+    let x197 = d3 * x4 * x8 - x3 * x196;
+    let x198 = rr - x75 - x76 - l6 * x23 * x44;
+    let x199 = x4 * l6 * x24 + x3 * x198;
+    let x200 = rr - x75 - l8 * x51 - d5_flexible_rider * x23 * x44 - l7 * x181;
+    let x201 = d5_flexible_rider * x24 + x81 - x91;
+    let x202 = x3 * x200 + x4 * x201;
+    let x203 = mc * x43 + rr * md;
+    let x204 = me * x1 * x195 + mf * x1 * x197 - x1 * mh * x199 - x1 * mj * x202
+        - x1 * x3 * x203;
+    let x205 = x64 - x193;
+    let x206 = d4_flexible_rider + l6 * x23;
+    let x207 = x78 + x21 * x206;
+    let x208 = x77 - x22 * x206;
+    let x209 = x5 * x207 - x6 * x208;
+    let x210 = x6 * x207 + x5 * x208;
+    let x211 = d4_flexible_rider + x29 + x88;
+    let x212 = l7 * x178;
+    let x213 = x21 * x211 + x212;
+    let x214 = l7 * x177;
+    let x215 = x22 * x211 - x214;
+    let x216 = x5 * x213 + x6 * x215;
+    let x217 = x5 * x215 - x6 * x213;
+    let x218 = mc * (x0 * x42 - x1 * x4 * x39) + mf * (x0 * x70 - x1 * x4 * x72)
+        + me * (x0 * x205 - x1 * x4 * x188) + mh * (x0 * x209 - x1 * x4 * x210)
+        + mj * (x0 * x216 + x1 * x4 * x217);
+    let x219 = x4 * x6 * x8 * x63 - x3 * x7 * x63;
+    let x220 = -(me * (x0 * x5 * x8 * x63 - x1 * x219)
+        + d3 * mf * (x0 * x5 * x8 + x1 * x11));
+    let x221 = x3 * x23 - x4 * x24 * x44;
+    let x222 = x23 * x45 * x82 - x24 * x45 * x85;
+    let x223 = x23 * x44 * x82 - x24 * x44 * x85;
+    let x224 = x3 * x87 + x4 * x223;
+    let x225 = l6 * mh * (x1 * x221 + x0 * x24 * x45) + mj * (x1 * x224 - x0 * x222);
+    let x226 = x3 * x89 + x4 * x90;
+    let x227 = mj * (x0 * x86 + x1 * x226);
+    let x228 = x22 * x28 - x21 * x27 * x47;
+    let x229 = x21 * x28 + x22 * x27 * x47;
+    let x230 = x5 * x229 + x6 * x228;
+    let x231 = x6 * x229 - x5 * x228;
+    let x232 = x4 * x231 - x3 * x27 * x46;
+    let x233 = l7 * mj * (x1 * x232 - x0 * x230);
+    let x234 = -(rr * md * x1 * x4 - mc * (x0 * x39 - x1 * x4 * x43)
+        - me * (x0 * x188 - x1 * x186) - mf * (x0 * x72 - x1 * x191)
+        + mh * (x1 * x176 + x0 * x173) + mj * (x0 * x180 - x1 * x185));
+    let x235 = x0 * x3 * x203 + x0 * mh * x199 + x0 * mj * x202 - me * x0 * x195
+        - mf * x0 * x197;
+    let x236 = mc * (x1 * x42 + x0 * x4 * x39) + mf * (x1 * x70 + x0 * x4 * x72)
+        + me * (x1 * x205 + x0 * x4 * x188) + mh * (x1 * x209 + x0 * x4 * x210)
+        + mj * (x1 * x216 - x0 * x4 * x217);
+    let x237 = d3 * mf * (x0 * x11 - x1 * x5 * x8)
+        - me * (x1 * x5 * x8 * x63 + x0 * x219);
+    let x238 = l6 * mh * (x1 * x24 * x45 - x0 * x221) - mj * (x1 * x222 + x0 * x224);
+    let x239 = mj * (x1 * x86 - x0 * x226);
+    let x240 = -(l7 * mj * (x1 * x230 + x0 * x232));
+    let x241 = x188.powi(2i32);
+    let x242 = x3 * (x108 - ic33 * x5);
+    let x243 = x4 * x24 - x3 * x23 * x44;
+    let x244 = ih31 * x243;
+    let x245 = x155 - x244;
+    let x246 = x4 * x23 + x3 * x24 * x44;
+    let x247 = x3 * ih31 * x45 - ih33 * x243;
+    let x248 = x4 * x28 * x46 + x3 * x181;
+    let x249 = ij31 * x53 + ij11 * x248;
+    let x250 = x4 * x27 * x46 + x3 * x231;
+    let x251 = ij31 * x248;
+    let x252 = x162 + x251;
+    let x253 = ie22 * x12 + x151;
+    let x254 = mc * x3 * x39 * x43
+        + x5 * (x7 * x139 + x3 * x170 + if11 * (x3 * x6 + x7 * x10) - x8 * x253)
+        + x6 * (x140 + x141 - x242) + me * (x3 * x188 * x194 - x4 * x8 * x63 * x188)
+        + mf * (x3 * x72 * x196 - d3 * x4 * x8 * x72) + x44 * x245 + x179 * x249
+        + x50 * x252 - mh * (x3 * x173 * x198 + x4 * l6 * x24 * x173)
+        - mj * (x3 * x180 * x200 + x4 * x180 * x201) - ih22 * x24 * x45 * x246
+        - x23 * x45 * x247 - ij22 * x230 * x250;
+    let x255 = ic22 + id22;
+    let x256 = x4 * x255 + x7 * x253 + x8 * (x137 + x138 + if11 * x10)
+        + mc * (x4 * x39.powi(2i32) - x4 * x42 * x43)
+        + me * (x4 * x188.powi(2i32) - x186 * x205)
+        + mf * (x4 * x72.powi(2i32) - x70 * x191) + mj * (x4 * x180 * x217 + x185 * x216)
+        + ih22 * x23 * x246 - x24 * x247 + x28 * x46 * x249 + ij22 * x27 * x46 * x250
+        - x47 * x252 - mh * (x176 * x209 + x4 * x173 * x210);
+    let x257 = ie33 + if11;
+    let x258 = x140 + x3 * x5 * x257
+        + me * (x8 * (x5 * x63 * x186 - x4 * x6 * x63 * x188) + x3 * x7 * x63 * x188)
+        + d3 * mf * (x8 * (x5 * x191 - x4 * x6 * x72) + x3 * x7 * x72);
+    let x259 = x27 * x249;
+    let x260 = ij22 * x28 * x250;
+    let x261 = x155 - x244
+        + l6 * mh * (x3 * x23 * x173 - x4 * x24 * x44 * x173 - x24 * x45 * x176)
+        + mj * (x3 * x87 * x180 + x4 * x180 * x223 - x185 * x222) + x259 - x260;
+    let x262 = x259 - x260 + mj * (x3 * x89 * x180 + x4 * x90 * x180 + x86 * x185);
+    let x263 = x162 + x251
+        + l7 * mj * (x4 * x180 * x231 - x185 * x230 - x3 * x27 * x46 * x180);
+    let x264 = ih31 * x23 * x45;
+    let x265 = ih33 * x23 * x45;
+    let x266 = ij31 * x50 + ij11 * x179;
+    let x267 = ij31 * x179;
+    let x268 = x163 + x267;
+    let x269 = ie22 + if22;
+    let x270 = x8 * (x142 + x143 - d3 * mf * x72 - x5 * x7 * (ie22 - if11 + if22))
+        + x28 * x46 * x266 - x47 * x268 - me * x8 * x63 * x188 - mj * x201 * x217
+        - ih22 * x23 * x24 * x45 - ij22 * x27 * x46 * x230
+        - x24 * (x157 - x265 - l6 * mh * x210);
+    let x271 = x144 + x6 * x257
+        + me * (x7 * x63 * x194 + x6 * x8.powi(2i32) * x63.powi(2i32))
+        + d3 * mf * (d3 * x6 * x8.powi(2i32) + x7 * x196);
+    let x272 = x27 * x266;
+    let x273 = ij22 * x28 * x230;
+    let x274 = x156 - x264 + l6 * mh * (l6 * x24.powi(2i32) * x44 - x23 * x198) + x272
+        - mj * (x87 * x200 + x201 * x223) + x273;
+    let x275 = x272 + x273 - mj * (x89 * x200 + x90 * x201);
+    let x276 = x163 + x267 + l7 * mj * (x27 * x46 * x200 - x201 * x231);
+    let x277 = ij31 * x47 - ij11 * x28 * x46;
+    let x278 = ij31 * x28 * x46;
+    let x279 = ie31 * x8 - me * x8 * (x5 * x63 * x205 + x6 * x63 * x188)
+        - d3 * mf * x8 * (x5 * x70 + x6 * x72);
+    let x280 = ij22 * x27 * x28 * x46;
+    let x281 = x27 * x277;
+    let x282 = -(ih31 * x24 - mj * (x217 * x223 - x216 * x222) + x280 + x281
+        - l6 * mh * (x24 * x45 * x209 + x24 * x44 * x210));
+    let x283 = -(x280 + x281 - mj * (x86 * x216 + x90 * x217));
+    let x284 = -(x164 - x278 - l7 * mj * (x217 * x231 - x216 * x230));
+    let x285 = x166 + x167 + mj * (x87 * x89 + x90 * x223 - x86 * x222);
+    let x286 = x165 + l7 * mj * (x222 * x230 + x223 * x231 - x27 * x46 * x87);
+    let x287 = x165 + l7 * mj * (x90 * x231 - x27 * x46 * x89 - x86 * x230);
+    let x288 = u3 * (rr * x4 - x4 * x42) - 2.0 * (u5 * x42);
+    let x289 = u4.powi(2i32) * x43 + u3 * x4 * x288 - u5.powi(2i32) * x42;
+    let x290 = u3
+        * (u3 * x39 + 2.0 * (u5 * x4 * x39) - u4 * x3 * x42 + x3 * (u4 * rr + u4 * x43))
+        + u5.powi(2i32) * x39;
+    let x291 = 2.0 * (u4 * u5 * x39) - u3 * x3 * x288;
+    let x292 = x4 * x289 - x3 * x291;
+    let x293 = u3.powi(2i32) + u4.powi(2i32);
+    let x294 = rr - x18 - x59 + x60 + x69;
+    let x295 = u7 * d3 + u7 * x63;
+    let x296 = u5 * x70;
+    let x297 = u7 * l3 * x5 * x8 - u5 * (x59 - x60)
+        + u3 * (x16 + x58 - l4 * x4 * x5 + x190) - u5 * x5 * x62 + u5 * x6 * x187
+        + x5 * x8 * x295 - x296;
+    let x298 = u5 * x62 - 2.0 * (u7 * x8 * x63);
+    let x299 = u5.powi(2i32) * x187 + u7.powi(2i32) * x7 * x63;
+    let x300 = u4 * (u4 * x294 + 2.0 * (u7 * x7 * x63)) + x6 * x299 + u3 * x4 * x297
+        - u5 * x5 * x298;
+    let x301 = u7 * x6;
+    let x302 = u4 + x301;
+    let x303 = u5 * x5 * x7;
+    let x304 = x303 - x8 * x302;
+    let x305 = x4 * x304;
+    let x306 = u7 + x95;
+    let x307 = x3 * x7 * x306;
+    let x308 = x305 + x307;
+    let x309 = u5 * x6 * x62;
+    let x310 = u5 * x5 * x187;
+    let x311 = u4 * x3 * x189;
+    let x312 = u5 * x4 * (x14 + x15);
+    let x313 = d3 * x308;
+    let x314 = u3
+        * (l3 * x308 - l4 * (u4 * x3 * x5 - u5 * x4 * x6) + u3 * (x15 + x56 + x57 + x71)
+            + u4 * x3 * x294 - u4 * x4 * x8 * x63 + x4 * (x309 + x310) + x311 + x312
+            + x313 + u7 * x11 * x63) + x5 * x299 + u5 * x6 * x298;
+    let x315 = u5 * x72;
+    let x316 = u3 * x3 * x297 + u7.powi(2i32) * x8 * x63
         + u4
-            * (x408 - x409 - u5 * l5 * x219 - l6 * x406
-                + l6 * (u4 * x32 + u9 * x32 * x62) - x421) + u3 * x3 * x419;
-    let x423 = x4 * x420;
-    let x424 = x3 * x422;
-    let x425 = u9 * x75 + u10 * x75;
-    let x426 = x36 * x425;
-    let x427 = u11 * x35 * x71;
-    let x428 = x426 + x427;
-    let x429 = u9 * x71 + u10 * x71;
-    let x430 = x36 * x429 + u11 * x35 * x74;
-    let x431 = x29 * x430 - u11 * x30 * x36;
-    let x432 = -(u11 * x29 * x36) - x30 * x430;
-    let x433 = u5 * (-x251 - x252) + x5 * x431 - x6 * x432;
-    let x434 = u9 * x221;
-    let x435 = u10 * x221;
-    let x436 = x434 + x435;
-    let x437 = u5 * (x79 - x78) + x6 * x30 * x425 + x5 * x29 * x425;
-    let x438 = d4_flexible_rider + x37;
-    let x439 = l8 * x29 * x71 + x280 + x29 * x438;
-    let x440 = l8 * x30 * x71 - x282 + x30 * x438;
-    let x441 = u5 * x6 * x439;
-    let x442 = u5 * x5 * x440;
-    let x443 = u9 * x32 * x116;
-    let x444 = u5 * x440 - u9 * d5_flexible_rider * x29 * x32 + l7 * x431
-        + l8 * x29 * x425 + x29 * (x222 + x443) + u10 * x29 * (x122 - x123)
-        + u11 * l7 * x301;
-    let x445 = l8 * x30 * x425 - u9 * d5_flexible_rider * x30 * x32 - u5 * x439
-        - l7 * x432 - x30 * (-x222 - x443) - u10 * x30 * (x123 - x122) - u11 * l7 * x300;
-    let x446 = -(u9 * x113) - 2.0 * (u11 * l7 * x34 * x35) - 2.0 * (u10 * x113);
-    let x447 = 2.0 * (u11 * l7 * x33 * x35) + u9 * x116 + 2.0 * (u10 * (-x114 - x115));
-    let x448 = 2.0 * (u11 * l7 * x35) - u10 * l8;
-    let x449 = u3
-        * (x412 + x413 - l7 * (u4 * (-x325 - x326) + x3 * x428 - x4 * x433)
-            - l8 * (u4 * (-x83 - x84) + x3 * x436 - x4 * x437) - u3 * x254
-            - u4 * x3 * x265 + u4 * x4 * x264 - x4 * (x441 - x442) - u9 * x116 * x291
-            - u9 * x113 * x240 - u10 * (l7 * x36 * x82 - l8 * (x3 * x71 - x4 * x77))
-            - d5_flexible_rider * x407 - u11 * l7 * x316)
-        + l7 * (-(u10.powi(2i32) * x36 * x76) - u11.powi(2i32) * x253) + u5 * x5 * x444
-        + u5 * x6 * x445 + u9 * x32 * x66 * x446 + u9 * x31 * x66 * x447
-        + u10 * x80 * x448;
-    let x450 = u5 * x246;
-    let x451 = x5 * x432;
-    let x452 = x6 * x431;
-    let x453 = u5 * x81;
-    let x454 = x6 * x29 * x425;
-    let x455 = x5 * x30 * x425;
-    let x456 = x418 + l7 * (x450 + x451 + x452) + l8 * (x453 + x454 - x455) + u3 * x250
-        + u5 * x5 * x439 + u5 * x6 * x440 + u9 * x32 * x66 * x116 + u9 * x31 * x66 * x113
-        + u10 * x117 + d5_flexible_rider * x417 + u11 * l7 * x304;
-    let x457 = u4
-        * (u4 * x265 - u9 * x32 * x113 - u9 * d5_flexible_rider * x31 + l7 * x428
-            + l8 * x436 + u9 * x31 * x116 + u10 * x120 + u11 * l7 * x35 * x71)
-        + l7 * (-(u10.powi(2i32) * x36 * x77) - u11.powi(2i32) * x246) - u3 * x4 * x456
-        + u5 * x5 * x445 - u5 * x6 * x444 + u9 * x32 * x62 * x446 + u9 * x31 * x62 * x447
-        + u10 * x81 * x448;
-    let x458 = u4
-        * (x441 - x421 - u4 * x264 - x442 - l7 * x433 - l8 * x437 - u9 * x32 * x62 * x116
-            - u9 * x31 * x62 * x113 - u10 * x121 - d5_flexible_rider * x406
-            - u11 * l7 * x305)
-        + l7 * (-(u10.powi(2i32) * x36 * x71) - u11.powi(2i32) * x36 * x71)
-        + u3 * x3 * x456 + u9 * x31 * x446 - u9 * x32 * x447 + u10 * x75 * x448;
-    let x459 = x4 * x457;
-    let x460 = x3 * x458;
-    let x461 = k9 * stiffness_factor * x32;
-    let x462 = u9 * c9 * damping_factor * x31;
-    let x463 = x461 + x462;
-    let x464 = d5_flexible_rider * x463;
-    let x465 = -x461 - x462;
-    let x466 = d5_flexible_rider * x465;
-    let x467 = u4 + x130 + x131;
-    let x468 = u3 * x3 * x467 - u4 * (x132 - x133);
-    let x469 = ic22 * x468;
-    let x470 = x4 * (x133 - x132);
-    let x471 = x4 * x6 * x467;
-    let x472 = u5 * x3;
-    let x473 = -(x3 * x129) - x470 - x472;
-    let x474 = x134 + u3 * (x471 + x5 * x473) + u4 * x6 * (-(2.0 * u5) - x124);
-    let x475 = x4 * x5 * (-u4 - x130 - x131);
-    let x476 = u3 * (x475 + x6 * x473) - x135 + u4 * x5 * (2.0 * u5 + x124);
-    let x477 = ic11 * x474;
-    let x478 = ic31 * x476;
-    let x479 = -(x3 * x144) - x470 - x472;
-    let x480 = id11
-        * (x134 + u3 * (x471 + x5 * x479) + u4 * x6 * (-(2.0 * u5) - u6 - x124)
-            + x128 * x144);
-    let x481 = u4 + x372;
-    let x482 = x3 * (x8 * x481 - x374);
-    let x483 = x4 * x7 * x376;
-    let x484 = x5 * x162;
-    let x485 = x153 + x484;
-    let x486 = u5 * (2.0 * u7 + x125);
-    let x487 = u7 * x5;
-    let x488 = -x159 - x6 * (x161 - x160) - x487;
-    let x489 = x7 * (x486 - x223 - x224) - u7 * x151 + u3 * (x482 + x483 + x9 * x485)
-        + u4 * x8 * x488;
-    let x490 = u3 * (x4 * x5 * (-u4 - x153 - x484) + x6 * (x156 - x154 - x155 - x472))
-        - u5 * x162 + u4 * x5 * (u5 + x157 + x158);
-    let x491 = ie11 * x489;
-    let x492 = ie31 * x490;
-    let x493 = u5 * x5 * x8;
-    let x494 = x3 * (x7 * x481 + x493);
-    let x495 = -u7 - x126;
-    let x496 = x4 * x8 * x495;
-    let x497 = x494 + x496;
-    let x498 = u5 * (-(2.0 * u7) - x125);
-    let x499 = ie22
-        * (x163 + x8 * (x223 + x224 + x498) + u3 * (x494 + x496 + x15 * x485)
-            + u4 * x7 * x488);
-    let x500 = ie31 * x489;
-    let x501 = ie33 * x490;
-    let x502 = x5 * x185;
-    let x503 = x153 + x502;
-    let x504 = -x159 - x487 - x6 * (x184 - x160);
-    let x505 = if11
-        * (x7 * (x486 - x225 - x226) - u7 * x181 + u3 * (x482 + x483 + x9 * x503)
-            + u4 * x8 * x504 + x152 * x181);
-    let x506 = x163 + x8 * (x225 + x226 + x498) + u3 * (x494 + x496 + x15 * x503)
-        + u4 * x7 * x504;
-    let x507 = u3 * (x4 * x5 * (-u4 - x153 - x502) + x6 * (x156 - x154 - x182 - x472));
-    let x508 = u4 * x5 * (u5 + x157 + x183);
-    let x509 = x150 * x181;
-    let x510 = u5 * x31 + u3 * x323 + u4 * x32 * x66;
-    let x511 = u3 * x320 - u5 * x32 + u4 * x31 * x66;
-    let x512 = x291 * x510 - x4 * x65 * x192 + x240 * x511;
-    let x513 = x62 * x192 + x32 * x66 * x510 + x31 * x66 * x511;
-    let x514 = x31 * x510 - x32 * x511;
-    let x515 = x32 * x510;
-    let x516 = x31 * x511;
-    let x517 = x30 * x192 + x29 * (x515 + x516);
-    let x518 = x29 * x192 + x30 * (-x515 - x516);
-    let x519 = u3 * (x4 * (-(u4 * x65) - x65 * x513) + u5 * x3 * x219 - x62 * x512)
-        + u4 * (u5 * x65 + x65 * x514) + u5 * (x29 * x517 - x30 * x518);
-    let x520 = x65 * x192 + x32 * x62 * x510 + x31 * x62 * x511;
-    let x521 = -u9 - x30 * x517 - x29 * x518;
-    let x522 = u3
-        * (u4 * x240 - x4 * u9 * x31 + x3 * x406 + x240 * x513 - x31 * x66 * x512)
-        + u4 * (x415 + x416 + x32 * x520 + x31 * x62 * x514) + u5 * x31 * x521
-        + u9 * x510;
-    let x523 = ih31 * x192 + ih33 * x511;
-    let x524 = ih11 * x519;
-    let x525 = ih31 * x522;
-    let x526 = x510 * x523;
-    let x527 = ih22 * x510 * x511;
-    let x528 = x524 + x525 + x526 - x527;
-    let x529 = ih11 * x192 + ih31 * x511;
-    let x530 = ih22
-        * (u3
-            * (u4 * x291 - x4 * u9 * x32 + x3 * (u5 * x32 * x65 + u9 * x31 * x62)
-                + x291 * x513 - x32 * x66 * x512)
-            + u4 * (u5 * x32 * x62 + u9 * x31 * x66 + x32 * x62 * x514 - x31 * x520)
-            + u5 * x32 * x521 - u9 * x511) + x511 * x529 - x192 * x523;
-    let x531 = ih31 * x519 + ih33 * x522 + ih22 * x192 * x510 - x510 * x529;
-    let x532 = x36 * (-u9 - u10) + u3 * x329 + u4 * x304 + u5 * x35 * x71;
-    let x533 = x35 * (u9 + u10) + u3 * x327 + u4 * x253 + u5 * x36 * x71;
-    let x534 = x80 * x199 + x253 * x533 + x304 * x532;
-    let x535 = x82 * x199 + x247 * x533 + x316 * x532;
-    let x536 = x75 * x199 + x36 * x71 * x533 + x35 * x71 * x532;
-    let x537 = x81 * x199 + x246 * x533 + x305 * x532;
-    let x538 = x29 * x71 * x199 + x244 * x533 + x301 * x532;
-    let x539 = x245 * x533 - x30 * x71 * x199 + x300 * x532;
-    let x540 = x36 * x533 + x35 * x532;
-    let x541 = x33 * x540 - x34 * x199;
-    let x542 = x33 * x199 + x34 * x540;
-    let x543 = u9 * (x34 * x541 - u11 - x33 * x542)
-        + u10 * (-(2.0 * u11) - x196 - x197 - x198);
-    let x544 = x36 * x543
-        + u3 * (u4 * x247 + x4 * x428 + x3 * x433 + x247 * x534 - x253 * x535)
-        + u4 * (x450 + x451 + x452 + x246 * x536 - x36 * x71 * x537)
-        + u5 * (x426 + x427 + x245 * x538 - x244 * x539) - u11 * x532;
-    let x545 = u3 * (u4 * x82 + x4 * x436 + x3 * x437 + x82 * x534 - x80 * x535)
-        + u4 * (x453 + x454 - x455 + x81 * x536 - x75 * x537)
-        + u5 * (x434 + x435 - x30 * x71 * x538 - x29 * x71 * x539)
-        + u9 * (x34 * x542 + x33 * x541) + u10 * x540;
-    let x546 = ij33 * x199 + ij31 * x533;
-    let x547 = ij11 * x544 + ij31 * x545 + x532 * x546 - ij22 * x199 * x532;
-    let x548 = x35 * x425;
-    let x549 = u11 * x36 * x221;
-    let x550 = x35 * x429 + u11 * x36 * x75;
-    let x551 = x29 * x550 - u11 * x30 * x35;
-    let x552 = -(u11 * x29 * x35) - x30 * x550;
-    let x553 = ij31 * x199 + ij11 * x533;
-    let x554 = ij22
-        * (x35 * x543
-            + u3
-                * (u4 * x316 + x4 * (x548 + x549)
-                    + x3 * (u5 * (-x302 - x303) + x5 * x551 - x6 * x552) + x316 * x534
-                    - x304 * x535)
-            + u4 * (u5 * x305 + x5 * x552 + x6 * x551 + x305 * x536 - x35 * x71 * x537)
-            + u5 * (x548 + x549 + x300 * x538 - x301 * x539) + u11 * x533) + x199 * x553
-        - x533 * x546;
-    let x555 = ij31 * x544;
-    let x556 = ij33 * x545;
-    let x557 = ij22 * x532 * x533;
-    let x558 = x532 * x553;
-    let x559 = x555 + x556 + x557 - x558;
-    let x560 = x129 * x136 - ic22 * x127 * x129 - id22 * x127 * x144 - x170 + x171 - x188
-        - ic31 * x474 - ic33 * x476
-        - id11
-            * (u3 * (x475 + x6 * x479) - x135 + u4 * x5 * (2.0 * u5 + u6 + x124)
-                - x127 * x144) - x500 - x501 - if11 * (x507 - x186 + x508 - x509);
-    let x561 = id22 * x468;
-    let x562 = x167 - x166 + x187 - x491 - x492 - x505;
-    let x563 = if22 * x506;
-    let x564 = x35 * x547;
-    let x565 = x36 * x554;
-    let x566 = rr + x24 - x25;
-    let x567 = x4 * ir0;
-    let x568 = x7 * x19 * ir0;
-    let x569 = d1 + x27 - x28;
-    let x570 = rr - x25 + x6 * x569;
-    let x571 = x7 * x373 - x493;
-    let x572 = x3 * x571 + x4 * x8 * x376;
-    let x573 = u4 * (x4 * (x7 * x402 - 2.0 * x493) + x3 * x8 * (-(2.0 * u7) - x126))
-        - x49 + u7 * (2.0 * x40 + u7 * x19);
-    let x574 = 2.0 * u7 + x126;
-    let x575 = x4 * x571 + x3 * x8 * x495;
-    let x576 = x572 * ir0;
-    let x577 = x18 * x19 * x497 * ir0.powi(3i32);
-    let x578 = x576 + x577;
-    let x579 = u7 * x7 * x19 * ir0;
-    let x580 = x99 + rf * (x8 * x578 + x579);
-    let x581 = -x576 - x577;
-    let x582 = u7 * x8 * x19 * ir0;
-    m[0usize] = x218;
+            * (u7 * l3 * x6 * x8 + u4 * x8 * x63 - x309 - x310 - u5 * (x56 + x57) - x315
+                + x6 * x8 * x295);
+    let x317 = x4 * x300 + x3 * x316;
+    let x318 = x34 - 2.0 * x35 - u5 * x6 * x68 + x296 - u3 * x191;
+    let x319 = x61 - 2.0 * x67;
+    let x320 = u7.powi(2i32) * d3 * x7 + u5.powi(2i32) * x68;
+    let x321 = u4 * (2.0 * x66 + u4 * x196) + x6 * x320 - u3 * x4 * x318
+        - u5 * x5 * x319;
+    let x322 = x5 * x320 + u5 * x6 * x319
+        - u3
+            * (u4 * d3 * x4 * x8 - x311 - x312 - u3 * x72 - u4 * x3 * x196
+                - x4 * (x65 + x171) - d3 * (x305 + x307 + u7 * x11));
+    let x323 = u4 + 2.0 * x301;
+    let x324 = u7.powi(2i32) * d3 * x8 - u4 * (x65 + x171 + x315 - d3 * x8 * x323)
+        - u3 * x3 * x318;
+    let x325 = x4 * x321 + x3 * x324;
+    let x326 = u9 * x24 * x44;
+    let x327 = u5 * x23 * x45 - x326;
+    let x328 = x3 * u9 * x23 + x4 * x327 - u4 * x243;
+    let x329 = u5 * x6 * x79;
+    let x330 = u5 * x5 * x80;
+    let x331 = 2.0 * (u9 * l6 * x21 * x24) - u5 * x80;
+    let x332 = 2.0 * (u9 * l6 * x22 * x24) + u5 * x79;
+    let x333 = u4 * x3 * x183;
+    let x334 = u5 * x4 * d4_flexible_rider * x45;
+    let x335 = u3
+        * (u4 * x4 * l6 * x24 - l5 * (u4 * x3 * x45 - u5 * x4 * x44) - l6 * x328
+            - u3 * x173 + u4 * x3 * x198 + x4 * (x329 - x330) + x333 - u9 * l6 * x221
+            - x334) + u5 * x5 * x331 + u5 * x6 * x332 - u9.powi(2i32) * l6 * x23 * x45;
+    let x336 = u5 * x23 * x44;
+    let x337 = u9 * x24 * x45;
+    let x338 = x336 + x337;
+    let x339 = u5 * d4_flexible_rider * x44;
+    let x340 = l6 * x338 + u5 * l5 * x45 + u3 * (x4 * l5 * x45 + x175 - x184)
+        + u5 * x5 * x79 + u5 * x6 * x80 + x339 + u9 * l6 * x24 * x45;
+    let x341 = u5 * d4_flexible_rider * x45;
+    let x342 = u9.powi(2i32) * l6 * x24
+        + u4 * (x329 - x330 + u5 * l5 * x44 - l6 * x327 + l6 * (x326 + u4 * x24) - x341)
+        + u3 * x3 * x340;
+    let x343 = u4 * (2.0 * (u9 * l6 * x23) - u4 * x198) + u3 * x4 * x340 - u5 * x6 * x331
+        + u5 * x5 * x332 + u9.powi(2i32) * l6 * x23 * x44;
+    let x344 = x3 * x342 + x4 * x343;
+    let x345 = u9 * x47 + u10 * x47;
+    let x346 = u11 * x27 * x46;
+    let x347 = x28 * x345;
+    let x348 = x346 - x347;
+    let x349 = u9 * x46;
+    let x350 = u10 * x46;
+    let x351 = x349 + x350;
+    let x352 = x28 * x351 + u11 * x27 * x47;
+    let x353 = u11 * x22 * x28 - x21 * x352;
+    let x354 = u11 * x21 * x28 + x22 * x352;
+    let x355 = u5 * x179 + x5 * x353 - x6 * x354;
+    let x356 = x6 * x22 * x345 + x5 * x21 * x345 + u5 * x50;
+    let x357 = d4_flexible_rider + x29;
+    let x358 = l8 * x21 * x46 + x212 + x21 * x357;
+    let x359 = l8 * x22 * x46 - x214 + x22 * x357;
+    let x360 = u5 * x6 * x358;
+    let x361 = u5 * x5 * x359;
+    let x362 = u9 * x23 * x82 - u9 * x24 * x85;
+    let x363 = u9 * d5_flexible_rider * x21 * x24 - u5 * x359 + l7 * x353
+        + l8 * x21 * x345 - x21 * x362 + u10 * x21 * x92 + u11 * l7 * x228;
+    let x364 = u9 * d5_flexible_rider * x22 * x24 + u5 * x358 - l7 * x354
+        + l8 * x22 * x345 - x22 * x362 + u10 * x22 * x92 - u11 * l7 * x229;
+    let x365 = u9 * x82 + 2.0 * (u11 * l7 * x26 * x27) + 2.0 * (u10 * x82);
+    let x366 = 2.0 * (u11 * l7 * x25 * x27) - u9 * x85 - 2.0 * (u10 * (x83 + x84));
+    let x367 = 2.0 * (u11 * l7 * x27) - u10 * l8;
+    let x368 = u3
+        * (x333 - x334 + l7 * (x3 * x348 + x4 * x355 - u4 * x248)
+            - l8 * (u4 * x53 + x3 * x351 - x4 * x356) - u3 * x180 + u4 * x3 * x200
+            + u4 * x4 * x201 + x4 * (x360 - x361) - u9 * x85 * x221 - u9 * x82 * x174
+            - u10 * (l8 * (x3 * x46 - x4 * x49) + l7 * x28 * x52)
+            - d5_flexible_rider * x328 - u11 * l7 * x232)
+        + l7 * (u10.powi(2i32) * x28 * x48 + u11.powi(2i32) * x179) + u5 * x5 * x363
+        + u5 * x6 * x364 + u9 * x23 * x45 * x366 - u10 * x50 * x367
+        - u9 * x24 * x45 * x365;
+    let x369 = x5 * x354;
+    let x370 = x6 * x353;
+    let x371 = u5 * x181;
+    let x372 = u5 * x51;
+    let x373 = x6 * x21 * x345;
+    let x374 = x5 * x22 * x345;
+    let x375 = x339 - l7 * (x369 + x370 - x371) + l8 * (x372 - x373 + x374) + u3 * x185
+        + u5 * x5 * x358 + u5 * x6 * x359 - u9 * x23 * x45 * x82 + u9 * x24 * x45 * x85
+        + u10 * x86 + d5_flexible_rider * x338 - u11 * l7 * x230;
+    let x376 = u3 * x3 * x375 - u9 * x23 * x365 - u10 * x47 * x367 - u9 * x24 * x366
+        - l7 * (u10.powi(2i32) * x28 * x46 + u11.powi(2i32) * x28 * x46)
+        - u4
+            * (x341 - u4 * x201 - x360 + x361 - l7 * x355 - l8 * x356
+                + u9 * x23 * x44 * x82 - u9 * x24 * x44 * x85 + u10 * x90
+                + d5_flexible_rider * x327 + u11 * l7 * x231);
+    let x377 = u4
+        * (u9 * x24 * x82 + u9 * d5_flexible_rider * x23 - u4 * x200 - l7 * x348
+            + l8 * x351 + u9 * x23 * x85 + u10 * x89 - u11 * l7 * x27 * x46)
+        + l7 * (u10.powi(2i32) * x28 * x49 + u11.powi(2i32) * x181) + u3 * x4 * x375
+        - u5 * x6 * x363 + u5 * x5 * x364 + u9 * x24 * x44 * x365 - u10 * x51 * x367
+        - u9 * x23 * x44 * x366;
+    let x378 = x3 * x376 + x4 * x377;
+    let x379 = x4 * x99;
+    let x380 = u4 + x6 * x97 - x5 * x96;
+    let x381 = u5 * x3;
+    let x382 = x3 * x98 - x379 + x381;
+    let x383 = x4 * x6 * x380;
+    let x384 = 2.0 * u5 + x93;
+    let x385 = x100 - u3 * (x5 * x382 - x383) - u4 * x6 * x384;
+    let x386 = x4 * x5 * x380;
+    let x387 = x101 - u3 * (x386 + x6 * x382) + u4 * x5 * x384;
+    let x388 = ic11 * x385;
+    let x389 = ic31 * x387;
+    let x390 = u4 * x99 - u3 * x3 * x380;
+    let x391 = x3 * x110 - x379 + x381;
+    let x392 = 2.0 * u5 + u6 + x93;
+    let x393 = id11 * (x100 - u4 * x6 * x392 + u3 * (x383 - x5 * x391) + x97 * x110);
+    let x394 = x4 * x7 * x306;
+    let x395 = x3 * x304;
+    let x396 = x5 * x127;
+    let x397 = x119 + x396;
+    let x398 = u5 * (2.0 * u7 + x94);
+    let x399 = u3 * x5 * (x120 + x121 - x122) + u4 * x6 * (x123 + x124) - x398;
+    let x400 = u7 * x5;
+    let x401 = x125 - x6 * x127 + x400;
+    let x402 = u7 * x117 - u3 * (x394 - x395 + x9 * x397) + u4 * x8 * x401 + x7 * x399;
+    let x403 = u5 * x127
+        + u3 * (x4 * x5 * (u4 + x119 + x396) + x6 * (x120 + x121 - x122 + x381))
+        - u4 * x5 * (u5 + x123 + x124);
+    let x404 = ie31 * x403;
+    let x405 = ie11 * x402;
+    let x406 = u5 * x5 * x8;
+    let x407 = x7 * x302 + x406;
+    let x408 = x3 * x407;
+    let x409 = x4 * x8 * x306;
+    let x410 = x408 - x409;
+    let x411 = ie22
+        * (x128 + x8 * x399 + u3 * (x408 - x409 + x11 * x397) - u4 * x7 * x401);
+    let x412 = ie33 * x403;
+    let x413 = ie31 * x402;
+    let x414 = x5 * x148;
+    let x415 = x119 + x414;
+    let x416 = u3 * x5 * (x120 - x122 + x146) + u4 * x6 * (x123 + x147) - x398;
+    let x417 = x125 + x400 - x6 * x148;
+    let x418 = if11
+        * (u7 * x145 - u3 * (x394 - x395 + x9 * x415) + u4 * x8 * x417 + x7 * x416
+            - x118 * x145);
+    let x419 = x128 + x8 * x416 + u3 * (x408 - x409 + x11 * x415) - u4 * x7 * x417;
+    let x420 = if11
+        * (u5 * x148
+            + u3 * (x4 * x5 * (u4 + x119 + x414) + x6 * (x120 - x122 + x146 + x381))
+            - u4 * x5 * (u5 + x123 + x147) + x116 * x145);
+    let x421 = u5 * x23 - u4 * x24 * x45 + u3 * x246;
+    let x422 = u5 * x24 + u4 * x23 * x45 + u3 * x243;
+    let x423 = x4 * x45 * x154 - x221 * x421 - x174 * x422;
+    let x424 = x44 * x154 + x23 * x45 * x422 - x24 * x45 * x421;
+    let x425 = x45 * x154 + x24 * x44 * x421 - x23 * x44 * x422;
+    let x426 = x23 * x421 + x24 * x422;
+    let x427 = x24 * x421 - x23 * x422;
+    let x428 = x22 * x154 + x21 * x427;
+    let x429 = x21 * x154 - x22 * x427;
+    let x430 = u9 + x22 * x428 + x21 * x429;
+    let x431 = u4 * (x336 + x337 + x24 * x425 + x23 * x44 * x426) + u9 * x421
+        - u5 * x23 * x430
+        - u3 * (x4 * u9 * x23 - x3 * x327 + u4 * x174 + x23 * x45 * x423 + x174 * x424);
+    let x432 = u3 * (x4 * (u4 * x45 + x45 * x424) + u5 * x3 * x44 - x44 * x423)
+        - u4 * (u5 * x45 + x45 * x426) - u5 * (x21 * x428 - x22 * x429);
+    let x433 = ih31 * x154 - ih33 * x422;
+    let x434 = ih31 * x431;
+    let x435 = ih11 * x432;
+    let x436 = x421 * x433;
+    let x437 = ih22 * x421 * x422;
+    let x438 = x434 - x435 + x436 + x437;
+    let x439 = ih11 * x154 - ih31 * x422;
+    let x440 = ih22
+        * (u4 * (u5 * x24 * x44 - u9 * x23 * x45 + x24 * x44 * x426 - x23 * x425)
+            + u9 * x422 - u5 * x24 * x430
+            - u3
+                * (x4 * u9 * x24 - u4 * x221 - x3 * (u5 * x24 * x45 + u9 * x23 * x44)
+                    - x221 * x424 + x24 * x45 * x423)) - x154 * x433 - x422 * x439;
+    let x441 = ih33 * x431 - ih31 * x432 + ih22 * x154 * x421 - x421 * x439;
+    let x442 = u9 + u10;
+    let x443 = u3 * x250 + u5 * x27 * x46 - u4 * x230 - x28 * x442;
+    let x444 = x27 * x442 + u3 * x248 + u4 * x179 + u5 * x28 * x46;
+    let x445 = x50 * x161 + x179 * x444 - x230 * x443;
+    let x446 = x52 * x161 - x182 * x444 + x232 * x443;
+    let x447 = x47 * x161 - x28 * x46 * x444 - x27 * x46 * x443;
+    let x448 = x51 * x161 + x181 * x444 + x231 * x443;
+    let x449 = x21 * x46 * x161 + x178 * x444 - x228 * x443;
+    let x450 = x22 * x46 * x161 - x177 * x444 + x229 * x443;
+    let x451 = x28 * x444 + x27 * x443;
+    let x452 = x26 * x161 - x25 * x451;
+    let x453 = x25 * x161 + x26 * x451;
+    let x454 = u9 * (u11 + x25 * x453 + x26 * x452)
+        + u10 * (2.0 * u11 + x158 + x159 - x160);
+    let x455 = u3 * (u4 * x182 + x4 * x348 - x3 * x355 + x182 * x445 + x179 * x446)
+        + u5 * (x346 - x347 + x177 * x449 + x178 * x450) - u11 * x443
+        - u4 * (x369 + x370 - x371 + x28 * x46 * x448 + x181 * x447) - x28 * x454;
+    let x456 = u4 * (x372 - x373 + x374 + x47 * x448 - x51 * x447)
+        + u9 * (x26 * x453 - x25 * x452) + u10 * x451
+        - u5 * (x349 + x350 + x22 * x46 * x449 - x21 * x46 * x450)
+        - u3 * (x4 * x351 + x3 * x356 + u4 * x52 + x52 * x445 - x50 * x446);
+    let x457 = ij33 * x161 + ij31 * x444;
+    let x458 = ij11 * x455 + ij31 * x456 + x443 * x457 - ij22 * x161 * x443;
+    let x459 = x27 * x345;
+    let x460 = u11 * x28 * x46;
+    let x461 = x27 * x351 - u11 * x28 * x47;
+    let x462 = u11 * x21 * x27 + x22 * x461;
+    let x463 = u11 * x22 * x27 - x21 * x461;
+    let x464 = ij31 * x161 + ij11 * x444;
+    let x465 = ij22
+        * (u4 * (u5 * x231 - x5 * x462 - x6 * x463 - x27 * x46 * x448 - x231 * x447)
+            + u11 * x444 - u5 * (x459 + x460 + x229 * x449 + x228 * x450)
+            - u3
+                * (x4 * (x459 + x460) - x3 * (u5 * x230 + x6 * x462 - x5 * x463)
+                    + u4 * x232 + x230 * x446 + x232 * x445) - x27 * x454) + x161 * x464
+        - x444 * x457;
+    let x466 = ij31 * x455;
+    let x467 = ij33 * x456;
+    let x468 = ij22 * x443 * x444;
+    let x469 = x443 * x464;
+    let x470 = x466 + x467 + x468 - x469;
+    let x471 = x98 * x102 + ic22 * x96 * x98 + id22 * x96 * x110 - x135 + x136 - x150
+        - ic31 * x385 - ic33 * x387
+        - id11 * (x101 - u3 * (x386 + x6 * x391) + u4 * x5 * x392 + x96 * x110) + x412
+        + x413 + x420;
+    let x472 = id22 * x390;
+    let x473 = x131 - x132 - x149 - x404 - x405 - x418;
+    let x474 = x133 - x134 + x411 + if22 * x419;
+    let x475 = x27 * x458;
+    let x476 = x28 * x465;
+    let x477 = x4 * ir0 - x7 * x12 * ir0;
+    let x478 = x15 + x5 * x36;
+    let x479 = rr - x18 + x37;
+    let x480 = 2.0 * u7 + x95;
+    let x481 = u5.powi(2i32) * x3 * x6 * x8
+        + u4 * (x4 * (2.0 * x406 + x7 * x323) + x3 * x8 * x480)
+        - u7 * (2.0 * (u5 * x3 * x5 * x7) - u7 * x12);
+    let x482 = x4 * x407 + x3 * x8 * x306;
+    let x483 = x410 * ir0 + x12.powi(2i32) * x410 * ir0.powi(3i32);
+    let x484 = rf * (u7 * x7 * x12 * ir0 + x8 * x483);
+    let x485 = x67 - x484;
+    let x486 = u7 * x8 * x12 * ir0;
+    let x487 = x7 * x483;
+    m[0usize] = x169;
     m[1usize] = 0.0;
-    m[2usize] = x255;
-    m[3usize] = x270;
-    m[4usize] = x286;
+    m[2usize] = x192;
+    m[3usize] = x204;
+    m[4usize] = x218;
     m[5usize] = 0.0;
-    m[6usize] = x289;
+    m[6usize] = x220;
     m[7usize] = 0.0;
-    m[8usize] = x296;
-    m[9usize] = x299;
-    m[10usize] = x308;
+    m[8usize] = x225;
+    m[9usize] = x227;
+    m[10usize] = x233;
     m[11usize] = 0.0;
-    m[12usize] = x218;
-    m[13usize] = x309;
-    m[14usize] = x311;
-    m[15usize] = x312;
+    m[12usize] = x169;
+    m[13usize] = x234;
+    m[14usize] = x235;
+    m[15usize] = x236;
     m[16usize] = 0.0;
-    m[17usize] = x313;
+    m[17usize] = x237;
     m[18usize] = 0.0;
-    m[19usize] = x314;
-    m[20usize] = x315;
-    m[21usize] = x317;
-    m[22usize] = x255;
-    m[23usize] = x309;
-    m[24usize] = x12 * x174 + ie22 * x18.powi(2i32) + if11 * x12.powi(2i32)
-        + if22 * x18.powi(2i32)
+    m[19usize] = x238;
+    m[20usize] = x239;
+    m[21usize] = x240;
+    m[22usize] = x192;
+    m[23usize] = x234;
+    m[24usize] = x10 * x139 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
+        + if22 * x12.powi(2i32)
         + x3
-            * (x5 * (x176 + x177 + if11 * x3 * x5 + x318) - x3 * x6 * x227 + id11 * x3
-                + x65 * x322) + x4.powi(2i32) * (ic22 + id22 + x86)
-        + mc * (x54.powi(2i32) + x4.powi(2i32) * x230.powi(2i32))
-        + me * (x231.powi(2i32) + x233.powi(2i32))
-        + mf * (x236.powi(2i32) + x239.powi(2i32))
-        + mh * (x242.powi(2i32) + x243.powi(2i32))
-        + mj * (x250.powi(2i32) + x254.powi(2i32)) + ih22 * x323.powi(2i32) + x320 * x324
-        + x327 * x328 + ij22 * x329.powi(2i32) + x85 * x331;
-    m[25usize] = x332;
-    m[26usize] = x333;
-    m[27usize] = x146;
-    m[28usize] = x335;
-    m[29usize] = x189;
-    m[30usize] = x338;
-    m[31usize] = x339;
-    m[32usize] = x340;
-    m[33usize] = x270;
-    m[34usize] = x311;
-    m[35usize] = x332;
-    m[36usize] = id11 + mc * x58.powi(2i32) + x86
+            * (x5 * (x140 + x141 + if11 * x3 * x5 - x242) - x3 * x6 * x170 + id11 * x3
+                + x45 * x245) + x4.powi(2i32) * (ic22 + id22 + x55)
+        + mc * (x54 + x4.powi(2i32) * x43.powi(2i32)) + me * (x186.powi(2i32) + x241)
+        + mf * (x73 + x191.powi(2i32)) + mh * (x176.powi(2i32) + x173.powi(2i32))
+        + mj * (x185.powi(2i32) + x180.powi(2i32)) + ih22 * x246.powi(2i32) + x248 * x249
+        + ij22 * x250.powi(2i32) + x53 * x252 - x243 * x247;
+    m[25usize] = x254;
+    m[26usize] = x256;
+    m[27usize] = x112;
+    m[28usize] = x258;
+    m[29usize] = x151;
+    m[30usize] = x261;
+    m[31usize] = x262;
+    m[32usize] = x263;
+    m[33usize] = x204;
+    m[34usize] = x235;
+    m[35usize] = x254;
+    m[36usize] = id11 + mc * x43.powi(2i32) + x55
         + x5
-            * (ic11 * x5 + x142 + x7 * (x178 + x179)
-                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x346))
-        + x6 * (x143 + ic33 * x6 + x180 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x94.powi(2i32) + x256.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x260.powi(2i32))
-        + mh * (l6.powi(2i32) * x32.powi(2i32) + x262.powi(2i32))
-        + mj * (x265.powi(2i32) + x264.powi(2i32)) + x62 * (x194 + x341)
-        + ih22 * x32.powi(2i32) * x66.powi(2i32) + x31 * x66 * (x195 + x342)
-        + x253 * x343 + ij22 * x304.powi(2i32) + x80 * x345;
-    m[37usize] = x347;
+            * (ic11 * x5 + x108 + x7 * (x142 + x143)
+                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x269))
+        + x6 * (x109 + ic33 * x6 + x144 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2i32) * x63.powi(2i32) + x194.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x196.powi(2i32))
+        + mh * (l6.powi(2i32) * x24.powi(2i32) + x198.powi(2i32))
+        + mj * (x200.powi(2i32) + x201.powi(2i32)) + x44 * (x156 - x264)
+        + ih22 * x24.powi(2i32) * x45.powi(2i32) + x179 * x266 + ij22 * x230.powi(2i32)
+        + x50 * x268 - x23 * x45 * (x157 - x265);
+    m[37usize] = x270;
     m[38usize] = 0.0;
-    m[39usize] = x348;
-    m[40usize] = x190;
-    m[41usize] = x351;
-    m[42usize] = x352;
-    m[43usize] = x353;
-    m[44usize] = x286;
-    m[45usize] = x312;
-    m[46usize] = x333;
-    m[47usize] = x347;
-    m[48usize] = ic22 + id22 + mc * (x57.powi(2i32) + x59.powi(2i32))
-        + mf * (x102.powi(2i32) + x103.powi(2i32)) + ih22 * x31.powi(2i32)
-        + ih33 * x32.powi(2i32) + x7.powi(2i32) * x346 + x8.powi(2i32) * (ie11 + if11)
-        + me * (x272.powi(2i32) + x273.powi(2i32))
-        + mh * (x277.powi(2i32) + x278.powi(2i32))
-        + mj * (x284.powi(2i32) + x285.powi(2i32)) + x36 * x71 * x354
-        + ij22 * x35.powi(2i32) * x71.powi(2i32) + x75 * (x202 + x355);
+    m[39usize] = x271;
+    m[40usize] = x152;
+    m[41usize] = x274;
+    m[42usize] = x275;
+    m[43usize] = x276;
+    m[44usize] = x218;
+    m[45usize] = x236;
+    m[46usize] = x256;
+    m[47usize] = x270;
+    m[48usize] = ic22 + id22 + mc * (x54 + x42.powi(2i32)) + mf * (x70.powi(2i32) + x73)
+        + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x269
+        + x8.powi(2i32) * (ie11 + if11) + me * (x241 + x205.powi(2i32))
+        + mh * (x209.powi(2i32) + x210.powi(2i32))
+        + mj * (x216.powi(2i32) + x217.powi(2i32))
+        + ij22 * x27.powi(2i32) * x46.powi(2i32) - x28 * x46 * x277
+        + x47 * (x164 - x278);
     m[49usize] = id22;
-    m[50usize] = x356;
-    m[51usize] = x191;
-    m[52usize] = x359;
-    m[53usize] = x360;
-    m[54usize] = x361;
+    m[50usize] = x279;
+    m[51usize] = x153;
+    m[52usize] = x282;
+    m[53usize] = x283;
+    m[54usize] = x284;
     m[55usize] = 0.0;
     m[56usize] = 0.0;
-    m[57usize] = x146;
+    m[57usize] = x112;
     m[58usize] = 0.0;
     m[59usize] = id22;
     m[60usize] = id22;
@@ -3538,155 +3297,150 @@ pub fn state_terms(
     m[63usize] = 0.0;
     m[64usize] = 0.0;
     m[65usize] = 0.0;
-    m[66usize] = x289;
-    m[67usize] = x313;
-    m[68usize] = x335;
-    m[69usize] = x348;
-    m[70usize] = x356;
+    m[66usize] = x220;
+    m[67usize] = x237;
+    m[68usize] = x258;
+    m[69usize] = x271;
+    m[70usize] = x279;
     m[71usize] = 0.0;
-    m[72usize] = ie33 + if11 + me * x94.powi(2i32) + d3.powi(2i32) * mf;
+    m[72usize] = ie33 + if11 + me * x63.powi(2i32) + d3.powi(2i32) * mf;
     m[73usize] = 0.0;
     m[74usize] = 0.0;
     m[75usize] = 0.0;
     m[76usize] = 0.0;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
-    m[79usize] = x189;
-    m[80usize] = x190;
-    m[81usize] = x191;
+    m[79usize] = x151;
+    m[80usize] = x152;
+    m[81usize] = x153;
     m[82usize] = 0.0;
     m[83usize] = 0.0;
     m[84usize] = if22;
     m[85usize] = 0.0;
     m[86usize] = 0.0;
     m[87usize] = 0.0;
-    m[88usize] = x296;
-    m[89usize] = x314;
-    m[90usize] = x338;
-    m[91usize] = x351;
-    m[92usize] = x359;
+    m[88usize] = x225;
+    m[89usize] = x238;
+    m[90usize] = x261;
+    m[91usize] = x274;
+    m[92usize] = x282;
     m[93usize] = 0.0;
     m[94usize] = 0.0;
     m[95usize] = 0.0;
-    m[96usize] = ih11 + x204 + x205
+    m[96usize] = ih11 + x166 + x167
         + l6.powi(2i32) * mh
-            * (x31.powi(2i32) + x32.powi(2i32) * x66.powi(2i32)
-                + x32.powi(2i32) * x62.powi(2i32))
-        + mj * (x118.powi(2i32) + x292.powi(2i32) + x293.powi(2i32));
-    m[97usize] = x362;
-    m[98usize] = x363;
-    m[99usize] = x299;
-    m[100usize] = x315;
-    m[101usize] = x339;
-    m[102usize] = x352;
-    m[103usize] = x360;
+            * (x23.powi(2i32) + x24.powi(2i32) * x45.powi(2i32)
+                + x24.powi(2i32) * x44.powi(2i32))
+        + mj * (x87.powi(2i32) + x222.powi(2i32) + x223.powi(2i32));
+    m[97usize] = x285;
+    m[98usize] = x286;
+    m[99usize] = x227;
+    m[100usize] = x239;
+    m[101usize] = x262;
+    m[102usize] = x275;
+    m[103usize] = x283;
     m[104usize] = 0.0;
     m[105usize] = 0.0;
     m[106usize] = 0.0;
-    m[107usize] = x362;
-    m[108usize] = mj * (x117.powi(2i32) + x120.powi(2i32) + x121.powi(2i32)) + x204
-        + x205;
-    m[109usize] = x364;
-    m[110usize] = x308;
-    m[111usize] = x317;
-    m[112usize] = x340;
-    m[113usize] = x353;
-    m[114usize] = x361;
+    m[107usize] = x285;
+    m[108usize] = mj * (x86.powi(2i32) + x89.powi(2i32) + x90.powi(2i32)) + x166 + x167;
+    m[109usize] = x287;
+    m[110usize] = x233;
+    m[111usize] = x240;
+    m[112usize] = x263;
+    m[113usize] = x276;
+    m[114usize] = x284;
     m[115usize] = 0.0;
     m[116usize] = 0.0;
     m[117usize] = 0.0;
-    m[118usize] = x363;
-    m[119usize] = x364;
+    m[118usize] = x286;
+    m[119usize] = x287;
     m[120usize] = ij33
         + l7.powi(2i32) * mj
-            * (x304.powi(2i32) + x35.powi(2i32) * x71.powi(2i32) + x305.powi(2i32));
-    f[0usize] = x1 * x3 * (-x464 - x466) - mc * (x1 * (x369 - x370) + x0 * x365)
-        - md * (-(2.0 * (u3 * u4 * rr * x0 * x3)) - rr * x1 * x4 * x371)
-        - me * (x1 * (x395 - x396) + x0 * x388) - mf * (x1 * (x404 - x405) + x0 * x399)
-        - mh * (x1 * (x423 - x424) + x0 * x414) - mj * (x1 * (x459 - x460) + x0 * x449);
-    f[1usize] = fcl + x0 * x3 * (x464 + x466) - mc * (x0 * (x370 - x369) + x1 * x365)
-        - md * (rr * x0 * x4 * x371 - 2.0 * (u3 * u4 * rr * x1 * x3))
-        - me * (x0 * (x396 - x395) + x1 * x388) - mf * (x0 * (x405 - x404) + x1 * x399)
-        - mh * (x0 * (x424 - x423) + x1 * x414) - mj * (x0 * (x460 - x459) + x1 * x449);
-    f[2usize] = x85 * x216 + x85 * x217
-        + x3
-            * (x65 * x213 + x65 * x214 + x5 * x560
-                + x6 * (x138 - x139 - x145 + x477 + x478 + x480) - x65 * x528
-                + d5_flexible_rider * x210 * x463 + d5_flexible_rider * x210 * x465
-                - 2.0 * (u3 * u4 * rr.powi(2i32) * md * x4))
-        + x4 * (x141 - x140 - x469 - x561)
-        - mc * (x4 * x230 * x365 + x3 * x54 * x368 - x4 * x54 * x367)
-        - me * (x231 * x388 + x3 * x233 * x394 - x4 * x233 * x392)
-        - mf * (x236 * x399 + x3 * x239 * x403 - x4 * x239 * x401)
-        - mh * (x242 * x414 + x3 * x243 * x422 - x4 * x243 * x420)
-        - mj * (x250 * x449 + x3 * x254 * x458 - x4 * x254 * x457)
-        - x12 * (x166 - x167 + x491 + x492) - x18 * (x168 - x169 + x499)
-        - x12 * (x505 - x187) - if22 * x18 * x506 - x323 * x530 - x320 * x531
-        - x327 * x547 - x329 * x554 - x85 * x559
-        + fcl
-            * (x0 * (x5 * d4_lateral + x6 * d5_lateral) + x1 * x4 * (x206 - rr - x207));
-    f[3usize] = t4 + x0 * x3 * fcl * (rr - x206 + x207) + x62 * x213 + x62 * x214
-        + x80 * x216 + x80 * x217
+            * (x230.powi(2i32) + x27.powi(2i32) * x46.powi(2i32) + x231.powi(2i32));
+    f[0usize] = -(mc * (x1 * x292 - x0 * x290)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x4 * x293)
+        + me * (x1 * x317 - x0 * x314) + mf * (x1 * x325 - x0 * x322)
+        - mh * (x1 * x344 + x0 * x335) - mj * (x1 * x378 + x0 * x368));
+    f[1usize] = fcl + md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x4 * x293)
+        - mh * (x0 * x344 - x1 * x335) - mj * (x0 * x378 - x1 * x368)
+        + mc * (x1 * x290 + x0 * x292) + me * (x1 * x314 + x0 * x317)
+        + mf * (x1 * x322 + x0 * x325);
+    f[2usize] = -(x3
+        * (x45 * x438 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)
+            - x6 * (x104 - x105 - x111 + x388 + x389 + x393) - x5 * x471)
+        + x4 * (x106 + x107 - ic22 * x390 - x472)
+        + mc * (x4 * x43 * x290 + x3 * x39 * x291 - x4 * x39 * x289)
+        + me * (x186 * x314 - x4 * x188 * x300 - x3 * x188 * x316)
+        + mf * (x191 * x322 - x4 * x72 * x321 - x3 * x72 * x324)
+        + mh * (x176 * x335 - x3 * x173 * x342 - x4 * x173 * x343)
+        + x10 * (x131 - x132 - x404 - x405) + x12 * (x133 - x134 + x411)
+        + if22 * x12 * x419 + x246 * x440 + x248 * x458 + x250 * x465 + x53 * x470
+        - fcl * (x0 * (x5 * d4_lateral + x6 * d5_lateral) - x1 * x4 * x168)
+        - mj * (x3 * x180 * x376 + x4 * x180 * x377 + x185 * x368) - x10 * (x149 + x418)
+        - x243 * x441);
+    f[3usize] = t4 + x0 * x3 * fcl * x168
         + g
-            * (x4 * x310 + me * (x4 * x256 + x3 * x8 * x94)
-                + mf * (d3 * x3 * x8 + x4 * x260) + mh * (x4 * x262 - x3 * l6 * x32)
-                + mj * (x4 * x265 + x3 * x264))
-        + x5
-            * (x139 - x138 + x145 - x477 - x478 - x480 + x7 * x562
-                + x8 * (x168 - x169 + x499 + x563)) + x6 * x560 - mc * x58 * x368
-        - rr * md * x3 * (u4.powi(2i32) * rr * x4 + rr * x4 * x371)
-        - me * (x256 * x394 + x8 * x94 * x392) - mf * (x260 * x403 + d3 * x8 * x401)
-        - mh * (x262 * x422 - l6 * x32 * x420) - mj * (x265 * x458 + x264 * x457)
-        - x62 * x528 - x32 * x66 * x530 - x31 * x66 * x531 - x253 * x547 - x304 * x554
-        - x80 * x559 + d5_flexible_rider * x211 * x463 + d5_flexible_rider * x211 * x465;
-    f[4usize] = x141 - x140
-        + fcl
+            * (x4 * x203 + me * (x4 * x194 + x3 * x8 * x63)
+                + mf * (d3 * x3 * x8 + x4 * x196) + mj * (x4 * x200 - x3 * x201)
+                - mh * (x3 * l6 * x24 - x4 * x198)) + x6 * x471 - mc * x43 * x291
+        - rr * md * x3 * (u4.powi(2i32) * rr * x4 - rr * x4 * x293)
+        - me * (x8 * x63 * x300 - x194 * x316) - mf * (d3 * x8 * x321 - x196 * x324)
+        - mh * (x198 * x342 + l6 * x24 * x343) - mj * (x200 * x376 + x201 * x377)
+        - x44 * x438 - x179 * x458 - x50 * x470 + x24 * x45 * x440 + x23 * x45 * x441
+        + x230 * x465
+        - x5 * (x104 - x105 - x111 + x388 + x389 + x393 - x8 * x474 + x7 * x473);
+    f[4usize] = -(x106 + x107
+        - fcl
             * (d5_lateral * (x1 * x5 + x0 * x4 * x6)
-                - d4_lateral * (x1 * x6 - x0 * x4 * x5)) + x75 * x216 + x75 * x217 - x469
-        - x561
+                - d4_lateral * (x1 * x6 - x0 * x4 * x5)) - x255 * x390
+        - mc * (x42 * x290 + x39 * x289) - me * (x205 * x314 + x188 * x300)
+        - mf * (x70 * x322 + x72 * x321) - mh * (x209 * x335 - x210 * x343)
+        - mj * (x216 * x368 + x217 * x377) + x23 * x440 - x24 * x441 + x28 * x46 * x458
+        + x27 * x46 * x465 - x47 * x470 + x8 * x473 + x7 * x474
         + g
-            * (mc * x3 * x59 + me * x3 * x273 + mf * x3 * x103 + x3 * mh * x278
-                + x3 * mj * x285) + x7 * (x169 - x168 - x499 - x563) + x8 * x562
-        - mc * (x57 * x365 + x59 * x367) - me * (x272 * x388 + x273 * x392)
-        - mf * (x102 * x399 + x103 * x401) - mh * (x277 * x414 + x278 * x420)
-        - mj * (x284 * x449 + x285 * x457) - x31 * x530 + x32 * x531 - x36 * x71 * x547
-        - x35 * x71 * x554 - x75 * x559;
-    f[5usize] = t6 - x561;
-    f[6usize] = t7 - x170 + x171 - x188 - x500 - x501
-        + me
-            * (g * x18 * x94 - x8 * (x6 * x94 * x392 - x5 * x94 * x388)
-                - x7 * x94 * x394)
-        + mf * (d3 * g * x18 - d3 * (x8 * (x6 * x401 - x5 * x399) + x7 * x403))
-        + if11 * (x186 - x507 - x508 + x509);
-    f[7usize] = -(if22 * x506);
-    f[8usize] = t9 - x524 - x525 - x526 + x527
-        + g * (mj * (x116 * x323 + x113 * x320) - l6 * mh * x323)
-        - l6 * mh * (-(x32 * x66 * x414) - x31 * x422 - x32 * x62 * x420)
-        - mj * (x292 * x449 + x118 * x458 + x293 * x457) - x564 + x565
-        - d5_flexible_rider.powi(2i32) * x31 * x463;
-    f[9usize] = t10 - x38 - x212 - x564 + x565
+            * (mc * x3 * x39 + me * x3 * x188 + mf * x3 * x72 - x3 * mj * x217
+                + x3 * mh * x210));
+    f[5usize] = t6 + x472;
+    f[6usize] = t7 - x135 + x136 - x150 + x412 + x413 + x420
+        - mf * (d3 * (x8 * (x5 * x322 + x6 * x321) - x7 * x324) - d3 * g * x12)
+        - me
+            * (x8 * (x5 * x63 * x314 + x6 * x63 * x300) - x7 * x63 * x316
+                - g * x12 * x63);
+    f[7usize] = -(if22 * x419);
+    f[8usize] = t9 - x434 + x435 - x436 - x437
+        - l6 * mh * (x24 * x44 * x343 - x23 * x342 - x24 * x45 * x335)
+        + mj * (x87 * x376 + x223 * x377 - x222 * x368) - x475 + x476
+        - d5_flexible_rider.powi(2i32) * x23
+            * (k9 * stiffness_factor * x24 + u9 * c9 * damping_factor * x23)
+        - g * (l6 * mh * x246 + mj * (x85 * x246 + x82 * x243));
+    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x475
+        + x476
         + mj
-            * (g * (l7 * x36 * x85 - l8 * (x4 * x71 + x3 * x77)) - x117 * x449
-                - x120 * x458 - x121 * x457);
-    f[10usize] = t11 - x39 - x215 - x555 - x556 - x557 + x558
-        + mj * (g * l7 * x329 - l7 * (x304 * x449 + x35 * x71 * x458 + x305 * x457));
+            * (x86 * x368 + x89 * x376 + x90 * x377
+                + g * (l7 * x28 * x53 - l8 * (x4 * x46 + x3 * x49)));
+    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x466
+        - x467 - x468 + x469
+        - mj * (l7 * (x27 * x46 * x376 - x231 * x377 + x230 * x368) - g * l7 * x250);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    b[3usize] = x23
-        + rf
-            * (x15 * x19 * ir0 + x15 * x18 * ir0.powi(3i32) + x18 * x47 * ir0
-                + x15 * x18.powi(2i32) * x19 * ir0.powi(3i32)) + x4 * x566;
-    b[4usize] = x3
-        * (x5
-            * (rf * x8
-                * (x19 * ir0 + x18 * ir0.powi(3i32) - x18 * ir0
-                    + x18.powi(2i32) * x19 * ir0.powi(3i32)) - d1 - x27) - x22);
+    b[3usize] = x16 + x190
+        - rf
+            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    b[4usize] = -(x3
+        * (x15
+            + x5
+                * (d1 + x20
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x18
-        + rf
-            * (x18 * x48 * ir0.powi(3i32) + x19 * x48 * ir0 + x12 * x18 * ir0
-                + x18.powi(2i32) * x19 * x48 * ir0.powi(3i32));
+    b[6usize] = d3 * x12
+        - rf
+            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x10 * x12 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = 0.0;
@@ -3715,75 +3469,67 @@ pub fn state_terms(
     b[32usize] = 0.0;
     b[33usize] = x0;
     b[34usize] = x1;
-    b[35usize] = x235 - x23 - rf * x15 * x19 * ir0;
+    b[35usize] = -(x16 - rf * x11 * x12 * ir0 + x190);
     b[36usize] = 0.0;
-    b[37usize] = x25 + rf * x3 * ir0 + x6 * x50;
+    b[37usize] = x18 + rf * x3 * ir0 - x37;
     b[38usize] = 0.0;
-    b[39usize] = x5 * (rf * (-x567 - x568) - x26);
-    b[40usize] = rf * x15 * ir0;
+    b[39usize] = -(x5 * (x19 + rf * x477));
+    b[40usize] = rf * x11 * ir0;
     b[41usize] = 0.0;
     b[42usize] = 0.0;
     b[43usize] = 0.0;
     b[44usize] = x2;
     b[45usize] = x0;
-    b[46usize] = x22 + x5 * x569;
-    b[47usize] = x3 * x570 - rf * ir0 - x4 * x51;
-    b[48usize] = x4 * (x22 - x5 * x50);
+    b[46usize] = x478;
+    b[47usize] = -(rf * ir0 + x4 * x38 - x3 * x479);
+    b[48usize] = x4 * x478;
     b[49usize] = 0.0;
-    b[50usize] = d3 * x15 + rf * (-(x6 * ir0) - x9 * x19 * ir0);
+    b[50usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[51usize] = rf * x5 * x8 * ir0;
     b[52usize] = 0.0;
     b[53usize] = 0.0;
     b[54usize] = 0.0;
-    bias[0usize] = rf
-        * (x497.powi(2i32) * ir0.powi(3i32)
-            + 3.0 * (x18.powi(2i32) * x497.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x497 * x572 * ir0)
-            + 3.0 * (x18 * x19 * x497.powi(2i32) * ir0.powi(3i32))
-            + 2.0 * (x18.powi(2i32) * x497 * x572 * ir0.powi(3i32))
-            + 3.0 * (x18.powi(3i32) * x19 * x497.powi(2i32) * ir0.powi(5i32))
-            + x18 * x573 * ir0.powi(3i32) + x19 * x573 * ir0
-            + x18
-                * (x49
-                    + u4 * (x4 * (2.0 * x493 + x7 * (u4 + 2.0 * x372)) + x3 * x8 * x574)
-                    + u7 * (u7 * x18 - 2.0 * x40)) * ir0
-            + x18.powi(2i32) * x19 * x573 * ir0.powi(3i32))
-        + u4 * (u4 * x3 * x566 + u5 * x4 * (2.0 * x21 + 2.0 * x22))
-        + u5.powi(2i32) * x3 * (x24 - x25)
-        + d3
-            * (u5.powi(2i32) * x3 * x6 * x7
-                + u4 * (x4 * (2.0 * x374 + x8 * x402) + x3 * x7 * x574)
-                + u7 * (2.0 * (u5 * x3 * x5 * x8) + u7 * x48));
-    bias[1usize] = u3 * (x43 - x44);
-    bias[2usize] = u3 * (-x41 - x42);
-    bias[3usize] = rf
+    bias[0usize] = d3
+        * (u5.powi(2i32) * x3 * x6 * x7
+            + u4 * (x4 * (2.0 * x303 - x8 * x323) + x3 * x7 * x480)
+            + u7 * (2.0 * (u5 * x3 * x5 * x8) - u7 * x10))
+        + u5.powi(2i32) * x3 * (x17 - x18)
+        + u4 * (x311 + u5 * x4 * (2.0 * x14 + 2.0 * x15))
+        + rf
+            * (x410.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x12.powi(2i32) * x410.powi(2i32) * ir0.powi(5i32))
+                - 5.0 * (x12.powi(2i32) * x410.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x12.powi(4i32) * x410.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x410.powi(2i32) * ir0) - x12 * x481 * ir0.powi(3i32)
+                + x12.powi(3i32) * x481 * ir0.powi(3i32) + 2.0 * (x12 * x481 * ir0));
+    bias[1usize] = u3 * (x32 - x33);
+    bias[2usize] = -(u3 * (x30 + x31));
+    bias[3usize] = -(u7.powi(2i32) * d3 * x5 * x7
+        + rf
+            * (u7
+                * (x5 * (u4 * x3 * ir0 + x4 * x12 * x410 * ir0.powi(3i32) + x486 - x487)
+                    - u5 * x6 * x477)
+                - u5 * (x3 * x12 * x410 * ir0.powi(3i32) - u4 * x4 * ir0)
+                - u8 * (x11 * x12 * x410 * ir0.powi(3i32) - x482 * ir0)
+                - u3
+                    * (x11 * x410 * ir0 + x11 * x12.powi(2i32) * x410 * ir0.powi(3i32)
+                        - x12 * x482 * ir0)) + u5 * (x172 + x6 * (x61 - x67))
+        - u5 * x6 * x485 - u3 * (x32 - x33 - x311 - x312 - x313));
+    bias[4usize] = -(rf
         * (u7
-            * (x5 * (x7 * x581 - u4 * x3 * ir0 - x4 * x18 * x497 * ir0.powi(3i32) + x582)
-                + u5 * x6 * (x567 + x568))
-            + u3
-                * (-(x19 * x575 * ir0) - x15 * x572 * ir0
-                    - x15 * x18 * x19 * x497 * ir0.powi(3i32))
-            + u5 * (x3 * x18 * x497 * ir0.powi(3i32) - u4 * x4 * ir0)
-            + u8 * (x575 * ir0 + x15 * x18 * x497 * ir0.powi(3i32)))
-        - u7.powi(2i32) * d3 * x5 * x7 + u3 * (x43 - x44 + x383 + x384 - x385)
-        + u5 * (x229 + x6 * (x99 - x92)) + u5 * x6 * x580;
-    bias[4usize] = rf
-        * (u7
-            * (x5 * (x7 * (u8 * ir0 - u3 * x19 * ir0) - u5 * ir0)
-                - x6 * x18 * x497 * ir0.powi(3i32) - x19 * x378 * ir0 - x9 * x572 * ir0
-                - x9 * x18 * x19 * x497 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (u3 * x12 * ir0 + u8 * ir0))
+                + x6 * x12 * x410 * ir0.powi(3i32) - x12 * x308 * ir0 - x9 * x410 * ir0
+                - x9 * x12.powi(2i32) * x410 * ir0.powi(3i32))
             + x8
-                * (u3 * (x5 * x581 + u5 * x6 * x19 * ir0)
-                    + u8 * (x5 * x18 * x497 * ir0.powi(3i32) - u5 * x6 * ir0))
-            - u4 * x18 * x497 * ir0.powi(3i32)) + u3 * (x389 - x41 - x42 - x46)
+                * (u3 * (u5 * x6 * x12 * ir0 - x5 * x483)
+                    - u8 * (x5 * x12 * x410 * ir0.powi(3i32) - u5 * x6 * ir0))
+            + u4 * x12 * x410 * ir0.powi(3i32)) + u3 * (x30 + x31 + x35 - x296)
         + x4
-            * (u5 * (x45 + u5 * x6 * x50) - u4 * (x98 + rf * (x7 * x578 - x582))
-                - u4.powi(2i32) * x570 - u5 * x5 * x580)
-        + x3
-            * (u4 * (x6 * (x92 - x99 + rf * (x8 * x581 - x579)) + u5 * x5 * x569)
-                + u4 * (x97 - x229 - u4 * x51)) + u7 * d3 * x575;
+            * (u4 * (x66 + rf * (x486 - x487)) + u4.powi(2i32) * x479 + u5 * x5 * x485
+                - u5 * (x34 - u5 * x6 * x36)) + u7 * d3 * x482
+        - x3 * (u4 * (x172 + x6 * (x61 - x67 + x484)) + u4 * (x65 + x172 - u4 * x38)));
 }
-/// The named outputs of `INFO.outputs` at a state. 1412 operations.
+/// The named outputs of `INFO.outputs` at a state. 1365 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -3860,367 +3606,335 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6;
-    let x11 = x3 * x5 * x7;
-    let x12 = x3 * x6 + x2 * x5 * x7;
-    let x13 = rr * x2;
-    let x14 = d2 * x5;
-    let x15 = d3 * x8;
-    let x16 = d1 * x5;
-    let x17 = d2 * x4;
-    let x18 = d3 * x6;
-    let x19 = lam_.cos();
-    let x20 = lam_.sin();
-    let x21 = q9.cos();
-    let x22 = q9.sin();
-    let x23 = q10.cos();
-    let x24 = q10.sin();
-    let x25 = q11.cos();
-    let x26 = q11.sin();
-    let x27 = l1 * x4;
-    let x28 = l2 * x5;
-    let x29 = x27 + x28;
-    let x30 = l2 * x4;
-    let x31 = l1 * x5;
-    let x32 = x30 - x31;
-    let x33 = rr - x30 + x31;
-    let x34 = -x27 - x28;
-    let x35 = x4 * x19 + x5 * x20;
-    let x36 = x4 * x20;
-    let x37 = x5 * x19;
-    let x38 = x36 - x37;
-    let x39 = x37 - x36;
-    let x40 = x2 * x21;
-    let x41 = x21 * x23 - x22 * x24;
-    let x42 = x22 * x23;
-    let x43 = x21 * x24;
-    let x44 = x42 + x43;
-    let x45 = -x42 - x43;
-    let x46 = x5 * x19 * x41 - x4 * x20 * x41;
-    let x47 = x5 * x20 * x41 + x4 * x19 * x41;
-    let x48 = x3 * x45 + x2 * x47;
-    let x49 = rr.powi(2i32) * md;
-    let x50 = d2 + l4;
-    let x51 = d3 + l3;
-    let x52 = x4 * x50;
-    let x53 = x5 * x50;
-    let x54 = -d1 - x18;
-    let x55 = d3 * x3 * x7;
-    let x56 = x17 + x5 * x54;
-    let x57 = x4 * x54 - x14;
-    let x58 = d4_flexible_rider * x39;
-    let x59 = d4_flexible_rider * x35;
-    let x60 = l5 * x38;
-    let x61 = x3 * l6 * x22;
-    let x62 = l7 * x23 * x26 - l8 * x24;
-    let x63 = -d5_flexible_rider - l7 * x24 * x26 - l8 * x23;
-    let x64 = l7 * x26 * x46 - l8 * (x5 * x19 * x44 - x4 * x20 * x44);
-    let x65 = x21 * x63 - x22 * x62;
-    let x66 = l8 * x41;
-    let x67 = l7 * x26 * x45 - x66;
-    let x68 = l7 * x26 * x47 - l8 * (x5 * x20 * x44 + x4 * x19 * x44);
-    let x69 = ic31 * x5;
-    let x70 = ic31 * x4;
-    let x71 = ie11 * x9;
-    let x72 = ie31 * x2 * x4;
-    let x73 = x71 + x72;
-    let x74 = ie22 * x12;
-    let x75 = ie31 * x9;
-    let x76 = ie33 * x2 * x4;
-    let x77 = ie11 * x4 * x6;
-    let x78 = ie31 * x5;
-    let x79 = ie31 * x4 * x6;
-    let x80 = if22 * x12;
-    let x81 = x2 * ih11 * x38;
-    let x82 = ih11 * x35;
-    let x83 = ih31 * x35;
-    let x84 = ij33 * x48;
-    let x85 = ij33 * x46;
-    let x86 = ij33 * x45;
-    let x87 = ij31 * x25;
-    let x88 = ij11 * x25.powi(2i32);
-    let x89 = ij22 * x26.powi(2i32);
-    let x90 = mc + md + me + mf + mh + mj;
-    let x91 = x70 - ic11 * x5;
-    let x92 = x30 - rr - x31;
-    let x93 = x3 * (x52 - rr - x16) - x15 - l3 * x8;
-    let x94 = d1 + x6 * x51;
-    let x95 = x53 + x4 * x94;
-    let x96 = x3 * (x17 - rr - x16) - x15;
-    let x97 = d1 + x18;
-    let x98 = x14 + x4 * x97;
-    let x99 = -(x2 * x22) - x3 * x21 * x35;
-    let x100 = x3 * (x59 - rr + x60) - l6 * x99;
-    let x101 = x58 + l5 * x35 + l6 * x21 * x39;
-    let x102 = x20 * x25 + x19 * x26 * x44;
-    let x103 = x19 * x25 - x20 * x26 * x44;
-    let x104 = x4 * x102 - x5 * x103;
-    let x105 = x59 - rr;
-    let x106 = x3 * x105 - l8 * (x2 * x45 - x3 * x47) - d5_flexible_rider * x99
-        - l7 * (x2 * x26 * x41 - x3 * x104);
-    let x107 = x4 * x103 + x5 * x102;
-    let x108 = x58 + l8 * x46 + d5_flexible_rider * x21 * x39 + l7 * x107;
-    let x109 = rr + x5 * x94 + x4 * (-d2 - l4);
-    let x110 = x3 * x7 * x51;
-    let x111 = x2 * x109;
-    let x112 = rr - x17 + x5 * x97;
-    let x113 = x2 * x112;
-    let x114 = rr - x59 - x60 - l6 * x21 * x35;
-    let x115 = x2 * x114;
-    let x116 = l8 * x45 - d5_flexible_rider * x22 + l7 * x26 * x41;
-    let x117 = rr - x59 - l8 * x47 - d5_flexible_rider * x21 * x35 - l7 * x104;
-    let x118 = x3 * x116;
-    let x119 = x2 * x117;
-    let x120 = mc * x33;
-    let x121 = rr * md;
-    let x122 = x6 * (-d3 - l3) - d1;
-    let x123 = x52 + x5 * x122;
-    let x124 = x4 * x122 - x53;
-    let x125 = d4_flexible_rider + l6 * x21;
-    let x126 = l5 * x20 + x19 * x125;
-    let x127 = x20 * x125 - l5 * x19;
-    let x128 = x4 * x126 + x5 * x127;
-    let x129 = x4 * x127 - x5 * x126;
-    let x130 = d4_flexible_rider + d5_flexible_rider * x21 + x66;
-    let x131 = x19 * x130 + l7 * x102;
-    let x132 = x20 * x130 - l7 * x103;
-    let x133 = x4 * x131 + x5 * x132;
-    let x134 = x4 * x132 - x5 * x131;
-    let x135 = x3 * x5 * x7 * x51;
-    let x136 = x2 * x6 * x51;
-    let x137 = x3 * x22 * x35;
-    let x138 = x22 * x39 * x63 + x21 * x39 * x62;
-    let x139 = x22 * x35 * x63 + x21 * x35 * x62;
-    let x140 = x3 * x139;
-    let x141 = x2 * x65;
-    let x142 = x3 * x68;
-    let x143 = x2 * x67;
-    let x144 = -(x19 * x26) - x20 * x25 * x44;
-    let x145 = x19 * x25 * x44 - x20 * x26;
-    let x146 = x4 * x144 + x5 * x145;
-    let x147 = x4 * x145 - x5 * x144;
-    let x148 = x3 * x147;
-    let x149 = x2 * x25 * x41;
-    let x150 = x2 * (ic33 * x4 - x69);
-    let x151 = x2 * x21 * x35 - x3 * x22;
-    let x152 = ih31 * x151;
-    let x153 = x81 + x152;
-    let x154 = x3 * x21 + x2 * x22 * x35;
-    let x155 = x2 * ih31 * x38 + ih33 * x151;
-    let x156 = x3 * x26 * x41 + x2 * x104;
-    let x157 = ij31 * x48 + ij11 * x156;
-    let x158 = x3 * x25 * x41 + x2 * x147;
-    let x159 = ij31 * x156;
-    let x160 = x84 + x159;
-    let x161 = ie33 + if11;
-    let x162 = x25 * x157;
-    let x163 = ij22 * x26 * x158;
-    let x164 = ih31 * x21 * x39;
-    let x165 = ih33 * x21 * x39;
-    let x166 = ij31 * x46 + ij11 * x107;
-    let x167 = ij31 * x107;
-    let x168 = x85 + x167;
-    let x169 = ie22 + if22;
-    let x170 = x25 * x166;
-    let x171 = ij22 * x26 * x146;
-    let x172 = ij31 * x45 + ij11 * x26 * x41;
-    let x173 = ij31 * x26 * x41;
-    let x174 = x25 * x172;
-    let x175 = ij22 * x25 * x26 * x41;
-    let x176 = x2 * x105;
-    let x177 = x2 * (x17 - x16);
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = rr * x2;
+    let x13 = d3 * x8;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = lam_.cos();
+    let x17 = lam_.sin();
+    let x18 = q9.cos();
+    let x19 = q9.sin();
+    let x20 = q10.cos();
+    let x21 = q10.sin();
+    let x22 = q11.cos();
+    let x23 = q11.sin();
+    let x24 = l1 * x4 + l2 * x5;
+    let x25 = l2 * x4;
+    let x26 = l1 * x5;
+    let x27 = x25 - x26;
+    let x28 = rr - x25 + x26;
+    let x29 = x4 * x16 + x5 * x17;
+    let x30 = x4 * x17 - x5 * x16;
+    let x31 = x18 * x20 - x19 * x21;
+    let x32 = x19 * x20 + x18 * x21;
+    let x33 = x5 * x16 * x31 - x4 * x17 * x31;
+    let x34 = x5 * x17 * x31 + x4 * x16 * x31;
+    let x35 = x2 * x34 - x3 * x32;
+    let x36 = x24.powi(2i32);
+    let x37 = rr.powi(2i32) * md;
+    let x38 = d2 + l4;
+    let x39 = d3 + l3;
+    let x40 = x4 * x38;
+    let x41 = d1 + d3 * x6;
+    let x42 = x5 * x41;
+    let x43 = x15 - x42;
+    let x44 = d2 * x5 + x4 * x41;
+    let x45 = x44.powi(2i32);
+    let x46 = d4_flexible_rider * x30;
+    let x47 = d4_flexible_rider * x29;
+    let x48 = l5 * x30;
+    let x49 = l7 * x20 * x23 - l8 * x21;
+    let x50 = d5_flexible_rider + l7 * x21 * x23 + l8 * x20;
+    let x51 = l7 * x23 * x33 - l8 * (x5 * x16 * x32 - x4 * x17 * x32);
+    let x52 = x18 * x50 + x19 * x49;
+    let x53 = l8 * x31;
+    let x54 = x53 + l7 * x23 * x32;
+    let x55 = l7 * x23 * x34 - l8 * (x5 * x17 * x32 + x4 * x16 * x32);
+    let x56 = ic31 * x5;
+    let x57 = ic31 * x4;
+    let x58 = ie11 * x9;
+    let x59 = ie31 * x2 * x4;
+    let x60 = x58 + x59;
+    let x61 = ie31 * x9;
+    let x62 = ie33 * x2 * x4;
+    let x63 = ie11 * x4 * x6;
+    let x64 = ie31 * x5;
+    let x65 = ie31 * x4 * x6;
+    let x66 = x2 * ih11 * x30;
+    let x67 = ih11 * x29;
+    let x68 = ih31 * x29;
+    let x69 = ij33 * x35;
+    let x70 = ij33 * x33;
+    let x71 = ij33 * x32;
+    let x72 = ij31 * x22;
+    let x73 = ij11 * x22.powi(2i32);
+    let x74 = ij22 * x23.powi(2i32);
+    let x75 = mc + md + me + mf + mh + mj;
+    let x76 = x57 - ic11 * x5;
+    let x77 = x46 - l5 * x29 + l6 * x18 * x30;
+    let x78 = x2 * x19 + x3 * x18 * x29;
+    let x79 = x3 * (rr - x47 - x48) - l6 * x78;
+    let x80 = x16 * x22 - x17 * x23 * x32;
+    let x81 = x17 * x22 + x16 * x23 * x32;
+    let x82 = x4 * x80 + x5 * x81;
+    let x83 = x46 - l8 * x33 + d5_flexible_rider * x18 * x30 - l7 * x82;
+    let x84 = x4 * x81 - x5 * x80;
+    let x85 = rr - x47;
+    let x86 = l8 * (x2 * x32 + x3 * x34) - x3 * x85 + d5_flexible_rider * x78
+        - l7 * (x2 * x23 * x31 - x3 * x84);
+    let x87 = x13 + l3 * x8 + x3 * (rr + x14 - x40);
+    let x88 = d1 + x6 * x39;
+    let x89 = x5 * x38 + x4 * x88;
+    let x90 = x13 + x3 * (rr + x14 - x15);
+    let x91 = x5 * x88;
+    let x92 = rr - x40 + x91;
+    let x93 = x3 * x7 * x39 - x2 * x92;
+    let x94 = rr - x15 + x42;
+    let x95 = d3 * x3 * x7 - x2 * x94;
+    let x96 = rr - x47 - x48 - l6 * x18 * x29;
+    let x97 = x3 * l6 * x19 + x2 * x96;
+    let x98 = rr - x47 - l8 * x34 - d5_flexible_rider * x18 * x29 - l7 * x84;
+    let x99 = d5_flexible_rider * x19 + l8 * x32 - l7 * x23 * x31;
+    let x100 = x2 * x98 + x3 * x99;
+    let x101 = mc * x28 + rr * md;
+    let x102 = x40 - x91;
+    let x103 = d4_flexible_rider + l6 * x18;
+    let x104 = l5 * x17 + x16 * x103;
+    let x105 = l5 * x16 - x17 * x103;
+    let x106 = x4 * x104 - x5 * x105;
+    let x107 = x5 * x104 + x4 * x105;
+    let x108 = d4_flexible_rider + d5_flexible_rider * x18 + x53;
+    let x109 = x16 * x108 + l7 * x81;
+    let x110 = x17 * x108 - l7 * x80;
+    let x111 = x4 * x109 + x5 * x110;
+    let x112 = x4 * x110 - x5 * x109;
+    let x113 = x3 * x5 * x7 * x39 - x2 * x6 * x39;
+    let x114 = x2 * x18 - x3 * x19 * x29;
+    let x115 = x18 * x30 * x49 - x19 * x30 * x50;
+    let x116 = x18 * x29 * x49 - x19 * x29 * x50;
+    let x117 = x2 * x52 + x3 * x116;
+    let x118 = x2 * x54 + x3 * x55;
+    let x119 = x17 * x23 - x16 * x22 * x32;
+    let x120 = x16 * x23 + x17 * x22 * x32;
+    let x121 = x4 * x120 + x5 * x119;
+    let x122 = x5 * x120 - x4 * x119;
+    let x123 = x3 * x122 - x2 * x22 * x31;
+    let x124 = x89.powi(2i32);
+    let x125 = x2 * (x56 - ic33 * x4);
+    let x126 = x3 * x19 - x2 * x18 * x29;
+    let x127 = ih31 * x126;
+    let x128 = x66 - x127;
+    let x129 = x3 * x18 + x2 * x19 * x29;
+    let x130 = x2 * ih31 * x30 - ih33 * x126;
+    let x131 = x3 * x23 * x31 + x2 * x84;
+    let x132 = ij31 * x35 + ij11 * x131;
+    let x133 = x3 * x22 * x31 + x2 * x122;
+    let x134 = ij31 * x131;
+    let x135 = x69 + x134;
+    let x136 = ie22 * x11 + if22 * x11;
+    let x137 = ie33 + if11;
+    let x138 = x22 * x132;
+    let x139 = ij22 * x23 * x133;
+    let x140 = ih31 * x18 * x30;
+    let x141 = ih33 * x18 * x30;
+    let x142 = ij31 * x33 + ij11 * x82;
+    let x143 = ij31 * x82;
+    let x144 = x70 + x143;
+    let x145 = ie22 + if22;
+    let x146 = x22 * x142;
+    let x147 = ij22 * x23 * x121;
+    let x148 = ij31 * x32 - ij11 * x23 * x31;
+    let x149 = ij31 * x23 * x31;
+    let x150 = ij22 * x22 * x23 * x31;
+    let x151 = x22 * x148;
+    let x152 = x2 * x85;
+    let x153 = x2 * (x14 - x15);
     out[0usize] = 0.5 * (u6.powi(2i32) * id22)
         + 0.5
-            * (u7.powi(2i32) * (ie33 + if11 + me * x51.powi(2i32) + d3.powi(2i32) * mf))
+            * (u7.powi(2i32) * (ie33 + if11 + me * x39.powi(2i32) + d3.powi(2i32) * mf))
         + 0.5 * (u8.powi(2i32) * if22)
         + u3
-            * (u6 * id22 * x3 + u8 * if22 * x12
-                + u1
-                    * (mc * (x0 * x3 * x92 - x1 * x29) - rr * md * x0 * x3
-                        + me * (x0 * x93 - x1 * x95) + mf * (x0 * x96 - x1 * x98)
-                        + mh * (x0 * x100 - x1 * x101) + mj * (x0 * x106 - x1 * x108))
-                + u2
-                    * (mc * (x0 * x29 + x1 * x3 * x92) - rr * md * x1 * x3
-                        + me * (x1 * x93 + x0 * x95) + mf * (x1 * x96 + x0 * x98)
-                        + mh * (x1 * x100 + x0 * x101) + mj * (x1 * x106 + x0 * x108))
+            * (u6 * id22 * x3 + u8 * if22 * x11
                 + 0.5
                     * (u3
-                        * (x9 * x73 + ie22 * x12.powi(2i32) + if11 * x9.powi(2i32)
-                            + if22 * x12.powi(2i32)
+                        * (x9 * x60 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+                            + if22 * x11.powi(2i32)
                             + x2
-                                * (x4 * (x75 + x76 + if11 * x2 * x4 + x150) - x2 * x5 * x91
-                                    + id11 * x2 + x38 * x153)
-                            + x3.powi(2i32) * (ic22 + id22 + x49)
-                            + mc * (x29.powi(2i32) + x3.powi(2i32) * x92.powi(2i32))
-                            + me * (x93.powi(2i32) + x95.powi(2i32))
-                            + mf * (x96.powi(2i32) + x98.powi(2i32))
-                            + mh * (x100.powi(2i32) + x101.powi(2i32))
-                            + mj * (x106.powi(2i32) + x108.powi(2i32))
-                            + ih22 * x154.powi(2i32) + x151 * x155 + x156 * x157
-                            + ij22 * x158.powi(2i32) + x48 * x160))
+                                * (x4 * (x61 + x62 + if11 * x2 * x4 - x125) - x2 * x5 * x76
+                                    + id11 * x2 + x30 * x128)
+                            + x3.powi(2i32) * (ic22 + id22 + x37)
+                            + mc * (x36 + x3.powi(2i32) * x28.powi(2i32))
+                            + me * (x87.powi(2i32) + x124) + mf * (x45 + x90.powi(2i32))
+                            + mh * (x79.powi(2i32) + x77.powi(2i32))
+                            + mj * (x86.powi(2i32) + x83.powi(2i32))
+                            + ih22 * x129.powi(2i32) + x131 * x132
+                            + ij22 * x133.powi(2i32) + x35 * x135 - x126 * x130))
                 + u4
-                    * (mc * x2 * x29 * x33
+                    * (mc * x2 * x24 * x28
                         + x4
-                            * (x6 * x73 + x2 * x91 + if11 * (x2 * x5 + x6 * x9)
-                                + x7 * (-x74 - x80)) + x5 * (x75 + x76 + x150)
-                        + me * (x2 * x95 * x109 - x3 * x7 * x51 * x95)
-                        + mf * (x2 * x98 * x112 - d3 * x3 * x7 * x98)
-                        + mh * (x2 * x101 * x114 + x3 * l6 * x22 * x101)
-                        + mj * (x2 * x108 * x117 - x3 * x108 * x116) + x35 * x153
-                        + ih22 * x22 * x39 * x154 + x21 * x39 * x155 + x107 * x157
-                        + ij22 * x146 * x158 + x46 * x160)
+                            * (x6 * x60 + x2 * x76 + if11 * (x2 * x5 + x6 * x9)
+                                - x7 * x136) + x5 * (x61 + x62 - x125)
+                        + me * (x2 * x89 * x92 - x3 * x7 * x39 * x89)
+                        + mf * (x2 * x44 * x94 - d3 * x3 * x7 * x44) + x29 * x128
+                        + x82 * x132 + x33 * x135
+                        - mh * (x2 * x77 * x96 + x3 * l6 * x19 * x77)
+                        - mj * (x2 * x83 * x98 + x3 * x83 * x99)
+                        - ih22 * x19 * x30 * x129 - x18 * x30 * x130
+                        - ij22 * x121 * x133)
                 + u5
-                    * (x3 * (ic22 + id22) + x6 * (x74 + x80)
-                        + x7 * (x71 + x72 + if11 * x9)
-                        + mc * (x3 * x32 * x92 - x3 * x29 * x34)
-                        + me * (x93 * x123 - x3 * x95 * x124)
-                        + mf * (x56 * x96 - x3 * x57 * x98)
-                        + mh * (x100 * x128 - x3 * x101 * x129)
-                        + mj * (x106 * x133 - x3 * x108 * x134) + ih22 * x21 * x154
-                        - x22 * x155 + x26 * x41 * x157 + ij22 * x25 * x41 * x158
-                        + x45 * x160)
+                    * (x3 * (ic22 + id22) + x6 * x136 + x7 * (x58 + x59 + if11 * x9)
+                        + mc * (x3 * x24.powi(2i32) - x3 * x27 * x28)
+                        + me * (x3 * x89.powi(2i32) - x87 * x102)
+                        + mf * (x3 * x44.powi(2i32) - x43 * x90)
+                        + mj * (x3 * x83 * x112 + x86 * x111) + ih22 * x18 * x129
+                        - x19 * x130 + x23 * x31 * x132 + ij22 * x22 * x31 * x133
+                        - x32 * x135 - mh * (x79 * x106 + x3 * x77 * x107))
                 + u7
-                    * (x75 + x2 * x4 * x161
+                    * (x61 + x2 * x4 * x137
                         + me
-                            * (x7 * (-(x4 * x51 * x93) - x3 * x5 * x51 * x95)
-                                + x2 * x6 * x51 * x95)
-                        + d3 * mf * (x7 * (-(x4 * x96) - x3 * x5 * x98) + x2 * x6 * x98))
+                            * (x7 * (x4 * x39 * x87 - x3 * x5 * x39 * x89)
+                                + x2 * x6 * x39 * x89)
+                        + d3 * mf * (x7 * (x4 * x90 - x3 * x5 * x44) + x2 * x6 * x44))
                 + u9
-                    * (x81 + x152
+                    * (x66 - x127
                         + l6 * mh
-                            * (x3 * x22 * x35 * x101 - x22 * x39 * x100
-                                - x2 * x21 * x101)
-                        + mj * (x106 * x138 + x2 * x65 * x108 - x3 * x108 * x139) + x162
-                        - x163)
+                            * (x2 * x18 * x77 - x3 * x19 * x29 * x77 - x19 * x30 * x79)
+                        + mj * (x2 * x52 * x83 + x3 * x83 * x116 - x86 * x115) + x138
+                        - x139)
                 + u10
-                    * (x162 - x163
-                        + mj * (x64 * x106 + x2 * x67 * x108 - x3 * x68 * x108))
+                    * (x138 - x139 + mj * (x2 * x54 * x83 + x3 * x55 * x83 + x51 * x86))
                 + u11
-                    * (x84 + x159
+                    * (x69 + x134
                         + l7 * mj
-                            * (x106 * x146 + x2 * x25 * x41 * x108 - x3 * x108 * x147)))
+                            * (x3 * x83 * x122 - x86 * x121 - x2 * x22 * x31 * x83))
+                - u1
+                    * (rr * md * x0 * x3 - mh * (x1 * x77 - x0 * x79)
+                        - mj * (x1 * x83 + x0 * x86) + mc * (x1 * x24 + x0 * x3 * x28)
+                        + me * (x0 * x87 + x1 * x89) + mf * (x1 * x44 + x0 * x90))
+                - u2
+                    * (rr * md * x1 * x3 - mc * (x0 * x24 - x1 * x3 * x28)
+                        - me * (x0 * x89 - x1 * x87) - mf * (x0 * x44 - x1 * x90)
+                        + mh * (x1 * x79 + x0 * x77) + mj * (x0 * x83 - x1 * x86)))
         + u5
             * (u6 * id22 + u8 * if22 * x6
                 + u1
-                    * (mc * (x0 * x32 + x1 * x3 * x34) + mf * (x0 * x56 + x1 * x3 * x57)
-                        + me * (x0 * x123 + x1 * x3 * x124)
-                        + mh * (x0 * x128 + x1 * x3 * x129)
-                        + mj * (x0 * x133 + x1 * x3 * x134))
+                    * (mc * (x0 * x27 - x1 * x3 * x24) + mf * (x0 * x43 - x1 * x3 * x44)
+                        + me * (x0 * x102 - x1 * x3 * x89)
+                        + mh * (x0 * x106 - x1 * x3 * x107)
+                        + mj * (x0 * x111 + x1 * x3 * x112))
                 + u2
-                    * (mc * (x1 * x32 - x0 * x3 * x34) + mf * (x1 * x56 - x0 * x3 * x57)
-                        + me * (x1 * x123 - x0 * x3 * x124)
-                        + mh * (x1 * x128 - x0 * x3 * x129)
-                        + mj * (x1 * x133 - x0 * x3 * x134))
+                    * (mc * (x1 * x27 + x0 * x3 * x24) + mf * (x1 * x43 + x0 * x3 * x44)
+                        + me * (x1 * x102 + x0 * x3 * x89)
+                        + mh * (x1 * x106 + x0 * x3 * x107)
+                        + mj * (x1 * x111 - x0 * x3 * x112))
                 + u4
-                    * (x7 * (x77 + x78 + x4 * x6 * (if11 - ie22 - if22) + d3 * mf * x57)
-                        + x22 * (-x83 - x165 - l6 * mh * x129) + me * x7 * x51 * x124
-                        + mj * x116 * x134 + ih22 * x21 * x22 * x39 + x26 * x41 * x166
-                        + ij22 * x25 * x41 * x146 + x45 * x168)
+                    * (x7 * (x63 + x64 - d3 * mf * x44 - x4 * x6 * (ie22 - if11 + if22))
+                        + x23 * x31 * x142 - x32 * x144 - me * x7 * x39 * x89
+                        - mj * x99 * x112 - ih22 * x18 * x19 * x30
+                        - ij22 * x22 * x31 * x121 - x19 * (x68 - x141 - l6 * mh * x107))
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x32.powi(2i32) + x34.powi(2i32))
-                            + mf * (x56.powi(2i32) + x57.powi(2i32))
-                            + ih22 * x21.powi(2i32) + ih33 * x22.powi(2i32)
-                            + x6.powi(2i32) * x169 + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x123.powi(2i32) + x124.powi(2i32))
-                            + mh * (x128.powi(2i32) + x129.powi(2i32))
-                            + mj * (x133.powi(2i32) + x134.powi(2i32)) + x26 * x41 * x172
-                            + ij22 * x25.powi(2i32) * x41.powi(2i32)
-                            + x45 * (x86 + x173)))
+                        * (ic22 + id22 + mc * (x36 + x27.powi(2i32))
+                            + mf * (x43.powi(2i32) + x45) + ih22 * x18.powi(2i32)
+                            + ih33 * x19.powi(2i32) + x6.powi(2i32) * x145
+                            + x7.powi(2i32) * (ie11 + if11)
+                            + me * (x124 + x102.powi(2i32))
+                            + mh * (x106.powi(2i32) + x107.powi(2i32))
+                            + mj * (x111.powi(2i32) + x112.powi(2i32))
+                            + ij22 * x22.powi(2i32) * x31.powi(2i32) - x23 * x31 * x148
+                            + x32 * (x71 - x149)))
                 + u7
-                    * (ie31 * x7 + me * x7 * (x5 * x51 * x124 - x4 * x51 * x123)
-                        + d3 * mf * x7 * (x5 * x57 - x4 * x56))
-                + u9
-                    * (l6 * mh * (-(x22 * x39 * x128) - x22 * x35 * x129) - ih31 * x22
-                        + mj * (x133 * x138 + x134 * x139) + x174 - x175)
-                + u10 * (x174 - x175 + mj * (x64 * x133 + x68 * x134))
-                + u11 * (x86 + x173 + l7 * mj * (x133 * x146 + x134 * x147)))
+                    * (ie31 * x7 - me * x7 * (x4 * x39 * x102 + x5 * x39 * x89)
+                        - d3 * mf * x7 * (x4 * x43 + x5 * x44))
+                - u9
+                    * (ih31 * x19 - mj * (x112 * x116 - x111 * x115) + x150 + x151
+                        - l6 * mh * (x19 * x30 * x106 + x19 * x29 * x107))
+                - u10 * (x150 + x151 - mj * (x51 * x111 + x55 * x112))
+                - u11 * (x71 - x149 - l7 * mj * (x112 * x122 - x111 * x121)))
         + u4
             * (u1
-                * (x1 * x2 * (-x120 - x121) + me * x1 * (x110 - x111)
-                    + mf * x1 * (x55 - x113) + x1 * mh * (-x61 - x115)
-                    + x1 * mj * (x118 - x119))
+                * (me * x1 * x93 + mf * x1 * x95 - x1 * mh * x97 - x1 * mj * x100
+                    - x1 * x2 * x101)
                 + u2
-                    * (x0 * x2 * (x120 + x121) + me * x0 * (x111 - x110)
-                        + mf * x0 * (x113 - x55) + x0 * mh * (x61 + x115)
-                        + x0 * mj * (x119 - x118))
+                    * (x0 * x2 * x101 + x0 * mh * x97 + x0 * mj * x100 - me * x0 * x93
+                        - mf * x0 * x95)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x33.powi(2i32) + x49
+                        * (id11 + mc * x28.powi(2i32) + x37
                             + x4
-                                * (ic11 * x4 + x69 + x6 * (x77 + x78)
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x169))
-                            + x5 * (x70 + ic33 * x5 + x79 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x51.powi(2i32) + x109.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x112.powi(2i32))
-                            + mh * (l6.powi(2i32) * x22.powi(2i32) + x114.powi(2i32))
-                            + mj * (x117.powi(2i32) + x116.powi(2i32))
-                            + x35 * (x82 + x164) + ih22 * x22.powi(2i32) * x39.powi(2i32)
-                            + x21 * x39 * (x83 + x165) + x107 * x166
-                            + ij22 * x146.powi(2i32) + x46 * x168))
+                                * (ic11 * x4 + x56 + x6 * (x63 + x64)
+                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x145))
+                            + x5 * (x57 + ic33 * x5 + x65 + ie33 * x5 + if11 * x5)
+                            + me * (x7.powi(2i32) * x39.powi(2i32) + x92.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x94.powi(2i32))
+                            + mh * (l6.powi(2i32) * x19.powi(2i32) + x96.powi(2i32))
+                            + mj * (x98.powi(2i32) + x99.powi(2i32)) + x29 * (x67 - x140)
+                            + ih22 * x19.powi(2i32) * x30.powi(2i32) + x82 * x142
+                            + ij22 * x121.powi(2i32) + x33 * x144
+                            - x18 * x30 * (x68 - x141)))
                 + u7
-                    * (x79 + x5 * x161
-                        + me * (x6 * x51 * x109 + x5 * x7.powi(2i32) * x51.powi(2i32))
-                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x112))
+                    * (x65 + x5 * x137
+                        + me * (x6 * x39 * x92 + x5 * x7.powi(2i32) * x39.powi(2i32))
+                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x94))
                 + u9
-                    * (x82 + x164 + l6 * mh * (l6 * x22.powi(2i32) * x35 - x21 * x114)
-                        + mj * (x65 * x117 + x116 * x139) + x170 - x171)
-                + u10 * (x170 - x171 + mj * (x67 * x117 + x68 * x116))
-                + u11 * (x85 + x167 + l7 * mj * (x25 * x41 * x117 + x116 * x147))
+                    * (x67 - x140 + l6 * mh * (l6 * x19.powi(2i32) * x29 - x18 * x96)
+                        + x146 - mj * (x52 * x98 + x99 * x116) + x147)
+                + u10 * (x146 + x147 - mj * (x54 * x98 + x55 * x99))
+                + u11 * (x70 + x143 + l7 * mj * (x22 * x31 * x98 - x99 * x122))
                 - u8 * if22 * x4 * x7)
         + u1
-            * (0.5 * (u1 * x90)
+            * (0.5 * (u1 * x75)
                 + mj
-                    * (u10 * (x0 * x64 + x1 * (x142 - x143))
-                        + u11 * l7 * (x1 * (x148 - x149) + x0 * x146))
-                + u7
-                    * (me * (x1 * (x135 - x136) - x0 * x4 * x7 * x51)
-                        + d3 * mf * (x1 * (x11 - x10) - x0 * x4 * x7))
+                    * (u10 * (x0 * x51 + x1 * x118) + u11 * l7 * (x1 * x123 - x0 * x121))
                 + u9
-                    * (l6 * mh * (x1 * (x40 - x137) - x0 * x22 * x39)
-                        + mj * (x1 * (x140 - x141) + x0 * x138)))
+                    * (l6 * mh * (x1 * x114 + x0 * x19 * x30)
+                        + mj * (x1 * x117 - x0 * x115))
+                - u7
+                    * (me * (x0 * x4 * x7 * x39 - x1 * x113)
+                        + d3 * mf * (x0 * x4 * x7 + x1 * x10)))
         + u2
-            * (0.5 * (u2 * x90)
+            * (0.5 * (u2 * x75)
                 + mj
-                    * (u10 * (x1 * x64 + x0 * (x143 - x142))
-                        + u11 * l7 * (x0 * (x149 - x148) + x1 * x146))
+                    * (u10 * (x1 * x51 - x0 * x118) - u11 * l7 * (x1 * x121 + x0 * x123))
                 + u7
-                    * (me * (x0 * (x136 - x135) - x1 * x4 * x7 * x51)
-                        + d3 * mf * (x0 * (x10 - x11) - x1 * x4 * x7))
+                    * (d3 * mf * (x0 * x10 - x1 * x4 * x7)
+                        - me * (x1 * x4 * x7 * x39 + x0 * x113))
                 + u9
-                    * (l6 * mh * (x0 * (x137 - x40) - x1 * x22 * x39)
-                        + mj * (x0 * (x141 - x140) + x1 * x138)))
+                    * (l6 * mh * (x1 * x19 * x30 - x0 * x114)
+                        - mj * (x1 * x115 + x0 * x117)))
         + u9
             * (0.5
                 * (u9
-                    * (ih11 + x88 + x89
+                    * (ih11 + x73 + x74
                         + l6.powi(2i32) * mh
-                            * (x21.powi(2i32) + x22.powi(2i32) * x39.powi(2i32)
-                                + x22.powi(2i32) * x35.powi(2i32))
-                        + mj * (x65.powi(2i32) + x138.powi(2i32) + x139.powi(2i32))))
-                + u10 * (x88 + x89 + mj * (x65 * x67 + x64 * x138 + x68 * x139))
-                + u11 * (x87 + l7 * mj * (x138 * x146 + x25 * x41 * x65 + x139 * x147)))
+                            * (x18.powi(2i32) + x19.powi(2i32) * x30.powi(2i32)
+                                + x19.powi(2i32) * x29.powi(2i32))
+                        + mj * (x52.powi(2i32) + x115.powi(2i32) + x116.powi(2i32))))
+                + u10 * (x73 + x74 + mj * (x52 * x54 + x55 * x116 - x51 * x115))
+                + u11 * (x72 + l7 * mj * (x115 * x121 + x116 * x122 - x22 * x31 * x52)))
         + u10
             * (0.5
                 * (u10
-                    * (mj * (x64.powi(2i32) + x67.powi(2i32) + x68.powi(2i32)) + x88
-                        + x89))
-                + u11 * (x87 + l7 * mj * (x64 * x146 + x25 * x41 * x67 + x68 * x147)))
+                    * (mj * (x51.powi(2i32) + x54.powi(2i32) + x55.powi(2i32)) + x73
+                        + x74))
+                + u11 * (x72 + l7 * mj * (x55 * x122 - x22 * x31 * x54 - x51 * x121)))
         + 0.5
             * (u11.powi(2i32)
                 * (ij33
                     + l7.powi(2i32) * mj
-                        * (x146.powi(2i32) + x25.powi(2i32) * x41.powi(2i32)
-                            + x147.powi(2i32))));
+                        * (x121.powi(2i32) + x22.powi(2i32) * x31.powi(2i32)
+                            + x122.powi(2i32))));
     out[1usize] = rr * md * g * x2
         + stiffness_factor
-            * (0.5 * (d5_flexible_rider.powi(2i32) * k9 * x22.powi(2i32))
+            * (0.5 * (d5_flexible_rider.powi(2i32) * k9 * x19.powi(2i32))
                 + 0.5 * (q10.powi(2i32) * k10) + 0.5 * (q11.powi(2i32) * k11))
-        - mc * g * (x2 * x32 - x13) - me * g * (l4 * x2 * x4 - x13 + x9 * x51 + x177)
-        - mf * g * (d3 * x9 - x13 + x177) - g * mh * (x2 * l5 * x38 + x176 + l6 * x151)
-        - g * mj * (l8 * x48 + x176 + l7 * x156 + d5_flexible_rider * x151);
+        + mc * g * (x12 - x2 * x27) + me * g * (x12 - l4 * x2 * x4 - x9 * x39 + x153)
+        + mf * g * (x12 - d3 * x9 + x153) - g * mh * (x2 * l5 * x30 - x152 - l6 * x126)
+        - g * mj * (l8 * x35 - x152 + l7 * x131 - d5_flexible_rider * x126);
 }
-/// Holonomic constraint residuals `f_h(q)`. 32 operations.
+/// Holonomic constraint residuals `f_h(q)`. 31 operations.
 #[inline(never)]
 pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let q4 = q[3usize];
@@ -4236,16 +3950,14 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x2 = q5.sin();
     let x3 = q7.cos();
     let x4 = q7.sin();
-    let x5 = x1 * x3;
-    let x6 = x0 * x2 * x4;
-    let x7 = x5 + x6;
-    let x8 = 1.0 - x7.powi(2i32);
-    let r0 = x8.sqrt();
+    let x5 = x1 * x3 + x0 * x2 * x4;
+    let x6 = -(x5.powi(2i32) - 1.0);
+    let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) + x0 * (d2 * q5.cos() - rr - d1 * x2)
-        + rf * (ir0 + x7 * (-x5 - x6) * ir0);
+    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+        + rf * (ir0 - x5.powi(2i32) * ir0);
 }
-/// `df_h/dq`, row-major. 92 operations.
+/// `df_h/dq`, row-major. 82 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]) {
     let q4 = q[3usize];
@@ -4262,43 +3974,37 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]
     let x3 = q5.sin();
     let x4 = q7.cos();
     let x5 = q7.sin();
-    let x6 = x1 * x5;
-    let x7 = x0 * x3 * x4;
-    let x8 = x0 * x4;
-    let x9 = x1 * x3 * x5;
-    let x10 = x8 - x9;
-    let x11 = x1 * x4;
-    let x12 = x0 * x3 * x5;
-    let x13 = x11 + x12;
-    let x14 = -x11 - x12;
-    let x15 = 1.0 - x13.powi(2i32);
-    let r0 = x15.sqrt();
+    let x6 = x1 * x5 - x0 * x3 * x4;
+    let x7 = x0 * x4 - x1 * x3 * x5;
+    let x8 = x1 * x4 + x0 * x3 * x5;
+    let x9 = -(x8.powi(2i32) - 1.0);
+    let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
-    let x16 = x7 - x6;
     jac[0usize] = 0.0;
     jac[1usize] = 0.0;
     jac[2usize] = 0.0;
-    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4)
-        + rf
-            * (x10 * x14 * ir0 + x10 * x13 * ir0.powi(3i32) + x13 * (x9 - x8) * ir0
-                + x10 * x13.powi(2i32) * x14 * ir0.powi(3i32))
-        + x1 * (rr + d1 * x3 - d2 * x2);
-    jac[4usize] = x0
-        * (x2
-            * (rf * x5
-                * (x14 * ir0 + x13 * ir0.powi(3i32) - x13 * ir0
-                    + x13.powi(2i32) * x14 * ir0.powi(3i32)) - d1 - d3 * x4) - d2 * x3);
+    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4) + x1 * (rr + d1 * x3 - d2 * x2)
+        - rf
+            * (2.0 * (x7 * x8 * ir0) - x7 * x8 * ir0.powi(3i32)
+                + x7 * x8.powi(3i32) * ir0.powi(3i32));
+    jac[4usize] = -(x0
+        * (d2 * x3
+            + x2
+                * (d1 + d3 * x4
+                    - rf * x5
+                        * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x8 * ir0)))));
     jac[5usize] = 0.0;
-    jac[6usize] = d3 * x13
-        + rf
-            * (x13 * x16 * ir0.powi(3i32) + x14 * x16 * ir0 + (x6 - x7) * x13 * ir0
-                + x13.powi(2i32) * x14 * x16 * ir0.powi(3i32));
+    jac[6usize] = d3 * x8
+        - rf
+            * (x6 * x8 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x6 * x8 * ir0));
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
     jac[9usize] = 0.0;
     jac[10usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 17158 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 15071 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -4408,3782 +4114,3270 @@ pub fn dynamics_jacobian(
     let x8 = x2 * x7;
     let x9 = x3 * x5 * x6;
     let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x11 = x3 * x7 - x2 * x5 * x6;
+    let x12 = x2 * x6;
+    let x13 = x3 * x5 * x7;
+    let x14 = x12 - x13;
+    let x15 = x3 * x6 + x2 * x5 * x7;
+    let x16 = -(x15.powi(2i32) - 1.0);
+    let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = rr * x3;
-    let x25 = x3 * x5;
-    let x26 = x2 * x5;
-    let x27 = d1 * x4;
-    let x28 = d2 * x5;
-    let x29 = d3 * x10;
-    let x30 = d1 * x5;
-    let x31 = d2 * x4;
-    let x32 = d3 * x7;
-    let x33 = d3 * x6;
-    let x34 = rf * x7 * x20 * ir0;
-    let x35 = lam_.cos();
-    let x36 = lam_.sin();
-    let x37 = q9.cos();
-    let x38 = q9.sin();
-    let x39 = q10.cos();
-    let x40 = q10.sin();
-    let x41 = q11.cos();
-    let x42 = q11.sin();
-    let x43 = d5_flexible_rider * x38;
-    let x44 = d5_flexible_rider * x37;
-    let x45 = q10 * k10 * stiffness_factor;
-    let x46 = q11 * k11 * stiffness_factor;
-    let x47 = u5 * d2 * x4;
-    let x48 = u7 * d3 * x4 * x7;
-    let x49 = u4 * rr;
-    let x50 = x15 - x14;
-    let x51 = x12 - x11;
-    let x52 = x34 - d1 - x33;
-    let x53 = d2 * x3 * x5;
-    let x54 = d3 * x16;
-    let x55 = l1 * x4;
-    let x56 = l2 * x5;
-    let x57 = x55 + x56;
-    let x58 = l2 * x4;
-    let x59 = l1 * x5;
-    let x60 = x58 - x59;
-    let x61 = u3 * x57;
-    let x62 = rr - x58 + x59;
-    let x63 = x1 * x4 + x0 * x3 * x5;
-    let x64 = x0 * x5 + x1 * x3 * x4;
-    let x65 = x1 * x5;
-    let x66 = x0 * x3 * x4;
-    let x67 = x65 - x66;
-    let x68 = -x55 - x56;
-    let x69 = x0 * x4 * x7;
-    let x70 = x1 * x4 * x7;
-    let x71 = x4 * x35;
-    let x72 = x5 * x36;
+    let x17 = ir0;
+    let x18 = rr * x3;
+    let x19 = x3 * x5;
+    let x20 = x2 * x5;
+    let x21 = d1 * x4;
+    let x22 = d2 * x5;
+    let x23 = x21 + x22;
+    let x24 = d3 * x10;
+    let x25 = d3 * x11;
+    let x26 = d1 * x5;
+    let x27 = d2 * x4;
+    let x28 = d3 * x7;
+    let x29 = d3 * x6;
+    let x30 = rf * x7 * x15 * ir0;
+    let x31 = lam_.cos();
+    let x32 = lam_.sin();
+    let x33 = q9.cos();
+    let x34 = q9.sin();
+    let x35 = q10.cos();
+    let x36 = q10.sin();
+    let x37 = q11.cos();
+    let x38 = q11.sin();
+    let x39 = d5_flexible_rider * x34;
+    let x40 = d5_flexible_rider * x33;
+    let x41 = u5 * d2 * x4;
+    let x42 = u7 * d3 * x4 * x7;
+    let x43 = d1 + x29 + x30;
+    let x44 = x5 * x43;
+    let x45 = d2 * x3 * x5;
+    let x46 = d3 * x14;
+    let x47 = l1 * x4;
+    let x48 = l2 * x5;
+    let x49 = x47 + x48;
+    let x50 = l2 * x4;
+    let x51 = l1 * x5;
+    let x52 = x50 - x51;
+    let x53 = u3 * x49;
+    let x54 = rr - x50 + x51;
+    let x55 = x1 * x4 + x0 * x3 * x5;
+    let x56 = x0 * x5 + x1 * x3 * x4;
+    let x57 = x1 * x5 - x0 * x3 * x4;
+    let x58 = x1 * x49;
+    let x59 = x0 * x49;
+    let x60 = x4 * x31;
+    let x61 = x5 * x32;
+    let x62 = x60 + x61;
+    let x63 = x4 * x32;
+    let x64 = x5 * x31;
+    let x65 = x63 - x64;
+    let x66 = x2 * x33;
+    let x67 = x2 * x34;
+    let x68 = x33 * x35;
+    let x69 = x34 * x36;
+    let x70 = x68 - x69;
+    let x71 = x34 * x35;
+    let x72 = x33 * x36;
     let x73 = x71 + x72;
-    let x74 = x4 * x36;
-    let x75 = x5 * x35;
+    let x74 = x5 * x31 * x73;
+    let x75 = x4 * x32 * x73;
     let x76 = x74 - x75;
-    let x77 = x75 - x74;
-    let x78 = x2 * x37;
-    let x79 = x3 * x37;
-    let x80 = x2 * x38;
-    let x81 = x3 * x38;
-    let x82 = x37 * x39;
-    let x83 = x38 * x40;
-    let x84 = x82 - x83;
-    let x85 = x38 * x39;
-    let x86 = x37 * x40;
-    let x87 = x85 + x86;
-    let x88 = -x85 - x86;
-    let x89 = x5 * x35 * x87;
-    let x90 = x4 * x36 * x87;
-    let x91 = x89 - x90;
-    let x92 = x5 * x36 * x87 + x4 * x35 * x87;
-    let x93 = x5 * x35 * x84;
-    let x94 = x4 * x36 * x84;
-    let x95 = x93 - x94;
-    let x96 = x5 * x36 * x84;
-    let x97 = x4 * x35 * x84;
-    let x98 = x96 + x97;
-    let x99 = x2 * x84 - x3 * x92;
-    let x100 = x2 * x88;
-    let x101 = x3 * x98;
-    let x102 = x100 - x101;
-    let x103 = x3 * x88;
-    let x104 = x2 * x98;
-    let x105 = x103 + x104;
-    let x106 = x1 * x95 + x0 * x102;
-    let x107 = x35 * x41;
-    let x108 = x36 * x41;
-    let x109 = mc * (x0 * x60 + x1 * x3 * x68);
-    let x110 = l3 * x4 * x6;
-    let x111 = l4 * x5;
-    let x112 = l3 * x10;
-    let x113 = l4 * x3 * x4;
-    let x114 = l4 * x2 * x4;
-    let x115 = l4 * x4;
-    let x116 = l3 * x5 * x6;
-    let x117 = u5 * d2;
-    let x118 = u7 * d3;
-    let x119 = u7 * l3 * x4 * x7;
-    let x120 = u7 * l3 * x5 * x7;
-    let x121 = d2 + l4;
-    let x122 = d3 + l3;
-    let x123 = x4 * x121;
-    let x124 = x5 * x121;
-    let x125 = u5 * d2 * x5;
-    let x126 = u7 * d3 * x6;
-    let x127 = u7 * d3 * x7;
-    let x128 = -d1 - x33;
-    let x129 = d3 * x2 * x7;
-    let x130 = d3 * x3 * x7;
-    let x131 = x5 * x128;
-    let x132 = x31 + x131;
-    let x133 = u7.powi(2i32) * d3 * x7;
-    let x134 = x4 * x128;
-    let x135 = x134 - x28;
-    let x136 = u7.powi(2i32) * d3 * x6;
-    let x137 = mf * (x0 * x132 + x1 * x3 * x135);
-    let x138 = d4_flexible_rider * x77;
-    let x139 = d4_flexible_rider * x73;
-    let x140 = d4_flexible_rider * x36;
-    let x141 = d4_flexible_rider * x35;
-    let x142 = l5 * x73;
-    let x143 = x3 * l5 * x76;
-    let x144 = x2 * l5 * x76;
-    let x145 = l5 * x76;
-    let x146 = l5 * x35;
-    let x147 = l6 * x36 * x37;
-    let x148 = l5 * x36;
-    let x149 = l6 * x35 * x37;
-    let x150 = u9 * l6 * x37;
-    let x151 = u9 * l6 * x36 * x38;
-    let x152 = u9 * l6 * x35 * x38;
-    let x153 = x2 * u9 * x37;
-    let x154 = x141 + x148 + x149;
-    let x155 = x140 - x146 + x147;
-    let x156 = x2 * l6 * x38;
-    let x157 = x3 * l6 * x38;
-    let x158 = u9.powi(2i32) * l6 * x38;
-    let x159 = l8 * x95;
-    let x160 = l8 * x102;
-    let x161 = l8 * x88;
-    let x162 = l8 * x98;
-    let x163 = l8 * x36 * x84;
-    let x164 = l8 * x35 * x84;
-    let x165 = l7 * x39 * x42;
-    let x166 = l8 * x40;
+    let x77 = x5 * x32 * x73 + x4 * x31 * x73;
+    let x78 = x5 * x31 * x70 - x4 * x32 * x70;
+    let x79 = x5 * x32 * x70;
+    let x80 = x4 * x31 * x70;
+    let x81 = x79 + x80;
+    let x82 = x2 * x70 - x3 * x77;
+    let x83 = x3 * x70;
+    let x84 = x2 * x77;
+    let x85 = x83 + x84;
+    let x86 = x2 * x73;
+    let x87 = x3 * x81;
+    let x88 = x86 + x87;
+    let x89 = x2 * x81 - x3 * x73;
+    let x90 = x0 * x78 + x1 * x88;
+    let x91 = x1 * x78 - x0 * x88;
+    let x92 = mc * (x0 * x52 - x1 * x3 * x49);
+    let x93 = mc * (x1 * x52 + x0 * x3 * x49);
+    let x94 = l3 * x4 * x6;
+    let x95 = l4 * x5;
+    let x96 = x94 + x95;
+    let x97 = l3 * x10;
+    let x98 = l4 * x3 * x4;
+    let x99 = l3 * x11;
+    let x100 = l4 * x2 * x4;
+    let x101 = l4 * x4;
+    let x102 = l3 * x5 * x6;
+    let x103 = u5 * d2;
+    let x104 = u7 * l3 * x4 * x7;
+    let x105 = u7 * l3 * x5 * x7;
+    let x106 = d2 + l4;
+    let x107 = d3 + l3;
+    let x108 = x4 * x106;
+    let x109 = x5 * x106;
+    let x110 = x0 * x4 * x7 * x107;
+    let x111 = x1 * x4 * x7 * x107;
+    let x112 = u5 * d2 * x5;
+    let x113 = u7 * d3 * x6;
+    let x114 = u7 * d3 * x7;
+    let x115 = d1 + x29;
+    let x116 = d3 * x3 * x7;
+    let x117 = x5 * x115;
+    let x118 = x27 - x117;
+    let x119 = u7.powi(2i32) * d3 * x7;
+    let x120 = x4 * x115;
+    let x121 = x22 + x120;
+    let x122 = mf * (x0 * x118 - x1 * x3 * x121);
+    let x123 = mf * (x1 * x118 + x0 * x3 * x121);
+    let x124 = d4_flexible_rider * x65;
+    let x125 = d4_flexible_rider * x62;
+    let x126 = d4_flexible_rider * x32;
+    let x127 = d4_flexible_rider * x31;
+    let x128 = l5 * x62;
+    let x129 = x3 * l5 * x65;
+    let x130 = x2 * l5 * x65;
+    let x131 = l5 * x65;
+    let x132 = l5 * x31;
+    let x133 = l6 * x32 * x33;
+    let x134 = l5 * x32;
+    let x135 = l6 * x31 * x33;
+    let x136 = u9 * l6 * x33;
+    let x137 = u9 * l6 * x32 * x34;
+    let x138 = u9 * l6 * x31 * x34;
+    let x139 = x2 * u9 * x33;
+    let x140 = x127 + x134 + x135;
+    let x141 = x126 - x132 + x133;
+    let x142 = x3 * l6 * x34;
+    let x143 = u9.powi(2i32) * l6 * x34;
+    let x144 = l8 * x78;
+    let x145 = l8 * x88;
+    let x146 = l8 * x89;
+    let x147 = l8 * x73;
+    let x148 = l8 * x81;
+    let x149 = l8 * x32 * x70;
+    let x150 = l8 * x31 * x70;
+    let x151 = l7 * x35 * x38;
+    let x152 = l8 * x36;
+    let x153 = x151 - x152;
+    let x154 = l7 * x36 * x38;
+    let x155 = l8 * x35;
+    let x156 = x154 + x155;
+    let x157 = u9 * x153;
+    let x158 = u9 * x34 * x153;
+    let x159 = u11 * l7 * x35 * x37;
+    let x160 = u11 * l7 * x36 * x37;
+    let x161 = u11 * l7 * x37;
+    let x162 = u11 * x32 * x38;
+    let x163 = u11 * x31 * x38;
+    let x164 = d5_flexible_rider + x154 + x155;
+    let x165 = l7 * x38 * x78;
+    let x166 = l8 * x76;
     let x167 = x165 - x166;
-    let x168 = l7 * x40 * x42;
-    let x169 = l8 * x39;
-    let x170 = u9 * x167;
-    let x171 = u9 * x38 * x167;
-    let x172 = u11 * l7 * x39 * x41;
-    let x173 = u11 * l7 * x40 * x41;
-    let x174 = u11 * l7 * x41;
-    let x175 = u11 * x36 * x42;
-    let x176 = u11 * x35 * x42;
-    let x177 = -d5_flexible_rider - x168 - x169;
-    let x178 = l7 * x42 * x95;
-    let x179 = l8 * x91;
-    let x180 = x178 - x179;
-    let x181 = l7 * x42 * x102;
-    let x182 = l8 * x99;
-    let x183 = x181 - x182;
-    let x184 = x37 * x177;
-    let x185 = x38 * x167;
-    let x186 = x184 - x185;
-    let x187 = l7 * x42 * x88;
-    let x188 = l8 * x84;
-    let x189 = x187 - x188;
-    let x190 = l7 * x42 * x98;
-    let x191 = l8 * x92;
-    let x192 = x190 - x191;
-    let x193 = x38 * x177;
-    let x194 = x37 * x167;
-    let x195 = l7 * x42 * x84;
-    let x196 = l8 * x87;
-    let x197 = x195 - x196;
-    let x198 = -x168 - x169;
-    let x199 = u3 * x2 * x5;
-    let x200 = u3 * x3;
-    let x201 = u3 * x2 * x4;
-    let x202 = u4 * x4;
-    let x203 = u4 * x5;
-    let x204 = x202 - x199;
-    let x205 = x201 + x203;
-    let x206 = u5 + x200;
-    let x207 = x4 * x204;
-    let x208 = x5 * x205;
-    let x209 = x207 + x208;
-    let x210 = x2 * x206;
-    let x211 = x4 * x205;
-    let x212 = x5 * x204;
-    let x213 = u5 * x205;
-    let x214 = u5 * x204;
-    let x215 = ic11 * x204;
-    let x216 = x215 + ic31 * x205;
-    let x217 = ic31 * x204;
-    let x218 = ic33 * x205;
-    let x219 = x217 + x218;
-    let x220 = u4 * (x211 - x212);
-    let x221 = x206 * x219;
-    let x222 = ic22 * x205 * x206;
-    let x223 = x206 * x216;
-    let x224 = ic11 * x4;
-    let x225 = ic31 * x5;
-    let x226 = x224 + x225;
-    let x227 = ic31 * x4;
-    let x228 = ic33 * x5;
-    let x229 = x227 + x228;
-    let x230 = u5 + u6 + x200;
-    let x231 = x2 * x230;
-    let x232 = id22 * x205 * x230;
-    let x233 = u3 * x13;
-    let x234 = u3 * x19;
-    let x235 = u4 * x4 * x6;
-    let x236 = u4 * x4 * x7;
-    let x237 = u5 * x7;
-    let x238 = u5 * x6;
-    let x239 = x233 + x235 + x237;
-    let x240 = x234 - x236 + x238;
-    let x241 = u7 + x201 + x203;
-    let x242 = x5 * x241;
-    let x243 = x10 * x239;
-    let x244 = x16 * x240;
-    let x245 = x3 * x4 * x241;
-    let x246 = x243 + x244 - x245;
-    let x247 = x2 * x4 * x241;
-    let x248 = x7 * x239;
-    let x249 = x6 * x240;
+    let x168 = l8 * x82;
+    let x169 = l7 * x38 * x88;
+    let x170 = x168 + x169;
+    let x171 = x33 * x164;
+    let x172 = x34 * x153;
+    let x173 = x171 + x172;
+    let x174 = l8 * x70;
+    let x175 = l7 * x38 * x73;
+    let x176 = x174 + x175;
+    let x177 = l7 * x38 * x81;
+    let x178 = l8 * x77;
+    let x179 = x177 - x178;
+    let x180 = x33 * x153;
+    let x181 = x180 - x34 * x164;
+    let x182 = l7 * x38 * x70;
+    let x183 = x147 - x182;
+    let x184 = u3 * x2 * x5;
+    let x185 = u3 * x3;
+    let x186 = u3 * x2 * x4;
+    let x187 = u4 * x4;
+    let x188 = u4 * x5;
+    let x189 = x184 - x187;
+    let x190 = x186 + x188;
+    let x191 = u5 + x185;
+    let x192 = x5 * x190;
+    let x193 = x4 * x189;
+    let x194 = x192 - x193;
+    let x195 = x2 * x191;
+    let x196 = x5 * x189;
+    let x197 = x4 * x190;
+    let x198 = x196 + x197;
+    let x199 = u5 * x190;
+    let x200 = u5 * x189;
+    let x201 = ic31 * x190;
+    let x202 = ic11 * x189;
+    let x203 = x201 - x202;
+    let x204 = ic33 * x190;
+    let x205 = ic31 * x189;
+    let x206 = x204 - x205;
+    let x207 = u4 * x198;
+    let x208 = x191 * x206;
+    let x209 = x191 * x203;
+    let x210 = ic11 * x4;
+    let x211 = ic31 * x5;
+    let x212 = x210 + x211;
+    let x213 = ic31 * x4;
+    let x214 = ic33 * x5;
+    let x215 = x213 + x214;
+    let x216 = u5 + u6 + x185;
+    let x217 = x2 * x216;
+    let x218 = u3 * x11;
+    let x219 = u3 * x15;
+    let x220 = u4 * x4 * x6;
+    let x221 = u4 * x4 * x7;
+    let x222 = u5 * x7;
+    let x223 = u5 * x6;
+    let x224 = x218 + x220 + x222;
+    let x225 = x219 - x221 + x223;
+    let x226 = u7 + x186 + x188;
+    let x227 = x5 * x226;
+    let x228 = x10 * x224;
+    let x229 = x14 * x225;
+    let x230 = x3 * x4 * x226;
+    let x231 = x228 + x229 - x230;
+    let x232 = x11 * x224;
+    let x233 = x15 * x225;
+    let x234 = x2 * x4 * x226;
+    let x235 = x7 * x224;
+    let x236 = x6 * x225;
+    let x237 = x235 + x236;
+    let x238 = x4 * x226;
+    let x239 = x6 * x224;
+    let x240 = x7 * x225;
+    let x241 = x239 - x240;
+    let x242 = u7 * x225;
+    let x243 = u7 * x224;
+    let x244 = ie11 * x224;
+    let x245 = ie31 * x226;
+    let x246 = x244 + x245;
+    let x247 = ie22 * x225;
+    let x248 = ie31 * x224;
+    let x249 = ie33 * x226;
     let x250 = x248 + x249;
-    let x251 = x4 * x241;
-    let x252 = x6 * x239;
-    let x253 = x7 * x240;
-    let x254 = x252 - x253;
-    let x255 = u7 * x240;
-    let x256 = u7 * x239;
-    let x257 = ie11 * x239;
-    let x258 = ie31 * x241;
+    let x251 = x225 * x250;
+    let x252 = ie22 * x225 * x226;
+    let x253 = x226 * x246;
+    let x254 = x224 * x250;
+    let x255 = ie22 * x224 * x225;
+    let x256 = x225 * x246;
+    let x257 = ie11 * x11;
+    let x258 = ie31 * x2 * x4;
     let x259 = x257 + x258;
-    let x260 = ie22 * x240;
-    let x261 = ie31 * x239;
-    let x262 = ie33 * x241;
+    let x260 = ie22 * x15;
+    let x261 = ie31 * x11;
+    let x262 = ie33 * x2 * x4;
     let x263 = x261 + x262;
-    let x264 = x240 * x263;
-    let x265 = ie22 * x240 * x241;
-    let x266 = x241 * x259;
-    let x267 = x239 * x263;
-    let x268 = ie22 * x239 * x240;
-    let x269 = x240 * x259;
-    let x270 = ie11 * x13;
-    let x271 = ie31 * x2 * x4;
-    let x272 = x270 + x271;
-    let x273 = ie22 * x19;
-    let x274 = ie31 * x13;
-    let x275 = ie33 * x2 * x4;
-    let x276 = x274 + x275;
-    let x277 = ie11 * x4 * x6;
-    let x278 = ie31 * x5;
-    let x279 = x277 + x278;
-    let x280 = ie31 * x4 * x6;
-    let x281 = ie33 * x5;
-    let x282 = x280 + x281;
-    let x283 = u8 + x234 - x236 + x238;
-    let x284 = x16 * x283;
-    let x285 = x243 - x245 + x284;
-    let x286 = x6 * x283;
-    let x287 = x248 + x286;
-    let x288 = x7 * x283;
-    let x289 = x252 - x288;
-    let x290 = if11 * x239;
-    let x291 = if22 * x283;
-    let x292 = if22 * x241 * x283;
-    let x293 = if22 * x239 * x283;
-    let x294 = if11 * x13;
-    let x295 = if22 * x19;
-    let x296 = u5 * x37;
-    let x297 = u5 * x38;
-    let x298 = u9 + u3 * x2 * x76 + u4 * x73;
-    let x299 = x76 * x298;
-    let x300 = x3 * u9 * x38;
-    let x301 = x3 * u9 * x37;
-    let x302 = ih11 * x298;
-    let x303 = ih31 * x298;
-    let x304 = ih31 * x73;
-    let x305 = u3 * x105;
-    let x306 = u4 * x95;
-    let x307 = u5 * x88;
-    let x308 = u11 + x305 + x306 + x307;
-    let x309 = x88 * x308;
-    let x310 = x98 * x308;
-    let x311 = x40 * x308;
-    let x312 = x39 * x308;
-    let x313 = u11 * x36 * x41;
-    let x314 = u11 * x35 * x41;
-    let x315 = ij31 * x308;
-    let x316 = ij33 * x308;
-    let x317 = ij31 * x95;
-    let x318 = ij31 * x88;
-    let x319 = x4 * d4_lateral;
-    let x320 = x5 * d5_lateral;
-    let x321 = x319 + x320;
-    let x322 = x4 * d5_lateral;
-    let x323 = x5 * d4_lateral;
-    let x324 = rr - x322 + x323;
-    let x325 = d5_flexible_rider * x37 * x77;
-    let x326 = d5_flexible_rider * x37 * x73;
-    let x327 = x138 + x325;
-    let x328 = rr - x139 - x326;
-    let x329 = u10 * c10 * damping_factor;
-    let x330 = -x45 - x329;
-    let x331 = x76 * x330;
-    let x332 = x45 + x329;
-    let x333 = x76 * x332;
-    let x334 = u11 * c11 * damping_factor;
-    let x335 = -x46 - x334;
-    let x336 = x46 + x334;
-    let x337 = mc * (x0 * x3 * x68 - x1 * x60);
-    let x338 = mf * (x0 * x3 * x135 - x1 * x132);
-    let x339 = l3 * x51;
-    let x340 = -x103 - x104;
-    let x341 = l8 * x340;
-    let x342 = d3 * x51;
-    let x343 = -x71 - x72;
-    let x344 = u4 * d4_flexible_rider * x76;
-    let x345 = l5 * x343;
-    let x346 = x94 - x93;
-    let x347 = l8 * x346;
-    let x348 = x90 - x89;
-    let x349 = x3 * d4_flexible_rider * x76;
-    let x350 = d4_flexible_rider * x76;
-    let x351 = x59 - x58;
-    let x352 = -x31 - x131;
-    let x353 = l7 * x42 * x346;
-    let x354 = l8 * x348;
-    let x355 = x353 - x354;
-    let x356 = x0 * x192 + x1 * x3 * x355;
-    let x357 = -x8 - x9;
-    let x358 = l3 * x16;
-    let x359 = -x54 - x358;
-    let x360 = x2 * u9 * x38;
-    let x361 = x83 - x82;
-    let x362 = x5 * x36 * x88 + x4 * x35 * x88;
-    let x363 = x5 * x35 * x88;
-    let x364 = x4 * x36 * x88;
-    let x365 = x363 - x364;
-    let x366 = l8 * x365;
-    let x367 = l8 * x362;
-    let x368 = l8 * x361;
-    let x369 = x2 * x361 - x3 * x362;
-    let x370 = u9 * x37 * x167;
-    let x371 = l8 * x369;
-    let x372 = d5_flexible_rider * x35 * x38;
-    let x373 = d5_flexible_rider * x36 * x38;
-    let x374 = -x193 - x194;
-    let x375 = l7 * x42 * x365 - x159;
-    let x376 = l7 * x42 * x362 - x162;
-    let x377 = l7 * x42 * x361 - x161;
-    let x378 = x166 - x165;
-    let x379 = x38 * x198;
-    let x380 = x37 * x378 - x379;
-    let x381 = x1 * x192 - x0 * x3 * x355;
-    let x382 = u3 * x16;
-    let x383 = x51 * x239;
-    let x384 = x20 * x240;
-    let x385 = x20 * x283;
-    let x386 = ie11 * x10;
-    let x387 = ie31 * x3 * x4;
-    let x388 = x386 - x387;
-    let x389 = ie31 * x10;
-    let x390 = ie33 * x3 * x4;
-    let x391 = x389 - x390;
-    let x392 = x3 * ih11 * x76;
-    let x393 = ij33 * x102;
-    let x394 = -x201 - x203;
-    let x395 = x204 * x216;
-    let x396 = ic11 * x394;
-    let x397 = x217 + x396;
-    let x398 = x205 * x397;
-    let x399 = x219 * x394;
-    let x400 = ic33 * x204;
-    let x401 = ic31 * x394 + x400;
-    let x402 = x204 * x401;
-    let x403 = u5 * x394;
-    let x404 = x206 * x401;
-    let x405 = u4 * x3 * x4 * x6;
-    let x406 = u3 * x4 * x246;
-    let x407 = u4 * x5 * x250;
-    let x408 = u4 * x3 * x4 * x7;
-    let x409 = x204 * x259;
-    let x410 = u3 * x4 * x285;
-    let x411 = u4 * x5 * x287;
-    let x412 = u4 * x76;
-    let x413 = u3 * x2 * x343 + x412;
-    let x414 = x298 * x343;
-    let x415 = x76 * x413;
-    let x416 = u3 * x2 * x346 + u4 * x98;
-    let x417 = x308 * x346;
-    let x418 = x139 + x326;
-    let x419 = u3 * x51;
-    let x420 = x419 - x235 - x237;
-    let x421 = u7 * x420;
-    let x422 = x16 * x239;
-    let x423 = x10 * x240;
-    let x424 = x16 * x420;
-    let x425 = x422 + x423 + x240 * x357 + x424;
-    let x426 = x263 * x420;
-    let x427 = ie22 * x241 * x420;
-    let x428 = ie11 * x240 * x241;
-    let x429 = ie31 * x239 * x240;
-    let x430 = x259 * x420;
-    let x431 = ie11 * x240.powi(2i32);
-    let x432 = x422 + x423 + x424 + x283 * x357;
-    let x433 = if22 * x241 * x420;
-    let x434 = x3 * x361;
-    let x435 = x2 * x362;
-    let x436 = x434 + x435;
-    let x437 = u3 * x436;
-    let x438 = u4 * x365;
-    let x439 = u5 * x361;
-    let x440 = x437 + x438 + x439;
-    let x441 = x335 * x436;
-    let x442 = x336 * x436;
-    let x443 = ij33 * x436;
-    let x444 = x0 * x2 * fcl * x321;
-    let x445 = d5_flexible_rider * x37 * x76;
-    let x446 = -x350 - x445;
-    let x447 = ic11 * x5;
-    let x448 = x227 - x447;
-    let x449 = ic33 * x4;
-    let x450 = x449 - x225;
-    let x451 = ie11 * x5 * x6;
-    let x452 = ie31 * x4;
-    let x453 = ie31 * x5 * x6;
-    let x454 = ih11 * x76;
-    let x455 = ih31 * x76;
-    let x456 = ij33 * x98;
-    let x457 = x335 * x365;
-    let x458 = x336 * x365;
-    let x459 = ij33 * x365;
-    let x460 = x60 * x68;
-    let x461 = x132 * x135;
-    let x462 = x335 * x361;
-    let x463 = x336 * x361;
-    let x464 = ij33 * x361;
-    let x465 = x186 * x377;
-    let x466 = ij31 * x42;
-    let x467 = u4 * x62;
-    let x468 = u9 * d5_flexible_rider * x37;
-    let x469 = 2.0 * (u3 * x2 * x60) - 2.0 * (u4 * x68);
-    let x470 = u5 * x121;
-    let x471 = u5 * x4 * x128;
-    let x472 = 2.0 * x127 - 2.0 * x117;
-    let x473 = u5 * x5 * x128;
-    let x474 = u7 * x4 * x6 * x122;
-    let x475 = u7 * x7 * x122;
-    let x476 = u10 * l8;
-    let x477 = 2.0 * x174 - 2.0 * x476;
-    let x478 = x3 * x5 * x209;
-    let x479 = x3 * x4 * x209;
-    let x480 = x3 * x219;
-    let x481 = u7 * x19;
-    let x482 = x7 * x13;
-    let x483 = x6 * x19;
-    let x484 = x6 * x13;
-    let x485 = x7 * x19;
-    let x486 = u5 * (x484 - x485);
-    let x487 = x19 * x263;
-    let x488 = x240 * x276;
-    let x489 = u7 * x13;
-    let x490 = x2 * x4 * x259;
-    let x491 = x241 * x272;
-    let x492 = x13 * x263;
-    let x493 = x239 * x276;
-    let x494 = x19 * x259;
-    let x495 = x240 * x272;
-    let x496 = x2 * x76.powi(2i32);
-    let x497 = x98 * x105;
-    let x498 = x212 - x211 + 2.0 * (u3 * x2);
-    let x499 = ic22 * x498;
-    let x500 = x5 * x216;
-    let x501 = x205 * x226;
-    let x502 = x4 * x219;
-    let x503 = x204 * x229;
-    let x504 = x206 * x229;
-    let x505 = ic22 * x5 * x206;
-    let x506 = id22 * x5 * x230;
-    let x507 = u5 * x5 * x6;
-    let x508 = u7 * x4 * x7;
-    let x509 = x240 * x282;
-    let x510 = x4 * x7 * x263;
-    let x511 = u7 * x4 * x6;
-    let x512 = u5 * x5 * x7;
-    let x513 = x5 * x259;
-    let x514 = x241 * x279;
-    let x515 = x4 * x6 * x263;
-    let x516 = x239 * x282;
-    let x517 = x240 * x279;
-    let x518 = x36 * x73;
-    let x519 = ic22 * x205;
-    let x520 = id22 * x205;
-    let x521 = x7 * x10;
-    let x522 = x6 * x16;
-    let x523 = x521 + x522;
-    let x524 = x6.powi(2i32);
-    let x525 = if22 * x6 * x241;
-    let x526 = u9 * x38;
-    let x527 = x39 * x88;
-    let x528 = ie33 * x240;
-    let x529 = ie33 * x239;
-    let x530 = if11 * x283;
-    let x531 = if22 * x239;
-    let x532 = u4 * x38 * x76;
-    let x533 = id22 * x498;
-    let x534 = x58 - rr - x59;
-    let x535 = -rr - x30;
-    let x536 = x123 - rr - x30;
-    let x537 = x3 * x536;
-    let x538 = x537 - x29 - x112;
-    let x539 = d1 + x6 * x122;
-    let x540 = x4 * x539;
-    let x541 = x124 + x540;
-    let x542 = x31 - rr - x30;
-    let x543 = x3 * x542;
-    let x544 = x543 - x29;
-    let x545 = d1 + x33;
-    let x546 = x4 * x545;
-    let x547 = x28 + x546;
-    let x548 = x3 * x37 * x73;
-    let x549 = -x80 - x548;
-    let x550 = x139 - rr + x145;
-    let x551 = x3 * x550;
-    let x552 = l6 * x549;
+    let x264 = ie11 * x4 * x6;
+    let x265 = ie31 * x5;
+    let x266 = x264 + x265;
+    let x267 = ie31 * x4 * x6;
+    let x268 = ie33 * x5;
+    let x269 = x267 + x268;
+    let x270 = u8 + x219 - x221 + x223;
+    let x271 = x14 * x270;
+    let x272 = x228 - x230 + x271;
+    let x273 = x15 * x270;
+    let x274 = x6 * x270;
+    let x275 = x235 + x274;
+    let x276 = x7 * x270;
+    let x277 = x239 - x276;
+    let x278 = if22 * x270;
+    let x279 = if22 * x226 * x270;
+    let x280 = if22 * x224 * x270;
+    let x281 = if11 * x11;
+    let x282 = if22 * x15;
+    let x283 = u4 * x62;
+    let x284 = u5 * x33;
+    let x285 = u5 * x34;
+    let x286 = u9 + u3 * x2 * x65 + x283;
+    let x287 = x62 * x286;
+    let x288 = x65 * x286;
+    let x289 = x3 * u9 * x33;
+    let x290 = ih11 * x286;
+    let x291 = ih31 * x286;
+    let x292 = ih11 * x62;
+    let x293 = ih31 * x62;
+    let x294 = u3 * x89;
+    let x295 = u4 * x78;
+    let x296 = u5 * x73;
+    let x297 = u11 + x294 + x295 - x296;
+    let x298 = x78 * x297;
+    let x299 = x73 * x297;
+    let x300 = x81 * x297;
+    let x301 = x36 * x297;
+    let x302 = x35 * x297;
+    let x303 = u11 * x31 * x37;
+    let x304 = u11 * x32 * x37;
+    let x305 = ij31 * x297;
+    let x306 = ij33 * x297;
+    let x307 = ij31 * x78;
+    let x308 = ij31 * x73;
+    let x309 = x4 * d4_lateral + x5 * d5_lateral;
+    let x310 = x4 * d5_lateral;
+    let x311 = x5 * d4_lateral;
+    let x312 = rr - x310 + x311;
+    let x313 = d5_flexible_rider * x33 * x65;
+    let x314 = d5_flexible_rider * x33 * x62;
+    let x315 = u4 * d4_flexible_rider * x65;
+    let x316 = x3 * d4_flexible_rider * x65;
+    let x317 = x0 * x121;
+    let x318 = x0 * x179 - x1 * x3 * x167;
+    let x319 = l3 * x14;
+    let x320 = x46 + x319;
+    let x321 = x2 * u9 * x34;
+    let x322 = u9 * x33 * x153;
+    let x323 = d5_flexible_rider * x31 * x34;
+    let x324 = d5_flexible_rider * x32 * x34;
+    let x325 = x144 + l7 * x38 * x76;
+    let x326 = x148 + l7 * x38 * x77;
+    let x327 = x34 * x156;
+    let x328 = x180 - x327;
+    let x329 = x1 * x121;
+    let x330 = x1 * x179 + x0 * x3 * x167;
+    let x331 = u3 * x14;
+    let x332 = ie11 * x10;
+    let x333 = ie31 * x3 * x4;
+    let x334 = x332 - x333;
+    let x335 = ie31 * x10;
+    let x336 = ie33 * x3 * x4;
+    let x337 = x335 - x336;
+    let x338 = x3 * ih11 * x65;
+    let x339 = ij33 * x88;
+    let x340 = ic33 * x189;
+    let x341 = x201 + x340;
+    let x342 = x191 * x341;
+    let x343 = ic11 * x190;
+    let x344 = x205 + x343;
+    let x345 = x189 * x203;
+    let x346 = x190 * x344;
+    let x347 = x190 * x206;
+    let x348 = x189 * x341;
+    let x349 = u4 * x3 * x4 * x6;
+    let x350 = u4 * x3 * x4 * x7;
+    let x351 = x189 * x246;
+    let x352 = u4 * x65;
+    let x353 = u3 * x2 * x62 - x352;
+    let x354 = x65 * x353;
+    let x355 = u3 * x2 * x78 - u4 * x81;
+    let x356 = x88 * x355;
+    let x357 = x14 * x224;
+    let x358 = x10 * x225;
+    let x359 = ie31 * x225.powi(2i32);
+    let x360 = ie22 * x224 * x226;
+    let x361 = ie11 * x225 * x226;
+    let x362 = ie31 * x224 * x225;
+    let x363 = ie11 * x225.powi(2i32);
+    let x364 = x224 * x246;
+    let x365 = x10 * x270;
+    let x366 = x357 + x365;
+    let x367 = x358 - x365;
+    let x368 = if22 * x224 * x226;
+    let x369 = x235 - x274;
+    let x370 = u3 * x85;
+    let x371 = u4 * x76;
+    let x372 = u5 * x70;
+    let x373 = x370 + x371 + x372;
+    let x374 = d5_flexible_rider * x34 * x65;
+    let x375 = ij33 * x85;
+    let x376 = x1 * x2 * fcl * x312;
+    let x377 = x0 * x2 * fcl * x309;
+    let x378 = ic11 * x5;
+    let x379 = x213 - x378;
+    let x380 = ic33 * x4;
+    let x381 = x211 - x380;
+    let x382 = ie11 * x5 * x6;
+    let x383 = ie31 * x4;
+    let x384 = ie31 * x5 * x6;
+    let x385 = ih11 * x65;
+    let x386 = ih31 * x65;
+    let x387 = ij33 * x81;
+    let x388 = d5_flexible_rider * x34 * x62;
+    let x389 = ij33 * x76;
+    let x390 = ij33 * x70;
+    let x391 = x173 * x183;
+    let x392 = ij31 * x38;
+    let x393 = u9 * d5_flexible_rider * x33;
+    let x394 = 2.0 * (u4 * x49) + 2.0 * (u3 * x2 * x52);
+    let x395 = u5 * x106;
+    let x396 = u5 * x5 * x115;
+    let x397 = 2.0 * x103 - 2.0 * x114;
+    let x398 = u5 * x4 * x115;
+    let x399 = u7 * x4 * x6 * x107;
+    let x400 = u7 * x7 * x107;
+    let x401 = u10 * l8;
+    let x402 = 2.0 * x161 - 2.0 * x401;
+    let x403 = x3 * x5 * x194;
+    let x404 = x3 * x4 * x194;
+    let x405 = x3 * x206;
+    let x406 = u7 * x15;
+    let x407 = x7 * x11;
+    let x408 = x6 * x15;
+    let x409 = x6 * x11;
+    let x410 = x7 * x15;
+    let x411 = x409 - x410;
+    let x412 = u5 * x411;
+    let x413 = x15 * x250;
+    let x414 = x225 * x263;
+    let x415 = u7 * x11;
+    let x416 = x2 * x4 * x246;
+    let x417 = x226 * x259;
+    let x418 = x11 * x250;
+    let x419 = x224 * x263;
+    let x420 = x15 * x246;
+    let x421 = x225 * x259;
+    let x422 = x81 * x89;
+    let x423 = x191 * x215;
+    let x424 = ic22 * x5 * x191;
+    let x425 = x196 + x197 - 2.0 * (u3 * x2);
+    let x426 = ic22 * x425;
+    let x427 = x5 * x203;
+    let x428 = x190 * x212;
+    let x429 = x189 * x215;
+    let x430 = x4 * x206;
+    let x431 = id22 * x5 * x216;
+    let x432 = x225 * x269;
+    let x433 = x4 * x7 * x250;
+    let x434 = u7 * x4 * x6;
+    let x435 = u5 * x5 * x7;
+    let x436 = x5 * x246;
+    let x437 = x226 * x266;
+    let x438 = x4 * x6 * x250;
+    let x439 = x224 * x269;
+    let x440 = x225 * x266;
+    let x441 = x78.powi(2i32);
+    let x442 = x32 * x70 * x78;
+    let x443 = ic22 * x190;
+    let x444 = id22 * x190;
+    let x445 = x7 * x10;
+    let x446 = x6 * x14;
+    let x447 = x445 + x446;
+    let x448 = x6.powi(2i32);
+    let x449 = if22 * x6 * x226;
+    let x450 = u9 * x34;
+    let x451 = x73 * x88;
+    let x452 = ie33 * x225;
+    let x453 = ie33 * x224;
+    let x454 = if11 * x270;
+    let x455 = if22 * x224;
+    let x456 = u4 * x34 * x65;
+    let x457 = u4 * x33 * x65;
+    let x458 = id22 * x2 * x194;
+    let x459 = id22 * x425;
+    let x460 = l6 * x33 * x65;
+    let x461 = x124 - x128 + x460;
+    let x462 = x3 * x33 * x62;
+    let x463 = x67 + x462;
+    let x464 = rr - x125 - x131;
+    let x465 = x3 * x464;
+    let x466 = l6 * x463;
+    let x467 = x465 - x466;
+    let x468 = x31 * x37 - x32 * x38 * x73;
+    let x469 = x32 * x37 + x31 * x38 * x73;
+    let x470 = x4 * x468 + x5 * x469;
+    let x471 = l7 * x470;
+    let x472 = x124 - x144 + x313 - x471;
+    let x473 = x4 * x469;
+    let x474 = x5 * x468;
+    let x475 = x473 - x474;
+    let x476 = x2 * x38 * x70;
+    let x477 = x3 * x475;
+    let x478 = x476 - x477;
+    let x479 = rr - x125;
+    let x480 = x3 * x479;
+    let x481 = d5_flexible_rider * x463;
+    let x482 = l7 * x478;
+    let x483 = x145 - x480 + x481 - x482;
+    let x484 = rr + x26;
+    let x485 = rr + x26 - x108;
+    let x486 = x3 * x485;
+    let x487 = x24 + x97 + x486;
+    let x488 = d1 + x6 * x107;
+    let x489 = x4 * x488;
+    let x490 = x109 + x489;
+    let x491 = x1 * x490;
+    let x492 = rr + x26 - x27;
+    let x493 = x3 * x492;
+    let x494 = x24 + x493;
+    let x495 = rr * md * x0 * x3 - mh * (x1 * x461 - x0 * x467)
+        - mj * (x1 * x472 + x0 * x483) + mc * (x58 + x0 * x3 * x54)
+        + me * (x0 * x487 + x491) + mf * (x329 + x0 * x494);
+    let x496 = x5 * x488;
+    let x497 = rr - x108 + x496;
+    let x498 = x3 * x7 * x107;
+    let x499 = x2 * x497;
+    let x500 = x498 - x499;
+    let x501 = rr - x27 + x117;
+    let x502 = x2 * x501;
+    let x503 = x116 - x502;
+    let x504 = l6 * x33 * x62;
+    let x505 = rr - x125 - x131 - x504;
+    let x506 = x2 * x505;
+    let x507 = x142 + x506;
+    let x508 = l7 * x475;
+    let x509 = rr - x125 - x148 - x314 - x508;
+    let x510 = x39 + x147 - x182;
+    let x511 = x2 * x509;
+    let x512 = x3 * x510;
+    let x513 = x511 + x512;
+    let x514 = mc * x54 + rr * md;
+    let x515 = me * x1 * x500 + mf * x1 * x503 - x1 * mh * x507 - x1 * mj * x513
+        - x1 * x2 * x514;
+    let x516 = x108 - x496;
+    let x517 = d4_flexible_rider + l6 * x33;
+    let x518 = x31 * x517;
+    let x519 = x134 + x518;
+    let x520 = x32 * x517;
+    let x521 = x132 - x520;
+    let x522 = x4 * x519;
+    let x523 = x5 * x521;
+    let x524 = x522 - x523;
+    let x525 = x5 * x519;
+    let x526 = x4 * x521;
+    let x527 = x525 + x526;
+    let x528 = d4_flexible_rider + x40 + x174;
+    let x529 = x31 * x528;
+    let x530 = l7 * x469;
+    let x531 = x529 + x530;
+    let x532 = x32 * x528;
+    let x533 = l7 * x468;
+    let x534 = x532 - x533;
+    let x535 = x4 * x531;
+    let x536 = x5 * x534;
+    let x537 = x535 + x536;
+    let x538 = x4 * x534;
+    let x539 = x5 * x531;
+    let x540 = x538 - x539;
+    let x541 = me * (x0 * x516 - x1 * x3 * x490);
+    let x542 = x92 + x122 + x541 + mh * (x0 * x524 - x1 * x3 * x527)
+        + mj * (x0 * x537 + x1 * x3 * x540);
+    let x543 = x3 * x5 * x7 * x107 - x2 * x6 * x107;
+    let x544 = d3 * mf * (x0 * x4 * x7 + x1 * x14);
+    let x545 = me * (x110 - x1 * x543) + x544;
+    let x546 = x3 * x34 * x62;
+    let x547 = x66 - x546;
+    let x548 = x33 * x65 * x153;
+    let x549 = x34 * x65 * x164;
+    let x550 = x548 - x549;
+    let x551 = x33 * x62 * x153;
+    let x552 = x34 * x62 * x164;
     let x553 = x551 - x552;
-    let x554 = l6 * x37 * x77;
-    let x555 = x138 + x142 + x554;
-    let x556 = x42 * x84;
-    let x557 = x108 + x35 * x42 * x87;
-    let x558 = x107 - x36 * x42 * x87;
-    let x559 = x4 * x557;
-    let x560 = x5 * x558;
-    let x561 = x559 - x560;
-    let x562 = x2 * x42 * x84;
-    let x563 = x3 * x561;
-    let x564 = x562 - x563;
-    let x565 = x139 - rr;
-    let x566 = x3 * x565;
-    let x567 = d5_flexible_rider * x549;
-    let x568 = l7 * x564;
-    let x569 = x566 - x160 - x567 - x568;
-    let x570 = x4 * x558;
-    let x571 = x5 * x557;
-    let x572 = x570 + x571;
-    let x573 = l7 * x572;
-    let x574 = x138 + x159 + x325 + x573;
-    let x575 = mc * (x0 * x3 * x534 - x1 * x57) - rr * md * x0 * x3
-        + me * (x0 * x538 - x1 * x541) + mf * (x0 * x544 - x1 * x547)
-        + mh * (x0 * x553 - x1 * x555) + mj * (x0 * x569 - x1 * x574);
-    let x576 = x5 * x539;
-    let x577 = -d2 - l4;
-    let x578 = x4 * x577;
-    let x579 = rr + x576 + x578;
-    let x580 = x3 * x7 * x122;
-    let x581 = x2 * x579;
-    let x582 = x580 - x581;
-    let x583 = x5 * x545;
-    let x584 = rr - x31 + x583;
-    let x585 = x2 * x584;
-    let x586 = x130 - x585;
-    let x587 = l6 * x37 * x73;
-    let x588 = rr - x139 - x145 - x587;
-    let x589 = x2 * x588;
-    let x590 = -x157 - x589;
-    let x591 = x161 - x43 + x195;
-    let x592 = l7 * x561;
-    let x593 = rr - x139 - x162 - x326 - x592;
-    let x594 = x3 * x591;
-    let x595 = x2 * x593;
-    let x596 = x594 - x595;
-    let x597 = mc * x62;
-    let x598 = rr * md;
-    let x599 = -x597 - x598;
-    let x600 = x1 * x2 * x599 + me * x1 * x582 + mf * x1 * x586 + x1 * mh * x590
-        + x1 * mj * x596;
-    let x601 = -d3 - l3;
-    let x602 = x6 * x601 - d1;
-    let x603 = x5 * x602;
-    let x604 = x123 + x603;
-    let x605 = x4 * x602;
-    let x606 = x605 - x124;
-    let x607 = x0 * x604;
-    let x608 = d4_flexible_rider + l6 * x37;
-    let x609 = x35 * x608;
-    let x610 = x148 + x609;
-    let x611 = x36 * x608;
-    let x612 = x611 - x146;
-    let x613 = x4 * x610;
-    let x614 = x5 * x612;
-    let x615 = x613 + x614;
-    let x616 = x4 * x612;
-    let x617 = x5 * x610;
-    let x618 = x616 - x617;
-    let x619 = d4_flexible_rider + x44 + x188;
-    let x620 = x35 * x619;
-    let x621 = l7 * x557;
-    let x622 = x620 + x621;
-    let x623 = x36 * x619;
-    let x624 = l7 * x558;
-    let x625 = x623 - x624;
-    let x626 = x4 * x622;
-    let x627 = x5 * x625;
-    let x628 = x626 + x627;
-    let x629 = x4 * x625;
-    let x630 = x5 * x622;
-    let x631 = x629 - x630;
-    let x632 = x109 + x137 + me * (x607 + x1 * x3 * x606)
-        + mh * (x0 * x615 + x1 * x3 * x618) + mj * (x0 * x628 + x1 * x3 * x631);
-    let x633 = x2 * x6 * x122;
-    let x634 = x3 * x5 * x7 * x122 - x633;
-    let x635 = me * (x1 * x634 - x0 * x4 * x7 * x122) + d3 * mf * (x1 * x50 - x69);
-    let x636 = x38 * x77;
-    let x637 = x38 * x73;
-    let x638 = x3 * x38 * x73;
-    let x639 = x78 - x638;
-    let x640 = x38 * x77 * x177;
-    let x641 = x37 * x77 * x167;
-    let x642 = x640 + x641;
-    let x643 = x38 * x73 * x177;
-    let x644 = x37 * x73 * x167;
-    let x645 = x643 + x644;
-    let x646 = x3 * x645 - x2 * x186;
-    let x647 = l6 * mh * (x1 * x639 - x0 * x38 * x77) + mj * (x1 * x646 + x0 * x642);
-    let x648 = x3 * x192 - x2 * x189;
-    let x649 = x0 * x180 + x1 * x648;
-    let x650 = -(x35 * x42) - x36 * x41 * x87;
-    let x651 = x35 * x41 * x87 - x36 * x42;
-    let x652 = x4 * x650;
-    let x653 = x5 * x651;
-    let x654 = x652 + x653;
-    let x655 = x4 * x651;
-    let x656 = x5 * x650;
-    let x657 = x655 - x656;
-    let x658 = x3 * x657;
-    let x659 = x2 * x41 * x84;
-    let x660 = x658 - x659;
-    let x661 = x0 * x654;
-    let x662 = x1 * x660 + x661;
-    let x663 = x1 * x604;
-    let x664 = x659 - x658;
-    let x665 = x1 * x654;
-    let x666 = x2 * x450;
-    let x667 = x2 * x448;
-    let x668 = x2 * x37 * x73;
-    let x669 = x668 - x81;
-    let x670 = x2 * ih11 * x76 + ih31 * x669;
-    let x671 = x2 * x38 * x73;
-    let x672 = x79 + x671;
-    let x673 = x2 * ih31 * x76 + ih33 * x669;
-    let x674 = x3 * x42 * x84;
-    let x675 = x2 * x561;
-    let x676 = x674 + x675;
-    let x677 = ij31 * x105 + ij11 * x676;
-    let x678 = x3 * x41 * x84;
-    let x679 = x2 * x657;
-    let x680 = x678 + x679;
-    let x681 = ij33 * x105 + ij31 * x676;
-    let x682 = x76 * x670;
-    let x683 = ih11 * x73 + ih31 * x37 * x77;
-    let x684 = ih33 * x37 * x77;
-    let x685 = x304 + x684;
-    let x686 = ij11 * x572;
-    let x687 = x317 + x686;
-    let x688 = ij33 * x95 + ij31 * x572;
-    let x689 = ij11 * x42 * x84;
-    let x690 = x318 + x689;
-    let x691 = ij33 * x88 + ij31 * x42 * x84;
-    let x692 = x2 * x351;
-    let x693 = u3 * (x2 * (-x49 - x467) - x61 - u4 * x2 * x351 - 2.0 * (u5 * x3 * x57))
-        + u5.powi(2i32) * x68;
-    let x694 = x3 * x351;
-    let x695 = 2.0 * (u5 * x60) + u3 * (-x24 - x694);
-    let x696 = u5.powi(2i32) * x351;
-    let x697 = u4.powi(2i32) * x62;
-    let x698 = u3 * x3 * x695;
-    let x699 = x696 + x697 - x698;
-    let x700 = u4 * u5 * x68;
-    let x701 = u3 * x2 * x695;
-    let x702 = x701 - 2.0 * x700;
-    let x703 = x3 * x699 - x2 * x702;
-    let x704 = u4.powi(2i32);
-    let x705 = -u3.powi(2i32) - x704;
-    let x706 = u7 * x5;
-    let x707 = -u4 - x706;
-    let x708 = u5 * x4 * x6;
-    let x709 = x7 * x707 + x708;
-    let x710 = x3 * x709;
-    let x711 = u7 + x203;
-    let x712 = x2 * x6 * x711;
-    let x713 = x710 + x712;
-    let x714 = l3 * x713;
-    let x715 = x28 + x110 + x111 + x546;
-    let x716 = rr - x31 - x115 + x116 + x583;
-    let x717 = u4 * x716;
-    let x718 = u4 * x7 * x122;
-    let x719 = u5 * x5 * x121;
-    let x720 = u5 * x4 * x602;
-    let x721 = x719 - x720;
-    let x722 = u7 * x122;
-    let x723 = 2.0 * x475 - x470;
-    let x724 = x2 * x542;
-    let x725 = u4 * x2 * x542;
-    let x726 = -x27 - x28;
-    let x727 = u5 * x3 * x726;
-    let x728 = d3 * x713;
-    let x729 = u7 * x16 * x122;
-    let x730 = u5.powi(2i32) * x602;
-    let x731 = u7.powi(2i32) * x6 * x122;
-    let x732 = u5 * x5 * x723;
-    let x733 = u3
-        * (u4 * x3 * x7 * x122 - l4 * (u5 * x3 * x5 - u4 * x2 * x4) - x714 - u3 * x715
-            - u4 * x2 * x716 - x3 * x721 + x725 + x727 - x728 - x729)
-        + x4 * (x730 - x731) + x732;
-    let x734 = u5 * x4 * x121;
-    let x735 = u5 * x5 * x602;
-    let x736 = u5 * x132;
-    let x737 = -x118 - x722;
-    let x738 = x4 * x7 * x737;
-    let x739 = u5 * (x115 - x116) - x119 + u3 * (x113 - x29 - x112 + x543) + x734 + x735
-        + x736 + x738;
-    let x740 = u7 * x6 * x122;
-    let x741 = u4 * (x717 + 2.0 * x740);
-    let x742 = x731 - x730;
-    let x743 = x5 * x742;
-    let x744 = u3 * x3 * x739;
-    let x745 = u5 * x4 * x723;
-    let x746 = x741 + x743 - x744 + x745;
-    let x747 = u5 * (-x110 - x111);
-    let x748 = u5 * x547;
-    let x749 = u4 * (x719 - x120 - x718 - x720 - x747 + x748 + x5 * x7 * x737);
-    let x750 = u3 * x2 * x739;
-    let x751 = u7.powi(2i32) * x7 * x122;
-    let x752 = x749 + x750 - x751;
-    let x753 = x3 * x746 - x2 * x752;
-    let x754 = u4 * x2 * x584;
-    let x755 = x125 - x471;
-    let x756 = 2.0 * x127 - x117;
-    let x757 = u7 * x16;
-    let x758 = d3 * (-x710 - x712 - x757);
-    let x759 = u3
-        * (u4 * d3 * x3 * x7 + x725 + x727 - u3 * x547 - x754 - x3 * x755 + x758);
-    let x760 = u5.powi(2i32) * x128;
-    let x761 = x4 * (x760 - x136);
-    let x762 = u5 * x5 * x756;
-    let x763 = x759 + x761 + x762;
-    let x764 = x47 - 2.0 * x48 + x473 + x736 + u3 * x544;
-    let x765 = u4 * (2.0 * x126 + u4 * x584);
-    let x766 = x136 - x760;
-    let x767 = x5 * x766;
-    let x768 = u3 * x3 * x764;
-    let x769 = u5 * x4 * x756;
-    let x770 = x765 + x767 - x768 + x769;
-    let x771 = -u4 - 2.0 * x706;
-    let x772 = u4 * (x125 - x471 + x748 + d3 * x7 * x771);
-    let x773 = u3 * x2 * x764;
-    let x774 = x772 - x133 + x773;
-    let x775 = x3 * x770 - x2 * x774;
-    let x776 = u5 * x37 * x76;
-    let x777 = x38 * x343;
-    let x778 = u9 * x38 * x343;
-    let x779 = x776 + x778;
-    let x780 = x81 - x668;
-    let x781 = u4 * x780;
-    let x782 = x3 * x779;
-    let x783 = x781 - x153 - x782;
-    let x784 = u5 * x343;
-    let x785 = u4 * x588;
-    let x786 = u5 * x5 * x154;
-    let x787 = u5 * x4 * x155;
-    let x788 = x786 - x787;
-    let x789 = u5 * x155 - 2.0 * x152;
-    let x790 = -(2.0 * x151) - u5 * x154;
-    let x791 = x2 * x565;
-    let x792 = u4 * x2 * x565;
-    let x793 = u5 * x3 * d4_flexible_rider * x76;
+    let x554 = x2 * x173 + x3 * x553;
+    let x555 = l6 * mh * (x1 * x547 + x0 * x34 * x65);
+    let x556 = x555 + mj * (x1 * x554 - x0 * x550);
+    let x557 = x2 * x176;
+    let x558 = x557 + x3 * x179;
+    let x559 = x0 * x167 + x1 * x558;
+    let x560 = x32 * x38 - x31 * x37 * x73;
+    let x561 = x31 * x38 + x32 * x37 * x73;
+    let x562 = x4 * x561;
+    let x563 = x5 * x560;
+    let x564 = x562 + x563;
+    let x565 = x5 * x561;
+    let x566 = x4 * x560;
+    let x567 = x565 - x566;
+    let x568 = x3 * x567;
+    let x569 = x568 - x2 * x37 * x70;
+    let x570 = x1 * x569 - x0 * x564;
+    let x571 = x0 * x490;
+    let x572 = rr * md * x1 * x3 - mc * (x59 - x1 * x3 * x54) - me * (x571 - x1 * x487)
+        - mf * (x317 - x1 * x494) + mh * (x1 * x467 + x0 * x461)
+        + mj * (x0 * x472 - x1 * x483);
+    let x573 = x0 * x2 * x514 + x0 * mh * x507 + x0 * mj * x513 - me * x0 * x500
+        - mf * x0 * x503;
+    let x574 = me * (x1 * x516 + x0 * x3 * x490);
+    let x575 = x93 + x123 + x574 + mh * (x1 * x524 + x0 * x3 * x527)
+        + mj * (x1 * x537 - x0 * x3 * x540);
+    let x576 = d3 * mf * (x0 * x14 - x1 * x4 * x7);
+    let x577 = x576 - me * (x111 + x0 * x543);
+    let x578 = l6 * mh * (x1 * x34 * x65 - x0 * x547);
+    let x579 = x578 - mj * (x1 * x550 + x0 * x554);
+    let x580 = x1 * x167 - x0 * x558;
+    let x581 = x1 * x564 + x0 * x569;
+    let x582 = x2 * x381;
+    let x583 = x2 * x379;
+    let x584 = x3 * x34 - x2 * x33 * x62;
+    let x585 = x2 * ih11 * x65 - ih31 * x584;
+    let x586 = x3 * x33 + x2 * x34 * x62;
+    let x587 = x2 * ih31 * x65 - ih33 * x584;
+    let x588 = x3 * x38 * x70 + x2 * x475;
+    let x589 = ij31 * x89 + ij11 * x588;
+    let x590 = x3 * x37 * x70 + x2 * x567;
+    let x591 = ij33 * x89 + ij31 * x588;
+    let x592 = x65 * x585;
+    let x593 = ie33 + if11;
+    let x594 = ih31 * x33 * x65;
+    let x595 = x292 - x594;
+    let x596 = ih33 * x33 * x65;
+    let x597 = x293 - x596;
+    let x598 = ij11 * x470;
+    let x599 = x307 + x598;
+    let x600 = ij33 * x78 + ij31 * x470;
+    let x601 = ie22 - if11 + if22;
+    let x602 = ij11 * x38 * x70;
+    let x603 = x308 - x602;
+    let x604 = ij33 * x73 - ij31 * x38 * x70;
+    let x605 = x5 * x121;
+    let x606 = x564.powi(2i32);
+    let x607 = x3 * x52;
+    let x608 = u3 * (x18 - x607) - 2.0 * (u5 * x52);
+    let x609 = u4.powi(2i32) * x54;
+    let x610 = u3 * x3 * x608;
+    let x611 = u5.powi(2i32) * x52;
+    let x612 = x609 + x610 - x611;
+    let x613 = u4 * rr + u4 * x54;
+    let x614 = u5.powi(2i32) * x49;
+    let x615 = u3 * (x53 + 2.0 * (u5 * x3 * x49) - u4 * x2 * x52 + x2 * x613) + x614;
+    let x616 = u4 * u5 * x49;
+    let x617 = u3 * x2 * x608;
+    let x618 = 2.0 * x616 - x617;
+    let x619 = x3 * x612 - x2 * x618;
+    let x620 = u4.powi(2i32);
+    let x621 = u3.powi(2i32) + x620;
+    let x622 = rr - x27 - x101 + x102 + x117;
+    let x623 = u4 * x622;
+    let x624 = u7 * x107;
+    let x625 = u5 * (x101 - x102);
+    let x626 = u5 * x4 * x106;
+    let x627 = u5 * x5 * x488;
+    let x628 = u7 * d3 + x624;
+    let x629 = x4 * x7 * x628;
+    let x630 = u5 * x118;
+    let x631 = x104 - x625 + u3 * (x24 + x97 - x98 + x493) - x626 + x627 + x629 - x630;
+    let x632 = x395 - 2.0 * x400;
+    let x633 = u7 * x6 * x107;
+    let x634 = u4 * (x623 + 2.0 * x633);
+    let x635 = u7.powi(2i32) * x6 * x107;
+    let x636 = u5.powi(2i32) * x488 + x635;
+    let x637 = x5 * x636;
+    let x638 = u3 * x3 * x631;
+    let x639 = u5 * x4 * x632;
+    let x640 = x634 + x637 + x638 - x639;
+    let x641 = u7 * x5;
+    let x642 = u4 + x641;
+    let x643 = u5 * x4 * x6 - x7 * x642;
+    let x644 = x3 * x643;
+    let x645 = u7 + x188;
+    let x646 = x2 * x6 * x645;
+    let x647 = x644 + x646;
+    let x648 = l3 * x647;
+    let x649 = x22 + x94 + x95 + x120;
+    let x650 = u4 * x7 * x107;
+    let x651 = u5 * x5 * x106;
+    let x652 = u5 * x4 * x488;
+    let x653 = x651 + x652;
+    let x654 = x2 * x492;
+    let x655 = u4 * x2 * x492;
+    let x656 = u5 * x3 * x23;
+    let x657 = d3 * x647;
+    let x658 = u7 * x14 * x107;
+    let x659 = x4 * x636;
+    let x660 = u5 * x5 * x632;
+    let x661 = u3
+        * (x648 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * x649 + u4 * x2 * x622
+            - u4 * x3 * x7 * x107 + x3 * x653 + x655 + x656 + x657 + x658) + x659 + x660;
+    let x662 = u5 * x96;
+    let x663 = u5 * x121;
+    let x664 = x5 * x7 * x628;
+    let x665 = u3 * x2 * x631;
+    let x666 = u7.powi(2i32) * x7 * x107;
+    let x667 = u4 * (x105 + x650 - x651 - x652 - x662 - x663 + x664);
+    let x668 = x665 + x666 + x667;
+    let x669 = x3 * x640 + x2 * x668;
+    let x670 = x41 - 2.0 * x42 - x396 + x630 - u3 * x494;
+    let x671 = x103 - 2.0 * x114;
+    let x672 = u4 * (2.0 * x113 + u4 * x501);
+    let x673 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x115;
+    let x674 = x5 * x673;
+    let x675 = u3 * x3 * x670;
+    let x676 = u5 * x4 * x671;
+    let x677 = x672 + x674 - x675 - x676;
+    let x678 = u4 * x2 * x501;
+    let x679 = x112 + x398;
+    let x680 = u7 * x14;
+    let x681 = d3 * (x644 + x646 + x680);
+    let x682 = x4 * x673;
+    let x683 = u5 * x5 * x671;
+    let x684 = u3
+        * (u4 * d3 * x3 * x7 - x655 - x656 - u3 * x121 - x678 - x3 * x679 - x681);
+    let x685 = x682 + x683 - x684;
+    let x686 = u4 + 2.0 * x641;
+    let x687 = u4 * (x112 + x398 + x663 - d3 * x7 * x686);
+    let x688 = u3 * x2 * x670;
+    let x689 = x119 - x687 - x688;
+    let x690 = x3 * x677 + x2 * x689;
+    let x691 = u5 * x62;
+    let x692 = u5 * x33 * x65;
+    let x693 = u9 * x34 * x62;
+    let x694 = x692 - x693;
+    let x695 = x3 * x694;
+    let x696 = u4 * x584;
+    let x697 = x139 + x695 - x696;
+    let x698 = u4 * x505;
+    let x699 = u5 * x5 * x140;
+    let x700 = u5 * x4 * x141;
+    let x701 = x699 - x700;
+    let x702 = 2.0 * x138 - u5 * x141;
+    let x703 = 2.0 * x137 + u5 * x140;
+    let x704 = x2 * x479;
+    let x705 = u4 * x2 * x479;
+    let x706 = u5 * x3 * d4_flexible_rider * x65;
+    let x707 = u3
+        * (u4 * x3 * l6 * x34 - l5 * (u4 * x2 * x65 - u5 * x3 * x62) - l6 * x697
+            - u3 * x461 + u4 * x2 * x505 + x3 * x701 + x705 - u9 * l6 * x547 - x706);
+    let x708 = u5 * x4 * x702;
+    let x709 = u5 * x5 * x703;
+    let x710 = u9.powi(2i32) * l6 * x33 * x65;
+    let x711 = x707 + x708 + x709 - x710;
+    let x712 = u5 * l5 * x62;
+    let x713 = l6 * x694;
+    let x714 = u5 * x33 * x62;
+    let x715 = u9 * x34 * x65;
+    let x716 = x714 + x715;
+    let x717 = l6 * x716;
+    let x718 = u5 * l5 * x65;
+    let x719 = u5 * x4 * x140;
+    let x720 = u5 * x5 * x141;
+    let x721 = u5 * d4_flexible_rider * x62;
+    let x722 = u9 * l6 * x34 * x65;
+    let x723 = x717 + x718 + u3 * (x129 + x466 - x480) + x719 + x720 + x721 + x722;
+    let x724 = u4 * x34;
+    let x725 = u5 * d4_flexible_rider * x65;
+    let x726 = u4 * (x699 - x700 + x712 - x713 + l6 * (x693 + x724) - x725);
+    let x727 = u3 * x2 * x723;
+    let x728 = x143 + x726 + x727;
+    let x729 = u4 * (2.0 * x136 - x698);
+    let x730 = u3 * x3 * x723;
+    let x731 = u5 * x5 * x702;
+    let x732 = u5 * x4 * x703;
+    let x733 = u9.powi(2i32) * l6 * x33 * x62;
+    let x734 = x729 + x730 - x731 + x732 + x733;
+    let x735 = x2 * x728 + x3 * x734;
+    let x736 = u9 * x73;
+    let x737 = u10 * x73;
+    let x738 = x736 + x737;
+    let x739 = u11 * x37 * x70;
+    let x740 = x38 * x738;
+    let x741 = x739 - x740;
+    let x742 = u9 * x70;
+    let x743 = u10 * x70;
+    let x744 = x742 + x743;
+    let x745 = x38 * x744;
+    let x746 = u11 * x37 * x73;
+    let x747 = x745 + x746;
+    let x748 = x31 * x747;
+    let x749 = x162 - x748;
+    let x750 = x32 * x747;
+    let x751 = x163 + x750;
+    let x752 = u5 * x470;
+    let x753 = x4 * x749;
+    let x754 = x5 * x751;
+    let x755 = x752 + x753 - x754;
+    let x756 = x2 * x741;
+    let x757 = x3 * x755;
+    let x758 = u4 * x588;
+    let x759 = x5 * x32 * x738;
+    let x760 = x4 * x31 * x738;
+    let x761 = u5 * x78;
+    let x762 = x759 + x760 + x761;
+    let x763 = u4 * x89;
+    let x764 = x2 * x744;
+    let x765 = x3 * x762;
+    let x766 = u4 * x509;
+    let x767 = u4 * x510;
+    let x768 = d4_flexible_rider + x40;
+    let x769 = x31 * x768;
+    let x770 = x150 + x530 + x769;
+    let x771 = x32 * x768;
+    let x772 = x149 - x533 + x771;
+    let x773 = u5 * x5 * x770;
+    let x774 = u5 * x4 * x772;
+    let x775 = x773 - x774;
+    let x776 = u9 * x164 * x547;
+    let x777 = u9 * x153 * x463;
+    let x778 = u9 * x34 * x164;
+    let x779 = x322 - x778;
+    let x780 = u9 * d5_flexible_rider * x31 * x34 - u5 * x772 + l7 * x749
+        + l8 * x31 * x738 - x31 * x779 + u10 * x31 * x183 + u11 * l7 * x560;
+    let x781 = x32 * x183;
+    let x782 = u9 * d5_flexible_rider * x32 * x34 + u5 * x770 - l7 * x751
+        + l8 * x32 * x738 - x32 * x779 + u10 * x32 * x183 - u11 * l7 * x561;
+    let x783 = x157 + 2.0 * x160 + 2.0 * (u10 * x153);
+    let x784 = u10 * x156;
+    let x785 = 2.0 * x159 - u9 * x164 - 2.0 * x784;
+    let x786 = 2.0 * x161 - x401;
+    let x787 = d5_flexible_rider * x697;
+    let x788 = l7 * (u10.powi(2i32) * x38 * x76 + u11.powi(2i32) * x470);
+    let x789 = u5 * x4 * x780;
+    let x790 = u5 * x5 * x782;
+    let x791 = u9 * x33 * x65 * x785;
+    let x792 = u10 * x78 * x786;
+    let x793 = u9 * x34 * x65 * x783;
     let x794 = u3
-        * (x792 - u4 * x3 * l6 * x38 - l5 * (-(u4 * x2 * x76) - u5 * x3 * x343)
-            - l6 * x783 - u3 * x555 - u4 * x2 * x588 - x3 * x788 + x793
-            + u9 * l6 * x639);
-    let x795 = u5 * x4 * x789;
-    let x796 = u5 * x5 * x790;
-    let x797 = u9.powi(2i32) * l6 * x37 * x77;
-    let x798 = x794 + x795 + x796 - x797;
-    let x799 = u5 * x37 * x73;
-    let x800 = x38 * x76;
-    let x801 = u9 * x38 * x76;
-    let x802 = x799 + x801;
-    let x803 = u5 * l5 * x76;
-    let x804 = u5 * x4 * x154;
-    let x805 = u5 * x5 * x155;
-    let x806 = u5 * d4_flexible_rider * x73;
-    let x807 = x803 + l6 * x802 + u3 * (x143 - x552 + x566) + x804 + x805 + x806
-        - u9 * l6 * x38 * x77;
-    let x808 = u4 * (x785 - 2.0 * x150);
-    let x809 = u3 * x3 * x807;
-    let x810 = u5 * x4 * x790;
-    let x811 = u5 * x5 * x789;
-    let x812 = u9.powi(2i32) * l6 * x37 * x73;
-    let x813 = x808 - x809 + x810 - x811 - x812;
-    let x814 = u5 * l5 * x343;
-    let x815 = l6 * x779;
-    let x816 = u4 * x38;
-    let x817 = u9 * x38 * x73;
-    let x818 = u5 * d4_flexible_rider * x76;
-    let x819 = u4 * (x786 - x787 - x814 - x815 + l6 * (x816 + x817) - x818);
-    let x820 = u3 * x2 * x807;
-    let x821 = x158 + x819 + x820;
-    let x822 = x3 * x813;
-    let x823 = x2 * x821;
-    let x824 = x822 - x823;
-    let x825 = u10 * x88;
-    let x826 = u9 * x88 + x825;
-    let x827 = x42 * x826;
-    let x828 = u11 * x41 * x84;
-    let x829 = x827 + x828;
-    let x830 = u10 * x84;
-    let x831 = u9 * x84 + x830;
-    let x832 = x42 * x831 + u11 * x41 * x87;
-    let x833 = x35 * x832;
-    let x834 = x833 - x175;
-    let x835 = x36 * x832;
-    let x836 = -x176 - x835;
-    let x837 = -x570 - x571;
-    let x838 = u5 * x837;
-    let x839 = x4 * x834;
-    let x840 = x5 * x836;
-    let x841 = x838 + x839 - x840;
-    let x842 = -x674 - x675;
-    let x843 = u4 * x842;
-    let x844 = x2 * x829;
-    let x845 = x3 * x841;
-    let x846 = u9 * x361;
-    let x847 = u10 * x361;
-    let x848 = x846 + x847;
-    let x849 = u5 * x346;
-    let x850 = x5 * x36 * x826;
-    let x851 = x4 * x35 * x826;
-    let x852 = x849 + x850 + x851;
-    let x853 = u4 * x340;
-    let x854 = x2 * x848;
-    let x855 = x3 * x852;
-    let x856 = u4 * x593;
-    let x857 = x161 + x195;
-    let x858 = u4 * x591;
-    let x859 = d4_flexible_rider + x44;
-    let x860 = x164 + x621 + x35 * x859;
-    let x861 = x36 * x859;
-    let x862 = x163 - x624 + x861;
-    let x863 = u5 * x5 * x860;
-    let x864 = u5 * x4 * x862;
-    let x865 = x863 - x864;
-    let x866 = u9 * x177 * x639;
-    let x867 = u9 * x167 * x549;
-    let x868 = u9 * x38 * x177;
-    let x869 = u5 * x862 - u9 * d5_flexible_rider * x35 * x38 + l7 * x834
-        + l8 * x35 * x826 + x35 * (x370 + x868) + u10 * x35 * x197 + u11 * l7 * x651;
-    let x870 = x196 - x195;
-    let x871 = l8 * x36 * x826 - u9 * d5_flexible_rider * x36 * x38 - u5 * x860
-        - l7 * x836 - x36 * (-x370 - x868) - u10 * x36 * x870 - u11 * l7 * x650;
-    let x872 = -x170 - 2.0 * x173 - 2.0 * (u10 * x167);
-    let x873 = u10 * x198;
-    let x874 = 2.0 * x172 + u9 * x177 + 2.0 * x873;
-    let x875 = 2.0 * x174 - x476;
-    let x876 = d5_flexible_rider * x783;
-    let x877 = u5 * x4 * x869;
-    let x878 = u5 * x5 * x871;
-    let x879 = u3
-        * (x792 + x793 - l7 * (x843 + x844 - x845) - l8 * (x853 + x854 - x855)
-            - u3 * x574 - u4 * x2 * x593 + u4 * x3 * x591 - x3 * x865 - x866 - x867
-            - u10 * x183 - x876 - u11 * l7 * x664)
-        + l7 * (-(u10.powi(2i32) * x42 * x91) - u11.powi(2i32) * x572) + x877 + x878
-        + u9 * x38 * x77 * x872 + u9 * x37 * x77 * x874 + u10 * x95 * x875;
-    let x880 = l7 * x829;
-    let x881 = l8 * x848;
-    let x882 = u9 * x37 * x177;
-    let x883 = u5 * x561;
-    let x884 = x4 * x836;
-    let x885 = x5 * x834;
-    let x886 = u5 * x98;
-    let x887 = x5 * x35 * x826;
-    let x888 = x4 * x36 * x826;
-    let x889 = u5 * x4 * x860;
-    let x890 = u5 * x5 * x862;
-    let x891 = u9 * x38 * x77 * x177;
-    let x892 = u9 * x37 * x77 * x167;
-    let x893 = d5_flexible_rider * x802;
-    let x894 = x806 + l7 * (x883 + x884 + x885) + l8 * (x886 + x887 - x888) + u3 * x569
-        + x889 + x890 + x891 + x892 + u10 * x180 + x893 + u11 * l7 * x654;
-    let x895 = u11 * l7 * x41 * x84;
-    let x896 = u4 * (x856 - x171 - x468 + x880 + x881 + x882 + u10 * x189 + x895);
-    let x897 = l7 * (-(u10.powi(2i32) * x42 * x92) - u11.powi(2i32) * x561);
-    let x898 = u3 * x3 * x894;
-    let x899 = u5 * x4 * x871;
-    let x900 = u5 * x5 * x869;
-    let x901 = u9 * x38 * x73 * x872;
-    let x902 = u9 * x37 * x73 * x874;
-    let x903 = u10 * x98 * x875;
-    let x904 = x896 + x897 - x898 + x899 - x900 + x901 + x902 + x903;
-    let x905 = l7 * x841;
-    let x906 = l8 * x852;
-    let x907 = u9 * x38 * x73 * x177;
-    let x908 = u9 * x37 * x73 * x167;
-    let x909 = u10 * x192;
-    let x910 = d5_flexible_rider * x779;
-    let x911 = u11 * l7 * x657;
-    let x912 = u4
-        * (x863 - x818 - x858 - x864 - x905 - x906 - x907 - x908 - x909 - x910 - x911);
-    let x913 = l7 * (-(u10.powi(2i32) * x42 * x84) - u11.powi(2i32) * x42 * x84);
-    let x914 = u3 * x2 * x894;
-    let x915 = u9 * x37 * x872;
-    let x916 = u9 * x38 * x874;
-    let x917 = u10 * x88 * x875;
-    let x918 = x912 + x913 + x914 + x915 - x916 + x917;
-    let x919 = x3 * x904 - x2 * x918;
-    let x920 = k9 * stiffness_factor * x38;
-    let x921 = u9 * c9 * damping_factor * x37;
-    let x922 = x920 + x921;
-    let x923 = d5_flexible_rider * x922;
-    let x924 = -x920 - x921;
-    let x925 = d5_flexible_rider * x924;
-    let x926 = x923 + x925;
-    let x927 = u4 + x207 + x208;
-    let x928 = u3 * x2 * x927;
-    let x929 = x212 - x211;
-    let x930 = x3 * x929;
-    let x931 = x210 + x930;
-    let x932 = x3 * x5 * x927;
-    let x933 = u5 * x2;
-    let x934 = -x210 - x930 - x933;
-    let x935 = u3 * (x932 + x4 * x934);
-    let x936 = -(2.0 * u5) - x200;
-    let x937 = u4 * x5 * x936;
-    let x938 = x213 + x935 + x937;
-    let x939 = x3 * x4 * (-u4 - x207 - x208);
-    let x940 = u3 * (x939 + x5 * x934) - x214 + u4 * x4 * (2.0 * u5 + x200);
-    let x941 = ic31 * x938;
-    let x942 = ic33 * x940;
-    let x943 = ic11 * x938;
-    let x944 = ic31 * x940;
-    let x945 = x231 + x930;
-    let x946 = -x231 - x930 - x933;
-    let x947 = x204 * x230;
-    let x948 = id11
-        * (u3 * (x939 + x5 * x946) - x214 + u4 * x4 * (2.0 * u5 + u6 + x200) - x947);
-    let x949 = u3 * (x932 + x4 * x946);
-    let x950 = -(2.0 * u5) - u6 - x200;
-    let x951 = u4 * x5 * x950;
-    let x952 = id11 * (x213 + x949 + x951 + x205 * x230);
-    let x953 = u4 + x706;
-    let x954 = x2 * (x7 * x953 - x708);
-    let x955 = x3 * x6 * x711;
-    let x956 = x4 * x254;
-    let x957 = x242 + x956;
-    let x958 = x5 * (x253 - x252);
-    let x959 = x251 + x958;
-    let x960 = u5 * (2.0 * u7 + x201);
-    let x961 = x10 * x957;
-    let x962 = u7 * x4;
-    let x963 = -x251 - x958 - x962;
-    let x964 = x6 * (x960 - x406 - x407) - x255 + u3 * (x954 + x955 + x961)
-        + u4 * x7 * x963;
-    let x965 = -u4 - x242 - x956;
-    let x966 = x245 - x243 - x244 - x933;
-    let x967 = u5 + x248 + x249;
-    let x968 = u3 * (x3 * x4 * x965 + x5 * x966) - u5 * x254 + u4 * x4 * x967;
-    let x969 = ie11 * x964;
-    let x970 = ie31 * x968;
-    let x971 = x264 - x265 + x969 + x970;
-    let x972 = u5 * x4 * x7;
-    let x973 = x2 * (x6 * x953 + x972);
-    let x974 = -u7 - x203;
-    let x975 = x3 * x7 * x974;
-    let x976 = u5 * (-(2.0 * u7) - x201);
-    let x977 = x16 * x957;
-    let x978 = ie22
-        * (x256 + x7 * (x406 + x407 + x976) + u3 * (x973 + x975 + x977)
-            + u4 * x6 * x963);
-    let x979 = x266 - x267 + x978;
-    let x980 = ie31 * x964;
-    let x981 = ie33 * x968;
-    let x982 = x4 * x289;
-    let x983 = x242 + x982;
-    let x984 = x5 * (x288 - x252);
-    let x985 = x251 + x984;
-    let x986 = x10 * x983;
-    let x987 = -x251 - x962 - x984;
-    let x988 = if11
-        * (x6 * (x960 - x410 - x411) - u7 * x283 + u3 * (x954 + x955 + x986)
-            + u4 * x7 * x987 + x241 * x283);
-    let x989 = x988 - x292;
-    let x990 = x7 * (x410 + x411 + x976);
-    let x991 = x16 * x983;
-    let x992 = u3 * (x973 + x975 + x991);
-    let x993 = u4 * x6 * x987;
-    let x994 = x256 + x990 + x992 + x993;
-    let x995 = -u4 - x242 - x982;
-    let x996 = x245 - x243 - x284 - x933;
-    let x997 = u5 + x248 + x286;
-    let x998 = if11
-        * (u3 * (x3 * x4 * x995 + x5 * x996) - u5 * x289 + u4 * x4 * x997 - x239 * x283);
-    let x999 = u3 * x672;
-    let x1000 = u4 * x38 * x77;
-    let x1001 = x296 + x999 + x1000;
-    let x1002 = u3 * x669 - x297 + u4 * x37 * x77;
-    let x1003 = x639 * x1001 - x3 * x76 * x298 + x549 * x1002;
-    let x1004 = x73 * x298 + x38 * x77 * x1001 + x37 * x77 * x1002;
-    let x1005 = x37 * x1001 - x38 * x1002;
-    let x1006 = x38 * x1001;
-    let x1007 = x37 * x1002;
-    let x1008 = x36 * x298 + x35 * (x1006 + x1007);
-    let x1009 = x35 * x298 + x36 * (-x1006 - x1007);
-    let x1010 = x76 * x1004;
-    let x1011 = -x412 - x1010;
-    let x1012 = u5 * x2 * x343;
-    let x1013 = x73 * x1003;
-    let x1014 = x76 * x1005;
-    let x1015 = x35 * x1008;
-    let x1016 = x36 * x1009;
-    let x1017 = u3 * (x3 * x1011 + x1012 - x1013) + u4 * (u5 * x76 + x1014)
-        + u5 * (x1015 - x1016);
-    let x1018 = u4 * x549;
-    let x1019 = x2 * x779;
-    let x1020 = x38 * x73 * x1001;
-    let x1021 = x37 * x73 * x1002;
-    let x1022 = x299 + x1020 + x1021;
-    let x1023 = x549 * x1004;
-    let x1024 = x37 * x77 * x1003;
-    let x1025 = x38 * x1022;
-    let x1026 = x37 * x73 * x1005;
-    let x1027 = x36 * x1008;
-    let x1028 = x35 * x1009;
-    let x1029 = -u9 - x1027 - x1028;
-    let x1030 = u3 * (x1018 - x301 + x1019 + x1023 - x1024)
-        + u4 * (x799 + x801 + x1025 + x1026) + u5 * x37 * x1029 + u9 * x1001;
-    let x1031 = ih33 * x1002;
-    let x1032 = x303 + x1031;
-    let x1033 = ih11 * x1017 + ih31 * x1030 + x1001 * x1032 - ih22 * x1001 * x1002;
-    let x1034 = u5 * x38 * x76;
-    let x1035 = u9 * x37 * x73;
-    let x1036 = x1034 + x1035;
-    let x1037 = x2 * x1036;
-    let x1038 = u9 * x37 * x77;
-    let x1039 = x639 * x1004;
-    let x1040 = x38 * x77 * x1003;
-    let x1041 = x38 * x73 * x1005;
-    let x1042 = x37 * x1022;
-    let x1043 = u9 * x1002;
-    let x1044 = ih31 * x1002;
-    let x1045 = x302 + x1044;
-    let x1046 = ih22
-        * (u3 * (u4 * x639 - x300 + x1037 + x1039 - x1040)
-            + u4 * (u5 * x38 * x73 + x1038 + x1041 - x1042) + u5 * x38 * x1029 - x1043);
-    let x1047 = x1002 * x1045;
-    let x1048 = x298 * x1032;
-    let x1049 = x1046 + x1047 - x1048;
-    let x1050 = ih31 * x1017;
-    let x1051 = ih33 * x1030;
-    let x1052 = ih22 * x298 * x1001;
-    let x1053 = x1001 * x1045;
-    let x1054 = x1050 + x1051 + x1052 - x1053;
-    let x1055 = x3 * x829;
-    let x1056 = x2 * x841;
-    let x1057 = -u9 - u10;
-    let x1058 = x42 * x1057;
-    let x1059 = u3 * x680;
-    let x1060 = u4 * x654;
-    let x1061 = u5 * x41 * x84;
-    let x1062 = x1058 + x1059 + x1060 + x1061;
-    let x1063 = x41 * (u9 + u10);
-    let x1064 = u3 * x676;
-    let x1065 = u4 * x572;
-    let x1066 = u5 * x42 * x84;
-    let x1067 = x1063 + x1064 + x1065 + x1066;
-    let x1068 = x95 * x308 + x572 * x1067 + x654 * x1062;
-    let x1069 = x102 * x308 + x564 * x1067 + x664 * x1062;
-    let x1070 = x42 * x84 * x1067;
-    let x1071 = x41 * x84 * x1062;
-    let x1072 = x309 + x1070 + x1071;
-    let x1073 = x561 * x1067;
-    let x1074 = x657 * x1062;
-    let x1075 = x310 + x1073 + x1074;
-    let x1076 = x35 * x84 * x308 + x557 * x1067 + x651 * x1062;
-    let x1077 = x558 * x1067 - x36 * x84 * x308 + x650 * x1062;
-    let x1078 = x42 * x1067;
-    let x1079 = x41 * x1062;
-    let x1080 = x1078 + x1079;
-    let x1081 = x39 * x1080;
-    let x1082 = x1081 - x311;
-    let x1083 = x40 * x1080;
-    let x1084 = x312 + x1083;
-    let x1085 = x40 * x1082;
-    let x1086 = x39 * x1084;
-    let x1087 = x1085 - u11 - x1086;
-    let x1088 = -(2.0 * u11) - x305 - x306 - x307;
-    let x1089 = u9 * x1087 + u10 * x1088;
-    let x1090 = x564 * x1068;
-    let x1091 = x572 * x1069;
-    let x1092 = x561 * x1072;
-    let x1093 = x42 * x84 * x1075;
-    let x1094 = x558 * x1076;
-    let x1095 = x557 * x1077;
-    let x1096 = u11 * x1062;
-    let x1097 = x42 * x1089 + u3 * (u4 * x564 + x1055 + x1056 + x1090 - x1091)
-        + u4 * (x883 + x884 + x885 + x1092 - x1093) + u5 * (x827 + x828 + x1094 - x1095)
-        - x1096;
-    let x1098 = x3 * x848;
-    let x1099 = x2 * x852;
-    let x1100 = x102 * x1068;
-    let x1101 = x95 * x1069;
-    let x1102 = x98 * x1072;
-    let x1103 = x88 * x1075;
-    let x1104 = x36 * x84 * x1076;
-    let x1105 = x35 * x84 * x1077;
-    let x1106 = x40 * x1084;
-    let x1107 = x39 * x1082;
-    let x1108 = u3 * (u4 * x102 + x1098 + x1099 + x1100 - x1101)
-        + u4 * (x886 + x887 - x888 + x1102 - x1103) + u5 * (x846 + x847 - x1104 - x1105)
-        + u9 * (x1106 + x1107) + u10 * x1080;
-    let x1109 = ij31 * x1067;
-    let x1110 = x316 + x1109;
-    let x1111 = ij11 * x1097;
-    let x1112 = ij31 * x1108;
-    let x1113 = x1062 * x1110;
-    let x1114 = ij22 * x308 * x1062;
-    let x1115 = x1111 + x1112 + x1113 - x1114;
-    let x1116 = x41 * x826;
-    let x1117 = x42 * x361;
-    let x1118 = u11 * x42 * x361;
-    let x1119 = x1116 + x1118;
-    let x1120 = u11 * x42 * x88;
-    let x1121 = x41 * x831 + x1120;
-    let x1122 = x35 * x1121;
-    let x1123 = x1122 - x313;
-    let x1124 = x36 * x1121;
-    let x1125 = -x314 - x1124;
-    let x1126 = -x652 - x653;
-    let x1127 = u5 * x1126;
-    let x1128 = x4 * x1123;
-    let x1129 = x5 * x1125;
-    let x1130 = x1127 + x1128 - x1129;
-    let x1131 = u4 * x664;
-    let x1132 = x3 * x1119;
-    let x1133 = x2 * x1130;
-    let x1134 = u5 * x657;
-    let x1135 = x4 * x1125;
-    let x1136 = x5 * x1123;
-    let x1137 = x664 * x1068;
-    let x1138 = x654 * x1069;
-    let x1139 = x657 * x1072;
-    let x1140 = x41 * x84 * x1075;
-    let x1141 = x650 * x1076;
-    let x1142 = x651 * x1077;
-    let x1143 = ij11 * x1067;
-    let x1144 = x315 + x1143;
-    let x1145 = ij22
-        * (x41 * x1089 + u3 * (x1131 + x1132 + x1133 + x1137 - x1138)
-            + u4 * (x1134 + x1135 + x1136 + x1139 - x1140)
-            + u5 * (x1116 + x1118 + x1141 - x1142) + u11 * x1067);
-    let x1146 = x308 * x1144;
-    let x1147 = x1067 * x1110;
-    let x1148 = x1145 + x1146 - x1147;
-    let x1149 = ij31 * x1097 + ij33 * x1108 + ij22 * x1062 * x1067 - x1062 * x1144;
-    let x1150 = x322 - rr - x323;
-    let x1151 = x76 * x1033;
-    let x1152 = x3 * x579;
-    let x1153 = x2 * x7 * x122;
-    let x1154 = x3 * x584;
-    let x1155 = x3 * x588;
-    let x1156 = x3 * x593;
-    let x1157 = x2 * x591;
-    let x1158 = rr + x30 - x31;
-    let x1159 = x19 * ir0.powi(3i32);
-    let x1160 = x19 * ir0;
-    let x1161 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x1162 = x3 * ir0;
-    let x1163 = x6 * x20 * ir0;
-    let x1164 = x3 * (x6 * x707 - x972);
-    let x1165 = x2 * x7 * x974;
-    let x1166 = x1164 + x1165;
-    let x1167 = rr * md * x1 * x3 + mc * (-(x0 * x57) - x1 * x3 * x534)
-        + me * (-(x1 * x538) - x0 * x541) + mf * (-(x1 * x544) - x0 * x547)
-        + mh * (-(x1 * x553) - x0 * x555) + mj * (-(x1 * x569) - x0 * x574);
-    let x1168 = x0 * x2 * x599 + me * x0 * x582 + mf * x0 * x586 + x0 * mh * x590
-        + x0 * mj * x596;
-    let x1169 = x337 + x338 + me * (x0 * x3 * x606 - x663)
-        + mh * (x0 * x3 * x618 - x1 * x615) + mj * (x0 * x3 * x631 - x1 * x628);
-    let x1170 = me * (x1 * x4 * x7 * x122 + x0 * x634) + d3 * mf * (x70 + x0 * x50);
-    let x1171 = l6 * mh * (x1 * x38 * x77 + x0 * x639) + mj * (x0 * x646 - x1 * x642);
-    let x1172 = x0 * x648 - x1 * x180;
-    let x1173 = x0 * x660 - x665;
-    let x1174 = lam_3 + lam_5 + x2 * x926;
-    let x1175 = x3 * (x49 + x467) - u4 * x3 * x60 - 2.0 * (u5 * x2 * x57);
-    let x1176 = -(rr * x2) - x692;
-    let x1177 = u3.powi(2i32) * x3 * x1176;
-    let x1178 = -x701 - x1177;
-    let x1179 = u3.powi(2i32) * x2 * x1176;
-    let x1180 = x1179 - x698;
-    let x1181 = x2 * x709;
-    let x1182 = x3 * x6 * x974;
-    let x1183 = x1181 + x1182;
-    let x1184 = u4 * x3 * x1158;
-    let x1185 = u5 * x2 * x726;
-    let x1186 = u4 * x3 * x716 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) - l3 * x1183
-        + u4 * x2 * x7 * x122 - x2 * x721 + x1184 + x1185 - d3 * x1183 - u7 * x20 * x122;
-    let x1187 = x114 - x339 - x342 + x724;
-    let x1188 = u3.powi(2i32) * x3 * x1187;
-    let x1189 = -x750 - x1188;
-    let x1190 = u3.powi(2i32) * x2 * x1187;
-    let x1191 = x1190 - x744;
-    let x1192 = u4 * d3 * x2 * x7 + x1184 + x1185 + u4 * x3 * x584 - x2 * x755
-        + d3 * (-(u7 * x20) - x1181 - x1182);
-    let x1193 = x724 - x342;
-    let x1194 = u3.powi(2i32) * x3 * x1193;
-    let x1195 = -x773 - x1194;
-    let x1196 = u3.powi(2i32) * x2 * x1193;
-    let x1197 = x1196 - x768;
-    let x1198 = x80 + x548;
-    let x1199 = x301 - x1019 + u4 * x1198;
-    let x1200 = -x79 - x671;
-    let x1201 = u4 * x3 * (rr - x139);
-    let x1202 = u5 * x2 * d4_flexible_rider * x76;
-    let x1203 = u4 * x3 * x588 - u4 * x2 * l6 * x38 - l5 * (u4 * x3 * x76 - x1012)
-        - l6 * x1199 - x2 * x788 + x1201 + x1202 + u9 * l6 * x1200;
-    let x1204 = l6 * x780;
-    let x1205 = x144 + x791 - x1204;
-    let x1206 = u3.powi(2i32) * x3 * x1205;
-    let x1207 = -x820 - x1206;
-    let x1208 = u3.powi(2i32) * x2 * x1205;
-    let x1209 = x1208 - x809;
-    let x1210 = x101 - x100;
-    let x1211 = -x678 - x679;
-    let x1212 = x1201 + x1202 - l7 * (u4 * (x563 - x562) - x1055 - x1056)
-        - l8 * (u4 * x1210 - x1098 - x1099) + u4 * x3 * x593 + u4 * x2 * x591 - x2 * x865
-        - u9 * x177 * x1200 - u9 * x167 * x780
-        - u10 * (l7 * x42 * x340 - l8 * (-(x3 * x84) - x2 * x92))
-        - d5_flexible_rider * x1199 - u11 * l7 * x1211;
-    let x1213 = l7 * x842;
-    let x1214 = d5_flexible_rider * x780;
-    let x1215 = x791 - x341 - x1213 - x1214;
-    let x1216 = u3.powi(2i32) * x3 * x1215;
-    let x1217 = -x914 - x1216;
-    let x1218 = u3.powi(2i32) * x2 * x1215;
-    let x1219 = x1218 - x898;
-    let x1220 = x2 * x536 - x339 - x342;
-    let x1221 = x2 * x550 - x1204;
-    let x1222 = mc * x2 * x534 - rr * md * x2 + me * x1220 + mf * x1193 + mh * x1221
-        + mj * x1215;
-    let x1223 = x1 * x3 * (x597 + x598) + me * x1 * (x1152 + x1153)
-        + mf * x1 * (x129 + x1154) + x1 * mh * (x1155 - x156)
-        + x1 * mj * (x1156 + x1157);
-    let x1224 = mc * x68;
-    let x1225 = me * x606;
-    let x1226 = mf * x135;
-    let x1227 = mh * x618;
-    let x1228 = mj * x631;
-    let x1229 = x1224 + x1225 + x1226 + x1227 + x1228;
-    let x1230 = x2 * x5 * x7 * x122;
-    let x1231 = x3 * x6 * x122;
-    let x1232 = d3 * mf * x1 * x19;
-    let x1233 = me * x1 * (x1230 + x1231) + x1232;
-    let x1234 = x2 * x645;
-    let x1235 = x3 * x186;
-    let x1236 = x1 * l6 * mh * x1200 + x1 * mj * (x1234 + x1235);
-    let x1237 = x2 * x192;
-    let x1238 = x3 * x189;
-    let x1239 = x1237 + x1238;
-    let x1240 = x696
-        + u3 * (u4 * x2 * x68 - u3 * x60 - u4 * x2 * x57 - 2.0 * (u5 * x3 * x60));
-    let x1241 = u3 * x3 * x57;
-    let x1242 = 2.0 * (u5 * x68) - x1241;
-    let x1243 = u5.powi(2i32) * x57 - u4.powi(2i32) * x68 - u3 * x3 * x1242;
-    let x1244 = u3 * x2 * x1242 - 2.0 * (u4 * u5 * x351);
-    let x1245 = x3 * x1243;
-    let x1246 = x2 * x1244;
-    let x1247 = u4 * x2 * x4 * x6 + x3 * (-x507 - x508);
-    let x1248 = u4 * x726;
-    let x1249 = u5 * (x30 - x31);
-    let x1250 = d3 * x1247;
-    let x1251 = x743 + x745
-        + u3
-            * (x2 * (x1248 - u4 * x715) - l4 * (u4 * x2 * x5 + u5 * x3 * x4) - l3 * x1247
-                - u3 * (x31 + x115 - x116 + x131) - x3 * (x734 + x735)
-                + x3 * (x1249 + u7 * x4 * x7 * x122) - x1250);
-    let x1252 = x3 * (x110 + x111);
-    let x1253 = x3 * x135;
-    let x1254 = u5 * x135;
-    let x1255 = x120 - x719 + x720 + x747 + u3 * (x1253 - x1252) + x1254
-        + x5 * x7 * (x118 + x722);
-    let x1256 = x4 * x742 - x732 + u4.powi(2i32) * x715 - u3 * x3 * x1255;
-    let x1257 = u4 * (x734 - x119 + x735 + x736 + x738 - u5 * (x116 - x115))
-        + u3 * x2 * x1255;
-    let x1258 = x3 * x1256;
-    let x1259 = x2 * x1257;
-    let x1260 = u3
-        * (x2 * (x1248 - u4 * x547) - u3 * x132 - x1250 - x3 * (x47 + x473)
-            + x3 * (x48 + x1249));
-    let x1261 = x767 + x769 + x1260;
-    let x1262 = 2.0 * (u7 * d3 * x5 * x7) - x125 + x471 + x1254 + u3 * x3 * x135;
-    let x1263 = x4 * x766;
-    let x1264 = u4.powi(2i32) * x547;
-    let x1265 = u3 * x3 * x1262;
-    let x1266 = x1263 - x762 + x1264 - x1265;
-    let x1267 = u4 * (x47 - 2.0 * x48 + x473 + x736) + u3 * x2 * x1262;
-    let x1268 = x3 * x1266;
-    let x1269 = x2 * x1267;
-    let x1270 = u9 * x38 * x77;
-    let x1271 = u5 * x37 * x343 + x1270;
-    let x1272 = -(u4 * x2 * x37 * x76) - x3 * x1271;
-    let x1273 = x139 + x145 + x587;
-    let x1274 = l6 * x37 * x76;
-    let x1275 = -x345 - x350 - x1274;
-    let x1276 = u5 * d4_flexible_rider * x343;
-    let x1277 = u9 * l6 * x38 * x76;
-    let x1278 = x810 - x811 - x812
-        + u3
-            * (x2 * (x344 - u4 * x1275) - l5 * (-(u4 * x2 * x343) - u5 * x3 * x77)
-                - l6 * x1272 - u3 * x1273 - x3 * (x804 + x805) + x3 * (x1276 - x1277));
-    let x1279 = x3 * (-x345 - x1274);
-    let x1280 = x787 - x786 + x814 + x815 + x818 + u3 * (x349 - x1279)
-        - u9 * l6 * x38 * x73;
-    let x1281 = u4.powi(2i32) * x1275;
-    let x1282 = u3 * x3 * x1280;
-    let x1283 = u9.powi(2i32) * l6 * x37 * x76;
-    let x1284 = x1281 - x795 - x796 - x1282 - x1283;
-    let x1285 = u4 * (x804 + x805 - x1276 + x1277 - u5 * l5 * x77 - l6 * x1271)
-        + u3 * x2 * x1280;
-    let x1286 = x3 * x1284;
-    let x1287 = x2 * x1285;
-    let x1288 = u5 * (x560 - x559) - x884 - x885;
-    let x1289 = x888 - x887 + u5 * (-x96 - x97);
-    let x1290 = x139 + x162 + x326 + x592;
-    let x1291 = l7 * x837;
-    let x1292 = -x347 - x350 - x445 - x1291;
-    let x1293 = u9 * x38 * x76 * x177;
-    let x1294 = u9 * x37 * x76 * x167;
-    let x1295 = u11 * l7 * x1126;
-    let x1296 = x897 + x899 - x900 + x901 + x902 + x903
-        + u3
-            * (x2 * (x344 - u4 * x1292) - l7 * (-(u4 * x2 * x837) - x3 * x1288)
-                - l8 * (-(u4 * x2 * x346) - x3 * x1289) - u3 * x1290 - x3 * (x889 + x890)
-                - x3 * (-x1293 - x1294) - x3 * u10 * (x354 - x353) + x3 * (x1276 + x1295)
-                - d5_flexible_rider * x1272);
-    let x1297 = x3 * (-x347 - x1291);
-    let x1298 = x3 * (x350 + x445);
-    let x1299 = x818 - x863 + x864 + x905 + x906 + x907 + x908 + x909 + x910 + x911
-        + u3 * (x1298 - x1297);
-    let x1300 = l7 * (-(u10.powi(2i32) * x42 * x348) - u11.powi(2i32) * x837) - x877
-        - x878 + u4.powi(2i32) * x1292 - u3 * x3 * x1299 + u9 * x38 * x76 * x872
-        + u9 * x37 * x76 * x874 + u10 * x346 * x875;
-    let x1301 = u4
-        * (x889 + x890 - x1276 - x1293 - x1294 - x1295 - l7 * x1288 - l8 * x1289
-            - u10 * x355 - d5_flexible_rider * x1271) + u3 * x2 * x1299;
-    let x1302 = x3 * x1300;
-    let x1303 = x2 * x1301;
-    let x1304 = x5 * x577;
-    let x1305 = x605 + x1304;
-    let x1306 = x345 + x350 + x1274;
-    let x1307 = x347 + x350 + x445 + x1291;
-    let x1308 = x337 + x338 + me * (x0 * x3 * x1305 - x663)
-        + mh * (x0 * x3 * x1306 - x1 * x1273) + mj * (x0 * x3 * x1307 - x1 * x1290);
-    let x1309 = me * x541;
-    let x1310 = mf * x547;
-    let x1311 = mh * x1275;
-    let x1312 = mj * x1292;
-    let x1313 = mc * x57;
-    let x1314 = -x1309 - x1310 - x1311 - x1312 - x1313;
-    let x1315 = -x123 - x603;
-    let x1316 = -x613 - x614;
-    let x1317 = -x626 - x627;
-    let x1318 = mc * (x0 * x68 + x1 * x3 * x351) + mf * (x0 * x135 + x1 * x3 * x352)
-        + me * (x0 * x606 + x1 * x3 * x1315) + mh * (x0 * x618 + x1 * x3 * x1316)
-        + mj * (x0 * x631 + x1 * x3 * x1317);
-    let x1319 = d3 * mf * x7 * x64;
-    let x1320 = me * x7 * (x1 * x3 * x4 * x122 + x0 * x5 * x122) + x1319;
-    let x1321 = x38 * x76 * x177 + x37 * x76 * x167;
-    let x1322 = l6 * mh * (-(x0 * x38 * x73) - x1 * x3 * x38 * x76)
-        + mj * (x0 * x645 + x1 * x3 * x1321);
-    let x1323 = x0 * x657 + x1 * x3 * x1126;
-    let x1324 = u5.powi(2i32) * x7 * x122;
-    let x1325 = u3
-        * (u4 * x3 * x6 * x122 - u3 * x4 * x7 * x601 - u4 * x2 * x5 * x7 * x601
-            - d3 * x1166 - l3 * x1166 + u5 * x3 * x4 * x7 * x122 - u7 * x122 * x357)
-        + x4 * (x751 + x1324) + 2.0 * (u5 * u7 * x5 * x6 * x122);
-    let x1326 = x512 - x511;
-    let x1327 = l3 * x1326 - x474 + u3 * x359 + d3 * x1326 + u5 * x5 * x7 * x122;
-    let x1328 = x7 * (u7 * x601 - x722);
-    let x1329 = u4 * (u4 * x5 * x7 * x601 + x1328) + x5 * (-x751 - x1324)
-        - u3 * x3 * x1327 + 2.0 * (u5 * u7 * x4 * x6 * x122);
-    let x1330 = u7 * x5 * x6;
-    let x1331 = u4
-        * (d3 * (-x972 - x1330) - u4 * x6 * x122 - u7 * x5 * x6 * x122
-            - l3 * (x972 + x1330) - u5 * x4 * x7 * x122) - x731 + u3 * x2 * x1327;
-    let x1332 = x3 * x1329;
-    let x1333 = x2 * x1331;
-    let x1334 = u5 * x3;
-    let x1335 = d3
-        * (u3 * (x4 * x7 * (u3 + x1334) - x1164 - x1165 - u7 * x357)
-            + u5 * (x972 + 2.0 * x1330) + u7.powi(2i32) * x4 * x7) - u3 * u4 * d3 * x20;
-    let x1336 = 2.0 * x512 - x382 - 2.0 * x511;
-    let x1337 = d3
-        * (x7 * (x5 * (-x704 - u5.powi(2i32) - u7.powi(2i32)) - 2.0 * (u4 * u7))
-            + 2.0 * (u5 * u7 * x4 * x6));
-    let x1338 = u3 * d3 * x3 * x1336;
-    let x1339 = x1337 - x1338;
-    let x1340 = d3 * (u4 * (x6 * x771 - 2.0 * x972) - u7.powi(2i32) * x6);
-    let x1341 = u3 * d3 * x2 * x1336;
-    let x1342 = x1340 + x1341;
-    let x1343 = x3 * x1339;
-    let x1344 = x2 * x1342;
-    let x1345 = me * (x0 * x359 - x1 * x4 * x7 * x601) + d3 * mf * (x70 - x0 * x16);
-    let x1346 = x2 * x5 * x7 * x601;
-    let x1347 = x1232 + me * x1 * (x1231 - x1346);
-    let x1348 = x1319 + me * x7 * x64 * x122;
-    let x1349 = x3 * x5 * x6 * x122;
-    let x1350 = me * (x1 * (x1153 + x1349) - x0 * x4 * x6 * x122)
-        + d3 * mf * (x1 * x10 - x0 * x4 * x6);
-    let x1351 = u5 * x38 * x77;
-    let x1352 = u9 * x37 * x343;
-    let x1353 = x1351 + x1352;
-    let x1354 = x2 * x38 * x343;
-    let x1355 = x79 - x1354;
-    let x1356 = u4 * x1355;
-    let x1357 = x3 * x1353;
-    let x1358 = -(2.0 * (u9 * x35 * x37)) - u5 * x36 * x38;
-    let x1359 = u5 * x35 * x38 - 2.0 * (u9 * x36 * x37);
-    let x1360 = u9 * x549;
-    let x1361 = u3
-        * (l6 * (x1357 - x360 - x1356 - u3 * x38 * x76 + x1360) - u4 * l6 * x1355
-            - u5 * x3 * l6 * x38 * x76) + u5 * x4 * l6 * x1358 + u5 * x5 * l6 * x1359
-        - u9.powi(2i32) * l6 * x38 * x76;
-    let x1362 = u5 * x38 * x343;
-    let x1363 = u9 * x37 * x76;
-    let x1364 = x1362 + x1363;
-    let x1365 = x3 * x38 * x343;
-    let x1366 = -x78 - x1365;
-    let x1367 = u5 * l6 * x38 * x343 + l6 * (x1362 - x1038 + x1363 - u3 * x1366);
-    let x1368 = l6 * (u4 * (2.0 * x526 - u4 * x38 * x343) - u9.powi(2i32) * x38 * x343)
-        - u3 * x3 * x1367 + u5 * x4 * l6 * x1359 - u5 * x5 * l6 * x1358;
-    let x1369 = u4 * x37;
-    let x1370 = u9.powi(2i32) * l6 * x37
-        + u4 * (l6 * (x1035 - x1351 - x1352 + x1369) - u5 * l6 * x38 * x77)
-        + u3 * x2 * x1367;
-    let x1371 = x3 * x1368;
-    let x1372 = x2 * x1370;
-    let x1373 = x42 * x848;
-    let x1374 = u11 * x41 * x88;
-    let x1375 = x1373 + x1374;
-    let x1376 = u5 * x42 * x76 * x84 + x4 * x35 * x829 + x5 * x36 * x829;
-    let x1377 = x3 * x42 * x88;
-    let x1378 = x2 * x42 * x73 * x84;
-    let x1379 = u9 * x87;
-    let x1380 = u10 * x87;
-    let x1381 = x1379 + x1380;
-    let x1382 = u5 * (x364 - x363) + x5 * x36 * x848 + x4 * x35 * x848;
-    let x1383 = l7 * (u4 * (-x1377 - x1378) + x2 * x1375 - x3 * x1376);
-    let x1384 = l8 * (u4 * (-x434 - x435) + x2 * x1381 - x3 * x1382);
-    let x1385 = l7 * x42 * x77 * x84;
-    let x1386 = x366 + x1385;
-    let x1387 = d5_flexible_rider * x38 * x76;
-    let x1388 = x366 + x1385 + x1387;
-    let x1389 = l7 * x42 * x73 * x84;
-    let x1390 = x367 + x1389;
-    let x1391 = d5_flexible_rider * x38 * x343;
-    let x1392 = -x367 - x1389 - x1391;
-    let x1393 = x187 + x368;
-    let x1394 = x187 - x44 + x368;
-    let x1395 = x35 * x857;
-    let x1396 = x1395 - x372;
-    let x1397 = -x161 - x195;
-    let x1398 = x36 * x1397;
-    let x1399 = -x373 - x1398;
-    let x1400 = u5 * x5 * x1396;
-    let x1401 = u5 * x4 * x1399;
-    let x1402 = u10 * (l7 * x42 * x369 - x160);
-    let x1403 = x2 * x41 * x88;
-    let x1404 = x3 * x41 * x73 * x84;
-    let x1405 = x1403 - x1404;
-    let x1406 = x35 * (x880 + x881);
-    let x1407 = u10 * x35 * x189;
-    let x1408 = x895 - x468;
-    let x1409 = u5 * x1399 + x1406 + x35 * (x882 - x171) + x1407 + x35 * x1408;
-    let x1410 = x36 * (-x880 - x881);
-    let x1411 = u10 * x36 * (x188 - x187);
-    let x1412 = x36 * x1408 - u5 * x1396 - x1410 - x36 * (x171 - x882) - x1411;
-    let x1413 = u11 * l7 * x1405;
-    let x1414 = l7 * (-(u10.powi(2i32) * x42 * x95) - u11.powi(2i32) * x42 * x77 * x84);
-    let x1415 = u10 * x365 * x875;
-    let x1416 = u3
-        * (u4 * x3 * x1394 - x1383 - x1384 - u3 * x1388 - u4 * x2 * x1392
-            - x3 * (x1400 - x1401) - u9 * x177 * x549 - u9 * x167 * x1366 - x1402
-            - d5_flexible_rider * (x360 + x1356 - x1357) - x1413) + x1414
-        + u5 * x4 * x1409 + u5 * x5 * x1412 + u9 * x37 * x77 * x872
-        + u9 * x38 * x76 * x874 + x1415;
-    let x1417 = l7 * x1375;
-    let x1418 = l8 * x1381;
-    let x1419 = u10 * x377;
-    let x1420 = u5 * x42 * x73 * x84;
-    let x1421 = x4 * x36 * x829;
-    let x1422 = x5 * x35 * x829;
-    let x1423 = u5 * x362;
-    let x1424 = x5 * x35 * x848;
-    let x1425 = x4 * x36 * x848;
-    let x1426 = l7 * (x1420 - x1421 + x1422);
-    let x1427 = l8 * (x1423 + x1424 - x1425);
-    let x1428 = x2 * x42 * x88 - x3 * x42 * x73 * x84;
-    let x1429 = l7 * x1428;
-    let x1430 = d5_flexible_rider * x1366;
-    let x1431 = -x371 - x1429 - x1430;
-    let x1432 = u10 * x375;
-    let x1433 = u11 * l7 * x41 * x77 * x84;
-    let x1434 = x1426 + x1427 + u3 * x1431 + u5 * x4 * x1396 + u5 * x5 * x1399
-        + u9 * x37 * x77 * x177 + u9 * x38 * x76 * x167 + x1432
-        + d5_flexible_rider * x1364 + x1433;
-    let x1435 = u11 * l7 * x41 * x88;
-    let x1436 = l7 * (-(u10.powi(2i32) * x42 * x98) - u11.powi(2i32) * x42 * x73 * x84);
-    let x1437 = u10 * x362 * x875;
-    let x1438 = u4
-        * (u4 * x1392 - x370 - x868 + x1417 + x1418 + x1419
-            + u9 * d5_flexible_rider * x38 + x1435) + x1436 - u3 * x3 * x1434
-        + u5 * x4 * x1412 - u5 * x5 * x1409 + u9 * x37 * x73 * x872
-        + u9 * x38 * x343 * x874 + x1437;
-    let x1439 = l7 * x1376;
-    let x1440 = l8 * x1382;
-    let x1441 = u10 * x376;
-    let x1442 = u11 * l7 * x41 * x73 * x84;
-    let x1443 = l7 * (-(u10.powi(2i32) * x42 * x88) - u11.powi(2i32) * x42 * x88);
-    let x1444 = u10 * x361 * x875;
-    let x1445 = u4
-        * (x1400 - u4 * x1394 - x1401 - x1439 - x1440 - u9 * x37 * x73 * x177
-            - u9 * x38 * x167 * x343 - x1441 - d5_flexible_rider * x1353 - x1442) + x1443
-        - u9 * x38 * x872 - u9 * x37 * x874 + u3 * x2 * x1434 + x1444;
-    let x1446 = x3 * x1438;
-    let x1447 = x2 * x1445;
-    let x1448 = k9 * stiffness_factor * x37;
-    let x1449 = u9 * c9 * damping_factor * x38;
-    let x1450 = x1448 - x1449;
-    let x1451 = d5_flexible_rider * x1450;
-    let x1452 = x1449 - x1448;
-    let x1453 = d5_flexible_rider * x1452;
-    let x1454 = l6 * mh * (-(x0 * x1366) - x1 * x38 * x76)
-        + mj * (x0 * x1431 - x1 * x1388);
-    let x1455 = x1354 - x79;
-    let x1456 = x3 * x1394;
-    let x1457 = x2 * x1392;
-    let x1458 = x1 * l6 * mh * x1455 + x1 * mj * (x1456 - x1457);
-    let x1459 = x4 * x35 * x591 + x5 * x36 * x591;
-    let x1460 = x4 * x36 * x591 - x5 * x35 * x591;
-    let x1461 = mh * (x0 * l6 * x38 * x343 + x1 * x3 * l6 * x38 * x77)
-        + mj * (x0 * x1459 + x1 * x3 * x1460);
-    let x1462 = x37 * x77 * x177 + x38 * x76 * x167;
-    let x1463 = x37 * x73 * x177 + x38 * x167 * x343;
-    let x1464 = x3 * x1463;
-    let x1465 = x2 * x374;
-    let x1466 = l6 * mh * (x1 * x549 - x0 * x37 * x77)
-        + mj * (x1 * (x1464 - x1465) + x0 * x1462);
-    let x1467 = x3 * x376;
-    let x1468 = x2 * x377;
-    let x1469 = x0 * x375 + x1 * (x1467 - x1468);
-    let x1470 = x1 * (x1404 - x1403) + x0 * x41 * x77 * x84;
-    let x1471 = u10d * x1469;
-    let x1472 = l7 * u11d * x1470;
-    let x1473 = x3 * x1393;
-    let x1474 = x5 * x35 * x857;
-    let x1475 = x4 * x36 * x1397;
-    let x1476 = x37 * x198;
-    let x1477 = x1406 + x1407 + u9 * x35 * (x1476 - x185) + u11 * l7 * x35 * x41 * x84
-        - u5 * x36 * x1397;
-    let x1478 = u11 * l7 * x36 * x41 * x84 - x1410 - x1411 - u9 * x36 * (x185 - x1476)
-        - u5 * x35 * x857;
-    let x1479 = -(2.0 * x172) - u9 * x198 - 2.0 * x873;
-    let x1480 = 2.0 * (u10 * x378) - x170 - 2.0 * x173;
-    let x1481 = x1414 + x1415
-        + u3
-            * (-x1383 - x1384 - x1402 - x1413 - u4 * (-(x2 * x1390) - x1473)
-                - u5 * x3 * (x1474 + x1475) - u9 * (x198 * x549 - x167 * x639)
-                - u3 * x1386) + u5 * x4 * x1477 + u5 * x5 * x1478
-        + u9 * x38 * x77 * x1479 + u9 * x37 * x77 * x1480;
-    let x1482 = x4 * x35 * x857;
-    let x1483 = x38 * x77 * x167;
-    let x1484 = x37 * x77 * x198;
-    let x1485 = x1426 + x1427 + x1432 + x1433 + u5 * (x1482 - x5 * x36 * x1397)
-        + u9 * (x1484 - x1483) - u3 * (x371 + x1429);
-    let x1486 = x1436 + x1437
-        + u4 * (x1417 + x1418 + x1419 + x1435 + u9 * (-x194 - x379) - u4 * x1390)
-        - u3 * x3 * x1485 + u5 * x4 * x1478 - u5 * x5 * x1477 + u9 * x38 * x73 * x1479
-        + u9 * x37 * x73 * x1480;
-    let x1487 = x38 * x73 * x167;
-    let x1488 = x37 * x73 * x198;
-    let x1489 = x1443 + x1444
+        * (x705 - x706 + l7 * (x756 + x757 - x758) - l8 * (x763 + x764 - x765)
+            - u3 * x472 + u4 * x2 * x509 + u4 * x3 * x510 + x3 * x775 - x776 - x777
+            - u10 * x170 - x787 - u11 * l7 * x569) + x788 + x789 + x790 + x791 - x792
+        - x793;
+    let x795 = l7 * x755;
+    let x796 = l8 * x762;
+    let x797 = u9 * x33 * x62 * x153;
+    let x798 = u9 * x34 * x62 * x164;
+    let x799 = u10 * x179;
+    let x800 = x4 * x751;
+    let x801 = x5 * x749;
+    let x802 = u5 * x475;
+    let x803 = x800 + x801 - x802;
+    let x804 = u5 * x81;
+    let x805 = x5 * x31 * x738;
+    let x806 = x4 * x32 * x738;
+    let x807 = x804 - x805 + x806;
+    let x808 = l7 * x803;
+    let x809 = l8 * x807;
+    let x810 = u5 * x4 * x770;
+    let x811 = u5 * x5 * x772;
+    let x812 = u9 * x33 * x65 * x153;
+    let x813 = u9 * x34 * x65 * x164;
+    let x814 = u10 * x167;
+    let x815 = d5_flexible_rider * x716;
+    let x816 = u11 * l7 * x564;
+    let x817 = x721 - x808 + x809 + u3 * x483 + x810 + x811 - x812 + x813 + x814 + x815
+        - x816;
+    let x818 = d5_flexible_rider * x694;
+    let x819 = u11 * l7 * x567;
+    let x820 = u3 * x2 * x817;
+    let x821 = u9 * x33 * x783;
+    let x822 = u10 * x73 * x786;
+    let x823 = u9 * x34 * x785;
+    let x824 = l7 * (u10.powi(2i32) * x38 * x70 + u11.powi(2i32) * x38 * x70);
+    let x825 = u4
+        * (x725 - x767 - x773 + x774 - x795 - x796 + x797 - x798 + x799 + x818 + x819);
+    let x826 = x820 - x821 - x822 - x823 - x824 - x825;
+    let x827 = l7 * x741;
+    let x828 = l8 * x744;
+    let x829 = x827 - x828;
+    let x830 = u9 * x33 * x164;
+    let x831 = x158 + x830;
+    let x832 = u11 * l7 * x37 * x70;
+    let x833 = u4 * (x158 + x393 - x766 - x827 + x828 + x830 + u10 * x176 - x832);
+    let x834 = l7 * (u10.powi(2i32) * x38 * x77 + u11.powi(2i32) * x475);
+    let x835 = u3 * x3 * x817;
+    let x836 = u5 * x5 * x780;
+    let x837 = u5 * x4 * x782;
+    let x838 = u9 * x34 * x62 * x783;
+    let x839 = u10 * x81 * x786;
+    let x840 = u9 * x33 * x62 * x785;
+    let x841 = x833 + x834 + x835 - x836 + x837 + x838 - x839 - x840;
+    let x842 = x2 * x826 + x3 * x841;
+    let x843 = x3 * x198;
+    let x844 = x195 - x843;
+    let x845 = u4 + x192 - x193;
+    let x846 = u5 * x2;
+    let x847 = x195 - x843 + x846;
+    let x848 = x3 * x5 * x845;
+    let x849 = 2.0 * u5 + x185;
+    let x850 = x199 - u3 * (x4 * x847 - x848) - u4 * x5 * x849;
+    let x851 = x3 * x4 * x845;
+    let x852 = x200 - u3 * (x851 + x5 * x847) + u4 * x4 * x849;
+    let x853 = ic11 * x850;
+    let x854 = ic31 * x852;
+    let x855 = u3 * x2 * x845;
+    let x856 = ic31 * x850;
+    let x857 = ic33 * x852;
+    let x858 = x217 - x843;
+    let x859 = x217 - x843 + x846;
+    let x860 = 2.0 * u5 + u6 + x185;
+    let x861 = x3 * x6 * x645;
+    let x862 = x2 * x643;
+    let x863 = x861 - x862;
+    let x864 = x4 * x241;
+    let x865 = x227 + x864;
+    let x866 = x5 * x241;
+    let x867 = x238 - x866;
+    let x868 = u5 * (2.0 * u7 + x186);
+    let x869 = u3 * x4 * x231 + u4 * x5 * x237 - x868;
+    let x870 = x10 * x865;
+    let x871 = u7 * x4;
+    let x872 = x238 - x866 + x871;
+    let x873 = x242 - u3 * (x861 - x862 + x870) + u4 * x7 * x872 + x6 * x869;
+    let x874 = u4 + x227 + x864;
+    let x875 = x228 + x229 - x230 + x846;
+    let x876 = u5 + x235 + x236;
+    let x877 = u5 * x241 + u3 * (x3 * x4 * x874 + x5 * x875) - u4 * x4 * x876;
+    let x878 = ie31 * x877;
+    let x879 = ie11 * x873;
+    let x880 = x251 - x252 - x878 - x879;
+    let x881 = u5 * x4 * x7;
+    let x882 = x6 * x642 + x881;
+    let x883 = x2 * x882;
+    let x884 = x3 * x7 * x645;
+    let x885 = x14 * x865;
+    let x886 = x243 + x7 * x869 + u3 * (x883 - x884 + x885) - u4 * x6 * x872;
+    let x887 = ie22 * x886;
+    let x888 = x253 - x254 + x887;
+    let x889 = ie33 * x877;
+    let x890 = ie31 * x873;
+    let x891 = x4 * x277;
+    let x892 = x227 + x891;
+    let x893 = x5 * x277;
+    let x894 = x238 - x893;
+    let x895 = u3 * x4 * x272 + u4 * x5 * x275 - x868;
+    let x896 = x10 * x892;
+    let x897 = x238 + x871 - x893;
+    let x898 = if11
+        * (u7 * x270 - u3 * (x861 - x862 + x896) + u4 * x7 * x897 + x6 * x895
+            - x226 * x270);
+    let x899 = x279 + x898;
+    let x900 = x7 * x895;
+    let x901 = x14 * x892;
+    let x902 = u3 * (x883 - x884 + x901);
+    let x903 = u4 * x6 * x897;
+    let x904 = x243 + x900 + x902 - x903;
+    let x905 = u4 + x227 + x891;
+    let x906 = x228 - x230 + x271 + x846;
+    let x907 = u5 + x235 + x274;
+    let x908 = if11
+        * (u5 * x277 + u3 * (x3 * x4 * x905 + x5 * x906) - u4 * x4 * x907 + x224 * x270);
+    let x909 = x2 * x694;
+    let x910 = u4 * x463;
+    let x911 = x289 - x909 + x910;
+    let x912 = u3 * x586;
+    let x913 = x284 - x456 + x912;
+    let x914 = x285 + x457 + u3 * x584;
+    let x915 = x3 * x65 * x286 - x547 * x913 - x463 * x914;
+    let x916 = x33 * x65 * x914;
+    let x917 = x34 * x65 * x913;
+    let x918 = x287 + x916 - x917;
+    let x919 = x34 * x62 * x913;
+    let x920 = x33 * x62 * x914;
+    let x921 = x288 + x919 - x920;
+    let x922 = x33 * x913 + x34 * x914;
+    let x923 = x34 * x913;
+    let x924 = x33 * x914;
+    let x925 = x923 - x924;
+    let x926 = x32 * x286 + x31 * x925;
+    let x927 = x31 * x286 - x32 * x925;
+    let x928 = x33 * x65 * x915;
+    let x929 = x463 * x918;
+    let x930 = x33 * x62 * x922;
+    let x931 = x32 * x926;
+    let x932 = x31 * x927;
+    let x933 = u9 + x931 + x932;
+    let x934 = u4 * (x714 + x715 + x34 * x921 + x930) + u9 * x913 - u5 * x33 * x933
+        - u3 * (x289 - x909 + x910 + x928 + x929);
+    let x935 = x65 * x918;
+    let x936 = x352 + x935;
+    let x937 = u5 * x2 * x62;
+    let x938 = x62 * x915;
+    let x939 = x65 * x922;
+    let x940 = x31 * x926;
+    let x941 = x32 * x927;
+    let x942 = u3 * (x3 * x936 + x937 - x938) - u4 * (u5 * x65 + x939)
+        - u5 * (x940 - x941);
+    let x943 = x291 - ih33 * x914;
+    let x944 = ih31 * x934 - ih11 * x942 + x913 * x943 + ih22 * x913 * x914;
+    let x945 = u5 * x34 * x65;
+    let x946 = u9 * x33 * x62;
+    let x947 = x945 + x946;
+    let x948 = x2 * x947;
+    let x949 = u5 * x34 * x62;
+    let x950 = u9 * x33 * x65;
+    let x951 = x949 - x950;
+    let x952 = x547 * x918;
+    let x953 = x34 * x65 * x915;
+    let x954 = x34 * x62 * x922;
+    let x955 = u4 * (x949 - x950 + x954 - x33 * x921) + u9 * x914 - u5 * x34 * x933
+        - u3 * (x3 * u9 * x34 - u4 * x547 - x948 - x952 + x953);
+    let x956 = ih31 * x914;
+    let x957 = x290 - x956;
+    let x958 = ih22 * x955;
+    let x959 = x286 * x943;
+    let x960 = x914 * x957;
+    let x961 = x958 - x959 - x960;
+    let x962 = ih33 * x934;
+    let x963 = ih31 * x942;
+    let x964 = ih22 * x286 * x913;
+    let x965 = x913 * x957;
+    let x966 = x962 - x963 + x964 - x965;
+    let x967 = u4 * x478;
+    let x968 = x3 * x741;
+    let x969 = x2 * x755;
+    let x970 = u9 + u10;
+    let x971 = u3 * x590;
+    let x972 = u5 * x37 * x70;
+    let x973 = u4 * x564;
+    let x974 = x38 * x970;
+    let x975 = x971 + x972 - x973 - x974;
+    let x976 = x37 * x970;
+    let x977 = x976 + u3 * x588 + u4 * x470 + u5 * x38 * x70;
+    let x978 = x470 * x977;
+    let x979 = x564 * x975;
+    let x980 = x298 + x978 - x979;
+    let x981 = x88 * x297 - x478 * x977 + x569 * x975;
+    let x982 = x38 * x70 * x977;
+    let x983 = x37 * x70 * x975;
+    let x984 = x299 - x982 - x983;
+    let x985 = x475 * x977;
+    let x986 = x567 * x975;
+    let x987 = x300 + x985 + x986;
+    let x988 = x31 * x70 * x297 + x469 * x977 - x560 * x975;
+    let x989 = x32 * x70 * x297 - x468 * x977 + x561 * x975;
+    let x990 = x38 * x977;
+    let x991 = x37 * x975;
+    let x992 = x990 + x991;
+    let x993 = x35 * x992;
+    let x994 = x301 - x993;
+    let x995 = x36 * x992;
+    let x996 = x302 + x995;
+    let x997 = x35 * x996;
+    let x998 = x36 * x994;
+    let x999 = u9 * (u11 + x997 + x998) + u10 * (2.0 * u11 + x294 + x295 - x296);
+    let x1000 = x478 * x980;
+    let x1001 = x470 * x981;
+    let x1002 = x38 * x70 * x987;
+    let x1003 = x475 * x984;
+    let x1004 = x468 * x988;
+    let x1005 = x469 * x989;
+    let x1006 = u3 * (x967 + x968 - x969 + x1000 + x1001)
+        + u5 * (x739 - x740 + x1004 + x1005) - u11 * x975
+        - u4 * (x800 + x801 - x802 + x1002 + x1003) - x38 * x999;
+    let x1007 = x3 * x744;
+    let x1008 = x2 * x762;
+    let x1009 = u4 * x88;
+    let x1010 = x88 * x980;
+    let x1011 = x78 * x981;
+    let x1012 = x73 * x987;
+    let x1013 = x81 * x984;
+    let x1014 = x32 * x70 * x988;
+    let x1015 = x31 * x70 * x989;
+    let x1016 = x36 * x996;
+    let x1017 = x35 * x994;
+    let x1018 = u4 * (x804 - x805 + x806 + x1012 - x1013) + u9 * (x1016 - x1017)
+        + u10 * x992 - u5 * (x742 + x743 + x1014 - x1015)
+        - u3 * (x1007 + x1008 + x1009 + x1010 - x1011);
+    let x1019 = ij31 * x977;
+    let x1020 = x306 + x1019;
+    let x1021 = ij11 * x1006;
+    let x1022 = ij31 * x1018;
+    let x1023 = x975 * x1020;
+    let x1024 = ij22 * x297 * x975;
+    let x1025 = x1021 + x1022 + x1023 - x1024;
+    let x1026 = x37 * x738;
+    let x1027 = u11 * x38 * x70;
+    let x1028 = x1026 + x1027;
+    let x1029 = x37 * x744;
+    let x1030 = u11 * x38 * x73;
+    let x1031 = x1029 - x1030;
+    let x1032 = x32 * x1031;
+    let x1033 = x303 + x1032;
+    let x1034 = x31 * x1031;
+    let x1035 = x304 - x1034;
+    let x1036 = u5 * x564;
+    let x1037 = x5 * x1033;
+    let x1038 = x4 * x1035;
+    let x1039 = x1036 + x1037 - x1038;
+    let x1040 = x3 * x1028;
+    let x1041 = x2 * x1039;
+    let x1042 = u5 * x567;
+    let x1043 = x4 * x1033;
+    let x1044 = x5 * x1035;
+    let x1045 = x564 * x981;
+    let x1046 = x569 * x980;
+    let x1047 = x37 * x70 * x987;
+    let x1048 = x567 * x984;
+    let x1049 = x561 * x988;
+    let x1050 = x560 * x989;
+    let x1051 = u4 * (x1042 - x1043 - x1044 - x1047 - x1048) + u11 * x977
+        - u5 * (x1026 + x1027 + x1049 + x1050)
+        - u3 * (x1040 - x1041 + u4 * x569 + x1045 + x1046) - x37 * x999;
+    let x1052 = ij11 * x977;
+    let x1053 = x305 + x1052;
+    let x1054 = ij22 * x1051;
+    let x1055 = x297 * x1053;
+    let x1056 = x977 * x1020;
+    let x1057 = x1054 + x1055 - x1056;
+    let x1058 = ij31 * x1006 + ij33 * x1018 + ij22 * x975 * x977 - x975 * x1053;
+    let x1059 = x65 * x944;
+    let x1060 = x2 * x7 * x107;
+    let x1061 = x3 * x497 + x1060;
+    let x1062 = d3 * x2 * x7 + x3 * x501;
+    let x1063 = x2 * l6 * x34 - x3 * x505;
+    let x1064 = x3 * x509 - x2 * x510;
+    let x1065 = x15 * ir0;
+    let x1066 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x1065;
+    let x1067 = x3 * ir0;
+    let x1068 = x6 * x15 * ir0;
+    let x1069 = x10 * x15 * ir0;
+    let x1070 = x3 * x882;
+    let x1071 = x2 * x7 * x645;
+    let x1072 = x1070 + x1071;
+    let x1073 = x2 * x52;
+    let x1074 = rr * x2 - x1073;
+    let x1075 = l6 * x584;
+    let x1076 = x130 - x704 - x1075;
+    let x1077 = l7 * x588;
+    let x1078 = d5_flexible_rider * x584;
+    let x1079 = x146 - x704 + x1077 - x1078;
+    let x1080 = x15.powi(2i32) * ir0;
+    let x1081 = lam_3 + lam_5;
+    let x1082 = lam_2 + lam_4;
+    let x1083 = u3.powi(2i32) * x3 * x1074;
+    let x1084 = u4 * x3 * x52 + 2.0 * (u5 * x2 * x49) - x3 * x613;
+    let x1085 = u3.powi(2i32) * x2 * x1074;
+    let x1086 = x610 - x1085;
+    let x1087 = x2 * (x609 - x611 + x1085) + x3 * (2.0 * x616 + x1083);
+    let x1088 = x25 + x99 + x100 - x654;
+    let x1089 = u3.powi(2i32) * x3 * x1088;
+    let x1090 = x665 - x1089;
+    let x1091 = u4 * x3 * x492;
+    let x1092 = u5 * x2 * x23;
+    let x1093 = l3 * x863 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) + u4 * x3 * x622
+        + u4 * x2 * x7 * x107 - x2 * x653 + x1091 + d3 * x863 + u7 * x15 * x107 - x1092;
+    let x1094 = u3.powi(2i32) * x2 * x1088;
+    let x1095 = x638 + x1094;
+    let x1096 = x2 * (x634 + x637 - x639 - x1094) - x3 * (x666 + x667 + x1089);
+    let x1097 = x25 - x654;
+    let x1098 = u3.powi(2i32) * x3 * x1097;
+    let x1099 = x688 + x1098;
+    let x1100 = u4 * d3 * x2 * x7 + x1091 - x1092 + u4 * x3 * x501 - x2 * x679
+        + d3 * (x406 + x861 - x862);
+    let x1101 = u3.powi(2i32) * x2 * x1097;
+    let x1102 = x675 - x1101;
+    let x1103 = x2 * (x672 + x674 - x676 - x1101) - x3 * (x119 - x687 + x1098);
+    let x1104 = u4 * x3 * x479;
+    let x1105 = u5 * x2 * d4_flexible_rider * x65;
+    let x1106 = u4 * x2 * l6 * x34 + l5 * (u4 * x3 * x65 + x937) + l6 * x911
+        - u4 * x3 * x505 + x2 * x701 - x1104 + u9 * l6 * x586 - x1105;
+    let x1107 = u3.powi(2i32) * x2 * x1076;
+    let x1108 = x730 - x1107;
+    let x1109 = u3.powi(2i32) * x3 * x1076;
+    let x1110 = x727 + x1109;
+    let x1111 = x3 * (x143 + x726 - x1109) - x2 * (x729 - x731 + x732 + x733 + x1107);
+    let x1112 = x1104 + x1105 + l7 * (x967 + x968 - x969) - l8 * (x1007 + x1008 + x1009)
+        + u4 * x3 * x509 - u4 * x2 * x510 - x2 * x775 - u9 * x164 * x586
+        - u9 * x153 * x584 + u10 * (l7 * x38 * x89 - l8 * x85) + u11 * l7 * x590
+        - d5_flexible_rider * x911;
+    let x1113 = u3.powi(2i32) * x2 * x1079;
+    let x1114 = x835 - x1113;
+    let x1115 = u3.powi(2i32) * x3 * x1079;
+    let x1116 = x820 + x1115;
+    let x1117 = x2 * (x833 + x834 - x836 + x837 + x838 - x839 - x840 + x1113)
+        + x3 * (x821 + x822 + x823 + x824 + x825 + x1115);
+    let x1118 = x1075 + x2 * x464;
+    let x1119 = x25 + x99 - x2 * x485;
+    let x1120 = rr * md * x2 + mh * x1118 + mc * x2 * x54 - mj * x1079 - me * x1119
+        - mf * x1097;
+    let x1121 = x1 * x3 * x514 + me * x1 * x1061 + mf * x1 * x1062 + x1 * mj * x1064
+        - x1 * mh * x1063;
+    let x1122 = mc * x49;
+    let x1123 = me * x490;
+    let x1124 = mf * x121;
+    let x1125 = x1122 + x1123 + x1124 - mj * x540 + mh * x527;
+    let x1126 = x2 * x5 * x7 * x107 + x3 * x6 * x107;
+    let x1127 = me * x1 * x1126 + d3 * mf * x1 * x15;
+    let x1128 = x3 * x173 - x2 * x553;
+    let x1129 = x1 * l6 * mh * x586;
+    let x1130 = x1129 + x1 * mj * x1128;
+    let x1131 = x3 * x176;
+    let x1132 = x1131 - x2 * x179;
+    let x1133 = u3 * x3 * x49;
+    let x1134 = 2.0 * (u5 * x49) + x1133;
+    let x1135 = u4.powi(2i32) * x49 + x614 + u3 * x3 * x1134;
+    let x1136 = x611 + u3 * (u3 * x52 + 2.0 * (u4 * x2 * x49) + 2.0 * (u5 * x3 * x52));
+    let x1137 = 2.0 * (u4 * u5 * x52) - u3 * x2 * x1134;
+    let x1138 = x3 * x1135 - x2 * x1137;
+    let x1139 = x3 * x96;
+    let x1140 = x3 * x121;
+    let x1141 = x105 - x651 - x652 - x662 - x663 + x664 - u3 * (x1139 + x1140);
+    let x1142 = x659 + x660 + u4.powi(2i32) * x649 - u3 * x3 * x1141;
+    let x1143 = u5 * x5 * x6 + u7 * x4 * x7;
+    let x1144 = u4 * x2 * x4 * x6 - x3 * x1143;
+    let x1145 = u4 * x23;
+    let x1146 = u5 * (x26 - x27);
+    let x1147 = d3 * x1144;
+    let x1148 = x637 - x639
+        - u3
+            * (l4 * (u4 * x2 * x5 + u5 * x3 * x4) + l3 * x1144
+                + u3 * (x27 + x101 - x102 - x117) + x3 * (x626 - x627)
+                - x3 * (x1146 + u7 * x4 * x7 * x107) + x1147 + x2 * (u4 * x649 + x1145));
+    let x1149 = u4 * (x104 - x625 - x626 + x627 + x629 - x630) - u3 * x2 * x1141;
+    let x1150 = x2 * x1149 + x3 * x1142;
+    let x1151 = u3 * x3 * x121;
+    let x1152 = x112 - 2.0 * (u7 * d3 * x5 * x7) + x398 + x663 + x1151;
+    let x1153 = u4.powi(2i32) * x121;
+    let x1154 = u3 * x3 * x1152;
+    let x1155 = x682 + x683 + x1153 + x1154;
+    let x1156 = u3
+        * (u3 * x118 + x1147 + x3 * (x41 - x396) - x3 * (x42 + x1146)
+            + x2 * (u4 * x121 + x1145));
+    let x1157 = x674 - x676 - x1156;
+    let x1158 = u3 * x2 * x1152 - u4 * (x41 - 2.0 * x42 - x396 + x630);
+    let x1159 = x3 * x1155 + x2 * x1158;
+    let x1160 = x3 * x716 - u4 * x2 * x33 * x65;
+    let x1161 = x125 + x131 + x504;
+    let x1162 = u3
+        * (l5 * (u4 * x2 * x62 + u5 * x3 * x65) + l6 * x1160 + u3 * x1161
+            + x3 * (x719 + x720) - x2 * (x315 + u4 * x461) + x3 * (x721 + x722));
+    let x1163 = x731 - x732 - x733 - x1162;
+    let x1164 = x3 * (x128 - x460);
+    let x1165 = x699 - x700 + x712 - x713 - x725 - u3 * (x316 - x1164)
+        + u9 * l6 * x34 * x62;
+    let x1166 = u4 * (x717 + x718 + x719 + x720 + x721 + x722) - u3 * x2 * x1165;
+    let x1167 = u4.powi(2i32) * x461;
+    let x1168 = u3 * x3 * x1165;
+    let x1169 = x708 + x709 - x710 - x1167 + x1168;
+    let x1170 = x2 * x1166 - x3 * x1169;
+    let x1171 = x125 + x148 + x314 + x508;
+    let x1172 = u3
+        * (l7 * (u4 * x2 * x470 - x3 * x803) + l8 * (u4 * x2 * x78 + x3 * x807)
+            + u3 * x1171 + x3 * (x810 + x811) - x3 * (x812 - x813) + x3 * u10 * x167
+            - x2 * (x315 + u4 * x472) + d5_flexible_rider * x1160 + x3 * (x721 - x816));
+    let x1173 = x834 - x836 + x837 + x838 - x839 - x840 + x1172;
+    let x1174 = x3 * (x144 + x471);
+    let x1175 = x3 * (x124 + x313);
+    let x1176 = x725 - x773 + x774 - x795 - x796 + x797 - x798 + x799 + x818 + x819
+        - u3 * (x1174 - x1175);
+    let x1177 = u4
+        * (x721 - x808 + x809 + x810 + x811 - x812 + x813 + x814 + x815 - x816)
+        + u3 * x2 * x1176;
+    let x1178 = x788 + x789 + x790 + x791 - x792 - x793 - u4.powi(2i32) * x472
+        - u3 * x3 * x1176;
+    let x1179 = x2 * x1177 - x3 * x1178;
+    let x1180 = x93 + x123 + x574 + mh * (x1 * x1161 - x0 * x3 * x461)
+        + mj * (x1 * x1171 - x0 * x3 * x472);
+    let x1181 = x1122 + x1123 + x1124 - mh * x461 - mj * x472;
+    let x1182 = mc * (x59 + x1 * x3 * x52) + mf * (x317 + x1 * x3 * x118)
+        + me * (x571 + x1 * x3 * x516) - mj * (x0 * x540 - x1 * x3 * x537)
+        + mh * (x1 * x3 * x524 + x0 * x527);
+    let x1183 = d3 * mf * x7 * x56;
+    let x1184 = me * x7 * (x1 * x3 * x4 * x107 + x0 * x5 * x107) + x1183;
+    let x1185 = l6 * mh * (x0 * x34 * x62 + x1 * x3 * x34 * x65)
+        - mj * (x0 * x553 + x1 * x3 * x550);
+    let x1186 = x0 * x567 + x1 * x3 * x564;
+    let x1187 = x434 - x435;
+    let x1188 = x399 + l3 * x1187 + u3 * x320 - u5 * x5 * x7 * x107 + d3 * x1187;
+    let x1189 = x666 + u5.powi(2i32) * x7 * x107;
+    let x1190 = u4 * (u4 * x5 * x7 * x107 + 2.0 * x400) + x5 * x1189 - u3 * x3 * x1188
+        - 2.0 * (u5 * u7 * x4 * x6 * x107);
+    let x1191 = u3
+        * (u3 * x4 * x7 * x107 + u4 * x2 * x5 * x7 * x107 + u4 * x3 * x6 * x107
+            + d3 * x1072 + l3 * x1072 + u5 * x3 * x4 * x7 * x107 + u7 * x10 * x107)
+        + x4 * x1189 + 2.0 * (u5 * u7 * x5 * x6 * x107);
+    let x1192 = u7 * x5 * x6;
+    let x1193 = x881 + x1192;
+    let x1194 = x635
         + u4
-            * (-x1439 - x1440 - x1441 - x1442 - u5 * (-x1474 - x1475)
-                - u9 * (x1488 - x1487) - u4 * x1393) + u3 * x2 * x1485 + u9 * x37 * x1479
-        - u9 * x38 * x1480;
-    let x1490 = x3 * x1486;
-    let x1491 = x2 * x1489;
-    let x1492 = -x371 - x1429;
-    let x1493 = x0 * x1492 - x1 * x1386;
-    let x1494 = -x367 - x1389;
-    let x1495 = x2 * x1494;
-    let x1496 = x1473 - x1495;
-    let x1497 = x1482 + x5 * x36 * x857;
-    let x1498 = x4 * x36 * x857 - x1474;
-    let x1499 = x0 * x1497 + x1 * x3 * x1498;
-    let x1500 = x1484 + x38 * x77 * x378;
-    let x1501 = x1488 + x38 * x73 * x378;
-    let x1502 = x3 * x1501;
-    let x1503 = x2 * x380;
-    let x1504 = x1 * (x1502 - x1503) + x0 * x1500;
-    let x1505 = u4 * x1211;
-    let x1506 = x2 * x1119;
-    let x1507 = x3 * x1130;
-    let x1508 = x35 * x42 * x88 - x108;
-    let x1509 = -x107 - x36 * x42 * x88;
-    let x1510 = x4 * x1508 - x5 * x1509;
-    let x1511 = x2 * x42 * x361;
-    let x1512 = x3 * x1510;
-    let x1513 = x1511 - x1512;
-    let x1514 = u9 * l7 * x35 * x41 * x84
-        + l7 * (x1122 - x313 - u5 * x650 + u10 * x35 * x41 * x84 + u11 * x1508);
-    let x1515 = l7 * (x314 + x1124 - u5 * x651 + u10 * x36 * x41 * x84 - u11 * x1509)
-        - u9 * l7 * x36 * x41 * x361;
-    let x1516 = u11 * x40 * x42;
-    let x1517 = x41 * x1057;
-    let x1518 = l7 * (x1516 + x39 * x41 * x1057) - l7 * (u10 * x39 * x41 - x1516);
-    let x1519 = u11 * x39 * x42;
-    let x1520 = l7 * (-(u10 * x40 * x41) - x1519) + l7 * (x40 * x41 * x1057 - x1519);
-    let x1521 = u10 * x41 * x102;
-    let x1522 = u3
-        * (l7 * (x1507 - x1505 - x1506 - u3 * x654 - x1521 - u11 * x1513)
-            - u4 * l7 * x1211 - u5 * x3 * l7 * x654
-            - u9 * l7 * x41 * (x39 * x549 - x40 * x639))
+            * (u4 * x6 * x107 + u7 * x5 * x6 * x107 + l3 * x1193 + d3 * x1193
+                + u5 * x4 * x7 * x107) + u3 * x2 * x1188;
+    let x1195 = x3 * x1190 - x2 * x1194;
+    let x1196 = x331 + 2.0 * x434 - 2.0 * x435;
+    let x1197 = d3
+        * (x7 * (x5 * (x620 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+            - 2.0 * (u5 * u7 * x4 * x6));
+    let x1198 = u3 * d3 * x3 * x1196;
+    let x1199 = x1197 - x1198;
+    let x1200 = u5 * x3;
+    let x1201 = u7 * x10;
+    let x1202 = d3
+        * (u3 * (x1070 + x1071 + x4 * x7 * (u3 + x1200) + x1201)
+            + u5 * (x881 + 2.0 * x1192) + u7.powi(2i32) * x4 * x7) + u3 * u4 * d3 * x15;
+    let x1203 = d3 * (u4 * (2.0 * x881 + x6 * x686) + u7.powi(2i32) * x6);
+    let x1204 = u3 * d3 * x2 * x1196;
+    let x1205 = x1203 + x1204;
+    let x1206 = x3 * x1199 - x2 * x1205;
+    let x1207 = x576 - me * (x111 - x0 * x320);
+    let x1208 = x1183 + me * x7 * x56 * x107;
+    let x1209 = x1060 + x3 * x5 * x6 * x107;
+    let x1210 = me * (x0 * x4 * x6 * x107 - x1 * x1209)
+        + d3 * mf * (x0 * x4 * x6 - x1 * x10);
+    let x1211 = u4 * x586;
+    let x1212 = x3 * x947;
+    let x1213 = 2.0 * (u9 * x31 * x33) + u5 * x32 * x34;
+    let x1214 = 2.0 * (u9 * x32 * x33) - u5 * x31 * x34;
+    let x1215 = u9 * x463;
+    let x1216 = u3
+        * (u4 * l6 * x586 + u5 * x3 * l6 * x34 * x65
+            + l6 * (x321 + x1211 + x1212 + x1215 + u3 * x34 * x65))
+        + u5 * x4 * l6 * x1213 + u5 * x5 * l6 * x1214 + u9.powi(2i32) * l6 * x34 * x65;
+    let x1217 = u3 * x547;
+    let x1218 = u5 * l6 * x34 * x62 + l6 * (x949 - 2.0 * x950 - x1217);
+    let x1219 = u4 * x33;
+    let x1220 = u9.powi(2i32) * l6 * x33
+        + u4 * (u5 * l6 * x34 * x65 + l6 * (x945 + 2.0 * x946 + x1219))
+        - u3 * x2 * x1218;
+    let x1221 = u4 * x34 * x62;
+    let x1222 = l6 * (u4 * (2.0 * x450 + x1221) + u9.powi(2i32) * x34 * x62)
+        + u3 * x3 * x1218 + u5 * x5 * l6 * x1213 - u5 * x4 * l6 * x1214;
+    let x1223 = x2 * x1220 - x3 * x1222;
+    let x1224 = x4 * x31 * x741 + x5 * x32 * x741 + u5 * x38 * x65 * x70;
+    let x1225 = x3 * x38 * x73;
+    let x1226 = x2 * x38 * x62 * x70;
+    let x1227 = x1225 - x1226;
+    let x1228 = x5 * x32 * x744 + x4 * x31 * x744 - u5 * x76;
+    let x1229 = l7 * (x2 * x747 + x3 * x1224 - u4 * x1227);
+    let x1230 = l8 * (u4 * x85 + x2 * x738 + x3 * x1228);
+    let x1231 = l7 * x38 * x65 * x70;
+    let x1232 = x166 + x1231;
+    let x1233 = x166 - x374 + x1231;
+    let x1234 = l7 * x38 * x62 * x70;
+    let x1235 = x178 - x1234;
+    let x1236 = x178 + x388 - x1234;
+    let x1237 = x40 + x174 + x175;
+    let x1238 = x31 * x183;
+    let x1239 = x323 + x1238;
+    let x1240 = x324 + x781;
+    let x1241 = u5 * x5 * x1239;
+    let x1242 = u5 * x4 * x1240;
+    let x1243 = u10 * (x145 - l7 * x38 * x82);
+    let x1244 = x2 * x37 * x73 + x3 * x37 * x62 * x70;
+    let x1245 = x31 * x829;
+    let x1246 = u10 * x31 * x176;
+    let x1247 = x393 - x832;
+    let x1248 = u5 * x1240 - x1245 + x31 * x831 + x1246 + x31 * x1247;
+    let x1249 = x32 * x829;
+    let x1250 = u10 * x32 * x176;
+    let x1251 = u5 * x1239 + x1249 - x32 * x831 - x1250 - x32 * x1247;
+    let x1252 = u11 * l7 * x1244;
+    let x1253 = l7 * (u10.powi(2i32) * x38 * x78 - u11.powi(2i32) * x38 * x65 * x70);
+    let x1254 = u10 * x76 * x786;
+    let x1255 = u9 * x33 * x65 * x783;
+    let x1256 = x1253 + u5 * x4 * x1248 - u9 * x34 * x65 * x785 + x1254 - u5 * x5 * x1251
+        - x1255
+        - u3
+            * (x1229 - x1230 + u3 * x1233 - u4 * x2 * x1236 - u4 * x3 * x1237
+                + x3 * (x1241 - x1242) - u9 * x164 * x463 + u9 * x153 * x547 - x1243
+                - d5_flexible_rider * (x321 + x1211 + x1212) + x1252);
+    let x1257 = l8 * x1228;
+    let x1258 = l7 * x1224;
+    let x1259 = u10 * x326;
+    let x1260 = u5 * x38 * x62 * x70;
+    let x1261 = x4 * x32 * x741;
+    let x1262 = x5 * x31 * x741;
+    let x1263 = u5 * x77;
+    let x1264 = x5 * x31 * x744;
+    let x1265 = x4 * x32 * x744;
+    let x1266 = l7 * (x1260 - x1261 + x1262);
+    let x1267 = l8 * (x1263 + x1264 - x1265);
+    let x1268 = x2 * x38 * x73 + x3 * x38 * x62 * x70;
+    let x1269 = l7 * x1268;
+    let x1270 = x168 + x1269;
+    let x1271 = d5_flexible_rider * x547;
+    let x1272 = x168 + x1269 + x1271;
+    let x1273 = u10 * x325;
+    let x1274 = u11 * l7 * x37 * x65 * x70;
+    let x1275 = x1266 - x1267 + u3 * x1272 - u5 * x4 * x1239 - u5 * x5 * x1240
+        + u9 * x34 * x65 * x153 + u9 * x33 * x65 * x164 - x1273
+        - d5_flexible_rider * x951 - x1274;
+    let x1276 = u11 * l7 * x37 * x62 * x70;
+    let x1277 = l7 * (u10.powi(2i32) * x38 * x73 + u11.powi(2i32) * x38 * x73);
+    let x1278 = u9 * x34 * x783;
+    let x1279 = u10 * x70 * x786;
+    let x1280 = u4
+        * (u4 * x1237 - x1241 + x1242 + x1257 - x1258 + u9 * x34 * x62 * x153
+            + u9 * x33 * x62 * x164 + x1259 + d5_flexible_rider * x947 - x1276) + x1277
+        + x1278 - x1279 - u9 * x33 * x785 + u3 * x2 * x1275;
+    let x1281 = l7 * x747;
+    let x1282 = l8 * x738;
+    let x1283 = u10 * x183;
+    let x1284 = u11 * l7 * x37 * x73;
+    let x1285 = u9 * x33 * x62 * x783;
+    let x1286 = u10 * x77 * x786;
+    let x1287 = l7 * (u10.powi(2i32) * x38 * x81 + u11.powi(2i32) * x38 * x62 * x70);
+    let x1288 = u5 * x5 * x1248 - x1285 - x1286 - u3 * x3 * x1275 + u5 * x4 * x1251
+        - u9 * x34 * x62 * x785 - x1287
+        - u4
+            * (x322 - x778 - u4 * x1236 + x1281 - x1282 - x1283
+                - u9 * d5_flexible_rider * x34 + x1284);
+    let x1289 = x2 * x1280 - x3 * x1288;
+    let x1290 = x578 - mj * (x1 * x1233 + x0 * x1272);
+    let x1291 = x2 * x1236 + x3 * x1237;
+    let x1292 = x1129 + x1 * mj * x1291;
+    let x1293 = x4 * x31 * x510 + x5 * x32 * x510;
+    let x1294 = x4 * x32 * x510 - x5 * x31 * x510;
+    let x1295 = mh * (x0 * l6 * x34 * x62 + x1 * x3 * l6 * x34 * x65)
+        + mj * (x0 * x1293 + x1 * x3 * x1294);
+    let x1296 = x34 * x65 * x153;
+    let x1297 = x1296 + x33 * x65 * x164;
+    let x1298 = x34 * x62 * x153;
+    let x1299 = x1298 + x33 * x62 * x164;
+    let x1300 = x2 * x181 - x3 * x1299;
+    let x1301 = l6 * mh * (x1 * x463 - x0 * x33 * x65) - mj * (x0 * x1297 + x1 * x1300);
+    let x1302 = x2 * x183 + x3 * x326;
+    let x1303 = x0 * x325 + x1 * x1302;
+    let x1304 = x1 * x1244 - x0 * x37 * x65 * x70;
+    let x1305 = u10d * x1303;
+    let x1306 = l7 * u11d * x1304;
+    let x1307 = x1131 + x2 * x1235;
+    let x1308 = x5 * x31 * x183 - x4 * x32 * x183;
+    let x1309 = x172 + x33 * x156;
+    let x1310 = x1245 - x1246 - u9 * x31 * x1309 + u11 * l7 * x31 * x37 * x70
+        - u5 * x32 * x183;
+    let x1311 = x1249 - x1250 - u9 * x32 * x1309 + u11 * l7 * x32 * x37 * x70
+        + u5 * x31 * x183;
+    let x1312 = u9 * x156 - 2.0 * x159 + 2.0 * x784;
+    let x1313 = x1253 + x1254 - x1255
+        - u3
+            * (x1229 - x1230 - x1243 + x1252 - u4 * x1307 + u5 * x3 * x1308
+                + u9 * (x153 * x547 - x156 * x463) + u3 * x1232) - u5 * x4 * x1310
+        - u5 * x5 * x1311 + u9 * x34 * x65 * x1312;
+    let x1314 = x33 * x62 * x156;
+    let x1315 = x1298 + x1314;
+    let x1316 = x4 * x31 * x183 + x5 * x32 * x183;
+    let x1317 = x33 * x65 * x156;
+    let x1318 = x1296 + x1317;
+    let x1319 = x1266 - x1267 - x1273 - x1274 - u5 * x1316 + u9 * x1318 + u3 * x1270;
+    let x1320 = x1277 + x1278 - x1279
+        + u4 * (u4 * x176 + x1257 - x1258 + x1259 - x1276 - u5 * x1308 + u9 * x1315)
+        + u3 * x2 * x1319 + u9 * x33 * x1312;
+    let x1321 = x1285 + x1286 + x1287
+        + u4 * (x1281 - x1282 - x1283 + x1284 + u9 * x328 - u4 * x1235) + u3 * x3 * x1319
+        + u5 * x5 * x1310 - u5 * x4 * x1311 - u9 * x34 * x62 * x1312;
+    let x1322 = x2 * x1320 + x3 * x1321;
+    let x1323 = x1 * x1232 + x0 * x1270;
+    let x1324 = x0 * x1316 - x1 * x3 * x1308;
+    let x1325 = x2 * x328 - x3 * x1315;
+    let x1326 = x0 * x1318 + x1 * x1325;
+    let x1327 = u4 * x590;
+    let x1328 = x2 * x1028;
+    let x1329 = x3 * x1039;
+    let x1330 = u9 * l7 * x31 * x37 * x70
+        - l7 * (x304 - x1034 - u5 * x561 - u10 * x31 * x37 * x70 + u11 * x469);
+    let x1331 = u9 * l7 * x32 * x37 * x70
+        + l7 * (x303 + x1032 + u10 * x32 * x37 * x70 + u11 * x468 + u5 * x560);
+    let x1332 = u11 * x36 * x38;
+    let x1333 = l7 * (u10 * x35 * x37 - x1332) - l7 * (x1332 - x35 * x37 * x970);
+    let x1334 = u11 * x35 * x38;
+    let x1335 = l7 * (u10 * x36 * x37 + x1334) + l7 * (x1334 + x36 * x37 * x970);
+    let x1336 = u10 * x37 * x88;
+    let x1337 = u11 * x478;
+    let x1338 = u3
+        * (u4 * l7 * x590 + u5 * x3 * l7 * x564
+            + u9 * l7 * x37 * (x36 * x547 + x35 * x463)
+            + l7 * (x1327 + x1328 + x1329 + x1336 + x1337 + u3 * x564))
         + l7
-            * (u10 * (-(2.0 * (u11 * x42 * x95)) - u10 * x41 * x91)
-                - u11.powi(2i32) * x654) + u5 * x4 * x1514 + u5 * x5 * x1515
-        + u9 * x38 * x77 * x1518 + u9 * x37 * x77 * x1520;
-    let x1523 = x38 * x40 * x77;
-    let x1524 = x37 * x39 * x77;
-    let x1525 = x1524 - x1523;
-    let x1526 = x4 * x1509;
-    let x1527 = x5 * x1508;
-    let x1528 = x1526 + x1527;
-    let x1529 = u3 * x664;
-    let x1530 = u5 * l7 * x657 + u9 * l7 * x41 * x1525
-        + l7 * (u10 * x41 * x95 + x1134 + x1135 + x1136 - x1529 + u11 * x1528);
-    let x1531 = u4 * x657;
-    let x1532 = l7
-        * (u4 * (u10 * x41 * x88 + x1116 + 2.0 * x1118 - x1531)
-            + u10 * (-(2.0 * (u11 * x42 * x98)) - u10 * x41 * x92)
-            - u11.powi(2i32) * x657) + u4 * u9 * l7 * x41 * x88 - u3 * x3 * x1530
-        + u5 * x4 * x1515 - u5 * x5 * x1514 + u9 * x38 * x73 * x1518
-        + u9 * x37 * x73 * x1520;
-    let x1533 = x38 * x40 * x73;
-    let x1534 = x37 * x39 * x73;
-    let x1535 = x1534 - x1533;
-    let x1536 = u4 * x41 * x84;
-    let x1537 = l7
-        * (u4 * (x1129 - x1127 - x1128 - x1536 - u10 * x41 * x98 - u11 * x1510)
-            + u10 * (-(2.0 * x1120) - u10 * x41 * x84) - u11.powi(2i32) * x41 * x84)
-        + u4 * (-(u5 * l7 * x1126) - u9 * l7 * x41 * x1535) + u3 * x2 * x1530
-        + u9 * x37 * x1518 - u9 * x38 * x1520;
-    let x1538 = x3 * x1532;
-    let x1539 = x2 * x1537;
-    let x1540 = -(x0 * x664) - x665;
-    let x1541 = x0 * l7 * x657 + x1 * x3 * l7 * x1126;
-    let x1542 = x3 * l7 * x41 * x1535;
-    let x1543 = x2 * l7 * x41 * x88;
-    let x1544 = x1 * (x1542 - x1543) + x0 * l7 * x41 * x1525;
-    let x1545 = x0 * x95 + x1 * x1210;
-    let x1546 = x1 * (x1512 - x1511) + x0 * x1528;
-    let x1547 = x0 * x3 * x599 + me * x0 * (-x1152 - x1153) + mf * x0 * (-x129 - x1154)
-        + x0 * mh * (x156 - x1155) + x0 * mj * (-x1156 - x1157);
-    let x1548 = -x1224 - x1225 - x1226 - x1227 - x1228;
-    let x1549 = d3 * mf * x0 * x20;
-    let x1550 = me * x0 * (-x1230 - x1231) + x1549;
-    let x1551 = x0 * l6 * mh * x672 + x0 * mj * (-x1234 - x1235);
-    let x1552 = -x1237 - x1238;
-    let x1553 = x109 + x137 + me * (x607 + x1 * x3 * x1305)
-        + mh * (x1 * x3 * x1306 + x0 * x1273) + mj * (x1 * x3 * x1307 + x0 * x1290);
-    let x1554 = x1309 + x1310 + x1311 + x1312 + x1313;
-    let x1555 = mc * (x1 * x68 - x0 * x3 * x351) + mf * (x1 * x135 - x0 * x3 * x352)
-        + me * (x1 * x606 - x0 * x3 * x1315) + mh * (x1 * x618 - x0 * x3 * x1316)
-        + mj * (x1 * x631 - x0 * x3 * x1317);
-    let x1556 = d3 * mf * x7 * x67;
-    let x1557 = me * x7 * (x1 * x5 * x122 - x0 * x3 * x4 * x122) + x1556;
-    let x1558 = l6 * mh * (x0 * x3 * x38 * x76 - x1 * x38 * x73)
-        + mj * (x1 * x645 - x0 * x3 * x1321);
-    let x1559 = x1 * x657 - x0 * x3 * x1126;
-    let x1560 = me * (x1 * x359 + x0 * x4 * x7 * x601) + d3 * mf * (-x69 - x1 * x16);
-    let x1561 = x1549 + me * x0 * (x1346 - x1231);
-    let x1562 = x1556 + me * x7 * x67 * x122;
-    let x1563 = me * (x0 * (-x1153 - x1349) - x1 * x4 * x6 * x122)
-        + d3 * mf * (x0 * x357 - x1 * x4 * x6);
-    let x1564 = l6 * mh * (x0 * x38 * x76 - x1 * x1366) + mj * (x1 * x1431 + x0 * x1388);
-    let x1565 = x0 * l6 * mh * x1355 + x0 * mj * (x1457 - x1456);
-    let x1566 = mh * (x1 * l6 * x38 * x343 - x0 * x3 * l6 * x38 * x77)
-        + mj * (x1 * x1459 - x0 * x3 * x1460);
-    let x1567 = l6 * mh * (x0 * x1198 - x1 * x37 * x77)
-        + mj * (x0 * (x1465 - x1464) + x1 * x1462);
-    let x1568 = x1 * x375 + x0 * (x1468 - x1467);
-    let x1569 = x0 * x1405 + x1 * x41 * x77 * x84;
-    let x1570 = u10d * x1568;
-    let x1571 = l7 * u11d * x1569;
-    let x1572 = x1 * x1492 + x0 * x1386;
-    let x1573 = x1495 - x1473;
-    let x1574 = x1 * x1497 - x0 * x3 * x1498;
-    let x1575 = x0 * (x1503 - x1502) + x1 * x1500;
-    let x1576 = x661 - x1 * x664;
-    let x1577 = x1 * l7 * x657 - x0 * x3 * l7 * x1126;
-    let x1578 = x0 * (x1543 - x1542) + x1 * l7 * x41 * x1525;
-    let x1579 = x0 * x1513 + x1 * x1528;
-    let x1580 = x57 * x702;
-    let x1581 = x541 * x752;
-    let x1582 = x547 * x774;
-    let x1583 = x447 - x227;
-    let x1584 = x225 - x449;
-    let x1585 = ic22 * x209;
-    let x1586 = x4 * x216;
-    let x1587 = x5 * x219;
-    let x1588 = u3 * x3 * x205 * x1583;
-    let x1589 = u3 * x3 * x204 * x1584;
-    let x1590 = x2 * x929;
-    let x1591 = u3 - x3 * x206 + x1590;
-    let x1592 = x2 * x5 * x209;
-    let x1593 = x1592 - x4 * x1591;
-    let x1594 = x2 * x4 * x209;
-    let x1595 = -(x5 * x1591) - x1594;
-    let x1596 = x2 * x204;
-    let x1597 = x2 * x205;
-    let x1598 = u3 * (ic22 * (x3 * x4 * x206 - x1597) + x2 * x219);
-    let x1599 = u3 * ic11 * x1593;
-    let x1600 = u3 * ic31 * x1595;
-    let x1601 = u3 * x3 * x206 * x1584;
-    let x1602 = u3 - x3 * x230 + x1590;
-    let x1603 = x3 * x5 * x230;
-    let x1604 = x3 * x4 * x230;
-    let x1605 = u3 * (id11 * (x1597 - x1604) + id22 * (x1604 - x1597));
-    let x1606 = u3 * id11 * (x1592 - x4 * x1602);
-    let x1607 = x6 * x10;
-    let x1608 = x7 * x16;
-    let x1609 = x1607 - x25 - x1608;
-    let x1610 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x16.powi(2i32));
-    let x1611 = x5 * (x1608 - x1607) - x3 * x4.powi(2i32);
-    let x1612 = u3 * x4 * x10 * x1609;
-    let x1613 = u4 * (-(u3 * x7 * x1611) - u3 * x5 * x6 * x523);
-    let x1614 = u3
-        * (x710 + x712 - x757 + x4 * x6 * (x247 - x383 - x384 - x1334 - x1610)
-            + x51 * x957 + x1612) + x1613;
-    let x1615 = u3 * x3 * x4 * x1609;
-    let x1616 = u3 * u4 * x4 * x523;
-    let x1617 = u3 * u5 * (x1607 - x1608);
-    let x1618 = u3
-        * (x4 * (x2 * x965 - x1615) + x5 * (x247 - x383 - x384 + x1334 - x1610)) + x1616
-        - x1617;
-    let x1619 = x16 * x241;
-    let x1620 = u3 * (ie22 * (x3 * x4 * x240 - x1619) + x16 * x263);
-    let x1621 = ie11 * x1614;
-    let x1622 = ie31 * x1618;
-    let x1623 = u3 * x240 * x391;
-    let x1624 = u7 * x10;
-    let x1625 = u3 * x4 * x16 * x1609;
-    let x1626 = u4 * (u3 * x5 * x7 * x523 - u3 * x6 * x1611);
-    let x1627 = u3 * (-(x3 * x4 * x259) - x10 * x263);
-    let x1628 = ie22
-        * (u3
-            * (x1164 + x1165 + x4 * x7 * (x383 - x247 + x384 + x1334 + x1610) + x1624
-                + x20 * x957 + x1625) + x1626);
-    let x1629 = u3 * x241 * x388;
-    let x1630 = u3 * x239 * x391;
-    let x1631 = ie22 * (x422 + x423);
-    let x1632 = x16 * x259;
-    let x1633 = ie31 * x1614;
-    let x1634 = ie33 * x1618;
-    let x1635 = u3 * x240 * x388;
-    let x1636 = x3 * x4 * x283;
-    let x1637 = u3 * (if11 * (x1619 - x1636) + if22 * (x1636 - x1619));
-    let x1638 = if11
-        * (x1613
+            * (u11.powi(2i32) * x564 - u10 * (2.0 * (u11 * x38 * x78) + u10 * x37 * x76))
+        + u5 * x4 * x1330 + u5 * x5 * x1331 + u9 * x34 * x65 * x1333
+        + u9 * x33 * x65 * x1335;
+    let x1339 = x33 * x35 * x62;
+    let x1340 = x34 * x36 * x62;
+    let x1341 = x1339 - x1340;
+    let x1342 = x33 * x35 * x65;
+    let x1343 = x34 * x36 * x65;
+    let x1344 = x1342 - x1343;
+    let x1345 = u11 * x470;
+    let x1346 = u3 * x569;
+    let x1347 = u5 * l7 * x567 - u9 * l7 * x37 * x1344
+        + l7 * (u10 * x37 * x78 + x1042 - x1043 - x1044 - x1345 + x1346);
+    let x1348 = u4 * x37 * x70;
+    let x1349 = u11 * x475;
+    let x1350 = l7
+        * (u4 * (x1036 + x1037 - x1038 + x1348 + u10 * x37 * x81 - x1349)
+            + u11.powi(2i32) * x37 * x70 - u10 * (2.0 * x1030 - u10 * x37 * x70))
+        + u4 * (u5 * l7 * x564 + u9 * l7 * x37 * x1341) - u3 * x2 * x1347
+        - u9 * x34 * x1335 + u9 * x33 * x1333;
+    let x1351 = u4 * x567;
+    let x1352 = l7
+        * (u4 * (u10 * x37 * x73 + x1026 + 2.0 * x1027 + x1351)
+            + u10 * (2.0 * (u11 * x38 * x81) + u10 * x37 * x77) + u11.powi(2i32) * x567)
+        + u4 * u9 * l7 * x37 * x73 + u3 * x3 * x1347 + u5 * x5 * x1330 - u5 * x4 * x1331
+        + u9 * x34 * x62 * x1333 + u9 * x33 * x62 * x1335;
+    let x1353 = x2 * x1350 - x3 * x1352;
+    let x1354 = x0 * l7 * x567 + x1 * x3 * l7 * x564;
+    let x1355 = x2 * l7 * x37 * x73 + x3 * l7 * x37 * x1341;
+    let x1356 = x1 * x1355 - x0 * l7 * x37 * x1344;
+    let x1357 = x0 * x470 - x1 * x478;
+    let x1358 = x0 * x3 * x514 + me * x0 * x1061 + mf * x0 * x1062 + x0 * mj * x1064
+        - x0 * mh * x1063;
+    let x1359 = me * x0 * x1126 + d3 * mf * x0 * x15;
+    let x1360 = x0 * l6 * mh * x586;
+    let x1361 = x1360 + x0 * mj * x1128;
+    let x1362 = x92 + x122 + x541 + mh * (x0 * x1161 + x1 * x3 * x461)
+        + mj * (x0 * x1171 + x1 * x3 * x472);
+    let x1363 = mc * (x58 - x0 * x3 * x52) + mf * (x329 - x0 * x3 * x118)
+        + me * (x491 - x0 * x3 * x516) - mh * (x0 * x3 * x524 - x1 * x527)
+        - mj * (x1 * x540 + x0 * x3 * x537);
+    let x1364 = d3 * mf * x7 * x57;
+    let x1365 = me * x7 * (x1 * x5 * x107 - x0 * x3 * x4 * x107) + x1364;
+    let x1366 = l6 * mh * (x1 * x34 * x62 - x0 * x3 * x34 * x65)
+        - mj * (x1 * x553 - x0 * x3 * x550);
+    let x1367 = x1 * x567 - x0 * x3 * x564;
+    let x1368 = x544 + me * (x110 + x1 * x320);
+    let x1369 = x1364 + me * x7 * x57 * x107;
+    let x1370 = me * (x1 * x4 * x6 * x107 + x0 * x1209)
+        + d3 * mf * (x1 * x4 * x6 + x0 * x10);
+    let x1371 = x555 + mj * (x1 * x1272 - x0 * x1233);
+    let x1372 = x1360 + x0 * mj * x1291;
+    let x1373 = mh * (x1 * l6 * x34 * x62 - x0 * x3 * l6 * x34 * x65)
+        + mj * (x1 * x1293 - x0 * x3 * x1294);
+    let x1374 = l6 * mh * (x0 * x463 + x1 * x33 * x65) - mj * (x0 * x1300 - x1 * x1297);
+    let x1375 = x1 * x325 - x0 * x1302;
+    let x1376 = x1 * x37 * x65 * x70 + x0 * x1244;
+    let x1377 = u10d * x1375;
+    let x1378 = l7 * u11d * x1376;
+    let x1379 = x1 * x1270 - x0 * x1232;
+    let x1380 = x1 * x1316 + x0 * x3 * x1308;
+    let x1381 = x0 * x1325 - x1 * x1318;
+    let x1382 = x1 * l7 * x567 - x0 * x3 * l7 * x564;
+    let x1383 = x1 * l7 * x37 * x1344 + x0 * x1355;
+    let x1384 = x0 * x478 + x1 * x470;
+    let x1385 = x49 * x618;
+    let x1386 = x49 * (x617 + x1083);
+    let x1387 = x490 * x1090;
+    let x1388 = x490 * x668;
+    let x1389 = x121 * x689;
+    let x1390 = x121 * x1099;
+    let x1391 = x461 * x728;
+    let x1392 = x472 * x826;
+    let x1393 = x2 * x198;
+    let x1394 = u3 - x3 * x191 - x1393;
+    let x1395 = x2 * x5 * x194;
+    let x1396 = x1395 - x4 * x1394;
+    let x1397 = x2 * x4 * x194;
+    let x1398 = x5 * x1394 + x1397;
+    let x1399 = x2 * x190;
+    let x1400 = u3 * (x2 * x206 - ic22 * (x1399 - x3 * x4 * x191));
+    let x1401 = u3 * ic11 * x1396;
+    let x1402 = u3 * ic31 * x1398;
+    let x1403 = u3 * x3 * x191 * x381;
+    let x1404 = ic22 * x194;
+    let x1405 = x4 * x203;
+    let x1406 = x5 * x206;
+    let x1407 = x1404 + x1405 + x1406;
+    let x1408 = u3 * x3 * x190 * x379;
+    let x1409 = u3 * x3 * x189 * x381;
+    let x1410 = x2 * x189;
+    let x1411 = u3 - x3 * x216 - x1393;
+    let x1412 = x1399 - x3 * x4 * x216;
+    let x1413 = u3 * (id11 * x1412 - id22 * x1412);
+    let x1414 = u3 * id11 * (x1395 - x4 * x1411);
+    let x1415 = x1410 - x3 * x5 * x216;
+    let x1416 = x6 * x10;
+    let x1417 = x7 * x14;
+    let x1418 = x19 - x1416 + x1417;
+    let x1419 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
+    let x1420 = x1416 - x1417;
+    let x1421 = x5 * x1420 + x3 * x4.powi(2i32);
+    let x1422 = x232 + x233 + x234 - x1200 - x1419;
+    let x1423 = u3 * x4 * x10 * x1418;
+    let x1424 = u4 * (u3 * x7 * x1421 - u3 * x5 * x6 * x447);
+    let x1425 = u3 * (x644 + x646 - x680 + x4 * x6 * x1422 - x11 * x865 - x1423) + x1424;
+    let x1426 = u3 * x3 * x4 * x1418;
+    let x1427 = u3 * u4 * x4 * x447;
+    let x1428 = u3 * u5 * x1420;
+    let x1429 = u3
+        * (x4 * (x2 * x874 - x1426) - x5 * (x232 + x233 + x234 + x1200 - x1419)) - x1427
+        + x1428;
+    let x1430 = x14 * x226;
+    let x1431 = u3 * (x14 * x250 - ie22 * (x1430 - x3 * x4 * x225));
+    let x1432 = ie11 * x1425;
+    let x1433 = ie31 * x1429;
+    let x1434 = u3 * x225 * x337;
+    let x1435 = u3 * x4 * x14 * x1418;
+    let x1436 = u4 * (u3 * x5 * x7 * x447 + u3 * x6 * x1421);
+    let x1437 = u3 * (x3 * x4 * x246 + x10 * x250);
+    let x1438 = ie22
+        * (u3 * (x1070 + x1071 - x1201 + x4 * x7 * x1422 + x15 * x865 + x1435) - x1436);
+    let x1439 = u3 * x226 * x334;
+    let x1440 = u3 * x224 * x337;
+    let x1441 = ie22 * (x357 + x358);
+    let x1442 = x14 * x246;
+    let x1443 = ie31 * x1425;
+    let x1444 = ie33 * x1429;
+    let x1445 = u3 * x225 * x334;
+    let x1446 = x232 + x234 + x273 - x1200 - x1419;
+    let x1447 = x1430 - x3 * x4 * x270;
+    let x1448 = u3 * (if11 * x1447 - if22 * x1447);
+    let x1449 = if11
+        * (x1424 + u3 * (x644 + x646 - x680 - x1423 + x4 * x6 * x1446 - x11 * x892));
+    let x1450 = u3 * (x1070 + x1071 - x1201 + x1435 + x4 * x7 * x1446 + x15 * x892);
+    let x1451 = x1436 - x1450;
+    let x1452 = if11 * x366;
+    let x1453 = if22 * x366;
+    let x1454 = if11
+        * (x1427 - x1428
             + u3
-                * (x710 + x712 - x757 + x1612
-                    + x4 * x6 * (x247 - x383 - x385 - x1334 - x1610) + x51 * x983));
-    let x1639 = u3
-        * (x1164 + x1165 + x1624 + x1625 + x4 * x7 * (x383 - x247 + x385 + x1334 + x1610)
-            + x20 * x983);
-    let x1640 = x1626 + x1639;
-    let x1641 = x10 * x283;
-    let x1642 = if11 * (-x422 - x1641);
-    let x1643 = if22 * (x422 + x1641);
-    let x1644 = if11
-        * (x1616 - x1617
-            + u3
-                * (x4 * (x2 * x995 - x1615)
-                    + x5 * (x247 - x383 - x385 + x1334 - x1610)));
-    let x1645 = u3 * (x639.powi(2i32) + x549.powi(2i32) + x3.powi(2i32) * x76.powi(2i32))
-        - x2 * x76 * x298 + x1001 * x1200 + x780 * x1002;
-    let x1646 = x38 * x77 * x639 - x3 * x73 * x76 + x37 * x77 * x549;
-    let x1647 = x37 * x639 - x38 * x549;
-    let x1648 = x38 * x639;
-    let x1649 = x37 * x549;
-    let x1650 = x35 * (x1648 + x1649) - x3 * x36 * x76;
-    let x1651 = x36 * (-x1648 - x1649) - x3 * x35 * x76;
-    let x1652 = u3 * (x2 * x1011 + x3 * (-x784 - u3 * x76 * x1646) - x73 * x1645)
-        + u5 * (u3 * x35 * x1650 - u3 * x36 * x1651) + u3 * u4 * x76 * x1647;
-    let x1653 = x38 * x73 * x639 - x3 * x76.powi(2i32) + x37 * x73 * x549;
-    let x1654 = u9 * x639;
-    let x1655 = -(u3 * x36 * x1650) - u3 * x35 * x1651;
-    let x1656 = u3
-        * (x781 - x153 - x782 + x1654 + x780 * x1004 + u3 * x549 * x1646
-            - x37 * x77 * x1645) + u4 * (u3 * x38 * x1653 + u3 * x37 * x73 * x1647)
-        + u5 * x37 * x1655;
-    let x1657 = ih33 * x549 - x3 * ih31 * x76;
-    let x1658 = x639 * x1002;
-    let x1659 = x549 * x1001;
-    let x1660 = u3 * (ih22 * (-x1658 - x1659) + x639 * x1032);
-    let x1661 = ih11 * x1652;
-    let x1662 = ih31 * x1656;
-    let x1663 = u3 * x1001 * x1657;
-    let x1664 = x1660 + x1661 + x1662 + x1663;
-    let x1665 = ih31 * x549;
-    let x1666 = x1665 - x392;
-    let x1667 = u3 * (x549 * x1045 + x3 * x76 * x1032)
+                * (x4 * (x1426 - x2 * x905)
+                    + x5 * (x232 + x234 + x273 + x1200 - x1419)));
+    let x1455 = x2 * x65 * x286 + x586 * x913 + x584 * x914
+        - u3 * (x547.powi(2i32) + x3.powi(2i32) * x65.powi(2i32) + x463.powi(2i32));
+    let x1456 = x3 * x62 * x65 + x34 * x65 * x547 - x33 * x65 * x463;
+    let x1457 = x3 * x65.powi(2i32) - x34 * x62 * x547 + x33 * x62 * x463;
+    let x1458 = x33 * x547;
+    let x1459 = x34 * x463;
+    let x1460 = x1458 + x1459;
+    let x1461 = x34 * x547 - x33 * x463;
+    let x1462 = x3 * x32 * x65 - x31 * x1461;
+    let x1463 = x32 * x1461 + x3 * x31 * x65;
+    let x1464 = u9 * x547;
+    let x1465 = u3 * x32 * x1462 + u3 * x31 * x1463;
+    let x1466 = u3
+        * (x139 + x695 - x696 - x1464 - u3 * x463 * x1456 + x33 * x65 * x1455
+            - x584 * x918) + u4 * (u3 * x34 * x1457 - u3 * x33 * x62 * x1460)
+        - u5 * x33 * x1465;
+    let x1467 = u3 * (x2 * x936 - x62 * x1455 - x3 * (x691 + u3 * x65 * x1456))
+        + u5 * (u3 * x31 * x1462 - u3 * x32 * x1463) - u3 * u4 * x65 * x1460;
+    let x1468 = x3 * ih31 * x65 + ih33 * x463;
+    let x1469 = ih31 * x1466;
+    let x1470 = ih11 * x1467;
+    let x1471 = u3 * x913 * x1468;
+    let x1472 = u3 * (x547 * x943 + ih22 * (x463 * x913 + x547 * x914));
+    let x1473 = x1469 + x1470 + x1471 - x1472;
+    let x1474 = ih31 * x463;
+    let x1475 = x338 + x1474;
+    let x1476 = u3 * (x463 * x957 - x3 * x65 * x943)
         + ih22
             * (u3
-                * (u4 * x1200 - x360 - x1360 - x3 * x1036 + x1004 * x1200
-                    + u3 * x639 * x1646 - x38 * x77 * x1645)
-                + u4 * (u3 * x38 * x73 * x1647 - u3 * x37 * x1653) + u5 * x38 * x1655)
-        + u3 * x1002 * x1666 - u3 * x298 * x1657;
-    let x1668 = u3 * (ih22 * (x298 * x639 - x3 * x76 * x1001) - x639 * x1045)
-        + ih31 * x1652 + ih33 * x1656 - u3 * x1001 * x1666;
-    let x1669 = x654 * x664;
-    let x1670 = x95 * x102 + x564 * x572 + x1669;
-    let x1671 = x308 * x340 + u3 * (x564.powi(2i32) + x664.powi(2i32) + x102.powi(2i32))
-        + x842 * x1067 + x1062 * x1211;
-    let x1672 = x88 * x102 + x42 * x84 * x564 + x41 * x84 * x664;
-    let x1673 = x561 * x564 + x657 * x664 + x98 * x102;
-    let x1674 = x557 * x564 + x651 * x664 + x35 * x84 * x102;
-    let x1675 = x558 * x564 + x650 * x664 - x36 * x84 * x102;
-    let x1676 = x42 * x564 + x41 * x664;
-    let x1677 = x39 * x1676 - x40 * x102;
-    let x1678 = x40 * x1676 + x39 * x102;
-    let x1679 = u11 * x664;
-    let x1680 = u10 * x42 * x102;
-    let x1681 = u3 * x40 * x1677 - u3 * x39 * x1678;
-    let x1682 = u3
-        * (x843 + x844 - x845 - x1679 + x842 * x1068 + u3 * x564 * x1670 - x572 * x1671
-            - x1680) + u4 * (u3 * x561 * x1672 - u3 * x42 * x84 * x1673)
-        + u5 * (u3 * x558 * x1674 - u3 * x557 * x1675) + u9 * x42 * x1681;
-    let x1683 = u3
-        * (x853 + x854 - x855 + x340 * x1068 + u3 * x102 * x1670 - x95 * x1671)
-        + u4 * (u3 * x98 * x1672 - u3 * x88 * x1673)
-        + u5 * (-(u3 * x36 * x84 * x1674) - u3 * x35 * x84 * x1675)
-        + u9 * (u3 * x40 * x1678 + u3 * x39 * x1677) + u3 * u10 * x1676;
-    let x1684 = ij31 * x564;
-    let x1685 = x393 + x1684;
-    let x1686 = u3 * (ij22 * (-(x308 * x664) - x102 * x1062) + x664 * x1110)
-        + ij11 * x1682 + ij31 * x1683 + u3 * x1062 * x1685;
-    let x1687 = ij31 * x102 + ij11 * x564;
-    let x1688 = u3 * (x102 * x1144 - x564 * x1110)
+                * (x321 + x1211 + x1212 - x1215 + x586 * x918 + u3 * x547 * x1456
+                    + x34 * x65 * x1455)
+                - u4 * (u3 * x34 * x62 * x1460 + u3 * x33 * x1457) - u5 * x34 * x1465)
+        - u3 * x286 * x1468 - u3 * x914 * x1475;
+    let x1477 = u3 * (x547 * x957 - ih22 * (x286 * x547 - x3 * x65 * x913))
+        + ih33 * x1466 + ih31 * x1467 - u3 * x913 * x1475;
+    let x1478 = x78 * x88 - x470 * x478 - x564 * x569;
+    let x1479 = x89 * x297 + x588 * x977 + x590 * x975
+        - u3 * (x478.powi(2i32) + x569.powi(2i32) + x88.powi(2i32));
+    let x1480 = x38 * x70 * x478;
+    let x1481 = x37 * x70 * x569;
+    let x1482 = x451 + x1480 - x1481;
+    let x1483 = x475 * x478 - x81 * x88 - x567 * x569;
+    let x1484 = x469 * x478 + x560 * x569 - x31 * x70 * x88;
+    let x1485 = x468 * x478 + x32 * x70 * x88 + x561 * x569;
+    let x1486 = x38 * x478 - x37 * x569;
+    let x1487 = x35 * x1486 + x36 * x88;
+    let x1488 = x36 * x1486 - x35 * x88;
+    let x1489 = u10 * x38 * x88;
+    let x1490 = u11 * x569;
+    let x1491 = u3 * x36 * x1487 - u3 * x35 * x1488;
+    let x1492 = u3
+        * (x756 + x757 - x758 - x588 * x980 + x470 * x1479 + x1489 + x1490
+            - u3 * x478 * x1478) + u4 * (u3 * x475 * x1482 - u3 * x38 * x70 * x1483)
+        + u5 * (u3 * x468 * x1484 - u3 * x469 * x1485) + u9 * x38 * x1491;
+    let x1493 = u4 * (u3 * x73 * x1483 + u3 * x81 * x1482)
+        + u9 * (u3 * x36 * x1488 + u3 * x35 * x1487) + u3 * u10 * x1486
+        - u5 * (u3 * x32 * x70 * x1484 + u3 * x31 * x70 * x1485)
+        - u3 * (x763 + x764 - x765 - x78 * x1479 + x89 * x980 - u3 * x88 * x1478);
+    let x1494 = ij31 * x478;
+    let x1495 = x339 - x1494;
+    let x1496 = u3 * (ij22 * (x88 * x975 + x297 * x569) - x569 * x1020) + ij11 * x1492
+        + ij31 * x1493 - u3 * x975 * x1495;
+    let x1497 = ij31 * x88 - ij11 * x478;
+    let x1498 = u3 * (x88 * x1053 + x478 * x1020)
         + ij22
             * (u3
-                * (x1505 + x1506 - x1507 - x1521 + u11 * x564 + x1068 * x1211
-                    + u3 * x664 * x1670 - x654 * x1671)
-                + u4 * (u3 * x657 * x1672 - u3 * x41 * x84 * x1673)
-                + u5 * (u3 * x650 * x1674 - u3 * x651 * x1675) + u9 * x41 * x1681)
-        + u3 * x308 * x1687 - u3 * x1067 * x1685;
-    let x1689 = x564 * x1062;
-    let x1690 = x664 * x1067;
-    let x1691 = u3 * (ij22 * (x1689 + x1690) - x664 * x1144);
-    let x1692 = ij31 * x1682;
-    let x1693 = ij33 * x1683;
-    let x1694 = u3 * x1062 * x1687;
-    let x1695 = x1691 + x1692 + x1693 - x1694;
-    let x1696 = x389 - x390 + x3 * x1584;
-    let x1697 = ie22 * x16;
-    let x1698 = if22 * x16;
-    let x1699 = x4
-        * (x3 * x1583 + if11 * (x1607 - x25) + x7 * (-x1697 - x1698) + x6 * x388)
-        - mc * x3 * x57 * x62 + x5 * x1696
-        + me * (-(x3 * x541 * x579) - x2 * x7 * x122 * x541)
-        + mf * (-(x3 * x547 * x584) - d3 * x2 * x7 * x547)
-        + mh * (x2 * l6 * x38 * x555 - x3 * x555 * x588)
-        + mj * (-(x3 * x574 * x593) - x2 * x574 * x591) + x73 * x1666
-        + ih22 * x38 * x77 * x639 + x37 * x77 * x1657 + x572 * x1687 + ij22 * x654 * x664
-        + x95 * x1685;
-    let x1700 = x2 * (ic22 + id22) + x6 * (x1697 + x1698)
-        + x7 * (x386 - x387 + if11 * x10) + mc * (x2 * x60 * x534 - x2 * x57 * x68)
-        + me * (x604 * x1220 - x2 * x541 * x606) + mf * (x132 * x1193 - x2 * x135 * x547)
-        + mh * (x615 * x1221 - x2 * x555 * x618) + mj * (x628 * x1215 - x2 * x574 * x631)
-        + ih22 * x37 * x639 - x38 * x1657 + x42 * x84 * x1687 + ij22 * x41 * x84 * x664
-        + x88 * x1685;
-    let x1701 = x3 * x6 * x547;
-    let x1702 = -ie33 - if11;
-    let x1703 = x389 + x3 * x4 * x1702
-        + me
-            * (x7 * (-(x4 * x122 * x1220) - x2 * x5 * x122 * x541)
-                - x3 * x6 * x122 * x541)
-        + d3 * mf * (x7 * (-(x4 * x1193) - x2 * x5 * x547) - x1701);
-    let x1704 = x41 * x1687;
-    let x1705 = ij22 * x42 * x664;
-    let x1706 = x1665 - x392
-        + l6 * mh * (x2 * x38 * x73 * x555 - x38 * x77 * x1221 + x3 * x37 * x555)
-        + mj * (x642 * x1215 - x3 * x186 * x574 - x2 * x574 * x645) + x1704 - x1705;
-    let x1707 = x1704 - x1705
-        + mj * (x180 * x1215 - x3 * x189 * x574 - x2 * x192 * x574);
-    let x1708 = x393 + x1684
-        + l7 * mj * (x654 * x1215 - x3 * x41 * x84 * x574 - x2 * x574 * x657);
-    let x1709 = x20.powi(2i32) * ir0;
-    let x1710 = x16 * x50 * ir0;
-    let x1711 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x1712 = x50 * ir0;
-    let x1713 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x1714 = -x1712 - x1713;
-    let x1715 = id22 * x209;
-    let x1716 = u4 * rr.powi(2i32) * md;
-    let x1717 = u3 * (ic22 * (x3 * x5 * x206 + x1596) - x2 * x216) + u3 * ic31 * x1593
-        + u3 * ic33 * x1595 - u3 * x3 * x206 * x1583
-        + u3 * (id11 * (-x1596 - x1603) + id22 * (x1596 + x1603))
-        + u3 * id11 * (-x1594 - x5 * x1602) + u3 * (x1631 - x1632) + x1633 + x1634
-        - x1635 + u3 * (x1642 + x1643) + x1644;
-    let x1718 = x3 * x4 * x927;
-    let x1719 = x214 + u3 * (x1718 + x5 * (x210 + x930 + x933)) + u4 * x4 * x936;
-    let x1720 = x935 - x403 + x937;
-    let x1721 = ic11 * x1719;
-    let x1722 = ic31 * x1720;
-    let x1723 = id11
-        * (x214 + x947 + u3 * (x1718 + x5 * (x231 + x930 + x933)) + u4 * x4 * x950);
-    let x1724 = x2 * (x507 + x508);
-    let x1725 = x6.powi(2i32) * x394;
-    let x1726 = x7.powi(2i32) * x205;
-    let x1727 = x4 * (u7 + x201 + x203 + x1725 - x1726);
-    let x1728 = x202 - x199 - x252 + x253;
-    let x1729 = x1727 + x5 * x1728;
-    let x1730 = x3 * (x242 + x4 * (x199 - x202 + x252 - x253));
-    let x1731 = x6 * x10 * x394;
-    let x1732 = x7 * x16 * x205;
-    let x1733 = x5 * (x1726 - u7 - x201 - x203 - x1725);
-    let x1734 = x6 * x7 * x394 + x6 * x7 * x205;
-    let x1735 = x3 * x957;
-    let x1736 = -u5 - x248 - x249;
-    let x1737 = u3 * x246;
-    let x1738 = u4 * x1734;
-    let x1739 = x706 - x4 * x1728 - x1733;
-    let x1740 = u7 * x7 * x205;
-    let x1741 = x6
-        * (x214 + x4 * (u3 * (x1735 - x1730 - x1731 - x1732) + u4 * x1736)
-            + x5 * (x1737 - x1738)) + u3 * (x405 + x1724 + x10 * x1729) + u4 * x7 * x1739
-        - x1740;
-    let x1742 = x4 * x1734;
-    let x1743 = u5 * (x1725 - x1726);
-    let x1744 = u3
-        * (x3 * (x5 * (u4 + x242 + x956) - x4 * x1729) + x4 * x966
-            - x5 * (x1730 + x1731 + x1732)) + u4 * (x5 * x1736 + x1742) - x1743;
-    let x1745 = ie33 * x204 + ie31 * x6 * x394;
-    let x1746 = x7 * x205 * x241;
-    let x1747 = ie22 * (-x1746 - x204 * x240);
-    let x1748 = ie11 * x1741;
-    let x1749 = ie31 * x1744;
-    let x1750 = x7 * x205 * x263;
-    let x1751 = x240 * x1745;
-    let x1752 = x2 * (x511 - x512);
-    let x1753 = u7 * x6 * x394;
-    let x1754 = ie31 * x204 + ie11 * x6 * x394;
-    let x1755 = ie22
-        * (x7
-            * (x4 * (u3 * (x1730 + x1731 + x1732 - x1735) + u4 * x967) - x214
-                + x5 * (x1738 - x1737)) + u3 * (x1752 - x408 + x16 * x1729)
-            + u4 * x6 * x1739 + x1753);
-    let x1756 = x241 * x1754;
-    let x1757 = x6 * x263 * x394;
-    let x1758 = x239 * x1745;
-    let x1759 = x7 * x205 * x239;
-    let x1760 = ie31 * x1741;
-    let x1761 = ie33 * x1744;
-    let x1762 = x240 * x1754;
-    let x1763 = x202 - x199 - x252 + x288;
-    let x1764 = x1727 + x5 * x1763;
-    let x1765 = x3 * (x242 + x4 * (x199 - x202 + x252 - x288));
-    let x1766 = x3 * x983;
-    let x1767 = -u5 - x248 - x286;
-    let x1768 = u3 * x285;
-    let x1769 = x706 - x1733 - x4 * x1763;
-    let x1770 = x204 * x283;
-    let x1771 = if11
-        * (x1746 - x1740
-            + x6
-                * (x214 + x4 * (u3 * (x1766 - x1731 - x1732 - x1765) + u4 * x1767)
-                    + x5 * (x1768 - x1738)) + u3 * (x405 + x1724 + x10 * x1764)
-            + u4 * x7 * x1769 + x1770);
-    let x1772 = if22 * (-x1746 - x1770);
-    let x1773 = x1753
-        + x7
-            * (x4 * (u3 * (x1731 + x1732 + x1765 - x1766) + u4 * x997) - x214
-                + x5 * (x1738 - x1768)) + u3 * (x1752 - x408 + x16 * x1764)
-        + u4 * x6 * x1769;
-    let x1774 = u3
-        * (x3 * (x5 * (u4 + x242 + x982) - x4 * x1764) + x4 * x996
-            - x5 * (x1731 + x1732 + x1765));
-    let x1775 = u4 * (x1742 + x5 * x1767);
-    let x1776 = x6 * x283 * x394;
-    let x1777 = u4 * x38 * x73;
-    let x1778 = u3 * x2 * x38 * x76 + x1777;
-    let x1779 = u4 * x37 * x73;
-    let x1780 = u3 * x2 * x37 * x76 + x1779;
-    let x1781 = x38 * x76 * x1001;
-    let x1782 = x37 * x76 * x1002;
-    let x1783 = x3 * (-x414 - x415 - x1781 - x1782) + x639 * x1778 + x549 * x1780;
-    let x1784 = x299 + x73 * x413 + x1020 + x1021 + x38 * x77 * x1778
-        + x37 * x77 * x1780;
-    let x1785 = x37 * x1778 - x38 * x1780;
-    let x1786 = x38 * x1778;
-    let x1787 = x37 * x1780;
-    let x1788 = x36 * x413 + x35 * (x1786 + x1787);
-    let x1789 = x35 * x413 + x36 * (-x1786 - x1787);
-    let x1790 = u3
-        * (x3 * (-(u4 * x343) - x343 * x1004 - x76 * x1784) + u5 * x2 * x77 - x76 * x1003
-            - x73 * x1783) + u4 * (x784 + x343 * x1005 + x76 * x1785)
-        + u5 * (x35 * x1788 - x36 * x1789);
-    let x1791 = x414 + x415 + x1781 + x1782 + x38 * x73 * x1778 + x37 * x73 * x1780;
-    let x1792 = -(x36 * x1788) - x35 * x1789;
-    let x1793 = u3
-        * (x2 * x1271 - u4 * x3 * x37 * x76 + x549 * x1784 - x3 * x37 * x76 * x1004
-            - x37 * x73 * x1003 - x37 * x77 * x1783)
-        + u4 * (x776 + x778 + x38 * x1791 + x37 * x76 * x1005 + x37 * x73 * x1785)
-        + u5 * x37 * x1792 + u9 * x1778;
-    let x1794 = ih31 * x413 + ih33 * x1780;
-    let x1795 = ih22 * (-(x1002 * x1778) - x1001 * x1780);
-    let x1796 = ih11 * x1790;
-    let x1797 = ih31 * x1793;
-    let x1798 = x1032 * x1778;
-    let x1799 = x1001 * x1794;
-    let x1800 = x1795 + x1796 + x1797 + x1798 + x1799;
-    let x1801 = ih11 * x413 + ih31 * x1780;
-    let x1802 = ih22
+                * (x1327 + x1328 + x1329 - x1336 - x1337 - u3 * x569 * x1478
+                    + x590 * x980 + x564 * x1479)
+                + u5 * (u3 * x561 * x1484 - u3 * x560 * x1485) - u9 * x37 * x1491
+                - u4 * (u3 * x567 * x1482 - u3 * x37 * x70 * x1483)) + u3 * x297 * x1497
+        - u3 * x977 * x1495;
+    let x1499 = u3 * (ij22 * (x478 * x975 - x569 * x977) + x569 * x1053);
+    let x1500 = ij31 * x1492;
+    let x1501 = ij33 * x1493;
+    let x1502 = u3 * x975 * x1497;
+    let x1503 = x1499 + x1500 + x1501 + x1502;
+    let x1504 = x335 - x336 + x3 * x381;
+    let x1505 = ie22 * x14 + if22 * x14;
+    let x1506 = mc * x3 * x49 * x54
+        + x4 * (x3 * x379 + if11 * (x19 - x1416) + x7 * x1505 - x6 * x334)
+        + me * (x3 * x490 * x497 + x2 * x7 * x107 * x490)
+        + mf * (x3 * x121 * x501 + d3 * x2 * x7 * x121) + x62 * x1475
+        - ij22 * x564 * x569 - mh * (x3 * x461 * x505 - x2 * l6 * x34 * x461)
+        - mj * (x3 * x472 * x509 - x2 * x472 * x510) + ih22 * x34 * x65 * x547
+        - x33 * x65 * x1468 + x470 * x1497 + x78 * x1495 - x5 * x1504;
+    let x1507 = x2 * (ic22 + id22) + x6 * x1505 + x7 * (x332 - x333 + if11 * x10)
+        + mc * (x2 * x49.powi(2i32) - x2 * x52 * x54)
+        + me * (x2 * x490.powi(2i32) + x516 * x1119)
+        + mf * (x2 * x121.powi(2i32) + x118 * x1097)
+        + mj * (x2 * x472 * x540 + x537 * x1079) + ih22 * x33 * x547 + x34 * x1468
+        - mh * (x524 * x1118 + x2 * x461 * x527) - x38 * x70 * x1497
+        - ij22 * x37 * x70 * x569 + x73 * x1495;
+    let x1508 = x3 * x6 * x121;
+    let x1509 = x335
+        - me * (x3 * x6 * x107 * x490 + x7 * (x2 * x5 * x107 * x490 + x4 * x107 * x1119))
+        - d3 * mf * (x1508 + x7 * (x2 * x5 * x121 + x4 * x1097)) - x3 * x4 * x593;
+    let x1510 = x37 * x1497;
+    let x1511 = ij22 * x38 * x569;
+    let x1512 = x338 + x1474 + mj * (x3 * x173 * x472 - x2 * x472 * x553 + x550 * x1079)
+        + l6 * mh * (x3 * x33 * x461 + x2 * x34 * x62 * x461 + x34 * x65 * x1118) + x1510
+        - x1511;
+    let x1513 = x1510 - x1511
+        + mj * (x3 * x176 * x472 - x2 * x179 * x472 - x167 * x1079);
+    let x1514 = x339 - x1494
+        - l7 * mj * (x2 * x472 * x567 - x564 * x1079 + x3 * x37 * x70 * x472);
+    let x1515 = x14.powi(2i32) * ir0;
+    let x1516 = x14.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32);
+    let x1517 = x14 * ir0;
+    let x1518 = x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let x1519 = x1517 + x1518;
+    let x1520 = id22 * x194;
+    let x1521 = x1520 + 2.0 * (u4 * rr.powi(2i32) * md);
+    let x1522 = u3 * ic31 * x1396 - u3 * ic33 * x1398 + u3 * x3 * x191 * x379
+        - u3 * (x2 * x203 + ic22 * (x1410 - x3 * x5 * x191))
+        - u3 * (id22 * x1415 - id11 * x1415) - u3 * id11 * (x1397 + x5 * x1411)
+        + u3 * (x1441 - x1442) + x1443 - x1444 - x1445 - u3 * (x1452 - x1453) + x1454;
+    let x1523 = x52 * x612;
+    let x1524 = x49 * x1135;
+    let x1525 = x516 * x640;
+    let x1526 = x490 * x1142;
+    let x1527 = x121 * x1155;
+    let x1528 = x118 * x677;
+    let x1529 = ic11 * x852;
+    let x1530 = x2 * x1143;
+    let x1531 = u7 + x186 + x188 - x190;
+    let x1532 = x184 - x187 + x239 - x240;
+    let x1533 = x4 * x1531;
+    let x1534 = x5 * x1532 - x1533;
+    let x1535 = x4 * x1532;
+    let x1536 = x3 * (x227 + x1535);
+    let x1537 = x6 * x10 * x190;
+    let x1538 = x7 * x14 * x190;
+    let x1539 = x5 * x1531;
+    let x1540 = x200 - u3 * x5 * x231
+        + x4 * (u3 * (x1536 - x1537 + x1538 - x3 * x865) + u4 * x876);
+    let x1541 = x641 + x1535 + x1539;
+    let x1542 = u7 * x7 * x190;
+    let x1543 = u3 * (x349 + x1530 - x10 * x1534) + u4 * x7 * x1541 - x1542 - x6 * x1540;
+    let x1544 = x199
+        - u3 * (x4 * x875 + x5 * (x1536 - x1537 + x1538) - x3 * (x4 * x1534 + x5 * x874))
+        - u4 * x5 * x876;
+    let x1545 = ie33 * x189 + ie31 * x6 * x190;
+    let x1546 = x7 * x190 * x226;
+    let x1547 = ie11 * x1543;
+    let x1548 = x7 * x190 * x250;
+    let x1549 = x225 * x1545;
+    let x1550 = ie31 * x1544;
+    let x1551 = ie22 * (x1546 - x189 * x225);
+    let x1552 = x2 * x1187;
+    let x1553 = u7 * x6 * x190;
+    let x1554 = ie31 * x189 + ie11 * x6 * x190;
+    let x1555 = ie22
+        * (u3 * (x350 - x1552 + x14 * x1534) + x1553 - u4 * x6 * x1541 - x7 * x1540);
+    let x1556 = x226 * x1554;
+    let x1557 = x6 * x190 * x250;
+    let x1558 = x224 * x1545;
+    let x1559 = x7 * x190 * x224;
+    let x1560 = ie31 * x1543;
+    let x1561 = x225 * x1554;
+    let x1562 = ie33 * x1544;
+    let x1563 = x184 - x187 + x239 - x276;
+    let x1564 = x1533 - x5 * x1563;
+    let x1565 = x4 * x1563;
+    let x1566 = x3 * (x227 + x1565);
+    let x1567 = x200 - u3 * x5 * x272
+        - x4 * (u3 * (x1537 - x1538 - x1566 + x3 * x892) - u4 * x907);
+    let x1568 = x641 + x1539 + x1565;
+    let x1569 = x189 * x270;
+    let x1570 = if11
+        * (x1542 - x1546 - u3 * (x349 + x1530 + x10 * x1564) - u4 * x7 * x1568
+            + x6 * x1567 + x1569);
+    let x1571 = if22 * (x1546 - x1569);
+    let x1572 = x1553 + u3 * (x350 - x1552 - x14 * x1564) - u4 * x6 * x1568 - x7 * x1567;
+    let x1573 = u3
+        * (x3 * (x4 * x1564 - x5 * x905) + x4 * x906 - x5 * (x1537 - x1538 - x1566));
+    let x1574 = u4 * x5 * x907;
+    let x1575 = x6 * x190 * x270;
+    let x1576 = u3 * x2 * x34 * x65;
+    let x1577 = x1221 + x1576;
+    let x1578 = u4 * x33 * x62;
+    let x1579 = x1578 + u3 * x2 * x33 * x65;
+    let x1580 = x3 * (x287 + x354 + x916 - x917);
+    let x1581 = x547 * x1577;
+    let x1582 = x463 * x1579;
+    let x1583 = x288 - x62 * x353 + x919 - x920 - x34 * x65 * x1577 - x33 * x65 * x1579;
+    let x1584 = x287 + x354 + x916 - x917 - x34 * x62 * x1577 - x33 * x62 * x1579;
+    let x1585 = x33 * x1577 - x34 * x1579;
+    let x1586 = x34 * x1577 + x33 * x1579;
+    let x1587 = x32 * x353 - x31 * x1586;
+    let x1588 = x31 * x353 + x32 * x1586;
+    let x1589 = x1580 + x1581 - x1582 - x3 * x918;
+    let x1590 = x32 * x1587 + x31 * x1588;
+    let x1591 = u3
+        * (x2 * x716 + u4 * x3 * x33 * x65 + x463 * x1583 - x33 * x62 * x915
+            - x33 * x65 * x1589) - u9 * x1577 - u5 * x33 * x1590
+        - u4 * (x692 - x693 - x34 * x1584 + x33 * x65 * x922 + x33 * x62 * x1585);
+    let x1592 = u3
+        * (x3 * (x283 - x65 * x1583 + x62 * x918) - x62 * (x1580 + x1581 - x1582)
+            - u5 * x2 * x65 + x65 * x915) - u4 * (x691 + x62 * x922 - x65 * x1585)
+        - u5 * (x31 * x1587 - x32 * x1588);
+    let x1593 = ih31 * x353 - ih33 * x1579;
+    let x1594 = ih31 * x1591;
+    let x1595 = ih11 * x1592;
+    let x1596 = x913 * x1593;
+    let x1597 = x943 * x1577;
+    let x1598 = ih22 * (x914 * x1577 - x913 * x1579);
+    let x1599 = x1594 - x1595 + x1596 - x1597 - x1598;
+    let x1600 = ih11 * x353 - ih31 * x1579;
+    let x1601 = ih22
         * (u3
-            * (x2 * x1364 - u4 * x3 * x38 * x76 + x639 * x1784 - x3 * x38 * x76 * x1004
-                - x38 * x73 * x1003 - x38 * x77 * x1783)
-            + u4 * (x1034 + x1035 + x38 * x76 * x1005 + x38 * x73 * x1785 - x37 * x1791)
-            + u5 * x38 * x1792 - u9 * x1780) + x1045 * x1780 + x1002 * x1801
-        - x413 * x1032 - x298 * x1794;
-    let x1803 = ih22 * (x298 * x1778 + x413 * x1001) + ih31 * x1790 + ih33 * x1793
-        - x1045 * x1778 - x1001 * x1801;
-    let x1804 = x1531 + u3 * x2 * x1126;
-    let x1805 = u3 * x2 * x837 + u4 * x561;
-    let x1806 = x310 + x95 * x416 + x1073 + x1074 + x572 * x1805 + x654 * x1804;
-    let x1807 = x837 * x1067;
-    let x1808 = x1062 * x1126;
-    let x1809 = x102 * x416 + x3 * (-x417 - x1807 - x1808) + x564 * x1805 + x664 * x1804;
-    let x1810 = x88 * x416 + x42 * x84 * x1805 + x41 * x84 * x1804;
-    let x1811 = x417 + x98 * x416 + x1807 + x1808 + x561 * x1805 + x657 * x1804;
-    let x1812 = x35 * x84 * x416 + x557 * x1805 + x651 * x1804;
-    let x1813 = x558 * x1805 - x36 * x84 * x416 + x650 * x1804;
-    let x1814 = x42 * x1805 + x41 * x1804;
-    let x1815 = x39 * x1814 - x40 * x416;
-    let x1816 = x39 * x416 + x40 * x1814;
-    let x1817 = u9 * (x40 * x1815 - x39 * x1816) - u10 * x416;
-    let x1818 = u3
-        * (x2 * x1288 - u4 * x3 * x837 + x564 * x1806 - x3 * x837 * x1068 - x561 * x1069
-            - x572 * x1809)
-        + u4 * (x838 + x839 - x840 + x837 * x1072 + x561 * x1810 - x42 * x84 * x1811)
-        + x42 * x1817 + u5 * (x558 * x1812 - x557 * x1813) - u11 * x1804;
-    let x1819 = u3
-        * (x2 * x1289 - u4 * x3 * x346 + x102 * x1806 - x3 * x346 * x1068 - x98 * x1069
-            - x95 * x1809)
-        + u4 * (x849 + x850 + x851 + x346 * x1072 + x98 * x1810 - x88 * x1811)
-        + u5 * (-(x36 * x84 * x1812) - x35 * x84 * x1813)
-        + u9 * (x40 * x1816 + x39 * x1815) + u10 * x1814;
-    let x1820 = ij33 * x416 + ij31 * x1805;
-    let x1821 = ij22 * (-(x308 * x1804) - x416 * x1062) + ij11 * x1818 + ij31 * x1819
-        + x1110 * x1804 + x1062 * x1820;
-    let x1822 = ij31 * x416 + ij11 * x1805;
-    let x1823 = ij22
+            * (x2 * x951 + u4 * x3 * x34 * x65 - x547 * x1583 - x34 * x62 * x915
+                - x34 * x65 * x1589) + u9 * x1579 - u5 * x34 * x1590
+            - u4 * (x945 + x946 + x33 * x1584 + x34 * x65 * x922 + x34 * x62 * x1585))
+        - x353 * x943 - x286 * x1593 - x957 * x1579 - x914 * x1600;
+    let x1602 = ih22 * (x353 * x913 - x286 * x1577) + ih33 * x1591 - ih31 * x1592
+        - x913 * x1600 + x957 * x1577;
+    let x1603 = u3 * x2 * x564;
+    let x1604 = x1351 + x1603;
+    let x1605 = u3 * x2 * x470 - u4 * x475;
+    let x1606 = x300 - x78 * x355 + x985 + x986 - x470 * x1605 - x564 * x1604;
+    let x1607 = x478 * x1605;
+    let x1608 = x569 * x1604;
+    let x1609 = x356 + x3 * x980 - x1607 - x1608;
+    let x1610 = x73 * x355 - x38 * x70 * x1605 + x37 * x70 * x1604;
+    let x1611 = x298 + x81 * x355 + x978 - x979 + x475 * x1605 - x567 * x1604;
+    let x1612 = x31 * x70 * x355 + x469 * x1605 + x560 * x1604;
+    let x1613 = x32 * x70 * x355 - x468 * x1605 - x561 * x1604;
+    let x1614 = x38 * x1605 - x37 * x1604;
+    let x1615 = x36 * x355 - x35 * x1614;
+    let x1616 = x35 * x355 + x36 * x1614;
+    let x1617 = u9 * (x35 * x1616 + x36 * x1615) + u10 * x355;
+    let x1618 = u3
+        * (u4 * x3 * x470 + x2 * x803 + x3 * x470 * x980 + x478 * x1606 - x470 * x1609
+            + x475 * x981) + x38 * x1617 - u11 * x1604
+        - u5 * (x468 * x1612 + x469 * x1613)
+        - u4 * (x752 + x753 - x754 - x38 * x70 * x1611 - x470 * x984 - x475 * x1610);
+    let x1619 = u4 * (x759 + x760 + x761 + x73 * x1611 - x78 * x984 - x81 * x1610)
+        + u9 * (x36 * x1616 - x35 * x1615) + u10 * x1614
+        - u5 * (x32 * x70 * x1612 - x31 * x70 * x1613)
+        - u3
+            * (u4 * x3 * x78 - x2 * x807 - x78 * x1609 - x88 * x1606 + x3 * x78 * x980
+                + x81 * x981);
+    let x1620 = ij33 * x355 + ij31 * x1605;
+    let x1621 = ij22 * (x355 * x975 - x297 * x1604) + ij11 * x1618 - ij31 * x1619
+        - x975 * x1620 + x1020 * x1604;
+    let x1622 = ij31 * x355 + ij11 * x1605;
+    let x1623 = ij22
         * (u3
-            * (x2 * (u5 * (x656 - x655) - x1135 - x1136) - u4 * x3 * x1126 + x664 * x1806
-                - x3 * x1068 * x1126 - x657 * x1069 - x654 * x1809)
-            + u4
-                * (x1127 + x1128 - x1129 + x1072 * x1126 + x657 * x1810
-                    - x41 * x84 * x1811) + x41 * x1817
-            + u5 * (x650 * x1812 - x651 * x1813) + u11 * x1805) + x416 * x1144
-        + x308 * x1822 - x1110 * x1805 - x1067 * x1820;
-    let x1824 = ij22 * (x1062 * x1805 + x1067 * x1804);
-    let x1825 = ij31 * x1818;
-    let x1826 = ij33 * x1819;
-    let x1827 = x1144 * x1804;
-    let x1828 = x1062 * x1822;
-    let x1829 = x1824 + x1825 + x1826 - x1827 - x1828;
-    let x1830 = x2 * (-x227 - x228);
-    let x1831 = x2 * (-x224 - x225);
-    let x1832 = -x277 - x278;
-    let x1833 = x2 * (-x280 - x281);
-    let x1834 = ih11 * x343;
-    let x1835 = ih31 * x37 * x76;
-    let x1836 = x1834 + x1835;
-    let x1837 = ih31 * x343 + ih33 * x37 * x76;
-    let x1838 = ij11 * x837 + ij31 * x346;
-    let x1839 = ij31 * x837 + ij33 * x346;
-    let x1840 = x682
-        + x2
-            * (x4.powi(2i32) * (if11 * (1.0 - x524) + x7.powi(2i32) * (-ie22 - if22))
-                - if11 * x5.powi(2i32) + mc * (x57.powi(2i32) + x60 * x62)
-                + ih22 * x38.powi(2i32) * x76 * x77 + ij22 * x654 * x1126)
-        + x5 * (x1830 - x667 + x1833 + x6 * (-x270 - x271 - x294) + x7 * (x273 + x295))
-        + x4 * (x274 + x275 + x666 + x1831 + x2 * x6 * x1832)
-        + me * (x2 * (x541.powi(2i32) + x579 * x604) - x3 * x7 * x122 * x604)
-        + mf * (x2 * (x547.powi(2i32) + x132 * x584) - d3 * x3 * x7 * x132)
-        + mh * (x2 * (x588 * x1273 + x555 * x1275) + x3 * l6 * x38 * x1273)
-        + mj * (x2 * (x593 * x1290 + x574 * x1292) - x3 * x591 * x1290)
-        + x2 * x73 * x1836 + ih22 * x38 * x73 * x672 + x37 * x73 * x673
-        + x2 * x37 * x77 * x1837 + x561 * x677 + x2 * x572 * x1838 + ij22 * x657 * x680
-        + x98 * x681 + x2 * x95 * x1839;
-    let x1841 = x604 * x606;
-    let x1842 = ie22 - if11 + if22;
-    let x1843 = x2
-        * (x4 * x6 * x7 * x1842 + ih22 * x37 * x38 * x76 + ij22 * x41 * x84 * x1126)
-        + mc * (x3 * x60 * x68 + x3 * (-x460 - x57 * x351) + x3 * x68 * x534)
-        + me * (x3 * (-x1841 - x541 * x1315) + x3 * x604 * x1305 + x538 * x606)
-        + mf * (x3 * (-x461 - x352 * x547) + x3 * x132 * x135 + x135 * x544)
-        + mh * (x3 * (-(x618 * x1273) - x555 * x1316) + x3 * x615 * x1306 + x553 * x618)
-        + mj * (x3 * (-(x631 * x1290) - x574 * x1317) + x3 * x628 * x1307 + x569 * x631)
-        + x2 * x7 * x1832 - x2 * x38 * x1837 + x2 * x42 * x84 * x1838 + x2 * x88 * x1839;
-    let x1844 = x5 * x132;
-    let x1845 = x5 * x544;
-    let x1846 = x2 * (x5 * x1702 - x280)
-        + me
+            * (x2 * (x1042 - x1043 - x1044) + u4 * x3 * x564 + x569 * x1606 - x567 * x981
+                - x564 * (x356 - x1607 - x1608)) + u11 * x1605
+            - u5 * (x561 * x1612 + x560 * x1613) - x37 * x1617
+            - u4
+                * (x1036 + x1037 - x1038 - x564 * x984 + x37 * x70 * x1611
+                    + x567 * x1610)) + x355 * x1053 + x297 * x1622 - x1020 * x1605
+        - x977 * x1620;
+    let x1624 = ij31 * x1618;
+    let x1625 = ij33 * x1619;
+    let x1626 = x975 * x1622;
+    let x1627 = x1053 * x1604;
+    let x1628 = ij22 * (x975 * x1605 - x977 * x1604);
+    let x1629 = x1624 - x1625 + x1626 - x1627 - x1628;
+    let x1630 = x2 * x215;
+    let x1631 = x2 * x212;
+    let x1632 = x2 * x269;
+    let x1633 = x592 + x4 * (x261 + x262 - x582 - x1631 - x2 * x6 * x266)
+        + me * (x2 * (x490.powi(2i32) + x497 * x516) - x3 * x7 * x107 * x516)
+        + mf * (x2 * (x121.powi(2i32) + x118 * x501) - d3 * x3 * x7 * x118)
+        - x2 * x62 * x595 + ih22 * x34 * x62 * x586 + x33 * x62 * x587 + x475 * x589
+        - x2 * x470 * x599 + ij22 * x567 * x590 + x81 * x591 - x2 * x78 * x600
+        + mh * (x2 * (x461.powi(2i32) + x505 * x1161) + x3 * l6 * x34 * x1161)
+        + mj * (x2 * (x472.powi(2i32) + x509 * x1171) + x3 * x510 * x1171)
+        + x2 * x33 * x65 * x597
+        - x5 * (x583 - x7 * (x260 + x282) + x1630 + x1632 + x6 * (x257 + x258 + x281))
+        - x2
+            * (if11 * x5.powi(2i32) + ih22 * x34.powi(2i32) * x65.powi(2i32)
+                + ij22 * x564.powi(2i32) - mc * (x49.powi(2i32) + x52 * x54)
+                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x448 - 1.0)));
+    let x1634 = x2
+        * (ih22 * x33 * x34 * x65 + ij22 * x37 * x70 * x564 + x4 * x6 * x7 * x601)
+        + mc * (x3 * x49 * x52 + x3 * x49 * x54) + me * (x3 * x490 * x516 + x487 * x490)
+        + mf * (x3 * x118 * x121 + x121 * x494)
+        - mh * (x3 * (x461 * x524 - x527 * x1161) - x3 * x461 * x524 - x467 * x527)
+        - mj * (x3 * (x540 * x1171 + x472 * x537) - x3 * x472 * x537 - x483 * x540)
+        - x2 * x7 * x266 + x2 * x34 * x597 - x2 * x38 * x70 * x599 + x2 * x73 * x600;
+    let x1635 = x4 * x121;
+    let x1636 = x5 * x118;
+    let x1637 = x5 * x494;
+    let x1638 = x2 * (x267 + x5 * x593)
+        - me
             * (x7
-                * (x3 * (-(x4 * x122 * x541) - x5 * x122 * x604) - x3 * x4 * x122 * x1305
-                    + x5 * x122 * x538) + x2 * x6 * x122 * x604)
-        + d3 * mf
-            * (x7 * (x3 * (-(x4 * x547) - x1844) - x3 * x4 * x135 + x1845)
-                + x2 * x6 * x132);
-    let x1847 = x38 * x76 * x555;
-    let x1848 = x2 * x41 * x1838;
-    let x1849 = x2 * (x1834 + x1835 - ij22 * x42 * x1126)
-        + l6 * mh
-            * (x3 * (x1847 + x38 * x73 * x1273) - x38 * x73 * x553
-                - x3 * x38 * x77 * x1306 - x2 * x37 * x1273)
+                * (x3 * x4 * x107 * x490 - x5 * x107 * x487
+                    - x3 * (x4 * x107 * x490 + x5 * x107 * x516))
+                + x2 * x6 * x107 * x516)
+        - d3 * mf
+            * (x7 * (x3 * x4 * x121 - x1637 - x3 * (x1635 + x1636)) + x2 * x6 * x118);
+    let x1639 = x34 * x65 * x461;
+    let x1640 = x2 * x37 * x599;
+    let x1641 = x2 * (x292 - x594 + ij22 * x38 * x564)
+        - l6 * mh
+            * (x3 * (x34 * x62 * x1161 - x1639) + x34 * x62 * x467
+                + x3 * x34 * x65 * x461 - x2 * x33 * x1161)
         + mj
-            * (x3 * (-(x645 * x1290) - x574 * x1321) + x3 * x642 * x1307 + x569 * x645
-                + x2 * x186 * x1290) + x1848;
-    let x1850 = x1848 - x2 * ij22 * x42 * x1126
+            * (x3 * (x553 * x1171 - x472 * x550) + x2 * x173 * x1171 + x3 * x472 * x550
+                - x483 * x553) + x1640;
+    let x1642 = x1640
         + mj
-            * (x3 * (-(x192 * x1290) - x355 * x574) + x3 * x180 * x1307 + x192 * x569
-                + x2 * x189 * x1290);
-    let x1851 = x2 * x1839
+            * (x3 * (x179 * x1171 + x167 * x472) + x2 * x176 * x1171 - x3 * x167 * x472
+                - x179 * x483) + x2 * ij22 * x38 * x564;
+    let x1643 = x472 * x564;
+    let x1644 = x2 * x600
         + l7 * mj
-            * (x3 * (-(x574 * x1126) - x657 * x1290) + x569 * x657 + x3 * x654 * x1307
-                + x2 * x41 * x84 * x1290);
-    let x1852 = x16 * ir0;
-    let x1853 = x19 * x20 * ir0.powi(3i32);
-    let x1854 = x22 - x1853;
-    let x1855 = x222 - x221 + x232 + ic22 * x206 * x394 - x206 * x397
-        + id22 * x230 * x394 - x943 - x944 - x952
-        + x6 * (x265 - x264 + x292 - x969 - x970 - x988) + ic31 * x1719 + ic33 * x1720
-        + id11 * (x949 - x403 + x951 - x230 * x394) + ie22 * (x6 * x240 * x394 + x1759)
-        + x1760 + x1761 - x7 * x205 * x259 - x1762
-        + if11 * (x1774 - x1743 - x1759 + x1775 - x1776) + if22 * (x1759 + x1776)
-        + x7 * (x266 - x267 + x978 + if22 * (u8d + x256 + x990 + x992 + x993));
-    let x1856 = -x233 - x419;
-    let x1857 = x233 + x419;
-    let x1858 = -(2.0 * u7) - x201 - x203;
-    let x1859 = u5 * x7 * x1858;
-    let x1860 = u4
-        * (x6 * x963 + x5 * (x7 * x967 - x6.powi(2i32) * x1857)
-            - x5 * x7.powi(2i32) * x1857) - x421
-        + u3
-            * (x973 + x975 + x977 + x4 * (x7 * x246 - x6 * x425) + x4 * x7 * x10 * x1856)
-        + x1859;
-    let x1861 = u3 * (-(x5 * x425) - x3 * x4.powi(2i32) * x7 * x1856);
-    let x1862 = u4 * x4 * x6 * x1857;
-    let x1863 = u5 * x7 * x1856;
-    let x1864 = x240.powi(2i32);
-    let x1865 = ie31 * (x1861 + x1862 - x1863 + x1864);
-    let x1866 = ie11 * x1860;
-    let x1867 = u5 * x6 * x1858;
-    let x1868 = ie22
-        * (x255
-            + u4
-                * (x5 * (x6 * x967 + x6 * x7 * x1857) + x7 * (x251 + x958 + x962)
-                    - x5 * x6 * x7 * x1857)
+            * (x3 * (x567 * x1171 - x1643) + x3 * x472 * x564 - x2 * x37 * x70 * x1171
+                - x483 * x567);
+    let x1645 = x3 * x115;
+    let x1646 = x15.powi(2i32) * ir0.powi(3i32);
+    let x1647 = x17 + x1646;
+    let x1648 = if22 * (u8d + x243 + x900 + x902 - x903);
+    let x1649 = x208 - x191 * x344 + x853 + 2.0 * x854
+        + x6 * (x251 - x252 - x279 - x878 - x879 - x898) - ic33 * x850
+        - ie22 * (x1559 - x6 * x190 * x225) - x1560 + x7 * x190 * x246 - x1561 - x1562
+        - if11 * (x199 - x1559 - x1573 - x1574 + x1575) - if22 * (x1559 - x1575)
+        - x7 * (x253 - x254 + x887 + x1648);
+    let x1650 = x490 * x1190;
+    let x1651 = ie11 * x886;
+    let x1652 = ie22 * x873;
+    let x1653 = x224.powi(2i32);
+    let x1654 = ie22 * (x225.powi(2i32) - x1653);
+    let x1655 = ie31 * x886;
+    let x1656 = 2.0 * u7 + x186 + x188;
+    let x1657 = if11
+        * (x243 + u4 * (x5 * (x7 * x907 + u8 * x6 * x7) - u8 * x5 * x6 * x7 - x6 * x897)
             + u3
-                * (x1181 + x1182 + x4 * (x6 * x246 + x7 * x425) + x357 * x957
-                    + x4 * x7 * x16 * x1856) + x1867);
-    let x1869 = x239 * x420;
-    let x1870 = ie22 * (x1864 + x1869);
-    let x1871 = ie31 * x1860;
-    let x1872 = ie33 * (x1861 + x1862 - x1863);
-    let x1873 = u8 * x6;
-    let x1874 = x7 * x1856 - x1873;
-    let x1875 = x7 * x1857 + x1873;
-    let x1876 = x6 * x1857 - u8 * x7;
-    let x1877 = if11
-        * (x1859 - x421
-            + u4 * (x6 * x987 + x5 * (x7 * x997 - x6 * x1876) - x5 * x7 * x1875)
-            + u3 * (x973 + x975 + x991 + x4 * (x7 * x285 - x6 * x432) + x4 * x10 * x1874)
-            + x241 * x420);
-    let x1878 = u4
-        * (x5 * (x6 * x997 + x7 * x1876) + x7 * (x251 + x962 + x984) - x5 * x6 * x1875);
-    let x1879 = u3
-        * (x1181 + x1182 + x4 * (x6 * x285 + x7 * x432) + x357 * x983
-            + x4 * x16 * x1874);
-    let x1880 = x255 + x1867 + x1878 + x1879;
-    let x1881 = x240 * x283;
-    let x1882 = if11
-        * (u3 * (-(x5 * x432) - x3 * x4.powi(2i32) * x1874) - x1869 + u4 * x4 * x1876
-            - u5 * x1874 - x1881);
-    let x1883 = if22 * (x1869 + x1881);
-    let x1884 = x6 * x122 * x541;
-    let x1885 = ie11 * x19 - x273 - x295 + if11 * x19;
-    let x1886 = ie22 * x51;
-    let x1887 = if22 * x51;
-    let x1888 = ie31 * x5 * x19
-        + x4 * (x6 * x1885 + x7 * (-x270 - x271 - x294 - x1886 - x1887))
-        + me
-            * (x2 * (x4 * x7 * x579 * x601 + x5 * x7 * x541 * x601)
-                + x3 * (-(x4 * x7.powi(2i32) * x122 * x601) - x1884))
-        + d3 * mf * (x7 * (d3 * x3 * x4 * x7 + x2 * (-(x5 * x547) - x4 * x584)) - x1701);
-    let x1889 = x6 * (x270 + x271 + x294 + x1886 + x1887) + x7 * x1885
-        + me
-            * (x3 * (-(x4 * x7 * x601 * x606) - x4 * x7 * x122 * x541) + x359 * x604
-                + x5 * x7 * x122 * x538)
-        + d3 * mf * (x7 * (x1845 + x3 * x4 * (x134 - 2.0 * x28 - x546)) - x16 * x132);
-    let x1890 = ie31 * x19
+                * (x883 - x884 + x901 + x4 * (x7 * x272 - x6 * x367)
+                    - u8 * x4 * x6 * x10) - u5 * x7 * x1656 - x224 * x226);
+    let x1658 = u4
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x907) + u8 * x5 * x6.powi(2i32) - x7 * x897);
+    let x1659 = u3
+        * (x861 - x862 + x896 + u8 * x4 * x6 * x14 - x4 * (x6 * x272 + x7 * x367));
+    let x1660 = u5 * x6 * x1656;
+    let x1661 = x242 - x1658 - x1659 - x1660;
+    let x1662 = x225 * x270;
+    let x1663 = if22 * (x1653 - x1662);
+    let x1664 = if11
+        * (x1653 - u3 * (x5 * x367 - u8 * x3 * x4.powi(2i32) * x6) - u4 * u8 * x4 * x7
+            + u5 * u8 * x6 - x1662);
+    let x1665 = x6 * x107 * x490;
+    let x1666 = x4 * x7.powi(2i32) * x107.powi(2i32);
+    let x1667 = x260 + x282 - ie11 * x15 - if11 * x15;
+    let x1668 = x257 + x258 + x281 - ie22 * x11 - if22 * x11;
+    let x1669 = ie31 * x5 * x15 - x4 * (x6 * x1667 + x7 * x1668)
+        - me
+            * (x2 * (x4 * x7 * x107 * x497 + x5 * x7 * x107 * x490)
+                + x3 * (x1665 - x1666))
+        - d3 * mf * (x1508 - x7 * (d3 * x3 * x4 * x7 - x2 * (x605 + x4 * x501)));
+    let x1670 = 2.0 * x22 + 2.0 * x120;
+    let x1671 = x7 * x1667
+        + me * (x320 * x516 + x5 * x7 * x107 * x487 + 2.0 * (x3 * x4 * x7 * x107 * x490))
+        + d3 * mf * (x7 * (x1637 + x3 * x4 * x1670) + x14 * x118) - x6 * x1668;
+    let x1672 = ie31 * x15
         + me
             * (x6
-                * (x2 * x4 * x7 * x122 * x601 - x4 * x122 * x538 - x3 * x5 * x122 * x541)
+                * (x4 * x107 * x487 - x3 * x5 * x107 * x490
+                    - x2 * x4 * x7 * x107.powi(2i32))
                 + x7
-                    * (-(x2 * x122 * x541) - x4 * x122 * x359
-                        - x3 * x4 * x5 * x7 * x122 * x601))
-        + d3 * mf * (-(x2 * x7 * x547) - x3 * x5 * x6 * x547 - x4 * x6 * x544);
-    let x1891 = x20 * x357 * ir0;
-    let x1892 = x13 * x16 * ir0;
-    let x1893 = x16 * x19 * x20 * x51 * ir0.powi(3i32);
-    let x1894 = x13 * ir0;
-    let x1895 = x19 * x20 * x51 * ir0.powi(3i32);
-    let x1896 = -x1894 - x1895;
-    let x1897 = rf * (x7 * x1896 - x1163) - x32;
-    let x1898 = x1870 - x430 - x431 + x1871 + x1872 + x1882 + x1883;
-    let x1899 = u3 * x1455;
-    let x1900 = x532 - x296 + x1899;
-    let x1901 = x1658 + x1659 + x1002 * x1366 + x549 * x1900;
-    let x1902 = x532 + x999 + x1000 + x1899;
-    let x1903 = x38 * x77 * x1002;
-    let x1904 = x37 * x77 * x1902 + x1903 + x38 * x76 * x1002;
-    let x1905 = -x532 - x999 - x1000 - x1899;
-    let x1906 = u3 * (-(x73 * x1901) - x3 * x76 * x1904);
-    let x1907 = u5 * (x35.powi(2i32) * x37 * x1902 - x36.powi(2i32) * x37 * x1905);
-    let x1908 = u4 * x38 * x76 * x1905;
-    let x1909 = x37 * x73 * x1902 + x38 * x73 * x1002 + x38 * x343 * x1002;
-    let x1910 = -(x35 * x36 * x37 * x1902) - x35 * x36 * x37 * x1905;
-    let x1911 = x1043
-        + u3
-            * (x300 + u4 * x1366 + x2 * x1353 + x1004 * x1366 + x549 * x1904
-                - x38 * x76 * x1003 - x37 * x77 * x1901)
-        + u4
-            * (x1042 + x1362 + x1363 + x38 * x1909 + x38 * x343 * x1005
-                + x37 * x38 * x73 * x1905)
-        + u5 * (x38 * (u9 + x1027 + x1028) + x37 * x1910);
-    let x1912 = x1001 * x1900;
-    let x1913 = ih22 * (-x1002.powi(2i32) - x1912);
-    let x1914 = ih11 * (x1906 + x1907 + x1908);
-    let x1915 = ih31 * x1911;
-    let x1916 = x1002 * x1032;
-    let x1917 = ih33 * x1001 * x1900;
-    let x1918 = x1913 + x1914 + x1915 + x1916 + x1917;
-    let x1919 = ih22
-        * (u3 * (x1018 - x301 + x1019 + x1023 - x1024 + x639 * x1904 - x38 * x77 * x1901)
-            + u4
-                * (x799 + x801 + x1025 + x1026 + x38.powi(2i32) * x73 * x1905
-                    - x37 * x1909) + u5 * (x37 * x1029 + x38 * x1910) - u9 * x1900);
-    let x1920 = x1045 * x1900;
-    let x1921 = ih31 * x1002 * x1900;
-    let x1922 = ih33 * x298 * x1900;
-    let x1923 = x1919 + x1920 + x1921 - x1922;
-    let x1924 = ih31 * (x1906 + x1907 + x1908 - x1912);
-    let x1925 = ih33 * x1911;
-    let x1926 = ih22 * x298 * x1002;
-    let x1927 = x1377 + x1378;
-    let x1928 = x3 * x41 * x88;
-    let x1929 = x2 * x41 * x73 * x84;
-    let x1930 = x1928 + x1929;
-    let x1931 = u3 * x1930 + u4 * x41 * x77 * x84 + u5 * x41 * x88;
-    let x1932 = u3 * x1927 + u4 * x42 * x77 * x84 + u5 * x42 * x88;
-    let x1933 = x308 * x365 + x95 * x440 + x42 * x77 * x84 * x1067 + x572 * x1932
-        + x41 * x77 * x84 * x1062 + x654 * x1931;
-    let x1934 = x308 * x369 + x102 * x440 + x1067 * x1428 + x564 * x1932 + x1062 * x1405
-        + x664 * x1931;
-    let x1935 = x308 * x361 + x88 * x440 + x42 * x88 * x1067 + x42 * x84 * x1932
-        + x41 * x88 * x1062 + x41 * x84 * x1931;
-    let x1936 = x308 * x362 + x98 * x440 + x42 * x73 * x84 * x1067 + x561 * x1932
-        + x41 * x73 * x84 * x1062 + x657 * x1931;
-    let x1937 = x84 * x440;
-    let x1938 = x35 * (x309 + x1070 + x1071 + x1937) + x557 * x1932 + x651 * x1931;
-    let x1939 = x36 * (-x309 - x1070 - x1071 - x1937) + x558 * x1932 + x650 * x1931;
-    let x1940 = x42 * x1932;
-    let x1941 = x41 * x1931;
-    let x1942 = x1940 + x1941;
-    let x1943 = x39 * x1942 - x40 * x440;
-    let x1944 = x39 * x440 + x40 * x1942;
-    let x1945 = u3
-        * (u4 * x1428 + x3 * x1375 + x2 * x1376 + x1068 * x1428 + x564 * x1933
-            - x42 * x77 * x84 * x1069 - x572 * x1934);
-    let x1946 = u4
-        * (x1420 - x1421 + x1422 + x42 * x73 * x84 * x1072 + x561 * x1935
-            - x42 * x88 * x1075 - x42 * x84 * x1936);
-    let x1947 = -(x36 * x1076) - x35 * x1077;
-    let x1948 = u5 * (x1373 + x1374 + x42 * x84 * x1947 + x558 * x1938 - x557 * x1939);
-    let x1949 = u10 * x440;
-    let x1950 = u9 * (x40 * x1943 - x39 * x1944) - x1949;
-    let x1951 = u11 * x1931;
-    let x1952 = x1945 + x1946 + x1948 + x42 * x1950 - x1951;
-    let x1953 = u3
-        * (u4 * x369 + x3 * x1381 + x2 * x1382 + x369 * x1068 + x102 * x1933
-            - x365 * x1069 - x95 * x1934);
-    let x1954 = u4
-        * (x1423 + x1424 - x1425 + x362 * x1072 + x98 * x1935 - x361 * x1075
-            - x88 * x1936);
-    let x1955 = u5
-        * (x1379 + x1380 + x35 * (-(x88 * x1077) - x84 * x1939)
-            + x36 * (-(x88 * x1076) - x84 * x1938));
-    let x1956 = u10 * x1942;
-    let x1957 = x1953 + x1954 + x1955 + u9 * (x40 * x1944 + x39 * x1943) + x1956;
-    let x1958 = ij33 * x440 + ij31 * x1932;
-    let x1959 = ij22 * (-(x308 * x1931) - x440 * x1062);
-    let x1960 = x1110 * x1931;
-    let x1961 = x1062 * x1958;
-    let x1962 = x1959 + ij11 * x1952 + ij31 * x1957 + x1960 + x1961;
-    let x1963 = x41 * x848;
-    let x1964 = u11 * x42 * x87;
-    let x1965 = u3
-        * (u4 * x1405 + x3 * (x1963 + x1964)
-            + x2 * (u5 * x41 * x76 * x84 + x4 * x35 * x1119 + x5 * x36 * x1119)
-            + x1068 * x1405 + x664 * x1933 - x41 * x77 * x84 * x1069 - x654 * x1934);
-    let x1966 = u4
-        * (u5 * x41 * x73 * x84 - x4 * x36 * x1119 + x5 * x35 * x1119
-            + x41 * x73 * x84 * x1072 + x657 * x1935 - x41 * x88 * x1075
-            - x41 * x84 * x1936);
-    let x1967 = u5 * (x1963 + x1964 + x41 * x84 * x1947 + x650 * x1938 - x651 * x1939);
-    let x1968 = u11 * x1932;
-    let x1969 = ij31 * x440 + ij11 * x1932;
-    let x1970 = x440 * x1144;
-    let x1971 = x308 * x1969;
-    let x1972 = x1110 * x1932;
-    let x1973 = x1067 * x1958;
-    let x1974 = ij22 * (x1965 + x1966 + x1967 + x41 * x1950 + x1968) + x1970 + x1971
-        - x1972 - x1973;
-    let x1975 = ij22 * (x1062 * x1932 + x1067 * x1931);
-    let x1976 = ij31 * x1952;
-    let x1977 = ij33 * x1957;
-    let x1978 = x1144 * x1931;
-    let x1979 = x1062 * x1969;
-    let x1980 = x1975 + x1976 + x1977 - x1978 - x1979;
-    let x1981 = ij31 * x436 + ij11 * x1927;
-    let x1982 = ij31 * x1927;
-    let x1983 = x443 + x1982;
-    let x1984 = x677 * x1927;
-    let x1985 = x676 * x1981;
-    let x1986 = ij22 * x680 * x1930;
-    let x1987 = x436 * x681;
-    let x1988 = x105 * x1983;
-    let x1989 = l6 * x38.powi(2i32) * x76;
-    let x1990 = ij22 * (x41 * x77 * x84 * x680 + x654 * x1930);
-    let x1991 = x42 * x77 * x84 * x677;
-    let x1992 = x572 * x1981;
-    let x1993 = x365 * x681;
-    let x1994 = x95 * x1983;
-    let x1995 = ih22 * (x37 * x77 * x672 + x38 * x77 * x669) + x1990
-        + l6 * mh
-            * (x2 * (x38 * x76 * x588 - x38 * x343 * x555) + x3 * (x37 * x555 + x1989))
+                    * (x4 * x107 * x320 - x2 * x107 * x490
+                        + x3 * x4 * x5 * x7 * x107.powi(2i32)))
+        - d3 * mf * (x2 * x7 * x121 + x3 * x5 * x6 * x121 - x4 * x6 * x494);
+    let x1673 = x11 * x14 * ir0;
+    let x1674 = x11 * x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let x1675 = x11 * ir0;
+    let x1676 = x11 * x15.powi(2i32) * ir0.powi(3i32);
+    let x1677 = x1675 + x1676;
+    let x1678 = x28 - rf * (x1068 - x7 * x1677);
+    let x1679 = x363 - x364 - x1654 - x1655 + x1663 - x1664;
+    let x1680 = ih22 * (x914.powi(2i32) - x913.powi(2i32));
+    let x1681 = ih31 * x955;
+    let x1682 = ih33 * x913.powi(2i32);
+    let x1683 = x914 * x943;
+    let x1684 = x1680 + x1681 + x1682 + x1683;
+    let x1685 = ih22 * x934;
+    let x1686 = ih33 * x286 * x913;
+    let x1687 = ih31 * x913 * x914;
+    let x1688 = x290 - x956 - ih22 * x286;
+    let x1689 = x3 * x37 * x73;
+    let x1690 = x2 * x37 * x62 * x70;
+    let x1691 = x1689 - x1690;
+    let x1692 = u3 * x1691 + u5 * x37 * x73 + u4 * x37 * x65 * x70;
+    let x1693 = u3 * x1227 + u4 * x38 * x65 * x70 + u5 * x38 * x73;
+    let x1694 = x76 * x297 + x78 * x373 + x38 * x65 * x70 * x977 + x470 * x1693
+        + x37 * x65 * x70 * x975 - x564 * x1692;
+    let x1695 = x82 * x297 - x88 * x373 + x977 * x1268 + x478 * x1693 + x975 * x1244
+        - x569 * x1692;
+    let x1696 = x70 * x297 - x73 * x373 + x38 * x73 * x977 + x38 * x70 * x1693
+        + x37 * x73 * x975 + x37 * x70 * x1692;
+    let x1697 = x77 * x297 + x81 * x373 - x38 * x62 * x70 * x977 + x475 * x1693
+        - x37 * x62 * x70 * x975 + x567 * x1692;
+    let x1698 = x299 - x982 - x983 + x70 * x373;
+    let x1699 = x469 * x1693 - x560 * x1692 + x31 * x1698;
+    let x1700 = x468 * x1693 - x561 * x1692 - x32 * x1698;
+    let x1701 = x38 * x1693;
+    let x1702 = x37 * x1692;
+    let x1703 = x1701 + x1702;
+    let x1704 = x36 * x373 - x35 * x1703;
+    let x1705 = x35 * x373 + x36 * x1703;
+    let x1706 = u3
+        * (u4 * x1268 + x3 * x747 - x2 * x1224 + x980 * x1268 + x478 * x1694
+            - x470 * x1695 + x38 * x65 * x70 * x981);
+    let x1707 = x32 * x988 - x31 * x989;
+    let x1708 = u5 * (x745 + x746 + x38 * x70 * x1707 - x469 * x1700 + x468 * x1699);
+    let x1709 = u10 * x373;
+    let x1710 = x1709 + u9 * (x35 * x1705 + x36 * x1704);
+    let x1711 = u11 * x1692;
+    let x1712 = u4
+        * (x1260 - x1261 + x1262 - x475 * x1696 + x38 * x73 * x987
+            - x38 * x62 * x70 * x984 + x38 * x70 * x1697);
+    let x1713 = x1706 + x1708 - x1711 - x38 * x1710 - x1712;
+    let x1714 = u3
+        * (u4 * x82 + x2 * x1228 - x3 * x738 - x78 * x1695 + x82 * x980 - x88 * x1694
+            + x76 * x981);
+    let x1715 = u4
+        * (x1263 + x1264 - x1265 - x70 * x987 + x81 * x1696 + x73 * x1697 - x77 * x984);
+    let x1716 = u10 * x1703;
+    let x1717 = u5
+        * (x736 + x737 + x32 * (x73 * x988 + x70 * x1699)
+            + x31 * (x70 * x1700 - x73 * x989));
+    let x1718 = x1714 + x1715 + u9 * (x36 * x1705 - x35 * x1704) + x1716 - x1717;
+    let x1719 = ij33 * x373 + ij31 * x1693;
+    let x1720 = x1020 * x1692;
+    let x1721 = x975 * x1719;
+    let x1722 = ij22 * (x297 * x1692 + x373 * x975);
+    let x1723 = ij11 * x1713 + ij31 * x1718 + x1720 + x1721 - x1722;
+    let x1724 = u3
+        * (u4 * x1244 + x3 * x1031
+            - x2 * (u5 * x37 * x65 * x70 - x5 * x32 * x1028 - x4 * x31 * x1028)
+            + x980 * x1244 + x37 * x65 * x70 * x981 - x569 * x1694 + x564 * x1695);
+    let x1725 = u5 * (x1029 - x1030 + x37 * x70 * x1707 - x561 * x1699 + x560 * x1700);
+    let x1726 = u11 * x1693;
+    let x1727 = u4
+        * (u5 * x37 * x62 * x70 - x5 * x31 * x1028 + x4 * x32 * x1028 - x567 * x1696
+            + x37 * x73 * x987 - x37 * x62 * x70 * x984 + x37 * x70 * x1697);
+    let x1728 = ij31 * x373 + ij11 * x1693;
+    let x1729 = x373 * x1053;
+    let x1730 = x297 * x1728;
+    let x1731 = x1020 * x1693;
+    let x1732 = x977 * x1719;
+    let x1733 = ij22 * (x1724 + x1725 + x1726 - x37 * x1710 - x1727) + x1729 + x1730
+        - x1731 - x1732;
+    let x1734 = ij22 * (x975 * x1693 + x977 * x1692);
+    let x1735 = ij31 * x1713;
+    let x1736 = ij33 * x1718;
+    let x1737 = x1053 * x1692;
+    let x1738 = x975 * x1728;
+    let x1739 = x1734 + x1735 + x1736 - x1737 - x1738;
+    let x1740 = ij31 * x85 + ij11 * x1227;
+    let x1741 = ij31 * x1227;
+    let x1742 = x375 + x1741;
+    let x1743 = x589 * x1227;
+    let x1744 = x588 * x1740;
+    let x1745 = ij22 * x590 * x1691;
+    let x1746 = x85 * x591;
+    let x1747 = x89 * x1742;
+    let x1748 = x33 * x461;
+    let x1749 = l6 * x34.powi(2i32) * x65;
+    let x1750 = ij22 * (x37 * x65 * x70 * x590 - x564 * x1691);
+    let x1751 = x38 * x65 * x70 * x589;
+    let x1752 = x470 * x1740;
+    let x1753 = x76 * x591;
+    let x1754 = x78 * x1742;
+    let x1755 = x1750 + ih31 * x62 * x586 + x1751 + x1752 + x1753 + x1754
+        + l6 * mh * (x2 * (x34 * x62 * x461 - x34 * x65 * x505) + x3 * (x1748 - x1749))
+        + mj * (x2 * (x509 * x1233 + x472 * x1236) + x3 * (x510 * x1233 + x472 * x1237))
+        - x34 * x65 * x587 - ih33 * x33 * x65 * x586
+        - ih22 * (x34 * x65 * x584 - x33 * x65 * x586);
+    let x1756 = l6 * x34 * x65 * x527;
+    let x1757 = x34 * x586;
+    let x1758 = x33 * x584;
+    let x1759 = x38 * x73 * x589;
+    let x1760 = x38 * x70 * x1740;
+    let x1761 = x70 * x591;
+    let x1762 = x73 * x1742;
+    let x1763 = ij22 * (x37 * x73 * x590 + x37 * x70 * x1691);
+    let x1764 = mh
+        * (x3 * (x1756 - l6 * x34 * x65 * x461) + l6 * x524 * x547
+            + l6 * x34 * x62 * x467)
+        + mj * (x3 * (x540 * x1233 - x472 * x1294) + x537 * x1272 - x483 * x1293)
+        - x33 * x587 + ih33 * x34 * x586 - x1759 - x1760 - x1761 + x1762 - x1763
+        - ih22 * (x1757 + x1758);
+    let x1765 = x37 * x1740;
+    let x1766 = ij22 * x38 * x1691;
+    let x1767 = ih31 * x586
+        + l6 * mh * (x2 * x34 * x461 + x3 * x33 * x62 * x461 + x33 * x65 * x467)
+        - mj
+            * (x2 * (x173 * x1233 + x181 * x472) + x3 * (x553 * x1233 - x472 * x1299)
+                + x483 * x1297 - x550 * x1272) + x1765 - x1766;
+    let x1768 = x183 * x472;
+    let x1769 = x326 * x472;
+    let x1770 = x325 * x483;
+    let x1771 = x1765 - x1766
+        - mj
+            * (x2 * (x176 * x1233 - x1768) + x3 * (x179 * x1233 - x1769) + x167 * x1272
+                - x1770);
+    let x1772 = x37 * x73 * x472;
+    let x1773 = x37 * x62 * x70 * x472;
+    let x1774 = x37 * x65 * x70 * x483;
+    let x1775 = x375 + x1741
+        - l7 * mj
+            * (x3 * (x1773 + x567 * x1233) - x1774 - x564 * x1272
+                - x2 * (x37 * x70 * x1233 - x1772));
+    let x1776 = x958 - x959 - x960 - ih33 * x955 + ih31 * x913.powi(2i32) + x914 * x1688;
+    let x1777 = x1025 * x1227;
+    let x1778 = x1057 * x1691;
+    let x1779 = x85 * x1058;
+    let x1780 = u11 + x294 + x295 - x296 + x1701 + x1702;
+    let x1781 = x370 + x371 + x372 - x990 - x991;
+    let x1782 = x301 - x993 - x35 * x1781 - x36 * x1780;
+    let x1783 = x302 + x995 - x35 * x1780 + x36 * x1781;
+    let x1784 = x1709 - u9 * (x35 * x1782 - x36 * x1783);
+    let x1785 = x1706 + x1708 - x1711 - x1712 - x38 * x1784;
+    let x1786 = x1714 + x1715 + x1716 - x1717 - u9 * (x35 * x1783 + x36 * x1782);
+    let x1787 = x1720 + x1721 - x1722 + ij11 * x1785 + ij31 * x1786;
+    let x1788 = x1729 + x1730 - x1731 - x1732
+        + ij22 * (x1724 + x1725 + x1726 - x1727 - x37 * x1784);
+    let x1789 = ij31 * x1785;
+    let x1790 = ij33 * x1786;
+    let x1791 = x1734 - x1737 - x1738 + x1789 + x1790;
+    let x1792 = x176 * x472;
+    let x1793 = x1750 + x1751 + x1752 + x1753 + x1754
+        + mj * (x2 * (x509 * x1232 + x472 * x1235) + x3 * (x510 * x1232 + x1792));
+    let x1794 = x1759 + x1760 + x1761 - x1762 + x1763
+        - mj * (x3 * (x540 * x1232 + x472 * x1308) + x537 * x1270 - x483 * x1316);
+    let x1795 = x1765 - x1766
+        - mj
+            * (x2 * (x173 * x1232 + x328 * x472) + x3 * (x553 * x1232 - x472 * x1315)
+                + x483 * x1318 - x550 * x1270);
+    let x1796 = x1765 - x1766
         + mj
-            * (x2 * (x593 * x1388 + x574 * x1392)
-                + x3 * (-(x591 * x1388) - x574 * x1394)) + ih31 * x73 * x1455
-        + x38 * x76 * x673 + ih33 * x37 * x77 * x1455 + x1991 + x1992 + x1993 + x1994;
-    let x1996 = x37 * x669;
-    let x1997 = x38 * x672;
-    let x1998 = ij22 * (x41 * x88 * x680 + x41 * x84 * x1930);
-    let x1999 = x42 * x88 * x677;
-    let x2000 = x42 * x84 * x1981;
-    let x2001 = x361 * x681;
-    let x2002 = x88 * x1983;
-    let x2003 = ih22 * (x1996 - x1997) + x1998
-        + mh
-            * (x3 * (-(l6 * x38 * x76 * x618) - l6 * x38 * x77 * x555)
-                + l6 * x38 * x343 * x553 - l6 * x615 * x1366)
-        + mj * (x3 * (-(x631 * x1388) - x574 * x1460) + x628 * x1431 + x569 * x1459)
-        - x37 * x673 - ih33 * x38 * x1455 + x1999 + x2000 + x2001 + x2002;
-    let x2004 = x41 * x1981;
-    let x2005 = ij22 * x42 * x1930;
-    let x2006 = ih31 * x1455
-        + l6 * mh
-            * (l6 * (x38 * x76 * (x638 - x78) + x38 * x77 * x1366) + x2 * x38 * x555
-                + x3 * x37 * x73 * x555 - x37 * x77 * x553)
-        + mj
-            * (x2 * (x186 * x1388 + x374 * x574) + x3 * (-(x645 * x1388) - x574 * x1463)
-                + x642 * x1431 + x569 * x1462) + x2004 - x2005;
-    let x2007 = x377 * x574;
-    let x2008 = x376 * x574;
-    let x2009 = x375 * x569;
-    let x2010 = x2004 - x2005
-        + mj
-            * (x2 * (x189 * x1388 + x2007) + x3 * (-(x192 * x1388) - x2008)
-                + x180 * x1431 + x2009);
-    let x2011 = x41 * x88 * x574;
-    let x2012 = x41 * x73 * x84 * x574;
-    let x2013 = x41 * x77 * x84 * x569;
-    let x2014 = x443 + x1982
+            * (x1770 + x2 * (x1768 - x176 * x1232) + x3 * (x1769 - x179 * x1232)
+                - x167 * x1270);
+    let x1797 = x375 + x1741
         + l7 * mj
-            * (x2 * (x2011 + x41 * x84 * x1388) + x3 * (-x2012 - x657 * x1388) + x2013
-                + x654 * x1431);
-    let x2015 = x1115 * x1927;
-    let x2016 = x1148 * x1930;
-    let x2017 = x436 * x1149;
-    let x2018 = x1940 - u11 - x305 - x306 - x307 + x1941;
-    let x2019 = x39 * (x437 + x438 + x439 + x1078 + x1079);
-    let x2020 = x40 * x2018;
-    let x2021 = x312 + x1083 + x39 * x2018 + x40 * (-x437 - x438 - x439 - x1078 - x1079);
-    let x2022 = u9 * (x39 * (x1081 - x311 - x2019 - x2020) + x40 * x2021) - x1949;
-    let x2023 = x1945 + x1946 + x1948 - x1951 + x42 * x2022;
-    let x2024 = x1953 + x1954 + x1955 + x1956
-        + u9 * (x39 * x2021 + x40 * (x311 - x1081 + x2019 + x2020));
-    let x2025 = x1959 + x1960 + x1961 + ij11 * x2023 + ij31 * x2024;
-    let x2026 = x1970 + x1971 - x1972 - x1973
-        + ij22 * (x1965 + x1966 + x1967 + x1968 + x41 * x2022);
-    let x2027 = ij31 * x2023;
-    let x2028 = ij33 * x2024;
-    let x2029 = x1975 - x1978 - x1979 + x2027 + x2028;
-    let x2030 = x1990 + x1991 + x1992 + x1993 + x1994
-        + mj
-            * (x2 * (x593 * x1386 + x574 * x1494)
-                + x3 * (-(x591 * x1386) - x574 * x1393));
-    let x2031 = x1998 + x1999 + x2000 + x2001 + x2002
-        + mj * (x3 * (-(x631 * x1386) - x574 * x1498) + x628 * x1492 + x569 * x1497);
-    let x2032 = x2004 - x2005
-        + mj
-            * (x2 * (x186 * x1386 + x380 * x574) + x3 * (-(x645 * x1386) - x574 * x1501)
-                + x642 * x1492 + x569 * x1500);
-    let x2033 = x2004 - x2005
-        + mj
-            * (x2009 + x2 * (x2007 + x189 * x1386) + x3 * (-x2008 - x192 * x1386)
-                + x180 * x1492);
-    let x2034 = x443 + x1982
+            * (x1774 - x2 * (x1772 - x37 * x70 * x1232) - x3 * (x1773 + x567 * x1232)
+                + x564 * x1270);
+    let x1798 = ij11 * x1051;
+    let x1799 = ij31 * x975.powi(2i32);
+    let x1800 = ij22 * x297 * x977;
+    let x1801 = x1056 - x1798 - x1799 - x1800;
+    let x1802 = ij22 * x1006;
+    let x1803 = ij11 * x297 * x975;
+    let x1804 = ij31 * x975 * x977;
+    let x1805 = ij22 * (x975.powi(2i32) - x977.powi(2i32));
+    let x1806 = ij31 * x1051;
+    let x1807 = ij11 * x975.powi(2i32);
+    let x1808 = x977 * x1053;
+    let x1809 = x1805 + x1806 - x1807 + x1808;
+    let x1810 = x37 * x70 * x472;
+    let x1811 = x510 * x564;
+    let x1812 = ij11 * x470 * x590 + ij31 * x78 * x590
+        + l7 * mj * (x2 * (x472 * x567 - x509 * x564) + x3 * (x1810 - x1811))
+        - x564 * x589 - ij22 * (x470 * x590 - x564 * x588);
+    let x1813 = l7 * x540 * x564;
+    let x1814 = mj
+        * (x3 * (l7 * x472 * x564 + x1813) + l7 * x537 * x569 + l7 * x483 * x567)
+        + x37 * x70 * x589 + ij11 * x38 * x70 * x590 - ij31 * x73 * x590
+        - ij22 * (x38 * x70 * x590 + x37 * x70 * x588);
+    let x1815 = x37 * x590;
+    let x1816 = x38 * x588;
+    let x1817 = ij11 * x37 * x590;
+    let x1818 = x38 * x589;
+    let x1819 = ij22 * (x1815 - x1816);
+    let x1820 = mj
+        * (l7 * (x554 * x564 - x550 * x569) + x2 * l7 * x37 * x73 * x472
+            + x3 * l7 * x37 * x472 * x1341 - l7 * x37 * x483 * x1344) + x1817 - x1818
+        - x1819;
+    let x1821 = x1817 - x1818 - x1819
         + l7 * mj
-            * (x2013 + x2 * (x2011 + x41 * x84 * x1386) + x3 * (-x2012 - x657 * x1386)
-                + x654 * x1492);
-    let x2035 = x3 * x42 * x361;
-    let x2036 = x2 * x1510;
-    let x2037 = x2035 + x2036;
-    let x2038 = u3 * x2037;
-    let x2039 = u4 * x1528;
-    let x2040 = u5 * x42 * x361;
-    let x2041 = x1517 + x2038 + x2039 + x2040;
-    let x2042 = x654 * x1067;
-    let x2043 = x572 * x1062;
-    let x2044 = x2042 + x2043 + x1062 * x1528 + x654 * x2041;
-    let x2045 = x1689 + x1690 + x1062 * x1513 + x664 * x2041;
-    let x2046 = x1063 + x1064 + x1065 + x1066 + x1517 + x2038 + x2039 + x2040;
-    let x2047 = x42 * x84 * x1062;
-    let x2048 = x41 * x84 * x2046 + x2047 + x42 * x361 * x1062;
-    let x2049 = x657 * x1067 + x561 * x1062 + x1062 * x1510 + x657 * x2041;
-    let x2050 = x651 * x1067 + x557 * x1062 + x1062 * x1508 + x651 * x2041;
-    let x2051 = x650 * x1067 + x558 * x1062 + x1062 * x1509 + x650 * x2041;
-    let x2052 = u3
-        * (x1131 + x1132 + x1133 + x1137 - x1138 + x564 * x2044 - x572 * x2045)
-        + u4 * (x1134 + x1135 + x1136 + x1139 - x1140 + x561 * x2048 - x42 * x84 * x2049)
-        + u5 * (x1116 + x1118 + x1141 - x1142 + x558 * x2050 - x557 * x2051)
-        + u9 * x41 * x1087 + u10 * x41 * x1088 - u11 * x2041;
-    let x2053 = u3 * (x102 * x2044 - x95 * x2045);
-    let x2054 = u4 * (x98 * x2048 - x88 * x2049);
-    let x2055 = u5 * (-(x36 * x84 * x2050) - x35 * x84 * x2051);
-    let x2056 = u9 * x41 * x2046;
-    let x2057 = u10 * x41 * x2046;
-    let x2058 = x1062.powi(2i32);
-    let x2059 = ij31 * (x2053 + x2054 + x2055 + x2056 + x2057 + x2058);
-    let x2060 = ij11 * x2052;
-    let x2061 = x1110 * x2041;
-    let x2062 = ij22 * x308 * x2041;
-    let x2063 = x2059 + x2060 + x2061 - x2062;
-    let x2064 = x42 * x1381;
-    let x2065 = u11 * x41 * x361;
-    let x2066 = x175 + x35 * x1375;
-    let x2067 = x176 - x36 * x1375;
-    let x2068 = ij22
-        * (x1096
-            + u3
-                * (u4 * x1513 + x3 * (x2064 + x2065)
-                    + x2 * (u5 * (-x1526 - x1527) + x4 * x2066 - x5 * x2067)
-                    + x1068 * x1513 + x664 * x2044 - x1069 * x1528 - x654 * x2045)
-            + u4
-                * (u5 * x1510 + x4 * x2067 + x5 * x2066 + x1072 * x1510 + x657 * x2048
-                    - x42 * x361 * x1075 - x41 * x84 * x2049)
-            + u5
-                * (x2064 + x2065 + x1076 * x1509 + x650 * x2050 - x1077 * x1508
-                    - x651 * x2051) + u9 * x42 * (u11 - x1085 + x1086)
-            + u10 * x42 * (2.0 * u11 + x305 + x306 + x307));
-    let x2069 = ij11 * x308 * x1062;
-    let x2070 = ij31 * x1062 * x1067;
-    let x2071 = x2068 - x1113 + x2069 - x2070;
-    let x2072 = ij22 * (x2058 + x1067 * x2041);
-    let x2073 = ij31 * x2052;
-    let x2074 = ij33 * (x2053 + x2054 + x2055 + x2056 + x2057);
-    let x2075 = x1144 * x2041;
-    let x2076 = ij11 * x1062.powi(2i32);
-    let x2077 = x2072 + x2073 + x2074 - x2075 - x2076;
-    let x2078 = ij22 * (x680 * x1528 + x654 * x2037)
-        + l7 * mj
-            * (x2 * (x593 * x654 - x574 * x657)
-                + x3 * (-(x41 * x84 * x574) - x591 * x654)) + x654 * x677
-        + ij11 * x572 * x680 + ij31 * x95 * x680;
-    let x2079 = ij22 * (x42 * x361 * x680 + x41 * x84 * x2037)
-        + mj
-            * (x3 * (-(l7 * x631 * x654) - l7 * x574 * x1126) + l7 * x569 * x657
-                - l7 * x628 * x664) + x41 * x84 * x677 + ij11 * x42 * x84 * x680
-        + ij31 * x88 * x680;
-    let x2080 = x41 * x680;
-    let x2081 = ij22 * (-x2080 - x42 * x2037);
-    let x2082 = ij11 * x41 * x680;
-    let x2083 = x42 * x677;
-    let x2084 = x2081
-        + mj
-            * (l7 * (x2 * x186 * x654 - x642 * x664 - x3 * x645 * x654)
-                + l7 * x41 * x569 * x1525 + x2 * l7 * x41 * x88 * x574
-                - x3 * l7 * x41 * x574 * x1535) + x2082 - x2083;
-    let x2085 = x2081 + x2082 - x2083
-        + l7 * mj
-            * (x41 * (x95 * x569 + x2 * x88 * x574 - x3 * x98 * x574) - x180 * x664
-                + x2 * x189 * x654 - x3 * x192 * x654);
-    let x2086 = ij31 * x680
-        + l7 * mj
-            * (l7 * (x2 * x41 * x84 * x654 - x1669 - x3 * x654 * x657) + x569 * x1528
-                + x2 * x42 * x361 * x574 - x3 * x574 * x1510);
-    let x2087 = x19.powi(2i32) * ir0;
-    let x2088 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x2089 = x1712 + x1713;
-    let x2090 = x1620 + x1621 + x1622 + x1623 + x1637 + x1638;
-    let x2091 = if22 * x1640;
-    let x2092 = ih31 * x37 * x73;
-    let x2093 = ih33 * x37 * x73;
-    let x2094 = ij31 * x98 + ij11 * x561;
-    let x2095 = ij31 * x561;
-    let x2096 = x456 + x2095;
-    let x2097 = x7 * (x452 - x451 + x5 * x6 * x1842 + d3 * mf * x352)
-        + x38 * (-x455 - x2093 - l6 * mh * x1316) + me * x7 * x122 * x1315
-        + mj * x591 * x1317 + ih22 * x37 * x38 * x73 + x42 * x84 * x2094
-        + ij22 * x41 * x84 * x657 + x88 * x2096;
-    let x2098 = x4 * (ie33 + if11) - x453
-        + me * (x1884 + x4 * x7.powi(2i32) * x122.powi(2i32))
-        + d3 * mf * (x6 * x547 + d3 * x4 * x7.powi(2i32));
-    let x2099 = x41 * x2094;
-    let x2100 = ij22 * x42 * x657;
-    let x2101 = x454 + x2092 + l6 * mh * (x1989 - x37 * x1275)
-        + mj * (x186 * x1292 + x591 * x1321) + x2099 - x2100;
-    let x2102 = x2099 - x2100 + mj * (x189 * x1292 + x355 * x591);
-    let x2103 = x456 + x2095 + l7 * mj * (x41 * x84 * x1292 + x591 * x1126);
-    let x2104 = x1160 - x23 - x1159 - x1161;
-    let x2105 = x1853 - x22;
-    let x2106 = x1747 + x1748 + x1749 + x1750 + x1751 + x1771 + x1772;
-    let x2107 = if22 * x1773;
-    let x2108 = lam_1
-        * (x53
+            * (x37 * (x2 * x73 * x472 + x3 * x81 * x472 + x78 * x483) + x558 * x564
+                + x167 * x569);
+    let x1822 = ij31 * x590
+        - l7 * mj * (x3 * x472 * x475 - x2 * x38 * x70 * x472 + x470 * x483);
+    let x1823 = l7 * u2d * x570;
+    let x1824 = l7 * u1d * x581;
+    let x1825 = x15.powi(4i32) * ir0.powi(3i32);
+    let x1826 = rf * x5 * x7 * x1519;
+    let x1827 = x1431 + x1432 - x1433 + x1434 + x1448 + x1449;
+    let x1828 = x1437 + x1438 - x1439 + x1440 - if22 * x1451;
+    let x1829 = ih31 * x33 * x62;
+    let x1830 = ih33 * x33 * x62;
+    let x1831 = ij31 * x81 + ij11 * x475;
+    let x1832 = ij31 * x475;
+    let x1833 = x387 + x1832;
+    let x1834 = x7 * (x382 - x383 + d3 * mf * x118 - x5 * x6 * x601)
+        + x34 * (x386 + x1830 - l6 * mh * x524) - ih22 * x33 * x34 * x62
+        - x38 * x70 * x1831 - ij22 * x37 * x70 * x567 + x73 * x1833
+        + me * x7 * x107 * x516 - mj * x510 * x537;
+    let x1835 = x384 - x4 * x593 - me * (x1665 + x1666)
+        - d3 * mf * (x6 * x121 + d3 * x4 * x7.powi(2i32));
+    let x1836 = x37 * x1831;
+    let x1837 = ij22 * x38 * x567;
+    let x1838 = x385 + x1829 + x1836 - x1837 + mj * (x173 * x472 - x510 * x550)
+        + l6 * mh * (x1748 + x1749);
+    let x1839 = x1836 - x1837 + mj * (x1792 + x167 * x510);
+    let x1840 = x387 + x1832 - l7 * mj * (x1810 + x1811);
+    let x1841 = x1547 + x1548 - x1549 + x1550 - x1551 - x1570 - x1571;
+    let x1842 = if22 * x1572;
+    let x1843 = x351 + x1555 + x1556 - x1557 - x1558 + x1842;
+    let x1844 = lam_1
+        * (x45
             + x4
-                * (rf * x7
-                    * (x2
-                        * (x1712 + 3.0 * x1713 - x1852 + x16 * ir0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                            + x19.powi(2i32) * x50 * ir0.powi(3i32)
-                            - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x3 * x2104) + x3 * x545));
-    let x2109 = x4
-        * (x7.powi(2i32) * (ie22 - ie11 - if11 + if22 + d3.powi(2i32) * mf)
-            + x6.powi(2i32) * (if11 - ie22 - if22)
-            + me * x7.powi(2i32) * x122.powi(2i32)) + x6 * (x277 + x278 + d3 * mf * x135)
-        + me * x6 * x122 * x606;
-    let x2110 = me
-        * (x5 * x6 * x7 * x122 * x601 - x7 * x122 * x579
-            + 2.0 * (x5 * x6 * x7 * x122.powi(2i32))) - ie31 * x4 * x7
-        + d3 * mf * x7 * (x31 - rr + d3 * x5 * x6 - x583);
-    let x2111 = x1894 + x1895;
-    let x2112 = x7 * x20 * ir0;
-    let x2113 = if22 * (-u8d - x256 - x990 - x992 - x993);
-    let x2114 = if22 * x1880;
-    let x2115 = d3 * g * x16;
-    let x2116 = lam_1
-        * (x54
+                * (x1645
+                    - rf * x7
+                        * (x2
+                            * (2.0 * x1517 + 5.0 * x1518 - x14 * ir0.powi(3i32)
+                                - 3.0 * (x14 * x15.powi(2i32) * ir0.powi(5i32))
+                                + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
+                            + x3 * x1066)));
+    let x1845 = x4
+        * (me * x7.powi(2i32) * x107.powi(2i32) - x6.powi(2i32) * x601
+            - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
+        + x6 * (x264 + x265 - d3 * mf * x121) - me * x6 * x107 * x490;
+    let x1846 = ie31 * x4 * x7 + me * (x7 * x107 * x497 - x5 * x6 * x7 * x107.powi(2i32))
+        + d3 * mf * x7 * (rr - x27 - d3 * x5 * x6 + x117);
+    let x1847 = x6 * x1677;
+    let x1848 = x7 * x15 * ir0;
+    let x1849 = x252 + x279 - x361 + x362 + x878 + x879 + x898 - x1652 - if22 * x1661;
+    let x1850 = d3 * g * x14;
+    let x1851 = u1d * x1127;
+    let x1852 = u2d * x1359;
+    let x1853 = lam_1
+        * (x46
             + rf
-                * (x1891 + x1892 + 3.0 * x1893 + x19 * x357 * ir0.powi(3i32)
-                    + x16 * x51 * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x51 * ir0.powi(5i32))
-                    + x50 * x51 * ir0 + x19.powi(2i32) * x50 * x51 * ir0.powi(3i32)
-                    + x10 * x19 * ir0 + x19.powi(2i32) * x20 * x357 * ir0.powi(3i32)
-                    + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(3i32) * x20 * x51 * ir0.powi(5i32))));
-    let x2117 = ij31 * x365 + ij11 * x42 * x77 * x84;
-    let x2118 = ij31 * x42 * x77 * x84;
-    let x2119 = x459 + x2118;
-    let x2120 = x42 * x77 * x84 * x687;
-    let x2121 = x572 * x2117;
-    let x2122 = ij22 * x41 * x77 * x84 * x654;
-    let x2123 = x365 * x688;
-    let x2124 = x95 * x2119;
-    let x2125 = ij22 * (x41 * x88 * x654 + x41.powi(2i32) * x77 * x84.powi(2i32));
-    let x2126 = x42 * x88 * x687;
-    let x2127 = x42 * x84 * x2117;
-    let x2128 = x361 * x688;
-    let x2129 = x88 * x2119;
-    let x2130 = x37 * (ih22 * x37 * x77 - x304 - x684 - l6 * mh * x618)
-        + x38 * (-(ih22 * x38 * x77) - ih33 * x38 * x76 - l6.powi(2i32) * mh * x38 * x77)
-        + mj * (x631 * x1394 + x591 * x1460) + x2125 + x2126 + x2127 + x2128 + x2129;
-    let x2131 = x41 * x2117;
-    let x2132 = ij22 * x41 * x42 * x77 * x84;
-    let x2133 = ih31 * x38 * x76
-        + l6 * mh * (l6 * (x37 * (x637 + x777) + x37 * x38 * x73) + x38 * x588)
-        + mj * (x186 * x1392 + x374 * x593 + x645 * x1394 + x591 * x1463) + x2131
-        - x2132;
-    let x2134 = x377 * x593;
-    let x2135 = x376 * x591;
-    let x2136 = x2131 - x2132 + mj * (x189 * x1392 + x2134 + x192 * x1394 + x2135);
-    let x2137 = x41 * x88 * x593;
-    let x2138 = x41 * x73 * x84 * x591;
-    let x2139 = x459 + x2118
-        + l7 * mj * (x2137 + x41 * x84 * x1392 + x2138 + x657 * x1394);
-    let x2140 = x42 * x77 * x84 * x1115;
-    let x2141 = x41 * x77 * x84 * x1148;
-    let x2142 = x365 * x1149;
-    let x2143 = x2125 + x2126 + x2127 + x2128 + x2129
-        + mj * (x631 * x1393 + x591 * x1498);
-    let x2144 = x2131 - x2132
-        + mj * (x186 * x1494 + x380 * x593 + x645 * x1393 + x591 * x1501);
-    let x2145 = x2131 - x2132 + mj * (x2134 + x2135 + x189 * x1494 + x192 * x1393);
-    let x2146 = x459 + x2118
-        + l7 * mj * (x2137 + x2138 + x41 * x84 * x1494 + x657 * x1393);
-    let x2147 = x41 * x84 * (x317 + x686 + l7 * mj * x631 + ij22 * x1528)
-        + l7 * mj * x591 * x1126 + ij11 * x42 * x84 * x654 + ij22 * x42 * x361 * x654
-        + ij31 * x88 * x654;
-    let x2148 = x41 * x654;
-    let x2149 = ij22 * (-x2148 - x42 * x1528);
-    let x2150 = ij11 * x41 * x654;
-    let x2151 = x42 * x687;
-    let x2152 = x2149
-        + mj
-            * (l7 * (x41 * x84 * x645 - x186 * x657) + l7 * x41 * x88 * x593
-                + l7 * x41 * x591 * x1535) + x2150 - x2151;
-    let x2153 = x2149 + x2150 - x2151
-        + l7 * mj * (x41 * (x88 * x593 + x98 * x591) - x189 * x657 + x41 * x84 * x192);
-    let x2154 = ij31 * x654 + l7 * mj * (x42 * x361 * x593 + x591 * x1510);
-    let x2155 = g * l7 * x664;
-    let x2156 = x1 * l7 * u1d * x680;
-    let x2157 = x0 * l7 * u2d * x1211;
-    let x2158 = x124 - x605;
-    let x2159 = x28 - x134;
-    let x2160 = x617 - x616;
-    let x2161 = x630 - x629;
-    let x2162 = x122 * x1315 + x122 * x604;
-    let x2163 = l6 * mh * (-(x38 * x77 * x618) - x38 * x76 * x618)
-        + mj * (x631 * x642 + x628 * x645 + x645 * x1317 + x631 * x1321);
-    let x2164 = x180 * x631 + x192 * x628 + x192 * x1317 + x355 * x631;
-    let x2165 = x628 * x657 + x631 * x654 + x631 * x1126 + x657 * x1317;
-    let x2166 = rf * x2 * x4 * x7.powi(2i32) * x2105;
-    let x2167 = ie31 * x6 + me * x6 * (x5 * x122 * x606 - x4 * x122 * x604)
-        + d3 * mf * x6 * (x5 * x135 - x4 * x132);
-    let x2168 = x32 + rf * (x1163 + x7 * x2111);
-    let x2169 = g * x2 * x4 * x7 * x122;
-    let x2170 = x2 * x4 * lam_1
-        * (x32
+                * (2.0 * x1069 + 2.0 * x1673 + 5.0 * x1674 - x10 * x15 * ir0.powi(3i32)
+                    - x11 * x14 * ir0.powi(3i32)
+                    - 3.0 * (x11 * x14 * x15.powi(2i32) * ir0.powi(5i32))
+                    + x10 * x15.powi(3i32) * ir0.powi(3i32)
+                    + 3.0 * (x11 * x14 * x15.powi(4i32) * ir0.powi(5i32))));
+    let x1854 = ij31 * x76 + ij11 * x38 * x65 * x70;
+    let x1855 = ij31 * x38 * x65 * x70;
+    let x1856 = x389 + x1855;
+    let x1857 = x38 * x65 * x70 * x599;
+    let x1858 = x470 * x1854;
+    let x1859 = ij22 * x37 * x65 * x70 * x564;
+    let x1860 = x76 * x600;
+    let x1861 = x78 * x1856;
+    let x1862 = x38 * x73 * x599;
+    let x1863 = x38 * x70 * x1854;
+    let x1864 = x70 * x600;
+    let x1865 = x73 * x1856;
+    let x1866 = ij22 * (x37.powi(2i32) * x65 * x70.powi(2i32) - x37 * x73 * x564);
+    let x1867 = x34 * (x34 * x65 * (ih22 - ih33) + l6.powi(2i32) * mh * x34 * x65)
+        - x1862 - x1863 - x1864 + x1865 - x1866 - mj * (x540 * x1237 - x510 * x1294)
+        - x33 * (x293 - x596 - l6 * mh * x527 + ih22 * x33 * x65);
+    let x1868 = x37 * x1854;
+    let x1869 = ij22 * x37 * x38 * x65 * x70;
+    let x1870 = l6 * mh * x34 * x464 - x1868
+        - mj * (x173 * x1236 + x181 * x509 + x553 * x1237 - x510 * x1299)
+        + ih31 * x34 * x65 + x1869;
+    let x1871 = x183 * x509;
+    let x1872 = x326 * x510;
+    let x1873 = x1868 - x1869 + mj * (x176 * x1236 - x1871 + x179 * x1237 - x1872);
+    let x1874 = x37 * x73 * x509;
+    let x1875 = x37 * x62 * x70 * x510;
+    let x1876 = x389 + x1855
+        - l7 * mj * (x37 * x70 * x1236 - x1874 - x1875 - x567 * x1237);
+    let x1877 = l6 * mh * x547;
+    let x1878 = x962 - x963 + x964 - x1685 - x1686 - x1687;
+    let x1879 = x38 * x65 * x70 * x1025;
+    let x1880 = x76 * x1058;
+    let x1881 = x37 * x65 * x70 * x1057;
+    let x1882 = x1862 + x1863 + x1864 - x1865 + x1866
+        + mj * (x176 * x540 + x510 * x1308);
+    let x1883 = x1868 - x1869
+        + mj * (x173 * x1235 + x328 * x509 + x176 * x553 - x510 * x1315);
+    let x1884 = x1868 - x1869 - mj * (x1871 + x1872 - x176 * x1235 - x176 * x179);
+    let x1885 = x176 * x567;
+    let x1886 = x389 + x1855 + l7 * mj * (x1874 + x1875 - x37 * x70 * x1235 + x1885);
+    let x1887 = ij22 * x470;
+    let x1888 = x564 * (x308 - x38 * x70 * (ij11 - ij22))
+        + x37 * x70 * (x307 + x598 - x1887 + l7 * mj * x540) - l7 * mj * x510 * x564;
+    let x1889 = x38 * x470;
+    let x1890 = x37 * x564;
+    let x1891 = ij22 * (x1889 + x1890);
+    let x1892 = x38 * x599;
+    let x1893 = ij11 * x37 * x564;
+    let x1894 = x1891 - x1892
+        - mj
+            * (l7 * x37 * x73 * x509 + l7 * x37 * x510 * x1341
+                - l7 * (x173 * x567 + x37 * x70 * x553)) - x1893;
+    let x1895 = x1891 - x1892 - x1893
+        + l7 * mj * (x1885 - x37 * (x73 * x509 + x81 * x510) + x37 * x70 * x179);
+    let x1896 = l7 * mj * (x38 * x70 * x509 - x475 * x510) + ij31 * x564;
+    let x1897 = g * l7 * x569;
+    let x1898 = x1 * l7 * u1d * x590;
+    let x1899 = x0 * l7 * u2d * x590;
+    let x1900 = x1021 + x1022 - x1024 - x1802 + x1803 - x1804;
+    let x1901 = x1404 + x1405 + x1406 + x1520;
+    let x1902 = x707 + x1167 - x1168;
+    let x1903 = d2 + rf * x2 * x4 * x7.powi(2i32) * x1647;
+    let x1904 = ie31 * x6 - me * x6 * (x4 * x107 * x516 + x5 * x107 * x490)
+        - d3 * mf * x6 * (x4 * x118 + x605);
+    let x1905 = g * x2 * x4 * x7 * x107;
+    let x1906 = x2 * x4 * lam_1
+        * (x28
             + rf
                 * (x7
-                    * (x1894 + 3.0 * x1895 + x51 * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x51 * ir0.powi(5i32)) - x51 * ir0
-                        - x19.powi(2i32) * x51 * ir0.powi(3i32)
-                        + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(3i32) * x20 * x51 * ir0.powi(5i32)))
-                    + x6 * (x23 + x1159 - x1160 + x1161)));
-    let x2171 = ij31 * x361 + ij11 * x42 * x88;
-    let x2172 = ij31 * x42 * x88;
-    let x2173 = x42 * x88 * x690;
-    let x2174 = x42 * x84 * x2171;
-    let x2175 = ij22 * x41.powi(2i32) * x84 * x88;
-    let x2176 = x361 * x691;
-    let x2177 = x88 * (x464 + x2172);
-    let x2178 = x41 * x2171;
-    let x2179 = ij22 * x41 * x42 * x88;
-    let x2180 = l6 * mh
-        * (-(x37 * x77 * x615) - l6 * x38.powi(2i32) * x77 * x343 - x37 * x73 * x618
-            - l6 * x38.powi(2i32) * x73 * x77) - ih31 * x37
-        + mj * (x642 * x1459 + x628 * x1462 + x645 * x1460 + x631 * x1463) + x2178
-        - x2179;
-    let x2181 = x375 * x628;
-    let x2182 = x376 * x631;
-    let x2183 = x2178 - x2179 + mj * (x180 * x1459 + x2181 + x192 * x1460 + x2182);
-    let x2184 = x41 * x77 * x84 * x628;
-    let x2185 = x41 * x73 * x84 * x631;
-    let x2186 = x464 + x2172 + l7 * mj * (x2184 + x654 * x1459 + x2185 + x657 * x1460);
-    let x2187 = x42 * x88 * x1115;
-    let x2188 = x41 * x88 * x1148;
-    let x2189 = x361 * x1149;
-    let x2190 = x2178 - x2179
-        + mj * (x642 * x1497 + x628 * x1500 + x645 * x1498 + x631 * x1501);
-    let x2191 = x2178 - x2179 + mj * (x2181 + x2182 + x180 * x1497 + x192 * x1498);
-    let x2192 = x464 + x2172 + l7 * mj * (x2184 + x2185 + x654 * x1497 + x657 * x1498);
-    let x2193 = ij22 * (-(x41.powi(2i32) * x84) - x42.powi(2i32) * x361);
-    let x2194 = ij11 * x41.powi(2i32) * x84;
-    let x2195 = x42 * x690;
-    let x2196 = x2193
+                    * (2.0 * x1675 + 5.0 * x1676 - x11 * ir0.powi(3i32)
+                        - 3.0 * (x11 * x15.powi(2i32) * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x1066));
+    let x1907 = ij31 * x70 + ij11 * x38 * x73;
+    let x1908 = ij31 * x38 * x73;
+    let x1909 = x38 * x70 * x1907;
+    let x1910 = ij22 * x37.powi(2i32) * x70 * x73;
+    let x1911 = x73 * (x390 + x1908);
+    let x1912 = x38 * x73 * x603;
+    let x1913 = x70 * x604;
+    let x1914 = x37 * x1907;
+    let x1915 = ij22 * x37 * x38 * x73;
+    let x1916 = ih31 * x33
+        + mj * (x553 * x1294 + x540 * x1299 - x550 * x1293 - x537 * x1297) + x1914
+        - x1915 - l6 * mh * (x33 * x65 * x524 + x33 * x62 * x527);
+    let x1917 = x325 * x537;
+    let x1918 = x326 * x540;
+    let x1919 = x1914 - x1915 + mj * (x167 * x1293 + x1917 + x179 * x1294 + x1918);
+    let x1920 = x37 * x62 * x70 * x540;
+    let x1921 = x37 * x65 * x70 * x537;
+    let x1922 = x390 + x1908 - l7 * mj * (x1920 - x567 * x1294 - x1921 + x564 * x1293);
+    let x1923 = x2 * l6 * mh * x34 * x65;
+    let x1924 = x38 * x73 * x1025;
+    let x1925 = x37 * x73 * x1057;
+    let x1926 = x70 * x1058;
+    let x1927 = x1914 - x1915
+        + mj * (x540 * x1315 - x550 * x1316 - x537 * x1318 - x553 * x1308);
+    let x1928 = x1914 - x1915 + mj * (x1917 + x1918 + x167 * x1316 - x179 * x1308);
+    let x1929 = x390 + x1908 - l7 * mj * (x1920 - x1921 + x564 * x1316 + x567 * x1308);
+    let x1930 = ij11 * x37.powi(2i32) * x70;
+    let x1931 = x38 * x603;
+    let x1932 = ij22 * (x37.powi(2i32) * x70 - x38.powi(2i32) * x70);
+    let x1933 = mj
+        * (l7 * x553 * x564 + l7 * x37 * x540 * x1341 - l7 * x550 * x567
+            - l7 * x37 * x537 * x1344) + x1930 + x1931 - x1932;
+    let x1934 = x1930 + x1931 - x1932
         + mj
-            * (l7 * x642 * x657 + l7 * x41 * x628 * x1525 + l7 * x645 * x1126
-                + l7 * x41 * x631 * x1535) + x2194 - x2195;
-    let x2197 = x2193 + x2194 - x2195
-        + mj
-            * (l7 * x41 * (x95 * x628 + x98 * x631) + l7 * x180 * x657
-                + l7 * x192 * x1126);
-    let x2198 = ij31 * x41 * x84
-        + l7 * mj * (x628 * x1528 + l7 * x654 * x657 + x631 * x1510 + l7 * x657 * x1126);
-    let x2199 = g * x2 * l7 * x1126;
-    let x2200 = ie22 * x239;
-    let x2201 = x531 - x257 - x258 - x290 + x2200;
-    let x2202 = x260 + x291 - x530;
-    let x2203 = x177 * x639;
-    let x2204 = x167 * x549;
-    let x2205 = x41 * x1686;
-    let x2206 = x42 * x1688;
-    let x2207 = x180 * x645 + x192 * x642 + x192 * x1321 + x355 * x645;
-    let x2208 = x642 * x657 + x645 * x654 + x645 * x1126 + x657 * x1321;
-    let x2209 = x41 * x1821;
-    let x2210 = x42 * x1823;
-    let x2211 = x375 * x642;
-    let x2212 = x376 * x645;
-    let x2213 = x189 * x374 + x465 + x180 * x1462 + x2211 + x192 * x1463 + x2212;
-    let x2214 = x41 * x77 * x84 * x642;
-    let x2215 = x41 * x88 * x186;
-    let x2216 = x41 * x73 * x84 * x645;
-    let x2217 = x2214 + x654 * x1462 + x2215 + x41 * x84 * x374 + x2216 + x657 * x1463;
-    let x2218 = x41 * x1962;
-    let x2219 = x42 * x1974;
-    let x2220 = x465 + x189 * x380 + x2211 + x2212 + x180 * x1500 + x192 * x1501;
-    let x2221 = x2214 + x2215 + x2216 + x654 * x1500 + x41 * x84 * x380 + x657 * x1501;
-    let x2222 = x41 * x2025;
-    let x2223 = x42 * x2026;
-    let x2224 = x41 * x42 * (2.0 * ij22 - 2.0 * ij11);
-    let x2225 = x2224
-        + mj
-            * (l7 * x41 * x88 * x189 + l7 * x41 * (x95 * x642 + x88 * x186 + x98 * x645)
-                + l7 * x41 * x180 * x1525 + l7 * x41 * x192 * x1535);
-    let x2226 = l7 * mj
-        * (x642 * x1528 + l7 * x41 * x654 * x1525 + x42 * x186 * x361
-            + l7 * x41.powi(2i32) * x84 * x88 + x645 * x1510 + l7 * x41 * x657 * x1535)
-        - x466;
-    let x2227 = x41 * (x1147 - x1145 - x1146 + x2059 + x2060 + x2061 - x2062);
-    let x2228 = x42 * (x1114 - x1111 - x1112 - x2068 - x2069 + x2070);
-    let x2229 = x180 * x657 + x192 * x654 + x192 * x1126 + x355 * x657;
-    let x2230 = x375 * x879;
-    let x2231 = x377 * x918;
-    let x2232 = x376 * x904;
-    let x2233 = x41 * x77 * x84 * x180 + x375 * x654 + x41 * x88 * x189
-        + x41 * x84 * x377 + x41 * x73 * x84 * x192 + x376 * x657;
-    let x2234 = g * (l7 * x42 * x436 - l8 * x105);
-    let x2235 = u1d * x1469;
-    let x2236 = u2d * x1568;
-    let x2237 = u10d * (2.0 * (x180 * x375) + 2.0 * (x189 * x377) + 2.0 * (x192 * x376));
-    let x2238 = l7 * u11d * x2233;
-    let x2239 = l7 * mj
-        * (l7 * x41 * (x95 * x654 + x41 * x84 * x88 + x98 * x657) + x180 * x1528
-            + x42 * x189 * x361 + x192 * x1510) - x466;
-    let x2240 = x654 * x657;
-    let x2241 = x41 * x77 * x84 * x879;
-    let x2242 = x41 * x88 * x918;
-    let x2243 = x41 * x73 * x84 * x904;
-    let x2244 = g * l7 * x1930;
-    let x2245 = l7 * u1d * x1470;
-    let x2246 = l7 * u2d * x1569;
-    let x2247 = l7 * u10d * x2233;
-    let x2248 = l7.powi(2i32) * u11d
-        * (2.0 * (x41 * x77 * x84 * x654) + 2.0 * (x41.powi(2i32) * x84 * x88)
-            + 2.0 * (x41 * x73 * x84 * x657));
-    let x2249 = -(2.0 * x55) - 2.0 * x56;
-    let x2250 = x2 * (u4 * x534 - x467) - 2.0 * x61 + u5 * x3 * x2249;
-    let x2251 = u3 * (x3 * x534 - x24 - x694) + u5 * (2.0 * x58 - 2.0 * x59);
-    let x2252 = x3 * (x718 - x719 + x720 + u5 * (x1304 - x27)) - x714 - x728 - x729
-        + u3 * (x134 - x28 - x110 - x111 - x124 - x540) + x2 * (u4 * x536 - x717);
-    let x2253 = 2.0 * x735 + x4 * (2.0 * x470 + x1328 + u3 * d2 * x3)
-        + u3 * (x113 - 2.0 * x29 - 2.0 * x112 + x537 + x3 * x535);
-    let x2254 = x758 - 2.0 * (u5 * d2 * x3 * x5) - x754
-        + x4 * (u3 * x128 + x3 * (u5 * x128 - u5 * d1) + u4 * d2 * x2)
-        + u4 * (x130 + x2 * x535) + u3 * (-(2.0 * x28) - x546);
-    let x2255 = x473 - 2.0 * x48 + u3 * (2.0 * x543 - 2.0 * x29)
-        + u5 * (2.0 * x31 + x131);
-    let x2256 = x3 * (x787 - u4 * l6 * x38 - x786 + x814 + x818)
-        + x2 * (u4 * x550 - x785) + u3 * (-(2.0 * x138) - 2.0 * x142 - 2.0 * x554)
-        + l6 * (x153 - x781 + x782 + x1654);
-    let x2257 = x803 + x804 + x805 + x806 + u3 * (x143 + x551 - 2.0 * x552 + x566)
-        + l6 * (x799 + x801 - x1270);
-    let x2258 = u3 * (-(2.0 * x138) - 2.0 * x159 - 2.0 * x325 - 2.0 * x573) - x866 - x867
-        - x876 + x3 * (x818 + x858 - x863 + x864) + x2 * (u4 * x565 - x856)
-        + l7 * (x845 - x843 - x844 - x1679 - x1680)
-        + l8 * (x855 - x853 - x854 + u10 * x99);
-    let x2259 = u11 * x654;
-    let x2260 = x806 + x889 + x890 + x891 + x892 + x893
-        + u3 * (2.0 * x566 - 2.0 * x160 - 2.0 * x567 - 2.0 * x568)
-        + l7 * (u10 * x42 * x95 + x883 + x884 + x885 + x2259)
-        + l8 * (x886 + x887 - x888 - u10 * x91);
-    let x2261 = x2 * (x58 - 2.0 * rr - x59) - x692;
-    let x2262 = 2.0 * rr - 2.0 * x58 + 2.0 * x59;
-    let x2263 = 2.0 * x55 + 2.0 * x56;
-    let x2264 = u4 * x3 * x2262;
-    let x2265 = u5 * x2 * x2263;
-    let x2266 = x114 - x339 - x342 + x580 - x581 + x724;
-    let x2267 = 2.0 * x740 + u4 * (2.0 * rr - x31 - x115 + x116 + x576 + x578 + x583);
-    let x2268 = x5 * (2.0 * x470 + x1328) + x4 * (u5 * x539 - u5 * x602)
-        + u4 * (x7 * x601 - x7 * x122);
-    let x2269 = x3 * x2267;
-    let x2270 = x2 * x2268;
-    let x2271 = x130 - x342 - x585 + x724;
-    let x2272 = 2.0 * x126 + u4 * (2.0 * rr - 2.0 * x31 + 2.0 * x583);
-    let x2273 = u5 * (2.0 * x28 + x546) - x471 + d3 * x7 * (-(2.0 * u4) - 2.0 * x706);
-    let x2274 = x3 * x2272;
-    let x2275 = x2 * x2273;
-    let x2276 = x144 - x157 - x589 + x791 - x1204;
-    let x2277 = u4 * (2.0 * rr - 2.0 * x139 - 2.0 * x145 - 2.0 * x587) - 2.0 * x150;
-    let x2278 = x786 - x787 - x814 - x818 + l6 * (2.0 * x816 - x776 - x778 + x817);
-    let x2279 = x3 * x2277;
-    let x2280 = x2 * x2278;
-    let x2281 = x594 - x341 - x595 + x791 - x1213 - x1214;
-    let x2282 = x882
-        + u4 * (2.0 * rr - 2.0 * x139 - 2.0 * x162 - 2.0 * x326 - 2.0 * x592)
-        + l7 * (u10 * x42 * x88 + x827 + 2.0 * x828) + u9 * (-x44 - x185)
-        + l8 * (x846 - x830 + x847);
-    let x2283 = x863 - x818 - x864 - x907 - x908 - x910
-        + u4 * (2.0 * x43 - 2.0 * x161 - 2.0 * x195)
-        + l7 * (x840 - x838 - x839 - u10 * x42 * x98 - u11 * x657)
-        + l8 * (u10 * x92 - x849 - x850 - x851);
-    let x2284 = x3 * x2282;
-    let x2285 = x2 * x2283;
-    let x2286 = u5 * x2249 - 2.0 * x1241;
-    let x2287 = u5 * (2.0 * x59 - 2.0 * x58) - 2.0 * (u3 * x3 * x60);
-    let x2288 = x3 * x2287;
-    let x2289 = x2 * x469;
-    let x2290 = 2.0 * x475 + u5 * (-(2.0 * d2) - 2.0 * l4);
-    let x2291 = 2.0 * x720 + u3 * (x1253 - x1252 - x3 * x2158) + x5 * x2290;
-    let x2292 = x31 + x115 - x116 + x123 + x131 + x603;
-    let x2293 = x4 * x2290 - 2.0 * x735 - u3 * x3 * x2292;
-    let x2294 = u4 * (x28 + x110 + x111 + x124 + x546 - x605) + u3 * x2 * x2292;
-    let x2295 = x3 * x2293;
-    let x2296 = x2 * x2294;
-    let x2297 = 2.0 * x471 + x5 * x472 + u3 * (x1253 - x3 * x2159);
-    let x2298 = 2.0 * x31 + 2.0 * x131;
-    let x2299 = x4 * x472 - 2.0 * x473 - u3 * x3 * x2298;
-    let x2300 = u4 * (2.0 * x28 - x134 + x546) + u3 * x2 * x2298;
-    let x2301 = x3 * x2299;
-    let x2302 = x2 * x2300;
-    let x2303 = u5 * (x140 - 2.0 * x146 + x147 + x611) - 2.0 * x152;
-    let x2304 = u5 * (-x141 - 2.0 * x148 - x149 - x609) - 2.0 * x151;
-    let x2305 = u3 * (x349 - x1279 - x3 * x2160) + x4 * x2303 + x5 * x2304;
-    let x2306 = x139 + x145 + x587 + x613 + x614;
-    let x2307 = x4 * x2304 - u3 * x3 * x2306 - x5 * x2303;
-    let x2308 = u4 * (x617 - x345 - x350 - x616 - x1274) + u3 * x2 * x2306;
-    let x2309 = x3 * x2307;
-    let x2310 = x2 * x2308;
-    let x2311 = x868 + u9 * (x194 - x43) + u10 * x197 + l8 * x826;
-    let x2312 = x35 * x2311 + u5 * (x163 + x623 - 2.0 * x624 + x861)
-        + l7 * (x833 - x175 + u11 * x651);
-    let x2313 = x36 * x2311
-        + u5 * (x35 * (-d4_flexible_rider - x44) - x164 - x620 - 2.0 * x621)
-        + l7 * (x176 + x835 - u11 * x650);
-    let x2314 = u3 * (x1298 - x1297 - x3 * x2161) + x4 * x2312 + x5 * x2313;
-    let x2315 = x139 + x162 + x326 + x592 + x626 + x627;
-    let x2316 = x4 * x2313 - u3 * x3 * x2315 - x5 * x2312;
-    let x2317 = u4 * (x630 - x347 - x350 - x445 - x629 - x1291) + u3 * x2 * x2315;
-    let x2318 = x3 * x2316;
-    let x2319 = x2 * x2317;
-    let x2320 = 2.0 * d3 + 2.0 * l3;
-    let x2321 = u3 * (-x54 - x16 * x122 - x358) - 2.0 * x474 + u5 * x5 * x7 * x2320;
-    let x2322 = -(2.0 * d3) - 2.0 * l3;
-    let x2323 = x6 * (u4 * x2320 + 2.0 * (u7 * x5 * x122)) - u3 * x3 * x4 * x7 * x2322
-        + u5 * x4 * x7 * x2320;
-    let x2324 = x7 * (u4 * x5 * x2322 - 2.0 * x722) + u3 * x2 * x4 * x7 * x2322;
-    let x2325 = x3 * x2323;
-    let x2326 = x2 * x2324;
-    let x2327 = 2.0 * x512 - 2.0 * x382 - 2.0 * x511;
-    let x2328 = x4 * x7 * (2.0 * u5 + 2.0 * x200) + x6 * (2.0 * u4 + 2.0 * x706);
-    let x2329 = -(2.0 * u7) - 2.0 * x201 - 2.0 * x203;
-    let x2330 = d3 * x3 * x2328;
-    let x2331 = d3 * x2 * x7 * x2329;
-    let x2332 = u3 * (2.0 * x78 - x638 + x1365) - 2.0 * x1038
-        + u5 * x38 * (-(2.0 * x71) - 2.0 * x72);
-    let x2333 = x800 - x636;
-    let x2334 = l6 * (u5 * x38 * (2.0 * x75 - 2.0 * x74) - 2.0 * x1035 - 2.0 * x1369)
-        - u3 * x3 * l6 * x2333;
-    let x2335 = l6 * (2.0 * x526 + u4 * (x637 - x777)) + u3 * x2 * l6 * x2333;
-    let x2336 = x3 * x2334;
-    let x2337 = x2 * x2335;
-    let x2338 = x1395 - x372 + x35 * (x193 + x194);
-    let x2339 = -x373 - x1398 - x36 * x374;
-    let x2340 = u10 * (2.0 * x166 - 2.0 * x165) - 2.0 * x170 - 2.0 * x173;
-    let x2341 = 2.0 * x172 + u9 * (-(2.0 * d5_flexible_rider) - 2.0 * x168 - 2.0 * x169)
-        + u10 * (-(2.0 * x168) - 2.0 * x169);
-    let x2342 = u3 * (-x371 - x1429 - x1430 - x2203 - x2204) + u5 * x4 * x2338
-        + u5 * x5 * x2339 + x38 * x77 * x2340 + x37 * x77 * x2341;
-    let x2343 = x366 + x640 + x641 + x1385 + x1387;
-    let x2344 = u4 * (x184 - x44 - x185 + x187 + x368) - u3 * x3 * x2343
-        + u5 * x4 * x2339 - u5 * x5 * x2338 + x38 * x73 * x2340 + x37 * x73 * x2341;
-    let x2345 = u4 * (-x367 - x643 - x644 - x1389 - x1391) + u3 * x2 * x2343
-        + x37 * x2340 - x38 * x2341;
-    let x2346 = x3 * x2344;
-    let x2347 = x2 * x2345;
-    let x2348 = x35 * x197 + x1395;
-    let x2349 = -(x36 * x870) - x1398;
-    let x2350 = x95 * x477 - 2.0 * (u10 * l7 * x42 * x91)
-        + u3 * (x182 - x181 - x371 - x1429) + u9 * (2.0 * x1484 - 2.0 * x1483)
-        + u5 * x4 * x2348 + u5 * x5 * x2349;
-    let x2351 = x178 - x179 + x366 + x1385;
-    let x2352 = x98 * x477 - 2.0 * (u10 * l7 * x42 * x92)
-        + u4 * (2.0 * x187 - x188 + x368) + u9 * (2.0 * x1488 - 2.0 * x1487)
-        - u3 * x3 * x2351 + u5 * x4 * x2349 - u5 * x5 * x2348;
-    let x2353 = x88 * x477 - 2.0 * (u10 * l7 * x42 * x84)
-        + u4 * (x191 - x190 - x367 - x1389) + u9 * (-(2.0 * x194) - 2.0 * x379)
-        + u3 * x2 * x2351;
-    let x2354 = x3 * x2352;
-    let x2355 = x2 * x2353;
-    let x2356 = u10 * x95;
-    let x2357 = u11 * x572;
-    let x2358 = x41 * (u9 * (2.0 * x1524 - 2.0 * x1523) + 2.0 * x2356) - 2.0 * x1529
-        + u5 * (2.0 * x655 - 2.0 * x656) - 2.0 * x2357;
-    let x2359 = 2.0 * x1536
-        + x41 * (u9 * (2.0 * x1534 - 2.0 * x1533) + 2.0 * (u10 * x98))
-        + u5 * (-(2.0 * x652) - 2.0 * x653) - 2.0 * (u3 * x3 * x654)
-        - 2.0 * (u11 * x561);
-    let x2360 = x41 * (2.0 * x825 + u9 * (-(2.0 * x85) - 2.0 * x86)) - 2.0 * x1531
-        + 2.0 * (u3 * x2 * x654) - 2.0 * (u11 * x42 * x84);
-    let x2361 = x3 * l7 * x2359;
-    let x2362 = x2 * l7 * x2360;
-    let x2363 = x2 * x205 * x448;
-    let x2364 = x2 * x204 * x450;
-    let x2365 = x478 - x4 * x931;
-    let x2366 = -x479 - x5 * x931;
-    let x2367 = x3 * x204;
-    let x2368 = x3 * x205;
-    let x2369 = ic22 * (-(x2 * x4 * x206) - x2368);
-    let x2370 = ic11 * x2365;
-    let x2371 = ic31 * x2366;
-    let x2372 = x2 * x206 * x450;
-    let x2373 = x2 * x5 * x230;
-    let x2374 = x2 * x4 * x230;
-    let x2375 = id11 * (x478 + x2368 - x4 * x945 + x2374);
-    let x2376 = id22 * (-x2368 - x2374);
-    let x2377 = x26 + x484 - x485;
-    let x2378 = u4 * x5 * (x3 - x482 - x483);
-    let x2379 = u3 * (x16 * x19 - x2 * x3 * x4.powi(2i32) + x10 * x13);
-    let x2380 = u7 * x3;
-    let x2381 = u4 * (x2 - x2 * x4.powi(2i32) - x5 * (x485 - x484)) + u7 * x2 * x5;
-    let x2382 = x7 * x2381;
-    let x2383 = u3 * x4 * x10 * x2377;
-    let x2384 = x961 - x481 + x6 * (x2378 + x4 * (x245 - x243 - x244 - x2379) + x2380)
-        + x2382 + x2383;
-    let x2385 = u3 * x4 * x2377;
-    let x2386 = u4 * (x482 + x483);
-    let x2387 = x4 * (x3 * (-u4 - x242 - x956 - x2385) + x2386) - x486
-        + x5 * (x245 - x243 - x244 - x933 - x2379);
-    let x2388 = x19 * x241;
-    let x2389 = ie22 * (-x2388 - x2 * x4 * x240);
-    let x2390 = ie11 * x2384;
-    let x2391 = ie31 * x2387;
-    let x2392 = u4 * x5 * (x482 - x3 + x483);
-    let x2393 = x6 * x2381;
-    let x2394 = u3 * x4 * x16 * x2377;
-    let x2395 = ie22
-        * (x489 + x977 + x7 * (x2392 - x2380 + x4 * (x243 + x244 - x245 + x2379)) + x2393
-            + x2394);
-    let x2396 = x19 * x239;
-    let x2397 = ie22 * (x13 * x240 + x2396);
-    let x2398 = ie31 * x2384;
-    let x2399 = ie33 * x2387;
-    let x2400 = x2 * x4 * x283;
-    let x2401 = if11
-        * (x986 - x481 + x2382 + x2383 + x2388
-            + x6 * (x2378 + x2380 + x4 * (x245 - x243 - x284 - x2379)) + x2400);
-    let x2402 = if22 * (-x2388 - x2400);
-    let x2403 = x489 + x991 + x2393 + x2394
-        + x7 * (x2392 - x2380 + x4 * (x243 - x245 + x284 + x2379));
-    let x2404 = x13 * x283;
-    let x2405 = if11
-        * (x4 * (x2386 + x3 * (-u4 - x242 - x982 - x2385)) - x486 - x2396
-            + x5 * (x245 - x243 - x284 - x933 - x2379) - x2404);
-    let x2406 = if22 * (x2396 + x2404);
-    let x2407 = x639 * x672 - x2 * x3 * x76.powi(2i32) + x549 * x669;
-    let x2408 = x2 * x73 * x76 + x38 * x77 * x672 + x37 * x77 * x669;
-    let x2409 = x37 * x672;
-    let x2410 = x38 * x669;
-    let x2411 = x2 * x36 * x76 + x35 * (x1996 + x1997);
-    let x2412 = x2 * x35 * x76 + x36 * (-x1996 - x1997);
-    let x2413 = x1012 - x1013 + x3 * (-x412 - x1010 - u3 * x76 * x2408)
-        + u5 * (x35 * x2411 - x36 * x2412) - u3 * x73 * x2407
-        + u4 * x76 * (x2409 - x2410);
-    let x2414 = x38 * x73 * x672;
-    let x2415 = x37 * x73 * x669;
-    let x2416 = x2409 - x3 - x2410;
-    let x2417 = u5 * (-(x36 * x2411) - x35 * x2412) - x3 * u9;
-    let x2418 = x1019 + x1023 - x1024
-        + u4 * (x38 * (x496 - x2 + x2414 + x2415) + x37 * x73 * x2416) + x37 * x2417
-        + u3 * (x549 * x2408 - x37 * x77 * x2407) + u9 * x672;
-    let x2419 = ih22 * (-(x672 * x1002) - x669 * x1001);
-    let x2420 = ih11 * x2413;
-    let x2421 = ih31 * x2418;
-    let x2422 = x672 * x1032;
-    let x2423 = x673 * x1001;
-    let x2424 = x2419 + x2420 + x2421 + x2422 + x2423;
-    let x2425 = ih22
-        * (x1037 + x1039 - x1040
-            + u4 * (x37 * (x2 - x496 - x2414 - x2415) + x38 * x73 * x2416) + x38 * x2417
-            + u3 * (x639 * x2408 - x38 * x77 * x2407) - u9 * x669) + x669 * x1045
-        + x670 * x1002 - x2 * x76 * x1032 - x298 * x673;
-    let x2426 = ih22 * (x298 * x672 + x2 * x76 * x1001) + ih31 * x2413 + ih33 * x2418
-        - x672 * x1045 - x670 * x1001;
-    let x2427 = x95 * x105 + x572 * x676 + x654 * x680;
-    let x2428 = x102 * x105 + x564 * x676 + x664 * x680;
-    let x2429 = x88 * x105 + x42 * x84 * x676 + x41 * x84 * x680;
-    let x2430 = x561 * x676;
-    let x2431 = x657 * x680;
-    let x2432 = x35 * x84 * x105 + x557 * x676 + x651 * x680;
-    let x2433 = x558 * x676 - x36 * x84 * x105 + x650 * x680;
-    let x2434 = x2080 + x42 * x676;
-    let x2435 = x39 * x2434 - x40 * x105;
-    let x2436 = x39 * x105 + x40 * x2434;
-    let x2437 = x2 - x497 - x2430 - x2431;
-    let x2438 = u9 * (x40 * x2435 - x39 * x2436) - u10 * x105;
-    let x2439 = x1055 + x1056 + x1090 - x1091
-        + u4 * (x42 * x84 * x2437 - x563 + x561 * x2429) + x42 * x2438
-        + u3 * (x564 * x2427 - x572 * x2428) + u5 * (x558 * x2432 - x557 * x2433)
-        - u11 * x680;
-    let x2440 = x1098 + x1099 + x1100 - x1101
-        + u4 * (x100 - x101 + x98 * x2429 - x88 * (x497 + x2430 + x2431))
-        + u3 * (x102 * x2427 - x95 * x2428)
-        + u5 * (-(x36 * x84 * x2432) - x35 * x84 * x2433)
-        + u9 * (x40 * x2436 + x39 * x2435) + u10 * x2434;
-    let x2441 = ij22 * (-(x308 * x680) - x105 * x1062) + ij11 * x2439 + ij31 * x2440
-        + x680 * x1110 + x681 * x1062;
-    let x2442 = ij22
-        * (x1132 + x1133 + x1137 - x1138 + u4 * (x41 * x84 * x2437 - x658 + x657 * x2429)
-            + x41 * x2438 + u3 * (x664 * x2427 - x654 * x2428)
-            + u5 * (x650 * x2432 - x651 * x2433) + u11 * x676) + x105 * x1144
-        + x308 * x677 - x676 * x1110 - x681 * x1067;
-    let x2443 = ij22 * (x676 * x1062 + x680 * x1067);
-    let x2444 = ij31 * x2439;
-    let x2445 = ij33 * x2440;
-    let x2446 = x680 * x1144;
-    let x2447 = x677 * x1062;
-    let x2448 = x2443 + x2444 + x2445 - x2446 - x2447;
-    let x2449 = ic22 * (x2367 - x2 * x5 * x206) - x3 * x216 - x494 - x495 + ic31 * x2365
-        + ic33 * x2366 - x2 * x206 * x448 + id11 * (x2373 - x479 - x2367 - x5 * x945)
-        + id22 * (x2367 - x2373) + x2397 + x2398 + x2399 + x2405 + x2406;
-    let x2450 = x200 - u5;
-    let x2451 = u5 - x200;
-    let x2452 = ic11 * x5 * x2450;
-    let x2453 = ic31 * x4 * x2451;
-    let x2454 = id11 * (x5 * x230 + x5 * (x200 - u5 - u6));
-    let x2455 = u3 * (2.0 * x8 + 2.0 * x9 - x4.powi(2i32) * x6 * x1609);
-    let x2456 = x2455 - x5 * x6 * x250 - x7 * x959;
-    let x2457 = u3 * (-(2.0 * (x3 * x4)) - x4 * x5 * x1609);
-    let x2458 = x4 * x250 + x2457;
-    let x2459 = x4 * x7 * x241;
-    let x2460 = ie22 * (x2459 - x5 * x240);
-    let x2461 = ie11 * x2456;
-    let x2462 = ie31 * x2458;
-    let x2463 = u3 * (2.0 * x14 - 2.0 * x15 + x4.powi(2i32) * x7 * x1609);
-    let x2464 = ie22 * (x5 * x7 * x250 + x2463 - x6 * x959);
-    let x2465 = ie31 * x2456;
-    let x2466 = ie33 * x2458;
-    let x2467 = x5 * x283;
-    let x2468 = if11 * (x2455 - x5 * x6 * x287 - x2459 - x7 * x985 + x2467);
-    let x2469 = if22 * (x2459 - x2467);
-    let x2470 = x5 * x7 * x287 + x2463 - x6 * x985;
-    let x2471 = if11 * (x4 * x287 + x2457);
-    let x2472 = x73.powi(2i32) + x77.powi(2i32);
-    let x2473 = x35 * x77;
-    let x2474 = x4 - x35 * x73 + x36 * x77;
-    let x2475 = x1014 + u5 * (x35 * (x518 - x5 + x2473) + x36 * x2474)
-        + u3 * (x3 * (x75 - x74 - x76 * x2472) - x73 * x1646);
-    let x2476 = x35 * x2474 + x36 * (x5 - x518 - x2473);
-    let x2477 = u4 * (x73 * x76 + x73 * x77);
-    let x2478 = x1026 + x1270 + u5 * x37 * x2476
-        + x38 * (x299 + x1020 + x1021 + u9 * x76 + x2477)
-        + u3 * (x549 * x2472 - x80 - x548 - x37 * x77 * x1646);
-    let x2479 = ih22 * (-x1903 - x37 * x77 * x1001);
-    let x2480 = ih11 * x2475;
-    let x2481 = ih31 * x2478;
-    let x2482 = x38 * x77 * x1032;
-    let x2483 = x685 * x1001;
-    let x2484 = x2479 + x2480 + x2481 + x2482 + x2483;
-    let x2485 = ih22
-        * (x1041 - x1038 + u5 * x38 * x2476
-            + x37 * (u9 * x77 - x299 - x1020 - x1021 - x2477)
-            + u3 * (x78 - x638 + x639 * x2472 - x38 * x77 * x1646)) + x37 * x77 * x1045
-        + x683 * x1002 - x73 * x1032 - x298 * x685;
-    let x2486 = ih22 * (x38 * x77 * x298 + x73 * x1001) + ih31 * x2475 + ih33 * x2478
-        - x38 * x77 * x1045 - x683 * x1001;
-    let x2487 = x95.powi(2i32) + x654.powi(2i32) + x572.powi(2i32);
-    let x2488 = x88 * x95 + x42 * x84 * x572 + x41 * x84 * x654;
-    let x2489 = x95 * x98 + x2240 + x561 * x572;
-    let x2490 = x35 * x84 * x95 + x557 * x572 + x651 * x654;
-    let x2491 = x558 * x572 - x36 * x84 * x95 + x650 * x654;
-    let x2492 = x2148 + x42 * x572;
-    let x2493 = x39 * x2492 - x40 * x95;
-    let x2494 = x39 * x95 + x40 * x2492;
-    let x2495 = u9 * (x40 * x2493 - x39 * x2494) - x2356;
-    let x2496 = x884 + x885 + x1092 - x1093 - x2259
-        + u5 * (x559 - x560 + x558 * x2490 - x557 * x2491)
-        + u3 * (x562 - x563 + x564 * x2487 - x572 * x1670) + x42 * x2495
-        + u4 * (x561 * x2488 - x42 * x84 * x2489);
-    let x2497 = x887 - x888 + x1102 - x1103
-        + u5 * (x35 * (x4 * x84 - x84 * x2491) + x36 * (x5 * x84 - x84 * x2490))
-        + u3 * (x100 - x101 + x102 * x2487 - x95 * x1670)
-        + u4 * (x98 * x2488 - x88 * x2489) + u9 * (x40 * x2494 + x39 * x2493)
-        + u10 * x2492;
-    let x2498 = ij22 * (-(x308 * x654) - x95 * x1062) + ij11 * x2496 + ij31 * x2497
-        + x654 * x1110 + x688 * x1062;
-    let x2499 = ij22
-        * (x1135 + x1136 + x1139 - x1140 + x2357
-            + u5 * (x655 - x656 + x650 * x2490 - x651 * x2491)
-            + u3 * (x659 - x658 + x664 * x2487 - x654 * x1670) + x41 * x2495
-            + u4 * (x657 * x2488 - x41 * x84 * x2489)) + x95 * x1144 + x308 * x687
-        - x572 * x1110 - x688 * x1067;
-    let x2500 = ij22 * (x2042 + x2043);
-    let x2501 = ij31 * x2496;
-    let x2502 = ij33 * x2497;
-    let x2503 = x654 * x1144;
-    let x2504 = x687 * x1062;
-    let x2505 = x2500 + x2501 + x2502 - x2503 - x2504;
-    let x2506 = ic22 * x4 * x206 - x206 * x226 + id22 * x4 * x230 - x517
-        + ic31 * x5 * x2450 + ic33 * x4 * x2451
-        + id11 * (x4 * (u5 + u6 - x200) - x4 * x230)
-        + x4 * (ie22 * (x249 - x248) + x7 * x259) + x2465 + x2466
-        + x4 * (if11 * (x248 - x286) + if22 * (x286 - x248)) + x2471;
-    let x2507 = u3 * rr.powi(2i32) * md * x3;
-    let x2508 = -x2 - x521 - x522;
-    let x2509 = u7 + x201 - x203 + u3 * x4 * x2508;
-    let x2510 = u3 * x5 * x2508;
-    let x2511 = ie31 * (2.0 * x202 - x252 + 2.0 * x253 + x2510);
-    let x2512 = x6 * (x261 + x262 - ie22 * x241);
-    let x2513 = ie11 * x6 * x2509;
-    let x2514 = x203 - u7 - x201 + u3 * x4 * (x2 + x521 + x522);
-    let x2515 = x7 * (ie11 * x241 - 2.0 * x261 - x262);
-    let x2516 = ie22 * x7 * x2514;
-    let x2517 = ie31 * x6 * x2509;
-    let x2518 = ie33 * (2.0 * x202 - x252 + x253 + x2510);
-    let x2519 = if11 * (x6 * x241 + x6 * x2509);
-    let x2520 = u3 * (x2 * x343 - x73 * x1647);
-    let x2521 = -x1027 - x1028;
-    let x2522 = 2.0 * x1779 + u3 * (x2 * x37 * x76 - x37 * x77 * x1647) + x37 * x2521;
-    let x2523 = ih22 * (x1006 - x1007);
-    let x2524 = ih11 * (2.0 * x412 + x1015 - x1016 + x2520);
-    let x2525 = ih31 * x2522;
-    let x2526 = x37 * x1032;
-    let x2527 = ih33 * x38 * x1001;
-    let x2528 = x2523 + x2524 + x2525 + x2526 - x2527;
-    let x2529 = x38 * (ih33 * x298 - x302 - 2.0 * x1044)
-        + ih22 * (2.0 * x1777 + u3 * (x2 * x38 * x76 - x38 * x77 * x1647) + x38 * x2521);
-    let x2530 = ih31 * (2.0 * x412 + x1006 + x1015 - x1016 + x2520)
-        + x37 * (ih22 * x298 - x302 - x1044) + ih33 * x2522;
-    let x2531 = x88.powi(2i32) + x84.powi(2i32);
-    let x2532 = x88 * x98 + x42 * x84 * x561 + x41 * x84 * x657;
-    let x2533 = x35 * x84 * x88 + x42 * x84 * x557 + x41 * x84 * x651;
-    let x2534 = x42 * x84 * x558 - x36 * x84 * x88 + x41 * x84 * x650;
-    let x2535 = x40 * x84;
-    let x2536 = x39 * x84 - x37 - x40 * x88;
-    let x2537 = x39 * (-x38 - x527 - x2535) + x40 * x2536;
-    let x2538 = x1094 - x1095 + u9 * x42 * x2537
-        + u3 * (x2 * x837 + x564 * x2488 - x572 * x1672)
-        + u4 * (x559 - x560 + x561 * x2531 - x42 * x84 * x2532)
-        + u5 * (x558 * x2533 - x557 * x2534);
-    let x2539 = u9 * (x39 * x2536 + x40 * (x38 + x527 + x2535)) - x1104 - x1105
-        + u3 * (x2 * x346 + x102 * x2488 - x95 * x1672)
-        + u4 * (x96 + x97 + x98 * x2531 - x88 * x2532)
-        + u5 * (-(x36 * x84 * x2533) - x35 * x84 * x2534);
-    let x2540 = ij22 * (-(x41 * x84 * x308) - x88 * x1062) + ij11 * x2538 + ij31 * x2539
-        + x41 * x84 * x1110 + x691 * x1062;
-    let x2541 = ij22
-        * (x1141 - x1142 + u9 * x41 * x2537
-            + u3 * (x2 * x1126 + x664 * x2488 - x654 * x1672)
-            + u4 * (x655 - x656 + x657 * x2531 - x41 * x84 * x2532)
-            + u11 * (x556 + x1117) + u5 * (x650 * x2533 - x651 * x2534)) + x88 * x1144
-        + x308 * x690 - x42 * x84 * x1110 - x691 * x1067;
-    let x2542 = ij22 * (x2047 + x41 * x84 * x1067);
-    let x2543 = ij31 * x2538;
-    let x2544 = ij33 * x2539;
-    let x2545 = x41 * x84 * x1144;
-    let x2546 = x690 * x1062;
-    let x2547 = x2542 + x2543 + x2544 - x2545 - x2546;
-    let x2548 = x400 - x215 + ic22 * x204 + id22 * x204 - x6 * x259 - ie11 * x7 * x240
-        + ic31 * (-(2.0 * x201) - 2.0 * x203) + ie22 * (x252 + x253) + x2517 + x2518
-        + if11 * (2.0 * x202 - 2.0 * x252 + x2510) + if22 * (x252 + x288);
-    let x2549 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
-    let x2550 = ie11 * (x238 - x236 + x2549);
-    let x2551 = x3 * x4.powi(2i32) * x7;
-    let x2552 = x5 * x16;
-    let x2553 = u3 * (x2552 - x2551) - x235 - x237;
-    let x2554 = ie22 * x2553;
-    let x2555 = x2549 - x234;
-    let x2556 = if11 * (x234 - 2.0 * x236 + 2.0 * x238 + x2549);
-    let x2557 = if11 * (x201 + u3 * x4 * (-x521 - x522)) - if22 * x241;
-    let x2558 = x531 + if11 * (u3 * (x2551 - x2552) - x233);
-    let x2559 = u3 * (x671 + x1354 + x73 * x549 + x3 * x37 * x76 * x77);
-    let x2560 = u4 * (x636 + 2.0 * x800);
-    let x2561 = x999 + x1000 + x2559 + x2560;
-    let x2562 = ih22 * (u3 * (x73 * x639 + x3 * x38 * x76 * x77) - x297 - u4 * x37 * x76)
-        - 2.0 * x303 - x1031 + ih11 * x1002;
-    let x2563 = ih22 * x1001 + ih33 * (x2559 - x296 + x2560) - ih11 * x1001;
-    let x2564 = x41 * x572 - x42 * x654;
-    let x2565 = x41 * x564 - x42 * x664;
-    let x2566 = x41 * x561 - x42 * x657;
-    let x2567 = x41 * x557 - x42 * x651;
-    let x2568 = x41 * x558 - x42 * x650;
-    let x2569 = u3 * (x1377 + x1378 + x564 * x2564 - x572 * x2565);
-    let x2570 = u4 * (x42 * x77 * x84 - x42 * x84 * x2566);
-    let x2571 = u5 * (x42 * x88 + x558 * x2567 - x557 * x2568);
-    let x2572 = x1085 - x1086;
-    let x2573 = x2569 + x2570 + x2571 + x42 * x2572;
-    let x2574 = u3 * (x434 + x435 + x102 * x2564 - x95 * x2565);
-    let x2575 = u4 * (x363 - x364 - x88 * x2566);
-    let x2576 = u5 * (x83 - x82 - x36 * x84 * x2567 - x35 * x84 * x2568);
-    let x2577 = x42 * (ij22 * x308 - x316 - x1109);
-    let x2578 = ij31 * (x1079 + x1106 + x1107 + x2574 + x2575 + x2576) + x2577
-        + ij11 * x2573;
-    let x2579 = u3 * (x1928 + x1929 + x664 * x2564 - x654 * x2565);
-    let x2580 = u4 * (x41 * x77 * x84 - x41 * x84 * x2566);
-    let x2581 = u5 * (x41 * x88 + x650 * x2567 - x651 * x2568);
-    let x2582 = x41 * (ij11 * x308 - x316 - 2.0 * x1109);
-    let x2583 = x2582 + ij22 * (x2579 + x2580 + x2581 + x41 * x2572);
-    let x2584 = ij22 * (x1079 - x1078);
-    let x2585 = ij31 * x2573;
-    let x2586 = ij33 * (x1106 + x1107 + x2574 + x2575 + x2576);
-    let x2587 = ij11 * x41 * x1062;
-    let x2588 = x42 * x1144;
-    let x2589 = x2584 + x2585 + x2586 - x2587 + x2588;
-    let x2590 = x2569 - x42 * x308 + x2570 + x2571;
-    let x2591 = x2577 + ij31 * (x1078 + 2.0 * x1079 + x2574 + x2575 + x2576)
-        + ij11 * x2590;
-    let x2592 = x2582 + ij22 * (x2579 - x41 * x308 + x2580 + x2581);
-    let x2593 = ij31 * x2590;
-    let x2594 = ij33 * (x1078 + x1079 + x2574 + x2575 + x2576);
-    let x2595 = x2584 - x2587 + x2588 + x2593 + x2594;
-    let x2596 = u3 * (x95 * x564 - x102 * x572);
-    let x2597 = u4 * (x88 * x561 - x42 * x84 * x98);
-    let x2598 = u5 * (x35 * x84 * x558 + x36 * x84 * x557);
-    let x2599 = ij11 * (x1058 + x2596 + x2597 + x2598) - ij22 * x1062 + ij33 * x1062;
-    let x2600 = 2.0 * x315 + x1143
-        + ij22
-            * (x1517 + u3 * (x674 + x675 + x2035 + x2036 + x95 * x664 - x102 * x654)
-                + u4 * (x570 + x571 + x1526 + x1527 + x88 * x657 - x41 * x84 * x98)
-                + u5 * (x556 + x1117 + x35 * x84 * x650 + x36 * x84 * x651))
-        - ij33 * x1067;
-    let x2601 = x2596 - x1059 - x1060 - x1061 + x2597 + x2598;
-    let x2602 = x487 + x488 + x2389 + x2390 + x2391 + x2401 + x2402;
-    let x2603 = if22 * x2403;
-    let x2604 = x509 - x510 + x2460 + x2461 + x2462 + x2468 + x2469;
-    let x2605 = if22 * x2470;
-    let x2606 = x2511 - x525 + x2512 + x2513 + x2519;
-    let x2607 = if22 * x7 * x2514;
-    let x2608 = x528 - x260 - x291 + x2550 + x2556;
-    let x2609 = if22 * x2553;
-    let x2610 = x41 * x2441;
-    let x2611 = x42 * x2442;
-    let x2612 = x41 * x2498;
-    let x2613 = x42 * x2499;
-    let x2614 = x41 * x2540;
-    let x2615 = x42 * x2541;
-    let x2616 = x41 * x2578;
-    let x2617 = x42 * x2583;
-    let x2618 = x41 * x2591;
-    let x2619 = x42 * x2592;
-    let x2620 = x41 * x2599;
-    let x2621 = x42 * x2600;
+            * (l7 * x37 * (x78 * x537 + x81 * x540) + l7 * x167 * x567
+                + l7 * x179 * x564);
+    let x1935 = ij31 * x37 * x70 - l7 * mj * (x470 * x537 + x475 * x540);
+    let x1936 = g * x2 * l7 * x564;
+    let x1937 = x1054 + x1055 - x1798 - x1799 - x1800;
+    let x1938 = x10 * ir0;
+    let x1939 = x244 + x245 + if11 * x224 - x455 - ie22 * x224;
+    let x1940 = x247 + x278 - x454;
+    let x1941 = x164 * x547;
+    let x1942 = x153 * x463;
+    let x1943 = x37 * x1496;
+    let x1944 = x38 * x1498;
+    let x1945 = x833 + x835 - x1172;
+    let x1946 = x37 * x1621;
+    let x1947 = x38 * x1623;
+    let x1948 = x153 * x586;
+    let x1949 = x326 * x553;
+    let x1950 = x325 * x550;
+    let x1951 = x176 * x181 - x391 - x179 * x1299 - x1949 + x167 * x1297 + x1950;
+    let x1952 = x37 * x65 * x70 * x550;
+    let x1953 = x37 * x62 * x70 * x553;
+    let x1954 = x37 * x73 * x173;
+    let x1955 = x1952 - x564 * x1297 + x1953 - x567 * x1299 - x37 * x70 * x181 + x1954;
+    let x1956 = x37 * x1723;
+    let x1957 = x38 * x1733;
+    let x1958 = x391 - x176 * x328 + x1949 - x1950 + x179 * x1315 - x167 * x1318;
+    let x1959 = x1952 + x1953 + x1954 - x564 * x1318 - x567 * x1315 - x37 * x70 * x328;
+    let x1960 = x37 * x1787;
+    let x1961 = x38 * x1788;
+    let x1962 = x37 * x38 * (2.0 * ij11 - 2.0 * ij22);
+    let x1963 = x1962
+        - mj
+            * (l7 * x37 * x73 * x176 + l7 * x37 * (x73 * x173 + x81 * x553 - x78 * x550)
+                + l7 * x37 * x179 * x1341 - l7 * x37 * x167 * x1344);
+    let x1964 = x392
+        - l7 * mj
+            * (l7 * x37 * x564 * x1344 + l7 * x37 * x567 * x1341 - x475 * x553
+                - l7 * x37.powi(2i32) * x70 * x73 + x38 * x70 * x173 + x470 * x550);
+    let x1965 = x37 * x1937;
+    let x1966 = x38 * x1900;
+    let x1967 = x325 * x794;
+    let x1968 = x183 * x826;
+    let x1969 = x326 * x841;
+    let x1970 = x37 * x62 * x70 * x179 - x326 * x567 + x37 * x73 * x176
+        + x37 * x70 * x183 - x37 * x65 * x70 * x167 + x325 * x564;
+    let x1971 = g * (x146 + l7 * x38 * x85);
+    let x1972 = u1d * x1303;
+    let x1973 = u2d * x1375;
+    let x1974 = u10d * (2.0 * (x167 * x325) + 2.0 * (x176 * x183) + 2.0 * (x179 * x326));
+    let x1975 = l7 * u11d * x1970;
+    let x1976 = x392
+        - l7 * mj
+            * (l7 * x37 * (x81 * x567 - x37 * x70 * x73 - x78 * x564) - x167 * x470
+                - x179 * x475 + x38 * x70 * x176);
+    let x1977 = x37 * x73 * x826;
+    let x1978 = x37 * x62 * x70 * x841;
+    let x1979 = x37 * x65 * x70 * x794;
+    let x1980 = g * l7 * x1691;
+    let x1981 = l7 * u1d * x1304;
+    let x1982 = l7 * u10d * x1970;
+    let x1983 = l7.powi(2i32) * u11d
+        * (2.0 * (x37 * x65 * x70 * x564) - 2.0 * (x37.powi(2i32) * x70 * x73)
+            + 2.0 * (x37 * x62 * x70 * x567));
+    let x1984 = l7 * u2d * x1376;
+    let x1985 = u5 * (2.0 * x50 - 2.0 * x51);
+    let x1986 = u3 * (x18 + x3 * x54 - x607) - x1985;
+    let x1987 = 2.0 * x47 + 2.0 * x48;
+    let x1988 = 2.0 * x53 + u5 * x3 * x1987 + 2.0 * (u4 * x2 * x54);
+    let x1989 = 2.0 * x627 + u3 * (2.0 * x24 + 2.0 * x97 - x98 + x486 + x3 * x484)
+        - x4 * (2.0 * x395 - 2.0 * x400 + u3 * d2 * x3);
+    let x1990 = x22 + x94 + x95 + x109 + x120 + x489;
+    let x1991 = x648 + x657 + x658 + u3 * x1990 + x2 * (x623 + u4 * x485)
+        - x3 * (x650 - x651 - x652 - u5 * (x21 + x109));
+    let x1992 = 2.0 * x42 + x396 + u3 * (2.0 * x24 + 2.0 * x493)
+        - u5 * (2.0 * x27 - x117);
+    let x1993 = 2.0 * x22 + x120;
+    let x1994 = 2.0 * (u5 * d2 * x3 * x5) + x678 + x681
+        + x4 * (u3 * x115 + x3 * (u5 * d1 + u5 * x115) - u4 * d2 * x2) + u3 * x1993
+        - u4 * (x116 - x2 * x484);
+    let x1995 = x3 * (u4 * l6 * x34 + x699 - x700 + x712 - x725)
+        + x2 * (x698 + u4 * x464) - u3 * (2.0 * x124 - 2.0 * x128 + 2.0 * x460)
+        - l6 * (x139 + x695 - x696 + x1464);
+    let x1996 = x718 + x719 + x720 + x721 + l6 * (x714 + 2.0 * x715)
+        + u3 * (x129 - x465 + 2.0 * x466 - x480);
+    let x1997 = x776 + x777 + x787 - x2 * (x766 + u4 * x479)
+        - l7 * (x756 + x757 - x758 - x1489 - x1490)
+        + l8 * (x763 + x764 - x765 + u10 * x82) + x3 * (x725 - x767 - x773 + x774)
+        + u3 * (2.0 * x124 - 2.0 * x144 + 2.0 * x313 - 2.0 * x471);
+    let x1998 = u11 * x564;
+    let x1999 = x721 + x810 + x811 - x812 + x813 + x815
+        + l8 * (x804 - x805 + x806 - u10 * x76)
+        + l7 * (u10 * x38 * x78 - x800 - x801 + x802 - x1998)
+        + u3 * (2.0 * x145 - 2.0 * x480 + 2.0 * x481 - 2.0 * x482);
+    let x2000 = 2.0 * rr - 2.0 * x50 + 2.0 * x51;
+    let x2001 = x1073 - x2 * (2.0 * rr - x50 + x51);
+    let x2002 = u4 * x3 * x2000 - u5 * x2 * x1987;
+    let x2003 = 2.0 * x633 + u4 * (2.0 * rr - x27 - x101 + x102 - x108 + x117 + x496);
+    let x2004 = x25 + x99 + x100 + x498 - x499 - x654;
+    let x2005 = 2.0 * x650 - 2.0 * x652 - x5 * (2.0 * x395 - 2.0 * x400);
+    let x2006 = x3 * x2003 + x2 * x2005;
+    let x2007 = 2.0 * x113 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x117);
+    let x2008 = x25 + x116 - x502 - x654;
+    let x2009 = 2.0 * u4 + 2.0 * x641;
+    let x2010 = x398 - d3 * x7 * x2009 + u5 * x1993;
+    let x2011 = x3 * x2007 - x2 * x2010;
+    let x2012 = x130 - x142 - x506 - x704 - x1075;
+    let x2013 = x699 - x700 + x712 - x725 - l6 * (x692 - 2.0 * x693 - 2.0 * x724);
+    let x2014 = 2.0 * x136 - u4 * (2.0 * rr - 2.0 * x125 - 2.0 * x131 - 2.0 * x504);
+    let x2015 = x2 * x2013 + x3 * x2014;
+    let x2016 = x146 - x511 - x512 - x704 + x1077 - x1078;
+    let x2017 = x725 - x773 + x774 + x797 - x798 + x818
+        - u4 * (2.0 * x39 + 2.0 * x147 - 2.0 * x182)
+        - l7 * (x752 + x753 - x754 - u10 * x38 * x81 - u11 * x567)
+        - l8 * (x759 + x760 + x761 + u10 * x77);
+    let x2018 = x830
+        - u4 * (2.0 * rr - 2.0 * x125 - 2.0 * x148 - 2.0 * x314 - 2.0 * x508)
+        + l8 * (x742 + 2.0 * x743) + u9 * (x40 + x172)
+        + l7 * (u10 * x38 * x73 - 2.0 * x739 + x740);
+    let x2019 = x2 * x2017 - x3 * x2018;
+    let x2020 = 2.0 * (u3 * x3 * x52) + x1985;
+    let x2021 = 2.0 * x1133 + u5 * x1987;
+    let x2022 = x3 * x2020 + x2 * x394;
+    let x2023 = x27 + x101 - x102 + x108 - x117 - x496;
+    let x2024 = 2.0 * x400 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x2025 = 2.0 * x627 - u3 * x3 * x2023 + x4 * x2024;
+    let x2026 = 2.0 * x652 + u3 * (x1139 + x1140 + x3 * x490) - x5 * x2024;
+    let x2027 = u4 * x1990 + u3 * x2 * x2023;
+    let x2028 = x3 * x2025 - x2 * x2027;
+    let x2029 = 2.0 * x27 - 2.0 * x117;
+    let x2030 = 2.0 * x396 - x4 * x397 - u3 * x3 * x2029;
+    let x2031 = x5 * x397 + 2.0 * x398 + 2.0 * x1151;
+    let x2032 = u4 * x1670 + u3 * x2 * x2029;
+    let x2033 = x3 * x2030 - x2 * x2032;
+    let x2034 = 2.0 * x138 - u5 * (x126 - 2.0 * x132 + x133 + x520);
+    let x2035 = 2.0 * x137 + u5 * (x127 + 2.0 * x134 + x135 + x518);
+    let x2036 = u3 * (x316 - x1164 - x3 * x527) - x5 * x2035 - x4 * x2034;
+    let x2037 = x125 + x131 + x504 + x522 - x523;
+    let x2038 = u4 * (x124 - x128 + x460 - x525 - x526) - u3 * x2 * x2037;
+    let x2039 = u3 * x3 * x2037 + x4 * x2035 - x5 * x2034;
+    let x2040 = x2 * x2038 - x3 * x2039;
+    let x2041 = x778 + x1282 + x1283 + u9 * (x39 - x180);
+    let x2042 = u5 * (x149 + x532 - 2.0 * x533 + x771) - l7 * (x162 - x748 + u11 * x560)
+        - x31 * x2041;
+    let x2043 = x32 * x2041 + u5 * (x150 + x529 + 2.0 * x530 + x769)
+        - l7 * (x163 + x750 + u11 * x561);
+    let x2044 = x4 * x2042 - x5 * x2043 - u3 * (x1174 - x1175 - x3 * x540);
+    let x2045 = x125 + x148 + x314 + x508 + x535 + x536;
+    let x2046 = u4 * (x124 - x144 + x313 - x471 + x538 - x539) - u3 * x2 * x2045;
+    let x2047 = u3 * x3 * x2045 + x5 * x2042 + x4 * x2043;
+    let x2048 = x2 * x2046 - x3 * x2047;
+    let x2049 = 2.0 * d3 + 2.0 * l3;
+    let x2050 = x6 * (u4 * x2049 + 2.0 * (u7 * x5 * x107)) + u3 * x3 * x4 * x7 * x2049
+        + u5 * x4 * x7 * x2049;
+    let x2051 = 2.0 * x399 + u3 * (x46 + x14 * x107 + x319) - u5 * x5 * x7 * x2049;
+    let x2052 = x7 * (2.0 * x624 + u4 * x5 * x2049) + u3 * x2 * x4 * x7 * x2049;
+    let x2053 = x3 * x2050 + x2 * x2052;
+    let x2054 = x4 * x7 * (2.0 * u5 + 2.0 * x185) + x6 * x2009;
+    let x2055 = 2.0 * x331 + 2.0 * x434 - 2.0 * x435;
+    let x2056 = 2.0 * u7 + 2.0 * x186 + 2.0 * x188;
+    let x2057 = d3 * x3 * x2054 + d3 * x2 * x7 * x2056;
+    let x2058 = 2.0 * x950 + 2.0 * x1217 - u5 * x34 * (2.0 * x60 + 2.0 * x61);
+    let x2059 = 2.0 * x450 + 2.0 * x1221 + 2.0 * x1576;
+    let x2060 = 2.0 * x946 + 2.0 * x1219 + u5 * x34 * (2.0 * x63 - 2.0 * x64)
+        + 2.0 * (u3 * x3 * x34 * x65);
+    let x2061 = x2 * l6 * x2059 + x3 * l6 * x2060;
+    let x2062 = x323 + x1238 - x31 * x181;
+    let x2063 = x324 + x781 - x32 * x181;
+    let x2064 = 2.0 * x157 + 2.0 * x160 + u10 * (2.0 * x151 - 2.0 * x152);
+    let x2065 = 2.0 * x159 - u9 * (2.0 * d5_flexible_rider + 2.0 * x154 + 2.0 * x155)
+        - u10 * (2.0 * x154 + 2.0 * x155);
+    let x2066 = u3 * (x168 + x1269 + x1271 + x1941 + x1942) - u5 * x4 * x2062
+        - u5 * x5 * x2063 - x33 * x65 * x2065 + x34 * x65 * x2064;
+    let x2067 = x166 - x374 + x548 - x549 + x1231;
+    let x2068 = u4 * (x178 + x388 - x551 + x552 - x1234) - u3 * x2 * x2067 - x33 * x2064
+        - x34 * x2065;
+    let x2069 = u4 * (x40 + x171 + x172 + x174 + x175) - u3 * x3 * x2067
+        - u5 * x5 * x2062 + u5 * x4 * x2063 + x34 * x62 * x2064 - x33 * x62 * x2065;
+    let x2070 = x2 * x2068 + x3 * x2069;
+    let x2071 = 2.0 * (u10 * l7 * x38 * x76) - x78 * x402
+        - u3 * (2.0 * x168 + x169 + x1269) - u9 * (2.0 * x1296 + 2.0 * x1317)
+        + 2.0 * (u5 * x4 * x31 * x183) + 2.0 * (u5 * x5 * x32 * x183);
+    let x2072 = x165 - 2.0 * x166 - x1231;
+    let x2073 = 2.0 * (u10 * l7 * x38 * x70) + x73 * x402 - u3 * x2 * x2072
+        + u9 * (2.0 * x180 - 2.0 * x327) + u4 * (x177 - 2.0 * x178 + x1234);
+    let x2074 = 2.0 * (u10 * l7 * x38 * x77) - x81 * x402
+        + u4 * (2.0 * x174 + 2.0 * x175) + u9 * (2.0 * x1298 + 2.0 * x1314)
+        + u3 * x3 * x2072 - 2.0 * (u5 * x5 * x31 * x183) + 2.0 * (u5 * x4 * x32 * x183);
+    let x2075 = x3 * x2074 - x2 * x2073;
+    let x2076 = u10 * x78;
+    let x2077 = 2.0 * x1345 - 2.0 * x1346
+        + x37 * (u9 * (2.0 * x1342 - 2.0 * x1343) - 2.0 * x2076)
+        - u5 * (2.0 * x565 - 2.0 * x566);
+    let x2078 = 2.0 * x1027 + 2.0 * x1351 + 2.0 * x1603
+        + x37 * (2.0 * x737 + u9 * (2.0 * x71 + 2.0 * x72));
+    let x2079 = 2.0 * x1348 - 2.0 * x1349
+        + x37 * (u9 * (2.0 * x1339 - 2.0 * x1340) + 2.0 * (u10 * x81))
+        + u5 * (2.0 * x562 + 2.0 * x563) + 2.0 * (u3 * x3 * x564);
+    let x2080 = x2 * l7 * x2078 + x3 * l7 * x2079;
+    let x2081 = x403 - x4 * x844;
+    let x2082 = x404 + x5 * x844;
+    let x2083 = x3 * x190;
+    let x2084 = ic11 * x2081;
+    let x2085 = ic31 * x2082;
+    let x2086 = x2 * x191 * x381;
+    let x2087 = ic22 * (x2 * x4 * x191 + x2083);
+    let x2088 = x2 * x190 * x379;
+    let x2089 = x2 * x189 * x381;
+    let x2090 = x3 * x189;
+    let x2091 = x2 * x4 * x216;
+    let x2092 = id11 * (x403 + x2083 - x4 * x858 + x2091);
+    let x2093 = id22 * (x2083 + x2091);
+    let x2094 = x2 * x5 * x216;
+    let x2095 = x20 + x409 - x410;
+    let x2096 = u4 * x5 * (x3 - x407 - x408);
+    let x2097 = u3 * (x14 * x15 - x2 * x3 * x4.powi(2i32) + x10 * x11);
+    let x2098 = u7 * x3;
+    let x2099 = x2096 + x2098 - x4 * (x228 + x229 - x230 + x2097);
+    let x2100 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x411) + u7 * x2 * x5;
+    let x2101 = x7 * x2100;
+    let x2102 = u3 * x4 * x10 * x2095;
+    let x2103 = x406 - x870 - x6 * x2099 - x2101 - x2102;
+    let x2104 = u3 * x4 * x2095;
+    let x2105 = u4 * (x407 + x408);
+    let x2106 = x412 + x4 * (x3 * (u4 + x227 + x864 + x2104) - x2105)
+        + x5 * (x228 + x229 - x230 + x846 + x2097);
+    let x2107 = x15 * x226;
+    let x2108 = ie31 * x2106;
+    let x2109 = ie11 * x2103;
+    let x2110 = ie22 * (x2107 + x2 * x4 * x225);
+    let x2111 = x6 * x2100;
+    let x2112 = u3 * x4 * x14 * x2095;
+    let x2113 = ie22 * (x415 + x885 + x2111 + x2112 - x7 * x2099);
+    let x2114 = x15 * x224;
+    let x2115 = ie22 * (x11 * x225 + x2114);
+    let x2116 = ie33 * x2106;
+    let x2117 = ie31 * x2103;
+    let x2118 = x2096 + x2098 - x4 * (x228 - x230 + x271 + x2097);
+    let x2119 = x2 * x4 * x270;
+    let x2120 = if11 * (x406 - x896 - x2101 - x2102 - x2107 - x6 * x2118 - x2119);
+    let x2121 = if22 * (x2107 + x2119);
+    let x2122 = x415 + x901 + x2111 + x2112 - x7 * x2118;
+    let x2123 = x11 * x270;
+    let x2124 = if11
+        * (x412 + x2114 + x5 * (x228 - x230 + x271 + x846 + x2097)
+            - x4 * (x2105 - x3 * (u4 + x227 + x891 + x2104)) + x2123);
+    let x2125 = if22 * (x2114 + x2123);
+    let x2126 = x2 * x3 * x65.powi(2i32) - x547 * x586 - x463 * x584;
+    let x2127 = x2 * x62 * x65 + x33 * x65 * x584 - x34 * x65 * x586;
+    let x2128 = x33 * x586;
+    let x2129 = x34 * x584;
+    let x2130 = x1757 - x1758;
+    let x2131 = x2 * x32 * x65 + x31 * x2130;
+    let x2132 = x2 * x31 * x65 - x32 * x2130;
+    let x2133 = x2 - x2 * x65.powi(2i32) - x34 * x62 * x586 + x33 * x62 * x584;
+    let x2134 = x3 - x2128 - x2129;
+    let x2135 = x3 * u9 + u5 * (x32 * x2131 + x31 * x2132);
+    let x2136 = x909 - x928 - x929 + u9 * x586 - u3 * (x33 * x65 * x2126 + x463 * x2127)
+        - x33 * x2135 - u4 * (x34 * x2133 + x33 * x62 * x2134);
+    let x2137 = x937 - x938 + x3 * (x352 + x935 + u3 * x65 * x2127)
+        - u4 * x65 * (x2128 + x2129) - u3 * x62 * x2126
+        - u5 * (x31 * x2131 - x32 * x2132);
+    let x2138 = ih22 * (x586 * x914 + x584 * x913);
+    let x2139 = ih31 * x2136;
+    let x2140 = ih11 * x2137;
+    let x2141 = x586 * x943;
+    let x2142 = x587 * x913;
+    let x2143 = x2138 + x2139 - x2140 + x2141 + x2142;
+    let x2144 = ih22
+        * (x948 + x952 - x953 + u4 * (x33 * x2133 - x34 * x62 * x2134)
+            + u3 * (x547 * x2127 - x34 * x65 * x2126) + u9 * x584 - x34 * x2135)
+        - x2 * x65 * x943 - x286 * x587 - x584 * x957 - x585 * x914;
+    let x2145 = ih22 * (x286 * x586 + x2 * x65 * x913) + ih33 * x2136 - ih31 * x2137
+        - x586 * x957 - x585 * x913;
+    let x2146 = x78 * x89 + x470 * x588 - x564 * x590;
+    let x2147 = x88 * x89 - x478 * x588 + x569 * x590;
+    let x2148 = x73 * x89 - x38 * x70 * x588 - x37 * x70 * x590;
+    let x2149 = x475 * x588;
+    let x2150 = x567 * x590;
+    let x2151 = x31 * x70 * x89 + x469 * x588 - x560 * x590;
+    let x2152 = x32 * x70 * x89 - x468 * x588 + x561 * x590;
+    let x2153 = x1815 + x1816;
+    let x2154 = x36 * x89 - x35 * x2153;
+    let x2155 = x35 * x89 + x36 * x2153;
+    let x2156 = x2 - x422 - x2149 - x2150;
+    let x2157 = u10 * x89 + u9 * (x35 * x2155 + x36 * x2154);
+    let x2158 = x968 - x969 + x1000 + x1001 + u3 * (x478 * x2146 + x470 * x2147)
+        + u5 * (x468 * x2151 + x469 * x2152) - u11 * x590 - x38 * x2157
+        - u4 * (x477 - x38 * x70 * x2156 + x475 * x2148);
+    let x2159 = x1007 + x1008 + x1010 - x1011 - u9 * (x36 * x2155 - x35 * x2154)
+        - u10 * x2153 + u5 * (x32 * x70 * x2151 - x31 * x70 * x2152)
+        + u3 * (x88 * x2146 - x78 * x2147)
+        + u4 * (x86 + x87 - x73 * (x422 + x2149 + x2150) + x81 * x2148);
+    let x2160 = ij11 * x2158 + x590 * x1020 + x591 * x975 - ij31 * x2159
+        - ij22 * (x297 * x590 + x89 * x975);
+    let x2161 = x89 * x1053 + x297 * x589 - x588 * x1020 - x591 * x977
+        - ij22
+            * (x1040 - x1041 + x1045 + x1046 - u11 * x588
+                + u5 * (x561 * x2151 + x560 * x2152) + u3 * (x564 * x2147 + x569 * x2146)
+                + x37 * x2157 + u4 * (x568 - x37 * x70 * x2156 + x567 * x2148));
+    let x2162 = ij22 * (x588 * x975 + x590 * x977);
+    let x2163 = ij31 * x2158;
+    let x2164 = x590 * x1053;
+    let x2165 = x589 * x975;
+    let x2166 = ij33 * x2159;
+    let x2167 = x2162 + x2163 - x2164 - x2165 - x2166;
+    let x2168 = x3 * x203 + x420 + x421 - ic31 * x2081 + ic33 * x2082 + x2 * x191 * x379
+        + ic22 * (x2 * x5 * x191 + x2090) + id11 * (x404 - x2090 + x5 * x858 - x2094)
+        + id22 * (x2090 + x2094) - x2115 + x2116 + x2117 + x2124 - x2125;
+    let x2169 = u5 - x185;
+    let x2170 = ic11 * x5 * x2169;
+    let x2171 = ic31 * x4 * x2169;
+    let x2172 = u5 + u6 - x185;
+    let x2173 = id11 * (x5 * x216 - x5 * x2172);
+    let x2174 = u3 * (2.0 * x8 + 2.0 * x9 + x4.powi(2i32) * x6 * x1418);
+    let x2175 = x5 * x6 * x237 - x2174 + x7 * x867;
+    let x2176 = u3 * (2.0 * (x3 * x4) - x4 * x5 * x1418);
+    let x2177 = x4 * x237 - x2176;
+    let x2178 = x4 * x7 * x226;
+    let x2179 = ie11 * x2175;
+    let x2180 = ie31 * x2177;
+    let x2181 = ie22 * (x5 * x225 - x2178);
+    let x2182 = u3 * (2.0 * x12 - 2.0 * x13 - x4.powi(2i32) * x7 * x1418);
+    let x2183 = ie22 * (x5 * x7 * x237 + x2182 - x6 * x867);
+    let x2184 = ie31 * x2175;
+    let x2185 = ie33 * x2177;
+    let x2186 = x5 * x270;
+    let x2187 = if22 * (x2178 - x2186);
+    let x2188 = if11 * (x5 * x6 * x275 - x2174 + x2178 + x7 * x894 - x2186);
+    let x2189 = x5 * x7 * x275 + x2182 - x6 * x894;
+    let x2190 = if11 * (x4 * x275 - x2176);
+    let x2191 = x62.powi(2i32) + x65.powi(2i32);
+    let x2192 = x4 - x31 * x62 - x32 * x65;
+    let x2193 = x5 - x32 * x62 + x31 * x65;
+    let x2194 = x31 * x2192 + x32 * x2193;
+    let x2195 = x288 + x919 - x920 + u9 * x65;
+    let x2196 = x715 - x930 - u5 * x33 * x2194 - x34 * x2195
+        + u3 * (x67 + x462 + x33 * x65 * x1456 + x463 * x2191);
+    let x2197 = x939 - u5 * (x31 * x2193 - x32 * x2192)
+        - u3 * (x3 * (x63 - x64 + x65 * x2191) - x62 * x1456);
+    let x2198 = x597 * x913;
+    let x2199 = ih31 * x2196;
+    let x2200 = ih11 * x2197;
+    let x2201 = x34 * x65 * x943;
+    let x2202 = ih22 * (x34 * x65 * x914 - x33 * x65 * x913);
+    let x2203 = x2198 - x2199 + x2200 - x2201 - x2202;
+    let x2204 = ih22
+        * (x950 + x954 + u5 * x34 * x2194
+            + u3 * (x66 - x546 + x547 * x2191 - x34 * x65 * x1456) - x33 * x2195)
+        - x62 * x943 - x286 * x597 - x33 * x65 * x957 - x595 * x914;
+    let x2205 = ih22 * (x62 * x913 - x34 * x65 * x286) - x595 * x913 - ih33 * x2196
+        + ih31 * x2197 + x34 * x65 * x957;
+    let x2206 = x470.powi(2i32);
+    let x2207 = x441 + x606 + x2206;
+    let x2208 = x73 * x78 - x38 * x70 * x470 + x37 * x70 * x564;
+    let x2209 = x78 * x81 + x470 * x475 - x564 * x567;
+    let x2210 = x31 * x70 * x78 + x469 * x470 + x560 * x564;
+    let x2211 = x468 * x470;
+    let x2212 = x561 * x564;
+    let x2213 = x442 - x2211 - x2212;
+    let x2214 = x1889 - x1890;
+    let x2215 = x36 * x78 - x35 * x2214;
+    let x2216 = x35 * x78 + x36 * x2214;
+    let x2217 = x2076 + u9 * (x35 * x2216 + x36 * x2215);
+    let x2218 = x800 + x801 + x1002 + x1003 - x1998 + x38 * x2217
+        + u4 * (x38 * x70 * x2209 + x475 * x2208)
+        - u3 * (x476 - x477 + x478 * x2207 + x470 * x1478)
+        - u5 * (x473 - x474 + x468 * x2210 + x469 * x2213);
+    let x2219 = x805 - x806 - x1012 + x1013
+        - u5 * (x31 * (x4 * x70 + x70 * x2213) + x32 * (x5 * x70 - x70 * x2210))
+        - u4 * (x73 * x2209 - x81 * x2208) - u9 * (x36 * x2216 - x35 * x2215)
+        - u10 * x2214 + u3 * (x86 + x87 + x88 * x2207 - x78 * x1478);
+    let x2220 = ij22 * (x78 * x975 - x297 * x564) + ij11 * x2218 - x600 * x975
+        + ij31 * x2219 + x564 * x1020;
+    let x2221 = x78 * x1053 + x297 * x599 - x470 * x1020 - x600 * x977
+        - ij22
+            * (x1043 + x1044 + x1047 + x1048 - x1345
+                - u5 * (x565 - x561 * x2210 - x560 * (x4 + x442 - x2211 - x2212))
+                + u4 * (x37 * x70 * x2209 + x567 * x2208) + x37 * x2217
+                + u3 * (x564 * x1478 + x569 * (1.0 + x441 + x606 + x2206)));
+    let x2222 = ij31 * x2218;
+    let x2223 = x599 * x975;
+    let x2224 = ij33 * x2219;
+    let x2225 = x564 * x1053;
+    let x2226 = ij22 * (x470 * x975 - x564 * x977);
+    let x2227 = x2222 + x2223 + x2224 - x2225 - x2226;
+    let x2228 = x191 * x212 - ic22 * x4 * x191 - id22 * x4 * x216 + x440
+        + ic31 * x5 * x2169 - ic33 * x4 * x2169 + id11 * (x4 * x216 - x4 * x2172)
+        - x4 * (x7 * x246 - ie22 * (x235 - x236)) + x2184 - x2185
+        + x4 * (if22 * x369 - if11 * x369) - x2190;
+    let x2229 = u3 * rr.powi(2i32) * md * x3;
+    let x2230 = x2 + x445 + x446;
+    let x2231 = u7 + x186 - x188 - u3 * x4 * x2230;
+    let x2232 = u3 * x5 * x2230;
+    let x2233 = ie11 * x6 * x2231;
+    let x2234 = x6 * (x248 + x249 - ie22 * x226);
+    let x2235 = ie31 * (2.0 * x187 - x239 + 2.0 * x240 - x2232);
+    let x2236 = ie22 * x7 * x2231;
+    let x2237 = x7 * (2.0 * x248 + x249 - ie11 * x226);
+    let x2238 = ie31 * x6 * x2231;
+    let x2239 = ie33 * (2.0 * x187 - x239 + x240 - x2232);
+    let x2240 = if11 * (x6 * x226 + x6 * x2231);
+    let x2241 = x2 + x1458 + x1459;
+    let x2242 = x931 + x932;
+    let x2243 = 2.0 * x1578 - x33 * x2242 + u3 * x33 * x65 * x2241;
+    let x2244 = u3 * (x2 * x62 + x62 * x1460);
+    let x2245 = x33 * x943;
+    let x2246 = ih33 * x34 * x913;
+    let x2247 = ih31 * x2243;
+    let x2248 = ih11 * (2.0 * x352 + x940 - x941 - x2244);
+    let x2249 = ih22 * (x923 + x924);
+    let x2250 = x2245 - x2246 + x2247 + x2248 + x2249;
+    let x2251 = x34 * (x290 - 2.0 * x956 - ih33 * x286)
+        - ih22 * (2.0 * x1221 - x34 * x2242 + u3 * x34 * x65 * x2241);
+    let x2252 = x33 * x1688 - ih33 * x2243
+        - ih31 * (2.0 * x352 + x923 + x940 - x941 - x2244);
+    let x2253 = x73.powi(2i32) + x70.powi(2i32);
+    let x2254 = x73 * x81 - x38 * x70 * x475 - x37 * x70 * x567;
+    let x2255 = x31 * x70 * x73 - x38 * x70 * x469 + x37 * x70 * x560;
+    let x2256 = x32 * x70 * x73 + x38 * x70 * x468 - x37 * x70 * x561;
+    let x2257 = x34 - x35 * x73 + x36 * x70;
+    let x2258 = x33 - x36 * x73 - x35 * x70;
+    let x2259 = x35 * x2257 + x36 * x2258;
+    let x2260 = x1004 + x1005 + u4 * (x473 - x474 + x475 * x2253 + x38 * x70 * x2254)
+        - u5 * (x469 * x2256 + x468 * x2255)
+        - u3 * (x2 * x470 + x470 * x1482 + x478 * x2208) - u9 * x38 * x2259;
+    let x2261 = x1014 - x1015 + u9 * (x35 * x2258 - x36 * x2257)
+        + u3 * (x2 * x78 + x78 * x1482 - x88 * x2208)
+        + u5 * (x31 * x70 * x2256 - x32 * x70 * x2255)
+        - u4 * (x79 + x80 + x81 * x2253 - x73 * x2254);
+    let x2262 = ij11 * x2260 - ij31 * x2261 + x37 * x70 * x1020 - x604 * x975
+        - ij22 * (x37 * x70 * x297 - x73 * x975);
+    let x2263 = ij22
+        * (x1049 + x1050 + u9 * x37 * x2259 - u5 * (x561 * x2255 + x560 * x2256)
+            - u4 * (x565 - x566 + x567 * x2253 + x37 * x70 * x2254)
+            - u3 * (x569 * x2208 + x564 * (x2 + x451 + x1480 - x1481))) + x73 * x1053
+        + x38 * x70 * x1020 + x297 * x603 - x604 * x977;
+    let x2264 = ij22 * (x38 * x70 * x975 + x37 * x70 * x977);
+    let x2265 = ij31 * x2260;
+    let x2266 = ij33 * x2261;
+    let x2267 = x37 * x70 * x1053;
+    let x2268 = x603 * x975;
+    let x2269 = x2264 + x2265 - x2266 - x2267 + x2268;
+    let x2270 = 2.0 * x201 - x202 + x340 + ic22 * x189 + id22 * x189 + x6 * x246
+        + ie11 * x7 * x225 - x2238 - x2239 - ie22 * (x239 + x240)
+        - if11 * (2.0 * x187 - 2.0 * x239 - x2232) - if22 * (x239 + x276);
+    let x2271 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
+    let x2272 = ie11 * (x221 - x223 - x2271);
+    let x2273 = u3 * (x3 * x4.powi(2i32) * x7 - x5 * x14);
+    let x2274 = x220 + x222 + x2273;
+    let x2275 = ie22 * x2274;
+    let x2276 = x219 - x2271;
+    let x2277 = if11 * (x219 - 2.0 * x221 + 2.0 * x223 + x2271);
+    let x2278 = if22 * x226 - if11 * (x186 - u3 * x4 * x447);
+    let x2279 = x455 - if11 * (x218 - x2273);
+    let x2280 = u3 * (x62 * x463 + x3 * x33 * x65.powi(2i32));
+    let x2281 = x912 - x2280;
+    let x2282 = 2.0 * x291 + x914 * (ih11 - ih33)
+        + ih22 * (x285 + x457 - u3 * (x62 * x547 - x3 * x34 * x65.powi(2i32)));
+    let x2283 = ih22 * x913 - ih33 * (x284 - x456 + x2280) - ih11 * x913;
+    let x2284 = x37 * x470 + x38 * x564;
+    let x2285 = x37 * x478 + x38 * x569;
+    let x2286 = x37 * x475 - x38 * x567;
+    let x2287 = x37 * x469 + x38 * x560;
+    let x2288 = x37 * x468 + x38 * x561;
+    let x2289 = u3 * (x1225 - x1226 - x478 * x2284 + x470 * x2285);
+    let x2290 = u4 * (x38 * x65 * x70 + x38 * x70 * x2286);
+    let x2291 = u5 * (x38 * x73 - x468 * x2287 + x469 * x2288);
+    let x2292 = x997 + x998;
+    let x2293 = x2289 + x2290 + x2291 + x38 * x2292;
+    let x2294 = u3 * (x83 + x84 + x78 * x2285 + x88 * x2284);
+    let x2295 = u4 * (x74 - x75 - x73 * x2286);
+    let x2296 = u5 * (x68 - x69 + x32 * x70 * x2287 + x31 * x70 * x2288);
+    let x2297 = x38 * (x306 + x1019 - ij22 * x297);
+    let x2298 = x2297 + ij11 * x2293
+        - ij31 * (x991 + x1016 - x1017 - x2294 - x2295 - x2296);
+    let x2299 = u3 * (x1689 - x1690 + x569 * x2284 - x564 * x2285);
+    let x2300 = u4 * (x37 * x65 * x70 + x37 * x70 * x2286);
+    let x2301 = u5 * (x37 * x73 + x561 * x2287 - x560 * x2288);
+    let x2302 = x37 * (x306 + 2.0 * x1019 - ij11 * x297);
+    let x2303 = x2302 + ij22 * (x2299 + x2300 + x2301 + x37 * x2292);
+    let x2304 = ij22 * (x990 - x991);
+    let x2305 = ij31 * x2293;
+    let x2306 = ij11 * x37 * x975;
+    let x2307 = x38 * x1053;
+    let x2308 = ij33 * (x1016 - x1017 - x2294 - x2295 - x2296);
+    let x2309 = x2304 + x2305 + x2306 - x2307 - x2308;
+    let x2310 = x38 * x297 + x2289 + x2290 + x2291;
+    let x2311 = x2297 - ij31 * (x990 + 2.0 * x991 - x2294 - x2295 - x2296)
+        + ij11 * x2310;
+    let x2312 = x2302 + ij22 * (x37 * x297 + x2299 + x2300 + x2301);
+    let x2313 = ij31 * x2310;
+    let x2314 = ij33 * (x990 + x991 - x2294 - x2295 - x2296);
+    let x2315 = x2304 + x2306 - x2307 + x2313 - x2314;
+    let x2316 = u4 * (x73 * x475 + x38 * x70 * x81);
+    let x2317 = u5 * (x31 * x70 * x468 + x32 * x70 * x469);
+    let x2318 = u3 * (x78 * x478 + x88 * x470);
+    let x2319 = ij22 * x975 + ij11 * (x974 + x2316 - x2317 - x2318) - ij33 * x975;
+    let x2320 = 2.0 * x305 + x1052
+        - ij22
+            * (x976 + u3 * (x78 * x569 + x88 * x564)
+                + u4 * (x73 * x567 + x37 * x70 * x81)
+                + u5 * (x31 * x70 * x561 + x32 * x70 * x560)) - ij33 * x977;
+    let x2321 = x971 + x972 - x973 + x2316 - x2317 - x2318;
+    let x2322 = x413 + x414 - x2108 - x2109 - x2110 - x2120 - x2121;
+    let x2323 = if22 * x2122;
+    let x2324 = x416 + x417 - x418 - x419 + x2113 + x2323;
+    let x2325 = x432 - x433 - x2179 + x2180 - x2181 + x2187 - x2188;
+    let x2326 = if22 * x2189;
+    let x2327 = x436 + x437 - x438 - x439 + x2183 + x2326;
+    let x2328 = x449 - x2233 - x2234 - x2235 - x2240;
+    let x2329 = x2236 + x2237 + if22 * x7 * x2231;
+    let x2330 = x247 + x278 - x452 + x2272 - x2277;
+    let x2331 = x244 + 2.0 * x245 - x453 - x2275 - if22 * x2274;
+    let x2332 = x37 * x2160;
+    let x2333 = x38 * x2161;
+    let x2334 = x37 * x2220;
+    let x2335 = x38 * x2221;
+    let x2336 = x37 * x2262;
+    let x2337 = x38 * x2263;
+    let x2338 = x37 * x2298;
+    let x2339 = x38 * x2303;
+    let x2340 = x37 * x2311;
+    let x2341 = x38 * x2312;
+    let x2342 = x37 * x2319;
+    let x2343 = x38 * x2320;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
-    dq[2usize] = x0 * x1174
-        + mj * (x0 * x919 - x1 * x879 + u10d * x1172 + l7 * u11d * x1173)
-        + x1 * (lam_2 + lam_4) + mc * (x0 * x703 - x1 * x693)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x2) - rr * x0 * x3 * x705)
-        + me * (x0 * x753 - x1 * x733) + mf * (x0 * x775 - x1 * x763)
-        + mh * (x0 * x824 - x1 * x798) + u3d * x1167 + u4d * x1168 + u5d * x1169
-        + u7d * x1170 + u9d * x1171;
+    dq[2usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x621)
+        - mh * (x0 * x735 - x1 * x711) + mc * (x1 * x615 + x0 * x619)
+        + me * (x1 * x661 + x0 * x669) + mf * (x1 * x685 + x0 * x690)
+        - mj * (x0 * x842 - x1 * x794 + u10d * x580 - l7 * u11d * x581) - u4d * x573
+        - u5d * x575 - u7d * x577 - u9d * x579 + u3d * x572 + x1 * x1082 + x0 * x1081;
     dq[3usize] = mj
-        * (x1
-            * (x2 * (x896 + x897 + x899 - x900 + x901 + x902 + x903 - x1218)
-                + x3 * (x912 + x913 + x915 - x916 + x917 - x1216)) + u3 * x0 * x1212
-            + x1 * u10d * x1239 + x1 * l7 * u11d * x680) + x1 * x3 * (-x923 - x925)
-        + mc
-            * (x1 * (x2 * (x696 + x697 - x1179) + x3 * (-(2.0 * x700) - x1177))
-                + u3 * x0 * x1175)
-        + md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x2 * x705)
-        + me
-            * (x1 * (x2 * (x741 + x743 + x745 - x1190) + x3 * (x749 - x751 - x1188))
-                + u3 * x0 * x1186)
-        + mf
-            * (x1 * (x2 * (x765 + x767 + x769 - x1196) + x3 * (x772 - x133 - x1194))
-                + u3 * x0 * x1192)
-        + mh
-            * (x1
-                * (x2 * (x808 + x810 - x811 - x812 - x1208) + x3 * (x158 + x819 - x1206))
-                + u3 * x0 * x1203) + x0 * u3d * x1222 + u4d * x1223
-        + x1 * x2 * u5d * x1229 + u7d * x1233 + u9d * x1236;
-    dq[4usize] = mj
-        * (x1 * (x1302 - x1303) + x0 * x1296 + u10d * x356 + l7 * u11d * x1323)
-        + mc * (x1 * (x1245 - x1246) + x0 * x1240)
-        + me * (x1 * (x1258 - x1259) + x0 * x1251)
-        + mf * (x1 * (x1268 - x1269) + x0 * x1261)
-        + mh * (x1 * (x1286 - x1287) + x0 * x1278) + u3d * x1308 + x1 * x2 * u4d * x1314
-        + u5d * x1318 + u7d * x1320 + u9d * x1322;
+        * (u3 * x0 * x1112 - x1 * x1117 - x1 * u10d * x1132 + x1 * l7 * u11d * x590)
+        + mc * (x1 * x1087 - u3 * x0 * x1084)
+        + md * (2.0 * (u3 * u4 * rr * x0 * x3) + rr * x1 * x2 * x621)
+        + me * (x1 * x1096 + u3 * x0 * x1093) + mf * (x1 * x1103 + u3 * x0 * x1100)
+        + mh * (x1 * x1111 - u3 * x0 * x1106) - x0 * u3d * x1120 + u4d * x1121
+        - x1 * x2 * u5d * x1125 + u7d * x1127 - u9d * x1130;
+    dq[4usize] = mc * (x1 * x1138 - x0 * x1136) + mf * (x1 * x1159 + x0 * x1157)
+        + mh * (x0 * x1163 - x1 * x1170) - u3d * x1180 - x1 * x2 * u4d * x1181
+        - u5d * x1182 + u7d * x1184 - u9d * x1185 + me * (x0 * x1148 + x1 * x1150)
+        - mj * (x0 * x1173 + x1 * x1179 - u10d * x318 - l7 * u11d * x1186);
     dq[5usize] = 0.0;
-    dq[6usize] = me * (x1 * (x1332 - x1333) + x0 * x1325)
-        + mf * (x1 * (x1343 - x1344) + x0 * x1335) + u3d * x1345 + u4d * x1347
-        + u5d * x1348 + u7d * x1350;
+    dq[6usize] = -(me * (x1 * x1195 - x0 * x1191) + mf * (x1 * x1206 - x0 * x1202)
+        + u3d * x1207 - u4d * x1127 - u5d * x1208 + u7d * x1210);
     dq[7usize] = 0.0;
-    dq[8usize] = mj * (x1 * (x1446 - x1447) + x0 * x1416 + x1471 + x1472)
-        + x1 * x2 * (x1451 + x1453) + mh * (x1 * (x1371 - x1372) + x0 * x1361)
-        + u3d * x1454 + u4d * x1458 + u5d * x1461 + u9d * x1466;
-    dq[9usize] = mj
-        * (x1471 + x1472 + x1 * (x1490 - x1491) + x0 * x1481 + u3d * x1493
-            + x1 * u4d * x1496 + u5d * x1499 + u9d * x1504);
+    dq[8usize] = -(mj * (x1 * x1289 + x0 * x1256 + x1305 - x1306)
+        + mh * (x1 * x1223 + x0 * x1216) + u4d * x1292 + u5d * x1295 + u9d * x1301
+        + u3d * x1290);
+    dq[9usize] = -(mj
+        * (x1305 - x1306 + x0 * x1313 + x1 * x1322 - u3d * x1323 + x1 * u4d * x1307
+            + u5d * x1324 - u9d * x1326));
     dq[10usize] = mj
-        * (x1 * (x1538 - x1539) + x0 * x1522 + l7 * u3d * x1540 + x1 * l7 * u4d * x680
-            + u5d * x1541 + u9d * x1544 + l7 * x41 * u10d * x1545 + l7 * u11d * x1546);
+        * (x1 * x1353 + x0 * x1338 + x1 * l7 * u4d * x590 + u5d * x1354 + u9d * x1356
+            + l7 * x37 * u10d * x90 - l7 * u11d * x1357 + l7 * u3d * x581);
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
-    dq[13usize] = mc * (x1 * x703 + x0 * x693)
-        + md * (-(2.0 * (u3 * u4 * rr * x0 * x2)) - rr * x1 * x3 * x705)
-        + me * (x1 * x753 + x0 * x733) + mf * (x1 * x775 + x0 * x763)
-        + mh * (x1 * x824 + x0 * x798) + x1 * x1174
-        + mj * (x1 * x919 + x0 * x879 + u10d * x649 + l7 * u11d * x662)
-        + x0 * (-lam_2 - lam_4) + u3d * x575 + u4d * x600 + u5d * x632 + u7d * x635
-        + u9d * x647;
+    dq[13usize] = mc * (x1 * x619 - x0 * x615)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x621)
+        + me * (x1 * x669 - x0 * x661) + mf * (x1 * x690 - x0 * x685)
+        - mh * (x1 * x735 + x0 * x711) + x1 * x1081 + u4d * x515 + u5d * x542
+        + u9d * x556 - u3d * x495 - u7d * x545 - x0 * x1082
+        - mj * (x1 * x842 + x0 * x794 - u10d * x559 - l7 * u11d * x570);
     dq[14usize] = mj
-        * (x0
-            * (x2 * (x900 - x896 - x897 - x899 - x901 - x902 - x903 + x1218)
-                + x3 * (x916 - x912 - x913 - x915 - x917 + x1216)) + u3 * x1 * x1212
-            + x0 * u10d * x1552 + x0 * l7 * u11d * x1211) + x0 * x3 * x926
-        + mc
-            * (x0 * (x2 * (x1179 - x696 - x697) + x3 * (2.0 * x700 + x1177))
-                + u3 * x1 * x1175)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x2 * x705)
-        + me
-            * (x0 * (x2 * (x1190 - x741 - x743 - x745) + x3 * (x751 - x749 + x1188))
-                + u3 * x1 * x1186)
-        + mf
-            * (x0 * (x2 * (x1196 - x765 - x767 - x769) + x3 * (x133 - x772 + x1194))
-                + u3 * x1 * x1192)
-        + mh
-            * (x0
-                * (x2 * (x811 - x808 - x810 + x812 + x1208) + x3 * (x1206 - x158 - x819))
-                + u3 * x1 * x1203) + x1 * u3d * x1222 + u4d * x1547
-        + x0 * x2 * u5d * x1548 + u7d * x1550 + u9d * x1551;
-    dq[15usize] = mj
-        * (x0 * (x1303 - x1302) + x1 * x1296 + u10d * x381 + l7 * u11d * x1559)
-        + mc * (x0 * (x1246 - x1245) + x1 * x1240)
-        + me * (x0 * (x1259 - x1258) + x1 * x1251)
-        + mf * (x0 * (x1269 - x1268) + x1 * x1261)
-        + mh * (x0 * (x1287 - x1286) + x1 * x1278) + u3d * x1553 + x0 * x2 * u4d * x1554
-        + u5d * x1555 + u7d * x1557 + u9d * x1558;
+        * (u3 * x1 * x1112 + x0 * x1117 + x0 * u10d * x1132 - x0 * l7 * u11d * x590)
+        + md * (2.0 * (u3 * u4 * rr * x1 * x3) - rr * x0 * x2 * x621)
+        + me * (u3 * x1 * x1093 - x0 * x1096) + mf * (u3 * x1 * x1100 - x0 * x1103)
+        - mh * (x0 * x1111 + u3 * x1 * x1106) - x1 * u3d * x1120 - u4d * x1358
+        + x0 * x2 * u5d * x1125 - u7d * x1359 + u9d * x1361
+        - mc * (u3 * x1 * x1084 + x0 * x1087);
+    dq[15usize] = mj * (x0 * x1179 - x1 * x1173 + u10d * x330 + l7 * u11d * x1367)
+        - me * (x0 * x1150 - x1 * x1148) - mf * (x0 * x1159 - x1 * x1157)
+        + mh * (x0 * x1170 + x1 * x1163) + u3d * x1362 + x0 * x2 * u4d * x1181
+        - u5d * x1363 + u7d * x1365 - u9d * x1366 - mc * (x1 * x1136 + x0 * x1138);
     dq[16usize] = 0.0;
-    dq[17usize] = me * (x0 * (x1333 - x1332) + x1 * x1325)
-        + mf * (x0 * (x1344 - x1343) + x1 * x1335) + u3d * x1560 + u4d * x1561
-        + u5d * x1562 + u7d * x1563;
+    dq[17usize] = -(u3d * x1368 + u4d * x1359 - u5d * x1369 + u7d * x1370
+        - me * (x1 * x1191 + x0 * x1195) - mf * (x1 * x1202 + x0 * x1206));
     dq[18usize] = 0.0;
-    dq[19usize] = mj * (x0 * (x1447 - x1446) + x1 * x1416 + x1570 + x1571)
-        + x0 * x2 * (-x1451 - x1453) + mh * (x0 * (x1372 - x1371) + x1 * x1361)
-        + u3d * x1564 + u4d * x1565 + u5d * x1566 + u9d * x1567;
-    dq[20usize] = mj
-        * (x1570 + x1571 + x0 * (x1491 - x1490) + x1 * x1481 + u3d * x1572
-            + x0 * u4d * x1573 + u5d * x1574 + u9d * x1575);
-    dq[21usize] = mj
-        * (x0 * (x1539 - x1538) + x1 * x1522 + l7 * u3d * x1576 + x0 * l7 * u4d * x1211
-            + u5d * x1577 + u9d * x1578 + l7 * x41 * u10d * x106 + l7 * u11d * x1579);
+    dq[19usize] = mj * (x0 * x1289 - x1 * x1256 - x1377 - x1378)
+        + mh * (x0 * x1223 - x1 * x1216) + u4d * x1372 - u5d * x1373 + u9d * x1374
+        + u3d * x1371;
+    dq[20usize] = -(mj
+        * (x1377 + x1378 - x0 * x1322 + x1 * x1313 - u3d * x1379 - x0 * u4d * x1307
+            + u5d * x1380 + u9d * x1381));
+    dq[21usize] = -(mj
+        * (x0 * x1353 - x1 * x1338 - l7 * u3d * x570 + x0 * l7 * u4d * x590 - u5d * x1382
+            - l7 * x37 * u10d * x91 + l7 * u11d * x1384 + u9d * x1383));
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
-    dq[24usize] = u1d * x1167 - fcl * (x0 * x3 * x1150 - x1 * x321) + u2d * x575;
-    dq[25usize] = x3
-        * (x331 + x333
-            + x4
-                * (x223 - ic22 * x204 * x206 - id22 * x204 * x230 - x268 + x269 - x293
-                    - x941 - x942 - x948 - x980 - x981 - x998)
-            + x5 * (x221 - x222 - x232 + x943 + x944 + x952) - x1151
-            + d5_flexible_rider * x327 * x922 + d5_flexible_rider * x327 * x924
-            + u3 * x3 * (-x1585 - x1586 - x1587) + x1588 - x1589
-            + u3 * x3 * (-x1715 - 2.0 * x1716)) - x102 * x335 - x102 * x336
+    dq[24usize] = fcl * (x1 * x309 + x0 * x3 * x312) + u1d * x572 - u2d * x495;
+    dq[25usize] = x376
         + x2
-            * (x205 * x216 - x204 * x219 + ic22 * (x928 - x220) + x4 * x1717
-                + id22 * (u6d - x220 + x928)
-                + x5 * (-x1598 - x1599 - x1600 - x1601 - x1605 - x1606) + x76 * x1664
-                + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2))
-        + if22 * (x16 * x994 + x19 * x1640 + x16 * u8d)
+            * (x190 * x203 + x189 * x206 - ic22 * (x207 - x855) + x4 * x1522
+                + id22 * (u6d - x207 + x855) - x65 * x1473
+                + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2)
+                - x5 * (x1400 + x1401 - x1402 + x1403 + x1413 + x1414))
+        + if22 * (x14 * x904 + x14 * u8d + x15 * x1451)
         + mc
-            * (x2 * (x57 * x1180 - x57 * x699) + x3 * (-x1580 - x57 * x1178)
-                + x2 * x534 * x693 + u3 * x3 * x534 * x1175)
-        + me
-            * (x2 * (x541 * x1191 - x541 * x746) + x3 * (-x1581 - x541 * x1189)
-                + x733 * x1220 + u3 * x538 * x1186)
+            * (x2 * x54 * x615 + u3 * x3 * x54 * x1084 - x3 * (x1385 + x1386)
+                - x2 * (x49 * x612 - x49 * x1086))
         + mf
-            * (x2 * (x547 * x1197 - x547 * x770) + x3 * (-x1582 - x547 * x1195)
-                + x763 * x1193 + u3 * x544 * x1192)
+            * (x3 * (x1389 + x1390) - u3 * x494 * x1100 - x685 * x1097
+                - x2 * (x121 * x677 + x121 * x1102))
         + mh
-            * (x2 * (x555 * x1209 - x555 * x813) + x3 * (-(x555 * x821) - x555 * x1207)
-                + x798 * x1221 + u3 * x553 * x1203)
+            * (x2 * (x461 * x1108 - x461 * x734) + x3 * (x1391 - x461 * x1110)
+                + x711 * x1118 + u3 * x467 * x1106)
         + mj
-            * (x2 * (x574 * x1219 - x574 * x904) + x3 * (-(x574 * x918) - x574 * x1217)
-                + x879 * x1215 + u3 * x569 * x1212) + x10 * x971
-        + x13 * (x1620 + x1621 + x1622 + x1623) + x16 * x979
-        + x19 * (x1627 + x1628 + x1629 - x1630) + x10 * x989 + x13 * (x1637 + x1638)
-        + x639 * x1049 + x672 * x1667 + x549 * x1054 + x669 * x1668 + x564 * x1115
-        + x676 * x1686 + x664 * x1148 + x680 * x1688 + x102 * x1149 + x105 * x1695
-        - x1 * x2 * fcl * x1150 + x0 * u1d * x1222 + x1 * u2d * x1222
+            * (x2 * (x472 * x1114 - x472 * x841) + x3 * (x1392 - x472 * x1116)
+                - x794 * x1079 + u3 * x483 * x1112) + x10 * x880
+        + x11 * (x1431 + x1432 - x1433 + x1434) + x14 * x888
+        - x15 * (x1437 + x1438 - x1439 + x1440) + x11 * (x1448 + x1449) + x547 * x961
+        - x586 * x1476 - x463 * x966 + x478 * x1025 + x588 * x1496 - x590 * x1498
+        + x89 * x1503 - x88 * x1058 - x0 * u1d * x1120 - x1 * u2d * x1120
         + u3d
-            * (x10 * x272 + x13 * x388 + 2.0 * (ie22 * x16 * x19)
-                + 2.0 * (if11 * x10 * x13) + 2.0 * (if22 * x16 * x19)
+            * (x10 * x259 + x11 * x334 + 2.0 * (ie22 * x14 * x15)
+                + 2.0 * (if11 * x10 * x11) + 2.0 * (if22 * x14 * x15)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22
                             + 2.0 * (rr.powi(2i32) * md) - 2.0 * (if11 * x4.powi(2i32)))
-                        + x4 * x1696 - x3 * x5 * x1583 + x76 * x1666)
-                + x3 * (x2 * x5 * x448 - x682 + x4 * (-x274 - x275 - x666))
-                + 2.0 * (mc * x2 * x3 * x534.powi(2i32)) + 2.0 * (me * x538 * x1220)
-                + 2.0 * (mf * x544 * x1193) + 2.0 * (mh * x553 * x1221)
-                + 2.0 * (mj * x569 * x1215) + 2.0 * (ih22 * x639 * x672) + x549 * x673
-                + x669 * x1657 + x564 * x677 + x676 * x1687 + 2.0 * (ij22 * x664 * x680)
-                + x102 * x681 + x105 * x1685) + u4d * x1699 + u5d * x1700 + u7d * x1703
-        + u9d * x1706 + u10d * x1707 + u11d * x1708
-        - lam_4 * (x724 - x342 + rf * (-x1709 - x1710 - x1711))
-        - rf * x4 * x7 * lam_5 * x1714;
-    dq[26usize] = x2
-        * (x4 * x1855
-            + x5
-                * (x223 - x268 + x269 - x293 - x404 - x941 - x942 - x948 - x980 - x981
-                    - x998 - x1721 - x1722 - x1723) + x343 * x1033 + x76 * x1800
-            + x38 * x76 * x1049 + x37 * x76 * x1054 + x837 * x1115 + x1126 * x1148
-            + x346 * x1149 - d5_flexible_rider * x418 * x922
-            - d5_flexible_rider * x418 * x924 - x330 * x343 - x332 * x343 - x335 * x346
-            - x336 * x346) + x3 * (x395 + x398 - x399 - x402)
-        + mc
-            * (x2 * (x60 * x702 + x57 * x1244) + x3 * (-(x60 * x699) - x57 * x1243)
-                + x3 * x68 * x693 + x3 * x534 * x1240)
-        + me
-            * (x2 * (x604 * x752 + x541 * x1257) + x3 * (-(x604 * x746) - x541 * x1256)
-                + x3 * x733 * x1305 + x538 * x1251)
-        + mf
-            * (x2 * (x132 * x774 + x547 * x1267) + x3 * (-(x132 * x770) - x547 * x1266)
-                + x3 * x135 * x763 + x544 * x1261)
-        + mh
-            * (x2 * (x821 * x1273 + x555 * x1285) + x3 * (-(x813 * x1273) - x555 * x1284)
-                + x3 * x798 * x1306 + x553 * x1278)
-        + mj
-            * (x2 * (x918 * x1290 + x574 * x1301) + x3 * (-(x904 * x1290) - x574 * x1300)
-                + x3 * x879 * x1307 + x569 * x1296)
-        + x13 * (x1747 + x1748 + x1749 + x1750 + x1751)
-        + x19 * (x409 + x1755 + x1756 - x1757 - x1758) + x13 * (x1771 + x1772)
-        + if22 * x19 * x1773 + x672 * x1802 + x669 * x1803 + x676 * x1821 + x680 * x1823
-        + x105 * x1829 - fcl * (x0 * (x322 - x323) + x1 * x3 * (-x319 - x320))
-        + u1d * x1308 + u2d * x1553
-        + u3d
-            * (x2
-                * (x4
-                    * (x1830 - x6 * x272 - x667 + x1833
-                        + if11 * (-(2.0 * x26) - 2.0 * x484)
-                        + x7 * (2.0 * x273 + 2.0 * x295))
-                    + x5 * (-x274 - x275 - x666 - x1831) + x343 * x670 + x2 * x76 * x1836
-                    + 2.0 * (ih22 * x38 * x76 * x672) + x37 * x76 * x673 + x677 * x837
-                    + 2.0 * (ij22 * x680 * x1126) + x346 * x681)
-                + mc * (2.0 * (x57 * x60) + 2.0 * (x3.powi(2i32) * x68 * x534))
-                + me * (2.0 * (x3 * x538 * x1305) + 2.0 * (x541 * x604))
-                + mf * (2.0 * (x3 * x135 * x544) + 2.0 * (x132 * x547))
-                + mh * (2.0 * (x3 * x553 * x1306) + 2.0 * (x555 * x1273))
-                + mj * (2.0 * (x3 * x569 * x1307) + 2.0 * (x574 * x1290))
-                + x2 * x13 * x1832 + x2 * x669 * x1837 + x2 * x676 * x1838
-                + x2 * x105 * x1839) + u4d * x1840 + u5d * x1843 + u7d * x1846
-        + u9d * x1849 + u10d * x1850 + u11d * x1851
-        - lam_4
-            * (x4 * (rf * x7 * (x2 * (x1852 - x1713) + x3 * x20 * ir0) + x3 * x128)
-                - x53)
-        - lam_5
-            * (x31 + x131
-                + rf * x7 * (x2 * x4.powi(2i32) * x7 * x1854 + x5 * x20 * ir0));
+                        + x4 * x1504 + x3 * x5 * x379 - x65 * x1475)
+                + x3 * (x2 * x5 * x379 - x592 - x4 * (x261 + x262 - x582))
+                + 2.0 * (mc * x2 * x3 * x54.powi(2i32)) + 2.0 * (mh * x467 * x1118)
+                + 2.0 * (mj * x483 * x1079) + 2.0 * (ih22 * x547 * x586) - x463 * x587
+                + x478 * x589 - x88 * x591 - 2.0 * (me * x487 * x1119)
+                - 2.0 * (mf * x494 * x1097) + x584 * x1468 - x588 * x1497
+                - 2.0 * (ij22 * x569 * x590) - x89 * x1495) - u4d * x1506 + u5d * x1507
+        + u7d * x1509 - u9d * x1512 - rf * x4 * x7 * lam_5 * x1519
+        - me
+            * (u3 * x487 * x1093 + x661 * x1119 + x3 * (x1387 - x1388)
+                + x2 * (x490 * x640 - x490 * x1095)) - x10 * x899 + x584 * x1477
+        - x569 * x1057 - u10d * x1513 - u11d * x1514
+        - lam_4 * (x25 - x654 - rf * (x1080 - x1515 - x1516))
+        - x3
+            * (x1059
+                - x5
+                    * (x208 - ic22 * x190 * x191 - id22 * x190 * x216 + x853 + x854
+                        + id11
+                            * (x199 - u4 * x5 * x860 + u3 * (x848 - x4 * x859)
+                                + x190 * x216))
+                - x4
+                    * (x209 + ic22 * x189 * x191 + id22 * x189 * x216 - x255 + x256
+                        - x280 - x856 - x857
+                        - id11
+                            * (x200 - u3 * (x851 + x5 * x859) + u4 * x4 * x860
+                                + x189 * x216) + x889 + x890 + x908) + u3 * x3 * x1407
+                + x1408 - x1409 + u3 * x3 * x1521);
+    dq[26usize] = -(x3 * (x345 + x346 - x347 + x348)
+        - mc
+            * (x2 * (x52 * x618 + x49 * x1137) + x3 * x49 * x615 + x3 * x54 * x1136
+                - x3 * (x1523 + x1524))
+        - me
+            * (x3 * x490 * x661 - x487 * x1148 - x3 * (x1525 + x1526)
+                - x2 * (x516 * x668 + x490 * x1149))
+        - mf
+            * (x3 * x121 * x685 - x494 * x1157 - x3 * (x1527 + x1528)
+                - x2 * (x118 * x689 + x121 * x1158))
+        - mh
+            * (x3 * (x734 * x1161 + x461 * x1169) - x467 * x1163 - x3 * x461 * x711
+                - x2 * (x461 * x1166 - x728 * x1161))
+        - mj
+            * (x3 * (x841 * x1171 + x472 * x1178) - x483 * x1173 - x3 * x472 * x794
+                - x2 * (x472 * x1177 - x826 * x1171))
+        - x11 * (x1547 + x1548 - x1549 + x1550 - x1551)
+        + x15 * (x351 + x1555 + x1556 - x1557 - x1558) + if22 * x15 * x1572
+        + x586 * x1601 - x588 * x1621 + x590 * x1623 - x89 * x1629
+        + fcl * (x0 * (x310 - x311) - x1 * x3 * x309) + u1d * x1180 - u2d * x1362
+        - u3d
+            * (mc * (2.0 * (x49 * x52) + 2.0 * (x3.powi(2i32) * x49 * x54))
+                + me * (2.0 * (x3 * x487 * x490) + 2.0 * (x490 * x516))
+                + mf * (2.0 * (x118 * x121) + 2.0 * (x3 * x121 * x494))
+                + mj * (2.0 * (x3 * x472 * x483) - 2.0 * (x472 * x1171))
+                - x2 * x11 * x266 - x2 * x588 * x599 - x2 * x89 * x600
+                - mh * (2.0 * (x461 * x1161) + 2.0 * (x3 * x461 * x467))
+                + x2 * x584 * x597
+                - x2
+                    * (x62 * x585 + x470 * x589 + x78 * x591
+                        - 2.0 * (ih22 * x34 * x65 * x586) - x33 * x65 * x587
+                        - 2.0 * (ij22 * x564 * x590) + x2 * x65 * x595
+                        + x5 * (x261 + x262 - x582 - x1631)
+                        + x4
+                            * (x6 * x259 + x583 + x1630 + x1632
+                                - x7 * (2.0 * x260 + 2.0 * x282)
+                                + if11 * (2.0 * x20 + 2.0 * x409)))) - u4d * x1633
+        - u5d * x1634 + u7d * x1638 + u9d * x1641 + u10d * x1642 + u11d * x1644
+        - lam_4 * (x45 + x4 * (rf * x7 * (x3 * x15 * ir0 - x2 * x1519) + x1645))
+        + x11 * (x1570 + x1571) - x584 * x1602
+        + lam_5
+            * (x27 - x117 - rf * x7 * (x5 * x15 * ir0 - x2 * x4.powi(2i32) * x7 * x1647))
+        + x2
+            * (x62 * x944 + x470 * x1025 + x78 * x1058 - x34 * x65 * x961
+                - x33 * x65 * x966 - x564 * x1057
+                - x5
+                    * (x209 - x255 + x256 - x280 + x342 - 2.0 * x856 - x857 + x889 + x890
+                        + x908 + x1529) + x65 * x1599 + x4 * x1649));
     dq[27usize] = 0.0;
-    dq[28usize] = if22 * (x51 * x994 + x19 * x1880 + u8d * x51) + x2 * x4 * x1898
-        + me
-            * (x2 * (x4 * x7 * x601 * x752 + x541 * x1331)
-                + x3 * (-(x4 * x7 * x601 * x746) - x541 * x1329) + x359 * x733
-                + x538 * x1325)
+    dq[28usize] = me
+        * (x3 * (x4 * x7 * x107 * x640 + x1650) + x320 * x661 - x487 * x1191
+            - x2 * (x490 * x1194 - x4 * x7 * x107 * x668))
         + mf
-            * (d3 * (x4 * x7 * x775 - x16 * x763) + x544 * x1335 + x2 * x547 * x1342
-                - x3 * x547 * x1339) + x19 * x971 + x13 * (x426 - x427 + x1865 + x1866)
-        + x51 * x979 + x19 * (x428 - x264 - x429 + x1868) + x19 * x989
-        + x13 * (x1877 - x433) + u1d * x1345 + u2d * x1560
+            * (d3 * (x4 * x7 * x690 + x14 * x685) - x494 * x1202 - x2 * x121 * x1205
+                + x3 * x121 * x1199) + x15 * x880 - x11 * (x254 - x359 - x360 - x1651)
+        - x11 * x888 - x15 * (x251 - x361 + x362 - x1652) - u1d * x1207 - u2d * x1368
         + u3d
-            * (x19 * x272 + ie11 * x13 * x19 + 2.0 * (ie22 * x19 * x51)
-                + ie31 * x2 * x4 * x19 + 2.0 * (if11 * x13 * x19)
-                + 2.0 * (if22 * x19 * x51)
-                + me * (2.0 * (x359 * x538) + 2.0 * (x4 * x7 * x541 * x601))
-                + d3 * mf * (-(2.0 * (x16 * x544)) - 2.0 * (x4 * x7 * x547)))
-        + u4d * x1888 + u5d * x1889 + u7d * x1890
-        - lam_4 * (rf * (-x1891 - x1892 - x1893) - x54) - x4 * lam_5 * x1897;
+            * (x15 * x259 + ie11 * x11 * x15 - 2.0 * (ie22 * x11 * x15)
+                + ie31 * x2 * x4 * x15 + 2.0 * (if11 * x11 * x15)
+                - 2.0 * (if22 * x11 * x15)
+                + me * (2.0 * (x320 * x487) - 2.0 * (x4 * x7 * x107 * x490))
+                + d3 * mf * (2.0 * (x14 * x494) - 2.0 * (x4 * x7 * x121))) - u5d * x1671
+        + u7d * x1672 + lam_4 * (x46 + rf * (x1069 + x1673 + x1674)) - x15 * x899
+        + x11 * (x368 + x1657) + u4d * x1669 + x4 * lam_5 * x1678 - x2 * x4 * x1679
+        - if22 * (x11 * x904 + x11 * u8d - x15 * x1661);
     dq[29usize] = 0.0;
-    dq[30usize] = x2
-        * (d5_flexible_rider
-            * (d5_flexible_rider * x38 * x77 * x924
-                - d5_flexible_rider * x38 * x76 * x922) + x76 * x1918
-            - d5_flexible_rider * x327 * x1450 - d5_flexible_rider * x327 * x1452) - x441
-        - x442
-        + mh
-            * (l6 * (x38 * x76 * (x823 - x822) - x798 * x1366) + x553 * x1361
-                + x2 * x555 * x1370 - x3 * x555 * x1368)
+    dq[30usize] = mh
+        * (l6 * (x34 * x65 * x735 - x547 * x711) + x467 * x1216 - x2 * x461 * x1220
+            + x3 * x461 * x1222) - x586 * (x965 - x1685 - x1686 - x1687) - x586 * x966
+        - x1777 - x588 * x1723 - x1778 - x590 * x1733 - x1779 - x89 * x1739
+        - u3d
+            * (x584 * (2.0 * (ih22 * x586) - ih33 * x586)
+                + l6 * mh * (2.0 * x1639 + 2.0 * (x467 * x547)) + x2 * ih31 * x65 * x586
+                + x586 * x587 + x1743 + x1744 + 2.0 * x1745 + x1746 + x1747
+                - mj * (2.0 * (x472 * x1233) + 2.0 * (x483 * x1272))) - u4d * x1755
+        + u5d * x1764 - u9d * x1767 - u10d * x1771 - u11d * x1775
+        - mj
+            * (x794 * x1272 + x483 * x1256 + x3 * (x841 * x1233 - x472 * x1288)
+                + x2 * (x826 * x1233 + x472 * x1280)) - u1d * x1290 + u2d * x1371
+        - x584 * x1776 - x2 * x65 * x1684;
+    dq[31usize] = -(x1777 + x1778 + x1779
         + mj
-            * (x2 * (x918 * x1388 + x574 * x1445) + x3 * (-(x904 * x1388) - x574 * x1438)
-                + x879 * x1431 + x569 * x1416) + x669 * x1049 + x672 * x1923
-        + x1054 * x1455 + x669 * (x1924 - x1047 + x1925 + x1926) + x2015 + x676 * x1962
-        + x2016 + x680 * x1974 + x2017 + x105 * x1980 + u1d * x1454 + u2d * x1564
+            * (x2 * (x826 * x1232 + x472 * x1320) + x3 * (x841 * x1232 + x472 * x1321)
+                + x794 * x1270 + x483 * x1313 - u1d * x1323 - u2d * x1379) + x588 * x1787
+        + x590 * x1788 + x89 * x1791
         + u3d
-            * (l6 * mh * (2.0 * x1847 - 2.0 * (x553 * x1366))
-                + mj * (2.0 * (x569 * x1431) + 2.0 * (x574 * x1388))
-                + x2 * ih31 * x76 * x1455 + 2.0 * (ih22 * x669 * x672) + x673 * x1455
-                + ih33 * x669 * x1455 + x1984 + x1985 + 2.0 * x1986 + x1987 + x1988)
-        + u4d * x1995 + u5d * x2003 + u9d * x2006 + u10d * x2010 + u11d * x2014;
-    dq[31usize] = x2015 - x441 - x442 + x2016 + x2017
-        + mj
-            * (x2 * (x918 * x1386 + x574 * x1489) + x3 * (-(x904 * x1386) - x574 * x1486)
-                + x879 * x1492 + x569 * x1481 + u1d * x1493 + u2d * x1572) + x676 * x2025
-        + x680 * x2026 + x105 * x2029
-        + u3d
-            * (x1984 + x1985 + 2.0 * x1986 + x1987 + x1988
-                + mj * (2.0 * (x569 * x1492) + 2.0 * (x574 * x1386))) + u4d * x2030
-        + u5d * x2031 + u9d * x2032 + u10d * x2033 + u11d * x2034;
+            * (x1743 + x1744 + 2.0 * x1745 + x1746 + x1747
+                - mj * (2.0 * (x472 * x1232) + 2.0 * (x483 * x1270))) + u4d * x1793
+        + u5d * x1794 + u9d * x1795 + u10d * x1796 + u11d * x1797);
     dq[32usize] = mj
-        * (l7 * (x2 * x654 * x918 - x664 * x879 - x3 * x654 * x904) + x569 * x1522
-            + x2 * x574 * x1537 - x3 * x574 * x1532 + l7 * u1d * x1540
-            + l7 * u2d * x1576) + x680 * x1115 + x676 * x2063 + x1148 * x2037
-        + x680 * x2071 + x105 * x2077
+        * (x2 * x472 * x1350 - x3 * x472 * x1352 + x483 * x1338
+            - l7 * (x569 * x794 + x564 * x842) + x1823 + x1824) + x590 * x1025
+        - x588 * x1801 - x588 * x1057 - x590 * (x1023 + x1802 - x1803 + x1804)
+        + x89 * x1809
         + u3d
-            * (l7 * mj * (2.0 * (x574 * x654) - 2.0 * (x569 * x664)) + x677 * x680
-                + ij11 * x676 * x680 + 2.0 * (ij22 * x680 * x2037) + ij31 * x105 * x680)
-        + u4d * x2078 + u5d * x2079 + u9d * x2084 + u10d * x2085 + u11d * x2086;
+            * (l7 * mj * (2.0 * x1643 + 2.0 * (x483 * x569)) + x589 * x590
+                + ij11 * x588 * x590 - 2.0 * (ij22 * x588 * x590) + ij31 * x89 * x590)
+        + u4d * x1812 + u5d * x1814 + u9d * x1820 + u10d * x1821 + u11d * x1822;
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
-    dq[35usize] = x1 * x2 * fcl * x324 + u1d * x1168 + u2d * x600;
-    dq[36usize] = x0 * x3 * fcl * x324
-        + g
-            * (x2 * x599 - me * (x581 - x580) - mf * (x585 - x130) - mh * (x157 + x589)
-                - mj * (x595 - x594))
-        + x4
-            * (x1598 + x1599 + x1600 + x1601 + x1605 + x1606 + x6 * x2090
-                + x7 * (x1630 - x1627 - x1628 - x1629 - x2091)) + x5 * x1717
-        + mc * x62 * x1180
+    dq[35usize] = x376 - u1d * x573 + u2d * x515;
+    dq[36usize] = x0 * x3 * fcl * x312
+        - g * (x2 * x514 + mh * x507 + mj * x513 - me * x500 - mf * x503)
+        + mc * x54 * x1086
         + rr * md
             * (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32))
-                + rr * x2.powi(2i32) * x705 - rr * x3.powi(2i32) * x705)
-        + me * (x579 * x1191 + x7 * x122 * x1189) + mf * (x584 * x1197 + d3 * x7 * x1195)
-        + mh * (x588 * x1209 - l6 * x38 * x1207) + mj * (x593 * x1219 + x591 * x1217)
-        + x73 * x1664 + x38 * x77 * x1667 + x37 * x77 * x1668 + x572 * x1686
-        + x654 * x1688 + x95 * x1695 + u1d * x1223 + u2d * x1547 + u3d * x1699
-        - lam_1
-            * (x342 + x2 * x1158
-                + rf
-                    * (x1709 + 2.0 * x1710 + 3.0 * x1711 + x1853
-                        + x16.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x50 * ir0.powi(3i32)) + x2087
-                        + x2088
-                        + 3.0
-                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        - lam_5
-            * (x2 * (rf * x5 * x7 * x1714 - x32 - rf * x6 * x20 * ir0)
-                - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x31 - rr - x5 * (d1 + x33 - x34) - rf * x6 * x2089));
-    dq[37usize] = x1151 - x331 - x333 - x98 * x335 - x98 * x336 - x444 + x5 * x1855
-        + x4
-            * (x268 - x223 - x269 + x293 + x404 + x941 + x942 + x948 + x980 + x981 + x998
-                + x1721 + x1722 + x1723 + x6 * x2106
-                + x7 * (x1757 - x409 - x1755 - x1756 + x1758 - x2107)) + g * x3 * x1314
-        + mc * (x1580 + x62 * x1244) + me * (x1581 + x579 * x1257 + x7 * x122 * x1256)
-        + mf * (x1582 + x584 * x1267 + d3 * x7 * x1266)
-        + mh * (x821 * x1275 + x588 * x1285 - l6 * x38 * x1284)
-        + mj * (x918 * x1292 + x593 * x1301 + x591 * x1300) + x73 * x1800
-        + x38 * x73 * x1049 + x38 * x77 * x1802 + x37 * x73 * x1054 + x37 * x77 * x1803
-        + x561 * x1115 + x572 * x1821 + x657 * x1148 + x654 * x1823 + x98 * x1149
-        + x95 * x1829 - d5_flexible_rider * x446 * x922 - d5_flexible_rider * x446 * x924
-        + x1 * x2 * u1d * x1314 + x0 * x2 * u2d * x1554 + u3d * x1840
-        + u4d
-            * (2.0 * (mc * x57 * x62)
+                - rr * x2.powi(2i32) * x621 + rr * x3.powi(2i32) * x621)
+        + me * (x497 * x1095 + x7 * x107 * x1090)
+        - mh * (x505 * x1108 - l6 * x34 * x1110) - mj * (x509 * x1114 - x510 * x1116)
+        - x62 * x1473 + x470 * x1496 + x78 * x1503 + u1d * x1121 - u2d * x1358
+        - u3d * x1506
+        + lam_5
+            * (rf * x14 * x15 * ir0.powi(3i32) + x2 * (x28 - rf * x6 * x15 * ir0 - x1826)
+                + x3 * (rr - x27 + x44 - rf * x6 * x1519))
+        - mf * (x501 * x1102 + d3 * x7 * x1099) + x34 * x65 * x1476 + x33 * x65 * x1477
+        + x564 * x1498
+        + lam_1
+            * (x25 - x654
+                - rf
+                    * (2.0 * x1080 - 2.0 * x1515 - 5.0 * x1516 - x1646
+                        + x14.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x14.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
+                        + x1825
+                        - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
+        + x5 * x1522
+        + x4 * (x1400 + x1401 - x1402 + x1403 + x1413 + x1414 + x7 * x1828 + x6 * x1827);
+    dq[37usize] = -(x377 - x1059 - mc * (x1385 + x54 * x1137) + x62 * x1599
+        - x34 * x62 * x961 - x33 * x62 * x966 - x475 * x1025 - x470 * x1621
+        - x567 * x1057 - x81 * x1058 - x78 * x1629 + x1 * x2 * u1d * x1181
+        - x0 * x2 * u2d * x1181 - u3d * x1633
+        - u4d
+            * (2.0 * (mc * x49 * x54)
                 + x4
-                    * (2.0 * x227 + x228 + x280 + x281 - x447
-                        + x5
-                            * (if11 * (2.0 - 2.0 * x524)
-                                + x7.powi(2i32) * (-(2.0 * ie22) - 2.0 * if22))
-                        + x6 * (x452 - x451))
-                + x5 * (x449 - x224 - 2.0 * x225 - x453 + ie33 * x4 - x6 * x279)
-                + 2.0 * (me * x541 * x579) + 2.0 * (mf * x547 * x584)
-                + 2.0 * (mh * x588 * x1275) + 2.0 * (mj * x593 * x1292) + x76 * x683
-                + x73 * (x454 + x2092) + 2.0 * (ih22 * x38.powi(2i32) * x73 * x77)
-                + x37 * x73 * x685 + x37 * x77 * (x455 + x2093) + x561 * x687
-                + x572 * x2094 + 2.0 * (ij22 * x654 * x657) + x98 * x688 + x95 * x2096)
-        + u5d * x2097 + u7d * x2098 + u9d * x2101 + u10d * x2102 + u11d * x2103 - x2108
-        - lam_5
-            * (x2
-                * (x28 + x4 * (d1 + x33 + rf * x7 * (x2 * x5 * x7 * x1854 - x23))
-                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x2105);
+                    * (2.0 * x213 + x214 + x267 + x268 - x378 - x6 * (x382 - x383)
+                        - x5
+                            * (if11 * (2.0 * x448 - 2.0)
+                                + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
+                + 2.0 * (me * x490 * x497) + 2.0 * (mf * x121 * x501)
+                - 2.0 * (mh * x461 * x505) - 2.0 * (mj * x472 * x509) + x65 * x595
+                + x62 * (x385 + x1829) + x33 * x62 * x597 + x475 * x599 + x470 * x1831
+                + x81 * x600 + x78 * x1833 - 2.0 * (ih22 * x34.powi(2i32) * x62 * x65)
+                - x33 * x65 * (x386 + x1830) - 2.0 * (ij22 * x564 * x567)
+                - x5 * (x210 + 2.0 * x211 - x380 + x384 - ie33 * x4 + x6 * x266))
+        + u5d * x1834 + u7d * x1835 - u9d * x1838 - u10d * x1839 - u11d * x1840 + x1844
+        + me * (x1388 + x497 * x1149 - x7 * x107 * x1142)
+        + mf * (x1389 + x501 * x1158 - d3 * x7 * x1155)
+        + mh * (x1391 - x505 * x1166 + l6 * x34 * x1169)
+        + mj * (x1392 - x509 * x1177 + x510 * x1178) - x34 * x65 * x1601
+        - x33 * x65 * x1602 - x564 * x1623
+        + lam_5
+            * (rf * x2 * x3 * x4 * x6 * x7 * x1647
+                + x2
+                    * (x22 + x4 * (d1 + x29 + rf * x7 * (x1065 + x2 * x5 * x7 * x1647))
+                        - rf * x4 * x7 * x15 * ir0.powi(3i32))) + g * x3 * x1181
+        + x4
+            * (x209 - x255 + x256 - x280 + x342 - 2.0 * x856 - x857 + x889 + x890 + x908
+                + x1529 - x6 * x1841 - x7 * x1843) + x5 * x1649);
     dq[38usize] = 0.0;
-    dq[39usize] = x4
-        * (x6 * (x267 - x266 + x426 - x427 - x433 - x978 + x1865 + x1866 + x1877 + x2113)
-            + x7 * (x265 + x292 - x428 + x429 - x969 - x970 - x988 - x1868 - x2114))
+    dq[39usize] = -(x4
+        * (x6 * (x253 - x359 - x360 - x368 + x887 + x1648 - x1651 - x1657) - x7 * x1849)
         + me
-            * (x5 * x7 * x601 * x752 + x579 * x1331 + x6 * x122 * x746
-                + x7 * x122 * x1329 - g * (x633 + x3 * x5 * x7 * x601))
+            * (x497 * x1194 - x6 * x107 * x640 + x7 * x107 * x1190
+                - x5 * x7 * x107 * x668 - g * x543)
         + mf
-            * (d3 * (x7 * (x1337 - x1338 - x5 * x774) + x6 * x770) + x584 * x1342
-                - x2115) + x5 * x1898 + u1d * x1347 + u2d * x1561 + u3d * x1888
+            * (d3 * (x7 * (x1197 - x1198 - x5 * x689) - x6 * x677) + x501 * x1205
+                + x1850) + x5 * x1679 - x1851 + x1852
         + u4d
             * (x4 * x7
-                * (x4 * x6 * (2.0 * ie22 - ie11 - 2.0 * if11 + 2.0 * if22) - x277
-                    - 2.0 * x278)
+                * (x264 + 2.0 * x265
+                    + x4 * x6 * (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22))
                 + me
-                    * (2.0 * (x5 * x7 * x579 * x601) + 2.0 * (x6 * x7 * x122.powi(2i32)))
-                + d3 * mf * x7 * (2.0 * x33 - 2.0 * (x5 * x584))) + u5d * x2109
-        + u7d * x2110 - x2116
-        - lam_5
-            * (x2 * x5 * x1897 - rf * x19 * x51 * ir0.powi(3i32)
-                - x3 * (x33 + rf * (x6 * x2111 - x2112)));
+                    * (2.0 * (x5 * x7 * x107 * x497) - 2.0 * (x6 * x7 * x107.powi(2i32)))
+                - d3 * mf * x7 * (2.0 * x29 - 2.0 * (x5 * x501))) - u5d * x1845
+        + u7d * x1846 + x1853
+        + lam_5
+            * (rf * x11 * x15 * ir0.powi(3i32) - x2 * x5 * x1678
+                - x3 * (x29 + rf * (x1847 + x1848))) - u3d * x1669);
     dq[40usize] = 0.0;
-    dq[41usize] = g * (-(l6 * mh * x1366) - mj * (x3 * x1392 + x2 * x1394)) - x457 - x458
-        + d5_flexible_rider
-            * (d5_flexible_rider * x38 * x343 * x922
-                - d5_flexible_rider * x38 * x73 * x924)
-        + x37 * x77 * (x1046 - x1048 + x1924 + x1925 + x1926)
-        + mh * (l6 * (-(x38 * x343 * x821) - x37 * x813 - x38 * x1368) + x588 * x1370)
-        + mj * (x918 * x1392 + x593 * x1445 + x904 * x1394 + x591 * x1438) + x73 * x1918
-        + x38 * x77 * x1923 + x38 * x76 * x1054 + x2140 + x572 * x1962 + x2141
-        + x654 * x1974 + x2142 + x95 * x1980 - d5_flexible_rider * x328 * x1450
-        - d5_flexible_rider * x328 * x1452 + u1d * x1458 + u2d * x1565 + u3d * x1995
+    dq[41usize] = x34 * x65 * x1878
+        + mh * (l6 * (x34 * x62 * x728 + x33 * x734 - x34 * x1222) + x505 * x1220)
+        + mj * (x826 * x1236 + x509 * x1280 + x841 * x1237 - x510 * x1288) - x62 * x1684
+        - x1879 - x470 * x1723 - x1880 - x78 * x1739 - u1d * x1292 + u2d * x1372
+        - u3d * x1755
         + u4d
-            * (x38 * x76 * (2.0 * x304 + 2.0 * x684)
-                + l6 * mh * (2.0 * (l6 * x37 * x38) - 2.0 * (x38 * x343 * x588))
-                + mj * (2.0 * (x593 * x1392) + 2.0 * (x591 * x1394))
-                + 2.0 * (ih22 * x37 * x38 * x77.powi(2i32)) + x2120 + x2121 + 2.0 * x2122
-                + x2123 + x2124) + u5d * x2130 + u9d * x2133 + u10d * x2136
-        + u11d * x2139;
-    dq[42usize] = x2140 - x457 - x458 + x2141 + x2142
-        + mj
-            * (x918 * x1494 + x593 * x1489 + x904 * x1393 + x591 * x1486
-                - g * (x3 * x1494 + x2 * x1393) + x1 * u1d * x1496 + x0 * u2d * x1573)
-        + x572 * x2025 + x654 * x2026 + x95 * x2029 + u3d * x2030
+            * (x34 * x65 * (2.0 * x293 - x596 + x33 * x65 * (2.0 * ih22 - ih33))
+                + l6 * mh * (2.0 * (x34 * x62 * x505) + 2.0 * (l6 * x33 * x34))
+                + mj * (2.0 * (x509 * x1236) + 2.0 * (x510 * x1237)) - x1857 - x1858
+                + 2.0 * x1859 - x1860 - x1861) + u5d * x1867 - u10d * x1873
+        - u11d * x1876 - x1881 + x564 * x1733 + u9d * x1870 - x33 * x65 * x1776
+        - g * (mj * (x3 * x1236 - x2 * x1237) - x1877);
+    dq[42usize] = -(x1879 + x1880 + x1881 + x470 * x1787 + x78 * x1791 + u3d * x1793
         + u4d
-            * (x2120 + x2121 + 2.0 * x2122 + x2123 + x2124
-                + mj * (2.0 * (x593 * x1494) + 2.0 * (x591 * x1393))) + u5d * x2143
-        + u9d * x2144 + u10d * x2145 + u11d * x2146;
-    dq[43usize] = mj
-        * (l7 * (x41 * x84 * x904 - x657 * x918) + x593 * x1537 + x591 * x1532 - x2155
-            + x2156 + x2157) + x654 * x1115 + x572 * x2063 + x1148 * x1528 + x654 * x2071
-        + x95 * x2077 + u3d * x2078
+            * (x1857 + x1858 - 2.0 * x1859 + x1860 + x1861
+                - mj * (2.0 * (x509 * x1235) + 2.0 * (x176 * x510))) + u5d * x1882
+        + u9d * x1883 + u10d * x1884 + u11d * x1886 - x564 * x1788
+        - mj
+            * (x826 * x1235 + x509 * x1320 + x176 * x841 + x510 * x1321
+                - x1 * u1d * x1307 + x0 * u2d * x1307 + g * (x557 - x3 * x1235)));
+    dq[43usize] = -(mj
+        * (l7 * (x567 * x826 + x37 * x70 * x841) + x509 * x1350 - x510 * x1352 - x1897
+            - x1898 + x1899) + x564 * x1900 + x470 * x1801 + x470 * x1057 - x78 * x1809
+        - u3d * x1812
         + u4d
-            * (l7 * mj * (2.0 * (x41 * x84 * x591) - 2.0 * (x593 * x657)) + x654 * x687
-                + ij11 * x572 * x654 + 2.0 * (ij22 * x654 * x1528) + ij31 * x95 * x654)
-        + u5d * x2147 + u9d * x2152 + u10d * x2153 + u11d * x2154;
+            * (x564 * (2.0 * x307 + 2.0 * x598 - 2.0 * x1887)
+                + l7 * mj * (2.0 * (x509 * x567) + 2.0 * (x37 * x70 * x510)))
+        - u5d * x1888 - u9d * x1894 - u10d * x1895 + u11d * x1896);
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
-    dq[46usize] = u1d * x1169
-        - fcl * (d5_lateral * (x0 * x4 - x1 * x3 * x5) - d4_lateral * x64) + u2d * x632;
-    dq[47usize] = x1588 - x444 - x1589 - x2108
+    dq[46usize] = -(fcl * (d5_lateral * (x0 * x4 - x1 * x3 * x5) - d4_lateral * x56)
+        + u1d * x575 - u2d * x542);
+    dq[47usize] = -(x377 + x1408 - x1409 + x1844
         + g
-            * (-(mc * x3 * x57) - me * x3 * x2158 - mf * x3 * x2159 - x3 * mh * x2160
-                - x3 * mj * x2161) + u3 * x3 * (-x1585 - x1586 - x1587 - x1715)
-        + x6 * (x1627 + x1628 + x1629 - x1630 + x2091) + x7 * x2090
-        + mc * (u3 * x60 * x1175 + x68 * x1178) + me * (u3 * x604 * x1186 + x606 * x1189)
-        + mf * (u3 * x132 * x1192 + x135 * x1195)
-        + mh * (u3 * x615 * x1203 + x618 * x1207)
-        + mj * (u3 * x628 * x1212 + x631 * x1217) + x37 * x1667 - x38 * x1668
-        + x42 * x84 * x1686 + x41 * x84 * x1688 + x88 * x1695 + x1 * x2 * u1d * x1229
-        + x0 * x2 * u2d * x1548 + u3d * x1700
-        - lam_4 * (rf * (x2 * x16 * x19 * ir0.powi(3i32) - x1162) + rf * x5 * x7 * x2089)
-        - lam_5 * (x2 * (x28 - x4 * x52) - rf * x3 * x4 * x7 * x2089);
-    dq[48usize] = x395 + x398 - x399 - x402
-        - fcl * (d5_lateral * (x66 - x65) - d4_lateral * x63)
-        + g
-            * (-(mc * x2 * x351) - me * x2 * x1315 - mf * x2 * x352 - x2 * mh * x1316
-                - x2 * mj * x1317)
-        + mj
-            * (x628 * x1296 + x631 * x879 + x631 * x1300 + x904 * x1317 + u10d * x2164
-                + l7 * u11d * x2165)
-        + x6 * (x409 + x1755 + x1756 - x1757 - x1758 + x2107) + x7 * x2106
-        + mc * (x68 * x693 + x60 * x1240 + x68 * x1243 + x351 * x699)
-        + me * (x604 * x1251 + x606 * x733 + x606 * x1256 + x746 * x1315)
-        + mf * (x132 * x1261 + x135 * x763 + x135 * x1266 + x352 * x770)
-        + mh * (x615 * x1278 + x618 * x798 + x618 * x1284 + x813 * x1316) + x37 * x1802
-        - x38 * x1803 + x42 * x84 * x1821 + x41 * x84 * x1823 + x88 * x1829 + u1d * x1318
-        + u2d * x1555 + u3d * x1843 + u4d * x2097
-        + u5d
-            * (mc * (2.0 * x460 + 2.0 * (x68 * x351))
-                + mf * (2.0 * x461 + 2.0 * (x135 * x352))
-                + me * (2.0 * x1841 + 2.0 * (x606 * x1315))
-                + mh * (2.0 * (x615 * x618) + 2.0 * (x618 * x1316))
-                + mj * (2.0 * (x628 * x631) + 2.0 * (x631 * x1317)))
-        + me * x5 * x7 * u7d * x2162 + u9d * x2163
+            * (mc * x3 * x49 + me * x3 * x490 + mf * x3 * x121 + x3 * mh * x527
+                - x3 * mj * x540) + u3 * x3 * x1901 + x6 * x1828
+        - mf * (x1390 + u3 * x118 * x1100) - mj * (u3 * x537 * x1112 - x540 * x1116)
+        + x33 * x1476 - x34 * x1477 - x38 * x70 * x1496 + x37 * x70 * x1498 + x73 * x1503
+        + x1 * x2 * u1d * x1125 - x0 * x2 * u2d * x1125 - u3d * x1507
+        + lam_5 * (x2 * (x22 + x4 * x43) + rf * x3 * x4 * x7 * x1519)
+        + mc * (x1386 + u3 * x52 * x1084) + me * (x1387 - u3 * x516 * x1093)
+        + mh * (u3 * x524 * x1106 - x527 * x1110)
+        - lam_4 * (x1826 + rf * (x1067 - x2 * x14 * x15 * ir0.powi(3i32))) - x7 * x1827);
+    dq[48usize] = -(x345 + x346 - x347 + x348
+        - fcl * (d5_lateral * x57 + d4_lateral * x55) + x6 * x1843
+        + mj * (x540 * x794 - x540 * x1178 - x537 * x841 + x537 * x1173) + x33 * x1601
+        - x34 * x1602 - x38 * x70 * x1621 + x37 * x70 * x1623 + x73 * x1629 + u1d * x1182
+        + u2d * x1363 - u3d * x1634 + u4d * x1834
         - x2 * lam_1
-            * (x583 - x31
+            * (x27 - x117
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x1853 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x5 * x2104))
+                        * (2.0 * x17 + 5.0 * x1646 - ir0.powi(3i32)
+                            - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) + x5 * x1066))
         - lam_4
-            * (x4 * (x34 - d1 - x33 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x2166 - d2)) - x3 * lam_5 * (x5 * x52 + x4 * (d2 - x2166));
+            * (x4 * (d1 + x29 + x30 - rf * x2.powi(2i32) * x7 * x15 * ir0.powi(3i32))
+                + x5 * x1903) + mc * (x1523 + x1524 - x49 * x615 + x52 * x1136)
+        + me * (x1525 + x1526 - x516 * x1148 - x490 * x661)
+        + mf * (x1527 + x1528 - x118 * x1157 - x121 * x685)
+        - mh * (x524 * x1163 + x524 * x734 + x527 * x1902)
+        - x3 * lam_5 * (x44 - x4 * x1903) - x7 * x1841
+        - g
+            * (mc * x2 * x52 + me * x2 * x516 + mf * x2 * x118 + x2 * mh * x524
+                + x2 * mj * x537));
     dq[49usize] = 0.0;
-    dq[50usize] = x7
-        * (x267 - x266 + x426 - x427 - x433 - x978 + x1865 + x1866 + x1877 + x2113
-            - d3 * mf * g * x2 * x4)
-        + x6 * (x428 - x265 - x292 - x429 + x969 + x970 + x988 + x1868 + x2114)
-        + me
-            * (x7 * x122 * (x5 * x733 + x4 * x746) + x604 * x1325 + x606 * x1329 - x2169)
-        + mf * (d3 * x7 * (x5 * x763 + x4 * x770) + x132 * x1335 + x135 * x1339)
-        + u1d * x1348 + u2d * x1562 + u3d * x1889 + u4d * x2109
-        + u5d
+    dq[50usize] = -(x7
+        * (x253 - x359 - x360 - x368 + x887 + x1648 - x1651 - x1657
+            + d3 * mf * g * x2 * x4) + x6 * x1849
+        + mf * (d3 * x7 * (x5 * x685 - x4 * x677) - x118 * x1202 - x121 * x1199)
+        - u1d * x1208 - u2d * x1369 + u3d * x1671 - u4d * x1845
+        - u5d
             * (x6 * x7 * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22)
-                + me * x7 * x122 * (2.0 * (x5 * x604) + 2.0 * (x4 * x606))
-                + d3 * mf * x7 * (2.0 * x1844 + 2.0 * (x4 * x135))) + u7d * x2167 - x2170
-        - lam_4 * (rf * x2 * x19 * x51 * ir0.powi(3i32) + x5 * x2168)
-        + x3 * x4 * lam_5 * x2168;
+                + me * x7 * x107 * (2.0 * (x5 * x516) - 2.0 * (x4 * x490))
+                - d3 * mf * x7 * (2.0 * x1635 - 2.0 * x1636)) - u7d * x1904 + x1906
+        - lam_4 * (rf * x2 * x11 * x15 * ir0.powi(3i32) - x5 * x1678)
+        - x3 * x4 * lam_5 * x1678
+        - me * (x1650 - x7 * x107 * (x5 * x661 - x4 * x640) + x516 * x1191 - x1905));
     dq[51usize] = 0.0;
-    dq[52usize] = g * (-(x2 * l6 * mh * x38 * x77) - x2 * mj * x1460) - x462 - x463
-        + x37 * (x1053 - x1050 - x1051 - x1052 + x1919 + x1920 + x1921 - x1922)
-        + x38 * (x1048 - x1046 - x1924 - x1925 - x1926)
+    dq[52usize] = -(x33 * x1878 + x34 * x1776
         + mh
-            * (x615 * x1361 + l6 * x38 * x343 * x798 + x618 * x1368
-                + l6 * x38 * x77 * x813)
-        + mj * (x628 * x1416 + x879 * x1459 + x631 * x1438 + x904 * x1460) + x2187
-        + x42 * x84 * x1962 + x2188 + x41 * x84 * x1974 + x2189 + x88 * x1980
-        + u1d * x1461 + u2d * x1566 + u3d * x2003 + u4d * x2130
+            * (x524 * x1216 - l6 * x34 * x62 * x711 - l6 * x34 * x65 * x734
+                + x527 * x1222)
+        + mj * (x537 * x1256 - x794 * x1293 - x540 * x1288 - x841 * x1294) + x1924
+        + x38 * x70 * x1723 + x1925 + x37 * x70 * x1733 + x1926 - x73 * x1739
+        + u1d * x1295 + u2d * x1373 - u3d * x1764 - u4d * x1867
         + u5d
-            * (x37 * x38 * (2.0 * ih33 - 2.0 * ih22)
-                + mh * (2.0 * (l6 * x38 * x343 * x615) + 2.0 * (l6 * x38 * x77 * x618))
-                + mj * (2.0 * (x628 * x1459) + 2.0 * (x631 * x1460)) + x2173 + x2174
-                + 2.0 * x2175 + x2176 + x2177) + u9d * x2180 + u10d * x2183
-        + u11d * x2186;
-    dq[53usize] = x2187 - x462 - x463 + x2188 + x2189
-        + mj
-            * (x628 * x1481 + x879 * x1497 + x631 * x1486 + x904 * x1498 - g * x2 * x1498
-                + u1d * x1499 + u2d * x1574) + x42 * x84 * x2025 + x41 * x84 * x2026
-        + x88 * x2029 + u3d * x2031 + u4d * x2143
+            * (x33 * x34 * (2.0 * ih22 - 2.0 * ih33)
+                + mj * (2.0 * (x537 * x1293) + 2.0 * (x540 * x1294)) + x1909
+                + 2.0 * x1910 - x1911
+                - mh * (2.0 * x1756 - 2.0 * (l6 * x34 * x62 * x524)) - x1912 - x1913)
+        + u9d * x1916 + u10d * x1919 + u11d * x1922 - g * (x1923 + x2 * mj * x1294));
+    dq[53usize] = -(x1924 + x1925 + x1926 + x38 * x70 * x1787 + x37 * x70 * x1788
+        - x73 * x1791 + u3d * x1794 + u4d * x1882
         + u5d
-            * (x2173 + x2174 + 2.0 * x2175 + x2176 + x2177
-                + mj * (2.0 * (x628 * x1497) + 2.0 * (x631 * x1498))) + u9d * x2190
-        + u10d * x2191 + u11d * x2192;
-    dq[54usize] = mj
-        * (x628 * x1522 + l7 * x657 * x879 + x631 * x1532 + l7 * x904 * x1126 - x2199
-            + u1d * x1541 + u2d * x1577)
-        + x41 * x84 * (x1111 + x1112 - x1114 + x2068 + x2069 - x2070) + x42 * x84 * x2063
-        + x42 * x361 * x1148 + x88 * x2077 + u3d * x2079 + u4d * x2147
-        + u5d
-            * (x41 * x84 * (2.0 * x318 + 2.0 * x689 + 2.0 * (ij22 * x42 * x361))
-                + mj * (2.0 * (l7 * x628 * x657) + 2.0 * (l7 * x631 * x1126)))
-        + u9d * x2196 + u10d * x2197 + u11d * x2198;
+            * (x1909 + 2.0 * x1910 - x1911 - x1912 - x1913
+                + mj * (2.0 * (x537 * x1316) - 2.0 * (x540 * x1308))) + u9d * x1927
+        + u10d * x1928 + u11d * x1929
+        - mj
+            * (x794 * x1316 - x540 * x1321 - x537 * x1313 - x841 * x1308 - u1d * x1324
+                - u2d * x1380 - g * x2 * x1308));
+    dq[54usize] = -(mj
+        * (l7 * x567 * x794 - x537 * x1338 + x540 * x1352 + l7 * x564 * x841 + x1936
+            - u1d * x1354 - u2d * x1382) + x38 * x70 * x1937 + x73 * x1809 - u3d * x1814
+        - u4d * x1888
+        - u5d
+            * (mj * (2.0 * x1813 + 2.0 * (l7 * x537 * x567))
+                - x37 * x70 * (2.0 * x308 - x602 - x38 * x70 * (ij11 - 2.0 * ij22)))
+        - u9d * x1933 - u10d * x1934 - u11d * x1935 - x37 * x70 * x1900);
     dq[55usize] = 0.0;
     dq[56usize] = 0.0;
     dq[57usize] = 0.0;
-    dq[58usize] = id22 * (x2 * u3d - u3 * x3 * x209);
+    dq[58usize] = -(id22 * (u3 * x3 * x194 - x2 * u3d));
     dq[59usize] = 0.0;
     dq[60usize] = 0.0;
     dq[61usize] = 0.0;
@@ -8193,73 +7387,72 @@ pub fn dynamics_jacobian(
     dq[65usize] = 0.0;
     dq[66usize] = 0.0;
     dq[67usize] = 0.0;
-    dq[68usize] = u1d * x1170 + u2d * x635;
-    dq[69usize] = x1633 + x1634 - x1635 + x1644 - x2116
-        + u3 * (x1631 - x1632 + x1642 + x1643)
-        + me
-            * (x7 * (x5 * x122 * x1189 - u3 * x4 * x122 * x1186) + x6 * x122 * x1191
-                - g * x16 * x122)
-        + mf * (d3 * (x7 * (x5 * x1195 - u3 * x4 * x1192) + x6 * x1197) - x2115)
-        + u1d * x1233 + u2d * x1550 + u3d * x1703
-        - rf * x4 * lam_4 * (x6 * x1714 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32))
-        - lam_5
-            * (d3 * x20
+    dq[68usize] = -(u1d * x577 + u2d * x545);
+    dq[69usize] = x1443 - x1444 - x1445 + x1454 + x1851 - x1852 - x1853
+        + u3 * (x1441 - x1442 - x1452 + x1453) + u3d * x1509
+        + lam_5
+            * (d3 * x15
                 + rf
-                    * (-(x20 * x51 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
-                        - x10 * x50 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
-    dq[70usize] = x1760 + x1761 - x1762 - x2170 + x7 * x205 * x2201 + x6 * x394 * x2202
-        + me
-            * (x7
-                * (x4 * (x122 * x746 - x122 * x1251) + x5 * (x122 * x1256 + x122 * x733))
-                - x2169 + x6 * x122 * x1257)
-        + mf
-            * (d3
-                * (x7
-                    * (x4 * (x765 - x768 - x1260)
-                        + x5 * (x759 + x761 + x1263 + x1264 - x1265)) + x6 * x1267)
-                - d3 * g * x2 * x4 * x7) + if11 * (x1774 - x1743 + x1775) + u1d * x1320
-        + u2d * x1557 + u3d * x1846 + u4d * x2098 + me * x5 * x7 * u5d * x2162
+                    * (x11 * x15 * ir0 + x5 * x14 * x15 * ir0.powi(3i32)
+                        - x10 * x14 * ir0 - x10 * x14 * x15.powi(2i32) * ir0.powi(3i32)))
+        - rf * x4 * lam_4 * (x6 * x1519 - x2 * ir0 - x3 * x14 * x15 * ir0.powi(3i32))
+        - mf * (x1850 + d3 * (x7 * (u3 * x4 * x1100 + x5 * x1099) + x6 * x1102))
+        - me
+            * (x7 * (u3 * x4 * x107 * x1093 - x5 * x107 * x1090) - x6 * x107 * x1095
+                + g * x14 * x107);
+    dq[70usize] = x1560 + x1561 + x1562 - x1906 + u1d * x1184 + u2d * x1365 - u3d * x1638
+        - u4d * x1835
         - lam_4
             * (d3 * x5 * x7
                 + rf
-                    * (x5 * (x1162 + x1163)
-                        + x2 * x4.powi(2i32) * x7
-                            * (x6 * x1854 - x3 * x19 * ir0.powi(3i32))))
-        - x4 * lam_5
-            * (rf
-                * (x2 * x7
-                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
-                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
-                - x130);
-    dq[71usize] = 0.0;
-    dq[72usize] = x1870 - x430 - x431 + x1871 + x1872 + x1882 + x1883
-        + me
-            * (x6 * (x5 * x122 * x746 - x4 * x122 * x733 + x122 * x1331)
-                + x7 * (x5 * x122 * x1329 - x122 * x752 - x4 * x122 * x1325)
-                - g * x51 * x122)
-        + mf
+                    * (x2 * x4.powi(2i32) * x7 * (x6 * x1647 - x3 * x15 * ir0.powi(3i32))
+                        + x5 * (x1067 - x1068)))
+        + x4 * lam_5
+            * (x116
+                + rf
+                    * (x17
+                        + x2 * x7
+                            * (x5 * x15 * ir0.powi(3i32) - x1938
+                                - x10 * x15.powi(2i32) * ir0.powi(3i32))
+                        - x3 * x6 * x15 * ir0)) + if11 * (x199 - x1573 - x1574)
+        - mf
             * (d3
-                * (x6 * (x5 * x770 - x4 * x763 + x1340 + x1341)
-                    + x7 * (x133 - x772 - x773 + x5 * x1339 - x4 * x1335))
-                - d3 * g * x51) + u1d * x1350 + u2d * x1563 + u3d * x1890 + u4d * x2110
-        + u5d * x2167
+                * (x6 * x1158
+                    - x7 * (x4 * (x672 - x675 + x1156) + x5 * (x684 + x1153 + x1154)))
+                + d3 * g * x2 * x4 * x7)
+        - me
+            * (x1905
+                + x7
+                    * (x4 * (x107 * x1148 - x107 * x640)
+                        + x5 * (x107 * x661 - x107 * x1142)) + x6 * x107 * x1149)
+        - x6 * x190 * x1940 - x7 * x190 * x1939;
+    dq[71usize] = 0.0;
+    dq[72usize] = -(x363 - x364 - x1654 - x1655 + x1663 - x1664
+        - me
+            * (x6 * (x4 * x107 * x661 + x5 * x107 * x640 - x107 * x1194)
+                - x7 * (x4 * x107 * x1191 + x5 * x107 * x1190 - x107 * x668)
+                + g * x11 * x107)
+        - mf
+            * (d3 * g * x11
+                + d3
+                    * (x6 * (x4 * x685 + x5 * x677 - x1203 - x1204)
+                        + x7 * (x119 - x687 - x688 - x4 * x1202 - x5 * x1199)))
+        + u2d * x1370 - u3d * x1672 + u4d * x1846 - u5d * x1904
         - lam_1
-            * (x342
-                + rf
-                    * (x1709 + x1853 + x2087 + x2088 + x51.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x51.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x51 * ir0)
-                        + 3.0 * (x19 * x20 * x51.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x51 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x51.powi(2i32) * ir0.powi(5i32))))
-        - x4 * lam_4
-            * (rf * (x2112 + x6 * x1896 - x3 * x19 * x51 * ir0.powi(3i32)) - x33)
+            * (x25
+                - rf
+                    * (2.0 * x1080 - x1646 + x1825 + x11.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x11.powi(2i32) * ir0)))
+        - x4 * lam_4 * (x29 + rf * (x1847 + x1848 - x3 * x11 * x15 * ir0.powi(3i32)))
         - lam_5
-            * (d3 * x357
-                + rf
-                    * (-(x16 * x20 * ir0) - x5 * x19 * x51 * ir0.powi(3i32)
-                        - x10 * x13 * ir0 - x10 * x19 * x20 * x51 * ir0.powi(3i32)));
+            * (x24
+                - rf
+                    * (x14 * x15 * ir0 + x5 * x11 * x15 * ir0.powi(3i32)
+                        - x10 * x11 * ir0 - x10 * x11 * x15.powi(2i32) * ir0.powi(3i32)))
+        + u1d * x1210);
     dq[73usize] = 0.0;
     dq[74usize] = 0.0;
     dq[75usize] = 0.0;
@@ -8267,341 +7460,314 @@ pub fn dynamics_jacobian(
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
     dq[79usize] = 0.0;
-    dq[80usize] = rf
-        * (lam_4 * (-x23 - x16.powi(2i32) * x19 * ir0.powi(3i32))
-            - x4 * x7 * x16 * x19 * lam_5 * ir0.powi(3i32))
-        + if22 * (x1626 + x1639 + x16 * u3d);
-    dq[81usize] = x2107
+    dq[80usize] = -(rf
+        * (x4 * x7 * x14 * x15 * lam_5 * ir0.powi(3i32)
+            - lam_4 * (x1065 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+        - if22 * (x1436 - x1450 + x14 * u3d));
+    dq[81usize] = -(x1842
         + x7
             * (rf
                 * (x4
                     * (x2
-                        * (-(x16 * x19 * lam_4 * ir0.powi(3i32))
-                            - x4 * x7 * x19 * lam_5 * ir0.powi(3i32)) + x3 * lam_4 * ir0)
-                    + x5 * lam_5 * ir0) + if22 * (x2 * x4 * u3d + x5 * u4d));
+                        * (x14 * x15 * lam_4 * ir0.powi(3i32)
+                            + x4 * x7 * x15 * lam_5 * ir0.powi(3i32)) - x3 * lam_4 * ir0)
+                    - x5 * lam_5 * ir0) - if22 * (x2 * x4 * u3d + x5 * u4d)));
     dq[82usize] = 0.0;
-    dq[83usize] = rf
-        * (x4 * lam_5 * (-(x6 * ir0) - x7 * x19 * x51 * ir0.powi(3i32))
-            + lam_4 * (-(x357 * ir0) - x16 * x19 * x51 * ir0.powi(3i32)))
-        + if22 * (x255 - x4 * x6 * u4d - x7 * u5d + x1867 + x1878 + x1879 + u3d * x51);
+    dq[83usize] = -(rf
+        * (x4 * lam_5 * (x6 * ir0 - x7 * x11 * x15 * ir0.powi(3i32))
+            - lam_4 * (x1938 + x11 * x14 * x15 * ir0.powi(3i32)))
+        + if22 * (x11 * u3d + x4 * x6 * u4d + x7 * u5d - x242 + x1658 + x1659 + x1660));
     dq[84usize] = 0.0;
     dq[85usize] = 0.0;
     dq[86usize] = 0.0;
     dq[87usize] = 0.0;
     dq[88usize] = 0.0;
     dq[89usize] = 0.0;
-    dq[90usize] = u1d * x1171 + u2d * x647;
-    dq[91usize] = x1660 + x1661 + x1662 + x1663
-        + g * (l6 * mh * x639 - mj * (x2203 + x2204))
-        + l6 * mh * (-(u3 * x38 * x77 * x1203) - x37 * x1209 - x38 * x73 * x1207)
-        + mj * (u3 * x642 * x1212 + x186 * x1219 + x645 * x1217) + x2205 - x2206
-        + u1d * x1236 + u2d * x1551 + u3d * x1706;
-    dq[92usize] = x1795 + x1796 + x1797 + x1798 + x1799
-        + mj
-            * (x642 * x1296 + x645 * x879 + x186 * x1301 + x645 * x1300 + x904 * x1321
-                - g * x2 * x1321 + u10d * x2207 + l7 * u11d * x2208)
-        + mh
-            * (l6
-                * (x38 * x73 * (x797 - x794 - x1281 + x1282 + x1283) - x38 * x77 * x1278
-                    - x37 * x1285 - x38 * x76 * x813) + g * x2 * l6 * x38 * x76) + x2209
-        - x2210 + u1d * x1322 + u2d * x1558 + u3d * x1849 + u4d * x2101 + u5d * x2163
-        + u9d
-            * (l6.powi(2i32) * mh * x38 * x73 * (2.0 * x636 + 2.0 * x800)
-                + mj * (2.0 * (x642 * x645) + 2.0 * (x645 * x1321)));
+    dq[90usize] = -(u1d * x579 - u2d * x556);
+    dq[91usize] = -(x1469 + x1470 + x1471 - x1472
+        + l6 * mh * (u3 * x34 * x65 * x1106 - x34 * x62 * x1110 - x33 * x1108)
+        - mj * (x173 * x1114 - x553 * x1116 - u3 * x550 * x1112) - x1943 - x1944
+        + u1d * x1130 - u2d * x1361 + u3d * x1512 - g * (x1877 + mj * (x1941 + x1942)));
+    dq[92usize] = -(x1594 - x1595 + x1596 - x1597 - x1598
+        - l6 * mh * (x34 * x65 * (x729 + x730 - x1162) + x34 * x62 * x1902 - x33 * x1166)
+        + mj * (x550 * x1945 + x553 * x794 + x173 * x1177 - x553 * x1178) - x1946 - x1947
+        + u1d * x1185 + u2d * x1366 + u3d * x1641 - u4d * x1838
+        - g * (x1923 - x2 * mj * x550));
     dq[93usize] = 0.0;
     dq[94usize] = 0.0;
     dq[95usize] = 0.0;
-    dq[96usize] = x1913 + x1914 + x1915 + x1916 + x1917
+    dq[96usize] = -(x1680 + x1681 + x1682 + x1683
         + mj
-            * (x642 * x1416 + x879 * x1462 + x186 * x1445 + x374 * x918 + x645 * x1438
-                + x904 * x1463 - g * (x177 * x669 + x167 * x1455) + u10d * x2213
-                + l7 * u11d * x2217)
-        + d5_flexible_rider
-            * (d5_flexible_rider * x37 * x1450 - d5_flexible_rider * x38 * x922)
-        + mh
-            * (l6
-                * (x38 * x821 - x37 * x77 * x798 - x38 * x77 * x1361 - x37 * x1370
-                    - x37 * x73 * x813 - x38 * x73 * x1368) + g * l6 * x669) + x2218
-        - x2219 + u1d * x1466 + u2d * x1567 + u3d * x2006 + u4d * x2133 + u5d * x2180
+            * (x173 * x1280 + x181 * x826 - x553 * x1288 - x841 * x1299 - x550 * x1256
+                + x794 * x1297 - g * (x1948 - x164 * x584) - l7 * u11d * x1955
+                - u10d * x1951) + x1956 - x1957 + u1d * x1301 - u2d * x1374 + u3d * x1767
+        + u5d * x1916
         + u9d
             * (l6.powi(2i32) * mh
-                * (2.0 * (x37 * x38 * x77.powi(2i32)) - 2.0 * (x37 * x38)
-                    + 2.0 * (x37 * x38 * x73.powi(2i32)))
-                + mj
-                    * (2.0 * (x186 * x374) + 2.0 * (x642 * x1462)
-                        + 2.0 * (x645 * x1463)));
+                * (2.0 * (x33 * x34) - 2.0 * (x33 * x34 * x65.powi(2i32))
+                    - 2.0 * (x33 * x34 * x62.powi(2i32)))
+                - mj
+                    * (2.0 * (x173 * x181) - 2.0 * (x550 * x1297)
+                        - 2.0 * (x553 * x1299))) - u4d * x1870
+        - mh
+            * (l6
+                * (x33 * x62 * x734 - x34 * x62 * x1222 - x33 * x1220 + x34 * x728
+                    - x33 * x65 * x711 - x34 * x65 * x1216) - g * l6 * x584)
+        - d5_flexible_rider
+            * (d5_flexible_rider * x33
+                * (k9 * stiffness_factor * x33 - u9 * c9 * damping_factor * x34)
+                - d5_flexible_rider * x34
+                    * (k9 * stiffness_factor * x34 + u9 * c9 * damping_factor * x33)));
     dq[97usize] = mj
-        * (x642 * x1481 + x879 * x1500 + x186 * x1489 + x380 * x918 + x645 * x1486
-            + x904 * x1501 - g * (x378 * x672 + x198 * x669) + u1d * x1504 + u2d * x1575
-            + u9d * (2.0 * (x186 * x380) + 2.0 * (x642 * x1500) + 2.0 * (x645 * x1501))
-            + u10d * x2220 + l7 * u11d * x2221) + x2222 - x2223 + u3d * x2032
-        + u4d * x2144 + u5d * x2190;
-    dq[98usize] = mj
-        * (x642 * x1522 + l7 * x41 * x879 * x1525 + x186 * x1537 + l7 * x41 * x88 * x918
-            + x645 * x1532 + l7 * x41 * x904 * x1535
-            - g * l7 * x41 * (x39 * x669 - x40 * x672) + u1d * x1544 + u2d * x1578)
-        + x2227 + x2228 + u3d * x2084 + u4d * x2152 + u5d * x2196
-        + u9d
-            * (x2224
-                + mj
-                    * (2.0 * (l7 * x41 * x88 * x186) + 2.0 * (l7 * x41 * x642 * x1525)
-                        + 2.0 * (l7 * x41 * x645 * x1535))) + u10d * x2225
-        + u11d * x2226;
+        * (x550 * x1313 - x173 * x1320 - x328 * x826 - x553 * x1321 + x841 * x1315
+            - x794 * x1318 + g * (x1948 - x156 * x584) - u2d * x1381 - u10d * x1958
+            + l7 * u11d * x1959 + u1d * x1326
+            + u9d * (2.0 * (x173 * x328) - 2.0 * (x550 * x1318) - 2.0 * (x553 * x1315)))
+        - x1960 + x1961 - u3d * x1795 - u4d * x1883 - u5d * x1927;
+    dq[98usize] = -(mj
+        * (l7 * x37 * x73 * x826 - x173 * x1350 + x553 * x1352 + l7 * x37 * x841 * x1341
+            - l7 * x37 * x794 * x1344 + x550 * x1338 - u1d * x1356
+            - g * l7 * x37 * (x36 * x586 + x35 * x584) + u2d * x1383) + x1965 + x1966
+        - u3d * x1820 - u4d * x1894 - u5d * x1933
+        - u9d
+            * (mj
+                * (2.0 * (l7 * x37 * x73 * x173) + 2.0 * (l7 * x37 * x550 * x1344)
+                    + 2.0 * (l7 * x37 * x553 * x1341)) - x1962) + u10d * x1963
+        + u11d * x1964);
     dq[99usize] = 0.0;
     dq[100usize] = 0.0;
-    dq[101usize] = mj * (u1d * x1172 + u2d * x649);
-    dq[102usize] = x2205 - x2206
+    dq[101usize] = -(mj * (u1d * x580 - u2d * x559));
+    dq[102usize] = x1943 + x1944
         + mj
-            * (u3 * x180 * x1212 + x189 * x1219 + x192 * x1217 - g * x183
-                + x1 * u1d * x1239 + x0 * u2d * x1552) + u3d * x1707;
-    dq[103usize] = x2209 - x2210
-        + mj
-            * (x180 * x1296 + x192 * x879 + x189 * x1301 + x192 * x1300 + x355 * x904
-                - g * x2 * x355 + u1d * x356 + u2d * x381 + u5d * x2164 + u9d * x2207
-                + u10d * (2.0 * (x180 * x192) + 2.0 * (x192 * x355)) + l7 * u11d * x2229)
-        + u3d * x1850 + u4d * x2102;
+            * (u3 * x167 * x1112 + x176 * x1114 - x179 * x1116 + g * x170
+                - x1 * u1d * x1132 + x0 * u2d * x1132) - u3d * x1513;
+    dq[103usize] = x1946 + x1947 - u3d * x1642 + u4d * x1839
+        - mj
+            * (x179 * x794 + x176 * x1177 - x179 * x1178 - x167 * x841 + x167 * x1173
+                - g * x2 * x167 - u1d * x318 - u2d * x330);
     dq[104usize] = 0.0;
     dq[105usize] = 0.0;
     dq[106usize] = 0.0;
-    dq[107usize] = x2218 - x2219
+    dq[107usize] = -(x1956 - x1957
         + mj
-            * (x180 * x1416 + x2230 + x189 * x1445 + x2231 + x192 * x1438 + x2232 - x2234
-                + x2235 + x2236 + u9d * x2213 + x2237 + x2238) + u3d * x2010
-        + u4d * x2136 + u5d * x2183;
-    dq[108usize] = k10 * stiffness_factor + x2222 - x2223
+            * (x167 * x1256 - x1967 + x176 * x1280 - x1968 - x179 * x1288 - x1969 - x1971
+                + x1972 + x1973 + x1974 - x1975 - u9d * x1951) + u3d * x1771
+        + u4d * x1873 + u5d * x1919);
+    dq[108usize] = k10 * stiffness_factor - x1960 + x1961
         + mj
-            * (x2230 + x2231 + x2232 - x2234 + x2235 + x2236 + x2237 + x2238
-                + x180 * x1481 + x189 * x1489 + x192 * x1486 + u9d * x2220) + u3d * x2033
-        + u4d * x2145 + u5d * x2191;
-    dq[109usize] = x2227 + x2228
+            * (x1967 + x1968 + x1969 + x1971 - x1972 - x1973 - x1974 + x1975
+                - x176 * x1320 - x179 * x1321 - x167 * x1313 - u9d * x1958) - u3d * x1796
+        - u4d * x1884 - u5d * x1928;
+    dq[109usize] = -(x1965 + x1966
         + mj
-            * (l7 * x41 * (x95 * x879 + x88 * x918 + x98 * x904) + x180 * x1522
-                + x189 * x1537 + x192 * x1532 - g * l7 * x41 * x105
-                + l7 * x41 * u1d * x1545 + l7 * x41 * u2d * x106) + u3d * x2085
-        + u4d * x2153 + u5d * x2197 + u9d * x2225
+            * (l7 * x37 * (x78 * x794 + x73 * x826 + x81 * x841) - x167 * x1338
+                - x176 * x1350 + x179 * x1352 + g * l7 * x37 * x89 - l7 * x37 * u1d * x90
+                - l7 * x37 * u2d * x91) - u3d * x1821 - u4d * x1895 - u5d * x1934
+        + u9d * x1963
         + u10d
-            * (x2224
-                + l7 * mj * x41
-                    * (2.0 * (x95 * x180) + 2.0 * (x88 * x189) + 2.0 * (x98 * x192)))
-        + u11d * x2239;
+            * (x1962
+                - l7 * mj * x37
+                    * (2.0 * (x78 * x167) + 2.0 * (x73 * x176) + 2.0 * (x81 * x179)))
+        + u11d * x1976);
     dq[110usize] = 0.0;
     dq[111usize] = 0.0;
-    dq[112usize] = mj * (l7 * u1d * x1173 + l7 * u2d * x662);
-    dq[113usize] = x1691 + x1692 + x1693 - x1694
+    dq[112usize] = mj * (x1823 + x1824);
+    dq[113usize] = x1499 + x1500 + x1501 + x1502
         + mj
-            * (x2156 - x2155 + x2157
-                + l7 * (u3 * x654 * x1212 + x41 * x84 * x1219 + x657 * x1217))
-        + u3d * x1708;
-    dq[114usize] = x1824 + x1825 + x1826 - x1827 - x1828
-        + mj
-            * (l7
-                * (x657 * x879 + x654 * x1296 + x41 * x84 * x1301 + x904 * x1126
-                    + x657 * x1300) - x2199 + l7 * u1d * x1323 + l7 * u2d * x1559
-                + l7 * u5d * x2165 + l7 * u9d * x2208 + l7 * u10d * x2229
-                + l7.powi(2i32) * u11d * (2.0 * x2240 + 2.0 * (x657 * x1126)))
-        + u3d * x1851 + u4d * x2103;
+            * (x1897 + x1898 - x1899
+                - l7 * (x37 * x70 * x1114 + x567 * x1116 + u3 * x564 * x1112))
+        - u3d * x1514;
+    dq[114usize] = x1624 - x1625 + x1626 - x1627 - x1628 - u3d * x1644 + u4d * x1840
+        - mj
+            * (x1936
+                - l7 * (x37 * x70 * x1177 - x567 * x794 + x567 * x1178 - x564 * x1945)
+                - l7 * u1d * x1186 - l7 * u2d * x1367);
     dq[115usize] = 0.0;
     dq[116usize] = 0.0;
     dq[117usize] = 0.0;
-    dq[118usize] = x1975 + x1976 + x1977 - x1978 - x1979
-        + mj
+    dq[118usize] = -(x1734 + x1735 + x1736 - x1737 - x1738 + u3d * x1775 + u4d * x1876
+        + u5d * x1922
+        - mj
             * (l7
-                * (x2241 + x654 * x1416 + x2242 + x41 * x84 * x1445 + x2243
-                    + x657 * x1438) - x2244 + x2245 + x2246 + l7 * u9d * x2217 + x2247
-                + x2248) + u3d * x2014 + u4d * x2139 + u5d * x2186;
-    dq[119usize] = x1975 - x1978 - x1979 + x2027 + x2028
-        + mj
-            * (x2245 - x2244 + x2246 + x2247 + x2248
-                + l7
-                    * (x2241 + x2242 + x2243 + x654 * x1481 + x41 * x84 * x1489
-                        + x657 * x1486) + l7 * u9d * x2221) + u3d * x2034 + u4d * x2146
-        + u5d * x2192;
-    dq[120usize] = k11 * stiffness_factor + x2072 + x2073 + x2074 - x2075 - x2076
-        + mj
+                * (x37 * x70 * x1280 - x1977 - x1978 + x567 * x1288 + x1979
+                    + x564 * x1256) + x1980 + x1981 + l7 * u9d * x1955 + x1982 + x1983
+                - x1984));
+    dq[119usize] = -(x1734 - x1737 - x1738 + x1789 + x1790 + u3d * x1797 + u4d * x1886
+        + u5d * x1929
+        - mj
+            * (x1980 + x1981 + x1982 + x1983 - x1984
+                - l7
+                    * (x1977 + x1978 - x1979 - x37 * x70 * x1320 - x564 * x1313
+                        + x567 * x1321) + l7 * u9d * x1959));
+    dq[120usize] = k11 * stiffness_factor + x1805 + x1806 - x1807 + x1808 + u3d * x1822
+        + u5d * x1935 - u10d * x1976 - u4d * x1896 - u9d * x1964
+        - mj
             * (l7
-                * (x879 * x1528 + x654 * x1522 + x42 * x361 * x918 + x41 * x84 * x1537
-                    + x904 * x1510 + x657 * x1532) - g * l7 * x2037 + l7 * u1d * x1546
-                + l7 * u2d * x1579
+                * (x38 * x70 * x826 + x37 * x70 * x1350 - x470 * x794 + x567 * x1352
+                    - x475 * x841 + x564 * x1338) - g * l7 * x588 + l7 * u1d * x1357
+                + l7 * u2d * x1384
                 + l7.powi(2i32) * u11d
-                    * (2.0 * (x654 * x1528) + 2.0 * (x41 * x42 * x84 * x361)
-                        + 2.0 * (x657 * x1510))) + u3d * x2086 + u4d * x2154
-        + u5d * x2198 + u9d * x2226 + u10d * x2239;
+                    * (2.0 * (x37 * x38 * x70.powi(2i32)) + 2.0 * (x475 * x567)
+                        - 2.0 * (x470 * x564)));
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x0 * x2250 - x1 * x2251)
-        + rr * md * (2.0 * (u3 * x1 * x3) - 2.0 * (u4 * x0 * x2))
-        + me * (x0 * x2252 - x1 * x2253) + mf * (x0 * x2254 - x1 * x2255)
-        + mh * (x0 * x2256 - x1 * x2257) + mj * (x0 * x2258 - x1 * x2260);
-    du[3usize] = mc * (x1 * (x2264 - x2265) + u3 * x0 * x2261)
-        + rr * md * (2.0 * (u4 * x1 * x3) - 2.0 * (u3 * x0 * x2))
-        + me * (x1 * (x2269 - x2270) + u3 * x0 * x2266)
-        + mf * (x1 * (x2274 - x2275) + u3 * x0 * x2271)
-        + mh * (x1 * (x2279 - x2280) + u3 * x0 * x2276)
-        + mj * (x1 * (x2284 - x2285) + u3 * x0 * x2281);
-    du[4usize] = mc * (x1 * (x2288 - x2289) + x0 * x2286)
-        + me * (x1 * (x2295 - x2296) + x0 * x2291)
-        + mf * (x1 * (x2301 - x2302) + x0 * x2297)
-        + mh * (x1 * (x2309 - x2310) + x0 * x2305)
-        + mj * (x1 * (x2318 - x2319) + x0 * x2314);
+    du[2usize] = mc * (x1 * x1986 - x0 * x1988)
+        - rr * md * (2.0 * (u4 * x0 * x2) - 2.0 * (u3 * x1 * x3))
+        + me * (x1 * x1989 - x0 * x1991) + mf * (x1 * x1992 - x0 * x1994)
+        - mh * (x0 * x1995 + x1 * x1996) + mj * (x0 * x1997 - x1 * x1999);
+    du[3usize] = mc * (x1 * x2002 + u3 * x0 * x2001)
+        - rr * md * (2.0 * (u3 * x0 * x2) - 2.0 * (u4 * x1 * x3))
+        + me * (x1 * x2006 + u3 * x0 * x2004) + mf * (x1 * x2011 + u3 * x0 * x2008)
+        - mh * (x1 * x2015 - u3 * x0 * x2012) + mj * (u3 * x0 * x2016 + x1 * x2019);
+    du[4usize] = -(mc * (x1 * x2022 + x0 * x2021) - me * (x1 * x2028 - x0 * x2026)
+        - mf * (x1 * x2033 - x0 * x2031) - mh * (x1 * x2040 + x0 * x2036)
+        - mj * (x1 * x2048 + x0 * x2044));
     du[5usize] = 0.0;
-    du[6usize] = me * (x1 * (x2325 - x2326) + x0 * x2321)
-        + mf * (x1 * (x2330 - x2331) + d3 * x0 * x2327);
+    du[6usize] = me * (x1 * x2053 - x0 * x2051) + mf * (x1 * x2057 - d3 * x0 * x2055);
     du[7usize] = 0.0;
-    du[8usize] = mh * (x1 * (x2336 - x2337) + x0 * l6 * x2332)
-        + mj * (x1 * (x2346 - x2347) + x0 * x2342);
-    du[9usize] = mj * (x1 * (x2354 - x2355) + x0 * x2350);
-    du[10usize] = mj * (x1 * (x2361 - x2362) + x0 * l7 * x2358);
+    du[8usize] = mh * (x0 * l6 * x2058 - x1 * x2061) + mj * (x0 * x2066 - x1 * x2070);
+    du[9usize] = -(mj * (x0 * x2071 + x1 * x2075));
+    du[10usize] = -(mj * (x0 * l7 * x2077 - x1 * x2080));
     du[11usize] = 0.0;
     du[12usize] = 0.0;
-    du[13usize] = mc * (x1 * x2250 + x0 * x2251)
-        + rr * md * (-(2.0 * (u4 * x1 * x2)) - 2.0 * (u3 * x0 * x3))
-        + me * (x1 * x2252 + x0 * x2253) + mf * (x1 * x2254 + x0 * x2255)
-        + mh * (x1 * x2256 + x0 * x2257) + mj * (x1 * x2258 + x0 * x2260);
-    du[14usize] = mc * (x0 * (x2265 - x2264) + u3 * x1 * x2261)
-        + rr * md * (-(2.0 * (u3 * x1 * x2)) - 2.0 * (u4 * x0 * x3))
-        + me * (x0 * (x2270 - x2269) + u3 * x1 * x2266)
-        + mf * (x0 * (x2275 - x2274) + u3 * x1 * x2271)
-        + mh * (x0 * (x2280 - x2279) + u3 * x1 * x2276)
-        + mj * (x0 * (x2285 - x2284) + u3 * x1 * x2281);
-    du[15usize] = mc * (x0 * (x2289 - x2288) + x1 * x2286)
-        + me * (x0 * (x2296 - x2295) + x1 * x2291)
-        + mf * (x0 * (x2302 - x2301) + x1 * x2297)
-        + mh * (x0 * (x2310 - x2309) + x1 * x2305)
-        + mj * (x0 * (x2319 - x2318) + x1 * x2314);
+    du[13usize] = -(mc * (x1 * x1988 + x0 * x1986)
+        + rr * md * (2.0 * (u4 * x1 * x2) + 2.0 * (u3 * x0 * x3))
+        + me * (x1 * x1991 + x0 * x1989) + mf * (x1 * x1994 + x0 * x1992)
+        + mh * (x1 * x1995 - x0 * x1996) - mj * (x0 * x1999 + x1 * x1997));
+    du[14usize] = mc * (u3 * x1 * x2001 - x0 * x2002)
+        - rr * md * (2.0 * (u3 * x1 * x2) + 2.0 * (u4 * x0 * x3))
+        - me * (x0 * x2006 - u3 * x1 * x2004) - mf * (x0 * x2011 - u3 * x1 * x2008)
+        + mj * (u3 * x1 * x2016 - x0 * x2019) + mh * (u3 * x1 * x2012 + x0 * x2015);
+    du[15usize] = mc * (x0 * x2022 - x1 * x2021) - mh * (x0 * x2040 - x1 * x2036)
+        - mj * (x0 * x2048 - x1 * x2044) - me * (x1 * x2026 + x0 * x2028)
+        - mf * (x1 * x2031 + x0 * x2033);
     du[16usize] = 0.0;
-    du[17usize] = me * (x0 * (x2326 - x2325) + x1 * x2321)
-        + mf * (x0 * (x2331 - x2330) + d3 * x1 * x2327);
+    du[17usize] = -(me * (x0 * x2053 + x1 * x2051)
+        + mf * (x0 * x2057 + d3 * x1 * x2055));
     du[18usize] = 0.0;
-    du[19usize] = mh * (x0 * (x2337 - x2336) + x1 * l6 * x2332)
-        + mj * (x0 * (x2347 - x2346) + x1 * x2342);
-    du[20usize] = mj * (x0 * (x2355 - x2354) + x1 * x2350);
-    du[21usize] = mj * (x0 * (x2362 - x2361) + x1 * l7 * x2358);
+    du[19usize] = mh * (x0 * x2061 + x1 * l6 * x2058) + mj * (x0 * x2070 + x1 * x2066);
+    du[20usize] = mj * (x0 * x2075 - x1 * x2071);
+    du[21usize] = -(mj * (x0 * x2080 + x1 * l7 * x2077));
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = x2
-        * (x4 * x2449 + x3 * (x1715 + 2.0 * x1716)
-            + x5 * (-x480 - x2369 - x2370 - x2371 - x2372 - x2375 - x2376) + x76 * x2424)
-        + mc * (x3 * x534 * x2250 + x57 * x2251) + me * (x538 * x2252 + x541 * x2253)
-        + mf * (x544 * x2254 + x547 * x2255) + mh * (x553 * x2256 + x555 * x2257)
-        + mj * (x569 * x2258 + x574 * x2260)
-        + x3 * (x2 * (x1585 + x1586 + x1587) + x2363 - x2364)
-        + x13 * (x487 + x488 + x2389 + x2390 + x2391)
-        + x19 * (x490 + x491 - x492 - x493 + x2395) + x13 * (x2401 + x2402)
-        + if22 * x19 * x2403 + x672 * x2425 + x669 * x2426 + x676 * x2441 + x680 * x2442
-        + x105 * x2448;
+        * (x3 * x1521 + x65 * x2143
+            - x5 * (x405 + x2084 - x2085 - x2086 - x2087 + x2092 - x2093) - x4 * x2168)
+        + mc * (x3 * x54 * x1988 - x49 * x1986) + me * (x487 * x1991 - x490 * x1989)
+        + mf * (x494 * x1994 - x121 * x1992) + mh * (x467 * x1995 - x461 * x1996)
+        + mj * (x483 * x1997 - x472 * x1999) + x3 * (x2 * x1407 + x2088 - x2089)
+        + x11 * (x413 + x414 - x2108 - x2109 - x2110)
+        + x15 * (x416 + x417 - x418 - x419 + x2113) + if22 * x15 * x2122 + x586 * x2144
+        + x588 * x2160 + x590 * x2161 + x89 * x2167 - x11 * (x2120 + x2121)
+        - x584 * x2145;
     du[25usize] = x2
-        * (x4 * x2506 + x5 * (x505 - x504 + x506 - x2452 - x2453 - x2454) + x76 * x2484
-            + 2.0 * x2507) + x3 * (x499 + x500 + x501 - x502 - x503 + x533)
-        + mc * (u3 * x3 * x534 * x2261 + u5 * x2 * x57 * x2263 - u4 * x3 * x57 * x2262)
-        + me * (u3 * x538 * x2266 + x2 * x541 * x2268 - x3 * x541 * x2267)
-        + mf * (u3 * x544 * x2271 + x2 * x547 * x2273 - x3 * x547 * x2272)
-        + mh * (u3 * x553 * x2276 + x2 * x555 * x2278 - x3 * x555 * x2277)
-        + mj * (u3 * x569 * x2281 + x2 * x574 * x2283 - x3 * x574 * x2282)
-        + x13 * (x509 - x510 + x2460 + x2461 + x2462)
-        + x19 * (x513 + x514 - x515 - x516 + x2464) + x13 * (x2468 + x2469)
-        + if22 * x19 * x2470 + x672 * x2485 + x669 * x2486 + x676 * x2498 + x680 * x2499
-        + x105 * x2505;
+        * (x65 * x2203 + 2.0 * x2229 - x5 * (x423 - x424 - x431 - x2170 + x2171 + x2173)
+            - x4 * x2228)
+        + mc * (u5 * x2 * x49 * x1987 - u4 * x3 * x49 * x2000 - u3 * x3 * x54 * x2001)
+        + mj * (u3 * x483 * x2016 + x2 * x472 * x2017 - x3 * x472 * x2018)
+        + x11 * (x432 - x433 - x2179 + x2180 - x2181)
+        + x15 * (x436 + x437 - x438 - x439 + x2183) + x11 * (x2187 - x2188)
+        + if22 * x15 * x2189 + x586 * x2204 - x588 * x2220 + x590 * x2221 - x89 * x2227
+        - me * (x2 * x490 * x2005 + x3 * x490 * x2003 + u3 * x487 * x2004)
+        - mf * (x3 * x121 * x2007 + u3 * x494 * x2008 - x2 * x121 * x2010)
+        - mh * (u3 * x467 * x2012 + x2 * x461 * x2013 + x3 * x461 * x2014) - x584 * x2205
+        - x3 * (x426 - x427 - x428 - x429 + x430 + x459);
     du[26usize] = x2
-        * (x4 * x2548 + x5 * (x519 - 2.0 * x217 - x218 - x396 + x520) + x76 * x2528)
-        + mc * (x2 * x57 * x469 + x3 * x534 * x2286 - x3 * x57 * x2287)
-        + me * (x538 * x2291 + x2 * x541 * x2294 - x3 * x541 * x2293)
-        + mf * (x544 * x2297 + x2 * x547 * x2300 - x3 * x547 * x2299)
-        + mh * (x553 * x2305 + x2 * x555 * x2308 - x3 * x555 * x2307)
-        + mj * (x569 * x2314 + x2 * x574 * x2317 - x3 * x574 * x2316)
-        + x13 * (x2511 + x2512 + x2513) + x19 * (x2515 + x2516) + x13 * (x2519 - x525)
-        + if22 * x7 * x19 * x2514 + x672 * x2529 + x669 * x2530 + x676 * x2540
-        + x680 * x2541 + x105 * x2547;
-    du[27usize] = x2 * (id22 * x4 * x204 + id22 * x5 * x205);
-    du[28usize] = me * (x538 * x2321 + x2 * x541 * x2324 - x3 * x541 * x2323)
-        + mf * (d3 * x544 * x2327 + d3 * x2 * x7 * x547 * x2329 - d3 * x3 * x547 * x2328)
-        + x13 * (x528 - x260 + x2550) + x19 * (x257 + 2.0 * x258 - x529 + x2554)
-        + ie31 * x2 * x4 * x2555 + x13 * (x2556 - x291) + if22 * x19 * x2553;
-    du[29usize] = x13 * x2557 + x2 * x4 * x2558;
-    du[30usize] = x2 * ih31 * x76 * x2561
-        + mh * (l6 * x553 * x2332 + x2 * x555 * x2335 - x3 * x555 * x2334)
-        + mj * (x569 * x2342 + x2 * x574 * x2345 - x3 * x574 * x2344) + x672 * x2562
-        + x669 * x2563 + x676 * x2578 + x680 * x2583 + x105 * x2589;
-    du[31usize] = mj * (x569 * x2350 + x2 * x574 * x2353 - x3 * x574 * x2352)
-        + x676 * x2591 + x680 * x2592 + x105 * x2595;
+        * (x65 * x2250 - x5 * (x204 - 2.0 * x205 - x343 - x443 - x444) - x4 * x2270)
+        + mc * (x2 * x49 * x394 + x3 * x54 * x2021 + x3 * x49 * x2020)
+        + me * (x487 * x2026 + x2 * x490 * x2027 - x3 * x490 * x2025)
+        + mf * (x494 * x2031 + x2 * x121 * x2032 - x3 * x121 * x2030)
+        - mh * (x467 * x2036 - x2 * x461 * x2038 + x3 * x461 * x2039)
+        - x11 * (x449 - x2240) - x586 * x2251 + x588 * x2262 - x590 * x2263 + x89 * x2269
+        + mj * (x2 * x472 * x2046 - x3 * x472 * x2047 + x483 * x2044)
+        + x11 * (x2233 + x2234 + x2235) - x15 * (x2236 + x2237) - if22 * x7 * x15 * x2231
+        + x584 * x2252;
+    du[27usize] = x458;
+    du[28usize] = me * (x487 * x2051 - x2 * x490 * x2052 - x3 * x490 * x2050)
+        + mf * (d3 * x494 * x2055 - d3 * x2 * x7 * x121 * x2056 - d3 * x3 * x121 * x2054)
+        - x11 * (x247 - x452 + x2272) + x15 * (x244 + 2.0 * x245 - x453 - x2275)
+        - ie31 * x2 * x4 * x2276 - x11 * (x278 - x2277) - if22 * x15 * x2274;
+    du[29usize] = -(x11 * x2278 - x2 * x4 * x2279);
+    du[30usize] = -(mh
+        * (l6 * x467 * x2058 + x2 * l6 * x461 * x2059 + x3 * l6 * x461 * x2060)
+        + mj * (x2 * x472 * x2068 + x3 * x472 * x2069 - x483 * x2066) + x586 * x2282
+        + x588 * x2298 + x590 * x2303 + x89 * x2309 + x584 * x2283
+        - x2 * ih31 * x65 * x2281);
+    du[31usize] = -(mj * (x483 * x2071 + x3 * x472 * x2074 - x2 * x472 * x2073)
+        + x588 * x2311 + x590 * x2312 + x89 * x2315);
     du[32usize] = mj
-        * (l7 * x569 * x2358 + x2 * l7 * x574 * x2360 - x3 * l7 * x574 * x2359)
-        + x676 * x2599 + x680 * x2600 + ij31 * x105 * x2601;
+        * (x2 * l7 * x472 * x2078 + x3 * l7 * x472 * x2079 - l7 * x483 * x2077)
+        - x588 * x2319 + x590 * x2320 - ij31 * x89 * x2321;
     du[33usize] = 0.0;
     du[34usize] = 0.0;
-    du[35usize] = x4
-        * (x480 + x2369 + x2370 + x2371 + x2372 + x2375 + x2376 + x6 * x2602
-            + x7 * (x492 - x490 - x491 + x493 - x2395 - x2603)) + x5 * x2449
-        + x2 * (mc * x62 * x2251 - 2.0 * x2507)
-        + me * (x2 * x579 * x2253 - x3 * x7 * x122 * x2253)
-        + mf * (x2 * x584 * x2255 - d3 * x3 * x7 * x2255)
-        + mh * (x2 * x588 * x2257 + x3 * l6 * x38 * x2257)
-        + mj * (x2 * x593 * x2260 - x3 * x591 * x2260) + x73 * x2424 + x38 * x77 * x2425
-        + x37 * x77 * x2426 + x572 * x2441 + x654 * x2442 + x95 * x2448;
+    du[35usize] = -(x5 * x2168 + x2 * (2.0 * x2229 + mc * x54 * x1986)
+        + me * (x2 * x497 * x1989 - x3 * x7 * x107 * x1989)
+        + mf * (x2 * x501 * x1992 - d3 * x3 * x7 * x1992) - x62 * x2143 - x470 * x2160
+        - x78 * x2167 - mh * x507 * x1996 - mj * x513 * x1999 + x34 * x65 * x2144
+        + x33 * x65 * x2145 + x564 * x2161
+        - x4
+            * (x405 + x2084 - x2085 - x2086 - x2087 + x2092 - x2093 - x7 * x2324
+                + x6 * x2322));
     du[36usize] = x4
-        * (x504 - x505 - x506 + x2452 + x2453 + x2454 + x6 * x2604
-            + x7 * (x515 - x513 - x514 + x516 - x2464 - x2605)) + x5 * x2506
-        + u5 * mc * x62 * x2263 + me * (x579 * x2268 + x7 * x122 * x2267)
-        + mf * (x584 * x2273 + d3 * x7 * x2272) + mh * (x588 * x2278 - l6 * x38 * x2277)
-        + mj * (x593 * x2283 + x591 * x2282) + x73 * x2484 + x38 * x77 * x2485
-        + x37 * x77 * x2486 + x572 * x2498 + x654 * x2499 + x95 * x2505;
-    du[37usize] = mc * x62 * x469
-        + x4
-            * (2.0 * x217 + x218 + x396 - x519 - x520 + x6 * x2606
-                + x7 * (-x2515 - x2516 - x2607)) + x5 * x2548
-        + me * (x579 * x2294 + x7 * x122 * x2293) + mf * (x584 * x2300 + d3 * x7 * x2299)
-        + mh * (x588 * x2308 - l6 * x38 * x2307) + mj * (x593 * x2317 + x591 * x2316)
-        + x73 * x2528 + x38 * x77 * x2529 + x37 * x77 * x2530 + x572 * x2540
-        + x654 * x2541 + x95 * x2547;
-    du[38usize] = id22 * x5 * x204 - id22 * x4 * x205;
-    du[39usize] = x4 * (x6 * x2608 + x7 * (x529 - x257 - 2.0 * x258 - x2554 - x2609))
-        + me * (x579 * x2324 + x7 * x122 * x2323)
-        + mf * (d3 * x7 * x584 * x2329 + d3.powi(2i32) * x7 * x2328) + ie31 * x5 * x2555;
-    du[40usize] = x4 * x6 * x2557 + x5 * x2558;
-    du[41usize] = mh * (x588 * x2335 - l6 * x38 * x2334)
-        + mj * (x593 * x2345 + x591 * x2344) + ih31 * x73 * x2561 + x38 * x77 * x2562
-        + x37 * x77 * x2563 + x572 * x2578 + x654 * x2583 + x95 * x2589;
-    du[42usize] = mj * (x593 * x2353 + x591 * x2352) + x572 * x2591 + x654 * x2592
-        + x95 * x2595;
-    du[43usize] = mj * (l7 * x593 * x2360 + l7 * x591 * x2359) + x572 * x2599
-        + x654 * x2600 + ij31 * x95 * x2601;
+        * (x423 - x424 - x431 - x2170 + x2171 + x2173 + x6 * x2325 - x7 * x2327)
+        + u5 * mc * x54 * x1987 - me * (x497 * x2005 - x7 * x107 * x2003) + x62 * x2203
+        - x470 * x2220 - x78 * x2227 + mf * (d3 * x7 * x2007 + x501 * x2010)
+        + mh * (x505 * x2013 + l6 * x34 * x2014) - mj * (x509 * x2017 - x510 * x2018)
+        - x34 * x65 * x2204 - x33 * x65 * x2205 - x564 * x2221 - x5 * x2228;
+    du[37usize] = mc * x54 * x394
+        + x4 * (x204 - 2.0 * x205 - x343 - x443 - x444 + x7 * x2329 - x6 * x2328)
+        + me * (x497 * x2027 + x7 * x107 * x2025) + mf * (x501 * x2032 + d3 * x7 * x2030)
+        - mh * (x505 * x2038 - l6 * x34 * x2039) - mj * (x509 * x2046 - x510 * x2047)
+        + x470 * x2262 + x78 * x2269 + x62 * x2250 + x34 * x65 * x2251
+        + x33 * x65 * x2252 + x564 * x2263 - x5 * x2270;
+    du[38usize] = -(id22 * x198);
+    du[39usize] = -(x4 * (x6 * x2330 + x7 * x2331)
+        + me * (x497 * x2052 - x7 * x107 * x2050)
+        + mf * (d3 * x7 * x501 * x2056 - d3.powi(2i32) * x7 * x2054)
+        + ie31 * x5 * x2276);
+    du[40usize] = -(x4 * x6 * x2278 - x5 * x2279);
+    du[41usize] = mh * (l6 * x505 * x2059 + l6.powi(2i32) * x34 * x2060)
+        + mj * (x509 * x2068 + x510 * x2069) + ih31 * x62 * x2281 - x470 * x2298
+        - x78 * x2309 + x34 * x65 * x2282 - x33 * x65 * x2283 + x564 * x2303;
+    du[42usize] = mj * (x510 * x2074 - x509 * x2073) + x564 * x2312 - x470 * x2311
+        - x78 * x2315;
+    du[43usize] = -(mj * (l7 * x509 * x2078 + l7 * x510 * x2079) + x470 * x2319
+        + ij31 * x78 * x2321 + x564 * x2320);
     du[44usize] = 0.0;
     du[45usize] = 0.0;
-    du[46usize] = x2363 - x2364 + x2 * (x1585 + x1586 + x1587 + x1715)
-        + x6 * (x490 + x491 - x492 - x493 + x2395 + x2603) + x7 * x2602
-        + mc * (x60 * x2250 - x3 * x68 * x2251) + me * (x604 * x2252 - x3 * x606 * x2253)
-        + mf * (x132 * x2254 - x3 * x135 * x2255)
-        + mh * (x615 * x2256 - x3 * x618 * x2257)
-        + mj * (x628 * x2258 - x3 * x631 * x2260) + x37 * x2425 - x38 * x2426
-        + x42 * x84 * x2441 + x41 * x84 * x2442 + x88 * x2448;
-    du[47usize] = x499 + x500 + x501 - x502 - x503 + x533
-        + x6 * (x513 + x514 - x515 - x516 + x2464 + x2605) + x7 * x2604
-        + mc * (u3 * x60 * x2261 + u4 * x68 * x2262)
-        + me * (u3 * x604 * x2266 + x606 * x2267)
-        + mf * (u3 * x132 * x2271 + x135 * x2272)
-        + mh * (u3 * x615 * x2276 + x618 * x2277)
-        + mj * (u3 * x628 * x2281 + x631 * x2282) + x37 * x2485 - x38 * x2486
-        + x42 * x84 * x2498 + x41 * x84 * x2499 + x88 * x2505;
-    du[48usize] = x6 * (x2515 + x2516 + x2607) + x7 * x2606
-        + mc * (x60 * x2286 + x68 * x2287) + me * (x604 * x2291 + x606 * x2293)
-        + mf * (x132 * x2297 + x135 * x2299) + mh * (x615 * x2305 + x618 * x2307)
-        + mj * (x628 * x2314 + x631 * x2316) + x37 * x2529 - x38 * x2530
-        + x42 * x84 * x2540 + x41 * x84 * x2541 + x88 * x2547;
+    du[46usize] = x2088 - x2089 + x2 * x1901 + x6 * x2324 + x7 * x2322
+        - mc * (x52 * x1988 + x3 * x49 * x1986) - me * (x516 * x1991 + x3 * x490 * x1989)
+        - mf * (x118 * x1994 + x3 * x121 * x1992)
+        - mh * (x524 * x1995 - x3 * x527 * x1996) + x33 * x2144 - x34 * x2145
+        + x38 * x70 * x2160 + x37 * x70 * x2161 - x73 * x2167
+        + mj * (x537 * x1997 - x3 * x540 * x1999);
+    du[47usize] = -(x426 - x427 - x428 - x429 + x430 + x459
+        + mc * (u4 * x49 * x2000 - u3 * x52 * x2001)
+        + me * (x490 * x2003 - u3 * x516 * x2004)
+        + mf * (x121 * x2007 - u3 * x118 * x2008) - x33 * x2204 + x34 * x2205
+        + x38 * x70 * x2220 - x37 * x70 * x2221 - x73 * x2227
+        - mh * (x527 * x2014 + u3 * x524 * x2012)
+        - mj * (u3 * x537 * x2016 - x540 * x2018) - x7 * x2325 - x6 * x2327);
+    du[48usize] = -(x6 * x2329 + x7 * x2328 + mc * (x52 * x2021 - x49 * x2020)
+        + me * (x516 * x2026 + x490 * x2025) + mf * (x118 * x2031 + x121 * x2030)
+        - mh * (x524 * x2036 + x527 * x2039) - mj * (x537 * x2044 - x540 * x2047)
+        + x33 * x2251 - x34 * x2252 - x38 * x70 * x2262 + x37 * x70 * x2263
+        + x73 * x2269);
     du[49usize] = 0.0;
-    du[50usize] = x6 * (x257 + 2.0 * x258 - x529 + x2554 + x2609) + x7 * x2608
-        + me * (x604 * x2321 + x606 * x2323)
-        + mf * (d3 * x132 * x2327 + d3 * x135 * x2328);
-    du[51usize] = x7 * x2557;
-    du[52usize] = mh * (l6 * x615 * x2332 + x618 * x2334)
-        + mj * (x628 * x2342 + x631 * x2344) + x37 * x2562 - x38 * x2563
-        + x42 * x84 * x2578 + x41 * x84 * x2583 + x88 * x2589;
-    du[53usize] = mj * (x628 * x2350 + x631 * x2352) + x42 * x84 * x2591
-        + x41 * x84 * x2592 + x88 * x2595;
-    du[54usize] = mj * (l7 * x628 * x2358 + l7 * x631 * x2359) + x42 * x84 * x2599
-        + x41 * x84 * x2600 + ij31 * x88 * x2601;
+    du[50usize] = -(x7 * x2330 + me * (x516 * x2051 + x490 * x2050)
+        + mf * (d3 * x118 * x2055 + d3 * x121 * x2054) - x6 * x2331);
+    du[51usize] = -(x7 * x2278);
+    du[52usize] = mh * (l6 * x524 * x2058 + l6 * x527 * x2060)
+        + mj * (x537 * x2066 - x540 * x2069) - x33 * x2282 - x34 * x2283
+        - x38 * x70 * x2298 - x37 * x70 * x2303 + x73 * x2309;
+    du[53usize] = -(mj * (x540 * x2074 + x537 * x2071) + x38 * x70 * x2311
+        + x37 * x70 * x2312 - x73 * x2315);
+    du[54usize] = -(mj * (l7 * x537 * x2077 - l7 * x540 * x2079) + x38 * x70 * x2319
+        - x37 * x70 * x2320 - ij31 * x73 * x2321);
     du[55usize] = 0.0;
     du[56usize] = 0.0;
-    du[57usize] = id22 * x2 * x209;
-    du[58usize] = x533;
+    du[57usize] = x458;
+    du[58usize] = -(id22 * x425);
     du[59usize] = 0.0;
     du[60usize] = 0.0;
     du[61usize] = 0.0;
@@ -8611,91 +7777,90 @@ pub fn dynamics_jacobian(
     du[65usize] = 0.0;
     du[66usize] = 0.0;
     du[67usize] = 0.0;
-    du[68usize] = x2397 - x494 - x495 + x2398 + x2399 + x2405 + x2406
-        + me
-            * (x7 * (-(x3 * x5 * x122 * x2253) - x4 * x122 * x2252)
-                + x2 * x6 * x122 * x2253)
-        + d3 * mf * (x7 * (-(x3 * x5 * x2255) - x4 * x2254) + x2 * x6 * x2255);
-    du[69usize] = x2465 - x517 + x2466 + x2471
-        + x4 * (x7 * (x257 + x258 + x290 - x531 - x2200) + x6 * x2202)
-        + me * (x7 * (x5 * x122 * x2267 - u3 * x4 * x122 * x2266) + x6 * x122 * x2268)
-        + d3 * mf * (x7 * (x5 * x2272 - u3 * x4 * x2271) + x6 * x2273);
-    du[70usize] = x2517 + x2518 + x6 * x2201 + x7 * (x260 + x291 - ie11 * x240 - x530)
-        + if11 * (2.0 * x202 - x252 + x288 + x2510)
-        + me * (x7 * (x5 * x122 * x2293 - x4 * x122 * x2291) + x6 * x122 * x2294)
-        + d3 * mf * (x7 * (x5 * x2299 - x4 * x2297) + x6 * x2300);
+    du[68usize] = -(x420 + x421 - x2115 + x2116 + x2117 + x2124 - x2125
+        - me
+            * (x7 * (x4 * x107 * x1991 + x3 * x5 * x107 * x1989)
+                - x2 * x6 * x107 * x1989)
+        - d3 * mf * (x7 * (x4 * x1994 + x3 * x5 * x1992) - x2 * x6 * x1992));
+    du[69usize] = -(x440 + x2184 - x2185 - x2190 - x4 * (x7 * x1939 + x6 * x1940)
+        - me * (x7 * (x5 * x107 * x2003 - u3 * x4 * x107 * x2004) - x6 * x107 * x2005)
+        - d3 * mf * (x7 * (x5 * x2007 - u3 * x4 * x2008) + x6 * x2010));
+    du[70usize] = x2238 + x2239 - x6 * x1939
+        + me * (x7 * (x4 * x107 * x2026 + x5 * x107 * x2025) + x6 * x107 * x2027)
+        + d3 * mf * (x7 * (x4 * x2031 + x5 * x2030) + x6 * x2032)
+        + if11 * (2.0 * x187 - x239 + x276 - x2232)
+        + x7 * (x247 + x278 - ie11 * x225 - x454);
     du[71usize] = 0.0;
-    du[72usize] = ie31 * x2555
-        + me * (x7 * (x5 * x122 * x2323 - x4 * x122 * x2321) + x6 * x122 * x2324)
-        + d3 * mf * (x7 * (d3 * x5 * x2328 - d3 * x4 * x2327) + d3 * x6 * x7 * x2329);
-    du[73usize] = x2558;
+    du[72usize] = -(ie31 * x2276
+        - me * (x7 * (x4 * x107 * x2051 + x5 * x107 * x2050) - x6 * x107 * x2052)
+        - d3 * mf * (x7 * (d3 * x4 * x2055 + d3 * x5 * x2054) - d3 * x6 * x7 * x2056));
+    du[73usize] = x2279;
     du[74usize] = 0.0;
     du[75usize] = 0.0;
     du[76usize] = 0.0;
     du[77usize] = 0.0;
     du[78usize] = 0.0;
-    du[79usize] = x2603;
-    du[80usize] = x2605;
-    du[81usize] = x2607;
+    du[79usize] = x2323;
+    du[80usize] = x2326;
+    du[81usize] = -(if22 * x7 * x2231);
     du[82usize] = 0.0;
-    du[83usize] = x2609;
+    du[83usize] = -(if22 * x2274);
     du[84usize] = 0.0;
     du[85usize] = 0.0;
     du[86usize] = 0.0;
     du[87usize] = 0.0;
     du[88usize] = 0.0;
     du[89usize] = 0.0;
-    du[90usize] = x2419 + x2420 + x2421 + x2422 + x2423
-        + l6 * mh * (x3 * x38 * x73 * x2257 - x38 * x77 * x2256 - x2 * x37 * x2257)
-        + mj * (x642 * x2258 + x2 * x186 * x2260 - x3 * x645 * x2260) + x2610 - x2611;
-    du[91usize] = x2479 + x2480 + x2481 + x2482 + x2483
-        + l6 * mh * (-(u3 * x38 * x77 * x2276) - x37 * x2278 - x38 * x73 * x2277)
-        + mj * (u3 * x642 * x2281 + x186 * x2283 + x645 * x2282) + x2612 - x2613;
-    du[92usize] = x2523 + x2524 + x2525 + x2526 - x2527
-        + l6 * mh * (-(x38 * x77 * x2305) - x37 * x2308 - x38 * x73 * x2307)
-        + mj * (x642 * x2314 + x186 * x2317 + x645 * x2316) + x2614 - x2615;
+    du[90usize] = x2138 + x2139 - x2140 + x2141 + x2142
+        - mj * (x554 * x1999 + x550 * x1997) + x2332 - x2333
+        - l6 * mh * (x34 * x65 * x1995 + x547 * x1996);
+    du[91usize] = x2198 - x2199 + x2200 - x2201 - x2202
+        + l6 * mh * (u3 * x34 * x65 * x2012 + x34 * x62 * x2014 - x33 * x2013)
+        - mj * (u3 * x550 * x2016 - x173 * x2017 + x553 * x2018) - x2334 - x2335;
+    du[92usize] = x2245 - x2246 + x2247 + x2248 + x2249
+        + mj * (x173 * x2046 - x553 * x2047 - x550 * x2044) + x2336 + x2337
+        + l6 * mh * (x34 * x62 * x2039 + x33 * x2038 + x34 * x65 * x2036);
     du[93usize] = 0.0;
     du[94usize] = 0.0;
     du[95usize] = 0.0;
-    du[96usize] = d5_flexible_rider.powi(2i32) * c9 * damping_factor * x37.powi(2i32)
-        + ih31 * x2561
-        + l6 * mh * (-(l6 * x38 * x77 * x2332) - x37 * x2335 - x38 * x73 * x2334)
-        + mj * (x642 * x2342 + x186 * x2345 + x645 * x2344) + x2616 - x2617;
-    du[97usize] = mj * (x642 * x2350 + x186 * x2353 + x645 * x2352) + x2618 - x2619;
-    du[98usize] = mj * (l7 * x642 * x2358 + l7 * x186 * x2360 + l7 * x645 * x2359)
-        + x2620 - x2621;
+    du[96usize] = d5_flexible_rider.powi(2i32) * c9 * damping_factor * x33.powi(2i32)
+        + ih31 * x2281 - x2338 + x2339
+        + l6 * mh * (l6 * x34 * x62 * x2060 - l6 * x33 * x2059 + l6 * x34 * x65 * x2058)
+        - mj * (x173 * x2068 + x553 * x2069 + x550 * x2066);
+    du[97usize] = mj * (x550 * x2071 - x553 * x2074 + x173 * x2073) - x2340 + x2341;
+    du[98usize] = -(x2342 + x2343
+        - mj * (l7 * x173 * x2078 + l7 * x553 * x2079 + l7 * x550 * x2077));
     du[99usize] = 0.0;
     du[100usize] = 0.0;
-    du[101usize] = x2610 - x2611
-        + mj * (x180 * x2258 + x2 * x189 * x2260 - x3 * x192 * x2260);
-    du[102usize] = x2612 - x2613
-        + mj * (u3 * x180 * x2281 + x189 * x2283 + x192 * x2282);
-    du[103usize] = x2614 - x2615 + mj * (x180 * x2314 + x189 * x2317 + x192 * x2316);
+    du[101usize] = x2332 - x2333 - mj * (x558 * x1999 - x167 * x1997);
+    du[102usize] = -(x2334 + x2335
+        - mj * (u3 * x167 * x2016 + x176 * x2017 - x179 * x2018));
+    du[103usize] = x2336 + x2337 + mj * (x167 * x2044 + x176 * x2046 - x179 * x2047);
     du[104usize] = 0.0;
     du[105usize] = 0.0;
     du[106usize] = 0.0;
-    du[107usize] = x2616 - x2617 + mj * (x180 * x2342 + x189 * x2345 + x192 * x2344);
-    du[108usize] = c10 * damping_factor + x2618 - x2619
-        + mj * (x180 * x2350 + x189 * x2353 + x192 * x2352);
-    du[109usize] = x2620 - x2621
-        + mj * (l7 * x180 * x2358 + l7 * x189 * x2360 + l7 * x192 * x2359);
+    du[107usize] = -(x2338 - x2339 - mj * (x167 * x2066 - x176 * x2068 - x179 * x2069));
+    du[108usize] = c10 * damping_factor - x2340 + x2341
+        - mj * (x179 * x2074 + x167 * x2071 - x176 * x2073);
+    du[109usize] = -(x2342 + x2343
+        + mj * (l7 * x167 * x2077 - l7 * x176 * x2078 - l7 * x179 * x2079));
     du[110usize] = 0.0;
     du[111usize] = 0.0;
-    du[112usize] = x2443 + x2444 + x2445 - x2446 - x2447
-        + l7 * mj * (x654 * x2258 + x2 * x41 * x84 * x2260 - x3 * x657 * x2260);
-    du[113usize] = x2500 + x2501 + x2502 - x2503 - x2504
-        + l7 * mj * (u3 * x654 * x2281 + x41 * x84 * x2283 + x657 * x2282);
-    du[114usize] = x2542 + x2543 + x2544 - x2545 - x2546
-        + l7 * mj * (x654 * x2314 + x41 * x84 * x2317 + x657 * x2316);
+    du[112usize] = x2162 + x2163 - x2164 - x2165 - x2166
+        - l7 * mj * (x569 * x1999 + x564 * x1997);
+    du[113usize] = -(x2222 + x2223 + x2224 - x2225 - x2226
+        + l7 * mj * (u3 * x564 * x2016 + x37 * x70 * x2017 + x567 * x2018));
+    du[114usize] = x2264 + x2265 - x2266 - x2267 + x2268
+        - l7 * mj * (x37 * x70 * x2046 + x567 * x2047 + x564 * x2044);
     du[115usize] = 0.0;
     du[116usize] = 0.0;
     du[117usize] = 0.0;
-    du[118usize] = x2584 + x2585 + x2586 - x2587 + x2588
-        + l7 * mj * (x654 * x2342 + x41 * x84 * x2345 + x657 * x2344);
-    du[119usize] = x2584 - x2587 + x2588 + x2593 + x2594
-        + l7 * mj * (x654 * x2350 + x41 * x84 * x2353 + x657 * x2352);
-    du[120usize] = c11 * damping_factor + ij31 * x2601
-        + l7 * mj * (l7 * x654 * x2358 + l7 * x41 * x84 * x2360 + l7 * x657 * x2359);
+    du[118usize] = -(x2304 + x2305 + x2306 - x2307 - x2308
+        - l7 * mj * (x37 * x70 * x2068 - x567 * x2069 - x564 * x2066));
+    du[119usize] = -(x2304 + x2306 - x2307 + x2313 - x2314
+        - l7 * mj * (x564 * x2071 - x567 * x2074 - x37 * x70 * x2073));
+    du[120usize] = c11 * damping_factor - ij31 * x2321
+        - l7 * mj * (l7 * x37 * x70 * x2078 - l7 * x567 * x2079 - l7 * x564 * x2077);
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -8713,21 +7878,21 @@ pub fn dynamics_jacobian(
     dr[14usize] = 0.0;
     dr[15usize] = 0.0;
     dr[16usize] = 0.0;
-    dr[17usize] = -(x0 * x321) - x1 * x3 * x1150;
+    dr[17usize] = -(x0 * x309 - x1 * x3 * x312);
     dr[18usize] = 0.0;
     dr[19usize] = 0.0;
     dr[20usize] = 0.0;
     dr[21usize] = -1.0;
     dr[22usize] = 0.0;
     dr[23usize] = 0.0;
-    dr[24usize] = -(x0 * x2 * x324);
+    dr[24usize] = -(x0 * x2 * x312);
     dr[25usize] = 0.0;
     dr[26usize] = 0.0;
     dr[27usize] = 0.0;
     dr[28usize] = 0.0;
     dr[29usize] = 0.0;
     dr[30usize] = 0.0;
-    dr[31usize] = d4_lateral * x67 - d5_lateral * x63;
+    dr[31usize] = -(d5_lateral * x55 - d4_lateral * x57);
     dr[32usize] = 0.0;
     dr[33usize] = 0.0;
     dr[34usize] = 0.0;
@@ -8774,7 +7939,7 @@ pub fn dynamics_jacobian(
     dr[75usize] = 0.0;
     dr[76usize] = -1.0;
 }
-/// `d(B u)/dq`, row-major. 727 operations.
+/// `d(B u)/dq`, row-major. 623 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -8806,140 +7971,115 @@ pub fn velocity_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
-    let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x8 = x2 * x7 + x3 * x5 * x6;
+    let x9 = x3 * x7 - x2 * x5 * x6;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = d2 * x5;
-    let x25 = d1 * x5;
-    let x26 = d2 * x4;
-    let x27 = d3 * x7;
-    let x28 = d3 * x6;
-    let x29 = rf * x7 * x20 * ir0;
-    let x30 = u2 * x0 - u1 * x1;
-    let x31 = x15 - x14;
-    let x32 = x12 - x11;
-    let x33 = x29 - d1 - x28;
-    let x34 = d2 * x3 * x5;
-    let x35 = d3 * x16;
-    let x36 = -d1 - x28;
-    let x37 = d3 * x32;
-    let x38 = -x8 - x9;
-    let x39 = -(u1 * x0) - u2 * x1;
-    let x40 = d1 + x28;
-    let x41 = x19 * ir0.powi(3i32);
-    let x42 = x19 * ir0;
-    let x43 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x44 = x3 * ir0;
-    let x45 = x6 * x20 * ir0;
-    let x46 = x20.powi(2i32) * ir0;
-    let x47 = x16 * x31 * ir0;
-    let x48 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x49 = x31 * ir0;
-    let x50 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x51 = -x49 - x50;
-    let x52 = x16 * ir0;
-    let x53 = x19 * x20 * ir0.powi(3i32);
-    let x54 = x22 - x53;
-    let x55 = x20 * x38 * ir0;
-    let x56 = x13 * x16 * ir0;
-    let x57 = x16 * x19 * x20 * x32 * ir0.powi(3i32);
-    let x58 = x13 * ir0;
-    let x59 = x19 * x20 * x32 * ir0.powi(3i32);
-    let x60 = -x58 - x59;
-    let x61 = rf * (x7 * x60 - x45) - x27;
-    let x62 = x19.powi(2i32) * ir0;
-    let x63 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x64 = x49 + x50;
-    let x65 = x42 - x23 - x41 - x43;
-    let x66 = x34
+    let x13 = ir0;
+    let x14 = d2 * x5;
+    let x15 = d3 * x9;
+    let x16 = d2 * x4;
+    let x17 = d3 * x7;
+    let x18 = d3 * x6;
+    let x19 = rf * x7 * x11 * ir0;
+    let x20 = u2 * x0 - u1 * x1;
+    let x21 = d1 + x18 + x19;
+    let x22 = x5 * x21;
+    let x23 = d2 * x3 * x5;
+    let x24 = d3 * x10;
+    let x25 = d1 + x18;
+    let x26 = x5 * x25;
+    let x27 = -(u1 * x0 + u2 * x1);
+    let x28 = x2 * (rr + d1 * x5 - x16);
+    let x29 = x11 * ir0;
+    let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
+    let x31 = x3 * ir0;
+    let x32 = x6 * x11 * ir0;
+    let x33 = x8 * x11 * ir0;
+    let x34 = x11.powi(2i32) * ir0;
+    let x35 = x10.powi(2i32) * ir0;
+    let x36 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let x37 = x10 * ir0;
+    let x38 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x39 = x37 + x38;
+    let x40 = x3 * x25;
+    let x41 = x11.powi(2i32) * ir0.powi(3i32);
+    let x42 = x13 + x41;
+    let x43 = x9 * x10 * ir0;
+    let x44 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x45 = x9 * ir0;
+    let x46 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x47 = x45 + x46;
+    let x48 = x17 - rf * (x32 - x7 * x47);
+    let x49 = x11.powi(4i32) * ir0.powi(3i32);
+    let x50 = rf * x5 * x7 * x39;
+    let x51 = x23
         + x4
-            * (rf * x7
-                * (x2
-                    * (x49 + 3.0 * x50 - x52 + x16 * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                        + x19.powi(2i32) * x31 * ir0.powi(3i32)
-                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                    + x3 * x65) + x3 * x40);
-    let x67 = x53 - x22;
-    let x68 = x35
+            * (x40
+                - rf * x7
+                    * (x2
+                        * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x30));
+    let x52 = x24
         + rf
-            * (x55 + x56 + 3.0 * x57 + x19 * x38 * ir0.powi(3i32)
-                + x16 * x32 * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x32 * ir0.powi(5i32)) + x31 * x32 * ir0
-                + x19.powi(2i32) * x31 * x32 * ir0.powi(3i32) + x10 * x19 * ir0
-                + x19.powi(2i32) * x20 * x38 * ir0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)));
-    let x69 = x58 + x59;
-    let x70 = x7 * x20 * ir0;
-    let x71 = x2 * x16 * x19 * ir0.powi(3i32) - x44;
-    let x72 = rf * x2 * x4 * x7.powi(2i32) * x67;
-    let x73 = x27
+            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - x8 * x11 * ir0.powi(3i32)
+                - x9 * x10 * ir0.powi(3i32)
+                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+                + x8 * x11.powi(3i32) * ir0.powi(3i32)
+                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+    let x53 = x6 * x47;
+    let x54 = x7 * x11 * ir0;
+    let x55 = x31 - x2 * x10 * x11 * ir0.powi(3i32);
+    let x56 = d2 + rf * x2 * x4 * x7.powi(2i32) * x42;
+    let x57 = x17
         + rf
             * (x7
-                * (x58 + 3.0 * x59 + x32 * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x32 * ir0.powi(5i32)) - x32 * ir0
-                    - x19.powi(2i32) * x32 * ir0.powi(3i32)
-                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)))
-                + x6 * (x23 + x41 - x42 + x43));
-    let x74 = x27 + rf * (x45 + x7 * x69);
+                * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
+                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
+    let x58 = x8 * ir0;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    dq[3usize] = u4
-        * (x37 + x2 * (rr + x25 - x26)
-            + rf
-                * (x46 + 2.0 * x47 + 3.0 * x48 + x53 + x16.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                    + 2.0 * (x16 * x19.powi(2i32) * x31 * ir0.powi(3i32)) + x62 + x63
-                    + 3.0 * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        + u5 * x66 + u7 * x68;
-    dq[4usize] = u4 * x66
-        + u5 * x2
-            * (x5 * x40 - x26
+    dq[3usize] = u5 * x51 + u7 * x52
+        - u4
+            * (x15 - x28
+                - rf
+                    * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
+                        + x10.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x49
+                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
+    dq[4usize] = u4 * x51
+        - u5 * x2
+            * (x16 - x26
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x53 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32))) + x5 * x65))
-        + u7 * x2 * x4 * x73;
+                        * (2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
+                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x30))
+        + u7 * x2 * x4 * x57;
     dq[5usize] = 0.0;
-    dq[6usize] = u4 * x68 + u5 * x2 * x4 * x73
-        + u7
-            * (x37
-                + rf
-                    * (x46 + x53 + x62 + x63 + x32.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x32.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x32 * ir0)
-                        + 3.0 * (x19 * x20 * x32.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x32 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x32.powi(2i32) * ir0.powi(5i32))));
+    dq[6usize] = u4 * x52 + u5 * x2 * x4 * x57
+        - u7
+            * (x15
+                - rf
+                    * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x9.powi(2i32) * ir0)));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
-    dq[13usize] = x30;
+    dq[13usize] = x20;
     dq[14usize] = 0.0;
     dq[15usize] = 0.0;
     dq[16usize] = 0.0;
@@ -8950,7 +8090,7 @@ pub fn velocity_constraint_jacobian(
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
-    dq[24usize] = x39;
+    dq[24usize] = x27;
     dq[25usize] = 0.0;
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
@@ -8961,81 +8101,74 @@ pub fn velocity_constraint_jacobian(
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
-    dq[35usize] = x30;
-    dq[36usize] = u8 * rf * (x23 + x16.powi(2i32) * x19 * ir0.powi(3i32))
-        + u3 * (x2 * (x26 - rr - x25) - x37 + rf * (-x46 - x47 - x48))
-        + u5 * (rf * x71 + rf * x5 * x7 * x64)
-        + u7 * rf * x4 * (x6 * x51 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32));
-    dq[37usize] = u8 * rf * x4 * x7 * x71
-        + u3 * (x4 * (rf * x7 * (x2 * (x52 - x50) + x3 * x20 * ir0) + x3 * x36) - x34)
-        + u5
-            * (x4 * (x29 - d1 - x28 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x72 - d2))
-        + u7
+    dq[35usize] = x20;
+    dq[36usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
+        - u7 * rf * x4 * (x6 * x39 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32))
+        + u8 * rf * (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)));
+    dq[37usize] = -(u5
+        * (x4 * (d1 + x18 + x19 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
+            + x5 * x56) + u3 * (x23 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x39) + x40))
+        - u7
             * (d3 * x5 * x7
                 + rf
-                    * (x5 * (x44 + x45)
-                        + x2 * x4.powi(2i32) * x7
-                            * (x6 * x54 - x3 * x19 * ir0.powi(3i32))));
+                    * (x2 * x4.powi(2i32) * x7 * (x6 * x42 - x3 * x11 * ir0.powi(3i32))
+                        + x5 * (x31 - x32))) + u8 * rf * x4 * x7 * x55);
     dq[38usize] = 0.0;
-    dq[39usize] = u8 * rf * (x38 * ir0 + x16 * x19 * x32 * ir0.powi(3i32))
-        + u3 * (rf * (-x55 - x56 - x57) - x35)
-        + u5 * (rf * x2 * x19 * x32 * ir0.powi(3i32) + x5 * x74)
-        + u7 * x4 * (rf * (x70 + x6 * x60 - x3 * x19 * x32 * ir0.powi(3i32)) - x28);
+    dq[39usize] = -(u8 * rf * (x58 + x9 * x10 * x11 * ir0.powi(3i32))
+        + u5 * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x48)
+        + u3 * (x24 + rf * (x33 + x43 + x44))
+        + u7 * x4 * (x18 + rf * (x53 + x54 - x3 * x9 * x11 * ir0.powi(3i32))));
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
     dq[42usize] = 0.0;
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
-    dq[46usize] = x39;
-    dq[47usize] = u8 * rf * x4 * x7 * x16 * x19 * ir0.powi(3i32)
-        + u3 * rf * x4 * x7 * x51
-        + u4
-            * (x2 * (rf * x5 * x7 * x51 - x27 - rf * x6 * x20 * ir0)
-                - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x26 - rr - x5 * (d1 + x28 - x29) - rf * x6 * x64))
-        + u5 * (x2 * (x24 - x4 * x33) - rf * x3 * x4 * x7 * x64)
-        + u7
-            * (d3 * x20
+    dq[46usize] = x27;
+    dq[47usize] = u8 * rf * x4 * x7 * x10 * x11 * ir0.powi(3i32)
+        + u3 * rf * x4 * x7 * x39
+        + u5 * (x2 * (x14 + x4 * x21) + rf * x3 * x4 * x7 * x39)
+        - u4
+            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x17 - rf * x6 * x11 * ir0 - x50)
+                + x3 * (rr - x16 + x22 - rf * x6 * x39))
+        - u7
+            * (d3 * x11
                 + rf
-                    * (-(x20 * x32 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
-                        - x10 * x31 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
-    dq[48usize] = u8 * rf * x7
-        * (x2 * x4.powi(2i32) * x7 * x19 * ir0.powi(3i32) - x5 * ir0)
-        + u3
-            * (x26 + x5 * x36
-                + rf * x7 * (x2 * x4.powi(2i32) * x7 * x54 + x5 * x20 * ir0))
-        + u4
-            * (x2
-                * (x24 + x4 * (d1 + x28 + rf * x7 * (x2 * x5 * x7 * x54 - x23))
-                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x67)
-        + u5 * x3 * (x5 * x33 + x4 * (d2 - x72))
-        + u7 * x4
-            * (rf
-                * (x2 * x7
-                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
-                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
-                - d3 * x3 * x7);
+                    * (x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
+                        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32)));
+    dq[48usize] = -(u7 * x4
+        * (d3 * x3 * x7
+            + rf
+                * (x13
+                    + x2 * x7
+                        * (x5 * x11 * ir0.powi(3i32) - x58
+                            - x8 * x11.powi(2i32) * ir0.powi(3i32))
+                    - x3 * x6 * x11 * ir0))
+        - u3 * (x16 - x26 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x42))
+        + u5 * x3 * (x22 - x4 * x56)
+        - u4
+            * (rf * x2 * x3 * x4 * x6 * x7 * x42
+                + x2
+                    * (x14 + x4 * (d1 + x18 + rf * x7 * (x29 + x2 * x5 * x7 * x42))
+                        - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        + u8 * rf * x7 * (x5 * ir0 - x2 * x4.powi(2i32) * x7 * x11 * ir0.powi(3i32)));
     dq[49usize] = 0.0;
     dq[50usize] = x4
-        * (u8 * rf * (x6 * ir0 + x7 * x19 * x32 * ir0.powi(3i32)) - u5 * x3 * x74)
-        + u3 * x4 * x61
+        * (u8 * rf * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32)) - u5 * x3 * x48)
         + u4
-            * (x2 * x5 * x61 - rf * x19 * x32 * ir0.powi(3i32)
-                - x3 * (x28 + rf * (x6 * x69 - x70)))
-        + u7
-            * (d3 * x38
-                + rf
-                    * (-(x16 * x20 * ir0) - x5 * x19 * x32 * ir0.powi(3i32)
-                        - x10 * x13 * ir0 - x10 * x19 * x20 * x32 * ir0.powi(3i32)));
+            * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x48
+                - x3 * (x18 + rf * (x53 + x54)))
+        - u7
+            * (d3 * x8
+                - rf
+                    * (x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
+                        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32))) - u3 * x4 * x48;
     dq[51usize] = 0.0;
     dq[52usize] = 0.0;
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 3194 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2478 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -9076,440 +8209,347 @@ pub fn acceleration_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
-    let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x8 = x2 * x7 + x3 * x5 * x6;
+    let x9 = x3 * x7 - x2 * x5 * x6;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = d1 * x4;
-    let x25 = d2 * x5;
-    let x26 = x24 + x25;
-    let x27 = d1 * x5;
-    let x28 = d2 * x4;
-    let x29 = d3 * x7;
-    let x30 = d3 * x6;
-    let x31 = rf * x6 * x20 * ir0;
-    let x32 = rf * x7 * x20 * ir0;
-    let x33 = u5 * x2 * x4 * x7;
-    let x34 = u5 * x2 * x4 * x6;
-    let x35 = u1 * x0;
-    let x36 = u2 * x1;
-    let x37 = u2 * x0;
-    let x38 = u1 * x1;
-    let x39 = x15 - x14;
-    let x40 = x12 - x11;
-    let x41 = u5.powi(2i32) * x2 * x5 * x7;
-    let x42 = u5.powi(2i32) * x2 * x5 * x6;
-    let x43 = x32 - d1 - x30;
-    let x44 = u5 * x3 * x4 * x6;
-    let x45 = d2 * x3 * x5;
-    let x46 = d3 * x16;
-    let x47 = u5 * d2;
-    let x48 = u5 * d2 * x5;
-    let x49 = u7 * d3 * x6;
-    let x50 = u7 * d3 * x7;
-    let x51 = -d1 - x30;
-    let x52 = x5 * x51;
-    let x53 = u3 * x3;
-    let x54 = u4 * x5;
-    let x55 = d3 * x40;
-    let x56 = -x8 - x9;
-    let x57 = u4 * x3 * x4 * x7;
-    let x58 = u5 * x5 * x6;
-    let x59 = u7 * x4 * x7;
-    let x60 = u7 * x4 * x6;
-    let x61 = u5 * x5 * x7;
-    let x62 = u5.powi(2i32) * x3 * x5 * x7;
-    let x63 = u4 * x2 * x4 * x7;
-    let x64 = -(u3 * x1);
-    let x65 = u3 * x0;
-    let x66 = -(u3 * x0);
-    let x67 = -x35 - x36;
-    let x68 = u5 * x4 * x43;
-    let x69 = x28 - rr - x27;
-    let x70 = d1 + x30;
-    let x71 = u4.powi(2i32);
-    let x72 = u7 * x5;
-    let x73 = -u4 - x72;
-    let x74 = u5 * x4 * x6;
-    let x75 = x7 * x73 + x74;
-    let x76 = u7 + x54;
-    let x77 = x3 * x75 + x2 * x6 * x76;
-    let x78 = x2 * x69;
-    let x79 = -x24 - x25;
-    let x80 = -u4 - 2.0 * x72;
-    let x81 = u4 + x72;
-    let x82 = x7 * x81 - x74;
-    let x83 = x2 * x82 + x3 * x6 * x76;
-    let x84 = u5 * x4 * x7;
-    let x85 = x6 * x81 + x84;
-    let x86 = -u7 - x54;
-    let x87 = x2 * x85 + x3 * x7 * x86;
-    let x88 = rr + x27 - x28;
-    let x89 = x19 * ir0.powi(3i32);
-    let x90 = x19 * ir0;
-    let x91 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x92 = x3 * ir0;
-    let x93 = x6 * x20 * ir0;
-    let x94 = d1 + x30 - x32;
-    let x95 = x5 * x94;
-    let x96 = x6 * x73 - x84;
-    let x97 = x2 * x96 + x3 * x7 * x76;
-    let x98 = x6 * x80 - 2.0 * x84;
-    let x99 = -(2.0 * u7) - x54;
-    let x100 = u4 * (x3 * x98 + x2 * x7 * x99) - x41 + u7 * (2.0 * x34 + u7 * x20);
-    let x101 = 2.0 * x74 + x7 * x80;
-    let x102 = 2.0 * u7 + x54;
-    let x103 = u4 + 2.0 * x72;
-    let x104 = 2.0 * x84 + x6 * x103;
-    let x105 = x41 + u4 * (x3 * x104 + x2 * x7 * x102) + u7 * (u7 * x19 - 2.0 * x34);
-    let x106 = 2.0 * x24 + 2.0 * x25;
-    let x107 = x3 * x96;
-    let x108 = x2 * x7 * x86;
-    let x109 = x107 + x108;
-    let x110 = u5 * x43;
-    let x111 = x97 * ir0;
-    let x112 = x19 * x20 * x87 * ir0.powi(3i32);
-    let x113 = x111 + x112;
-    let x114 = u7 * x6 * x20 * ir0;
-    let x115 = x50 + rf * (x7 * x113 + x114);
-    let x116 = -x111 - x112;
-    let x117 = u4 * x2 * ir0;
-    let x118 = x3 * x19 * x87 * ir0.powi(3i32);
-    let x119 = u7 * x7 * x20 * ir0;
-    let x120 = x92 + x93;
-    let x121 = x5 * x120;
-    let x122 = x20 * x109 * ir0;
-    let x123 = x16 * x97 * ir0;
-    let x124 = x16 * x19 * x20 * x87 * ir0.powi(3i32);
-    let x125 = x109 * ir0;
-    let x126 = x16 * x19 * x87 * ir0.powi(3i32);
-    let x127 = u4 * (rr - x28 + x95);
-    let x128 = u4 * (x29 + x31);
-    let x129 = x47 - x50 + rf * (x7 * x116 - x114);
-    let x130 = u5 * x4 * x94;
-    let x131 = x6 * x113;
-    let x132 = u5 * ir0;
-    let x133 = u5 * x5 * x43;
-    let x134 = u5 * x4 * x115;
-    let x135 = x2 * x75 + x3 * x6 * x86;
-    let x136 = u4 * x2 * x4 * x6 + x3 * (-x58 - x59);
-    let x137 = x61 - x60;
-    let x138 = u7 * x56;
-    let x139 = u5.powi(2i32);
-    let x140 = u7.powi(2i32);
-    let x141 = x20.powi(2i32) * ir0;
-    let x142 = x16 * x39 * ir0;
-    let x143 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x144 = -x141 - x142 - x143;
-    let x145 = x39 * ir0;
-    let x146 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x147 = -x145 - x146;
-    let x148 = x2 * (x60 - x61) - x57;
-    let x149 = x16 * ir0;
-    let x150 = x149 - x146;
-    let x151 = x19 * x20 * ir0.powi(3i32);
-    let x152 = x22 - x151;
-    let x153 = x20 * x56 * ir0;
-    let x154 = x13 * x16 * ir0;
-    let x155 = x16 * x19 * x20 * x40 * ir0.powi(3i32);
-    let x156 = -x153 - x154 - x155;
-    let x157 = x13 * ir0;
-    let x158 = x19 * x20 * x40 * ir0.powi(3i32);
-    let x159 = -x157 - x158;
-    let x160 = x7 * x159 - x93;
-    let x161 = rf * x160 - x29;
-    let x162 = x19.powi(2i32) * ir0;
-    let x163 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x164 = x145 + x146;
-    let x165 = x90 - x23 - x89 - x91;
-    let x166 = x45
+    let x13 = ir0;
+    let x14 = d1 * x4;
+    let x15 = d2 * x5;
+    let x16 = x14 + x15;
+    let x17 = d3 * x9;
+    let x18 = d1 * x5;
+    let x19 = d2 * x4;
+    let x20 = d3 * x7;
+    let x21 = d3 * x6;
+    let x22 = rf * x6 * x11 * ir0;
+    let x23 = rf * x7 * x11 * ir0;
+    let x24 = u1 * x0;
+    let x25 = u2 * x1;
+    let x26 = u2 * x0;
+    let x27 = u1 * x1;
+    let x28 = x26 - x27;
+    let x29 = d1 + x21 + x23;
+    let x30 = x5 * x29;
+    let x31 = d2 * x3 * x5;
+    let x32 = d3 * x10;
+    let x33 = u5 * d2;
+    let x34 = u5 * d2 * x5;
+    let x35 = u7 * d3 * x6;
+    let x36 = u7 * d3 * x7;
+    let x37 = d1 + x21;
+    let x38 = x5 * x37;
+    let x39 = u3 * x3;
+    let x40 = u4 * x5;
+    let x41 = u4 * x3 * x4 * x7;
+    let x42 = u5 * x5 * x6;
+    let x43 = u7 * x4 * x7;
+    let x44 = u7 * x4 * x6;
+    let x45 = u5 * x5 * x7;
+    let x46 = u4 * x2 * x4 * x7;
+    let x47 = -(u3 * x1);
+    let x48 = u3 * x0;
+    let x49 = -(u3 * x0);
+    let x50 = x24 + x25;
+    let x51 = u5 * x4 * x29;
+    let x52 = rr + x18 - x19;
+    let x53 = u7 * x5;
+    let x54 = u4 + x53;
+    let x55 = u5 * x4 * x6;
+    let x56 = x55 - x7 * x54;
+    let x57 = u7 + x40;
+    let x58 = x3 * x56 + x2 * x6 * x57;
+    let x59 = x2 * x52;
+    let x60 = u4 + 2.0 * x53;
+    let x61 = x3 * x6 * x57 - x2 * x56;
+    let x62 = u5 * x4 * x7;
+    let x63 = x6 * x54 + x62;
+    let x64 = x2 * x63 - x3 * x7 * x57;
+    let x65 = x11 * ir0;
+    let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
+    let x67 = x3 * ir0;
+    let x68 = x6 * x11 * ir0;
+    let x69 = x67 - x68;
+    let x70 = x8 * x11 * ir0;
+    let x71 = 2.0 * x55 - x7 * x60;
+    let x72 = 2.0 * u7 + x40;
+    let x73 = u5.powi(2i32) * x2 * x5 * x6 + u4 * (x3 * x71 + x2 * x6 * x72)
+        + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * x9);
+    let x74 = 2.0 * x62 + x6 * x60;
+    let x75 = u5.powi(2i32) * x2 * x5 * x7 + u4 * (x3 * x74 + x2 * x7 * x72)
+        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x11);
+    let x76 = 2.0 * x14 + 2.0 * x15;
+    let x77 = x3 * x63;
+    let x78 = x2 * x7 * x57;
+    let x79 = x77 + x78;
+    let x80 = u5 * x29;
+    let x81 = x64 * ir0;
+    let x82 = x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x83 = x81 + x82;
+    let x84 = u7 * x6 * x11 * ir0;
+    let x85 = rf * (x84 + x7 * x83);
+    let x86 = x36 - x85;
+    let x87 = u4 * x2 * ir0;
+    let x88 = x3 * x11 * x64 * ir0.powi(3i32);
+    let x89 = u7 * x7 * x11 * ir0;
+    let x90 = x6 * x83;
+    let x91 = x10 * x64 * ir0;
+    let x92 = x10 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x93 = x11 * x79 * ir0;
+    let x94 = x10 * x11 * x64 * ir0.powi(3i32);
+    let x95 = x79 * ir0;
+    let x96 = u4 * (rr - x19 + x30);
+    let x97 = u4 * (x20 - x22);
+    let x98 = x33 - x36 + x85;
+    let x99 = u3 * x11 * ir0 + u8 * ir0;
+    let x100 = u5 * ir0;
+    let x101 = x11 * x58 * ir0;
+    let x102 = x8 * x64 * ir0;
+    let x103 = x8 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x104 = u5 * x5 * x29;
+    let x105 = u5 * x4 * x86;
+    let x106 = x11.powi(2i32) * ir0;
+    let x107 = u4 * x3 * x52;
+    let x108 = x42 + x43;
+    let x109 = u4 * x2 * x4 * x6 - x3 * x108;
+    let x110 = x44 - x45;
+    let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
+    let x112 = u7 * x8;
+    let x113 = x10.powi(2i32) * ir0;
+    let x114 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let x115 = x106 - x113 - x114;
+    let x116 = x10 * ir0;
+    let x117 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x118 = x116 + x117;
+    let x119 = x41 - x2 * x110;
+    let x120 = x3 * x37;
+    let x121 = x11.powi(2i32) * ir0.powi(3i32);
+    let x122 = x13 + x121;
+    let x123 = x9 * x10 * ir0;
+    let x124 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x125 = x70 + x123 + x124;
+    let x126 = x9 * ir0;
+    let x127 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x128 = x126 + x127;
+    let x129 = x68 - x7 * x128;
+    let x130 = x20 - rf * x129;
+    let x131 = x11.powi(4i32) * ir0.powi(3i32);
+    let x132 = rf * x5 * x7 * x118;
+    let x133 = x31
         + x4
-            * (rf * x7
-                * (x2
-                    * (x145 + 3.0 * x146 - x149 + x16 * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                        + x19.powi(2i32) * x39 * ir0.powi(3i32)
-                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                    + x3 * x165) + x3 * x70);
-    let x167 = x4 * (d1 + x30 + rf * x7 * (x2 * x5 * x7 * x152 - x23));
-    let x168 = x25 + x167;
-    let x169 = x151 - x22;
-    let x170 = x46
+            * (x120
+                - rf * x7
+                    * (x2
+                        * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x66));
+    let x134 = x4 * (d1 + x21 + rf * x7 * (x65 + x2 * x5 * x7 * x122));
+    let x135 = x15 + x134;
+    let x136 = x32
         + rf
-            * (x153 + x154 + 3.0 * x155 + x19 * x56 * ir0.powi(3i32)
-                + x16 * x40 * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x40 * ir0.powi(5i32)) + x39 * x40 * ir0
-                + x19.powi(2i32) * x39 * x40 * ir0.powi(3i32) + x10 * x19 * ir0
-                + x19.powi(2i32) * x20 * x56 * ir0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)));
-    let x171 = x157 + x158;
-    let x172 = x6 * x171;
-    let x173 = x7 * x20 * ir0;
-    let x174 = x30 + rf * (x172 - x173);
-    let x175 = x2 * x16 * x19 * ir0.powi(3i32) - x92;
-    let x176 = rf * x2 * x4 * x7.powi(2i32) * x169;
-    let x177 = x29
+            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - x8 * x11 * ir0.powi(3i32)
+                - x9 * x10 * ir0.powi(3i32)
+                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+                + x8 * x11.powi(3i32) * ir0.powi(3i32)
+                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+    let x137 = x6 * x128;
+    let x138 = x7 * x11 * ir0;
+    let x139 = x137 + x138;
+    let x140 = x21 + rf * x139;
+    let x141 = x67 - x2 * x10 * x11 * ir0.powi(3i32);
+    let x142 = d2 + rf * x2 * x4 * x7.powi(2i32) * x122;
+    let x143 = x20
         + rf
             * (x7
-                * (x157 + 3.0 * x158 + x40 * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x40 * ir0.powi(5i32)) - x40 * ir0
-                    - x19.powi(2i32) * x40 * ir0.powi(3i32)
-                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)))
-                + x6 * (x23 + x89 - x90 + x91));
-    let x178 = x93 + x7 * x171;
-    let x179 = x29 + rf * x178;
-    let x180 = x2 * ir0;
-    let x181 = x3 * x16 * x19 * ir0.powi(3i32);
-    let x182 = x6 * x147 - x180 - x181;
-    let x183 = -(x20 * x40 * ir0) - x5 * x16 * x19 * ir0.powi(3i32) - x10 * x39 * ir0
-        - x10 * x16 * x19 * x20 * ir0.powi(3i32);
-    let x184 = x3 * x19 * ir0.powi(3i32);
-    let x185 = x6 * x152 - x184;
-    let x186 = x10 * ir0 - x5 * x19 * ir0.powi(3i32) - x10 * x19 * x20 * ir0.powi(3i32);
-    let x187 = x3 * x6 * x20 * ir0;
-    let x188 = x6 * x159;
-    let x189 = x3 * x19 * x40 * ir0.powi(3i32);
-    let x190 = -(x16 * x20 * ir0) - x5 * x19 * x40 * ir0.powi(3i32) - x10 * x13 * ir0
-        - x10 * x19 * x20 * x40 * ir0.powi(3i32);
-    let x191 = x6 * ir0;
-    let x192 = x7 * x19 * x40 * ir0.powi(3i32);
-    let x193 = u4 * d2 * x2;
-    let x194 = -(2.0 * u4) - 2.0 * x72;
-    let x195 = 2.0 * u4 + 2.0 * x72;
-    let x196 = x23 + x16.powi(2i32) * x19 * ir0.powi(3i32);
-    let x197 = x56 * ir0 + x16 * x19 * x40 * ir0.powi(3i32);
-    let x198 = x3 * x85 + x2 * x7 * x76;
-    let x199 = x62 + u4 * (x2 * x98 + x3 * x7 * x102) + u7 * (u7 * x39 - 2.0 * x44);
-    let x200 = x57 + x2 * x137;
-    let x201 = u5 * u7 * x5 * x6;
-    let x202 = 2.0 * x61 - 2.0 * x60;
-    let x203 = x2 * (x4 * x7 * (-x71 - x139 - x140) - 2.0 * x201) + u4 * x3 * x202;
-    let x204 = x71 + x139 + x140;
-    let x205 = 2.0 * x60 - 2.0 * x61;
-    let x206 = u4 * (x3 * (x7 * x103 - 2.0 * x74) + x2 * x6 * x99) - x42
-        + u7 * (u7 * x13 - 2.0 * x33);
-    let x207 = x0 * u2d - x1 * u1d + u3 * x67;
-    let x208 = u3 * (x38 - x37) - x0 * u1d - x1 * u2d;
-    let x209 = x16 * x19 * x97 * ir0.powi(3i32);
-    let x210 = x198 * ir0;
-    let x211 = x16 * x20 * x87 * ir0.powi(3i32);
-    let x212 = x19 * x39 * x87 * ir0.powi(3i32);
-    let x213 = x19 * x20 * x109 * ir0.powi(3i32);
-    let x214 = x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
-    let x215 = x209 + x210 + x211 + x212 + x213 + 3.0 * x214;
-    let x216 = x7 * x215 + u7 * x6 * x164;
-    let x217 = -x209 - x210 - x211 - x212 - x213 - 3.0 * x214;
-    let x218 = u4 * ir0;
-    let x219 = x16 * x87 * ir0.powi(3i32);
-    let x220 = x19 * x109 * ir0.powi(3i32);
-    let x221 = x16 * x19.powi(2i32) * x87 * ir0.powi(5i32);
-    let x222 = u4 * x16 * x19 * ir0.powi(3i32);
-    let x223 = x19 * x87 * ir0.powi(3i32);
-    let x224 = -x222 - x223;
-    let x225 = x3 * x137;
-    let x226 = x225 - x63;
-    let x227 = x19 * x97 * ir0.powi(3i32);
-    let x228 = x20 * x87 * ir0.powi(3i32);
-    let x229 = x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
-    let x230 = x227 - x223 + x228 + 3.0 * x229;
-    let x231 = x200 * ir0;
-    let x232 = x19 * x20 * x148 * ir0.powi(3i32);
-    let x233 = x2 * x4 * (x7 * x230 + u7 * x6 * x169) + x231 + x232;
-    let x234 = x223 - x227 - x228 - 3.0 * x229;
-    let x235 = x87 * ir0.powi(3i32);
-    let x236 = x19.powi(2i32) * x87 * ir0.powi(5i32);
-    let x237 = -x235 - 3.0 * x236;
-    let x238 = x235 + 3.0 * x236;
-    let x239 = u8 * (x219 + x220 + 3.0 * x221);
-    let x240 = x16 * x19 * u8d * ir0.powi(3i32);
-    let x241 = u8d * ir0;
-    let x242 = u8 * x19 * x87 * ir0.powi(3i32);
-    let x243 = u3 * x113 - x241 - x242;
-    let x244 = u5 * x20 * ir0 - x231 - x232;
-    let x245 = x19 * x148 * ir0.powi(3i32);
-    let x246 = x3 * x82 + x2 * x6 * x86;
-    let x247 = u7 * x20 * ir0;
-    let x248 = x19 * x40 * x97 * ir0.powi(3i32);
-    let x249 = x83 * ir0;
-    let x250 = x20 * x40 * x87 * ir0.powi(3i32);
-    let x251 = x13 * x19 * x87 * ir0.powi(3i32);
-    let x252 = x19 * x20 * x135 * ir0.powi(3i32);
-    let x253 = x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32);
-    let x254 = x248 - x247 + x249 + x250 + x251 + x252 + 3.0 * x253;
-    let x255 = x111 + x112 + u7 * x171;
-    let x256 = x49 + rf * (x7 * x254 + x6 * x255);
-    let x257 = x247 - x248 - x249 - x250 - x251 - x252 - 3.0 * x253;
-    let x258 = x40 * x87 * ir0.powi(3i32);
-    let x259 = x19 * x135 * ir0.powi(3i32);
-    let x260 = x19.powi(2i32) * x40 * x87 * ir0.powi(5i32);
-    let x261 = -x258 - x259 - 3.0 * x260;
-    let x262 = x258 + x259 + 3.0 * x260;
-    let x263 = u8 * x16 * x19 * ir0.powi(3i32);
-    let x264 = u3 * x147 + x263;
-    let x265 = -x219 - x220 - 3.0 * x221;
-    let x266 = x40 * x97 * ir0;
-    let x267 = x19 * x20 * x40 * x87 * ir0.powi(3i32);
-    let x268 = u5 * rf * x4 * x7 * x164;
-    let x269 = u8 * x19 * ir0.powi(3i32);
-    let x270 = u3 * x152 + x269;
-    let x271 = u3 * x20 * ir0 - u8 * ir0;
-    let x272 = u5 * x3 * x43;
-    let x273 = u7 * x159 - x111 - x112;
-    let x274 = -(u4 * x174) - u5 * x4 * x179;
-    let x275 = -(2.0 * u7) - 2.0 * x54;
-    let x276 = x3 * (x6 * x194 - 2.0 * x84) + x2 * x7 * x275;
-    let x277 = 2.0 * x74 + x7 * x194;
-    let x278 = 2.0 * u7 + 2.0 * x54;
-    let x279 = 2.0 * x84 + x6 * x195;
-    let x280 = x2 * x205 - 2.0 * x57;
-    let x281 = x2 * x277 + x3 * x6 * x275;
-    let x282 = rf * (x114 + x7 * (x111 + x112 + u5 * x2 * x4 * x7 * x169));
+                * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
+                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
+    let x144 = x6 * x118 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32);
+    let x145 = x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
+        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x146 = x6 * x122 - x3 * x11 * ir0.powi(3i32);
+    let x147 = x5 * x69;
+    let x148 = x8 * ir0;
+    let x149 = x5 * x11 * ir0.powi(3i32) - x148 - x8 * x11.powi(2i32) * ir0.powi(3i32);
+    let x150 = x3 * x6 * x11 * ir0;
+    let x151 = x3 * x9 * x11 * ir0.powi(3i32);
+    let x152 = x137 + x138 - x151;
+    let x153 = x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
+        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x155 = x148 + x9 * x10 * x11 * ir0.powi(3i32);
+    let x156 = u4 * d2 * x2;
+    let x157 = 2.0 * u4 + 2.0 * x53;
+    let x158 = 2.0 * x42 + 2.0 * x43;
+    let x159 = 2.0 * x44 - 2.0 * x45;
+    let x160 = x2 * (x4 * x7 * x111 + 2.0 * (u5 * u7 * x5 * x6)) + u4 * x3 * x159;
+    let x161 = u4 * x2 * x16;
+    let x162 = 2.0 * x18 - 2.0 * x19;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x50;
+    let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
+    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+        - x11.powi(2i32) * x79 * ir0.powi(3i32);
+    let x166 = x7 * x165 + u7 * x6 * x118;
+    let x167 = x10 * x64 * ir0.powi(3i32);
+    let x168 = x10 * x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x169 = x11 * x79 * ir0.powi(3i32);
+    let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
+    let x171 = x6 * x165;
+    let x172 = u4 * x10 * x11 * ir0.powi(3i32);
+    let x173 = x11 * x64 * ir0.powi(3i32);
+    let x174 = x172 + x173;
+    let x175 = u7 * x7 * x118;
+    let x176 = x3 * x110;
+    let x177 = x46 + x176;
+    let x178 = 3.0 * x173 + 3.0 * (x11.powi(3i32) * x64 * ir0.powi(5i32));
+    let x179 = u7 * x6 * x122 + x7 * x178;
+    let x180 = x119 * ir0;
+    let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
+    let x182 = x2 * x4 * x179 - x180 - x181;
+    let x183 = x64 * ir0.powi(3i32);
+    let x184 = x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x185 = x183 + 3.0 * x184;
+    let x186 = x6 * x178;
+    let x187 = u7 * x7 * x122;
+    let x188 = u3 * x165;
+    let x189 = x167 + 3.0 * x168 - x169;
+    let x190 = u8 * x189;
+    let x191 = x10 * x11 * u8d * ir0.powi(3i32);
+    let x192 = u8d * ir0 + u8 * x11 * x64 * ir0.powi(3i32) + u3 * x83;
+    let x193 = x180 + x181 + u5 * x11 * ir0;
+    let x194 = x11 * x119 * ir0.powi(3i32);
+    let x195 = x100 + x194;
+    let x196 = x9 * x11 * x64 * ir0.powi(3i32);
+    let x197 = x61 * ir0;
+    let x198 = x9 * x11.powi(3i32) * x64 * ir0.powi(5i32);
+    let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
+    let x200 = u7 * x11 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
+    let x201 = x81 + x82 - u7 * x128;
+    let x202 = x7 * x200 - x6 * x201;
+    let x203 = x35 + rf * x202;
+    let x204 = x9 * x64 * ir0.powi(3i32);
+    let x205 = x9 * x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x206 = x204 + 3.0 * x205 + x11 * x61 * ir0.powi(3i32);
+    let x207 = x7 * x201;
+    let x208 = x6 * x200;
+    let x209 = x8 * x11 * x64 * ir0.powi(3i32);
+    let x210 = x58 * ir0;
+    let x211 = u3 * x118;
+    let x212 = u8 * x10 * x11 * ir0.powi(3i32);
+    let x213 = x211 + x212;
+    let x214 = x9 * x64 * ir0;
+    let x215 = x9 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x216 = u5 * rf * x4 * x7 * x118;
+    let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
+    let x218 = u5 * x3 * x29;
+    let x219 = u3 * x129;
+    let x220 = u8 * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32));
+    let x221 = u4 * x140 + u5 * x4 * x130;
+    let x222 = 2.0 * x55 - x7 * x157;
+    let x223 = 2.0 * u7 + 2.0 * x40;
+    let x224 = 2.0 * x62 + x6 * x157;
+    let x225 = x3 * x224 + x2 * x7 * x223;
+    let x226 = 2.0 * x41 - x2 * x159;
+    let x227 = x3 * x6 * x223 - x2 * x222;
+    let x228 = rf * (x84 + x7 * (x81 + x82 + u5 * x2 * x4 * x7 * x122));
+    let x229 = x81 + x82 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
     dq[3usize] = rf
-        * (9.0 * (x16 * x19 * x87.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x87 * x109 * ir0.powi(3i32))
-            + 15.0 * (x16 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x109 * ir0.powi(5i32))
-            + 6.0 * (x16 * x19 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x109 * ir0)
-            + 2.0 * (x87 * x198 * ir0)
-            + 3.0 * (x16 * x20 * x87.powi(2i32) * ir0.powi(3i32))
-            + 3.0 * (x19 * x39 * x87.powi(2i32) * ir0.powi(3i32))
-            + 18.0 * (x16 * x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x109 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x109 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x198 * ir0.powi(3i32))
-            + 6.0 * (x16 * x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
-            + 3.0 * (x19.powi(3i32) * x39 * x87.powi(2i32) * ir0.powi(5i32))
-            + 15.0 * (x16 * x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x109 * ir0.powi(5i32))
-            + x16 * x100 * ir0.powi(3i32) + x19 * x199 * ir0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(2i32) * x100 * ir0.powi(5i32)) + x39 * x100 * ir0
-            + 3.0 * (x16 * x19 * x20 * x100 * ir0.powi(3i32)) + x20 * x199 * ir0
-            + x16 * x105 * ir0 + x16 * x19.powi(2i32) * x105 * ir0.powi(3i32)
-            + x19
-                * (u4 * (x2 * x104 + x3 * x7 * x99) - x62 + u7 * (2.0 * x44 + u7 * x16))
-                * ir0 + x19.powi(2i32) * x39 * x100 * ir0.powi(3i32)
-            + x19.powi(2i32) * x20 * x199 * ir0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
-        + u4 * (u4 * x3 * x69 + u5 * x2 * x106) + u5.powi(2i32) * x3 * (x28 - x27)
-        + d3
-            * (u4 * (x2 * x101 + x3 * x6 * x99) - u5.powi(2i32) * x3 * x5 * x6
-                + u7 * (x138 - 2.0 * (u5 * x3 * x4 * x7)))
-        + u4d
-            * (x55 + x2 * x88
-                + rf
-                    * (x141 + 2.0 * x142 + 3.0 * x143 + x151
-                        + x16.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x39 * ir0.powi(3i32)) + x162
-                        + x163
-                        + 3.0
-                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        + u5d * x166 + u7d * x170;
+        * (x66
+            * (u5.powi(2i32) * x3 * x5 * x7 - u4 * (x2 * x74 - x3 * x7 * x72)
+                - u7 * (2.0 * (u5 * x3 * x4 * x6) + u7 * x10))
+            + 9.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(5i32))
+            - 2.0 * (x64 * x79 * ir0.powi(3i32))
+            + 15.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+            - 6.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(5i32))
+            - 12.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(3i32))
+            - 27.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+            + 10.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(3i32))
+            - 15.0 * (x10 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x11.powi(4i32) * x64 * x79 * ir0.powi(5i32))
+            + 4.0 * (x64 * x79 * ir0) - x10 * x75 * ir0.powi(3i32)
+            - 3.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(5i32))
+            + 5.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(3i32))
+            + 3.0 * (x10 * x11.powi(4i32) * x75 * ir0.powi(5i32))
+            + 2.0 * (x10 * x75 * ir0))
+        - d3
+            * (u5.powi(2i32) * x3 * x5 * x6 + u4 * (x3 * x6 * x72 - x2 * x71)
+                + u7 * (2.0 * (u5 * x3 * x4 * x7) + x112)) + u5d * x133 + u7d * x136
+        - u4d
+            * (x17 - x59
+                - rf
+                    * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
+                        + x10.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x131
+                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - u5 * x2 * x76);
     dq[4usize] = rf
         * (x2 * x4 * x7
-            * (9.0 * (x19 * x87.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
-                + 6.0 * (x19 * x87 * x97 * ir0.powi(3i32))
-                + 3.0 * (x20 * x87.powi(2i32) * ir0.powi(3i32))
-                - 3.0 * (x19 * x87.powi(2i32) * ir0.powi(3i32))
-                + 18.0 * (x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
-                + 6.0 * (x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
-                - 3.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
-                + x100 * ir0.powi(3i32) + 3.0 * (x19.powi(2i32) * x100 * ir0.powi(5i32))
-                + 3.0 * (x19 * x20 * x100 * ir0.powi(3i32)) - x100 * ir0 + x105 * ir0
-                + x19.powi(2i32) * x105 * ir0.powi(3i32)
-                - x19.powi(2i32) * x100 * ir0.powi(3i32)
-                + 3.0 * (x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
-            + 2.0 * (x87 * x148 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x148 * ir0.powi(5i32))
-            + 2.0 * (x97 * x148 * ir0) + 2.0 * (x87 * x200 * ir0)
-            + 6.0 * (x19 * x20 * x87 * x148 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x148 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x200 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x148 * ir0.powi(5i32))
-            + x19 * x203 * ir0.powi(3i32) + x20 * x203 * ir0
-            + x19 * (x2 * (2.0 * x201 + x4 * x7 * x204) + u4 * x3 * x205) * ir0
-            + x19.powi(2i32) * x20 * x203 * ir0.powi(3i32))
-        + u4 * (u4 * x2 * x26 + u5 * x3 * (2.0 * x28 - 2.0 * x27))
-        + u5.powi(2i32) * x2 * x26
-        + d3
-            * (x2 * (x4 * x6 * x204 - 2.0 * (u5 * u7 * x5 * x7))
-                + u4 * x3 * (-(2.0 * x58) - 2.0 * x59)) + u4d * x166
-        + x2 * u5d
-            * (x5 * x70 - x28
+            * (9.0 * (x11 * x64.powi(2i32) * ir0.powi(5i32))
+                + 15.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+                - 12.0 * (x11 * x64.powi(2i32) * ir0.powi(3i32))
+                - 27.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+                - 15.0 * (x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+                - x75 * ir0.powi(3i32) - 3.0 * (x11.powi(2i32) * x75 * ir0.powi(5i32))
+                + 5.0 * (x11.powi(2i32) * x75 * ir0.powi(3i32))
+                + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0))
+            - 2.0 * (x64 * x119 * ir0.powi(3i32))
+            - 6.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(5i32))
+            + 10.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(3i32))
+            + 6.0 * (x11.powi(4i32) * x64 * x119 * ir0.powi(5i32))
+            + 4.0 * (x64 * x119 * ir0) - x11 * x160 * ir0.powi(3i32)
+            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (x11 * x160 * ir0))
+        + u4 * (x161 - u5 * x3 * x162) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (u5 * u7 * x5 * x7) - x4 * x6 * x111) + u4 * x3 * x158)
+        + u4d * x133
+        - x2 * u5d
+            * (x19 - x38
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x151 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x5 * x165)) + x2 * x4 * u7d * x177;
+                        * (2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x66))
+        + x2 * x4 * u7d * x143;
     dq[5usize] = 0.0;
-    dq[6usize] = rf
-        * (9.0 * (x19 * x40 * x87.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x87 * x135 * ir0.powi(3i32))
-            + 15.0 * (x19.powi(3i32) * x40 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x135 * ir0.powi(5i32))
-            + 6.0 * (x19 * x40 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x135 * ir0)
-            + 2.0 * (x83 * x87 * ir0)
-            + 3.0 * (x20 * x40 * x87.powi(2i32) * ir0.powi(3i32))
-            + 3.0 * (x13 * x19 * x87.powi(2i32) * ir0.powi(3i32))
-            + 18.0 * (x19.powi(2i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x135 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x135 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x83 * x87 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x40 * x87 * x97 * ir0.powi(5i32))
-            + 3.0 * (x13 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
-            + 15.0 * (x19.powi(4i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x135 * ir0.powi(5i32))
-            + x40 * x100 * ir0.powi(3i32) + x19 * x206 * ir0.powi(3i32)
-            + 3.0 * (x19.powi(2i32) * x40 * x100 * ir0.powi(5i32)) + x13 * x100 * ir0
-            + 3.0 * (x19 * x20 * x40 * x100 * ir0.powi(3i32)) + x20 * x206 * ir0
-            + x40 * x105 * ir0 + x19.powi(2i32) * x40 * x105 * ir0.powi(3i32)
-            + x19
-                * (x42 + u4 * (x3 * x101 + x2 * x6 * x102) + u7 * (2.0 * x33 + u7 * x40))
-                * ir0 + x13 * x19.powi(2i32) * x100 * ir0.powi(3i32)
-            + x19.powi(2i32) * x20 * x206 * ir0.powi(3i32)
-            + 3.0 * (x19.powi(3i32) * x20 * x40 * x100 * ir0.powi(5i32))) + d3 * x100
-        + u4d * x170 + x2 * x4 * u5d * x177
+    dq[6usize] = -(rf
+        * (9.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(5i32))
+            + 2.0 * (x61 * x64 * ir0.powi(3i32))
+            + 15.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(5i32))
+            - 12.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(3i32))
+            - 27.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+            - 10.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(3i32))
+            - 15.0 * (x9 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+            - 6.0 * (x11.powi(4i32) * x61 * x64 * ir0.powi(5i32))
+            - 4.0 * (x61 * x64 * ir0) + x11 * x73 * ir0.powi(3i32)
+            - x9 * x75 * ir0.powi(3i32)
+            - 3.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(5i32))
+            - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            + 5.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(3i32))
+            + 3.0 * (x9 * x11.powi(4i32) * x75 * ir0.powi(5i32))
+            - 2.0 * (x11 * x73 * ir0) + 2.0 * (x9 * x75 * ir0)) + d3 * x75 - u4d * x136
+        - x2 * x4 * u5d * x143
         + u7d
-            * (x55
-                + rf
-                    * (x141 + x151 + x162 + x163 + x40.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x40 * ir0)
-                        + 3.0 * (x19 * x20 * x40.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x40 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x40.powi(2i32) * ir0.powi(5i32))));
+            * (x17
+                - rf
+                    * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x9.powi(2i32) * ir0))));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
-    dq[13usize] = x207;
+    dq[13usize] = x163;
     dq[14usize] = 0.0;
     dq[15usize] = 0.0;
     dq[16usize] = 0.0;
@@ -9520,7 +8560,7 @@ pub fn acceleration_constraint_jacobian(
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
-    dq[24usize] = x208;
+    dq[24usize] = x164;
     dq[25usize] = 0.0;
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
@@ -9531,194 +8571,168 @@ pub fn acceleration_constraint_jacobian(
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
-    dq[35usize] = x207;
+    dq[35usize] = x163;
     dq[36usize] = rf
-        * (u7
-            * (x4
-                * (x6 * x217 + x3 * (x218 - x219 - x220 - 3.0 * x221) + u7 * x7 * x164
-                    + x2 * x224) + u5 * x5 * (x6 * x164 + x180 + x181))
+        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - u5 * x5 * x144)
             + u3
-                * (-(x39 * x109 * ir0) - 2.0 * (x16 * x19 * x20 * x109 * ir0.powi(3i32))
-                    - 2.0 * (x20 * x97 * ir0)
-                    - x16.powi(2i32) * x19 * x97 * ir0.powi(3i32) - x16 * x198 * ir0
-                    - x19 * x20.powi(2i32) * x87 * ir0.powi(3i32)
-                    - x16.powi(2i32) * x20 * x87 * ir0.powi(3i32)
-                    - x16 * x19 * x39 * x87 * ir0.powi(3i32)
-                    - 3.0
-                        * (x16.powi(2i32) * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-            + u5 * (x2 * (x219 - x218 + x220 + 3.0 * x221) + x3 * x224)
-            + u8
-                * (x111 + x112 + 2.0 * (x16 * x19 * x109 * ir0.powi(3i32))
-                    + x16.powi(2i32) * x87 * ir0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * x87 * ir0.powi(5i32)))
-            + u8d * x196) + u3 * (u4 * x3 * x88 + u5 * x2 * x79 - d3 * x135)
-        + u5.powi(2i32) * rf * x4 * x7 * x164 + u5 * rf * x5 * x216
-        + u3d * (x78 - x55 + rf * x144) + u5d * (rf * x175 + rf * x5 * x7 * x164)
-        + rf * x4 * u7d * x182;
-    dq[37usize] = x134
+                * (3.0 * (x10.powi(2i32) * x11 * x64 * ir0.powi(3i32))
+                    - 2.0 * (x11 * x64 * ir0) - 2.0 * (x10 * x79 * ir0)
+                    - x11.powi(3i32) * x64 * ir0.powi(3i32)
+                    + 3.0 * (x10.powi(2i32) * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                    - 2.0 * (x10 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+            - u8
+                * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
+                    - 3.0 * (x10.powi(2i32) * x11.powi(2i32) * x64 * ir0.powi(5i32))
+                    + 2.0 * (x10 * x11 * x79 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - u5 * x2 * x16)
+        - u5.powi(2i32) * rf * x4 * x7 * x118 - u5 * rf * x5 * x166
+        - u5d * (x132 + rf * x141) + u3d * (x17 - x59 - rf * x115)
+        + rf * x4 * u7d * x144;
+    dq[37usize] = x105
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
                             * (x4
-                                * (x6 * x234 + u7 * x7 * x169 + x3 * x237
-                                    - u4 * x2 * x19 * ir0.powi(3i32))
-                                + u5 * x5 * (x184 + x6 * x169))
-                            + u3 * (x125 + x126 - x209 - x211 - x213 - 3.0 * x214)
-                            + u5 * (x2 * x238 - u4 * x3 * x19 * ir0.powi(3i32)) + x239
-                            + x240) + x3 * x243) + u7 * (x6 * x244 + x3 * (x132 - x245)))
-                + u7 * x5 * (x117 + x118 - x119 + x131)
-                + u3
-                    * (-(x20 * x226 * ir0) - x16 * x200 * ir0
-                        - x16 * x19 * x20 * x148 * ir0.powi(3i32))
-                + u8 * (x226 * ir0 + x16 * x19 * x148 * ir0.powi(3i32))
-                + u5 * x2 * x19 * x148 * ir0.powi(3i32))
+                                * (x186 - u4 * x2 * x11 * ir0.powi(3i32) - x3 * x185 - x187)
+                                - u5 * x5 * x146) + x188
+                            + u5 * (x2 * x185 - u4 * x3 * x11 * ir0.powi(3i32)) + x190
+                            + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
+                + u7 * x5 * (x87 + x88 + x89 - x90)
+                - u5 * x2 * x11 * x119 * ir0.powi(3i32)
+                - u8 * (x10 * x11 * x119 * ir0.powi(3i32) + x177 * ir0)
+                - u3
+                    * (x10 * x119 * ir0 + x10 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                        + x11 * x177 * ir0))
         + u5
-            * (x4 * (x50 + u5 * rf * x2 * x4 * x7.powi(2i32) * x169 + d2 * (-u5 - x53))
-                + x5 * (u3 * d1 * x3 - x110)) + u3 * (u4 * x2 * x79 - d3 * x136)
-        + x5 * (u7.powi(2i32) * d3 * x6 + u5 * rf * x7 * x233)
-        + u3d * (x4 * (rf * x7 * (x2 * x150 + x3 * x20 * ir0) + x3 * x51) - x45)
-        + u5d
-            * (x4 * (x32 - d1 - x30 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x176 - d2))
-        + u7d * (d3 * x5 * x7 + rf * (x121 + x2 * x4.powi(2i32) * x7 * x185));
+            * (x4 * (x36 - u5 * rf * x2 * x4 * x7.powi(2i32) * x122 - d2 * (u5 + x39))
+                + x5 * (x80 + u3 * d1 * x3))
+        + x5 * (u7.powi(2i32) * d3 * x6 - u5 * rf * x7 * x182)
+        - u5d
+            * (x4 * (d1 + x21 + x23 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
+                + x5 * x142)
+        - u3d * (x31 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x118) + x120))
+        + u7d * (d3 * x5 * x7 + rf * (x2 * x4.powi(2i32) * x7 * x146 + x147))
+        - u3 * (d3 * x109 + x161);
     dq[38usize] = 0.0;
     dq[39usize] = rf
         * (u7
-            * (x4
-                * (x6 * x257 + x7 * x255 + x3 * x261
-                    - u4 * x2 * x19 * x40 * ir0.powi(3i32))
-                + u5 * x5 * (x172 - x173 + x189))
-            + u3
-                * (-(x13 * x109 * ir0) - x19 * x20 * x40 * x109 * ir0.powi(3i32)
-                    - x20 * x246 * ir0 - x56 * x97 * ir0
-                    - x16 * x19 * x40 * x97 * ir0.powi(3i32) - x16 * x83 * ir0
-                    - x19 * x20 * x56 * x87 * ir0.powi(3i32)
-                    - x16 * x20 * x40 * x87 * ir0.powi(3i32)
-                    - x13 * x16 * x19 * x87 * ir0.powi(3i32)
-                    - x16 * x19 * x20 * x135 * ir0.powi(3i32)
-                    - 3.0 * (x16 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
-            + u8
-                * (x19 * x40 * x109 * ir0.powi(3i32) + x246 * ir0
-                    + x19 * x56 * x87 * ir0.powi(3i32) + x16 * x40 * x87 * ir0.powi(3i32)
-                    + x16 * x19 * x135 * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x40 * x87 * ir0.powi(5i32)))
-            + u5 * (x2 * x262 - u4 * x3 * x19 * x40 * ir0.powi(3i32)) + u8d * x197)
-        + d3 * (u7 * (x58 + x59) - u3 * x109) + u5.powi(2i32) * x4 * x179
-        + u5 * x5 * x256 + u3d * (rf * x156 - x46)
-        + u5d * (rf * x2 * x19 * x40 * ir0.powi(3i32) + x5 * x179)
-        + x4 * u7d * (rf * (x173 + x188 - x189) - x30);
+            * (x4 * (x3 * x206 + u4 * x2 * x9 * x11 * ir0.powi(3i32) - x207 - x208)
+                + u5 * x5 * x152)
+            + u5 * (u4 * x3 * x9 * x11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            - u8
+                * (x209 + x9 * x10 * x64 * ir0.powi(3i32)
+                    + 3.0 * (x9 * x10 * x11.powi(2i32) * x64 * ir0.powi(5i32))
+                    + x10 * x11 * x61 * ir0.powi(3i32) + x210
+                    - x9 * x11 * x79 * ir0.powi(3i32))
+            - u3
+                * (x101 + x102 + x103 + 3.0 * (x9 * x10 * x11 * x64 * ir0.powi(3i32))
+                    + x10 * x61 * ir0
+                    + 3.0 * (x9 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                    + x10 * x11.powi(2i32) * x61 * ir0.powi(3i32) - x9 * x79 * ir0
+                    - x9 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+        + d3 * (u7 * x108 + u3 * x79) + u5.powi(2i32) * x4 * x130 + u5 * x5 * x203
+        - u5d * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x130)
+        - u3d * (x32 + rf * x125) - x4 * u7d * (x21 + rf * x152);
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
     dq[42usize] = 0.0;
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
-    dq[46usize] = x208;
+    dq[46usize] = x164;
     dq[47usize] = rf
         * (u7
-            * (x4 * (x6 * x264 - u5 * x16 * x19 * ir0.powi(3i32)) + x5 * x265
-                - x39 * x77 * ir0 - x16 * x19 * x20 * x77 * ir0.powi(3i32)
-                - x20 * x135 * ir0 - x266 - x10 * x16 * x19 * x97 * ir0.powi(3i32)
-                - x10 * x198 * ir0 - x267 - x10 * x16 * x20 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x39 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x20 * x109 * ir0.powi(3i32)
-                - 3.0 * (x10 * x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-            + x7 * (x4 * (x239 + x240 + u3 * x217) + u5 * x5 * (u3 * x164 - x263))
-            + u4 * x265)
-        + x2
-            * (u5 * (u5 * d2 * x4 + x133) - u4 * (x49 + rf * (x131 - x119)) - x134
-                + u4 * rf * (x5 * (x7 * x217 + u7 * x6 * x147) + u5 * x4 * x7 * x147)
-                + u4 * (-x127 - u4 * rf * x6 * x164 - x268))
-        + x3
-            * (u4 * (x68 - x48 + x128 - u4 * rf * x5 * x7 * x147)
-                - u4 * (x5 * x129 + x130) - u4 * rf * (x6 * x215 + u7 * x7 * x147)
-                + u5.powi(2i32) * rf * x5 * x7 * x164 - u5 * rf * x4 * x216)
-        + u7 * d3 * x97 + rf * x4 * x7 * u3d * x147
-        + u4d
-            * (x2 * (rf * x5 * x7 * x147 - x29 - x31) - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x28 - rr - x95 - rf * x6 * x164))
-        + u5d * (x2 * (x25 - x4 * x43) - rf * x3 * x4 * x7 * x164)
-        + u7d * (d3 * x20 + rf * x183);
-    dq[48usize] = rf
+            * (x4 * (x6 * x213 - u5 * x10 * x11 * ir0.powi(3i32)) + x10 * x58 * ir0
+                + x10 * x11.powi(2i32) * x58 * ir0.powi(3i32) - x11 * x61 * ir0
+                + 3.0 * (x8 * x10 * x11 * x64 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0
+                - x215 + 3.0 * (x8 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                - x8 * x11.powi(2i32) * x79 * ir0.powi(3i32) - x5 * x189)
+            + x7 * (x4 * (x188 + x190 + x191) - u5 * x5 * x213) - u4 * x189)
+        - u7 * d3 * x64 + rf * x4 * x7 * u3d * x118
+        + u5d * (x2 * (x15 + x4 * x29) + rf * x3 * x4 * x7 * x118)
+        - u4d
+            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
+                + x3 * (rr - x19 + x30 - rf * x6 * x118)) - u7d * (d3 * x11 + rf * x145)
+        - x3
+            * (u4 * (x51 + x5 * x98) - u4 * rf * (x171 - x175)
+                + u5.powi(2i32) * rf * x5 * x7 * x118 - u5 * rf * x4 * x166
+                + u4 * (x34 + x51 - x97 + u4 * rf * x5 * x7 * x118))
+        - x2
+            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (u5 * d2 * x4 - x104)
+                - u4 * rf * (x5 * x166 + u5 * x4 * x7 * x118)
+                + u4 * (x96 - u4 * rf * x6 * x118 - x216));
+    dq[48usize] = -(rf
         * (x7
             * (x4
                 * (x2
-                    * (u7
-                        * (x4 * (x6 * x270 - u5 * x19 * ir0.powi(3i32)) + x5 * x237
-                            - x19 * x20 * x77 * ir0.powi(3i32) + x77 * ir0
-                            - x10 * x19 * x97 * ir0.powi(3i32)
-                            - x10 * x20 * x87 * ir0.powi(3i32)
-                            + x10 * x19 * x87 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-                        + x7
-                            * (x4 * (u3 * x234 + u8 * x238 + x19 * u8d * ir0.powi(3i32))
-                                + u5 * x5 * (u3 * x169 - x269)) + u4 * x237) + u3 * x244
-                    + u8 * (x245 - x132)) + x5 * x243)
+                    * (x7
+                        * (u5 * x5 * x217
+                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
+                        + u4 * x185
+                        - u7
+                            * (3.0 * x209 + x210
+                                - x4 * (u5 * x11 * ir0.powi(3i32) - x6 * x217) - x5 * x185
+                                + x11.powi(2i32) * x58 * ir0.powi(3i32)
+                                + 3.0 * (x8 * x11.powi(3i32) * x64 * ir0.powi(5i32))))
+                    + u3 * x193 + u8 * x195) + x5 * x192)
             + u7
-                * (x5 * (x132 - x245 + x6 * x271) + x4 * (x3 * x6 * x116 - x223)
-                    - x20 * x136 * ir0 - x10 * x200 * ir0
-                    - x10 * x19 * x20 * x148 * ir0.powi(3i32))
-            - u4 * x19 * x148 * ir0.powi(3i32))
+                * (x4 * (x173 - x3 * x6 * x83) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x8 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                    - x5 * (x100 - x6 * x99 + x194)) - u4 * x11 * x119 * ir0.powi(3i32))
         + u5
-            * (x4 * (u3 * x51 + x193 + x272)
+            * (x4 * (u3 * x37 - x156 + x218)
                 + x5
-                    * (d2 * (-u3 - u5 * x3)
-                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x169))
+                    * (d2 * (u3 + u5 * x3)
+                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x122))
         + u4
             * (x2
-                * (x133 - u4 * rf * x2 * x4 * x6 * x7 * x169
-                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x169)
-                - u4 * x3 * x168)
-        + x3
-            * (u5 * x5 * x115
-                - u4 * rf
-                    * (x2 * x4 * x7 * (x6 * x230 + u7 * x7 * x152) + x6 * (x231 + x232))
-                - u5 * rf * x4 * x7 * x233) + u7 * d3 * (x225 - x63 + u3 * x5 * x7)
+                * (x104 - u4 * rf * x2 * x4 * x6 * x7 * x122
+                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x122)
+                + u4 * x3 * x135) + u7 * d3 * (x46 + x176 - u3 * x5 * x7)
         + u4 * x2
-            * (u5 * (x28 + x52) - u7 * d3 * x4 * x7
+            * (u7 * d3 * x4 * x7 - u5 * (x19 - x38)
                 + rf
                     * (x7
-                        * (x4
-                            * (x2
-                                * (x5 * (x7 * x234 + u7 * x6 * x152) + u5 * x4 * x7 * x152)
-                                - x111 - x112) + x5 * x244) - u7 * x4 * x6 * x20 * ir0))
-        + u3d * (x28 + x52 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x152 + x5 * x20 * ir0))
-        + u4d
-            * (x2 * (x25 + x167 - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x169)
-        + x3 * u5d * (x5 * x43 + x4 * (d2 - x176))
-        + x4 * u7d * (rf * (x2 * x7 * x186 - x22 - x187) - d3 * x3 * x7);
+                        * (x5 * x193
+                            - x4 * (x81 + x82 + x2 * (x5 * x179 + u5 * x4 * x7 * x122)))
+                        - u7 * x4 * x6 * x11 * ir0))
+        + x4 * u7d * (d3 * x3 * x7 + rf * (x13 + x2 * x7 * x149 - x150))
+        - u3d * (x19 - x38 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x122))
+        + x3 * u5d * (x30 - x4 * x142)
+        - u4d
+            * (rf * x2 * x3 * x4 * x6 * x7 * x122
+                + x2 * (x15 + x134 - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        - x3
+            * (u5 * x5 * x86
+                + u4 * rf * (x2 * x4 * x7 * (x186 - x187) - x6 * (x180 + x181))
+                + u5 * rf * x4 * x7 * x182));
     dq[49usize] = 0.0;
     dq[50usize] = rf
         * (u7
-            * (x4
-                * (u3 * (x173 + x188) + u8 * (x6 * x19 * x40 * ir0.powi(3i32) - x7 * ir0)
-                    - u5 * x19 * x40 * ir0.powi(3i32)) - x122 - x123 - x124 + x5 * x261
-                - x13 * x77 * ir0 - x19 * x20 * x40 * x77 * ir0.powi(3i32)
-                - x10 * x19 * x40 * x97 * ir0.powi(3i32) - x10 * x83 * ir0
-                - x10 * x20 * x40 * x87 * ir0.powi(3i32)
-                - x10 * x13 * x19 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x20 * x135 * ir0.powi(3i32)
-                - 3.0 * (x10 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
+            * (x91 + x92 - x93
+                + x4
+                    * (u5 * x9 * x11 * ir0.powi(3i32)
+                        - u8 * (x7 * ir0 + x6 * x9 * x11 * ir0.powi(3i32)) - u3 * x139)
+                + x5 * x206 - x9 * x58 * ir0 - x9 * x11.powi(2i32) * x58 * ir0.powi(3i32)
+                - 3.0 * (x8 * x9 * x11 * x64 * ir0.powi(3i32)) - x8 * x61 * ir0
+                - 3.0 * (x8 * x9 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                - x8 * x11.powi(2i32) * x61 * ir0.powi(3i32))
             + x4
-                * (x7
-                    * (u3 * (-x248 - x249 - x250 - x251 - x252 - 3.0 * x253) + u8 * x262
-                        + x19 * u8d * x40 * ir0.powi(3i32))
-                    + x6 * (x241 + x242 + u3 * x116))
-            + u5 * x5 * (u3 * x178 + u8 * (-x191 - x192)) + u4 * x261)
+                * (x6 * x192
+                    - x7
+                        * (x9 * x11 * u8d * ir0.powi(3i32) + u8 * x206
+                            + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
+            - u5 * x5 * (x219 + x220))
         + x3
-            * (x4 * (-(u5 * x256) - u5d * x179)
-                - u4 * (rf * (x6 * x254 + x7 * x273) - x50) - u4.powi(2i32) * x5 * x161
-                + u5.powi(2i32) * x5 * x179) + d3 * (u3 * x137 + u7 * x246)
-        + x2
-            * (u4
-                * (d3 * (-x84 - u7 * x5 * x6)
-                    + rf * (x5 * (x7 * x257 + x6 * x273) + u5 * x4 * x160)) + u4 * x274)
-        + x4 * u3d * x161
-        + u4d * (x2 * x5 * x161 - rf * x19 * x40 * ir0.powi(3i32) - x3 * x174)
-        + u7d * (d3 * x56 + rf * x190);
+            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * x5 * x130
+                + u5.powi(2i32) * x5 * x130 - x4 * (u5 * x203 + u5d * x130))
+        + u4d * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x130 - x3 * x140)
+        - u7d * (d3 * x8 - rf * x153) - x4 * u3d * x130
+        - x2
+            * (u4 * (d3 * (x62 + u7 * x5 * x6) + rf * (x5 * x202 - u5 * x4 * x129))
+                + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
     dq[51usize] = 0.0;
     dq[52usize] = 0.0;
     dq[53usize] = 0.0;
@@ -9726,46 +8740,33 @@ pub fn acceleration_constraint_jacobian(
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
-    du[3usize] = u5 * x3 * x106
-        + rf
-            * (2.0 * x123 + 6.0 * x124 + 2.0 * x219 + 6.0 * x221
-                + 2.0 * (x39 * x87 * ir0)
-                + 2.0 * (x16 * x19.powi(2i32) * x97 * ir0.powi(3i32))
-                + 2.0 * (x19.powi(2i32) * x39 * x87 * ir0.powi(3i32))
-                + 6.0 * (x16 * x19.powi(3i32) * x20 * x87 * ir0.powi(5i32))
-                + x19 * x276 * ir0.powi(3i32) + x20 * x276 * ir0
-                + x19 * (x3 * x279 + x2 * x7 * x278) * ir0
-                + x19.powi(2i32) * x20 * x276 * ir0.powi(3i32))
-        + u4 * x2 * (2.0 * rr + 2.0 * x27 - 2.0 * x28)
-        + d3 * (x3 * x277 + x2 * x6 * x278);
-    du[4usize] = rf
+    du[3usize] = u5 * x3 * x76 + u4 * x2 * (2.0 * rr + 2.0 * x18 - 2.0 * x19)
+        + d3 * (x3 * x222 + x2 * x6 * x223)
+        - rf
+            * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
+                + 6.0 * (x10 * x11.powi(4i32) * x64 * ir0.powi(5i32))
+                + x11 * x225 * ir0.powi(3i32) - x11.powi(3i32) * x225 * ir0.powi(3i32)
+                - 2.0 * (x11 * x225 * ir0));
+    du[4usize] = -(rf
         * (x2 * x4 * x7
-            * (2.0 * x111 + 6.0 * x112 + 2.0 * x235 + 6.0 * x236 - 2.0 * (x87 * ir0)
-                + 2.0 * (x19.powi(2i32) * x97 * ir0.powi(3i32))
-                - 2.0 * (x19.powi(2i32) * x87 * ir0.powi(3i32))
-                + 6.0 * (x19.powi(3i32) * x20 * x87 * ir0.powi(5i32)))
-            + x19 * x280 * ir0.powi(3i32) + x20 * x280 * ir0
-            + x19 * (2.0 * x57 + x2 * x202) * ir0
-            + x19.powi(2i32) * x20 * x280 * ir0.powi(3i32)) + u4 * x3 * x106
-        + u5 * x2 * (2.0 * x27 - 2.0 * x28)
-        + d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * (2.0 * x58 + 2.0 * x59));
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+                + 6.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)))
+            + x11 * x226 * ir0.powi(3i32) - x11.powi(3i32) * x226 * ir0.powi(3i32)
+            - 2.0 * (x11 * x226 * ir0)) - d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * x158)
+        - u5 * x2 * x162 - u4 * x3 * x76);
     du[5usize] = 0.0;
-    du[6usize] = rf
-        * (2.0 * x258 + 6.0 * x260 + 2.0 * x266 + 6.0 * x267 + 2.0 * (x13 * x87 * ir0)
-            + 2.0 * (x19.powi(2i32) * x40 * x97 * ir0.powi(3i32))
-            + 2.0 * (x13 * x19.powi(2i32) * x87 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x40 * x87 * ir0.powi(5i32))
-            + x19 * x281 * ir0.powi(3i32) + x20 * x281 * ir0
-            + x19 * (x2 * (x7 * x195 - 2.0 * x74) + x3 * x6 * x278) * ir0
-            + x19.powi(2i32) * x20 * x281 * ir0.powi(3i32))
-        + d3 * (x2 * x279 + x3 * x7 * x275);
+    du[6usize] = -(rf
+        * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
+            - 6.0 * (x9 * x11.powi(4i32) * x64 * ir0.powi(5i32))
+            + x11 * x227 * ir0.powi(3i32) - x11.powi(3i32) * x227 * ir0.powi(3i32)
+            - 2.0 * (x11 * x227 * ir0)) - d3 * (x2 * x224 - x3 * x7 * x223));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
     du[9usize] = 0.0;
     du[10usize] = 0.0;
-    du[11usize] = x64;
-    du[12usize] = x65;
-    du[13usize] = x37 - x38;
+    du[11usize] = x47;
+    du[12usize] = x48;
+    du[13usize] = x28;
     du[14usize] = 0.0;
     du[15usize] = 0.0;
     du[16usize] = 0.0;
@@ -9774,9 +8775,9 @@ pub fn acceleration_constraint_jacobian(
     du[19usize] = 0.0;
     du[20usize] = 0.0;
     du[21usize] = 0.0;
-    du[22usize] = x66;
-    du[23usize] = x64;
-    du[24usize] = x67;
+    du[22usize] = x49;
+    du[23usize] = x47;
+    du[24usize] = -x50;
     du[25usize] = 0.0;
     du[26usize] = 0.0;
     du[27usize] = 0.0;
@@ -9785,57 +8786,57 @@ pub fn acceleration_constraint_jacobian(
     du[30usize] = 0.0;
     du[31usize] = 0.0;
     du[32usize] = 0.0;
-    du[33usize] = x64;
-    du[34usize] = x65;
-    du[35usize] = x37 - x38 + u4 * x2 * x69 + u5 * x3 * x79 - d3 * x77
-        + rf * (-x122 - x123 - x124);
-    du[36usize] = u3 * (x78 - x55)
-        + rf * (u7 * x4 * x182 + u3 * x144 + u5 * x175 + u8 * x196)
-        + u5 * rf * x5 * x7 * x164;
-    du[37usize] = rf
-        * (x2 * x19 * x87 * ir0.powi(3i32) - u4 * x3 * ir0
-            + x4 * x7
-                * (x2
-                    * (x263 + u7 * x4 * x185 + u3 * x150
-                        + u5 * x2 * x19 * ir0.powi(3i32)) + x3 * x271) + u7 * x5 * x120)
-        + x4 * (2.0 * x110 + u3 * x3 * x51)
-        + x5 * (2.0 * x50 + x282 + d2 * (-(2.0 * u5) - x53));
+    du[33usize] = x47;
+    du[34usize] = x48;
+    du[35usize] = x26 - x27 - u4 * x2 * x52 - u5 * x3 * x16 - d3 * x58
+        + rf * (x91 + x92 - x93);
+    du[36usize] = u3 * (x17 - x59)
+        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - u7 * x4 * x144)
+        - u5 * rf * x5 * x7 * x118;
+    du[37usize] = -(x4 * (2.0 * x80 + u3 * x3 * x37)
+        - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
+        - rf
+            * (x2 * x11 * x64 * ir0.powi(3i32) - u4 * x3 * ir0
+                - x4 * x7
+                    * (x3 * x99
+                        - x2
+                            * (x211 + x212 + u5 * x2 * x11 * ir0.powi(3i32)
+                                + u7 * x4 * x146)) + u7 * x5 * x69));
     du[38usize] = 0.0;
-    du[39usize] = rf
-        * (x4 * (x6 * x116 - x117 - x118 + u7 * (2.0 * x173 + x188 - x189)) + u3 * x156
-            + u5 * (x121 + x2 * x19 * x40 * ir0.powi(3i32)) + u8 * x197)
-        + d3 * (x61 - u3 * x16 - 2.0 * x60) + u5 * x5 * x179;
-    du[40usize] = rf * (x125 + x126);
+    du[39usize] = -(rf
+        * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
+            + u8 * x155 - u5 * (x147 - x2 * x9 * x11 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x44 - x45) - u5 * x5 * x130);
+    du[40usize] = rf * (x94 - x95);
     du[41usize] = 0.0;
     du[42usize] = 0.0;
     du[43usize] = 0.0;
-    du[44usize] = x66;
-    du[45usize] = x64;
-    du[46usize] = x133 - x35 - x36 + x4 * x129;
-    du[47usize] = u7 * d3 * x20 + rf * (u7 * x183 - x222 - x223 + x4 * x7 * x264)
-        + x2
-            * (x48 - x68 - 2.0 * x128 + x130
-                + x5 * (x47 - x50 + rf * (x7 * (u4 * x147 - x111 - x112) - x114)))
-        + x3 * (-x49 - 2.0 * x127 - x268 - rf * (x6 * (x111 + x112 + u4 * x164) - x119));
-    du[48usize] = x4
+    du[44usize] = x49;
+    du[45usize] = x47;
+    du[46usize] = -(x24 + x25 + x104 - x4 * x98);
+    du[47usize] = -(u7 * d3 * x11
+        - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
+        + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
+        + rf * (x172 + x173 - x4 * x7 * x213 + u7 * x145));
+    du[48usize] = -(x4
         * (rf
-            * (x2 * x7 * (u7 * x186 + x4 * x7 * x270 - u4 * x19 * ir0.powi(3i32))
-                + u7 * (-x22 - x187)) + x3 * (2.0 * x47 - 2.0 * x50 - x282) + u3 * d2
-            - u4 * x2 * x43) + x5 * (x193 + 2.0 * x272 + u3 * x43 - u8 * rf * x7 * ir0)
-        + u4 * x2 * x168 - u4 * rf * x2 * x3 * x4 * x6 * x7 * x169;
+            * (x2 * x7 * (u7 * x149 + u4 * x11 * ir0.powi(3i32) - x4 * x7 * x217)
+                + u7 * (x13 - x150)) - u3 * d2 - u4 * x2 * x29
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - u4 * x2 * x135
+        - u4 * rf * x2 * x3 * x4 * x6 * x7 * x122
+        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * rf * x7 * ir0));
     du[49usize] = 0.0;
-    du[50usize] = rf
-        * (x4 * (u3 * x160 - x132 + u8 * (x191 + x192)) - x5 * x19 * x87 * ir0.powi(3i32)
-            - x20 * x77 * ir0 - x10 * x97 * ir0 - x10 * x19 * x20 * x87 * ir0.powi(3i32)
-            + u7 * x190 - u4 * x19 * x40 * ir0.powi(3i32))
-        + d3 * (x107 + x108 + x138 - u3 * x4 * x7) + x3 * x274 + u4 * x2 * x5 * x161;
+    du[50usize] = -(rf
+        * (x5 * x11 * x64 * ir0.powi(3i32) - x101 - x102 - x103
+            + x4 * (x100 - x219 - x220) - u4 * x9 * x11 * ir0.powi(3i32) - u7 * x153)
+        + d3 * (x77 + x78 + x112 + u3 * x4 * x7) + x3 * x221 + u4 * x2 * x5 * x130);
     du[51usize] = rf
-        * (x4 * (u7 * x6 * ir0 + x7 * x19 * x87 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
+        * (x4 * (u7 * x6 * ir0 + x7 * x11 * x64 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
     du[52usize] = 0.0;
     du[53usize] = 0.0;
     du[54usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 724 operations.
+/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 730 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
     m: &[f64; NU * NU],
@@ -9936,15 +8937,15 @@ pub fn constrained_accelerations(
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
-    let elimination_4 = b_0_ * elimination_1 - b_1_;
+    let elimination_4 = -(b_1_ - b_0_ * elimination_1);
     let elimination_5 = b_3_4_ * elimination_0;
     let elimination_6 = b_0_3_ * elimination_5;
-    let elimination_7 = b_0_6_ * elimination_5 - b_3_6_;
-    let elimination_8 = b_0_ * elimination_5 - b_3_;
+    let elimination_7 = -(b_3_6_ - b_0_6_ * elimination_5);
+    let elimination_8 = -(b_3_ - b_0_ * elimination_5);
     let elimination_9 = b_4_4_ * elimination_0;
-    let elimination_10 = b_0_3_ * elimination_9 - b_4_3_;
-    let elimination_11 = b_0_6_ * elimination_9 - b_4_6_;
-    let elimination_12 = b_0_ * elimination_9 - b_4_;
+    let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
+    let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
+    let elimination_12 = -(b_4_ - b_0_ * elimination_9);
     let x1 = 1.0 / b_1_0_;
     let elimination_13 = x1;
     let elimination_14 = b_2_0_ * elimination_13;
@@ -9952,7 +8953,7 @@ pub fn constrained_accelerations(
     let elimination_16 = -(elimination_2 * elimination_14);
     let elimination_17 = b_1_5_ * elimination_14;
     let elimination_18 = -(elimination_3 * elimination_14);
-    let elimination_19 = -b_2_ - elimination_4 * elimination_14;
+    let elimination_19 = -(b_2_ + elimination_4 * elimination_14);
     let elimination_20 = b_3_0_ * elimination_13;
     let elimination_21 = b_3_1_ - b_1_1_ * elimination_20;
     let elimination_22 = elimination_6 - elimination_2 * elimination_20;
@@ -10003,7 +9004,7 @@ pub fn constrained_accelerations(
     let elimination_65 = elimination_19 * elimination_61;
     let elimination_66 = x1;
     let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
-    let elimination_68 = elimination_66 * (-b_1_5_ - b_1_1_ * elimination_63);
+    let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
     let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
     let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
     let elimination_71 = x0;

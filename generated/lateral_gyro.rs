@@ -428,18 +428,18 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 560usize),
-        ("forcing", 1098usize),
-        ("constraint_matrix", 154usize),
-        ("constraint_bias", 439usize),
-        ("state_terms", 2022usize),
-        ("outputs", 669usize),
-        ("holonomic", 32usize),
-        ("holonomic_jacobian", 92usize),
-        ("dynamics_jacobian", 7545usize),
-        ("velocity_constraint_jacobian", 727usize),
-        ("acceleration_constraint_jacobian", 3194usize),
-        ("constrained_accelerations", 536usize),
+        ("mass_matrix", 529usize),
+        ("forcing", 1011usize),
+        ("constraint_matrix", 137usize),
+        ("constraint_bias", 382usize),
+        ("state_terms", 1860usize),
+        ("outputs", 632usize),
+        ("holonomic", 31usize),
+        ("holonomic_jacobian", 82usize),
+        ("dynamics_jacobian", 6632usize),
+        ("velocity_constraint_jacobian", 623usize),
+        ("acceleration_constraint_jacobian", 2478usize),
+        ("constrained_accelerations", 542usize),
     ],
     components: &["whipple", "lateral", "gyro"],
     roles: Roles {
@@ -869,7 +869,7 @@ pub fn kinematics_jacobian(
     du[79usize] = 0.0;
     du[80usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 560 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 529 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let q3 = q[2usize];
@@ -913,212 +913,200 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6;
-    let x11 = x3 * x5 * x7;
-    let x12 = x3 * x6 + x2 * x5 * x7;
-    let x13 = d2 * x5;
-    let x14 = d3 * x8;
-    let x15 = d1 * x5;
-    let x16 = d2 * x4;
-    let x17 = d3 * x6;
-    let x18 = l1 * x4;
-    let x19 = l2 * x5;
-    let x20 = x18 + x19;
-    let x21 = l2 * x4;
-    let x22 = l1 * x5;
-    let x23 = x21 - x22;
-    let x24 = rr - x21 + x22;
-    let x25 = -x18 - x19;
-    let x26 = rr.powi(2i32) * md;
-    let x27 = d2 + l4;
-    let x28 = d3 + l3;
-    let x29 = x4 * x27;
-    let x30 = x5 * x27;
-    let x31 = -d1 - x17;
-    let x32 = d3 * x3 * x7;
-    let x33 = x16 + x5 * x31;
-    let x34 = x4 * x31 - x13;
-    let x35 = x0 * x33 + x1 * x3 * x34;
-    let x36 = x1 * x33 - x0 * x3 * x34;
-    let x37 = x33.powi(2i32) + x34.powi(2i32);
-    let x38 = ic31 * x5;
-    let x39 = ic31 * x4;
-    let x40 = id22 * x3;
-    let x41 = ie11 * x9;
-    let x42 = ie31 * x2 * x4;
-    let x43 = ie22 * x12;
-    let x44 = ie31 * x9;
-    let x45 = ie33 * x2 * x4;
-    let x46 = ie11 * x4 * x6;
-    let x47 = ie31 * x5;
-    let x48 = ie31 * x4 * x6;
-    let x49 = if22 * x12;
-    let x50 = x12 * ig22;
-    let x51 = -(x4 * x7 * ig22);
-    let x52 = x6 * ig22;
-    let x53 = mc + md + me + mf + mg;
-    let x54 = x49 + x50;
-    let x55 = if22 + ig22;
-    let x56 = x39 - ic11 * x5;
-    let x57 = x21 - rr - x22;
-    let x58 = x3 * (x29 - rr - x15) - x14 - l3 * x8;
-    let x59 = d1 + x6 * x28;
-    let x60 = x30 + x4 * x59;
-    let x61 = x3 * (x16 - rr - x15) - x14;
-    let x62 = d1 + x17;
-    let x63 = x13 + x4 * x62;
-    let x64 = x0 * x61 - x1 * x63;
-    let x65 = mc * (x0 * x3 * x57 - x1 * x20) - rr * md * x0 * x3
-        + me * (x0 * x58 - x1 * x60) + mf * x64 + mg * x64;
-    let x66 = rr + x5 * x59 + x4 * (-d2 - l4);
-    let x67 = x3 * x7 * x28;
-    let x68 = x2 * x66;
-    let x69 = rr - x16 + x5 * x62;
-    let x70 = x2 * x69;
-    let x71 = mc * x24;
-    let x72 = rr * md;
-    let x73 = mf + mg;
-    let x74 = x1 * x2 * (-x71 - x72) + x1 * (x32 - x70) * x73 + me * x1 * (x67 - x68);
-    let x75 = x6 * (-d3 - l3) - d1;
-    let x76 = x29 + x5 * x75;
-    let x77 = x4 * x75 - x30;
-    let x78 = mc * (x0 * x23 + x1 * x3 * x25) + mf * x35 + mg * x35
-        + me * (x0 * x76 + x1 * x3 * x77);
-    let x79 = x3 * x5 * x7 * x28;
-    let x80 = x2 * x6 * x28;
-    let x81 = d3 * x73 * (x1 * (x11 - x10) - x0 * x4 * x7)
-        + me * (x1 * (x79 - x80) - x0 * x4 * x7 * x28);
-    let x82 = x1 * x61 + x0 * x63;
-    let x83 = mc * (x0 * x20 + x1 * x3 * x57) - rr * md * x1 * x3
-        + me * (x1 * x58 + x0 * x60) + mf * x82 + mg * x82;
-    let x84 = x0 * x2 * (x71 + x72) + x0 * x73 * (x70 - x32) + me * x0 * (x68 - x67);
-    let x85 = mc * (x1 * x23 - x0 * x3 * x25) + mf * x36 + mg * x36
-        + me * (x1 * x76 - x0 * x3 * x77);
-    let x86 = d3 * (x0 * (x10 - x11) - x1 * x4 * x7) * x73
-        + me * (x0 * (x80 - x79) - x1 * x4 * x7 * x28);
-    let x87 = x61.powi(2i32) + x63.powi(2i32);
-    let x88 = x2 * (ic33 * x4 - x38);
-    let x89 = if11 + ig11;
-    let x90 = x2 * x63 * x69 - d3 * x3 * x7 * x63;
-    let x91 = x41 + x42 + if11 * x9 + x9 * ig11;
-    let x92 = mc * x2 * x20 * x24
-        + x4 * (x2 * x56 + x6 * x91 + x7 * (-x43 - x49 - x50) + x2 * x5 * x89)
-        + x5 * (x44 + x45 + x88) + me * (x2 * x60 * x66 - x3 * x7 * x28 * x60) + mf * x90
-        + mg * x90;
-    let x93 = x33 * x61 - x3 * x34 * x63;
-    let x94 = x6 * (x43 + x49 + x50) + x7 * x91 + x3 * (ic22 + id22)
-        + mc * (x3 * x23 * x57 - x3 * x20 * x25) + me * (x58 * x76 - x3 * x60 * x77)
-        + mf * x93 + mg * x93;
-    let x95 = ie33 + if11 + ig11;
-    let x96 = x44 + x2 * x4 * x95
-        + d3 * x73 * (x7 * (-(x4 * x61) - x3 * x5 * x63) + x2 * x6 * x63)
-        + me * (x7 * (-(x4 * x28 * x58) - x3 * x5 * x28 * x60) + x2 * x6 * x28 * x60);
-    let x97 = d3.powi(2i32) * x7.powi(2i32) + x69.powi(2i32);
-    let x98 = ie22 + if22 + ig22;
-    let x99 = x7
-        * (x46 + x47 + x4 * x6 * (if11 - ie22 - if22 + ig11 - ig22)
-            + d3 * (mf * x34 + mg * x34)) + me * x7 * x28 * x77;
-    let x100 = x48 + x5 * x95 + d3 * x73 * (d3 * x5 * x7.powi(2i32) + x6 * x69)
-        + me * (x6 * x28 * x66 + x5 * x7.powi(2i32) * x28.powi(2i32));
-    let x101 = x4 * x7 * (-if22 - ig22);
-    let x102 = ie31 * x7 + d3 * x7 * x73 * (x5 * x34 - x4 * x33)
-        + me * x7 * (x5 * x28 * x77 - x4 * x28 * x76);
-    let x103 = x6 * x55;
-    m[0usize] = x53;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = d3 * x8;
+    let x13 = d1 * x5;
+    let x14 = d2 * x4;
+    let x15 = l1 * x4 + l2 * x5;
+    let x16 = l2 * x4;
+    let x17 = l1 * x5;
+    let x18 = x16 - x17;
+    let x19 = rr - x16 + x17;
+    let x20 = x15.powi(2i32);
+    let x21 = rr.powi(2i32) * md;
+    let x22 = d2 + l4;
+    let x23 = d3 + l3;
+    let x24 = x4 * x22;
+    let x25 = d1 + d3 * x6;
+    let x26 = x5 * x25;
+    let x27 = x14 - x26;
+    let x28 = d2 * x5 + x4 * x25;
+    let x29 = x0 * x27 - x1 * x3 * x28;
+    let x30 = x1 * x27 + x0 * x3 * x28;
+    let x31 = x28.powi(2i32);
+    let x32 = x27.powi(2i32) + x31;
+    let x33 = ic31 * x5;
+    let x34 = ic31 * x4;
+    let x35 = id22 * x3;
+    let x36 = ie11 * x9;
+    let x37 = ie31 * x2 * x4;
+    let x38 = ie31 * x9;
+    let x39 = ie33 * x2 * x4;
+    let x40 = ie11 * x4 * x6;
+    let x41 = ie31 * x5;
+    let x42 = ie31 * x4 * x6;
+    let x43 = if22 * x11;
+    let x44 = x11 * ig22;
+    let x45 = -(x4 * x7 * ig22);
+    let x46 = x6 * ig22;
+    let x47 = mc + md + me + mf + mg;
+    let x48 = x43 + x44;
+    let x49 = if22 + ig22;
+    let x50 = x34 - ic11 * x5;
+    let x51 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
+    let x52 = d1 + x6 * x23;
+    let x53 = x5 * x22 + x4 * x52;
+    let x54 = x12 + x3 * (rr + x13 - x14);
+    let x55 = x1 * x28 + x0 * x54;
+    let x56 = -(rr * md * x0 * x3 + mc * (x1 * x15 + x0 * x3 * x19)
+        + me * (x0 * x51 + x1 * x53) + mf * x55 + mg * x55);
+    let x57 = x5 * x52;
+    let x58 = rr - x24 + x57;
+    let x59 = x3 * x7 * x23 - x2 * x58;
+    let x60 = rr - x14 + x26;
+    let x61 = d3 * x3 * x7 - x2 * x60;
+    let x62 = mc * x19 + rr * md;
+    let x63 = mf + mg;
+    let x64 = x1 * x61 * x63 + me * x1 * x59 - x1 * x2 * x62;
+    let x65 = x24 - x57;
+    let x66 = mc * (x0 * x18 - x1 * x3 * x15) + mf * x29 + mg * x29
+        + me * (x0 * x65 - x1 * x3 * x53);
+    let x67 = x3 * x5 * x7 * x23 - x2 * x6 * x23;
+    let x68 = -(me * (x0 * x4 * x7 * x23 - x1 * x67)
+        + d3 * (x0 * x4 * x7 + x1 * x10) * x63);
+    let x69 = x0 * x28 - x1 * x54;
+    let x70 = -(rr * md * x1 * x3 - mc * (x0 * x15 - x1 * x3 * x19)
+        - me * (x0 * x53 - x1 * x51) - mf * x69 - mg * x69);
+    let x71 = x0 * x2 * x62 - me * x0 * x59 - x0 * x61 * x63;
+    let x72 = mc * (x1 * x18 + x0 * x3 * x15) + mf * x30 + mg * x30
+        + me * (x1 * x65 + x0 * x3 * x53);
+    let x73 = d3 * (x0 * x10 - x1 * x4 * x7) * x63
+        - me * (x1 * x4 * x7 * x23 + x0 * x67);
+    let x74 = x53.powi(2i32);
+    let x75 = x31 + x54.powi(2i32);
+    let x76 = x2 * (x33 - ic33 * x4);
+    let x77 = if11 + ig11;
+    let x78 = x2 * x28 * x60 - d3 * x3 * x7 * x28;
+    let x79 = x36 + x37 + if11 * x9 + x9 * ig11;
+    let x80 = ie22 * x11 + x43 + x44;
+    let x81 = mc * x2 * x15 * x19 + x4 * (x2 * x50 + x6 * x79 + x2 * x5 * x77 - x7 * x80)
+        + x5 * (x38 + x39 - x76) + me * (x2 * x53 * x58 - x3 * x7 * x23 * x53) + mf * x78
+        + mg * x78;
+    let x82 = x3 * x28.powi(2i32) - x27 * x54;
+    let x83 = x6 * x80 + x7 * x79 + x3 * (ic22 + id22)
+        + mc * (x3 * x15.powi(2i32) - x3 * x18 * x19)
+        + me * (x3 * x53.powi(2i32) - x51 * x65) + mf * x82 + mg * x82;
+    let x84 = ie33 + if11 + ig11;
+    let x85 = x38 + x2 * x4 * x84
+        + d3 * x63 * (x7 * (x4 * x54 - x3 * x5 * x28) + x2 * x6 * x28)
+        + me * (x7 * (x4 * x23 * x51 - x3 * x5 * x23 * x53) + x2 * x6 * x23 * x53);
+    let x86 = d3.powi(2i32) * x7.powi(2i32) + x60.powi(2i32);
+    let x87 = ie22 + if22 + ig22;
+    let x88 = x7
+        * (x40 + x41 - d3 * (mf * x28 + mg * x28)
+            - x4 * x6 * (ie22 - if11 + if22 - ig11 + ig22)) - me * x7 * x23 * x53;
+    let x89 = x42 + x5 * x84 + d3 * x63 * (d3 * x5 * x7.powi(2i32) + x6 * x60)
+        + me * (x6 * x23 * x58 + x5 * x7.powi(2i32) * x23.powi(2i32));
+    let x90 = -(x4 * x7 * x49);
+    let x91 = ie31 * x7 - me * x7 * (x4 * x23 * x65 + x5 * x23 * x53)
+        - d3 * x7 * x63 * (x4 * x27 + x5 * x28);
+    let x92 = x6 * x49;
+    m[0usize] = x47;
     m[1usize] = 0.0;
-    m[2usize] = x65;
-    m[3usize] = x74;
-    m[4usize] = x78;
+    m[2usize] = x56;
+    m[3usize] = x64;
+    m[4usize] = x66;
     m[5usize] = 0.0;
-    m[6usize] = x81;
+    m[6usize] = x68;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
     m[9usize] = 0.0;
-    m[10usize] = x53;
-    m[11usize] = x83;
-    m[12usize] = x84;
-    m[13usize] = x85;
+    m[10usize] = x47;
+    m[11usize] = x70;
+    m[12usize] = x71;
+    m[13usize] = x72;
     m[14usize] = 0.0;
-    m[15usize] = x86;
+    m[15usize] = x73;
     m[16usize] = 0.0;
     m[17usize] = 0.0;
-    m[18usize] = x65;
-    m[19usize] = x83;
-    m[20usize] = x9 * (x41 + x42) + ie22 * x12.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x12.powi(2i32) + x9.powi(2i32) * ig11 + x12.powi(2i32) * ig22
-        + x2 * (x4 * (x44 + x45 + x88 + x2 * x4 * x89) - x2 * x5 * x56 + id11 * x2)
-        + x3.powi(2i32) * (ic22 + id22 + x26)
-        + mc * (x20.powi(2i32) + x3.powi(2i32) * x57.powi(2i32))
-        + me * (x58.powi(2i32) + x60.powi(2i32)) + mf * x87 + mg * x87;
-    m[21usize] = x92;
-    m[22usize] = x94;
-    m[23usize] = x40;
-    m[24usize] = x96;
-    m[25usize] = x54;
-    m[26usize] = x50;
-    m[27usize] = x74;
-    m[28usize] = x84;
-    m[29usize] = x92;
-    m[30usize] = id11 + mc * x24.powi(2i32) + x26
+    m[18usize] = x56;
+    m[19usize] = x70;
+    m[20usize] = x9 * (x36 + x37) + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+        + if22 * x11.powi(2i32) + x9.powi(2i32) * ig11 + x11.powi(2i32) * ig22
+        + x2 * (x4 * (x38 + x39 - x76 + x2 * x4 * x77) - x2 * x5 * x50 + id11 * x2)
+        + x3.powi(2i32) * (ic22 + id22 + x21)
+        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x51.powi(2i32) + x74)
+        + mf * x75 + mg * x75;
+    m[21usize] = x81;
+    m[22usize] = x83;
+    m[23usize] = x35;
+    m[24usize] = x85;
+    m[25usize] = x48;
+    m[26usize] = x44;
+    m[27usize] = x64;
+    m[28usize] = x71;
+    m[29usize] = x81;
+    m[30usize] = id11 + mc * x19.powi(2i32) + x21
         + x4
-            * (ic11 * x4 + x38 + x6 * (x46 + x47)
-                + x4 * (x7.powi(2i32) * x98 + x6.powi(2i32) * x89))
-        + x5 * (x39 + ic33 * x5 + x48 + ie33 * x5 + x5 * x89)
-        + me * (x7.powi(2i32) * x28.powi(2i32) + x66.powi(2i32)) + mf * x97 + mg * x97;
-    m[31usize] = x99;
+            * (ic11 * x4 + x33 + x6 * (x40 + x41)
+                + x4 * (x7.powi(2i32) * x87 + x6.powi(2i32) * x77))
+        + x5 * (x34 + ic33 * x5 + x42 + ie33 * x5 + x5 * x77)
+        + me * (x7.powi(2i32) * x23.powi(2i32) + x58.powi(2i32)) + mf * x86 + mg * x86;
+    m[31usize] = x88;
     m[32usize] = 0.0;
-    m[33usize] = x100;
-    m[34usize] = x101;
-    m[35usize] = x51;
-    m[36usize] = x78;
-    m[37usize] = x85;
-    m[38usize] = x94;
-    m[39usize] = x99;
-    m[40usize] = ic22 + id22 + mc * (x23.powi(2i32) + x25.powi(2i32)) + mf * x37
-        + mg * x37 + x6.powi(2i32) * x98 + x7.powi(2i32) * (ie11 + if11 + ig11)
-        + me * (x76.powi(2i32) + x77.powi(2i32));
+    m[33usize] = x89;
+    m[34usize] = x90;
+    m[35usize] = x45;
+    m[36usize] = x66;
+    m[37usize] = x72;
+    m[38usize] = x83;
+    m[39usize] = x88;
+    m[40usize] = ic22 + id22 + mc * (x20 + x18.powi(2i32)) + mf * x32 + mg * x32
+        + x6.powi(2i32) * x87 + x7.powi(2i32) * (ie11 + if11 + ig11)
+        + me * (x74 + x65.powi(2i32));
     m[41usize] = id22;
-    m[42usize] = x102;
-    m[43usize] = x103;
-    m[44usize] = x52;
+    m[42usize] = x91;
+    m[43usize] = x92;
+    m[44usize] = x46;
     m[45usize] = 0.0;
     m[46usize] = 0.0;
-    m[47usize] = x40;
+    m[47usize] = x35;
     m[48usize] = 0.0;
     m[49usize] = id22;
     m[50usize] = id22;
     m[51usize] = 0.0;
     m[52usize] = 0.0;
     m[53usize] = 0.0;
-    m[54usize] = x81;
-    m[55usize] = x86;
-    m[56usize] = x96;
-    m[57usize] = x100;
-    m[58usize] = x102;
+    m[54usize] = x68;
+    m[55usize] = x73;
+    m[56usize] = x85;
+    m[57usize] = x89;
+    m[58usize] = x91;
     m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + ig11 + me * x28.powi(2i32) + d3.powi(2i32) * x73;
+    m[60usize] = ie33 + if11 + ig11 + me * x23.powi(2i32) + d3.powi(2i32) * x63;
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = 0.0;
     m[64usize] = 0.0;
-    m[65usize] = x54;
-    m[66usize] = x101;
-    m[67usize] = x103;
+    m[65usize] = x48;
+    m[66usize] = x90;
+    m[67usize] = x92;
     m[68usize] = 0.0;
     m[69usize] = 0.0;
-    m[70usize] = x55;
+    m[70usize] = x49;
     m[71usize] = ig22;
     m[72usize] = 0.0;
     m[73usize] = 0.0;
-    m[74usize] = x50;
-    m[75usize] = x51;
-    m[76usize] = x52;
+    m[74usize] = x44;
+    m[75usize] = x45;
+    m[76usize] = x46;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
     m[79usize] = ig22;
     m[80usize] = ig22;
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 1098 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 1011 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1189,284 +1177,250 @@ pub fn forcing(
     let x13 = d3 * x8;
     let x14 = d1 * x5;
     let x15 = d2 * x4;
-    let x16 = d3 * x6;
-    let x17 = l1 * x4;
-    let x18 = l2 * x5;
-    let x19 = x17 + x18;
-    let x20 = l2 * x4;
-    let x21 = l1 * x5;
-    let x22 = x20 - x21;
-    let x23 = rr - x20 + x21;
-    let x24 = -x17 - x18;
-    let x25 = l3 * x4 * x6;
-    let x26 = l4 * x5;
-    let x27 = l3 * x8;
-    let x28 = l4 * x4;
-    let x29 = l3 * x5 * x6;
-    let x30 = d2 + l4;
-    let x31 = d3 + l3;
-    let x32 = x4 * x30;
-    let x33 = x5 * x30;
-    let x34 = u5 * d2 * x5;
-    let x35 = -d1 - x16;
-    let x36 = x15 + x5 * x35;
-    let x37 = x4 * x35 - x12;
-    let x38 = u7.powi(2i32) * d3 * x6;
-    let x39 = u3 * x3;
-    let x40 = u3 * x2 * x4;
-    let x41 = u4 * x5;
-    let x42 = u4 * x4 - u3 * x2 * x5;
-    let x43 = x40 + x41;
-    let x44 = u5 + x39;
-    let x45 = x4 * x42;
-    let x46 = x5 * x43;
-    let x47 = x4 * x43;
-    let x48 = x5 * x42;
-    let x49 = u5 * x43;
-    let x50 = u5 * x42;
-    let x51 = ic11 * x42 + ic31 * x43;
-    let x52 = ic31 * x42 + ic33 * x43;
-    let x53 = x44 * x52;
-    let x54 = ic22 * x43 * x44;
-    let x55 = x43 * x51;
-    let x56 = x42 * x52;
-    let x57 = u5 + u6 + x39;
-    let x58 = id22 * x43 * x57;
-    let x59 = u3 * x11;
-    let x60 = u4 * x4 * x7;
-    let x61 = u5 * x6;
-    let x62 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
-    let x63 = x59 - x60 + x61;
-    let x64 = u7 + x40 + x41;
-    let x65 = x5 * x64;
-    let x66 = x8 * x62;
-    let x67 = x10 * x63;
-    let x68 = x3 * x4 * x64;
-    let x69 = x7 * x62;
-    let x70 = x6 * x63;
-    let x71 = x4 * x64;
-    let x72 = x6 * x62;
-    let x73 = x7 * x63;
-    let x74 = x72 - x73;
-    let x75 = u7 * x62;
-    let x76 = ie11 * x62 + ie31 * x64;
-    let x77 = ie31 * x62 + ie33 * x64;
-    let x78 = x63 * x77;
-    let x79 = ie22 * x63 * x64;
-    let x80 = x64 * x76;
-    let x81 = x62 * x77;
-    let x82 = ie22 * x62 * x63;
-    let x83 = x63 * x76;
-    let x84 = u8 + x59 - x60 + x61;
-    let x85 = x10 * x84;
-    let x86 = x6 * x84;
-    let x87 = x7 * x84;
-    let x88 = x72 - x87;
-    let x89 = u5 * x88;
-    let x90 = if22 * x64 * x84;
-    let x91 = if22 * x62 * x84;
-    let x92 = u8 + u9 + x59 - x60 + x61;
-    let x93 = x10 * x92;
-    let x94 = x6 * x92;
-    let x95 = x7 * x92;
-    let x96 = x72 - x95;
-    let x97 = u5 * x96;
-    let x98 = ig22 * x64 * x92;
-    let x99 = ig22 * x62 * x92;
-    let x100 = x4 * d5;
-    let x101 = x5 * d4;
-    let x102 = x21 - x20;
-    let x103 = u3 * x4 * (x66 + x67 - x68);
-    let x104 = u4 * x5 * (x69 + x70);
-    let x105 = u3 * x4 * (x66 - x68 + x85);
-    let x106 = u4 * x5 * (x69 + x86);
-    let x107 = u3 * x4 * (x66 - x68 + x93);
-    let x108 = u4 * x5 * (x69 + x94);
-    let x109 = u5 * x4 * x35;
-    let x110 = d1 + x6 * x31;
-    let x111 = x33 + x4 * x110;
-    let x112 = x15 - rr - x14;
-    let x113 = x3 * x112;
-    let x114 = x113 - x13;
-    let x115 = d1 + x16;
-    let x116 = x4 * x115;
-    let x117 = x12 + x116;
-    let x118 = rr + x5 * x110 + x4 * (-d2 - l4);
-    let x119 = x5 * x115;
-    let x120 = rr - x15 + x119;
-    let x121 = x6 * (-d3 - l3) - d1;
-    let x122 = x4 * x121 - x33;
+    let x16 = l1 * x4 + l2 * x5;
+    let x17 = l2 * x4;
+    let x18 = l1 * x5;
+    let x19 = x17 - x18;
+    let x20 = rr - x17 + x18;
+    let x21 = l3 * x4 * x6;
+    let x22 = l4 * x5;
+    let x23 = l3 * x8;
+    let x24 = l4 * x4;
+    let x25 = l3 * x5 * x6;
+    let x26 = d2 + l4;
+    let x27 = d3 + l3;
+    let x28 = x4 * x26;
+    let x29 = u5 * d2 * x5;
+    let x30 = d1 + d3 * x6;
+    let x31 = x5 * x30;
+    let x32 = x15 - x31;
+    let x33 = x4 * x30;
+    let x34 = x12 + x33;
+    let x35 = u3 * x3;
+    let x36 = u3 * x2 * x4;
+    let x37 = u4 * x5;
+    let x38 = u3 * x2 * x5 - u4 * x4;
+    let x39 = x36 + x37;
+    let x40 = u5 + x35;
+    let x41 = x5 * x38 + x4 * x39;
+    let x42 = u5 * x39;
+    let x43 = u5 * x38;
+    let x44 = ic31 * x39 - ic11 * x38;
+    let x45 = ic33 * x39 - ic31 * x38;
+    let x46 = x40 * x45;
+    let x47 = ic22 * x39 * x40;
+    let x48 = x39 * x44;
+    let x49 = x38 * x45;
+    let x50 = u5 + u6 + x35;
+    let x51 = id22 * x39 * x50;
+    let x52 = u3 * x11;
+    let x53 = u4 * x4 * x7;
+    let x54 = u5 * x6;
+    let x55 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
+    let x56 = x52 - x53 + x54;
+    let x57 = u7 + x36 + x37;
+    let x58 = x5 * x57;
+    let x59 = x8 * x55;
+    let x60 = x10 * x56;
+    let x61 = x3 * x4 * x57;
+    let x62 = x7 * x55;
+    let x63 = x6 * x56;
+    let x64 = x4 * x57;
+    let x65 = x6 * x55;
+    let x66 = x65 - x7 * x56;
+    let x67 = u7 * x55;
+    let x68 = ie11 * x55 + ie31 * x57;
+    let x69 = ie31 * x55 + ie33 * x57;
+    let x70 = x56 * x69;
+    let x71 = ie22 * x56 * x57;
+    let x72 = x57 * x68;
+    let x73 = x55 * x69;
+    let x74 = ie22 * x55 * x56;
+    let x75 = x56 * x68;
+    let x76 = u8 + x52 - x53 + x54;
+    let x77 = x10 * x76;
+    let x78 = x6 * x76;
+    let x79 = x65 - x7 * x76;
+    let x80 = if22 * x57 * x76;
+    let x81 = if22 * x55 * x76;
+    let x82 = u8 + u9 + x52 - x53 + x54;
+    let x83 = x10 * x82;
+    let x84 = x6 * x82;
+    let x85 = x65 - x7 * x82;
+    let x86 = ig22 * x57 * x82;
+    let x87 = ig22 * x55 * x82;
+    let x88 = rr - x4 * d5 + x5 * d4;
+    let x89 = u5 * x4 * x30;
+    let x90 = d1 + x6 * x27;
+    let x91 = x5 * x26 + x4 * x90;
+    let x92 = rr + x14 - x15;
+    let x93 = x3 * x92;
+    let x94 = x13 + x93;
+    let x95 = x5 * x90;
+    let x96 = rr - x28 + x95;
+    let x97 = rr - x15 + x31;
+    let x98 = mf + mg;
+    let x99 = u3 * (rr * x3 - x3 * x19) - 2.0 * (u5 * x19);
+    let x100 = u4.powi(2i32) * x20 + u3 * x3 * x99 - u5.powi(2i32) * x19;
+    let x101 = u3
+        * (u3 * x16 + 2.0 * (u5 * x3 * x16) - u4 * x2 * x19 + x2 * (u4 * rr + u4 * x20))
+        + u5.powi(2i32) * x16;
+    let x102 = 2.0 * (u4 * u5 * x16) - u3 * x2 * x99;
+    let x103 = x3 * x100 - x2 * x102;
+    let x104 = u3.powi(2i32) + u4.powi(2i32);
+    let x105 = rr - x15 - x24 + x25 + x31;
+    let x106 = u7 * d3 + u7 * x27;
+    let x107 = u5 * x32;
+    let x108 = u7 * l3 * x4 * x7 - u5 * (x24 - x25)
+        + u3 * (x13 + x23 - l4 * x3 * x4 + x93) - u5 * x4 * x26 + u5 * x5 * x90
+        + x4 * x7 * x106 - x107;
+    let x109 = u5 * x26 - 2.0 * (u7 * x7 * x27);
+    let x110 = u5.powi(2i32) * x90 + u7.powi(2i32) * x6 * x27;
+    let x111 = u4 * (u4 * x105 + 2.0 * (u7 * x6 * x27)) + x5 * x110 + u3 * x3 * x108
+        - u5 * x4 * x109;
+    let x112 = u7 * x5;
+    let x113 = u4 + x112;
+    let x114 = u5 * x4 * x6 - x7 * x113;
+    let x115 = x3 * x114;
+    let x116 = u7 + x37;
+    let x117 = x2 * x6 * x116;
+    let x118 = x115 + x117;
+    let x119 = u5 * x5 * x26;
+    let x120 = u5 * x4 * x90;
+    let x121 = u4 * x2 * x92;
+    let x122 = u5 * x3 * (d1 * x4 + x12);
     let x123 = u3
-        * (x2 * (-(u4 * rr) - u4 * x23) - u3 * x19 - u4 * x2 * x102
-            - 2.0 * (u5 * x3 * x19)) + u5.powi(2i32) * x24;
-    let x124 = 2.0 * (u5 * x22) + u3 * (-(rr * x3) - x3 * x102);
-    let x125 = u5.powi(2i32) * x102 + u4.powi(2i32) * x23 - u3 * x3 * x124;
-    let x126 = u3 * x2 * x124 - 2.0 * (u4 * u5 * x24);
-    let x127 = x3 * x125;
-    let x128 = x2 * x126;
-    let x129 = -u3.powi(2i32) - u4.powi(2i32);
-    let x130 = u7 * x5;
-    let x131 = u5 * x4 * x6;
-    let x132 = x3 * (x7 * (-u4 - x130) + x131);
-    let x133 = u7 + x41;
-    let x134 = x2 * x6 * x133;
-    let x135 = x132 + x134;
-    let x136 = rr - x15 - x28 + x29 + x119;
-    let x137 = u5 * x5 * x30;
-    let x138 = u5 * x4 * x121;
-    let x139 = 2.0 * (u7 * x7 * x31) - u5 * x30;
-    let x140 = u4 * x2 * x112;
-    let x141 = u5 * x3 * (-(d1 * x4) - x12);
-    let x142 = u5.powi(2i32) * x121;
-    let x143 = u7.powi(2i32) * x6 * x31;
-    let x144 = u3
-        * (u4 * x3 * x7 * x31 - l4 * (u5 * x3 * x5 - u4 * x2 * x4) - l3 * x135
-            - u3 * (x12 + x25 + x26 + x116) - u4 * x2 * x136 - x3 * (x137 - x138) + x140
-            + x141 - d3 * x135 - u7 * x10 * x31) + x4 * (x142 - x143) + u5 * x5 * x139;
-    let x145 = u5 * x36;
-    let x146 = -(u7 * d3) - u7 * x31;
-    let x147 = u5 * (x28 - x29) - u7 * l3 * x4 * x7
-        + u3 * (l4 * x3 * x4 - x13 - x27 + x113) + u5 * x4 * x30 + u5 * x5 * x121 + x145
-        + x4 * x7 * x146;
-    let x148 = u4 * (u4 * x136 + 2.0 * (u7 * x6 * x31)) + x5 * (x143 - x142)
-        - u3 * x3 * x147 + u5 * x4 * x139;
-    let x149 = u5 * x117;
-    let x150 = u4
-        * (x137 - u7 * l3 * x5 * x7 - u4 * x7 * x31 - x138 - u5 * (-x25 - x26) + x149
-            + x5 * x7 * x146) + u3 * x2 * x147 - u7.powi(2i32) * x7 * x31;
-    let x151 = x3 * x148;
-    let x152 = x2 * x150;
-    let x153 = 2.0 * (u7 * d3 * x7) - u5 * d2;
-    let x154 = u5.powi(2i32) * x35;
-    let x155 = u3
-        * (u4 * d3 * x3 * x7 + x140 + x141 - u3 * x117 - u4 * x2 * x120
-            - x3 * (x34 - x109) + d3 * (-x132 - x134 - u7 * x10)) + x4 * (x154 - x38)
-        + u5 * x5 * x153;
-    let x156 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) + u5 * x5 * x35 + x145
-        + u3 * x114;
-    let x157 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x120) + x5 * (x38 - x154)
-        - u3 * x3 * x156 + u5 * x4 * x153;
-    let x158 = u4 * (x34 - x109 + x149 + d3 * x7 * (-u4 - 2.0 * x130))
-        - u7.powi(2i32) * d3 * x7 + u3 * x2 * x156;
-    let x159 = x3 * x157;
-    let x160 = x2 * x158;
-    let x161 = x1 * (x159 - x160) + x0 * x155;
-    let x162 = x0 * (x160 - x159) + x1 * x155;
-    let x163 = x114 * x155 + x2 * x117 * x158 - x3 * x117 * x157;
-    let x164 = u4 + x45 + x46;
-    let x165 = u3 * x2 * x164 - u4 * (x47 - x48);
-    let x166 = ic22 * x165;
-    let x167 = x3 * (x48 - x47);
-    let x168 = x3 * x5 * x164;
-    let x169 = u5 * x2;
-    let x170 = -(x2 * x44) - x167 - x169;
-    let x171 = x49 + u3 * (x168 + x4 * x170) + u4 * x5 * (-(2.0 * u5) - x39);
-    let x172 = x3 * x4 * (-u4 - x45 - x46);
-    let x173 = u3 * (x172 + x5 * x170) - x50 + u4 * x4 * (2.0 * u5 + x39);
-    let x174 = ic11 * x171;
-    let x175 = ic31 * x173;
-    let x176 = -(x2 * x57) - x167 - x169;
-    let x177 = id11
-        * (x49 + u3 * (x168 + x4 * x176) + u4 * x5 * (-(2.0 * u5) - u6 - x39)
-            + x43 * x57);
-    let x178 = u4 + x130;
-    let x179 = x2 * (x7 * x178 - x131);
-    let x180 = x3 * x6 * x133;
-    let x181 = x4 * x74;
-    let x182 = x65 + x181;
-    let x183 = u5 * (2.0 * u7 + x40);
-    let x184 = u7 * x4;
-    let x185 = -x71 - x5 * (x73 - x72) - x184;
-    let x186 = x6 * (x183 - x103 - x104) - u7 * x63 + u3 * (x179 + x180 + x8 * x182)
-        + u4 * x7 * x185;
-    let x187 = u3 * (x3 * x4 * (-u4 - x65 - x181) + x5 * (x68 - x66 - x67 - x169))
-        - u5 * x74 + u4 * x4 * (u5 + x69 + x70);
-    let x188 = ie11 * x186;
-    let x189 = ie31 * x187;
-    let x190 = x2 * (x6 * x178 + u5 * x4 * x7);
-    let x191 = x3 * x7 * (-u7 - x41);
-    let x192 = u5 * (-(2.0 * u7) - x40);
-    let x193 = ie22
-        * (x75 + x7 * (x103 + x104 + x192) + u3 * (x190 + x191 + x10 * x182)
-            + u4 * x6 * x185);
-    let x194 = ie31 * x186;
-    let x195 = ie33 * x187;
-    let x196 = x4 * x88;
-    let x197 = x65 + x196;
-    let x198 = -x71 - x184 - x5 * (x87 - x72);
-    let x199 = if11
-        * (x6 * (x183 - x105 - x106) - u7 * x84 + u3 * (x179 + x180 + x8 * x197)
-            + u4 * x7 * x198 + x64 * x84);
-    let x200 = x75 + x7 * (x105 + x106 + x192) + u3 * (x190 + x191 + x10 * x197)
-        + u4 * x6 * x198;
-    let x201 = u3 * (x3 * x4 * (-u4 - x65 - x196) + x5 * (x68 - x66 - x85 - x169));
-    let x202 = u4 * x4 * (u5 + x69 + x86);
-    let x203 = x62 * x84;
-    let x204 = x4 * x96;
-    let x205 = x65 + x204;
-    let x206 = -x71 - x184 - x5 * (x95 - x72);
-    let x207 = ig11
-        * (x6 * (x183 - x107 - x108) - u7 * x92 + u3 * (x179 + x180 + x8 * x205)
-            + u4 * x7 * x206 + x64 * x92);
-    let x208 = x75 + x7 * (x107 + x108 + x192) + u3 * (x190 + x191 + x10 * x205)
-        + u4 * x6 * x206;
-    let x209 = u3 * (x3 * x4 * (-u4 - x65 - x204) + x5 * (x68 - x66 - x93 - x169));
-    let x210 = u4 * x4 * (u5 + x69 + x94);
-    let x211 = x62 * x92;
-    let x212 = x44 * x51 - ic22 * x42 * x44 - id22 * x42 * x57 - x82 + x83 - x91 - x99
-        - ic31 * x171 - ic33 * x173
-        - id11
-            * (u3 * (x172 + x5 * x176) - x50 + u4 * x4 * (2.0 * u5 + u6 + x39)
-                - x42 * x57) - x194 - x195 - if11 * (x201 - x89 + x202 - x203)
-        - ig11 * (x209 - x97 + x210 - x211);
-    let x213 = id22 * x165;
-    let x214 = x120 * x158 + d3 * x7 * x157;
-    let x215 = d3 * x2 * x7 + x3 * x120;
-    let x216 = x79 - x78 + x90 + x98 - x188 - x189 - x199 - x207;
-    let x217 = if22 * x200;
-    let x218 = ig22 * x208;
-    let x219 = x36 * x155 + x37 * x157;
-    f[0usize] = -(mc * (x1 * (x127 - x128) + x0 * x123))
-        - md * (-(2.0 * (u3 * u4 * rr * x0 * x2)) - rr * x1 * x3 * x129)
-        - me * (x1 * (x151 - x152) + x0 * x144) - mf * x161 - mg * x161;
-    f[1usize] = fcl - mc * (x0 * (x128 - x127) + x1 * x123)
-        - md * (rr * x0 * x3 * x129 - 2.0 * (u3 * u4 * rr * x1 * x2))
-        - me * (x0 * (x152 - x151) + x1 * x144) - mf * x162 - mg * x162;
-    f[2usize] = x2
-        * (x4 * x212 + x5 * (x53 - x54 - x58 + x174 + x175 + x177)
-            - 2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)) + x3 * (x56 - x55 - x166 - x213)
-        - mc * (x3 * (x20 - rr - x21) * x123 + x2 * x19 * x126 - x3 * x19 * x125)
-        - me
-            * ((x3 * (x32 - rr - x14) - x13 - x27) * x144 + x2 * x111 * x150
-                - x3 * x111 * x148) - mf * x163 - mg * x163
-        - x9 * (x78 - x79 + x188 + x189) - x11 * (x80 - x81 + x193) - x9 * (x199 - x90)
-        - if22 * x11 * x200 - x9 * (x207 - x98) - x11 * ig22 * x208
-        + fcl * (x0 * (x4 * d4 + x5 * d5) + x1 * x3 * (x100 - rr - x101));
-    f[3usize] = t4 + x0 * x2 * fcl * (rr - x100 + x101)
-        + x4
-            * (x54 - x53 + x58 - x174 - x175 - x177 + x6 * x216
-                + x7 * (x80 - x81 + x193 + x217 + x218))
+        * (l3 * x118 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * (x12 + x21 + x22 + x33)
+            + u4 * x2 * x105 - u4 * x3 * x7 * x27 + x3 * (x119 + x120) + x121 + x122
+            + d3 * x118 + u7 * x10 * x27) + x4 * x110 + u5 * x5 * x109;
+    let x124 = u5 * x34;
+    let x125 = u3 * x2 * x108 + u7.powi(2i32) * x7 * x27
+        + u4
+            * (u7 * l3 * x5 * x7 + u4 * x7 * x27 - x119 - x120 - u5 * (x21 + x22) - x124
+                + x5 * x7 * x106);
+    let x126 = x3 * x111 + x2 * x125;
+    let x127 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) - u5 * x5 * x30 + x107
+        - u3 * x94;
+    let x128 = u5 * d2 - 2.0 * (u7 * d3 * x7);
+    let x129 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x30;
+    let x130 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x97) + x5 * x129 - u3 * x3 * x127
+        - u5 * x4 * x128;
+    let x131 = x4 * x129 + u5 * x5 * x128
+        - u3
+            * (u4 * d3 * x3 * x7 - x121 - x122 - u3 * x34 - u4 * x2 * x97
+                - x3 * (x29 + x89) - d3 * (x115 + x117 + u7 * x10));
+    let x132 = u7.powi(2i32) * d3 * x7
+        - u4 * (x29 + x89 + x124 - d3 * x7 * (u4 + 2.0 * x112)) - u3 * x2 * x127;
+    let x133 = x3 * x130 + x2 * x132;
+    let x134 = x1 * x133 - x0 * x131;
+    let x135 = x94 * x131 - x3 * x34 * x130 - x2 * x34 * x132;
+    let x136 = x3 * x41;
+    let x137 = u4 + x5 * x39 - x4 * x38;
+    let x138 = u5 * x2;
+    let x139 = x2 * x40 - x136 + x138;
+    let x140 = x3 * x5 * x137;
+    let x141 = 2.0 * u5 + x35;
+    let x142 = x42 - u3 * (x4 * x139 - x140) - u4 * x5 * x141;
+    let x143 = x3 * x4 * x137;
+    let x144 = x43 - u3 * (x143 + x5 * x139) + u4 * x4 * x141;
+    let x145 = ic11 * x142;
+    let x146 = ic31 * x144;
+    let x147 = u4 * x41 - u3 * x2 * x137;
+    let x148 = x2 * x50 - x136 + x138;
+    let x149 = 2.0 * u5 + u6 + x35;
+    let x150 = id11 * (x42 - u4 * x5 * x149 + u3 * (x140 - x4 * x148) + x39 * x50);
+    let x151 = x3 * x6 * x116;
+    let x152 = x2 * x114;
+    let x153 = x4 * x66;
+    let x154 = x58 + x153;
+    let x155 = u5 * (2.0 * u7 + x36);
+    let x156 = u3 * x4 * (x59 + x60 - x61) + u4 * x5 * (x62 + x63) - x155;
+    let x157 = u7 * x4;
+    let x158 = x64 - x5 * x66 + x157;
+    let x159 = u7 * x56 - u3 * (x151 - x152 + x8 * x154) + u4 * x7 * x158 + x6 * x156;
+    let x160 = u5 * x66
+        + u3 * (x3 * x4 * (u4 + x58 + x153) + x5 * (x59 + x60 - x61 + x138))
+        - u4 * x4 * (u5 + x62 + x63);
+    let x161 = ie31 * x160;
+    let x162 = ie11 * x159;
+    let x163 = x2 * (x6 * x113 + u5 * x4 * x7);
+    let x164 = x3 * x7 * x116;
+    let x165 = ie22
+        * (x67 + x7 * x156 + u3 * (x163 - x164 + x10 * x154) - u4 * x6 * x158);
+    let x166 = ie33 * x160;
+    let x167 = ie31 * x159;
+    let x168 = x4 * x79;
+    let x169 = x58 + x168;
+    let x170 = u3 * x4 * (x59 - x61 + x77) + u4 * x5 * (x62 + x78) - x155;
+    let x171 = x64 + x157 - x5 * x79;
+    let x172 = if11
+        * (u7 * x76 - u3 * (x151 - x152 + x8 * x169) + u4 * x7 * x171 + x6 * x170
+            - x57 * x76);
+    let x173 = x67 + x7 * x170 + u3 * (x163 - x164 + x10 * x169) - u4 * x6 * x171;
+    let x174 = if11
+        * (u5 * x79 + u3 * (x3 * x4 * (u4 + x58 + x168) + x5 * (x59 - x61 + x77 + x138))
+            - u4 * x4 * (u5 + x62 + x78) + x55 * x76);
+    let x175 = x4 * x85;
+    let x176 = x58 + x175;
+    let x177 = u3 * x4 * (x59 - x61 + x83) + u4 * x5 * (x62 + x84) - x155;
+    let x178 = x64 + x157 - x5 * x85;
+    let x179 = ig11
+        * (u7 * x82 - u3 * (x151 - x152 + x8 * x176) + u4 * x7 * x178 + x6 * x177
+            - x57 * x82);
+    let x180 = x67 + x7 * x177 + u3 * (x163 - x164 + x10 * x176) - u4 * x6 * x178;
+    let x181 = ig11
+        * (u5 * x85 + u3 * (x3 * x4 * (u4 + x58 + x175) + x5 * (x59 - x61 + x83 + x138))
+            - u4 * x4 * (u5 + x62 + x84) + x55 * x82);
+    let x182 = x40 * x44 + ic22 * x38 * x40 + id22 * x38 * x50 - x74 + x75 - x81 - x87
+        - ic31 * x142 - ic33 * x144
+        - id11 * (x43 - u3 * (x143 + x5 * x148) + u4 * x4 * x149 + x38 * x50) + x166
+        + x167 + x174 + x181;
+    let x183 = id22 * x147;
+    let x184 = d3 * x7 * x130 - x97 * x132;
+    let x185 = d3 * x2 * x7 + x3 * x97;
+    let x186 = x70 - x71 - x80 - x86 - x161 - x162 - x172 - x179;
+    let x187 = if22 * x173;
+    let x188 = ig22 * x180;
+    let x189 = x72 - x73 + x165 + x187 + x188;
+    let x190 = x32 * x131 + x34 * x130;
+    f[0usize] = -(mc * (x1 * x103 - x0 * x101)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x104)
+        + me * (x1 * x126 - x0 * x123) + mf * x134 + mg * x134);
+    f[1usize] = fcl + x98 * (x1 * x131 + x0 * x133)
+        + md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x104)
+        + mc * (x1 * x101 + x0 * x103) + me * (x1 * x123 + x0 * x126);
+    f[2usize] = -(x2
+        * (2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)
+            - x5 * (x46 - x47 - x51 + x145 + x146 + x150) - x4 * x182)
+        + x3 * (x48 + x49 - ic22 * x147 - x183)
+        + mc * (x3 * x20 * x101 + x2 * x16 * x102 - x3 * x16 * x100)
+        + me
+            * ((x13 + x23 + x3 * (rr + x14 - x28)) * x123 - x3 * x91 * x111
+                - x2 * x91 * x125) + mf * x135 + mg * x135
+        + x9 * (x70 - x71 - x161 - x162) + x11 * (x72 - x73 + x165) + if22 * x11 * x173
+        + x11 * ig22 * x180 - fcl * (x0 * (x4 * d4 + x5 * d5) - x1 * x3 * x88)
+        - x9 * (x80 + x172) - x9 * (x86 + x179));
+    f[3usize] = t4 + x0 * x2 * fcl * x88
         + g
-            * (x3 * (mc * x23 + rr * md) + me * (x3 * x118 + x2 * x7 * x31) + mf * x215
-                + mg * x215) + x5 * x212 - mc * x23 * x126
-        - rr * md * x2 * (u4.powi(2i32) * rr * x3 + rr * x3 * x129)
-        - me * (x118 * x150 + x7 * x31 * x148) - mf * x214 - mg * x214;
-    f[4usize] = x56 - x55
-        + fcl * (d5 * (x1 * x4 + x0 * x3 * x5) - d4 * (x1 * x5 - x0 * x3 * x4)) - x166
-        - x213 + g * (x2 * x37 * (mf + mg) + mc * x2 * x24 + me * x2 * x122)
-        + x6 * (x81 - x80 - x193 - x217 - x218) + x7 * x216
-        - mc * (x22 * x123 + x24 * x125) - me * ((x32 + x5 * x121) * x144 + x122 * x148)
-        - mf * x219 - mg * x219;
-    f[5usize] = t6 - x213;
-    f[6usize] = t7 - x82 + x83 - x91 - x99 - x194 - x195
-        + g * (d3 * (mf * x11 + x11 * mg) + me * x11 * x31)
-        + if11 * (x89 - x201 - x202 + x203) + ig11 * (x97 - x209 - x210 + x211)
-        + d3 * (x7 * (x5 * x157 - x4 * x155) + x6 * x158) * (-mf - mg)
-        - me * (x7 * (x5 * x31 * x148 - x4 * x31 * x144) + x6 * x31 * x150);
-    f[7usize] = -x217 - x218;
-    f[8usize] = t9 - x218;
+            * (x3 * (mc * x20 + rr * md) + me * (x3 * x96 + x2 * x7 * x27) + mf * x185
+                + mg * x185) + x5 * x182 - mc * x20 * x102
+        - rr * md * x2 * (u4.powi(2i32) * rr * x3 - rr * x3 * x104)
+        - me * (x7 * x27 * x111 - x96 * x125) - mf * x184 - mg * x184
+        - x4 * (x46 - x47 - x51 + x145 + x146 + x150 - x7 * x189 + x6 * x186);
+    f[4usize] = -(x48 + x49
+        - fcl * (d5 * (x1 * x4 + x0 * x3 * x5) - d4 * (x1 * x5 - x0 * x3 * x4))
+        - (ic22 + id22) * x147 - mc * (x19 * x101 + x16 * x100)
+        - me * ((x28 - x95) * x123 + x91 * x111) - mf * x190 - mg * x190 + x7 * x186
+        + x6 * x189 + g * (mc * x2 * x16 + me * x2 * x91 + x2 * x34 * x98));
+    f[5usize] = t6 + x183;
+    f[6usize] = t7 - x74 + x75 - x81 - x87 + x166 + x167 + x174 + x181
+        + g * (d3 * (mf * x11 + x11 * mg) + me * x11 * x27)
+        - me * (x7 * (x4 * x27 * x123 + x5 * x27 * x111) - x6 * x27 * x125)
+        - d3 * x98 * (x7 * (x4 * x131 + x5 * x130) - x6 * x132);
+    f[7usize] = -(x187 + x188);
+    f[8usize] = t9 - x188;
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 154 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 137 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let q3 = q[2usize];
@@ -1488,45 +1442,40 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x7 = q7.cos();
     let x8 = q7.sin();
     let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8;
-    let x11 = x3 * x6 * x7;
-    let x12 = x3 * x7;
-    let x13 = x4 * x6 * x8;
-    let x14 = x12 - x13;
-    let x15 = x4 * x7;
-    let x16 = x3 * x6 * x8;
-    let x17 = x15 + x16;
-    let x18 = -x15 - x16;
-    let x19 = 1.0 - x17.powi(2i32);
-    let r0 = x19.sqrt();
+    let x10 = x4 * x8 - x3 * x6 * x7;
+    let x11 = x3 * x7 - x4 * x6 * x8;
+    let x12 = x4 * x7 + x3 * x6 * x8;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x20 = d2 * x6;
-    let x21 = d3 * x9;
-    let x22 = d1 * x6;
-    let x23 = d2 * x5;
-    let x24 = d3 * x8;
-    let x25 = d3 * x7;
-    let x26 = rf * x8 * x18 * ir0;
-    let x27 = x11 - x10;
-    let x28 = x26 - d1 - x25;
-    let x29 = d1 + x25 - x26;
+    let x14 = d2 * x6;
+    let x15 = d3 * x9;
+    let x16 = d2 * x5;
+    let x17 = d3 * x8;
+    let x18 = d3 * x7;
+    let x19 = d1 + x18 + rf * x8 * x12 * ir0;
+    let x20 = x6 * x19;
+    let x21 = x4 * (rr + d1 * x6 - x16);
+    let x22 = x14 + x5 * x19;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    b[3usize] = x21
-        + rf
-            * (x14 * x18 * ir0 + x14 * x17 * ir0.powi(3i32) + x17 * (x13 - x12) * ir0
-                + x14 * x17.powi(2i32) * x18 * ir0.powi(3i32)) + x4 * (rr + x22 - x23);
-    b[4usize] = x3
-        * (x5
-            * (rf * x8
-                * (x18 * ir0 + x17 * ir0.powi(3i32) - x17 * ir0
-                    + x17.powi(2i32) * x18 * ir0.powi(3i32)) - d1 - x25) - x20);
+    b[3usize] = x15 + x21
+        - rf
+            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    b[4usize] = -(x3
+        * (x14
+            + x5
+                * (d1 + x18
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x17
-        + rf
-            * (x17 * x27 * ir0.powi(3i32) + x18 * x27 * ir0 + (x10 - x11) * x17 * ir0
-                + x17.powi(2i32) * x18 * x27 * ir0.powi(3i32));
+    b[6usize] = d3 * x12
+        - rf
+            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x10 * x12 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = x0;
@@ -1549,25 +1498,24 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = x4 * (x23 - rr - x22) - x21 - rf * x14 * x18 * ir0;
+    b[29usize] = -(x15 - rf * x11 * x12 * ir0 + x21);
     b[30usize] = 0.0;
-    b[31usize] = x23 + rf * x3 * ir0 + x6 * x28;
+    b[31usize] = x16 + rf * x3 * ir0 - x20;
     b[32usize] = 0.0;
-    b[33usize] = x5 * (rf * (-(x4 * ir0) - x7 * x18 * ir0) - x24);
-    b[34usize] = rf * x14 * ir0;
+    b[33usize] = -(x5 * (x17 + rf * (x4 * ir0 - x7 * x12 * ir0)));
+    b[34usize] = rf * x11 * ir0;
     b[35usize] = 0.0;
     b[36usize] = x2;
     b[37usize] = x0;
-    b[38usize] = x20 + x5 * x29;
-    b[39usize] = x3 * (rr - x23 + x6 * x29) - rf * ir0
-        - x4 * (x24 + rf * x7 * x18 * ir0);
-    b[40usize] = x4 * (x20 - x5 * x28);
+    b[38usize] = x22;
+    b[39usize] = -(rf * ir0 + x4 * (x17 - rf * x7 * x12 * ir0) - x3 * (rr - x16 + x20));
+    b[40usize] = x4 * x22;
     b[41usize] = 0.0;
-    b[42usize] = d3 * x14 + rf * (-(x6 * ir0) - x9 * x18 * ir0);
+    b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[43usize] = rf * x5 * x8 * ir0;
     b[44usize] = 0.0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 439 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 382 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -1601,106 +1549,89 @@ pub fn constraint_bias(
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x2 * x6 - x3 * x5 * x7;
-    let x10 = x3 * x6;
-    let x11 = x2 * x5 * x7;
-    let x12 = x10 + x11;
-    let x13 = -x10 - x11;
-    let x14 = 1.0 - x12.powi(2i32);
-    let r0 = x14.sqrt();
+    let x10 = x3 * x6 + x2 * x5 * x7;
+    let x11 = -(x10.powi(2i32) - 1.0);
+    let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
-    let x15 = d1 * x4;
-    let x16 = d2 * x5;
-    let x17 = d1 * x5;
-    let x18 = d2 * x4;
-    let x19 = d3 * x6;
-    let x20 = rf * x7 * x13 * ir0;
-    let x21 = u5 * x2 * x4 * x6;
-    let x22 = u1 * x0;
-    let x23 = u2 * x1;
-    let x24 = u2 * x0;
-    let x25 = u1 * x1;
-    let x26 = u5.powi(2i32) * x2 * x5 * x7;
-    let x27 = x20 - d1 - x19;
-    let x28 = u5 * d2;
-    let x29 = u7 * d3 * x7;
-    let x30 = u4 * x5;
-    let x31 = u5 * x4 * x27;
-    let x32 = u7 * x5;
-    let x33 = -u4 - x32;
-    let x34 = u5 * x4 * x6;
-    let x35 = u7 + x30;
-    let x36 = x3 * (x7 * x33 + x34) + x2 * x6 * x35;
-    let x37 = -u4 - 2.0 * x32;
-    let x38 = u5 * x4 * x7;
-    let x39 = -u7 - x30;
-    let x40 = x2 * (x6 * (u4 + x32) + x38) + x3 * x7 * x39;
-    let x41 = d1 + x19 - x20;
-    let x42 = x6 * x33 - x38;
-    let x43 = x2 * x42 + x3 * x7 * x35;
-    let x44 = u4 * (x3 * (x6 * x37 - 2.0 * x38) + x2 * x7 * (-(2.0 * u7) - x30)) - x26
-        + u7 * (2.0 * x21 + u7 * x13);
-    let x45 = 2.0 * u7 + x30;
-    let x46 = x3 * x42 + x2 * x7 * x39;
-    let x47 = x43 * ir0;
-    let x48 = x12 * x13 * x40 * ir0.powi(3i32);
-    let x49 = x47 + x48;
-    let x50 = u7 * x6 * x13 * ir0;
-    let x51 = x29 + rf * (x7 * x49 + x50);
-    let x52 = -x47 - x48;
-    let x53 = u7 * x7 * x13 * ir0;
-    bias[0usize] = rf
-        * (x40.powi(2i32) * ir0.powi(3i32)
-            + 3.0 * (x12.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x40 * x43 * ir0)
-            + 3.0 * (x12 * x13 * x40.powi(2i32) * ir0.powi(3i32))
-            + 2.0 * (x12.powi(2i32) * x40 * x43 * ir0.powi(3i32))
-            + 3.0 * (x12.powi(3i32) * x13 * x40.powi(2i32) * ir0.powi(5i32))
-            + x12 * x44 * ir0.powi(3i32) + x13 * x44 * ir0
-            + x12
-                * (x26 + u4 * (x3 * (2.0 * x38 + x6 * (u4 + 2.0 * x32)) + x2 * x7 * x45)
-                    + u7 * (u7 * x12 - 2.0 * x21)) * ir0
-            + x12.powi(2i32) * x13 * x44 * ir0.powi(3i32))
-        + u4 * (u4 * x2 * (rr + x17 - x18) + u5 * x3 * (2.0 * x15 + 2.0 * x16))
-        + u5.powi(2i32) * x2 * (x17 - x18)
-        + d3
-            * (u5.powi(2i32) * x2 * x5 * x6
-                + u4 * (x3 * (2.0 * x34 + x7 * x37) + x2 * x6 * x45)
-                + u7 * (2.0 * (u5 * x2 * x4 * x7) + u7 * (x2 * x5 * x6 - x3 * x7)));
-    bias[1usize] = u3 * (x24 - x25);
-    bias[2usize] = u3 * (-x22 - x23);
-    bias[3usize] = rf
+    let x12 = d1 * x4;
+    let x13 = d2 * x5;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = d3 * x6;
+    let x17 = u1 * x0;
+    let x18 = u2 * x1;
+    let x19 = u2 * x0;
+    let x20 = u1 * x1;
+    let x21 = d1 + x16 + rf * x7 * x10 * ir0;
+    let x22 = u5 * d2;
+    let x23 = u7 * d3 * x7;
+    let x24 = u4 * x5;
+    let x25 = u5 * x4 * x21;
+    let x26 = u7 * x5;
+    let x27 = u4 + x26;
+    let x28 = u5 * x4 * x6;
+    let x29 = u7 + x24;
+    let x30 = x3 * (x28 - x7 * x27) + x2 * x6 * x29;
+    let x31 = u4 * x2 * (rr + x14 - x15);
+    let x32 = u4 + 2.0 * x26;
+    let x33 = u5 * x4 * x7;
+    let x34 = x6 * x27 + x33;
+    let x35 = x2 * x34 - x3 * x7 * x29;
+    let x36 = 2.0 * u7 + x24;
+    let x37 = u5.powi(2i32) * x2 * x5 * x7
+        + u4 * (x3 * (2.0 * x33 + x6 * x32) + x2 * x7 * x36)
+        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x10);
+    let x38 = x3 * x34 + x2 * x7 * x29;
+    let x39 = x35 * ir0 + x10.powi(2i32) * x35 * ir0.powi(3i32);
+    let x40 = rf * (u7 * x6 * x10 * ir0 + x7 * x39);
+    let x41 = x23 - x40;
+    let x42 = u7 * x7 * x10 * ir0;
+    let x43 = x6 * x39;
+    bias[0usize] = d3
+        * (u5.powi(2i32) * x2 * x5 * x6
+            + u4 * (x3 * (2.0 * x28 - x7 * x32) + x2 * x6 * x36)
+            + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * (x3 * x7 - x2 * x5 * x6)))
+        + u5.powi(2i32) * x2 * (x14 - x15)
+        + u4 * (x31 + u5 * x3 * (2.0 * x12 + 2.0 * x13))
+        + rf
+            * (x35.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(5i32))
+                - 5.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x35.powi(2i32) * ir0) - x10 * x37 * ir0.powi(3i32)
+                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (x10 * x37 * ir0));
+    bias[1usize] = u3 * (x19 - x20);
+    bias[2usize] = -(u3 * (x17 + x18));
+    bias[3usize] = -(u7.powi(2i32) * d3 * x4 * x6
+        + rf
+            * (u7
+                * (x4 * (u4 * x2 * ir0 + x3 * x10 * x35 * ir0.powi(3i32) + x42 - x43)
+                    - u5 * x5 * (x3 * ir0 - x6 * x10 * ir0))
+                - u5 * (x2 * x10 * x35 * ir0.powi(3i32) - u4 * x3 * ir0)
+                - u8 * (x9 * x10 * x35 * ir0.powi(3i32) - x38 * ir0)
+                - u3
+                    * (x9 * x35 * ir0 + x9 * x10.powi(2i32) * x35 * ir0.powi(3i32)
+                        - x10 * x38 * ir0)) + u5 * (x25 + x5 * (x22 - x23))
+        - u5 * x5 * x41 - u3 * (x19 - x20 - x31 - u5 * x3 * (x12 + x13) - d3 * x30));
+    bias[4usize] = -(rf
         * (u7
-            * (x4 * (x6 * x52 - u4 * x2 * ir0 - x3 * x12 * x40 * ir0.powi(3i32) + x53)
-                + u5 * x5 * (x3 * ir0 + x6 * x13 * ir0))
-            + u3
-                * (-(x13 * x46 * ir0) - x9 * x43 * ir0
-                    - x9 * x12 * x13 * x40 * ir0.powi(3i32))
-            + u5 * (x2 * x12 * x40 * ir0.powi(3i32) - u4 * x3 * ir0)
-            + u8 * (x46 * ir0 + x9 * x12 * x40 * ir0.powi(3i32)))
-        - u7.powi(2i32) * d3 * x4 * x6
-        + u3
-            * (x24 - x25 + u4 * x2 * (x18 - rr - x17) + u5 * x3 * (-x15 - x16)
-                - d3 * x36) + u5 * (x31 + x5 * (x29 - x28)) + u5 * x5 * x51;
-    bias[4usize] = rf
-        * (u7
-            * (x4 * (x6 * (u8 * ir0 - u3 * x13 * ir0) - u5 * ir0)
-                - x5 * x12 * x40 * ir0.powi(3i32) - x13 * x36 * ir0 - x8 * x43 * ir0
-                - x8 * x12 * x13 * x40 * ir0.powi(3i32))
+            * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
+                + x5 * x10 * x35 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                - x8 * x10.powi(2i32) * x35 * ir0.powi(3i32))
             + x7
-                * (u3 * (x4 * x52 + u5 * x5 * x13 * ir0)
-                    + u8 * (x4 * x12 * x40 * ir0.powi(3i32) - u5 * x5 * ir0))
-            - u4 * x12 * x40 * ir0.powi(3i32))
-        + u3 * (u5 * (x18 + x5 * (-d1 - x19)) - x22 - x23 - u7 * d3 * x4 * x7)
+                * (u3 * (u5 * x5 * x10 * ir0 - x4 * x39)
+                    - u8 * (x4 * x10 * x35 * ir0.powi(3i32) - u5 * x5 * ir0))
+            + u4 * x10 * x35 * ir0.powi(3i32))
+        + u3 * (x17 + x18 + u7 * d3 * x4 * x7 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u5 * (u5 * d2 * x4 + u5 * x5 * x27)
-                - u4 * (u7 * d3 * x6 + rf * (x6 * x49 - x53))
-                - u4.powi(2i32) * (rr - x18 + x5 * x41) - u5 * x4 * x51)
-        + x2
-            * (u4 * (x5 * (x28 - x29 + rf * (x7 * x52 - x50)) + u5 * x4 * x41)
-                + u4 * (u5 * d2 * x5 - x31 - u4 * (d3 * x7 + rf * x6 * x13 * ir0)))
-        + u7 * d3 * x46;
+            * (u4 * (u7 * d3 * x6 + rf * (x42 - x43))
+                + u4.powi(2i32) * (rr - x15 + x5 * x21) + u5 * x4 * x41
+                - u5 * (u5 * d2 * x4 - u5 * x5 * x21)) + u7 * d3 * x38
+        - x2
+            * (u4 * (x25 + x5 * (x22 - x23 + x40))
+                + u4 * (u5 * d2 * x5 + x25 - u4 * (d3 * x7 - rf * x6 * x10 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 2022 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1860 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -1771,531 +1702,482 @@ pub fn state_terms(
     let x7 = q7.cos();
     let x8 = q7.sin();
     let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8;
-    let x11 = x3 * x6 * x7;
-    let x12 = x10 - x11;
-    let x13 = x3 * x7;
-    let x14 = x4 * x6 * x8;
-    let x15 = x13 - x14;
-    let x16 = x4 * x7;
-    let x17 = x3 * x6 * x8;
-    let x18 = x16 + x17;
-    let x19 = -x16 - x17;
-    let x20 = 1.0 - x18.powi(2i32);
-    let r0 = x20.sqrt();
+    let x10 = x4 * x8 - x3 * x6 * x7;
+    let x11 = x3 * x7 - x4 * x6 * x8;
+    let x12 = x4 * x7 + x3 * x6 * x8;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x21 = d1 * x5;
-    let x22 = d2 * x6;
-    let x23 = d3 * x9;
-    let x24 = d1 * x6;
-    let x25 = d2 * x5;
-    let x26 = d3 * x8;
-    let x27 = d3 * x7;
-    let x28 = rf * x8 * x19 * ir0;
-    let x29 = u5 * x3 * x5 * x7;
-    let x30 = u1 * x0;
-    let x31 = u2 * x1;
-    let x32 = u2 * x0;
-    let x33 = u1 * x1;
-    let x34 = u5 * d2 * x5;
-    let x35 = u7 * d3 * x5 * x8;
-    let x36 = x14 - x13;
-    let x37 = x11 - x10;
-    let x38 = u5.powi(2i32) * x3 * x6 * x8;
-    let x39 = x28 - d1 - x27;
-    let x40 = x26 + rf * x7 * x19 * ir0;
-    let x41 = l1 * x5;
-    let x42 = l2 * x6;
-    let x43 = x41 + x42;
-    let x44 = l2 * x5;
-    let x45 = l1 * x6;
-    let x46 = x44 - x45;
-    let x47 = rr - x44 + x45;
-    let x48 = -x41 - x42;
-    let x49 = rr.powi(2i32) * md;
-    let x50 = l3 * x5 * x7;
-    let x51 = l4 * x6;
-    let x52 = l3 * x9;
-    let x53 = l4 * x5;
-    let x54 = l3 * x6 * x7;
-    let x55 = u5 * d2;
-    let x56 = d2 + l4;
-    let x57 = d3 + l3;
-    let x58 = x5 * x56;
-    let x59 = x6 * x56;
-    let x60 = u5 * d2 * x6;
-    let x61 = u7 * d3 * x7;
-    let x62 = u7 * d3 * x8;
-    let x63 = -d1 - x27;
-    let x64 = d3 * x4 * x8;
-    let x65 = x25 + x6 * x63;
-    let x66 = x5 * x63 - x22;
-    let x67 = u7.powi(2i32) * d3 * x7;
-    let x68 = x0 * x65 + x1 * x4 * x66;
-    let x69 = x1 * x65 - x0 * x4 * x66;
-    let x70 = x65.powi(2i32) + x66.powi(2i32);
-    let x71 = u3 * x4;
-    let x72 = u3 * x3 * x5;
-    let x73 = u4 * x6;
-    let x74 = u4 * x5 - u3 * x3 * x6;
-    let x75 = x72 + x73;
-    let x76 = u5 + x71;
-    let x77 = x5 * x74;
-    let x78 = x6 * x75;
-    let x79 = x5 * x75;
-    let x80 = x6 * x74;
-    let x81 = u5 * x75;
-    let x82 = u5 * x74;
-    let x83 = ic11 * x74 + ic31 * x75;
-    let x84 = ic31 * x74 + ic33 * x75;
-    let x85 = x76 * x84;
-    let x86 = ic22 * x75 * x76;
-    let x87 = x75 * x83;
-    let x88 = x74 * x84;
-    let x89 = ic31 * x6;
-    let x90 = ic31 * x5;
-    let x91 = u5 + u6 + x71;
-    let x92 = id22 * x75 * x91;
-    let x93 = id22 * x4;
-    let x94 = u3 * x18;
-    let x95 = u4 * x5 * x8;
-    let x96 = u5 * x7;
-    let x97 = u3 * x12 + u4 * x5 * x7 + u5 * x8;
-    let x98 = x94 - x95 + x96;
-    let x99 = u7 + x72 + x73;
-    let x100 = x6 * x99;
-    let x101 = x9 * x97;
-    let x102 = x15 * x98;
-    let x103 = x4 * x5 * x99;
-    let x104 = x8 * x97;
-    let x105 = x7 * x98;
-    let x106 = x5 * x99;
-    let x107 = x7 * x97;
-    let x108 = x8 * x98;
-    let x109 = x107 - x108;
-    let x110 = u7 * x97;
-    let x111 = ie11 * x97 + ie31 * x99;
-    let x112 = ie31 * x97 + ie33 * x99;
-    let x113 = x98 * x112;
-    let x114 = ie22 * x98 * x99;
-    let x115 = x99 * x111;
-    let x116 = x97 * x112;
-    let x117 = ie22 * x97 * x98;
-    let x118 = x98 * x111;
-    let x119 = ie11 * x12;
-    let x120 = ie31 * x3 * x5;
-    let x121 = ie22 * x18;
-    let x122 = ie31 * x12;
-    let x123 = ie33 * x3 * x5;
-    let x124 = ie11 * x5 * x7;
-    let x125 = ie31 * x6;
-    let x126 = ie31 * x5 * x7;
-    let x127 = u8 + x94 - x95 + x96;
-    let x128 = x15 * x127;
-    let x129 = x7 * x127;
-    let x130 = x8 * x127;
-    let x131 = x107 - x130;
-    let x132 = u5 * x131;
-    let x133 = if22 * x99 * x127;
-    let x134 = if22 * x97 * x127;
-    let x135 = if22 * x18;
-    let x136 = u8 + u9 + x94 - x95 + x96;
-    let x137 = x15 * x136;
-    let x138 = x7 * x136;
-    let x139 = x8 * x136;
-    let x140 = x107 - x139;
-    let x141 = u5 * x140;
-    let x142 = ig22 * x99 * x136;
-    let x143 = ig22 * x97 * x136;
-    let x144 = x18 * ig22;
-    let x145 = -(x5 * x8 * ig22);
-    let x146 = x7 * ig22;
-    let x147 = x5 * d5;
-    let x148 = x6 * d4;
-    let x149 = mc + md + me + mf + mg;
-    let x150 = x135 + x144;
-    let x151 = if22 + ig22;
-    let x152 = x45 - x44;
-    let x153 = u3 * x5 * (x101 + x102 - x103);
-    let x154 = u4 * x6 * (x104 + x105);
-    let x155 = u3 * x5 * (x101 - x103 + x128);
-    let x156 = u4 * x6 * (x104 + x129);
-    let x157 = u3 * x5 * (x101 - x103 + x137);
-    let x158 = u4 * x6 * (x104 + x138);
-    let x159 = x90 - ic11 * x6;
-    let x160 = u5 * x5 * x63;
-    let x161 = u5 * x5 * x39;
-    let x162 = x44 - rr - x45;
-    let x163 = x4 * (x58 - rr - x24) - x23 - x52;
-    let x164 = d1 + x7 * x57;
-    let x165 = x59 + x5 * x164;
-    let x166 = x25 - rr - x24;
-    let x167 = x4 * x166;
-    let x168 = x167 - x23;
-    let x169 = d1 + x27;
-    let x170 = x5 * x169;
-    let x171 = x22 + x170;
-    let x172 = x0 * x168 - x1 * x171;
-    let x173 = mc * (x0 * x4 * x162 - x1 * x43) - rr * md * x0 * x4
-        + me * (x0 * x163 - x1 * x165) + mf * x172 + mg * x172;
-    let x174 = rr + x6 * x164 + x5 * (-d2 - l4);
-    let x175 = x4 * x8 * x57;
-    let x176 = x3 * x174;
-    let x177 = x6 * x169;
-    let x178 = rr - x25 + x177;
-    let x179 = x3 * x178;
-    let x180 = mc * x47;
-    let x181 = rr * md;
-    let x182 = mf + mg;
-    let x183 = x1 * x3 * (-x180 - x181) + x1 * (x64 - x179) * x182
-        + me * x1 * (x175 - x176);
-    let x184 = x7 * (-d3 - l3) - d1;
-    let x185 = x58 + x6 * x184;
-    let x186 = x5 * x184 - x59;
-    let x187 = mc * (x0 * x46 + x1 * x4 * x48) + mf * x68 + mg * x68
-        + me * (x0 * x185 + x1 * x4 * x186);
-    let x188 = x4 * x6 * x8 * x57;
-    let x189 = x3 * x7 * x57;
-    let x190 = d3 * x182 * (x1 * x36 - x0 * x5 * x8)
-        + me * (x1 * (x188 - x189) - x0 * x5 * x8 * x57);
-    let x191 = x1 * x168 + x0 * x171;
-    let x192 = mc * (x0 * x43 + x1 * x4 * x162) - rr * md * x1 * x4
-        + me * (x1 * x163 + x0 * x165) + mf * x191 + mg * x191;
-    let x193 = x180 + x181;
-    let x194 = x0 * x3 * x193 + x0 * x182 * (x179 - x64) + me * x0 * (x176 - x175);
-    let x195 = mc * (x1 * x46 - x0 * x4 * x48) + mf * x69 + mg * x69
-        + me * (x1 * x185 - x0 * x4 * x186);
-    let x196 = d3 * (x0 * x15 - x1 * x5 * x8) * x182
-        + me * (x0 * (x189 - x188) - x1 * x5 * x8 * x57);
-    let x197 = x168.powi(2i32) + x171.powi(2i32);
-    let x198 = x3 * (ic33 * x5 - x89);
-    let x199 = if11 + ig11;
-    let x200 = x3 * x171 * x178 - d3 * x4 * x8 * x171;
-    let x201 = x119 + x120 + if11 * x12 + x12 * ig11;
-    let x202 = mc * x3 * x43 * x47
-        + x5 * (x3 * x159 + x7 * x201 + x8 * (-x121 - x135 - x144) + x3 * x6 * x199)
-        + x6 * (x122 + x123 + x198) + me * (x3 * x165 * x174 - x4 * x8 * x57 * x165)
-        + mf * x200 + mg * x200;
-    let x203 = x65 * x168 - x4 * x66 * x171;
-    let x204 = x7 * (x121 + x135 + x144) + x8 * x201 + x4 * (ic22 + id22)
-        + mc * (x4 * x46 * x162 - x4 * x43 * x48) + me * (x163 * x185 - x4 * x165 * x186)
-        + mf * x203 + mg * x203;
-    let x205 = ie33 + if11 + ig11;
-    let x206 = x122 + x3 * x5 * x205
-        + d3 * x182 * (x8 * (-(x5 * x168) - x4 * x6 * x171) + x3 * x7 * x171)
-        + me * (x8 * (-(x5 * x57 * x163) - x4 * x6 * x57 * x165) + x3 * x7 * x57 * x165);
-    let x207 = d3.powi(2i32) * x8.powi(2i32) + x178.powi(2i32);
-    let x208 = ie22 + if22 + ig22;
-    let x209 = x8
-        * (x124 + x125 + x5 * x7 * (if11 - ie22 - if22 + ig11 - ig22)
-            + d3 * (mf * x66 + mg * x66)) + me * x8 * x57 * x186;
-    let x210 = x126 + x6 * x205 + d3 * x182 * (d3 * x6 * x8.powi(2i32) + x7 * x178)
-        + me * (x7 * x57 * x174 + x6 * x8.powi(2i32) * x57.powi(2i32));
-    let x211 = x5 * x8 * (-if22 - ig22);
-    let x212 = ie31 * x8 + d3 * x8 * x182 * (x6 * x66 - x5 * x65)
-        + me * x8 * (x6 * x57 * x186 - x5 * x57 * x185);
-    let x213 = x7 * x151;
-    let x214 = u3
-        * (x3 * (-(u4 * rr) - u4 * x47) - u3 * x43 - u4 * x3 * x152
-            - 2.0 * (u5 * x4 * x43)) + u5.powi(2i32) * x48;
-    let x215 = 2.0 * (u5 * x46) + u3 * (-(rr * x4) - x4 * x152);
-    let x216 = u5.powi(2i32) * x152 + u4.powi(2i32) * x47 - u3 * x4 * x215;
-    let x217 = u3 * x3 * x215 - 2.0 * (u4 * u5 * x48);
-    let x218 = x4 * x216;
-    let x219 = x3 * x217;
-    let x220 = -u3.powi(2i32) - u4.powi(2i32);
-    let x221 = u7 * x6;
-    let x222 = -u4 - x221;
-    let x223 = u5 * x5 * x7;
-    let x224 = x4 * (x8 * x222 + x223);
-    let x225 = u7 + x73;
-    let x226 = x3 * x7 * x225;
-    let x227 = x224 + x226;
-    let x228 = rr - x25 - x53 + x54 + x177;
-    let x229 = u5 * x6 * x56;
-    let x230 = u5 * x5 * x184;
-    let x231 = 2.0 * (u7 * x8 * x57) - u5 * x56;
-    let x232 = u4 * x3 * x166;
-    let x233 = u5 * x4 * (-x21 - x22);
-    let x234 = d3 * x227;
-    let x235 = u5.powi(2i32) * x184;
-    let x236 = u7.powi(2i32) * x7 * x57;
-    let x237 = u3
-        * (u4 * x4 * x8 * x57 - l4 * (u5 * x4 * x6 - u4 * x3 * x5) - l3 * x227
-            - u3 * (x22 + x50 + x51 + x170) - u4 * x3 * x228 - x4 * (x229 - x230) + x232
-            + x233 - x234 - u7 * x15 * x57) + x5 * (x235 - x236) + u5 * x6 * x231;
-    let x238 = u5 * x65;
-    let x239 = -(u7 * d3) - u7 * x57;
-    let x240 = u5 * (x53 - x54) - u7 * l3 * x5 * x8
-        + u3 * (l4 * x4 * x5 - x23 - x52 + x167) + u5 * x5 * x56 + u5 * x6 * x184 + x238
-        + x5 * x8 * x239;
-    let x241 = u4 * (u4 * x228 + 2.0 * (u7 * x7 * x57)) + x6 * (x236 - x235)
-        - u3 * x4 * x240 + u5 * x5 * x231;
-    let x242 = u5 * x171;
-    let x243 = u4
-        * (x229 - u7 * l3 * x6 * x8 - u4 * x8 * x57 - x230 - u5 * (-x50 - x51) + x242
-            + x6 * x8 * x239) + u3 * x3 * x240 - u7.powi(2i32) * x8 * x57;
-    let x244 = x4 * x241;
-    let x245 = x3 * x243;
-    let x246 = 2.0 * x62 - x55;
-    let x247 = u5.powi(2i32) * x63;
-    let x248 = u3
-        * (u4 * d3 * x4 * x8 + x232 + x233 - u3 * x171 - u4 * x3 * x178
-            - x4 * (x60 - x160) + d3 * (-x224 - x226 - u7 * x15)) + x5 * (x247 - x67)
-        + u5 * x6 * x246;
-    let x249 = x34 - 2.0 * x35 + u5 * x6 * x63 + x238 + u3 * x168;
-    let x250 = u4 * (2.0 * x61 + u4 * x178) + x6 * (x67 - x247) - u3 * x4 * x249
-        + u5 * x5 * x246;
-    let x251 = -u4 - 2.0 * x221;
-    let x252 = u4 * (x60 - x160 + x242 + d3 * x8 * x251) - u7.powi(2i32) * d3 * x8
-        + u3 * x3 * x249;
-    let x253 = x4 * x250;
-    let x254 = x3 * x252;
-    let x255 = x1 * (x253 - x254) + x0 * x248;
-    let x256 = x0 * (x254 - x253) + x1 * x248;
-    let x257 = x168 * x248 + x3 * x171 * x252 - x4 * x171 * x250;
-    let x258 = u4 + x77 + x78;
-    let x259 = u3 * x3 * x258 - u4 * (x79 - x80);
-    let x260 = ic22 * x259;
-    let x261 = x4 * (x80 - x79);
-    let x262 = x4 * x6 * x258;
-    let x263 = u5 * x3;
-    let x264 = -(x3 * x76) - x261 - x263;
-    let x265 = x81 + u3 * (x262 + x5 * x264) + u4 * x6 * (-(2.0 * u5) - x71);
-    let x266 = x4 * x5 * (-u4 - x77 - x78);
-    let x267 = u3 * (x266 + x6 * x264) - x82 + u4 * x5 * (2.0 * u5 + x71);
-    let x268 = ic11 * x265;
-    let x269 = ic31 * x267;
-    let x270 = -(x3 * x91) - x261 - x263;
-    let x271 = id11
-        * (x81 + u3 * (x262 + x5 * x270) + u4 * x6 * (-(2.0 * u5) - u6 - x71)
-            + x75 * x91);
-    let x272 = u4 + x221;
-    let x273 = x3 * (x8 * x272 - x223);
-    let x274 = x4 * x7 * x225;
-    let x275 = x5 * x109;
-    let x276 = x100 + x275;
-    let x277 = u5 * (2.0 * u7 + x72);
-    let x278 = u7 * x5;
-    let x279 = -x106 - x6 * (x108 - x107) - x278;
-    let x280 = x7 * (x277 - x153 - x154) - u7 * x98 + u3 * (x273 + x274 + x9 * x276)
-        + u4 * x8 * x279;
-    let x281 = u3 * (x4 * x5 * (-u4 - x100 - x275) + x6 * (x103 - x101 - x102 - x263))
-        - u5 * x109 + u4 * x5 * (u5 + x104 + x105);
-    let x282 = ie11 * x280;
-    let x283 = ie31 * x281;
-    let x284 = u5 * x5 * x8;
-    let x285 = x3 * (x7 * x272 + x284);
-    let x286 = -u7 - x73;
-    let x287 = x4 * x8 * x286;
-    let x288 = x285 + x287;
-    let x289 = u5 * (-(2.0 * u7) - x72);
-    let x290 = ie22
-        * (x110 + x8 * (x153 + x154 + x289) + u3 * (x285 + x287 + x15 * x276)
-            + u4 * x7 * x279);
-    let x291 = ie31 * x280;
-    let x292 = ie33 * x281;
-    let x293 = x5 * x131;
-    let x294 = x100 + x293;
-    let x295 = -x106 - x278 - x6 * (x130 - x107);
-    let x296 = if11
-        * (x7 * (x277 - x155 - x156) - u7 * x127 + u3 * (x273 + x274 + x9 * x294)
-            + u4 * x8 * x295 + x99 * x127);
-    let x297 = x110 + x8 * (x155 + x156 + x289) + u3 * (x285 + x287 + x15 * x294)
-        + u4 * x7 * x295;
-    let x298 = u3 * (x4 * x5 * (-u4 - x100 - x293) + x6 * (x103 - x101 - x128 - x263));
-    let x299 = u4 * x5 * (u5 + x104 + x129);
-    let x300 = x97 * x127;
-    let x301 = x5 * x140;
-    let x302 = x100 + x301;
-    let x303 = -x106 - x278 - x6 * (x139 - x107);
-    let x304 = ig11
-        * (x7 * (x277 - x157 - x158) - u7 * x136 + u3 * (x273 + x274 + x9 * x302)
-            + u4 * x8 * x303 + x99 * x136);
-    let x305 = x110 + x8 * (x157 + x158 + x289) + u3 * (x285 + x287 + x15 * x302)
-        + u4 * x7 * x303;
-    let x306 = u3 * (x4 * x5 * (-u4 - x100 - x301) + x6 * (x103 - x101 - x137 - x263));
-    let x307 = u4 * x5 * (u5 + x104 + x138);
-    let x308 = x97 * x136;
-    let x309 = x76 * x83 - ic22 * x74 * x76 - id22 * x74 * x91 - x117 + x118 - x134
-        - x143 - ic31 * x265 - ic33 * x267
-        - id11
-            * (u3 * (x266 + x6 * x270) - x82 + u4 * x5 * (2.0 * u5 + u6 + x71)
-                - x74 * x91) - x291 - x292 - if11 * (x298 - x132 + x299 - x300)
-        - ig11 * (x306 - x141 + x307 - x308);
-    let x310 = id22 * x259;
-    let x311 = x178 * x252 + d3 * x8 * x250;
-    let x312 = d3 * x3 * x8 + x4 * x178;
-    let x313 = x114 - x113 + x133 + x142 - x282 - x283 - x296 - x304;
-    let x314 = if22 * x297;
-    let x315 = ig22 * x305;
-    let x316 = x65 * x248 + x66 * x250;
-    let x317 = rr + x24 - x25;
-    let x318 = x4 * ir0;
-    let x319 = x7 * x19 * ir0;
-    let x320 = d1 + x27 - x28;
-    let x321 = rr - x25 + x6 * x320;
-    let x322 = x7 * x222 - x284;
-    let x323 = x3 * x322 + x4 * x8 * x225;
-    let x324 = u4 * (x4 * (x7 * x251 - 2.0 * x284) + x3 * x8 * (-(2.0 * u7) - x73)) - x38
-        + u7 * (2.0 * x29 + u7 * x19);
-    let x325 = 2.0 * u7 + x73;
-    let x326 = x4 * x322 + x3 * x8 * x286;
-    let x327 = x323 * ir0;
-    let x328 = x18 * x19 * x288 * ir0.powi(3i32);
-    let x329 = x327 + x328;
-    let x330 = u7 * x7 * x19 * ir0;
-    let x331 = x62 + rf * (x8 * x329 + x330);
-    let x332 = -x327 - x328;
-    let x333 = u7 * x8 * x19 * ir0;
-    m[0usize] = x149;
+    let x14 = d1 * x5;
+    let x15 = d2 * x6;
+    let x16 = d3 * x9;
+    let x17 = d1 * x6;
+    let x18 = d2 * x5;
+    let x19 = d3 * x8;
+    let x20 = d3 * x7;
+    let x21 = u1 * x0;
+    let x22 = u2 * x1;
+    let x23 = u2 * x0;
+    let x24 = u1 * x1;
+    let x25 = u5 * d2 * x5;
+    let x26 = u7 * d3 * x5 * x8;
+    let x27 = d1 + x20 + rf * x8 * x12 * ir0;
+    let x28 = x6 * x27;
+    let x29 = x19 - rf * x7 * x12 * ir0;
+    let x30 = l1 * x5 + l2 * x6;
+    let x31 = l2 * x5;
+    let x32 = l1 * x6;
+    let x33 = x31 - x32;
+    let x34 = rr - x31 + x32;
+    let x35 = x30.powi(2i32);
+    let x36 = rr.powi(2i32) * md;
+    let x37 = l3 * x5 * x7;
+    let x38 = l4 * x6;
+    let x39 = l3 * x9;
+    let x40 = l4 * x5;
+    let x41 = l3 * x6 * x7;
+    let x42 = u5 * d2;
+    let x43 = d2 + l4;
+    let x44 = d3 + l3;
+    let x45 = x5 * x43;
+    let x46 = u5 * d2 * x6;
+    let x47 = u7 * d3 * x7;
+    let x48 = u7 * d3 * x8;
+    let x49 = d1 + x20;
+    let x50 = x6 * x49;
+    let x51 = x18 - x50;
+    let x52 = x5 * x49;
+    let x53 = x15 + x52;
+    let x54 = x0 * x51 - x1 * x4 * x53;
+    let x55 = x1 * x51 + x0 * x4 * x53;
+    let x56 = x53.powi(2i32);
+    let x57 = x51.powi(2i32) + x56;
+    let x58 = u3 * x4;
+    let x59 = u3 * x3 * x5;
+    let x60 = u4 * x6;
+    let x61 = u3 * x3 * x6 - u4 * x5;
+    let x62 = x59 + x60;
+    let x63 = u5 + x58;
+    let x64 = x6 * x61 + x5 * x62;
+    let x65 = u5 * x62;
+    let x66 = u5 * x61;
+    let x67 = ic31 * x62 - ic11 * x61;
+    let x68 = ic33 * x62 - ic31 * x61;
+    let x69 = x63 * x68;
+    let x70 = ic22 * x62 * x63;
+    let x71 = x62 * x67;
+    let x72 = x61 * x68;
+    let x73 = ic31 * x6;
+    let x74 = ic31 * x5;
+    let x75 = u5 + u6 + x58;
+    let x76 = id22 * x62 * x75;
+    let x77 = id22 * x4;
+    let x78 = u3 * x12;
+    let x79 = u4 * x5 * x8;
+    let x80 = u5 * x7;
+    let x81 = u3 * x10 + u4 * x5 * x7 + u5 * x8;
+    let x82 = x78 - x79 + x80;
+    let x83 = u7 + x59 + x60;
+    let x84 = x6 * x83;
+    let x85 = x9 * x81;
+    let x86 = x11 * x82;
+    let x87 = x4 * x5 * x83;
+    let x88 = x8 * x81;
+    let x89 = x7 * x82;
+    let x90 = x5 * x83;
+    let x91 = x7 * x81;
+    let x92 = x91 - x8 * x82;
+    let x93 = u7 * x81;
+    let x94 = ie11 * x81 + ie31 * x83;
+    let x95 = ie31 * x81 + ie33 * x83;
+    let x96 = x82 * x95;
+    let x97 = ie22 * x82 * x83;
+    let x98 = x83 * x94;
+    let x99 = x81 * x95;
+    let x100 = ie22 * x81 * x82;
+    let x101 = x82 * x94;
+    let x102 = ie11 * x10;
+    let x103 = ie31 * x3 * x5;
+    let x104 = ie31 * x10;
+    let x105 = ie33 * x3 * x5;
+    let x106 = ie11 * x5 * x7;
+    let x107 = ie31 * x6;
+    let x108 = ie31 * x5 * x7;
+    let x109 = u8 + x78 - x79 + x80;
+    let x110 = x11 * x109;
+    let x111 = x7 * x109;
+    let x112 = x91 - x8 * x109;
+    let x113 = if22 * x83 * x109;
+    let x114 = if22 * x81 * x109;
+    let x115 = if22 * x12;
+    let x116 = u8 + u9 + x78 - x79 + x80;
+    let x117 = x11 * x116;
+    let x118 = x7 * x116;
+    let x119 = x91 - x8 * x116;
+    let x120 = ig22 * x83 * x116;
+    let x121 = ig22 * x81 * x116;
+    let x122 = x12 * ig22;
+    let x123 = -(x5 * x8 * ig22);
+    let x124 = x7 * ig22;
+    let x125 = rr - x5 * d5 + x6 * d4;
+    let x126 = mc + md + me + mf + mg;
+    let x127 = x115 + x122;
+    let x128 = if22 + ig22;
+    let x129 = x74 - ic11 * x6;
+    let x130 = u5 * x5 * x49;
+    let x131 = u5 * x5 * x27;
+    let x132 = x16 + x39 + x4 * (rr + x17 - x45);
+    let x133 = d1 + x7 * x44;
+    let x134 = x6 * x43 + x5 * x133;
+    let x135 = rr + x17 - x18;
+    let x136 = x4 * x135;
+    let x137 = x16 + x136;
+    let x138 = x1 * x53 + x0 * x137;
+    let x139 = -(rr * md * x0 * x4 + mc * (x1 * x30 + x0 * x4 * x34)
+        + me * (x0 * x132 + x1 * x134) + mf * x138 + mg * x138);
+    let x140 = x6 * x133;
+    let x141 = rr - x45 + x140;
+    let x142 = x4 * x8 * x44 - x3 * x141;
+    let x143 = rr - x18 + x50;
+    let x144 = d3 * x4 * x8 - x3 * x143;
+    let x145 = mc * x34 + rr * md;
+    let x146 = mf + mg;
+    let x147 = x1 * x144 * x146 + me * x1 * x142 - x1 * x3 * x145;
+    let x148 = x45 - x140;
+    let x149 = mc * (x0 * x33 - x1 * x4 * x30) + mf * x54 + mg * x54
+        + me * (x0 * x148 - x1 * x4 * x134);
+    let x150 = x4 * x6 * x8 * x44 - x3 * x7 * x44;
+    let x151 = -(me * (x0 * x5 * x8 * x44 - x1 * x150)
+        + d3 * (x0 * x5 * x8 + x1 * x11) * x146);
+    let x152 = x0 * x53 - x1 * x137;
+    let x153 = -(rr * md * x1 * x4 - mc * (x0 * x30 - x1 * x4 * x34)
+        - me * (x0 * x134 - x1 * x132) - mf * x152 - mg * x152);
+    let x154 = x0 * x3 * x145 - me * x0 * x142 - x0 * x144 * x146;
+    let x155 = mc * (x1 * x33 + x0 * x4 * x30) + mf * x55 + mg * x55
+        + me * (x1 * x148 + x0 * x4 * x134);
+    let x156 = d3 * (x0 * x11 - x1 * x5 * x8) * x146
+        - me * (x1 * x5 * x8 * x44 + x0 * x150);
+    let x157 = x134.powi(2i32);
+    let x158 = x56 + x137.powi(2i32);
+    let x159 = x3 * (x73 - ic33 * x5);
+    let x160 = if11 + ig11;
+    let x161 = x3 * x53 * x143 - d3 * x4 * x8 * x53;
+    let x162 = x102 + x103 + if11 * x10 + x10 * ig11;
+    let x163 = ie22 * x12 + x115 + x122;
+    let x164 = mc * x3 * x30 * x34
+        + x5 * (x3 * x129 + x7 * x162 + x3 * x6 * x160 - x8 * x163)
+        + x6 * (x104 + x105 - x159) + me * (x3 * x134 * x141 - x4 * x8 * x44 * x134)
+        + mf * x161 + mg * x161;
+    let x165 = x4 * x53.powi(2i32) - x51 * x137;
+    let x166 = ic22 + id22;
+    let x167 = x7 * x163 + x8 * x162 + x4 * x166
+        + mc * (x4 * x30.powi(2i32) - x4 * x33 * x34)
+        + me * (x4 * x134.powi(2i32) - x132 * x148) + mf * x165 + mg * x165;
+    let x168 = ie33 + if11 + ig11;
+    let x169 = x104 + x3 * x5 * x168
+        + d3 * x146 * (x8 * (x5 * x137 - x4 * x6 * x53) + x3 * x7 * x53)
+        + me * (x8 * (x5 * x44 * x132 - x4 * x6 * x44 * x134) + x3 * x7 * x44 * x134);
+    let x170 = d3.powi(2i32) * x8.powi(2i32) + x143.powi(2i32);
+    let x171 = ie22 + if22 + ig22;
+    let x172 = x8
+        * (x106 + x107 - d3 * (mf * x53 + mg * x53)
+            - x5 * x7 * (ie22 - if11 + if22 - ig11 + ig22)) - me * x8 * x44 * x134;
+    let x173 = x108 + x6 * x168 + d3 * x146 * (d3 * x6 * x8.powi(2i32) + x7 * x143)
+        + me * (x7 * x44 * x141 + x6 * x8.powi(2i32) * x44.powi(2i32));
+    let x174 = -(x5 * x8 * x128);
+    let x175 = ie31 * x8 - me * x8 * (x5 * x44 * x148 + x6 * x44 * x134)
+        - d3 * x8 * x146 * (x5 * x51 + x6 * x53);
+    let x176 = x7 * x128;
+    let x177 = u3 * (rr * x4 - x4 * x33) - 2.0 * (u5 * x33);
+    let x178 = u4.powi(2i32) * x34 + u3 * x4 * x177 - u5.powi(2i32) * x33;
+    let x179 = u3
+        * (u3 * x30 + 2.0 * (u5 * x4 * x30) - u4 * x3 * x33 + x3 * (u4 * rr + u4 * x34))
+        + u5.powi(2i32) * x30;
+    let x180 = 2.0 * (u4 * u5 * x30) - u3 * x3 * x177;
+    let x181 = x4 * x178 - x3 * x180;
+    let x182 = u3.powi(2i32) + u4.powi(2i32);
+    let x183 = rr - x18 - x40 + x41 + x50;
+    let x184 = u7 * d3 + u7 * x44;
+    let x185 = u5 * x51;
+    let x186 = u7 * l3 * x5 * x8 - u5 * (x40 - x41)
+        + u3 * (x16 + x39 - l4 * x4 * x5 + x136) - u5 * x5 * x43 + u5 * x6 * x133
+        + x5 * x8 * x184 - x185;
+    let x187 = u5 * x43 - 2.0 * (u7 * x8 * x44);
+    let x188 = u5.powi(2i32) * x133 + u7.powi(2i32) * x7 * x44;
+    let x189 = u4 * (u4 * x183 + 2.0 * (u7 * x7 * x44)) + x6 * x188 + u3 * x4 * x186
+        - u5 * x5 * x187;
+    let x190 = u7 * x6;
+    let x191 = u4 + x190;
+    let x192 = u5 * x5 * x7;
+    let x193 = x192 - x8 * x191;
+    let x194 = x4 * x193;
+    let x195 = u7 + x60;
+    let x196 = x3 * x7 * x195;
+    let x197 = x194 + x196;
+    let x198 = u5 * x6 * x43;
+    let x199 = u5 * x5 * x133;
+    let x200 = u4 * x3 * x135;
+    let x201 = u5 * x4 * (x14 + x15);
+    let x202 = d3 * x197;
+    let x203 = u3
+        * (l3 * x197 - l4 * (u4 * x3 * x5 - u5 * x4 * x6) + u3 * (x15 + x37 + x38 + x52)
+            + u4 * x3 * x183 - u4 * x4 * x8 * x44 + x4 * (x198 + x199) + x200 + x201
+            + x202 + u7 * x11 * x44) + x5 * x188 + u5 * x6 * x187;
+    let x204 = u5 * x53;
+    let x205 = u3 * x3 * x186 + u7.powi(2i32) * x8 * x44
+        + u4
+            * (u7 * l3 * x6 * x8 + u4 * x8 * x44 - x198 - x199 - u5 * (x37 + x38) - x204
+                + x6 * x8 * x184);
+    let x206 = x4 * x189 + x3 * x205;
+    let x207 = x25 - 2.0 * x26 - u5 * x6 * x49 + x185 - u3 * x137;
+    let x208 = x42 - 2.0 * x48;
+    let x209 = u7.powi(2i32) * d3 * x7 + u5.powi(2i32) * x49;
+    let x210 = u4 * (2.0 * x47 + u4 * x143) + x6 * x209 - u3 * x4 * x207
+        - u5 * x5 * x208;
+    let x211 = x5 * x209 + u5 * x6 * x208
+        - u3
+            * (u4 * d3 * x4 * x8 - x200 - x201 - u3 * x53 - u4 * x3 * x143
+                - x4 * (x46 + x130) - d3 * (x194 + x196 + u7 * x11));
+    let x212 = u4 + 2.0 * x190;
+    let x213 = u7.powi(2i32) * d3 * x8 - u4 * (x46 + x130 + x204 - d3 * x8 * x212)
+        - u3 * x3 * x207;
+    let x214 = x4 * x210 + x3 * x213;
+    let x215 = x1 * x214 - x0 * x211;
+    let x216 = x137 * x211 - x4 * x53 * x210 - x3 * x53 * x213;
+    let x217 = x4 * x64;
+    let x218 = u4 + x6 * x62 - x5 * x61;
+    let x219 = u5 * x3;
+    let x220 = x3 * x63 - x217 + x219;
+    let x221 = x4 * x6 * x218;
+    let x222 = 2.0 * u5 + x58;
+    let x223 = x65 - u3 * (x5 * x220 - x221) - u4 * x6 * x222;
+    let x224 = x4 * x5 * x218;
+    let x225 = x66 - u3 * (x224 + x6 * x220) + u4 * x5 * x222;
+    let x226 = ic11 * x223;
+    let x227 = ic31 * x225;
+    let x228 = u4 * x64 - u3 * x3 * x218;
+    let x229 = x3 * x75 - x217 + x219;
+    let x230 = 2.0 * u5 + u6 + x58;
+    let x231 = id11 * (x65 - u4 * x6 * x230 + u3 * (x221 - x5 * x229) + x62 * x75);
+    let x232 = x4 * x7 * x195;
+    let x233 = x3 * x193;
+    let x234 = x5 * x92;
+    let x235 = x84 + x234;
+    let x236 = u5 * (2.0 * u7 + x59);
+    let x237 = u3 * x5 * (x85 + x86 - x87) + u4 * x6 * (x88 + x89) - x236;
+    let x238 = u7 * x5;
+    let x239 = x90 - x6 * x92 + x238;
+    let x240 = u7 * x82 - u3 * (x232 - x233 + x9 * x235) + u4 * x8 * x239 + x7 * x237;
+    let x241 = u5 * x92
+        + u3 * (x4 * x5 * (u4 + x84 + x234) + x6 * (x85 + x86 - x87 + x219))
+        - u4 * x5 * (u5 + x88 + x89);
+    let x242 = ie31 * x241;
+    let x243 = ie11 * x240;
+    let x244 = u5 * x5 * x8;
+    let x245 = x7 * x191 + x244;
+    let x246 = x3 * x245;
+    let x247 = x4 * x8 * x195;
+    let x248 = x246 - x247;
+    let x249 = ie22
+        * (x93 + x8 * x237 + u3 * (x246 - x247 + x11 * x235) - u4 * x7 * x239);
+    let x250 = ie33 * x241;
+    let x251 = ie31 * x240;
+    let x252 = x5 * x112;
+    let x253 = x84 + x252;
+    let x254 = u3 * x5 * (x85 - x87 + x110) + u4 * x6 * (x88 + x111) - x236;
+    let x255 = x90 + x238 - x6 * x112;
+    let x256 = if11
+        * (u7 * x109 - u3 * (x232 - x233 + x9 * x253) + u4 * x8 * x255 + x7 * x254
+            - x83 * x109);
+    let x257 = x93 + x8 * x254 + u3 * (x246 - x247 + x11 * x253) - u4 * x7 * x255;
+    let x258 = if11
+        * (u5 * x112
+            + u3 * (x4 * x5 * (u4 + x84 + x252) + x6 * (x85 - x87 + x110 + x219))
+            - u4 * x5 * (u5 + x88 + x111) + x81 * x109);
+    let x259 = x5 * x119;
+    let x260 = x84 + x259;
+    let x261 = u3 * x5 * (x85 - x87 + x117) + u4 * x6 * (x88 + x118) - x236;
+    let x262 = x90 + x238 - x6 * x119;
+    let x263 = ig11
+        * (u7 * x116 - u3 * (x232 - x233 + x9 * x260) + u4 * x8 * x262 + x7 * x261
+            - x83 * x116);
+    let x264 = x93 + x8 * x261 + u3 * (x246 - x247 + x11 * x260) - u4 * x7 * x262;
+    let x265 = ig11
+        * (u5 * x119
+            + u3 * (x4 * x5 * (u4 + x84 + x259) + x6 * (x85 - x87 + x117 + x219))
+            - u4 * x5 * (u5 + x88 + x118) + x81 * x116);
+    let x266 = x63 * x67 + ic22 * x61 * x63 + id22 * x61 * x75 - x100 + x101 - x114
+        - x121 - ic31 * x223 - ic33 * x225
+        - id11 * (x66 - u3 * (x224 + x6 * x229) + u4 * x5 * x230 + x61 * x75) + x250
+        + x251 + x258 + x265;
+    let x267 = id22 * x228;
+    let x268 = d3 * x8 * x210 - x143 * x213;
+    let x269 = d3 * x3 * x8 + x4 * x143;
+    let x270 = x96 - x97 - x113 - x120 - x242 - x243 - x256 - x263;
+    let x271 = if22 * x257;
+    let x272 = ig22 * x264;
+    let x273 = x98 - x99 + x249 + x271 + x272;
+    let x274 = x51 * x211 + x53 * x210;
+    let x275 = x4 * ir0 - x7 * x12 * ir0;
+    let x276 = x15 + x5 * x27;
+    let x277 = rr - x18 + x28;
+    let x278 = 2.0 * u7 + x60;
+    let x279 = u5.powi(2i32) * x3 * x6 * x8
+        + u4 * (x4 * (2.0 * x244 + x7 * x212) + x3 * x8 * x278)
+        - u7 * (2.0 * (u5 * x3 * x5 * x7) - u7 * x12);
+    let x280 = x4 * x245 + x3 * x8 * x195;
+    let x281 = x248 * ir0 + x12.powi(2i32) * x248 * ir0.powi(3i32);
+    let x282 = rf * (u7 * x7 * x12 * ir0 + x8 * x281);
+    let x283 = x48 - x282;
+    let x284 = u7 * x8 * x12 * ir0;
+    let x285 = x7 * x281;
+    m[0usize] = x126;
     m[1usize] = 0.0;
-    m[2usize] = x173;
-    m[3usize] = x183;
-    m[4usize] = x187;
+    m[2usize] = x139;
+    m[3usize] = x147;
+    m[4usize] = x149;
     m[5usize] = 0.0;
-    m[6usize] = x190;
+    m[6usize] = x151;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
     m[9usize] = 0.0;
-    m[10usize] = x149;
-    m[11usize] = x192;
-    m[12usize] = x194;
-    m[13usize] = x195;
+    m[10usize] = x126;
+    m[11usize] = x153;
+    m[12usize] = x154;
+    m[13usize] = x155;
     m[14usize] = 0.0;
-    m[15usize] = x196;
+    m[15usize] = x156;
     m[16usize] = 0.0;
     m[17usize] = 0.0;
-    m[18usize] = x173;
-    m[19usize] = x192;
-    m[20usize] = x12 * (x119 + x120) + ie22 * x18.powi(2i32) + if11 * x12.powi(2i32)
-        + if22 * x18.powi(2i32) + x12.powi(2i32) * ig11 + x18.powi(2i32) * ig22
-        + x3 * (x5 * (x122 + x123 + x198 + x3 * x5 * x199) - x3 * x6 * x159 + id11 * x3)
-        + x4.powi(2i32) * (ic22 + id22 + x49)
-        + mc * (x43.powi(2i32) + x4.powi(2i32) * x162.powi(2i32))
-        + me * (x163.powi(2i32) + x165.powi(2i32)) + mf * x197 + mg * x197;
-    m[21usize] = x202;
-    m[22usize] = x204;
-    m[23usize] = x93;
-    m[24usize] = x206;
-    m[25usize] = x150;
-    m[26usize] = x144;
-    m[27usize] = x183;
-    m[28usize] = x194;
-    m[29usize] = x202;
-    m[30usize] = id11 + mc * x47.powi(2i32) + x49
+    m[18usize] = x139;
+    m[19usize] = x153;
+    m[20usize] = x10 * (x102 + x103) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
+        + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11 + x12.powi(2i32) * ig22
+        + x3 * (x5 * (x104 + x105 - x159 + x3 * x5 * x160) - x3 * x6 * x129 + id11 * x3)
+        + x4.powi(2i32) * (ic22 + id22 + x36)
+        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x132.powi(2i32) + x157)
+        + mf * x158 + mg * x158;
+    m[21usize] = x164;
+    m[22usize] = x167;
+    m[23usize] = x77;
+    m[24usize] = x169;
+    m[25usize] = x127;
+    m[26usize] = x122;
+    m[27usize] = x147;
+    m[28usize] = x154;
+    m[29usize] = x164;
+    m[30usize] = id11 + mc * x34.powi(2i32) + x36
         + x5
-            * (ic11 * x5 + x89 + x7 * (x124 + x125)
-                + x5 * (x8.powi(2i32) * x208 + x7.powi(2i32) * x199))
-        + x6 * (x90 + ic33 * x6 + x126 + ie33 * x6 + x6 * x199)
-        + me * (x8.powi(2i32) * x57.powi(2i32) + x174.powi(2i32)) + mf * x207
-        + mg * x207;
-    m[31usize] = x209;
+            * (ic11 * x5 + x73 + x7 * (x106 + x107)
+                + x5 * (x8.powi(2i32) * x171 + x7.powi(2i32) * x160))
+        + x6 * (x74 + ic33 * x6 + x108 + ie33 * x6 + x6 * x160)
+        + me * (x8.powi(2i32) * x44.powi(2i32) + x141.powi(2i32)) + mf * x170
+        + mg * x170;
+    m[31usize] = x172;
     m[32usize] = 0.0;
-    m[33usize] = x210;
-    m[34usize] = x211;
-    m[35usize] = x145;
-    m[36usize] = x187;
-    m[37usize] = x195;
-    m[38usize] = x204;
-    m[39usize] = x209;
-    m[40usize] = ic22 + id22 + mc * (x46.powi(2i32) + x48.powi(2i32)) + mf * x70
-        + mg * x70 + x7.powi(2i32) * x208 + x8.powi(2i32) * (ie11 + if11 + ig11)
-        + me * (x185.powi(2i32) + x186.powi(2i32));
+    m[33usize] = x173;
+    m[34usize] = x174;
+    m[35usize] = x123;
+    m[36usize] = x149;
+    m[37usize] = x155;
+    m[38usize] = x167;
+    m[39usize] = x172;
+    m[40usize] = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * x57 + mg * x57
+        + x7.powi(2i32) * x171 + x8.powi(2i32) * (ie11 + if11 + ig11)
+        + me * (x157 + x148.powi(2i32));
     m[41usize] = id22;
-    m[42usize] = x212;
-    m[43usize] = x213;
-    m[44usize] = x146;
+    m[42usize] = x175;
+    m[43usize] = x176;
+    m[44usize] = x124;
     m[45usize] = 0.0;
     m[46usize] = 0.0;
-    m[47usize] = x93;
+    m[47usize] = x77;
     m[48usize] = 0.0;
     m[49usize] = id22;
     m[50usize] = id22;
     m[51usize] = 0.0;
     m[52usize] = 0.0;
     m[53usize] = 0.0;
-    m[54usize] = x190;
-    m[55usize] = x196;
-    m[56usize] = x206;
-    m[57usize] = x210;
-    m[58usize] = x212;
+    m[54usize] = x151;
+    m[55usize] = x156;
+    m[56usize] = x169;
+    m[57usize] = x173;
+    m[58usize] = x175;
     m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + ig11 + me * x57.powi(2i32) + d3.powi(2i32) * x182;
+    m[60usize] = ie33 + if11 + ig11 + me * x44.powi(2i32) + d3.powi(2i32) * x146;
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = 0.0;
     m[64usize] = 0.0;
-    m[65usize] = x150;
-    m[66usize] = x211;
-    m[67usize] = x213;
+    m[65usize] = x127;
+    m[66usize] = x174;
+    m[67usize] = x176;
     m[68usize] = 0.0;
     m[69usize] = 0.0;
-    m[70usize] = x151;
+    m[70usize] = x128;
     m[71usize] = ig22;
     m[72usize] = 0.0;
     m[73usize] = 0.0;
-    m[74usize] = x144;
-    m[75usize] = x145;
-    m[76usize] = x146;
+    m[74usize] = x122;
+    m[75usize] = x123;
+    m[76usize] = x124;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
     m[79usize] = ig22;
     m[80usize] = ig22;
-    f[0usize] = -(mc * (x1 * (x218 - x219) + x0 * x214))
-        - md * (-(2.0 * (u3 * u4 * rr * x0 * x3)) - rr * x1 * x4 * x220)
-        - me * (x1 * (x244 - x245) + x0 * x237) - mf * x255 - mg * x255;
-    f[1usize] = fcl - mc * (x0 * (x219 - x218) + x1 * x214)
-        - md * (rr * x0 * x4 * x220 - 2.0 * (u3 * u4 * rr * x1 * x3))
-        - me * (x0 * (x245 - x244) + x1 * x237) - mf * x256 - mg * x256;
-    f[2usize] = x3
-        * (x5 * x309 + x6 * (x85 - x86 - x92 + x268 + x269 + x271)
-            - 2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)) + x4 * (x88 - x87 - x260 - x310)
-        - mc * (x4 * x162 * x214 + x3 * x43 * x217 - x4 * x43 * x216)
-        - me * (x163 * x237 + x3 * x165 * x243 - x4 * x165 * x241) - mf * x257
-        - mg * x257 - x12 * (x113 - x114 + x282 + x283) - x18 * (x115 - x116 + x290)
-        - x12 * (x296 - x133) - if22 * x18 * x297 - x12 * (x304 - x142)
-        - x18 * ig22 * x305
-        + fcl * (x0 * (x5 * d4 + x6 * d5) + x1 * x4 * (x147 - rr - x148));
-    f[3usize] = t4 + x0 * x3 * fcl * (rr - x147 + x148)
-        + x5
-            * (x86 - x85 + x92 - x268 - x269 - x271 + x7 * x313
-                + x8 * (x115 - x116 + x290 + x314 + x315))
-        + g * (x4 * x193 + me * (x4 * x174 + x3 * x8 * x57) + mf * x312 + mg * x312)
-        + x6 * x309 - mc * x47 * x217
-        - rr * md * x3 * (u4.powi(2i32) * rr * x4 + rr * x4 * x220)
-        - me * (x174 * x243 + x8 * x57 * x241) - mf * x311 - mg * x311;
-    f[4usize] = x88 - x87
-        + fcl * (d5 * (x1 * x5 + x0 * x4 * x6) - d4 * (x1 * x6 - x0 * x4 * x5)) - x260
-        - x310 + g * (x3 * x66 * x182 + mc * x3 * x48 + me * x3 * x186)
-        + x7 * (x116 - x115 - x290 - x314 - x315) + x8 * x313
-        - mc * (x46 * x214 + x48 * x216) - me * (x185 * x237 + x186 * x241) - mf * x316
-        - mg * x316;
-    f[5usize] = t6 - x310;
-    f[6usize] = t7 - x117 + x118 - x134 - x143 - x291 - x292
-        + g * (d3 * (mf * x18 + x18 * mg) + me * x18 * x57)
-        + if11 * (x132 - x298 - x299 + x300) + ig11 * (x141 - x306 - x307 + x308)
-        + d3 * (x8 * (x6 * x250 - x5 * x248) + x7 * x252) * (-mf - mg)
-        - me * (x8 * (x6 * x57 * x241 - x5 * x57 * x237) + x7 * x57 * x243);
-    f[7usize] = -x314 - x315;
-    f[8usize] = t9 - x315;
+    f[0usize] = -(mc * (x1 * x181 - x0 * x179)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x4 * x182)
+        + me * (x1 * x206 - x0 * x203) + mf * x215 + mg * x215);
+    f[1usize] = fcl + x146 * (x1 * x211 + x0 * x214)
+        + md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x4 * x182)
+        + mc * (x1 * x179 + x0 * x181) + me * (x1 * x203 + x0 * x206);
+    f[2usize] = -(x3
+        * (2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)
+            - x6 * (x69 - x70 - x76 + x226 + x227 + x231) - x5 * x266)
+        + x4 * (x71 + x72 - ic22 * x228 - x267)
+        + mc * (x4 * x34 * x179 + x3 * x30 * x180 - x4 * x30 * x178)
+        + me * (x132 * x203 - x4 * x134 * x189 - x3 * x134 * x205) + mf * x216
+        + mg * x216 + x10 * (x96 - x97 - x242 - x243) + x12 * (x98 - x99 + x249)
+        + if22 * x12 * x257 + x12 * ig22 * x264
+        - fcl * (x0 * (x5 * d4 + x6 * d5) - x1 * x4 * x125) - x10 * (x113 + x256)
+        - x10 * (x120 + x263));
+    f[3usize] = t4 + x0 * x3 * fcl * x125
+        + g * (x4 * x145 + me * (x4 * x141 + x3 * x8 * x44) + mf * x269 + mg * x269)
+        + x6 * x266 - mc * x34 * x180
+        - rr * md * x3 * (u4.powi(2i32) * rr * x4 - rr * x4 * x182)
+        - me * (x8 * x44 * x189 - x141 * x205) - mf * x268 - mg * x268
+        - x5 * (x69 - x70 - x76 + x226 + x227 + x231 - x8 * x273 + x7 * x270);
+    f[4usize] = -(x71 + x72
+        - fcl * (d5 * (x1 * x5 + x0 * x4 * x6) - d4 * (x1 * x6 - x0 * x4 * x5))
+        - x166 * x228 - mc * (x33 * x179 + x30 * x178) - me * (x148 * x203 + x134 * x189)
+        - mf * x274 - mg * x274 + x8 * x270 + x7 * x273
+        + g * (mc * x3 * x30 + me * x3 * x134 + x3 * x53 * x146));
+    f[5usize] = t6 + x267;
+    f[6usize] = t7 - x100 + x101 - x114 - x121 + x250 + x251 + x258 + x265
+        + g * (d3 * (mf * x12 + x12 * mg) + me * x12 * x44)
+        - me * (x8 * (x5 * x44 * x203 + x6 * x44 * x189) - x7 * x44 * x205)
+        - d3 * x146 * (x8 * (x5 * x211 + x6 * x210) - x7 * x213);
+    f[7usize] = -(x271 + x272);
+    f[8usize] = t9 - x272;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    b[3usize] = x23
-        + rf
-            * (x15 * x19 * ir0 + x15 * x18 * ir0.powi(3i32) + x18 * x36 * ir0
-                + x15 * x18.powi(2i32) * x19 * ir0.powi(3i32)) + x4 * x317;
-    b[4usize] = x3
-        * (x5
-            * (rf * x8
-                * (x19 * ir0 + x18 * ir0.powi(3i32) - x18 * ir0
-                    + x18.powi(2i32) * x19 * ir0.powi(3i32)) - d1 - x27) - x22);
+    b[3usize] = x16 + x136
+        - rf
+            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    b[4usize] = -(x3
+        * (x15
+            + x5
+                * (d1 + x20
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x18
-        + rf
-            * (x18 * x37 * ir0.powi(3i32) + x19 * x37 * ir0 + x12 * x18 * ir0
-                + x18.powi(2i32) * x19 * x37 * ir0.powi(3i32));
+    b[6usize] = d3 * x12
+        - rf
+            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x10 * x12 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = x0;
@@ -2318,71 +2200,63 @@ pub fn state_terms(
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = x167 - x23 - rf * x15 * x19 * ir0;
+    b[29usize] = -(x16 - rf * x11 * x12 * ir0 + x136);
     b[30usize] = 0.0;
-    b[31usize] = x25 + rf * x3 * ir0 + x6 * x39;
+    b[31usize] = x18 + rf * x3 * ir0 - x28;
     b[32usize] = 0.0;
-    b[33usize] = x5 * (rf * (-x318 - x319) - x26);
-    b[34usize] = rf * x15 * ir0;
+    b[33usize] = -(x5 * (x19 + rf * x275));
+    b[34usize] = rf * x11 * ir0;
     b[35usize] = 0.0;
     b[36usize] = x2;
     b[37usize] = x0;
-    b[38usize] = x22 + x5 * x320;
-    b[39usize] = x3 * x321 - rf * ir0 - x4 * x40;
-    b[40usize] = x4 * (x22 - x5 * x39);
+    b[38usize] = x276;
+    b[39usize] = -(rf * ir0 + x4 * x29 - x3 * x277);
+    b[40usize] = x4 * x276;
     b[41usize] = 0.0;
-    b[42usize] = d3 * x15 + rf * (-(x6 * ir0) - x9 * x19 * ir0);
+    b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[43usize] = rf * x5 * x8 * ir0;
     b[44usize] = 0.0;
-    bias[0usize] = rf
-        * (x288.powi(2i32) * ir0.powi(3i32)
-            + 3.0 * (x18.powi(2i32) * x288.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x288 * x323 * ir0)
-            + 3.0 * (x18 * x19 * x288.powi(2i32) * ir0.powi(3i32))
-            + 2.0 * (x18.powi(2i32) * x288 * x323 * ir0.powi(3i32))
-            + 3.0 * (x18.powi(3i32) * x19 * x288.powi(2i32) * ir0.powi(5i32))
-            + x18 * x324 * ir0.powi(3i32) + x19 * x324 * ir0
-            + x18
-                * (x38
-                    + u4 * (x4 * (2.0 * x284 + x7 * (u4 + 2.0 * x221)) + x3 * x8 * x325)
-                    + u7 * (u7 * x18 - 2.0 * x29)) * ir0
-            + x18.powi(2i32) * x19 * x324 * ir0.powi(3i32))
-        + u4 * (u4 * x3 * x317 + u5 * x4 * (2.0 * x21 + 2.0 * x22))
-        + u5.powi(2i32) * x3 * (x24 - x25)
-        + d3
-            * (u5.powi(2i32) * x3 * x6 * x7
-                + u4 * (x4 * (2.0 * x223 + x8 * x251) + x3 * x7 * x325)
-                + u7 * (2.0 * (u5 * x3 * x5 * x8) + u7 * x37));
-    bias[1usize] = u3 * (x32 - x33);
-    bias[2usize] = u3 * (-x30 - x31);
-    bias[3usize] = rf
+    bias[0usize] = d3
+        * (u5.powi(2i32) * x3 * x6 * x7
+            + u4 * (x4 * (2.0 * x192 - x8 * x212) + x3 * x7 * x278)
+            + u7 * (2.0 * (u5 * x3 * x5 * x8) - u7 * x10))
+        + u5.powi(2i32) * x3 * (x17 - x18)
+        + u4 * (x200 + u5 * x4 * (2.0 * x14 + 2.0 * x15))
+        + rf
+            * (x248.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x12.powi(2i32) * x248.powi(2i32) * ir0.powi(5i32))
+                - 5.0 * (x12.powi(2i32) * x248.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x12.powi(4i32) * x248.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x248.powi(2i32) * ir0) - x12 * x279 * ir0.powi(3i32)
+                + x12.powi(3i32) * x279 * ir0.powi(3i32) + 2.0 * (x12 * x279 * ir0));
+    bias[1usize] = u3 * (x23 - x24);
+    bias[2usize] = -(u3 * (x21 + x22));
+    bias[3usize] = -(u7.powi(2i32) * d3 * x5 * x7
+        + rf
+            * (u7
+                * (x5 * (u4 * x3 * ir0 + x4 * x12 * x248 * ir0.powi(3i32) + x284 - x285)
+                    - u5 * x6 * x275)
+                - u5 * (x3 * x12 * x248 * ir0.powi(3i32) - u4 * x4 * ir0)
+                - u8 * (x11 * x12 * x248 * ir0.powi(3i32) - x280 * ir0)
+                - u3
+                    * (x11 * x248 * ir0 + x11 * x12.powi(2i32) * x248 * ir0.powi(3i32)
+                        - x12 * x280 * ir0)) + u5 * (x131 + x6 * (x42 - x48))
+        - u5 * x6 * x283 - u3 * (x23 - x24 - x200 - x201 - x202));
+    bias[4usize] = -(rf
         * (u7
-            * (x5 * (x7 * x332 - u4 * x3 * ir0 - x4 * x18 * x288 * ir0.powi(3i32) + x333)
-                + u5 * x6 * (x318 + x319))
-            + u3
-                * (-(x19 * x326 * ir0) - x15 * x323 * ir0
-                    - x15 * x18 * x19 * x288 * ir0.powi(3i32))
-            + u5 * (x3 * x18 * x288 * ir0.powi(3i32) - u4 * x4 * ir0)
-            + u8 * (x326 * ir0 + x15 * x18 * x288 * ir0.powi(3i32)))
-        - u7.powi(2i32) * d3 * x5 * x7 + u3 * (x32 - x33 + x232 + x233 - x234)
-        + u5 * (x161 + x6 * (x62 - x55)) + u5 * x6 * x331;
-    bias[4usize] = rf
-        * (u7
-            * (x5 * (x7 * (u8 * ir0 - u3 * x19 * ir0) - u5 * ir0)
-                - x6 * x18 * x288 * ir0.powi(3i32) - x19 * x227 * ir0 - x9 * x323 * ir0
-                - x9 * x18 * x19 * x288 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (u3 * x12 * ir0 + u8 * ir0))
+                + x6 * x12 * x248 * ir0.powi(3i32) - x12 * x197 * ir0 - x9 * x248 * ir0
+                - x9 * x12.powi(2i32) * x248 * ir0.powi(3i32))
             + x8
-                * (u3 * (x5 * x332 + u5 * x6 * x19 * ir0)
-                    + u8 * (x5 * x18 * x288 * ir0.powi(3i32) - u5 * x6 * ir0))
-            - u4 * x18 * x288 * ir0.powi(3i32)) + u3 * (x238 - x30 - x31 - x35)
+                * (u3 * (u5 * x6 * x12 * ir0 - x5 * x281)
+                    - u8 * (x5 * x12 * x248 * ir0.powi(3i32) - u5 * x6 * ir0))
+            + u4 * x12 * x248 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x185)
         + x4
-            * (u5 * (x34 + u5 * x6 * x39) - u4 * (x61 + rf * (x7 * x329 - x333))
-                - u4.powi(2i32) * x321 - u5 * x5 * x331)
-        + x3
-            * (u4 * (x6 * (x55 - x62 + rf * (x8 * x332 - x330)) + u5 * x5 * x320)
-                + u4 * (x60 - x161 - u4 * x40)) + u7 * d3 * x326;
+            * (u4 * (x47 + rf * (x284 - x285)) + u4.powi(2i32) * x277 + u5 * x5 * x283
+                - u5 * (x25 - u5 * x6 * x27)) + u7 * d3 * x280
+        - x3 * (u4 * (x131 + x6 * (x42 - x48 + x282)) + u4 * (x46 + x131 - u4 * x29)));
 }
-/// The named outputs of `INFO.outputs` at a state. 669 operations.
+/// The named outputs of `INFO.outputs` at a state. 632 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -2436,177 +2310,161 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6;
-    let x11 = x3 * x5 * x7;
-    let x12 = x3 * x6 + x2 * x5 * x7;
-    let x13 = rr * x2;
-    let x14 = d2 * x5;
-    let x15 = d3 * x8;
-    let x16 = d1 * x5;
-    let x17 = d2 * x4;
-    let x18 = d3 * x6;
-    let x19 = l1 * x4;
-    let x20 = l2 * x5;
-    let x21 = x19 + x20;
-    let x22 = l2 * x4;
-    let x23 = l1 * x5;
-    let x24 = x22 - x23;
-    let x25 = rr - x22 + x23;
-    let x26 = -x19 - x20;
-    let x27 = rr.powi(2i32) * md;
-    let x28 = d2 + l4;
-    let x29 = d3 + l3;
-    let x30 = x4 * x28;
-    let x31 = x5 * x28;
-    let x32 = -d1 - x18;
-    let x33 = d3 * x3 * x7;
-    let x34 = x17 + x5 * x32;
-    let x35 = x4 * x32 - x14;
-    let x36 = x0 * x34 + x1 * x3 * x35;
-    let x37 = x1 * x34 - x0 * x3 * x35;
-    let x38 = x34.powi(2i32) + x35.powi(2i32);
-    let x39 = ic31 * x5;
-    let x40 = ic31 * x4;
-    let x41 = ie11 * x9;
-    let x42 = ie31 * x2 * x4;
-    let x43 = ie22 * x12;
-    let x44 = ie31 * x9;
-    let x45 = ie33 * x2 * x4;
-    let x46 = ie11 * x4 * x6;
-    let x47 = ie31 * x5;
-    let x48 = ie31 * x4 * x6;
-    let x49 = if22 * x12;
-    let x50 = x12 * ig22;
-    let x51 = mc + md + me + mf + mg;
-    let x52 = if22 + ig22;
-    let x53 = x40 - ic11 * x5;
-    let x54 = x22 - rr - x23;
-    let x55 = x3 * (x30 - rr - x16) - x15 - l3 * x8;
-    let x56 = d1 + x6 * x29;
-    let x57 = x31 + x4 * x56;
-    let x58 = x3 * (x17 - rr - x16) - x15;
-    let x59 = d1 + x18;
-    let x60 = x14 + x4 * x59;
-    let x61 = x0 * x58 - x1 * x60;
-    let x62 = rr + x5 * x56 + x4 * (-d2 - l4);
-    let x63 = x3 * x7 * x29;
-    let x64 = x2 * x62;
-    let x65 = rr - x17 + x5 * x59;
-    let x66 = x2 * x65;
-    let x67 = mc * x25;
-    let x68 = rr * md;
-    let x69 = mf + mg;
-    let x70 = x6 * (-d3 - l3) - d1;
-    let x71 = x30 + x5 * x70;
-    let x72 = x4 * x70 - x31;
-    let x73 = x3 * x5 * x7 * x29;
-    let x74 = x2 * x6 * x29;
-    let x75 = x1 * x58 + x0 * x60;
-    let x76 = x58.powi(2i32) + x60.powi(2i32);
-    let x77 = x2 * (ic33 * x4 - x39);
-    let x78 = if11 + ig11;
-    let x79 = x2 * x60 * x65 - d3 * x3 * x7 * x60;
-    let x80 = x41 + x42 + if11 * x9 + x9 * ig11;
-    let x81 = x34 * x58 - x3 * x35 * x60;
-    let x82 = ie33 + if11 + ig11;
-    let x83 = d3.powi(2i32) * x7.powi(2i32) + x65.powi(2i32);
-    let x84 = ie22 + if22 + ig22;
-    let x85 = x2 * (x17 - x16);
-    out[0usize] = 0.5 * (u1.powi(2i32) * x51) + 0.5 * (u2.powi(2i32) * x51)
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = rr * x2;
+    let x13 = d3 * x8;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = l1 * x4 + l2 * x5;
+    let x17 = l2 * x4;
+    let x18 = l1 * x5;
+    let x19 = x17 - x18;
+    let x20 = rr - x17 + x18;
+    let x21 = x16.powi(2i32);
+    let x22 = rr.powi(2i32) * md;
+    let x23 = d2 + l4;
+    let x24 = d3 + l3;
+    let x25 = x4 * x23;
+    let x26 = d1 + d3 * x6;
+    let x27 = x5 * x26;
+    let x28 = x15 - x27;
+    let x29 = d2 * x5 + x4 * x26;
+    let x30 = x0 * x28 - x1 * x3 * x29;
+    let x31 = x1 * x28 + x0 * x3 * x29;
+    let x32 = x29.powi(2i32);
+    let x33 = x28.powi(2i32) + x32;
+    let x34 = ic31 * x5;
+    let x35 = ic31 * x4;
+    let x36 = ie11 * x9;
+    let x37 = ie31 * x2 * x4;
+    let x38 = ie31 * x9;
+    let x39 = ie33 * x2 * x4;
+    let x40 = ie11 * x4 * x6;
+    let x41 = ie31 * x5;
+    let x42 = ie31 * x4 * x6;
+    let x43 = if22 * x11;
+    let x44 = x11 * ig22;
+    let x45 = mc + md + me + mf + mg;
+    let x46 = if22 + ig22;
+    let x47 = x35 - ic11 * x5;
+    let x48 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
+    let x49 = d1 + x6 * x24;
+    let x50 = x5 * x23 + x4 * x49;
+    let x51 = x13 + x3 * (rr + x14 - x15);
+    let x52 = x1 * x29 + x0 * x51;
+    let x53 = x5 * x49;
+    let x54 = rr - x25 + x53;
+    let x55 = x3 * x7 * x24 - x2 * x54;
+    let x56 = rr - x15 + x27;
+    let x57 = d3 * x3 * x7 - x2 * x56;
+    let x58 = mc * x20 + rr * md;
+    let x59 = mf + mg;
+    let x60 = x25 - x53;
+    let x61 = x3 * x5 * x7 * x24 - x2 * x6 * x24;
+    let x62 = x0 * x29 - x1 * x51;
+    let x63 = x50.powi(2i32);
+    let x64 = x32 + x51.powi(2i32);
+    let x65 = x2 * (x34 - ic33 * x4);
+    let x66 = if11 + ig11;
+    let x67 = x2 * x29 * x56 - d3 * x3 * x7 * x29;
+    let x68 = x36 + x37 + if11 * x9 + x9 * ig11;
+    let x69 = ie22 * x11 + x43 + x44;
+    let x70 = x3 * x29.powi(2i32) - x28 * x51;
+    let x71 = ie33 + if11 + ig11;
+    let x72 = d3.powi(2i32) * x7.powi(2i32) + x56.powi(2i32);
+    let x73 = ie22 + if22 + ig22;
+    let x74 = x2 * (x14 - x15);
+    out[0usize] = 0.5 * (u1.powi(2i32) * x45) + 0.5 * (u2.powi(2i32) * x45)
         + 0.5 * (u6.powi(2i32) * id22) + 0.5 * (u9.powi(2i32) * ig22)
         + u3
-            * (u6 * id22 * x3 + u8 * (x49 + x50) + x12 * u9 * ig22
-                + u1
-                    * (mc * (x0 * x3 * x54 - x1 * x21) - rr * md * x0 * x3
-                        + me * (x0 * x55 - x1 * x57) + mf * x61 + mg * x61)
-                + u2
-                    * (mc * (x0 * x21 + x1 * x3 * x54) - rr * md * x1 * x3
-                        + me * (x1 * x55 + x0 * x57) + mf * x75 + mg * x75)
+            * (u6 * id22 * x3 + u8 * (x43 + x44) + x11 * u9 * ig22
                 + 0.5
                     * (u3
-                        * (x9 * (x41 + x42) + ie22 * x12.powi(2i32)
-                            + if11 * x9.powi(2i32) + if22 * x12.powi(2i32)
-                            + x9.powi(2i32) * ig11 + x12.powi(2i32) * ig22
+                        * (x9 * (x36 + x37) + ie22 * x11.powi(2i32)
+                            + if11 * x9.powi(2i32) + if22 * x11.powi(2i32)
+                            + x9.powi(2i32) * ig11 + x11.powi(2i32) * ig22
                             + x2
-                                * (x4 * (x44 + x45 + x77 + x2 * x4 * x78) - x2 * x5 * x53
-                                    + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x27)
-                            + mc * (x21.powi(2i32) + x3.powi(2i32) * x54.powi(2i32))
-                            + me * (x55.powi(2i32) + x57.powi(2i32)) + mf * x76
-                            + mg * x76))
+                                * (x4 * (x38 + x39 - x65 + x2 * x4 * x66) - x2 * x5 * x47
+                                    + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x22)
+                            + mc * (x21 + x3.powi(2i32) * x20.powi(2i32))
+                            + me * (x48.powi(2i32) + x63) + mf * x64 + mg * x64))
                 + u4
-                    * (mc * x2 * x21 * x25
-                        + x4
-                            * (x2 * x53 + x6 * x80 + x7 * (-x43 - x49 - x50)
-                                + x2 * x5 * x78) + x5 * (x44 + x45 + x77)
-                        + me * (x2 * x57 * x62 - x3 * x7 * x29 * x57) + mf * x79
-                        + mg * x79)
+                    * (mc * x2 * x16 * x20
+                        + x4 * (x2 * x47 + x6 * x68 + x2 * x5 * x66 - x7 * x69)
+                        + x5 * (x38 + x39 - x65)
+                        + me * (x2 * x50 * x54 - x3 * x7 * x24 * x50) + mf * x67
+                        + mg * x67)
                 + u5
-                    * (x6 * (x43 + x49 + x50) + x7 * x80 + x3 * (ic22 + id22)
-                        + mc * (x3 * x24 * x54 - x3 * x21 * x26)
-                        + me * (x55 * x71 - x3 * x57 * x72) + mf * x81 + mg * x81)
+                    * (x6 * x69 + x7 * x68 + x3 * (ic22 + id22)
+                        + mc * (x3 * x16.powi(2i32) - x3 * x19 * x20)
+                        + me * (x3 * x50.powi(2i32) - x48 * x60) + mf * x70 + mg * x70)
                 + u7
-                    * (x44 + x2 * x4 * x82
-                        + d3 * x69 * (x7 * (-(x4 * x58) - x3 * x5 * x60) + x2 * x6 * x60)
+                    * (x38 + x2 * x4 * x71
+                        + d3 * x59 * (x7 * (x4 * x51 - x3 * x5 * x29) + x2 * x6 * x29)
                         + me
-                            * (x7 * (-(x4 * x29 * x55) - x3 * x5 * x29 * x57)
-                                + x2 * x6 * x29 * x57)))
+                            * (x7 * (x4 * x24 * x48 - x3 * x5 * x24 * x50)
+                                + x2 * x6 * x24 * x50))
+                - u1
+                    * (rr * md * x0 * x3 + mc * (x1 * x16 + x0 * x3 * x20)
+                        + me * (x0 * x48 + x1 * x50) + mf * x52 + mg * x52)
+                - u2
+                    * (rr * md * x1 * x3 - mc * (x0 * x16 - x1 * x3 * x20)
+                        - me * (x0 * x50 - x1 * x48) - mf * x62 - mg * x62))
         + u5
             * (u6 * id22 + x6 * u9 * ig22
                 + u1
-                    * (mc * (x0 * x24 + x1 * x3 * x26) + mf * x36 + mg * x36
-                        + me * (x0 * x71 + x1 * x3 * x72))
+                    * (mc * (x0 * x19 - x1 * x3 * x16) + mf * x30 + mg * x30
+                        + me * (x0 * x60 - x1 * x3 * x50))
                 + u2
-                    * (mc * (x1 * x24 - x0 * x3 * x26) + mf * x37 + mg * x37
-                        + me * (x1 * x71 - x0 * x3 * x72))
+                    * (mc * (x1 * x19 + x0 * x3 * x16) + mf * x31 + mg * x31
+                        + me * (x1 * x60 + x0 * x3 * x50))
                 + u4
                     * (x7
-                        * (x46 + x47 + x4 * x6 * (if11 - ie22 - if22 + ig11 - ig22)
-                            + d3 * (mf * x35 + mg * x35)) + me * x7 * x29 * x72)
+                        * (x40 + x41 - d3 * (mf * x29 + mg * x29)
+                            - x4 * x6 * (ie22 - if11 + if22 - ig11 + ig22))
+                        - me * x7 * x24 * x50)
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x24.powi(2i32) + x26.powi(2i32))
-                            + mf * x38 + mg * x38 + x6.powi(2i32) * x84
+                        * (ic22 + id22 + mc * (x21 + x19.powi(2i32)) + mf * x33
+                            + mg * x33 + x6.powi(2i32) * x73
                             + x7.powi(2i32) * (ie11 + if11 + ig11)
-                            + me * (x71.powi(2i32) + x72.powi(2i32))))
+                            + me * (x63 + x60.powi(2i32))))
                 + u7
-                    * (ie31 * x7 + d3 * x7 * x69 * (x5 * x35 - x4 * x34)
-                        + me * x7 * (x5 * x29 * x72 - x4 * x29 * x71)) + u8 * x6 * x52)
+                    * (ie31 * x7 - me * x7 * (x4 * x24 * x60 + x5 * x24 * x50)
+                        - d3 * x7 * x59 * (x4 * x28 + x5 * x29)) + u8 * x6 * x46)
         + u4
-            * (u1
-                * (x1 * x2 * (-x67 - x68) + x1 * (x33 - x66) * x69
-                    + me * x1 * (x63 - x64))
-                + u2
-                    * (x0 * x2 * (x67 + x68) + x0 * x69 * (x66 - x33)
-                        + me * x0 * (x64 - x63))
+            * (u1 * (x1 * x57 * x59 + me * x1 * x55 - x1 * x2 * x58)
+                + u2 * (x0 * x2 * x58 - me * x0 * x55 - x0 * x57 * x59)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x25.powi(2i32) + x27
+                        * (id11 + mc * x20.powi(2i32) + x22
                             + x4
-                                * (ic11 * x4 + x39 + x6 * (x46 + x47)
-                                    + x4 * (x7.powi(2i32) * x84 + x6.powi(2i32) * x78))
-                            + x5 * (x40 + ic33 * x5 + x48 + ie33 * x5 + x5 * x78)
-                            + me * (x7.powi(2i32) * x29.powi(2i32) + x62.powi(2i32))
-                            + mf * x83 + mg * x83))
+                                * (ic11 * x4 + x34 + x6 * (x40 + x41)
+                                    + x4 * (x7.powi(2i32) * x73 + x6.powi(2i32) * x66))
+                            + x5 * (x35 + ic33 * x5 + x42 + ie33 * x5 + x5 * x66)
+                            + me * (x7.powi(2i32) * x24.powi(2i32) + x54.powi(2i32))
+                            + mf * x72 + mg * x72))
                 + u7
-                    * (x48 + x5 * x82 + d3 * x69 * (d3 * x5 * x7.powi(2i32) + x6 * x65)
-                        + me * (x6 * x29 * x62 + x5 * x7.powi(2i32) * x29.powi(2i32)))
-                + u8 * x4 * x7 * (-if22 - ig22) - x4 * x7 * u9 * ig22)
+                    * (x42 + x5 * x71 + d3 * x59 * (d3 * x5 * x7.powi(2i32) + x6 * x56)
+                        + me * (x6 * x24 * x54 + x5 * x7.powi(2i32) * x24.powi(2i32)))
+                - u8 * x4 * x7 * x46 - x4 * x7 * u9 * ig22)
         + u7
-            * (u1
-                * (d3 * x69 * (x1 * (x11 - x10) - x0 * x4 * x7)
-                    + me * (x1 * (x73 - x74) - x0 * x4 * x7 * x29))
-                + u2
-                    * (d3 * (x0 * (x10 - x11) - x1 * x4 * x7) * x69
-                        + me * (x0 * (x74 - x73) - x1 * x4 * x7 * x29))
+            * (u2
+                * (d3 * (x0 * x10 - x1 * x4 * x7) * x59
+                    - me * (x1 * x4 * x7 * x24 + x0 * x61))
                 + 0.5
                     * (u7
-                        * (ie33 + if11 + ig11 + me * x29.powi(2i32)
-                            + d3.powi(2i32) * x69)))
-        + u8 * (0.5 * (u8 * x52) + u9 * ig22);
-    out[1usize] = rr * md * g * x2 + g * (-mf - mg) * (d3 * x9 - x13 + x85)
-        - mc * g * (x2 * x24 - x13) - me * g * (l4 * x2 * x4 - x13 + x9 * x29 + x85);
+                        * (ie33 + if11 + ig11 + me * x24.powi(2i32)
+                            + d3.powi(2i32) * x59))
+                - u1
+                    * (me * (x0 * x4 * x7 * x24 - x1 * x61)
+                        + d3 * (x0 * x4 * x7 + x1 * x10) * x59))
+        + u8 * (0.5 * (u8 * x46) + u9 * ig22);
+    out[1usize] = rr * md * g * x2 + g * x59 * (x12 - d3 * x9 + x74)
+        + mc * g * (x12 - x2 * x19) + me * g * (x12 - l4 * x2 * x4 - x9 * x24 + x74);
 }
-/// Holonomic constraint residuals `f_h(q)`. 32 operations.
+/// Holonomic constraint residuals `f_h(q)`. 31 operations.
 #[inline(never)]
 pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let q4 = q[3usize];
@@ -2622,16 +2480,14 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x2 = q5.sin();
     let x3 = q7.cos();
     let x4 = q7.sin();
-    let x5 = x1 * x3;
-    let x6 = x0 * x2 * x4;
-    let x7 = x5 + x6;
-    let x8 = 1.0 - x7.powi(2i32);
-    let r0 = x8.sqrt();
+    let x5 = x1 * x3 + x0 * x2 * x4;
+    let x6 = -(x5.powi(2i32) - 1.0);
+    let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) + x0 * (d2 * q5.cos() - rr - d1 * x2)
-        + rf * (ir0 + x7 * (-x5 - x6) * ir0);
+    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+        + rf * (ir0 - x5.powi(2i32) * ir0);
 }
-/// `df_h/dq`, row-major. 92 operations.
+/// `df_h/dq`, row-major. 82 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize]) {
     let q4 = q[3usize];
@@ -2648,41 +2504,35 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize])
     let x3 = q5.sin();
     let x4 = q7.cos();
     let x5 = q7.sin();
-    let x6 = x1 * x5;
-    let x7 = x0 * x3 * x4;
-    let x8 = x0 * x4;
-    let x9 = x1 * x3 * x5;
-    let x10 = x8 - x9;
-    let x11 = x1 * x4;
-    let x12 = x0 * x3 * x5;
-    let x13 = x11 + x12;
-    let x14 = -x11 - x12;
-    let x15 = 1.0 - x13.powi(2i32);
-    let r0 = x15.sqrt();
+    let x6 = x1 * x5 - x0 * x3 * x4;
+    let x7 = x0 * x4 - x1 * x3 * x5;
+    let x8 = x1 * x4 + x0 * x3 * x5;
+    let x9 = -(x8.powi(2i32) - 1.0);
+    let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
-    let x16 = x7 - x6;
     jac[0usize] = 0.0;
     jac[1usize] = 0.0;
     jac[2usize] = 0.0;
-    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4)
-        + rf
-            * (x10 * x14 * ir0 + x10 * x13 * ir0.powi(3i32) + x13 * (x9 - x8) * ir0
-                + x10 * x13.powi(2i32) * x14 * ir0.powi(3i32))
-        + x1 * (rr + d1 * x3 - d2 * x2);
-    jac[4usize] = x0
-        * (x2
-            * (rf * x5
-                * (x14 * ir0 + x13 * ir0.powi(3i32) - x13 * ir0
-                    + x13.powi(2i32) * x14 * ir0.powi(3i32)) - d1 - d3 * x4) - d2 * x3);
+    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4) + x1 * (rr + d1 * x3 - d2 * x2)
+        - rf
+            * (2.0 * (x7 * x8 * ir0) - x7 * x8 * ir0.powi(3i32)
+                + x7 * x8.powi(3i32) * ir0.powi(3i32));
+    jac[4usize] = -(x0
+        * (d2 * x3
+            + x2
+                * (d1 + d3 * x4
+                    - rf * x5
+                        * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x8 * ir0)))));
     jac[5usize] = 0.0;
-    jac[6usize] = d3 * x13
-        + rf
-            * (x13 * x16 * ir0.powi(3i32) + x14 * x16 * ir0 + (x6 - x7) * x13 * ir0
-                + x13.powi(2i32) * x14 * x16 * ir0.powi(3i32));
+    jac[6usize] = d3 * x8
+        - rf
+            * (x6 * x8 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x6 * x8 * ir0));
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 7545 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 6632 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -2763,1712 +2613,1500 @@ pub fn dynamics_jacobian(
     let x8 = x2 * x7;
     let x9 = x3 * x5 * x6;
     let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x11 = x3 * x7 - x2 * x5 * x6;
+    let x12 = x2 * x6;
+    let x13 = x3 * x5 * x7;
+    let x14 = x12 - x13;
+    let x15 = x3 * x6 + x2 * x5 * x7;
+    let x16 = -(x15.powi(2i32) - 1.0);
+    let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = rr * x3;
-    let x25 = d1 * x4;
-    let x26 = d2 * x5;
-    let x27 = d3 * x10;
-    let x28 = d1 * x5;
-    let x29 = d2 * x4;
-    let x30 = d3 * x7;
-    let x31 = d3 * x6;
-    let x32 = rf * x7 * x20 * ir0;
-    let x33 = u5 * d2 * x4;
-    let x34 = u7 * d3 * x4 * x7;
-    let x35 = u4 * rr;
-    let x36 = x15 - x14;
-    let x37 = x12 - x11;
-    let x38 = x32 - d1 - x31;
-    let x39 = d2 * x3 * x5;
-    let x40 = d3 * x16;
-    let x41 = l1 * x4;
-    let x42 = l2 * x5;
-    let x43 = x41 + x42;
-    let x44 = l2 * x4;
-    let x45 = l1 * x5;
-    let x46 = x44 - x45;
-    let x47 = u3 * x43;
-    let x48 = rr - x44 + x45;
-    let x49 = x1 * x4 + x0 * x3 * x5;
-    let x50 = x0 * x5 + x1 * x3 * x4;
-    let x51 = x1 * x5;
-    let x52 = x0 * x3 * x4;
-    let x53 = x51 - x52;
-    let x54 = -x41 - x42;
-    let x55 = x0 * x4 * x7;
-    let x56 = x1 * x4 * x7;
-    let x57 = mc * (x0 * x46 + x1 * x3 * x54);
-    let x58 = l3 * x4 * x6;
-    let x59 = l4 * x5;
-    let x60 = l3 * x10;
-    let x61 = l4 * x3 * x4;
-    let x62 = l4 * x2 * x4;
-    let x63 = l4 * x4;
-    let x64 = l3 * x5 * x6;
-    let x65 = u5 * d2;
-    let x66 = u7 * d3;
-    let x67 = u7 * l3 * x4 * x7;
-    let x68 = u7 * l3 * x5 * x7;
-    let x69 = d2 + l4;
-    let x70 = d3 + l3;
-    let x71 = x4 * x69;
-    let x72 = x5 * x69;
-    let x73 = u5 * d2 * x5;
-    let x74 = u7 * d3 * x6;
-    let x75 = u7 * d3 * x7;
-    let x76 = -d1 - x31;
-    let x77 = d3 * x2 * x7;
-    let x78 = d3 * x3 * x7;
-    let x79 = x5 * x76;
-    let x80 = x29 + x79;
-    let x81 = u7.powi(2i32) * d3 * x7;
-    let x82 = x4 * x76;
-    let x83 = x82 - x26;
-    let x84 = u7.powi(2i32) * d3 * x6;
-    let x85 = x0 * x80 + x1 * x3 * x83;
-    let x86 = mf * x85;
-    let x87 = mg * x85;
-    let x88 = u3 * x2 * x5;
-    let x89 = u3 * x3;
-    let x90 = u3 * x2 * x4;
-    let x91 = u4 * x4;
-    let x92 = u4 * x5;
-    let x93 = x91 - x88;
-    let x94 = x90 + x92;
-    let x95 = u5 + x89;
-    let x96 = x4 * x93;
-    let x97 = x5 * x94;
-    let x98 = x96 + x97;
-    let x99 = x2 * x95;
-    let x100 = x4 * x94;
-    let x101 = x5 * x93;
-    let x102 = u5 * x94;
-    let x103 = u5 * x93;
-    let x104 = ic11 * x93;
-    let x105 = x104 + ic31 * x94;
-    let x106 = ic31 * x93;
-    let x107 = ic33 * x94;
-    let x108 = x106 + x107;
-    let x109 = u4 * (x100 - x101);
-    let x110 = x95 * x108;
-    let x111 = ic22 * x94 * x95;
-    let x112 = x95 * x105;
-    let x113 = ic11 * x4;
-    let x114 = ic31 * x5;
-    let x115 = x113 + x114;
-    let x116 = ic31 * x4;
-    let x117 = ic33 * x5;
-    let x118 = x116 + x117;
-    let x119 = u5 + u6 + x89;
-    let x120 = x2 * x119;
-    let x121 = id22 * x94 * x119;
-    let x122 = u3 * x13;
-    let x123 = u3 * x19;
-    let x124 = u4 * x4 * x6;
-    let x125 = u4 * x4 * x7;
-    let x126 = u5 * x7;
-    let x127 = u5 * x6;
-    let x128 = x122 + x124 + x126;
-    let x129 = x123 - x125 + x127;
-    let x130 = u7 + x90 + x92;
-    let x131 = x5 * x130;
-    let x132 = x10 * x128;
-    let x133 = x16 * x129;
-    let x134 = x3 * x4 * x130;
-    let x135 = x132 + x133 - x134;
-    let x136 = x2 * x4 * x130;
-    let x137 = x7 * x128;
-    let x138 = x6 * x129;
-    let x139 = x137 + x138;
-    let x140 = x4 * x130;
-    let x141 = x6 * x128;
-    let x142 = x7 * x129;
-    let x143 = x141 - x142;
-    let x144 = u7 * x129;
-    let x145 = u7 * x128;
-    let x146 = ie11 * x128;
-    let x147 = ie31 * x130;
-    let x148 = x146 + x147;
-    let x149 = ie22 * x129;
-    let x150 = ie31 * x128;
-    let x151 = ie33 * x130;
-    let x152 = x150 + x151;
-    let x153 = x129 * x152;
-    let x154 = ie22 * x129 * x130;
-    let x155 = x130 * x148;
-    let x156 = x128 * x152;
-    let x157 = ie22 * x128 * x129;
-    let x158 = x129 * x148;
-    let x159 = ie11 * x13;
-    let x160 = ie31 * x2 * x4;
+    let x17 = ir0;
+    let x18 = rr * x3;
+    let x19 = d1 * x4;
+    let x20 = d2 * x5;
+    let x21 = x19 + x20;
+    let x22 = d3 * x10;
+    let x23 = d3 * x11;
+    let x24 = d1 * x5;
+    let x25 = d2 * x4;
+    let x26 = d3 * x7;
+    let x27 = d3 * x6;
+    let x28 = rf * x7 * x15 * ir0;
+    let x29 = u5 * d2 * x4;
+    let x30 = u7 * d3 * x4 * x7;
+    let x31 = d1 + x27 + x28;
+    let x32 = x5 * x31;
+    let x33 = d2 * x3 * x5;
+    let x34 = d3 * x14;
+    let x35 = l1 * x4;
+    let x36 = l2 * x5;
+    let x37 = x35 + x36;
+    let x38 = l2 * x4;
+    let x39 = l1 * x5;
+    let x40 = x38 - x39;
+    let x41 = u3 * x37;
+    let x42 = rr - x38 + x39;
+    let x43 = x1 * x4 + x0 * x3 * x5;
+    let x44 = x0 * x5 + x1 * x3 * x4;
+    let x45 = x1 * x5 - x0 * x3 * x4;
+    let x46 = x1 * x37;
+    let x47 = x0 * x37;
+    let x48 = mc * (x0 * x40 - x1 * x3 * x37);
+    let x49 = l3 * x4 * x6;
+    let x50 = l4 * x5;
+    let x51 = x49 + x50;
+    let x52 = l3 * x10;
+    let x53 = l4 * x3 * x4;
+    let x54 = l3 * x11;
+    let x55 = l4 * x2 * x4;
+    let x56 = l4 * x4;
+    let x57 = l3 * x5 * x6;
+    let x58 = u5 * d2;
+    let x59 = u7 * l3 * x4 * x7;
+    let x60 = u7 * l3 * x5 * x7;
+    let x61 = d2 + l4;
+    let x62 = d3 + l3;
+    let x63 = x4 * x61;
+    let x64 = x5 * x61;
+    let x65 = x0 * x4 * x7 * x62;
+    let x66 = x1 * x4 * x7 * x62;
+    let x67 = u5 * d2 * x5;
+    let x68 = u7 * d3 * x6;
+    let x69 = u7 * d3 * x7;
+    let x70 = d1 + x27;
+    let x71 = d3 * x3 * x7;
+    let x72 = x5 * x70;
+    let x73 = x25 - x72;
+    let x74 = u7.powi(2i32) * d3 * x7;
+    let x75 = x4 * x70;
+    let x76 = x20 + x75;
+    let x77 = x0 * x73 - x1 * x3 * x76;
+    let x78 = x1 * x73 + x0 * x3 * x76;
+    let x79 = u3 * x2 * x5;
+    let x80 = u3 * x3;
+    let x81 = u3 * x2 * x4;
+    let x82 = u4 * x4;
+    let x83 = u4 * x5;
+    let x84 = x79 - x82;
+    let x85 = x81 + x83;
+    let x86 = u5 + x80;
+    let x87 = x5 * x85;
+    let x88 = x4 * x84;
+    let x89 = x87 - x88;
+    let x90 = x2 * x86;
+    let x91 = x5 * x84;
+    let x92 = x4 * x85;
+    let x93 = x91 + x92;
+    let x94 = u5 * x85;
+    let x95 = u5 * x84;
+    let x96 = ic31 * x85;
+    let x97 = ic11 * x84;
+    let x98 = x96 - x97;
+    let x99 = ic33 * x85;
+    let x100 = ic31 * x84;
+    let x101 = x99 - x100;
+    let x102 = u4 * x93;
+    let x103 = x86 * x101;
+    let x104 = x86 * x98;
+    let x105 = ic11 * x4;
+    let x106 = ic31 * x5;
+    let x107 = x105 + x106;
+    let x108 = ic31 * x4;
+    let x109 = ic33 * x5;
+    let x110 = x108 + x109;
+    let x111 = u5 + u6 + x80;
+    let x112 = x2 * x111;
+    let x113 = u3 * x11;
+    let x114 = u3 * x15;
+    let x115 = u4 * x4 * x6;
+    let x116 = u4 * x4 * x7;
+    let x117 = u5 * x7;
+    let x118 = u5 * x6;
+    let x119 = x113 + x115 + x117;
+    let x120 = x114 - x116 + x118;
+    let x121 = u7 + x81 + x83;
+    let x122 = x5 * x121;
+    let x123 = x10 * x119;
+    let x124 = x14 * x120;
+    let x125 = x3 * x4 * x121;
+    let x126 = x123 + x124 - x125;
+    let x127 = x11 * x119;
+    let x128 = x15 * x120;
+    let x129 = x2 * x4 * x121;
+    let x130 = x7 * x119;
+    let x131 = x6 * x120;
+    let x132 = x130 + x131;
+    let x133 = x4 * x121;
+    let x134 = x6 * x119;
+    let x135 = x7 * x120;
+    let x136 = x134 - x135;
+    let x137 = u7 * x120;
+    let x138 = u7 * x119;
+    let x139 = ie11 * x119;
+    let x140 = ie31 * x121;
+    let x141 = x139 + x140;
+    let x142 = ie22 * x120;
+    let x143 = ie31 * x119;
+    let x144 = ie33 * x121;
+    let x145 = x143 + x144;
+    let x146 = x120 * x145;
+    let x147 = ie22 * x120 * x121;
+    let x148 = x121 * x141;
+    let x149 = x119 * x145;
+    let x150 = ie22 * x119 * x120;
+    let x151 = x120 * x141;
+    let x152 = ie11 * x11;
+    let x153 = ie31 * x2 * x4;
+    let x154 = x152 + x153;
+    let x155 = ie22 * x15;
+    let x156 = ie31 * x11;
+    let x157 = ie33 * x2 * x4;
+    let x158 = x156 + x157;
+    let x159 = ie11 * x4 * x6;
+    let x160 = ie31 * x5;
     let x161 = x159 + x160;
-    let x162 = ie22 * x19;
-    let x163 = ie31 * x13;
-    let x164 = ie33 * x2 * x4;
-    let x165 = x163 + x164;
-    let x166 = ie11 * x4 * x6;
-    let x167 = ie31 * x5;
-    let x168 = x166 + x167;
-    let x169 = ie31 * x4 * x6;
-    let x170 = ie33 * x5;
-    let x171 = x169 + x170;
-    let x172 = u8 + x123 - x125 + x127;
-    let x173 = x16 * x172;
-    let x174 = x132 - x134 + x173;
-    let x175 = x6 * x172;
-    let x176 = x137 + x175;
-    let x177 = x7 * x172;
-    let x178 = x141 - x177;
-    let x179 = if11 * x128;
-    let x180 = if22 * x172;
-    let x181 = if22 * x130 * x172;
-    let x182 = if22 * x128 * x172;
-    let x183 = if11 * x13;
-    let x184 = if22 * x19;
-    let x185 = u8 + u9 + x123 - x125 + x127;
-    let x186 = x16 * x185;
-    let x187 = x132 - x134 + x186;
-    let x188 = x6 * x185;
-    let x189 = x137 + x188;
-    let x190 = x7 * x185;
-    let x191 = x141 - x190;
-    let x192 = ig11 * x128;
-    let x193 = ig22 * x185;
-    let x194 = ig22 * x130 * x185;
-    let x195 = ig22 * x128 * x185;
-    let x196 = x13 * ig11;
-    let x197 = x19 * ig22;
-    let x198 = x4 * d4;
-    let x199 = x5 * d5;
-    let x200 = x198 + x199;
-    let x201 = x4 * d5;
-    let x202 = x5 * d4;
-    let x203 = rr - x201 + x202;
-    let x204 = if22 + ig22;
-    let x205 = mc * (x0 * x3 * x54 - x1 * x46);
-    let x206 = x0 * x3 * x83 - x1 * x80;
-    let x207 = mf * x206;
-    let x208 = mg * x206;
-    let x209 = l3 * x37;
-    let x210 = d3 * x37;
-    let x211 = x45 - x44;
-    let x212 = -x29 - x79;
-    let x213 = x0 * x83 + x1 * x3 * x212;
-    let x214 = -x8 - x9;
-    let x215 = l3 * x16;
-    let x216 = -x40 - x215;
-    let x217 = x1 * x83 - x0 * x3 * x212;
-    let x218 = u3 * x16;
-    let x219 = x37 * x128;
-    let x220 = x20 * x129;
-    let x221 = x20 * x172;
-    let x222 = x20 * x185;
-    let x223 = ie11 * x10;
-    let x224 = ie31 * x3 * x4;
-    let x225 = x223 - x224;
-    let x226 = ie31 * x10;
-    let x227 = ie33 * x3 * x4;
-    let x228 = x226 - x227;
-    let x229 = if22 * x16;
-    let x230 = x16 * ig22;
-    let x231 = x229 + x230;
-    let x232 = -x90 - x92;
-    let x233 = x93 * x105;
-    let x234 = ic11 * x232;
-    let x235 = x106 + x234;
-    let x236 = x94 * x235;
-    let x237 = x108 * x232;
-    let x238 = ic33 * x93;
-    let x239 = ic31 * x232 + x238;
-    let x240 = x93 * x239;
-    let x241 = u5 * x232;
-    let x242 = x95 * x239;
-    let x243 = u4 * x3 * x4 * x6;
-    let x244 = u3 * x4 * x135;
-    let x245 = u4 * x5 * x139;
-    let x246 = u4 * x3 * x4 * x7;
-    let x247 = x93 * x148;
-    let x248 = u3 * x4 * x174;
-    let x249 = u4 * x5 * x176;
-    let x250 = u3 * x4 * x187;
-    let x251 = u4 * x5 * x189;
-    let x252 = u3 * x37;
-    let x253 = x252 - x124 - x126;
-    let x254 = u7 * x253;
-    let x255 = x16 * x128;
-    let x256 = x10 * x129;
-    let x257 = x16 * x253;
-    let x258 = x255 + x256 + x129 * x214 + x257;
-    let x259 = x152 * x253;
-    let x260 = ie22 * x130 * x253;
-    let x261 = ie11 * x129 * x130;
-    let x262 = ie31 * x128 * x129;
-    let x263 = x148 * x253;
-    let x264 = ie11 * x129.powi(2i32);
-    let x265 = x255 + x256 + x257 + x172 * x214;
-    let x266 = if22 * x130 * x253;
-    let x267 = x255 + x256 + x257 + x185 * x214;
-    let x268 = ig22 * x130 * x253;
-    let x269 = if22 * x37;
-    let x270 = ig22 * x37;
-    let x271 = x269 + x270;
-    let x272 = x0 * x2 * fcl * x200;
-    let x273 = ic11 * x5;
-    let x274 = x116 - x273;
-    let x275 = ic33 * x4;
-    let x276 = x275 - x114;
-    let x277 = ie11 * x5 * x6;
-    let x278 = ie31 * x4;
-    let x279 = ie31 * x5 * x6;
-    let x280 = x46 * x54;
-    let x281 = x80 * x83;
-    let x282 = 2.0 * x281 + 2.0 * (x83 * x212);
-    let x283 = u4 * x48;
-    let x284 = 2.0 * (u3 * x2 * x46) - 2.0 * (u4 * x54);
-    let x285 = u5 * x69;
-    let x286 = u5 * x4 * x76;
-    let x287 = 2.0 * x75 - 2.0 * x65;
-    let x288 = u5 * x5 * x76;
-    let x289 = u7 * x4 * x6 * x70;
-    let x290 = u7 * x7 * x70;
-    let x291 = x3 * x5 * x98;
-    let x292 = x3 * x4 * x98;
-    let x293 = x3 * x108;
-    let x294 = u7 * x19;
-    let x295 = x7 * x13;
-    let x296 = x6 * x19;
-    let x297 = x6 * x13;
-    let x298 = x7 * x19;
-    let x299 = u5 * (x297 - x298);
-    let x300 = x19 * x152;
-    let x301 = x129 * x165;
-    let x302 = u7 * x13;
-    let x303 = x2 * x4 * x148;
-    let x304 = x130 * x161;
-    let x305 = x13 * x152;
-    let x306 = x128 * x165;
-    let x307 = x19 * x148;
-    let x308 = x129 * x161;
-    let x309 = x101 - x100 + 2.0 * (u3 * x2);
-    let x310 = ic22 * x309;
-    let x311 = x5 * x105;
-    let x312 = x94 * x115;
-    let x313 = x4 * x108;
-    let x314 = x93 * x118;
-    let x315 = x95 * x118;
-    let x316 = ic22 * x5 * x95;
-    let x317 = id22 * x5 * x119;
-    let x318 = u5 * x5 * x6;
-    let x319 = u7 * x4 * x7;
-    let x320 = x129 * x171;
-    let x321 = x4 * x7 * x152;
-    let x322 = u7 * x4 * x6;
-    let x323 = u5 * x5 * x7;
-    let x324 = x5 * x148;
-    let x325 = x130 * x168;
-    let x326 = x4 * x6 * x152;
-    let x327 = x128 * x171;
-    let x328 = x129 * x168;
-    let x329 = ic22 * x94;
-    let x330 = id22 * x94;
-    let x331 = x7 * x10;
-    let x332 = x6 * x16;
-    let x333 = x331 + x332;
-    let x334 = x6.powi(2i32);
-    let x335 = if22 * x6 * x130;
-    let x336 = ie33 * x129;
-    let x337 = ie33 * x128;
-    let x338 = if11 * x172;
-    let x339 = ig11 * x185;
-    let x340 = if22 * x130;
-    let x341 = if22 * x128;
-    let x342 = ig22 * x130;
-    let x343 = ig22 * x128;
-    let x344 = id22 * x309;
-    let x345 = x44 - rr - x45;
-    let x346 = -rr - x28;
-    let x347 = x71 - rr - x28;
-    let x348 = x3 * x347;
-    let x349 = x348 - x27 - x60;
-    let x350 = d1 + x6 * x70;
-    let x351 = x4 * x350;
-    let x352 = x72 + x351;
-    let x353 = x29 - rr - x28;
-    let x354 = x3 * x353;
-    let x355 = x354 - x27;
-    let x356 = d1 + x31;
-    let x357 = x4 * x356;
-    let x358 = x26 + x357;
-    let x359 = x0 * x355 - x1 * x358;
-    let x360 = mc * (x0 * x3 * x345 - x1 * x43) - rr * md * x0 * x3
-        + me * (x0 * x349 - x1 * x352) + mf * x359 + mg * x359;
-    let x361 = x5 * x350;
-    let x362 = -d2 - l4;
-    let x363 = x4 * x362;
-    let x364 = rr + x361 + x363;
-    let x365 = x3 * x7 * x70;
-    let x366 = x2 * x364;
-    let x367 = x365 - x366;
-    let x368 = x5 * x356;
-    let x369 = rr - x29 + x368;
-    let x370 = x2 * x369;
-    let x371 = x78 - x370;
-    let x372 = mc * x48;
-    let x373 = rr * md;
-    let x374 = -x372 - x373;
-    let x375 = mf + mg;
-    let x376 = x1 * x2 * x374 + x1 * x371 * x375 + me * x1 * x367;
-    let x377 = -d3 - l3;
-    let x378 = x6 * x377 - d1;
-    let x379 = x5 * x378;
-    let x380 = x71 + x379;
-    let x381 = x4 * x378;
-    let x382 = x381 - x72;
-    let x383 = x0 * x380;
-    let x384 = x57 + x86 + x87 + me * (x383 + x1 * x3 * x382);
-    let x385 = x2 * x6 * x70;
-    let x386 = x3 * x5 * x7 * x70 - x385;
-    let x387 = d3 * x375 * (x1 * x36 - x55) + me * (x1 * x386 - x0 * x4 * x7 * x70);
-    let x388 = x370 - x78;
-    let x389 = x1 * x380;
-    let x390 = x2 * x276;
-    let x391 = x2 * x274;
-    let x392 = mf * x83;
-    let x393 = mg * x83;
-    let x394 = -if22 - ig22;
-    let x395 = x2 * x211;
-    let x396 = u3 * (x2 * (-x35 - x283) - x47 - u4 * x2 * x211 - 2.0 * (u5 * x3 * x43))
-        + u5.powi(2i32) * x54;
-    let x397 = x3 * x211;
-    let x398 = 2.0 * (u5 * x46) + u3 * (-x24 - x397);
-    let x399 = u5.powi(2i32) * x211;
-    let x400 = u4.powi(2i32) * x48;
-    let x401 = u3 * x3 * x398;
-    let x402 = x399 + x400 - x401;
-    let x403 = u4 * u5 * x54;
-    let x404 = u3 * x2 * x398;
-    let x405 = x404 - 2.0 * x403;
-    let x406 = x3 * x402 - x2 * x405;
-    let x407 = u4.powi(2i32);
-    let x408 = -u3.powi(2i32) - x407;
-    let x409 = u7 * x5;
-    let x410 = -u4 - x409;
-    let x411 = u5 * x4 * x6;
-    let x412 = x7 * x410 + x411;
-    let x413 = x3 * x412;
-    let x414 = u7 + x92;
-    let x415 = x2 * x6 * x414;
-    let x416 = x413 + x415;
-    let x417 = l3 * x416;
-    let x418 = x26 + x58 + x59 + x357;
-    let x419 = rr - x29 - x63 + x64 + x368;
-    let x420 = u4 * x419;
-    let x421 = u4 * x7 * x70;
-    let x422 = u5 * x5 * x69;
-    let x423 = u5 * x4 * x378;
-    let x424 = x422 - x423;
-    let x425 = u7 * x70;
-    let x426 = 2.0 * x290 - x285;
-    let x427 = x2 * x353;
-    let x428 = u4 * x2 * x353;
-    let x429 = -x25 - x26;
-    let x430 = u5 * x3 * x429;
-    let x431 = d3 * x416;
-    let x432 = u7 * x16 * x70;
-    let x433 = u5.powi(2i32) * x378;
-    let x434 = u7.powi(2i32) * x6 * x70;
-    let x435 = u5 * x5 * x426;
-    let x436 = u3
-        * (u4 * x3 * x7 * x70 - l4 * (u5 * x3 * x5 - u4 * x2 * x4) - x417 - u3 * x418
-            - u4 * x2 * x419 - x3 * x424 + x428 + x430 - x431 - x432)
-        + x4 * (x433 - x434) + x435;
-    let x437 = u5 * x4 * x69;
-    let x438 = u5 * x5 * x378;
-    let x439 = u5 * x80;
-    let x440 = -x66 - x425;
-    let x441 = x4 * x7 * x440;
-    let x442 = u5 * (x63 - x64) - x67 + u3 * (x61 - x27 - x60 + x354) + x437 + x438
-        + x439 + x441;
-    let x443 = u7 * x6 * x70;
-    let x444 = u4 * (x420 + 2.0 * x443);
-    let x445 = x434 - x433;
-    let x446 = x5 * x445;
-    let x447 = u3 * x3 * x442;
-    let x448 = u5 * x4 * x426;
-    let x449 = x444 + x446 - x447 + x448;
-    let x450 = u5 * (-x58 - x59);
-    let x451 = u5 * x358;
-    let x452 = u4 * (x422 - x68 - x421 - x423 - x450 + x451 + x5 * x7 * x440);
-    let x453 = u3 * x2 * x442;
-    let x454 = u7.powi(2i32) * x7 * x70;
-    let x455 = x452 + x453 - x454;
-    let x456 = x3 * x449 - x2 * x455;
-    let x457 = u4 * x2 * x369;
-    let x458 = x73 - x286;
-    let x459 = 2.0 * x75 - x65;
-    let x460 = u7 * x16;
-    let x461 = d3 * (-x413 - x415 - x460);
-    let x462 = u3
-        * (u4 * d3 * x3 * x7 + x428 + x430 - u3 * x358 - x457 - x3 * x458 + x461);
-    let x463 = u5.powi(2i32) * x76;
-    let x464 = x4 * (x463 - x84);
-    let x465 = u5 * x5 * x459;
-    let x466 = x462 + x464 + x465;
-    let x467 = x33 - 2.0 * x34 + x288 + x439 + u3 * x355;
-    let x468 = u4 * (2.0 * x74 + u4 * x369);
-    let x469 = x84 - x463;
-    let x470 = x5 * x469;
-    let x471 = u3 * x3 * x467;
-    let x472 = u5 * x4 * x459;
-    let x473 = x468 + x470 - x471 + x472;
-    let x474 = -u4 - 2.0 * x409;
-    let x475 = u4 * (x73 - x286 + x451 + d3 * x7 * x474);
-    let x476 = u3 * x2 * x467;
-    let x477 = x475 - x81 + x476;
-    let x478 = x3 * x473 - x2 * x477;
-    let x479 = x1 * x478 + x0 * x466;
-    let x480 = u4 + x96 + x97;
-    let x481 = u3 * x2 * x480;
-    let x482 = x101 - x100;
-    let x483 = x3 * x482;
-    let x484 = x99 + x483;
-    let x485 = x3 * x5 * x480;
-    let x486 = u5 * x2;
-    let x487 = -x99 - x483 - x486;
-    let x488 = u3 * (x485 + x4 * x487);
-    let x489 = -(2.0 * u5) - x89;
-    let x490 = u4 * x5 * x489;
-    let x491 = x102 + x488 + x490;
-    let x492 = x3 * x4 * (-u4 - x96 - x97);
-    let x493 = u3 * (x492 + x5 * x487) - x103 + u4 * x4 * (2.0 * u5 + x89);
-    let x494 = ic31 * x491;
-    let x495 = ic33 * x493;
-    let x496 = ic11 * x491;
-    let x497 = ic31 * x493;
-    let x498 = x120 + x483;
-    let x499 = -x120 - x483 - x486;
-    let x500 = x93 * x119;
-    let x501 = id11
-        * (u3 * (x492 + x5 * x499) - x103 + u4 * x4 * (2.0 * u5 + u6 + x89) - x500);
-    let x502 = u3 * (x485 + x4 * x499);
-    let x503 = -(2.0 * u5) - u6 - x89;
-    let x504 = u4 * x5 * x503;
-    let x505 = id11 * (x102 + x502 + x504 + x94 * x119);
-    let x506 = u4 + x409;
-    let x507 = x2 * (x7 * x506 - x411);
-    let x508 = x3 * x6 * x414;
-    let x509 = x4 * x143;
-    let x510 = x131 + x509;
-    let x511 = x5 * (x142 - x141);
-    let x512 = x140 + x511;
-    let x513 = u5 * (2.0 * u7 + x90);
-    let x514 = x10 * x510;
-    let x515 = u7 * x4;
-    let x516 = -x140 - x511 - x515;
-    let x517 = x6 * (x513 - x244 - x245) - x144 + u3 * (x507 + x508 + x514)
-        + u4 * x7 * x516;
-    let x518 = -u4 - x131 - x509;
-    let x519 = x134 - x132 - x133 - x486;
-    let x520 = u5 + x137 + x138;
-    let x521 = u3 * (x3 * x4 * x518 + x5 * x519) - u5 * x143 + u4 * x4 * x520;
-    let x522 = ie11 * x517;
-    let x523 = ie31 * x521;
-    let x524 = x153 - x154 + x522 + x523;
-    let x525 = u5 * x4 * x7;
-    let x526 = x2 * (x6 * x506 + x525);
-    let x527 = -u7 - x92;
-    let x528 = x3 * x7 * x527;
-    let x529 = u5 * (-(2.0 * u7) - x90);
-    let x530 = x16 * x510;
-    let x531 = ie22
-        * (x145 + x7 * (x244 + x245 + x529) + u3 * (x526 + x528 + x530)
-            + u4 * x6 * x516);
-    let x532 = x155 - x156 + x531;
-    let x533 = ie31 * x517;
-    let x534 = ie33 * x521;
-    let x535 = x4 * x178;
-    let x536 = x131 + x535;
-    let x537 = x5 * (x177 - x141);
-    let x538 = x140 + x537;
-    let x539 = x10 * x536;
-    let x540 = -x140 - x515 - x537;
-    let x541 = if11
-        * (x6 * (x513 - x248 - x249) - u7 * x172 + u3 * (x507 + x508 + x539)
-            + u4 * x7 * x540 + x130 * x172);
-    let x542 = x541 - x181;
-    let x543 = x16 * x536;
-    let x544 = x145 + x7 * (x248 + x249 + x529) + u3 * (x526 + x528 + x543)
-        + u4 * x6 * x540;
-    let x545 = -u4 - x131 - x535;
-    let x546 = x134 - x132 - x173 - x486;
-    let x547 = u5 + x137 + x175;
-    let x548 = if11
-        * (u3 * (x3 * x4 * x545 + x5 * x546) - u5 * x178 + u4 * x4 * x547 - x128 * x172);
-    let x549 = x4 * x191;
-    let x550 = x131 + x549;
-    let x551 = x5 * (x190 - x141);
-    let x552 = x140 + x551;
-    let x553 = x10 * x550;
-    let x554 = -x140 - x515 - x551;
-    let x555 = ig11
-        * (x6 * (x513 - x250 - x251) - u7 * x185 + u3 * (x507 + x508 + x553)
-            + u4 * x7 * x554 + x130 * x185);
-    let x556 = x555 - x194;
-    let x557 = x7 * (x250 + x251 + x529);
-    let x558 = x16 * x550;
-    let x559 = u3 * (x526 + x528 + x558);
-    let x560 = u4 * x6 * x554;
-    let x561 = x145 + x557 + x559 + x560;
-    let x562 = -u4 - x131 - x549;
-    let x563 = x134 - x132 - x186 - x486;
-    let x564 = u5 + x137 + x188;
-    let x565 = ig11
-        * (u3 * (x3 * x4 * x562 + x5 * x563) - u5 * x191 + u4 * x4 * x564 - x128 * x185);
-    let x566 = x201 - rr - x202;
-    let x567 = x3 * x364;
-    let x568 = x2 * x7 * x70;
-    let x569 = x3 * x369;
-    let x570 = if22 * x544;
-    let x571 = -mf - mg;
-    let x572 = rr + x28 - x29;
-    let x573 = x19 * ir0.powi(3i32);
-    let x574 = x19 * ir0;
-    let x575 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x576 = x3 * ir0;
-    let x577 = x6 * x20 * ir0;
-    let x578 = x3 * (x6 * x410 - x525);
-    let x579 = x2 * x7 * x527;
-    let x580 = x578 + x579;
-    let x581 = x0 * x478 - x1 * x466;
-    let x582 = -(x1 * x355) - x0 * x358;
-    let x583 = rr * md * x1 * x3 + mc * (-(x0 * x43) - x1 * x3 * x345)
-        + me * (-(x1 * x349) - x0 * x352) + mf * x582 + mg * x582;
-    let x584 = x0 * x2 * x374 + x0 * x371 * x375 + me * x0 * x367;
-    let x585 = x205 + x207 + x208 + me * (x0 * x3 * x382 - x389);
-    let x586 = d3 * x375 * (x56 + x0 * x36) + me * (x1 * x4 * x7 * x70 + x0 * x386);
-    let x587 = lam_3 + lam_5;
-    let x588 = x3 * (x35 + x283) - u4 * x3 * x46 - 2.0 * (u5 * x2 * x43);
-    let x589 = -(rr * x2) - x395;
-    let x590 = u3.powi(2i32) * x3 * x589;
-    let x591 = -x404 - x590;
-    let x592 = u3.powi(2i32) * x2 * x589;
-    let x593 = x592 - x401;
-    let x594 = x2 * x412;
-    let x595 = x3 * x6 * x527;
-    let x596 = x594 + x595;
-    let x597 = u4 * x3 * x572;
-    let x598 = u5 * x2 * x429;
-    let x599 = u4 * x3 * x419 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) - l3 * x596
-        + u4 * x2 * x7 * x70 - x2 * x424 + x597 + x598 - d3 * x596 - u7 * x20 * x70;
-    let x600 = x62 - x209 - x210 + x427;
-    let x601 = u3.powi(2i32) * x3 * x600;
-    let x602 = -x453 - x601;
-    let x603 = u3.powi(2i32) * x2 * x600;
-    let x604 = x603 - x447;
-    let x605 = u4 * d3 * x2 * x7 + x597 + x598 + u4 * x3 * x369 - x2 * x458
-        + d3 * (-(u7 * x20) - x594 - x595);
-    let x606 = x427 - x210;
-    let x607 = u3.powi(2i32) * x3 * x606;
-    let x608 = -x476 - x607;
-    let x609 = u3.powi(2i32) * x2 * x606;
-    let x610 = x609 - x471;
-    let x611 = x1 * (x2 * (x468 + x470 + x472 - x609) + x3 * (x475 - x81 - x607))
-        + u3 * x0 * x605;
-    let x612 = x2 * x347 - x209 - x210;
-    let x613 = mc * x2 * x345 - rr * md * x2 + me * x612 + mf * x606 + mg * x606;
-    let x614 = x1 * x3 * (x372 + x373) + x1 * x375 * (x77 + x569)
-        + me * x1 * (x567 + x568);
-    let x615 = mc * x54;
-    let x616 = me * x382;
-    let x617 = x392 + x393 + x615 + x616;
-    let x618 = x2 * x5 * x7 * x70;
-    let x619 = x3 * x6 * x70;
-    let x620 = d3 * x1 * x19 * x375;
-    let x621 = x620 + me * x1 * (x618 + x619);
-    let x622 = x399
-        + u3 * (u4 * x2 * x54 - u3 * x46 - u4 * x2 * x43 - 2.0 * (u5 * x3 * x46));
-    let x623 = u3 * x3 * x43;
-    let x624 = 2.0 * (u5 * x54) - x623;
-    let x625 = u5.powi(2i32) * x43 - u4.powi(2i32) * x54 - u3 * x3 * x624;
-    let x626 = u3 * x2 * x624 - 2.0 * (u4 * u5 * x211);
-    let x627 = x3 * x625;
-    let x628 = x2 * x626;
-    let x629 = u4 * x2 * x4 * x6 + x3 * (-x318 - x319);
-    let x630 = u4 * x429;
-    let x631 = u5 * (x28 - x29);
-    let x632 = d3 * x629;
-    let x633 = x446 + x448
-        + u3
-            * (x2 * (x630 - u4 * x418) - l4 * (u4 * x2 * x5 + u5 * x3 * x4) - l3 * x629
-                - u3 * (x29 + x63 - x64 + x79) - x3 * (x437 + x438)
-                + x3 * (x631 + u7 * x4 * x7 * x70) - x632);
-    let x634 = x3 * (x58 + x59);
-    let x635 = x3 * x83;
-    let x636 = u5 * x83;
-    let x637 = x68 - x422 + x423 + x450 + u3 * (x635 - x634) + x636
-        + x5 * x7 * (x66 + x425);
-    let x638 = x4 * x445 - x435 + u4.powi(2i32) * x418 - u3 * x3 * x637;
-    let x639 = u4 * (x437 - x67 + x438 + x439 + x441 - u5 * (x64 - x63))
-        + u3 * x2 * x637;
-    let x640 = x3 * x638;
-    let x641 = x2 * x639;
-    let x642 = u3
-        * (x2 * (x630 - u4 * x358) - u3 * x80 - x632 - x3 * (x33 + x288)
-            + x3 * (x34 + x631));
-    let x643 = x470 + x472 + x642;
-    let x644 = 2.0 * (u7 * d3 * x5 * x7) - x73 + x286 + x636 + u3 * x3 * x83;
-    let x645 = x4 * x469;
-    let x646 = u4.powi(2i32) * x358;
-    let x647 = u3 * x3 * x644;
-    let x648 = x645 - x465 + x646 - x647;
-    let x649 = u4 * (x33 - 2.0 * x34 + x288 + x439) + u3 * x2 * x644;
-    let x650 = x3 * x648;
-    let x651 = x2 * x649;
-    let x652 = x1 * (x650 - x651) + x0 * x643;
-    let x653 = x5 * x362;
-    let x654 = x381 + x653;
-    let x655 = x205 + x207 + x208 + me * (x0 * x3 * x654 - x389);
-    let x656 = me * x352;
-    let x657 = mf * x358;
-    let x658 = mg * x358;
-    let x659 = mc * x43;
-    let x660 = -x656 - x657 - x658 - x659;
-    let x661 = -x71 - x379;
-    let x662 = mc * (x0 * x54 + x1 * x3 * x211) + mf * x213 + mg * x213
-        + me * (x0 * x382 + x1 * x3 * x661);
-    let x663 = d3 * x7 * x50 * x375;
-    let x664 = x663 + me * x7 * (x1 * x3 * x4 * x70 + x0 * x5 * x70);
-    let x665 = u5.powi(2i32) * x7 * x70;
-    let x666 = u3
-        * (u4 * x3 * x6 * x70 - u3 * x4 * x7 * x377 - u4 * x2 * x5 * x7 * x377
-            - d3 * x580 - l3 * x580 + u5 * x3 * x4 * x7 * x70 - u7 * x70 * x214)
-        + x4 * (x454 + x665) + 2.0 * (u5 * u7 * x5 * x6 * x70);
-    let x667 = x323 - x322;
-    let x668 = l3 * x667 - x289 + u3 * x216 + d3 * x667 + u5 * x5 * x7 * x70;
-    let x669 = x7 * (u7 * x377 - x425);
-    let x670 = u4 * (u4 * x5 * x7 * x377 + x669) + x5 * (-x454 - x665) - u3 * x3 * x668
-        + 2.0 * (u5 * u7 * x4 * x6 * x70);
-    let x671 = u7 * x5 * x6;
-    let x672 = u4
-        * (d3 * (-x525 - x671) - u4 * x6 * x70 - u7 * x5 * x6 * x70 - l3 * (x525 + x671)
-            - u5 * x4 * x7 * x70) - x434 + u3 * x2 * x668;
-    let x673 = x3 * x670;
-    let x674 = x2 * x672;
-    let x675 = u5 * x3;
-    let x676 = d3
-        * (u3 * (x4 * x7 * (u3 + x675) - x578 - x579 - u7 * x214)
-            + u5 * (x525 + 2.0 * x671) + u7.powi(2i32) * x4 * x7) - u3 * u4 * d3 * x20;
-    let x677 = 2.0 * x323 - x218 - 2.0 * x322;
-    let x678 = d3
-        * (x7 * (x5 * (-x407 - u5.powi(2i32) - u7.powi(2i32)) - 2.0 * (u4 * u7))
-            + 2.0 * (u5 * u7 * x4 * x6));
-    let x679 = u3 * d3 * x3 * x677;
-    let x680 = x678 - x679;
-    let x681 = d3 * (u4 * (x6 * x474 - 2.0 * x525) - u7.powi(2i32) * x6);
-    let x682 = u3 * d3 * x2 * x677;
-    let x683 = x681 + x682;
-    let x684 = x3 * x680;
-    let x685 = x2 * x683;
-    let x686 = x1 * (x684 - x685) + x0 * x676;
-    let x687 = d3 * x375 * (x56 - x0 * x16) + me * (x0 * x216 - x1 * x4 * x7 * x377);
-    let x688 = x2 * x5 * x7 * x377;
-    let x689 = x620 + me * x1 * (x619 - x688);
-    let x690 = x663 + me * x7 * x50 * x70;
-    let x691 = x3 * x5 * x6 * x70;
-    let x692 = d3 * x375 * (x1 * x10 - x0 * x4 * x6)
-        + me * (x1 * (x568 + x691) - x0 * x4 * x6 * x70);
-    let x693 = x0 * (x2 * (x609 - x468 - x470 - x472) + x3 * (x81 - x475 + x607))
-        + u3 * x1 * x605;
-    let x694 = x0 * x3 * x374 + x0 * x375 * (-x77 - x569) + me * x0 * (-x567 - x568);
-    let x695 = -x392 - x393 - x615 - x616;
-    let x696 = d3 * x0 * x20 * x375;
-    let x697 = x696 + me * x0 * (-x618 - x619);
-    let x698 = x0 * (x651 - x650) + x1 * x643;
-    let x699 = x57 + x86 + x87 + me * (x383 + x1 * x3 * x654);
-    let x700 = x656 + x657 + x658 + x659;
-    let x701 = mc * (x1 * x54 - x0 * x3 * x211) + mf * x217 + mg * x217
-        + me * (x1 * x382 - x0 * x3 * x661);
-    let x702 = d3 * x7 * x53 * x375;
-    let x703 = x702 + me * x7 * (x1 * x5 * x70 - x0 * x3 * x4 * x70);
-    let x704 = x0 * (x685 - x684) + x1 * x676;
-    let x705 = d3 * (-x55 - x1 * x16) * x375 + me * (x1 * x216 + x0 * x4 * x7 * x377);
-    let x706 = x696 + me * x0 * (x688 - x619);
-    let x707 = x702 + me * x7 * x53 * x70;
-    let x708 = d3 * x375 * (x0 * x214 - x1 * x4 * x6)
-        + me * (x0 * (-x568 - x691) - x1 * x4 * x6 * x70);
-    let x709 = x43 * x405;
-    let x710 = x352 * x455;
-    let x711 = x358 * x477;
-    let x712 = x2 * (x358 * x610 - x358 * x473) + x3 * (-x711 - x358 * x608)
-        + x466 * x606 + u3 * x355 * x605;
-    let x713 = x273 - x116;
-    let x714 = x114 - x275;
-    let x715 = ic22 * x98;
-    let x716 = x4 * x105;
-    let x717 = x5 * x108;
-    let x718 = u3 * x3 * x94 * x713;
-    let x719 = u3 * x3 * x93 * x714;
-    let x720 = x2 * x482;
-    let x721 = u3 - x3 * x95 + x720;
-    let x722 = x2 * x5 * x98;
-    let x723 = x722 - x4 * x721;
-    let x724 = x2 * x4 * x98;
-    let x725 = -(x5 * x721) - x724;
-    let x726 = x2 * x93;
-    let x727 = x2 * x94;
-    let x728 = u3 * (ic22 * (x3 * x4 * x95 - x727) + x2 * x108);
-    let x729 = u3 * ic11 * x723;
-    let x730 = u3 * ic31 * x725;
-    let x731 = u3 * x3 * x95 * x714;
-    let x732 = u3 - x3 * x119 + x720;
-    let x733 = x3 * x5 * x119;
-    let x734 = x3 * x4 * x119;
-    let x735 = u3 * (id11 * (x727 - x734) + id22 * (x734 - x727));
-    let x736 = u3 * id11 * (x722 - x4 * x732);
-    let x737 = x6 * x10;
-    let x738 = x7 * x16;
-    let x739 = x737 - x3 * x5 - x738;
-    let x740 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x16.powi(2i32));
-    let x741 = x5 * (x738 - x737) - x3 * x4.powi(2i32);
-    let x742 = u3 * x4 * x10 * x739;
-    let x743 = u4 * (-(u3 * x7 * x741) - u3 * x5 * x6 * x333);
-    let x744 = u3
-        * (x413 + x415 - x460 + x4 * x6 * (x136 - x219 - x220 - x675 - x740) + x37 * x510
-            + x742) + x743;
-    let x745 = u3 * x3 * x4 * x739;
-    let x746 = u3 * u4 * x4 * x333;
-    let x747 = u3 * u5 * (x737 - x738);
-    let x748 = u3 * (x4 * (x2 * x518 - x745) + x5 * (x136 - x219 - x220 + x675 - x740))
-        + x746 - x747;
-    let x749 = x16 * x130;
-    let x750 = u3 * (ie22 * (x3 * x4 * x129 - x749) + x16 * x152);
-    let x751 = ie11 * x744;
-    let x752 = ie31 * x748;
-    let x753 = u3 * x129 * x228;
-    let x754 = u7 * x10;
-    let x755 = u3 * x4 * x16 * x739;
-    let x756 = u4 * (u3 * x5 * x7 * x333 - u3 * x6 * x741);
-    let x757 = u3 * (-(x3 * x4 * x148) - x10 * x152);
-    let x758 = ie22
-        * (u3
-            * (x578 + x579 + x4 * x7 * (x219 - x136 + x220 + x675 + x740) + x754
-                + x20 * x510 + x755) + x756);
-    let x759 = u3 * x130 * x225;
-    let x760 = u3 * x128 * x228;
-    let x761 = ie22 * (x255 + x256);
-    let x762 = x16 * x148;
-    let x763 = ie31 * x744;
-    let x764 = ie33 * x748;
-    let x765 = u3 * x129 * x225;
-    let x766 = x3 * x4 * x172;
-    let x767 = u3 * (if11 * (x749 - x766) + if22 * (x766 - x749));
-    let x768 = if11
-        * (x743
-            + u3
-                * (x413 + x415 - x460 + x742
-                    + x4 * x6 * (x136 - x219 - x221 - x675 - x740) + x37 * x536));
-    let x769 = x756
-        + u3
-            * (x578 + x579 + x754 + x755 + x4 * x7 * (x219 - x136 + x221 + x675 + x740)
-                + x20 * x536);
-    let x770 = x10 * x172;
-    let x771 = if11 * (-x255 - x770);
-    let x772 = if22 * (x255 + x770);
-    let x773 = if11
-        * (x746 - x747
-            + u3 * (x4 * (x2 * x545 - x745) + x5 * (x136 - x219 - x221 + x675 - x740)));
-    let x774 = x193 - x339;
-    let x775 = u3 * (x3 * x4 * x774 + x16 * ig11 * x130 - x16 * ig22 * x130);
-    let x776 = ig11
-        * (x743
-            + u3
-                * (x413 + x415 - x460 + x742
-                    + x4 * x6 * (x136 - x219 - x222 - x675 - x740) + x37 * x550));
-    let x777 = u3
-        * (x578 + x579 + x754 + x755 + x4 * x7 * (x219 - x136 + x222 + x675 + x740)
-            + x20 * x550);
-    let x778 = x756 + x777;
-    let x779 = x10 * x185;
-    let x780 = ig11 * (-x255 - x779);
-    let x781 = ig22 * (x255 + x779);
-    let x782 = ig11
-        * (x746 - x747
-            + u3 * (x4 * (x2 * x562 - x745) + x5 * (x136 - x219 - x222 + x675 - x740)));
-    let x783 = -(2.0 * if11) - 2.0 * ig11;
-    let x784 = x226 - x227 + x3 * x714;
-    let x785 = -(x3 * x358 * x369) - d3 * x2 * x7 * x358;
-    let x786 = x223 - x224 + if11 * x10 + x10 * ig11;
-    let x787 = ie22 * x16;
-    let x788 = -if11 - ig11;
-    let x789 = x4 * (x3 * x713 + x6 * x786 + x7 * (-x229 - x230 - x787) + x3 * x5 * x788)
-        - mc * x3 * x43 * x48 + x5 * x784
-        + me * (-(x3 * x352 * x364) - x2 * x7 * x70 * x352) + mf * x785 + mg * x785;
-    let x790 = x80 * x606 - x2 * x83 * x358;
-    let x791 = x6 * (x229 + x230 + x787) + x7 * x786 + x2 * (ic22 + id22)
-        + mc * (x2 * x46 * x345 - x2 * x43 * x54) + me * (x380 * x612 - x2 * x352 * x382)
-        + mf * x790 + mg * x790;
-    let x792 = x3 * x6 * x358;
-    let x793 = -ie33 - if11 - ig11;
-    let x794 = x226 + x3 * x4 * x793
-        + d3 * x375 * (x7 * (-(x4 * x606) - x2 * x5 * x358) - x792)
-        + me * (x7 * (-(x4 * x70 * x612) - x2 * x5 * x70 * x352) - x3 * x6 * x70 * x352);
-    let x795 = x20.powi(2i32) * ir0;
-    let x796 = x16 * x36 * ir0;
-    let x797 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x798 = x36 * ir0;
-    let x799 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x800 = -x798 - x799;
-    let x801 = u3 * (ic22 * (x3 * x5 * x95 + x726) - x2 * x105) + u3 * ic31 * x723
-        + u3 * ic33 * x725 - u3 * x3 * x95 * x713
-        + u3 * (id11 * (-x726 - x733) + id22 * (x726 + x733))
-        + u3 * id11 * (-x724 - x5 * x732) + u3 * (x761 - x762) + x763 + x764 - x765
-        + u3 * (x771 + x772) + x773 + u3 * (x780 + x781) + x782;
-    let x802 = id22 * x98;
-    let x803 = u4 * rr.powi(2i32) * md;
-    let x804 = x2 * (x80 * x477 + x358 * x649) + x3 * (-(x80 * x473) - x358 * x648)
-        + x3 * x83 * x466 + x355 * x643;
-    let x805 = x3 * x4 * x480;
-    let x806 = x103 + u3 * (x805 + x5 * (x99 + x483 + x486)) + u4 * x4 * x489;
-    let x807 = x488 - x241 + x490;
-    let x808 = ic11 * x806;
-    let x809 = ic31 * x807;
-    let x810 = id11
-        * (x103 + x500 + u3 * (x805 + x5 * (x120 + x483 + x486)) + u4 * x4 * x503);
-    let x811 = x2 * (x318 + x319);
-    let x812 = x6.powi(2i32) * x232;
-    let x813 = x7.powi(2i32) * x94;
-    let x814 = x4 * (u7 + x90 + x92 + x812 - x813);
-    let x815 = x91 - x88 - x141 + x142;
-    let x816 = x814 + x5 * x815;
-    let x817 = x3 * (x131 + x4 * (x88 - x91 + x141 - x142));
-    let x818 = x6 * x10 * x232;
-    let x819 = x7 * x16 * x94;
-    let x820 = x5 * (x813 - u7 - x90 - x92 - x812);
-    let x821 = x6 * x7 * x232 + x6 * x7 * x94;
-    let x822 = x3 * x510;
-    let x823 = -u5 - x137 - x138;
-    let x824 = u3 * x135;
-    let x825 = u4 * x821;
-    let x826 = x409 - x4 * x815 - x820;
-    let x827 = u7 * x7 * x94;
-    let x828 = x6
-        * (x103 + x4 * (u3 * (x822 - x817 - x818 - x819) + u4 * x823)
-            + x5 * (x824 - x825)) + u3 * (x243 + x811 + x10 * x816) + u4 * x7 * x826
-        - x827;
-    let x829 = x4 * x821;
-    let x830 = u5 * (x812 - x813);
-    let x831 = u3
-        * (x3 * (x5 * (u4 + x131 + x509) - x4 * x816) + x4 * x519
-            - x5 * (x817 + x818 + x819)) + u4 * (x5 * x823 + x829) - x830;
-    let x832 = ie33 * x93 + ie31 * x6 * x232;
-    let x833 = x7 * x94 * x130;
-    let x834 = ie22 * (-x833 - x93 * x129);
-    let x835 = ie11 * x828;
-    let x836 = ie31 * x831;
-    let x837 = x7 * x94 * x152;
-    let x838 = x129 * x832;
-    let x839 = x2 * (x322 - x323);
-    let x840 = u7 * x6 * x232;
-    let x841 = ie31 * x93 + ie11 * x6 * x232;
-    let x842 = ie22
-        * (x7
-            * (x4 * (u3 * (x817 + x818 + x819 - x822) + u4 * x520) - x103
-                + x5 * (x825 - x824)) + u3 * (x839 - x246 + x16 * x816) + u4 * x6 * x826
-            + x840);
-    let x843 = x130 * x841;
-    let x844 = x6 * x152 * x232;
-    let x845 = x128 * x832;
-    let x846 = x7 * x94 * x128;
-    let x847 = ie31 * x828;
-    let x848 = ie33 * x831;
-    let x849 = x129 * x841;
-    let x850 = x91 - x88 - x141 + x177;
-    let x851 = x814 + x5 * x850;
-    let x852 = x3 * (x131 + x4 * (x88 - x91 + x141 - x177));
-    let x853 = x3 * x536;
-    let x854 = -u5 - x137 - x175;
-    let x855 = u3 * x174;
-    let x856 = x409 - x820 - x4 * x850;
-    let x857 = x93 * x172;
-    let x858 = if11
-        * (x833 - x827
-            + x6
-                * (x103 + x4 * (u3 * (x853 - x818 - x819 - x852) + u4 * x854)
-                    + x5 * (x855 - x825)) + u3 * (x243 + x811 + x10 * x851)
-            + u4 * x7 * x856 + x857);
-    let x859 = if22 * (-x833 - x857);
-    let x860 = x840
-        + x7
-            * (x4 * (u3 * (x818 + x819 + x852 - x853) + u4 * x547) - x103
-                + x5 * (x825 - x855)) + u3 * (x839 - x246 + x16 * x851) + u4 * x6 * x856;
-    let x861 = u3
-        * (x3 * (x5 * (u4 + x131 + x535) - x4 * x851) + x4 * x546
-            - x5 * (x818 + x819 + x852));
-    let x862 = u4 * (x829 + x5 * x854);
-    let x863 = x6 * x172 * x232;
-    let x864 = x91 - x88 - x141 + x190;
-    let x865 = x814 + x5 * x864;
-    let x866 = x3 * (x131 + x4 * (x88 - x91 + x141 - x190));
-    let x867 = x3 * x550;
-    let x868 = -u5 - x137 - x188;
-    let x869 = u3 * x187;
-    let x870 = x409 - x820 - x4 * x864;
-    let x871 = x93 * x185;
-    let x872 = ig11
-        * (x833 - x827
-            + x6
-                * (x103 + x4 * (u3 * (x867 - x818 - x819 - x866) + u4 * x868)
-                    + x5 * (x869 - x825)) + u3 * (x243 + x811 + x10 * x865)
-            + u4 * x7 * x870 + x871);
-    let x873 = ig22 * (-x833 - x871);
-    let x874 = x7
-        * (x4 * (u3 * (x818 + x819 + x866 - x867) + u4 * x564) - x103
-            + x5 * (x825 - x869));
-    let x875 = u3 * (x839 - x246 + x16 * x865);
-    let x876 = u4 * x6 * x870;
-    let x877 = x840 + x874 + x875 + x876;
-    let x878 = u3
-        * (x3 * (x5 * (u4 + x131 + x549) - x4 * x865) + x4 * x563
-            - x5 * (x818 + x819 + x866));
-    let x879 = u4 * (x829 + x5 * x868);
-    let x880 = x6 * x185 * x232;
-    let x881 = 2.0 * (x3 * x83 * x355) + 2.0 * (x80 * x358);
-    let x882 = x2 * (-x116 - x117);
-    let x883 = x2 * (-x113 - x114);
-    let x884 = -x166 - x167;
-    let x885 = x2 * (-x169 - x170);
-    let x886 = x2 * (x358.powi(2i32) + x80 * x369) - d3 * x3 * x7 * x80;
-    let x887 = 1.0 - x334;
-    let x888 = x2
-        * (x4.powi(2i32)
-            * (x7.powi(2i32) * (-ie22 - if22 - ig22) + if11 * x887 + ig11 * x887)
-            + mc * (x43.powi(2i32) + x46 * x48) + x5.powi(2i32) * x788)
-        + x5
-            * (x882 - x391 + x885 + x6 * (-x159 - x160 - x183 - x196)
-                + x7 * (x162 + x184 + x197))
-        + x4 * (x163 + x164 + x390 + x883 + x2 * x6 * x884)
-        + me * (x2 * (x352.powi(2i32) + x364 * x380) - x3 * x7 * x70 * x380) + mf * x886
-        + mg * x886;
-    let x889 = x380 * x382;
-    let x890 = x3 * (-x281 - x212 * x358) + x3 * x80 * x83 + x83 * x355;
-    let x891 = ie22 - if11 + if22 - ig11 + ig22;
-    let x892 = x7 * (x2 * x884 + x2 * x4 * x6 * x891)
-        + mc * (x3 * x46 * x54 + x3 * (-x280 - x43 * x211) + x3 * x54 * x345)
-        + me * (x3 * (-x889 - x352 * x661) + x3 * x380 * x654 + x349 * x382) + mf * x890
-        + mg * x890;
-    let x893 = x5 * x80;
-    let x894 = x5 * x355;
-    let x895 = x2 * (x5 * x793 - x169)
-        + d3 * x375
-            * (x7 * (x3 * (-(x4 * x358) - x893) - x3 * x4 * x83 + x894) + x2 * x6 * x80)
-        + me
-            * (x7
-                * (x3 * (-(x4 * x70 * x352) - x5 * x70 * x380) - x3 * x4 * x70 * x654
-                    + x5 * x70 * x349) + x2 * x6 * x70 * x380);
-    let x896 = x16 * ir0;
-    let x897 = x19 * x20 * ir0.powi(3i32);
-    let x898 = x22 - x897;
-    let x899 = x111 - x110 + x121 + ic22 * x95 * x232 - x95 * x235 + id22 * x119 * x232
-        - x496 - x497 - x505
-        + x6 * (x154 - x153 + x181 + x194 - x522 - x523 - x541 - x555) + ic31 * x806
-        + ic33 * x807 + id11 * (x502 - x241 + x504 - x119 * x232)
-        + ie22 * (x6 * x129 * x232 + x846) + x847 + x848 - x7 * x94 * x148 - x849
-        + if11 * (x861 - x830 - x846 + x862 - x863) + if22 * (x846 + x863)
-        + ig11 * (x878 - x830 - x846 + x879 - x880) + ig22 * (x846 + x880)
-        + x7 * (x155 - x156 + x531 + x570 + ig22 * (u9d + x145 + x557 + x559 + x560));
-    let x900 = d3 * (x4 * x7 * x478 - x16 * x466) + x355 * x676 + x2 * x358 * x683
-        - x3 * x358 * x680;
-    let x901 = -x122 - x252;
-    let x902 = x7 * x901;
-    let x903 = x122 + x252;
-    let x904 = x7 * x903;
-    let x905 = x6 * x903;
-    let x906 = -(2.0 * u7) - x90 - x92;
-    let x907 = u5 * x7 * x906;
-    let x908 = u4
-        * (x6 * x516 + x5 * (x7 * x520 - x6.powi(2i32) * x903)
-            - x5 * x7.powi(2i32) * x903) - x254
-        + u3 * (x526 + x528 + x530 + x4 * (x7 * x135 - x6 * x258) + x4 * x7 * x10 * x901)
-        + x907;
-    let x909 = u3 * (-(x5 * x258) - x3 * x4.powi(2i32) * x7 * x901);
-    let x910 = u4 * x4 * x6 * x903;
-    let x911 = u5 * x7 * x901;
-    let x912 = x129.powi(2i32);
-    let x913 = ie31 * (x909 + x910 - x911 + x912);
-    let x914 = ie11 * x908;
-    let x915 = u5 * x6 * x906;
-    let x916 = ie22
-        * (x144
-            + u4
-                * (x5 * (x6 * x520 + x6 * x7 * x903) + x7 * (x140 + x511 + x515)
-                    - x5 * x6 * x7 * x903)
-            + u3
-                * (x594 + x595 + x4 * (x6 * x135 + x7 * x258) + x214 * x510
-                    + x4 * x7 * x16 * x901) + x915);
-    let x917 = x128 * x253;
-    let x918 = ie22 * (x912 + x917);
-    let x919 = ie31 * x908;
-    let x920 = ie33 * (x909 + x910 - x911);
-    let x921 = u8 * x6;
-    let x922 = x902 - x921;
-    let x923 = x904 + x921;
-    let x924 = x905 - u8 * x7;
-    let x925 = x130 * x253;
-    let x926 = if11
-        * (x907 - x254 + u4 * (x6 * x540 + x5 * (x7 * x547 - x6 * x924) - x5 * x7 * x923)
-            + u3 * (x526 + x528 + x543 + x4 * (x7 * x174 - x6 * x265) + x4 * x10 * x922)
-            + x925);
-    let x927 = x144 + x915
+    let x162 = ie31 * x4 * x6;
+    let x163 = ie33 * x5;
+    let x164 = x162 + x163;
+    let x165 = u8 + x114 - x116 + x118;
+    let x166 = x14 * x165;
+    let x167 = x123 - x125 + x166;
+    let x168 = x15 * x165;
+    let x169 = x6 * x165;
+    let x170 = x130 + x169;
+    let x171 = x7 * x165;
+    let x172 = x134 - x171;
+    let x173 = if22 * x165;
+    let x174 = if22 * x121 * x165;
+    let x175 = if22 * x119 * x165;
+    let x176 = if11 * x11;
+    let x177 = if22 * x15;
+    let x178 = u8 + u9 + x114 - x116 + x118;
+    let x179 = x14 * x178;
+    let x180 = x123 - x125 + x179;
+    let x181 = x15 * x178;
+    let x182 = x6 * x178;
+    let x183 = x130 + x182;
+    let x184 = x7 * x178;
+    let x185 = x134 - x184;
+    let x186 = ig11 * x119;
+    let x187 = ig22 * x178;
+    let x188 = ig22 * x121 * x178;
+    let x189 = ig22 * x119 * x178;
+    let x190 = x11 * ig11;
+    let x191 = x15 * ig22;
+    let x192 = x4 * d4 + x5 * d5;
+    let x193 = x4 * d5;
+    let x194 = x5 * d4;
+    let x195 = rr - x193 + x194;
+    let x196 = if22 + ig22;
+    let x197 = x0 * x76;
+    let x198 = x197 + x1 * x3 * x73;
+    let x199 = l3 * x14;
+    let x200 = x34 + x199;
+    let x201 = x1 * x76;
+    let x202 = x201 - x0 * x3 * x73;
+    let x203 = u3 * x14;
+    let x204 = ie11 * x10;
+    let x205 = ie31 * x3 * x4;
+    let x206 = x204 - x205;
+    let x207 = ie31 * x10;
+    let x208 = ie33 * x3 * x4;
+    let x209 = x207 - x208;
+    let x210 = if22 * x14;
+    let x211 = x14 * ig22;
+    let x212 = x210 + x211;
+    let x213 = ic33 * x84;
+    let x214 = x96 + x213;
+    let x215 = x86 * x214;
+    let x216 = ic11 * x85;
+    let x217 = x100 + x216;
+    let x218 = x84 * x98;
+    let x219 = x85 * x217;
+    let x220 = x85 * x101;
+    let x221 = x84 * x214;
+    let x222 = u4 * x3 * x4 * x6;
+    let x223 = u4 * x3 * x4 * x7;
+    let x224 = x84 * x141;
+    let x225 = x14 * x119;
+    let x226 = x10 * x120;
+    let x227 = ie31 * x120.powi(2i32);
+    let x228 = ie22 * x119 * x121;
+    let x229 = ie11 * x120 * x121;
+    let x230 = ie31 * x119 * x120;
+    let x231 = ie11 * x120.powi(2i32);
+    let x232 = x119 * x141;
+    let x233 = x10 * x165;
+    let x234 = x225 + x233;
+    let x235 = x226 - x233;
+    let x236 = if22 * x119 * x121;
+    let x237 = x130 - x169;
+    let x238 = x10 * x178;
+    let x239 = x225 + x238;
+    let x240 = x226 - x238;
+    let x241 = ig22 * x119 * x121;
+    let x242 = if22 * x11;
+    let x243 = x11 * ig22;
+    let x244 = x242 + x243;
+    let x245 = x1 * x2 * fcl * x195;
+    let x246 = x0 * x2 * fcl * x192;
+    let x247 = ic11 * x5;
+    let x248 = x108 - x247;
+    let x249 = ic33 * x4;
+    let x250 = x106 - x249;
+    let x251 = ie11 * x5 * x6;
+    let x252 = ie31 * x4;
+    let x253 = ie31 * x5 * x6;
+    let x254 = 2.0 * (u4 * x37) + 2.0 * (u3 * x2 * x40);
+    let x255 = u5 * x61;
+    let x256 = u5 * x5 * x70;
+    let x257 = 2.0 * x58 - 2.0 * x69;
+    let x258 = u5 * x4 * x70;
+    let x259 = u7 * x4 * x6 * x62;
+    let x260 = u7 * x7 * x62;
+    let x261 = x3 * x5 * x89;
+    let x262 = x3 * x4 * x89;
+    let x263 = x3 * x101;
+    let x264 = u7 * x15;
+    let x265 = x7 * x11;
+    let x266 = x6 * x15;
+    let x267 = x6 * x11;
+    let x268 = x7 * x15;
+    let x269 = x267 - x268;
+    let x270 = u5 * x269;
+    let x271 = x15 * x145;
+    let x272 = x120 * x158;
+    let x273 = u7 * x11;
+    let x274 = x2 * x4 * x141;
+    let x275 = x121 * x154;
+    let x276 = x11 * x145;
+    let x277 = x119 * x158;
+    let x278 = x15 * x141;
+    let x279 = x120 * x154;
+    let x280 = x86 * x110;
+    let x281 = ic22 * x5 * x86;
+    let x282 = x91 + x92 - 2.0 * (u3 * x2);
+    let x283 = ic22 * x282;
+    let x284 = x5 * x98;
+    let x285 = x85 * x107;
+    let x286 = x84 * x110;
+    let x287 = x4 * x101;
+    let x288 = id22 * x5 * x111;
+    let x289 = x120 * x164;
+    let x290 = x4 * x7 * x145;
+    let x291 = u7 * x4 * x6;
+    let x292 = u5 * x5 * x7;
+    let x293 = x5 * x141;
+    let x294 = x121 * x161;
+    let x295 = x4 * x6 * x145;
+    let x296 = x119 * x164;
+    let x297 = x120 * x161;
+    let x298 = ic22 * x85;
+    let x299 = id22 * x85;
+    let x300 = x7 * x10;
+    let x301 = x6 * x14;
+    let x302 = x300 + x301;
+    let x303 = x6.powi(2i32);
+    let x304 = if22 * x6 * x121;
+    let x305 = ie33 * x120;
+    let x306 = ie33 * x119;
+    let x307 = if11 * x165;
+    let x308 = ig11 * x178;
+    let x309 = if22 * x121;
+    let x310 = if22 * x119;
+    let x311 = ig22 * x121;
+    let x312 = ig22 * x119;
+    let x313 = id22 * x2 * x89;
+    let x314 = id22 * x282;
+    let x315 = rr + x24;
+    let x316 = rr + x24 - x63;
+    let x317 = x3 * x316;
+    let x318 = x22 + x52 + x317;
+    let x319 = d1 + x6 * x62;
+    let x320 = x4 * x319;
+    let x321 = x64 + x320;
+    let x322 = x1 * x321;
+    let x323 = rr + x24 - x25;
+    let x324 = x3 * x323;
+    let x325 = x22 + x324;
+    let x326 = x201 + x0 * x325;
+    let x327 = rr * md * x0 * x3 + mc * (x46 + x0 * x3 * x42) + me * (x0 * x318 + x322)
+        + mf * x326 + mg * x326;
+    let x328 = x5 * x319;
+    let x329 = rr - x63 + x328;
+    let x330 = x3 * x7 * x62;
+    let x331 = x2 * x329;
+    let x332 = x330 - x331;
+    let x333 = rr - x25 + x72;
+    let x334 = x2 * x333;
+    let x335 = x71 - x334;
+    let x336 = mc * x42 + rr * md;
+    let x337 = mf + mg;
+    let x338 = x1 * x335 * x337 + me * x1 * x332 - x1 * x2 * x336;
+    let x339 = x63 - x328;
+    let x340 = me * (x0 * x339 - x1 * x3 * x321);
+    let x341 = x48 + mf * x77 + mg * x77 + x340;
+    let x342 = x3 * x5 * x7 * x62 - x2 * x6 * x62;
+    let x343 = d3 * (x0 * x4 * x7 + x1 * x14) * x337;
+    let x344 = me * (x65 - x1 * x342) + x343;
+    let x345 = x0 * x321;
+    let x346 = x197 - x1 * x325;
+    let x347 = rr * md * x1 * x3 - mc * (x47 - x1 * x3 * x42) - me * (x345 - x1 * x318)
+        - mf * x346 - mg * x346;
+    let x348 = x0 * x2 * x336 - me * x0 * x332 - x0 * x335 * x337;
+    let x349 = mc * (x1 * x40 + x0 * x3 * x37) + mf * x78 + mg * x78
+        + me * (x1 * x339 + x0 * x3 * x321);
+    let x350 = d3 * (x0 * x14 - x1 * x4 * x7) * x337;
+    let x351 = x350 - me * (x66 + x0 * x342);
+    let x352 = x2 * x250;
+    let x353 = x2 * x248;
+    let x354 = if11 + ig11;
+    let x355 = ie33 + if11 + ig11;
+    let x356 = ie22 - if11 + if22 - ig11 + ig22;
+    let x357 = mf * x76;
+    let x358 = mg * x76;
+    let x359 = x5 * x76;
+    let x360 = x3 * x40;
+    let x361 = u3 * (x18 - x360) - 2.0 * (u5 * x40);
+    let x362 = u4.powi(2i32) * x42;
+    let x363 = u3 * x3 * x361;
+    let x364 = u5.powi(2i32) * x40;
+    let x365 = x362 + x363 - x364;
+    let x366 = u4 * rr + u4 * x42;
+    let x367 = u5.powi(2i32) * x37;
+    let x368 = u3 * (x41 + 2.0 * (u5 * x3 * x37) - u4 * x2 * x40 + x2 * x366) + x367;
+    let x369 = u4 * u5 * x37;
+    let x370 = u3 * x2 * x361;
+    let x371 = 2.0 * x369 - x370;
+    let x372 = x3 * x365 - x2 * x371;
+    let x373 = u4.powi(2i32);
+    let x374 = u3.powi(2i32) + x373;
+    let x375 = rr - x25 - x56 + x57 + x72;
+    let x376 = u4 * x375;
+    let x377 = u7 * x62;
+    let x378 = u5 * (x56 - x57);
+    let x379 = u5 * x4 * x61;
+    let x380 = u5 * x5 * x319;
+    let x381 = u7 * d3 + x377;
+    let x382 = x4 * x7 * x381;
+    let x383 = u5 * x73;
+    let x384 = x59 - x378 + u3 * (x22 + x52 - x53 + x324) - x379 + x380 + x382 - x383;
+    let x385 = x255 - 2.0 * x260;
+    let x386 = u7 * x6 * x62;
+    let x387 = u4 * (x376 + 2.0 * x386);
+    let x388 = u7.powi(2i32) * x6 * x62;
+    let x389 = u5.powi(2i32) * x319 + x388;
+    let x390 = x5 * x389;
+    let x391 = u3 * x3 * x384;
+    let x392 = u5 * x4 * x385;
+    let x393 = x387 + x390 + x391 - x392;
+    let x394 = u7 * x5;
+    let x395 = u4 + x394;
+    let x396 = u5 * x4 * x6 - x7 * x395;
+    let x397 = x3 * x396;
+    let x398 = u7 + x83;
+    let x399 = x2 * x6 * x398;
+    let x400 = x397 + x399;
+    let x401 = l3 * x400;
+    let x402 = x20 + x49 + x50 + x75;
+    let x403 = u4 * x7 * x62;
+    let x404 = u5 * x5 * x61;
+    let x405 = u5 * x4 * x319;
+    let x406 = x404 + x405;
+    let x407 = x2 * x323;
+    let x408 = u4 * x2 * x323;
+    let x409 = u5 * x3 * x21;
+    let x410 = d3 * x400;
+    let x411 = u7 * x14 * x62;
+    let x412 = x4 * x389;
+    let x413 = u5 * x5 * x385;
+    let x414 = u3
+        * (x401 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * x402 + u4 * x2 * x375
+            - u4 * x3 * x7 * x62 + x3 * x406 + x408 + x409 + x410 + x411) + x412 + x413;
+    let x415 = u5 * x51;
+    let x416 = u5 * x76;
+    let x417 = x5 * x7 * x381;
+    let x418 = u3 * x2 * x384;
+    let x419 = u7.powi(2i32) * x7 * x62;
+    let x420 = u4 * (x60 + x403 - x404 - x405 - x415 - x416 + x417);
+    let x421 = x418 + x419 + x420;
+    let x422 = x3 * x393 + x2 * x421;
+    let x423 = x29 - 2.0 * x30 - x256 + x383 - u3 * x325;
+    let x424 = x58 - 2.0 * x69;
+    let x425 = u4 * (2.0 * x68 + u4 * x333);
+    let x426 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x70;
+    let x427 = x5 * x426;
+    let x428 = u3 * x3 * x423;
+    let x429 = u5 * x4 * x424;
+    let x430 = x425 + x427 - x428 - x429;
+    let x431 = u4 * x2 * x333;
+    let x432 = x67 + x258;
+    let x433 = u7 * x14;
+    let x434 = d3 * (x397 + x399 + x433);
+    let x435 = x4 * x426;
+    let x436 = u5 * x5 * x424;
+    let x437 = u3
+        * (u4 * d3 * x3 * x7 - x408 - x409 - u3 * x76 - x431 - x3 * x432 - x434);
+    let x438 = x435 + x436 - x437;
+    let x439 = u4 + 2.0 * x394;
+    let x440 = u4 * (x67 + x258 + x416 - d3 * x7 * x439);
+    let x441 = u3 * x2 * x423;
+    let x442 = x74 - x440 - x441;
+    let x443 = x3 * x430 + x2 * x442;
+    let x444 = x1 * x443 - x0 * x438;
+    let x445 = x3 * x93;
+    let x446 = x90 - x445;
+    let x447 = u4 + x87 - x88;
+    let x448 = u5 * x2;
+    let x449 = x90 - x445 + x448;
+    let x450 = x3 * x5 * x447;
+    let x451 = 2.0 * u5 + x80;
+    let x452 = x94 - u3 * (x4 * x449 - x450) - u4 * x5 * x451;
+    let x453 = x3 * x4 * x447;
+    let x454 = x95 - u3 * (x453 + x5 * x449) + u4 * x4 * x451;
+    let x455 = ic11 * x452;
+    let x456 = ic31 * x454;
+    let x457 = u3 * x2 * x447;
+    let x458 = ic31 * x452;
+    let x459 = ic33 * x454;
+    let x460 = x112 - x445;
+    let x461 = x112 - x445 + x448;
+    let x462 = 2.0 * u5 + u6 + x80;
+    let x463 = x3 * x6 * x398;
+    let x464 = x2 * x396;
+    let x465 = x463 - x464;
+    let x466 = x4 * x136;
+    let x467 = x122 + x466;
+    let x468 = x5 * x136;
+    let x469 = x133 - x468;
+    let x470 = u5 * (2.0 * u7 + x81);
+    let x471 = u3 * x4 * x126 + u4 * x5 * x132 - x470;
+    let x472 = x10 * x467;
+    let x473 = u7 * x4;
+    let x474 = x133 - x468 + x473;
+    let x475 = x137 - u3 * (x463 - x464 + x472) + u4 * x7 * x474 + x6 * x471;
+    let x476 = u4 + x122 + x466;
+    let x477 = x123 + x124 - x125 + x448;
+    let x478 = u5 + x130 + x131;
+    let x479 = u5 * x136 + u3 * (x3 * x4 * x476 + x5 * x477) - u4 * x4 * x478;
+    let x480 = ie31 * x479;
+    let x481 = ie11 * x475;
+    let x482 = x146 - x147 - x480 - x481;
+    let x483 = u5 * x4 * x7;
+    let x484 = x6 * x395 + x483;
+    let x485 = x2 * x484;
+    let x486 = x3 * x7 * x398;
+    let x487 = x14 * x467;
+    let x488 = x138 + x7 * x471 + u3 * (x485 - x486 + x487) - u4 * x6 * x474;
+    let x489 = ie22 * x488;
+    let x490 = x148 - x149 + x489;
+    let x491 = ie33 * x479;
+    let x492 = ie31 * x475;
+    let x493 = x4 * x172;
+    let x494 = x122 + x493;
+    let x495 = x5 * x172;
+    let x496 = x133 - x495;
+    let x497 = u3 * x4 * x167 + u4 * x5 * x170 - x470;
+    let x498 = x10 * x494;
+    let x499 = x133 + x473 - x495;
+    let x500 = if11
+        * (u7 * x165 - u3 * (x463 - x464 + x498) + u4 * x7 * x499 + x6 * x497
+            - x121 * x165);
+    let x501 = x174 + x500;
+    let x502 = x14 * x494;
+    let x503 = x138 + x7 * x497 + u3 * (x485 - x486 + x502) - u4 * x6 * x499;
+    let x504 = u4 + x122 + x493;
+    let x505 = x123 - x125 + x166 + x448;
+    let x506 = u5 + x130 + x169;
+    let x507 = if11
+        * (u5 * x172 + u3 * (x3 * x4 * x504 + x5 * x505) - u4 * x4 * x506 + x119 * x165);
+    let x508 = x4 * x185;
+    let x509 = x122 + x508;
+    let x510 = x5 * x185;
+    let x511 = x133 - x510;
+    let x512 = u3 * x4 * x180 + u4 * x5 * x183 - x470;
+    let x513 = x10 * x509;
+    let x514 = x133 + x473 - x510;
+    let x515 = ig11
+        * (u7 * x178 - u3 * (x463 - x464 + x513) + u4 * x7 * x514 + x6 * x512
+            - x121 * x178);
+    let x516 = x188 + x515;
+    let x517 = x7 * x512;
+    let x518 = x14 * x509;
+    let x519 = u3 * (x485 - x486 + x518);
+    let x520 = u4 * x6 * x514;
+    let x521 = x138 + x517 + x519 - x520;
+    let x522 = u4 + x122 + x508;
+    let x523 = x123 - x125 + x179 + x448;
+    let x524 = u5 + x130 + x182;
+    let x525 = ig11
+        * (u5 * x185 + u3 * (x3 * x4 * x522 + x5 * x523) - u4 * x4 * x524 + x119 * x178);
+    let x526 = x2 * x7 * x62;
+    let x527 = x3 * x329 + x526;
+    let x528 = d3 * x2 * x7 + x3 * x333;
+    let x529 = if22 * x503;
+    let x530 = x15 * ir0;
+    let x531 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x530;
+    let x532 = x3 * ir0;
+    let x533 = x6 * x15 * ir0;
+    let x534 = x10 * x15 * ir0;
+    let x535 = x3 * x484;
+    let x536 = x2 * x7 * x398;
+    let x537 = x535 + x536;
+    let x538 = x2 * x40;
+    let x539 = rr * x2 - x538;
+    let x540 = x15.powi(2i32) * ir0;
+    let x541 = lam_3 + lam_5;
+    let x542 = lam_2 + lam_4;
+    let x543 = u3.powi(2i32) * x3 * x539;
+    let x544 = u4 * x3 * x40 + 2.0 * (u5 * x2 * x37) - x3 * x366;
+    let x545 = u3.powi(2i32) * x2 * x539;
+    let x546 = x363 - x545;
+    let x547 = x2 * (x362 - x364 + x545) + x3 * (2.0 * x369 + x543);
+    let x548 = x23 + x54 + x55 - x407;
+    let x549 = u3.powi(2i32) * x3 * x548;
+    let x550 = x418 - x549;
+    let x551 = u4 * x3 * x323;
+    let x552 = u5 * x2 * x21;
+    let x553 = l3 * x465 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) + u4 * x3 * x375
+        + u4 * x2 * x7 * x62 - x2 * x406 + x551 + d3 * x465 + u7 * x15 * x62 - x552;
+    let x554 = u3.powi(2i32) * x2 * x548;
+    let x555 = x391 + x554;
+    let x556 = x2 * (x387 + x390 - x392 - x554) - x3 * (x419 + x420 + x549);
+    let x557 = x23 - x407;
+    let x558 = u3.powi(2i32) * x3 * x557;
+    let x559 = x441 + x558;
+    let x560 = u4 * d3 * x2 * x7 + x551 - x552 + u4 * x3 * x333 - x2 * x432
+        + d3 * (x264 + x463 - x464);
+    let x561 = u3.powi(2i32) * x2 * x557;
+    let x562 = x428 - x561;
+    let x563 = x2 * (x425 + x427 - x429 - x561) - x3 * (x74 - x440 + x558);
+    let x564 = x1 * x563 + u3 * x0 * x560;
+    let x565 = x1 * x3 * x336 + x1 * x337 * x528 + me * x1 * x527;
+    let x566 = x357 + x358 + mc * x37 + me * x321;
+    let x567 = x2 * x5 * x7 * x62 + x3 * x6 * x62;
+    let x568 = d3 * x1 * x15 * x337 + me * x1 * x567;
+    let x569 = x23 + x54 - x2 * x316;
+    let x570 = rr * md * x2 + mc * x2 * x42 - me * x569 - x337 * x557;
+    let x571 = u3 * x3 * x37;
+    let x572 = 2.0 * (u5 * x37) + x571;
+    let x573 = u4.powi(2i32) * x37 + x367 + u3 * x3 * x572;
+    let x574 = x364 + u3 * (u3 * x40 + 2.0 * (u4 * x2 * x37) + 2.0 * (u5 * x3 * x40));
+    let x575 = 2.0 * (u4 * u5 * x40) - u3 * x2 * x572;
+    let x576 = x3 * x573 - x2 * x575;
+    let x577 = x3 * x51;
+    let x578 = x3 * x76;
+    let x579 = x60 - x404 - x405 - x415 - x416 + x417 - u3 * (x577 + x578);
+    let x580 = x412 + x413 + u4.powi(2i32) * x402 - u3 * x3 * x579;
+    let x581 = u5 * x5 * x6 + u7 * x4 * x7;
+    let x582 = u4 * x2 * x4 * x6 - x3 * x581;
+    let x583 = u4 * x21;
+    let x584 = u5 * (x24 - x25);
+    let x585 = d3 * x582;
+    let x586 = x390 - x392
+        - u3
+            * (l4 * (u4 * x2 * x5 + u5 * x3 * x4) + l3 * x582
+                + u3 * (x25 + x56 - x57 - x72) + x3 * (x379 - x380)
+                - x3 * (x584 + u7 * x4 * x7 * x62) + x585 + x2 * (u4 * x402 + x583));
+    let x587 = u4 * (x59 - x378 - x379 + x380 + x382 - x383) - u3 * x2 * x579;
+    let x588 = x2 * x587 + x3 * x580;
+    let x589 = u3 * x3 * x76;
+    let x590 = x67 - 2.0 * (u7 * d3 * x5 * x7) + x258 + x416 + x589;
+    let x591 = u4.powi(2i32) * x76;
+    let x592 = u3 * x3 * x590;
+    let x593 = x435 + x436 + x591 + x592;
+    let x594 = u3
+        * (u3 * x73 + x585 + x3 * (x29 - x256) - x3 * (x30 + x584)
+            + x2 * (u4 * x76 + x583));
+    let x595 = x427 - x429 - x594;
+    let x596 = u3 * x2 * x590 - u4 * (x29 - 2.0 * x30 - x256 + x383);
+    let x597 = x3 * x593 + x2 * x596;
+    let x598 = x1 * x597 + x0 * x595;
+    let x599 = mc * (x47 + x1 * x3 * x40) + mf * x198 + mg * x198
+        + me * (x345 + x1 * x3 * x339);
+    let x600 = d3 * x7 * x44 * x337;
+    let x601 = x600 + me * x7 * (x1 * x3 * x4 * x62 + x0 * x5 * x62);
+    let x602 = x291 - x292;
+    let x603 = x259 + l3 * x602 + u3 * x200 - u5 * x5 * x7 * x62 + d3 * x602;
+    let x604 = x419 + u5.powi(2i32) * x7 * x62;
+    let x605 = u4 * (u4 * x5 * x7 * x62 + 2.0 * x260) + x5 * x604 - u3 * x3 * x603
+        - 2.0 * (u5 * u7 * x4 * x6 * x62);
+    let x606 = u3
+        * (u3 * x4 * x7 * x62 + u4 * x2 * x5 * x7 * x62 + u4 * x3 * x6 * x62 + d3 * x537
+            + l3 * x537 + u5 * x3 * x4 * x7 * x62 + u7 * x10 * x62) + x4 * x604
+        + 2.0 * (u5 * u7 * x5 * x6 * x62);
+    let x607 = u7 * x5 * x6;
+    let x608 = x483 + x607;
+    let x609 = x388
         + u4
-            * (x5 * (x6 * x547 + x7 * x924) + x7 * (x140 + x515 + x537) - x5 * x6 * x923)
-        + u3
-            * (x594 + x595 + x4 * (x6 * x174 + x7 * x265) + x214 * x536
-                + x4 * x16 * x922);
-    let x928 = x129 * x172;
-    let x929 = if11
-        * (u3 * (-(x5 * x265) - x3 * x4.powi(2i32) * x922) - x917 + u4 * x4 * x924
-            - u5 * x922 - x928);
-    let x930 = if22 * (x917 + x928);
-    let x931 = -u8 - u9;
-    let x932 = x902 + x6 * x931;
-    let x933 = x904 + x6 * (u8 + u9);
-    let x934 = x905 + x7 * x931;
-    let x935 = ig11
-        * (x907 - x254 + x925
-            + u4 * (x6 * x554 + x5 * (x7 * x564 - x6 * x934) - x5 * x7 * x933)
+            * (u4 * x6 * x62 + u7 * x5 * x6 * x62 + l3 * x608 + d3 * x608
+                + u5 * x4 * x7 * x62) + u3 * x2 * x603;
+    let x610 = x3 * x605 - x2 * x609;
+    let x611 = x203 + 2.0 * x291 - 2.0 * x292;
+    let x612 = d3
+        * (x7 * (x5 * (x373 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+            - 2.0 * (u5 * u7 * x4 * x6));
+    let x613 = u3 * d3 * x3 * x611;
+    let x614 = x612 - x613;
+    let x615 = u5 * x3;
+    let x616 = u7 * x10;
+    let x617 = d3
+        * (u3 * (x535 + x536 + x4 * x7 * (u3 + x615) + x616) + u5 * (x483 + 2.0 * x607)
+            + u7.powi(2i32) * x4 * x7) + u3 * u4 * d3 * x15;
+    let x618 = d3 * (u4 * (2.0 * x483 + x6 * x439) + u7.powi(2i32) * x6);
+    let x619 = u3 * d3 * x2 * x611;
+    let x620 = x618 + x619;
+    let x621 = x3 * x614 - x2 * x620;
+    let x622 = x1 * x621 - x0 * x617;
+    let x623 = x600 + me * x7 * x44 * x62;
+    let x624 = x526 + x3 * x5 * x6 * x62;
+    let x625 = me * (x0 * x4 * x6 * x62 - x1 * x624)
+        + d3 * (x0 * x4 * x6 - x1 * x10) * x337;
+    let x626 = x350 - me * (x66 - x0 * x200);
+    let x627 = u3 * x1 * x560 - x0 * x563;
+    let x628 = x0 * x3 * x336 + x0 * x337 * x528 + me * x0 * x527;
+    let x629 = d3 * x0 * x15 * x337 + me * x0 * x567;
+    let x630 = x0 * x597 - x1 * x595;
+    let x631 = x48 + x340 + x77 * x337;
+    let x632 = mc * (x46 - x0 * x3 * x40) + mf * x202 + mg * x202
+        + me * (x322 - x0 * x3 * x339);
+    let x633 = d3 * x7 * x45 * x337;
+    let x634 = x633 + me * x7 * (x1 * x5 * x62 - x0 * x3 * x4 * x62);
+    let x635 = x343 + me * (x65 + x1 * x200);
+    let x636 = x633 + me * x7 * x45 * x62;
+    let x637 = d3 * (x1 * x4 * x6 + x0 * x10) * x337
+        + me * (x1 * x4 * x6 * x62 + x0 * x624);
+    let x638 = x37 * x371;
+    let x639 = x37 * (x370 + x543);
+    let x640 = x321 * x550;
+    let x641 = x321 * x421;
+    let x642 = x76 * x442;
+    let x643 = x76 * x559;
+    let x644 = x3 * (x642 + x643) - u3 * x325 * x560 - x438 * x557
+        - x2 * (x76 * x430 + x76 * x562);
+    let x645 = x2 * x93;
+    let x646 = u3 - x3 * x86 - x645;
+    let x647 = x2 * x5 * x89;
+    let x648 = x647 - x4 * x646;
+    let x649 = x2 * x4 * x89;
+    let x650 = x5 * x646 + x649;
+    let x651 = x2 * x85;
+    let x652 = u3 * (x2 * x101 - ic22 * (x651 - x3 * x4 * x86));
+    let x653 = u3 * ic11 * x648;
+    let x654 = u3 * ic31 * x650;
+    let x655 = u3 * x3 * x86 * x250;
+    let x656 = ic22 * x89;
+    let x657 = x4 * x98;
+    let x658 = x5 * x101;
+    let x659 = x656 + x657 + x658;
+    let x660 = u3 * x3 * x85 * x248;
+    let x661 = u3 * x3 * x84 * x250;
+    let x662 = x2 * x84;
+    let x663 = u3 - x3 * x111 - x645;
+    let x664 = x651 - x3 * x4 * x111;
+    let x665 = u3 * (id11 * x664 - id22 * x664);
+    let x666 = u3 * id11 * (x647 - x4 * x663);
+    let x667 = x662 - x3 * x5 * x111;
+    let x668 = x6 * x10;
+    let x669 = x7 * x14;
+    let x670 = x3 * x5 - x668 + x669;
+    let x671 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
+    let x672 = x668 - x669;
+    let x673 = x5 * x672 + x3 * x4.powi(2i32);
+    let x674 = x127 + x128 + x129 - x615 - x671;
+    let x675 = u3 * x4 * x10 * x670;
+    let x676 = u4 * (u3 * x7 * x673 - u3 * x5 * x6 * x302);
+    let x677 = u3 * (x397 + x399 - x433 + x4 * x6 * x674 - x11 * x467 - x675) + x676;
+    let x678 = u3 * x3 * x4 * x670;
+    let x679 = u3 * u4 * x4 * x302;
+    let x680 = u3 * u5 * x672;
+    let x681 = u3 * (x4 * (x2 * x476 - x678) - x5 * (x127 + x128 + x129 + x615 - x671))
+        - x679 + x680;
+    let x682 = x14 * x121;
+    let x683 = u3 * (x14 * x145 - ie22 * (x682 - x3 * x4 * x120));
+    let x684 = ie11 * x677;
+    let x685 = ie31 * x681;
+    let x686 = u3 * x120 * x209;
+    let x687 = u3 * x4 * x14 * x670;
+    let x688 = u4 * (u3 * x5 * x7 * x302 + u3 * x6 * x673);
+    let x689 = u3 * (x3 * x4 * x141 + x10 * x145);
+    let x690 = ie22
+        * (u3 * (x535 + x536 - x616 + x4 * x7 * x674 + x15 * x467 + x687) - x688);
+    let x691 = u3 * x121 * x206;
+    let x692 = u3 * x119 * x209;
+    let x693 = ie22 * (x225 + x226);
+    let x694 = x14 * x141;
+    let x695 = ie31 * x677;
+    let x696 = ie33 * x681;
+    let x697 = u3 * x120 * x206;
+    let x698 = x127 + x129 + x168 - x615 - x671;
+    let x699 = x682 - x3 * x4 * x165;
+    let x700 = u3 * (if11 * x699 - if22 * x699);
+    let x701 = if11
+        * (x676 + u3 * (x397 + x399 - x433 - x675 + x4 * x6 * x698 - x11 * x494));
+    let x702 = x688 - u3 * (x535 + x536 - x616 + x687 + x4 * x7 * x698 + x15 * x494);
+    let x703 = if11 * x234;
+    let x704 = if22 * x234;
+    let x705 = if11
+        * (x679 - x680
+            + u3 * (x4 * (x678 - x2 * x504) + x5 * (x127 + x129 + x168 + x615 - x671)));
+    let x706 = x127 + x129 + x181 - x615 - x671;
+    let x707 = x187 - x308;
+    let x708 = u3 * (x3 * x4 * x707 + x14 * ig11 * x121 - x14 * ig22 * x121);
+    let x709 = ig11
+        * (x676 + u3 * (x397 + x399 - x433 - x675 + x4 * x6 * x706 - x11 * x509));
+    let x710 = u3 * (x535 + x536 - x616 + x687 + x4 * x7 * x706 + x15 * x509);
+    let x711 = x688 - x710;
+    let x712 = ig11 * x239;
+    let x713 = ig22 * x239;
+    let x714 = ig11
+        * (x679 - x680
+            + u3 * (x4 * (x678 - x2 * x522) + x5 * (x127 + x129 + x181 + x615 - x671)));
+    let x715 = 2.0 * if11 + 2.0 * ig11;
+    let x716 = x207 - x208 + x3 * x250;
+    let x717 = x3 * x76 * x333 + d3 * x2 * x7 * x76;
+    let x718 = x204 - x205 + if11 * x10 + x10 * ig11;
+    let x719 = x210 + x211 + ie22 * x14;
+    let x720 = mc * x3 * x37 * x42
+        + x4 * (x3 * x248 + x7 * x719 + x3 * x5 * x354 - x6 * x718)
+        + me * (x3 * x321 * x329 + x2 * x7 * x62 * x321) + mf * x717 + mg * x717
+        - x5 * x716;
+    let x721 = x2 * x76.powi(2i32) + x73 * x557;
+    let x722 = x6 * x719 + x7 * x718 + x2 * (ic22 + id22)
+        + mc * (x2 * x37.powi(2i32) - x2 * x40 * x42)
+        + me * (x2 * x321.powi(2i32) + x339 * x569) + mf * x721 + mg * x721;
+    let x723 = x3 * x6 * x76;
+    let x724 = x207
+        - me * (x3 * x6 * x62 * x321 + x7 * (x2 * x5 * x62 * x321 + x4 * x62 * x569))
+        - d3 * x337 * (x723 + x7 * (x2 * x5 * x76 + x4 * x557)) - x3 * x4 * x355;
+    let x725 = x14.powi(2i32) * ir0;
+    let x726 = x14.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32);
+    let x727 = x14 * ir0;
+    let x728 = x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let x729 = x727 + x728;
+    let x730 = u3 * ic31 * x648 - u3 * ic33 * x650 + u3 * x3 * x86 * x248
+        - u3 * (x2 * x98 + ic22 * (x662 - x3 * x5 * x86))
+        - u3 * (id22 * x667 - id11 * x667) - u3 * id11 * (x649 + x5 * x663)
+        + u3 * (x693 - x694) + x695 - x696 - x697 - u3 * (x703 - x704) + x705
+        - u3 * (x712 - x713) + x714;
+    let x731 = id22 * x89;
+    let x732 = x731 + 2.0 * (u4 * rr.powi(2i32) * md);
+    let x733 = x40 * x365;
+    let x734 = x37 * x573;
+    let x735 = x339 * x393;
+    let x736 = x321 * x580;
+    let x737 = x76 * x593;
+    let x738 = x73 * x430;
+    let x739 = x3 * x76 * x438 - x325 * x595 - x3 * (x737 + x738)
+        - x2 * (x73 * x442 + x76 * x596);
+    let x740 = ic11 * x454;
+    let x741 = x2 * x581;
+    let x742 = u7 + x81 + x83 - x85;
+    let x743 = x79 - x82 + x134 - x135;
+    let x744 = x4 * x742;
+    let x745 = x5 * x743 - x744;
+    let x746 = x4 * x743;
+    let x747 = x3 * (x122 + x746);
+    let x748 = x6 * x10 * x85;
+    let x749 = x7 * x14 * x85;
+    let x750 = x5 * x742;
+    let x751 = x95 - u3 * x5 * x126
+        + x4 * (u3 * (x747 - x748 + x749 - x3 * x467) + u4 * x478);
+    let x752 = x394 + x746 + x750;
+    let x753 = u7 * x7 * x85;
+    let x754 = u3 * (x222 + x741 - x10 * x745) + u4 * x7 * x752 - x753 - x6 * x751;
+    let x755 = x94
+        - u3 * (x4 * x477 + x5 * (x747 - x748 + x749) - x3 * (x4 * x745 + x5 * x476))
+        - u4 * x5 * x478;
+    let x756 = ie33 * x84 + ie31 * x6 * x85;
+    let x757 = x7 * x85 * x121;
+    let x758 = ie11 * x754;
+    let x759 = x7 * x85 * x145;
+    let x760 = x120 * x756;
+    let x761 = ie31 * x755;
+    let x762 = ie22 * (x757 - x84 * x120);
+    let x763 = x2 * x602;
+    let x764 = u7 * x6 * x85;
+    let x765 = ie31 * x84 + ie11 * x6 * x85;
+    let x766 = ie22
+        * (u3 * (x223 - x763 + x14 * x745) + x764 - u4 * x6 * x752 - x7 * x751);
+    let x767 = x121 * x765;
+    let x768 = x6 * x85 * x145;
+    let x769 = x119 * x756;
+    let x770 = x7 * x85 * x119;
+    let x771 = ie31 * x754;
+    let x772 = x120 * x765;
+    let x773 = ie33 * x755;
+    let x774 = x79 - x82 + x134 - x171;
+    let x775 = x744 - x5 * x774;
+    let x776 = x4 * x774;
+    let x777 = x3 * (x122 + x776);
+    let x778 = x95 - u3 * x5 * x167
+        - x4 * (u3 * (x748 - x749 - x777 + x3 * x494) - u4 * x506);
+    let x779 = x394 + x750 + x776;
+    let x780 = x84 * x165;
+    let x781 = if11
+        * (x753 - x757 - u3 * (x222 + x741 + x10 * x775) - u4 * x7 * x779 + x6 * x778
+            + x780);
+    let x782 = if22 * (x757 - x780);
+    let x783 = x764 + u3 * (x223 - x763 - x14 * x775) - u4 * x6 * x779 - x7 * x778;
+    let x784 = u3
+        * (x3 * (x4 * x775 - x5 * x504) + x4 * x505 - x5 * (x748 - x749 - x777));
+    let x785 = u4 * x5 * x506;
+    let x786 = x6 * x85 * x165;
+    let x787 = x79 - x82 + x134 - x184;
+    let x788 = x744 - x5 * x787;
+    let x789 = x4 * x787;
+    let x790 = x3 * (x122 + x789);
+    let x791 = x95 - u3 * x5 * x180
+        - x4 * (u3 * (x748 - x749 - x790 + x3 * x509) - u4 * x524);
+    let x792 = x394 + x750 + x789;
+    let x793 = x84 * x178;
+    let x794 = ig11
+        * (x753 - x757 - u3 * (x222 + x741 + x10 * x788) - u4 * x7 * x792 + x6 * x791
+            + x793);
+    let x795 = ig22 * (x757 - x793);
+    let x796 = u3 * (x223 - x763 - x14 * x788);
+    let x797 = u4 * x6 * x792;
+    let x798 = x7 * x791;
+    let x799 = x764 + x796 - x797 - x798;
+    let x800 = u3
+        * (x3 * (x4 * x788 - x5 * x522) + x4 * x523 - x5 * (x748 - x749 - x790));
+    let x801 = u4 * x5 * x524;
+    let x802 = x6 * x85 * x178;
+    let x803 = 2.0 * (x73 * x76) + 2.0 * (x3 * x76 * x325);
+    let x804 = x2 * x110;
+    let x805 = x2 * x107;
+    let x806 = x2 * x164;
+    let x807 = x2 * (x76.powi(2i32) + x73 * x333) - d3 * x3 * x7 * x73;
+    let x808 = x303 - 1.0;
+    let x809 = x2
+        * (mc * (x37.powi(2i32) + x40 * x42) - x5.powi(2i32) * x354
+            - x4.powi(2i32)
+                * (x7.powi(2i32) * (ie22 + if22 + ig22) + if11 * x808 + ig11 * x808))
+        + x4 * (x156 + x157 - x352 - x805 - x2 * x6 * x161)
+        + me * (x2 * (x321.powi(2i32) + x329 * x339) - x3 * x7 * x62 * x339) + mf * x807
+        + mg * x807
+        - x5
+            * (x353 + x6 * (x152 + x153 + x176 + x190) - x7 * (x155 + x177 + x191) + x804
+                + x806);
+    let x810 = x3 * x73 * x76 + x76 * x325;
+    let x811 = mc * (x3 * x37 * x40 + x3 * x37 * x42)
+        + me * (x3 * x321 * x339 + x318 * x321) + mf * x810 + mg * x810
+        - x7 * (x2 * x161 - x2 * x4 * x6 * x356);
+    let x812 = x4 * x76;
+    let x813 = x5 * x73;
+    let x814 = x5 * x325;
+    let x815 = x2 * (x162 + x5 * x355)
+        - me
+            * (x7
+                * (x3 * x4 * x62 * x321 - x5 * x62 * x318
+                    - x3 * (x4 * x62 * x321 + x5 * x62 * x339)) + x2 * x6 * x62 * x339)
+        - d3 * x337 * (x7 * (x3 * x4 * x76 - x814 - x3 * (x812 + x813)) + x2 * x6 * x73);
+    let x816 = x3 * x70;
+    let x817 = x15.powi(2i32) * ir0.powi(3i32);
+    let x818 = x17 + x817;
+    let x819 = ig22 * (u9d + x138 + x517 + x519 - x520);
+    let x820 = x103 - x86 * x217 + x455 + 2.0 * x456
+        + x6 * (x146 - x147 - x174 - x188 - x480 - x481 - x500 - x515) - ic33 * x452
+        - ie22 * (x770 - x6 * x85 * x120) - x771 + x7 * x85 * x141 - x772 - x773
+        - if11 * (x94 - x770 - x784 - x785 + x786) - if22 * (x770 - x786)
+        - ig11 * (x94 - x770 - x800 - x801 + x802) - ig22 * (x770 - x802)
+        - x7 * (x148 - x149 + x489 + x529 + x819);
+    let x821 = u1d * x349;
+    let x822 = x321 * x605;
+    let x823 = d3 * (x4 * x7 * x443 + x14 * x438) - x325 * x617 - x2 * x76 * x620
+        + x3 * x76 * x614;
+    let x824 = ie11 * x488;
+    let x825 = ie22 * x475;
+    let x826 = x119.powi(2i32);
+    let x827 = ie22 * (x120.powi(2i32) - x826);
+    let x828 = ie31 * x488;
+    let x829 = 2.0 * u7 + x81 + x83;
+    let x830 = u5 * x7 * x829;
+    let x831 = x119 * x121;
+    let x832 = if11
+        * (x138 + u4 * (x5 * (x7 * x506 + u8 * x6 * x7) - u8 * x5 * x6 * x7 - x6 * x499)
             + u3
-                * (x526 + x528 + x558 + x4 * (x7 * x187 - x6 * x267) + x4 * x10 * x932));
-    let x936 = u4
-        * (x5 * (x6 * x564 + x7 * x934) + x7 * (x140 + x515 + x551) - x5 * x6 * x933);
-    let x937 = u3
-        * (x594 + x595 + x4 * (x6 * x187 + x7 * x267) + x214 * x550 + x4 * x16 * x932);
-    let x938 = x144 + x915 + x936 + x937;
-    let x939 = x129 * x185;
-    let x940 = ig11
-        * (u3 * (-(x5 * x267) - x3 * x4.powi(2i32) * x932) - x917 + u4 * x4 * x934
-            - u5 * x932 - x939);
-    let x941 = ig22 * (x917 + x939);
-    let x942 = x6 * x70 * x352;
-    let x943 = ie11 * x19 - x162 - x184 - x197 + if11 * x19 + x19 * ig11;
-    let x944 = ie22 * x37;
-    let x945 = ie31 * x5 * x19
-        + x4 * (x6 * x943 + x7 * (-x159 - x160 - x183 - x196 - x269 - x270 - x944))
-        + d3 * x375 * (x7 * (d3 * x3 * x4 * x7 + x2 * (-(x5 * x358) - x4 * x369)) - x792)
+                * (x485 - x486 + x502 + x4 * (x7 * x167 - x6 * x235)
+                    - u8 * x4 * x6 * x10) - x830 - x831);
+    let x833 = u5 * x6 * x829;
+    let x834 = x137
+        - u4
+            * (x5 * (u8 * x7.powi(2i32) - x6 * x506) + u8 * x5 * x6.powi(2i32)
+                - x7 * x499)
+        - u3 * (x463 - x464 + x498 + u8 * x4 * x6 * x14 - x4 * (x6 * x167 + x7 * x235))
+        - x833;
+    let x835 = x120 * x165;
+    let x836 = if22 * (x826 - x835);
+    let x837 = if11
+        * (x826 - u3 * (x5 * x235 - u8 * x3 * x4.powi(2i32) * x6) - u4 * u8 * x4 * x7
+            + u5 * u8 * x6 - x835);
+    let x838 = u8 + u9;
+    let x839 = ig11
+        * (x138 - x830 - x831
+            + u4 * (x5 * (x7 * x524 + x6 * x7 * x838) - x5 * x6 * x7 * x838 - x6 * x514)
+            + u3
+                * (x485 - x486 + x518 + x4 * (x7 * x180 - x6 * x240)
+                    - x4 * x6 * x10 * x838));
+    let x840 = u4
+        * (x5 * (x7.powi(2i32) * x838 - x6 * x524) + x5 * x6.powi(2i32) * x838
+            - x7 * x514);
+    let x841 = u3
+        * (x463 - x464 + x513 + x4 * x6 * x14 * x838 - x4 * (x6 * x180 + x7 * x240));
+    let x842 = x137 - x833 - x840 - x841;
+    let x843 = x120 * x178;
+    let x844 = ig22 * (x826 - x843);
+    let x845 = ig11
+        * (x826 - u3 * (x5 * x240 - x3 * x4.powi(2i32) * x6 * x838) - u4 * x4 * x7 * x838
+            + u5 * x6 * x838 - x843);
+    let x846 = x6 * x62 * x321;
+    let x847 = x4 * x7.powi(2i32) * x62.powi(2i32);
+    let x848 = x155 + x177 + x191 - ie11 * x15 - if11 * x15 - x15 * ig11;
+    let x849 = x152 + x153 + x176 + x190 - x242 - x243 - ie22 * x11;
+    let x850 = ie31 * x5 * x15 - x4 * (x6 * x848 + x7 * x849)
+        - d3 * x337 * (x723 - x7 * (d3 * x3 * x4 * x7 - x2 * (x359 + x4 * x333)))
+        - me * (x2 * (x4 * x7 * x62 * x329 + x5 * x7 * x62 * x321) + x3 * (x846 - x847));
+    let x851 = 2.0 * x20 + 2.0 * x75;
+    let x852 = x7 * x848 + d3 * x337 * (x7 * (x814 + x3 * x4 * x851) + x14 * x73)
+        + me * (x200 * x339 + x5 * x7 * x62 * x318 + 2.0 * (x3 * x4 * x7 * x62 * x321))
+        - x6 * x849;
+    let x853 = ie31 * x15
         + me
-            * (x2 * (x4 * x7 * x364 * x377 + x5 * x7 * x352 * x377)
-                + x3 * (-(x4 * x7.powi(2i32) * x70 * x377) - x942));
-    let x946 = x6 * (x159 + x160 + x183 + x196 + x269 + x270 + x944) + x7 * x943
-        + d3 * x375 * (x7 * (x894 + x3 * x4 * (x82 - 2.0 * x26 - x357)) - x16 * x80)
-        + me
-            * (x3 * (-(x4 * x7 * x377 * x382) - x4 * x7 * x70 * x352) + x216 * x380
-                + x5 * x7 * x70 * x349);
-    let x947 = ie31 * x19
-        + d3 * x375 * (-(x2 * x7 * x358) - x3 * x5 * x6 * x358 - x4 * x6 * x355)
-        + me
-            * (x6 * (x2 * x4 * x7 * x70 * x377 - x4 * x70 * x349 - x3 * x5 * x70 * x352)
+            * (x6
+                * (x4 * x62 * x318 - x3 * x5 * x62 * x321
+                    - x2 * x4 * x7 * x62.powi(2i32))
                 + x7
-                    * (-(x2 * x70 * x352) - x4 * x70 * x216
-                        - x3 * x4 * x5 * x7 * x70 * x377));
-    let x948 = x20 * x214 * ir0;
-    let x949 = x13 * x16 * ir0;
-    let x950 = x16 * x19 * x20 * x37 * ir0.powi(3i32);
-    let x951 = x13 * ir0;
-    let x952 = x19 * x20 * x37 * ir0.powi(3i32);
-    let x953 = -x951 - x952;
-    let x954 = rf * (x7 * x953 - x577) - x30;
-    let x955 = x918 - x263 - x264 + x919 + x920 + x929 + x930 + x940 + x941;
-    let x956 = x369 * x610 + d3 * x7 * x608;
-    let x957 = x19.powi(2i32) * ir0;
-    let x958 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x959 = x798 + x799;
-    let x960 = x750 + x751 + x752 + x753 + x767 + x768 + x775 + x776;
-    let x961 = if22 * x769;
-    let x962 = ig22 * x778;
-    let x963 = x711 + x369 * x649 + d3 * x7 * x648;
-    let x964 = 2.0 - 2.0 * x334;
-    let x965 = x7 * (x278 - x277 + x5 * x6 * x891 + d3 * (mf * x212 + mg * x212))
-        + me * x7 * x70 * x661;
-    let x966 = x4 * (ie33 + if11 + ig11) - x279
-        + d3 * x375 * (x6 * x358 + d3 * x4 * x7.powi(2i32))
-        + me * (x942 + x4 * x7.powi(2i32) * x70.powi(2i32));
-    let x967 = x574 - x23 - x573 - x575;
-    let x968 = x897 - x22;
-    let x969 = x834 + x835 + x836 + x837 + x838 + x858 + x859 + x872 + x873;
-    let x970 = if22 * x860;
-    let x971 = ig22 * x877;
-    let x972 = lam_1
-        * (x39
+                    * (x4 * x62 * x200 - x2 * x62 * x321
+                        + x3 * x4 * x5 * x7 * x62.powi(2i32)))
+        - d3 * x337 * (x2 * x7 * x76 + x3 * x5 * x6 * x76 - x4 * x6 * x325);
+    let x854 = x11 * x14 * ir0;
+    let x855 = x11 * x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let x856 = x11 * ir0;
+    let x857 = x11 * x15.powi(2i32) * ir0.powi(3i32);
+    let x858 = x856 + x857;
+    let x859 = x26 - rf * (x533 - x7 * x858);
+    let x860 = x231 - x232 - x827 - x828 + x836 - x837 + x844 - x845;
+    let x861 = x15.powi(4i32) * ir0.powi(3i32);
+    let x862 = rf * x5 * x7 * x729;
+    let x863 = x683 + x684 - x685 + x686 + x700 + x701 + x708 + x709;
+    let x864 = if22 * x702;
+    let x865 = ig22 * x711;
+    let x866 = x689 + x690 - x691 + x692 - x864 - x865;
+    let x867 = 2.0 * x303 - 2.0;
+    let x868 = x7 * (x251 - x252 + d3 * (mf * x73 + mg * x73) - x5 * x6 * x356)
+        + me * x7 * x62 * x339;
+    let x869 = x253 - x4 * x355 - me * (x846 + x847)
+        - d3 * x337 * (x6 * x76 + d3 * x4 * x7.powi(2i32));
+    let x870 = x758 + x759 - x760 + x761 - x762 - x781 - x782 - x794 - x795;
+    let x871 = if22 * x783;
+    let x872 = ig22 * x799;
+    let x873 = x224 + x766 + x767 - x768 - x769 + x871 + x872;
+    let x874 = x1 * x2 * u1d * x566;
+    let x875 = x0 * x2 * u2d * x566;
+    let x876 = lam_1
+        * (x33
             + x4
-                * (rf * x7
-                    * (x2
-                        * (x798 + 3.0 * x799 - x896 + x16 * ir0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                            + x19.powi(2i32) * x36 * ir0.powi(3i32)
-                            - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x3 * x967) + x3 * x356));
-    let x973 = d3 * (x7 * (x678 - x679 - x5 * x477) + x6 * x473) + x369 * x683;
-    let x974 = x4
-        * (x7.powi(2i32)
-            * (ie22 - ie11 - if11 + if22 - ig11 + ig22 + d3.powi(2i32) * x375)
-            + x6.powi(2i32) * (if11 - ie22 - if22 + ig11 - ig22)
-            + me * x7.powi(2i32) * x70.powi(2i32))
-        + x6 * (x166 + x167 + d3 * (x392 + x393)) + me * x6 * x70 * x382;
-    let x975 = d3 * x7 * x375 * (x29 - rr + d3 * x5 * x6 - x368) - ie31 * x4 * x7
-        + me
-            * (x5 * x6 * x7 * x70 * x377 - x7 * x70 * x364
-                + 2.0 * (x5 * x6 * x7 * x70.powi(2i32)));
-    let x976 = x951 + x952;
-    let x977 = x7 * x20 * ir0;
-    let x978 = ig22 * (-u9d - x145 - x557 - x559 - x560);
-    let x979 = if22 * x927;
-    let x980 = ig22 * x938;
-    let x981 = lam_1
-        * (x40
+                * (x816
+                    - rf * x7
+                        * (x2
+                            * (2.0 * x727 + 5.0 * x728 - x14 * ir0.powi(3i32)
+                                - 3.0 * (x14 * x15.powi(2i32) * ir0.powi(5i32))
+                                + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
+                            + x3 * x531)));
+    let x877 = d3 * (x7 * (x612 - x613 - x5 * x442) - x6 * x430) + x333 * x620;
+    let x878 = x4
+        * (me * x7.powi(2i32) * x62.powi(2i32) - x6.powi(2i32) * x356
+            - x7.powi(2i32)
+                * (ie11 - ie22 + if11 - if22 + ig11 - ig22 - d3.powi(2i32) * x337))
+        + x6 * (x159 + x160 - d3 * (x357 + x358)) - me * x6 * x62 * x321;
+    let x879 = ie31 * x4 * x7 + d3 * x7 * x337 * (rr - x25 - d3 * x5 * x6 + x72)
+        + me * (x7 * x62 * x329 - x5 * x6 * x7 * x62.powi(2i32));
+    let x880 = x6 * x858;
+    let x881 = x7 * x15 * ir0;
+    let x882 = if22 * x834;
+    let x883 = ig22 * x842;
+    let x884 = x147 + x174 + x188 - x229 + x230 + x480 + x481 + x500 + x515 - x825 - x882
+        - x883;
+    let x885 = u1d * x568;
+    let x886 = u2d * x629;
+    let x887 = lam_1
+        * (x34
             + rf
-                * (x948 + x949 + 3.0 * x950 + x19 * x214 * ir0.powi(3i32)
-                    + x16 * x37 * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x37 * ir0.powi(5i32))
-                    + x36 * x37 * ir0 + x19.powi(2i32) * x36 * x37 * ir0.powi(3i32)
-                    + x10 * x19 * ir0 + x19.powi(2i32) * x20 * x214 * ir0.powi(3i32)
-                    + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(3i32) * x20 * x37 * ir0.powi(5i32))));
-    let x982 = u3 * x80 * x605 + x83 * x608;
-    let x983 = x72 - x381;
-    let x984 = x26 - x82;
-    let x985 = x80 * x643 + x83 * x466 + x83 * x648 + x212 * x473;
-    let x986 = x70 * x661 + x70 * x380;
-    let x987 = rf * x2 * x4 * x7.powi(2i32) * x968;
-    let x988 = d3 * x7 * (x5 * x466 + x4 * x473) + x80 * x676 + x83 * x680;
-    let x989 = ie31 * x6 + d3 * x6 * x375 * (x5 * x83 - x4 * x80)
-        + me * x6 * (x5 * x70 * x382 - x4 * x70 * x380);
-    let x990 = x30 + rf * (x577 + x7 * x976);
-    let x991 = x2 * x4 * lam_1
-        * (x30
+                * (2.0 * x534 + 2.0 * x854 + 5.0 * x855 - x10 * x15 * ir0.powi(3i32)
+                    - x11 * x14 * ir0.powi(3i32)
+                    - 3.0 * (x11 * x14 * x15.powi(2i32) * ir0.powi(5i32))
+                    + x10 * x15.powi(3i32) * ir0.powi(3i32)
+                    + 3.0 * (x11 * x14 * x15.powi(4i32) * ir0.powi(5i32))));
+    let x888 = x643 + u3 * x73 * x560;
+    let x889 = x656 + x657 + x658 + x731;
+    let x890 = d2 + rf * x2 * x4 * x7.powi(2i32) * x818;
+    let x891 = d3 * x7 * (x5 * x438 - x4 * x430) - x73 * x617 - x76 * x614;
+    let x892 = ie31 * x6 - me * x6 * (x4 * x62 * x339 + x5 * x62 * x321)
+        - d3 * x6 * x337 * (x4 * x73 + x359);
+    let x893 = x2 * x4 * lam_1
+        * (x26
             + rf
                 * (x7
-                    * (x951 + 3.0 * x952 + x37 * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x37 * ir0.powi(5i32)) - x37 * ir0
-                        - x19.powi(2i32) * x37 * ir0.powi(3i32)
-                        + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(3i32) * x20 * x37 * ir0.powi(5i32)))
-                    + x6 * (x23 + x573 - x574 + x575)));
-    let x992 = ie22 * x128;
-    let x993 = x341 - x146 - x147 - x179 - x192 + x343 + x992;
-    let x994 = x149 + x180 + x193 - x338 - x339;
-    let x995 = -(2.0 * x41) - 2.0 * x42;
-    let x996 = x2 * (u4 * x345 - x283) - 2.0 * x47 + u5 * x3 * x995;
-    let x997 = u3 * (x3 * x345 - x24 - x397) + u5 * (2.0 * x44 - 2.0 * x45);
-    let x998 = x3 * (x421 - x422 + x423 + u5 * (x653 - x25)) - x417 - x431 - x432
-        + u3 * (x82 - x26 - x58 - x59 - x72 - x351) + x2 * (u4 * x347 - x420);
-    let x999 = 2.0 * x438 + x4 * (2.0 * x285 + x669 + u3 * d2 * x3)
-        + u3 * (x61 - 2.0 * x27 - 2.0 * x60 + x348 + x3 * x346);
-    let x1000 = x461 - 2.0 * (u5 * d2 * x3 * x5) - x457
-        + x4 * (u3 * x76 + x3 * (u5 * x76 - u5 * d1) + u4 * d2 * x2)
-        + u4 * (x78 + x2 * x346) + u3 * (-(2.0 * x26) - x357);
-    let x1001 = x288 - 2.0 * x34 + u3 * (2.0 * x354 - 2.0 * x27)
-        + u5 * (2.0 * x29 + x79);
-    let x1002 = x0 * x1000 - x1 * x1001;
-    let x1003 = x2 * (x44 - 2.0 * rr - x45) - x395;
-    let x1004 = 2.0 * rr - 2.0 * x44 + 2.0 * x45;
-    let x1005 = 2.0 * x41 + 2.0 * x42;
-    let x1006 = u4 * x3 * x1004;
-    let x1007 = u5 * x2 * x1005;
-    let x1008 = x62 - x209 - x210 + x365 - x366 + x427;
-    let x1009 = 2.0 * x443 + u4 * (2.0 * rr - x29 - x63 + x64 + x361 + x363 + x368);
-    let x1010 = x5 * (2.0 * x285 + x669) + x4 * (u5 * x350 - u5 * x378)
-        + u4 * (x7 * x377 - x7 * x70);
-    let x1011 = x3 * x1009;
-    let x1012 = x2 * x1010;
-    let x1013 = x78 - x210 - x370 + x427;
-    let x1014 = 2.0 * x74 + u4 * (2.0 * rr - 2.0 * x29 + 2.0 * x368);
-    let x1015 = u5 * (2.0 * x26 + x357) - x286 + d3 * x7 * (-(2.0 * u4) - 2.0 * x409);
-    let x1016 = x3 * x1014;
-    let x1017 = x2 * x1015;
-    let x1018 = x1 * (x1016 - x1017) + u3 * x0 * x1013;
-    let x1019 = u5 * x995 - 2.0 * x623;
-    let x1020 = u5 * (2.0 * x45 - 2.0 * x44) - 2.0 * (u3 * x3 * x46);
-    let x1021 = x3 * x1020;
-    let x1022 = x2 * x284;
-    let x1023 = 2.0 * x290 + u5 * (-(2.0 * d2) - 2.0 * l4);
-    let x1024 = 2.0 * x423 + u3 * (x635 - x634 - x3 * x983) + x5 * x1023;
-    let x1025 = x29 + x63 - x64 + x71 + x79 + x379;
-    let x1026 = x4 * x1023 - 2.0 * x438 - u3 * x3 * x1025;
-    let x1027 = u4 * (x26 + x58 + x59 + x72 + x357 - x381) + u3 * x2 * x1025;
-    let x1028 = x3 * x1026;
-    let x1029 = x2 * x1027;
-    let x1030 = 2.0 * x286 + x5 * x287 + u3 * (x635 - x3 * x984);
-    let x1031 = 2.0 * x29 + 2.0 * x79;
-    let x1032 = x4 * x287 - 2.0 * x288 - u3 * x3 * x1031;
-    let x1033 = u4 * (2.0 * x26 - x82 + x357) + u3 * x2 * x1031;
-    let x1034 = x3 * x1032;
-    let x1035 = x2 * x1033;
-    let x1036 = x1 * (x1034 - x1035) + x0 * x1030;
-    let x1037 = 2.0 * d3 + 2.0 * l3;
-    let x1038 = u3 * (-x40 - x16 * x70 - x215) - 2.0 * x289 + u5 * x5 * x7 * x1037;
-    let x1039 = -(2.0 * d3) - 2.0 * l3;
-    let x1040 = x6 * (u4 * x1037 + 2.0 * (u7 * x5 * x70)) - u3 * x3 * x4 * x7 * x1039
-        + u5 * x4 * x7 * x1037;
-    let x1041 = x7 * (u4 * x5 * x1039 - 2.0 * x425) + u3 * x2 * x4 * x7 * x1039;
-    let x1042 = x3 * x1040;
-    let x1043 = x2 * x1041;
-    let x1044 = 2.0 * x323 - 2.0 * x218 - 2.0 * x322;
-    let x1045 = x4 * x7 * (2.0 * u5 + 2.0 * x89) + x6 * (2.0 * u4 + 2.0 * x409);
-    let x1046 = -(2.0 * u7) - 2.0 * x90 - 2.0 * x92;
-    let x1047 = d3 * x3 * x1045;
-    let x1048 = d3 * x2 * x7 * x1046;
-    let x1049 = x1 * (x1047 - x1048) + d3 * x0 * x1044;
-    let x1050 = x1 * x1000 + x0 * x1001;
-    let x1051 = x0 * (x1017 - x1016) + u3 * x1 * x1013;
-    let x1052 = x0 * (x1035 - x1034) + x1 * x1030;
-    let x1053 = x0 * (x1048 - x1047) + d3 * x1 * x1044;
-    let x1054 = x355 * x1000 + x358 * x1001;
-    let x1055 = x2 * x94 * x274;
-    let x1056 = x2 * x93 * x276;
-    let x1057 = x291 - x4 * x484;
-    let x1058 = -x292 - x5 * x484;
-    let x1059 = x3 * x93;
-    let x1060 = x3 * x94;
-    let x1061 = ic22 * (-(x2 * x4 * x95) - x1060);
-    let x1062 = ic11 * x1057;
-    let x1063 = ic31 * x1058;
-    let x1064 = x2 * x95 * x276;
-    let x1065 = x2 * x5 * x119;
-    let x1066 = x2 * x4 * x119;
-    let x1067 = id11 * (x291 + x1060 - x4 * x498 + x1066);
-    let x1068 = id22 * (-x1060 - x1066);
-    let x1069 = x2 * x5 + x297 - x298;
-    let x1070 = u4 * x5 * (x3 - x295 - x296);
-    let x1071 = u3 * (x16 * x19 - x2 * x3 * x4.powi(2i32) + x10 * x13);
-    let x1072 = u7 * x3;
-    let x1073 = u4 * (x2 - x2 * x4.powi(2i32) - x5 * (x298 - x297)) + u7 * x2 * x5;
-    let x1074 = x7 * x1073;
-    let x1075 = u3 * x4 * x10 * x1069;
-    let x1076 = x514 - x294 + x6 * (x1070 + x4 * (x134 - x132 - x133 - x1071) + x1072)
-        + x1074 + x1075;
-    let x1077 = u3 * x4 * x1069;
-    let x1078 = u4 * (x295 + x296);
-    let x1079 = x4 * (x3 * (-u4 - x131 - x509 - x1077) + x1078) - x299
-        + x5 * (x134 - x132 - x133 - x486 - x1071);
-    let x1080 = x19 * x130;
-    let x1081 = ie22 * (-x1080 - x2 * x4 * x129);
-    let x1082 = ie11 * x1076;
-    let x1083 = ie31 * x1079;
-    let x1084 = u4 * x5 * (x295 - x3 + x296);
-    let x1085 = x6 * x1073;
-    let x1086 = u3 * x4 * x16 * x1069;
-    let x1087 = ie22
-        * (x302 + x530 + x7 * (x1084 - x1072 + x4 * (x132 + x133 - x134 + x1071)) + x1085
-            + x1086);
-    let x1088 = x19 * x128;
-    let x1089 = ie22 * (x13 * x129 + x1088);
-    let x1090 = ie31 * x1076;
-    let x1091 = ie33 * x1079;
-    let x1092 = x2 * x4 * x172;
-    let x1093 = if11
-        * (x539 - x294 + x1074 + x1075 + x1080
-            + x6 * (x1070 + x1072 + x4 * (x134 - x132 - x173 - x1071)) + x1092);
-    let x1094 = if22 * (-x1080 - x1092);
-    let x1095 = x302 + x543 + x1085 + x1086
-        + x7 * (x1084 - x1072 + x4 * (x132 - x134 + x173 + x1071));
-    let x1096 = x13 * x172;
-    let x1097 = if11
-        * (x4 * (x1078 + x3 * (-u4 - x131 - x535 - x1077)) - x299 - x1088
-            + x5 * (x134 - x132 - x173 - x486 - x1071) - x1096);
-    let x1098 = if22 * (x1088 + x1096);
-    let x1099 = x2 * x4 * x185;
-    let x1100 = ig11
-        * (x553 - x294 + x1074 + x1075 + x1080
-            + x6 * (x1070 + x1072 + x4 * (x134 - x132 - x186 - x1071)) + x1099);
-    let x1101 = ig22 * (-x1080 - x1099);
-    let x1102 = x302 + x558 + x1085 + x1086
-        + x7 * (x1084 - x1072 + x4 * (x132 - x134 + x186 + x1071));
-    let x1103 = x13 * x185;
-    let x1104 = ig11
-        * (x4 * (x1078 + x3 * (-u4 - x131 - x549 - x1077)) - x299 - x1088
-            + x5 * (x134 - x132 - x186 - x486 - x1071) - x1103);
-    let x1105 = ig22 * (x1088 + x1103);
-    let x1106 = ic22 * (x1059 - x2 * x5 * x95) - x3 * x105 - x307 - x308 + ic31 * x1057
-        + ic33 * x1058 - x2 * x95 * x274 + id11 * (x1065 - x292 - x1059 - x5 * x498)
-        + id22 * (x1059 - x1065) + x1089 + x1090 + x1091 + x1097 + x1098 + x1104 + x1105;
-    let x1107 = u3 * x355 * x1013 + x2 * x358 * x1015 - x3 * x358 * x1014;
-    let x1108 = x89 - u5;
-    let x1109 = u5 - x89;
-    let x1110 = ic11 * x5 * x1108;
-    let x1111 = ic31 * x4 * x1109;
-    let x1112 = id11 * (x5 * x119 + x5 * (x89 - u5 - u6));
-    let x1113 = u3 * (2.0 * x8 + 2.0 * x9 - x4.powi(2i32) * x6 * x739);
-    let x1114 = x1113 - x5 * x6 * x139 - x7 * x512;
-    let x1115 = u3 * (-(2.0 * (x3 * x4)) - x4 * x5 * x739);
-    let x1116 = x4 * x139 + x1115;
-    let x1117 = x4 * x7 * x130;
-    let x1118 = ie22 * (x1117 - x5 * x129);
-    let x1119 = ie11 * x1114;
-    let x1120 = ie31 * x1116;
-    let x1121 = u3 * (2.0 * x14 - 2.0 * x15 + x4.powi(2i32) * x7 * x739);
-    let x1122 = ie22 * (x5 * x7 * x139 + x1121 - x6 * x512);
-    let x1123 = ie31 * x1114;
-    let x1124 = ie33 * x1116;
-    let x1125 = x5 * x172;
-    let x1126 = if11 * (x1113 - x5 * x6 * x176 - x1117 - x7 * x538 + x1125);
-    let x1127 = if22 * (x1117 - x1125);
-    let x1128 = x5 * x7 * x176 + x1121 - x6 * x538;
-    let x1129 = if11 * (x4 * x176 + x1115);
-    let x1130 = x5 * x185;
-    let x1131 = ig11 * (x1113 - x5 * x6 * x189 - x1117 - x7 * x552 + x1130);
-    let x1132 = ig22 * (x1117 - x1130);
-    let x1133 = x5 * x7 * x189 + x1121 - x6 * x552;
-    let x1134 = ig11 * (x4 * x189 + x1115);
-    let x1135 = ic22 * x4 * x95 - x95 * x115 + id22 * x4 * x119 - x328
-        + ic31 * x5 * x1108 + ic33 * x4 * x1109
-        + id11 * (x4 * (u5 + u6 - x89) - x4 * x119)
-        + x4 * (ie22 * (x138 - x137) + x7 * x148) + x1123 + x1124
-        + x4 * (if11 * (x137 - x175) + if22 * (x175 - x137)) + x1129
-        + x4 * (x6 * x774 + x7 * (x192 - x343)) + x1134;
-    let x1136 = u3 * rr.powi(2i32) * md * x3;
-    let x1137 = x355 * x1030 + x2 * x358 * x1033 - x3 * x358 * x1032;
-    let x1138 = -x2 - x331 - x332;
-    let x1139 = u7 + x90 - x92 + u3 * x4 * x1138;
-    let x1140 = u3 * x5 * x1138;
-    let x1141 = ie31 * (2.0 * x91 - x141 + 2.0 * x142 + x1140);
-    let x1142 = x6 * (x150 + x151 - ie22 * x130);
-    let x1143 = ie11 * x6 * x1139;
-    let x1144 = x92 - u7 - x90 + u3 * x4 * (x2 + x331 + x332);
-    let x1145 = x7 * (ie11 * x130 - 2.0 * x150 - x151);
-    let x1146 = ie22 * x7 * x1144;
-    let x1147 = ie31 * x6 * x1139;
-    let x1148 = ie33 * (2.0 * x91 - x141 + x142 + x1140);
-    let x1149 = if11 * (x6 * x130 + x6 * x1139);
-    let x1150 = 2.0 * x91 - 2.0 * x141 + x1140;
-    let x1151 = x6 * (ig11 * x130 - x342);
-    let x1152 = x6 * ig11 * x1139;
-    let x1153 = x238 - x104 + ic22 * x93 + id22 * x93 - x6 * x148 - ie11 * x7 * x129
-        + ic31 * (-(2.0 * x90) - 2.0 * x92) + ie22 * (x141 + x142) + x1147 + x1148
-        + if11 * x1150 + if22 * (x141 + x177) + ig11 * x1150 + ig22 * (x141 + x190);
-    let x1154 = d3 * x355 * x1044 + d3 * x2 * x7 * x358 * x1046 - d3 * x3 * x358 * x1045;
-    let x1155 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
-    let x1156 = ie11 * (x127 - x125 + x1155);
-    let x1157 = x3 * x4.powi(2i32) * x7;
-    let x1158 = x5 * x16;
-    let x1159 = u3 * (x1158 - x1157) - x124 - x126;
-    let x1160 = ie22 * x1159;
-    let x1161 = x1155 - x123;
-    let x1162 = x123 - 2.0 * x125 + 2.0 * x127 + x1155;
-    let x1163 = if11 * x1162;
-    let x1164 = ig11 * x1162;
-    let x1165 = x90 + u3 * x4 * (-x331 - x332);
-    let x1166 = if11 * x1165;
-    let x1167 = u3 * (x1157 - x1158) - x122;
-    let x1168 = ig11 * x1165;
-    let x1169 = x1168 - x342;
-    let x1170 = ig11 * x1167;
-    let x1171 = x343 + x1170;
-    let x1172 = x341 + x343 + if11 * x1167 + x1170;
-    let x1173 = x13 * x1169;
-    let x1174 = x2 * x369 * x1001 - d3 * x3 * x7 * x1001;
-    let x1175 = x300 + x301 + x1081 + x1082 + x1083 + x1093 + x1094 + x1100 + x1101;
-    let x1176 = if22 * x1095;
-    let x1177 = ig22 * x1102;
-    let x1178 = x369 * x1015 + d3 * x7 * x1014;
-    let x1179 = x320 - x321 + x1118 + x1119 + x1120 + x1126 + x1127 + x1131 + x1132;
-    let x1180 = if22 * x1128;
-    let x1181 = ig22 * x1133;
-    let x1182 = x369 * x1033 + d3 * x7 * x1032;
-    let x1183 = x1141 - x335 + x1142 + x1143 + x1149 + x1151 + x1152;
-    let x1184 = d3 * x7 * x369 * x1046 + d3.powi(2i32) * x7 * x1045;
-    let x1185 = x336 - x149 - x180 - x193 + x1156 + x1163 + x1164;
-    let x1186 = if22 * x1159;
-    let x1187 = ig22 * x1159;
-    let x1188 = x1166 - x340 - x342 + x1168;
-    let x1189 = x80 * x1000 - x3 * x83 * x1001;
-    let x1190 = u3 * x80 * x1013 + x83 * x1014;
-    let x1191 = x80 * x1030 + x83 * x1032;
-    let x1192 = x7 * x204 * x1144;
-    let x1193 = d3 * x80 * x1044 + d3 * x83 * x1045;
+                    * (2.0 * x856 + 5.0 * x857 - x11 * ir0.powi(3i32)
+                        - 3.0 * (x11 * x15.powi(2i32) * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x531));
+    let x894 = x10 * ir0;
+    let x895 = x139 + x140 + if11 * x119 + x186 - x310 - x312 - ie22 * x119;
+    let x896 = x142 + x173 + x187 - x307 - x308;
+    let x897 = u5 * (2.0 * x38 - 2.0 * x39);
+    let x898 = u3 * (x18 + x3 * x42 - x360) - x897;
+    let x899 = 2.0 * x35 + 2.0 * x36;
+    let x900 = 2.0 * x41 + u5 * x3 * x899 + 2.0 * (u4 * x2 * x42);
+    let x901 = 2.0 * x380 + u3 * (2.0 * x22 + 2.0 * x52 - x53 + x317 + x3 * x315)
+        - x4 * (2.0 * x255 - 2.0 * x260 + u3 * d2 * x3);
+    let x902 = x20 + x49 + x50 + x64 + x75 + x320;
+    let x903 = x401 + x410 + x411 + u3 * x902 + x2 * (x376 + u4 * x316)
+        - x3 * (x403 - x404 - x405 - u5 * (x19 + x64));
+    let x904 = 2.0 * x30 + x256 + u3 * (2.0 * x22 + 2.0 * x324) - u5 * (2.0 * x25 - x72);
+    let x905 = 2.0 * x20 + x75;
+    let x906 = 2.0 * (u5 * d2 * x3 * x5) + x431 + x434
+        + x4 * (u3 * x70 + x3 * (u5 * d1 + u5 * x70) - u4 * d2 * x2) + u3 * x905
+        - u4 * (x71 - x2 * x315);
+    let x907 = x1 * x904 - x0 * x906;
+    let x908 = 2.0 * rr - 2.0 * x38 + 2.0 * x39;
+    let x909 = x538 - x2 * (2.0 * rr - x38 + x39);
+    let x910 = u4 * x3 * x908 - u5 * x2 * x899;
+    let x911 = 2.0 * x386 + u4 * (2.0 * rr - x25 - x56 + x57 - x63 + x72 + x328);
+    let x912 = x23 + x54 + x55 + x330 - x331 - x407;
+    let x913 = 2.0 * x403 - 2.0 * x405 - x5 * (2.0 * x255 - 2.0 * x260);
+    let x914 = x3 * x911 + x2 * x913;
+    let x915 = 2.0 * x68 + u4 * (2.0 * rr - 2.0 * x25 + 2.0 * x72);
+    let x916 = x23 + x71 - x334 - x407;
+    let x917 = 2.0 * u4 + 2.0 * x394;
+    let x918 = x258 - d3 * x7 * x917 + u5 * x905;
+    let x919 = x3 * x915 - x2 * x918;
+    let x920 = x1 * x919 + u3 * x0 * x916;
+    let x921 = 2.0 * (u3 * x3 * x40) + x897;
+    let x922 = 2.0 * x571 + u5 * x899;
+    let x923 = x3 * x921 + x2 * x254;
+    let x924 = x25 + x56 - x57 + x63 - x72 - x328;
+    let x925 = 2.0 * x260 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x926 = 2.0 * x380 - u3 * x3 * x924 + x4 * x925;
+    let x927 = 2.0 * x405 + u3 * (x577 + x578 + x3 * x321) - x5 * x925;
+    let x928 = u4 * x902 + u3 * x2 * x924;
+    let x929 = x3 * x926 - x2 * x928;
+    let x930 = 2.0 * x25 - 2.0 * x72;
+    let x931 = 2.0 * x256 - x4 * x257 - u3 * x3 * x930;
+    let x932 = x5 * x257 + 2.0 * x258 + 2.0 * x589;
+    let x933 = u4 * x851 + u3 * x2 * x930;
+    let x934 = x3 * x931 - x2 * x933;
+    let x935 = x1 * x934 - x0 * x932;
+    let x936 = 2.0 * d3 + 2.0 * l3;
+    let x937 = x6 * (u4 * x936 + 2.0 * (u7 * x5 * x62)) + u3 * x3 * x4 * x7 * x936
+        + u5 * x4 * x7 * x936;
+    let x938 = 2.0 * x259 + u3 * (x34 + x14 * x62 + x199) - u5 * x5 * x7 * x936;
+    let x939 = x7 * (2.0 * x377 + u4 * x5 * x936) + u3 * x2 * x4 * x7 * x936;
+    let x940 = x3 * x937 + x2 * x939;
+    let x941 = x4 * x7 * (2.0 * u5 + 2.0 * x80) + x6 * x917;
+    let x942 = 2.0 * x203 + 2.0 * x291 - 2.0 * x292;
+    let x943 = 2.0 * u7 + 2.0 * x81 + 2.0 * x83;
+    let x944 = d3 * x3 * x941 + d3 * x2 * x7 * x943;
+    let x945 = x1 * x944 - d3 * x0 * x942;
+    let x946 = x1 * x906 + x0 * x904;
+    let x947 = x0 * x919 - u3 * x1 * x916;
+    let x948 = x0 * x944 + d3 * x1 * x942;
+    let x949 = x325 * x906 - x76 * x904;
+    let x950 = x261 - x4 * x446;
+    let x951 = x262 + x5 * x446;
+    let x952 = x3 * x85;
+    let x953 = ic11 * x950;
+    let x954 = ic31 * x951;
+    let x955 = x2 * x86 * x250;
+    let x956 = ic22 * (x2 * x4 * x86 + x952);
+    let x957 = x2 * x85 * x248;
+    let x958 = x2 * x84 * x250;
+    let x959 = x3 * x84;
+    let x960 = x2 * x4 * x111;
+    let x961 = id11 * (x261 + x952 - x4 * x460 + x960);
+    let x962 = id22 * (x952 + x960);
+    let x963 = x2 * x5 * x111;
+    let x964 = x2 * x5 + x267 - x268;
+    let x965 = u4 * x5 * (x3 - x265 - x266);
+    let x966 = u3 * (x14 * x15 - x2 * x3 * x4.powi(2i32) + x10 * x11);
+    let x967 = u7 * x3;
+    let x968 = x965 + x967 - x4 * (x123 + x124 - x125 + x966);
+    let x969 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x269) + u7 * x2 * x5;
+    let x970 = x7 * x969;
+    let x971 = u3 * x4 * x10 * x964;
+    let x972 = x264 - x472 - x6 * x968 - x970 - x971;
+    let x973 = u3 * x4 * x964;
+    let x974 = u4 * (x265 + x266);
+    let x975 = x270 + x4 * (x3 * (u4 + x122 + x466 + x973) - x974)
+        + x5 * (x123 + x124 - x125 + x448 + x966);
+    let x976 = x15 * x121;
+    let x977 = ie31 * x975;
+    let x978 = ie11 * x972;
+    let x979 = ie22 * (x976 + x2 * x4 * x120);
+    let x980 = x6 * x969;
+    let x981 = u3 * x4 * x14 * x964;
+    let x982 = ie22 * (x273 + x487 + x980 + x981 - x7 * x968);
+    let x983 = x15 * x119;
+    let x984 = ie22 * (x11 * x120 + x983);
+    let x985 = ie33 * x975;
+    let x986 = ie31 * x972;
+    let x987 = x965 + x967 - x4 * (x123 - x125 + x166 + x966);
+    let x988 = x2 * x4 * x165;
+    let x989 = if11 * (x264 - x498 - x970 - x971 - x976 - x6 * x987 - x988);
+    let x990 = if22 * (x976 + x988);
+    let x991 = x273 + x502 + x980 + x981 - x7 * x987;
+    let x992 = x11 * x165;
+    let x993 = if11
+        * (x270 + x983 + x5 * (x123 - x125 + x166 + x448 + x966)
+            - x4 * (x974 - x3 * (u4 + x122 + x493 + x973)) + x992);
+    let x994 = if22 * (x983 + x992);
+    let x995 = x965 + x967 - x4 * (x123 - x125 + x179 + x966);
+    let x996 = x2 * x4 * x178;
+    let x997 = ig11 * (x264 - x513 - x970 - x971 - x976 - x6 * x995 - x996);
+    let x998 = ig22 * (x976 + x996);
+    let x999 = x273 + x518 + x980 + x981 - x7 * x995;
+    let x1000 = x11 * x178;
+    let x1001 = ig11
+        * (x270 + x983 + x5 * (x123 - x125 + x179 + x448 + x966)
+            - x4 * (x974 - x3 * (u4 + x122 + x508 + x973)) + x1000);
+    let x1002 = ig22 * (x983 + x1000);
+    let x1003 = x3 * x98 + x278 + x279 - ic31 * x950 + ic33 * x951 + x2 * x86 * x248
+        + ic22 * (x2 * x5 * x86 + x959) + id11 * (x262 - x959 + x5 * x460 - x963)
+        + id22 * (x959 + x963) - x984 + x985 + x986 + x993 - x994 + x1001 - x1002;
+    let x1004 = u5 - x80;
+    let x1005 = ic11 * x5 * x1004;
+    let x1006 = ic31 * x4 * x1004;
+    let x1007 = u5 + u6 - x80;
+    let x1008 = id11 * (x5 * x111 - x5 * x1007);
+    let x1009 = u3 * (2.0 * x8 + 2.0 * x9 + x4.powi(2i32) * x6 * x670);
+    let x1010 = x5 * x6 * x132 - x1009 + x7 * x469;
+    let x1011 = u3 * (2.0 * (x3 * x4) - x4 * x5 * x670);
+    let x1012 = x4 * x132 - x1011;
+    let x1013 = x4 * x7 * x121;
+    let x1014 = ie11 * x1010;
+    let x1015 = ie31 * x1012;
+    let x1016 = ie22 * (x5 * x120 - x1013);
+    let x1017 = u3 * (2.0 * x12 - 2.0 * x13 - x4.powi(2i32) * x7 * x670);
+    let x1018 = ie22 * (x5 * x7 * x132 + x1017 - x6 * x469);
+    let x1019 = ie31 * x1010;
+    let x1020 = ie33 * x1012;
+    let x1021 = x5 * x165;
+    let x1022 = if22 * (x1013 - x1021);
+    let x1023 = if11 * (x5 * x6 * x170 - x1009 + x1013 + x7 * x496 - x1021);
+    let x1024 = x5 * x7 * x170 + x1017 - x6 * x496;
+    let x1025 = if11 * (x4 * x170 - x1011);
+    let x1026 = x5 * x178;
+    let x1027 = ig22 * (x1013 - x1026);
+    let x1028 = ig11 * (x5 * x6 * x183 - x1009 + x1013 + x7 * x511 - x1026);
+    let x1029 = x5 * x7 * x183 + x1017 - x6 * x511;
+    let x1030 = ig11 * (x4 * x183 - x1011);
+    let x1031 = x86 * x107 - ic22 * x4 * x86 - id22 * x4 * x111 + x297
+        + ic31 * x5 * x1004 - ic33 * x4 * x1004 + id11 * (x4 * x111 - x4 * x1007)
+        - x4 * (x7 * x141 - ie22 * (x130 - x131)) + x1019 - x1020
+        + x4 * (if22 * x237 - if11 * x237) - x1025 - x1030
+        - x4 * (x6 * x707 + x7 * (x186 - x312));
+    let x1032 = u3 * rr.powi(2i32) * md * x3;
+    let x1033 = x325 * x932 + x2 * x76 * x933 - x3 * x76 * x931;
+    let x1034 = x2 + x300 + x301;
+    let x1035 = u7 + x81 - x83 - u3 * x4 * x1034;
+    let x1036 = u3 * x5 * x1034;
+    let x1037 = ie11 * x6 * x1035;
+    let x1038 = x6 * (x143 + x144 - ie22 * x121);
+    let x1039 = ie31 * (2.0 * x82 - x134 + 2.0 * x135 - x1036);
+    let x1040 = ie22 * x7 * x1035;
+    let x1041 = x7 * (2.0 * x143 + x144 - ie11 * x121);
+    let x1042 = ie31 * x6 * x1035;
+    let x1043 = ie33 * (2.0 * x82 - x134 + x135 - x1036);
+    let x1044 = if11 * (x6 * x121 + x6 * x1035);
+    let x1045 = 2.0 * x82 - 2.0 * x134 - x1036;
+    let x1046 = x6 * ig11 * x1035;
+    let x1047 = x6 * (ig11 * x121 - x311);
+    let x1048 = 2.0 * x96 - x97 + x213 + ic22 * x84 + id22 * x84 + x6 * x141
+        + ie11 * x7 * x120 - x1042 - x1043 - ie22 * (x134 + x135) - if11 * x1045
+        - if22 * (x134 + x171) - ig11 * x1045 - ig22 * (x134 + x184);
+    let x1049 = d3 * x325 * x942 - d3 * x2 * x7 * x76 * x943 - d3 * x3 * x76 * x941;
+    let x1050 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
+    let x1051 = ie11 * (x116 - x118 - x1050);
+    let x1052 = u3 * (x3 * x4.powi(2i32) * x7 - x5 * x14);
+    let x1053 = x115 + x117 + x1052;
+    let x1054 = ie22 * x1053;
+    let x1055 = x114 - x1050;
+    let x1056 = x114 - 2.0 * x116 + 2.0 * x118 + x1050;
+    let x1057 = if11 * x1056;
+    let x1058 = ig11 * x1056;
+    let x1059 = x81 - u3 * x4 * x302;
+    let x1060 = if11 * x1059;
+    let x1061 = x113 - x1052;
+    let x1062 = ig11 * x1059;
+    let x1063 = x311 - x1062;
+    let x1064 = ig11 * x1061;
+    let x1065 = x312 - x1064;
+    let x1066 = x310 + x312 - if11 * x1061 - x1064;
+    let x1067 = x11 * x1063;
+    let x1068 = x2 * x333 * x904 - d3 * x3 * x7 * x904;
+    let x1069 = x271 + x272 - x977 - x978 - x979 - x989 - x990 - x997 - x998;
+    let x1070 = if22 * x991;
+    let x1071 = ig22 * x999;
+    let x1072 = x274 + x275 - x276 - x277 + x982 + x1070 + x1071;
+    let x1073 = x289 - x290 - x1014 + x1015 - x1016 + x1022 - x1023 + x1027 - x1028;
+    let x1074 = if22 * x1024;
+    let x1075 = ig22 * x1029;
+    let x1076 = x293 + x294 - x295 - x296 + x1018 + x1074 + x1075;
+    let x1077 = x333 * x933 + d3 * x7 * x931;
+    let x1078 = x304 - x1037 - x1038 - x1039 - x1044 - x1046 - x1047;
+    let x1079 = x1040 + x1041 + x7 * x196 * x1035;
+    let x1080 = d3 * x7 * x333 * x943 - d3.powi(2i32) * x7 * x941;
+    let x1081 = x142 + x173 + x187 - x305 + x1051 - x1057 - x1058;
+    let x1082 = if22 * x1053;
+    let x1083 = ig22 * x1053;
+    let x1084 = x139 + 2.0 * x140 - x306 - x1054 - x1082 - x1083;
+    let x1085 = x309 + x311 - x1060 - x1062;
+    let x1086 = x73 * x906 + x3 * x76 * x904;
+    let x1087 = x76 * x915 - u3 * x73 * x916;
+    let x1088 = x73 * x932 + x76 * x931;
+    let x1089 = d3 * x73 * x942 + d3 * x76 * x941;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
-    dq[2usize] = x0 * x587 + x1 * (lam_2 + lam_4) + mc * (x0 * x406 - x1 * x396)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x2) - rr * x0 * x3 * x408)
-        + me * (x0 * x456 - x1 * x436) + mf * x581 + mg * x581 + u3d * x583 + u4d * x584
-        + u5d * x585 + u7d * x586;
-    dq[3usize] = mc
-        * (x1 * (x2 * (x399 + x400 - x592) + x3 * (-(2.0 * x403) - x590))
-            + u3 * x0 * x588)
-        + md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x2 * x408)
-        + me
-            * (x1 * (x2 * (x444 + x446 + x448 - x603) + x3 * (x452 - x454 - x601))
-                + u3 * x0 * x599) + mf * x611 + mg * x611 + x0 * u3d * x613 + u4d * x614
-        + x1 * x2 * u5d * x617 + u7d * x621;
-    dq[4usize] = mc * (x1 * (x627 - x628) + x0 * x622)
-        + me * (x1 * (x640 - x641) + x0 * x633) + mf * x652 + mg * x652 + u3d * x655
-        + x1 * x2 * u4d * x660 + u5d * x662 + u7d * x664;
+    dq[2usize] = x337 * (x1 * x438 + x0 * x443)
+        + md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x374)
+        + mc * (x1 * x368 + x0 * x372) + me * (x1 * x414 + x0 * x422) - u4d * x348
+        - u5d * x349 - u7d * x351 + u3d * x347 + x1 * x542 + x0 * x541;
+    dq[3usize] = mc * (x1 * x547 - u3 * x0 * x544)
+        + md * (2.0 * (u3 * u4 * rr * x0 * x3) + rr * x1 * x2 * x374)
+        + me * (x1 * x556 + u3 * x0 * x553) + mf * x564 + mg * x564 + u4d * x565
+        - x1 * x2 * u5d * x566 + u7d * x568 - x0 * u3d * x570;
+    dq[4usize] = mc * (x1 * x576 - x0 * x574) + mf * x598 + mg * x598
+        - x1 * x2 * u4d * x566 - u5d * x599 + u7d * x601 - u3d * x349
+        + me * (x0 * x586 + x1 * x588);
     dq[5usize] = 0.0;
-    dq[6usize] = me * (x1 * (x673 - x674) + x0 * x666) + mf * x686 + mg * x686
-        + u3d * x687 + u4d * x689 + u5d * x690 + u7d * x692;
+    dq[6usize] = -(me * (x1 * x610 - x0 * x606) + mf * x622 + mg * x622 - u4d * x568
+        - u5d * x623 + u3d * x626 + u7d * x625);
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
-    dq[11usize] = mc * (x1 * x406 + x0 * x396)
-        + md * (-(2.0 * (u3 * u4 * rr * x0 * x2)) - rr * x1 * x3 * x408)
-        + me * (x1 * x456 + x0 * x436) + mf * x479 + mg * x479 + x0 * (-lam_2 - lam_4)
-        + x1 * x587 + u3d * x360 + u4d * x376 + u5d * x384 + u7d * x387;
-    dq[12usize] = mc
-        * (x0 * (x2 * (x592 - x399 - x400) + x3 * (2.0 * x403 + x590)) + u3 * x1 * x588)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x2 * x408)
-        + me
-            * (x0 * (x2 * (x603 - x444 - x446 - x448) + x3 * (x454 - x452 + x601))
-                + u3 * x1 * x599) + mf * x693 + mg * x693 + x1 * u3d * x613 + u4d * x694
-        + x0 * x2 * u5d * x695 + u7d * x697;
-    dq[13usize] = mc * (x0 * (x628 - x627) + x1 * x622)
-        + me * (x0 * (x641 - x640) + x1 * x633) + mf * x698 + mg * x698 + u3d * x699
-        + x0 * x2 * u4d * x700 + u5d * x701 + u7d * x703;
+    dq[11usize] = mc * (x1 * x372 - x0 * x368)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x374)
+        + me * (x1 * x422 - x0 * x414) + mf * x444 + mg * x444 + x1 * x541 + u4d * x338
+        + u5d * x341 - u3d * x327 - u7d * x344 - x0 * x542;
+    dq[12usize] = md * (2.0 * (u3 * u4 * rr * x1 * x3) - rr * x0 * x2 * x374)
+        + me * (u3 * x1 * x553 - x0 * x556) + mf * x627 + mg * x627 - x1 * u3d * x570
+        - u4d * x628 + x0 * x2 * u5d * x566 - u7d * x629
+        - mc * (u3 * x1 * x544 + x0 * x547);
+    dq[13usize] = -(me * (x0 * x588 - x1 * x586) + mf * x630 + mg * x630 - u3d * x631
+        - x0 * x2 * u4d * x566 + u5d * x632 - u7d * x634 + mc * (x1 * x574 + x0 * x576));
     dq[14usize] = 0.0;
-    dq[15usize] = me * (x0 * (x674 - x673) + x1 * x666) + mf * x704 + mg * x704
-        + u3d * x705 + u4d * x706 + u5d * x707 + u7d * x708;
+    dq[15usize] = -(u3d * x635 + u4d * x629 - u5d * x636 + u7d * x637
+        - me * (x1 * x606 + x0 * x610) - x337 * (x1 * x617 + x0 * x621));
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = u1d * x583 - fcl * (x0 * x3 * x566 - x1 * x200) + u2d * x360;
-    dq[21usize] = u8d * x231
+    dq[20usize] = fcl * (x1 * x192 + x0 * x3 * x195) - u2d * x327 + u1d * x347;
+    dq[21usize] = u8d * x212 + x245
         + x2
-            * (x94 * x105 - x93 * x108 + ic22 * (x481 - x109) + x4 * x801
-                + id22 * (u6d - x109 + x481)
-                + x5 * (-x728 - x729 - x730 - x731 - x735 - x736)
-                + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2))
+            * (x85 * x98 + x84 * x101 - ic22 * (x102 - x457) + x4 * x730
+                + id22 * (u6d - x102 + x457) + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2)
+                - x5 * (x652 + x653 - x654 + x655 + x665 + x666))
         + x3
-            * (x4
-                * (x112 - ic22 * x93 * x95 - id22 * x93 * x119 - x157 + x158 - x182
-                    - x195 - x494 - x495 - x501 - x533 - x534 - x548 - x565)
-                + x5 * (x110 - x111 - x121 + x496 + x497 + x505)
-                + u3 * x3 * (-x715 - x716 - x717) + x718 - x719
-                + u3 * x3 * (-x802 - 2.0 * x803))
-        + ig22 * (x16 * x561 + x19 * x778 + x16 * u9d) + if22 * (x16 * x544 + x19 * x769)
+            * (x5
+                * (x103 - ic22 * x85 * x86 - id22 * x85 * x111 + x455 + x456
+                    + id11
+                        * (x94 - u4 * x5 * x462 + u3 * (x450 - x4 * x461) + x85 * x111))
+                + x4
+                    * (x104 + ic22 * x84 * x86 + id22 * x84 * x111 - x150 + x151 - x175
+                        - x189 - x458 - x459
+                        - id11
+                            * (x95 - u3 * (x453 + x5 * x461) + u4 * x4 * x462
+                                + x84 * x111) + x491 + x492 + x507 + x525) - u3 * x3 * x659
+                - x660 + x661 - u3 * x3 * x732)
+        + ig22 * (x14 * x521 + x14 * u9d + x15 * x711) + if22 * (x14 * x503 + x15 * x702)
         + mc
-            * (x2 * (x43 * x593 - x43 * x402) + x3 * (-x709 - x43 * x591)
-                + x2 * x345 * x396 + u3 * x3 * x345 * x588)
-        + me
-            * (x2 * (x352 * x604 - x352 * x449) + x3 * (-x710 - x352 * x602)
-                + x436 * x612 + u3 * x349 * x599) + mf * x712 + mg * x712 + x10 * x524
-        + x13 * (x750 + x751 + x752 + x753) + x16 * x532
-        + x19 * (x757 + x758 + x759 - x760) + x10 * x542 + x13 * (x767 + x768)
-        + x10 * x556 + x13 * (x775 + x776) - x1 * x2 * fcl * x566 + x0 * u1d * x613
-        + x1 * u2d * x613
+            * (x2 * x42 * x368 + u3 * x3 * x42 * x544 - x3 * (x638 + x639)
+                - x2 * (x37 * x365 - x37 * x546)) + mf * x644 + mg * x644 + x10 * x482
+        + x11 * (x683 + x684 - x685 + x686) + x14 * x490
+        - x15 * (x689 + x690 - x691 + x692) + x11 * (x700 + x701) + x11 * (x708 + x709)
+        - x1 * u2d * x570
         + u3d
-            * (x10 * x161 + x13 * x225 + 2.0 * (ie22 * x16 * x19)
-                + 2.0 * (if11 * x10 * x13) + 2.0 * (if22 * x16 * x19)
-                + 2.0 * (x10 * x13 * ig11) + 2.0 * (x16 * x19 * ig22)
+            * (x10 * x154 + x11 * x206 + 2.0 * (ie22 * x14 * x15)
+                + 2.0 * (if11 * x10 * x11) + 2.0 * (if22 * x14 * x15)
+                + 2.0 * (x10 * x11 * ig11) + 2.0 * (x14 * x15 * ig22)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22
-                            + 2.0 * (rr.powi(2i32) * md) + x4.powi(2i32) * x783)
-                        + x4 * x784 - x3 * x5 * x713)
-                + x3 * (x2 * x5 * x274 + x4 * (-x163 - x164 - x390))
-                + 2.0 * (mc * x2 * x3 * x345.powi(2i32)) + 2.0 * (me * x349 * x612)
-                + 2.0 * (mf * x355 * x606) + 2.0 * (mg * x355 * x606)) + u4d * x789
-        + u5d * x791 + u7d * x794 - lam_4 * (x427 - x210 + rf * (-x795 - x796 - x797))
-        - rf * x4 * x7 * lam_5 * x800;
-    dq[22usize] = x2
-        * (x4 * x899
-            + x5
-                * (x112 - x157 + x158 - x182 - x195 - x242 - x494 - x495 - x501 - x533
-                    - x534 - x548 - x565 - x808 - x809 - x810))
-        + x3 * (x233 + x236 - x237 - x240)
-        + mc
-            * (x2 * (x46 * x405 + x43 * x626) + x3 * (-(x46 * x402) - x43 * x625)
-                + x3 * x54 * x396 + x3 * x345 * x622)
-        + me
-            * (x2 * (x380 * x455 + x352 * x639) + x3 * (-(x380 * x449) - x352 * x638)
-                + x3 * x436 * x654 + x349 * x633) + mf * x804 + mg * x804
-        + x13 * (x834 + x835 + x836 + x837 + x838)
-        + x19 * (x247 + x842 + x843 - x844 - x845) + x13 * (x858 + x859)
-        + if22 * x19 * x860 + x13 * (x872 + x873) + x19 * ig22 * x877
-        - fcl * (x0 * (x201 - x202) + x1 * x3 * (-x198 - x199)) + u1d * x655 + u2d * x699
-        + u3d
-            * (x2
-                * (x4
-                    * (x882 - x391 + x885 + x6 * (-x159 - x160 - 2.0 * x183 - 2.0 * x196)
-                        + x7 * (2.0 * x162 + 2.0 * x184 + 2.0 * x197) + x2 * x5 * x783)
-                    + x5 * (-x163 - x164 - x390 - x883))
-                + mc * (2.0 * (x43 * x46) + 2.0 * (x3.powi(2i32) * x54 * x345))
-                + me * (2.0 * (x3 * x349 * x654) + 2.0 * (x352 * x380)) + mf * x881
-                + mg * x881 + x2 * x13 * x884) + u4d * x888 + u5d * x892 + u7d * x895
-        + x2 * x4 * x7 * u8d * x204
-        - lam_4
-            * (x4 * (rf * x7 * (x2 * (x896 - x799) + x3 * x20 * ir0) + x3 * x76) - x39)
-        - lam_5
-            * (x29 + x79 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x898 + x5 * x20 * ir0));
+                            + 2.0 * (rr.powi(2i32) * md) - x4.powi(2i32) * x715)
+                        + x4 * x716 + x3 * x5 * x248)
+                + x3 * (x2 * x5 * x248 - x4 * (x156 + x157 - x352))
+                + 2.0 * (mc * x2 * x3 * x42.powi(2i32)) - 2.0 * (me * x318 * x569)
+                - x557 * (2.0 * (mf * x325) + 2.0 * (mg * x325))) - u4d * x720
+        + u5d * x722 + u7d * x724 - rf * x4 * x7 * lam_5 * x729 - x0 * u1d * x570
+        - me
+            * (u3 * x318 * x553 + x414 * x569 + x3 * (x640 - x641)
+                + x2 * (x321 * x393 - x321 * x555)) - x10 * x501 - x10 * x516
+        - lam_4 * (x23 - x407 - rf * (x540 - x725 - x726));
+    dq[22usize] = -(x3 * (x218 + x219 - x220 + x221)
+        - x2
+            * (x5
+                * (x104 - x150 + x151 - x175 - x189 + x215 - 2.0 * x458 - x459 + x491
+                    + x492 + x507 + x525 + x740) - x4 * x820)
+        - mc
+            * (x2 * (x40 * x371 + x37 * x575) + x3 * x37 * x368 + x3 * x42 * x574
+                - x3 * (x733 + x734))
+        - me
+            * (x3 * x321 * x414 - x318 * x586 - x3 * (x735 + x736)
+                - x2 * (x339 * x421 + x321 * x587)) - mf * x739 - mg * x739
+        - x11 * (x758 + x759 - x760 + x761 - x762)
+        + x15 * (x224 + x766 + x767 - x768 - x769) + if22 * x15 * x783
+        + x15 * ig22 * x799 + fcl * (x0 * (x193 - x194) - x1 * x3 * x192) - u2d * x631
+        - u3d
+            * (mc * (2.0 * (x37 * x40) + 2.0 * (x3.powi(2i32) * x37 * x42))
+                + me * (2.0 * (x3 * x318 * x321) + 2.0 * (x321 * x339)) + mf * x803
+                + mg * x803 - x2 * x11 * x161
+                - x2
+                    * (x4
+                        * (x353 + x804 + x806
+                            - x7 * (2.0 * x155 + 2.0 * x177 + 2.0 * x191)
+                            + x2 * x5 * x715
+                            + x6 * (x152 + x153 + 2.0 * x176 + 2.0 * x190))
+                        + x5 * (x156 + x157 - x352 - x805))) - u4d * x809 - u5d * x811
+        + u7d * x815 - x2 * x4 * x7 * u8d * x196
+        - lam_4 * (x33 + x4 * (rf * x7 * (x3 * x15 * ir0 - x2 * x729) + x816)) + x821
+        + x11 * (x781 + x782) + x11 * (x794 + x795)
+        + lam_5
+            * (x25 - x72 - rf * x7 * (x5 * x15 * ir0 - x2 * x4.powi(2i32) * x7 * x818)));
     dq[23usize] = 0.0;
-    dq[24usize] = u8d * x271 + x2 * x4 * x955
-        + ig22 * (x37 * x561 + x19 * x938 + u9d * x37) + if22 * (x37 * x544 + x19 * x927)
-        + me
-            * (x2 * (x4 * x7 * x377 * x455 + x352 * x672)
-                + x3 * (-(x4 * x7 * x377 * x449) - x352 * x670) + x216 * x436
-                + x349 * x666) + mf * x900 + mg * x900 + x19 * x524
-        + x13 * (x259 - x260 + x913 + x914) + x37 * x532
-        + x19 * (x261 - x153 - x262 + x916) + x19 * x542 + x13 * (x926 - x266)
-        + x19 * x556 + x13 * (x935 - x268) + u1d * x687 + u2d * x705
-        + u3d
-            * (x19 * x161 + ie11 * x13 * x19 + 2.0 * (ie22 * x19 * x37)
-                + ie31 * x2 * x4 * x19 + 2.0 * (if11 * x13 * x19)
-                + 2.0 * (if22 * x19 * x37) + 2.0 * (x13 * x19 * ig11)
-                + 2.0 * (x19 * ig22 * x37)
-                + d3 * x375 * (-(2.0 * (x16 * x355)) - 2.0 * (x4 * x7 * x358))
-                + me * (2.0 * (x216 * x349) + 2.0 * (x4 * x7 * x352 * x377)))
-        + u4d * x945 + u5d * x946 + u7d * x947
-        - lam_4 * (rf * (-x948 - x949 - x950) - x40) - x4 * lam_5 * x954;
+    dq[24usize] = -(u8d * x244
+        - me
+            * (x3 * (x4 * x7 * x62 * x393 + x822) + x200 * x414 - x318 * x606
+                - x2 * (x321 * x609 - x4 * x7 * x62 * x421)) - mf * x823 - mg * x823
+        - x15 * x482 + x11 * (x149 - x227 - x228 - x824) + x11 * x490
+        + x15 * (x146 - x229 + x230 - x825) + u2d * x635
+        - u3d
+            * (x15 * x154 + ie11 * x11 * x15 - 2.0 * (ie22 * x11 * x15)
+                + ie31 * x2 * x4 * x15 + 2.0 * (if11 * x11 * x15)
+                - 2.0 * (if22 * x11 * x15) + 2.0 * (x11 * x15 * ig11)
+                - 2.0 * (x11 * x15 * ig22)
+                + d3 * x337 * (2.0 * (x14 * x325) - 2.0 * (x4 * x7 * x76))
+                + me * (2.0 * (x200 * x318) - 2.0 * (x4 * x7 * x62 * x321))) + u5d * x852
+        - u7d * x853 - lam_4 * (x34 + rf * (x534 + x854 + x855)) + u1d * x626
+        + x15 * x501 - x11 * (x236 + x832) + x15 * x516 - x11 * (x241 + x839)
+        - u4d * x850 - x4 * lam_5 * x859 + if22 * (x11 * x503 - x15 * x834)
+        + ig22 * (x11 * x521 + x11 * u9d - x15 * x842) + x2 * x4 * x860);
     dq[25usize] = 0.0;
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = x1 * x2 * fcl * x203 + u1d * x584 + u2d * x376;
-    dq[30usize] = x0 * x3 * fcl * x203
-        + x4
-            * (x728 + x729 + x730 + x731 + x735 + x736 + x6 * x960
-                + x7 * (x760 - x757 - x758 - x759 - x961 - x962))
-        + g * (x2 * x374 - me * (x366 - x365) - mf * x388 - mg * x388) + x5 * x801
-        + mc * x48 * x593
+    dq[29usize] = x245 - u1d * x348 + u2d * x338;
+    dq[30usize] = x0 * x3 * fcl * x195 - g * (x2 * x336 - me * x332 - x335 * x337)
+        - x337 * (x333 * x562 + d3 * x7 * x559) + mc * x42 * x546
         + rr * md
             * (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32))
-                + rr * x2.powi(2i32) * x408 - rr * x3.powi(2i32) * x408)
-        + me * (x364 * x604 + x7 * x70 * x602) + mf * x956 + mg * x956 + u1d * x614
-        + u2d * x694 + u3d * x789
-        - lam_1
-            * (x210 + x2 * x572
-                + rf
-                    * (x795 + 2.0 * x796 + 3.0 * x797 + x897
-                        + x16.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x36 * ir0.powi(3i32)) + x957
-                        + x958
-                        + 3.0
-                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        - lam_5
-            * (x2 * (rf * x5 * x7 * x800 - x30 - rf * x6 * x20 * ir0)
-                - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x29 - rr - x5 * (d1 + x31 - x32) - rf * x6 * x959));
-    dq[31usize] = x5 * x899 - x272
-        + x4
-            * (x157 - x112 - x158 + x182 + x195 + x242 + x494 + x495 + x501 + x533 + x534
-                + x548 + x565 + x808 + x809 + x810 + x6 * x969
-                + x7 * (x844 - x247 - x842 - x843 + x845 - x970 - x971)) + g * x3 * x660
-        + mc * (x709 + x48 * x626) + me * (x710 + x364 * x639 + x7 * x70 * x638)
-        + mf * x963 + mg * x963 + x1 * x2 * u1d * x660 + x0 * x2 * u2d * x700
-        + u3d * x888
-        + u4d
-            * (2.0 * (mc * x43 * x48)
+                - rr * x2.powi(2i32) * x374 + rr * x3.powi(2i32) * x374)
+        + me * (x329 * x555 + x7 * x62 * x550) + u1d * x565 - u2d * x628 - u3d * x720
+        + lam_5
+            * (rf * x14 * x15 * ir0.powi(3i32) + x2 * (x26 - rf * x6 * x15 * ir0 - x862)
+                + x3 * (rr - x25 + x32 - rf * x6 * x729))
+        + lam_1
+            * (x23 - x407
+                - rf
+                    * (2.0 * x540 - 2.0 * x725 - 5.0 * x726 - x817
+                        + x14.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x14.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32)) + x861
+                        - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
+        + x5 * x730
+        + x4 * (x652 + x653 - x654 + x655 + x665 + x666 + x7 * x866 + x6 * x863);
+    dq[31usize] = -(x246 - mc * (x638 + x42 * x575) + x874 - x875 - u3d * x809
+        - u4d
+            * (2.0 * (mc * x37 * x42)
                 + x4
-                    * (2.0 * x116 + x117 + x169 + x170 - x273
-                        + x5
-                            * (x7.powi(2i32) * (-(2.0 * ie22) - 2.0 * if22 - 2.0 * ig22)
-                                + if11 * x964 + ig11 * x964) + x6 * (x278 - x277))
-                + x5 * (x275 - x113 - 2.0 * x114 - x279 + ie33 * x4 - x6 * x168)
-                + 2.0 * (me * x352 * x364) + 2.0 * (mf * x358 * x369)
-                + 2.0 * (mg * x358 * x369)) + u5d * x965 + u7d * x966
-        + x5 * x7 * u8d * x204 - x972
-        - lam_5
-            * (x2
-                * (x26 + x4 * (d1 + x31 + rf * x7 * (x2 * x5 * x7 * x898 - x23))
-                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x968);
+                    * (2.0 * x108 + x109 + x162 + x163 - x247 - x6 * (x251 - x252)
+                        - x5
+                            * (if11 * x867 + ig11 * x867
+                                + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22)))
+                + 2.0 * (me * x321 * x329) + 2.0 * (mf * x76 * x333)
+                + 2.0 * (mg * x76 * x333)
+                - x5 * (x105 + 2.0 * x106 - x249 + x253 - ie33 * x4 + x6 * x161))
+        + u5d * x868 + u7d * x869 + x876 - x5 * x7 * u8d * x196
+        + me * (x641 + x329 * x587 - x7 * x62 * x580)
+        + lam_5
+            * (rf * x2 * x3 * x4 * x6 * x7 * x818
+                + x2
+                    * (x20 + x4 * (d1 + x27 + rf * x7 * (x530 + x2 * x5 * x7 * x818))
+                        - rf * x4 * x7 * x15 * ir0.powi(3i32)))
+        + x337 * (x642 + x333 * x596 - d3 * x7 * x593) + g * x3 * x566
+        + x4
+            * (x104 - x150 + x151 - x175 - x189 + x215 - 2.0 * x458 - x459 + x491 + x492
+                + x507 + x525 + x740 - x6 * x870 - x7 * x873) + x5 * x820);
     dq[32usize] = 0.0;
-    dq[33usize] = x4
+    dq[33usize] = -(x4
         * (x6
-            * (x156 - x155 + x259 - x260 - x266 - x268 - x531 - x570 + x913 + x914 + x926
-                + x935 + x978)
-            + x7
-                * (x154 + x181 + x194 - x261 + x262 - x522 - x523 - x541 - x555 - x916
-                    - x979 - x980))
-        + g * (d3 * x16 * x571 - me * (x385 + x3 * x5 * x7 * x377)) + x5 * x955
-        + me * (x5 * x7 * x377 * x455 + x364 * x672 + x6 * x70 * x449 + x7 * x70 * x670)
-        + mf * x973 + mg * x973 + u1d * x689 + u2d * x706 + u3d * x945
+            * (x148 - x227 - x228 - x236 - x241 + x489 + x529 + x819 - x824 - x832
+                - x839) - x7 * x884) + g * (d3 * x14 * x337 - me * x342) + x5 * x860
+        + me * (x329 * x609 - x6 * x62 * x393 + x7 * x62 * x605 - x5 * x7 * x62 * x421)
+        + mf * x877 + mg * x877 - x885 + x886
         + u4d
             * (x4 * x7
-                * (x4 * x6
-                    * (2.0 * ie22 - ie11 - 2.0 * if11 + 2.0 * if22 - 2.0 * ig11
-                        + 2.0 * ig22) - x166 - 2.0 * x167)
-                + d3 * x7 * x375 * (2.0 * x31 - 2.0 * (x5 * x369))
-                + me
-                    * (2.0 * (x5 * x7 * x364 * x377) + 2.0 * (x6 * x7 * x70.powi(2i32))))
-        + u5d * x974 + u7d * x975 + x4 * x6 * u8d * x394 - x981
-        - lam_5
-            * (x2 * x5 * x954 - rf * x19 * x37 * ir0.powi(3i32)
-                - x3 * (x31 + rf * (x6 * x976 - x977)));
+                * (x159 + 2.0 * x160
+                    + x4 * x6
+                        * (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11
+                            - 2.0 * ig22))
+                + me * (2.0 * (x5 * x7 * x62 * x329) - 2.0 * (x6 * x7 * x62.powi(2i32)))
+                - d3 * x7 * x337 * (2.0 * x27 - 2.0 * (x5 * x333))) - u5d * x878
+        + u7d * x879 + x887
+        + lam_5
+            * (rf * x11 * x15 * ir0.powi(3i32) - x2 * x5 * x859
+                - x3 * (x27 + rf * (x880 + x881))) + x4 * x6 * u8d * x196 - u3d * x850);
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = u1d * x585 - fcl * (d5 * (x0 * x4 - x1 * x3 * x5) - d4 * x50)
-        + u2d * x384;
-    dq[39usize] = x718 - x272 - x719 - x972 + u3 * x3 * (-x715 - x716 - x717 - x802)
-        + g * (x3 * x571 * x984 - mc * x3 * x43 - me * x3 * x983)
-        + x6 * (x757 + x758 + x759 - x760 + x961 + x962) + x7 * x960
-        + mc * (u3 * x46 * x588 + x54 * x591) + me * (u3 * x380 * x599 + x382 * x602)
-        + mf * x982 + mg * x982 + x1 * x2 * u1d * x617 + x0 * x2 * u2d * x695
-        + u3d * x791
-        - lam_4 * (rf * (x2 * x16 * x19 * ir0.powi(3i32) - x576) + rf * x5 * x7 * x959)
-        - lam_5 * (x2 * (x26 - x4 * x38) - rf * x3 * x4 * x7 * x959);
-    dq[40usize] = x233 + x236 - x237 - x240 - fcl * (d5 * (x52 - x51) - d4 * x49)
-        + g * (x2 * x212 * x571 - mc * x2 * x211 - me * x2 * x661)
-        + x6 * (x247 + x842 + x843 - x844 - x845 + x970 + x971) + x7 * x969
-        + mc * (x54 * x396 + x46 * x622 + x54 * x625 + x211 * x402)
-        + me * (x380 * x633 + x382 * x436 + x382 * x638 + x449 * x661) + mf * x985
-        + mg * x985 + u1d * x662 + u2d * x701 + u3d * x892 + u4d * x965
-        + u5d
-            * (mc * (2.0 * x280 + 2.0 * (x54 * x211)) + mf * x282 + mg * x282
-                + me * (2.0 * x889 + 2.0 * (x382 * x661))) + me * x5 * x7 * u7d * x986
+    dq[38usize] = -(fcl * (d5 * (x0 * x4 - x1 * x3 * x5) - d4 * x44) + x821
+        - u2d * x341);
+    dq[39usize] = -(x246 + x660 - x661 + x874 - x875 + x876 + u3 * x3 * x889
+        + g * (x3 * x76 * x337 + mc * x3 * x37 + me * x3 * x321) + x6 * x866 - mf * x888
+        - mg * x888 - u3d * x722
+        + lam_5 * (x2 * (x20 + x4 * x31) + rf * x3 * x4 * x7 * x729)
+        + mc * (x639 + u3 * x40 * x544) + me * (x640 - u3 * x339 * x553)
+        - lam_4 * (x862 + rf * (x532 - x2 * x14 * x15 * ir0.powi(3i32))) - x7 * x863);
+    dq[40usize] = -(x218 + x219 - x220 + x221 - fcl * (d5 * x45 + d4 * x43) + x6 * x873
+        + x337 * (x737 + x738 - x73 * x595 - x76 * x438) + u1d * x599 + u2d * x632
+        - u3d * x811 + u4d * x868
         - x2 * lam_1
-            * (x368 - x29
+            * (x25 - x72
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x897 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x5 * x967))
+                        * (2.0 * x17 + 5.0 * x817 - ir0.powi(3i32)
+                            - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) + x5 * x531))
         - lam_4
-            * (x4 * (x32 - d1 - x31 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x987 - d2)) - x3 * lam_5 * (x5 * x38 + x4 * (d2 - x987));
+            * (x4 * (d1 + x27 + x28 - rf * x2.powi(2i32) * x7 * x15 * ir0.powi(3i32))
+                + x5 * x890) + mc * (x733 + x734 - x37 * x368 + x40 * x574)
+        + me * (x735 + x736 - x339 * x586 - x321 * x414) - x3 * lam_5 * (x32 - x4 * x890)
+        - x7 * x870 - g * (mc * x2 * x40 + me * x2 * x339 + x2 * x73 * x337));
     dq[41usize] = 0.0;
-    dq[42usize] = x7
-        * (x156 - x155 + x259 - x260 - x266 - x268 - x531 - x570 + x913 + x914 + x926
-            + x935 + x978 + d3 * g * x2 * x4 * x571)
-        + x6
-            * (x261 - x154 - x181 - x194 - x262 + x522 + x523 + x541 + x555 + x916 + x979
-                + x980)
-        + me
-            * (x7 * x70 * (x5 * x436 + x4 * x449) + x380 * x666 + x382 * x670
-                - g * x2 * x4 * x7 * x70) + mf * x988 + mg * x988 + u1d * x690
-        + u2d * x707 + u3d * x946 + u4d * x974
-        + u5d
+    dq[42usize] = -(x7
+        * (x148 - x227 - x228 - x236 - x241 + x489 + x529 + x819 - x824 - x832 - x839
+            + d3 * g * x2 * x4 * x337) + x6 * x884 + mf * x891 + mg * x891 - u1d * x623
+        - u2d * x636 + u3d * x852 - u4d * x878
+        - u5d
             * (x6 * x7
                 * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11
-                    - 2.0 * ig22) + d3 * x7 * x375 * (2.0 * x893 + 2.0 * (x4 * x83))
-                + me * x7 * x70 * (2.0 * (x5 * x380) + 2.0 * (x4 * x382))) + u7d * x989
-        + x7 * u8d * x394 - x991
-        - lam_4 * (rf * x2 * x19 * x37 * ir0.powi(3i32) + x5 * x990)
-        + x3 * x4 * lam_5 * x990;
+                    - 2.0 * ig22)
+                + me * x7 * x62 * (2.0 * (x5 * x339) - 2.0 * (x4 * x321))
+                - d3 * x7 * x337 * (2.0 * x812 - 2.0 * x813)) - u7d * x892
+        + x7 * u8d * x196 + x893
+        - lam_4 * (rf * x2 * x11 * x15 * ir0.powi(3i32) - x5 * x859)
+        - x3 * x4 * lam_5 * x859
+        - me
+            * (x822 - x7 * x62 * (x5 * x414 - x4 * x393) + x339 * x606
+                - g * x2 * x4 * x7 * x62));
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
     dq[46usize] = 0.0;
     dq[47usize] = 0.0;
-    dq[48usize] = id22 * (x2 * u3d - u3 * x3 * x98);
+    dq[48usize] = -(id22 * (u3 * x3 * x89 - x2 * u3d));
     dq[49usize] = 0.0;
     dq[50usize] = 0.0;
     dq[51usize] = 0.0;
@@ -4476,206 +4114,198 @@ pub fn dynamics_jacobian(
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
-    dq[56usize] = u1d * x586 + u2d * x387;
-    dq[57usize] = x763 + x764 - x765 + x773 + x782 - x981
-        + u3 * (x761 - x762 + x771 + x772 + x780 + x781)
-        + g * (d3 * (-(mf * x16) - x16 * mg) - me * x16 * x70)
-        + d3 * x375 * (x7 * (x5 * x608 - u3 * x4 * x605) + x6 * x610)
-        + me * (x7 * (x5 * x70 * x602 - u3 * x4 * x70 * x599) + x6 * x70 * x604)
-        + u1d * x621 + u2d * x697 + u3d * x794
-        - rf * x4 * lam_4 * (x6 * x800 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32))
-        - lam_5
-            * (d3 * x20
+    dq[56usize] = -(u1d * x351 + u2d * x344);
+    dq[57usize] = x695 - x696 - x697 + x705 + x714 + x885 - x886 - x887
+        + u3 * (x693 - x694 - x703 + x704 - x712 + x713)
+        - me * (x7 * (u3 * x4 * x62 * x553 - x5 * x62 * x550) - x6 * x62 * x555)
+        + u3d * x724
+        + lam_5
+            * (d3 * x15
                 + rf
-                    * (-(x20 * x37 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
-                        - x10 * x36 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
-    dq[58usize] = x847 + x848 - x849 - x991 + x7 * x94 * x993 + x6 * x232 * x994
-        + g * x2 * x4 * x7 * (d3 * x571 - me * x70)
-        + d3 * x375
-            * (x7 * (x4 * (x468 - x471 - x642) + x5 * (x462 + x464 + x645 + x646 - x647))
-                + x6 * x649) + if11 * (x861 - x830 + x862) + ig11 * (x878 - x830 + x879)
-        + me
-            * (x7 * (x4 * (x70 * x449 - x70 * x633) + x5 * (x70 * x638 + x70 * x436))
-                + x6 * x70 * x639) + u1d * x664 + u2d * x703 + u3d * x895 + u4d * x966
-        + me * x5 * x7 * u5d * x986
+                    * (x11 * x15 * ir0 + x5 * x14 * x15 * ir0.powi(3i32)
+                        - x10 * x14 * ir0 - x10 * x14 * x15.powi(2i32) * ir0.powi(3i32)))
+        - rf * x4 * lam_4 * (x6 * x729 - x2 * ir0 - x3 * x14 * x15 * ir0.powi(3i32))
+        - d3 * x337 * (x7 * (u3 * x4 * x560 + x5 * x559) + x6 * x562)
+        - g * (me * x14 * x62 + d3 * (mf * x14 + x14 * mg));
+    dq[58usize] = x771 + x772 + x773 - x893
+        - me
+            * (x7 * (x4 * (x62 * x586 - x62 * x393) + x5 * (x62 * x414 - x62 * x580))
+                + x6 * x62 * x587) + u1d * x601 + u2d * x634 - u3d * x815 - u4d * x869
         - lam_4
             * (d3 * x5 * x7
                 + rf
-                    * (x5 * (x576 + x577)
-                        + x2 * x4.powi(2i32) * x7
-                            * (x6 * x898 - x3 * x19 * ir0.powi(3i32))))
-        - x4 * lam_5
-            * (rf
-                * (x2 * x7
-                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
-                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
-                - x78);
+                    * (x2 * x4.powi(2i32) * x7 * (x6 * x818 - x3 * x15 * ir0.powi(3i32))
+                        + x5 * (x532 - x533)))
+        + x4 * lam_5
+            * (x71
+                + rf
+                    * (x17
+                        + x2 * x7
+                            * (x5 * x15 * ir0.powi(3i32) - x894
+                                - x10 * x15.powi(2i32) * ir0.powi(3i32))
+                        - x3 * x6 * x15 * ir0)) + if11 * (x94 - x784 - x785)
+        + ig11 * (x94 - x800 - x801)
+        - d3 * x337
+            * (x6 * x596 - x7 * (x4 * (x425 - x428 + x594) + x5 * (x437 + x591 + x592)))
+        - g * x2 * x4 * x7 * (d3 * x337 + me * x62) - x6 * x85 * x896 - x7 * x85 * x895;
     dq[59usize] = 0.0;
-    dq[60usize] = x918 - x263 - x264 + x919 + x920 + x929 + x930 + x940 + x941
-        + g * (d3 * (-(mf * x37) - mg * x37) - me * x37 * x70)
-        + d3 * x375
-            * (x6 * (x5 * x473 - x4 * x466 + x681 + x682)
-                + x7 * (x81 - x475 - x476 + x5 * x680 - x4 * x676))
-        + me
-            * (x6 * (x5 * x70 * x449 - x4 * x70 * x436 + x70 * x672)
-                + x7 * (x5 * x70 * x670 - x70 * x455 - x4 * x70 * x666)) + u1d * x692
-        + u2d * x708 + u3d * x947 + u4d * x975 + u5d * x989
+    dq[60usize] = -(x231 - x232 - x827 - x828 + x836 - x837 + x844 - x845
+        - g * (d3 * (mf * x11 + x11 * mg) + me * x11 * x62)
+        - d3 * x337
+            * (x6 * (x4 * x438 + x5 * x430 - x618 - x619)
+                + x7 * (x74 - x440 - x441 - x4 * x617 - x5 * x614))
+        - me
+            * (x6 * (x4 * x62 * x414 + x5 * x62 * x393 - x62 * x609)
+                - x7 * (x4 * x62 * x606 + x5 * x62 * x605 - x62 * x421)) + u2d * x637
+        - u3d * x853 + u4d * x879 - u5d * x892
         - lam_1
-            * (x210
-                + rf
-                    * (x795 + x897 + x957 + x958 + x37.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x37.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x37 * ir0)
-                        + 3.0 * (x19 * x20 * x37.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x37 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x37.powi(2i32) * ir0.powi(5i32))))
-        - x4 * lam_4 * (rf * (x977 + x6 * x953 - x3 * x19 * x37 * ir0.powi(3i32)) - x31)
+            * (x23
+                - rf
+                    * (2.0 * x540 - x817 + x861 + x11.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x11.powi(2i32) * ir0)))
+        - x4 * lam_4 * (x27 + rf * (x880 + x881 - x3 * x11 * x15 * ir0.powi(3i32)))
         - lam_5
-            * (d3 * x214
-                + rf
-                    * (-(x16 * x20 * ir0) - x5 * x19 * x37 * ir0.powi(3i32)
-                        - x10 * x13 * ir0 - x10 * x19 * x20 * x37 * ir0.powi(3i32)));
+            * (x22
+                - rf
+                    * (x14 * x15 * ir0 + x5 * x11 * x15 * ir0.powi(3i32)
+                        - x10 * x11 * ir0 - x10 * x11 * x15.powi(2i32) * ir0.powi(3i32)))
+        + u1d * x625);
     dq[61usize] = 0.0;
     dq[62usize] = 0.0;
     dq[63usize] = 0.0;
     dq[64usize] = 0.0;
     dq[65usize] = 0.0;
-    dq[66usize] = u3d * x231 + x961 + x962
-        + rf
-            * (lam_4 * (-x23 - x16.powi(2i32) * x19 * ir0.powi(3i32))
-                - x4 * x7 * x16 * x19 * lam_5 * ir0.powi(3i32));
-    dq[67usize] = x970 + x971
+    dq[66usize] = u3d * x212 + x864 + x865
+        - rf
+            * (x4 * x7 * x14 * x15 * lam_5 * ir0.powi(3i32)
+                - lam_4 * (x530 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
+    dq[67usize] = -(x871 + x872
         + rf * x7
             * (x4
                 * (x2
-                    * (-(x16 * x19 * lam_4 * ir0.powi(3i32))
-                        - x4 * x7 * x19 * lam_5 * ir0.powi(3i32)) + x3 * lam_4 * ir0)
-                + x5 * lam_5 * ir0) + x2 * x4 * x7 * u3d * x204 + x5 * x7 * u4d * x204;
+                    * (x14 * x15 * lam_4 * ir0.powi(3i32)
+                        + x4 * x7 * x15 * lam_5 * ir0.powi(3i32)) - x3 * lam_4 * ir0)
+                - x5 * lam_5 * ir0) - x2 * x4 * x7 * u3d * x196 - x5 * x7 * u4d * x196);
     dq[68usize] = 0.0;
-    dq[69usize] = u3d * x271 + x979 + x980
+    dq[69usize] = -(u3d * x244 - x882 - x883
         + rf
-            * (x4 * lam_5 * (-(x6 * ir0) - x7 * x19 * x37 * ir0.powi(3i32))
-                + lam_4 * (-(x214 * ir0) - x16 * x19 * x37 * ir0.powi(3i32)))
-        + x4 * x6 * u4d * x394 + x7 * u5d * x394;
+            * (x4 * lam_5 * (x6 * ir0 - x7 * x11 * x15 * ir0.powi(3i32))
+                - lam_4 * (x894 + x11 * x14 * x15 * ir0.powi(3i32))) + x7 * u5d * x196
+        + x4 * x6 * u4d * x196);
     dq[70usize] = 0.0;
     dq[71usize] = 0.0;
     dq[72usize] = 0.0;
     dq[73usize] = 0.0;
     dq[74usize] = 0.0;
-    dq[75usize] = ig22 * (x756 + x777 + x16 * u3d);
-    dq[76usize] = ig22 * (x840 + x874 + x875 + x876 + x7 * (x2 * x4 * u3d + x5 * u4d));
+    dq[75usize] = ig22 * (x688 - x710 + x14 * u3d);
+    dq[76usize] = -(ig22
+        * (x764 + x796 - x797 - x798 - x7 * (x2 * x4 * u3d + x5 * u4d)));
     dq[77usize] = 0.0;
-    dq[78usize] = ig22
-        * (x144 - x4 * x6 * u4d - x7 * u5d + x915 + x936 + x937 + u3d * x37);
+    dq[78usize] = -(ig22
+        * (x11 * u3d + x4 * x6 * u4d + x7 * u5d - x137 + x833 + x840 + x841));
     dq[79usize] = 0.0;
     dq[80usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x0 * x996 - x1 * x997)
-        + rr * md * (2.0 * (u3 * x1 * x3) - 2.0 * (u4 * x0 * x2))
-        + me * (x0 * x998 - x1 * x999) + mf * x1002 + mg * x1002;
-    du[3usize] = mc * (x1 * (x1006 - x1007) + u3 * x0 * x1003)
-        + rr * md * (2.0 * (u4 * x1 * x3) - 2.0 * (u3 * x0 * x2))
-        + me * (x1 * (x1011 - x1012) + u3 * x0 * x1008) + mf * x1018 + mg * x1018;
-    du[4usize] = mc * (x1 * (x1021 - x1022) + x0 * x1019)
-        + me * (x1 * (x1028 - x1029) + x0 * x1024) + mf * x1036 + mg * x1036;
+    du[2usize] = mc * (x1 * x898 - x0 * x900)
+        - rr * md * (2.0 * (u4 * x0 * x2) - 2.0 * (u3 * x1 * x3))
+        + me * (x1 * x901 - x0 * x903) + mf * x907 + mg * x907;
+    du[3usize] = mc * (x1 * x910 + u3 * x0 * x909)
+        - rr * md * (2.0 * (u3 * x0 * x2) - 2.0 * (u4 * x1 * x3))
+        + me * (x1 * x914 + u3 * x0 * x912) + mf * x920 + mg * x920;
+    du[4usize] = -(mc * (x1 * x923 + x0 * x922) - me * (x1 * x929 - x0 * x927)
+        - mf * x935 - mg * x935);
     du[5usize] = 0.0;
-    du[6usize] = me * (x1 * (x1042 - x1043) + x0 * x1038) + mf * x1049 + mg * x1049;
+    du[6usize] = me * (x1 * x940 - x0 * x938) + mf * x945 + mg * x945;
     du[7usize] = 0.0;
     du[8usize] = 0.0;
     du[9usize] = 0.0;
     du[10usize] = 0.0;
-    du[11usize] = mc * (x1 * x996 + x0 * x997)
-        + rr * md * (-(2.0 * (u4 * x1 * x2)) - 2.0 * (u3 * x0 * x3))
-        + me * (x1 * x998 + x0 * x999) + mf * x1050 + mg * x1050;
-    du[12usize] = mc * (x0 * (x1007 - x1006) + u3 * x1 * x1003)
-        + rr * md * (-(2.0 * (u3 * x1 * x2)) - 2.0 * (u4 * x0 * x3))
-        + me * (x0 * (x1012 - x1011) + u3 * x1 * x1008) + mf * x1051 + mg * x1051;
-    du[13usize] = mc * (x0 * (x1022 - x1021) + x1 * x1019)
-        + me * (x0 * (x1029 - x1028) + x1 * x1024) + mf * x1052 + mg * x1052;
+    du[11usize] = -(mc * (x1 * x900 + x0 * x898)
+        + rr * md * (2.0 * (u4 * x1 * x2) + 2.0 * (u3 * x0 * x3))
+        + me * (x1 * x903 + x0 * x901) + mf * x946 + mg * x946);
+    du[12usize] = mc * (u3 * x1 * x909 - x0 * x910)
+        - rr * md * (2.0 * (u3 * x1 * x2) + 2.0 * (u4 * x0 * x3))
+        - me * (x0 * x914 - u3 * x1 * x912) - mf * x947 - mg * x947;
+    du[13usize] = mc * (x0 * x923 - x1 * x922) - me * (x1 * x927 + x0 * x929)
+        - x337 * (x1 * x932 + x0 * x934);
     du[14usize] = 0.0;
-    du[15usize] = me * (x0 * (x1043 - x1042) + x1 * x1038) + mf * x1053 + mg * x1053;
+    du[15usize] = -(me * (x0 * x940 + x1 * x938) + mf * x948 + mg * x948);
     du[16usize] = 0.0;
     du[17usize] = 0.0;
     du[18usize] = 0.0;
     du[19usize] = 0.0;
     du[20usize] = x2
-        * (x4 * x1106 + x3 * (x802 + 2.0 * x803)
-            + x5 * (-x293 - x1061 - x1062 - x1063 - x1064 - x1067 - x1068))
-        + mc * (x3 * x345 * x996 + x43 * x997) + me * (x349 * x998 + x352 * x999)
-        + mf * x1054 + mg * x1054 + x3 * (x2 * (x715 + x716 + x717) + x1055 - x1056)
-        + x13 * (x300 + x301 + x1081 + x1082 + x1083)
-        + x19 * (x303 + x304 - x305 - x306 + x1087) + x13 * (x1093 + x1094)
-        + if22 * x19 * x1095 + x13 * (x1100 + x1101) + x19 * ig22 * x1102;
+        * (x3 * x732 - x5 * (x263 + x953 - x954 - x955 - x956 + x961 - x962)
+            - x4 * x1003) + mc * (x3 * x42 * x900 - x37 * x898)
+        + me * (x318 * x903 - x321 * x901) + mf * x949 + mg * x949
+        + x3 * (x2 * x659 + x957 - x958) + x11 * (x271 + x272 - x977 - x978 - x979)
+        + x15 * (x274 + x275 - x276 - x277 + x982) + if22 * x15 * x991
+        + x15 * ig22 * x999 - x11 * (x989 + x990) - x11 * (x997 + x998);
     du[21usize] = x2
-        * (x4 * x1135 + x5 * (x316 - x315 + x317 - x1110 - x1111 - x1112) + 2.0 * x1136)
-        + x3 * (x310 + x311 + x312 - x313 - x314 + x344)
-        + mc * (u3 * x3 * x345 * x1003 + u5 * x2 * x43 * x1005 - u4 * x3 * x43 * x1004)
-        + me * (u3 * x349 * x1008 + x2 * x352 * x1010 - x3 * x352 * x1009) + mf * x1107
-        + mg * x1107 + x13 * (x320 - x321 + x1118 + x1119 + x1120)
-        + x19 * (x324 + x325 - x326 - x327 + x1122) + x13 * (x1126 + x1127)
-        + if22 * x19 * x1128 + x13 * (x1131 + x1132) + x19 * ig22 * x1133;
-    du[22usize] = x2 * (x4 * x1153 + x5 * (x329 - 2.0 * x106 - x107 - x234 + x330))
-        + x7 * (x184 + x197) * x1144
-        + mc * (x2 * x43 * x284 + x3 * x345 * x1019 - x3 * x43 * x1020)
-        + me * (x349 * x1024 + x2 * x352 * x1027 - x3 * x352 * x1026) + mf * x1137
-        + mg * x1137 + x13 * (x1141 + x1142 + x1143) + x19 * (x1145 + x1146)
-        + x13 * (x1149 - x335) + x13 * (x1151 + x1152);
-    du[23usize] = x2 * (id22 * x4 * x93 + id22 * x5 * x94);
-    du[24usize] = me * (x349 * x1038 + x2 * x352 * x1041 - x3 * x352 * x1040)
-        + mf * x1154 + mg * x1154 + x13 * (x336 - x149 + x1156)
-        + x19 * (x146 + 2.0 * x147 - x337 + x1160) + ie31 * x2 * x4 * x1161
-        + x13 * (x1163 - x180) + if22 * x19 * x1159 + x13 * (x1164 - x193)
-        + x19 * ig22 * x1159;
-    du[25usize] = x2 * x4 * x1172 + x13 * (x1166 - x340) + x1173;
-    du[26usize] = x1173 + x2 * x4 * x1171;
+        * (2.0 * x1032 - x5 * (x280 - x281 - x288 - x1005 + x1006 + x1008) - x4 * x1031)
+        + mc * (u5 * x2 * x37 * x899 - u4 * x3 * x37 * x908 - u3 * x3 * x42 * x909)
+        + x11 * (x289 - x290 - x1014 + x1015 - x1016)
+        + x15 * (x293 + x294 - x295 - x296 + x1018) + x11 * (x1022 - x1023)
+        + if22 * x15 * x1024 + x11 * (x1027 - x1028) + x15 * ig22 * x1029
+        - me * (x2 * x321 * x913 + x3 * x321 * x911 + u3 * x318 * x912)
+        - x337 * (x3 * x76 * x915 + u3 * x325 * x916 - x2 * x76 * x918)
+        - x3 * (x283 - x284 - x285 - x286 + x287 + x314);
+    du[22usize] = mc * (x2 * x37 * x254 + x3 * x42 * x922 + x3 * x37 * x921)
+        + me * (x318 * x927 + x2 * x321 * x928 - x3 * x321 * x926) + mf * x1033
+        + mg * x1033 - x11 * (x304 - x1044) + x11 * (x1037 + x1038 + x1039)
+        - x15 * (x1040 + x1041) + x11 * (x1046 + x1047) - x7 * (x177 + x191) * x1035
+        - x2 * (x4 * x1048 + x5 * (x99 - 2.0 * x100 - x216 - x298 - x299));
+    du[23usize] = x313;
+    du[24usize] = me * (x318 * x938 - x2 * x321 * x939 - x3 * x321 * x937) + mf * x1049
+        + mg * x1049 - x11 * (x142 - x305 + x1051)
+        + x15 * (x139 + 2.0 * x140 - x306 - x1054) - ie31 * x2 * x4 * x1055
+        - x11 * (x173 - x1057) - if22 * x15 * x1053 - x11 * (x187 - x1058)
+        - x15 * ig22 * x1053;
+    du[25usize] = x2 * x4 * x1066 - x11 * (x309 - x1060) - x1067;
+    du[26usize] = -(x1067 - x2 * x4 * x1065);
     du[27usize] = 0.0;
     du[28usize] = 0.0;
-    du[29usize] = x4
-        * (x293 + x1061 + x1062 + x1063 + x1064 + x1067 + x1068 + x6 * x1175
-            + x7 * (x305 - x303 - x304 + x306 - x1087 - x1176 - x1177)) + x5 * x1106
-        + x2 * (mc * x48 * x997 - 2.0 * x1136)
-        + me * (x2 * x364 * x999 - x3 * x7 * x70 * x999) + mf * x1174 + mg * x1174;
+    du[29usize] = -(x5 * x1003 + x2 * (2.0 * x1032 + mc * x42 * x898)
+        + me * (x2 * x329 * x901 - x3 * x7 * x62 * x901) + mf * x1068 + mg * x1068
+        - x4
+            * (x263 + x953 - x954 - x955 - x956 + x961 - x962 - x7 * x1072
+                + x6 * x1069));
     du[30usize] = x4
-        * (x315 - x316 - x317 + x1110 + x1111 + x1112 + x6 * x1179
-            + x7 * (x326 - x324 - x325 + x327 - x1122 - x1180 - x1181)) + x5 * x1135
-        + u5 * mc * x48 * x1005 + me * (x364 * x1010 + x7 * x70 * x1009) + mf * x1178
-        + mg * x1178;
-    du[31usize] = mc * x48 * x284
-        + x4
-            * (2.0 * x106 + x107 + x234 - x329 - x330 + x6 * x1183
-                + x7 * (x7 * x394 * x1144 - x1145 - x1146)) + x5 * x1153
-        + me * (x364 * x1027 + x7 * x70 * x1026) + mf * x1182 + mg * x1182;
-    du[32usize] = id22 * x5 * x93 - id22 * x4 * x94;
-    du[33usize] = x4
-        * (x6 * x1185 + x7 * (x337 - x146 - 2.0 * x147 - x1160 - x1186 - x1187))
-        + me * (x364 * x1041 + x7 * x70 * x1040) + mf * x1184 + mg * x1184
-        + ie31 * x5 * x1161;
-    du[34usize] = x4 * x6 * x1188 + x5 * x1172;
-    du[35usize] = x4 * x6 * x1169 + x5 * x1171;
+        * (x280 - x281 - x288 - x1005 + x1006 + x1008 + x6 * x1073 - x7 * x1076)
+        + x337 * (d3 * x7 * x915 + x333 * x918) + u5 * mc * x42 * x899
+        - me * (x329 * x913 - x7 * x62 * x911) - x5 * x1031;
+    du[31usize] = mc * x42 * x254
+        + x4 * (x99 - 2.0 * x100 - x216 - x298 - x299 + x7 * x1079 - x6 * x1078)
+        + me * (x329 * x928 + x7 * x62 * x926) + mf * x1077 + mg * x1077 - x5 * x1048;
+    du[32usize] = -(id22 * x93);
+    du[33usize] = -(x4 * (x6 * x1081 + x7 * x1084) + me * (x329 * x939 - x7 * x62 * x937)
+        + mf * x1080 + mg * x1080 + ie31 * x5 * x1055);
+    du[34usize] = x5 * x1066 - x4 * x6 * x1085;
+    du[35usize] = -(x4 * x6 * x1063 - x5 * x1065);
     du[36usize] = 0.0;
     du[37usize] = 0.0;
-    du[38usize] = x1055 - x1056 + x2 * (x715 + x716 + x717 + x802)
-        + x6 * (x303 + x304 - x305 - x306 + x1087 + x1176 + x1177) + x7 * x1175
-        + mc * (x46 * x996 - x3 * x54 * x997) + me * (x380 * x998 - x3 * x382 * x999)
-        + mf * x1189 + mg * x1189;
-    du[39usize] = x310 + x311 + x312 - x313 - x314 + x344
-        + x6 * (x324 + x325 - x326 - x327 + x1122 + x1180 + x1181) + x7 * x1179
-        + mc * (u3 * x46 * x1003 + u4 * x54 * x1004)
-        + me * (u3 * x380 * x1008 + x382 * x1009) + mf * x1190 + mg * x1190;
-    du[40usize] = x6 * (x1145 + x1146 + x1192) + x7 * x1183
-        + mc * (x46 * x1019 + x54 * x1020) + me * (x380 * x1024 + x382 * x1026)
-        + mf * x1191 + mg * x1191;
+    du[38usize] = x957 - x958 + x2 * x889 + x6 * x1072 + x7 * x1069
+        - mc * (x40 * x900 + x3 * x37 * x898) - me * (x339 * x903 + x3 * x321 * x901)
+        - mf * x1086 - mg * x1086;
+    du[39usize] = -(x283 - x284 - x285 - x286 + x287 + x314
+        + mc * (u4 * x37 * x908 - u3 * x40 * x909)
+        + me * (x321 * x911 - u3 * x339 * x912) + mf * x1087 + mg * x1087 - x7 * x1073
+        - x6 * x1076);
+    du[40usize] = -(x6 * x1079 + x7 * x1078 + mc * (x40 * x922 - x37 * x921)
+        + me * (x339 * x927 + x321 * x926) + mf * x1088 + mg * x1088);
     du[41usize] = 0.0;
-    du[42usize] = x6 * (x146 + 2.0 * x147 - x337 + x1160 + x1186 + x1187) + x7 * x1185
-        + me * (x380 * x1038 + x382 * x1040) + mf * x1193 + mg * x1193;
-    du[43usize] = x7 * x1188;
-    du[44usize] = x7 * x1169;
+    du[42usize] = -(x7 * x1081 + me * (x339 * x938 + x321 * x937) + mf * x1089
+        + mg * x1089 - x6 * x1084);
+    du[43usize] = -(x7 * x1085);
+    du[44usize] = -(x7 * x1063);
     du[45usize] = 0.0;
     du[46usize] = 0.0;
-    du[47usize] = id22 * x2 * x98;
-    du[48usize] = x344;
+    du[47usize] = x313;
+    du[48usize] = -(id22 * x282);
     du[49usize] = 0.0;
     du[50usize] = 0.0;
     du[51usize] = 0.0;
@@ -4683,41 +4313,40 @@ pub fn dynamics_jacobian(
     du[53usize] = 0.0;
     du[54usize] = 0.0;
     du[55usize] = 0.0;
-    du[56usize] = x1089 - x307 - x308 + x1090 + x1091 + x1097 + x1098 + x1104 + x1105
-        + d3 * x375 * (x7 * (-(x3 * x5 * x1001) - x4 * x1000) + x2 * x6 * x1001)
-        + me * (x7 * (-(x3 * x5 * x70 * x999) - x4 * x70 * x998) + x2 * x6 * x70 * x999);
-    du[57usize] = x1123 - x328 + x1124 + x1129 + x1134
-        + x4 * (x7 * (x146 + x147 + x179 + x192 - x341 - x343 - x992) + x6 * x994)
-        + d3 * x375 * (x7 * (x5 * x1014 - u3 * x4 * x1013) + x6 * x1015)
-        + me * (x7 * (x5 * x70 * x1009 - u3 * x4 * x70 * x1008) + x6 * x70 * x1010);
-    du[58usize] = x1147 + x1148 + x6 * x993
-        + x7 * (x149 + x180 + x193 - ie11 * x129 - x338 - x339)
-        + d3 * x375 * (x7 * (x5 * x1032 - x4 * x1030) + x6 * x1033)
-        + if11 * (2.0 * x91 - x141 + x177 + x1140)
-        + ig11 * (2.0 * x91 - x141 + x190 + x1140)
-        + me * (x7 * (x5 * x70 * x1026 - x4 * x70 * x1024) + x6 * x70 * x1027);
+    du[56usize] = -(x278 + x279 - x984 + x985 + x986 + x993 - x994 + x1001 - x1002
+        - d3 * x337 * (x7 * (x4 * x906 + x3 * x5 * x904) - x2 * x6 * x904)
+        - me * (x7 * (x4 * x62 * x903 + x3 * x5 * x62 * x901) - x2 * x6 * x62 * x901));
+    du[57usize] = -(x297 + x1019 - x1020 - x1025 - x1030 - x4 * (x7 * x895 + x6 * x896)
+        - d3 * x337 * (x7 * (x5 * x915 - u3 * x4 * x916) + x6 * x918)
+        - me * (x7 * (x5 * x62 * x911 - u3 * x4 * x62 * x912) - x6 * x62 * x913));
+    du[58usize] = x1042 + x1043 - x6 * x895
+        + me * (x7 * (x4 * x62 * x927 + x5 * x62 * x926) + x6 * x62 * x928)
+        + if11 * (2.0 * x82 - x134 + x171 - x1036)
+        + ig11 * (2.0 * x82 - x134 + x184 - x1036)
+        + d3 * x337 * (x7 * (x4 * x932 + x5 * x931) + x6 * x933)
+        + x7 * (x142 + x173 + x187 - ie11 * x120 - x307 - x308);
     du[59usize] = 0.0;
-    du[60usize] = ie31 * x1161
-        + d3 * x375 * (x7 * (d3 * x5 * x1045 - d3 * x4 * x1044) + d3 * x6 * x7 * x1046)
-        + me * (x7 * (x5 * x70 * x1040 - x4 * x70 * x1038) + x6 * x70 * x1041);
-    du[61usize] = x1172;
-    du[62usize] = x1171;
+    du[60usize] = -(ie31 * x1055
+        - me * (x7 * (x4 * x62 * x938 + x5 * x62 * x937) - x6 * x62 * x939)
+        - d3 * x337 * (x7 * (d3 * x4 * x942 + d3 * x5 * x941) - d3 * x6 * x7 * x943));
+    du[61usize] = x1066;
+    du[62usize] = x1065;
     du[63usize] = 0.0;
     du[64usize] = 0.0;
-    du[65usize] = x1176 + x1177;
-    du[66usize] = x1180 + x1181;
-    du[67usize] = x1192;
+    du[65usize] = x1070 + x1071;
+    du[66usize] = x1074 + x1075;
+    du[67usize] = -(x7 * x196 * x1035);
     du[68usize] = 0.0;
-    du[69usize] = x1186 + x1187;
+    du[69usize] = -(x1082 + x1083);
     du[70usize] = 0.0;
     du[71usize] = 0.0;
     du[72usize] = 0.0;
     du[73usize] = 0.0;
-    du[74usize] = x1177;
-    du[75usize] = x1181;
-    du[76usize] = x7 * ig22 * x1144;
+    du[74usize] = x1071;
+    du[75usize] = x1075;
+    du[76usize] = -(x7 * ig22 * x1035);
     du[77usize] = 0.0;
-    du[78usize] = x1187;
+    du[78usize] = -(ig22 * x1053);
     du[79usize] = 0.0;
     du[80usize] = 0.0;
     dr[0usize] = 0.0;
@@ -4733,17 +4362,17 @@ pub fn dynamics_jacobian(
     dr[10usize] = 0.0;
     dr[11usize] = 0.0;
     dr[12usize] = 0.0;
-    dr[13usize] = -(x0 * x200) - x1 * x3 * x566;
+    dr[13usize] = -(x0 * x192 - x1 * x3 * x195);
     dr[14usize] = 0.0;
     dr[15usize] = -1.0;
     dr[16usize] = 0.0;
     dr[17usize] = 0.0;
-    dr[18usize] = -(x0 * x2 * x203);
+    dr[18usize] = -(x0 * x2 * x195);
     dr[19usize] = 0.0;
     dr[20usize] = 0.0;
     dr[21usize] = 0.0;
     dr[22usize] = 0.0;
-    dr[23usize] = d4 * x53 - d5 * x49;
+    dr[23usize] = -(d5 * x43 - d4 * x45);
     dr[24usize] = 0.0;
     dr[25usize] = 0.0;
     dr[26usize] = -1.0;
@@ -4766,7 +4395,7 @@ pub fn dynamics_jacobian(
     dr[43usize] = 0.0;
     dr[44usize] = -1.0;
 }
-/// `d(B u)/dq`, row-major. 727 operations.
+/// `d(B u)/dq`, row-major. 623 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -4798,138 +4427,113 @@ pub fn velocity_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
-    let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x8 = x2 * x7 + x3 * x5 * x6;
+    let x9 = x3 * x7 - x2 * x5 * x6;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = d2 * x5;
-    let x25 = d1 * x5;
-    let x26 = d2 * x4;
-    let x27 = d3 * x7;
-    let x28 = d3 * x6;
-    let x29 = rf * x7 * x20 * ir0;
-    let x30 = u2 * x0 - u1 * x1;
-    let x31 = x15 - x14;
-    let x32 = x12 - x11;
-    let x33 = x29 - d1 - x28;
-    let x34 = d2 * x3 * x5;
-    let x35 = d3 * x16;
-    let x36 = -d1 - x28;
-    let x37 = d3 * x32;
-    let x38 = -x8 - x9;
-    let x39 = -(u1 * x0) - u2 * x1;
-    let x40 = d1 + x28;
-    let x41 = x19 * ir0.powi(3i32);
-    let x42 = x19 * ir0;
-    let x43 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x44 = x3 * ir0;
-    let x45 = x6 * x20 * ir0;
-    let x46 = x20.powi(2i32) * ir0;
-    let x47 = x16 * x31 * ir0;
-    let x48 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x49 = x31 * ir0;
-    let x50 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x51 = -x49 - x50;
-    let x52 = x16 * ir0;
-    let x53 = x19 * x20 * ir0.powi(3i32);
-    let x54 = x22 - x53;
-    let x55 = x20 * x38 * ir0;
-    let x56 = x13 * x16 * ir0;
-    let x57 = x16 * x19 * x20 * x32 * ir0.powi(3i32);
-    let x58 = x13 * ir0;
-    let x59 = x19 * x20 * x32 * ir0.powi(3i32);
-    let x60 = -x58 - x59;
-    let x61 = rf * (x7 * x60 - x45) - x27;
-    let x62 = x19.powi(2i32) * ir0;
-    let x63 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x64 = x49 + x50;
-    let x65 = x42 - x23 - x41 - x43;
-    let x66 = x34
+    let x13 = ir0;
+    let x14 = d2 * x5;
+    let x15 = d3 * x9;
+    let x16 = d2 * x4;
+    let x17 = d3 * x7;
+    let x18 = d3 * x6;
+    let x19 = rf * x7 * x11 * ir0;
+    let x20 = u2 * x0 - u1 * x1;
+    let x21 = d1 + x18 + x19;
+    let x22 = x5 * x21;
+    let x23 = d2 * x3 * x5;
+    let x24 = d3 * x10;
+    let x25 = d1 + x18;
+    let x26 = x5 * x25;
+    let x27 = -(u1 * x0 + u2 * x1);
+    let x28 = x2 * (rr + d1 * x5 - x16);
+    let x29 = x11 * ir0;
+    let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
+    let x31 = x3 * ir0;
+    let x32 = x6 * x11 * ir0;
+    let x33 = x8 * x11 * ir0;
+    let x34 = x11.powi(2i32) * ir0;
+    let x35 = x10.powi(2i32) * ir0;
+    let x36 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let x37 = x10 * ir0;
+    let x38 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x39 = x37 + x38;
+    let x40 = x3 * x25;
+    let x41 = x11.powi(2i32) * ir0.powi(3i32);
+    let x42 = x13 + x41;
+    let x43 = x9 * x10 * ir0;
+    let x44 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x45 = x9 * ir0;
+    let x46 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x47 = x45 + x46;
+    let x48 = x17 - rf * (x32 - x7 * x47);
+    let x49 = x11.powi(4i32) * ir0.powi(3i32);
+    let x50 = rf * x5 * x7 * x39;
+    let x51 = x23
         + x4
-            * (rf * x7
-                * (x2
-                    * (x49 + 3.0 * x50 - x52 + x16 * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                        + x19.powi(2i32) * x31 * ir0.powi(3i32)
-                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                    + x3 * x65) + x3 * x40);
-    let x67 = x53 - x22;
-    let x68 = x35
+            * (x40
+                - rf * x7
+                    * (x2
+                        * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x30));
+    let x52 = x24
         + rf
-            * (x55 + x56 + 3.0 * x57 + x19 * x38 * ir0.powi(3i32)
-                + x16 * x32 * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x32 * ir0.powi(5i32)) + x31 * x32 * ir0
-                + x19.powi(2i32) * x31 * x32 * ir0.powi(3i32) + x10 * x19 * ir0
-                + x19.powi(2i32) * x20 * x38 * ir0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)));
-    let x69 = x58 + x59;
-    let x70 = x7 * x20 * ir0;
-    let x71 = x2 * x16 * x19 * ir0.powi(3i32) - x44;
-    let x72 = rf * x2 * x4 * x7.powi(2i32) * x67;
-    let x73 = x27
+            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - x8 * x11 * ir0.powi(3i32)
+                - x9 * x10 * ir0.powi(3i32)
+                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+                + x8 * x11.powi(3i32) * ir0.powi(3i32)
+                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+    let x53 = x6 * x47;
+    let x54 = x7 * x11 * ir0;
+    let x55 = x31 - x2 * x10 * x11 * ir0.powi(3i32);
+    let x56 = d2 + rf * x2 * x4 * x7.powi(2i32) * x42;
+    let x57 = x17
         + rf
             * (x7
-                * (x58 + 3.0 * x59 + x32 * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x32 * ir0.powi(5i32)) - x32 * ir0
-                    - x19.powi(2i32) * x32 * ir0.powi(3i32)
-                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)))
-                + x6 * (x23 + x41 - x42 + x43));
-    let x74 = x27 + rf * (x45 + x7 * x69);
+                * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
+                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
+    let x58 = x8 * ir0;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    dq[3usize] = u4
-        * (x37 + x2 * (rr + x25 - x26)
-            + rf
-                * (x46 + 2.0 * x47 + 3.0 * x48 + x53 + x16.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                    + 2.0 * (x16 * x19.powi(2i32) * x31 * ir0.powi(3i32)) + x62 + x63
-                    + 3.0 * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        + u5 * x66 + u7 * x68;
-    dq[4usize] = u4 * x66
-        + u5 * x2
-            * (x5 * x40 - x26
+    dq[3usize] = u5 * x51 + u7 * x52
+        - u4
+            * (x15 - x28
+                - rf
+                    * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
+                        + x10.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x49
+                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
+    dq[4usize] = u4 * x51
+        - u5 * x2
+            * (x16 - x26
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x53 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32))) + x5 * x65))
-        + u7 * x2 * x4 * x73;
+                        * (2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
+                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x30))
+        + u7 * x2 * x4 * x57;
     dq[5usize] = 0.0;
-    dq[6usize] = u4 * x68 + u5 * x2 * x4 * x73
-        + u7
-            * (x37
-                + rf
-                    * (x46 + x53 + x62 + x63 + x32.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x32.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x32 * ir0)
-                        + 3.0 * (x19 * x20 * x32.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x32 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x32.powi(2i32) * ir0.powi(5i32))));
+    dq[6usize] = u4 * x52 + u5 * x2 * x4 * x57
+        - u7
+            * (x15
+                - rf
+                    * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x9.powi(2i32) * ir0)));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
-    dq[11usize] = x30;
+    dq[11usize] = x20;
     dq[12usize] = 0.0;
     dq[13usize] = 0.0;
     dq[14usize] = 0.0;
@@ -4938,7 +4542,7 @@ pub fn velocity_constraint_jacobian(
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = x39;
+    dq[20usize] = x27;
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
@@ -4947,77 +4551,70 @@ pub fn velocity_constraint_jacobian(
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = x30;
-    dq[30usize] = u8 * rf * (x23 + x16.powi(2i32) * x19 * ir0.powi(3i32))
-        + u3 * (x2 * (x26 - rr - x25) - x37 + rf * (-x46 - x47 - x48))
-        + u5 * (rf * x71 + rf * x5 * x7 * x64)
-        + u7 * rf * x4 * (x6 * x51 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32));
-    dq[31usize] = u8 * rf * x4 * x7 * x71
-        + u3 * (x4 * (rf * x7 * (x2 * (x52 - x50) + x3 * x20 * ir0) + x3 * x36) - x34)
-        + u5
-            * (x4 * (x29 - d1 - x28 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x72 - d2))
-        + u7
+    dq[29usize] = x20;
+    dq[30usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
+        - u7 * rf * x4 * (x6 * x39 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32))
+        + u8 * rf * (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)));
+    dq[31usize] = -(u5
+        * (x4 * (d1 + x18 + x19 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
+            + x5 * x56) + u3 * (x23 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x39) + x40))
+        - u7
             * (d3 * x5 * x7
                 + rf
-                    * (x5 * (x44 + x45)
-                        + x2 * x4.powi(2i32) * x7
-                            * (x6 * x54 - x3 * x19 * ir0.powi(3i32))));
+                    * (x2 * x4.powi(2i32) * x7 * (x6 * x42 - x3 * x11 * ir0.powi(3i32))
+                        + x5 * (x31 - x32))) + u8 * rf * x4 * x7 * x55);
     dq[32usize] = 0.0;
-    dq[33usize] = u8 * rf * (x38 * ir0 + x16 * x19 * x32 * ir0.powi(3i32))
-        + u3 * (rf * (-x55 - x56 - x57) - x35)
-        + u5 * (rf * x2 * x19 * x32 * ir0.powi(3i32) + x5 * x74)
-        + u7 * x4 * (rf * (x70 + x6 * x60 - x3 * x19 * x32 * ir0.powi(3i32)) - x28);
+    dq[33usize] = -(u8 * rf * (x58 + x9 * x10 * x11 * ir0.powi(3i32))
+        + u5 * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x48)
+        + u3 * (x24 + rf * (x33 + x43 + x44))
+        + u7 * x4 * (x18 + rf * (x53 + x54 - x3 * x9 * x11 * ir0.powi(3i32))));
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = x39;
-    dq[39usize] = u8 * rf * x4 * x7 * x16 * x19 * ir0.powi(3i32)
-        + u3 * rf * x4 * x7 * x51
-        + u4
-            * (x2 * (rf * x5 * x7 * x51 - x27 - rf * x6 * x20 * ir0)
-                - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x26 - rr - x5 * (d1 + x28 - x29) - rf * x6 * x64))
-        + u5 * (x2 * (x24 - x4 * x33) - rf * x3 * x4 * x7 * x64)
-        + u7
-            * (d3 * x20
+    dq[38usize] = x27;
+    dq[39usize] = u8 * rf * x4 * x7 * x10 * x11 * ir0.powi(3i32)
+        + u3 * rf * x4 * x7 * x39
+        + u5 * (x2 * (x14 + x4 * x21) + rf * x3 * x4 * x7 * x39)
+        - u4
+            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x17 - rf * x6 * x11 * ir0 - x50)
+                + x3 * (rr - x16 + x22 - rf * x6 * x39))
+        - u7
+            * (d3 * x11
                 + rf
-                    * (-(x20 * x32 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
-                        - x10 * x31 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
-    dq[40usize] = u8 * rf * x7
-        * (x2 * x4.powi(2i32) * x7 * x19 * ir0.powi(3i32) - x5 * ir0)
-        + u3
-            * (x26 + x5 * x36
-                + rf * x7 * (x2 * x4.powi(2i32) * x7 * x54 + x5 * x20 * ir0))
-        + u4
-            * (x2
-                * (x24 + x4 * (d1 + x28 + rf * x7 * (x2 * x5 * x7 * x54 - x23))
-                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x67)
-        + u5 * x3 * (x5 * x33 + x4 * (d2 - x72))
-        + u7 * x4
-            * (rf
-                * (x2 * x7
-                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
-                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
-                - d3 * x3 * x7);
+                    * (x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
+                        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32)));
+    dq[40usize] = -(u7 * x4
+        * (d3 * x3 * x7
+            + rf
+                * (x13
+                    + x2 * x7
+                        * (x5 * x11 * ir0.powi(3i32) - x58
+                            - x8 * x11.powi(2i32) * ir0.powi(3i32))
+                    - x3 * x6 * x11 * ir0))
+        - u3 * (x16 - x26 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x42))
+        + u5 * x3 * (x22 - x4 * x56)
+        - u4
+            * (rf * x2 * x3 * x4 * x6 * x7 * x42
+                + x2
+                    * (x14 + x4 * (d1 + x18 + rf * x7 * (x29 + x2 * x5 * x7 * x42))
+                        - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        + u8 * rf * x7 * (x5 * ir0 - x2 * x4.powi(2i32) * x7 * x11 * ir0.powi(3i32)));
     dq[41usize] = 0.0;
     dq[42usize] = x4
-        * (u8 * rf * (x6 * ir0 + x7 * x19 * x32 * ir0.powi(3i32)) - u5 * x3 * x74)
-        + u3 * x4 * x61
+        * (u8 * rf * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32)) - u5 * x3 * x48)
         + u4
-            * (x2 * x5 * x61 - rf * x19 * x32 * ir0.powi(3i32)
-                - x3 * (x28 + rf * (x6 * x69 - x70)))
-        + u7
-            * (d3 * x38
-                + rf
-                    * (-(x16 * x20 * ir0) - x5 * x19 * x32 * ir0.powi(3i32)
-                        - x10 * x13 * ir0 - x10 * x19 * x20 * x32 * ir0.powi(3i32)));
+            * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x48
+                - x3 * (x18 + rf * (x53 + x54)))
+        - u7
+            * (d3 * x8
+                - rf
+                    * (x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
+                        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32))) - u3 * x4 * x48;
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 3194 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2478 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -5058,438 +4655,345 @@ pub fn acceleration_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
-    let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x8 = x2 * x7 + x3 * x5 * x6;
+    let x9 = x3 * x7 - x2 * x5 * x6;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = d1 * x4;
-    let x25 = d2 * x5;
-    let x26 = x24 + x25;
-    let x27 = d1 * x5;
-    let x28 = d2 * x4;
-    let x29 = d3 * x7;
-    let x30 = d3 * x6;
-    let x31 = rf * x6 * x20 * ir0;
-    let x32 = rf * x7 * x20 * ir0;
-    let x33 = u5 * x2 * x4 * x7;
-    let x34 = u5 * x2 * x4 * x6;
-    let x35 = u1 * x0;
-    let x36 = u2 * x1;
-    let x37 = u2 * x0;
-    let x38 = u1 * x1;
-    let x39 = x15 - x14;
-    let x40 = x12 - x11;
-    let x41 = u5.powi(2i32) * x2 * x5 * x7;
-    let x42 = u5.powi(2i32) * x2 * x5 * x6;
-    let x43 = x32 - d1 - x30;
-    let x44 = u5 * x3 * x4 * x6;
-    let x45 = d2 * x3 * x5;
-    let x46 = d3 * x16;
-    let x47 = u5 * d2;
-    let x48 = u5 * d2 * x5;
-    let x49 = u7 * d3 * x6;
-    let x50 = u7 * d3 * x7;
-    let x51 = -d1 - x30;
-    let x52 = x5 * x51;
-    let x53 = u3 * x3;
-    let x54 = u4 * x5;
-    let x55 = d3 * x40;
-    let x56 = -x8 - x9;
-    let x57 = u4 * x3 * x4 * x7;
-    let x58 = u5 * x5 * x6;
-    let x59 = u7 * x4 * x7;
-    let x60 = u7 * x4 * x6;
-    let x61 = u5 * x5 * x7;
-    let x62 = u5.powi(2i32) * x3 * x5 * x7;
-    let x63 = u4 * x2 * x4 * x7;
-    let x64 = -(u3 * x1);
-    let x65 = u3 * x0;
-    let x66 = -(u3 * x0);
-    let x67 = -x35 - x36;
-    let x68 = u5 * x4 * x43;
-    let x69 = x28 - rr - x27;
-    let x70 = d1 + x30;
-    let x71 = u4.powi(2i32);
-    let x72 = u7 * x5;
-    let x73 = -u4 - x72;
-    let x74 = u5 * x4 * x6;
-    let x75 = x7 * x73 + x74;
-    let x76 = u7 + x54;
-    let x77 = x3 * x75 + x2 * x6 * x76;
-    let x78 = x2 * x69;
-    let x79 = -x24 - x25;
-    let x80 = -u4 - 2.0 * x72;
-    let x81 = u4 + x72;
-    let x82 = x7 * x81 - x74;
-    let x83 = x2 * x82 + x3 * x6 * x76;
-    let x84 = u5 * x4 * x7;
-    let x85 = x6 * x81 + x84;
-    let x86 = -u7 - x54;
-    let x87 = x2 * x85 + x3 * x7 * x86;
-    let x88 = rr + x27 - x28;
-    let x89 = x19 * ir0.powi(3i32);
-    let x90 = x19 * ir0;
-    let x91 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x92 = x3 * ir0;
-    let x93 = x6 * x20 * ir0;
-    let x94 = d1 + x30 - x32;
-    let x95 = x5 * x94;
-    let x96 = x6 * x73 - x84;
-    let x97 = x2 * x96 + x3 * x7 * x76;
-    let x98 = x6 * x80 - 2.0 * x84;
-    let x99 = -(2.0 * u7) - x54;
-    let x100 = u4 * (x3 * x98 + x2 * x7 * x99) - x41 + u7 * (2.0 * x34 + u7 * x20);
-    let x101 = 2.0 * x74 + x7 * x80;
-    let x102 = 2.0 * u7 + x54;
-    let x103 = u4 + 2.0 * x72;
-    let x104 = 2.0 * x84 + x6 * x103;
-    let x105 = x41 + u4 * (x3 * x104 + x2 * x7 * x102) + u7 * (u7 * x19 - 2.0 * x34);
-    let x106 = 2.0 * x24 + 2.0 * x25;
-    let x107 = x3 * x96;
-    let x108 = x2 * x7 * x86;
-    let x109 = x107 + x108;
-    let x110 = u5 * x43;
-    let x111 = x97 * ir0;
-    let x112 = x19 * x20 * x87 * ir0.powi(3i32);
-    let x113 = x111 + x112;
-    let x114 = u7 * x6 * x20 * ir0;
-    let x115 = x50 + rf * (x7 * x113 + x114);
-    let x116 = -x111 - x112;
-    let x117 = u4 * x2 * ir0;
-    let x118 = x3 * x19 * x87 * ir0.powi(3i32);
-    let x119 = u7 * x7 * x20 * ir0;
-    let x120 = x92 + x93;
-    let x121 = x5 * x120;
-    let x122 = x20 * x109 * ir0;
-    let x123 = x16 * x97 * ir0;
-    let x124 = x16 * x19 * x20 * x87 * ir0.powi(3i32);
-    let x125 = x109 * ir0;
-    let x126 = x16 * x19 * x87 * ir0.powi(3i32);
-    let x127 = u4 * (rr - x28 + x95);
-    let x128 = u4 * (x29 + x31);
-    let x129 = x47 - x50 + rf * (x7 * x116 - x114);
-    let x130 = u5 * x4 * x94;
-    let x131 = x6 * x113;
-    let x132 = u5 * ir0;
-    let x133 = u5 * x5 * x43;
-    let x134 = u5 * x4 * x115;
-    let x135 = x2 * x75 + x3 * x6 * x86;
-    let x136 = u4 * x2 * x4 * x6 + x3 * (-x58 - x59);
-    let x137 = x61 - x60;
-    let x138 = u7 * x56;
-    let x139 = u5.powi(2i32);
-    let x140 = u7.powi(2i32);
-    let x141 = x20.powi(2i32) * ir0;
-    let x142 = x16 * x39 * ir0;
-    let x143 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x144 = -x141 - x142 - x143;
-    let x145 = x39 * ir0;
-    let x146 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x147 = -x145 - x146;
-    let x148 = x2 * (x60 - x61) - x57;
-    let x149 = x16 * ir0;
-    let x150 = x149 - x146;
-    let x151 = x19 * x20 * ir0.powi(3i32);
-    let x152 = x22 - x151;
-    let x153 = x20 * x56 * ir0;
-    let x154 = x13 * x16 * ir0;
-    let x155 = x16 * x19 * x20 * x40 * ir0.powi(3i32);
-    let x156 = -x153 - x154 - x155;
-    let x157 = x13 * ir0;
-    let x158 = x19 * x20 * x40 * ir0.powi(3i32);
-    let x159 = -x157 - x158;
-    let x160 = x7 * x159 - x93;
-    let x161 = rf * x160 - x29;
-    let x162 = x19.powi(2i32) * ir0;
-    let x163 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x164 = x145 + x146;
-    let x165 = x90 - x23 - x89 - x91;
-    let x166 = x45
+    let x13 = ir0;
+    let x14 = d1 * x4;
+    let x15 = d2 * x5;
+    let x16 = x14 + x15;
+    let x17 = d3 * x9;
+    let x18 = d1 * x5;
+    let x19 = d2 * x4;
+    let x20 = d3 * x7;
+    let x21 = d3 * x6;
+    let x22 = rf * x6 * x11 * ir0;
+    let x23 = rf * x7 * x11 * ir0;
+    let x24 = u1 * x0;
+    let x25 = u2 * x1;
+    let x26 = u2 * x0;
+    let x27 = u1 * x1;
+    let x28 = x26 - x27;
+    let x29 = d1 + x21 + x23;
+    let x30 = x5 * x29;
+    let x31 = d2 * x3 * x5;
+    let x32 = d3 * x10;
+    let x33 = u5 * d2;
+    let x34 = u5 * d2 * x5;
+    let x35 = u7 * d3 * x6;
+    let x36 = u7 * d3 * x7;
+    let x37 = d1 + x21;
+    let x38 = x5 * x37;
+    let x39 = u3 * x3;
+    let x40 = u4 * x5;
+    let x41 = u4 * x3 * x4 * x7;
+    let x42 = u5 * x5 * x6;
+    let x43 = u7 * x4 * x7;
+    let x44 = u7 * x4 * x6;
+    let x45 = u5 * x5 * x7;
+    let x46 = u4 * x2 * x4 * x7;
+    let x47 = -(u3 * x1);
+    let x48 = u3 * x0;
+    let x49 = -(u3 * x0);
+    let x50 = x24 + x25;
+    let x51 = u5 * x4 * x29;
+    let x52 = rr + x18 - x19;
+    let x53 = u7 * x5;
+    let x54 = u4 + x53;
+    let x55 = u5 * x4 * x6;
+    let x56 = x55 - x7 * x54;
+    let x57 = u7 + x40;
+    let x58 = x3 * x56 + x2 * x6 * x57;
+    let x59 = x2 * x52;
+    let x60 = u4 + 2.0 * x53;
+    let x61 = x3 * x6 * x57 - x2 * x56;
+    let x62 = u5 * x4 * x7;
+    let x63 = x6 * x54 + x62;
+    let x64 = x2 * x63 - x3 * x7 * x57;
+    let x65 = x11 * ir0;
+    let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
+    let x67 = x3 * ir0;
+    let x68 = x6 * x11 * ir0;
+    let x69 = x67 - x68;
+    let x70 = x8 * x11 * ir0;
+    let x71 = 2.0 * x55 - x7 * x60;
+    let x72 = 2.0 * u7 + x40;
+    let x73 = u5.powi(2i32) * x2 * x5 * x6 + u4 * (x3 * x71 + x2 * x6 * x72)
+        + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * x9);
+    let x74 = 2.0 * x62 + x6 * x60;
+    let x75 = u5.powi(2i32) * x2 * x5 * x7 + u4 * (x3 * x74 + x2 * x7 * x72)
+        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x11);
+    let x76 = 2.0 * x14 + 2.0 * x15;
+    let x77 = x3 * x63;
+    let x78 = x2 * x7 * x57;
+    let x79 = x77 + x78;
+    let x80 = u5 * x29;
+    let x81 = x64 * ir0;
+    let x82 = x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x83 = x81 + x82;
+    let x84 = u7 * x6 * x11 * ir0;
+    let x85 = rf * (x84 + x7 * x83);
+    let x86 = x36 - x85;
+    let x87 = u4 * x2 * ir0;
+    let x88 = x3 * x11 * x64 * ir0.powi(3i32);
+    let x89 = u7 * x7 * x11 * ir0;
+    let x90 = x6 * x83;
+    let x91 = x10 * x64 * ir0;
+    let x92 = x10 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x93 = x11 * x79 * ir0;
+    let x94 = x10 * x11 * x64 * ir0.powi(3i32);
+    let x95 = x79 * ir0;
+    let x96 = u4 * (rr - x19 + x30);
+    let x97 = u4 * (x20 - x22);
+    let x98 = x33 - x36 + x85;
+    let x99 = u3 * x11 * ir0 + u8 * ir0;
+    let x100 = u5 * ir0;
+    let x101 = x11 * x58 * ir0;
+    let x102 = x8 * x64 * ir0;
+    let x103 = x8 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x104 = u5 * x5 * x29;
+    let x105 = u5 * x4 * x86;
+    let x106 = x11.powi(2i32) * ir0;
+    let x107 = u4 * x3 * x52;
+    let x108 = x42 + x43;
+    let x109 = u4 * x2 * x4 * x6 - x3 * x108;
+    let x110 = x44 - x45;
+    let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
+    let x112 = u7 * x8;
+    let x113 = x10.powi(2i32) * ir0;
+    let x114 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let x115 = x106 - x113 - x114;
+    let x116 = x10 * ir0;
+    let x117 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x118 = x116 + x117;
+    let x119 = x41 - x2 * x110;
+    let x120 = x3 * x37;
+    let x121 = x11.powi(2i32) * ir0.powi(3i32);
+    let x122 = x13 + x121;
+    let x123 = x9 * x10 * ir0;
+    let x124 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x125 = x70 + x123 + x124;
+    let x126 = x9 * ir0;
+    let x127 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x128 = x126 + x127;
+    let x129 = x68 - x7 * x128;
+    let x130 = x20 - rf * x129;
+    let x131 = x11.powi(4i32) * ir0.powi(3i32);
+    let x132 = rf * x5 * x7 * x118;
+    let x133 = x31
         + x4
-            * (rf * x7
-                * (x2
-                    * (x145 + 3.0 * x146 - x149 + x16 * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                        + x19.powi(2i32) * x39 * ir0.powi(3i32)
-                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                    + x3 * x165) + x3 * x70);
-    let x167 = x4 * (d1 + x30 + rf * x7 * (x2 * x5 * x7 * x152 - x23));
-    let x168 = x25 + x167;
-    let x169 = x151 - x22;
-    let x170 = x46
+            * (x120
+                - rf * x7
+                    * (x2
+                        * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x66));
+    let x134 = x4 * (d1 + x21 + rf * x7 * (x65 + x2 * x5 * x7 * x122));
+    let x135 = x15 + x134;
+    let x136 = x32
         + rf
-            * (x153 + x154 + 3.0 * x155 + x19 * x56 * ir0.powi(3i32)
-                + x16 * x40 * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x40 * ir0.powi(5i32)) + x39 * x40 * ir0
-                + x19.powi(2i32) * x39 * x40 * ir0.powi(3i32) + x10 * x19 * ir0
-                + x19.powi(2i32) * x20 * x56 * ir0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)));
-    let x171 = x157 + x158;
-    let x172 = x6 * x171;
-    let x173 = x7 * x20 * ir0;
-    let x174 = x30 + rf * (x172 - x173);
-    let x175 = x2 * x16 * x19 * ir0.powi(3i32) - x92;
-    let x176 = rf * x2 * x4 * x7.powi(2i32) * x169;
-    let x177 = x29
+            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - x8 * x11 * ir0.powi(3i32)
+                - x9 * x10 * ir0.powi(3i32)
+                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+                + x8 * x11.powi(3i32) * ir0.powi(3i32)
+                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+    let x137 = x6 * x128;
+    let x138 = x7 * x11 * ir0;
+    let x139 = x137 + x138;
+    let x140 = x21 + rf * x139;
+    let x141 = x67 - x2 * x10 * x11 * ir0.powi(3i32);
+    let x142 = d2 + rf * x2 * x4 * x7.powi(2i32) * x122;
+    let x143 = x20
         + rf
             * (x7
-                * (x157 + 3.0 * x158 + x40 * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x40 * ir0.powi(5i32)) - x40 * ir0
-                    - x19.powi(2i32) * x40 * ir0.powi(3i32)
-                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)))
-                + x6 * (x23 + x89 - x90 + x91));
-    let x178 = x93 + x7 * x171;
-    let x179 = x29 + rf * x178;
-    let x180 = x2 * ir0;
-    let x181 = x3 * x16 * x19 * ir0.powi(3i32);
-    let x182 = x6 * x147 - x180 - x181;
-    let x183 = -(x20 * x40 * ir0) - x5 * x16 * x19 * ir0.powi(3i32) - x10 * x39 * ir0
-        - x10 * x16 * x19 * x20 * ir0.powi(3i32);
-    let x184 = x3 * x19 * ir0.powi(3i32);
-    let x185 = x6 * x152 - x184;
-    let x186 = x10 * ir0 - x5 * x19 * ir0.powi(3i32) - x10 * x19 * x20 * ir0.powi(3i32);
-    let x187 = x3 * x6 * x20 * ir0;
-    let x188 = x6 * x159;
-    let x189 = x3 * x19 * x40 * ir0.powi(3i32);
-    let x190 = -(x16 * x20 * ir0) - x5 * x19 * x40 * ir0.powi(3i32) - x10 * x13 * ir0
-        - x10 * x19 * x20 * x40 * ir0.powi(3i32);
-    let x191 = x6 * ir0;
-    let x192 = x7 * x19 * x40 * ir0.powi(3i32);
-    let x193 = u4 * d2 * x2;
-    let x194 = -(2.0 * u4) - 2.0 * x72;
-    let x195 = 2.0 * u4 + 2.0 * x72;
-    let x196 = x23 + x16.powi(2i32) * x19 * ir0.powi(3i32);
-    let x197 = x56 * ir0 + x16 * x19 * x40 * ir0.powi(3i32);
-    let x198 = x3 * x85 + x2 * x7 * x76;
-    let x199 = x62 + u4 * (x2 * x98 + x3 * x7 * x102) + u7 * (u7 * x39 - 2.0 * x44);
-    let x200 = x57 + x2 * x137;
-    let x201 = u5 * u7 * x5 * x6;
-    let x202 = 2.0 * x61 - 2.0 * x60;
-    let x203 = x2 * (x4 * x7 * (-x71 - x139 - x140) - 2.0 * x201) + u4 * x3 * x202;
-    let x204 = x71 + x139 + x140;
-    let x205 = 2.0 * x60 - 2.0 * x61;
-    let x206 = u4 * (x3 * (x7 * x103 - 2.0 * x74) + x2 * x6 * x99) - x42
-        + u7 * (u7 * x13 - 2.0 * x33);
-    let x207 = x0 * u2d - x1 * u1d + u3 * x67;
-    let x208 = u3 * (x38 - x37) - x0 * u1d - x1 * u2d;
-    let x209 = x16 * x19 * x97 * ir0.powi(3i32);
-    let x210 = x198 * ir0;
-    let x211 = x16 * x20 * x87 * ir0.powi(3i32);
-    let x212 = x19 * x39 * x87 * ir0.powi(3i32);
-    let x213 = x19 * x20 * x109 * ir0.powi(3i32);
-    let x214 = x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
-    let x215 = x209 + x210 + x211 + x212 + x213 + 3.0 * x214;
-    let x216 = x7 * x215 + u7 * x6 * x164;
-    let x217 = -x209 - x210 - x211 - x212 - x213 - 3.0 * x214;
-    let x218 = u4 * ir0;
-    let x219 = x16 * x87 * ir0.powi(3i32);
-    let x220 = x19 * x109 * ir0.powi(3i32);
-    let x221 = x16 * x19.powi(2i32) * x87 * ir0.powi(5i32);
-    let x222 = u4 * x16 * x19 * ir0.powi(3i32);
-    let x223 = x19 * x87 * ir0.powi(3i32);
-    let x224 = -x222 - x223;
-    let x225 = x3 * x137;
-    let x226 = x225 - x63;
-    let x227 = x19 * x97 * ir0.powi(3i32);
-    let x228 = x20 * x87 * ir0.powi(3i32);
-    let x229 = x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
-    let x230 = x227 - x223 + x228 + 3.0 * x229;
-    let x231 = x200 * ir0;
-    let x232 = x19 * x20 * x148 * ir0.powi(3i32);
-    let x233 = x2 * x4 * (x7 * x230 + u7 * x6 * x169) + x231 + x232;
-    let x234 = x223 - x227 - x228 - 3.0 * x229;
-    let x235 = x87 * ir0.powi(3i32);
-    let x236 = x19.powi(2i32) * x87 * ir0.powi(5i32);
-    let x237 = -x235 - 3.0 * x236;
-    let x238 = x235 + 3.0 * x236;
-    let x239 = u8 * (x219 + x220 + 3.0 * x221);
-    let x240 = x16 * x19 * u8d * ir0.powi(3i32);
-    let x241 = u8d * ir0;
-    let x242 = u8 * x19 * x87 * ir0.powi(3i32);
-    let x243 = u3 * x113 - x241 - x242;
-    let x244 = u5 * x20 * ir0 - x231 - x232;
-    let x245 = x19 * x148 * ir0.powi(3i32);
-    let x246 = x3 * x82 + x2 * x6 * x86;
-    let x247 = u7 * x20 * ir0;
-    let x248 = x19 * x40 * x97 * ir0.powi(3i32);
-    let x249 = x83 * ir0;
-    let x250 = x20 * x40 * x87 * ir0.powi(3i32);
-    let x251 = x13 * x19 * x87 * ir0.powi(3i32);
-    let x252 = x19 * x20 * x135 * ir0.powi(3i32);
-    let x253 = x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32);
-    let x254 = x248 - x247 + x249 + x250 + x251 + x252 + 3.0 * x253;
-    let x255 = x111 + x112 + u7 * x171;
-    let x256 = x49 + rf * (x7 * x254 + x6 * x255);
-    let x257 = x247 - x248 - x249 - x250 - x251 - x252 - 3.0 * x253;
-    let x258 = x40 * x87 * ir0.powi(3i32);
-    let x259 = x19 * x135 * ir0.powi(3i32);
-    let x260 = x19.powi(2i32) * x40 * x87 * ir0.powi(5i32);
-    let x261 = -x258 - x259 - 3.0 * x260;
-    let x262 = x258 + x259 + 3.0 * x260;
-    let x263 = u8 * x16 * x19 * ir0.powi(3i32);
-    let x264 = u3 * x147 + x263;
-    let x265 = -x219 - x220 - 3.0 * x221;
-    let x266 = x40 * x97 * ir0;
-    let x267 = x19 * x20 * x40 * x87 * ir0.powi(3i32);
-    let x268 = u5 * rf * x4 * x7 * x164;
-    let x269 = u8 * x19 * ir0.powi(3i32);
-    let x270 = u3 * x152 + x269;
-    let x271 = u3 * x20 * ir0 - u8 * ir0;
-    let x272 = u5 * x3 * x43;
-    let x273 = u7 * x159 - x111 - x112;
-    let x274 = -(u4 * x174) - u5 * x4 * x179;
-    let x275 = -(2.0 * u7) - 2.0 * x54;
-    let x276 = x3 * (x6 * x194 - 2.0 * x84) + x2 * x7 * x275;
-    let x277 = 2.0 * x74 + x7 * x194;
-    let x278 = 2.0 * u7 + 2.0 * x54;
-    let x279 = 2.0 * x84 + x6 * x195;
-    let x280 = x2 * x205 - 2.0 * x57;
-    let x281 = x2 * x277 + x3 * x6 * x275;
-    let x282 = rf * (x114 + x7 * (x111 + x112 + u5 * x2 * x4 * x7 * x169));
+                * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
+                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
+    let x144 = x6 * x118 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32);
+    let x145 = x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
+        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x146 = x6 * x122 - x3 * x11 * ir0.powi(3i32);
+    let x147 = x5 * x69;
+    let x148 = x8 * ir0;
+    let x149 = x5 * x11 * ir0.powi(3i32) - x148 - x8 * x11.powi(2i32) * ir0.powi(3i32);
+    let x150 = x3 * x6 * x11 * ir0;
+    let x151 = x3 * x9 * x11 * ir0.powi(3i32);
+    let x152 = x137 + x138 - x151;
+    let x153 = x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
+        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x155 = x148 + x9 * x10 * x11 * ir0.powi(3i32);
+    let x156 = u4 * d2 * x2;
+    let x157 = 2.0 * u4 + 2.0 * x53;
+    let x158 = 2.0 * x42 + 2.0 * x43;
+    let x159 = 2.0 * x44 - 2.0 * x45;
+    let x160 = x2 * (x4 * x7 * x111 + 2.0 * (u5 * u7 * x5 * x6)) + u4 * x3 * x159;
+    let x161 = u4 * x2 * x16;
+    let x162 = 2.0 * x18 - 2.0 * x19;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x50;
+    let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
+    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+        - x11.powi(2i32) * x79 * ir0.powi(3i32);
+    let x166 = x7 * x165 + u7 * x6 * x118;
+    let x167 = x10 * x64 * ir0.powi(3i32);
+    let x168 = x10 * x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x169 = x11 * x79 * ir0.powi(3i32);
+    let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
+    let x171 = x6 * x165;
+    let x172 = u4 * x10 * x11 * ir0.powi(3i32);
+    let x173 = x11 * x64 * ir0.powi(3i32);
+    let x174 = x172 + x173;
+    let x175 = u7 * x7 * x118;
+    let x176 = x3 * x110;
+    let x177 = x46 + x176;
+    let x178 = 3.0 * x173 + 3.0 * (x11.powi(3i32) * x64 * ir0.powi(5i32));
+    let x179 = u7 * x6 * x122 + x7 * x178;
+    let x180 = x119 * ir0;
+    let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
+    let x182 = x2 * x4 * x179 - x180 - x181;
+    let x183 = x64 * ir0.powi(3i32);
+    let x184 = x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x185 = x183 + 3.0 * x184;
+    let x186 = x6 * x178;
+    let x187 = u7 * x7 * x122;
+    let x188 = u3 * x165;
+    let x189 = x167 + 3.0 * x168 - x169;
+    let x190 = u8 * x189;
+    let x191 = x10 * x11 * u8d * ir0.powi(3i32);
+    let x192 = u8d * ir0 + u8 * x11 * x64 * ir0.powi(3i32) + u3 * x83;
+    let x193 = x180 + x181 + u5 * x11 * ir0;
+    let x194 = x11 * x119 * ir0.powi(3i32);
+    let x195 = x100 + x194;
+    let x196 = x9 * x11 * x64 * ir0.powi(3i32);
+    let x197 = x61 * ir0;
+    let x198 = x9 * x11.powi(3i32) * x64 * ir0.powi(5i32);
+    let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
+    let x200 = u7 * x11 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
+    let x201 = x81 + x82 - u7 * x128;
+    let x202 = x7 * x200 - x6 * x201;
+    let x203 = x35 + rf * x202;
+    let x204 = x9 * x64 * ir0.powi(3i32);
+    let x205 = x9 * x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x206 = x204 + 3.0 * x205 + x11 * x61 * ir0.powi(3i32);
+    let x207 = x7 * x201;
+    let x208 = x6 * x200;
+    let x209 = x8 * x11 * x64 * ir0.powi(3i32);
+    let x210 = x58 * ir0;
+    let x211 = u3 * x118;
+    let x212 = u8 * x10 * x11 * ir0.powi(3i32);
+    let x213 = x211 + x212;
+    let x214 = x9 * x64 * ir0;
+    let x215 = x9 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x216 = u5 * rf * x4 * x7 * x118;
+    let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
+    let x218 = u5 * x3 * x29;
+    let x219 = u3 * x129;
+    let x220 = u8 * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32));
+    let x221 = u4 * x140 + u5 * x4 * x130;
+    let x222 = 2.0 * x55 - x7 * x157;
+    let x223 = 2.0 * u7 + 2.0 * x40;
+    let x224 = 2.0 * x62 + x6 * x157;
+    let x225 = x3 * x224 + x2 * x7 * x223;
+    let x226 = 2.0 * x41 - x2 * x159;
+    let x227 = x3 * x6 * x223 - x2 * x222;
+    let x228 = rf * (x84 + x7 * (x81 + x82 + u5 * x2 * x4 * x7 * x122));
+    let x229 = x81 + x82 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
     dq[3usize] = rf
-        * (9.0 * (x16 * x19 * x87.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x87 * x109 * ir0.powi(3i32))
-            + 15.0 * (x16 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x109 * ir0.powi(5i32))
-            + 6.0 * (x16 * x19 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x109 * ir0)
-            + 2.0 * (x87 * x198 * ir0)
-            + 3.0 * (x16 * x20 * x87.powi(2i32) * ir0.powi(3i32))
-            + 3.0 * (x19 * x39 * x87.powi(2i32) * ir0.powi(3i32))
-            + 18.0 * (x16 * x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x109 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x109 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x198 * ir0.powi(3i32))
-            + 6.0 * (x16 * x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
-            + 3.0 * (x19.powi(3i32) * x39 * x87.powi(2i32) * ir0.powi(5i32))
-            + 15.0 * (x16 * x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x109 * ir0.powi(5i32))
-            + x16 * x100 * ir0.powi(3i32) + x19 * x199 * ir0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(2i32) * x100 * ir0.powi(5i32)) + x39 * x100 * ir0
-            + 3.0 * (x16 * x19 * x20 * x100 * ir0.powi(3i32)) + x20 * x199 * ir0
-            + x16 * x105 * ir0 + x16 * x19.powi(2i32) * x105 * ir0.powi(3i32)
-            + x19
-                * (u4 * (x2 * x104 + x3 * x7 * x99) - x62 + u7 * (2.0 * x44 + u7 * x16))
-                * ir0 + x19.powi(2i32) * x39 * x100 * ir0.powi(3i32)
-            + x19.powi(2i32) * x20 * x199 * ir0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
-        + u4 * (u4 * x3 * x69 + u5 * x2 * x106) + u5.powi(2i32) * x3 * (x28 - x27)
-        + d3
-            * (u4 * (x2 * x101 + x3 * x6 * x99) - u5.powi(2i32) * x3 * x5 * x6
-                + u7 * (x138 - 2.0 * (u5 * x3 * x4 * x7)))
-        + u4d
-            * (x55 + x2 * x88
-                + rf
-                    * (x141 + 2.0 * x142 + 3.0 * x143 + x151
-                        + x16.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x39 * ir0.powi(3i32)) + x162
-                        + x163
-                        + 3.0
-                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        + u5d * x166 + u7d * x170;
+        * (x66
+            * (u5.powi(2i32) * x3 * x5 * x7 - u4 * (x2 * x74 - x3 * x7 * x72)
+                - u7 * (2.0 * (u5 * x3 * x4 * x6) + u7 * x10))
+            + 9.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(5i32))
+            - 2.0 * (x64 * x79 * ir0.powi(3i32))
+            + 15.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+            - 6.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(5i32))
+            - 12.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(3i32))
+            - 27.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+            + 10.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(3i32))
+            - 15.0 * (x10 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x11.powi(4i32) * x64 * x79 * ir0.powi(5i32))
+            + 4.0 * (x64 * x79 * ir0) - x10 * x75 * ir0.powi(3i32)
+            - 3.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(5i32))
+            + 5.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(3i32))
+            + 3.0 * (x10 * x11.powi(4i32) * x75 * ir0.powi(5i32))
+            + 2.0 * (x10 * x75 * ir0))
+        - d3
+            * (u5.powi(2i32) * x3 * x5 * x6 + u4 * (x3 * x6 * x72 - x2 * x71)
+                + u7 * (2.0 * (u5 * x3 * x4 * x7) + x112)) + u5d * x133 + u7d * x136
+        - u4d
+            * (x17 - x59
+                - rf
+                    * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
+                        + x10.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x131
+                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - u5 * x2 * x76);
     dq[4usize] = rf
         * (x2 * x4 * x7
-            * (9.0 * (x19 * x87.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
-                + 6.0 * (x19 * x87 * x97 * ir0.powi(3i32))
-                + 3.0 * (x20 * x87.powi(2i32) * ir0.powi(3i32))
-                - 3.0 * (x19 * x87.powi(2i32) * ir0.powi(3i32))
-                + 18.0 * (x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
-                + 6.0 * (x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
-                - 3.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
-                + x100 * ir0.powi(3i32) + 3.0 * (x19.powi(2i32) * x100 * ir0.powi(5i32))
-                + 3.0 * (x19 * x20 * x100 * ir0.powi(3i32)) - x100 * ir0 + x105 * ir0
-                + x19.powi(2i32) * x105 * ir0.powi(3i32)
-                - x19.powi(2i32) * x100 * ir0.powi(3i32)
-                + 3.0 * (x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
-            + 2.0 * (x87 * x148 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x148 * ir0.powi(5i32))
-            + 2.0 * (x97 * x148 * ir0) + 2.0 * (x87 * x200 * ir0)
-            + 6.0 * (x19 * x20 * x87 * x148 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x148 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x200 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x148 * ir0.powi(5i32))
-            + x19 * x203 * ir0.powi(3i32) + x20 * x203 * ir0
-            + x19 * (x2 * (2.0 * x201 + x4 * x7 * x204) + u4 * x3 * x205) * ir0
-            + x19.powi(2i32) * x20 * x203 * ir0.powi(3i32))
-        + u4 * (u4 * x2 * x26 + u5 * x3 * (2.0 * x28 - 2.0 * x27))
-        + u5.powi(2i32) * x2 * x26
-        + d3
-            * (x2 * (x4 * x6 * x204 - 2.0 * (u5 * u7 * x5 * x7))
-                + u4 * x3 * (-(2.0 * x58) - 2.0 * x59)) + u4d * x166
-        + x2 * u5d
-            * (x5 * x70 - x28
+            * (9.0 * (x11 * x64.powi(2i32) * ir0.powi(5i32))
+                + 15.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+                - 12.0 * (x11 * x64.powi(2i32) * ir0.powi(3i32))
+                - 27.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+                - 15.0 * (x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+                - x75 * ir0.powi(3i32) - 3.0 * (x11.powi(2i32) * x75 * ir0.powi(5i32))
+                + 5.0 * (x11.powi(2i32) * x75 * ir0.powi(3i32))
+                + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0))
+            - 2.0 * (x64 * x119 * ir0.powi(3i32))
+            - 6.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(5i32))
+            + 10.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(3i32))
+            + 6.0 * (x11.powi(4i32) * x64 * x119 * ir0.powi(5i32))
+            + 4.0 * (x64 * x119 * ir0) - x11 * x160 * ir0.powi(3i32)
+            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (x11 * x160 * ir0))
+        + u4 * (x161 - u5 * x3 * x162) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (u5 * u7 * x5 * x7) - x4 * x6 * x111) + u4 * x3 * x158)
+        + u4d * x133
+        - x2 * u5d
+            * (x19 - x38
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x151 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x5 * x165)) + x2 * x4 * u7d * x177;
+                        * (2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x66))
+        + x2 * x4 * u7d * x143;
     dq[5usize] = 0.0;
-    dq[6usize] = rf
-        * (9.0 * (x19 * x40 * x87.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x87 * x135 * ir0.powi(3i32))
-            + 15.0 * (x19.powi(3i32) * x40 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x135 * ir0.powi(5i32))
-            + 6.0 * (x19 * x40 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x135 * ir0)
-            + 2.0 * (x83 * x87 * ir0)
-            + 3.0 * (x20 * x40 * x87.powi(2i32) * ir0.powi(3i32))
-            + 3.0 * (x13 * x19 * x87.powi(2i32) * ir0.powi(3i32))
-            + 18.0 * (x19.powi(2i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x135 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x135 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x83 * x87 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x40 * x87 * x97 * ir0.powi(5i32))
-            + 3.0 * (x13 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
-            + 15.0 * (x19.powi(4i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x135 * ir0.powi(5i32))
-            + x40 * x100 * ir0.powi(3i32) + x19 * x206 * ir0.powi(3i32)
-            + 3.0 * (x19.powi(2i32) * x40 * x100 * ir0.powi(5i32)) + x13 * x100 * ir0
-            + 3.0 * (x19 * x20 * x40 * x100 * ir0.powi(3i32)) + x20 * x206 * ir0
-            + x40 * x105 * ir0 + x19.powi(2i32) * x40 * x105 * ir0.powi(3i32)
-            + x19
-                * (x42 + u4 * (x3 * x101 + x2 * x6 * x102) + u7 * (2.0 * x33 + u7 * x40))
-                * ir0 + x13 * x19.powi(2i32) * x100 * ir0.powi(3i32)
-            + x19.powi(2i32) * x20 * x206 * ir0.powi(3i32)
-            + 3.0 * (x19.powi(3i32) * x20 * x40 * x100 * ir0.powi(5i32))) + d3 * x100
-        + u4d * x170 + x2 * x4 * u5d * x177
+    dq[6usize] = -(rf
+        * (9.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(5i32))
+            + 2.0 * (x61 * x64 * ir0.powi(3i32))
+            + 15.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(5i32))
+            - 12.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(3i32))
+            - 27.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+            - 10.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(3i32))
+            - 15.0 * (x9 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+            - 6.0 * (x11.powi(4i32) * x61 * x64 * ir0.powi(5i32))
+            - 4.0 * (x61 * x64 * ir0) + x11 * x73 * ir0.powi(3i32)
+            - x9 * x75 * ir0.powi(3i32)
+            - 3.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(5i32))
+            - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            + 5.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(3i32))
+            + 3.0 * (x9 * x11.powi(4i32) * x75 * ir0.powi(5i32))
+            - 2.0 * (x11 * x73 * ir0) + 2.0 * (x9 * x75 * ir0)) + d3 * x75 - u4d * x136
+        - x2 * x4 * u5d * x143
         + u7d
-            * (x55
-                + rf
-                    * (x141 + x151 + x162 + x163 + x40.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x40 * ir0)
-                        + 3.0 * (x19 * x20 * x40.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x40 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x40.powi(2i32) * ir0.powi(5i32))));
+            * (x17
+                - rf
+                    * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x9.powi(2i32) * ir0))));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
-    dq[11usize] = x207;
+    dq[11usize] = x163;
     dq[12usize] = 0.0;
     dq[13usize] = 0.0;
     dq[14usize] = 0.0;
@@ -5498,7 +5002,7 @@ pub fn acceleration_constraint_jacobian(
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = x208;
+    dq[20usize] = x164;
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
@@ -5507,297 +5011,258 @@ pub fn acceleration_constraint_jacobian(
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = x207;
+    dq[29usize] = x163;
     dq[30usize] = rf
-        * (u7
-            * (x4
-                * (x6 * x217 + x3 * (x218 - x219 - x220 - 3.0 * x221) + u7 * x7 * x164
-                    + x2 * x224) + u5 * x5 * (x6 * x164 + x180 + x181))
+        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - u5 * x5 * x144)
             + u3
-                * (-(x39 * x109 * ir0) - 2.0 * (x16 * x19 * x20 * x109 * ir0.powi(3i32))
-                    - 2.0 * (x20 * x97 * ir0)
-                    - x16.powi(2i32) * x19 * x97 * ir0.powi(3i32) - x16 * x198 * ir0
-                    - x19 * x20.powi(2i32) * x87 * ir0.powi(3i32)
-                    - x16.powi(2i32) * x20 * x87 * ir0.powi(3i32)
-                    - x16 * x19 * x39 * x87 * ir0.powi(3i32)
-                    - 3.0
-                        * (x16.powi(2i32) * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-            + u5 * (x2 * (x219 - x218 + x220 + 3.0 * x221) + x3 * x224)
-            + u8
-                * (x111 + x112 + 2.0 * (x16 * x19 * x109 * ir0.powi(3i32))
-                    + x16.powi(2i32) * x87 * ir0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * x87 * ir0.powi(5i32)))
-            + u8d * x196) + u3 * (u4 * x3 * x88 + u5 * x2 * x79 - d3 * x135)
-        + u5.powi(2i32) * rf * x4 * x7 * x164 + u5 * rf * x5 * x216
-        + u3d * (x78 - x55 + rf * x144) + u5d * (rf * x175 + rf * x5 * x7 * x164)
-        + rf * x4 * u7d * x182;
-    dq[31usize] = x134
+                * (3.0 * (x10.powi(2i32) * x11 * x64 * ir0.powi(3i32))
+                    - 2.0 * (x11 * x64 * ir0) - 2.0 * (x10 * x79 * ir0)
+                    - x11.powi(3i32) * x64 * ir0.powi(3i32)
+                    + 3.0 * (x10.powi(2i32) * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                    - 2.0 * (x10 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+            - u8
+                * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
+                    - 3.0 * (x10.powi(2i32) * x11.powi(2i32) * x64 * ir0.powi(5i32))
+                    + 2.0 * (x10 * x11 * x79 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - u5 * x2 * x16)
+        - u5.powi(2i32) * rf * x4 * x7 * x118 - u5 * rf * x5 * x166
+        - u5d * (x132 + rf * x141) + u3d * (x17 - x59 - rf * x115)
+        + rf * x4 * u7d * x144;
+    dq[31usize] = x105
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
                             * (x4
-                                * (x6 * x234 + u7 * x7 * x169 + x3 * x237
-                                    - u4 * x2 * x19 * ir0.powi(3i32))
-                                + u5 * x5 * (x184 + x6 * x169))
-                            + u3 * (x125 + x126 - x209 - x211 - x213 - 3.0 * x214)
-                            + u5 * (x2 * x238 - u4 * x3 * x19 * ir0.powi(3i32)) + x239
-                            + x240) + x3 * x243) + u7 * (x6 * x244 + x3 * (x132 - x245)))
-                + u7 * x5 * (x117 + x118 - x119 + x131)
-                + u3
-                    * (-(x20 * x226 * ir0) - x16 * x200 * ir0
-                        - x16 * x19 * x20 * x148 * ir0.powi(3i32))
-                + u8 * (x226 * ir0 + x16 * x19 * x148 * ir0.powi(3i32))
-                + u5 * x2 * x19 * x148 * ir0.powi(3i32))
+                                * (x186 - u4 * x2 * x11 * ir0.powi(3i32) - x3 * x185 - x187)
+                                - u5 * x5 * x146) + x188
+                            + u5 * (x2 * x185 - u4 * x3 * x11 * ir0.powi(3i32)) + x190
+                            + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
+                + u7 * x5 * (x87 + x88 + x89 - x90)
+                - u5 * x2 * x11 * x119 * ir0.powi(3i32)
+                - u8 * (x10 * x11 * x119 * ir0.powi(3i32) + x177 * ir0)
+                - u3
+                    * (x10 * x119 * ir0 + x10 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                        + x11 * x177 * ir0))
         + u5
-            * (x4 * (x50 + u5 * rf * x2 * x4 * x7.powi(2i32) * x169 + d2 * (-u5 - x53))
-                + x5 * (u3 * d1 * x3 - x110)) + u3 * (u4 * x2 * x79 - d3 * x136)
-        + x5 * (u7.powi(2i32) * d3 * x6 + u5 * rf * x7 * x233)
-        + u3d * (x4 * (rf * x7 * (x2 * x150 + x3 * x20 * ir0) + x3 * x51) - x45)
-        + u5d
-            * (x4 * (x32 - d1 - x30 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x176 - d2))
-        + u7d * (d3 * x5 * x7 + rf * (x121 + x2 * x4.powi(2i32) * x7 * x185));
+            * (x4 * (x36 - u5 * rf * x2 * x4 * x7.powi(2i32) * x122 - d2 * (u5 + x39))
+                + x5 * (x80 + u3 * d1 * x3))
+        + x5 * (u7.powi(2i32) * d3 * x6 - u5 * rf * x7 * x182)
+        - u5d
+            * (x4 * (d1 + x21 + x23 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
+                + x5 * x142)
+        - u3d * (x31 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x118) + x120))
+        + u7d * (d3 * x5 * x7 + rf * (x2 * x4.powi(2i32) * x7 * x146 + x147))
+        - u3 * (d3 * x109 + x161);
     dq[32usize] = 0.0;
     dq[33usize] = rf
         * (u7
-            * (x4
-                * (x6 * x257 + x7 * x255 + x3 * x261
-                    - u4 * x2 * x19 * x40 * ir0.powi(3i32))
-                + u5 * x5 * (x172 - x173 + x189))
-            + u3
-                * (-(x13 * x109 * ir0) - x19 * x20 * x40 * x109 * ir0.powi(3i32)
-                    - x20 * x246 * ir0 - x56 * x97 * ir0
-                    - x16 * x19 * x40 * x97 * ir0.powi(3i32) - x16 * x83 * ir0
-                    - x19 * x20 * x56 * x87 * ir0.powi(3i32)
-                    - x16 * x20 * x40 * x87 * ir0.powi(3i32)
-                    - x13 * x16 * x19 * x87 * ir0.powi(3i32)
-                    - x16 * x19 * x20 * x135 * ir0.powi(3i32)
-                    - 3.0 * (x16 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
-            + u8
-                * (x19 * x40 * x109 * ir0.powi(3i32) + x246 * ir0
-                    + x19 * x56 * x87 * ir0.powi(3i32) + x16 * x40 * x87 * ir0.powi(3i32)
-                    + x16 * x19 * x135 * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x40 * x87 * ir0.powi(5i32)))
-            + u5 * (x2 * x262 - u4 * x3 * x19 * x40 * ir0.powi(3i32)) + u8d * x197)
-        + d3 * (u7 * (x58 + x59) - u3 * x109) + u5.powi(2i32) * x4 * x179
-        + u5 * x5 * x256 + u3d * (rf * x156 - x46)
-        + u5d * (rf * x2 * x19 * x40 * ir0.powi(3i32) + x5 * x179)
-        + x4 * u7d * (rf * (x173 + x188 - x189) - x30);
+            * (x4 * (x3 * x206 + u4 * x2 * x9 * x11 * ir0.powi(3i32) - x207 - x208)
+                + u5 * x5 * x152)
+            + u5 * (u4 * x3 * x9 * x11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            - u8
+                * (x209 + x9 * x10 * x64 * ir0.powi(3i32)
+                    + 3.0 * (x9 * x10 * x11.powi(2i32) * x64 * ir0.powi(5i32))
+                    + x10 * x11 * x61 * ir0.powi(3i32) + x210
+                    - x9 * x11 * x79 * ir0.powi(3i32))
+            - u3
+                * (x101 + x102 + x103 + 3.0 * (x9 * x10 * x11 * x64 * ir0.powi(3i32))
+                    + x10 * x61 * ir0
+                    + 3.0 * (x9 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                    + x10 * x11.powi(2i32) * x61 * ir0.powi(3i32) - x9 * x79 * ir0
+                    - x9 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+        + d3 * (u7 * x108 + u3 * x79) + u5.powi(2i32) * x4 * x130 + u5 * x5 * x203
+        - u5d * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x130)
+        - u3d * (x32 + rf * x125) - x4 * u7d * (x21 + rf * x152);
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = x208;
+    dq[38usize] = x164;
     dq[39usize] = rf
         * (u7
-            * (x4 * (x6 * x264 - u5 * x16 * x19 * ir0.powi(3i32)) + x5 * x265
-                - x39 * x77 * ir0 - x16 * x19 * x20 * x77 * ir0.powi(3i32)
-                - x20 * x135 * ir0 - x266 - x10 * x16 * x19 * x97 * ir0.powi(3i32)
-                - x10 * x198 * ir0 - x267 - x10 * x16 * x20 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x39 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x20 * x109 * ir0.powi(3i32)
-                - 3.0 * (x10 * x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-            + x7 * (x4 * (x239 + x240 + u3 * x217) + u5 * x5 * (u3 * x164 - x263))
-            + u4 * x265)
-        + x2
-            * (u5 * (u5 * d2 * x4 + x133) - u4 * (x49 + rf * (x131 - x119)) - x134
-                + u4 * rf * (x5 * (x7 * x217 + u7 * x6 * x147) + u5 * x4 * x7 * x147)
-                + u4 * (-x127 - u4 * rf * x6 * x164 - x268))
-        + x3
-            * (u4 * (x68 - x48 + x128 - u4 * rf * x5 * x7 * x147)
-                - u4 * (x5 * x129 + x130) - u4 * rf * (x6 * x215 + u7 * x7 * x147)
-                + u5.powi(2i32) * rf * x5 * x7 * x164 - u5 * rf * x4 * x216)
-        + u7 * d3 * x97 + rf * x4 * x7 * u3d * x147
-        + u4d
-            * (x2 * (rf * x5 * x7 * x147 - x29 - x31) - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x28 - rr - x95 - rf * x6 * x164))
-        + u5d * (x2 * (x25 - x4 * x43) - rf * x3 * x4 * x7 * x164)
-        + u7d * (d3 * x20 + rf * x183);
-    dq[40usize] = rf
+            * (x4 * (x6 * x213 - u5 * x10 * x11 * ir0.powi(3i32)) + x10 * x58 * ir0
+                + x10 * x11.powi(2i32) * x58 * ir0.powi(3i32) - x11 * x61 * ir0
+                + 3.0 * (x8 * x10 * x11 * x64 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0
+                - x215 + 3.0 * (x8 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                - x8 * x11.powi(2i32) * x79 * ir0.powi(3i32) - x5 * x189)
+            + x7 * (x4 * (x188 + x190 + x191) - u5 * x5 * x213) - u4 * x189)
+        - u7 * d3 * x64 + rf * x4 * x7 * u3d * x118
+        + u5d * (x2 * (x15 + x4 * x29) + rf * x3 * x4 * x7 * x118)
+        - u4d
+            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
+                + x3 * (rr - x19 + x30 - rf * x6 * x118)) - u7d * (d3 * x11 + rf * x145)
+        - x3
+            * (u4 * (x51 + x5 * x98) - u4 * rf * (x171 - x175)
+                + u5.powi(2i32) * rf * x5 * x7 * x118 - u5 * rf * x4 * x166
+                + u4 * (x34 + x51 - x97 + u4 * rf * x5 * x7 * x118))
+        - x2
+            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (u5 * d2 * x4 - x104)
+                - u4 * rf * (x5 * x166 + u5 * x4 * x7 * x118)
+                + u4 * (x96 - u4 * rf * x6 * x118 - x216));
+    dq[40usize] = -(rf
         * (x7
             * (x4
                 * (x2
-                    * (u7
-                        * (x4 * (x6 * x270 - u5 * x19 * ir0.powi(3i32)) + x5 * x237
-                            - x19 * x20 * x77 * ir0.powi(3i32) + x77 * ir0
-                            - x10 * x19 * x97 * ir0.powi(3i32)
-                            - x10 * x20 * x87 * ir0.powi(3i32)
-                            + x10 * x19 * x87 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-                        + x7
-                            * (x4 * (u3 * x234 + u8 * x238 + x19 * u8d * ir0.powi(3i32))
-                                + u5 * x5 * (u3 * x169 - x269)) + u4 * x237) + u3 * x244
-                    + u8 * (x245 - x132)) + x5 * x243)
+                    * (x7
+                        * (u5 * x5 * x217
+                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
+                        + u4 * x185
+                        - u7
+                            * (3.0 * x209 + x210
+                                - x4 * (u5 * x11 * ir0.powi(3i32) - x6 * x217) - x5 * x185
+                                + x11.powi(2i32) * x58 * ir0.powi(3i32)
+                                + 3.0 * (x8 * x11.powi(3i32) * x64 * ir0.powi(5i32))))
+                    + u3 * x193 + u8 * x195) + x5 * x192)
             + u7
-                * (x5 * (x132 - x245 + x6 * x271) + x4 * (x3 * x6 * x116 - x223)
-                    - x20 * x136 * ir0 - x10 * x200 * ir0
-                    - x10 * x19 * x20 * x148 * ir0.powi(3i32))
-            - u4 * x19 * x148 * ir0.powi(3i32))
+                * (x4 * (x173 - x3 * x6 * x83) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x8 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                    - x5 * (x100 - x6 * x99 + x194)) - u4 * x11 * x119 * ir0.powi(3i32))
         + u5
-            * (x4 * (u3 * x51 + x193 + x272)
+            * (x4 * (u3 * x37 - x156 + x218)
                 + x5
-                    * (d2 * (-u3 - u5 * x3)
-                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x169))
+                    * (d2 * (u3 + u5 * x3)
+                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x122))
         + u4
             * (x2
-                * (x133 - u4 * rf * x2 * x4 * x6 * x7 * x169
-                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x169)
-                - u4 * x3 * x168)
-        + x3
-            * (u5 * x5 * x115
-                - u4 * rf
-                    * (x2 * x4 * x7 * (x6 * x230 + u7 * x7 * x152) + x6 * (x231 + x232))
-                - u5 * rf * x4 * x7 * x233) + u7 * d3 * (x225 - x63 + u3 * x5 * x7)
+                * (x104 - u4 * rf * x2 * x4 * x6 * x7 * x122
+                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x122)
+                + u4 * x3 * x135) + u7 * d3 * (x46 + x176 - u3 * x5 * x7)
         + u4 * x2
-            * (u5 * (x28 + x52) - u7 * d3 * x4 * x7
+            * (u7 * d3 * x4 * x7 - u5 * (x19 - x38)
                 + rf
                     * (x7
-                        * (x4
-                            * (x2
-                                * (x5 * (x7 * x234 + u7 * x6 * x152) + u5 * x4 * x7 * x152)
-                                - x111 - x112) + x5 * x244) - u7 * x4 * x6 * x20 * ir0))
-        + u3d * (x28 + x52 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x152 + x5 * x20 * ir0))
-        + u4d
-            * (x2 * (x25 + x167 - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x169)
-        + x3 * u5d * (x5 * x43 + x4 * (d2 - x176))
-        + x4 * u7d * (rf * (x2 * x7 * x186 - x22 - x187) - d3 * x3 * x7);
+                        * (x5 * x193
+                            - x4 * (x81 + x82 + x2 * (x5 * x179 + u5 * x4 * x7 * x122)))
+                        - u7 * x4 * x6 * x11 * ir0))
+        + x4 * u7d * (d3 * x3 * x7 + rf * (x13 + x2 * x7 * x149 - x150))
+        - u3d * (x19 - x38 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x122))
+        + x3 * u5d * (x30 - x4 * x142)
+        - u4d
+            * (rf * x2 * x3 * x4 * x6 * x7 * x122
+                + x2 * (x15 + x134 - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        - x3
+            * (u5 * x5 * x86
+                + u4 * rf * (x2 * x4 * x7 * (x186 - x187) - x6 * (x180 + x181))
+                + u5 * rf * x4 * x7 * x182));
     dq[41usize] = 0.0;
     dq[42usize] = rf
         * (u7
-            * (x4
-                * (u3 * (x173 + x188) + u8 * (x6 * x19 * x40 * ir0.powi(3i32) - x7 * ir0)
-                    - u5 * x19 * x40 * ir0.powi(3i32)) - x122 - x123 - x124 + x5 * x261
-                - x13 * x77 * ir0 - x19 * x20 * x40 * x77 * ir0.powi(3i32)
-                - x10 * x19 * x40 * x97 * ir0.powi(3i32) - x10 * x83 * ir0
-                - x10 * x20 * x40 * x87 * ir0.powi(3i32)
-                - x10 * x13 * x19 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x20 * x135 * ir0.powi(3i32)
-                - 3.0 * (x10 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
+            * (x91 + x92 - x93
+                + x4
+                    * (u5 * x9 * x11 * ir0.powi(3i32)
+                        - u8 * (x7 * ir0 + x6 * x9 * x11 * ir0.powi(3i32)) - u3 * x139)
+                + x5 * x206 - x9 * x58 * ir0 - x9 * x11.powi(2i32) * x58 * ir0.powi(3i32)
+                - 3.0 * (x8 * x9 * x11 * x64 * ir0.powi(3i32)) - x8 * x61 * ir0
+                - 3.0 * (x8 * x9 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                - x8 * x11.powi(2i32) * x61 * ir0.powi(3i32))
             + x4
-                * (x7
-                    * (u3 * (-x248 - x249 - x250 - x251 - x252 - 3.0 * x253) + u8 * x262
-                        + x19 * u8d * x40 * ir0.powi(3i32))
-                    + x6 * (x241 + x242 + u3 * x116))
-            + u5 * x5 * (u3 * x178 + u8 * (-x191 - x192)) + u4 * x261)
+                * (x6 * x192
+                    - x7
+                        * (x9 * x11 * u8d * ir0.powi(3i32) + u8 * x206
+                            + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
+            - u5 * x5 * (x219 + x220))
         + x3
-            * (x4 * (-(u5 * x256) - u5d * x179)
-                - u4 * (rf * (x6 * x254 + x7 * x273) - x50) - u4.powi(2i32) * x5 * x161
-                + u5.powi(2i32) * x5 * x179) + d3 * (u3 * x137 + u7 * x246)
-        + x2
-            * (u4
-                * (d3 * (-x84 - u7 * x5 * x6)
-                    + rf * (x5 * (x7 * x257 + x6 * x273) + u5 * x4 * x160)) + u4 * x274)
-        + x4 * u3d * x161
-        + u4d * (x2 * x5 * x161 - rf * x19 * x40 * ir0.powi(3i32) - x3 * x174)
-        + u7d * (d3 * x56 + rf * x190);
+            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * x5 * x130
+                + u5.powi(2i32) * x5 * x130 - x4 * (u5 * x203 + u5d * x130))
+        + u4d * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x130 - x3 * x140)
+        - u7d * (d3 * x8 - rf * x153) - x4 * u3d * x130
+        - x2
+            * (u4 * (d3 * (x62 + u7 * x5 * x6) + rf * (x5 * x202 - u5 * x4 * x129))
+                + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
-    du[3usize] = u5 * x3 * x106
-        + rf
-            * (2.0 * x123 + 6.0 * x124 + 2.0 * x219 + 6.0 * x221
-                + 2.0 * (x39 * x87 * ir0)
-                + 2.0 * (x16 * x19.powi(2i32) * x97 * ir0.powi(3i32))
-                + 2.0 * (x19.powi(2i32) * x39 * x87 * ir0.powi(3i32))
-                + 6.0 * (x16 * x19.powi(3i32) * x20 * x87 * ir0.powi(5i32))
-                + x19 * x276 * ir0.powi(3i32) + x20 * x276 * ir0
-                + x19 * (x3 * x279 + x2 * x7 * x278) * ir0
-                + x19.powi(2i32) * x20 * x276 * ir0.powi(3i32))
-        + u4 * x2 * (2.0 * rr + 2.0 * x27 - 2.0 * x28)
-        + d3 * (x3 * x277 + x2 * x6 * x278);
-    du[4usize] = rf
+    du[3usize] = u5 * x3 * x76 + u4 * x2 * (2.0 * rr + 2.0 * x18 - 2.0 * x19)
+        + d3 * (x3 * x222 + x2 * x6 * x223)
+        - rf
+            * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
+                + 6.0 * (x10 * x11.powi(4i32) * x64 * ir0.powi(5i32))
+                + x11 * x225 * ir0.powi(3i32) - x11.powi(3i32) * x225 * ir0.powi(3i32)
+                - 2.0 * (x11 * x225 * ir0));
+    du[4usize] = -(rf
         * (x2 * x4 * x7
-            * (2.0 * x111 + 6.0 * x112 + 2.0 * x235 + 6.0 * x236 - 2.0 * (x87 * ir0)
-                + 2.0 * (x19.powi(2i32) * x97 * ir0.powi(3i32))
-                - 2.0 * (x19.powi(2i32) * x87 * ir0.powi(3i32))
-                + 6.0 * (x19.powi(3i32) * x20 * x87 * ir0.powi(5i32)))
-            + x19 * x280 * ir0.powi(3i32) + x20 * x280 * ir0
-            + x19 * (2.0 * x57 + x2 * x202) * ir0
-            + x19.powi(2i32) * x20 * x280 * ir0.powi(3i32)) + u4 * x3 * x106
-        + u5 * x2 * (2.0 * x27 - 2.0 * x28)
-        + d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * (2.0 * x58 + 2.0 * x59));
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+                + 6.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)))
+            + x11 * x226 * ir0.powi(3i32) - x11.powi(3i32) * x226 * ir0.powi(3i32)
+            - 2.0 * (x11 * x226 * ir0)) - d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * x158)
+        - u5 * x2 * x162 - u4 * x3 * x76);
     du[5usize] = 0.0;
-    du[6usize] = rf
-        * (2.0 * x258 + 6.0 * x260 + 2.0 * x266 + 6.0 * x267 + 2.0 * (x13 * x87 * ir0)
-            + 2.0 * (x19.powi(2i32) * x40 * x97 * ir0.powi(3i32))
-            + 2.0 * (x13 * x19.powi(2i32) * x87 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x40 * x87 * ir0.powi(5i32))
-            + x19 * x281 * ir0.powi(3i32) + x20 * x281 * ir0
-            + x19 * (x2 * (x7 * x195 - 2.0 * x74) + x3 * x6 * x278) * ir0
-            + x19.powi(2i32) * x20 * x281 * ir0.powi(3i32))
-        + d3 * (x2 * x279 + x3 * x7 * x275);
+    du[6usize] = -(rf
+        * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
+            - 6.0 * (x9 * x11.powi(4i32) * x64 * ir0.powi(5i32))
+            + x11 * x227 * ir0.powi(3i32) - x11.powi(3i32) * x227 * ir0.powi(3i32)
+            - 2.0 * (x11 * x227 * ir0)) - d3 * (x2 * x224 - x3 * x7 * x223));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
-    du[9usize] = x64;
-    du[10usize] = x65;
-    du[11usize] = x37 - x38;
+    du[9usize] = x47;
+    du[10usize] = x48;
+    du[11usize] = x28;
     du[12usize] = 0.0;
     du[13usize] = 0.0;
     du[14usize] = 0.0;
     du[15usize] = 0.0;
     du[16usize] = 0.0;
     du[17usize] = 0.0;
-    du[18usize] = x66;
-    du[19usize] = x64;
-    du[20usize] = x67;
+    du[18usize] = x49;
+    du[19usize] = x47;
+    du[20usize] = -x50;
     du[21usize] = 0.0;
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = 0.0;
     du[25usize] = 0.0;
     du[26usize] = 0.0;
-    du[27usize] = x64;
-    du[28usize] = x65;
-    du[29usize] = x37 - x38 + u4 * x2 * x69 + u5 * x3 * x79 - d3 * x77
-        + rf * (-x122 - x123 - x124);
-    du[30usize] = u3 * (x78 - x55)
-        + rf * (u7 * x4 * x182 + u3 * x144 + u5 * x175 + u8 * x196)
-        + u5 * rf * x5 * x7 * x164;
-    du[31usize] = rf
-        * (x2 * x19 * x87 * ir0.powi(3i32) - u4 * x3 * ir0
-            + x4 * x7
-                * (x2
-                    * (x263 + u7 * x4 * x185 + u3 * x150
-                        + u5 * x2 * x19 * ir0.powi(3i32)) + x3 * x271) + u7 * x5 * x120)
-        + x4 * (2.0 * x110 + u3 * x3 * x51)
-        + x5 * (2.0 * x50 + x282 + d2 * (-(2.0 * u5) - x53));
+    du[27usize] = x47;
+    du[28usize] = x48;
+    du[29usize] = x26 - x27 - u4 * x2 * x52 - u5 * x3 * x16 - d3 * x58
+        + rf * (x91 + x92 - x93);
+    du[30usize] = u3 * (x17 - x59)
+        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - u7 * x4 * x144)
+        - u5 * rf * x5 * x7 * x118;
+    du[31usize] = -(x4 * (2.0 * x80 + u3 * x3 * x37)
+        - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
+        - rf
+            * (x2 * x11 * x64 * ir0.powi(3i32) - u4 * x3 * ir0
+                - x4 * x7
+                    * (x3 * x99
+                        - x2
+                            * (x211 + x212 + u5 * x2 * x11 * ir0.powi(3i32)
+                                + u7 * x4 * x146)) + u7 * x5 * x69));
     du[32usize] = 0.0;
-    du[33usize] = rf
-        * (x4 * (x6 * x116 - x117 - x118 + u7 * (2.0 * x173 + x188 - x189)) + u3 * x156
-            + u5 * (x121 + x2 * x19 * x40 * ir0.powi(3i32)) + u8 * x197)
-        + d3 * (x61 - u3 * x16 - 2.0 * x60) + u5 * x5 * x179;
-    du[34usize] = rf * (x125 + x126);
+    du[33usize] = -(rf
+        * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
+            + u8 * x155 - u5 * (x147 - x2 * x9 * x11 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x44 - x45) - u5 * x5 * x130);
+    du[34usize] = rf * (x94 - x95);
     du[35usize] = 0.0;
-    du[36usize] = x66;
-    du[37usize] = x64;
-    du[38usize] = x133 - x35 - x36 + x4 * x129;
-    du[39usize] = u7 * d3 * x20 + rf * (u7 * x183 - x222 - x223 + x4 * x7 * x264)
-        + x2
-            * (x48 - x68 - 2.0 * x128 + x130
-                + x5 * (x47 - x50 + rf * (x7 * (u4 * x147 - x111 - x112) - x114)))
-        + x3 * (-x49 - 2.0 * x127 - x268 - rf * (x6 * (x111 + x112 + u4 * x164) - x119));
-    du[40usize] = x4
+    du[36usize] = x49;
+    du[37usize] = x47;
+    du[38usize] = -(x24 + x25 + x104 - x4 * x98);
+    du[39usize] = -(u7 * d3 * x11
+        - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
+        + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
+        + rf * (x172 + x173 - x4 * x7 * x213 + u7 * x145));
+    du[40usize] = -(x4
         * (rf
-            * (x2 * x7 * (u7 * x186 + x4 * x7 * x270 - u4 * x19 * ir0.powi(3i32))
-                + u7 * (-x22 - x187)) + x3 * (2.0 * x47 - 2.0 * x50 - x282) + u3 * d2
-            - u4 * x2 * x43) + x5 * (x193 + 2.0 * x272 + u3 * x43 - u8 * rf * x7 * ir0)
-        + u4 * x2 * x168 - u4 * rf * x2 * x3 * x4 * x6 * x7 * x169;
+            * (x2 * x7 * (u7 * x149 + u4 * x11 * ir0.powi(3i32) - x4 * x7 * x217)
+                + u7 * (x13 - x150)) - u3 * d2 - u4 * x2 * x29
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - u4 * x2 * x135
+        - u4 * rf * x2 * x3 * x4 * x6 * x7 * x122
+        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * rf * x7 * ir0));
     du[41usize] = 0.0;
-    du[42usize] = rf
-        * (x4 * (u3 * x160 - x132 + u8 * (x191 + x192)) - x5 * x19 * x87 * ir0.powi(3i32)
-            - x20 * x77 * ir0 - x10 * x97 * ir0 - x10 * x19 * x20 * x87 * ir0.powi(3i32)
-            + u7 * x190 - u4 * x19 * x40 * ir0.powi(3i32))
-        + d3 * (x107 + x108 + x138 - u3 * x4 * x7) + x3 * x274 + u4 * x2 * x5 * x161;
+    du[42usize] = -(rf
+        * (x5 * x11 * x64 * ir0.powi(3i32) - x101 - x102 - x103
+            + x4 * (x100 - x219 - x220) - u4 * x9 * x11 * ir0.powi(3i32) - u7 * x153)
+        + d3 * (x77 + x78 + x112 + u3 * x4 * x7) + x3 * x221 + u4 * x2 * x5 * x130);
     du[43usize] = rf
-        * (x4 * (u7 * x6 * ir0 + x7 * x19 * x87 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
+        * (x4 * (u7 * x6 * ir0 + x7 * x11 * x64 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
     du[44usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 536 operations.
+/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 542 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
     m: &[f64; NU * NU],
@@ -5880,15 +5345,15 @@ pub fn constrained_accelerations(
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
-    let elimination_4 = b_0_ * elimination_1 - b_1_;
+    let elimination_4 = -(b_1_ - b_0_ * elimination_1);
     let elimination_5 = b_3_4_ * elimination_0;
     let elimination_6 = b_0_3_ * elimination_5;
-    let elimination_7 = b_0_6_ * elimination_5 - b_3_6_;
-    let elimination_8 = b_0_ * elimination_5 - b_3_;
+    let elimination_7 = -(b_3_6_ - b_0_6_ * elimination_5);
+    let elimination_8 = -(b_3_ - b_0_ * elimination_5);
     let elimination_9 = b_4_4_ * elimination_0;
-    let elimination_10 = b_0_3_ * elimination_9 - b_4_3_;
-    let elimination_11 = b_0_6_ * elimination_9 - b_4_6_;
-    let elimination_12 = b_0_ * elimination_9 - b_4_;
+    let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
+    let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
+    let elimination_12 = -(b_4_ - b_0_ * elimination_9);
     let x1 = 1.0 / b_1_0_;
     let elimination_13 = x1;
     let elimination_14 = b_2_0_ * elimination_13;
@@ -5896,7 +5361,7 @@ pub fn constrained_accelerations(
     let elimination_16 = -(elimination_2 * elimination_14);
     let elimination_17 = b_1_5_ * elimination_14;
     let elimination_18 = -(elimination_3 * elimination_14);
-    let elimination_19 = -b_2_ - elimination_4 * elimination_14;
+    let elimination_19 = -(b_2_ + elimination_4 * elimination_14);
     let elimination_20 = b_3_0_ * elimination_13;
     let elimination_21 = b_3_1_ - b_1_1_ * elimination_20;
     let elimination_22 = elimination_6 - elimination_2 * elimination_20;
@@ -5947,7 +5412,7 @@ pub fn constrained_accelerations(
     let elimination_65 = elimination_19 * elimination_61;
     let elimination_66 = x1;
     let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
-    let elimination_68 = elimination_66 * (-b_1_5_ - b_1_1_ * elimination_63);
+    let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
     let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
     let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
     let elimination_71 = x0;

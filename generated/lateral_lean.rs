@@ -484,18 +484,18 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 766usize),
-        ("forcing", 1468usize),
-        ("constraint_matrix", 154usize),
-        ("constraint_bias", 439usize),
-        ("state_terms", 2536usize),
-        ("outputs", 890usize),
-        ("holonomic", 32usize),
-        ("holonomic_jacobian", 92usize),
-        ("dynamics_jacobian", 9766usize),
-        ("velocity_constraint_jacobian", 727usize),
-        ("acceleration_constraint_jacobian", 3194usize),
-        ("constrained_accelerations", 544usize),
+        ("mass_matrix", 728usize),
+        ("forcing", 1364usize),
+        ("constraint_matrix", 137usize),
+        ("constraint_bias", 382usize),
+        ("state_terms", 2355usize),
+        ("outputs", 848usize),
+        ("holonomic", 31usize),
+        ("holonomic_jacobian", 82usize),
+        ("dynamics_jacobian", 8510usize),
+        ("velocity_constraint_jacobian", 623usize),
+        ("acceleration_constraint_jacobian", 2478usize),
+        ("constrained_accelerations", 550usize),
     ],
     components: &["whipple", "lateral", "lean"],
     roles: Roles {
@@ -973,7 +973,7 @@ pub fn kinematics_jacobian(
     du[79usize] = 0.0;
     du[80usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 766 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 728 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let q3 = q[2usize];
@@ -1024,254 +1024,233 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6;
-    let x11 = x3 * x5 * x7;
-    let x12 = x3 * x6 + x2 * x5 * x7;
-    let x13 = d2 * x5;
-    let x14 = d3 * x8;
-    let x15 = d1 * x5;
-    let x16 = d2 * x4;
-    let x17 = d3 * x6;
-    let x18 = lam_.cos();
-    let x19 = lam_.sin();
-    let x20 = q9.cos();
-    let x21 = q9.sin();
-    let x22 = l1 * x4;
-    let x23 = l2 * x5;
-    let x24 = x22 + x23;
-    let x25 = l2 * x4;
-    let x26 = l1 * x5;
-    let x27 = x25 - x26;
-    let x28 = rr - x25 + x26;
-    let x29 = -x22 - x23;
-    let x30 = x4 * x18;
-    let x31 = x5 * x19;
-    let x32 = x30 + x31;
-    let x33 = x4 * x19;
-    let x34 = x5 * x18;
-    let x35 = x33 - x34;
-    let x36 = x34 - x33;
-    let x37 = x2 * x20;
-    let x38 = rr.powi(2i32) * md;
-    let x39 = d2 + l4;
-    let x40 = d3 + l3;
-    let x41 = x4 * x39;
-    let x42 = x5 * x39;
-    let x43 = -d1 - x17;
-    let x44 = d3 * x3 * x7;
-    let x45 = x16 + x5 * x43;
-    let x46 = x4 * x43 - x13;
-    let x47 = l5 * x35;
-    let x48 = x3 * l6 * x21;
-    let x49 = ic31 * x5;
-    let x50 = ic31 * x4;
-    let x51 = id22 * x3;
-    let x52 = ie11 * x9;
-    let x53 = ie31 * x2 * x4;
-    let x54 = x52 + x53;
-    let x55 = ie22 * x12;
-    let x56 = ie31 * x9;
-    let x57 = ie33 * x2 * x4;
-    let x58 = ie11 * x4 * x6;
-    let x59 = ie31 * x5;
-    let x60 = ie31 * x4 * x6;
-    let x61 = if22 * x12;
-    let x62 = -(if22 * x4 * x7);
-    let x63 = if22 * x6;
-    let x64 = x2 * ig11 * x35;
-    let x65 = ig11 * x32;
-    let x66 = ig31 * x32;
-    let x67 = mc + md + me + mf + mg;
-    let x68 = x50 - ic11 * x5;
-    let x69 = x25 - rr - x26;
-    let x70 = x3 * (x41 - rr - x15) - x14 - l3 * x8;
-    let x71 = d1 + x6 * x40;
-    let x72 = x42 + x4 * x71;
-    let x73 = x3 * (x16 - rr - x15) - x14;
-    let x74 = d1 + x17;
-    let x75 = x13 + x4 * x74;
-    let x76 = x3 * (x47 - rr + d4_lean * x32) - l6 * (-(x2 * x21) - x3 * x20 * x32);
-    let x77 = l5 * x32 + d4_lean * x36 + l6 * x20 * x36;
-    let x78 = mc * (x0 * x3 * x69 - x1 * x24) - rr * md * x0 * x3
-        + me * (x0 * x70 - x1 * x72) + mf * (x0 * x73 - x1 * x75)
-        + mg * (x0 * x76 - x1 * x77);
-    let x79 = rr + x5 * x71 + x4 * (-d2 - l4);
-    let x80 = x3 * x7 * x40;
-    let x81 = x2 * x79;
-    let x82 = rr - x16 + x5 * x74;
-    let x83 = x2 * x82;
-    let x84 = rr - x47 + d4_lean * (-x30 - x31) - l6 * x20 * x32;
-    let x85 = x2 * x84;
-    let x86 = mc * x28;
-    let x87 = rr * md;
-    let x88 = x1 * x2 * (-x86 - x87) + me * x1 * (x80 - x81) + mf * x1 * (x44 - x83)
-        + x1 * mg * (-x48 - x85);
-    let x89 = x6 * (-d3 - l3) - d1;
-    let x90 = x41 + x5 * x89;
-    let x91 = x4 * x89 - x42;
-    let x92 = d4_lean + l6 * x20;
-    let x93 = l5 * x19 + x18 * x92;
-    let x94 = x19 * x92 - l5 * x18;
-    let x95 = x4 * x93 + x5 * x94;
-    let x96 = x4 * x94 - x5 * x93;
-    let x97 = mc * (x0 * x27 + x1 * x3 * x29) + mf * (x0 * x45 + x1 * x3 * x46)
-        + me * (x0 * x90 + x1 * x3 * x91) + mg * (x0 * x95 + x1 * x3 * x96);
-    let x98 = x3 * x5 * x7 * x40;
-    let x99 = x2 * x6 * x40;
-    let x100 = me * (x1 * (x98 - x99) - x0 * x4 * x7 * x40)
-        + d3 * mf * (x1 * (x11 - x10) - x0 * x4 * x7);
-    let x101 = x3 * x21 * x32;
-    let x102 = l6 * mg * (x1 * (x37 - x101) - x0 * x21 * x36);
-    let x103 = mc * (x0 * x24 + x1 * x3 * x69) - rr * md * x1 * x3
-        + me * (x1 * x70 + x0 * x72) + mf * (x1 * x73 + x0 * x75)
-        + mg * (x1 * x76 + x0 * x77);
-    let x104 = x0 * x2 * (x86 + x87) + me * x0 * (x81 - x80) + mf * x0 * (x83 - x44)
-        + x0 * mg * (x48 + x85);
-    let x105 = mc * (x1 * x27 - x0 * x3 * x29) + mf * (x1 * x45 - x0 * x3 * x46)
-        + me * (x1 * x90 - x0 * x3 * x91) + mg * (x1 * x95 - x0 * x3 * x96);
-    let x106 = me * (x0 * (x99 - x98) - x1 * x4 * x7 * x40)
-        + d3 * mf * (x0 * (x10 - x11) - x1 * x4 * x7);
-    let x107 = l6 * mg * (x0 * (x101 - x37) - x1 * x21 * x36);
-    let x108 = x2 * (ic33 * x4 - x49);
-    let x109 = x2 * x20 * x32 - x3 * x21;
-    let x110 = ig31 * x109;
-    let x111 = x64 + x110;
-    let x112 = x3 * x20 + x2 * x21 * x32;
-    let x113 = x2 * ig31 * x35 + ig33 * x109;
-    let x114 = mc * x2 * x24 * x28
-        + x4 * (x6 * x54 + x2 * x68 + if11 * (x2 * x5 + x6 * x9) + x7 * (-x55 - x61))
-        + x5 * (x56 + x57 + x108) + me * (x2 * x72 * x79 - x3 * x7 * x40 * x72)
-        + mf * (x2 * x75 * x82 - d3 * x3 * x7 * x75)
-        + mg * (x2 * x77 * x84 + x3 * l6 * x21 * x77) + x32 * x111
-        + ig22 * x21 * x36 * x112 + x20 * x36 * x113;
-    let x115 = x3 * (ic22 + id22) + x6 * (x55 + x61) + x7 * (x52 + x53 + if11 * x9)
-        + mc * (x3 * x27 * x69 - x3 * x24 * x29) + me * (x70 * x90 - x3 * x72 * x91)
-        + mf * (x45 * x73 - x3 * x46 * x75) + mg * (x76 * x95 - x3 * x77 * x96)
-        + ig22 * x20 * x112 - x21 * x113;
-    let x116 = ie33 + if11;
-    let x117 = x56 + x2 * x4 * x116
-        + me * (x7 * (-(x4 * x40 * x70) - x3 * x5 * x40 * x72) + x2 * x6 * x40 * x72)
-        + d3 * mf * (x7 * (-(x4 * x73) - x3 * x5 * x75) + x2 * x6 * x75);
-    let x118 = x64 + x110
-        + l6 * mg * (x3 * x21 * x32 * x77 - x21 * x36 * x76 - x2 * x20 * x77);
-    let x119 = ig31 * x20 * x36;
-    let x120 = ig33 * x20 * x36;
-    let x121 = ie22 + if22;
-    let x122 = x7 * (x58 + x59 + x4 * x6 * (if11 - ie22 - if22) + d3 * mf * x46)
-        + x21 * (-x66 - x120 - l6 * mg * x96) + me * x7 * x40 * x91
-        + ig22 * x20 * x21 * x36;
-    let x123 = x60 + x5 * x116
-        + me * (x6 * x40 * x79 + x5 * x7.powi(2i32) * x40.powi(2i32))
-        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x82);
-    let x124 = x65 + x119 + l6 * mg * (l6 * x21.powi(2i32) * x32 - x20 * x84);
-    let x125 = ie31 * x7 + me * x7 * (x5 * x40 * x91 - x4 * x40 * x90)
-        + d3 * mf * x7 * (x5 * x46 - x4 * x45);
-    let x126 = l6 * mg * (-(x21 * x36 * x95) - x21 * x32 * x96) - ig31 * x21;
-    m[0usize] = x67;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = d3 * x8;
+    let x13 = d1 * x5;
+    let x14 = d2 * x4;
+    let x15 = lam_.cos();
+    let x16 = lam_.sin();
+    let x17 = q9.cos();
+    let x18 = q9.sin();
+    let x19 = l1 * x4 + l2 * x5;
+    let x20 = l2 * x4;
+    let x21 = l1 * x5;
+    let x22 = x20 - x21;
+    let x23 = rr - x20 + x21;
+    let x24 = x4 * x15 + x5 * x16;
+    let x25 = x4 * x16 - x5 * x15;
+    let x26 = x19.powi(2i32);
+    let x27 = rr.powi(2i32) * md;
+    let x28 = d2 + l4;
+    let x29 = d3 + l3;
+    let x30 = x4 * x28;
+    let x31 = d1 + d3 * x6;
+    let x32 = x5 * x31;
+    let x33 = x14 - x32;
+    let x34 = d2 * x5 + x4 * x31;
+    let x35 = x34.powi(2i32);
+    let x36 = l5 * x25;
+    let x37 = ic31 * x5;
+    let x38 = ic31 * x4;
+    let x39 = id22 * x3;
+    let x40 = ie11 * x9;
+    let x41 = ie31 * x2 * x4;
+    let x42 = x40 + x41;
+    let x43 = ie31 * x9;
+    let x44 = ie33 * x2 * x4;
+    let x45 = ie11 * x4 * x6;
+    let x46 = ie31 * x5;
+    let x47 = ie31 * x4 * x6;
+    let x48 = if22 * x11;
+    let x49 = -(if22 * x4 * x7);
+    let x50 = if22 * x6;
+    let x51 = x2 * ig11 * x25;
+    let x52 = ig11 * x24;
+    let x53 = ig31 * x24;
+    let x54 = mc + md + me + mf + mg;
+    let x55 = x38 - ic11 * x5;
+    let x56 = x12 + l3 * x8 + x3 * (rr + x13 - x30);
+    let x57 = d1 + x6 * x29;
+    let x58 = x5 * x28 + x4 * x57;
+    let x59 = x12 + x3 * (rr + x13 - x14);
+    let x60 = d4_lean * x24;
+    let x61 = x3 * (rr - x36 - x60) - l6 * (x2 * x18 + x3 * x17 * x24);
+    let x62 = l5 * x24 - l6 * x17 * x25 - d4_lean * x25;
+    let x63 = -(rr * md * x0 * x3 + mc * (x1 * x19 + x0 * x3 * x23)
+        + me * (x0 * x56 + x1 * x58) + mf * (x1 * x34 + x0 * x59)
+        + mg * (x0 * x61 + x1 * x62));
+    let x64 = x5 * x57;
+    let x65 = rr - x30 + x64;
+    let x66 = x3 * x7 * x29 - x2 * x65;
+    let x67 = rr - x14 + x32;
+    let x68 = d3 * x3 * x7 - x2 * x67;
+    let x69 = rr - x36 - x60 - l6 * x17 * x24;
+    let x70 = x3 * l6 * x18 + x2 * x69;
+    let x71 = mc * x23 + rr * md;
+    let x72 = me * x1 * x66 + mf * x1 * x68 - x1 * mg * x70 - x1 * x2 * x71;
+    let x73 = x30 - x64;
+    let x74 = d4_lean + l6 * x17;
+    let x75 = l5 * x16 + x15 * x74;
+    let x76 = l5 * x15 - x16 * x74;
+    let x77 = x4 * x75 - x5 * x76;
+    let x78 = x5 * x75 + x4 * x76;
+    let x79 = mc * (x0 * x22 - x1 * x3 * x19) + mf * (x0 * x33 - x1 * x3 * x34)
+        + me * (x0 * x73 - x1 * x3 * x58) + mg * (x0 * x77 - x1 * x3 * x78);
+    let x80 = x3 * x5 * x7 * x29 - x2 * x6 * x29;
+    let x81 = -(me * (x0 * x4 * x7 * x29 - x1 * x80)
+        + d3 * mf * (x0 * x4 * x7 + x1 * x10));
+    let x82 = x2 * x17 - x3 * x18 * x24;
+    let x83 = l6 * mg * (x1 * x82 + x0 * x18 * x25);
+    let x84 = -(rr * md * x1 * x3 - mc * (x0 * x19 - x1 * x3 * x23)
+        - me * (x0 * x58 - x1 * x56) - mf * (x0 * x34 - x1 * x59)
+        - mg * (x0 * x62 - x1 * x61));
+    let x85 = x0 * x2 * x71 + x0 * mg * x70 - me * x0 * x66 - mf * x0 * x68;
+    let x86 = mc * (x1 * x22 + x0 * x3 * x19) + mf * (x1 * x33 + x0 * x3 * x34)
+        + me * (x1 * x73 + x0 * x3 * x58) + mg * (x1 * x77 + x0 * x3 * x78);
+    let x87 = d3 * mf * (x0 * x10 - x1 * x4 * x7) - me * (x1 * x4 * x7 * x29 + x0 * x80);
+    let x88 = l6 * mg * (x1 * x18 * x25 - x0 * x82);
+    let x89 = x58.powi(2i32);
+    let x90 = x2 * (x37 - ic33 * x4);
+    let x91 = x3 * x18 - x2 * x17 * x24;
+    let x92 = ig31 * x91;
+    let x93 = x51 - x92;
+    let x94 = x3 * x17 + x2 * x18 * x24;
+    let x95 = x2 * ig31 * x25 - ig33 * x91;
+    let x96 = ie22 * x11 + x48;
+    let x97 = mc * x2 * x19 * x23
+        + x4 * (x6 * x42 + x2 * x55 + if11 * (x2 * x5 + x6 * x9) - x7 * x96)
+        + x5 * (x43 + x44 - x90) + me * (x2 * x58 * x65 - x3 * x7 * x29 * x58)
+        + mf * (x2 * x34 * x67 - d3 * x3 * x7 * x34)
+        + mg * (x2 * x62 * x69 + x3 * l6 * x18 * x62) + x24 * x93
+        - ig22 * x18 * x25 * x94 - x17 * x25 * x95;
+    let x98 = x3 * (ic22 + id22) + x6 * x96 + x7 * (x40 + x41 + if11 * x9)
+        + mc * (x3 * x19.powi(2i32) - x3 * x22 * x23)
+        + me * (x3 * x58.powi(2i32) - x56 * x73) + mf * (x3 * x34.powi(2i32) - x33 * x59)
+        + ig22 * x17 * x94 - x18 * x95 - mg * (x61 * x77 - x3 * x62 * x78);
+    let x99 = ie33 + if11;
+    let x100 = x43 + x2 * x4 * x99
+        + me * (x7 * (x4 * x29 * x56 - x3 * x5 * x29 * x58) + x2 * x6 * x29 * x58)
+        + d3 * mf * (x7 * (x4 * x59 - x3 * x5 * x34) + x2 * x6 * x34);
+    let x101 = x51 - x92
+        + l6 * mg * (x3 * x18 * x24 * x62 - x2 * x17 * x62 - x18 * x25 * x61);
+    let x102 = ig31 * x17 * x25;
+    let x103 = ig33 * x17 * x25;
+    let x104 = ie22 + if22;
+    let x105 = x7 * (x45 + x46 - d3 * mf * x34 - x4 * x6 * (ie22 - if11 + if22))
+        - me * x7 * x29 * x58 - ig22 * x17 * x18 * x25
+        - x18 * (x53 - x103 - l6 * mg * x78);
+    let x106 = x47 + x5 * x99
+        + me * (x6 * x29 * x65 + x5 * x7.powi(2i32) * x29.powi(2i32))
+        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x67);
+    let x107 = x52 - x102 + l6 * mg * (l6 * x18.powi(2i32) * x24 - x17 * x69);
+    let x108 = ie31 * x7 - me * x7 * (x4 * x29 * x73 + x5 * x29 * x58)
+        - d3 * mf * x7 * (x4 * x33 + x5 * x34);
+    let x109 = -(ig31 * x18 - l6 * mg * (x18 * x25 * x77 + x18 * x24 * x78));
+    m[0usize] = x54;
     m[1usize] = 0.0;
-    m[2usize] = x78;
-    m[3usize] = x88;
-    m[4usize] = x97;
+    m[2usize] = x63;
+    m[3usize] = x72;
+    m[4usize] = x79;
     m[5usize] = 0.0;
-    m[6usize] = x100;
+    m[6usize] = x81;
     m[7usize] = 0.0;
-    m[8usize] = x102;
+    m[8usize] = x83;
     m[9usize] = 0.0;
-    m[10usize] = x67;
-    m[11usize] = x103;
-    m[12usize] = x104;
-    m[13usize] = x105;
+    m[10usize] = x54;
+    m[11usize] = x84;
+    m[12usize] = x85;
+    m[13usize] = x86;
     m[14usize] = 0.0;
-    m[15usize] = x106;
+    m[15usize] = x87;
     m[16usize] = 0.0;
-    m[17usize] = x107;
-    m[18usize] = x78;
-    m[19usize] = x103;
-    m[20usize] = x9 * x54 + ie22 * x12.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x12.powi(2i32)
+    m[17usize] = x88;
+    m[18usize] = x63;
+    m[19usize] = x84;
+    m[20usize] = x9 * x42 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+        + if22 * x11.powi(2i32)
         + x2
-            * (x4 * (x56 + x57 + if11 * x2 * x4 + x108) - x2 * x5 * x68 + id11 * x2
-                + x35 * x111) + x3.powi(2i32) * (ic22 + id22 + x38)
-        + mc * (x24.powi(2i32) + x3.powi(2i32) * x69.powi(2i32))
-        + me * (x70.powi(2i32) + x72.powi(2i32)) + mf * (x73.powi(2i32) + x75.powi(2i32))
-        + mg * (x76.powi(2i32) + x77.powi(2i32)) + ig22 * x112.powi(2i32) + x109 * x113;
-    m[21usize] = x114;
-    m[22usize] = x115;
-    m[23usize] = x51;
-    m[24usize] = x117;
-    m[25usize] = x61;
-    m[26usize] = x118;
-    m[27usize] = x88;
-    m[28usize] = x104;
-    m[29usize] = x114;
-    m[30usize] = id11 + mc * x28.powi(2i32) + x38
+            * (x4 * (x43 + x44 + if11 * x2 * x4 - x90) - x2 * x5 * x55 + id11 * x2
+                + x25 * x93) + x3.powi(2i32) * (ic22 + id22 + x27)
+        + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x56.powi(2i32) + x89)
+        + mf * (x35 + x59.powi(2i32)) + mg * (x61.powi(2i32) + x62.powi(2i32))
+        + ig22 * x94.powi(2i32) - x91 * x95;
+    m[21usize] = x97;
+    m[22usize] = x98;
+    m[23usize] = x39;
+    m[24usize] = x100;
+    m[25usize] = x48;
+    m[26usize] = x101;
+    m[27usize] = x72;
+    m[28usize] = x85;
+    m[29usize] = x97;
+    m[30usize] = id11 + mc * x23.powi(2i32) + x27
         + x4
-            * (ic11 * x4 + x49 + x6 * (x58 + x59)
-                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x121))
-        + x5 * (x50 + ic33 * x5 + x60 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x40.powi(2i32) + x79.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x82.powi(2i32))
-        + mg * (l6.powi(2i32) * x21.powi(2i32) + x84.powi(2i32)) + x32 * (x65 + x119)
-        + ig22 * x21.powi(2i32) * x36.powi(2i32) + x20 * x36 * (x66 + x120);
-    m[31usize] = x122;
+            * (ic11 * x4 + x37 + x6 * (x45 + x46)
+                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x104))
+        + x5 * (x38 + ic33 * x5 + x47 + ie33 * x5 + if11 * x5)
+        + me * (x7.powi(2i32) * x29.powi(2i32) + x65.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x67.powi(2i32))
+        + mg * (l6.powi(2i32) * x18.powi(2i32) + x69.powi(2i32)) + x24 * (x52 - x102)
+        + ig22 * x18.powi(2i32) * x25.powi(2i32) - x17 * x25 * (x53 - x103);
+    m[31usize] = x105;
     m[32usize] = 0.0;
-    m[33usize] = x123;
-    m[34usize] = x62;
-    m[35usize] = x124;
-    m[36usize] = x97;
-    m[37usize] = x105;
-    m[38usize] = x115;
-    m[39usize] = x122;
-    m[40usize] = ic22 + id22 + mc * (x27.powi(2i32) + x29.powi(2i32))
-        + mf * (x45.powi(2i32) + x46.powi(2i32)) + ig22 * x20.powi(2i32)
-        + ig33 * x21.powi(2i32) + x6.powi(2i32) * x121 + x7.powi(2i32) * (ie11 + if11)
-        + me * (x90.powi(2i32) + x91.powi(2i32))
-        + mg * (x95.powi(2i32) + x96.powi(2i32));
+    m[33usize] = x106;
+    m[34usize] = x49;
+    m[35usize] = x107;
+    m[36usize] = x79;
+    m[37usize] = x86;
+    m[38usize] = x98;
+    m[39usize] = x105;
+    m[40usize] = ic22 + id22 + mc * (x26 + x22.powi(2i32)) + mf * (x33.powi(2i32) + x35)
+        + ig22 * x17.powi(2i32) + ig33 * x18.powi(2i32) + x6.powi(2i32) * x104
+        + x7.powi(2i32) * (ie11 + if11) + me * (x89 + x73.powi(2i32))
+        + mg * (x77.powi(2i32) + x78.powi(2i32));
     m[41usize] = id22;
-    m[42usize] = x125;
-    m[43usize] = x63;
-    m[44usize] = x126;
+    m[42usize] = x108;
+    m[43usize] = x50;
+    m[44usize] = x109;
     m[45usize] = 0.0;
     m[46usize] = 0.0;
-    m[47usize] = x51;
+    m[47usize] = x39;
     m[48usize] = 0.0;
     m[49usize] = id22;
     m[50usize] = id22;
     m[51usize] = 0.0;
     m[52usize] = 0.0;
     m[53usize] = 0.0;
-    m[54usize] = x100;
-    m[55usize] = x106;
-    m[56usize] = x117;
-    m[57usize] = x123;
-    m[58usize] = x125;
+    m[54usize] = x81;
+    m[55usize] = x87;
+    m[56usize] = x100;
+    m[57usize] = x106;
+    m[58usize] = x108;
     m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + me * x40.powi(2i32) + d3.powi(2i32) * mf;
+    m[60usize] = ie33 + if11 + me * x29.powi(2i32) + d3.powi(2i32) * mf;
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = 0.0;
     m[64usize] = 0.0;
-    m[65usize] = x61;
-    m[66usize] = x62;
-    m[67usize] = x63;
+    m[65usize] = x48;
+    m[66usize] = x49;
+    m[67usize] = x50;
     m[68usize] = 0.0;
     m[69usize] = 0.0;
     m[70usize] = if22;
     m[71usize] = 0.0;
-    m[72usize] = x102;
-    m[73usize] = x107;
-    m[74usize] = x118;
-    m[75usize] = x124;
-    m[76usize] = x126;
+    m[72usize] = x83;
+    m[73usize] = x88;
+    m[74usize] = x101;
+    m[75usize] = x107;
+    m[76usize] = x109;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
     m[79usize] = 0.0;
     m[80usize] = ig11
         + l6.powi(2i32) * mg
-            * (x20.powi(2i32) + x21.powi(2i32) * x36.powi(2i32)
-                + x21.powi(2i32) * x32.powi(2i32));
+            * (x17.powi(2i32) + x18.powi(2i32) * x25.powi(2i32)
+                + x18.powi(2i32) * x24.powi(2i32));
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 1468 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 1364 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1352,364 +1331,314 @@ pub fn forcing(
     let x14 = d3 * x8;
     let x15 = d1 * x5;
     let x16 = d2 * x4;
-    let x17 = d3 * x6;
-    let x18 = lam_.cos();
-    let x19 = lam_.sin();
-    let x20 = q9.cos();
-    let x21 = q9.sin();
-    let x22 = q9 * k9;
-    let x23 = l1 * x4;
-    let x24 = l2 * x5;
-    let x25 = x23 + x24;
-    let x26 = l2 * x4;
-    let x27 = l1 * x5;
-    let x28 = x26 - x27;
-    let x29 = rr - x26 + x27;
-    let x30 = -x23 - x24;
-    let x31 = x4 * x18;
-    let x32 = x5 * x19;
-    let x33 = x31 + x32;
-    let x34 = x4 * x19;
-    let x35 = x5 * x18;
-    let x36 = x34 - x35;
-    let x37 = x35 - x34;
-    let x38 = x3 * x21;
-    let x39 = l3 * x4 * x6;
-    let x40 = l4 * x5;
-    let x41 = l3 * x8;
-    let x42 = l4 * x4;
-    let x43 = l3 * x5 * x6;
-    let x44 = d2 + l4;
-    let x45 = d3 + l3;
-    let x46 = x4 * x44;
-    let x47 = x5 * x44;
-    let x48 = u5 * d2 * x5;
-    let x49 = -d1 - x17;
-    let x50 = x16 + x5 * x49;
-    let x51 = x4 * x49 - x13;
-    let x52 = u7.powi(2i32) * d3 * x6;
-    let x53 = l5 * x36;
-    let x54 = l5 * x18;
-    let x55 = l5 * x19;
-    let x56 = d4_lean * x18 + x55 + l6 * x18 * x20;
-    let x57 = d4_lean * x19 - x54 + l6 * x19 * x20;
-    let x58 = u3 * x3;
-    let x59 = u3 * x2 * x4;
-    let x60 = u4 * x5;
-    let x61 = u4 * x4 - u3 * x2 * x5;
-    let x62 = x59 + x60;
-    let x63 = u5 + x58;
-    let x64 = x4 * x61;
-    let x65 = x5 * x62;
-    let x66 = x4 * x62;
-    let x67 = x5 * x61;
-    let x68 = u5 * x62;
-    let x69 = u5 * x61;
-    let x70 = ic11 * x61 + ic31 * x62;
-    let x71 = ic31 * x61 + ic33 * x62;
-    let x72 = x63 * x71;
-    let x73 = ic22 * x62 * x63;
-    let x74 = x62 * x70;
-    let x75 = x61 * x71;
-    let x76 = u5 + u6 + x58;
-    let x77 = id22 * x62 * x76;
-    let x78 = u3 * x11;
-    let x79 = u4 * x4 * x7;
-    let x80 = u5 * x6;
-    let x81 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
-    let x82 = x78 - x79 + x80;
-    let x83 = u7 + x59 + x60;
-    let x84 = x5 * x83;
-    let x85 = x8 * x81;
-    let x86 = x10 * x82;
-    let x87 = x3 * x4 * x83;
-    let x88 = x7 * x81;
-    let x89 = x6 * x82;
-    let x90 = x4 * x83;
-    let x91 = x6 * x81;
-    let x92 = x7 * x82;
-    let x93 = x91 - x92;
-    let x94 = u7 * x81;
-    let x95 = ie11 * x81 + ie31 * x83;
-    let x96 = ie31 * x81 + ie33 * x83;
-    let x97 = x82 * x96;
-    let x98 = ie22 * x82 * x83;
-    let x99 = x83 * x95;
-    let x100 = x81 * x96;
-    let x101 = ie22 * x81 * x82;
-    let x102 = x82 * x95;
-    let x103 = u8 + x78 - x79 + x80;
-    let x104 = x10 * x103;
-    let x105 = x6 * x103;
-    let x106 = x7 * x103;
-    let x107 = x91 - x106;
-    let x108 = u5 * x107;
-    let x109 = if22 * x83 * x103;
-    let x110 = if22 * x81 * x103;
-    let x111 = u9 + u3 * x2 * x36 + u4 * x33;
-    let x112 = x4 * d5;
-    let x113 = x5 * d4_lateral;
-    let x114 = u9 * c9;
-    let x115 = -x22 - x114;
-    let x116 = x22 + x114;
-    let x117 = -x31 - x32;
-    let x118 = x27 - x26;
-    let x119 = u3 * x4 * (x85 + x86 - x87);
-    let x120 = u4 * x5 * (x88 + x89);
-    let x121 = u3 * x4 * (x85 - x87 + x104);
-    let x122 = u4 * x5 * (x88 + x105);
-    let x123 = u5 * x4 * x49;
-    let x124 = d1 + x6 * x45;
-    let x125 = x47 + x4 * x124;
-    let x126 = x16 - rr - x15;
-    let x127 = x3 * x126;
-    let x128 = x127 - x14;
-    let x129 = d1 + x17;
-    let x130 = x4 * x129;
-    let x131 = x13 + x130;
-    let x132 = -(x2 * x21) - x3 * x20 * x33;
-    let x133 = d4_lean * x33;
-    let x134 = l6 * x132;
-    let x135 = l5 * x33 + d4_lean * x37 + l6 * x20 * x37;
-    let x136 = rr + x5 * x124 + x4 * (-d2 - l4);
-    let x137 = x5 * x129;
-    let x138 = rr - x16 + x137;
-    let x139 = l6 * x20 * x33;
-    let x140 = rr - x53 + d4_lean * x117 - x139;
-    let x141 = x6 * (-d3 - l3) - d1;
-    let x142 = x4 * x141 - x47;
-    let x143 = d4_lean + l6 * x20;
-    let x144 = x55 + x18 * x143;
-    let x145 = x19 * x143 - x54;
-    let x146 = x4 * x145 - x5 * x144;
-    let x147 = x2 * x20 - x3 * x21 * x33;
-    let x148 = x2 * x20 * x33;
-    let x149 = x148 - x38;
-    let x150 = x3 * x20 + x2 * x21 * x33;
-    let x151 = u3
-        * (x2 * (-(u4 * rr) - u4 * x29) - u3 * x25 - u4 * x2 * x118
-            - 2.0 * (u5 * x3 * x25)) + u5.powi(2i32) * x30;
-    let x152 = 2.0 * (u5 * x28) + u3 * (-x12 - x3 * x118);
-    let x153 = u5.powi(2i32) * x118 + u4.powi(2i32) * x29 - u3 * x3 * x152;
-    let x154 = u3 * x2 * x152 - 2.0 * (u4 * u5 * x30);
-    let x155 = x3 * x153;
-    let x156 = x2 * x154;
-    let x157 = -u3.powi(2i32) - u4.powi(2i32);
-    let x158 = u7 * x5;
-    let x159 = u5 * x4 * x6;
-    let x160 = x3 * (x7 * (-u4 - x158) + x159);
-    let x161 = u7 + x60;
-    let x162 = x2 * x6 * x161;
-    let x163 = x160 + x162;
-    let x164 = rr - x16 - x42 + x43 + x137;
-    let x165 = u5 * x5 * x44;
-    let x166 = u5 * x4 * x141;
-    let x167 = 2.0 * (u7 * x7 * x45) - u5 * x44;
-    let x168 = u4 * x2 * x126;
-    let x169 = u5 * x3 * (-(d1 * x4) - x13);
-    let x170 = u5.powi(2i32) * x141;
-    let x171 = u7.powi(2i32) * x6 * x45;
-    let x172 = u3
-        * (u4 * x3 * x7 * x45 - l4 * (u5 * x3 * x5 - u4 * x2 * x4) - l3 * x163
-            - u3 * (x13 + x39 + x40 + x130) - u4 * x2 * x164 - x3 * (x165 - x166) + x168
-            + x169 - d3 * x163 - u7 * x10 * x45) + x4 * (x170 - x171) + u5 * x5 * x167;
-    let x173 = u5 * x50;
-    let x174 = -(u7 * d3) - u7 * x45;
-    let x175 = u5 * (x42 - x43) - u7 * l3 * x4 * x7
-        + u3 * (l4 * x3 * x4 - x14 - x41 + x127) + u5 * x4 * x44 + u5 * x5 * x141 + x173
-        + x4 * x7 * x174;
-    let x176 = u4 * (u4 * x164 + 2.0 * (u7 * x6 * x45)) + x5 * (x171 - x170)
-        - u3 * x3 * x175 + u5 * x4 * x167;
-    let x177 = u5 * x131;
-    let x178 = u4
-        * (x165 - u7 * l3 * x5 * x7 - u4 * x7 * x45 - x166 - u5 * (-x39 - x40) + x177
-            + x5 * x7 * x174) + u3 * x2 * x175 - u7.powi(2i32) * x7 * x45;
-    let x179 = x3 * x176;
-    let x180 = x2 * x178;
-    let x181 = 2.0 * (u7 * d3 * x7) - u5 * d2;
-    let x182 = u5.powi(2i32) * x49;
-    let x183 = u3
-        * (u4 * d3 * x3 * x7 + x168 + x169 - u3 * x131 - u4 * x2 * x138
-            - x3 * (x48 - x123) + d3 * (-x160 - x162 - u7 * x10)) + x4 * (x182 - x52)
-        + u5 * x5 * x181;
-    let x184 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) + u5 * x5 * x49 + x173
-        + u3 * x128;
-    let x185 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x138) + x5 * (x52 - x182)
-        - u3 * x3 * x184 + u5 * x4 * x181;
-    let x186 = u4 * (x48 - x123 + x177 + d3 * x7 * (-u4 - 2.0 * x158))
-        - u7.powi(2i32) * d3 * x7 + u3 * x2 * x184;
-    let x187 = x3 * x185;
-    let x188 = x2 * x186;
-    let x189 = u5 * x20 * x36 + u9 * x21 * x117;
-    let x190 = rr - x53 - x133 - x139;
-    let x191 = u5 * x5 * x56;
-    let x192 = u5 * x4 * x57;
-    let x193 = u5 * x57 - 2.0 * (u9 * l6 * x18 * x21);
-    let x194 = -(2.0 * (u9 * l6 * x19 * x21)) - u5 * x56;
-    let x195 = u3
-        * (u9 * l6 * x147 - u4 * rr * x2 - u4 * x3 * l6 * x21
-            - d4_lean * (u4 * x2 * x117 + u5 * x3 * x37)
-            - l5 * (-(u4 * x2 * x36) - u5 * x3 * x117)
-            - l6 * (u4 * (x38 - x148) - x2 * u9 * x20 - x3 * x189) - u3 * x135
-            - u4 * x2 * x190 - x3 * (x191 - x192)) + u5 * x4 * x193 + u5 * x5 * x194
-        - u9.powi(2i32) * l6 * x20 * x37;
-    let x196 = u5 * x20 * x33;
-    let x197 = u9 * x21 * x36;
-    let x198 = u5 * d4_lean * x33 + u5 * l5 * x36 + l6 * (x196 + x197)
-        + u3 * (x3 * l5 * x36 - x12 - x134 - x3 * d4_lean * x117) + u5 * x4 * x56
-        + u5 * x5 * x57 - u9 * l6 * x21 * x37;
-    let x199 = u4 * (u4 * x190 - 2.0 * (u9 * l6 * x20)) - u3 * x3 * x198 + u5 * x4 * x194
-        - u5 * x5 * x193 - u9.powi(2i32) * l6 * x20 * x33;
-    let x200 = u9.powi(2i32) * l6 * x21
+    let x17 = lam_.cos();
+    let x18 = lam_.sin();
+    let x19 = q9.cos();
+    let x20 = q9.sin();
+    let x21 = l1 * x4 + l2 * x5;
+    let x22 = l2 * x4;
+    let x23 = l1 * x5;
+    let x24 = x22 - x23;
+    let x25 = rr - x22 + x23;
+    let x26 = x4 * x17 + x5 * x18;
+    let x27 = x4 * x18 - x5 * x17;
+    let x28 = l3 * x4 * x6;
+    let x29 = l4 * x5;
+    let x30 = l3 * x8;
+    let x31 = l4 * x4;
+    let x32 = l3 * x5 * x6;
+    let x33 = d2 + l4;
+    let x34 = d3 + l3;
+    let x35 = x4 * x33;
+    let x36 = u5 * d2 * x5;
+    let x37 = d1 + d3 * x6;
+    let x38 = x5 * x37;
+    let x39 = x16 - x38;
+    let x40 = x4 * x37;
+    let x41 = x13 + x40;
+    let x42 = l5 * x27;
+    let x43 = l5 * x17;
+    let x44 = l5 * x18;
+    let x45 = d4_lean * x17 + x44 + l6 * x17 * x19;
+    let x46 = d4_lean * x18 - x43 + l6 * x18 * x19;
+    let x47 = u3 * x3;
+    let x48 = u3 * x2 * x4;
+    let x49 = u4 * x5;
+    let x50 = u3 * x2 * x5 - u4 * x4;
+    let x51 = x48 + x49;
+    let x52 = u5 + x47;
+    let x53 = x5 * x50 + x4 * x51;
+    let x54 = u5 * x51;
+    let x55 = u5 * x50;
+    let x56 = ic31 * x51 - ic11 * x50;
+    let x57 = ic33 * x51 - ic31 * x50;
+    let x58 = x52 * x57;
+    let x59 = ic22 * x51 * x52;
+    let x60 = x51 * x56;
+    let x61 = x50 * x57;
+    let x62 = u5 + u6 + x47;
+    let x63 = id22 * x51 * x62;
+    let x64 = u3 * x11;
+    let x65 = u4 * x4 * x7;
+    let x66 = u5 * x6;
+    let x67 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
+    let x68 = x64 - x65 + x66;
+    let x69 = u7 + x48 + x49;
+    let x70 = x5 * x69;
+    let x71 = x8 * x67;
+    let x72 = x10 * x68;
+    let x73 = x3 * x4 * x69;
+    let x74 = x7 * x67;
+    let x75 = x6 * x68;
+    let x76 = x4 * x69;
+    let x77 = x6 * x67;
+    let x78 = x77 - x7 * x68;
+    let x79 = u7 * x67;
+    let x80 = ie11 * x67 + ie31 * x69;
+    let x81 = ie31 * x67 + ie33 * x69;
+    let x82 = x68 * x81;
+    let x83 = ie22 * x68 * x69;
+    let x84 = x69 * x80;
+    let x85 = x67 * x81;
+    let x86 = ie22 * x67 * x68;
+    let x87 = x68 * x80;
+    let x88 = u8 + x64 - x65 + x66;
+    let x89 = x10 * x88;
+    let x90 = x6 * x88;
+    let x91 = x77 - x7 * x88;
+    let x92 = if22 * x69 * x88;
+    let x93 = if22 * x67 * x88;
+    let x94 = u9 + u3 * x2 * x27 + u4 * x26;
+    let x95 = rr - x4 * d5 + x5 * d4_lateral;
+    let x96 = u5 * x4 * x37;
+    let x97 = d1 + x6 * x34;
+    let x98 = x5 * x33 + x4 * x97;
+    let x99 = rr + x15 - x16;
+    let x100 = x3 * x99;
+    let x101 = x14 + x100;
+    let x102 = x2 * x20 + x3 * x19 * x26;
+    let x103 = d4_lean * x26;
+    let x104 = l6 * x102;
+    let x105 = l5 * x26 - l6 * x19 * x27 - d4_lean * x27;
+    let x106 = x5 * x97;
+    let x107 = rr - x35 + x106;
+    let x108 = rr - x16 + x38;
+    let x109 = rr - x42 - x103 - l6 * x19 * x26;
+    let x110 = d4_lean + l6 * x19;
+    let x111 = x44 + x17 * x110;
+    let x112 = x43 - x18 * x110;
+    let x113 = x5 * x111 + x4 * x112;
+    let x114 = x2 * x19 - x3 * x20 * x26;
+    let x115 = x3 * x20 - x2 * x19 * x26;
+    let x116 = x3 * x19 + x2 * x20 * x26;
+    let x117 = u3 * (x12 - x3 * x24) - 2.0 * (u5 * x24);
+    let x118 = u4.powi(2i32) * x25 + u3 * x3 * x117 - u5.powi(2i32) * x24;
+    let x119 = u3
+        * (u3 * x21 + 2.0 * (u5 * x3 * x21) - u4 * x2 * x24 + x2 * (u4 * rr + u4 * x25))
+        + u5.powi(2i32) * x21;
+    let x120 = 2.0 * (u4 * u5 * x21) - u3 * x2 * x117;
+    let x121 = x3 * x118 - x2 * x120;
+    let x122 = u3.powi(2i32) + u4.powi(2i32);
+    let x123 = rr - x16 - x31 + x32 + x38;
+    let x124 = u7 * d3 + u7 * x34;
+    let x125 = u5 * x39;
+    let x126 = u7 * l3 * x4 * x7 - u5 * (x31 - x32)
+        + u3 * (x14 + x30 - l4 * x3 * x4 + x100) - u5 * x4 * x33 + u5 * x5 * x97
+        + x4 * x7 * x124 - x125;
+    let x127 = u5 * x33 - 2.0 * (u7 * x7 * x34);
+    let x128 = u5.powi(2i32) * x97 + u7.powi(2i32) * x6 * x34;
+    let x129 = u4 * (u4 * x123 + 2.0 * (u7 * x6 * x34)) + x5 * x128 + u3 * x3 * x126
+        - u5 * x4 * x127;
+    let x130 = u7 * x5;
+    let x131 = u4 + x130;
+    let x132 = u5 * x4 * x6 - x7 * x131;
+    let x133 = x3 * x132;
+    let x134 = u7 + x49;
+    let x135 = x2 * x6 * x134;
+    let x136 = x133 + x135;
+    let x137 = u5 * x5 * x33;
+    let x138 = u5 * x4 * x97;
+    let x139 = u4 * x2 * x99;
+    let x140 = u5 * x3 * (d1 * x4 + x13);
+    let x141 = u3
+        * (l3 * x136 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * (x13 + x28 + x29 + x40)
+            + u4 * x2 * x123 - u4 * x3 * x7 * x34 + x3 * (x137 + x138) + x139 + x140
+            + d3 * x136 + u7 * x10 * x34) + x4 * x128 + u5 * x5 * x127;
+    let x142 = u5 * x41;
+    let x143 = u3 * x2 * x126 + u7.powi(2i32) * x7 * x34
         + u4
-            * (x191 - x192 - u5 * d4_lean * x36 - u5 * l5 * x117 - l6 * x189
-                + l6 * (u4 * x21 + u9 * x21 * x33)) + u3 * x2 * x198;
-    let x201 = x3 * x199;
-    let x202 = x2 * x200;
-    let x203 = u4 + x64 + x65;
-    let x204 = u3 * x2 * x203 - u4 * (x66 - x67);
-    let x205 = ic22 * x204;
-    let x206 = x3 * (x67 - x66);
-    let x207 = x3 * x5 * x203;
-    let x208 = u5 * x2;
-    let x209 = -(x2 * x63) - x206 - x208;
-    let x210 = x68 + u3 * (x207 + x4 * x209) + u4 * x5 * (-(2.0 * u5) - x58);
-    let x211 = x3 * x4 * (-u4 - x64 - x65);
-    let x212 = u3 * (x211 + x5 * x209) - x69 + u4 * x4 * (2.0 * u5 + x58);
-    let x213 = ic11 * x210;
-    let x214 = ic31 * x212;
-    let x215 = -(x2 * x76) - x206 - x208;
-    let x216 = id11
-        * (x68 + u3 * (x207 + x4 * x215) + u4 * x5 * (-(2.0 * u5) - u6 - x58)
-            + x62 * x76);
-    let x217 = u4 + x158;
-    let x218 = x2 * (x7 * x217 - x159);
-    let x219 = x3 * x6 * x161;
-    let x220 = x4 * x93;
-    let x221 = x84 + x220;
-    let x222 = u5 * (2.0 * u7 + x59);
-    let x223 = u7 * x4;
-    let x224 = -x90 - x5 * (x92 - x91) - x223;
-    let x225 = x6 * (x222 - x119 - x120) - u7 * x82 + u3 * (x218 + x219 + x8 * x221)
-        + u4 * x7 * x224;
-    let x226 = u3 * (x3 * x4 * (-u4 - x84 - x220) + x5 * (x87 - x85 - x86 - x208))
-        - u5 * x93 + u4 * x4 * (u5 + x88 + x89);
-    let x227 = ie11 * x225;
-    let x228 = ie31 * x226;
-    let x229 = x2 * (x6 * x217 + u5 * x4 * x7);
-    let x230 = x3 * x7 * (-u7 - x60);
-    let x231 = u5 * (-(2.0 * u7) - x59);
-    let x232 = ie22
-        * (x94 + x7 * (x119 + x120 + x231) + u3 * (x229 + x230 + x10 * x221)
-            + u4 * x6 * x224);
-    let x233 = ie31 * x225;
-    let x234 = ie33 * x226;
-    let x235 = x4 * x107;
-    let x236 = x84 + x235;
-    let x237 = -x90 - x223 - x5 * (x106 - x91);
-    let x238 = if11
-        * (x6 * (x222 - x121 - x122) - u7 * x103 + u3 * (x218 + x219 + x8 * x236)
-            + u4 * x7 * x237 + x83 * x103);
-    let x239 = x94 + x7 * (x121 + x122 + x231) + u3 * (x229 + x230 + x10 * x236)
-        + u4 * x6 * x237;
-    let x240 = u3 * (x3 * x4 * (-u4 - x84 - x235) + x5 * (x87 - x85 - x104 - x208));
-    let x241 = u4 * x4 * (u5 + x88 + x105);
-    let x242 = x81 * x103;
-    let x243 = u5 * x20 + u3 * x150 + u4 * x21 * x37;
-    let x244 = u3 * x149 - u5 * x21 + u4 * x20 * x37;
-    let x245 = x147 * x243 - x3 * x36 * x111 + x132 * x244;
-    let x246 = x33 * x111 + x21 * x37 * x243 + x20 * x37 * x244;
-    let x247 = x20 * x243 - x21 * x244;
-    let x248 = x21 * x243;
-    let x249 = x20 * x244;
-    let x250 = x19 * x111 + x18 * (x248 + x249);
-    let x251 = x18 * x111 + x19 * (-x248 - x249);
-    let x252 = u3 * (x3 * (-(u4 * x36) - x36 * x246) + u5 * x2 * x117 - x33 * x245)
-        + u4 * (u5 * x36 + x36 * x247) + u5 * (x18 * x250 - x19 * x251);
-    let x253 = x36 * x111 + x21 * x33 * x243 + x20 * x33 * x244;
-    let x254 = -u9 - x19 * x250 - x18 * x251;
-    let x255 = u3
-        * (u4 * x132 - x3 * u9 * x20 + x2 * x189 + x132 * x246 - x20 * x37 * x245)
-        + u4 * (x196 + x197 + x21 * x253 + x20 * x33 * x247) + u5 * x20 * x254
-        + u9 * x243;
-    let x256 = ig31 * x111 + ig33 * x244;
-    let x257 = ig11 * x252;
-    let x258 = ig31 * x255;
-    let x259 = x243 * x256;
-    let x260 = ig22 * x243 * x244;
-    let x261 = x257 + x258 + x259 - x260;
-    let x262 = ig11 * x111 + ig31 * x244;
-    let x263 = ig22
-        * (u3
-            * (u4 * x147 - x3 * u9 * x21 + x2 * (u5 * x21 * x36 + u9 * x20 * x33)
-                + x147 * x246 - x21 * x37 * x245)
-            + u4 * (u5 * x21 * x33 + u9 * x20 * x37 + x21 * x33 * x247 - x20 * x253)
-            + u5 * x21 * x254 - u9 * x244) + x244 * x262 - x111 * x256;
-    let x264 = ig31 * x252 + ig33 * x255 + ig22 * x111 * x243 - x243 * x262;
-    let x265 = x63 * x70 - ic22 * x61 * x63 - id22 * x61 * x76 - x101 + x102 - x110
-        - ic31 * x210 - ic33 * x212
-        - id11
-            * (u3 * (x211 + x5 * x215) - x69 + u4 * x4 * (2.0 * u5 + u6 + x58)
-                - x61 * x76) - x233 - x234 - if11 * (x240 - x108 + x241 - x242);
-    let x266 = id22 * x204;
-    let x267 = x98 - x97 + x109 - x227 - x228 - x238;
-    let x268 = if22 * x239;
-    f[0usize] = -(mc * (x1 * (x155 - x156) + x0 * x151))
-        - md * (-(2.0 * (u3 * u4 * rr * x0 * x2)) - rr * x1 * x3 * x157)
-        - me * (x1 * (x179 - x180) + x0 * x172) - mf * (x1 * (x187 - x188) + x0 * x183)
-        - mg * (x1 * (x201 - x202) + x0 * x195);
-    f[1usize] = fcl - mc * (x0 * (x156 - x155) + x1 * x151)
-        - md * (rr * x0 * x3 * x157 - 2.0 * (u3 * u4 * rr * x1 * x2))
-        - me * (x0 * (x180 - x179) + x1 * x172) - mf * (x0 * (x188 - x187) + x1 * x183)
-        - mg * (x0 * (x202 - x201) + x1 * x195);
-    f[2usize] = x2
-        * (x36 * x115 + x36 * x116 + x4 * x265
-            + x5 * (x72 - x73 - x77 + x213 + x214 + x216) - x36 * x261
-            - 2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)) + x3 * (x75 - x74 - x205 - x266)
-        - mc * (x3 * (x26 - rr - x27) * x151 + x2 * x25 * x154 - x3 * x25 * x153)
-        - me
-            * ((x3 * (x46 - rr - x15) - x14 - x41) * x172 + x2 * x125 * x178
-                - x3 * x125 * x176)
-        - mf * (x128 * x183 + x2 * x131 * x186 - x3 * x131 * x185)
-        - mg
-            * ((x3 * (x53 - rr + x133) - x134) * x195 + x2 * x135 * x200
-                - x3 * x135 * x199) - x9 * (x97 - x98 + x227 + x228)
-        - x11 * (x99 - x100 + x232) - x9 * (x238 - x109) - if22 * x11 * x239
-        - x150 * x263 - x149 * x264
-        + fcl * (x0 * (x4 * d4_lateral + x5 * d5) + x1 * x3 * (x112 - rr - x113));
-    f[3usize] = t4 + x0 * x2 * fcl * (rr - x112 + x113) + x33 * x115 + x33 * x116
-        + x4
-            * (x73 - x72 + x77 - x213 - x214 - x216 + x6 * x267
-                + x7 * (x99 - x100 + x232 + x268))
-        + g
-            * (x3 * (mc * x29 + rr * md) + me * (x3 * x136 + x2 * x7 * x45)
-                + mf * (d3 * x2 * x7 + x3 * x138) + mg * (x3 * x140 - x2 * l6 * x21))
-        + x5 * x265 - mc * x29 * x154
-        - rr * md * x2 * (u4.powi(2i32) * rr * x3 + rr * x3 * x157)
-        - me * (x136 * x178 + x7 * x45 * x176) - mf * (x138 * x186 + d3 * x7 * x185)
-        - mg * (x140 * x200 - l6 * x21 * x199) - x33 * x261 - x21 * x37 * x263
-        - x20 * x37 * x264;
-    f[4usize] = x75 - x74
-        + fcl * (d5 * (x1 * x4 + x0 * x3 * x5) - d4_lateral * (x1 * x5 - x0 * x3 * x4))
-        - x205 - x266
-        + g * (mc * x2 * x30 + me * x2 * x142 + mf * x2 * x51 + x2 * mg * x146)
-        + x6 * (x100 - x99 - x232 - x268) + x7 * x267 - mc * (x28 * x151 + x30 * x153)
-        - me * ((x46 + x5 * x141) * x172 + x142 * x176) - mf * (x50 * x183 + x51 * x185)
-        - mg * ((x4 * x144 + x5 * x145) * x195 + x146 * x199) - x20 * x263 + x21 * x264;
-    f[5usize] = t6 - x266;
-    f[6usize] = t7 - x101 + x102 - x110 - x233 - x234
+            * (u7 * l3 * x5 * x7 + u4 * x7 * x34 - x137 - x138 - u5 * (x28 + x29) - x142
+                + x5 * x7 * x124);
+    let x144 = x3 * x129 + x2 * x143;
+    let x145 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) - u5 * x5 * x37 + x125
+        - u3 * x101;
+    let x146 = u5 * d2 - 2.0 * (u7 * d3 * x7);
+    let x147 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x37;
+    let x148 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x108) + x5 * x147 - u3 * x3 * x145
+        - u5 * x4 * x146;
+    let x149 = x4 * x147 + u5 * x5 * x146
+        - u3
+            * (u4 * d3 * x3 * x7 - x139 - x140 - u3 * x41 - u4 * x2 * x108
+                - x3 * (x36 + x96) - d3 * (x133 + x135 + u7 * x10));
+    let x150 = u7.powi(2i32) * d3 * x7
+        - u4 * (x36 + x96 + x142 - d3 * x7 * (u4 + 2.0 * x130)) - u3 * x2 * x145;
+    let x151 = x3 * x148 + x2 * x150;
+    let x152 = u9 * x20 * x26;
+    let x153 = u5 * x19 * x27 - x152;
+    let x154 = u5 * x4 * x46;
+    let x155 = u5 * x5 * x45;
+    let x156 = u5 * x19 * x26;
+    let x157 = u9 * x20 * x27;
+    let x158 = u5 * d4_lean * x26 + l6 * (x156 + x157) + u5 * l5 * x27
+        - u3 * (x12 - x3 * l5 * x27 - x104 - x3 * d4_lean * x26) + u5 * x4 * x45
+        + u5 * x5 * x46 + u9 * l6 * x20 * x27;
+    let x159 = u9.powi(2i32) * l6 * x20
+        - u4
+            * (u5 * d4_lean * x27 - u5 * l5 * x26 + l6 * x153 + x154 - x155
+                - l6 * (x152 + u4 * x20)) + u3 * x2 * x158;
+    let x160 = 2.0 * (u9 * l6 * x17 * x20) - u5 * x46;
+    let x161 = 2.0 * (u9 * l6 * x18 * x20) + u5 * x45;
+    let x162 = u3
+        * (u4 * rr * x2 + u4 * x3 * l6 * x20 - d4_lean * (u4 * x2 * x26 + u5 * x3 * x27)
+            - l5 * (u4 * x2 * x27 - u5 * x3 * x26)
+            - l6 * (x2 * u9 * x19 + x3 * x153 - u4 * x115) + u3 * x105 + u4 * x2 * x109
+            - x3 * (x154 - x155) - u9 * l6 * x114) + u5 * x4 * x160 + u5 * x5 * x161
+        - u9.powi(2i32) * l6 * x19 * x27;
+    let x163 = u4 * (2.0 * (u9 * l6 * x19) - u4 * x109) + u3 * x3 * x158 - u5 * x5 * x160
+        + u5 * x4 * x161 + u9.powi(2i32) * l6 * x19 * x26;
+    let x164 = x3 * x163 + x2 * x159;
+    let x165 = x3 * x53;
+    let x166 = u4 + x5 * x51 - x4 * x50;
+    let x167 = u5 * x2;
+    let x168 = x2 * x52 - x165 + x167;
+    let x169 = x3 * x5 * x166;
+    let x170 = 2.0 * u5 + x47;
+    let x171 = x54 - u3 * (x4 * x168 - x169) - u4 * x5 * x170;
+    let x172 = x3 * x4 * x166;
+    let x173 = x55 - u3 * (x172 + x5 * x168) + u4 * x4 * x170;
+    let x174 = ic11 * x171;
+    let x175 = ic31 * x173;
+    let x176 = u4 * x53 - u3 * x2 * x166;
+    let x177 = x2 * x62 - x165 + x167;
+    let x178 = 2.0 * u5 + u6 + x47;
+    let x179 = id11 * (x54 - u4 * x5 * x178 + u3 * (x169 - x4 * x177) + x51 * x62);
+    let x180 = x3 * x6 * x134;
+    let x181 = x2 * x132;
+    let x182 = x4 * x78;
+    let x183 = x70 + x182;
+    let x184 = u5 * (2.0 * u7 + x48);
+    let x185 = u3 * x4 * (x71 + x72 - x73) + u4 * x5 * (x74 + x75) - x184;
+    let x186 = u7 * x4;
+    let x187 = x76 - x5 * x78 + x186;
+    let x188 = u7 * x68 - u3 * (x180 - x181 + x8 * x183) + u4 * x7 * x187 + x6 * x185;
+    let x189 = u5 * x78
+        + u3 * (x3 * x4 * (u4 + x70 + x182) + x5 * (x71 + x72 - x73 + x167))
+        - u4 * x4 * (u5 + x74 + x75);
+    let x190 = ie31 * x189;
+    let x191 = ie11 * x188;
+    let x192 = x2 * (x6 * x131 + u5 * x4 * x7);
+    let x193 = x3 * x7 * x134;
+    let x194 = ie22
+        * (x79 + x7 * x185 + u3 * (x192 - x193 + x10 * x183) - u4 * x6 * x187);
+    let x195 = ie33 * x189;
+    let x196 = ie31 * x188;
+    let x197 = x4 * x91;
+    let x198 = x70 + x197;
+    let x199 = u3 * x4 * (x71 - x73 + x89) + u4 * x5 * (x74 + x90) - x184;
+    let x200 = x76 + x186 - x5 * x91;
+    let x201 = if11
+        * (u7 * x88 - u3 * (x180 - x181 + x8 * x198) + u4 * x7 * x200 + x6 * x199
+            - x69 * x88);
+    let x202 = x79 + x7 * x199 + u3 * (x192 - x193 + x10 * x198) - u4 * x6 * x200;
+    let x203 = if11
+        * (u5 * x91 + u3 * (x3 * x4 * (u4 + x70 + x197) + x5 * (x71 - x73 + x89 + x167))
+            - u4 * x4 * (u5 + x74 + x90) + x67 * x88);
+    let x204 = u5 * x19 - u4 * x20 * x27 + u3 * x116;
+    let x205 = u5 * x20 + u4 * x19 * x27 + u3 * x115;
+    let x206 = x3 * x27 * x94 - x114 * x204 - x102 * x205;
+    let x207 = x26 * x94 + x19 * x27 * x205 - x20 * x27 * x204;
+    let x208 = x27 * x94 + x20 * x26 * x204 - x19 * x26 * x205;
+    let x209 = x19 * x204 + x20 * x205;
+    let x210 = x20 * x204 - x19 * x205;
+    let x211 = x18 * x94 + x17 * x210;
+    let x212 = x17 * x94 - x18 * x210;
+    let x213 = u9 + x18 * x211 + x17 * x212;
+    let x214 = u4 * (x156 + x157 + x20 * x208 + x19 * x26 * x209) + u9 * x204
+        - u5 * x19 * x213
+        - u3 * (x3 * u9 * x19 - x2 * x153 + u4 * x102 + x19 * x27 * x206 + x102 * x207);
+    let x215 = u3 * (x3 * (u4 * x27 + x27 * x207) + u5 * x2 * x26 - x26 * x206)
+        - u4 * (u5 * x27 + x27 * x209) - u5 * (x17 * x211 - x18 * x212);
+    let x216 = ig31 * x94 - ig33 * x205;
+    let x217 = ig31 * x214;
+    let x218 = ig11 * x215;
+    let x219 = x204 * x216;
+    let x220 = ig22 * x204 * x205;
+    let x221 = x217 - x218 + x219 + x220;
+    let x222 = ig11 * x94 - ig31 * x205;
+    let x223 = ig22
+        * (u4 * (u5 * x20 * x26 - u9 * x19 * x27 + x20 * x26 * x209 - x19 * x208)
+            + u9 * x205 - u5 * x20 * x213
+            - u3
+                * (x3 * u9 * x20 - u4 * x114 - x2 * (u5 * x20 * x27 + u9 * x19 * x26)
+                    - x114 * x207 + x20 * x27 * x206)) - x94 * x216 - x205 * x222;
+    let x224 = ig33 * x214 - ig31 * x215 + ig22 * x94 * x204 - x204 * x222;
+    let x225 = x52 * x56 + ic22 * x50 * x52 + id22 * x50 * x62 - x86 + x87 - x93
+        - ic31 * x171 - ic33 * x173
+        - id11 * (x55 - u3 * (x172 + x5 * x177) + u4 * x4 * x178 + x50 * x62) + x195
+        + x196 + x203;
+    let x226 = id22 * x176;
+    let x227 = x82 - x83 - x92 - x190 - x191 - x201;
+    let x228 = x84 - x85 + x194 + if22 * x202;
+    f[0usize] = -(mc * (x1 * x121 - x0 * x119)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x122)
+        + me * (x1 * x144 - x0 * x141) + mf * (x1 * x151 - x0 * x149)
+        - mg * (x0 * x162 + x1 * x164));
+    f[1usize] = fcl + md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x122)
+        - mg * (x0 * x164 - x1 * x162) + mc * (x1 * x119 + x0 * x121)
+        + me * (x1 * x141 + x0 * x144) + mf * (x1 * x149 + x0 * x151);
+    f[2usize] = -(x2
+        * (x27 * x221 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)
+            - x5 * (x58 - x59 - x63 + x174 + x175 + x179) - x4 * x225)
+        + x3 * (x60 + x61 - ic22 * x176 - x226)
+        + mc * (x3 * x25 * x119 + x2 * x21 * x120 - x3 * x21 * x118)
         + me
-            * (g * x11 * x45 - x7 * (x5 * x45 * x176 - x4 * x45 * x172)
-                - x6 * x45 * x178)
-        + mf * (d3 * g * x11 - d3 * (x7 * (x5 * x185 - x4 * x183) + x6 * x186))
-        + if11 * (x108 - x240 - x241 + x242);
-    f[7usize] = -(if22 * x239);
-    f[8usize] = t9 - x22 - x114 - x257 - x258 - x259 + x260
+            * ((x14 + x30 + x3 * (rr + x15 - x35)) * x141 - x3 * x98 * x129
+                - x2 * x98 * x143)
+        + mf * (x101 * x149 - x3 * x41 * x148 - x2 * x41 * x150)
         + mg
-            * (-(l6 * (-(x21 * x37 * x195) - x20 * x200 - x21 * x33 * x199))
-                - g * l6 * x150);
+            * ((x3 * (rr - x42 - x103) - x104) * x162 + x3 * x105 * x163
+                + x2 * x105 * x159) + x9 * (x82 - x83 - x190 - x191)
+        + x11 * (x84 - x85 + x194) + if22 * x11 * x202 + x116 * x223
+        - fcl * (x0 * (x4 * d4_lateral + x5 * d5) - x1 * x3 * x95) - x9 * (x92 + x201)
+        - x115 * x224);
+    f[3usize] = t4 + x0 * x2 * fcl * x95
+        + g
+            * (x3 * (mc * x25 + rr * md) + me * (x3 * x107 + x2 * x7 * x34)
+                + mf * (d3 * x2 * x7 + x3 * x108) - mg * (x2 * l6 * x20 - x3 * x109))
+        + x5 * x225 - mc * x25 * x120
+        - rr * md * x2 * (u4.powi(2i32) * rr * x3 - rr * x3 * x122)
+        - me * (x7 * x34 * x129 - x107 * x143) - mf * (d3 * x7 * x148 - x108 * x150)
+        - mg * (l6 * x20 * x163 + x109 * x159) - x26 * x221 + x20 * x27 * x223
+        + x19 * x27 * x224
+        - x4 * (x58 - x59 - x63 + x174 + x175 + x179 - x7 * x228 + x6 * x227);
+    f[4usize] = -(x60 + x61
+        - fcl * (d5 * (x1 * x4 + x0 * x3 * x5) - d4_lateral * (x1 * x5 - x0 * x3 * x4))
+        - (ic22 + id22) * x176 - mc * (x24 * x119 + x21 * x118)
+        - me * ((x35 - x106) * x141 + x98 * x129) - mf * (x39 * x149 + x41 * x148)
+        - mg * ((x4 * x111 - x5 * x112) * x162 - x113 * x163) + x19 * x223 - x20 * x224
+        + x7 * x227 + x6 * x228
+        + g * (mc * x2 * x21 + me * x2 * x98 + mf * x2 * x41 + x2 * mg * x113));
+    f[5usize] = t6 + x226;
+    f[6usize] = t7 - x86 + x87 - x93 + x195 + x196 + x203
+        - mf * (d3 * (x7 * (x4 * x149 + x5 * x148) - x6 * x150) - d3 * g * x11)
+        - me
+            * (x7 * (x4 * x34 * x141 + x5 * x34 * x129) - x6 * x34 * x143
+                - g * x11 * x34);
+    f[7usize] = -(if22 * x202);
+    f[8usize] = t9 - q9 * k9 - u9 * c9 - x217 + x218 - x219 - x220
+        - mg * (l6 * (x20 * x26 * x163 - x20 * x27 * x162 - x19 * x159) + g * l6 * x116);
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 154 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 137 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let q3 = q[2usize];
@@ -1731,45 +1660,40 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x7 = q7.cos();
     let x8 = q7.sin();
     let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8;
-    let x11 = x3 * x6 * x7;
-    let x12 = x3 * x7;
-    let x13 = x4 * x6 * x8;
-    let x14 = x12 - x13;
-    let x15 = x4 * x7;
-    let x16 = x3 * x6 * x8;
-    let x17 = x15 + x16;
-    let x18 = -x15 - x16;
-    let x19 = 1.0 - x17.powi(2i32);
-    let r0 = x19.sqrt();
+    let x10 = x4 * x8 - x3 * x6 * x7;
+    let x11 = x3 * x7 - x4 * x6 * x8;
+    let x12 = x4 * x7 + x3 * x6 * x8;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x20 = d2 * x6;
-    let x21 = d3 * x9;
-    let x22 = d1 * x6;
-    let x23 = d2 * x5;
-    let x24 = d3 * x8;
-    let x25 = d3 * x7;
-    let x26 = rf * x8 * x18 * ir0;
-    let x27 = x11 - x10;
-    let x28 = x26 - d1 - x25;
-    let x29 = d1 + x25 - x26;
+    let x14 = d2 * x6;
+    let x15 = d3 * x9;
+    let x16 = d2 * x5;
+    let x17 = d3 * x8;
+    let x18 = d3 * x7;
+    let x19 = d1 + x18 + rf * x8 * x12 * ir0;
+    let x20 = x6 * x19;
+    let x21 = x4 * (rr + d1 * x6 - x16);
+    let x22 = x14 + x5 * x19;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    b[3usize] = x21
-        + rf
-            * (x14 * x18 * ir0 + x14 * x17 * ir0.powi(3i32) + x17 * (x13 - x12) * ir0
-                + x14 * x17.powi(2i32) * x18 * ir0.powi(3i32)) + x4 * (rr + x22 - x23);
-    b[4usize] = x3
-        * (x5
-            * (rf * x8
-                * (x18 * ir0 + x17 * ir0.powi(3i32) - x17 * ir0
-                    + x17.powi(2i32) * x18 * ir0.powi(3i32)) - d1 - x25) - x20);
+    b[3usize] = x15 + x21
+        - rf
+            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    b[4usize] = -(x3
+        * (x14
+            + x5
+                * (d1 + x18
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x17
-        + rf
-            * (x17 * x27 * ir0.powi(3i32) + x18 * x27 * ir0 + (x10 - x11) * x17 * ir0
-                + x17.powi(2i32) * x18 * x27 * ir0.powi(3i32));
+    b[6usize] = d3 * x12
+        - rf
+            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x10 * x12 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = x0;
@@ -1792,25 +1716,24 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = x4 * (x23 - rr - x22) - x21 - rf * x14 * x18 * ir0;
+    b[29usize] = -(x15 - rf * x11 * x12 * ir0 + x21);
     b[30usize] = 0.0;
-    b[31usize] = x23 + rf * x3 * ir0 + x6 * x28;
+    b[31usize] = x16 + rf * x3 * ir0 - x20;
     b[32usize] = 0.0;
-    b[33usize] = x5 * (rf * (-(x4 * ir0) - x7 * x18 * ir0) - x24);
-    b[34usize] = rf * x14 * ir0;
+    b[33usize] = -(x5 * (x17 + rf * (x4 * ir0 - x7 * x12 * ir0)));
+    b[34usize] = rf * x11 * ir0;
     b[35usize] = 0.0;
     b[36usize] = x2;
     b[37usize] = x0;
-    b[38usize] = x20 + x5 * x29;
-    b[39usize] = x3 * (rr - x23 + x6 * x29) - rf * ir0
-        - x4 * (x24 + rf * x7 * x18 * ir0);
-    b[40usize] = x4 * (x20 - x5 * x28);
+    b[38usize] = x22;
+    b[39usize] = -(rf * ir0 + x4 * (x17 - rf * x7 * x12 * ir0) - x3 * (rr - x16 + x20));
+    b[40usize] = x4 * x22;
     b[41usize] = 0.0;
-    b[42usize] = d3 * x14 + rf * (-(x6 * ir0) - x9 * x18 * ir0);
+    b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[43usize] = rf * x5 * x8 * ir0;
     b[44usize] = 0.0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 439 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 382 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -1844,106 +1767,89 @@ pub fn constraint_bias(
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x2 * x6 - x3 * x5 * x7;
-    let x10 = x3 * x6;
-    let x11 = x2 * x5 * x7;
-    let x12 = x10 + x11;
-    let x13 = -x10 - x11;
-    let x14 = 1.0 - x12.powi(2i32);
-    let r0 = x14.sqrt();
+    let x10 = x3 * x6 + x2 * x5 * x7;
+    let x11 = -(x10.powi(2i32) - 1.0);
+    let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
-    let x15 = d1 * x4;
-    let x16 = d2 * x5;
-    let x17 = d1 * x5;
-    let x18 = d2 * x4;
-    let x19 = d3 * x6;
-    let x20 = rf * x7 * x13 * ir0;
-    let x21 = u5 * x2 * x4 * x6;
-    let x22 = u1 * x0;
-    let x23 = u2 * x1;
-    let x24 = u2 * x0;
-    let x25 = u1 * x1;
-    let x26 = u5.powi(2i32) * x2 * x5 * x7;
-    let x27 = x20 - d1 - x19;
-    let x28 = u5 * d2;
-    let x29 = u7 * d3 * x7;
-    let x30 = u4 * x5;
-    let x31 = u5 * x4 * x27;
-    let x32 = u7 * x5;
-    let x33 = -u4 - x32;
-    let x34 = u5 * x4 * x6;
-    let x35 = u7 + x30;
-    let x36 = x3 * (x7 * x33 + x34) + x2 * x6 * x35;
-    let x37 = -u4 - 2.0 * x32;
-    let x38 = u5 * x4 * x7;
-    let x39 = -u7 - x30;
-    let x40 = x2 * (x6 * (u4 + x32) + x38) + x3 * x7 * x39;
-    let x41 = d1 + x19 - x20;
-    let x42 = x6 * x33 - x38;
-    let x43 = x2 * x42 + x3 * x7 * x35;
-    let x44 = u4 * (x3 * (x6 * x37 - 2.0 * x38) + x2 * x7 * (-(2.0 * u7) - x30)) - x26
-        + u7 * (2.0 * x21 + u7 * x13);
-    let x45 = 2.0 * u7 + x30;
-    let x46 = x3 * x42 + x2 * x7 * x39;
-    let x47 = x43 * ir0;
-    let x48 = x12 * x13 * x40 * ir0.powi(3i32);
-    let x49 = x47 + x48;
-    let x50 = u7 * x6 * x13 * ir0;
-    let x51 = x29 + rf * (x7 * x49 + x50);
-    let x52 = -x47 - x48;
-    let x53 = u7 * x7 * x13 * ir0;
-    bias[0usize] = rf
-        * (x40.powi(2i32) * ir0.powi(3i32)
-            + 3.0 * (x12.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x40 * x43 * ir0)
-            + 3.0 * (x12 * x13 * x40.powi(2i32) * ir0.powi(3i32))
-            + 2.0 * (x12.powi(2i32) * x40 * x43 * ir0.powi(3i32))
-            + 3.0 * (x12.powi(3i32) * x13 * x40.powi(2i32) * ir0.powi(5i32))
-            + x12 * x44 * ir0.powi(3i32) + x13 * x44 * ir0
-            + x12
-                * (x26 + u4 * (x3 * (2.0 * x38 + x6 * (u4 + 2.0 * x32)) + x2 * x7 * x45)
-                    + u7 * (u7 * x12 - 2.0 * x21)) * ir0
-            + x12.powi(2i32) * x13 * x44 * ir0.powi(3i32))
-        + u4 * (u4 * x2 * (rr + x17 - x18) + u5 * x3 * (2.0 * x15 + 2.0 * x16))
-        + u5.powi(2i32) * x2 * (x17 - x18)
-        + d3
-            * (u5.powi(2i32) * x2 * x5 * x6
-                + u4 * (x3 * (2.0 * x34 + x7 * x37) + x2 * x6 * x45)
-                + u7 * (2.0 * (u5 * x2 * x4 * x7) + u7 * (x2 * x5 * x6 - x3 * x7)));
-    bias[1usize] = u3 * (x24 - x25);
-    bias[2usize] = u3 * (-x22 - x23);
-    bias[3usize] = rf
+    let x12 = d1 * x4;
+    let x13 = d2 * x5;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = d3 * x6;
+    let x17 = u1 * x0;
+    let x18 = u2 * x1;
+    let x19 = u2 * x0;
+    let x20 = u1 * x1;
+    let x21 = d1 + x16 + rf * x7 * x10 * ir0;
+    let x22 = u5 * d2;
+    let x23 = u7 * d3 * x7;
+    let x24 = u4 * x5;
+    let x25 = u5 * x4 * x21;
+    let x26 = u7 * x5;
+    let x27 = u4 + x26;
+    let x28 = u5 * x4 * x6;
+    let x29 = u7 + x24;
+    let x30 = x3 * (x28 - x7 * x27) + x2 * x6 * x29;
+    let x31 = u4 * x2 * (rr + x14 - x15);
+    let x32 = u4 + 2.0 * x26;
+    let x33 = u5 * x4 * x7;
+    let x34 = x6 * x27 + x33;
+    let x35 = x2 * x34 - x3 * x7 * x29;
+    let x36 = 2.0 * u7 + x24;
+    let x37 = u5.powi(2i32) * x2 * x5 * x7
+        + u4 * (x3 * (2.0 * x33 + x6 * x32) + x2 * x7 * x36)
+        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x10);
+    let x38 = x3 * x34 + x2 * x7 * x29;
+    let x39 = x35 * ir0 + x10.powi(2i32) * x35 * ir0.powi(3i32);
+    let x40 = rf * (u7 * x6 * x10 * ir0 + x7 * x39);
+    let x41 = x23 - x40;
+    let x42 = u7 * x7 * x10 * ir0;
+    let x43 = x6 * x39;
+    bias[0usize] = d3
+        * (u5.powi(2i32) * x2 * x5 * x6
+            + u4 * (x3 * (2.0 * x28 - x7 * x32) + x2 * x6 * x36)
+            + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * (x3 * x7 - x2 * x5 * x6)))
+        + u5.powi(2i32) * x2 * (x14 - x15)
+        + u4 * (x31 + u5 * x3 * (2.0 * x12 + 2.0 * x13))
+        + rf
+            * (x35.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(5i32))
+                - 5.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x35.powi(2i32) * ir0) - x10 * x37 * ir0.powi(3i32)
+                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (x10 * x37 * ir0));
+    bias[1usize] = u3 * (x19 - x20);
+    bias[2usize] = -(u3 * (x17 + x18));
+    bias[3usize] = -(u7.powi(2i32) * d3 * x4 * x6
+        + rf
+            * (u7
+                * (x4 * (u4 * x2 * ir0 + x3 * x10 * x35 * ir0.powi(3i32) + x42 - x43)
+                    - u5 * x5 * (x3 * ir0 - x6 * x10 * ir0))
+                - u5 * (x2 * x10 * x35 * ir0.powi(3i32) - u4 * x3 * ir0)
+                - u8 * (x9 * x10 * x35 * ir0.powi(3i32) - x38 * ir0)
+                - u3
+                    * (x9 * x35 * ir0 + x9 * x10.powi(2i32) * x35 * ir0.powi(3i32)
+                        - x10 * x38 * ir0)) + u5 * (x25 + x5 * (x22 - x23))
+        - u5 * x5 * x41 - u3 * (x19 - x20 - x31 - u5 * x3 * (x12 + x13) - d3 * x30));
+    bias[4usize] = -(rf
         * (u7
-            * (x4 * (x6 * x52 - u4 * x2 * ir0 - x3 * x12 * x40 * ir0.powi(3i32) + x53)
-                + u5 * x5 * (x3 * ir0 + x6 * x13 * ir0))
-            + u3
-                * (-(x13 * x46 * ir0) - x9 * x43 * ir0
-                    - x9 * x12 * x13 * x40 * ir0.powi(3i32))
-            + u5 * (x2 * x12 * x40 * ir0.powi(3i32) - u4 * x3 * ir0)
-            + u8 * (x46 * ir0 + x9 * x12 * x40 * ir0.powi(3i32)))
-        - u7.powi(2i32) * d3 * x4 * x6
-        + u3
-            * (x24 - x25 + u4 * x2 * (x18 - rr - x17) + u5 * x3 * (-x15 - x16)
-                - d3 * x36) + u5 * (x31 + x5 * (x29 - x28)) + u5 * x5 * x51;
-    bias[4usize] = rf
-        * (u7
-            * (x4 * (x6 * (u8 * ir0 - u3 * x13 * ir0) - u5 * ir0)
-                - x5 * x12 * x40 * ir0.powi(3i32) - x13 * x36 * ir0 - x8 * x43 * ir0
-                - x8 * x12 * x13 * x40 * ir0.powi(3i32))
+            * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
+                + x5 * x10 * x35 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                - x8 * x10.powi(2i32) * x35 * ir0.powi(3i32))
             + x7
-                * (u3 * (x4 * x52 + u5 * x5 * x13 * ir0)
-                    + u8 * (x4 * x12 * x40 * ir0.powi(3i32) - u5 * x5 * ir0))
-            - u4 * x12 * x40 * ir0.powi(3i32))
-        + u3 * (u5 * (x18 + x5 * (-d1 - x19)) - x22 - x23 - u7 * d3 * x4 * x7)
+                * (u3 * (u5 * x5 * x10 * ir0 - x4 * x39)
+                    - u8 * (x4 * x10 * x35 * ir0.powi(3i32) - u5 * x5 * ir0))
+            + u4 * x10 * x35 * ir0.powi(3i32))
+        + u3 * (x17 + x18 + u7 * d3 * x4 * x7 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u5 * (u5 * d2 * x4 + u5 * x5 * x27)
-                - u4 * (u7 * d3 * x6 + rf * (x6 * x49 - x53))
-                - u4.powi(2i32) * (rr - x18 + x5 * x41) - u5 * x4 * x51)
-        + x2
-            * (u4 * (x5 * (x28 - x29 + rf * (x7 * x52 - x50)) + u5 * x4 * x41)
-                + u4 * (u5 * d2 * x5 - x31 - u4 * (d3 * x7 + rf * x6 * x13 * ir0)))
-        + u7 * d3 * x46;
+            * (u4 * (u7 * d3 * x6 + rf * (x42 - x43))
+                + u4.powi(2i32) * (rr - x15 + x5 * x21) + u5 * x4 * x41
+                - u5 * (u5 * d2 * x4 - u5 * x5 * x21)) + u7 * d3 * x38
+        - x2
+            * (u4 * (x25 + x5 * (x22 - x23 + x40))
+                + u4 * (u5 * d2 * x5 + x25 - u4 * (d3 * x7 - rf * x6 * x10 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 2536 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 2355 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -2023,634 +1929,561 @@ pub fn state_terms(
     let x7 = q7.cos();
     let x8 = q7.sin();
     let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8;
-    let x11 = x3 * x6 * x7;
-    let x12 = x10 - x11;
-    let x13 = x3 * x7;
-    let x14 = x4 * x6 * x8;
-    let x15 = x13 - x14;
-    let x16 = x4 * x7;
-    let x17 = x3 * x6 * x8;
-    let x18 = x16 + x17;
-    let x19 = -x16 - x17;
-    let x20 = 1.0 - x18.powi(2i32);
-    let r0 = x20.sqrt();
+    let x10 = x4 * x8 - x3 * x6 * x7;
+    let x11 = x3 * x7 - x4 * x6 * x8;
+    let x12 = x4 * x7 + x3 * x6 * x8;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x21 = rr * x4;
-    let x22 = d1 * x5;
-    let x23 = d2 * x6;
-    let x24 = d3 * x9;
-    let x25 = d1 * x6;
-    let x26 = d2 * x5;
-    let x27 = d3 * x8;
-    let x28 = d3 * x7;
-    let x29 = rf * x8 * x19 * ir0;
-    let x30 = lam_.cos();
-    let x31 = lam_.sin();
-    let x32 = q9.cos();
-    let x33 = q9.sin();
-    let x34 = q9 * k9;
-    let x35 = u5 * x3 * x5 * x7;
-    let x36 = u1 * x0;
-    let x37 = u2 * x1;
-    let x38 = u2 * x0;
-    let x39 = u1 * x1;
-    let x40 = u5 * d2 * x5;
-    let x41 = u7 * d3 * x5 * x8;
-    let x42 = x14 - x13;
-    let x43 = x11 - x10;
-    let x44 = u5.powi(2i32) * x3 * x6 * x8;
-    let x45 = x29 - d1 - x28;
-    let x46 = x27 + rf * x7 * x19 * ir0;
-    let x47 = l1 * x5;
-    let x48 = l2 * x6;
-    let x49 = x47 + x48;
-    let x50 = l2 * x5;
-    let x51 = l1 * x6;
-    let x52 = x50 - x51;
-    let x53 = rr - x50 + x51;
-    let x54 = -x47 - x48;
-    let x55 = x5 * x30;
-    let x56 = x6 * x31;
-    let x57 = x55 + x56;
-    let x58 = x5 * x31;
-    let x59 = x6 * x30;
-    let x60 = x58 - x59;
-    let x61 = x59 - x58;
-    let x62 = x3 * x32;
-    let x63 = x4 * x33;
-    let x64 = rr.powi(2i32) * md;
-    let x65 = l3 * x5 * x7;
-    let x66 = l4 * x6;
-    let x67 = l3 * x9;
-    let x68 = l4 * x5;
-    let x69 = l3 * x6 * x7;
-    let x70 = u5 * d2;
-    let x71 = d2 + l4;
-    let x72 = d3 + l3;
-    let x73 = x5 * x71;
-    let x74 = x6 * x71;
-    let x75 = u5 * d2 * x6;
-    let x76 = u7 * d3 * x7;
-    let x77 = u7 * d3 * x8;
-    let x78 = -d1 - x28;
-    let x79 = d3 * x4 * x8;
-    let x80 = x26 + x6 * x78;
-    let x81 = x5 * x78 - x23;
-    let x82 = u7.powi(2i32) * d3 * x7;
-    let x83 = l5 * x60;
-    let x84 = l5 * x30;
-    let x85 = l5 * x31;
-    let x86 = d4_lean * x30 + x85 + l6 * x30 * x32;
-    let x87 = d4_lean * x31 - x84 + l6 * x31 * x32;
-    let x88 = x4 * l6 * x33;
-    let x89 = u3 * x4;
-    let x90 = u3 * x3 * x5;
-    let x91 = u4 * x6;
-    let x92 = u4 * x5 - u3 * x3 * x6;
-    let x93 = x90 + x91;
-    let x94 = u5 + x89;
-    let x95 = x5 * x92;
-    let x96 = x6 * x93;
-    let x97 = x5 * x93;
-    let x98 = x6 * x92;
-    let x99 = u5 * x93;
-    let x100 = u5 * x92;
-    let x101 = ic11 * x92 + ic31 * x93;
-    let x102 = ic31 * x92 + ic33 * x93;
-    let x103 = x94 * x102;
-    let x104 = ic22 * x93 * x94;
-    let x105 = x93 * x101;
-    let x106 = x92 * x102;
-    let x107 = ic31 * x6;
-    let x108 = ic31 * x5;
-    let x109 = u5 + u6 + x89;
-    let x110 = id22 * x93 * x109;
-    let x111 = id22 * x4;
-    let x112 = u3 * x18;
-    let x113 = u4 * x5 * x8;
-    let x114 = u5 * x7;
-    let x115 = u3 * x12 + u4 * x5 * x7 + u5 * x8;
-    let x116 = x112 - x113 + x114;
-    let x117 = u7 + x90 + x91;
-    let x118 = x6 * x117;
-    let x119 = x9 * x115;
-    let x120 = x15 * x116;
-    let x121 = x4 * x5 * x117;
-    let x122 = x8 * x115;
-    let x123 = x7 * x116;
-    let x124 = x5 * x117;
-    let x125 = x7 * x115;
-    let x126 = x8 * x116;
-    let x127 = x125 - x126;
-    let x128 = u7 * x115;
-    let x129 = ie11 * x115 + ie31 * x117;
-    let x130 = ie31 * x115 + ie33 * x117;
-    let x131 = x116 * x130;
-    let x132 = ie22 * x116 * x117;
-    let x133 = x117 * x129;
-    let x134 = x115 * x130;
-    let x135 = ie22 * x115 * x116;
-    let x136 = x116 * x129;
-    let x137 = ie11 * x12;
-    let x138 = ie31 * x3 * x5;
-    let x139 = x137 + x138;
-    let x140 = ie22 * x18;
-    let x141 = ie31 * x12;
-    let x142 = ie33 * x3 * x5;
-    let x143 = ie11 * x5 * x7;
-    let x144 = ie31 * x6;
-    let x145 = ie31 * x5 * x7;
-    let x146 = u8 + x112 - x113 + x114;
-    let x147 = x15 * x146;
-    let x148 = x7 * x146;
-    let x149 = x8 * x146;
-    let x150 = x125 - x149;
-    let x151 = u5 * x150;
-    let x152 = if22 * x117 * x146;
-    let x153 = if22 * x115 * x146;
-    let x154 = if22 * x18;
-    let x155 = -(if22 * x5 * x8);
-    let x156 = if22 * x7;
-    let x157 = u9 + u3 * x3 * x60 + u4 * x57;
-    let x158 = x3 * ig11 * x60;
-    let x159 = ig11 * x57;
-    let x160 = ig31 * x57;
-    let x161 = x5 * d5;
-    let x162 = x6 * d4_lateral;
-    let x163 = u9 * c9;
-    let x164 = -x34 - x163;
-    let x165 = x34 + x163;
-    let x166 = mc + md + me + mf + mg;
-    let x167 = -x55 - x56;
-    let x168 = x51 - x50;
-    let x169 = u3 * x5 * (x119 + x120 - x121);
-    let x170 = u4 * x6 * (x122 + x123);
-    let x171 = u3 * x5 * (x119 - x121 + x147);
-    let x172 = u4 * x6 * (x122 + x148);
-    let x173 = x108 - ic11 * x6;
-    let x174 = u5 * x5 * x78;
-    let x175 = u5 * x5 * x45;
-    let x176 = x50 - rr - x51;
-    let x177 = x4 * (x73 - rr - x25) - x24 - x67;
-    let x178 = d1 + x7 * x72;
-    let x179 = x74 + x5 * x178;
-    let x180 = x26 - rr - x25;
-    let x181 = x4 * x180;
-    let x182 = x181 - x24;
-    let x183 = d1 + x28;
-    let x184 = x5 * x183;
-    let x185 = x23 + x184;
-    let x186 = -(x3 * x33) - x4 * x32 * x57;
-    let x187 = d4_lean * x57;
-    let x188 = l6 * x186;
-    let x189 = x4 * (x83 - rr + x187) - x188;
-    let x190 = l5 * x57 + d4_lean * x61 + l6 * x32 * x61;
-    let x191 = mc * (x0 * x4 * x176 - x1 * x49) - rr * md * x0 * x4
-        + me * (x0 * x177 - x1 * x179) + mf * (x0 * x182 - x1 * x185)
-        + mg * (x0 * x189 - x1 * x190);
-    let x192 = rr + x6 * x178 + x5 * (-d2 - l4);
-    let x193 = x4 * x8 * x72;
-    let x194 = x3 * x192;
-    let x195 = x6 * x183;
-    let x196 = rr - x26 + x195;
-    let x197 = x3 * x196;
-    let x198 = l6 * x32 * x57;
-    let x199 = rr - x83 + d4_lean * x167 - x198;
-    let x200 = x3 * x199;
-    let x201 = mc * x53;
-    let x202 = rr * md;
-    let x203 = x1 * x3 * (-x201 - x202) + me * x1 * (x193 - x194)
-        + mf * x1 * (x79 - x197) + x1 * mg * (-x88 - x200);
-    let x204 = x7 * (-d3 - l3) - d1;
-    let x205 = x73 + x6 * x204;
-    let x206 = x5 * x204 - x74;
-    let x207 = d4_lean + l6 * x32;
-    let x208 = x85 + x30 * x207;
-    let x209 = x31 * x207 - x84;
-    let x210 = x5 * x208 + x6 * x209;
-    let x211 = x5 * x209 - x6 * x208;
-    let x212 = mc * (x0 * x52 + x1 * x4 * x54) + mf * (x0 * x80 + x1 * x4 * x81)
-        + me * (x0 * x205 + x1 * x4 * x206) + mg * (x0 * x210 + x1 * x4 * x211);
-    let x213 = x4 * x6 * x8 * x72;
-    let x214 = x3 * x7 * x72;
-    let x215 = me * (x1 * (x213 - x214) - x0 * x5 * x8 * x72)
-        + d3 * mf * (x1 * x42 - x0 * x5 * x8);
-    let x216 = x4 * x33 * x57;
-    let x217 = x62 - x216;
-    let x218 = l6 * mg * (x1 * x217 - x0 * x33 * x61);
-    let x219 = mc * (x0 * x49 + x1 * x4 * x176) - rr * md * x1 * x4
-        + me * (x1 * x177 + x0 * x179) + mf * (x1 * x182 + x0 * x185)
-        + mg * (x1 * x189 + x0 * x190);
-    let x220 = x201 + x202;
-    let x221 = x0 * x3 * x220 + me * x0 * (x194 - x193) + mf * x0 * (x197 - x79)
-        + x0 * mg * (x88 + x200);
-    let x222 = mc * (x1 * x52 - x0 * x4 * x54) + mf * (x1 * x80 - x0 * x4 * x81)
-        + me * (x1 * x205 - x0 * x4 * x206) + mg * (x1 * x210 - x0 * x4 * x211);
-    let x223 = me * (x0 * (x214 - x213) - x1 * x5 * x8 * x72)
-        + d3 * mf * (x0 * x15 - x1 * x5 * x8);
-    let x224 = l6 * mg * (x0 * (x216 - x62) - x1 * x33 * x61);
-    let x225 = x3 * (ic33 * x5 - x107);
-    let x226 = x3 * x32 * x57;
-    let x227 = x226 - x63;
-    let x228 = ig31 * x227;
-    let x229 = x158 + x228;
-    let x230 = x4 * x32 + x3 * x33 * x57;
-    let x231 = x3 * ig31 * x60 + ig33 * x227;
-    let x232 = mc * x3 * x49 * x53
-        + x5
-            * (x7 * x139 + x3 * x173 + if11 * (x3 * x6 + x7 * x12) + x8 * (-x140 - x154))
-        + x6 * (x141 + x142 + x225) + me * (x3 * x179 * x192 - x4 * x8 * x72 * x179)
-        + mf * (x3 * x185 * x196 - d3 * x4 * x8 * x185)
-        + mg * (x3 * x190 * x199 + x4 * l6 * x33 * x190) + x57 * x229
-        + ig22 * x33 * x61 * x230 + x32 * x61 * x231;
-    let x233 = x4 * (ic22 + id22) + x7 * (x140 + x154) + x8 * (x137 + x138 + if11 * x12)
-        + mc * (x4 * x52 * x176 - x4 * x49 * x54) + me * (x177 * x205 - x4 * x179 * x206)
-        + mf * (x80 * x182 - x4 * x81 * x185) + mg * (x189 * x210 - x4 * x190 * x211)
-        + ig22 * x32 * x230 - x33 * x231;
-    let x234 = ie33 + if11;
-    let x235 = x141 + x3 * x5 * x234
-        + me * (x8 * (-(x5 * x72 * x177) - x4 * x6 * x72 * x179) + x3 * x7 * x72 * x179)
-        + d3 * mf * (x8 * (-(x5 * x182) - x4 * x6 * x185) + x3 * x7 * x185);
-    let x236 = x158 + x228
-        + l6 * mg * (x4 * x33 * x57 * x190 - x33 * x61 * x189 - x3 * x32 * x190);
-    let x237 = ig31 * x32 * x61;
-    let x238 = ig33 * x32 * x61;
-    let x239 = ie22 + if22;
-    let x240 = x8 * (x143 + x144 + x5 * x7 * (if11 - ie22 - if22) + d3 * mf * x81)
-        + x33 * (-x160 - x238 - l6 * mg * x211) + me * x8 * x72 * x206
-        + ig22 * x32 * x33 * x61;
-    let x241 = x145 + x6 * x234
-        + me * (x7 * x72 * x192 + x6 * x8.powi(2i32) * x72.powi(2i32))
-        + d3 * mf * (d3 * x6 * x8.powi(2i32) + x7 * x196);
-    let x242 = x159 + x237 + l6 * mg * (l6 * x33.powi(2i32) * x57 - x32 * x199);
-    let x243 = ie31 * x8 + me * x8 * (x6 * x72 * x206 - x5 * x72 * x205)
-        + d3 * mf * x8 * (x6 * x81 - x5 * x80);
-    let x244 = l6 * mg * (-(x33 * x61 * x210) - x33 * x57 * x211) - ig31 * x33;
-    let x245 = u3
-        * (x3 * (-(u4 * rr) - u4 * x53) - u3 * x49 - u4 * x3 * x168
-            - 2.0 * (u5 * x4 * x49)) + u5.powi(2i32) * x54;
-    let x246 = 2.0 * (u5 * x52) + u3 * (-x21 - x4 * x168);
-    let x247 = u5.powi(2i32) * x168 + u4.powi(2i32) * x53 - u3 * x4 * x246;
-    let x248 = u3 * x3 * x246 - 2.0 * (u4 * u5 * x54);
-    let x249 = x4 * x247;
-    let x250 = x3 * x248;
-    let x251 = -u3.powi(2i32) - u4.powi(2i32);
-    let x252 = u7 * x6;
-    let x253 = -u4 - x252;
-    let x254 = u5 * x5 * x7;
-    let x255 = x4 * (x8 * x253 + x254);
-    let x256 = u7 + x91;
-    let x257 = x3 * x7 * x256;
-    let x258 = x255 + x257;
-    let x259 = rr - x26 - x68 + x69 + x195;
-    let x260 = u5 * x6 * x71;
-    let x261 = u5 * x5 * x204;
-    let x262 = 2.0 * (u7 * x8 * x72) - u5 * x71;
-    let x263 = u4 * x3 * x180;
-    let x264 = u5 * x4 * (-x22 - x23);
-    let x265 = d3 * x258;
-    let x266 = u5.powi(2i32) * x204;
-    let x267 = u7.powi(2i32) * x7 * x72;
-    let x268 = u3
-        * (u4 * x4 * x8 * x72 - l4 * (u5 * x4 * x6 - u4 * x3 * x5) - l3 * x258
-            - u3 * (x23 + x65 + x66 + x184) - u4 * x3 * x259 - x4 * (x260 - x261) + x263
-            + x264 - x265 - u7 * x15 * x72) + x5 * (x266 - x267) + u5 * x6 * x262;
-    let x269 = u5 * x80;
-    let x270 = -(u7 * d3) - u7 * x72;
-    let x271 = u5 * (x68 - x69) - u7 * l3 * x5 * x8
-        + u3 * (l4 * x4 * x5 - x24 - x67 + x181) + u5 * x5 * x71 + u5 * x6 * x204 + x269
-        + x5 * x8 * x270;
-    let x272 = u4 * (u4 * x259 + 2.0 * (u7 * x7 * x72)) + x6 * (x267 - x266)
-        - u3 * x4 * x271 + u5 * x5 * x262;
-    let x273 = u5 * x185;
-    let x274 = u4
-        * (x260 - u7 * l3 * x6 * x8 - u4 * x8 * x72 - x261 - u5 * (-x65 - x66) + x273
-            + x6 * x8 * x270) + u3 * x3 * x271 - u7.powi(2i32) * x8 * x72;
-    let x275 = x4 * x272;
-    let x276 = x3 * x274;
-    let x277 = 2.0 * x77 - x70;
-    let x278 = u5.powi(2i32) * x78;
-    let x279 = u3
-        * (u4 * d3 * x4 * x8 + x263 + x264 - u3 * x185 - u4 * x3 * x196
-            - x4 * (x75 - x174) + d3 * (-x255 - x257 - u7 * x15)) + x5 * (x278 - x82)
-        + u5 * x6 * x277;
-    let x280 = x40 - 2.0 * x41 + u5 * x6 * x78 + x269 + u3 * x182;
-    let x281 = u4 * (2.0 * x76 + u4 * x196) + x6 * (x82 - x278) - u3 * x4 * x280
-        + u5 * x5 * x277;
-    let x282 = -u4 - 2.0 * x252;
-    let x283 = u4 * (x75 - x174 + x273 + d3 * x8 * x282) - u7.powi(2i32) * d3 * x8
-        + u3 * x3 * x280;
-    let x284 = x4 * x281;
-    let x285 = x3 * x283;
-    let x286 = u5 * x32 * x60 + u9 * x33 * x167;
-    let x287 = rr - x83 - x187 - x198;
-    let x288 = u5 * x6 * x86;
-    let x289 = u5 * x5 * x87;
-    let x290 = u5 * x87 - 2.0 * (u9 * l6 * x30 * x33);
-    let x291 = -(2.0 * (u9 * l6 * x31 * x33)) - u5 * x86;
-    let x292 = u3
-        * (u9 * l6 * x217 - u4 * rr * x3 - u4 * x4 * l6 * x33
-            - d4_lean * (u4 * x3 * x167 + u5 * x4 * x61)
-            - l5 * (-(u4 * x3 * x60) - u5 * x4 * x167)
-            - l6 * (u4 * (x63 - x226) - x3 * u9 * x32 - x4 * x286) - u3 * x190
-            - u4 * x3 * x287 - x4 * (x288 - x289)) + u5 * x5 * x290 + u5 * x6 * x291
-        - u9.powi(2i32) * l6 * x32 * x61;
-    let x293 = u5 * x32 * x57;
-    let x294 = u9 * x33 * x60;
-    let x295 = u5 * d4_lean * x57 + u5 * l5 * x60 + l6 * (x293 + x294)
-        + u3 * (x4 * l5 * x60 - x21 - x188 - x4 * d4_lean * x167) + u5 * x5 * x86
-        + u5 * x6 * x87 - u9 * l6 * x33 * x61;
-    let x296 = u4 * (u4 * x287 - 2.0 * (u9 * l6 * x32)) - u3 * x4 * x295 + u5 * x5 * x291
-        - u5 * x6 * x290 - u9.powi(2i32) * l6 * x32 * x57;
-    let x297 = u9.powi(2i32) * l6 * x33
+    let x14 = rr * x4;
+    let x15 = d1 * x5;
+    let x16 = d2 * x6;
+    let x17 = d3 * x9;
+    let x18 = d1 * x6;
+    let x19 = d2 * x5;
+    let x20 = d3 * x8;
+    let x21 = d3 * x7;
+    let x22 = lam_.cos();
+    let x23 = lam_.sin();
+    let x24 = q9.cos();
+    let x25 = q9.sin();
+    let x26 = u1 * x0;
+    let x27 = u2 * x1;
+    let x28 = u2 * x0;
+    let x29 = u1 * x1;
+    let x30 = u5 * d2 * x5;
+    let x31 = u7 * d3 * x5 * x8;
+    let x32 = d1 + x21 + rf * x8 * x12 * ir0;
+    let x33 = x6 * x32;
+    let x34 = x20 - rf * x7 * x12 * ir0;
+    let x35 = l1 * x5 + l2 * x6;
+    let x36 = l2 * x5;
+    let x37 = l1 * x6;
+    let x38 = x36 - x37;
+    let x39 = rr - x36 + x37;
+    let x40 = x5 * x22 + x6 * x23;
+    let x41 = x5 * x23 - x6 * x22;
+    let x42 = x35.powi(2i32);
+    let x43 = rr.powi(2i32) * md;
+    let x44 = l3 * x5 * x7;
+    let x45 = l4 * x6;
+    let x46 = l3 * x9;
+    let x47 = l4 * x5;
+    let x48 = l3 * x6 * x7;
+    let x49 = u5 * d2;
+    let x50 = d2 + l4;
+    let x51 = d3 + l3;
+    let x52 = x5 * x50;
+    let x53 = u5 * d2 * x6;
+    let x54 = u7 * d3 * x7;
+    let x55 = u7 * d3 * x8;
+    let x56 = d1 + x21;
+    let x57 = x6 * x56;
+    let x58 = x19 - x57;
+    let x59 = x5 * x56;
+    let x60 = x16 + x59;
+    let x61 = x60.powi(2i32);
+    let x62 = l5 * x41;
+    let x63 = l5 * x22;
+    let x64 = l5 * x23;
+    let x65 = d4_lean * x22 + x64 + l6 * x22 * x24;
+    let x66 = d4_lean * x23 - x63 + l6 * x23 * x24;
+    let x67 = u3 * x4;
+    let x68 = u3 * x3 * x5;
+    let x69 = u4 * x6;
+    let x70 = u3 * x3 * x6 - u4 * x5;
+    let x71 = x68 + x69;
+    let x72 = u5 + x67;
+    let x73 = x6 * x70 + x5 * x71;
+    let x74 = u5 * x71;
+    let x75 = u5 * x70;
+    let x76 = ic31 * x71 - ic11 * x70;
+    let x77 = ic33 * x71 - ic31 * x70;
+    let x78 = x72 * x77;
+    let x79 = ic22 * x71 * x72;
+    let x80 = x71 * x76;
+    let x81 = x70 * x77;
+    let x82 = ic31 * x6;
+    let x83 = ic31 * x5;
+    let x84 = u5 + u6 + x67;
+    let x85 = id22 * x71 * x84;
+    let x86 = id22 * x4;
+    let x87 = u3 * x12;
+    let x88 = u4 * x5 * x8;
+    let x89 = u5 * x7;
+    let x90 = u3 * x10 + u4 * x5 * x7 + u5 * x8;
+    let x91 = x87 - x88 + x89;
+    let x92 = u7 + x68 + x69;
+    let x93 = x6 * x92;
+    let x94 = x9 * x90;
+    let x95 = x11 * x91;
+    let x96 = x4 * x5 * x92;
+    let x97 = x8 * x90;
+    let x98 = x7 * x91;
+    let x99 = x5 * x92;
+    let x100 = x7 * x90;
+    let x101 = x100 - x8 * x91;
+    let x102 = u7 * x90;
+    let x103 = ie11 * x90 + ie31 * x92;
+    let x104 = ie31 * x90 + ie33 * x92;
+    let x105 = x91 * x104;
+    let x106 = ie22 * x91 * x92;
+    let x107 = x92 * x103;
+    let x108 = x90 * x104;
+    let x109 = ie22 * x90 * x91;
+    let x110 = x91 * x103;
+    let x111 = ie11 * x10;
+    let x112 = ie31 * x3 * x5;
+    let x113 = x111 + x112;
+    let x114 = ie31 * x10;
+    let x115 = ie33 * x3 * x5;
+    let x116 = ie11 * x5 * x7;
+    let x117 = ie31 * x6;
+    let x118 = ie31 * x5 * x7;
+    let x119 = u8 + x87 - x88 + x89;
+    let x120 = x11 * x119;
+    let x121 = x7 * x119;
+    let x122 = x100 - x8 * x119;
+    let x123 = if22 * x92 * x119;
+    let x124 = if22 * x90 * x119;
+    let x125 = if22 * x12;
+    let x126 = -(if22 * x5 * x8);
+    let x127 = if22 * x7;
+    let x128 = u9 + u3 * x3 * x41 + u4 * x40;
+    let x129 = x3 * ig11 * x41;
+    let x130 = ig11 * x40;
+    let x131 = ig31 * x40;
+    let x132 = rr - x5 * d5 + x6 * d4_lateral;
+    let x133 = mc + md + me + mf + mg;
+    let x134 = x83 - ic11 * x6;
+    let x135 = u5 * x5 * x56;
+    let x136 = u5 * x5 * x32;
+    let x137 = x17 + x46 + x4 * (rr + x18 - x52);
+    let x138 = d1 + x7 * x51;
+    let x139 = x6 * x50 + x5 * x138;
+    let x140 = rr + x18 - x19;
+    let x141 = x4 * x140;
+    let x142 = x17 + x141;
+    let x143 = x3 * x25 + x4 * x24 * x40;
+    let x144 = d4_lean * x40;
+    let x145 = l6 * x143;
+    let x146 = x4 * (rr - x62 - x144) - x145;
+    let x147 = l5 * x40 - l6 * x24 * x41 - d4_lean * x41;
+    let x148 = -(rr * md * x0 * x4 + mc * (x1 * x35 + x0 * x4 * x39)
+        + me * (x0 * x137 + x1 * x139) + mf * (x1 * x60 + x0 * x142)
+        + mg * (x0 * x146 + x1 * x147));
+    let x149 = x6 * x138;
+    let x150 = rr - x52 + x149;
+    let x151 = x4 * x8 * x51 - x3 * x150;
+    let x152 = rr - x19 + x57;
+    let x153 = d3 * x4 * x8 - x3 * x152;
+    let x154 = rr - x62 - x144 - l6 * x24 * x40;
+    let x155 = x4 * l6 * x25 + x3 * x154;
+    let x156 = mc * x39 + rr * md;
+    let x157 = me * x1 * x151 + mf * x1 * x153 - x1 * mg * x155 - x1 * x3 * x156;
+    let x158 = x52 - x149;
+    let x159 = d4_lean + l6 * x24;
+    let x160 = x64 + x22 * x159;
+    let x161 = x63 - x23 * x159;
+    let x162 = x5 * x160 - x6 * x161;
+    let x163 = x6 * x160 + x5 * x161;
+    let x164 = mc * (x0 * x38 - x1 * x4 * x35) + mf * (x0 * x58 - x1 * x4 * x60)
+        + me * (x0 * x158 - x1 * x4 * x139) + mg * (x0 * x162 - x1 * x4 * x163);
+    let x165 = x4 * x6 * x8 * x51 - x3 * x7 * x51;
+    let x166 = -(me * (x0 * x5 * x8 * x51 - x1 * x165)
+        + d3 * mf * (x0 * x5 * x8 + x1 * x11));
+    let x167 = x3 * x24 - x4 * x25 * x40;
+    let x168 = l6 * mg * (x1 * x167 + x0 * x25 * x41);
+    let x169 = -(rr * md * x1 * x4 - mc * (x0 * x35 - x1 * x4 * x39)
+        - me * (x0 * x139 - x1 * x137) - mf * (x0 * x60 - x1 * x142)
+        - mg * (x0 * x147 - x1 * x146));
+    let x170 = x0 * x3 * x156 + x0 * mg * x155 - me * x0 * x151 - mf * x0 * x153;
+    let x171 = mc * (x1 * x38 + x0 * x4 * x35) + mf * (x1 * x58 + x0 * x4 * x60)
+        + me * (x1 * x158 + x0 * x4 * x139) + mg * (x1 * x162 + x0 * x4 * x163);
+    let x172 = d3 * mf * (x0 * x11 - x1 * x5 * x8)
+        - me * (x1 * x5 * x8 * x51 + x0 * x165);
+    let x173 = l6 * mg * (x1 * x25 * x41 - x0 * x167);
+    let x174 = x139.powi(2i32);
+    let x175 = x3 * (x82 - ic33 * x5);
+    let x176 = x4 * x25 - x3 * x24 * x40;
+    let x177 = ig31 * x176;
+    let x178 = x129 - x177;
+    let x179 = x4 * x24 + x3 * x25 * x40;
+    let x180 = x3 * ig31 * x41 - ig33 * x176;
+    let x181 = ie22 * x12 + x125;
+    let x182 = mc * x3 * x35 * x39
+        + x5 * (x7 * x113 + x3 * x134 + if11 * (x3 * x6 + x7 * x10) - x8 * x181)
+        + x6 * (x114 + x115 - x175) + me * (x3 * x139 * x150 - x4 * x8 * x51 * x139)
+        + mf * (x3 * x60 * x152 - d3 * x4 * x8 * x60)
+        + mg * (x3 * x147 * x154 + x4 * l6 * x25 * x147) + x40 * x178
+        - ig22 * x25 * x41 * x179 - x24 * x41 * x180;
+    let x183 = ic22 + id22;
+    let x184 = x4 * x183 + x7 * x181 + x8 * (x111 + x112 + if11 * x10)
+        + mc * (x4 * x35.powi(2i32) - x4 * x38 * x39)
+        + me * (x4 * x139.powi(2i32) - x137 * x158)
+        + mf * (x4 * x60.powi(2i32) - x58 * x142) + ig22 * x24 * x179 - x25 * x180
+        - mg * (x146 * x162 - x4 * x147 * x163);
+    let x185 = ie33 + if11;
+    let x186 = x114 + x3 * x5 * x185
+        + me * (x8 * (x5 * x51 * x137 - x4 * x6 * x51 * x139) + x3 * x7 * x51 * x139)
+        + d3 * mf * (x8 * (x5 * x142 - x4 * x6 * x60) + x3 * x7 * x60);
+    let x187 = x129 - x177
+        + l6 * mg * (x4 * x25 * x40 * x147 - x3 * x24 * x147 - x25 * x41 * x146);
+    let x188 = ig31 * x24 * x41;
+    let x189 = ig33 * x24 * x41;
+    let x190 = ie22 + if22;
+    let x191 = x8 * (x116 + x117 - d3 * mf * x60 - x5 * x7 * (ie22 - if11 + if22))
+        - me * x8 * x51 * x139 - ig22 * x24 * x25 * x41
+        - x25 * (x131 - x189 - l6 * mg * x163);
+    let x192 = x118 + x6 * x185
+        + me * (x7 * x51 * x150 + x6 * x8.powi(2i32) * x51.powi(2i32))
+        + d3 * mf * (d3 * x6 * x8.powi(2i32) + x7 * x152);
+    let x193 = x130 - x188 + l6 * mg * (l6 * x25.powi(2i32) * x40 - x24 * x154);
+    let x194 = ie31 * x8 - me * x8 * (x5 * x51 * x158 + x6 * x51 * x139)
+        - d3 * mf * x8 * (x5 * x58 + x6 * x60);
+    let x195 = -(ig31 * x25 - l6 * mg * (x25 * x41 * x162 + x25 * x40 * x163));
+    let x196 = u3 * (x14 - x4 * x38) - 2.0 * (u5 * x38);
+    let x197 = u4.powi(2i32) * x39 + u3 * x4 * x196 - u5.powi(2i32) * x38;
+    let x198 = u3
+        * (u3 * x35 + 2.0 * (u5 * x4 * x35) - u4 * x3 * x38 + x3 * (u4 * rr + u4 * x39))
+        + u5.powi(2i32) * x35;
+    let x199 = 2.0 * (u4 * u5 * x35) - u3 * x3 * x196;
+    let x200 = x4 * x197 - x3 * x199;
+    let x201 = u3.powi(2i32) + u4.powi(2i32);
+    let x202 = rr - x19 - x47 + x48 + x57;
+    let x203 = u7 * d3 + u7 * x51;
+    let x204 = u5 * x58;
+    let x205 = u7 * l3 * x5 * x8 - u5 * (x47 - x48)
+        + u3 * (x17 + x46 - l4 * x4 * x5 + x141) - u5 * x5 * x50 + u5 * x6 * x138
+        + x5 * x8 * x203 - x204;
+    let x206 = u5 * x50 - 2.0 * (u7 * x8 * x51);
+    let x207 = u5.powi(2i32) * x138 + u7.powi(2i32) * x7 * x51;
+    let x208 = u4 * (u4 * x202 + 2.0 * (u7 * x7 * x51)) + x6 * x207 + u3 * x4 * x205
+        - u5 * x5 * x206;
+    let x209 = u7 * x6;
+    let x210 = u4 + x209;
+    let x211 = u5 * x5 * x7;
+    let x212 = x211 - x8 * x210;
+    let x213 = x4 * x212;
+    let x214 = u7 + x69;
+    let x215 = x3 * x7 * x214;
+    let x216 = x213 + x215;
+    let x217 = u5 * x6 * x50;
+    let x218 = u5 * x5 * x138;
+    let x219 = u4 * x3 * x140;
+    let x220 = u5 * x4 * (x15 + x16);
+    let x221 = d3 * x216;
+    let x222 = u3
+        * (l3 * x216 - l4 * (u4 * x3 * x5 - u5 * x4 * x6) + u3 * (x16 + x44 + x45 + x59)
+            + u4 * x3 * x202 - u4 * x4 * x8 * x51 + x4 * (x217 + x218) + x219 + x220
+            + x221 + u7 * x11 * x51) + x5 * x207 + u5 * x6 * x206;
+    let x223 = u5 * x60;
+    let x224 = u3 * x3 * x205 + u7.powi(2i32) * x8 * x51
         + u4
-            * (x288 - x289 - u5 * d4_lean * x60 - u5 * l5 * x167 - l6 * x286
-                + l6 * (u4 * x33 + u9 * x33 * x57)) + u3 * x3 * x295;
-    let x298 = x4 * x296;
-    let x299 = x3 * x297;
-    let x300 = u4 + x95 + x96;
-    let x301 = u3 * x3 * x300 - u4 * (x97 - x98);
-    let x302 = ic22 * x301;
-    let x303 = x4 * (x98 - x97);
-    let x304 = x4 * x6 * x300;
-    let x305 = u5 * x3;
-    let x306 = -(x3 * x94) - x303 - x305;
-    let x307 = x99 + u3 * (x304 + x5 * x306) + u4 * x6 * (-(2.0 * u5) - x89);
-    let x308 = x4 * x5 * (-u4 - x95 - x96);
-    let x309 = u3 * (x308 + x6 * x306) - x100 + u4 * x5 * (2.0 * u5 + x89);
-    let x310 = ic11 * x307;
-    let x311 = ic31 * x309;
-    let x312 = -(x3 * x109) - x303 - x305;
-    let x313 = id11
-        * (x99 + u3 * (x304 + x5 * x312) + u4 * x6 * (-(2.0 * u5) - u6 - x89)
-            + x93 * x109);
-    let x314 = u4 + x252;
-    let x315 = x3 * (x8 * x314 - x254);
-    let x316 = x4 * x7 * x256;
-    let x317 = x5 * x127;
-    let x318 = x118 + x317;
-    let x319 = u5 * (2.0 * u7 + x90);
-    let x320 = u7 * x5;
-    let x321 = -x124 - x6 * (x126 - x125) - x320;
-    let x322 = x7 * (x319 - x169 - x170) - u7 * x116 + u3 * (x315 + x316 + x9 * x318)
-        + u4 * x8 * x321;
-    let x323 = u3 * (x4 * x5 * (-u4 - x118 - x317) + x6 * (x121 - x119 - x120 - x305))
-        - u5 * x127 + u4 * x5 * (u5 + x122 + x123);
-    let x324 = ie11 * x322;
-    let x325 = ie31 * x323;
-    let x326 = u5 * x5 * x8;
-    let x327 = x3 * (x7 * x314 + x326);
-    let x328 = -u7 - x91;
-    let x329 = x4 * x8 * x328;
-    let x330 = x327 + x329;
-    let x331 = u5 * (-(2.0 * u7) - x90);
-    let x332 = ie22
-        * (x128 + x8 * (x169 + x170 + x331) + u3 * (x327 + x329 + x15 * x318)
-            + u4 * x7 * x321);
-    let x333 = ie31 * x322;
-    let x334 = ie33 * x323;
-    let x335 = x5 * x150;
-    let x336 = x118 + x335;
-    let x337 = -x124 - x320 - x6 * (x149 - x125);
-    let x338 = if11
-        * (x7 * (x319 - x171 - x172) - u7 * x146 + u3 * (x315 + x316 + x9 * x336)
-            + u4 * x8 * x337 + x117 * x146);
-    let x339 = x128 + x8 * (x171 + x172 + x331) + u3 * (x327 + x329 + x15 * x336)
-        + u4 * x7 * x337;
-    let x340 = u3 * (x4 * x5 * (-u4 - x118 - x335) + x6 * (x121 - x119 - x147 - x305));
-    let x341 = u4 * x5 * (u5 + x122 + x148);
-    let x342 = x115 * x146;
-    let x343 = u5 * x32 + u3 * x230 + u4 * x33 * x61;
-    let x344 = u3 * x227 - u5 * x33 + u4 * x32 * x61;
-    let x345 = x217 * x343 - x4 * x60 * x157 + x186 * x344;
-    let x346 = x57 * x157 + x33 * x61 * x343 + x32 * x61 * x344;
-    let x347 = x32 * x343 - x33 * x344;
-    let x348 = x33 * x343;
-    let x349 = x32 * x344;
-    let x350 = x31 * x157 + x30 * (x348 + x349);
-    let x351 = x30 * x157 + x31 * (-x348 - x349);
-    let x352 = u3 * (x4 * (-(u4 * x60) - x60 * x346) + u5 * x3 * x167 - x57 * x345)
-        + u4 * (u5 * x60 + x60 * x347) + u5 * (x30 * x350 - x31 * x351);
-    let x353 = x60 * x157 + x33 * x57 * x343 + x32 * x57 * x344;
-    let x354 = -u9 - x31 * x350 - x30 * x351;
-    let x355 = u3
-        * (u4 * x186 - x4 * u9 * x32 + x3 * x286 + x186 * x346 - x32 * x61 * x345)
-        + u4 * (x293 + x294 + x33 * x353 + x32 * x57 * x347) + u5 * x32 * x354
-        + u9 * x343;
-    let x356 = ig31 * x157 + ig33 * x344;
-    let x357 = ig11 * x352;
-    let x358 = ig31 * x355;
-    let x359 = x343 * x356;
-    let x360 = ig22 * x343 * x344;
-    let x361 = x357 + x358 + x359 - x360;
-    let x362 = ig11 * x157 + ig31 * x344;
-    let x363 = ig22
-        * (u3
-            * (u4 * x217 - x4 * u9 * x33 + x3 * (u5 * x33 * x60 + u9 * x32 * x57)
-                + x217 * x346 - x33 * x61 * x345)
-            + u4 * (u5 * x33 * x57 + u9 * x32 * x61 + x33 * x57 * x347 - x32 * x353)
-            + u5 * x33 * x354 - u9 * x344) + x344 * x362 - x157 * x356;
-    let x364 = ig31 * x352 + ig33 * x355 + ig22 * x157 * x343 - x343 * x362;
-    let x365 = x94 * x101 - ic22 * x92 * x94 - id22 * x92 * x109 - x135 + x136 - x153
-        - ic31 * x307 - ic33 * x309
-        - id11
-            * (u3 * (x308 + x6 * x312) - x100 + u4 * x5 * (2.0 * u5 + u6 + x89)
-                - x92 * x109) - x333 - x334 - if11 * (x340 - x151 + x341 - x342);
-    let x366 = id22 * x301;
-    let x367 = x132 - x131 + x152 - x324 - x325 - x338;
-    let x368 = if22 * x339;
-    let x369 = rr + x25 - x26;
-    let x370 = x4 * ir0;
-    let x371 = x7 * x19 * ir0;
-    let x372 = d1 + x28 - x29;
-    let x373 = rr - x26 + x6 * x372;
-    let x374 = x7 * x253 - x326;
-    let x375 = x3 * x374 + x4 * x8 * x256;
-    let x376 = u4 * (x4 * (x7 * x282 - 2.0 * x326) + x3 * x8 * (-(2.0 * u7) - x91)) - x44
-        + u7 * (2.0 * x35 + u7 * x19);
-    let x377 = 2.0 * u7 + x91;
-    let x378 = x4 * x374 + x3 * x8 * x328;
-    let x379 = x375 * ir0;
-    let x380 = x18 * x19 * x330 * ir0.powi(3i32);
-    let x381 = x379 + x380;
-    let x382 = u7 * x7 * x19 * ir0;
-    let x383 = x77 + rf * (x8 * x381 + x382);
-    let x384 = -x379 - x380;
-    let x385 = u7 * x8 * x19 * ir0;
-    m[0usize] = x166;
+            * (u7 * l3 * x6 * x8 + u4 * x8 * x51 - x217 - x218 - u5 * (x44 + x45) - x223
+                + x6 * x8 * x203);
+    let x225 = x4 * x208 + x3 * x224;
+    let x226 = x30 - 2.0 * x31 - u5 * x6 * x56 + x204 - u3 * x142;
+    let x227 = x49 - 2.0 * x55;
+    let x228 = u7.powi(2i32) * d3 * x7 + u5.powi(2i32) * x56;
+    let x229 = u4 * (2.0 * x54 + u4 * x152) + x6 * x228 - u3 * x4 * x226
+        - u5 * x5 * x227;
+    let x230 = x5 * x228 + u5 * x6 * x227
+        - u3
+            * (u4 * d3 * x4 * x8 - x219 - x220 - u3 * x60 - u4 * x3 * x152
+                - x4 * (x53 + x135) - d3 * (x213 + x215 + u7 * x11));
+    let x231 = u4 + 2.0 * x209;
+    let x232 = u7.powi(2i32) * d3 * x8 - u4 * (x53 + x135 + x223 - d3 * x8 * x231)
+        - u3 * x3 * x226;
+    let x233 = x4 * x229 + x3 * x232;
+    let x234 = u9 * x25 * x40;
+    let x235 = u5 * x24 * x41 - x234;
+    let x236 = u5 * x5 * x66;
+    let x237 = u5 * x6 * x65;
+    let x238 = u5 * x24 * x40;
+    let x239 = u9 * x25 * x41;
+    let x240 = u5 * d4_lean * x40 + l6 * (x238 + x239) + u5 * l5 * x41
+        - u3 * (x14 - x4 * l5 * x41 - x145 - x4 * d4_lean * x40) + u5 * x5 * x65
+        + u5 * x6 * x66 + u9 * l6 * x25 * x41;
+    let x241 = u9.powi(2i32) * l6 * x25
+        - u4
+            * (u5 * d4_lean * x41 - u5 * l5 * x40 + l6 * x235 + x236 - x237
+                - l6 * (x234 + u4 * x25)) + u3 * x3 * x240;
+    let x242 = 2.0 * (u9 * l6 * x22 * x25) - u5 * x66;
+    let x243 = 2.0 * (u9 * l6 * x23 * x25) + u5 * x65;
+    let x244 = u3
+        * (u4 * rr * x3 + u4 * x4 * l6 * x25 - d4_lean * (u4 * x3 * x40 + u5 * x4 * x41)
+            - l5 * (u4 * x3 * x41 - u5 * x4 * x40)
+            - l6 * (x3 * u9 * x24 + x4 * x235 - u4 * x176) + u3 * x147 + u4 * x3 * x154
+            - x4 * (x236 - x237) - u9 * l6 * x167) + u5 * x5 * x242 + u5 * x6 * x243
+        - u9.powi(2i32) * l6 * x24 * x41;
+    let x245 = u4 * (2.0 * (u9 * l6 * x24) - u4 * x154) + u3 * x4 * x240 - u5 * x6 * x242
+        + u5 * x5 * x243 + u9.powi(2i32) * l6 * x24 * x40;
+    let x246 = x4 * x245 + x3 * x241;
+    let x247 = x4 * x73;
+    let x248 = u4 + x6 * x71 - x5 * x70;
+    let x249 = u5 * x3;
+    let x250 = x3 * x72 - x247 + x249;
+    let x251 = x4 * x6 * x248;
+    let x252 = 2.0 * u5 + x67;
+    let x253 = x74 - u3 * (x5 * x250 - x251) - u4 * x6 * x252;
+    let x254 = x4 * x5 * x248;
+    let x255 = x75 - u3 * (x254 + x6 * x250) + u4 * x5 * x252;
+    let x256 = ic11 * x253;
+    let x257 = ic31 * x255;
+    let x258 = u4 * x73 - u3 * x3 * x248;
+    let x259 = x3 * x84 - x247 + x249;
+    let x260 = 2.0 * u5 + u6 + x67;
+    let x261 = id11 * (x74 - u4 * x6 * x260 + u3 * (x251 - x5 * x259) + x71 * x84);
+    let x262 = x4 * x7 * x214;
+    let x263 = x3 * x212;
+    let x264 = x5 * x101;
+    let x265 = x93 + x264;
+    let x266 = u5 * (2.0 * u7 + x68);
+    let x267 = u3 * x5 * (x94 + x95 - x96) + u4 * x6 * (x97 + x98) - x266;
+    let x268 = u7 * x5;
+    let x269 = x99 - x6 * x101 + x268;
+    let x270 = u7 * x91 - u3 * (x262 - x263 + x9 * x265) + u4 * x8 * x269 + x7 * x267;
+    let x271 = u5 * x101
+        + u3 * (x4 * x5 * (u4 + x93 + x264) + x6 * (x94 + x95 - x96 + x249))
+        - u4 * x5 * (u5 + x97 + x98);
+    let x272 = ie31 * x271;
+    let x273 = ie11 * x270;
+    let x274 = u5 * x5 * x8;
+    let x275 = x7 * x210 + x274;
+    let x276 = x3 * x275;
+    let x277 = x4 * x8 * x214;
+    let x278 = x276 - x277;
+    let x279 = ie22
+        * (x102 + x8 * x267 + u3 * (x276 - x277 + x11 * x265) - u4 * x7 * x269);
+    let x280 = ie33 * x271;
+    let x281 = ie31 * x270;
+    let x282 = x5 * x122;
+    let x283 = x93 + x282;
+    let x284 = u3 * x5 * (x94 - x96 + x120) + u4 * x6 * (x97 + x121) - x266;
+    let x285 = x99 + x268 - x6 * x122;
+    let x286 = if11
+        * (u7 * x119 - u3 * (x262 - x263 + x9 * x283) + u4 * x8 * x285 + x7 * x284
+            - x92 * x119);
+    let x287 = x102 + x8 * x284 + u3 * (x276 - x277 + x11 * x283) - u4 * x7 * x285;
+    let x288 = if11
+        * (u5 * x122
+            + u3 * (x4 * x5 * (u4 + x93 + x282) + x6 * (x94 - x96 + x120 + x249))
+            - u4 * x5 * (u5 + x97 + x121) + x90 * x119);
+    let x289 = u5 * x24 - u4 * x25 * x41 + u3 * x179;
+    let x290 = u5 * x25 + u4 * x24 * x41 + u3 * x176;
+    let x291 = x4 * x41 * x128 - x167 * x289 - x143 * x290;
+    let x292 = x40 * x128 + x24 * x41 * x290 - x25 * x41 * x289;
+    let x293 = x41 * x128 + x25 * x40 * x289 - x24 * x40 * x290;
+    let x294 = x24 * x289 + x25 * x290;
+    let x295 = x25 * x289 - x24 * x290;
+    let x296 = x23 * x128 + x22 * x295;
+    let x297 = x22 * x128 - x23 * x295;
+    let x298 = u9 + x23 * x296 + x22 * x297;
+    let x299 = u4 * (x238 + x239 + x25 * x293 + x24 * x40 * x294) + u9 * x289
+        - u5 * x24 * x298
+        - u3 * (x4 * u9 * x24 - x3 * x235 + u4 * x143 + x24 * x41 * x291 + x143 * x292);
+    let x300 = u3 * (x4 * (u4 * x41 + x41 * x292) + u5 * x3 * x40 - x40 * x291)
+        - u4 * (u5 * x41 + x41 * x294) - u5 * (x22 * x296 - x23 * x297);
+    let x301 = ig31 * x128 - ig33 * x290;
+    let x302 = ig31 * x299;
+    let x303 = ig11 * x300;
+    let x304 = x289 * x301;
+    let x305 = ig22 * x289 * x290;
+    let x306 = x302 - x303 + x304 + x305;
+    let x307 = ig11 * x128 - ig31 * x290;
+    let x308 = ig22
+        * (u4 * (u5 * x25 * x40 - u9 * x24 * x41 + x25 * x40 * x294 - x24 * x293)
+            + u9 * x290 - u5 * x25 * x298
+            - u3
+                * (x4 * u9 * x25 - u4 * x167 - x3 * (u5 * x25 * x41 + u9 * x24 * x40)
+                    - x167 * x292 + x25 * x41 * x291)) - x128 * x301 - x290 * x307;
+    let x309 = ig33 * x299 - ig31 * x300 + ig22 * x128 * x289 - x289 * x307;
+    let x310 = x72 * x76 + ic22 * x70 * x72 + id22 * x70 * x84 - x109 + x110 - x124
+        - ic31 * x253 - ic33 * x255
+        - id11 * (x75 - u3 * (x254 + x6 * x259) + u4 * x5 * x260 + x70 * x84) + x280
+        + x281 + x288;
+    let x311 = id22 * x258;
+    let x312 = x105 - x106 - x123 - x272 - x273 - x286;
+    let x313 = x107 - x108 + x279 + if22 * x287;
+    let x314 = x4 * ir0 - x7 * x12 * ir0;
+    let x315 = x16 + x5 * x32;
+    let x316 = rr - x19 + x33;
+    let x317 = 2.0 * u7 + x69;
+    let x318 = u5.powi(2i32) * x3 * x6 * x8
+        + u4 * (x4 * (2.0 * x274 + x7 * x231) + x3 * x8 * x317)
+        - u7 * (2.0 * (u5 * x3 * x5 * x7) - u7 * x12);
+    let x319 = x4 * x275 + x3 * x8 * x214;
+    let x320 = x278 * ir0 + x12.powi(2i32) * x278 * ir0.powi(3i32);
+    let x321 = rf * (u7 * x7 * x12 * ir0 + x8 * x320);
+    let x322 = x55 - x321;
+    let x323 = u7 * x8 * x12 * ir0;
+    let x324 = x7 * x320;
+    m[0usize] = x133;
     m[1usize] = 0.0;
-    m[2usize] = x191;
-    m[3usize] = x203;
-    m[4usize] = x212;
+    m[2usize] = x148;
+    m[3usize] = x157;
+    m[4usize] = x164;
     m[5usize] = 0.0;
-    m[6usize] = x215;
+    m[6usize] = x166;
     m[7usize] = 0.0;
-    m[8usize] = x218;
+    m[8usize] = x168;
     m[9usize] = 0.0;
-    m[10usize] = x166;
-    m[11usize] = x219;
-    m[12usize] = x221;
-    m[13usize] = x222;
+    m[10usize] = x133;
+    m[11usize] = x169;
+    m[12usize] = x170;
+    m[13usize] = x171;
     m[14usize] = 0.0;
-    m[15usize] = x223;
+    m[15usize] = x172;
     m[16usize] = 0.0;
-    m[17usize] = x224;
-    m[18usize] = x191;
-    m[19usize] = x219;
-    m[20usize] = x12 * x139 + ie22 * x18.powi(2i32) + if11 * x12.powi(2i32)
-        + if22 * x18.powi(2i32)
+    m[17usize] = x173;
+    m[18usize] = x148;
+    m[19usize] = x169;
+    m[20usize] = x10 * x113 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
+        + if22 * x12.powi(2i32)
         + x3
-            * (x5 * (x141 + x142 + if11 * x3 * x5 + x225) - x3 * x6 * x173 + id11 * x3
-                + x60 * x229) + x4.powi(2i32) * (ic22 + id22 + x64)
-        + mc * (x49.powi(2i32) + x4.powi(2i32) * x176.powi(2i32))
-        + me * (x177.powi(2i32) + x179.powi(2i32))
-        + mf * (x182.powi(2i32) + x185.powi(2i32))
-        + mg * (x189.powi(2i32) + x190.powi(2i32)) + ig22 * x230.powi(2i32)
-        + x227 * x231;
-    m[21usize] = x232;
-    m[22usize] = x233;
-    m[23usize] = x111;
-    m[24usize] = x235;
-    m[25usize] = x154;
-    m[26usize] = x236;
-    m[27usize] = x203;
-    m[28usize] = x221;
-    m[29usize] = x232;
-    m[30usize] = id11 + mc * x53.powi(2i32) + x64
+            * (x5 * (x114 + x115 + if11 * x3 * x5 - x175) - x3 * x6 * x134 + id11 * x3
+                + x41 * x178) + x4.powi(2i32) * (ic22 + id22 + x43)
+        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x137.powi(2i32) + x174)
+        + mf * (x61 + x142.powi(2i32)) + mg * (x146.powi(2i32) + x147.powi(2i32))
+        + ig22 * x179.powi(2i32) - x176 * x180;
+    m[21usize] = x182;
+    m[22usize] = x184;
+    m[23usize] = x86;
+    m[24usize] = x186;
+    m[25usize] = x125;
+    m[26usize] = x187;
+    m[27usize] = x157;
+    m[28usize] = x170;
+    m[29usize] = x182;
+    m[30usize] = id11 + mc * x39.powi(2i32) + x43
         + x5
-            * (ic11 * x5 + x107 + x7 * (x143 + x144)
-                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x239))
-        + x6 * (x108 + ic33 * x6 + x145 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x72.powi(2i32) + x192.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x196.powi(2i32))
-        + mg * (l6.powi(2i32) * x33.powi(2i32) + x199.powi(2i32)) + x57 * (x159 + x237)
-        + ig22 * x33.powi(2i32) * x61.powi(2i32) + x32 * x61 * (x160 + x238);
-    m[31usize] = x240;
+            * (ic11 * x5 + x82 + x7 * (x116 + x117)
+                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x190))
+        + x6 * (x83 + ic33 * x6 + x118 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2i32) * x51.powi(2i32) + x150.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x152.powi(2i32))
+        + mg * (l6.powi(2i32) * x25.powi(2i32) + x154.powi(2i32)) + x40 * (x130 - x188)
+        + ig22 * x25.powi(2i32) * x41.powi(2i32) - x24 * x41 * (x131 - x189);
+    m[31usize] = x191;
     m[32usize] = 0.0;
-    m[33usize] = x241;
-    m[34usize] = x155;
-    m[35usize] = x242;
-    m[36usize] = x212;
-    m[37usize] = x222;
-    m[38usize] = x233;
-    m[39usize] = x240;
-    m[40usize] = ic22 + id22 + mc * (x52.powi(2i32) + x54.powi(2i32))
-        + mf * (x80.powi(2i32) + x81.powi(2i32)) + ig22 * x32.powi(2i32)
-        + ig33 * x33.powi(2i32) + x7.powi(2i32) * x239 + x8.powi(2i32) * (ie11 + if11)
-        + me * (x205.powi(2i32) + x206.powi(2i32))
-        + mg * (x210.powi(2i32) + x211.powi(2i32));
+    m[33usize] = x192;
+    m[34usize] = x126;
+    m[35usize] = x193;
+    m[36usize] = x164;
+    m[37usize] = x171;
+    m[38usize] = x184;
+    m[39usize] = x191;
+    m[40usize] = ic22 + id22 + mc * (x42 + x38.powi(2i32)) + mf * (x58.powi(2i32) + x61)
+        + ig22 * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x190
+        + x8.powi(2i32) * (ie11 + if11) + me * (x174 + x158.powi(2i32))
+        + mg * (x162.powi(2i32) + x163.powi(2i32));
     m[41usize] = id22;
-    m[42usize] = x243;
-    m[43usize] = x156;
-    m[44usize] = x244;
+    m[42usize] = x194;
+    m[43usize] = x127;
+    m[44usize] = x195;
     m[45usize] = 0.0;
     m[46usize] = 0.0;
-    m[47usize] = x111;
+    m[47usize] = x86;
     m[48usize] = 0.0;
     m[49usize] = id22;
     m[50usize] = id22;
     m[51usize] = 0.0;
     m[52usize] = 0.0;
     m[53usize] = 0.0;
-    m[54usize] = x215;
-    m[55usize] = x223;
-    m[56usize] = x235;
-    m[57usize] = x241;
-    m[58usize] = x243;
+    m[54usize] = x166;
+    m[55usize] = x172;
+    m[56usize] = x186;
+    m[57usize] = x192;
+    m[58usize] = x194;
     m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + me * x72.powi(2i32) + d3.powi(2i32) * mf;
+    m[60usize] = ie33 + if11 + me * x51.powi(2i32) + d3.powi(2i32) * mf;
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = 0.0;
     m[64usize] = 0.0;
-    m[65usize] = x154;
-    m[66usize] = x155;
-    m[67usize] = x156;
+    m[65usize] = x125;
+    m[66usize] = x126;
+    m[67usize] = x127;
     m[68usize] = 0.0;
     m[69usize] = 0.0;
     m[70usize] = if22;
     m[71usize] = 0.0;
-    m[72usize] = x218;
-    m[73usize] = x224;
-    m[74usize] = x236;
-    m[75usize] = x242;
-    m[76usize] = x244;
+    m[72usize] = x168;
+    m[73usize] = x173;
+    m[74usize] = x187;
+    m[75usize] = x193;
+    m[76usize] = x195;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
     m[79usize] = 0.0;
     m[80usize] = ig11
         + l6.powi(2i32) * mg
-            * (x32.powi(2i32) + x33.powi(2i32) * x61.powi(2i32)
-                + x33.powi(2i32) * x57.powi(2i32));
-    f[0usize] = -(mc * (x1 * (x249 - x250) + x0 * x245))
-        - md * (-(2.0 * (u3 * u4 * rr * x0 * x3)) - rr * x1 * x4 * x251)
-        - me * (x1 * (x275 - x276) + x0 * x268) - mf * (x1 * (x284 - x285) + x0 * x279)
-        - mg * (x1 * (x298 - x299) + x0 * x292);
-    f[1usize] = fcl - mc * (x0 * (x250 - x249) + x1 * x245)
-        - md * (rr * x0 * x4 * x251 - 2.0 * (u3 * u4 * rr * x1 * x3))
-        - me * (x0 * (x276 - x275) + x1 * x268) - mf * (x0 * (x285 - x284) + x1 * x279)
-        - mg * (x0 * (x299 - x298) + x1 * x292);
-    f[2usize] = x3
-        * (x60 * x164 + x60 * x165 + x5 * x365
-            + x6 * (x103 - x104 - x110 + x310 + x311 + x313) - x60 * x361
-            - 2.0 * (u3 * u4 * rr.powi(2i32) * md * x4))
-        + x4 * (x106 - x105 - x302 - x366)
-        - mc * (x4 * x176 * x245 + x3 * x49 * x248 - x4 * x49 * x247)
-        - me * (x177 * x268 + x3 * x179 * x274 - x4 * x179 * x272)
-        - mf * (x182 * x279 + x3 * x185 * x283 - x4 * x185 * x281)
-        - mg * (x189 * x292 + x3 * x190 * x297 - x4 * x190 * x296)
-        - x12 * (x131 - x132 + x324 + x325) - x18 * (x133 - x134 + x332)
-        - x12 * (x338 - x152) - if22 * x18 * x339 - x230 * x363 - x227 * x364
-        + fcl * (x0 * (x5 * d4_lateral + x6 * d5) + x1 * x4 * (x161 - rr - x162));
-    f[3usize] = t4 + x0 * x3 * fcl * (rr - x161 + x162) + x57 * x164 + x57 * x165
-        + x5
-            * (x104 - x103 + x110 - x310 - x311 - x313 + x7 * x367
-                + x8 * (x133 - x134 + x332 + x368))
+            * (x24.powi(2i32) + x25.powi(2i32) * x41.powi(2i32)
+                + x25.powi(2i32) * x40.powi(2i32));
+    f[0usize] = -(mc * (x1 * x200 - x0 * x198)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x4 * x201)
+        + me * (x1 * x225 - x0 * x222) + mf * (x1 * x233 - x0 * x230)
+        - mg * (x0 * x244 + x1 * x246));
+    f[1usize] = fcl + md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x4 * x201)
+        - mg * (x0 * x246 - x1 * x244) + mc * (x1 * x198 + x0 * x200)
+        + me * (x1 * x222 + x0 * x225) + mf * (x1 * x230 + x0 * x233);
+    f[2usize] = -(x3
+        * (x41 * x306 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)
+            - x6 * (x78 - x79 - x85 + x256 + x257 + x261) - x5 * x310)
+        + x4 * (x80 + x81 - ic22 * x258 - x311)
+        + mc * (x4 * x39 * x198 + x3 * x35 * x199 - x4 * x35 * x197)
+        + me * (x137 * x222 - x4 * x139 * x208 - x3 * x139 * x224)
+        + mf * (x142 * x230 - x4 * x60 * x229 - x3 * x60 * x232)
+        + mg * (x146 * x244 + x4 * x147 * x245 + x3 * x147 * x241)
+        + x10 * (x105 - x106 - x272 - x273) + x12 * (x107 - x108 + x279)
+        + if22 * x12 * x287 + x179 * x308
+        - fcl * (x0 * (x5 * d4_lateral + x6 * d5) - x1 * x4 * x132) - x10 * (x123 + x286)
+        - x176 * x309);
+    f[3usize] = t4 + x0 * x3 * fcl * x132
         + g
-            * (x4 * x220 + me * (x4 * x192 + x3 * x8 * x72)
-                + mf * (d3 * x3 * x8 + x4 * x196) + mg * (x4 * x199 - x3 * l6 * x33))
-        + x6 * x365 - mc * x53 * x248
-        - rr * md * x3 * (u4.powi(2i32) * rr * x4 + rr * x4 * x251)
-        - me * (x192 * x274 + x8 * x72 * x272) - mf * (x196 * x283 + d3 * x8 * x281)
-        - mg * (x199 * x297 - l6 * x33 * x296) - x57 * x361 - x33 * x61 * x363
-        - x32 * x61 * x364;
-    f[4usize] = x106 - x105
-        + fcl * (d5 * (x1 * x5 + x0 * x4 * x6) - d4_lateral * (x1 * x6 - x0 * x4 * x5))
-        - x302 - x366
-        + g * (mc * x3 * x54 + me * x3 * x206 + mf * x3 * x81 + x3 * mg * x211)
-        + x7 * (x134 - x133 - x332 - x368) + x8 * x367 - mc * (x52 * x245 + x54 * x247)
-        - me * (x205 * x268 + x206 * x272) - mf * (x80 * x279 + x81 * x281)
-        - mg * (x210 * x292 + x211 * x296) - x32 * x363 + x33 * x364;
-    f[5usize] = t6 - x366;
-    f[6usize] = t7 - x135 + x136 - x153 - x333 - x334
-        + me
-            * (g * x18 * x72 - x8 * (x6 * x72 * x272 - x5 * x72 * x268)
-                - x7 * x72 * x274)
-        + mf * (d3 * g * x18 - d3 * (x8 * (x6 * x281 - x5 * x279) + x7 * x283))
-        + if11 * (x151 - x340 - x341 + x342);
-    f[7usize] = -(if22 * x339);
-    f[8usize] = t9 - x34 - x163 - x357 - x358 - x359 + x360
-        + mg
-            * (-(l6 * (-(x33 * x61 * x292) - x32 * x297 - x33 * x57 * x296))
-                - g * l6 * x230);
+            * (x4 * x156 + me * (x4 * x150 + x3 * x8 * x51)
+                + mf * (d3 * x3 * x8 + x4 * x152) - mg * (x3 * l6 * x25 - x4 * x154))
+        + x6 * x310 - mc * x39 * x199
+        - rr * md * x3 * (u4.powi(2i32) * rr * x4 - rr * x4 * x201)
+        - me * (x8 * x51 * x208 - x150 * x224) - mf * (d3 * x8 * x229 - x152 * x232)
+        - mg * (l6 * x25 * x245 + x154 * x241) - x40 * x306 + x25 * x41 * x308
+        + x24 * x41 * x309
+        - x5 * (x78 - x79 - x85 + x256 + x257 + x261 - x8 * x313 + x7 * x312);
+    f[4usize] = -(x80 + x81
+        - fcl * (d5 * (x1 * x5 + x0 * x4 * x6) - d4_lateral * (x1 * x6 - x0 * x4 * x5))
+        - x183 * x258 - mc * (x38 * x198 + x35 * x197) - me * (x158 * x222 + x139 * x208)
+        - mf * (x58 * x230 + x60 * x229) - mg * (x162 * x244 - x163 * x245) + x24 * x308
+        - x25 * x309 + x8 * x312 + x7 * x313
+        + g * (mc * x3 * x35 + me * x3 * x139 + mf * x3 * x60 + x3 * mg * x163));
+    f[5usize] = t6 + x311;
+    f[6usize] = t7 - x109 + x110 - x124 + x280 + x281 + x288
+        - mf * (d3 * (x8 * (x5 * x230 + x6 * x229) - x7 * x232) - d3 * g * x12)
+        - me
+            * (x8 * (x5 * x51 * x222 + x6 * x51 * x208) - x7 * x51 * x224
+                - g * x12 * x51);
+    f[7usize] = -(if22 * x287);
+    f[8usize] = t9 - q9 * k9 - u9 * c9 - x302 + x303 - x304 - x305
+        - mg * (l6 * (x25 * x40 * x245 - x25 * x41 * x244 - x24 * x241) + g * l6 * x179);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    b[3usize] = x24
-        + rf
-            * (x15 * x19 * ir0 + x15 * x18 * ir0.powi(3i32) + x18 * x42 * ir0
-                + x15 * x18.powi(2i32) * x19 * ir0.powi(3i32)) + x4 * x369;
-    b[4usize] = x3
-        * (x5
-            * (rf * x8
-                * (x19 * ir0 + x18 * ir0.powi(3i32) - x18 * ir0
-                    + x18.powi(2i32) * x19 * ir0.powi(3i32)) - d1 - x28) - x23);
+    b[3usize] = x17 + x141
+        - rf
+            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    b[4usize] = -(x3
+        * (x16
+            + x5
+                * (d1 + x21
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x18
-        + rf
-            * (x18 * x43 * ir0.powi(3i32) + x19 * x43 * ir0 + x12 * x18 * ir0
-                + x18.powi(2i32) * x19 * x43 * ir0.powi(3i32));
+    b[6usize] = d3 * x12
+        - rf
+            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x10 * x12 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = x0;
@@ -2673,71 +2506,63 @@ pub fn state_terms(
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = x181 - x24 - rf * x15 * x19 * ir0;
+    b[29usize] = -(x17 - rf * x11 * x12 * ir0 + x141);
     b[30usize] = 0.0;
-    b[31usize] = x26 + rf * x3 * ir0 + x6 * x45;
+    b[31usize] = x19 + rf * x3 * ir0 - x33;
     b[32usize] = 0.0;
-    b[33usize] = x5 * (rf * (-x370 - x371) - x27);
-    b[34usize] = rf * x15 * ir0;
+    b[33usize] = -(x5 * (x20 + rf * x314));
+    b[34usize] = rf * x11 * ir0;
     b[35usize] = 0.0;
     b[36usize] = x2;
     b[37usize] = x0;
-    b[38usize] = x23 + x5 * x372;
-    b[39usize] = x3 * x373 - rf * ir0 - x4 * x46;
-    b[40usize] = x4 * (x23 - x5 * x45);
+    b[38usize] = x315;
+    b[39usize] = -(rf * ir0 + x4 * x34 - x3 * x316);
+    b[40usize] = x4 * x315;
     b[41usize] = 0.0;
-    b[42usize] = d3 * x15 + rf * (-(x6 * ir0) - x9 * x19 * ir0);
+    b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[43usize] = rf * x5 * x8 * ir0;
     b[44usize] = 0.0;
-    bias[0usize] = rf
-        * (x330.powi(2i32) * ir0.powi(3i32)
-            + 3.0 * (x18.powi(2i32) * x330.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x330 * x375 * ir0)
-            + 3.0 * (x18 * x19 * x330.powi(2i32) * ir0.powi(3i32))
-            + 2.0 * (x18.powi(2i32) * x330 * x375 * ir0.powi(3i32))
-            + 3.0 * (x18.powi(3i32) * x19 * x330.powi(2i32) * ir0.powi(5i32))
-            + x18 * x376 * ir0.powi(3i32) + x19 * x376 * ir0
-            + x18
-                * (x44
-                    + u4 * (x4 * (2.0 * x326 + x7 * (u4 + 2.0 * x252)) + x3 * x8 * x377)
-                    + u7 * (u7 * x18 - 2.0 * x35)) * ir0
-            + x18.powi(2i32) * x19 * x376 * ir0.powi(3i32))
-        + u4 * (u4 * x3 * x369 + u5 * x4 * (2.0 * x22 + 2.0 * x23))
-        + u5.powi(2i32) * x3 * (x25 - x26)
-        + d3
-            * (u5.powi(2i32) * x3 * x6 * x7
-                + u4 * (x4 * (2.0 * x254 + x8 * x282) + x3 * x7 * x377)
-                + u7 * (2.0 * (u5 * x3 * x5 * x8) + u7 * x43));
-    bias[1usize] = u3 * (x38 - x39);
-    bias[2usize] = u3 * (-x36 - x37);
-    bias[3usize] = rf
+    bias[0usize] = d3
+        * (u5.powi(2i32) * x3 * x6 * x7
+            + u4 * (x4 * (2.0 * x211 - x8 * x231) + x3 * x7 * x317)
+            + u7 * (2.0 * (u5 * x3 * x5 * x8) - u7 * x10))
+        + u5.powi(2i32) * x3 * (x18 - x19)
+        + u4 * (x219 + u5 * x4 * (2.0 * x15 + 2.0 * x16))
+        + rf
+            * (x278.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x12.powi(2i32) * x278.powi(2i32) * ir0.powi(5i32))
+                - 5.0 * (x12.powi(2i32) * x278.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x12.powi(4i32) * x278.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x278.powi(2i32) * ir0) - x12 * x318 * ir0.powi(3i32)
+                + x12.powi(3i32) * x318 * ir0.powi(3i32) + 2.0 * (x12 * x318 * ir0));
+    bias[1usize] = u3 * (x28 - x29);
+    bias[2usize] = -(u3 * (x26 + x27));
+    bias[3usize] = -(u7.powi(2i32) * d3 * x5 * x7
+        + rf
+            * (u7
+                * (x5 * (u4 * x3 * ir0 + x4 * x12 * x278 * ir0.powi(3i32) + x323 - x324)
+                    - u5 * x6 * x314)
+                - u5 * (x3 * x12 * x278 * ir0.powi(3i32) - u4 * x4 * ir0)
+                - u8 * (x11 * x12 * x278 * ir0.powi(3i32) - x319 * ir0)
+                - u3
+                    * (x11 * x278 * ir0 + x11 * x12.powi(2i32) * x278 * ir0.powi(3i32)
+                        - x12 * x319 * ir0)) + u5 * (x136 + x6 * (x49 - x55))
+        - u5 * x6 * x322 - u3 * (x28 - x29 - x219 - x220 - x221));
+    bias[4usize] = -(rf
         * (u7
-            * (x5 * (x7 * x384 - u4 * x3 * ir0 - x4 * x18 * x330 * ir0.powi(3i32) + x385)
-                + u5 * x6 * (x370 + x371))
-            + u3
-                * (-(x19 * x378 * ir0) - x15 * x375 * ir0
-                    - x15 * x18 * x19 * x330 * ir0.powi(3i32))
-            + u5 * (x3 * x18 * x330 * ir0.powi(3i32) - u4 * x4 * ir0)
-            + u8 * (x378 * ir0 + x15 * x18 * x330 * ir0.powi(3i32)))
-        - u7.powi(2i32) * d3 * x5 * x7 + u3 * (x38 - x39 + x263 + x264 - x265)
-        + u5 * (x175 + x6 * (x77 - x70)) + u5 * x6 * x383;
-    bias[4usize] = rf
-        * (u7
-            * (x5 * (x7 * (u8 * ir0 - u3 * x19 * ir0) - u5 * ir0)
-                - x6 * x18 * x330 * ir0.powi(3i32) - x19 * x258 * ir0 - x9 * x375 * ir0
-                - x9 * x18 * x19 * x330 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (u3 * x12 * ir0 + u8 * ir0))
+                + x6 * x12 * x278 * ir0.powi(3i32) - x12 * x216 * ir0 - x9 * x278 * ir0
+                - x9 * x12.powi(2i32) * x278 * ir0.powi(3i32))
             + x8
-                * (u3 * (x5 * x384 + u5 * x6 * x19 * ir0)
-                    + u8 * (x5 * x18 * x330 * ir0.powi(3i32) - u5 * x6 * ir0))
-            - u4 * x18 * x330 * ir0.powi(3i32)) + u3 * (x269 - x36 - x37 - x41)
+                * (u3 * (u5 * x6 * x12 * ir0 - x5 * x320)
+                    - u8 * (x5 * x12 * x278 * ir0.powi(3i32) - u5 * x6 * ir0))
+            + u4 * x12 * x278 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x204)
         + x4
-            * (u5 * (x40 + u5 * x6 * x45) - u4 * (x76 + rf * (x7 * x381 - x385))
-                - u4.powi(2i32) * x373 - u5 * x5 * x383)
-        + x3
-            * (u4 * (x6 * (x70 - x77 + rf * (x8 * x384 - x382)) + u5 * x5 * x372)
-                + u4 * (x75 - x175 - u4 * x46)) + u7 * d3 * x378;
+            * (u4 * (x54 + rf * (x323 - x324)) + u4.powi(2i32) * x316 + u5 * x5 * x322
+                - u5 * (x30 - u5 * x6 * x32)) + u7 * d3 * x319
+        - x3 * (u4 * (x136 + x6 * (x49 - x55 + x321)) + u4 * (x53 + x136 - u4 * x34)));
 }
-/// The named outputs of `INFO.outputs` at a state. 890 operations.
+/// The named outputs of `INFO.outputs` at a state. 848 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -2799,232 +2624,205 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6;
-    let x11 = x3 * x5 * x7;
-    let x12 = x3 * x6 + x2 * x5 * x7;
-    let x13 = rr * x2;
-    let x14 = d2 * x5;
-    let x15 = d3 * x8;
-    let x16 = d1 * x5;
-    let x17 = d2 * x4;
-    let x18 = d3 * x6;
-    let x19 = lam_.cos();
-    let x20 = lam_.sin();
-    let x21 = q9.cos();
-    let x22 = q9.sin();
-    let x23 = l1 * x4;
-    let x24 = l2 * x5;
-    let x25 = x23 + x24;
-    let x26 = l2 * x4;
-    let x27 = l1 * x5;
-    let x28 = x26 - x27;
-    let x29 = rr - x26 + x27;
-    let x30 = -x23 - x24;
-    let x31 = x4 * x19;
-    let x32 = x5 * x20;
-    let x33 = x31 + x32;
-    let x34 = x4 * x20;
-    let x35 = x5 * x19;
-    let x36 = x34 - x35;
-    let x37 = x35 - x34;
-    let x38 = x2 * x21;
-    let x39 = rr.powi(2i32) * md;
-    let x40 = d2 + l4;
-    let x41 = d3 + l3;
-    let x42 = x4 * x40;
-    let x43 = x5 * x40;
-    let x44 = -d1 - x18;
-    let x45 = d3 * x3 * x7;
-    let x46 = x17 + x5 * x44;
-    let x47 = x4 * x44 - x14;
-    let x48 = l5 * x36;
-    let x49 = x3 * l6 * x22;
-    let x50 = ic31 * x5;
-    let x51 = ic31 * x4;
-    let x52 = ie11 * x9;
-    let x53 = ie31 * x2 * x4;
-    let x54 = x52 + x53;
-    let x55 = ie22 * x12;
-    let x56 = ie31 * x9;
-    let x57 = ie33 * x2 * x4;
-    let x58 = ie11 * x4 * x6;
-    let x59 = ie31 * x5;
-    let x60 = ie31 * x4 * x6;
-    let x61 = if22 * x12;
-    let x62 = x2 * ig11 * x36;
-    let x63 = ig11 * x33;
-    let x64 = ig31 * x33;
-    let x65 = mc + md + me + mf + mg;
-    let x66 = x51 - ic11 * x5;
-    let x67 = x26 - rr - x27;
-    let x68 = x3 * (x42 - rr - x16) - x15 - l3 * x8;
-    let x69 = d1 + x6 * x41;
-    let x70 = x43 + x4 * x69;
-    let x71 = x3 * (x17 - rr - x16) - x15;
-    let x72 = d1 + x18;
-    let x73 = x14 + x4 * x72;
-    let x74 = x3 * (x48 - rr + d4_lean * x33) - l6 * (-(x2 * x22) - x3 * x21 * x33);
-    let x75 = l5 * x33 + d4_lean * x37 + l6 * x21 * x37;
-    let x76 = rr + x5 * x69 + x4 * (-d2 - l4);
-    let x77 = x3 * x7 * x41;
-    let x78 = x2 * x76;
-    let x79 = rr - x17 + x5 * x72;
-    let x80 = x2 * x79;
-    let x81 = rr - x48 + d4_lean * (-x31 - x32) - l6 * x21 * x33;
-    let x82 = x2 * x81;
-    let x83 = mc * x29;
-    let x84 = rr * md;
-    let x85 = x6 * (-d3 - l3) - d1;
-    let x86 = x42 + x5 * x85;
-    let x87 = x4 * x85 - x43;
-    let x88 = d4_lean + l6 * x21;
-    let x89 = l5 * x20 + x19 * x88;
-    let x90 = x20 * x88 - l5 * x19;
-    let x91 = x4 * x89 + x5 * x90;
-    let x92 = x4 * x90 - x5 * x89;
-    let x93 = x3 * x5 * x7 * x41;
-    let x94 = x2 * x6 * x41;
-    let x95 = x3 * x22 * x33;
-    let x96 = x2 * (ic33 * x4 - x50);
-    let x97 = x2 * x21 * x33 - x3 * x22;
-    let x98 = ig31 * x97;
-    let x99 = x62 + x98;
-    let x100 = x3 * x21 + x2 * x22 * x33;
-    let x101 = x2 * ig31 * x36 + ig33 * x97;
-    let x102 = ie33 + if11;
-    let x103 = ig31 * x21 * x37;
-    let x104 = ig33 * x21 * x37;
-    let x105 = ie22 + if22;
-    let x106 = x2 * (x17 - x16);
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = rr * x2;
+    let x13 = d3 * x8;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = lam_.cos();
+    let x17 = lam_.sin();
+    let x18 = q9.cos();
+    let x19 = q9.sin();
+    let x20 = l1 * x4 + l2 * x5;
+    let x21 = l2 * x4;
+    let x22 = l1 * x5;
+    let x23 = x21 - x22;
+    let x24 = rr - x21 + x22;
+    let x25 = x4 * x16 + x5 * x17;
+    let x26 = x4 * x17 - x5 * x16;
+    let x27 = x20.powi(2i32);
+    let x28 = rr.powi(2i32) * md;
+    let x29 = d2 + l4;
+    let x30 = d3 + l3;
+    let x31 = x4 * x29;
+    let x32 = d1 + d3 * x6;
+    let x33 = x5 * x32;
+    let x34 = x15 - x33;
+    let x35 = d2 * x5 + x4 * x32;
+    let x36 = x35.powi(2i32);
+    let x37 = l5 * x26;
+    let x38 = ic31 * x5;
+    let x39 = ic31 * x4;
+    let x40 = ie11 * x9;
+    let x41 = ie31 * x2 * x4;
+    let x42 = x40 + x41;
+    let x43 = ie31 * x9;
+    let x44 = ie33 * x2 * x4;
+    let x45 = ie11 * x4 * x6;
+    let x46 = ie31 * x5;
+    let x47 = ie31 * x4 * x6;
+    let x48 = x2 * ig11 * x26;
+    let x49 = ig11 * x25;
+    let x50 = ig31 * x25;
+    let x51 = mc + md + me + mf + mg;
+    let x52 = x39 - ic11 * x5;
+    let x53 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
+    let x54 = d1 + x6 * x30;
+    let x55 = x5 * x29 + x4 * x54;
+    let x56 = x13 + x3 * (rr + x14 - x15);
+    let x57 = d4_lean * x25;
+    let x58 = x3 * (rr - x37 - x57) - l6 * (x2 * x19 + x3 * x18 * x25);
+    let x59 = l5 * x25 - l6 * x18 * x26 - d4_lean * x26;
+    let x60 = x5 * x54;
+    let x61 = rr - x31 + x60;
+    let x62 = x3 * x7 * x30 - x2 * x61;
+    let x63 = rr - x15 + x33;
+    let x64 = d3 * x3 * x7 - x2 * x63;
+    let x65 = rr - x37 - x57 - l6 * x18 * x25;
+    let x66 = x3 * l6 * x19 + x2 * x65;
+    let x67 = mc * x24 + rr * md;
+    let x68 = x31 - x60;
+    let x69 = d4_lean + l6 * x18;
+    let x70 = l5 * x17 + x16 * x69;
+    let x71 = l5 * x16 - x17 * x69;
+    let x72 = x4 * x70 - x5 * x71;
+    let x73 = x5 * x70 + x4 * x71;
+    let x74 = x3 * x5 * x7 * x30 - x2 * x6 * x30;
+    let x75 = x2 * x18 - x3 * x19 * x25;
+    let x76 = x55.powi(2i32);
+    let x77 = x2 * (x38 - ic33 * x4);
+    let x78 = x3 * x19 - x2 * x18 * x25;
+    let x79 = ig31 * x78;
+    let x80 = x48 - x79;
+    let x81 = x3 * x18 + x2 * x19 * x25;
+    let x82 = x2 * ig31 * x26 - ig33 * x78;
+    let x83 = ie22 * x11 + if22 * x11;
+    let x84 = ie33 + if11;
+    let x85 = ig31 * x18 * x26;
+    let x86 = ig33 * x18 * x26;
+    let x87 = ie22 + if22;
+    let x88 = x2 * (x14 - x15);
     out[0usize] = 0.5 * (u6.powi(2i32) * id22)
         + 0.5
-            * (u7.powi(2i32) * (ie33 + if11 + me * x41.powi(2i32) + d3.powi(2i32) * mf))
+            * (u7.powi(2i32) * (ie33 + if11 + me * x30.powi(2i32) + d3.powi(2i32) * mf))
         + 0.5 * (u8.powi(2i32) * if22)
         + u3
-            * (u6 * id22 * x3 + u8 * if22 * x12
-                + u1
-                    * (mc * (x0 * x3 * x67 - x1 * x25) - rr * md * x0 * x3
-                        + me * (x0 * x68 - x1 * x70) + mf * (x0 * x71 - x1 * x73)
-                        + mg * (x0 * x74 - x1 * x75))
-                + u2
-                    * (mc * (x0 * x25 + x1 * x3 * x67) - rr * md * x1 * x3
-                        + me * (x1 * x68 + x0 * x70) + mf * (x1 * x71 + x0 * x73)
-                        + mg * (x1 * x74 + x0 * x75))
+            * (u6 * id22 * x3 + u8 * if22 * x11
                 + 0.5
                     * (u3
-                        * (x9 * x54 + ie22 * x12.powi(2i32) + if11 * x9.powi(2i32)
-                            + if22 * x12.powi(2i32)
+                        * (x9 * x42 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+                            + if22 * x11.powi(2i32)
                             + x2
-                                * (x4 * (x56 + x57 + if11 * x2 * x4 + x96) - x2 * x5 * x66
-                                    + id11 * x2 + x36 * x99)
-                            + x3.powi(2i32) * (ic22 + id22 + x39)
-                            + mc * (x25.powi(2i32) + x3.powi(2i32) * x67.powi(2i32))
-                            + me * (x68.powi(2i32) + x70.powi(2i32))
-                            + mf * (x71.powi(2i32) + x73.powi(2i32))
-                            + mg * (x74.powi(2i32) + x75.powi(2i32))
-                            + ig22 * x100.powi(2i32) + x97 * x101))
+                                * (x4 * (x43 + x44 + if11 * x2 * x4 - x77) - x2 * x5 * x52
+                                    + id11 * x2 + x26 * x80)
+                            + x3.powi(2i32) * (ic22 + id22 + x28)
+                            + mc * (x27 + x3.powi(2i32) * x24.powi(2i32))
+                            + me * (x53.powi(2i32) + x76) + mf * (x36 + x56.powi(2i32))
+                            + mg * (x58.powi(2i32) + x59.powi(2i32))
+                            + ig22 * x81.powi(2i32) - x78 * x82))
                 + u4
-                    * (mc * x2 * x25 * x29
+                    * (mc * x2 * x20 * x24
                         + x4
-                            * (x6 * x54 + x2 * x66 + if11 * (x2 * x5 + x6 * x9)
-                                + x7 * (-x55 - x61)) + x5 * (x56 + x57 + x96)
-                        + me * (x2 * x70 * x76 - x3 * x7 * x41 * x70)
-                        + mf * (x2 * x73 * x79 - d3 * x3 * x7 * x73)
-                        + mg * (x2 * x75 * x81 + x3 * l6 * x22 * x75) + x33 * x99
-                        + ig22 * x22 * x37 * x100 + x21 * x37 * x101)
+                            * (x6 * x42 + x2 * x52 + if11 * (x2 * x5 + x6 * x9)
+                                - x7 * x83) + x5 * (x43 + x44 - x77)
+                        + me * (x2 * x55 * x61 - x3 * x7 * x30 * x55)
+                        + mf * (x2 * x35 * x63 - d3 * x3 * x7 * x35)
+                        + mg * (x2 * x59 * x65 + x3 * l6 * x19 * x59) + x25 * x80
+                        - ig22 * x19 * x26 * x81 - x18 * x26 * x82)
                 + u5
-                    * (x3 * (ic22 + id22) + x6 * (x55 + x61)
-                        + x7 * (x52 + x53 + if11 * x9)
-                        + mc * (x3 * x28 * x67 - x3 * x25 * x30)
-                        + me * (x68 * x86 - x3 * x70 * x87)
-                        + mf * (x46 * x71 - x3 * x47 * x73)
-                        + mg * (x74 * x91 - x3 * x75 * x92) + ig22 * x21 * x100
-                        - x22 * x101)
+                    * (x3 * (ic22 + id22) + x6 * x83 + x7 * (x40 + x41 + if11 * x9)
+                        + mc * (x3 * x20.powi(2i32) - x3 * x23 * x24)
+                        + me * (x3 * x55.powi(2i32) - x53 * x68)
+                        + mf * (x3 * x35.powi(2i32) - x34 * x56) + ig22 * x18 * x81
+                        - x19 * x82 - mg * (x58 * x72 - x3 * x59 * x73))
                 + u7
-                    * (x56 + x2 * x4 * x102
+                    * (x43 + x2 * x4 * x84
                         + me
-                            * (x7 * (-(x4 * x41 * x68) - x3 * x5 * x41 * x70)
-                                + x2 * x6 * x41 * x70)
-                        + d3 * mf * (x7 * (-(x4 * x71) - x3 * x5 * x73) + x2 * x6 * x73))
+                            * (x7 * (x4 * x30 * x53 - x3 * x5 * x30 * x55)
+                                + x2 * x6 * x30 * x55)
+                        + d3 * mf * (x7 * (x4 * x56 - x3 * x5 * x35) + x2 * x6 * x35))
                 + u9
-                    * (x62 + x98
+                    * (x48 - x79
                         + l6 * mg
-                            * (x3 * x22 * x33 * x75 - x22 * x37 * x74 - x2 * x21 * x75)))
+                            * (x3 * x19 * x25 * x59 - x2 * x18 * x59 - x19 * x26 * x58))
+                - u1
+                    * (rr * md * x0 * x3 + mc * (x1 * x20 + x0 * x3 * x24)
+                        + me * (x0 * x53 + x1 * x55) + mf * (x1 * x35 + x0 * x56)
+                        + mg * (x0 * x58 + x1 * x59))
+                - u2
+                    * (rr * md * x1 * x3 - mc * (x0 * x20 - x1 * x3 * x24)
+                        - me * (x0 * x55 - x1 * x53) - mf * (x0 * x35 - x1 * x56)
+                        - mg * (x0 * x59 - x1 * x58)))
         + u5
             * (u6 * id22 + u8 * if22 * x6
                 + u1
-                    * (mc * (x0 * x28 + x1 * x3 * x30) + mf * (x0 * x46 + x1 * x3 * x47)
-                        + me * (x0 * x86 + x1 * x3 * x87)
-                        + mg * (x0 * x91 + x1 * x3 * x92))
+                    * (mc * (x0 * x23 - x1 * x3 * x20) + mf * (x0 * x34 - x1 * x3 * x35)
+                        + me * (x0 * x68 - x1 * x3 * x55)
+                        + mg * (x0 * x72 - x1 * x3 * x73))
                 + u2
-                    * (mc * (x1 * x28 - x0 * x3 * x30) + mf * (x1 * x46 - x0 * x3 * x47)
-                        + me * (x1 * x86 - x0 * x3 * x87)
-                        + mg * (x1 * x91 - x0 * x3 * x92))
+                    * (mc * (x1 * x23 + x0 * x3 * x20) + mf * (x1 * x34 + x0 * x3 * x35)
+                        + me * (x1 * x68 + x0 * x3 * x55)
+                        + mg * (x1 * x72 + x0 * x3 * x73))
                 + u4
-                    * (x7 * (x58 + x59 + x4 * x6 * (if11 - ie22 - if22) + d3 * mf * x47)
-                        + x22 * (-x64 - x104 - l6 * mg * x92) + me * x7 * x41 * x87
-                        + ig22 * x21 * x22 * x37)
+                    * (x7 * (x45 + x46 - d3 * mf * x35 - x4 * x6 * (ie22 - if11 + if22))
+                        - me * x7 * x30 * x55 - ig22 * x18 * x19 * x26
+                        - x19 * (x50 - x86 - l6 * mg * x73))
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x28.powi(2i32) + x30.powi(2i32))
-                            + mf * (x46.powi(2i32) + x47.powi(2i32))
-                            + ig22 * x21.powi(2i32) + ig33 * x22.powi(2i32)
-                            + x6.powi(2i32) * x105 + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x86.powi(2i32) + x87.powi(2i32))
-                            + mg * (x91.powi(2i32) + x92.powi(2i32))))
+                        * (ic22 + id22 + mc * (x27 + x23.powi(2i32))
+                            + mf * (x34.powi(2i32) + x36) + ig22 * x18.powi(2i32)
+                            + ig33 * x19.powi(2i32) + x6.powi(2i32) * x87
+                            + x7.powi(2i32) * (ie11 + if11) + me * (x76 + x68.powi(2i32))
+                            + mg * (x72.powi(2i32) + x73.powi(2i32))))
                 + u7
-                    * (ie31 * x7 + me * x7 * (x5 * x41 * x87 - x4 * x41 * x86)
-                        + d3 * mf * x7 * (x5 * x47 - x4 * x46))
-                + u9 * (l6 * mg * (-(x22 * x37 * x91) - x22 * x33 * x92) - ig31 * x22))
+                    * (ie31 * x7 - me * x7 * (x4 * x30 * x68 + x5 * x30 * x55)
+                        - d3 * mf * x7 * (x4 * x34 + x5 * x35))
+                - u9 * (ig31 * x19 - l6 * mg * (x19 * x26 * x72 + x19 * x25 * x73)))
         + u4
-            * (u1
-                * (x1 * x2 * (-x83 - x84) + me * x1 * (x77 - x78) + mf * x1 * (x45 - x80)
-                    + x1 * mg * (-x49 - x82))
-                + u2
-                    * (x0 * x2 * (x83 + x84) + me * x0 * (x78 - x77)
-                        + mf * x0 * (x80 - x45) + x0 * mg * (x49 + x82))
+            * (u1 * (me * x1 * x62 + mf * x1 * x64 - x1 * mg * x66 - x1 * x2 * x67)
+                + u2 * (x0 * x2 * x67 + x0 * mg * x66 - me * x0 * x62 - mf * x0 * x64)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x29.powi(2i32) + x39
+                        * (id11 + mc * x24.powi(2i32) + x28
                             + x4
-                                * (ic11 * x4 + x50 + x6 * (x58 + x59)
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x105))
-                            + x5 * (x51 + ic33 * x5 + x60 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x41.powi(2i32) + x76.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x79.powi(2i32))
-                            + mg * (l6.powi(2i32) * x22.powi(2i32) + x81.powi(2i32))
-                            + x33 * (x63 + x103) + ig22 * x22.powi(2i32) * x37.powi(2i32)
-                            + x21 * x37 * (x64 + x104)))
+                                * (ic11 * x4 + x38 + x6 * (x45 + x46)
+                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x87))
+                            + x5 * (x39 + ic33 * x5 + x47 + ie33 * x5 + if11 * x5)
+                            + me * (x7.powi(2i32) * x30.powi(2i32) + x61.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x63.powi(2i32))
+                            + mg * (l6.powi(2i32) * x19.powi(2i32) + x65.powi(2i32))
+                            + x25 * (x49 - x85) + ig22 * x19.powi(2i32) * x26.powi(2i32)
+                            - x18 * x26 * (x50 - x86)))
                 + u7
-                    * (x60 + x5 * x102
-                        + me * (x6 * x41 * x76 + x5 * x7.powi(2i32) * x41.powi(2i32))
-                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x79))
-                + u9 * (x63 + x103 + l6 * mg * (l6 * x22.powi(2i32) * x33 - x21 * x81))
+                    * (x47 + x5 * x84
+                        + me * (x6 * x30 * x61 + x5 * x7.powi(2i32) * x30.powi(2i32))
+                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x63))
+                + u9 * (x49 - x85 + l6 * mg * (l6 * x19.powi(2i32) * x25 - x18 * x65))
                 - u8 * if22 * x4 * x7)
         + u1
-            * (0.5 * (u1 * x65)
-                + u7
-                    * (me * (x1 * (x93 - x94) - x0 * x4 * x7 * x41)
-                        + d3 * mf * (x1 * (x11 - x10) - x0 * x4 * x7))
-                + u9 * l6 * mg * (x1 * (x38 - x95) - x0 * x22 * x37))
+            * (0.5 * (u1 * x51) + u9 * l6 * mg * (x1 * x75 + x0 * x19 * x26)
+                - u7
+                    * (me * (x0 * x4 * x7 * x30 - x1 * x74)
+                        + d3 * mf * (x0 * x4 * x7 + x1 * x10)))
         + u2
-            * (0.5 * (u2 * x65)
+            * (0.5 * (u2 * x51)
                 + u7
-                    * (me * (x0 * (x94 - x93) - x1 * x4 * x7 * x41)
-                        + d3 * mf * (x0 * (x10 - x11) - x1 * x4 * x7))
-                + u9 * l6 * mg * (x0 * (x95 - x38) - x1 * x22 * x37))
+                    * (d3 * mf * (x0 * x10 - x1 * x4 * x7)
+                        - me * (x1 * x4 * x7 * x30 + x0 * x74))
+                + u9 * l6 * mg * (x1 * x19 * x26 - x0 * x75))
         + 0.5
             * (u9.powi(2i32)
                 * (ig11
                     + l6.powi(2i32) * mg
-                        * (x21.powi(2i32) + x22.powi(2i32) * x37.powi(2i32)
-                            + x22.powi(2i32) * x33.powi(2i32))));
+                        * (x18.powi(2i32) + x19.powi(2i32) * x26.powi(2i32)
+                            + x19.powi(2i32) * x25.powi(2i32))));
     out[1usize] = rr * md * g * x2 + 0.5 * (q9.powi(2i32) * k9)
-        - mc * g * (x2 * x28 - x13) - me * g * (l4 * x2 * x4 - x13 + x9 * x41 + x106)
-        - mf * g * (d3 * x9 - x13 + x106)
-        - g * mg * (x2 * l5 * x36 - x13 + x2 * d4_lean * x33 + l6 * x97);
+        + mc * g * (x12 - x2 * x23) + me * g * (x12 - l4 * x2 * x4 - x9 * x30 + x88)
+        + mf * g * (x12 - d3 * x9 + x88)
+        + g * mg * (x12 - x2 * l5 * x26 - x2 * d4_lean * x25 + l6 * x78);
 }
-/// Holonomic constraint residuals `f_h(q)`. 32 operations.
+/// Holonomic constraint residuals `f_h(q)`. 31 operations.
 #[inline(never)]
 pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let q4 = q[3usize];
@@ -3040,16 +2838,14 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x2 = q5.sin();
     let x3 = q7.cos();
     let x4 = q7.sin();
-    let x5 = x1 * x3;
-    let x6 = x0 * x2 * x4;
-    let x7 = x5 + x6;
-    let x8 = 1.0 - x7.powi(2i32);
-    let r0 = x8.sqrt();
+    let x5 = x1 * x3 + x0 * x2 * x4;
+    let x6 = -(x5.powi(2i32) - 1.0);
+    let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) + x0 * (d2 * q5.cos() - rr - d1 * x2)
-        + rf * (ir0 + x7 * (-x5 - x6) * ir0);
+    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+        + rf * (ir0 - x5.powi(2i32) * ir0);
 }
-/// `df_h/dq`, row-major. 92 operations.
+/// `df_h/dq`, row-major. 82 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize]) {
     let q4 = q[3usize];
@@ -3066,41 +2862,35 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize])
     let x3 = q5.sin();
     let x4 = q7.cos();
     let x5 = q7.sin();
-    let x6 = x1 * x5;
-    let x7 = x0 * x3 * x4;
-    let x8 = x0 * x4;
-    let x9 = x1 * x3 * x5;
-    let x10 = x8 - x9;
-    let x11 = x1 * x4;
-    let x12 = x0 * x3 * x5;
-    let x13 = x11 + x12;
-    let x14 = -x11 - x12;
-    let x15 = 1.0 - x13.powi(2i32);
-    let r0 = x15.sqrt();
+    let x6 = x1 * x5 - x0 * x3 * x4;
+    let x7 = x0 * x4 - x1 * x3 * x5;
+    let x8 = x1 * x4 + x0 * x3 * x5;
+    let x9 = -(x8.powi(2i32) - 1.0);
+    let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
-    let x16 = x7 - x6;
     jac[0usize] = 0.0;
     jac[1usize] = 0.0;
     jac[2usize] = 0.0;
-    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4)
-        + rf
-            * (x10 * x14 * ir0 + x10 * x13 * ir0.powi(3i32) + x13 * (x9 - x8) * ir0
-                + x10 * x13.powi(2i32) * x14 * ir0.powi(3i32))
-        + x1 * (rr + d1 * x3 - d2 * x2);
-    jac[4usize] = x0
-        * (x2
-            * (rf * x5
-                * (x14 * ir0 + x13 * ir0.powi(3i32) - x13 * ir0
-                    + x13.powi(2i32) * x14 * ir0.powi(3i32)) - d1 - d3 * x4) - d2 * x3);
+    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4) + x1 * (rr + d1 * x3 - d2 * x2)
+        - rf
+            * (2.0 * (x7 * x8 * ir0) - x7 * x8 * ir0.powi(3i32)
+                + x7 * x8.powi(3i32) * ir0.powi(3i32));
+    jac[4usize] = -(x0
+        * (d2 * x3
+            + x2
+                * (d1 + d3 * x4
+                    - rf * x5
+                        * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x8 * ir0)))));
     jac[5usize] = 0.0;
-    jac[6usize] = d3 * x13
-        + rf
-            * (x13 * x16 * ir0.powi(3i32) + x14 * x16 * ir0 + (x6 - x7) * x13 * ir0
-                + x13.powi(2i32) * x14 * x16 * ir0.powi(3i32));
+    jac[6usize] = d3 * x8
+        - rf
+            * (x6 * x8 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x6 * x8 * ir0));
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 9766 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 8510 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -3190,2132 +2980,1833 @@ pub fn dynamics_jacobian(
     let x8 = x2 * x7;
     let x9 = x3 * x5 * x6;
     let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x11 = x3 * x7 - x2 * x5 * x6;
+    let x12 = x2 * x6;
+    let x13 = x3 * x5 * x7;
+    let x14 = x12 - x13;
+    let x15 = x3 * x6 + x2 * x5 * x7;
+    let x16 = -(x15.powi(2i32) - 1.0);
+    let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = rr * x3;
-    let x25 = rr * x2;
-    let x26 = x3 * x5;
-    let x27 = x2 * x5;
-    let x28 = d1 * x4;
-    let x29 = d2 * x5;
-    let x30 = d3 * x10;
-    let x31 = d1 * x5;
-    let x32 = d2 * x4;
-    let x33 = d3 * x7;
-    let x34 = d3 * x6;
-    let x35 = rf * x7 * x20 * ir0;
-    let x36 = lam_.cos();
-    let x37 = lam_.sin();
-    let x38 = q9.cos();
-    let x39 = q9.sin();
-    let x40 = d4_lean * x37;
-    let x41 = d4_lean * x36;
-    let x42 = q9 * k9;
-    let x43 = u5 * d2 * x4;
-    let x44 = u7 * d3 * x4 * x7;
-    let x45 = u4 * rr;
-    let x46 = x15 - x14;
-    let x47 = x12 - x11;
-    let x48 = x35 - d1 - x34;
-    let x49 = d2 * x3 * x5;
-    let x50 = d3 * x16;
-    let x51 = l1 * x4;
-    let x52 = l2 * x5;
-    let x53 = x51 + x52;
-    let x54 = l2 * x4;
-    let x55 = l1 * x5;
-    let x56 = x54 - x55;
-    let x57 = u3 * x53;
-    let x58 = rr - x54 + x55;
-    let x59 = x1 * x4 + x0 * x3 * x5;
-    let x60 = x0 * x5 + x1 * x3 * x4;
-    let x61 = x1 * x5;
-    let x62 = x0 * x3 * x4;
-    let x63 = x61 - x62;
-    let x64 = -x51 - x52;
-    let x65 = x0 * x4 * x7;
-    let x66 = x1 * x4 * x7;
-    let x67 = x4 * x36;
-    let x68 = x5 * x37;
+    let x17 = ir0;
+    let x18 = rr * x3;
+    let x19 = rr * x2;
+    let x20 = x3 * x5;
+    let x21 = x2 * x5;
+    let x22 = d1 * x4;
+    let x23 = d2 * x5;
+    let x24 = x22 + x23;
+    let x25 = d3 * x10;
+    let x26 = d3 * x11;
+    let x27 = d1 * x5;
+    let x28 = d2 * x4;
+    let x29 = d3 * x7;
+    let x30 = d3 * x6;
+    let x31 = rf * x7 * x15 * ir0;
+    let x32 = lam_.cos();
+    let x33 = lam_.sin();
+    let x34 = q9.cos();
+    let x35 = q9.sin();
+    let x36 = d4_lean * x33;
+    let x37 = d4_lean * x32;
+    let x38 = u5 * d2 * x4;
+    let x39 = u7 * d3 * x4 * x7;
+    let x40 = d1 + x30 + x31;
+    let x41 = x5 * x40;
+    let x42 = d2 * x3 * x5;
+    let x43 = d3 * x14;
+    let x44 = l1 * x4;
+    let x45 = l2 * x5;
+    let x46 = x44 + x45;
+    let x47 = l2 * x4;
+    let x48 = l1 * x5;
+    let x49 = x47 - x48;
+    let x50 = u3 * x46;
+    let x51 = rr - x47 + x48;
+    let x52 = x1 * x4 + x0 * x3 * x5;
+    let x53 = x0 * x5 + x1 * x3 * x4;
+    let x54 = x1 * x5 - x0 * x3 * x4;
+    let x55 = x1 * x46;
+    let x56 = x0 * x46;
+    let x57 = x4 * x32;
+    let x58 = x5 * x33;
+    let x59 = x57 + x58;
+    let x60 = x4 * x33;
+    let x61 = x5 * x32;
+    let x62 = x60 - x61;
+    let x63 = x2 * x34;
+    let x64 = x2 * x35;
+    let x65 = mc * (x0 * x49 - x1 * x3 * x46);
+    let x66 = mc * (x1 * x49 + x0 * x3 * x46);
+    let x67 = l3 * x4 * x6;
+    let x68 = l4 * x5;
     let x69 = x67 + x68;
-    let x70 = x4 * x37;
-    let x71 = x5 * x36;
-    let x72 = x70 - x71;
-    let x73 = x71 - x70;
-    let x74 = x2 * x38;
-    let x75 = x3 * x38;
-    let x76 = x2 * x39;
-    let x77 = x3 * x39;
-    let x78 = mc * (x0 * x56 + x1 * x3 * x64);
-    let x79 = l3 * x4 * x6;
-    let x80 = l4 * x5;
-    let x81 = l3 * x10;
-    let x82 = l4 * x3 * x4;
-    let x83 = l4 * x2 * x4;
-    let x84 = l4 * x4;
-    let x85 = l3 * x5 * x6;
-    let x86 = u5 * d2;
-    let x87 = u7 * d3;
-    let x88 = u7 * l3 * x4 * x7;
-    let x89 = u7 * l3 * x5 * x7;
-    let x90 = d2 + l4;
-    let x91 = d3 + l3;
-    let x92 = x4 * x90;
-    let x93 = x5 * x90;
-    let x94 = u5 * d2 * x5;
-    let x95 = u7 * d3 * x6;
-    let x96 = u7 * d3 * x7;
-    let x97 = -d1 - x34;
-    let x98 = d3 * x2 * x7;
-    let x99 = d3 * x3 * x7;
-    let x100 = x5 * x97;
-    let x101 = x32 + x100;
-    let x102 = u7.powi(2i32) * d3 * x7;
-    let x103 = x4 * x97;
-    let x104 = x103 - x29;
-    let x105 = u7.powi(2i32) * d3 * x6;
-    let x106 = mf * (x0 * x101 + x1 * x3 * x104);
-    let x107 = l5 * x69;
-    let x108 = x3 * l5 * x72;
-    let x109 = x2 * l5 * x72;
-    let x110 = l5 * x72;
-    let x111 = l5 * x36;
-    let x112 = l6 * x37 * x38;
-    let x113 = l5 * x37;
-    let x114 = l6 * x36 * x38;
-    let x115 = u9 * l6 * x38;
-    let x116 = u9 * l6 * x37 * x39;
-    let x117 = u9 * l6 * x36 * x39;
-    let x118 = x2 * u9 * x38;
-    let x119 = x41 + x113 + x114;
-    let x120 = x40 - x111 + x112;
-    let x121 = x2 * l6 * x39;
-    let x122 = x3 * l6 * x39;
-    let x123 = u9.powi(2i32) * l6 * x39;
-    let x124 = u3 * x2 * x5;
-    let x125 = u3 * x3;
-    let x126 = u3 * x2 * x4;
-    let x127 = u4 * x4;
-    let x128 = u4 * x5;
-    let x129 = x127 - x124;
-    let x130 = x126 + x128;
-    let x131 = u5 + x125;
-    let x132 = x4 * x129;
-    let x133 = x5 * x130;
-    let x134 = x132 + x133;
-    let x135 = x2 * x131;
-    let x136 = x4 * x130;
-    let x137 = x5 * x129;
-    let x138 = u5 * x130;
-    let x139 = u5 * x129;
-    let x140 = ic11 * x129;
-    let x141 = x140 + ic31 * x130;
-    let x142 = ic31 * x129;
-    let x143 = ic33 * x130;
+    let x70 = l3 * x10;
+    let x71 = l4 * x3 * x4;
+    let x72 = l3 * x11;
+    let x73 = l4 * x2 * x4;
+    let x74 = l4 * x4;
+    let x75 = l3 * x5 * x6;
+    let x76 = u5 * d2;
+    let x77 = u7 * l3 * x4 * x7;
+    let x78 = u7 * l3 * x5 * x7;
+    let x79 = d2 + l4;
+    let x80 = d3 + l3;
+    let x81 = x4 * x79;
+    let x82 = x5 * x79;
+    let x83 = x0 * x4 * x7 * x80;
+    let x84 = x1 * x4 * x7 * x80;
+    let x85 = u5 * d2 * x5;
+    let x86 = u7 * d3 * x6;
+    let x87 = u7 * d3 * x7;
+    let x88 = d1 + x30;
+    let x89 = d3 * x3 * x7;
+    let x90 = x5 * x88;
+    let x91 = x28 - x90;
+    let x92 = u7.powi(2i32) * d3 * x7;
+    let x93 = x4 * x88;
+    let x94 = x23 + x93;
+    let x95 = mf * (x0 * x91 - x1 * x3 * x94);
+    let x96 = mf * (x1 * x91 + x0 * x3 * x94);
+    let x97 = l5 * x59;
+    let x98 = x3 * l5 * x62;
+    let x99 = x2 * l5 * x62;
+    let x100 = l5 * x62;
+    let x101 = l5 * x32;
+    let x102 = l6 * x33 * x34;
+    let x103 = l5 * x33;
+    let x104 = l6 * x32 * x34;
+    let x105 = u9 * l6 * x34;
+    let x106 = u9 * l6 * x33 * x35;
+    let x107 = u9 * l6 * x32 * x35;
+    let x108 = x2 * u9 * x34;
+    let x109 = x37 + x103 + x104;
+    let x110 = x36 - x101 + x102;
+    let x111 = x3 * l6 * x35;
+    let x112 = u9.powi(2i32) * l6 * x35;
+    let x113 = u3 * x2 * x5;
+    let x114 = u3 * x3;
+    let x115 = u3 * x2 * x4;
+    let x116 = u4 * x4;
+    let x117 = u4 * x5;
+    let x118 = x113 - x116;
+    let x119 = x115 + x117;
+    let x120 = u5 + x114;
+    let x121 = x5 * x119;
+    let x122 = x4 * x118;
+    let x123 = x121 - x122;
+    let x124 = x2 * x120;
+    let x125 = x5 * x118;
+    let x126 = x4 * x119;
+    let x127 = x125 + x126;
+    let x128 = u5 * x119;
+    let x129 = u5 * x118;
+    let x130 = ic31 * x119;
+    let x131 = ic11 * x118;
+    let x132 = x130 - x131;
+    let x133 = ic33 * x119;
+    let x134 = ic31 * x118;
+    let x135 = x133 - x134;
+    let x136 = u4 * x127;
+    let x137 = x120 * x135;
+    let x138 = x120 * x132;
+    let x139 = ic11 * x4;
+    let x140 = ic31 * x5;
+    let x141 = x139 + x140;
+    let x142 = ic31 * x4;
+    let x143 = ic33 * x5;
     let x144 = x142 + x143;
-    let x145 = u4 * (x136 - x137);
-    let x146 = x131 * x144;
-    let x147 = ic22 * x130 * x131;
-    let x148 = x131 * x141;
-    let x149 = ic11 * x4;
-    let x150 = ic31 * x5;
-    let x151 = x149 + x150;
-    let x152 = ic31 * x4;
-    let x153 = ic33 * x5;
-    let x154 = x152 + x153;
-    let x155 = u5 + u6 + x125;
-    let x156 = x2 * x155;
-    let x157 = id22 * x130 * x155;
-    let x158 = u3 * x13;
-    let x159 = u3 * x19;
-    let x160 = u4 * x4 * x6;
-    let x161 = u4 * x4 * x7;
-    let x162 = u5 * x7;
-    let x163 = u5 * x6;
-    let x164 = x158 + x160 + x162;
-    let x165 = x159 - x161 + x163;
-    let x166 = u7 + x126 + x128;
-    let x167 = x5 * x166;
-    let x168 = x10 * x164;
-    let x169 = x16 * x165;
-    let x170 = x3 * x4 * x166;
-    let x171 = x168 + x169 - x170;
-    let x172 = x2 * x4 * x166;
-    let x173 = x7 * x164;
-    let x174 = x6 * x165;
+    let x145 = u5 + u6 + x114;
+    let x146 = x2 * x145;
+    let x147 = u3 * x11;
+    let x148 = u3 * x15;
+    let x149 = u4 * x4 * x6;
+    let x150 = u4 * x4 * x7;
+    let x151 = u5 * x7;
+    let x152 = u5 * x6;
+    let x153 = x147 + x149 + x151;
+    let x154 = x148 - x150 + x152;
+    let x155 = u7 + x115 + x117;
+    let x156 = x5 * x155;
+    let x157 = x10 * x153;
+    let x158 = x14 * x154;
+    let x159 = x3 * x4 * x155;
+    let x160 = x157 + x158 - x159;
+    let x161 = x11 * x153;
+    let x162 = x15 * x154;
+    let x163 = x2 * x4 * x155;
+    let x164 = x7 * x153;
+    let x165 = x6 * x154;
+    let x166 = x164 + x165;
+    let x167 = x4 * x155;
+    let x168 = x6 * x153;
+    let x169 = x7 * x154;
+    let x170 = x168 - x169;
+    let x171 = u7 * x154;
+    let x172 = u7 * x153;
+    let x173 = ie11 * x153;
+    let x174 = ie31 * x155;
     let x175 = x173 + x174;
-    let x176 = x4 * x166;
-    let x177 = x6 * x164;
-    let x178 = x7 * x165;
-    let x179 = x177 - x178;
-    let x180 = u7 * x165;
-    let x181 = u7 * x164;
-    let x182 = ie11 * x164;
-    let x183 = ie31 * x166;
-    let x184 = x182 + x183;
-    let x185 = ie22 * x165;
-    let x186 = ie31 * x164;
-    let x187 = ie33 * x166;
+    let x176 = ie22 * x154;
+    let x177 = ie31 * x153;
+    let x178 = ie33 * x155;
+    let x179 = x177 + x178;
+    let x180 = x154 * x179;
+    let x181 = ie22 * x154 * x155;
+    let x182 = x155 * x175;
+    let x183 = x153 * x179;
+    let x184 = ie22 * x153 * x154;
+    let x185 = x154 * x175;
+    let x186 = ie11 * x11;
+    let x187 = ie31 * x2 * x4;
     let x188 = x186 + x187;
-    let x189 = x165 * x188;
-    let x190 = ie22 * x165 * x166;
-    let x191 = x166 * x184;
-    let x192 = x164 * x188;
-    let x193 = ie22 * x164 * x165;
-    let x194 = x165 * x184;
-    let x195 = ie11 * x13;
-    let x196 = ie31 * x2 * x4;
-    let x197 = x195 + x196;
-    let x198 = ie22 * x19;
-    let x199 = ie31 * x13;
-    let x200 = ie33 * x2 * x4;
-    let x201 = x199 + x200;
-    let x202 = ie11 * x4 * x6;
-    let x203 = ie31 * x5;
-    let x204 = x202 + x203;
-    let x205 = ie31 * x4 * x6;
-    let x206 = ie33 * x5;
-    let x207 = x205 + x206;
-    let x208 = u8 + x159 - x161 + x163;
-    let x209 = x16 * x208;
-    let x210 = x168 - x170 + x209;
-    let x211 = x6 * x208;
-    let x212 = x173 + x211;
-    let x213 = x7 * x208;
-    let x214 = x177 - x213;
-    let x215 = if11 * x164;
-    let x216 = if22 * x208;
-    let x217 = if22 * x166 * x208;
-    let x218 = if22 * x164 * x208;
-    let x219 = if11 * x13;
-    let x220 = if22 * x19;
-    let x221 = u5 * x38;
-    let x222 = u5 * x39;
-    let x223 = u9 + u3 * x2 * x72 + u4 * x69;
-    let x224 = x72 * x223;
-    let x225 = x3 * u9 * x39;
-    let x226 = x3 * u9 * x38;
-    let x227 = ig11 * x223;
-    let x228 = ig31 * x223;
-    let x229 = ig31 * x69;
-    let x230 = x4 * d4_lateral;
-    let x231 = x5 * d5;
-    let x232 = x230 + x231;
-    let x233 = x4 * d5;
-    let x234 = x5 * d4_lateral;
-    let x235 = rr - x233 + x234;
-    let x236 = u9 * c9;
-    let x237 = -x42 - x236;
-    let x238 = x72 * x237;
-    let x239 = x42 + x236;
-    let x240 = x72 * x239;
-    let x241 = mc * (x0 * x3 * x64 - x1 * x56);
-    let x242 = mf * (x0 * x3 * x104 - x1 * x101);
-    let x243 = l3 * x47;
-    let x244 = d3 * x47;
-    let x245 = -x67 - x68;
-    let x246 = l5 * x245;
-    let x247 = x55 - x54;
-    let x248 = -x32 - x100;
-    let x249 = -x8 - x9;
-    let x250 = l3 * x16;
-    let x251 = -x50 - x250;
-    let x252 = x2 * u9 * x39;
-    let x253 = u3 * x16;
-    let x254 = x47 * x164;
-    let x255 = x20 * x165;
-    let x256 = x20 * x208;
-    let x257 = ie11 * x10;
-    let x258 = ie31 * x3 * x4;
-    let x259 = x257 - x258;
-    let x260 = ie31 * x10;
-    let x261 = ie33 * x3 * x4;
-    let x262 = x260 - x261;
-    let x263 = x3 * ig11 * x72;
-    let x264 = -x126 - x128;
-    let x265 = x129 * x141;
-    let x266 = ic11 * x264;
-    let x267 = x142 + x266;
-    let x268 = x130 * x267;
-    let x269 = x144 * x264;
-    let x270 = ic33 * x129;
-    let x271 = ic31 * x264 + x270;
-    let x272 = x129 * x271;
-    let x273 = u5 * x264;
-    let x274 = x131 * x271;
-    let x275 = u4 * x3 * x4 * x6;
-    let x276 = u3 * x4 * x171;
-    let x277 = u4 * x5 * x175;
-    let x278 = u4 * x3 * x4 * x7;
-    let x279 = x129 * x184;
-    let x280 = u3 * x4 * x210;
-    let x281 = u4 * x5 * x212;
-    let x282 = u4 * x72;
-    let x283 = u3 * x2 * x245 + x282;
-    let x284 = x223 * x245;
-    let x285 = x72 * x283;
-    let x286 = u3 * x47;
-    let x287 = x286 - x160 - x162;
-    let x288 = u7 * x287;
-    let x289 = x16 * x164;
-    let x290 = x10 * x165;
-    let x291 = x16 * x287;
-    let x292 = x289 + x290 + x165 * x249 + x291;
-    let x293 = x188 * x287;
-    let x294 = ie22 * x166 * x287;
-    let x295 = ie11 * x165 * x166;
-    let x296 = ie31 * x164 * x165;
-    let x297 = x184 * x287;
-    let x298 = ie11 * x165.powi(2i32);
-    let x299 = x289 + x290 + x291 + x208 * x249;
-    let x300 = if22 * x166 * x287;
-    let x301 = x0 * x2 * fcl * x232;
-    let x302 = ic11 * x5;
-    let x303 = x152 - x302;
-    let x304 = ic33 * x4;
-    let x305 = x304 - x150;
-    let x306 = ie11 * x5 * x6;
-    let x307 = ie31 * x4;
-    let x308 = ie31 * x5 * x6;
-    let x309 = ig11 * x72;
-    let x310 = ig31 * x72;
-    let x311 = x56 * x64;
-    let x312 = x101 * x104;
-    let x313 = u4 * x58;
-    let x314 = 2.0 * (u3 * x2 * x56) - 2.0 * (u4 * x64);
-    let x315 = u5 * x90;
-    let x316 = u5 * x4 * x97;
-    let x317 = 2.0 * x96 - 2.0 * x86;
-    let x318 = u5 * x5 * x97;
-    let x319 = u7 * x4 * x6 * x91;
-    let x320 = u7 * x7 * x91;
-    let x321 = x3 * x5 * x134;
-    let x322 = x3 * x4 * x134;
-    let x323 = x3 * x144;
-    let x324 = u7 * x19;
-    let x325 = x7 * x13;
-    let x326 = x6 * x19;
-    let x327 = x6 * x13;
-    let x328 = x7 * x19;
-    let x329 = u5 * (x327 - x328);
-    let x330 = x19 * x188;
-    let x331 = x165 * x201;
-    let x332 = u7 * x13;
-    let x333 = x2 * x4 * x184;
-    let x334 = x166 * x197;
-    let x335 = x13 * x188;
-    let x336 = x164 * x201;
-    let x337 = x19 * x184;
-    let x338 = x165 * x197;
-    let x339 = x2 * x72.powi(2i32);
-    let x340 = x137 - x136 + 2.0 * (u3 * x2);
-    let x341 = ic22 * x340;
-    let x342 = x5 * x141;
-    let x343 = x130 * x151;
-    let x344 = x4 * x144;
-    let x345 = x129 * x154;
-    let x346 = x131 * x154;
-    let x347 = ic22 * x5 * x131;
-    let x348 = id22 * x5 * x155;
-    let x349 = u5 * x5 * x6;
-    let x350 = u7 * x4 * x7;
-    let x351 = x165 * x207;
-    let x352 = x4 * x7 * x188;
-    let x353 = u7 * x4 * x6;
-    let x354 = u5 * x5 * x7;
-    let x355 = x5 * x184;
-    let x356 = x166 * x204;
-    let x357 = x4 * x6 * x188;
-    let x358 = x164 * x207;
-    let x359 = x165 * x204;
-    let x360 = x37 * x69;
-    let x361 = ic22 * x130;
-    let x362 = id22 * x130;
-    let x363 = x7 * x10;
-    let x364 = x6 * x16;
-    let x365 = x363 + x364;
-    let x366 = x6.powi(2i32);
-    let x367 = if22 * x6 * x166;
-    let x368 = u9 * x39;
-    let x369 = ie33 * x165;
-    let x370 = ie33 * x164;
-    let x371 = if11 * x208;
-    let x372 = if22 * x164;
-    let x373 = u4 * x39 * x72;
-    let x374 = id22 * x340;
-    let x375 = x54 - rr - x55;
-    let x376 = -rr - x31;
-    let x377 = x92 - rr - x31;
-    let x378 = x3 * x377;
-    let x379 = x378 - x30 - x81;
-    let x380 = d1 + x6 * x91;
-    let x381 = x4 * x380;
-    let x382 = x93 + x381;
-    let x383 = x32 - rr - x31;
-    let x384 = x3 * x383;
-    let x385 = x384 - x30;
-    let x386 = d1 + x34;
-    let x387 = x4 * x386;
-    let x388 = x29 + x387;
-    let x389 = x3 * x38 * x69;
-    let x390 = -x76 - x389;
-    let x391 = d4_lean * x69;
-    let x392 = x110 - rr + x391;
-    let x393 = x3 * x392;
-    let x394 = l6 * x390;
-    let x395 = x393 - x394;
-    let x396 = d4_lean * x73;
-    let x397 = l6 * x38 * x73;
-    let x398 = x107 + x396 + x397;
-    let x399 = mc * (x0 * x3 * x375 - x1 * x53) - rr * md * x0 * x3
-        + me * (x0 * x379 - x1 * x382) + mf * (x0 * x385 - x1 * x388)
-        + mg * (x0 * x395 - x1 * x398);
-    let x400 = x5 * x380;
-    let x401 = -d2 - l4;
-    let x402 = x4 * x401;
-    let x403 = rr + x400 + x402;
-    let x404 = x3 * x7 * x91;
-    let x405 = x2 * x403;
-    let x406 = x404 - x405;
-    let x407 = x5 * x386;
-    let x408 = rr - x32 + x407;
-    let x409 = x2 * x408;
-    let x410 = x99 - x409;
-    let x411 = d4_lean * x245;
-    let x412 = l6 * x38 * x69;
-    let x413 = rr - x110 + x411 - x412;
-    let x414 = x2 * x413;
-    let x415 = -x122 - x414;
-    let x416 = mc * x58;
-    let x417 = rr * md;
-    let x418 = -x416 - x417;
-    let x419 = x1 * x2 * x418 + me * x1 * x406 + mf * x1 * x410 + x1 * mg * x415;
-    let x420 = -d3 - l3;
-    let x421 = x6 * x420 - d1;
-    let x422 = x5 * x421;
-    let x423 = x92 + x422;
-    let x424 = x4 * x421;
-    let x425 = x424 - x93;
-    let x426 = x0 * x423;
-    let x427 = d4_lean + l6 * x38;
-    let x428 = x36 * x427;
-    let x429 = x113 + x428;
-    let x430 = x37 * x427;
-    let x431 = x430 - x111;
-    let x432 = x4 * x429;
-    let x433 = x5 * x431;
-    let x434 = x432 + x433;
-    let x435 = x4 * x431;
-    let x436 = x5 * x429;
-    let x437 = x435 - x436;
-    let x438 = x78 + x106 + me * (x426 + x1 * x3 * x425)
-        + mg * (x0 * x434 + x1 * x3 * x437);
-    let x439 = x2 * x6 * x91;
-    let x440 = x3 * x5 * x7 * x91 - x439;
-    let x441 = me * (x1 * x440 - x0 * x4 * x7 * x91) + d3 * mf * (x1 * x46 - x65);
-    let x442 = x39 * x73;
-    let x443 = x39 * x69;
-    let x444 = x3 * x39 * x69;
-    let x445 = x74 - x444;
-    let x446 = x1 * x445 - x0 * x39 * x73;
-    let x447 = x1 * x423;
-    let x448 = x2 * x305;
-    let x449 = x2 * x303;
-    let x450 = x2 * x38 * x69;
-    let x451 = x450 - x77;
-    let x452 = x2 * ig11 * x72 + ig31 * x451;
-    let x453 = x2 * x39 * x69;
-    let x454 = x75 + x453;
-    let x455 = x2 * ig31 * x72 + ig33 * x451;
-    let x456 = x72 * x452;
-    let x457 = ig11 * x69 + ig31 * x38 * x73;
-    let x458 = ig33 * x38 * x73;
-    let x459 = x229 + x458;
-    let x460 = x2 * x247;
-    let x461 = u3 * (x2 * (-x45 - x313) - x57 - u4 * x2 * x247 - 2.0 * (u5 * x3 * x53))
-        + u5.powi(2i32) * x64;
-    let x462 = x3 * x247;
-    let x463 = 2.0 * (u5 * x56) + u3 * (-x24 - x462);
-    let x464 = u5.powi(2i32) * x247;
-    let x465 = u4.powi(2i32) * x58;
-    let x466 = u3 * x3 * x463;
-    let x467 = x464 + x465 - x466;
-    let x468 = u4 * u5 * x64;
-    let x469 = u3 * x2 * x463;
-    let x470 = x469 - 2.0 * x468;
-    let x471 = x3 * x467 - x2 * x470;
-    let x472 = u4.powi(2i32);
-    let x473 = -u3.powi(2i32) - x472;
-    let x474 = u7 * x5;
-    let x475 = -u4 - x474;
-    let x476 = u5 * x4 * x6;
-    let x477 = x7 * x475 + x476;
-    let x478 = x3 * x477;
-    let x479 = u7 + x128;
-    let x480 = x2 * x6 * x479;
-    let x481 = x478 + x480;
-    let x482 = l3 * x481;
-    let x483 = x29 + x79 + x80 + x387;
-    let x484 = rr - x32 - x84 + x85 + x407;
-    let x485 = u4 * x484;
-    let x486 = u4 * x7 * x91;
-    let x487 = u5 * x5 * x90;
-    let x488 = u5 * x4 * x421;
-    let x489 = x487 - x488;
-    let x490 = u7 * x91;
-    let x491 = 2.0 * x320 - x315;
-    let x492 = x2 * x383;
-    let x493 = u4 * x2 * x383;
-    let x494 = -x28 - x29;
-    let x495 = u5 * x3 * x494;
-    let x496 = d3 * x481;
-    let x497 = u7 * x16 * x91;
-    let x498 = u5.powi(2i32) * x421;
-    let x499 = u7.powi(2i32) * x6 * x91;
-    let x500 = u5 * x5 * x491;
-    let x501 = u3
-        * (u4 * x3 * x7 * x91 - l4 * (u5 * x3 * x5 - u4 * x2 * x4) - x482 - u3 * x483
-            - u4 * x2 * x484 - x3 * x489 + x493 + x495 - x496 - x497)
-        + x4 * (x498 - x499) + x500;
-    let x502 = u5 * x4 * x90;
-    let x503 = u5 * x5 * x421;
-    let x504 = u5 * x101;
-    let x505 = -x87 - x490;
-    let x506 = x4 * x7 * x505;
-    let x507 = u5 * (x84 - x85) - x88 + u3 * (x82 - x30 - x81 + x384) + x502 + x503
-        + x504 + x506;
-    let x508 = u7 * x6 * x91;
-    let x509 = u4 * (x485 + 2.0 * x508);
-    let x510 = x499 - x498;
-    let x511 = x5 * x510;
-    let x512 = u3 * x3 * x507;
-    let x513 = u5 * x4 * x491;
-    let x514 = x509 + x511 - x512 + x513;
-    let x515 = u5 * (-x79 - x80);
-    let x516 = u5 * x388;
-    let x517 = u4 * (x487 - x89 - x486 - x488 - x515 + x516 + x5 * x7 * x505);
-    let x518 = u3 * x2 * x507;
-    let x519 = u7.powi(2i32) * x7 * x91;
-    let x520 = x517 + x518 - x519;
-    let x521 = x3 * x514 - x2 * x520;
-    let x522 = u4 * x2 * x408;
-    let x523 = x94 - x316;
-    let x524 = 2.0 * x96 - x86;
-    let x525 = u7 * x16;
-    let x526 = d3 * (-x478 - x480 - x525);
-    let x527 = u3
-        * (u4 * d3 * x3 * x7 + x493 + x495 - u3 * x388 - x522 - x3 * x523 + x526);
-    let x528 = u5.powi(2i32) * x97;
-    let x529 = x4 * (x528 - x105);
-    let x530 = u5 * x5 * x524;
-    let x531 = x527 + x529 + x530;
-    let x532 = x43 - 2.0 * x44 + x318 + x504 + u3 * x385;
-    let x533 = u4 * (2.0 * x95 + u4 * x408);
-    let x534 = x105 - x528;
-    let x535 = x5 * x534;
-    let x536 = u3 * x3 * x532;
-    let x537 = u5 * x4 * x524;
-    let x538 = x533 + x535 - x536 + x537;
-    let x539 = -u4 - 2.0 * x474;
-    let x540 = u4 * (x94 - x316 + x516 + d3 * x7 * x539);
-    let x541 = u3 * x2 * x532;
-    let x542 = x540 - x102 + x541;
-    let x543 = x3 * x538 - x2 * x542;
-    let x544 = u4 * x2 * x245;
-    let x545 = u5 * x3 * x73;
-    let x546 = u5 * x38 * x72;
-    let x547 = x39 * x245;
-    let x548 = u9 * x39 * x245;
-    let x549 = x546 + x548;
-    let x550 = x77 - x450;
-    let x551 = u4 * x550;
-    let x552 = x3 * x549;
-    let x553 = u5 * x245;
-    let x554 = rr - x110 - x391 - x412;
-    let x555 = u4 * x554;
-    let x556 = u5 * x5 * x119;
-    let x557 = u5 * x4 * x120;
-    let x558 = x556 - x557;
-    let x559 = u5 * x120 - 2.0 * x117;
-    let x560 = -(2.0 * x116) - u5 * x119;
-    let x561 = u3
-        * (u9 * l6 * x445 - u4 * rr * x2 - u4 * x3 * l6 * x39 - d4_lean * (x544 + x545)
-            - l5 * (-(u4 * x2 * x72) - u5 * x3 * x245) - l6 * (x551 - x118 - x552)
-            - u3 * x398 - u4 * x2 * x554 - x3 * x558);
-    let x562 = u5 * x4 * x559;
-    let x563 = u5 * x5 * x560;
-    let x564 = u9.powi(2i32) * l6 * x38 * x73;
-    let x565 = x561 + x562 + x563 - x564;
-    let x566 = u5 * d4_lean * x69;
-    let x567 = u5 * x38 * x69;
-    let x568 = x39 * x72;
-    let x569 = u9 * x39 * x72;
-    let x570 = u5 * l5 * x72;
-    let x571 = x3 * d4_lean * x245;
-    let x572 = u5 * x4 * x119;
-    let x573 = u5 * x5 * x120;
-    let x574 = x566 + x570 + l6 * (x567 + x569) + u3 * (x108 - x24 - x394 - x571) + x572
-        + x573 - u9 * l6 * x39 * x73;
-    let x575 = u4 * (x555 - 2.0 * x115);
-    let x576 = u3 * x3 * x574;
-    let x577 = u5 * x4 * x560;
-    let x578 = u5 * x5 * x559;
-    let x579 = u9.powi(2i32) * l6 * x38 * x69;
-    let x580 = x575 - x576 + x577 - x578 - x579;
-    let x581 = d4_lean * x72;
-    let x582 = u5 * d4_lean * x72;
-    let x583 = u5 * l5 * x245;
-    let x584 = l6 * x549;
-    let x585 = u4 * x39;
-    let x586 = u9 * x39 * x69;
-    let x587 = u4 * (x556 - x557 - x582 - x583 - x584 + l6 * (x585 + x586));
-    let x588 = u3 * x2 * x574;
-    let x589 = x123 + x587 + x588;
-    let x590 = x3 * x580;
-    let x591 = x2 * x589;
-    let x592 = x590 - x591;
-    let x593 = u4 + x132 + x133;
-    let x594 = u3 * x2 * x593;
-    let x595 = x137 - x136;
-    let x596 = x3 * x595;
-    let x597 = x135 + x596;
-    let x598 = x3 * x5 * x593;
-    let x599 = u5 * x2;
-    let x600 = -x135 - x596 - x599;
-    let x601 = u3 * (x598 + x4 * x600);
-    let x602 = -(2.0 * u5) - x125;
-    let x603 = u4 * x5 * x602;
-    let x604 = x138 + x601 + x603;
-    let x605 = x3 * x4 * (-u4 - x132 - x133);
-    let x606 = u3 * (x605 + x5 * x600) - x139 + u4 * x4 * (2.0 * u5 + x125);
-    let x607 = ic31 * x604;
-    let x608 = ic33 * x606;
-    let x609 = ic11 * x604;
-    let x610 = ic31 * x606;
-    let x611 = x156 + x596;
-    let x612 = -x156 - x596 - x599;
-    let x613 = x129 * x155;
-    let x614 = id11
-        * (u3 * (x605 + x5 * x612) - x139 + u4 * x4 * (2.0 * u5 + u6 + x125) - x613);
-    let x615 = u3 * (x598 + x4 * x612);
-    let x616 = -(2.0 * u5) - u6 - x125;
-    let x617 = u4 * x5 * x616;
-    let x618 = id11 * (x138 + x615 + x617 + x130 * x155);
-    let x619 = u4 + x474;
-    let x620 = x2 * (x7 * x619 - x476);
-    let x621 = x3 * x6 * x479;
-    let x622 = x4 * x179;
-    let x623 = x167 + x622;
-    let x624 = x5 * (x178 - x177);
-    let x625 = x176 + x624;
-    let x626 = u5 * (2.0 * u7 + x126);
-    let x627 = x10 * x623;
-    let x628 = u7 * x4;
-    let x629 = -x176 - x624 - x628;
-    let x630 = x6 * (x626 - x276 - x277) - x180 + u3 * (x620 + x621 + x627)
-        + u4 * x7 * x629;
-    let x631 = -u4 - x167 - x622;
-    let x632 = x170 - x168 - x169 - x599;
-    let x633 = u5 + x173 + x174;
-    let x634 = u3 * (x3 * x4 * x631 + x5 * x632) - u5 * x179 + u4 * x4 * x633;
-    let x635 = ie11 * x630;
-    let x636 = ie31 * x634;
-    let x637 = x189 - x190 + x635 + x636;
-    let x638 = u5 * x4 * x7;
-    let x639 = x2 * (x6 * x619 + x638);
-    let x640 = -u7 - x128;
-    let x641 = x3 * x7 * x640;
-    let x642 = u5 * (-(2.0 * u7) - x126);
-    let x643 = x16 * x623;
-    let x644 = ie22
-        * (x181 + x7 * (x276 + x277 + x642) + u3 * (x639 + x641 + x643)
-            + u4 * x6 * x629);
-    let x645 = x191 - x192 + x644;
-    let x646 = ie31 * x630;
-    let x647 = ie33 * x634;
-    let x648 = x4 * x214;
-    let x649 = x167 + x648;
-    let x650 = x5 * (x213 - x177);
-    let x651 = x176 + x650;
-    let x652 = x10 * x649;
-    let x653 = -x176 - x628 - x650;
-    let x654 = if11
-        * (x6 * (x626 - x280 - x281) - u7 * x208 + u3 * (x620 + x621 + x652)
-            + u4 * x7 * x653 + x166 * x208);
-    let x655 = x654 - x217;
-    let x656 = x7 * (x280 + x281 + x642);
-    let x657 = x16 * x649;
-    let x658 = u3 * (x639 + x641 + x657);
-    let x659 = u4 * x6 * x653;
-    let x660 = x181 + x656 + x658 + x659;
-    let x661 = -u4 - x167 - x648;
-    let x662 = x170 - x168 - x209 - x599;
-    let x663 = u5 + x173 + x211;
-    let x664 = if11
-        * (u3 * (x3 * x4 * x661 + x5 * x662) - u5 * x214 + u4 * x4 * x663 - x164 * x208);
-    let x665 = u3 * x454;
-    let x666 = u4 * x39 * x73;
-    let x667 = x221 + x665 + x666;
-    let x668 = u3 * x451 - x222 + u4 * x38 * x73;
-    let x669 = x445 * x667 - x3 * x72 * x223 + x390 * x668;
-    let x670 = x69 * x223 + x39 * x73 * x667 + x38 * x73 * x668;
-    let x671 = x38 * x667 - x39 * x668;
-    let x672 = x39 * x667;
-    let x673 = x38 * x668;
-    let x674 = x37 * x223 + x36 * (x672 + x673);
-    let x675 = x36 * x223 + x37 * (-x672 - x673);
-    let x676 = x72 * x670;
-    let x677 = -x282 - x676;
-    let x678 = u5 * x2 * x245;
-    let x679 = x69 * x669;
-    let x680 = x72 * x671;
-    let x681 = x36 * x674;
-    let x682 = x37 * x675;
-    let x683 = u3 * (x3 * x677 + x678 - x679) + u4 * (u5 * x72 + x680)
-        + u5 * (x681 - x682);
-    let x684 = u4 * x390;
-    let x685 = x2 * x549;
-    let x686 = x39 * x69 * x667;
-    let x687 = x38 * x69 * x668;
-    let x688 = x224 + x686 + x687;
-    let x689 = x390 * x670;
-    let x690 = x38 * x73 * x669;
-    let x691 = x39 * x688;
-    let x692 = x38 * x69 * x671;
-    let x693 = x37 * x674;
-    let x694 = x36 * x675;
-    let x695 = -u9 - x693 - x694;
-    let x696 = u3 * (x684 - x226 + x685 + x689 - x690) + u4 * (x567 + x569 + x691 + x692)
-        + u5 * x38 * x695 + u9 * x667;
-    let x697 = ig33 * x668;
-    let x698 = x228 + x697;
-    let x699 = ig11 * x683 + ig31 * x696 + x667 * x698 - ig22 * x667 * x668;
-    let x700 = u5 * x39 * x72;
-    let x701 = u9 * x38 * x69;
-    let x702 = x700 + x701;
-    let x703 = x2 * x702;
-    let x704 = u9 * x38 * x73;
-    let x705 = x445 * x670;
-    let x706 = x39 * x73 * x669;
-    let x707 = x39 * x69 * x671;
-    let x708 = x38 * x688;
-    let x709 = u9 * x668;
-    let x710 = ig31 * x668;
-    let x711 = x227 + x710;
-    let x712 = ig22
-        * (u3 * (u4 * x445 - x225 + x703 + x705 - x706)
-            + u4 * (u5 * x39 * x69 + x704 + x707 - x708) + u5 * x39 * x695 - x709);
-    let x713 = x668 * x711;
-    let x714 = x223 * x698;
-    let x715 = x712 + x713 - x714;
-    let x716 = ig31 * x683;
-    let x717 = ig33 * x696;
-    let x718 = ig22 * x223 * x667;
-    let x719 = x667 * x711;
-    let x720 = x716 + x717 + x718 - x719;
-    let x721 = x233 - rr - x234;
-    let x722 = x72 * x699;
-    let x723 = x3 * x403;
-    let x724 = x2 * x7 * x91;
-    let x725 = x3 * x408;
-    let x726 = x3 * x413;
-    let x727 = rr + x31 - x32;
-    let x728 = x19 * ir0.powi(3i32);
-    let x729 = x19 * ir0;
-    let x730 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x731 = x3 * ir0;
-    let x732 = x6 * x20 * ir0;
-    let x733 = x3 * (x6 * x475 - x638);
-    let x734 = x2 * x7 * x640;
-    let x735 = x733 + x734;
-    let x736 = rr * md * x1 * x3 + mc * (-(x0 * x53) - x1 * x3 * x375)
-        + me * (-(x1 * x379) - x0 * x382) + mf * (-(x1 * x385) - x0 * x388)
-        + mg * (-(x1 * x395) - x0 * x398);
-    let x737 = x0 * x2 * x418 + me * x0 * x406 + mf * x0 * x410 + x0 * mg * x415;
-    let x738 = x241 + x242 + me * (x0 * x3 * x425 - x447)
-        + mg * (x0 * x3 * x437 - x1 * x434);
-    let x739 = me * (x1 * x4 * x7 * x91 + x0 * x440) + d3 * mf * (x66 + x0 * x46);
-    let x740 = x1 * x39 * x73 + x0 * x445;
-    let x741 = lam_3 + lam_5;
-    let x742 = x3 * (x45 + x313) - u4 * x3 * x56 - 2.0 * (u5 * x2 * x53);
-    let x743 = -x25 - x460;
-    let x744 = u3.powi(2i32) * x3 * x743;
-    let x745 = -x469 - x744;
-    let x746 = u3.powi(2i32) * x2 * x743;
-    let x747 = x746 - x466;
-    let x748 = x2 * x477;
-    let x749 = x3 * x6 * x640;
-    let x750 = x748 + x749;
-    let x751 = u4 * x3 * x727;
-    let x752 = u5 * x2 * x494;
-    let x753 = u4 * x3 * x484 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) - l3 * x750
-        + u4 * x2 * x7 * x91 - x2 * x489 + x751 + x752 - d3 * x750 - u7 * x20 * x91;
-    let x754 = x83 - x243 - x244 + x492;
-    let x755 = u3.powi(2i32) * x3 * x754;
-    let x756 = -x518 - x755;
-    let x757 = u3.powi(2i32) * x2 * x754;
-    let x758 = x757 - x512;
-    let x759 = u4 * d3 * x2 * x7 + x751 + x752 + u4 * x3 * x408 - x2 * x523
-        + d3 * (-(u7 * x20) - x748 - x749);
-    let x760 = x492 - x244;
-    let x761 = u3.powi(2i32) * x3 * x760;
-    let x762 = -x541 - x761;
-    let x763 = u3.powi(2i32) * x2 * x760;
-    let x764 = x763 - x536;
-    let x765 = u5 * x2 * x73;
-    let x766 = x76 + x389;
-    let x767 = -x75 - x453;
-    let x768 = u4 * rr * x3 - u4 * x2 * l6 * x39 - d4_lean * (u4 * x3 * x69 + x765)
-        - l5 * (u4 * x3 * x72 - x678) - l6 * (x226 - x685 + u4 * x766) + u4 * x3 * x554
-        - x2 * x558 + u9 * l6 * x767;
-    let x769 = x2 * d4_lean * x245;
-    let x770 = l6 * x550;
-    let x771 = x109 - x25 - x769 - x770;
-    let x772 = u3.powi(2i32) * x3 * x771;
-    let x773 = -x588 - x772;
-    let x774 = u3.powi(2i32) * x2 * x771;
-    let x775 = x774 - x576;
-    let x776 = x2 * x377 - x243 - x244;
-    let x777 = x2 * x392 - x770;
-    let x778 = mc * x2 * x375 - rr * md * x2 + me * x776 + mf * x760 + mg * x777;
-    let x779 = x1 * x3 * (x416 + x417) + me * x1 * (x723 + x724) + mf * x1 * (x98 + x725)
-        + x1 * mg * (x726 - x121);
-    let x780 = mc * x64;
-    let x781 = me * x425;
-    let x782 = mf * x104;
-    let x783 = mg * x437;
-    let x784 = x780 + x781 + x782 + x783;
-    let x785 = x2 * x5 * x7 * x91;
-    let x786 = x3 * x6 * x91;
-    let x787 = d3 * mf * x1 * x19;
-    let x788 = me * x1 * (x785 + x786) + x787;
-    let x789 = x464
-        + u3 * (u4 * x2 * x64 - u3 * x56 - u4 * x2 * x53 - 2.0 * (u5 * x3 * x56));
-    let x790 = u3 * x3 * x53;
-    let x791 = 2.0 * (u5 * x64) - x790;
-    let x792 = u5.powi(2i32) * x53 - u4.powi(2i32) * x64 - u3 * x3 * x791;
-    let x793 = u3 * x2 * x791 - 2.0 * (u4 * u5 * x247);
-    let x794 = x3 * x792;
-    let x795 = x2 * x793;
-    let x796 = u4 * x2 * x4 * x6 + x3 * (-x349 - x350);
-    let x797 = u4 * x494;
-    let x798 = u5 * (x31 - x32);
-    let x799 = d3 * x796;
-    let x800 = x511 + x513
-        + u3
-            * (x2 * (x797 - u4 * x483) - l4 * (u4 * x2 * x5 + u5 * x3 * x4) - l3 * x796
-                - u3 * (x32 + x84 - x85 + x100) - x3 * (x502 + x503)
-                + x3 * (x798 + u7 * x4 * x7 * x91) - x799);
-    let x801 = x3 * (x79 + x80);
-    let x802 = x3 * x104;
-    let x803 = u5 * x104;
-    let x804 = x89 - x487 + x488 + x515 + u3 * (x802 - x801) + x803
-        + x5 * x7 * (x87 + x490);
-    let x805 = x4 * x510 - x500 + u4.powi(2i32) * x483 - u3 * x3 * x804;
-    let x806 = u4 * (x502 - x88 + x503 + x504 + x506 - u5 * (x85 - x84))
-        + u3 * x2 * x804;
-    let x807 = x3 * x805;
-    let x808 = x2 * x806;
-    let x809 = u3
-        * (x2 * (x797 - u4 * x388) - u3 * x101 - x799 - x3 * (x43 + x318)
-            + x3 * (x44 + x798));
-    let x810 = x535 + x537 + x809;
-    let x811 = 2.0 * (u7 * d3 * x5 * x7) - x94 + x316 + x803 + u3 * x3 * x104;
-    let x812 = x4 * x534;
-    let x813 = u4.powi(2i32) * x388;
-    let x814 = u3 * x3 * x811;
-    let x815 = x812 - x530 + x813 - x814;
-    let x816 = u4 * (x43 - 2.0 * x44 + x318 + x504) + u3 * x2 * x811;
-    let x817 = x3 * x815;
-    let x818 = x2 * x816;
-    let x819 = u9 * x39 * x73;
-    let x820 = u5 * x38 * x245 + x819;
-    let x821 = x110 + x391 + x412;
-    let x822 = l6 * x38 * x72;
-    let x823 = -x246 - x581 - x822;
-    let x824 = x577 - x578 - x579
-        + u3
-            * (-(d4_lean * (u4 * x2 * x73 + u5 * x3 * x69)) - l5 * (-x544 - x545)
-                - l6 * (-(u4 * x2 * x38 * x72) - x3 * x820) - u3 * x821
-                - x3 * (x572 + x573) - u4 * x2 * x823 - x3 * u9 * l6 * x39 * x72);
-    let x825 = x3 * d4_lean * x73;
-    let x826 = x3 * (-x246 - x822);
-    let x827 = x557 - x556 + x582 + x583 + x584 + u3 * (-x825 - x826)
-        - u9 * l6 * x39 * x69;
-    let x828 = u4.powi(2i32) * x823;
-    let x829 = u3 * x3 * x827;
-    let x830 = u9.powi(2i32) * l6 * x38 * x72;
-    let x831 = x828 - x562 - x563 - x829 - x830;
-    let x832 = u4
-        * (x572 + x573 - u5 * d4_lean * x245 - u5 * l5 * x73 - l6 * x820
-            + u9 * l6 * x39 * x72) + u3 * x2 * x827;
-    let x833 = x3 * x831;
-    let x834 = x2 * x832;
-    let x835 = x5 * x401;
-    let x836 = x424 + x835;
-    let x837 = x246 + x581 + x822;
-    let x838 = x241 + x242 + me * (x0 * x3 * x836 - x447)
-        + mg * (x0 * x3 * x837 - x1 * x821);
-    let x839 = x396 - x246 - x822;
-    let x840 = me * x382;
-    let x841 = mf * x388;
-    let x842 = mg * x839;
-    let x843 = mc * x53;
-    let x844 = -x840 - x841 - x842 - x843;
-    let x845 = -x92 - x422;
-    let x846 = -x432 - x433;
-    let x847 = mc * (x0 * x64 + x1 * x3 * x247) + mf * (x0 * x104 + x1 * x3 * x248)
-        + me * (x0 * x425 + x1 * x3 * x845) + mg * (x0 * x437 + x1 * x3 * x846);
-    let x848 = d3 * mf * x7 * x60;
-    let x849 = me * x7 * (x1 * x3 * x4 * x91 + x0 * x5 * x91) + x848;
-    let x850 = -(x0 * x39 * x69) - x1 * x3 * x39 * x72;
-    let x851 = u5.powi(2i32) * x7 * x91;
-    let x852 = u3
-        * (u4 * x3 * x6 * x91 - u3 * x4 * x7 * x420 - u4 * x2 * x5 * x7 * x420
-            - d3 * x735 - l3 * x735 + u5 * x3 * x4 * x7 * x91 - u7 * x91 * x249)
-        + x4 * (x519 + x851) + 2.0 * (u5 * u7 * x5 * x6 * x91);
-    let x853 = x354 - x353;
-    let x854 = l3 * x853 - x319 + u3 * x251 + d3 * x853 + u5 * x5 * x7 * x91;
-    let x855 = x7 * (u7 * x420 - x490);
-    let x856 = u4 * (u4 * x5 * x7 * x420 + x855) + x5 * (-x519 - x851) - u3 * x3 * x854
-        + 2.0 * (u5 * u7 * x4 * x6 * x91);
-    let x857 = u7 * x5 * x6;
-    let x858 = u4
-        * (d3 * (-x638 - x857) - u4 * x6 * x91 - u7 * x5 * x6 * x91 - l3 * (x638 + x857)
-            - u5 * x4 * x7 * x91) - x499 + u3 * x2 * x854;
-    let x859 = x3 * x856;
-    let x860 = x2 * x858;
-    let x861 = u5 * x3;
-    let x862 = d3
-        * (u3 * (x4 * x7 * (u3 + x861) - x733 - x734 - u7 * x249)
-            + u5 * (x638 + 2.0 * x857) + u7.powi(2i32) * x4 * x7) - u3 * u4 * d3 * x20;
-    let x863 = 2.0 * x354 - x253 - 2.0 * x353;
-    let x864 = d3
-        * (x7 * (x5 * (-x472 - u5.powi(2i32) - u7.powi(2i32)) - 2.0 * (u4 * u7))
-            + 2.0 * (u5 * u7 * x4 * x6));
-    let x865 = u3 * d3 * x3 * x863;
-    let x866 = x864 - x865;
-    let x867 = d3 * (u4 * (x6 * x539 - 2.0 * x638) - u7.powi(2i32) * x6);
-    let x868 = u3 * d3 * x2 * x863;
-    let x869 = x867 + x868;
-    let x870 = x3 * x866;
-    let x871 = x2 * x869;
-    let x872 = me * (x0 * x251 - x1 * x4 * x7 * x420) + d3 * mf * (x66 - x0 * x16);
-    let x873 = x2 * x5 * x7 * x420;
-    let x874 = x787 + me * x1 * (x786 - x873);
-    let x875 = x848 + me * x7 * x60 * x91;
-    let x876 = x3 * x5 * x6 * x91;
-    let x877 = me * (x1 * (x724 + x876) - x0 * x4 * x6 * x91)
-        + d3 * mf * (x1 * x10 - x0 * x4 * x6);
-    let x878 = u5 * x39 * x73;
-    let x879 = u9 * x38 * x245;
-    let x880 = x878 + x879;
-    let x881 = x2 * x39 * x245;
-    let x882 = x75 - x881;
-    let x883 = -(2.0 * (u9 * x36 * x38)) - u5 * x37 * x39;
-    let x884 = u5 * x36 * x39 - 2.0 * (u9 * x37 * x38);
-    let x885 = u9 * x390;
-    let x886 = u3
-        * (l6 * (x3 * x880 - x252 - u4 * x882 - u3 * x39 * x72 + x885) - u4 * l6 * x882
-            - u5 * x3 * l6 * x39 * x72) + u5 * x4 * l6 * x883 + u5 * x5 * l6 * x884
-        - u9.powi(2i32) * l6 * x39 * x72;
-    let x887 = u5 * x39 * x245;
-    let x888 = u9 * x38 * x72;
-    let x889 = x3 * x39 * x245;
-    let x890 = -x74 - x889;
-    let x891 = u5 * l6 * x39 * x245 + l6 * (x887 - x704 + x888 - u3 * x890);
-    let x892 = l6 * (u4 * (2.0 * x368 - u4 * x39 * x245) - u9.powi(2i32) * x39 * x245)
-        - u3 * x3 * x891 + u5 * x4 * l6 * x884 - u5 * x5 * l6 * x883;
-    let x893 = u4 * x38;
-    let x894 = u9.powi(2i32) * l6 * x38
-        + u4 * (l6 * (x701 - x878 - x879 + x893) - u5 * l6 * x39 * x73) + u3 * x2 * x891;
-    let x895 = x3 * x892;
-    let x896 = x2 * x894;
-    let x897 = -(x0 * x890) - x1 * x39 * x72;
-    let x898 = x881 - x75;
-    let x899 = x0 * l6 * x39 * x245 + x1 * x3 * l6 * x39 * x73;
-    let x900 = x1 * x390 - x0 * x38 * x73;
-    let x901 = x0 * x3 * x418 + me * x0 * (-x723 - x724) + mf * x0 * (-x98 - x725)
-        + x0 * mg * (x121 - x726);
-    let x902 = -x780 - x781 - x782 - x783;
-    let x903 = d3 * mf * x0 * x20;
-    let x904 = me * x0 * (-x785 - x786) + x903;
-    let x905 = x78 + x106 + me * (x426 + x1 * x3 * x836)
-        + mg * (x1 * x3 * x837 + x0 * x821);
-    let x906 = x840 + x841 + x842 + x843;
-    let x907 = mc * (x1 * x64 - x0 * x3 * x247) + mf * (x1 * x104 - x0 * x3 * x248)
-        + me * (x1 * x425 - x0 * x3 * x845) + mg * (x1 * x437 - x0 * x3 * x846);
-    let x908 = d3 * mf * x7 * x63;
-    let x909 = me * x7 * (x1 * x5 * x91 - x0 * x3 * x4 * x91) + x908;
-    let x910 = x0 * x3 * x39 * x72 - x1 * x39 * x69;
-    let x911 = me * (x1 * x251 + x0 * x4 * x7 * x420) + d3 * mf * (-x65 - x1 * x16);
-    let x912 = x903 + me * x0 * (x873 - x786);
-    let x913 = x908 + me * x7 * x63 * x91;
-    let x914 = me * (x0 * (-x724 - x876) - x1 * x4 * x6 * x91)
-        + d3 * mf * (x0 * x249 - x1 * x4 * x6);
-    let x915 = x0 * x39 * x72 - x1 * x890;
-    let x916 = x1 * l6 * x39 * x245 - x0 * x3 * l6 * x39 * x73;
-    let x917 = x0 * x766 - x1 * x38 * x73;
-    let x918 = x53 * x470;
-    let x919 = x382 * x520;
-    let x920 = x388 * x542;
-    let x921 = x302 - x152;
-    let x922 = x150 - x304;
-    let x923 = ic22 * x134;
-    let x924 = x4 * x141;
-    let x925 = x5 * x144;
-    let x926 = u3 * x3 * x130 * x921;
-    let x927 = u3 * x3 * x129 * x922;
-    let x928 = x2 * x595;
-    let x929 = u3 - x3 * x131 + x928;
-    let x930 = x2 * x5 * x134;
-    let x931 = x930 - x4 * x929;
-    let x932 = x2 * x4 * x134;
-    let x933 = -(x5 * x929) - x932;
-    let x934 = x2 * x129;
-    let x935 = x2 * x130;
-    let x936 = u3 * (ic22 * (x3 * x4 * x131 - x935) + x2 * x144);
-    let x937 = u3 * ic11 * x931;
-    let x938 = u3 * ic31 * x933;
-    let x939 = u3 * x3 * x131 * x922;
-    let x940 = u3 - x3 * x155 + x928;
-    let x941 = x3 * x5 * x155;
-    let x942 = x3 * x4 * x155;
-    let x943 = u3 * (id11 * (x935 - x942) + id22 * (x942 - x935));
-    let x944 = u3 * id11 * (x930 - x4 * x940);
-    let x945 = x6 * x10;
-    let x946 = x7 * x16;
-    let x947 = x945 - x26 - x946;
-    let x948 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x16.powi(2i32));
-    let x949 = x5 * (x946 - x945) - x3 * x4.powi(2i32);
-    let x950 = u3 * x4 * x10 * x947;
-    let x951 = u4 * (-(u3 * x7 * x949) - u3 * x5 * x6 * x365);
-    let x952 = u3
-        * (x478 + x480 - x525 + x4 * x6 * (x172 - x254 - x255 - x861 - x948) + x47 * x623
-            + x950) + x951;
-    let x953 = u3 * x3 * x4 * x947;
-    let x954 = u3 * u4 * x4 * x365;
-    let x955 = u3 * u5 * (x945 - x946);
-    let x956 = u3 * (x4 * (x2 * x631 - x953) + x5 * (x172 - x254 - x255 + x861 - x948))
-        + x954 - x955;
-    let x957 = x16 * x166;
-    let x958 = u3 * (ie22 * (x3 * x4 * x165 - x957) + x16 * x188);
-    let x959 = ie11 * x952;
-    let x960 = ie31 * x956;
-    let x961 = u3 * x165 * x262;
-    let x962 = u7 * x10;
-    let x963 = u3 * x4 * x16 * x947;
-    let x964 = u4 * (u3 * x5 * x7 * x365 - u3 * x6 * x949);
-    let x965 = u3 * (-(x3 * x4 * x184) - x10 * x188);
-    let x966 = ie22
-        * (u3
-            * (x733 + x734 + x4 * x7 * (x254 - x172 + x255 + x861 + x948) + x962
-                + x20 * x623 + x963) + x964);
-    let x967 = u3 * x166 * x259;
-    let x968 = u3 * x164 * x262;
-    let x969 = ie22 * (x289 + x290);
-    let x970 = x16 * x184;
-    let x971 = ie31 * x952;
-    let x972 = ie33 * x956;
-    let x973 = u3 * x165 * x259;
-    let x974 = x3 * x4 * x208;
-    let x975 = u3 * (if11 * (x957 - x974) + if22 * (x974 - x957));
-    let x976 = if11
-        * (x951
-            + u3
-                * (x478 + x480 - x525 + x950
-                    + x4 * x6 * (x172 - x254 - x256 - x861 - x948) + x47 * x649));
-    let x977 = u3
-        * (x733 + x734 + x962 + x963 + x4 * x7 * (x254 - x172 + x256 + x861 + x948)
-            + x20 * x649);
-    let x978 = x964 + x977;
-    let x979 = x10 * x208;
-    let x980 = if11 * (-x289 - x979);
-    let x981 = if22 * (x289 + x979);
-    let x982 = if11
-        * (x954 - x955
-            + u3 * (x4 * (x2 * x661 - x953) + x5 * (x172 - x254 - x256 + x861 - x948)));
-    let x983 = u3 * (x445.powi(2i32) + x390.powi(2i32) + x3.powi(2i32) * x72.powi(2i32))
-        - x2 * x72 * x223 + x667 * x767 + x550 * x668;
-    let x984 = x39 * x73 * x445 - x3 * x69 * x72 + x38 * x73 * x390;
-    let x985 = x38 * x445 - x39 * x390;
-    let x986 = x39 * x445;
-    let x987 = x38 * x390;
-    let x988 = x36 * (x986 + x987) - x3 * x37 * x72;
-    let x989 = x37 * (-x986 - x987) - x3 * x36 * x72;
-    let x990 = u3 * (x2 * x677 + x3 * (-x553 - u3 * x72 * x984) - x69 * x983)
-        + u5 * (u3 * x36 * x988 - u3 * x37 * x989) + u3 * u4 * x72 * x985;
-    let x991 = x39 * x69 * x445 - x3 * x72.powi(2i32) + x38 * x69 * x390;
-    let x992 = u9 * x445;
-    let x993 = -(u3 * x37 * x988) - u3 * x36 * x989;
-    let x994 = u3
-        * (x551 - x118 - x552 + x992 + x550 * x670 + u3 * x390 * x984 - x38 * x73 * x983)
-        + u4 * (u3 * x39 * x991 + u3 * x38 * x69 * x985) + u5 * x38 * x993;
-    let x995 = ig33 * x390 - x3 * ig31 * x72;
-    let x996 = x445 * x668;
-    let x997 = x390 * x667;
-    let x998 = u3 * (ig22 * (-x996 - x997) + x445 * x698);
-    let x999 = ig11 * x990;
-    let x1000 = ig31 * x994;
-    let x1001 = u3 * x667 * x995;
-    let x1002 = x998 + x999 + x1000 + x1001;
-    let x1003 = ig31 * x390;
-    let x1004 = x1003 - x263;
-    let x1005 = u3 * (x390 * x711 + x3 * x72 * x698)
+    let x189 = ie22 * x15;
+    let x190 = ie31 * x11;
+    let x191 = ie33 * x2 * x4;
+    let x192 = x190 + x191;
+    let x193 = ie11 * x4 * x6;
+    let x194 = ie31 * x5;
+    let x195 = x193 + x194;
+    let x196 = ie31 * x4 * x6;
+    let x197 = ie33 * x5;
+    let x198 = x196 + x197;
+    let x199 = u8 + x148 - x150 + x152;
+    let x200 = x14 * x199;
+    let x201 = x157 - x159 + x200;
+    let x202 = x15 * x199;
+    let x203 = x6 * x199;
+    let x204 = x164 + x203;
+    let x205 = x7 * x199;
+    let x206 = x168 - x205;
+    let x207 = if22 * x199;
+    let x208 = if22 * x155 * x199;
+    let x209 = if22 * x153 * x199;
+    let x210 = if11 * x11;
+    let x211 = if22 * x15;
+    let x212 = u4 * x59;
+    let x213 = u5 * x34;
+    let x214 = u5 * x35;
+    let x215 = u9 + u3 * x2 * x62 + x212;
+    let x216 = x59 * x215;
+    let x217 = x62 * x215;
+    let x218 = x3 * u9 * x34;
+    let x219 = ig11 * x215;
+    let x220 = ig31 * x215;
+    let x221 = ig31 * x59;
+    let x222 = x4 * d4_lateral + x5 * d5;
+    let x223 = x4 * d5;
+    let x224 = x5 * d4_lateral;
+    let x225 = rr - x223 + x224;
+    let x226 = x0 * x94;
+    let x227 = l3 * x14;
+    let x228 = x43 + x227;
+    let x229 = x2 * u9 * x35;
+    let x230 = x1 * x94;
+    let x231 = u3 * x14;
+    let x232 = ie11 * x10;
+    let x233 = ie31 * x3 * x4;
+    let x234 = x232 - x233;
+    let x235 = ie31 * x10;
+    let x236 = ie33 * x3 * x4;
+    let x237 = x235 - x236;
+    let x238 = x3 * ig11 * x62;
+    let x239 = ic33 * x118;
+    let x240 = x130 + x239;
+    let x241 = x120 * x240;
+    let x242 = ic11 * x119;
+    let x243 = x134 + x242;
+    let x244 = x118 * x132;
+    let x245 = x119 * x243;
+    let x246 = x119 * x135;
+    let x247 = x118 * x240;
+    let x248 = u4 * x3 * x4 * x6;
+    let x249 = u4 * x3 * x4 * x7;
+    let x250 = x118 * x175;
+    let x251 = u4 * x62;
+    let x252 = u3 * x2 * x59 - x251;
+    let x253 = x62 * x252;
+    let x254 = x14 * x153;
+    let x255 = x10 * x154;
+    let x256 = ie31 * x154.powi(2i32);
+    let x257 = ie22 * x153 * x155;
+    let x258 = ie11 * x154 * x155;
+    let x259 = ie31 * x153 * x154;
+    let x260 = ie11 * x154.powi(2i32);
+    let x261 = x153 * x175;
+    let x262 = x10 * x199;
+    let x263 = x254 + x262;
+    let x264 = x255 - x262;
+    let x265 = if22 * x153 * x155;
+    let x266 = x164 - x203;
+    let x267 = x1 * x2 * fcl * x225;
+    let x268 = x0 * x2 * fcl * x222;
+    let x269 = ic11 * x5;
+    let x270 = x142 - x269;
+    let x271 = ic33 * x4;
+    let x272 = x140 - x271;
+    let x273 = ie11 * x5 * x6;
+    let x274 = ie31 * x4;
+    let x275 = ie31 * x5 * x6;
+    let x276 = ig11 * x62;
+    let x277 = ig31 * x62;
+    let x278 = 2.0 * (u4 * x46) + 2.0 * (u3 * x2 * x49);
+    let x279 = u5 * x79;
+    let x280 = u5 * x5 * x88;
+    let x281 = 2.0 * x76 - 2.0 * x87;
+    let x282 = u5 * x4 * x88;
+    let x283 = u7 * x4 * x6 * x80;
+    let x284 = u7 * x7 * x80;
+    let x285 = x3 * x5 * x123;
+    let x286 = x3 * x4 * x123;
+    let x287 = x3 * x135;
+    let x288 = u7 * x15;
+    let x289 = x7 * x11;
+    let x290 = x6 * x15;
+    let x291 = x6 * x11;
+    let x292 = x7 * x15;
+    let x293 = x291 - x292;
+    let x294 = u5 * x293;
+    let x295 = x15 * x179;
+    let x296 = x154 * x192;
+    let x297 = u7 * x11;
+    let x298 = x2 * x4 * x175;
+    let x299 = x155 * x188;
+    let x300 = x11 * x179;
+    let x301 = x153 * x192;
+    let x302 = x15 * x175;
+    let x303 = x154 * x188;
+    let x304 = x120 * x144;
+    let x305 = ic22 * x5 * x120;
+    let x306 = x125 + x126 - 2.0 * (u3 * x2);
+    let x307 = ic22 * x306;
+    let x308 = x5 * x132;
+    let x309 = x119 * x141;
+    let x310 = x118 * x144;
+    let x311 = x4 * x135;
+    let x312 = id22 * x5 * x145;
+    let x313 = x154 * x198;
+    let x314 = x4 * x7 * x179;
+    let x315 = u7 * x4 * x6;
+    let x316 = u5 * x5 * x7;
+    let x317 = x5 * x175;
+    let x318 = x155 * x195;
+    let x319 = x4 * x6 * x179;
+    let x320 = x153 * x198;
+    let x321 = x154 * x195;
+    let x322 = ic22 * x119;
+    let x323 = id22 * x119;
+    let x324 = x7 * x10;
+    let x325 = x6 * x14;
+    let x326 = x324 + x325;
+    let x327 = x6.powi(2i32);
+    let x328 = if22 * x6 * x155;
+    let x329 = u9 * x35;
+    let x330 = ie33 * x154;
+    let x331 = ie33 * x153;
+    let x332 = if11 * x199;
+    let x333 = if22 * x153;
+    let x334 = u4 * x35 * x62;
+    let x335 = u4 * x34 * x62;
+    let x336 = id22 * x2 * x123;
+    let x337 = id22 * x306;
+    let x338 = rr + x27;
+    let x339 = rr + x27 - x81;
+    let x340 = x3 * x339;
+    let x341 = x25 + x70 + x340;
+    let x342 = d1 + x6 * x80;
+    let x343 = x4 * x342;
+    let x344 = x82 + x343;
+    let x345 = x1 * x344;
+    let x346 = rr + x27 - x28;
+    let x347 = x3 * x346;
+    let x348 = x25 + x347;
+    let x349 = x3 * x34 * x59;
+    let x350 = x64 + x349;
+    let x351 = d4_lean * x59;
+    let x352 = rr - x100 - x351;
+    let x353 = x3 * x352;
+    let x354 = l6 * x350;
+    let x355 = x353 - x354;
+    let x356 = l6 * x34 * x62;
+    let x357 = d4_lean * x62;
+    let x358 = x97 - x356 - x357;
+    let x359 = rr * md * x0 * x3 + mc * (x55 + x0 * x3 * x51) + me * (x0 * x341 + x345)
+        + mf * (x230 + x0 * x348) + mg * (x0 * x355 + x1 * x358);
+    let x360 = x5 * x342;
+    let x361 = rr - x81 + x360;
+    let x362 = x3 * x7 * x80;
+    let x363 = x2 * x361;
+    let x364 = x362 - x363;
+    let x365 = rr - x28 + x90;
+    let x366 = x2 * x365;
+    let x367 = x89 - x366;
+    let x368 = l6 * x34 * x59;
+    let x369 = rr - x100 - x351 - x368;
+    let x370 = x2 * x369;
+    let x371 = x111 + x370;
+    let x372 = mc * x51 + rr * md;
+    let x373 = me * x1 * x364 + mf * x1 * x367 - x1 * mg * x371 - x1 * x2 * x372;
+    let x374 = x81 - x360;
+    let x375 = d4_lean + l6 * x34;
+    let x376 = x32 * x375;
+    let x377 = x103 + x376;
+    let x378 = x33 * x375;
+    let x379 = x101 - x378;
+    let x380 = x4 * x377;
+    let x381 = x5 * x379;
+    let x382 = x380 - x381;
+    let x383 = x5 * x377;
+    let x384 = x4 * x379;
+    let x385 = x383 + x384;
+    let x386 = me * (x0 * x374 - x1 * x3 * x344);
+    let x387 = x65 + x95 + x386 + mg * (x0 * x382 - x1 * x3 * x385);
+    let x388 = x3 * x5 * x7 * x80 - x2 * x6 * x80;
+    let x389 = d3 * mf * (x0 * x4 * x7 + x1 * x14);
+    let x390 = me * (x83 - x1 * x388) + x389;
+    let x391 = x3 * x35 * x59;
+    let x392 = x63 - x391;
+    let x393 = x1 * x392 + x0 * x35 * x62;
+    let x394 = x0 * x344;
+    let x395 = rr * md * x1 * x3 - mc * (x56 - x1 * x3 * x51) - me * (x394 - x1 * x341)
+        - mf * (x226 - x1 * x348) - mg * (x0 * x358 - x1 * x355);
+    let x396 = x0 * x2 * x372 + x0 * mg * x371 - me * x0 * x364 - mf * x0 * x367;
+    let x397 = me * (x1 * x374 + x0 * x3 * x344);
+    let x398 = x66 + x96 + x397 + mg * (x1 * x382 + x0 * x3 * x385);
+    let x399 = d3 * mf * (x0 * x14 - x1 * x4 * x7);
+    let x400 = x399 - me * (x84 + x0 * x388);
+    let x401 = x1 * x35 * x62 - x0 * x392;
+    let x402 = x2 * x272;
+    let x403 = x2 * x270;
+    let x404 = x3 * x35 - x2 * x34 * x59;
+    let x405 = x2 * ig11 * x62 - ig31 * x404;
+    let x406 = x3 * x34 + x2 * x35 * x59;
+    let x407 = x2 * ig31 * x62 - ig33 * x404;
+    let x408 = x62 * x405;
+    let x409 = ie33 + if11;
+    let x410 = ig11 * x59 - ig31 * x34 * x62;
+    let x411 = ig33 * x34 * x62;
+    let x412 = x221 - x411;
+    let x413 = ie22 - if11 + if22;
+    let x414 = x5 * x94;
+    let x415 = x3 * x49;
+    let x416 = u3 * (x18 - x415) - 2.0 * (u5 * x49);
+    let x417 = u4.powi(2i32) * x51;
+    let x418 = u3 * x3 * x416;
+    let x419 = u5.powi(2i32) * x49;
+    let x420 = x417 + x418 - x419;
+    let x421 = u4 * rr + u4 * x51;
+    let x422 = u5.powi(2i32) * x46;
+    let x423 = u3 * (x50 + 2.0 * (u5 * x3 * x46) - u4 * x2 * x49 + x2 * x421) + x422;
+    let x424 = u4 * u5 * x46;
+    let x425 = u3 * x2 * x416;
+    let x426 = 2.0 * x424 - x425;
+    let x427 = x3 * x420 - x2 * x426;
+    let x428 = u4.powi(2i32);
+    let x429 = u3.powi(2i32) + x428;
+    let x430 = rr - x28 - x74 + x75 + x90;
+    let x431 = u4 * x430;
+    let x432 = u7 * x80;
+    let x433 = u5 * (x74 - x75);
+    let x434 = u5 * x4 * x79;
+    let x435 = u5 * x5 * x342;
+    let x436 = u7 * d3 + x432;
+    let x437 = x4 * x7 * x436;
+    let x438 = u5 * x91;
+    let x439 = x77 - x433 + u3 * (x25 + x70 - x71 + x347) - x434 + x435 + x437 - x438;
+    let x440 = x279 - 2.0 * x284;
+    let x441 = u7 * x6 * x80;
+    let x442 = u4 * (x431 + 2.0 * x441);
+    let x443 = u7.powi(2i32) * x6 * x80;
+    let x444 = u5.powi(2i32) * x342 + x443;
+    let x445 = x5 * x444;
+    let x446 = u3 * x3 * x439;
+    let x447 = u5 * x4 * x440;
+    let x448 = x442 + x445 + x446 - x447;
+    let x449 = u7 * x5;
+    let x450 = u4 + x449;
+    let x451 = u5 * x4 * x6 - x7 * x450;
+    let x452 = x3 * x451;
+    let x453 = u7 + x117;
+    let x454 = x2 * x6 * x453;
+    let x455 = x452 + x454;
+    let x456 = l3 * x455;
+    let x457 = x23 + x67 + x68 + x93;
+    let x458 = u4 * x7 * x80;
+    let x459 = u5 * x5 * x79;
+    let x460 = u5 * x4 * x342;
+    let x461 = x459 + x460;
+    let x462 = x2 * x346;
+    let x463 = u4 * x2 * x346;
+    let x464 = u5 * x3 * x24;
+    let x465 = d3 * x455;
+    let x466 = u7 * x14 * x80;
+    let x467 = x4 * x444;
+    let x468 = u5 * x5 * x440;
+    let x469 = u3
+        * (x456 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * x457 + u4 * x2 * x430
+            - u4 * x3 * x7 * x80 + x3 * x461 + x463 + x464 + x465 + x466) + x467 + x468;
+    let x470 = u5 * x69;
+    let x471 = u5 * x94;
+    let x472 = x5 * x7 * x436;
+    let x473 = u3 * x2 * x439;
+    let x474 = u7.powi(2i32) * x7 * x80;
+    let x475 = u4 * (x78 + x458 - x459 - x460 - x470 - x471 + x472);
+    let x476 = x473 + x474 + x475;
+    let x477 = x3 * x448 + x2 * x476;
+    let x478 = x38 - 2.0 * x39 - x280 + x438 - u3 * x348;
+    let x479 = x76 - 2.0 * x87;
+    let x480 = u4 * (2.0 * x86 + u4 * x365);
+    let x481 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x88;
+    let x482 = x5 * x481;
+    let x483 = u3 * x3 * x478;
+    let x484 = u5 * x4 * x479;
+    let x485 = x480 + x482 - x483 - x484;
+    let x486 = u4 * x2 * x365;
+    let x487 = x85 + x282;
+    let x488 = u7 * x14;
+    let x489 = d3 * (x452 + x454 + x488);
+    let x490 = x4 * x481;
+    let x491 = u5 * x5 * x479;
+    let x492 = u3
+        * (u4 * d3 * x3 * x7 - x463 - x464 - u3 * x94 - x486 - x3 * x487 - x489);
+    let x493 = x490 + x491 - x492;
+    let x494 = u4 + 2.0 * x449;
+    let x495 = u4 * (x85 + x282 + x471 - d3 * x7 * x494);
+    let x496 = u3 * x2 * x478;
+    let x497 = x92 - x495 - x496;
+    let x498 = x3 * x485 + x2 * x497;
+    let x499 = u5 * d4_lean * x62;
+    let x500 = u5 * x59;
+    let x501 = u5 * x34 * x62;
+    let x502 = u9 * x35 * x59;
+    let x503 = x501 - x502;
+    let x504 = u5 * l5 * x59;
+    let x505 = l6 * x503;
+    let x506 = u5 * x4 * x110;
+    let x507 = u5 * x5 * x109;
+    let x508 = x506 - x507;
+    let x509 = u5 * d4_lean * x59;
+    let x510 = u5 * x34 * x59;
+    let x511 = u9 * x35 * x62;
+    let x512 = x510 + x511;
+    let x513 = l6 * x512;
+    let x514 = u5 * l5 * x62;
+    let x515 = x3 * d4_lean * x59;
+    let x516 = u5 * x4 * x109;
+    let x517 = u5 * x5 * x110;
+    let x518 = u9 * l6 * x35 * x62;
+    let x519 = x509 + x513 + x514 - u3 * (x18 - x98 - x354 - x515) + x516 + x517 + x518;
+    let x520 = u4 * x35;
+    let x521 = u4 * (x499 - x504 + x505 + x506 - x507 - l6 * (x502 + x520));
+    let x522 = u3 * x2 * x519;
+    let x523 = x112 - x521 + x522;
+    let x524 = u4 * x2 * x59 + u5 * x3 * x62;
+    let x525 = x3 * x503;
+    let x526 = u4 * x404;
+    let x527 = u4 * x2 * x62 - u5 * x3 * x59;
+    let x528 = u4 * x369;
+    let x529 = 2.0 * x107 - u5 * x110;
+    let x530 = 2.0 * x106 + u5 * x109;
+    let x531 = u3
+        * (u4 * rr * x2 + u4 * x3 * l6 * x35 - d4_lean * x524 - l5 * x527
+            - l6 * (x108 + x525 - x526) + u3 * x358 + u4 * x2 * x369 - x3 * x508
+            - u9 * l6 * x392);
+    let x532 = u5 * x4 * x529;
+    let x533 = u5 * x5 * x530;
+    let x534 = u9.powi(2i32) * l6 * x34 * x62;
+    let x535 = x531 + x532 + x533 - x534;
+    let x536 = u4 * (2.0 * x105 - x528);
+    let x537 = u3 * x3 * x519;
+    let x538 = u5 * x5 * x529;
+    let x539 = u5 * x4 * x530;
+    let x540 = u9.powi(2i32) * l6 * x34 * x59;
+    let x541 = x536 + x537 - x538 + x539 + x540;
+    let x542 = x3 * x541 + x2 * x523;
+    let x543 = x3 * x127;
+    let x544 = x124 - x543;
+    let x545 = u4 + x121 - x122;
+    let x546 = u5 * x2;
+    let x547 = x124 - x543 + x546;
+    let x548 = x3 * x5 * x545;
+    let x549 = 2.0 * u5 + x114;
+    let x550 = x128 - u3 * (x4 * x547 - x548) - u4 * x5 * x549;
+    let x551 = x3 * x4 * x545;
+    let x552 = x129 - u3 * (x551 + x5 * x547) + u4 * x4 * x549;
+    let x553 = ic11 * x550;
+    let x554 = ic31 * x552;
+    let x555 = u3 * x2 * x545;
+    let x556 = ic31 * x550;
+    let x557 = ic33 * x552;
+    let x558 = x146 - x543;
+    let x559 = x146 - x543 + x546;
+    let x560 = 2.0 * u5 + u6 + x114;
+    let x561 = x3 * x6 * x453;
+    let x562 = x2 * x451;
+    let x563 = x561 - x562;
+    let x564 = x4 * x170;
+    let x565 = x156 + x564;
+    let x566 = x5 * x170;
+    let x567 = x167 - x566;
+    let x568 = u5 * (2.0 * u7 + x115);
+    let x569 = u3 * x4 * x160 + u4 * x5 * x166 - x568;
+    let x570 = x10 * x565;
+    let x571 = u7 * x4;
+    let x572 = x167 - x566 + x571;
+    let x573 = x171 - u3 * (x561 - x562 + x570) + u4 * x7 * x572 + x6 * x569;
+    let x574 = u4 + x156 + x564;
+    let x575 = x157 + x158 - x159 + x546;
+    let x576 = u5 + x164 + x165;
+    let x577 = u5 * x170 + u3 * (x3 * x4 * x574 + x5 * x575) - u4 * x4 * x576;
+    let x578 = ie31 * x577;
+    let x579 = ie11 * x573;
+    let x580 = x180 - x181 - x578 - x579;
+    let x581 = u5 * x4 * x7;
+    let x582 = x6 * x450 + x581;
+    let x583 = x2 * x582;
+    let x584 = x3 * x7 * x453;
+    let x585 = x14 * x565;
+    let x586 = x172 + x7 * x569 + u3 * (x583 - x584 + x585) - u4 * x6 * x572;
+    let x587 = ie22 * x586;
+    let x588 = x182 - x183 + x587;
+    let x589 = ie33 * x577;
+    let x590 = ie31 * x573;
+    let x591 = x4 * x206;
+    let x592 = x156 + x591;
+    let x593 = x5 * x206;
+    let x594 = x167 - x593;
+    let x595 = u3 * x4 * x201 + u4 * x5 * x204 - x568;
+    let x596 = x10 * x592;
+    let x597 = x167 + x571 - x593;
+    let x598 = if11
+        * (u7 * x199 - u3 * (x561 - x562 + x596) + u4 * x7 * x597 + x6 * x595
+            - x155 * x199);
+    let x599 = x208 + x598;
+    let x600 = x7 * x595;
+    let x601 = x14 * x592;
+    let x602 = u3 * (x583 - x584 + x601);
+    let x603 = u4 * x6 * x597;
+    let x604 = x172 + x600 + x602 - x603;
+    let x605 = u4 + x156 + x591;
+    let x606 = x157 - x159 + x200 + x546;
+    let x607 = u5 + x164 + x203;
+    let x608 = if11
+        * (u5 * x206 + u3 * (x3 * x4 * x605 + x5 * x606) - u4 * x4 * x607 + x153 * x199);
+    let x609 = x2 * x503;
+    let x610 = u4 * x350;
+    let x611 = u3 * x406;
+    let x612 = x213 - x334 + x611;
+    let x613 = x214 + x335 + u3 * x404;
+    let x614 = x3 * x62 * x215 - x392 * x612 - x350 * x613;
+    let x615 = x34 * x62 * x613;
+    let x616 = x35 * x62 * x612;
+    let x617 = x216 + x615 - x616;
+    let x618 = x35 * x59 * x612;
+    let x619 = x34 * x59 * x613;
+    let x620 = x217 + x618 - x619;
+    let x621 = x34 * x612 + x35 * x613;
+    let x622 = x35 * x612;
+    let x623 = x34 * x613;
+    let x624 = x622 - x623;
+    let x625 = x33 * x215 + x32 * x624;
+    let x626 = x32 * x215 - x33 * x624;
+    let x627 = x34 * x62 * x614;
+    let x628 = x350 * x617;
+    let x629 = x34 * x59 * x621;
+    let x630 = x33 * x625;
+    let x631 = x32 * x626;
+    let x632 = u9 + x630 + x631;
+    let x633 = u4 * (x510 + x511 + x35 * x620 + x629) + u9 * x612 - u5 * x34 * x632
+        - u3 * (x218 - x609 + x610 + x627 + x628);
+    let x634 = x62 * x617;
+    let x635 = x251 + x634;
+    let x636 = u5 * x2 * x59;
+    let x637 = x59 * x614;
+    let x638 = x62 * x621;
+    let x639 = x32 * x625;
+    let x640 = x33 * x626;
+    let x641 = u3 * (x3 * x635 + x636 - x637) - u4 * (u5 * x62 + x638)
+        - u5 * (x639 - x640);
+    let x642 = x220 - ig33 * x613;
+    let x643 = ig31 * x633 - ig11 * x641 + x612 * x642 + ig22 * x612 * x613;
+    let x644 = u5 * x35 * x62;
+    let x645 = u9 * x34 * x59;
+    let x646 = x644 + x645;
+    let x647 = x2 * x646;
+    let x648 = u5 * x35 * x59;
+    let x649 = u9 * x34 * x62;
+    let x650 = x392 * x617;
+    let x651 = x35 * x62 * x614;
+    let x652 = x35 * x59 * x621;
+    let x653 = u4 * (x648 - x649 + x652 - x34 * x620) + u9 * x613 - u5 * x35 * x632
+        - u3 * (x3 * u9 * x35 - u4 * x392 - x647 - x650 + x651);
+    let x654 = ig31 * x613;
+    let x655 = x219 - x654;
+    let x656 = ig22 * x653;
+    let x657 = x215 * x642;
+    let x658 = x613 * x655;
+    let x659 = x656 - x657 - x658;
+    let x660 = ig33 * x633;
+    let x661 = ig31 * x641;
+    let x662 = ig22 * x215 * x612;
+    let x663 = x612 * x655;
+    let x664 = x660 - x661 + x662 - x663;
+    let x665 = x62 * x643;
+    let x666 = x2 * x7 * x80;
+    let x667 = x3 * x361 + x666;
+    let x668 = d3 * x2 * x7 + x3 * x365;
+    let x669 = x2 * l6 * x35 - x3 * x369;
+    let x670 = x15 * ir0;
+    let x671 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x670;
+    let x672 = x3 * ir0;
+    let x673 = x6 * x15 * ir0;
+    let x674 = x10 * x15 * ir0;
+    let x675 = x3 * x582;
+    let x676 = x2 * x7 * x453;
+    let x677 = x675 + x676;
+    let x678 = x2 * x49;
+    let x679 = x19 - x678;
+    let x680 = x2 * d4_lean * x59;
+    let x681 = l6 * x404;
+    let x682 = x19 - x99 - x680 + x681;
+    let x683 = x15.powi(2i32) * ir0;
+    let x684 = lam_3 + lam_5;
+    let x685 = lam_2 + lam_4;
+    let x686 = u3.powi(2i32) * x3 * x679;
+    let x687 = u4 * x3 * x49 + 2.0 * (u5 * x2 * x46) - x3 * x421;
+    let x688 = u3.powi(2i32) * x2 * x679;
+    let x689 = x418 - x688;
+    let x690 = x2 * (x417 - x419 + x688) + x3 * (2.0 * x424 + x686);
+    let x691 = x26 + x72 + x73 - x462;
+    let x692 = u3.powi(2i32) * x3 * x691;
+    let x693 = x473 - x692;
+    let x694 = u4 * x3 * x346;
+    let x695 = u5 * x2 * x24;
+    let x696 = l3 * x563 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) + u4 * x3 * x430
+        + u4 * x2 * x7 * x80 - x2 * x461 + x694 + d3 * x563 + u7 * x15 * x80 - x695;
+    let x697 = u3.powi(2i32) * x2 * x691;
+    let x698 = x446 + x697;
+    let x699 = x2 * (x442 + x445 - x447 - x697) - x3 * (x474 + x475 + x692);
+    let x700 = x26 - x462;
+    let x701 = u3.powi(2i32) * x3 * x700;
+    let x702 = x496 + x701;
+    let x703 = u4 * d3 * x2 * x7 + x694 - x695 + u4 * x3 * x365 - x2 * x487
+        + d3 * (x288 + x561 - x562);
+    let x704 = u3.powi(2i32) * x2 * x700;
+    let x705 = x483 - x704;
+    let x706 = x2 * (x480 + x482 - x484 - x704) - x3 * (x92 - x495 + x701);
+    let x707 = u3.powi(2i32) * x2 * x682;
+    let x708 = x537 + x707;
+    let x709 = u5 * x2 * x62;
+    let x710 = u4 * rr * x3 - u4 * x2 * l6 * x35 - d4_lean * (u4 * x3 * x59 - x709)
+        - l5 * (u4 * x3 * x62 + x636) - l6 * (x218 - x609 + x610) + u4 * x3 * x369
+        + x2 * x508 - u9 * l6 * x406;
+    let x711 = u3.powi(2i32) * x3 * x682;
+    let x712 = x522 - x711;
+    let x713 = x3 * (x112 - x521 + x711) - x2 * (x536 - x538 + x539 + x540 - x707);
+    let x714 = x1 * x3 * x372 + me * x1 * x667 + mf * x1 * x668 - x1 * mg * x669;
+    let x715 = mc * x46;
+    let x716 = me * x344;
+    let x717 = mf * x94;
+    let x718 = x715 + x716 + x717 + mg * x385;
+    let x719 = x2 * x5 * x7 * x80 + x3 * x6 * x80;
+    let x720 = me * x1 * x719 + d3 * mf * x1 * x15;
+    let x721 = x26 + x72 - x2 * x339;
+    let x722 = x681 + x2 * x352;
+    let x723 = rr * md * x2 + mc * x2 * x51 + mg * x722 - me * x721 - mf * x700;
+    let x724 = u3 * x3 * x46;
+    let x725 = 2.0 * (u5 * x46) + x724;
+    let x726 = u4.powi(2i32) * x46 + x422 + u3 * x3 * x725;
+    let x727 = x419 + u3 * (u3 * x49 + 2.0 * (u4 * x2 * x46) + 2.0 * (u5 * x3 * x49));
+    let x728 = 2.0 * (u4 * u5 * x49) - u3 * x2 * x725;
+    let x729 = x3 * x726 - x2 * x728;
+    let x730 = x3 * x69;
+    let x731 = x3 * x94;
+    let x732 = x78 - x459 - x460 - x470 - x471 + x472 - u3 * (x730 + x731);
+    let x733 = x467 + x468 + u4.powi(2i32) * x457 - u3 * x3 * x732;
+    let x734 = u5 * x5 * x6 + u7 * x4 * x7;
+    let x735 = u4 * x2 * x4 * x6 - x3 * x734;
+    let x736 = u4 * x24;
+    let x737 = u5 * (x27 - x28);
+    let x738 = d3 * x735;
+    let x739 = x445 - x447
+        - u3
+            * (l4 * (u4 * x2 * x5 + u5 * x3 * x4) + l3 * x735
+                + u3 * (x28 + x74 - x75 - x90) + x3 * (x434 - x435)
+                - x3 * (x737 + u7 * x4 * x7 * x80) + x738 + x2 * (u4 * x457 + x736));
+    let x740 = u4 * (x77 - x433 - x434 + x435 + x437 - x438) - u3 * x2 * x732;
+    let x741 = x2 * x740 + x3 * x733;
+    let x742 = u3 * x3 * x94;
+    let x743 = x85 - 2.0 * (u7 * d3 * x5 * x7) + x282 + x471 + x742;
+    let x744 = u4.powi(2i32) * x94;
+    let x745 = u3 * x3 * x743;
+    let x746 = x490 + x491 + x744 + x745;
+    let x747 = u3
+        * (u3 * x91 + x738 + x3 * (x38 - x280) - x3 * (x39 + x737)
+            + x2 * (u4 * x94 + x736));
+    let x748 = x482 - x484 - x747;
+    let x749 = u3 * x2 * x743 - u4 * (x38 - 2.0 * x39 - x280 + x438);
+    let x750 = x3 * x746 + x2 * x749;
+    let x751 = x3 * d4_lean * x62;
+    let x752 = x3 * (x97 - x356);
+    let x753 = x499 - x504 + x505 + x506 - x507 + u3 * (x751 - x752)
+        - u9 * l6 * x35 * x59;
+    let x754 = u4 * (x509 + x513 + x514 + x516 + x517 + x518) + u3 * x2 * x753;
+    let x755 = x100 + x351 + x368;
+    let x756 = u3
+        * (d4_lean * x527 - l5 * x524 - l6 * (x3 * x512 - u4 * x2 * x34 * x62)
+            - u3 * x755 - x3 * (x516 + x517) - u4 * x2 * x358
+            - x3 * u9 * l6 * x35 * x62);
+    let x757 = x538 - x539 - x540 + x756;
+    let x758 = u4.powi(2i32) * x358;
+    let x759 = u3 * x3 * x753;
+    let x760 = x532 + x533 - x534 + x758 - x759;
+    let x761 = x2 * x754 - x3 * x760;
+    let x762 = x715 + x716 + x717 + mg * x358;
+    let x763 = mc * (x56 + x1 * x3 * x49) + mf * (x226 + x1 * x3 * x91)
+        + me * (x394 + x1 * x3 * x374) + mg * (x1 * x3 * x382 + x0 * x385);
+    let x764 = d3 * mf * x7 * x53;
+    let x765 = me * x7 * (x1 * x3 * x4 * x80 + x0 * x5 * x80) + x764;
+    let x766 = x0 * x35 * x59 + x1 * x3 * x35 * x62;
+    let x767 = x66 + x96 + x397 + mg * (x1 * x755 + x0 * x3 * x358);
+    let x768 = x315 - x316;
+    let x769 = x283 + l3 * x768 + u3 * x228 - u5 * x5 * x7 * x80 + d3 * x768;
+    let x770 = x474 + u5.powi(2i32) * x7 * x80;
+    let x771 = u4 * (u4 * x5 * x7 * x80 + 2.0 * x284) + x5 * x770 - u3 * x3 * x769
+        - 2.0 * (u5 * u7 * x4 * x6 * x80);
+    let x772 = u3
+        * (u3 * x4 * x7 * x80 + u4 * x2 * x5 * x7 * x80 + u4 * x3 * x6 * x80 + d3 * x677
+            + l3 * x677 + u5 * x3 * x4 * x7 * x80 + u7 * x10 * x80) + x4 * x770
+        + 2.0 * (u5 * u7 * x5 * x6 * x80);
+    let x773 = u7 * x5 * x6;
+    let x774 = x581 + x773;
+    let x775 = x443
+        + u4
+            * (u4 * x6 * x80 + u7 * x5 * x6 * x80 + l3 * x774 + d3 * x774
+                + u5 * x4 * x7 * x80) + u3 * x2 * x769;
+    let x776 = x3 * x771 - x2 * x775;
+    let x777 = x231 + 2.0 * x315 - 2.0 * x316;
+    let x778 = d3
+        * (x7 * (x5 * (x428 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+            - 2.0 * (u5 * u7 * x4 * x6));
+    let x779 = u3 * d3 * x3 * x777;
+    let x780 = x778 - x779;
+    let x781 = u5 * x3;
+    let x782 = u7 * x10;
+    let x783 = d3
+        * (u3 * (x675 + x676 + x4 * x7 * (u3 + x781) + x782) + u5 * (x581 + 2.0 * x773)
+            + u7.powi(2i32) * x4 * x7) + u3 * u4 * d3 * x15;
+    let x784 = d3 * (u4 * (2.0 * x581 + x6 * x494) + u7.powi(2i32) * x6);
+    let x785 = u3 * d3 * x2 * x777;
+    let x786 = x784 + x785;
+    let x787 = x3 * x780 - x2 * x786;
+    let x788 = x764 + me * x7 * x53 * x80;
+    let x789 = x666 + x3 * x5 * x6 * x80;
+    let x790 = me * (x0 * x4 * x6 * x80 - x1 * x789)
+        + d3 * mf * (x0 * x4 * x6 - x1 * x10);
+    let x791 = x399 - me * (x84 - x0 * x228);
+    let x792 = u3 * x392;
+    let x793 = u5 * l6 * x35 * x59 + l6 * (x648 - 2.0 * x649 - x792);
+    let x794 = u4 * x34;
+    let x795 = u9.powi(2i32) * l6 * x34
+        + u4 * (u5 * l6 * x35 * x62 + l6 * (x644 + 2.0 * x645 + x794)) - u3 * x2 * x793;
+    let x796 = u4 * x406;
+    let x797 = x3 * x646;
+    let x798 = 2.0 * (u9 * x32 * x34) + u5 * x33 * x35;
+    let x799 = 2.0 * (u9 * x33 * x34) - u5 * x32 * x35;
+    let x800 = u9 * x350;
+    let x801 = u3
+        * (u4 * l6 * x406 + u5 * x3 * l6 * x35 * x62
+            + l6 * (x229 + x796 + x797 + x800 + u3 * x35 * x62)) + u5 * x4 * l6 * x798
+        + u5 * x5 * l6 * x799 + u9.powi(2i32) * l6 * x35 * x62;
+    let x802 = u4 * x35 * x59;
+    let x803 = l6 * (u4 * (2.0 * x329 + x802) + u9.powi(2i32) * x35 * x59)
+        + u3 * x3 * x793 + u5 * x5 * l6 * x798 - u5 * x4 * l6 * x799;
+    let x804 = x2 * x795 - x3 * x803;
+    let x805 = x0 * l6 * x35 * x59 + x1 * x3 * l6 * x35 * x62;
+    let x806 = x1 * x350 - x0 * x34 * x62;
+    let x807 = x0 * x3 * x372 + me * x0 * x667 + mf * x0 * x668 - x0 * mg * x669;
+    let x808 = me * x0 * x719 + d3 * mf * x0 * x15;
+    let x809 = x65 + x95 + x386 + mg * (x0 * x755 - x1 * x3 * x358);
+    let x810 = mc * (x55 - x0 * x3 * x49) + mf * (x230 - x0 * x3 * x91)
+        + me * (x345 - x0 * x3 * x374) - mg * (x0 * x3 * x382 - x1 * x385);
+    let x811 = d3 * mf * x7 * x54;
+    let x812 = me * x7 * (x1 * x5 * x80 - x0 * x3 * x4 * x80) + x811;
+    let x813 = x1 * x35 * x59 - x0 * x3 * x35 * x62;
+    let x814 = x389 + me * (x83 + x1 * x228);
+    let x815 = x811 + me * x7 * x54 * x80;
+    let x816 = me * (x1 * x4 * x6 * x80 + x0 * x789)
+        + d3 * mf * (x1 * x4 * x6 + x0 * x10);
+    let x817 = x1 * l6 * x35 * x59 - x0 * x3 * l6 * x35 * x62;
+    let x818 = x0 * x350 + x1 * x34 * x62;
+    let x819 = x46 * x426;
+    let x820 = x46 * (x425 + x686);
+    let x821 = x344 * x693;
+    let x822 = x344 * x476;
+    let x823 = x94 * x497;
+    let x824 = x94 * x702;
+    let x825 = x358 * x523;
+    let x826 = x2 * x127;
+    let x827 = u3 - x3 * x120 - x826;
+    let x828 = x2 * x5 * x123;
+    let x829 = x828 - x4 * x827;
+    let x830 = x2 * x4 * x123;
+    let x831 = x5 * x827 + x830;
+    let x832 = x2 * x119;
+    let x833 = u3 * (x2 * x135 - ic22 * (x832 - x3 * x4 * x120));
+    let x834 = u3 * ic11 * x829;
+    let x835 = u3 * ic31 * x831;
+    let x836 = u3 * x3 * x120 * x272;
+    let x837 = ic22 * x123;
+    let x838 = x4 * x132;
+    let x839 = x5 * x135;
+    let x840 = x837 + x838 + x839;
+    let x841 = u3 * x3 * x119 * x270;
+    let x842 = u3 * x3 * x118 * x272;
+    let x843 = x2 * x118;
+    let x844 = u3 - x3 * x145 - x826;
+    let x845 = x832 - x3 * x4 * x145;
+    let x846 = u3 * (id11 * x845 - id22 * x845);
+    let x847 = u3 * id11 * (x828 - x4 * x844);
+    let x848 = x843 - x3 * x5 * x145;
+    let x849 = x6 * x10;
+    let x850 = x7 * x14;
+    let x851 = x20 - x849 + x850;
+    let x852 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
+    let x853 = x849 - x850;
+    let x854 = x5 * x853 + x3 * x4.powi(2i32);
+    let x855 = x161 + x162 + x163 - x781 - x852;
+    let x856 = u3 * x4 * x10 * x851;
+    let x857 = u4 * (u3 * x7 * x854 - u3 * x5 * x6 * x326);
+    let x858 = u3 * (x452 + x454 - x488 + x4 * x6 * x855 - x11 * x565 - x856) + x857;
+    let x859 = u3 * x3 * x4 * x851;
+    let x860 = u3 * u4 * x4 * x326;
+    let x861 = u3 * u5 * x853;
+    let x862 = u3 * (x4 * (x2 * x574 - x859) - x5 * (x161 + x162 + x163 + x781 - x852))
+        - x860 + x861;
+    let x863 = x14 * x155;
+    let x864 = u3 * (x14 * x179 - ie22 * (x863 - x3 * x4 * x154));
+    let x865 = ie11 * x858;
+    let x866 = ie31 * x862;
+    let x867 = u3 * x154 * x237;
+    let x868 = u3 * x4 * x14 * x851;
+    let x869 = u4 * (u3 * x5 * x7 * x326 + u3 * x6 * x854);
+    let x870 = u3 * (x3 * x4 * x175 + x10 * x179);
+    let x871 = ie22
+        * (u3 * (x675 + x676 - x782 + x4 * x7 * x855 + x15 * x565 + x868) - x869);
+    let x872 = u3 * x155 * x234;
+    let x873 = u3 * x153 * x237;
+    let x874 = ie22 * (x254 + x255);
+    let x875 = x14 * x175;
+    let x876 = ie31 * x858;
+    let x877 = ie33 * x862;
+    let x878 = u3 * x154 * x234;
+    let x879 = x161 + x163 + x202 - x781 - x852;
+    let x880 = x863 - x3 * x4 * x199;
+    let x881 = u3 * (if11 * x880 - if22 * x880);
+    let x882 = if11
+        * (x857 + u3 * (x452 + x454 - x488 - x856 + x4 * x6 * x879 - x11 * x592));
+    let x883 = u3 * (x675 + x676 - x782 + x868 + x4 * x7 * x879 + x15 * x592);
+    let x884 = x869 - x883;
+    let x885 = if11 * x263;
+    let x886 = if22 * x263;
+    let x887 = if11
+        * (x860 - x861
+            + u3 * (x4 * (x859 - x2 * x605) + x5 * (x161 + x163 + x202 + x781 - x852)));
+    let x888 = x2 * x62 * x215 + x406 * x612 + x404 * x613
+        - u3 * (x392.powi(2i32) + x3.powi(2i32) * x62.powi(2i32) + x350.powi(2i32));
+    let x889 = x3 * x59 * x62 + x35 * x62 * x392 - x34 * x62 * x350;
+    let x890 = x3 * x62.powi(2i32) - x35 * x59 * x392 + x34 * x59 * x350;
+    let x891 = x34 * x392;
+    let x892 = x35 * x350;
+    let x893 = x891 + x892;
+    let x894 = x35 * x392 - x34 * x350;
+    let x895 = x3 * x33 * x62 - x32 * x894;
+    let x896 = x33 * x894 + x3 * x32 * x62;
+    let x897 = u9 * x392;
+    let x898 = u3 * x33 * x895 + u3 * x32 * x896;
+    let x899 = u3
+        * (x108 + x525 - x526 - x897 - u3 * x350 * x889 + x34 * x62 * x888 - x404 * x617)
+        + u4 * (u3 * x35 * x890 - u3 * x34 * x59 * x893) - u5 * x34 * x898;
+    let x900 = u3 * (x2 * x635 - x59 * x888 - x3 * (x500 + u3 * x62 * x889))
+        + u5 * (u3 * x32 * x895 - u3 * x33 * x896) - u3 * u4 * x62 * x893;
+    let x901 = x3 * ig31 * x62 + ig33 * x350;
+    let x902 = ig31 * x899;
+    let x903 = ig11 * x900;
+    let x904 = u3 * x612 * x901;
+    let x905 = u3 * (x392 * x642 + ig22 * (x350 * x612 + x392 * x613));
+    let x906 = x902 + x903 + x904 - x905;
+    let x907 = ig31 * x350;
+    let x908 = x238 + x907;
+    let x909 = u3 * (x350 * x655 - x3 * x62 * x642)
         + ig22
             * (u3
-                * (u4 * x767 - x252 - x885 - x3 * x702 + x670 * x767 + u3 * x445 * x984
-                    - x39 * x73 * x983) + u4 * (u3 * x39 * x69 * x985 - u3 * x38 * x991)
-                + u5 * x39 * x993) + u3 * x668 * x1004 - u3 * x223 * x995;
-    let x1006 = u3 * (ig22 * (x223 * x445 - x3 * x72 * x667) - x445 * x711) + ig31 * x990
-        + ig33 * x994 - u3 * x667 * x1004;
-    let x1007 = x260 - x261 + x3 * x922;
-    let x1008 = ie22 * x16;
-    let x1009 = if22 * x16;
-    let x1010 = x4
-        * (x3 * x921 + if11 * (x945 - x26) + x7 * (-x1008 - x1009) + x6 * x259)
-        - mc * x3 * x53 * x58 + x5 * x1007
-        + me * (-(x3 * x382 * x403) - x2 * x7 * x91 * x382)
-        + mf * (-(x3 * x388 * x408) - d3 * x2 * x7 * x388)
-        + mg * (x2 * l6 * x39 * x398 - x3 * x398 * x413) + x69 * x1004
-        + ig22 * x39 * x73 * x445 + x38 * x73 * x995;
-    let x1011 = x2 * (ic22 + id22) + x6 * (x1008 + x1009)
-        + x7 * (x257 - x258 + if11 * x10) + mc * (x2 * x56 * x375 - x2 * x53 * x64)
-        + me * (x423 * x776 - x2 * x382 * x425) + mf * (x101 * x760 - x2 * x104 * x388)
-        + mg * (x434 * x777 - x2 * x398 * x437) + ig22 * x38 * x445 - x39 * x995;
-    let x1012 = x3 * x6 * x388;
-    let x1013 = -ie33 - if11;
-    let x1014 = x260 + x3 * x4 * x1013
-        + me * (x7 * (-(x4 * x91 * x776) - x2 * x5 * x91 * x382) - x3 * x6 * x91 * x382)
-        + d3 * mf * (x7 * (-(x4 * x760) - x2 * x5 * x388) - x1012);
-    let x1015 = x1003 - x263
-        + l6 * mg * (x2 * x39 * x69 * x398 - x39 * x73 * x777 + x3 * x38 * x398);
-    let x1016 = x20.powi(2i32) * ir0;
-    let x1017 = x16 * x46 * ir0;
-    let x1018 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x1019 = x46 * ir0;
-    let x1020 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x1021 = -x1019 - x1020;
-    let x1022 = id22 * x134;
-    let x1023 = u4 * rr.powi(2i32) * md;
-    let x1024 = u3 * (ic22 * (x3 * x5 * x131 + x934) - x2 * x141) + u3 * ic31 * x931
-        + u3 * ic33 * x933 - u3 * x3 * x131 * x921
-        + u3 * (id11 * (-x934 - x941) + id22 * (x934 + x941))
-        + u3 * id11 * (-x932 - x5 * x940) + u3 * (x969 - x970) + x971 + x972 - x973
-        + u3 * (x980 + x981) + x982;
-    let x1025 = x3 * x4 * x593;
-    let x1026 = x139 + u3 * (x1025 + x5 * (x135 + x596 + x599)) + u4 * x4 * x602;
-    let x1027 = x601 - x273 + x603;
-    let x1028 = ic11 * x1026;
-    let x1029 = ic31 * x1027;
-    let x1030 = id11
-        * (x139 + x613 + u3 * (x1025 + x5 * (x156 + x596 + x599)) + u4 * x4 * x616);
-    let x1031 = x2 * (x349 + x350);
-    let x1032 = x6.powi(2i32) * x264;
-    let x1033 = x7.powi(2i32) * x130;
-    let x1034 = x4 * (u7 + x126 + x128 + x1032 - x1033);
-    let x1035 = x127 - x124 - x177 + x178;
-    let x1036 = x1034 + x5 * x1035;
-    let x1037 = x3 * (x167 + x4 * (x124 - x127 + x177 - x178));
-    let x1038 = x6 * x10 * x264;
-    let x1039 = x7 * x16 * x130;
-    let x1040 = x5 * (x1033 - u7 - x126 - x128 - x1032);
-    let x1041 = x6 * x7 * x264 + x6 * x7 * x130;
-    let x1042 = x3 * x623;
-    let x1043 = -u5 - x173 - x174;
-    let x1044 = u3 * x171;
-    let x1045 = u4 * x1041;
-    let x1046 = x474 - x4 * x1035 - x1040;
-    let x1047 = u7 * x7 * x130;
-    let x1048 = x6
-        * (x139 + x4 * (u3 * (x1042 - x1037 - x1038 - x1039) + u4 * x1043)
-            + x5 * (x1044 - x1045)) + u3 * (x275 + x1031 + x10 * x1036) + u4 * x7 * x1046
-        - x1047;
-    let x1049 = x4 * x1041;
-    let x1050 = u5 * (x1032 - x1033);
-    let x1051 = u3
-        * (x3 * (x5 * (u4 + x167 + x622) - x4 * x1036) + x4 * x632
-            - x5 * (x1037 + x1038 + x1039)) + u4 * (x5 * x1043 + x1049) - x1050;
-    let x1052 = ie33 * x129 + ie31 * x6 * x264;
-    let x1053 = x7 * x130 * x166;
-    let x1054 = ie22 * (-x1053 - x129 * x165);
-    let x1055 = ie11 * x1048;
-    let x1056 = ie31 * x1051;
-    let x1057 = x7 * x130 * x188;
-    let x1058 = x165 * x1052;
-    let x1059 = x2 * (x353 - x354);
-    let x1060 = u7 * x6 * x264;
-    let x1061 = ie31 * x129 + ie11 * x6 * x264;
-    let x1062 = ie22
-        * (x7
-            * (x4 * (u3 * (x1037 + x1038 + x1039 - x1042) + u4 * x633) - x139
-                + x5 * (x1045 - x1044)) + u3 * (x1059 - x278 + x16 * x1036)
-            + u4 * x6 * x1046 + x1060);
-    let x1063 = x166 * x1061;
-    let x1064 = x6 * x188 * x264;
-    let x1065 = x164 * x1052;
-    let x1066 = x7 * x130 * x164;
-    let x1067 = ie31 * x1048;
-    let x1068 = ie33 * x1051;
-    let x1069 = x165 * x1061;
-    let x1070 = x127 - x124 - x177 + x213;
-    let x1071 = x1034 + x5 * x1070;
-    let x1072 = x3 * (x167 + x4 * (x124 - x127 + x177 - x213));
-    let x1073 = x3 * x649;
-    let x1074 = -u5 - x173 - x211;
-    let x1075 = u3 * x210;
-    let x1076 = x474 - x1040 - x4 * x1070;
-    let x1077 = x129 * x208;
-    let x1078 = if11
-        * (x1053 - x1047
-            + x6
-                * (x139 + x4 * (u3 * (x1073 - x1038 - x1039 - x1072) + u4 * x1074)
-                    + x5 * (x1075 - x1045)) + u3 * (x275 + x1031 + x10 * x1071)
-            + u4 * x7 * x1076 + x1077);
-    let x1079 = if22 * (-x1053 - x1077);
-    let x1080 = x1060
-        + x7
-            * (x4 * (u3 * (x1038 + x1039 + x1072 - x1073) + u4 * x663) - x139
-                + x5 * (x1045 - x1075)) + u3 * (x1059 - x278 + x16 * x1071)
-        + u4 * x6 * x1076;
-    let x1081 = u3
-        * (x3 * (x5 * (u4 + x167 + x648) - x4 * x1071) + x4 * x662
-            - x5 * (x1038 + x1039 + x1072));
-    let x1082 = u4 * (x1049 + x5 * x1074);
-    let x1083 = x6 * x208 * x264;
-    let x1084 = u4 * x39 * x69;
-    let x1085 = u3 * x2 * x39 * x72 + x1084;
-    let x1086 = u4 * x38 * x69;
-    let x1087 = u3 * x2 * x38 * x72 + x1086;
-    let x1088 = x39 * x72 * x667;
-    let x1089 = x38 * x72 * x668;
-    let x1090 = x3 * (-x284 - x285 - x1088 - x1089) + x445 * x1085 + x390 * x1087;
-    let x1091 = x224 + x69 * x283 + x686 + x687 + x39 * x73 * x1085 + x38 * x73 * x1087;
-    let x1092 = x38 * x1085 - x39 * x1087;
-    let x1093 = x39 * x1085;
-    let x1094 = x38 * x1087;
-    let x1095 = x37 * x283 + x36 * (x1093 + x1094);
-    let x1096 = x36 * x283 + x37 * (-x1093 - x1094);
-    let x1097 = u3
-        * (x765 + x3 * (-(u4 * x245) - x245 * x670 - x72 * x1091) - x72 * x669
-            - x69 * x1090) + u4 * (x553 + x245 * x671 + x72 * x1092)
-        + u5 * (x36 * x1095 - x37 * x1096);
-    let x1098 = x284 + x285 + x1088 + x1089 + x39 * x69 * x1085 + x38 * x69 * x1087;
-    let x1099 = -(x37 * x1095) - x36 * x1096;
-    let x1100 = u3
-        * (x2 * x820 - u4 * x3 * x38 * x72 + x390 * x1091 - x3 * x38 * x72 * x670
-            - x38 * x69 * x669 - x38 * x73 * x1090)
-        + u4 * (x546 + x548 + x39 * x1098 + x38 * x72 * x671 + x38 * x69 * x1092)
-        + u5 * x38 * x1099 + u9 * x1085;
-    let x1101 = ig31 * x283 + ig33 * x1087;
-    let x1102 = ig22 * (-(x668 * x1085) - x667 * x1087);
-    let x1103 = ig11 * x1097;
-    let x1104 = ig31 * x1100;
-    let x1105 = x698 * x1085;
-    let x1106 = x667 * x1101;
-    let x1107 = x1102 + x1103 + x1104 + x1105 + x1106;
-    let x1108 = ig11 * x283 + ig31 * x1087;
-    let x1109 = ig22
+                * (x229 + x796 + x797 - x800 + x406 * x617 + u3 * x392 * x889
+                    + x35 * x62 * x888) - u4 * (u3 * x35 * x59 * x893 + u3 * x34 * x890)
+                - u5 * x35 * x898) - u3 * x215 * x901 - u3 * x613 * x908;
+    let x910 = u3 * (x392 * x655 - ig22 * (x215 * x392 - x3 * x62 * x612)) + ig33 * x899
+        + ig31 * x900 - u3 * x612 * x908;
+    let x911 = x235 - x236 + x3 * x272;
+    let x912 = ie22 * x14 + if22 * x14;
+    let x913 = mc * x3 * x46 * x51
+        + x4 * (x3 * x270 + if11 * (x20 - x849) + x7 * x912 - x6 * x234)
+        + me * (x3 * x344 * x361 + x2 * x7 * x80 * x344)
+        + mf * (x3 * x94 * x365 + d3 * x2 * x7 * x94)
+        + mg * (x3 * x358 * x369 - x2 * l6 * x35 * x358) + x59 * x908
+        + ig22 * x35 * x62 * x392 - x34 * x62 * x901 - x5 * x911;
+    let x914 = x2 * (ic22 + id22) + x6 * x912 + x7 * (x232 - x233 + if11 * x10)
+        + mc * (x2 * x46.powi(2i32) - x2 * x49 * x51)
+        + me * (x2 * x344.powi(2i32) + x374 * x721)
+        + mf * (x2 * x94.powi(2i32) + x91 * x700) + ig22 * x34 * x392 + x35 * x901
+        - mg * (x382 * x722 - x2 * x358 * x385);
+    let x915 = x3 * x6 * x94;
+    let x916 = x235
+        - me * (x3 * x6 * x80 * x344 + x7 * (x2 * x5 * x80 * x344 + x4 * x80 * x721))
+        - d3 * mf * (x915 + x7 * (x2 * x5 * x94 + x4 * x700)) - x3 * x4 * x409;
+    let x917 = x238 + x907
+        - l6 * mg * (x2 * x35 * x59 * x358 + x3 * x34 * x358 - x35 * x62 * x722);
+    let x918 = x14.powi(2i32) * ir0;
+    let x919 = x14.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32);
+    let x920 = x14 * ir0;
+    let x921 = x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let x922 = x920 + x921;
+    let x923 = u3 * ic31 * x829 - u3 * ic33 * x831 + u3 * x3 * x120 * x270
+        - u3 * (x2 * x132 + ic22 * (x843 - x3 * x5 * x120))
+        - u3 * (id22 * x848 - id11 * x848) - u3 * id11 * (x830 + x5 * x844)
+        + u3 * (x874 - x875) + x876 - x877 - x878 - u3 * (x885 - x886) + x887;
+    let x924 = id22 * x123;
+    let x925 = x924 + 2.0 * (u4 * rr.powi(2i32) * md);
+    let x926 = x49 * x420;
+    let x927 = x46 * x726;
+    let x928 = x374 * x448;
+    let x929 = x344 * x733;
+    let x930 = x94 * x746;
+    let x931 = x91 * x485;
+    let x932 = ic11 * x552;
+    let x933 = x2 * x734;
+    let x934 = u7 + x115 + x117 - x119;
+    let x935 = x113 - x116 + x168 - x169;
+    let x936 = x4 * x934;
+    let x937 = x5 * x935 - x936;
+    let x938 = x4 * x935;
+    let x939 = x3 * (x156 + x938);
+    let x940 = x6 * x10 * x119;
+    let x941 = x7 * x14 * x119;
+    let x942 = x5 * x934;
+    let x943 = x129 - u3 * x5 * x160
+        + x4 * (u3 * (x939 - x940 + x941 - x3 * x565) + u4 * x576);
+    let x944 = x449 + x938 + x942;
+    let x945 = u7 * x7 * x119;
+    let x946 = u3 * (x248 + x933 - x10 * x937) + u4 * x7 * x944 - x945 - x6 * x943;
+    let x947 = x128
+        - u3 * (x4 * x575 + x5 * (x939 - x940 + x941) - x3 * (x4 * x937 + x5 * x574))
+        - u4 * x5 * x576;
+    let x948 = ie33 * x118 + ie31 * x6 * x119;
+    let x949 = x7 * x119 * x155;
+    let x950 = ie11 * x946;
+    let x951 = x7 * x119 * x179;
+    let x952 = x154 * x948;
+    let x953 = ie31 * x947;
+    let x954 = ie22 * (x949 - x118 * x154);
+    let x955 = x2 * x768;
+    let x956 = u7 * x6 * x119;
+    let x957 = ie31 * x118 + ie11 * x6 * x119;
+    let x958 = ie22
+        * (u3 * (x249 - x955 + x14 * x937) + x956 - u4 * x6 * x944 - x7 * x943);
+    let x959 = x155 * x957;
+    let x960 = x6 * x119 * x179;
+    let x961 = x153 * x948;
+    let x962 = x7 * x119 * x153;
+    let x963 = ie31 * x946;
+    let x964 = x154 * x957;
+    let x965 = ie33 * x947;
+    let x966 = x113 - x116 + x168 - x205;
+    let x967 = x936 - x5 * x966;
+    let x968 = x4 * x966;
+    let x969 = x3 * (x156 + x968);
+    let x970 = x129 - u3 * x5 * x201
+        - x4 * (u3 * (x940 - x941 - x969 + x3 * x592) - u4 * x607);
+    let x971 = x449 + x942 + x968;
+    let x972 = x118 * x199;
+    let x973 = if11
+        * (x945 - x949 - u3 * (x248 + x933 + x10 * x967) - u4 * x7 * x971 + x6 * x970
+            + x972);
+    let x974 = if22 * (x949 - x972);
+    let x975 = x956 + u3 * (x249 - x955 - x14 * x967) - u4 * x6 * x971 - x7 * x970;
+    let x976 = u3
+        * (x3 * (x4 * x967 - x5 * x605) + x4 * x606 - x5 * (x940 - x941 - x969));
+    let x977 = u4 * x5 * x607;
+    let x978 = x6 * x119 * x199;
+    let x979 = u3 * x2 * x35 * x62;
+    let x980 = x802 + x979;
+    let x981 = u4 * x34 * x59;
+    let x982 = x981 + u3 * x2 * x34 * x62;
+    let x983 = x3 * (x216 + x253 + x615 - x616);
+    let x984 = x392 * x980;
+    let x985 = x350 * x982;
+    let x986 = x217 - x59 * x252 + x618 - x619 - x35 * x62 * x980 - x34 * x62 * x982;
+    let x987 = x216 + x253 + x615 - x616 - x35 * x59 * x980 - x34 * x59 * x982;
+    let x988 = x34 * x980 - x35 * x982;
+    let x989 = x35 * x980 + x34 * x982;
+    let x990 = x33 * x252 - x32 * x989;
+    let x991 = x32 * x252 + x33 * x989;
+    let x992 = x983 + x984 - x985 - x3 * x617;
+    let x993 = x33 * x990 + x32 * x991;
+    let x994 = u3
+        * (x2 * x512 + u4 * x3 * x34 * x62 + x350 * x986 - x34 * x59 * x614
+            - x34 * x62 * x992) - u9 * x980 - u5 * x34 * x993
+        - u4 * (x501 - x502 - x35 * x987 + x34 * x62 * x621 + x34 * x59 * x988);
+    let x995 = u4 * (x500 + x59 * x621 - x62 * x988) + u5 * (x32 * x990 - x33 * x991)
+        + u3
+            * (x709 - x3 * (x212 - x62 * x986 + x59 * x617) + x59 * (x983 + x984 - x985)
+                - x62 * x614);
+    let x996 = ig31 * x252 - ig33 * x982;
+    let x997 = ig31 * x994;
+    let x998 = x612 * x996;
+    let x999 = ig11 * x995;
+    let x1000 = x642 * x980;
+    let x1001 = ig22 * (x613 * x980 - x612 * x982);
+    let x1002 = x997 + x998 + x999 - x1000 - x1001;
+    let x1003 = ig11 * x252 - ig31 * x982;
+    let x1004 = ig22
         * (u3
-            * (x2 * (x887 + x888) - u4 * x3 * x39 * x72 + x445 * x1091
-                - x3 * x39 * x72 * x670 - x39 * x69 * x669 - x39 * x73 * x1090)
-            + u4 * (x700 + x701 + x39 * x72 * x671 + x39 * x69 * x1092 - x38 * x1098)
-            + u5 * x39 * x1099 - u9 * x1087) + x711 * x1087 + x668 * x1108 - x283 * x698
-        - x223 * x1101;
-    let x1110 = ig22 * (x223 * x1085 + x283 * x667) + ig31 * x1097 + ig33 * x1100
-        - x711 * x1085 - x667 * x1108;
-    let x1111 = x2 * (-x152 - x153);
-    let x1112 = x2 * (-x149 - x150);
-    let x1113 = -x202 - x203;
-    let x1114 = x2 * (-x205 - x206);
-    let x1115 = ig11 * x245 + ig31 * x38 * x72;
-    let x1116 = ig31 * x245 + ig33 * x38 * x72;
-    let x1117 = x456
-        + x2
-            * (x4.powi(2i32) * (if11 * (1.0 - x366) + x7.powi(2i32) * (-ie22 - if22))
-                - if11 * x5.powi(2i32) + mc * (x53.powi(2i32) + x56 * x58)
-                + ig22 * x39.powi(2i32) * x72 * x73)
-        + x5 * (x1111 - x449 + x1114 + x6 * (-x195 - x196 - x219) + x7 * (x198 + x220))
-        + x4 * (x199 + x200 + x448 + x1112 + x2 * x6 * x1113)
-        + me * (x2 * (x382.powi(2i32) + x403 * x423) - x3 * x7 * x91 * x423)
-        + mf * (x2 * (x388.powi(2i32) + x101 * x408) - d3 * x3 * x7 * x101)
-        + mg * (x2 * (x413 * x821 + x398 * x839) + x3 * l6 * x39 * x821)
-        + x2 * x69 * x1115 + ig22 * x39 * x69 * x454 + x38 * x69 * x455
-        + x2 * x38 * x73 * x1116;
-    let x1118 = x423 * x425;
-    let x1119 = ie22 - if11 + if22;
-    let x1120 = x2 * (x4 * x6 * x7 * x1119 + ig22 * x38 * x39 * x72)
-        + mc * (x3 * x56 * x64 + x3 * (-x311 - x53 * x247) + x3 * x64 * x375)
-        + me * (x3 * (-x1118 - x382 * x845) + x3 * x423 * x836 + x379 * x425)
-        + mf * (x3 * (-x312 - x248 * x388) + x3 * x101 * x104 + x104 * x385)
-        + mg * (x3 * (-(x437 * x821) - x398 * x846) + x3 * x434 * x837 + x395 * x437)
-        + x2 * x7 * x1113 - x2 * x39 * x1116;
-    let x1121 = x5 * x101;
-    let x1122 = x5 * x385;
-    let x1123 = x2 * (x5 * x1013 - x205)
-        + me
+            * (x2 * (x648 - x649) + u4 * x3 * x35 * x62 - x392 * x986 - x35 * x59 * x614
+                - x35 * x62 * x992) + u9 * x982 - u5 * x35 * x993
+            - u4 * (x644 + x645 + x34 * x987 + x35 * x62 * x621 + x35 * x59 * x988))
+        - x252 * x642 - x215 * x996 - x655 * x982 - x613 * x1003;
+    let x1005 = ig22 * (x252 * x612 - x215 * x980) + ig33 * x994 - x612 * x1003
+        + ig31 * x995 + x655 * x980;
+    let x1006 = x2 * x144;
+    let x1007 = x2 * x141;
+    let x1008 = x2 * x198;
+    let x1009 = x408 + x4 * (x190 + x191 - x402 - x1007 - x2 * x6 * x195)
+        + me * (x2 * (x344.powi(2i32) + x361 * x374) - x3 * x7 * x80 * x374)
+        + mf * (x2 * (x94.powi(2i32) + x91 * x365) - d3 * x3 * x7 * x91)
+        + mg * (x2 * (x358.powi(2i32) + x369 * x755) + x3 * l6 * x35 * x755)
+        - x2 * x59 * x410 + ig22 * x35 * x59 * x406 + x34 * x59 * x407
+        + x2 * x34 * x62 * x412
+        - x5 * (x403 - x7 * (x189 + x211) + x1006 + x1008 + x6 * (x186 + x187 + x210))
+        - x2
+            * (if11 * x5.powi(2i32) + ig22 * x35.powi(2i32) * x62.powi(2i32)
+                - mc * (x46.powi(2i32) + x49 * x51)
+                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x327 - 1.0)));
+    let x1010 = x2 * (ig22 * x34 * x35 * x62 + x4 * x6 * x7 * x413)
+        + mc * (x3 * x46 * x49 + x3 * x46 * x51) + me * (x3 * x344 * x374 + x341 * x344)
+        + mf * (x3 * x91 * x94 + x94 * x348) - x2 * x7 * x195 + x2 * x35 * x412
+        + mg * (x355 * x385 - x3 * x358 * x382 + x3 * (x358 * x382 + x385 * x755));
+    let x1011 = x4 * x94;
+    let x1012 = x5 * x91;
+    let x1013 = x5 * x348;
+    let x1014 = x2 * (x196 + x5 * x409)
+        - me
             * (x7
-                * (x3 * (-(x4 * x91 * x382) - x5 * x91 * x423) - x3 * x4 * x91 * x836
-                    + x5 * x91 * x379) + x2 * x6 * x91 * x423)
-        + d3 * mf
-            * (x7 * (x3 * (-(x4 * x388) - x1121) - x3 * x4 * x104 + x1122)
-                + x2 * x6 * x101);
-    let x1124 = x39 * x72 * x398;
-    let x1125 = x2 * x1115
-        + l6 * mg
-            * (x3 * (x1124 + x39 * x69 * x821) - x39 * x69 * x395 - x3 * x39 * x73 * x837
-                - x2 * x38 * x821);
-    let x1126 = x16 * ir0;
-    let x1127 = x19 * x20 * ir0.powi(3i32);
-    let x1128 = x22 - x1127;
-    let x1129 = x147 - x146 + x157 + ic22 * x131 * x264 - x131 * x267
-        + id22 * x155 * x264 - x609 - x610 - x618
-        + x6 * (x190 - x189 + x217 - x635 - x636 - x654) + ic31 * x1026 + ic33 * x1027
-        + id11 * (x615 - x273 + x617 - x155 * x264) + ie22 * (x6 * x165 * x264 + x1066)
-        + x1067 + x1068 - x7 * x130 * x184 - x1069
-        + if11 * (x1081 - x1050 - x1066 + x1082 - x1083) + if22 * (x1066 + x1083)
-        + x7 * (x191 - x192 + x644 + if22 * (u8d + x181 + x656 + x658 + x659));
-    let x1130 = -x158 - x286;
-    let x1131 = x158 + x286;
-    let x1132 = -(2.0 * u7) - x126 - x128;
-    let x1133 = u5 * x7 * x1132;
-    let x1134 = u4
-        * (x6 * x629 + x5 * (x7 * x633 - x6.powi(2i32) * x1131)
-            - x5 * x7.powi(2i32) * x1131) - x288
-        + u3
-            * (x639 + x641 + x643 + x4 * (x7 * x171 - x6 * x292) + x4 * x7 * x10 * x1130)
-        + x1133;
-    let x1135 = u3 * (-(x5 * x292) - x3 * x4.powi(2i32) * x7 * x1130);
-    let x1136 = u4 * x4 * x6 * x1131;
-    let x1137 = u5 * x7 * x1130;
-    let x1138 = x165.powi(2i32);
-    let x1139 = ie31 * (x1135 + x1136 - x1137 + x1138);
-    let x1140 = ie11 * x1134;
-    let x1141 = u5 * x6 * x1132;
-    let x1142 = ie22
-        * (x180
-            + u4
-                * (x5 * (x6 * x633 + x6 * x7 * x1131) + x7 * (x176 + x624 + x628)
-                    - x5 * x6 * x7 * x1131)
+                * (x3 * x4 * x80 * x344 - x5 * x80 * x341
+                    - x3 * (x4 * x80 * x344 + x5 * x80 * x374)) + x2 * x6 * x80 * x374)
+        - d3 * mf
+            * (x7 * (x3 * x4 * x94 - x1013 - x3 * (x1011 + x1012)) + x2 * x6 * x91);
+    let x1015 = x35 * x62 * x358;
+    let x1016 = x2 * x410
+        - l6 * mg
+            * (x3 * (x35 * x59 * x755 + x1015) + x35 * x59 * x355 - x3 * x35 * x62 * x358
+                - x2 * x34 * x755);
+    let x1017 = x3 * x88;
+    let x1018 = x15.powi(2i32) * ir0.powi(3i32);
+    let x1019 = x17 + x1018;
+    let x1020 = if22 * (u8d + x172 + x600 + x602 - x603);
+    let x1021 = x137 - x120 * x243 + x553 + 2.0 * x554
+        + x6 * (x180 - x181 - x208 - x578 - x579 - x598) - ic33 * x550
+        - ie22 * (x962 - x6 * x119 * x154) - x963 + x7 * x119 * x175 - x964 - x965
+        - if11 * (x128 - x962 - x976 - x977 + x978) - if22 * (x962 - x978)
+        - x7 * (x182 - x183 + x587 + x1020);
+    let x1022 = x344 * x771;
+    let x1023 = ie11 * x586;
+    let x1024 = ie22 * x573;
+    let x1025 = x153.powi(2i32);
+    let x1026 = ie22 * (x154.powi(2i32) - x1025);
+    let x1027 = ie31 * x586;
+    let x1028 = 2.0 * u7 + x115 + x117;
+    let x1029 = if11
+        * (x172 + u4 * (x5 * (x7 * x607 + u8 * x6 * x7) - u8 * x5 * x6 * x7 - x6 * x597)
             + u3
-                * (x748 + x749 + x4 * (x6 * x171 + x7 * x292) + x249 * x623
-                    + x4 * x7 * x16 * x1130) + x1141);
-    let x1143 = x164 * x287;
-    let x1144 = ie22 * (x1138 + x1143);
-    let x1145 = ie31 * x1134;
-    let x1146 = ie33 * (x1135 + x1136 - x1137);
-    let x1147 = u8 * x6;
-    let x1148 = x7 * x1130 - x1147;
-    let x1149 = x7 * x1131 + x1147;
-    let x1150 = x6 * x1131 - u8 * x7;
-    let x1151 = if11
-        * (x1133 - x288
-            + u4 * (x6 * x653 + x5 * (x7 * x663 - x6 * x1150) - x5 * x7 * x1149)
-            + u3 * (x639 + x641 + x657 + x4 * (x7 * x210 - x6 * x299) + x4 * x10 * x1148)
-            + x166 * x287);
-    let x1152 = u4
-        * (x5 * (x6 * x663 + x7 * x1150) + x7 * (x176 + x628 + x650) - x5 * x6 * x1149);
-    let x1153 = u3
-        * (x748 + x749 + x4 * (x6 * x210 + x7 * x299) + x249 * x649 + x4 * x16 * x1148);
-    let x1154 = x180 + x1141 + x1152 + x1153;
-    let x1155 = x165 * x208;
-    let x1156 = if11
-        * (u3 * (-(x5 * x299) - x3 * x4.powi(2i32) * x1148) - x1143 + u4 * x4 * x1150
-            - u5 * x1148 - x1155);
-    let x1157 = if22 * (x1143 + x1155);
-    let x1158 = x6 * x91 * x382;
-    let x1159 = ie11 * x19 - x198 - x220 + if11 * x19;
-    let x1160 = ie22 * x47;
-    let x1161 = if22 * x47;
-    let x1162 = ie31 * x5 * x19
-        + x4 * (x6 * x1159 + x7 * (-x195 - x196 - x219 - x1160 - x1161))
+                * (x583 - x584 + x601 + x4 * (x7 * x201 - x6 * x264)
+                    - u8 * x4 * x6 * x10) - u5 * x7 * x1028 - x153 * x155);
+    let x1030 = u4
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x607) + u8 * x5 * x6.powi(2i32) - x7 * x597);
+    let x1031 = u3
+        * (x561 - x562 + x596 + u8 * x4 * x6 * x14 - x4 * (x6 * x201 + x7 * x264));
+    let x1032 = u5 * x6 * x1028;
+    let x1033 = x171 - x1030 - x1031 - x1032;
+    let x1034 = x154 * x199;
+    let x1035 = if22 * (x1025 - x1034);
+    let x1036 = if11
+        * (x1025 - u3 * (x5 * x264 - u8 * x3 * x4.powi(2i32) * x6) - u4 * u8 * x4 * x7
+            + u5 * u8 * x6 - x1034);
+    let x1037 = x6 * x80 * x344;
+    let x1038 = x4 * x7.powi(2i32) * x80.powi(2i32);
+    let x1039 = x189 + x211 - ie11 * x15 - if11 * x15;
+    let x1040 = x186 + x187 + x210 - ie22 * x11 - if22 * x11;
+    let x1041 = ie31 * x5 * x15 - x4 * (x6 * x1039 + x7 * x1040)
+        - me
+            * (x2 * (x4 * x7 * x80 * x361 + x5 * x7 * x80 * x344) + x3 * (x1037 - x1038))
+        - d3 * mf * (x915 - x7 * (d3 * x3 * x4 * x7 - x2 * (x414 + x4 * x365)));
+    let x1042 = 2.0 * x23 + 2.0 * x93;
+    let x1043 = x7 * x1039
+        + me * (x228 * x374 + x5 * x7 * x80 * x341 + 2.0 * (x3 * x4 * x7 * x80 * x344))
+        + d3 * mf * (x7 * (x1013 + x3 * x4 * x1042) + x14 * x91) - x6 * x1040;
+    let x1044 = ie31 * x15
         + me
-            * (x2 * (x4 * x7 * x403 * x420 + x5 * x7 * x382 * x420)
-                + x3 * (-(x4 * x7.powi(2i32) * x91 * x420) - x1158))
-        + d3 * mf * (x7 * (d3 * x3 * x4 * x7 + x2 * (-(x5 * x388) - x4 * x408)) - x1012);
-    let x1163 = x6 * (x195 + x196 + x219 + x1160 + x1161) + x7 * x1159
-        + me
-            * (x3 * (-(x4 * x7 * x420 * x425) - x4 * x7 * x91 * x382) + x251 * x423
-                + x5 * x7 * x91 * x379)
-        + d3 * mf * (x7 * (x1122 + x3 * x4 * (x103 - 2.0 * x29 - x387)) - x16 * x101);
-    let x1164 = ie31 * x19
-        + me
-            * (x6 * (x2 * x4 * x7 * x91 * x420 - x4 * x91 * x379 - x3 * x5 * x91 * x382)
+            * (x6
+                * (x4 * x80 * x341 - x3 * x5 * x80 * x344
+                    - x2 * x4 * x7 * x80.powi(2i32))
                 + x7
-                    * (-(x2 * x91 * x382) - x4 * x91 * x251
-                        - x3 * x4 * x5 * x7 * x91 * x420))
-        + d3 * mf * (-(x2 * x7 * x388) - x3 * x5 * x6 * x388 - x4 * x6 * x385);
-    let x1165 = x20 * x249 * ir0;
-    let x1166 = x13 * x16 * ir0;
-    let x1167 = x16 * x19 * x20 * x47 * ir0.powi(3i32);
-    let x1168 = x13 * ir0;
-    let x1169 = x19 * x20 * x47 * ir0.powi(3i32);
-    let x1170 = -x1168 - x1169;
-    let x1171 = rf * (x7 * x1170 - x732) - x33;
-    let x1172 = x1144 - x297 - x298 + x1145 + x1146 + x1156 + x1157;
-    let x1173 = u3 * x898;
-    let x1174 = x373 - x221 + x1173;
-    let x1175 = x996 + x997 + x668 * x890 + x390 * x1174;
-    let x1176 = x373 + x665 + x666 + x1173;
-    let x1177 = x39 * x73 * x668;
-    let x1178 = x38 * x73 * x1176 + x1177 + x39 * x72 * x668;
-    let x1179 = -x373 - x665 - x666 - x1173;
-    let x1180 = u3 * (-(x69 * x1175) - x3 * x72 * x1178);
-    let x1181 = u5 * (x36.powi(2i32) * x38 * x1176 - x37.powi(2i32) * x38 * x1179);
-    let x1182 = u4 * x39 * x72 * x1179;
-    let x1183 = x38 * x69 * x1176 + x39 * x69 * x668 + x39 * x245 * x668;
-    let x1184 = -(x36 * x37 * x38 * x1176) - x36 * x37 * x38 * x1179;
-    let x1185 = x709
-        + u3
-            * (x225 + u4 * x890 + x2 * x880 + x670 * x890 + x390 * x1178
-                - x39 * x72 * x669 - x38 * x73 * x1175)
-        + u4
-            * (x708 + x887 + x888 + x39 * x1183 + x39 * x245 * x671
-                + x38 * x39 * x69 * x1179)
-        + u5 * (x39 * (u9 + x693 + x694) + x38 * x1184);
-    let x1186 = x667 * x1174;
-    let x1187 = ig22 * (-x668.powi(2i32) - x1186);
-    let x1188 = ig11 * (x1180 + x1181 + x1182);
-    let x1189 = ig31 * x1185;
-    let x1190 = x668 * x698;
-    let x1191 = ig33 * x667 * x1174;
-    let x1192 = x1187 + x1188 + x1189 + x1190 + x1191;
-    let x1193 = ig22
-        * (u3 * (x684 - x226 + x685 + x689 - x690 + x445 * x1178 - x39 * x73 * x1175)
-            + u4
-                * (x567 + x569 + x691 + x692 + x39.powi(2i32) * x69 * x1179
-                    - x38 * x1183) + u5 * (x38 * x695 + x39 * x1184) - u9 * x1174);
-    let x1194 = x711 * x1174;
-    let x1195 = ig31 * x668 * x1174;
-    let x1196 = ig33 * x223 * x1174;
-    let x1197 = x1193 + x1194 + x1195 - x1196;
-    let x1198 = ig31 * (x1180 + x1181 + x1182 - x1186);
-    let x1199 = ig33 * x1185;
-    let x1200 = ig22 * x223 * x668;
-    let x1201 = l6 * x39.powi(2i32) * x72;
-    let x1202 = ig22 * (x38 * x73 * x454 + x39 * x73 * x451)
-        + l6 * mg
-            * (x2 * (x39 * x72 * x413 - x39 * x245 * x398) + x3 * (x38 * x398 + x1201))
-        + ig31 * x69 * x898 + x39 * x72 * x455 + ig33 * x38 * x73 * x898;
-    let x1203 = x38 * x451;
-    let x1204 = x39 * x454;
-    let x1205 = ig22 * (x1203 - x1204)
-        + mg
-            * (x3 * (-(l6 * x39 * x72 * x437) - l6 * x39 * x73 * x398)
-                + l6 * x39 * x245 * x395 - l6 * x434 * x890) - x38 * x455
-        - ig33 * x39 * x898;
-    let x1206 = ig31 * x898
-        + l6 * mg
-            * (l6 * (x39 * x72 * (x444 - x74) + x39 * x73 * x890) + x2 * x39 * x398
-                + x3 * x38 * x69 * x398 - x38 * x73 * x395);
-    let x1207 = x19.powi(2i32) * ir0;
-    let x1208 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x1209 = x1019 + x1020;
-    let x1210 = x958 + x959 + x960 + x961 + x975 + x976;
-    let x1211 = if22 * x978;
-    let x1212 = ig31 * x38 * x69;
-    let x1213 = ig33 * x38 * x69;
-    let x1214 = x7 * (x307 - x306 + x5 * x6 * x1119 + d3 * mf * x248)
-        + x39 * (-x310 - x1213 - l6 * mg * x846) + me * x7 * x91 * x845
-        + ig22 * x38 * x39 * x69;
-    let x1215 = x4 * (ie33 + if11) - x308
-        + me * (x1158 + x4 * x7.powi(2i32) * x91.powi(2i32))
-        + d3 * mf * (x6 * x388 + d3 * x4 * x7.powi(2i32));
-    let x1216 = x309 + x1212 + l6 * mg * (x1201 - x38 * x839);
-    let x1217 = x729 - x23 - x728 - x730;
-    let x1218 = x1127 - x22;
-    let x1219 = x1054 + x1055 + x1056 + x1057 + x1058 + x1078 + x1079;
-    let x1220 = if22 * x1080;
-    let x1221 = lam_1
-        * (x49
+                    * (x4 * x80 * x228 - x2 * x80 * x344
+                        + x3 * x4 * x5 * x7 * x80.powi(2i32)))
+        - d3 * mf * (x2 * x7 * x94 + x3 * x5 * x6 * x94 - x4 * x6 * x348);
+    let x1045 = x11 * x14 * ir0;
+    let x1046 = x11 * x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let x1047 = x11 * ir0;
+    let x1048 = x11 * x15.powi(2i32) * ir0.powi(3i32);
+    let x1049 = x1047 + x1048;
+    let x1050 = x29 - rf * (x673 - x7 * x1049);
+    let x1051 = x260 - x261 - x1026 - x1027 + x1035 - x1036;
+    let x1052 = ig22 * (x613.powi(2i32) - x612.powi(2i32));
+    let x1053 = ig31 * x653;
+    let x1054 = ig33 * x612.powi(2i32);
+    let x1055 = x613 * x642;
+    let x1056 = x1052 + x1053 + x1054 + x1055;
+    let x1057 = ig22 * x633;
+    let x1058 = ig33 * x215 * x612;
+    let x1059 = ig31 * x612 * x613;
+    let x1060 = x219 - x654 - ig22 * x215;
+    let x1061 = x34 * x358;
+    let x1062 = l6 * x35.powi(2i32) * x62;
+    let x1063 = ig22 * (x35 * x62 * x404 - x34 * x62 * x406)
+        + l6 * mg * (x2 * (x35 * x59 * x358 + x35 * x62 * x369) + x3 * (x1061 + x1062))
+        - ig31 * x59 * x406 + x35 * x62 * x407 + ig33 * x34 * x62 * x406;
+    let x1064 = l6 * x35 * x62 * x385;
+    let x1065 = x35 * x406;
+    let x1066 = x34 * x404;
+    let x1067 = x34 * x407 - ig33 * x35 * x406
+        - mg
+            * (x3 * (x1064 + l6 * x35 * x62 * x358) + l6 * x382 * x392
+                + l6 * x35 * x59 * x355) + ig22 * (x1065 + x1066);
+    let x1068 = ig31 * x406
+        - l6 * mg * (x2 * x35 * x358 + x3 * x34 * x59 * x358 - x34 * x62 * x355);
+    let x1069 = l6 * u2d * x393;
+    let x1070 = l6 * u1d * x401;
+    let x1071 = x656 - x657 - x658 - ig33 * x653 + ig31 * x612.powi(2i32) + x613 * x1060;
+    let x1072 = x15.powi(4i32) * ir0.powi(3i32);
+    let x1073 = rf * x5 * x7 * x922;
+    let x1074 = x864 + x865 - x866 + x867 + x881 + x882;
+    let x1075 = x870 + x871 - x872 + x873 - if22 * x884;
+    let x1076 = ig31 * x34 * x59;
+    let x1077 = ig33 * x34 * x59;
+    let x1078 = x7 * (x273 - x274 + d3 * mf * x91 - x5 * x6 * x413)
+        + x35 * (x277 + x1077 - l6 * mg * x382) - ig22 * x34 * x35 * x59
+        + me * x7 * x80 * x374;
+    let x1079 = x275 - x4 * x409 - me * (x1037 + x1038)
+        - d3 * mf * (x6 * x94 + d3 * x4 * x7.powi(2i32));
+    let x1080 = x276 + x1076 - l6 * mg * (x1061 - x1062);
+    let x1081 = x950 + x951 - x952 + x953 - x954 - x973 - x974;
+    let x1082 = if22 * x975;
+    let x1083 = x250 + x958 + x959 - x960 - x961 + x1082;
+    let x1084 = lam_1
+        * (x42
             + x4
-                * (rf * x7
-                    * (x2
-                        * (x1019 + 3.0 * x1020 - x1126 + x16 * ir0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                            + x19.powi(2i32) * x46 * ir0.powi(3i32)
-                            - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x3 * x1217) + x3 * x386));
-    let x1222 = x4
-        * (x7.powi(2i32) * (ie22 - ie11 - if11 + if22 + d3.powi(2i32) * mf)
-            + x6.powi(2i32) * (if11 - ie22 - if22) + me * x7.powi(2i32) * x91.powi(2i32))
-        + x6 * (x202 + x203 + d3 * mf * x104) + me * x6 * x91 * x425;
-    let x1223 = me
-        * (x5 * x6 * x7 * x91 * x420 - x7 * x91 * x403
-            + 2.0 * (x5 * x6 * x7 * x91.powi(2i32))) - ie31 * x4 * x7
-        + d3 * mf * x7 * (x32 - rr + d3 * x5 * x6 - x407);
-    let x1224 = x1168 + x1169;
-    let x1225 = x7 * x20 * ir0;
-    let x1226 = if22 * (-u8d - x181 - x656 - x658 - x659);
-    let x1227 = if22 * x1154;
-    let x1228 = d3 * g * x16;
-    let x1229 = lam_1
-        * (x50
+                * (x1017
+                    - rf * x7
+                        * (x2
+                            * (2.0 * x920 + 5.0 * x921 - x14 * ir0.powi(3i32)
+                                - 3.0 * (x14 * x15.powi(2i32) * ir0.powi(5i32))
+                                + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
+                            + x3 * x671)));
+    let x1085 = x4
+        * (me * x7.powi(2i32) * x80.powi(2i32) - x6.powi(2i32) * x413
+            - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
+        + x6 * (x193 + x194 - d3 * mf * x94) - me * x6 * x80 * x344;
+    let x1086 = ie31 * x4 * x7 + me * (x7 * x80 * x361 - x5 * x6 * x7 * x80.powi(2i32))
+        + d3 * mf * x7 * (rr - x28 - d3 * x5 * x6 + x90);
+    let x1087 = x6 * x1049;
+    let x1088 = x7 * x15 * ir0;
+    let x1089 = x181 + x208 - x258 + x259 + x578 + x579 + x598 - x1024 - if22 * x1033;
+    let x1090 = d3 * g * x14;
+    let x1091 = u1d * x720;
+    let x1092 = u2d * x808;
+    let x1093 = lam_1
+        * (x43
             + rf
-                * (x1165 + x1166 + 3.0 * x1167 + x19 * x249 * ir0.powi(3i32)
-                    + x16 * x47 * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x47 * ir0.powi(5i32))
-                    + x46 * x47 * ir0 + x19.powi(2i32) * x46 * x47 * ir0.powi(3i32)
-                    + x10 * x19 * ir0 + x19.powi(2i32) * x20 * x249 * ir0.powi(3i32)
-                    + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(3i32) * x20 * x47 * ir0.powi(5i32))));
-    let x1230 = x38 * (ig22 * x38 * x73 - x229 - x458 - l6 * mg * x437)
-        + x39
-            * (-(ig22 * x39 * x73) - ig33 * x39 * x72 - l6.powi(2i32) * mg * x39 * x73);
-    let x1231 = ig31 * x39 * x72
-        + l6 * mg * (l6 * (x38 * (x443 + x547) + x38 * x39 * x69) + x39 * x413);
-    let x1232 = x93 - x424;
-    let x1233 = x29 - x103;
-    let x1234 = x436 - x435;
-    let x1235 = x91 * x845 + x91 * x423;
-    let x1236 = -(x39 * x73 * x437) - x39 * x72 * x437;
-    let x1237 = rf * x2 * x4 * x7.powi(2i32) * x1218;
-    let x1238 = ie31 * x6 + me * x6 * (x5 * x91 * x425 - x4 * x91 * x423)
-        + d3 * mf * x6 * (x5 * x104 - x4 * x101);
-    let x1239 = x33 + rf * (x732 + x7 * x1224);
-    let x1240 = g * x2 * x4 * x7 * x91;
-    let x1241 = x2 * x4 * lam_1
-        * (x33
+                * (2.0 * x674 + 2.0 * x1045 + 5.0 * x1046 - x10 * x15 * ir0.powi(3i32)
+                    - x11 * x14 * ir0.powi(3i32)
+                    - 3.0 * (x11 * x14 * x15.powi(2i32) * ir0.powi(5i32))
+                    + x10 * x15.powi(3i32) * ir0.powi(3i32)
+                    + 3.0 * (x11 * x14 * x15.powi(4i32) * ir0.powi(5i32))));
+    let x1094 = x35 * (x35 * x62 * (ig22 - ig33) + l6.powi(2i32) * mg * x35 * x62)
+        - x34 * (x221 - x411 - l6 * mg * x385 + ig22 * x34 * x62);
+    let x1095 = l6 * mg * x35 * x352 + ig31 * x35 * x62;
+    let x1096 = x1 * l6 * u1d * x406;
+    let x1097 = x0 * l6 * u2d * x406;
+    let x1098 = g * l6 * x392;
+    let x1099 = x660 - x661 + x662 - x1057 - x1058 - x1059;
+    let x1100 = x837 + x838 + x839 + x924;
+    let x1101 = x531 - x758 + x759;
+    let x1102 = d2 + rf * x2 * x4 * x7.powi(2i32) * x1019;
+    let x1103 = ie31 * x6 - me * x6 * (x4 * x80 * x374 + x5 * x80 * x344)
+        - d3 * mf * x6 * (x4 * x91 + x414);
+    let x1104 = g * x2 * x4 * x7 * x80;
+    let x1105 = x2 * x4 * lam_1
+        * (x29
             + rf
                 * (x7
-                    * (x1168 + 3.0 * x1169 + x47 * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x47 * ir0.powi(5i32)) - x47 * ir0
-                        - x19.powi(2i32) * x47 * ir0.powi(3i32)
-                        + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(3i32) * x20 * x47 * ir0.powi(5i32)))
-                    + x6 * (x23 + x728 - x729 + x730)));
-    let x1242 = l6 * mg
-        * (-(x38 * x73 * x434) - l6 * x39.powi(2i32) * x73 * x245 - x38 * x69 * x437
-            - l6 * x39.powi(2i32) * x69 * x73) - ig31 * x38;
-    let x1243 = ie22 * x164;
-    let x1244 = x372 - x182 - x183 - x215 + x1243;
-    let x1245 = x185 + x216 - x371;
-    let x1246 = -(2.0 * x51) - 2.0 * x52;
-    let x1247 = x2 * (u4 * x375 - x313) - 2.0 * x57 + u5 * x3 * x1246;
-    let x1248 = u3 * (x3 * x375 - x24 - x462) + u5 * (2.0 * x54 - 2.0 * x55);
-    let x1249 = x3 * (x486 - x487 + x488 + u5 * (x835 - x28)) - x482 - x496 - x497
-        + u3 * (x103 - x29 - x79 - x80 - x93 - x381) + x2 * (u4 * x377 - x485);
-    let x1250 = 2.0 * x503 + x4 * (2.0 * x315 + x855 + u3 * d2 * x3)
-        + u3 * (x82 - 2.0 * x30 - 2.0 * x81 + x378 + x3 * x376);
-    let x1251 = x526 - 2.0 * (u5 * d2 * x3 * x5) - x522
-        + x4 * (u3 * x97 + x3 * (u5 * x97 - u5 * d1) + u4 * d2 * x2)
-        + u4 * (x99 + x2 * x376) + u3 * (-(2.0 * x29) - x387);
-    let x1252 = x318 - 2.0 * x44 + u3 * (2.0 * x384 - 2.0 * x30)
-        + u5 * (2.0 * x32 + x100);
-    let x1253 = x3 * (x557 - u4 * l6 * x39 - x556 + x582 + x583)
-        + x2 * (u4 * x392 - x555) + u3 * (-(2.0 * x107) - 2.0 * x396 - 2.0 * x397)
-        + l6 * (x118 - x551 + x552 + x992);
-    let x1254 = x566 + x570 + x572 + x573 + u3 * (x108 - x24 + x393 - 2.0 * x394 - x571)
-        + l6 * (x567 + x569 - x819);
-    let x1255 = x2 * (x54 - 2.0 * rr - x55) - x460;
-    let x1256 = 2.0 * rr - 2.0 * x54 + 2.0 * x55;
-    let x1257 = 2.0 * x51 + 2.0 * x52;
-    let x1258 = u4 * x3 * x1256;
-    let x1259 = u5 * x2 * x1257;
-    let x1260 = x83 - x243 - x244 + x404 - x405 + x492;
-    let x1261 = 2.0 * x508 + u4 * (2.0 * rr - x32 - x84 + x85 + x400 + x402 + x407);
-    let x1262 = x5 * (2.0 * x315 + x855) + x4 * (u5 * x380 - u5 * x421)
-        + u4 * (x7 * x420 - x7 * x91);
-    let x1263 = x3 * x1261;
-    let x1264 = x2 * x1262;
-    let x1265 = x99 - x244 - x409 + x492;
-    let x1266 = 2.0 * x95 + u4 * (2.0 * rr - 2.0 * x32 + 2.0 * x407);
-    let x1267 = u5 * (2.0 * x29 + x387) - x316 + d3 * x7 * (-(2.0 * u4) - 2.0 * x474);
-    let x1268 = x3 * x1266;
-    let x1269 = x2 * x1267;
-    let x1270 = x109 - x25 - x122 - x414 - x769 - x770;
-    let x1271 = u4 * (2.0 * rr - 2.0 * x110 - x391 + x411 - 2.0 * x412) - 2.0 * x115;
-    let x1272 = x556 - x557 - x583 + l6 * (2.0 * x585 - x546 - x548 + x586)
-        + u5 * d4_lean * x73;
-    let x1273 = x3 * x1271;
-    let x1274 = x2 * x1272;
-    let x1275 = u5 * x1246 - 2.0 * x790;
-    let x1276 = u5 * (2.0 * x55 - 2.0 * x54) - 2.0 * (u3 * x3 * x56);
-    let x1277 = x3 * x1276;
-    let x1278 = x2 * x314;
-    let x1279 = 2.0 * x320 + u5 * (-(2.0 * d2) - 2.0 * l4);
-    let x1280 = 2.0 * x488 + u3 * (x802 - x801 - x3 * x1232) + x5 * x1279;
-    let x1281 = x32 + x84 - x85 + x92 + x100 + x422;
-    let x1282 = x4 * x1279 - 2.0 * x503 - u3 * x3 * x1281;
-    let x1283 = u4 * (x29 + x79 + x80 + x93 + x387 - x424) + u3 * x2 * x1281;
-    let x1284 = x3 * x1282;
-    let x1285 = x2 * x1283;
-    let x1286 = 2.0 * x316 + x5 * x317 + u3 * (x802 - x3 * x1233);
-    let x1287 = 2.0 * x32 + 2.0 * x100;
-    let x1288 = x4 * x317 - 2.0 * x318 - u3 * x3 * x1287;
-    let x1289 = u4 * (2.0 * x29 - x103 + x387) + u3 * x2 * x1287;
-    let x1290 = x3 * x1288;
-    let x1291 = x2 * x1289;
-    let x1292 = u5 * (x40 - 2.0 * x111 + x112 + x430) - 2.0 * x117;
-    let x1293 = u5 * (-x41 - 2.0 * x113 - x114 - x428) - 2.0 * x116;
-    let x1294 = u3 * (-x825 - x826 - x3 * x1234) + x4 * x1292 + x5 * x1293;
-    let x1295 = x110 + x391 + x412 + x432 + x433;
-    let x1296 = x4 * x1293 - u3 * x3 * x1295 - x5 * x1292;
-    let x1297 = u4 * (x436 - x246 - x435 - x581 - x822) + u3 * x2 * x1295;
-    let x1298 = x3 * x1296;
-    let x1299 = x2 * x1297;
-    let x1300 = 2.0 * d3 + 2.0 * l3;
-    let x1301 = u3 * (-x50 - x16 * x91 - x250) - 2.0 * x319 + u5 * x5 * x7 * x1300;
-    let x1302 = -(2.0 * d3) - 2.0 * l3;
-    let x1303 = x6 * (u4 * x1300 + 2.0 * (u7 * x5 * x91)) - u3 * x3 * x4 * x7 * x1302
-        + u5 * x4 * x7 * x1300;
-    let x1304 = x7 * (u4 * x5 * x1302 - 2.0 * x490) + u3 * x2 * x4 * x7 * x1302;
-    let x1305 = x3 * x1303;
-    let x1306 = x2 * x1304;
-    let x1307 = 2.0 * x354 - 2.0 * x253 - 2.0 * x353;
-    let x1308 = x4 * x7 * (2.0 * u5 + 2.0 * x125) + x6 * (2.0 * u4 + 2.0 * x474);
-    let x1309 = -(2.0 * u7) - 2.0 * x126 - 2.0 * x128;
-    let x1310 = d3 * x3 * x1308;
-    let x1311 = d3 * x2 * x7 * x1309;
-    let x1312 = u3 * (2.0 * x74 - x444 + x889) - 2.0 * x704
-        + u5 * x39 * (-(2.0 * x67) - 2.0 * x68);
-    let x1313 = x568 - x442;
-    let x1314 = l6 * (u5 * x39 * (2.0 * x71 - 2.0 * x70) - 2.0 * x701 - 2.0 * x893)
-        - u3 * x3 * l6 * x1313;
-    let x1315 = l6 * (2.0 * x368 + u4 * (x443 - x547)) + u3 * x2 * l6 * x1313;
-    let x1316 = x3 * x1314;
-    let x1317 = x2 * x1315;
-    let x1318 = x2 * x130 * x303;
-    let x1319 = x2 * x129 * x305;
-    let x1320 = x321 - x4 * x597;
-    let x1321 = -x322 - x5 * x597;
-    let x1322 = x3 * x129;
-    let x1323 = x3 * x130;
-    let x1324 = ic22 * (-(x2 * x4 * x131) - x1323);
-    let x1325 = ic11 * x1320;
-    let x1326 = ic31 * x1321;
-    let x1327 = x2 * x131 * x305;
-    let x1328 = x2 * x5 * x155;
-    let x1329 = x2 * x4 * x155;
-    let x1330 = id11 * (x321 + x1323 - x4 * x611 + x1329);
-    let x1331 = id22 * (-x1323 - x1329);
-    let x1332 = x27 + x327 - x328;
-    let x1333 = u4 * x5 * (x3 - x325 - x326);
-    let x1334 = u3 * (x16 * x19 - x2 * x3 * x4.powi(2i32) + x10 * x13);
-    let x1335 = u7 * x3;
-    let x1336 = u4 * (x2 - x2 * x4.powi(2i32) - x5 * (x328 - x327)) + u7 * x2 * x5;
-    let x1337 = x7 * x1336;
-    let x1338 = u3 * x4 * x10 * x1332;
-    let x1339 = x627 - x324 + x6 * (x1333 + x4 * (x170 - x168 - x169 - x1334) + x1335)
-        + x1337 + x1338;
-    let x1340 = u3 * x4 * x1332;
-    let x1341 = u4 * (x325 + x326);
-    let x1342 = x4 * (x3 * (-u4 - x167 - x622 - x1340) + x1341) - x329
-        + x5 * (x170 - x168 - x169 - x599 - x1334);
-    let x1343 = x19 * x166;
-    let x1344 = ie22 * (-x1343 - x2 * x4 * x165);
-    let x1345 = ie11 * x1339;
-    let x1346 = ie31 * x1342;
-    let x1347 = u4 * x5 * (x325 - x3 + x326);
-    let x1348 = x6 * x1336;
-    let x1349 = u3 * x4 * x16 * x1332;
-    let x1350 = ie22
-        * (x332 + x643 + x7 * (x1347 - x1335 + x4 * (x168 + x169 - x170 + x1334)) + x1348
-            + x1349);
-    let x1351 = x19 * x164;
-    let x1352 = ie22 * (x13 * x165 + x1351);
-    let x1353 = ie31 * x1339;
-    let x1354 = ie33 * x1342;
-    let x1355 = x2 * x4 * x208;
-    let x1356 = if11
-        * (x652 - x324 + x1337 + x1338 + x1343
-            + x6 * (x1333 + x1335 + x4 * (x170 - x168 - x209 - x1334)) + x1355);
-    let x1357 = if22 * (-x1343 - x1355);
-    let x1358 = x332 + x657 + x1348 + x1349
-        + x7 * (x1347 - x1335 + x4 * (x168 - x170 + x209 + x1334));
-    let x1359 = x13 * x208;
-    let x1360 = if11
-        * (x4 * (x1341 + x3 * (-u4 - x167 - x648 - x1340)) - x329 - x1351
-            + x5 * (x170 - x168 - x209 - x599 - x1334) - x1359);
-    let x1361 = if22 * (x1351 + x1359);
-    let x1362 = x445 * x454 - x2 * x3 * x72.powi(2i32) + x390 * x451;
-    let x1363 = x2 * x69 * x72 + x39 * x73 * x454 + x38 * x73 * x451;
-    let x1364 = x38 * x454;
-    let x1365 = x39 * x451;
-    let x1366 = x2 * x37 * x72 + x36 * (x1203 + x1204);
-    let x1367 = x2 * x36 * x72 + x37 * (-x1203 - x1204);
-    let x1368 = x678 - x679 + x3 * (-x282 - x676 - u3 * x72 * x1363)
-        + u5 * (x36 * x1366 - x37 * x1367) - u3 * x69 * x1362
-        + u4 * x72 * (x1364 - x1365);
-    let x1369 = x39 * x69 * x454;
-    let x1370 = x38 * x69 * x451;
-    let x1371 = x1364 - x3 - x1365;
-    let x1372 = u5 * (-(x37 * x1366) - x36 * x1367) - x3 * u9;
-    let x1373 = x685 + x689 - x690
-        + u4 * (x39 * (x339 - x2 + x1369 + x1370) + x38 * x69 * x1371) + x38 * x1372
-        + u3 * (x390 * x1363 - x38 * x73 * x1362) + u9 * x454;
-    let x1374 = ig22 * (-(x454 * x668) - x451 * x667);
-    let x1375 = ig11 * x1368;
-    let x1376 = ig31 * x1373;
-    let x1377 = x454 * x698;
-    let x1378 = x455 * x667;
-    let x1379 = x1374 + x1375 + x1376 + x1377 + x1378;
-    let x1380 = ig22
-        * (x703 + x705 - x706
-            + u4 * (x38 * (x2 - x339 - x1369 - x1370) + x39 * x69 * x1371) + x39 * x1372
-            + u3 * (x445 * x1363 - x39 * x73 * x1362) - u9 * x451) + x451 * x711
-        + x452 * x668 - x2 * x72 * x698 - x223 * x455;
-    let x1381 = ig22 * (x223 * x454 + x2 * x72 * x667) + ig31 * x1368 + ig33 * x1373
-        - x454 * x711 - x452 * x667;
-    let x1382 = ic22 * (x1322 - x2 * x5 * x131) - x3 * x141 - x337 - x338 + ic31 * x1320
-        + ic33 * x1321 - x2 * x131 * x303 + id11 * (x1328 - x322 - x1322 - x5 * x611)
-        + id22 * (x1322 - x1328) + x1352 + x1353 + x1354 + x1360 + x1361;
-    let x1383 = x125 - u5;
-    let x1384 = u5 - x125;
-    let x1385 = ic11 * x5 * x1383;
-    let x1386 = ic31 * x4 * x1384;
-    let x1387 = id11 * (x5 * x155 + x5 * (x125 - u5 - u6));
-    let x1388 = u3 * (2.0 * x8 + 2.0 * x9 - x4.powi(2i32) * x6 * x947);
-    let x1389 = x1388 - x5 * x6 * x175 - x7 * x625;
-    let x1390 = u3 * (-(2.0 * (x3 * x4)) - x4 * x5 * x947);
-    let x1391 = x4 * x175 + x1390;
-    let x1392 = x4 * x7 * x166;
-    let x1393 = ie22 * (x1392 - x5 * x165);
-    let x1394 = ie11 * x1389;
-    let x1395 = ie31 * x1391;
-    let x1396 = u3 * (2.0 * x14 - 2.0 * x15 + x4.powi(2i32) * x7 * x947);
-    let x1397 = ie22 * (x5 * x7 * x175 + x1396 - x6 * x625);
-    let x1398 = ie31 * x1389;
-    let x1399 = ie33 * x1391;
-    let x1400 = x5 * x208;
-    let x1401 = if11 * (x1388 - x5 * x6 * x212 - x1392 - x7 * x651 + x1400);
-    let x1402 = if22 * (x1392 - x1400);
-    let x1403 = x5 * x7 * x212 + x1396 - x6 * x651;
-    let x1404 = if11 * (x4 * x212 + x1390);
-    let x1405 = x69.powi(2i32) + x73.powi(2i32);
-    let x1406 = x36 * x73;
-    let x1407 = x4 - x36 * x69 + x37 * x73;
-    let x1408 = x680 + u5 * (x36 * (x360 - x5 + x1406) + x37 * x1407)
-        + u3 * (x3 * (x71 - x70 - x72 * x1405) - x69 * x984);
-    let x1409 = x36 * x1407 + x37 * (x5 - x360 - x1406);
-    let x1410 = u4 * (x69 * x72 + x69 * x73);
-    let x1411 = x692 + x819 + u5 * x38 * x1409
-        + x39 * (x224 + x686 + x687 + u9 * x72 + x1410)
-        + u3 * (x390 * x1405 - x76 - x389 - x38 * x73 * x984);
-    let x1412 = ig22 * (-x1177 - x38 * x73 * x667);
-    let x1413 = ig11 * x1408;
-    let x1414 = ig31 * x1411;
-    let x1415 = x39 * x73 * x698;
-    let x1416 = x459 * x667;
-    let x1417 = x1412 + x1413 + x1414 + x1415 + x1416;
-    let x1418 = ig22
-        * (x707 - x704 + u5 * x39 * x1409 + x38 * (u9 * x73 - x224 - x686 - x687 - x1410)
-            + u3 * (x74 - x444 + x445 * x1405 - x39 * x73 * x984)) + x38 * x73 * x711
-        + x457 * x668 - x69 * x698 - x223 * x459;
-    let x1419 = ig22 * (x39 * x73 * x223 + x69 * x667) + ig31 * x1408 + ig33 * x1411
-        - x39 * x73 * x711 - x457 * x667;
-    let x1420 = ic22 * x4 * x131 - x131 * x151 + id22 * x4 * x155 - x359
-        + ic31 * x5 * x1383 + ic33 * x4 * x1384
-        + id11 * (x4 * (u5 + u6 - x125) - x4 * x155)
-        + x4 * (ie22 * (x174 - x173) + x7 * x184) + x1398 + x1399
-        + x4 * (if11 * (x173 - x211) + if22 * (x211 - x173)) + x1404;
-    let x1421 = u3 * rr.powi(2i32) * md * x3;
-    let x1422 = -x2 - x363 - x364;
-    let x1423 = u7 + x126 - x128 + u3 * x4 * x1422;
-    let x1424 = u3 * x5 * x1422;
-    let x1425 = ie31 * (2.0 * x127 - x177 + 2.0 * x178 + x1424);
-    let x1426 = x6 * (x186 + x187 - ie22 * x166);
-    let x1427 = ie11 * x6 * x1423;
-    let x1428 = x128 - u7 - x126 + u3 * x4 * (x2 + x363 + x364);
-    let x1429 = x7 * (ie11 * x166 - 2.0 * x186 - x187);
-    let x1430 = ie22 * x7 * x1428;
-    let x1431 = ie31 * x6 * x1423;
-    let x1432 = ie33 * (2.0 * x127 - x177 + x178 + x1424);
-    let x1433 = if11 * (x6 * x166 + x6 * x1423);
-    let x1434 = u3 * (x2 * x245 - x69 * x985);
-    let x1435 = -x693 - x694;
-    let x1436 = 2.0 * x1086 + u3 * (x2 * x38 * x72 - x38 * x73 * x985) + x38 * x1435;
-    let x1437 = ig22 * (x672 - x673);
-    let x1438 = ig11 * (2.0 * x282 + x681 - x682 + x1434);
-    let x1439 = ig31 * x1436;
-    let x1440 = x38 * x698;
-    let x1441 = ig33 * x39 * x667;
-    let x1442 = x1437 + x1438 + x1439 + x1440 - x1441;
-    let x1443 = x39 * (ig33 * x223 - x227 - 2.0 * x710)
-        + ig22 * (2.0 * x1084 + u3 * (x2 * x39 * x72 - x39 * x73 * x985) + x39 * x1435);
-    let x1444 = ig31 * (2.0 * x282 + x672 + x681 - x682 + x1434)
-        + x38 * (ig22 * x223 - x227 - x710) + ig33 * x1436;
-    let x1445 = x270 - x140 + ic22 * x129 + id22 * x129 - x6 * x184 - ie11 * x7 * x165
-        + ic31 * (-(2.0 * x126) - 2.0 * x128) + ie22 * (x177 + x178) + x1431 + x1432
-        + if11 * (2.0 * x127 - 2.0 * x177 + x1424) + if22 * (x177 + x213);
-    let x1446 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
-    let x1447 = ie11 * (x163 - x161 + x1446);
-    let x1448 = x3 * x4.powi(2i32) * x7;
-    let x1449 = x5 * x16;
-    let x1450 = u3 * (x1449 - x1448) - x160 - x162;
-    let x1451 = ie22 * x1450;
-    let x1452 = x1446 - x159;
-    let x1453 = if11 * (x159 - 2.0 * x161 + 2.0 * x163 + x1446);
-    let x1454 = if11 * (x126 + u3 * x4 * (-x363 - x364)) - if22 * x166;
-    let x1455 = x372 + if11 * (u3 * (x1448 - x1449) - x158);
-    let x1456 = u3 * (x453 + x881 + x69 * x390 + x3 * x38 * x72 * x73);
-    let x1457 = u4 * (x442 + 2.0 * x568);
-    let x1458 = x665 + x666 + x1456 + x1457;
-    let x1459 = ig22 * (u3 * (x69 * x445 + x3 * x39 * x72 * x73) - x222 - u4 * x38 * x72)
-        - 2.0 * x228 - x697 + ig11 * x668;
-    let x1460 = ig22 * x667 + ig33 * (x1456 - x221 + x1457) - ig11 * x667;
-    let x1461 = x330 + x331 + x1344 + x1345 + x1346 + x1356 + x1357;
-    let x1462 = if22 * x1358;
-    let x1463 = x351 - x352 + x1393 + x1394 + x1395 + x1401 + x1402;
-    let x1464 = if22 * x1403;
-    let x1465 = x1425 - x367 + x1426 + x1427 + x1433;
-    let x1466 = if22 * x7 * x1428;
-    let x1467 = x369 - x185 - x216 + x1447 + x1453;
-    let x1468 = if22 * x1450;
+                    * (2.0 * x1047 + 5.0 * x1048 - x11 * ir0.powi(3i32)
+                        - 3.0 * (x11 * x15.powi(2i32) * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x671));
+    let x1106 = ig31 * x34 - l6 * mg * (x34 * x62 * x382 + x34 * x59 * x385);
+    let x1107 = g * x2 * l6 * x35 * x62;
+    let x1108 = x10 * ir0;
+    let x1109 = x173 + x174 + if11 * x153 - x333 - ie22 * x153;
+    let x1110 = x176 + x207 - x332;
+    let x1111 = u5 * (2.0 * x47 - 2.0 * x48);
+    let x1112 = u3 * (x18 + x3 * x51 - x415) - x1111;
+    let x1113 = 2.0 * x44 + 2.0 * x45;
+    let x1114 = 2.0 * x50 + u5 * x3 * x1113 + 2.0 * (u4 * x2 * x51);
+    let x1115 = 2.0 * x435 + u3 * (2.0 * x25 + 2.0 * x70 - x71 + x340 + x3 * x338)
+        - x4 * (2.0 * x279 - 2.0 * x284 + u3 * d2 * x3);
+    let x1116 = x23 + x67 + x68 + x82 + x93 + x343;
+    let x1117 = x456 + x465 + x466 + u3 * x1116 + x2 * (x431 + u4 * x339)
+        - x3 * (x458 - x459 - x460 - u5 * (x22 + x82));
+    let x1118 = 2.0 * x39 + x280 + u3 * (2.0 * x25 + 2.0 * x347)
+        - u5 * (2.0 * x28 - x90);
+    let x1119 = 2.0 * x23 + x93;
+    let x1120 = 2.0 * (u5 * d2 * x3 * x5) + x486 + x489
+        + x4 * (u3 * x88 + x3 * (u5 * d1 + u5 * x88) - u4 * d2 * x2) + u3 * x1119
+        - u4 * (x89 - x2 * x338);
+    let x1121 = x3 * (u4 * l6 * x35 - x499 + x504 - x506 + x507)
+        + x2 * (x528 + u4 * x352) + u3 * (2.0 * x97 - 2.0 * x356 - 2.0 * x357)
+        - l6 * (x108 + x525 - x526 + x897);
+    let x1122 = x509 + x514 + x516 + x517 - u3 * (x18 - x98 + x353 - 2.0 * x354 - x515)
+        + l6 * (x510 + 2.0 * x511);
+    let x1123 = 2.0 * rr - 2.0 * x47 + 2.0 * x48;
+    let x1124 = x678 - x2 * (2.0 * rr - x47 + x48);
+    let x1125 = u4 * x3 * x1123 - u5 * x2 * x1113;
+    let x1126 = 2.0 * x441 + u4 * (2.0 * rr - x28 - x74 + x75 - x81 + x90 + x360);
+    let x1127 = x26 + x72 + x73 + x362 - x363 - x462;
+    let x1128 = 2.0 * x458 - 2.0 * x460 - x5 * (2.0 * x279 - 2.0 * x284);
+    let x1129 = x3 * x1126 + x2 * x1128;
+    let x1130 = 2.0 * x86 + u4 * (2.0 * rr - 2.0 * x28 + 2.0 * x90);
+    let x1131 = x26 + x89 - x366 - x462;
+    let x1132 = 2.0 * u4 + 2.0 * x449;
+    let x1133 = x282 - d3 * x7 * x1132 + u5 * x1119;
+    let x1134 = x3 * x1130 - x2 * x1133;
+    let x1135 = x499 - x504 + x506 - x507 + l6 * (x501 - 2.0 * x502 - 2.0 * x520);
+    let x1136 = x19 - x99 + x111 + x370 - x680 + x681;
+    let x1137 = 2.0 * x105 - u4 * (2.0 * rr - 2.0 * x100 - 2.0 * x351 - 2.0 * x368);
+    let x1138 = x2 * x1135 - x3 * x1137;
+    let x1139 = 2.0 * (u3 * x3 * x49) + x1111;
+    let x1140 = 2.0 * x724 + u5 * x1113;
+    let x1141 = x3 * x1139 + x2 * x278;
+    let x1142 = x28 + x74 - x75 + x81 - x90 - x360;
+    let x1143 = 2.0 * x284 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x1144 = 2.0 * x435 - u3 * x3 * x1142 + x4 * x1143;
+    let x1145 = 2.0 * x460 + u3 * (x730 + x731 + x3 * x344) - x5 * x1143;
+    let x1146 = u4 * x1116 + u3 * x2 * x1142;
+    let x1147 = x3 * x1144 - x2 * x1146;
+    let x1148 = 2.0 * x28 - 2.0 * x90;
+    let x1149 = 2.0 * x280 - x4 * x281 - u3 * x3 * x1148;
+    let x1150 = x5 * x281 + 2.0 * x282 + 2.0 * x742;
+    let x1151 = u4 * x1042 + u3 * x2 * x1148;
+    let x1152 = x3 * x1149 - x2 * x1151;
+    let x1153 = x100 + x351 + x368 + x380 - x381;
+    let x1154 = u4 * (x97 - x356 - x357 + x383 + x384) + u3 * x2 * x1153;
+    let x1155 = 2.0 * x107 - u5 * (x36 - 2.0 * x101 + x102 + x378);
+    let x1156 = 2.0 * x106 + u5 * (x37 + 2.0 * x103 + x104 + x376);
+    let x1157 = u3 * (x751 - x752 - x3 * x385) - x5 * x1156 - x4 * x1155;
+    let x1158 = u3 * x3 * x1153 + x4 * x1156 - x5 * x1155;
+    let x1159 = x2 * x1154 + x3 * x1158;
+    let x1160 = 2.0 * d3 + 2.0 * l3;
+    let x1161 = x6 * (u4 * x1160 + 2.0 * (u7 * x5 * x80)) + u3 * x3 * x4 * x7 * x1160
+        + u5 * x4 * x7 * x1160;
+    let x1162 = 2.0 * x283 + u3 * (x43 + x14 * x80 + x227) - u5 * x5 * x7 * x1160;
+    let x1163 = x7 * (2.0 * x432 + u4 * x5 * x1160) + u3 * x2 * x4 * x7 * x1160;
+    let x1164 = x3 * x1161 + x2 * x1163;
+    let x1165 = x4 * x7 * (2.0 * u5 + 2.0 * x114) + x6 * x1132;
+    let x1166 = 2.0 * x231 + 2.0 * x315 - 2.0 * x316;
+    let x1167 = 2.0 * u7 + 2.0 * x115 + 2.0 * x117;
+    let x1168 = d3 * x3 * x1165 + d3 * x2 * x7 * x1167;
+    let x1169 = 2.0 * x329 + 2.0 * x802 + 2.0 * x979;
+    let x1170 = 2.0 * x649 + 2.0 * x792 - u5 * x35 * (2.0 * x57 + 2.0 * x58);
+    let x1171 = 2.0 * x645 + 2.0 * x794 + u5 * x35 * (2.0 * x60 - 2.0 * x61)
+        + 2.0 * (u3 * x3 * x35 * x62);
+    let x1172 = x2 * l6 * x1169 + x3 * l6 * x1171;
+    let x1173 = x285 - x4 * x544;
+    let x1174 = x286 + x5 * x544;
+    let x1175 = x3 * x119;
+    let x1176 = ic11 * x1173;
+    let x1177 = ic31 * x1174;
+    let x1178 = x2 * x120 * x272;
+    let x1179 = ic22 * (x2 * x4 * x120 + x1175);
+    let x1180 = x2 * x119 * x270;
+    let x1181 = x2 * x118 * x272;
+    let x1182 = x3 * x118;
+    let x1183 = x2 * x4 * x145;
+    let x1184 = id11 * (x285 + x1175 - x4 * x558 + x1183);
+    let x1185 = id22 * (x1175 + x1183);
+    let x1186 = x2 * x5 * x145;
+    let x1187 = x21 + x291 - x292;
+    let x1188 = u4 * x5 * (x3 - x289 - x290);
+    let x1189 = u3 * (x14 * x15 - x2 * x3 * x4.powi(2i32) + x10 * x11);
+    let x1190 = u7 * x3;
+    let x1191 = x1188 + x1190 - x4 * (x157 + x158 - x159 + x1189);
+    let x1192 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x293) + u7 * x2 * x5;
+    let x1193 = x7 * x1192;
+    let x1194 = u3 * x4 * x10 * x1187;
+    let x1195 = x288 - x570 - x6 * x1191 - x1193 - x1194;
+    let x1196 = u3 * x4 * x1187;
+    let x1197 = u4 * (x289 + x290);
+    let x1198 = x294 + x4 * (x3 * (u4 + x156 + x564 + x1196) - x1197)
+        + x5 * (x157 + x158 - x159 + x546 + x1189);
+    let x1199 = x15 * x155;
+    let x1200 = ie31 * x1198;
+    let x1201 = ie11 * x1195;
+    let x1202 = ie22 * (x1199 + x2 * x4 * x154);
+    let x1203 = x6 * x1192;
+    let x1204 = u3 * x4 * x14 * x1187;
+    let x1205 = ie22 * (x297 + x585 + x1203 + x1204 - x7 * x1191);
+    let x1206 = x15 * x153;
+    let x1207 = ie22 * (x11 * x154 + x1206);
+    let x1208 = ie33 * x1198;
+    let x1209 = ie31 * x1195;
+    let x1210 = x1188 + x1190 - x4 * (x157 - x159 + x200 + x1189);
+    let x1211 = x2 * x4 * x199;
+    let x1212 = if11 * (x288 - x596 - x1193 - x1194 - x1199 - x6 * x1210 - x1211);
+    let x1213 = if22 * (x1199 + x1211);
+    let x1214 = x297 + x601 + x1203 + x1204 - x7 * x1210;
+    let x1215 = x11 * x199;
+    let x1216 = if11
+        * (x294 + x1206 + x5 * (x157 - x159 + x200 + x546 + x1189)
+            - x4 * (x1197 - x3 * (u4 + x156 + x591 + x1196)) + x1215);
+    let x1217 = if22 * (x1206 + x1215);
+    let x1218 = x2 * x3 * x62.powi(2i32) - x392 * x406 - x350 * x404;
+    let x1219 = x2 * x59 * x62 + x34 * x62 * x404 - x35 * x62 * x406;
+    let x1220 = x34 * x406;
+    let x1221 = x35 * x404;
+    let x1222 = x1065 - x1066;
+    let x1223 = x2 * x33 * x62 + x32 * x1222;
+    let x1224 = x2 * x32 * x62 - x33 * x1222;
+    let x1225 = x2 - x2 * x62.powi(2i32) - x35 * x59 * x406 + x34 * x59 * x404;
+    let x1226 = x3 - x1220 - x1221;
+    let x1227 = x3 * u9 + u5 * (x33 * x1223 + x32 * x1224);
+    let x1228 = x609 - x627 - x628 + u9 * x406 - u3 * (x34 * x62 * x1218 + x350 * x1219)
+        - x34 * x1227 - u4 * (x35 * x1225 + x34 * x59 * x1226);
+    let x1229 = x636 - x637 + x3 * (x251 + x634 + u3 * x62 * x1219)
+        - u4 * x62 * (x1220 + x1221) - u3 * x59 * x1218
+        - u5 * (x32 * x1223 - x33 * x1224);
+    let x1230 = ig22 * (x406 * x613 + x404 * x612);
+    let x1231 = ig31 * x1228;
+    let x1232 = ig11 * x1229;
+    let x1233 = x406 * x642;
+    let x1234 = x407 * x612;
+    let x1235 = x1230 + x1231 - x1232 + x1233 + x1234;
+    let x1236 = ig22
+        * (x647 + x650 - x651 + u4 * (x34 * x1225 - x35 * x59 * x1226)
+            + u3 * (x392 * x1219 - x35 * x62 * x1218) + u9 * x404 - x35 * x1227)
+        - x2 * x62 * x642 - x215 * x407 - x404 * x655 - x405 * x613;
+    let x1237 = ig22 * (x215 * x406 + x2 * x62 * x612) + ig33 * x1228 - ig31 * x1229
+        - x406 * x655 - x405 * x612;
+    let x1238 = x3 * x132 + x302 + x303 - ic31 * x1173 + ic33 * x1174 + x2 * x120 * x270
+        + ic22 * (x2 * x5 * x120 + x1182) + id11 * (x286 - x1182 + x5 * x558 - x1186)
+        + id22 * (x1182 + x1186) - x1207 + x1208 + x1209 + x1216 - x1217;
+    let x1239 = u5 - x114;
+    let x1240 = ic11 * x5 * x1239;
+    let x1241 = ic31 * x4 * x1239;
+    let x1242 = u5 + u6 - x114;
+    let x1243 = id11 * (x5 * x145 - x5 * x1242);
+    let x1244 = u3 * (2.0 * x8 + 2.0 * x9 + x4.powi(2i32) * x6 * x851);
+    let x1245 = x5 * x6 * x166 - x1244 + x7 * x567;
+    let x1246 = u3 * (2.0 * (x3 * x4) - x4 * x5 * x851);
+    let x1247 = x4 * x166 - x1246;
+    let x1248 = x4 * x7 * x155;
+    let x1249 = ie11 * x1245;
+    let x1250 = ie31 * x1247;
+    let x1251 = ie22 * (x5 * x154 - x1248);
+    let x1252 = u3 * (2.0 * x12 - 2.0 * x13 - x4.powi(2i32) * x7 * x851);
+    let x1253 = ie22 * (x5 * x7 * x166 + x1252 - x6 * x567);
+    let x1254 = ie31 * x1245;
+    let x1255 = ie33 * x1247;
+    let x1256 = x5 * x199;
+    let x1257 = if22 * (x1248 - x1256);
+    let x1258 = if11 * (x5 * x6 * x204 - x1244 + x1248 + x7 * x594 - x1256);
+    let x1259 = x5 * x7 * x204 + x1252 - x6 * x594;
+    let x1260 = if11 * (x4 * x204 - x1246);
+    let x1261 = x59.powi(2i32) + x62.powi(2i32);
+    let x1262 = x4 - x32 * x59 - x33 * x62;
+    let x1263 = x5 - x33 * x59 + x32 * x62;
+    let x1264 = x32 * x1262 + x33 * x1263;
+    let x1265 = x217 + x618 - x619 + u9 * x62;
+    let x1266 = x511 - x629 - u5 * x34 * x1264 - x35 * x1265
+        + u3 * (x64 + x349 + x34 * x62 * x889 + x350 * x1261);
+    let x1267 = x638 - u5 * (x32 * x1263 - x33 * x1262)
+        - u3 * (x3 * (x60 - x61 + x62 * x1261) - x59 * x889);
+    let x1268 = x412 * x612;
+    let x1269 = ig31 * x1266;
+    let x1270 = ig11 * x1267;
+    let x1271 = x35 * x62 * x642;
+    let x1272 = ig22 * (x35 * x62 * x613 - x34 * x62 * x612);
+    let x1273 = x1268 - x1269 + x1270 - x1271 - x1272;
+    let x1274 = ig22
+        * (x649 + x652 + u5 * x35 * x1264
+            + u3 * (x63 - x391 + x392 * x1261 - x35 * x62 * x889) - x34 * x1265)
+        - x59 * x642 - x215 * x412 - x34 * x62 * x655 - x410 * x613;
+    let x1275 = ig22 * (x59 * x612 - x35 * x62 * x215) - x410 * x612 - ig33 * x1266
+        + ig31 * x1267 + x35 * x62 * x655;
+    let x1276 = x120 * x141 - ic22 * x4 * x120 - id22 * x4 * x145 + x321
+        + ic31 * x5 * x1239 - ic33 * x4 * x1239 + id11 * (x4 * x145 - x4 * x1242)
+        - x4 * (x7 * x175 - ie22 * (x164 - x165)) + x1254 - x1255
+        + x4 * (if22 * x266 - if11 * x266) - x1260;
+    let x1277 = u3 * rr.powi(2i32) * md * x3;
+    let x1278 = x2 + x324 + x325;
+    let x1279 = u7 + x115 - x117 - u3 * x4 * x1278;
+    let x1280 = u3 * x5 * x1278;
+    let x1281 = ie11 * x6 * x1279;
+    let x1282 = x6 * (x177 + x178 - ie22 * x155);
+    let x1283 = ie31 * (2.0 * x116 - x168 + 2.0 * x169 - x1280);
+    let x1284 = ie22 * x7 * x1279;
+    let x1285 = x7 * (2.0 * x177 + x178 - ie11 * x155);
+    let x1286 = ie31 * x6 * x1279;
+    let x1287 = ie33 * (2.0 * x116 - x168 + x169 - x1280);
+    let x1288 = if11 * (x6 * x155 + x6 * x1279);
+    let x1289 = x2 + x891 + x892;
+    let x1290 = x630 + x631;
+    let x1291 = 2.0 * x981 - x34 * x1290 + u3 * x34 * x62 * x1289;
+    let x1292 = u3 * (x2 * x59 + x59 * x893);
+    let x1293 = x34 * x642;
+    let x1294 = ig33 * x35 * x612;
+    let x1295 = ig31 * x1291;
+    let x1296 = ig11 * (2.0 * x251 + x639 - x640 - x1292);
+    let x1297 = ig22 * (x622 + x623);
+    let x1298 = x1293 - x1294 + x1295 + x1296 + x1297;
+    let x1299 = x35 * (x219 - 2.0 * x654 - ig33 * x215)
+        - ig22 * (2.0 * x802 - x35 * x1290 + u3 * x35 * x62 * x1289);
+    let x1300 = x34 * x1060 - ig33 * x1291
+        - ig31 * (2.0 * x251 + x622 + x639 - x640 - x1292);
+    let x1301 = 2.0 * x130 - x131 + x239 + ic22 * x118 + id22 * x118 + x6 * x175
+        + ie11 * x7 * x154 - x1286 - x1287 - ie22 * (x168 + x169)
+        - if11 * (2.0 * x116 - 2.0 * x168 - x1280) - if22 * (x168 + x205);
+    let x1302 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
+    let x1303 = ie11 * (x150 - x152 - x1302);
+    let x1304 = u3 * (x3 * x4.powi(2i32) * x7 - x5 * x14);
+    let x1305 = x149 + x151 + x1304;
+    let x1306 = ie22 * x1305;
+    let x1307 = x148 - x1302;
+    let x1308 = if11 * (x148 - 2.0 * x150 + 2.0 * x152 + x1302);
+    let x1309 = if22 * x155 - if11 * (x115 - u3 * x4 * x326);
+    let x1310 = x333 - if11 * (x147 - x1304);
+    let x1311 = u3 * (x59 * x350 + x3 * x34 * x62.powi(2i32));
+    let x1312 = x611 - x1311;
+    let x1313 = 2.0 * x220 + x613 * (ig11 - ig33)
+        + ig22 * (x214 + x335 - u3 * (x59 * x392 - x3 * x35 * x62.powi(2i32)));
+    let x1314 = ig22 * x612 - ig33 * (x213 - x334 + x1311) - ig11 * x612;
+    let x1315 = x295 + x296 - x1200 - x1201 - x1202 - x1212 - x1213;
+    let x1316 = if22 * x1214;
+    let x1317 = x298 + x299 - x300 - x301 + x1205 + x1316;
+    let x1318 = x313 - x314 - x1249 + x1250 - x1251 + x1257 - x1258;
+    let x1319 = if22 * x1259;
+    let x1320 = x317 + x318 - x319 - x320 + x1253 + x1319;
+    let x1321 = x328 - x1281 - x1282 - x1283 - x1288;
+    let x1322 = x1284 + x1285 + if22 * x7 * x1279;
+    let x1323 = x176 + x207 - x330 + x1303 - x1308;
+    let x1324 = x173 + 2.0 * x174 - x331 - x1306 - if22 * x1305;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
-    dq[2usize] = x0 * x741 + x1 * (lam_2 + lam_4)
-        + mg * (x0 * x592 - x1 * x565 + l6 * u9d * x740) + mc * (x0 * x471 - x1 * x461)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x2) - rr * x0 * x3 * x473)
-        + me * (x0 * x521 - x1 * x501) + mf * (x0 * x543 - x1 * x531) + u3d * x736
-        + u4d * x737 + u5d * x738 + u7d * x739;
-    dq[3usize] = mg
-        * (x1 * (x2 * (x575 + x577 - x578 - x579 - x774) + x3 * (x123 + x587 - x772))
-            + u3 * x0 * x768 + x1 * l6 * u9d * x767)
-        + mc
-            * (x1 * (x2 * (x464 + x465 - x746) + x3 * (-(2.0 * x468) - x744))
-                + u3 * x0 * x742)
-        + md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x2 * x473)
-        + me
-            * (x1 * (x2 * (x509 + x511 + x513 - x757) + x3 * (x517 - x519 - x755))
-                + u3 * x0 * x753)
-        + mf
-            * (x1 * (x2 * (x533 + x535 + x537 - x763) + x3 * (x540 - x102 - x761))
-                + u3 * x0 * x759) + x0 * u3d * x778 + u4d * x779 + x1 * x2 * u5d * x784
-        + u7d * x788;
-    dq[4usize] = mg * (x1 * (x833 - x834) + x0 * x824 + l6 * u9d * x850)
-        + mc * (x1 * (x794 - x795) + x0 * x789) + me * (x1 * (x807 - x808) + x0 * x800)
-        + mf * (x1 * (x817 - x818) + x0 * x810) + u3d * x838 + x1 * x2 * u4d * x844
-        + u5d * x847 + u7d * x849;
+    dq[2usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x429)
+        + mc * (x1 * x423 + x0 * x427) + me * (x1 * x469 + x0 * x477)
+        + mf * (x1 * x493 + x0 * x498) - mg * (x0 * x542 - x1 * x535 + l6 * u9d * x401)
+        - u4d * x396 - u5d * x398 - u7d * x400 + u3d * x395 + x1 * x685 + x0 * x684;
+    dq[3usize] = mg * (x1 * x713 + u3 * x0 * x710 - x1 * l6 * u9d * x406)
+        + mc * (x1 * x690 - u3 * x0 * x687)
+        + md * (2.0 * (u3 * u4 * rr * x0 * x3) + rr * x1 * x2 * x429)
+        + me * (x1 * x699 + u3 * x0 * x696) + mf * (x1 * x706 + u3 * x0 * x703)
+        + u4d * x714 - x1 * x2 * u5d * x718 + u7d * x720 - x0 * u3d * x723;
+    dq[4usize] = mc * (x1 * x729 - x0 * x727) + mf * (x1 * x750 + x0 * x748)
+        - x1 * x2 * u4d * x762 - u5d * x763 + u7d * x765 - u3d * x767
+        + me * (x0 * x739 + x1 * x741) - mg * (x1 * x761 - x0 * x757 + l6 * u9d * x766);
     dq[5usize] = 0.0;
-    dq[6usize] = me * (x1 * (x859 - x860) + x0 * x852)
-        + mf * (x1 * (x870 - x871) + x0 * x862) + u3d * x872 + u4d * x874 + u5d * x875
-        + u7d * x877;
+    dq[6usize] = -(me * (x1 * x776 - x0 * x772) + mf * (x1 * x787 - x0 * x783)
+        - u4d * x720 - u5d * x788 + u3d * x791 + u7d * x790);
     dq[7usize] = 0.0;
-    dq[8usize] = mg
-        * (x1 * (x895 - x896) + x0 * x886 + l6 * u3d * x897 + x1 * l6 * u4d * x898
-            + u5d * x899 + l6 * u9d * x900);
+    dq[8usize] = -(mg
+        * (x1 * x804 + x0 * x801 + x1 * l6 * u4d * x406 + u5d * x805 + l6 * u9d * x806
+            + l6 * u3d * x401));
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
-    dq[11usize] = mc * (x1 * x471 + x0 * x461)
-        + md * (-(2.0 * (u3 * u4 * rr * x0 * x2)) - rr * x1 * x3 * x473)
-        + me * (x1 * x521 + x0 * x501) + mf * (x1 * x543 + x0 * x531)
-        + x0 * (-lam_2 - lam_4) + x1 * x741
-        + mg * (x1 * x592 + x0 * x565 + l6 * u9d * x446) + u3d * x399 + u4d * x419
-        + u5d * x438 + u7d * x441;
-    dq[12usize] = mg
-        * (x0 * (x2 * (x578 - x575 - x577 + x579 + x774) + x3 * (x772 - x123 - x587))
-            + u3 * x1 * x768 + x0 * l6 * u9d * x454)
-        + mc
-            * (x0 * (x2 * (x746 - x464 - x465) + x3 * (2.0 * x468 + x744))
-                + u3 * x1 * x742)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x2 * x473)
-        + me
-            * (x0 * (x2 * (x757 - x509 - x511 - x513) + x3 * (x519 - x517 + x755))
-                + u3 * x1 * x753)
-        + mf
-            * (x0 * (x2 * (x763 - x533 - x535 - x537) + x3 * (x102 - x540 + x761))
-                + u3 * x1 * x759) + x1 * u3d * x778 + u4d * x901 + x0 * x2 * u5d * x902
-        + u7d * x904;
-    dq[13usize] = mg * (x0 * (x834 - x833) + x1 * x824 + l6 * u9d * x910)
-        + mc * (x0 * (x795 - x794) + x1 * x789) + me * (x0 * (x808 - x807) + x1 * x800)
-        + mf * (x0 * (x818 - x817) + x1 * x810) + u3d * x905 + x0 * x2 * u4d * x906
-        + u5d * x907 + u7d * x909;
+    dq[11usize] = mc * (x1 * x427 - x0 * x423)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x429)
+        + me * (x1 * x477 - x0 * x469) + mf * (x1 * x498 - x0 * x493) + x1 * x684
+        + u4d * x373 + u5d * x387 - u3d * x359 - u7d * x390
+        - mg * (x0 * x535 + x1 * x542 - l6 * u9d * x393) - x0 * x685;
+    dq[12usize] = mg * (u3 * x1 * x710 - x0 * x713 + x0 * l6 * u9d * x406)
+        + md * (2.0 * (u3 * u4 * rr * x1 * x3) - rr * x0 * x2 * x429)
+        + me * (u3 * x1 * x696 - x0 * x699) + mf * (u3 * x1 * x703 - x0 * x706)
+        - x1 * u3d * x723 - u4d * x807 + x0 * x2 * u5d * x718 - u7d * x808
+        - mc * (u3 * x1 * x687 + x0 * x690);
+    dq[13usize] = mg * (x1 * x757 + x0 * x761 - l6 * u9d * x813)
+        - me * (x0 * x741 - x1 * x739) - mf * (x0 * x750 - x1 * x748) + u3d * x809
+        + x0 * x2 * u4d * x762 - u5d * x810 + u7d * x812 - mc * (x1 * x727 + x0 * x729);
     dq[14usize] = 0.0;
-    dq[15usize] = me * (x0 * (x860 - x859) + x1 * x852)
-        + mf * (x0 * (x871 - x870) + x1 * x862) + u3d * x911 + u4d * x912 + u5d * x913
-        + u7d * x914;
+    dq[15usize] = -(u3d * x814 + u4d * x808 - u5d * x815 + u7d * x816
+        - me * (x1 * x772 + x0 * x776) - mf * (x1 * x783 + x0 * x787));
     dq[16usize] = 0.0;
-    dq[17usize] = mg
-        * (x0 * (x896 - x895) + x1 * x886 + l6 * u3d * x915 + x0 * l6 * u4d * x882
-            + u5d * x916 + l6 * u9d * x917);
+    dq[17usize] = -(mg
+        * (x1 * x801 - x0 * x804 - x0 * l6 * u4d * x406 + u5d * x817 - l6 * u9d * x818
+            - l6 * u3d * x393));
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = u1d * x736 - fcl * (x0 * x3 * x721 - x1 * x232) + u2d * x399;
-    dq[21usize] = x3
-        * (x238 + x240
-            + x4
-                * (x148 - ic22 * x129 * x131 - id22 * x129 * x155 - x193 + x194 - x218
-                    - x607 - x608 - x614 - x646 - x647 - x664)
-            + x5 * (x146 - x147 - x157 + x609 + x610 + x618) - x722
-            + u3 * x3 * (-x923 - x924 - x925) + x926 - x927
-            + u3 * x3 * (-x1022 - 2.0 * x1023))
+    dq[20usize] = fcl * (x1 * x222 + x0 * x3 * x225) - u2d * x359 + u1d * x395;
+    dq[21usize] = x267
         + x2
-            * (x130 * x141 - x129 * x144 + ic22 * (x594 - x145) + x4 * x1024
-                + id22 * (u6d - x145 + x594)
-                + x5 * (-x936 - x937 - x938 - x939 - x943 - x944) + x72 * x1002
-                + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2))
-        + if22 * (x16 * x660 + x19 * x978 + x16 * u8d)
+            * (x119 * x132 + x118 * x135 - ic22 * (x136 - x555) + x4 * x923
+                + id22 * (u6d - x136 + x555) - x62 * x906
+                + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2)
+                - x5 * (x833 + x834 - x835 + x836 + x846 + x847))
+        + if22 * (x14 * x604 + x14 * u8d + x15 * x884)
         + mc
-            * (x2 * (x53 * x747 - x53 * x467) + x3 * (-x918 - x53 * x745)
-                + x2 * x375 * x461 + u3 * x3 * x375 * x742)
-        + me
-            * (x2 * (x382 * x758 - x382 * x514) + x3 * (-x919 - x382 * x756)
-                + x501 * x776 + u3 * x379 * x753)
+            * (x2 * x51 * x423 + u3 * x3 * x51 * x687 - x3 * (x819 + x820)
+                - x2 * (x46 * x420 - x46 * x689))
         + mf
-            * (x2 * (x388 * x764 - x388 * x538) + x3 * (-x920 - x388 * x762)
-                + x531 * x760 + u3 * x385 * x759)
+            * (x3 * (x823 + x824) - u3 * x348 * x703 - x493 * x700
+                - x2 * (x94 * x485 + x94 * x705))
         + mg
-            * (x2 * (x398 * x775 - x398 * x580) + x3 * (-(x398 * x589) - x398 * x773)
-                + x565 * x777 + u3 * x395 * x768) + x10 * x637
-        + x13 * (x958 + x959 + x960 + x961) + x16 * x645
-        + x19 * (x965 + x966 + x967 - x968) + x10 * x655 + x13 * (x975 + x976)
-        + x445 * x715 + x454 * x1005 + x390 * x720 + x451 * x1006 - x1 * x2 * fcl * x721
-        + x0 * u1d * x778 + x1 * u2d * x778
+            * (x2 * (x358 * x541 - x358 * x708) + x3 * (x358 * x712 - x825) + x535 * x722
+                - u3 * x355 * x710) + x10 * x580 + x11 * (x864 + x865 - x866 + x867)
+        + x14 * x588 - x15 * (x870 + x871 - x872 + x873) + x11 * (x881 + x882)
+        + x392 * x659 - x406 * x909 - x350 * x664 - x1 * u2d * x723
         + u3d
-            * (x10 * x197 + x13 * x259 + 2.0 * (ie22 * x16 * x19)
-                + 2.0 * (if11 * x10 * x13) + 2.0 * (if22 * x16 * x19)
+            * (x10 * x188 + x11 * x234 + 2.0 * (ie22 * x14 * x15)
+                + 2.0 * (if11 * x10 * x11) + 2.0 * (if22 * x14 * x15)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22
                             + 2.0 * (rr.powi(2i32) * md) - 2.0 * (if11 * x4.powi(2i32)))
-                        + x4 * x1007 - x3 * x5 * x921 + x72 * x1004)
-                + x3 * (x2 * x5 * x303 - x456 + x4 * (-x199 - x200 - x448))
-                + 2.0 * (mc * x2 * x3 * x375.powi(2i32)) + 2.0 * (me * x379 * x776)
-                + 2.0 * (mf * x385 * x760) + 2.0 * (mg * x395 * x777)
-                + 2.0 * (ig22 * x445 * x454) + x390 * x455 + x451 * x995) + u4d * x1010
-        + u5d * x1011 + u7d * x1014 + u9d * x1015
-        - lam_4 * (x492 - x244 + rf * (-x1016 - x1017 - x1018))
-        - rf * x4 * x7 * lam_5 * x1021;
-    dq[22usize] = x2
-        * (x4 * x1129
-            + x5
-                * (x148 - x193 + x194 - x218 - x274 - x607 - x608 - x614 - x646 - x647
-                    - x664 - x1028 - x1029 - x1030) + x245 * x699 + x72 * x1107
-            + x39 * x72 * x715 + x38 * x72 * x720 - x237 * x245 - x239 * x245)
-        + x3 * (x265 + x268 - x269 - x272)
-        + mc
-            * (x2 * (x56 * x470 + x53 * x793) + x3 * (-(x56 * x467) - x53 * x792)
-                + x3 * x64 * x461 + x3 * x375 * x789)
-        + me
-            * (x2 * (x423 * x520 + x382 * x806) + x3 * (-(x423 * x514) - x382 * x805)
-                + x3 * x501 * x836 + x379 * x800)
-        + mf
-            * (x2 * (x101 * x542 + x388 * x816) + x3 * (-(x101 * x538) - x388 * x815)
-                + x3 * x104 * x531 + x385 * x810)
+                        + x4 * x911 + x3 * x5 * x270 - x62 * x908)
+                + x3 * (x2 * x5 * x270 - x408 - x4 * (x190 + x191 - x402))
+                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (mg * x355 * x722)
+                + 2.0 * (ig22 * x392 * x406) - x350 * x407 - 2.0 * (me * x341 * x721)
+                - 2.0 * (mf * x348 * x700) + x404 * x901) - u4d * x913 + u5d * x914
+        + u7d * x916 - u9d * x917 - rf * x4 * x7 * lam_5 * x922 - x0 * u1d * x723
+        - me
+            * (u3 * x341 * x696 + x469 * x721 + x3 * (x821 - x822)
+                + x2 * (x344 * x448 - x344 * x698)) - x10 * x599 + x404 * x910
+        - lam_4 * (x26 - x462 - rf * (x683 - x918 - x919))
+        - x3
+            * (x665
+                - x5
+                    * (x137 - ic22 * x119 * x120 - id22 * x119 * x145 + x553 + x554
+                        + id11
+                            * (x128 - u4 * x5 * x560 + u3 * (x548 - x4 * x559)
+                                + x119 * x145))
+                - x4
+                    * (x138 + ic22 * x118 * x120 + id22 * x118 * x145 - x184 + x185
+                        - x209 - x556 - x557
+                        - id11
+                            * (x129 - u3 * (x551 + x5 * x559) + u4 * x4 * x560
+                                + x118 * x145) + x589 + x590 + x608) + u3 * x3 * x840 + x841
+                - x842 + u3 * x3 * x925);
+    dq[22usize] = -(x3 * (x244 + x245 - x246 + x247)
+        - mc
+            * (x2 * (x49 * x426 + x46 * x728) + x3 * x46 * x423 + x3 * x51 * x727
+                - x3 * (x926 + x927))
+        - me
+            * (x3 * x344 * x469 - x341 * x739 - x3 * (x928 + x929)
+                - x2 * (x374 * x476 + x344 * x740))
+        - mf
+            * (x3 * x94 * x493 - x348 * x748 - x3 * (x930 + x931)
+                - x2 * (x91 * x497 + x94 * x749))
         + mg
-            * (x2 * (x589 * x821 + x398 * x832) + x3 * (-(x580 * x821) - x398 * x831)
-                + x3 * x565 * x837 + x395 * x824)
-        + x13 * (x1054 + x1055 + x1056 + x1057 + x1058)
-        + x19 * (x279 + x1062 + x1063 - x1064 - x1065) + x13 * (x1078 + x1079)
-        + if22 * x19 * x1080 + x454 * x1109 + x451 * x1110
-        - fcl * (x0 * (x233 - x234) + x1 * x3 * (-x230 - x231)) + u1d * x838 + u2d * x905
-        + u3d
-            * (x2
-                * (x4
-                    * (x1111 - x6 * x197 - x449 + x1114
-                        + if11 * (-(2.0 * x27) - 2.0 * x327)
-                        + x7 * (2.0 * x198 + 2.0 * x220))
-                    + x5 * (-x199 - x200 - x448 - x1112) + x245 * x452 + x2 * x72 * x1115
-                    + 2.0 * (ig22 * x39 * x72 * x454) + x38 * x72 * x455)
-                + mc * (2.0 * (x53 * x56) + 2.0 * (x3.powi(2i32) * x64 * x375))
-                + me * (2.0 * (x3 * x379 * x836) + 2.0 * (x382 * x423))
-                + mf * (2.0 * (x3 * x104 * x385) + 2.0 * (x101 * x388))
-                + mg * (2.0 * (x3 * x395 * x837) + 2.0 * (x398 * x821))
-                + x2 * x13 * x1113 + x2 * x451 * x1116) + u4d * x1117 + u5d * x1120
-        + u7d * x1123 + u9d * x1125
-        - lam_4
-            * (x4 * (rf * x7 * (x2 * (x1126 - x1020) + x3 * x20 * ir0) + x3 * x97) - x49)
-        - lam_5
-            * (x32 + x100
-                + rf * x7 * (x2 * x4.powi(2i32) * x7 * x1128 + x5 * x20 * ir0));
+            * (x355 * x757 - x3 * x358 * x535 - x3 * (x541 * x755 - x358 * x760)
+                - x2 * (x358 * x754 + x523 * x755))
+        - x11 * (x950 + x951 - x952 + x953 - x954)
+        + x15 * (x250 + x958 + x959 - x960 - x961) + if22 * x15 * x975 + x406 * x1004
+        + fcl * (x0 * (x223 - x224) - x1 * x3 * x222) - u2d * x809
+        - u3d
+            * (mc * (2.0 * (x46 * x49) + 2.0 * (x3.powi(2i32) * x46 * x51))
+                + me * (2.0 * (x3 * x341 * x344) + 2.0 * (x344 * x374))
+                + mf * (2.0 * (x91 * x94) + 2.0 * (x3 * x94 * x348)) - x2 * x11 * x195
+                + mg * (2.0 * (x358 * x755) + 2.0 * (x3 * x355 * x358))
+                + x2 * x404 * x412
+                - x2
+                    * (x59 * x405 - 2.0 * (ig22 * x35 * x62 * x406) - x34 * x62 * x407
+                        + x2 * x62 * x410 + x5 * (x190 + x191 - x402 - x1007)
+                        + x4
+                            * (x6 * x188 + x403 + x1006 + x1008
+                                - x7 * (2.0 * x189 + 2.0 * x211)
+                                + if11 * (2.0 * x21 + 2.0 * x291)))) - u4d * x1009
+        - u5d * x1010 + u7d * x1014 + u9d * x1016
+        - lam_4 * (x42 + x4 * (rf * x7 * (x3 * x15 * ir0 - x2 * x922) + x1017))
+        + u1d * x767 + x11 * (x973 + x974) - x404 * x1005
+        + lam_5
+            * (x28 - x90 - rf * x7 * (x5 * x15 * ir0 - x2 * x4.powi(2i32) * x7 * x1019))
+        + x2
+            * (x59 * x643 - x35 * x62 * x659 - x34 * x62 * x664
+                - x5
+                    * (x138 - x184 + x185 - x209 + x241 - 2.0 * x556 - x557 + x589 + x590
+                        + x608 + x932) + x62 * x1002 + x4 * x1021));
     dq[23usize] = 0.0;
-    dq[24usize] = if22 * (x47 * x660 + x19 * x1154 + u8d * x47) + x2 * x4 * x1172
-        + me
-            * (x2 * (x4 * x7 * x420 * x520 + x382 * x858)
-                + x3 * (-(x4 * x7 * x420 * x514) - x382 * x856) + x251 * x501
-                + x379 * x852)
+    dq[24usize] = me
+        * (x3 * (x4 * x7 * x80 * x448 + x1022) + x228 * x469 - x341 * x772
+            - x2 * (x344 * x775 - x4 * x7 * x80 * x476))
         + mf
-            * (d3 * (x4 * x7 * x543 - x16 * x531) + x385 * x862 + x2 * x388 * x869
-                - x3 * x388 * x866) + x19 * x637 + x13 * (x293 - x294 + x1139 + x1140)
-        + x47 * x645 + x19 * (x295 - x189 - x296 + x1142) + x19 * x655
-        + x13 * (x1151 - x300) + u1d * x872 + u2d * x911
+            * (d3 * (x4 * x7 * x498 + x14 * x493) - x348 * x783 - x2 * x94 * x786
+                + x3 * x94 * x780) + x15 * x580 - x11 * (x183 - x256 - x257 - x1023)
+        - x11 * x588 - x15 * (x180 - x258 + x259 - x1024) - u2d * x814
         + u3d
-            * (x19 * x197 + ie11 * x13 * x19 + 2.0 * (ie22 * x19 * x47)
-                + ie31 * x2 * x4 * x19 + 2.0 * (if11 * x13 * x19)
-                + 2.0 * (if22 * x19 * x47)
-                + me * (2.0 * (x251 * x379) + 2.0 * (x4 * x7 * x382 * x420))
-                + d3 * mf * (-(2.0 * (x16 * x385)) - 2.0 * (x4 * x7 * x388)))
-        + u4d * x1162 + u5d * x1163 + u7d * x1164
-        - lam_4 * (rf * (-x1165 - x1166 - x1167) - x50) - x4 * lam_5 * x1171;
+            * (x15 * x188 + ie11 * x11 * x15 - 2.0 * (ie22 * x11 * x15)
+                + ie31 * x2 * x4 * x15 + 2.0 * (if11 * x11 * x15)
+                - 2.0 * (if22 * x11 * x15)
+                + me * (2.0 * (x228 * x341) - 2.0 * (x4 * x7 * x80 * x344))
+                + d3 * mf * (2.0 * (x14 * x348) - 2.0 * (x4 * x7 * x94))) - u5d * x1043
+        + u7d * x1044 + lam_4 * (x43 + rf * (x674 + x1045 + x1046)) - u1d * x791
+        - x15 * x599 + x11 * (x265 + x1029) + u4d * x1041 + x4 * lam_5 * x1050
+        - x2 * x4 * x1051 - if22 * (x11 * x604 + x11 * u8d - x15 * x1033);
     dq[25usize] = 0.0;
     dq[26usize] = mg
-        * (l6 * (x39 * x72 * (x591 - x590) - x565 * x890) + x395 * x886
-            + x2 * x398 * x894 - x3 * x398 * x892 + l6 * u1d * x897 + l6 * u2d * x915)
-        + x2 * x72 * x1192 + x451 * x715 + x454 * x1197 + x720 * x898
-        + x451 * (x1198 - x713 + x1199 + x1200)
-        + u3d
-            * (l6 * mg * (2.0 * x1124 - 2.0 * (x395 * x890)) + x2 * ig31 * x72 * x898
-                + 2.0 * (ig22 * x451 * x454) + x455 * x898 + ig33 * x451 * x898)
-        + u4d * x1202 + u5d * x1205 + u9d * x1206;
+        * (l6 * (x35 * x62 * x542 - x392 * x535) + x355 * x801 - x3 * x358 * x803
+            + x2 * x358 * x795 + x1069 - x1070) - x2 * x62 * x1056
+        - x406 * (x663 - x1057 - x1058 - x1059) - x406 * x664
+        - u3d
+            * (x404 * (2.0 * (ig22 * x406) - ig33 * x406) + x2 * ig31 * x62 * x406
+                + x406 * x407 - l6 * mg * (2.0 * x1015 - 2.0 * (x355 * x392)))
+        + u4d * x1063 - u9d * x1068 - u5d * x1067 - x404 * x1071;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = x1 * x2 * fcl * x235 + u1d * x737 + u2d * x419;
-    dq[30usize] = x0 * x3 * fcl * x235
-        + x4
-            * (x936 + x937 + x938 + x939 + x943 + x944 + x6 * x1210
-                + x7 * (x968 - x965 - x966 - x967 - x1211))
-        + g * (x2 * x418 - me * (x405 - x404) - mf * (x409 - x99) - mg * (x122 + x414))
-        + x5 * x1024 + mc * x58 * x747
+    dq[29usize] = x267 - u1d * x396 + u2d * x373;
+    dq[30usize] = x0 * x3 * fcl * x225
+        - g * (x2 * x372 + mg * x371 - me * x364 - mf * x367) + mc * x51 * x689
         + rr * md
             * (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32))
-                + rr * x2.powi(2i32) * x473 - rr * x3.powi(2i32) * x473)
-        + me * (x403 * x758 + x7 * x91 * x756) + mf * (x408 * x764 + d3 * x7 * x762)
-        + mg * (x413 * x775 - l6 * x39 * x773) + x69 * x1002 + x39 * x73 * x1005
-        + x38 * x73 * x1006 + u1d * x779 + u2d * x901 + u3d * x1010
-        - lam_1
-            * (x244 + x2 * x727
-                + rf
-                    * (x1016 + 2.0 * x1017 + 3.0 * x1018 + x1127
-                        + x16.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x46 * ir0.powi(3i32)) + x1207
-                        + x1208
-                        + 3.0
-                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        - lam_5
-            * (x2 * (rf * x5 * x7 * x1021 - x33 - rf * x6 * x20 * ir0)
-                - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x32 - rr - x5 * (d1 + x34 - x35) - rf * x6 * x1209));
-    dq[31usize] = x722 - x238 - x240 - x301 + x5 * x1129
-        + x4
-            * (x193 - x148 - x194 + x218 + x274 + x607 + x608 + x614 + x646 + x647 + x664
-                + x1028 + x1029 + x1030 + x6 * x1219
-                + x7 * (x1064 - x279 - x1062 - x1063 + x1065 - x1220)) + g * x3 * x844
-        + mc * (x918 + x58 * x793) + me * (x919 + x403 * x806 + x7 * x91 * x805)
-        + mf * (x920 + x408 * x816 + d3 * x7 * x815)
-        + mg * (x589 * x839 + x413 * x832 - l6 * x39 * x831) + x69 * x1107
-        + x39 * x69 * x715 + x39 * x73 * x1109 + x38 * x69 * x720 + x38 * x73 * x1110
-        + x1 * x2 * u1d * x844 + x0 * x2 * u2d * x906 + u3d * x1117
-        + u4d
-            * (2.0 * (mc * x53 * x58)
+                - rr * x2.powi(2i32) * x429 + rr * x3.powi(2i32) * x429)
+        + me * (x361 * x698 + x7 * x80 * x693) + mg * (l6 * x35 * x712 - x369 * x708)
+        - x59 * x906 + u1d * x714 - u2d * x807 - u3d * x913
+        + lam_5
+            * (rf * x14 * x15 * ir0.powi(3i32) + x2 * (x29 - rf * x6 * x15 * ir0 - x1073)
+                + x3 * (rr - x28 + x41 - rf * x6 * x922))
+        - mf * (x365 * x705 + d3 * x7 * x702) + x35 * x62 * x909 + x34 * x62 * x910
+        + lam_1
+            * (x26 - x462
+                - rf
+                    * (2.0 * x683 - 2.0 * x918 - 5.0 * x919 - x1018
+                        + x14.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x14.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
+                        + x1072
+                        - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
+        + x5 * x923
+        + x4 * (x833 + x834 - x835 + x836 + x846 + x847 + x7 * x1075 + x6 * x1074);
+    dq[31usize] = -(x268 - x665 - mc * (x819 + x51 * x728) + x59 * x1002
+        - x35 * x59 * x659 - x34 * x59 * x664 + x1 * x2 * u1d * x762
+        - x0 * x2 * u2d * x762 - u3d * x1009
+        - u4d
+            * (2.0 * (mc * x46 * x51)
                 + x4
-                    * (2.0 * x152 + x153 + x205 + x206 - x302
-                        + x5
-                            * (if11 * (2.0 - 2.0 * x366)
-                                + x7.powi(2i32) * (-(2.0 * ie22) - 2.0 * if22))
-                        + x6 * (x307 - x306))
-                + x5 * (x304 - x149 - 2.0 * x150 - x308 + ie33 * x4 - x6 * x204)
-                + 2.0 * (me * x382 * x403) + 2.0 * (mf * x388 * x408)
-                + 2.0 * (mg * x413 * x839) + x72 * x457 + x69 * (x309 + x1212)
-                + 2.0 * (ig22 * x39.powi(2i32) * x69 * x73) + x38 * x69 * x459
-                + x38 * x73 * (x310 + x1213)) + u5d * x1214 + u7d * x1215 + u9d * x1216
-        - x1221
-        - lam_5
-            * (x2
-                * (x29 + x4 * (d1 + x34 + rf * x7 * (x2 * x5 * x7 * x1128 - x23))
-                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x1218);
+                    * (2.0 * x142 + x143 + x196 + x197 - x269 - x6 * (x273 - x274)
+                        - x5
+                            * (if11 * (2.0 * x327 - 2.0)
+                                + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
+                + 2.0 * (me * x344 * x361) + 2.0 * (mf * x94 * x365)
+                + 2.0 * (mg * x358 * x369) + x62 * x410 + x59 * (x276 + x1076)
+                + x34 * x59 * x412 - 2.0 * (ig22 * x35.powi(2i32) * x59 * x62)
+                - x34 * x62 * (x277 + x1077)
+                - x5 * (x139 + 2.0 * x140 - x271 + x275 - ie33 * x4 + x6 * x195))
+        + u5d * x1078 + u7d * x1079 - u9d * x1080 + x1084
+        + me * (x822 + x361 * x740 - x7 * x80 * x733)
+        + mf * (x823 + x365 * x749 - d3 * x7 * x746)
+        - mg * (x825 - l6 * x35 * x760 + x369 * x754) - x35 * x62 * x1004
+        - x34 * x62 * x1005
+        + lam_5
+            * (rf * x2 * x3 * x4 * x6 * x7 * x1019
+                + x2
+                    * (x23 + x4 * (d1 + x30 + rf * x7 * (x670 + x2 * x5 * x7 * x1019))
+                        - rf * x4 * x7 * x15 * ir0.powi(3i32))) + g * x3 * x762
+        + x4
+            * (x138 - x184 + x185 - x209 + x241 - 2.0 * x556 - x557 + x589 + x590 + x608
+                + x932 - x6 * x1081 - x7 * x1083) + x5 * x1021);
     dq[32usize] = 0.0;
-    dq[33usize] = x4
-        * (x6 * (x192 - x191 + x293 - x294 - x300 - x644 + x1139 + x1140 + x1151 + x1226)
-            + x7 * (x190 + x217 - x295 + x296 - x635 - x636 - x654 - x1142 - x1227))
+    dq[33usize] = -(x4
+        * (x6 * (x182 - x256 - x257 - x265 + x587 + x1020 - x1023 - x1029) - x7 * x1089)
         + me
-            * (x5 * x7 * x420 * x520 + x403 * x858 + x6 * x91 * x514 + x7 * x91 * x856
-                - g * (x439 + x3 * x5 * x7 * x420))
-        + mf * (d3 * (x7 * (x864 - x865 - x5 * x542) + x6 * x538) + x408 * x869 - x1228)
-        + x5 * x1172 + u1d * x874 + u2d * x912 + u3d * x1162
+            * (x361 * x775 - x6 * x80 * x448 + x7 * x80 * x771 - x5 * x7 * x80 * x476
+                - g * x388)
+        + mf * (d3 * (x7 * (x778 - x779 - x5 * x497) - x6 * x485) + x365 * x786 + x1090)
+        + x5 * x1051 - x1091 + x1092
         + u4d
             * (x4 * x7
-                * (x4 * x6 * (2.0 * ie22 - ie11 - 2.0 * if11 + 2.0 * if22) - x202
-                    - 2.0 * x203)
-                + me * (2.0 * (x5 * x7 * x403 * x420) + 2.0 * (x6 * x7 * x91.powi(2i32)))
-                + d3 * mf * x7 * (2.0 * x34 - 2.0 * (x5 * x408))) + u5d * x1222
-        + u7d * x1223 - x1229
-        - lam_5
-            * (x2 * x5 * x1171 - rf * x19 * x47 * ir0.powi(3i32)
-                - x3 * (x34 + rf * (x6 * x1224 - x1225)));
+                * (x193 + 2.0 * x194
+                    + x4 * x6 * (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22))
+                + me * (2.0 * (x5 * x7 * x80 * x361) - 2.0 * (x6 * x7 * x80.powi(2i32)))
+                - d3 * mf * x7 * (2.0 * x30 - 2.0 * (x5 * x365))) - u5d * x1085
+        + u7d * x1086 + x1093
+        + lam_5
+            * (rf * x11 * x15 * ir0.powi(3i32) - x2 * x5 * x1050
+                - x3 * (x30 + rf * (x1087 + x1088))) - u3d * x1041);
     dq[34usize] = 0.0;
     dq[35usize] = mg
-        * (l6 * (-(x39 * x245 * x589) - x38 * x580 - x39 * x892) + x413 * x894
-            - g * l6 * x890 + x1 * l6 * u1d * x898 + x0 * l6 * u2d * x882)
-        + x38 * x73 * (x712 - x714 + x1198 + x1199 + x1200) + x69 * x1192
-        + x39 * x73 * x1197 + x39 * x72 * x720 + u3d * x1202
+        * (l6 * (x34 * x541 - x35 * x803 + x35 * x59 * x523) + x369 * x795 - x1096
+            + x1097 + x1098) + x35 * x62 * x1099 - x59 * x1056 + u3d * x1063
         + u4d
-            * (x39 * x72 * (2.0 * x229 + 2.0 * x458)
-                + l6 * mg * (2.0 * (l6 * x38 * x39) - 2.0 * (x39 * x245 * x413))
-                + 2.0 * (ig22 * x38 * x39 * x73.powi(2i32))) + u5d * x1230 + u9d * x1231;
+            * (x35 * x62 * (2.0 * x221 - x411 + x34 * x62 * (2.0 * ig22 - ig33))
+                + l6 * mg * (2.0 * (x35 * x59 * x369) + 2.0 * (l6 * x34 * x35)))
+        + u5d * x1094 + u9d * x1095 - x34 * x62 * x1071;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = u1d * x738 - fcl * (d5 * (x0 * x4 - x1 * x3 * x5) - d4_lateral * x60)
-        + u2d * x438;
-    dq[39usize] = x926 - x301 - x927 - x1221 + u3 * x3 * (-x923 - x924 - x925 - x1022)
-        + g * (-(mc * x3 * x53) - me * x3 * x1232 - mf * x3 * x1233 - x3 * mg * x1234)
-        + x6 * (x965 + x966 + x967 - x968 + x1211) + x7 * x1210
-        + mc * (u3 * x56 * x742 + x64 * x745) + me * (u3 * x423 * x753 + x425 * x756)
-        + mf * (u3 * x101 * x759 + x104 * x762) + mg * (u3 * x434 * x768 + x437 * x773)
-        + x38 * x1005 - x39 * x1006 + x1 * x2 * u1d * x784 + x0 * x2 * u2d * x902
-        + u3d * x1011
-        - lam_4 * (rf * (x2 * x16 * x19 * ir0.powi(3i32) - x731) + rf * x5 * x7 * x1209)
-        - lam_5 * (x2 * (x29 - x4 * x48) - rf * x3 * x4 * x7 * x1209);
-    dq[40usize] = x265 + x268 - x269 - x272 - fcl * (d5 * (x62 - x61) - d4_lateral * x59)
-        + g * (-(mc * x2 * x247) - me * x2 * x845 - mf * x2 * x248 - x2 * mg * x846)
-        + x6 * (x279 + x1062 + x1063 - x1064 - x1065 + x1220) + x7 * x1219
-        + mg * (x434 * x824 + x437 * x565 + x437 * x831 + x580 * x846 + l6 * u9d * x1236)
-        + mc * (x64 * x461 + x56 * x789 + x64 * x792 + x247 * x467)
-        + me * (x423 * x800 + x425 * x501 + x425 * x805 + x514 * x845)
-        + mf * (x101 * x810 + x104 * x531 + x104 * x815 + x248 * x538) + x38 * x1109
-        - x39 * x1110 + u1d * x847 + u2d * x907 + u3d * x1120 + u4d * x1214
-        + u5d
-            * (mc * (2.0 * x311 + 2.0 * (x64 * x247))
-                + mf * (2.0 * x312 + 2.0 * (x104 * x248))
-                + me * (2.0 * x1118 + 2.0 * (x425 * x845))
-                + mg * (2.0 * (x434 * x437) + 2.0 * (x437 * x846)))
-        + me * x5 * x7 * u7d * x1235
+    dq[38usize] = -(fcl * (d5 * (x0 * x4 - x1 * x3 * x5) - d4_lateral * x53) + u1d * x398
+        - u2d * x387);
+    dq[39usize] = -(x268 + x841 - x842 + x1084 + u3 * x3 * x1100
+        + g * (mc * x3 * x46 + me * x3 * x344 + mf * x3 * x94 + x3 * mg * x385)
+        + x6 * x1075 - mf * (x824 + u3 * x91 * x703)
+        - mg * (u3 * x382 * x710 + x385 * x712) + x34 * x909 - x35 * x910
+        + x1 * x2 * u1d * x718 - x0 * x2 * u2d * x718 - u3d * x914
+        + lam_5 * (x2 * (x23 + x4 * x40) + rf * x3 * x4 * x7 * x922)
+        + mc * (x820 + u3 * x49 * x687) + me * (x821 - u3 * x374 * x696)
+        - lam_4 * (x1073 + rf * (x672 - x2 * x14 * x15 * ir0.powi(3i32))) - x7 * x1074);
+    dq[40usize] = -(x244 + x245 - x246 + x247 - fcl * (d5 * x54 + d4_lateral * x52)
+        + x6 * x1083 + x34 * x1004 - x35 * x1005 + u1d * x763 + u2d * x810 - u3d * x1010
+        + u4d * x1078
         - x2 * lam_1
-            * (x407 - x32
+            * (x28 - x90
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x1127 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x5 * x1217))
+                        * (2.0 * x17 + 5.0 * x1018 - ir0.powi(3i32)
+                            - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) + x5 * x671))
         - lam_4
-            * (x4 * (x35 - d1 - x34 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x1237 - d2)) - x3 * lam_5 * (x5 * x48 + x4 * (d2 - x1237));
+            * (x4 * (d1 + x30 + x31 - rf * x2.powi(2i32) * x7 * x15 * ir0.powi(3i32))
+                + x5 * x1102) + mc * (x926 + x927 - x46 * x423 + x49 * x727)
+        + me * (x928 + x929 - x374 * x739 - x344 * x469)
+        + mf * (x930 + x931 - x91 * x748 - x94 * x493)
+        - mg * (x382 * x757 + x382 * x541 + x385 * x1101)
+        - x3 * lam_5 * (x41 - x4 * x1102) - x7 * x1081
+        - g * (mc * x2 * x49 + me * x2 * x374 + mf * x2 * x91 + x2 * mg * x382));
     dq[41usize] = 0.0;
-    dq[42usize] = x7
-        * (x192 - x191 + x293 - x294 - x300 - x644 + x1139 + x1140 + x1151 + x1226
-            - d3 * mf * g * x2 * x4)
-        + x6 * (x295 - x190 - x217 - x296 + x635 + x636 + x654 + x1142 + x1227)
-        + me * (x7 * x91 * (x5 * x501 + x4 * x514) + x423 * x852 + x425 * x856 - x1240)
-        + mf * (d3 * x7 * (x5 * x531 + x4 * x538) + x101 * x862 + x104 * x866)
-        + u1d * x875 + u2d * x913 + u3d * x1163 + u4d * x1222
-        + u5d
+    dq[42usize] = -(x7
+        * (x182 - x256 - x257 - x265 + x587 + x1020 - x1023 - x1029
+            + d3 * mf * g * x2 * x4) + x6 * x1089
+        + mf * (d3 * x7 * (x5 * x493 - x4 * x485) - x91 * x783 - x94 * x780) - u1d * x788
+        - u2d * x815 + u3d * x1043 - u4d * x1085
+        - u5d
             * (x6 * x7 * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22)
-                + me * x7 * x91 * (2.0 * (x5 * x423) + 2.0 * (x4 * x425))
-                + d3 * mf * x7 * (2.0 * x1121 + 2.0 * (x4 * x104))) + u7d * x1238 - x1241
-        - lam_4 * (rf * x2 * x19 * x47 * ir0.powi(3i32) + x5 * x1239)
-        + x3 * x4 * lam_5 * x1239;
+                + me * x7 * x80 * (2.0 * (x5 * x374) - 2.0 * (x4 * x344))
+                - d3 * mf * x7 * (2.0 * x1011 - 2.0 * x1012)) - u7d * x1103 + x1105
+        - lam_4 * (rf * x2 * x11 * x15 * ir0.powi(3i32) - x5 * x1050)
+        - x3 * x4 * lam_5 * x1050
+        - me * (x1022 - x7 * x80 * (x5 * x469 - x4 * x448) + x374 * x772 - x1104));
     dq[43usize] = 0.0;
-    dq[44usize] = mg
-        * (x434 * x886 + l6 * x39 * x245 * x565 + x437 * x892 + l6 * x39 * x73 * x580
-            - g * x2 * l6 * x39 * x73 + u1d * x899 + u2d * x916)
-        + x38 * (x719 - x716 - x717 - x718 + x1193 + x1194 + x1195 - x1196)
-        + x39 * (x714 - x712 - x1198 - x1199 - x1200) + u3d * x1205 + u4d * x1230
+    dq[44usize] = -(mg
+        * (x382 * x801 - l6 * x35 * x59 * x535 - l6 * x35 * x62 * x541 + x385 * x803
+            - x1107 + u1d * x805 + u2d * x817) + x34 * x1099 + x35 * x1071 - u4d * x1094
         + u5d
-            * (x38 * x39 * (2.0 * ig33 - 2.0 * ig22)
-                + mg * (2.0 * (l6 * x39 * x245 * x434) + 2.0 * (l6 * x39 * x73 * x437)))
-        + u9d * x1242;
+            * (x34 * x35 * (2.0 * ig22 - 2.0 * ig33)
+                - mg * (2.0 * x1064 - 2.0 * (l6 * x35 * x59 * x382))) + u9d * x1106
+        + u3d * x1067);
     dq[45usize] = 0.0;
     dq[46usize] = 0.0;
     dq[47usize] = 0.0;
-    dq[48usize] = id22 * (x2 * u3d - u3 * x3 * x134);
+    dq[48usize] = -(id22 * (u3 * x3 * x123 - x2 * u3d));
     dq[49usize] = 0.0;
     dq[50usize] = 0.0;
     dq[51usize] = 0.0;
@@ -5323,256 +4814,242 @@ pub fn dynamics_jacobian(
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
-    dq[56usize] = u1d * x739 + u2d * x441;
-    dq[57usize] = x971 + x972 - x973 + x982 - x1229 + u3 * (x969 - x970 + x980 + x981)
-        + me
-            * (x7 * (x5 * x91 * x756 - u3 * x4 * x91 * x753) + x6 * x91 * x758
-                - g * x16 * x91)
-        + mf * (d3 * (x7 * (x5 * x762 - u3 * x4 * x759) + x6 * x764) - x1228)
-        + u1d * x788 + u2d * x904 + u3d * x1014
-        - rf * x4 * lam_4 * (x6 * x1021 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32))
-        - lam_5
-            * (d3 * x20
+    dq[56usize] = -(u1d * x400 + u2d * x390);
+    dq[57usize] = x876 - x877 - x878 + x887 + x1091 - x1092 - x1093
+        + u3 * (x874 - x875 - x885 + x886) + u3d * x916
+        + lam_5
+            * (d3 * x15
                 + rf
-                    * (-(x20 * x47 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
-                        - x10 * x46 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
-    dq[58usize] = x1067 + x1068 - x1069 - x1241 + x7 * x130 * x1244 + x6 * x264 * x1245
-        + me
-            * (x7 * (x4 * (x91 * x514 - x91 * x800) + x5 * (x91 * x805 + x91 * x501))
-                - x1240 + x6 * x91 * x806)
-        + mf
-            * (d3
-                * (x7
-                    * (x4 * (x533 - x536 - x809)
-                        + x5 * (x527 + x529 + x812 + x813 - x814)) + x6 * x816)
-                - d3 * g * x2 * x4 * x7) + if11 * (x1081 - x1050 + x1082) + u1d * x849
-        + u2d * x909 + u3d * x1123 + u4d * x1215 + me * x5 * x7 * u5d * x1235
+                    * (x11 * x15 * ir0 + x5 * x14 * x15 * ir0.powi(3i32)
+                        - x10 * x14 * ir0 - x10 * x14 * x15.powi(2i32) * ir0.powi(3i32)))
+        - rf * x4 * lam_4 * (x6 * x922 - x2 * ir0 - x3 * x14 * x15 * ir0.powi(3i32))
+        - mf * (x1090 + d3 * (x7 * (u3 * x4 * x703 + x5 * x702) + x6 * x705))
+        - me
+            * (x7 * (u3 * x4 * x80 * x696 - x5 * x80 * x693) - x6 * x80 * x698
+                + g * x14 * x80);
+    dq[58usize] = x963 + x964 + x965 - x1105 + u1d * x765 + u2d * x812 - u3d * x1014
+        - u4d * x1079
         - lam_4
             * (d3 * x5 * x7
                 + rf
-                    * (x5 * (x731 + x732)
-                        + x2 * x4.powi(2i32) * x7
-                            * (x6 * x1128 - x3 * x19 * ir0.powi(3i32))))
-        - x4 * lam_5
-            * (rf
-                * (x2 * x7
-                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
-                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
-                - x99);
-    dq[59usize] = 0.0;
-    dq[60usize] = x1144 - x297 - x298 + x1145 + x1146 + x1156 + x1157
-        + me
-            * (x6 * (x5 * x91 * x514 - x4 * x91 * x501 + x91 * x858)
-                + x7 * (x5 * x91 * x856 - x91 * x520 - x4 * x91 * x852) - g * x47 * x91)
-        + mf
+                    * (x2 * x4.powi(2i32) * x7 * (x6 * x1019 - x3 * x15 * ir0.powi(3i32))
+                        + x5 * (x672 - x673)))
+        + x4 * lam_5
+            * (x89
+                + rf
+                    * (x17
+                        + x2 * x7
+                            * (x5 * x15 * ir0.powi(3i32) - x1108
+                                - x10 * x15.powi(2i32) * ir0.powi(3i32))
+                        - x3 * x6 * x15 * ir0)) + if11 * (x128 - x976 - x977)
+        - mf
             * (d3
-                * (x6 * (x5 * x538 - x4 * x531 + x867 + x868)
-                    + x7 * (x102 - x540 - x541 + x5 * x866 - x4 * x862)) - d3 * g * x47)
-        + u1d * x877 + u2d * x914 + u3d * x1164 + u4d * x1223 + u5d * x1238
+                * (x6 * x749
+                    - x7 * (x4 * (x480 - x483 + x747) + x5 * (x492 + x744 + x745)))
+                + d3 * g * x2 * x4 * x7)
+        - me
+            * (x1104
+                + x7 * (x4 * (x80 * x739 - x80 * x448) + x5 * (x80 * x469 - x80 * x733))
+                + x6 * x80 * x740) - x6 * x119 * x1110 - x7 * x119 * x1109;
+    dq[59usize] = 0.0;
+    dq[60usize] = -(x260 - x261 - x1026 - x1027 + x1035 - x1036
+        - me
+            * (x6 * (x4 * x80 * x469 + x5 * x80 * x448 - x80 * x775)
+                - x7 * (x4 * x80 * x772 + x5 * x80 * x771 - x80 * x476) + g * x11 * x80)
+        - mf
+            * (d3 * g * x11
+                + d3
+                    * (x6 * (x4 * x493 + x5 * x485 - x784 - x785)
+                        + x7 * (x92 - x495 - x496 - x4 * x783 - x5 * x780))) + u2d * x816
+        - u3d * x1044 + u4d * x1086 - u5d * x1103
         - lam_1
-            * (x244
-                + rf
-                    * (x1016 + x1127 + x1207 + x1208 + x47.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x47.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x47 * ir0)
-                        + 3.0 * (x19 * x20 * x47.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x47 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x47.powi(2i32) * ir0.powi(5i32))))
-        - x4 * lam_4
-            * (rf * (x1225 + x6 * x1170 - x3 * x19 * x47 * ir0.powi(3i32)) - x34)
+            * (x26
+                - rf
+                    * (2.0 * x683 - x1018 + x1072 + x11.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x11.powi(2i32) * ir0)))
+        - x4 * lam_4 * (x30 + rf * (x1087 + x1088 - x3 * x11 * x15 * ir0.powi(3i32)))
         - lam_5
-            * (d3 * x249
-                + rf
-                    * (-(x16 * x20 * ir0) - x5 * x19 * x47 * ir0.powi(3i32)
-                        - x10 * x13 * ir0 - x10 * x19 * x20 * x47 * ir0.powi(3i32)));
+            * (x25
+                - rf
+                    * (x14 * x15 * ir0 + x5 * x11 * x15 * ir0.powi(3i32)
+                        - x10 * x11 * ir0 - x10 * x11 * x15.powi(2i32) * ir0.powi(3i32)))
+        + u1d * x790);
     dq[61usize] = 0.0;
     dq[62usize] = 0.0;
     dq[63usize] = 0.0;
     dq[64usize] = 0.0;
     dq[65usize] = 0.0;
-    dq[66usize] = rf
-        * (lam_4 * (-x23 - x16.powi(2i32) * x19 * ir0.powi(3i32))
-            - x4 * x7 * x16 * x19 * lam_5 * ir0.powi(3i32))
-        + if22 * (x964 + x977 + x16 * u3d);
-    dq[67usize] = x1220
+    dq[66usize] = -(rf
+        * (x4 * x7 * x14 * x15 * lam_5 * ir0.powi(3i32)
+            - lam_4 * (x670 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+        - if22 * (x869 - x883 + x14 * u3d));
+    dq[67usize] = -(x1082
         + x7
             * (rf
                 * (x4
                     * (x2
-                        * (-(x16 * x19 * lam_4 * ir0.powi(3i32))
-                            - x4 * x7 * x19 * lam_5 * ir0.powi(3i32)) + x3 * lam_4 * ir0)
-                    + x5 * lam_5 * ir0) + if22 * (x2 * x4 * u3d + x5 * u4d));
+                        * (x14 * x15 * lam_4 * ir0.powi(3i32)
+                            + x4 * x7 * x15 * lam_5 * ir0.powi(3i32)) - x3 * lam_4 * ir0)
+                    - x5 * lam_5 * ir0) - if22 * (x2 * x4 * u3d + x5 * u4d)));
     dq[68usize] = 0.0;
-    dq[69usize] = rf
-        * (x4 * lam_5 * (-(x6 * ir0) - x7 * x19 * x47 * ir0.powi(3i32))
-            + lam_4 * (-(x249 * ir0) - x16 * x19 * x47 * ir0.powi(3i32)))
-        + if22 * (x180 - x4 * x6 * u4d - x7 * u5d + x1141 + x1152 + x1153 + u3d * x47);
+    dq[69usize] = -(rf
+        * (x4 * lam_5 * (x6 * ir0 - x7 * x11 * x15 * ir0.powi(3i32))
+            - lam_4 * (x1108 + x11 * x14 * x15 * ir0.powi(3i32)))
+        + if22 * (x11 * u3d + x4 * x6 * u4d + x7 * u5d - x171 + x1030 + x1031 + x1032));
     dq[70usize] = 0.0;
     dq[71usize] = 0.0;
     dq[72usize] = 0.0;
     dq[73usize] = 0.0;
-    dq[74usize] = mg * (l6 * u1d * x740 + l6 * u2d * x446);
-    dq[75usize] = x998 + x999 + x1000 + x1001
+    dq[74usize] = mg * (x1069 - x1070);
+    dq[75usize] = -(x902 + x903 + x904 - x905
         + mg
-            * (l6 * (-(u3 * x39 * x73 * x768) - x38 * x775 - x39 * x69 * x773)
-                + g * l6 * x445 + x1 * l6 * u1d * x767 + x0 * l6 * u2d * x454)
-        + u3d * x1015;
-    dq[76usize] = x1102 + x1103 + x1104 + x1105 + x1106
-        + mg
-            * (l6
-                * (x39 * x69 * (x564 - x561 - x828 + x829 + x830) - x39 * x73 * x824
-                    - x38 * x832 - x39 * x72 * x580) + g * x2 * l6 * x39 * x72
-                + l6 * u1d * x850 + l6 * u2d * x910 + l6 * u5d * x1236
-                + l6.powi(2i32) * x39 * u9d * x69 * (2.0 * x442 + 2.0 * x568))
-        + u3d * x1125 + u4d * x1216;
+            * (x1096 - x1097 - x1098
+                - l6 * (x34 * x708 + x35 * x59 * x712 + u3 * x35 * x62 * x710))
+        + u3d * x917);
+    dq[76usize] = -(x997 + x998 + x999 - x1000 - x1001 + u3d * x1016 - u4d * x1080
+        - mg
+            * (x1107
+                + l6
+                    * (x35 * x62 * (x536 + x537 + x756) + x35 * x59 * x1101 - x34 * x754)
+                - l6 * u1d * x766 - l6 * u2d * x813));
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
     dq[79usize] = 0.0;
-    dq[80usize] = k9 + x1187 + x1188 + x1189 + x1190 + x1191
-        + mg
+    dq[80usize] = k9 - x1052 - x1053 - x1054 - x1055 - u3d * x1068 - u5d * x1106
+        + u4d * x1095
+        - mg
             * (l6
-                * (x39 * x589 - x38 * x73 * x565 - x39 * x73 * x886 - x38 * x894
-                    - x38 * x69 * x580 - x39 * x69 * x892) + g * l6 * x451
-                + l6 * u1d * x900 + l6 * u2d * x917
+                * (x34 * x795 - x34 * x59 * x541 + x35 * x59 * x803 + x34 * x62 * x535
+                    + x35 * x62 * x801 - x35 * x523) + l6 * u1d * x806 - l6 * u2d * x818
                 + l6.powi(2i32) * u9d
-                    * (2.0 * (x38 * x39 * x73.powi(2i32)) - 2.0 * (x38 * x39)
-                        + 2.0 * (x38 * x39 * x69.powi(2i32)))) + u3d * x1206
-        + u4d * x1231 + u5d * x1242;
+                    * (2.0 * (x34 * x35) - 2.0 * (x34 * x35 * x62.powi(2i32))
+                        - 2.0 * (x34 * x35 * x59.powi(2i32))) + g * l6 * x404);
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x0 * x1247 - x1 * x1248)
-        + rr * md * (2.0 * (u3 * x1 * x3) - 2.0 * (u4 * x0 * x2))
-        + me * (x0 * x1249 - x1 * x1250) + mf * (x0 * x1251 - x1 * x1252)
-        + mg * (x0 * x1253 - x1 * x1254);
-    du[3usize] = mc * (x1 * (x1258 - x1259) + u3 * x0 * x1255)
-        + rr * md * (2.0 * (u4 * x1 * x3) - 2.0 * (u3 * x0 * x2))
-        + me * (x1 * (x1263 - x1264) + u3 * x0 * x1260)
-        + mf * (x1 * (x1268 - x1269) + u3 * x0 * x1265)
-        + mg * (x1 * (x1273 - x1274) + u3 * x0 * x1270);
-    du[4usize] = mc * (x1 * (x1277 - x1278) + x0 * x1275)
-        + me * (x1 * (x1284 - x1285) + x0 * x1280)
-        + mf * (x1 * (x1290 - x1291) + x0 * x1286)
-        + mg * (x1 * (x1298 - x1299) + x0 * x1294);
+    du[2usize] = mc * (x1 * x1112 - x0 * x1114)
+        - rr * md * (2.0 * (u4 * x0 * x2) - 2.0 * (u3 * x1 * x3))
+        + me * (x1 * x1115 - x0 * x1117) + mf * (x1 * x1118 - x0 * x1120)
+        - mg * (x0 * x1121 + x1 * x1122);
+    du[3usize] = mc * (x1 * x1125 + u3 * x0 * x1124)
+        - rr * md * (2.0 * (u3 * x0 * x2) - 2.0 * (u4 * x1 * x3))
+        + me * (x1 * x1129 + u3 * x0 * x1127) + mf * (x1 * x1134 + u3 * x0 * x1131)
+        + mg * (x1 * x1138 - u3 * x0 * x1136);
+    du[4usize] = -(mc * (x1 * x1141 + x0 * x1140) - me * (x1 * x1147 - x0 * x1145)
+        - mf * (x1 * x1152 - x0 * x1150) + mg * (x1 * x1159 - x0 * x1157));
     du[5usize] = 0.0;
-    du[6usize] = me * (x1 * (x1305 - x1306) + x0 * x1301)
-        + mf * (x1 * (x1310 - x1311) + d3 * x0 * x1307);
+    du[6usize] = me * (x1 * x1164 - x0 * x1162) + mf * (x1 * x1168 - d3 * x0 * x1166);
     du[7usize] = 0.0;
-    du[8usize] = mg * (x1 * (x1316 - x1317) + x0 * l6 * x1312);
+    du[8usize] = -(mg * (x1 * x1172 - x0 * l6 * x1170));
     du[9usize] = 0.0;
     du[10usize] = 0.0;
-    du[11usize] = mc * (x1 * x1247 + x0 * x1248)
-        + rr * md * (-(2.0 * (u4 * x1 * x2)) - 2.0 * (u3 * x0 * x3))
-        + me * (x1 * x1249 + x0 * x1250) + mf * (x1 * x1251 + x0 * x1252)
-        + mg * (x1 * x1253 + x0 * x1254);
-    du[12usize] = mc * (x0 * (x1259 - x1258) + u3 * x1 * x1255)
-        + rr * md * (-(2.0 * (u3 * x1 * x2)) - 2.0 * (u4 * x0 * x3))
-        + me * (x0 * (x1264 - x1263) + u3 * x1 * x1260)
-        + mf * (x0 * (x1269 - x1268) + u3 * x1 * x1265)
-        + mg * (x0 * (x1274 - x1273) + u3 * x1 * x1270);
-    du[13usize] = mc * (x0 * (x1278 - x1277) + x1 * x1275)
-        + me * (x0 * (x1285 - x1284) + x1 * x1280)
-        + mf * (x0 * (x1291 - x1290) + x1 * x1286)
-        + mg * (x0 * (x1299 - x1298) + x1 * x1294);
+    du[11usize] = -(mc * (x1 * x1114 + x0 * x1112)
+        + rr * md * (2.0 * (u4 * x1 * x2) + 2.0 * (u3 * x0 * x3))
+        + me * (x1 * x1117 + x0 * x1115) + mf * (x1 * x1120 + x0 * x1118)
+        + mg * (x1 * x1121 - x0 * x1122));
+    du[12usize] = mc * (u3 * x1 * x1124 - x0 * x1125)
+        - rr * md * (2.0 * (u3 * x1 * x2) + 2.0 * (u4 * x0 * x3))
+        - me * (x0 * x1129 - u3 * x1 * x1127) - mf * (x0 * x1134 - u3 * x1 * x1131)
+        - mg * (x0 * x1138 + u3 * x1 * x1136);
+    du[13usize] = mc * (x0 * x1141 - x1 * x1140) + mg * (x0 * x1159 + x1 * x1157)
+        - me * (x1 * x1145 + x0 * x1147) - mf * (x1 * x1150 + x0 * x1152);
     du[14usize] = 0.0;
-    du[15usize] = me * (x0 * (x1306 - x1305) + x1 * x1301)
-        + mf * (x0 * (x1311 - x1310) + d3 * x1 * x1307);
+    du[15usize] = -(me * (x0 * x1164 + x1 * x1162)
+        + mf * (x0 * x1168 + d3 * x1 * x1166));
     du[16usize] = 0.0;
-    du[17usize] = mg * (x0 * (x1317 - x1316) + x1 * l6 * x1312);
+    du[17usize] = mg * (x0 * x1172 + x1 * l6 * x1170);
     du[18usize] = 0.0;
     du[19usize] = 0.0;
     du[20usize] = x2
-        * (x4 * x1382 + x3 * (x1022 + 2.0 * x1023)
-            + x5 * (-x323 - x1324 - x1325 - x1326 - x1327 - x1330 - x1331) + x72 * x1379)
-        + mc * (x3 * x375 * x1247 + x53 * x1248) + me * (x379 * x1249 + x382 * x1250)
-        + mf * (x385 * x1251 + x388 * x1252) + mg * (x395 * x1253 + x398 * x1254)
-        + x3 * (x2 * (x923 + x924 + x925) + x1318 - x1319)
-        + x13 * (x330 + x331 + x1344 + x1345 + x1346)
-        + x19 * (x333 + x334 - x335 - x336 + x1350) + x13 * (x1356 + x1357)
-        + if22 * x19 * x1358 + x454 * x1380 + x451 * x1381;
+        * (x3 * x925 + x62 * x1235
+            - x5 * (x287 + x1176 - x1177 - x1178 - x1179 + x1184 - x1185) - x4 * x1238)
+        + mc * (x3 * x51 * x1114 - x46 * x1112) + me * (x341 * x1117 - x344 * x1115)
+        + mf * (x348 * x1120 - x94 * x1118) + mg * (x355 * x1121 + x358 * x1122)
+        + x3 * (x2 * x840 + x1180 - x1181) + x11 * (x295 + x296 - x1200 - x1201 - x1202)
+        + x15 * (x298 + x299 - x300 - x301 + x1205) + if22 * x15 * x1214 + x406 * x1236
+        - x11 * (x1212 + x1213) - x404 * x1237;
     du[21usize] = x2
-        * (x4 * x1420 + x5 * (x347 - x346 + x348 - x1385 - x1386 - x1387) + x72 * x1417
-            + 2.0 * x1421) + x3 * (x341 + x342 + x343 - x344 - x345 + x374)
-        + mc * (u3 * x3 * x375 * x1255 + u5 * x2 * x53 * x1257 - u4 * x3 * x53 * x1256)
-        + me * (u3 * x379 * x1260 + x2 * x382 * x1262 - x3 * x382 * x1261)
-        + mf * (u3 * x385 * x1265 + x2 * x388 * x1267 - x3 * x388 * x1266)
-        + mg * (u3 * x395 * x1270 + x2 * x398 * x1272 - x3 * x398 * x1271)
-        + x13 * (x351 - x352 + x1393 + x1394 + x1395)
-        + x19 * (x355 + x356 - x357 - x358 + x1397) + x13 * (x1401 + x1402)
-        + if22 * x19 * x1403 + x454 * x1418 + x451 * x1419;
+        * (x62 * x1273 + 2.0 * x1277 - x5 * (x304 - x305 - x312 - x1240 + x1241 + x1243)
+            - x4 * x1276)
+        + mc * (u5 * x2 * x46 * x1113 - u4 * x3 * x46 * x1123 - u3 * x3 * x51 * x1124)
+        + mg * (u3 * x355 * x1136 - x2 * x358 * x1135 + x3 * x358 * x1137)
+        + x11 * (x313 - x314 - x1249 + x1250 - x1251)
+        + x15 * (x317 + x318 - x319 - x320 + x1253) + x11 * (x1257 - x1258)
+        + if22 * x15 * x1259 + x406 * x1274
+        - me * (x2 * x344 * x1128 + x3 * x344 * x1126 + u3 * x341 * x1127)
+        - mf * (x3 * x94 * x1130 + u3 * x348 * x1131 - x2 * x94 * x1133) - x404 * x1275
+        - x3 * (x307 - x308 - x309 - x310 + x311 + x337);
     du[22usize] = x2
-        * (x4 * x1445 + x5 * (x361 - 2.0 * x142 - x143 - x266 + x362) + x72 * x1442)
-        + mc * (x2 * x53 * x314 + x3 * x375 * x1275 - x3 * x53 * x1276)
-        + me * (x379 * x1280 + x2 * x382 * x1283 - x3 * x382 * x1282)
-        + mf * (x385 * x1286 + x2 * x388 * x1289 - x3 * x388 * x1288)
-        + mg * (x395 * x1294 + x2 * x398 * x1297 - x3 * x398 * x1296)
-        + x13 * (x1425 + x1426 + x1427) + x19 * (x1429 + x1430) + x13 * (x1433 - x367)
-        + if22 * x7 * x19 * x1428 + x454 * x1443 + x451 * x1444;
-    du[23usize] = x2 * (id22 * x4 * x129 + id22 * x5 * x130);
-    du[24usize] = me * (x379 * x1301 + x2 * x382 * x1304 - x3 * x382 * x1303)
-        + mf * (d3 * x385 * x1307 + d3 * x2 * x7 * x388 * x1309 - d3 * x3 * x388 * x1308)
-        + x13 * (x369 - x185 + x1447) + x19 * (x182 + 2.0 * x183 - x370 + x1451)
-        + ie31 * x2 * x4 * x1452 + x13 * (x1453 - x216) + if22 * x19 * x1450;
-    du[25usize] = x13 * x1454 + x2 * x4 * x1455;
-    du[26usize] = mg * (l6 * x395 * x1312 + x2 * x398 * x1315 - x3 * x398 * x1314)
-        + x2 * ig31 * x72 * x1458 + x454 * x1459 + x451 * x1460;
+        * (x62 * x1298 - x5 * (x133 - 2.0 * x134 - x242 - x322 - x323) - x4 * x1301)
+        + mc * (x2 * x46 * x278 + x3 * x51 * x1140 + x3 * x46 * x1139)
+        + me * (x341 * x1145 + x2 * x344 * x1146 - x3 * x344 * x1144)
+        + mf * (x348 * x1150 + x2 * x94 * x1151 - x3 * x94 * x1149)
+        - mg * (x355 * x1157 - x3 * x358 * x1158 - x2 * x358 * x1154)
+        - x11 * (x328 - x1288) - x406 * x1299 + x11 * (x1281 + x1282 + x1283)
+        - x15 * (x1284 + x1285) - if22 * x7 * x15 * x1279 + x404 * x1300;
+    du[23usize] = x336;
+    du[24usize] = me * (x341 * x1162 - x2 * x344 * x1163 - x3 * x344 * x1161)
+        + mf * (d3 * x348 * x1166 - d3 * x2 * x7 * x94 * x1167 - d3 * x3 * x94 * x1165)
+        - x11 * (x176 - x330 + x1303) + x15 * (x173 + 2.0 * x174 - x331 - x1306)
+        - ie31 * x2 * x4 * x1307 - x11 * (x207 - x1308) - if22 * x15 * x1305;
+    du[25usize] = -(x11 * x1309 - x2 * x4 * x1310);
+    du[26usize] = -(mg
+        * (l6 * x355 * x1170 - x3 * l6 * x358 * x1171 - x2 * l6 * x358 * x1169)
+        - x2 * ig31 * x62 * x1312 + x406 * x1313 + x404 * x1314);
     du[27usize] = 0.0;
     du[28usize] = 0.0;
-    du[29usize] = x4
-        * (x323 + x1324 + x1325 + x1326 + x1327 + x1330 + x1331 + x6 * x1461
-            + x7 * (x335 - x333 - x334 + x336 - x1350 - x1462)) + x5 * x1382
-        + x2 * (mc * x58 * x1248 - 2.0 * x1421)
-        + me * (x2 * x403 * x1250 - x3 * x7 * x91 * x1250)
-        + mf * (x2 * x408 * x1252 - d3 * x3 * x7 * x1252)
-        + mg * (x2 * x413 * x1254 + x3 * l6 * x39 * x1254) + x69 * x1379
-        + x39 * x73 * x1380 + x38 * x73 * x1381;
+    du[29usize] = -(x5 * x1238 + x2 * (2.0 * x1277 + mc * x51 * x1112)
+        + me * (x2 * x361 * x1115 - x3 * x7 * x80 * x1115)
+        + mf * (x2 * x365 * x1118 - d3 * x3 * x7 * x1118) - x59 * x1235
+        - mg * x371 * x1122 + x35 * x62 * x1236 + x34 * x62 * x1237
+        - x4
+            * (x287 + x1176 - x1177 - x1178 - x1179 + x1184 - x1185 - x7 * x1317
+                + x6 * x1315));
     du[30usize] = x4
-        * (x346 - x347 - x348 + x1385 + x1386 + x1387 + x6 * x1463
-            + x7 * (x357 - x355 - x356 + x358 - x1397 - x1464)) + x5 * x1420
-        + u5 * mc * x58 * x1257 + me * (x403 * x1262 + x7 * x91 * x1261)
-        + mf * (x408 * x1267 + d3 * x7 * x1266) + mg * (x413 * x1272 - l6 * x39 * x1271)
-        + x69 * x1417 + x39 * x73 * x1418 + x38 * x73 * x1419;
-    du[31usize] = mc * x58 * x314
-        + x4
-            * (2.0 * x142 + x143 + x266 - x361 - x362 + x6 * x1465
-                + x7 * (-x1429 - x1430 - x1466)) + x5 * x1445
-        + me * (x403 * x1283 + x7 * x91 * x1282) + mf * (x408 * x1289 + d3 * x7 * x1288)
-        + mg * (x413 * x1297 - l6 * x39 * x1296) + x69 * x1442 + x39 * x73 * x1443
-        + x38 * x73 * x1444;
-    du[32usize] = id22 * x5 * x129 - id22 * x4 * x130;
-    du[33usize] = x4 * (x6 * x1467 + x7 * (x370 - x182 - 2.0 * x183 - x1451 - x1468))
-        + me * (x403 * x1304 + x7 * x91 * x1303)
-        + mf * (d3 * x7 * x408 * x1309 + d3.powi(2i32) * x7 * x1308) + ie31 * x5 * x1452;
-    du[34usize] = x4 * x6 * x1454 + x5 * x1455;
-    du[35usize] = mg * (x413 * x1315 - l6 * x39 * x1314) + ig31 * x69 * x1458
-        + x39 * x73 * x1459 + x38 * x73 * x1460;
+        * (x304 - x305 - x312 - x1240 + x1241 + x1243 + x6 * x1318 - x7 * x1320)
+        + u5 * mc * x51 * x1113 - me * (x361 * x1128 - x7 * x80 * x1126)
+        - mg * (x369 * x1135 - l6 * x35 * x1137) + x59 * x1273
+        + mf * (d3 * x7 * x1130 + x365 * x1133) - x35 * x62 * x1274 - x34 * x62 * x1275
+        - x5 * x1276;
+    du[31usize] = mc * x51 * x278
+        + x4 * (x133 - 2.0 * x134 - x242 - x322 - x323 + x7 * x1322 - x6 * x1321)
+        + me * (x361 * x1146 + x7 * x80 * x1144) + mf * (x365 * x1151 + d3 * x7 * x1149)
+        + mg * (l6 * x35 * x1158 + x369 * x1154) + x59 * x1298 + x35 * x62 * x1299
+        + x34 * x62 * x1300 - x5 * x1301;
+    du[32usize] = -(id22 * x127);
+    du[33usize] = -(x4 * (x6 * x1323 + x7 * x1324)
+        + me * (x361 * x1163 - x7 * x80 * x1161)
+        + mf * (d3 * x7 * x365 * x1167 - d3.powi(2i32) * x7 * x1165)
+        + ie31 * x5 * x1307);
+    du[34usize] = -(x4 * x6 * x1309 - x5 * x1310);
+    du[35usize] = mg * (l6.powi(2i32) * x35 * x1171 + l6 * x369 * x1169)
+        + ig31 * x59 * x1312 + x35 * x62 * x1313 - x34 * x62 * x1314;
     du[36usize] = 0.0;
     du[37usize] = 0.0;
-    du[38usize] = x1318 - x1319 + x2 * (x923 + x924 + x925 + x1022)
-        + x6 * (x333 + x334 - x335 - x336 + x1350 + x1462) + x7 * x1461
-        + mc * (x56 * x1247 - x3 * x64 * x1248) + me * (x423 * x1249 - x3 * x425 * x1250)
-        + mf * (x101 * x1251 - x3 * x104 * x1252)
-        + mg * (x434 * x1253 - x3 * x437 * x1254) + x38 * x1380 - x39 * x1381;
-    du[39usize] = x341 + x342 + x343 - x344 - x345 + x374
-        + x6 * (x355 + x356 - x357 - x358 + x1397 + x1464) + x7 * x1463
-        + mc * (u3 * x56 * x1255 + u4 * x64 * x1256)
-        + me * (u3 * x423 * x1260 + x425 * x1261)
-        + mf * (u3 * x101 * x1265 + x104 * x1266)
-        + mg * (u3 * x434 * x1270 + x437 * x1271) + x38 * x1418 - x39 * x1419;
-    du[40usize] = x6 * (x1429 + x1430 + x1466) + x7 * x1465
-        + mc * (x56 * x1275 + x64 * x1276) + me * (x423 * x1280 + x425 * x1282)
-        + mf * (x101 * x1286 + x104 * x1288) + mg * (x434 * x1294 + x437 * x1296)
-        + x38 * x1443 - x39 * x1444;
+    du[38usize] = x1180 - x1181 + x2 * x1100 + x6 * x1317 + x7 * x1315
+        - mc * (x49 * x1114 + x3 * x46 * x1112) - me * (x374 * x1117 + x3 * x344 * x1115)
+        - mf * (x91 * x1120 + x3 * x94 * x1118) - mg * (x382 * x1121 - x3 * x385 * x1122)
+        + x34 * x1236 - x35 * x1237;
+    du[39usize] = -(x307 - x308 - x309 - x310 + x311 + x337
+        + mc * (u4 * x46 * x1123 - u3 * x49 * x1124)
+        + me * (x344 * x1126 - u3 * x374 * x1127) + mf * (x94 * x1130 - u3 * x91 * x1131)
+        + mg * (u3 * x382 * x1136 - x385 * x1137) - x34 * x1274 + x35 * x1275
+        - x7 * x1318 - x6 * x1320);
+    du[40usize] = -(x6 * x1322 + x7 * x1321 + mc * (x49 * x1140 - x46 * x1139)
+        + me * (x374 * x1145 + x344 * x1144) + mf * (x91 * x1150 + x94 * x1149)
+        - mg * (x382 * x1157 + x385 * x1158) + x34 * x1299 - x35 * x1300);
     du[41usize] = 0.0;
-    du[42usize] = x6 * (x182 + 2.0 * x183 - x370 + x1451 + x1468) + x7 * x1467
-        + me * (x423 * x1301 + x425 * x1303)
-        + mf * (d3 * x101 * x1307 + d3 * x104 * x1308);
-    du[43usize] = x7 * x1454;
-    du[44usize] = mg * (l6 * x434 * x1312 + x437 * x1314) + x38 * x1459 - x39 * x1460;
+    du[42usize] = -(x7 * x1323 + me * (x374 * x1162 + x344 * x1161)
+        + mf * (d3 * x91 * x1166 + d3 * x94 * x1165) - x6 * x1324);
+    du[43usize] = -(x7 * x1309);
+    du[44usize] = mg * (l6 * x382 * x1170 + l6 * x385 * x1171) - x34 * x1313
+        - x35 * x1314;
     du[45usize] = 0.0;
     du[46usize] = 0.0;
-    du[47usize] = id22 * x2 * x134;
-    du[48usize] = x374;
+    du[47usize] = x336;
+    du[48usize] = -(id22 * x306);
     du[49usize] = 0.0;
     du[50usize] = 0.0;
     du[51usize] = 0.0;
@@ -5580,47 +5057,45 @@ pub fn dynamics_jacobian(
     du[53usize] = 0.0;
     du[54usize] = 0.0;
     du[55usize] = 0.0;
-    du[56usize] = x1352 - x337 - x338 + x1353 + x1354 + x1360 + x1361
-        + me
-            * (x7 * (-(x3 * x5 * x91 * x1250) - x4 * x91 * x1249)
-                + x2 * x6 * x91 * x1250)
-        + d3 * mf * (x7 * (-(x3 * x5 * x1252) - x4 * x1251) + x2 * x6 * x1252);
-    du[57usize] = x1398 - x359 + x1399 + x1404
-        + x4 * (x7 * (x182 + x183 + x215 - x372 - x1243) + x6 * x1245)
-        + me * (x7 * (x5 * x91 * x1261 - u3 * x4 * x91 * x1260) + x6 * x91 * x1262)
-        + d3 * mf * (x7 * (x5 * x1266 - u3 * x4 * x1265) + x6 * x1267);
-    du[58usize] = x1431 + x1432 + x6 * x1244 + x7 * (x185 + x216 - ie11 * x165 - x371)
-        + if11 * (2.0 * x127 - x177 + x213 + x1424)
-        + me * (x7 * (x5 * x91 * x1282 - x4 * x91 * x1280) + x6 * x91 * x1283)
-        + d3 * mf * (x7 * (x5 * x1288 - x4 * x1286) + x6 * x1289);
+    du[56usize] = -(x302 + x303 - x1207 + x1208 + x1209 + x1216 - x1217
+        - me * (x7 * (x4 * x80 * x1117 + x3 * x5 * x80 * x1115) - x2 * x6 * x80 * x1115)
+        - d3 * mf * (x7 * (x4 * x1120 + x3 * x5 * x1118) - x2 * x6 * x1118));
+    du[57usize] = -(x321 + x1254 - x1255 - x1260 - x4 * (x7 * x1109 + x6 * x1110)
+        - me * (x7 * (x5 * x80 * x1126 - u3 * x4 * x80 * x1127) - x6 * x80 * x1128)
+        - d3 * mf * (x7 * (x5 * x1130 - u3 * x4 * x1131) + x6 * x1133));
+    du[58usize] = x1286 + x1287 - x6 * x1109
+        + me * (x7 * (x4 * x80 * x1145 + x5 * x80 * x1144) + x6 * x80 * x1146)
+        + d3 * mf * (x7 * (x4 * x1150 + x5 * x1149) + x6 * x1151)
+        + if11 * (2.0 * x116 - x168 + x205 - x1280)
+        + x7 * (x176 + x207 - ie11 * x154 - x332);
     du[59usize] = 0.0;
-    du[60usize] = ie31 * x1452
-        + me * (x7 * (x5 * x91 * x1303 - x4 * x91 * x1301) + x6 * x91 * x1304)
-        + d3 * mf * (x7 * (d3 * x5 * x1308 - d3 * x4 * x1307) + d3 * x6 * x7 * x1309);
-    du[61usize] = x1455;
+    du[60usize] = -(ie31 * x1307
+        - me * (x7 * (x4 * x80 * x1162 + x5 * x80 * x1161) - x6 * x80 * x1163)
+        - d3 * mf * (x7 * (d3 * x4 * x1166 + d3 * x5 * x1165) - d3 * x6 * x7 * x1167));
+    du[61usize] = x1310;
     du[62usize] = 0.0;
     du[63usize] = 0.0;
     du[64usize] = 0.0;
-    du[65usize] = x1462;
-    du[66usize] = x1464;
-    du[67usize] = x1466;
+    du[65usize] = x1316;
+    du[66usize] = x1319;
+    du[67usize] = -(if22 * x7 * x1279);
     du[68usize] = 0.0;
-    du[69usize] = x1468;
+    du[69usize] = -(if22 * x1305);
     du[70usize] = 0.0;
     du[71usize] = 0.0;
     du[72usize] = 0.0;
     du[73usize] = 0.0;
-    du[74usize] = x1374 + x1375 + x1376 + x1377 + x1378
-        + l6 * mg * (x3 * x39 * x69 * x1254 - x39 * x73 * x1253 - x2 * x38 * x1254);
-    du[75usize] = x1412 + x1413 + x1414 + x1415 + x1416
-        + l6 * mg * (-(u3 * x39 * x73 * x1270) - x38 * x1272 - x39 * x69 * x1271);
-    du[76usize] = x1437 + x1438 + x1439 + x1440 - x1441
-        + l6 * mg * (-(x39 * x73 * x1294) - x38 * x1297 - x39 * x69 * x1296);
+    du[74usize] = x1230 + x1231 - x1232 + x1233 + x1234
+        - l6 * mg * (x35 * x62 * x1121 + x392 * x1122);
+    du[75usize] = x1268 - x1269 + x1270 - x1271 - x1272
+        + l6 * mg * (x34 * x1135 - u3 * x35 * x62 * x1136 + x35 * x59 * x1137);
+    du[76usize] = x1293 - x1294 + x1295 + x1296 + x1297
+        - l6 * mg * (x34 * x1154 - x35 * x59 * x1158 - x35 * x62 * x1157);
     du[77usize] = 0.0;
     du[78usize] = 0.0;
     du[79usize] = 0.0;
-    du[80usize] = c9 + ig31 * x1458
-        + l6 * mg * (-(l6 * x39 * x73 * x1312) - x38 * x1315 - x39 * x69 * x1314);
+    du[80usize] = c9 + ig31 * x1312
+        - l6 * mg * (l6 * x34 * x1169 - l6 * x35 * x59 * x1171 - l6 * x35 * x62 * x1170);
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -5634,17 +5109,17 @@ pub fn dynamics_jacobian(
     dr[10usize] = 0.0;
     dr[11usize] = 0.0;
     dr[12usize] = 0.0;
-    dr[13usize] = -(x0 * x232) - x1 * x3 * x721;
+    dr[13usize] = -(x0 * x222 - x1 * x3 * x225);
     dr[14usize] = 0.0;
     dr[15usize] = -1.0;
     dr[16usize] = 0.0;
     dr[17usize] = 0.0;
-    dr[18usize] = -(x0 * x2 * x235);
+    dr[18usize] = -(x0 * x2 * x225);
     dr[19usize] = 0.0;
     dr[20usize] = 0.0;
     dr[21usize] = 0.0;
     dr[22usize] = 0.0;
-    dr[23usize] = d4_lateral * x63 - d5 * x59;
+    dr[23usize] = -(d5 * x52 - d4_lateral * x54);
     dr[24usize] = 0.0;
     dr[25usize] = 0.0;
     dr[26usize] = -1.0;
@@ -5667,7 +5142,7 @@ pub fn dynamics_jacobian(
     dr[43usize] = 0.0;
     dr[44usize] = -1.0;
 }
-/// `d(B u)/dq`, row-major. 727 operations.
+/// `d(B u)/dq`, row-major. 623 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -5699,138 +5174,113 @@ pub fn velocity_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
-    let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x8 = x2 * x7 + x3 * x5 * x6;
+    let x9 = x3 * x7 - x2 * x5 * x6;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = d2 * x5;
-    let x25 = d1 * x5;
-    let x26 = d2 * x4;
-    let x27 = d3 * x7;
-    let x28 = d3 * x6;
-    let x29 = rf * x7 * x20 * ir0;
-    let x30 = u2 * x0 - u1 * x1;
-    let x31 = x15 - x14;
-    let x32 = x12 - x11;
-    let x33 = x29 - d1 - x28;
-    let x34 = d2 * x3 * x5;
-    let x35 = d3 * x16;
-    let x36 = -d1 - x28;
-    let x37 = d3 * x32;
-    let x38 = -x8 - x9;
-    let x39 = -(u1 * x0) - u2 * x1;
-    let x40 = d1 + x28;
-    let x41 = x19 * ir0.powi(3i32);
-    let x42 = x19 * ir0;
-    let x43 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x44 = x3 * ir0;
-    let x45 = x6 * x20 * ir0;
-    let x46 = x20.powi(2i32) * ir0;
-    let x47 = x16 * x31 * ir0;
-    let x48 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x49 = x31 * ir0;
-    let x50 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x51 = -x49 - x50;
-    let x52 = x16 * ir0;
-    let x53 = x19 * x20 * ir0.powi(3i32);
-    let x54 = x22 - x53;
-    let x55 = x20 * x38 * ir0;
-    let x56 = x13 * x16 * ir0;
-    let x57 = x16 * x19 * x20 * x32 * ir0.powi(3i32);
-    let x58 = x13 * ir0;
-    let x59 = x19 * x20 * x32 * ir0.powi(3i32);
-    let x60 = -x58 - x59;
-    let x61 = rf * (x7 * x60 - x45) - x27;
-    let x62 = x19.powi(2i32) * ir0;
-    let x63 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x64 = x49 + x50;
-    let x65 = x42 - x23 - x41 - x43;
-    let x66 = x34
+    let x13 = ir0;
+    let x14 = d2 * x5;
+    let x15 = d3 * x9;
+    let x16 = d2 * x4;
+    let x17 = d3 * x7;
+    let x18 = d3 * x6;
+    let x19 = rf * x7 * x11 * ir0;
+    let x20 = u2 * x0 - u1 * x1;
+    let x21 = d1 + x18 + x19;
+    let x22 = x5 * x21;
+    let x23 = d2 * x3 * x5;
+    let x24 = d3 * x10;
+    let x25 = d1 + x18;
+    let x26 = x5 * x25;
+    let x27 = -(u1 * x0 + u2 * x1);
+    let x28 = x2 * (rr + d1 * x5 - x16);
+    let x29 = x11 * ir0;
+    let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
+    let x31 = x3 * ir0;
+    let x32 = x6 * x11 * ir0;
+    let x33 = x8 * x11 * ir0;
+    let x34 = x11.powi(2i32) * ir0;
+    let x35 = x10.powi(2i32) * ir0;
+    let x36 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let x37 = x10 * ir0;
+    let x38 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x39 = x37 + x38;
+    let x40 = x3 * x25;
+    let x41 = x11.powi(2i32) * ir0.powi(3i32);
+    let x42 = x13 + x41;
+    let x43 = x9 * x10 * ir0;
+    let x44 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x45 = x9 * ir0;
+    let x46 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x47 = x45 + x46;
+    let x48 = x17 - rf * (x32 - x7 * x47);
+    let x49 = x11.powi(4i32) * ir0.powi(3i32);
+    let x50 = rf * x5 * x7 * x39;
+    let x51 = x23
         + x4
-            * (rf * x7
-                * (x2
-                    * (x49 + 3.0 * x50 - x52 + x16 * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                        + x19.powi(2i32) * x31 * ir0.powi(3i32)
-                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                    + x3 * x65) + x3 * x40);
-    let x67 = x53 - x22;
-    let x68 = x35
+            * (x40
+                - rf * x7
+                    * (x2
+                        * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x30));
+    let x52 = x24
         + rf
-            * (x55 + x56 + 3.0 * x57 + x19 * x38 * ir0.powi(3i32)
-                + x16 * x32 * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x32 * ir0.powi(5i32)) + x31 * x32 * ir0
-                + x19.powi(2i32) * x31 * x32 * ir0.powi(3i32) + x10 * x19 * ir0
-                + x19.powi(2i32) * x20 * x38 * ir0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)));
-    let x69 = x58 + x59;
-    let x70 = x7 * x20 * ir0;
-    let x71 = x2 * x16 * x19 * ir0.powi(3i32) - x44;
-    let x72 = rf * x2 * x4 * x7.powi(2i32) * x67;
-    let x73 = x27
+            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - x8 * x11 * ir0.powi(3i32)
+                - x9 * x10 * ir0.powi(3i32)
+                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+                + x8 * x11.powi(3i32) * ir0.powi(3i32)
+                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+    let x53 = x6 * x47;
+    let x54 = x7 * x11 * ir0;
+    let x55 = x31 - x2 * x10 * x11 * ir0.powi(3i32);
+    let x56 = d2 + rf * x2 * x4 * x7.powi(2i32) * x42;
+    let x57 = x17
         + rf
             * (x7
-                * (x58 + 3.0 * x59 + x32 * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x32 * ir0.powi(5i32)) - x32 * ir0
-                    - x19.powi(2i32) * x32 * ir0.powi(3i32)
-                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)))
-                + x6 * (x23 + x41 - x42 + x43));
-    let x74 = x27 + rf * (x45 + x7 * x69);
+                * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
+                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
+    let x58 = x8 * ir0;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    dq[3usize] = u4
-        * (x37 + x2 * (rr + x25 - x26)
-            + rf
-                * (x46 + 2.0 * x47 + 3.0 * x48 + x53 + x16.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                    + 2.0 * (x16 * x19.powi(2i32) * x31 * ir0.powi(3i32)) + x62 + x63
-                    + 3.0 * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        + u5 * x66 + u7 * x68;
-    dq[4usize] = u4 * x66
-        + u5 * x2
-            * (x5 * x40 - x26
+    dq[3usize] = u5 * x51 + u7 * x52
+        - u4
+            * (x15 - x28
+                - rf
+                    * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
+                        + x10.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x49
+                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
+    dq[4usize] = u4 * x51
+        - u5 * x2
+            * (x16 - x26
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x53 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32))) + x5 * x65))
-        + u7 * x2 * x4 * x73;
+                        * (2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
+                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x30))
+        + u7 * x2 * x4 * x57;
     dq[5usize] = 0.0;
-    dq[6usize] = u4 * x68 + u5 * x2 * x4 * x73
-        + u7
-            * (x37
-                + rf
-                    * (x46 + x53 + x62 + x63 + x32.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x32.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x32 * ir0)
-                        + 3.0 * (x19 * x20 * x32.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x32 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x32.powi(2i32) * ir0.powi(5i32))));
+    dq[6usize] = u4 * x52 + u5 * x2 * x4 * x57
+        - u7
+            * (x15
+                - rf
+                    * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x9.powi(2i32) * ir0)));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
-    dq[11usize] = x30;
+    dq[11usize] = x20;
     dq[12usize] = 0.0;
     dq[13usize] = 0.0;
     dq[14usize] = 0.0;
@@ -5839,7 +5289,7 @@ pub fn velocity_constraint_jacobian(
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = x39;
+    dq[20usize] = x27;
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
@@ -5848,77 +5298,70 @@ pub fn velocity_constraint_jacobian(
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = x30;
-    dq[30usize] = u8 * rf * (x23 + x16.powi(2i32) * x19 * ir0.powi(3i32))
-        + u3 * (x2 * (x26 - rr - x25) - x37 + rf * (-x46 - x47 - x48))
-        + u5 * (rf * x71 + rf * x5 * x7 * x64)
-        + u7 * rf * x4 * (x6 * x51 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32));
-    dq[31usize] = u8 * rf * x4 * x7 * x71
-        + u3 * (x4 * (rf * x7 * (x2 * (x52 - x50) + x3 * x20 * ir0) + x3 * x36) - x34)
-        + u5
-            * (x4 * (x29 - d1 - x28 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x72 - d2))
-        + u7
+    dq[29usize] = x20;
+    dq[30usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
+        - u7 * rf * x4 * (x6 * x39 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32))
+        + u8 * rf * (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)));
+    dq[31usize] = -(u5
+        * (x4 * (d1 + x18 + x19 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
+            + x5 * x56) + u3 * (x23 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x39) + x40))
+        - u7
             * (d3 * x5 * x7
                 + rf
-                    * (x5 * (x44 + x45)
-                        + x2 * x4.powi(2i32) * x7
-                            * (x6 * x54 - x3 * x19 * ir0.powi(3i32))));
+                    * (x2 * x4.powi(2i32) * x7 * (x6 * x42 - x3 * x11 * ir0.powi(3i32))
+                        + x5 * (x31 - x32))) + u8 * rf * x4 * x7 * x55);
     dq[32usize] = 0.0;
-    dq[33usize] = u8 * rf * (x38 * ir0 + x16 * x19 * x32 * ir0.powi(3i32))
-        + u3 * (rf * (-x55 - x56 - x57) - x35)
-        + u5 * (rf * x2 * x19 * x32 * ir0.powi(3i32) + x5 * x74)
-        + u7 * x4 * (rf * (x70 + x6 * x60 - x3 * x19 * x32 * ir0.powi(3i32)) - x28);
+    dq[33usize] = -(u8 * rf * (x58 + x9 * x10 * x11 * ir0.powi(3i32))
+        + u5 * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x48)
+        + u3 * (x24 + rf * (x33 + x43 + x44))
+        + u7 * x4 * (x18 + rf * (x53 + x54 - x3 * x9 * x11 * ir0.powi(3i32))));
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = x39;
-    dq[39usize] = u8 * rf * x4 * x7 * x16 * x19 * ir0.powi(3i32)
-        + u3 * rf * x4 * x7 * x51
-        + u4
-            * (x2 * (rf * x5 * x7 * x51 - x27 - rf * x6 * x20 * ir0)
-                - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x26 - rr - x5 * (d1 + x28 - x29) - rf * x6 * x64))
-        + u5 * (x2 * (x24 - x4 * x33) - rf * x3 * x4 * x7 * x64)
-        + u7
-            * (d3 * x20
+    dq[38usize] = x27;
+    dq[39usize] = u8 * rf * x4 * x7 * x10 * x11 * ir0.powi(3i32)
+        + u3 * rf * x4 * x7 * x39
+        + u5 * (x2 * (x14 + x4 * x21) + rf * x3 * x4 * x7 * x39)
+        - u4
+            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x17 - rf * x6 * x11 * ir0 - x50)
+                + x3 * (rr - x16 + x22 - rf * x6 * x39))
+        - u7
+            * (d3 * x11
                 + rf
-                    * (-(x20 * x32 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
-                        - x10 * x31 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
-    dq[40usize] = u8 * rf * x7
-        * (x2 * x4.powi(2i32) * x7 * x19 * ir0.powi(3i32) - x5 * ir0)
-        + u3
-            * (x26 + x5 * x36
-                + rf * x7 * (x2 * x4.powi(2i32) * x7 * x54 + x5 * x20 * ir0))
-        + u4
-            * (x2
-                * (x24 + x4 * (d1 + x28 + rf * x7 * (x2 * x5 * x7 * x54 - x23))
-                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x67)
-        + u5 * x3 * (x5 * x33 + x4 * (d2 - x72))
-        + u7 * x4
-            * (rf
-                * (x2 * x7
-                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
-                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
-                - d3 * x3 * x7);
+                    * (x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
+                        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32)));
+    dq[40usize] = -(u7 * x4
+        * (d3 * x3 * x7
+            + rf
+                * (x13
+                    + x2 * x7
+                        * (x5 * x11 * ir0.powi(3i32) - x58
+                            - x8 * x11.powi(2i32) * ir0.powi(3i32))
+                    - x3 * x6 * x11 * ir0))
+        - u3 * (x16 - x26 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x42))
+        + u5 * x3 * (x22 - x4 * x56)
+        - u4
+            * (rf * x2 * x3 * x4 * x6 * x7 * x42
+                + x2
+                    * (x14 + x4 * (d1 + x18 + rf * x7 * (x29 + x2 * x5 * x7 * x42))
+                        - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        + u8 * rf * x7 * (x5 * ir0 - x2 * x4.powi(2i32) * x7 * x11 * ir0.powi(3i32)));
     dq[41usize] = 0.0;
     dq[42usize] = x4
-        * (u8 * rf * (x6 * ir0 + x7 * x19 * x32 * ir0.powi(3i32)) - u5 * x3 * x74)
-        + u3 * x4 * x61
+        * (u8 * rf * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32)) - u5 * x3 * x48)
         + u4
-            * (x2 * x5 * x61 - rf * x19 * x32 * ir0.powi(3i32)
-                - x3 * (x28 + rf * (x6 * x69 - x70)))
-        + u7
-            * (d3 * x38
-                + rf
-                    * (-(x16 * x20 * ir0) - x5 * x19 * x32 * ir0.powi(3i32)
-                        - x10 * x13 * ir0 - x10 * x19 * x20 * x32 * ir0.powi(3i32)));
+            * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x48
+                - x3 * (x18 + rf * (x53 + x54)))
+        - u7
+            * (d3 * x8
+                - rf
+                    * (x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
+                        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32))) - u3 * x4 * x48;
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 3194 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2478 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -5959,438 +5402,345 @@ pub fn acceleration_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
-    let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x8 = x2 * x7 + x3 * x5 * x6;
+    let x9 = x3 * x7 - x2 * x5 * x6;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = d1 * x4;
-    let x25 = d2 * x5;
-    let x26 = x24 + x25;
-    let x27 = d1 * x5;
-    let x28 = d2 * x4;
-    let x29 = d3 * x7;
-    let x30 = d3 * x6;
-    let x31 = rf * x6 * x20 * ir0;
-    let x32 = rf * x7 * x20 * ir0;
-    let x33 = u5 * x2 * x4 * x7;
-    let x34 = u5 * x2 * x4 * x6;
-    let x35 = u1 * x0;
-    let x36 = u2 * x1;
-    let x37 = u2 * x0;
-    let x38 = u1 * x1;
-    let x39 = x15 - x14;
-    let x40 = x12 - x11;
-    let x41 = u5.powi(2i32) * x2 * x5 * x7;
-    let x42 = u5.powi(2i32) * x2 * x5 * x6;
-    let x43 = x32 - d1 - x30;
-    let x44 = u5 * x3 * x4 * x6;
-    let x45 = d2 * x3 * x5;
-    let x46 = d3 * x16;
-    let x47 = u5 * d2;
-    let x48 = u5 * d2 * x5;
-    let x49 = u7 * d3 * x6;
-    let x50 = u7 * d3 * x7;
-    let x51 = -d1 - x30;
-    let x52 = x5 * x51;
-    let x53 = u3 * x3;
-    let x54 = u4 * x5;
-    let x55 = d3 * x40;
-    let x56 = -x8 - x9;
-    let x57 = u4 * x3 * x4 * x7;
-    let x58 = u5 * x5 * x6;
-    let x59 = u7 * x4 * x7;
-    let x60 = u7 * x4 * x6;
-    let x61 = u5 * x5 * x7;
-    let x62 = u5.powi(2i32) * x3 * x5 * x7;
-    let x63 = u4 * x2 * x4 * x7;
-    let x64 = -(u3 * x1);
-    let x65 = u3 * x0;
-    let x66 = -(u3 * x0);
-    let x67 = -x35 - x36;
-    let x68 = u5 * x4 * x43;
-    let x69 = x28 - rr - x27;
-    let x70 = d1 + x30;
-    let x71 = u4.powi(2i32);
-    let x72 = u7 * x5;
-    let x73 = -u4 - x72;
-    let x74 = u5 * x4 * x6;
-    let x75 = x7 * x73 + x74;
-    let x76 = u7 + x54;
-    let x77 = x3 * x75 + x2 * x6 * x76;
-    let x78 = x2 * x69;
-    let x79 = -x24 - x25;
-    let x80 = -u4 - 2.0 * x72;
-    let x81 = u4 + x72;
-    let x82 = x7 * x81 - x74;
-    let x83 = x2 * x82 + x3 * x6 * x76;
-    let x84 = u5 * x4 * x7;
-    let x85 = x6 * x81 + x84;
-    let x86 = -u7 - x54;
-    let x87 = x2 * x85 + x3 * x7 * x86;
-    let x88 = rr + x27 - x28;
-    let x89 = x19 * ir0.powi(3i32);
-    let x90 = x19 * ir0;
-    let x91 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x92 = x3 * ir0;
-    let x93 = x6 * x20 * ir0;
-    let x94 = d1 + x30 - x32;
-    let x95 = x5 * x94;
-    let x96 = x6 * x73 - x84;
-    let x97 = x2 * x96 + x3 * x7 * x76;
-    let x98 = x6 * x80 - 2.0 * x84;
-    let x99 = -(2.0 * u7) - x54;
-    let x100 = u4 * (x3 * x98 + x2 * x7 * x99) - x41 + u7 * (2.0 * x34 + u7 * x20);
-    let x101 = 2.0 * x74 + x7 * x80;
-    let x102 = 2.0 * u7 + x54;
-    let x103 = u4 + 2.0 * x72;
-    let x104 = 2.0 * x84 + x6 * x103;
-    let x105 = x41 + u4 * (x3 * x104 + x2 * x7 * x102) + u7 * (u7 * x19 - 2.0 * x34);
-    let x106 = 2.0 * x24 + 2.0 * x25;
-    let x107 = x3 * x96;
-    let x108 = x2 * x7 * x86;
-    let x109 = x107 + x108;
-    let x110 = u5 * x43;
-    let x111 = x97 * ir0;
-    let x112 = x19 * x20 * x87 * ir0.powi(3i32);
-    let x113 = x111 + x112;
-    let x114 = u7 * x6 * x20 * ir0;
-    let x115 = x50 + rf * (x7 * x113 + x114);
-    let x116 = -x111 - x112;
-    let x117 = u4 * x2 * ir0;
-    let x118 = x3 * x19 * x87 * ir0.powi(3i32);
-    let x119 = u7 * x7 * x20 * ir0;
-    let x120 = x92 + x93;
-    let x121 = x5 * x120;
-    let x122 = x20 * x109 * ir0;
-    let x123 = x16 * x97 * ir0;
-    let x124 = x16 * x19 * x20 * x87 * ir0.powi(3i32);
-    let x125 = x109 * ir0;
-    let x126 = x16 * x19 * x87 * ir0.powi(3i32);
-    let x127 = u4 * (rr - x28 + x95);
-    let x128 = u4 * (x29 + x31);
-    let x129 = x47 - x50 + rf * (x7 * x116 - x114);
-    let x130 = u5 * x4 * x94;
-    let x131 = x6 * x113;
-    let x132 = u5 * ir0;
-    let x133 = u5 * x5 * x43;
-    let x134 = u5 * x4 * x115;
-    let x135 = x2 * x75 + x3 * x6 * x86;
-    let x136 = u4 * x2 * x4 * x6 + x3 * (-x58 - x59);
-    let x137 = x61 - x60;
-    let x138 = u7 * x56;
-    let x139 = u5.powi(2i32);
-    let x140 = u7.powi(2i32);
-    let x141 = x20.powi(2i32) * ir0;
-    let x142 = x16 * x39 * ir0;
-    let x143 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x144 = -x141 - x142 - x143;
-    let x145 = x39 * ir0;
-    let x146 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x147 = -x145 - x146;
-    let x148 = x2 * (x60 - x61) - x57;
-    let x149 = x16 * ir0;
-    let x150 = x149 - x146;
-    let x151 = x19 * x20 * ir0.powi(3i32);
-    let x152 = x22 - x151;
-    let x153 = x20 * x56 * ir0;
-    let x154 = x13 * x16 * ir0;
-    let x155 = x16 * x19 * x20 * x40 * ir0.powi(3i32);
-    let x156 = -x153 - x154 - x155;
-    let x157 = x13 * ir0;
-    let x158 = x19 * x20 * x40 * ir0.powi(3i32);
-    let x159 = -x157 - x158;
-    let x160 = x7 * x159 - x93;
-    let x161 = rf * x160 - x29;
-    let x162 = x19.powi(2i32) * ir0;
-    let x163 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x164 = x145 + x146;
-    let x165 = x90 - x23 - x89 - x91;
-    let x166 = x45
+    let x13 = ir0;
+    let x14 = d1 * x4;
+    let x15 = d2 * x5;
+    let x16 = x14 + x15;
+    let x17 = d3 * x9;
+    let x18 = d1 * x5;
+    let x19 = d2 * x4;
+    let x20 = d3 * x7;
+    let x21 = d3 * x6;
+    let x22 = rf * x6 * x11 * ir0;
+    let x23 = rf * x7 * x11 * ir0;
+    let x24 = u1 * x0;
+    let x25 = u2 * x1;
+    let x26 = u2 * x0;
+    let x27 = u1 * x1;
+    let x28 = x26 - x27;
+    let x29 = d1 + x21 + x23;
+    let x30 = x5 * x29;
+    let x31 = d2 * x3 * x5;
+    let x32 = d3 * x10;
+    let x33 = u5 * d2;
+    let x34 = u5 * d2 * x5;
+    let x35 = u7 * d3 * x6;
+    let x36 = u7 * d3 * x7;
+    let x37 = d1 + x21;
+    let x38 = x5 * x37;
+    let x39 = u3 * x3;
+    let x40 = u4 * x5;
+    let x41 = u4 * x3 * x4 * x7;
+    let x42 = u5 * x5 * x6;
+    let x43 = u7 * x4 * x7;
+    let x44 = u7 * x4 * x6;
+    let x45 = u5 * x5 * x7;
+    let x46 = u4 * x2 * x4 * x7;
+    let x47 = -(u3 * x1);
+    let x48 = u3 * x0;
+    let x49 = -(u3 * x0);
+    let x50 = x24 + x25;
+    let x51 = u5 * x4 * x29;
+    let x52 = rr + x18 - x19;
+    let x53 = u7 * x5;
+    let x54 = u4 + x53;
+    let x55 = u5 * x4 * x6;
+    let x56 = x55 - x7 * x54;
+    let x57 = u7 + x40;
+    let x58 = x3 * x56 + x2 * x6 * x57;
+    let x59 = x2 * x52;
+    let x60 = u4 + 2.0 * x53;
+    let x61 = x3 * x6 * x57 - x2 * x56;
+    let x62 = u5 * x4 * x7;
+    let x63 = x6 * x54 + x62;
+    let x64 = x2 * x63 - x3 * x7 * x57;
+    let x65 = x11 * ir0;
+    let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
+    let x67 = x3 * ir0;
+    let x68 = x6 * x11 * ir0;
+    let x69 = x67 - x68;
+    let x70 = x8 * x11 * ir0;
+    let x71 = 2.0 * x55 - x7 * x60;
+    let x72 = 2.0 * u7 + x40;
+    let x73 = u5.powi(2i32) * x2 * x5 * x6 + u4 * (x3 * x71 + x2 * x6 * x72)
+        + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * x9);
+    let x74 = 2.0 * x62 + x6 * x60;
+    let x75 = u5.powi(2i32) * x2 * x5 * x7 + u4 * (x3 * x74 + x2 * x7 * x72)
+        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x11);
+    let x76 = 2.0 * x14 + 2.0 * x15;
+    let x77 = x3 * x63;
+    let x78 = x2 * x7 * x57;
+    let x79 = x77 + x78;
+    let x80 = u5 * x29;
+    let x81 = x64 * ir0;
+    let x82 = x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x83 = x81 + x82;
+    let x84 = u7 * x6 * x11 * ir0;
+    let x85 = rf * (x84 + x7 * x83);
+    let x86 = x36 - x85;
+    let x87 = u4 * x2 * ir0;
+    let x88 = x3 * x11 * x64 * ir0.powi(3i32);
+    let x89 = u7 * x7 * x11 * ir0;
+    let x90 = x6 * x83;
+    let x91 = x10 * x64 * ir0;
+    let x92 = x10 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x93 = x11 * x79 * ir0;
+    let x94 = x10 * x11 * x64 * ir0.powi(3i32);
+    let x95 = x79 * ir0;
+    let x96 = u4 * (rr - x19 + x30);
+    let x97 = u4 * (x20 - x22);
+    let x98 = x33 - x36 + x85;
+    let x99 = u3 * x11 * ir0 + u8 * ir0;
+    let x100 = u5 * ir0;
+    let x101 = x11 * x58 * ir0;
+    let x102 = x8 * x64 * ir0;
+    let x103 = x8 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x104 = u5 * x5 * x29;
+    let x105 = u5 * x4 * x86;
+    let x106 = x11.powi(2i32) * ir0;
+    let x107 = u4 * x3 * x52;
+    let x108 = x42 + x43;
+    let x109 = u4 * x2 * x4 * x6 - x3 * x108;
+    let x110 = x44 - x45;
+    let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
+    let x112 = u7 * x8;
+    let x113 = x10.powi(2i32) * ir0;
+    let x114 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let x115 = x106 - x113 - x114;
+    let x116 = x10 * ir0;
+    let x117 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x118 = x116 + x117;
+    let x119 = x41 - x2 * x110;
+    let x120 = x3 * x37;
+    let x121 = x11.powi(2i32) * ir0.powi(3i32);
+    let x122 = x13 + x121;
+    let x123 = x9 * x10 * ir0;
+    let x124 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x125 = x70 + x123 + x124;
+    let x126 = x9 * ir0;
+    let x127 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x128 = x126 + x127;
+    let x129 = x68 - x7 * x128;
+    let x130 = x20 - rf * x129;
+    let x131 = x11.powi(4i32) * ir0.powi(3i32);
+    let x132 = rf * x5 * x7 * x118;
+    let x133 = x31
         + x4
-            * (rf * x7
-                * (x2
-                    * (x145 + 3.0 * x146 - x149 + x16 * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                        + x19.powi(2i32) * x39 * ir0.powi(3i32)
-                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                    + x3 * x165) + x3 * x70);
-    let x167 = x4 * (d1 + x30 + rf * x7 * (x2 * x5 * x7 * x152 - x23));
-    let x168 = x25 + x167;
-    let x169 = x151 - x22;
-    let x170 = x46
+            * (x120
+                - rf * x7
+                    * (x2
+                        * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x66));
+    let x134 = x4 * (d1 + x21 + rf * x7 * (x65 + x2 * x5 * x7 * x122));
+    let x135 = x15 + x134;
+    let x136 = x32
         + rf
-            * (x153 + x154 + 3.0 * x155 + x19 * x56 * ir0.powi(3i32)
-                + x16 * x40 * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x40 * ir0.powi(5i32)) + x39 * x40 * ir0
-                + x19.powi(2i32) * x39 * x40 * ir0.powi(3i32) + x10 * x19 * ir0
-                + x19.powi(2i32) * x20 * x56 * ir0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)));
-    let x171 = x157 + x158;
-    let x172 = x6 * x171;
-    let x173 = x7 * x20 * ir0;
-    let x174 = x30 + rf * (x172 - x173);
-    let x175 = x2 * x16 * x19 * ir0.powi(3i32) - x92;
-    let x176 = rf * x2 * x4 * x7.powi(2i32) * x169;
-    let x177 = x29
+            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - x8 * x11 * ir0.powi(3i32)
+                - x9 * x10 * ir0.powi(3i32)
+                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+                + x8 * x11.powi(3i32) * ir0.powi(3i32)
+                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+    let x137 = x6 * x128;
+    let x138 = x7 * x11 * ir0;
+    let x139 = x137 + x138;
+    let x140 = x21 + rf * x139;
+    let x141 = x67 - x2 * x10 * x11 * ir0.powi(3i32);
+    let x142 = d2 + rf * x2 * x4 * x7.powi(2i32) * x122;
+    let x143 = x20
         + rf
             * (x7
-                * (x157 + 3.0 * x158 + x40 * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x40 * ir0.powi(5i32)) - x40 * ir0
-                    - x19.powi(2i32) * x40 * ir0.powi(3i32)
-                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)))
-                + x6 * (x23 + x89 - x90 + x91));
-    let x178 = x93 + x7 * x171;
-    let x179 = x29 + rf * x178;
-    let x180 = x2 * ir0;
-    let x181 = x3 * x16 * x19 * ir0.powi(3i32);
-    let x182 = x6 * x147 - x180 - x181;
-    let x183 = -(x20 * x40 * ir0) - x5 * x16 * x19 * ir0.powi(3i32) - x10 * x39 * ir0
-        - x10 * x16 * x19 * x20 * ir0.powi(3i32);
-    let x184 = x3 * x19 * ir0.powi(3i32);
-    let x185 = x6 * x152 - x184;
-    let x186 = x10 * ir0 - x5 * x19 * ir0.powi(3i32) - x10 * x19 * x20 * ir0.powi(3i32);
-    let x187 = x3 * x6 * x20 * ir0;
-    let x188 = x6 * x159;
-    let x189 = x3 * x19 * x40 * ir0.powi(3i32);
-    let x190 = -(x16 * x20 * ir0) - x5 * x19 * x40 * ir0.powi(3i32) - x10 * x13 * ir0
-        - x10 * x19 * x20 * x40 * ir0.powi(3i32);
-    let x191 = x6 * ir0;
-    let x192 = x7 * x19 * x40 * ir0.powi(3i32);
-    let x193 = u4 * d2 * x2;
-    let x194 = -(2.0 * u4) - 2.0 * x72;
-    let x195 = 2.0 * u4 + 2.0 * x72;
-    let x196 = x23 + x16.powi(2i32) * x19 * ir0.powi(3i32);
-    let x197 = x56 * ir0 + x16 * x19 * x40 * ir0.powi(3i32);
-    let x198 = x3 * x85 + x2 * x7 * x76;
-    let x199 = x62 + u4 * (x2 * x98 + x3 * x7 * x102) + u7 * (u7 * x39 - 2.0 * x44);
-    let x200 = x57 + x2 * x137;
-    let x201 = u5 * u7 * x5 * x6;
-    let x202 = 2.0 * x61 - 2.0 * x60;
-    let x203 = x2 * (x4 * x7 * (-x71 - x139 - x140) - 2.0 * x201) + u4 * x3 * x202;
-    let x204 = x71 + x139 + x140;
-    let x205 = 2.0 * x60 - 2.0 * x61;
-    let x206 = u4 * (x3 * (x7 * x103 - 2.0 * x74) + x2 * x6 * x99) - x42
-        + u7 * (u7 * x13 - 2.0 * x33);
-    let x207 = x0 * u2d - x1 * u1d + u3 * x67;
-    let x208 = u3 * (x38 - x37) - x0 * u1d - x1 * u2d;
-    let x209 = x16 * x19 * x97 * ir0.powi(3i32);
-    let x210 = x198 * ir0;
-    let x211 = x16 * x20 * x87 * ir0.powi(3i32);
-    let x212 = x19 * x39 * x87 * ir0.powi(3i32);
-    let x213 = x19 * x20 * x109 * ir0.powi(3i32);
-    let x214 = x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
-    let x215 = x209 + x210 + x211 + x212 + x213 + 3.0 * x214;
-    let x216 = x7 * x215 + u7 * x6 * x164;
-    let x217 = -x209 - x210 - x211 - x212 - x213 - 3.0 * x214;
-    let x218 = u4 * ir0;
-    let x219 = x16 * x87 * ir0.powi(3i32);
-    let x220 = x19 * x109 * ir0.powi(3i32);
-    let x221 = x16 * x19.powi(2i32) * x87 * ir0.powi(5i32);
-    let x222 = u4 * x16 * x19 * ir0.powi(3i32);
-    let x223 = x19 * x87 * ir0.powi(3i32);
-    let x224 = -x222 - x223;
-    let x225 = x3 * x137;
-    let x226 = x225 - x63;
-    let x227 = x19 * x97 * ir0.powi(3i32);
-    let x228 = x20 * x87 * ir0.powi(3i32);
-    let x229 = x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
-    let x230 = x227 - x223 + x228 + 3.0 * x229;
-    let x231 = x200 * ir0;
-    let x232 = x19 * x20 * x148 * ir0.powi(3i32);
-    let x233 = x2 * x4 * (x7 * x230 + u7 * x6 * x169) + x231 + x232;
-    let x234 = x223 - x227 - x228 - 3.0 * x229;
-    let x235 = x87 * ir0.powi(3i32);
-    let x236 = x19.powi(2i32) * x87 * ir0.powi(5i32);
-    let x237 = -x235 - 3.0 * x236;
-    let x238 = x235 + 3.0 * x236;
-    let x239 = u8 * (x219 + x220 + 3.0 * x221);
-    let x240 = x16 * x19 * u8d * ir0.powi(3i32);
-    let x241 = u8d * ir0;
-    let x242 = u8 * x19 * x87 * ir0.powi(3i32);
-    let x243 = u3 * x113 - x241 - x242;
-    let x244 = u5 * x20 * ir0 - x231 - x232;
-    let x245 = x19 * x148 * ir0.powi(3i32);
-    let x246 = x3 * x82 + x2 * x6 * x86;
-    let x247 = u7 * x20 * ir0;
-    let x248 = x19 * x40 * x97 * ir0.powi(3i32);
-    let x249 = x83 * ir0;
-    let x250 = x20 * x40 * x87 * ir0.powi(3i32);
-    let x251 = x13 * x19 * x87 * ir0.powi(3i32);
-    let x252 = x19 * x20 * x135 * ir0.powi(3i32);
-    let x253 = x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32);
-    let x254 = x248 - x247 + x249 + x250 + x251 + x252 + 3.0 * x253;
-    let x255 = x111 + x112 + u7 * x171;
-    let x256 = x49 + rf * (x7 * x254 + x6 * x255);
-    let x257 = x247 - x248 - x249 - x250 - x251 - x252 - 3.0 * x253;
-    let x258 = x40 * x87 * ir0.powi(3i32);
-    let x259 = x19 * x135 * ir0.powi(3i32);
-    let x260 = x19.powi(2i32) * x40 * x87 * ir0.powi(5i32);
-    let x261 = -x258 - x259 - 3.0 * x260;
-    let x262 = x258 + x259 + 3.0 * x260;
-    let x263 = u8 * x16 * x19 * ir0.powi(3i32);
-    let x264 = u3 * x147 + x263;
-    let x265 = -x219 - x220 - 3.0 * x221;
-    let x266 = x40 * x97 * ir0;
-    let x267 = x19 * x20 * x40 * x87 * ir0.powi(3i32);
-    let x268 = u5 * rf * x4 * x7 * x164;
-    let x269 = u8 * x19 * ir0.powi(3i32);
-    let x270 = u3 * x152 + x269;
-    let x271 = u3 * x20 * ir0 - u8 * ir0;
-    let x272 = u5 * x3 * x43;
-    let x273 = u7 * x159 - x111 - x112;
-    let x274 = -(u4 * x174) - u5 * x4 * x179;
-    let x275 = -(2.0 * u7) - 2.0 * x54;
-    let x276 = x3 * (x6 * x194 - 2.0 * x84) + x2 * x7 * x275;
-    let x277 = 2.0 * x74 + x7 * x194;
-    let x278 = 2.0 * u7 + 2.0 * x54;
-    let x279 = 2.0 * x84 + x6 * x195;
-    let x280 = x2 * x205 - 2.0 * x57;
-    let x281 = x2 * x277 + x3 * x6 * x275;
-    let x282 = rf * (x114 + x7 * (x111 + x112 + u5 * x2 * x4 * x7 * x169));
+                * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
+                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
+    let x144 = x6 * x118 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32);
+    let x145 = x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
+        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x146 = x6 * x122 - x3 * x11 * ir0.powi(3i32);
+    let x147 = x5 * x69;
+    let x148 = x8 * ir0;
+    let x149 = x5 * x11 * ir0.powi(3i32) - x148 - x8 * x11.powi(2i32) * ir0.powi(3i32);
+    let x150 = x3 * x6 * x11 * ir0;
+    let x151 = x3 * x9 * x11 * ir0.powi(3i32);
+    let x152 = x137 + x138 - x151;
+    let x153 = x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
+        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x155 = x148 + x9 * x10 * x11 * ir0.powi(3i32);
+    let x156 = u4 * d2 * x2;
+    let x157 = 2.0 * u4 + 2.0 * x53;
+    let x158 = 2.0 * x42 + 2.0 * x43;
+    let x159 = 2.0 * x44 - 2.0 * x45;
+    let x160 = x2 * (x4 * x7 * x111 + 2.0 * (u5 * u7 * x5 * x6)) + u4 * x3 * x159;
+    let x161 = u4 * x2 * x16;
+    let x162 = 2.0 * x18 - 2.0 * x19;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x50;
+    let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
+    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+        - x11.powi(2i32) * x79 * ir0.powi(3i32);
+    let x166 = x7 * x165 + u7 * x6 * x118;
+    let x167 = x10 * x64 * ir0.powi(3i32);
+    let x168 = x10 * x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x169 = x11 * x79 * ir0.powi(3i32);
+    let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
+    let x171 = x6 * x165;
+    let x172 = u4 * x10 * x11 * ir0.powi(3i32);
+    let x173 = x11 * x64 * ir0.powi(3i32);
+    let x174 = x172 + x173;
+    let x175 = u7 * x7 * x118;
+    let x176 = x3 * x110;
+    let x177 = x46 + x176;
+    let x178 = 3.0 * x173 + 3.0 * (x11.powi(3i32) * x64 * ir0.powi(5i32));
+    let x179 = u7 * x6 * x122 + x7 * x178;
+    let x180 = x119 * ir0;
+    let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
+    let x182 = x2 * x4 * x179 - x180 - x181;
+    let x183 = x64 * ir0.powi(3i32);
+    let x184 = x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x185 = x183 + 3.0 * x184;
+    let x186 = x6 * x178;
+    let x187 = u7 * x7 * x122;
+    let x188 = u3 * x165;
+    let x189 = x167 + 3.0 * x168 - x169;
+    let x190 = u8 * x189;
+    let x191 = x10 * x11 * u8d * ir0.powi(3i32);
+    let x192 = u8d * ir0 + u8 * x11 * x64 * ir0.powi(3i32) + u3 * x83;
+    let x193 = x180 + x181 + u5 * x11 * ir0;
+    let x194 = x11 * x119 * ir0.powi(3i32);
+    let x195 = x100 + x194;
+    let x196 = x9 * x11 * x64 * ir0.powi(3i32);
+    let x197 = x61 * ir0;
+    let x198 = x9 * x11.powi(3i32) * x64 * ir0.powi(5i32);
+    let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
+    let x200 = u7 * x11 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
+    let x201 = x81 + x82 - u7 * x128;
+    let x202 = x7 * x200 - x6 * x201;
+    let x203 = x35 + rf * x202;
+    let x204 = x9 * x64 * ir0.powi(3i32);
+    let x205 = x9 * x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x206 = x204 + 3.0 * x205 + x11 * x61 * ir0.powi(3i32);
+    let x207 = x7 * x201;
+    let x208 = x6 * x200;
+    let x209 = x8 * x11 * x64 * ir0.powi(3i32);
+    let x210 = x58 * ir0;
+    let x211 = u3 * x118;
+    let x212 = u8 * x10 * x11 * ir0.powi(3i32);
+    let x213 = x211 + x212;
+    let x214 = x9 * x64 * ir0;
+    let x215 = x9 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x216 = u5 * rf * x4 * x7 * x118;
+    let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
+    let x218 = u5 * x3 * x29;
+    let x219 = u3 * x129;
+    let x220 = u8 * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32));
+    let x221 = u4 * x140 + u5 * x4 * x130;
+    let x222 = 2.0 * x55 - x7 * x157;
+    let x223 = 2.0 * u7 + 2.0 * x40;
+    let x224 = 2.0 * x62 + x6 * x157;
+    let x225 = x3 * x224 + x2 * x7 * x223;
+    let x226 = 2.0 * x41 - x2 * x159;
+    let x227 = x3 * x6 * x223 - x2 * x222;
+    let x228 = rf * (x84 + x7 * (x81 + x82 + u5 * x2 * x4 * x7 * x122));
+    let x229 = x81 + x82 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
     dq[3usize] = rf
-        * (9.0 * (x16 * x19 * x87.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x87 * x109 * ir0.powi(3i32))
-            + 15.0 * (x16 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x109 * ir0.powi(5i32))
-            + 6.0 * (x16 * x19 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x109 * ir0)
-            + 2.0 * (x87 * x198 * ir0)
-            + 3.0 * (x16 * x20 * x87.powi(2i32) * ir0.powi(3i32))
-            + 3.0 * (x19 * x39 * x87.powi(2i32) * ir0.powi(3i32))
-            + 18.0 * (x16 * x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x109 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x109 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x198 * ir0.powi(3i32))
-            + 6.0 * (x16 * x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
-            + 3.0 * (x19.powi(3i32) * x39 * x87.powi(2i32) * ir0.powi(5i32))
-            + 15.0 * (x16 * x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x109 * ir0.powi(5i32))
-            + x16 * x100 * ir0.powi(3i32) + x19 * x199 * ir0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(2i32) * x100 * ir0.powi(5i32)) + x39 * x100 * ir0
-            + 3.0 * (x16 * x19 * x20 * x100 * ir0.powi(3i32)) + x20 * x199 * ir0
-            + x16 * x105 * ir0 + x16 * x19.powi(2i32) * x105 * ir0.powi(3i32)
-            + x19
-                * (u4 * (x2 * x104 + x3 * x7 * x99) - x62 + u7 * (2.0 * x44 + u7 * x16))
-                * ir0 + x19.powi(2i32) * x39 * x100 * ir0.powi(3i32)
-            + x19.powi(2i32) * x20 * x199 * ir0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
-        + u4 * (u4 * x3 * x69 + u5 * x2 * x106) + u5.powi(2i32) * x3 * (x28 - x27)
-        + d3
-            * (u4 * (x2 * x101 + x3 * x6 * x99) - u5.powi(2i32) * x3 * x5 * x6
-                + u7 * (x138 - 2.0 * (u5 * x3 * x4 * x7)))
-        + u4d
-            * (x55 + x2 * x88
-                + rf
-                    * (x141 + 2.0 * x142 + 3.0 * x143 + x151
-                        + x16.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x39 * ir0.powi(3i32)) + x162
-                        + x163
-                        + 3.0
-                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        + u5d * x166 + u7d * x170;
+        * (x66
+            * (u5.powi(2i32) * x3 * x5 * x7 - u4 * (x2 * x74 - x3 * x7 * x72)
+                - u7 * (2.0 * (u5 * x3 * x4 * x6) + u7 * x10))
+            + 9.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(5i32))
+            - 2.0 * (x64 * x79 * ir0.powi(3i32))
+            + 15.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+            - 6.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(5i32))
+            - 12.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(3i32))
+            - 27.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+            + 10.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(3i32))
+            - 15.0 * (x10 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x11.powi(4i32) * x64 * x79 * ir0.powi(5i32))
+            + 4.0 * (x64 * x79 * ir0) - x10 * x75 * ir0.powi(3i32)
+            - 3.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(5i32))
+            + 5.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(3i32))
+            + 3.0 * (x10 * x11.powi(4i32) * x75 * ir0.powi(5i32))
+            + 2.0 * (x10 * x75 * ir0))
+        - d3
+            * (u5.powi(2i32) * x3 * x5 * x6 + u4 * (x3 * x6 * x72 - x2 * x71)
+                + u7 * (2.0 * (u5 * x3 * x4 * x7) + x112)) + u5d * x133 + u7d * x136
+        - u4d
+            * (x17 - x59
+                - rf
+                    * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
+                        + x10.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x131
+                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - u5 * x2 * x76);
     dq[4usize] = rf
         * (x2 * x4 * x7
-            * (9.0 * (x19 * x87.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
-                + 6.0 * (x19 * x87 * x97 * ir0.powi(3i32))
-                + 3.0 * (x20 * x87.powi(2i32) * ir0.powi(3i32))
-                - 3.0 * (x19 * x87.powi(2i32) * ir0.powi(3i32))
-                + 18.0 * (x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
-                + 6.0 * (x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
-                - 3.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
-                + x100 * ir0.powi(3i32) + 3.0 * (x19.powi(2i32) * x100 * ir0.powi(5i32))
-                + 3.0 * (x19 * x20 * x100 * ir0.powi(3i32)) - x100 * ir0 + x105 * ir0
-                + x19.powi(2i32) * x105 * ir0.powi(3i32)
-                - x19.powi(2i32) * x100 * ir0.powi(3i32)
-                + 3.0 * (x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
-            + 2.0 * (x87 * x148 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x148 * ir0.powi(5i32))
-            + 2.0 * (x97 * x148 * ir0) + 2.0 * (x87 * x200 * ir0)
-            + 6.0 * (x19 * x20 * x87 * x148 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x148 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x200 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x148 * ir0.powi(5i32))
-            + x19 * x203 * ir0.powi(3i32) + x20 * x203 * ir0
-            + x19 * (x2 * (2.0 * x201 + x4 * x7 * x204) + u4 * x3 * x205) * ir0
-            + x19.powi(2i32) * x20 * x203 * ir0.powi(3i32))
-        + u4 * (u4 * x2 * x26 + u5 * x3 * (2.0 * x28 - 2.0 * x27))
-        + u5.powi(2i32) * x2 * x26
-        + d3
-            * (x2 * (x4 * x6 * x204 - 2.0 * (u5 * u7 * x5 * x7))
-                + u4 * x3 * (-(2.0 * x58) - 2.0 * x59)) + u4d * x166
-        + x2 * u5d
-            * (x5 * x70 - x28
+            * (9.0 * (x11 * x64.powi(2i32) * ir0.powi(5i32))
+                + 15.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+                - 12.0 * (x11 * x64.powi(2i32) * ir0.powi(3i32))
+                - 27.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+                - 15.0 * (x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+                - x75 * ir0.powi(3i32) - 3.0 * (x11.powi(2i32) * x75 * ir0.powi(5i32))
+                + 5.0 * (x11.powi(2i32) * x75 * ir0.powi(3i32))
+                + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0))
+            - 2.0 * (x64 * x119 * ir0.powi(3i32))
+            - 6.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(5i32))
+            + 10.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(3i32))
+            + 6.0 * (x11.powi(4i32) * x64 * x119 * ir0.powi(5i32))
+            + 4.0 * (x64 * x119 * ir0) - x11 * x160 * ir0.powi(3i32)
+            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (x11 * x160 * ir0))
+        + u4 * (x161 - u5 * x3 * x162) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (u5 * u7 * x5 * x7) - x4 * x6 * x111) + u4 * x3 * x158)
+        + u4d * x133
+        - x2 * u5d
+            * (x19 - x38
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x151 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x5 * x165)) + x2 * x4 * u7d * x177;
+                        * (2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x66))
+        + x2 * x4 * u7d * x143;
     dq[5usize] = 0.0;
-    dq[6usize] = rf
-        * (9.0 * (x19 * x40 * x87.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x87 * x135 * ir0.powi(3i32))
-            + 15.0 * (x19.powi(3i32) * x40 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x135 * ir0.powi(5i32))
-            + 6.0 * (x19 * x40 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x135 * ir0)
-            + 2.0 * (x83 * x87 * ir0)
-            + 3.0 * (x20 * x40 * x87.powi(2i32) * ir0.powi(3i32))
-            + 3.0 * (x13 * x19 * x87.powi(2i32) * ir0.powi(3i32))
-            + 18.0 * (x19.powi(2i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x135 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x135 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x83 * x87 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x40 * x87 * x97 * ir0.powi(5i32))
-            + 3.0 * (x13 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
-            + 15.0 * (x19.powi(4i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x135 * ir0.powi(5i32))
-            + x40 * x100 * ir0.powi(3i32) + x19 * x206 * ir0.powi(3i32)
-            + 3.0 * (x19.powi(2i32) * x40 * x100 * ir0.powi(5i32)) + x13 * x100 * ir0
-            + 3.0 * (x19 * x20 * x40 * x100 * ir0.powi(3i32)) + x20 * x206 * ir0
-            + x40 * x105 * ir0 + x19.powi(2i32) * x40 * x105 * ir0.powi(3i32)
-            + x19
-                * (x42 + u4 * (x3 * x101 + x2 * x6 * x102) + u7 * (2.0 * x33 + u7 * x40))
-                * ir0 + x13 * x19.powi(2i32) * x100 * ir0.powi(3i32)
-            + x19.powi(2i32) * x20 * x206 * ir0.powi(3i32)
-            + 3.0 * (x19.powi(3i32) * x20 * x40 * x100 * ir0.powi(5i32))) + d3 * x100
-        + u4d * x170 + x2 * x4 * u5d * x177
+    dq[6usize] = -(rf
+        * (9.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(5i32))
+            + 2.0 * (x61 * x64 * ir0.powi(3i32))
+            + 15.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(5i32))
+            - 12.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(3i32))
+            - 27.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+            - 10.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(3i32))
+            - 15.0 * (x9 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+            - 6.0 * (x11.powi(4i32) * x61 * x64 * ir0.powi(5i32))
+            - 4.0 * (x61 * x64 * ir0) + x11 * x73 * ir0.powi(3i32)
+            - x9 * x75 * ir0.powi(3i32)
+            - 3.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(5i32))
+            - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            + 5.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(3i32))
+            + 3.0 * (x9 * x11.powi(4i32) * x75 * ir0.powi(5i32))
+            - 2.0 * (x11 * x73 * ir0) + 2.0 * (x9 * x75 * ir0)) + d3 * x75 - u4d * x136
+        - x2 * x4 * u5d * x143
         + u7d
-            * (x55
-                + rf
-                    * (x141 + x151 + x162 + x163 + x40.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x40 * ir0)
-                        + 3.0 * (x19 * x20 * x40.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x40 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x40.powi(2i32) * ir0.powi(5i32))));
+            * (x17
+                - rf
+                    * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x9.powi(2i32) * ir0))));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
-    dq[11usize] = x207;
+    dq[11usize] = x163;
     dq[12usize] = 0.0;
     dq[13usize] = 0.0;
     dq[14usize] = 0.0;
@@ -6399,7 +5749,7 @@ pub fn acceleration_constraint_jacobian(
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = x208;
+    dq[20usize] = x164;
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
@@ -6408,297 +5758,258 @@ pub fn acceleration_constraint_jacobian(
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = x207;
+    dq[29usize] = x163;
     dq[30usize] = rf
-        * (u7
-            * (x4
-                * (x6 * x217 + x3 * (x218 - x219 - x220 - 3.0 * x221) + u7 * x7 * x164
-                    + x2 * x224) + u5 * x5 * (x6 * x164 + x180 + x181))
+        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - u5 * x5 * x144)
             + u3
-                * (-(x39 * x109 * ir0) - 2.0 * (x16 * x19 * x20 * x109 * ir0.powi(3i32))
-                    - 2.0 * (x20 * x97 * ir0)
-                    - x16.powi(2i32) * x19 * x97 * ir0.powi(3i32) - x16 * x198 * ir0
-                    - x19 * x20.powi(2i32) * x87 * ir0.powi(3i32)
-                    - x16.powi(2i32) * x20 * x87 * ir0.powi(3i32)
-                    - x16 * x19 * x39 * x87 * ir0.powi(3i32)
-                    - 3.0
-                        * (x16.powi(2i32) * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-            + u5 * (x2 * (x219 - x218 + x220 + 3.0 * x221) + x3 * x224)
-            + u8
-                * (x111 + x112 + 2.0 * (x16 * x19 * x109 * ir0.powi(3i32))
-                    + x16.powi(2i32) * x87 * ir0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * x87 * ir0.powi(5i32)))
-            + u8d * x196) + u3 * (u4 * x3 * x88 + u5 * x2 * x79 - d3 * x135)
-        + u5.powi(2i32) * rf * x4 * x7 * x164 + u5 * rf * x5 * x216
-        + u3d * (x78 - x55 + rf * x144) + u5d * (rf * x175 + rf * x5 * x7 * x164)
-        + rf * x4 * u7d * x182;
-    dq[31usize] = x134
+                * (3.0 * (x10.powi(2i32) * x11 * x64 * ir0.powi(3i32))
+                    - 2.0 * (x11 * x64 * ir0) - 2.0 * (x10 * x79 * ir0)
+                    - x11.powi(3i32) * x64 * ir0.powi(3i32)
+                    + 3.0 * (x10.powi(2i32) * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                    - 2.0 * (x10 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+            - u8
+                * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
+                    - 3.0 * (x10.powi(2i32) * x11.powi(2i32) * x64 * ir0.powi(5i32))
+                    + 2.0 * (x10 * x11 * x79 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - u5 * x2 * x16)
+        - u5.powi(2i32) * rf * x4 * x7 * x118 - u5 * rf * x5 * x166
+        - u5d * (x132 + rf * x141) + u3d * (x17 - x59 - rf * x115)
+        + rf * x4 * u7d * x144;
+    dq[31usize] = x105
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
                             * (x4
-                                * (x6 * x234 + u7 * x7 * x169 + x3 * x237
-                                    - u4 * x2 * x19 * ir0.powi(3i32))
-                                + u5 * x5 * (x184 + x6 * x169))
-                            + u3 * (x125 + x126 - x209 - x211 - x213 - 3.0 * x214)
-                            + u5 * (x2 * x238 - u4 * x3 * x19 * ir0.powi(3i32)) + x239
-                            + x240) + x3 * x243) + u7 * (x6 * x244 + x3 * (x132 - x245)))
-                + u7 * x5 * (x117 + x118 - x119 + x131)
-                + u3
-                    * (-(x20 * x226 * ir0) - x16 * x200 * ir0
-                        - x16 * x19 * x20 * x148 * ir0.powi(3i32))
-                + u8 * (x226 * ir0 + x16 * x19 * x148 * ir0.powi(3i32))
-                + u5 * x2 * x19 * x148 * ir0.powi(3i32))
+                                * (x186 - u4 * x2 * x11 * ir0.powi(3i32) - x3 * x185 - x187)
+                                - u5 * x5 * x146) + x188
+                            + u5 * (x2 * x185 - u4 * x3 * x11 * ir0.powi(3i32)) + x190
+                            + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
+                + u7 * x5 * (x87 + x88 + x89 - x90)
+                - u5 * x2 * x11 * x119 * ir0.powi(3i32)
+                - u8 * (x10 * x11 * x119 * ir0.powi(3i32) + x177 * ir0)
+                - u3
+                    * (x10 * x119 * ir0 + x10 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                        + x11 * x177 * ir0))
         + u5
-            * (x4 * (x50 + u5 * rf * x2 * x4 * x7.powi(2i32) * x169 + d2 * (-u5 - x53))
-                + x5 * (u3 * d1 * x3 - x110)) + u3 * (u4 * x2 * x79 - d3 * x136)
-        + x5 * (u7.powi(2i32) * d3 * x6 + u5 * rf * x7 * x233)
-        + u3d * (x4 * (rf * x7 * (x2 * x150 + x3 * x20 * ir0) + x3 * x51) - x45)
-        + u5d
-            * (x4 * (x32 - d1 - x30 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x176 - d2))
-        + u7d * (d3 * x5 * x7 + rf * (x121 + x2 * x4.powi(2i32) * x7 * x185));
+            * (x4 * (x36 - u5 * rf * x2 * x4 * x7.powi(2i32) * x122 - d2 * (u5 + x39))
+                + x5 * (x80 + u3 * d1 * x3))
+        + x5 * (u7.powi(2i32) * d3 * x6 - u5 * rf * x7 * x182)
+        - u5d
+            * (x4 * (d1 + x21 + x23 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
+                + x5 * x142)
+        - u3d * (x31 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x118) + x120))
+        + u7d * (d3 * x5 * x7 + rf * (x2 * x4.powi(2i32) * x7 * x146 + x147))
+        - u3 * (d3 * x109 + x161);
     dq[32usize] = 0.0;
     dq[33usize] = rf
         * (u7
-            * (x4
-                * (x6 * x257 + x7 * x255 + x3 * x261
-                    - u4 * x2 * x19 * x40 * ir0.powi(3i32))
-                + u5 * x5 * (x172 - x173 + x189))
-            + u3
-                * (-(x13 * x109 * ir0) - x19 * x20 * x40 * x109 * ir0.powi(3i32)
-                    - x20 * x246 * ir0 - x56 * x97 * ir0
-                    - x16 * x19 * x40 * x97 * ir0.powi(3i32) - x16 * x83 * ir0
-                    - x19 * x20 * x56 * x87 * ir0.powi(3i32)
-                    - x16 * x20 * x40 * x87 * ir0.powi(3i32)
-                    - x13 * x16 * x19 * x87 * ir0.powi(3i32)
-                    - x16 * x19 * x20 * x135 * ir0.powi(3i32)
-                    - 3.0 * (x16 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
-            + u8
-                * (x19 * x40 * x109 * ir0.powi(3i32) + x246 * ir0
-                    + x19 * x56 * x87 * ir0.powi(3i32) + x16 * x40 * x87 * ir0.powi(3i32)
-                    + x16 * x19 * x135 * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x40 * x87 * ir0.powi(5i32)))
-            + u5 * (x2 * x262 - u4 * x3 * x19 * x40 * ir0.powi(3i32)) + u8d * x197)
-        + d3 * (u7 * (x58 + x59) - u3 * x109) + u5.powi(2i32) * x4 * x179
-        + u5 * x5 * x256 + u3d * (rf * x156 - x46)
-        + u5d * (rf * x2 * x19 * x40 * ir0.powi(3i32) + x5 * x179)
-        + x4 * u7d * (rf * (x173 + x188 - x189) - x30);
+            * (x4 * (x3 * x206 + u4 * x2 * x9 * x11 * ir0.powi(3i32) - x207 - x208)
+                + u5 * x5 * x152)
+            + u5 * (u4 * x3 * x9 * x11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            - u8
+                * (x209 + x9 * x10 * x64 * ir0.powi(3i32)
+                    + 3.0 * (x9 * x10 * x11.powi(2i32) * x64 * ir0.powi(5i32))
+                    + x10 * x11 * x61 * ir0.powi(3i32) + x210
+                    - x9 * x11 * x79 * ir0.powi(3i32))
+            - u3
+                * (x101 + x102 + x103 + 3.0 * (x9 * x10 * x11 * x64 * ir0.powi(3i32))
+                    + x10 * x61 * ir0
+                    + 3.0 * (x9 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                    + x10 * x11.powi(2i32) * x61 * ir0.powi(3i32) - x9 * x79 * ir0
+                    - x9 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+        + d3 * (u7 * x108 + u3 * x79) + u5.powi(2i32) * x4 * x130 + u5 * x5 * x203
+        - u5d * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x130)
+        - u3d * (x32 + rf * x125) - x4 * u7d * (x21 + rf * x152);
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = x208;
+    dq[38usize] = x164;
     dq[39usize] = rf
         * (u7
-            * (x4 * (x6 * x264 - u5 * x16 * x19 * ir0.powi(3i32)) + x5 * x265
-                - x39 * x77 * ir0 - x16 * x19 * x20 * x77 * ir0.powi(3i32)
-                - x20 * x135 * ir0 - x266 - x10 * x16 * x19 * x97 * ir0.powi(3i32)
-                - x10 * x198 * ir0 - x267 - x10 * x16 * x20 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x39 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x20 * x109 * ir0.powi(3i32)
-                - 3.0 * (x10 * x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-            + x7 * (x4 * (x239 + x240 + u3 * x217) + u5 * x5 * (u3 * x164 - x263))
-            + u4 * x265)
-        + x2
-            * (u5 * (u5 * d2 * x4 + x133) - u4 * (x49 + rf * (x131 - x119)) - x134
-                + u4 * rf * (x5 * (x7 * x217 + u7 * x6 * x147) + u5 * x4 * x7 * x147)
-                + u4 * (-x127 - u4 * rf * x6 * x164 - x268))
-        + x3
-            * (u4 * (x68 - x48 + x128 - u4 * rf * x5 * x7 * x147)
-                - u4 * (x5 * x129 + x130) - u4 * rf * (x6 * x215 + u7 * x7 * x147)
-                + u5.powi(2i32) * rf * x5 * x7 * x164 - u5 * rf * x4 * x216)
-        + u7 * d3 * x97 + rf * x4 * x7 * u3d * x147
-        + u4d
-            * (x2 * (rf * x5 * x7 * x147 - x29 - x31) - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x28 - rr - x95 - rf * x6 * x164))
-        + u5d * (x2 * (x25 - x4 * x43) - rf * x3 * x4 * x7 * x164)
-        + u7d * (d3 * x20 + rf * x183);
-    dq[40usize] = rf
+            * (x4 * (x6 * x213 - u5 * x10 * x11 * ir0.powi(3i32)) + x10 * x58 * ir0
+                + x10 * x11.powi(2i32) * x58 * ir0.powi(3i32) - x11 * x61 * ir0
+                + 3.0 * (x8 * x10 * x11 * x64 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0
+                - x215 + 3.0 * (x8 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                - x8 * x11.powi(2i32) * x79 * ir0.powi(3i32) - x5 * x189)
+            + x7 * (x4 * (x188 + x190 + x191) - u5 * x5 * x213) - u4 * x189)
+        - u7 * d3 * x64 + rf * x4 * x7 * u3d * x118
+        + u5d * (x2 * (x15 + x4 * x29) + rf * x3 * x4 * x7 * x118)
+        - u4d
+            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
+                + x3 * (rr - x19 + x30 - rf * x6 * x118)) - u7d * (d3 * x11 + rf * x145)
+        - x3
+            * (u4 * (x51 + x5 * x98) - u4 * rf * (x171 - x175)
+                + u5.powi(2i32) * rf * x5 * x7 * x118 - u5 * rf * x4 * x166
+                + u4 * (x34 + x51 - x97 + u4 * rf * x5 * x7 * x118))
+        - x2
+            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (u5 * d2 * x4 - x104)
+                - u4 * rf * (x5 * x166 + u5 * x4 * x7 * x118)
+                + u4 * (x96 - u4 * rf * x6 * x118 - x216));
+    dq[40usize] = -(rf
         * (x7
             * (x4
                 * (x2
-                    * (u7
-                        * (x4 * (x6 * x270 - u5 * x19 * ir0.powi(3i32)) + x5 * x237
-                            - x19 * x20 * x77 * ir0.powi(3i32) + x77 * ir0
-                            - x10 * x19 * x97 * ir0.powi(3i32)
-                            - x10 * x20 * x87 * ir0.powi(3i32)
-                            + x10 * x19 * x87 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-                        + x7
-                            * (x4 * (u3 * x234 + u8 * x238 + x19 * u8d * ir0.powi(3i32))
-                                + u5 * x5 * (u3 * x169 - x269)) + u4 * x237) + u3 * x244
-                    + u8 * (x245 - x132)) + x5 * x243)
+                    * (x7
+                        * (u5 * x5 * x217
+                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
+                        + u4 * x185
+                        - u7
+                            * (3.0 * x209 + x210
+                                - x4 * (u5 * x11 * ir0.powi(3i32) - x6 * x217) - x5 * x185
+                                + x11.powi(2i32) * x58 * ir0.powi(3i32)
+                                + 3.0 * (x8 * x11.powi(3i32) * x64 * ir0.powi(5i32))))
+                    + u3 * x193 + u8 * x195) + x5 * x192)
             + u7
-                * (x5 * (x132 - x245 + x6 * x271) + x4 * (x3 * x6 * x116 - x223)
-                    - x20 * x136 * ir0 - x10 * x200 * ir0
-                    - x10 * x19 * x20 * x148 * ir0.powi(3i32))
-            - u4 * x19 * x148 * ir0.powi(3i32))
+                * (x4 * (x173 - x3 * x6 * x83) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x8 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                    - x5 * (x100 - x6 * x99 + x194)) - u4 * x11 * x119 * ir0.powi(3i32))
         + u5
-            * (x4 * (u3 * x51 + x193 + x272)
+            * (x4 * (u3 * x37 - x156 + x218)
                 + x5
-                    * (d2 * (-u3 - u5 * x3)
-                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x169))
+                    * (d2 * (u3 + u5 * x3)
+                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x122))
         + u4
             * (x2
-                * (x133 - u4 * rf * x2 * x4 * x6 * x7 * x169
-                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x169)
-                - u4 * x3 * x168)
-        + x3
-            * (u5 * x5 * x115
-                - u4 * rf
-                    * (x2 * x4 * x7 * (x6 * x230 + u7 * x7 * x152) + x6 * (x231 + x232))
-                - u5 * rf * x4 * x7 * x233) + u7 * d3 * (x225 - x63 + u3 * x5 * x7)
+                * (x104 - u4 * rf * x2 * x4 * x6 * x7 * x122
+                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x122)
+                + u4 * x3 * x135) + u7 * d3 * (x46 + x176 - u3 * x5 * x7)
         + u4 * x2
-            * (u5 * (x28 + x52) - u7 * d3 * x4 * x7
+            * (u7 * d3 * x4 * x7 - u5 * (x19 - x38)
                 + rf
                     * (x7
-                        * (x4
-                            * (x2
-                                * (x5 * (x7 * x234 + u7 * x6 * x152) + u5 * x4 * x7 * x152)
-                                - x111 - x112) + x5 * x244) - u7 * x4 * x6 * x20 * ir0))
-        + u3d * (x28 + x52 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x152 + x5 * x20 * ir0))
-        + u4d
-            * (x2 * (x25 + x167 - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x169)
-        + x3 * u5d * (x5 * x43 + x4 * (d2 - x176))
-        + x4 * u7d * (rf * (x2 * x7 * x186 - x22 - x187) - d3 * x3 * x7);
+                        * (x5 * x193
+                            - x4 * (x81 + x82 + x2 * (x5 * x179 + u5 * x4 * x7 * x122)))
+                        - u7 * x4 * x6 * x11 * ir0))
+        + x4 * u7d * (d3 * x3 * x7 + rf * (x13 + x2 * x7 * x149 - x150))
+        - u3d * (x19 - x38 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x122))
+        + x3 * u5d * (x30 - x4 * x142)
+        - u4d
+            * (rf * x2 * x3 * x4 * x6 * x7 * x122
+                + x2 * (x15 + x134 - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        - x3
+            * (u5 * x5 * x86
+                + u4 * rf * (x2 * x4 * x7 * (x186 - x187) - x6 * (x180 + x181))
+                + u5 * rf * x4 * x7 * x182));
     dq[41usize] = 0.0;
     dq[42usize] = rf
         * (u7
-            * (x4
-                * (u3 * (x173 + x188) + u8 * (x6 * x19 * x40 * ir0.powi(3i32) - x7 * ir0)
-                    - u5 * x19 * x40 * ir0.powi(3i32)) - x122 - x123 - x124 + x5 * x261
-                - x13 * x77 * ir0 - x19 * x20 * x40 * x77 * ir0.powi(3i32)
-                - x10 * x19 * x40 * x97 * ir0.powi(3i32) - x10 * x83 * ir0
-                - x10 * x20 * x40 * x87 * ir0.powi(3i32)
-                - x10 * x13 * x19 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x20 * x135 * ir0.powi(3i32)
-                - 3.0 * (x10 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
+            * (x91 + x92 - x93
+                + x4
+                    * (u5 * x9 * x11 * ir0.powi(3i32)
+                        - u8 * (x7 * ir0 + x6 * x9 * x11 * ir0.powi(3i32)) - u3 * x139)
+                + x5 * x206 - x9 * x58 * ir0 - x9 * x11.powi(2i32) * x58 * ir0.powi(3i32)
+                - 3.0 * (x8 * x9 * x11 * x64 * ir0.powi(3i32)) - x8 * x61 * ir0
+                - 3.0 * (x8 * x9 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                - x8 * x11.powi(2i32) * x61 * ir0.powi(3i32))
             + x4
-                * (x7
-                    * (u3 * (-x248 - x249 - x250 - x251 - x252 - 3.0 * x253) + u8 * x262
-                        + x19 * u8d * x40 * ir0.powi(3i32))
-                    + x6 * (x241 + x242 + u3 * x116))
-            + u5 * x5 * (u3 * x178 + u8 * (-x191 - x192)) + u4 * x261)
+                * (x6 * x192
+                    - x7
+                        * (x9 * x11 * u8d * ir0.powi(3i32) + u8 * x206
+                            + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
+            - u5 * x5 * (x219 + x220))
         + x3
-            * (x4 * (-(u5 * x256) - u5d * x179)
-                - u4 * (rf * (x6 * x254 + x7 * x273) - x50) - u4.powi(2i32) * x5 * x161
-                + u5.powi(2i32) * x5 * x179) + d3 * (u3 * x137 + u7 * x246)
-        + x2
-            * (u4
-                * (d3 * (-x84 - u7 * x5 * x6)
-                    + rf * (x5 * (x7 * x257 + x6 * x273) + u5 * x4 * x160)) + u4 * x274)
-        + x4 * u3d * x161
-        + u4d * (x2 * x5 * x161 - rf * x19 * x40 * ir0.powi(3i32) - x3 * x174)
-        + u7d * (d3 * x56 + rf * x190);
+            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * x5 * x130
+                + u5.powi(2i32) * x5 * x130 - x4 * (u5 * x203 + u5d * x130))
+        + u4d * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x130 - x3 * x140)
+        - u7d * (d3 * x8 - rf * x153) - x4 * u3d * x130
+        - x2
+            * (u4 * (d3 * (x62 + u7 * x5 * x6) + rf * (x5 * x202 - u5 * x4 * x129))
+                + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
-    du[3usize] = u5 * x3 * x106
-        + rf
-            * (2.0 * x123 + 6.0 * x124 + 2.0 * x219 + 6.0 * x221
-                + 2.0 * (x39 * x87 * ir0)
-                + 2.0 * (x16 * x19.powi(2i32) * x97 * ir0.powi(3i32))
-                + 2.0 * (x19.powi(2i32) * x39 * x87 * ir0.powi(3i32))
-                + 6.0 * (x16 * x19.powi(3i32) * x20 * x87 * ir0.powi(5i32))
-                + x19 * x276 * ir0.powi(3i32) + x20 * x276 * ir0
-                + x19 * (x3 * x279 + x2 * x7 * x278) * ir0
-                + x19.powi(2i32) * x20 * x276 * ir0.powi(3i32))
-        + u4 * x2 * (2.0 * rr + 2.0 * x27 - 2.0 * x28)
-        + d3 * (x3 * x277 + x2 * x6 * x278);
-    du[4usize] = rf
+    du[3usize] = u5 * x3 * x76 + u4 * x2 * (2.0 * rr + 2.0 * x18 - 2.0 * x19)
+        + d3 * (x3 * x222 + x2 * x6 * x223)
+        - rf
+            * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
+                + 6.0 * (x10 * x11.powi(4i32) * x64 * ir0.powi(5i32))
+                + x11 * x225 * ir0.powi(3i32) - x11.powi(3i32) * x225 * ir0.powi(3i32)
+                - 2.0 * (x11 * x225 * ir0));
+    du[4usize] = -(rf
         * (x2 * x4 * x7
-            * (2.0 * x111 + 6.0 * x112 + 2.0 * x235 + 6.0 * x236 - 2.0 * (x87 * ir0)
-                + 2.0 * (x19.powi(2i32) * x97 * ir0.powi(3i32))
-                - 2.0 * (x19.powi(2i32) * x87 * ir0.powi(3i32))
-                + 6.0 * (x19.powi(3i32) * x20 * x87 * ir0.powi(5i32)))
-            + x19 * x280 * ir0.powi(3i32) + x20 * x280 * ir0
-            + x19 * (2.0 * x57 + x2 * x202) * ir0
-            + x19.powi(2i32) * x20 * x280 * ir0.powi(3i32)) + u4 * x3 * x106
-        + u5 * x2 * (2.0 * x27 - 2.0 * x28)
-        + d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * (2.0 * x58 + 2.0 * x59));
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+                + 6.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)))
+            + x11 * x226 * ir0.powi(3i32) - x11.powi(3i32) * x226 * ir0.powi(3i32)
+            - 2.0 * (x11 * x226 * ir0)) - d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * x158)
+        - u5 * x2 * x162 - u4 * x3 * x76);
     du[5usize] = 0.0;
-    du[6usize] = rf
-        * (2.0 * x258 + 6.0 * x260 + 2.0 * x266 + 6.0 * x267 + 2.0 * (x13 * x87 * ir0)
-            + 2.0 * (x19.powi(2i32) * x40 * x97 * ir0.powi(3i32))
-            + 2.0 * (x13 * x19.powi(2i32) * x87 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x40 * x87 * ir0.powi(5i32))
-            + x19 * x281 * ir0.powi(3i32) + x20 * x281 * ir0
-            + x19 * (x2 * (x7 * x195 - 2.0 * x74) + x3 * x6 * x278) * ir0
-            + x19.powi(2i32) * x20 * x281 * ir0.powi(3i32))
-        + d3 * (x2 * x279 + x3 * x7 * x275);
+    du[6usize] = -(rf
+        * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
+            - 6.0 * (x9 * x11.powi(4i32) * x64 * ir0.powi(5i32))
+            + x11 * x227 * ir0.powi(3i32) - x11.powi(3i32) * x227 * ir0.powi(3i32)
+            - 2.0 * (x11 * x227 * ir0)) - d3 * (x2 * x224 - x3 * x7 * x223));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
-    du[9usize] = x64;
-    du[10usize] = x65;
-    du[11usize] = x37 - x38;
+    du[9usize] = x47;
+    du[10usize] = x48;
+    du[11usize] = x28;
     du[12usize] = 0.0;
     du[13usize] = 0.0;
     du[14usize] = 0.0;
     du[15usize] = 0.0;
     du[16usize] = 0.0;
     du[17usize] = 0.0;
-    du[18usize] = x66;
-    du[19usize] = x64;
-    du[20usize] = x67;
+    du[18usize] = x49;
+    du[19usize] = x47;
+    du[20usize] = -x50;
     du[21usize] = 0.0;
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = 0.0;
     du[25usize] = 0.0;
     du[26usize] = 0.0;
-    du[27usize] = x64;
-    du[28usize] = x65;
-    du[29usize] = x37 - x38 + u4 * x2 * x69 + u5 * x3 * x79 - d3 * x77
-        + rf * (-x122 - x123 - x124);
-    du[30usize] = u3 * (x78 - x55)
-        + rf * (u7 * x4 * x182 + u3 * x144 + u5 * x175 + u8 * x196)
-        + u5 * rf * x5 * x7 * x164;
-    du[31usize] = rf
-        * (x2 * x19 * x87 * ir0.powi(3i32) - u4 * x3 * ir0
-            + x4 * x7
-                * (x2
-                    * (x263 + u7 * x4 * x185 + u3 * x150
-                        + u5 * x2 * x19 * ir0.powi(3i32)) + x3 * x271) + u7 * x5 * x120)
-        + x4 * (2.0 * x110 + u3 * x3 * x51)
-        + x5 * (2.0 * x50 + x282 + d2 * (-(2.0 * u5) - x53));
+    du[27usize] = x47;
+    du[28usize] = x48;
+    du[29usize] = x26 - x27 - u4 * x2 * x52 - u5 * x3 * x16 - d3 * x58
+        + rf * (x91 + x92 - x93);
+    du[30usize] = u3 * (x17 - x59)
+        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - u7 * x4 * x144)
+        - u5 * rf * x5 * x7 * x118;
+    du[31usize] = -(x4 * (2.0 * x80 + u3 * x3 * x37)
+        - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
+        - rf
+            * (x2 * x11 * x64 * ir0.powi(3i32) - u4 * x3 * ir0
+                - x4 * x7
+                    * (x3 * x99
+                        - x2
+                            * (x211 + x212 + u5 * x2 * x11 * ir0.powi(3i32)
+                                + u7 * x4 * x146)) + u7 * x5 * x69));
     du[32usize] = 0.0;
-    du[33usize] = rf
-        * (x4 * (x6 * x116 - x117 - x118 + u7 * (2.0 * x173 + x188 - x189)) + u3 * x156
-            + u5 * (x121 + x2 * x19 * x40 * ir0.powi(3i32)) + u8 * x197)
-        + d3 * (x61 - u3 * x16 - 2.0 * x60) + u5 * x5 * x179;
-    du[34usize] = rf * (x125 + x126);
+    du[33usize] = -(rf
+        * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
+            + u8 * x155 - u5 * (x147 - x2 * x9 * x11 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x44 - x45) - u5 * x5 * x130);
+    du[34usize] = rf * (x94 - x95);
     du[35usize] = 0.0;
-    du[36usize] = x66;
-    du[37usize] = x64;
-    du[38usize] = x133 - x35 - x36 + x4 * x129;
-    du[39usize] = u7 * d3 * x20 + rf * (u7 * x183 - x222 - x223 + x4 * x7 * x264)
-        + x2
-            * (x48 - x68 - 2.0 * x128 + x130
-                + x5 * (x47 - x50 + rf * (x7 * (u4 * x147 - x111 - x112) - x114)))
-        + x3 * (-x49 - 2.0 * x127 - x268 - rf * (x6 * (x111 + x112 + u4 * x164) - x119));
-    du[40usize] = x4
+    du[36usize] = x49;
+    du[37usize] = x47;
+    du[38usize] = -(x24 + x25 + x104 - x4 * x98);
+    du[39usize] = -(u7 * d3 * x11
+        - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
+        + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
+        + rf * (x172 + x173 - x4 * x7 * x213 + u7 * x145));
+    du[40usize] = -(x4
         * (rf
-            * (x2 * x7 * (u7 * x186 + x4 * x7 * x270 - u4 * x19 * ir0.powi(3i32))
-                + u7 * (-x22 - x187)) + x3 * (2.0 * x47 - 2.0 * x50 - x282) + u3 * d2
-            - u4 * x2 * x43) + x5 * (x193 + 2.0 * x272 + u3 * x43 - u8 * rf * x7 * ir0)
-        + u4 * x2 * x168 - u4 * rf * x2 * x3 * x4 * x6 * x7 * x169;
+            * (x2 * x7 * (u7 * x149 + u4 * x11 * ir0.powi(3i32) - x4 * x7 * x217)
+                + u7 * (x13 - x150)) - u3 * d2 - u4 * x2 * x29
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - u4 * x2 * x135
+        - u4 * rf * x2 * x3 * x4 * x6 * x7 * x122
+        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * rf * x7 * ir0));
     du[41usize] = 0.0;
-    du[42usize] = rf
-        * (x4 * (u3 * x160 - x132 + u8 * (x191 + x192)) - x5 * x19 * x87 * ir0.powi(3i32)
-            - x20 * x77 * ir0 - x10 * x97 * ir0 - x10 * x19 * x20 * x87 * ir0.powi(3i32)
-            + u7 * x190 - u4 * x19 * x40 * ir0.powi(3i32))
-        + d3 * (x107 + x108 + x138 - u3 * x4 * x7) + x3 * x274 + u4 * x2 * x5 * x161;
+    du[42usize] = -(rf
+        * (x5 * x11 * x64 * ir0.powi(3i32) - x101 - x102 - x103
+            + x4 * (x100 - x219 - x220) - u4 * x9 * x11 * ir0.powi(3i32) - u7 * x153)
+        + d3 * (x77 + x78 + x112 + u3 * x4 * x7) + x3 * x221 + u4 * x2 * x5 * x130);
     du[43usize] = rf
-        * (x4 * (u7 * x6 * ir0 + x7 * x19 * x87 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
+        * (x4 * (u7 * x6 * ir0 + x7 * x11 * x64 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
     du[44usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 544 operations.
+/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 550 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
     m: &[f64; NU * NU],
@@ -6782,15 +6093,15 @@ pub fn constrained_accelerations(
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
-    let elimination_4 = b_0_ * elimination_1 - b_1_;
+    let elimination_4 = -(b_1_ - b_0_ * elimination_1);
     let elimination_5 = b_3_4_ * elimination_0;
     let elimination_6 = b_0_3_ * elimination_5;
-    let elimination_7 = b_0_6_ * elimination_5 - b_3_6_;
-    let elimination_8 = b_0_ * elimination_5 - b_3_;
+    let elimination_7 = -(b_3_6_ - b_0_6_ * elimination_5);
+    let elimination_8 = -(b_3_ - b_0_ * elimination_5);
     let elimination_9 = b_4_4_ * elimination_0;
-    let elimination_10 = b_0_3_ * elimination_9 - b_4_3_;
-    let elimination_11 = b_0_6_ * elimination_9 - b_4_6_;
-    let elimination_12 = b_0_ * elimination_9 - b_4_;
+    let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
+    let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
+    let elimination_12 = -(b_4_ - b_0_ * elimination_9);
     let x1 = 1.0 / b_1_0_;
     let elimination_13 = x1;
     let elimination_14 = b_2_0_ * elimination_13;
@@ -6798,7 +6109,7 @@ pub fn constrained_accelerations(
     let elimination_16 = -(elimination_2 * elimination_14);
     let elimination_17 = b_1_5_ * elimination_14;
     let elimination_18 = -(elimination_3 * elimination_14);
-    let elimination_19 = -b_2_ - elimination_4 * elimination_14;
+    let elimination_19 = -(b_2_ + elimination_4 * elimination_14);
     let elimination_20 = b_3_0_ * elimination_13;
     let elimination_21 = b_3_1_ - b_1_1_ * elimination_20;
     let elimination_22 = elimination_6 - elimination_2 * elimination_20;
@@ -6849,7 +6160,7 @@ pub fn constrained_accelerations(
     let elimination_65 = elimination_19 * elimination_61;
     let elimination_66 = x1;
     let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
-    let elimination_68 = elimination_66 * (-b_1_5_ - b_1_1_ * elimination_63);
+    let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
     let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
     let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
     let elimination_71 = x0;

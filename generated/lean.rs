@@ -463,18 +463,18 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 766usize),
-        ("forcing", 1436usize),
-        ("constraint_matrix", 154usize),
-        ("constraint_bias", 439usize),
-        ("state_terms", 2504usize),
-        ("outputs", 890usize),
-        ("holonomic", 32usize),
-        ("holonomic_jacobian", 92usize),
-        ("dynamics_jacobian", 9694usize),
-        ("velocity_constraint_jacobian", 727usize),
-        ("acceleration_constraint_jacobian", 3194usize),
-        ("constrained_accelerations", 544usize),
+        ("mass_matrix", 728usize),
+        ("forcing", 1333usize),
+        ("constraint_matrix", 137usize),
+        ("constraint_bias", 382usize),
+        ("state_terms", 2324usize),
+        ("outputs", 848usize),
+        ("holonomic", 31usize),
+        ("holonomic_jacobian", 82usize),
+        ("dynamics_jacobian", 8447usize),
+        ("velocity_constraint_jacobian", 623usize),
+        ("acceleration_constraint_jacobian", 2478usize),
+        ("constrained_accelerations", 550usize),
     ],
     components: &["whipple", "lean"],
     roles: Roles {
@@ -940,7 +940,7 @@ pub fn kinematics_jacobian(
     du[79usize] = 0.0;
     du[80usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 766 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 728 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let q3 = q[2usize];
@@ -991,254 +991,233 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6;
-    let x11 = x3 * x5 * x7;
-    let x12 = x3 * x6 + x2 * x5 * x7;
-    let x13 = d2 * x5;
-    let x14 = d3 * x8;
-    let x15 = d1 * x5;
-    let x16 = d2 * x4;
-    let x17 = d3 * x6;
-    let x18 = lam_.cos();
-    let x19 = lam_.sin();
-    let x20 = q9.cos();
-    let x21 = q9.sin();
-    let x22 = l1 * x4;
-    let x23 = l2 * x5;
-    let x24 = x22 + x23;
-    let x25 = l2 * x4;
-    let x26 = l1 * x5;
-    let x27 = x25 - x26;
-    let x28 = rr - x25 + x26;
-    let x29 = -x22 - x23;
-    let x30 = x4 * x18;
-    let x31 = x5 * x19;
-    let x32 = x30 + x31;
-    let x33 = x4 * x19;
-    let x34 = x5 * x18;
-    let x35 = x33 - x34;
-    let x36 = x34 - x33;
-    let x37 = x2 * x20;
-    let x38 = rr.powi(2i32) * md;
-    let x39 = d2 + l4;
-    let x40 = d3 + l3;
-    let x41 = x4 * x39;
-    let x42 = x5 * x39;
-    let x43 = -d1 - x17;
-    let x44 = d3 * x3 * x7;
-    let x45 = x16 + x5 * x43;
-    let x46 = x4 * x43 - x13;
-    let x47 = l5 * x35;
-    let x48 = x3 * l6 * x21;
-    let x49 = ic31 * x5;
-    let x50 = ic31 * x4;
-    let x51 = id22 * x3;
-    let x52 = ie11 * x9;
-    let x53 = ie31 * x2 * x4;
-    let x54 = x52 + x53;
-    let x55 = ie22 * x12;
-    let x56 = ie31 * x9;
-    let x57 = ie33 * x2 * x4;
-    let x58 = ie11 * x4 * x6;
-    let x59 = ie31 * x5;
-    let x60 = ie31 * x4 * x6;
-    let x61 = if22 * x12;
-    let x62 = -(if22 * x4 * x7);
-    let x63 = if22 * x6;
-    let x64 = x2 * ig11 * x35;
-    let x65 = ig11 * x32;
-    let x66 = ig31 * x32;
-    let x67 = mc + md + me + mf + mg;
-    let x68 = x50 - ic11 * x5;
-    let x69 = x25 - rr - x26;
-    let x70 = x3 * (x41 - rr - x15) - x14 - l3 * x8;
-    let x71 = d1 + x6 * x40;
-    let x72 = x42 + x4 * x71;
-    let x73 = x3 * (x16 - rr - x15) - x14;
-    let x74 = d1 + x17;
-    let x75 = x13 + x4 * x74;
-    let x76 = x3 * (x47 - rr + d4 * x32) - l6 * (-(x2 * x21) - x3 * x20 * x32);
-    let x77 = l5 * x32 + d4 * x36 + l6 * x20 * x36;
-    let x78 = mc * (x0 * x3 * x69 - x1 * x24) - rr * md * x0 * x3
-        + me * (x0 * x70 - x1 * x72) + mf * (x0 * x73 - x1 * x75)
-        + mg * (x0 * x76 - x1 * x77);
-    let x79 = rr + x5 * x71 + x4 * (-d2 - l4);
-    let x80 = x3 * x7 * x40;
-    let x81 = x2 * x79;
-    let x82 = rr - x16 + x5 * x74;
-    let x83 = x2 * x82;
-    let x84 = rr - x47 + d4 * (-x30 - x31) - l6 * x20 * x32;
-    let x85 = x2 * x84;
-    let x86 = mc * x28;
-    let x87 = rr * md;
-    let x88 = x1 * x2 * (-x86 - x87) + me * x1 * (x80 - x81) + mf * x1 * (x44 - x83)
-        + x1 * mg * (-x48 - x85);
-    let x89 = x6 * (-d3 - l3) - d1;
-    let x90 = x41 + x5 * x89;
-    let x91 = x4 * x89 - x42;
-    let x92 = d4 + l6 * x20;
-    let x93 = l5 * x19 + x18 * x92;
-    let x94 = x19 * x92 - l5 * x18;
-    let x95 = x4 * x93 + x5 * x94;
-    let x96 = x4 * x94 - x5 * x93;
-    let x97 = mc * (x0 * x27 + x1 * x3 * x29) + mf * (x0 * x45 + x1 * x3 * x46)
-        + me * (x0 * x90 + x1 * x3 * x91) + mg * (x0 * x95 + x1 * x3 * x96);
-    let x98 = x3 * x5 * x7 * x40;
-    let x99 = x2 * x6 * x40;
-    let x100 = me * (x1 * (x98 - x99) - x0 * x4 * x7 * x40)
-        + d3 * mf * (x1 * (x11 - x10) - x0 * x4 * x7);
-    let x101 = x3 * x21 * x32;
-    let x102 = l6 * mg * (x1 * (x37 - x101) - x0 * x21 * x36);
-    let x103 = mc * (x0 * x24 + x1 * x3 * x69) - rr * md * x1 * x3
-        + me * (x1 * x70 + x0 * x72) + mf * (x1 * x73 + x0 * x75)
-        + mg * (x1 * x76 + x0 * x77);
-    let x104 = x0 * x2 * (x86 + x87) + me * x0 * (x81 - x80) + mf * x0 * (x83 - x44)
-        + x0 * mg * (x48 + x85);
-    let x105 = mc * (x1 * x27 - x0 * x3 * x29) + mf * (x1 * x45 - x0 * x3 * x46)
-        + me * (x1 * x90 - x0 * x3 * x91) + mg * (x1 * x95 - x0 * x3 * x96);
-    let x106 = me * (x0 * (x99 - x98) - x1 * x4 * x7 * x40)
-        + d3 * mf * (x0 * (x10 - x11) - x1 * x4 * x7);
-    let x107 = l6 * mg * (x0 * (x101 - x37) - x1 * x21 * x36);
-    let x108 = x2 * (ic33 * x4 - x49);
-    let x109 = x2 * x20 * x32 - x3 * x21;
-    let x110 = ig31 * x109;
-    let x111 = x64 + x110;
-    let x112 = x3 * x20 + x2 * x21 * x32;
-    let x113 = x2 * ig31 * x35 + ig33 * x109;
-    let x114 = mc * x2 * x24 * x28
-        + x4 * (x6 * x54 + x2 * x68 + if11 * (x2 * x5 + x6 * x9) + x7 * (-x55 - x61))
-        + x5 * (x56 + x57 + x108) + me * (x2 * x72 * x79 - x3 * x7 * x40 * x72)
-        + mf * (x2 * x75 * x82 - d3 * x3 * x7 * x75)
-        + mg * (x2 * x77 * x84 + x3 * l6 * x21 * x77) + x32 * x111
-        + ig22 * x21 * x36 * x112 + x20 * x36 * x113;
-    let x115 = x3 * (ic22 + id22) + x6 * (x55 + x61) + x7 * (x52 + x53 + if11 * x9)
-        + mc * (x3 * x27 * x69 - x3 * x24 * x29) + me * (x70 * x90 - x3 * x72 * x91)
-        + mf * (x45 * x73 - x3 * x46 * x75) + mg * (x76 * x95 - x3 * x77 * x96)
-        + ig22 * x20 * x112 - x21 * x113;
-    let x116 = ie33 + if11;
-    let x117 = x56 + x2 * x4 * x116
-        + me * (x7 * (-(x4 * x40 * x70) - x3 * x5 * x40 * x72) + x2 * x6 * x40 * x72)
-        + d3 * mf * (x7 * (-(x4 * x73) - x3 * x5 * x75) + x2 * x6 * x75);
-    let x118 = x64 + x110
-        + l6 * mg * (x3 * x21 * x32 * x77 - x21 * x36 * x76 - x2 * x20 * x77);
-    let x119 = ig31 * x20 * x36;
-    let x120 = ig33 * x20 * x36;
-    let x121 = ie22 + if22;
-    let x122 = x7 * (x58 + x59 + x4 * x6 * (if11 - ie22 - if22) + d3 * mf * x46)
-        + x21 * (-x66 - x120 - l6 * mg * x96) + me * x7 * x40 * x91
-        + ig22 * x20 * x21 * x36;
-    let x123 = x60 + x5 * x116
-        + me * (x6 * x40 * x79 + x5 * x7.powi(2i32) * x40.powi(2i32))
-        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x82);
-    let x124 = x65 + x119 + l6 * mg * (l6 * x21.powi(2i32) * x32 - x20 * x84);
-    let x125 = ie31 * x7 + me * x7 * (x5 * x40 * x91 - x4 * x40 * x90)
-        + d3 * mf * x7 * (x5 * x46 - x4 * x45);
-    let x126 = l6 * mg * (-(x21 * x36 * x95) - x21 * x32 * x96) - ig31 * x21;
-    m[0usize] = x67;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = d3 * x8;
+    let x13 = d1 * x5;
+    let x14 = d2 * x4;
+    let x15 = lam_.cos();
+    let x16 = lam_.sin();
+    let x17 = q9.cos();
+    let x18 = q9.sin();
+    let x19 = l1 * x4 + l2 * x5;
+    let x20 = l2 * x4;
+    let x21 = l1 * x5;
+    let x22 = x20 - x21;
+    let x23 = rr - x20 + x21;
+    let x24 = x4 * x15 + x5 * x16;
+    let x25 = x4 * x16 - x5 * x15;
+    let x26 = x19.powi(2i32);
+    let x27 = rr.powi(2i32) * md;
+    let x28 = d2 + l4;
+    let x29 = d3 + l3;
+    let x30 = x4 * x28;
+    let x31 = d1 + d3 * x6;
+    let x32 = x5 * x31;
+    let x33 = x14 - x32;
+    let x34 = d2 * x5 + x4 * x31;
+    let x35 = x34.powi(2i32);
+    let x36 = l5 * x25;
+    let x37 = ic31 * x5;
+    let x38 = ic31 * x4;
+    let x39 = id22 * x3;
+    let x40 = ie11 * x9;
+    let x41 = ie31 * x2 * x4;
+    let x42 = x40 + x41;
+    let x43 = ie31 * x9;
+    let x44 = ie33 * x2 * x4;
+    let x45 = ie11 * x4 * x6;
+    let x46 = ie31 * x5;
+    let x47 = ie31 * x4 * x6;
+    let x48 = if22 * x11;
+    let x49 = -(if22 * x4 * x7);
+    let x50 = if22 * x6;
+    let x51 = x2 * ig11 * x25;
+    let x52 = ig11 * x24;
+    let x53 = ig31 * x24;
+    let x54 = mc + md + me + mf + mg;
+    let x55 = x38 - ic11 * x5;
+    let x56 = x12 + l3 * x8 + x3 * (rr + x13 - x30);
+    let x57 = d1 + x6 * x29;
+    let x58 = x5 * x28 + x4 * x57;
+    let x59 = x12 + x3 * (rr + x13 - x14);
+    let x60 = d4 * x24;
+    let x61 = x3 * (rr - x36 - x60) - l6 * (x2 * x18 + x3 * x17 * x24);
+    let x62 = l5 * x24 - l6 * x17 * x25 - d4 * x25;
+    let x63 = -(rr * md * x0 * x3 + mc * (x1 * x19 + x0 * x3 * x23)
+        + me * (x0 * x56 + x1 * x58) + mf * (x1 * x34 + x0 * x59)
+        + mg * (x0 * x61 + x1 * x62));
+    let x64 = x5 * x57;
+    let x65 = rr - x30 + x64;
+    let x66 = x3 * x7 * x29 - x2 * x65;
+    let x67 = rr - x14 + x32;
+    let x68 = d3 * x3 * x7 - x2 * x67;
+    let x69 = rr - x36 - x60 - l6 * x17 * x24;
+    let x70 = x3 * l6 * x18 + x2 * x69;
+    let x71 = mc * x23 + rr * md;
+    let x72 = me * x1 * x66 + mf * x1 * x68 - x1 * mg * x70 - x1 * x2 * x71;
+    let x73 = x30 - x64;
+    let x74 = d4 + l6 * x17;
+    let x75 = l5 * x16 + x15 * x74;
+    let x76 = l5 * x15 - x16 * x74;
+    let x77 = x4 * x75 - x5 * x76;
+    let x78 = x5 * x75 + x4 * x76;
+    let x79 = mc * (x0 * x22 - x1 * x3 * x19) + mf * (x0 * x33 - x1 * x3 * x34)
+        + me * (x0 * x73 - x1 * x3 * x58) + mg * (x0 * x77 - x1 * x3 * x78);
+    let x80 = x3 * x5 * x7 * x29 - x2 * x6 * x29;
+    let x81 = -(me * (x0 * x4 * x7 * x29 - x1 * x80)
+        + d3 * mf * (x0 * x4 * x7 + x1 * x10));
+    let x82 = x2 * x17 - x3 * x18 * x24;
+    let x83 = l6 * mg * (x1 * x82 + x0 * x18 * x25);
+    let x84 = -(rr * md * x1 * x3 - mc * (x0 * x19 - x1 * x3 * x23)
+        - me * (x0 * x58 - x1 * x56) - mf * (x0 * x34 - x1 * x59)
+        - mg * (x0 * x62 - x1 * x61));
+    let x85 = x0 * x2 * x71 + x0 * mg * x70 - me * x0 * x66 - mf * x0 * x68;
+    let x86 = mc * (x1 * x22 + x0 * x3 * x19) + mf * (x1 * x33 + x0 * x3 * x34)
+        + me * (x1 * x73 + x0 * x3 * x58) + mg * (x1 * x77 + x0 * x3 * x78);
+    let x87 = d3 * mf * (x0 * x10 - x1 * x4 * x7) - me * (x1 * x4 * x7 * x29 + x0 * x80);
+    let x88 = l6 * mg * (x1 * x18 * x25 - x0 * x82);
+    let x89 = x58.powi(2i32);
+    let x90 = x2 * (x37 - ic33 * x4);
+    let x91 = x3 * x18 - x2 * x17 * x24;
+    let x92 = ig31 * x91;
+    let x93 = x51 - x92;
+    let x94 = x3 * x17 + x2 * x18 * x24;
+    let x95 = x2 * ig31 * x25 - ig33 * x91;
+    let x96 = ie22 * x11 + x48;
+    let x97 = mc * x2 * x19 * x23
+        + x4 * (x6 * x42 + x2 * x55 + if11 * (x2 * x5 + x6 * x9) - x7 * x96)
+        + x5 * (x43 + x44 - x90) + me * (x2 * x58 * x65 - x3 * x7 * x29 * x58)
+        + mf * (x2 * x34 * x67 - d3 * x3 * x7 * x34)
+        + mg * (x2 * x62 * x69 + x3 * l6 * x18 * x62) + x24 * x93
+        - ig22 * x18 * x25 * x94 - x17 * x25 * x95;
+    let x98 = x3 * (ic22 + id22) + x6 * x96 + x7 * (x40 + x41 + if11 * x9)
+        + mc * (x3 * x19.powi(2i32) - x3 * x22 * x23)
+        + me * (x3 * x58.powi(2i32) - x56 * x73) + mf * (x3 * x34.powi(2i32) - x33 * x59)
+        + ig22 * x17 * x94 - x18 * x95 - mg * (x61 * x77 - x3 * x62 * x78);
+    let x99 = ie33 + if11;
+    let x100 = x43 + x2 * x4 * x99
+        + me * (x7 * (x4 * x29 * x56 - x3 * x5 * x29 * x58) + x2 * x6 * x29 * x58)
+        + d3 * mf * (x7 * (x4 * x59 - x3 * x5 * x34) + x2 * x6 * x34);
+    let x101 = x51 - x92
+        + l6 * mg * (x3 * x18 * x24 * x62 - x2 * x17 * x62 - x18 * x25 * x61);
+    let x102 = ig31 * x17 * x25;
+    let x103 = ig33 * x17 * x25;
+    let x104 = ie22 + if22;
+    let x105 = x7 * (x45 + x46 - d3 * mf * x34 - x4 * x6 * (ie22 - if11 + if22))
+        - me * x7 * x29 * x58 - ig22 * x17 * x18 * x25
+        - x18 * (x53 - x103 - l6 * mg * x78);
+    let x106 = x47 + x5 * x99
+        + me * (x6 * x29 * x65 + x5 * x7.powi(2i32) * x29.powi(2i32))
+        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x67);
+    let x107 = x52 - x102 + l6 * mg * (l6 * x18.powi(2i32) * x24 - x17 * x69);
+    let x108 = ie31 * x7 - me * x7 * (x4 * x29 * x73 + x5 * x29 * x58)
+        - d3 * mf * x7 * (x4 * x33 + x5 * x34);
+    let x109 = -(ig31 * x18 - l6 * mg * (x18 * x25 * x77 + x18 * x24 * x78));
+    m[0usize] = x54;
     m[1usize] = 0.0;
-    m[2usize] = x78;
-    m[3usize] = x88;
-    m[4usize] = x97;
+    m[2usize] = x63;
+    m[3usize] = x72;
+    m[4usize] = x79;
     m[5usize] = 0.0;
-    m[6usize] = x100;
+    m[6usize] = x81;
     m[7usize] = 0.0;
-    m[8usize] = x102;
+    m[8usize] = x83;
     m[9usize] = 0.0;
-    m[10usize] = x67;
-    m[11usize] = x103;
-    m[12usize] = x104;
-    m[13usize] = x105;
+    m[10usize] = x54;
+    m[11usize] = x84;
+    m[12usize] = x85;
+    m[13usize] = x86;
     m[14usize] = 0.0;
-    m[15usize] = x106;
+    m[15usize] = x87;
     m[16usize] = 0.0;
-    m[17usize] = x107;
-    m[18usize] = x78;
-    m[19usize] = x103;
-    m[20usize] = x9 * x54 + ie22 * x12.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x12.powi(2i32)
+    m[17usize] = x88;
+    m[18usize] = x63;
+    m[19usize] = x84;
+    m[20usize] = x9 * x42 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+        + if22 * x11.powi(2i32)
         + x2
-            * (x4 * (x56 + x57 + if11 * x2 * x4 + x108) - x2 * x5 * x68 + id11 * x2
-                + x35 * x111) + x3.powi(2i32) * (ic22 + id22 + x38)
-        + mc * (x24.powi(2i32) + x3.powi(2i32) * x69.powi(2i32))
-        + me * (x70.powi(2i32) + x72.powi(2i32)) + mf * (x73.powi(2i32) + x75.powi(2i32))
-        + mg * (x76.powi(2i32) + x77.powi(2i32)) + ig22 * x112.powi(2i32) + x109 * x113;
-    m[21usize] = x114;
-    m[22usize] = x115;
-    m[23usize] = x51;
-    m[24usize] = x117;
-    m[25usize] = x61;
-    m[26usize] = x118;
-    m[27usize] = x88;
-    m[28usize] = x104;
-    m[29usize] = x114;
-    m[30usize] = id11 + mc * x28.powi(2i32) + x38
+            * (x4 * (x43 + x44 + if11 * x2 * x4 - x90) - x2 * x5 * x55 + id11 * x2
+                + x25 * x93) + x3.powi(2i32) * (ic22 + id22 + x27)
+        + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x56.powi(2i32) + x89)
+        + mf * (x35 + x59.powi(2i32)) + mg * (x61.powi(2i32) + x62.powi(2i32))
+        + ig22 * x94.powi(2i32) - x91 * x95;
+    m[21usize] = x97;
+    m[22usize] = x98;
+    m[23usize] = x39;
+    m[24usize] = x100;
+    m[25usize] = x48;
+    m[26usize] = x101;
+    m[27usize] = x72;
+    m[28usize] = x85;
+    m[29usize] = x97;
+    m[30usize] = id11 + mc * x23.powi(2i32) + x27
         + x4
-            * (ic11 * x4 + x49 + x6 * (x58 + x59)
-                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x121))
-        + x5 * (x50 + ic33 * x5 + x60 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x40.powi(2i32) + x79.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x82.powi(2i32))
-        + mg * (l6.powi(2i32) * x21.powi(2i32) + x84.powi(2i32)) + x32 * (x65 + x119)
-        + ig22 * x21.powi(2i32) * x36.powi(2i32) + x20 * x36 * (x66 + x120);
-    m[31usize] = x122;
+            * (ic11 * x4 + x37 + x6 * (x45 + x46)
+                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x104))
+        + x5 * (x38 + ic33 * x5 + x47 + ie33 * x5 + if11 * x5)
+        + me * (x7.powi(2i32) * x29.powi(2i32) + x65.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x67.powi(2i32))
+        + mg * (l6.powi(2i32) * x18.powi(2i32) + x69.powi(2i32)) + x24 * (x52 - x102)
+        + ig22 * x18.powi(2i32) * x25.powi(2i32) - x17 * x25 * (x53 - x103);
+    m[31usize] = x105;
     m[32usize] = 0.0;
-    m[33usize] = x123;
-    m[34usize] = x62;
-    m[35usize] = x124;
-    m[36usize] = x97;
-    m[37usize] = x105;
-    m[38usize] = x115;
-    m[39usize] = x122;
-    m[40usize] = ic22 + id22 + mc * (x27.powi(2i32) + x29.powi(2i32))
-        + mf * (x45.powi(2i32) + x46.powi(2i32)) + ig22 * x20.powi(2i32)
-        + ig33 * x21.powi(2i32) + x6.powi(2i32) * x121 + x7.powi(2i32) * (ie11 + if11)
-        + me * (x90.powi(2i32) + x91.powi(2i32))
-        + mg * (x95.powi(2i32) + x96.powi(2i32));
+    m[33usize] = x106;
+    m[34usize] = x49;
+    m[35usize] = x107;
+    m[36usize] = x79;
+    m[37usize] = x86;
+    m[38usize] = x98;
+    m[39usize] = x105;
+    m[40usize] = ic22 + id22 + mc * (x26 + x22.powi(2i32)) + mf * (x33.powi(2i32) + x35)
+        + ig22 * x17.powi(2i32) + ig33 * x18.powi(2i32) + x6.powi(2i32) * x104
+        + x7.powi(2i32) * (ie11 + if11) + me * (x89 + x73.powi(2i32))
+        + mg * (x77.powi(2i32) + x78.powi(2i32));
     m[41usize] = id22;
-    m[42usize] = x125;
-    m[43usize] = x63;
-    m[44usize] = x126;
+    m[42usize] = x108;
+    m[43usize] = x50;
+    m[44usize] = x109;
     m[45usize] = 0.0;
     m[46usize] = 0.0;
-    m[47usize] = x51;
+    m[47usize] = x39;
     m[48usize] = 0.0;
     m[49usize] = id22;
     m[50usize] = id22;
     m[51usize] = 0.0;
     m[52usize] = 0.0;
     m[53usize] = 0.0;
-    m[54usize] = x100;
-    m[55usize] = x106;
-    m[56usize] = x117;
-    m[57usize] = x123;
-    m[58usize] = x125;
+    m[54usize] = x81;
+    m[55usize] = x87;
+    m[56usize] = x100;
+    m[57usize] = x106;
+    m[58usize] = x108;
     m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + me * x40.powi(2i32) + d3.powi(2i32) * mf;
+    m[60usize] = ie33 + if11 + me * x29.powi(2i32) + d3.powi(2i32) * mf;
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = 0.0;
     m[64usize] = 0.0;
-    m[65usize] = x61;
-    m[66usize] = x62;
-    m[67usize] = x63;
+    m[65usize] = x48;
+    m[66usize] = x49;
+    m[67usize] = x50;
     m[68usize] = 0.0;
     m[69usize] = 0.0;
     m[70usize] = if22;
     m[71usize] = 0.0;
-    m[72usize] = x102;
-    m[73usize] = x107;
-    m[74usize] = x118;
-    m[75usize] = x124;
-    m[76usize] = x126;
+    m[72usize] = x83;
+    m[73usize] = x88;
+    m[74usize] = x101;
+    m[75usize] = x107;
+    m[76usize] = x109;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
     m[79usize] = 0.0;
     m[80usize] = ig11
         + l6.powi(2i32) * mg
-            * (x20.powi(2i32) + x21.powi(2i32) * x36.powi(2i32)
-                + x21.powi(2i32) * x32.powi(2i32));
+            * (x17.powi(2i32) + x18.powi(2i32) * x25.powi(2i32)
+                + x18.powi(2i32) * x24.powi(2i32));
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 1436 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 1333 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1316,359 +1295,310 @@ pub fn forcing(
     let x14 = d3 * x8;
     let x15 = d1 * x5;
     let x16 = d2 * x4;
-    let x17 = d3 * x6;
-    let x18 = lam_.cos();
-    let x19 = lam_.sin();
-    let x20 = q9.cos();
-    let x21 = q9.sin();
-    let x22 = q9 * k9;
-    let x23 = l1 * x4;
-    let x24 = l2 * x5;
-    let x25 = x23 + x24;
-    let x26 = l2 * x4;
-    let x27 = l1 * x5;
-    let x28 = x26 - x27;
-    let x29 = rr - x26 + x27;
-    let x30 = -x23 - x24;
-    let x31 = x4 * x18;
-    let x32 = x5 * x19;
-    let x33 = x31 + x32;
-    let x34 = x4 * x19;
-    let x35 = x5 * x18;
-    let x36 = x34 - x35;
-    let x37 = x35 - x34;
-    let x38 = x3 * x21;
-    let x39 = l3 * x4 * x6;
-    let x40 = l4 * x5;
-    let x41 = l3 * x8;
-    let x42 = l4 * x4;
-    let x43 = l3 * x5 * x6;
-    let x44 = d2 + l4;
-    let x45 = d3 + l3;
-    let x46 = x4 * x44;
-    let x47 = x5 * x44;
-    let x48 = u5 * d2 * x5;
-    let x49 = -d1 - x17;
-    let x50 = x16 + x5 * x49;
-    let x51 = x4 * x49 - x13;
-    let x52 = u7.powi(2i32) * d3 * x6;
-    let x53 = l5 * x36;
-    let x54 = l5 * x18;
-    let x55 = l5 * x19;
-    let x56 = d4 * x18 + x55 + l6 * x18 * x20;
-    let x57 = d4 * x19 - x54 + l6 * x19 * x20;
-    let x58 = u3 * x3;
-    let x59 = u3 * x2 * x4;
-    let x60 = u4 * x5;
-    let x61 = u4 * x4 - u3 * x2 * x5;
-    let x62 = x59 + x60;
-    let x63 = u5 + x58;
-    let x64 = x4 * x61;
-    let x65 = x5 * x62;
-    let x66 = x4 * x62;
-    let x67 = x5 * x61;
-    let x68 = u5 * x62;
-    let x69 = u5 * x61;
-    let x70 = ic11 * x61 + ic31 * x62;
-    let x71 = ic31 * x61 + ic33 * x62;
-    let x72 = x63 * x71;
-    let x73 = ic22 * x62 * x63;
-    let x74 = x62 * x70;
-    let x75 = x61 * x71;
-    let x76 = u5 + u6 + x58;
-    let x77 = id22 * x62 * x76;
-    let x78 = u3 * x11;
-    let x79 = u4 * x4 * x7;
-    let x80 = u5 * x6;
-    let x81 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
-    let x82 = x78 - x79 + x80;
-    let x83 = u7 + x59 + x60;
-    let x84 = x5 * x83;
-    let x85 = x8 * x81;
-    let x86 = x10 * x82;
-    let x87 = x3 * x4 * x83;
-    let x88 = x7 * x81;
-    let x89 = x6 * x82;
-    let x90 = x4 * x83;
-    let x91 = x6 * x81;
-    let x92 = x7 * x82;
-    let x93 = x91 - x92;
-    let x94 = u7 * x81;
-    let x95 = ie11 * x81 + ie31 * x83;
-    let x96 = ie31 * x81 + ie33 * x83;
-    let x97 = x82 * x96;
-    let x98 = ie22 * x82 * x83;
-    let x99 = x83 * x95;
-    let x100 = x81 * x96;
-    let x101 = ie22 * x81 * x82;
-    let x102 = x82 * x95;
-    let x103 = u8 + x78 - x79 + x80;
-    let x104 = x10 * x103;
-    let x105 = x6 * x103;
-    let x106 = x7 * x103;
-    let x107 = x91 - x106;
-    let x108 = u5 * x107;
-    let x109 = if22 * x83 * x103;
-    let x110 = if22 * x81 * x103;
-    let x111 = u9 + u3 * x2 * x36 + u4 * x33;
-    let x112 = u9 * c9;
-    let x113 = -x22 - x112;
-    let x114 = x22 + x112;
-    let x115 = -x31 - x32;
-    let x116 = x27 - x26;
-    let x117 = u3 * x4 * (x85 + x86 - x87);
-    let x118 = u4 * x5 * (x88 + x89);
-    let x119 = u3 * x4 * (x85 - x87 + x104);
-    let x120 = u4 * x5 * (x88 + x105);
-    let x121 = u5 * x4 * x49;
-    let x122 = d1 + x6 * x45;
-    let x123 = x47 + x4 * x122;
-    let x124 = x16 - rr - x15;
-    let x125 = x3 * x124;
-    let x126 = x125 - x14;
-    let x127 = d1 + x17;
-    let x128 = x4 * x127;
-    let x129 = x13 + x128;
-    let x130 = -(x2 * x21) - x3 * x20 * x33;
-    let x131 = d4 * x33;
-    let x132 = l6 * x130;
-    let x133 = l5 * x33 + d4 * x37 + l6 * x20 * x37;
-    let x134 = rr + x5 * x122 + x4 * (-d2 - l4);
-    let x135 = x5 * x127;
-    let x136 = rr - x16 + x135;
-    let x137 = l6 * x20 * x33;
-    let x138 = rr - x53 + d4 * x115 - x137;
-    let x139 = x6 * (-d3 - l3) - d1;
-    let x140 = x4 * x139 - x47;
-    let x141 = d4 + l6 * x20;
-    let x142 = x55 + x18 * x141;
-    let x143 = x19 * x141 - x54;
-    let x144 = x4 * x143 - x5 * x142;
-    let x145 = x2 * x20 - x3 * x21 * x33;
-    let x146 = x2 * x20 * x33;
-    let x147 = x146 - x38;
-    let x148 = x3 * x20 + x2 * x21 * x33;
-    let x149 = u3
-        * (x2 * (-(u4 * rr) - u4 * x29) - u3 * x25 - u4 * x2 * x116
-            - 2.0 * (u5 * x3 * x25)) + u5.powi(2i32) * x30;
-    let x150 = 2.0 * (u5 * x28) + u3 * (-x12 - x3 * x116);
-    let x151 = u5.powi(2i32) * x116 + u4.powi(2i32) * x29 - u3 * x3 * x150;
-    let x152 = u3 * x2 * x150 - 2.0 * (u4 * u5 * x30);
-    let x153 = x3 * x151;
-    let x154 = x2 * x152;
-    let x155 = -u3.powi(2i32) - u4.powi(2i32);
-    let x156 = u7 * x5;
-    let x157 = u5 * x4 * x6;
-    let x158 = x3 * (x7 * (-u4 - x156) + x157);
-    let x159 = u7 + x60;
-    let x160 = x2 * x6 * x159;
-    let x161 = x158 + x160;
-    let x162 = rr - x16 - x42 + x43 + x135;
-    let x163 = u5 * x5 * x44;
-    let x164 = u5 * x4 * x139;
-    let x165 = 2.0 * (u7 * x7 * x45) - u5 * x44;
-    let x166 = u4 * x2 * x124;
-    let x167 = u5 * x3 * (-(d1 * x4) - x13);
-    let x168 = u5.powi(2i32) * x139;
-    let x169 = u7.powi(2i32) * x6 * x45;
-    let x170 = u3
-        * (u4 * x3 * x7 * x45 - l4 * (u5 * x3 * x5 - u4 * x2 * x4) - l3 * x161
-            - u3 * (x13 + x39 + x40 + x128) - u4 * x2 * x162 - x3 * (x163 - x164) + x166
-            + x167 - d3 * x161 - u7 * x10 * x45) + x4 * (x168 - x169) + u5 * x5 * x165;
-    let x171 = u5 * x50;
-    let x172 = -(u7 * d3) - u7 * x45;
-    let x173 = u5 * (x42 - x43) - u7 * l3 * x4 * x7
-        + u3 * (l4 * x3 * x4 - x14 - x41 + x125) + u5 * x4 * x44 + u5 * x5 * x139 + x171
-        + x4 * x7 * x172;
-    let x174 = u4 * (u4 * x162 + 2.0 * (u7 * x6 * x45)) + x5 * (x169 - x168)
-        - u3 * x3 * x173 + u5 * x4 * x165;
-    let x175 = u5 * x129;
-    let x176 = u4
-        * (x163 - u7 * l3 * x5 * x7 - u4 * x7 * x45 - x164 - u5 * (-x39 - x40) + x175
-            + x5 * x7 * x172) + u3 * x2 * x173 - u7.powi(2i32) * x7 * x45;
-    let x177 = x3 * x174;
-    let x178 = x2 * x176;
-    let x179 = 2.0 * (u7 * d3 * x7) - u5 * d2;
-    let x180 = u5.powi(2i32) * x49;
-    let x181 = u3
-        * (u4 * d3 * x3 * x7 + x166 + x167 - u3 * x129 - u4 * x2 * x136
-            - x3 * (x48 - x121) + d3 * (-x158 - x160 - u7 * x10)) + x4 * (x180 - x52)
-        + u5 * x5 * x179;
-    let x182 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) + u5 * x5 * x49 + x171
-        + u3 * x126;
-    let x183 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x136) + x5 * (x52 - x180)
-        - u3 * x3 * x182 + u5 * x4 * x179;
-    let x184 = u4 * (x48 - x121 + x175 + d3 * x7 * (-u4 - 2.0 * x156))
-        - u7.powi(2i32) * d3 * x7 + u3 * x2 * x182;
-    let x185 = x3 * x183;
-    let x186 = x2 * x184;
-    let x187 = u5 * x20 * x36 + u9 * x21 * x115;
-    let x188 = rr - x53 - x131 - x137;
-    let x189 = u5 * x5 * x56;
-    let x190 = u5 * x4 * x57;
-    let x191 = u5 * x57 - 2.0 * (u9 * l6 * x18 * x21);
-    let x192 = -(2.0 * (u9 * l6 * x19 * x21)) - u5 * x56;
-    let x193 = u3
-        * (u9 * l6 * x145 - u4 * rr * x2 - u4 * x3 * l6 * x21
-            - d4 * (u4 * x2 * x115 + u5 * x3 * x37)
-            - l5 * (-(u4 * x2 * x36) - u5 * x3 * x115)
-            - l6 * (u4 * (x38 - x146) - x2 * u9 * x20 - x3 * x187) - u3 * x133
-            - u4 * x2 * x188 - x3 * (x189 - x190)) + u5 * x4 * x191 + u5 * x5 * x192
-        - u9.powi(2i32) * l6 * x20 * x37;
-    let x194 = u5 * x20 * x33;
-    let x195 = u9 * x21 * x36;
-    let x196 = u5 * d4 * x33 + u5 * l5 * x36 + l6 * (x194 + x195)
-        + u3 * (x3 * l5 * x36 - x12 - x132 - x3 * d4 * x115) + u5 * x4 * x56
-        + u5 * x5 * x57 - u9 * l6 * x21 * x37;
-    let x197 = u4 * (u4 * x188 - 2.0 * (u9 * l6 * x20)) - u3 * x3 * x196 + u5 * x4 * x192
-        - u5 * x5 * x191 - u9.powi(2i32) * l6 * x20 * x33;
-    let x198 = u9.powi(2i32) * l6 * x21
+    let x17 = lam_.cos();
+    let x18 = lam_.sin();
+    let x19 = q9.cos();
+    let x20 = q9.sin();
+    let x21 = l1 * x4 + l2 * x5;
+    let x22 = l2 * x4;
+    let x23 = l1 * x5;
+    let x24 = x22 - x23;
+    let x25 = rr - x22 + x23;
+    let x26 = x4 * x17 + x5 * x18;
+    let x27 = x4 * x18 - x5 * x17;
+    let x28 = l3 * x4 * x6;
+    let x29 = l4 * x5;
+    let x30 = l3 * x8;
+    let x31 = l4 * x4;
+    let x32 = l3 * x5 * x6;
+    let x33 = d2 + l4;
+    let x34 = d3 + l3;
+    let x35 = x4 * x33;
+    let x36 = u5 * d2 * x5;
+    let x37 = d1 + d3 * x6;
+    let x38 = x5 * x37;
+    let x39 = x16 - x38;
+    let x40 = x4 * x37;
+    let x41 = x13 + x40;
+    let x42 = l5 * x27;
+    let x43 = l5 * x17;
+    let x44 = l5 * x18;
+    let x45 = d4 * x17 + x44 + l6 * x17 * x19;
+    let x46 = d4 * x18 - x43 + l6 * x18 * x19;
+    let x47 = u3 * x3;
+    let x48 = u3 * x2 * x4;
+    let x49 = u4 * x5;
+    let x50 = u3 * x2 * x5 - u4 * x4;
+    let x51 = x48 + x49;
+    let x52 = u5 + x47;
+    let x53 = x5 * x50 + x4 * x51;
+    let x54 = u5 * x51;
+    let x55 = u5 * x50;
+    let x56 = ic31 * x51 - ic11 * x50;
+    let x57 = ic33 * x51 - ic31 * x50;
+    let x58 = x52 * x57;
+    let x59 = ic22 * x51 * x52;
+    let x60 = x51 * x56;
+    let x61 = x50 * x57;
+    let x62 = u5 + u6 + x47;
+    let x63 = id22 * x51 * x62;
+    let x64 = u3 * x11;
+    let x65 = u4 * x4 * x7;
+    let x66 = u5 * x6;
+    let x67 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
+    let x68 = x64 - x65 + x66;
+    let x69 = u7 + x48 + x49;
+    let x70 = x5 * x69;
+    let x71 = x8 * x67;
+    let x72 = x10 * x68;
+    let x73 = x3 * x4 * x69;
+    let x74 = x7 * x67;
+    let x75 = x6 * x68;
+    let x76 = x4 * x69;
+    let x77 = x6 * x67;
+    let x78 = x77 - x7 * x68;
+    let x79 = u7 * x67;
+    let x80 = ie11 * x67 + ie31 * x69;
+    let x81 = ie31 * x67 + ie33 * x69;
+    let x82 = x68 * x81;
+    let x83 = ie22 * x68 * x69;
+    let x84 = x69 * x80;
+    let x85 = x67 * x81;
+    let x86 = ie22 * x67 * x68;
+    let x87 = x68 * x80;
+    let x88 = u8 + x64 - x65 + x66;
+    let x89 = x10 * x88;
+    let x90 = x6 * x88;
+    let x91 = x77 - x7 * x88;
+    let x92 = if22 * x69 * x88;
+    let x93 = if22 * x67 * x88;
+    let x94 = u9 + u3 * x2 * x27 + u4 * x26;
+    let x95 = u5 * x4 * x37;
+    let x96 = d1 + x6 * x34;
+    let x97 = x5 * x33 + x4 * x96;
+    let x98 = rr + x15 - x16;
+    let x99 = x3 * x98;
+    let x100 = x14 + x99;
+    let x101 = x2 * x20 + x3 * x19 * x26;
+    let x102 = d4 * x26;
+    let x103 = l6 * x101;
+    let x104 = l5 * x26 - l6 * x19 * x27 - d4 * x27;
+    let x105 = x5 * x96;
+    let x106 = rr - x35 + x105;
+    let x107 = rr - x16 + x38;
+    let x108 = rr - x42 - x102 - l6 * x19 * x26;
+    let x109 = d4 + l6 * x19;
+    let x110 = x44 + x17 * x109;
+    let x111 = x43 - x18 * x109;
+    let x112 = x5 * x110 + x4 * x111;
+    let x113 = x2 * x19 - x3 * x20 * x26;
+    let x114 = x3 * x20 - x2 * x19 * x26;
+    let x115 = x3 * x19 + x2 * x20 * x26;
+    let x116 = u3 * (x12 - x3 * x24) - 2.0 * (u5 * x24);
+    let x117 = u4.powi(2i32) * x25 + u3 * x3 * x116 - u5.powi(2i32) * x24;
+    let x118 = u3
+        * (u3 * x21 + 2.0 * (u5 * x3 * x21) - u4 * x2 * x24 + x2 * (u4 * rr + u4 * x25))
+        + u5.powi(2i32) * x21;
+    let x119 = 2.0 * (u4 * u5 * x21) - u3 * x2 * x116;
+    let x120 = x3 * x117 - x2 * x119;
+    let x121 = u3.powi(2i32) + u4.powi(2i32);
+    let x122 = rr - x16 - x31 + x32 + x38;
+    let x123 = u7 * d3 + u7 * x34;
+    let x124 = u5 * x39;
+    let x125 = u7 * l3 * x4 * x7 - u5 * (x31 - x32)
+        + u3 * (x14 + x30 - l4 * x3 * x4 + x99) - u5 * x4 * x33 + u5 * x5 * x96
+        + x4 * x7 * x123 - x124;
+    let x126 = u5 * x33 - 2.0 * (u7 * x7 * x34);
+    let x127 = u5.powi(2i32) * x96 + u7.powi(2i32) * x6 * x34;
+    let x128 = u4 * (u4 * x122 + 2.0 * (u7 * x6 * x34)) + x5 * x127 + u3 * x3 * x125
+        - u5 * x4 * x126;
+    let x129 = u7 * x5;
+    let x130 = u4 + x129;
+    let x131 = u5 * x4 * x6 - x7 * x130;
+    let x132 = x3 * x131;
+    let x133 = u7 + x49;
+    let x134 = x2 * x6 * x133;
+    let x135 = x132 + x134;
+    let x136 = u5 * x5 * x33;
+    let x137 = u5 * x4 * x96;
+    let x138 = u4 * x2 * x98;
+    let x139 = u5 * x3 * (d1 * x4 + x13);
+    let x140 = u3
+        * (l3 * x135 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * (x13 + x28 + x29 + x40)
+            + u4 * x2 * x122 - u4 * x3 * x7 * x34 + x3 * (x136 + x137) + x138 + x139
+            + d3 * x135 + u7 * x10 * x34) + x4 * x127 + u5 * x5 * x126;
+    let x141 = u5 * x41;
+    let x142 = u3 * x2 * x125 + u7.powi(2i32) * x7 * x34
         + u4
-            * (x189 - x190 - u5 * d4 * x36 - u5 * l5 * x115 - l6 * x187
-                + l6 * (u4 * x21 + u9 * x21 * x33)) + u3 * x2 * x196;
-    let x199 = x3 * x197;
-    let x200 = x2 * x198;
-    let x201 = u4 + x64 + x65;
-    let x202 = u3 * x2 * x201 - u4 * (x66 - x67);
-    let x203 = ic22 * x202;
-    let x204 = x3 * (x67 - x66);
-    let x205 = x3 * x5 * x201;
-    let x206 = u5 * x2;
-    let x207 = -(x2 * x63) - x204 - x206;
-    let x208 = x68 + u3 * (x205 + x4 * x207) + u4 * x5 * (-(2.0 * u5) - x58);
-    let x209 = x3 * x4 * (-u4 - x64 - x65);
-    let x210 = u3 * (x209 + x5 * x207) - x69 + u4 * x4 * (2.0 * u5 + x58);
-    let x211 = ic11 * x208;
-    let x212 = ic31 * x210;
-    let x213 = -(x2 * x76) - x204 - x206;
-    let x214 = id11
-        * (x68 + u3 * (x205 + x4 * x213) + u4 * x5 * (-(2.0 * u5) - u6 - x58)
-            + x62 * x76);
-    let x215 = u4 + x156;
-    let x216 = x2 * (x7 * x215 - x157);
-    let x217 = x3 * x6 * x159;
-    let x218 = x4 * x93;
-    let x219 = x84 + x218;
-    let x220 = u5 * (2.0 * u7 + x59);
-    let x221 = u7 * x4;
-    let x222 = -x90 - x5 * (x92 - x91) - x221;
-    let x223 = x6 * (x220 - x117 - x118) - u7 * x82 + u3 * (x216 + x217 + x8 * x219)
-        + u4 * x7 * x222;
-    let x224 = u3 * (x3 * x4 * (-u4 - x84 - x218) + x5 * (x87 - x85 - x86 - x206))
-        - u5 * x93 + u4 * x4 * (u5 + x88 + x89);
-    let x225 = ie11 * x223;
-    let x226 = ie31 * x224;
-    let x227 = x2 * (x6 * x215 + u5 * x4 * x7);
-    let x228 = x3 * x7 * (-u7 - x60);
-    let x229 = u5 * (-(2.0 * u7) - x59);
-    let x230 = ie22
-        * (x94 + x7 * (x117 + x118 + x229) + u3 * (x227 + x228 + x10 * x219)
-            + u4 * x6 * x222);
-    let x231 = ie31 * x223;
-    let x232 = ie33 * x224;
-    let x233 = x4 * x107;
-    let x234 = x84 + x233;
-    let x235 = -x90 - x221 - x5 * (x106 - x91);
-    let x236 = if11
-        * (x6 * (x220 - x119 - x120) - u7 * x103 + u3 * (x216 + x217 + x8 * x234)
-            + u4 * x7 * x235 + x83 * x103);
-    let x237 = x94 + x7 * (x119 + x120 + x229) + u3 * (x227 + x228 + x10 * x234)
-        + u4 * x6 * x235;
-    let x238 = u3 * (x3 * x4 * (-u4 - x84 - x233) + x5 * (x87 - x85 - x104 - x206));
-    let x239 = u4 * x4 * (u5 + x88 + x105);
-    let x240 = x81 * x103;
-    let x241 = u5 * x20 + u3 * x148 + u4 * x21 * x37;
-    let x242 = u3 * x147 - u5 * x21 + u4 * x20 * x37;
-    let x243 = x145 * x241 - x3 * x36 * x111 + x130 * x242;
-    let x244 = x33 * x111 + x21 * x37 * x241 + x20 * x37 * x242;
-    let x245 = x20 * x241 - x21 * x242;
-    let x246 = x21 * x241;
-    let x247 = x20 * x242;
-    let x248 = x19 * x111 + x18 * (x246 + x247);
-    let x249 = x18 * x111 + x19 * (-x246 - x247);
-    let x250 = u3 * (x3 * (-(u4 * x36) - x36 * x244) + u5 * x2 * x115 - x33 * x243)
-        + u4 * (u5 * x36 + x36 * x245) + u5 * (x18 * x248 - x19 * x249);
-    let x251 = x36 * x111 + x21 * x33 * x241 + x20 * x33 * x242;
-    let x252 = -u9 - x19 * x248 - x18 * x249;
-    let x253 = u3
-        * (u4 * x130 - x3 * u9 * x20 + x2 * x187 + x130 * x244 - x20 * x37 * x243)
-        + u4 * (x194 + x195 + x21 * x251 + x20 * x33 * x245) + u5 * x20 * x252
-        + u9 * x241;
-    let x254 = ig31 * x111 + ig33 * x242;
-    let x255 = ig11 * x250;
-    let x256 = ig31 * x253;
-    let x257 = x241 * x254;
-    let x258 = ig22 * x241 * x242;
-    let x259 = x255 + x256 + x257 - x258;
-    let x260 = ig11 * x111 + ig31 * x242;
-    let x261 = ig22
-        * (u3
-            * (u4 * x145 - x3 * u9 * x21 + x2 * (u5 * x21 * x36 + u9 * x20 * x33)
-                + x145 * x244 - x21 * x37 * x243)
-            + u4 * (u5 * x21 * x33 + u9 * x20 * x37 + x21 * x33 * x245 - x20 * x251)
-            + u5 * x21 * x252 - u9 * x242) + x242 * x260 - x111 * x254;
-    let x262 = ig31 * x250 + ig33 * x253 + ig22 * x111 * x241 - x241 * x260;
-    let x263 = x63 * x70 - ic22 * x61 * x63 - id22 * x61 * x76 - x101 + x102 - x110
-        - ic31 * x208 - ic33 * x210
-        - id11
-            * (u3 * (x209 + x5 * x213) - x69 + u4 * x4 * (2.0 * u5 + u6 + x58)
-                - x61 * x76) - x231 - x232 - if11 * (x238 - x108 + x239 - x240);
-    let x264 = id22 * x202;
-    let x265 = x98 - x97 + x109 - x225 - x226 - x236;
-    let x266 = if22 * x237;
-    f[0usize] = -(mc * (x1 * (x153 - x154) + x0 * x149))
-        - md * (-(2.0 * (u3 * u4 * rr * x0 * x2)) - rr * x1 * x3 * x155)
-        - me * (x1 * (x177 - x178) + x0 * x170) - mf * (x1 * (x185 - x186) + x0 * x181)
-        - mg * (x1 * (x199 - x200) + x0 * x193);
-    f[1usize] = -(mc * (x0 * (x154 - x153) + x1 * x149))
-        - md * (rr * x0 * x3 * x155 - 2.0 * (u3 * u4 * rr * x1 * x2))
-        - me * (x0 * (x178 - x177) + x1 * x170) - mf * (x0 * (x186 - x185) + x1 * x181)
-        - mg * (x0 * (x200 - x199) + x1 * x193);
-    f[2usize] = x2
-        * (x36 * x113 + x36 * x114 + x4 * x263
-            + x5 * (x72 - x73 - x77 + x211 + x212 + x214) - x36 * x259
-            - 2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)) + x3 * (x75 - x74 - x203 - x264)
-        - mc * (x3 * (x26 - rr - x27) * x149 + x2 * x25 * x152 - x3 * x25 * x151)
-        - me
-            * ((x3 * (x46 - rr - x15) - x14 - x41) * x170 + x2 * x123 * x176
-                - x3 * x123 * x174)
-        - mf * (x126 * x181 + x2 * x129 * x184 - x3 * x129 * x183)
-        - mg
-            * ((x3 * (x53 - rr + x131) - x132) * x193 + x2 * x133 * x198
-                - x3 * x133 * x197) - x9 * (x97 - x98 + x225 + x226)
-        - x11 * (x99 - x100 + x230) - x9 * (x236 - x109) - if22 * x11 * x237
-        - x148 * x261 - x147 * x262;
-    f[3usize] = t4 + x33 * x113 + x33 * x114
-        + x4
-            * (x73 - x72 + x77 - x211 - x212 - x214 + x6 * x265
-                + x7 * (x99 - x100 + x230 + x266))
-        + g
-            * (x3 * (mc * x29 + rr * md) + me * (x3 * x134 + x2 * x7 * x45)
-                + mf * (d3 * x2 * x7 + x3 * x136) + mg * (x3 * x138 - x2 * l6 * x21))
-        + x5 * x263 - mc * x29 * x152
-        - rr * md * x2 * (u4.powi(2i32) * rr * x3 + rr * x3 * x155)
-        - me * (x134 * x176 + x7 * x45 * x174) - mf * (x136 * x184 + d3 * x7 * x183)
-        - mg * (x138 * x198 - l6 * x21 * x197) - x33 * x259 - x21 * x37 * x261
-        - x20 * x37 * x262;
-    f[4usize] = x75 - x74 - x203 - x264
-        + g * (mc * x2 * x30 + me * x2 * x140 + mf * x2 * x51 + x2 * mg * x144)
-        + x6 * (x100 - x99 - x230 - x266) + x7 * x265 - mc * (x28 * x149 + x30 * x151)
-        - me * ((x46 + x5 * x139) * x170 + x140 * x174) - mf * (x50 * x181 + x51 * x183)
-        - mg * ((x4 * x142 + x5 * x143) * x193 + x144 * x197) - x20 * x261 + x21 * x262;
-    f[5usize] = t6 - x264;
-    f[6usize] = t7 - x101 + x102 - x110 - x231 - x232
+            * (u7 * l3 * x5 * x7 + u4 * x7 * x34 - x136 - x137 - u5 * (x28 + x29) - x141
+                + x5 * x7 * x123);
+    let x143 = x3 * x128 + x2 * x142;
+    let x144 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) - u5 * x5 * x37 + x124
+        - u3 * x100;
+    let x145 = u5 * d2 - 2.0 * (u7 * d3 * x7);
+    let x146 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x37;
+    let x147 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x107) + x5 * x146 - u3 * x3 * x144
+        - u5 * x4 * x145;
+    let x148 = x4 * x146 + u5 * x5 * x145
+        - u3
+            * (u4 * d3 * x3 * x7 - x138 - x139 - u3 * x41 - u4 * x2 * x107
+                - x3 * (x36 + x95) - d3 * (x132 + x134 + u7 * x10));
+    let x149 = u7.powi(2i32) * d3 * x7
+        - u4 * (x36 + x95 + x141 - d3 * x7 * (u4 + 2.0 * x129)) - u3 * x2 * x144;
+    let x150 = x3 * x147 + x2 * x149;
+    let x151 = u9 * x20 * x26;
+    let x152 = u5 * x19 * x27 - x151;
+    let x153 = u5 * x4 * x46;
+    let x154 = u5 * x5 * x45;
+    let x155 = u5 * x19 * x26;
+    let x156 = u9 * x20 * x27;
+    let x157 = u5 * d4 * x26 + l6 * (x155 + x156) + u5 * l5 * x27
+        - u3 * (x12 - x3 * l5 * x27 - x103 - x3 * d4 * x26) + u5 * x4 * x45
+        + u5 * x5 * x46 + u9 * l6 * x20 * x27;
+    let x158 = u9.powi(2i32) * l6 * x20
+        - u4
+            * (u5 * d4 * x27 - u5 * l5 * x26 + l6 * x152 + x153 - x154
+                - l6 * (x151 + u4 * x20)) + u3 * x2 * x157;
+    let x159 = 2.0 * (u9 * l6 * x17 * x20) - u5 * x46;
+    let x160 = 2.0 * (u9 * l6 * x18 * x20) + u5 * x45;
+    let x161 = u3
+        * (u4 * rr * x2 + u4 * x3 * l6 * x20 - d4 * (u4 * x2 * x26 + u5 * x3 * x27)
+            - l5 * (u4 * x2 * x27 - u5 * x3 * x26)
+            - l6 * (x2 * u9 * x19 + x3 * x152 - u4 * x114) + u3 * x104 + u4 * x2 * x108
+            - x3 * (x153 - x154) - u9 * l6 * x113) + u5 * x4 * x159 + u5 * x5 * x160
+        - u9.powi(2i32) * l6 * x19 * x27;
+    let x162 = u4 * (2.0 * (u9 * l6 * x19) - u4 * x108) + u3 * x3 * x157 - u5 * x5 * x159
+        + u5 * x4 * x160 + u9.powi(2i32) * l6 * x19 * x26;
+    let x163 = x3 * x162 + x2 * x158;
+    let x164 = x3 * x53;
+    let x165 = u4 + x5 * x51 - x4 * x50;
+    let x166 = u5 * x2;
+    let x167 = x2 * x52 - x164 + x166;
+    let x168 = x3 * x5 * x165;
+    let x169 = 2.0 * u5 + x47;
+    let x170 = x54 - u3 * (x4 * x167 - x168) - u4 * x5 * x169;
+    let x171 = x3 * x4 * x165;
+    let x172 = x55 - u3 * (x171 + x5 * x167) + u4 * x4 * x169;
+    let x173 = ic11 * x170;
+    let x174 = ic31 * x172;
+    let x175 = u4 * x53 - u3 * x2 * x165;
+    let x176 = x2 * x62 - x164 + x166;
+    let x177 = 2.0 * u5 + u6 + x47;
+    let x178 = id11 * (x54 - u4 * x5 * x177 + u3 * (x168 - x4 * x176) + x51 * x62);
+    let x179 = x3 * x6 * x133;
+    let x180 = x2 * x131;
+    let x181 = x4 * x78;
+    let x182 = x70 + x181;
+    let x183 = u5 * (2.0 * u7 + x48);
+    let x184 = u3 * x4 * (x71 + x72 - x73) + u4 * x5 * (x74 + x75) - x183;
+    let x185 = u7 * x4;
+    let x186 = x76 - x5 * x78 + x185;
+    let x187 = u7 * x68 - u3 * (x179 - x180 + x8 * x182) + u4 * x7 * x186 + x6 * x184;
+    let x188 = u5 * x78
+        + u3 * (x3 * x4 * (u4 + x70 + x181) + x5 * (x71 + x72 - x73 + x166))
+        - u4 * x4 * (u5 + x74 + x75);
+    let x189 = ie31 * x188;
+    let x190 = ie11 * x187;
+    let x191 = x2 * (x6 * x130 + u5 * x4 * x7);
+    let x192 = x3 * x7 * x133;
+    let x193 = ie22
+        * (x79 + x7 * x184 + u3 * (x191 - x192 + x10 * x182) - u4 * x6 * x186);
+    let x194 = ie33 * x188;
+    let x195 = ie31 * x187;
+    let x196 = x4 * x91;
+    let x197 = x70 + x196;
+    let x198 = u3 * x4 * (x71 - x73 + x89) + u4 * x5 * (x74 + x90) - x183;
+    let x199 = x76 + x185 - x5 * x91;
+    let x200 = if11
+        * (u7 * x88 - u3 * (x179 - x180 + x8 * x197) + u4 * x7 * x199 + x6 * x198
+            - x69 * x88);
+    let x201 = x79 + x7 * x198 + u3 * (x191 - x192 + x10 * x197) - u4 * x6 * x199;
+    let x202 = if11
+        * (u5 * x91 + u3 * (x3 * x4 * (u4 + x70 + x196) + x5 * (x71 - x73 + x89 + x166))
+            - u4 * x4 * (u5 + x74 + x90) + x67 * x88);
+    let x203 = u5 * x19 - u4 * x20 * x27 + u3 * x115;
+    let x204 = u5 * x20 + u4 * x19 * x27 + u3 * x114;
+    let x205 = x3 * x27 * x94 - x113 * x203 - x101 * x204;
+    let x206 = x26 * x94 + x19 * x27 * x204 - x20 * x27 * x203;
+    let x207 = x27 * x94 + x20 * x26 * x203 - x19 * x26 * x204;
+    let x208 = x19 * x203 + x20 * x204;
+    let x209 = x20 * x203 - x19 * x204;
+    let x210 = x18 * x94 + x17 * x209;
+    let x211 = x17 * x94 - x18 * x209;
+    let x212 = u9 + x18 * x210 + x17 * x211;
+    let x213 = u4 * (x155 + x156 + x20 * x207 + x19 * x26 * x208) + u9 * x203
+        - u5 * x19 * x212
+        - u3 * (x3 * u9 * x19 - x2 * x152 + u4 * x101 + x19 * x27 * x205 + x101 * x206);
+    let x214 = u3 * (x3 * (u4 * x27 + x27 * x206) + u5 * x2 * x26 - x26 * x205)
+        - u4 * (u5 * x27 + x27 * x208) - u5 * (x17 * x210 - x18 * x211);
+    let x215 = ig31 * x94 - ig33 * x204;
+    let x216 = ig31 * x213;
+    let x217 = ig11 * x214;
+    let x218 = x203 * x215;
+    let x219 = ig22 * x203 * x204;
+    let x220 = x216 - x217 + x218 + x219;
+    let x221 = ig11 * x94 - ig31 * x204;
+    let x222 = ig22
+        * (u4 * (u5 * x20 * x26 - u9 * x19 * x27 + x20 * x26 * x208 - x19 * x207)
+            + u9 * x204 - u5 * x20 * x212
+            - u3
+                * (x3 * u9 * x20 - u4 * x113 - x2 * (u5 * x20 * x27 + u9 * x19 * x26)
+                    - x113 * x206 + x20 * x27 * x205)) - x94 * x215 - x204 * x221;
+    let x223 = ig33 * x213 - ig31 * x214 + ig22 * x94 * x203 - x203 * x221;
+    let x224 = x52 * x56 + ic22 * x50 * x52 + id22 * x50 * x62 - x86 + x87 - x93
+        - ic31 * x170 - ic33 * x172
+        - id11 * (x55 - u3 * (x171 + x5 * x176) + u4 * x4 * x177 + x50 * x62) + x194
+        + x195 + x202;
+    let x225 = id22 * x175;
+    let x226 = x82 - x83 - x92 - x189 - x190 - x200;
+    let x227 = x84 - x85 + x193 + if22 * x201;
+    f[0usize] = -(mc * (x1 * x120 - x0 * x118)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x121)
+        + me * (x1 * x143 - x0 * x140) + mf * (x1 * x150 - x0 * x148)
+        - mg * (x0 * x161 + x1 * x163));
+    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x121)
+        - mg * (x0 * x163 - x1 * x161) + mc * (x1 * x118 + x0 * x120)
+        + me * (x1 * x140 + x0 * x143) + mf * (x1 * x148 + x0 * x150);
+    f[2usize] = -(x2
+        * (x27 * x220 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)
+            - x5 * (x58 - x59 - x63 + x173 + x174 + x178) - x4 * x224)
+        + x3 * (x60 + x61 - ic22 * x175 - x225)
+        + mc * (x3 * x25 * x118 + x2 * x21 * x119 - x3 * x21 * x117)
         + me
-            * (g * x11 * x45 - x7 * (x5 * x45 * x174 - x4 * x45 * x170)
-                - x6 * x45 * x176)
-        + mf * (d3 * g * x11 - d3 * (x7 * (x5 * x183 - x4 * x181) + x6 * x184))
-        + if11 * (x108 - x238 - x239 + x240);
-    f[7usize] = -(if22 * x237);
-    f[8usize] = t9 - x22 - x112 - x255 - x256 - x257 + x258
+            * ((x14 + x30 + x3 * (rr + x15 - x35)) * x140 - x3 * x97 * x128
+                - x2 * x97 * x142)
+        + mf * (x100 * x148 - x3 * x41 * x147 - x2 * x41 * x149)
         + mg
-            * (-(l6 * (-(x21 * x37 * x193) - x20 * x198 - x21 * x33 * x197))
-                - g * l6 * x148);
+            * ((x3 * (rr - x42 - x102) - x103) * x161 + x3 * x104 * x162
+                + x2 * x104 * x158) + x9 * (x82 - x83 - x189 - x190)
+        + x11 * (x84 - x85 + x193) + if22 * x11 * x201 + x115 * x222 - x9 * (x92 + x200)
+        - x114 * x223);
+    f[3usize] = t4
+        + g
+            * (x3 * (mc * x25 + rr * md) + me * (x3 * x106 + x2 * x7 * x34)
+                + mf * (d3 * x2 * x7 + x3 * x107) - mg * (x2 * l6 * x20 - x3 * x108))
+        + x5 * x224 - mc * x25 * x119
+        - rr * md * x2 * (u4.powi(2i32) * rr * x3 - rr * x3 * x121)
+        - me * (x7 * x34 * x128 - x106 * x142) - mf * (d3 * x7 * x147 - x107 * x149)
+        - mg * (l6 * x20 * x162 + x108 * x158) - x26 * x220 + x20 * x27 * x222
+        + x19 * x27 * x223
+        - x4 * (x58 - x59 - x63 + x173 + x174 + x178 - x7 * x227 + x6 * x226);
+    f[4usize] = -(x60 + x61 - (ic22 + id22) * x175 - mc * (x24 * x118 + x21 * x117)
+        - me * ((x35 - x105) * x140 + x97 * x128) - mf * (x39 * x148 + x41 * x147)
+        - mg * ((x4 * x110 - x5 * x111) * x161 - x112 * x162) + x19 * x222 - x20 * x223
+        + x7 * x226 + x6 * x227
+        + g * (mc * x2 * x21 + me * x2 * x97 + mf * x2 * x41 + x2 * mg * x112));
+    f[5usize] = t6 + x225;
+    f[6usize] = t7 - x86 + x87 - x93 + x194 + x195 + x202
+        - mf * (d3 * (x7 * (x4 * x148 + x5 * x147) - x6 * x149) - d3 * g * x11)
+        - me
+            * (x7 * (x4 * x34 * x140 + x5 * x34 * x128) - x6 * x34 * x142
+                - g * x11 * x34);
+    f[7usize] = -(if22 * x201);
+    f[8usize] = t9 - q9 * k9 - u9 * c9 - x216 + x217 - x218 - x219
+        - mg * (l6 * (x20 * x26 * x162 - x20 * x27 * x161 - x19 * x158) + g * l6 * x115);
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 154 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 137 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let q3 = q[2usize];
@@ -1690,45 +1620,40 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x7 = q7.cos();
     let x8 = q7.sin();
     let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8;
-    let x11 = x3 * x6 * x7;
-    let x12 = x3 * x7;
-    let x13 = x4 * x6 * x8;
-    let x14 = x12 - x13;
-    let x15 = x4 * x7;
-    let x16 = x3 * x6 * x8;
-    let x17 = x15 + x16;
-    let x18 = -x15 - x16;
-    let x19 = 1.0 - x17.powi(2i32);
-    let r0 = x19.sqrt();
+    let x10 = x4 * x8 - x3 * x6 * x7;
+    let x11 = x3 * x7 - x4 * x6 * x8;
+    let x12 = x4 * x7 + x3 * x6 * x8;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x20 = d2 * x6;
-    let x21 = d3 * x9;
-    let x22 = d1 * x6;
-    let x23 = d2 * x5;
-    let x24 = d3 * x8;
-    let x25 = d3 * x7;
-    let x26 = rf * x8 * x18 * ir0;
-    let x27 = x11 - x10;
-    let x28 = x26 - d1 - x25;
-    let x29 = d1 + x25 - x26;
+    let x14 = d2 * x6;
+    let x15 = d3 * x9;
+    let x16 = d2 * x5;
+    let x17 = d3 * x8;
+    let x18 = d3 * x7;
+    let x19 = d1 + x18 + rf * x8 * x12 * ir0;
+    let x20 = x6 * x19;
+    let x21 = x4 * (rr + d1 * x6 - x16);
+    let x22 = x14 + x5 * x19;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    b[3usize] = x21
-        + rf
-            * (x14 * x18 * ir0 + x14 * x17 * ir0.powi(3i32) + x17 * (x13 - x12) * ir0
-                + x14 * x17.powi(2i32) * x18 * ir0.powi(3i32)) + x4 * (rr + x22 - x23);
-    b[4usize] = x3
-        * (x5
-            * (rf * x8
-                * (x18 * ir0 + x17 * ir0.powi(3i32) - x17 * ir0
-                    + x17.powi(2i32) * x18 * ir0.powi(3i32)) - d1 - x25) - x20);
+    b[3usize] = x15 + x21
+        - rf
+            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    b[4usize] = -(x3
+        * (x14
+            + x5
+                * (d1 + x18
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x17
-        + rf
-            * (x17 * x27 * ir0.powi(3i32) + x18 * x27 * ir0 + (x10 - x11) * x17 * ir0
-                + x17.powi(2i32) * x18 * x27 * ir0.powi(3i32));
+    b[6usize] = d3 * x12
+        - rf
+            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x10 * x12 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = x0;
@@ -1751,25 +1676,24 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = x4 * (x23 - rr - x22) - x21 - rf * x14 * x18 * ir0;
+    b[29usize] = -(x15 - rf * x11 * x12 * ir0 + x21);
     b[30usize] = 0.0;
-    b[31usize] = x23 + rf * x3 * ir0 + x6 * x28;
+    b[31usize] = x16 + rf * x3 * ir0 - x20;
     b[32usize] = 0.0;
-    b[33usize] = x5 * (rf * (-(x4 * ir0) - x7 * x18 * ir0) - x24);
-    b[34usize] = rf * x14 * ir0;
+    b[33usize] = -(x5 * (x17 + rf * (x4 * ir0 - x7 * x12 * ir0)));
+    b[34usize] = rf * x11 * ir0;
     b[35usize] = 0.0;
     b[36usize] = x2;
     b[37usize] = x0;
-    b[38usize] = x20 + x5 * x29;
-    b[39usize] = x3 * (rr - x23 + x6 * x29) - rf * ir0
-        - x4 * (x24 + rf * x7 * x18 * ir0);
-    b[40usize] = x4 * (x20 - x5 * x28);
+    b[38usize] = x22;
+    b[39usize] = -(rf * ir0 + x4 * (x17 - rf * x7 * x12 * ir0) - x3 * (rr - x16 + x20));
+    b[40usize] = x4 * x22;
     b[41usize] = 0.0;
-    b[42usize] = d3 * x14 + rf * (-(x6 * ir0) - x9 * x18 * ir0);
+    b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[43usize] = rf * x5 * x8 * ir0;
     b[44usize] = 0.0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 439 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 382 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -1803,106 +1727,89 @@ pub fn constraint_bias(
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x2 * x6 - x3 * x5 * x7;
-    let x10 = x3 * x6;
-    let x11 = x2 * x5 * x7;
-    let x12 = x10 + x11;
-    let x13 = -x10 - x11;
-    let x14 = 1.0 - x12.powi(2i32);
-    let r0 = x14.sqrt();
+    let x10 = x3 * x6 + x2 * x5 * x7;
+    let x11 = -(x10.powi(2i32) - 1.0);
+    let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
-    let x15 = d1 * x4;
-    let x16 = d2 * x5;
-    let x17 = d1 * x5;
-    let x18 = d2 * x4;
-    let x19 = d3 * x6;
-    let x20 = rf * x7 * x13 * ir0;
-    let x21 = u5 * x2 * x4 * x6;
-    let x22 = u1 * x0;
-    let x23 = u2 * x1;
-    let x24 = u2 * x0;
-    let x25 = u1 * x1;
-    let x26 = u5.powi(2i32) * x2 * x5 * x7;
-    let x27 = x20 - d1 - x19;
-    let x28 = u5 * d2;
-    let x29 = u7 * d3 * x7;
-    let x30 = u4 * x5;
-    let x31 = u5 * x4 * x27;
-    let x32 = u7 * x5;
-    let x33 = -u4 - x32;
-    let x34 = u5 * x4 * x6;
-    let x35 = u7 + x30;
-    let x36 = x3 * (x7 * x33 + x34) + x2 * x6 * x35;
-    let x37 = -u4 - 2.0 * x32;
-    let x38 = u5 * x4 * x7;
-    let x39 = -u7 - x30;
-    let x40 = x2 * (x6 * (u4 + x32) + x38) + x3 * x7 * x39;
-    let x41 = d1 + x19 - x20;
-    let x42 = x6 * x33 - x38;
-    let x43 = x2 * x42 + x3 * x7 * x35;
-    let x44 = u4 * (x3 * (x6 * x37 - 2.0 * x38) + x2 * x7 * (-(2.0 * u7) - x30)) - x26
-        + u7 * (2.0 * x21 + u7 * x13);
-    let x45 = 2.0 * u7 + x30;
-    let x46 = x3 * x42 + x2 * x7 * x39;
-    let x47 = x43 * ir0;
-    let x48 = x12 * x13 * x40 * ir0.powi(3i32);
-    let x49 = x47 + x48;
-    let x50 = u7 * x6 * x13 * ir0;
-    let x51 = x29 + rf * (x7 * x49 + x50);
-    let x52 = -x47 - x48;
-    let x53 = u7 * x7 * x13 * ir0;
-    bias[0usize] = rf
-        * (x40.powi(2i32) * ir0.powi(3i32)
-            + 3.0 * (x12.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x40 * x43 * ir0)
-            + 3.0 * (x12 * x13 * x40.powi(2i32) * ir0.powi(3i32))
-            + 2.0 * (x12.powi(2i32) * x40 * x43 * ir0.powi(3i32))
-            + 3.0 * (x12.powi(3i32) * x13 * x40.powi(2i32) * ir0.powi(5i32))
-            + x12 * x44 * ir0.powi(3i32) + x13 * x44 * ir0
-            + x12
-                * (x26 + u4 * (x3 * (2.0 * x38 + x6 * (u4 + 2.0 * x32)) + x2 * x7 * x45)
-                    + u7 * (u7 * x12 - 2.0 * x21)) * ir0
-            + x12.powi(2i32) * x13 * x44 * ir0.powi(3i32))
-        + u4 * (u4 * x2 * (rr + x17 - x18) + u5 * x3 * (2.0 * x15 + 2.0 * x16))
-        + u5.powi(2i32) * x2 * (x17 - x18)
-        + d3
-            * (u5.powi(2i32) * x2 * x5 * x6
-                + u4 * (x3 * (2.0 * x34 + x7 * x37) + x2 * x6 * x45)
-                + u7 * (2.0 * (u5 * x2 * x4 * x7) + u7 * (x2 * x5 * x6 - x3 * x7)));
-    bias[1usize] = u3 * (x24 - x25);
-    bias[2usize] = u3 * (-x22 - x23);
-    bias[3usize] = rf
+    let x12 = d1 * x4;
+    let x13 = d2 * x5;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = d3 * x6;
+    let x17 = u1 * x0;
+    let x18 = u2 * x1;
+    let x19 = u2 * x0;
+    let x20 = u1 * x1;
+    let x21 = d1 + x16 + rf * x7 * x10 * ir0;
+    let x22 = u5 * d2;
+    let x23 = u7 * d3 * x7;
+    let x24 = u4 * x5;
+    let x25 = u5 * x4 * x21;
+    let x26 = u7 * x5;
+    let x27 = u4 + x26;
+    let x28 = u5 * x4 * x6;
+    let x29 = u7 + x24;
+    let x30 = x3 * (x28 - x7 * x27) + x2 * x6 * x29;
+    let x31 = u4 * x2 * (rr + x14 - x15);
+    let x32 = u4 + 2.0 * x26;
+    let x33 = u5 * x4 * x7;
+    let x34 = x6 * x27 + x33;
+    let x35 = x2 * x34 - x3 * x7 * x29;
+    let x36 = 2.0 * u7 + x24;
+    let x37 = u5.powi(2i32) * x2 * x5 * x7
+        + u4 * (x3 * (2.0 * x33 + x6 * x32) + x2 * x7 * x36)
+        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x10);
+    let x38 = x3 * x34 + x2 * x7 * x29;
+    let x39 = x35 * ir0 + x10.powi(2i32) * x35 * ir0.powi(3i32);
+    let x40 = rf * (u7 * x6 * x10 * ir0 + x7 * x39);
+    let x41 = x23 - x40;
+    let x42 = u7 * x7 * x10 * ir0;
+    let x43 = x6 * x39;
+    bias[0usize] = d3
+        * (u5.powi(2i32) * x2 * x5 * x6
+            + u4 * (x3 * (2.0 * x28 - x7 * x32) + x2 * x6 * x36)
+            + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * (x3 * x7 - x2 * x5 * x6)))
+        + u5.powi(2i32) * x2 * (x14 - x15)
+        + u4 * (x31 + u5 * x3 * (2.0 * x12 + 2.0 * x13))
+        + rf
+            * (x35.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(5i32))
+                - 5.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x35.powi(2i32) * ir0) - x10 * x37 * ir0.powi(3i32)
+                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (x10 * x37 * ir0));
+    bias[1usize] = u3 * (x19 - x20);
+    bias[2usize] = -(u3 * (x17 + x18));
+    bias[3usize] = -(u7.powi(2i32) * d3 * x4 * x6
+        + rf
+            * (u7
+                * (x4 * (u4 * x2 * ir0 + x3 * x10 * x35 * ir0.powi(3i32) + x42 - x43)
+                    - u5 * x5 * (x3 * ir0 - x6 * x10 * ir0))
+                - u5 * (x2 * x10 * x35 * ir0.powi(3i32) - u4 * x3 * ir0)
+                - u8 * (x9 * x10 * x35 * ir0.powi(3i32) - x38 * ir0)
+                - u3
+                    * (x9 * x35 * ir0 + x9 * x10.powi(2i32) * x35 * ir0.powi(3i32)
+                        - x10 * x38 * ir0)) + u5 * (x25 + x5 * (x22 - x23))
+        - u5 * x5 * x41 - u3 * (x19 - x20 - x31 - u5 * x3 * (x12 + x13) - d3 * x30));
+    bias[4usize] = -(rf
         * (u7
-            * (x4 * (x6 * x52 - u4 * x2 * ir0 - x3 * x12 * x40 * ir0.powi(3i32) + x53)
-                + u5 * x5 * (x3 * ir0 + x6 * x13 * ir0))
-            + u3
-                * (-(x13 * x46 * ir0) - x9 * x43 * ir0
-                    - x9 * x12 * x13 * x40 * ir0.powi(3i32))
-            + u5 * (x2 * x12 * x40 * ir0.powi(3i32) - u4 * x3 * ir0)
-            + u8 * (x46 * ir0 + x9 * x12 * x40 * ir0.powi(3i32)))
-        - u7.powi(2i32) * d3 * x4 * x6
-        + u3
-            * (x24 - x25 + u4 * x2 * (x18 - rr - x17) + u5 * x3 * (-x15 - x16)
-                - d3 * x36) + u5 * (x31 + x5 * (x29 - x28)) + u5 * x5 * x51;
-    bias[4usize] = rf
-        * (u7
-            * (x4 * (x6 * (u8 * ir0 - u3 * x13 * ir0) - u5 * ir0)
-                - x5 * x12 * x40 * ir0.powi(3i32) - x13 * x36 * ir0 - x8 * x43 * ir0
-                - x8 * x12 * x13 * x40 * ir0.powi(3i32))
+            * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
+                + x5 * x10 * x35 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                - x8 * x10.powi(2i32) * x35 * ir0.powi(3i32))
             + x7
-                * (u3 * (x4 * x52 + u5 * x5 * x13 * ir0)
-                    + u8 * (x4 * x12 * x40 * ir0.powi(3i32) - u5 * x5 * ir0))
-            - u4 * x12 * x40 * ir0.powi(3i32))
-        + u3 * (u5 * (x18 + x5 * (-d1 - x19)) - x22 - x23 - u7 * d3 * x4 * x7)
+                * (u3 * (u5 * x5 * x10 * ir0 - x4 * x39)
+                    - u8 * (x4 * x10 * x35 * ir0.powi(3i32) - u5 * x5 * ir0))
+            + u4 * x10 * x35 * ir0.powi(3i32))
+        + u3 * (x17 + x18 + u7 * d3 * x4 * x7 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u5 * (u5 * d2 * x4 + u5 * x5 * x27)
-                - u4 * (u7 * d3 * x6 + rf * (x6 * x49 - x53))
-                - u4.powi(2i32) * (rr - x18 + x5 * x41) - u5 * x4 * x51)
-        + x2
-            * (u4 * (x5 * (x28 - x29 + rf * (x7 * x52 - x50)) + u5 * x4 * x41)
-                + u4 * (u5 * d2 * x5 - x31 - u4 * (d3 * x7 + rf * x6 * x13 * ir0)))
-        + u7 * d3 * x46;
+            * (u4 * (u7 * d3 * x6 + rf * (x42 - x43))
+                + u4.powi(2i32) * (rr - x15 + x5 * x21) + u5 * x4 * x41
+                - u5 * (u5 * d2 * x4 - u5 * x5 * x21)) + u7 * d3 * x38
+        - x2
+            * (u4 * (x25 + x5 * (x22 - x23 + x40))
+                + u4 * (u5 * d2 * x5 + x25 - u4 * (d3 * x7 - rf * x6 * x10 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 2504 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 2324 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -1979,629 +1886,557 @@ pub fn state_terms(
     let x7 = q7.cos();
     let x8 = q7.sin();
     let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8;
-    let x11 = x3 * x6 * x7;
-    let x12 = x10 - x11;
-    let x13 = x3 * x7;
-    let x14 = x4 * x6 * x8;
-    let x15 = x13 - x14;
-    let x16 = x4 * x7;
-    let x17 = x3 * x6 * x8;
-    let x18 = x16 + x17;
-    let x19 = -x16 - x17;
-    let x20 = 1.0 - x18.powi(2i32);
-    let r0 = x20.sqrt();
+    let x10 = x4 * x8 - x3 * x6 * x7;
+    let x11 = x3 * x7 - x4 * x6 * x8;
+    let x12 = x4 * x7 + x3 * x6 * x8;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x21 = rr * x4;
-    let x22 = d1 * x5;
-    let x23 = d2 * x6;
-    let x24 = d3 * x9;
-    let x25 = d1 * x6;
-    let x26 = d2 * x5;
-    let x27 = d3 * x8;
-    let x28 = d3 * x7;
-    let x29 = rf * x8 * x19 * ir0;
-    let x30 = lam_.cos();
-    let x31 = lam_.sin();
-    let x32 = q9.cos();
-    let x33 = q9.sin();
-    let x34 = q9 * k9;
-    let x35 = u5 * x3 * x5 * x7;
-    let x36 = u1 * x0;
-    let x37 = u2 * x1;
-    let x38 = u2 * x0;
-    let x39 = u1 * x1;
-    let x40 = u5 * d2 * x5;
-    let x41 = u7 * d3 * x5 * x8;
-    let x42 = x14 - x13;
-    let x43 = x11 - x10;
-    let x44 = u5.powi(2i32) * x3 * x6 * x8;
-    let x45 = x29 - d1 - x28;
-    let x46 = x27 + rf * x7 * x19 * ir0;
-    let x47 = l1 * x5;
-    let x48 = l2 * x6;
-    let x49 = x47 + x48;
-    let x50 = l2 * x5;
-    let x51 = l1 * x6;
-    let x52 = x50 - x51;
-    let x53 = rr - x50 + x51;
-    let x54 = -x47 - x48;
-    let x55 = x5 * x30;
-    let x56 = x6 * x31;
-    let x57 = x55 + x56;
-    let x58 = x5 * x31;
-    let x59 = x6 * x30;
-    let x60 = x58 - x59;
-    let x61 = x59 - x58;
-    let x62 = x3 * x32;
-    let x63 = x4 * x33;
-    let x64 = rr.powi(2i32) * md;
-    let x65 = l3 * x5 * x7;
-    let x66 = l4 * x6;
-    let x67 = l3 * x9;
-    let x68 = l4 * x5;
-    let x69 = l3 * x6 * x7;
-    let x70 = u5 * d2;
-    let x71 = d2 + l4;
-    let x72 = d3 + l3;
-    let x73 = x5 * x71;
-    let x74 = x6 * x71;
-    let x75 = u5 * d2 * x6;
-    let x76 = u7 * d3 * x7;
-    let x77 = u7 * d3 * x8;
-    let x78 = -d1 - x28;
-    let x79 = d3 * x4 * x8;
-    let x80 = x26 + x6 * x78;
-    let x81 = x5 * x78 - x23;
-    let x82 = u7.powi(2i32) * d3 * x7;
-    let x83 = l5 * x60;
-    let x84 = l5 * x30;
-    let x85 = l5 * x31;
-    let x86 = d4 * x30 + x85 + l6 * x30 * x32;
-    let x87 = d4 * x31 - x84 + l6 * x31 * x32;
-    let x88 = x4 * l6 * x33;
-    let x89 = u3 * x4;
-    let x90 = u3 * x3 * x5;
-    let x91 = u4 * x6;
-    let x92 = u4 * x5 - u3 * x3 * x6;
-    let x93 = x90 + x91;
-    let x94 = u5 + x89;
-    let x95 = x5 * x92;
-    let x96 = x6 * x93;
-    let x97 = x5 * x93;
-    let x98 = x6 * x92;
-    let x99 = u5 * x93;
-    let x100 = u5 * x92;
-    let x101 = ic11 * x92 + ic31 * x93;
-    let x102 = ic31 * x92 + ic33 * x93;
-    let x103 = x94 * x102;
-    let x104 = ic22 * x93 * x94;
-    let x105 = x93 * x101;
-    let x106 = x92 * x102;
-    let x107 = ic31 * x6;
-    let x108 = ic31 * x5;
-    let x109 = u5 + u6 + x89;
-    let x110 = id22 * x93 * x109;
-    let x111 = id22 * x4;
-    let x112 = u3 * x18;
-    let x113 = u4 * x5 * x8;
-    let x114 = u5 * x7;
-    let x115 = u3 * x12 + u4 * x5 * x7 + u5 * x8;
-    let x116 = x112 - x113 + x114;
-    let x117 = u7 + x90 + x91;
-    let x118 = x6 * x117;
-    let x119 = x9 * x115;
-    let x120 = x15 * x116;
-    let x121 = x4 * x5 * x117;
-    let x122 = x8 * x115;
-    let x123 = x7 * x116;
-    let x124 = x5 * x117;
-    let x125 = x7 * x115;
-    let x126 = x8 * x116;
-    let x127 = x125 - x126;
-    let x128 = u7 * x115;
-    let x129 = ie11 * x115 + ie31 * x117;
-    let x130 = ie31 * x115 + ie33 * x117;
-    let x131 = x116 * x130;
-    let x132 = ie22 * x116 * x117;
-    let x133 = x117 * x129;
-    let x134 = x115 * x130;
-    let x135 = ie22 * x115 * x116;
-    let x136 = x116 * x129;
-    let x137 = ie11 * x12;
-    let x138 = ie31 * x3 * x5;
-    let x139 = x137 + x138;
-    let x140 = ie22 * x18;
-    let x141 = ie31 * x12;
-    let x142 = ie33 * x3 * x5;
-    let x143 = ie11 * x5 * x7;
-    let x144 = ie31 * x6;
-    let x145 = ie31 * x5 * x7;
-    let x146 = u8 + x112 - x113 + x114;
-    let x147 = x15 * x146;
-    let x148 = x7 * x146;
-    let x149 = x8 * x146;
-    let x150 = x125 - x149;
-    let x151 = u5 * x150;
-    let x152 = if22 * x117 * x146;
-    let x153 = if22 * x115 * x146;
-    let x154 = if22 * x18;
-    let x155 = -(if22 * x5 * x8);
-    let x156 = if22 * x7;
-    let x157 = u9 + u3 * x3 * x60 + u4 * x57;
-    let x158 = x3 * ig11 * x60;
-    let x159 = ig11 * x57;
-    let x160 = ig31 * x57;
-    let x161 = u9 * c9;
-    let x162 = -x34 - x161;
-    let x163 = x34 + x161;
-    let x164 = mc + md + me + mf + mg;
-    let x165 = -x55 - x56;
-    let x166 = x51 - x50;
-    let x167 = u3 * x5 * (x119 + x120 - x121);
-    let x168 = u4 * x6 * (x122 + x123);
-    let x169 = u3 * x5 * (x119 - x121 + x147);
-    let x170 = u4 * x6 * (x122 + x148);
-    let x171 = x108 - ic11 * x6;
-    let x172 = u5 * x5 * x78;
-    let x173 = u5 * x5 * x45;
-    let x174 = x50 - rr - x51;
-    let x175 = x4 * (x73 - rr - x25) - x24 - x67;
-    let x176 = d1 + x7 * x72;
-    let x177 = x74 + x5 * x176;
-    let x178 = x26 - rr - x25;
-    let x179 = x4 * x178;
-    let x180 = x179 - x24;
-    let x181 = d1 + x28;
-    let x182 = x5 * x181;
-    let x183 = x23 + x182;
-    let x184 = -(x3 * x33) - x4 * x32 * x57;
-    let x185 = d4 * x57;
-    let x186 = l6 * x184;
-    let x187 = x4 * (x83 - rr + x185) - x186;
-    let x188 = l5 * x57 + d4 * x61 + l6 * x32 * x61;
-    let x189 = mc * (x0 * x4 * x174 - x1 * x49) - rr * md * x0 * x4
-        + me * (x0 * x175 - x1 * x177) + mf * (x0 * x180 - x1 * x183)
-        + mg * (x0 * x187 - x1 * x188);
-    let x190 = rr + x6 * x176 + x5 * (-d2 - l4);
-    let x191 = x4 * x8 * x72;
-    let x192 = x3 * x190;
-    let x193 = x6 * x181;
-    let x194 = rr - x26 + x193;
-    let x195 = x3 * x194;
-    let x196 = l6 * x32 * x57;
-    let x197 = rr - x83 + d4 * x165 - x196;
-    let x198 = x3 * x197;
-    let x199 = mc * x53;
-    let x200 = rr * md;
-    let x201 = x1 * x3 * (-x199 - x200) + me * x1 * (x191 - x192)
-        + mf * x1 * (x79 - x195) + x1 * mg * (-x88 - x198);
-    let x202 = x7 * (-d3 - l3) - d1;
-    let x203 = x73 + x6 * x202;
-    let x204 = x5 * x202 - x74;
-    let x205 = d4 + l6 * x32;
-    let x206 = x85 + x30 * x205;
-    let x207 = x31 * x205 - x84;
-    let x208 = x5 * x206 + x6 * x207;
-    let x209 = x5 * x207 - x6 * x206;
-    let x210 = mc * (x0 * x52 + x1 * x4 * x54) + mf * (x0 * x80 + x1 * x4 * x81)
-        + me * (x0 * x203 + x1 * x4 * x204) + mg * (x0 * x208 + x1 * x4 * x209);
-    let x211 = x4 * x6 * x8 * x72;
-    let x212 = x3 * x7 * x72;
-    let x213 = me * (x1 * (x211 - x212) - x0 * x5 * x8 * x72)
-        + d3 * mf * (x1 * x42 - x0 * x5 * x8);
-    let x214 = x4 * x33 * x57;
-    let x215 = x62 - x214;
-    let x216 = l6 * mg * (x1 * x215 - x0 * x33 * x61);
-    let x217 = mc * (x0 * x49 + x1 * x4 * x174) - rr * md * x1 * x4
-        + me * (x1 * x175 + x0 * x177) + mf * (x1 * x180 + x0 * x183)
-        + mg * (x1 * x187 + x0 * x188);
-    let x218 = x199 + x200;
-    let x219 = x0 * x3 * x218 + me * x0 * (x192 - x191) + mf * x0 * (x195 - x79)
-        + x0 * mg * (x88 + x198);
-    let x220 = mc * (x1 * x52 - x0 * x4 * x54) + mf * (x1 * x80 - x0 * x4 * x81)
-        + me * (x1 * x203 - x0 * x4 * x204) + mg * (x1 * x208 - x0 * x4 * x209);
-    let x221 = me * (x0 * (x212 - x211) - x1 * x5 * x8 * x72)
-        + d3 * mf * (x0 * x15 - x1 * x5 * x8);
-    let x222 = l6 * mg * (x0 * (x214 - x62) - x1 * x33 * x61);
-    let x223 = x3 * (ic33 * x5 - x107);
-    let x224 = x3 * x32 * x57;
-    let x225 = x224 - x63;
-    let x226 = ig31 * x225;
-    let x227 = x158 + x226;
-    let x228 = x4 * x32 + x3 * x33 * x57;
-    let x229 = x3 * ig31 * x60 + ig33 * x225;
-    let x230 = mc * x3 * x49 * x53
-        + x5
-            * (x7 * x139 + x3 * x171 + if11 * (x3 * x6 + x7 * x12) + x8 * (-x140 - x154))
-        + x6 * (x141 + x142 + x223) + me * (x3 * x177 * x190 - x4 * x8 * x72 * x177)
-        + mf * (x3 * x183 * x194 - d3 * x4 * x8 * x183)
-        + mg * (x3 * x188 * x197 + x4 * l6 * x33 * x188) + x57 * x227
-        + ig22 * x33 * x61 * x228 + x32 * x61 * x229;
-    let x231 = x4 * (ic22 + id22) + x7 * (x140 + x154) + x8 * (x137 + x138 + if11 * x12)
-        + mc * (x4 * x52 * x174 - x4 * x49 * x54) + me * (x175 * x203 - x4 * x177 * x204)
-        + mf * (x80 * x180 - x4 * x81 * x183) + mg * (x187 * x208 - x4 * x188 * x209)
-        + ig22 * x32 * x228 - x33 * x229;
-    let x232 = ie33 + if11;
-    let x233 = x141 + x3 * x5 * x232
-        + me * (x8 * (-(x5 * x72 * x175) - x4 * x6 * x72 * x177) + x3 * x7 * x72 * x177)
-        + d3 * mf * (x8 * (-(x5 * x180) - x4 * x6 * x183) + x3 * x7 * x183);
-    let x234 = x158 + x226
-        + l6 * mg * (x4 * x33 * x57 * x188 - x33 * x61 * x187 - x3 * x32 * x188);
-    let x235 = ig31 * x32 * x61;
-    let x236 = ig33 * x32 * x61;
-    let x237 = ie22 + if22;
-    let x238 = x8 * (x143 + x144 + x5 * x7 * (if11 - ie22 - if22) + d3 * mf * x81)
-        + x33 * (-x160 - x236 - l6 * mg * x209) + me * x8 * x72 * x204
-        + ig22 * x32 * x33 * x61;
-    let x239 = x145 + x6 * x232
-        + me * (x7 * x72 * x190 + x6 * x8.powi(2i32) * x72.powi(2i32))
-        + d3 * mf * (d3 * x6 * x8.powi(2i32) + x7 * x194);
-    let x240 = x159 + x235 + l6 * mg * (l6 * x33.powi(2i32) * x57 - x32 * x197);
-    let x241 = ie31 * x8 + me * x8 * (x6 * x72 * x204 - x5 * x72 * x203)
-        + d3 * mf * x8 * (x6 * x81 - x5 * x80);
-    let x242 = l6 * mg * (-(x33 * x61 * x208) - x33 * x57 * x209) - ig31 * x33;
-    let x243 = u3
-        * (x3 * (-(u4 * rr) - u4 * x53) - u3 * x49 - u4 * x3 * x166
-            - 2.0 * (u5 * x4 * x49)) + u5.powi(2i32) * x54;
-    let x244 = 2.0 * (u5 * x52) + u3 * (-x21 - x4 * x166);
-    let x245 = u5.powi(2i32) * x166 + u4.powi(2i32) * x53 - u3 * x4 * x244;
-    let x246 = u3 * x3 * x244 - 2.0 * (u4 * u5 * x54);
-    let x247 = x4 * x245;
-    let x248 = x3 * x246;
-    let x249 = -u3.powi(2i32) - u4.powi(2i32);
-    let x250 = u7 * x6;
-    let x251 = -u4 - x250;
-    let x252 = u5 * x5 * x7;
-    let x253 = x4 * (x8 * x251 + x252);
-    let x254 = u7 + x91;
-    let x255 = x3 * x7 * x254;
-    let x256 = x253 + x255;
-    let x257 = rr - x26 - x68 + x69 + x193;
-    let x258 = u5 * x6 * x71;
-    let x259 = u5 * x5 * x202;
-    let x260 = 2.0 * (u7 * x8 * x72) - u5 * x71;
-    let x261 = u4 * x3 * x178;
-    let x262 = u5 * x4 * (-x22 - x23);
-    let x263 = d3 * x256;
-    let x264 = u5.powi(2i32) * x202;
-    let x265 = u7.powi(2i32) * x7 * x72;
-    let x266 = u3
-        * (u4 * x4 * x8 * x72 - l4 * (u5 * x4 * x6 - u4 * x3 * x5) - l3 * x256
-            - u3 * (x23 + x65 + x66 + x182) - u4 * x3 * x257 - x4 * (x258 - x259) + x261
-            + x262 - x263 - u7 * x15 * x72) + x5 * (x264 - x265) + u5 * x6 * x260;
-    let x267 = u5 * x80;
-    let x268 = -(u7 * d3) - u7 * x72;
-    let x269 = u5 * (x68 - x69) - u7 * l3 * x5 * x8
-        + u3 * (l4 * x4 * x5 - x24 - x67 + x179) + u5 * x5 * x71 + u5 * x6 * x202 + x267
-        + x5 * x8 * x268;
-    let x270 = u4 * (u4 * x257 + 2.0 * (u7 * x7 * x72)) + x6 * (x265 - x264)
-        - u3 * x4 * x269 + u5 * x5 * x260;
-    let x271 = u5 * x183;
-    let x272 = u4
-        * (x258 - u7 * l3 * x6 * x8 - u4 * x8 * x72 - x259 - u5 * (-x65 - x66) + x271
-            + x6 * x8 * x268) + u3 * x3 * x269 - u7.powi(2i32) * x8 * x72;
-    let x273 = x4 * x270;
-    let x274 = x3 * x272;
-    let x275 = 2.0 * x77 - x70;
-    let x276 = u5.powi(2i32) * x78;
-    let x277 = u3
-        * (u4 * d3 * x4 * x8 + x261 + x262 - u3 * x183 - u4 * x3 * x194
-            - x4 * (x75 - x172) + d3 * (-x253 - x255 - u7 * x15)) + x5 * (x276 - x82)
-        + u5 * x6 * x275;
-    let x278 = x40 - 2.0 * x41 + u5 * x6 * x78 + x267 + u3 * x180;
-    let x279 = u4 * (2.0 * x76 + u4 * x194) + x6 * (x82 - x276) - u3 * x4 * x278
-        + u5 * x5 * x275;
-    let x280 = -u4 - 2.0 * x250;
-    let x281 = u4 * (x75 - x172 + x271 + d3 * x8 * x280) - u7.powi(2i32) * d3 * x8
-        + u3 * x3 * x278;
-    let x282 = x4 * x279;
-    let x283 = x3 * x281;
-    let x284 = u5 * x32 * x60 + u9 * x33 * x165;
-    let x285 = rr - x83 - x185 - x196;
-    let x286 = u5 * x6 * x86;
-    let x287 = u5 * x5 * x87;
-    let x288 = u5 * x87 - 2.0 * (u9 * l6 * x30 * x33);
-    let x289 = -(2.0 * (u9 * l6 * x31 * x33)) - u5 * x86;
-    let x290 = u3
-        * (u9 * l6 * x215 - u4 * rr * x3 - u4 * x4 * l6 * x33
-            - d4 * (u4 * x3 * x165 + u5 * x4 * x61)
-            - l5 * (-(u4 * x3 * x60) - u5 * x4 * x165)
-            - l6 * (u4 * (x63 - x224) - x3 * u9 * x32 - x4 * x284) - u3 * x188
-            - u4 * x3 * x285 - x4 * (x286 - x287)) + u5 * x5 * x288 + u5 * x6 * x289
-        - u9.powi(2i32) * l6 * x32 * x61;
-    let x291 = u5 * x32 * x57;
-    let x292 = u9 * x33 * x60;
-    let x293 = u5 * d4 * x57 + u5 * l5 * x60 + l6 * (x291 + x292)
-        + u3 * (x4 * l5 * x60 - x21 - x186 - x4 * d4 * x165) + u5 * x5 * x86
-        + u5 * x6 * x87 - u9 * l6 * x33 * x61;
-    let x294 = u4 * (u4 * x285 - 2.0 * (u9 * l6 * x32)) - u3 * x4 * x293 + u5 * x5 * x289
-        - u5 * x6 * x288 - u9.powi(2i32) * l6 * x32 * x57;
-    let x295 = u9.powi(2i32) * l6 * x33
+    let x14 = rr * x4;
+    let x15 = d1 * x5;
+    let x16 = d2 * x6;
+    let x17 = d3 * x9;
+    let x18 = d1 * x6;
+    let x19 = d2 * x5;
+    let x20 = d3 * x8;
+    let x21 = d3 * x7;
+    let x22 = lam_.cos();
+    let x23 = lam_.sin();
+    let x24 = q9.cos();
+    let x25 = q9.sin();
+    let x26 = u1 * x0;
+    let x27 = u2 * x1;
+    let x28 = u2 * x0;
+    let x29 = u1 * x1;
+    let x30 = u5 * d2 * x5;
+    let x31 = u7 * d3 * x5 * x8;
+    let x32 = d1 + x21 + rf * x8 * x12 * ir0;
+    let x33 = x6 * x32;
+    let x34 = x20 - rf * x7 * x12 * ir0;
+    let x35 = l1 * x5 + l2 * x6;
+    let x36 = l2 * x5;
+    let x37 = l1 * x6;
+    let x38 = x36 - x37;
+    let x39 = rr - x36 + x37;
+    let x40 = x5 * x22 + x6 * x23;
+    let x41 = x5 * x23 - x6 * x22;
+    let x42 = x35.powi(2i32);
+    let x43 = rr.powi(2i32) * md;
+    let x44 = l3 * x5 * x7;
+    let x45 = l4 * x6;
+    let x46 = l3 * x9;
+    let x47 = l4 * x5;
+    let x48 = l3 * x6 * x7;
+    let x49 = u5 * d2;
+    let x50 = d2 + l4;
+    let x51 = d3 + l3;
+    let x52 = x5 * x50;
+    let x53 = u5 * d2 * x6;
+    let x54 = u7 * d3 * x7;
+    let x55 = u7 * d3 * x8;
+    let x56 = d1 + x21;
+    let x57 = x6 * x56;
+    let x58 = x19 - x57;
+    let x59 = x5 * x56;
+    let x60 = x16 + x59;
+    let x61 = x60.powi(2i32);
+    let x62 = l5 * x41;
+    let x63 = l5 * x22;
+    let x64 = l5 * x23;
+    let x65 = d4 * x22 + x64 + l6 * x22 * x24;
+    let x66 = d4 * x23 - x63 + l6 * x23 * x24;
+    let x67 = u3 * x4;
+    let x68 = u3 * x3 * x5;
+    let x69 = u4 * x6;
+    let x70 = u3 * x3 * x6 - u4 * x5;
+    let x71 = x68 + x69;
+    let x72 = u5 + x67;
+    let x73 = x6 * x70 + x5 * x71;
+    let x74 = u5 * x71;
+    let x75 = u5 * x70;
+    let x76 = ic31 * x71 - ic11 * x70;
+    let x77 = ic33 * x71 - ic31 * x70;
+    let x78 = x72 * x77;
+    let x79 = ic22 * x71 * x72;
+    let x80 = x71 * x76;
+    let x81 = x70 * x77;
+    let x82 = ic31 * x6;
+    let x83 = ic31 * x5;
+    let x84 = u5 + u6 + x67;
+    let x85 = id22 * x71 * x84;
+    let x86 = id22 * x4;
+    let x87 = u3 * x12;
+    let x88 = u4 * x5 * x8;
+    let x89 = u5 * x7;
+    let x90 = u3 * x10 + u4 * x5 * x7 + u5 * x8;
+    let x91 = x87 - x88 + x89;
+    let x92 = u7 + x68 + x69;
+    let x93 = x6 * x92;
+    let x94 = x9 * x90;
+    let x95 = x11 * x91;
+    let x96 = x4 * x5 * x92;
+    let x97 = x8 * x90;
+    let x98 = x7 * x91;
+    let x99 = x5 * x92;
+    let x100 = x7 * x90;
+    let x101 = x100 - x8 * x91;
+    let x102 = u7 * x90;
+    let x103 = ie11 * x90 + ie31 * x92;
+    let x104 = ie31 * x90 + ie33 * x92;
+    let x105 = x91 * x104;
+    let x106 = ie22 * x91 * x92;
+    let x107 = x92 * x103;
+    let x108 = x90 * x104;
+    let x109 = ie22 * x90 * x91;
+    let x110 = x91 * x103;
+    let x111 = ie11 * x10;
+    let x112 = ie31 * x3 * x5;
+    let x113 = x111 + x112;
+    let x114 = ie31 * x10;
+    let x115 = ie33 * x3 * x5;
+    let x116 = ie11 * x5 * x7;
+    let x117 = ie31 * x6;
+    let x118 = ie31 * x5 * x7;
+    let x119 = u8 + x87 - x88 + x89;
+    let x120 = x11 * x119;
+    let x121 = x7 * x119;
+    let x122 = x100 - x8 * x119;
+    let x123 = if22 * x92 * x119;
+    let x124 = if22 * x90 * x119;
+    let x125 = if22 * x12;
+    let x126 = -(if22 * x5 * x8);
+    let x127 = if22 * x7;
+    let x128 = u9 + u3 * x3 * x41 + u4 * x40;
+    let x129 = x3 * ig11 * x41;
+    let x130 = ig11 * x40;
+    let x131 = ig31 * x40;
+    let x132 = mc + md + me + mf + mg;
+    let x133 = x83 - ic11 * x6;
+    let x134 = u5 * x5 * x56;
+    let x135 = u5 * x5 * x32;
+    let x136 = x17 + x46 + x4 * (rr + x18 - x52);
+    let x137 = d1 + x7 * x51;
+    let x138 = x6 * x50 + x5 * x137;
+    let x139 = rr + x18 - x19;
+    let x140 = x4 * x139;
+    let x141 = x17 + x140;
+    let x142 = x3 * x25 + x4 * x24 * x40;
+    let x143 = d4 * x40;
+    let x144 = l6 * x142;
+    let x145 = x4 * (rr - x62 - x143) - x144;
+    let x146 = l5 * x40 - l6 * x24 * x41 - d4 * x41;
+    let x147 = -(rr * md * x0 * x4 + mc * (x1 * x35 + x0 * x4 * x39)
+        + me * (x0 * x136 + x1 * x138) + mf * (x1 * x60 + x0 * x141)
+        + mg * (x0 * x145 + x1 * x146));
+    let x148 = x6 * x137;
+    let x149 = rr - x52 + x148;
+    let x150 = x4 * x8 * x51 - x3 * x149;
+    let x151 = rr - x19 + x57;
+    let x152 = d3 * x4 * x8 - x3 * x151;
+    let x153 = rr - x62 - x143 - l6 * x24 * x40;
+    let x154 = x4 * l6 * x25 + x3 * x153;
+    let x155 = mc * x39 + rr * md;
+    let x156 = me * x1 * x150 + mf * x1 * x152 - x1 * mg * x154 - x1 * x3 * x155;
+    let x157 = x52 - x148;
+    let x158 = d4 + l6 * x24;
+    let x159 = x64 + x22 * x158;
+    let x160 = x63 - x23 * x158;
+    let x161 = x5 * x159 - x6 * x160;
+    let x162 = x6 * x159 + x5 * x160;
+    let x163 = mc * (x0 * x38 - x1 * x4 * x35) + mf * (x0 * x58 - x1 * x4 * x60)
+        + me * (x0 * x157 - x1 * x4 * x138) + mg * (x0 * x161 - x1 * x4 * x162);
+    let x164 = x4 * x6 * x8 * x51 - x3 * x7 * x51;
+    let x165 = -(me * (x0 * x5 * x8 * x51 - x1 * x164)
+        + d3 * mf * (x0 * x5 * x8 + x1 * x11));
+    let x166 = x3 * x24 - x4 * x25 * x40;
+    let x167 = l6 * mg * (x1 * x166 + x0 * x25 * x41);
+    let x168 = -(rr * md * x1 * x4 - mc * (x0 * x35 - x1 * x4 * x39)
+        - me * (x0 * x138 - x1 * x136) - mf * (x0 * x60 - x1 * x141)
+        - mg * (x0 * x146 - x1 * x145));
+    let x169 = x0 * x3 * x155 + x0 * mg * x154 - me * x0 * x150 - mf * x0 * x152;
+    let x170 = mc * (x1 * x38 + x0 * x4 * x35) + mf * (x1 * x58 + x0 * x4 * x60)
+        + me * (x1 * x157 + x0 * x4 * x138) + mg * (x1 * x161 + x0 * x4 * x162);
+    let x171 = d3 * mf * (x0 * x11 - x1 * x5 * x8)
+        - me * (x1 * x5 * x8 * x51 + x0 * x164);
+    let x172 = l6 * mg * (x1 * x25 * x41 - x0 * x166);
+    let x173 = x138.powi(2i32);
+    let x174 = x3 * (x82 - ic33 * x5);
+    let x175 = x4 * x25 - x3 * x24 * x40;
+    let x176 = ig31 * x175;
+    let x177 = x129 - x176;
+    let x178 = x4 * x24 + x3 * x25 * x40;
+    let x179 = x3 * ig31 * x41 - ig33 * x175;
+    let x180 = ie22 * x12 + x125;
+    let x181 = mc * x3 * x35 * x39
+        + x5 * (x7 * x113 + x3 * x133 + if11 * (x3 * x6 + x7 * x10) - x8 * x180)
+        + x6 * (x114 + x115 - x174) + me * (x3 * x138 * x149 - x4 * x8 * x51 * x138)
+        + mf * (x3 * x60 * x151 - d3 * x4 * x8 * x60)
+        + mg * (x3 * x146 * x153 + x4 * l6 * x25 * x146) + x40 * x177
+        - ig22 * x25 * x41 * x178 - x24 * x41 * x179;
+    let x182 = ic22 + id22;
+    let x183 = x4 * x182 + x7 * x180 + x8 * (x111 + x112 + if11 * x10)
+        + mc * (x4 * x35.powi(2i32) - x4 * x38 * x39)
+        + me * (x4 * x138.powi(2i32) - x136 * x157)
+        + mf * (x4 * x60.powi(2i32) - x58 * x141) + ig22 * x24 * x178 - x25 * x179
+        - mg * (x145 * x161 - x4 * x146 * x162);
+    let x184 = ie33 + if11;
+    let x185 = x114 + x3 * x5 * x184
+        + me * (x8 * (x5 * x51 * x136 - x4 * x6 * x51 * x138) + x3 * x7 * x51 * x138)
+        + d3 * mf * (x8 * (x5 * x141 - x4 * x6 * x60) + x3 * x7 * x60);
+    let x186 = x129 - x176
+        + l6 * mg * (x4 * x25 * x40 * x146 - x3 * x24 * x146 - x25 * x41 * x145);
+    let x187 = ig31 * x24 * x41;
+    let x188 = ig33 * x24 * x41;
+    let x189 = ie22 + if22;
+    let x190 = x8 * (x116 + x117 - d3 * mf * x60 - x5 * x7 * (ie22 - if11 + if22))
+        - me * x8 * x51 * x138 - ig22 * x24 * x25 * x41
+        - x25 * (x131 - x188 - l6 * mg * x162);
+    let x191 = x118 + x6 * x184
+        + me * (x7 * x51 * x149 + x6 * x8.powi(2i32) * x51.powi(2i32))
+        + d3 * mf * (d3 * x6 * x8.powi(2i32) + x7 * x151);
+    let x192 = x130 - x187 + l6 * mg * (l6 * x25.powi(2i32) * x40 - x24 * x153);
+    let x193 = ie31 * x8 - me * x8 * (x5 * x51 * x157 + x6 * x51 * x138)
+        - d3 * mf * x8 * (x5 * x58 + x6 * x60);
+    let x194 = -(ig31 * x25 - l6 * mg * (x25 * x41 * x161 + x25 * x40 * x162));
+    let x195 = u3 * (x14 - x4 * x38) - 2.0 * (u5 * x38);
+    let x196 = u4.powi(2i32) * x39 + u3 * x4 * x195 - u5.powi(2i32) * x38;
+    let x197 = u3
+        * (u3 * x35 + 2.0 * (u5 * x4 * x35) - u4 * x3 * x38 + x3 * (u4 * rr + u4 * x39))
+        + u5.powi(2i32) * x35;
+    let x198 = 2.0 * (u4 * u5 * x35) - u3 * x3 * x195;
+    let x199 = x4 * x196 - x3 * x198;
+    let x200 = u3.powi(2i32) + u4.powi(2i32);
+    let x201 = rr - x19 - x47 + x48 + x57;
+    let x202 = u7 * d3 + u7 * x51;
+    let x203 = u5 * x58;
+    let x204 = u7 * l3 * x5 * x8 - u5 * (x47 - x48)
+        + u3 * (x17 + x46 - l4 * x4 * x5 + x140) - u5 * x5 * x50 + u5 * x6 * x137
+        + x5 * x8 * x202 - x203;
+    let x205 = u5 * x50 - 2.0 * (u7 * x8 * x51);
+    let x206 = u5.powi(2i32) * x137 + u7.powi(2i32) * x7 * x51;
+    let x207 = u4 * (u4 * x201 + 2.0 * (u7 * x7 * x51)) + x6 * x206 + u3 * x4 * x204
+        - u5 * x5 * x205;
+    let x208 = u7 * x6;
+    let x209 = u4 + x208;
+    let x210 = u5 * x5 * x7;
+    let x211 = x210 - x8 * x209;
+    let x212 = x4 * x211;
+    let x213 = u7 + x69;
+    let x214 = x3 * x7 * x213;
+    let x215 = x212 + x214;
+    let x216 = u5 * x6 * x50;
+    let x217 = u5 * x5 * x137;
+    let x218 = u4 * x3 * x139;
+    let x219 = u5 * x4 * (x15 + x16);
+    let x220 = d3 * x215;
+    let x221 = u3
+        * (l3 * x215 - l4 * (u4 * x3 * x5 - u5 * x4 * x6) + u3 * (x16 + x44 + x45 + x59)
+            + u4 * x3 * x201 - u4 * x4 * x8 * x51 + x4 * (x216 + x217) + x218 + x219
+            + x220 + u7 * x11 * x51) + x5 * x206 + u5 * x6 * x205;
+    let x222 = u5 * x60;
+    let x223 = u3 * x3 * x204 + u7.powi(2i32) * x8 * x51
         + u4
-            * (x286 - x287 - u5 * d4 * x60 - u5 * l5 * x165 - l6 * x284
-                + l6 * (u4 * x33 + u9 * x33 * x57)) + u3 * x3 * x293;
-    let x296 = x4 * x294;
-    let x297 = x3 * x295;
-    let x298 = u4 + x95 + x96;
-    let x299 = u3 * x3 * x298 - u4 * (x97 - x98);
-    let x300 = ic22 * x299;
-    let x301 = x4 * (x98 - x97);
-    let x302 = x4 * x6 * x298;
-    let x303 = u5 * x3;
-    let x304 = -(x3 * x94) - x301 - x303;
-    let x305 = x99 + u3 * (x302 + x5 * x304) + u4 * x6 * (-(2.0 * u5) - x89);
-    let x306 = x4 * x5 * (-u4 - x95 - x96);
-    let x307 = u3 * (x306 + x6 * x304) - x100 + u4 * x5 * (2.0 * u5 + x89);
-    let x308 = ic11 * x305;
-    let x309 = ic31 * x307;
-    let x310 = -(x3 * x109) - x301 - x303;
-    let x311 = id11
-        * (x99 + u3 * (x302 + x5 * x310) + u4 * x6 * (-(2.0 * u5) - u6 - x89)
-            + x93 * x109);
-    let x312 = u4 + x250;
-    let x313 = x3 * (x8 * x312 - x252);
-    let x314 = x4 * x7 * x254;
-    let x315 = x5 * x127;
-    let x316 = x118 + x315;
-    let x317 = u5 * (2.0 * u7 + x90);
-    let x318 = u7 * x5;
-    let x319 = -x124 - x6 * (x126 - x125) - x318;
-    let x320 = x7 * (x317 - x167 - x168) - u7 * x116 + u3 * (x313 + x314 + x9 * x316)
-        + u4 * x8 * x319;
-    let x321 = u3 * (x4 * x5 * (-u4 - x118 - x315) + x6 * (x121 - x119 - x120 - x303))
-        - u5 * x127 + u4 * x5 * (u5 + x122 + x123);
-    let x322 = ie11 * x320;
-    let x323 = ie31 * x321;
-    let x324 = u5 * x5 * x8;
-    let x325 = x3 * (x7 * x312 + x324);
-    let x326 = -u7 - x91;
-    let x327 = x4 * x8 * x326;
-    let x328 = x325 + x327;
-    let x329 = u5 * (-(2.0 * u7) - x90);
-    let x330 = ie22
-        * (x128 + x8 * (x167 + x168 + x329) + u3 * (x325 + x327 + x15 * x316)
-            + u4 * x7 * x319);
-    let x331 = ie31 * x320;
-    let x332 = ie33 * x321;
-    let x333 = x5 * x150;
-    let x334 = x118 + x333;
-    let x335 = -x124 - x318 - x6 * (x149 - x125);
-    let x336 = if11
-        * (x7 * (x317 - x169 - x170) - u7 * x146 + u3 * (x313 + x314 + x9 * x334)
-            + u4 * x8 * x335 + x117 * x146);
-    let x337 = x128 + x8 * (x169 + x170 + x329) + u3 * (x325 + x327 + x15 * x334)
-        + u4 * x7 * x335;
-    let x338 = u3 * (x4 * x5 * (-u4 - x118 - x333) + x6 * (x121 - x119 - x147 - x303));
-    let x339 = u4 * x5 * (u5 + x122 + x148);
-    let x340 = x115 * x146;
-    let x341 = u5 * x32 + u3 * x228 + u4 * x33 * x61;
-    let x342 = u3 * x225 - u5 * x33 + u4 * x32 * x61;
-    let x343 = x215 * x341 - x4 * x60 * x157 + x184 * x342;
-    let x344 = x57 * x157 + x33 * x61 * x341 + x32 * x61 * x342;
-    let x345 = x32 * x341 - x33 * x342;
-    let x346 = x33 * x341;
-    let x347 = x32 * x342;
-    let x348 = x31 * x157 + x30 * (x346 + x347);
-    let x349 = x30 * x157 + x31 * (-x346 - x347);
-    let x350 = u3 * (x4 * (-(u4 * x60) - x60 * x344) + u5 * x3 * x165 - x57 * x343)
-        + u4 * (u5 * x60 + x60 * x345) + u5 * (x30 * x348 - x31 * x349);
-    let x351 = x60 * x157 + x33 * x57 * x341 + x32 * x57 * x342;
-    let x352 = -u9 - x31 * x348 - x30 * x349;
-    let x353 = u3
-        * (u4 * x184 - x4 * u9 * x32 + x3 * x284 + x184 * x344 - x32 * x61 * x343)
-        + u4 * (x291 + x292 + x33 * x351 + x32 * x57 * x345) + u5 * x32 * x352
-        + u9 * x341;
-    let x354 = ig31 * x157 + ig33 * x342;
-    let x355 = ig11 * x350;
-    let x356 = ig31 * x353;
-    let x357 = x341 * x354;
-    let x358 = ig22 * x341 * x342;
-    let x359 = x355 + x356 + x357 - x358;
-    let x360 = ig11 * x157 + ig31 * x342;
-    let x361 = ig22
-        * (u3
-            * (u4 * x215 - x4 * u9 * x33 + x3 * (u5 * x33 * x60 + u9 * x32 * x57)
-                + x215 * x344 - x33 * x61 * x343)
-            + u4 * (u5 * x33 * x57 + u9 * x32 * x61 + x33 * x57 * x345 - x32 * x351)
-            + u5 * x33 * x352 - u9 * x342) + x342 * x360 - x157 * x354;
-    let x362 = ig31 * x350 + ig33 * x353 + ig22 * x157 * x341 - x341 * x360;
-    let x363 = x94 * x101 - ic22 * x92 * x94 - id22 * x92 * x109 - x135 + x136 - x153
-        - ic31 * x305 - ic33 * x307
-        - id11
-            * (u3 * (x306 + x6 * x310) - x100 + u4 * x5 * (2.0 * u5 + u6 + x89)
-                - x92 * x109) - x331 - x332 - if11 * (x338 - x151 + x339 - x340);
-    let x364 = id22 * x299;
-    let x365 = x132 - x131 + x152 - x322 - x323 - x336;
-    let x366 = if22 * x337;
-    let x367 = rr + x25 - x26;
-    let x368 = x4 * ir0;
-    let x369 = x7 * x19 * ir0;
-    let x370 = d1 + x28 - x29;
-    let x371 = rr - x26 + x6 * x370;
-    let x372 = x7 * x251 - x324;
-    let x373 = x3 * x372 + x4 * x8 * x254;
-    let x374 = u4 * (x4 * (x7 * x280 - 2.0 * x324) + x3 * x8 * (-(2.0 * u7) - x91)) - x44
-        + u7 * (2.0 * x35 + u7 * x19);
-    let x375 = 2.0 * u7 + x91;
-    let x376 = x4 * x372 + x3 * x8 * x326;
-    let x377 = x373 * ir0;
-    let x378 = x18 * x19 * x328 * ir0.powi(3i32);
-    let x379 = x377 + x378;
-    let x380 = u7 * x7 * x19 * ir0;
-    let x381 = x77 + rf * (x8 * x379 + x380);
-    let x382 = -x377 - x378;
-    let x383 = u7 * x8 * x19 * ir0;
-    m[0usize] = x164;
+            * (u7 * l3 * x6 * x8 + u4 * x8 * x51 - x216 - x217 - u5 * (x44 + x45) - x222
+                + x6 * x8 * x202);
+    let x224 = x4 * x207 + x3 * x223;
+    let x225 = x30 - 2.0 * x31 - u5 * x6 * x56 + x203 - u3 * x141;
+    let x226 = x49 - 2.0 * x55;
+    let x227 = u7.powi(2i32) * d3 * x7 + u5.powi(2i32) * x56;
+    let x228 = u4 * (2.0 * x54 + u4 * x151) + x6 * x227 - u3 * x4 * x225
+        - u5 * x5 * x226;
+    let x229 = x5 * x227 + u5 * x6 * x226
+        - u3
+            * (u4 * d3 * x4 * x8 - x218 - x219 - u3 * x60 - u4 * x3 * x151
+                - x4 * (x53 + x134) - d3 * (x212 + x214 + u7 * x11));
+    let x230 = u4 + 2.0 * x208;
+    let x231 = u7.powi(2i32) * d3 * x8 - u4 * (x53 + x134 + x222 - d3 * x8 * x230)
+        - u3 * x3 * x225;
+    let x232 = x4 * x228 + x3 * x231;
+    let x233 = u9 * x25 * x40;
+    let x234 = u5 * x24 * x41 - x233;
+    let x235 = u5 * x5 * x66;
+    let x236 = u5 * x6 * x65;
+    let x237 = u5 * x24 * x40;
+    let x238 = u9 * x25 * x41;
+    let x239 = u5 * d4 * x40 + l6 * (x237 + x238) + u5 * l5 * x41
+        - u3 * (x14 - x4 * l5 * x41 - x144 - x4 * d4 * x40) + u5 * x5 * x65
+        + u5 * x6 * x66 + u9 * l6 * x25 * x41;
+    let x240 = u9.powi(2i32) * l6 * x25
+        - u4
+            * (u5 * d4 * x41 - u5 * l5 * x40 + l6 * x234 + x235 - x236
+                - l6 * (x233 + u4 * x25)) + u3 * x3 * x239;
+    let x241 = 2.0 * (u9 * l6 * x22 * x25) - u5 * x66;
+    let x242 = 2.0 * (u9 * l6 * x23 * x25) + u5 * x65;
+    let x243 = u3
+        * (u4 * rr * x3 + u4 * x4 * l6 * x25 - d4 * (u4 * x3 * x40 + u5 * x4 * x41)
+            - l5 * (u4 * x3 * x41 - u5 * x4 * x40)
+            - l6 * (x3 * u9 * x24 + x4 * x234 - u4 * x175) + u3 * x146 + u4 * x3 * x153
+            - x4 * (x235 - x236) - u9 * l6 * x166) + u5 * x5 * x241 + u5 * x6 * x242
+        - u9.powi(2i32) * l6 * x24 * x41;
+    let x244 = u4 * (2.0 * (u9 * l6 * x24) - u4 * x153) + u3 * x4 * x239 - u5 * x6 * x241
+        + u5 * x5 * x242 + u9.powi(2i32) * l6 * x24 * x40;
+    let x245 = x4 * x244 + x3 * x240;
+    let x246 = x4 * x73;
+    let x247 = u4 + x6 * x71 - x5 * x70;
+    let x248 = u5 * x3;
+    let x249 = x3 * x72 - x246 + x248;
+    let x250 = x4 * x6 * x247;
+    let x251 = 2.0 * u5 + x67;
+    let x252 = x74 - u3 * (x5 * x249 - x250) - u4 * x6 * x251;
+    let x253 = x4 * x5 * x247;
+    let x254 = x75 - u3 * (x253 + x6 * x249) + u4 * x5 * x251;
+    let x255 = ic11 * x252;
+    let x256 = ic31 * x254;
+    let x257 = u4 * x73 - u3 * x3 * x247;
+    let x258 = x3 * x84 - x246 + x248;
+    let x259 = 2.0 * u5 + u6 + x67;
+    let x260 = id11 * (x74 - u4 * x6 * x259 + u3 * (x250 - x5 * x258) + x71 * x84);
+    let x261 = x4 * x7 * x213;
+    let x262 = x3 * x211;
+    let x263 = x5 * x101;
+    let x264 = x93 + x263;
+    let x265 = u5 * (2.0 * u7 + x68);
+    let x266 = u3 * x5 * (x94 + x95 - x96) + u4 * x6 * (x97 + x98) - x265;
+    let x267 = u7 * x5;
+    let x268 = x99 - x6 * x101 + x267;
+    let x269 = u7 * x91 - u3 * (x261 - x262 + x9 * x264) + u4 * x8 * x268 + x7 * x266;
+    let x270 = u5 * x101
+        + u3 * (x4 * x5 * (u4 + x93 + x263) + x6 * (x94 + x95 - x96 + x248))
+        - u4 * x5 * (u5 + x97 + x98);
+    let x271 = ie31 * x270;
+    let x272 = ie11 * x269;
+    let x273 = u5 * x5 * x8;
+    let x274 = x7 * x209 + x273;
+    let x275 = x3 * x274;
+    let x276 = x4 * x8 * x213;
+    let x277 = x275 - x276;
+    let x278 = ie22
+        * (x102 + x8 * x266 + u3 * (x275 - x276 + x11 * x264) - u4 * x7 * x268);
+    let x279 = ie33 * x270;
+    let x280 = ie31 * x269;
+    let x281 = x5 * x122;
+    let x282 = x93 + x281;
+    let x283 = u3 * x5 * (x94 - x96 + x120) + u4 * x6 * (x97 + x121) - x265;
+    let x284 = x99 + x267 - x6 * x122;
+    let x285 = if11
+        * (u7 * x119 - u3 * (x261 - x262 + x9 * x282) + u4 * x8 * x284 + x7 * x283
+            - x92 * x119);
+    let x286 = x102 + x8 * x283 + u3 * (x275 - x276 + x11 * x282) - u4 * x7 * x284;
+    let x287 = if11
+        * (u5 * x122
+            + u3 * (x4 * x5 * (u4 + x93 + x281) + x6 * (x94 - x96 + x120 + x248))
+            - u4 * x5 * (u5 + x97 + x121) + x90 * x119);
+    let x288 = u5 * x24 - u4 * x25 * x41 + u3 * x178;
+    let x289 = u5 * x25 + u4 * x24 * x41 + u3 * x175;
+    let x290 = x4 * x41 * x128 - x166 * x288 - x142 * x289;
+    let x291 = x40 * x128 + x24 * x41 * x289 - x25 * x41 * x288;
+    let x292 = x41 * x128 + x25 * x40 * x288 - x24 * x40 * x289;
+    let x293 = x24 * x288 + x25 * x289;
+    let x294 = x25 * x288 - x24 * x289;
+    let x295 = x23 * x128 + x22 * x294;
+    let x296 = x22 * x128 - x23 * x294;
+    let x297 = u9 + x23 * x295 + x22 * x296;
+    let x298 = u4 * (x237 + x238 + x25 * x292 + x24 * x40 * x293) + u9 * x288
+        - u5 * x24 * x297
+        - u3 * (x4 * u9 * x24 - x3 * x234 + u4 * x142 + x24 * x41 * x290 + x142 * x291);
+    let x299 = u3 * (x4 * (u4 * x41 + x41 * x291) + u5 * x3 * x40 - x40 * x290)
+        - u4 * (u5 * x41 + x41 * x293) - u5 * (x22 * x295 - x23 * x296);
+    let x300 = ig31 * x128 - ig33 * x289;
+    let x301 = ig31 * x298;
+    let x302 = ig11 * x299;
+    let x303 = x288 * x300;
+    let x304 = ig22 * x288 * x289;
+    let x305 = x301 - x302 + x303 + x304;
+    let x306 = ig11 * x128 - ig31 * x289;
+    let x307 = ig22
+        * (u4 * (u5 * x25 * x40 - u9 * x24 * x41 + x25 * x40 * x293 - x24 * x292)
+            + u9 * x289 - u5 * x25 * x297
+            - u3
+                * (x4 * u9 * x25 - u4 * x166 - x3 * (u5 * x25 * x41 + u9 * x24 * x40)
+                    - x166 * x291 + x25 * x41 * x290)) - x128 * x300 - x289 * x306;
+    let x308 = ig33 * x298 - ig31 * x299 + ig22 * x128 * x288 - x288 * x306;
+    let x309 = x72 * x76 + ic22 * x70 * x72 + id22 * x70 * x84 - x109 + x110 - x124
+        - ic31 * x252 - ic33 * x254
+        - id11 * (x75 - u3 * (x253 + x6 * x258) + u4 * x5 * x259 + x70 * x84) + x279
+        + x280 + x287;
+    let x310 = id22 * x257;
+    let x311 = x105 - x106 - x123 - x271 - x272 - x285;
+    let x312 = x107 - x108 + x278 + if22 * x286;
+    let x313 = x4 * ir0 - x7 * x12 * ir0;
+    let x314 = x16 + x5 * x32;
+    let x315 = rr - x19 + x33;
+    let x316 = 2.0 * u7 + x69;
+    let x317 = u5.powi(2i32) * x3 * x6 * x8
+        + u4 * (x4 * (2.0 * x273 + x7 * x230) + x3 * x8 * x316)
+        - u7 * (2.0 * (u5 * x3 * x5 * x7) - u7 * x12);
+    let x318 = x4 * x274 + x3 * x8 * x213;
+    let x319 = x277 * ir0 + x12.powi(2i32) * x277 * ir0.powi(3i32);
+    let x320 = rf * (u7 * x7 * x12 * ir0 + x8 * x319);
+    let x321 = x55 - x320;
+    let x322 = u7 * x8 * x12 * ir0;
+    let x323 = x7 * x319;
+    m[0usize] = x132;
     m[1usize] = 0.0;
-    m[2usize] = x189;
-    m[3usize] = x201;
-    m[4usize] = x210;
+    m[2usize] = x147;
+    m[3usize] = x156;
+    m[4usize] = x163;
     m[5usize] = 0.0;
-    m[6usize] = x213;
+    m[6usize] = x165;
     m[7usize] = 0.0;
-    m[8usize] = x216;
+    m[8usize] = x167;
     m[9usize] = 0.0;
-    m[10usize] = x164;
-    m[11usize] = x217;
-    m[12usize] = x219;
-    m[13usize] = x220;
+    m[10usize] = x132;
+    m[11usize] = x168;
+    m[12usize] = x169;
+    m[13usize] = x170;
     m[14usize] = 0.0;
-    m[15usize] = x221;
+    m[15usize] = x171;
     m[16usize] = 0.0;
-    m[17usize] = x222;
-    m[18usize] = x189;
-    m[19usize] = x217;
-    m[20usize] = x12 * x139 + ie22 * x18.powi(2i32) + if11 * x12.powi(2i32)
-        + if22 * x18.powi(2i32)
+    m[17usize] = x172;
+    m[18usize] = x147;
+    m[19usize] = x168;
+    m[20usize] = x10 * x113 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
+        + if22 * x12.powi(2i32)
         + x3
-            * (x5 * (x141 + x142 + if11 * x3 * x5 + x223) - x3 * x6 * x171 + id11 * x3
-                + x60 * x227) + x4.powi(2i32) * (ic22 + id22 + x64)
-        + mc * (x49.powi(2i32) + x4.powi(2i32) * x174.powi(2i32))
-        + me * (x175.powi(2i32) + x177.powi(2i32))
-        + mf * (x180.powi(2i32) + x183.powi(2i32))
-        + mg * (x187.powi(2i32) + x188.powi(2i32)) + ig22 * x228.powi(2i32)
-        + x225 * x229;
-    m[21usize] = x230;
-    m[22usize] = x231;
-    m[23usize] = x111;
-    m[24usize] = x233;
-    m[25usize] = x154;
-    m[26usize] = x234;
-    m[27usize] = x201;
-    m[28usize] = x219;
-    m[29usize] = x230;
-    m[30usize] = id11 + mc * x53.powi(2i32) + x64
+            * (x5 * (x114 + x115 + if11 * x3 * x5 - x174) - x3 * x6 * x133 + id11 * x3
+                + x41 * x177) + x4.powi(2i32) * (ic22 + id22 + x43)
+        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x136.powi(2i32) + x173)
+        + mf * (x61 + x141.powi(2i32)) + mg * (x145.powi(2i32) + x146.powi(2i32))
+        + ig22 * x178.powi(2i32) - x175 * x179;
+    m[21usize] = x181;
+    m[22usize] = x183;
+    m[23usize] = x86;
+    m[24usize] = x185;
+    m[25usize] = x125;
+    m[26usize] = x186;
+    m[27usize] = x156;
+    m[28usize] = x169;
+    m[29usize] = x181;
+    m[30usize] = id11 + mc * x39.powi(2i32) + x43
         + x5
-            * (ic11 * x5 + x107 + x7 * (x143 + x144)
-                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x237))
-        + x6 * (x108 + ic33 * x6 + x145 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x72.powi(2i32) + x190.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x194.powi(2i32))
-        + mg * (l6.powi(2i32) * x33.powi(2i32) + x197.powi(2i32)) + x57 * (x159 + x235)
-        + ig22 * x33.powi(2i32) * x61.powi(2i32) + x32 * x61 * (x160 + x236);
-    m[31usize] = x238;
+            * (ic11 * x5 + x82 + x7 * (x116 + x117)
+                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x189))
+        + x6 * (x83 + ic33 * x6 + x118 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2i32) * x51.powi(2i32) + x149.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x151.powi(2i32))
+        + mg * (l6.powi(2i32) * x25.powi(2i32) + x153.powi(2i32)) + x40 * (x130 - x187)
+        + ig22 * x25.powi(2i32) * x41.powi(2i32) - x24 * x41 * (x131 - x188);
+    m[31usize] = x190;
     m[32usize] = 0.0;
-    m[33usize] = x239;
-    m[34usize] = x155;
-    m[35usize] = x240;
-    m[36usize] = x210;
-    m[37usize] = x220;
-    m[38usize] = x231;
-    m[39usize] = x238;
-    m[40usize] = ic22 + id22 + mc * (x52.powi(2i32) + x54.powi(2i32))
-        + mf * (x80.powi(2i32) + x81.powi(2i32)) + ig22 * x32.powi(2i32)
-        + ig33 * x33.powi(2i32) + x7.powi(2i32) * x237 + x8.powi(2i32) * (ie11 + if11)
-        + me * (x203.powi(2i32) + x204.powi(2i32))
-        + mg * (x208.powi(2i32) + x209.powi(2i32));
+    m[33usize] = x191;
+    m[34usize] = x126;
+    m[35usize] = x192;
+    m[36usize] = x163;
+    m[37usize] = x170;
+    m[38usize] = x183;
+    m[39usize] = x190;
+    m[40usize] = ic22 + id22 + mc * (x42 + x38.powi(2i32)) + mf * (x58.powi(2i32) + x61)
+        + ig22 * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x189
+        + x8.powi(2i32) * (ie11 + if11) + me * (x173 + x157.powi(2i32))
+        + mg * (x161.powi(2i32) + x162.powi(2i32));
     m[41usize] = id22;
-    m[42usize] = x241;
-    m[43usize] = x156;
-    m[44usize] = x242;
+    m[42usize] = x193;
+    m[43usize] = x127;
+    m[44usize] = x194;
     m[45usize] = 0.0;
     m[46usize] = 0.0;
-    m[47usize] = x111;
+    m[47usize] = x86;
     m[48usize] = 0.0;
     m[49usize] = id22;
     m[50usize] = id22;
     m[51usize] = 0.0;
     m[52usize] = 0.0;
     m[53usize] = 0.0;
-    m[54usize] = x213;
-    m[55usize] = x221;
-    m[56usize] = x233;
-    m[57usize] = x239;
-    m[58usize] = x241;
+    m[54usize] = x165;
+    m[55usize] = x171;
+    m[56usize] = x185;
+    m[57usize] = x191;
+    m[58usize] = x193;
     m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + me * x72.powi(2i32) + d3.powi(2i32) * mf;
+    m[60usize] = ie33 + if11 + me * x51.powi(2i32) + d3.powi(2i32) * mf;
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = 0.0;
     m[64usize] = 0.0;
-    m[65usize] = x154;
-    m[66usize] = x155;
-    m[67usize] = x156;
+    m[65usize] = x125;
+    m[66usize] = x126;
+    m[67usize] = x127;
     m[68usize] = 0.0;
     m[69usize] = 0.0;
     m[70usize] = if22;
     m[71usize] = 0.0;
-    m[72usize] = x216;
-    m[73usize] = x222;
-    m[74usize] = x234;
-    m[75usize] = x240;
-    m[76usize] = x242;
+    m[72usize] = x167;
+    m[73usize] = x172;
+    m[74usize] = x186;
+    m[75usize] = x192;
+    m[76usize] = x194;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
     m[79usize] = 0.0;
     m[80usize] = ig11
         + l6.powi(2i32) * mg
-            * (x32.powi(2i32) + x33.powi(2i32) * x61.powi(2i32)
-                + x33.powi(2i32) * x57.powi(2i32));
-    f[0usize] = -(mc * (x1 * (x247 - x248) + x0 * x243))
-        - md * (-(2.0 * (u3 * u4 * rr * x0 * x3)) - rr * x1 * x4 * x249)
-        - me * (x1 * (x273 - x274) + x0 * x266) - mf * (x1 * (x282 - x283) + x0 * x277)
-        - mg * (x1 * (x296 - x297) + x0 * x290);
-    f[1usize] = -(mc * (x0 * (x248 - x247) + x1 * x243))
-        - md * (rr * x0 * x4 * x249 - 2.0 * (u3 * u4 * rr * x1 * x3))
-        - me * (x0 * (x274 - x273) + x1 * x266) - mf * (x0 * (x283 - x282) + x1 * x277)
-        - mg * (x0 * (x297 - x296) + x1 * x290);
-    f[2usize] = x3
-        * (x60 * x162 + x60 * x163 + x5 * x363
-            + x6 * (x103 - x104 - x110 + x308 + x309 + x311) - x60 * x359
-            - 2.0 * (u3 * u4 * rr.powi(2i32) * md * x4))
-        + x4 * (x106 - x105 - x300 - x364)
-        - mc * (x4 * x174 * x243 + x3 * x49 * x246 - x4 * x49 * x245)
-        - me * (x175 * x266 + x3 * x177 * x272 - x4 * x177 * x270)
-        - mf * (x180 * x277 + x3 * x183 * x281 - x4 * x183 * x279)
-        - mg * (x187 * x290 + x3 * x188 * x295 - x4 * x188 * x294)
-        - x12 * (x131 - x132 + x322 + x323) - x18 * (x133 - x134 + x330)
-        - x12 * (x336 - x152) - if22 * x18 * x337 - x228 * x361 - x225 * x362;
-    f[3usize] = t4 + x57 * x162 + x57 * x163
-        + x5
-            * (x104 - x103 + x110 - x308 - x309 - x311 + x7 * x365
-                + x8 * (x133 - x134 + x330 + x366))
+            * (x24.powi(2i32) + x25.powi(2i32) * x41.powi(2i32)
+                + x25.powi(2i32) * x40.powi(2i32));
+    f[0usize] = -(mc * (x1 * x199 - x0 * x197)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x4 * x200)
+        + me * (x1 * x224 - x0 * x221) + mf * (x1 * x232 - x0 * x229)
+        - mg * (x0 * x243 + x1 * x245));
+    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x4 * x200)
+        - mg * (x0 * x245 - x1 * x243) + mc * (x1 * x197 + x0 * x199)
+        + me * (x1 * x221 + x0 * x224) + mf * (x1 * x229 + x0 * x232);
+    f[2usize] = -(x3
+        * (x41 * x305 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)
+            - x6 * (x78 - x79 - x85 + x255 + x256 + x260) - x5 * x309)
+        + x4 * (x80 + x81 - ic22 * x257 - x310)
+        + mc * (x4 * x39 * x197 + x3 * x35 * x198 - x4 * x35 * x196)
+        + me * (x136 * x221 - x4 * x138 * x207 - x3 * x138 * x223)
+        + mf * (x141 * x229 - x4 * x60 * x228 - x3 * x60 * x231)
+        + mg * (x145 * x243 + x4 * x146 * x244 + x3 * x146 * x240)
+        + x10 * (x105 - x106 - x271 - x272) + x12 * (x107 - x108 + x278)
+        + if22 * x12 * x286 + x178 * x307 - x10 * (x123 + x285) - x175 * x308);
+    f[3usize] = t4
         + g
-            * (x4 * x218 + me * (x4 * x190 + x3 * x8 * x72)
-                + mf * (d3 * x3 * x8 + x4 * x194) + mg * (x4 * x197 - x3 * l6 * x33))
-        + x6 * x363 - mc * x53 * x246
-        - rr * md * x3 * (u4.powi(2i32) * rr * x4 + rr * x4 * x249)
-        - me * (x190 * x272 + x8 * x72 * x270) - mf * (x194 * x281 + d3 * x8 * x279)
-        - mg * (x197 * x295 - l6 * x33 * x294) - x57 * x359 - x33 * x61 * x361
-        - x32 * x61 * x362;
-    f[4usize] = x106 - x105 - x300 - x364
-        + g * (mc * x3 * x54 + me * x3 * x204 + mf * x3 * x81 + x3 * mg * x209)
-        + x7 * (x134 - x133 - x330 - x366) + x8 * x365 - mc * (x52 * x243 + x54 * x245)
-        - me * (x203 * x266 + x204 * x270) - mf * (x80 * x277 + x81 * x279)
-        - mg * (x208 * x290 + x209 * x294) - x32 * x361 + x33 * x362;
-    f[5usize] = t6 - x364;
-    f[6usize] = t7 - x135 + x136 - x153 - x331 - x332
-        + me
-            * (g * x18 * x72 - x8 * (x6 * x72 * x270 - x5 * x72 * x266)
-                - x7 * x72 * x272)
-        + mf * (d3 * g * x18 - d3 * (x8 * (x6 * x279 - x5 * x277) + x7 * x281))
-        + if11 * (x151 - x338 - x339 + x340);
-    f[7usize] = -(if22 * x337);
-    f[8usize] = t9 - x34 - x161 - x355 - x356 - x357 + x358
-        + mg
-            * (-(l6 * (-(x33 * x61 * x290) - x32 * x295 - x33 * x57 * x294))
-                - g * l6 * x228);
+            * (x4 * x155 + me * (x4 * x149 + x3 * x8 * x51)
+                + mf * (d3 * x3 * x8 + x4 * x151) - mg * (x3 * l6 * x25 - x4 * x153))
+        + x6 * x309 - mc * x39 * x198
+        - rr * md * x3 * (u4.powi(2i32) * rr * x4 - rr * x4 * x200)
+        - me * (x8 * x51 * x207 - x149 * x223) - mf * (d3 * x8 * x228 - x151 * x231)
+        - mg * (l6 * x25 * x244 + x153 * x240) - x40 * x305 + x25 * x41 * x307
+        + x24 * x41 * x308
+        - x5 * (x78 - x79 - x85 + x255 + x256 + x260 - x8 * x312 + x7 * x311);
+    f[4usize] = -(x80 + x81 - x182 * x257 - mc * (x38 * x197 + x35 * x196)
+        - me * (x157 * x221 + x138 * x207) - mf * (x58 * x229 + x60 * x228)
+        - mg * (x161 * x243 - x162 * x244) + x24 * x307 - x25 * x308 + x8 * x311
+        + x7 * x312
+        + g * (mc * x3 * x35 + me * x3 * x138 + mf * x3 * x60 + x3 * mg * x162));
+    f[5usize] = t6 + x310;
+    f[6usize] = t7 - x109 + x110 - x124 + x279 + x280 + x287
+        - mf * (d3 * (x8 * (x5 * x229 + x6 * x228) - x7 * x231) - d3 * g * x12)
+        - me
+            * (x8 * (x5 * x51 * x221 + x6 * x51 * x207) - x7 * x51 * x223
+                - g * x12 * x51);
+    f[7usize] = -(if22 * x286);
+    f[8usize] = t9 - q9 * k9 - u9 * c9 - x301 + x302 - x303 - x304
+        - mg * (l6 * (x25 * x40 * x244 - x25 * x41 * x243 - x24 * x240) + g * l6 * x178);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    b[3usize] = x24
-        + rf
-            * (x15 * x19 * ir0 + x15 * x18 * ir0.powi(3i32) + x18 * x42 * ir0
-                + x15 * x18.powi(2i32) * x19 * ir0.powi(3i32)) + x4 * x367;
-    b[4usize] = x3
-        * (x5
-            * (rf * x8
-                * (x19 * ir0 + x18 * ir0.powi(3i32) - x18 * ir0
-                    + x18.powi(2i32) * x19 * ir0.powi(3i32)) - d1 - x28) - x23);
+    b[3usize] = x17 + x140
+        - rf
+            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    b[4usize] = -(x3
+        * (x16
+            + x5
+                * (d1 + x21
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x18
-        + rf
-            * (x18 * x43 * ir0.powi(3i32) + x19 * x43 * ir0 + x12 * x18 * ir0
-                + x18.powi(2i32) * x19 * x43 * ir0.powi(3i32));
+    b[6usize] = d3 * x12
+        - rf
+            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x10 * x12 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = x0;
@@ -2624,71 +2459,63 @@ pub fn state_terms(
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = x179 - x24 - rf * x15 * x19 * ir0;
+    b[29usize] = -(x17 - rf * x11 * x12 * ir0 + x140);
     b[30usize] = 0.0;
-    b[31usize] = x26 + rf * x3 * ir0 + x6 * x45;
+    b[31usize] = x19 + rf * x3 * ir0 - x33;
     b[32usize] = 0.0;
-    b[33usize] = x5 * (rf * (-x368 - x369) - x27);
-    b[34usize] = rf * x15 * ir0;
+    b[33usize] = -(x5 * (x20 + rf * x313));
+    b[34usize] = rf * x11 * ir0;
     b[35usize] = 0.0;
     b[36usize] = x2;
     b[37usize] = x0;
-    b[38usize] = x23 + x5 * x370;
-    b[39usize] = x3 * x371 - rf * ir0 - x4 * x46;
-    b[40usize] = x4 * (x23 - x5 * x45);
+    b[38usize] = x314;
+    b[39usize] = -(rf * ir0 + x4 * x34 - x3 * x315);
+    b[40usize] = x4 * x314;
     b[41usize] = 0.0;
-    b[42usize] = d3 * x15 + rf * (-(x6 * ir0) - x9 * x19 * ir0);
+    b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[43usize] = rf * x5 * x8 * ir0;
     b[44usize] = 0.0;
-    bias[0usize] = rf
-        * (x328.powi(2i32) * ir0.powi(3i32)
-            + 3.0 * (x18.powi(2i32) * x328.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x328 * x373 * ir0)
-            + 3.0 * (x18 * x19 * x328.powi(2i32) * ir0.powi(3i32))
-            + 2.0 * (x18.powi(2i32) * x328 * x373 * ir0.powi(3i32))
-            + 3.0 * (x18.powi(3i32) * x19 * x328.powi(2i32) * ir0.powi(5i32))
-            + x18 * x374 * ir0.powi(3i32) + x19 * x374 * ir0
-            + x18
-                * (x44
-                    + u4 * (x4 * (2.0 * x324 + x7 * (u4 + 2.0 * x250)) + x3 * x8 * x375)
-                    + u7 * (u7 * x18 - 2.0 * x35)) * ir0
-            + x18.powi(2i32) * x19 * x374 * ir0.powi(3i32))
-        + u4 * (u4 * x3 * x367 + u5 * x4 * (2.0 * x22 + 2.0 * x23))
-        + u5.powi(2i32) * x3 * (x25 - x26)
-        + d3
-            * (u5.powi(2i32) * x3 * x6 * x7
-                + u4 * (x4 * (2.0 * x252 + x8 * x280) + x3 * x7 * x375)
-                + u7 * (2.0 * (u5 * x3 * x5 * x8) + u7 * x43));
-    bias[1usize] = u3 * (x38 - x39);
-    bias[2usize] = u3 * (-x36 - x37);
-    bias[3usize] = rf
+    bias[0usize] = d3
+        * (u5.powi(2i32) * x3 * x6 * x7
+            + u4 * (x4 * (2.0 * x210 - x8 * x230) + x3 * x7 * x316)
+            + u7 * (2.0 * (u5 * x3 * x5 * x8) - u7 * x10))
+        + u5.powi(2i32) * x3 * (x18 - x19)
+        + u4 * (x218 + u5 * x4 * (2.0 * x15 + 2.0 * x16))
+        + rf
+            * (x277.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x12.powi(2i32) * x277.powi(2i32) * ir0.powi(5i32))
+                - 5.0 * (x12.powi(2i32) * x277.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x12.powi(4i32) * x277.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x277.powi(2i32) * ir0) - x12 * x317 * ir0.powi(3i32)
+                + x12.powi(3i32) * x317 * ir0.powi(3i32) + 2.0 * (x12 * x317 * ir0));
+    bias[1usize] = u3 * (x28 - x29);
+    bias[2usize] = -(u3 * (x26 + x27));
+    bias[3usize] = -(u7.powi(2i32) * d3 * x5 * x7
+        + rf
+            * (u7
+                * (x5 * (u4 * x3 * ir0 + x4 * x12 * x277 * ir0.powi(3i32) + x322 - x323)
+                    - u5 * x6 * x313)
+                - u5 * (x3 * x12 * x277 * ir0.powi(3i32) - u4 * x4 * ir0)
+                - u8 * (x11 * x12 * x277 * ir0.powi(3i32) - x318 * ir0)
+                - u3
+                    * (x11 * x277 * ir0 + x11 * x12.powi(2i32) * x277 * ir0.powi(3i32)
+                        - x12 * x318 * ir0)) + u5 * (x135 + x6 * (x49 - x55))
+        - u5 * x6 * x321 - u3 * (x28 - x29 - x218 - x219 - x220));
+    bias[4usize] = -(rf
         * (u7
-            * (x5 * (x7 * x382 - u4 * x3 * ir0 - x4 * x18 * x328 * ir0.powi(3i32) + x383)
-                + u5 * x6 * (x368 + x369))
-            + u3
-                * (-(x19 * x376 * ir0) - x15 * x373 * ir0
-                    - x15 * x18 * x19 * x328 * ir0.powi(3i32))
-            + u5 * (x3 * x18 * x328 * ir0.powi(3i32) - u4 * x4 * ir0)
-            + u8 * (x376 * ir0 + x15 * x18 * x328 * ir0.powi(3i32)))
-        - u7.powi(2i32) * d3 * x5 * x7 + u3 * (x38 - x39 + x261 + x262 - x263)
-        + u5 * (x173 + x6 * (x77 - x70)) + u5 * x6 * x381;
-    bias[4usize] = rf
-        * (u7
-            * (x5 * (x7 * (u8 * ir0 - u3 * x19 * ir0) - u5 * ir0)
-                - x6 * x18 * x328 * ir0.powi(3i32) - x19 * x256 * ir0 - x9 * x373 * ir0
-                - x9 * x18 * x19 * x328 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (u3 * x12 * ir0 + u8 * ir0))
+                + x6 * x12 * x277 * ir0.powi(3i32) - x12 * x215 * ir0 - x9 * x277 * ir0
+                - x9 * x12.powi(2i32) * x277 * ir0.powi(3i32))
             + x8
-                * (u3 * (x5 * x382 + u5 * x6 * x19 * ir0)
-                    + u8 * (x5 * x18 * x328 * ir0.powi(3i32) - u5 * x6 * ir0))
-            - u4 * x18 * x328 * ir0.powi(3i32)) + u3 * (x267 - x36 - x37 - x41)
+                * (u3 * (u5 * x6 * x12 * ir0 - x5 * x319)
+                    - u8 * (x5 * x12 * x277 * ir0.powi(3i32) - u5 * x6 * ir0))
+            + u4 * x12 * x277 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x203)
         + x4
-            * (u5 * (x40 + u5 * x6 * x45) - u4 * (x76 + rf * (x7 * x379 - x383))
-                - u4.powi(2i32) * x371 - u5 * x5 * x381)
-        + x3
-            * (u4 * (x6 * (x70 - x77 + rf * (x8 * x382 - x380)) + u5 * x5 * x370)
-                + u4 * (x75 - x173 - u4 * x46)) + u7 * d3 * x376;
+            * (u4 * (x54 + rf * (x322 - x323)) + u4.powi(2i32) * x315 + u5 * x5 * x321
+                - u5 * (x30 - u5 * x6 * x32)) + u7 * d3 * x318
+        - x3 * (u4 * (x135 + x6 * (x49 - x55 + x320)) + u4 * (x53 + x135 - u4 * x34)));
 }
-/// The named outputs of `INFO.outputs` at a state. 890 operations.
+/// The named outputs of `INFO.outputs` at a state. 848 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -2750,232 +2577,205 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6;
-    let x11 = x3 * x5 * x7;
-    let x12 = x3 * x6 + x2 * x5 * x7;
-    let x13 = rr * x2;
-    let x14 = d2 * x5;
-    let x15 = d3 * x8;
-    let x16 = d1 * x5;
-    let x17 = d2 * x4;
-    let x18 = d3 * x6;
-    let x19 = lam_.cos();
-    let x20 = lam_.sin();
-    let x21 = q9.cos();
-    let x22 = q9.sin();
-    let x23 = l1 * x4;
-    let x24 = l2 * x5;
-    let x25 = x23 + x24;
-    let x26 = l2 * x4;
-    let x27 = l1 * x5;
-    let x28 = x26 - x27;
-    let x29 = rr - x26 + x27;
-    let x30 = -x23 - x24;
-    let x31 = x4 * x19;
-    let x32 = x5 * x20;
-    let x33 = x31 + x32;
-    let x34 = x4 * x20;
-    let x35 = x5 * x19;
-    let x36 = x34 - x35;
-    let x37 = x35 - x34;
-    let x38 = x2 * x21;
-    let x39 = rr.powi(2i32) * md;
-    let x40 = d2 + l4;
-    let x41 = d3 + l3;
-    let x42 = x4 * x40;
-    let x43 = x5 * x40;
-    let x44 = -d1 - x18;
-    let x45 = d3 * x3 * x7;
-    let x46 = x17 + x5 * x44;
-    let x47 = x4 * x44 - x14;
-    let x48 = l5 * x36;
-    let x49 = x3 * l6 * x22;
-    let x50 = ic31 * x5;
-    let x51 = ic31 * x4;
-    let x52 = ie11 * x9;
-    let x53 = ie31 * x2 * x4;
-    let x54 = x52 + x53;
-    let x55 = ie22 * x12;
-    let x56 = ie31 * x9;
-    let x57 = ie33 * x2 * x4;
-    let x58 = ie11 * x4 * x6;
-    let x59 = ie31 * x5;
-    let x60 = ie31 * x4 * x6;
-    let x61 = if22 * x12;
-    let x62 = x2 * ig11 * x36;
-    let x63 = ig11 * x33;
-    let x64 = ig31 * x33;
-    let x65 = mc + md + me + mf + mg;
-    let x66 = x51 - ic11 * x5;
-    let x67 = x26 - rr - x27;
-    let x68 = x3 * (x42 - rr - x16) - x15 - l3 * x8;
-    let x69 = d1 + x6 * x41;
-    let x70 = x43 + x4 * x69;
-    let x71 = x3 * (x17 - rr - x16) - x15;
-    let x72 = d1 + x18;
-    let x73 = x14 + x4 * x72;
-    let x74 = x3 * (x48 - rr + d4 * x33) - l6 * (-(x2 * x22) - x3 * x21 * x33);
-    let x75 = l5 * x33 + d4 * x37 + l6 * x21 * x37;
-    let x76 = rr + x5 * x69 + x4 * (-d2 - l4);
-    let x77 = x3 * x7 * x41;
-    let x78 = x2 * x76;
-    let x79 = rr - x17 + x5 * x72;
-    let x80 = x2 * x79;
-    let x81 = rr - x48 + d4 * (-x31 - x32) - l6 * x21 * x33;
-    let x82 = x2 * x81;
-    let x83 = mc * x29;
-    let x84 = rr * md;
-    let x85 = x6 * (-d3 - l3) - d1;
-    let x86 = x42 + x5 * x85;
-    let x87 = x4 * x85 - x43;
-    let x88 = d4 + l6 * x21;
-    let x89 = l5 * x20 + x19 * x88;
-    let x90 = x20 * x88 - l5 * x19;
-    let x91 = x4 * x89 + x5 * x90;
-    let x92 = x4 * x90 - x5 * x89;
-    let x93 = x3 * x5 * x7 * x41;
-    let x94 = x2 * x6 * x41;
-    let x95 = x3 * x22 * x33;
-    let x96 = x2 * (ic33 * x4 - x50);
-    let x97 = x2 * x21 * x33 - x3 * x22;
-    let x98 = ig31 * x97;
-    let x99 = x62 + x98;
-    let x100 = x3 * x21 + x2 * x22 * x33;
-    let x101 = x2 * ig31 * x36 + ig33 * x97;
-    let x102 = ie33 + if11;
-    let x103 = ig31 * x21 * x37;
-    let x104 = ig33 * x21 * x37;
-    let x105 = ie22 + if22;
-    let x106 = x2 * (x17 - x16);
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = rr * x2;
+    let x13 = d3 * x8;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = lam_.cos();
+    let x17 = lam_.sin();
+    let x18 = q9.cos();
+    let x19 = q9.sin();
+    let x20 = l1 * x4 + l2 * x5;
+    let x21 = l2 * x4;
+    let x22 = l1 * x5;
+    let x23 = x21 - x22;
+    let x24 = rr - x21 + x22;
+    let x25 = x4 * x16 + x5 * x17;
+    let x26 = x4 * x17 - x5 * x16;
+    let x27 = x20.powi(2i32);
+    let x28 = rr.powi(2i32) * md;
+    let x29 = d2 + l4;
+    let x30 = d3 + l3;
+    let x31 = x4 * x29;
+    let x32 = d1 + d3 * x6;
+    let x33 = x5 * x32;
+    let x34 = x15 - x33;
+    let x35 = d2 * x5 + x4 * x32;
+    let x36 = x35.powi(2i32);
+    let x37 = l5 * x26;
+    let x38 = ic31 * x5;
+    let x39 = ic31 * x4;
+    let x40 = ie11 * x9;
+    let x41 = ie31 * x2 * x4;
+    let x42 = x40 + x41;
+    let x43 = ie31 * x9;
+    let x44 = ie33 * x2 * x4;
+    let x45 = ie11 * x4 * x6;
+    let x46 = ie31 * x5;
+    let x47 = ie31 * x4 * x6;
+    let x48 = x2 * ig11 * x26;
+    let x49 = ig11 * x25;
+    let x50 = ig31 * x25;
+    let x51 = mc + md + me + mf + mg;
+    let x52 = x39 - ic11 * x5;
+    let x53 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
+    let x54 = d1 + x6 * x30;
+    let x55 = x5 * x29 + x4 * x54;
+    let x56 = x13 + x3 * (rr + x14 - x15);
+    let x57 = d4 * x25;
+    let x58 = x3 * (rr - x37 - x57) - l6 * (x2 * x19 + x3 * x18 * x25);
+    let x59 = l5 * x25 - l6 * x18 * x26 - d4 * x26;
+    let x60 = x5 * x54;
+    let x61 = rr - x31 + x60;
+    let x62 = x3 * x7 * x30 - x2 * x61;
+    let x63 = rr - x15 + x33;
+    let x64 = d3 * x3 * x7 - x2 * x63;
+    let x65 = rr - x37 - x57 - l6 * x18 * x25;
+    let x66 = x3 * l6 * x19 + x2 * x65;
+    let x67 = mc * x24 + rr * md;
+    let x68 = x31 - x60;
+    let x69 = d4 + l6 * x18;
+    let x70 = l5 * x17 + x16 * x69;
+    let x71 = l5 * x16 - x17 * x69;
+    let x72 = x4 * x70 - x5 * x71;
+    let x73 = x5 * x70 + x4 * x71;
+    let x74 = x3 * x5 * x7 * x30 - x2 * x6 * x30;
+    let x75 = x2 * x18 - x3 * x19 * x25;
+    let x76 = x55.powi(2i32);
+    let x77 = x2 * (x38 - ic33 * x4);
+    let x78 = x3 * x19 - x2 * x18 * x25;
+    let x79 = ig31 * x78;
+    let x80 = x48 - x79;
+    let x81 = x3 * x18 + x2 * x19 * x25;
+    let x82 = x2 * ig31 * x26 - ig33 * x78;
+    let x83 = ie22 * x11 + if22 * x11;
+    let x84 = ie33 + if11;
+    let x85 = ig31 * x18 * x26;
+    let x86 = ig33 * x18 * x26;
+    let x87 = ie22 + if22;
+    let x88 = x2 * (x14 - x15);
     out[0usize] = 0.5 * (u6.powi(2i32) * id22)
         + 0.5
-            * (u7.powi(2i32) * (ie33 + if11 + me * x41.powi(2i32) + d3.powi(2i32) * mf))
+            * (u7.powi(2i32) * (ie33 + if11 + me * x30.powi(2i32) + d3.powi(2i32) * mf))
         + 0.5 * (u8.powi(2i32) * if22)
         + u3
-            * (u6 * id22 * x3 + u8 * if22 * x12
-                + u1
-                    * (mc * (x0 * x3 * x67 - x1 * x25) - rr * md * x0 * x3
-                        + me * (x0 * x68 - x1 * x70) + mf * (x0 * x71 - x1 * x73)
-                        + mg * (x0 * x74 - x1 * x75))
-                + u2
-                    * (mc * (x0 * x25 + x1 * x3 * x67) - rr * md * x1 * x3
-                        + me * (x1 * x68 + x0 * x70) + mf * (x1 * x71 + x0 * x73)
-                        + mg * (x1 * x74 + x0 * x75))
+            * (u6 * id22 * x3 + u8 * if22 * x11
                 + 0.5
                     * (u3
-                        * (x9 * x54 + ie22 * x12.powi(2i32) + if11 * x9.powi(2i32)
-                            + if22 * x12.powi(2i32)
+                        * (x9 * x42 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+                            + if22 * x11.powi(2i32)
                             + x2
-                                * (x4 * (x56 + x57 + if11 * x2 * x4 + x96) - x2 * x5 * x66
-                                    + id11 * x2 + x36 * x99)
-                            + x3.powi(2i32) * (ic22 + id22 + x39)
-                            + mc * (x25.powi(2i32) + x3.powi(2i32) * x67.powi(2i32))
-                            + me * (x68.powi(2i32) + x70.powi(2i32))
-                            + mf * (x71.powi(2i32) + x73.powi(2i32))
-                            + mg * (x74.powi(2i32) + x75.powi(2i32))
-                            + ig22 * x100.powi(2i32) + x97 * x101))
+                                * (x4 * (x43 + x44 + if11 * x2 * x4 - x77) - x2 * x5 * x52
+                                    + id11 * x2 + x26 * x80)
+                            + x3.powi(2i32) * (ic22 + id22 + x28)
+                            + mc * (x27 + x3.powi(2i32) * x24.powi(2i32))
+                            + me * (x53.powi(2i32) + x76) + mf * (x36 + x56.powi(2i32))
+                            + mg * (x58.powi(2i32) + x59.powi(2i32))
+                            + ig22 * x81.powi(2i32) - x78 * x82))
                 + u4
-                    * (mc * x2 * x25 * x29
+                    * (mc * x2 * x20 * x24
                         + x4
-                            * (x6 * x54 + x2 * x66 + if11 * (x2 * x5 + x6 * x9)
-                                + x7 * (-x55 - x61)) + x5 * (x56 + x57 + x96)
-                        + me * (x2 * x70 * x76 - x3 * x7 * x41 * x70)
-                        + mf * (x2 * x73 * x79 - d3 * x3 * x7 * x73)
-                        + mg * (x2 * x75 * x81 + x3 * l6 * x22 * x75) + x33 * x99
-                        + ig22 * x22 * x37 * x100 + x21 * x37 * x101)
+                            * (x6 * x42 + x2 * x52 + if11 * (x2 * x5 + x6 * x9)
+                                - x7 * x83) + x5 * (x43 + x44 - x77)
+                        + me * (x2 * x55 * x61 - x3 * x7 * x30 * x55)
+                        + mf * (x2 * x35 * x63 - d3 * x3 * x7 * x35)
+                        + mg * (x2 * x59 * x65 + x3 * l6 * x19 * x59) + x25 * x80
+                        - ig22 * x19 * x26 * x81 - x18 * x26 * x82)
                 + u5
-                    * (x3 * (ic22 + id22) + x6 * (x55 + x61)
-                        + x7 * (x52 + x53 + if11 * x9)
-                        + mc * (x3 * x28 * x67 - x3 * x25 * x30)
-                        + me * (x68 * x86 - x3 * x70 * x87)
-                        + mf * (x46 * x71 - x3 * x47 * x73)
-                        + mg * (x74 * x91 - x3 * x75 * x92) + ig22 * x21 * x100
-                        - x22 * x101)
+                    * (x3 * (ic22 + id22) + x6 * x83 + x7 * (x40 + x41 + if11 * x9)
+                        + mc * (x3 * x20.powi(2i32) - x3 * x23 * x24)
+                        + me * (x3 * x55.powi(2i32) - x53 * x68)
+                        + mf * (x3 * x35.powi(2i32) - x34 * x56) + ig22 * x18 * x81
+                        - x19 * x82 - mg * (x58 * x72 - x3 * x59 * x73))
                 + u7
-                    * (x56 + x2 * x4 * x102
+                    * (x43 + x2 * x4 * x84
                         + me
-                            * (x7 * (-(x4 * x41 * x68) - x3 * x5 * x41 * x70)
-                                + x2 * x6 * x41 * x70)
-                        + d3 * mf * (x7 * (-(x4 * x71) - x3 * x5 * x73) + x2 * x6 * x73))
+                            * (x7 * (x4 * x30 * x53 - x3 * x5 * x30 * x55)
+                                + x2 * x6 * x30 * x55)
+                        + d3 * mf * (x7 * (x4 * x56 - x3 * x5 * x35) + x2 * x6 * x35))
                 + u9
-                    * (x62 + x98
+                    * (x48 - x79
                         + l6 * mg
-                            * (x3 * x22 * x33 * x75 - x22 * x37 * x74 - x2 * x21 * x75)))
+                            * (x3 * x19 * x25 * x59 - x2 * x18 * x59 - x19 * x26 * x58))
+                - u1
+                    * (rr * md * x0 * x3 + mc * (x1 * x20 + x0 * x3 * x24)
+                        + me * (x0 * x53 + x1 * x55) + mf * (x1 * x35 + x0 * x56)
+                        + mg * (x0 * x58 + x1 * x59))
+                - u2
+                    * (rr * md * x1 * x3 - mc * (x0 * x20 - x1 * x3 * x24)
+                        - me * (x0 * x55 - x1 * x53) - mf * (x0 * x35 - x1 * x56)
+                        - mg * (x0 * x59 - x1 * x58)))
         + u5
             * (u6 * id22 + u8 * if22 * x6
                 + u1
-                    * (mc * (x0 * x28 + x1 * x3 * x30) + mf * (x0 * x46 + x1 * x3 * x47)
-                        + me * (x0 * x86 + x1 * x3 * x87)
-                        + mg * (x0 * x91 + x1 * x3 * x92))
+                    * (mc * (x0 * x23 - x1 * x3 * x20) + mf * (x0 * x34 - x1 * x3 * x35)
+                        + me * (x0 * x68 - x1 * x3 * x55)
+                        + mg * (x0 * x72 - x1 * x3 * x73))
                 + u2
-                    * (mc * (x1 * x28 - x0 * x3 * x30) + mf * (x1 * x46 - x0 * x3 * x47)
-                        + me * (x1 * x86 - x0 * x3 * x87)
-                        + mg * (x1 * x91 - x0 * x3 * x92))
+                    * (mc * (x1 * x23 + x0 * x3 * x20) + mf * (x1 * x34 + x0 * x3 * x35)
+                        + me * (x1 * x68 + x0 * x3 * x55)
+                        + mg * (x1 * x72 + x0 * x3 * x73))
                 + u4
-                    * (x7 * (x58 + x59 + x4 * x6 * (if11 - ie22 - if22) + d3 * mf * x47)
-                        + x22 * (-x64 - x104 - l6 * mg * x92) + me * x7 * x41 * x87
-                        + ig22 * x21 * x22 * x37)
+                    * (x7 * (x45 + x46 - d3 * mf * x35 - x4 * x6 * (ie22 - if11 + if22))
+                        - me * x7 * x30 * x55 - ig22 * x18 * x19 * x26
+                        - x19 * (x50 - x86 - l6 * mg * x73))
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x28.powi(2i32) + x30.powi(2i32))
-                            + mf * (x46.powi(2i32) + x47.powi(2i32))
-                            + ig22 * x21.powi(2i32) + ig33 * x22.powi(2i32)
-                            + x6.powi(2i32) * x105 + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x86.powi(2i32) + x87.powi(2i32))
-                            + mg * (x91.powi(2i32) + x92.powi(2i32))))
+                        * (ic22 + id22 + mc * (x27 + x23.powi(2i32))
+                            + mf * (x34.powi(2i32) + x36) + ig22 * x18.powi(2i32)
+                            + ig33 * x19.powi(2i32) + x6.powi(2i32) * x87
+                            + x7.powi(2i32) * (ie11 + if11) + me * (x76 + x68.powi(2i32))
+                            + mg * (x72.powi(2i32) + x73.powi(2i32))))
                 + u7
-                    * (ie31 * x7 + me * x7 * (x5 * x41 * x87 - x4 * x41 * x86)
-                        + d3 * mf * x7 * (x5 * x47 - x4 * x46))
-                + u9 * (l6 * mg * (-(x22 * x37 * x91) - x22 * x33 * x92) - ig31 * x22))
+                    * (ie31 * x7 - me * x7 * (x4 * x30 * x68 + x5 * x30 * x55)
+                        - d3 * mf * x7 * (x4 * x34 + x5 * x35))
+                - u9 * (ig31 * x19 - l6 * mg * (x19 * x26 * x72 + x19 * x25 * x73)))
         + u4
-            * (u1
-                * (x1 * x2 * (-x83 - x84) + me * x1 * (x77 - x78) + mf * x1 * (x45 - x80)
-                    + x1 * mg * (-x49 - x82))
-                + u2
-                    * (x0 * x2 * (x83 + x84) + me * x0 * (x78 - x77)
-                        + mf * x0 * (x80 - x45) + x0 * mg * (x49 + x82))
+            * (u1 * (me * x1 * x62 + mf * x1 * x64 - x1 * mg * x66 - x1 * x2 * x67)
+                + u2 * (x0 * x2 * x67 + x0 * mg * x66 - me * x0 * x62 - mf * x0 * x64)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x29.powi(2i32) + x39
+                        * (id11 + mc * x24.powi(2i32) + x28
                             + x4
-                                * (ic11 * x4 + x50 + x6 * (x58 + x59)
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x105))
-                            + x5 * (x51 + ic33 * x5 + x60 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x41.powi(2i32) + x76.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x79.powi(2i32))
-                            + mg * (l6.powi(2i32) * x22.powi(2i32) + x81.powi(2i32))
-                            + x33 * (x63 + x103) + ig22 * x22.powi(2i32) * x37.powi(2i32)
-                            + x21 * x37 * (x64 + x104)))
+                                * (ic11 * x4 + x38 + x6 * (x45 + x46)
+                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x87))
+                            + x5 * (x39 + ic33 * x5 + x47 + ie33 * x5 + if11 * x5)
+                            + me * (x7.powi(2i32) * x30.powi(2i32) + x61.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x63.powi(2i32))
+                            + mg * (l6.powi(2i32) * x19.powi(2i32) + x65.powi(2i32))
+                            + x25 * (x49 - x85) + ig22 * x19.powi(2i32) * x26.powi(2i32)
+                            - x18 * x26 * (x50 - x86)))
                 + u7
-                    * (x60 + x5 * x102
-                        + me * (x6 * x41 * x76 + x5 * x7.powi(2i32) * x41.powi(2i32))
-                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x79))
-                + u9 * (x63 + x103 + l6 * mg * (l6 * x22.powi(2i32) * x33 - x21 * x81))
+                    * (x47 + x5 * x84
+                        + me * (x6 * x30 * x61 + x5 * x7.powi(2i32) * x30.powi(2i32))
+                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x63))
+                + u9 * (x49 - x85 + l6 * mg * (l6 * x19.powi(2i32) * x25 - x18 * x65))
                 - u8 * if22 * x4 * x7)
         + u1
-            * (0.5 * (u1 * x65)
-                + u7
-                    * (me * (x1 * (x93 - x94) - x0 * x4 * x7 * x41)
-                        + d3 * mf * (x1 * (x11 - x10) - x0 * x4 * x7))
-                + u9 * l6 * mg * (x1 * (x38 - x95) - x0 * x22 * x37))
+            * (0.5 * (u1 * x51) + u9 * l6 * mg * (x1 * x75 + x0 * x19 * x26)
+                - u7
+                    * (me * (x0 * x4 * x7 * x30 - x1 * x74)
+                        + d3 * mf * (x0 * x4 * x7 + x1 * x10)))
         + u2
-            * (0.5 * (u2 * x65)
+            * (0.5 * (u2 * x51)
                 + u7
-                    * (me * (x0 * (x94 - x93) - x1 * x4 * x7 * x41)
-                        + d3 * mf * (x0 * (x10 - x11) - x1 * x4 * x7))
-                + u9 * l6 * mg * (x0 * (x95 - x38) - x1 * x22 * x37))
+                    * (d3 * mf * (x0 * x10 - x1 * x4 * x7)
+                        - me * (x1 * x4 * x7 * x30 + x0 * x74))
+                + u9 * l6 * mg * (x1 * x19 * x26 - x0 * x75))
         + 0.5
             * (u9.powi(2i32)
                 * (ig11
                     + l6.powi(2i32) * mg
-                        * (x21.powi(2i32) + x22.powi(2i32) * x37.powi(2i32)
-                            + x22.powi(2i32) * x33.powi(2i32))));
+                        * (x18.powi(2i32) + x19.powi(2i32) * x26.powi(2i32)
+                            + x19.powi(2i32) * x25.powi(2i32))));
     out[1usize] = rr * md * g * x2 + 0.5 * (q9.powi(2i32) * k9)
-        - mc * g * (x2 * x28 - x13) - me * g * (l4 * x2 * x4 - x13 + x9 * x41 + x106)
-        - mf * g * (d3 * x9 - x13 + x106)
-        - g * mg * (x2 * l5 * x36 - x13 + x2 * d4 * x33 + l6 * x97);
+        + mc * g * (x12 - x2 * x23) + me * g * (x12 - l4 * x2 * x4 - x9 * x30 + x88)
+        + mf * g * (x12 - d3 * x9 + x88)
+        + g * mg * (x12 - x2 * l5 * x26 - x2 * d4 * x25 + l6 * x78);
 }
-/// Holonomic constraint residuals `f_h(q)`. 32 operations.
+/// Holonomic constraint residuals `f_h(q)`. 31 operations.
 #[inline(never)]
 pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let q4 = q[3usize];
@@ -2991,16 +2791,14 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x2 = q5.sin();
     let x3 = q7.cos();
     let x4 = q7.sin();
-    let x5 = x1 * x3;
-    let x6 = x0 * x2 * x4;
-    let x7 = x5 + x6;
-    let x8 = 1.0 - x7.powi(2i32);
-    let r0 = x8.sqrt();
+    let x5 = x1 * x3 + x0 * x2 * x4;
+    let x6 = -(x5.powi(2i32) - 1.0);
+    let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) + x0 * (d2 * q5.cos() - rr - d1 * x2)
-        + rf * (ir0 + x7 * (-x5 - x6) * ir0);
+    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+        + rf * (ir0 - x5.powi(2i32) * ir0);
 }
-/// `df_h/dq`, row-major. 92 operations.
+/// `df_h/dq`, row-major. 82 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize]) {
     let q4 = q[3usize];
@@ -3017,41 +2815,35 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize])
     let x3 = q5.sin();
     let x4 = q7.cos();
     let x5 = q7.sin();
-    let x6 = x1 * x5;
-    let x7 = x0 * x3 * x4;
-    let x8 = x0 * x4;
-    let x9 = x1 * x3 * x5;
-    let x10 = x8 - x9;
-    let x11 = x1 * x4;
-    let x12 = x0 * x3 * x5;
-    let x13 = x11 + x12;
-    let x14 = -x11 - x12;
-    let x15 = 1.0 - x13.powi(2i32);
-    let r0 = x15.sqrt();
+    let x6 = x1 * x5 - x0 * x3 * x4;
+    let x7 = x0 * x4 - x1 * x3 * x5;
+    let x8 = x1 * x4 + x0 * x3 * x5;
+    let x9 = -(x8.powi(2i32) - 1.0);
+    let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
-    let x16 = x7 - x6;
     jac[0usize] = 0.0;
     jac[1usize] = 0.0;
     jac[2usize] = 0.0;
-    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4)
-        + rf
-            * (x10 * x14 * ir0 + x10 * x13 * ir0.powi(3i32) + x13 * (x9 - x8) * ir0
-                + x10 * x13.powi(2i32) * x14 * ir0.powi(3i32))
-        + x1 * (rr + d1 * x3 - d2 * x2);
-    jac[4usize] = x0
-        * (x2
-            * (rf * x5
-                * (x14 * ir0 + x13 * ir0.powi(3i32) - x13 * ir0
-                    + x13.powi(2i32) * x14 * ir0.powi(3i32)) - d1 - d3 * x4) - d2 * x3);
+    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4) + x1 * (rr + d1 * x3 - d2 * x2)
+        - rf
+            * (2.0 * (x7 * x8 * ir0) - x7 * x8 * ir0.powi(3i32)
+                + x7 * x8.powi(3i32) * ir0.powi(3i32));
+    jac[4usize] = -(x0
+        * (d2 * x3
+            + x2
+                * (d1 + d3 * x4
+                    - rf * x5
+                        * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x8 * ir0)))));
     jac[5usize] = 0.0;
-    jac[6usize] = d3 * x13
-        + rf
-            * (x13 * x16 * ir0.powi(3i32) + x14 * x16 * ir0 + (x6 - x7) * x13 * ir0
-                + x13.powi(2i32) * x14 * x16 * ir0.powi(3i32));
+    jac[6usize] = d3 * x8
+        - rf
+            * (x6 * x8 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x6 * x8 * ir0));
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 9694 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 8447 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -3138,2116 +2930,1820 @@ pub fn dynamics_jacobian(
     let x8 = x2 * x7;
     let x9 = x3 * x5 * x6;
     let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x11 = x3 * x7 - x2 * x5 * x6;
+    let x12 = x2 * x6;
+    let x13 = x3 * x5 * x7;
+    let x14 = x12 - x13;
+    let x15 = x3 * x6 + x2 * x5 * x7;
+    let x16 = -(x15.powi(2i32) - 1.0);
+    let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = rr * x3;
-    let x25 = rr * x2;
-    let x26 = x3 * x5;
-    let x27 = x2 * x5;
-    let x28 = d1 * x4;
-    let x29 = d2 * x5;
-    let x30 = d3 * x10;
-    let x31 = d1 * x5;
-    let x32 = d2 * x4;
-    let x33 = d3 * x7;
-    let x34 = d3 * x6;
-    let x35 = rf * x7 * x20 * ir0;
-    let x36 = lam_.cos();
-    let x37 = lam_.sin();
-    let x38 = q9.cos();
-    let x39 = q9.sin();
-    let x40 = d4 * x37;
-    let x41 = d4 * x36;
-    let x42 = q9 * k9;
-    let x43 = u5 * d2 * x4;
-    let x44 = u7 * d3 * x4 * x7;
-    let x45 = u4 * rr;
-    let x46 = x15 - x14;
-    let x47 = x12 - x11;
-    let x48 = x35 - d1 - x34;
-    let x49 = d2 * x3 * x5;
-    let x50 = d3 * x16;
-    let x51 = l1 * x4;
-    let x52 = l2 * x5;
-    let x53 = x51 + x52;
-    let x54 = l2 * x4;
-    let x55 = l1 * x5;
-    let x56 = x54 - x55;
-    let x57 = u3 * x53;
-    let x58 = rr - x54 + x55;
-    let x59 = x0 * x5 + x1 * x3 * x4;
-    let x60 = x1 * x5 - x0 * x3 * x4;
-    let x61 = -x51 - x52;
-    let x62 = x0 * x4 * x7;
-    let x63 = x1 * x4 * x7;
-    let x64 = x4 * x36;
-    let x65 = x5 * x37;
-    let x66 = x64 + x65;
-    let x67 = x4 * x37;
-    let x68 = x5 * x36;
-    let x69 = x67 - x68;
-    let x70 = x68 - x67;
-    let x71 = x2 * x38;
-    let x72 = x3 * x38;
-    let x73 = x2 * x39;
-    let x74 = x3 * x39;
-    let x75 = mc * (x0 * x56 + x1 * x3 * x61);
-    let x76 = l3 * x4 * x6;
-    let x77 = l4 * x5;
-    let x78 = l3 * x10;
-    let x79 = l4 * x3 * x4;
-    let x80 = l4 * x2 * x4;
-    let x81 = l4 * x4;
-    let x82 = l3 * x5 * x6;
-    let x83 = u5 * d2;
-    let x84 = u7 * d3;
-    let x85 = u7 * l3 * x4 * x7;
-    let x86 = u7 * l3 * x5 * x7;
-    let x87 = d2 + l4;
-    let x88 = d3 + l3;
-    let x89 = x4 * x87;
-    let x90 = x5 * x87;
-    let x91 = u5 * d2 * x5;
-    let x92 = u7 * d3 * x6;
-    let x93 = u7 * d3 * x7;
-    let x94 = -d1 - x34;
-    let x95 = d3 * x2 * x7;
-    let x96 = d3 * x3 * x7;
-    let x97 = x5 * x94;
-    let x98 = x32 + x97;
-    let x99 = u7.powi(2i32) * d3 * x7;
-    let x100 = x4 * x94;
-    let x101 = x100 - x29;
-    let x102 = u7.powi(2i32) * d3 * x6;
-    let x103 = mf * (x0 * x98 + x1 * x3 * x101);
-    let x104 = l5 * x66;
-    let x105 = x3 * l5 * x69;
-    let x106 = x2 * l5 * x69;
-    let x107 = l5 * x69;
-    let x108 = l5 * x36;
-    let x109 = l6 * x37 * x38;
-    let x110 = l5 * x37;
-    let x111 = l6 * x36 * x38;
-    let x112 = u9 * l6 * x38;
-    let x113 = u9 * l6 * x37 * x39;
-    let x114 = u9 * l6 * x36 * x39;
-    let x115 = x2 * u9 * x38;
-    let x116 = x41 + x110 + x111;
-    let x117 = x40 - x108 + x109;
-    let x118 = x2 * l6 * x39;
-    let x119 = x3 * l6 * x39;
-    let x120 = u9.powi(2i32) * l6 * x39;
-    let x121 = u3 * x2 * x5;
-    let x122 = u3 * x3;
-    let x123 = u3 * x2 * x4;
-    let x124 = u4 * x4;
-    let x125 = u4 * x5;
-    let x126 = x124 - x121;
-    let x127 = x123 + x125;
-    let x128 = u5 + x122;
-    let x129 = x4 * x126;
-    let x130 = x5 * x127;
-    let x131 = x129 + x130;
-    let x132 = x2 * x128;
-    let x133 = x4 * x127;
-    let x134 = x5 * x126;
-    let x135 = u5 * x127;
-    let x136 = u5 * x126;
-    let x137 = ic11 * x126;
-    let x138 = x137 + ic31 * x127;
-    let x139 = ic31 * x126;
-    let x140 = ic33 * x127;
-    let x141 = x139 + x140;
-    let x142 = u4 * (x133 - x134);
-    let x143 = x128 * x141;
-    let x144 = ic22 * x127 * x128;
-    let x145 = x128 * x138;
-    let x146 = ic11 * x4;
-    let x147 = ic31 * x5;
-    let x148 = x146 + x147;
-    let x149 = ic31 * x4;
-    let x150 = ic33 * x5;
-    let x151 = x149 + x150;
-    let x152 = u5 + u6 + x122;
-    let x153 = x2 * x152;
-    let x154 = id22 * x127 * x152;
-    let x155 = u3 * x13;
-    let x156 = u3 * x19;
-    let x157 = u4 * x4 * x6;
-    let x158 = u4 * x4 * x7;
-    let x159 = u5 * x7;
-    let x160 = u5 * x6;
-    let x161 = x155 + x157 + x159;
-    let x162 = x156 - x158 + x160;
-    let x163 = u7 + x123 + x125;
-    let x164 = x5 * x163;
-    let x165 = x10 * x161;
-    let x166 = x16 * x162;
-    let x167 = x3 * x4 * x163;
-    let x168 = x165 + x166 - x167;
-    let x169 = x2 * x4 * x163;
-    let x170 = x7 * x161;
-    let x171 = x6 * x162;
-    let x172 = x170 + x171;
-    let x173 = x4 * x163;
-    let x174 = x6 * x161;
-    let x175 = x7 * x162;
-    let x176 = x174 - x175;
-    let x177 = u7 * x162;
-    let x178 = u7 * x161;
-    let x179 = ie11 * x161;
-    let x180 = ie31 * x163;
-    let x181 = x179 + x180;
-    let x182 = ie22 * x162;
-    let x183 = ie31 * x161;
-    let x184 = ie33 * x163;
-    let x185 = x183 + x184;
-    let x186 = x162 * x185;
-    let x187 = ie22 * x162 * x163;
-    let x188 = x163 * x181;
-    let x189 = x161 * x185;
-    let x190 = ie22 * x161 * x162;
-    let x191 = x162 * x181;
-    let x192 = ie11 * x13;
-    let x193 = ie31 * x2 * x4;
+    let x17 = ir0;
+    let x18 = rr * x3;
+    let x19 = rr * x2;
+    let x20 = x3 * x5;
+    let x21 = x2 * x5;
+    let x22 = d1 * x4;
+    let x23 = d2 * x5;
+    let x24 = x22 + x23;
+    let x25 = d3 * x10;
+    let x26 = d3 * x11;
+    let x27 = d1 * x5;
+    let x28 = d2 * x4;
+    let x29 = d3 * x7;
+    let x30 = d3 * x6;
+    let x31 = rf * x7 * x15 * ir0;
+    let x32 = lam_.cos();
+    let x33 = lam_.sin();
+    let x34 = q9.cos();
+    let x35 = q9.sin();
+    let x36 = d4 * x33;
+    let x37 = d4 * x32;
+    let x38 = u5 * d2 * x4;
+    let x39 = u7 * d3 * x4 * x7;
+    let x40 = d1 + x30 + x31;
+    let x41 = x5 * x40;
+    let x42 = d2 * x3 * x5;
+    let x43 = d3 * x14;
+    let x44 = l1 * x4;
+    let x45 = l2 * x5;
+    let x46 = x44 + x45;
+    let x47 = l2 * x4;
+    let x48 = l1 * x5;
+    let x49 = x47 - x48;
+    let x50 = u3 * x46;
+    let x51 = rr - x47 + x48;
+    let x52 = x0 * x5 + x1 * x3 * x4;
+    let x53 = x1 * x5 - x0 * x3 * x4;
+    let x54 = x1 * x46;
+    let x55 = x0 * x46;
+    let x56 = x4 * x32;
+    let x57 = x5 * x33;
+    let x58 = x56 + x57;
+    let x59 = x4 * x33;
+    let x60 = x5 * x32;
+    let x61 = x59 - x60;
+    let x62 = x2 * x34;
+    let x63 = x2 * x35;
+    let x64 = mc * (x0 * x49 - x1 * x3 * x46);
+    let x65 = mc * (x1 * x49 + x0 * x3 * x46);
+    let x66 = l3 * x4 * x6;
+    let x67 = l4 * x5;
+    let x68 = x66 + x67;
+    let x69 = l3 * x10;
+    let x70 = l4 * x3 * x4;
+    let x71 = l3 * x11;
+    let x72 = l4 * x2 * x4;
+    let x73 = l4 * x4;
+    let x74 = l3 * x5 * x6;
+    let x75 = u5 * d2;
+    let x76 = u7 * l3 * x4 * x7;
+    let x77 = u7 * l3 * x5 * x7;
+    let x78 = d2 + l4;
+    let x79 = d3 + l3;
+    let x80 = x4 * x78;
+    let x81 = x5 * x78;
+    let x82 = x0 * x4 * x7 * x79;
+    let x83 = x1 * x4 * x7 * x79;
+    let x84 = u5 * d2 * x5;
+    let x85 = u7 * d3 * x6;
+    let x86 = u7 * d3 * x7;
+    let x87 = d1 + x30;
+    let x88 = d3 * x3 * x7;
+    let x89 = x5 * x87;
+    let x90 = x28 - x89;
+    let x91 = u7.powi(2i32) * d3 * x7;
+    let x92 = x4 * x87;
+    let x93 = x23 + x92;
+    let x94 = mf * (x0 * x90 - x1 * x3 * x93);
+    let x95 = mf * (x1 * x90 + x0 * x3 * x93);
+    let x96 = l5 * x58;
+    let x97 = x3 * l5 * x61;
+    let x98 = x2 * l5 * x61;
+    let x99 = l5 * x61;
+    let x100 = l5 * x32;
+    let x101 = l6 * x33 * x34;
+    let x102 = l5 * x33;
+    let x103 = l6 * x32 * x34;
+    let x104 = u9 * l6 * x34;
+    let x105 = u9 * l6 * x33 * x35;
+    let x106 = u9 * l6 * x32 * x35;
+    let x107 = x2 * u9 * x34;
+    let x108 = x37 + x102 + x103;
+    let x109 = x36 - x100 + x101;
+    let x110 = x3 * l6 * x35;
+    let x111 = u9.powi(2i32) * l6 * x35;
+    let x112 = u3 * x2 * x5;
+    let x113 = u3 * x3;
+    let x114 = u3 * x2 * x4;
+    let x115 = u4 * x4;
+    let x116 = u4 * x5;
+    let x117 = x112 - x115;
+    let x118 = x114 + x116;
+    let x119 = u5 + x113;
+    let x120 = x5 * x118;
+    let x121 = x4 * x117;
+    let x122 = x120 - x121;
+    let x123 = x2 * x119;
+    let x124 = x5 * x117;
+    let x125 = x4 * x118;
+    let x126 = x124 + x125;
+    let x127 = u5 * x118;
+    let x128 = u5 * x117;
+    let x129 = ic31 * x118;
+    let x130 = ic11 * x117;
+    let x131 = x129 - x130;
+    let x132 = ic33 * x118;
+    let x133 = ic31 * x117;
+    let x134 = x132 - x133;
+    let x135 = u4 * x126;
+    let x136 = x119 * x134;
+    let x137 = x119 * x131;
+    let x138 = ic11 * x4;
+    let x139 = ic31 * x5;
+    let x140 = x138 + x139;
+    let x141 = ic31 * x4;
+    let x142 = ic33 * x5;
+    let x143 = x141 + x142;
+    let x144 = u5 + u6 + x113;
+    let x145 = x2 * x144;
+    let x146 = u3 * x11;
+    let x147 = u3 * x15;
+    let x148 = u4 * x4 * x6;
+    let x149 = u4 * x4 * x7;
+    let x150 = u5 * x7;
+    let x151 = u5 * x6;
+    let x152 = x146 + x148 + x150;
+    let x153 = x147 - x149 + x151;
+    let x154 = u7 + x114 + x116;
+    let x155 = x5 * x154;
+    let x156 = x10 * x152;
+    let x157 = x14 * x153;
+    let x158 = x3 * x4 * x154;
+    let x159 = x156 + x157 - x158;
+    let x160 = x11 * x152;
+    let x161 = x15 * x153;
+    let x162 = x2 * x4 * x154;
+    let x163 = x7 * x152;
+    let x164 = x6 * x153;
+    let x165 = x163 + x164;
+    let x166 = x4 * x154;
+    let x167 = x6 * x152;
+    let x168 = x7 * x153;
+    let x169 = x167 - x168;
+    let x170 = u7 * x153;
+    let x171 = u7 * x152;
+    let x172 = ie11 * x152;
+    let x173 = ie31 * x154;
+    let x174 = x172 + x173;
+    let x175 = ie22 * x153;
+    let x176 = ie31 * x152;
+    let x177 = ie33 * x154;
+    let x178 = x176 + x177;
+    let x179 = x153 * x178;
+    let x180 = ie22 * x153 * x154;
+    let x181 = x154 * x174;
+    let x182 = x152 * x178;
+    let x183 = ie22 * x152 * x153;
+    let x184 = x153 * x174;
+    let x185 = ie11 * x11;
+    let x186 = ie31 * x2 * x4;
+    let x187 = x185 + x186;
+    let x188 = ie22 * x15;
+    let x189 = ie31 * x11;
+    let x190 = ie33 * x2 * x4;
+    let x191 = x189 + x190;
+    let x192 = ie11 * x4 * x6;
+    let x193 = ie31 * x5;
     let x194 = x192 + x193;
-    let x195 = ie22 * x19;
-    let x196 = ie31 * x13;
-    let x197 = ie33 * x2 * x4;
-    let x198 = x196 + x197;
-    let x199 = ie11 * x4 * x6;
-    let x200 = ie31 * x5;
-    let x201 = x199 + x200;
-    let x202 = ie31 * x4 * x6;
-    let x203 = ie33 * x5;
-    let x204 = x202 + x203;
-    let x205 = u8 + x156 - x158 + x160;
-    let x206 = x16 * x205;
-    let x207 = x165 - x167 + x206;
-    let x208 = x6 * x205;
-    let x209 = x170 + x208;
-    let x210 = x7 * x205;
-    let x211 = x174 - x210;
-    let x212 = if11 * x161;
-    let x213 = if22 * x205;
-    let x214 = if22 * x163 * x205;
-    let x215 = if22 * x161 * x205;
-    let x216 = if11 * x13;
-    let x217 = if22 * x19;
-    let x218 = u5 * x38;
-    let x219 = u5 * x39;
-    let x220 = u9 + u3 * x2 * x69 + u4 * x66;
-    let x221 = x69 * x220;
-    let x222 = x3 * u9 * x39;
-    let x223 = x3 * u9 * x38;
-    let x224 = ig11 * x220;
-    let x225 = ig31 * x220;
-    let x226 = ig31 * x66;
-    let x227 = u9 * c9;
-    let x228 = -x42 - x227;
-    let x229 = x69 * x228;
-    let x230 = x42 + x227;
-    let x231 = x69 * x230;
-    let x232 = mc * (x0 * x3 * x61 - x1 * x56);
-    let x233 = mf * (x0 * x3 * x101 - x1 * x98);
-    let x234 = l3 * x47;
-    let x235 = d3 * x47;
-    let x236 = -x64 - x65;
-    let x237 = l5 * x236;
-    let x238 = x55 - x54;
-    let x239 = -x32 - x97;
-    let x240 = -x8 - x9;
-    let x241 = l3 * x16;
-    let x242 = -x50 - x241;
-    let x243 = x2 * u9 * x39;
-    let x244 = u3 * x16;
-    let x245 = x47 * x161;
-    let x246 = x20 * x162;
-    let x247 = x20 * x205;
-    let x248 = ie11 * x10;
-    let x249 = ie31 * x3 * x4;
-    let x250 = x248 - x249;
-    let x251 = ie31 * x10;
-    let x252 = ie33 * x3 * x4;
-    let x253 = x251 - x252;
-    let x254 = x3 * ig11 * x69;
-    let x255 = -x123 - x125;
-    let x256 = x126 * x138;
-    let x257 = ic11 * x255;
-    let x258 = x139 + x257;
-    let x259 = x127 * x258;
-    let x260 = x141 * x255;
-    let x261 = ic33 * x126;
-    let x262 = ic31 * x255 + x261;
-    let x263 = x126 * x262;
-    let x264 = u5 * x255;
-    let x265 = x128 * x262;
-    let x266 = u4 * x3 * x4 * x6;
-    let x267 = u3 * x4 * x168;
-    let x268 = u4 * x5 * x172;
-    let x269 = u4 * x3 * x4 * x7;
-    let x270 = x126 * x181;
-    let x271 = u3 * x4 * x207;
-    let x272 = u4 * x5 * x209;
-    let x273 = u4 * x69;
-    let x274 = u3 * x2 * x236 + x273;
-    let x275 = x220 * x236;
-    let x276 = x69 * x274;
-    let x277 = u3 * x47;
-    let x278 = x277 - x157 - x159;
-    let x279 = u7 * x278;
-    let x280 = x16 * x161;
-    let x281 = x10 * x162;
-    let x282 = x16 * x278;
-    let x283 = x280 + x281 + x162 * x240 + x282;
-    let x284 = x185 * x278;
-    let x285 = ie22 * x163 * x278;
-    let x286 = ie11 * x162 * x163;
-    let x287 = ie31 * x161 * x162;
-    let x288 = x181 * x278;
-    let x289 = ie11 * x162.powi(2i32);
-    let x290 = x280 + x281 + x282 + x205 * x240;
-    let x291 = if22 * x163 * x278;
-    let x292 = ic11 * x5;
-    let x293 = x149 - x292;
-    let x294 = ic33 * x4;
-    let x295 = x294 - x147;
-    let x296 = ie11 * x5 * x6;
-    let x297 = ie31 * x4;
-    let x298 = ie31 * x5 * x6;
-    let x299 = ig11 * x69;
-    let x300 = ig31 * x69;
-    let x301 = x56 * x61;
-    let x302 = x98 * x101;
-    let x303 = u4 * x58;
-    let x304 = 2.0 * (u3 * x2 * x56) - 2.0 * (u4 * x61);
-    let x305 = u5 * x87;
-    let x306 = u5 * x4 * x94;
-    let x307 = 2.0 * x93 - 2.0 * x83;
-    let x308 = u5 * x5 * x94;
-    let x309 = u7 * x4 * x6 * x88;
-    let x310 = u7 * x7 * x88;
-    let x311 = x3 * x5 * x131;
-    let x312 = x3 * x4 * x131;
-    let x313 = x3 * x141;
-    let x314 = u7 * x19;
-    let x315 = x7 * x13;
-    let x316 = x6 * x19;
-    let x317 = x6 * x13;
-    let x318 = x7 * x19;
-    let x319 = u5 * (x317 - x318);
-    let x320 = x19 * x185;
-    let x321 = x162 * x198;
-    let x322 = u7 * x13;
-    let x323 = x2 * x4 * x181;
-    let x324 = x163 * x194;
-    let x325 = x13 * x185;
-    let x326 = x161 * x198;
-    let x327 = x19 * x181;
-    let x328 = x162 * x194;
-    let x329 = x2 * x69.powi(2i32);
-    let x330 = x134 - x133 + 2.0 * (u3 * x2);
-    let x331 = ic22 * x330;
-    let x332 = x5 * x138;
-    let x333 = x127 * x148;
-    let x334 = x4 * x141;
-    let x335 = x126 * x151;
-    let x336 = x128 * x151;
-    let x337 = ic22 * x5 * x128;
-    let x338 = id22 * x5 * x152;
-    let x339 = u5 * x5 * x6;
-    let x340 = u7 * x4 * x7;
-    let x341 = x162 * x204;
-    let x342 = x4 * x7 * x185;
-    let x343 = u7 * x4 * x6;
-    let x344 = u5 * x5 * x7;
-    let x345 = x5 * x181;
-    let x346 = x163 * x201;
-    let x347 = x4 * x6 * x185;
-    let x348 = x161 * x204;
-    let x349 = x162 * x201;
-    let x350 = x37 * x66;
-    let x351 = ic22 * x127;
-    let x352 = id22 * x127;
-    let x353 = x7 * x10;
-    let x354 = x6 * x16;
-    let x355 = x353 + x354;
-    let x356 = x6.powi(2i32);
-    let x357 = if22 * x6 * x163;
-    let x358 = u9 * x39;
-    let x359 = ie33 * x162;
-    let x360 = ie33 * x161;
-    let x361 = if11 * x205;
-    let x362 = if22 * x161;
-    let x363 = u4 * x39 * x69;
-    let x364 = id22 * x330;
-    let x365 = x54 - rr - x55;
-    let x366 = -rr - x31;
-    let x367 = x89 - rr - x31;
-    let x368 = x3 * x367;
-    let x369 = x368 - x30 - x78;
-    let x370 = d1 + x6 * x88;
-    let x371 = x4 * x370;
-    let x372 = x90 + x371;
-    let x373 = x32 - rr - x31;
-    let x374 = x3 * x373;
-    let x375 = x374 - x30;
-    let x376 = d1 + x34;
-    let x377 = x4 * x376;
-    let x378 = x29 + x377;
-    let x379 = x3 * x38 * x66;
-    let x380 = -x73 - x379;
-    let x381 = d4 * x66;
-    let x382 = x107 - rr + x381;
-    let x383 = x3 * x382;
-    let x384 = l6 * x380;
-    let x385 = x383 - x384;
-    let x386 = d4 * x70;
-    let x387 = l6 * x38 * x70;
-    let x388 = x104 + x386 + x387;
-    let x389 = mc * (x0 * x3 * x365 - x1 * x53) - rr * md * x0 * x3
-        + me * (x0 * x369 - x1 * x372) + mf * (x0 * x375 - x1 * x378)
-        + mg * (x0 * x385 - x1 * x388);
-    let x390 = x5 * x370;
-    let x391 = -d2 - l4;
-    let x392 = x4 * x391;
-    let x393 = rr + x390 + x392;
-    let x394 = x3 * x7 * x88;
-    let x395 = x2 * x393;
-    let x396 = x394 - x395;
-    let x397 = x5 * x376;
-    let x398 = rr - x32 + x397;
-    let x399 = x2 * x398;
-    let x400 = x96 - x399;
-    let x401 = d4 * x236;
-    let x402 = l6 * x38 * x66;
-    let x403 = rr - x107 + x401 - x402;
-    let x404 = x2 * x403;
-    let x405 = -x119 - x404;
-    let x406 = mc * x58;
-    let x407 = rr * md;
-    let x408 = -x406 - x407;
-    let x409 = x1 * x2 * x408 + me * x1 * x396 + mf * x1 * x400 + x1 * mg * x405;
-    let x410 = -d3 - l3;
-    let x411 = x6 * x410 - d1;
-    let x412 = x5 * x411;
-    let x413 = x89 + x412;
-    let x414 = x4 * x411;
-    let x415 = x414 - x90;
-    let x416 = x0 * x413;
-    let x417 = d4 + l6 * x38;
-    let x418 = x36 * x417;
-    let x419 = x110 + x418;
-    let x420 = x37 * x417;
-    let x421 = x420 - x108;
-    let x422 = x4 * x419;
-    let x423 = x5 * x421;
-    let x424 = x422 + x423;
-    let x425 = x4 * x421;
-    let x426 = x5 * x419;
-    let x427 = x425 - x426;
-    let x428 = x75 + x103 + me * (x416 + x1 * x3 * x415)
-        + mg * (x0 * x424 + x1 * x3 * x427);
-    let x429 = x2 * x6 * x88;
-    let x430 = x3 * x5 * x7 * x88 - x429;
-    let x431 = me * (x1 * x430 - x0 * x4 * x7 * x88) + d3 * mf * (x1 * x46 - x62);
-    let x432 = x39 * x70;
-    let x433 = x39 * x66;
-    let x434 = x3 * x39 * x66;
-    let x435 = x71 - x434;
-    let x436 = x1 * x435 - x0 * x39 * x70;
-    let x437 = x1 * x413;
-    let x438 = x2 * x295;
-    let x439 = x2 * x293;
-    let x440 = x2 * x38 * x66;
-    let x441 = x440 - x74;
-    let x442 = x2 * ig11 * x69 + ig31 * x441;
-    let x443 = x2 * x39 * x66;
-    let x444 = x72 + x443;
-    let x445 = x2 * ig31 * x69 + ig33 * x441;
-    let x446 = x69 * x442;
-    let x447 = ig11 * x66 + ig31 * x38 * x70;
-    let x448 = ig33 * x38 * x70;
-    let x449 = x226 + x448;
-    let x450 = x2 * x238;
-    let x451 = u3 * (x2 * (-x45 - x303) - x57 - u4 * x2 * x238 - 2.0 * (u5 * x3 * x53))
-        + u5.powi(2i32) * x61;
-    let x452 = x3 * x238;
-    let x453 = 2.0 * (u5 * x56) + u3 * (-x24 - x452);
-    let x454 = u5.powi(2i32) * x238;
-    let x455 = u4.powi(2i32) * x58;
-    let x456 = u3 * x3 * x453;
-    let x457 = x454 + x455 - x456;
-    let x458 = u4 * u5 * x61;
-    let x459 = u3 * x2 * x453;
-    let x460 = x459 - 2.0 * x458;
-    let x461 = x3 * x457 - x2 * x460;
-    let x462 = u4.powi(2i32);
-    let x463 = -u3.powi(2i32) - x462;
-    let x464 = u7 * x5;
-    let x465 = -u4 - x464;
-    let x466 = u5 * x4 * x6;
-    let x467 = x7 * x465 + x466;
-    let x468 = x3 * x467;
-    let x469 = u7 + x125;
-    let x470 = x2 * x6 * x469;
-    let x471 = x468 + x470;
-    let x472 = l3 * x471;
-    let x473 = x29 + x76 + x77 + x377;
-    let x474 = rr - x32 - x81 + x82 + x397;
-    let x475 = u4 * x474;
-    let x476 = u4 * x7 * x88;
-    let x477 = u5 * x5 * x87;
-    let x478 = u5 * x4 * x411;
-    let x479 = x477 - x478;
-    let x480 = u7 * x88;
-    let x481 = 2.0 * x310 - x305;
-    let x482 = x2 * x373;
-    let x483 = u4 * x2 * x373;
-    let x484 = -x28 - x29;
-    let x485 = u5 * x3 * x484;
-    let x486 = d3 * x471;
-    let x487 = u7 * x16 * x88;
-    let x488 = u5.powi(2i32) * x411;
-    let x489 = u7.powi(2i32) * x6 * x88;
-    let x490 = u5 * x5 * x481;
-    let x491 = u3
-        * (u4 * x3 * x7 * x88 - l4 * (u5 * x3 * x5 - u4 * x2 * x4) - x472 - u3 * x473
-            - u4 * x2 * x474 - x3 * x479 + x483 + x485 - x486 - x487)
-        + x4 * (x488 - x489) + x490;
-    let x492 = u5 * x4 * x87;
-    let x493 = u5 * x5 * x411;
-    let x494 = u5 * x98;
-    let x495 = -x84 - x480;
-    let x496 = x4 * x7 * x495;
-    let x497 = u5 * (x81 - x82) - x85 + u3 * (x79 - x30 - x78 + x374) + x492 + x493
-        + x494 + x496;
-    let x498 = u7 * x6 * x88;
-    let x499 = u4 * (x475 + 2.0 * x498);
-    let x500 = x489 - x488;
-    let x501 = x5 * x500;
-    let x502 = u3 * x3 * x497;
-    let x503 = u5 * x4 * x481;
-    let x504 = x499 + x501 - x502 + x503;
-    let x505 = u5 * (-x76 - x77);
-    let x506 = u5 * x378;
-    let x507 = u4 * (x477 - x86 - x476 - x478 - x505 + x506 + x5 * x7 * x495);
-    let x508 = u3 * x2 * x497;
-    let x509 = u7.powi(2i32) * x7 * x88;
-    let x510 = x507 + x508 - x509;
-    let x511 = x3 * x504 - x2 * x510;
-    let x512 = u4 * x2 * x398;
-    let x513 = x91 - x306;
-    let x514 = 2.0 * x93 - x83;
-    let x515 = u7 * x16;
-    let x516 = d3 * (-x468 - x470 - x515);
-    let x517 = u3
-        * (u4 * d3 * x3 * x7 + x483 + x485 - u3 * x378 - x512 - x3 * x513 + x516);
-    let x518 = u5.powi(2i32) * x94;
-    let x519 = x4 * (x518 - x102);
-    let x520 = u5 * x5 * x514;
-    let x521 = x517 + x519 + x520;
-    let x522 = x43 - 2.0 * x44 + x308 + x494 + u3 * x375;
-    let x523 = u4 * (2.0 * x92 + u4 * x398);
-    let x524 = x102 - x518;
-    let x525 = x5 * x524;
-    let x526 = u3 * x3 * x522;
-    let x527 = u5 * x4 * x514;
-    let x528 = x523 + x525 - x526 + x527;
-    let x529 = -u4 - 2.0 * x464;
-    let x530 = u4 * (x91 - x306 + x506 + d3 * x7 * x529);
-    let x531 = u3 * x2 * x522;
-    let x532 = x530 - x99 + x531;
-    let x533 = x3 * x528 - x2 * x532;
-    let x534 = u4 * x2 * x236;
-    let x535 = u5 * x3 * x70;
-    let x536 = u5 * x38 * x69;
-    let x537 = x39 * x236;
-    let x538 = u9 * x39 * x236;
-    let x539 = x536 + x538;
-    let x540 = x74 - x440;
-    let x541 = u4 * x540;
-    let x542 = x3 * x539;
-    let x543 = u5 * x236;
-    let x544 = rr - x107 - x381 - x402;
-    let x545 = u4 * x544;
-    let x546 = u5 * x5 * x116;
-    let x547 = u5 * x4 * x117;
-    let x548 = x546 - x547;
-    let x549 = u5 * x117 - 2.0 * x114;
-    let x550 = -(2.0 * x113) - u5 * x116;
-    let x551 = u3
-        * (u9 * l6 * x435 - u4 * rr * x2 - u4 * x3 * l6 * x39 - d4 * (x534 + x535)
-            - l5 * (-(u4 * x2 * x69) - u5 * x3 * x236) - l6 * (x541 - x115 - x542)
-            - u3 * x388 - u4 * x2 * x544 - x3 * x548);
-    let x552 = u5 * x4 * x549;
-    let x553 = u5 * x5 * x550;
-    let x554 = u9.powi(2i32) * l6 * x38 * x70;
-    let x555 = x551 + x552 + x553 - x554;
-    let x556 = u5 * d4 * x66;
-    let x557 = u5 * x38 * x66;
-    let x558 = x39 * x69;
-    let x559 = u9 * x39 * x69;
-    let x560 = u5 * l5 * x69;
-    let x561 = x3 * d4 * x236;
-    let x562 = u5 * x4 * x116;
-    let x563 = u5 * x5 * x117;
-    let x564 = x556 + x560 + l6 * (x557 + x559) + u3 * (x105 - x24 - x384 - x561) + x562
-        + x563 - u9 * l6 * x39 * x70;
-    let x565 = u4 * (x545 - 2.0 * x112);
-    let x566 = u3 * x3 * x564;
-    let x567 = u5 * x4 * x550;
-    let x568 = u5 * x5 * x549;
-    let x569 = u9.powi(2i32) * l6 * x38 * x66;
-    let x570 = x565 - x566 + x567 - x568 - x569;
-    let x571 = d4 * x69;
-    let x572 = u5 * d4 * x69;
-    let x573 = u5 * l5 * x236;
-    let x574 = l6 * x539;
-    let x575 = u4 * x39;
-    let x576 = u9 * x39 * x66;
-    let x577 = u4 * (x546 - x547 - x572 - x573 - x574 + l6 * (x575 + x576));
-    let x578 = u3 * x2 * x564;
-    let x579 = x120 + x577 + x578;
-    let x580 = x3 * x570;
-    let x581 = x2 * x579;
-    let x582 = x580 - x581;
-    let x583 = u4 + x129 + x130;
-    let x584 = u3 * x2 * x583;
-    let x585 = x134 - x133;
-    let x586 = x3 * x585;
-    let x587 = x132 + x586;
-    let x588 = x3 * x5 * x583;
-    let x589 = u5 * x2;
-    let x590 = -x132 - x586 - x589;
-    let x591 = u3 * (x588 + x4 * x590);
-    let x592 = -(2.0 * u5) - x122;
-    let x593 = u4 * x5 * x592;
-    let x594 = x135 + x591 + x593;
-    let x595 = x3 * x4 * (-u4 - x129 - x130);
-    let x596 = u3 * (x595 + x5 * x590) - x136 + u4 * x4 * (2.0 * u5 + x122);
-    let x597 = ic31 * x594;
-    let x598 = ic33 * x596;
-    let x599 = ic11 * x594;
-    let x600 = ic31 * x596;
-    let x601 = x153 + x586;
-    let x602 = -x153 - x586 - x589;
-    let x603 = x126 * x152;
-    let x604 = id11
-        * (u3 * (x595 + x5 * x602) - x136 + u4 * x4 * (2.0 * u5 + u6 + x122) - x603);
-    let x605 = u3 * (x588 + x4 * x602);
-    let x606 = -(2.0 * u5) - u6 - x122;
-    let x607 = u4 * x5 * x606;
-    let x608 = id11 * (x135 + x605 + x607 + x127 * x152);
-    let x609 = u4 + x464;
-    let x610 = x2 * (x7 * x609 - x466);
-    let x611 = x3 * x6 * x469;
-    let x612 = x4 * x176;
-    let x613 = x164 + x612;
-    let x614 = x5 * (x175 - x174);
-    let x615 = x173 + x614;
-    let x616 = u5 * (2.0 * u7 + x123);
-    let x617 = x10 * x613;
-    let x618 = u7 * x4;
-    let x619 = -x173 - x614 - x618;
-    let x620 = x6 * (x616 - x267 - x268) - x177 + u3 * (x610 + x611 + x617)
-        + u4 * x7 * x619;
-    let x621 = -u4 - x164 - x612;
-    let x622 = x167 - x165 - x166 - x589;
-    let x623 = u5 + x170 + x171;
-    let x624 = u3 * (x3 * x4 * x621 + x5 * x622) - u5 * x176 + u4 * x4 * x623;
-    let x625 = ie11 * x620;
-    let x626 = ie31 * x624;
-    let x627 = x186 - x187 + x625 + x626;
-    let x628 = u5 * x4 * x7;
-    let x629 = x2 * (x6 * x609 + x628);
-    let x630 = -u7 - x125;
-    let x631 = x3 * x7 * x630;
-    let x632 = u5 * (-(2.0 * u7) - x123);
-    let x633 = x16 * x613;
-    let x634 = ie22
-        * (x178 + x7 * (x267 + x268 + x632) + u3 * (x629 + x631 + x633)
-            + u4 * x6 * x619);
-    let x635 = x188 - x189 + x634;
-    let x636 = ie31 * x620;
-    let x637 = ie33 * x624;
-    let x638 = x4 * x211;
-    let x639 = x164 + x638;
-    let x640 = x5 * (x210 - x174);
-    let x641 = x173 + x640;
-    let x642 = x10 * x639;
-    let x643 = -x173 - x618 - x640;
-    let x644 = if11
-        * (x6 * (x616 - x271 - x272) - u7 * x205 + u3 * (x610 + x611 + x642)
-            + u4 * x7 * x643 + x163 * x205);
-    let x645 = x644 - x214;
-    let x646 = x7 * (x271 + x272 + x632);
-    let x647 = x16 * x639;
-    let x648 = u3 * (x629 + x631 + x647);
-    let x649 = u4 * x6 * x643;
-    let x650 = x178 + x646 + x648 + x649;
-    let x651 = -u4 - x164 - x638;
-    let x652 = x167 - x165 - x206 - x589;
-    let x653 = u5 + x170 + x208;
-    let x654 = if11
-        * (u3 * (x3 * x4 * x651 + x5 * x652) - u5 * x211 + u4 * x4 * x653 - x161 * x205);
-    let x655 = u3 * x444;
-    let x656 = u4 * x39 * x70;
-    let x657 = x218 + x655 + x656;
-    let x658 = u3 * x441 - x219 + u4 * x38 * x70;
-    let x659 = x435 * x657 - x3 * x69 * x220 + x380 * x658;
-    let x660 = x66 * x220 + x39 * x70 * x657 + x38 * x70 * x658;
-    let x661 = x38 * x657 - x39 * x658;
-    let x662 = x39 * x657;
-    let x663 = x38 * x658;
-    let x664 = x37 * x220 + x36 * (x662 + x663);
-    let x665 = x36 * x220 + x37 * (-x662 - x663);
-    let x666 = x69 * x660;
-    let x667 = -x273 - x666;
-    let x668 = u5 * x2 * x236;
-    let x669 = x66 * x659;
-    let x670 = x69 * x661;
-    let x671 = x36 * x664;
-    let x672 = x37 * x665;
-    let x673 = u3 * (x3 * x667 + x668 - x669) + u4 * (u5 * x69 + x670)
-        + u5 * (x671 - x672);
-    let x674 = u4 * x380;
-    let x675 = x2 * x539;
-    let x676 = x39 * x66 * x657;
-    let x677 = x38 * x66 * x658;
-    let x678 = x221 + x676 + x677;
-    let x679 = x380 * x660;
-    let x680 = x38 * x70 * x659;
-    let x681 = x39 * x678;
-    let x682 = x38 * x66 * x661;
-    let x683 = x37 * x664;
-    let x684 = x36 * x665;
-    let x685 = -u9 - x683 - x684;
-    let x686 = u3 * (x674 - x223 + x675 + x679 - x680) + u4 * (x557 + x559 + x681 + x682)
-        + u5 * x38 * x685 + u9 * x657;
-    let x687 = ig33 * x658;
-    let x688 = x225 + x687;
-    let x689 = ig11 * x673 + ig31 * x686 + x657 * x688 - ig22 * x657 * x658;
-    let x690 = u5 * x39 * x69;
-    let x691 = u9 * x38 * x66;
-    let x692 = x690 + x691;
-    let x693 = x2 * x692;
-    let x694 = u9 * x38 * x70;
-    let x695 = x435 * x660;
-    let x696 = x39 * x70 * x659;
-    let x697 = x39 * x66 * x661;
-    let x698 = x38 * x678;
-    let x699 = u9 * x658;
-    let x700 = ig31 * x658;
-    let x701 = x224 + x700;
-    let x702 = ig22
-        * (u3 * (u4 * x435 - x222 + x693 + x695 - x696)
-            + u4 * (u5 * x39 * x66 + x694 + x697 - x698) + u5 * x39 * x685 - x699);
-    let x703 = x658 * x701;
-    let x704 = x220 * x688;
-    let x705 = x702 + x703 - x704;
-    let x706 = ig31 * x673;
-    let x707 = ig33 * x686;
-    let x708 = ig22 * x220 * x657;
-    let x709 = x657 * x701;
-    let x710 = x706 + x707 + x708 - x709;
-    let x711 = x69 * x689;
-    let x712 = x3 * x393;
-    let x713 = x2 * x7 * x88;
-    let x714 = x3 * x398;
-    let x715 = x3 * x403;
-    let x716 = rr + x31 - x32;
-    let x717 = x19 * ir0.powi(3i32);
-    let x718 = x19 * ir0;
-    let x719 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x720 = x3 * ir0;
-    let x721 = x6 * x20 * ir0;
-    let x722 = x3 * (x6 * x465 - x628);
-    let x723 = x2 * x7 * x630;
-    let x724 = x722 + x723;
-    let x725 = rr * md * x1 * x3 + mc * (-(x0 * x53) - x1 * x3 * x365)
-        + me * (-(x1 * x369) - x0 * x372) + mf * (-(x1 * x375) - x0 * x378)
-        + mg * (-(x1 * x385) - x0 * x388);
-    let x726 = x0 * x2 * x408 + me * x0 * x396 + mf * x0 * x400 + x0 * mg * x405;
-    let x727 = x232 + x233 + me * (x0 * x3 * x415 - x437)
-        + mg * (x0 * x3 * x427 - x1 * x424);
-    let x728 = me * (x1 * x4 * x7 * x88 + x0 * x430) + d3 * mf * (x63 + x0 * x46);
-    let x729 = x1 * x39 * x70 + x0 * x435;
-    let x730 = lam_3 + lam_5;
-    let x731 = x3 * (x45 + x303) - u4 * x3 * x56 - 2.0 * (u5 * x2 * x53);
-    let x732 = -x25 - x450;
-    let x733 = u3.powi(2i32) * x3 * x732;
-    let x734 = -x459 - x733;
-    let x735 = u3.powi(2i32) * x2 * x732;
-    let x736 = x735 - x456;
-    let x737 = x2 * x467;
-    let x738 = x3 * x6 * x630;
-    let x739 = x737 + x738;
-    let x740 = u4 * x3 * x716;
-    let x741 = u5 * x2 * x484;
-    let x742 = u4 * x3 * x474 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) - l3 * x739
-        + u4 * x2 * x7 * x88 - x2 * x479 + x740 + x741 - d3 * x739 - u7 * x20 * x88;
-    let x743 = x80 - x234 - x235 + x482;
-    let x744 = u3.powi(2i32) * x3 * x743;
-    let x745 = -x508 - x744;
-    let x746 = u3.powi(2i32) * x2 * x743;
-    let x747 = x746 - x502;
-    let x748 = u4 * d3 * x2 * x7 + x740 + x741 + u4 * x3 * x398 - x2 * x513
-        + d3 * (-(u7 * x20) - x737 - x738);
-    let x749 = x482 - x235;
-    let x750 = u3.powi(2i32) * x3 * x749;
-    let x751 = -x531 - x750;
-    let x752 = u3.powi(2i32) * x2 * x749;
-    let x753 = x752 - x526;
-    let x754 = u5 * x2 * x70;
-    let x755 = x73 + x379;
-    let x756 = -x72 - x443;
-    let x757 = u4 * rr * x3 - u4 * x2 * l6 * x39 - d4 * (u4 * x3 * x66 + x754)
-        - l5 * (u4 * x3 * x69 - x668) - l6 * (x223 - x675 + u4 * x755) + u4 * x3 * x544
-        - x2 * x548 + u9 * l6 * x756;
-    let x758 = x2 * d4 * x236;
-    let x759 = l6 * x540;
-    let x760 = x106 - x25 - x758 - x759;
-    let x761 = u3.powi(2i32) * x3 * x760;
-    let x762 = -x578 - x761;
-    let x763 = u3.powi(2i32) * x2 * x760;
-    let x764 = x763 - x566;
-    let x765 = x2 * x367 - x234 - x235;
-    let x766 = x2 * x382 - x759;
-    let x767 = mc * x2 * x365 - rr * md * x2 + me * x765 + mf * x749 + mg * x766;
-    let x768 = x1 * x3 * (x406 + x407) + me * x1 * (x712 + x713) + mf * x1 * (x95 + x714)
-        + x1 * mg * (x715 - x118);
-    let x769 = mc * x61;
-    let x770 = me * x415;
-    let x771 = mf * x101;
-    let x772 = mg * x427;
-    let x773 = x769 + x770 + x771 + x772;
-    let x774 = x2 * x5 * x7 * x88;
-    let x775 = x3 * x6 * x88;
-    let x776 = d3 * mf * x1 * x19;
-    let x777 = me * x1 * (x774 + x775) + x776;
-    let x778 = x454
-        + u3 * (u4 * x2 * x61 - u3 * x56 - u4 * x2 * x53 - 2.0 * (u5 * x3 * x56));
-    let x779 = u3 * x3 * x53;
-    let x780 = 2.0 * (u5 * x61) - x779;
-    let x781 = u5.powi(2i32) * x53 - u4.powi(2i32) * x61 - u3 * x3 * x780;
-    let x782 = u3 * x2 * x780 - 2.0 * (u4 * u5 * x238);
-    let x783 = x3 * x781;
-    let x784 = x2 * x782;
-    let x785 = u4 * x2 * x4 * x6 + x3 * (-x339 - x340);
-    let x786 = u4 * x484;
-    let x787 = u5 * (x31 - x32);
-    let x788 = d3 * x785;
-    let x789 = x501 + x503
-        + u3
-            * (x2 * (x786 - u4 * x473) - l4 * (u4 * x2 * x5 + u5 * x3 * x4) - l3 * x785
-                - u3 * (x32 + x81 - x82 + x97) - x3 * (x492 + x493)
-                + x3 * (x787 + u7 * x4 * x7 * x88) - x788);
-    let x790 = x3 * (x76 + x77);
-    let x791 = x3 * x101;
-    let x792 = u5 * x101;
-    let x793 = x86 - x477 + x478 + x505 + u3 * (x791 - x790) + x792
-        + x5 * x7 * (x84 + x480);
-    let x794 = x4 * x500 - x490 + u4.powi(2i32) * x473 - u3 * x3 * x793;
-    let x795 = u4 * (x492 - x85 + x493 + x494 + x496 - u5 * (x82 - x81))
-        + u3 * x2 * x793;
-    let x796 = x3 * x794;
-    let x797 = x2 * x795;
-    let x798 = u3
-        * (x2 * (x786 - u4 * x378) - u3 * x98 - x788 - x3 * (x43 + x308)
-            + x3 * (x44 + x787));
-    let x799 = x525 + x527 + x798;
-    let x800 = 2.0 * (u7 * d3 * x5 * x7) - x91 + x306 + x792 + u3 * x3 * x101;
-    let x801 = x4 * x524;
-    let x802 = u4.powi(2i32) * x378;
-    let x803 = u3 * x3 * x800;
-    let x804 = x801 - x520 + x802 - x803;
-    let x805 = u4 * (x43 - 2.0 * x44 + x308 + x494) + u3 * x2 * x800;
-    let x806 = x3 * x804;
-    let x807 = x2 * x805;
-    let x808 = u9 * x39 * x70;
-    let x809 = u5 * x38 * x236 + x808;
-    let x810 = x107 + x381 + x402;
-    let x811 = l6 * x38 * x69;
-    let x812 = -x237 - x571 - x811;
-    let x813 = x567 - x568 - x569
-        + u3
-            * (-(d4 * (u4 * x2 * x70 + u5 * x3 * x66)) - l5 * (-x534 - x535)
-                - l6 * (-(u4 * x2 * x38 * x69) - x3 * x809) - u3 * x810
-                - x3 * (x562 + x563) - u4 * x2 * x812 - x3 * u9 * l6 * x39 * x69);
-    let x814 = x3 * d4 * x70;
-    let x815 = x3 * (-x237 - x811);
-    let x816 = x547 - x546 + x572 + x573 + x574 + u3 * (-x814 - x815)
-        - u9 * l6 * x39 * x66;
-    let x817 = u4.powi(2i32) * x812;
-    let x818 = u3 * x3 * x816;
-    let x819 = u9.powi(2i32) * l6 * x38 * x69;
-    let x820 = x817 - x552 - x553 - x818 - x819;
-    let x821 = u4
-        * (x562 + x563 - u5 * d4 * x236 - u5 * l5 * x70 - l6 * x809
-            + u9 * l6 * x39 * x69) + u3 * x2 * x816;
-    let x822 = x3 * x820;
-    let x823 = x2 * x821;
-    let x824 = x5 * x391;
-    let x825 = x414 + x824;
-    let x826 = x237 + x571 + x811;
-    let x827 = x232 + x233 + me * (x0 * x3 * x825 - x437)
-        + mg * (x0 * x3 * x826 - x1 * x810);
-    let x828 = x386 - x237 - x811;
-    let x829 = me * x372;
-    let x830 = mf * x378;
-    let x831 = mg * x828;
-    let x832 = mc * x53;
-    let x833 = -x829 - x830 - x831 - x832;
-    let x834 = -x89 - x412;
-    let x835 = -x422 - x423;
-    let x836 = mc * (x0 * x61 + x1 * x3 * x238) + mf * (x0 * x101 + x1 * x3 * x239)
-        + me * (x0 * x415 + x1 * x3 * x834) + mg * (x0 * x427 + x1 * x3 * x835);
-    let x837 = d3 * mf * x7 * x59;
-    let x838 = me * x7 * (x1 * x3 * x4 * x88 + x0 * x5 * x88) + x837;
-    let x839 = -(x0 * x39 * x66) - x1 * x3 * x39 * x69;
-    let x840 = u5.powi(2i32) * x7 * x88;
-    let x841 = u3
-        * (u4 * x3 * x6 * x88 - u3 * x4 * x7 * x410 - u4 * x2 * x5 * x7 * x410
-            - d3 * x724 - l3 * x724 + u5 * x3 * x4 * x7 * x88 - u7 * x88 * x240)
-        + x4 * (x509 + x840) + 2.0 * (u5 * u7 * x5 * x6 * x88);
-    let x842 = x344 - x343;
-    let x843 = l3 * x842 - x309 + u3 * x242 + d3 * x842 + u5 * x5 * x7 * x88;
-    let x844 = x7 * (u7 * x410 - x480);
-    let x845 = u4 * (u4 * x5 * x7 * x410 + x844) + x5 * (-x509 - x840) - u3 * x3 * x843
-        + 2.0 * (u5 * u7 * x4 * x6 * x88);
-    let x846 = u7 * x5 * x6;
-    let x847 = u4
-        * (d3 * (-x628 - x846) - u4 * x6 * x88 - u7 * x5 * x6 * x88 - l3 * (x628 + x846)
-            - u5 * x4 * x7 * x88) - x489 + u3 * x2 * x843;
-    let x848 = x3 * x845;
-    let x849 = x2 * x847;
-    let x850 = u5 * x3;
-    let x851 = d3
-        * (u3 * (x4 * x7 * (u3 + x850) - x722 - x723 - u7 * x240)
-            + u5 * (x628 + 2.0 * x846) + u7.powi(2i32) * x4 * x7) - u3 * u4 * d3 * x20;
-    let x852 = 2.0 * x344 - x244 - 2.0 * x343;
-    let x853 = d3
-        * (x7 * (x5 * (-x462 - u5.powi(2i32) - u7.powi(2i32)) - 2.0 * (u4 * u7))
-            + 2.0 * (u5 * u7 * x4 * x6));
-    let x854 = u3 * d3 * x3 * x852;
-    let x855 = x853 - x854;
-    let x856 = d3 * (u4 * (x6 * x529 - 2.0 * x628) - u7.powi(2i32) * x6);
-    let x857 = u3 * d3 * x2 * x852;
-    let x858 = x856 + x857;
-    let x859 = x3 * x855;
-    let x860 = x2 * x858;
-    let x861 = me * (x0 * x242 - x1 * x4 * x7 * x410) + d3 * mf * (x63 - x0 * x16);
-    let x862 = x2 * x5 * x7 * x410;
-    let x863 = x776 + me * x1 * (x775 - x862);
-    let x864 = x837 + me * x7 * x59 * x88;
-    let x865 = x3 * x5 * x6 * x88;
-    let x866 = me * (x1 * (x713 + x865) - x0 * x4 * x6 * x88)
-        + d3 * mf * (x1 * x10 - x0 * x4 * x6);
-    let x867 = u5 * x39 * x70;
-    let x868 = u9 * x38 * x236;
-    let x869 = x867 + x868;
-    let x870 = x2 * x39 * x236;
-    let x871 = x72 - x870;
-    let x872 = -(2.0 * (u9 * x36 * x38)) - u5 * x37 * x39;
-    let x873 = u5 * x36 * x39 - 2.0 * (u9 * x37 * x38);
-    let x874 = u9 * x380;
-    let x875 = u3
-        * (l6 * (x3 * x869 - x243 - u4 * x871 - u3 * x39 * x69 + x874) - u4 * l6 * x871
-            - u5 * x3 * l6 * x39 * x69) + u5 * x4 * l6 * x872 + u5 * x5 * l6 * x873
-        - u9.powi(2i32) * l6 * x39 * x69;
-    let x876 = u5 * x39 * x236;
-    let x877 = u9 * x38 * x69;
-    let x878 = x3 * x39 * x236;
-    let x879 = -x71 - x878;
-    let x880 = u5 * l6 * x39 * x236 + l6 * (x876 - x694 + x877 - u3 * x879);
-    let x881 = l6 * (u4 * (2.0 * x358 - u4 * x39 * x236) - u9.powi(2i32) * x39 * x236)
-        - u3 * x3 * x880 + u5 * x4 * l6 * x873 - u5 * x5 * l6 * x872;
-    let x882 = u4 * x38;
-    let x883 = u9.powi(2i32) * l6 * x38
-        + u4 * (l6 * (x691 - x867 - x868 + x882) - u5 * l6 * x39 * x70) + u3 * x2 * x880;
-    let x884 = x3 * x881;
-    let x885 = x2 * x883;
-    let x886 = -(x0 * x879) - x1 * x39 * x69;
-    let x887 = x870 - x72;
-    let x888 = x0 * l6 * x39 * x236 + x1 * x3 * l6 * x39 * x70;
-    let x889 = x1 * x380 - x0 * x38 * x70;
-    let x890 = x0 * x3 * x408 + me * x0 * (-x712 - x713) + mf * x0 * (-x95 - x714)
-        + x0 * mg * (x118 - x715);
-    let x891 = -x769 - x770 - x771 - x772;
-    let x892 = d3 * mf * x0 * x20;
-    let x893 = me * x0 * (-x774 - x775) + x892;
-    let x894 = x75 + x103 + me * (x416 + x1 * x3 * x825)
-        + mg * (x1 * x3 * x826 + x0 * x810);
-    let x895 = x829 + x830 + x831 + x832;
-    let x896 = mc * (x1 * x61 - x0 * x3 * x238) + mf * (x1 * x101 - x0 * x3 * x239)
-        + me * (x1 * x415 - x0 * x3 * x834) + mg * (x1 * x427 - x0 * x3 * x835);
-    let x897 = d3 * mf * x7 * x60;
-    let x898 = me * x7 * (x1 * x5 * x88 - x0 * x3 * x4 * x88) + x897;
-    let x899 = x0 * x3 * x39 * x69 - x1 * x39 * x66;
-    let x900 = me * (x1 * x242 + x0 * x4 * x7 * x410) + d3 * mf * (-x62 - x1 * x16);
-    let x901 = x892 + me * x0 * (x862 - x775);
-    let x902 = x897 + me * x7 * x60 * x88;
-    let x903 = me * (x0 * (-x713 - x865) - x1 * x4 * x6 * x88)
-        + d3 * mf * (x0 * x240 - x1 * x4 * x6);
-    let x904 = x0 * x39 * x69 - x1 * x879;
-    let x905 = x1 * l6 * x39 * x236 - x0 * x3 * l6 * x39 * x70;
-    let x906 = x0 * x755 - x1 * x38 * x70;
-    let x907 = x53 * x460;
-    let x908 = x372 * x510;
-    let x909 = x378 * x532;
-    let x910 = x292 - x149;
-    let x911 = x147 - x294;
-    let x912 = ic22 * x131;
-    let x913 = x4 * x138;
-    let x914 = x5 * x141;
-    let x915 = u3 * x3 * x127 * x910;
-    let x916 = u3 * x3 * x126 * x911;
-    let x917 = x2 * x585;
-    let x918 = u3 - x3 * x128 + x917;
-    let x919 = x2 * x5 * x131;
-    let x920 = x919 - x4 * x918;
-    let x921 = x2 * x4 * x131;
-    let x922 = -(x5 * x918) - x921;
-    let x923 = x2 * x126;
-    let x924 = x2 * x127;
-    let x925 = u3 * (ic22 * (x3 * x4 * x128 - x924) + x2 * x141);
-    let x926 = u3 * ic11 * x920;
-    let x927 = u3 * ic31 * x922;
-    let x928 = u3 * x3 * x128 * x911;
-    let x929 = u3 - x3 * x152 + x917;
-    let x930 = x3 * x5 * x152;
-    let x931 = x3 * x4 * x152;
-    let x932 = u3 * (id11 * (x924 - x931) + id22 * (x931 - x924));
-    let x933 = u3 * id11 * (x919 - x4 * x929);
-    let x934 = x6 * x10;
-    let x935 = x7 * x16;
-    let x936 = x934 - x26 - x935;
-    let x937 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x16.powi(2i32));
-    let x938 = x5 * (x935 - x934) - x3 * x4.powi(2i32);
-    let x939 = u3 * x4 * x10 * x936;
-    let x940 = u4 * (-(u3 * x7 * x938) - u3 * x5 * x6 * x355);
-    let x941 = u3
-        * (x468 + x470 - x515 + x4 * x6 * (x169 - x245 - x246 - x850 - x937) + x47 * x613
-            + x939) + x940;
-    let x942 = u3 * x3 * x4 * x936;
-    let x943 = u3 * u4 * x4 * x355;
-    let x944 = u3 * u5 * (x934 - x935);
-    let x945 = u3 * (x4 * (x2 * x621 - x942) + x5 * (x169 - x245 - x246 + x850 - x937))
-        + x943 - x944;
-    let x946 = x16 * x163;
-    let x947 = u3 * (ie22 * (x3 * x4 * x162 - x946) + x16 * x185);
-    let x948 = ie11 * x941;
-    let x949 = ie31 * x945;
-    let x950 = u3 * x162 * x253;
-    let x951 = u7 * x10;
-    let x952 = u3 * x4 * x16 * x936;
-    let x953 = u4 * (u3 * x5 * x7 * x355 - u3 * x6 * x938);
-    let x954 = u3 * (-(x3 * x4 * x181) - x10 * x185);
-    let x955 = ie22
-        * (u3
-            * (x722 + x723 + x4 * x7 * (x245 - x169 + x246 + x850 + x937) + x951
-                + x20 * x613 + x952) + x953);
-    let x956 = u3 * x163 * x250;
-    let x957 = u3 * x161 * x253;
-    let x958 = ie22 * (x280 + x281);
-    let x959 = x16 * x181;
-    let x960 = ie31 * x941;
-    let x961 = ie33 * x945;
-    let x962 = u3 * x162 * x250;
-    let x963 = x3 * x4 * x205;
-    let x964 = u3 * (if11 * (x946 - x963) + if22 * (x963 - x946));
-    let x965 = if11
-        * (x940
-            + u3
-                * (x468 + x470 - x515 + x939
-                    + x4 * x6 * (x169 - x245 - x247 - x850 - x937) + x47 * x639));
-    let x966 = u3
-        * (x722 + x723 + x951 + x952 + x4 * x7 * (x245 - x169 + x247 + x850 + x937)
-            + x20 * x639);
-    let x967 = x953 + x966;
-    let x968 = x10 * x205;
-    let x969 = if11 * (-x280 - x968);
-    let x970 = if22 * (x280 + x968);
-    let x971 = if11
-        * (x943 - x944
-            + u3 * (x4 * (x2 * x651 - x942) + x5 * (x169 - x245 - x247 + x850 - x937)));
-    let x972 = u3 * (x435.powi(2i32) + x380.powi(2i32) + x3.powi(2i32) * x69.powi(2i32))
-        - x2 * x69 * x220 + x657 * x756 + x540 * x658;
-    let x973 = x39 * x70 * x435 - x3 * x66 * x69 + x38 * x70 * x380;
-    let x974 = x38 * x435 - x39 * x380;
-    let x975 = x39 * x435;
-    let x976 = x38 * x380;
-    let x977 = x36 * (x975 + x976) - x3 * x37 * x69;
-    let x978 = x37 * (-x975 - x976) - x3 * x36 * x69;
-    let x979 = u3 * (x2 * x667 + x3 * (-x543 - u3 * x69 * x973) - x66 * x972)
-        + u5 * (u3 * x36 * x977 - u3 * x37 * x978) + u3 * u4 * x69 * x974;
-    let x980 = x39 * x66 * x435 - x3 * x69.powi(2i32) + x38 * x66 * x380;
-    let x981 = u9 * x435;
-    let x982 = -(u3 * x37 * x977) - u3 * x36 * x978;
-    let x983 = u3
-        * (x541 - x115 - x542 + x981 + x540 * x660 + u3 * x380 * x973 - x38 * x70 * x972)
-        + u4 * (u3 * x39 * x980 + u3 * x38 * x66 * x974) + u5 * x38 * x982;
-    let x984 = ig33 * x380 - x3 * ig31 * x69;
-    let x985 = x435 * x658;
-    let x986 = x380 * x657;
-    let x987 = u3 * (ig22 * (-x985 - x986) + x435 * x688);
-    let x988 = ig11 * x979;
-    let x989 = ig31 * x983;
-    let x990 = u3 * x657 * x984;
-    let x991 = x987 + x988 + x989 + x990;
-    let x992 = ig31 * x380;
-    let x993 = x992 - x254;
-    let x994 = u3 * (x380 * x701 + x3 * x69 * x688)
+    let x195 = ie31 * x4 * x6;
+    let x196 = ie33 * x5;
+    let x197 = x195 + x196;
+    let x198 = u8 + x147 - x149 + x151;
+    let x199 = x14 * x198;
+    let x200 = x156 - x158 + x199;
+    let x201 = x15 * x198;
+    let x202 = x6 * x198;
+    let x203 = x163 + x202;
+    let x204 = x7 * x198;
+    let x205 = x167 - x204;
+    let x206 = if22 * x198;
+    let x207 = if22 * x154 * x198;
+    let x208 = if22 * x152 * x198;
+    let x209 = if11 * x11;
+    let x210 = if22 * x15;
+    let x211 = u4 * x58;
+    let x212 = u5 * x34;
+    let x213 = u5 * x35;
+    let x214 = u9 + u3 * x2 * x61 + x211;
+    let x215 = x58 * x214;
+    let x216 = x61 * x214;
+    let x217 = x3 * u9 * x34;
+    let x218 = ig11 * x214;
+    let x219 = ig31 * x214;
+    let x220 = ig31 * x58;
+    let x221 = x0 * x93;
+    let x222 = l3 * x14;
+    let x223 = x43 + x222;
+    let x224 = x2 * u9 * x35;
+    let x225 = x1 * x93;
+    let x226 = u3 * x14;
+    let x227 = ie11 * x10;
+    let x228 = ie31 * x3 * x4;
+    let x229 = x227 - x228;
+    let x230 = ie31 * x10;
+    let x231 = ie33 * x3 * x4;
+    let x232 = x230 - x231;
+    let x233 = x3 * ig11 * x61;
+    let x234 = ic33 * x117;
+    let x235 = x129 + x234;
+    let x236 = x119 * x235;
+    let x237 = ic11 * x118;
+    let x238 = x133 + x237;
+    let x239 = x117 * x131;
+    let x240 = x118 * x238;
+    let x241 = x118 * x134;
+    let x242 = x117 * x235;
+    let x243 = u4 * x3 * x4 * x6;
+    let x244 = u4 * x3 * x4 * x7;
+    let x245 = x117 * x174;
+    let x246 = u4 * x61;
+    let x247 = u3 * x2 * x58 - x246;
+    let x248 = x61 * x247;
+    let x249 = x14 * x152;
+    let x250 = x10 * x153;
+    let x251 = ie31 * x153.powi(2i32);
+    let x252 = ie22 * x152 * x154;
+    let x253 = ie11 * x153 * x154;
+    let x254 = ie31 * x152 * x153;
+    let x255 = ie11 * x153.powi(2i32);
+    let x256 = x152 * x174;
+    let x257 = x10 * x198;
+    let x258 = x249 + x257;
+    let x259 = x250 - x257;
+    let x260 = if22 * x152 * x154;
+    let x261 = x163 - x202;
+    let x262 = ic11 * x5;
+    let x263 = x141 - x262;
+    let x264 = ic33 * x4;
+    let x265 = x139 - x264;
+    let x266 = ie11 * x5 * x6;
+    let x267 = ie31 * x4;
+    let x268 = ie31 * x5 * x6;
+    let x269 = ig11 * x61;
+    let x270 = ig31 * x61;
+    let x271 = 2.0 * (u4 * x46) + 2.0 * (u3 * x2 * x49);
+    let x272 = u5 * x78;
+    let x273 = u5 * x5 * x87;
+    let x274 = 2.0 * x75 - 2.0 * x86;
+    let x275 = u5 * x4 * x87;
+    let x276 = u7 * x4 * x6 * x79;
+    let x277 = u7 * x7 * x79;
+    let x278 = x3 * x5 * x122;
+    let x279 = x3 * x4 * x122;
+    let x280 = x3 * x134;
+    let x281 = u7 * x15;
+    let x282 = x7 * x11;
+    let x283 = x6 * x15;
+    let x284 = x6 * x11;
+    let x285 = x7 * x15;
+    let x286 = x284 - x285;
+    let x287 = u5 * x286;
+    let x288 = x15 * x178;
+    let x289 = x153 * x191;
+    let x290 = u7 * x11;
+    let x291 = x2 * x4 * x174;
+    let x292 = x154 * x187;
+    let x293 = x11 * x178;
+    let x294 = x152 * x191;
+    let x295 = x15 * x174;
+    let x296 = x153 * x187;
+    let x297 = x119 * x143;
+    let x298 = ic22 * x5 * x119;
+    let x299 = x124 + x125 - 2.0 * (u3 * x2);
+    let x300 = ic22 * x299;
+    let x301 = x5 * x131;
+    let x302 = x118 * x140;
+    let x303 = x117 * x143;
+    let x304 = x4 * x134;
+    let x305 = id22 * x5 * x144;
+    let x306 = x153 * x197;
+    let x307 = x4 * x7 * x178;
+    let x308 = u7 * x4 * x6;
+    let x309 = u5 * x5 * x7;
+    let x310 = x5 * x174;
+    let x311 = x154 * x194;
+    let x312 = x4 * x6 * x178;
+    let x313 = x152 * x197;
+    let x314 = x153 * x194;
+    let x315 = ic22 * x118;
+    let x316 = id22 * x118;
+    let x317 = x7 * x10;
+    let x318 = x6 * x14;
+    let x319 = x317 + x318;
+    let x320 = x6.powi(2i32);
+    let x321 = if22 * x6 * x154;
+    let x322 = u9 * x35;
+    let x323 = ie33 * x153;
+    let x324 = ie33 * x152;
+    let x325 = if11 * x198;
+    let x326 = if22 * x152;
+    let x327 = u4 * x35 * x61;
+    let x328 = u4 * x34 * x61;
+    let x329 = id22 * x2 * x122;
+    let x330 = id22 * x299;
+    let x331 = rr + x27;
+    let x332 = rr + x27 - x80;
+    let x333 = x3 * x332;
+    let x334 = x25 + x69 + x333;
+    let x335 = d1 + x6 * x79;
+    let x336 = x4 * x335;
+    let x337 = x81 + x336;
+    let x338 = x1 * x337;
+    let x339 = rr + x27 - x28;
+    let x340 = x3 * x339;
+    let x341 = x25 + x340;
+    let x342 = x3 * x34 * x58;
+    let x343 = x63 + x342;
+    let x344 = d4 * x58;
+    let x345 = rr - x99 - x344;
+    let x346 = x3 * x345;
+    let x347 = l6 * x343;
+    let x348 = x346 - x347;
+    let x349 = l6 * x34 * x61;
+    let x350 = d4 * x61;
+    let x351 = x96 - x349 - x350;
+    let x352 = rr * md * x0 * x3 + mc * (x54 + x0 * x3 * x51) + me * (x0 * x334 + x338)
+        + mf * (x225 + x0 * x341) + mg * (x0 * x348 + x1 * x351);
+    let x353 = x5 * x335;
+    let x354 = rr - x80 + x353;
+    let x355 = x3 * x7 * x79;
+    let x356 = x2 * x354;
+    let x357 = x355 - x356;
+    let x358 = rr - x28 + x89;
+    let x359 = x2 * x358;
+    let x360 = x88 - x359;
+    let x361 = l6 * x34 * x58;
+    let x362 = rr - x99 - x344 - x361;
+    let x363 = x2 * x362;
+    let x364 = x110 + x363;
+    let x365 = mc * x51 + rr * md;
+    let x366 = me * x1 * x357 + mf * x1 * x360 - x1 * mg * x364 - x1 * x2 * x365;
+    let x367 = x80 - x353;
+    let x368 = d4 + l6 * x34;
+    let x369 = x32 * x368;
+    let x370 = x102 + x369;
+    let x371 = x33 * x368;
+    let x372 = x100 - x371;
+    let x373 = x4 * x370;
+    let x374 = x5 * x372;
+    let x375 = x373 - x374;
+    let x376 = x5 * x370;
+    let x377 = x4 * x372;
+    let x378 = x376 + x377;
+    let x379 = me * (x0 * x367 - x1 * x3 * x337);
+    let x380 = x64 + x94 + x379 + mg * (x0 * x375 - x1 * x3 * x378);
+    let x381 = x3 * x5 * x7 * x79 - x2 * x6 * x79;
+    let x382 = d3 * mf * (x0 * x4 * x7 + x1 * x14);
+    let x383 = me * (x82 - x1 * x381) + x382;
+    let x384 = x3 * x35 * x58;
+    let x385 = x62 - x384;
+    let x386 = x1 * x385 + x0 * x35 * x61;
+    let x387 = x0 * x337;
+    let x388 = rr * md * x1 * x3 - mc * (x55 - x1 * x3 * x51) - me * (x387 - x1 * x334)
+        - mf * (x221 - x1 * x341) - mg * (x0 * x351 - x1 * x348);
+    let x389 = x0 * x2 * x365 + x0 * mg * x364 - me * x0 * x357 - mf * x0 * x360;
+    let x390 = me * (x1 * x367 + x0 * x3 * x337);
+    let x391 = x65 + x95 + x390 + mg * (x1 * x375 + x0 * x3 * x378);
+    let x392 = d3 * mf * (x0 * x14 - x1 * x4 * x7);
+    let x393 = x392 - me * (x83 + x0 * x381);
+    let x394 = x1 * x35 * x61 - x0 * x385;
+    let x395 = x2 * x265;
+    let x396 = x2 * x263;
+    let x397 = x3 * x35 - x2 * x34 * x58;
+    let x398 = x2 * ig11 * x61 - ig31 * x397;
+    let x399 = x3 * x34 + x2 * x35 * x58;
+    let x400 = x2 * ig31 * x61 - ig33 * x397;
+    let x401 = x61 * x398;
+    let x402 = ie33 + if11;
+    let x403 = ig11 * x58 - ig31 * x34 * x61;
+    let x404 = ig33 * x34 * x61;
+    let x405 = x220 - x404;
+    let x406 = ie22 - if11 + if22;
+    let x407 = x5 * x93;
+    let x408 = x3 * x49;
+    let x409 = u3 * (x18 - x408) - 2.0 * (u5 * x49);
+    let x410 = u4.powi(2i32) * x51;
+    let x411 = u3 * x3 * x409;
+    let x412 = u5.powi(2i32) * x49;
+    let x413 = x410 + x411 - x412;
+    let x414 = u4 * rr + u4 * x51;
+    let x415 = u5.powi(2i32) * x46;
+    let x416 = u3 * (x50 + 2.0 * (u5 * x3 * x46) - u4 * x2 * x49 + x2 * x414) + x415;
+    let x417 = u4 * u5 * x46;
+    let x418 = u3 * x2 * x409;
+    let x419 = 2.0 * x417 - x418;
+    let x420 = x3 * x413 - x2 * x419;
+    let x421 = u4.powi(2i32);
+    let x422 = u3.powi(2i32) + x421;
+    let x423 = rr - x28 - x73 + x74 + x89;
+    let x424 = u4 * x423;
+    let x425 = u7 * x79;
+    let x426 = u5 * (x73 - x74);
+    let x427 = u5 * x4 * x78;
+    let x428 = u5 * x5 * x335;
+    let x429 = u7 * d3 + x425;
+    let x430 = x4 * x7 * x429;
+    let x431 = u5 * x90;
+    let x432 = x76 - x426 + u3 * (x25 + x69 - x70 + x340) - x427 + x428 + x430 - x431;
+    let x433 = x272 - 2.0 * x277;
+    let x434 = u7 * x6 * x79;
+    let x435 = u4 * (x424 + 2.0 * x434);
+    let x436 = u7.powi(2i32) * x6 * x79;
+    let x437 = u5.powi(2i32) * x335 + x436;
+    let x438 = x5 * x437;
+    let x439 = u3 * x3 * x432;
+    let x440 = u5 * x4 * x433;
+    let x441 = x435 + x438 + x439 - x440;
+    let x442 = u7 * x5;
+    let x443 = u4 + x442;
+    let x444 = u5 * x4 * x6 - x7 * x443;
+    let x445 = x3 * x444;
+    let x446 = u7 + x116;
+    let x447 = x2 * x6 * x446;
+    let x448 = x445 + x447;
+    let x449 = l3 * x448;
+    let x450 = x23 + x66 + x67 + x92;
+    let x451 = u4 * x7 * x79;
+    let x452 = u5 * x5 * x78;
+    let x453 = u5 * x4 * x335;
+    let x454 = x452 + x453;
+    let x455 = x2 * x339;
+    let x456 = u4 * x2 * x339;
+    let x457 = u5 * x3 * x24;
+    let x458 = d3 * x448;
+    let x459 = u7 * x14 * x79;
+    let x460 = x4 * x437;
+    let x461 = u5 * x5 * x433;
+    let x462 = u3
+        * (x449 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * x450 + u4 * x2 * x423
+            - u4 * x3 * x7 * x79 + x3 * x454 + x456 + x457 + x458 + x459) + x460 + x461;
+    let x463 = u5 * x68;
+    let x464 = u5 * x93;
+    let x465 = x5 * x7 * x429;
+    let x466 = u3 * x2 * x432;
+    let x467 = u7.powi(2i32) * x7 * x79;
+    let x468 = u4 * (x77 + x451 - x452 - x453 - x463 - x464 + x465);
+    let x469 = x466 + x467 + x468;
+    let x470 = x3 * x441 + x2 * x469;
+    let x471 = x38 - 2.0 * x39 - x273 + x431 - u3 * x341;
+    let x472 = x75 - 2.0 * x86;
+    let x473 = u4 * (2.0 * x85 + u4 * x358);
+    let x474 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x87;
+    let x475 = x5 * x474;
+    let x476 = u3 * x3 * x471;
+    let x477 = u5 * x4 * x472;
+    let x478 = x473 + x475 - x476 - x477;
+    let x479 = u4 * x2 * x358;
+    let x480 = x84 + x275;
+    let x481 = u7 * x14;
+    let x482 = d3 * (x445 + x447 + x481);
+    let x483 = x4 * x474;
+    let x484 = u5 * x5 * x472;
+    let x485 = u3
+        * (u4 * d3 * x3 * x7 - x456 - x457 - u3 * x93 - x479 - x3 * x480 - x482);
+    let x486 = x483 + x484 - x485;
+    let x487 = u4 + 2.0 * x442;
+    let x488 = u4 * (x84 + x275 + x464 - d3 * x7 * x487);
+    let x489 = u3 * x2 * x471;
+    let x490 = x91 - x488 - x489;
+    let x491 = x3 * x478 + x2 * x490;
+    let x492 = u5 * d4 * x61;
+    let x493 = u5 * x58;
+    let x494 = u5 * x34 * x61;
+    let x495 = u9 * x35 * x58;
+    let x496 = x494 - x495;
+    let x497 = u5 * l5 * x58;
+    let x498 = l6 * x496;
+    let x499 = u5 * x4 * x109;
+    let x500 = u5 * x5 * x108;
+    let x501 = x499 - x500;
+    let x502 = u5 * d4 * x58;
+    let x503 = u5 * x34 * x58;
+    let x504 = u9 * x35 * x61;
+    let x505 = x503 + x504;
+    let x506 = l6 * x505;
+    let x507 = u5 * l5 * x61;
+    let x508 = x3 * d4 * x58;
+    let x509 = u5 * x4 * x108;
+    let x510 = u5 * x5 * x109;
+    let x511 = u9 * l6 * x35 * x61;
+    let x512 = x502 + x506 + x507 - u3 * (x18 - x97 - x347 - x508) + x509 + x510 + x511;
+    let x513 = u4 * x35;
+    let x514 = u4 * (x492 - x497 + x498 + x499 - x500 - l6 * (x495 + x513));
+    let x515 = u3 * x2 * x512;
+    let x516 = x111 - x514 + x515;
+    let x517 = u4 * x2 * x58 + u5 * x3 * x61;
+    let x518 = x3 * x496;
+    let x519 = u4 * x397;
+    let x520 = u4 * x2 * x61 - u5 * x3 * x58;
+    let x521 = u4 * x362;
+    let x522 = 2.0 * x106 - u5 * x109;
+    let x523 = 2.0 * x105 + u5 * x108;
+    let x524 = u3
+        * (u4 * rr * x2 + u4 * x3 * l6 * x35 - d4 * x517 - l5 * x520
+            - l6 * (x107 + x518 - x519) + u3 * x351 + u4 * x2 * x362 - x3 * x501
+            - u9 * l6 * x385);
+    let x525 = u5 * x4 * x522;
+    let x526 = u5 * x5 * x523;
+    let x527 = u9.powi(2i32) * l6 * x34 * x61;
+    let x528 = x524 + x525 + x526 - x527;
+    let x529 = u4 * (2.0 * x104 - x521);
+    let x530 = u3 * x3 * x512;
+    let x531 = u5 * x5 * x522;
+    let x532 = u5 * x4 * x523;
+    let x533 = u9.powi(2i32) * l6 * x34 * x58;
+    let x534 = x529 + x530 - x531 + x532 + x533;
+    let x535 = x3 * x534 + x2 * x516;
+    let x536 = x3 * x126;
+    let x537 = x123 - x536;
+    let x538 = u4 + x120 - x121;
+    let x539 = u5 * x2;
+    let x540 = x123 - x536 + x539;
+    let x541 = x3 * x5 * x538;
+    let x542 = 2.0 * u5 + x113;
+    let x543 = x127 - u3 * (x4 * x540 - x541) - u4 * x5 * x542;
+    let x544 = x3 * x4 * x538;
+    let x545 = x128 - u3 * (x544 + x5 * x540) + u4 * x4 * x542;
+    let x546 = ic11 * x543;
+    let x547 = ic31 * x545;
+    let x548 = u3 * x2 * x538;
+    let x549 = ic31 * x543;
+    let x550 = ic33 * x545;
+    let x551 = x145 - x536;
+    let x552 = x145 - x536 + x539;
+    let x553 = 2.0 * u5 + u6 + x113;
+    let x554 = x3 * x6 * x446;
+    let x555 = x2 * x444;
+    let x556 = x554 - x555;
+    let x557 = x4 * x169;
+    let x558 = x155 + x557;
+    let x559 = x5 * x169;
+    let x560 = x166 - x559;
+    let x561 = u5 * (2.0 * u7 + x114);
+    let x562 = u3 * x4 * x159 + u4 * x5 * x165 - x561;
+    let x563 = x10 * x558;
+    let x564 = u7 * x4;
+    let x565 = x166 - x559 + x564;
+    let x566 = x170 - u3 * (x554 - x555 + x563) + u4 * x7 * x565 + x6 * x562;
+    let x567 = u4 + x155 + x557;
+    let x568 = x156 + x157 - x158 + x539;
+    let x569 = u5 + x163 + x164;
+    let x570 = u5 * x169 + u3 * (x3 * x4 * x567 + x5 * x568) - u4 * x4 * x569;
+    let x571 = ie31 * x570;
+    let x572 = ie11 * x566;
+    let x573 = x179 - x180 - x571 - x572;
+    let x574 = u5 * x4 * x7;
+    let x575 = x6 * x443 + x574;
+    let x576 = x2 * x575;
+    let x577 = x3 * x7 * x446;
+    let x578 = x14 * x558;
+    let x579 = x171 + x7 * x562 + u3 * (x576 - x577 + x578) - u4 * x6 * x565;
+    let x580 = ie22 * x579;
+    let x581 = x181 - x182 + x580;
+    let x582 = ie33 * x570;
+    let x583 = ie31 * x566;
+    let x584 = x4 * x205;
+    let x585 = x155 + x584;
+    let x586 = x5 * x205;
+    let x587 = x166 - x586;
+    let x588 = u3 * x4 * x200 + u4 * x5 * x203 - x561;
+    let x589 = x10 * x585;
+    let x590 = x166 + x564 - x586;
+    let x591 = if11
+        * (u7 * x198 - u3 * (x554 - x555 + x589) + u4 * x7 * x590 + x6 * x588
+            - x154 * x198);
+    let x592 = x207 + x591;
+    let x593 = x7 * x588;
+    let x594 = x14 * x585;
+    let x595 = u3 * (x576 - x577 + x594);
+    let x596 = u4 * x6 * x590;
+    let x597 = x171 + x593 + x595 - x596;
+    let x598 = u4 + x155 + x584;
+    let x599 = x156 - x158 + x199 + x539;
+    let x600 = u5 + x163 + x202;
+    let x601 = if11
+        * (u5 * x205 + u3 * (x3 * x4 * x598 + x5 * x599) - u4 * x4 * x600 + x152 * x198);
+    let x602 = x2 * x496;
+    let x603 = u4 * x343;
+    let x604 = u3 * x399;
+    let x605 = x212 - x327 + x604;
+    let x606 = x213 + x328 + u3 * x397;
+    let x607 = x3 * x61 * x214 - x385 * x605 - x343 * x606;
+    let x608 = x34 * x61 * x606;
+    let x609 = x35 * x61 * x605;
+    let x610 = x215 + x608 - x609;
+    let x611 = x35 * x58 * x605;
+    let x612 = x34 * x58 * x606;
+    let x613 = x216 + x611 - x612;
+    let x614 = x34 * x605 + x35 * x606;
+    let x615 = x35 * x605;
+    let x616 = x34 * x606;
+    let x617 = x615 - x616;
+    let x618 = x33 * x214 + x32 * x617;
+    let x619 = x32 * x214 - x33 * x617;
+    let x620 = x34 * x61 * x607;
+    let x621 = x343 * x610;
+    let x622 = x34 * x58 * x614;
+    let x623 = x33 * x618;
+    let x624 = x32 * x619;
+    let x625 = u9 + x623 + x624;
+    let x626 = u4 * (x503 + x504 + x35 * x613 + x622) + u9 * x605 - u5 * x34 * x625
+        - u3 * (x217 - x602 + x603 + x620 + x621);
+    let x627 = x61 * x610;
+    let x628 = x246 + x627;
+    let x629 = u5 * x2 * x58;
+    let x630 = x58 * x607;
+    let x631 = x61 * x614;
+    let x632 = x32 * x618;
+    let x633 = x33 * x619;
+    let x634 = u3 * (x3 * x628 + x629 - x630) - u4 * (u5 * x61 + x631)
+        - u5 * (x632 - x633);
+    let x635 = x219 - ig33 * x606;
+    let x636 = ig31 * x626 - ig11 * x634 + x605 * x635 + ig22 * x605 * x606;
+    let x637 = u5 * x35 * x61;
+    let x638 = u9 * x34 * x58;
+    let x639 = x637 + x638;
+    let x640 = x2 * x639;
+    let x641 = u5 * x35 * x58;
+    let x642 = u9 * x34 * x61;
+    let x643 = x385 * x610;
+    let x644 = x35 * x61 * x607;
+    let x645 = x35 * x58 * x614;
+    let x646 = u4 * (x641 - x642 + x645 - x34 * x613) + u9 * x606 - u5 * x35 * x625
+        - u3 * (x3 * u9 * x35 - u4 * x385 - x640 - x643 + x644);
+    let x647 = ig31 * x606;
+    let x648 = x218 - x647;
+    let x649 = ig22 * x646;
+    let x650 = x214 * x635;
+    let x651 = x606 * x648;
+    let x652 = x649 - x650 - x651;
+    let x653 = ig33 * x626;
+    let x654 = ig31 * x634;
+    let x655 = ig22 * x214 * x605;
+    let x656 = x605 * x648;
+    let x657 = x653 - x654 + x655 - x656;
+    let x658 = x61 * x636;
+    let x659 = x2 * x7 * x79;
+    let x660 = x3 * x354 + x659;
+    let x661 = d3 * x2 * x7 + x3 * x358;
+    let x662 = x2 * l6 * x35 - x3 * x362;
+    let x663 = x15 * ir0;
+    let x664 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x663;
+    let x665 = x3 * ir0;
+    let x666 = x6 * x15 * ir0;
+    let x667 = x10 * x15 * ir0;
+    let x668 = x3 * x575;
+    let x669 = x2 * x7 * x446;
+    let x670 = x668 + x669;
+    let x671 = x2 * x49;
+    let x672 = x19 - x671;
+    let x673 = x2 * d4 * x58;
+    let x674 = l6 * x397;
+    let x675 = x19 - x98 - x673 + x674;
+    let x676 = x15.powi(2i32) * ir0;
+    let x677 = lam_3 + lam_5;
+    let x678 = lam_2 + lam_4;
+    let x679 = u3.powi(2i32) * x3 * x672;
+    let x680 = u4 * x3 * x49 + 2.0 * (u5 * x2 * x46) - x3 * x414;
+    let x681 = u3.powi(2i32) * x2 * x672;
+    let x682 = x411 - x681;
+    let x683 = x2 * (x410 - x412 + x681) + x3 * (2.0 * x417 + x679);
+    let x684 = x26 + x71 + x72 - x455;
+    let x685 = u3.powi(2i32) * x3 * x684;
+    let x686 = x466 - x685;
+    let x687 = u4 * x3 * x339;
+    let x688 = u5 * x2 * x24;
+    let x689 = l3 * x556 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) + u4 * x3 * x423
+        + u4 * x2 * x7 * x79 - x2 * x454 + x687 + d3 * x556 + u7 * x15 * x79 - x688;
+    let x690 = u3.powi(2i32) * x2 * x684;
+    let x691 = x439 + x690;
+    let x692 = x2 * (x435 + x438 - x440 - x690) - x3 * (x467 + x468 + x685);
+    let x693 = x26 - x455;
+    let x694 = u3.powi(2i32) * x3 * x693;
+    let x695 = x489 + x694;
+    let x696 = u4 * d3 * x2 * x7 + x687 - x688 + u4 * x3 * x358 - x2 * x480
+        + d3 * (x281 + x554 - x555);
+    let x697 = u3.powi(2i32) * x2 * x693;
+    let x698 = x476 - x697;
+    let x699 = x2 * (x473 + x475 - x477 - x697) - x3 * (x91 - x488 + x694);
+    let x700 = u3.powi(2i32) * x2 * x675;
+    let x701 = x530 + x700;
+    let x702 = u5 * x2 * x61;
+    let x703 = u4 * rr * x3 - u4 * x2 * l6 * x35 - d4 * (u4 * x3 * x58 - x702)
+        - l5 * (u4 * x3 * x61 + x629) - l6 * (x217 - x602 + x603) + u4 * x3 * x362
+        + x2 * x501 - u9 * l6 * x399;
+    let x704 = u3.powi(2i32) * x3 * x675;
+    let x705 = x515 - x704;
+    let x706 = x3 * (x111 - x514 + x704) - x2 * (x529 - x531 + x532 + x533 - x700);
+    let x707 = x1 * x3 * x365 + me * x1 * x660 + mf * x1 * x661 - x1 * mg * x662;
+    let x708 = mc * x46;
+    let x709 = me * x337;
+    let x710 = mf * x93;
+    let x711 = x708 + x709 + x710 + mg * x378;
+    let x712 = x2 * x5 * x7 * x79 + x3 * x6 * x79;
+    let x713 = me * x1 * x712 + d3 * mf * x1 * x15;
+    let x714 = x26 + x71 - x2 * x332;
+    let x715 = x674 + x2 * x345;
+    let x716 = rr * md * x2 + mc * x2 * x51 + mg * x715 - me * x714 - mf * x693;
+    let x717 = u3 * x3 * x46;
+    let x718 = 2.0 * (u5 * x46) + x717;
+    let x719 = u4.powi(2i32) * x46 + x415 + u3 * x3 * x718;
+    let x720 = x412 + u3 * (u3 * x49 + 2.0 * (u4 * x2 * x46) + 2.0 * (u5 * x3 * x49));
+    let x721 = 2.0 * (u4 * u5 * x49) - u3 * x2 * x718;
+    let x722 = x3 * x719 - x2 * x721;
+    let x723 = x3 * x68;
+    let x724 = x3 * x93;
+    let x725 = x77 - x452 - x453 - x463 - x464 + x465 - u3 * (x723 + x724);
+    let x726 = x460 + x461 + u4.powi(2i32) * x450 - u3 * x3 * x725;
+    let x727 = u5 * x5 * x6 + u7 * x4 * x7;
+    let x728 = u4 * x2 * x4 * x6 - x3 * x727;
+    let x729 = u4 * x24;
+    let x730 = u5 * (x27 - x28);
+    let x731 = d3 * x728;
+    let x732 = x438 - x440
+        - u3
+            * (l4 * (u4 * x2 * x5 + u5 * x3 * x4) + l3 * x728
+                + u3 * (x28 + x73 - x74 - x89) + x3 * (x427 - x428)
+                - x3 * (x730 + u7 * x4 * x7 * x79) + x731 + x2 * (u4 * x450 + x729));
+    let x733 = u4 * (x76 - x426 - x427 + x428 + x430 - x431) - u3 * x2 * x725;
+    let x734 = x2 * x733 + x3 * x726;
+    let x735 = u3 * x3 * x93;
+    let x736 = x84 - 2.0 * (u7 * d3 * x5 * x7) + x275 + x464 + x735;
+    let x737 = u4.powi(2i32) * x93;
+    let x738 = u3 * x3 * x736;
+    let x739 = x483 + x484 + x737 + x738;
+    let x740 = u3
+        * (u3 * x90 + x731 + x3 * (x38 - x273) - x3 * (x39 + x730)
+            + x2 * (u4 * x93 + x729));
+    let x741 = x475 - x477 - x740;
+    let x742 = u3 * x2 * x736 - u4 * (x38 - 2.0 * x39 - x273 + x431);
+    let x743 = x3 * x739 + x2 * x742;
+    let x744 = x3 * d4 * x61;
+    let x745 = x3 * (x96 - x349);
+    let x746 = x492 - x497 + x498 + x499 - x500 + u3 * (x744 - x745)
+        - u9 * l6 * x35 * x58;
+    let x747 = u4 * (x502 + x506 + x507 + x509 + x510 + x511) + u3 * x2 * x746;
+    let x748 = x99 + x344 + x361;
+    let x749 = u3
+        * (d4 * x520 - l5 * x517 - l6 * (x3 * x505 - u4 * x2 * x34 * x61) - u3 * x748
+            - x3 * (x509 + x510) - u4 * x2 * x351 - x3 * u9 * l6 * x35 * x61);
+    let x750 = x531 - x532 - x533 + x749;
+    let x751 = u4.powi(2i32) * x351;
+    let x752 = u3 * x3 * x746;
+    let x753 = x525 + x526 - x527 + x751 - x752;
+    let x754 = x2 * x747 - x3 * x753;
+    let x755 = x708 + x709 + x710 + mg * x351;
+    let x756 = mc * (x55 + x1 * x3 * x49) + mf * (x221 + x1 * x3 * x90)
+        + me * (x387 + x1 * x3 * x367) + mg * (x1 * x3 * x375 + x0 * x378);
+    let x757 = d3 * mf * x7 * x52;
+    let x758 = me * x7 * (x1 * x3 * x4 * x79 + x0 * x5 * x79) + x757;
+    let x759 = x0 * x35 * x58 + x1 * x3 * x35 * x61;
+    let x760 = x65 + x95 + x390 + mg * (x1 * x748 + x0 * x3 * x351);
+    let x761 = x308 - x309;
+    let x762 = x276 + l3 * x761 + u3 * x223 - u5 * x5 * x7 * x79 + d3 * x761;
+    let x763 = x467 + u5.powi(2i32) * x7 * x79;
+    let x764 = u4 * (u4 * x5 * x7 * x79 + 2.0 * x277) + x5 * x763 - u3 * x3 * x762
+        - 2.0 * (u5 * u7 * x4 * x6 * x79);
+    let x765 = u3
+        * (u3 * x4 * x7 * x79 + u4 * x2 * x5 * x7 * x79 + u4 * x3 * x6 * x79 + d3 * x670
+            + l3 * x670 + u5 * x3 * x4 * x7 * x79 + u7 * x10 * x79) + x4 * x763
+        + 2.0 * (u5 * u7 * x5 * x6 * x79);
+    let x766 = u7 * x5 * x6;
+    let x767 = x574 + x766;
+    let x768 = x436
+        + u4
+            * (u4 * x6 * x79 + u7 * x5 * x6 * x79 + l3 * x767 + d3 * x767
+                + u5 * x4 * x7 * x79) + u3 * x2 * x762;
+    let x769 = x3 * x764 - x2 * x768;
+    let x770 = x226 + 2.0 * x308 - 2.0 * x309;
+    let x771 = d3
+        * (x7 * (x5 * (x421 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+            - 2.0 * (u5 * u7 * x4 * x6));
+    let x772 = u3 * d3 * x3 * x770;
+    let x773 = x771 - x772;
+    let x774 = u5 * x3;
+    let x775 = u7 * x10;
+    let x776 = d3
+        * (u3 * (x668 + x669 + x4 * x7 * (u3 + x774) + x775) + u5 * (x574 + 2.0 * x766)
+            + u7.powi(2i32) * x4 * x7) + u3 * u4 * d3 * x15;
+    let x777 = d3 * (u4 * (2.0 * x574 + x6 * x487) + u7.powi(2i32) * x6);
+    let x778 = u3 * d3 * x2 * x770;
+    let x779 = x777 + x778;
+    let x780 = x3 * x773 - x2 * x779;
+    let x781 = x757 + me * x7 * x52 * x79;
+    let x782 = x659 + x3 * x5 * x6 * x79;
+    let x783 = me * (x0 * x4 * x6 * x79 - x1 * x782)
+        + d3 * mf * (x0 * x4 * x6 - x1 * x10);
+    let x784 = x392 - me * (x83 - x0 * x223);
+    let x785 = u3 * x385;
+    let x786 = u5 * l6 * x35 * x58 + l6 * (x641 - 2.0 * x642 - x785);
+    let x787 = u4 * x34;
+    let x788 = u9.powi(2i32) * l6 * x34
+        + u4 * (u5 * l6 * x35 * x61 + l6 * (x637 + 2.0 * x638 + x787)) - u3 * x2 * x786;
+    let x789 = u4 * x399;
+    let x790 = x3 * x639;
+    let x791 = 2.0 * (u9 * x32 * x34) + u5 * x33 * x35;
+    let x792 = 2.0 * (u9 * x33 * x34) - u5 * x32 * x35;
+    let x793 = u9 * x343;
+    let x794 = u3
+        * (u4 * l6 * x399 + u5 * x3 * l6 * x35 * x61
+            + l6 * (x224 + x789 + x790 + x793 + u3 * x35 * x61)) + u5 * x4 * l6 * x791
+        + u5 * x5 * l6 * x792 + u9.powi(2i32) * l6 * x35 * x61;
+    let x795 = u4 * x35 * x58;
+    let x796 = l6 * (u4 * (2.0 * x322 + x795) + u9.powi(2i32) * x35 * x58)
+        + u3 * x3 * x786 + u5 * x5 * l6 * x791 - u5 * x4 * l6 * x792;
+    let x797 = x2 * x788 - x3 * x796;
+    let x798 = x0 * l6 * x35 * x58 + x1 * x3 * l6 * x35 * x61;
+    let x799 = x1 * x343 - x0 * x34 * x61;
+    let x800 = x0 * x3 * x365 + me * x0 * x660 + mf * x0 * x661 - x0 * mg * x662;
+    let x801 = me * x0 * x712 + d3 * mf * x0 * x15;
+    let x802 = x64 + x94 + x379 + mg * (x0 * x748 - x1 * x3 * x351);
+    let x803 = mc * (x54 - x0 * x3 * x49) + mf * (x225 - x0 * x3 * x90)
+        + me * (x338 - x0 * x3 * x367) - mg * (x0 * x3 * x375 - x1 * x378);
+    let x804 = d3 * mf * x7 * x53;
+    let x805 = me * x7 * (x1 * x5 * x79 - x0 * x3 * x4 * x79) + x804;
+    let x806 = x1 * x35 * x58 - x0 * x3 * x35 * x61;
+    let x807 = x382 + me * (x82 + x1 * x223);
+    let x808 = x804 + me * x7 * x53 * x79;
+    let x809 = me * (x1 * x4 * x6 * x79 + x0 * x782)
+        + d3 * mf * (x1 * x4 * x6 + x0 * x10);
+    let x810 = x1 * l6 * x35 * x58 - x0 * x3 * l6 * x35 * x61;
+    let x811 = x0 * x343 + x1 * x34 * x61;
+    let x812 = x46 * x419;
+    let x813 = x46 * (x418 + x679);
+    let x814 = x337 * x686;
+    let x815 = x337 * x469;
+    let x816 = x93 * x490;
+    let x817 = x93 * x695;
+    let x818 = x351 * x516;
+    let x819 = x2 * x126;
+    let x820 = u3 - x3 * x119 - x819;
+    let x821 = x2 * x5 * x122;
+    let x822 = x821 - x4 * x820;
+    let x823 = x2 * x4 * x122;
+    let x824 = x5 * x820 + x823;
+    let x825 = x2 * x118;
+    let x826 = u3 * (x2 * x134 - ic22 * (x825 - x3 * x4 * x119));
+    let x827 = u3 * ic11 * x822;
+    let x828 = u3 * ic31 * x824;
+    let x829 = u3 * x3 * x119 * x265;
+    let x830 = ic22 * x122;
+    let x831 = x4 * x131;
+    let x832 = x5 * x134;
+    let x833 = x830 + x831 + x832;
+    let x834 = u3 * x3 * x118 * x263;
+    let x835 = u3 * x3 * x117 * x265;
+    let x836 = x2 * x117;
+    let x837 = u3 - x3 * x144 - x819;
+    let x838 = x825 - x3 * x4 * x144;
+    let x839 = u3 * (id11 * x838 - id22 * x838);
+    let x840 = u3 * id11 * (x821 - x4 * x837);
+    let x841 = x836 - x3 * x5 * x144;
+    let x842 = x6 * x10;
+    let x843 = x7 * x14;
+    let x844 = x20 - x842 + x843;
+    let x845 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
+    let x846 = x842 - x843;
+    let x847 = x5 * x846 + x3 * x4.powi(2i32);
+    let x848 = x160 + x161 + x162 - x774 - x845;
+    let x849 = u3 * x4 * x10 * x844;
+    let x850 = u4 * (u3 * x7 * x847 - u3 * x5 * x6 * x319);
+    let x851 = u3 * (x445 + x447 - x481 + x4 * x6 * x848 - x11 * x558 - x849) + x850;
+    let x852 = u3 * x3 * x4 * x844;
+    let x853 = u3 * u4 * x4 * x319;
+    let x854 = u3 * u5 * x846;
+    let x855 = u3 * (x4 * (x2 * x567 - x852) - x5 * (x160 + x161 + x162 + x774 - x845))
+        - x853 + x854;
+    let x856 = x14 * x154;
+    let x857 = u3 * (x14 * x178 - ie22 * (x856 - x3 * x4 * x153));
+    let x858 = ie11 * x851;
+    let x859 = ie31 * x855;
+    let x860 = u3 * x153 * x232;
+    let x861 = u3 * x4 * x14 * x844;
+    let x862 = u4 * (u3 * x5 * x7 * x319 + u3 * x6 * x847);
+    let x863 = u3 * (x3 * x4 * x174 + x10 * x178);
+    let x864 = ie22
+        * (u3 * (x668 + x669 - x775 + x4 * x7 * x848 + x15 * x558 + x861) - x862);
+    let x865 = u3 * x154 * x229;
+    let x866 = u3 * x152 * x232;
+    let x867 = ie22 * (x249 + x250);
+    let x868 = x14 * x174;
+    let x869 = ie31 * x851;
+    let x870 = ie33 * x855;
+    let x871 = u3 * x153 * x229;
+    let x872 = x160 + x162 + x201 - x774 - x845;
+    let x873 = x856 - x3 * x4 * x198;
+    let x874 = u3 * (if11 * x873 - if22 * x873);
+    let x875 = if11
+        * (x850 + u3 * (x445 + x447 - x481 - x849 + x4 * x6 * x872 - x11 * x585));
+    let x876 = u3 * (x668 + x669 - x775 + x861 + x4 * x7 * x872 + x15 * x585);
+    let x877 = x862 - x876;
+    let x878 = if11 * x258;
+    let x879 = if22 * x258;
+    let x880 = if11
+        * (x853 - x854
+            + u3 * (x4 * (x852 - x2 * x598) + x5 * (x160 + x162 + x201 + x774 - x845)));
+    let x881 = x2 * x61 * x214 + x399 * x605 + x397 * x606
+        - u3 * (x385.powi(2i32) + x3.powi(2i32) * x61.powi(2i32) + x343.powi(2i32));
+    let x882 = x3 * x58 * x61 + x35 * x61 * x385 - x34 * x61 * x343;
+    let x883 = x3 * x61.powi(2i32) - x35 * x58 * x385 + x34 * x58 * x343;
+    let x884 = x34 * x385;
+    let x885 = x35 * x343;
+    let x886 = x884 + x885;
+    let x887 = x35 * x385 - x34 * x343;
+    let x888 = x3 * x33 * x61 - x32 * x887;
+    let x889 = x33 * x887 + x3 * x32 * x61;
+    let x890 = u9 * x385;
+    let x891 = u3 * x33 * x888 + u3 * x32 * x889;
+    let x892 = u3
+        * (x107 + x518 - x519 - x890 - u3 * x343 * x882 + x34 * x61 * x881 - x397 * x610)
+        + u4 * (u3 * x35 * x883 - u3 * x34 * x58 * x886) - u5 * x34 * x891;
+    let x893 = u3 * (x2 * x628 - x58 * x881 - x3 * (x493 + u3 * x61 * x882))
+        + u5 * (u3 * x32 * x888 - u3 * x33 * x889) - u3 * u4 * x61 * x886;
+    let x894 = x3 * ig31 * x61 + ig33 * x343;
+    let x895 = ig31 * x892;
+    let x896 = ig11 * x893;
+    let x897 = u3 * x605 * x894;
+    let x898 = u3 * (x385 * x635 + ig22 * (x343 * x605 + x385 * x606));
+    let x899 = x895 + x896 + x897 - x898;
+    let x900 = ig31 * x343;
+    let x901 = x233 + x900;
+    let x902 = u3 * (x343 * x648 - x3 * x61 * x635)
         + ig22
             * (u3
-                * (u4 * x756 - x243 - x874 - x3 * x692 + x660 * x756 + u3 * x435 * x973
-                    - x39 * x70 * x972) + u4 * (u3 * x39 * x66 * x974 - u3 * x38 * x980)
-                + u5 * x39 * x982) + u3 * x658 * x993 - u3 * x220 * x984;
-    let x995 = u3 * (ig22 * (x220 * x435 - x3 * x69 * x657) - x435 * x701) + ig31 * x979
-        + ig33 * x983 - u3 * x657 * x993;
-    let x996 = x251 - x252 + x3 * x911;
-    let x997 = ie22 * x16;
-    let x998 = if22 * x16;
-    let x999 = x4 * (x3 * x910 + if11 * (x934 - x26) + x7 * (-x997 - x998) + x6 * x250)
-        - mc * x3 * x53 * x58 + x5 * x996
-        + me * (-(x3 * x372 * x393) - x2 * x7 * x88 * x372)
-        + mf * (-(x3 * x378 * x398) - d3 * x2 * x7 * x378)
-        + mg * (x2 * l6 * x39 * x388 - x3 * x388 * x403) + x66 * x993
-        + ig22 * x39 * x70 * x435 + x38 * x70 * x984;
-    let x1000 = x2 * (ic22 + id22) + x6 * (x997 + x998) + x7 * (x248 - x249 + if11 * x10)
-        + mc * (x2 * x56 * x365 - x2 * x53 * x61) + me * (x413 * x765 - x2 * x372 * x415)
-        + mf * (x98 * x749 - x2 * x101 * x378) + mg * (x424 * x766 - x2 * x388 * x427)
-        + ig22 * x38 * x435 - x39 * x984;
-    let x1001 = x3 * x6 * x378;
-    let x1002 = -ie33 - if11;
-    let x1003 = x251 + x3 * x4 * x1002
-        + me * (x7 * (-(x4 * x88 * x765) - x2 * x5 * x88 * x372) - x3 * x6 * x88 * x372)
-        + d3 * mf * (x7 * (-(x4 * x749) - x2 * x5 * x378) - x1001);
-    let x1004 = x992 - x254
-        + l6 * mg * (x2 * x39 * x66 * x388 - x39 * x70 * x766 + x3 * x38 * x388);
-    let x1005 = x20.powi(2i32) * ir0;
-    let x1006 = x16 * x46 * ir0;
-    let x1007 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x1008 = x46 * ir0;
-    let x1009 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x1010 = -x1008 - x1009;
-    let x1011 = id22 * x131;
-    let x1012 = u4 * rr.powi(2i32) * md;
-    let x1013 = u3 * (ic22 * (x3 * x5 * x128 + x923) - x2 * x138) + u3 * ic31 * x920
-        + u3 * ic33 * x922 - u3 * x3 * x128 * x910
-        + u3 * (id11 * (-x923 - x930) + id22 * (x923 + x930))
-        + u3 * id11 * (-x921 - x5 * x929) + u3 * (x958 - x959) + x960 + x961 - x962
-        + u3 * (x969 + x970) + x971;
-    let x1014 = x3 * x4 * x583;
-    let x1015 = x136 + u3 * (x1014 + x5 * (x132 + x586 + x589)) + u4 * x4 * x592;
-    let x1016 = x591 - x264 + x593;
-    let x1017 = ic11 * x1015;
-    let x1018 = ic31 * x1016;
-    let x1019 = id11
-        * (x136 + x603 + u3 * (x1014 + x5 * (x153 + x586 + x589)) + u4 * x4 * x606);
-    let x1020 = x2 * (x339 + x340);
-    let x1021 = x6.powi(2i32) * x255;
-    let x1022 = x7.powi(2i32) * x127;
-    let x1023 = x4 * (u7 + x123 + x125 + x1021 - x1022);
-    let x1024 = x124 - x121 - x174 + x175;
-    let x1025 = x1023 + x5 * x1024;
-    let x1026 = x3 * (x164 + x4 * (x121 - x124 + x174 - x175));
-    let x1027 = x6 * x10 * x255;
-    let x1028 = x7 * x16 * x127;
-    let x1029 = x5 * (x1022 - u7 - x123 - x125 - x1021);
-    let x1030 = x6 * x7 * x255 + x6 * x7 * x127;
-    let x1031 = x3 * x613;
-    let x1032 = -u5 - x170 - x171;
-    let x1033 = u3 * x168;
-    let x1034 = u4 * x1030;
-    let x1035 = x464 - x4 * x1024 - x1029;
-    let x1036 = u7 * x7 * x127;
-    let x1037 = x6
-        * (x136 + x4 * (u3 * (x1031 - x1026 - x1027 - x1028) + u4 * x1032)
-            + x5 * (x1033 - x1034)) + u3 * (x266 + x1020 + x10 * x1025) + u4 * x7 * x1035
-        - x1036;
-    let x1038 = x4 * x1030;
-    let x1039 = u5 * (x1021 - x1022);
-    let x1040 = u3
-        * (x3 * (x5 * (u4 + x164 + x612) - x4 * x1025) + x4 * x622
-            - x5 * (x1026 + x1027 + x1028)) + u4 * (x5 * x1032 + x1038) - x1039;
-    let x1041 = ie33 * x126 + ie31 * x6 * x255;
-    let x1042 = x7 * x127 * x163;
-    let x1043 = ie22 * (-x1042 - x126 * x162);
-    let x1044 = ie11 * x1037;
-    let x1045 = ie31 * x1040;
-    let x1046 = x7 * x127 * x185;
-    let x1047 = x162 * x1041;
-    let x1048 = x2 * (x343 - x344);
-    let x1049 = u7 * x6 * x255;
-    let x1050 = ie31 * x126 + ie11 * x6 * x255;
-    let x1051 = ie22
-        * (x7
-            * (x4 * (u3 * (x1026 + x1027 + x1028 - x1031) + u4 * x623) - x136
-                + x5 * (x1034 - x1033)) + u3 * (x1048 - x269 + x16 * x1025)
-            + u4 * x6 * x1035 + x1049);
-    let x1052 = x163 * x1050;
-    let x1053 = x6 * x185 * x255;
-    let x1054 = x161 * x1041;
-    let x1055 = x7 * x127 * x161;
-    let x1056 = ie31 * x1037;
-    let x1057 = ie33 * x1040;
-    let x1058 = x162 * x1050;
-    let x1059 = x124 - x121 - x174 + x210;
-    let x1060 = x1023 + x5 * x1059;
-    let x1061 = x3 * (x164 + x4 * (x121 - x124 + x174 - x210));
-    let x1062 = x3 * x639;
-    let x1063 = -u5 - x170 - x208;
-    let x1064 = u3 * x207;
-    let x1065 = x464 - x1029 - x4 * x1059;
-    let x1066 = x126 * x205;
-    let x1067 = if11
-        * (x1042 - x1036
-            + x6
-                * (x136 + x4 * (u3 * (x1062 - x1027 - x1028 - x1061) + u4 * x1063)
-                    + x5 * (x1064 - x1034)) + u3 * (x266 + x1020 + x10 * x1060)
-            + u4 * x7 * x1065 + x1066);
-    let x1068 = if22 * (-x1042 - x1066);
-    let x1069 = x1049
-        + x7
-            * (x4 * (u3 * (x1027 + x1028 + x1061 - x1062) + u4 * x653) - x136
-                + x5 * (x1034 - x1064)) + u3 * (x1048 - x269 + x16 * x1060)
-        + u4 * x6 * x1065;
-    let x1070 = u3
-        * (x3 * (x5 * (u4 + x164 + x638) - x4 * x1060) + x4 * x652
-            - x5 * (x1027 + x1028 + x1061));
-    let x1071 = u4 * (x1038 + x5 * x1063);
-    let x1072 = x6 * x205 * x255;
-    let x1073 = u4 * x39 * x66;
-    let x1074 = u3 * x2 * x39 * x69 + x1073;
-    let x1075 = u4 * x38 * x66;
-    let x1076 = u3 * x2 * x38 * x69 + x1075;
-    let x1077 = x39 * x69 * x657;
-    let x1078 = x38 * x69 * x658;
-    let x1079 = x3 * (-x275 - x276 - x1077 - x1078) + x435 * x1074 + x380 * x1076;
-    let x1080 = x221 + x66 * x274 + x676 + x677 + x39 * x70 * x1074 + x38 * x70 * x1076;
-    let x1081 = x38 * x1074 - x39 * x1076;
-    let x1082 = x39 * x1074;
-    let x1083 = x38 * x1076;
-    let x1084 = x37 * x274 + x36 * (x1082 + x1083);
-    let x1085 = x36 * x274 + x37 * (-x1082 - x1083);
-    let x1086 = u3
-        * (x754 + x3 * (-(u4 * x236) - x236 * x660 - x69 * x1080) - x69 * x659
-            - x66 * x1079) + u4 * (x543 + x236 * x661 + x69 * x1081)
-        + u5 * (x36 * x1084 - x37 * x1085);
-    let x1087 = x275 + x276 + x1077 + x1078 + x39 * x66 * x1074 + x38 * x66 * x1076;
-    let x1088 = -(x37 * x1084) - x36 * x1085;
-    let x1089 = u3
-        * (x2 * x809 - u4 * x3 * x38 * x69 + x380 * x1080 - x3 * x38 * x69 * x660
-            - x38 * x66 * x659 - x38 * x70 * x1079)
-        + u4 * (x536 + x538 + x39 * x1087 + x38 * x69 * x661 + x38 * x66 * x1081)
-        + u5 * x38 * x1088 + u9 * x1074;
-    let x1090 = ig31 * x274 + ig33 * x1076;
-    let x1091 = ig22 * (-(x658 * x1074) - x657 * x1076);
-    let x1092 = ig11 * x1086;
-    let x1093 = ig31 * x1089;
-    let x1094 = x688 * x1074;
-    let x1095 = x657 * x1090;
-    let x1096 = x1091 + x1092 + x1093 + x1094 + x1095;
-    let x1097 = ig11 * x274 + ig31 * x1076;
-    let x1098 = ig22
+                * (x224 + x789 + x790 - x793 + x399 * x610 + u3 * x385 * x882
+                    + x35 * x61 * x881) - u4 * (u3 * x35 * x58 * x886 + u3 * x34 * x883)
+                - u5 * x35 * x891) - u3 * x214 * x894 - u3 * x606 * x901;
+    let x903 = u3 * (x385 * x648 - ig22 * (x214 * x385 - x3 * x61 * x605)) + ig33 * x892
+        + ig31 * x893 - u3 * x605 * x901;
+    let x904 = x230 - x231 + x3 * x265;
+    let x905 = ie22 * x14 + if22 * x14;
+    let x906 = mc * x3 * x46 * x51
+        + x4 * (x3 * x263 + if11 * (x20 - x842) + x7 * x905 - x6 * x229)
+        + me * (x3 * x337 * x354 + x2 * x7 * x79 * x337)
+        + mf * (x3 * x93 * x358 + d3 * x2 * x7 * x93)
+        + mg * (x3 * x351 * x362 - x2 * l6 * x35 * x351) + x58 * x901
+        + ig22 * x35 * x61 * x385 - x34 * x61 * x894 - x5 * x904;
+    let x907 = x2 * (ic22 + id22) + x6 * x905 + x7 * (x227 - x228 + if11 * x10)
+        + mc * (x2 * x46.powi(2i32) - x2 * x49 * x51)
+        + me * (x2 * x337.powi(2i32) + x367 * x714)
+        + mf * (x2 * x93.powi(2i32) + x90 * x693) + ig22 * x34 * x385 + x35 * x894
+        - mg * (x375 * x715 - x2 * x351 * x378);
+    let x908 = x3 * x6 * x93;
+    let x909 = x230
+        - me * (x3 * x6 * x79 * x337 + x7 * (x2 * x5 * x79 * x337 + x4 * x79 * x714))
+        - d3 * mf * (x908 + x7 * (x2 * x5 * x93 + x4 * x693)) - x3 * x4 * x402;
+    let x910 = x233 + x900
+        - l6 * mg * (x2 * x35 * x58 * x351 + x3 * x34 * x351 - x35 * x61 * x715);
+    let x911 = x14.powi(2i32) * ir0;
+    let x912 = x14.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32);
+    let x913 = x14 * ir0;
+    let x914 = x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let x915 = x913 + x914;
+    let x916 = u3 * ic31 * x822 - u3 * ic33 * x824 + u3 * x3 * x119 * x263
+        - u3 * (x2 * x131 + ic22 * (x836 - x3 * x5 * x119))
+        - u3 * (id22 * x841 - id11 * x841) - u3 * id11 * (x823 + x5 * x837)
+        + u3 * (x867 - x868) + x869 - x870 - x871 - u3 * (x878 - x879) + x880;
+    let x917 = id22 * x122;
+    let x918 = x917 + 2.0 * (u4 * rr.powi(2i32) * md);
+    let x919 = x49 * x413;
+    let x920 = x46 * x719;
+    let x921 = x367 * x441;
+    let x922 = x337 * x726;
+    let x923 = x93 * x739;
+    let x924 = x90 * x478;
+    let x925 = ic11 * x545;
+    let x926 = x2 * x727;
+    let x927 = u7 + x114 + x116 - x118;
+    let x928 = x112 - x115 + x167 - x168;
+    let x929 = x4 * x927;
+    let x930 = x5 * x928 - x929;
+    let x931 = x4 * x928;
+    let x932 = x3 * (x155 + x931);
+    let x933 = x6 * x10 * x118;
+    let x934 = x7 * x14 * x118;
+    let x935 = x5 * x927;
+    let x936 = x128 - u3 * x5 * x159
+        + x4 * (u3 * (x932 - x933 + x934 - x3 * x558) + u4 * x569);
+    let x937 = x442 + x931 + x935;
+    let x938 = u7 * x7 * x118;
+    let x939 = u3 * (x243 + x926 - x10 * x930) + u4 * x7 * x937 - x938 - x6 * x936;
+    let x940 = x127
+        - u3 * (x4 * x568 + x5 * (x932 - x933 + x934) - x3 * (x4 * x930 + x5 * x567))
+        - u4 * x5 * x569;
+    let x941 = ie33 * x117 + ie31 * x6 * x118;
+    let x942 = x7 * x118 * x154;
+    let x943 = ie11 * x939;
+    let x944 = x7 * x118 * x178;
+    let x945 = x153 * x941;
+    let x946 = ie31 * x940;
+    let x947 = ie22 * (x942 - x117 * x153);
+    let x948 = x2 * x761;
+    let x949 = u7 * x6 * x118;
+    let x950 = ie31 * x117 + ie11 * x6 * x118;
+    let x951 = ie22
+        * (u3 * (x244 - x948 + x14 * x930) + x949 - u4 * x6 * x937 - x7 * x936);
+    let x952 = x154 * x950;
+    let x953 = x6 * x118 * x178;
+    let x954 = x152 * x941;
+    let x955 = x7 * x118 * x152;
+    let x956 = ie31 * x939;
+    let x957 = x153 * x950;
+    let x958 = ie33 * x940;
+    let x959 = x112 - x115 + x167 - x204;
+    let x960 = x929 - x5 * x959;
+    let x961 = x4 * x959;
+    let x962 = x3 * (x155 + x961);
+    let x963 = x128 - u3 * x5 * x200
+        - x4 * (u3 * (x933 - x934 - x962 + x3 * x585) - u4 * x600);
+    let x964 = x442 + x935 + x961;
+    let x965 = x117 * x198;
+    let x966 = if11
+        * (x938 - x942 - u3 * (x243 + x926 + x10 * x960) - u4 * x7 * x964 + x6 * x963
+            + x965);
+    let x967 = if22 * (x942 - x965);
+    let x968 = x949 + u3 * (x244 - x948 - x14 * x960) - u4 * x6 * x964 - x7 * x963;
+    let x969 = u3
+        * (x3 * (x4 * x960 - x5 * x598) + x4 * x599 - x5 * (x933 - x934 - x962));
+    let x970 = u4 * x5 * x600;
+    let x971 = x6 * x118 * x198;
+    let x972 = u3 * x2 * x35 * x61;
+    let x973 = x795 + x972;
+    let x974 = u4 * x34 * x58;
+    let x975 = x974 + u3 * x2 * x34 * x61;
+    let x976 = x3 * (x215 + x248 + x608 - x609);
+    let x977 = x385 * x973;
+    let x978 = x343 * x975;
+    let x979 = x216 - x58 * x247 + x611 - x612 - x35 * x61 * x973 - x34 * x61 * x975;
+    let x980 = x215 + x248 + x608 - x609 - x35 * x58 * x973 - x34 * x58 * x975;
+    let x981 = x34 * x973 - x35 * x975;
+    let x982 = x35 * x973 + x34 * x975;
+    let x983 = x33 * x247 - x32 * x982;
+    let x984 = x32 * x247 + x33 * x982;
+    let x985 = x976 + x977 - x978 - x3 * x610;
+    let x986 = x33 * x983 + x32 * x984;
+    let x987 = u3
+        * (x2 * x505 + u4 * x3 * x34 * x61 + x343 * x979 - x34 * x58 * x607
+            - x34 * x61 * x985) - u9 * x973 - u5 * x34 * x986
+        - u4 * (x494 - x495 - x35 * x980 + x34 * x61 * x614 + x34 * x58 * x981);
+    let x988 = u4 * (x493 + x58 * x614 - x61 * x981) + u5 * (x32 * x983 - x33 * x984)
+        + u3
+            * (x702 - x3 * (x211 - x61 * x979 + x58 * x610) + x58 * (x976 + x977 - x978)
+                - x61 * x607);
+    let x989 = ig31 * x247 - ig33 * x975;
+    let x990 = ig31 * x987;
+    let x991 = x605 * x989;
+    let x992 = ig11 * x988;
+    let x993 = x635 * x973;
+    let x994 = ig22 * (x606 * x973 - x605 * x975);
+    let x995 = x990 + x991 + x992 - x993 - x994;
+    let x996 = ig11 * x247 - ig31 * x975;
+    let x997 = ig22
         * (u3
-            * (x2 * (x876 + x877) - u4 * x3 * x39 * x69 + x435 * x1080
-                - x3 * x39 * x69 * x660 - x39 * x66 * x659 - x39 * x70 * x1079)
-            + u4 * (x690 + x691 + x39 * x69 * x661 + x39 * x66 * x1081 - x38 * x1087)
-            + u5 * x39 * x1088 - u9 * x1076) + x701 * x1076 + x658 * x1097 - x274 * x688
-        - x220 * x1090;
-    let x1099 = ig22 * (x220 * x1074 + x274 * x657) + ig31 * x1086 + ig33 * x1089
-        - x701 * x1074 - x657 * x1097;
-    let x1100 = x2 * (-x149 - x150);
-    let x1101 = x2 * (-x146 - x147);
-    let x1102 = -x199 - x200;
-    let x1103 = x2 * (-x202 - x203);
-    let x1104 = ig11 * x236 + ig31 * x38 * x69;
-    let x1105 = ig31 * x236 + ig33 * x38 * x69;
-    let x1106 = x446
-        + x2
-            * (x4.powi(2i32) * (if11 * (1.0 - x356) + x7.powi(2i32) * (-ie22 - if22))
-                - if11 * x5.powi(2i32) + mc * (x53.powi(2i32) + x56 * x58)
-                + ig22 * x39.powi(2i32) * x69 * x70)
-        + x5 * (x1100 - x439 + x1103 + x6 * (-x192 - x193 - x216) + x7 * (x195 + x217))
-        + x4 * (x196 + x197 + x438 + x1101 + x2 * x6 * x1102)
-        + me * (x2 * (x372.powi(2i32) + x393 * x413) - x3 * x7 * x88 * x413)
-        + mf * (x2 * (x378.powi(2i32) + x98 * x398) - d3 * x3 * x7 * x98)
-        + mg * (x2 * (x403 * x810 + x388 * x828) + x3 * l6 * x39 * x810)
-        + x2 * x66 * x1104 + ig22 * x39 * x66 * x444 + x38 * x66 * x445
-        + x2 * x38 * x70 * x1105;
-    let x1107 = x413 * x415;
-    let x1108 = ie22 - if11 + if22;
-    let x1109 = x2 * (x4 * x6 * x7 * x1108 + ig22 * x38 * x39 * x69)
-        + mc * (x3 * x56 * x61 + x3 * (-x301 - x53 * x238) + x3 * x61 * x365)
-        + me * (x3 * (-x1107 - x372 * x834) + x3 * x413 * x825 + x369 * x415)
-        + mf * (x3 * (-x302 - x239 * x378) + x3 * x98 * x101 + x101 * x375)
-        + mg * (x3 * (-(x427 * x810) - x388 * x835) + x3 * x424 * x826 + x385 * x427)
-        + x2 * x7 * x1102 - x2 * x39 * x1105;
-    let x1110 = x5 * x98;
-    let x1111 = x5 * x375;
-    let x1112 = x2 * (x5 * x1002 - x202)
-        + me
+            * (x2 * (x641 - x642) + u4 * x3 * x35 * x61 - x385 * x979 - x35 * x58 * x607
+                - x35 * x61 * x985) + u9 * x975 - u5 * x35 * x986
+            - u4 * (x637 + x638 + x34 * x980 + x35 * x61 * x614 + x35 * x58 * x981))
+        - x247 * x635 - x214 * x989 - x648 * x975 - x606 * x996;
+    let x998 = ig22 * (x247 * x605 - x214 * x973) + ig33 * x987 - x605 * x996
+        + ig31 * x988 + x648 * x973;
+    let x999 = x2 * x143;
+    let x1000 = x2 * x140;
+    let x1001 = x2 * x197;
+    let x1002 = x401 + x4 * (x189 + x190 - x395 - x1000 - x2 * x6 * x194)
+        + me * (x2 * (x337.powi(2i32) + x354 * x367) - x3 * x7 * x79 * x367)
+        + mf * (x2 * (x93.powi(2i32) + x90 * x358) - d3 * x3 * x7 * x90)
+        + mg * (x2 * (x351.powi(2i32) + x362 * x748) + x3 * l6 * x35 * x748)
+        - x2 * x58 * x403 + ig22 * x35 * x58 * x399 + x34 * x58 * x400
+        + x2 * x34 * x61 * x405
+        - x5 * (x396 - x7 * (x188 + x210) + x999 + x1001 + x6 * (x185 + x186 + x209))
+        - x2
+            * (if11 * x5.powi(2i32) + ig22 * x35.powi(2i32) * x61.powi(2i32)
+                - mc * (x46.powi(2i32) + x49 * x51)
+                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x320 - 1.0)));
+    let x1003 = x2 * (ig22 * x34 * x35 * x61 + x4 * x6 * x7 * x406)
+        + mc * (x3 * x46 * x49 + x3 * x46 * x51) + me * (x3 * x337 * x367 + x334 * x337)
+        + mf * (x3 * x90 * x93 + x93 * x341) - x2 * x7 * x194 + x2 * x35 * x405
+        + mg * (x348 * x378 - x3 * x351 * x375 + x3 * (x351 * x375 + x378 * x748));
+    let x1004 = x4 * x93;
+    let x1005 = x5 * x90;
+    let x1006 = x5 * x341;
+    let x1007 = x2 * (x195 + x5 * x402)
+        - me
             * (x7
-                * (x3 * (-(x4 * x88 * x372) - x5 * x88 * x413) - x3 * x4 * x88 * x825
-                    + x5 * x88 * x369) + x2 * x6 * x88 * x413)
-        + d3 * mf
-            * (x7 * (x3 * (-(x4 * x378) - x1110) - x3 * x4 * x101 + x1111)
-                + x2 * x6 * x98);
-    let x1113 = x39 * x69 * x388;
-    let x1114 = x2 * x1104
-        + l6 * mg
-            * (x3 * (x1113 + x39 * x66 * x810) - x39 * x66 * x385 - x3 * x39 * x70 * x826
-                - x2 * x38 * x810);
-    let x1115 = x16 * ir0;
-    let x1116 = x19 * x20 * ir0.powi(3i32);
-    let x1117 = x22 - x1116;
-    let x1118 = x144 - x143 + x154 + ic22 * x128 * x255 - x128 * x258
-        + id22 * x152 * x255 - x599 - x600 - x608
-        + x6 * (x187 - x186 + x214 - x625 - x626 - x644) + ic31 * x1015 + ic33 * x1016
-        + id11 * (x605 - x264 + x607 - x152 * x255) + ie22 * (x6 * x162 * x255 + x1055)
-        + x1056 + x1057 - x7 * x127 * x181 - x1058
-        + if11 * (x1070 - x1039 - x1055 + x1071 - x1072) + if22 * (x1055 + x1072)
-        + x7 * (x188 - x189 + x634 + if22 * (u8d + x178 + x646 + x648 + x649));
-    let x1119 = -x155 - x277;
-    let x1120 = x155 + x277;
-    let x1121 = -(2.0 * u7) - x123 - x125;
-    let x1122 = u5 * x7 * x1121;
-    let x1123 = u4
-        * (x6 * x619 + x5 * (x7 * x623 - x6.powi(2i32) * x1120)
-            - x5 * x7.powi(2i32) * x1120) - x279
-        + u3
-            * (x629 + x631 + x633 + x4 * (x7 * x168 - x6 * x283) + x4 * x7 * x10 * x1119)
-        + x1122;
-    let x1124 = u3 * (-(x5 * x283) - x3 * x4.powi(2i32) * x7 * x1119);
-    let x1125 = u4 * x4 * x6 * x1120;
-    let x1126 = u5 * x7 * x1119;
-    let x1127 = x162.powi(2i32);
-    let x1128 = ie31 * (x1124 + x1125 - x1126 + x1127);
-    let x1129 = ie11 * x1123;
-    let x1130 = u5 * x6 * x1121;
-    let x1131 = ie22
-        * (x177
-            + u4
-                * (x5 * (x6 * x623 + x6 * x7 * x1120) + x7 * (x173 + x614 + x618)
-                    - x5 * x6 * x7 * x1120)
+                * (x3 * x4 * x79 * x337 - x5 * x79 * x334
+                    - x3 * (x4 * x79 * x337 + x5 * x79 * x367)) + x2 * x6 * x79 * x367)
+        - d3 * mf
+            * (x7 * (x3 * x4 * x93 - x1006 - x3 * (x1004 + x1005)) + x2 * x6 * x90);
+    let x1008 = x35 * x61 * x351;
+    let x1009 = x2 * x403
+        - l6 * mg
+            * (x3 * (x35 * x58 * x748 + x1008) + x35 * x58 * x348 - x3 * x35 * x61 * x351
+                - x2 * x34 * x748);
+    let x1010 = x3 * x87;
+    let x1011 = x15.powi(2i32) * ir0.powi(3i32);
+    let x1012 = x17 + x1011;
+    let x1013 = if22 * (u8d + x171 + x593 + x595 - x596);
+    let x1014 = x136 - x119 * x238 + x546 + 2.0 * x547
+        + x6 * (x179 - x180 - x207 - x571 - x572 - x591) - ic33 * x543
+        - ie22 * (x955 - x6 * x118 * x153) - x956 + x7 * x118 * x174 - x957 - x958
+        - if11 * (x127 - x955 - x969 - x970 + x971) - if22 * (x955 - x971)
+        - x7 * (x181 - x182 + x580 + x1013);
+    let x1015 = x337 * x764;
+    let x1016 = ie11 * x579;
+    let x1017 = ie22 * x566;
+    let x1018 = x152.powi(2i32);
+    let x1019 = ie22 * (x153.powi(2i32) - x1018);
+    let x1020 = ie31 * x579;
+    let x1021 = 2.0 * u7 + x114 + x116;
+    let x1022 = if11
+        * (x171 + u4 * (x5 * (x7 * x600 + u8 * x6 * x7) - u8 * x5 * x6 * x7 - x6 * x590)
             + u3
-                * (x737 + x738 + x4 * (x6 * x168 + x7 * x283) + x240 * x613
-                    + x4 * x7 * x16 * x1119) + x1130);
-    let x1132 = x161 * x278;
-    let x1133 = ie22 * (x1127 + x1132);
-    let x1134 = ie31 * x1123;
-    let x1135 = ie33 * (x1124 + x1125 - x1126);
-    let x1136 = u8 * x6;
-    let x1137 = x7 * x1119 - x1136;
-    let x1138 = x7 * x1120 + x1136;
-    let x1139 = x6 * x1120 - u8 * x7;
-    let x1140 = if11
-        * (x1122 - x279
-            + u4 * (x6 * x643 + x5 * (x7 * x653 - x6 * x1139) - x5 * x7 * x1138)
-            + u3 * (x629 + x631 + x647 + x4 * (x7 * x207 - x6 * x290) + x4 * x10 * x1137)
-            + x163 * x278);
-    let x1141 = u4
-        * (x5 * (x6 * x653 + x7 * x1139) + x7 * (x173 + x618 + x640) - x5 * x6 * x1138);
-    let x1142 = u3
-        * (x737 + x738 + x4 * (x6 * x207 + x7 * x290) + x240 * x639 + x4 * x16 * x1137);
-    let x1143 = x177 + x1130 + x1141 + x1142;
-    let x1144 = x162 * x205;
-    let x1145 = if11
-        * (u3 * (-(x5 * x290) - x3 * x4.powi(2i32) * x1137) - x1132 + u4 * x4 * x1139
-            - u5 * x1137 - x1144);
-    let x1146 = if22 * (x1132 + x1144);
-    let x1147 = x6 * x88 * x372;
-    let x1148 = ie11 * x19 - x195 - x217 + if11 * x19;
-    let x1149 = ie22 * x47;
-    let x1150 = if22 * x47;
-    let x1151 = ie31 * x5 * x19
-        + x4 * (x6 * x1148 + x7 * (-x192 - x193 - x216 - x1149 - x1150))
+                * (x576 - x577 + x594 + x4 * (x7 * x200 - x6 * x259)
+                    - u8 * x4 * x6 * x10) - u5 * x7 * x1021 - x152 * x154);
+    let x1023 = u4
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x600) + u8 * x5 * x6.powi(2i32) - x7 * x590);
+    let x1024 = u3
+        * (x554 - x555 + x589 + u8 * x4 * x6 * x14 - x4 * (x6 * x200 + x7 * x259));
+    let x1025 = u5 * x6 * x1021;
+    let x1026 = x170 - x1023 - x1024 - x1025;
+    let x1027 = x153 * x198;
+    let x1028 = if22 * (x1018 - x1027);
+    let x1029 = if11
+        * (x1018 - u3 * (x5 * x259 - u8 * x3 * x4.powi(2i32) * x6) - u4 * u8 * x4 * x7
+            + u5 * u8 * x6 - x1027);
+    let x1030 = x6 * x79 * x337;
+    let x1031 = x4 * x7.powi(2i32) * x79.powi(2i32);
+    let x1032 = x188 + x210 - ie11 * x15 - if11 * x15;
+    let x1033 = x185 + x186 + x209 - ie22 * x11 - if22 * x11;
+    let x1034 = ie31 * x5 * x15 - x4 * (x6 * x1032 + x7 * x1033)
+        - me
+            * (x2 * (x4 * x7 * x79 * x354 + x5 * x7 * x79 * x337) + x3 * (x1030 - x1031))
+        - d3 * mf * (x908 - x7 * (d3 * x3 * x4 * x7 - x2 * (x407 + x4 * x358)));
+    let x1035 = 2.0 * x23 + 2.0 * x92;
+    let x1036 = x7 * x1032
+        + me * (x223 * x367 + x5 * x7 * x79 * x334 + 2.0 * (x3 * x4 * x7 * x79 * x337))
+        + d3 * mf * (x7 * (x1006 + x3 * x4 * x1035) + x14 * x90) - x6 * x1033;
+    let x1037 = ie31 * x15
         + me
-            * (x2 * (x4 * x7 * x393 * x410 + x5 * x7 * x372 * x410)
-                + x3 * (-(x4 * x7.powi(2i32) * x88 * x410) - x1147))
-        + d3 * mf * (x7 * (d3 * x3 * x4 * x7 + x2 * (-(x5 * x378) - x4 * x398)) - x1001);
-    let x1152 = x6 * (x192 + x193 + x216 + x1149 + x1150) + x7 * x1148
-        + me
-            * (x3 * (-(x4 * x7 * x410 * x415) - x4 * x7 * x88 * x372) + x242 * x413
-                + x5 * x7 * x88 * x369)
-        + d3 * mf * (x7 * (x1111 + x3 * x4 * (x100 - 2.0 * x29 - x377)) - x16 * x98);
-    let x1153 = ie31 * x19
-        + me
-            * (x6 * (x2 * x4 * x7 * x88 * x410 - x4 * x88 * x369 - x3 * x5 * x88 * x372)
+            * (x6
+                * (x4 * x79 * x334 - x3 * x5 * x79 * x337
+                    - x2 * x4 * x7 * x79.powi(2i32))
                 + x7
-                    * (-(x2 * x88 * x372) - x4 * x88 * x242
-                        - x3 * x4 * x5 * x7 * x88 * x410))
-        + d3 * mf * (-(x2 * x7 * x378) - x3 * x5 * x6 * x378 - x4 * x6 * x375);
-    let x1154 = x20 * x240 * ir0;
-    let x1155 = x13 * x16 * ir0;
-    let x1156 = x16 * x19 * x20 * x47 * ir0.powi(3i32);
-    let x1157 = x13 * ir0;
-    let x1158 = x19 * x20 * x47 * ir0.powi(3i32);
-    let x1159 = -x1157 - x1158;
-    let x1160 = rf * (x7 * x1159 - x721) - x33;
-    let x1161 = x1133 - x288 - x289 + x1134 + x1135 + x1145 + x1146;
-    let x1162 = u3 * x887;
-    let x1163 = x363 - x218 + x1162;
-    let x1164 = x985 + x986 + x658 * x879 + x380 * x1163;
-    let x1165 = x363 + x655 + x656 + x1162;
-    let x1166 = x39 * x70 * x658;
-    let x1167 = x38 * x70 * x1165 + x1166 + x39 * x69 * x658;
-    let x1168 = -x363 - x655 - x656 - x1162;
-    let x1169 = u3 * (-(x66 * x1164) - x3 * x69 * x1167);
-    let x1170 = u5 * (x36.powi(2i32) * x38 * x1165 - x37.powi(2i32) * x38 * x1168);
-    let x1171 = u4 * x39 * x69 * x1168;
-    let x1172 = x38 * x66 * x1165 + x39 * x66 * x658 + x39 * x236 * x658;
-    let x1173 = -(x36 * x37 * x38 * x1165) - x36 * x37 * x38 * x1168;
-    let x1174 = x699
-        + u3
-            * (x222 + u4 * x879 + x2 * x869 + x660 * x879 + x380 * x1167
-                - x39 * x69 * x659 - x38 * x70 * x1164)
-        + u4
-            * (x698 + x876 + x877 + x39 * x1172 + x39 * x236 * x661
-                + x38 * x39 * x66 * x1168)
-        + u5 * (x39 * (u9 + x683 + x684) + x38 * x1173);
-    let x1175 = x657 * x1163;
-    let x1176 = ig22 * (-x658.powi(2i32) - x1175);
-    let x1177 = ig11 * (x1169 + x1170 + x1171);
-    let x1178 = ig31 * x1174;
-    let x1179 = x658 * x688;
-    let x1180 = ig33 * x657 * x1163;
-    let x1181 = x1176 + x1177 + x1178 + x1179 + x1180;
-    let x1182 = ig22
-        * (u3 * (x674 - x223 + x675 + x679 - x680 + x435 * x1167 - x39 * x70 * x1164)
-            + u4
-                * (x557 + x559 + x681 + x682 + x39.powi(2i32) * x66 * x1168
-                    - x38 * x1172) + u5 * (x38 * x685 + x39 * x1173) - u9 * x1163);
-    let x1183 = x701 * x1163;
-    let x1184 = ig31 * x658 * x1163;
-    let x1185 = ig33 * x220 * x1163;
-    let x1186 = x1182 + x1183 + x1184 - x1185;
-    let x1187 = ig31 * (x1169 + x1170 + x1171 - x1175);
-    let x1188 = ig33 * x1174;
-    let x1189 = ig22 * x220 * x658;
-    let x1190 = l6 * x39.powi(2i32) * x69;
-    let x1191 = ig22 * (x38 * x70 * x444 + x39 * x70 * x441)
-        + l6 * mg
-            * (x2 * (x39 * x69 * x403 - x39 * x236 * x388) + x3 * (x38 * x388 + x1190))
-        + ig31 * x66 * x887 + x39 * x69 * x445 + ig33 * x38 * x70 * x887;
-    let x1192 = x38 * x441;
-    let x1193 = x39 * x444;
-    let x1194 = ig22 * (x1192 - x1193)
-        + mg
-            * (x3 * (-(l6 * x39 * x69 * x427) - l6 * x39 * x70 * x388)
-                + l6 * x39 * x236 * x385 - l6 * x424 * x879) - x38 * x445
-        - ig33 * x39 * x887;
-    let x1195 = ig31 * x887
-        + l6 * mg
-            * (l6 * (x39 * x69 * (x434 - x71) + x39 * x70 * x879) + x2 * x39 * x388
-                + x3 * x38 * x66 * x388 - x38 * x70 * x385);
-    let x1196 = x19.powi(2i32) * ir0;
-    let x1197 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x1198 = x1008 + x1009;
-    let x1199 = x947 + x948 + x949 + x950 + x964 + x965;
-    let x1200 = if22 * x967;
-    let x1201 = ig31 * x38 * x66;
-    let x1202 = ig33 * x38 * x66;
-    let x1203 = x7 * (x297 - x296 + x5 * x6 * x1108 + d3 * mf * x239)
-        + x39 * (-x300 - x1202 - l6 * mg * x835) + me * x7 * x88 * x834
-        + ig22 * x38 * x39 * x66;
-    let x1204 = x4 * (ie33 + if11) - x298
-        + me * (x1147 + x4 * x7.powi(2i32) * x88.powi(2i32))
-        + d3 * mf * (x6 * x378 + d3 * x4 * x7.powi(2i32));
-    let x1205 = x299 + x1201 + l6 * mg * (x1190 - x38 * x828);
-    let x1206 = x718 - x23 - x717 - x719;
-    let x1207 = x1116 - x22;
-    let x1208 = x1043 + x1044 + x1045 + x1046 + x1047 + x1067 + x1068;
-    let x1209 = if22 * x1069;
-    let x1210 = lam_1
-        * (x49
+                    * (x4 * x79 * x223 - x2 * x79 * x337
+                        + x3 * x4 * x5 * x7 * x79.powi(2i32)))
+        - d3 * mf * (x2 * x7 * x93 + x3 * x5 * x6 * x93 - x4 * x6 * x341);
+    let x1038 = x11 * x14 * ir0;
+    let x1039 = x11 * x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let x1040 = x11 * ir0;
+    let x1041 = x11 * x15.powi(2i32) * ir0.powi(3i32);
+    let x1042 = x1040 + x1041;
+    let x1043 = x29 - rf * (x666 - x7 * x1042);
+    let x1044 = x255 - x256 - x1019 - x1020 + x1028 - x1029;
+    let x1045 = ig22 * (x606.powi(2i32) - x605.powi(2i32));
+    let x1046 = ig31 * x646;
+    let x1047 = ig33 * x605.powi(2i32);
+    let x1048 = x606 * x635;
+    let x1049 = x1045 + x1046 + x1047 + x1048;
+    let x1050 = ig22 * x626;
+    let x1051 = ig33 * x214 * x605;
+    let x1052 = ig31 * x605 * x606;
+    let x1053 = x218 - x647 - ig22 * x214;
+    let x1054 = x34 * x351;
+    let x1055 = l6 * x35.powi(2i32) * x61;
+    let x1056 = ig22 * (x35 * x61 * x397 - x34 * x61 * x399)
+        + l6 * mg * (x2 * (x35 * x58 * x351 + x35 * x61 * x362) + x3 * (x1054 + x1055))
+        - ig31 * x58 * x399 + x35 * x61 * x400 + ig33 * x34 * x61 * x399;
+    let x1057 = l6 * x35 * x61 * x378;
+    let x1058 = x35 * x399;
+    let x1059 = x34 * x397;
+    let x1060 = x34 * x400 - ig33 * x35 * x399
+        - mg
+            * (x3 * (x1057 + l6 * x35 * x61 * x351) + l6 * x375 * x385
+                + l6 * x35 * x58 * x348) + ig22 * (x1058 + x1059);
+    let x1061 = ig31 * x399
+        - l6 * mg * (x2 * x35 * x351 + x3 * x34 * x58 * x351 - x34 * x61 * x348);
+    let x1062 = l6 * u2d * x386;
+    let x1063 = l6 * u1d * x394;
+    let x1064 = x649 - x650 - x651 - ig33 * x646 + ig31 * x605.powi(2i32) + x606 * x1053;
+    let x1065 = x15.powi(4i32) * ir0.powi(3i32);
+    let x1066 = rf * x5 * x7 * x915;
+    let x1067 = x857 + x858 - x859 + x860 + x874 + x875;
+    let x1068 = x863 + x864 - x865 + x866 - if22 * x877;
+    let x1069 = ig31 * x34 * x58;
+    let x1070 = ig33 * x34 * x58;
+    let x1071 = x7 * (x266 - x267 + d3 * mf * x90 - x5 * x6 * x406)
+        + x35 * (x270 + x1070 - l6 * mg * x375) - ig22 * x34 * x35 * x58
+        + me * x7 * x79 * x367;
+    let x1072 = x268 - x4 * x402 - me * (x1030 + x1031)
+        - d3 * mf * (x6 * x93 + d3 * x4 * x7.powi(2i32));
+    let x1073 = x269 + x1069 - l6 * mg * (x1054 - x1055);
+    let x1074 = x943 + x944 - x945 + x946 - x947 - x966 - x967;
+    let x1075 = if22 * x968;
+    let x1076 = x245 + x951 + x952 - x953 - x954 + x1075;
+    let x1077 = lam_1
+        * (x42
             + x4
-                * (rf * x7
-                    * (x2
-                        * (x1008 + 3.0 * x1009 - x1115 + x16 * ir0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                            + x19.powi(2i32) * x46 * ir0.powi(3i32)
-                            - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x3 * x1206) + x3 * x376));
-    let x1211 = x4
-        * (x7.powi(2i32) * (ie22 - ie11 - if11 + if22 + d3.powi(2i32) * mf)
-            + x6.powi(2i32) * (if11 - ie22 - if22) + me * x7.powi(2i32) * x88.powi(2i32))
-        + x6 * (x199 + x200 + d3 * mf * x101) + me * x6 * x88 * x415;
-    let x1212 = me
-        * (x5 * x6 * x7 * x88 * x410 - x7 * x88 * x393
-            + 2.0 * (x5 * x6 * x7 * x88.powi(2i32))) - ie31 * x4 * x7
-        + d3 * mf * x7 * (x32 - rr + d3 * x5 * x6 - x397);
-    let x1213 = x1157 + x1158;
-    let x1214 = x7 * x20 * ir0;
-    let x1215 = if22 * (-u8d - x178 - x646 - x648 - x649);
-    let x1216 = if22 * x1143;
-    let x1217 = d3 * g * x16;
-    let x1218 = lam_1
-        * (x50
+                * (x1010
+                    - rf * x7
+                        * (x2
+                            * (2.0 * x913 + 5.0 * x914 - x14 * ir0.powi(3i32)
+                                - 3.0 * (x14 * x15.powi(2i32) * ir0.powi(5i32))
+                                + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
+                            + x3 * x664)));
+    let x1078 = x4
+        * (me * x7.powi(2i32) * x79.powi(2i32) - x6.powi(2i32) * x406
+            - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
+        + x6 * (x192 + x193 - d3 * mf * x93) - me * x6 * x79 * x337;
+    let x1079 = ie31 * x4 * x7 + me * (x7 * x79 * x354 - x5 * x6 * x7 * x79.powi(2i32))
+        + d3 * mf * x7 * (rr - x28 - d3 * x5 * x6 + x89);
+    let x1080 = x6 * x1042;
+    let x1081 = x7 * x15 * ir0;
+    let x1082 = x180 + x207 - x253 + x254 + x571 + x572 + x591 - x1017 - if22 * x1026;
+    let x1083 = d3 * g * x14;
+    let x1084 = u1d * x713;
+    let x1085 = u2d * x801;
+    let x1086 = lam_1
+        * (x43
             + rf
-                * (x1154 + x1155 + 3.0 * x1156 + x19 * x240 * ir0.powi(3i32)
-                    + x16 * x47 * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x47 * ir0.powi(5i32))
-                    + x46 * x47 * ir0 + x19.powi(2i32) * x46 * x47 * ir0.powi(3i32)
-                    + x10 * x19 * ir0 + x19.powi(2i32) * x20 * x240 * ir0.powi(3i32)
-                    + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(3i32) * x20 * x47 * ir0.powi(5i32))));
-    let x1219 = x38 * (ig22 * x38 * x70 - x226 - x448 - l6 * mg * x427)
-        + x39
-            * (-(ig22 * x39 * x70) - ig33 * x39 * x69 - l6.powi(2i32) * mg * x39 * x70);
-    let x1220 = ig31 * x39 * x69
-        + l6 * mg * (l6 * (x38 * (x433 + x537) + x38 * x39 * x66) + x39 * x403);
-    let x1221 = x90 - x414;
-    let x1222 = x29 - x100;
-    let x1223 = x426 - x425;
-    let x1224 = x88 * x834 + x88 * x413;
-    let x1225 = -(x39 * x70 * x427) - x39 * x69 * x427;
-    let x1226 = rf * x2 * x4 * x7.powi(2i32) * x1207;
-    let x1227 = ie31 * x6 + me * x6 * (x5 * x88 * x415 - x4 * x88 * x413)
-        + d3 * mf * x6 * (x5 * x101 - x4 * x98);
-    let x1228 = x33 + rf * (x721 + x7 * x1213);
-    let x1229 = g * x2 * x4 * x7 * x88;
-    let x1230 = x2 * x4 * lam_1
-        * (x33
+                * (2.0 * x667 + 2.0 * x1038 + 5.0 * x1039 - x10 * x15 * ir0.powi(3i32)
+                    - x11 * x14 * ir0.powi(3i32)
+                    - 3.0 * (x11 * x14 * x15.powi(2i32) * ir0.powi(5i32))
+                    + x10 * x15.powi(3i32) * ir0.powi(3i32)
+                    + 3.0 * (x11 * x14 * x15.powi(4i32) * ir0.powi(5i32))));
+    let x1087 = x35 * (x35 * x61 * (ig22 - ig33) + l6.powi(2i32) * mg * x35 * x61)
+        - x34 * (x220 - x404 - l6 * mg * x378 + ig22 * x34 * x61);
+    let x1088 = l6 * mg * x35 * x345 + ig31 * x35 * x61;
+    let x1089 = x1 * l6 * u1d * x399;
+    let x1090 = x0 * l6 * u2d * x399;
+    let x1091 = g * l6 * x385;
+    let x1092 = x653 - x654 + x655 - x1050 - x1051 - x1052;
+    let x1093 = x830 + x831 + x832 + x917;
+    let x1094 = x524 - x751 + x752;
+    let x1095 = d2 + rf * x2 * x4 * x7.powi(2i32) * x1012;
+    let x1096 = ie31 * x6 - me * x6 * (x4 * x79 * x367 + x5 * x79 * x337)
+        - d3 * mf * x6 * (x4 * x90 + x407);
+    let x1097 = g * x2 * x4 * x7 * x79;
+    let x1098 = x2 * x4 * lam_1
+        * (x29
             + rf
                 * (x7
-                    * (x1157 + 3.0 * x1158 + x47 * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x47 * ir0.powi(5i32)) - x47 * ir0
-                        - x19.powi(2i32) * x47 * ir0.powi(3i32)
-                        + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(3i32) * x20 * x47 * ir0.powi(5i32)))
-                    + x6 * (x23 + x717 - x718 + x719)));
-    let x1231 = l6 * mg
-        * (-(x38 * x70 * x424) - l6 * x39.powi(2i32) * x70 * x236 - x38 * x66 * x427
-            - l6 * x39.powi(2i32) * x66 * x70) - ig31 * x38;
-    let x1232 = ie22 * x161;
-    let x1233 = x362 - x179 - x180 - x212 + x1232;
-    let x1234 = x182 + x213 - x361;
-    let x1235 = -(2.0 * x51) - 2.0 * x52;
-    let x1236 = x2 * (u4 * x365 - x303) - 2.0 * x57 + u5 * x3 * x1235;
-    let x1237 = u3 * (x3 * x365 - x24 - x452) + u5 * (2.0 * x54 - 2.0 * x55);
-    let x1238 = x3 * (x476 - x477 + x478 + u5 * (x824 - x28)) - x472 - x486 - x487
-        + u3 * (x100 - x29 - x76 - x77 - x90 - x371) + x2 * (u4 * x367 - x475);
-    let x1239 = 2.0 * x493 + x4 * (2.0 * x305 + x844 + u3 * d2 * x3)
-        + u3 * (x79 - 2.0 * x30 - 2.0 * x78 + x368 + x3 * x366);
-    let x1240 = x516 - 2.0 * (u5 * d2 * x3 * x5) - x512
-        + x4 * (u3 * x94 + x3 * (u5 * x94 - u5 * d1) + u4 * d2 * x2)
-        + u4 * (x96 + x2 * x366) + u3 * (-(2.0 * x29) - x377);
-    let x1241 = x308 - 2.0 * x44 + u3 * (2.0 * x374 - 2.0 * x30)
-        + u5 * (2.0 * x32 + x97);
-    let x1242 = x3 * (x547 - u4 * l6 * x39 - x546 + x572 + x573)
-        + x2 * (u4 * x382 - x545) + u3 * (-(2.0 * x104) - 2.0 * x386 - 2.0 * x387)
-        + l6 * (x115 - x541 + x542 + x981);
-    let x1243 = x556 + x560 + x562 + x563 + u3 * (x105 - x24 + x383 - 2.0 * x384 - x561)
-        + l6 * (x557 + x559 - x808);
-    let x1244 = x2 * (x54 - 2.0 * rr - x55) - x450;
-    let x1245 = 2.0 * rr - 2.0 * x54 + 2.0 * x55;
-    let x1246 = 2.0 * x51 + 2.0 * x52;
-    let x1247 = u4 * x3 * x1245;
-    let x1248 = u5 * x2 * x1246;
-    let x1249 = x80 - x234 - x235 + x394 - x395 + x482;
-    let x1250 = 2.0 * x498 + u4 * (2.0 * rr - x32 - x81 + x82 + x390 + x392 + x397);
-    let x1251 = x5 * (2.0 * x305 + x844) + x4 * (u5 * x370 - u5 * x411)
-        + u4 * (x7 * x410 - x7 * x88);
-    let x1252 = x3 * x1250;
-    let x1253 = x2 * x1251;
-    let x1254 = x96 - x235 - x399 + x482;
-    let x1255 = 2.0 * x92 + u4 * (2.0 * rr - 2.0 * x32 + 2.0 * x397);
-    let x1256 = u5 * (2.0 * x29 + x377) - x306 + d3 * x7 * (-(2.0 * u4) - 2.0 * x464);
-    let x1257 = x3 * x1255;
-    let x1258 = x2 * x1256;
-    let x1259 = x106 - x25 - x119 - x404 - x758 - x759;
-    let x1260 = u4 * (2.0 * rr - 2.0 * x107 - x381 + x401 - 2.0 * x402) - 2.0 * x112;
-    let x1261 = x546 - x547 - x573 + l6 * (2.0 * x575 - x536 - x538 + x576)
-        + u5 * d4 * x70;
-    let x1262 = x3 * x1260;
-    let x1263 = x2 * x1261;
-    let x1264 = u5 * x1235 - 2.0 * x779;
-    let x1265 = u5 * (2.0 * x55 - 2.0 * x54) - 2.0 * (u3 * x3 * x56);
-    let x1266 = x3 * x1265;
-    let x1267 = x2 * x304;
-    let x1268 = 2.0 * x310 + u5 * (-(2.0 * d2) - 2.0 * l4);
-    let x1269 = 2.0 * x478 + u3 * (x791 - x790 - x3 * x1221) + x5 * x1268;
-    let x1270 = x32 + x81 - x82 + x89 + x97 + x412;
-    let x1271 = x4 * x1268 - 2.0 * x493 - u3 * x3 * x1270;
-    let x1272 = u4 * (x29 + x76 + x77 + x90 + x377 - x414) + u3 * x2 * x1270;
-    let x1273 = x3 * x1271;
-    let x1274 = x2 * x1272;
-    let x1275 = 2.0 * x306 + x5 * x307 + u3 * (x791 - x3 * x1222);
-    let x1276 = 2.0 * x32 + 2.0 * x97;
-    let x1277 = x4 * x307 - 2.0 * x308 - u3 * x3 * x1276;
-    let x1278 = u4 * (2.0 * x29 - x100 + x377) + u3 * x2 * x1276;
-    let x1279 = x3 * x1277;
-    let x1280 = x2 * x1278;
-    let x1281 = u5 * (x40 - 2.0 * x108 + x109 + x420) - 2.0 * x114;
-    let x1282 = u5 * (-x41 - 2.0 * x110 - x111 - x418) - 2.0 * x113;
-    let x1283 = u3 * (-x814 - x815 - x3 * x1223) + x4 * x1281 + x5 * x1282;
-    let x1284 = x107 + x381 + x402 + x422 + x423;
-    let x1285 = x4 * x1282 - u3 * x3 * x1284 - x5 * x1281;
-    let x1286 = u4 * (x426 - x237 - x425 - x571 - x811) + u3 * x2 * x1284;
-    let x1287 = x3 * x1285;
-    let x1288 = x2 * x1286;
-    let x1289 = 2.0 * d3 + 2.0 * l3;
-    let x1290 = u3 * (-x50 - x16 * x88 - x241) - 2.0 * x309 + u5 * x5 * x7 * x1289;
-    let x1291 = -(2.0 * d3) - 2.0 * l3;
-    let x1292 = x6 * (u4 * x1289 + 2.0 * (u7 * x5 * x88)) - u3 * x3 * x4 * x7 * x1291
-        + u5 * x4 * x7 * x1289;
-    let x1293 = x7 * (u4 * x5 * x1291 - 2.0 * x480) + u3 * x2 * x4 * x7 * x1291;
-    let x1294 = x3 * x1292;
-    let x1295 = x2 * x1293;
-    let x1296 = 2.0 * x344 - 2.0 * x244 - 2.0 * x343;
-    let x1297 = x4 * x7 * (2.0 * u5 + 2.0 * x122) + x6 * (2.0 * u4 + 2.0 * x464);
-    let x1298 = -(2.0 * u7) - 2.0 * x123 - 2.0 * x125;
-    let x1299 = d3 * x3 * x1297;
-    let x1300 = d3 * x2 * x7 * x1298;
-    let x1301 = u3 * (2.0 * x71 - x434 + x878) - 2.0 * x694
-        + u5 * x39 * (-(2.0 * x64) - 2.0 * x65);
-    let x1302 = x558 - x432;
-    let x1303 = l6 * (u5 * x39 * (2.0 * x68 - 2.0 * x67) - 2.0 * x691 - 2.0 * x882)
-        - u3 * x3 * l6 * x1302;
-    let x1304 = l6 * (2.0 * x358 + u4 * (x433 - x537)) + u3 * x2 * l6 * x1302;
-    let x1305 = x3 * x1303;
-    let x1306 = x2 * x1304;
-    let x1307 = x2 * x127 * x293;
-    let x1308 = x2 * x126 * x295;
-    let x1309 = x311 - x4 * x587;
-    let x1310 = -x312 - x5 * x587;
-    let x1311 = x3 * x126;
-    let x1312 = x3 * x127;
-    let x1313 = ic22 * (-(x2 * x4 * x128) - x1312);
-    let x1314 = ic11 * x1309;
-    let x1315 = ic31 * x1310;
-    let x1316 = x2 * x128 * x295;
-    let x1317 = x2 * x5 * x152;
-    let x1318 = x2 * x4 * x152;
-    let x1319 = id11 * (x311 + x1312 - x4 * x601 + x1318);
-    let x1320 = id22 * (-x1312 - x1318);
-    let x1321 = x27 + x317 - x318;
-    let x1322 = u4 * x5 * (x3 - x315 - x316);
-    let x1323 = u3 * (x16 * x19 - x2 * x3 * x4.powi(2i32) + x10 * x13);
-    let x1324 = u7 * x3;
-    let x1325 = u4 * (x2 - x2 * x4.powi(2i32) - x5 * (x318 - x317)) + u7 * x2 * x5;
-    let x1326 = x7 * x1325;
-    let x1327 = u3 * x4 * x10 * x1321;
-    let x1328 = x617 - x314 + x6 * (x1322 + x4 * (x167 - x165 - x166 - x1323) + x1324)
-        + x1326 + x1327;
-    let x1329 = u3 * x4 * x1321;
-    let x1330 = u4 * (x315 + x316);
-    let x1331 = x4 * (x3 * (-u4 - x164 - x612 - x1329) + x1330) - x319
-        + x5 * (x167 - x165 - x166 - x589 - x1323);
-    let x1332 = x19 * x163;
-    let x1333 = ie22 * (-x1332 - x2 * x4 * x162);
-    let x1334 = ie11 * x1328;
-    let x1335 = ie31 * x1331;
-    let x1336 = u4 * x5 * (x315 - x3 + x316);
-    let x1337 = x6 * x1325;
-    let x1338 = u3 * x4 * x16 * x1321;
-    let x1339 = ie22
-        * (x322 + x633 + x7 * (x1336 - x1324 + x4 * (x165 + x166 - x167 + x1323)) + x1337
-            + x1338);
-    let x1340 = x19 * x161;
-    let x1341 = ie22 * (x13 * x162 + x1340);
-    let x1342 = ie31 * x1328;
-    let x1343 = ie33 * x1331;
-    let x1344 = x2 * x4 * x205;
-    let x1345 = if11
-        * (x642 - x314 + x1326 + x1327 + x1332
-            + x6 * (x1322 + x1324 + x4 * (x167 - x165 - x206 - x1323)) + x1344);
-    let x1346 = if22 * (-x1332 - x1344);
-    let x1347 = x322 + x647 + x1337 + x1338
-        + x7 * (x1336 - x1324 + x4 * (x165 - x167 + x206 + x1323));
-    let x1348 = x13 * x205;
-    let x1349 = if11
-        * (x4 * (x1330 + x3 * (-u4 - x164 - x638 - x1329)) - x319 - x1340
-            + x5 * (x167 - x165 - x206 - x589 - x1323) - x1348);
-    let x1350 = if22 * (x1340 + x1348);
-    let x1351 = x435 * x444 - x2 * x3 * x69.powi(2i32) + x380 * x441;
-    let x1352 = x2 * x66 * x69 + x39 * x70 * x444 + x38 * x70 * x441;
-    let x1353 = x38 * x444;
-    let x1354 = x39 * x441;
-    let x1355 = x2 * x37 * x69 + x36 * (x1192 + x1193);
-    let x1356 = x2 * x36 * x69 + x37 * (-x1192 - x1193);
-    let x1357 = x668 - x669 + x3 * (-x273 - x666 - u3 * x69 * x1352)
-        + u5 * (x36 * x1355 - x37 * x1356) - u3 * x66 * x1351
-        + u4 * x69 * (x1353 - x1354);
-    let x1358 = x39 * x66 * x444;
-    let x1359 = x38 * x66 * x441;
-    let x1360 = x1353 - x3 - x1354;
-    let x1361 = u5 * (-(x37 * x1355) - x36 * x1356) - x3 * u9;
-    let x1362 = x675 + x679 - x680
-        + u4 * (x39 * (x329 - x2 + x1358 + x1359) + x38 * x66 * x1360) + x38 * x1361
-        + u3 * (x380 * x1352 - x38 * x70 * x1351) + u9 * x444;
-    let x1363 = ig22 * (-(x444 * x658) - x441 * x657);
-    let x1364 = ig11 * x1357;
-    let x1365 = ig31 * x1362;
-    let x1366 = x444 * x688;
-    let x1367 = x445 * x657;
-    let x1368 = x1363 + x1364 + x1365 + x1366 + x1367;
-    let x1369 = ig22
-        * (x693 + x695 - x696
-            + u4 * (x38 * (x2 - x329 - x1358 - x1359) + x39 * x66 * x1360) + x39 * x1361
-            + u3 * (x435 * x1352 - x39 * x70 * x1351) - u9 * x441) + x441 * x701
-        + x442 * x658 - x2 * x69 * x688 - x220 * x445;
-    let x1370 = ig22 * (x220 * x444 + x2 * x69 * x657) + ig31 * x1357 + ig33 * x1362
-        - x444 * x701 - x442 * x657;
-    let x1371 = ic22 * (x1311 - x2 * x5 * x128) - x3 * x138 - x327 - x328 + ic31 * x1309
-        + ic33 * x1310 - x2 * x128 * x293 + id11 * (x1317 - x312 - x1311 - x5 * x601)
-        + id22 * (x1311 - x1317) + x1341 + x1342 + x1343 + x1349 + x1350;
-    let x1372 = x122 - u5;
-    let x1373 = u5 - x122;
-    let x1374 = ic11 * x5 * x1372;
-    let x1375 = ic31 * x4 * x1373;
-    let x1376 = id11 * (x5 * x152 + x5 * (x122 - u5 - u6));
-    let x1377 = u3 * (2.0 * x8 + 2.0 * x9 - x4.powi(2i32) * x6 * x936);
-    let x1378 = x1377 - x5 * x6 * x172 - x7 * x615;
-    let x1379 = u3 * (-(2.0 * (x3 * x4)) - x4 * x5 * x936);
-    let x1380 = x4 * x172 + x1379;
-    let x1381 = x4 * x7 * x163;
-    let x1382 = ie22 * (x1381 - x5 * x162);
-    let x1383 = ie11 * x1378;
-    let x1384 = ie31 * x1380;
-    let x1385 = u3 * (2.0 * x14 - 2.0 * x15 + x4.powi(2i32) * x7 * x936);
-    let x1386 = ie22 * (x5 * x7 * x172 + x1385 - x6 * x615);
-    let x1387 = ie31 * x1378;
-    let x1388 = ie33 * x1380;
-    let x1389 = x5 * x205;
-    let x1390 = if11 * (x1377 - x5 * x6 * x209 - x1381 - x7 * x641 + x1389);
-    let x1391 = if22 * (x1381 - x1389);
-    let x1392 = x5 * x7 * x209 + x1385 - x6 * x641;
-    let x1393 = if11 * (x4 * x209 + x1379);
-    let x1394 = x66.powi(2i32) + x70.powi(2i32);
-    let x1395 = x36 * x70;
-    let x1396 = x4 - x36 * x66 + x37 * x70;
-    let x1397 = x670 + u5 * (x36 * (x350 - x5 + x1395) + x37 * x1396)
-        + u3 * (x3 * (x68 - x67 - x69 * x1394) - x66 * x973);
-    let x1398 = x36 * x1396 + x37 * (x5 - x350 - x1395);
-    let x1399 = u4 * (x66 * x69 + x66 * x70);
-    let x1400 = x682 + x808 + u5 * x38 * x1398
-        + x39 * (x221 + x676 + x677 + u9 * x69 + x1399)
-        + u3 * (x380 * x1394 - x73 - x379 - x38 * x70 * x973);
-    let x1401 = ig22 * (-x1166 - x38 * x70 * x657);
-    let x1402 = ig11 * x1397;
-    let x1403 = ig31 * x1400;
-    let x1404 = x39 * x70 * x688;
-    let x1405 = x449 * x657;
-    let x1406 = x1401 + x1402 + x1403 + x1404 + x1405;
-    let x1407 = ig22
-        * (x697 - x694 + u5 * x39 * x1398 + x38 * (u9 * x70 - x221 - x676 - x677 - x1399)
-            + u3 * (x71 - x434 + x435 * x1394 - x39 * x70 * x973)) + x38 * x70 * x701
-        + x447 * x658 - x66 * x688 - x220 * x449;
-    let x1408 = ig22 * (x39 * x70 * x220 + x66 * x657) + ig31 * x1397 + ig33 * x1400
-        - x39 * x70 * x701 - x447 * x657;
-    let x1409 = ic22 * x4 * x128 - x128 * x148 + id22 * x4 * x152 - x349
-        + ic31 * x5 * x1372 + ic33 * x4 * x1373
-        + id11 * (x4 * (u5 + u6 - x122) - x4 * x152)
-        + x4 * (ie22 * (x171 - x170) + x7 * x181) + x1387 + x1388
-        + x4 * (if11 * (x170 - x208) + if22 * (x208 - x170)) + x1393;
-    let x1410 = u3 * rr.powi(2i32) * md * x3;
-    let x1411 = -x2 - x353 - x354;
-    let x1412 = u7 + x123 - x125 + u3 * x4 * x1411;
-    let x1413 = u3 * x5 * x1411;
-    let x1414 = ie31 * (2.0 * x124 - x174 + 2.0 * x175 + x1413);
-    let x1415 = x6 * (x183 + x184 - ie22 * x163);
-    let x1416 = ie11 * x6 * x1412;
-    let x1417 = x125 - u7 - x123 + u3 * x4 * (x2 + x353 + x354);
-    let x1418 = x7 * (ie11 * x163 - 2.0 * x183 - x184);
-    let x1419 = ie22 * x7 * x1417;
-    let x1420 = ie31 * x6 * x1412;
-    let x1421 = ie33 * (2.0 * x124 - x174 + x175 + x1413);
-    let x1422 = if11 * (x6 * x163 + x6 * x1412);
-    let x1423 = u3 * (x2 * x236 - x66 * x974);
-    let x1424 = -x683 - x684;
-    let x1425 = 2.0 * x1075 + u3 * (x2 * x38 * x69 - x38 * x70 * x974) + x38 * x1424;
-    let x1426 = ig22 * (x662 - x663);
-    let x1427 = ig11 * (2.0 * x273 + x671 - x672 + x1423);
-    let x1428 = ig31 * x1425;
-    let x1429 = x38 * x688;
-    let x1430 = ig33 * x39 * x657;
-    let x1431 = x1426 + x1427 + x1428 + x1429 - x1430;
-    let x1432 = x39 * (ig33 * x220 - x224 - 2.0 * x700)
-        + ig22 * (2.0 * x1073 + u3 * (x2 * x39 * x69 - x39 * x70 * x974) + x39 * x1424);
-    let x1433 = ig31 * (2.0 * x273 + x662 + x671 - x672 + x1423)
-        + x38 * (ig22 * x220 - x224 - x700) + ig33 * x1425;
-    let x1434 = x261 - x137 + ic22 * x126 + id22 * x126 - x6 * x181 - ie11 * x7 * x162
-        + ic31 * (-(2.0 * x123) - 2.0 * x125) + ie22 * (x174 + x175) + x1420 + x1421
-        + if11 * (2.0 * x124 - 2.0 * x174 + x1413) + if22 * (x174 + x210);
-    let x1435 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
-    let x1436 = ie11 * (x160 - x158 + x1435);
-    let x1437 = x3 * x4.powi(2i32) * x7;
-    let x1438 = x5 * x16;
-    let x1439 = u3 * (x1438 - x1437) - x157 - x159;
-    let x1440 = ie22 * x1439;
-    let x1441 = x1435 - x156;
-    let x1442 = if11 * (x156 - 2.0 * x158 + 2.0 * x160 + x1435);
-    let x1443 = if11 * (x123 + u3 * x4 * (-x353 - x354)) - if22 * x163;
-    let x1444 = x362 + if11 * (u3 * (x1437 - x1438) - x155);
-    let x1445 = u3 * (x443 + x870 + x66 * x380 + x3 * x38 * x69 * x70);
-    let x1446 = u4 * (x432 + 2.0 * x558);
-    let x1447 = x655 + x656 + x1445 + x1446;
-    let x1448 = ig22 * (u3 * (x66 * x435 + x3 * x39 * x69 * x70) - x219 - u4 * x38 * x69)
-        - 2.0 * x225 - x687 + ig11 * x658;
-    let x1449 = ig22 * x657 + ig33 * (x1445 - x218 + x1446) - ig11 * x657;
-    let x1450 = x320 + x321 + x1333 + x1334 + x1335 + x1345 + x1346;
-    let x1451 = if22 * x1347;
-    let x1452 = x341 - x342 + x1382 + x1383 + x1384 + x1390 + x1391;
-    let x1453 = if22 * x1392;
-    let x1454 = x1414 - x357 + x1415 + x1416 + x1422;
-    let x1455 = if22 * x7 * x1417;
-    let x1456 = x359 - x182 - x213 + x1436 + x1442;
-    let x1457 = if22 * x1439;
+                    * (2.0 * x1040 + 5.0 * x1041 - x11 * ir0.powi(3i32)
+                        - 3.0 * (x11 * x15.powi(2i32) * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x664));
+    let x1099 = ig31 * x34 - l6 * mg * (x34 * x61 * x375 + x34 * x58 * x378);
+    let x1100 = g * x2 * l6 * x35 * x61;
+    let x1101 = x10 * ir0;
+    let x1102 = x172 + x173 + if11 * x152 - x326 - ie22 * x152;
+    let x1103 = x175 + x206 - x325;
+    let x1104 = u5 * (2.0 * x47 - 2.0 * x48);
+    let x1105 = u3 * (x18 + x3 * x51 - x408) - x1104;
+    let x1106 = 2.0 * x44 + 2.0 * x45;
+    let x1107 = 2.0 * x50 + u5 * x3 * x1106 + 2.0 * (u4 * x2 * x51);
+    let x1108 = 2.0 * x428 + u3 * (2.0 * x25 + 2.0 * x69 - x70 + x333 + x3 * x331)
+        - x4 * (2.0 * x272 - 2.0 * x277 + u3 * d2 * x3);
+    let x1109 = x23 + x66 + x67 + x81 + x92 + x336;
+    let x1110 = x449 + x458 + x459 + u3 * x1109 + x2 * (x424 + u4 * x332)
+        - x3 * (x451 - x452 - x453 - u5 * (x22 + x81));
+    let x1111 = 2.0 * x39 + x273 + u3 * (2.0 * x25 + 2.0 * x340)
+        - u5 * (2.0 * x28 - x89);
+    let x1112 = 2.0 * x23 + x92;
+    let x1113 = 2.0 * (u5 * d2 * x3 * x5) + x479 + x482
+        + x4 * (u3 * x87 + x3 * (u5 * d1 + u5 * x87) - u4 * d2 * x2) + u3 * x1112
+        - u4 * (x88 - x2 * x331);
+    let x1114 = x3 * (u4 * l6 * x35 - x492 + x497 - x499 + x500)
+        + x2 * (x521 + u4 * x345) + u3 * (2.0 * x96 - 2.0 * x349 - 2.0 * x350)
+        - l6 * (x107 + x518 - x519 + x890);
+    let x1115 = x502 + x507 + x509 + x510 - u3 * (x18 - x97 + x346 - 2.0 * x347 - x508)
+        + l6 * (x503 + 2.0 * x504);
+    let x1116 = 2.0 * rr - 2.0 * x47 + 2.0 * x48;
+    let x1117 = x671 - x2 * (2.0 * rr - x47 + x48);
+    let x1118 = u4 * x3 * x1116 - u5 * x2 * x1106;
+    let x1119 = 2.0 * x434 + u4 * (2.0 * rr - x28 - x73 + x74 - x80 + x89 + x353);
+    let x1120 = x26 + x71 + x72 + x355 - x356 - x455;
+    let x1121 = 2.0 * x451 - 2.0 * x453 - x5 * (2.0 * x272 - 2.0 * x277);
+    let x1122 = x3 * x1119 + x2 * x1121;
+    let x1123 = 2.0 * x85 + u4 * (2.0 * rr - 2.0 * x28 + 2.0 * x89);
+    let x1124 = x26 + x88 - x359 - x455;
+    let x1125 = 2.0 * u4 + 2.0 * x442;
+    let x1126 = x275 - d3 * x7 * x1125 + u5 * x1112;
+    let x1127 = x3 * x1123 - x2 * x1126;
+    let x1128 = x492 - x497 + x499 - x500 + l6 * (x494 - 2.0 * x495 - 2.0 * x513);
+    let x1129 = x19 - x98 + x110 + x363 - x673 + x674;
+    let x1130 = 2.0 * x104 - u4 * (2.0 * rr - 2.0 * x99 - 2.0 * x344 - 2.0 * x361);
+    let x1131 = x2 * x1128 - x3 * x1130;
+    let x1132 = 2.0 * (u3 * x3 * x49) + x1104;
+    let x1133 = 2.0 * x717 + u5 * x1106;
+    let x1134 = x3 * x1132 + x2 * x271;
+    let x1135 = x28 + x73 - x74 + x80 - x89 - x353;
+    let x1136 = 2.0 * x277 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x1137 = 2.0 * x428 - u3 * x3 * x1135 + x4 * x1136;
+    let x1138 = 2.0 * x453 + u3 * (x723 + x724 + x3 * x337) - x5 * x1136;
+    let x1139 = u4 * x1109 + u3 * x2 * x1135;
+    let x1140 = x3 * x1137 - x2 * x1139;
+    let x1141 = 2.0 * x28 - 2.0 * x89;
+    let x1142 = 2.0 * x273 - x4 * x274 - u3 * x3 * x1141;
+    let x1143 = x5 * x274 + 2.0 * x275 + 2.0 * x735;
+    let x1144 = u4 * x1035 + u3 * x2 * x1141;
+    let x1145 = x3 * x1142 - x2 * x1144;
+    let x1146 = x99 + x344 + x361 + x373 - x374;
+    let x1147 = u4 * (x96 - x349 - x350 + x376 + x377) + u3 * x2 * x1146;
+    let x1148 = 2.0 * x106 - u5 * (x36 - 2.0 * x100 + x101 + x371);
+    let x1149 = 2.0 * x105 + u5 * (x37 + 2.0 * x102 + x103 + x369);
+    let x1150 = u3 * (x744 - x745 - x3 * x378) - x5 * x1149 - x4 * x1148;
+    let x1151 = u3 * x3 * x1146 + x4 * x1149 - x5 * x1148;
+    let x1152 = x2 * x1147 + x3 * x1151;
+    let x1153 = 2.0 * d3 + 2.0 * l3;
+    let x1154 = x6 * (u4 * x1153 + 2.0 * (u7 * x5 * x79)) + u3 * x3 * x4 * x7 * x1153
+        + u5 * x4 * x7 * x1153;
+    let x1155 = 2.0 * x276 + u3 * (x43 + x14 * x79 + x222) - u5 * x5 * x7 * x1153;
+    let x1156 = x7 * (2.0 * x425 + u4 * x5 * x1153) + u3 * x2 * x4 * x7 * x1153;
+    let x1157 = x3 * x1154 + x2 * x1156;
+    let x1158 = x4 * x7 * (2.0 * u5 + 2.0 * x113) + x6 * x1125;
+    let x1159 = 2.0 * x226 + 2.0 * x308 - 2.0 * x309;
+    let x1160 = 2.0 * u7 + 2.0 * x114 + 2.0 * x116;
+    let x1161 = d3 * x3 * x1158 + d3 * x2 * x7 * x1160;
+    let x1162 = 2.0 * x322 + 2.0 * x795 + 2.0 * x972;
+    let x1163 = 2.0 * x642 + 2.0 * x785 - u5 * x35 * (2.0 * x56 + 2.0 * x57);
+    let x1164 = 2.0 * x638 + 2.0 * x787 + u5 * x35 * (2.0 * x59 - 2.0 * x60)
+        + 2.0 * (u3 * x3 * x35 * x61);
+    let x1165 = x2 * l6 * x1162 + x3 * l6 * x1164;
+    let x1166 = x278 - x4 * x537;
+    let x1167 = x279 + x5 * x537;
+    let x1168 = x3 * x118;
+    let x1169 = ic11 * x1166;
+    let x1170 = ic31 * x1167;
+    let x1171 = x2 * x119 * x265;
+    let x1172 = ic22 * (x2 * x4 * x119 + x1168);
+    let x1173 = x2 * x118 * x263;
+    let x1174 = x2 * x117 * x265;
+    let x1175 = x3 * x117;
+    let x1176 = x2 * x4 * x144;
+    let x1177 = id11 * (x278 + x1168 - x4 * x551 + x1176);
+    let x1178 = id22 * (x1168 + x1176);
+    let x1179 = x2 * x5 * x144;
+    let x1180 = x21 + x284 - x285;
+    let x1181 = u4 * x5 * (x3 - x282 - x283);
+    let x1182 = u3 * (x14 * x15 - x2 * x3 * x4.powi(2i32) + x10 * x11);
+    let x1183 = u7 * x3;
+    let x1184 = x1181 + x1183 - x4 * (x156 + x157 - x158 + x1182);
+    let x1185 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x286) + u7 * x2 * x5;
+    let x1186 = x7 * x1185;
+    let x1187 = u3 * x4 * x10 * x1180;
+    let x1188 = x281 - x563 - x6 * x1184 - x1186 - x1187;
+    let x1189 = u3 * x4 * x1180;
+    let x1190 = u4 * (x282 + x283);
+    let x1191 = x287 + x4 * (x3 * (u4 + x155 + x557 + x1189) - x1190)
+        + x5 * (x156 + x157 - x158 + x539 + x1182);
+    let x1192 = x15 * x154;
+    let x1193 = ie31 * x1191;
+    let x1194 = ie11 * x1188;
+    let x1195 = ie22 * (x1192 + x2 * x4 * x153);
+    let x1196 = x6 * x1185;
+    let x1197 = u3 * x4 * x14 * x1180;
+    let x1198 = ie22 * (x290 + x578 + x1196 + x1197 - x7 * x1184);
+    let x1199 = x15 * x152;
+    let x1200 = ie22 * (x11 * x153 + x1199);
+    let x1201 = ie33 * x1191;
+    let x1202 = ie31 * x1188;
+    let x1203 = x1181 + x1183 - x4 * (x156 - x158 + x199 + x1182);
+    let x1204 = x2 * x4 * x198;
+    let x1205 = if11 * (x281 - x589 - x1186 - x1187 - x1192 - x6 * x1203 - x1204);
+    let x1206 = if22 * (x1192 + x1204);
+    let x1207 = x290 + x594 + x1196 + x1197 - x7 * x1203;
+    let x1208 = x11 * x198;
+    let x1209 = if11
+        * (x287 + x1199 + x5 * (x156 - x158 + x199 + x539 + x1182)
+            - x4 * (x1190 - x3 * (u4 + x155 + x584 + x1189)) + x1208);
+    let x1210 = if22 * (x1199 + x1208);
+    let x1211 = x2 * x3 * x61.powi(2i32) - x385 * x399 - x343 * x397;
+    let x1212 = x2 * x58 * x61 + x34 * x61 * x397 - x35 * x61 * x399;
+    let x1213 = x34 * x399;
+    let x1214 = x35 * x397;
+    let x1215 = x1058 - x1059;
+    let x1216 = x2 * x33 * x61 + x32 * x1215;
+    let x1217 = x2 * x32 * x61 - x33 * x1215;
+    let x1218 = x2 - x2 * x61.powi(2i32) - x35 * x58 * x399 + x34 * x58 * x397;
+    let x1219 = x3 - x1213 - x1214;
+    let x1220 = x3 * u9 + u5 * (x33 * x1216 + x32 * x1217);
+    let x1221 = x602 - x620 - x621 + u9 * x399 - u3 * (x34 * x61 * x1211 + x343 * x1212)
+        - x34 * x1220 - u4 * (x35 * x1218 + x34 * x58 * x1219);
+    let x1222 = x629 - x630 + x3 * (x246 + x627 + u3 * x61 * x1212)
+        - u4 * x61 * (x1213 + x1214) - u3 * x58 * x1211
+        - u5 * (x32 * x1216 - x33 * x1217);
+    let x1223 = ig22 * (x399 * x606 + x397 * x605);
+    let x1224 = ig31 * x1221;
+    let x1225 = ig11 * x1222;
+    let x1226 = x399 * x635;
+    let x1227 = x400 * x605;
+    let x1228 = x1223 + x1224 - x1225 + x1226 + x1227;
+    let x1229 = ig22
+        * (x640 + x643 - x644 + u4 * (x34 * x1218 - x35 * x58 * x1219)
+            + u3 * (x385 * x1212 - x35 * x61 * x1211) + u9 * x397 - x35 * x1220)
+        - x2 * x61 * x635 - x214 * x400 - x397 * x648 - x398 * x606;
+    let x1230 = ig22 * (x214 * x399 + x2 * x61 * x605) + ig33 * x1221 - ig31 * x1222
+        - x399 * x648 - x398 * x605;
+    let x1231 = x3 * x131 + x295 + x296 - ic31 * x1166 + ic33 * x1167 + x2 * x119 * x263
+        + ic22 * (x2 * x5 * x119 + x1175) + id11 * (x279 - x1175 + x5 * x551 - x1179)
+        + id22 * (x1175 + x1179) - x1200 + x1201 + x1202 + x1209 - x1210;
+    let x1232 = u5 - x113;
+    let x1233 = ic11 * x5 * x1232;
+    let x1234 = ic31 * x4 * x1232;
+    let x1235 = u5 + u6 - x113;
+    let x1236 = id11 * (x5 * x144 - x5 * x1235);
+    let x1237 = u3 * (2.0 * x8 + 2.0 * x9 + x4.powi(2i32) * x6 * x844);
+    let x1238 = x5 * x6 * x165 - x1237 + x7 * x560;
+    let x1239 = u3 * (2.0 * (x3 * x4) - x4 * x5 * x844);
+    let x1240 = x4 * x165 - x1239;
+    let x1241 = x4 * x7 * x154;
+    let x1242 = ie11 * x1238;
+    let x1243 = ie31 * x1240;
+    let x1244 = ie22 * (x5 * x153 - x1241);
+    let x1245 = u3 * (2.0 * x12 - 2.0 * x13 - x4.powi(2i32) * x7 * x844);
+    let x1246 = ie22 * (x5 * x7 * x165 + x1245 - x6 * x560);
+    let x1247 = ie31 * x1238;
+    let x1248 = ie33 * x1240;
+    let x1249 = x5 * x198;
+    let x1250 = if22 * (x1241 - x1249);
+    let x1251 = if11 * (x5 * x6 * x203 - x1237 + x1241 + x7 * x587 - x1249);
+    let x1252 = x5 * x7 * x203 + x1245 - x6 * x587;
+    let x1253 = if11 * (x4 * x203 - x1239);
+    let x1254 = x58.powi(2i32) + x61.powi(2i32);
+    let x1255 = x4 - x32 * x58 - x33 * x61;
+    let x1256 = x5 - x33 * x58 + x32 * x61;
+    let x1257 = x32 * x1255 + x33 * x1256;
+    let x1258 = x216 + x611 - x612 + u9 * x61;
+    let x1259 = x504 - x622 - u5 * x34 * x1257 - x35 * x1258
+        + u3 * (x63 + x342 + x34 * x61 * x882 + x343 * x1254);
+    let x1260 = x631 - u5 * (x32 * x1256 - x33 * x1255)
+        - u3 * (x3 * (x59 - x60 + x61 * x1254) - x58 * x882);
+    let x1261 = x405 * x605;
+    let x1262 = ig31 * x1259;
+    let x1263 = ig11 * x1260;
+    let x1264 = x35 * x61 * x635;
+    let x1265 = ig22 * (x35 * x61 * x606 - x34 * x61 * x605);
+    let x1266 = x1261 - x1262 + x1263 - x1264 - x1265;
+    let x1267 = ig22
+        * (x642 + x645 + u5 * x35 * x1257
+            + u3 * (x62 - x384 + x385 * x1254 - x35 * x61 * x882) - x34 * x1258)
+        - x58 * x635 - x214 * x405 - x34 * x61 * x648 - x403 * x606;
+    let x1268 = ig22 * (x58 * x605 - x35 * x61 * x214) - x403 * x605 - ig33 * x1259
+        + ig31 * x1260 + x35 * x61 * x648;
+    let x1269 = x119 * x140 - ic22 * x4 * x119 - id22 * x4 * x144 + x314
+        + ic31 * x5 * x1232 - ic33 * x4 * x1232 + id11 * (x4 * x144 - x4 * x1235)
+        - x4 * (x7 * x174 - ie22 * (x163 - x164)) + x1247 - x1248
+        + x4 * (if22 * x261 - if11 * x261) - x1253;
+    let x1270 = u3 * rr.powi(2i32) * md * x3;
+    let x1271 = x2 + x317 + x318;
+    let x1272 = u7 + x114 - x116 - u3 * x4 * x1271;
+    let x1273 = u3 * x5 * x1271;
+    let x1274 = ie11 * x6 * x1272;
+    let x1275 = x6 * (x176 + x177 - ie22 * x154);
+    let x1276 = ie31 * (2.0 * x115 - x167 + 2.0 * x168 - x1273);
+    let x1277 = ie22 * x7 * x1272;
+    let x1278 = x7 * (2.0 * x176 + x177 - ie11 * x154);
+    let x1279 = ie31 * x6 * x1272;
+    let x1280 = ie33 * (2.0 * x115 - x167 + x168 - x1273);
+    let x1281 = if11 * (x6 * x154 + x6 * x1272);
+    let x1282 = x2 + x884 + x885;
+    let x1283 = x623 + x624;
+    let x1284 = 2.0 * x974 - x34 * x1283 + u3 * x34 * x61 * x1282;
+    let x1285 = u3 * (x2 * x58 + x58 * x886);
+    let x1286 = x34 * x635;
+    let x1287 = ig33 * x35 * x605;
+    let x1288 = ig31 * x1284;
+    let x1289 = ig11 * (2.0 * x246 + x632 - x633 - x1285);
+    let x1290 = ig22 * (x615 + x616);
+    let x1291 = x1286 - x1287 + x1288 + x1289 + x1290;
+    let x1292 = x35 * (x218 - 2.0 * x647 - ig33 * x214)
+        - ig22 * (2.0 * x795 - x35 * x1283 + u3 * x35 * x61 * x1282);
+    let x1293 = x34 * x1053 - ig33 * x1284
+        - ig31 * (2.0 * x246 + x615 + x632 - x633 - x1285);
+    let x1294 = 2.0 * x129 - x130 + x234 + ic22 * x117 + id22 * x117 + x6 * x174
+        + ie11 * x7 * x153 - x1279 - x1280 - ie22 * (x167 + x168)
+        - if11 * (2.0 * x115 - 2.0 * x167 - x1273) - if22 * (x167 + x204);
+    let x1295 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
+    let x1296 = ie11 * (x149 - x151 - x1295);
+    let x1297 = u3 * (x3 * x4.powi(2i32) * x7 - x5 * x14);
+    let x1298 = x148 + x150 + x1297;
+    let x1299 = ie22 * x1298;
+    let x1300 = x147 - x1295;
+    let x1301 = if11 * (x147 - 2.0 * x149 + 2.0 * x151 + x1295);
+    let x1302 = if22 * x154 - if11 * (x114 - u3 * x4 * x319);
+    let x1303 = x326 - if11 * (x146 - x1297);
+    let x1304 = u3 * (x58 * x343 + x3 * x34 * x61.powi(2i32));
+    let x1305 = x604 - x1304;
+    let x1306 = 2.0 * x219 + x606 * (ig11 - ig33)
+        + ig22 * (x213 + x328 - u3 * (x58 * x385 - x3 * x35 * x61.powi(2i32)));
+    let x1307 = ig22 * x605 - ig33 * (x212 - x327 + x1304) - ig11 * x605;
+    let x1308 = x288 + x289 - x1193 - x1194 - x1195 - x1205 - x1206;
+    let x1309 = if22 * x1207;
+    let x1310 = x291 + x292 - x293 - x294 + x1198 + x1309;
+    let x1311 = x306 - x307 - x1242 + x1243 - x1244 + x1250 - x1251;
+    let x1312 = if22 * x1252;
+    let x1313 = x310 + x311 - x312 - x313 + x1246 + x1312;
+    let x1314 = x321 - x1274 - x1275 - x1276 - x1281;
+    let x1315 = x1277 + x1278 + if22 * x7 * x1272;
+    let x1316 = x175 + x206 - x323 + x1296 - x1301;
+    let x1317 = x172 + 2.0 * x173 - x324 - x1299 - if22 * x1298;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
-    dq[2usize] = x0 * x730 + x1 * (lam_2 + lam_4)
-        + mg * (x0 * x582 - x1 * x555 + l6 * u9d * x729) + mc * (x0 * x461 - x1 * x451)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x2) - rr * x0 * x3 * x463)
-        + me * (x0 * x511 - x1 * x491) + mf * (x0 * x533 - x1 * x521) + u3d * x725
-        + u4d * x726 + u5d * x727 + u7d * x728;
-    dq[3usize] = mg
-        * (x1 * (x2 * (x565 + x567 - x568 - x569 - x763) + x3 * (x120 + x577 - x761))
-            + u3 * x0 * x757 + x1 * l6 * u9d * x756)
-        + mc
-            * (x1 * (x2 * (x454 + x455 - x735) + x3 * (-(2.0 * x458) - x733))
-                + u3 * x0 * x731)
-        + md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x2 * x463)
-        + me
-            * (x1 * (x2 * (x499 + x501 + x503 - x746) + x3 * (x507 - x509 - x744))
-                + u3 * x0 * x742)
-        + mf
-            * (x1 * (x2 * (x523 + x525 + x527 - x752) + x3 * (x530 - x99 - x750))
-                + u3 * x0 * x748) + x0 * u3d * x767 + u4d * x768 + x1 * x2 * u5d * x773
-        + u7d * x777;
-    dq[4usize] = mg * (x1 * (x822 - x823) + x0 * x813 + l6 * u9d * x839)
-        + mc * (x1 * (x783 - x784) + x0 * x778) + me * (x1 * (x796 - x797) + x0 * x789)
-        + mf * (x1 * (x806 - x807) + x0 * x799) + u3d * x827 + x1 * x2 * u4d * x833
-        + u5d * x836 + u7d * x838;
+    dq[2usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x422)
+        + mc * (x1 * x416 + x0 * x420) + me * (x1 * x462 + x0 * x470)
+        + mf * (x1 * x486 + x0 * x491) - mg * (x0 * x535 - x1 * x528 + l6 * u9d * x394)
+        - u4d * x389 - u5d * x391 - u7d * x393 + u3d * x388 + x1 * x678 + x0 * x677;
+    dq[3usize] = mg * (x1 * x706 + u3 * x0 * x703 - x1 * l6 * u9d * x399)
+        + mc * (x1 * x683 - u3 * x0 * x680)
+        + md * (2.0 * (u3 * u4 * rr * x0 * x3) + rr * x1 * x2 * x422)
+        + me * (x1 * x692 + u3 * x0 * x689) + mf * (x1 * x699 + u3 * x0 * x696)
+        + u4d * x707 - x1 * x2 * u5d * x711 + u7d * x713 - x0 * u3d * x716;
+    dq[4usize] = mc * (x1 * x722 - x0 * x720) + mf * (x1 * x743 + x0 * x741)
+        - x1 * x2 * u4d * x755 - u5d * x756 + u7d * x758 - u3d * x760
+        + me * (x0 * x732 + x1 * x734) - mg * (x1 * x754 - x0 * x750 + l6 * u9d * x759);
     dq[5usize] = 0.0;
-    dq[6usize] = me * (x1 * (x848 - x849) + x0 * x841)
-        + mf * (x1 * (x859 - x860) + x0 * x851) + u3d * x861 + u4d * x863 + u5d * x864
-        + u7d * x866;
+    dq[6usize] = -(me * (x1 * x769 - x0 * x765) + mf * (x1 * x780 - x0 * x776)
+        - u4d * x713 - u5d * x781 + u3d * x784 + u7d * x783);
     dq[7usize] = 0.0;
-    dq[8usize] = mg
-        * (x1 * (x884 - x885) + x0 * x875 + l6 * u3d * x886 + x1 * l6 * u4d * x887
-            + u5d * x888 + l6 * u9d * x889);
+    dq[8usize] = -(mg
+        * (x1 * x797 + x0 * x794 + x1 * l6 * u4d * x399 + u5d * x798 + l6 * u9d * x799
+            + l6 * u3d * x394));
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
-    dq[11usize] = mc * (x1 * x461 + x0 * x451)
-        + md * (-(2.0 * (u3 * u4 * rr * x0 * x2)) - rr * x1 * x3 * x463)
-        + me * (x1 * x511 + x0 * x491) + mf * (x1 * x533 + x0 * x521)
-        + x0 * (-lam_2 - lam_4) + x1 * x730
-        + mg * (x1 * x582 + x0 * x555 + l6 * u9d * x436) + u3d * x389 + u4d * x409
-        + u5d * x428 + u7d * x431;
-    dq[12usize] = mg
-        * (x0 * (x2 * (x568 - x565 - x567 + x569 + x763) + x3 * (x761 - x120 - x577))
-            + u3 * x1 * x757 + x0 * l6 * u9d * x444)
-        + mc
-            * (x0 * (x2 * (x735 - x454 - x455) + x3 * (2.0 * x458 + x733))
-                + u3 * x1 * x731)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x2 * x463)
-        + me
-            * (x0 * (x2 * (x746 - x499 - x501 - x503) + x3 * (x509 - x507 + x744))
-                + u3 * x1 * x742)
-        + mf
-            * (x0 * (x2 * (x752 - x523 - x525 - x527) + x3 * (x99 - x530 + x750))
-                + u3 * x1 * x748) + x1 * u3d * x767 + u4d * x890 + x0 * x2 * u5d * x891
-        + u7d * x893;
-    dq[13usize] = mg * (x0 * (x823 - x822) + x1 * x813 + l6 * u9d * x899)
-        + mc * (x0 * (x784 - x783) + x1 * x778) + me * (x0 * (x797 - x796) + x1 * x789)
-        + mf * (x0 * (x807 - x806) + x1 * x799) + u3d * x894 + x0 * x2 * u4d * x895
-        + u5d * x896 + u7d * x898;
+    dq[11usize] = mc * (x1 * x420 - x0 * x416)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x422)
+        + me * (x1 * x470 - x0 * x462) + mf * (x1 * x491 - x0 * x486) + x1 * x677
+        + u4d * x366 + u5d * x380 - u3d * x352 - u7d * x383
+        - mg * (x0 * x528 + x1 * x535 - l6 * u9d * x386) - x0 * x678;
+    dq[12usize] = mg * (u3 * x1 * x703 - x0 * x706 + x0 * l6 * u9d * x399)
+        + md * (2.0 * (u3 * u4 * rr * x1 * x3) - rr * x0 * x2 * x422)
+        + me * (u3 * x1 * x689 - x0 * x692) + mf * (u3 * x1 * x696 - x0 * x699)
+        - x1 * u3d * x716 - u4d * x800 + x0 * x2 * u5d * x711 - u7d * x801
+        - mc * (u3 * x1 * x680 + x0 * x683);
+    dq[13usize] = mg * (x1 * x750 + x0 * x754 - l6 * u9d * x806)
+        - me * (x0 * x734 - x1 * x732) - mf * (x0 * x743 - x1 * x741) + u3d * x802
+        + x0 * x2 * u4d * x755 - u5d * x803 + u7d * x805 - mc * (x1 * x720 + x0 * x722);
     dq[14usize] = 0.0;
-    dq[15usize] = me * (x0 * (x849 - x848) + x1 * x841)
-        + mf * (x0 * (x860 - x859) + x1 * x851) + u3d * x900 + u4d * x901 + u5d * x902
-        + u7d * x903;
+    dq[15usize] = -(u3d * x807 + u4d * x801 - u5d * x808 + u7d * x809
+        - me * (x1 * x765 + x0 * x769) - mf * (x1 * x776 + x0 * x780));
     dq[16usize] = 0.0;
-    dq[17usize] = mg
-        * (x0 * (x885 - x884) + x1 * x875 + l6 * u3d * x904 + x0 * l6 * u4d * x871
-            + u5d * x905 + l6 * u9d * x906);
+    dq[17usize] = -(mg
+        * (x1 * x794 - x0 * x797 - x0 * l6 * u4d * x399 + u5d * x810 - l6 * u9d * x811
+            - l6 * u3d * x386));
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = u1d * x725 + u2d * x389;
-    dq[21usize] = x3
-        * (x229 + x231
-            + x4
-                * (x145 - ic22 * x126 * x128 - id22 * x126 * x152 - x190 + x191 - x215
-                    - x597 - x598 - x604 - x636 - x637 - x654)
-            + x5 * (x143 - x144 - x154 + x599 + x600 + x608) - x711
-            + u3 * x3 * (-x912 - x913 - x914) + x915 - x916
-            + u3 * x3 * (-x1011 - 2.0 * x1012))
-        + x2
-            * (x127 * x138 - x126 * x141 + ic22 * (x584 - x142) + x4 * x1013
-                + id22 * (u6d - x142 + x584)
-                + x5 * (-x925 - x926 - x927 - x928 - x932 - x933) + x69 * x991
-                + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2))
-        + if22 * (x16 * x650 + x19 * x967 + x16 * u8d)
+    dq[20usize] = -(u2d * x352 - u1d * x388);
+    dq[21usize] = x2
+        * (x118 * x131 + x117 * x134 - ic22 * (x135 - x548) + x4 * x916
+            + id22 * (u6d - x135 + x548) - x61 * x899
+            + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2)
+            - x5 * (x826 + x827 - x828 + x829 + x839 + x840))
+        + if22 * (x14 * x597 + x14 * u8d + x15 * x877)
         + mc
-            * (x2 * (x53 * x736 - x53 * x457) + x3 * (-x907 - x53 * x734)
-                + x2 * x365 * x451 + u3 * x3 * x365 * x731)
-        + me
-            * (x2 * (x372 * x747 - x372 * x504) + x3 * (-x908 - x372 * x745)
-                + x491 * x765 + u3 * x369 * x742)
+            * (x2 * x51 * x416 + u3 * x3 * x51 * x680 - x3 * (x812 + x813)
+                - x2 * (x46 * x413 - x46 * x682))
         + mf
-            * (x2 * (x378 * x753 - x378 * x528) + x3 * (-x909 - x378 * x751)
-                + x521 * x749 + u3 * x375 * x748)
+            * (x3 * (x816 + x817) - u3 * x341 * x696 - x486 * x693
+                - x2 * (x93 * x478 + x93 * x698))
         + mg
-            * (x2 * (x388 * x764 - x388 * x570) + x3 * (-(x388 * x579) - x388 * x762)
-                + x555 * x766 + u3 * x385 * x757) + x10 * x627
-        + x13 * (x947 + x948 + x949 + x950) + x16 * x635
-        + x19 * (x954 + x955 + x956 - x957) + x10 * x645 + x13 * (x964 + x965)
-        + x435 * x705 + x444 * x994 + x380 * x710 + x441 * x995 + x0 * u1d * x767
-        + x1 * u2d * x767
+            * (x2 * (x351 * x534 - x351 * x701) + x3 * (x351 * x705 - x818) + x528 * x715
+                - u3 * x348 * x703) + x10 * x573 + x11 * (x857 + x858 - x859 + x860)
+        + x14 * x581 - x15 * (x863 + x864 - x865 + x866) + x11 * (x874 + x875)
+        + x385 * x652 - x399 * x902 - x343 * x657 - x1 * u2d * x716
         + u3d
-            * (x10 * x194 + x13 * x250 + 2.0 * (ie22 * x16 * x19)
-                + 2.0 * (if11 * x10 * x13) + 2.0 * (if22 * x16 * x19)
+            * (x10 * x187 + x11 * x229 + 2.0 * (ie22 * x14 * x15)
+                + 2.0 * (if11 * x10 * x11) + 2.0 * (if22 * x14 * x15)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22
                             + 2.0 * (rr.powi(2i32) * md) - 2.0 * (if11 * x4.powi(2i32)))
-                        + x4 * x996 - x3 * x5 * x910 + x69 * x993)
-                + x3 * (x2 * x5 * x293 - x446 + x4 * (-x196 - x197 - x438))
-                + 2.0 * (mc * x2 * x3 * x365.powi(2i32)) + 2.0 * (me * x369 * x765)
-                + 2.0 * (mf * x375 * x749) + 2.0 * (mg * x385 * x766)
-                + 2.0 * (ig22 * x435 * x444) + x380 * x445 + x441 * x984) + u4d * x999
-        + u5d * x1000 + u7d * x1003 + u9d * x1004
-        - lam_4 * (x482 - x235 + rf * (-x1005 - x1006 - x1007))
-        - rf * x4 * x7 * lam_5 * x1010;
-    dq[22usize] = x2
-        * (x4 * x1118
-            + x5
-                * (x145 - x190 + x191 - x215 - x265 - x597 - x598 - x604 - x636 - x637
-                    - x654 - x1017 - x1018 - x1019) + x236 * x689 + x69 * x1096
-            + x39 * x69 * x705 + x38 * x69 * x710 - x228 * x236 - x230 * x236)
-        + x3 * (x256 + x259 - x260 - x263)
-        + mc
-            * (x2 * (x56 * x460 + x53 * x782) + x3 * (-(x56 * x457) - x53 * x781)
-                + x3 * x61 * x451 + x3 * x365 * x778)
-        + me
-            * (x2 * (x413 * x510 + x372 * x795) + x3 * (-(x413 * x504) - x372 * x794)
-                + x3 * x491 * x825 + x369 * x789)
-        + mf
-            * (x2 * (x98 * x532 + x378 * x805) + x3 * (-(x98 * x528) - x378 * x804)
-                + x3 * x101 * x521 + x375 * x799)
+                        + x4 * x904 + x3 * x5 * x263 - x61 * x901)
+                + x3 * (x2 * x5 * x263 - x401 - x4 * (x189 + x190 - x395))
+                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (mg * x348 * x715)
+                + 2.0 * (ig22 * x385 * x399) - x343 * x400 - 2.0 * (me * x334 * x714)
+                - 2.0 * (mf * x341 * x693) + x397 * x894) - u4d * x906 + u5d * x907
+        + u7d * x909 - u9d * x910 - rf * x4 * x7 * lam_5 * x915 - x0 * u1d * x716
+        - me
+            * (u3 * x334 * x689 + x462 * x714 + x3 * (x814 - x815)
+                + x2 * (x337 * x441 - x337 * x691)) - x10 * x592 + x397 * x903
+        - lam_4 * (x26 - x455 - rf * (x676 - x911 - x912))
+        - x3
+            * (x658
+                - x5
+                    * (x136 - ic22 * x118 * x119 - id22 * x118 * x144 + x546 + x547
+                        + id11
+                            * (x127 - u4 * x5 * x553 + u3 * (x541 - x4 * x552)
+                                + x118 * x144))
+                - x4
+                    * (x137 + ic22 * x117 * x119 + id22 * x117 * x144 - x183 + x184
+                        - x208 - x549 - x550
+                        - id11
+                            * (x128 - u3 * (x544 + x5 * x552) + u4 * x4 * x553
+                                + x117 * x144) + x582 + x583 + x601) + u3 * x3 * x833 + x834
+                - x835 + u3 * x3 * x918);
+    dq[22usize] = -(x3 * (x239 + x240 - x241 + x242)
+        - mc
+            * (x2 * (x49 * x419 + x46 * x721) + x3 * x46 * x416 + x3 * x51 * x720
+                - x3 * (x919 + x920))
+        - me
+            * (x3 * x337 * x462 - x334 * x732 - x3 * (x921 + x922)
+                - x2 * (x367 * x469 + x337 * x733))
+        - mf
+            * (x3 * x93 * x486 - x341 * x741 - x3 * (x923 + x924)
+                - x2 * (x90 * x490 + x93 * x742))
         + mg
-            * (x2 * (x579 * x810 + x388 * x821) + x3 * (-(x570 * x810) - x388 * x820)
-                + x3 * x555 * x826 + x385 * x813)
-        + x13 * (x1043 + x1044 + x1045 + x1046 + x1047)
-        + x19 * (x270 + x1051 + x1052 - x1053 - x1054) + x13 * (x1067 + x1068)
-        + if22 * x19 * x1069 + x444 * x1098 + x441 * x1099 + u1d * x827 + u2d * x894
-        + u3d
-            * (x2
-                * (x4
-                    * (x1100 - x6 * x194 - x439 + x1103
-                        + if11 * (-(2.0 * x27) - 2.0 * x317)
-                        + x7 * (2.0 * x195 + 2.0 * x217))
-                    + x5 * (-x196 - x197 - x438 - x1101) + x236 * x442 + x2 * x69 * x1104
-                    + 2.0 * (ig22 * x39 * x69 * x444) + x38 * x69 * x445)
-                + mc * (2.0 * (x53 * x56) + 2.0 * (x3.powi(2i32) * x61 * x365))
-                + me * (2.0 * (x3 * x369 * x825) + 2.0 * (x372 * x413))
-                + mf * (2.0 * (x3 * x101 * x375) + 2.0 * (x98 * x378))
-                + mg * (2.0 * (x3 * x385 * x826) + 2.0 * (x388 * x810))
-                + x2 * x13 * x1102 + x2 * x441 * x1105) + u4d * x1106 + u5d * x1109
-        + u7d * x1112 + u9d * x1114
-        - lam_4
-            * (x4 * (rf * x7 * (x2 * (x1115 - x1009) + x3 * x20 * ir0) + x3 * x94) - x49)
-        - lam_5
-            * (x32 + x97 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x1117 + x5 * x20 * ir0));
+            * (x348 * x750 - x3 * x351 * x528 - x3 * (x534 * x748 - x351 * x753)
+                - x2 * (x351 * x747 + x516 * x748))
+        - x11 * (x943 + x944 - x945 + x946 - x947)
+        + x15 * (x245 + x951 + x952 - x953 - x954) + if22 * x15 * x968 + x399 * x997
+        - u2d * x802
+        - u3d
+            * (mc * (2.0 * (x46 * x49) + 2.0 * (x3.powi(2i32) * x46 * x51))
+                + me * (2.0 * (x3 * x334 * x337) + 2.0 * (x337 * x367))
+                + mf * (2.0 * (x90 * x93) + 2.0 * (x3 * x93 * x341)) - x2 * x11 * x194
+                + mg * (2.0 * (x351 * x748) + 2.0 * (x3 * x348 * x351))
+                + x2 * x397 * x405
+                - x2
+                    * (x58 * x398 - 2.0 * (ig22 * x35 * x61 * x399) - x34 * x61 * x400
+                        + x2 * x61 * x403 + x5 * (x189 + x190 - x395 - x1000)
+                        + x4
+                            * (x6 * x187 + x396 + x999 + x1001
+                                - x7 * (2.0 * x188 + 2.0 * x210)
+                                + if11 * (2.0 * x21 + 2.0 * x284)))) - u4d * x1002
+        - u5d * x1003 + u7d * x1007 + u9d * x1009
+        - lam_4 * (x42 + x4 * (rf * x7 * (x3 * x15 * ir0 - x2 * x915) + x1010))
+        + u1d * x760 + x11 * (x966 + x967) - x397 * x998
+        + lam_5
+            * (x28 - x89 - rf * x7 * (x5 * x15 * ir0 - x2 * x4.powi(2i32) * x7 * x1012))
+        + x2
+            * (x58 * x636 - x35 * x61 * x652 - x34 * x61 * x657
+                - x5
+                    * (x137 - x183 + x184 - x208 + x236 - 2.0 * x549 - x550 + x582 + x583
+                        + x601 + x925) + x61 * x995 + x4 * x1014));
     dq[23usize] = 0.0;
-    dq[24usize] = if22 * (x47 * x650 + x19 * x1143 + u8d * x47) + x2 * x4 * x1161
-        + me
-            * (x2 * (x4 * x7 * x410 * x510 + x372 * x847)
-                + x3 * (-(x4 * x7 * x410 * x504) - x372 * x845) + x242 * x491
-                + x369 * x841)
+    dq[24usize] = me
+        * (x3 * (x4 * x7 * x79 * x441 + x1015) + x223 * x462 - x334 * x765
+            - x2 * (x337 * x768 - x4 * x7 * x79 * x469))
         + mf
-            * (d3 * (x4 * x7 * x533 - x16 * x521) + x375 * x851 + x2 * x378 * x858
-                - x3 * x378 * x855) + x19 * x627 + x13 * (x284 - x285 + x1128 + x1129)
-        + x47 * x635 + x19 * (x286 - x186 - x287 + x1131) + x19 * x645
-        + x13 * (x1140 - x291) + u1d * x861 + u2d * x900
+            * (d3 * (x4 * x7 * x491 + x14 * x486) - x341 * x776 - x2 * x93 * x779
+                + x3 * x93 * x773) + x15 * x573 - x11 * (x182 - x251 - x252 - x1016)
+        - x11 * x581 - x15 * (x179 - x253 + x254 - x1017) - u2d * x807
         + u3d
-            * (x19 * x194 + ie11 * x13 * x19 + 2.0 * (ie22 * x19 * x47)
-                + ie31 * x2 * x4 * x19 + 2.0 * (if11 * x13 * x19)
-                + 2.0 * (if22 * x19 * x47)
-                + me * (2.0 * (x242 * x369) + 2.0 * (x4 * x7 * x372 * x410))
-                + d3 * mf * (-(2.0 * (x16 * x375)) - 2.0 * (x4 * x7 * x378)))
-        + u4d * x1151 + u5d * x1152 + u7d * x1153
-        - lam_4 * (rf * (-x1154 - x1155 - x1156) - x50) - x4 * lam_5 * x1160;
+            * (x15 * x187 + ie11 * x11 * x15 - 2.0 * (ie22 * x11 * x15)
+                + ie31 * x2 * x4 * x15 + 2.0 * (if11 * x11 * x15)
+                - 2.0 * (if22 * x11 * x15)
+                + me * (2.0 * (x223 * x334) - 2.0 * (x4 * x7 * x79 * x337))
+                + d3 * mf * (2.0 * (x14 * x341) - 2.0 * (x4 * x7 * x93))) - u5d * x1036
+        + u7d * x1037 + lam_4 * (x43 + rf * (x667 + x1038 + x1039)) - u1d * x784
+        - x15 * x592 + x11 * (x260 + x1022) + u4d * x1034 + x4 * lam_5 * x1043
+        - x2 * x4 * x1044 - if22 * (x11 * x597 + x11 * u8d - x15 * x1026);
     dq[25usize] = 0.0;
     dq[26usize] = mg
-        * (l6 * (x39 * x69 * (x581 - x580) - x555 * x879) + x385 * x875
-            + x2 * x388 * x883 - x3 * x388 * x881 + l6 * u1d * x886 + l6 * u2d * x904)
-        + x2 * x69 * x1181 + x441 * x705 + x444 * x1186 + x710 * x887
-        + x441 * (x1187 - x703 + x1188 + x1189)
-        + u3d
-            * (l6 * mg * (2.0 * x1113 - 2.0 * (x385 * x879)) + x2 * ig31 * x69 * x887
-                + 2.0 * (ig22 * x441 * x444) + x445 * x887 + ig33 * x441 * x887)
-        + u4d * x1191 + u5d * x1194 + u9d * x1195;
+        * (l6 * (x35 * x61 * x535 - x385 * x528) + x348 * x794 - x3 * x351 * x796
+            + x2 * x351 * x788 + x1062 - x1063) - x2 * x61 * x1049
+        - x399 * (x656 - x1050 - x1051 - x1052) - x399 * x657
+        - u3d
+            * (x397 * (2.0 * (ig22 * x399) - ig33 * x399) + x2 * ig31 * x61 * x399
+                + x399 * x400 - l6 * mg * (2.0 * x1008 - 2.0 * (x348 * x385)))
+        + u4d * x1056 - u9d * x1061 - u5d * x1060 - x397 * x1064;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = u1d * x726 + u2d * x409;
-    dq[30usize] = x4
-        * (x925 + x926 + x927 + x928 + x932 + x933 + x6 * x1199
-            + x7 * (x957 - x954 - x955 - x956 - x1200))
-        + g * (x2 * x408 - me * (x395 - x394) - mf * (x399 - x96) - mg * (x119 + x404))
-        + x5 * x1013 + mc * x58 * x736
-        + rr * md
+    dq[29usize] = -(u1d * x389 - u2d * x366);
+    dq[30usize] = -(g * (x2 * x365 + mg * x364 - me * x357 - mf * x360) - mc * x51 * x682
+        - rr * md
             * (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32))
-                + rr * x2.powi(2i32) * x463 - rr * x3.powi(2i32) * x463)
-        + me * (x393 * x747 + x7 * x88 * x745) + mf * (x398 * x753 + d3 * x7 * x751)
-        + mg * (x403 * x764 - l6 * x39 * x762) + x66 * x991 + x39 * x70 * x994
-        + x38 * x70 * x995 + u1d * x768 + u2d * x890 + u3d * x999
+                - rr * x2.powi(2i32) * x422 + rr * x3.powi(2i32) * x422)
+        - me * (x354 * x691 + x7 * x79 * x686) - mg * (l6 * x35 * x705 - x362 * x701)
+        + x58 * x899 - u1d * x707 + u2d * x800 + u3d * x906
+        - lam_5
+            * (rf * x14 * x15 * ir0.powi(3i32) + x2 * (x29 - rf * x6 * x15 * ir0 - x1066)
+                + x3 * (rr - x28 + x41 - rf * x6 * x915))
+        + mf * (x358 * x698 + d3 * x7 * x695) - x35 * x61 * x902 - x34 * x61 * x903
         - lam_1
-            * (x235 + x2 * x716
-                + rf
-                    * (x1005 + 2.0 * x1006 + 3.0 * x1007 + x1116
-                        + x16.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x46 * ir0.powi(3i32)) + x1196
-                        + x1197
-                        + 3.0
-                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        - lam_5
-            * (x2 * (rf * x5 * x7 * x1010 - x33 - rf * x6 * x20 * ir0)
-                - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x32 - rr - x5 * (d1 + x34 - x35) - rf * x6 * x1198));
-    dq[31usize] = x711 - x229 - x231 + x5 * x1118
-        + x4
-            * (x190 - x145 - x191 + x215 + x265 + x597 + x598 + x604 + x636 + x637 + x654
-                + x1017 + x1018 + x1019 + x6 * x1208
-                + x7 * (x1053 - x270 - x1051 - x1052 + x1054 - x1209)) + g * x3 * x833
-        + mc * (x907 + x58 * x782) + me * (x908 + x393 * x795 + x7 * x88 * x794)
-        + mf * (x909 + x398 * x805 + d3 * x7 * x804)
-        + mg * (x579 * x828 + x403 * x821 - l6 * x39 * x820) + x66 * x1096
-        + x39 * x66 * x705 + x39 * x70 * x1098 + x38 * x66 * x710 + x38 * x70 * x1099
-        + x1 * x2 * u1d * x833 + x0 * x2 * u2d * x895 + u3d * x1106
+            * (x26 - x455
+                - rf
+                    * (2.0 * x676 - 2.0 * x911 - 5.0 * x912 - x1011
+                        + x14.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x14.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
+                        + x1065
+                        - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
+        - x5 * x916
+        - x4 * (x826 + x827 - x828 + x829 + x839 + x840 + x7 * x1068 + x6 * x1067));
+    dq[31usize] = x658 + mc * (x812 + x51 * x721) - x58 * x995 + x35 * x58 * x652
+        + x34 * x58 * x657 - x1 * x2 * u1d * x755 + x0 * x2 * u2d * x755 + u3d * x1002
         + u4d
-            * (2.0 * (mc * x53 * x58)
+            * (2.0 * (mc * x46 * x51)
                 + x4
-                    * (2.0 * x149 + x150 + x202 + x203 - x292
-                        + x5
-                            * (if11 * (2.0 - 2.0 * x356)
-                                + x7.powi(2i32) * (-(2.0 * ie22) - 2.0 * if22))
-                        + x6 * (x297 - x296))
-                + x5 * (x294 - x146 - 2.0 * x147 - x298 + ie33 * x4 - x6 * x201)
-                + 2.0 * (me * x372 * x393) + 2.0 * (mf * x378 * x398)
-                + 2.0 * (mg * x403 * x828) + x69 * x447 + x66 * (x299 + x1201)
-                + 2.0 * (ig22 * x39.powi(2i32) * x66 * x70) + x38 * x66 * x449
-                + x38 * x70 * (x300 + x1202)) + u5d * x1203 + u7d * x1204 + u9d * x1205
-        - x1210
+                    * (2.0 * x141 + x142 + x195 + x196 - x262 - x6 * (x266 - x267)
+                        - x5
+                            * (if11 * (2.0 * x320 - 2.0)
+                                + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
+                + 2.0 * (me * x337 * x354) + 2.0 * (mf * x93 * x358)
+                + 2.0 * (mg * x351 * x362) + x61 * x403 + x58 * (x269 + x1069)
+                + x34 * x58 * x405 - 2.0 * (ig22 * x35.powi(2i32) * x58 * x61)
+                - x34 * x61 * (x270 + x1070)
+                - x5 * (x138 + 2.0 * x139 - x264 + x268 - ie33 * x4 + x6 * x194))
+        - u5d * x1071 - u7d * x1072 + u9d * x1073 - x1077
+        - me * (x815 + x354 * x733 - x7 * x79 * x726)
+        - mf * (x816 + x358 * x742 - d3 * x7 * x739)
+        + mg * (x818 - l6 * x35 * x753 + x362 * x747) + x35 * x61 * x997
+        + x34 * x61 * x998
         - lam_5
-            * (x2
-                * (x29 + x4 * (d1 + x34 + rf * x7 * (x2 * x5 * x7 * x1117 - x23))
-                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x1207);
+            * (rf * x2 * x3 * x4 * x6 * x7 * x1012
+                + x2
+                    * (x23 + x4 * (d1 + x30 + rf * x7 * (x663 + x2 * x5 * x7 * x1012))
+                        - rf * x4 * x7 * x15 * ir0.powi(3i32))) - g * x3 * x755
+        - x4
+            * (x137 - x183 + x184 - x208 + x236 - 2.0 * x549 - x550 + x582 + x583 + x601
+                + x925 - x6 * x1074 - x7 * x1076) - x5 * x1014;
     dq[32usize] = 0.0;
-    dq[33usize] = x4
-        * (x6 * (x189 - x188 + x284 - x285 - x291 - x634 + x1128 + x1129 + x1140 + x1215)
-            + x7 * (x187 + x214 - x286 + x287 - x625 - x626 - x644 - x1131 - x1216))
+    dq[33usize] = -(x4
+        * (x6 * (x181 - x251 - x252 - x260 + x580 + x1013 - x1016 - x1022) - x7 * x1082)
         + me
-            * (x5 * x7 * x410 * x510 + x393 * x847 + x6 * x88 * x504 + x7 * x88 * x845
-                - g * (x429 + x3 * x5 * x7 * x410))
-        + mf * (d3 * (x7 * (x853 - x854 - x5 * x532) + x6 * x528) + x398 * x858 - x1217)
-        + x5 * x1161 + u1d * x863 + u2d * x901 + u3d * x1151
+            * (x354 * x768 - x6 * x79 * x441 + x7 * x79 * x764 - x5 * x7 * x79 * x469
+                - g * x381)
+        + mf * (d3 * (x7 * (x771 - x772 - x5 * x490) - x6 * x478) + x358 * x779 + x1083)
+        + x5 * x1044 - x1084 + x1085
         + u4d
             * (x4 * x7
-                * (x4 * x6 * (2.0 * ie22 - ie11 - 2.0 * if11 + 2.0 * if22) - x199
-                    - 2.0 * x200)
-                + me * (2.0 * (x5 * x7 * x393 * x410) + 2.0 * (x6 * x7 * x88.powi(2i32)))
-                + d3 * mf * x7 * (2.0 * x34 - 2.0 * (x5 * x398))) + u5d * x1211
-        + u7d * x1212 - x1218
-        - lam_5
-            * (x2 * x5 * x1160 - rf * x19 * x47 * ir0.powi(3i32)
-                - x3 * (x34 + rf * (x6 * x1213 - x1214)));
+                * (x192 + 2.0 * x193
+                    + x4 * x6 * (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22))
+                + me * (2.0 * (x5 * x7 * x79 * x354) - 2.0 * (x6 * x7 * x79.powi(2i32)))
+                - d3 * mf * x7 * (2.0 * x30 - 2.0 * (x5 * x358))) - u5d * x1078
+        + u7d * x1079 + x1086
+        + lam_5
+            * (rf * x11 * x15 * ir0.powi(3i32) - x2 * x5 * x1043
+                - x3 * (x30 + rf * (x1080 + x1081))) - u3d * x1034);
     dq[34usize] = 0.0;
     dq[35usize] = mg
-        * (l6 * (-(x39 * x236 * x579) - x38 * x570 - x39 * x881) + x403 * x883
-            - g * l6 * x879 + x1 * l6 * u1d * x887 + x0 * l6 * u2d * x871)
-        + x38 * x70 * (x702 - x704 + x1187 + x1188 + x1189) + x66 * x1181
-        + x39 * x70 * x1186 + x39 * x69 * x710 + u3d * x1191
+        * (l6 * (x34 * x534 - x35 * x796 + x35 * x58 * x516) + x362 * x788 - x1089
+            + x1090 + x1091) + x35 * x61 * x1092 - x58 * x1049 + u3d * x1056
         + u4d
-            * (x39 * x69 * (2.0 * x226 + 2.0 * x448)
-                + l6 * mg * (2.0 * (l6 * x38 * x39) - 2.0 * (x39 * x236 * x403))
-                + 2.0 * (ig22 * x38 * x39 * x70.powi(2i32))) + u5d * x1219 + u9d * x1220;
+            * (x35 * x61 * (2.0 * x220 - x404 + x34 * x61 * (2.0 * ig22 - ig33))
+                + l6 * mg * (2.0 * (x35 * x58 * x362) + 2.0 * (l6 * x34 * x35)))
+        + u5d * x1087 + u9d * x1088 - x34 * x61 * x1064;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = u1d * x727 + u2d * x428;
-    dq[39usize] = x915 - x916 - x1210 + u3 * x3 * (-x912 - x913 - x914 - x1011)
-        + g * (-(mc * x3 * x53) - me * x3 * x1221 - mf * x3 * x1222 - x3 * mg * x1223)
-        + x6 * (x954 + x955 + x956 - x957 + x1200) + x7 * x1199
-        + mc * (u3 * x56 * x731 + x61 * x734) + me * (u3 * x413 * x742 + x415 * x745)
-        + mf * (u3 * x98 * x748 + x101 * x751) + mg * (u3 * x424 * x757 + x427 * x762)
-        + x38 * x994 - x39 * x995 + x1 * x2 * u1d * x773 + x0 * x2 * u2d * x891
-        + u3d * x1000
-        - lam_4 * (rf * (x2 * x16 * x19 * ir0.powi(3i32) - x720) + rf * x5 * x7 * x1198)
-        - lam_5 * (x2 * (x29 - x4 * x48) - rf * x3 * x4 * x7 * x1198);
-    dq[40usize] = x256 + x259 - x260 - x263
-        + g * (-(mc * x2 * x238) - me * x2 * x834 - mf * x2 * x239 - x2 * mg * x835)
-        + x6 * (x270 + x1051 + x1052 - x1053 - x1054 + x1209) + x7 * x1208
-        + mg * (x424 * x813 + x427 * x555 + x427 * x820 + x570 * x835 + l6 * u9d * x1225)
-        + mc * (x61 * x451 + x56 * x778 + x61 * x781 + x238 * x457)
-        + me * (x413 * x789 + x415 * x491 + x415 * x794 + x504 * x834)
-        + mf * (x98 * x799 + x101 * x521 + x101 * x804 + x239 * x528) + x38 * x1098
-        - x39 * x1099 + u1d * x836 + u2d * x896 + u3d * x1109 + u4d * x1203
-        + u5d
-            * (mc * (2.0 * x301 + 2.0 * (x61 * x238))
-                + mf * (2.0 * x302 + 2.0 * (x101 * x239))
-                + me * (2.0 * x1107 + 2.0 * (x415 * x834))
-                + mg * (2.0 * (x424 * x427) + 2.0 * (x427 * x835)))
-        + me * x5 * x7 * u7d * x1224
+    dq[38usize] = -(u1d * x391 - u2d * x380);
+    dq[39usize] = -(x834 - x835 + x1077 + u3 * x3 * x1093
+        + g * (mc * x3 * x46 + me * x3 * x337 + mf * x3 * x93 + x3 * mg * x378)
+        + x6 * x1068 - mf * (x817 + u3 * x90 * x696)
+        - mg * (u3 * x375 * x703 + x378 * x705) + x34 * x902 - x35 * x903
+        + x1 * x2 * u1d * x711 - x0 * x2 * u2d * x711 - u3d * x907
+        + lam_5 * (x2 * (x23 + x4 * x40) + rf * x3 * x4 * x7 * x915)
+        + mc * (x813 + u3 * x49 * x680) + me * (x814 - u3 * x367 * x689)
+        - lam_4 * (x1066 + rf * (x665 - x2 * x14 * x15 * ir0.powi(3i32))) - x7 * x1067);
+    dq[40usize] = -(x239 + x240 - x241 + x242 + x6 * x1076 + x34 * x997 - x35 * x998
+        + u1d * x756 + u2d * x803 - u3d * x1003 + u4d * x1071
         - x2 * lam_1
-            * (x397 - x32
+            * (x28 - x89
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x1116 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x5 * x1206))
+                        * (2.0 * x17 + 5.0 * x1011 - ir0.powi(3i32)
+                            - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) + x5 * x664))
         - lam_4
-            * (x4 * (x35 - d1 - x34 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x1226 - d2)) - x3 * lam_5 * (x5 * x48 + x4 * (d2 - x1226));
+            * (x4 * (d1 + x30 + x31 - rf * x2.powi(2i32) * x7 * x15 * ir0.powi(3i32))
+                + x5 * x1095) + mc * (x919 + x920 - x46 * x416 + x49 * x720)
+        + me * (x921 + x922 - x367 * x732 - x337 * x462)
+        + mf * (x923 + x924 - x90 * x741 - x93 * x486)
+        - mg * (x375 * x750 + x375 * x534 + x378 * x1094)
+        - x3 * lam_5 * (x41 - x4 * x1095) - x7 * x1074
+        - g * (mc * x2 * x49 + me * x2 * x367 + mf * x2 * x90 + x2 * mg * x375));
     dq[41usize] = 0.0;
-    dq[42usize] = x7
-        * (x189 - x188 + x284 - x285 - x291 - x634 + x1128 + x1129 + x1140 + x1215
-            - d3 * mf * g * x2 * x4)
-        + x6 * (x286 - x187 - x214 - x287 + x625 + x626 + x644 + x1131 + x1216)
-        + me * (x7 * x88 * (x5 * x491 + x4 * x504) + x413 * x841 + x415 * x845 - x1229)
-        + mf * (d3 * x7 * (x5 * x521 + x4 * x528) + x98 * x851 + x101 * x855)
-        + u1d * x864 + u2d * x902 + u3d * x1152 + u4d * x1211
-        + u5d
+    dq[42usize] = -(x7
+        * (x181 - x251 - x252 - x260 + x580 + x1013 - x1016 - x1022
+            + d3 * mf * g * x2 * x4) + x6 * x1082
+        + mf * (d3 * x7 * (x5 * x486 - x4 * x478) - x90 * x776 - x93 * x773) - u1d * x781
+        - u2d * x808 + u3d * x1036 - u4d * x1078
+        - u5d
             * (x6 * x7 * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22)
-                + me * x7 * x88 * (2.0 * (x5 * x413) + 2.0 * (x4 * x415))
-                + d3 * mf * x7 * (2.0 * x1110 + 2.0 * (x4 * x101))) + u7d * x1227 - x1230
-        - lam_4 * (rf * x2 * x19 * x47 * ir0.powi(3i32) + x5 * x1228)
-        + x3 * x4 * lam_5 * x1228;
+                + me * x7 * x79 * (2.0 * (x5 * x367) - 2.0 * (x4 * x337))
+                - d3 * mf * x7 * (2.0 * x1004 - 2.0 * x1005)) - u7d * x1096 + x1098
+        - lam_4 * (rf * x2 * x11 * x15 * ir0.powi(3i32) - x5 * x1043)
+        - x3 * x4 * lam_5 * x1043
+        - me * (x1015 - x7 * x79 * (x5 * x462 - x4 * x441) + x367 * x765 - x1097));
     dq[43usize] = 0.0;
-    dq[44usize] = mg
-        * (x424 * x875 + l6 * x39 * x236 * x555 + x427 * x881 + l6 * x39 * x70 * x570
-            - g * x2 * l6 * x39 * x70 + u1d * x888 + u2d * x905)
-        + x38 * (x709 - x706 - x707 - x708 + x1182 + x1183 + x1184 - x1185)
-        + x39 * (x704 - x702 - x1187 - x1188 - x1189) + u3d * x1194 + u4d * x1219
+    dq[44usize] = -(mg
+        * (x375 * x794 - l6 * x35 * x58 * x528 - l6 * x35 * x61 * x534 + x378 * x796
+            - x1100 + u1d * x798 + u2d * x810) + x34 * x1092 + x35 * x1064 - u4d * x1087
         + u5d
-            * (x38 * x39 * (2.0 * ig33 - 2.0 * ig22)
-                + mg * (2.0 * (l6 * x39 * x236 * x424) + 2.0 * (l6 * x39 * x70 * x427)))
-        + u9d * x1231;
+            * (x34 * x35 * (2.0 * ig22 - 2.0 * ig33)
+                - mg * (2.0 * x1057 - 2.0 * (l6 * x35 * x58 * x375))) + u9d * x1099
+        + u3d * x1060);
     dq[45usize] = 0.0;
     dq[46usize] = 0.0;
     dq[47usize] = 0.0;
-    dq[48usize] = id22 * (x2 * u3d - u3 * x3 * x131);
+    dq[48usize] = -(id22 * (u3 * x3 * x122 - x2 * u3d));
     dq[49usize] = 0.0;
     dq[50usize] = 0.0;
     dq[51usize] = 0.0;
@@ -5255,256 +4751,242 @@ pub fn dynamics_jacobian(
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
-    dq[56usize] = u1d * x728 + u2d * x431;
-    dq[57usize] = x960 + x961 - x962 + x971 - x1218 + u3 * (x958 - x959 + x969 + x970)
-        + me
-            * (x7 * (x5 * x88 * x745 - u3 * x4 * x88 * x742) + x6 * x88 * x747
-                - g * x16 * x88)
-        + mf * (d3 * (x7 * (x5 * x751 - u3 * x4 * x748) + x6 * x753) - x1217)
-        + u1d * x777 + u2d * x893 + u3d * x1003
-        - rf * x4 * lam_4 * (x6 * x1010 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32))
-        - lam_5
-            * (d3 * x20
+    dq[56usize] = -(u1d * x393 + u2d * x383);
+    dq[57usize] = x869 - x870 - x871 + x880 + x1084 - x1085 - x1086
+        + u3 * (x867 - x868 - x878 + x879) + u3d * x909
+        + lam_5
+            * (d3 * x15
                 + rf
-                    * (-(x20 * x47 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
-                        - x10 * x46 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
-    dq[58usize] = x1056 + x1057 - x1058 - x1230 + x7 * x127 * x1233 + x6 * x255 * x1234
-        + me
-            * (x7 * (x4 * (x88 * x504 - x88 * x789) + x5 * (x88 * x794 + x88 * x491))
-                - x1229 + x6 * x88 * x795)
-        + mf
-            * (d3
-                * (x7
-                    * (x4 * (x523 - x526 - x798)
-                        + x5 * (x517 + x519 + x801 + x802 - x803)) + x6 * x805)
-                - d3 * g * x2 * x4 * x7) + if11 * (x1070 - x1039 + x1071) + u1d * x838
-        + u2d * x898 + u3d * x1112 + u4d * x1204 + me * x5 * x7 * u5d * x1224
+                    * (x11 * x15 * ir0 + x5 * x14 * x15 * ir0.powi(3i32)
+                        - x10 * x14 * ir0 - x10 * x14 * x15.powi(2i32) * ir0.powi(3i32)))
+        - rf * x4 * lam_4 * (x6 * x915 - x2 * ir0 - x3 * x14 * x15 * ir0.powi(3i32))
+        - mf * (x1083 + d3 * (x7 * (u3 * x4 * x696 + x5 * x695) + x6 * x698))
+        - me
+            * (x7 * (u3 * x4 * x79 * x689 - x5 * x79 * x686) - x6 * x79 * x691
+                + g * x14 * x79);
+    dq[58usize] = x956 + x957 + x958 - x1098 + u1d * x758 + u2d * x805 - u3d * x1007
+        - u4d * x1072
         - lam_4
             * (d3 * x5 * x7
                 + rf
-                    * (x5 * (x720 + x721)
-                        + x2 * x4.powi(2i32) * x7
-                            * (x6 * x1117 - x3 * x19 * ir0.powi(3i32))))
-        - x4 * lam_5
-            * (rf
-                * (x2 * x7
-                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
-                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
-                - x96);
-    dq[59usize] = 0.0;
-    dq[60usize] = x1133 - x288 - x289 + x1134 + x1135 + x1145 + x1146
-        + me
-            * (x6 * (x5 * x88 * x504 - x4 * x88 * x491 + x88 * x847)
-                + x7 * (x5 * x88 * x845 - x88 * x510 - x4 * x88 * x841) - g * x47 * x88)
-        + mf
+                    * (x2 * x4.powi(2i32) * x7 * (x6 * x1012 - x3 * x15 * ir0.powi(3i32))
+                        + x5 * (x665 - x666)))
+        + x4 * lam_5
+            * (x88
+                + rf
+                    * (x17
+                        + x2 * x7
+                            * (x5 * x15 * ir0.powi(3i32) - x1101
+                                - x10 * x15.powi(2i32) * ir0.powi(3i32))
+                        - x3 * x6 * x15 * ir0)) + if11 * (x127 - x969 - x970)
+        - mf
             * (d3
-                * (x6 * (x5 * x528 - x4 * x521 + x856 + x857)
-                    + x7 * (x99 - x530 - x531 + x5 * x855 - x4 * x851)) - d3 * g * x47)
-        + u1d * x866 + u2d * x903 + u3d * x1153 + u4d * x1212 + u5d * x1227
+                * (x6 * x742
+                    - x7 * (x4 * (x473 - x476 + x740) + x5 * (x485 + x737 + x738)))
+                + d3 * g * x2 * x4 * x7)
+        - me
+            * (x1097
+                + x7 * (x4 * (x79 * x732 - x79 * x441) + x5 * (x79 * x462 - x79 * x726))
+                + x6 * x79 * x733) - x6 * x118 * x1103 - x7 * x118 * x1102;
+    dq[59usize] = 0.0;
+    dq[60usize] = -(x255 - x256 - x1019 - x1020 + x1028 - x1029
+        - me
+            * (x6 * (x4 * x79 * x462 + x5 * x79 * x441 - x79 * x768)
+                - x7 * (x4 * x79 * x765 + x5 * x79 * x764 - x79 * x469) + g * x11 * x79)
+        - mf
+            * (d3 * g * x11
+                + d3
+                    * (x6 * (x4 * x486 + x5 * x478 - x777 - x778)
+                        + x7 * (x91 - x488 - x489 - x4 * x776 - x5 * x773))) + u2d * x809
+        - u3d * x1037 + u4d * x1079 - u5d * x1096
         - lam_1
-            * (x235
-                + rf
-                    * (x1005 + x1116 + x1196 + x1197 + x47.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x47.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x47 * ir0)
-                        + 3.0 * (x19 * x20 * x47.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x47 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x47.powi(2i32) * ir0.powi(5i32))))
-        - x4 * lam_4
-            * (rf * (x1214 + x6 * x1159 - x3 * x19 * x47 * ir0.powi(3i32)) - x34)
+            * (x26
+                - rf
+                    * (2.0 * x676 - x1011 + x1065 + x11.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x11.powi(2i32) * ir0)))
+        - x4 * lam_4 * (x30 + rf * (x1080 + x1081 - x3 * x11 * x15 * ir0.powi(3i32)))
         - lam_5
-            * (d3 * x240
-                + rf
-                    * (-(x16 * x20 * ir0) - x5 * x19 * x47 * ir0.powi(3i32)
-                        - x10 * x13 * ir0 - x10 * x19 * x20 * x47 * ir0.powi(3i32)));
+            * (x25
+                - rf
+                    * (x14 * x15 * ir0 + x5 * x11 * x15 * ir0.powi(3i32)
+                        - x10 * x11 * ir0 - x10 * x11 * x15.powi(2i32) * ir0.powi(3i32)))
+        + u1d * x783);
     dq[61usize] = 0.0;
     dq[62usize] = 0.0;
     dq[63usize] = 0.0;
     dq[64usize] = 0.0;
     dq[65usize] = 0.0;
-    dq[66usize] = rf
-        * (lam_4 * (-x23 - x16.powi(2i32) * x19 * ir0.powi(3i32))
-            - x4 * x7 * x16 * x19 * lam_5 * ir0.powi(3i32))
-        + if22 * (x953 + x966 + x16 * u3d);
-    dq[67usize] = x1209
+    dq[66usize] = -(rf
+        * (x4 * x7 * x14 * x15 * lam_5 * ir0.powi(3i32)
+            - lam_4 * (x663 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+        - if22 * (x862 - x876 + x14 * u3d));
+    dq[67usize] = -(x1075
         + x7
             * (rf
                 * (x4
                     * (x2
-                        * (-(x16 * x19 * lam_4 * ir0.powi(3i32))
-                            - x4 * x7 * x19 * lam_5 * ir0.powi(3i32)) + x3 * lam_4 * ir0)
-                    + x5 * lam_5 * ir0) + if22 * (x2 * x4 * u3d + x5 * u4d));
+                        * (x14 * x15 * lam_4 * ir0.powi(3i32)
+                            + x4 * x7 * x15 * lam_5 * ir0.powi(3i32)) - x3 * lam_4 * ir0)
+                    - x5 * lam_5 * ir0) - if22 * (x2 * x4 * u3d + x5 * u4d)));
     dq[68usize] = 0.0;
-    dq[69usize] = rf
-        * (x4 * lam_5 * (-(x6 * ir0) - x7 * x19 * x47 * ir0.powi(3i32))
-            + lam_4 * (-(x240 * ir0) - x16 * x19 * x47 * ir0.powi(3i32)))
-        + if22 * (x177 - x4 * x6 * u4d - x7 * u5d + x1130 + x1141 + x1142 + u3d * x47);
+    dq[69usize] = -(rf
+        * (x4 * lam_5 * (x6 * ir0 - x7 * x11 * x15 * ir0.powi(3i32))
+            - lam_4 * (x1101 + x11 * x14 * x15 * ir0.powi(3i32)))
+        + if22 * (x11 * u3d + x4 * x6 * u4d + x7 * u5d - x170 + x1023 + x1024 + x1025));
     dq[70usize] = 0.0;
     dq[71usize] = 0.0;
     dq[72usize] = 0.0;
     dq[73usize] = 0.0;
-    dq[74usize] = mg * (l6 * u1d * x729 + l6 * u2d * x436);
-    dq[75usize] = x987 + x988 + x989 + x990
+    dq[74usize] = mg * (x1062 - x1063);
+    dq[75usize] = -(x895 + x896 + x897 - x898
         + mg
-            * (l6 * (-(u3 * x39 * x70 * x757) - x38 * x764 - x39 * x66 * x762)
-                + g * l6 * x435 + x1 * l6 * u1d * x756 + x0 * l6 * u2d * x444)
-        + u3d * x1004;
-    dq[76usize] = x1091 + x1092 + x1093 + x1094 + x1095
-        + mg
-            * (l6
-                * (x39 * x66 * (x554 - x551 - x817 + x818 + x819) - x39 * x70 * x813
-                    - x38 * x821 - x39 * x69 * x570) + g * x2 * l6 * x39 * x69
-                + l6 * u1d * x839 + l6 * u2d * x899 + l6 * u5d * x1225
-                + l6.powi(2i32) * x39 * u9d * x66 * (2.0 * x432 + 2.0 * x558))
-        + u3d * x1114 + u4d * x1205;
+            * (x1089 - x1090 - x1091
+                - l6 * (x34 * x701 + x35 * x58 * x705 + u3 * x35 * x61 * x703))
+        + u3d * x910);
+    dq[76usize] = -(x990 + x991 + x992 - x993 - x994 + u3d * x1009 - u4d * x1073
+        - mg
+            * (x1100
+                + l6
+                    * (x35 * x61 * (x529 + x530 + x749) + x35 * x58 * x1094 - x34 * x747)
+                - l6 * u1d * x759 - l6 * u2d * x806));
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
     dq[79usize] = 0.0;
-    dq[80usize] = k9 + x1176 + x1177 + x1178 + x1179 + x1180
-        + mg
+    dq[80usize] = k9 - x1045 - x1046 - x1047 - x1048 - u3d * x1061 - u5d * x1099
+        + u4d * x1088
+        - mg
             * (l6
-                * (x39 * x579 - x38 * x70 * x555 - x39 * x70 * x875 - x38 * x883
-                    - x38 * x66 * x570 - x39 * x66 * x881) + g * l6 * x441
-                + l6 * u1d * x889 + l6 * u2d * x906
+                * (x34 * x788 - x34 * x58 * x534 + x35 * x58 * x796 + x34 * x61 * x528
+                    + x35 * x61 * x794 - x35 * x516) + l6 * u1d * x799 - l6 * u2d * x811
                 + l6.powi(2i32) * u9d
-                    * (2.0 * (x38 * x39 * x70.powi(2i32)) - 2.0 * (x38 * x39)
-                        + 2.0 * (x38 * x39 * x66.powi(2i32)))) + u3d * x1195
-        + u4d * x1220 + u5d * x1231;
+                    * (2.0 * (x34 * x35) - 2.0 * (x34 * x35 * x61.powi(2i32))
+                        - 2.0 * (x34 * x35 * x58.powi(2i32))) + g * l6 * x397);
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x0 * x1236 - x1 * x1237)
-        + rr * md * (2.0 * (u3 * x1 * x3) - 2.0 * (u4 * x0 * x2))
-        + me * (x0 * x1238 - x1 * x1239) + mf * (x0 * x1240 - x1 * x1241)
-        + mg * (x0 * x1242 - x1 * x1243);
-    du[3usize] = mc * (x1 * (x1247 - x1248) + u3 * x0 * x1244)
-        + rr * md * (2.0 * (u4 * x1 * x3) - 2.0 * (u3 * x0 * x2))
-        + me * (x1 * (x1252 - x1253) + u3 * x0 * x1249)
-        + mf * (x1 * (x1257 - x1258) + u3 * x0 * x1254)
-        + mg * (x1 * (x1262 - x1263) + u3 * x0 * x1259);
-    du[4usize] = mc * (x1 * (x1266 - x1267) + x0 * x1264)
-        + me * (x1 * (x1273 - x1274) + x0 * x1269)
-        + mf * (x1 * (x1279 - x1280) + x0 * x1275)
-        + mg * (x1 * (x1287 - x1288) + x0 * x1283);
+    du[2usize] = mc * (x1 * x1105 - x0 * x1107)
+        - rr * md * (2.0 * (u4 * x0 * x2) - 2.0 * (u3 * x1 * x3))
+        + me * (x1 * x1108 - x0 * x1110) + mf * (x1 * x1111 - x0 * x1113)
+        - mg * (x0 * x1114 + x1 * x1115);
+    du[3usize] = mc * (x1 * x1118 + u3 * x0 * x1117)
+        - rr * md * (2.0 * (u3 * x0 * x2) - 2.0 * (u4 * x1 * x3))
+        + me * (x1 * x1122 + u3 * x0 * x1120) + mf * (x1 * x1127 + u3 * x0 * x1124)
+        + mg * (x1 * x1131 - u3 * x0 * x1129);
+    du[4usize] = -(mc * (x1 * x1134 + x0 * x1133) - me * (x1 * x1140 - x0 * x1138)
+        - mf * (x1 * x1145 - x0 * x1143) + mg * (x1 * x1152 - x0 * x1150));
     du[5usize] = 0.0;
-    du[6usize] = me * (x1 * (x1294 - x1295) + x0 * x1290)
-        + mf * (x1 * (x1299 - x1300) + d3 * x0 * x1296);
+    du[6usize] = me * (x1 * x1157 - x0 * x1155) + mf * (x1 * x1161 - d3 * x0 * x1159);
     du[7usize] = 0.0;
-    du[8usize] = mg * (x1 * (x1305 - x1306) + x0 * l6 * x1301);
+    du[8usize] = -(mg * (x1 * x1165 - x0 * l6 * x1163));
     du[9usize] = 0.0;
     du[10usize] = 0.0;
-    du[11usize] = mc * (x1 * x1236 + x0 * x1237)
-        + rr * md * (-(2.0 * (u4 * x1 * x2)) - 2.0 * (u3 * x0 * x3))
-        + me * (x1 * x1238 + x0 * x1239) + mf * (x1 * x1240 + x0 * x1241)
-        + mg * (x1 * x1242 + x0 * x1243);
-    du[12usize] = mc * (x0 * (x1248 - x1247) + u3 * x1 * x1244)
-        + rr * md * (-(2.0 * (u3 * x1 * x2)) - 2.0 * (u4 * x0 * x3))
-        + me * (x0 * (x1253 - x1252) + u3 * x1 * x1249)
-        + mf * (x0 * (x1258 - x1257) + u3 * x1 * x1254)
-        + mg * (x0 * (x1263 - x1262) + u3 * x1 * x1259);
-    du[13usize] = mc * (x0 * (x1267 - x1266) + x1 * x1264)
-        + me * (x0 * (x1274 - x1273) + x1 * x1269)
-        + mf * (x0 * (x1280 - x1279) + x1 * x1275)
-        + mg * (x0 * (x1288 - x1287) + x1 * x1283);
+    du[11usize] = -(mc * (x1 * x1107 + x0 * x1105)
+        + rr * md * (2.0 * (u4 * x1 * x2) + 2.0 * (u3 * x0 * x3))
+        + me * (x1 * x1110 + x0 * x1108) + mf * (x1 * x1113 + x0 * x1111)
+        + mg * (x1 * x1114 - x0 * x1115));
+    du[12usize] = mc * (u3 * x1 * x1117 - x0 * x1118)
+        - rr * md * (2.0 * (u3 * x1 * x2) + 2.0 * (u4 * x0 * x3))
+        - me * (x0 * x1122 - u3 * x1 * x1120) - mf * (x0 * x1127 - u3 * x1 * x1124)
+        - mg * (x0 * x1131 + u3 * x1 * x1129);
+    du[13usize] = mc * (x0 * x1134 - x1 * x1133) + mg * (x0 * x1152 + x1 * x1150)
+        - me * (x1 * x1138 + x0 * x1140) - mf * (x1 * x1143 + x0 * x1145);
     du[14usize] = 0.0;
-    du[15usize] = me * (x0 * (x1295 - x1294) + x1 * x1290)
-        + mf * (x0 * (x1300 - x1299) + d3 * x1 * x1296);
+    du[15usize] = -(me * (x0 * x1157 + x1 * x1155)
+        + mf * (x0 * x1161 + d3 * x1 * x1159));
     du[16usize] = 0.0;
-    du[17usize] = mg * (x0 * (x1306 - x1305) + x1 * l6 * x1301);
+    du[17usize] = mg * (x0 * x1165 + x1 * l6 * x1163);
     du[18usize] = 0.0;
     du[19usize] = 0.0;
     du[20usize] = x2
-        * (x4 * x1371 + x3 * (x1011 + 2.0 * x1012)
-            + x5 * (-x313 - x1313 - x1314 - x1315 - x1316 - x1319 - x1320) + x69 * x1368)
-        + mc * (x3 * x365 * x1236 + x53 * x1237) + me * (x369 * x1238 + x372 * x1239)
-        + mf * (x375 * x1240 + x378 * x1241) + mg * (x385 * x1242 + x388 * x1243)
-        + x3 * (x2 * (x912 + x913 + x914) + x1307 - x1308)
-        + x13 * (x320 + x321 + x1333 + x1334 + x1335)
-        + x19 * (x323 + x324 - x325 - x326 + x1339) + x13 * (x1345 + x1346)
-        + if22 * x19 * x1347 + x444 * x1369 + x441 * x1370;
+        * (x3 * x918 + x61 * x1228
+            - x5 * (x280 + x1169 - x1170 - x1171 - x1172 + x1177 - x1178) - x4 * x1231)
+        + mc * (x3 * x51 * x1107 - x46 * x1105) + me * (x334 * x1110 - x337 * x1108)
+        + mf * (x341 * x1113 - x93 * x1111) + mg * (x348 * x1114 + x351 * x1115)
+        + x3 * (x2 * x833 + x1173 - x1174) + x11 * (x288 + x289 - x1193 - x1194 - x1195)
+        + x15 * (x291 + x292 - x293 - x294 + x1198) + if22 * x15 * x1207 + x399 * x1229
+        - x11 * (x1205 + x1206) - x397 * x1230;
     du[21usize] = x2
-        * (x4 * x1409 + x5 * (x337 - x336 + x338 - x1374 - x1375 - x1376) + x69 * x1406
-            + 2.0 * x1410) + x3 * (x331 + x332 + x333 - x334 - x335 + x364)
-        + mc * (u3 * x3 * x365 * x1244 + u5 * x2 * x53 * x1246 - u4 * x3 * x53 * x1245)
-        + me * (u3 * x369 * x1249 + x2 * x372 * x1251 - x3 * x372 * x1250)
-        + mf * (u3 * x375 * x1254 + x2 * x378 * x1256 - x3 * x378 * x1255)
-        + mg * (u3 * x385 * x1259 + x2 * x388 * x1261 - x3 * x388 * x1260)
-        + x13 * (x341 - x342 + x1382 + x1383 + x1384)
-        + x19 * (x345 + x346 - x347 - x348 + x1386) + x13 * (x1390 + x1391)
-        + if22 * x19 * x1392 + x444 * x1407 + x441 * x1408;
+        * (x61 * x1266 + 2.0 * x1270 - x5 * (x297 - x298 - x305 - x1233 + x1234 + x1236)
+            - x4 * x1269)
+        + mc * (u5 * x2 * x46 * x1106 - u4 * x3 * x46 * x1116 - u3 * x3 * x51 * x1117)
+        + mg * (u3 * x348 * x1129 - x2 * x351 * x1128 + x3 * x351 * x1130)
+        + x11 * (x306 - x307 - x1242 + x1243 - x1244)
+        + x15 * (x310 + x311 - x312 - x313 + x1246) + x11 * (x1250 - x1251)
+        + if22 * x15 * x1252 + x399 * x1267
+        - me * (x2 * x337 * x1121 + x3 * x337 * x1119 + u3 * x334 * x1120)
+        - mf * (x3 * x93 * x1123 + u3 * x341 * x1124 - x2 * x93 * x1126) - x397 * x1268
+        - x3 * (x300 - x301 - x302 - x303 + x304 + x330);
     du[22usize] = x2
-        * (x4 * x1434 + x5 * (x351 - 2.0 * x139 - x140 - x257 + x352) + x69 * x1431)
-        + mc * (x2 * x53 * x304 + x3 * x365 * x1264 - x3 * x53 * x1265)
-        + me * (x369 * x1269 + x2 * x372 * x1272 - x3 * x372 * x1271)
-        + mf * (x375 * x1275 + x2 * x378 * x1278 - x3 * x378 * x1277)
-        + mg * (x385 * x1283 + x2 * x388 * x1286 - x3 * x388 * x1285)
-        + x13 * (x1414 + x1415 + x1416) + x19 * (x1418 + x1419) + x13 * (x1422 - x357)
-        + if22 * x7 * x19 * x1417 + x444 * x1432 + x441 * x1433;
-    du[23usize] = x2 * (id22 * x4 * x126 + id22 * x5 * x127);
-    du[24usize] = me * (x369 * x1290 + x2 * x372 * x1293 - x3 * x372 * x1292)
-        + mf * (d3 * x375 * x1296 + d3 * x2 * x7 * x378 * x1298 - d3 * x3 * x378 * x1297)
-        + x13 * (x359 - x182 + x1436) + x19 * (x179 + 2.0 * x180 - x360 + x1440)
-        + ie31 * x2 * x4 * x1441 + x13 * (x1442 - x213) + if22 * x19 * x1439;
-    du[25usize] = x13 * x1443 + x2 * x4 * x1444;
-    du[26usize] = mg * (l6 * x385 * x1301 + x2 * x388 * x1304 - x3 * x388 * x1303)
-        + x2 * ig31 * x69 * x1447 + x444 * x1448 + x441 * x1449;
+        * (x61 * x1291 - x5 * (x132 - 2.0 * x133 - x237 - x315 - x316) - x4 * x1294)
+        + mc * (x2 * x46 * x271 + x3 * x51 * x1133 + x3 * x46 * x1132)
+        + me * (x334 * x1138 + x2 * x337 * x1139 - x3 * x337 * x1137)
+        + mf * (x341 * x1143 + x2 * x93 * x1144 - x3 * x93 * x1142)
+        - mg * (x348 * x1150 - x3 * x351 * x1151 - x2 * x351 * x1147)
+        - x11 * (x321 - x1281) - x399 * x1292 + x11 * (x1274 + x1275 + x1276)
+        - x15 * (x1277 + x1278) - if22 * x7 * x15 * x1272 + x397 * x1293;
+    du[23usize] = x329;
+    du[24usize] = me * (x334 * x1155 - x2 * x337 * x1156 - x3 * x337 * x1154)
+        + mf * (d3 * x341 * x1159 - d3 * x2 * x7 * x93 * x1160 - d3 * x3 * x93 * x1158)
+        - x11 * (x175 - x323 + x1296) + x15 * (x172 + 2.0 * x173 - x324 - x1299)
+        - ie31 * x2 * x4 * x1300 - x11 * (x206 - x1301) - if22 * x15 * x1298;
+    du[25usize] = -(x11 * x1302 - x2 * x4 * x1303);
+    du[26usize] = -(mg
+        * (l6 * x348 * x1163 - x3 * l6 * x351 * x1164 - x2 * l6 * x351 * x1162)
+        - x2 * ig31 * x61 * x1305 + x399 * x1306 + x397 * x1307);
     du[27usize] = 0.0;
     du[28usize] = 0.0;
-    du[29usize] = x4
-        * (x313 + x1313 + x1314 + x1315 + x1316 + x1319 + x1320 + x6 * x1450
-            + x7 * (x325 - x323 - x324 + x326 - x1339 - x1451)) + x5 * x1371
-        + x2 * (mc * x58 * x1237 - 2.0 * x1410)
-        + me * (x2 * x393 * x1239 - x3 * x7 * x88 * x1239)
-        + mf * (x2 * x398 * x1241 - d3 * x3 * x7 * x1241)
-        + mg * (x2 * x403 * x1243 + x3 * l6 * x39 * x1243) + x66 * x1368
-        + x39 * x70 * x1369 + x38 * x70 * x1370;
+    du[29usize] = -(x5 * x1231 + x2 * (2.0 * x1270 + mc * x51 * x1105)
+        + me * (x2 * x354 * x1108 - x3 * x7 * x79 * x1108)
+        + mf * (x2 * x358 * x1111 - d3 * x3 * x7 * x1111) - x58 * x1228
+        - mg * x364 * x1115 + x35 * x61 * x1229 + x34 * x61 * x1230
+        - x4
+            * (x280 + x1169 - x1170 - x1171 - x1172 + x1177 - x1178 - x7 * x1310
+                + x6 * x1308));
     du[30usize] = x4
-        * (x336 - x337 - x338 + x1374 + x1375 + x1376 + x6 * x1452
-            + x7 * (x347 - x345 - x346 + x348 - x1386 - x1453)) + x5 * x1409
-        + u5 * mc * x58 * x1246 + me * (x393 * x1251 + x7 * x88 * x1250)
-        + mf * (x398 * x1256 + d3 * x7 * x1255) + mg * (x403 * x1261 - l6 * x39 * x1260)
-        + x66 * x1406 + x39 * x70 * x1407 + x38 * x70 * x1408;
-    du[31usize] = mc * x58 * x304
-        + x4
-            * (2.0 * x139 + x140 + x257 - x351 - x352 + x6 * x1454
-                + x7 * (-x1418 - x1419 - x1455)) + x5 * x1434
-        + me * (x393 * x1272 + x7 * x88 * x1271) + mf * (x398 * x1278 + d3 * x7 * x1277)
-        + mg * (x403 * x1286 - l6 * x39 * x1285) + x66 * x1431 + x39 * x70 * x1432
-        + x38 * x70 * x1433;
-    du[32usize] = id22 * x5 * x126 - id22 * x4 * x127;
-    du[33usize] = x4 * (x6 * x1456 + x7 * (x360 - x179 - 2.0 * x180 - x1440 - x1457))
-        + me * (x393 * x1293 + x7 * x88 * x1292)
-        + mf * (d3 * x7 * x398 * x1298 + d3.powi(2i32) * x7 * x1297) + ie31 * x5 * x1441;
-    du[34usize] = x4 * x6 * x1443 + x5 * x1444;
-    du[35usize] = mg * (x403 * x1304 - l6 * x39 * x1303) + ig31 * x66 * x1447
-        + x39 * x70 * x1448 + x38 * x70 * x1449;
+        * (x297 - x298 - x305 - x1233 + x1234 + x1236 + x6 * x1311 - x7 * x1313)
+        + u5 * mc * x51 * x1106 - me * (x354 * x1121 - x7 * x79 * x1119)
+        - mg * (x362 * x1128 - l6 * x35 * x1130) + x58 * x1266
+        + mf * (d3 * x7 * x1123 + x358 * x1126) - x35 * x61 * x1267 - x34 * x61 * x1268
+        - x5 * x1269;
+    du[31usize] = mc * x51 * x271
+        + x4 * (x132 - 2.0 * x133 - x237 - x315 - x316 + x7 * x1315 - x6 * x1314)
+        + me * (x354 * x1139 + x7 * x79 * x1137) + mf * (x358 * x1144 + d3 * x7 * x1142)
+        + mg * (l6 * x35 * x1151 + x362 * x1147) + x58 * x1291 + x35 * x61 * x1292
+        + x34 * x61 * x1293 - x5 * x1294;
+    du[32usize] = -(id22 * x126);
+    du[33usize] = -(x4 * (x6 * x1316 + x7 * x1317)
+        + me * (x354 * x1156 - x7 * x79 * x1154)
+        + mf * (d3 * x7 * x358 * x1160 - d3.powi(2i32) * x7 * x1158)
+        + ie31 * x5 * x1300);
+    du[34usize] = -(x4 * x6 * x1302 - x5 * x1303);
+    du[35usize] = mg * (l6.powi(2i32) * x35 * x1164 + l6 * x362 * x1162)
+        + ig31 * x58 * x1305 + x35 * x61 * x1306 - x34 * x61 * x1307;
     du[36usize] = 0.0;
     du[37usize] = 0.0;
-    du[38usize] = x1307 - x1308 + x2 * (x912 + x913 + x914 + x1011)
-        + x6 * (x323 + x324 - x325 - x326 + x1339 + x1451) + x7 * x1450
-        + mc * (x56 * x1236 - x3 * x61 * x1237) + me * (x413 * x1238 - x3 * x415 * x1239)
-        + mf * (x98 * x1240 - x3 * x101 * x1241)
-        + mg * (x424 * x1242 - x3 * x427 * x1243) + x38 * x1369 - x39 * x1370;
-    du[39usize] = x331 + x332 + x333 - x334 - x335 + x364
-        + x6 * (x345 + x346 - x347 - x348 + x1386 + x1453) + x7 * x1452
-        + mc * (u3 * x56 * x1244 + u4 * x61 * x1245)
-        + me * (u3 * x413 * x1249 + x415 * x1250)
-        + mf * (u3 * x98 * x1254 + x101 * x1255)
-        + mg * (u3 * x424 * x1259 + x427 * x1260) + x38 * x1407 - x39 * x1408;
-    du[40usize] = x6 * (x1418 + x1419 + x1455) + x7 * x1454
-        + mc * (x56 * x1264 + x61 * x1265) + me * (x413 * x1269 + x415 * x1271)
-        + mf * (x98 * x1275 + x101 * x1277) + mg * (x424 * x1283 + x427 * x1285)
-        + x38 * x1432 - x39 * x1433;
+    du[38usize] = x1173 - x1174 + x2 * x1093 + x6 * x1310 + x7 * x1308
+        - mc * (x49 * x1107 + x3 * x46 * x1105) - me * (x367 * x1110 + x3 * x337 * x1108)
+        - mf * (x90 * x1113 + x3 * x93 * x1111) - mg * (x375 * x1114 - x3 * x378 * x1115)
+        + x34 * x1229 - x35 * x1230;
+    du[39usize] = -(x300 - x301 - x302 - x303 + x304 + x330
+        + mc * (u4 * x46 * x1116 - u3 * x49 * x1117)
+        + me * (x337 * x1119 - u3 * x367 * x1120) + mf * (x93 * x1123 - u3 * x90 * x1124)
+        + mg * (u3 * x375 * x1129 - x378 * x1130) - x34 * x1267 + x35 * x1268
+        - x7 * x1311 - x6 * x1313);
+    du[40usize] = -(x6 * x1315 + x7 * x1314 + mc * (x49 * x1133 - x46 * x1132)
+        + me * (x367 * x1138 + x337 * x1137) + mf * (x90 * x1143 + x93 * x1142)
+        - mg * (x375 * x1150 + x378 * x1151) + x34 * x1292 - x35 * x1293);
     du[41usize] = 0.0;
-    du[42usize] = x6 * (x179 + 2.0 * x180 - x360 + x1440 + x1457) + x7 * x1456
-        + me * (x413 * x1290 + x415 * x1292)
-        + mf * (d3 * x98 * x1296 + d3 * x101 * x1297);
-    du[43usize] = x7 * x1443;
-    du[44usize] = mg * (l6 * x424 * x1301 + x427 * x1303) + x38 * x1448 - x39 * x1449;
+    du[42usize] = -(x7 * x1316 + me * (x367 * x1155 + x337 * x1154)
+        + mf * (d3 * x90 * x1159 + d3 * x93 * x1158) - x6 * x1317);
+    du[43usize] = -(x7 * x1302);
+    du[44usize] = mg * (l6 * x375 * x1163 + l6 * x378 * x1164) - x34 * x1306
+        - x35 * x1307;
     du[45usize] = 0.0;
     du[46usize] = 0.0;
-    du[47usize] = id22 * x2 * x131;
-    du[48usize] = x364;
+    du[47usize] = x329;
+    du[48usize] = -(id22 * x299);
     du[49usize] = 0.0;
     du[50usize] = 0.0;
     du[51usize] = 0.0;
@@ -5512,47 +4994,45 @@ pub fn dynamics_jacobian(
     du[53usize] = 0.0;
     du[54usize] = 0.0;
     du[55usize] = 0.0;
-    du[56usize] = x1341 - x327 - x328 + x1342 + x1343 + x1349 + x1350
-        + me
-            * (x7 * (-(x3 * x5 * x88 * x1239) - x4 * x88 * x1238)
-                + x2 * x6 * x88 * x1239)
-        + d3 * mf * (x7 * (-(x3 * x5 * x1241) - x4 * x1240) + x2 * x6 * x1241);
-    du[57usize] = x1387 - x349 + x1388 + x1393
-        + x4 * (x7 * (x179 + x180 + x212 - x362 - x1232) + x6 * x1234)
-        + me * (x7 * (x5 * x88 * x1250 - u3 * x4 * x88 * x1249) + x6 * x88 * x1251)
-        + d3 * mf * (x7 * (x5 * x1255 - u3 * x4 * x1254) + x6 * x1256);
-    du[58usize] = x1420 + x1421 + x6 * x1233 + x7 * (x182 + x213 - ie11 * x162 - x361)
-        + if11 * (2.0 * x124 - x174 + x210 + x1413)
-        + me * (x7 * (x5 * x88 * x1271 - x4 * x88 * x1269) + x6 * x88 * x1272)
-        + d3 * mf * (x7 * (x5 * x1277 - x4 * x1275) + x6 * x1278);
+    du[56usize] = -(x295 + x296 - x1200 + x1201 + x1202 + x1209 - x1210
+        - me * (x7 * (x4 * x79 * x1110 + x3 * x5 * x79 * x1108) - x2 * x6 * x79 * x1108)
+        - d3 * mf * (x7 * (x4 * x1113 + x3 * x5 * x1111) - x2 * x6 * x1111));
+    du[57usize] = -(x314 + x1247 - x1248 - x1253 - x4 * (x7 * x1102 + x6 * x1103)
+        - me * (x7 * (x5 * x79 * x1119 - u3 * x4 * x79 * x1120) - x6 * x79 * x1121)
+        - d3 * mf * (x7 * (x5 * x1123 - u3 * x4 * x1124) + x6 * x1126));
+    du[58usize] = x1279 + x1280 - x6 * x1102
+        + me * (x7 * (x4 * x79 * x1138 + x5 * x79 * x1137) + x6 * x79 * x1139)
+        + d3 * mf * (x7 * (x4 * x1143 + x5 * x1142) + x6 * x1144)
+        + if11 * (2.0 * x115 - x167 + x204 - x1273)
+        + x7 * (x175 + x206 - ie11 * x153 - x325);
     du[59usize] = 0.0;
-    du[60usize] = ie31 * x1441
-        + me * (x7 * (x5 * x88 * x1292 - x4 * x88 * x1290) + x6 * x88 * x1293)
-        + d3 * mf * (x7 * (d3 * x5 * x1297 - d3 * x4 * x1296) + d3 * x6 * x7 * x1298);
-    du[61usize] = x1444;
+    du[60usize] = -(ie31 * x1300
+        - me * (x7 * (x4 * x79 * x1155 + x5 * x79 * x1154) - x6 * x79 * x1156)
+        - d3 * mf * (x7 * (d3 * x4 * x1159 + d3 * x5 * x1158) - d3 * x6 * x7 * x1160));
+    du[61usize] = x1303;
     du[62usize] = 0.0;
     du[63usize] = 0.0;
     du[64usize] = 0.0;
-    du[65usize] = x1451;
-    du[66usize] = x1453;
-    du[67usize] = x1455;
+    du[65usize] = x1309;
+    du[66usize] = x1312;
+    du[67usize] = -(if22 * x7 * x1272);
     du[68usize] = 0.0;
-    du[69usize] = x1457;
+    du[69usize] = -(if22 * x1298);
     du[70usize] = 0.0;
     du[71usize] = 0.0;
     du[72usize] = 0.0;
     du[73usize] = 0.0;
-    du[74usize] = x1363 + x1364 + x1365 + x1366 + x1367
-        + l6 * mg * (x3 * x39 * x66 * x1243 - x39 * x70 * x1242 - x2 * x38 * x1243);
-    du[75usize] = x1401 + x1402 + x1403 + x1404 + x1405
-        + l6 * mg * (-(u3 * x39 * x70 * x1259) - x38 * x1261 - x39 * x66 * x1260);
-    du[76usize] = x1426 + x1427 + x1428 + x1429 - x1430
-        + l6 * mg * (-(x39 * x70 * x1283) - x38 * x1286 - x39 * x66 * x1285);
+    du[74usize] = x1223 + x1224 - x1225 + x1226 + x1227
+        - l6 * mg * (x35 * x61 * x1114 + x385 * x1115);
+    du[75usize] = x1261 - x1262 + x1263 - x1264 - x1265
+        + l6 * mg * (x34 * x1128 - u3 * x35 * x61 * x1129 + x35 * x58 * x1130);
+    du[76usize] = x1286 - x1287 + x1288 + x1289 + x1290
+        - l6 * mg * (x34 * x1147 - x35 * x58 * x1151 - x35 * x61 * x1150);
     du[77usize] = 0.0;
     du[78usize] = 0.0;
     du[79usize] = 0.0;
-    du[80usize] = c9 + ig31 * x1447
-        + l6 * mg * (-(l6 * x39 * x70 * x1301) - x38 * x1304 - x39 * x66 * x1303);
+    du[80usize] = c9 + ig31 * x1305
+        - l6 * mg * (l6 * x34 * x1162 - l6 * x35 * x58 * x1164 - l6 * x35 * x61 * x1163);
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -5590,7 +5070,7 @@ pub fn dynamics_jacobian(
     dr[34usize] = 0.0;
     dr[35usize] = -1.0;
 }
-/// `d(B u)/dq`, row-major. 727 operations.
+/// `d(B u)/dq`, row-major. 623 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -5622,138 +5102,113 @@ pub fn velocity_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
-    let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x8 = x2 * x7 + x3 * x5 * x6;
+    let x9 = x3 * x7 - x2 * x5 * x6;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = d2 * x5;
-    let x25 = d1 * x5;
-    let x26 = d2 * x4;
-    let x27 = d3 * x7;
-    let x28 = d3 * x6;
-    let x29 = rf * x7 * x20 * ir0;
-    let x30 = u2 * x0 - u1 * x1;
-    let x31 = x15 - x14;
-    let x32 = x12 - x11;
-    let x33 = x29 - d1 - x28;
-    let x34 = d2 * x3 * x5;
-    let x35 = d3 * x16;
-    let x36 = -d1 - x28;
-    let x37 = d3 * x32;
-    let x38 = -x8 - x9;
-    let x39 = -(u1 * x0) - u2 * x1;
-    let x40 = d1 + x28;
-    let x41 = x19 * ir0.powi(3i32);
-    let x42 = x19 * ir0;
-    let x43 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x44 = x3 * ir0;
-    let x45 = x6 * x20 * ir0;
-    let x46 = x20.powi(2i32) * ir0;
-    let x47 = x16 * x31 * ir0;
-    let x48 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x49 = x31 * ir0;
-    let x50 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x51 = -x49 - x50;
-    let x52 = x16 * ir0;
-    let x53 = x19 * x20 * ir0.powi(3i32);
-    let x54 = x22 - x53;
-    let x55 = x20 * x38 * ir0;
-    let x56 = x13 * x16 * ir0;
-    let x57 = x16 * x19 * x20 * x32 * ir0.powi(3i32);
-    let x58 = x13 * ir0;
-    let x59 = x19 * x20 * x32 * ir0.powi(3i32);
-    let x60 = -x58 - x59;
-    let x61 = rf * (x7 * x60 - x45) - x27;
-    let x62 = x19.powi(2i32) * ir0;
-    let x63 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x64 = x49 + x50;
-    let x65 = x42 - x23 - x41 - x43;
-    let x66 = x34
+    let x13 = ir0;
+    let x14 = d2 * x5;
+    let x15 = d3 * x9;
+    let x16 = d2 * x4;
+    let x17 = d3 * x7;
+    let x18 = d3 * x6;
+    let x19 = rf * x7 * x11 * ir0;
+    let x20 = u2 * x0 - u1 * x1;
+    let x21 = d1 + x18 + x19;
+    let x22 = x5 * x21;
+    let x23 = d2 * x3 * x5;
+    let x24 = d3 * x10;
+    let x25 = d1 + x18;
+    let x26 = x5 * x25;
+    let x27 = -(u1 * x0 + u2 * x1);
+    let x28 = x2 * (rr + d1 * x5 - x16);
+    let x29 = x11 * ir0;
+    let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
+    let x31 = x3 * ir0;
+    let x32 = x6 * x11 * ir0;
+    let x33 = x8 * x11 * ir0;
+    let x34 = x11.powi(2i32) * ir0;
+    let x35 = x10.powi(2i32) * ir0;
+    let x36 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let x37 = x10 * ir0;
+    let x38 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x39 = x37 + x38;
+    let x40 = x3 * x25;
+    let x41 = x11.powi(2i32) * ir0.powi(3i32);
+    let x42 = x13 + x41;
+    let x43 = x9 * x10 * ir0;
+    let x44 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x45 = x9 * ir0;
+    let x46 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x47 = x45 + x46;
+    let x48 = x17 - rf * (x32 - x7 * x47);
+    let x49 = x11.powi(4i32) * ir0.powi(3i32);
+    let x50 = rf * x5 * x7 * x39;
+    let x51 = x23
         + x4
-            * (rf * x7
-                * (x2
-                    * (x49 + 3.0 * x50 - x52 + x16 * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                        + x19.powi(2i32) * x31 * ir0.powi(3i32)
-                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                    + x3 * x65) + x3 * x40);
-    let x67 = x53 - x22;
-    let x68 = x35
+            * (x40
+                - rf * x7
+                    * (x2
+                        * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x30));
+    let x52 = x24
         + rf
-            * (x55 + x56 + 3.0 * x57 + x19 * x38 * ir0.powi(3i32)
-                + x16 * x32 * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x32 * ir0.powi(5i32)) + x31 * x32 * ir0
-                + x19.powi(2i32) * x31 * x32 * ir0.powi(3i32) + x10 * x19 * ir0
-                + x19.powi(2i32) * x20 * x38 * ir0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)));
-    let x69 = x58 + x59;
-    let x70 = x7 * x20 * ir0;
-    let x71 = x2 * x16 * x19 * ir0.powi(3i32) - x44;
-    let x72 = rf * x2 * x4 * x7.powi(2i32) * x67;
-    let x73 = x27
+            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - x8 * x11 * ir0.powi(3i32)
+                - x9 * x10 * ir0.powi(3i32)
+                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+                + x8 * x11.powi(3i32) * ir0.powi(3i32)
+                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+    let x53 = x6 * x47;
+    let x54 = x7 * x11 * ir0;
+    let x55 = x31 - x2 * x10 * x11 * ir0.powi(3i32);
+    let x56 = d2 + rf * x2 * x4 * x7.powi(2i32) * x42;
+    let x57 = x17
         + rf
             * (x7
-                * (x58 + 3.0 * x59 + x32 * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x32 * ir0.powi(5i32)) - x32 * ir0
-                    - x19.powi(2i32) * x32 * ir0.powi(3i32)
-                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)))
-                + x6 * (x23 + x41 - x42 + x43));
-    let x74 = x27 + rf * (x45 + x7 * x69);
+                * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
+                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
+    let x58 = x8 * ir0;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    dq[3usize] = u4
-        * (x37 + x2 * (rr + x25 - x26)
-            + rf
-                * (x46 + 2.0 * x47 + 3.0 * x48 + x53 + x16.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                    + 2.0 * (x16 * x19.powi(2i32) * x31 * ir0.powi(3i32)) + x62 + x63
-                    + 3.0 * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        + u5 * x66 + u7 * x68;
-    dq[4usize] = u4 * x66
-        + u5 * x2
-            * (x5 * x40 - x26
+    dq[3usize] = u5 * x51 + u7 * x52
+        - u4
+            * (x15 - x28
+                - rf
+                    * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
+                        + x10.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x49
+                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
+    dq[4usize] = u4 * x51
+        - u5 * x2
+            * (x16 - x26
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x53 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32))) + x5 * x65))
-        + u7 * x2 * x4 * x73;
+                        * (2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
+                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x30))
+        + u7 * x2 * x4 * x57;
     dq[5usize] = 0.0;
-    dq[6usize] = u4 * x68 + u5 * x2 * x4 * x73
-        + u7
-            * (x37
-                + rf
-                    * (x46 + x53 + x62 + x63 + x32.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x32.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x32 * ir0)
-                        + 3.0 * (x19 * x20 * x32.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x32 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x32.powi(2i32) * ir0.powi(5i32))));
+    dq[6usize] = u4 * x52 + u5 * x2 * x4 * x57
+        - u7
+            * (x15
+                - rf
+                    * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x9.powi(2i32) * ir0)));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
-    dq[11usize] = x30;
+    dq[11usize] = x20;
     dq[12usize] = 0.0;
     dq[13usize] = 0.0;
     dq[14usize] = 0.0;
@@ -5762,7 +5217,7 @@ pub fn velocity_constraint_jacobian(
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = x39;
+    dq[20usize] = x27;
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
@@ -5771,77 +5226,70 @@ pub fn velocity_constraint_jacobian(
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = x30;
-    dq[30usize] = u8 * rf * (x23 + x16.powi(2i32) * x19 * ir0.powi(3i32))
-        + u3 * (x2 * (x26 - rr - x25) - x37 + rf * (-x46 - x47 - x48))
-        + u5 * (rf * x71 + rf * x5 * x7 * x64)
-        + u7 * rf * x4 * (x6 * x51 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32));
-    dq[31usize] = u8 * rf * x4 * x7 * x71
-        + u3 * (x4 * (rf * x7 * (x2 * (x52 - x50) + x3 * x20 * ir0) + x3 * x36) - x34)
-        + u5
-            * (x4 * (x29 - d1 - x28 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x72 - d2))
-        + u7
+    dq[29usize] = x20;
+    dq[30usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
+        - u7 * rf * x4 * (x6 * x39 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32))
+        + u8 * rf * (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)));
+    dq[31usize] = -(u5
+        * (x4 * (d1 + x18 + x19 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
+            + x5 * x56) + u3 * (x23 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x39) + x40))
+        - u7
             * (d3 * x5 * x7
                 + rf
-                    * (x5 * (x44 + x45)
-                        + x2 * x4.powi(2i32) * x7
-                            * (x6 * x54 - x3 * x19 * ir0.powi(3i32))));
+                    * (x2 * x4.powi(2i32) * x7 * (x6 * x42 - x3 * x11 * ir0.powi(3i32))
+                        + x5 * (x31 - x32))) + u8 * rf * x4 * x7 * x55);
     dq[32usize] = 0.0;
-    dq[33usize] = u8 * rf * (x38 * ir0 + x16 * x19 * x32 * ir0.powi(3i32))
-        + u3 * (rf * (-x55 - x56 - x57) - x35)
-        + u5 * (rf * x2 * x19 * x32 * ir0.powi(3i32) + x5 * x74)
-        + u7 * x4 * (rf * (x70 + x6 * x60 - x3 * x19 * x32 * ir0.powi(3i32)) - x28);
+    dq[33usize] = -(u8 * rf * (x58 + x9 * x10 * x11 * ir0.powi(3i32))
+        + u5 * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x48)
+        + u3 * (x24 + rf * (x33 + x43 + x44))
+        + u7 * x4 * (x18 + rf * (x53 + x54 - x3 * x9 * x11 * ir0.powi(3i32))));
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = x39;
-    dq[39usize] = u8 * rf * x4 * x7 * x16 * x19 * ir0.powi(3i32)
-        + u3 * rf * x4 * x7 * x51
-        + u4
-            * (x2 * (rf * x5 * x7 * x51 - x27 - rf * x6 * x20 * ir0)
-                - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x26 - rr - x5 * (d1 + x28 - x29) - rf * x6 * x64))
-        + u5 * (x2 * (x24 - x4 * x33) - rf * x3 * x4 * x7 * x64)
-        + u7
-            * (d3 * x20
+    dq[38usize] = x27;
+    dq[39usize] = u8 * rf * x4 * x7 * x10 * x11 * ir0.powi(3i32)
+        + u3 * rf * x4 * x7 * x39
+        + u5 * (x2 * (x14 + x4 * x21) + rf * x3 * x4 * x7 * x39)
+        - u4
+            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x17 - rf * x6 * x11 * ir0 - x50)
+                + x3 * (rr - x16 + x22 - rf * x6 * x39))
+        - u7
+            * (d3 * x11
                 + rf
-                    * (-(x20 * x32 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
-                        - x10 * x31 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
-    dq[40usize] = u8 * rf * x7
-        * (x2 * x4.powi(2i32) * x7 * x19 * ir0.powi(3i32) - x5 * ir0)
-        + u3
-            * (x26 + x5 * x36
-                + rf * x7 * (x2 * x4.powi(2i32) * x7 * x54 + x5 * x20 * ir0))
-        + u4
-            * (x2
-                * (x24 + x4 * (d1 + x28 + rf * x7 * (x2 * x5 * x7 * x54 - x23))
-                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x67)
-        + u5 * x3 * (x5 * x33 + x4 * (d2 - x72))
-        + u7 * x4
-            * (rf
-                * (x2 * x7
-                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
-                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
-                - d3 * x3 * x7);
+                    * (x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
+                        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32)));
+    dq[40usize] = -(u7 * x4
+        * (d3 * x3 * x7
+            + rf
+                * (x13
+                    + x2 * x7
+                        * (x5 * x11 * ir0.powi(3i32) - x58
+                            - x8 * x11.powi(2i32) * ir0.powi(3i32))
+                    - x3 * x6 * x11 * ir0))
+        - u3 * (x16 - x26 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x42))
+        + u5 * x3 * (x22 - x4 * x56)
+        - u4
+            * (rf * x2 * x3 * x4 * x6 * x7 * x42
+                + x2
+                    * (x14 + x4 * (d1 + x18 + rf * x7 * (x29 + x2 * x5 * x7 * x42))
+                        - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        + u8 * rf * x7 * (x5 * ir0 - x2 * x4.powi(2i32) * x7 * x11 * ir0.powi(3i32)));
     dq[41usize] = 0.0;
     dq[42usize] = x4
-        * (u8 * rf * (x6 * ir0 + x7 * x19 * x32 * ir0.powi(3i32)) - u5 * x3 * x74)
-        + u3 * x4 * x61
+        * (u8 * rf * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32)) - u5 * x3 * x48)
         + u4
-            * (x2 * x5 * x61 - rf * x19 * x32 * ir0.powi(3i32)
-                - x3 * (x28 + rf * (x6 * x69 - x70)))
-        + u7
-            * (d3 * x38
-                + rf
-                    * (-(x16 * x20 * ir0) - x5 * x19 * x32 * ir0.powi(3i32)
-                        - x10 * x13 * ir0 - x10 * x19 * x20 * x32 * ir0.powi(3i32)));
+            * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x48
+                - x3 * (x18 + rf * (x53 + x54)))
+        - u7
+            * (d3 * x8
+                - rf
+                    * (x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
+                        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32))) - u3 * x4 * x48;
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 3194 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2478 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -5882,438 +5330,345 @@ pub fn acceleration_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
-    let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x8 = x2 * x7 + x3 * x5 * x6;
+    let x9 = x3 * x7 - x2 * x5 * x6;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = d1 * x4;
-    let x25 = d2 * x5;
-    let x26 = x24 + x25;
-    let x27 = d1 * x5;
-    let x28 = d2 * x4;
-    let x29 = d3 * x7;
-    let x30 = d3 * x6;
-    let x31 = rf * x6 * x20 * ir0;
-    let x32 = rf * x7 * x20 * ir0;
-    let x33 = u5 * x2 * x4 * x7;
-    let x34 = u5 * x2 * x4 * x6;
-    let x35 = u1 * x0;
-    let x36 = u2 * x1;
-    let x37 = u2 * x0;
-    let x38 = u1 * x1;
-    let x39 = x15 - x14;
-    let x40 = x12 - x11;
-    let x41 = u5.powi(2i32) * x2 * x5 * x7;
-    let x42 = u5.powi(2i32) * x2 * x5 * x6;
-    let x43 = x32 - d1 - x30;
-    let x44 = u5 * x3 * x4 * x6;
-    let x45 = d2 * x3 * x5;
-    let x46 = d3 * x16;
-    let x47 = u5 * d2;
-    let x48 = u5 * d2 * x5;
-    let x49 = u7 * d3 * x6;
-    let x50 = u7 * d3 * x7;
-    let x51 = -d1 - x30;
-    let x52 = x5 * x51;
-    let x53 = u3 * x3;
-    let x54 = u4 * x5;
-    let x55 = d3 * x40;
-    let x56 = -x8 - x9;
-    let x57 = u4 * x3 * x4 * x7;
-    let x58 = u5 * x5 * x6;
-    let x59 = u7 * x4 * x7;
-    let x60 = u7 * x4 * x6;
-    let x61 = u5 * x5 * x7;
-    let x62 = u5.powi(2i32) * x3 * x5 * x7;
-    let x63 = u4 * x2 * x4 * x7;
-    let x64 = -(u3 * x1);
-    let x65 = u3 * x0;
-    let x66 = -(u3 * x0);
-    let x67 = -x35 - x36;
-    let x68 = u5 * x4 * x43;
-    let x69 = x28 - rr - x27;
-    let x70 = d1 + x30;
-    let x71 = u4.powi(2i32);
-    let x72 = u7 * x5;
-    let x73 = -u4 - x72;
-    let x74 = u5 * x4 * x6;
-    let x75 = x7 * x73 + x74;
-    let x76 = u7 + x54;
-    let x77 = x3 * x75 + x2 * x6 * x76;
-    let x78 = x2 * x69;
-    let x79 = -x24 - x25;
-    let x80 = -u4 - 2.0 * x72;
-    let x81 = u4 + x72;
-    let x82 = x7 * x81 - x74;
-    let x83 = x2 * x82 + x3 * x6 * x76;
-    let x84 = u5 * x4 * x7;
-    let x85 = x6 * x81 + x84;
-    let x86 = -u7 - x54;
-    let x87 = x2 * x85 + x3 * x7 * x86;
-    let x88 = rr + x27 - x28;
-    let x89 = x19 * ir0.powi(3i32);
-    let x90 = x19 * ir0;
-    let x91 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x92 = x3 * ir0;
-    let x93 = x6 * x20 * ir0;
-    let x94 = d1 + x30 - x32;
-    let x95 = x5 * x94;
-    let x96 = x6 * x73 - x84;
-    let x97 = x2 * x96 + x3 * x7 * x76;
-    let x98 = x6 * x80 - 2.0 * x84;
-    let x99 = -(2.0 * u7) - x54;
-    let x100 = u4 * (x3 * x98 + x2 * x7 * x99) - x41 + u7 * (2.0 * x34 + u7 * x20);
-    let x101 = 2.0 * x74 + x7 * x80;
-    let x102 = 2.0 * u7 + x54;
-    let x103 = u4 + 2.0 * x72;
-    let x104 = 2.0 * x84 + x6 * x103;
-    let x105 = x41 + u4 * (x3 * x104 + x2 * x7 * x102) + u7 * (u7 * x19 - 2.0 * x34);
-    let x106 = 2.0 * x24 + 2.0 * x25;
-    let x107 = x3 * x96;
-    let x108 = x2 * x7 * x86;
-    let x109 = x107 + x108;
-    let x110 = u5 * x43;
-    let x111 = x97 * ir0;
-    let x112 = x19 * x20 * x87 * ir0.powi(3i32);
-    let x113 = x111 + x112;
-    let x114 = u7 * x6 * x20 * ir0;
-    let x115 = x50 + rf * (x7 * x113 + x114);
-    let x116 = -x111 - x112;
-    let x117 = u4 * x2 * ir0;
-    let x118 = x3 * x19 * x87 * ir0.powi(3i32);
-    let x119 = u7 * x7 * x20 * ir0;
-    let x120 = x92 + x93;
-    let x121 = x5 * x120;
-    let x122 = x20 * x109 * ir0;
-    let x123 = x16 * x97 * ir0;
-    let x124 = x16 * x19 * x20 * x87 * ir0.powi(3i32);
-    let x125 = x109 * ir0;
-    let x126 = x16 * x19 * x87 * ir0.powi(3i32);
-    let x127 = u4 * (rr - x28 + x95);
-    let x128 = u4 * (x29 + x31);
-    let x129 = x47 - x50 + rf * (x7 * x116 - x114);
-    let x130 = u5 * x4 * x94;
-    let x131 = x6 * x113;
-    let x132 = u5 * ir0;
-    let x133 = u5 * x5 * x43;
-    let x134 = u5 * x4 * x115;
-    let x135 = x2 * x75 + x3 * x6 * x86;
-    let x136 = u4 * x2 * x4 * x6 + x3 * (-x58 - x59);
-    let x137 = x61 - x60;
-    let x138 = u7 * x56;
-    let x139 = u5.powi(2i32);
-    let x140 = u7.powi(2i32);
-    let x141 = x20.powi(2i32) * ir0;
-    let x142 = x16 * x39 * ir0;
-    let x143 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x144 = -x141 - x142 - x143;
-    let x145 = x39 * ir0;
-    let x146 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x147 = -x145 - x146;
-    let x148 = x2 * (x60 - x61) - x57;
-    let x149 = x16 * ir0;
-    let x150 = x149 - x146;
-    let x151 = x19 * x20 * ir0.powi(3i32);
-    let x152 = x22 - x151;
-    let x153 = x20 * x56 * ir0;
-    let x154 = x13 * x16 * ir0;
-    let x155 = x16 * x19 * x20 * x40 * ir0.powi(3i32);
-    let x156 = -x153 - x154 - x155;
-    let x157 = x13 * ir0;
-    let x158 = x19 * x20 * x40 * ir0.powi(3i32);
-    let x159 = -x157 - x158;
-    let x160 = x7 * x159 - x93;
-    let x161 = rf * x160 - x29;
-    let x162 = x19.powi(2i32) * ir0;
-    let x163 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x164 = x145 + x146;
-    let x165 = x90 - x23 - x89 - x91;
-    let x166 = x45
+    let x13 = ir0;
+    let x14 = d1 * x4;
+    let x15 = d2 * x5;
+    let x16 = x14 + x15;
+    let x17 = d3 * x9;
+    let x18 = d1 * x5;
+    let x19 = d2 * x4;
+    let x20 = d3 * x7;
+    let x21 = d3 * x6;
+    let x22 = rf * x6 * x11 * ir0;
+    let x23 = rf * x7 * x11 * ir0;
+    let x24 = u1 * x0;
+    let x25 = u2 * x1;
+    let x26 = u2 * x0;
+    let x27 = u1 * x1;
+    let x28 = x26 - x27;
+    let x29 = d1 + x21 + x23;
+    let x30 = x5 * x29;
+    let x31 = d2 * x3 * x5;
+    let x32 = d3 * x10;
+    let x33 = u5 * d2;
+    let x34 = u5 * d2 * x5;
+    let x35 = u7 * d3 * x6;
+    let x36 = u7 * d3 * x7;
+    let x37 = d1 + x21;
+    let x38 = x5 * x37;
+    let x39 = u3 * x3;
+    let x40 = u4 * x5;
+    let x41 = u4 * x3 * x4 * x7;
+    let x42 = u5 * x5 * x6;
+    let x43 = u7 * x4 * x7;
+    let x44 = u7 * x4 * x6;
+    let x45 = u5 * x5 * x7;
+    let x46 = u4 * x2 * x4 * x7;
+    let x47 = -(u3 * x1);
+    let x48 = u3 * x0;
+    let x49 = -(u3 * x0);
+    let x50 = x24 + x25;
+    let x51 = u5 * x4 * x29;
+    let x52 = rr + x18 - x19;
+    let x53 = u7 * x5;
+    let x54 = u4 + x53;
+    let x55 = u5 * x4 * x6;
+    let x56 = x55 - x7 * x54;
+    let x57 = u7 + x40;
+    let x58 = x3 * x56 + x2 * x6 * x57;
+    let x59 = x2 * x52;
+    let x60 = u4 + 2.0 * x53;
+    let x61 = x3 * x6 * x57 - x2 * x56;
+    let x62 = u5 * x4 * x7;
+    let x63 = x6 * x54 + x62;
+    let x64 = x2 * x63 - x3 * x7 * x57;
+    let x65 = x11 * ir0;
+    let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
+    let x67 = x3 * ir0;
+    let x68 = x6 * x11 * ir0;
+    let x69 = x67 - x68;
+    let x70 = x8 * x11 * ir0;
+    let x71 = 2.0 * x55 - x7 * x60;
+    let x72 = 2.0 * u7 + x40;
+    let x73 = u5.powi(2i32) * x2 * x5 * x6 + u4 * (x3 * x71 + x2 * x6 * x72)
+        + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * x9);
+    let x74 = 2.0 * x62 + x6 * x60;
+    let x75 = u5.powi(2i32) * x2 * x5 * x7 + u4 * (x3 * x74 + x2 * x7 * x72)
+        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x11);
+    let x76 = 2.0 * x14 + 2.0 * x15;
+    let x77 = x3 * x63;
+    let x78 = x2 * x7 * x57;
+    let x79 = x77 + x78;
+    let x80 = u5 * x29;
+    let x81 = x64 * ir0;
+    let x82 = x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x83 = x81 + x82;
+    let x84 = u7 * x6 * x11 * ir0;
+    let x85 = rf * (x84 + x7 * x83);
+    let x86 = x36 - x85;
+    let x87 = u4 * x2 * ir0;
+    let x88 = x3 * x11 * x64 * ir0.powi(3i32);
+    let x89 = u7 * x7 * x11 * ir0;
+    let x90 = x6 * x83;
+    let x91 = x10 * x64 * ir0;
+    let x92 = x10 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x93 = x11 * x79 * ir0;
+    let x94 = x10 * x11 * x64 * ir0.powi(3i32);
+    let x95 = x79 * ir0;
+    let x96 = u4 * (rr - x19 + x30);
+    let x97 = u4 * (x20 - x22);
+    let x98 = x33 - x36 + x85;
+    let x99 = u3 * x11 * ir0 + u8 * ir0;
+    let x100 = u5 * ir0;
+    let x101 = x11 * x58 * ir0;
+    let x102 = x8 * x64 * ir0;
+    let x103 = x8 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x104 = u5 * x5 * x29;
+    let x105 = u5 * x4 * x86;
+    let x106 = x11.powi(2i32) * ir0;
+    let x107 = u4 * x3 * x52;
+    let x108 = x42 + x43;
+    let x109 = u4 * x2 * x4 * x6 - x3 * x108;
+    let x110 = x44 - x45;
+    let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
+    let x112 = u7 * x8;
+    let x113 = x10.powi(2i32) * ir0;
+    let x114 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let x115 = x106 - x113 - x114;
+    let x116 = x10 * ir0;
+    let x117 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x118 = x116 + x117;
+    let x119 = x41 - x2 * x110;
+    let x120 = x3 * x37;
+    let x121 = x11.powi(2i32) * ir0.powi(3i32);
+    let x122 = x13 + x121;
+    let x123 = x9 * x10 * ir0;
+    let x124 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x125 = x70 + x123 + x124;
+    let x126 = x9 * ir0;
+    let x127 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x128 = x126 + x127;
+    let x129 = x68 - x7 * x128;
+    let x130 = x20 - rf * x129;
+    let x131 = x11.powi(4i32) * ir0.powi(3i32);
+    let x132 = rf * x5 * x7 * x118;
+    let x133 = x31
         + x4
-            * (rf * x7
-                * (x2
-                    * (x145 + 3.0 * x146 - x149 + x16 * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                        + x19.powi(2i32) * x39 * ir0.powi(3i32)
-                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                    + x3 * x165) + x3 * x70);
-    let x167 = x4 * (d1 + x30 + rf * x7 * (x2 * x5 * x7 * x152 - x23));
-    let x168 = x25 + x167;
-    let x169 = x151 - x22;
-    let x170 = x46
+            * (x120
+                - rf * x7
+                    * (x2
+                        * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x66));
+    let x134 = x4 * (d1 + x21 + rf * x7 * (x65 + x2 * x5 * x7 * x122));
+    let x135 = x15 + x134;
+    let x136 = x32
         + rf
-            * (x153 + x154 + 3.0 * x155 + x19 * x56 * ir0.powi(3i32)
-                + x16 * x40 * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x40 * ir0.powi(5i32)) + x39 * x40 * ir0
-                + x19.powi(2i32) * x39 * x40 * ir0.powi(3i32) + x10 * x19 * ir0
-                + x19.powi(2i32) * x20 * x56 * ir0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)));
-    let x171 = x157 + x158;
-    let x172 = x6 * x171;
-    let x173 = x7 * x20 * ir0;
-    let x174 = x30 + rf * (x172 - x173);
-    let x175 = x2 * x16 * x19 * ir0.powi(3i32) - x92;
-    let x176 = rf * x2 * x4 * x7.powi(2i32) * x169;
-    let x177 = x29
+            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - x8 * x11 * ir0.powi(3i32)
+                - x9 * x10 * ir0.powi(3i32)
+                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+                + x8 * x11.powi(3i32) * ir0.powi(3i32)
+                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+    let x137 = x6 * x128;
+    let x138 = x7 * x11 * ir0;
+    let x139 = x137 + x138;
+    let x140 = x21 + rf * x139;
+    let x141 = x67 - x2 * x10 * x11 * ir0.powi(3i32);
+    let x142 = d2 + rf * x2 * x4 * x7.powi(2i32) * x122;
+    let x143 = x20
         + rf
             * (x7
-                * (x157 + 3.0 * x158 + x40 * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x40 * ir0.powi(5i32)) - x40 * ir0
-                    - x19.powi(2i32) * x40 * ir0.powi(3i32)
-                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)))
-                + x6 * (x23 + x89 - x90 + x91));
-    let x178 = x93 + x7 * x171;
-    let x179 = x29 + rf * x178;
-    let x180 = x2 * ir0;
-    let x181 = x3 * x16 * x19 * ir0.powi(3i32);
-    let x182 = x6 * x147 - x180 - x181;
-    let x183 = -(x20 * x40 * ir0) - x5 * x16 * x19 * ir0.powi(3i32) - x10 * x39 * ir0
-        - x10 * x16 * x19 * x20 * ir0.powi(3i32);
-    let x184 = x3 * x19 * ir0.powi(3i32);
-    let x185 = x6 * x152 - x184;
-    let x186 = x10 * ir0 - x5 * x19 * ir0.powi(3i32) - x10 * x19 * x20 * ir0.powi(3i32);
-    let x187 = x3 * x6 * x20 * ir0;
-    let x188 = x6 * x159;
-    let x189 = x3 * x19 * x40 * ir0.powi(3i32);
-    let x190 = -(x16 * x20 * ir0) - x5 * x19 * x40 * ir0.powi(3i32) - x10 * x13 * ir0
-        - x10 * x19 * x20 * x40 * ir0.powi(3i32);
-    let x191 = x6 * ir0;
-    let x192 = x7 * x19 * x40 * ir0.powi(3i32);
-    let x193 = u4 * d2 * x2;
-    let x194 = -(2.0 * u4) - 2.0 * x72;
-    let x195 = 2.0 * u4 + 2.0 * x72;
-    let x196 = x23 + x16.powi(2i32) * x19 * ir0.powi(3i32);
-    let x197 = x56 * ir0 + x16 * x19 * x40 * ir0.powi(3i32);
-    let x198 = x3 * x85 + x2 * x7 * x76;
-    let x199 = x62 + u4 * (x2 * x98 + x3 * x7 * x102) + u7 * (u7 * x39 - 2.0 * x44);
-    let x200 = x57 + x2 * x137;
-    let x201 = u5 * u7 * x5 * x6;
-    let x202 = 2.0 * x61 - 2.0 * x60;
-    let x203 = x2 * (x4 * x7 * (-x71 - x139 - x140) - 2.0 * x201) + u4 * x3 * x202;
-    let x204 = x71 + x139 + x140;
-    let x205 = 2.0 * x60 - 2.0 * x61;
-    let x206 = u4 * (x3 * (x7 * x103 - 2.0 * x74) + x2 * x6 * x99) - x42
-        + u7 * (u7 * x13 - 2.0 * x33);
-    let x207 = x0 * u2d - x1 * u1d + u3 * x67;
-    let x208 = u3 * (x38 - x37) - x0 * u1d - x1 * u2d;
-    let x209 = x16 * x19 * x97 * ir0.powi(3i32);
-    let x210 = x198 * ir0;
-    let x211 = x16 * x20 * x87 * ir0.powi(3i32);
-    let x212 = x19 * x39 * x87 * ir0.powi(3i32);
-    let x213 = x19 * x20 * x109 * ir0.powi(3i32);
-    let x214 = x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
-    let x215 = x209 + x210 + x211 + x212 + x213 + 3.0 * x214;
-    let x216 = x7 * x215 + u7 * x6 * x164;
-    let x217 = -x209 - x210 - x211 - x212 - x213 - 3.0 * x214;
-    let x218 = u4 * ir0;
-    let x219 = x16 * x87 * ir0.powi(3i32);
-    let x220 = x19 * x109 * ir0.powi(3i32);
-    let x221 = x16 * x19.powi(2i32) * x87 * ir0.powi(5i32);
-    let x222 = u4 * x16 * x19 * ir0.powi(3i32);
-    let x223 = x19 * x87 * ir0.powi(3i32);
-    let x224 = -x222 - x223;
-    let x225 = x3 * x137;
-    let x226 = x225 - x63;
-    let x227 = x19 * x97 * ir0.powi(3i32);
-    let x228 = x20 * x87 * ir0.powi(3i32);
-    let x229 = x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
-    let x230 = x227 - x223 + x228 + 3.0 * x229;
-    let x231 = x200 * ir0;
-    let x232 = x19 * x20 * x148 * ir0.powi(3i32);
-    let x233 = x2 * x4 * (x7 * x230 + u7 * x6 * x169) + x231 + x232;
-    let x234 = x223 - x227 - x228 - 3.0 * x229;
-    let x235 = x87 * ir0.powi(3i32);
-    let x236 = x19.powi(2i32) * x87 * ir0.powi(5i32);
-    let x237 = -x235 - 3.0 * x236;
-    let x238 = x235 + 3.0 * x236;
-    let x239 = u8 * (x219 + x220 + 3.0 * x221);
-    let x240 = x16 * x19 * u8d * ir0.powi(3i32);
-    let x241 = u8d * ir0;
-    let x242 = u8 * x19 * x87 * ir0.powi(3i32);
-    let x243 = u3 * x113 - x241 - x242;
-    let x244 = u5 * x20 * ir0 - x231 - x232;
-    let x245 = x19 * x148 * ir0.powi(3i32);
-    let x246 = x3 * x82 + x2 * x6 * x86;
-    let x247 = u7 * x20 * ir0;
-    let x248 = x19 * x40 * x97 * ir0.powi(3i32);
-    let x249 = x83 * ir0;
-    let x250 = x20 * x40 * x87 * ir0.powi(3i32);
-    let x251 = x13 * x19 * x87 * ir0.powi(3i32);
-    let x252 = x19 * x20 * x135 * ir0.powi(3i32);
-    let x253 = x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32);
-    let x254 = x248 - x247 + x249 + x250 + x251 + x252 + 3.0 * x253;
-    let x255 = x111 + x112 + u7 * x171;
-    let x256 = x49 + rf * (x7 * x254 + x6 * x255);
-    let x257 = x247 - x248 - x249 - x250 - x251 - x252 - 3.0 * x253;
-    let x258 = x40 * x87 * ir0.powi(3i32);
-    let x259 = x19 * x135 * ir0.powi(3i32);
-    let x260 = x19.powi(2i32) * x40 * x87 * ir0.powi(5i32);
-    let x261 = -x258 - x259 - 3.0 * x260;
-    let x262 = x258 + x259 + 3.0 * x260;
-    let x263 = u8 * x16 * x19 * ir0.powi(3i32);
-    let x264 = u3 * x147 + x263;
-    let x265 = -x219 - x220 - 3.0 * x221;
-    let x266 = x40 * x97 * ir0;
-    let x267 = x19 * x20 * x40 * x87 * ir0.powi(3i32);
-    let x268 = u5 * rf * x4 * x7 * x164;
-    let x269 = u8 * x19 * ir0.powi(3i32);
-    let x270 = u3 * x152 + x269;
-    let x271 = u3 * x20 * ir0 - u8 * ir0;
-    let x272 = u5 * x3 * x43;
-    let x273 = u7 * x159 - x111 - x112;
-    let x274 = -(u4 * x174) - u5 * x4 * x179;
-    let x275 = -(2.0 * u7) - 2.0 * x54;
-    let x276 = x3 * (x6 * x194 - 2.0 * x84) + x2 * x7 * x275;
-    let x277 = 2.0 * x74 + x7 * x194;
-    let x278 = 2.0 * u7 + 2.0 * x54;
-    let x279 = 2.0 * x84 + x6 * x195;
-    let x280 = x2 * x205 - 2.0 * x57;
-    let x281 = x2 * x277 + x3 * x6 * x275;
-    let x282 = rf * (x114 + x7 * (x111 + x112 + u5 * x2 * x4 * x7 * x169));
+                * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
+                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
+    let x144 = x6 * x118 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32);
+    let x145 = x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
+        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x146 = x6 * x122 - x3 * x11 * ir0.powi(3i32);
+    let x147 = x5 * x69;
+    let x148 = x8 * ir0;
+    let x149 = x5 * x11 * ir0.powi(3i32) - x148 - x8 * x11.powi(2i32) * ir0.powi(3i32);
+    let x150 = x3 * x6 * x11 * ir0;
+    let x151 = x3 * x9 * x11 * ir0.powi(3i32);
+    let x152 = x137 + x138 - x151;
+    let x153 = x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
+        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x155 = x148 + x9 * x10 * x11 * ir0.powi(3i32);
+    let x156 = u4 * d2 * x2;
+    let x157 = 2.0 * u4 + 2.0 * x53;
+    let x158 = 2.0 * x42 + 2.0 * x43;
+    let x159 = 2.0 * x44 - 2.0 * x45;
+    let x160 = x2 * (x4 * x7 * x111 + 2.0 * (u5 * u7 * x5 * x6)) + u4 * x3 * x159;
+    let x161 = u4 * x2 * x16;
+    let x162 = 2.0 * x18 - 2.0 * x19;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x50;
+    let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
+    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+        - x11.powi(2i32) * x79 * ir0.powi(3i32);
+    let x166 = x7 * x165 + u7 * x6 * x118;
+    let x167 = x10 * x64 * ir0.powi(3i32);
+    let x168 = x10 * x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x169 = x11 * x79 * ir0.powi(3i32);
+    let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
+    let x171 = x6 * x165;
+    let x172 = u4 * x10 * x11 * ir0.powi(3i32);
+    let x173 = x11 * x64 * ir0.powi(3i32);
+    let x174 = x172 + x173;
+    let x175 = u7 * x7 * x118;
+    let x176 = x3 * x110;
+    let x177 = x46 + x176;
+    let x178 = 3.0 * x173 + 3.0 * (x11.powi(3i32) * x64 * ir0.powi(5i32));
+    let x179 = u7 * x6 * x122 + x7 * x178;
+    let x180 = x119 * ir0;
+    let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
+    let x182 = x2 * x4 * x179 - x180 - x181;
+    let x183 = x64 * ir0.powi(3i32);
+    let x184 = x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x185 = x183 + 3.0 * x184;
+    let x186 = x6 * x178;
+    let x187 = u7 * x7 * x122;
+    let x188 = u3 * x165;
+    let x189 = x167 + 3.0 * x168 - x169;
+    let x190 = u8 * x189;
+    let x191 = x10 * x11 * u8d * ir0.powi(3i32);
+    let x192 = u8d * ir0 + u8 * x11 * x64 * ir0.powi(3i32) + u3 * x83;
+    let x193 = x180 + x181 + u5 * x11 * ir0;
+    let x194 = x11 * x119 * ir0.powi(3i32);
+    let x195 = x100 + x194;
+    let x196 = x9 * x11 * x64 * ir0.powi(3i32);
+    let x197 = x61 * ir0;
+    let x198 = x9 * x11.powi(3i32) * x64 * ir0.powi(5i32);
+    let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
+    let x200 = u7 * x11 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
+    let x201 = x81 + x82 - u7 * x128;
+    let x202 = x7 * x200 - x6 * x201;
+    let x203 = x35 + rf * x202;
+    let x204 = x9 * x64 * ir0.powi(3i32);
+    let x205 = x9 * x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x206 = x204 + 3.0 * x205 + x11 * x61 * ir0.powi(3i32);
+    let x207 = x7 * x201;
+    let x208 = x6 * x200;
+    let x209 = x8 * x11 * x64 * ir0.powi(3i32);
+    let x210 = x58 * ir0;
+    let x211 = u3 * x118;
+    let x212 = u8 * x10 * x11 * ir0.powi(3i32);
+    let x213 = x211 + x212;
+    let x214 = x9 * x64 * ir0;
+    let x215 = x9 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x216 = u5 * rf * x4 * x7 * x118;
+    let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
+    let x218 = u5 * x3 * x29;
+    let x219 = u3 * x129;
+    let x220 = u8 * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32));
+    let x221 = u4 * x140 + u5 * x4 * x130;
+    let x222 = 2.0 * x55 - x7 * x157;
+    let x223 = 2.0 * u7 + 2.0 * x40;
+    let x224 = 2.0 * x62 + x6 * x157;
+    let x225 = x3 * x224 + x2 * x7 * x223;
+    let x226 = 2.0 * x41 - x2 * x159;
+    let x227 = x3 * x6 * x223 - x2 * x222;
+    let x228 = rf * (x84 + x7 * (x81 + x82 + u5 * x2 * x4 * x7 * x122));
+    let x229 = x81 + x82 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
     dq[3usize] = rf
-        * (9.0 * (x16 * x19 * x87.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x87 * x109 * ir0.powi(3i32))
-            + 15.0 * (x16 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x109 * ir0.powi(5i32))
-            + 6.0 * (x16 * x19 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x109 * ir0)
-            + 2.0 * (x87 * x198 * ir0)
-            + 3.0 * (x16 * x20 * x87.powi(2i32) * ir0.powi(3i32))
-            + 3.0 * (x19 * x39 * x87.powi(2i32) * ir0.powi(3i32))
-            + 18.0 * (x16 * x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x109 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x109 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x198 * ir0.powi(3i32))
-            + 6.0 * (x16 * x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
-            + 3.0 * (x19.powi(3i32) * x39 * x87.powi(2i32) * ir0.powi(5i32))
-            + 15.0 * (x16 * x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x109 * ir0.powi(5i32))
-            + x16 * x100 * ir0.powi(3i32) + x19 * x199 * ir0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(2i32) * x100 * ir0.powi(5i32)) + x39 * x100 * ir0
-            + 3.0 * (x16 * x19 * x20 * x100 * ir0.powi(3i32)) + x20 * x199 * ir0
-            + x16 * x105 * ir0 + x16 * x19.powi(2i32) * x105 * ir0.powi(3i32)
-            + x19
-                * (u4 * (x2 * x104 + x3 * x7 * x99) - x62 + u7 * (2.0 * x44 + u7 * x16))
-                * ir0 + x19.powi(2i32) * x39 * x100 * ir0.powi(3i32)
-            + x19.powi(2i32) * x20 * x199 * ir0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
-        + u4 * (u4 * x3 * x69 + u5 * x2 * x106) + u5.powi(2i32) * x3 * (x28 - x27)
-        + d3
-            * (u4 * (x2 * x101 + x3 * x6 * x99) - u5.powi(2i32) * x3 * x5 * x6
-                + u7 * (x138 - 2.0 * (u5 * x3 * x4 * x7)))
-        + u4d
-            * (x55 + x2 * x88
-                + rf
-                    * (x141 + 2.0 * x142 + 3.0 * x143 + x151
-                        + x16.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x39 * ir0.powi(3i32)) + x162
-                        + x163
-                        + 3.0
-                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        + u5d * x166 + u7d * x170;
+        * (x66
+            * (u5.powi(2i32) * x3 * x5 * x7 - u4 * (x2 * x74 - x3 * x7 * x72)
+                - u7 * (2.0 * (u5 * x3 * x4 * x6) + u7 * x10))
+            + 9.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(5i32))
+            - 2.0 * (x64 * x79 * ir0.powi(3i32))
+            + 15.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+            - 6.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(5i32))
+            - 12.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(3i32))
+            - 27.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+            + 10.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(3i32))
+            - 15.0 * (x10 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x11.powi(4i32) * x64 * x79 * ir0.powi(5i32))
+            + 4.0 * (x64 * x79 * ir0) - x10 * x75 * ir0.powi(3i32)
+            - 3.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(5i32))
+            + 5.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(3i32))
+            + 3.0 * (x10 * x11.powi(4i32) * x75 * ir0.powi(5i32))
+            + 2.0 * (x10 * x75 * ir0))
+        - d3
+            * (u5.powi(2i32) * x3 * x5 * x6 + u4 * (x3 * x6 * x72 - x2 * x71)
+                + u7 * (2.0 * (u5 * x3 * x4 * x7) + x112)) + u5d * x133 + u7d * x136
+        - u4d
+            * (x17 - x59
+                - rf
+                    * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
+                        + x10.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x131
+                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - u5 * x2 * x76);
     dq[4usize] = rf
         * (x2 * x4 * x7
-            * (9.0 * (x19 * x87.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
-                + 6.0 * (x19 * x87 * x97 * ir0.powi(3i32))
-                + 3.0 * (x20 * x87.powi(2i32) * ir0.powi(3i32))
-                - 3.0 * (x19 * x87.powi(2i32) * ir0.powi(3i32))
-                + 18.0 * (x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
-                + 6.0 * (x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
-                - 3.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
-                + x100 * ir0.powi(3i32) + 3.0 * (x19.powi(2i32) * x100 * ir0.powi(5i32))
-                + 3.0 * (x19 * x20 * x100 * ir0.powi(3i32)) - x100 * ir0 + x105 * ir0
-                + x19.powi(2i32) * x105 * ir0.powi(3i32)
-                - x19.powi(2i32) * x100 * ir0.powi(3i32)
-                + 3.0 * (x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
-            + 2.0 * (x87 * x148 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x148 * ir0.powi(5i32))
-            + 2.0 * (x97 * x148 * ir0) + 2.0 * (x87 * x200 * ir0)
-            + 6.0 * (x19 * x20 * x87 * x148 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x148 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x200 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x148 * ir0.powi(5i32))
-            + x19 * x203 * ir0.powi(3i32) + x20 * x203 * ir0
-            + x19 * (x2 * (2.0 * x201 + x4 * x7 * x204) + u4 * x3 * x205) * ir0
-            + x19.powi(2i32) * x20 * x203 * ir0.powi(3i32))
-        + u4 * (u4 * x2 * x26 + u5 * x3 * (2.0 * x28 - 2.0 * x27))
-        + u5.powi(2i32) * x2 * x26
-        + d3
-            * (x2 * (x4 * x6 * x204 - 2.0 * (u5 * u7 * x5 * x7))
-                + u4 * x3 * (-(2.0 * x58) - 2.0 * x59)) + u4d * x166
-        + x2 * u5d
-            * (x5 * x70 - x28
+            * (9.0 * (x11 * x64.powi(2i32) * ir0.powi(5i32))
+                + 15.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+                - 12.0 * (x11 * x64.powi(2i32) * ir0.powi(3i32))
+                - 27.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+                - 15.0 * (x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+                - x75 * ir0.powi(3i32) - 3.0 * (x11.powi(2i32) * x75 * ir0.powi(5i32))
+                + 5.0 * (x11.powi(2i32) * x75 * ir0.powi(3i32))
+                + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0))
+            - 2.0 * (x64 * x119 * ir0.powi(3i32))
+            - 6.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(5i32))
+            + 10.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(3i32))
+            + 6.0 * (x11.powi(4i32) * x64 * x119 * ir0.powi(5i32))
+            + 4.0 * (x64 * x119 * ir0) - x11 * x160 * ir0.powi(3i32)
+            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (x11 * x160 * ir0))
+        + u4 * (x161 - u5 * x3 * x162) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (u5 * u7 * x5 * x7) - x4 * x6 * x111) + u4 * x3 * x158)
+        + u4d * x133
+        - x2 * u5d
+            * (x19 - x38
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x151 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x5 * x165)) + x2 * x4 * u7d * x177;
+                        * (2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x66))
+        + x2 * x4 * u7d * x143;
     dq[5usize] = 0.0;
-    dq[6usize] = rf
-        * (9.0 * (x19 * x40 * x87.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x87 * x135 * ir0.powi(3i32))
-            + 15.0 * (x19.powi(3i32) * x40 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x135 * ir0.powi(5i32))
-            + 6.0 * (x19 * x40 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x135 * ir0)
-            + 2.0 * (x83 * x87 * ir0)
-            + 3.0 * (x20 * x40 * x87.powi(2i32) * ir0.powi(3i32))
-            + 3.0 * (x13 * x19 * x87.powi(2i32) * ir0.powi(3i32))
-            + 18.0 * (x19.powi(2i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x135 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x135 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x83 * x87 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x40 * x87 * x97 * ir0.powi(5i32))
-            + 3.0 * (x13 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
-            + 15.0 * (x19.powi(4i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x135 * ir0.powi(5i32))
-            + x40 * x100 * ir0.powi(3i32) + x19 * x206 * ir0.powi(3i32)
-            + 3.0 * (x19.powi(2i32) * x40 * x100 * ir0.powi(5i32)) + x13 * x100 * ir0
-            + 3.0 * (x19 * x20 * x40 * x100 * ir0.powi(3i32)) + x20 * x206 * ir0
-            + x40 * x105 * ir0 + x19.powi(2i32) * x40 * x105 * ir0.powi(3i32)
-            + x19
-                * (x42 + u4 * (x3 * x101 + x2 * x6 * x102) + u7 * (2.0 * x33 + u7 * x40))
-                * ir0 + x13 * x19.powi(2i32) * x100 * ir0.powi(3i32)
-            + x19.powi(2i32) * x20 * x206 * ir0.powi(3i32)
-            + 3.0 * (x19.powi(3i32) * x20 * x40 * x100 * ir0.powi(5i32))) + d3 * x100
-        + u4d * x170 + x2 * x4 * u5d * x177
+    dq[6usize] = -(rf
+        * (9.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(5i32))
+            + 2.0 * (x61 * x64 * ir0.powi(3i32))
+            + 15.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(5i32))
+            - 12.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(3i32))
+            - 27.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+            - 10.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(3i32))
+            - 15.0 * (x9 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+            - 6.0 * (x11.powi(4i32) * x61 * x64 * ir0.powi(5i32))
+            - 4.0 * (x61 * x64 * ir0) + x11 * x73 * ir0.powi(3i32)
+            - x9 * x75 * ir0.powi(3i32)
+            - 3.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(5i32))
+            - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            + 5.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(3i32))
+            + 3.0 * (x9 * x11.powi(4i32) * x75 * ir0.powi(5i32))
+            - 2.0 * (x11 * x73 * ir0) + 2.0 * (x9 * x75 * ir0)) + d3 * x75 - u4d * x136
+        - x2 * x4 * u5d * x143
         + u7d
-            * (x55
-                + rf
-                    * (x141 + x151 + x162 + x163 + x40.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x40 * ir0)
-                        + 3.0 * (x19 * x20 * x40.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x40 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x40.powi(2i32) * ir0.powi(5i32))));
+            * (x17
+                - rf
+                    * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x9.powi(2i32) * ir0))));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
-    dq[11usize] = x207;
+    dq[11usize] = x163;
     dq[12usize] = 0.0;
     dq[13usize] = 0.0;
     dq[14usize] = 0.0;
@@ -6322,7 +5677,7 @@ pub fn acceleration_constraint_jacobian(
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = x208;
+    dq[20usize] = x164;
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
@@ -6331,297 +5686,258 @@ pub fn acceleration_constraint_jacobian(
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = x207;
+    dq[29usize] = x163;
     dq[30usize] = rf
-        * (u7
-            * (x4
-                * (x6 * x217 + x3 * (x218 - x219 - x220 - 3.0 * x221) + u7 * x7 * x164
-                    + x2 * x224) + u5 * x5 * (x6 * x164 + x180 + x181))
+        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - u5 * x5 * x144)
             + u3
-                * (-(x39 * x109 * ir0) - 2.0 * (x16 * x19 * x20 * x109 * ir0.powi(3i32))
-                    - 2.0 * (x20 * x97 * ir0)
-                    - x16.powi(2i32) * x19 * x97 * ir0.powi(3i32) - x16 * x198 * ir0
-                    - x19 * x20.powi(2i32) * x87 * ir0.powi(3i32)
-                    - x16.powi(2i32) * x20 * x87 * ir0.powi(3i32)
-                    - x16 * x19 * x39 * x87 * ir0.powi(3i32)
-                    - 3.0
-                        * (x16.powi(2i32) * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-            + u5 * (x2 * (x219 - x218 + x220 + 3.0 * x221) + x3 * x224)
-            + u8
-                * (x111 + x112 + 2.0 * (x16 * x19 * x109 * ir0.powi(3i32))
-                    + x16.powi(2i32) * x87 * ir0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * x87 * ir0.powi(5i32)))
-            + u8d * x196) + u3 * (u4 * x3 * x88 + u5 * x2 * x79 - d3 * x135)
-        + u5.powi(2i32) * rf * x4 * x7 * x164 + u5 * rf * x5 * x216
-        + u3d * (x78 - x55 + rf * x144) + u5d * (rf * x175 + rf * x5 * x7 * x164)
-        + rf * x4 * u7d * x182;
-    dq[31usize] = x134
+                * (3.0 * (x10.powi(2i32) * x11 * x64 * ir0.powi(3i32))
+                    - 2.0 * (x11 * x64 * ir0) - 2.0 * (x10 * x79 * ir0)
+                    - x11.powi(3i32) * x64 * ir0.powi(3i32)
+                    + 3.0 * (x10.powi(2i32) * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                    - 2.0 * (x10 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+            - u8
+                * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
+                    - 3.0 * (x10.powi(2i32) * x11.powi(2i32) * x64 * ir0.powi(5i32))
+                    + 2.0 * (x10 * x11 * x79 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - u5 * x2 * x16)
+        - u5.powi(2i32) * rf * x4 * x7 * x118 - u5 * rf * x5 * x166
+        - u5d * (x132 + rf * x141) + u3d * (x17 - x59 - rf * x115)
+        + rf * x4 * u7d * x144;
+    dq[31usize] = x105
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
                             * (x4
-                                * (x6 * x234 + u7 * x7 * x169 + x3 * x237
-                                    - u4 * x2 * x19 * ir0.powi(3i32))
-                                + u5 * x5 * (x184 + x6 * x169))
-                            + u3 * (x125 + x126 - x209 - x211 - x213 - 3.0 * x214)
-                            + u5 * (x2 * x238 - u4 * x3 * x19 * ir0.powi(3i32)) + x239
-                            + x240) + x3 * x243) + u7 * (x6 * x244 + x3 * (x132 - x245)))
-                + u7 * x5 * (x117 + x118 - x119 + x131)
-                + u3
-                    * (-(x20 * x226 * ir0) - x16 * x200 * ir0
-                        - x16 * x19 * x20 * x148 * ir0.powi(3i32))
-                + u8 * (x226 * ir0 + x16 * x19 * x148 * ir0.powi(3i32))
-                + u5 * x2 * x19 * x148 * ir0.powi(3i32))
+                                * (x186 - u4 * x2 * x11 * ir0.powi(3i32) - x3 * x185 - x187)
+                                - u5 * x5 * x146) + x188
+                            + u5 * (x2 * x185 - u4 * x3 * x11 * ir0.powi(3i32)) + x190
+                            + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
+                + u7 * x5 * (x87 + x88 + x89 - x90)
+                - u5 * x2 * x11 * x119 * ir0.powi(3i32)
+                - u8 * (x10 * x11 * x119 * ir0.powi(3i32) + x177 * ir0)
+                - u3
+                    * (x10 * x119 * ir0 + x10 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                        + x11 * x177 * ir0))
         + u5
-            * (x4 * (x50 + u5 * rf * x2 * x4 * x7.powi(2i32) * x169 + d2 * (-u5 - x53))
-                + x5 * (u3 * d1 * x3 - x110)) + u3 * (u4 * x2 * x79 - d3 * x136)
-        + x5 * (u7.powi(2i32) * d3 * x6 + u5 * rf * x7 * x233)
-        + u3d * (x4 * (rf * x7 * (x2 * x150 + x3 * x20 * ir0) + x3 * x51) - x45)
-        + u5d
-            * (x4 * (x32 - d1 - x30 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x176 - d2))
-        + u7d * (d3 * x5 * x7 + rf * (x121 + x2 * x4.powi(2i32) * x7 * x185));
+            * (x4 * (x36 - u5 * rf * x2 * x4 * x7.powi(2i32) * x122 - d2 * (u5 + x39))
+                + x5 * (x80 + u3 * d1 * x3))
+        + x5 * (u7.powi(2i32) * d3 * x6 - u5 * rf * x7 * x182)
+        - u5d
+            * (x4 * (d1 + x21 + x23 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
+                + x5 * x142)
+        - u3d * (x31 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x118) + x120))
+        + u7d * (d3 * x5 * x7 + rf * (x2 * x4.powi(2i32) * x7 * x146 + x147))
+        - u3 * (d3 * x109 + x161);
     dq[32usize] = 0.0;
     dq[33usize] = rf
         * (u7
-            * (x4
-                * (x6 * x257 + x7 * x255 + x3 * x261
-                    - u4 * x2 * x19 * x40 * ir0.powi(3i32))
-                + u5 * x5 * (x172 - x173 + x189))
-            + u3
-                * (-(x13 * x109 * ir0) - x19 * x20 * x40 * x109 * ir0.powi(3i32)
-                    - x20 * x246 * ir0 - x56 * x97 * ir0
-                    - x16 * x19 * x40 * x97 * ir0.powi(3i32) - x16 * x83 * ir0
-                    - x19 * x20 * x56 * x87 * ir0.powi(3i32)
-                    - x16 * x20 * x40 * x87 * ir0.powi(3i32)
-                    - x13 * x16 * x19 * x87 * ir0.powi(3i32)
-                    - x16 * x19 * x20 * x135 * ir0.powi(3i32)
-                    - 3.0 * (x16 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
-            + u8
-                * (x19 * x40 * x109 * ir0.powi(3i32) + x246 * ir0
-                    + x19 * x56 * x87 * ir0.powi(3i32) + x16 * x40 * x87 * ir0.powi(3i32)
-                    + x16 * x19 * x135 * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x40 * x87 * ir0.powi(5i32)))
-            + u5 * (x2 * x262 - u4 * x3 * x19 * x40 * ir0.powi(3i32)) + u8d * x197)
-        + d3 * (u7 * (x58 + x59) - u3 * x109) + u5.powi(2i32) * x4 * x179
-        + u5 * x5 * x256 + u3d * (rf * x156 - x46)
-        + u5d * (rf * x2 * x19 * x40 * ir0.powi(3i32) + x5 * x179)
-        + x4 * u7d * (rf * (x173 + x188 - x189) - x30);
+            * (x4 * (x3 * x206 + u4 * x2 * x9 * x11 * ir0.powi(3i32) - x207 - x208)
+                + u5 * x5 * x152)
+            + u5 * (u4 * x3 * x9 * x11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            - u8
+                * (x209 + x9 * x10 * x64 * ir0.powi(3i32)
+                    + 3.0 * (x9 * x10 * x11.powi(2i32) * x64 * ir0.powi(5i32))
+                    + x10 * x11 * x61 * ir0.powi(3i32) + x210
+                    - x9 * x11 * x79 * ir0.powi(3i32))
+            - u3
+                * (x101 + x102 + x103 + 3.0 * (x9 * x10 * x11 * x64 * ir0.powi(3i32))
+                    + x10 * x61 * ir0
+                    + 3.0 * (x9 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                    + x10 * x11.powi(2i32) * x61 * ir0.powi(3i32) - x9 * x79 * ir0
+                    - x9 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+        + d3 * (u7 * x108 + u3 * x79) + u5.powi(2i32) * x4 * x130 + u5 * x5 * x203
+        - u5d * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x130)
+        - u3d * (x32 + rf * x125) - x4 * u7d * (x21 + rf * x152);
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = x208;
+    dq[38usize] = x164;
     dq[39usize] = rf
         * (u7
-            * (x4 * (x6 * x264 - u5 * x16 * x19 * ir0.powi(3i32)) + x5 * x265
-                - x39 * x77 * ir0 - x16 * x19 * x20 * x77 * ir0.powi(3i32)
-                - x20 * x135 * ir0 - x266 - x10 * x16 * x19 * x97 * ir0.powi(3i32)
-                - x10 * x198 * ir0 - x267 - x10 * x16 * x20 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x39 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x20 * x109 * ir0.powi(3i32)
-                - 3.0 * (x10 * x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-            + x7 * (x4 * (x239 + x240 + u3 * x217) + u5 * x5 * (u3 * x164 - x263))
-            + u4 * x265)
-        + x2
-            * (u5 * (u5 * d2 * x4 + x133) - u4 * (x49 + rf * (x131 - x119)) - x134
-                + u4 * rf * (x5 * (x7 * x217 + u7 * x6 * x147) + u5 * x4 * x7 * x147)
-                + u4 * (-x127 - u4 * rf * x6 * x164 - x268))
-        + x3
-            * (u4 * (x68 - x48 + x128 - u4 * rf * x5 * x7 * x147)
-                - u4 * (x5 * x129 + x130) - u4 * rf * (x6 * x215 + u7 * x7 * x147)
-                + u5.powi(2i32) * rf * x5 * x7 * x164 - u5 * rf * x4 * x216)
-        + u7 * d3 * x97 + rf * x4 * x7 * u3d * x147
-        + u4d
-            * (x2 * (rf * x5 * x7 * x147 - x29 - x31) - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x28 - rr - x95 - rf * x6 * x164))
-        + u5d * (x2 * (x25 - x4 * x43) - rf * x3 * x4 * x7 * x164)
-        + u7d * (d3 * x20 + rf * x183);
-    dq[40usize] = rf
+            * (x4 * (x6 * x213 - u5 * x10 * x11 * ir0.powi(3i32)) + x10 * x58 * ir0
+                + x10 * x11.powi(2i32) * x58 * ir0.powi(3i32) - x11 * x61 * ir0
+                + 3.0 * (x8 * x10 * x11 * x64 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0
+                - x215 + 3.0 * (x8 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                - x8 * x11.powi(2i32) * x79 * ir0.powi(3i32) - x5 * x189)
+            + x7 * (x4 * (x188 + x190 + x191) - u5 * x5 * x213) - u4 * x189)
+        - u7 * d3 * x64 + rf * x4 * x7 * u3d * x118
+        + u5d * (x2 * (x15 + x4 * x29) + rf * x3 * x4 * x7 * x118)
+        - u4d
+            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
+                + x3 * (rr - x19 + x30 - rf * x6 * x118)) - u7d * (d3 * x11 + rf * x145)
+        - x3
+            * (u4 * (x51 + x5 * x98) - u4 * rf * (x171 - x175)
+                + u5.powi(2i32) * rf * x5 * x7 * x118 - u5 * rf * x4 * x166
+                + u4 * (x34 + x51 - x97 + u4 * rf * x5 * x7 * x118))
+        - x2
+            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (u5 * d2 * x4 - x104)
+                - u4 * rf * (x5 * x166 + u5 * x4 * x7 * x118)
+                + u4 * (x96 - u4 * rf * x6 * x118 - x216));
+    dq[40usize] = -(rf
         * (x7
             * (x4
                 * (x2
-                    * (u7
-                        * (x4 * (x6 * x270 - u5 * x19 * ir0.powi(3i32)) + x5 * x237
-                            - x19 * x20 * x77 * ir0.powi(3i32) + x77 * ir0
-                            - x10 * x19 * x97 * ir0.powi(3i32)
-                            - x10 * x20 * x87 * ir0.powi(3i32)
-                            + x10 * x19 * x87 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-                        + x7
-                            * (x4 * (u3 * x234 + u8 * x238 + x19 * u8d * ir0.powi(3i32))
-                                + u5 * x5 * (u3 * x169 - x269)) + u4 * x237) + u3 * x244
-                    + u8 * (x245 - x132)) + x5 * x243)
+                    * (x7
+                        * (u5 * x5 * x217
+                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
+                        + u4 * x185
+                        - u7
+                            * (3.0 * x209 + x210
+                                - x4 * (u5 * x11 * ir0.powi(3i32) - x6 * x217) - x5 * x185
+                                + x11.powi(2i32) * x58 * ir0.powi(3i32)
+                                + 3.0 * (x8 * x11.powi(3i32) * x64 * ir0.powi(5i32))))
+                    + u3 * x193 + u8 * x195) + x5 * x192)
             + u7
-                * (x5 * (x132 - x245 + x6 * x271) + x4 * (x3 * x6 * x116 - x223)
-                    - x20 * x136 * ir0 - x10 * x200 * ir0
-                    - x10 * x19 * x20 * x148 * ir0.powi(3i32))
-            - u4 * x19 * x148 * ir0.powi(3i32))
+                * (x4 * (x173 - x3 * x6 * x83) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x8 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                    - x5 * (x100 - x6 * x99 + x194)) - u4 * x11 * x119 * ir0.powi(3i32))
         + u5
-            * (x4 * (u3 * x51 + x193 + x272)
+            * (x4 * (u3 * x37 - x156 + x218)
                 + x5
-                    * (d2 * (-u3 - u5 * x3)
-                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x169))
+                    * (d2 * (u3 + u5 * x3)
+                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x122))
         + u4
             * (x2
-                * (x133 - u4 * rf * x2 * x4 * x6 * x7 * x169
-                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x169)
-                - u4 * x3 * x168)
-        + x3
-            * (u5 * x5 * x115
-                - u4 * rf
-                    * (x2 * x4 * x7 * (x6 * x230 + u7 * x7 * x152) + x6 * (x231 + x232))
-                - u5 * rf * x4 * x7 * x233) + u7 * d3 * (x225 - x63 + u3 * x5 * x7)
+                * (x104 - u4 * rf * x2 * x4 * x6 * x7 * x122
+                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x122)
+                + u4 * x3 * x135) + u7 * d3 * (x46 + x176 - u3 * x5 * x7)
         + u4 * x2
-            * (u5 * (x28 + x52) - u7 * d3 * x4 * x7
+            * (u7 * d3 * x4 * x7 - u5 * (x19 - x38)
                 + rf
                     * (x7
-                        * (x4
-                            * (x2
-                                * (x5 * (x7 * x234 + u7 * x6 * x152) + u5 * x4 * x7 * x152)
-                                - x111 - x112) + x5 * x244) - u7 * x4 * x6 * x20 * ir0))
-        + u3d * (x28 + x52 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x152 + x5 * x20 * ir0))
-        + u4d
-            * (x2 * (x25 + x167 - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x169)
-        + x3 * u5d * (x5 * x43 + x4 * (d2 - x176))
-        + x4 * u7d * (rf * (x2 * x7 * x186 - x22 - x187) - d3 * x3 * x7);
+                        * (x5 * x193
+                            - x4 * (x81 + x82 + x2 * (x5 * x179 + u5 * x4 * x7 * x122)))
+                        - u7 * x4 * x6 * x11 * ir0))
+        + x4 * u7d * (d3 * x3 * x7 + rf * (x13 + x2 * x7 * x149 - x150))
+        - u3d * (x19 - x38 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x122))
+        + x3 * u5d * (x30 - x4 * x142)
+        - u4d
+            * (rf * x2 * x3 * x4 * x6 * x7 * x122
+                + x2 * (x15 + x134 - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        - x3
+            * (u5 * x5 * x86
+                + u4 * rf * (x2 * x4 * x7 * (x186 - x187) - x6 * (x180 + x181))
+                + u5 * rf * x4 * x7 * x182));
     dq[41usize] = 0.0;
     dq[42usize] = rf
         * (u7
-            * (x4
-                * (u3 * (x173 + x188) + u8 * (x6 * x19 * x40 * ir0.powi(3i32) - x7 * ir0)
-                    - u5 * x19 * x40 * ir0.powi(3i32)) - x122 - x123 - x124 + x5 * x261
-                - x13 * x77 * ir0 - x19 * x20 * x40 * x77 * ir0.powi(3i32)
-                - x10 * x19 * x40 * x97 * ir0.powi(3i32) - x10 * x83 * ir0
-                - x10 * x20 * x40 * x87 * ir0.powi(3i32)
-                - x10 * x13 * x19 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x20 * x135 * ir0.powi(3i32)
-                - 3.0 * (x10 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
+            * (x91 + x92 - x93
+                + x4
+                    * (u5 * x9 * x11 * ir0.powi(3i32)
+                        - u8 * (x7 * ir0 + x6 * x9 * x11 * ir0.powi(3i32)) - u3 * x139)
+                + x5 * x206 - x9 * x58 * ir0 - x9 * x11.powi(2i32) * x58 * ir0.powi(3i32)
+                - 3.0 * (x8 * x9 * x11 * x64 * ir0.powi(3i32)) - x8 * x61 * ir0
+                - 3.0 * (x8 * x9 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                - x8 * x11.powi(2i32) * x61 * ir0.powi(3i32))
             + x4
-                * (x7
-                    * (u3 * (-x248 - x249 - x250 - x251 - x252 - 3.0 * x253) + u8 * x262
-                        + x19 * u8d * x40 * ir0.powi(3i32))
-                    + x6 * (x241 + x242 + u3 * x116))
-            + u5 * x5 * (u3 * x178 + u8 * (-x191 - x192)) + u4 * x261)
+                * (x6 * x192
+                    - x7
+                        * (x9 * x11 * u8d * ir0.powi(3i32) + u8 * x206
+                            + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
+            - u5 * x5 * (x219 + x220))
         + x3
-            * (x4 * (-(u5 * x256) - u5d * x179)
-                - u4 * (rf * (x6 * x254 + x7 * x273) - x50) - u4.powi(2i32) * x5 * x161
-                + u5.powi(2i32) * x5 * x179) + d3 * (u3 * x137 + u7 * x246)
-        + x2
-            * (u4
-                * (d3 * (-x84 - u7 * x5 * x6)
-                    + rf * (x5 * (x7 * x257 + x6 * x273) + u5 * x4 * x160)) + u4 * x274)
-        + x4 * u3d * x161
-        + u4d * (x2 * x5 * x161 - rf * x19 * x40 * ir0.powi(3i32) - x3 * x174)
-        + u7d * (d3 * x56 + rf * x190);
+            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * x5 * x130
+                + u5.powi(2i32) * x5 * x130 - x4 * (u5 * x203 + u5d * x130))
+        + u4d * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x130 - x3 * x140)
+        - u7d * (d3 * x8 - rf * x153) - x4 * u3d * x130
+        - x2
+            * (u4 * (d3 * (x62 + u7 * x5 * x6) + rf * (x5 * x202 - u5 * x4 * x129))
+                + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
-    du[3usize] = u5 * x3 * x106
-        + rf
-            * (2.0 * x123 + 6.0 * x124 + 2.0 * x219 + 6.0 * x221
-                + 2.0 * (x39 * x87 * ir0)
-                + 2.0 * (x16 * x19.powi(2i32) * x97 * ir0.powi(3i32))
-                + 2.0 * (x19.powi(2i32) * x39 * x87 * ir0.powi(3i32))
-                + 6.0 * (x16 * x19.powi(3i32) * x20 * x87 * ir0.powi(5i32))
-                + x19 * x276 * ir0.powi(3i32) + x20 * x276 * ir0
-                + x19 * (x3 * x279 + x2 * x7 * x278) * ir0
-                + x19.powi(2i32) * x20 * x276 * ir0.powi(3i32))
-        + u4 * x2 * (2.0 * rr + 2.0 * x27 - 2.0 * x28)
-        + d3 * (x3 * x277 + x2 * x6 * x278);
-    du[4usize] = rf
+    du[3usize] = u5 * x3 * x76 + u4 * x2 * (2.0 * rr + 2.0 * x18 - 2.0 * x19)
+        + d3 * (x3 * x222 + x2 * x6 * x223)
+        - rf
+            * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
+                + 6.0 * (x10 * x11.powi(4i32) * x64 * ir0.powi(5i32))
+                + x11 * x225 * ir0.powi(3i32) - x11.powi(3i32) * x225 * ir0.powi(3i32)
+                - 2.0 * (x11 * x225 * ir0));
+    du[4usize] = -(rf
         * (x2 * x4 * x7
-            * (2.0 * x111 + 6.0 * x112 + 2.0 * x235 + 6.0 * x236 - 2.0 * (x87 * ir0)
-                + 2.0 * (x19.powi(2i32) * x97 * ir0.powi(3i32))
-                - 2.0 * (x19.powi(2i32) * x87 * ir0.powi(3i32))
-                + 6.0 * (x19.powi(3i32) * x20 * x87 * ir0.powi(5i32)))
-            + x19 * x280 * ir0.powi(3i32) + x20 * x280 * ir0
-            + x19 * (2.0 * x57 + x2 * x202) * ir0
-            + x19.powi(2i32) * x20 * x280 * ir0.powi(3i32)) + u4 * x3 * x106
-        + u5 * x2 * (2.0 * x27 - 2.0 * x28)
-        + d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * (2.0 * x58 + 2.0 * x59));
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+                + 6.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)))
+            + x11 * x226 * ir0.powi(3i32) - x11.powi(3i32) * x226 * ir0.powi(3i32)
+            - 2.0 * (x11 * x226 * ir0)) - d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * x158)
+        - u5 * x2 * x162 - u4 * x3 * x76);
     du[5usize] = 0.0;
-    du[6usize] = rf
-        * (2.0 * x258 + 6.0 * x260 + 2.0 * x266 + 6.0 * x267 + 2.0 * (x13 * x87 * ir0)
-            + 2.0 * (x19.powi(2i32) * x40 * x97 * ir0.powi(3i32))
-            + 2.0 * (x13 * x19.powi(2i32) * x87 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x40 * x87 * ir0.powi(5i32))
-            + x19 * x281 * ir0.powi(3i32) + x20 * x281 * ir0
-            + x19 * (x2 * (x7 * x195 - 2.0 * x74) + x3 * x6 * x278) * ir0
-            + x19.powi(2i32) * x20 * x281 * ir0.powi(3i32))
-        + d3 * (x2 * x279 + x3 * x7 * x275);
+    du[6usize] = -(rf
+        * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
+            - 6.0 * (x9 * x11.powi(4i32) * x64 * ir0.powi(5i32))
+            + x11 * x227 * ir0.powi(3i32) - x11.powi(3i32) * x227 * ir0.powi(3i32)
+            - 2.0 * (x11 * x227 * ir0)) - d3 * (x2 * x224 - x3 * x7 * x223));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
-    du[9usize] = x64;
-    du[10usize] = x65;
-    du[11usize] = x37 - x38;
+    du[9usize] = x47;
+    du[10usize] = x48;
+    du[11usize] = x28;
     du[12usize] = 0.0;
     du[13usize] = 0.0;
     du[14usize] = 0.0;
     du[15usize] = 0.0;
     du[16usize] = 0.0;
     du[17usize] = 0.0;
-    du[18usize] = x66;
-    du[19usize] = x64;
-    du[20usize] = x67;
+    du[18usize] = x49;
+    du[19usize] = x47;
+    du[20usize] = -x50;
     du[21usize] = 0.0;
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = 0.0;
     du[25usize] = 0.0;
     du[26usize] = 0.0;
-    du[27usize] = x64;
-    du[28usize] = x65;
-    du[29usize] = x37 - x38 + u4 * x2 * x69 + u5 * x3 * x79 - d3 * x77
-        + rf * (-x122 - x123 - x124);
-    du[30usize] = u3 * (x78 - x55)
-        + rf * (u7 * x4 * x182 + u3 * x144 + u5 * x175 + u8 * x196)
-        + u5 * rf * x5 * x7 * x164;
-    du[31usize] = rf
-        * (x2 * x19 * x87 * ir0.powi(3i32) - u4 * x3 * ir0
-            + x4 * x7
-                * (x2
-                    * (x263 + u7 * x4 * x185 + u3 * x150
-                        + u5 * x2 * x19 * ir0.powi(3i32)) + x3 * x271) + u7 * x5 * x120)
-        + x4 * (2.0 * x110 + u3 * x3 * x51)
-        + x5 * (2.0 * x50 + x282 + d2 * (-(2.0 * u5) - x53));
+    du[27usize] = x47;
+    du[28usize] = x48;
+    du[29usize] = x26 - x27 - u4 * x2 * x52 - u5 * x3 * x16 - d3 * x58
+        + rf * (x91 + x92 - x93);
+    du[30usize] = u3 * (x17 - x59)
+        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - u7 * x4 * x144)
+        - u5 * rf * x5 * x7 * x118;
+    du[31usize] = -(x4 * (2.0 * x80 + u3 * x3 * x37)
+        - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
+        - rf
+            * (x2 * x11 * x64 * ir0.powi(3i32) - u4 * x3 * ir0
+                - x4 * x7
+                    * (x3 * x99
+                        - x2
+                            * (x211 + x212 + u5 * x2 * x11 * ir0.powi(3i32)
+                                + u7 * x4 * x146)) + u7 * x5 * x69));
     du[32usize] = 0.0;
-    du[33usize] = rf
-        * (x4 * (x6 * x116 - x117 - x118 + u7 * (2.0 * x173 + x188 - x189)) + u3 * x156
-            + u5 * (x121 + x2 * x19 * x40 * ir0.powi(3i32)) + u8 * x197)
-        + d3 * (x61 - u3 * x16 - 2.0 * x60) + u5 * x5 * x179;
-    du[34usize] = rf * (x125 + x126);
+    du[33usize] = -(rf
+        * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
+            + u8 * x155 - u5 * (x147 - x2 * x9 * x11 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x44 - x45) - u5 * x5 * x130);
+    du[34usize] = rf * (x94 - x95);
     du[35usize] = 0.0;
-    du[36usize] = x66;
-    du[37usize] = x64;
-    du[38usize] = x133 - x35 - x36 + x4 * x129;
-    du[39usize] = u7 * d3 * x20 + rf * (u7 * x183 - x222 - x223 + x4 * x7 * x264)
-        + x2
-            * (x48 - x68 - 2.0 * x128 + x130
-                + x5 * (x47 - x50 + rf * (x7 * (u4 * x147 - x111 - x112) - x114)))
-        + x3 * (-x49 - 2.0 * x127 - x268 - rf * (x6 * (x111 + x112 + u4 * x164) - x119));
-    du[40usize] = x4
+    du[36usize] = x49;
+    du[37usize] = x47;
+    du[38usize] = -(x24 + x25 + x104 - x4 * x98);
+    du[39usize] = -(u7 * d3 * x11
+        - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
+        + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
+        + rf * (x172 + x173 - x4 * x7 * x213 + u7 * x145));
+    du[40usize] = -(x4
         * (rf
-            * (x2 * x7 * (u7 * x186 + x4 * x7 * x270 - u4 * x19 * ir0.powi(3i32))
-                + u7 * (-x22 - x187)) + x3 * (2.0 * x47 - 2.0 * x50 - x282) + u3 * d2
-            - u4 * x2 * x43) + x5 * (x193 + 2.0 * x272 + u3 * x43 - u8 * rf * x7 * ir0)
-        + u4 * x2 * x168 - u4 * rf * x2 * x3 * x4 * x6 * x7 * x169;
+            * (x2 * x7 * (u7 * x149 + u4 * x11 * ir0.powi(3i32) - x4 * x7 * x217)
+                + u7 * (x13 - x150)) - u3 * d2 - u4 * x2 * x29
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - u4 * x2 * x135
+        - u4 * rf * x2 * x3 * x4 * x6 * x7 * x122
+        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * rf * x7 * ir0));
     du[41usize] = 0.0;
-    du[42usize] = rf
-        * (x4 * (u3 * x160 - x132 + u8 * (x191 + x192)) - x5 * x19 * x87 * ir0.powi(3i32)
-            - x20 * x77 * ir0 - x10 * x97 * ir0 - x10 * x19 * x20 * x87 * ir0.powi(3i32)
-            + u7 * x190 - u4 * x19 * x40 * ir0.powi(3i32))
-        + d3 * (x107 + x108 + x138 - u3 * x4 * x7) + x3 * x274 + u4 * x2 * x5 * x161;
+    du[42usize] = -(rf
+        * (x5 * x11 * x64 * ir0.powi(3i32) - x101 - x102 - x103
+            + x4 * (x100 - x219 - x220) - u4 * x9 * x11 * ir0.powi(3i32) - u7 * x153)
+        + d3 * (x77 + x78 + x112 + u3 * x4 * x7) + x3 * x221 + u4 * x2 * x5 * x130);
     du[43usize] = rf
-        * (x4 * (u7 * x6 * ir0 + x7 * x19 * x87 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
+        * (x4 * (u7 * x6 * ir0 + x7 * x11 * x64 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
     du[44usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 544 operations.
+/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 550 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
     m: &[f64; NU * NU],
@@ -6705,15 +6021,15 @@ pub fn constrained_accelerations(
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
-    let elimination_4 = b_0_ * elimination_1 - b_1_;
+    let elimination_4 = -(b_1_ - b_0_ * elimination_1);
     let elimination_5 = b_3_4_ * elimination_0;
     let elimination_6 = b_0_3_ * elimination_5;
-    let elimination_7 = b_0_6_ * elimination_5 - b_3_6_;
-    let elimination_8 = b_0_ * elimination_5 - b_3_;
+    let elimination_7 = -(b_3_6_ - b_0_6_ * elimination_5);
+    let elimination_8 = -(b_3_ - b_0_ * elimination_5);
     let elimination_9 = b_4_4_ * elimination_0;
-    let elimination_10 = b_0_3_ * elimination_9 - b_4_3_;
-    let elimination_11 = b_0_6_ * elimination_9 - b_4_6_;
-    let elimination_12 = b_0_ * elimination_9 - b_4_;
+    let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
+    let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
+    let elimination_12 = -(b_4_ - b_0_ * elimination_9);
     let x1 = 1.0 / b_1_0_;
     let elimination_13 = x1;
     let elimination_14 = b_2_0_ * elimination_13;
@@ -6721,7 +6037,7 @@ pub fn constrained_accelerations(
     let elimination_16 = -(elimination_2 * elimination_14);
     let elimination_17 = b_1_5_ * elimination_14;
     let elimination_18 = -(elimination_3 * elimination_14);
-    let elimination_19 = -b_2_ - elimination_4 * elimination_14;
+    let elimination_19 = -(b_2_ + elimination_4 * elimination_14);
     let elimination_20 = b_3_0_ * elimination_13;
     let elimination_21 = b_3_1_ - b_1_1_ * elimination_20;
     let elimination_22 = elimination_6 - elimination_2 * elimination_20;
@@ -6772,7 +6088,7 @@ pub fn constrained_accelerations(
     let elimination_65 = elimination_19 * elimination_61;
     let elimination_66 = x1;
     let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
-    let elimination_68 = elimination_66 * (-b_1_5_ - b_1_1_ * elimination_63);
+    let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
     let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
     let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
     let elimination_71 = x0;

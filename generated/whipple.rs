@@ -365,18 +365,18 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 515usize),
-        ("forcing", 953usize),
-        ("constraint_matrix", 154usize),
-        ("constraint_bias", 439usize),
-        ("state_terms", 1833usize),
-        ("outputs", 610usize),
-        ("holonomic", 32usize),
-        ("holonomic_jacobian", 92usize),
-        ("dynamics_jacobian", 6658usize),
-        ("velocity_constraint_jacobian", 727usize),
-        ("acceleration_constraint_jacobian", 3194usize),
-        ("constrained_accelerations", 481usize),
+        ("mass_matrix", 486usize),
+        ("forcing", 881usize),
+        ("constraint_matrix", 137usize),
+        ("constraint_bias", 382usize),
+        ("state_terms", 1688usize),
+        ("outputs", 578usize),
+        ("holonomic", 31usize),
+        ("holonomic_jacobian", 82usize),
+        ("dynamics_jacobian", 5844usize),
+        ("velocity_constraint_jacobian", 623usize),
+        ("acceleration_constraint_jacobian", 2478usize),
+        ("constrained_accelerations", 487usize),
     ],
     components: &["whipple"],
     roles: Roles {
@@ -740,7 +740,7 @@ pub fn kinematics_jacobian(
     du[62usize] = 0.0;
     du[63usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 515 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 486 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let q3 = q[2usize];
@@ -781,181 +781,169 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6;
-    let x11 = x3 * x5 * x7;
-    let x12 = x3 * x6 + x2 * x5 * x7;
-    let x13 = d2 * x5;
-    let x14 = d3 * x8;
-    let x15 = d1 * x5;
-    let x16 = d2 * x4;
-    let x17 = d3 * x6;
-    let x18 = l1 * x4;
-    let x19 = l2 * x5;
-    let x20 = x18 + x19;
-    let x21 = l2 * x4;
-    let x22 = l1 * x5;
-    let x23 = x21 - x22;
-    let x24 = rr - x21 + x22;
-    let x25 = -x18 - x19;
-    let x26 = rr.powi(2i32) * md;
-    let x27 = d2 + l4;
-    let x28 = d3 + l3;
-    let x29 = x4 * x27;
-    let x30 = x5 * x27;
-    let x31 = -d1 - x17;
-    let x32 = d3 * x3 * x7;
-    let x33 = x16 + x5 * x31;
-    let x34 = x4 * x31 - x13;
-    let x35 = ic31 * x5;
-    let x36 = ic31 * x4;
-    let x37 = id22 * x3;
-    let x38 = ie11 * x9;
-    let x39 = ie31 * x2 * x4;
-    let x40 = x38 + x39;
-    let x41 = ie22 * x12;
-    let x42 = ie31 * x9;
-    let x43 = ie33 * x2 * x4;
-    let x44 = ie11 * x4 * x6;
-    let x45 = ie31 * x5;
-    let x46 = ie31 * x4 * x6;
-    let x47 = if22 * x12;
-    let x48 = -(if22 * x4 * x7);
-    let x49 = if22 * x6;
-    let x50 = mc + md + me + mf;
-    let x51 = x36 - ic11 * x5;
-    let x52 = x21 - rr - x22;
-    let x53 = x3 * (x29 - rr - x15) - x14 - l3 * x8;
-    let x54 = d1 + x6 * x28;
-    let x55 = x30 + x4 * x54;
-    let x56 = x3 * (x16 - rr - x15) - x14;
-    let x57 = d1 + x17;
-    let x58 = x13 + x4 * x57;
-    let x59 = mc * (x0 * x3 * x52 - x1 * x20) - rr * md * x0 * x3
-        + me * (x0 * x53 - x1 * x55) + mf * (x0 * x56 - x1 * x58);
-    let x60 = rr + x5 * x54 + x4 * (-d2 - l4);
-    let x61 = x3 * x7 * x28;
-    let x62 = x2 * x60;
-    let x63 = rr - x16 + x5 * x57;
-    let x64 = x2 * x63;
-    let x65 = mc * x24;
-    let x66 = rr * md;
-    let x67 = x1 * x2 * (-x65 - x66) + me * x1 * (x61 - x62) + mf * x1 * (x32 - x64);
-    let x68 = x6 * (-d3 - l3) - d1;
-    let x69 = x29 + x5 * x68;
-    let x70 = x4 * x68 - x30;
-    let x71 = mc * (x0 * x23 + x1 * x3 * x25) + mf * (x0 * x33 + x1 * x3 * x34)
-        + me * (x0 * x69 + x1 * x3 * x70);
-    let x72 = x3 * x5 * x7 * x28;
-    let x73 = x2 * x6 * x28;
-    let x74 = me * (x1 * (x72 - x73) - x0 * x4 * x7 * x28)
-        + d3 * mf * (x1 * (x11 - x10) - x0 * x4 * x7);
-    let x75 = mc * (x0 * x20 + x1 * x3 * x52) - rr * md * x1 * x3
-        + me * (x1 * x53 + x0 * x55) + mf * (x1 * x56 + x0 * x58);
-    let x76 = x0 * x2 * (x65 + x66) + me * x0 * (x62 - x61) + mf * x0 * (x64 - x32);
-    let x77 = mc * (x1 * x23 - x0 * x3 * x25) + mf * (x1 * x33 - x0 * x3 * x34)
-        + me * (x1 * x69 - x0 * x3 * x70);
-    let x78 = me * (x0 * (x73 - x72) - x1 * x4 * x7 * x28)
-        + d3 * mf * (x0 * (x10 - x11) - x1 * x4 * x7);
-    let x79 = x2 * (ic33 * x4 - x35);
-    let x80 = mc * x2 * x20 * x24
-        + x4 * (x6 * x40 + x2 * x51 + if11 * (x2 * x5 + x6 * x9) + x7 * (-x41 - x47))
-        + x5 * (x42 + x43 + x79) + me * (x2 * x55 * x60 - x3 * x7 * x28 * x55)
-        + mf * (x2 * x58 * x63 - d3 * x3 * x7 * x58);
-    let x81 = x3 * (ic22 + id22) + x6 * (x41 + x47) + x7 * (x38 + x39 + if11 * x9)
-        + mc * (x3 * x23 * x52 - x3 * x20 * x25) + me * (x53 * x69 - x3 * x55 * x70)
-        + mf * (x33 * x56 - x3 * x34 * x58);
-    let x82 = ie33 + if11;
-    let x83 = x42 + x2 * x4 * x82
-        + me * (x7 * (-(x4 * x28 * x53) - x3 * x5 * x28 * x55) + x2 * x6 * x28 * x55)
-        + d3 * mf * (x7 * (-(x4 * x56) - x3 * x5 * x58) + x2 * x6 * x58);
-    let x84 = ie22 + if22;
-    let x85 = x7 * (x44 + x45 + x4 * x6 * (if11 - ie22 - if22) + d3 * mf * x34)
-        + me * x7 * x28 * x70;
-    let x86 = x46 + x5 * x82
-        + me * (x6 * x28 * x60 + x5 * x7.powi(2i32) * x28.powi(2i32))
-        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x63);
-    let x87 = ie31 * x7 + me * x7 * (x5 * x28 * x70 - x4 * x28 * x69)
-        + d3 * mf * x7 * (x5 * x34 - x4 * x33);
-    m[0usize] = x50;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = d3 * x8;
+    let x13 = d1 * x5;
+    let x14 = d2 * x4;
+    let x15 = l1 * x4 + l2 * x5;
+    let x16 = l2 * x4;
+    let x17 = l1 * x5;
+    let x18 = x16 - x17;
+    let x19 = rr - x16 + x17;
+    let x20 = x15.powi(2i32);
+    let x21 = rr.powi(2i32) * md;
+    let x22 = d2 + l4;
+    let x23 = d3 + l3;
+    let x24 = x4 * x22;
+    let x25 = d1 + d3 * x6;
+    let x26 = x5 * x25;
+    let x27 = x14 - x26;
+    let x28 = d2 * x5 + x4 * x25;
+    let x29 = x28.powi(2i32);
+    let x30 = ic31 * x5;
+    let x31 = ic31 * x4;
+    let x32 = id22 * x3;
+    let x33 = ie11 * x9;
+    let x34 = ie31 * x2 * x4;
+    let x35 = x33 + x34;
+    let x36 = ie31 * x9;
+    let x37 = ie33 * x2 * x4;
+    let x38 = ie11 * x4 * x6;
+    let x39 = ie31 * x5;
+    let x40 = ie31 * x4 * x6;
+    let x41 = if22 * x11;
+    let x42 = -(if22 * x4 * x7);
+    let x43 = if22 * x6;
+    let x44 = mc + md + me + mf;
+    let x45 = x31 - ic11 * x5;
+    let x46 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
+    let x47 = d1 + x6 * x23;
+    let x48 = x5 * x22 + x4 * x47;
+    let x49 = x12 + x3 * (rr + x13 - x14);
+    let x50 = -(rr * md * x0 * x3 + mc * (x1 * x15 + x0 * x3 * x19)
+        + me * (x0 * x46 + x1 * x48) + mf * (x1 * x28 + x0 * x49));
+    let x51 = x5 * x47;
+    let x52 = rr - x24 + x51;
+    let x53 = x3 * x7 * x23 - x2 * x52;
+    let x54 = rr - x14 + x26;
+    let x55 = d3 * x3 * x7 - x2 * x54;
+    let x56 = mc * x19 + rr * md;
+    let x57 = me * x1 * x53 + mf * x1 * x55 - x1 * x2 * x56;
+    let x58 = x24 - x51;
+    let x59 = mc * (x0 * x18 - x1 * x3 * x15) + mf * (x0 * x27 - x1 * x3 * x28)
+        + me * (x0 * x58 - x1 * x3 * x48);
+    let x60 = x3 * x5 * x7 * x23 - x2 * x6 * x23;
+    let x61 = -(me * (x0 * x4 * x7 * x23 - x1 * x60)
+        + d3 * mf * (x0 * x4 * x7 + x1 * x10));
+    let x62 = -(rr * md * x1 * x3 - mc * (x0 * x15 - x1 * x3 * x19)
+        - me * (x0 * x48 - x1 * x46) - mf * (x0 * x28 - x1 * x49));
+    let x63 = x0 * x2 * x56 - me * x0 * x53 - mf * x0 * x55;
+    let x64 = mc * (x1 * x18 + x0 * x3 * x15) + mf * (x1 * x27 + x0 * x3 * x28)
+        + me * (x1 * x58 + x0 * x3 * x48);
+    let x65 = d3 * mf * (x0 * x10 - x1 * x4 * x7) - me * (x1 * x4 * x7 * x23 + x0 * x60);
+    let x66 = x48.powi(2i32);
+    let x67 = x2 * (x30 - ic33 * x4);
+    let x68 = ie22 * x11 + x41;
+    let x69 = mc * x2 * x15 * x19
+        + x4 * (x6 * x35 + x2 * x45 + if11 * (x2 * x5 + x6 * x9) - x7 * x68)
+        + x5 * (x36 + x37 - x67) + me * (x2 * x48 * x52 - x3 * x7 * x23 * x48)
+        + mf * (x2 * x28 * x54 - d3 * x3 * x7 * x28);
+    let x70 = x3 * (ic22 + id22) + x6 * x68 + x7 * (x33 + x34 + if11 * x9)
+        + mc * (x3 * x15.powi(2i32) - x3 * x18 * x19)
+        + me * (x3 * x48.powi(2i32) - x46 * x58)
+        + mf * (x3 * x28.powi(2i32) - x27 * x49);
+    let x71 = ie33 + if11;
+    let x72 = x36 + x2 * x4 * x71
+        + me * (x7 * (x4 * x23 * x46 - x3 * x5 * x23 * x48) + x2 * x6 * x23 * x48)
+        + d3 * mf * (x7 * (x4 * x49 - x3 * x5 * x28) + x2 * x6 * x28);
+    let x73 = ie22 + if22;
+    let x74 = x7 * (x38 + x39 - d3 * mf * x28 - x4 * x6 * (ie22 - if11 + if22))
+        - me * x7 * x23 * x48;
+    let x75 = x40 + x5 * x71
+        + me * (x6 * x23 * x52 + x5 * x7.powi(2i32) * x23.powi(2i32))
+        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x54);
+    let x76 = ie31 * x7 - me * x7 * (x4 * x23 * x58 + x5 * x23 * x48)
+        - d3 * mf * x7 * (x4 * x27 + x5 * x28);
+    m[0usize] = x44;
     m[1usize] = 0.0;
-    m[2usize] = x59;
-    m[3usize] = x67;
-    m[4usize] = x71;
+    m[2usize] = x50;
+    m[3usize] = x57;
+    m[4usize] = x59;
     m[5usize] = 0.0;
-    m[6usize] = x74;
+    m[6usize] = x61;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
-    m[9usize] = x50;
-    m[10usize] = x75;
-    m[11usize] = x76;
-    m[12usize] = x77;
+    m[9usize] = x44;
+    m[10usize] = x62;
+    m[11usize] = x63;
+    m[12usize] = x64;
     m[13usize] = 0.0;
-    m[14usize] = x78;
+    m[14usize] = x65;
     m[15usize] = 0.0;
-    m[16usize] = x59;
-    m[17usize] = x75;
-    m[18usize] = x9 * x40 + ie22 * x12.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x12.powi(2i32)
-        + x2 * (x4 * (x42 + x43 + if11 * x2 * x4 + x79) - x2 * x5 * x51 + id11 * x2)
-        + x3.powi(2i32) * (ic22 + id22 + x26)
-        + mc * (x20.powi(2i32) + x3.powi(2i32) * x52.powi(2i32))
-        + me * (x53.powi(2i32) + x55.powi(2i32))
-        + mf * (x56.powi(2i32) + x58.powi(2i32));
-    m[19usize] = x80;
-    m[20usize] = x81;
-    m[21usize] = x37;
-    m[22usize] = x83;
-    m[23usize] = x47;
-    m[24usize] = x67;
-    m[25usize] = x76;
-    m[26usize] = x80;
-    m[27usize] = id11 + mc * x24.powi(2i32) + x26
+    m[16usize] = x50;
+    m[17usize] = x62;
+    m[18usize] = x9 * x35 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+        + if22 * x11.powi(2i32)
+        + x2 * (x4 * (x36 + x37 + if11 * x2 * x4 - x67) - x2 * x5 * x45 + id11 * x2)
+        + x3.powi(2i32) * (ic22 + id22 + x21)
+        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x46.powi(2i32) + x66)
+        + mf * (x29 + x49.powi(2i32));
+    m[19usize] = x69;
+    m[20usize] = x70;
+    m[21usize] = x32;
+    m[22usize] = x72;
+    m[23usize] = x41;
+    m[24usize] = x57;
+    m[25usize] = x63;
+    m[26usize] = x69;
+    m[27usize] = id11 + mc * x19.powi(2i32) + x21
         + x4
-            * (ic11 * x4 + x35 + x6 * (x44 + x45)
-                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x84))
-        + x5 * (x36 + ic33 * x5 + x46 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x28.powi(2i32) + x60.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x63.powi(2i32));
-    m[28usize] = x85;
+            * (ic11 * x4 + x30 + x6 * (x38 + x39)
+                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x73))
+        + x5 * (x31 + ic33 * x5 + x40 + ie33 * x5 + if11 * x5)
+        + me * (x7.powi(2i32) * x23.powi(2i32) + x52.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x54.powi(2i32));
+    m[28usize] = x74;
     m[29usize] = 0.0;
-    m[30usize] = x86;
-    m[31usize] = x48;
-    m[32usize] = x71;
-    m[33usize] = x77;
-    m[34usize] = x81;
-    m[35usize] = x85;
-    m[36usize] = ic22 + id22 + mc * (x23.powi(2i32) + x25.powi(2i32))
-        + mf * (x33.powi(2i32) + x34.powi(2i32)) + x6.powi(2i32) * x84
-        + x7.powi(2i32) * (ie11 + if11) + me * (x69.powi(2i32) + x70.powi(2i32));
+    m[30usize] = x75;
+    m[31usize] = x42;
+    m[32usize] = x59;
+    m[33usize] = x64;
+    m[34usize] = x70;
+    m[35usize] = x74;
+    m[36usize] = ic22 + id22 + mc * (x20 + x18.powi(2i32)) + mf * (x27.powi(2i32) + x29)
+        + x6.powi(2i32) * x73 + x7.powi(2i32) * (ie11 + if11)
+        + me * (x66 + x58.powi(2i32));
     m[37usize] = id22;
-    m[38usize] = x87;
-    m[39usize] = x49;
+    m[38usize] = x76;
+    m[39usize] = x43;
     m[40usize] = 0.0;
     m[41usize] = 0.0;
-    m[42usize] = x37;
+    m[42usize] = x32;
     m[43usize] = 0.0;
     m[44usize] = id22;
     m[45usize] = id22;
     m[46usize] = 0.0;
     m[47usize] = 0.0;
-    m[48usize] = x74;
-    m[49usize] = x78;
-    m[50usize] = x83;
-    m[51usize] = x86;
-    m[52usize] = x87;
+    m[48usize] = x61;
+    m[49usize] = x65;
+    m[50usize] = x72;
+    m[51usize] = x75;
+    m[52usize] = x76;
     m[53usize] = 0.0;
-    m[54usize] = ie33 + if11 + me * x28.powi(2i32) + d3.powi(2i32) * mf;
+    m[54usize] = ie33 + if11 + me * x23.powi(2i32) + d3.powi(2i32) * mf;
     m[55usize] = 0.0;
     m[56usize] = 0.0;
     m[57usize] = 0.0;
-    m[58usize] = x47;
-    m[59usize] = x48;
-    m[60usize] = x49;
+    m[58usize] = x41;
+    m[59usize] = x42;
+    m[60usize] = x43;
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = if22;
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 953 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 881 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1018,251 +1006,221 @@ pub fn forcing(
     let x13 = d3 * x8;
     let x14 = d1 * x5;
     let x15 = d2 * x4;
-    let x16 = d3 * x6;
-    let x17 = l1 * x4;
-    let x18 = l2 * x5;
-    let x19 = x17 + x18;
-    let x20 = l2 * x4;
-    let x21 = l1 * x5;
-    let x22 = x20 - x21;
-    let x23 = rr - x20 + x21;
-    let x24 = -x17 - x18;
-    let x25 = l3 * x4 * x6;
-    let x26 = l4 * x5;
-    let x27 = l3 * x8;
-    let x28 = l4 * x4;
-    let x29 = l3 * x5 * x6;
-    let x30 = d2 + l4;
-    let x31 = d3 + l3;
-    let x32 = x4 * x30;
-    let x33 = x5 * x30;
-    let x34 = u5 * d2 * x5;
-    let x35 = -d1 - x16;
-    let x36 = x15 + x5 * x35;
-    let x37 = x4 * x35 - x12;
-    let x38 = u7.powi(2i32) * d3 * x6;
-    let x39 = u3 * x3;
-    let x40 = u3 * x2 * x4;
-    let x41 = u4 * x5;
-    let x42 = u4 * x4 - u3 * x2 * x5;
-    let x43 = x40 + x41;
-    let x44 = u5 + x39;
-    let x45 = x4 * x42;
-    let x46 = x5 * x43;
-    let x47 = x4 * x43;
-    let x48 = x5 * x42;
-    let x49 = u5 * x43;
-    let x50 = u5 * x42;
-    let x51 = ic11 * x42 + ic31 * x43;
-    let x52 = ic31 * x42 + ic33 * x43;
-    let x53 = x44 * x52;
-    let x54 = ic22 * x43 * x44;
-    let x55 = x43 * x51;
-    let x56 = x42 * x52;
-    let x57 = u5 + u6 + x39;
-    let x58 = id22 * x43 * x57;
-    let x59 = u3 * x11;
-    let x60 = u4 * x4 * x7;
-    let x61 = u5 * x6;
-    let x62 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
-    let x63 = x59 - x60 + x61;
-    let x64 = u7 + x40 + x41;
-    let x65 = x5 * x64;
-    let x66 = x8 * x62;
-    let x67 = x10 * x63;
-    let x68 = x3 * x4 * x64;
-    let x69 = x7 * x62;
-    let x70 = x6 * x63;
-    let x71 = x4 * x64;
-    let x72 = x6 * x62;
-    let x73 = x7 * x63;
-    let x74 = x72 - x73;
-    let x75 = u7 * x62;
-    let x76 = ie11 * x62 + ie31 * x64;
-    let x77 = ie31 * x62 + ie33 * x64;
-    let x78 = x63 * x77;
-    let x79 = ie22 * x63 * x64;
-    let x80 = x64 * x76;
-    let x81 = x62 * x77;
-    let x82 = ie22 * x62 * x63;
-    let x83 = x63 * x76;
-    let x84 = u8 + x59 - x60 + x61;
-    let x85 = x10 * x84;
-    let x86 = x6 * x84;
-    let x87 = x7 * x84;
-    let x88 = x72 - x87;
-    let x89 = u5 * x88;
-    let x90 = if22 * x64 * x84;
-    let x91 = if22 * x62 * x84;
-    let x92 = x21 - x20;
-    let x93 = u3 * x4 * (x66 + x67 - x68);
-    let x94 = u4 * x5 * (x69 + x70);
-    let x95 = u3 * x4 * (x66 - x68 + x85);
-    let x96 = u4 * x5 * (x69 + x86);
-    let x97 = u5 * x4 * x35;
-    let x98 = d1 + x6 * x31;
-    let x99 = x33 + x4 * x98;
-    let x100 = x15 - rr - x14;
-    let x101 = x3 * x100;
-    let x102 = x101 - x13;
-    let x103 = d1 + x16;
-    let x104 = x4 * x103;
-    let x105 = x12 + x104;
-    let x106 = rr + x5 * x98 + x4 * (-d2 - l4);
-    let x107 = x5 * x103;
-    let x108 = rr - x15 + x107;
-    let x109 = x6 * (-d3 - l3) - d1;
-    let x110 = x4 * x109 - x33;
-    let x111 = u3
-        * (x2 * (-(u4 * rr) - u4 * x23) - u3 * x19 - u4 * x2 * x92
-            - 2.0 * (u5 * x3 * x19)) + u5.powi(2i32) * x24;
-    let x112 = 2.0 * (u5 * x22) + u3 * (-(rr * x3) - x3 * x92);
-    let x113 = u5.powi(2i32) * x92 + u4.powi(2i32) * x23 - u3 * x3 * x112;
-    let x114 = u3 * x2 * x112 - 2.0 * (u4 * u5 * x24);
-    let x115 = x3 * x113;
-    let x116 = x2 * x114;
-    let x117 = -u3.powi(2i32) - u4.powi(2i32);
-    let x118 = u7 * x5;
-    let x119 = u5 * x4 * x6;
-    let x120 = x3 * (x7 * (-u4 - x118) + x119);
-    let x121 = u7 + x41;
-    let x122 = x2 * x6 * x121;
-    let x123 = x120 + x122;
-    let x124 = rr - x15 - x28 + x29 + x107;
-    let x125 = u5 * x5 * x30;
-    let x126 = u5 * x4 * x109;
-    let x127 = 2.0 * (u7 * x7 * x31) - u5 * x30;
-    let x128 = u4 * x2 * x100;
-    let x129 = u5 * x3 * (-(d1 * x4) - x12);
-    let x130 = u5.powi(2i32) * x109;
-    let x131 = u7.powi(2i32) * x6 * x31;
-    let x132 = u3
-        * (u4 * x3 * x7 * x31 - l4 * (u5 * x3 * x5 - u4 * x2 * x4) - l3 * x123
-            - u3 * (x12 + x25 + x26 + x104) - u4 * x2 * x124 - x3 * (x125 - x126) + x128
-            + x129 - d3 * x123 - u7 * x10 * x31) + x4 * (x130 - x131) + u5 * x5 * x127;
-    let x133 = u5 * x36;
-    let x134 = -(u7 * d3) - u7 * x31;
-    let x135 = u5 * (x28 - x29) - u7 * l3 * x4 * x7
-        + u3 * (l4 * x3 * x4 - x13 - x27 + x101) + u5 * x4 * x30 + u5 * x5 * x109 + x133
-        + x4 * x7 * x134;
-    let x136 = u4 * (u4 * x124 + 2.0 * (u7 * x6 * x31)) + x5 * (x131 - x130)
-        - u3 * x3 * x135 + u5 * x4 * x127;
-    let x137 = u5 * x105;
-    let x138 = u4
-        * (x125 - u7 * l3 * x5 * x7 - u4 * x7 * x31 - x126 - u5 * (-x25 - x26) + x137
-            + x5 * x7 * x134) + u3 * x2 * x135 - u7.powi(2i32) * x7 * x31;
-    let x139 = x3 * x136;
-    let x140 = x2 * x138;
-    let x141 = 2.0 * (u7 * d3 * x7) - u5 * d2;
-    let x142 = u5.powi(2i32) * x35;
-    let x143 = u3
-        * (u4 * d3 * x3 * x7 + x128 + x129 - u3 * x105 - u4 * x2 * x108
-            - x3 * (x34 - x97) + d3 * (-x120 - x122 - u7 * x10)) + x4 * (x142 - x38)
-        + u5 * x5 * x141;
-    let x144 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) + u5 * x5 * x35 + x133
-        + u3 * x102;
-    let x145 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x108) + x5 * (x38 - x142)
-        - u3 * x3 * x144 + u5 * x4 * x141;
-    let x146 = u4 * (x34 - x97 + x137 + d3 * x7 * (-u4 - 2.0 * x118))
-        - u7.powi(2i32) * d3 * x7 + u3 * x2 * x144;
-    let x147 = x3 * x145;
-    let x148 = x2 * x146;
-    let x149 = u4 + x45 + x46;
-    let x150 = u3 * x2 * x149 - u4 * (x47 - x48);
-    let x151 = ic22 * x150;
-    let x152 = x3 * (x48 - x47);
-    let x153 = x3 * x5 * x149;
-    let x154 = u5 * x2;
-    let x155 = -(x2 * x44) - x152 - x154;
-    let x156 = x49 + u3 * (x153 + x4 * x155) + u4 * x5 * (-(2.0 * u5) - x39);
-    let x157 = x3 * x4 * (-u4 - x45 - x46);
-    let x158 = u3 * (x157 + x5 * x155) - x50 + u4 * x4 * (2.0 * u5 + x39);
-    let x159 = ic11 * x156;
-    let x160 = ic31 * x158;
-    let x161 = -(x2 * x57) - x152 - x154;
-    let x162 = id11
-        * (x49 + u3 * (x153 + x4 * x161) + u4 * x5 * (-(2.0 * u5) - u6 - x39)
-            + x43 * x57);
-    let x163 = u4 + x118;
-    let x164 = x2 * (x7 * x163 - x119);
-    let x165 = x3 * x6 * x121;
-    let x166 = x4 * x74;
-    let x167 = x65 + x166;
-    let x168 = u5 * (2.0 * u7 + x40);
-    let x169 = u7 * x4;
-    let x170 = -x71 - x5 * (x73 - x72) - x169;
-    let x171 = x6 * (x168 - x93 - x94) - u7 * x63 + u3 * (x164 + x165 + x8 * x167)
-        + u4 * x7 * x170;
-    let x172 = u3 * (x3 * x4 * (-u4 - x65 - x166) + x5 * (x68 - x66 - x67 - x154))
-        - u5 * x74 + u4 * x4 * (u5 + x69 + x70);
-    let x173 = ie11 * x171;
-    let x174 = ie31 * x172;
-    let x175 = x2 * (x6 * x163 + u5 * x4 * x7);
-    let x176 = x3 * x7 * (-u7 - x41);
-    let x177 = u5 * (-(2.0 * u7) - x40);
-    let x178 = ie22
-        * (x75 + x7 * (x93 + x94 + x177) + u3 * (x175 + x176 + x10 * x167)
-            + u4 * x6 * x170);
-    let x179 = ie31 * x171;
-    let x180 = ie33 * x172;
-    let x181 = x4 * x88;
-    let x182 = x65 + x181;
-    let x183 = -x71 - x169 - x5 * (x87 - x72);
-    let x184 = if11
-        * (x6 * (x168 - x95 - x96) - u7 * x84 + u3 * (x164 + x165 + x8 * x182)
-            + u4 * x7 * x183 + x64 * x84);
-    let x185 = x75 + x7 * (x95 + x96 + x177) + u3 * (x175 + x176 + x10 * x182)
-        + u4 * x6 * x183;
-    let x186 = u3 * (x3 * x4 * (-u4 - x65 - x181) + x5 * (x68 - x66 - x85 - x154));
-    let x187 = u4 * x4 * (u5 + x69 + x86);
-    let x188 = x62 * x84;
-    let x189 = x44 * x51 - ic22 * x42 * x44 - id22 * x42 * x57 - x82 + x83 - x91
-        - ic31 * x156 - ic33 * x158
-        - id11
-            * (u3 * (x157 + x5 * x161) - x50 + u4 * x4 * (2.0 * u5 + u6 + x39)
-                - x42 * x57) - x179 - x180 - if11 * (x186 - x89 + x187 - x188);
-    let x190 = id22 * x150;
-    let x191 = x79 - x78 + x90 - x173 - x174 - x184;
-    let x192 = if22 * x185;
-    f[0usize] = -(mc * (x1 * (x115 - x116) + x0 * x111))
-        - md * (-(2.0 * (u3 * u4 * rr * x0 * x2)) - rr * x1 * x3 * x117)
-        - me * (x1 * (x139 - x140) + x0 * x132) - mf * (x1 * (x147 - x148) + x0 * x143);
-    f[1usize] = -(mc * (x0 * (x116 - x115) + x1 * x111))
-        - md * (rr * x0 * x3 * x117 - 2.0 * (u3 * u4 * rr * x1 * x2))
-        - me * (x0 * (x140 - x139) + x1 * x132) - mf * (x0 * (x148 - x147) + x1 * x143);
-    f[2usize] = x2
-        * (x4 * x189 + x5 * (x53 - x54 - x58 + x159 + x160 + x162)
-            - 2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)) + x3 * (x56 - x55 - x151 - x190)
-        - mc * (x3 * (x20 - rr - x21) * x111 + x2 * x19 * x114 - x3 * x19 * x113)
-        - me
-            * ((x3 * (x32 - rr - x14) - x13 - x27) * x132 + x2 * x99 * x138
-                - x3 * x99 * x136)
-        - mf * (x102 * x143 + x2 * x105 * x146 - x3 * x105 * x145)
-        - x9 * (x78 - x79 + x173 + x174) - x11 * (x80 - x81 + x178) - x9 * (x184 - x90)
-        - if22 * x11 * x185;
-    f[3usize] = t4
-        + x4
-            * (x54 - x53 + x58 - x159 - x160 - x162 + x6 * x191
-                + x7 * (x80 - x81 + x178 + x192))
-        + g
-            * (x3 * (mc * x23 + rr * md) + me * (x3 * x106 + x2 * x7 * x31)
-                + mf * (d3 * x2 * x7 + x3 * x108)) + x5 * x189 - mc * x23 * x114
-        - rr * md * x2 * (u4.powi(2i32) * rr * x3 + rr * x3 * x117)
-        - me * (x106 * x138 + x7 * x31 * x136) - mf * (x108 * x146 + d3 * x7 * x145);
-    f[4usize] = x56 - x55 - x151 - x190
-        + g * (mc * x2 * x24 + me * x2 * x110 + mf * x2 * x37)
-        + x6 * (x81 - x80 - x178 - x192) + x7 * x191 - mc * (x22 * x111 + x24 * x113)
-        - me * ((x32 + x5 * x109) * x132 + x110 * x136) - mf * (x36 * x143 + x37 * x145);
-    f[5usize] = t6 - x190;
-    f[6usize] = t7 - x82 + x83 - x91 - x179 - x180
+    let x16 = l1 * x4 + l2 * x5;
+    let x17 = l2 * x4;
+    let x18 = l1 * x5;
+    let x19 = x17 - x18;
+    let x20 = rr - x17 + x18;
+    let x21 = l3 * x4 * x6;
+    let x22 = l4 * x5;
+    let x23 = l3 * x8;
+    let x24 = l4 * x4;
+    let x25 = l3 * x5 * x6;
+    let x26 = d2 + l4;
+    let x27 = d3 + l3;
+    let x28 = x4 * x26;
+    let x29 = u5 * d2 * x5;
+    let x30 = d1 + d3 * x6;
+    let x31 = x5 * x30;
+    let x32 = x15 - x31;
+    let x33 = x4 * x30;
+    let x34 = x12 + x33;
+    let x35 = u3 * x3;
+    let x36 = u3 * x2 * x4;
+    let x37 = u4 * x5;
+    let x38 = u3 * x2 * x5 - u4 * x4;
+    let x39 = x36 + x37;
+    let x40 = u5 + x35;
+    let x41 = x5 * x38 + x4 * x39;
+    let x42 = u5 * x39;
+    let x43 = u5 * x38;
+    let x44 = ic31 * x39 - ic11 * x38;
+    let x45 = ic33 * x39 - ic31 * x38;
+    let x46 = x40 * x45;
+    let x47 = ic22 * x39 * x40;
+    let x48 = x39 * x44;
+    let x49 = x38 * x45;
+    let x50 = u5 + u6 + x35;
+    let x51 = id22 * x39 * x50;
+    let x52 = u3 * x11;
+    let x53 = u4 * x4 * x7;
+    let x54 = u5 * x6;
+    let x55 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
+    let x56 = x52 - x53 + x54;
+    let x57 = u7 + x36 + x37;
+    let x58 = x5 * x57;
+    let x59 = x8 * x55;
+    let x60 = x10 * x56;
+    let x61 = x3 * x4 * x57;
+    let x62 = x7 * x55;
+    let x63 = x6 * x56;
+    let x64 = x4 * x57;
+    let x65 = x6 * x55;
+    let x66 = x65 - x7 * x56;
+    let x67 = u7 * x55;
+    let x68 = ie11 * x55 + ie31 * x57;
+    let x69 = ie31 * x55 + ie33 * x57;
+    let x70 = x56 * x69;
+    let x71 = ie22 * x56 * x57;
+    let x72 = x57 * x68;
+    let x73 = x55 * x69;
+    let x74 = ie22 * x55 * x56;
+    let x75 = x56 * x68;
+    let x76 = u8 + x52 - x53 + x54;
+    let x77 = x10 * x76;
+    let x78 = x6 * x76;
+    let x79 = x65 - x7 * x76;
+    let x80 = if22 * x57 * x76;
+    let x81 = if22 * x55 * x76;
+    let x82 = u5 * x4 * x30;
+    let x83 = d1 + x6 * x27;
+    let x84 = x5 * x26 + x4 * x83;
+    let x85 = rr + x14 - x15;
+    let x86 = x3 * x85;
+    let x87 = x13 + x86;
+    let x88 = x5 * x83;
+    let x89 = rr - x28 + x88;
+    let x90 = rr - x15 + x31;
+    let x91 = u3 * (rr * x3 - x3 * x19) - 2.0 * (u5 * x19);
+    let x92 = u4.powi(2i32) * x20 + u3 * x3 * x91 - u5.powi(2i32) * x19;
+    let x93 = u3
+        * (u3 * x16 + 2.0 * (u5 * x3 * x16) - u4 * x2 * x19 + x2 * (u4 * rr + u4 * x20))
+        + u5.powi(2i32) * x16;
+    let x94 = 2.0 * (u4 * u5 * x16) - u3 * x2 * x91;
+    let x95 = x3 * x92 - x2 * x94;
+    let x96 = u3.powi(2i32) + u4.powi(2i32);
+    let x97 = rr - x15 - x24 + x25 + x31;
+    let x98 = u7 * d3 + u7 * x27;
+    let x99 = u5 * x32;
+    let x100 = u7 * l3 * x4 * x7 - u5 * (x24 - x25)
+        + u3 * (x13 + x23 - l4 * x3 * x4 + x86) - u5 * x4 * x26 + u5 * x5 * x83
+        + x4 * x7 * x98 - x99;
+    let x101 = u5 * x26 - 2.0 * (u7 * x7 * x27);
+    let x102 = u5.powi(2i32) * x83 + u7.powi(2i32) * x6 * x27;
+    let x103 = u4 * (u4 * x97 + 2.0 * (u7 * x6 * x27)) + x5 * x102 + u3 * x3 * x100
+        - u5 * x4 * x101;
+    let x104 = u7 * x5;
+    let x105 = u4 + x104;
+    let x106 = u5 * x4 * x6 - x7 * x105;
+    let x107 = x3 * x106;
+    let x108 = u7 + x37;
+    let x109 = x2 * x6 * x108;
+    let x110 = x107 + x109;
+    let x111 = u5 * x5 * x26;
+    let x112 = u5 * x4 * x83;
+    let x113 = u4 * x2 * x85;
+    let x114 = u5 * x3 * (d1 * x4 + x12);
+    let x115 = u3
+        * (l3 * x110 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * (x12 + x21 + x22 + x33)
+            + u4 * x2 * x97 - u4 * x3 * x7 * x27 + x3 * (x111 + x112) + x113 + x114
+            + d3 * x110 + u7 * x10 * x27) + x4 * x102 + u5 * x5 * x101;
+    let x116 = u5 * x34;
+    let x117 = u3 * x2 * x100 + u7.powi(2i32) * x7 * x27
+        + u4
+            * (u7 * l3 * x5 * x7 + u4 * x7 * x27 - x111 - x112 - u5 * (x21 + x22) - x116
+                + x5 * x7 * x98);
+    let x118 = x3 * x103 + x2 * x117;
+    let x119 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) - u5 * x5 * x30 + x99 - u3 * x87;
+    let x120 = u5 * d2 - 2.0 * (u7 * d3 * x7);
+    let x121 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x30;
+    let x122 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x90) + x5 * x121 - u3 * x3 * x119
+        - u5 * x4 * x120;
+    let x123 = x4 * x121 + u5 * x5 * x120
+        - u3
+            * (u4 * d3 * x3 * x7 - x113 - x114 - u3 * x34 - u4 * x2 * x90
+                - x3 * (x29 + x82) - d3 * (x107 + x109 + u7 * x10));
+    let x124 = u7.powi(2i32) * d3 * x7
+        - u4 * (x29 + x82 + x116 - d3 * x7 * (u4 + 2.0 * x104)) - u3 * x2 * x119;
+    let x125 = x3 * x122 + x2 * x124;
+    let x126 = x3 * x41;
+    let x127 = u4 + x5 * x39 - x4 * x38;
+    let x128 = u5 * x2;
+    let x129 = x2 * x40 - x126 + x128;
+    let x130 = x3 * x5 * x127;
+    let x131 = 2.0 * u5 + x35;
+    let x132 = x42 - u3 * (x4 * x129 - x130) - u4 * x5 * x131;
+    let x133 = x3 * x4 * x127;
+    let x134 = x43 - u3 * (x133 + x5 * x129) + u4 * x4 * x131;
+    let x135 = ic11 * x132;
+    let x136 = ic31 * x134;
+    let x137 = u4 * x41 - u3 * x2 * x127;
+    let x138 = x2 * x50 - x126 + x128;
+    let x139 = 2.0 * u5 + u6 + x35;
+    let x140 = id11 * (x42 - u4 * x5 * x139 + u3 * (x130 - x4 * x138) + x39 * x50);
+    let x141 = x3 * x6 * x108;
+    let x142 = x2 * x106;
+    let x143 = x4 * x66;
+    let x144 = x58 + x143;
+    let x145 = u5 * (2.0 * u7 + x36);
+    let x146 = u3 * x4 * (x59 + x60 - x61) + u4 * x5 * (x62 + x63) - x145;
+    let x147 = u7 * x4;
+    let x148 = x64 - x5 * x66 + x147;
+    let x149 = u7 * x56 - u3 * (x141 - x142 + x8 * x144) + u4 * x7 * x148 + x6 * x146;
+    let x150 = u5 * x66
+        + u3 * (x3 * x4 * (u4 + x58 + x143) + x5 * (x59 + x60 - x61 + x128))
+        - u4 * x4 * (u5 + x62 + x63);
+    let x151 = ie31 * x150;
+    let x152 = ie11 * x149;
+    let x153 = x2 * (x6 * x105 + u5 * x4 * x7);
+    let x154 = x3 * x7 * x108;
+    let x155 = ie22
+        * (x67 + x7 * x146 + u3 * (x153 - x154 + x10 * x144) - u4 * x6 * x148);
+    let x156 = ie33 * x150;
+    let x157 = ie31 * x149;
+    let x158 = x4 * x79;
+    let x159 = x58 + x158;
+    let x160 = u3 * x4 * (x59 - x61 + x77) + u4 * x5 * (x62 + x78) - x145;
+    let x161 = x64 + x147 - x5 * x79;
+    let x162 = if11
+        * (u7 * x76 - u3 * (x141 - x142 + x8 * x159) + u4 * x7 * x161 + x6 * x160
+            - x57 * x76);
+    let x163 = x67 + x7 * x160 + u3 * (x153 - x154 + x10 * x159) - u4 * x6 * x161;
+    let x164 = if11
+        * (u5 * x79 + u3 * (x3 * x4 * (u4 + x58 + x158) + x5 * (x59 - x61 + x77 + x128))
+            - u4 * x4 * (u5 + x62 + x78) + x55 * x76);
+    let x165 = x40 * x44 + ic22 * x38 * x40 + id22 * x38 * x50 - x74 + x75 - x81
+        - ic31 * x132 - ic33 * x134
+        - id11 * (x43 - u3 * (x133 + x5 * x138) + u4 * x4 * x139 + x38 * x50) + x156
+        + x157 + x164;
+    let x166 = id22 * x137;
+    let x167 = x70 - x71 - x80 - x151 - x152 - x162;
+    let x168 = x72 - x73 + x155 + if22 * x163;
+    f[0usize] = -(mc * (x1 * x95 - x0 * x93)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x96)
+        + me * (x1 * x118 - x0 * x115) + mf * (x1 * x125 - x0 * x123));
+    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x96)
+        + mc * (x1 * x93 + x0 * x95) + me * (x1 * x115 + x0 * x118)
+        + mf * (x1 * x123 + x0 * x125);
+    f[2usize] = -(x2
+        * (2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)
+            - x5 * (x46 - x47 - x51 + x135 + x136 + x140) - x4 * x165)
+        + x3 * (x48 + x49 - ic22 * x137 - x166)
+        + mc * (x3 * x20 * x93 + x2 * x16 * x94 - x3 * x16 * x92)
         + me
-            * (g * x11 * x31 - x7 * (x5 * x31 * x136 - x4 * x31 * x132)
-                - x6 * x31 * x138)
-        + mf * (d3 * g * x11 - d3 * (x7 * (x5 * x145 - x4 * x143) + x6 * x146))
-        + if11 * (x89 - x186 - x187 + x188);
-    f[7usize] = -(if22 * x185);
+            * ((x13 + x23 + x3 * (rr + x14 - x28)) * x115 - x3 * x84 * x103
+                - x2 * x84 * x117)
+        + mf * (x87 * x123 - x3 * x34 * x122 - x2 * x34 * x124)
+        + x9 * (x70 - x71 - x151 - x152) + x11 * (x72 - x73 + x155) + if22 * x11 * x163
+        - x9 * (x80 + x162));
+    f[3usize] = t4
+        + g
+            * (x3 * (mc * x20 + rr * md) + me * (x3 * x89 + x2 * x7 * x27)
+                + mf * (d3 * x2 * x7 + x3 * x90)) + x5 * x165 - mc * x20 * x94
+        - rr * md * x2 * (u4.powi(2i32) * rr * x3 - rr * x3 * x96)
+        - me * (x7 * x27 * x103 - x89 * x117) - mf * (d3 * x7 * x122 - x90 * x124)
+        - x4 * (x46 - x47 - x51 + x135 + x136 + x140 - x7 * x168 + x6 * x167);
+    f[4usize] = -(x48 + x49 - (ic22 + id22) * x137 - mc * (x19 * x93 + x16 * x92)
+        - me * ((x28 - x88) * x115 + x84 * x103) - mf * (x32 * x123 + x34 * x122)
+        + x7 * x167 + x6 * x168 + g * (mc * x2 * x16 + me * x2 * x84 + mf * x2 * x34));
+    f[5usize] = t6 + x166;
+    f[6usize] = t7 - x74 + x75 - x81 + x156 + x157 + x164
+        - mf * (d3 * (x7 * (x4 * x123 + x5 * x122) - x6 * x124) - d3 * g * x11)
+        - me
+            * (x7 * (x4 * x27 * x115 + x5 * x27 * x103) - x6 * x27 * x117
+                - g * x11 * x27);
+    f[7usize] = -(if22 * x163);
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 154 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 137 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
     let q3 = q[2usize];
@@ -1284,45 +1242,40 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
     let x7 = q7.cos();
     let x8 = q7.sin();
     let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8;
-    let x11 = x3 * x6 * x7;
-    let x12 = x3 * x7;
-    let x13 = x4 * x6 * x8;
-    let x14 = x12 - x13;
-    let x15 = x4 * x7;
-    let x16 = x3 * x6 * x8;
-    let x17 = x15 + x16;
-    let x18 = -x15 - x16;
-    let x19 = 1.0 - x17.powi(2i32);
-    let r0 = x19.sqrt();
+    let x10 = x4 * x8 - x3 * x6 * x7;
+    let x11 = x3 * x7 - x4 * x6 * x8;
+    let x12 = x4 * x7 + x3 * x6 * x8;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x20 = d2 * x6;
-    let x21 = d3 * x9;
-    let x22 = d1 * x6;
-    let x23 = d2 * x5;
-    let x24 = d3 * x8;
-    let x25 = d3 * x7;
-    let x26 = rf * x8 * x18 * ir0;
-    let x27 = x11 - x10;
-    let x28 = x26 - d1 - x25;
-    let x29 = d1 + x25 - x26;
+    let x14 = d2 * x6;
+    let x15 = d3 * x9;
+    let x16 = d2 * x5;
+    let x17 = d3 * x8;
+    let x18 = d3 * x7;
+    let x19 = d1 + x18 + rf * x8 * x12 * ir0;
+    let x20 = x6 * x19;
+    let x21 = x4 * (rr + d1 * x6 - x16);
+    let x22 = x14 + x5 * x19;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    b[3usize] = x21
-        + rf
-            * (x14 * x18 * ir0 + x14 * x17 * ir0.powi(3i32) + x17 * (x13 - x12) * ir0
-                + x14 * x17.powi(2i32) * x18 * ir0.powi(3i32)) + x4 * (rr + x22 - x23);
-    b[4usize] = x3
-        * (x5
-            * (rf * x8
-                * (x18 * ir0 + x17 * ir0.powi(3i32) - x17 * ir0
-                    + x17.powi(2i32) * x18 * ir0.powi(3i32)) - d1 - x25) - x20);
+    b[3usize] = x15 + x21
+        - rf
+            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    b[4usize] = -(x3
+        * (x14
+            + x5
+                * (d1 + x18
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x17
-        + rf
-            * (x17 * x27 * ir0.powi(3i32) + x18 * x27 * ir0 + (x10 - x11) * x17 * ir0
-                + x17.powi(2i32) * x18 * x27 * ir0.powi(3i32));
+    b[6usize] = d3 * x12
+        - rf
+            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x10 * x12 * ir0));
     b[7usize] = 0.0;
     b[8usize] = x0;
     b[9usize] = x1;
@@ -1342,23 +1295,22 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
     b[23usize] = 0.0;
     b[24usize] = x0;
     b[25usize] = x1;
-    b[26usize] = x4 * (x23 - rr - x22) - x21 - rf * x14 * x18 * ir0;
+    b[26usize] = -(x15 - rf * x11 * x12 * ir0 + x21);
     b[27usize] = 0.0;
-    b[28usize] = x23 + rf * x3 * ir0 + x6 * x28;
+    b[28usize] = x16 + rf * x3 * ir0 - x20;
     b[29usize] = 0.0;
-    b[30usize] = x5 * (rf * (-(x4 * ir0) - x7 * x18 * ir0) - x24);
-    b[31usize] = rf * x14 * ir0;
+    b[30usize] = -(x5 * (x17 + rf * (x4 * ir0 - x7 * x12 * ir0)));
+    b[31usize] = rf * x11 * ir0;
     b[32usize] = x2;
     b[33usize] = x0;
-    b[34usize] = x20 + x5 * x29;
-    b[35usize] = x3 * (rr - x23 + x6 * x29) - rf * ir0
-        - x4 * (x24 + rf * x7 * x18 * ir0);
-    b[36usize] = x4 * (x20 - x5 * x28);
+    b[34usize] = x22;
+    b[35usize] = -(rf * ir0 + x4 * (x17 - rf * x7 * x12 * ir0) - x3 * (rr - x16 + x20));
+    b[36usize] = x4 * x22;
     b[37usize] = 0.0;
-    b[38usize] = d3 * x14 + rf * (-(x6 * ir0) - x9 * x18 * ir0);
+    b[38usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[39usize] = rf * x5 * x8 * ir0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 439 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 382 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -1392,106 +1344,89 @@ pub fn constraint_bias(
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x2 * x6 - x3 * x5 * x7;
-    let x10 = x3 * x6;
-    let x11 = x2 * x5 * x7;
-    let x12 = x10 + x11;
-    let x13 = -x10 - x11;
-    let x14 = 1.0 - x12.powi(2i32);
-    let r0 = x14.sqrt();
+    let x10 = x3 * x6 + x2 * x5 * x7;
+    let x11 = -(x10.powi(2i32) - 1.0);
+    let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
-    let x15 = d1 * x4;
-    let x16 = d2 * x5;
-    let x17 = d1 * x5;
-    let x18 = d2 * x4;
-    let x19 = d3 * x6;
-    let x20 = rf * x7 * x13 * ir0;
-    let x21 = u5 * x2 * x4 * x6;
-    let x22 = u1 * x0;
-    let x23 = u2 * x1;
-    let x24 = u2 * x0;
-    let x25 = u1 * x1;
-    let x26 = u5.powi(2i32) * x2 * x5 * x7;
-    let x27 = x20 - d1 - x19;
-    let x28 = u5 * d2;
-    let x29 = u7 * d3 * x7;
-    let x30 = u4 * x5;
-    let x31 = u5 * x4 * x27;
-    let x32 = u7 * x5;
-    let x33 = -u4 - x32;
-    let x34 = u5 * x4 * x6;
-    let x35 = u7 + x30;
-    let x36 = x3 * (x7 * x33 + x34) + x2 * x6 * x35;
-    let x37 = -u4 - 2.0 * x32;
-    let x38 = u5 * x4 * x7;
-    let x39 = -u7 - x30;
-    let x40 = x2 * (x6 * (u4 + x32) + x38) + x3 * x7 * x39;
-    let x41 = d1 + x19 - x20;
-    let x42 = x6 * x33 - x38;
-    let x43 = x2 * x42 + x3 * x7 * x35;
-    let x44 = u4 * (x3 * (x6 * x37 - 2.0 * x38) + x2 * x7 * (-(2.0 * u7) - x30)) - x26
-        + u7 * (2.0 * x21 + u7 * x13);
-    let x45 = 2.0 * u7 + x30;
-    let x46 = x3 * x42 + x2 * x7 * x39;
-    let x47 = x43 * ir0;
-    let x48 = x12 * x13 * x40 * ir0.powi(3i32);
-    let x49 = x47 + x48;
-    let x50 = u7 * x6 * x13 * ir0;
-    let x51 = x29 + rf * (x7 * x49 + x50);
-    let x52 = -x47 - x48;
-    let x53 = u7 * x7 * x13 * ir0;
-    bias[0usize] = rf
-        * (x40.powi(2i32) * ir0.powi(3i32)
-            + 3.0 * (x12.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x40 * x43 * ir0)
-            + 3.0 * (x12 * x13 * x40.powi(2i32) * ir0.powi(3i32))
-            + 2.0 * (x12.powi(2i32) * x40 * x43 * ir0.powi(3i32))
-            + 3.0 * (x12.powi(3i32) * x13 * x40.powi(2i32) * ir0.powi(5i32))
-            + x12 * x44 * ir0.powi(3i32) + x13 * x44 * ir0
-            + x12
-                * (x26 + u4 * (x3 * (2.0 * x38 + x6 * (u4 + 2.0 * x32)) + x2 * x7 * x45)
-                    + u7 * (u7 * x12 - 2.0 * x21)) * ir0
-            + x12.powi(2i32) * x13 * x44 * ir0.powi(3i32))
-        + u4 * (u4 * x2 * (rr + x17 - x18) + u5 * x3 * (2.0 * x15 + 2.0 * x16))
-        + u5.powi(2i32) * x2 * (x17 - x18)
-        + d3
-            * (u5.powi(2i32) * x2 * x5 * x6
-                + u4 * (x3 * (2.0 * x34 + x7 * x37) + x2 * x6 * x45)
-                + u7 * (2.0 * (u5 * x2 * x4 * x7) + u7 * (x2 * x5 * x6 - x3 * x7)));
-    bias[1usize] = u3 * (x24 - x25);
-    bias[2usize] = u3 * (-x22 - x23);
-    bias[3usize] = rf
+    let x12 = d1 * x4;
+    let x13 = d2 * x5;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = d3 * x6;
+    let x17 = u1 * x0;
+    let x18 = u2 * x1;
+    let x19 = u2 * x0;
+    let x20 = u1 * x1;
+    let x21 = d1 + x16 + rf * x7 * x10 * ir0;
+    let x22 = u5 * d2;
+    let x23 = u7 * d3 * x7;
+    let x24 = u4 * x5;
+    let x25 = u5 * x4 * x21;
+    let x26 = u7 * x5;
+    let x27 = u4 + x26;
+    let x28 = u5 * x4 * x6;
+    let x29 = u7 + x24;
+    let x30 = x3 * (x28 - x7 * x27) + x2 * x6 * x29;
+    let x31 = u4 * x2 * (rr + x14 - x15);
+    let x32 = u4 + 2.0 * x26;
+    let x33 = u5 * x4 * x7;
+    let x34 = x6 * x27 + x33;
+    let x35 = x2 * x34 - x3 * x7 * x29;
+    let x36 = 2.0 * u7 + x24;
+    let x37 = u5.powi(2i32) * x2 * x5 * x7
+        + u4 * (x3 * (2.0 * x33 + x6 * x32) + x2 * x7 * x36)
+        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x10);
+    let x38 = x3 * x34 + x2 * x7 * x29;
+    let x39 = x35 * ir0 + x10.powi(2i32) * x35 * ir0.powi(3i32);
+    let x40 = rf * (u7 * x6 * x10 * ir0 + x7 * x39);
+    let x41 = x23 - x40;
+    let x42 = u7 * x7 * x10 * ir0;
+    let x43 = x6 * x39;
+    bias[0usize] = d3
+        * (u5.powi(2i32) * x2 * x5 * x6
+            + u4 * (x3 * (2.0 * x28 - x7 * x32) + x2 * x6 * x36)
+            + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * (x3 * x7 - x2 * x5 * x6)))
+        + u5.powi(2i32) * x2 * (x14 - x15)
+        + u4 * (x31 + u5 * x3 * (2.0 * x12 + 2.0 * x13))
+        + rf
+            * (x35.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(5i32))
+                - 5.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x35.powi(2i32) * ir0) - x10 * x37 * ir0.powi(3i32)
+                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (x10 * x37 * ir0));
+    bias[1usize] = u3 * (x19 - x20);
+    bias[2usize] = -(u3 * (x17 + x18));
+    bias[3usize] = -(u7.powi(2i32) * d3 * x4 * x6
+        + rf
+            * (u7
+                * (x4 * (u4 * x2 * ir0 + x3 * x10 * x35 * ir0.powi(3i32) + x42 - x43)
+                    - u5 * x5 * (x3 * ir0 - x6 * x10 * ir0))
+                - u5 * (x2 * x10 * x35 * ir0.powi(3i32) - u4 * x3 * ir0)
+                - u8 * (x9 * x10 * x35 * ir0.powi(3i32) - x38 * ir0)
+                - u3
+                    * (x9 * x35 * ir0 + x9 * x10.powi(2i32) * x35 * ir0.powi(3i32)
+                        - x10 * x38 * ir0)) + u5 * (x25 + x5 * (x22 - x23))
+        - u5 * x5 * x41 - u3 * (x19 - x20 - x31 - u5 * x3 * (x12 + x13) - d3 * x30));
+    bias[4usize] = -(rf
         * (u7
-            * (x4 * (x6 * x52 - u4 * x2 * ir0 - x3 * x12 * x40 * ir0.powi(3i32) + x53)
-                + u5 * x5 * (x3 * ir0 + x6 * x13 * ir0))
-            + u3
-                * (-(x13 * x46 * ir0) - x9 * x43 * ir0
-                    - x9 * x12 * x13 * x40 * ir0.powi(3i32))
-            + u5 * (x2 * x12 * x40 * ir0.powi(3i32) - u4 * x3 * ir0)
-            + u8 * (x46 * ir0 + x9 * x12 * x40 * ir0.powi(3i32)))
-        - u7.powi(2i32) * d3 * x4 * x6
-        + u3
-            * (x24 - x25 + u4 * x2 * (x18 - rr - x17) + u5 * x3 * (-x15 - x16)
-                - d3 * x36) + u5 * (x31 + x5 * (x29 - x28)) + u5 * x5 * x51;
-    bias[4usize] = rf
-        * (u7
-            * (x4 * (x6 * (u8 * ir0 - u3 * x13 * ir0) - u5 * ir0)
-                - x5 * x12 * x40 * ir0.powi(3i32) - x13 * x36 * ir0 - x8 * x43 * ir0
-                - x8 * x12 * x13 * x40 * ir0.powi(3i32))
+            * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
+                + x5 * x10 * x35 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                - x8 * x10.powi(2i32) * x35 * ir0.powi(3i32))
             + x7
-                * (u3 * (x4 * x52 + u5 * x5 * x13 * ir0)
-                    + u8 * (x4 * x12 * x40 * ir0.powi(3i32) - u5 * x5 * ir0))
-            - u4 * x12 * x40 * ir0.powi(3i32))
-        + u3 * (u5 * (x18 + x5 * (-d1 - x19)) - x22 - x23 - u7 * d3 * x4 * x7)
+                * (u3 * (u5 * x5 * x10 * ir0 - x4 * x39)
+                    - u8 * (x4 * x10 * x35 * ir0.powi(3i32) - u5 * x5 * ir0))
+            + u4 * x10 * x35 * ir0.powi(3i32))
+        + u3 * (x17 + x18 + u7 * d3 * x4 * x7 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u5 * (u5 * d2 * x4 + u5 * x5 * x27)
-                - u4 * (u7 * d3 * x6 + rf * (x6 * x49 - x53))
-                - u4.powi(2i32) * (rr - x18 + x5 * x41) - u5 * x4 * x51)
-        + x2
-            * (u4 * (x5 * (x28 - x29 + rf * (x7 * x52 - x50)) + u5 * x4 * x41)
-                + u4 * (u5 * d2 * x5 - x31 - u4 * (d3 * x7 + rf * x6 * x13 * ir0)))
-        + u7 * d3 * x46;
+            * (u4 * (u7 * d3 * x6 + rf * (x42 - x43))
+                + u4.powi(2i32) * (rr - x15 + x5 * x21) + u5 * x4 * x41
+                - u5 * (u5 * d2 * x4 - u5 * x5 * x21)) + u7 * d3 * x38
+        - x2
+            * (u4 * (x25 + x5 * (x22 - x23 + x40))
+                + u4 * (u5 * d2 * x5 + x25 - u4 * (d3 * x7 - rf * x6 * x10 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1833 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1688 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -1554,467 +1489,422 @@ pub fn state_terms(
     let x7 = q7.cos();
     let x8 = q7.sin();
     let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8;
-    let x11 = x3 * x6 * x7;
-    let x12 = x10 - x11;
-    let x13 = x3 * x7;
-    let x14 = x4 * x6 * x8;
-    let x15 = x13 - x14;
-    let x16 = x4 * x7;
-    let x17 = x3 * x6 * x8;
-    let x18 = x16 + x17;
-    let x19 = -x16 - x17;
-    let x20 = 1.0 - x18.powi(2i32);
-    let r0 = x20.sqrt();
+    let x10 = x4 * x8 - x3 * x6 * x7;
+    let x11 = x3 * x7 - x4 * x6 * x8;
+    let x12 = x4 * x7 + x3 * x6 * x8;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x21 = d1 * x5;
-    let x22 = d2 * x6;
-    let x23 = d3 * x9;
-    let x24 = d1 * x6;
-    let x25 = d2 * x5;
-    let x26 = d3 * x8;
-    let x27 = d3 * x7;
-    let x28 = rf * x8 * x19 * ir0;
-    let x29 = u5 * x3 * x5 * x7;
-    let x30 = u1 * x0;
-    let x31 = u2 * x1;
-    let x32 = u2 * x0;
-    let x33 = u1 * x1;
-    let x34 = u5 * d2 * x5;
-    let x35 = u7 * d3 * x5 * x8;
-    let x36 = x14 - x13;
-    let x37 = x11 - x10;
-    let x38 = u5.powi(2i32) * x3 * x6 * x8;
-    let x39 = x28 - d1 - x27;
-    let x40 = x26 + rf * x7 * x19 * ir0;
-    let x41 = l1 * x5;
-    let x42 = l2 * x6;
-    let x43 = x41 + x42;
-    let x44 = l2 * x5;
-    let x45 = l1 * x6;
-    let x46 = x44 - x45;
-    let x47 = rr - x44 + x45;
-    let x48 = -x41 - x42;
-    let x49 = rr.powi(2i32) * md;
-    let x50 = l3 * x5 * x7;
-    let x51 = l4 * x6;
-    let x52 = l3 * x9;
-    let x53 = l4 * x5;
-    let x54 = l3 * x6 * x7;
-    let x55 = u5 * d2;
-    let x56 = d2 + l4;
-    let x57 = d3 + l3;
-    let x58 = x5 * x56;
-    let x59 = x6 * x56;
-    let x60 = u5 * d2 * x6;
-    let x61 = u7 * d3 * x7;
-    let x62 = u7 * d3 * x8;
-    let x63 = -d1 - x27;
-    let x64 = d3 * x4 * x8;
-    let x65 = x25 + x6 * x63;
-    let x66 = x5 * x63 - x22;
-    let x67 = u7.powi(2i32) * d3 * x7;
-    let x68 = u3 * x4;
-    let x69 = u3 * x3 * x5;
-    let x70 = u4 * x6;
-    let x71 = u4 * x5 - u3 * x3 * x6;
-    let x72 = x69 + x70;
-    let x73 = u5 + x68;
-    let x74 = x5 * x71;
-    let x75 = x6 * x72;
-    let x76 = x5 * x72;
-    let x77 = x6 * x71;
-    let x78 = u5 * x72;
-    let x79 = u5 * x71;
-    let x80 = ic11 * x71 + ic31 * x72;
-    let x81 = ic31 * x71 + ic33 * x72;
-    let x82 = x73 * x81;
-    let x83 = ic22 * x72 * x73;
-    let x84 = x72 * x80;
-    let x85 = x71 * x81;
-    let x86 = ic31 * x6;
-    let x87 = ic31 * x5;
-    let x88 = u5 + u6 + x68;
-    let x89 = id22 * x72 * x88;
-    let x90 = id22 * x4;
-    let x91 = u3 * x18;
-    let x92 = u4 * x5 * x8;
-    let x93 = u5 * x7;
-    let x94 = u3 * x12 + u4 * x5 * x7 + u5 * x8;
-    let x95 = x91 - x92 + x93;
-    let x96 = u7 + x69 + x70;
-    let x97 = x6 * x96;
-    let x98 = x9 * x94;
-    let x99 = x15 * x95;
-    let x100 = x4 * x5 * x96;
-    let x101 = x8 * x94;
-    let x102 = x7 * x95;
-    let x103 = x5 * x96;
-    let x104 = x7 * x94;
-    let x105 = x8 * x95;
-    let x106 = x104 - x105;
-    let x107 = u7 * x94;
-    let x108 = ie11 * x94 + ie31 * x96;
-    let x109 = ie31 * x94 + ie33 * x96;
-    let x110 = x95 * x109;
-    let x111 = ie22 * x95 * x96;
-    let x112 = x96 * x108;
-    let x113 = x94 * x109;
-    let x114 = ie22 * x94 * x95;
-    let x115 = x95 * x108;
-    let x116 = ie11 * x12;
-    let x117 = ie31 * x3 * x5;
-    let x118 = x116 + x117;
-    let x119 = ie22 * x18;
-    let x120 = ie31 * x12;
-    let x121 = ie33 * x3 * x5;
-    let x122 = ie11 * x5 * x7;
-    let x123 = ie31 * x6;
-    let x124 = ie31 * x5 * x7;
-    let x125 = u8 + x91 - x92 + x93;
-    let x126 = x15 * x125;
-    let x127 = x7 * x125;
-    let x128 = x8 * x125;
-    let x129 = x104 - x128;
-    let x130 = u5 * x129;
-    let x131 = if22 * x96 * x125;
-    let x132 = if22 * x94 * x125;
-    let x133 = if22 * x18;
-    let x134 = -(if22 * x5 * x8);
-    let x135 = if22 * x7;
-    let x136 = mc + md + me + mf;
-    let x137 = x45 - x44;
-    let x138 = u3 * x5 * (x98 + x99 - x100);
-    let x139 = u4 * x6 * (x101 + x102);
-    let x140 = u3 * x5 * (x98 - x100 + x126);
-    let x141 = u4 * x6 * (x101 + x127);
-    let x142 = x87 - ic11 * x6;
-    let x143 = u5 * x5 * x63;
-    let x144 = u5 * x5 * x39;
-    let x145 = x44 - rr - x45;
-    let x146 = x4 * (x58 - rr - x24) - x23 - x52;
-    let x147 = d1 + x7 * x57;
-    let x148 = x59 + x5 * x147;
-    let x149 = x25 - rr - x24;
-    let x150 = x4 * x149;
-    let x151 = x150 - x23;
-    let x152 = d1 + x27;
-    let x153 = x5 * x152;
-    let x154 = x22 + x153;
-    let x155 = mc * (x0 * x4 * x145 - x1 * x43) - rr * md * x0 * x4
-        + me * (x0 * x146 - x1 * x148) + mf * (x0 * x151 - x1 * x154);
-    let x156 = rr + x6 * x147 + x5 * (-d2 - l4);
-    let x157 = x4 * x8 * x57;
-    let x158 = x3 * x156;
-    let x159 = x6 * x152;
-    let x160 = rr - x25 + x159;
-    let x161 = x3 * x160;
-    let x162 = mc * x47;
-    let x163 = rr * md;
-    let x164 = x1 * x3 * (-x162 - x163) + me * x1 * (x157 - x158)
-        + mf * x1 * (x64 - x161);
-    let x165 = x7 * (-d3 - l3) - d1;
-    let x166 = x58 + x6 * x165;
-    let x167 = x5 * x165 - x59;
-    let x168 = mc * (x0 * x46 + x1 * x4 * x48) + mf * (x0 * x65 + x1 * x4 * x66)
-        + me * (x0 * x166 + x1 * x4 * x167);
-    let x169 = x4 * x6 * x8 * x57;
-    let x170 = x3 * x7 * x57;
-    let x171 = me * (x1 * (x169 - x170) - x0 * x5 * x8 * x57)
-        + d3 * mf * (x1 * x36 - x0 * x5 * x8);
-    let x172 = mc * (x0 * x43 + x1 * x4 * x145) - rr * md * x1 * x4
-        + me * (x1 * x146 + x0 * x148) + mf * (x1 * x151 + x0 * x154);
-    let x173 = x162 + x163;
-    let x174 = x0 * x3 * x173 + me * x0 * (x158 - x157) + mf * x0 * (x161 - x64);
-    let x175 = mc * (x1 * x46 - x0 * x4 * x48) + mf * (x1 * x65 - x0 * x4 * x66)
-        + me * (x1 * x166 - x0 * x4 * x167);
-    let x176 = me * (x0 * (x170 - x169) - x1 * x5 * x8 * x57)
-        + d3 * mf * (x0 * x15 - x1 * x5 * x8);
-    let x177 = x3 * (ic33 * x5 - x86);
-    let x178 = mc * x3 * x43 * x47
-        + x5
-            * (x7 * x118 + x3 * x142 + if11 * (x3 * x6 + x7 * x12) + x8 * (-x119 - x133))
-        + x6 * (x120 + x121 + x177) + me * (x3 * x148 * x156 - x4 * x8 * x57 * x148)
-        + mf * (x3 * x154 * x160 - d3 * x4 * x8 * x154);
-    let x179 = x4 * (ic22 + id22) + x7 * (x119 + x133) + x8 * (x116 + x117 + if11 * x12)
-        + mc * (x4 * x46 * x145 - x4 * x43 * x48) + me * (x146 * x166 - x4 * x148 * x167)
-        + mf * (x65 * x151 - x4 * x66 * x154);
-    let x180 = ie33 + if11;
-    let x181 = x120 + x3 * x5 * x180
-        + me * (x8 * (-(x5 * x57 * x146) - x4 * x6 * x57 * x148) + x3 * x7 * x57 * x148)
-        + d3 * mf * (x8 * (-(x5 * x151) - x4 * x6 * x154) + x3 * x7 * x154);
-    let x182 = ie22 + if22;
-    let x183 = x8 * (x122 + x123 + x5 * x7 * (if11 - ie22 - if22) + d3 * mf * x66)
-        + me * x8 * x57 * x167;
-    let x184 = x124 + x6 * x180
-        + me * (x7 * x57 * x156 + x6 * x8.powi(2i32) * x57.powi(2i32))
-        + d3 * mf * (d3 * x6 * x8.powi(2i32) + x7 * x160);
-    let x185 = ie31 * x8 + me * x8 * (x6 * x57 * x167 - x5 * x57 * x166)
-        + d3 * mf * x8 * (x6 * x66 - x5 * x65);
-    let x186 = u3
-        * (x3 * (-(u4 * rr) - u4 * x47) - u3 * x43 - u4 * x3 * x137
-            - 2.0 * (u5 * x4 * x43)) + u5.powi(2i32) * x48;
-    let x187 = 2.0 * (u5 * x46) + u3 * (-(rr * x4) - x4 * x137);
-    let x188 = u5.powi(2i32) * x137 + u4.powi(2i32) * x47 - u3 * x4 * x187;
-    let x189 = u3 * x3 * x187 - 2.0 * (u4 * u5 * x48);
-    let x190 = x4 * x188;
-    let x191 = x3 * x189;
-    let x192 = -u3.powi(2i32) - u4.powi(2i32);
-    let x193 = u7 * x6;
-    let x194 = -u4 - x193;
-    let x195 = u5 * x5 * x7;
-    let x196 = x4 * (x8 * x194 + x195);
-    let x197 = u7 + x70;
-    let x198 = x3 * x7 * x197;
-    let x199 = x196 + x198;
-    let x200 = rr - x25 - x53 + x54 + x159;
-    let x201 = u5 * x6 * x56;
-    let x202 = u5 * x5 * x165;
-    let x203 = 2.0 * (u7 * x8 * x57) - u5 * x56;
-    let x204 = u4 * x3 * x149;
-    let x205 = u5 * x4 * (-x21 - x22);
-    let x206 = d3 * x199;
-    let x207 = u5.powi(2i32) * x165;
-    let x208 = u7.powi(2i32) * x7 * x57;
-    let x209 = u3
-        * (u4 * x4 * x8 * x57 - l4 * (u5 * x4 * x6 - u4 * x3 * x5) - l3 * x199
-            - u3 * (x22 + x50 + x51 + x153) - u4 * x3 * x200 - x4 * (x201 - x202) + x204
-            + x205 - x206 - u7 * x15 * x57) + x5 * (x207 - x208) + u5 * x6 * x203;
-    let x210 = u5 * x65;
-    let x211 = -(u7 * d3) - u7 * x57;
-    let x212 = u5 * (x53 - x54) - u7 * l3 * x5 * x8
-        + u3 * (l4 * x4 * x5 - x23 - x52 + x150) + u5 * x5 * x56 + u5 * x6 * x165 + x210
-        + x5 * x8 * x211;
-    let x213 = u4 * (u4 * x200 + 2.0 * (u7 * x7 * x57)) + x6 * (x208 - x207)
-        - u3 * x4 * x212 + u5 * x5 * x203;
-    let x214 = u5 * x154;
-    let x215 = u4
-        * (x201 - u7 * l3 * x6 * x8 - u4 * x8 * x57 - x202 - u5 * (-x50 - x51) + x214
-            + x6 * x8 * x211) + u3 * x3 * x212 - u7.powi(2i32) * x8 * x57;
-    let x216 = x4 * x213;
-    let x217 = x3 * x215;
-    let x218 = 2.0 * x62 - x55;
-    let x219 = u5.powi(2i32) * x63;
-    let x220 = u3
-        * (u4 * d3 * x4 * x8 + x204 + x205 - u3 * x154 - u4 * x3 * x160
-            - x4 * (x60 - x143) + d3 * (-x196 - x198 - u7 * x15)) + x5 * (x219 - x67)
-        + u5 * x6 * x218;
-    let x221 = x34 - 2.0 * x35 + u5 * x6 * x63 + x210 + u3 * x151;
-    let x222 = u4 * (2.0 * x61 + u4 * x160) + x6 * (x67 - x219) - u3 * x4 * x221
-        + u5 * x5 * x218;
-    let x223 = -u4 - 2.0 * x193;
-    let x224 = u4 * (x60 - x143 + x214 + d3 * x8 * x223) - u7.powi(2i32) * d3 * x8
-        + u3 * x3 * x221;
-    let x225 = x4 * x222;
-    let x226 = x3 * x224;
-    let x227 = u4 + x74 + x75;
-    let x228 = u3 * x3 * x227 - u4 * (x76 - x77);
-    let x229 = ic22 * x228;
-    let x230 = x4 * (x77 - x76);
-    let x231 = x4 * x6 * x227;
-    let x232 = u5 * x3;
-    let x233 = -(x3 * x73) - x230 - x232;
-    let x234 = x78 + u3 * (x231 + x5 * x233) + u4 * x6 * (-(2.0 * u5) - x68);
-    let x235 = x4 * x5 * (-u4 - x74 - x75);
-    let x236 = u3 * (x235 + x6 * x233) - x79 + u4 * x5 * (2.0 * u5 + x68);
-    let x237 = ic11 * x234;
-    let x238 = ic31 * x236;
-    let x239 = -(x3 * x88) - x230 - x232;
-    let x240 = id11
-        * (x78 + u3 * (x231 + x5 * x239) + u4 * x6 * (-(2.0 * u5) - u6 - x68)
-            + x72 * x88);
-    let x241 = u4 + x193;
-    let x242 = x3 * (x8 * x241 - x195);
-    let x243 = x4 * x7 * x197;
-    let x244 = x5 * x106;
-    let x245 = x97 + x244;
-    let x246 = u5 * (2.0 * u7 + x69);
-    let x247 = u7 * x5;
-    let x248 = -x103 - x6 * (x105 - x104) - x247;
-    let x249 = x7 * (x246 - x138 - x139) - u7 * x95 + u3 * (x242 + x243 + x9 * x245)
-        + u4 * x8 * x248;
-    let x250 = u3 * (x4 * x5 * (-u4 - x97 - x244) + x6 * (x100 - x98 - x99 - x232))
-        - u5 * x106 + u4 * x5 * (u5 + x101 + x102);
-    let x251 = ie11 * x249;
-    let x252 = ie31 * x250;
-    let x253 = u5 * x5 * x8;
-    let x254 = x3 * (x7 * x241 + x253);
-    let x255 = -u7 - x70;
-    let x256 = x4 * x8 * x255;
-    let x257 = x254 + x256;
-    let x258 = u5 * (-(2.0 * u7) - x69);
-    let x259 = ie22
-        * (x107 + x8 * (x138 + x139 + x258) + u3 * (x254 + x256 + x15 * x245)
-            + u4 * x7 * x248);
-    let x260 = ie31 * x249;
-    let x261 = ie33 * x250;
-    let x262 = x5 * x129;
-    let x263 = x97 + x262;
-    let x264 = -x103 - x247 - x6 * (x128 - x104);
-    let x265 = if11
-        * (x7 * (x246 - x140 - x141) - u7 * x125 + u3 * (x242 + x243 + x9 * x263)
-            + u4 * x8 * x264 + x96 * x125);
-    let x266 = x107 + x8 * (x140 + x141 + x258) + u3 * (x254 + x256 + x15 * x263)
-        + u4 * x7 * x264;
-    let x267 = u3 * (x4 * x5 * (-u4 - x97 - x262) + x6 * (x100 - x98 - x126 - x232));
-    let x268 = u4 * x5 * (u5 + x101 + x127);
-    let x269 = x94 * x125;
-    let x270 = x73 * x80 - ic22 * x71 * x73 - id22 * x71 * x88 - x114 + x115 - x132
-        - ic31 * x234 - ic33 * x236
-        - id11
-            * (u3 * (x235 + x6 * x239) - x79 + u4 * x5 * (2.0 * u5 + u6 + x68)
-                - x71 * x88) - x260 - x261 - if11 * (x267 - x130 + x268 - x269);
-    let x271 = id22 * x228;
-    let x272 = x111 - x110 + x131 - x251 - x252 - x265;
-    let x273 = if22 * x266;
-    let x274 = rr + x24 - x25;
-    let x275 = x4 * ir0;
-    let x276 = x7 * x19 * ir0;
-    let x277 = d1 + x27 - x28;
-    let x278 = rr - x25 + x6 * x277;
-    let x279 = x7 * x194 - x253;
-    let x280 = x3 * x279 + x4 * x8 * x197;
-    let x281 = u4 * (x4 * (x7 * x223 - 2.0 * x253) + x3 * x8 * (-(2.0 * u7) - x70)) - x38
-        + u7 * (2.0 * x29 + u7 * x19);
-    let x282 = 2.0 * u7 + x70;
-    let x283 = x4 * x279 + x3 * x8 * x255;
-    let x284 = x280 * ir0;
-    let x285 = x18 * x19 * x257 * ir0.powi(3i32);
-    let x286 = x284 + x285;
-    let x287 = u7 * x7 * x19 * ir0;
-    let x288 = x62 + rf * (x8 * x286 + x287);
-    let x289 = -x284 - x285;
-    let x290 = u7 * x8 * x19 * ir0;
-    m[0usize] = x136;
+    let x14 = d1 * x5;
+    let x15 = d2 * x6;
+    let x16 = d3 * x9;
+    let x17 = d1 * x6;
+    let x18 = d2 * x5;
+    let x19 = d3 * x8;
+    let x20 = d3 * x7;
+    let x21 = u1 * x0;
+    let x22 = u2 * x1;
+    let x23 = u2 * x0;
+    let x24 = u1 * x1;
+    let x25 = u5 * d2 * x5;
+    let x26 = u7 * d3 * x5 * x8;
+    let x27 = d1 + x20 + rf * x8 * x12 * ir0;
+    let x28 = x6 * x27;
+    let x29 = x19 - rf * x7 * x12 * ir0;
+    let x30 = l1 * x5 + l2 * x6;
+    let x31 = l2 * x5;
+    let x32 = l1 * x6;
+    let x33 = x31 - x32;
+    let x34 = rr - x31 + x32;
+    let x35 = x30.powi(2i32);
+    let x36 = rr.powi(2i32) * md;
+    let x37 = l3 * x5 * x7;
+    let x38 = l4 * x6;
+    let x39 = l3 * x9;
+    let x40 = l4 * x5;
+    let x41 = l3 * x6 * x7;
+    let x42 = u5 * d2;
+    let x43 = d2 + l4;
+    let x44 = d3 + l3;
+    let x45 = x5 * x43;
+    let x46 = u5 * d2 * x6;
+    let x47 = u7 * d3 * x7;
+    let x48 = u7 * d3 * x8;
+    let x49 = d1 + x20;
+    let x50 = x6 * x49;
+    let x51 = x18 - x50;
+    let x52 = x5 * x49;
+    let x53 = x15 + x52;
+    let x54 = x53.powi(2i32);
+    let x55 = u3 * x4;
+    let x56 = u3 * x3 * x5;
+    let x57 = u4 * x6;
+    let x58 = u3 * x3 * x6 - u4 * x5;
+    let x59 = x56 + x57;
+    let x60 = u5 + x55;
+    let x61 = x6 * x58 + x5 * x59;
+    let x62 = u5 * x59;
+    let x63 = u5 * x58;
+    let x64 = ic31 * x59 - ic11 * x58;
+    let x65 = ic33 * x59 - ic31 * x58;
+    let x66 = x60 * x65;
+    let x67 = ic22 * x59 * x60;
+    let x68 = x59 * x64;
+    let x69 = x58 * x65;
+    let x70 = ic31 * x6;
+    let x71 = ic31 * x5;
+    let x72 = u5 + u6 + x55;
+    let x73 = id22 * x59 * x72;
+    let x74 = id22 * x4;
+    let x75 = u3 * x12;
+    let x76 = u4 * x5 * x8;
+    let x77 = u5 * x7;
+    let x78 = u3 * x10 + u4 * x5 * x7 + u5 * x8;
+    let x79 = x75 - x76 + x77;
+    let x80 = u7 + x56 + x57;
+    let x81 = x6 * x80;
+    let x82 = x9 * x78;
+    let x83 = x11 * x79;
+    let x84 = x4 * x5 * x80;
+    let x85 = x8 * x78;
+    let x86 = x7 * x79;
+    let x87 = x5 * x80;
+    let x88 = x7 * x78;
+    let x89 = x88 - x8 * x79;
+    let x90 = u7 * x78;
+    let x91 = ie11 * x78 + ie31 * x80;
+    let x92 = ie31 * x78 + ie33 * x80;
+    let x93 = x79 * x92;
+    let x94 = ie22 * x79 * x80;
+    let x95 = x80 * x91;
+    let x96 = x78 * x92;
+    let x97 = ie22 * x78 * x79;
+    let x98 = x79 * x91;
+    let x99 = ie11 * x10;
+    let x100 = ie31 * x3 * x5;
+    let x101 = x99 + x100;
+    let x102 = ie31 * x10;
+    let x103 = ie33 * x3 * x5;
+    let x104 = ie11 * x5 * x7;
+    let x105 = ie31 * x6;
+    let x106 = ie31 * x5 * x7;
+    let x107 = u8 + x75 - x76 + x77;
+    let x108 = x11 * x107;
+    let x109 = x7 * x107;
+    let x110 = x88 - x8 * x107;
+    let x111 = if22 * x80 * x107;
+    let x112 = if22 * x78 * x107;
+    let x113 = if22 * x12;
+    let x114 = -(if22 * x5 * x8);
+    let x115 = if22 * x7;
+    let x116 = mc + md + me + mf;
+    let x117 = x71 - ic11 * x6;
+    let x118 = u5 * x5 * x49;
+    let x119 = u5 * x5 * x27;
+    let x120 = x16 + x39 + x4 * (rr + x17 - x45);
+    let x121 = d1 + x7 * x44;
+    let x122 = x6 * x43 + x5 * x121;
+    let x123 = rr + x17 - x18;
+    let x124 = x4 * x123;
+    let x125 = x16 + x124;
+    let x126 = -(rr * md * x0 * x4 + mc * (x1 * x30 + x0 * x4 * x34)
+        + me * (x0 * x120 + x1 * x122) + mf * (x1 * x53 + x0 * x125));
+    let x127 = x6 * x121;
+    let x128 = rr - x45 + x127;
+    let x129 = x4 * x8 * x44 - x3 * x128;
+    let x130 = rr - x18 + x50;
+    let x131 = d3 * x4 * x8 - x3 * x130;
+    let x132 = mc * x34 + rr * md;
+    let x133 = me * x1 * x129 + mf * x1 * x131 - x1 * x3 * x132;
+    let x134 = x45 - x127;
+    let x135 = mc * (x0 * x33 - x1 * x4 * x30) + mf * (x0 * x51 - x1 * x4 * x53)
+        + me * (x0 * x134 - x1 * x4 * x122);
+    let x136 = x4 * x6 * x8 * x44 - x3 * x7 * x44;
+    let x137 = -(me * (x0 * x5 * x8 * x44 - x1 * x136)
+        + d3 * mf * (x0 * x5 * x8 + x1 * x11));
+    let x138 = -(rr * md * x1 * x4 - mc * (x0 * x30 - x1 * x4 * x34)
+        - me * (x0 * x122 - x1 * x120) - mf * (x0 * x53 - x1 * x125));
+    let x139 = x0 * x3 * x132 - me * x0 * x129 - mf * x0 * x131;
+    let x140 = mc * (x1 * x33 + x0 * x4 * x30) + mf * (x1 * x51 + x0 * x4 * x53)
+        + me * (x1 * x134 + x0 * x4 * x122);
+    let x141 = d3 * mf * (x0 * x11 - x1 * x5 * x8)
+        - me * (x1 * x5 * x8 * x44 + x0 * x136);
+    let x142 = x122.powi(2i32);
+    let x143 = x3 * (x70 - ic33 * x5);
+    let x144 = ie22 * x12 + x113;
+    let x145 = mc * x3 * x30 * x34
+        + x5 * (x7 * x101 + x3 * x117 + if11 * (x3 * x6 + x7 * x10) - x8 * x144)
+        + x6 * (x102 + x103 - x143) + me * (x3 * x122 * x128 - x4 * x8 * x44 * x122)
+        + mf * (x3 * x53 * x130 - d3 * x4 * x8 * x53);
+    let x146 = ic22 + id22;
+    let x147 = x4 * x146 + x7 * x144 + x8 * (x99 + x100 + if11 * x10)
+        + mc * (x4 * x30.powi(2i32) - x4 * x33 * x34)
+        + me * (x4 * x122.powi(2i32) - x120 * x134)
+        + mf * (x4 * x53.powi(2i32) - x51 * x125);
+    let x148 = ie33 + if11;
+    let x149 = x102 + x3 * x5 * x148
+        + me * (x8 * (x5 * x44 * x120 - x4 * x6 * x44 * x122) + x3 * x7 * x44 * x122)
+        + d3 * mf * (x8 * (x5 * x125 - x4 * x6 * x53) + x3 * x7 * x53);
+    let x150 = ie22 + if22;
+    let x151 = x8 * (x104 + x105 - d3 * mf * x53 - x5 * x7 * (ie22 - if11 + if22))
+        - me * x8 * x44 * x122;
+    let x152 = x106 + x6 * x148
+        + me * (x7 * x44 * x128 + x6 * x8.powi(2i32) * x44.powi(2i32))
+        + d3 * mf * (d3 * x6 * x8.powi(2i32) + x7 * x130);
+    let x153 = ie31 * x8 - me * x8 * (x5 * x44 * x134 + x6 * x44 * x122)
+        - d3 * mf * x8 * (x5 * x51 + x6 * x53);
+    let x154 = u3 * (rr * x4 - x4 * x33) - 2.0 * (u5 * x33);
+    let x155 = u4.powi(2i32) * x34 + u3 * x4 * x154 - u5.powi(2i32) * x33;
+    let x156 = u3
+        * (u3 * x30 + 2.0 * (u5 * x4 * x30) - u4 * x3 * x33 + x3 * (u4 * rr + u4 * x34))
+        + u5.powi(2i32) * x30;
+    let x157 = 2.0 * (u4 * u5 * x30) - u3 * x3 * x154;
+    let x158 = x4 * x155 - x3 * x157;
+    let x159 = u3.powi(2i32) + u4.powi(2i32);
+    let x160 = rr - x18 - x40 + x41 + x50;
+    let x161 = u7 * d3 + u7 * x44;
+    let x162 = u5 * x51;
+    let x163 = u7 * l3 * x5 * x8 - u5 * (x40 - x41)
+        + u3 * (x16 + x39 - l4 * x4 * x5 + x124) - u5 * x5 * x43 + u5 * x6 * x121
+        + x5 * x8 * x161 - x162;
+    let x164 = u5 * x43 - 2.0 * (u7 * x8 * x44);
+    let x165 = u5.powi(2i32) * x121 + u7.powi(2i32) * x7 * x44;
+    let x166 = u4 * (u4 * x160 + 2.0 * (u7 * x7 * x44)) + x6 * x165 + u3 * x4 * x163
+        - u5 * x5 * x164;
+    let x167 = u7 * x6;
+    let x168 = u4 + x167;
+    let x169 = u5 * x5 * x7;
+    let x170 = x169 - x8 * x168;
+    let x171 = x4 * x170;
+    let x172 = u7 + x57;
+    let x173 = x3 * x7 * x172;
+    let x174 = x171 + x173;
+    let x175 = u5 * x6 * x43;
+    let x176 = u5 * x5 * x121;
+    let x177 = u4 * x3 * x123;
+    let x178 = u5 * x4 * (x14 + x15);
+    let x179 = d3 * x174;
+    let x180 = u3
+        * (l3 * x174 - l4 * (u4 * x3 * x5 - u5 * x4 * x6) + u3 * (x15 + x37 + x38 + x52)
+            + u4 * x3 * x160 - u4 * x4 * x8 * x44 + x4 * (x175 + x176) + x177 + x178
+            + x179 + u7 * x11 * x44) + x5 * x165 + u5 * x6 * x164;
+    let x181 = u5 * x53;
+    let x182 = u3 * x3 * x163 + u7.powi(2i32) * x8 * x44
+        + u4
+            * (u7 * l3 * x6 * x8 + u4 * x8 * x44 - x175 - x176 - u5 * (x37 + x38) - x181
+                + x6 * x8 * x161);
+    let x183 = x4 * x166 + x3 * x182;
+    let x184 = x25 - 2.0 * x26 - u5 * x6 * x49 + x162 - u3 * x125;
+    let x185 = x42 - 2.0 * x48;
+    let x186 = u7.powi(2i32) * d3 * x7 + u5.powi(2i32) * x49;
+    let x187 = u4 * (2.0 * x47 + u4 * x130) + x6 * x186 - u3 * x4 * x184
+        - u5 * x5 * x185;
+    let x188 = x5 * x186 + u5 * x6 * x185
+        - u3
+            * (u4 * d3 * x4 * x8 - x177 - x178 - u3 * x53 - u4 * x3 * x130
+                - x4 * (x46 + x118) - d3 * (x171 + x173 + u7 * x11));
+    let x189 = u4 + 2.0 * x167;
+    let x190 = u7.powi(2i32) * d3 * x8 - u4 * (x46 + x118 + x181 - d3 * x8 * x189)
+        - u3 * x3 * x184;
+    let x191 = x4 * x187 + x3 * x190;
+    let x192 = x4 * x61;
+    let x193 = u4 + x6 * x59 - x5 * x58;
+    let x194 = u5 * x3;
+    let x195 = x3 * x60 - x192 + x194;
+    let x196 = x4 * x6 * x193;
+    let x197 = 2.0 * u5 + x55;
+    let x198 = x62 - u3 * (x5 * x195 - x196) - u4 * x6 * x197;
+    let x199 = x4 * x5 * x193;
+    let x200 = x63 - u3 * (x199 + x6 * x195) + u4 * x5 * x197;
+    let x201 = ic11 * x198;
+    let x202 = ic31 * x200;
+    let x203 = u4 * x61 - u3 * x3 * x193;
+    let x204 = x3 * x72 - x192 + x194;
+    let x205 = 2.0 * u5 + u6 + x55;
+    let x206 = id11 * (x62 - u4 * x6 * x205 + u3 * (x196 - x5 * x204) + x59 * x72);
+    let x207 = x4 * x7 * x172;
+    let x208 = x3 * x170;
+    let x209 = x5 * x89;
+    let x210 = x81 + x209;
+    let x211 = u5 * (2.0 * u7 + x56);
+    let x212 = u3 * x5 * (x82 + x83 - x84) + u4 * x6 * (x85 + x86) - x211;
+    let x213 = u7 * x5;
+    let x214 = x87 - x6 * x89 + x213;
+    let x215 = u7 * x79 - u3 * (x207 - x208 + x9 * x210) + u4 * x8 * x214 + x7 * x212;
+    let x216 = u5 * x89
+        + u3 * (x4 * x5 * (u4 + x81 + x209) + x6 * (x82 + x83 - x84 + x194))
+        - u4 * x5 * (u5 + x85 + x86);
+    let x217 = ie31 * x216;
+    let x218 = ie11 * x215;
+    let x219 = u5 * x5 * x8;
+    let x220 = x7 * x168 + x219;
+    let x221 = x3 * x220;
+    let x222 = x4 * x8 * x172;
+    let x223 = x221 - x222;
+    let x224 = ie22
+        * (x90 + x8 * x212 + u3 * (x221 - x222 + x11 * x210) - u4 * x7 * x214);
+    let x225 = ie33 * x216;
+    let x226 = ie31 * x215;
+    let x227 = x5 * x110;
+    let x228 = x81 + x227;
+    let x229 = u3 * x5 * (x82 - x84 + x108) + u4 * x6 * (x85 + x109) - x211;
+    let x230 = x87 + x213 - x6 * x110;
+    let x231 = if11
+        * (u7 * x107 - u3 * (x207 - x208 + x9 * x228) + u4 * x8 * x230 + x7 * x229
+            - x80 * x107);
+    let x232 = x90 + x8 * x229 + u3 * (x221 - x222 + x11 * x228) - u4 * x7 * x230;
+    let x233 = if11
+        * (u5 * x110
+            + u3 * (x4 * x5 * (u4 + x81 + x227) + x6 * (x82 - x84 + x108 + x194))
+            - u4 * x5 * (u5 + x85 + x109) + x78 * x107);
+    let x234 = x60 * x64 + ic22 * x58 * x60 + id22 * x58 * x72 - x97 + x98 - x112
+        - ic31 * x198 - ic33 * x200
+        - id11 * (x63 - u3 * (x199 + x6 * x204) + u4 * x5 * x205 + x58 * x72) + x225
+        + x226 + x233;
+    let x235 = id22 * x203;
+    let x236 = x93 - x94 - x111 - x217 - x218 - x231;
+    let x237 = x95 - x96 + x224 + if22 * x232;
+    let x238 = x4 * ir0 - x7 * x12 * ir0;
+    let x239 = x15 + x5 * x27;
+    let x240 = rr - x18 + x28;
+    let x241 = 2.0 * u7 + x57;
+    let x242 = u5.powi(2i32) * x3 * x6 * x8
+        + u4 * (x4 * (2.0 * x219 + x7 * x189) + x3 * x8 * x241)
+        - u7 * (2.0 * (u5 * x3 * x5 * x7) - u7 * x12);
+    let x243 = x4 * x220 + x3 * x8 * x172;
+    let x244 = x223 * ir0 + x12.powi(2i32) * x223 * ir0.powi(3i32);
+    let x245 = rf * (u7 * x7 * x12 * ir0 + x8 * x244);
+    let x246 = x48 - x245;
+    let x247 = u7 * x8 * x12 * ir0;
+    let x248 = x7 * x244;
+    m[0usize] = x116;
     m[1usize] = 0.0;
-    m[2usize] = x155;
-    m[3usize] = x164;
-    m[4usize] = x168;
+    m[2usize] = x126;
+    m[3usize] = x133;
+    m[4usize] = x135;
     m[5usize] = 0.0;
-    m[6usize] = x171;
+    m[6usize] = x137;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
-    m[9usize] = x136;
-    m[10usize] = x172;
-    m[11usize] = x174;
-    m[12usize] = x175;
+    m[9usize] = x116;
+    m[10usize] = x138;
+    m[11usize] = x139;
+    m[12usize] = x140;
     m[13usize] = 0.0;
-    m[14usize] = x176;
+    m[14usize] = x141;
     m[15usize] = 0.0;
-    m[16usize] = x155;
-    m[17usize] = x172;
-    m[18usize] = x12 * x118 + ie22 * x18.powi(2i32) + if11 * x12.powi(2i32)
-        + if22 * x18.powi(2i32)
-        + x3 * (x5 * (x120 + x121 + if11 * x3 * x5 + x177) - x3 * x6 * x142 + id11 * x3)
-        + x4.powi(2i32) * (ic22 + id22 + x49)
-        + mc * (x43.powi(2i32) + x4.powi(2i32) * x145.powi(2i32))
-        + me * (x146.powi(2i32) + x148.powi(2i32))
-        + mf * (x151.powi(2i32) + x154.powi(2i32));
-    m[19usize] = x178;
-    m[20usize] = x179;
-    m[21usize] = x90;
-    m[22usize] = x181;
-    m[23usize] = x133;
-    m[24usize] = x164;
-    m[25usize] = x174;
-    m[26usize] = x178;
-    m[27usize] = id11 + mc * x47.powi(2i32) + x49
+    m[16usize] = x126;
+    m[17usize] = x138;
+    m[18usize] = x10 * x101 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
+        + if22 * x12.powi(2i32)
+        + x3 * (x5 * (x102 + x103 + if11 * x3 * x5 - x143) - x3 * x6 * x117 + id11 * x3)
+        + x4.powi(2i32) * (ic22 + id22 + x36)
+        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x120.powi(2i32) + x142)
+        + mf * (x54 + x125.powi(2i32));
+    m[19usize] = x145;
+    m[20usize] = x147;
+    m[21usize] = x74;
+    m[22usize] = x149;
+    m[23usize] = x113;
+    m[24usize] = x133;
+    m[25usize] = x139;
+    m[26usize] = x145;
+    m[27usize] = id11 + mc * x34.powi(2i32) + x36
         + x5
-            * (ic11 * x5 + x86 + x7 * (x122 + x123)
-                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x182))
-        + x6 * (x87 + ic33 * x6 + x124 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x57.powi(2i32) + x156.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x160.powi(2i32));
-    m[28usize] = x183;
+            * (ic11 * x5 + x70 + x7 * (x104 + x105)
+                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x150))
+        + x6 * (x71 + ic33 * x6 + x106 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2i32) * x44.powi(2i32) + x128.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x130.powi(2i32));
+    m[28usize] = x151;
     m[29usize] = 0.0;
-    m[30usize] = x184;
-    m[31usize] = x134;
-    m[32usize] = x168;
-    m[33usize] = x175;
-    m[34usize] = x179;
-    m[35usize] = x183;
-    m[36usize] = ic22 + id22 + mc * (x46.powi(2i32) + x48.powi(2i32))
-        + mf * (x65.powi(2i32) + x66.powi(2i32)) + x7.powi(2i32) * x182
-        + x8.powi(2i32) * (ie11 + if11) + me * (x166.powi(2i32) + x167.powi(2i32));
+    m[30usize] = x152;
+    m[31usize] = x114;
+    m[32usize] = x135;
+    m[33usize] = x140;
+    m[34usize] = x147;
+    m[35usize] = x151;
+    m[36usize] = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * (x51.powi(2i32) + x54)
+        + x7.powi(2i32) * x150 + x8.powi(2i32) * (ie11 + if11)
+        + me * (x142 + x134.powi(2i32));
     m[37usize] = id22;
-    m[38usize] = x185;
-    m[39usize] = x135;
+    m[38usize] = x153;
+    m[39usize] = x115;
     m[40usize] = 0.0;
     m[41usize] = 0.0;
-    m[42usize] = x90;
+    m[42usize] = x74;
     m[43usize] = 0.0;
     m[44usize] = id22;
     m[45usize] = id22;
     m[46usize] = 0.0;
     m[47usize] = 0.0;
-    m[48usize] = x171;
-    m[49usize] = x176;
-    m[50usize] = x181;
-    m[51usize] = x184;
-    m[52usize] = x185;
+    m[48usize] = x137;
+    m[49usize] = x141;
+    m[50usize] = x149;
+    m[51usize] = x152;
+    m[52usize] = x153;
     m[53usize] = 0.0;
-    m[54usize] = ie33 + if11 + me * x57.powi(2i32) + d3.powi(2i32) * mf;
+    m[54usize] = ie33 + if11 + me * x44.powi(2i32) + d3.powi(2i32) * mf;
     m[55usize] = 0.0;
     m[56usize] = 0.0;
     m[57usize] = 0.0;
-    m[58usize] = x133;
-    m[59usize] = x134;
-    m[60usize] = x135;
+    m[58usize] = x113;
+    m[59usize] = x114;
+    m[60usize] = x115;
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = if22;
-    f[0usize] = -(mc * (x1 * (x190 - x191) + x0 * x186))
-        - md * (-(2.0 * (u3 * u4 * rr * x0 * x3)) - rr * x1 * x4 * x192)
-        - me * (x1 * (x216 - x217) + x0 * x209) - mf * (x1 * (x225 - x226) + x0 * x220);
-    f[1usize] = -(mc * (x0 * (x191 - x190) + x1 * x186))
-        - md * (rr * x0 * x4 * x192 - 2.0 * (u3 * u4 * rr * x1 * x3))
-        - me * (x0 * (x217 - x216) + x1 * x209) - mf * (x0 * (x226 - x225) + x1 * x220);
-    f[2usize] = x3
-        * (x5 * x270 + x6 * (x82 - x83 - x89 + x237 + x238 + x240)
-            - 2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)) + x4 * (x85 - x84 - x229 - x271)
-        - mc * (x4 * x145 * x186 + x3 * x43 * x189 - x4 * x43 * x188)
-        - me * (x146 * x209 + x3 * x148 * x215 - x4 * x148 * x213)
-        - mf * (x151 * x220 + x3 * x154 * x224 - x4 * x154 * x222)
-        - x12 * (x110 - x111 + x251 + x252) - x18 * (x112 - x113 + x259)
-        - x12 * (x265 - x131) - if22 * x18 * x266;
+    f[0usize] = -(mc * (x1 * x158 - x0 * x156)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x4 * x159)
+        + me * (x1 * x183 - x0 * x180) + mf * (x1 * x191 - x0 * x188));
+    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x4 * x159)
+        + mc * (x1 * x156 + x0 * x158) + me * (x1 * x180 + x0 * x183)
+        + mf * (x1 * x188 + x0 * x191);
+    f[2usize] = -(x3
+        * (2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)
+            - x6 * (x66 - x67 - x73 + x201 + x202 + x206) - x5 * x234)
+        + x4 * (x68 + x69 - ic22 * x203 - x235)
+        + mc * (x4 * x34 * x156 + x3 * x30 * x157 - x4 * x30 * x155)
+        + me * (x120 * x180 - x4 * x122 * x166 - x3 * x122 * x182)
+        + mf * (x125 * x188 - x4 * x53 * x187 - x3 * x53 * x190)
+        + x10 * (x93 - x94 - x217 - x218) + x12 * (x95 - x96 + x224) + if22 * x12 * x232
+        - x10 * (x111 + x231));
     f[3usize] = t4
-        + x5
-            * (x83 - x82 + x89 - x237 - x238 - x240 + x7 * x272
-                + x8 * (x112 - x113 + x259 + x273))
         + g
-            * (x4 * x173 + me * (x4 * x156 + x3 * x8 * x57)
-                + mf * (d3 * x3 * x8 + x4 * x160)) + x6 * x270 - mc * x47 * x189
-        - rr * md * x3 * (u4.powi(2i32) * rr * x4 + rr * x4 * x192)
-        - me * (x156 * x215 + x8 * x57 * x213) - mf * (x160 * x224 + d3 * x8 * x222);
-    f[4usize] = x85 - x84 - x229 - x271
-        + g * (mc * x3 * x48 + me * x3 * x167 + mf * x3 * x66)
-        + x7 * (x113 - x112 - x259 - x273) + x8 * x272 - mc * (x46 * x186 + x48 * x188)
-        - me * (x166 * x209 + x167 * x213) - mf * (x65 * x220 + x66 * x222);
-    f[5usize] = t6 - x271;
-    f[6usize] = t7 - x114 + x115 - x132 - x260 - x261
-        + me
-            * (g * x18 * x57 - x8 * (x6 * x57 * x213 - x5 * x57 * x209)
-                - x7 * x57 * x215)
-        + mf * (d3 * g * x18 - d3 * (x8 * (x6 * x222 - x5 * x220) + x7 * x224))
-        + if11 * (x130 - x267 - x268 + x269);
-    f[7usize] = -(if22 * x266);
+            * (x4 * x132 + me * (x4 * x128 + x3 * x8 * x44)
+                + mf * (d3 * x3 * x8 + x4 * x130)) + x6 * x234 - mc * x34 * x157
+        - rr * md * x3 * (u4.powi(2i32) * rr * x4 - rr * x4 * x159)
+        - me * (x8 * x44 * x166 - x128 * x182) - mf * (d3 * x8 * x187 - x130 * x190)
+        - x5 * (x66 - x67 - x73 + x201 + x202 + x206 - x8 * x237 + x7 * x236);
+    f[4usize] = -(x68 + x69 - x146 * x203 - mc * (x33 * x156 + x30 * x155)
+        - me * (x134 * x180 + x122 * x166) - mf * (x51 * x188 + x53 * x187) + x8 * x236
+        + x7 * x237 + g * (mc * x3 * x30 + me * x3 * x122 + mf * x3 * x53));
+    f[5usize] = t6 + x235;
+    f[6usize] = t7 - x97 + x98 - x112 + x225 + x226 + x233
+        - mf * (d3 * (x8 * (x5 * x188 + x6 * x187) - x7 * x190) - d3 * g * x12)
+        - me
+            * (x8 * (x5 * x44 * x180 + x6 * x44 * x166) - x7 * x44 * x182
+                - g * x12 * x44);
+    f[7usize] = -(if22 * x232);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    b[3usize] = x23
-        + rf
-            * (x15 * x19 * ir0 + x15 * x18 * ir0.powi(3i32) + x18 * x36 * ir0
-                + x15 * x18.powi(2i32) * x19 * ir0.powi(3i32)) + x4 * x274;
-    b[4usize] = x3
-        * (x5
-            * (rf * x8
-                * (x19 * ir0 + x18 * ir0.powi(3i32) - x18 * ir0
-                    + x18.powi(2i32) * x19 * ir0.powi(3i32)) - d1 - x27) - x22);
+    b[3usize] = x16 + x124
+        - rf
+            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    b[4usize] = -(x3
+        * (x15
+            + x5
+                * (d1 + x20
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x18
-        + rf
-            * (x18 * x37 * ir0.powi(3i32) + x19 * x37 * ir0 + x12 * x18 * ir0
-                + x18.powi(2i32) * x19 * x37 * ir0.powi(3i32));
+    b[6usize] = d3 * x12
+        - rf
+            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x10 * x12 * ir0));
     b[7usize] = 0.0;
     b[8usize] = x0;
     b[9usize] = x1;
@@ -2034,69 +1924,61 @@ pub fn state_terms(
     b[23usize] = 0.0;
     b[24usize] = x0;
     b[25usize] = x1;
-    b[26usize] = x150 - x23 - rf * x15 * x19 * ir0;
+    b[26usize] = -(x16 - rf * x11 * x12 * ir0 + x124);
     b[27usize] = 0.0;
-    b[28usize] = x25 + rf * x3 * ir0 + x6 * x39;
+    b[28usize] = x18 + rf * x3 * ir0 - x28;
     b[29usize] = 0.0;
-    b[30usize] = x5 * (rf * (-x275 - x276) - x26);
-    b[31usize] = rf * x15 * ir0;
+    b[30usize] = -(x5 * (x19 + rf * x238));
+    b[31usize] = rf * x11 * ir0;
     b[32usize] = x2;
     b[33usize] = x0;
-    b[34usize] = x22 + x5 * x277;
-    b[35usize] = x3 * x278 - rf * ir0 - x4 * x40;
-    b[36usize] = x4 * (x22 - x5 * x39);
+    b[34usize] = x239;
+    b[35usize] = -(rf * ir0 + x4 * x29 - x3 * x240);
+    b[36usize] = x4 * x239;
     b[37usize] = 0.0;
-    b[38usize] = d3 * x15 + rf * (-(x6 * ir0) - x9 * x19 * ir0);
+    b[38usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[39usize] = rf * x5 * x8 * ir0;
-    bias[0usize] = rf
-        * (x257.powi(2i32) * ir0.powi(3i32)
-            + 3.0 * (x18.powi(2i32) * x257.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x257 * x280 * ir0)
-            + 3.0 * (x18 * x19 * x257.powi(2i32) * ir0.powi(3i32))
-            + 2.0 * (x18.powi(2i32) * x257 * x280 * ir0.powi(3i32))
-            + 3.0 * (x18.powi(3i32) * x19 * x257.powi(2i32) * ir0.powi(5i32))
-            + x18 * x281 * ir0.powi(3i32) + x19 * x281 * ir0
-            + x18
-                * (x38
-                    + u4 * (x4 * (2.0 * x253 + x7 * (u4 + 2.0 * x193)) + x3 * x8 * x282)
-                    + u7 * (u7 * x18 - 2.0 * x29)) * ir0
-            + x18.powi(2i32) * x19 * x281 * ir0.powi(3i32))
-        + u4 * (u4 * x3 * x274 + u5 * x4 * (2.0 * x21 + 2.0 * x22))
-        + u5.powi(2i32) * x3 * (x24 - x25)
-        + d3
-            * (u5.powi(2i32) * x3 * x6 * x7
-                + u4 * (x4 * (2.0 * x195 + x8 * x223) + x3 * x7 * x282)
-                + u7 * (2.0 * (u5 * x3 * x5 * x8) + u7 * x37));
-    bias[1usize] = u3 * (x32 - x33);
-    bias[2usize] = u3 * (-x30 - x31);
-    bias[3usize] = rf
+    bias[0usize] = d3
+        * (u5.powi(2i32) * x3 * x6 * x7
+            + u4 * (x4 * (2.0 * x169 - x8 * x189) + x3 * x7 * x241)
+            + u7 * (2.0 * (u5 * x3 * x5 * x8) - u7 * x10))
+        + u5.powi(2i32) * x3 * (x17 - x18)
+        + u4 * (x177 + u5 * x4 * (2.0 * x14 + 2.0 * x15))
+        + rf
+            * (x223.powi(2i32) * ir0.powi(3i32)
+                + 3.0 * (x12.powi(2i32) * x223.powi(2i32) * ir0.powi(5i32))
+                - 5.0 * (x12.powi(2i32) * x223.powi(2i32) * ir0.powi(3i32))
+                - 3.0 * (x12.powi(4i32) * x223.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x223.powi(2i32) * ir0) - x12 * x242 * ir0.powi(3i32)
+                + x12.powi(3i32) * x242 * ir0.powi(3i32) + 2.0 * (x12 * x242 * ir0));
+    bias[1usize] = u3 * (x23 - x24);
+    bias[2usize] = -(u3 * (x21 + x22));
+    bias[3usize] = -(u7.powi(2i32) * d3 * x5 * x7
+        + rf
+            * (u7
+                * (x5 * (u4 * x3 * ir0 + x4 * x12 * x223 * ir0.powi(3i32) + x247 - x248)
+                    - u5 * x6 * x238)
+                - u5 * (x3 * x12 * x223 * ir0.powi(3i32) - u4 * x4 * ir0)
+                - u8 * (x11 * x12 * x223 * ir0.powi(3i32) - x243 * ir0)
+                - u3
+                    * (x11 * x223 * ir0 + x11 * x12.powi(2i32) * x223 * ir0.powi(3i32)
+                        - x12 * x243 * ir0)) + u5 * (x119 + x6 * (x42 - x48))
+        - u5 * x6 * x246 - u3 * (x23 - x24 - x177 - x178 - x179));
+    bias[4usize] = -(rf
         * (u7
-            * (x5 * (x7 * x289 - u4 * x3 * ir0 - x4 * x18 * x257 * ir0.powi(3i32) + x290)
-                + u5 * x6 * (x275 + x276))
-            + u3
-                * (-(x19 * x283 * ir0) - x15 * x280 * ir0
-                    - x15 * x18 * x19 * x257 * ir0.powi(3i32))
-            + u5 * (x3 * x18 * x257 * ir0.powi(3i32) - u4 * x4 * ir0)
-            + u8 * (x283 * ir0 + x15 * x18 * x257 * ir0.powi(3i32)))
-        - u7.powi(2i32) * d3 * x5 * x7 + u3 * (x32 - x33 + x204 + x205 - x206)
-        + u5 * (x144 + x6 * (x62 - x55)) + u5 * x6 * x288;
-    bias[4usize] = rf
-        * (u7
-            * (x5 * (x7 * (u8 * ir0 - u3 * x19 * ir0) - u5 * ir0)
-                - x6 * x18 * x257 * ir0.powi(3i32) - x19 * x199 * ir0 - x9 * x280 * ir0
-                - x9 * x18 * x19 * x257 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (u3 * x12 * ir0 + u8 * ir0))
+                + x6 * x12 * x223 * ir0.powi(3i32) - x12 * x174 * ir0 - x9 * x223 * ir0
+                - x9 * x12.powi(2i32) * x223 * ir0.powi(3i32))
             + x8
-                * (u3 * (x5 * x289 + u5 * x6 * x19 * ir0)
-                    + u8 * (x5 * x18 * x257 * ir0.powi(3i32) - u5 * x6 * ir0))
-            - u4 * x18 * x257 * ir0.powi(3i32)) + u3 * (x210 - x30 - x31 - x35)
+                * (u3 * (u5 * x6 * x12 * ir0 - x5 * x244)
+                    - u8 * (x5 * x12 * x223 * ir0.powi(3i32) - u5 * x6 * ir0))
+            + u4 * x12 * x223 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x162)
         + x4
-            * (u5 * (x34 + u5 * x6 * x39) - u4 * (x61 + rf * (x7 * x286 - x290))
-                - u4.powi(2i32) * x278 - u5 * x5 * x288)
-        + x3
-            * (u4 * (x6 * (x55 - x62 + rf * (x8 * x289 - x287)) + u5 * x5 * x277)
-                + u4 * (x60 - x144 - u4 * x40)) + u7 * d3 * x283;
+            * (u4 * (x47 + rf * (x247 - x248)) + u4.powi(2i32) * x240 + u5 * x5 * x246
+                - u5 * (x25 - u5 * x6 * x27)) + u7 * d3 * x243
+        - x3 * (u4 * (x119 + x6 * (x42 - x48 + x245)) + u4 * (x46 + x119 - u4 * x29)));
 }
-/// The named outputs of `INFO.outputs` at a state. 610 operations.
+/// The named outputs of `INFO.outputs` at a state. 578 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -2146,163 +2028,144 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x7 = q7.sin();
     let x8 = x2 * x7 + x3 * x5 * x6;
     let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6;
-    let x11 = x3 * x5 * x7;
-    let x12 = x3 * x6 + x2 * x5 * x7;
-    let x13 = rr * x2;
-    let x14 = d2 * x5;
-    let x15 = d3 * x8;
-    let x16 = d1 * x5;
-    let x17 = d2 * x4;
-    let x18 = d3 * x6;
-    let x19 = l1 * x4;
-    let x20 = l2 * x5;
-    let x21 = x19 + x20;
-    let x22 = l2 * x4;
-    let x23 = l1 * x5;
-    let x24 = x22 - x23;
-    let x25 = rr - x22 + x23;
-    let x26 = -x19 - x20;
-    let x27 = rr.powi(2i32) * md;
-    let x28 = d2 + l4;
-    let x29 = d3 + l3;
-    let x30 = x4 * x28;
-    let x31 = x5 * x28;
-    let x32 = -d1 - x18;
-    let x33 = d3 * x3 * x7;
-    let x34 = x17 + x5 * x32;
-    let x35 = x4 * x32 - x14;
-    let x36 = ic31 * x5;
-    let x37 = ic31 * x4;
-    let x38 = ie11 * x9;
-    let x39 = ie31 * x2 * x4;
-    let x40 = x38 + x39;
-    let x41 = ie22 * x12;
-    let x42 = ie31 * x9;
-    let x43 = ie33 * x2 * x4;
-    let x44 = ie11 * x4 * x6;
-    let x45 = ie31 * x5;
-    let x46 = ie31 * x4 * x6;
-    let x47 = if22 * x12;
-    let x48 = mc + md + me + mf;
-    let x49 = x37 - ic11 * x5;
-    let x50 = x22 - rr - x23;
-    let x51 = x3 * (x30 - rr - x16) - x15 - l3 * x8;
-    let x52 = d1 + x6 * x29;
-    let x53 = x31 + x4 * x52;
-    let x54 = x3 * (x17 - rr - x16) - x15;
-    let x55 = d1 + x18;
-    let x56 = x14 + x4 * x55;
-    let x57 = rr + x5 * x52 + x4 * (-d2 - l4);
-    let x58 = x3 * x7 * x29;
-    let x59 = x2 * x57;
-    let x60 = rr - x17 + x5 * x55;
-    let x61 = x2 * x60;
-    let x62 = mc * x25;
-    let x63 = rr * md;
-    let x64 = x6 * (-d3 - l3) - d1;
-    let x65 = x30 + x5 * x64;
-    let x66 = x4 * x64 - x31;
-    let x67 = x3 * x5 * x7 * x29;
-    let x68 = x2 * x6 * x29;
-    let x69 = x2 * (ic33 * x4 - x36);
-    let x70 = ie33 + if11;
-    let x71 = ie22 + if22;
-    let x72 = x2 * (x17 - x16);
-    out[0usize] = 0.5 * (u1.powi(2i32) * x48) + 0.5 * (u2.powi(2i32) * x48)
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = rr * x2;
+    let x13 = d3 * x8;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = l1 * x4 + l2 * x5;
+    let x17 = l2 * x4;
+    let x18 = l1 * x5;
+    let x19 = x17 - x18;
+    let x20 = rr - x17 + x18;
+    let x21 = x16.powi(2i32);
+    let x22 = rr.powi(2i32) * md;
+    let x23 = d2 + l4;
+    let x24 = d3 + l3;
+    let x25 = x4 * x23;
+    let x26 = d1 + d3 * x6;
+    let x27 = x5 * x26;
+    let x28 = x15 - x27;
+    let x29 = d2 * x5 + x4 * x26;
+    let x30 = x29.powi(2i32);
+    let x31 = ic31 * x5;
+    let x32 = ic31 * x4;
+    let x33 = ie11 * x9;
+    let x34 = ie31 * x2 * x4;
+    let x35 = x33 + x34;
+    let x36 = ie31 * x9;
+    let x37 = ie33 * x2 * x4;
+    let x38 = ie11 * x4 * x6;
+    let x39 = ie31 * x5;
+    let x40 = ie31 * x4 * x6;
+    let x41 = mc + md + me + mf;
+    let x42 = x32 - ic11 * x5;
+    let x43 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
+    let x44 = d1 + x6 * x24;
+    let x45 = x5 * x23 + x4 * x44;
+    let x46 = x13 + x3 * (rr + x14 - x15);
+    let x47 = x5 * x44;
+    let x48 = rr - x25 + x47;
+    let x49 = x3 * x7 * x24 - x2 * x48;
+    let x50 = rr - x15 + x27;
+    let x51 = d3 * x3 * x7 - x2 * x50;
+    let x52 = mc * x20 + rr * md;
+    let x53 = x25 - x47;
+    let x54 = x3 * x5 * x7 * x24 - x2 * x6 * x24;
+    let x55 = x45.powi(2i32);
+    let x56 = x2 * (x31 - ic33 * x4);
+    let x57 = ie22 * x11 + if22 * x11;
+    let x58 = ie33 + if11;
+    let x59 = ie22 + if22;
+    let x60 = x2 * (x14 - x15);
+    out[0usize] = 0.5 * (u1.powi(2i32) * x41) + 0.5 * (u2.powi(2i32) * x41)
         + 0.5 * (u6.powi(2i32) * id22) + 0.5 * (u8.powi(2i32) * if22)
         + u3
-            * (u6 * id22 * x3 + u8 * if22 * x12
-                + u1
-                    * (mc * (x0 * x3 * x50 - x1 * x21) - rr * md * x0 * x3
-                        + me * (x0 * x51 - x1 * x53) + mf * (x0 * x54 - x1 * x56))
-                + u2
-                    * (mc * (x0 * x21 + x1 * x3 * x50) - rr * md * x1 * x3
-                        + me * (x1 * x51 + x0 * x53) + mf * (x1 * x54 + x0 * x56))
+            * (u6 * id22 * x3 + u8 * if22 * x11
                 + 0.5
                     * (u3
-                        * (x9 * x40 + ie22 * x12.powi(2i32) + if11 * x9.powi(2i32)
-                            + if22 * x12.powi(2i32)
+                        * (x9 * x35 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+                            + if22 * x11.powi(2i32)
                             + x2
-                                * (x4 * (x42 + x43 + if11 * x2 * x4 + x69) - x2 * x5 * x49
-                                    + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x27)
-                            + mc * (x21.powi(2i32) + x3.powi(2i32) * x50.powi(2i32))
-                            + me * (x51.powi(2i32) + x53.powi(2i32))
-                            + mf * (x54.powi(2i32) + x56.powi(2i32))))
+                                * (x4 * (x36 + x37 + if11 * x2 * x4 - x56) - x2 * x5 * x42
+                                    + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x22)
+                            + mc * (x21 + x3.powi(2i32) * x20.powi(2i32))
+                            + me * (x43.powi(2i32) + x55) + mf * (x30 + x46.powi(2i32))))
                 + u4
-                    * (mc * x2 * x21 * x25
+                    * (mc * x2 * x16 * x20
                         + x4
-                            * (x6 * x40 + x2 * x49 + if11 * (x2 * x5 + x6 * x9)
-                                + x7 * (-x41 - x47)) + x5 * (x42 + x43 + x69)
-                        + me * (x2 * x53 * x57 - x3 * x7 * x29 * x53)
-                        + mf * (x2 * x56 * x60 - d3 * x3 * x7 * x56))
+                            * (x6 * x35 + x2 * x42 + if11 * (x2 * x5 + x6 * x9)
+                                - x7 * x57) + x5 * (x36 + x37 - x56)
+                        + me * (x2 * x45 * x48 - x3 * x7 * x24 * x45)
+                        + mf * (x2 * x29 * x50 - d3 * x3 * x7 * x29))
                 + u5
-                    * (x3 * (ic22 + id22) + x6 * (x41 + x47)
-                        + x7 * (x38 + x39 + if11 * x9)
-                        + mc * (x3 * x24 * x50 - x3 * x21 * x26)
-                        + me * (x51 * x65 - x3 * x53 * x66)
-                        + mf * (x34 * x54 - x3 * x35 * x56))
+                    * (x3 * (ic22 + id22) + x6 * x57 + x7 * (x33 + x34 + if11 * x9)
+                        + mc * (x3 * x16.powi(2i32) - x3 * x19 * x20)
+                        + me * (x3 * x45.powi(2i32) - x43 * x53)
+                        + mf * (x3 * x29.powi(2i32) - x28 * x46))
                 + u7
-                    * (x42 + x2 * x4 * x70
+                    * (x36 + x2 * x4 * x58
                         + me
-                            * (x7 * (-(x4 * x29 * x51) - x3 * x5 * x29 * x53)
-                                + x2 * x6 * x29 * x53)
-                        + d3 * mf
-                            * (x7 * (-(x4 * x54) - x3 * x5 * x56) + x2 * x6 * x56)))
+                            * (x7 * (x4 * x24 * x43 - x3 * x5 * x24 * x45)
+                                + x2 * x6 * x24 * x45)
+                        + d3 * mf * (x7 * (x4 * x46 - x3 * x5 * x29) + x2 * x6 * x29))
+                - u1
+                    * (rr * md * x0 * x3 + mc * (x1 * x16 + x0 * x3 * x20)
+                        + me * (x0 * x43 + x1 * x45) + mf * (x1 * x29 + x0 * x46))
+                - u2
+                    * (rr * md * x1 * x3 - mc * (x0 * x16 - x1 * x3 * x20)
+                        - me * (x0 * x45 - x1 * x43) - mf * (x0 * x29 - x1 * x46)))
         + u5
             * (u6 * id22 + u8 * if22 * x6
                 + u1
-                    * (mc * (x0 * x24 + x1 * x3 * x26) + mf * (x0 * x34 + x1 * x3 * x35)
-                        + me * (x0 * x65 + x1 * x3 * x66))
+                    * (mc * (x0 * x19 - x1 * x3 * x16) + mf * (x0 * x28 - x1 * x3 * x29)
+                        + me * (x0 * x53 - x1 * x3 * x45))
                 + u2
-                    * (mc * (x1 * x24 - x0 * x3 * x26) + mf * (x1 * x34 - x0 * x3 * x35)
-                        + me * (x1 * x65 - x0 * x3 * x66))
+                    * (mc * (x1 * x19 + x0 * x3 * x16) + mf * (x1 * x28 + x0 * x3 * x29)
+                        + me * (x1 * x53 + x0 * x3 * x45))
                 + u4
-                    * (x7 * (x44 + x45 + x4 * x6 * (if11 - ie22 - if22) + d3 * mf * x35)
-                        + me * x7 * x29 * x66)
+                    * (x7 * (x38 + x39 - d3 * mf * x29 - x4 * x6 * (ie22 - if11 + if22))
+                        - me * x7 * x24 * x45)
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x24.powi(2i32) + x26.powi(2i32))
-                            + mf * (x34.powi(2i32) + x35.powi(2i32))
-                            + x6.powi(2i32) * x71 + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x65.powi(2i32) + x66.powi(2i32))))
+                        * (ic22 + id22 + mc * (x21 + x19.powi(2i32))
+                            + mf * (x28.powi(2i32) + x30) + x6.powi(2i32) * x59
+                            + x7.powi(2i32) * (ie11 + if11)
+                            + me * (x55 + x53.powi(2i32))))
                 + u7
-                    * (ie31 * x7 + me * x7 * (x5 * x29 * x66 - x4 * x29 * x65)
-                        + d3 * mf * x7 * (x5 * x35 - x4 * x34)))
+                    * (ie31 * x7 - me * x7 * (x4 * x24 * x53 + x5 * x24 * x45)
+                        - d3 * mf * x7 * (x4 * x28 + x5 * x29)))
         + u4
-            * (u1
-                * (x1 * x2 * (-x62 - x63) + me * x1 * (x58 - x59)
-                    + mf * x1 * (x33 - x61))
-                + u2
-                    * (x0 * x2 * (x62 + x63) + me * x0 * (x59 - x58)
-                        + mf * x0 * (x61 - x33))
+            * (u1 * (me * x1 * x49 + mf * x1 * x51 - x1 * x2 * x52)
+                + u2 * (x0 * x2 * x52 - me * x0 * x49 - mf * x0 * x51)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x25.powi(2i32) + x27
+                        * (id11 + mc * x20.powi(2i32) + x22
                             + x4
-                                * (ic11 * x4 + x36 + x6 * (x44 + x45)
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x71))
-                            + x5 * (x37 + ic33 * x5 + x46 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x29.powi(2i32) + x57.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x60.powi(2i32))))
+                                * (ic11 * x4 + x31 + x6 * (x38 + x39)
+                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x59))
+                            + x5 * (x32 + ic33 * x5 + x40 + ie33 * x5 + if11 * x5)
+                            + me * (x7.powi(2i32) * x24.powi(2i32) + x48.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x50.powi(2i32))))
                 + u7
-                    * (x46 + x5 * x70
-                        + me * (x6 * x29 * x57 + x5 * x7.powi(2i32) * x29.powi(2i32))
-                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x60))
+                    * (x40 + x5 * x58
+                        + me * (x6 * x24 * x48 + x5 * x7.powi(2i32) * x24.powi(2i32))
+                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x50))
                 - u8 * if22 * x4 * x7)
         + u7
-            * (0.5 * (u7 * (ie33 + if11 + me * x29.powi(2i32) + d3.powi(2i32) * mf))
-                + u1
-                    * (me * (x1 * (x67 - x68) - x0 * x4 * x7 * x29)
-                        + d3 * mf * (x1 * (x11 - x10) - x0 * x4 * x7))
+            * (0.5 * (u7 * (ie33 + if11 + me * x24.powi(2i32) + d3.powi(2i32) * mf))
                 + u2
-                    * (me * (x0 * (x68 - x67) - x1 * x4 * x7 * x29)
-                        + d3 * mf * (x0 * (x10 - x11) - x1 * x4 * x7)));
-    out[1usize] = rr * md * g * x2 - mc * g * (x2 * x24 - x13)
-        - me * g * (l4 * x2 * x4 - x13 + x9 * x29 + x72)
-        - mf * g * (d3 * x9 - x13 + x72);
+                    * (d3 * mf * (x0 * x10 - x1 * x4 * x7)
+                        - me * (x1 * x4 * x7 * x24 + x0 * x54))
+                - u1
+                    * (me * (x0 * x4 * x7 * x24 - x1 * x54)
+                        + d3 * mf * (x0 * x4 * x7 + x1 * x10)));
+    out[1usize] = rr * md * g * x2 + mc * g * (x12 - x2 * x19)
+        + me * g * (x12 - l4 * x2 * x4 - x9 * x24 + x60)
+        + mf * g * (x12 - d3 * x9 + x60);
 }
-/// Holonomic constraint residuals `f_h(q)`. 32 operations.
+/// Holonomic constraint residuals `f_h(q)`. 31 operations.
 #[inline(never)]
 pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let q4 = q[3usize];
@@ -2318,16 +2181,14 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x2 = q5.sin();
     let x3 = q7.cos();
     let x4 = q7.sin();
-    let x5 = x1 * x3;
-    let x6 = x0 * x2 * x4;
-    let x7 = x5 + x6;
-    let x8 = 1.0 - x7.powi(2i32);
-    let r0 = x8.sqrt();
+    let x5 = x1 * x3 + x0 * x2 * x4;
+    let x6 = -(x5.powi(2i32) - 1.0);
+    let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) + x0 * (d2 * q5.cos() - rr - d1 * x2)
-        + rf * (ir0 + x7 * (-x5 - x6) * ir0);
+    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+        + rf * (ir0 - x5.powi(2i32) * ir0);
 }
-/// `df_h/dq`, row-major. 92 operations.
+/// `df_h/dq`, row-major. 82 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 8usize]) {
     let q4 = q[3usize];
@@ -2344,40 +2205,34 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 8usize])
     let x3 = q5.sin();
     let x4 = q7.cos();
     let x5 = q7.sin();
-    let x6 = x1 * x5;
-    let x7 = x0 * x3 * x4;
-    let x8 = x0 * x4;
-    let x9 = x1 * x3 * x5;
-    let x10 = x8 - x9;
-    let x11 = x1 * x4;
-    let x12 = x0 * x3 * x5;
-    let x13 = x11 + x12;
-    let x14 = -x11 - x12;
-    let x15 = 1.0 - x13.powi(2i32);
-    let r0 = x15.sqrt();
+    let x6 = x1 * x5 - x0 * x3 * x4;
+    let x7 = x0 * x4 - x1 * x3 * x5;
+    let x8 = x1 * x4 + x0 * x3 * x5;
+    let x9 = -(x8.powi(2i32) - 1.0);
+    let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
-    let x16 = x7 - x6;
     jac[0usize] = 0.0;
     jac[1usize] = 0.0;
     jac[2usize] = 0.0;
-    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4)
-        + rf
-            * (x10 * x14 * ir0 + x10 * x13 * ir0.powi(3i32) + x13 * (x9 - x8) * ir0
-                + x10 * x13.powi(2i32) * x14 * ir0.powi(3i32))
-        + x1 * (rr + d1 * x3 - d2 * x2);
-    jac[4usize] = x0
-        * (x2
-            * (rf * x5
-                * (x14 * ir0 + x13 * ir0.powi(3i32) - x13 * ir0
-                    + x13.powi(2i32) * x14 * ir0.powi(3i32)) - d1 - d3 * x4) - d2 * x3);
+    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4) + x1 * (rr + d1 * x3 - d2 * x2)
+        - rf
+            * (2.0 * (x7 * x8 * ir0) - x7 * x8 * ir0.powi(3i32)
+                + x7 * x8.powi(3i32) * ir0.powi(3i32));
+    jac[4usize] = -(x0
+        * (d2 * x3
+            + x2
+                * (d1 + d3 * x4
+                    - rf * x5
+                        * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x8 * ir0)))));
     jac[5usize] = 0.0;
-    jac[6usize] = d3 * x13
-        + rf
-            * (x13 * x16 * ir0.powi(3i32) + x14 * x16 * ir0 + (x6 - x7) * x13 * ir0
-                + x13.powi(2i32) * x14 * x16 * ir0.powi(3i32));
+    jac[6usize] = d3 * x8
+        - rf
+            * (x6 * x8 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (x6 * x8 * ir0));
     jac[7usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 6658 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 5844 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -2450,1704 +2305,1498 @@ pub fn dynamics_jacobian(
     let x8 = x2 * x7;
     let x9 = x3 * x5 * x6;
     let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x11 = x3 * x7 - x2 * x5 * x6;
+    let x12 = x2 * x6;
+    let x13 = x3 * x5 * x7;
+    let x14 = x12 - x13;
+    let x15 = x3 * x6 + x2 * x5 * x7;
+    let x16 = -(x15.powi(2i32) - 1.0);
+    let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = rr * x3;
-    let x25 = x3 * x5;
-    let x26 = x2 * x5;
-    let x27 = d1 * x4;
-    let x28 = d2 * x5;
-    let x29 = d3 * x10;
-    let x30 = d1 * x5;
-    let x31 = d2 * x4;
-    let x32 = d3 * x7;
-    let x33 = d3 * x6;
-    let x34 = rf * x7 * x20 * ir0;
-    let x35 = u5 * d2 * x4;
-    let x36 = u7 * d3 * x4 * x7;
-    let x37 = u4 * rr;
-    let x38 = x15 - x14;
-    let x39 = x12 - x11;
-    let x40 = x34 - d1 - x33;
-    let x41 = d2 * x3 * x5;
-    let x42 = d3 * x16;
-    let x43 = l1 * x4;
-    let x44 = l2 * x5;
-    let x45 = x43 + x44;
-    let x46 = l2 * x4;
-    let x47 = l1 * x5;
-    let x48 = x46 - x47;
-    let x49 = u3 * x45;
-    let x50 = rr - x46 + x47;
-    let x51 = x0 * x5 + x1 * x3 * x4;
-    let x52 = x1 * x5 - x0 * x3 * x4;
-    let x53 = -x43 - x44;
-    let x54 = x0 * x4 * x7;
-    let x55 = x1 * x4 * x7;
-    let x56 = mc * (x0 * x48 + x1 * x3 * x53);
-    let x57 = l3 * x4 * x6;
-    let x58 = l4 * x5;
-    let x59 = l3 * x10;
-    let x60 = l4 * x3 * x4;
-    let x61 = l4 * x2 * x4;
-    let x62 = l4 * x4;
-    let x63 = l3 * x5 * x6;
-    let x64 = u5 * d2;
-    let x65 = u7 * d3;
-    let x66 = u7 * l3 * x4 * x7;
-    let x67 = u7 * l3 * x5 * x7;
-    let x68 = d2 + l4;
-    let x69 = d3 + l3;
-    let x70 = x4 * x68;
-    let x71 = x5 * x68;
-    let x72 = u5 * d2 * x5;
-    let x73 = u7 * d3 * x6;
-    let x74 = u7 * d3 * x7;
-    let x75 = -d1 - x33;
-    let x76 = d3 * x2 * x7;
-    let x77 = d3 * x3 * x7;
-    let x78 = x5 * x75;
-    let x79 = x31 + x78;
-    let x80 = u7.powi(2i32) * d3 * x7;
-    let x81 = x4 * x75;
-    let x82 = x81 - x28;
-    let x83 = u7.powi(2i32) * d3 * x6;
-    let x84 = mf * (x0 * x79 + x1 * x3 * x82);
-    let x85 = u3 * x2 * x5;
-    let x86 = u3 * x3;
-    let x87 = u3 * x2 * x4;
-    let x88 = u4 * x4;
-    let x89 = u4 * x5;
-    let x90 = x88 - x85;
-    let x91 = x87 + x89;
-    let x92 = u5 + x86;
-    let x93 = x4 * x90;
-    let x94 = x5 * x91;
-    let x95 = x93 + x94;
-    let x96 = x2 * x92;
-    let x97 = x4 * x91;
-    let x98 = x5 * x90;
-    let x99 = u5 * x91;
-    let x100 = u5 * x90;
-    let x101 = ic11 * x90;
-    let x102 = x101 + ic31 * x91;
-    let x103 = ic31 * x90;
-    let x104 = ic33 * x91;
+    let x17 = ir0;
+    let x18 = rr * x3;
+    let x19 = x3 * x5;
+    let x20 = x2 * x5;
+    let x21 = d1 * x4;
+    let x22 = d2 * x5;
+    let x23 = x21 + x22;
+    let x24 = d3 * x10;
+    let x25 = d3 * x11;
+    let x26 = d1 * x5;
+    let x27 = d2 * x4;
+    let x28 = d3 * x7;
+    let x29 = d3 * x6;
+    let x30 = rf * x7 * x15 * ir0;
+    let x31 = u5 * d2 * x4;
+    let x32 = u7 * d3 * x4 * x7;
+    let x33 = d1 + x29 + x30;
+    let x34 = x5 * x33;
+    let x35 = d2 * x3 * x5;
+    let x36 = d3 * x14;
+    let x37 = l1 * x4;
+    let x38 = l2 * x5;
+    let x39 = x37 + x38;
+    let x40 = l2 * x4;
+    let x41 = l1 * x5;
+    let x42 = x40 - x41;
+    let x43 = u3 * x39;
+    let x44 = rr - x40 + x41;
+    let x45 = x0 * x5 + x1 * x3 * x4;
+    let x46 = x1 * x5 - x0 * x3 * x4;
+    let x47 = x1 * x39;
+    let x48 = x0 * x39;
+    let x49 = l3 * x4 * x6;
+    let x50 = l4 * x5;
+    let x51 = x49 + x50;
+    let x52 = l3 * x10;
+    let x53 = l4 * x3 * x4;
+    let x54 = l3 * x11;
+    let x55 = l4 * x2 * x4;
+    let x56 = l4 * x4;
+    let x57 = l3 * x5 * x6;
+    let x58 = u5 * d2;
+    let x59 = u7 * l3 * x4 * x7;
+    let x60 = u7 * l3 * x5 * x7;
+    let x61 = d2 + l4;
+    let x62 = d3 + l3;
+    let x63 = x4 * x61;
+    let x64 = x5 * x61;
+    let x65 = x0 * x4 * x7 * x62;
+    let x66 = x1 * x4 * x7 * x62;
+    let x67 = u5 * d2 * x5;
+    let x68 = u7 * d3 * x6;
+    let x69 = u7 * d3 * x7;
+    let x70 = d1 + x29;
+    let x71 = d3 * x3 * x7;
+    let x72 = x5 * x70;
+    let x73 = x27 - x72;
+    let x74 = u7.powi(2i32) * d3 * x7;
+    let x75 = x4 * x70;
+    let x76 = x22 + x75;
+    let x77 = u3 * x2 * x5;
+    let x78 = u3 * x3;
+    let x79 = u3 * x2 * x4;
+    let x80 = u4 * x4;
+    let x81 = u4 * x5;
+    let x82 = x77 - x80;
+    let x83 = x79 + x81;
+    let x84 = u5 + x78;
+    let x85 = x5 * x83;
+    let x86 = x4 * x82;
+    let x87 = x85 - x86;
+    let x88 = x2 * x84;
+    let x89 = x5 * x82;
+    let x90 = x4 * x83;
+    let x91 = x89 + x90;
+    let x92 = u5 * x83;
+    let x93 = u5 * x82;
+    let x94 = ic31 * x83;
+    let x95 = ic11 * x82;
+    let x96 = x94 - x95;
+    let x97 = ic33 * x83;
+    let x98 = ic31 * x82;
+    let x99 = x97 - x98;
+    let x100 = u4 * x91;
+    let x101 = x84 * x99;
+    let x102 = x84 * x96;
+    let x103 = ic11 * x4;
+    let x104 = ic31 * x5;
     let x105 = x103 + x104;
-    let x106 = u4 * (x97 - x98);
-    let x107 = x92 * x105;
-    let x108 = ic22 * x91 * x92;
-    let x109 = x92 * x102;
-    let x110 = ic11 * x4;
-    let x111 = ic31 * x5;
-    let x112 = x110 + x111;
-    let x113 = ic31 * x4;
-    let x114 = ic33 * x5;
-    let x115 = x113 + x114;
-    let x116 = u5 + u6 + x86;
-    let x117 = x2 * x116;
-    let x118 = id22 * x91 * x116;
-    let x119 = u3 * x13;
-    let x120 = u3 * x19;
-    let x121 = u4 * x4 * x6;
-    let x122 = u4 * x4 * x7;
-    let x123 = u5 * x7;
-    let x124 = u5 * x6;
-    let x125 = x119 + x121 + x123;
-    let x126 = x120 - x122 + x124;
-    let x127 = u7 + x87 + x89;
-    let x128 = x5 * x127;
-    let x129 = x10 * x125;
-    let x130 = x16 * x126;
-    let x131 = x3 * x4 * x127;
-    let x132 = x129 + x130 - x131;
-    let x133 = x2 * x4 * x127;
-    let x134 = x7 * x125;
-    let x135 = x6 * x126;
-    let x136 = x134 + x135;
-    let x137 = x4 * x127;
-    let x138 = x6 * x125;
-    let x139 = x7 * x126;
-    let x140 = x138 - x139;
-    let x141 = u7 * x126;
-    let x142 = u7 * x125;
-    let x143 = ie11 * x125;
-    let x144 = ie31 * x127;
-    let x145 = x143 + x144;
-    let x146 = ie22 * x126;
-    let x147 = ie31 * x125;
-    let x148 = ie33 * x127;
-    let x149 = x147 + x148;
-    let x150 = x126 * x149;
-    let x151 = ie22 * x126 * x127;
-    let x152 = x127 * x145;
-    let x153 = x125 * x149;
-    let x154 = ie22 * x125 * x126;
-    let x155 = x126 * x145;
-    let x156 = ie11 * x13;
-    let x157 = ie31 * x2 * x4;
-    let x158 = x156 + x157;
-    let x159 = ie22 * x19;
-    let x160 = ie31 * x13;
-    let x161 = ie33 * x2 * x4;
+    let x106 = ic31 * x4;
+    let x107 = ic33 * x5;
+    let x108 = x106 + x107;
+    let x109 = u5 + u6 + x78;
+    let x110 = x2 * x109;
+    let x111 = u3 * x11;
+    let x112 = u3 * x15;
+    let x113 = u4 * x4 * x6;
+    let x114 = u4 * x4 * x7;
+    let x115 = u5 * x7;
+    let x116 = u5 * x6;
+    let x117 = x111 + x113 + x115;
+    let x118 = x112 - x114 + x116;
+    let x119 = u7 + x79 + x81;
+    let x120 = x5 * x119;
+    let x121 = x10 * x117;
+    let x122 = x14 * x118;
+    let x123 = x3 * x4 * x119;
+    let x124 = x121 + x122 - x123;
+    let x125 = x11 * x117;
+    let x126 = x15 * x118;
+    let x127 = x2 * x4 * x119;
+    let x128 = x7 * x117;
+    let x129 = x6 * x118;
+    let x130 = x128 + x129;
+    let x131 = x4 * x119;
+    let x132 = x6 * x117;
+    let x133 = x7 * x118;
+    let x134 = x132 - x133;
+    let x135 = u7 * x118;
+    let x136 = u7 * x117;
+    let x137 = ie11 * x117;
+    let x138 = ie31 * x119;
+    let x139 = x137 + x138;
+    let x140 = ie22 * x118;
+    let x141 = ie31 * x117;
+    let x142 = ie33 * x119;
+    let x143 = x141 + x142;
+    let x144 = x118 * x143;
+    let x145 = ie22 * x118 * x119;
+    let x146 = x119 * x139;
+    let x147 = x117 * x143;
+    let x148 = ie22 * x117 * x118;
+    let x149 = x118 * x139;
+    let x150 = ie11 * x11;
+    let x151 = ie31 * x2 * x4;
+    let x152 = x150 + x151;
+    let x153 = ie22 * x15;
+    let x154 = ie31 * x11;
+    let x155 = ie33 * x2 * x4;
+    let x156 = x154 + x155;
+    let x157 = ie11 * x4 * x6;
+    let x158 = ie31 * x5;
+    let x159 = x157 + x158;
+    let x160 = ie31 * x4 * x6;
+    let x161 = ie33 * x5;
     let x162 = x160 + x161;
-    let x163 = ie11 * x4 * x6;
-    let x164 = ie31 * x5;
-    let x165 = x163 + x164;
-    let x166 = ie31 * x4 * x6;
-    let x167 = ie33 * x5;
-    let x168 = x166 + x167;
-    let x169 = u8 + x120 - x122 + x124;
-    let x170 = x16 * x169;
-    let x171 = x129 - x131 + x170;
-    let x172 = x6 * x169;
-    let x173 = x134 + x172;
-    let x174 = x7 * x169;
-    let x175 = x138 - x174;
-    let x176 = if11 * x125;
-    let x177 = if22 * x169;
-    let x178 = if22 * x127 * x169;
-    let x179 = if22 * x125 * x169;
-    let x180 = if11 * x13;
-    let x181 = if22 * x19;
-    let x182 = mc * (x0 * x3 * x53 - x1 * x48);
-    let x183 = mf * (x0 * x3 * x82 - x1 * x79);
-    let x184 = l3 * x39;
-    let x185 = d3 * x39;
-    let x186 = x47 - x46;
-    let x187 = -x31 - x78;
-    let x188 = -x8 - x9;
-    let x189 = l3 * x16;
-    let x190 = -x42 - x189;
-    let x191 = u3 * x16;
-    let x192 = x39 * x125;
-    let x193 = x20 * x126;
-    let x194 = x20 * x169;
-    let x195 = ie11 * x10;
-    let x196 = ie31 * x3 * x4;
-    let x197 = x195 - x196;
-    let x198 = ie31 * x10;
-    let x199 = ie33 * x3 * x4;
-    let x200 = x198 - x199;
-    let x201 = -x87 - x89;
-    let x202 = x90 * x102;
-    let x203 = ic11 * x201;
-    let x204 = x103 + x203;
-    let x205 = x91 * x204;
-    let x206 = x105 * x201;
-    let x207 = ic33 * x90;
-    let x208 = ic31 * x201 + x207;
-    let x209 = x90 * x208;
-    let x210 = u5 * x201;
-    let x211 = x92 * x208;
-    let x212 = u4 * x3 * x4 * x6;
-    let x213 = u3 * x4 * x132;
-    let x214 = u4 * x5 * x136;
-    let x215 = u4 * x3 * x4 * x7;
-    let x216 = x90 * x145;
-    let x217 = u3 * x4 * x171;
-    let x218 = u4 * x5 * x173;
-    let x219 = u3 * x39;
-    let x220 = x219 - x121 - x123;
-    let x221 = u7 * x220;
-    let x222 = x16 * x125;
-    let x223 = x10 * x126;
-    let x224 = x16 * x220;
-    let x225 = x222 + x223 + x126 * x188 + x224;
-    let x226 = x149 * x220;
-    let x227 = ie22 * x127 * x220;
-    let x228 = ie11 * x126 * x127;
-    let x229 = ie31 * x125 * x126;
-    let x230 = x145 * x220;
-    let x231 = ie11 * x126.powi(2i32);
-    let x232 = x222 + x223 + x224 + x169 * x188;
-    let x233 = if22 * x127 * x220;
-    let x234 = x6 * x158;
-    let x235 = ic11 * x5;
-    let x236 = x113 - x235;
-    let x237 = ic33 * x4;
-    let x238 = x237 - x111;
-    let x239 = ie11 * x5 * x6;
-    let x240 = ie31 * x4;
-    let x241 = ie31 * x5 * x6;
-    let x242 = x48 * x53;
-    let x243 = x79 * x82;
-    let x244 = u4 * x50;
-    let x245 = 2.0 * (u3 * x2 * x48) - 2.0 * (u4 * x53);
-    let x246 = u5 * x68;
-    let x247 = u5 * x4 * x75;
-    let x248 = 2.0 * x74 - 2.0 * x64;
-    let x249 = u5 * x5 * x75;
-    let x250 = u7 * x4 * x6 * x69;
-    let x251 = u7 * x7 * x69;
-    let x252 = x3 * x5 * x95;
-    let x253 = x3 * x4 * x95;
-    let x254 = x3 * x105;
-    let x255 = u7 * x19;
-    let x256 = x7 * x13;
-    let x257 = x6 * x19;
-    let x258 = x6 * x13;
-    let x259 = x7 * x19;
-    let x260 = u5 * (x258 - x259);
-    let x261 = x19 * x149;
-    let x262 = x126 * x162;
-    let x263 = u7 * x13;
-    let x264 = x2 * x4 * x145;
-    let x265 = x127 * x158;
-    let x266 = x13 * x149;
-    let x267 = x125 * x162;
-    let x268 = x19 * x145;
-    let x269 = x126 * x158;
-    let x270 = x98 - x97 + 2.0 * (u3 * x2);
-    let x271 = ic22 * x270;
-    let x272 = x5 * x102;
-    let x273 = x91 * x112;
-    let x274 = x4 * x105;
-    let x275 = x90 * x115;
-    let x276 = x92 * x115;
-    let x277 = ic22 * x5 * x92;
-    let x278 = id22 * x5 * x116;
-    let x279 = u5 * x5 * x6;
-    let x280 = u7 * x4 * x7;
-    let x281 = x126 * x168;
-    let x282 = x4 * x7 * x149;
-    let x283 = u7 * x4 * x6;
-    let x284 = u5 * x5 * x7;
-    let x285 = x5 * x145;
-    let x286 = x127 * x165;
-    let x287 = x4 * x6 * x149;
-    let x288 = x125 * x168;
-    let x289 = x126 * x165;
-    let x290 = ic22 * x91;
-    let x291 = id22 * x91;
-    let x292 = x7 * x10;
-    let x293 = x6 * x16;
-    let x294 = x292 + x293;
-    let x295 = x6.powi(2i32);
-    let x296 = if22 * x6 * x127;
-    let x297 = ie33 * x126;
-    let x298 = ie33 * x125;
-    let x299 = if11 * x169;
-    let x300 = if22 * x125;
-    let x301 = id22 * x270;
-    let x302 = x46 - rr - x47;
-    let x303 = -rr - x30;
-    let x304 = x70 - rr - x30;
-    let x305 = x3 * x304;
-    let x306 = x305 - x29 - x59;
-    let x307 = d1 + x6 * x69;
-    let x308 = x4 * x307;
-    let x309 = x71 + x308;
-    let x310 = x31 - rr - x30;
-    let x311 = x3 * x310;
-    let x312 = x311 - x29;
-    let x313 = d1 + x33;
-    let x314 = x4 * x313;
-    let x315 = x28 + x314;
-    let x316 = mc * (x0 * x3 * x302 - x1 * x45) - rr * md * x0 * x3
-        + me * (x0 * x306 - x1 * x309) + mf * (x0 * x312 - x1 * x315);
-    let x317 = x5 * x307;
-    let x318 = -d2 - l4;
-    let x319 = x4 * x318;
-    let x320 = rr + x317 + x319;
-    let x321 = x3 * x7 * x69;
-    let x322 = x2 * x320;
-    let x323 = x321 - x322;
-    let x324 = x5 * x313;
-    let x325 = rr - x31 + x324;
-    let x326 = x2 * x325;
-    let x327 = x77 - x326;
-    let x328 = mc * x50;
-    let x329 = rr * md;
-    let x330 = -x328 - x329;
-    let x331 = x1 * x2 * x330 + me * x1 * x323 + mf * x1 * x327;
-    let x332 = -d3 - l3;
-    let x333 = x6 * x332 - d1;
-    let x334 = x5 * x333;
-    let x335 = x70 + x334;
-    let x336 = x4 * x333;
-    let x337 = x336 - x71;
-    let x338 = x0 * x335;
-    let x339 = x56 + x84 + me * (x338 + x1 * x3 * x337);
-    let x340 = x2 * x6 * x69;
-    let x341 = x3 * x5 * x7 * x69 - x340;
-    let x342 = me * (x1 * x341 - x0 * x4 * x7 * x69) + d3 * mf * (x1 * x38 - x54);
-    let x343 = x1 * x335;
-    let x344 = x2 * x238;
-    let x345 = x2 * x236;
-    let x346 = x2 * x186;
-    let x347 = u3 * (x2 * (-x37 - x244) - x49 - u4 * x2 * x186 - 2.0 * (u5 * x3 * x45))
-        + u5.powi(2i32) * x53;
-    let x348 = x3 * x186;
-    let x349 = 2.0 * (u5 * x48) + u3 * (-x24 - x348);
-    let x350 = u5.powi(2i32) * x186;
-    let x351 = u4.powi(2i32) * x50;
-    let x352 = u3 * x3 * x349;
-    let x353 = x350 + x351 - x352;
-    let x354 = u4 * u5 * x53;
-    let x355 = u3 * x2 * x349;
-    let x356 = x355 - 2.0 * x354;
-    let x357 = x3 * x353 - x2 * x356;
-    let x358 = u4.powi(2i32);
-    let x359 = -u3.powi(2i32) - x358;
-    let x360 = u7 * x5;
-    let x361 = -u4 - x360;
-    let x362 = u5 * x4 * x6;
-    let x363 = x7 * x361 + x362;
-    let x364 = x3 * x363;
-    let x365 = u7 + x89;
-    let x366 = x2 * x6 * x365;
-    let x367 = x364 + x366;
-    let x368 = l3 * x367;
-    let x369 = x28 + x57 + x58 + x314;
-    let x370 = rr - x31 - x62 + x63 + x324;
-    let x371 = u4 * x370;
-    let x372 = u4 * x7 * x69;
-    let x373 = u5 * x5 * x68;
-    let x374 = u5 * x4 * x333;
-    let x375 = x373 - x374;
-    let x376 = u7 * x69;
-    let x377 = 2.0 * x251 - x246;
-    let x378 = x2 * x310;
-    let x379 = u4 * x2 * x310;
-    let x380 = -x27 - x28;
-    let x381 = u5 * x3 * x380;
-    let x382 = d3 * x367;
-    let x383 = u7 * x16 * x69;
-    let x384 = u5.powi(2i32) * x333;
-    let x385 = u7.powi(2i32) * x6 * x69;
-    let x386 = u5 * x5 * x377;
-    let x387 = u3
-        * (u4 * x3 * x7 * x69 - l4 * (u5 * x3 * x5 - u4 * x2 * x4) - x368 - u3 * x369
-            - u4 * x2 * x370 - x3 * x375 + x379 + x381 - x382 - x383)
-        + x4 * (x384 - x385) + x386;
-    let x388 = u5 * x4 * x68;
-    let x389 = u5 * x5 * x333;
-    let x390 = u5 * x79;
-    let x391 = -x65 - x376;
-    let x392 = x4 * x7 * x391;
-    let x393 = u5 * (x62 - x63) - x66 + u3 * (x60 - x29 - x59 + x311) + x388 + x389
-        + x390 + x392;
-    let x394 = u7 * x6 * x69;
-    let x395 = u4 * (x371 + 2.0 * x394);
-    let x396 = x385 - x384;
-    let x397 = x5 * x396;
-    let x398 = u3 * x3 * x393;
-    let x399 = u5 * x4 * x377;
-    let x400 = x395 + x397 - x398 + x399;
-    let x401 = u5 * (-x57 - x58);
-    let x402 = u5 * x315;
-    let x403 = u4 * (x373 - x67 - x372 - x374 - x401 + x402 + x5 * x7 * x391);
-    let x404 = u3 * x2 * x393;
-    let x405 = u7.powi(2i32) * x7 * x69;
-    let x406 = x403 + x404 - x405;
-    let x407 = x3 * x400 - x2 * x406;
-    let x408 = u4 * x2 * x325;
-    let x409 = x72 - x247;
-    let x410 = 2.0 * x74 - x64;
-    let x411 = u7 * x16;
-    let x412 = d3 * (-x364 - x366 - x411);
-    let x413 = u3
-        * (u4 * d3 * x3 * x7 + x379 + x381 - u3 * x315 - x408 - x3 * x409 + x412);
-    let x414 = u5.powi(2i32) * x75;
-    let x415 = x4 * (x414 - x83);
-    let x416 = u5 * x5 * x410;
-    let x417 = x413 + x415 + x416;
-    let x418 = x35 - 2.0 * x36 + x249 + x390 + u3 * x312;
-    let x419 = u4 * (2.0 * x73 + u4 * x325);
-    let x420 = x83 - x414;
-    let x421 = x5 * x420;
-    let x422 = u3 * x3 * x418;
-    let x423 = u5 * x4 * x410;
-    let x424 = x419 + x421 - x422 + x423;
-    let x425 = -u4 - 2.0 * x360;
-    let x426 = u4 * (x72 - x247 + x402 + d3 * x7 * x425);
-    let x427 = u3 * x2 * x418;
-    let x428 = x426 - x80 + x427;
-    let x429 = x3 * x424 - x2 * x428;
-    let x430 = u4 + x93 + x94;
-    let x431 = u3 * x2 * x430;
-    let x432 = x98 - x97;
-    let x433 = x3 * x432;
-    let x434 = x96 + x433;
-    let x435 = x3 * x5 * x430;
-    let x436 = u5 * x2;
-    let x437 = -x96 - x433 - x436;
-    let x438 = u3 * (x435 + x4 * x437);
-    let x439 = -(2.0 * u5) - x86;
-    let x440 = u4 * x5 * x439;
-    let x441 = x99 + x438 + x440;
-    let x442 = x3 * x4 * (-u4 - x93 - x94);
-    let x443 = u3 * (x442 + x5 * x437) - x100 + u4 * x4 * (2.0 * u5 + x86);
-    let x444 = ic31 * x441;
-    let x445 = ic33 * x443;
-    let x446 = ic11 * x441;
-    let x447 = ic31 * x443;
-    let x448 = x117 + x433;
-    let x449 = -x117 - x433 - x436;
-    let x450 = x90 * x116;
-    let x451 = id11
-        * (u3 * (x442 + x5 * x449) - x100 + u4 * x4 * (2.0 * u5 + u6 + x86) - x450);
-    let x452 = u3 * (x435 + x4 * x449);
-    let x453 = -(2.0 * u5) - u6 - x86;
-    let x454 = u4 * x5 * x453;
-    let x455 = id11 * (x99 + x452 + x454 + x91 * x116);
-    let x456 = u4 + x360;
-    let x457 = x2 * (x7 * x456 - x362);
-    let x458 = x3 * x6 * x365;
-    let x459 = x4 * x140;
-    let x460 = x128 + x459;
-    let x461 = x5 * (x139 - x138);
-    let x462 = x137 + x461;
-    let x463 = u5 * (2.0 * u7 + x87);
-    let x464 = x10 * x460;
-    let x465 = u7 * x4;
-    let x466 = -x137 - x461 - x465;
-    let x467 = x6 * (x463 - x213 - x214) - x141 + u3 * (x457 + x458 + x464)
-        + u4 * x7 * x466;
-    let x468 = -u4 - x128 - x459;
-    let x469 = x131 - x129 - x130 - x436;
-    let x470 = u5 + x134 + x135;
-    let x471 = u3 * (x3 * x4 * x468 + x5 * x469) - u5 * x140 + u4 * x4 * x470;
-    let x472 = ie11 * x467;
-    let x473 = ie31 * x471;
-    let x474 = x150 - x151 + x472 + x473;
-    let x475 = u5 * x4 * x7;
-    let x476 = x2 * (x6 * x456 + x475);
-    let x477 = -u7 - x89;
-    let x478 = x3 * x7 * x477;
-    let x479 = u5 * (-(2.0 * u7) - x87);
-    let x480 = x16 * x460;
-    let x481 = ie22
-        * (x142 + x7 * (x213 + x214 + x479) + u3 * (x476 + x478 + x480)
-            + u4 * x6 * x466);
-    let x482 = x152 - x153 + x481;
-    let x483 = ie31 * x467;
-    let x484 = ie33 * x471;
-    let x485 = x4 * x175;
-    let x486 = x128 + x485;
-    let x487 = x5 * (x174 - x138);
-    let x488 = x137 + x487;
-    let x489 = x10 * x486;
-    let x490 = -x137 - x465 - x487;
-    let x491 = if11
-        * (x6 * (x463 - x217 - x218) - u7 * x169 + u3 * (x457 + x458 + x489)
-            + u4 * x7 * x490 + x127 * x169);
-    let x492 = x491 - x178;
-    let x493 = x7 * (x217 + x218 + x479);
-    let x494 = x16 * x486;
-    let x495 = u3 * (x476 + x478 + x494);
-    let x496 = u4 * x6 * x490;
-    let x497 = x142 + x493 + x495 + x496;
-    let x498 = -u4 - x128 - x485;
-    let x499 = x131 - x129 - x170 - x436;
-    let x500 = u5 + x134 + x172;
-    let x501 = if11
-        * (u3 * (x3 * x4 * x498 + x5 * x499) - u5 * x175 + u4 * x4 * x500 - x125 * x169);
-    let x502 = x3 * x320;
-    let x503 = x2 * x7 * x69;
-    let x504 = x3 * x325;
-    let x505 = rr + x30 - x31;
-    let x506 = x19 * ir0.powi(3i32);
-    let x507 = x19 * ir0;
-    let x508 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x509 = x3 * ir0;
-    let x510 = x6 * x20 * ir0;
-    let x511 = x3 * (x6 * x361 - x475);
-    let x512 = x2 * x7 * x477;
-    let x513 = x511 + x512;
-    let x514 = rr * md * x1 * x3 + mc * (-(x0 * x45) - x1 * x3 * x302)
-        + me * (-(x1 * x306) - x0 * x309) + mf * (-(x1 * x312) - x0 * x315);
-    let x515 = x0 * x2 * x330 + me * x0 * x323 + mf * x0 * x327;
-    let x516 = x182 + x183 + me * (x0 * x3 * x337 - x343);
-    let x517 = me * (x1 * x4 * x7 * x69 + x0 * x341) + d3 * mf * (x55 + x0 * x38);
-    let x518 = lam_3 + lam_5;
-    let x519 = x3 * (x37 + x244) - u4 * x3 * x48 - 2.0 * (u5 * x2 * x45);
-    let x520 = -(rr * x2) - x346;
-    let x521 = u3.powi(2i32) * x3 * x520;
-    let x522 = -x355 - x521;
-    let x523 = u3.powi(2i32) * x2 * x520;
-    let x524 = x523 - x352;
-    let x525 = x2 * x363;
-    let x526 = x3 * x6 * x477;
-    let x527 = x525 + x526;
-    let x528 = u4 * x3 * x505;
-    let x529 = u5 * x2 * x380;
-    let x530 = u4 * x3 * x370 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) - l3 * x527
-        + u4 * x2 * x7 * x69 - x2 * x375 + x528 + x529 - d3 * x527 - u7 * x20 * x69;
-    let x531 = x61 - x184 - x185 + x378;
-    let x532 = u3.powi(2i32) * x3 * x531;
-    let x533 = -x404 - x532;
-    let x534 = u3.powi(2i32) * x2 * x531;
-    let x535 = x534 - x398;
-    let x536 = u4 * d3 * x2 * x7 + x528 + x529 + u4 * x3 * x325 - x2 * x409
-        + d3 * (-(u7 * x20) - x525 - x526);
-    let x537 = x378 - x185;
-    let x538 = u3.powi(2i32) * x3 * x537;
-    let x539 = -x427 - x538;
-    let x540 = u3.powi(2i32) * x2 * x537;
-    let x541 = x540 - x422;
-    let x542 = x2 * x304 - x184 - x185;
-    let x543 = mc * x2 * x302 - rr * md * x2 + me * x542 + mf * x537;
-    let x544 = x1 * x3 * (x328 + x329) + me * x1 * (x502 + x503)
-        + mf * x1 * (x76 + x504);
-    let x545 = mc * x53;
-    let x546 = me * x337;
-    let x547 = mf * x82;
-    let x548 = x545 + x546 + x547;
-    let x549 = x2 * x5 * x7 * x69;
-    let x550 = x3 * x6 * x69;
-    let x551 = d3 * mf * x1 * x19;
-    let x552 = me * x1 * (x549 + x550) + x551;
-    let x553 = x350
-        + u3 * (u4 * x2 * x53 - u3 * x48 - u4 * x2 * x45 - 2.0 * (u5 * x3 * x48));
-    let x554 = u3 * x3 * x45;
-    let x555 = 2.0 * (u5 * x53) - x554;
-    let x556 = u5.powi(2i32) * x45 - u4.powi(2i32) * x53 - u3 * x3 * x555;
-    let x557 = u3 * x2 * x555 - 2.0 * (u4 * u5 * x186);
-    let x558 = x3 * x556;
-    let x559 = x2 * x557;
-    let x560 = u4 * x2 * x4 * x6 + x3 * (-x279 - x280);
-    let x561 = u4 * x380;
-    let x562 = u5 * (x30 - x31);
-    let x563 = d3 * x560;
-    let x564 = x397 + x399
-        + u3
-            * (x2 * (x561 - u4 * x369) - l4 * (u4 * x2 * x5 + u5 * x3 * x4) - l3 * x560
-                - u3 * (x31 + x62 - x63 + x78) - x3 * (x388 + x389)
-                + x3 * (x562 + u7 * x4 * x7 * x69) - x563);
-    let x565 = x3 * (x57 + x58);
-    let x566 = x3 * x82;
-    let x567 = u5 * x82;
-    let x568 = x67 - x373 + x374 + x401 + u3 * (x566 - x565) + x567
-        + x5 * x7 * (x65 + x376);
-    let x569 = x4 * x396 - x386 + u4.powi(2i32) * x369 - u3 * x3 * x568;
-    let x570 = u4 * (x388 - x66 + x389 + x390 + x392 - u5 * (x63 - x62))
-        + u3 * x2 * x568;
-    let x571 = x3 * x569;
-    let x572 = x2 * x570;
-    let x573 = u3
-        * (x2 * (x561 - u4 * x315) - u3 * x79 - x563 - x3 * (x35 + x249)
-            + x3 * (x36 + x562));
-    let x574 = x421 + x423 + x573;
-    let x575 = 2.0 * (u7 * d3 * x5 * x7) - x72 + x247 + x567 + u3 * x3 * x82;
-    let x576 = x4 * x420;
-    let x577 = u4.powi(2i32) * x315;
-    let x578 = u3 * x3 * x575;
-    let x579 = x576 - x416 + x577 - x578;
-    let x580 = u4 * (x35 - 2.0 * x36 + x249 + x390) + u3 * x2 * x575;
-    let x581 = x3 * x579;
-    let x582 = x2 * x580;
-    let x583 = x5 * x318;
-    let x584 = x336 + x583;
-    let x585 = x182 + x183 + me * (x0 * x3 * x584 - x343);
-    let x586 = me * x309;
-    let x587 = mf * x315;
-    let x588 = mc * x45;
-    let x589 = -x586 - x587 - x588;
-    let x590 = -x70 - x334;
-    let x591 = mc * (x0 * x53 + x1 * x3 * x186) + mf * (x0 * x82 + x1 * x3 * x187)
-        + me * (x0 * x337 + x1 * x3 * x590);
-    let x592 = d3 * mf * x7 * x51;
-    let x593 = me * x7 * (x1 * x3 * x4 * x69 + x0 * x5 * x69) + x592;
-    let x594 = u5.powi(2i32) * x7 * x69;
-    let x595 = u3
-        * (u4 * x3 * x6 * x69 - u3 * x4 * x7 * x332 - u4 * x2 * x5 * x7 * x332
-            - d3 * x513 - l3 * x513 + u5 * x3 * x4 * x7 * x69 - u7 * x69 * x188)
-        + x4 * (x405 + x594) + 2.0 * (u5 * u7 * x5 * x6 * x69);
-    let x596 = x284 - x283;
-    let x597 = l3 * x596 - x250 + u3 * x190 + d3 * x596 + u5 * x5 * x7 * x69;
-    let x598 = x7 * (u7 * x332 - x376);
-    let x599 = u4 * (u4 * x5 * x7 * x332 + x598) + x5 * (-x405 - x594) - u3 * x3 * x597
-        + 2.0 * (u5 * u7 * x4 * x6 * x69);
-    let x600 = u7 * x5 * x6;
-    let x601 = u4
-        * (d3 * (-x475 - x600) - u4 * x6 * x69 - u7 * x5 * x6 * x69 - l3 * (x475 + x600)
-            - u5 * x4 * x7 * x69) - x385 + u3 * x2 * x597;
-    let x602 = x3 * x599;
-    let x603 = x2 * x601;
-    let x604 = u5 * x3;
-    let x605 = d3
-        * (u3 * (x4 * x7 * (u3 + x604) - x511 - x512 - u7 * x188)
-            + u5 * (x475 + 2.0 * x600) + u7.powi(2i32) * x4 * x7) - u3 * u4 * d3 * x20;
-    let x606 = 2.0 * x284 - x191 - 2.0 * x283;
-    let x607 = d3
-        * (x7 * (x5 * (-x358 - u5.powi(2i32) - u7.powi(2i32)) - 2.0 * (u4 * u7))
-            + 2.0 * (u5 * u7 * x4 * x6));
-    let x608 = u3 * d3 * x3 * x606;
-    let x609 = x607 - x608;
-    let x610 = d3 * (u4 * (x6 * x425 - 2.0 * x475) - u7.powi(2i32) * x6);
-    let x611 = u3 * d3 * x2 * x606;
-    let x612 = x610 + x611;
-    let x613 = x3 * x609;
-    let x614 = x2 * x612;
-    let x615 = me * (x0 * x190 - x1 * x4 * x7 * x332) + d3 * mf * (x55 - x0 * x16);
-    let x616 = x2 * x5 * x7 * x332;
-    let x617 = x551 + me * x1 * (x550 - x616);
-    let x618 = x592 + me * x7 * x51 * x69;
-    let x619 = x3 * x5 * x6 * x69;
-    let x620 = me * (x1 * (x503 + x619) - x0 * x4 * x6 * x69)
-        + d3 * mf * (x1 * x10 - x0 * x4 * x6);
-    let x621 = x0 * x3 * x330 + me * x0 * (-x502 - x503) + mf * x0 * (-x76 - x504);
-    let x622 = -x545 - x546 - x547;
-    let x623 = d3 * mf * x0 * x20;
-    let x624 = me * x0 * (-x549 - x550) + x623;
-    let x625 = x56 + x84 + me * (x338 + x1 * x3 * x584);
-    let x626 = x586 + x587 + x588;
-    let x627 = mc * (x1 * x53 - x0 * x3 * x186) + mf * (x1 * x82 - x0 * x3 * x187)
-        + me * (x1 * x337 - x0 * x3 * x590);
-    let x628 = d3 * mf * x7 * x52;
-    let x629 = me * x7 * (x1 * x5 * x69 - x0 * x3 * x4 * x69) + x628;
-    let x630 = me * (x1 * x190 + x0 * x4 * x7 * x332) + d3 * mf * (-x54 - x1 * x16);
-    let x631 = x623 + me * x0 * (x616 - x550);
-    let x632 = x628 + me * x7 * x52 * x69;
-    let x633 = me * (x0 * (-x503 - x619) - x1 * x4 * x6 * x69)
-        + d3 * mf * (x0 * x188 - x1 * x4 * x6);
-    let x634 = x45 * x356;
-    let x635 = x309 * x406;
-    let x636 = x315 * x428;
-    let x637 = x235 - x113;
-    let x638 = x111 - x237;
-    let x639 = ic22 * x95;
-    let x640 = x4 * x102;
-    let x641 = x5 * x105;
-    let x642 = u3 * x3 * x91 * x637;
-    let x643 = u3 * x3 * x90 * x638;
-    let x644 = x2 * x432;
-    let x645 = u3 - x3 * x92 + x644;
-    let x646 = x2 * x5 * x95;
-    let x647 = x646 - x4 * x645;
-    let x648 = x2 * x4 * x95;
-    let x649 = -(x5 * x645) - x648;
-    let x650 = x2 * x90;
-    let x651 = x2 * x91;
-    let x652 = u3 * (ic22 * (x3 * x4 * x92 - x651) + x2 * x105);
-    let x653 = u3 * ic11 * x647;
-    let x654 = u3 * ic31 * x649;
-    let x655 = u3 * x3 * x92 * x638;
-    let x656 = u3 - x3 * x116 + x644;
-    let x657 = x3 * x5 * x116;
-    let x658 = x3 * x4 * x116;
-    let x659 = u3 * (id11 * (x651 - x658) + id22 * (x658 - x651));
-    let x660 = u3 * id11 * (x646 - x4 * x656);
-    let x661 = x6 * x10;
-    let x662 = x7 * x16;
-    let x663 = x661 - x25 - x662;
-    let x664 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x16.powi(2i32));
-    let x665 = x5 * (x662 - x661) - x3 * x4.powi(2i32);
-    let x666 = u3 * x4 * x10 * x663;
-    let x667 = u4 * (-(u3 * x7 * x665) - u3 * x5 * x6 * x294);
-    let x668 = u3
-        * (x364 + x366 - x411 + x4 * x6 * (x133 - x192 - x193 - x604 - x664) + x39 * x460
-            + x666) + x667;
-    let x669 = u3 * x3 * x4 * x663;
-    let x670 = u3 * u4 * x4 * x294;
-    let x671 = u3 * u5 * (x661 - x662);
-    let x672 = u3 * (x4 * (x2 * x468 - x669) + x5 * (x133 - x192 - x193 + x604 - x664))
-        + x670 - x671;
-    let x673 = x16 * x127;
-    let x674 = u3 * (ie22 * (x3 * x4 * x126 - x673) + x16 * x149);
-    let x675 = ie11 * x668;
-    let x676 = ie31 * x672;
-    let x677 = u3 * x126 * x200;
-    let x678 = u7 * x10;
-    let x679 = u3 * x4 * x16 * x663;
-    let x680 = u4 * (u3 * x5 * x7 * x294 - u3 * x6 * x665);
-    let x681 = u3 * (-(x3 * x4 * x145) - x10 * x149);
-    let x682 = ie22
-        * (u3
-            * (x511 + x512 + x4 * x7 * (x192 - x133 + x193 + x604 + x664) + x678
-                + x20 * x460 + x679) + x680);
-    let x683 = u3 * x127 * x197;
-    let x684 = u3 * x125 * x200;
-    let x685 = ie22 * (x222 + x223);
-    let x686 = x16 * x145;
-    let x687 = ie31 * x668;
-    let x688 = ie33 * x672;
-    let x689 = u3 * x126 * x197;
-    let x690 = x3 * x4 * x169;
-    let x691 = u3 * (if11 * (x673 - x690) + if22 * (x690 - x673));
-    let x692 = if11
-        * (x667
-            + u3
-                * (x364 + x366 - x411 + x666
-                    + x4 * x6 * (x133 - x192 - x194 - x604 - x664) + x39 * x486));
-    let x693 = u3
-        * (x511 + x512 + x678 + x679 + x4 * x7 * (x192 - x133 + x194 + x604 + x664)
-            + x20 * x486);
-    let x694 = x680 + x693;
-    let x695 = x10 * x169;
-    let x696 = if11 * (-x222 - x695);
-    let x697 = if22 * (x222 + x695);
+    let x163 = u8 + x112 - x114 + x116;
+    let x164 = x14 * x163;
+    let x165 = x121 - x123 + x164;
+    let x166 = x15 * x163;
+    let x167 = x6 * x163;
+    let x168 = x128 + x167;
+    let x169 = x7 * x163;
+    let x170 = x132 - x169;
+    let x171 = if22 * x163;
+    let x172 = if22 * x119 * x163;
+    let x173 = if22 * x117 * x163;
+    let x174 = if22 * x15;
+    let x175 = x0 * x76;
+    let x176 = l3 * x14;
+    let x177 = x36 + x176;
+    let x178 = x1 * x76;
+    let x179 = u3 * x14;
+    let x180 = ie11 * x10;
+    let x181 = ie31 * x3 * x4;
+    let x182 = x180 - x181;
+    let x183 = ie31 * x10;
+    let x184 = ie33 * x3 * x4;
+    let x185 = x183 - x184;
+    let x186 = ic33 * x82;
+    let x187 = x94 + x186;
+    let x188 = x84 * x187;
+    let x189 = ic11 * x83;
+    let x190 = x98 + x189;
+    let x191 = x82 * x96;
+    let x192 = x83 * x190;
+    let x193 = x83 * x99;
+    let x194 = x82 * x187;
+    let x195 = u4 * x3 * x4 * x6;
+    let x196 = u4 * x3 * x4 * x7;
+    let x197 = x82 * x139;
+    let x198 = x14 * x117;
+    let x199 = x10 * x118;
+    let x200 = ie31 * x118.powi(2i32);
+    let x201 = ie22 * x117 * x119;
+    let x202 = ie11 * x118 * x119;
+    let x203 = ie31 * x117 * x118;
+    let x204 = ie11 * x118.powi(2i32);
+    let x205 = x117 * x139;
+    let x206 = x10 * x163;
+    let x207 = x198 + x206;
+    let x208 = x199 - x206;
+    let x209 = if22 * x117 * x119;
+    let x210 = x128 - x167;
+    let x211 = x6 * x152;
+    let x212 = ic11 * x5;
+    let x213 = x106 - x212;
+    let x214 = ic33 * x4;
+    let x215 = x104 - x214;
+    let x216 = ie11 * x5 * x6;
+    let x217 = ie31 * x4;
+    let x218 = ie31 * x5 * x6;
+    let x219 = 2.0 * (u4 * x39) + 2.0 * (u3 * x2 * x42);
+    let x220 = u5 * x61;
+    let x221 = u5 * x5 * x70;
+    let x222 = 2.0 * x58 - 2.0 * x69;
+    let x223 = u5 * x4 * x70;
+    let x224 = u7 * x4 * x6 * x62;
+    let x225 = u7 * x7 * x62;
+    let x226 = x3 * x5 * x87;
+    let x227 = x3 * x4 * x87;
+    let x228 = x3 * x99;
+    let x229 = u7 * x15;
+    let x230 = x7 * x11;
+    let x231 = x6 * x15;
+    let x232 = x6 * x11;
+    let x233 = x7 * x15;
+    let x234 = x232 - x233;
+    let x235 = u5 * x234;
+    let x236 = x15 * x143;
+    let x237 = x118 * x156;
+    let x238 = u7 * x11;
+    let x239 = x2 * x4 * x139;
+    let x240 = x119 * x152;
+    let x241 = x11 * x143;
+    let x242 = x117 * x156;
+    let x243 = x15 * x139;
+    let x244 = x118 * x152;
+    let x245 = x84 * x108;
+    let x246 = ic22 * x5 * x84;
+    let x247 = x89 + x90 - 2.0 * (u3 * x2);
+    let x248 = ic22 * x247;
+    let x249 = x5 * x96;
+    let x250 = x83 * x105;
+    let x251 = x82 * x108;
+    let x252 = x4 * x99;
+    let x253 = id22 * x5 * x109;
+    let x254 = x118 * x162;
+    let x255 = x4 * x7 * x143;
+    let x256 = u7 * x4 * x6;
+    let x257 = u5 * x5 * x7;
+    let x258 = x5 * x139;
+    let x259 = x119 * x159;
+    let x260 = x4 * x6 * x143;
+    let x261 = x117 * x162;
+    let x262 = x118 * x159;
+    let x263 = ic22 * x83;
+    let x264 = id22 * x83;
+    let x265 = x7 * x10;
+    let x266 = x6 * x14;
+    let x267 = x265 + x266;
+    let x268 = x6.powi(2i32);
+    let x269 = if22 * x6 * x119;
+    let x270 = ie33 * x118;
+    let x271 = ie33 * x117;
+    let x272 = if11 * x163;
+    let x273 = if22 * x117;
+    let x274 = id22 * x2 * x87;
+    let x275 = id22 * x247;
+    let x276 = rr + x26;
+    let x277 = rr + x26 - x63;
+    let x278 = x3 * x277;
+    let x279 = x24 + x52 + x278;
+    let x280 = d1 + x6 * x62;
+    let x281 = x4 * x280;
+    let x282 = x64 + x281;
+    let x283 = x1 * x282;
+    let x284 = rr + x26 - x27;
+    let x285 = x3 * x284;
+    let x286 = x24 + x285;
+    let x287 = rr * md * x0 * x3 + mc * (x47 + x0 * x3 * x44) + me * (x0 * x279 + x283)
+        + mf * (x178 + x0 * x286);
+    let x288 = x5 * x280;
+    let x289 = rr - x63 + x288;
+    let x290 = x3 * x7 * x62;
+    let x291 = x2 * x289;
+    let x292 = x290 - x291;
+    let x293 = rr - x27 + x72;
+    let x294 = x2 * x293;
+    let x295 = x71 - x294;
+    let x296 = mc * x44 + rr * md;
+    let x297 = me * x1 * x292 + mf * x1 * x295 - x1 * x2 * x296;
+    let x298 = x63 - x288;
+    let x299 = mc * (x0 * x42 - x1 * x3 * x39) + mf * (x0 * x73 - x1 * x3 * x76)
+        + me * (x0 * x298 - x1 * x3 * x282);
+    let x300 = x3 * x5 * x7 * x62 - x2 * x6 * x62;
+    let x301 = d3 * mf * (x0 * x4 * x7 + x1 * x14);
+    let x302 = me * (x65 - x1 * x300) + x301;
+    let x303 = x0 * x282;
+    let x304 = rr * md * x1 * x3 - mc * (x48 - x1 * x3 * x44) - me * (x303 - x1 * x279)
+        - mf * (x175 - x1 * x286);
+    let x305 = x0 * x2 * x296 - me * x0 * x292 - mf * x0 * x295;
+    let x306 = mc * (x1 * x42 + x0 * x3 * x39) + mf * (x1 * x73 + x0 * x3 * x76)
+        + me * (x1 * x298 + x0 * x3 * x282);
+    let x307 = d3 * mf * (x0 * x14 - x1 * x4 * x7);
+    let x308 = x307 - me * (x66 + x0 * x300);
+    let x309 = x2 * x215;
+    let x310 = x2 * x213;
+    let x311 = ie33 + if11;
+    let x312 = ie22 - if11 + if22;
+    let x313 = x5 * x76;
+    let x314 = x3 * x42;
+    let x315 = u3 * (x18 - x314) - 2.0 * (u5 * x42);
+    let x316 = u4.powi(2i32) * x44;
+    let x317 = u3 * x3 * x315;
+    let x318 = u5.powi(2i32) * x42;
+    let x319 = x316 + x317 - x318;
+    let x320 = u4 * rr + u4 * x44;
+    let x321 = u5.powi(2i32) * x39;
+    let x322 = u3 * (x43 + 2.0 * (u5 * x3 * x39) - u4 * x2 * x42 + x2 * x320) + x321;
+    let x323 = u4 * u5 * x39;
+    let x324 = u3 * x2 * x315;
+    let x325 = 2.0 * x323 - x324;
+    let x326 = x3 * x319 - x2 * x325;
+    let x327 = u4.powi(2i32);
+    let x328 = u3.powi(2i32) + x327;
+    let x329 = rr - x27 - x56 + x57 + x72;
+    let x330 = u4 * x329;
+    let x331 = u7 * x62;
+    let x332 = u5 * (x56 - x57);
+    let x333 = u5 * x4 * x61;
+    let x334 = u5 * x5 * x280;
+    let x335 = u7 * d3 + x331;
+    let x336 = x4 * x7 * x335;
+    let x337 = u5 * x73;
+    let x338 = x59 - x332 + u3 * (x24 + x52 - x53 + x285) - x333 + x334 + x336 - x337;
+    let x339 = x220 - 2.0 * x225;
+    let x340 = u7 * x6 * x62;
+    let x341 = u4 * (x330 + 2.0 * x340);
+    let x342 = u7.powi(2i32) * x6 * x62;
+    let x343 = u5.powi(2i32) * x280 + x342;
+    let x344 = x5 * x343;
+    let x345 = u3 * x3 * x338;
+    let x346 = u5 * x4 * x339;
+    let x347 = x341 + x344 + x345 - x346;
+    let x348 = u7 * x5;
+    let x349 = u4 + x348;
+    let x350 = u5 * x4 * x6 - x7 * x349;
+    let x351 = x3 * x350;
+    let x352 = u7 + x81;
+    let x353 = x2 * x6 * x352;
+    let x354 = x351 + x353;
+    let x355 = l3 * x354;
+    let x356 = x22 + x49 + x50 + x75;
+    let x357 = u4 * x7 * x62;
+    let x358 = u5 * x5 * x61;
+    let x359 = u5 * x4 * x280;
+    let x360 = x358 + x359;
+    let x361 = x2 * x284;
+    let x362 = u4 * x2 * x284;
+    let x363 = u5 * x3 * x23;
+    let x364 = d3 * x354;
+    let x365 = u7 * x14 * x62;
+    let x366 = x4 * x343;
+    let x367 = u5 * x5 * x339;
+    let x368 = u3
+        * (x355 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * x356 + u4 * x2 * x329
+            - u4 * x3 * x7 * x62 + x3 * x360 + x362 + x363 + x364 + x365) + x366 + x367;
+    let x369 = u5 * x51;
+    let x370 = u5 * x76;
+    let x371 = x5 * x7 * x335;
+    let x372 = u3 * x2 * x338;
+    let x373 = u7.powi(2i32) * x7 * x62;
+    let x374 = u4 * (x60 + x357 - x358 - x359 - x369 - x370 + x371);
+    let x375 = x372 + x373 + x374;
+    let x376 = x3 * x347 + x2 * x375;
+    let x377 = x31 - 2.0 * x32 - x221 + x337 - u3 * x286;
+    let x378 = x58 - 2.0 * x69;
+    let x379 = u4 * (2.0 * x68 + u4 * x293);
+    let x380 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x70;
+    let x381 = x5 * x380;
+    let x382 = u3 * x3 * x377;
+    let x383 = u5 * x4 * x378;
+    let x384 = x379 + x381 - x382 - x383;
+    let x385 = u4 * x2 * x293;
+    let x386 = x67 + x223;
+    let x387 = u7 * x14;
+    let x388 = d3 * (x351 + x353 + x387);
+    let x389 = x4 * x380;
+    let x390 = u5 * x5 * x378;
+    let x391 = u3
+        * (u4 * d3 * x3 * x7 - x362 - x363 - u3 * x76 - x385 - x3 * x386 - x388);
+    let x392 = x389 + x390 - x391;
+    let x393 = u4 + 2.0 * x348;
+    let x394 = u4 * (x67 + x223 + x370 - d3 * x7 * x393);
+    let x395 = u3 * x2 * x377;
+    let x396 = x74 - x394 - x395;
+    let x397 = x3 * x384 + x2 * x396;
+    let x398 = x3 * x91;
+    let x399 = x88 - x398;
+    let x400 = u4 + x85 - x86;
+    let x401 = u5 * x2;
+    let x402 = x88 - x398 + x401;
+    let x403 = x3 * x5 * x400;
+    let x404 = 2.0 * u5 + x78;
+    let x405 = x92 - u3 * (x4 * x402 - x403) - u4 * x5 * x404;
+    let x406 = x3 * x4 * x400;
+    let x407 = x93 - u3 * (x406 + x5 * x402) + u4 * x4 * x404;
+    let x408 = ic11 * x405;
+    let x409 = ic31 * x407;
+    let x410 = u3 * x2 * x400;
+    let x411 = ic31 * x405;
+    let x412 = ic33 * x407;
+    let x413 = x110 - x398;
+    let x414 = x110 - x398 + x401;
+    let x415 = 2.0 * u5 + u6 + x78;
+    let x416 = x3 * x6 * x352;
+    let x417 = x2 * x350;
+    let x418 = x416 - x417;
+    let x419 = x4 * x134;
+    let x420 = x120 + x419;
+    let x421 = x5 * x134;
+    let x422 = x131 - x421;
+    let x423 = u5 * (2.0 * u7 + x79);
+    let x424 = u3 * x4 * x124 + u4 * x5 * x130 - x423;
+    let x425 = x10 * x420;
+    let x426 = u7 * x4;
+    let x427 = x131 - x421 + x426;
+    let x428 = x135 - u3 * (x416 - x417 + x425) + u4 * x7 * x427 + x6 * x424;
+    let x429 = u4 + x120 + x419;
+    let x430 = x121 + x122 - x123 + x401;
+    let x431 = u5 + x128 + x129;
+    let x432 = u5 * x134 + u3 * (x3 * x4 * x429 + x5 * x430) - u4 * x4 * x431;
+    let x433 = ie31 * x432;
+    let x434 = ie11 * x428;
+    let x435 = x144 - x145 - x433 - x434;
+    let x436 = u5 * x4 * x7;
+    let x437 = x6 * x349 + x436;
+    let x438 = x2 * x437;
+    let x439 = x3 * x7 * x352;
+    let x440 = x14 * x420;
+    let x441 = x136 + x7 * x424 + u3 * (x438 - x439 + x440) - u4 * x6 * x427;
+    let x442 = ie22 * x441;
+    let x443 = x146 - x147 + x442;
+    let x444 = ie33 * x432;
+    let x445 = ie31 * x428;
+    let x446 = x4 * x170;
+    let x447 = x120 + x446;
+    let x448 = x5 * x170;
+    let x449 = x131 - x448;
+    let x450 = u3 * x4 * x165 + u4 * x5 * x168 - x423;
+    let x451 = x10 * x447;
+    let x452 = x131 + x426 - x448;
+    let x453 = if11
+        * (u7 * x163 - u3 * (x416 - x417 + x451) + u4 * x7 * x452 + x6 * x450
+            - x119 * x163);
+    let x454 = x172 + x453;
+    let x455 = x7 * x450;
+    let x456 = x14 * x447;
+    let x457 = u3 * (x438 - x439 + x456);
+    let x458 = u4 * x6 * x452;
+    let x459 = x136 + x455 + x457 - x458;
+    let x460 = u4 + x120 + x446;
+    let x461 = x121 - x123 + x164 + x401;
+    let x462 = u5 + x128 + x167;
+    let x463 = if11
+        * (u5 * x170 + u3 * (x3 * x4 * x460 + x5 * x461) - u4 * x4 * x462 + x117 * x163);
+    let x464 = x2 * x7 * x62;
+    let x465 = x3 * x289 + x464;
+    let x466 = d3 * x2 * x7 + x3 * x293;
+    let x467 = x15 * ir0;
+    let x468 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x467;
+    let x469 = x3 * ir0;
+    let x470 = x6 * x15 * ir0;
+    let x471 = x10 * x15 * ir0;
+    let x472 = x3 * x437;
+    let x473 = x2 * x7 * x352;
+    let x474 = x472 + x473;
+    let x475 = x2 * x42;
+    let x476 = rr * x2 - x475;
+    let x477 = x15.powi(2i32) * ir0;
+    let x478 = lam_3 + lam_5;
+    let x479 = lam_2 + lam_4;
+    let x480 = u3.powi(2i32) * x3 * x476;
+    let x481 = u4 * x3 * x42 + 2.0 * (u5 * x2 * x39) - x3 * x320;
+    let x482 = u3.powi(2i32) * x2 * x476;
+    let x483 = x317 - x482;
+    let x484 = x2 * (x316 - x318 + x482) + x3 * (2.0 * x323 + x480);
+    let x485 = x25 + x54 + x55 - x361;
+    let x486 = u3.powi(2i32) * x3 * x485;
+    let x487 = x372 - x486;
+    let x488 = u4 * x3 * x284;
+    let x489 = u5 * x2 * x23;
+    let x490 = l3 * x418 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) + u4 * x3 * x329
+        + u4 * x2 * x7 * x62 - x2 * x360 + x488 + d3 * x418 + u7 * x15 * x62 - x489;
+    let x491 = u3.powi(2i32) * x2 * x485;
+    let x492 = x345 + x491;
+    let x493 = x2 * (x341 + x344 - x346 - x491) - x3 * (x373 + x374 + x486);
+    let x494 = x25 - x361;
+    let x495 = u3.powi(2i32) * x3 * x494;
+    let x496 = x395 + x495;
+    let x497 = u4 * d3 * x2 * x7 + x488 - x489 + u4 * x3 * x293 - x2 * x386
+        + d3 * (x229 + x416 - x417);
+    let x498 = u3.powi(2i32) * x2 * x494;
+    let x499 = x382 - x498;
+    let x500 = x2 * (x379 + x381 - x383 - x498) - x3 * (x74 - x394 + x495);
+    let x501 = x1 * x3 * x296 + me * x1 * x465 + mf * x1 * x466;
+    let x502 = mc * x39 + me * x282 + mf * x76;
+    let x503 = x2 * x5 * x7 * x62 + x3 * x6 * x62;
+    let x504 = me * x1 * x503 + d3 * mf * x1 * x15;
+    let x505 = x25 + x54 - x2 * x277;
+    let x506 = rr * md * x2 + mc * x2 * x44 - me * x505 - mf * x494;
+    let x507 = u3 * x3 * x39;
+    let x508 = 2.0 * (u5 * x39) + x507;
+    let x509 = u4.powi(2i32) * x39 + x321 + u3 * x3 * x508;
+    let x510 = x318 + u3 * (u3 * x42 + 2.0 * (u4 * x2 * x39) + 2.0 * (u5 * x3 * x42));
+    let x511 = 2.0 * (u4 * u5 * x42) - u3 * x2 * x508;
+    let x512 = x3 * x509 - x2 * x511;
+    let x513 = x3 * x51;
+    let x514 = x3 * x76;
+    let x515 = x60 - x358 - x359 - x369 - x370 + x371 - u3 * (x513 + x514);
+    let x516 = x366 + x367 + u4.powi(2i32) * x356 - u3 * x3 * x515;
+    let x517 = u5 * x5 * x6 + u7 * x4 * x7;
+    let x518 = u4 * x2 * x4 * x6 - x3 * x517;
+    let x519 = u4 * x23;
+    let x520 = u5 * (x26 - x27);
+    let x521 = d3 * x518;
+    let x522 = x344 - x346
+        - u3
+            * (l4 * (u4 * x2 * x5 + u5 * x3 * x4) + l3 * x518
+                + u3 * (x27 + x56 - x57 - x72) + x3 * (x333 - x334)
+                - x3 * (x520 + u7 * x4 * x7 * x62) + x521 + x2 * (u4 * x356 + x519));
+    let x523 = u4 * (x59 - x332 - x333 + x334 + x336 - x337) - u3 * x2 * x515;
+    let x524 = x2 * x523 + x3 * x516;
+    let x525 = u3 * x3 * x76;
+    let x526 = x67 - 2.0 * (u7 * d3 * x5 * x7) + x223 + x370 + x525;
+    let x527 = u4.powi(2i32) * x76;
+    let x528 = u3 * x3 * x526;
+    let x529 = x389 + x390 + x527 + x528;
+    let x530 = u3
+        * (u3 * x73 + x521 + x3 * (x31 - x221) - x3 * (x32 + x520)
+            + x2 * (u4 * x76 + x519));
+    let x531 = x381 - x383 - x530;
+    let x532 = u3 * x2 * x526 - u4 * (x31 - 2.0 * x32 - x221 + x337);
+    let x533 = x3 * x529 + x2 * x532;
+    let x534 = mc * (x48 + x1 * x3 * x42) + mf * (x175 + x1 * x3 * x73)
+        + me * (x303 + x1 * x3 * x298);
+    let x535 = d3 * mf * x7 * x45;
+    let x536 = me * x7 * (x1 * x3 * x4 * x62 + x0 * x5 * x62) + x535;
+    let x537 = x256 - x257;
+    let x538 = x224 + l3 * x537 + u3 * x177 - u5 * x5 * x7 * x62 + d3 * x537;
+    let x539 = x373 + u5.powi(2i32) * x7 * x62;
+    let x540 = u4 * (u4 * x5 * x7 * x62 + 2.0 * x225) + x5 * x539 - u3 * x3 * x538
+        - 2.0 * (u5 * u7 * x4 * x6 * x62);
+    let x541 = u3
+        * (u3 * x4 * x7 * x62 + u4 * x2 * x5 * x7 * x62 + u4 * x3 * x6 * x62 + d3 * x474
+            + l3 * x474 + u5 * x3 * x4 * x7 * x62 + u7 * x10 * x62) + x4 * x539
+        + 2.0 * (u5 * u7 * x5 * x6 * x62);
+    let x542 = u7 * x5 * x6;
+    let x543 = x436 + x542;
+    let x544 = x342
+        + u4
+            * (u4 * x6 * x62 + u7 * x5 * x6 * x62 + l3 * x543 + d3 * x543
+                + u5 * x4 * x7 * x62) + u3 * x2 * x538;
+    let x545 = x3 * x540 - x2 * x544;
+    let x546 = x179 + 2.0 * x256 - 2.0 * x257;
+    let x547 = d3
+        * (x7 * (x5 * (x327 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+            - 2.0 * (u5 * u7 * x4 * x6));
+    let x548 = u3 * d3 * x3 * x546;
+    let x549 = x547 - x548;
+    let x550 = u5 * x3;
+    let x551 = u7 * x10;
+    let x552 = d3
+        * (u3 * (x472 + x473 + x4 * x7 * (u3 + x550) + x551) + u5 * (x436 + 2.0 * x542)
+            + u7.powi(2i32) * x4 * x7) + u3 * u4 * d3 * x15;
+    let x553 = d3 * (u4 * (2.0 * x436 + x6 * x393) + u7.powi(2i32) * x6);
+    let x554 = u3 * d3 * x2 * x546;
+    let x555 = x553 + x554;
+    let x556 = x3 * x549 - x2 * x555;
+    let x557 = x535 + me * x7 * x45 * x62;
+    let x558 = x464 + x3 * x5 * x6 * x62;
+    let x559 = me * (x0 * x4 * x6 * x62 - x1 * x558)
+        + d3 * mf * (x0 * x4 * x6 - x1 * x10);
+    let x560 = x307 - me * (x66 - x0 * x177);
+    let x561 = x0 * x3 * x296 + me * x0 * x465 + mf * x0 * x466;
+    let x562 = me * x0 * x503 + d3 * mf * x0 * x15;
+    let x563 = mc * (x47 - x0 * x3 * x42) + mf * (x178 - x0 * x3 * x73)
+        + me * (x283 - x0 * x3 * x298);
+    let x564 = d3 * mf * x7 * x46;
+    let x565 = me * x7 * (x1 * x5 * x62 - x0 * x3 * x4 * x62) + x564;
+    let x566 = x301 + me * (x65 + x1 * x177);
+    let x567 = x564 + me * x7 * x46 * x62;
+    let x568 = me * (x1 * x4 * x6 * x62 + x0 * x558)
+        + d3 * mf * (x1 * x4 * x6 + x0 * x10);
+    let x569 = x39 * x325;
+    let x570 = x39 * (x324 + x480);
+    let x571 = x282 * x487;
+    let x572 = x282 * x375;
+    let x573 = x76 * x396;
+    let x574 = x76 * x496;
+    let x575 = x2 * x91;
+    let x576 = u3 - x3 * x84 - x575;
+    let x577 = x2 * x5 * x87;
+    let x578 = x577 - x4 * x576;
+    let x579 = x2 * x4 * x87;
+    let x580 = x5 * x576 + x579;
+    let x581 = x2 * x83;
+    let x582 = u3 * (x2 * x99 - ic22 * (x581 - x3 * x4 * x84));
+    let x583 = u3 * ic11 * x578;
+    let x584 = u3 * ic31 * x580;
+    let x585 = u3 * x3 * x84 * x215;
+    let x586 = ic22 * x87;
+    let x587 = x4 * x96;
+    let x588 = x5 * x99;
+    let x589 = x586 + x587 + x588;
+    let x590 = u3 * x3 * x83 * x213;
+    let x591 = u3 * x3 * x82 * x215;
+    let x592 = x2 * x82;
+    let x593 = u3 - x3 * x109 - x575;
+    let x594 = x581 - x3 * x4 * x109;
+    let x595 = u3 * (id11 * x594 - id22 * x594);
+    let x596 = u3 * id11 * (x577 - x4 * x593);
+    let x597 = x592 - x3 * x5 * x109;
+    let x598 = x6 * x10;
+    let x599 = x7 * x14;
+    let x600 = x19 - x598 + x599;
+    let x601 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
+    let x602 = x598 - x599;
+    let x603 = x5 * x602 + x3 * x4.powi(2i32);
+    let x604 = x125 + x126 + x127 - x550 - x601;
+    let x605 = u3 * x4 * x10 * x600;
+    let x606 = u4 * (u3 * x7 * x603 - u3 * x5 * x6 * x267);
+    let x607 = u3 * (x351 + x353 - x387 + x4 * x6 * x604 - x11 * x420 - x605) + x606;
+    let x608 = u3 * x3 * x4 * x600;
+    let x609 = u3 * u4 * x4 * x267;
+    let x610 = u3 * u5 * x602;
+    let x611 = u3 * (x4 * (x2 * x429 - x608) - x5 * (x125 + x126 + x127 + x550 - x601))
+        - x609 + x610;
+    let x612 = x14 * x119;
+    let x613 = u3 * (x14 * x143 - ie22 * (x612 - x3 * x4 * x118));
+    let x614 = ie11 * x607;
+    let x615 = ie31 * x611;
+    let x616 = u3 * x118 * x185;
+    let x617 = u3 * x4 * x14 * x600;
+    let x618 = u4 * (u3 * x5 * x7 * x267 + u3 * x6 * x603);
+    let x619 = u3 * (x3 * x4 * x139 + x10 * x143);
+    let x620 = ie22
+        * (u3 * (x472 + x473 - x551 + x4 * x7 * x604 + x15 * x420 + x617) - x618);
+    let x621 = u3 * x119 * x182;
+    let x622 = u3 * x117 * x185;
+    let x623 = ie22 * (x198 + x199);
+    let x624 = x14 * x139;
+    let x625 = ie31 * x607;
+    let x626 = ie33 * x611;
+    let x627 = u3 * x118 * x182;
+    let x628 = x125 + x127 + x166 - x550 - x601;
+    let x629 = x612 - x3 * x4 * x163;
+    let x630 = u3 * (if11 * x629 - if22 * x629);
+    let x631 = if11
+        * (x606 + u3 * (x351 + x353 - x387 - x605 + x4 * x6 * x628 - x11 * x447));
+    let x632 = u3 * (x472 + x473 - x551 + x617 + x4 * x7 * x628 + x15 * x447);
+    let x633 = x618 - x632;
+    let x634 = if11 * x207;
+    let x635 = if22 * x207;
+    let x636 = if11
+        * (x609 - x610
+            + u3 * (x4 * (x608 - x2 * x460) + x5 * (x125 + x127 + x166 + x550 - x601)));
+    let x637 = x183 - x184 + x3 * x215;
+    let x638 = ie22 * x14 + if22 * x14;
+    let x639 = mc * x3 * x39 * x44
+        + x4 * (x3 * x213 + if11 * (x19 - x598) + x7 * x638 - x6 * x182)
+        + me * (x3 * x282 * x289 + x2 * x7 * x62 * x282)
+        + mf * (x3 * x76 * x293 + d3 * x2 * x7 * x76) - x5 * x637;
+    let x640 = x2 * (ic22 + id22) + x6 * x638 + x7 * (x180 - x181 + if11 * x10)
+        + mc * (x2 * x39.powi(2i32) - x2 * x42 * x44)
+        + me * (x2 * x282.powi(2i32) + x298 * x505)
+        + mf * (x2 * x76.powi(2i32) + x73 * x494);
+    let x641 = x3 * x6 * x76;
+    let x642 = x183
+        - me * (x3 * x6 * x62 * x282 + x7 * (x2 * x5 * x62 * x282 + x4 * x62 * x505))
+        - d3 * mf * (x641 + x7 * (x2 * x5 * x76 + x4 * x494)) - x3 * x4 * x311;
+    let x643 = x14.powi(2i32) * ir0;
+    let x644 = x14.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32);
+    let x645 = x14 * ir0;
+    let x646 = x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let x647 = x645 + x646;
+    let x648 = u3 * ic31 * x578 - u3 * ic33 * x580 + u3 * x3 * x84 * x213
+        - u3 * (x2 * x96 + ic22 * (x592 - x3 * x5 * x84))
+        - u3 * (id22 * x597 - id11 * x597) - u3 * id11 * (x579 + x5 * x593)
+        + u3 * (x623 - x624) + x625 - x626 - x627 - u3 * (x634 - x635) + x636;
+    let x649 = id22 * x87;
+    let x650 = x649 + 2.0 * (u4 * rr.powi(2i32) * md);
+    let x651 = x42 * x319;
+    let x652 = x39 * x509;
+    let x653 = x298 * x347;
+    let x654 = x282 * x516;
+    let x655 = x76 * x529;
+    let x656 = x73 * x384;
+    let x657 = ic11 * x407;
+    let x658 = x2 * x517;
+    let x659 = u7 + x79 + x81 - x83;
+    let x660 = x77 - x80 + x132 - x133;
+    let x661 = x4 * x659;
+    let x662 = x5 * x660 - x661;
+    let x663 = x4 * x660;
+    let x664 = x3 * (x120 + x663);
+    let x665 = x6 * x10 * x83;
+    let x666 = x7 * x14 * x83;
+    let x667 = x5 * x659;
+    let x668 = x93 - u3 * x5 * x124
+        + x4 * (u3 * (x664 - x665 + x666 - x3 * x420) + u4 * x431);
+    let x669 = x348 + x663 + x667;
+    let x670 = u7 * x7 * x83;
+    let x671 = u3 * (x195 + x658 - x10 * x662) + u4 * x7 * x669 - x670 - x6 * x668;
+    let x672 = x92
+        - u3 * (x4 * x430 + x5 * (x664 - x665 + x666) - x3 * (x4 * x662 + x5 * x429))
+        - u4 * x5 * x431;
+    let x673 = ie33 * x82 + ie31 * x6 * x83;
+    let x674 = x7 * x83 * x119;
+    let x675 = ie11 * x671;
+    let x676 = x7 * x83 * x143;
+    let x677 = x118 * x673;
+    let x678 = ie31 * x672;
+    let x679 = ie22 * (x674 - x82 * x118);
+    let x680 = x2 * x537;
+    let x681 = u7 * x6 * x83;
+    let x682 = ie31 * x82 + ie11 * x6 * x83;
+    let x683 = ie22
+        * (u3 * (x196 - x680 + x14 * x662) + x681 - u4 * x6 * x669 - x7 * x668);
+    let x684 = x119 * x682;
+    let x685 = x6 * x83 * x143;
+    let x686 = x117 * x673;
+    let x687 = x7 * x83 * x117;
+    let x688 = ie31 * x671;
+    let x689 = x118 * x682;
+    let x690 = ie33 * x672;
+    let x691 = x77 - x80 + x132 - x169;
+    let x692 = x661 - x5 * x691;
+    let x693 = x4 * x691;
+    let x694 = x3 * (x120 + x693);
+    let x695 = x93 - u3 * x5 * x165
+        - x4 * (u3 * (x665 - x666 - x694 + x3 * x447) - u4 * x462);
+    let x696 = x348 + x667 + x693;
+    let x697 = x82 * x163;
     let x698 = if11
-        * (x670 - x671
-            + u3 * (x4 * (x2 * x498 - x669) + x5 * (x133 - x192 - x194 + x604 - x664)));
-    let x699 = x198 - x199 + x3 * x638;
-    let x700 = ie22 * x16;
-    let x701 = if22 * x16;
-    let x702 = x4 * (x3 * x637 + if11 * (x661 - x25) + x7 * (-x700 - x701) + x6 * x197)
-        - mc * x3 * x45 * x50 + x5 * x699
-        + me * (-(x3 * x309 * x320) - x2 * x7 * x69 * x309)
-        + mf * (-(x3 * x315 * x325) - d3 * x2 * x7 * x315);
-    let x703 = x2 * (ic22 + id22) + x6 * (x700 + x701) + x7 * (x195 - x196 + if11 * x10)
-        + mc * (x2 * x48 * x302 - x2 * x45 * x53) + me * (x335 * x542 - x2 * x309 * x337)
-        + mf * (x79 * x537 - x2 * x82 * x315);
-    let x704 = x3 * x6 * x315;
-    let x705 = -ie33 - if11;
-    let x706 = x198 + x3 * x4 * x705
-        + me * (x7 * (-(x4 * x69 * x542) - x2 * x5 * x69 * x309) - x3 * x6 * x69 * x309)
-        + d3 * mf * (x7 * (-(x4 * x537) - x2 * x5 * x315) - x704);
-    let x707 = x20.powi(2i32) * ir0;
-    let x708 = x16 * x38 * ir0;
-    let x709 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x710 = x38 * ir0;
-    let x711 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x712 = -x710 - x711;
-    let x713 = u3 * (ic22 * (x3 * x5 * x92 + x650) - x2 * x102) + u3 * ic31 * x647
-        + u3 * ic33 * x649 - u3 * x3 * x92 * x637
-        + u3 * (id11 * (-x650 - x657) + id22 * (x650 + x657))
-        + u3 * id11 * (-x648 - x5 * x656) + u3 * (x685 - x686) + x687 + x688 - x689
-        + u3 * (x696 + x697) + x698;
-    let x714 = id22 * x95;
-    let x715 = u4 * rr.powi(2i32) * md;
-    let x716 = x3 * x4 * x430;
-    let x717 = x100 + u3 * (x716 + x5 * (x96 + x433 + x436)) + u4 * x4 * x439;
-    let x718 = x438 - x210 + x440;
-    let x719 = ic11 * x717;
-    let x720 = ic31 * x718;
-    let x721 = id11
-        * (x100 + x450 + u3 * (x716 + x5 * (x117 + x433 + x436)) + u4 * x4 * x453);
-    let x722 = x2 * (x279 + x280);
-    let x723 = x6.powi(2i32) * x201;
-    let x724 = x7.powi(2i32) * x91;
-    let x725 = x4 * (u7 + x87 + x89 + x723 - x724);
-    let x726 = x88 - x85 - x138 + x139;
-    let x727 = x725 + x5 * x726;
-    let x728 = x3 * (x128 + x4 * (x85 - x88 + x138 - x139));
-    let x729 = x6 * x10 * x201;
-    let x730 = x7 * x16 * x91;
-    let x731 = x5 * (x724 - u7 - x87 - x89 - x723);
-    let x732 = x6 * x7 * x201 + x6 * x7 * x91;
-    let x733 = x3 * x460;
-    let x734 = -u5 - x134 - x135;
-    let x735 = u3 * x132;
-    let x736 = u4 * x732;
-    let x737 = x360 - x4 * x726 - x731;
-    let x738 = u7 * x7 * x91;
-    let x739 = x6
-        * (x100 + x4 * (u3 * (x733 - x728 - x729 - x730) + u4 * x734)
-            + x5 * (x735 - x736)) + u3 * (x212 + x722 + x10 * x727) + u4 * x7 * x737
-        - x738;
-    let x740 = x4 * x732;
-    let x741 = u5 * (x723 - x724);
-    let x742 = u3
-        * (x3 * (x5 * (u4 + x128 + x459) - x4 * x727) + x4 * x469
-            - x5 * (x728 + x729 + x730)) + u4 * (x5 * x734 + x740) - x741;
-    let x743 = ie33 * x90 + ie31 * x6 * x201;
-    let x744 = x7 * x91 * x127;
-    let x745 = ie22 * (-x744 - x90 * x126);
-    let x746 = ie11 * x739;
-    let x747 = ie31 * x742;
-    let x748 = x7 * x91 * x149;
-    let x749 = x126 * x743;
-    let x750 = x2 * (x283 - x284);
-    let x751 = u7 * x6 * x201;
-    let x752 = ie31 * x90 + ie11 * x6 * x201;
-    let x753 = ie22
-        * (x7
-            * (x4 * (u3 * (x728 + x729 + x730 - x733) + u4 * x470) - x100
-                + x5 * (x736 - x735)) + u3 * (x750 - x215 + x16 * x727) + u4 * x6 * x737
-            + x751);
-    let x754 = x127 * x752;
-    let x755 = x6 * x149 * x201;
-    let x756 = x125 * x743;
-    let x757 = x7 * x91 * x125;
-    let x758 = ie31 * x739;
-    let x759 = ie33 * x742;
-    let x760 = x126 * x752;
-    let x761 = x88 - x85 - x138 + x174;
-    let x762 = x725 + x5 * x761;
-    let x763 = x3 * (x128 + x4 * (x85 - x88 + x138 - x174));
-    let x764 = x3 * x486;
-    let x765 = -u5 - x134 - x172;
-    let x766 = u3 * x171;
-    let x767 = x360 - x731 - x4 * x761;
-    let x768 = x90 * x169;
-    let x769 = if11
-        * (x744 - x738
-            + x6
-                * (x100 + x4 * (u3 * (x764 - x729 - x730 - x763) + u4 * x765)
-                    + x5 * (x766 - x736)) + u3 * (x212 + x722 + x10 * x762)
-            + u4 * x7 * x767 + x768);
-    let x770 = if22 * (-x744 - x768);
-    let x771 = x751
-        + x7
-            * (x4 * (u3 * (x729 + x730 + x763 - x764) + u4 * x500) - x100
-                + x5 * (x736 - x766)) + u3 * (x750 - x215 + x16 * x762) + u4 * x6 * x767;
-    let x772 = u3
-        * (x3 * (x5 * (u4 + x128 + x485) - x4 * x762) + x4 * x499
-            - x5 * (x729 + x730 + x763));
-    let x773 = u4 * (x740 + x5 * x765);
-    let x774 = x6 * x169 * x201;
-    let x775 = x2 * (-x113 - x114);
-    let x776 = x2 * (-x110 - x111);
-    let x777 = -x163 - x164;
-    let x778 = x2 * (-x166 - x167);
-    let x779 = x4
-        * (x160 + x161 + x344 + x776
-            + x2 * x4 * (if11 * (1.0 - x295) + x7.powi(2i32) * (-ie22 - if22))
-            + x2 * x6 * x777)
-        + x5 * (x775 - x234 - x345 + x778 + if11 * (-x26 - x258) + x7 * (x159 + x181))
-        + mc * x2 * (x45.powi(2i32) + x48 * x50)
-        + me * (x2 * (x309.powi(2i32) + x320 * x335) - x3 * x7 * x69 * x335)
-        + mf * (x2 * (x315.powi(2i32) + x79 * x325) - d3 * x3 * x7 * x79);
-    let x780 = x335 * x337;
-    let x781 = ie22 - if11 + if22;
-    let x782 = x7 * (x2 * x777 + x2 * x4 * x6 * x781)
-        + mc * (x3 * x48 * x53 + x3 * (-x242 - x45 * x186) + x3 * x53 * x302)
-        + me * (x3 * (-x780 - x309 * x590) + x3 * x335 * x584 + x306 * x337)
-        + mf * (x3 * (-x243 - x187 * x315) + x3 * x79 * x82 + x82 * x312);
-    let x783 = x5 * x79;
-    let x784 = x5 * x312;
-    let x785 = x2 * (x5 * x705 - x166)
-        + me
+        * (x670 - x674 - u3 * (x195 + x658 + x10 * x692) - u4 * x7 * x696 + x6 * x695
+            + x697);
+    let x699 = if22 * (x674 - x697);
+    let x700 = x681 + u3 * (x196 - x680 - x14 * x692) - u4 * x6 * x696 - x7 * x695;
+    let x701 = u3
+        * (x3 * (x4 * x692 - x5 * x460) + x4 * x461 - x5 * (x665 - x666 - x694));
+    let x702 = u4 * x5 * x462;
+    let x703 = x6 * x83 * x163;
+    let x704 = x2 * x108;
+    let x705 = x2 * x105;
+    let x706 = x2 * x162;
+    let x707 = x4
+        * (x154 + x155 - x309 - x705 - x2 * x6 * x159
+            - x2 * x4 * (x7.powi(2i32) * (ie22 + if22) + if11 * (x268 - 1.0)))
+        + mc * x2 * (x39.powi(2i32) + x42 * x44)
+        + me * (x2 * (x282.powi(2i32) + x289 * x298) - x3 * x7 * x62 * x298)
+        + mf * (x2 * (x76.powi(2i32) + x73 * x293) - d3 * x3 * x7 * x73)
+        - x5 * (x211 + x310 + if11 * (x20 + x232) - x7 * (x153 + x174) + x704 + x706);
+    let x708 = mc * (x3 * x39 * x42 + x3 * x39 * x44)
+        + me * (x3 * x282 * x298 + x279 * x282) + mf * (x3 * x73 * x76 + x76 * x286)
+        - x7 * (x2 * x159 - x2 * x4 * x6 * x312);
+    let x709 = x4 * x76;
+    let x710 = x5 * x73;
+    let x711 = x5 * x286;
+    let x712 = x2 * (x160 + x5 * x311)
+        - me
             * (x7
-                * (x3 * (-(x4 * x69 * x309) - x5 * x69 * x335) - x3 * x4 * x69 * x584
-                    + x5 * x69 * x306) + x2 * x6 * x69 * x335)
-        + d3 * mf
-            * (x7 * (x3 * (-(x4 * x315) - x783) - x3 * x4 * x82 + x784) + x2 * x6 * x79);
-    let x786 = x16 * ir0;
-    let x787 = x19 * x20 * ir0.powi(3i32);
-    let x788 = x22 - x787;
-    let x789 = x108 - x107 + x118 + ic22 * x92 * x201 - x92 * x204 + id22 * x116 * x201
-        - x446 - x447 - x455 + x6 * (x151 - x150 + x178 - x472 - x473 - x491)
-        + ic31 * x717 + ic33 * x718 + id11 * (x452 - x210 + x454 - x116 * x201)
-        + ie22 * (x6 * x126 * x201 + x757) + x758 + x759 - x7 * x91 * x145 - x760
-        + if11 * (x772 - x741 - x757 + x773 - x774) + if22 * (x757 + x774)
-        + x7 * (x152 - x153 + x481 + if22 * (u8d + x142 + x493 + x495 + x496));
-    let x790 = -x119 - x219;
-    let x791 = x119 + x219;
-    let x792 = -(2.0 * u7) - x87 - x89;
-    let x793 = u5 * x7 * x792;
-    let x794 = u4
-        * (x6 * x466 + x5 * (x7 * x470 - x6.powi(2i32) * x791)
-            - x5 * x7.powi(2i32) * x791) - x221
-        + u3 * (x476 + x478 + x480 + x4 * (x7 * x132 - x6 * x225) + x4 * x7 * x10 * x790)
-        + x793;
-    let x795 = u3 * (-(x5 * x225) - x3 * x4.powi(2i32) * x7 * x790);
-    let x796 = u4 * x4 * x6 * x791;
-    let x797 = u5 * x7 * x790;
-    let x798 = x126.powi(2i32);
-    let x799 = ie31 * (x795 + x796 - x797 + x798);
-    let x800 = ie11 * x794;
-    let x801 = u5 * x6 * x792;
-    let x802 = ie22
-        * (x141
-            + u4
-                * (x5 * (x6 * x470 + x6 * x7 * x791) + x7 * (x137 + x461 + x465)
-                    - x5 * x6 * x7 * x791)
+                * (x3 * x4 * x62 * x282 - x5 * x62 * x279
+                    - x3 * (x4 * x62 * x282 + x5 * x62 * x298)) + x2 * x6 * x62 * x298)
+        - d3 * mf * (x7 * (x3 * x4 * x76 - x711 - x3 * (x709 + x710)) + x2 * x6 * x73);
+    let x713 = x3 * x70;
+    let x714 = x15.powi(2i32) * ir0.powi(3i32);
+    let x715 = x17 + x714;
+    let x716 = if22 * (u8d + x136 + x455 + x457 - x458);
+    let x717 = x101 - x84 * x190 + x408 + 2.0 * x409
+        + x6 * (x144 - x145 - x172 - x433 - x434 - x453) - ic33 * x405
+        - ie22 * (x687 - x6 * x83 * x118) - x688 + x7 * x83 * x139 - x689 - x690
+        - if11 * (x92 - x687 - x701 - x702 + x703) - if22 * (x687 - x703)
+        - x7 * (x146 - x147 + x442 + x716);
+    let x718 = u2d * x299;
+    let x719 = u1d * x306;
+    let x720 = x282 * x540;
+    let x721 = ie11 * x441;
+    let x722 = ie22 * x428;
+    let x723 = x117.powi(2i32);
+    let x724 = ie22 * (x118.powi(2i32) - x723);
+    let x725 = ie31 * x441;
+    let x726 = 2.0 * u7 + x79 + x81;
+    let x727 = if11
+        * (x136 + u4 * (x5 * (x7 * x462 + u8 * x6 * x7) - u8 * x5 * x6 * x7 - x6 * x452)
             + u3
-                * (x525 + x526 + x4 * (x6 * x132 + x7 * x225) + x188 * x460
-                    + x4 * x7 * x16 * x790) + x801);
-    let x803 = x125 * x220;
-    let x804 = ie22 * (x798 + x803);
-    let x805 = ie31 * x794;
-    let x806 = ie33 * (x795 + x796 - x797);
-    let x807 = u8 * x6;
-    let x808 = x7 * x790 - x807;
-    let x809 = x7 * x791 + x807;
-    let x810 = x6 * x791 - u8 * x7;
-    let x811 = if11
-        * (x793 - x221 + u4 * (x6 * x490 + x5 * (x7 * x500 - x6 * x810) - x5 * x7 * x809)
-            + u3 * (x476 + x478 + x494 + x4 * (x7 * x171 - x6 * x232) + x4 * x10 * x808)
-            + x127 * x220);
-    let x812 = u4
-        * (x5 * (x6 * x500 + x7 * x810) + x7 * (x137 + x465 + x487) - x5 * x6 * x809);
-    let x813 = u3
-        * (x525 + x526 + x4 * (x6 * x171 + x7 * x232) + x188 * x486 + x4 * x16 * x808);
-    let x814 = x141 + x801 + x812 + x813;
-    let x815 = x126 * x169;
-    let x816 = if11
-        * (u3 * (-(x5 * x232) - x3 * x4.powi(2i32) * x808) - x803 + u4 * x4 * x810
-            - u5 * x808 - x815);
-    let x817 = if22 * (x803 + x815);
-    let x818 = x6 * x69 * x309;
-    let x819 = ie11 * x19 - x159 - x181 + if11 * x19;
-    let x820 = ie22 * x39;
-    let x821 = if22 * x39;
-    let x822 = ie31 * x5 * x19
-        + x4 * (x6 * x819 + x7 * (-x156 - x157 - x180 - x820 - x821))
+                * (x438 - x439 + x456 + x4 * (x7 * x165 - x6 * x208)
+                    - u8 * x4 * x6 * x10) - u5 * x7 * x726 - x117 * x119);
+    let x728 = u4
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x462) + u8 * x5 * x6.powi(2i32) - x7 * x452);
+    let x729 = u3
+        * (x416 - x417 + x451 + u8 * x4 * x6 * x14 - x4 * (x6 * x165 + x7 * x208));
+    let x730 = u5 * x6 * x726;
+    let x731 = x135 - x728 - x729 - x730;
+    let x732 = x118 * x163;
+    let x733 = if22 * (x723 - x732);
+    let x734 = if11
+        * (x723 - u3 * (x5 * x208 - u8 * x3 * x4.powi(2i32) * x6) - u4 * u8 * x4 * x7
+            + u5 * u8 * x6 - x732);
+    let x735 = x6 * x62 * x282;
+    let x736 = x4 * x7.powi(2i32) * x62.powi(2i32);
+    let x737 = x153 + x174 - ie11 * x15 - if11 * x15;
+    let x738 = x150 + x151 + if11 * x11 - ie22 * x11 - if22 * x11;
+    let x739 = ie31 * x5 * x15 - x4 * (x6 * x737 + x7 * x738)
+        - me * (x2 * (x4 * x7 * x62 * x289 + x5 * x7 * x62 * x282) + x3 * (x735 - x736))
+        - d3 * mf * (x641 - x7 * (d3 * x3 * x4 * x7 - x2 * (x313 + x4 * x293)));
+    let x740 = 2.0 * x22 + 2.0 * x75;
+    let x741 = x7 * x737
+        + me * (x177 * x298 + x5 * x7 * x62 * x279 + 2.0 * (x3 * x4 * x7 * x62 * x282))
+        + d3 * mf * (x7 * (x711 + x3 * x4 * x740) + x14 * x73) - x6 * x738;
+    let x742 = ie31 * x15
         + me
-            * (x2 * (x4 * x7 * x320 * x332 + x5 * x7 * x309 * x332)
-                + x3 * (-(x4 * x7.powi(2i32) * x69 * x332) - x818))
-        + d3 * mf * (x7 * (d3 * x3 * x4 * x7 + x2 * (-(x5 * x315) - x4 * x325)) - x704);
-    let x823 = x6 * (x156 + x157 + x180 + x820 + x821) + x7 * x819
-        + me
-            * (x3 * (-(x4 * x7 * x332 * x337) - x4 * x7 * x69 * x309) + x190 * x335
-                + x5 * x7 * x69 * x306)
-        + d3 * mf * (x7 * (x784 + x3 * x4 * (x81 - 2.0 * x28 - x314)) - x16 * x79);
-    let x824 = ie31 * x19
-        + me
-            * (x6 * (x2 * x4 * x7 * x69 * x332 - x4 * x69 * x306 - x3 * x5 * x69 * x309)
+            * (x6
+                * (x4 * x62 * x279 - x3 * x5 * x62 * x282
+                    - x2 * x4 * x7 * x62.powi(2i32))
                 + x7
-                    * (-(x2 * x69 * x309) - x4 * x69 * x190
-                        - x3 * x4 * x5 * x7 * x69 * x332))
-        + d3 * mf * (-(x2 * x7 * x315) - x3 * x5 * x6 * x315 - x4 * x6 * x312);
-    let x825 = x20 * x188 * ir0;
-    let x826 = x13 * x16 * ir0;
-    let x827 = x16 * x19 * x20 * x39 * ir0.powi(3i32);
-    let x828 = x13 * ir0;
-    let x829 = x19 * x20 * x39 * ir0.powi(3i32);
-    let x830 = -x828 - x829;
-    let x831 = rf * (x7 * x830 - x510) - x32;
-    let x832 = x804 - x230 - x231 + x805 + x806 + x816 + x817;
-    let x833 = x19.powi(2i32) * ir0;
-    let x834 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x835 = x710 + x711;
-    let x836 = x674 + x675 + x676 + x677 + x691 + x692;
-    let x837 = if22 * x694;
-    let x838 = x7 * (x240 - x239 + x5 * x6 * x781 + d3 * mf * x187)
-        + me * x7 * x69 * x590;
-    let x839 = x4 * (ie33 + if11) - x241
-        + me * (x818 + x4 * x7.powi(2i32) * x69.powi(2i32))
-        + d3 * mf * (x6 * x315 + d3 * x4 * x7.powi(2i32));
-    let x840 = x507 - x23 - x506 - x508;
-    let x841 = x787 - x22;
-    let x842 = x745 + x746 + x747 + x748 + x749 + x769 + x770;
-    let x843 = if22 * x771;
-    let x844 = lam_1
-        * (x41
+                    * (x4 * x62 * x177 - x2 * x62 * x282
+                        + x3 * x4 * x5 * x7 * x62.powi(2i32)))
+        - d3 * mf * (x2 * x7 * x76 + x3 * x5 * x6 * x76 - x4 * x6 * x286);
+    let x743 = x11 * x14 * ir0;
+    let x744 = x11 * x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let x745 = x11 * ir0;
+    let x746 = x11 * x15.powi(2i32) * ir0.powi(3i32);
+    let x747 = x745 + x746;
+    let x748 = x28 - rf * (x470 - x7 * x747);
+    let x749 = x204 - x205 - x724 - x725 + x733 - x734;
+    let x750 = x15.powi(4i32) * ir0.powi(3i32);
+    let x751 = rf * x5 * x7 * x647;
+    let x752 = x613 + x614 - x615 + x616 + x630 + x631;
+    let x753 = x619 + x620 - x621 + x622 - if22 * x633;
+    let x754 = x7 * (x216 - x217 + d3 * mf * x73 - x5 * x6 * x312)
+        + me * x7 * x62 * x298;
+    let x755 = x218 - x4 * x311 - me * (x735 + x736)
+        - d3 * mf * (x6 * x76 + d3 * x4 * x7.powi(2i32));
+    let x756 = x675 + x676 - x677 + x678 - x679 - x698 - x699;
+    let x757 = if22 * x700;
+    let x758 = x197 + x683 + x684 - x685 - x686 + x757;
+    let x759 = x1 * x2 * u1d * x502;
+    let x760 = x0 * x2 * u2d * x502;
+    let x761 = lam_1
+        * (x35
             + x4
-                * (rf * x7
-                    * (x2
-                        * (x710 + 3.0 * x711 - x786 + x16 * ir0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                            + x19.powi(2i32) * x38 * ir0.powi(3i32)
-                            - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                            + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x3 * x840) + x3 * x313));
-    let x845 = x4
-        * (x7.powi(2i32) * (ie22 - ie11 - if11 + if22 + d3.powi(2i32) * mf)
-            + x6.powi(2i32) * (if11 - ie22 - if22) + me * x7.powi(2i32) * x69.powi(2i32))
-        + x6 * (x163 + x164 + d3 * mf * x82) + me * x6 * x69 * x337;
-    let x846 = me
-        * (x5 * x6 * x7 * x69 * x332 - x7 * x69 * x320
-            + 2.0 * (x5 * x6 * x7 * x69.powi(2i32))) - ie31 * x4 * x7
-        + d3 * mf * x7 * (x31 - rr + d3 * x5 * x6 - x324);
-    let x847 = x828 + x829;
-    let x848 = x7 * x20 * ir0;
-    let x849 = if22 * (-u8d - x142 - x493 - x495 - x496);
-    let x850 = if22 * x814;
-    let x851 = d3 * g * x16;
-    let x852 = lam_1
-        * (x42
+                * (x713
+                    - rf * x7
+                        * (x2
+                            * (2.0 * x645 + 5.0 * x646 - x14 * ir0.powi(3i32)
+                                - 3.0 * (x14 * x15.powi(2i32) * ir0.powi(5i32))
+                                + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
+                            + x3 * x468)));
+    let x762 = x4
+        * (me * x7.powi(2i32) * x62.powi(2i32) - x6.powi(2i32) * x312
+            - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
+        + x6 * (x157 + x158 - d3 * mf * x76) - me * x6 * x62 * x282;
+    let x763 = ie31 * x4 * x7 + me * (x7 * x62 * x289 - x5 * x6 * x7 * x62.powi(2i32))
+        + d3 * mf * x7 * (rr - x27 - d3 * x5 * x6 + x72);
+    let x764 = x6 * x747;
+    let x765 = x7 * x15 * ir0;
+    let x766 = x145 + x172 - x202 + x203 + x433 + x434 + x453 - x722 - if22 * x731;
+    let x767 = d3 * g * x14;
+    let x768 = u1d * x504;
+    let x769 = u2d * x562;
+    let x770 = lam_1
+        * (x36
             + rf
-                * (x825 + x826 + 3.0 * x827 + x19 * x188 * ir0.powi(3i32)
-                    + x16 * x39 * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x39 * ir0.powi(5i32))
-                    + x38 * x39 * ir0 + x19.powi(2i32) * x38 * x39 * ir0.powi(3i32)
-                    + x10 * x19 * ir0 + x19.powi(2i32) * x20 * x188 * ir0.powi(3i32)
-                    + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(3i32) * x20 * x39 * ir0.powi(5i32))));
-    let x853 = x71 - x336;
-    let x854 = x28 - x81;
-    let x855 = x69 * x590 + x69 * x335;
-    let x856 = rf * x2 * x4 * x7.powi(2i32) * x841;
-    let x857 = ie31 * x6 + me * x6 * (x5 * x69 * x337 - x4 * x69 * x335)
-        + d3 * mf * x6 * (x5 * x82 - x4 * x79);
-    let x858 = x32 + rf * (x510 + x7 * x847);
-    let x859 = g * x2 * x4 * x7 * x69;
-    let x860 = x2 * x4 * lam_1
-        * (x32
+                * (2.0 * x471 + 2.0 * x743 + 5.0 * x744 - x10 * x15 * ir0.powi(3i32)
+                    - x11 * x14 * ir0.powi(3i32)
+                    - 3.0 * (x11 * x14 * x15.powi(2i32) * ir0.powi(5i32))
+                    + x10 * x15.powi(3i32) * ir0.powi(3i32)
+                    + 3.0 * (x11 * x14 * x15.powi(4i32) * ir0.powi(5i32))));
+    let x771 = x586 + x587 + x588 + x649;
+    let x772 = d2 + rf * x2 * x4 * x7.powi(2i32) * x715;
+    let x773 = ie31 * x6 - me * x6 * (x4 * x62 * x298 + x5 * x62 * x282)
+        - d3 * mf * x6 * (x4 * x73 + x313);
+    let x774 = g * x2 * x4 * x7 * x62;
+    let x775 = x2 * x4 * lam_1
+        * (x28
             + rf
                 * (x7
-                    * (x828 + 3.0 * x829 + x39 * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x39 * ir0.powi(5i32)) - x39 * ir0
-                        - x19.powi(2i32) * x39 * ir0.powi(3i32)
-                        + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(3i32) * x20 * x39 * ir0.powi(5i32)))
-                    + x6 * (x23 + x506 - x507 + x508)));
-    let x861 = ie22 * x125;
-    let x862 = x300 - x143 - x144 - x176 + x861;
-    let x863 = x146 + x177 - x299;
-    let x864 = -(2.0 * x43) - 2.0 * x44;
-    let x865 = x2 * (u4 * x302 - x244) - 2.0 * x49 + u5 * x3 * x864;
-    let x866 = u3 * (x3 * x302 - x24 - x348) + u5 * (2.0 * x46 - 2.0 * x47);
-    let x867 = x3 * (x372 - x373 + x374 + u5 * (x583 - x27)) - x368 - x382 - x383
-        + u3 * (x81 - x28 - x57 - x58 - x71 - x308) + x2 * (u4 * x304 - x371);
-    let x868 = 2.0 * x389 + x4 * (2.0 * x246 + x598 + u3 * d2 * x3)
-        + u3 * (x60 - 2.0 * x29 - 2.0 * x59 + x305 + x3 * x303);
-    let x869 = x412 - 2.0 * (u5 * d2 * x3 * x5) - x408
-        + x4 * (u3 * x75 + x3 * (u5 * x75 - u5 * d1) + u4 * d2 * x2)
-        + u4 * (x77 + x2 * x303) + u3 * (-(2.0 * x28) - x314);
-    let x870 = x249 - 2.0 * x36 + u3 * (2.0 * x311 - 2.0 * x29) + u5 * (2.0 * x31 + x78);
-    let x871 = x2 * (x46 - 2.0 * rr - x47) - x346;
-    let x872 = 2.0 * rr - 2.0 * x46 + 2.0 * x47;
-    let x873 = 2.0 * x43 + 2.0 * x44;
-    let x874 = u4 * x3 * x872;
-    let x875 = u5 * x2 * x873;
-    let x876 = x61 - x184 - x185 + x321 - x322 + x378;
-    let x877 = 2.0 * x394 + u4 * (2.0 * rr - x31 - x62 + x63 + x317 + x319 + x324);
-    let x878 = x5 * (2.0 * x246 + x598) + x4 * (u5 * x307 - u5 * x333)
-        + u4 * (x7 * x332 - x7 * x69);
-    let x879 = x3 * x877;
-    let x880 = x2 * x878;
-    let x881 = x77 - x185 - x326 + x378;
-    let x882 = 2.0 * x73 + u4 * (2.0 * rr - 2.0 * x31 + 2.0 * x324);
-    let x883 = u5 * (2.0 * x28 + x314) - x247 + d3 * x7 * (-(2.0 * u4) - 2.0 * x360);
-    let x884 = x3 * x882;
-    let x885 = x2 * x883;
-    let x886 = u5 * x864 - 2.0 * x554;
-    let x887 = u5 * (2.0 * x47 - 2.0 * x46) - 2.0 * (u3 * x3 * x48);
-    let x888 = x3 * x887;
-    let x889 = x2 * x245;
-    let x890 = 2.0 * x251 + u5 * (-(2.0 * d2) - 2.0 * l4);
-    let x891 = 2.0 * x374 + u3 * (x566 - x565 - x3 * x853) + x5 * x890;
-    let x892 = x31 + x62 - x63 + x70 + x78 + x334;
-    let x893 = x4 * x890 - 2.0 * x389 - u3 * x3 * x892;
-    let x894 = u4 * (x28 + x57 + x58 + x71 + x314 - x336) + u3 * x2 * x892;
-    let x895 = x3 * x893;
-    let x896 = x2 * x894;
-    let x897 = 2.0 * x247 + x5 * x248 + u3 * (x566 - x3 * x854);
-    let x898 = 2.0 * x31 + 2.0 * x78;
-    let x899 = x4 * x248 - 2.0 * x249 - u3 * x3 * x898;
-    let x900 = u4 * (2.0 * x28 - x81 + x314) + u3 * x2 * x898;
-    let x901 = x3 * x899;
-    let x902 = x2 * x900;
-    let x903 = 2.0 * d3 + 2.0 * l3;
-    let x904 = u3 * (-x42 - x16 * x69 - x189) - 2.0 * x250 + u5 * x5 * x7 * x903;
-    let x905 = -(2.0 * d3) - 2.0 * l3;
-    let x906 = x6 * (u4 * x903 + 2.0 * (u7 * x5 * x69)) - u3 * x3 * x4 * x7 * x905
-        + u5 * x4 * x7 * x903;
-    let x907 = x7 * (u4 * x5 * x905 - 2.0 * x376) + u3 * x2 * x4 * x7 * x905;
-    let x908 = x3 * x906;
-    let x909 = x2 * x907;
-    let x910 = 2.0 * x284 - 2.0 * x191 - 2.0 * x283;
-    let x911 = x4 * x7 * (2.0 * u5 + 2.0 * x86) + x6 * (2.0 * u4 + 2.0 * x360);
-    let x912 = -(2.0 * u7) - 2.0 * x87 - 2.0 * x89;
-    let x913 = d3 * x3 * x911;
-    let x914 = d3 * x2 * x7 * x912;
-    let x915 = x2 * x91 * x236;
-    let x916 = x2 * x90 * x238;
-    let x917 = x252 - x4 * x434;
-    let x918 = -x253 - x5 * x434;
-    let x919 = x3 * x90;
-    let x920 = x3 * x91;
-    let x921 = ic22 * (-(x2 * x4 * x92) - x920);
-    let x922 = ic11 * x917;
-    let x923 = ic31 * x918;
-    let x924 = x2 * x92 * x238;
-    let x925 = x2 * x5 * x116;
-    let x926 = x2 * x4 * x116;
-    let x927 = id11 * (x252 + x920 - x4 * x448 + x926);
-    let x928 = id22 * (-x920 - x926);
-    let x929 = x26 + x258 - x259;
-    let x930 = u4 * x5 * (x3 - x256 - x257);
-    let x931 = u3 * (x16 * x19 - x2 * x3 * x4.powi(2i32) + x10 * x13);
-    let x932 = u7 * x3;
-    let x933 = u4 * (x2 - x2 * x4.powi(2i32) - x5 * (x259 - x258)) + u7 * x2 * x5;
-    let x934 = x7 * x933;
-    let x935 = u3 * x4 * x10 * x929;
-    let x936 = x464 - x255 + x6 * (x930 + x4 * (x131 - x129 - x130 - x931) + x932) + x934
-        + x935;
-    let x937 = u3 * x4 * x929;
-    let x938 = u4 * (x256 + x257);
-    let x939 = x4 * (x3 * (-u4 - x128 - x459 - x937) + x938) - x260
-        + x5 * (x131 - x129 - x130 - x436 - x931);
-    let x940 = x19 * x127;
-    let x941 = ie22 * (-x940 - x2 * x4 * x126);
-    let x942 = ie11 * x936;
-    let x943 = ie31 * x939;
-    let x944 = u4 * x5 * (x256 - x3 + x257);
-    let x945 = x6 * x933;
-    let x946 = u3 * x4 * x16 * x929;
-    let x947 = ie22
-        * (x263 + x480 + x7 * (x944 - x932 + x4 * (x129 + x130 - x131 + x931)) + x945
-            + x946);
-    let x948 = x19 * x125;
-    let x949 = ie22 * (x13 * x126 + x948);
-    let x950 = ie31 * x936;
-    let x951 = ie33 * x939;
-    let x952 = x2 * x4 * x169;
-    let x953 = if11
-        * (x489 - x255 + x934 + x935 + x940
-            + x6 * (x930 + x932 + x4 * (x131 - x129 - x170 - x931)) + x952);
-    let x954 = if22 * (-x940 - x952);
-    let x955 = x263 + x494 + x945 + x946
-        + x7 * (x944 - x932 + x4 * (x129 - x131 + x170 + x931));
-    let x956 = x13 * x169;
-    let x957 = if11
-        * (x4 * (x938 + x3 * (-u4 - x128 - x485 - x937)) - x260 - x948
-            + x5 * (x131 - x129 - x170 - x436 - x931) - x956);
-    let x958 = if22 * (x948 + x956);
-    let x959 = ic22 * (x919 - x2 * x5 * x92) - x3 * x102 - x268 - x269 + ic31 * x917
-        + ic33 * x918 - x2 * x92 * x236 + id11 * (x925 - x253 - x919 - x5 * x448)
-        + id22 * (x919 - x925) + x949 + x950 + x951 + x957 + x958;
-    let x960 = x86 - u5;
-    let x961 = u5 - x86;
-    let x962 = ic11 * x5 * x960;
-    let x963 = ic31 * x4 * x961;
-    let x964 = id11 * (x5 * x116 + x5 * (x86 - u5 - u6));
-    let x965 = u3 * (2.0 * x8 + 2.0 * x9 - x4.powi(2i32) * x6 * x663);
-    let x966 = x965 - x5 * x6 * x136 - x7 * x462;
-    let x967 = u3 * (-(2.0 * (x3 * x4)) - x4 * x5 * x663);
-    let x968 = x4 * x136 + x967;
-    let x969 = x4 * x7 * x127;
-    let x970 = ie22 * (x969 - x5 * x126);
-    let x971 = ie11 * x966;
-    let x972 = ie31 * x968;
-    let x973 = u3 * (2.0 * x14 - 2.0 * x15 + x4.powi(2i32) * x7 * x663);
-    let x974 = ie22 * (x5 * x7 * x136 + x973 - x6 * x462);
-    let x975 = ie31 * x966;
-    let x976 = ie33 * x968;
-    let x977 = x5 * x169;
-    let x978 = if11 * (x965 - x5 * x6 * x173 - x969 - x7 * x488 + x977);
-    let x979 = if22 * (x969 - x977);
-    let x980 = x5 * x7 * x173 + x973 - x6 * x488;
-    let x981 = if11 * (x4 * x173 + x967);
-    let x982 = ic22 * x4 * x92 - x92 * x112 + id22 * x4 * x116 - x289 + ic31 * x5 * x960
-        + ic33 * x4 * x961 + id11 * (x4 * (u5 + u6 - x86) - x4 * x116)
-        + x4 * (ie22 * (x135 - x134) + x7 * x145) + x975 + x976
-        + x4 * (if11 * (x134 - x172) + if22 * (x172 - x134)) + x981;
-    let x983 = u3 * rr.powi(2i32) * md * x3;
-    let x984 = -x2 - x292 - x293;
-    let x985 = u7 + x87 - x89 + u3 * x4 * x984;
-    let x986 = u3 * x5 * x984;
-    let x987 = ie31 * (2.0 * x88 - x138 + 2.0 * x139 + x986);
-    let x988 = x6 * (x147 + x148 - ie22 * x127);
-    let x989 = ie11 * x6 * x985;
-    let x990 = x89 - u7 - x87 + u3 * x4 * (x2 + x292 + x293);
-    let x991 = x7 * (ie11 * x127 - 2.0 * x147 - x148);
-    let x992 = ie22 * x7 * x990;
-    let x993 = ie31 * x6 * x985;
-    let x994 = ie33 * (2.0 * x88 - x138 + x139 + x986);
-    let x995 = if11 * (x6 * x127 + x6 * x985);
-    let x996 = x207 - x101 + ic22 * x90 + id22 * x90 - x6 * x145 - ie11 * x7 * x126
-        + ic31 * (-(2.0 * x87) - 2.0 * x89) + ie22 * (x138 + x139) + x993 + x994
-        + if11 * (2.0 * x88 - 2.0 * x138 + x986) + if22 * (x138 + x174);
-    let x997 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
-    let x998 = ie11 * (x124 - x122 + x997);
-    let x999 = x3 * x4.powi(2i32) * x7;
-    let x1000 = x5 * x16;
-    let x1001 = u3 * (x1000 - x999) - x121 - x123;
-    let x1002 = ie22 * x1001;
-    let x1003 = x997 - x120;
-    let x1004 = if11 * (x120 - 2.0 * x122 + 2.0 * x124 + x997);
-    let x1005 = if11 * (x87 + u3 * x4 * (-x292 - x293)) - if22 * x127;
-    let x1006 = x300 + if11 * (u3 * (x999 - x1000) - x119);
-    let x1007 = x261 + x262 + x941 + x942 + x943 + x953 + x954;
-    let x1008 = if22 * x955;
-    let x1009 = x281 - x282 + x970 + x971 + x972 + x978 + x979;
-    let x1010 = if22 * x980;
-    let x1011 = x987 - x296 + x988 + x989 + x995;
-    let x1012 = if22 * x7 * x990;
-    let x1013 = x297 - x146 - x177 + x998 + x1004;
-    let x1014 = if22 * x1001;
+                    * (2.0 * x745 + 5.0 * x746 - x11 * ir0.powi(3i32)
+                        - 3.0 * (x11 * x15.powi(2i32) * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x468));
+    let x776 = x10 * ir0;
+    let x777 = x137 + x138 + if11 * x117 - x273 - ie22 * x117;
+    let x778 = x140 + x171 - x272;
+    let x779 = u5 * (2.0 * x40 - 2.0 * x41);
+    let x780 = u3 * (x18 + x3 * x44 - x314) - x779;
+    let x781 = 2.0 * x37 + 2.0 * x38;
+    let x782 = 2.0 * x43 + u5 * x3 * x781 + 2.0 * (u4 * x2 * x44);
+    let x783 = 2.0 * x334 + u3 * (2.0 * x24 + 2.0 * x52 - x53 + x278 + x3 * x276)
+        - x4 * (2.0 * x220 - 2.0 * x225 + u3 * d2 * x3);
+    let x784 = x22 + x49 + x50 + x64 + x75 + x281;
+    let x785 = x355 + x364 + x365 + u3 * x784 + x2 * (x330 + u4 * x277)
+        - x3 * (x357 - x358 - x359 - u5 * (x21 + x64));
+    let x786 = 2.0 * x32 + x221 + u3 * (2.0 * x24 + 2.0 * x285) - u5 * (2.0 * x27 - x72);
+    let x787 = 2.0 * x22 + x75;
+    let x788 = 2.0 * (u5 * d2 * x3 * x5) + x385 + x388
+        + x4 * (u3 * x70 + x3 * (u5 * d1 + u5 * x70) - u4 * d2 * x2) + u3 * x787
+        - u4 * (x71 - x2 * x276);
+    let x789 = 2.0 * rr - 2.0 * x40 + 2.0 * x41;
+    let x790 = x475 - x2 * (2.0 * rr - x40 + x41);
+    let x791 = u4 * x3 * x789 - u5 * x2 * x781;
+    let x792 = 2.0 * x340 + u4 * (2.0 * rr - x27 - x56 + x57 - x63 + x72 + x288);
+    let x793 = x25 + x54 + x55 + x290 - x291 - x361;
+    let x794 = 2.0 * x357 - 2.0 * x359 - x5 * (2.0 * x220 - 2.0 * x225);
+    let x795 = x3 * x792 + x2 * x794;
+    let x796 = 2.0 * x68 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x72);
+    let x797 = x25 + x71 - x294 - x361;
+    let x798 = 2.0 * u4 + 2.0 * x348;
+    let x799 = x223 - d3 * x7 * x798 + u5 * x787;
+    let x800 = x3 * x796 - x2 * x799;
+    let x801 = 2.0 * (u3 * x3 * x42) + x779;
+    let x802 = 2.0 * x507 + u5 * x781;
+    let x803 = x3 * x801 + x2 * x219;
+    let x804 = x27 + x56 - x57 + x63 - x72 - x288;
+    let x805 = 2.0 * x225 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x806 = 2.0 * x334 - u3 * x3 * x804 + x4 * x805;
+    let x807 = 2.0 * x359 + u3 * (x513 + x514 + x3 * x282) - x5 * x805;
+    let x808 = u4 * x784 + u3 * x2 * x804;
+    let x809 = x3 * x806 - x2 * x808;
+    let x810 = 2.0 * x27 - 2.0 * x72;
+    let x811 = 2.0 * x221 - x4 * x222 - u3 * x3 * x810;
+    let x812 = x5 * x222 + 2.0 * x223 + 2.0 * x525;
+    let x813 = u4 * x740 + u3 * x2 * x810;
+    let x814 = x3 * x811 - x2 * x813;
+    let x815 = 2.0 * d3 + 2.0 * l3;
+    let x816 = x6 * (u4 * x815 + 2.0 * (u7 * x5 * x62)) + u3 * x3 * x4 * x7 * x815
+        + u5 * x4 * x7 * x815;
+    let x817 = 2.0 * x224 + u3 * (x36 + x14 * x62 + x176) - u5 * x5 * x7 * x815;
+    let x818 = x7 * (2.0 * x331 + u4 * x5 * x815) + u3 * x2 * x4 * x7 * x815;
+    let x819 = x3 * x816 + x2 * x818;
+    let x820 = x4 * x7 * (2.0 * u5 + 2.0 * x78) + x6 * x798;
+    let x821 = 2.0 * x179 + 2.0 * x256 - 2.0 * x257;
+    let x822 = 2.0 * u7 + 2.0 * x79 + 2.0 * x81;
+    let x823 = d3 * x3 * x820 + d3 * x2 * x7 * x822;
+    let x824 = x226 - x4 * x399;
+    let x825 = x227 + x5 * x399;
+    let x826 = x3 * x83;
+    let x827 = ic11 * x824;
+    let x828 = ic31 * x825;
+    let x829 = x2 * x84 * x215;
+    let x830 = ic22 * (x2 * x4 * x84 + x826);
+    let x831 = x2 * x83 * x213;
+    let x832 = x2 * x82 * x215;
+    let x833 = x3 * x82;
+    let x834 = x2 * x4 * x109;
+    let x835 = id11 * (x226 + x826 - x4 * x413 + x834);
+    let x836 = id22 * (x826 + x834);
+    let x837 = x2 * x5 * x109;
+    let x838 = x20 + x232 - x233;
+    let x839 = u4 * x5 * (x3 - x230 - x231);
+    let x840 = u3 * (x14 * x15 - x2 * x3 * x4.powi(2i32) + x10 * x11);
+    let x841 = u7 * x3;
+    let x842 = x839 + x841 - x4 * (x121 + x122 - x123 + x840);
+    let x843 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x234) + u7 * x2 * x5;
+    let x844 = x7 * x843;
+    let x845 = u3 * x4 * x10 * x838;
+    let x846 = x229 - x425 - x6 * x842 - x844 - x845;
+    let x847 = u3 * x4 * x838;
+    let x848 = u4 * (x230 + x231);
+    let x849 = x235 + x4 * (x3 * (u4 + x120 + x419 + x847) - x848)
+        + x5 * (x121 + x122 - x123 + x401 + x840);
+    let x850 = x15 * x119;
+    let x851 = ie31 * x849;
+    let x852 = ie11 * x846;
+    let x853 = ie22 * (x850 + x2 * x4 * x118);
+    let x854 = x6 * x843;
+    let x855 = u3 * x4 * x14 * x838;
+    let x856 = ie22 * (x238 + x440 + x854 + x855 - x7 * x842);
+    let x857 = x15 * x117;
+    let x858 = ie22 * (x11 * x118 + x857);
+    let x859 = ie33 * x849;
+    let x860 = ie31 * x846;
+    let x861 = x839 + x841 - x4 * (x121 - x123 + x164 + x840);
+    let x862 = x2 * x4 * x163;
+    let x863 = if11 * (x229 - x451 - x844 - x845 - x850 - x6 * x861 - x862);
+    let x864 = if22 * (x850 + x862);
+    let x865 = x238 + x456 + x854 + x855 - x7 * x861;
+    let x866 = x11 * x163;
+    let x867 = if11
+        * (x235 + x857 + x5 * (x121 - x123 + x164 + x401 + x840)
+            - x4 * (x848 - x3 * (u4 + x120 + x446 + x847)) + x866);
+    let x868 = if22 * (x857 + x866);
+    let x869 = x3 * x96 + x243 + x244 - ic31 * x824 + ic33 * x825 + x2 * x84 * x213
+        + ic22 * (x2 * x5 * x84 + x833) + id11 * (x227 - x833 + x5 * x413 - x837)
+        + id22 * (x833 + x837) - x858 + x859 + x860 + x867 - x868;
+    let x870 = u5 - x78;
+    let x871 = ic11 * x5 * x870;
+    let x872 = ic31 * x4 * x870;
+    let x873 = u5 + u6 - x78;
+    let x874 = id11 * (x5 * x109 - x5 * x873);
+    let x875 = u3 * (2.0 * x8 + 2.0 * x9 + x4.powi(2i32) * x6 * x600);
+    let x876 = x5 * x6 * x130 - x875 + x7 * x422;
+    let x877 = u3 * (2.0 * (x3 * x4) - x4 * x5 * x600);
+    let x878 = x4 * x130 - x877;
+    let x879 = x4 * x7 * x119;
+    let x880 = ie11 * x876;
+    let x881 = ie31 * x878;
+    let x882 = ie22 * (x5 * x118 - x879);
+    let x883 = u3 * (2.0 * x12 - 2.0 * x13 - x4.powi(2i32) * x7 * x600);
+    let x884 = ie22 * (x5 * x7 * x130 + x883 - x6 * x422);
+    let x885 = ie31 * x876;
+    let x886 = ie33 * x878;
+    let x887 = x5 * x163;
+    let x888 = if22 * (x879 - x887);
+    let x889 = if11 * (x5 * x6 * x168 - x875 + x879 + x7 * x449 - x887);
+    let x890 = x5 * x7 * x168 + x883 - x6 * x449;
+    let x891 = if11 * (x4 * x168 - x877);
+    let x892 = x84 * x105 - ic22 * x4 * x84 - id22 * x4 * x109 + x262 + ic31 * x5 * x870
+        - ic33 * x4 * x870 + id11 * (x4 * x109 - x4 * x873)
+        - x4 * (x7 * x139 - ie22 * (x128 - x129)) + x885 - x886
+        + x4 * (if22 * x210 - if11 * x210) - x891;
+    let x893 = u3 * rr.powi(2i32) * md * x3;
+    let x894 = x2 + x265 + x266;
+    let x895 = u7 + x79 - x81 - u3 * x4 * x894;
+    let x896 = u3 * x5 * x894;
+    let x897 = ie11 * x6 * x895;
+    let x898 = x6 * (x141 + x142 - ie22 * x119);
+    let x899 = ie31 * (2.0 * x80 - x132 + 2.0 * x133 - x896);
+    let x900 = ie22 * x7 * x895;
+    let x901 = x7 * (2.0 * x141 + x142 - ie11 * x119);
+    let x902 = ie31 * x6 * x895;
+    let x903 = ie33 * (2.0 * x80 - x132 + x133 - x896);
+    let x904 = if11 * (x6 * x119 + x6 * x895);
+    let x905 = 2.0 * x94 - x95 + x186 + ic22 * x82 + id22 * x82 + x6 * x139
+        + ie11 * x7 * x118 - x902 - x903 - ie22 * (x132 + x133)
+        - if11 * (2.0 * x80 - 2.0 * x132 - x896) - if22 * (x132 + x169);
+    let x906 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
+    let x907 = ie11 * (x114 - x116 - x906);
+    let x908 = u3 * (x3 * x4.powi(2i32) * x7 - x5 * x14);
+    let x909 = x113 + x115 + x908;
+    let x910 = ie22 * x909;
+    let x911 = x112 - x906;
+    let x912 = if11 * (x112 - 2.0 * x114 + 2.0 * x116 + x906);
+    let x913 = if22 * x119 - if11 * (x79 - u3 * x4 * x267);
+    let x914 = x273 - if11 * (x111 - x908);
+    let x915 = x236 + x237 - x851 - x852 - x853 - x863 - x864;
+    let x916 = if22 * x865;
+    let x917 = x239 + x240 - x241 - x242 + x856 + x916;
+    let x918 = x254 - x255 - x880 + x881 - x882 + x888 - x889;
+    let x919 = if22 * x890;
+    let x920 = x258 + x259 - x260 - x261 + x884 + x919;
+    let x921 = x269 - x897 - x898 - x899 - x904;
+    let x922 = x900 + x901 + if22 * x7 * x895;
+    let x923 = x140 + x171 - x270 + x907 - x912;
+    let x924 = x137 + 2.0 * x138 - x271 - x910 - if22 * x909;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
-    dq[2usize] = x0 * x518 + x1 * (lam_2 + lam_4) + mc * (x0 * x357 - x1 * x347)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x2) - rr * x0 * x3 * x359)
-        + me * (x0 * x407 - x1 * x387) + mf * (x0 * x429 - x1 * x417) + u3d * x514
-        + u4d * x515 + u5d * x516 + u7d * x517;
-    dq[3usize] = mc
-        * (x1 * (x2 * (x350 + x351 - x523) + x3 * (-(2.0 * x354) - x521))
-            + u3 * x0 * x519)
-        + md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x2 * x359)
-        + me
-            * (x1 * (x2 * (x395 + x397 + x399 - x534) + x3 * (x403 - x405 - x532))
-                + u3 * x0 * x530)
-        + mf
-            * (x1 * (x2 * (x419 + x421 + x423 - x540) + x3 * (x426 - x80 - x538))
-                + u3 * x0 * x536) + x0 * u3d * x543 + u4d * x544 + x1 * x2 * u5d * x548
-        + u7d * x552;
-    dq[4usize] = mc * (x1 * (x558 - x559) + x0 * x553)
-        + me * (x1 * (x571 - x572) + x0 * x564) + mf * (x1 * (x581 - x582) + x0 * x574)
-        + u3d * x585 + x1 * x2 * u4d * x589 + u5d * x591 + u7d * x593;
+    dq[2usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x328)
+        + mc * (x1 * x322 + x0 * x326) + me * (x1 * x368 + x0 * x376)
+        + mf * (x1 * x392 + x0 * x397) - u4d * x305 - u5d * x306 - u7d * x308
+        + u3d * x304 + x1 * x479 + x0 * x478;
+    dq[3usize] = mc * (x1 * x484 - u3 * x0 * x481)
+        + md * (2.0 * (u3 * u4 * rr * x0 * x3) + rr * x1 * x2 * x328)
+        + me * (x1 * x493 + u3 * x0 * x490) + mf * (x1 * x500 + u3 * x0 * x497)
+        + u4d * x501 - x1 * x2 * u5d * x502 + u7d * x504 - x0 * u3d * x506;
+    dq[4usize] = mc * (x1 * x512 - x0 * x510) + mf * (x1 * x533 + x0 * x531)
+        - x1 * x2 * u4d * x502 - u5d * x534 + u7d * x536 - u3d * x306
+        + me * (x0 * x522 + x1 * x524);
     dq[5usize] = 0.0;
-    dq[6usize] = me * (x1 * (x602 - x603) + x0 * x595)
-        + mf * (x1 * (x613 - x614) + x0 * x605) + u3d * x615 + u4d * x617 + u5d * x618
-        + u7d * x620;
+    dq[6usize] = -(me * (x1 * x545 - x0 * x541) + mf * (x1 * x556 - x0 * x552)
+        - u4d * x504 - u5d * x557 + u3d * x560 + u7d * x559);
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
-    dq[10usize] = mc * (x1 * x357 + x0 * x347)
-        + md * (-(2.0 * (u3 * u4 * rr * x0 * x2)) - rr * x1 * x3 * x359)
-        + me * (x1 * x407 + x0 * x387) + mf * (x1 * x429 + x0 * x417)
-        + x0 * (-lam_2 - lam_4) + x1 * x518 + u3d * x316 + u4d * x331 + u5d * x339
-        + u7d * x342;
-    dq[11usize] = mc
-        * (x0 * (x2 * (x523 - x350 - x351) + x3 * (2.0 * x354 + x521)) + u3 * x1 * x519)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x2 * x359)
-        + me
-            * (x0 * (x2 * (x534 - x395 - x397 - x399) + x3 * (x405 - x403 + x532))
-                + u3 * x1 * x530)
-        + mf
-            * (x0 * (x2 * (x540 - x419 - x421 - x423) + x3 * (x80 - x426 + x538))
-                + u3 * x1 * x536) + x1 * u3d * x543 + u4d * x621 + x0 * x2 * u5d * x622
-        + u7d * x624;
-    dq[12usize] = mc * (x0 * (x559 - x558) + x1 * x553)
-        + me * (x0 * (x572 - x571) + x1 * x564) + mf * (x0 * (x582 - x581) + x1 * x574)
-        + u3d * x625 + x0 * x2 * u4d * x626 + u5d * x627 + u7d * x629;
+    dq[10usize] = mc * (x1 * x326 - x0 * x322)
+        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x328)
+        + me * (x1 * x376 - x0 * x368) + mf * (x1 * x397 - x0 * x392) + x1 * x478
+        + u4d * x297 + u5d * x299 - u3d * x287 - u7d * x302 - x0 * x479;
+    dq[11usize] = md * (2.0 * (u3 * u4 * rr * x1 * x3) - rr * x0 * x2 * x328)
+        + me * (u3 * x1 * x490 - x0 * x493) + mf * (u3 * x1 * x497 - x0 * x500)
+        - x1 * u3d * x506 - u4d * x561 + x0 * x2 * u5d * x502 - u7d * x562
+        - mc * (u3 * x1 * x481 + x0 * x484);
+    dq[12usize] = -(me * (x0 * x524 - x1 * x522) + mf * (x0 * x533 - x1 * x531)
+        - u3d * x299 - x0 * x2 * u4d * x502 + u5d * x563 - u7d * x565
+        + mc * (x1 * x510 + x0 * x512));
     dq[13usize] = 0.0;
-    dq[14usize] = me * (x0 * (x603 - x602) + x1 * x595)
-        + mf * (x0 * (x614 - x613) + x1 * x605) + u3d * x630 + u4d * x631 + u5d * x632
-        + u7d * x633;
+    dq[14usize] = -(u3d * x566 + u4d * x562 - u5d * x567 + u7d * x568
+        - me * (x1 * x541 + x0 * x545) - mf * (x1 * x552 + x0 * x556));
     dq[15usize] = 0.0;
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
-    dq[18usize] = u1d * x514 + u2d * x316;
+    dq[18usize] = -(u2d * x287 - u1d * x304);
     dq[19usize] = x2
-        * (x91 * x102 - x90 * x105 + ic22 * (x431 - x106) + x4 * x713
-            + id22 * (u6d - x106 + x431)
-            + x5 * (-x652 - x653 - x654 - x655 - x659 - x660)
-            + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2))
+        * (x83 * x96 + x82 * x99 - ic22 * (x100 - x410) + x4 * x648
+            + id22 * (u6d - x100 + x410) + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2)
+            - x5 * (x582 + x583 - x584 + x585 + x595 + x596))
         + x3
-            * (x4
-                * (x109 - ic22 * x90 * x92 - id22 * x90 * x116 - x154 + x155 - x179
-                    - x444 - x445 - x451 - x483 - x484 - x501)
-                + x5 * (x107 - x108 - x118 + x446 + x447 + x455)
-                + u3 * x3 * (-x639 - x640 - x641) + x642 - x643
-                + u3 * x3 * (-x714 - 2.0 * x715))
-        + if22 * (x16 * x497 + x19 * x694 + x16 * u8d)
+            * (x5
+                * (x101 - ic22 * x83 * x84 - id22 * x83 * x109 + x408 + x409
+                    + id11
+                        * (x92 - u4 * x5 * x415 + u3 * (x403 - x4 * x414) + x83 * x109))
+                + x4
+                    * (x102 + ic22 * x82 * x84 + id22 * x82 * x109 - x148 + x149 - x173
+                        - x411 - x412
+                        - id11
+                            * (x93 - u3 * (x406 + x5 * x414) + u4 * x4 * x415
+                                + x82 * x109) + x444 + x445 + x463) - u3 * x3 * x589 - x590
+                + x591 - u3 * x3 * x650) + if22 * (x14 * x459 + x14 * u8d + x15 * x633)
         + mc
-            * (x2 * (x45 * x524 - x45 * x353) + x3 * (-x634 - x45 * x522)
-                + x2 * x302 * x347 + u3 * x3 * x302 * x519)
-        + me
-            * (x2 * (x309 * x535 - x309 * x400) + x3 * (-x635 - x309 * x533)
-                + x387 * x542 + u3 * x306 * x530)
+            * (x2 * x44 * x322 + u3 * x3 * x44 * x481 - x3 * (x569 + x570)
+                - x2 * (x39 * x319 - x39 * x483))
         + mf
-            * (x2 * (x315 * x541 - x315 * x424) + x3 * (-x636 - x315 * x539)
-                + x417 * x537 + u3 * x312 * x536) + x10 * x474
-        + x13 * (x674 + x675 + x676 + x677) + x16 * x482
-        + x19 * (x681 + x682 + x683 - x684) + x10 * x492 + x13 * (x691 + x692)
-        + x0 * u1d * x543 + x1 * u2d * x543
+            * (x3 * (x573 + x574) - u3 * x286 * x497 - x392 * x494
+                - x2 * (x76 * x384 + x76 * x499)) + x10 * x435
+        + x11 * (x613 + x614 - x615 + x616) + x14 * x443
+        - x15 * (x619 + x620 - x621 + x622) + x11 * (x630 + x631) - x1 * u2d * x506
         + u3d
-            * (x10 * x158 + x13 * x197 + 2.0 * (ie22 * x16 * x19)
-                + 2.0 * (if11 * x10 * x13) + 2.0 * (if22 * x16 * x19)
+            * (x10 * x152 + x11 * x182 + 2.0 * (ie22 * x14 * x15)
+                + 2.0 * (if11 * x10 * x11) + 2.0 * (if22 * x14 * x15)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22
                             + 2.0 * (rr.powi(2i32) * md) - 2.0 * (if11 * x4.powi(2i32)))
-                        + x4 * x699 - x3 * x5 * x637)
-                + x3 * (x2 * x5 * x236 + x4 * (-x160 - x161 - x344))
-                + 2.0 * (mc * x2 * x3 * x302.powi(2i32)) + 2.0 * (me * x306 * x542)
-                + 2.0 * (mf * x312 * x537)) + u4d * x702 + u5d * x703 + u7d * x706
-        - lam_4 * (x378 - x185 + rf * (-x707 - x708 - x709))
-        - rf * x4 * x7 * lam_5 * x712;
-    dq[20usize] = x2
-        * (x4 * x789
-            + x5
-                * (x109 - x154 + x155 - x179 - x211 - x444 - x445 - x451 - x483 - x484
-                    - x501 - x719 - x720 - x721)) + x3 * (x202 + x205 - x206 - x209)
-        + mc
-            * (x2 * (x48 * x356 + x45 * x557) + x3 * (-(x48 * x353) - x45 * x556)
-                + x3 * x53 * x347 + x3 * x302 * x553)
-        + me
-            * (x2 * (x335 * x406 + x309 * x570) + x3 * (-(x335 * x400) - x309 * x569)
-                + x3 * x387 * x584 + x306 * x564)
-        + mf
-            * (x2 * (x79 * x428 + x315 * x580) + x3 * (-(x79 * x424) - x315 * x579)
-                + x3 * x82 * x417 + x312 * x574)
-        + x13 * (x745 + x746 + x747 + x748 + x749)
-        + x19 * (x216 + x753 + x754 - x755 - x756) + x13 * (x769 + x770)
-        + if22 * x19 * x771 + u1d * x585 + u2d * x625
-        + u3d
-            * (x2
-                * (x4
-                    * (x775 - x234 - x345 + x778 + if11 * (-(2.0 * x26) - 2.0 * x258)
-                        + x7 * (2.0 * x159 + 2.0 * x181))
-                    + x5 * (-x160 - x161 - x344 - x776))
-                + mc * (2.0 * (x45 * x48) + 2.0 * (x3.powi(2i32) * x53 * x302))
-                + me * (2.0 * (x3 * x306 * x584) + 2.0 * (x309 * x335))
-                + mf * (2.0 * (x3 * x82 * x312) + 2.0 * (x79 * x315)) + x2 * x13 * x777)
-        + u4d * x779 + u5d * x782 + u7d * x785
-        - lam_4
-            * (x4 * (rf * x7 * (x2 * (x786 - x711) + x3 * x20 * ir0) + x3 * x75) - x41)
-        - lam_5
-            * (x31 + x78 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x788 + x5 * x20 * ir0));
+                        + x4 * x637 + x3 * x5 * x213)
+                + x3 * (x2 * x5 * x213 - x4 * (x154 + x155 - x309))
+                + 2.0 * (mc * x2 * x3 * x44.powi(2i32)) - 2.0 * (me * x279 * x505)
+                - 2.0 * (mf * x286 * x494)) - u4d * x639 + u5d * x640 + u7d * x642
+        - rf * x4 * x7 * lam_5 * x647 - x0 * u1d * x506
+        - me
+            * (u3 * x279 * x490 + x368 * x505 + x3 * (x571 - x572)
+                + x2 * (x282 * x347 - x282 * x492)) - x10 * x454
+        - lam_4 * (x25 - x361 - rf * (x477 - x643 - x644));
+    dq[20usize] = -(x3 * (x191 + x192 - x193 + x194)
+        - x2
+            * (x5
+                * (x102 - x148 + x149 - x173 + x188 - 2.0 * x411 - x412 + x444 + x445
+                    + x463 + x657) - x4 * x717)
+        - mc
+            * (x2 * (x42 * x325 + x39 * x511) + x3 * x39 * x322 + x3 * x44 * x510
+                - x3 * (x651 + x652))
+        - me
+            * (x3 * x282 * x368 - x279 * x522 - x3 * (x653 + x654)
+                - x2 * (x298 * x375 + x282 * x523))
+        - mf
+            * (x3 * x76 * x392 - x286 * x531 - x3 * (x655 + x656)
+                - x2 * (x73 * x396 + x76 * x532))
+        - x11 * (x675 + x676 - x677 + x678 - x679)
+        + x15 * (x197 + x683 + x684 - x685 - x686) + if22 * x15 * x700 - x718
+        - u3d
+            * (mc * (2.0 * (x39 * x42) + 2.0 * (x3.powi(2i32) * x39 * x44))
+                + me * (2.0 * (x3 * x279 * x282) + 2.0 * (x282 * x298))
+                + mf * (2.0 * (x73 * x76) + 2.0 * (x3 * x76 * x286)) - x2 * x11 * x159
+                - x2
+                    * (x4
+                        * (x211 + x310 + x704 + x706 - x7 * (2.0 * x153 + 2.0 * x174)
+                            + if11 * (2.0 * x20 + 2.0 * x232))
+                        + x5 * (x154 + x155 - x309 - x705))) - u4d * x707 - u5d * x708
+        + u7d * x712
+        - lam_4 * (x35 + x4 * (rf * x7 * (x3 * x15 * ir0 - x2 * x647) + x713)) + x719
+        + x11 * (x698 + x699)
+        + lam_5
+            * (x27 - x72 - rf * x7 * (x5 * x15 * ir0 - x2 * x4.powi(2i32) * x7 * x715)));
     dq[21usize] = 0.0;
-    dq[22usize] = if22 * (x39 * x497 + x19 * x814 + u8d * x39) + x2 * x4 * x832
-        + me
-            * (x2 * (x4 * x7 * x332 * x406 + x309 * x601)
-                + x3 * (-(x4 * x7 * x332 * x400) - x309 * x599) + x190 * x387
-                + x306 * x595)
+    dq[22usize] = me
+        * (x3 * (x4 * x7 * x62 * x347 + x720) + x177 * x368 - x279 * x541
+            - x2 * (x282 * x544 - x4 * x7 * x62 * x375))
         + mf
-            * (d3 * (x4 * x7 * x429 - x16 * x417) + x312 * x605 + x2 * x315 * x612
-                - x3 * x315 * x609) + x19 * x474 + x13 * (x226 - x227 + x799 + x800)
-        + x39 * x482 + x19 * (x228 - x150 - x229 + x802) + x19 * x492
-        + x13 * (x811 - x233) + u1d * x615 + u2d * x630
+            * (d3 * (x4 * x7 * x397 + x14 * x392) - x286 * x552 - x2 * x76 * x555
+                + x3 * x76 * x549) + x15 * x435 - x11 * (x147 - x200 - x201 - x721)
+        - x11 * x443 - x15 * (x144 - x202 + x203 - x722) - u2d * x566
         + u3d
-            * (x19 * x158 + ie11 * x13 * x19 + 2.0 * (ie22 * x19 * x39)
-                + ie31 * x2 * x4 * x19 + 2.0 * (if11 * x13 * x19)
-                + 2.0 * (if22 * x19 * x39)
-                + me * (2.0 * (x190 * x306) + 2.0 * (x4 * x7 * x309 * x332))
-                + d3 * mf * (-(2.0 * (x16 * x312)) - 2.0 * (x4 * x7 * x315)))
-        + u4d * x822 + u5d * x823 + u7d * x824
-        - lam_4 * (rf * (-x825 - x826 - x827) - x42) - x4 * lam_5 * x831;
+            * (x15 * x152 + ie11 * x11 * x15 - 2.0 * (ie22 * x11 * x15)
+                + ie31 * x2 * x4 * x15 + 2.0 * (if11 * x11 * x15)
+                - 2.0 * (if22 * x11 * x15)
+                + me * (2.0 * (x177 * x279) - 2.0 * (x4 * x7 * x62 * x282))
+                + d3 * mf * (2.0 * (x14 * x286) - 2.0 * (x4 * x7 * x76))) - u5d * x741
+        + u7d * x742 + lam_4 * (x36 + rf * (x471 + x743 + x744)) - u1d * x560
+        - x15 * x454 + x11 * (x209 + x727) + u4d * x739 + x4 * lam_5 * x748
+        - x2 * x4 * x749 - if22 * (x11 * x459 + x11 * u8d - x15 * x731);
     dq[23usize] = 0.0;
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
-    dq[26usize] = u1d * x515 + u2d * x331;
-    dq[27usize] = x4
-        * (x652 + x653 + x654 + x655 + x659 + x660 + x6 * x836
-            + x7 * (x684 - x681 - x682 - x683 - x837))
-        + g * (x2 * x330 - me * (x322 - x321) - mf * (x326 - x77)) + x5 * x713
-        + mc * x50 * x524
-        + rr * md
+    dq[26usize] = -(u1d * x305 - u2d * x297);
+    dq[27usize] = -(g * (x2 * x296 - me * x292 - mf * x295) - mc * x44 * x483
+        - rr * md
             * (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32))
-                + rr * x2.powi(2i32) * x359 - rr * x3.powi(2i32) * x359)
-        + me * (x320 * x535 + x7 * x69 * x533) + mf * (x325 * x541 + d3 * x7 * x539)
-        + u1d * x544 + u2d * x621 + u3d * x702
+                - rr * x2.powi(2i32) * x328 + rr * x3.powi(2i32) * x328)
+        - me * (x289 * x492 + x7 * x62 * x487) - u1d * x501 + u2d * x561 + u3d * x639
+        - lam_5
+            * (rf * x14 * x15 * ir0.powi(3i32) + x2 * (x28 - rf * x6 * x15 * ir0 - x751)
+                + x3 * (rr - x27 + x34 - rf * x6 * x647))
+        + mf * (x293 * x499 + d3 * x7 * x496)
         - lam_1
-            * (x185 + x2 * x505
-                + rf
-                    * (x707 + 2.0 * x708 + 3.0 * x709 + x787
-                        + x16.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x38 * ir0.powi(3i32)) + x833
-                        + x834
-                        + 3.0
-                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        - lam_5
-            * (x2 * (rf * x5 * x7 * x712 - x32 - rf * x6 * x20 * ir0)
-                - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x31 - rr - x5 * (d1 + x33 - x34) - rf * x6 * x835));
-    dq[28usize] = x5 * x789
-        + x4
-            * (x154 - x109 - x155 + x179 + x211 + x444 + x445 + x451 + x483 + x484 + x501
-                + x719 + x720 + x721 + x6 * x842
-                + x7 * (x755 - x216 - x753 - x754 + x756 - x843))
-        + mc * (x634 + x50 * x557 - g * x3 * x45)
-        + me * (x635 + x320 * x570 + x7 * x69 * x569 - g * x3 * x309)
-        + mf * (x636 + x325 * x580 + d3 * x7 * x579 - g * x3 * x315)
-        + x1 * x2 * u1d * x589 + x0 * x2 * u2d * x626 + u3d * x779
+            * (x25 - x361
+                - rf
+                    * (2.0 * x477 - 2.0 * x643 - 5.0 * x644 - x714
+                        + x14.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x14.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32)) + x750
+                        - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
+        - x5 * x648
+        - x4 * (x582 + x583 - x584 + x585 + x595 + x596 + x7 * x753 + x6 * x752));
+    dq[28usize] = mc * (x569 + x44 * x511 - g * x3 * x39) - x759 + x760 + u3d * x707
         + u4d
-            * (2.0 * (mc * x45 * x50)
+            * (2.0 * (mc * x39 * x44)
                 + x4
-                    * (2.0 * x113 + x114 + x166 + x167 - x235
-                        + x5
-                            * (if11 * (2.0 - 2.0 * x295)
-                                + x7.powi(2i32) * (-(2.0 * ie22) - 2.0 * if22))
-                        + x6 * (x240 - x239))
-                + x5 * (x237 - x110 - 2.0 * x111 - x241 + ie33 * x4 - x6 * x165)
-                + 2.0 * (me * x309 * x320) + 2.0 * (mf * x315 * x325)) + u5d * x838
-        + u7d * x839 - x844
+                    * (2.0 * x106 + x107 + x160 + x161 - x212 - x6 * (x216 - x217)
+                        - x5
+                            * (if11 * (2.0 * x268 - 2.0)
+                                + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
+                + 2.0 * (me * x282 * x289) + 2.0 * (mf * x76 * x293)
+                - x5 * (x103 + 2.0 * x104 - x214 + x218 - ie33 * x4 + x6 * x159))
+        - u5d * x754 - u7d * x755 - x761
         - lam_5
-            * (x2
-                * (x28 + x4 * (d1 + x33 + rf * x7 * (x2 * x5 * x7 * x788 - x23))
-                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x841);
+            * (rf * x2 * x3 * x4 * x6 * x7 * x715
+                + x2
+                    * (x22 + x4 * (d1 + x29 + rf * x7 * (x467 + x2 * x5 * x7 * x715))
+                        - rf * x4 * x7 * x15 * ir0.powi(3i32)))
+        - mf * (x573 + x293 * x532 - d3 * x7 * x529 + g * x3 * x76)
+        - me * (x572 + x289 * x523 - x7 * x62 * x516 + g * x3 * x282)
+        - x4
+            * (x102 - x148 + x149 - x173 + x188 - 2.0 * x411 - x412 + x444 + x445 + x463
+                + x657 - x6 * x756 - x7 * x758) - x5 * x717;
     dq[29usize] = 0.0;
-    dq[30usize] = x4
-        * (x6 * (x153 - x152 + x226 - x227 - x233 - x481 + x799 + x800 + x811 + x849)
-            + x7 * (x151 + x178 - x228 + x229 - x472 - x473 - x491 - x802 - x850))
+    dq[30usize] = -(x4
+        * (x6 * (x146 - x200 - x201 - x209 + x442 + x716 - x721 - x727) - x7 * x766)
         + me
-            * (x5 * x7 * x332 * x406 + x320 * x601 + x6 * x69 * x400 + x7 * x69 * x599
-                - g * (x340 + x3 * x5 * x7 * x332))
-        + mf * (d3 * (x7 * (x607 - x608 - x5 * x428) + x6 * x424) + x325 * x612 - x851)
-        + x5 * x832 + u1d * x617 + u2d * x631 + u3d * x822
+            * (x289 * x544 - x6 * x62 * x347 + x7 * x62 * x540 - x5 * x7 * x62 * x375
+                - g * x300)
+        + mf * (d3 * (x7 * (x547 - x548 - x5 * x396) - x6 * x384) + x293 * x555 + x767)
+        + x5 * x749 - x768 + x769
         + u4d
             * (x4 * x7
-                * (x4 * x6 * (2.0 * ie22 - ie11 - 2.0 * if11 + 2.0 * if22) - x163
-                    - 2.0 * x164)
-                + me * (2.0 * (x5 * x7 * x320 * x332) + 2.0 * (x6 * x7 * x69.powi(2i32)))
-                + d3 * mf * x7 * (2.0 * x33 - 2.0 * (x5 * x325))) + u5d * x845
-        + u7d * x846 - x852
-        - lam_5
-            * (x2 * x5 * x831 - rf * x19 * x39 * ir0.powi(3i32)
-                - x3 * (x33 + rf * (x6 * x847 - x848)));
+                * (x157 + 2.0 * x158
+                    + x4 * x6 * (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22))
+                + me * (2.0 * (x5 * x7 * x62 * x289) - 2.0 * (x6 * x7 * x62.powi(2i32)))
+                - d3 * mf * x7 * (2.0 * x29 - 2.0 * (x5 * x293))) - u5d * x762
+        + u7d * x763 + x770
+        + lam_5
+            * (rf * x11 * x15 * ir0.powi(3i32) - x2 * x5 * x748
+                - x3 * (x29 + rf * (x764 + x765))) - u3d * x739);
     dq[31usize] = 0.0;
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
-    dq[34usize] = u1d * x516 + u2d * x339;
-    dq[35usize] = x642 - x643 - x844 + u3 * x3 * (-x639 - x640 - x641 - x714)
-        + g * (-(mc * x3 * x45) - me * x3 * x853 - mf * x3 * x854)
-        + x6 * (x681 + x682 + x683 - x684 + x837) + x7 * x836
-        + mc * (u3 * x48 * x519 + x53 * x522) + me * (u3 * x335 * x530 + x337 * x533)
-        + mf * (u3 * x79 * x536 + x82 * x539) + x1 * x2 * u1d * x548
-        + x0 * x2 * u2d * x622 + u3d * x703
-        - lam_4 * (rf * (x2 * x16 * x19 * ir0.powi(3i32) - x509) + rf * x5 * x7 * x835)
-        - lam_5 * (x2 * (x28 - x4 * x40) - rf * x3 * x4 * x7 * x835);
-    dq[36usize] = x202 + x205 - x206 - x209
-        + g * (-(mc * x2 * x186) - me * x2 * x590 - mf * x2 * x187)
-        + x6 * (x216 + x753 + x754 - x755 - x756 + x843) + x7 * x842
-        + mc * (x53 * x347 + x48 * x553 + x53 * x556 + x186 * x353)
-        + me * (x335 * x564 + x337 * x387 + x337 * x569 + x400 * x590)
-        + mf * (x79 * x574 + x82 * x417 + x82 * x579 + x187 * x424) + u1d * x591
-        + u2d * x627 + u3d * x782 + u4d * x838
-        + u5d
-            * (mc * (2.0 * x242 + 2.0 * (x53 * x186))
-                + mf * (2.0 * x243 + 2.0 * (x82 * x187))
-                + me * (2.0 * x780 + 2.0 * (x337 * x590))) + me * x5 * x7 * u7d * x855
+    dq[34usize] = x718 - x719;
+    dq[35usize] = -(x590 - x591 + x759 - x760 + x761 + u3 * x3 * x771
+        + g * (mc * x3 * x39 + me * x3 * x282 + mf * x3 * x76) + x6 * x753
+        - mf * (x574 + u3 * x73 * x497) - u3d * x640
+        + lam_5 * (x2 * (x22 + x4 * x33) + rf * x3 * x4 * x7 * x647)
+        + mc * (x570 + u3 * x42 * x481) + me * (x571 - u3 * x298 * x490)
+        - lam_4 * (x751 + rf * (x469 - x2 * x14 * x15 * ir0.powi(3i32))) - x7 * x752);
+    dq[36usize] = -(x191 + x192 - x193 + x194 + x6 * x758 + u1d * x534 + u2d * x563
+        - u3d * x708 + u4d * x754
         - x2 * lam_1
-            * (x324 - x31
+            * (x27 - x72
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x787 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x5 * x840))
+                        * (2.0 * x17 + 5.0 * x714 - ir0.powi(3i32)
+                            - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) + x5 * x468))
         - lam_4
-            * (x4 * (x34 - d1 - x33 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x856 - d2)) - x3 * lam_5 * (x5 * x40 + x4 * (d2 - x856));
+            * (x4 * (d1 + x29 + x30 - rf * x2.powi(2i32) * x7 * x15 * ir0.powi(3i32))
+                + x5 * x772) + mc * (x651 + x652 - x39 * x322 + x42 * x510)
+        + me * (x653 + x654 - x298 * x522 - x282 * x368)
+        + mf * (x655 + x656 - x73 * x531 - x76 * x392) - x3 * lam_5 * (x34 - x4 * x772)
+        - x7 * x756 - g * (mc * x2 * x42 + me * x2 * x298 + mf * x2 * x73));
     dq[37usize] = 0.0;
-    dq[38usize] = x7
-        * (x153 - x152 + x226 - x227 - x233 - x481 + x799 + x800 + x811 + x849
-            - d3 * mf * g * x2 * x4)
-        + x6 * (x228 - x151 - x178 - x229 + x472 + x473 + x491 + x802 + x850)
-        + me * (x7 * x69 * (x5 * x387 + x4 * x400) + x335 * x595 + x337 * x599 - x859)
-        + mf * (d3 * x7 * (x5 * x417 + x4 * x424) + x79 * x605 + x82 * x609) + u1d * x618
-        + u2d * x632 + u3d * x823 + u4d * x845
-        + u5d
+    dq[38usize] = -(x7
+        * (x146 - x200 - x201 - x209 + x442 + x716 - x721 - x727 + d3 * mf * g * x2 * x4)
+        + x6 * x766 + mf * (d3 * x7 * (x5 * x392 - x4 * x384) - x73 * x552 - x76 * x549)
+        - u1d * x557 - u2d * x567 + u3d * x741 - u4d * x762
+        - u5d
             * (x6 * x7 * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22)
-                + me * x7 * x69 * (2.0 * (x5 * x335) + 2.0 * (x4 * x337))
-                + d3 * mf * x7 * (2.0 * x783 + 2.0 * (x4 * x82))) + u7d * x857 - x860
-        - lam_4 * (rf * x2 * x19 * x39 * ir0.powi(3i32) + x5 * x858)
-        + x3 * x4 * lam_5 * x858;
+                + me * x7 * x62 * (2.0 * (x5 * x298) - 2.0 * (x4 * x282))
+                - d3 * mf * x7 * (2.0 * x709 - 2.0 * x710)) - u7d * x773 + x775
+        - lam_4 * (rf * x2 * x11 * x15 * ir0.powi(3i32) - x5 * x748)
+        - x3 * x4 * lam_5 * x748
+        - me * (x720 - x7 * x62 * (x5 * x368 - x4 * x347) + x298 * x541 - x774));
     dq[39usize] = 0.0;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
     dq[42usize] = 0.0;
-    dq[43usize] = id22 * (x2 * u3d - u3 * x3 * x95);
+    dq[43usize] = -(id22 * (u3 * x3 * x87 - x2 * u3d));
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
     dq[46usize] = 0.0;
     dq[47usize] = 0.0;
     dq[48usize] = 0.0;
     dq[49usize] = 0.0;
-    dq[50usize] = u1d * x517 + u2d * x342;
-    dq[51usize] = x687 + x688 - x689 + x698 - x852 + u3 * (x685 - x686 + x696 + x697)
-        + me
-            * (x7 * (x5 * x69 * x533 - u3 * x4 * x69 * x530) + x6 * x69 * x535
-                - g * x16 * x69)
-        + mf * (d3 * (x7 * (x5 * x539 - u3 * x4 * x536) + x6 * x541) - x851) + u1d * x552
-        + u2d * x624 + u3d * x706
-        - rf * x4 * lam_4 * (x6 * x712 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32))
-        - lam_5
-            * (d3 * x20
+    dq[50usize] = -(u1d * x308 + u2d * x302);
+    dq[51usize] = x625 - x626 - x627 + x636 + x768 - x769 - x770
+        + u3 * (x623 - x624 - x634 + x635) + u3d * x642
+        + lam_5
+            * (d3 * x15
                 + rf
-                    * (-(x20 * x39 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
-                        - x10 * x38 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
-    dq[52usize] = x758 + x759 - x760 - x860 + x7 * x91 * x862 + x6 * x201 * x863
-        + me
-            * (x7 * (x4 * (x69 * x400 - x69 * x564) + x5 * (x69 * x569 + x69 * x387))
-                - x859 + x6 * x69 * x570)
-        + mf
-            * (d3
-                * (x7
-                    * (x4 * (x419 - x422 - x573)
-                        + x5 * (x413 + x415 + x576 + x577 - x578)) + x6 * x580)
-                - d3 * g * x2 * x4 * x7) + if11 * (x772 - x741 + x773) + u1d * x593
-        + u2d * x629 + u3d * x785 + u4d * x839 + me * x5 * x7 * u5d * x855
+                    * (x11 * x15 * ir0 + x5 * x14 * x15 * ir0.powi(3i32)
+                        - x10 * x14 * ir0 - x10 * x14 * x15.powi(2i32) * ir0.powi(3i32)))
+        - rf * x4 * lam_4 * (x6 * x647 - x2 * ir0 - x3 * x14 * x15 * ir0.powi(3i32))
+        - mf * (x767 + d3 * (x7 * (u3 * x4 * x497 + x5 * x496) + x6 * x499))
+        - me
+            * (x7 * (u3 * x4 * x62 * x490 - x5 * x62 * x487) - x6 * x62 * x492
+                + g * x14 * x62);
+    dq[52usize] = x688 + x689 + x690 - x775 + u1d * x536 + u2d * x565 - u3d * x712
+        - u4d * x755
         - lam_4
             * (d3 * x5 * x7
                 + rf
-                    * (x5 * (x509 + x510)
-                        + x2 * x4.powi(2i32) * x7
-                            * (x6 * x788 - x3 * x19 * ir0.powi(3i32))))
-        - x4 * lam_5
-            * (rf
-                * (x2 * x7
-                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
-                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
-                - x77);
-    dq[53usize] = 0.0;
-    dq[54usize] = x804 - x230 - x231 + x805 + x806 + x816 + x817
-        + me
-            * (x6 * (x5 * x69 * x400 - x4 * x69 * x387 + x69 * x601)
-                + x7 * (x5 * x69 * x599 - x69 * x406 - x4 * x69 * x595) - g * x39 * x69)
-        + mf
+                    * (x2 * x4.powi(2i32) * x7 * (x6 * x715 - x3 * x15 * ir0.powi(3i32))
+                        + x5 * (x469 - x470)))
+        + x4 * lam_5
+            * (x71
+                + rf
+                    * (x17
+                        + x2 * x7
+                            * (x5 * x15 * ir0.powi(3i32) - x776
+                                - x10 * x15.powi(2i32) * ir0.powi(3i32))
+                        - x3 * x6 * x15 * ir0)) + if11 * (x92 - x701 - x702)
+        - mf
             * (d3
-                * (x6 * (x5 * x424 - x4 * x417 + x610 + x611)
-                    + x7 * (x80 - x426 - x427 + x5 * x609 - x4 * x605)) - d3 * g * x39)
-        + u1d * x620 + u2d * x633 + u3d * x824 + u4d * x846 + u5d * x857
+                * (x6 * x532
+                    - x7 * (x4 * (x379 - x382 + x530) + x5 * (x391 + x527 + x528)))
+                + d3 * g * x2 * x4 * x7)
+        - me
+            * (x774
+                + x7 * (x4 * (x62 * x522 - x62 * x347) + x5 * (x62 * x368 - x62 * x516))
+                + x6 * x62 * x523) - x6 * x83 * x778 - x7 * x83 * x777;
+    dq[53usize] = 0.0;
+    dq[54usize] = -(x204 - x205 - x724 - x725 + x733 - x734
+        - me
+            * (x6 * (x4 * x62 * x368 + x5 * x62 * x347 - x62 * x544)
+                - x7 * (x4 * x62 * x541 + x5 * x62 * x540 - x62 * x375) + g * x11 * x62)
+        - mf
+            * (d3 * g * x11
+                + d3
+                    * (x6 * (x4 * x392 + x5 * x384 - x553 - x554)
+                        + x7 * (x74 - x394 - x395 - x4 * x552 - x5 * x549))) + u2d * x568
+        - u3d * x742 + u4d * x763 - u5d * x773
         - lam_1
-            * (x185
-                + rf
-                    * (x707 + x787 + x833 + x834 + x39.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x39.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x39 * ir0)
-                        + 3.0 * (x19 * x20 * x39.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x39 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x39.powi(2i32) * ir0.powi(5i32))))
-        - x4 * lam_4 * (rf * (x848 + x6 * x830 - x3 * x19 * x39 * ir0.powi(3i32)) - x33)
+            * (x25
+                - rf
+                    * (2.0 * x477 - x714 + x750 + x11.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x11.powi(2i32) * ir0)))
+        - x4 * lam_4 * (x29 + rf * (x764 + x765 - x3 * x11 * x15 * ir0.powi(3i32)))
         - lam_5
-            * (d3 * x188
-                + rf
-                    * (-(x16 * x20 * ir0) - x5 * x19 * x39 * ir0.powi(3i32)
-                        - x10 * x13 * ir0 - x10 * x19 * x20 * x39 * ir0.powi(3i32)));
+            * (x24
+                - rf
+                    * (x14 * x15 * ir0 + x5 * x11 * x15 * ir0.powi(3i32)
+                        - x10 * x11 * ir0 - x10 * x11 * x15.powi(2i32) * ir0.powi(3i32)))
+        + u1d * x559);
     dq[55usize] = 0.0;
     dq[56usize] = 0.0;
     dq[57usize] = 0.0;
     dq[58usize] = 0.0;
-    dq[59usize] = rf
-        * (lam_4 * (-x23 - x16.powi(2i32) * x19 * ir0.powi(3i32))
-            - x4 * x7 * x16 * x19 * lam_5 * ir0.powi(3i32))
-        + if22 * (x680 + x693 + x16 * u3d);
-    dq[60usize] = x843
+    dq[59usize] = -(rf
+        * (x4 * x7 * x14 * x15 * lam_5 * ir0.powi(3i32)
+            - lam_4 * (x467 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+        - if22 * (x618 - x632 + x14 * u3d));
+    dq[60usize] = -(x757
         + x7
             * (rf
                 * (x4
                     * (x2
-                        * (-(x16 * x19 * lam_4 * ir0.powi(3i32))
-                            - x4 * x7 * x19 * lam_5 * ir0.powi(3i32)) + x3 * lam_4 * ir0)
-                    + x5 * lam_5 * ir0) + if22 * (x2 * x4 * u3d + x5 * u4d));
+                        * (x14 * x15 * lam_4 * ir0.powi(3i32)
+                            + x4 * x7 * x15 * lam_5 * ir0.powi(3i32)) - x3 * lam_4 * ir0)
+                    - x5 * lam_5 * ir0) - if22 * (x2 * x4 * u3d + x5 * u4d)));
     dq[61usize] = 0.0;
-    dq[62usize] = rf
-        * (x4 * lam_5 * (-(x6 * ir0) - x7 * x19 * x39 * ir0.powi(3i32))
-            + lam_4 * (-(x188 * ir0) - x16 * x19 * x39 * ir0.powi(3i32)))
-        + if22 * (x141 - x4 * x6 * u4d - x7 * u5d + x801 + x812 + x813 + u3d * x39);
+    dq[62usize] = -(rf
+        * (x4 * lam_5 * (x6 * ir0 - x7 * x11 * x15 * ir0.powi(3i32))
+            - lam_4 * (x776 + x11 * x14 * x15 * ir0.powi(3i32)))
+        + if22 * (x11 * u3d + x4 * x6 * u4d + x7 * u5d - x135 + x728 + x729 + x730));
     dq[63usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x0 * x865 - x1 * x866)
-        + rr * md * (2.0 * (u3 * x1 * x3) - 2.0 * (u4 * x0 * x2))
-        + me * (x0 * x867 - x1 * x868) + mf * (x0 * x869 - x1 * x870);
-    du[3usize] = mc * (x1 * (x874 - x875) + u3 * x0 * x871)
-        + rr * md * (2.0 * (u4 * x1 * x3) - 2.0 * (u3 * x0 * x2))
-        + me * (x1 * (x879 - x880) + u3 * x0 * x876)
-        + mf * (x1 * (x884 - x885) + u3 * x0 * x881);
-    du[4usize] = mc * (x1 * (x888 - x889) + x0 * x886)
-        + me * (x1 * (x895 - x896) + x0 * x891) + mf * (x1 * (x901 - x902) + x0 * x897);
+    du[2usize] = mc * (x1 * x780 - x0 * x782)
+        - rr * md * (2.0 * (u4 * x0 * x2) - 2.0 * (u3 * x1 * x3))
+        + me * (x1 * x783 - x0 * x785) + mf * (x1 * x786 - x0 * x788);
+    du[3usize] = mc * (x1 * x791 + u3 * x0 * x790)
+        - rr * md * (2.0 * (u3 * x0 * x2) - 2.0 * (u4 * x1 * x3))
+        + me * (x1 * x795 + u3 * x0 * x793) + mf * (x1 * x800 + u3 * x0 * x797);
+    du[4usize] = -(mc * (x1 * x803 + x0 * x802) - me * (x1 * x809 - x0 * x807)
+        - mf * (x1 * x814 - x0 * x812));
     du[5usize] = 0.0;
-    du[6usize] = me * (x1 * (x908 - x909) + x0 * x904)
-        + mf * (x1 * (x913 - x914) + d3 * x0 * x910);
+    du[6usize] = me * (x1 * x819 - x0 * x817) + mf * (x1 * x823 - d3 * x0 * x821);
     du[7usize] = 0.0;
     du[8usize] = 0.0;
     du[9usize] = 0.0;
-    du[10usize] = mc * (x1 * x865 + x0 * x866)
-        + rr * md * (-(2.0 * (u4 * x1 * x2)) - 2.0 * (u3 * x0 * x3))
-        + me * (x1 * x867 + x0 * x868) + mf * (x1 * x869 + x0 * x870);
-    du[11usize] = mc * (x0 * (x875 - x874) + u3 * x1 * x871)
-        + rr * md * (-(2.0 * (u3 * x1 * x2)) - 2.0 * (u4 * x0 * x3))
-        + me * (x0 * (x880 - x879) + u3 * x1 * x876)
-        + mf * (x0 * (x885 - x884) + u3 * x1 * x881);
-    du[12usize] = mc * (x0 * (x889 - x888) + x1 * x886)
-        + me * (x0 * (x896 - x895) + x1 * x891) + mf * (x0 * (x902 - x901) + x1 * x897);
+    du[10usize] = -(mc * (x1 * x782 + x0 * x780)
+        + rr * md * (2.0 * (u4 * x1 * x2) + 2.0 * (u3 * x0 * x3))
+        + me * (x1 * x785 + x0 * x783) + mf * (x1 * x788 + x0 * x786));
+    du[11usize] = mc * (u3 * x1 * x790 - x0 * x791)
+        - rr * md * (2.0 * (u3 * x1 * x2) + 2.0 * (u4 * x0 * x3))
+        - me * (x0 * x795 - u3 * x1 * x793) - mf * (x0 * x800 - u3 * x1 * x797);
+    du[12usize] = mc * (x0 * x803 - x1 * x802) - me * (x1 * x807 + x0 * x809)
+        - mf * (x1 * x812 + x0 * x814);
     du[13usize] = 0.0;
-    du[14usize] = me * (x0 * (x909 - x908) + x1 * x904)
-        + mf * (x0 * (x914 - x913) + d3 * x1 * x910);
+    du[14usize] = -(me * (x0 * x819 + x1 * x817) + mf * (x0 * x823 + d3 * x1 * x821));
     du[15usize] = 0.0;
     du[16usize] = 0.0;
     du[17usize] = 0.0;
     du[18usize] = x2
-        * (x4 * x959 + x3 * (x714 + 2.0 * x715)
-            + x5 * (-x254 - x921 - x922 - x923 - x924 - x927 - x928))
-        + mc * (x3 * x302 * x865 + x45 * x866) + me * (x306 * x867 + x309 * x868)
-        + mf * (x312 * x869 + x315 * x870)
-        + x3 * (x2 * (x639 + x640 + x641) + x915 - x916)
-        + x13 * (x261 + x262 + x941 + x942 + x943)
-        + x19 * (x264 + x265 - x266 - x267 + x947) + x13 * (x953 + x954)
-        + if22 * x19 * x955;
+        * (x3 * x650 - x5 * (x228 + x827 - x828 - x829 - x830 + x835 - x836) - x4 * x869)
+        + mc * (x3 * x44 * x782 - x39 * x780) + me * (x279 * x785 - x282 * x783)
+        + mf * (x286 * x788 - x76 * x786) + x3 * (x2 * x589 + x831 - x832)
+        + x11 * (x236 + x237 - x851 - x852 - x853)
+        + x15 * (x239 + x240 - x241 - x242 + x856) + if22 * x15 * x865
+        - x11 * (x863 + x864);
     du[19usize] = x2
-        * (x4 * x982 + x5 * (x277 - x276 + x278 - x962 - x963 - x964) + 2.0 * x983)
-        + x3 * (x271 + x272 + x273 - x274 - x275 + x301)
-        + mc * (u3 * x3 * x302 * x871 + u5 * x2 * x45 * x873 - u4 * x3 * x45 * x872)
-        + me * (u3 * x306 * x876 + x2 * x309 * x878 - x3 * x309 * x877)
-        + mf * (u3 * x312 * x881 + x2 * x315 * x883 - x3 * x315 * x882)
-        + x13 * (x281 - x282 + x970 + x971 + x972)
-        + x19 * (x285 + x286 - x287 - x288 + x974) + x13 * (x978 + x979)
-        + if22 * x19 * x980;
-    du[20usize] = x2 * (x4 * x996 + x5 * (x290 - 2.0 * x103 - x104 - x203 + x291))
-        + mc * (x2 * x45 * x245 + x3 * x302 * x886 - x3 * x45 * x887)
-        + me * (x306 * x891 + x2 * x309 * x894 - x3 * x309 * x893)
-        + mf * (x312 * x897 + x2 * x315 * x900 - x3 * x315 * x899)
-        + x13 * (x987 + x988 + x989) + x19 * (x991 + x992) + x13 * (x995 - x296)
-        + if22 * x7 * x19 * x990;
-    du[21usize] = x2 * (id22 * x4 * x90 + id22 * x5 * x91);
-    du[22usize] = me * (x306 * x904 + x2 * x309 * x907 - x3 * x309 * x906)
-        + mf * (d3 * x312 * x910 + d3 * x2 * x7 * x315 * x912 - d3 * x3 * x315 * x911)
-        + x13 * (x297 - x146 + x998) + x19 * (x143 + 2.0 * x144 - x298 + x1002)
-        + ie31 * x2 * x4 * x1003 + x13 * (x1004 - x177) + if22 * x19 * x1001;
-    du[23usize] = x13 * x1005 + x2 * x4 * x1006;
+        * (2.0 * x893 - x5 * (x245 - x246 - x253 - x871 + x872 + x874) - x4 * x892)
+        + mc * (u5 * x2 * x39 * x781 - u4 * x3 * x39 * x789 - u3 * x3 * x44 * x790)
+        + x11 * (x254 - x255 - x880 + x881 - x882)
+        + x15 * (x258 + x259 - x260 - x261 + x884) + x11 * (x888 - x889)
+        + if22 * x15 * x890
+        - me * (x2 * x282 * x794 + x3 * x282 * x792 + u3 * x279 * x793)
+        - mf * (x3 * x76 * x796 + u3 * x286 * x797 - x2 * x76 * x799)
+        - x3 * (x248 - x249 - x250 - x251 + x252 + x275);
+    du[20usize] = mc * (x2 * x39 * x219 + x3 * x44 * x802 + x3 * x39 * x801)
+        + me * (x279 * x807 + x2 * x282 * x808 - x3 * x282 * x806)
+        + mf * (x286 * x812 + x2 * x76 * x813 - x3 * x76 * x811) - x11 * (x269 - x904)
+        + x11 * (x897 + x898 + x899) - x15 * (x900 + x901) - if22 * x7 * x15 * x895
+        - x2 * (x4 * x905 + x5 * (x97 - 2.0 * x98 - x189 - x263 - x264));
+    du[21usize] = x274;
+    du[22usize] = me * (x279 * x817 - x2 * x282 * x818 - x3 * x282 * x816)
+        + mf * (d3 * x286 * x821 - d3 * x2 * x7 * x76 * x822 - d3 * x3 * x76 * x820)
+        - x11 * (x140 - x270 + x907) + x15 * (x137 + 2.0 * x138 - x271 - x910)
+        - ie31 * x2 * x4 * x911 - x11 * (x171 - x912) - if22 * x15 * x909;
+    du[23usize] = -(x11 * x913 - x2 * x4 * x914);
     du[24usize] = 0.0;
     du[25usize] = 0.0;
-    du[26usize] = x4
-        * (x254 + x921 + x922 + x923 + x924 + x927 + x928 + x6 * x1007
-            + x7 * (x266 - x264 - x265 + x267 - x947 - x1008)) + x5 * x959
-        + x2 * (mc * x50 * x866 - 2.0 * x983)
-        + me * (x2 * x320 * x868 - x3 * x7 * x69 * x868)
-        + mf * (x2 * x325 * x870 - d3 * x3 * x7 * x870);
-    du[27usize] = x4
-        * (x276 - x277 - x278 + x962 + x963 + x964 + x6 * x1009
-            + x7 * (x287 - x285 - x286 + x288 - x974 - x1010)) + x5 * x982
-        + u5 * mc * x50 * x873 + me * (x320 * x878 + x7 * x69 * x877)
-        + mf * (x325 * x883 + d3 * x7 * x882);
-    du[28usize] = mc * x50 * x245
-        + x4
-            * (2.0 * x103 + x104 + x203 - x290 - x291 + x6 * x1011
-                + x7 * (-x991 - x992 - x1012)) + x5 * x996
-        + me * (x320 * x894 + x7 * x69 * x893) + mf * (x325 * x900 + d3 * x7 * x899);
-    du[29usize] = id22 * x5 * x90 - id22 * x4 * x91;
-    du[30usize] = x4 * (x6 * x1013 + x7 * (x298 - x143 - 2.0 * x144 - x1002 - x1014))
-        + me * (x320 * x907 + x7 * x69 * x906)
-        + mf * (d3 * x7 * x325 * x912 + d3.powi(2i32) * x7 * x911) + ie31 * x5 * x1003;
-    du[31usize] = x4 * x6 * x1005 + x5 * x1006;
+    du[26usize] = -(x5 * x869 + x2 * (2.0 * x893 + mc * x44 * x780)
+        + me * (x2 * x289 * x783 - x3 * x7 * x62 * x783)
+        + mf * (x2 * x293 * x786 - d3 * x3 * x7 * x786)
+        - x4 * (x228 + x827 - x828 - x829 - x830 + x835 - x836 - x7 * x917 + x6 * x915));
+    du[27usize] = x4 * (x245 - x246 - x253 - x871 + x872 + x874 + x6 * x918 - x7 * x920)
+        + u5 * mc * x44 * x781 - me * (x289 * x794 - x7 * x62 * x792)
+        + mf * (d3 * x7 * x796 + x293 * x799) - x5 * x892;
+    du[28usize] = mc * x44 * x219
+        + x4 * (x97 - 2.0 * x98 - x189 - x263 - x264 + x7 * x922 - x6 * x921)
+        + me * (x289 * x808 + x7 * x62 * x806) + mf * (x293 * x813 + d3 * x7 * x811)
+        - x5 * x905;
+    du[29usize] = -(id22 * x91);
+    du[30usize] = -(x4 * (x6 * x923 + x7 * x924) + me * (x289 * x818 - x7 * x62 * x816)
+        + mf * (d3 * x7 * x293 * x822 - d3.powi(2i32) * x7 * x820) + ie31 * x5 * x911);
+    du[31usize] = -(x4 * x6 * x913 - x5 * x914);
     du[32usize] = 0.0;
     du[33usize] = 0.0;
-    du[34usize] = x915 - x916 + x2 * (x639 + x640 + x641 + x714)
-        + x6 * (x264 + x265 - x266 - x267 + x947 + x1008) + x7 * x1007
-        + mc * (x48 * x865 - x3 * x53 * x866) + me * (x335 * x867 - x3 * x337 * x868)
-        + mf * (x79 * x869 - x3 * x82 * x870);
-    du[35usize] = x271 + x272 + x273 - x274 - x275 + x301
-        + x6 * (x285 + x286 - x287 - x288 + x974 + x1010) + x7 * x1009
-        + mc * (u3 * x48 * x871 + u4 * x53 * x872)
-        + me * (u3 * x335 * x876 + x337 * x877) + mf * (u3 * x79 * x881 + x82 * x882);
-    du[36usize] = x6 * (x991 + x992 + x1012) + x7 * x1011
-        + mc * (x48 * x886 + x53 * x887) + me * (x335 * x891 + x337 * x893)
-        + mf * (x79 * x897 + x82 * x899);
+    du[34usize] = x831 - x832 + x2 * x771 + x6 * x917 + x7 * x915
+        - mc * (x42 * x782 + x3 * x39 * x780) - me * (x298 * x785 + x3 * x282 * x783)
+        - mf * (x73 * x788 + x3 * x76 * x786);
+    du[35usize] = -(x248 - x249 - x250 - x251 + x252 + x275
+        + mc * (u4 * x39 * x789 - u3 * x42 * x790)
+        + me * (x282 * x792 - u3 * x298 * x793) + mf * (x76 * x796 - u3 * x73 * x797)
+        - x7 * x918 - x6 * x920);
+    du[36usize] = -(x6 * x922 + x7 * x921 + mc * (x42 * x802 - x39 * x801)
+        + me * (x298 * x807 + x282 * x806) + mf * (x73 * x812 + x76 * x811));
     du[37usize] = 0.0;
-    du[38usize] = x6 * (x143 + 2.0 * x144 - x298 + x1002 + x1014) + x7 * x1013
-        + me * (x335 * x904 + x337 * x906) + mf * (d3 * x79 * x910 + d3 * x82 * x911);
-    du[39usize] = x7 * x1005;
+    du[38usize] = -(x7 * x923 + me * (x298 * x817 + x282 * x816)
+        + mf * (d3 * x73 * x821 + d3 * x76 * x820) - x6 * x924);
+    du[39usize] = -(x7 * x913);
     du[40usize] = 0.0;
     du[41usize] = 0.0;
-    du[42usize] = id22 * x2 * x95;
-    du[43usize] = x301;
+    du[42usize] = x274;
+    du[43usize] = -(id22 * x247);
     du[44usize] = 0.0;
     du[45usize] = 0.0;
     du[46usize] = 0.0;
     du[47usize] = 0.0;
     du[48usize] = 0.0;
     du[49usize] = 0.0;
-    du[50usize] = x949 - x268 - x269 + x950 + x951 + x957 + x958
-        + me * (x7 * (-(x3 * x5 * x69 * x868) - x4 * x69 * x867) + x2 * x6 * x69 * x868)
-        + d3 * mf * (x7 * (-(x3 * x5 * x870) - x4 * x869) + x2 * x6 * x870);
-    du[51usize] = x975 - x289 + x976 + x981
-        + x4 * (x7 * (x143 + x144 + x176 - x300 - x861) + x6 * x863)
-        + me * (x7 * (x5 * x69 * x877 - u3 * x4 * x69 * x876) + x6 * x69 * x878)
-        + d3 * mf * (x7 * (x5 * x882 - u3 * x4 * x881) + x6 * x883);
-    du[52usize] = x993 + x994 + x6 * x862 + x7 * (x146 + x177 - ie11 * x126 - x299)
-        + if11 * (2.0 * x88 - x138 + x174 + x986)
-        + me * (x7 * (x5 * x69 * x893 - x4 * x69 * x891) + x6 * x69 * x894)
-        + d3 * mf * (x7 * (x5 * x899 - x4 * x897) + x6 * x900);
+    du[50usize] = -(x243 + x244 - x858 + x859 + x860 + x867 - x868
+        - me * (x7 * (x4 * x62 * x785 + x3 * x5 * x62 * x783) - x2 * x6 * x62 * x783)
+        - d3 * mf * (x7 * (x4 * x788 + x3 * x5 * x786) - x2 * x6 * x786));
+    du[51usize] = -(x262 + x885 - x886 - x891 - x4 * (x7 * x777 + x6 * x778)
+        - me * (x7 * (x5 * x62 * x792 - u3 * x4 * x62 * x793) - x6 * x62 * x794)
+        - d3 * mf * (x7 * (x5 * x796 - u3 * x4 * x797) + x6 * x799));
+    du[52usize] = x902 + x903 - x6 * x777
+        + me * (x7 * (x4 * x62 * x807 + x5 * x62 * x806) + x6 * x62 * x808)
+        + d3 * mf * (x7 * (x4 * x812 + x5 * x811) + x6 * x813)
+        + if11 * (2.0 * x80 - x132 + x169 - x896)
+        + x7 * (x140 + x171 - ie11 * x118 - x272);
     du[53usize] = 0.0;
-    du[54usize] = ie31 * x1003
-        + me * (x7 * (x5 * x69 * x906 - x4 * x69 * x904) + x6 * x69 * x907)
-        + d3 * mf * (x7 * (d3 * x5 * x911 - d3 * x4 * x910) + d3 * x6 * x7 * x912);
-    du[55usize] = x1006;
+    du[54usize] = -(ie31 * x911
+        - me * (x7 * (x4 * x62 * x817 + x5 * x62 * x816) - x6 * x62 * x818)
+        - d3 * mf * (x7 * (d3 * x4 * x821 + d3 * x5 * x820) - d3 * x6 * x7 * x822));
+    du[55usize] = x914;
     du[56usize] = 0.0;
     du[57usize] = 0.0;
-    du[58usize] = x1008;
-    du[59usize] = x1010;
-    du[60usize] = x1012;
+    du[58usize] = x916;
+    du[59usize] = x919;
+    du[60usize] = -(if22 * x7 * x895);
     du[61usize] = 0.0;
-    du[62usize] = x1014;
+    du[62usize] = -(if22 * x909);
     du[63usize] = 0.0;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
@@ -4174,7 +3823,7 @@ pub fn dynamics_jacobian(
     dr[22usize] = 0.0;
     dr[23usize] = 0.0;
 }
-/// `d(B u)/dq`, row-major. 727 operations.
+/// `d(B u)/dq`, row-major. 623 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -4206,137 +3855,112 @@ pub fn velocity_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
-    let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x8 = x2 * x7 + x3 * x5 * x6;
+    let x9 = x3 * x7 - x2 * x5 * x6;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = d2 * x5;
-    let x25 = d1 * x5;
-    let x26 = d2 * x4;
-    let x27 = d3 * x7;
-    let x28 = d3 * x6;
-    let x29 = rf * x7 * x20 * ir0;
-    let x30 = u2 * x0 - u1 * x1;
-    let x31 = x15 - x14;
-    let x32 = x12 - x11;
-    let x33 = x29 - d1 - x28;
-    let x34 = d2 * x3 * x5;
-    let x35 = d3 * x16;
-    let x36 = -d1 - x28;
-    let x37 = d3 * x32;
-    let x38 = -x8 - x9;
-    let x39 = -(u1 * x0) - u2 * x1;
-    let x40 = d1 + x28;
-    let x41 = x19 * ir0.powi(3i32);
-    let x42 = x19 * ir0;
-    let x43 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x44 = x3 * ir0;
-    let x45 = x6 * x20 * ir0;
-    let x46 = x20.powi(2i32) * ir0;
-    let x47 = x16 * x31 * ir0;
-    let x48 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x49 = x31 * ir0;
-    let x50 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x51 = -x49 - x50;
-    let x52 = x16 * ir0;
-    let x53 = x19 * x20 * ir0.powi(3i32);
-    let x54 = x22 - x53;
-    let x55 = x20 * x38 * ir0;
-    let x56 = x13 * x16 * ir0;
-    let x57 = x16 * x19 * x20 * x32 * ir0.powi(3i32);
-    let x58 = x13 * ir0;
-    let x59 = x19 * x20 * x32 * ir0.powi(3i32);
-    let x60 = -x58 - x59;
-    let x61 = rf * (x7 * x60 - x45) - x27;
-    let x62 = x19.powi(2i32) * ir0;
-    let x63 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x64 = x49 + x50;
-    let x65 = x42 - x23 - x41 - x43;
-    let x66 = x34
+    let x13 = ir0;
+    let x14 = d2 * x5;
+    let x15 = d3 * x9;
+    let x16 = d2 * x4;
+    let x17 = d3 * x7;
+    let x18 = d3 * x6;
+    let x19 = rf * x7 * x11 * ir0;
+    let x20 = u2 * x0 - u1 * x1;
+    let x21 = d1 + x18 + x19;
+    let x22 = x5 * x21;
+    let x23 = d2 * x3 * x5;
+    let x24 = d3 * x10;
+    let x25 = d1 + x18;
+    let x26 = x5 * x25;
+    let x27 = -(u1 * x0 + u2 * x1);
+    let x28 = x2 * (rr + d1 * x5 - x16);
+    let x29 = x11 * ir0;
+    let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
+    let x31 = x3 * ir0;
+    let x32 = x6 * x11 * ir0;
+    let x33 = x8 * x11 * ir0;
+    let x34 = x11.powi(2i32) * ir0;
+    let x35 = x10.powi(2i32) * ir0;
+    let x36 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let x37 = x10 * ir0;
+    let x38 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x39 = x37 + x38;
+    let x40 = x3 * x25;
+    let x41 = x11.powi(2i32) * ir0.powi(3i32);
+    let x42 = x13 + x41;
+    let x43 = x9 * x10 * ir0;
+    let x44 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x45 = x9 * ir0;
+    let x46 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x47 = x45 + x46;
+    let x48 = x17 - rf * (x32 - x7 * x47);
+    let x49 = x11.powi(4i32) * ir0.powi(3i32);
+    let x50 = rf * x5 * x7 * x39;
+    let x51 = x23
         + x4
-            * (rf * x7
-                * (x2
-                    * (x49 + 3.0 * x50 - x52 + x16 * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                        + x19.powi(2i32) * x31 * ir0.powi(3i32)
-                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                    + x3 * x65) + x3 * x40);
-    let x67 = x53 - x22;
-    let x68 = x35
+            * (x40
+                - rf * x7
+                    * (x2
+                        * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x30));
+    let x52 = x24
         + rf
-            * (x55 + x56 + 3.0 * x57 + x19 * x38 * ir0.powi(3i32)
-                + x16 * x32 * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x32 * ir0.powi(5i32)) + x31 * x32 * ir0
-                + x19.powi(2i32) * x31 * x32 * ir0.powi(3i32) + x10 * x19 * ir0
-                + x19.powi(2i32) * x20 * x38 * ir0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)));
-    let x69 = x58 + x59;
-    let x70 = x7 * x20 * ir0;
-    let x71 = x2 * x16 * x19 * ir0.powi(3i32) - x44;
-    let x72 = rf * x2 * x4 * x7.powi(2i32) * x67;
-    let x73 = x27
+            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - x8 * x11 * ir0.powi(3i32)
+                - x9 * x10 * ir0.powi(3i32)
+                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+                + x8 * x11.powi(3i32) * ir0.powi(3i32)
+                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+    let x53 = x6 * x47;
+    let x54 = x7 * x11 * ir0;
+    let x55 = x31 - x2 * x10 * x11 * ir0.powi(3i32);
+    let x56 = d2 + rf * x2 * x4 * x7.powi(2i32) * x42;
+    let x57 = x17
         + rf
             * (x7
-                * (x58 + 3.0 * x59 + x32 * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x32 * ir0.powi(5i32)) - x32 * ir0
-                    - x19.powi(2i32) * x32 * ir0.powi(3i32)
-                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x32 * ir0.powi(5i32)))
-                + x6 * (x23 + x41 - x42 + x43));
-    let x74 = x27 + rf * (x45 + x7 * x69);
+                * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
+                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
+    let x58 = x8 * ir0;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    dq[3usize] = u4
-        * (x37 + x2 * (rr + x25 - x26)
-            + rf
-                * (x46 + 2.0 * x47 + 3.0 * x48 + x53 + x16.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                    + 2.0 * (x16 * x19.powi(2i32) * x31 * ir0.powi(3i32)) + x62 + x63
-                    + 3.0 * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        + u5 * x66 + u7 * x68;
-    dq[4usize] = u4 * x66
-        + u5 * x2
-            * (x5 * x40 - x26
+    dq[3usize] = u5 * x51 + u7 * x52
+        - u4
+            * (x15 - x28
+                - rf
+                    * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
+                        + x10.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x49
+                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
+    dq[4usize] = u4 * x51
+        - u5 * x2
+            * (x16 - x26
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x53 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32))) + x5 * x65))
-        + u7 * x2 * x4 * x73;
+                        * (2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
+                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x30))
+        + u7 * x2 * x4 * x57;
     dq[5usize] = 0.0;
-    dq[6usize] = u4 * x68 + u5 * x2 * x4 * x73
-        + u7
-            * (x37
-                + rf
-                    * (x46 + x53 + x62 + x63 + x32.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x32.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x32 * ir0)
-                        + 3.0 * (x19 * x20 * x32.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x32 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x32.powi(2i32) * ir0.powi(5i32))));
+    dq[6usize] = u4 * x52 + u5 * x2 * x4 * x57
+        - u7
+            * (x15
+                - rf
+                    * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x9.powi(2i32) * ir0)));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
-    dq[10usize] = x30;
+    dq[10usize] = x20;
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
     dq[13usize] = 0.0;
@@ -4344,7 +3968,7 @@ pub fn velocity_constraint_jacobian(
     dq[15usize] = 0.0;
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
-    dq[18usize] = x39;
+    dq[18usize] = x27;
     dq[19usize] = 0.0;
     dq[20usize] = 0.0;
     dq[21usize] = 0.0;
@@ -4352,75 +3976,68 @@ pub fn velocity_constraint_jacobian(
     dq[23usize] = 0.0;
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
-    dq[26usize] = x30;
-    dq[27usize] = u8 * rf * (x23 + x16.powi(2i32) * x19 * ir0.powi(3i32))
-        + u3 * (x2 * (x26 - rr - x25) - x37 + rf * (-x46 - x47 - x48))
-        + u5 * (rf * x71 + rf * x5 * x7 * x64)
-        + u7 * rf * x4 * (x6 * x51 - x2 * ir0 - x3 * x16 * x19 * ir0.powi(3i32));
-    dq[28usize] = u8 * rf * x4 * x7 * x71
-        + u3 * (x4 * (rf * x7 * (x2 * (x52 - x50) + x3 * x20 * ir0) + x3 * x36) - x34)
-        + u5
-            * (x4 * (x29 - d1 - x28 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x72 - d2))
-        + u7
+    dq[26usize] = x20;
+    dq[27usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
+        - u7 * rf * x4 * (x6 * x39 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32))
+        + u8 * rf * (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)));
+    dq[28usize] = -(u5
+        * (x4 * (d1 + x18 + x19 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
+            + x5 * x56) + u3 * (x23 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x39) + x40))
+        - u7
             * (d3 * x5 * x7
                 + rf
-                    * (x5 * (x44 + x45)
-                        + x2 * x4.powi(2i32) * x7
-                            * (x6 * x54 - x3 * x19 * ir0.powi(3i32))));
+                    * (x2 * x4.powi(2i32) * x7 * (x6 * x42 - x3 * x11 * ir0.powi(3i32))
+                        + x5 * (x31 - x32))) + u8 * rf * x4 * x7 * x55);
     dq[29usize] = 0.0;
-    dq[30usize] = u8 * rf * (x38 * ir0 + x16 * x19 * x32 * ir0.powi(3i32))
-        + u3 * (rf * (-x55 - x56 - x57) - x35)
-        + u5 * (rf * x2 * x19 * x32 * ir0.powi(3i32) + x5 * x74)
-        + u7 * x4 * (rf * (x70 + x6 * x60 - x3 * x19 * x32 * ir0.powi(3i32)) - x28);
+    dq[30usize] = -(u8 * rf * (x58 + x9 * x10 * x11 * ir0.powi(3i32))
+        + u5 * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x48)
+        + u3 * (x24 + rf * (x33 + x43 + x44))
+        + u7 * x4 * (x18 + rf * (x53 + x54 - x3 * x9 * x11 * ir0.powi(3i32))));
     dq[31usize] = 0.0;
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
-    dq[34usize] = x39;
-    dq[35usize] = u8 * rf * x4 * x7 * x16 * x19 * ir0.powi(3i32)
-        + u3 * rf * x4 * x7 * x51
-        + u4
-            * (x2 * (rf * x5 * x7 * x51 - x27 - rf * x6 * x20 * ir0)
-                - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x26 - rr - x5 * (d1 + x28 - x29) - rf * x6 * x64))
-        + u5 * (x2 * (x24 - x4 * x33) - rf * x3 * x4 * x7 * x64)
-        + u7
-            * (d3 * x20
+    dq[34usize] = x27;
+    dq[35usize] = u8 * rf * x4 * x7 * x10 * x11 * ir0.powi(3i32)
+        + u3 * rf * x4 * x7 * x39
+        + u5 * (x2 * (x14 + x4 * x21) + rf * x3 * x4 * x7 * x39)
+        - u4
+            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x17 - rf * x6 * x11 * ir0 - x50)
+                + x3 * (rr - x16 + x22 - rf * x6 * x39))
+        - u7
+            * (d3 * x11
                 + rf
-                    * (-(x20 * x32 * ir0) - x5 * x16 * x19 * ir0.powi(3i32)
-                        - x10 * x31 * ir0 - x10 * x16 * x19 * x20 * ir0.powi(3i32)));
-    dq[36usize] = u8 * rf * x7
-        * (x2 * x4.powi(2i32) * x7 * x19 * ir0.powi(3i32) - x5 * ir0)
-        + u3
-            * (x26 + x5 * x36
-                + rf * x7 * (x2 * x4.powi(2i32) * x7 * x54 + x5 * x20 * ir0))
-        + u4
-            * (x2
-                * (x24 + x4 * (d1 + x28 + rf * x7 * (x2 * x5 * x7 * x54 - x23))
-                    - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x67)
-        + u5 * x3 * (x5 * x33 + x4 * (d2 - x72))
-        + u7 * x4
-            * (rf
-                * (x2 * x7
-                    * (x10 * ir0 - x5 * x19 * ir0.powi(3i32)
-                        - x10 * x19 * x20 * ir0.powi(3i32)) - x22 - x3 * x6 * x20 * ir0)
-                - d3 * x3 * x7);
+                    * (x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
+                        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32)));
+    dq[36usize] = -(u7 * x4
+        * (d3 * x3 * x7
+            + rf
+                * (x13
+                    + x2 * x7
+                        * (x5 * x11 * ir0.powi(3i32) - x58
+                            - x8 * x11.powi(2i32) * ir0.powi(3i32))
+                    - x3 * x6 * x11 * ir0))
+        - u3 * (x16 - x26 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x42))
+        + u5 * x3 * (x22 - x4 * x56)
+        - u4
+            * (rf * x2 * x3 * x4 * x6 * x7 * x42
+                + x2
+                    * (x14 + x4 * (d1 + x18 + rf * x7 * (x29 + x2 * x5 * x7 * x42))
+                        - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        + u8 * rf * x7 * (x5 * ir0 - x2 * x4.powi(2i32) * x7 * x11 * ir0.powi(3i32)));
     dq[37usize] = 0.0;
     dq[38usize] = x4
-        * (u8 * rf * (x6 * ir0 + x7 * x19 * x32 * ir0.powi(3i32)) - u5 * x3 * x74)
-        + u3 * x4 * x61
+        * (u8 * rf * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32)) - u5 * x3 * x48)
         + u4
-            * (x2 * x5 * x61 - rf * x19 * x32 * ir0.powi(3i32)
-                - x3 * (x28 + rf * (x6 * x69 - x70)))
-        + u7
-            * (d3 * x38
-                + rf
-                    * (-(x16 * x20 * ir0) - x5 * x19 * x32 * ir0.powi(3i32)
-                        - x10 * x13 * ir0 - x10 * x19 * x20 * x32 * ir0.powi(3i32)));
+            * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x48
+                - x3 * (x18 + rf * (x53 + x54)))
+        - u7
+            * (d3 * x8
+                - rf
+                    * (x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
+                        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32))) - u3 * x4 * x48;
     dq[39usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 3194 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2478 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -4461,437 +4078,344 @@ pub fn acceleration_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
-    let x10 = x8 + x9;
-    let x11 = x3 * x7;
-    let x12 = x2 * x5 * x6;
-    let x13 = x11 - x12;
-    let x14 = x2 * x6;
-    let x15 = x3 * x5 * x7;
-    let x16 = x14 - x15;
-    let x17 = x3 * x6;
-    let x18 = x2 * x5 * x7;
-    let x19 = x17 + x18;
-    let x20 = -x17 - x18;
-    let x21 = 1.0 - x19.powi(2i32);
-    let r0 = x21.sqrt();
+    let x8 = x2 * x7 + x3 * x5 * x6;
+    let x9 = x3 * x7 - x2 * x5 * x6;
+    let x10 = x2 * x6 - x3 * x5 * x7;
+    let x11 = x3 * x6 + x2 * x5 * x7;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x22 = ir0;
-    let x23 = x20 * ir0;
-    let x24 = d1 * x4;
-    let x25 = d2 * x5;
-    let x26 = x24 + x25;
-    let x27 = d1 * x5;
-    let x28 = d2 * x4;
-    let x29 = d3 * x7;
-    let x30 = d3 * x6;
-    let x31 = rf * x6 * x20 * ir0;
-    let x32 = rf * x7 * x20 * ir0;
-    let x33 = u5 * x2 * x4 * x7;
-    let x34 = u5 * x2 * x4 * x6;
-    let x35 = u1 * x0;
-    let x36 = u2 * x1;
-    let x37 = u2 * x0;
-    let x38 = u1 * x1;
-    let x39 = x15 - x14;
-    let x40 = x12 - x11;
-    let x41 = u5.powi(2i32) * x2 * x5 * x7;
-    let x42 = u5.powi(2i32) * x2 * x5 * x6;
-    let x43 = x32 - d1 - x30;
-    let x44 = u5 * x3 * x4 * x6;
-    let x45 = d2 * x3 * x5;
-    let x46 = d3 * x16;
-    let x47 = u5 * d2;
-    let x48 = u5 * d2 * x5;
-    let x49 = u7 * d3 * x6;
-    let x50 = u7 * d3 * x7;
-    let x51 = -d1 - x30;
-    let x52 = x5 * x51;
-    let x53 = u3 * x3;
-    let x54 = u4 * x5;
-    let x55 = d3 * x40;
-    let x56 = -x8 - x9;
-    let x57 = u4 * x3 * x4 * x7;
-    let x58 = u5 * x5 * x6;
-    let x59 = u7 * x4 * x7;
-    let x60 = u7 * x4 * x6;
-    let x61 = u5 * x5 * x7;
-    let x62 = u5.powi(2i32) * x3 * x5 * x7;
-    let x63 = u4 * x2 * x4 * x7;
-    let x64 = -(u3 * x1);
-    let x65 = u3 * x0;
-    let x66 = -(u3 * x0);
-    let x67 = -x35 - x36;
-    let x68 = u5 * x4 * x43;
-    let x69 = x28 - rr - x27;
-    let x70 = d1 + x30;
-    let x71 = u4.powi(2i32);
-    let x72 = u7 * x5;
-    let x73 = -u4 - x72;
-    let x74 = u5 * x4 * x6;
-    let x75 = x7 * x73 + x74;
-    let x76 = u7 + x54;
-    let x77 = x3 * x75 + x2 * x6 * x76;
-    let x78 = x2 * x69;
-    let x79 = -x24 - x25;
-    let x80 = -u4 - 2.0 * x72;
-    let x81 = u4 + x72;
-    let x82 = x7 * x81 - x74;
-    let x83 = x2 * x82 + x3 * x6 * x76;
-    let x84 = u5 * x4 * x7;
-    let x85 = x6 * x81 + x84;
-    let x86 = -u7 - x54;
-    let x87 = x2 * x85 + x3 * x7 * x86;
-    let x88 = rr + x27 - x28;
-    let x89 = x19 * ir0.powi(3i32);
-    let x90 = x19 * ir0;
-    let x91 = x19.powi(2i32) * x20 * ir0.powi(3i32);
-    let x92 = x3 * ir0;
-    let x93 = x6 * x20 * ir0;
-    let x94 = d1 + x30 - x32;
-    let x95 = x5 * x94;
-    let x96 = x6 * x73 - x84;
-    let x97 = x2 * x96 + x3 * x7 * x76;
-    let x98 = x6 * x80 - 2.0 * x84;
-    let x99 = -(2.0 * u7) - x54;
-    let x100 = u4 * (x3 * x98 + x2 * x7 * x99) - x41 + u7 * (2.0 * x34 + u7 * x20);
-    let x101 = 2.0 * x74 + x7 * x80;
-    let x102 = 2.0 * u7 + x54;
-    let x103 = u4 + 2.0 * x72;
-    let x104 = 2.0 * x84 + x6 * x103;
-    let x105 = x41 + u4 * (x3 * x104 + x2 * x7 * x102) + u7 * (u7 * x19 - 2.0 * x34);
-    let x106 = 2.0 * x24 + 2.0 * x25;
-    let x107 = x3 * x96;
-    let x108 = x2 * x7 * x86;
-    let x109 = x107 + x108;
-    let x110 = u5 * x43;
-    let x111 = x97 * ir0;
-    let x112 = x19 * x20 * x87 * ir0.powi(3i32);
-    let x113 = x111 + x112;
-    let x114 = u7 * x6 * x20 * ir0;
-    let x115 = x50 + rf * (x7 * x113 + x114);
-    let x116 = -x111 - x112;
-    let x117 = u4 * x2 * ir0;
-    let x118 = x3 * x19 * x87 * ir0.powi(3i32);
-    let x119 = u7 * x7 * x20 * ir0;
-    let x120 = x92 + x93;
-    let x121 = x5 * x120;
-    let x122 = x20 * x109 * ir0;
-    let x123 = x16 * x97 * ir0;
-    let x124 = x16 * x19 * x20 * x87 * ir0.powi(3i32);
-    let x125 = x109 * ir0;
-    let x126 = x16 * x19 * x87 * ir0.powi(3i32);
-    let x127 = u4 * (rr - x28 + x95);
-    let x128 = u4 * (x29 + x31);
-    let x129 = x47 - x50 + rf * (x7 * x116 - x114);
-    let x130 = u5 * x4 * x94;
-    let x131 = x6 * x113;
-    let x132 = u5 * ir0;
-    let x133 = u5 * x5 * x43;
-    let x134 = u5 * x4 * x115;
-    let x135 = x2 * x75 + x3 * x6 * x86;
-    let x136 = u4 * x2 * x4 * x6 + x3 * (-x58 - x59);
-    let x137 = x61 - x60;
-    let x138 = u7 * x56;
-    let x139 = u5.powi(2i32);
-    let x140 = u7.powi(2i32);
-    let x141 = x20.powi(2i32) * ir0;
-    let x142 = x16 * x39 * ir0;
-    let x143 = x16.powi(2i32) * x19 * x20 * ir0.powi(3i32);
-    let x144 = -x141 - x142 - x143;
-    let x145 = x39 * ir0;
-    let x146 = x16 * x19 * x20 * ir0.powi(3i32);
-    let x147 = -x145 - x146;
-    let x148 = x2 * (x60 - x61) - x57;
-    let x149 = x16 * ir0;
-    let x150 = x149 - x146;
-    let x151 = x19 * x20 * ir0.powi(3i32);
-    let x152 = x22 - x151;
-    let x153 = x20 * x56 * ir0;
-    let x154 = x13 * x16 * ir0;
-    let x155 = x16 * x19 * x20 * x40 * ir0.powi(3i32);
-    let x156 = -x153 - x154 - x155;
-    let x157 = x13 * ir0;
-    let x158 = x19 * x20 * x40 * ir0.powi(3i32);
-    let x159 = -x157 - x158;
-    let x160 = x7 * x159 - x93;
-    let x161 = rf * x160 - x29;
-    let x162 = x19.powi(2i32) * ir0;
-    let x163 = x19.powi(2i32) * x20.powi(2i32) * ir0.powi(3i32);
-    let x164 = x145 + x146;
-    let x165 = x90 - x23 - x89 - x91;
-    let x166 = x45
+    let x13 = ir0;
+    let x14 = d1 * x4;
+    let x15 = d2 * x5;
+    let x16 = x14 + x15;
+    let x17 = d3 * x9;
+    let x18 = d1 * x5;
+    let x19 = d2 * x4;
+    let x20 = d3 * x7;
+    let x21 = d3 * x6;
+    let x22 = rf * x6 * x11 * ir0;
+    let x23 = rf * x7 * x11 * ir0;
+    let x24 = u1 * x0;
+    let x25 = u2 * x1;
+    let x26 = u2 * x0;
+    let x27 = u1 * x1;
+    let x28 = x26 - x27;
+    let x29 = d1 + x21 + x23;
+    let x30 = x5 * x29;
+    let x31 = d2 * x3 * x5;
+    let x32 = d3 * x10;
+    let x33 = u5 * d2;
+    let x34 = u5 * d2 * x5;
+    let x35 = u7 * d3 * x6;
+    let x36 = u7 * d3 * x7;
+    let x37 = d1 + x21;
+    let x38 = x5 * x37;
+    let x39 = u3 * x3;
+    let x40 = u4 * x5;
+    let x41 = u4 * x3 * x4 * x7;
+    let x42 = u5 * x5 * x6;
+    let x43 = u7 * x4 * x7;
+    let x44 = u7 * x4 * x6;
+    let x45 = u5 * x5 * x7;
+    let x46 = u4 * x2 * x4 * x7;
+    let x47 = -(u3 * x1);
+    let x48 = u3 * x0;
+    let x49 = -(u3 * x0);
+    let x50 = x24 + x25;
+    let x51 = u5 * x4 * x29;
+    let x52 = rr + x18 - x19;
+    let x53 = u7 * x5;
+    let x54 = u4 + x53;
+    let x55 = u5 * x4 * x6;
+    let x56 = x55 - x7 * x54;
+    let x57 = u7 + x40;
+    let x58 = x3 * x56 + x2 * x6 * x57;
+    let x59 = x2 * x52;
+    let x60 = u4 + 2.0 * x53;
+    let x61 = x3 * x6 * x57 - x2 * x56;
+    let x62 = u5 * x4 * x7;
+    let x63 = x6 * x54 + x62;
+    let x64 = x2 * x63 - x3 * x7 * x57;
+    let x65 = x11 * ir0;
+    let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
+    let x67 = x3 * ir0;
+    let x68 = x6 * x11 * ir0;
+    let x69 = x67 - x68;
+    let x70 = x8 * x11 * ir0;
+    let x71 = 2.0 * x55 - x7 * x60;
+    let x72 = 2.0 * u7 + x40;
+    let x73 = u5.powi(2i32) * x2 * x5 * x6 + u4 * (x3 * x71 + x2 * x6 * x72)
+        + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * x9);
+    let x74 = 2.0 * x62 + x6 * x60;
+    let x75 = u5.powi(2i32) * x2 * x5 * x7 + u4 * (x3 * x74 + x2 * x7 * x72)
+        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x11);
+    let x76 = 2.0 * x14 + 2.0 * x15;
+    let x77 = x3 * x63;
+    let x78 = x2 * x7 * x57;
+    let x79 = x77 + x78;
+    let x80 = u5 * x29;
+    let x81 = x64 * ir0;
+    let x82 = x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x83 = x81 + x82;
+    let x84 = u7 * x6 * x11 * ir0;
+    let x85 = rf * (x84 + x7 * x83);
+    let x86 = x36 - x85;
+    let x87 = u4 * x2 * ir0;
+    let x88 = x3 * x11 * x64 * ir0.powi(3i32);
+    let x89 = u7 * x7 * x11 * ir0;
+    let x90 = x6 * x83;
+    let x91 = x10 * x64 * ir0;
+    let x92 = x10 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x93 = x11 * x79 * ir0;
+    let x94 = x10 * x11 * x64 * ir0.powi(3i32);
+    let x95 = x79 * ir0;
+    let x96 = u4 * (rr - x19 + x30);
+    let x97 = u4 * (x20 - x22);
+    let x98 = x33 - x36 + x85;
+    let x99 = u3 * x11 * ir0 + u8 * ir0;
+    let x100 = u5 * ir0;
+    let x101 = x11 * x58 * ir0;
+    let x102 = x8 * x64 * ir0;
+    let x103 = x8 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x104 = u5 * x5 * x29;
+    let x105 = u5 * x4 * x86;
+    let x106 = x11.powi(2i32) * ir0;
+    let x107 = u4 * x3 * x52;
+    let x108 = x42 + x43;
+    let x109 = u4 * x2 * x4 * x6 - x3 * x108;
+    let x110 = x44 - x45;
+    let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
+    let x112 = u7 * x8;
+    let x113 = x10.powi(2i32) * ir0;
+    let x114 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let x115 = x106 - x113 - x114;
+    let x116 = x10 * ir0;
+    let x117 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x118 = x116 + x117;
+    let x119 = x41 - x2 * x110;
+    let x120 = x3 * x37;
+    let x121 = x11.powi(2i32) * ir0.powi(3i32);
+    let x122 = x13 + x121;
+    let x123 = x9 * x10 * ir0;
+    let x124 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x125 = x70 + x123 + x124;
+    let x126 = x9 * ir0;
+    let x127 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x128 = x126 + x127;
+    let x129 = x68 - x7 * x128;
+    let x130 = x20 - rf * x129;
+    let x131 = x11.powi(4i32) * ir0.powi(3i32);
+    let x132 = rf * x5 * x7 * x118;
+    let x133 = x31
         + x4
-            * (rf * x7
-                * (x2
-                    * (x145 + 3.0 * x146 - x149 + x16 * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(2i32) * ir0.powi(5i32))
-                        + x19.powi(2i32) * x39 * ir0.powi(3i32)
-                        - x16 * x19.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16 * x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                    + x3 * x165) + x3 * x70);
-    let x167 = x4 * (d1 + x30 + rf * x7 * (x2 * x5 * x7 * x152 - x23));
-    let x168 = x25 + x167;
-    let x169 = x151 - x22;
-    let x170 = x46
+            * (x120
+                - rf * x7
+                    * (x2
+                        * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x66));
+    let x134 = x4 * (d1 + x21 + rf * x7 * (x65 + x2 * x5 * x7 * x122));
+    let x135 = x15 + x134;
+    let x136 = x32
         + rf
-            * (x153 + x154 + 3.0 * x155 + x19 * x56 * ir0.powi(3i32)
-                + x16 * x40 * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(2i32) * x40 * ir0.powi(5i32)) + x39 * x40 * ir0
-                + x19.powi(2i32) * x39 * x40 * ir0.powi(3i32) + x10 * x19 * ir0
-                + x19.powi(2i32) * x20 * x56 * ir0.powi(3i32)
-                + x13 * x16 * x19.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x16 * x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)));
-    let x171 = x157 + x158;
-    let x172 = x6 * x171;
-    let x173 = x7 * x20 * ir0;
-    let x174 = x30 + rf * (x172 - x173);
-    let x175 = x2 * x16 * x19 * ir0.powi(3i32) - x92;
-    let x176 = rf * x2 * x4 * x7.powi(2i32) * x169;
-    let x177 = x29
+            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - x8 * x11 * ir0.powi(3i32)
+                - x9 * x10 * ir0.powi(3i32)
+                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+                + x8 * x11.powi(3i32) * ir0.powi(3i32)
+                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+    let x137 = x6 * x128;
+    let x138 = x7 * x11 * ir0;
+    let x139 = x137 + x138;
+    let x140 = x21 + rf * x139;
+    let x141 = x67 - x2 * x10 * x11 * ir0.powi(3i32);
+    let x142 = d2 + rf * x2 * x4 * x7.powi(2i32) * x122;
+    let x143 = x20
         + rf
             * (x7
-                * (x157 + 3.0 * x158 + x40 * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(2i32) * x40 * ir0.powi(5i32)) - x40 * ir0
-                    - x19.powi(2i32) * x40 * ir0.powi(3i32)
-                    + x13 * x19.powi(2i32) * ir0.powi(3i32)
-                    + 3.0 * (x19.powi(3i32) * x20 * x40 * ir0.powi(5i32)))
-                + x6 * (x23 + x89 - x90 + x91));
-    let x178 = x93 + x7 * x171;
-    let x179 = x29 + rf * x178;
-    let x180 = x2 * ir0;
-    let x181 = x3 * x16 * x19 * ir0.powi(3i32);
-    let x182 = x6 * x147 - x180 - x181;
-    let x183 = -(x20 * x40 * ir0) - x5 * x16 * x19 * ir0.powi(3i32) - x10 * x39 * ir0
-        - x10 * x16 * x19 * x20 * ir0.powi(3i32);
-    let x184 = x3 * x19 * ir0.powi(3i32);
-    let x185 = x6 * x152 - x184;
-    let x186 = x10 * ir0 - x5 * x19 * ir0.powi(3i32) - x10 * x19 * x20 * ir0.powi(3i32);
-    let x187 = x3 * x6 * x20 * ir0;
-    let x188 = x6 * x159;
-    let x189 = x3 * x19 * x40 * ir0.powi(3i32);
-    let x190 = -(x16 * x20 * ir0) - x5 * x19 * x40 * ir0.powi(3i32) - x10 * x13 * ir0
-        - x10 * x19 * x20 * x40 * ir0.powi(3i32);
-    let x191 = x6 * ir0;
-    let x192 = x7 * x19 * x40 * ir0.powi(3i32);
-    let x193 = u4 * d2 * x2;
-    let x194 = -(2.0 * u4) - 2.0 * x72;
-    let x195 = 2.0 * u4 + 2.0 * x72;
-    let x196 = x23 + x16.powi(2i32) * x19 * ir0.powi(3i32);
-    let x197 = x56 * ir0 + x16 * x19 * x40 * ir0.powi(3i32);
-    let x198 = x3 * x85 + x2 * x7 * x76;
-    let x199 = x62 + u4 * (x2 * x98 + x3 * x7 * x102) + u7 * (u7 * x39 - 2.0 * x44);
-    let x200 = x57 + x2 * x137;
-    let x201 = u5 * u7 * x5 * x6;
-    let x202 = 2.0 * x61 - 2.0 * x60;
-    let x203 = x2 * (x4 * x7 * (-x71 - x139 - x140) - 2.0 * x201) + u4 * x3 * x202;
-    let x204 = x71 + x139 + x140;
-    let x205 = 2.0 * x60 - 2.0 * x61;
-    let x206 = u4 * (x3 * (x7 * x103 - 2.0 * x74) + x2 * x6 * x99) - x42
-        + u7 * (u7 * x13 - 2.0 * x33);
-    let x207 = x0 * u2d - x1 * u1d + u3 * x67;
-    let x208 = u3 * (x38 - x37) - x0 * u1d - x1 * u2d;
-    let x209 = x16 * x19 * x97 * ir0.powi(3i32);
-    let x210 = x198 * ir0;
-    let x211 = x16 * x20 * x87 * ir0.powi(3i32);
-    let x212 = x19 * x39 * x87 * ir0.powi(3i32);
-    let x213 = x19 * x20 * x109 * ir0.powi(3i32);
-    let x214 = x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
-    let x215 = x209 + x210 + x211 + x212 + x213 + 3.0 * x214;
-    let x216 = x7 * x215 + u7 * x6 * x164;
-    let x217 = -x209 - x210 - x211 - x212 - x213 - 3.0 * x214;
-    let x218 = u4 * ir0;
-    let x219 = x16 * x87 * ir0.powi(3i32);
-    let x220 = x19 * x109 * ir0.powi(3i32);
-    let x221 = x16 * x19.powi(2i32) * x87 * ir0.powi(5i32);
-    let x222 = u4 * x16 * x19 * ir0.powi(3i32);
-    let x223 = x19 * x87 * ir0.powi(3i32);
-    let x224 = -x222 - x223;
-    let x225 = x3 * x137;
-    let x226 = x225 - x63;
-    let x227 = x19 * x97 * ir0.powi(3i32);
-    let x228 = x20 * x87 * ir0.powi(3i32);
-    let x229 = x19.powi(2i32) * x20 * x87 * ir0.powi(5i32);
-    let x230 = x227 - x223 + x228 + 3.0 * x229;
-    let x231 = x200 * ir0;
-    let x232 = x19 * x20 * x148 * ir0.powi(3i32);
-    let x233 = x2 * x4 * (x7 * x230 + u7 * x6 * x169) + x231 + x232;
-    let x234 = x223 - x227 - x228 - 3.0 * x229;
-    let x235 = x87 * ir0.powi(3i32);
-    let x236 = x19.powi(2i32) * x87 * ir0.powi(5i32);
-    let x237 = -x235 - 3.0 * x236;
-    let x238 = x235 + 3.0 * x236;
-    let x239 = u8 * (x219 + x220 + 3.0 * x221);
-    let x240 = x16 * x19 * u8d * ir0.powi(3i32);
-    let x241 = u8d * ir0;
-    let x242 = u8 * x19 * x87 * ir0.powi(3i32);
-    let x243 = u3 * x113 - x241 - x242;
-    let x244 = u5 * x20 * ir0 - x231 - x232;
-    let x245 = x19 * x148 * ir0.powi(3i32);
-    let x246 = x3 * x82 + x2 * x6 * x86;
-    let x247 = u7 * x20 * ir0;
-    let x248 = x19 * x40 * x97 * ir0.powi(3i32);
-    let x249 = x83 * ir0;
-    let x250 = x20 * x40 * x87 * ir0.powi(3i32);
-    let x251 = x13 * x19 * x87 * ir0.powi(3i32);
-    let x252 = x19 * x20 * x135 * ir0.powi(3i32);
-    let x253 = x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32);
-    let x254 = x248 - x247 + x249 + x250 + x251 + x252 + 3.0 * x253;
-    let x255 = x111 + x112 + u7 * x171;
-    let x256 = x49 + rf * (x7 * x254 + x6 * x255);
-    let x257 = x247 - x248 - x249 - x250 - x251 - x252 - 3.0 * x253;
-    let x258 = x40 * x87 * ir0.powi(3i32);
-    let x259 = x19 * x135 * ir0.powi(3i32);
-    let x260 = x19.powi(2i32) * x40 * x87 * ir0.powi(5i32);
-    let x261 = -x258 - x259 - 3.0 * x260;
-    let x262 = x258 + x259 + 3.0 * x260;
-    let x263 = u8 * x16 * x19 * ir0.powi(3i32);
-    let x264 = u3 * x147 + x263;
-    let x265 = -x219 - x220 - 3.0 * x221;
-    let x266 = x40 * x97 * ir0;
-    let x267 = x19 * x20 * x40 * x87 * ir0.powi(3i32);
-    let x268 = u5 * rf * x4 * x7 * x164;
-    let x269 = u8 * x19 * ir0.powi(3i32);
-    let x270 = u3 * x152 + x269;
-    let x271 = u3 * x20 * ir0 - u8 * ir0;
-    let x272 = u5 * x3 * x43;
-    let x273 = u7 * x159 - x111 - x112;
-    let x274 = -(u4 * x174) - u5 * x4 * x179;
-    let x275 = -(2.0 * u7) - 2.0 * x54;
-    let x276 = x3 * (x6 * x194 - 2.0 * x84) + x2 * x7 * x275;
-    let x277 = 2.0 * x74 + x7 * x194;
-    let x278 = 2.0 * u7 + 2.0 * x54;
-    let x279 = 2.0 * x84 + x6 * x195;
-    let x280 = x2 * x205 - 2.0 * x57;
-    let x281 = x2 * x277 + x3 * x6 * x275;
-    let x282 = rf * (x114 + x7 * (x111 + x112 + u5 * x2 * x4 * x7 * x169));
+                * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
+                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
+    let x144 = x6 * x118 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32);
+    let x145 = x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
+        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let x146 = x6 * x122 - x3 * x11 * ir0.powi(3i32);
+    let x147 = x5 * x69;
+    let x148 = x8 * ir0;
+    let x149 = x5 * x11 * ir0.powi(3i32) - x148 - x8 * x11.powi(2i32) * ir0.powi(3i32);
+    let x150 = x3 * x6 * x11 * ir0;
+    let x151 = x3 * x9 * x11 * ir0.powi(3i32);
+    let x152 = x137 + x138 - x151;
+    let x153 = x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
+        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x155 = x148 + x9 * x10 * x11 * ir0.powi(3i32);
+    let x156 = u4 * d2 * x2;
+    let x157 = 2.0 * u4 + 2.0 * x53;
+    let x158 = 2.0 * x42 + 2.0 * x43;
+    let x159 = 2.0 * x44 - 2.0 * x45;
+    let x160 = x2 * (x4 * x7 * x111 + 2.0 * (u5 * u7 * x5 * x6)) + u4 * x3 * x159;
+    let x161 = u4 * x2 * x16;
+    let x162 = 2.0 * x18 - 2.0 * x19;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x50;
+    let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
+    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+        - x11.powi(2i32) * x79 * ir0.powi(3i32);
+    let x166 = x7 * x165 + u7 * x6 * x118;
+    let x167 = x10 * x64 * ir0.powi(3i32);
+    let x168 = x10 * x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x169 = x11 * x79 * ir0.powi(3i32);
+    let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
+    let x171 = x6 * x165;
+    let x172 = u4 * x10 * x11 * ir0.powi(3i32);
+    let x173 = x11 * x64 * ir0.powi(3i32);
+    let x174 = x172 + x173;
+    let x175 = u7 * x7 * x118;
+    let x176 = x3 * x110;
+    let x177 = x46 + x176;
+    let x178 = 3.0 * x173 + 3.0 * (x11.powi(3i32) * x64 * ir0.powi(5i32));
+    let x179 = u7 * x6 * x122 + x7 * x178;
+    let x180 = x119 * ir0;
+    let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
+    let x182 = x2 * x4 * x179 - x180 - x181;
+    let x183 = x64 * ir0.powi(3i32);
+    let x184 = x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x185 = x183 + 3.0 * x184;
+    let x186 = x6 * x178;
+    let x187 = u7 * x7 * x122;
+    let x188 = u3 * x165;
+    let x189 = x167 + 3.0 * x168 - x169;
+    let x190 = u8 * x189;
+    let x191 = x10 * x11 * u8d * ir0.powi(3i32);
+    let x192 = u8d * ir0 + u8 * x11 * x64 * ir0.powi(3i32) + u3 * x83;
+    let x193 = x180 + x181 + u5 * x11 * ir0;
+    let x194 = x11 * x119 * ir0.powi(3i32);
+    let x195 = x100 + x194;
+    let x196 = x9 * x11 * x64 * ir0.powi(3i32);
+    let x197 = x61 * ir0;
+    let x198 = x9 * x11.powi(3i32) * x64 * ir0.powi(5i32);
+    let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
+    let x200 = u7 * x11 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
+    let x201 = x81 + x82 - u7 * x128;
+    let x202 = x7 * x200 - x6 * x201;
+    let x203 = x35 + rf * x202;
+    let x204 = x9 * x64 * ir0.powi(3i32);
+    let x205 = x9 * x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x206 = x204 + 3.0 * x205 + x11 * x61 * ir0.powi(3i32);
+    let x207 = x7 * x201;
+    let x208 = x6 * x200;
+    let x209 = x8 * x11 * x64 * ir0.powi(3i32);
+    let x210 = x58 * ir0;
+    let x211 = u3 * x118;
+    let x212 = u8 * x10 * x11 * ir0.powi(3i32);
+    let x213 = x211 + x212;
+    let x214 = x9 * x64 * ir0;
+    let x215 = x9 * x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let x216 = u5 * rf * x4 * x7 * x118;
+    let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
+    let x218 = u5 * x3 * x29;
+    let x219 = u3 * x129;
+    let x220 = u8 * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32));
+    let x221 = u4 * x140 + u5 * x4 * x130;
+    let x222 = 2.0 * x55 - x7 * x157;
+    let x223 = 2.0 * u7 + 2.0 * x40;
+    let x224 = 2.0 * x62 + x6 * x157;
+    let x225 = x3 * x224 + x2 * x7 * x223;
+    let x226 = 2.0 * x41 - x2 * x159;
+    let x227 = x3 * x6 * x223 - x2 * x222;
+    let x228 = rf * (x84 + x7 * (x81 + x82 + u5 * x2 * x4 * x7 * x122));
+    let x229 = x81 + x82 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
     dq[3usize] = rf
-        * (9.0 * (x16 * x19 * x87.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x87 * x109 * ir0.powi(3i32))
-            + 15.0 * (x16 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x109 * ir0.powi(5i32))
-            + 6.0 * (x16 * x19 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x109 * ir0)
-            + 2.0 * (x87 * x198 * ir0)
-            + 3.0 * (x16 * x20 * x87.powi(2i32) * ir0.powi(3i32))
-            + 3.0 * (x19 * x39 * x87.powi(2i32) * ir0.powi(3i32))
-            + 18.0 * (x16 * x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x109 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x109 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x198 * ir0.powi(3i32))
-            + 6.0 * (x16 * x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
-            + 3.0 * (x19.powi(3i32) * x39 * x87.powi(2i32) * ir0.powi(5i32))
-            + 15.0 * (x16 * x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x109 * ir0.powi(5i32))
-            + x16 * x100 * ir0.powi(3i32) + x19 * x199 * ir0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(2i32) * x100 * ir0.powi(5i32)) + x39 * x100 * ir0
-            + 3.0 * (x16 * x19 * x20 * x100 * ir0.powi(3i32)) + x20 * x199 * ir0
-            + x16 * x105 * ir0 + x16 * x19.powi(2i32) * x105 * ir0.powi(3i32)
-            + x19
-                * (u4 * (x2 * x104 + x3 * x7 * x99) - x62 + u7 * (2.0 * x44 + u7 * x16))
-                * ir0 + x19.powi(2i32) * x39 * x100 * ir0.powi(3i32)
-            + x19.powi(2i32) * x20 * x199 * ir0.powi(3i32)
-            + 3.0 * (x16 * x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
-        + u4 * (u4 * x3 * x69 + u5 * x2 * x106) + u5.powi(2i32) * x3 * (x28 - x27)
-        + d3
-            * (u4 * (x2 * x101 + x3 * x6 * x99) - u5.powi(2i32) * x3 * x5 * x6
-                + u7 * (x138 - 2.0 * (u5 * x3 * x4 * x7)))
-        + u4d
-            * (x55 + x2 * x88
-                + rf
-                    * (x141 + 2.0 * x142 + 3.0 * x143 + x151
-                        + x16.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x16 * x19.powi(2i32) * x39 * ir0.powi(3i32)) + x162
-                        + x163
-                        + 3.0
-                            * (x16.powi(2i32) * x19.powi(3i32) * x20 * ir0.powi(5i32))))
-        + u5d * x166 + u7d * x170;
+        * (x66
+            * (u5.powi(2i32) * x3 * x5 * x7 - u4 * (x2 * x74 - x3 * x7 * x72)
+                - u7 * (2.0 * (u5 * x3 * x4 * x6) + u7 * x10))
+            + 9.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(5i32))
+            - 2.0 * (x64 * x79 * ir0.powi(3i32))
+            + 15.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+            - 6.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(5i32))
+            - 12.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(3i32))
+            - 27.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+            + 10.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(3i32))
+            - 15.0 * (x10 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x11.powi(4i32) * x64 * x79 * ir0.powi(5i32))
+            + 4.0 * (x64 * x79 * ir0) - x10 * x75 * ir0.powi(3i32)
+            - 3.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(5i32))
+            + 5.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(3i32))
+            + 3.0 * (x10 * x11.powi(4i32) * x75 * ir0.powi(5i32))
+            + 2.0 * (x10 * x75 * ir0))
+        - d3
+            * (u5.powi(2i32) * x3 * x5 * x6 + u4 * (x3 * x6 * x72 - x2 * x71)
+                + u7 * (2.0 * (u5 * x3 * x4 * x7) + x112)) + u5d * x133 + u7d * x136
+        - u4d
+            * (x17 - x59
+                - rf
+                    * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
+                        + x10.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x131
+                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - u5 * x2 * x76);
     dq[4usize] = rf
         * (x2 * x4 * x7
-            * (9.0 * (x19 * x87.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(7i32))
-                + 6.0 * (x19 * x87 * x97 * ir0.powi(3i32))
-                + 3.0 * (x20 * x87.powi(2i32) * ir0.powi(3i32))
-                - 3.0 * (x19 * x87.powi(2i32) * ir0.powi(3i32))
-                + 18.0 * (x19.powi(2i32) * x20 * x87.powi(2i32) * ir0.powi(5i32))
-                + 6.0 * (x19.powi(3i32) * x87 * x97 * ir0.powi(5i32))
-                - 3.0 * (x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x19.powi(4i32) * x20 * x87.powi(2i32) * ir0.powi(7i32))
-                + x100 * ir0.powi(3i32) + 3.0 * (x19.powi(2i32) * x100 * ir0.powi(5i32))
-                + 3.0 * (x19 * x20 * x100 * ir0.powi(3i32)) - x100 * ir0 + x105 * ir0
-                + x19.powi(2i32) * x105 * ir0.powi(3i32)
-                - x19.powi(2i32) * x100 * ir0.powi(3i32)
-                + 3.0 * (x19.powi(3i32) * x20 * x100 * ir0.powi(5i32)))
-            + 2.0 * (x87 * x148 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x148 * ir0.powi(5i32))
-            + 2.0 * (x97 * x148 * ir0) + 2.0 * (x87 * x200 * ir0)
-            + 6.0 * (x19 * x20 * x87 * x148 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x148 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x87 * x200 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x148 * ir0.powi(5i32))
-            + x19 * x203 * ir0.powi(3i32) + x20 * x203 * ir0
-            + x19 * (x2 * (2.0 * x201 + x4 * x7 * x204) + u4 * x3 * x205) * ir0
-            + x19.powi(2i32) * x20 * x203 * ir0.powi(3i32))
-        + u4 * (u4 * x2 * x26 + u5 * x3 * (2.0 * x28 - 2.0 * x27))
-        + u5.powi(2i32) * x2 * x26
-        + d3
-            * (x2 * (x4 * x6 * x204 - 2.0 * (u5 * u7 * x5 * x7))
-                + u4 * x3 * (-(2.0 * x58) - 2.0 * x59)) + u4d * x166
-        + x2 * u5d
-            * (x5 * x70 - x28
+            * (9.0 * (x11 * x64.powi(2i32) * ir0.powi(5i32))
+                + 15.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+                - 12.0 * (x11 * x64.powi(2i32) * ir0.powi(3i32))
+                - 27.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+                - 15.0 * (x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+                - x75 * ir0.powi(3i32) - 3.0 * (x11.powi(2i32) * x75 * ir0.powi(5i32))
+                + 5.0 * (x11.powi(2i32) * x75 * ir0.powi(3i32))
+                + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0))
+            - 2.0 * (x64 * x119 * ir0.powi(3i32))
+            - 6.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(5i32))
+            + 10.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(3i32))
+            + 6.0 * (x11.powi(4i32) * x64 * x119 * ir0.powi(5i32))
+            + 4.0 * (x64 * x119 * ir0) - x11 * x160 * ir0.powi(3i32)
+            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (x11 * x160 * ir0))
+        + u4 * (x161 - u5 * x3 * x162) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (u5 * u7 * x5 * x7) - x4 * x6 * x111) + u4 * x3 * x158)
+        + u4d * x133
+        - x2 * u5d
+            * (x19 - x38
                 + rf * x7
                     * (x2 * x4.powi(2i32) * x7
-                        * (3.0 * x151 - 2.0 * x22 + ir0.powi(3i32)
-                            + 3.0 * (x19.powi(2i32) * ir0.powi(5i32))
-                            - 2.0 * (x19.powi(2i32) * ir0.powi(3i32))
-                            + 3.0 * (x19.powi(3i32) * x20 * ir0.powi(5i32)))
-                        + x5 * x165)) + x2 * x4 * u7d * x177;
+                        * (2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x66))
+        + x2 * x4 * u7d * x143;
     dq[5usize] = 0.0;
-    dq[6usize] = rf
-        * (9.0 * (x19 * x40 * x87.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x87 * x135 * ir0.powi(3i32))
-            + 15.0 * (x19.powi(3i32) * x40 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(2i32) * x87 * x135 * ir0.powi(5i32))
-            + 6.0 * (x19 * x40 * x87 * x97 * ir0.powi(3i32)) + 2.0 * (x97 * x135 * ir0)
-            + 2.0 * (x83 * x87 * ir0)
-            + 3.0 * (x20 * x40 * x87.powi(2i32) * ir0.powi(3i32))
-            + 3.0 * (x13 * x19 * x87.powi(2i32) * ir0.powi(3i32))
-            + 18.0 * (x19.powi(2i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(5i32))
-            + 6.0 * (x19 * x20 * x87 * x135 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x97 * x135 * ir0.powi(3i32))
-            + 2.0 * (x19.powi(2i32) * x83 * x87 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x40 * x87 * x97 * ir0.powi(5i32))
-            + 3.0 * (x13 * x19.powi(3i32) * x87.powi(2i32) * ir0.powi(5i32))
-            + 15.0 * (x19.powi(4i32) * x20 * x40 * x87.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x87 * x135 * ir0.powi(5i32))
-            + x40 * x100 * ir0.powi(3i32) + x19 * x206 * ir0.powi(3i32)
-            + 3.0 * (x19.powi(2i32) * x40 * x100 * ir0.powi(5i32)) + x13 * x100 * ir0
-            + 3.0 * (x19 * x20 * x40 * x100 * ir0.powi(3i32)) + x20 * x206 * ir0
-            + x40 * x105 * ir0 + x19.powi(2i32) * x40 * x105 * ir0.powi(3i32)
-            + x19
-                * (x42 + u4 * (x3 * x101 + x2 * x6 * x102) + u7 * (2.0 * x33 + u7 * x40))
-                * ir0 + x13 * x19.powi(2i32) * x100 * ir0.powi(3i32)
-            + x19.powi(2i32) * x20 * x206 * ir0.powi(3i32)
-            + 3.0 * (x19.powi(3i32) * x20 * x40 * x100 * ir0.powi(5i32))) + d3 * x100
-        + u4d * x170 + x2 * x4 * u5d * x177
+    dq[6usize] = -(rf
+        * (9.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(5i32))
+            + 2.0 * (x61 * x64 * ir0.powi(3i32))
+            + 15.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
+            + 6.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(5i32))
+            - 12.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(3i32))
+            - 27.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
+            - 10.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(3i32))
+            - 15.0 * (x9 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
+            - 6.0 * (x11.powi(4i32) * x61 * x64 * ir0.powi(5i32))
+            - 4.0 * (x61 * x64 * ir0) + x11 * x73 * ir0.powi(3i32)
+            - x9 * x75 * ir0.powi(3i32)
+            - 3.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(5i32))
+            - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            + 5.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(3i32))
+            + 3.0 * (x9 * x11.powi(4i32) * x75 * ir0.powi(5i32))
+            - 2.0 * (x11 * x73 * ir0) + 2.0 * (x9 * x75 * ir0)) + d3 * x75 - u4d * x136
+        - x2 * x4 * u5d * x143
         + u7d
-            * (x55
-                + rf
-                    * (x141 + x151 + x162 + x163 + x40.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x19.powi(2i32) * x40.powi(2i32) * ir0.powi(5i32))
-                        + 2.0 * (x13 * x40 * ir0)
-                        + 3.0 * (x19 * x20 * x40.powi(2i32) * ir0.powi(3i32))
-                        + 2.0 * (x13 * x19.powi(2i32) * x40 * ir0.powi(3i32))
-                        + 3.0
-                            * (x19.powi(3i32) * x20 * x40.powi(2i32) * ir0.powi(5i32))));
+            * (x17
+                - rf
+                    * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
+                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
+                        - 2.0 * (x9.powi(2i32) * ir0))));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
-    dq[10usize] = x207;
+    dq[10usize] = x163;
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
     dq[13usize] = 0.0;
@@ -4899,7 +4423,7 @@ pub fn acceleration_constraint_jacobian(
     dq[15usize] = 0.0;
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
-    dq[18usize] = x208;
+    dq[18usize] = x164;
     dq[19usize] = 0.0;
     dq[20usize] = 0.0;
     dq[21usize] = 0.0;
@@ -4907,290 +4431,251 @@ pub fn acceleration_constraint_jacobian(
     dq[23usize] = 0.0;
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
-    dq[26usize] = x207;
+    dq[26usize] = x163;
     dq[27usize] = rf
-        * (u7
-            * (x4
-                * (x6 * x217 + x3 * (x218 - x219 - x220 - 3.0 * x221) + u7 * x7 * x164
-                    + x2 * x224) + u5 * x5 * (x6 * x164 + x180 + x181))
+        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - u5 * x5 * x144)
             + u3
-                * (-(x39 * x109 * ir0) - 2.0 * (x16 * x19 * x20 * x109 * ir0.powi(3i32))
-                    - 2.0 * (x20 * x97 * ir0)
-                    - x16.powi(2i32) * x19 * x97 * ir0.powi(3i32) - x16 * x198 * ir0
-                    - x19 * x20.powi(2i32) * x87 * ir0.powi(3i32)
-                    - x16.powi(2i32) * x20 * x87 * ir0.powi(3i32)
-                    - x16 * x19 * x39 * x87 * ir0.powi(3i32)
-                    - 3.0
-                        * (x16.powi(2i32) * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-            + u5 * (x2 * (x219 - x218 + x220 + 3.0 * x221) + x3 * x224)
-            + u8
-                * (x111 + x112 + 2.0 * (x16 * x19 * x109 * ir0.powi(3i32))
-                    + x16.powi(2i32) * x87 * ir0.powi(3i32)
-                    + 3.0 * (x16.powi(2i32) * x19.powi(2i32) * x87 * ir0.powi(5i32)))
-            + u8d * x196) + u3 * (u4 * x3 * x88 + u5 * x2 * x79 - d3 * x135)
-        + u5.powi(2i32) * rf * x4 * x7 * x164 + u5 * rf * x5 * x216
-        + u3d * (x78 - x55 + rf * x144) + u5d * (rf * x175 + rf * x5 * x7 * x164)
-        + rf * x4 * u7d * x182;
-    dq[28usize] = x134
+                * (3.0 * (x10.powi(2i32) * x11 * x64 * ir0.powi(3i32))
+                    - 2.0 * (x11 * x64 * ir0) - 2.0 * (x10 * x79 * ir0)
+                    - x11.powi(3i32) * x64 * ir0.powi(3i32)
+                    + 3.0 * (x10.powi(2i32) * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                    - 2.0 * (x10 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+            - u8
+                * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
+                    - 3.0 * (x10.powi(2i32) * x11.powi(2i32) * x64 * ir0.powi(5i32))
+                    + 2.0 * (x10 * x11 * x79 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - u5 * x2 * x16)
+        - u5.powi(2i32) * rf * x4 * x7 * x118 - u5 * rf * x5 * x166
+        - u5d * (x132 + rf * x141) + u3d * (x17 - x59 - rf * x115)
+        + rf * x4 * u7d * x144;
+    dq[28usize] = x105
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
                             * (x4
-                                * (x6 * x234 + u7 * x7 * x169 + x3 * x237
-                                    - u4 * x2 * x19 * ir0.powi(3i32))
-                                + u5 * x5 * (x184 + x6 * x169))
-                            + u3 * (x125 + x126 - x209 - x211 - x213 - 3.0 * x214)
-                            + u5 * (x2 * x238 - u4 * x3 * x19 * ir0.powi(3i32)) + x239
-                            + x240) + x3 * x243) + u7 * (x6 * x244 + x3 * (x132 - x245)))
-                + u7 * x5 * (x117 + x118 - x119 + x131)
-                + u3
-                    * (-(x20 * x226 * ir0) - x16 * x200 * ir0
-                        - x16 * x19 * x20 * x148 * ir0.powi(3i32))
-                + u8 * (x226 * ir0 + x16 * x19 * x148 * ir0.powi(3i32))
-                + u5 * x2 * x19 * x148 * ir0.powi(3i32))
+                                * (x186 - u4 * x2 * x11 * ir0.powi(3i32) - x3 * x185 - x187)
+                                - u5 * x5 * x146) + x188
+                            + u5 * (x2 * x185 - u4 * x3 * x11 * ir0.powi(3i32)) + x190
+                            + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
+                + u7 * x5 * (x87 + x88 + x89 - x90)
+                - u5 * x2 * x11 * x119 * ir0.powi(3i32)
+                - u8 * (x10 * x11 * x119 * ir0.powi(3i32) + x177 * ir0)
+                - u3
+                    * (x10 * x119 * ir0 + x10 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                        + x11 * x177 * ir0))
         + u5
-            * (x4 * (x50 + u5 * rf * x2 * x4 * x7.powi(2i32) * x169 + d2 * (-u5 - x53))
-                + x5 * (u3 * d1 * x3 - x110)) + u3 * (u4 * x2 * x79 - d3 * x136)
-        + x5 * (u7.powi(2i32) * d3 * x6 + u5 * rf * x7 * x233)
-        + u3d * (x4 * (rf * x7 * (x2 * x150 + x3 * x20 * ir0) + x3 * x51) - x45)
-        + u5d
-            * (x4 * (x32 - d1 - x30 + rf * x2.powi(2i32) * x7 * x19 * ir0.powi(3i32))
-                + x5 * (x176 - d2))
-        + u7d * (d3 * x5 * x7 + rf * (x121 + x2 * x4.powi(2i32) * x7 * x185));
+            * (x4 * (x36 - u5 * rf * x2 * x4 * x7.powi(2i32) * x122 - d2 * (u5 + x39))
+                + x5 * (x80 + u3 * d1 * x3))
+        + x5 * (u7.powi(2i32) * d3 * x6 - u5 * rf * x7 * x182)
+        - u5d
+            * (x4 * (d1 + x21 + x23 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
+                + x5 * x142)
+        - u3d * (x31 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x118) + x120))
+        + u7d * (d3 * x5 * x7 + rf * (x2 * x4.powi(2i32) * x7 * x146 + x147))
+        - u3 * (d3 * x109 + x161);
     dq[29usize] = 0.0;
     dq[30usize] = rf
         * (u7
-            * (x4
-                * (x6 * x257 + x7 * x255 + x3 * x261
-                    - u4 * x2 * x19 * x40 * ir0.powi(3i32))
-                + u5 * x5 * (x172 - x173 + x189))
-            + u3
-                * (-(x13 * x109 * ir0) - x19 * x20 * x40 * x109 * ir0.powi(3i32)
-                    - x20 * x246 * ir0 - x56 * x97 * ir0
-                    - x16 * x19 * x40 * x97 * ir0.powi(3i32) - x16 * x83 * ir0
-                    - x19 * x20 * x56 * x87 * ir0.powi(3i32)
-                    - x16 * x20 * x40 * x87 * ir0.powi(3i32)
-                    - x13 * x16 * x19 * x87 * ir0.powi(3i32)
-                    - x16 * x19 * x20 * x135 * ir0.powi(3i32)
-                    - 3.0 * (x16 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
-            + u8
-                * (x19 * x40 * x109 * ir0.powi(3i32) + x246 * ir0
-                    + x19 * x56 * x87 * ir0.powi(3i32) + x16 * x40 * x87 * ir0.powi(3i32)
-                    + x16 * x19 * x135 * ir0.powi(3i32)
-                    + 3.0 * (x16 * x19.powi(2i32) * x40 * x87 * ir0.powi(5i32)))
-            + u5 * (x2 * x262 - u4 * x3 * x19 * x40 * ir0.powi(3i32)) + u8d * x197)
-        + d3 * (u7 * (x58 + x59) - u3 * x109) + u5.powi(2i32) * x4 * x179
-        + u5 * x5 * x256 + u3d * (rf * x156 - x46)
-        + u5d * (rf * x2 * x19 * x40 * ir0.powi(3i32) + x5 * x179)
-        + x4 * u7d * (rf * (x173 + x188 - x189) - x30);
+            * (x4 * (x3 * x206 + u4 * x2 * x9 * x11 * ir0.powi(3i32) - x207 - x208)
+                + u5 * x5 * x152)
+            + u5 * (u4 * x3 * x9 * x11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            - u8
+                * (x209 + x9 * x10 * x64 * ir0.powi(3i32)
+                    + 3.0 * (x9 * x10 * x11.powi(2i32) * x64 * ir0.powi(5i32))
+                    + x10 * x11 * x61 * ir0.powi(3i32) + x210
+                    - x9 * x11 * x79 * ir0.powi(3i32))
+            - u3
+                * (x101 + x102 + x103 + 3.0 * (x9 * x10 * x11 * x64 * ir0.powi(3i32))
+                    + x10 * x61 * ir0
+                    + 3.0 * (x9 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                    + x10 * x11.powi(2i32) * x61 * ir0.powi(3i32) - x9 * x79 * ir0
+                    - x9 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+        + d3 * (u7 * x108 + u3 * x79) + u5.powi(2i32) * x4 * x130 + u5 * x5 * x203
+        - u5d * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x130)
+        - u3d * (x32 + rf * x125) - x4 * u7d * (x21 + rf * x152);
     dq[31usize] = 0.0;
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
-    dq[34usize] = x208;
+    dq[34usize] = x164;
     dq[35usize] = rf
         * (u7
-            * (x4 * (x6 * x264 - u5 * x16 * x19 * ir0.powi(3i32)) + x5 * x265
-                - x39 * x77 * ir0 - x16 * x19 * x20 * x77 * ir0.powi(3i32)
-                - x20 * x135 * ir0 - x266 - x10 * x16 * x19 * x97 * ir0.powi(3i32)
-                - x10 * x198 * ir0 - x267 - x10 * x16 * x20 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x39 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x20 * x109 * ir0.powi(3i32)
-                - 3.0 * (x10 * x16 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-            + x7 * (x4 * (x239 + x240 + u3 * x217) + u5 * x5 * (u3 * x164 - x263))
-            + u4 * x265)
-        + x2
-            * (u5 * (u5 * d2 * x4 + x133) - u4 * (x49 + rf * (x131 - x119)) - x134
-                + u4 * rf * (x5 * (x7 * x217 + u7 * x6 * x147) + u5 * x4 * x7 * x147)
-                + u4 * (-x127 - u4 * rf * x6 * x164 - x268))
-        + x3
-            * (u4 * (x68 - x48 + x128 - u4 * rf * x5 * x7 * x147)
-                - u4 * (x5 * x129 + x130) - u4 * rf * (x6 * x215 + u7 * x7 * x147)
-                + u5.powi(2i32) * rf * x5 * x7 * x164 - u5 * rf * x4 * x216)
-        + u7 * d3 * x97 + rf * x4 * x7 * u3d * x147
-        + u4d
-            * (x2 * (rf * x5 * x7 * x147 - x29 - x31) - rf * x16 * x19 * ir0.powi(3i32)
-                + x3 * (x28 - rr - x95 - rf * x6 * x164))
-        + u5d * (x2 * (x25 - x4 * x43) - rf * x3 * x4 * x7 * x164)
-        + u7d * (d3 * x20 + rf * x183);
-    dq[36usize] = rf
+            * (x4 * (x6 * x213 - u5 * x10 * x11 * ir0.powi(3i32)) + x10 * x58 * ir0
+                + x10 * x11.powi(2i32) * x58 * ir0.powi(3i32) - x11 * x61 * ir0
+                + 3.0 * (x8 * x10 * x11 * x64 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0
+                - x215 + 3.0 * (x8 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                - x8 * x11.powi(2i32) * x79 * ir0.powi(3i32) - x5 * x189)
+            + x7 * (x4 * (x188 + x190 + x191) - u5 * x5 * x213) - u4 * x189)
+        - u7 * d3 * x64 + rf * x4 * x7 * u3d * x118
+        + u5d * (x2 * (x15 + x4 * x29) + rf * x3 * x4 * x7 * x118)
+        - u4d
+            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
+                + x3 * (rr - x19 + x30 - rf * x6 * x118)) - u7d * (d3 * x11 + rf * x145)
+        - x3
+            * (u4 * (x51 + x5 * x98) - u4 * rf * (x171 - x175)
+                + u5.powi(2i32) * rf * x5 * x7 * x118 - u5 * rf * x4 * x166
+                + u4 * (x34 + x51 - x97 + u4 * rf * x5 * x7 * x118))
+        - x2
+            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (u5 * d2 * x4 - x104)
+                - u4 * rf * (x5 * x166 + u5 * x4 * x7 * x118)
+                + u4 * (x96 - u4 * rf * x6 * x118 - x216));
+    dq[36usize] = -(rf
         * (x7
             * (x4
                 * (x2
-                    * (u7
-                        * (x4 * (x6 * x270 - u5 * x19 * ir0.powi(3i32)) + x5 * x237
-                            - x19 * x20 * x77 * ir0.powi(3i32) + x77 * ir0
-                            - x10 * x19 * x97 * ir0.powi(3i32)
-                            - x10 * x20 * x87 * ir0.powi(3i32)
-                            + x10 * x19 * x87 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x19.powi(2i32) * x20 * x87 * ir0.powi(5i32)))
-                        + x7
-                            * (x4 * (u3 * x234 + u8 * x238 + x19 * u8d * ir0.powi(3i32))
-                                + u5 * x5 * (u3 * x169 - x269)) + u4 * x237) + u3 * x244
-                    + u8 * (x245 - x132)) + x5 * x243)
+                    * (x7
+                        * (u5 * x5 * x217
+                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
+                        + u4 * x185
+                        - u7
+                            * (3.0 * x209 + x210
+                                - x4 * (u5 * x11 * ir0.powi(3i32) - x6 * x217) - x5 * x185
+                                + x11.powi(2i32) * x58 * ir0.powi(3i32)
+                                + 3.0 * (x8 * x11.powi(3i32) * x64 * ir0.powi(5i32))))
+                    + u3 * x193 + u8 * x195) + x5 * x192)
             + u7
-                * (x5 * (x132 - x245 + x6 * x271) + x4 * (x3 * x6 * x116 - x223)
-                    - x20 * x136 * ir0 - x10 * x200 * ir0
-                    - x10 * x19 * x20 * x148 * ir0.powi(3i32))
-            - u4 * x19 * x148 * ir0.powi(3i32))
+                * (x4 * (x173 - x3 * x6 * x83) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x8 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                    - x5 * (x100 - x6 * x99 + x194)) - u4 * x11 * x119 * ir0.powi(3i32))
         + u5
-            * (x4 * (u3 * x51 + x193 + x272)
+            * (x4 * (u3 * x37 - x156 + x218)
                 + x5
-                    * (d2 * (-u3 - u5 * x3)
-                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x169))
+                    * (d2 * (u3 + u5 * x3)
+                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x122))
         + u4
             * (x2
-                * (x133 - u4 * rf * x2 * x4 * x6 * x7 * x169
-                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x169)
-                - u4 * x3 * x168)
-        + x3
-            * (u5 * x5 * x115
-                - u4 * rf
-                    * (x2 * x4 * x7 * (x6 * x230 + u7 * x7 * x152) + x6 * (x231 + x232))
-                - u5 * rf * x4 * x7 * x233) + u7 * d3 * (x225 - x63 + u3 * x5 * x7)
+                * (x104 - u4 * rf * x2 * x4 * x6 * x7 * x122
+                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x122)
+                + u4 * x3 * x135) + u7 * d3 * (x46 + x176 - u3 * x5 * x7)
         + u4 * x2
-            * (u5 * (x28 + x52) - u7 * d3 * x4 * x7
+            * (u7 * d3 * x4 * x7 - u5 * (x19 - x38)
                 + rf
                     * (x7
-                        * (x4
-                            * (x2
-                                * (x5 * (x7 * x234 + u7 * x6 * x152) + u5 * x4 * x7 * x152)
-                                - x111 - x112) + x5 * x244) - u7 * x4 * x6 * x20 * ir0))
-        + u3d * (x28 + x52 + rf * x7 * (x2 * x4.powi(2i32) * x7 * x152 + x5 * x20 * ir0))
-        + u4d
-            * (x2 * (x25 + x167 - rf * x4 * x7 * x19 * ir0.powi(3i32))
-                - rf * x2 * x3 * x4 * x6 * x7 * x169)
-        + x3 * u5d * (x5 * x43 + x4 * (d2 - x176))
-        + x4 * u7d * (rf * (x2 * x7 * x186 - x22 - x187) - d3 * x3 * x7);
+                        * (x5 * x193
+                            - x4 * (x81 + x82 + x2 * (x5 * x179 + u5 * x4 * x7 * x122)))
+                        - u7 * x4 * x6 * x11 * ir0))
+        + x4 * u7d * (d3 * x3 * x7 + rf * (x13 + x2 * x7 * x149 - x150))
+        - u3d * (x19 - x38 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x122))
+        + x3 * u5d * (x30 - x4 * x142)
+        - u4d
+            * (rf * x2 * x3 * x4 * x6 * x7 * x122
+                + x2 * (x15 + x134 - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        - x3
+            * (u5 * x5 * x86
+                + u4 * rf * (x2 * x4 * x7 * (x186 - x187) - x6 * (x180 + x181))
+                + u5 * rf * x4 * x7 * x182));
     dq[37usize] = 0.0;
     dq[38usize] = rf
         * (u7
-            * (x4
-                * (u3 * (x173 + x188) + u8 * (x6 * x19 * x40 * ir0.powi(3i32) - x7 * ir0)
-                    - u5 * x19 * x40 * ir0.powi(3i32)) - x122 - x123 - x124 + x5 * x261
-                - x13 * x77 * ir0 - x19 * x20 * x40 * x77 * ir0.powi(3i32)
-                - x10 * x19 * x40 * x97 * ir0.powi(3i32) - x10 * x83 * ir0
-                - x10 * x20 * x40 * x87 * ir0.powi(3i32)
-                - x10 * x13 * x19 * x87 * ir0.powi(3i32)
-                - x10 * x19 * x20 * x135 * ir0.powi(3i32)
-                - 3.0 * (x10 * x19.powi(2i32) * x20 * x40 * x87 * ir0.powi(5i32)))
+            * (x91 + x92 - x93
+                + x4
+                    * (u5 * x9 * x11 * ir0.powi(3i32)
+                        - u8 * (x7 * ir0 + x6 * x9 * x11 * ir0.powi(3i32)) - u3 * x139)
+                + x5 * x206 - x9 * x58 * ir0 - x9 * x11.powi(2i32) * x58 * ir0.powi(3i32)
+                - 3.0 * (x8 * x9 * x11 * x64 * ir0.powi(3i32)) - x8 * x61 * ir0
+                - 3.0 * (x8 * x9 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+                - x8 * x11.powi(2i32) * x61 * ir0.powi(3i32))
             + x4
-                * (x7
-                    * (u3 * (-x248 - x249 - x250 - x251 - x252 - 3.0 * x253) + u8 * x262
-                        + x19 * u8d * x40 * ir0.powi(3i32))
-                    + x6 * (x241 + x242 + u3 * x116))
-            + u5 * x5 * (u3 * x178 + u8 * (-x191 - x192)) + u4 * x261)
+                * (x6 * x192
+                    - x7
+                        * (x9 * x11 * u8d * ir0.powi(3i32) + u8 * x206
+                            + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
+            - u5 * x5 * (x219 + x220))
         + x3
-            * (x4 * (-(u5 * x256) - u5d * x179)
-                - u4 * (rf * (x6 * x254 + x7 * x273) - x50) - u4.powi(2i32) * x5 * x161
-                + u5.powi(2i32) * x5 * x179) + d3 * (u3 * x137 + u7 * x246)
-        + x2
-            * (u4
-                * (d3 * (-x84 - u7 * x5 * x6)
-                    + rf * (x5 * (x7 * x257 + x6 * x273) + u5 * x4 * x160)) + u4 * x274)
-        + x4 * u3d * x161
-        + u4d * (x2 * x5 * x161 - rf * x19 * x40 * ir0.powi(3i32) - x3 * x174)
-        + u7d * (d3 * x56 + rf * x190);
+            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * x5 * x130
+                + u5.powi(2i32) * x5 * x130 - x4 * (u5 * x203 + u5d * x130))
+        + u4d * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x130 - x3 * x140)
+        - u7d * (d3 * x8 - rf * x153) - x4 * u3d * x130
+        - x2
+            * (u4 * (d3 * (x62 + u7 * x5 * x6) + rf * (x5 * x202 - u5 * x4 * x129))
+                + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
     dq[39usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
-    du[3usize] = u5 * x3 * x106
-        + rf
-            * (2.0 * x123 + 6.0 * x124 + 2.0 * x219 + 6.0 * x221
-                + 2.0 * (x39 * x87 * ir0)
-                + 2.0 * (x16 * x19.powi(2i32) * x97 * ir0.powi(3i32))
-                + 2.0 * (x19.powi(2i32) * x39 * x87 * ir0.powi(3i32))
-                + 6.0 * (x16 * x19.powi(3i32) * x20 * x87 * ir0.powi(5i32))
-                + x19 * x276 * ir0.powi(3i32) + x20 * x276 * ir0
-                + x19 * (x3 * x279 + x2 * x7 * x278) * ir0
-                + x19.powi(2i32) * x20 * x276 * ir0.powi(3i32))
-        + u4 * x2 * (2.0 * rr + 2.0 * x27 - 2.0 * x28)
-        + d3 * (x3 * x277 + x2 * x6 * x278);
-    du[4usize] = rf
+    du[3usize] = u5 * x3 * x76 + u4 * x2 * (2.0 * rr + 2.0 * x18 - 2.0 * x19)
+        + d3 * (x3 * x222 + x2 * x6 * x223)
+        - rf
+            * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
+                + 6.0 * (x10 * x11.powi(4i32) * x64 * ir0.powi(5i32))
+                + x11 * x225 * ir0.powi(3i32) - x11.powi(3i32) * x225 * ir0.powi(3i32)
+                - 2.0 * (x11 * x225 * ir0));
+    du[4usize] = -(rf
         * (x2 * x4 * x7
-            * (2.0 * x111 + 6.0 * x112 + 2.0 * x235 + 6.0 * x236 - 2.0 * (x87 * ir0)
-                + 2.0 * (x19.powi(2i32) * x97 * ir0.powi(3i32))
-                - 2.0 * (x19.powi(2i32) * x87 * ir0.powi(3i32))
-                + 6.0 * (x19.powi(3i32) * x20 * x87 * ir0.powi(5i32)))
-            + x19 * x280 * ir0.powi(3i32) + x20 * x280 * ir0
-            + x19 * (2.0 * x57 + x2 * x202) * ir0
-            + x19.powi(2i32) * x20 * x280 * ir0.powi(3i32)) + u4 * x3 * x106
-        + u5 * x2 * (2.0 * x27 - 2.0 * x28)
-        + d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * (2.0 * x58 + 2.0 * x59));
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+                + 6.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)))
+            + x11 * x226 * ir0.powi(3i32) - x11.powi(3i32) * x226 * ir0.powi(3i32)
+            - 2.0 * (x11 * x226 * ir0)) - d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * x158)
+        - u5 * x2 * x162 - u4 * x3 * x76);
     du[5usize] = 0.0;
-    du[6usize] = rf
-        * (2.0 * x258 + 6.0 * x260 + 2.0 * x266 + 6.0 * x267 + 2.0 * (x13 * x87 * ir0)
-            + 2.0 * (x19.powi(2i32) * x40 * x97 * ir0.powi(3i32))
-            + 2.0 * (x13 * x19.powi(2i32) * x87 * ir0.powi(3i32))
-            + 6.0 * (x19.powi(3i32) * x20 * x40 * x87 * ir0.powi(5i32))
-            + x19 * x281 * ir0.powi(3i32) + x20 * x281 * ir0
-            + x19 * (x2 * (x7 * x195 - 2.0 * x74) + x3 * x6 * x278) * ir0
-            + x19.powi(2i32) * x20 * x281 * ir0.powi(3i32))
-        + d3 * (x2 * x279 + x3 * x7 * x275);
+    du[6usize] = -(rf
+        * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
+            - 6.0 * (x9 * x11.powi(4i32) * x64 * ir0.powi(5i32))
+            + x11 * x227 * ir0.powi(3i32) - x11.powi(3i32) * x227 * ir0.powi(3i32)
+            - 2.0 * (x11 * x227 * ir0)) - d3 * (x2 * x224 - x3 * x7 * x223));
     du[7usize] = 0.0;
-    du[8usize] = x64;
-    du[9usize] = x65;
-    du[10usize] = x37 - x38;
+    du[8usize] = x47;
+    du[9usize] = x48;
+    du[10usize] = x28;
     du[11usize] = 0.0;
     du[12usize] = 0.0;
     du[13usize] = 0.0;
     du[14usize] = 0.0;
     du[15usize] = 0.0;
-    du[16usize] = x66;
-    du[17usize] = x64;
-    du[18usize] = x67;
+    du[16usize] = x49;
+    du[17usize] = x47;
+    du[18usize] = -x50;
     du[19usize] = 0.0;
     du[20usize] = 0.0;
     du[21usize] = 0.0;
     du[22usize] = 0.0;
     du[23usize] = 0.0;
-    du[24usize] = x64;
-    du[25usize] = x65;
-    du[26usize] = x37 - x38 + u4 * x2 * x69 + u5 * x3 * x79 - d3 * x77
-        + rf * (-x122 - x123 - x124);
-    du[27usize] = u3 * (x78 - x55)
-        + rf * (u7 * x4 * x182 + u3 * x144 + u5 * x175 + u8 * x196)
-        + u5 * rf * x5 * x7 * x164;
-    du[28usize] = rf
-        * (x2 * x19 * x87 * ir0.powi(3i32) - u4 * x3 * ir0
-            + x4 * x7
-                * (x2
-                    * (x263 + u7 * x4 * x185 + u3 * x150
-                        + u5 * x2 * x19 * ir0.powi(3i32)) + x3 * x271) + u7 * x5 * x120)
-        + x4 * (2.0 * x110 + u3 * x3 * x51)
-        + x5 * (2.0 * x50 + x282 + d2 * (-(2.0 * u5) - x53));
+    du[24usize] = x47;
+    du[25usize] = x48;
+    du[26usize] = x26 - x27 - u4 * x2 * x52 - u5 * x3 * x16 - d3 * x58
+        + rf * (x91 + x92 - x93);
+    du[27usize] = u3 * (x17 - x59)
+        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - u7 * x4 * x144)
+        - u5 * rf * x5 * x7 * x118;
+    du[28usize] = -(x4 * (2.0 * x80 + u3 * x3 * x37)
+        - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
+        - rf
+            * (x2 * x11 * x64 * ir0.powi(3i32) - u4 * x3 * ir0
+                - x4 * x7
+                    * (x3 * x99
+                        - x2
+                            * (x211 + x212 + u5 * x2 * x11 * ir0.powi(3i32)
+                                + u7 * x4 * x146)) + u7 * x5 * x69));
     du[29usize] = 0.0;
-    du[30usize] = rf
-        * (x4 * (x6 * x116 - x117 - x118 + u7 * (2.0 * x173 + x188 - x189)) + u3 * x156
-            + u5 * (x121 + x2 * x19 * x40 * ir0.powi(3i32)) + u8 * x197)
-        + d3 * (x61 - u3 * x16 - 2.0 * x60) + u5 * x5 * x179;
-    du[31usize] = rf * (x125 + x126);
-    du[32usize] = x66;
-    du[33usize] = x64;
-    du[34usize] = x133 - x35 - x36 + x4 * x129;
-    du[35usize] = u7 * d3 * x20 + rf * (u7 * x183 - x222 - x223 + x4 * x7 * x264)
-        + x2
-            * (x48 - x68 - 2.0 * x128 + x130
-                + x5 * (x47 - x50 + rf * (x7 * (u4 * x147 - x111 - x112) - x114)))
-        + x3 * (-x49 - 2.0 * x127 - x268 - rf * (x6 * (x111 + x112 + u4 * x164) - x119));
-    du[36usize] = x4
+    du[30usize] = -(rf
+        * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
+            + u8 * x155 - u5 * (x147 - x2 * x9 * x11 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x44 - x45) - u5 * x5 * x130);
+    du[31usize] = rf * (x94 - x95);
+    du[32usize] = x49;
+    du[33usize] = x47;
+    du[34usize] = -(x24 + x25 + x104 - x4 * x98);
+    du[35usize] = -(u7 * d3 * x11
+        - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
+        + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
+        + rf * (x172 + x173 - x4 * x7 * x213 + u7 * x145));
+    du[36usize] = -(x4
         * (rf
-            * (x2 * x7 * (u7 * x186 + x4 * x7 * x270 - u4 * x19 * ir0.powi(3i32))
-                + u7 * (-x22 - x187)) + x3 * (2.0 * x47 - 2.0 * x50 - x282) + u3 * d2
-            - u4 * x2 * x43) + x5 * (x193 + 2.0 * x272 + u3 * x43 - u8 * rf * x7 * ir0)
-        + u4 * x2 * x168 - u4 * rf * x2 * x3 * x4 * x6 * x7 * x169;
+            * (x2 * x7 * (u7 * x149 + u4 * x11 * ir0.powi(3i32) - x4 * x7 * x217)
+                + u7 * (x13 - x150)) - u3 * d2 - u4 * x2 * x29
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - u4 * x2 * x135
+        - u4 * rf * x2 * x3 * x4 * x6 * x7 * x122
+        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * rf * x7 * ir0));
     du[37usize] = 0.0;
-    du[38usize] = rf
-        * (x4 * (u3 * x160 - x132 + u8 * (x191 + x192)) - x5 * x19 * x87 * ir0.powi(3i32)
-            - x20 * x77 * ir0 - x10 * x97 * ir0 - x10 * x19 * x20 * x87 * ir0.powi(3i32)
-            + u7 * x190 - u4 * x19 * x40 * ir0.powi(3i32))
-        + d3 * (x107 + x108 + x138 - u3 * x4 * x7) + x3 * x274 + u4 * x2 * x5 * x161;
+    du[38usize] = -(rf
+        * (x5 * x11 * x64 * ir0.powi(3i32) - x101 - x102 - x103
+            + x4 * (x100 - x219 - x220) - u4 * x9 * x11 * ir0.powi(3i32) - u7 * x153)
+        + d3 * (x77 + x78 + x112 + u3 * x4 * x7) + x3 * x221 + u4 * x2 * x5 * x130);
     du[39usize] = rf
-        * (x4 * (u7 * x6 * ir0 + x7 * x19 * x87 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
+        * (x4 * (u7 * x6 * ir0 + x7 * x11 * x64 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 481 operations.
+/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 487 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
     m: &[f64; NU * NU],
@@ -5267,15 +4752,15 @@ pub fn constrained_accelerations(
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
-    let elimination_4 = b_0_ * elimination_1 - b_1_;
+    let elimination_4 = -(b_1_ - b_0_ * elimination_1);
     let elimination_5 = b_3_4_ * elimination_0;
     let elimination_6 = b_0_3_ * elimination_5;
-    let elimination_7 = b_0_6_ * elimination_5 - b_3_6_;
-    let elimination_8 = b_0_ * elimination_5 - b_3_;
+    let elimination_7 = -(b_3_6_ - b_0_6_ * elimination_5);
+    let elimination_8 = -(b_3_ - b_0_ * elimination_5);
     let elimination_9 = b_4_4_ * elimination_0;
-    let elimination_10 = b_0_3_ * elimination_9 - b_4_3_;
-    let elimination_11 = b_0_6_ * elimination_9 - b_4_6_;
-    let elimination_12 = b_0_ * elimination_9 - b_4_;
+    let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
+    let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
+    let elimination_12 = -(b_4_ - b_0_ * elimination_9);
     let x1 = 1.0 / b_1_0_;
     let elimination_13 = x1;
     let elimination_14 = b_2_0_ * elimination_13;
@@ -5283,7 +4768,7 @@ pub fn constrained_accelerations(
     let elimination_16 = -(elimination_2 * elimination_14);
     let elimination_17 = b_1_5_ * elimination_14;
     let elimination_18 = -(elimination_3 * elimination_14);
-    let elimination_19 = -b_2_ - elimination_4 * elimination_14;
+    let elimination_19 = -(b_2_ + elimination_4 * elimination_14);
     let elimination_20 = b_3_0_ * elimination_13;
     let elimination_21 = b_3_1_ - b_1_1_ * elimination_20;
     let elimination_22 = elimination_6 - elimination_2 * elimination_20;
@@ -5334,7 +4819,7 @@ pub fn constrained_accelerations(
     let elimination_65 = elimination_19 * elimination_61;
     let elimination_66 = x1;
     let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
-    let elimination_68 = elimination_66 * (-b_1_5_ - b_1_1_ * elimination_63);
+    let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
     let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
     let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
     let elimination_71 = x0;

@@ -77,12 +77,14 @@ pub enum Node {
     /// A symbol.
     Sym(Symbol),
     /// `constant + sum(coefficient * term)`: at least one term; terms sorted by id, distinct, never
-    /// numbers, sums, or products with a coefficient other than one; coefficients nonzero; and not a
-    /// bare single term with coefficient one and zero constant.
+    /// numbers, sums, or products with a coefficient other than one; coefficients nonzero, the first
+    /// positive (a sum led by a negative term is stored as `-1 * ` its negation); and not a bare
+    /// single term with coefficient one and zero constant.
     Add(Num, Box<[(Num, Expr)]>),
     /// `coefficient * product(base ^ exponent)`: at least one factor; bases sorted by id, distinct,
     /// never products (unless raised to a non-integer power) or rational numbers (unless raised to a
-    /// non-integer power); exponents nonzero; not a bare single base with exponent one and coefficient one.
+    /// non-integer power); exponents nonzero; not a bare single base with exponent one and coefficient one;
+    /// a lone sum with exponent one only with coefficient `-1` (a negated sum, see `Add`).
     Mul(Num, Box<[(Expr, Num)]>),
     /// `base ^ exponent` with a non-numeric exponent.
     Pow(Expr, Expr),

@@ -300,7 +300,14 @@ pub(crate) fn add_many(a: &mut Arena, items: impl IntoIterator<Item = (Num, Expr
             Node::Mul(k, fs) if !k.is_one() => {
                 let (k, fs) = (*k, fs.clone());
                 let monomial = monomial(a, fs);
-                terms.push((monomial, c.mul(k)));
+                // A negated sum (`-(x + y)`, see below) flattens into this one.
+                if let Node::Add(k2, ts) = a.node(monomial) {
+                    let c = c.mul(k);
+                    constant = constant.add(c.mul(*k2));
+                    terms.extend(ts.iter().map(|&(ci, ti)| (ti, c.mul(ci))));
+                } else {
+                    terms.push((monomial, c.mul(k)));
+                }
             }
             _ => terms.push((e, c)),
         }
@@ -340,6 +347,13 @@ pub(crate) fn add_many(a: &mut Arena, items: impl IntoIterator<Item = (Num, Expr
         1 if constant.is_zero() => {
             let (c, t) = merged[0];
             scale(a, c, t)
+        }
+        // A sum is stored with its leading term positive: `y - x` is `-(x - y)`, so a sum and its
+        // negation share one node and products of either share their factors.
+        _ if merged[0].0.is_negative() => {
+            let positive: Box<[(Num, Expr)]> = merged.iter().map(|&(c, t)| (-c, t)).collect();
+            let sum = a.intern(Node::Add(-constant, positive));
+            a.intern(Node::Mul(Num::MINUS_ONE, Box::new([(sum, Num::ONE)])))
         }
         _ => a.intern(Node::Add(constant, merged.into_boxed_slice())),
     }

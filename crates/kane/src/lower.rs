@@ -145,6 +145,23 @@ fn product(items: Vec<Term>) -> Option<Term> {
     items.into_iter().reduce(|acc, t| Term::Mul(bx(acc), bx(t)))
 }
 
+/// `c + sum(k t)` (or its negation) as additions and subtractions, starting from a positive term.
+pub(crate) fn sum_term(c: Num, terms: &[(Num, Expr)], negate: bool) -> Term {
+    let negative = |k: Num| k.is_negative() != negate;
+    let mut items: Vec<(bool, Term)> = Vec::with_capacity(terms.len() + 1);
+    if !c.is_zero() {
+        items.push((negative(c), Term::Lit(c.abs())));
+    }
+    items.extend(terms.iter().map(|&(k, t)| (negative(k), scaled(k, Term::Ref(t)))));
+    let first = items.iter().position(|(neg, _)| !neg).unwrap_or(0);
+    let (neg0, t0) = items.remove(first);
+    let mut acc = if neg0 { Term::Neg(bx(t0)) } else { t0 };
+    for (neg, t) in items {
+        acc = if neg { Term::Sub(bx(acc), bx(t)) } else { Term::Add(bx(acc), bx(t)) };
+    }
+    acc
+}
+
 /// Lower one node; children appear as [`Term::Ref`].
 pub fn lower(e: Expr) -> Term {
     arena::with(|a| lower_in(a, e))
@@ -160,20 +177,7 @@ pub(crate) fn lower_in(a: &Arena, e: Expr) -> Term {
             }
         }
         Node::Sym(s) => Term::Sym(*s),
-        Node::Add(c, terms) => {
-            let mut items: Vec<(bool, Term)> = Vec::with_capacity(terms.len() + 1);
-            if !c.is_zero() {
-                items.push((c.is_negative(), Term::Lit(c.abs())));
-            }
-            items.extend(terms.iter().map(|&(k, t)| (k.is_negative(), scaled(k, Term::Ref(t)))));
-            let first = items.iter().position(|(neg, _)| !neg).unwrap_or(0);
-            let (neg0, t0) = items.remove(first);
-            let mut acc = if neg0 { Term::Neg(bx(t0)) } else { t0 };
-            for (neg, t) in items {
-                acc = if neg { Term::Sub(bx(acc), bx(t)) } else { Term::Add(bx(acc), bx(t)) };
-            }
-            acc
-        }
+        Node::Add(c, terms) => sum_term(*c, terms, false),
         Node::Mul(c, factors) => {
             let mut num: Vec<Term> = Vec::new();
             if !c.abs().is_one() {

@@ -1,7 +1,7 @@
 //! Readable printing of expressions (shared nodes are printed inline, so use it on small ones).
 
-use crate::arena::{self, Arena, Expr};
-use crate::lower::{lower_in, Term};
+use crate::arena::{self, Arena, Expr, Node};
+use crate::lower::{lower_in, sum_term, Term};
 use std::fmt;
 
 const SUM: u8 = 1;
@@ -17,6 +17,12 @@ fn write_term(a: &Arena, t: &Term, parent: u8, right: bool, out: &mut String) {
         }
         Term::Lit(n) => (if n.as_int().is_some() { POWER + 1 } else { PRODUCT }, n.to_string()),
         Term::Sym(s) => (POWER + 1, a.symbols[s.0 as usize].name.clone()),
+        // A negated sum reads as the sum with its signs flipped: `1 - x`, not `-(x - 1)`.
+        Term::Neg(x) if matches!(**x, Term::Ref(e) if matches!(a.node(e), Node::Add(..))) => {
+            let Term::Ref(e) = **x else { unreachable!("matched above") };
+            let Node::Add(c, terms) = a.node(e) else { unreachable!("matched above") };
+            return write_term(a, &sum_term(*c, terms, true), parent, right, out);
+        }
         // -(a*b) = (-a)*b, so a product needs no brackets after a minus sign.
         Term::Neg(x) => (UNARY, format!("-{}", sub(a, x, PRODUCT, false))),
         Term::Add(x, y) => (SUM, format!("{} + {}", sub(a, x, SUM, false), sub(a, y, SUM, false))),

@@ -267,7 +267,10 @@ fn negated_sums_and_products() {
     check(|| -(x() + y()), "-x - y");
     check(|| -(x() * y()), "-x*y");
     check(|| -(-x()), "x");
-    check(|| x() * (-1 - y()), "x*(-1 - y)");
+    // A sum is stored with its leading term positive, so the minus sign of `-1 - y` joins the product.
+    check(|| x() * (-1 - y()), "-x*(1 + y)");
+    check_same(|| (-(x() + y()), -1 * (x() + y())));
+    check_same(|| (y() - x(), -(x() - y())));
     check(|| y() - x(), "y - x");
 }
 
