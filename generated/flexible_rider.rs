@@ -603,18 +603,18 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 1198usize),
-        ("forcing", 2156usize),
-        ("constraint_matrix", 137usize),
-        ("constraint_bias", 382usize),
-        ("state_terms", 3459usize),
-        ("outputs", 1365usize),
-        ("holonomic", 31usize),
-        ("holonomic_jacobian", 82usize),
-        ("dynamics_jacobian", 15007usize),
-        ("velocity_constraint_jacobian", 623usize),
-        ("acceleration_constraint_jacobian", 2478usize),
-        ("constrained_accelerations", 730usize),
+        ("mass_matrix", 1051usize),
+        ("forcing", 1878usize),
+        ("constraint_matrix", 129usize),
+        ("constraint_bias", 333usize),
+        ("state_terms", 3015usize),
+        ("outputs", 1213usize),
+        ("holonomic", 30usize),
+        ("holonomic_jacobian", 78usize),
+        ("dynamics_jacobian", 12897usize),
+        ("velocity_constraint_jacobian", 536usize),
+        ("acceleration_constraint_jacobian", 2038usize),
+        ("constrained_accelerations", 720usize),
     ],
     components: &["whipple", "flexible_rider"],
     roles: Roles {
@@ -1248,7 +1248,7 @@ pub fn kinematics_jacobian(
     du[119usize] = 0.0;
     du[120usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 1198 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 1051 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let q3 = q[2usize];
@@ -1307,10 +1307,15 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr23 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr23;
+    let pr5 = x3 * x7;
+    let pr10 = x2 * x6;
+    let x9 = pr5 - x5 * pr10;
+    let pr46 = x5 * pr5;
+    let x10 = pr10 - pr46;
+    let pr22 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr22;
     let x12 = d3 * x8;
     let x13 = d1 * x5;
     let x14 = d2 * x4;
@@ -1327,12 +1332,16 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x25 = l1 * x5;
     let x26 = x24 - x25;
     let x27 = rr - x24 + x25;
-    let x28 = x4 * x15 + x5 * x16;
-    let x29 = x4 * x16 - x5 * x15;
+    let pr40 = x4 * x15;
+    let pr45 = x5 * x16;
+    let x28 = pr40 + pr45;
+    let pr41 = x4 * x16;
+    let pr44 = x5 * x15;
+    let x29 = pr41 - pr44;
     let x30 = x17 * x19 - x18 * x20;
     let x31 = x18 * x19 + x17 * x20;
-    let x32 = x5 * x15 * x30 - x4 * x16 * x30;
-    let x33 = x5 * x16 * x30 + x4 * x15 * x30;
+    let x32 = x30 * pr44 - x30 * pr41;
+    let x33 = x30 * pr45 + x30 * pr40;
     let x34 = x2 * x33 - x3 * x31;
     let x35 = x23.powi(2i32);
     let x36 = rr.powi(2i32) * md;
@@ -1347,28 +1356,35 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x45 = d4 * x29;
     let x46 = d4 * x28;
     let x47 = l5 * x29;
-    let x48 = l7 * x19 * x22 - l8 * x20;
-    let x49 = d5 + l7 * x20 * x22 + l8 * x19;
-    let x50 = l7 * x22 * x32 - l8 * (x5 * x15 * x31 - x4 * x16 * x31);
+    let pr14 = l7 * x22;
+    let x48 = x19 * pr14 - l8 * x20;
+    let x49 = d5 + x20 * pr14 + l8 * x19;
+    let pr19 = x15 * x31;
+    let pr20 = x16 * x31;
+    let x50 = x32 * pr14 - l8 * (x5 * pr19 - x4 * pr20);
     let x51 = x17 * x49 + x18 * x48;
     let x52 = l8 * x30;
-    let x53 = x52 + l7 * x22 * x31;
-    let x54 = l7 * x22 * x33 - l8 * (x5 * x16 * x31 + x4 * x15 * x31);
+    let x53 = x52 + x31 * pr14;
+    let x54 = x33 * pr14 - l8 * (x5 * pr20 + x4 * pr19);
     let x55 = ic31 * x5;
     let x56 = ic31 * x4;
     let x57 = id22 * x3;
     let x58 = ie11 * x9;
-    let x59 = ie31 * x2 * x4;
+    let pr17 = x2 * x4;
+    let x59 = ie31 * pr17;
     let x60 = x58 + x59;
     let x61 = ie31 * x9;
-    let x62 = ie33 * x2 * x4;
-    let x63 = ie11 * x4 * x6;
+    let x62 = ie33 * pr17;
+    let pr24 = x4 * x6;
+    let x63 = ie11 * pr24;
     let x64 = ie31 * x5;
-    let x65 = ie31 * x4 * x6;
+    let x65 = ie31 * pr24;
     let x66 = if22 * x11;
-    let x67 = -(if22 * x4 * x7);
+    let pr13 = x4 * x7;
+    let x67 = -(if22 * pr13);
     let x68 = if22 * x6;
-    let x69 = x2 * ih11 * x29;
+    let pr35 = x2 * x29;
+    let x69 = ih11 * pr35;
     let x70 = ih11 * x28;
     let x71 = ih31 * x28;
     let x72 = ij33 * x34;
@@ -1379,36 +1395,53 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x77 = ij22 * x22.powi(2i32);
     let x78 = mc + md + me + mf + mh + mj;
     let x79 = x56 - ic11 * x5;
-    let x80 = x45 - l5 * x28 + l6 * x17 * x29;
-    let x81 = x2 * x18 + x3 * x17 * x28;
+    let pr1 = x17 * x29;
+    let x80 = x45 - l5 * x28 + l6 * pr1;
+    let pr15 = x17 * x28;
+    let x81 = x2 * x18 + x3 * pr15;
     let x82 = x3 * (rr - x46 - x47) - l6 * x81;
-    let x83 = x15 * x21 - x16 * x22 * x31;
-    let x84 = x16 * x21 + x15 * x22 * x31;
+    let x83 = x15 * x21 - x22 * pr20;
+    let x84 = x16 * x21 + x22 * pr19;
     let x85 = x4 * x83 + x5 * x84;
-    let x86 = x45 - l8 * x32 + d5 * x17 * x29 - l7 * x85;
+    let x86 = x45 - l8 * x32 + d5 * pr1 - l7 * x85;
     let x87 = x4 * x84 - x5 * x83;
+    let pr2 = x22 * x30;
     let x88 = l8 * (x2 * x31 + x3 * x33) - x3 * (rr - x46) + d5 * x81
-        - l7 * (x2 * x22 * x30 - x3 * x87);
+        - l7 * (x2 * pr2 - x3 * x87);
     let x89 = x12 + l3 * x8 + x3 * (rr + x13 - x39);
-    let x90 = d1 + x6 * x38;
+    let pr47 = x6 * x38;
+    let x90 = d1 + pr47;
     let x91 = x5 * x37 + x4 * x90;
     let x92 = x12 + x3 * (rr + x13 - x14);
-    let x93 = -(rr * md * x0 * x3 - mh * (x1 * x80 - x0 * x82)
-        - mj * (x1 * x86 + x0 * x88) + mc * (x1 * x23 + x0 * x3 * x27)
-        + me * (x0 * x89 + x1 * x91) + mf * (x1 * x43 + x0 * x92));
+    let pr3 = x0 * x3;
+    let pr21 = rr * md;
+    let x93 = -(pr3 * pr21 - mh * (x1 * x80 - x0 * x82) - mj * (x1 * x86 + x0 * x88)
+        + mc * (x1 * x23 + x27 * pr3) + me * (x0 * x89 + x1 * x91)
+        + mf * (x1 * x43 + x0 * x92));
     let x94 = x5 * x90;
     let x95 = rr - x39 + x94;
-    let x96 = x3 * x7 * x38 - x2 * x95;
+    let pr36 = x2 * x95;
+    let x96 = x38 * pr5 - pr36;
     let x97 = rr - x14 + x41;
-    let x98 = d3 * x3 * x7 - x2 * x97;
-    let x99 = rr - x46 - x47 - l6 * x17 * x28;
-    let x100 = x3 * l6 * x18 + x2 * x99;
-    let x101 = rr - x46 - l8 * x33 - d5 * x17 * x28 - l7 * x87;
-    let x102 = d5 * x18 + l8 * x31 - l7 * x22 * x30;
+    let pr27 = d3 * pr5;
+    let pr37 = x2 * x97;
+    let x98 = pr27 - pr37;
+    let x99 = rr - x46 - x47 - l6 * pr15;
+    let pr11 = x3 * x18;
+    let pr48 = l6 * pr11;
+    let pr38 = x2 * x99;
+    let x100 = pr48 + pr38;
+    let x101 = rr - x46 - l8 * x33 - d5 * pr15 - l7 * x87;
+    let x102 = d5 * x18 + l8 * x31 - l7 * pr2;
     let x103 = x2 * x101 + x3 * x102;
-    let x104 = mc * x27 + rr * md;
-    let x105 = me * x1 * x96 + mf * x1 * x98 - x1 * mh * x100 - x1 * mj * x103
-        - x1 * x2 * x104;
+    let pr28 = mc * x27;
+    let x104 = pr28 + pr21;
+    let pr30 = me * x96;
+    let pr31 = mf * x98;
+    let pr49 = mh * x100;
+    let pr50 = mj * x103;
+    let pr39 = x2 * x104;
+    let x105 = x1 * pr30 + x1 * pr31 - x1 * pr49 - x1 * pr50 - x1 * pr39;
     let x106 = x39 - x94;
     let x107 = d4 + l6 * x17;
     let x108 = l5 * x16 + x15 * x107;
@@ -1420,108 +1453,119 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x114 = x16 * x112 - l7 * x83;
     let x115 = x4 * x113 + x5 * x114;
     let x116 = x4 * x114 - x5 * x113;
-    let x117 = mc * (x0 * x26 - x1 * x3 * x23) + mf * (x0 * x42 - x1 * x3 * x43)
-        + me * (x0 * x106 - x1 * x3 * x91) + mh * (x0 * x110 - x1 * x3 * x111)
-        + mj * (x0 * x115 + x1 * x3 * x116);
-    let x118 = x3 * x5 * x7 * x38 - x2 * x6 * x38;
-    let x119 = -(me * (x0 * x4 * x7 * x38 - x1 * x118)
-        + d3 * mf * (x0 * x4 * x7 + x1 * x10));
-    let x120 = x2 * x17 - x3 * x18 * x28;
-    let x121 = x17 * x29 * x48 - x18 * x29 * x49;
-    let x122 = x17 * x28 * x48 - x18 * x28 * x49;
+    let pr4 = x1 * x3;
+    let x117 = mc * (x0 * x26 - x23 * pr4) + mf * (x0 * x42 - x43 * pr4)
+        + me * (x0 * x106 - x91 * pr4) + mh * (x0 * x110 - x111 * pr4)
+        + mj * (x0 * x115 + x116 * pr4);
+    let x118 = x38 * pr46 - x38 * pr10;
+    let pr32 = x0 * pr13;
+    let pr7 = d3 * mf;
+    let x119 = -(me * (x38 * pr32 - x1 * x118) + (pr32 + x1 * x10) * pr7);
+    let pr34 = x2 * x17;
+    let pr55 = x28 * pr11;
+    let x120 = pr34 - pr55;
+    let pr9 = x18 * x29;
+    let x121 = x48 * pr1 - x49 * pr9;
+    let pr26 = x18 * x28;
+    let x122 = x48 * pr15 - x49 * pr26;
     let x123 = x2 * x51 + x3 * x122;
-    let x124 = l6 * mh * (x1 * x120 + x0 * x18 * x29) + mj * (x1 * x123 - x0 * x121);
+    let pr8 = l6 * mh;
+    let x124 = (x1 * x120 + x0 * pr9) * pr8 + mj * (x1 * x123 - x0 * x121);
     let x125 = x2 * x53 + x3 * x54;
     let x126 = mj * (x0 * x50 + x1 * x125);
-    let x127 = x16 * x22 - x15 * x21 * x31;
-    let x128 = x15 * x22 + x16 * x21 * x31;
+    let x127 = x16 * x22 - x21 * pr19;
+    let x128 = x15 * x22 + x21 * pr20;
     let x129 = x4 * x128 + x5 * x127;
     let x130 = x5 * x128 - x4 * x127;
-    let x131 = x3 * x130 - x2 * x21 * x30;
-    let x132 = l7 * mj * (x1 * x131 - x0 * x129);
-    let x133 = -(rr * md * x1 * x3 - mc * (x0 * x23 - x1 * x3 * x27)
-        - me * (x0 * x91 - x1 * x89) - mf * (x0 * x43 - x1 * x92)
-        + mh * (x1 * x82 + x0 * x80) + mj * (x0 * x86 - x1 * x88));
-    let x134 = x0 * x2 * x104 + x0 * mh * x100 + x0 * mj * x103 - me * x0 * x96
-        - mf * x0 * x98;
-    let x135 = mc * (x1 * x26 + x0 * x3 * x23) + mf * (x1 * x42 + x0 * x3 * x43)
-        + me * (x1 * x106 + x0 * x3 * x91) + mh * (x1 * x110 + x0 * x3 * x111)
-        + mj * (x1 * x115 - x0 * x3 * x116);
-    let x136 = d3 * mf * (x0 * x10 - x1 * x4 * x7)
-        - me * (x1 * x4 * x7 * x38 + x0 * x118);
-    let x137 = l6 * mh * (x1 * x18 * x29 - x0 * x120) - mj * (x1 * x121 + x0 * x123);
+    let pr0 = x21 * x30;
+    let x131 = x3 * x130 - x2 * pr0;
+    let pr6 = l7 * mj;
+    let x132 = (x1 * x131 - x0 * x129) * pr6;
+    let x133 = -(pr4 * pr21 - mc * (x0 * x23 - x27 * pr4) - me * (x0 * x91 - x1 * x89)
+        - mf * (x0 * x43 - x1 * x92) + mh * (x1 * x82 + x0 * x80)
+        + mj * (x0 * x86 - x1 * x88));
+    let x134 = x0 * pr39 + x0 * pr49 + x0 * pr50 - x0 * pr30 - x0 * pr31;
+    let x135 = mc * (x1 * x26 + x23 * pr3) + mf * (x1 * x42 + x43 * pr3)
+        + me * (x1 * x106 + x91 * pr3) + mh * (x1 * x110 + x111 * pr3)
+        + mj * (x1 * x115 - x116 * pr3);
+    let pr33 = x1 * pr13;
+    let x136 = (x0 * x10 - pr33) * pr7 - me * (x38 * pr33 + x0 * x118);
+    let x137 = (x1 * pr9 - x0 * x120) * pr8 - mj * (x1 * x121 + x0 * x123);
     let x138 = mj * (x1 * x50 - x0 * x125);
-    let x139 = -(l7 * mj * (x1 * x129 + x0 * x131));
+    let x139 = -((x1 * x129 + x0 * x131) * pr6);
     let x140 = x91.powi(2i32);
     let x141 = x2 * (x55 - ic33 * x4);
-    let x142 = x3 * x18 - x2 * x17 * x28;
+    let x142 = pr11 - x2 * pr15;
     let x143 = ih31 * x142;
     let x144 = x69 - x143;
-    let x145 = x3 * x17 + x2 * x18 * x28;
-    let x146 = x2 * ih31 * x29 - ih33 * x142;
-    let x147 = x3 * x22 * x30 + x2 * x87;
+    let x145 = x3 * x17 + x2 * pr26;
+    let x146 = ih31 * pr35 - ih33 * x142;
+    let x147 = x3 * pr2 + x2 * x87;
     let x148 = ij31 * x34 + ij11 * x147;
-    let x149 = x3 * x21 * x30 + x2 * x130;
+    let x149 = x3 * pr0 + x2 * x130;
     let x150 = ij31 * x147;
     let x151 = x72 + x150;
     let x152 = ie22 * x11 + x66;
-    let x153 = mc * x2 * x23 * x27
-        + x4 * (x6 * x60 + x2 * x79 + if11 * (x2 * x5 + x6 * x9) - x7 * x152)
-        + x5 * (x61 + x62 - x141) + me * (x2 * x91 * x95 - x3 * x7 * x38 * x91)
-        + mf * (x2 * x43 * x97 - d3 * x3 * x7 * x43) + x28 * x144 + x85 * x148
-        + x32 * x151 - mh * (x2 * x80 * x99 + x3 * l6 * x18 * x80)
-        - mj * (x2 * x86 * x101 + x3 * x86 * x102) - ih22 * x18 * x29 * x145
-        - x17 * x29 * x146 - ij22 * x129 * x149;
+    let pr16 = x38 * x91;
+    let pr18 = x2 * x86;
+    let pr12 = x3 * x86;
+    let pr51 = ih22 * x145;
+    let pr52 = ij22 * x129;
+    let x153 = x2 * x23 * pr28
+        + x4 * (x6 * x60 + x2 * x79 + if11 * (pr22 + x6 * x9) - x7 * x152)
+        + x5 * (x61 + x62 - x141) + me * (x91 * pr36 - pr5 * pr16)
+        + mf * (x43 * pr37 - x43 * pr27) + x28 * x144 + x85 * x148 + x32 * x151
+        - mh * (x80 * pr38 + x80 * pr48) - mj * (x101 * pr18 + x102 * pr12) - pr9 * pr51
+        - x146 * pr1 - x149 * pr52;
     let x154 = x3 * (ic22 + id22) + x6 * x152 + x7 * (x58 + x59 + if11 * x9)
         + mc * (x3 * x23.powi(2i32) - x3 * x26 * x27)
         + me * (x3 * x91.powi(2i32) - x89 * x106)
-        + mf * (x3 * x43.powi(2i32) - x42 * x92) + mj * (x3 * x86 * x116 + x88 * x115)
-        + ih22 * x17 * x145 - x18 * x146 + x22 * x30 * x148 + ij22 * x21 * x30 * x149
-        - x31 * x151 - mh * (x82 * x110 + x3 * x80 * x111);
+        + mf * (x3 * x43.powi(2i32) - x42 * x92) + mj * (x116 * pr12 + x88 * x115)
+        + x17 * pr51 - x18 * x146 + x148 * pr2 + ij22 * x149 * pr0 - x31 * x151
+        - mh * (x82 * x110 + x3 * x80 * x111);
     let x155 = ie33 + if11;
-    let x156 = x61 + x2 * x4 * x155
-        + me * (x7 * (x4 * x38 * x89 - x3 * x5 * x38 * x91) + x2 * x6 * x38 * x91)
-        + d3 * mf * (x7 * (x4 * x92 - x3 * x5 * x43) + x2 * x6 * x43);
+    let pr42 = x4 * x38;
+    let x156 = x61 + x155 * pr17 + me * (x7 * (x89 * pr42 - pr16 * pr23) + pr10 * pr16)
+        + (x7 * (x4 * x92 - x43 * pr23) + x43 * pr10) * pr7;
     let x157 = x21 * x148;
-    let x158 = ij22 * x22 * x149;
-    let x159 = x69 - x143
-        + l6 * mh * (x2 * x17 * x80 - x3 * x18 * x28 * x80 - x18 * x29 * x82)
-        + mj * (x2 * x51 * x86 + x3 * x86 * x122 - x88 * x121) + x157 - x158;
-    let x160 = x157 - x158 + mj * (x2 * x53 * x86 + x3 * x54 * x86 + x50 * x88);
-    let x161 = x72 + x150
-        + l7 * mj * (x3 * x86 * x130 - x88 * x129 - x2 * x21 * x30 * x86);
-    let x162 = ih31 * x17 * x29;
-    let x163 = ih33 * x17 * x29;
+    let pr25 = ij22 * x22;
+    let x158 = x149 * pr25;
+    let x159 = x69 - x143 + (x80 * pr34 - x80 * pr55 - x82 * pr9) * pr8
+        + mj * (x51 * pr18 + x122 * pr12 - x88 * x121) + x157 - x158;
+    let x160 = x157 - x158 + mj * (x53 * pr18 + x54 * pr12 + x50 * x88);
+    let x161 = x72 + x150 + (x130 * pr12 - x88 * x129 - pr0 * pr18) * pr6;
+    let x162 = ih31 * pr1;
+    let x163 = ih33 * pr1;
     let x164 = ij31 * x32 + ij11 * x85;
     let x165 = ij31 * x85;
     let x166 = x73 + x165;
     let x167 = ie22 + if22;
-    let x168 = x7 * (x63 + x64 - d3 * mf * x43 - x4 * x6 * (ie22 - if11 + if22))
-        + x22 * x30 * x164 - x31 * x166 - me * x7 * x38 * x91 - mj * x102 * x116
-        - ih22 * x17 * x18 * x29 - ij22 * x21 * x30 * x129
-        - x18 * (x71 - x163 - l6 * mh * x111);
-    let x169 = x65 + x5 * x155
-        + me * (x6 * x38 * x95 + x5 * x7.powi(2i32) * x38.powi(2i32))
-        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x97);
+    let pr29 = me * x7;
+    let x168 = x7 * (x63 + x64 - x43 * pr7 - (ie22 - if11 + if22) * pr24) + x164 * pr2
+        - x31 * x166 - pr16 * pr29 - mj * x102 * x116 - ih22 * x18 * pr1 - pr0 * pr52
+        - x18 * (x71 - x163 - x111 * pr8);
+    let pr43 = x5 * x7.powi(2i32);
+    let x169 = x65 + x5 * x155 + me * (x95 * pr47 + x38.powi(2i32) * pr43)
+        + (d3 * pr43 + x6 * x97) * pr7;
     let x170 = x21 * x164;
-    let x171 = ij22 * x22 * x129;
-    let x172 = x70 - x162 + l6 * mh * (l6 * x18.powi(2i32) * x28 - x17 * x99) + x170
+    let x171 = x129 * pr25;
+    let x172 = x70 - x162 + (l6 * x18.powi(2i32) * x28 - x17 * x99) * pr8 + x170
         - mj * (x51 * x101 + x102 * x122) + x171;
     let x173 = x170 + x171 - mj * (x53 * x101 + x54 * x102);
-    let x174 = x73 + x165 + l7 * mj * (x21 * x30 * x101 - x102 * x130);
-    let x175 = ij31 * x31 - ij11 * x22 * x30;
-    let x176 = ij31 * x22 * x30;
-    let x177 = ie31 * x7 - me * x7 * (x4 * x38 * x106 + x5 * x38 * x91)
-        - d3 * mf * x7 * (x4 * x42 + x5 * x43);
-    let x178 = ij22 * x21 * x22 * x30;
+    let x174 = x73 + x165 + (x101 * pr0 - x102 * x130) * pr6;
+    let x175 = ij31 * x31 - ij11 * pr2;
+    let x176 = ij31 * pr2;
+    let x177 = ie31 * x7 - (x106 * pr42 + x5 * pr16) * pr29
+        - x7 * (x4 * x42 + x5 * x43) * pr7;
+    let x178 = pr0 * pr25;
     let x179 = x21 * x175;
     let x180 = -(ih31 * x18 - mj * (x116 * x122 - x115 * x121) + x178 + x179
-        - l6 * mh * (x18 * x29 * x110 + x18 * x28 * x111));
+        - (x110 * pr9 + x111 * pr26) * pr8);
     let x181 = -(x178 + x179 - mj * (x50 * x115 + x54 * x116));
-    let x182 = -(x74 - x176 - l7 * mj * (x116 * x130 - x115 * x129));
+    let x182 = -(x74 - x176 - (x116 * x130 - x115 * x129) * pr6);
     let x183 = x76 + x77 + mj * (x51 * x53 + x54 * x122 - x50 * x121);
-    let x184 = x75 + l7 * mj * (x121 * x129 + x122 * x130 - x21 * x30 * x51);
-    let x185 = x75 + l7 * mj * (x54 * x130 - x21 * x30 * x53 - x50 * x129);
+    let x184 = x75 + (x121 * x129 + x122 * x130 - x51 * pr0) * pr6;
+    let x185 = x75 + (x54 * x130 - x53 * pr0 - x50 * x129) * pr6;
     m[0usize] = x78;
     m[1usize] = 0.0;
     m[2usize] = x93;
@@ -1549,7 +1593,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[24usize] = x9 * x60 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32)
         + x2
-            * (x4 * (x61 + x62 + if11 * x2 * x4 - x141) - x2 * x5 * x79 + id11 * x2
+            * (x4 * (x61 + x62 + if11 * pr17 - x141) - x79 * pr22 + id11 * x2
                 + x29 * x144) + x3.powi(2i32) * (ic22 + id22 + x36)
         + mc * (x35 + x3.powi(2i32) * x27.powi(2i32)) + me * (x89.powi(2i32) + x140)
         + mf * (x44 + x92.powi(2i32)) + mh * (x82.powi(2i32) + x80.powi(2i32))
@@ -1566,6 +1610,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[33usize] = x105;
     m[34usize] = x134;
     m[35usize] = x153;
+    let pr53 = x18.powi(2i32) * x29.powi(2i32);
     m[36usize] = id11 + mc * x27.powi(2i32) + x36
         + x4
             * (ic11 * x4 + x55 + x6 * (x63 + x64)
@@ -1574,9 +1619,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
         + me * (x7.powi(2i32) * x38.powi(2i32) + x95.powi(2i32))
         + mf * (d3.powi(2i32) * x7.powi(2i32) + x97.powi(2i32))
         + mh * (l6.powi(2i32) * x18.powi(2i32) + x99.powi(2i32))
-        + mj * (x101.powi(2i32) + x102.powi(2i32)) + x28 * (x70 - x162)
-        + ih22 * x18.powi(2i32) * x29.powi(2i32) + x85 * x164 + ij22 * x129.powi(2i32)
-        + x32 * x166 - x17 * x29 * (x71 - x163);
+        + mj * (x101.powi(2i32) + x102.powi(2i32)) + x28 * (x70 - x162) + ih22 * pr53
+        + x85 * x164 + ij22 * x129.powi(2i32) + x32 * x166 - (x71 - x163) * pr1;
     m[37usize] = x168;
     m[38usize] = 0.0;
     m[39usize] = x169;
@@ -1588,12 +1632,13 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[45usize] = x135;
     m[46usize] = x154;
     m[47usize] = x168;
+    let pr54 = x21.powi(2i32) * x30.powi(2i32);
     m[48usize] = ic22 + id22 + mc * (x35 + x26.powi(2i32)) + mf * (x42.powi(2i32) + x44)
         + ih22 * x17.powi(2i32) + ih33 * x18.powi(2i32) + x6.powi(2i32) * x167
         + x7.powi(2i32) * (ie11 + if11) + me * (x140 + x106.powi(2i32))
         + mh * (x110.powi(2i32) + x111.powi(2i32))
-        + mj * (x115.powi(2i32) + x116.powi(2i32))
-        + ij22 * x21.powi(2i32) * x30.powi(2i32) - x22 * x30 * x175 + x31 * (x74 - x176);
+        + mj * (x115.powi(2i32) + x116.powi(2i32)) + ij22 * pr54 - x175 * pr2
+        + x31 * (x74 - x176);
     m[49usize] = id22;
     m[50usize] = x177;
     m[51usize] = x68;
@@ -1642,9 +1687,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[94usize] = 0.0;
     m[95usize] = 0.0;
     m[96usize] = ih11 + x76 + x77
-        + l6.powi(2i32) * mh
-            * (x17.powi(2i32) + x18.powi(2i32) * x29.powi(2i32)
-                + x18.powi(2i32) * x28.powi(2i32))
+        + l6.powi(2i32) * mh * (x17.powi(2i32) + pr53 + x18.powi(2i32) * x28.powi(2i32))
         + mj * (x51.powi(2i32) + x121.powi(2i32) + x122.powi(2i32));
     m[97usize] = x183;
     m[98usize] = x184;
@@ -1669,11 +1712,9 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[117usize] = 0.0;
     m[118usize] = x184;
     m[119usize] = x185;
-    m[120usize] = ij33
-        + l7.powi(2i32) * mj
-            * (x129.powi(2i32) + x21.powi(2i32) * x30.powi(2i32) + x130.powi(2i32));
+    m[120usize] = ij33 + l7.powi(2i32) * mj * (x129.powi(2i32) + pr54 + x130.powi(2i32));
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 2156 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 1878 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1762,10 +1803,14 @@ pub fn forcing(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr38 = x3 * x6;
+    let x8 = x2 * x7 + x5 * pr38;
+    let pr69 = x3 * x7;
+    let pr37 = x2 * x6;
+    let x9 = pr69 - x5 * pr37;
+    let pr25 = x5 * x7;
+    let x10 = pr37 - x3 * pr25;
+    let x11 = pr38 + x2 * pr25;
     let x12 = d2 * x5;
     let x13 = d3 * x8;
     let x14 = d1 * x5;
@@ -1788,48 +1833,63 @@ pub fn forcing(
     let x31 = x4 * x17 - x5 * x16;
     let x32 = x18 * x20 - x19 * x21;
     let x33 = x19 * x20 + x18 * x21;
-    let x34 = x5 * x16 * x33 - x4 * x17 * x33;
-    let x35 = x5 * x17 * x33 + x4 * x16 * x33;
-    let x36 = x5 * x16 * x32 - x4 * x17 * x32;
-    let x37 = x5 * x17 * x32 + x4 * x16 * x32;
+    let pr28 = x16 * x33;
+    let pr29 = x17 * x33;
+    let x34 = x5 * pr28 - x4 * pr29;
+    let x35 = x5 * pr29 + x4 * pr28;
+    let pr21 = x16 * x32;
+    let pr22 = x17 * x32;
+    let x36 = x5 * pr21 - x4 * pr22;
+    let x37 = x5 * pr22 + x4 * pr21;
     let x38 = x2 * x33 + x3 * x37;
     let x39 = x2 * x37 - x3 * x33;
-    let x40 = l3 * x4 * x6;
+    let pr57 = l3 * x6;
+    let x40 = x4 * pr57;
     let x41 = l4 * x5;
     let x42 = l3 * x8;
     let x43 = l4 * x4;
-    let x44 = l3 * x5 * x6;
+    let x44 = x5 * pr57;
     let x45 = d2 + l4;
     let x46 = d3 + l3;
     let x47 = x4 * x45;
-    let x48 = u5 * d2 * x5;
-    let x49 = d1 + d3 * x6;
+    let pr1 = u5 * x5;
+    let x48 = d2 * pr1;
+    let pr35 = d3 * x6;
+    let x49 = d1 + pr35;
     let x50 = x5 * x49;
     let x51 = x15 - x50;
     let x52 = x4 * x49;
     let x53 = x12 + x52;
-    let x54 = d4 * x31;
+    let pr81 = d4 * x31;
+    let x54 = pr81;
     let x55 = d4 * x30;
     let x56 = l5 * x31;
     let x57 = l5 * x16;
     let x58 = l5 * x17;
-    let x59 = d4 * x16 + x58 + l6 * x16 * x18;
-    let x60 = d4 * x17 - x57 + l6 * x17 * x18;
+    let pr42 = l6 * x18;
+    let x59 = d4 * x16 + x58 + x16 * pr42;
+    let x60 = d4 * x17 - x57 + x17 * pr42;
     let x61 = l8 * x33;
-    let x62 = l7 * x20 * x23 - l8 * x21;
-    let x63 = l7 * x21 * x23;
+    let pr14 = l7 * x23;
+    let x62 = x20 * pr14 - l8 * x21;
+    let x63 = x21 * pr14;
     let x64 = l8 * x20;
     let x65 = d5 + x63 + x64;
-    let x66 = l7 * x23 * x36 - l8 * x34;
+    let x66 = x36 * pr14 - l8 * x34;
     let x67 = l8 * x32;
-    let x68 = x67 + l7 * x23 * x33;
-    let x69 = l7 * x23 * x37 - l8 * x35;
-    let x70 = l7 * x23 * x32;
+    let x68 = x67 + x33 * pr14;
+    let x69 = x37 * pr14 - l8 * x35;
+    let pr5 = x23 * x32;
+    let x70 = l7 * pr5;
     let x71 = x61 - x70;
-    let x72 = u3 * x3;
-    let x73 = u3 * x2 * x4;
-    let x74 = u4 * x5;
-    let x75 = u3 * x2 * x5 - u4 * x4;
+    let pr11 = u3 * x3;
+    let x72 = pr11;
+    let pr4 = u3 * x2;
+    let x73 = x4 * pr4;
+    let pr18 = u4 * x5;
+    let x74 = pr18;
+    let pr12 = u4 * x4;
+    let x75 = x5 * pr4 - pr12;
     let x76 = x73 + x74;
     let x77 = u5 + x72;
     let x78 = x5 * x75 + x4 * x76;
@@ -1838,21 +1898,24 @@ pub fn forcing(
     let x81 = ic31 * x76 - ic11 * x75;
     let x82 = ic33 * x76 - ic31 * x75;
     let x83 = x77 * x82;
-    let x84 = ic22 * x76 * x77;
+    let pr59 = ic22 * x77;
+    let x84 = x76 * pr59;
     let x85 = x76 * x81;
     let x86 = x75 * x82;
     let x87 = u5 + u6 + x72;
-    let x88 = id22 * x76 * x87;
+    let pr60 = id22 * x87;
+    let x88 = x76 * pr60;
     let x89 = u3 * x11;
-    let x90 = u4 * x4 * x7;
+    let x90 = x7 * pr12;
     let x91 = u5 * x6;
-    let x92 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
+    let x92 = u3 * x9 + x6 * pr12 + u5 * x7;
     let x93 = x89 - x90 + x91;
     let x94 = u7 + x73 + x74;
     let x95 = x5 * x94;
     let x96 = x8 * x92;
     let x97 = x10 * x93;
-    let x98 = x3 * x4 * x94;
+    let pr20 = x3 * x4;
+    let x98 = x94 * pr20;
     let x99 = x7 * x92;
     let x100 = x6 * x93;
     let x101 = x4 * x94;
@@ -1862,36 +1925,42 @@ pub fn forcing(
     let x105 = ie11 * x92 + ie31 * x94;
     let x106 = ie31 * x92 + ie33 * x94;
     let x107 = x93 * x106;
-    let x108 = ie22 * x93 * x94;
+    let pr61 = ie22 * x93;
+    let x108 = x94 * pr61;
     let x109 = x94 * x105;
     let x110 = x92 * x106;
-    let x111 = ie22 * x92 * x93;
+    let x111 = x92 * pr61;
     let x112 = x93 * x105;
     let x113 = u8 + x89 - x90 + x91;
     let x114 = x10 * x113;
     let x115 = x6 * x113;
     let x116 = x102 - x7 * x113;
-    let x117 = if22 * x94 * x113;
-    let x118 = if22 * x92 * x113;
-    let x119 = u9 + u3 * x2 * x31 + u4 * x30;
+    let pr62 = if22 * x113;
+    let x117 = x94 * pr62;
+    let x118 = x92 * pr62;
+    let x119 = u9 + x31 * pr4 + u4 * x30;
     let x120 = u3 * x39;
     let x121 = u4 * x36;
     let x122 = u5 * x33;
     let x123 = u11 + x120 + x121 - x122;
-    let x124 = u5 * x4 * x49;
-    let x125 = x54 - l5 * x30 + l6 * x18 * x31;
-    let x126 = x2 * x19 + x3 * x18 * x30;
+    let pr0 = u5 * x4;
+    let x124 = x49 * pr0;
+    let pr9 = x18 * x31;
+    let x125 = x54 - l5 * x30 + l6 * pr9;
+    let pr8 = x18 * x30;
+    let x126 = x2 * x19 + x3 * pr8;
     let x127 = l6 * x126;
-    let x128 = x16 * x22 - x17 * x23 * x33;
-    let x129 = x17 * x22 + x16 * x23 * x33;
+    let x128 = x16 * x22 - x23 * pr29;
+    let x129 = x17 * x22 + x23 * pr28;
     let x130 = x4 * x128 + x5 * x129;
-    let x131 = x54 - l8 * x36 + d5 * x18 * x31 - l7 * x130;
+    let x131 = x54 - l8 * x36 + d5 * pr9 - l7 * x130;
     let x132 = x4 * x129 - x5 * x128;
-    let x133 = x2 * x23 * x32 - x3 * x132;
+    let x133 = x2 * pr5 - x3 * x132;
     let x134 = rr - x55;
     let x135 = x3 * x134;
     let x136 = l8 * x38 - x135 + d5 * x126 - l7 * x133;
-    let x137 = d1 + x6 * x46;
+    let pr26 = x6 * x46;
+    let x137 = d1 + pr26;
     let x138 = x5 * x45 + x4 * x137;
     let x139 = rr + x14 - x15;
     let x140 = x3 * x139;
@@ -1899,10 +1968,10 @@ pub fn forcing(
     let x142 = x5 * x137;
     let x143 = rr - x47 + x142;
     let x144 = rr - x15 + x50;
-    let x145 = rr - x55 - x56 - l6 * x18 * x30;
-    let x146 = rr - x55 - l8 * x37 - d5 * x18 * x30 - l7 * x132;
+    let x145 = rr - x55 - x56 - l6 * pr8;
+    let x146 = rr - x55 - l8 * x37 - d5 * pr8 - l7 * x132;
     let x147 = d5 * x19 + x61 - x70;
-    let x148 = d4 + l6 * x18;
+    let x148 = d4 + pr42;
     let x149 = x58 + x16 * x148;
     let x150 = x57 - x17 * x148;
     let x151 = x5 * x149 + x4 * x150;
@@ -1912,235 +1981,272 @@ pub fn forcing(
     let x155 = l7 * x128;
     let x156 = x17 * x152 - x155;
     let x157 = x4 * x156 - x5 * x154;
-    let x158 = x2 * x18 - x3 * x19 * x30;
-    let x159 = x17 * x23 - x16 * x22 * x33;
-    let x160 = x16 * x23 + x17 * x22 * x33;
+    let pr15 = x19 * x30;
+    let x158 = x2 * x18 - x3 * pr15;
+    let x159 = x17 * x23 - x22 * pr28;
+    let x160 = x16 * x23 + x22 * pr29;
     let x161 = x4 * x160 + x5 * x159;
     let x162 = x5 * x160 - x4 * x159;
-    let x163 = x3 * x162 - x2 * x22 * x32;
-    let x164 = x3 * x19 - x2 * x18 * x30;
-    let x165 = x3 * x18 + x2 * x19 * x30;
-    let x166 = x3 * x23 * x32 + x2 * x132;
-    let x167 = x3 * x22 * x32 + x2 * x162;
-    let x168 = u3 * (rr * x3 - x3 * x28) - 2.0 * (u5 * x28);
-    let x169 = u4.powi(2i32) * x29 + u3 * x3 * x168 - u5.powi(2i32) * x28;
-    let x170 = u3
-        * (u3 * x25 + 2.0 * (u5 * x3 * x25) - u4 * x2 * x28 + x2 * (u4 * rr + u4 * x29))
+    let pr10 = x22 * x32;
+    let x163 = x3 * x162 - x2 * pr10;
+    let x164 = x3 * x19 - x2 * pr8;
+    let x165 = x3 * x18 + x2 * pr15;
+    let x166 = x3 * pr5 + x2 * x132;
+    let x167 = x3 * pr10 + x2 * x162;
+    let pr19 = rr * x3;
+    let x168 = u3 * (pr19 - x3 * x28) - 2.0 * (u5 * x28);
+    let x169 = u4.powi(2i32) * x29 + x168 * pr11 - u5.powi(2i32) * x28;
+    let pr24 = u5 * x3;
+    let pr6 = u4 * x2;
+    let pr31 = u4 * rr;
+    let x170 = u3 * (u3 * x25 + 2.0 * (x25 * pr24) - x28 * pr6 + x2 * (pr31 + u4 * x29))
         + u5.powi(2i32) * x25;
-    let x171 = 2.0 * (u4 * u5 * x25) - u3 * x2 * x168;
-    let x172 = x3 * x169 - x2 * x171;
+    let x171 = 2.0 * (u4 * u5 * x25) - x168 * pr4;
+    let pr71 = x3 * x169;
+    let x172 = pr71 - x2 * x171;
     let x173 = u3.powi(2i32) + u4.powi(2i32);
     let x174 = rr - x15 - x43 + x44 + x50;
     let x175 = u7 * d3 + u7 * x46;
     let x176 = u5 * x51;
-    let x177 = u7 * l3 * x4 * x7 - u5 * (x43 - x44)
-        + u3 * (x13 + x42 - l4 * x3 * x4 + x140) - u5 * x4 * x45 + u5 * x5 * x137
-        + x4 * x7 * x175 - x176;
-    let x178 = u5 * x45 - 2.0 * (u7 * x7 * x46);
-    let x179 = u5.powi(2i32) * x137 + u7.powi(2i32) * x6 * x46;
-    let x180 = u4 * (u4 * x174 + 2.0 * (u7 * x6 * x46)) + x5 * x179 + u3 * x3 * x177
-        - u5 * x4 * x178;
+    let pr34 = u7 * x4;
+    let x177 = l3 * x7 * pr34 - u5 * (x43 - x44) + u3 * (x13 + x42 - l4 * pr20 + x140)
+        - x45 * pr0 + x137 * pr1 + x4 * x7 * x175 - x176;
+    let pr17 = x7 * x46;
+    let x178 = u5 * x45 - 2.0 * (u7 * pr17);
+    let x179 = u5.powi(2i32) * x137 + u7.powi(2i32) * pr26;
+    let x180 = u4 * (u4 * x174 + 2.0 * (u7 * pr26)) + x5 * x179 + x177 * pr11
+        - x178 * pr0;
     let x181 = u7 * x5;
     let x182 = u4 + x181;
-    let x183 = u5 * x4 * x6 - x7 * x182;
+    let x183 = x6 * pr0 - x7 * x182;
     let x184 = x3 * x183;
     let x185 = u7 + x74;
-    let x186 = x2 * x6 * x185;
+    let x186 = x185 * pr37;
     let x187 = x184 + x186;
-    let x188 = u5 * x5 * x45;
-    let x189 = u5 * x4 * x137;
-    let x190 = u4 * x2 * x139;
-    let x191 = u5 * x3 * (d1 * x4 + x12);
+    let x188 = x45 * pr1;
+    let x189 = x137 * pr0;
+    let x190 = x139 * pr6;
+    let x191 = (d1 * x4 + x12) * pr24;
+    let pr23 = u4 * x3;
+    let pr55 = u7 * x10;
     let x192 = u3
-        * (l3 * x187 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * (x12 + x40 + x41 + x52)
-            + u4 * x2 * x174 - u4 * x3 * x7 * x46 + x3 * (x188 + x189) + x190 + x191
-            + d3 * x187 + u7 * x10 * x46) + x4 * x179 + u5 * x5 * x178;
+        * (l3 * x187 - l4 * (x4 * pr6 - x3 * pr1) + u3 * (x12 + x40 + x41 + x52)
+            + x174 * pr6 - pr17 * pr23 + x3 * (x188 + x189) + x190 + x191 + d3 * x187
+            + x46 * pr55) + x4 * x179 + x178 * pr1;
     let x193 = u5 * x53;
-    let x194 = u3 * x2 * x177 + u7.powi(2i32) * x7 * x46
+    let x194 = x177 * pr4 + u7.powi(2i32) * pr17
         + u4
-            * (u7 * l3 * x5 * x7 + u4 * x7 * x46 - x188 - x189 - u5 * (x40 + x41) - x193
-                + x5 * x7 * x175);
-    let x195 = x3 * x180 + x2 * x194;
-    let x196 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) - u5 * x5 * x49 + x176
-        - u3 * x141;
-    let x197 = u5 * d2 - 2.0 * (u7 * d3 * x7);
-    let x198 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x49;
-    let x199 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x144) + x5 * x198 - u3 * x3 * x196
-        - u5 * x4 * x197;
-    let x200 = x4 * x198 + u5 * x5 * x197
+            * (u7 * l3 * pr25 + u4 * pr17 - x188 - x189 - u5 * (x40 + x41) - x193
+                + x175 * pr25);
+    let pr72 = x3 * x180;
+    let x195 = pr72 + x2 * x194;
+    let pr13 = d3 * x7;
+    let x196 = d2 * pr0 - 2.0 * (pr13 * pr34) - x49 * pr1 + x176 - u3 * x141;
+    let x197 = u5 * d2 - 2.0 * (u7 * pr13);
+    let x198 = u7.powi(2i32) * pr35 + u5.powi(2i32) * x49;
+    let x199 = u4 * (2.0 * (u7 * pr35) + u4 * x144) + x5 * x198 - x196 * pr11
+        - x197 * pr0;
+    let x200 = x4 * x198 + x197 * pr1
         - u3
-            * (u4 * d3 * x3 * x7 - x190 - x191 - u3 * x53 - u4 * x2 * x144
-                - x3 * (x48 + x124) - d3 * (x184 + x186 + u7 * x10));
-    let x201 = u7.powi(2i32) * d3 * x7
-        - u4 * (x48 + x124 + x193 - d3 * x7 * (u4 + 2.0 * x181)) - u3 * x2 * x196;
-    let x202 = x3 * x199 + x2 * x201;
-    let x203 = u9 * x19 * x30;
-    let x204 = u5 * x18 * x31 - x203;
-    let x205 = x2 * u9 * x18 + x3 * x204 - u4 * x164;
-    let x206 = u5 * x5 * x59;
-    let x207 = u5 * x4 * x60;
-    let x208 = 2.0 * (u9 * l6 * x16 * x19) - u5 * x60;
-    let x209 = 2.0 * (u9 * l6 * x17 * x19) + u5 * x59;
-    let x210 = u4 * x2 * x134;
-    let x211 = u5 * x3 * d4 * x31;
+            * (pr13 * pr23 - x190 - x191 - u3 * x53 - x144 * pr6 - x3 * (x48 + x124)
+                - d3 * (x184 + x186 + pr55));
+    let x201 = u7.powi(2i32) * pr13 - u4 * (x48 + x124 + x193 - (u4 + 2.0 * x181) * pr13)
+        - x196 * pr4;
+    let pr73 = x3 * x199;
+    let x202 = pr73 + x2 * x201;
+    let pr2 = u9 * x19;
+    let pr46 = x30 * pr2;
+    let x203 = pr46;
+    let x204 = u5 * pr9 - x203;
+    let pr3 = u9 * x18;
+    let x205 = x2 * pr3 + x3 * x204 - u4 * x164;
+    let x206 = x59 * pr1;
+    let x207 = x60 * pr0;
+    let pr84 = l6 * pr2;
+    let x208 = 2.0 * (x16 * pr84) - u5 * x60;
+    let x209 = 2.0 * (x17 * pr84) + u5 * x59;
+    let x210 = x134 * pr6;
+    let x211 = pr24 * pr81;
+    let pr27 = l6 * x19;
+    let pr78 = u9.powi(2i32) * l6;
     let x212 = u3
-        * (u4 * x3 * l6 * x19 - l5 * (u4 * x2 * x31 - u5 * x3 * x30) - l6 * x205
-            - u3 * x125 + u4 * x2 * x145 + x3 * (x206 - x207) + x210 - u9 * l6 * x158
-            - x211) + u5 * x4 * x208 + u5 * x5 * x209 - u9.powi(2i32) * l6 * x18 * x31;
-    let x213 = u5 * x18 * x30;
-    let x214 = u9 * x19 * x31;
+        * (pr23 * pr27 - l5 * (x31 * pr6 - x30 * pr24) - l6 * x205 - u3 * x125
+            + x145 * pr6 + x3 * (x206 - x207) + x210 - u9 * l6 * x158 - x211)
+        + x208 * pr0 + x209 * pr1 - pr9 * pr78;
+    let x213 = u5 * pr8;
+    let pr30 = x31 * pr2;
+    let x214 = pr30;
     let x215 = x213 + x214;
-    let x216 = u5 * d4 * x30;
-    let x217 = l6 * x215 + u5 * l5 * x31 + u3 * (x3 * l5 * x31 + x127 - x135)
-        + u5 * x4 * x59 + u5 * x5 * x60 + x216 + u9 * l6 * x19 * x31;
-    let x218 = u5 * d4 * x31;
-    let x219 = u9.powi(2i32) * l6 * x19
-        + u4 * (x206 - x207 + u5 * l5 * x30 - l6 * x204 + l6 * (x203 + u4 * x19) - x218)
-        + u3 * x2 * x217;
-    let x220 = u4 * (2.0 * (u9 * l6 * x18) - u4 * x145) + u3 * x3 * x217 - u5 * x5 * x208
-        + u5 * x4 * x209 + u9.powi(2i32) * l6 * x18 * x30;
-    let x221 = x2 * x219 + x3 * x220;
+    let pr32 = u5 * x30;
+    let x216 = d4 * pr32;
+    let pr33 = u5 * x31;
+    let pr70 = x3 * x31;
+    let x217 = l6 * x215 + l5 * pr33 + u3 * (l5 * pr70 + x127 - x135) + x59 * pr0
+        + x60 * pr1 + x216 + l6 * pr30;
+    let x218 = d4 * pr33;
+    let x219 = u9.powi(2i32) * pr27
+        + u4 * (x206 - x207 + l5 * pr32 - l6 * x204 + l6 * (x203 + u4 * x19) - x218)
+        + x217 * pr4;
+    let x220 = u4 * (2.0 * (l6 * pr3) - u4 * x145) + x217 * pr11 - x208 * pr1
+        + x209 * pr0 + pr8 * pr78;
+    let pr67 = x2 * x219;
+    let pr74 = x3 * x220;
+    let x221 = pr67 + pr74;
     let x222 = u9 * x33 + u10 * x33;
-    let x223 = u11 * x22 * x32;
+    let x223 = u11 * pr10;
     let x224 = x23 * x222;
     let x225 = x223 - x224;
     let x226 = u9 * x32;
     let x227 = u10 * x32;
     let x228 = x226 + x227;
-    let x229 = x23 * x228 + u11 * x22 * x33;
-    let x230 = u11 * x17 * x23 - x16 * x229;
-    let x231 = u11 * x16 * x23 + x17 * x229;
+    let pr40 = u11 * x22;
+    let x229 = x23 * x228 + x33 * pr40;
+    let pr41 = u11 * x23;
+    let x230 = x17 * pr41 - x16 * x229;
+    let x231 = x16 * pr41 + x17 * x229;
     let x232 = u5 * x130 + x4 * x230 - x5 * x231;
-    let x233 = x5 * x17 * x222 + x4 * x16 * x222 + u5 * x36;
+    let pr44 = x17 * x222;
+    let pr43 = x16 * x222;
+    let x233 = x5 * pr44 + x4 * pr43 + u5 * x36;
     let x234 = d4 + x24;
-    let x235 = l8 * x16 * x32 + x153 + x16 * x234;
-    let x236 = l8 * x17 * x32 - x155 + x17 * x234;
-    let x237 = u5 * x5 * x235;
-    let x238 = u5 * x4 * x236;
-    let x239 = u9 * x18 * x62 - u9 * x19 * x65;
-    let x240 = u9 * d5 * x16 * x19 - u5 * x236 + l7 * x230 + l8 * x16 * x222 - x16 * x239
-        + u10 * x16 * x71 + u11 * l7 * x159;
-    let x241 = u9 * d5 * x17 * x19 + u5 * x235 - l7 * x231 + l8 * x17 * x222 - x17 * x239
-        + u10 * x17 * x71 - u11 * l7 * x160;
-    let x242 = u9 * x62 + 2.0 * (u11 * l7 * x21 * x22) + 2.0 * (u10 * x62);
-    let x243 = 2.0 * (u11 * l7 * x20 * x22) - u9 * x65 - 2.0 * (u10 * (x63 + x64));
-    let x244 = 2.0 * (u11 * l7 * x22) - u10 * l8;
+    let x235 = l8 * pr21 + x153 + x16 * x234;
+    let x236 = l8 * pr22 - x155 + x17 * x234;
+    let x237 = x235 * pr1;
+    let x238 = x236 * pr0;
+    let x239 = x62 * pr3 - x65 * pr2;
+    let pr82 = d5 * pr2;
+    let pr79 = u10 * x71;
+    let pr7 = u11 * l7;
+    let x240 = x16 * pr82 - u5 * x236 + l7 * x230 + l8 * pr43 - x16 * x239 + x16 * pr79
+        + x159 * pr7;
+    let x241 = x17 * pr82 + u5 * x235 - l7 * x231 + l8 * pr44 - x17 * x239 + x17 * pr79
+        - x160 * pr7;
+    let pr76 = u9 * x62;
+    let pr45 = x22 * pr7;
+    let x242 = pr76 + 2.0 * (x21 * pr45) + 2.0 * (u10 * x62);
+    let pr77 = u9 * x65;
+    let x243 = 2.0 * (x20 * pr45) - pr77 - 2.0 * (u10 * (x63 + x64));
+    let x244 = 2.0 * pr45 - u10 * l8;
+    let pr80 = u10.powi(2i32) * x23;
+    let pr48 = x31 * pr3;
+    let pr39 = u10 * x244;
     let x245 = u3
         * (x210 - x211 + l7 * (x2 * x225 + x3 * x232 - u4 * x166)
-            - l8 * (u4 * x39 + x2 * x228 - x3 * x233) - u3 * x131 + u4 * x2 * x146
-            + u4 * x3 * x147 + x3 * (x237 - x238) - u9 * x65 * x158 - u9 * x62 * x126
-            - u10 * (l8 * (x2 * x32 - x3 * x35) + l7 * x23 * x38) - d5 * x205
-            - u11 * l7 * x163)
-        + l7 * (u10.powi(2i32) * x23 * x34 + u11.powi(2i32) * x130) + u5 * x4 * x240
-        + u5 * x5 * x241 + u9 * x18 * x31 * x243 - u10 * x36 * x244
-        - u9 * x19 * x31 * x242;
+            - l8 * (u4 * x39 + x2 * x228 - x3 * x233) - u3 * x131 + x146 * pr6
+            + x147 * pr23 + x3 * (x237 - x238) - x158 * pr77 - x126 * pr76
+            - u10 * (l8 * (x2 * x32 - x3 * x35) + x38 * pr14) - d5 * x205 - x163 * pr7)
+        + l7 * (x34 * pr80 + u11.powi(2i32) * x130) + x240 * pr0 + x241 * pr1
+        + x243 * pr48 - x36 * pr39 - x242 * pr30;
     let x246 = x4 * x231;
     let x247 = x5 * x230;
     let x248 = u5 * x132;
     let x249 = u5 * x37;
-    let x250 = x5 * x16 * x222;
-    let x251 = x4 * x17 * x222;
+    let x250 = x5 * pr43;
+    let x251 = x4 * pr44;
     let x252 = x216 - l7 * (x246 + x247 - x248) + l8 * (x249 - x250 + x251) + u3 * x136
-        + u5 * x4 * x235 + u5 * x5 * x236 - u9 * x18 * x31 * x62 + u9 * x19 * x31 * x65
-        + u10 * x66 + d5 * x215 - u11 * l7 * x161;
-    let x253 = u3 * x2 * x252 - u9 * x18 * x242 - u10 * x33 * x244 - u9 * x19 * x243
-        - l7 * (u10.powi(2i32) * x23 * x32 + u11.powi(2i32) * x23 * x32)
+        + x235 * pr0 + x236 * pr1 - x62 * pr48 + x65 * pr30 + u10 * x66 + d5 * x215
+        - x161 * pr7;
+    let pr47 = x30 * pr3;
+    let x253 = x252 * pr4 - x242 * pr3 - x33 * pr39 - x243 * pr2
+        - l7 * (u10.powi(2i32) * pr5 + u11.powi(2i32) * pr5)
         - u4
-            * (x218 - u4 * x147 - x237 + x238 - l7 * x232 - l8 * x233
-                + u9 * x18 * x30 * x62 - u9 * x19 * x30 * x65 + u10 * x69 + d5 * x204
-                + u11 * l7 * x162);
+            * (x218 - u4 * x147 - x237 + x238 - l7 * x232 - l8 * x233 + x62 * pr47
+                - x65 * pr46 + u10 * x69 + d5 * x204 + x162 * pr7);
     let x254 = u4
-        * (u9 * x19 * x62 + u9 * d5 * x18 - u4 * x146 - l7 * x225 + l8 * x228
-            + u9 * x18 * x65 + u10 * x68 - u11 * l7 * x22 * x32)
-        + l7 * (u10.powi(2i32) * x23 * x35 + u11.powi(2i32) * x132) + u3 * x3 * x252
-        - u5 * x5 * x240 + u5 * x4 * x241 + u9 * x19 * x30 * x242 - u10 * x37 * x244
-        - u9 * x18 * x30 * x243;
-    let x255 = x2 * x253 + x3 * x254;
+        * (x62 * pr2 + d5 * pr3 - u4 * x146 - l7 * x225 + l8 * x228 + x65 * pr3
+            + u10 * x68 - pr7 * pr10) + l7 * (x35 * pr80 + u11.powi(2i32) * x132)
+        + x252 * pr11 - x240 * pr1 + x241 * pr0 + x242 * pr46 - x37 * pr39 - x243 * pr47;
+    let pr68 = x2 * x253;
+    let pr75 = x3 * x254;
+    let x255 = pr68 + pr75;
     let x256 = x3 * x78;
     let x257 = u4 + x5 * x76 - x4 * x75;
     let x258 = u5 * x2;
     let x259 = x2 * x77 - x256 + x258;
     let x260 = x3 * x5 * x257;
     let x261 = 2.0 * u5 + x72;
-    let x262 = x79 - u3 * (x4 * x259 - x260) - u4 * x5 * x261;
-    let x263 = x3 * x4 * x257;
-    let x264 = x80 - u3 * (x263 + x5 * x259) + u4 * x4 * x261;
+    let x262 = x79 - u3 * (x4 * x259 - x260) - x261 * pr18;
+    let x263 = x257 * pr20;
+    let x264 = x80 - u3 * (x263 + x5 * x259) + x261 * pr12;
     let x265 = ic11 * x262;
     let x266 = ic31 * x264;
-    let x267 = u4 * x78 - u3 * x2 * x257;
+    let x267 = u4 * x78 - x257 * pr4;
     let x268 = x2 * x87 - x256 + x258;
     let x269 = 2.0 * u5 + u6 + x72;
-    let x270 = id11 * (x79 - u4 * x5 * x269 + u3 * (x260 - x4 * x268) + x76 * x87);
-    let x271 = x3 * x6 * x185;
+    let x270 = id11 * (x79 - x269 * pr18 + u3 * (x260 - x4 * x268) + x76 * x87);
+    let x271 = x185 * pr38;
     let x272 = x2 * x183;
     let x273 = x4 * x103;
     let x274 = x95 + x273;
     let x275 = u5 * (2.0 * u7 + x73);
-    let x276 = u3 * x4 * (x96 + x97 - x98) + u4 * x5 * (x99 + x100) - x275;
-    let x277 = u7 * x4;
+    let pr50 = u3 * x4;
+    let x276 = (x96 + x97 - x98) * pr50 + (x99 + x100) * pr18 - x275;
+    let x277 = pr34;
     let x278 = x101 - x5 * x103 + x277;
-    let x279 = u7 * x93 - u3 * (x271 - x272 + x8 * x274) + u4 * x7 * x278 + x6 * x276;
+    let pr52 = u4 * x7;
+    let x279 = u7 * x93 - u3 * (x271 - x272 + x8 * x274) + x278 * pr52 + x6 * x276;
     let x280 = u5 * x103
-        + u3 * (x3 * x4 * (u4 + x95 + x273) + x5 * (x96 + x97 - x98 + x258))
-        - u4 * x4 * (u5 + x99 + x100);
+        + u3 * ((u4 + x95 + x273) * pr20 + x5 * (x96 + x97 - x98 + x258))
+        - (u5 + x99 + x100) * pr12;
     let x281 = ie31 * x280;
     let x282 = ie11 * x279;
-    let x283 = x2 * (x6 * x182 + u5 * x4 * x7);
-    let x284 = x3 * x7 * x185;
-    let x285 = ie22
-        * (x104 + x7 * x276 + u3 * (x283 - x284 + x10 * x274) - u4 * x6 * x278);
+    let x283 = x2 * (x6 * x182 + x7 * pr0);
+    let x284 = x185 * pr69;
+    let pr51 = u4 * x6;
+    let x285 = ie22 * (x104 + x7 * x276 + u3 * (x283 - x284 + x10 * x274) - x278 * pr51);
     let x286 = ie33 * x280;
     let x287 = ie31 * x279;
     let x288 = x4 * x116;
     let x289 = x95 + x288;
-    let x290 = u3 * x4 * (x96 - x98 + x114) + u4 * x5 * (x99 + x115) - x275;
+    let x290 = (x96 - x98 + x114) * pr50 + (x99 + x115) * pr18 - x275;
     let x291 = x101 + x277 - x5 * x116;
     let x292 = if11
-        * (u7 * x113 - u3 * (x271 - x272 + x8 * x289) + u4 * x7 * x291 + x6 * x290
+        * (u7 * x113 - u3 * (x271 - x272 + x8 * x289) + x291 * pr52 + x6 * x290
             - x94 * x113);
-    let x293 = x104 + x7 * x290 + u3 * (x283 - x284 + x10 * x289) - u4 * x6 * x291;
+    let x293 = x104 + x7 * x290 + u3 * (x283 - x284 + x10 * x289) - x291 * pr51;
     let x294 = if11
-        * (u5 * x116
-            + u3 * (x3 * x4 * (u4 + x95 + x288) + x5 * (x96 - x98 + x114 + x258))
-            - u4 * x4 * (u5 + x99 + x115) + x92 * x113);
-    let x295 = u5 * x18 - u4 * x19 * x31 + u3 * x165;
-    let x296 = u5 * x19 + u4 * x18 * x31 + u3 * x164;
-    let x297 = x3 * x31 * x119 - x158 * x295 - x126 * x296;
-    let x298 = x30 * x119 + x18 * x31 * x296 - x19 * x31 * x295;
-    let x299 = x31 * x119 + x19 * x30 * x295 - x18 * x30 * x296;
+        * (u5 * x116 + u3 * ((u4 + x95 + x288) * pr20 + x5 * (x96 - x98 + x114 + x258))
+            - (u5 + x99 + x115) * pr12 + x92 * x113);
+    let pr53 = u5 * x18;
+    let pr16 = x19 * x31;
+    let x295 = pr53 - u4 * pr16 + u3 * x165;
+    let pr54 = u5 * x19;
+    let x296 = pr54 + u4 * pr9 + u3 * x164;
+    let x297 = x119 * pr70 - x158 * x295 - x126 * x296;
+    let x298 = x30 * x119 + x296 * pr9 - x295 * pr16;
+    let x299 = x31 * x119 + x295 * pr15 - x296 * pr8;
     let x300 = x18 * x295 + x19 * x296;
     let x301 = x19 * x295 - x18 * x296;
     let x302 = x17 * x119 + x16 * x301;
     let x303 = x16 * x119 - x17 * x301;
     let x304 = u9 + x17 * x302 + x16 * x303;
-    let x305 = u4 * (x213 + x214 + x19 * x299 + x18 * x30 * x300) + u9 * x295
-        - u5 * x18 * x304
-        - u3 * (x3 * u9 * x18 - x2 * x204 + u4 * x126 + x18 * x31 * x297 + x126 * x298);
-    let x306 = u3 * (x3 * (u4 * x31 + x31 * x298) + u5 * x2 * x30 - x30 * x297)
-        - u4 * (u5 * x31 + x31 * x300) - u5 * (x16 * x302 - x17 * x303);
+    let x305 = u4 * (x213 + x214 + x19 * x299 + x300 * pr8) + u9 * x295 - x304 * pr53
+        - u3 * (x3 * pr3 - x2 * x204 + u4 * x126 + x297 * pr9 + x126 * x298);
+    let x306 = u3 * (x3 * (u4 * x31 + x31 * x298) + x2 * pr32 - x30 * x297)
+        - u4 * (pr33 + x31 * x300) - u5 * (x16 * x302 - x17 * x303);
     let x307 = ih31 * x119 - ih33 * x296;
     let x308 = ih31 * x305;
     let x309 = ih11 * x306;
     let x310 = x295 * x307;
-    let x311 = ih22 * x295 * x296;
+    let pr85 = ih22 * x295;
+    let x311 = x296 * pr85;
     let x312 = x308 - x309 + x310 + x311;
     let x313 = ih11 * x119 - ih31 * x296;
     let x314 = ih22
-        * (u4 * (u5 * x19 * x30 - u9 * x18 * x31 + x19 * x30 * x300 - x18 * x299)
-            + u9 * x296 - u5 * x19 * x304
+        * (u4 * (u5 * pr15 - pr48 + x300 * pr15 - x18 * x299) + u9 * x296 - x304 * pr54
             - u3
-                * (x3 * u9 * x19 - u4 * x158 - x2 * (u5 * x19 * x31 + u9 * x18 * x30)
-                    - x158 * x298 + x19 * x31 * x297)) - x119 * x307 - x296 * x313;
-    let x315 = ih33 * x305 - ih31 * x306 + ih22 * x119 * x295 - x295 * x313;
+                * (x3 * pr2 - u4 * x158 - x2 * (u5 * pr16 + pr47) - x158 * x298
+                    + x297 * pr16)) - x119 * x307 - x296 * x313;
+    let x315 = ih33 * x305 - ih31 * x306 + x119 * pr85 - x295 * x313;
     let x316 = u9 + u10;
-    let x317 = u3 * x167 + u5 * x22 * x32 - u4 * x161 - x23 * x316;
-    let x318 = x22 * x316 + u3 * x166 + u4 * x130 + u5 * x23 * x32;
+    let x317 = u3 * x167 + u5 * pr10 - u4 * x161 - x23 * x316;
+    let x318 = x22 * x316 + u3 * x166 + u4 * x130 + u5 * pr5;
     let x319 = x36 * x123 + x130 * x318 - x161 * x317;
     let x320 = x38 * x123 - x133 * x318 + x163 * x317;
-    let x321 = x33 * x123 - x23 * x32 * x318 - x22 * x32 * x317;
+    let x321 = x33 * x123 - x318 * pr5 - x317 * pr10;
     let x322 = x37 * x123 + x132 * x318 + x162 * x317;
-    let x323 = x16 * x32 * x123 + x129 * x318 - x159 * x317;
-    let x324 = x17 * x32 * x123 - x128 * x318 + x160 * x317;
+    let x323 = x123 * pr21 + x129 * x318 - x159 * x317;
+    let x324 = x123 * pr22 - x128 * x318 + x160 * x317;
     let x325 = x23 * x318 + x22 * x317;
     let x326 = x21 * x123 - x20 * x325;
     let x327 = x20 * x123 + x21 * x325;
@@ -2148,21 +2254,22 @@ pub fn forcing(
         + u10 * (2.0 * u11 + x120 + x121 - x122);
     let x329 = u3 * (u4 * x133 + x3 * x225 - x2 * x232 + x133 * x319 + x130 * x320)
         + u5 * (x223 - x224 + x128 * x323 + x129 * x324) - u11 * x317
-        - u4 * (x246 + x247 - x248 + x23 * x32 * x322 + x132 * x321) - x23 * x328;
+        - u4 * (x246 + x247 - x248 + x322 * pr5 + x132 * x321) - x23 * x328;
     let x330 = u4 * (x249 - x250 + x251 + x33 * x322 - x37 * x321)
         + u9 * (x21 * x327 - x20 * x326) + u10 * x325
-        - u5 * (x226 + x227 + x17 * x32 * x323 - x16 * x32 * x324)
+        - u5 * (x226 + x227 + x323 * pr22 - x324 * pr21)
         - u3 * (x3 * x228 + x2 * x233 + u4 * x38 + x38 * x319 - x36 * x320);
     let x331 = ij33 * x123 + ij31 * x318;
-    let x332 = ij11 * x329 + ij31 * x330 + x317 * x331 - ij22 * x123 * x317;
+    let pr86 = ij22 * x317;
+    let x332 = ij11 * x329 + ij31 * x330 + x317 * x331 - x123 * pr86;
     let x333 = x22 * x222;
-    let x334 = u11 * x23 * x32;
-    let x335 = x22 * x228 - u11 * x23 * x33;
-    let x336 = u11 * x16 * x22 + x17 * x335;
-    let x337 = u11 * x17 * x22 - x16 * x335;
+    let x334 = u11 * pr5;
+    let x335 = x22 * x228 - x33 * pr41;
+    let x336 = x16 * pr40 + x17 * x335;
+    let x337 = x17 * pr40 - x16 * x335;
     let x338 = ij31 * x123 + ij11 * x318;
     let x339 = ij22
-        * (u4 * (u5 * x162 - x4 * x336 - x5 * x337 - x22 * x32 * x322 - x162 * x321)
+        * (u4 * (u5 * x162 - x4 * x336 - x5 * x337 - x322 * pr10 - x162 * x321)
             + u11 * x318 - u5 * (x333 + x334 + x160 * x323 + x159 * x324)
             - u3
                 * (x3 * (x333 + x334) - x2 * (u5 * x161 + x5 * x336 - x4 * x337)
@@ -2170,87 +2277,83 @@ pub fn forcing(
         - x318 * x331;
     let x340 = ij31 * x329;
     let x341 = ij33 * x330;
-    let x342 = ij22 * x317 * x318;
+    let x342 = x318 * pr86;
     let x343 = x317 * x338;
     let x344 = x340 + x341 + x342 - x343;
-    let x345 = x77 * x81 + ic22 * x75 * x77 + id22 * x75 * x87 - x111 + x112 - x118
-        - ic31 * x262 - ic33 * x264
-        - id11 * (x80 - u3 * (x263 + x5 * x268) + u4 * x4 * x269 + x75 * x87) + x286
-        + x287 + x294;
+    let x345 = x77 * x81 + x75 * pr59 + x75 * pr60 - x111 + x112 - x118 - ic31 * x262
+        - ic33 * x264 - id11 * (x80 - u3 * (x263 + x5 * x268) + x269 * pr12 + x75 * x87)
+        + x286 + x287 + x294;
     let x346 = id22 * x267;
     let x347 = x107 - x108 - x117 - x281 - x282 - x292;
-    let x348 = x109 - x110 + x285 + if22 * x293;
+    let pr36 = if22 * x293;
+    let x348 = x109 - x110 + x285 + pr36;
     let x349 = x22 * x332;
     let x350 = x23 * x339;
-    f[0usize] = -(mc * (x1 * x172 - x0 * x170)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x173)
+    let pr87 = pr4 * pr31;
+    let pr49 = x173 * pr19;
+    f[0usize] = -(mc * (x1 * x172 - x0 * x170) - md * (2.0 * (x0 * pr87) - x1 * pr49)
         + me * (x1 * x195 - x0 * x192) + mf * (x1 * x202 - x0 * x200)
         - mh * (x1 * x221 + x0 * x212) - mj * (x1 * x255 + x0 * x245));
-    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x173)
-        - mh * (x0 * x221 - x1 * x212) - mj * (x0 * x255 - x1 * x245)
-        + mc * (x1 * x170 + x0 * x172) + me * (x1 * x192 + x0 * x195)
-        + mf * (x1 * x200 + x0 * x202);
+    f[1usize] = md * (2.0 * (x1 * pr87) + x0 * pr49) - mh * (x0 * x221 - x1 * x212)
+        - mj * (x0 * x255 - x1 * x245) + mc * (x1 * x170 + x0 * x172)
+        + me * (x1 * x192 + x0 * x195) + mf * (x1 * x200 + x0 * x202);
+    let pr64 = x2 * x25;
+    let pr66 = x2 * x138;
+    let pr65 = x2 * x53;
     f[2usize] = -(x2
-        * (x31 * x312 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)
+        * (x31 * x312 + 2.0 * (u4 * rr.powi(2i32) * md * pr11)
             - x5 * (x83 - x84 - x88 + x265 + x266 + x270) - x4 * x345)
         + x3 * (x85 + x86 - ic22 * x267 - x346)
-        + mc * (x3 * x29 * x170 + x2 * x25 * x171 - x3 * x25 * x169)
-        + me
-            * ((x13 + x42 + x3 * (rr + x14 - x47)) * x192 - x3 * x138 * x180
-                - x2 * x138 * x194)
-        + mf * (x141 * x200 - x3 * x53 * x199 - x2 * x53 * x201)
-        + mh
-            * ((x3 * (rr - x55 - x56) - x127) * x212 - x2 * x125 * x219
-                - x3 * x125 * x220) + x9 * (x107 - x108 - x281 - x282)
-        + x11 * (x109 - x110 + x285) + if22 * x11 * x293 + x165 * x314 + x166 * x332
-        + x167 * x339 + x39 * x344
-        - mj * (x2 * x131 * x253 + x3 * x131 * x254 + x136 * x245) - x9 * (x117 + x292)
+        + mc * (x3 * x29 * x170 + x171 * pr64 - x25 * pr71)
+        + me * ((x13 + x42 + x3 * (rr + x14 - x47)) * x192 - x138 * pr72 - x194 * pr66)
+        + mf * (x141 * x200 - x53 * pr73 - x201 * pr65)
+        + mh * ((x3 * (rr - x55 - x56) - x127) * x212 - x125 * pr67 - x125 * pr74)
+        + x9 * (x107 - x108 - x281 - x282) + x11 * (x109 - x110 + x285) + x11 * pr36
+        + x165 * x314 + x166 * x332 + x167 * x339 + x39 * x344
+        - mj * (x131 * pr68 + x131 * pr75 + x136 * x245) - x9 * (x117 + x292)
         - x164 * x315);
+    let pr58 = mc * x29;
+    let pr56 = rr * md;
     f[3usize] = t4
         + g
-            * (x3 * (mc * x29 + rr * md) + me * (x3 * x143 + x2 * x7 * x46)
-                + mf * (d3 * x2 * x7 + x3 * x144) + mj * (x3 * x146 - x2 * x147)
-                - mh * (x2 * l6 * x19 - x3 * x145)) + x5 * x345 - mc * x29 * x171
-        - rr * md * x2 * (u4.powi(2i32) * rr * x3 - rr * x3 * x173)
-        - me * (x7 * x46 * x180 - x143 * x194) - mf * (d3 * x7 * x199 - x144 * x201)
-        - mh * (x145 * x219 + l6 * x19 * x220) - mj * (x146 * x253 + x147 * x254)
-        - x30 * x312 - x130 * x332 - x36 * x344 + x19 * x31 * x314 + x18 * x31 * x315
-        + x161 * x339
+            * (x3 * (pr58 + pr56) + me * (x3 * x143 + x2 * pr17)
+                + mf * (x2 * pr13 + x3 * x144) + mj * (x3 * x146 - x2 * x147)
+                - mh * (x2 * pr27 - x3 * x145)) + x5 * x345 - x171 * pr58
+        - x2 * (u4.powi(2i32) * pr19 - pr49) * pr56 - me * (x180 * pr17 - x143 * x194)
+        - mf * (x199 * pr13 - x144 * x201) - mh * (x145 * x219 + x220 * pr27)
+        - mj * (x146 * x253 + x147 * x254) - x30 * x312 - x130 * x332 - x36 * x344
+        + x314 * pr16 + x315 * pr9 + x161 * x339
         - x4 * (x83 - x84 - x88 + x265 + x266 + x270 - x7 * x348 + x6 * x347);
     f[4usize] = -(x85 + x86 - (ic22 + id22) * x267 - mc * (x28 * x170 + x25 * x169)
         - me * ((x47 - x142) * x192 + x138 * x180) - mf * (x51 * x200 + x53 * x199)
         - mh * ((x4 * x149 - x5 * x150) * x212 - x151 * x220)
         - mj * ((x4 * x154 + x5 * x156) * x245 + x157 * x254) + x18 * x314 - x19 * x315
-        + x23 * x32 * x332 + x22 * x32 * x339 - x33 * x344 + x7 * x347 + x6 * x348
-        + g
-            * (mc * x2 * x25 + me * x2 * x138 + mf * x2 * x53 - x2 * mj * x157
-                + x2 * mh * x151));
+        + x332 * pr5 + x339 * pr10 - x33 * x344 + x7 * x347 + x6 * x348
+        + g * (mc * pr64 + me * pr66 + mf * pr65 - x2 * mj * x157 + x2 * mh * x151));
     f[5usize] = t6 + x346;
+    let pr63 = g * x11;
     f[6usize] = t7 - x111 + x112 - x118 + x286 + x287 + x294
-        - mf * (d3 * (x7 * (x4 * x200 + x5 * x199) - x6 * x201) - d3 * g * x11)
-        - me
-            * (x7 * (x4 * x46 * x192 + x5 * x46 * x180) - x6 * x46 * x194
-                - g * x11 * x46);
-    f[7usize] = -(if22 * x293);
+        - mf * (d3 * (x7 * (x4 * x200 + x5 * x199) - x6 * x201) - d3 * pr63)
+        - me * (x7 * (x4 * x46 * x192 + x5 * x46 * x180) - x194 * pr26 - x46 * pr63);
+    f[7usize] = -pr36;
+    let pr83 = l6 * mh;
     f[8usize] = t9 - x308 + x309 - x310 - x311
-        - l6 * mh * (x19 * x30 * x220 - x18 * x219 - x19 * x31 * x212)
+        - (x220 * pr15 - x18 * x219 - x212 * pr16) * pr83
         + mj
-            * ((x18 * x65 + x19 * x62) * x253
-                + (x18 * x30 * x62 - x19 * x30 * x65) * x254
-                - (x18 * x31 * x62 - x19 * x31 * x65) * x245) - x349 + x350
-        - d5.powi(2i32) * x18
-            * (k9 * stiffness_factor * x19 + u9 * c9 * damping_factor * x18)
-        - g * (l6 * mh * x165 + mj * (x65 * x165 + x62 * x164));
+            * ((x18 * x65 + x19 * x62) * x253 + (x62 * pr8 - x65 * pr15) * x254
+                - (x62 * pr9 - x65 * pr16) * x245) - x349 + x350
+        - d5.powi(2i32) * x18 * (k9 * stiffness_factor * x19 + c9 * damping_factor * pr3)
+        - g * (x165 * pr83 + mj * (x65 * x165 + x62 * x164));
     f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x349
         + x350
         + mj
             * (x66 * x245 + x68 * x253 + x69 * x254
-                + g * (l7 * x23 * x39 - l8 * (x3 * x32 + x2 * x35)));
+                + g * (x39 * pr14 - l8 * (x3 * x32 + x2 * x35)));
     f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x340
         - x341 - x342 + x343
-        - mj * (l7 * (x22 * x32 * x253 - x162 * x254 + x161 * x245) - g * l7 * x167);
+        - mj * (l7 * (x253 * pr10 - x162 * x254 + x161 * x245) - g * l7 * x167);
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 137 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     let q3 = q[2usize];
@@ -2271,10 +2374,12 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8 - x3 * x6 * x7;
-    let x11 = x3 * x7 - x4 * x6 * x8;
-    let x12 = x4 * x7 + x3 * x6 * x8;
+    let pr3 = x4 * x6;
+    let x9 = x3 * x8 + x7 * pr3;
+    let pr2 = x3 * x6;
+    let x10 = x4 * x8 - x7 * pr2;
+    let x11 = x3 * x7 - x8 * pr3;
+    let x12 = x4 * x7 + x8 * pr2;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
@@ -2283,29 +2388,31 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     let x16 = d2 * x5;
     let x17 = d3 * x8;
     let x18 = d3 * x7;
-    let x19 = d1 + x18 + rf * x8 * x12 * ir0;
+    let pr0 = rf * x8;
+    let x19 = d1 + x18 + x12 * pr0 * ir0;
     let x20 = x6 * x19;
     let x21 = x4 * (rr + d1 * x6 - x16);
     let x22 = x14 + x5 * x19;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
+    let pr1 = x11 * x12;
     b[3usize] = x15 + x21
         - rf
-            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+            * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x14
             + x5
                 * (d1 + x18
-                    - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                            - 2.0 * (x12 * ir0)))));
+                    - (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        - 2.0 * (x12 * ir0)) * pr0)));
     b[5usize] = 0.0;
+    let pr5 = x10 * x12;
     b[6usize] = d3 * x12
         - rf
-            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x10 * x12 * ir0));
+            * (pr5 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr5 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = 0.0;
@@ -2334,11 +2441,12 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     b[32usize] = 0.0;
     b[33usize] = x0;
     b[34usize] = x1;
-    b[35usize] = -(x15 - rf * x11 * x12 * ir0 + x21);
+    b[35usize] = -(x15 - rf * pr1 * ir0 + x21);
     b[36usize] = 0.0;
     b[37usize] = x16 + rf * x3 * ir0 - x20;
     b[38usize] = 0.0;
-    b[39usize] = -(x5 * (x17 + rf * (x4 * ir0 - x7 * x12 * ir0)));
+    let pr4 = x7 * x12;
+    b[39usize] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
     b[40usize] = rf * x11 * ir0;
     b[41usize] = 0.0;
     b[42usize] = 0.0;
@@ -2346,16 +2454,16 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     b[44usize] = x2;
     b[45usize] = x0;
     b[46usize] = x22;
-    b[47usize] = -(rf * ir0 + x4 * (x17 - rf * x7 * x12 * ir0) - x3 * (rr - x16 + x20));
+    b[47usize] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
     b[48usize] = x4 * x22;
     b[49usize] = 0.0;
     b[50usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[51usize] = rf * x5 * x8 * ir0;
+    b[51usize] = x5 * pr0 * ir0;
     b[52usize] = 0.0;
     b[53usize] = 0.0;
     b[54usize] = 0.0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 382 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 333 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -2387,9 +2495,13 @@ pub fn constraint_bias(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x2 * x6 - x3 * x5 * x7;
-    let x10 = x3 * x6 + x2 * x5 * x7;
+    let pr3 = x2 * x7;
+    let pr14 = x3 * x6;
+    let x8 = pr3 + x5 * pr14;
+    let pr2 = x2 * x6;
+    let pr7 = x3 * x7;
+    let x9 = pr2 - x5 * pr7;
+    let x10 = pr14 + x5 * pr3;
     let x11 = -(x10.powi(2i32) - 1.0);
     let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
@@ -2397,81 +2509,89 @@ pub fn constraint_bias(
     let x13 = d2 * x5;
     let x14 = d1 * x5;
     let x15 = d2 * x4;
-    let x16 = d3 * x6;
+    let pr13 = d3 * x6;
+    let x16 = pr13;
     let x17 = u1 * x0;
     let x18 = u2 * x1;
     let x19 = u2 * x0;
     let x20 = u1 * x1;
-    let x21 = d1 + x16 + rf * x7 * x10 * ir0;
+    let pr12 = rf * x10;
+    let x21 = d1 + x16 + x7 * pr12 * ir0;
     let x22 = u5 * d2;
-    let x23 = u7 * d3 * x7;
+    let pr5 = u7 * d3;
+    let pr15 = x7 * pr5;
+    let x23 = pr15;
     let x24 = u4 * x5;
-    let x25 = u5 * x4 * x21;
+    let pr0 = u5 * x4;
+    let x25 = x21 * pr0;
     let x26 = u7 * x5;
     let x27 = u4 + x26;
-    let x28 = u5 * x4 * x6;
+    let x28 = x6 * pr0;
     let x29 = u7 + x24;
-    let x30 = x3 * (x28 - x7 * x27) + x2 * x6 * x29;
-    let x31 = u4 * x2 * (rr + x14 - x15);
+    let x30 = x3 * (x28 - x7 * x27) + x29 * pr2;
+    let pr9 = u4 * x2;
+    let x31 = (rr + x14 - x15) * pr9;
     let x32 = u4 + 2.0 * x26;
-    let x33 = u5 * x4 * x7;
+    let x33 = x7 * pr0;
     let x34 = x6 * x27 + x33;
-    let x35 = x2 * x34 - x3 * x7 * x29;
+    let x35 = x2 * x34 - x29 * pr7;
     let x36 = 2.0 * u7 + x24;
-    let x37 = u5.powi(2i32) * x2 * x5 * x7
-        + u4 * (x3 * (2.0 * x33 + x6 * x32) + x2 * x7 * x36)
-        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x10);
-    let x38 = x3 * x34 + x2 * x7 * x29;
-    let x39 = x35 * ir0 + x10.powi(2i32) * x35 * ir0.powi(3i32);
-    let x40 = rf * (u7 * x6 * x10 * ir0 + x7 * x39);
+    let pr11 = u5.powi(2i32) * x5;
+    let pr6 = u7 * x10;
+    let x37 = pr3 * pr11 + u4 * (x3 * (2.0 * x33 + x6 * x32) + x36 * pr3)
+        - u7 * (2.0 * (pr0 * pr2) - pr6);
+    let x38 = x3 * x34 + x29 * pr3;
+    let pr8 = x10.powi(2i32) * x35;
+    let x39 = x35 * ir0 + pr8 * ir0.powi(3i32);
+    let x40 = rf * (x6 * pr6 * ir0 + x7 * x39);
     let x41 = x23 - x40;
-    let x42 = u7 * x7 * x10 * ir0;
+    let x42 = x7 * pr6 * ir0;
     let x43 = x6 * x39;
+    let pr10 = u5 * x3;
+    let pr17 = x10.powi(2i32) * x35.powi(2i32);
+    let pr16 = x10 * x37;
     bias[0usize] = d3
-        * (u5.powi(2i32) * x2 * x5 * x6
-            + u4 * (x3 * (2.0 * x28 - x7 * x32) + x2 * x6 * x36)
-            + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * (x3 * x7 - x2 * x5 * x6)))
-        + u5.powi(2i32) * x2 * (x14 - x15)
-        + u4 * (x31 + u5 * x3 * (2.0 * x12 + 2.0 * x13))
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x28 - x7 * x32) + x36 * pr2)
+            + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
+        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x31 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x35.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 5.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(3i32))
+            * (x35.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
+                - 5.0 * (pr17 * ir0.powi(3i32))
                 - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x35.powi(2i32) * ir0) - x10 * x37 * ir0.powi(3i32)
-                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (x10 * x37 * ir0));
+                - 2.0 * (x35.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
+                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
     bias[1usize] = u3 * (x19 - x20);
     bias[2usize] = -(u3 * (x17 + x18));
-    bias[3usize] = -(u7.powi(2i32) * d3 * x4 * x6
+    let pr4 = x10 * x35;
+    let pr1 = u5 * x5;
+    bias[3usize] = -(u7.powi(2i32) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (u4 * x2 * ir0 + x3 * x10 * x35 * ir0.powi(3i32) + x42 - x43)
-                    - u5 * x5 * (x3 * ir0 - x6 * x10 * ir0))
-                - u5 * (x2 * x10 * x35 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * x10 * x35 * ir0.powi(3i32) - x38 * ir0)
-                - u3
-                    * (x9 * x35 * ir0 + x9 * x10.powi(2i32) * x35 * ir0.powi(3i32)
-                        - x10 * x38 * ir0)) + u5 * (x25 + x5 * (x22 - x23))
-        - u5 * x5 * x41 - u3 * (x19 - x20 - x31 - u5 * x3 * (x12 + x13) - d3 * x30));
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x42 - x43)
+                    - (x3 * ir0 - x6 * x10 * ir0) * pr1)
+                - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
+                - u8 * (x9 * pr4 * ir0.powi(3i32) - x38 * ir0)
+                - u3 * (x9 * x35 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x38 * ir0))
+        + u5 * (x25 + x5 * (x22 - x23)) - x41 * pr1
+        - u3 * (x19 - x20 - x31 - (x12 + x13) * pr10 - d3 * x30));
     bias[4usize] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * x10 * x35 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
-                - x8 * x10.powi(2i32) * x35 * ir0.powi(3i32))
+                + x5 * pr4 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                - x8 * pr8 * ir0.powi(3i32))
             + x7
-                * (u3 * (u5 * x5 * x10 * ir0 - x4 * x39)
-                    - u8 * (x4 * x10 * x35 * ir0.powi(3i32) - u5 * x5 * ir0))
-            + u4 * x10 * x35 * ir0.powi(3i32))
-        + u3 * (x17 + x18 + u7 * d3 * x4 * x7 - u5 * (x15 - x5 * (d1 + x16)))
+                * (u3 * (x10 * pr1 * ir0 - x4 * x39)
+                    - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr4 * ir0.powi(3i32))
+        + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (u7 * d3 * x6 + rf * (x42 - x43))
-                + u4.powi(2i32) * (rr - x15 + x5 * x21) + u5 * x4 * x41
-                - u5 * (u5 * d2 * x4 - u5 * x5 * x21)) + u7 * d3 * x38
+            * (u4 * (x6 * pr5 + rf * (x42 - x43)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
+                + x41 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x38 * pr5
         - x2
             * (u4 * (x25 + x5 * (x22 - x23 + x40))
-                + u4 * (u5 * d2 * x5 + x25 - u4 * (d3 * x7 - rf * x6 * x10 * ir0))));
+                + u4 * (d2 * pr1 + x25 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 3459 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 3015 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -2567,10 +2687,15 @@ pub fn state_terms(
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8 - x3 * x6 * x7;
-    let x11 = x3 * x7 - x4 * x6 * x8;
-    let x12 = x4 * x7 + x3 * x6 * x8;
+    let pr23 = x3 * x8;
+    let pr24 = x4 * x6;
+    let x9 = pr23 + x7 * pr24;
+    let pr95 = x4 * x8;
+    let pr12 = x3 * x7;
+    let x10 = pr95 - x6 * pr12;
+    let x11 = pr12 - x8 * pr24;
+    let pr94 = x4 * x7;
+    let x12 = pr94 + x6 * pr23;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
@@ -2579,7 +2704,8 @@ pub fn state_terms(
     let x16 = d3 * x9;
     let x17 = d1 * x6;
     let x18 = d2 * x5;
-    let x19 = d3 * x8;
+    let pr10 = d3 * x8;
+    let x19 = pr10;
     let x20 = d3 * x7;
     let x21 = lam_.cos();
     let x22 = lam_.sin();
@@ -2594,11 +2720,14 @@ pub fn state_terms(
     let x31 = u2 * x1;
     let x32 = u2 * x0;
     let x33 = u1 * x1;
-    let x34 = u5 * d2 * x5;
-    let x35 = u7 * d3 * x5 * x8;
-    let x36 = d1 + x20 + rf * x8 * x12 * ir0;
+    let pr0 = u5 * x5;
+    let x34 = d2 * pr0;
+    let pr79 = u7 * x5;
+    let x35 = pr10 * pr79;
+    let pr50 = rf * x12;
+    let x36 = d1 + x20 + x8 * pr50 * ir0;
     let x37 = x6 * x36;
-    let x38 = x19 - rf * x7 * x12 * ir0;
+    let x38 = x19 - x7 * pr50 * ir0;
     let x39 = l1 * x5 + l2 * x6;
     let x40 = l2 * x5;
     let x41 = l1 * x6;
@@ -2608,15 +2737,21 @@ pub fn state_terms(
     let x45 = x5 * x22 - x6 * x21;
     let x46 = x23 * x25 - x24 * x26;
     let x47 = x24 * x25 + x23 * x26;
-    let x48 = x6 * x21 * x47 - x5 * x22 * x47;
-    let x49 = x6 * x22 * x47 + x5 * x21 * x47;
-    let x50 = x6 * x21 * x46 - x5 * x22 * x46;
-    let x51 = x6 * x22 * x46 + x5 * x21 * x46;
+    let pr44 = x21 * x47;
+    let pr45 = x22 * x47;
+    let x48 = x6 * pr44 - x5 * pr45;
+    let x49 = x6 * pr45 + x5 * pr44;
+    let pr37 = x21 * x46;
+    let pr38 = x22 * x46;
+    let x50 = x6 * pr37 - x5 * pr38;
+    let x51 = x6 * pr38 + x5 * pr37;
     let x52 = x3 * x47 + x4 * x51;
     let x53 = x3 * x51 - x4 * x47;
     let x54 = x39.powi(2i32);
-    let x55 = rr.powi(2i32) * md;
-    let x56 = l3 * x5 * x7;
+    let pr83 = rr.powi(2i32) * md;
+    let x55 = pr83;
+    let pr35 = x5 * x7;
+    let x56 = l3 * pr35;
     let x57 = l4 * x6;
     let x58 = l3 * x9;
     let x59 = l4 * x5;
@@ -2625,38 +2760,48 @@ pub fn state_terms(
     let x62 = d2 + l4;
     let x63 = d3 + l3;
     let x64 = x5 * x62;
-    let x65 = u5 * d2 * x6;
-    let x66 = u7 * d3 * x7;
-    let x67 = u7 * d3 * x8;
+    let pr1 = u5 * x6;
+    let x65 = d2 * pr1;
+    let pr48 = u7 * d3;
+    let x66 = x7 * pr48;
+    let x67 = u7 * pr10;
     let x68 = d1 + x20;
     let x69 = x6 * x68;
     let x70 = x18 - x69;
     let x71 = x5 * x68;
     let x72 = x15 + x71;
     let x73 = x72.powi(2i32);
-    let x74 = d4 * x45;
+    let pr113 = d4 * x45;
+    let x74 = pr113;
     let x75 = d4 * x44;
     let x76 = l5 * x45;
     let x77 = l5 * x21;
     let x78 = l5 * x22;
-    let x79 = d4 * x21 + x78 + l6 * x21 * x23;
-    let x80 = d4 * x22 - x77 + l6 * x22 * x23;
+    let pr64 = l6 * x23;
+    let x79 = d4 * x21 + x78 + x21 * pr64;
+    let x80 = d4 * x22 - x77 + x22 * pr64;
     let x81 = l8 * x47;
-    let x82 = l7 * x25 * x28 - l8 * x26;
-    let x83 = l7 * x26 * x28;
+    let pr22 = l7 * x28;
+    let x82 = x25 * pr22 - l8 * x26;
+    let x83 = x26 * pr22;
     let x84 = l8 * x25;
     let x85 = d5 + x83 + x84;
-    let x86 = l7 * x28 * x50 - l8 * x48;
+    let x86 = x50 * pr22 - l8 * x48;
     let x87 = x23 * x85 + x24 * x82;
     let x88 = l8 * x46;
-    let x89 = x88 + l7 * x28 * x47;
-    let x90 = l7 * x28 * x51 - l8 * x49;
-    let x91 = l7 * x28 * x46;
+    let x89 = x88 + x47 * pr22;
+    let x90 = x51 * pr22 - l8 * x49;
+    let pr5 = x28 * x46;
+    let x91 = l7 * pr5;
     let x92 = x81 - x91;
-    let x93 = u3 * x4;
-    let x94 = u3 * x3 * x5;
-    let x95 = u4 * x6;
-    let x96 = u3 * x3 * x6 - u4 * x5;
+    let pr19 = u3 * x4;
+    let x93 = pr19;
+    let pr11 = u3 * x3;
+    let x94 = x5 * pr11;
+    let pr30 = u4 * x6;
+    let x95 = pr30;
+    let pr20 = u4 * x5;
+    let x96 = x6 * pr11 - pr20;
     let x97 = x94 + x95;
     let x98 = u5 + x93;
     let x99 = x6 * x96 + x5 * x97;
@@ -2665,24 +2810,28 @@ pub fn state_terms(
     let x102 = ic31 * x97 - ic11 * x96;
     let x103 = ic33 * x97 - ic31 * x96;
     let x104 = x98 * x103;
-    let x105 = ic22 * x97 * x98;
+    let pr87 = ic22 * x98;
+    let x105 = x97 * pr87;
     let x106 = x97 * x102;
     let x107 = x96 * x103;
     let x108 = ic31 * x6;
     let x109 = ic31 * x5;
     let x110 = u5 + u6 + x93;
-    let x111 = id22 * x97 * x110;
+    let pr88 = id22 * x110;
+    let x111 = x97 * pr88;
     let x112 = id22 * x4;
-    let x113 = u3 * x12;
-    let x114 = u4 * x5 * x8;
+    let pr72 = u3 * x12;
+    let x113 = pr72;
+    let x114 = x8 * pr20;
     let x115 = u5 * x7;
-    let x116 = u3 * x10 + u4 * x5 * x7 + u5 * x8;
+    let x116 = u3 * x10 + x7 * pr20 + u5 * x8;
     let x117 = x113 - x114 + x115;
     let x118 = u7 + x94 + x95;
     let x119 = x6 * x118;
     let x120 = x9 * x116;
     let x121 = x11 * x117;
-    let x122 = x4 * x5 * x118;
+    let pr34 = x4 * x5;
+    let x122 = x118 * pr34;
     let x123 = x8 * x116;
     let x124 = x7 * x117;
     let x125 = x5 * x118;
@@ -2692,30 +2841,35 @@ pub fn state_terms(
     let x129 = ie11 * x116 + ie31 * x118;
     let x130 = ie31 * x116 + ie33 * x118;
     let x131 = x117 * x130;
-    let x132 = ie22 * x117 * x118;
+    let pr89 = ie22 * x117;
+    let x132 = x118 * pr89;
     let x133 = x118 * x129;
     let x134 = x116 * x130;
-    let x135 = ie22 * x116 * x117;
+    let x135 = x116 * pr89;
     let x136 = x117 * x129;
     let x137 = ie11 * x10;
-    let x138 = ie31 * x3 * x5;
+    let pr40 = x3 * x5;
+    let x138 = ie31 * pr40;
     let x139 = x137 + x138;
     let x140 = ie31 * x10;
-    let x141 = ie33 * x3 * x5;
-    let x142 = ie11 * x5 * x7;
+    let x141 = ie33 * pr40;
+    let x142 = ie11 * pr35;
     let x143 = ie31 * x6;
-    let x144 = ie31 * x5 * x7;
+    let x144 = ie31 * pr35;
     let x145 = u8 + x113 - x114 + x115;
     let x146 = x11 * x145;
     let x147 = x7 * x145;
     let x148 = x126 - x8 * x145;
-    let x149 = if22 * x118 * x145;
-    let x150 = if22 * x116 * x145;
+    let pr90 = if22 * x145;
+    let x149 = x118 * pr90;
+    let x150 = x116 * pr90;
     let x151 = if22 * x12;
-    let x152 = -(if22 * x5 * x8);
+    let pr26 = x5 * x8;
+    let x152 = -(if22 * pr26);
     let x153 = if22 * x7;
-    let x154 = u9 + u3 * x3 * x45 + u4 * x44;
-    let x155 = x3 * ih11 * x45;
+    let x154 = u9 + x45 * pr11 + u4 * x44;
+    let pr92 = x3 * x45;
+    let x155 = ih11 * pr92;
     let x156 = ih11 * x44;
     let x157 = ih31 * x44;
     let x158 = u3 * x53;
@@ -2730,45 +2884,57 @@ pub fn state_terms(
     let x167 = ij22 * x28.powi(2i32);
     let x168 = mc + md + me + mf + mh + mj;
     let x169 = x109 - ic11 * x6;
-    let x170 = u5 * x5 * x68;
-    let x171 = u5 * x5 * x36;
-    let x172 = x74 - l5 * x44 + l6 * x23 * x45;
-    let x173 = x3 * x24 + x4 * x23 * x44;
+    let x170 = x68 * pr0;
+    let x171 = x36 * pr0;
+    let pr2 = x23 * x45;
+    let x172 = x74 - l5 * x44 + l6 * pr2;
+    let pr8 = x23 * x44;
+    let x173 = x3 * x24 + x4 * pr8;
     let x174 = l6 * x173;
     let x175 = x4 * (rr - x75 - x76) - x174;
-    let x176 = x21 * x27 - x22 * x28 * x47;
-    let x177 = x22 * x27 + x21 * x28 * x47;
+    let x176 = x21 * x27 - x28 * pr45;
+    let x177 = x22 * x27 + x28 * pr44;
     let x178 = x5 * x176 + x6 * x177;
-    let x179 = x74 - l8 * x50 + d5 * x23 * x45 - l7 * x178;
+    let x179 = x74 - l8 * x50 + d5 * pr2 - l7 * x178;
     let x180 = x5 * x177 - x6 * x176;
-    let x181 = x3 * x28 * x46 - x4 * x180;
+    let x181 = x3 * pr5 - x4 * x180;
     let x182 = rr - x75;
     let x183 = x4 * x182;
     let x184 = l8 * x52 - x183 + d5 * x173 - l7 * x181;
     let x185 = x16 + x58 + x4 * (rr + x17 - x64);
-    let x186 = d1 + x7 * x63;
+    let pr36 = x7 * x63;
+    let x186 = d1 + pr36;
     let x187 = x6 * x62 + x5 * x186;
     let x188 = rr + x17 - x18;
     let x189 = x4 * x188;
     let x190 = x16 + x189;
-    let x191 = -(rr * md * x0 * x4 - mh * (x1 * x172 - x0 * x175)
-        - mj * (x1 * x179 + x0 * x184) + mc * (x1 * x39 + x0 * x4 * x43)
+    let pr14 = x0 * x4;
+    let pr39 = rr * md;
+    let x191 = -(pr14 * pr39 - mh * (x1 * x172 - x0 * x175)
+        - mj * (x1 * x179 + x0 * x184) + mc * (x1 * x39 + x43 * pr14)
         + me * (x0 * x185 + x1 * x187) + mf * (x1 * x72 + x0 * x190));
     let x192 = x6 * x186;
     let x193 = rr - x64 + x192;
-    let x194 = x4 * x8 * x63 - x3 * x193;
+    let pr7 = x8 * x63;
+    let x194 = x4 * pr7 - x3 * x193;
     let x195 = rr - x18 + x69;
-    let x196 = d3 * x4 * x8 - x3 * x195;
-    let x197 = rr - x75 - x76 - l6 * x23 * x44;
-    let x198 = x4 * l6 * x24 + x3 * x197;
-    let x199 = rr - x75 - l8 * x51 - d5 * x23 * x44 - l7 * x180;
+    let x196 = x4 * pr10 - x3 * x195;
+    let x197 = rr - x75 - x76 - l6 * pr8;
+    let pr28 = l6 * x24;
+    let x198 = x4 * pr28 + x3 * x197;
+    let x199 = rr - x75 - l8 * x51 - d5 * pr8 - l7 * x180;
     let x200 = d5 * x24 + x81 - x91;
     let x201 = x3 * x199 + x4 * x200;
-    let x202 = mc * x43 + rr * md;
-    let x203 = me * x1 * x194 + mf * x1 * x196 - x1 * mh * x198 - x1 * mj * x201
-        - x1 * x3 * x202;
+    let pr52 = mc * x43;
+    let x202 = pr52 + pr39;
+    let pr85 = me * x194;
+    let pr86 = mf * x196;
+    let pr116 = mh * x198;
+    let pr117 = mj * x201;
+    let pr93 = x3 * x202;
+    let x203 = x1 * pr85 + x1 * pr86 - x1 * pr116 - x1 * pr117 - x1 * pr93;
     let x204 = x64 - x192;
-    let x205 = d4 + l6 * x23;
+    let x205 = d4 + pr64;
     let x206 = x78 + x21 * x205;
     let x207 = x77 - x22 * x205;
     let x208 = x5 * x206 - x6 * x207;
@@ -2780,333 +2946,378 @@ pub fn state_terms(
     let x214 = x22 * x210 - x213;
     let x215 = x5 * x212 + x6 * x214;
     let x216 = x5 * x214 - x6 * x212;
-    let x217 = mc * (x0 * x42 - x1 * x4 * x39) + mf * (x0 * x70 - x1 * x4 * x72)
-        + me * (x0 * x204 - x1 * x4 * x187) + mh * (x0 * x208 - x1 * x4 * x209)
-        + mj * (x0 * x215 + x1 * x4 * x216);
-    let x218 = x4 * x6 * x8 * x63 - x3 * x7 * x63;
-    let x219 = -(me * (x0 * x5 * x8 * x63 - x1 * x218)
-        + d3 * mf * (x0 * x5 * x8 + x1 * x11));
-    let x220 = x3 * x23 - x4 * x24 * x44;
-    let x221 = x23 * x45 * x82 - x24 * x45 * x85;
-    let x222 = x23 * x44 * x82 - x24 * x44 * x85;
+    let pr15 = x1 * x4;
+    let x217 = mc * (x0 * x42 - x39 * pr15) + mf * (x0 * x70 - x72 * pr15)
+        + me * (x0 * x204 - x187 * pr15) + mh * (x0 * x208 - x209 * pr15)
+        + mj * (x0 * x215 + x216 * pr15);
+    let x218 = pr7 * pr24 - x63 * pr12;
+    let pr101 = x5 * pr7;
+    let pr32 = d3 * mf;
+    let x219 = -(me * (x0 * pr101 - x1 * x218) + (x0 * pr26 + x1 * x11) * pr32);
+    let pr9 = x24 * x44;
+    let x220 = x3 * x23 - x4 * pr9;
+    let pr3 = x24 * x45;
+    let x221 = x82 * pr2 - x85 * pr3;
+    let x222 = x82 * pr8 - x85 * pr9;
     let x223 = x3 * x87 + x4 * x222;
-    let x224 = l6 * mh * (x1 * x220 + x0 * x24 * x45) + mj * (x1 * x223 - x0 * x221);
+    let pr18 = l6 * mh;
+    let x224 = (x1 * x220 + x0 * pr3) * pr18 + mj * (x1 * x223 - x0 * x221);
     let x225 = x3 * x89 + x4 * x90;
     let x226 = mj * (x0 * x86 + x1 * x225);
-    let x227 = x22 * x28 - x21 * x27 * x47;
-    let x228 = x21 * x28 + x22 * x27 * x47;
+    let x227 = x22 * x28 - x27 * pr44;
+    let x228 = x21 * x28 + x27 * pr45;
     let x229 = x5 * x228 + x6 * x227;
     let x230 = x6 * x228 - x5 * x227;
-    let x231 = x4 * x230 - x3 * x27 * x46;
-    let x232 = l7 * mj * (x1 * x231 - x0 * x229);
-    let x233 = -(rr * md * x1 * x4 - mc * (x0 * x39 - x1 * x4 * x43)
+    let pr4 = x27 * x46;
+    let x231 = x4 * x230 - x3 * pr4;
+    let pr21 = l7 * mj;
+    let x232 = (x1 * x231 - x0 * x229) * pr21;
+    let x233 = -(pr15 * pr39 - mc * (x0 * x39 - x43 * pr15)
         - me * (x0 * x187 - x1 * x185) - mf * (x0 * x72 - x1 * x190)
         + mh * (x1 * x175 + x0 * x172) + mj * (x0 * x179 - x1 * x184));
-    let x234 = x0 * x3 * x202 + x0 * mh * x198 + x0 * mj * x201 - me * x0 * x194
-        - mf * x0 * x196;
-    let x235 = mc * (x1 * x42 + x0 * x4 * x39) + mf * (x1 * x70 + x0 * x4 * x72)
-        + me * (x1 * x204 + x0 * x4 * x187) + mh * (x1 * x208 + x0 * x4 * x209)
-        + mj * (x1 * x215 - x0 * x4 * x216);
-    let x236 = d3 * mf * (x0 * x11 - x1 * x5 * x8)
-        - me * (x1 * x5 * x8 * x63 + x0 * x218);
-    let x237 = l6 * mh * (x1 * x24 * x45 - x0 * x220) - mj * (x1 * x221 + x0 * x223);
+    let x234 = x0 * pr93 + x0 * pr116 + x0 * pr117 - x0 * pr85 - x0 * pr86;
+    let x235 = mc * (x1 * x42 + x39 * pr14) + mf * (x1 * x70 + x72 * pr14)
+        + me * (x1 * x204 + x187 * pr14) + mh * (x1 * x208 + x209 * pr14)
+        + mj * (x1 * x215 - x216 * pr14);
+    let x236 = (x0 * x11 - x1 * pr26) * pr32 - me * (x1 * pr101 + x0 * x218);
+    let x237 = (x1 * pr3 - x0 * x220) * pr18 - mj * (x1 * x221 + x0 * x223);
     let x238 = mj * (x1 * x86 - x0 * x225);
-    let x239 = -(l7 * mj * (x1 * x229 + x0 * x231));
+    let x239 = -((x1 * x229 + x0 * x231) * pr21);
     let x240 = x187.powi(2i32);
     let x241 = x3 * (x108 - ic33 * x5);
-    let x242 = x4 * x24 - x3 * x23 * x44;
+    let x242 = x4 * x24 - x3 * pr8;
     let x243 = ih31 * x242;
     let x244 = x155 - x243;
-    let x245 = x4 * x23 + x3 * x24 * x44;
-    let x246 = x3 * ih31 * x45 - ih33 * x242;
-    let x247 = x4 * x28 * x46 + x3 * x180;
+    let x245 = x4 * x23 + x3 * pr9;
+    let x246 = ih31 * pr92 - ih33 * x242;
+    let x247 = x4 * pr5 + x3 * x180;
     let x248 = ij31 * x53 + ij11 * x247;
-    let x249 = x4 * x27 * x46 + x3 * x230;
+    let x249 = x4 * pr4 + x3 * x230;
     let x250 = ij31 * x247;
     let x251 = x162 + x250;
     let x252 = ie22 * x12 + x151;
-    let x253 = mc * x3 * x39 * x43
-        + x5 * (x7 * x139 + x3 * x169 + if11 * (x3 * x6 + x7 * x10) - x8 * x252)
-        + x6 * (x140 + x141 - x241) + me * (x3 * x187 * x193 - x4 * x8 * x63 * x187)
-        + mf * (x3 * x72 * x195 - d3 * x4 * x8 * x72) + x44 * x244 + x178 * x248
-        + x50 * x251 - mh * (x3 * x172 * x197 + x4 * l6 * x24 * x172)
-        - mj * (x3 * x179 * x199 + x4 * x179 * x200) - ih22 * x24 * x45 * x245
-        - x23 * x45 * x246 - ij22 * x229 * x249;
+    let pr54 = x3 * x39;
+    let pr91 = x3 * x6;
+    let pr57 = x3 * x187;
+    let pr99 = x4 * x187;
+    let pr55 = x3 * x72;
+    let pr98 = x4 * x72;
+    let pr56 = x3 * x172;
+    let pr41 = x4 * x172;
+    let pr33 = x3 * x179;
+    let pr25 = x4 * x179;
+    let pr119 = ih22 * x245;
+    let pr121 = ij22 * x229;
+    let x253 = pr52 * pr54
+        + x5 * (x7 * x139 + x3 * x169 + if11 * (pr91 + x7 * x10) - x8 * x252)
+        + x6 * (x140 + x141 - x241) + me * (x193 * pr57 - pr7 * pr99)
+        + mf * (x195 * pr55 - pr10 * pr98) + x44 * x244 + x178 * x248 + x50 * x251
+        - mh * (x197 * pr56 + pr28 * pr41) - mj * (x199 * pr33 + x200 * pr25)
+        - pr3 * pr119 - x246 * pr2 - x249 * pr121;
     let x254 = ic22 + id22;
+    let pr96 = x4 * x42;
     let x255 = x4 * x254 + x7 * x252 + x8 * (x137 + x138 + if11 * x10)
-        + mc * (x4 * x39.powi(2i32) - x4 * x42 * x43)
+        + mc * (x4 * x39.powi(2i32) - x43 * pr96)
         + me * (x4 * x187.powi(2i32) - x185 * x204)
-        + mf * (x4 * x72.powi(2i32) - x70 * x190) + mj * (x4 * x179 * x216 + x184 * x215)
-        + ih22 * x23 * x245 - x24 * x246 + x28 * x46 * x248 + ij22 * x27 * x46 * x249
-        - x47 * x251 - mh * (x175 * x208 + x4 * x172 * x209);
+        + mf * (x4 * x72.powi(2i32) - x70 * x190) + mj * (x216 * pr25 + x184 * x215)
+        + x23 * pr119 - x24 * x246 + x248 * pr5 + ij22 * x249 * pr4 - x47 * x251
+        - mh * (x175 * x208 + x209 * pr41);
     let x256 = ie33 + if11;
-    let x257 = x140 + x3 * x5 * x256
-        + me * (x8 * (x5 * x63 * x185 - x4 * x6 * x63 * x187) + x3 * x7 * x63 * x187)
-        + d3 * mf * (x8 * (x5 * x190 - x4 * x6 * x72) + x3 * x7 * x72);
+    let pr58 = x5 * x63;
+    let pr69 = x63 * x187;
+    let x257 = x140 + x256 * pr40 + me * (x8 * (x185 * pr58 - pr24 * pr69) + pr12 * pr69)
+        + (x8 * (x5 * x190 - x72 * pr24) + x72 * pr12) * pr32;
     let x258 = x27 * x248;
-    let x259 = ij22 * x28 * x249;
-    let x260 = x155 - x243
-        + l6 * mh * (x3 * x23 * x172 - x4 * x24 * x44 * x172 - x24 * x45 * x175)
-        + mj * (x3 * x87 * x179 + x4 * x179 * x222 - x184 * x221) + x258 - x259;
-    let x261 = x258 - x259 + mj * (x3 * x89 * x179 + x4 * x90 * x179 + x86 * x184);
-    let x262 = x162 + x250
-        + l7 * mj * (x4 * x179 * x230 - x184 * x229 - x3 * x27 * x46 * x179);
-    let x263 = ih31 * x23 * x45;
-    let x264 = ih33 * x23 * x45;
+    let pr65 = ij22 * x28;
+    let x259 = x249 * pr65;
+    let x260 = x155 - x243 + (x23 * pr56 - pr9 * pr41 - x175 * pr3) * pr18
+        + mj * (x87 * pr33 + x222 * pr25 - x184 * x221) + x258 - x259;
+    let x261 = x258 - x259 + mj * (x89 * pr33 + x90 * pr25 + x86 * x184);
+    let x262 = x162 + x250 + (x230 * pr25 - x184 * x229 - pr4 * pr33) * pr21;
+    let x263 = ih31 * pr2;
+    let x264 = ih33 * pr2;
     let x265 = ij31 * x50 + ij11 * x178;
     let x266 = ij31 * x178;
     let x267 = x163 + x266;
     let x268 = ie22 + if22;
-    let x269 = x8 * (x142 + x143 - d3 * mf * x72 - x5 * x7 * (ie22 - if11 + if22))
-        + x28 * x46 * x265 - x47 * x267 - me * x8 * x63 * x187 - mj * x200 * x216
-        - ih22 * x23 * x24 * x45 - ij22 * x27 * x46 * x229
-        - x24 * (x157 - x264 - l6 * mh * x209);
-    let x270 = x144 + x6 * x256
-        + me * (x7 * x63 * x193 + x6 * x8.powi(2i32) * x63.powi(2i32))
-        + d3 * mf * (d3 * x6 * x8.powi(2i32) + x7 * x195);
+    let pr118 = mj * x216;
+    let x269 = x8 * (x142 + x143 - x72 * pr32 - (ie22 - if11 + if22) * pr35) + x265 * pr5
+        - x47 * x267 - me * x187 * pr7 - x200 * pr118 - ih22 * x24 * pr2 - pr4 * pr121
+        - x24 * (x157 - x264 - x209 * pr18);
+    let pr103 = x6 * x8.powi(2i32);
+    let x270 = x144 + x6 * x256 + me * (x193 * pr36 + x63.powi(2i32) * pr103)
+        + (d3 * pr103 + x7 * x195) * pr32;
     let x271 = x27 * x265;
-    let x272 = ij22 * x28 * x229;
-    let x273 = x156 - x263 + l6 * mh * (l6 * x24.powi(2i32) * x44 - x23 * x197) + x271
+    let x272 = x229 * pr65;
+    let x273 = x156 - x263 + (l6 * x24.powi(2i32) * x44 - x23 * x197) * pr18 + x271
         - mj * (x87 * x199 + x200 * x222) + x272;
     let x274 = x271 + x272 - mj * (x89 * x199 + x90 * x200);
-    let x275 = x163 + x266 + l7 * mj * (x27 * x46 * x199 - x200 * x230);
-    let x276 = ij31 * x47 - ij11 * x28 * x46;
-    let x277 = ij31 * x28 * x46;
-    let x278 = ie31 * x8 - me * x8 * (x5 * x63 * x204 + x6 * x63 * x187)
-        - d3 * mf * x8 * (x5 * x70 + x6 * x72);
-    let x279 = ij22 * x27 * x28 * x46;
+    let x275 = x163 + x266 + (x199 * pr4 - x200 * x230) * pr21;
+    let x276 = ij31 * x47 - ij11 * pr5;
+    let x277 = ij31 * pr5;
+    let x278 = ie31 * x8 - me * x8 * (x204 * pr58 + x6 * pr69)
+        - mf * (x5 * x70 + x6 * x72) * pr10;
+    let x279 = pr4 * pr65;
     let x280 = x27 * x276;
     let x281 = -(ih31 * x24 - mj * (x216 * x222 - x215 * x221) + x279 + x280
-        - l6 * mh * (x24 * x45 * x208 + x24 * x44 * x209));
+        - (x208 * pr3 + x209 * pr9) * pr18);
     let x282 = -(x279 + x280 - mj * (x86 * x215 + x90 * x216));
-    let x283 = -(x164 - x277 - l7 * mj * (x216 * x230 - x215 * x229));
+    let x283 = -(x164 - x277 - (x216 * x230 - x215 * x229) * pr21);
     let x284 = x166 + x167 + mj * (x87 * x89 + x90 * x222 - x86 * x221);
-    let x285 = x165 + l7 * mj * (x221 * x229 + x222 * x230 - x27 * x46 * x87);
-    let x286 = x165 + l7 * mj * (x90 * x230 - x27 * x46 * x89 - x86 * x229);
-    let x287 = u3 * (rr * x4 - x4 * x42) - 2.0 * (u5 * x42);
-    let x288 = u4.powi(2i32) * x43 + u3 * x4 * x287 - u5.powi(2i32) * x42;
+    let x285 = x165 + (x221 * x229 + x222 * x230 - x87 * pr4) * pr21;
+    let x286 = x165 + (x90 * x230 - x89 * pr4 - x86 * x229) * pr21;
+    let pr51 = rr * x4;
+    let x287 = u3 * (pr51 - pr96) - 2.0 * (u5 * x42);
+    let x288 = u4.powi(2i32) * x43 + x287 * pr19 - u5.powi(2i32) * x42;
+    let pr31 = u5 * x4;
+    let pr6 = u4 * x3;
     let x289 = u3
-        * (u3 * x39 + 2.0 * (u5 * x4 * x39) - u4 * x3 * x42 + x3 * (u4 * rr + u4 * x43))
+        * (u3 * x39 + 2.0 * (x39 * pr31) - x42 * pr6 + x3 * (u4 * rr + u4 * x43))
         + u5.powi(2i32) * x39;
-    let x290 = 2.0 * (u4 * u5 * x39) - u3 * x3 * x287;
-    let x291 = x4 * x288 - x3 * x290;
+    let x290 = 2.0 * (u4 * u5 * x39) - x287 * pr11;
+    let pr100 = x4 * x288;
+    let x291 = pr100 - x3 * x290;
     let x292 = u3.powi(2i32) + u4.powi(2i32);
     let x293 = rr - x18 - x59 + x60 + x69;
-    let x294 = u7 * d3 + u7 * x63;
+    let x294 = pr48 + u7 * x63;
     let x295 = u5 * x70;
-    let x296 = u7 * l3 * x5 * x8 - u5 * (x59 - x60)
-        + u3 * (x16 + x58 - l4 * x4 * x5 + x189) - u5 * x5 * x62 + u5 * x6 * x186
-        + x5 * x8 * x294 - x295;
-    let x297 = u5 * x62 - 2.0 * (u7 * x8 * x63);
-    let x298 = u5.powi(2i32) * x186 + u7.powi(2i32) * x7 * x63;
-    let x299 = u4 * (u4 * x293 + 2.0 * (u7 * x7 * x63)) + x6 * x298 + u3 * x4 * x296
-        - u5 * x5 * x297;
+    let pr78 = u7 * l3;
+    let x296 = pr26 * pr78 - u5 * (x59 - x60) + u3 * (x16 + x58 - l4 * pr34 + x189)
+        - x62 * pr0 + x186 * pr1 + x294 * pr26 - x295;
+    let x297 = u5 * x62 - 2.0 * (u7 * pr7);
+    let x298 = u5.powi(2i32) * x186 + u7.powi(2i32) * pr36;
+    let x299 = u4 * (u4 * x293 + 2.0 * (u7 * pr36)) + x6 * x298 + x296 * pr19
+        - x297 * pr0;
     let x300 = u7 * x6;
     let x301 = u4 + x300;
-    let x302 = u5 * x5 * x7;
+    let x302 = x7 * pr0;
     let x303 = x302 - x8 * x301;
     let x304 = x4 * x303;
     let x305 = u7 + x95;
-    let x306 = x3 * x7 * x305;
+    let x306 = x305 * pr12;
     let x307 = x304 + x306;
-    let x308 = u5 * x6 * x62;
-    let x309 = u5 * x5 * x186;
-    let x310 = u4 * x3 * x188;
-    let x311 = u5 * x4 * (x14 + x15);
+    let x308 = x62 * pr1;
+    let x309 = x186 * pr0;
+    let x310 = x188 * pr6;
+    let x311 = (x14 + x15) * pr31;
     let x312 = d3 * x307;
+    let pr29 = u4 * x4;
+    let pr80 = u7 * x11;
     let x313 = u3
-        * (l3 * x307 - l4 * (u4 * x3 * x5 - u5 * x4 * x6) + u3 * (x15 + x56 + x57 + x71)
-            + u4 * x3 * x293 - u4 * x4 * x8 * x63 + x4 * (x308 + x309) + x310 + x311
-            + x312 + u7 * x11 * x63) + x5 * x298 + u5 * x6 * x297;
+        * (l3 * x307 - l4 * (x5 * pr6 - x4 * pr1) + u3 * (x15 + x56 + x57 + x71)
+            + x293 * pr6 - pr7 * pr29 + x4 * (x308 + x309) + x310 + x311 + x312
+            + x63 * pr80) + x5 * x298 + x297 * pr1;
     let x314 = u5 * x72;
-    let x315 = u3 * x3 * x296 + u7.powi(2i32) * x8 * x63
+    let pr102 = x6 * x8;
+    let x315 = x296 * pr11 + u7.powi(2i32) * pr7
         + u4
-            * (u7 * l3 * x6 * x8 + u4 * x8 * x63 - x308 - x309 - u5 * (x56 + x57) - x314
-                + x6 * x8 * x294);
+            * (pr78 * pr102 + u4 * pr7 - x308 - x309 - u5 * (x56 + x57) - x314
+                + x294 * pr102);
     let x316 = x4 * x299 + x3 * x315;
-    let x317 = x34 - 2.0 * x35 - u5 * x6 * x68 + x295 - u3 * x190;
+    let x317 = x34 - 2.0 * x35 - x68 * pr1 + x295 - u3 * x190;
     let x318 = x61 - 2.0 * x67;
-    let x319 = u7.powi(2i32) * d3 * x7 + u5.powi(2i32) * x68;
-    let x320 = u4 * (2.0 * x66 + u4 * x195) + x6 * x319 - u3 * x4 * x317
-        - u5 * x5 * x318;
-    let x321 = x5 * x319 + u5 * x6 * x318
+    let pr81 = u7.powi(2i32) * d3;
+    let x319 = x7 * pr81 + u5.powi(2i32) * x68;
+    let x320 = u4 * (2.0 * x66 + u4 * x195) + x6 * x319 - x317 * pr19 - x318 * pr0;
+    let x321 = x5 * x319 + x318 * pr1
         - u3
-            * (u4 * d3 * x4 * x8 - x310 - x311 - u3 * x72 - u4 * x3 * x195
-                - x4 * (x65 + x170) - d3 * (x304 + x306 + u7 * x11));
+            * (pr10 * pr29 - x310 - x311 - u3 * x72 - x195 * pr6 - x4 * (x65 + x170)
+                - d3 * (x304 + x306 + pr80));
     let x322 = u4 + 2.0 * x300;
-    let x323 = u7.powi(2i32) * d3 * x8 - u4 * (x65 + x170 + x314 - d3 * x8 * x322)
-        - u3 * x3 * x317;
+    let x323 = u7.powi(2i32) * pr10 - u4 * (x65 + x170 + x314 - x322 * pr10)
+        - x317 * pr11;
     let x324 = x4 * x320 + x3 * x323;
-    let x325 = u9 * x24 * x44;
-    let x326 = u5 * x23 * x45 - x325;
-    let x327 = x3 * u9 * x23 + x4 * x326 - u4 * x242;
-    let x328 = u5 * x6 * x79;
-    let x329 = u5 * x5 * x80;
-    let x330 = 2.0 * (u9 * l6 * x21 * x24) - u5 * x80;
-    let x331 = 2.0 * (u9 * l6 * x22 * x24) + u5 * x79;
-    let x332 = u4 * x3 * x182;
-    let x333 = u5 * x4 * d4 * x45;
+    let pr109 = u9 * pr9;
+    let x325 = pr109;
+    let x326 = u5 * pr2 - x325;
+    let pr16 = u9 * x23;
+    let x327 = x3 * pr16 + x4 * x326 - u4 * x242;
+    let x328 = x79 * pr1;
+    let x329 = x80 * pr0;
+    let pr17 = u9 * x24;
+    let pr115 = l6 * pr17;
+    let x330 = 2.0 * (x21 * pr115) - u5 * x80;
+    let x331 = 2.0 * (x22 * pr115) + u5 * x79;
+    let x332 = x182 * pr6;
+    let x333 = pr31 * pr113;
+    let pr110 = u9.powi(2i32) * l6;
     let x334 = u3
-        * (u4 * x4 * l6 * x24 - l5 * (u4 * x3 * x45 - u5 * x4 * x44) - l6 * x327
-            - u3 * x172 + u4 * x3 * x197 + x4 * (x328 - x329) + x332 - u9 * l6 * x220
-            - x333) + u5 * x5 * x330 + u5 * x6 * x331 - u9.powi(2i32) * l6 * x23 * x45;
-    let x335 = u5 * x23 * x44;
-    let x336 = u9 * x24 * x45;
+        * (pr28 * pr29 - l5 * (x45 * pr6 - x44 * pr31) - l6 * x327 - u3 * x172
+            + x197 * pr6 + x4 * (x328 - x329) + x332 - u9 * l6 * x220 - x333)
+        + x330 * pr0 + x331 * pr1 - pr2 * pr110;
+    let x335 = u5 * pr8;
+    let pr60 = u9 * pr3;
+    let x336 = pr60;
     let x337 = x335 + x336;
-    let x338 = u5 * d4 * x44;
-    let x339 = l6 * x337 + u5 * l5 * x45 + u3 * (x4 * l5 * x45 + x174 - x183)
-        + u5 * x5 * x79 + u5 * x6 * x80 + x338 + u9 * l6 * x24 * x45;
-    let x340 = u5 * d4 * x45;
-    let x341 = u9.powi(2i32) * l6 * x24
-        + u4 * (x328 - x329 + u5 * l5 * x44 - l6 * x326 + l6 * (x325 + u4 * x24) - x340)
-        + u3 * x3 * x339;
-    let x342 = u4 * (2.0 * (u9 * l6 * x23) - u4 * x197) + u3 * x4 * x339 - u5 * x6 * x330
-        + u5 * x5 * x331 + u9.powi(2i32) * l6 * x23 * x44;
+    let pr46 = u5 * x44;
+    let x338 = d4 * pr46;
+    let pr47 = u5 * x45;
+    let pr97 = x4 * x45;
+    let x339 = l6 * x337 + l5 * pr47 + u3 * (l5 * pr97 + x174 - x183) + x79 * pr0
+        + x80 * pr1 + x338 + l6 * pr60;
+    let x340 = d4 * pr47;
+    let x341 = u9.powi(2i32) * pr28
+        + u4 * (x328 - x329 + l5 * pr46 - l6 * x326 + l6 * (x325 + u4 * x24) - x340)
+        + x339 * pr11;
+    let x342 = u4 * (2.0 * (l6 * pr16) - u4 * x197) + x339 * pr19 - x330 * pr1
+        + x331 * pr0 + pr8 * pr110;
     let x343 = x3 * x341 + x4 * x342;
     let x344 = u9 * x47 + u10 * x47;
-    let x345 = u11 * x27 * x46;
+    let x345 = u11 * pr4;
     let x346 = x28 * x344;
     let x347 = x345 - x346;
     let x348 = u9 * x46;
     let x349 = u10 * x46;
     let x350 = x348 + x349;
-    let x351 = x28 * x350 + u11 * x27 * x47;
-    let x352 = u11 * x22 * x28 - x21 * x351;
-    let x353 = u11 * x21 * x28 + x22 * x351;
+    let pr62 = u11 * x27;
+    let x351 = x28 * x350 + x47 * pr62;
+    let pr63 = u11 * x28;
+    let x352 = x22 * pr63 - x21 * x351;
+    let x353 = x21 * pr63 + x22 * x351;
     let x354 = u5 * x178 + x5 * x352 - x6 * x353;
-    let x355 = x6 * x22 * x344 + x5 * x21 * x344 + u5 * x50;
+    let pr67 = x22 * x344;
+    let pr66 = x21 * x344;
+    let x355 = x6 * pr67 + x5 * pr66 + u5 * x50;
     let x356 = d4 + x29;
-    let x357 = l8 * x21 * x46 + x211 + x21 * x356;
-    let x358 = l8 * x22 * x46 - x213 + x22 * x356;
-    let x359 = u5 * x6 * x357;
-    let x360 = u5 * x5 * x358;
-    let x361 = u9 * x23 * x82 - u9 * x24 * x85;
-    let x362 = u9 * d5 * x21 * x24 - u5 * x358 + l7 * x352 + l8 * x21 * x344 - x21 * x361
-        + u10 * x21 * x92 + u11 * l7 * x227;
-    let x363 = u9 * d5 * x22 * x24 + u5 * x357 - l7 * x353 + l8 * x22 * x344 - x22 * x361
-        + u10 * x22 * x92 - u11 * l7 * x228;
-    let x364 = u9 * x82 + 2.0 * (u11 * l7 * x26 * x27) + 2.0 * (u10 * x82);
-    let x365 = 2.0 * (u11 * l7 * x25 * x27) - u9 * x85 - 2.0 * (u10 * (x83 + x84));
-    let x366 = 2.0 * (u11 * l7 * x27) - u10 * l8;
+    let x357 = l8 * pr37 + x211 + x21 * x356;
+    let x358 = l8 * pr38 - x213 + x22 * x356;
+    let x359 = x357 * pr1;
+    let x360 = x358 * pr0;
+    let x361 = x82 * pr16 - x85 * pr17;
+    let pr114 = d5 * pr17;
+    let pr111 = u10 * x92;
+    let pr13 = u11 * l7;
+    let x362 = x21 * pr114 - u5 * x358 + l7 * x352 + l8 * pr66 - x21 * x361 + x21 * pr111
+        + x227 * pr13;
+    let x363 = x22 * pr114 + u5 * x357 - l7 * x353 + l8 * pr67 - x22 * x361 + x22 * pr111
+        - x228 * pr13;
+    let pr42 = u9 * x82;
+    let pr68 = x27 * pr13;
+    let x364 = pr42 + 2.0 * (x26 * pr68) + 2.0 * (u10 * x82);
+    let pr43 = u9 * x85;
+    let x365 = 2.0 * (x25 * pr68) - pr43 - 2.0 * (u10 * (x83 + x84));
+    let x366 = 2.0 * pr68 - u10 * l8;
+    let pr112 = u10.powi(2i32) * x28;
+    let pr108 = u9 * x365;
+    let pr61 = u10 * x366;
     let x367 = u3
         * (x332 - x333 + l7 * (x3 * x347 + x4 * x354 - u4 * x247)
-            - l8 * (u4 * x53 + x3 * x350 - x4 * x355) - u3 * x179 + u4 * x3 * x199
-            + u4 * x4 * x200 + x4 * (x359 - x360) - u9 * x85 * x220 - u9 * x82 * x173
-            - u10 * (l8 * (x3 * x46 - x4 * x49) + l7 * x28 * x52) - d5 * x327
-            - u11 * l7 * x231)
-        + l7 * (u10.powi(2i32) * x28 * x48 + u11.powi(2i32) * x178) + u5 * x5 * x362
-        + u5 * x6 * x363 + u9 * x23 * x45 * x365 - u10 * x50 * x366
-        - u9 * x24 * x45 * x364;
+            - l8 * (u4 * x53 + x3 * x350 - x4 * x355) - u3 * x179 + x199 * pr6
+            + x200 * pr29 + x4 * (x359 - x360) - x220 * pr43 - x173 * pr42
+            - u10 * (l8 * (x3 * x46 - x4 * x49) + x52 * pr22) - d5 * x327 - x231 * pr13)
+        + l7 * (x48 * pr112 + u11.powi(2i32) * x178) + x362 * pr0 + x363 * pr1
+        + pr2 * pr108 - x50 * pr61 - x364 * pr60;
     let x368 = x5 * x353;
     let x369 = x6 * x352;
     let x370 = u5 * x180;
     let x371 = u5 * x51;
-    let x372 = x6 * x21 * x344;
-    let x373 = x5 * x22 * x344;
+    let x372 = x6 * pr66;
+    let x373 = x5 * pr67;
     let x374 = x338 - l7 * (x368 + x369 - x370) + l8 * (x371 - x372 + x373) + u3 * x184
-        + u5 * x5 * x357 + u5 * x6 * x358 - u9 * x23 * x45 * x82 + u9 * x24 * x45 * x85
-        + u10 * x86 + d5 * x337 - u11 * l7 * x229;
-    let x375 = u3 * x3 * x374 - u9 * x23 * x364 - u10 * x47 * x366 - u9 * x24 * x365
-        - l7 * (u10.powi(2i32) * x28 * x46 + u11.powi(2i32) * x28 * x46)
+        + x357 * pr0 + x358 * pr1 - pr2 * pr42 + pr3 * pr43 + u10 * x86 + d5 * x337
+        - x229 * pr13;
+    let x375 = x374 * pr11 - x364 * pr16 - x47 * pr61 - x365 * pr17
+        - l7 * (u10.powi(2i32) * pr5 + u11.powi(2i32) * pr5)
         - u4
-            * (x340 - u4 * x200 - x359 + x360 - l7 * x354 - l8 * x355
-                + u9 * x23 * x44 * x82 - u9 * x24 * x44 * x85 + u10 * x90 + d5 * x326
-                + u11 * l7 * x230);
+            * (x340 - u4 * x200 - x359 + x360 - l7 * x354 - l8 * x355 + pr8 * pr42
+                - pr9 * pr43 + u10 * x90 + d5 * x326 + x230 * pr13);
     let x376 = u4
-        * (u9 * x24 * x82 + u9 * d5 * x23 - u4 * x199 - l7 * x347 + l8 * x350
-            + u9 * x23 * x85 + u10 * x89 - u11 * l7 * x27 * x46)
-        + l7 * (u10.powi(2i32) * x28 * x49 + u11.powi(2i32) * x180) + u3 * x4 * x374
-        - u5 * x6 * x362 + u5 * x5 * x363 + u9 * x24 * x44 * x364 - u10 * x51 * x366
-        - u9 * x23 * x44 * x365;
+        * (x82 * pr17 + d5 * pr16 - u4 * x199 - l7 * x347 + l8 * x350 + x85 * pr16
+            + u10 * x89 - pr4 * pr13) + l7 * (x49 * pr112 + u11.powi(2i32) * x180)
+        + x374 * pr19 - x362 * pr1 + x363 * pr0 + x364 * pr109 - x51 * pr61
+        - pr8 * pr108;
     let x377 = x3 * x375 + x4 * x376;
     let x378 = x4 * x99;
     let x379 = u4 + x6 * x97 - x5 * x96;
     let x380 = u5 * x3;
     let x381 = x3 * x98 - x378 + x380;
-    let x382 = x4 * x6 * x379;
+    let x382 = x379 * pr24;
     let x383 = 2.0 * u5 + x93;
-    let x384 = x100 - u3 * (x5 * x381 - x382) - u4 * x6 * x383;
-    let x385 = x4 * x5 * x379;
-    let x386 = x101 - u3 * (x385 + x6 * x381) + u4 * x5 * x383;
+    let x384 = x100 - u3 * (x5 * x381 - x382) - x383 * pr30;
+    let x385 = x379 * pr34;
+    let x386 = x101 - u3 * (x385 + x6 * x381) + x383 * pr20;
     let x387 = ic11 * x384;
     let x388 = ic31 * x386;
-    let x389 = u4 * x99 - u3 * x3 * x379;
+    let x389 = u4 * x99 - x379 * pr11;
     let x390 = x3 * x110 - x378 + x380;
     let x391 = 2.0 * u5 + u6 + x93;
-    let x392 = id11 * (x100 - u4 * x6 * x391 + u3 * (x382 - x5 * x390) + x97 * x110);
-    let x393 = x4 * x7 * x305;
+    let x392 = id11 * (x100 - x391 * pr30 + u3 * (x382 - x5 * x390) + x97 * x110);
+    let x393 = x305 * pr94;
     let x394 = x3 * x303;
     let x395 = x5 * x127;
     let x396 = x119 + x395;
     let x397 = u5 * (2.0 * u7 + x94);
-    let x398 = u3 * x5 * (x120 + x121 - x122) + u4 * x6 * (x123 + x124) - x397;
-    let x399 = u7 * x5;
+    let pr71 = u3 * x5;
+    let x398 = (x120 + x121 - x122) * pr71 + (x123 + x124) * pr30 - x397;
+    let x399 = pr79;
     let x400 = x125 - x6 * x127 + x399;
-    let x401 = u7 * x117 - u3 * (x393 - x394 + x9 * x396) + u4 * x8 * x400 + x7 * x398;
+    let pr74 = u4 * x8;
+    let x401 = u7 * x117 - u3 * (x393 - x394 + x9 * x396) + x400 * pr74 + x7 * x398;
     let x402 = u5 * x127
-        + u3 * (x4 * x5 * (u4 + x119 + x395) + x6 * (x120 + x121 - x122 + x380))
-        - u4 * x5 * (u5 + x123 + x124);
+        + u3 * ((u4 + x119 + x395) * pr34 + x6 * (x120 + x121 - x122 + x380))
+        - (u5 + x123 + x124) * pr20;
     let x403 = ie31 * x402;
     let x404 = ie11 * x401;
-    let x405 = u5 * x5 * x8;
+    let x405 = x8 * pr0;
     let x406 = x7 * x301 + x405;
     let x407 = x3 * x406;
-    let x408 = x4 * x8 * x305;
+    let x408 = x305 * pr95;
     let x409 = x407 - x408;
-    let x410 = ie22
-        * (x128 + x8 * x398 + u3 * (x407 - x408 + x11 * x396) - u4 * x7 * x400);
+    let pr73 = u4 * x7;
+    let x410 = ie22 * (x128 + x8 * x398 + u3 * (x407 - x408 + x11 * x396) - x400 * pr73);
     let x411 = ie33 * x402;
     let x412 = ie31 * x401;
     let x413 = x5 * x148;
     let x414 = x119 + x413;
-    let x415 = u3 * x5 * (x120 - x122 + x146) + u4 * x6 * (x123 + x147) - x397;
+    let x415 = (x120 - x122 + x146) * pr71 + (x123 + x147) * pr30 - x397;
     let x416 = x125 + x399 - x6 * x148;
     let x417 = if11
-        * (u7 * x145 - u3 * (x393 - x394 + x9 * x414) + u4 * x8 * x416 + x7 * x415
+        * (u7 * x145 - u3 * (x393 - x394 + x9 * x414) + x416 * pr74 + x7 * x415
             - x118 * x145);
-    let x418 = x128 + x8 * x415 + u3 * (x407 - x408 + x11 * x414) - u4 * x7 * x416;
+    let x418 = x128 + x8 * x415 + u3 * (x407 - x408 + x11 * x414) - x416 * pr73;
     let x419 = if11
         * (u5 * x148
-            + u3 * (x4 * x5 * (u4 + x119 + x413) + x6 * (x120 - x122 + x146 + x380))
-            - u4 * x5 * (u5 + x123 + x147) + x116 * x145);
-    let x420 = u5 * x23 - u4 * x24 * x45 + u3 * x245;
-    let x421 = u5 * x24 + u4 * x23 * x45 + u3 * x242;
-    let x422 = x4 * x45 * x154 - x220 * x420 - x173 * x421;
-    let x423 = x44 * x154 + x23 * x45 * x421 - x24 * x45 * x420;
-    let x424 = x45 * x154 + x24 * x44 * x420 - x23 * x44 * x421;
+            + u3 * ((u4 + x119 + x413) * pr34 + x6 * (x120 - x122 + x146 + x380))
+            - (u5 + x123 + x147) * pr20 + x116 * x145);
+    let pr75 = u5 * x23;
+    let x420 = pr75 - u4 * pr3 + u3 * x245;
+    let pr76 = u5 * x24;
+    let x421 = pr76 + u4 * pr2 + u3 * x242;
+    let x422 = x154 * pr97 - x220 * x420 - x173 * x421;
+    let x423 = x44 * x154 + x421 * pr2 - x420 * pr3;
+    let x424 = x45 * x154 + x420 * pr9 - x421 * pr8;
     let x425 = x23 * x420 + x24 * x421;
     let x426 = x24 * x420 - x23 * x421;
     let x427 = x22 * x154 + x21 * x426;
     let x428 = x21 * x154 - x22 * x426;
     let x429 = u9 + x22 * x427 + x21 * x428;
-    let x430 = u4 * (x335 + x336 + x24 * x424 + x23 * x44 * x425) + u9 * x420
-        - u5 * x23 * x429
-        - u3 * (x4 * u9 * x23 - x3 * x326 + u4 * x173 + x23 * x45 * x422 + x173 * x423);
-    let x431 = u3 * (x4 * (u4 * x45 + x45 * x423) + u5 * x3 * x44 - x44 * x422)
-        - u4 * (u5 * x45 + x45 * x425) - u5 * (x21 * x427 - x22 * x428);
+    let x430 = u4 * (x335 + x336 + x24 * x424 + x425 * pr8) + u9 * x420 - x429 * pr75
+        - u3 * (x4 * pr16 - x3 * x326 + u4 * x173 + x422 * pr2 + x173 * x423);
+    let x431 = u3 * (x4 * (u4 * x45 + x45 * x423) + x3 * pr46 - x44 * x422)
+        - u4 * (pr47 + x45 * x425) - u5 * (x21 * x427 - x22 * x428);
     let x432 = ih31 * x154 - ih33 * x421;
     let x433 = ih31 * x430;
     let x434 = ih11 * x431;
     let x435 = x420 * x432;
-    let x436 = ih22 * x420 * x421;
+    let pr120 = ih22 * x420;
+    let x436 = x421 * pr120;
     let x437 = x433 - x434 + x435 + x436;
     let x438 = ih11 * x154 - ih31 * x421;
     let x439 = ih22
-        * (u4 * (u5 * x24 * x44 - u9 * x23 * x45 + x24 * x44 * x425 - x23 * x424)
-            + u9 * x421 - u5 * x24 * x429
+        * (u4 * (u5 * pr9 - u9 * pr2 + x425 * pr9 - x23 * x424) + u9 * x421 - x429 * pr76
             - u3
-                * (x4 * u9 * x24 - u4 * x220 - x3 * (u5 * x24 * x45 + u9 * x23 * x44)
-                    - x220 * x423 + x24 * x45 * x422)) - x154 * x432 - x421 * x438;
-    let x440 = ih33 * x430 - ih31 * x431 + ih22 * x154 * x420 - x420 * x438;
+                * (x4 * pr17 - u4 * x220 - x3 * (u5 * pr3 + u9 * pr8) - x220 * x423
+                    + x422 * pr3)) - x154 * x432 - x421 * x438;
+    let x440 = ih33 * x430 - ih31 * x431 + x154 * pr120 - x420 * x438;
     let x441 = u9 + u10;
-    let x442 = u3 * x249 + u5 * x27 * x46 - u4 * x229 - x28 * x441;
-    let x443 = x27 * x441 + u3 * x247 + u4 * x178 + u5 * x28 * x46;
+    let x442 = u3 * x249 + u5 * pr4 - u4 * x229 - x28 * x441;
+    let x443 = x27 * x441 + u3 * x247 + u4 * x178 + u5 * pr5;
     let x444 = x50 * x161 + x178 * x443 - x229 * x442;
     let x445 = x52 * x161 - x181 * x443 + x231 * x442;
-    let x446 = x47 * x161 - x28 * x46 * x443 - x27 * x46 * x442;
+    let x446 = x47 * x161 - x443 * pr5 - x442 * pr4;
     let x447 = x51 * x161 + x180 * x443 + x230 * x442;
-    let x448 = x21 * x46 * x161 + x177 * x443 - x227 * x442;
-    let x449 = x22 * x46 * x161 - x176 * x443 + x228 * x442;
+    let x448 = x161 * pr37 + x177 * x443 - x227 * x442;
+    let x449 = x161 * pr38 - x176 * x443 + x228 * x442;
     let x450 = x28 * x443 + x27 * x442;
     let x451 = x26 * x161 - x25 * x450;
     let x452 = x25 * x161 + x26 * x450;
@@ -3114,21 +3325,22 @@ pub fn state_terms(
         + u10 * (2.0 * u11 + x158 + x159 - x160);
     let x454 = u3 * (u4 * x181 + x4 * x347 - x3 * x354 + x181 * x444 + x178 * x445)
         + u5 * (x345 - x346 + x176 * x448 + x177 * x449) - u11 * x442
-        - u4 * (x368 + x369 - x370 + x28 * x46 * x447 + x180 * x446) - x28 * x453;
+        - u4 * (x368 + x369 - x370 + x447 * pr5 + x180 * x446) - x28 * x453;
     let x455 = u4 * (x371 - x372 + x373 + x47 * x447 - x51 * x446)
         + u9 * (x26 * x452 - x25 * x451) + u10 * x450
-        - u5 * (x348 + x349 + x22 * x46 * x448 - x21 * x46 * x449)
+        - u5 * (x348 + x349 + x448 * pr38 - x449 * pr37)
         - u3 * (x4 * x350 + x3 * x355 + u4 * x52 + x52 * x444 - x50 * x445);
     let x456 = ij33 * x161 + ij31 * x443;
-    let x457 = ij11 * x454 + ij31 * x455 + x442 * x456 - ij22 * x161 * x442;
+    let pr122 = ij22 * x442;
+    let x457 = ij11 * x454 + ij31 * x455 + x442 * x456 - x161 * pr122;
     let x458 = x27 * x344;
-    let x459 = u11 * x28 * x46;
-    let x460 = x27 * x350 - u11 * x28 * x47;
-    let x461 = u11 * x21 * x27 + x22 * x460;
-    let x462 = u11 * x22 * x27 - x21 * x460;
+    let x459 = u11 * pr5;
+    let x460 = x27 * x350 - x47 * pr63;
+    let x461 = x21 * pr62 + x22 * x460;
+    let x462 = x22 * pr62 - x21 * x460;
     let x463 = ij31 * x161 + ij11 * x443;
     let x464 = ij22
-        * (u4 * (u5 * x230 - x5 * x461 - x6 * x462 - x27 * x46 * x447 - x230 * x446)
+        * (u4 * (u5 * x230 - x5 * x461 - x6 * x462 - x447 * pr4 - x230 * x446)
             + u11 * x443 - u5 * (x458 + x459 + x228 * x448 + x227 * x449)
             - u3
                 * (x4 * (x458 + x459) - x3 * (u5 * x229 + x6 * x461 - x5 * x462)
@@ -3136,30 +3348,33 @@ pub fn state_terms(
         - x443 * x456;
     let x465 = ij31 * x454;
     let x466 = ij33 * x455;
-    let x467 = ij22 * x442 * x443;
+    let x467 = x443 * pr122;
     let x468 = x442 * x463;
     let x469 = x465 + x466 + x467 - x468;
-    let x470 = x98 * x102 + ic22 * x96 * x98 + id22 * x96 * x110 - x135 + x136 - x150
-        - ic31 * x384 - ic33 * x386
-        - id11 * (x101 - u3 * (x385 + x6 * x390) + u4 * x5 * x391 + x96 * x110) + x411
+    let x470 = x98 * x102 + x96 * pr87 + x96 * pr88 - x135 + x136 - x150 - ic31 * x384
+        - ic33 * x386
+        - id11 * (x101 - u3 * (x385 + x6 * x390) + x391 * pr20 + x96 * x110) + x411
         + x412 + x419;
     let x471 = id22 * x389;
     let x472 = x131 - x132 - x149 - x403 - x404 - x417;
-    let x473 = x133 - x134 + x410 + if22 * x418;
+    let pr53 = if22 * x418;
+    let x473 = x133 - x134 + x410 + pr53;
     let x474 = x27 * x457;
     let x475 = x28 * x464;
     let x476 = x4 * ir0 - x7 * x12 * ir0;
     let x477 = x15 + x5 * x36;
     let x478 = rr - x18 + x37;
     let x479 = 2.0 * u7 + x95;
-    let x480 = u5.powi(2i32) * x3 * x6 * x8
-        + u4 * (x4 * (2.0 * x405 + x7 * x322) + x3 * x8 * x479)
-        - u7 * (2.0 * (u5 * x3 * x5 * x7) - u7 * x12);
-    let x481 = x4 * x406 + x3 * x8 * x305;
-    let x482 = x409 * ir0 + x12.powi(2i32) * x409 * ir0.powi(3i32);
-    let x483 = rf * (u7 * x7 * x12 * ir0 + x8 * x482);
+    let pr77 = u5.powi(2i32) * x6;
+    let pr49 = u7 * x12;
+    let x480 = pr23 * pr77 + u4 * (x4 * (2.0 * x405 + x7 * x322) + x479 * pr23)
+        - u7 * (2.0 * (pr0 * pr12) - pr49);
+    let x481 = x4 * x406 + x305 * pr23;
+    let pr59 = x12.powi(2i32) * x409;
+    let x482 = x409 * ir0 + pr59 * ir0.powi(3i32);
+    let x483 = rf * (x7 * pr49 * ir0 + x8 * x482);
     let x484 = x67 - x483;
-    let x485 = u7 * x8 * x12 * ir0;
+    let x485 = x8 * pr49 * ir0;
     let x486 = x7 * x482;
     m[0usize] = x168;
     m[1usize] = 0.0;
@@ -3188,7 +3403,7 @@ pub fn state_terms(
     m[24usize] = x10 * x139 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
         + x3
-            * (x5 * (x140 + x141 + if11 * x3 * x5 - x241) - x3 * x6 * x169 + id11 * x3
+            * (x5 * (x140 + x141 + if11 * pr40 - x241) - x169 * pr91 + id11 * x3
                 + x45 * x244) + x4.powi(2i32) * (ic22 + id22 + x55)
         + mc * (x54 + x4.powi(2i32) * x43.powi(2i32)) + me * (x185.powi(2i32) + x240)
         + mf * (x73 + x190.powi(2i32)) + mh * (x175.powi(2i32) + x172.powi(2i32))
@@ -3205,6 +3420,7 @@ pub fn state_terms(
     m[33usize] = x203;
     m[34usize] = x234;
     m[35usize] = x253;
+    let pr123 = x24.powi(2i32) * x45.powi(2i32);
     m[36usize] = id11 + mc * x43.powi(2i32) + x55
         + x5
             * (ic11 * x5 + x108 + x7 * (x142 + x143)
@@ -3213,9 +3429,8 @@ pub fn state_terms(
         + me * (x8.powi(2i32) * x63.powi(2i32) + x193.powi(2i32))
         + mf * (d3.powi(2i32) * x8.powi(2i32) + x195.powi(2i32))
         + mh * (l6.powi(2i32) * x24.powi(2i32) + x197.powi(2i32))
-        + mj * (x199.powi(2i32) + x200.powi(2i32)) + x44 * (x156 - x263)
-        + ih22 * x24.powi(2i32) * x45.powi(2i32) + x178 * x265 + ij22 * x229.powi(2i32)
-        + x50 * x267 - x23 * x45 * (x157 - x264);
+        + mj * (x199.powi(2i32) + x200.powi(2i32)) + x44 * (x156 - x263) + ih22 * pr123
+        + x178 * x265 + ij22 * x229.powi(2i32) + x50 * x267 - (x157 - x264) * pr2;
     m[37usize] = x269;
     m[38usize] = 0.0;
     m[39usize] = x270;
@@ -3227,12 +3442,12 @@ pub fn state_terms(
     m[45usize] = x235;
     m[46usize] = x255;
     m[47usize] = x269;
+    let pr124 = x27.powi(2i32) * x46.powi(2i32);
     m[48usize] = ic22 + id22 + mc * (x54 + x42.powi(2i32)) + mf * (x70.powi(2i32) + x73)
         + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x268
         + x8.powi(2i32) * (ie11 + if11) + me * (x240 + x204.powi(2i32))
         + mh * (x208.powi(2i32) + x209.powi(2i32))
-        + mj * (x215.powi(2i32) + x216.powi(2i32))
-        + ij22 * x27.powi(2i32) * x46.powi(2i32) - x28 * x46 * x276
+        + mj * (x215.powi(2i32) + x216.powi(2i32)) + ij22 * pr124 - x276 * pr5
         + x47 * (x164 - x277);
     m[49usize] = id22;
     m[50usize] = x278;
@@ -3282,9 +3497,7 @@ pub fn state_terms(
     m[94usize] = 0.0;
     m[95usize] = 0.0;
     m[96usize] = ih11 + x166 + x167
-        + l6.powi(2i32) * mh
-            * (x23.powi(2i32) + x24.powi(2i32) * x45.powi(2i32)
-                + x24.powi(2i32) * x44.powi(2i32))
+        + l6.powi(2i32) * mh * (x23.powi(2i32) + pr123 + x24.powi(2i32) * x44.powi(2i32))
         + mj * (x87.powi(2i32) + x221.powi(2i32) + x222.powi(2i32));
     m[97usize] = x284;
     m[98usize] = x285;
@@ -3310,74 +3523,70 @@ pub fn state_terms(
     m[118usize] = x285;
     m[119usize] = x286;
     m[120usize] = ij33
-        + l7.powi(2i32) * mj
-            * (x229.powi(2i32) + x27.powi(2i32) * x46.powi(2i32) + x230.powi(2i32));
-    f[0usize] = -(mc * (x1 * x291 - x0 * x289)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x4 * x292)
+        + l7.powi(2i32) * mj * (x229.powi(2i32) + pr124 + x230.powi(2i32));
+    let pr70 = u3 * rr;
+    let pr125 = pr6 * pr70;
+    let pr82 = rr * x292;
+    f[0usize] = -(mc * (x1 * x291 - x0 * x289) - md * (2.0 * (x0 * pr125) - pr15 * pr82)
         + me * (x1 * x316 - x0 * x313) + mf * (x1 * x324 - x0 * x321)
         - mh * (x1 * x343 + x0 * x334) - mj * (x1 * x377 + x0 * x367));
-    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x4 * x292)
-        - mh * (x0 * x343 - x1 * x334) - mj * (x0 * x377 - x1 * x367)
-        + mc * (x1 * x289 + x0 * x291) + me * (x1 * x313 + x0 * x316)
-        + mf * (x1 * x321 + x0 * x324);
+    f[1usize] = md * (2.0 * (x1 * pr125) + pr14 * pr82) - mh * (x0 * x343 - x1 * x334)
+        - mj * (x0 * x377 - x1 * x367) + mc * (x1 * x289 + x0 * x291)
+        + me * (x1 * x313 + x0 * x316) + mf * (x1 * x321 + x0 * x324);
     f[2usize] = -(x3
-        * (x45 * x437 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)
+        * (x45 * x437 + 2.0 * (u4 * pr19 * pr83)
             - x6 * (x104 - x105 - x111 + x387 + x388 + x392) - x5 * x470)
         + x4 * (x106 + x107 - ic22 * x389 - x471)
-        + mc * (x4 * x43 * x289 + x3 * x39 * x290 - x4 * x39 * x288)
-        + me * (x185 * x313 - x4 * x187 * x299 - x3 * x187 * x315)
-        + mf * (x190 * x321 - x4 * x72 * x320 - x3 * x72 * x323)
-        + mh * (x175 * x334 - x3 * x172 * x341 - x4 * x172 * x342)
-        + x10 * (x131 - x132 - x403 - x404) + x12 * (x133 - x134 + x410)
-        + if22 * x12 * x418 + x245 * x439 + x247 * x457 + x249 * x464 + x53 * x469
-        - mj * (x3 * x179 * x375 + x4 * x179 * x376 + x184 * x367) - x10 * (x149 + x417)
+        + mc * (x4 * x43 * x289 + x290 * pr54 - x39 * pr100)
+        + me * (x185 * x313 - x299 * pr99 - x315 * pr57)
+        + mf * (x190 * x321 - x320 * pr98 - x323 * pr55)
+        + mh * (x175 * x334 - x341 * pr56 - x342 * pr41)
+        + x10 * (x131 - x132 - x403 - x404) + x12 * (x133 - x134 + x410) + x12 * pr53
+        + x245 * x439 + x247 * x457 + x249 * x464 + x53 * x469
+        - mj * (x375 * pr33 + x376 * pr25 + x184 * x367) - x10 * (x149 + x417)
         - x242 * x440);
     f[3usize] = t4
         + g
-            * (x4 * x202 + me * (x4 * x193 + x3 * x8 * x63)
-                + mf * (d3 * x3 * x8 + x4 * x195) + mj * (x4 * x199 - x3 * x200)
-                - mh * (x3 * l6 * x24 - x4 * x197)) + x6 * x470 - mc * x43 * x290
-        - rr * md * x3 * (u4.powi(2i32) * rr * x4 - rr * x4 * x292)
-        - me * (x8 * x63 * x299 - x193 * x315) - mf * (d3 * x8 * x320 - x195 * x323)
-        - mh * (x197 * x341 + l6 * x24 * x342) - mj * (x199 * x375 + x200 * x376)
-        - x44 * x437 - x178 * x457 - x50 * x469 + x24 * x45 * x439 + x23 * x45 * x440
-        + x229 * x464
+            * (x4 * x202 + me * (x4 * x193 + x3 * pr7) + mf * (x3 * pr10 + x4 * x195)
+                + mj * (x4 * x199 - x3 * x200) - mh * (x3 * pr28 - x4 * x197))
+        + x6 * x470 - x290 * pr52 - x3 * (u4.powi(2i32) * pr51 - x292 * pr51) * pr39
+        - me * (x299 * pr7 - x193 * x315) - mf * (x320 * pr10 - x195 * x323)
+        - mh * (x197 * x341 + x342 * pr28) - mj * (x199 * x375 + x200 * x376)
+        - x44 * x437 - x178 * x457 - x50 * x469 + x439 * pr3 + x440 * pr2 + x229 * x464
         - x5 * (x104 - x105 - x111 + x387 + x388 + x392 - x8 * x473 + x7 * x472);
     f[4usize] = -(x106 + x107 - x254 * x389 - mc * (x42 * x289 + x39 * x288)
         - me * (x204 * x313 + x187 * x299) - mf * (x70 * x321 + x72 * x320)
         - mh * (x208 * x334 - x209 * x342) - mj * (x215 * x367 + x216 * x376)
-        + x23 * x439 - x24 * x440 + x28 * x46 * x457 + x27 * x46 * x464 - x47 * x469
-        + x8 * x472 + x7 * x473
-        + g
-            * (mc * x3 * x39 + me * x3 * x187 + mf * x3 * x72 - x3 * mj * x216
-                + x3 * mh * x209));
+        + x23 * x439 - x24 * x440 + x457 * pr5 + x464 * pr4 - x47 * x469 + x8 * x472
+        + x7 * x473
+        + g * (mc * pr54 + me * pr57 + mf * pr55 - x3 * pr118 + x3 * mh * x209));
     f[5usize] = t6 + x471;
+    let pr84 = d3 * x12;
     f[6usize] = t7 - x135 + x136 - x150 + x411 + x412 + x419
-        - mf * (d3 * (x8 * (x5 * x321 + x6 * x320) - x7 * x323) - d3 * g * x12)
-        - me
-            * (x8 * (x5 * x63 * x313 + x6 * x63 * x299) - x7 * x63 * x315
-                - g * x12 * x63);
-    f[7usize] = -(if22 * x418);
+        - mf * (d3 * (x8 * (x5 * x321 + x6 * x320) - x7 * x323) - g * pr84)
+        - me * (x8 * (x313 * pr58 + x6 * x63 * x299) - x315 * pr36 - g * x12 * x63);
+    f[7usize] = -pr53;
     f[8usize] = t9 - x433 + x434 - x435 - x436
-        - l6 * mh * (x24 * x44 * x342 - x23 * x341 - x24 * x45 * x334)
+        - (x342 * pr9 - x23 * x341 - x334 * pr3) * pr18
         + mj * (x87 * x375 + x222 * x376 - x221 * x367) - x474 + x475
         - d5.powi(2i32) * x23
-            * (k9 * stiffness_factor * x24 + u9 * c9 * damping_factor * x23)
-        - g * (l6 * mh * x245 + mj * (x85 * x245 + x82 * x242));
+            * (k9 * stiffness_factor * x24 + c9 * damping_factor * pr16)
+        - g * (x245 * pr18 + mj * (x85 * x245 + x82 * x242));
     f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x474
         + x475
         + mj
             * (x86 * x367 + x89 * x375 + x90 * x376
-                + g * (l7 * x28 * x53 - l8 * (x4 * x46 + x3 * x49)));
+                + g * (x53 * pr22 - l8 * (x4 * x46 + x3 * x49)));
     f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x465
         - x466 - x467 + x468
-        - mj * (l7 * (x27 * x46 * x375 - x230 * x376 + x229 * x367) - g * l7 * x249);
+        - mj * (l7 * (x375 * pr4 - x230 * x376 + x229 * x367) - g * l7 * x249);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
+    let pr105 = x11 * x12;
     b[3usize] = x16 + x189
         - rf
-            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+            * (2.0 * (pr105 * ir0) - pr105 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x15
@@ -3387,10 +3596,11 @@ pub fn state_terms(
                         * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x12
+    let pr104 = x10 * x12;
+    b[6usize] = pr84
         - rf
-            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x10 * x12 * ir0));
+            * (pr104 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr104 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = 0.0;
@@ -3419,7 +3629,7 @@ pub fn state_terms(
     b[32usize] = 0.0;
     b[33usize] = x0;
     b[34usize] = x1;
-    b[35usize] = -(x16 - rf * x11 * x12 * ir0 + x189);
+    b[35usize] = -(x16 - x11 * pr50 * ir0 + x189);
     b[36usize] = 0.0;
     b[37usize] = x18 + rf * x3 * ir0 - x37;
     b[38usize] = 0.0;
@@ -3435,51 +3645,50 @@ pub fn state_terms(
     b[48usize] = x4 * x477;
     b[49usize] = 0.0;
     b[50usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[51usize] = rf * x5 * x8 * ir0;
+    b[51usize] = rf * pr26 * ir0;
     b[52usize] = 0.0;
     b[53usize] = 0.0;
     b[54usize] = 0.0;
+    let pr107 = x12.powi(2i32) * x409.powi(2i32);
+    let pr106 = x12 * x480;
     bias[0usize] = d3
-        * (u5.powi(2i32) * x3 * x6 * x7
-            + u4 * (x4 * (2.0 * x302 - x8 * x322) + x3 * x7 * x479)
-            + u7 * (2.0 * (u5 * x3 * x5 * x8) - u7 * x10))
-        + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x310 + u5 * x4 * (2.0 * x14 + 2.0 * x15))
+        * (pr12 * pr77 + u4 * (x4 * (2.0 * x302 - x8 * x322) + x479 * pr12)
+            + u7 * (2.0 * (pr0 * pr23) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
+        + u4 * (x310 + (2.0 * x14 + 2.0 * x15) * pr31)
         + rf
-            * (x409.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x12.powi(2i32) * x409.powi(2i32) * ir0.powi(5i32))
-                - 5.0 * (x12.powi(2i32) * x409.powi(2i32) * ir0.powi(3i32))
+            * (x409.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr107 * ir0.powi(5i32))
+                - 5.0 * (pr107 * ir0.powi(3i32))
                 - 3.0 * (x12.powi(4i32) * x409.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x409.powi(2i32) * ir0) - x12 * x480 * ir0.powi(3i32)
-                + x12.powi(3i32) * x480 * ir0.powi(3i32) + 2.0 * (x12 * x480 * ir0));
+                - 2.0 * (x409.powi(2i32) * ir0) - pr106 * ir0.powi(3i32)
+                + x12.powi(3i32) * x480 * ir0.powi(3i32) + 2.0 * (pr106 * ir0));
     bias[1usize] = u3 * (x32 - x33);
     bias[2usize] = -(u3 * (x30 + x31));
-    bias[3usize] = -(u7.powi(2i32) * d3 * x5 * x7
+    let pr27 = x12 * x409;
+    bias[3usize] = -(pr35 * pr81
         + rf
             * (u7
-                * (x5 * (u4 * x3 * ir0 + x4 * x12 * x409 * ir0.powi(3i32) + x485 - x486)
-                    - u5 * x6 * x476)
-                - u5 * (x3 * x12 * x409 * ir0.powi(3i32) - u4 * x4 * ir0)
-                - u8 * (x11 * x12 * x409 * ir0.powi(3i32) - x481 * ir0)
+                * (x5 * (pr6 * ir0 + x4 * pr27 * ir0.powi(3i32) + x485 - x486)
+                    - x476 * pr1) - u5 * (x3 * pr27 * ir0.powi(3i32) - pr29 * ir0)
+                - u8 * (x11 * pr27 * ir0.powi(3i32) - x481 * ir0)
                 - u3
-                    * (x11 * x409 * ir0 + x11 * x12.powi(2i32) * x409 * ir0.powi(3i32)
+                    * (x11 * x409 * ir0 + x11 * pr59 * ir0.powi(3i32)
                         - x12 * x481 * ir0)) + u5 * (x171 + x6 * (x61 - x67))
-        - u5 * x6 * x484 - u3 * (x32 - x33 - x310 - x311 - x312));
+        - x484 * pr1 - u3 * (x32 - x33 - x310 - x311 - x312));
     bias[4usize] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (u3 * x12 * ir0 + u8 * ir0))
-                + x6 * x12 * x409 * ir0.powi(3i32) - x12 * x307 * ir0 - x9 * x409 * ir0
-                - x9 * x12.powi(2i32) * x409 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr72 * ir0 + u8 * ir0))
+                + x6 * pr27 * ir0.powi(3i32) - x12 * x307 * ir0 - x9 * x409 * ir0
+                - x9 * pr59 * ir0.powi(3i32))
             + x8
-                * (u3 * (u5 * x6 * x12 * ir0 - x5 * x482)
-                    - u8 * (x5 * x12 * x409 * ir0.powi(3i32) - u5 * x6 * ir0))
-            + u4 * x12 * x409 * ir0.powi(3i32)) + u3 * (x30 + x31 + x35 - x295)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x482)
+                    - u8 * (x5 * pr27 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr27 * ir0.powi(3i32)) + u3 * (x30 + x31 + x35 - x295)
         + x4
-            * (u4 * (x66 + rf * (x485 - x486)) + u4.powi(2i32) * x478 + u5 * x5 * x484
-                - u5 * (x34 - u5 * x6 * x36)) + u7 * d3 * x481
+            * (u4 * (x66 + rf * (x485 - x486)) + u4.powi(2i32) * x478 + x484 * pr0
+                - u5 * (x34 - x36 * pr1)) + x481 * pr48
         - x3 * (u4 * (x171 + x6 * (x61 - x67 + x483)) + u4 * (x65 + x171 - u4 * x38)));
 }
-/// The named outputs of `INFO.outputs` at a state. 1365 operations.
+/// The named outputs of `INFO.outputs` at a state. 1213 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -3554,10 +3763,15 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr25 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr25;
+    let pr5 = x3 * x7;
+    let pr10 = x2 * x6;
+    let x9 = pr5 - x5 * pr10;
+    let pr48 = x5 * pr5;
+    let x10 = pr10 - pr48;
+    let pr23 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr23;
     let x12 = rr * x2;
     let x13 = d3 * x8;
     let x14 = d1 * x5;
@@ -3575,12 +3789,16 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x26 = l1 * x5;
     let x27 = x25 - x26;
     let x28 = rr - x25 + x26;
-    let x29 = x4 * x16 + x5 * x17;
-    let x30 = x4 * x17 - x5 * x16;
+    let pr42 = x4 * x16;
+    let pr47 = x5 * x17;
+    let x29 = pr42 + pr47;
+    let pr43 = x4 * x17;
+    let pr46 = x5 * x16;
+    let x30 = pr43 - pr46;
     let x31 = x18 * x20 - x19 * x21;
     let x32 = x19 * x20 + x18 * x21;
-    let x33 = x5 * x16 * x31 - x4 * x17 * x31;
-    let x34 = x5 * x17 * x31 + x4 * x16 * x31;
+    let x33 = x31 * pr46 - x31 * pr43;
+    let x34 = x31 * pr47 + x31 * pr42;
     let x35 = x2 * x34 - x3 * x32;
     let x36 = x24.powi(2i32);
     let x37 = rr.powi(2i32) * md;
@@ -3595,24 +3813,30 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x46 = d4 * x30;
     let x47 = d4 * x29;
     let x48 = l5 * x30;
-    let x49 = l7 * x20 * x23 - l8 * x21;
-    let x50 = d5 + l7 * x21 * x23 + l8 * x20;
-    let x51 = l7 * x23 * x33 - l8 * (x5 * x16 * x32 - x4 * x17 * x32);
+    let pr15 = l7 * x23;
+    let x49 = x20 * pr15 - l8 * x21;
+    let x50 = d5 + x21 * pr15 + l8 * x20;
+    let pr20 = x16 * x32;
+    let pr21 = x17 * x32;
+    let x51 = x33 * pr15 - l8 * (x5 * pr20 - x4 * pr21);
     let x52 = x18 * x50 + x19 * x49;
     let x53 = l8 * x31;
-    let x54 = x53 + l7 * x23 * x32;
-    let x55 = l7 * x23 * x34 - l8 * (x5 * x17 * x32 + x4 * x16 * x32);
+    let x54 = x53 + x32 * pr15;
+    let x55 = x34 * pr15 - l8 * (x5 * pr21 + x4 * pr20);
     let x56 = ic31 * x5;
     let x57 = ic31 * x4;
     let x58 = ie11 * x9;
-    let x59 = ie31 * x2 * x4;
+    let pr9 = x2 * x4;
+    let x59 = ie31 * pr9;
     let x60 = x58 + x59;
     let x61 = ie31 * x9;
-    let x62 = ie33 * x2 * x4;
-    let x63 = ie11 * x4 * x6;
+    let x62 = ie33 * pr9;
+    let pr26 = x4 * x6;
+    let x63 = ie11 * pr26;
     let x64 = ie31 * x5;
-    let x65 = ie31 * x4 * x6;
-    let x66 = x2 * ih11 * x30;
+    let x65 = ie31 * pr26;
+    let pr24 = x2 * x30;
+    let x66 = ih11 * pr24;
     let x67 = ih11 * x29;
     let x68 = ih31 * x29;
     let x69 = ij33 * x35;
@@ -3623,32 +3847,44 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x74 = ij22 * x23.powi(2i32);
     let x75 = mc + md + me + mf + mh + mj;
     let x76 = x57 - ic11 * x5;
-    let x77 = x46 - l5 * x29 + l6 * x18 * x30;
-    let x78 = x2 * x19 + x3 * x18 * x29;
+    let pr1 = x18 * x30;
+    let x77 = x46 - l5 * x29 + l6 * pr1;
+    let pr16 = x18 * x29;
+    let x78 = x2 * x19 + x3 * pr16;
     let x79 = x3 * (rr - x47 - x48) - l6 * x78;
-    let x80 = x16 * x22 - x17 * x23 * x32;
-    let x81 = x17 * x22 + x16 * x23 * x32;
+    let x80 = x16 * x22 - x23 * pr21;
+    let x81 = x17 * x22 + x23 * pr20;
     let x82 = x4 * x80 + x5 * x81;
-    let x83 = x46 - l8 * x33 + d5 * x18 * x30 - l7 * x82;
+    let x83 = x46 - l8 * x33 + d5 * pr1 - l7 * x82;
     let x84 = x4 * x81 - x5 * x80;
     let x85 = rr - x47;
+    let pr2 = x23 * x31;
     let x86 = l8 * (x2 * x32 + x3 * x34) - x3 * x85 + d5 * x78
-        - l7 * (x2 * x23 * x31 - x3 * x84);
+        - l7 * (x2 * pr2 - x3 * x84);
     let x87 = x13 + l3 * x8 + x3 * (rr + x14 - x40);
-    let x88 = d1 + x6 * x39;
+    let pr49 = x6 * x39;
+    let x88 = d1 + pr49;
     let x89 = x5 * x38 + x4 * x88;
     let x90 = x13 + x3 * (rr + x14 - x15);
     let x91 = x5 * x88;
     let x92 = rr - x40 + x91;
-    let x93 = x3 * x7 * x39 - x2 * x92;
+    let pr38 = x2 * x92;
+    let x93 = x39 * pr5 - pr38;
     let x94 = rr - x15 + x42;
-    let x95 = d3 * x3 * x7 - x2 * x94;
-    let x96 = rr - x47 - x48 - l6 * x18 * x29;
-    let x97 = x3 * l6 * x19 + x2 * x96;
-    let x98 = rr - x47 - l8 * x34 - d5 * x18 * x29 - l7 * x84;
-    let x99 = d5 * x19 + l8 * x32 - l7 * x23 * x31;
+    let pr30 = d3 * pr5;
+    let pr39 = x2 * x94;
+    let x95 = pr30 - pr39;
+    let x96 = rr - x47 - x48 - l6 * pr16;
+    let pr11 = x3 * x19;
+    let pr51 = l6 * pr11;
+    let pr40 = x2 * x96;
+    let x97 = pr51 + pr40;
+    let x98 = rr - x47 - l8 * x34 - d5 * pr16 - l7 * x84;
+    let x99 = d5 * x19 + l8 * x32 - l7 * pr2;
     let x100 = x2 * x98 + x3 * x99;
-    let x101 = mc * x28 + rr * md;
+    let pr31 = mc * x28;
+    let pr18 = rr * md;
+    let x101 = pr31 + pr18;
     let x102 = x40 - x91;
     let x103 = d4 + l6 * x18;
     let x104 = l5 * x17 + x16 * x103;
@@ -3660,59 +3896,91 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x110 = x17 * x108 - l7 * x80;
     let x111 = x4 * x109 + x5 * x110;
     let x112 = x4 * x110 - x5 * x109;
-    let x113 = x3 * x5 * x7 * x39 - x2 * x6 * x39;
-    let x114 = x2 * x18 - x3 * x19 * x29;
-    let x115 = x18 * x30 * x49 - x19 * x30 * x50;
-    let x116 = x18 * x29 * x49 - x19 * x29 * x50;
+    let x113 = x39 * pr48 - x39 * pr10;
+    let pr37 = x2 * x18;
+    let pr58 = x29 * pr11;
+    let x114 = pr37 - pr58;
+    let pr8 = x19 * x30;
+    let x115 = x49 * pr1 - x50 * pr8;
+    let pr28 = x19 * x29;
+    let x116 = x49 * pr16 - x50 * pr28;
     let x117 = x2 * x52 + x3 * x116;
     let x118 = x2 * x54 + x3 * x55;
-    let x119 = x17 * x23 - x16 * x22 * x32;
-    let x120 = x16 * x23 + x17 * x22 * x32;
+    let x119 = x17 * x23 - x22 * pr20;
+    let x120 = x16 * x23 + x22 * pr21;
     let x121 = x4 * x120 + x5 * x119;
     let x122 = x5 * x120 - x4 * x119;
-    let x123 = x3 * x122 - x2 * x22 * x31;
+    let pr0 = x22 * x31;
+    let x123 = x3 * x122 - x2 * pr0;
     let x124 = x89.powi(2i32);
     let x125 = x2 * (x56 - ic33 * x4);
-    let x126 = x3 * x19 - x2 * x18 * x29;
+    let x126 = pr11 - x2 * pr16;
     let x127 = ih31 * x126;
     let x128 = x66 - x127;
-    let x129 = x3 * x18 + x2 * x19 * x29;
-    let x130 = x2 * ih31 * x30 - ih33 * x126;
-    let x131 = x3 * x23 * x31 + x2 * x84;
+    let x129 = x3 * x18 + x2 * pr28;
+    let x130 = ih31 * pr24 - ih33 * x126;
+    let x131 = x3 * pr2 + x2 * x84;
     let x132 = ij31 * x35 + ij11 * x131;
-    let x133 = x3 * x22 * x31 + x2 * x122;
+    let x133 = x3 * pr0 + x2 * x122;
     let x134 = ij31 * x131;
     let x135 = x69 + x134;
     let x136 = ie22 * x11 + if22 * x11;
     let x137 = ie33 + if11;
     let x138 = x22 * x132;
-    let x139 = ij22 * x23 * x133;
-    let x140 = ih31 * x18 * x30;
-    let x141 = ih33 * x18 * x30;
+    let pr27 = ij22 * x23;
+    let x139 = x133 * pr27;
+    let x140 = ih31 * pr1;
+    let x141 = ih33 * pr1;
     let x142 = ij31 * x33 + ij11 * x82;
     let x143 = ij31 * x82;
     let x144 = x70 + x143;
     let x145 = ie22 + if22;
     let x146 = x22 * x142;
-    let x147 = ij22 * x23 * x121;
-    let x148 = ij31 * x32 - ij11 * x23 * x31;
-    let x149 = ij31 * x23 * x31;
-    let x150 = ij22 * x22 * x23 * x31;
+    let x147 = x121 * pr27;
+    let x148 = ij31 * x32 - ij11 * pr2;
+    let x149 = ij31 * pr2;
+    let x150 = pr0 * pr27;
     let x151 = x22 * x148;
     let x152 = x2 * x85;
     let x153 = x2 * (x14 - x15);
+    let pr29 = u6 * id22;
+    let pr22 = u8 * if22;
+    let pr17 = x39 * x89;
+    let pr19 = x2 * x83;
+    let pr12 = x3 * x83;
+    let pr54 = ih22 * x129;
+    let pr55 = ij22 * x121;
+    let pr44 = x4 * x39;
+    let pr6 = d3 * mf;
+    let pr7 = l6 * mh;
+    let pr14 = l7 * mj;
+    let pr3 = x0 * x3;
+    let pr4 = x1 * x3;
+    let pr32 = me * x7;
+    let pr57 = x22.powi(2i32) * x31.powi(2i32);
+    let pr33 = me * x93;
+    let pr34 = mf * x95;
+    let pr52 = mh * x97;
+    let pr53 = mj * x100;
+    let pr41 = x2 * x101;
+    let pr56 = x19.powi(2i32) * x30.powi(2i32);
+    let pr45 = x5 * x7.powi(2i32);
+    let pr13 = x4 * x7;
+    let pr50 = u11 * l7;
+    let pr35 = x0 * pr13;
+    let pr36 = x1 * pr13;
     out[0usize] = 0.5 * (u6.powi(2i32) * id22)
         + 0.5
             * (u7.powi(2i32) * (ie33 + if11 + me * x39.powi(2i32) + d3.powi(2i32) * mf))
         + 0.5 * (u8.powi(2i32) * if22)
         + u3
-            * (u6 * id22 * x3 + u8 * if22 * x11
+            * (x3 * pr29 + x11 * pr22
                 + 0.5
                     * (u3
                         * (x9 * x60 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
                             + if22 * x11.powi(2i32)
                             + x2
-                                * (x4 * (x61 + x62 + if11 * x2 * x4 - x125) - x2 * x5 * x76
+                                * (x4 * (x61 + x62 + if11 * pr9 - x125) - x76 * pr23
                                     + id11 * x2 + x30 * x128)
                             + x3.powi(2i32) * (ic22 + id22 + x37)
                             + mc * (x36 + x3.powi(2i32) * x28.powi(2i32))
@@ -3722,68 +3990,54 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + ih22 * x129.powi(2i32) + x131 * x132
                             + ij22 * x133.powi(2i32) + x35 * x135 - x126 * x130))
                 + u4
-                    * (mc * x2 * x24 * x28
+                    * (x2 * x24 * pr31
                         + x4
-                            * (x6 * x60 + x2 * x76 + if11 * (x2 * x5 + x6 * x9)
-                                - x7 * x136) + x5 * (x61 + x62 - x125)
-                        + me * (x2 * x89 * x92 - x3 * x7 * x39 * x89)
-                        + mf * (x2 * x44 * x94 - d3 * x3 * x7 * x44) + x29 * x128
-                        + x82 * x132 + x33 * x135
-                        - mh * (x2 * x77 * x96 + x3 * l6 * x19 * x77)
-                        - mj * (x2 * x83 * x98 + x3 * x83 * x99)
-                        - ih22 * x19 * x30 * x129 - x18 * x30 * x130
-                        - ij22 * x121 * x133)
+                            * (x6 * x60 + x2 * x76 + if11 * (pr23 + x6 * x9) - x7 * x136)
+                        + x5 * (x61 + x62 - x125) + me * (x89 * pr38 - pr5 * pr17)
+                        + mf * (x44 * pr39 - x44 * pr30) + x29 * x128 + x82 * x132
+                        + x33 * x135 - mh * (x77 * pr40 + x77 * pr51)
+                        - mj * (x98 * pr19 + x99 * pr12) - pr8 * pr54 - x130 * pr1
+                        - x133 * pr55)
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x136 + x7 * (x58 + x59 + if11 * x9)
                         + mc * (x3 * x24.powi(2i32) - x3 * x27 * x28)
                         + me * (x3 * x89.powi(2i32) - x87 * x102)
                         + mf * (x3 * x44.powi(2i32) - x43 * x90)
-                        + mj * (x3 * x83 * x112 + x86 * x111) + ih22 * x18 * x129
-                        - x19 * x130 + x23 * x31 * x132 + ij22 * x22 * x31 * x133
-                        - x32 * x135 - mh * (x79 * x106 + x3 * x77 * x107))
+                        + mj * (x112 * pr12 + x86 * x111) + x18 * pr54 - x19 * x130
+                        + x132 * pr2 + ij22 * x133 * pr0 - x32 * x135
+                        - mh * (x79 * x106 + x3 * x77 * x107))
                 + u7
-                    * (x61 + x2 * x4 * x137
-                        + me
-                            * (x7 * (x4 * x39 * x87 - x3 * x5 * x39 * x89)
-                                + x2 * x6 * x39 * x89)
-                        + d3 * mf * (x7 * (x4 * x90 - x3 * x5 * x44) + x2 * x6 * x44))
+                    * (x61 + x137 * pr9
+                        + me * (x7 * (x87 * pr44 - pr17 * pr25) + pr10 * pr17)
+                        + (x7 * (x4 * x90 - x44 * pr25) + x44 * pr10) * pr6)
                 + u9
-                    * (x66 - x127
-                        + l6 * mh
-                            * (x2 * x18 * x77 - x3 * x19 * x29 * x77 - x19 * x30 * x79)
-                        + mj * (x2 * x52 * x83 + x3 * x83 * x116 - x86 * x115) + x138
-                        - x139)
-                + u10
-                    * (x138 - x139 + mj * (x2 * x54 * x83 + x3 * x55 * x83 + x51 * x86))
-                + u11
-                    * (x69 + x134
-                        + l7 * mj
-                            * (x3 * x83 * x122 - x86 * x121 - x2 * x22 * x31 * x83))
+                    * (x66 - x127 + (x77 * pr37 - x77 * pr58 - x79 * pr8) * pr7
+                        + mj * (x52 * pr19 + x116 * pr12 - x86 * x115) + x138 - x139)
+                + u10 * (x138 - x139 + mj * (x54 * pr19 + x55 * pr12 + x51 * x86))
+                + u11 * (x69 + x134 + (x122 * pr12 - x86 * x121 - pr0 * pr19) * pr14)
                 - u1
-                    * (rr * md * x0 * x3 - mh * (x1 * x77 - x0 * x79)
-                        - mj * (x1 * x83 + x0 * x86) + mc * (x1 * x24 + x0 * x3 * x28)
+                    * (pr3 * pr18 - mh * (x1 * x77 - x0 * x79)
+                        - mj * (x1 * x83 + x0 * x86) + mc * (x1 * x24 + x28 * pr3)
                         + me * (x0 * x87 + x1 * x89) + mf * (x1 * x44 + x0 * x90))
                 - u2
-                    * (rr * md * x1 * x3 - mc * (x0 * x24 - x1 * x3 * x28)
+                    * (pr4 * pr18 - mc * (x0 * x24 - x28 * pr4)
                         - me * (x0 * x89 - x1 * x87) - mf * (x0 * x44 - x1 * x90)
                         + mh * (x1 * x79 + x0 * x77) + mj * (x0 * x83 - x1 * x86)))
         + u5
-            * (u6 * id22 + u8 * if22 * x6
+            * (pr29 + x6 * pr22
                 + u1
-                    * (mc * (x0 * x27 - x1 * x3 * x24) + mf * (x0 * x43 - x1 * x3 * x44)
-                        + me * (x0 * x102 - x1 * x3 * x89)
-                        + mh * (x0 * x106 - x1 * x3 * x107)
-                        + mj * (x0 * x111 + x1 * x3 * x112))
+                    * (mc * (x0 * x27 - x24 * pr4) + mf * (x0 * x43 - x44 * pr4)
+                        + me * (x0 * x102 - x89 * pr4) + mh * (x0 * x106 - x107 * pr4)
+                        + mj * (x0 * x111 + x112 * pr4))
                 + u2
-                    * (mc * (x1 * x27 + x0 * x3 * x24) + mf * (x1 * x43 + x0 * x3 * x44)
-                        + me * (x1 * x102 + x0 * x3 * x89)
-                        + mh * (x1 * x106 + x0 * x3 * x107)
-                        + mj * (x1 * x111 - x0 * x3 * x112))
+                    * (mc * (x1 * x27 + x24 * pr3) + mf * (x1 * x43 + x44 * pr3)
+                        + me * (x1 * x102 + x89 * pr3) + mh * (x1 * x106 + x107 * pr3)
+                        + mj * (x1 * x111 - x112 * pr3))
                 + u4
-                    * (x7 * (x63 + x64 - d3 * mf * x44 - x4 * x6 * (ie22 - if11 + if22))
-                        + x23 * x31 * x142 - x32 * x144 - me * x7 * x39 * x89
-                        - mj * x99 * x112 - ih22 * x18 * x19 * x30
-                        - ij22 * x22 * x31 * x121 - x19 * (x68 - x141 - l6 * mh * x107))
+                    * (x7 * (x63 + x64 - x44 * pr6 - (ie22 - if11 + if22) * pr26)
+                        + x142 * pr2 - x32 * x144 - pr17 * pr32 - mj * x99 * x112
+                        - ih22 * x19 * pr1 - pr0 * pr55
+                        - x19 * (x68 - x141 - x107 * pr7))
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x36 + x27.powi(2i32))
@@ -3792,24 +4046,19 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + x7.powi(2i32) * (ie11 + if11)
                             + me * (x124 + x102.powi(2i32))
                             + mh * (x106.powi(2i32) + x107.powi(2i32))
-                            + mj * (x111.powi(2i32) + x112.powi(2i32))
-                            + ij22 * x22.powi(2i32) * x31.powi(2i32) - x23 * x31 * x148
-                            + x32 * (x71 - x149)))
+                            + mj * (x111.powi(2i32) + x112.powi(2i32)) + ij22 * pr57
+                            - x148 * pr2 + x32 * (x71 - x149)))
                 + u7
-                    * (ie31 * x7 - me * x7 * (x4 * x39 * x102 + x5 * x39 * x89)
-                        - d3 * mf * x7 * (x4 * x43 + x5 * x44))
+                    * (ie31 * x7 - (x102 * pr44 + x5 * pr17) * pr32
+                        - x7 * (x4 * x43 + x5 * x44) * pr6)
                 - u9
                     * (ih31 * x19 - mj * (x112 * x116 - x111 * x115) + x150 + x151
-                        - l6 * mh * (x19 * x30 * x106 + x19 * x29 * x107))
+                        - (x106 * pr8 + x107 * pr28) * pr7)
                 - u10 * (x150 + x151 - mj * (x51 * x111 + x55 * x112))
-                - u11 * (x71 - x149 - l7 * mj * (x112 * x122 - x111 * x121)))
+                - u11 * (x71 - x149 - (x112 * x122 - x111 * x121) * pr14))
         + u4
-            * (u1
-                * (me * x1 * x93 + mf * x1 * x95 - x1 * mh * x97 - x1 * mj * x100
-                    - x1 * x2 * x101)
-                + u2
-                    * (x0 * x2 * x101 + x0 * mh * x97 + x0 * mj * x100 - me * x0 * x93
-                        - mf * x0 * x95)
+            * (u1 * (x1 * pr33 + x1 * pr34 - x1 * pr52 - x1 * pr53 - x1 * pr41)
+                + u2 * (x0 * pr41 + x0 * pr52 + x0 * pr53 - x0 * pr33 - x0 * pr34)
                 + 0.5
                     * (u4
                         * (id11 + mc * x28.powi(2i32) + x37
@@ -3821,70 +4070,54 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + mf * (d3.powi(2i32) * x7.powi(2i32) + x94.powi(2i32))
                             + mh * (l6.powi(2i32) * x19.powi(2i32) + x96.powi(2i32))
                             + mj * (x98.powi(2i32) + x99.powi(2i32)) + x29 * (x67 - x140)
-                            + ih22 * x19.powi(2i32) * x30.powi(2i32) + x82 * x142
-                            + ij22 * x121.powi(2i32) + x33 * x144
-                            - x18 * x30 * (x68 - x141)))
+                            + ih22 * pr56 + x82 * x142 + ij22 * x121.powi(2i32)
+                            + x33 * x144 - (x68 - x141) * pr1))
                 + u7
-                    * (x65 + x5 * x137
-                        + me * (x6 * x39 * x92 + x5 * x7.powi(2i32) * x39.powi(2i32))
-                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x94))
+                    * (x65 + x5 * x137 + me * (x92 * pr49 + x39.powi(2i32) * pr45)
+                        + (d3 * pr45 + x6 * x94) * pr6)
                 + u9
-                    * (x67 - x140 + l6 * mh * (l6 * x19.powi(2i32) * x29 - x18 * x96)
-                        + x146 - mj * (x52 * x98 + x99 * x116) + x147)
+                    * (x67 - x140 + (l6 * x19.powi(2i32) * x29 - x18 * x96) * pr7 + x146
+                        - mj * (x52 * x98 + x99 * x116) + x147)
                 + u10 * (x146 + x147 - mj * (x54 * x98 + x55 * x99))
-                + u11 * (x70 + x143 + l7 * mj * (x22 * x31 * x98 - x99 * x122))
-                - u8 * if22 * x4 * x7)
+                + u11 * (x70 + x143 + (x98 * pr0 - x99 * x122) * pr14) - pr13 * pr22)
         + u1
             * (0.5 * (u1 * x75)
-                + mj
-                    * (u10 * (x0 * x51 + x1 * x118) + u11 * l7 * (x1 * x123 - x0 * x121))
-                + u9
-                    * (l6 * mh * (x1 * x114 + x0 * x19 * x30)
-                        + mj * (x1 * x117 - x0 * x115))
-                - u7
-                    * (me * (x0 * x4 * x7 * x39 - x1 * x113)
-                        + d3 * mf * (x0 * x4 * x7 + x1 * x10)))
+                + mj * (u10 * (x0 * x51 + x1 * x118) + (x1 * x123 - x0 * x121) * pr50)
+                + u9 * ((x1 * x114 + x0 * pr8) * pr7 + mj * (x1 * x117 - x0 * x115))
+                - u7 * (me * (x39 * pr35 - x1 * x113) + (pr35 + x1 * x10) * pr6))
         + u2
             * (0.5 * (u2 * x75)
-                + mj
-                    * (u10 * (x1 * x51 - x0 * x118) - u11 * l7 * (x1 * x121 + x0 * x123))
-                + u7
-                    * (d3 * mf * (x0 * x10 - x1 * x4 * x7)
-                        - me * (x1 * x4 * x7 * x39 + x0 * x113))
-                + u9
-                    * (l6 * mh * (x1 * x19 * x30 - x0 * x114)
-                        - mj * (x1 * x115 + x0 * x117)))
+                + mj * (u10 * (x1 * x51 - x0 * x118) - (x1 * x121 + x0 * x123) * pr50)
+                + u7 * ((x0 * x10 - pr36) * pr6 - me * (x39 * pr36 + x0 * x113))
+                + u9 * ((x1 * pr8 - x0 * x114) * pr7 - mj * (x1 * x115 + x0 * x117)))
         + u9
             * (0.5
                 * (u9
                     * (ih11 + x73 + x74
                         + l6.powi(2i32) * mh
-                            * (x18.powi(2i32) + x19.powi(2i32) * x30.powi(2i32)
-                                + x19.powi(2i32) * x29.powi(2i32))
+                            * (x18.powi(2i32) + pr56 + x19.powi(2i32) * x29.powi(2i32))
                         + mj * (x52.powi(2i32) + x115.powi(2i32) + x116.powi(2i32))))
                 + u10 * (x73 + x74 + mj * (x52 * x54 + x55 * x116 - x51 * x115))
-                + u11 * (x72 + l7 * mj * (x115 * x121 + x116 * x122 - x22 * x31 * x52)))
+                + u11 * (x72 + (x115 * x121 + x116 * x122 - x52 * pr0) * pr14))
         + u10
             * (0.5
                 * (u10
                     * (mj * (x51.powi(2i32) + x54.powi(2i32) + x55.powi(2i32)) + x73
                         + x74))
-                + u11 * (x72 + l7 * mj * (x55 * x122 - x22 * x31 * x54 - x51 * x121)))
+                + u11 * (x72 + (x55 * x122 - x54 * pr0 - x51 * x121) * pr14))
         + 0.5
             * (u11.powi(2i32)
                 * (ij33
-                    + l7.powi(2i32) * mj
-                        * (x121.powi(2i32) + x22.powi(2i32) * x31.powi(2i32)
-                            + x122.powi(2i32))));
-    out[1usize] = rr * md * g * x2
+                    + l7.powi(2i32) * mj * (x121.powi(2i32) + pr57 + x122.powi(2i32))));
+    out[1usize] = g * x2 * pr18
         + stiffness_factor
             * (0.5 * (d5.powi(2i32) * k9 * x19.powi(2i32)) + 0.5 * (q10.powi(2i32) * k10)
                 + 0.5 * (q11.powi(2i32) * k11)) + mc * g * (x12 - x2 * x27)
-        + me * g * (x12 - l4 * x2 * x4 - x9 * x39 + x153)
-        + mf * g * (x12 - d3 * x9 + x153) - g * mh * (x2 * l5 * x30 - x152 - l6 * x126)
+        + me * g * (x12 - l4 * pr9 - x9 * x39 + x153) + mf * g * (x12 - d3 * x9 + x153)
+        - g * mh * (l5 * pr24 - x152 - l6 * x126)
         - g * mj * (l8 * x35 - x152 + l7 * x131 - d5 * x126);
 }
-/// Holonomic constraint residuals `f_h(q)`. 31 operations.
+/// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
 pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let q4 = q[3usize];
@@ -3900,14 +4133,15 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x2 = q5.sin();
     let x3 = q7.cos();
     let x4 = q7.sin();
-    let x5 = x1 * x3 + x0 * x2 * x4;
+    let pr0 = x0 * x2;
+    let x5 = x1 * x3 + x4 * pr0;
     let x6 = -(x5.powi(2i32) - 1.0);
     let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+    fh[0usize] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
         + rf * (ir0 - x5.powi(2i32) * ir0);
 }
-/// `df_h/dq`, row-major. 82 operations.
+/// `df_h/dq`, row-major. 78 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]) {
     let q4 = q[3usize];
@@ -3924,18 +4158,21 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]
     let x3 = q5.sin();
     let x4 = q7.cos();
     let x5 = q7.sin();
-    let x6 = x1 * x5 - x0 * x3 * x4;
-    let x7 = x0 * x4 - x1 * x3 * x5;
-    let x8 = x1 * x4 + x0 * x3 * x5;
+    let pr0 = x0 * x3;
+    let x6 = x1 * x5 - x4 * pr0;
+    let pr1 = x1 * x3;
+    let x7 = x0 * x4 - x5 * pr1;
+    let x8 = x1 * x4 + x5 * pr0;
     let x9 = -(x8.powi(2i32) - 1.0);
     let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
     jac[0usize] = 0.0;
     jac[1usize] = 0.0;
     jac[2usize] = 0.0;
-    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4) + x1 * (rr + d1 * x3 - d2 * x2)
+    let pr3 = x7 * x8;
+    jac[3usize] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
         - rf
-            * (2.0 * (x7 * x8 * ir0) - x7 * x8 * ir0.powi(3i32)
+            * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3i32)
                 + x7 * x8.powi(3i32) * ir0.powi(3i32));
     jac[4usize] = -(x0
         * (d2 * x3
@@ -3945,16 +4182,17 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]
                         * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x8 * ir0)))));
     jac[5usize] = 0.0;
+    let pr2 = x6 * x8;
     jac[6usize] = d3 * x8
         - rf
-            * (x6 * x8 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x6 * x8 * ir0));
+            * (pr2 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr2 * ir0));
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
     jac[9usize] = 0.0;
     jac[10usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 15007 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 12897 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -4058,21 +4296,28 @@ pub fn dynamics_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
+    let pr67 = x2 * x7;
+    let x8 = pr67;
+    let pr31 = x3 * x5;
+    let x9 = x6 * pr31;
     let x10 = x8 + x9;
-    let x11 = x3 * x7 - x2 * x5 * x6;
-    let x12 = x2 * x6;
-    let x13 = x3 * x5 * x7;
+    let pr287 = x3 * x7;
+    let pr36 = x2 * x5;
+    let x11 = pr287 - x6 * pr36;
+    let pr88 = x2 * x6;
+    let x12 = pr88;
+    let x13 = x7 * pr31;
     let x14 = x12 - x13;
-    let x15 = x3 * x6 + x2 * x5 * x7;
+    let pr286 = x3 * x6;
+    let pr304 = x7 * pr36;
+    let x15 = pr286 + pr304;
     let x16 = -(x15.powi(2i32) - 1.0);
     let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
     let x17 = ir0;
     let x18 = rr * x3;
-    let x19 = x3 * x5;
-    let x20 = x2 * x5;
+    let x19 = pr31;
+    let x20 = pr36;
     let x21 = d1 * x4;
     let x22 = d2 * x5;
     let x23 = x21 + x22;
@@ -4080,9 +4325,12 @@ pub fn dynamics_jacobian(
     let x25 = d3 * x11;
     let x26 = d1 * x5;
     let x27 = d2 * x4;
-    let x28 = d3 * x7;
+    let pr13 = d3 * x7;
+    let x28 = pr13;
     let x29 = d3 * x6;
-    let x30 = rf * x7 * x15 * ir0;
+    let pr65 = rf * x7;
+    let pr311 = x15 * pr65;
+    let x30 = pr311 * ir0;
     let x31 = lam_.cos();
     let x32 = lam_.sin();
     let x33 = q9.cos();
@@ -4091,13 +4339,18 @@ pub fn dynamics_jacobian(
     let x36 = q10.sin();
     let x37 = q11.cos();
     let x38 = q11.sin();
-    let x39 = d5 * x34;
-    let x40 = d5 * x33;
-    let x41 = u5 * d2 * x4;
-    let x42 = u7 * d3 * x4 * x7;
+    let pr143 = d5 * x34;
+    let x39 = pr143;
+    let pr322 = d5 * x33;
+    let x40 = pr322;
+    let pr11 = u5 * x4;
+    let x41 = d2 * pr11;
+    let pr5 = x4 * x7;
+    let pr168 = u7 * d3;
+    let x42 = pr5 * pr168;
     let x43 = d1 + x29 + x30;
     let x44 = x5 * x43;
-    let x45 = d2 * x3 * x5;
+    let x45 = d2 * pr31;
     let x46 = d3 * x14;
     let x47 = l1 * x4;
     let x48 = l2 * x5;
@@ -4107,17 +4360,24 @@ pub fn dynamics_jacobian(
     let x52 = x50 - x51;
     let x53 = u3 * x49;
     let x54 = rr - x50 + x51;
-    let x55 = x0 * x5 + x1 * x3 * x4;
-    let x56 = x1 * x5 - x0 * x3 * x4;
+    let pr15 = x1 * x3;
+    let x55 = x0 * x5 + x4 * pr15;
+    let pr14 = x0 * x3;
+    let x56 = x1 * x5 - x4 * pr14;
     let x57 = x1 * x49;
     let x58 = x0 * x49;
-    let x59 = x4 * x31;
-    let x60 = x5 * x32;
+    let pr69 = x4 * x31;
+    let x59 = pr69;
+    let pr72 = x5 * x32;
+    let x60 = pr72;
     let x61 = x59 + x60;
-    let x62 = x4 * x32;
-    let x63 = x5 * x31;
+    let pr70 = x4 * x32;
+    let x62 = pr70;
+    let pr71 = x5 * x31;
+    let x63 = pr71;
     let x64 = x62 - x63;
-    let x65 = x2 * x33;
+    let pr279 = x2 * x33;
+    let x65 = pr279;
     let x66 = x2 * x34;
     let x67 = x33 * x35;
     let x68 = x34 * x36;
@@ -4125,13 +4385,15 @@ pub fn dynamics_jacobian(
     let x70 = x34 * x35;
     let x71 = x33 * x36;
     let x72 = x70 + x71;
-    let x73 = x5 * x31 * x72;
-    let x74 = x4 * x32 * x72;
+    let x73 = x72 * pr71;
+    let x74 = x72 * pr70;
     let x75 = x73 - x74;
-    let x76 = x5 * x32 * x72 + x4 * x31 * x72;
-    let x77 = x5 * x31 * x69 - x4 * x32 * x69;
-    let x78 = x5 * x32 * x69;
-    let x79 = x4 * x31 * x69;
+    let x76 = x72 * pr72 + x72 * pr69;
+    let pr29 = x31 * x69;
+    let pr30 = x32 * x69;
+    let x77 = x5 * pr29 - x4 * pr30;
+    let x78 = x5 * pr30;
+    let x79 = x4 * pr29;
     let x80 = x78 + x79;
     let x81 = x2 * x69 - x3 * x76;
     let x82 = x3 * x69;
@@ -4143,110 +4405,143 @@ pub fn dynamics_jacobian(
     let x88 = x2 * x80 - x3 * x72;
     let x89 = x0 * x77 + x1 * x87;
     let x90 = x1 * x77 - x0 * x87;
-    let x91 = mc * (x0 * x52 - x1 * x3 * x49);
-    let x92 = mc * (x1 * x52 + x0 * x3 * x49);
-    let x93 = l3 * x4 * x6;
+    let x91 = mc * (x0 * x52 - x49 * pr15);
+    let x92 = mc * (x1 * x52 + x49 * pr14);
+    let pr26 = x4 * x6;
+    let x93 = l3 * pr26;
     let x94 = l4 * x5;
     let x95 = x93 + x94;
     let x96 = l3 * x10;
-    let x97 = l4 * x3 * x4;
+    let pr23 = x3 * x4;
+    let x97 = l4 * pr23;
     let x98 = l3 * x11;
-    let x99 = l4 * x2 * x4;
+    let pr25 = x2 * x4;
+    let x99 = l4 * pr25;
     let x100 = l4 * x4;
-    let x101 = l3 * x5 * x6;
+    let pr51 = x5 * x6;
+    let x101 = l3 * pr51;
     let x102 = u5 * d2;
-    let x103 = u7 * l3 * x4 * x7;
-    let x104 = u7 * l3 * x5 * x7;
+    let pr244 = u7 * l3;
+    let x103 = pr5 * pr244;
+    let pr108 = x5 * x7;
+    let x104 = pr108 * pr244;
     let x105 = d2 + l4;
     let x106 = d3 + l3;
     let x107 = x4 * x105;
     let x108 = x5 * x105;
-    let x109 = x0 * x4 * x7 * x106;
-    let x110 = x1 * x4 * x7 * x106;
-    let x111 = u5 * d2 * x5;
-    let x112 = u7 * d3 * x6;
-    let x113 = u7 * d3 * x7;
+    let pr49 = x106 * pr5;
+    let x109 = x0 * pr49;
+    let x110 = x1 * pr49;
+    let pr9 = u5 * x5;
+    let pr249 = d2 * pr9;
+    let x111 = pr249;
+    let x112 = x6 * pr168;
+    let x113 = u7 * pr13;
     let x114 = d1 + x29;
-    let x115 = d3 * x3 * x7;
+    let pr190 = x3 * pr13;
+    let x115 = pr190;
     let x116 = x5 * x114;
     let x117 = x27 - x116;
-    let x118 = u7.powi(2i32) * d3 * x7;
+    let x118 = u7.powi(2i32) * pr13;
     let x119 = x4 * x114;
     let x120 = x22 + x119;
-    let x121 = mf * (x0 * x117 - x1 * x3 * x120);
-    let x122 = mf * (x1 * x117 + x0 * x3 * x120);
-    let x123 = d4 * x64;
+    let x121 = mf * (x0 * x117 - x120 * pr15);
+    let x122 = mf * (x1 * x117 + x120 * pr14);
+    let pr321 = d4 * x64;
+    let x123 = pr321;
     let x124 = d4 * x61;
     let x125 = d4 * x32;
     let x126 = d4 * x31;
     let x127 = l5 * x61;
-    let x128 = x3 * l5 * x64;
-    let x129 = x2 * l5 * x64;
+    let pr57 = x3 * x64;
+    let x128 = l5 * pr57;
+    let pr32 = x2 * x64;
+    let x129 = l5 * pr32;
     let x130 = l5 * x64;
     let x131 = l5 * x31;
-    let x132 = l6 * x32 * x33;
+    let pr113 = l6 * x33;
+    let x132 = x32 * pr113;
     let x133 = l5 * x32;
-    let x134 = l6 * x31 * x33;
-    let x135 = u9 * l6 * x33;
-    let x136 = u9 * l6 * x32 * x34;
-    let x137 = u9 * l6 * x31 * x34;
-    let x138 = x2 * u9 * x33;
+    let x134 = x31 * pr113;
+    let pr37 = u9 * x33;
+    let x135 = l6 * pr37;
+    let pr33 = l6 * x34;
+    let pr197 = u9 * x32;
+    let x136 = pr33 * pr197;
+    let pr196 = u9 * x31;
+    let x137 = pr33 * pr196;
+    let x138 = x2 * pr37;
     let x139 = x126 + x133 + x134;
     let x140 = x125 - x131 + x132;
-    let x141 = x3 * l6 * x34;
-    let x142 = u9.powi(2i32) * l6 * x34;
+    let pr290 = x3 * pr33;
+    let x141 = pr290;
+    let x142 = u9.powi(2i32) * pr33;
     let x143 = l8 * x77;
     let x144 = l8 * x87;
     let x145 = l8 * x88;
     let x146 = l8 * x72;
     let x147 = l8 * x80;
-    let x148 = l8 * x32 * x69;
-    let x149 = l8 * x31 * x69;
-    let x150 = l7 * x35 * x38;
+    let x148 = l8 * pr30;
+    let x149 = l8 * pr29;
+    let pr47 = l7 * x38;
+    let x150 = x35 * pr47;
     let x151 = l8 * x36;
     let x152 = x150 - x151;
-    let x153 = l7 * x36 * x38;
+    let x153 = x36 * pr47;
     let x154 = l8 * x35;
     let x155 = x153 + x154;
-    let x156 = u9 * x152;
-    let x157 = u9 * x34 * x152;
-    let x158 = u11 * l7 * x35 * x37;
-    let x159 = u11 * l7 * x36 * x37;
-    let x160 = u11 * l7 * x37;
-    let x161 = u11 * x32 * x38;
-    let x162 = u11 * x31 * x38;
+    let pr74 = u9 * x152;
+    let x156 = pr74;
+    let pr45 = u9 * x34;
+    let x157 = x152 * pr45;
+    let pr7 = l7 * x37;
+    let pr201 = u11 * pr7;
+    let x158 = x35 * pr201;
+    let x159 = x36 * pr201;
+    let x160 = pr201;
+    let pr90 = u11 * x38;
+    let x161 = x32 * pr90;
+    let x162 = x31 * pr90;
     let x163 = d5 + x153 + x154;
-    let x164 = l7 * x38 * x77;
+    let x164 = x77 * pr47;
     let x165 = l8 * x75;
     let x166 = x164 - x165;
     let x167 = l8 * x81;
-    let x168 = l7 * x38 * x87;
+    let x168 = x87 * pr47;
     let x169 = x167 + x168;
     let x170 = x33 * x163;
     let x171 = x34 * x152;
     let x172 = x170 + x171;
     let x173 = l8 * x69;
-    let x174 = l7 * x38 * x72;
+    let pr22 = x38 * x72;
+    let x174 = l7 * pr22;
     let x175 = x173 + x174;
-    let x176 = l7 * x38 * x80;
+    let x176 = x80 * pr47;
     let x177 = l8 * x76;
     let x178 = x176 - x177;
     let x179 = x33 * x152;
     let x180 = x179 - x34 * x163;
-    let x181 = l7 * x38 * x69;
+    let pr2 = x38 * x69;
+    let pr331 = l7 * pr2;
+    let x181 = pr331;
     let x182 = x146 - x181;
-    let x183 = u3 * x2 * x5;
-    let x184 = u3 * x3;
-    let x185 = u3 * x2 * x4;
-    let x186 = u4 * x4;
-    let x187 = u4 * x5;
+    let pr8 = u3 * x2;
+    let x183 = x5 * pr8;
+    let pr6 = u3 * x3;
+    let x184 = pr6;
+    let x185 = x4 * pr8;
+    let pr99 = u4 * x4;
+    let x186 = pr99;
+    let pr56 = u4 * x5;
+    let x187 = pr56;
     let x188 = x183 - x186;
     let x189 = x185 + x187;
     let x190 = u5 + x184;
     let x191 = x5 * x189;
     let x192 = x4 * x188;
     let x193 = x191 - x192;
-    let x194 = x2 * x190;
+    let pr182 = x2 * x190;
+    let x194 = pr182;
     let x195 = x5 * x188;
     let x196 = x4 * x189;
     let x197 = x195 + x196;
@@ -4262,30 +4557,36 @@ pub fn dynamics_jacobian(
     let x207 = x190 * x205;
     let x208 = x190 * x202;
     let x209 = ic11 * x4;
-    let x210 = ic31 * x5;
+    let pr261 = ic31 * x5;
+    let x210 = pr261;
     let x211 = x209 + x210;
-    let x212 = ic31 * x4;
+    let pr260 = ic31 * x4;
+    let x212 = pr260;
     let x213 = ic33 * x5;
     let x214 = x212 + x213;
     let x215 = u5 + u6 + x184;
     let x216 = x2 * x215;
     let x217 = u3 * x11;
-    let x218 = u3 * x15;
-    let x219 = u4 * x4 * x6;
-    let x220 = u4 * x4 * x7;
-    let x221 = u5 * x7;
-    let x222 = u5 * x6;
+    let pr221 = u3 * x15;
+    let x218 = pr221;
+    let x219 = u4 * pr26;
+    let pr238 = u4 * pr5;
+    let x220 = pr238;
+    let pr240 = u5 * x7;
+    let x221 = pr240;
+    let pr166 = u5 * x6;
+    let x222 = pr166;
     let x223 = x217 + x219 + x221;
     let x224 = x218 - x220 + x222;
     let x225 = u7 + x185 + x187;
     let x226 = x5 * x225;
     let x227 = x10 * x223;
     let x228 = x14 * x224;
-    let x229 = x3 * x4 * x225;
+    let x229 = x225 * pr23;
     let x230 = x227 + x228 - x229;
     let x231 = x11 * x223;
     let x232 = x15 * x224;
-    let x233 = x2 * x4 * x225;
+    let x233 = x225 * pr25;
     let x234 = x7 * x223;
     let x235 = x6 * x224;
     let x236 = x234 + x235;
@@ -4298,27 +4599,32 @@ pub fn dynamics_jacobian(
     let x243 = ie11 * x223;
     let x244 = ie31 * x225;
     let x245 = x243 + x244;
-    let x246 = ie22 * x224;
-    let x247 = ie31 * x223;
+    let pr264 = ie22 * x224;
+    let x246 = pr264;
+    let pr265 = ie31 * x223;
+    let x247 = pr265;
     let x248 = ie33 * x225;
     let x249 = x247 + x248;
     let x250 = x224 * x249;
-    let x251 = ie22 * x224 * x225;
+    let x251 = x225 * pr264;
     let x252 = x225 * x245;
     let x253 = x223 * x249;
-    let x254 = ie22 * x223 * x224;
+    let pr174 = ie22 * x223;
+    let x254 = x224 * pr174;
     let x255 = x224 * x245;
     let x256 = ie11 * x11;
-    let x257 = ie31 * x2 * x4;
+    let pr176 = ie31 * pr25;
+    let x257 = pr176;
     let x258 = x256 + x257;
     let x259 = ie22 * x15;
     let x260 = ie31 * x11;
-    let x261 = ie33 * x2 * x4;
+    let x261 = ie33 * pr25;
     let x262 = x260 + x261;
-    let x263 = ie11 * x4 * x6;
-    let x264 = ie31 * x5;
+    let x263 = ie11 * pr26;
+    let pr175 = ie31 * x5;
+    let x264 = pr175;
     let x265 = x263 + x264;
-    let x266 = ie31 * x4 * x6;
+    let x266 = ie31 * pr26;
     let x267 = ie33 * x5;
     let x268 = x266 + x267;
     let x269 = u8 + x218 - x220 + x222;
@@ -4330,21 +4636,27 @@ pub fn dynamics_jacobian(
     let x275 = x7 * x269;
     let x276 = x238 - x275;
     let x277 = if22 * x269;
-    let x278 = if22 * x225 * x269;
-    let x279 = if22 * x223 * x269;
+    let pr130 = if22 * x225;
+    let x278 = x269 * pr130;
+    let pr266 = if22 * x223;
+    let x279 = x269 * pr266;
     let x280 = if11 * x11;
-    let x281 = if22 * x15;
+    let pr85 = if22 * x15;
+    let x281 = pr85;
     let x282 = u4 * x61;
-    let x283 = u5 * x33;
-    let x284 = u5 * x34;
-    let x285 = u9 + u3 * x2 * x64 + x282;
+    let pr100 = u5 * x33;
+    let x283 = pr100;
+    let pr60 = u5 * x34;
+    let x284 = pr60;
+    let x285 = u9 + x64 * pr8 + x282;
     let x286 = x61 * x285;
     let x287 = x64 * x285;
-    let x288 = x3 * u9 * x33;
+    let x288 = x3 * pr37;
     let x289 = ih11 * x285;
     let x290 = ih31 * x285;
     let x291 = ih11 * x61;
-    let x292 = ih31 * x61;
+    let pr209 = ih31 * x61;
+    let x292 = pr209;
     let x293 = u3 * x88;
     let x294 = u4 * x77;
     let x295 = u5 * x72;
@@ -4354,38 +4666,42 @@ pub fn dynamics_jacobian(
     let x299 = x80 * x296;
     let x300 = x36 * x296;
     let x301 = x35 * x296;
-    let x302 = u11 * x31 * x37;
-    let x303 = u11 * x32 * x37;
+    let pr320 = u11 * x37;
+    let x302 = x31 * pr320;
+    let x303 = x32 * pr320;
     let x304 = ij31 * x296;
     let x305 = ij33 * x296;
     let x306 = ij31 * x77;
     let x307 = ij31 * x72;
-    let x308 = d5 * x33 * x64;
-    let x309 = d5 * x33 * x61;
-    let x310 = u4 * d4 * x64;
-    let x311 = x3 * d4 * x64;
+    let pr3 = x33 * x64;
+    let x308 = d5 * pr3;
+    let pr10 = x33 * x61;
+    let x309 = d5 * pr10;
+    let pr122 = u4 * x64;
+    let x310 = d4 * pr122;
+    let x311 = d4 * pr57;
     let x312 = x0 * x120;
-    let x313 = x0 * x178 - x1 * x3 * x166;
+    let x313 = x0 * x178 - x166 * pr15;
     let x314 = l3 * x14;
     let x315 = x46 + x314;
-    let x316 = x2 * u9 * x34;
-    let x317 = u9 * x33 * x152;
-    let x318 = d5 * x31 * x34;
-    let x319 = d5 * x32 * x34;
-    let x320 = x143 + l7 * x38 * x75;
-    let x321 = x147 + l7 * x38 * x76;
+    let x316 = x2 * pr45;
+    let x317 = x152 * pr37;
+    let x318 = x31 * pr143;
+    let x319 = x32 * pr143;
+    let x320 = x143 + x75 * pr47;
+    let x321 = x147 + x76 * pr47;
     let x322 = x34 * x155;
     let x323 = x179 - x322;
     let x324 = x1 * x120;
-    let x325 = x1 * x178 + x0 * x3 * x166;
+    let x325 = x1 * x178 + x166 * pr14;
     let x326 = u3 * x14;
     let x327 = ie11 * x10;
-    let x328 = ie31 * x3 * x4;
+    let x328 = ie31 * pr23;
     let x329 = x327 - x328;
     let x330 = ie31 * x10;
-    let x331 = ie33 * x3 * x4;
+    let x331 = ie33 * pr23;
     let x332 = x330 - x331;
-    let x333 = x3 * ih11 * x64;
+    let x333 = ih11 * pr57;
     let x334 = ij33 * x87;
     let x335 = ic33 * x188;
     let x336 = x200 + x335;
@@ -4396,72 +4712,84 @@ pub fn dynamics_jacobian(
     let x341 = x189 * x339;
     let x342 = x189 * x205;
     let x343 = x188 * x336;
-    let x344 = u4 * x3 * x4 * x6;
-    let x345 = u4 * x3 * x4 * x7;
+    let pr20 = u4 * x3;
+    let x344 = pr20 * pr26;
+    let x345 = pr5 * pr20;
     let x346 = x188 * x245;
-    let x347 = u4 * x64;
-    let x348 = u3 * x2 * x61 - x347;
+    let x347 = pr122;
+    let x348 = x61 * pr8 - x347;
     let x349 = x64 * x348;
-    let x350 = u3 * x2 * x77 - u4 * x80;
+    let x350 = x77 * pr8 - u4 * x80;
     let x351 = x87 * x350;
     let x352 = x14 * x223;
     let x353 = x10 * x224;
     let x354 = ie31 * x224.powi(2i32);
-    let x355 = ie22 * x223 * x225;
-    let x356 = ie11 * x224 * x225;
-    let x357 = ie31 * x223 * x224;
+    let x355 = x225 * pr174;
+    let pr173 = ie11 * x224;
+    let x356 = x225 * pr173;
+    let x357 = x224 * pr265;
     let x358 = ie11 * x224.powi(2i32);
     let x359 = x223 * x245;
     let x360 = x10 * x269;
     let x361 = x352 + x360;
     let x362 = x353 - x360;
-    let x363 = if22 * x223 * x225;
+    let x363 = x223 * pr130;
     let x364 = x234 - x273;
     let x365 = u3 * x84;
     let x366 = u4 * x75;
     let x367 = u5 * x69;
     let x368 = x365 + x366 + x367;
-    let x369 = d5 * x34 * x64;
+    let pr1 = x34 * x64;
+    let x369 = d5 * pr1;
     let x370 = ij33 * x84;
-    let x371 = ic11 * x5;
+    let pr258 = ic11 * x5;
+    let x371 = pr258;
     let x372 = x212 - x371;
-    let x373 = ic33 * x4;
+    let pr259 = ic33 * x4;
+    let x373 = pr259;
     let x374 = x210 - x373;
-    let x375 = ie11 * x5 * x6;
+    let x375 = ie11 * pr51;
     let x376 = ie31 * x4;
-    let x377 = ie31 * x5 * x6;
+    let x377 = ie31 * pr51;
     let x378 = ih11 * x64;
     let x379 = ih31 * x64;
     let x380 = ij33 * x80;
-    let x381 = d5 * x34 * x61;
+    let pr4 = x34 * x61;
+    let x381 = d5 * pr4;
     let x382 = ij33 * x75;
     let x383 = ij33 * x69;
     let x384 = x172 * x182;
     let x385 = ij31 * x38;
-    let x386 = u9 * d5 * x33;
-    let x387 = 2.0 * (u4 * x49) + 2.0 * (u3 * x2 * x52);
+    let x386 = d5 * pr37;
+    let pr165 = u4 * x49;
+    let x387 = 2.0 * pr165 + 2.0 * (x52 * pr8);
     let x388 = u5 * x105;
-    let x389 = u5 * x5 * x114;
+    let x389 = x114 * pr9;
     let x390 = 2.0 * x102 - 2.0 * x113;
-    let x391 = u5 * x4 * x114;
-    let x392 = u7 * x4 * x6 * x106;
-    let x393 = u7 * x7 * x106;
+    let x391 = x114 * pr11;
+    let pr19 = x6 * x106;
+    let pr101 = u7 * pr19;
+    let x392 = x4 * pr101;
+    let pr12 = x7 * x106;
+    let x393 = u7 * pr12;
     let x394 = u10 * l8;
     let x395 = 2.0 * x160 - 2.0 * x394;
-    let x396 = x3 * x5 * x193;
-    let x397 = x3 * x4 * x193;
+    let x396 = x193 * pr31;
+    let x397 = x193 * pr23;
     let x398 = x3 * x205;
     let x399 = u7 * x15;
     let x400 = x7 * x11;
-    let x401 = x6 * x15;
+    let pr137 = x6 * x15;
+    let x401 = pr137;
     let x402 = x6 * x11;
-    let x403 = x7 * x15;
+    let pr302 = x7 * x15;
+    let x403 = pr302;
     let x404 = x402 - x403;
     let x405 = u5 * x404;
     let x406 = x15 * x249;
     let x407 = x224 * x262;
     let x408 = u7 * x11;
-    let x409 = x2 * x4 * x245;
+    let x409 = x245 * pr25;
     let x410 = x225 * x258;
     let x411 = x11 * x249;
     let x412 = x223 * x262;
@@ -4469,59 +4797,64 @@ pub fn dynamics_jacobian(
     let x414 = x224 * x258;
     let x415 = x80 * x88;
     let x416 = x190 * x214;
-    let x417 = ic22 * x5 * x190;
-    let x418 = x195 + x196 - 2.0 * (u3 * x2);
+    let pr128 = ic22 * x190;
+    let x417 = x5 * pr128;
+    let x418 = x195 + x196 - 2.0 * pr8;
     let x419 = ic22 * x418;
     let x420 = x5 * x202;
     let x421 = x189 * x211;
     let x422 = x188 * x214;
     let x423 = x4 * x205;
-    let x424 = id22 * x5 * x215;
+    let pr129 = id22 * x215;
+    let x424 = x5 * pr129;
     let x425 = x224 * x268;
-    let x426 = x4 * x7 * x249;
-    let x427 = u7 * x4 * x6;
-    let x428 = u5 * x5 * x7;
+    let x426 = x249 * pr5;
+    let x427 = u7 * pr26;
+    let pr303 = x7 * pr9;
+    let x428 = pr303;
     let x429 = x5 * x245;
     let x430 = x225 * x265;
-    let x431 = x4 * x6 * x249;
+    let x431 = x249 * pr26;
     let x432 = x223 * x268;
     let x433 = x224 * x265;
     let x434 = x77.powi(2i32);
-    let x435 = x32 * x69 * x77;
+    let x435 = x77 * pr30;
     let x436 = ic22 * x189;
     let x437 = id22 * x189;
     let x438 = x7 * x10;
     let x439 = x6 * x14;
     let x440 = x438 + x439;
     let x441 = x6.powi(2i32);
-    let x442 = if22 * x6 * x225;
-    let x443 = u9 * x34;
+    let x442 = x6 * pr130;
+    let x443 = pr45;
     let x444 = x72 * x87;
     let x445 = ie33 * x224;
     let x446 = ie33 * x223;
     let x447 = if11 * x269;
-    let x448 = if22 * x223;
-    let x449 = u4 * x34 * x64;
-    let x450 = u4 * x33 * x64;
-    let x451 = id22 * x2 * x193;
-    let x452 = id22 * x418;
-    let x453 = l6 * x33 * x64;
+    let x448 = pr266;
+    let x449 = u4 * pr1;
+    let x450 = u4 * pr3;
+    let pr262 = id22 * x193;
+    let x451 = x2 * pr262;
+    let pr263 = id22 * x418;
+    let x452 = pr263;
+    let x453 = l6 * pr3;
     let x454 = x123 - x127 + x453;
-    let x455 = x3 * x33 * x61;
+    let x455 = x3 * pr10;
     let x456 = x66 + x455;
     let x457 = rr - x124 - x130;
     let x458 = x3 * x457;
     let x459 = l6 * x456;
     let x460 = x458 - x459;
-    let x461 = x31 * x37 - x32 * x38 * x72;
-    let x462 = x32 * x37 + x31 * x38 * x72;
+    let x461 = x31 * x37 - x32 * pr22;
+    let x462 = x32 * x37 + x31 * pr22;
     let x463 = x4 * x461 + x5 * x462;
     let x464 = l7 * x463;
     let x465 = x123 - x143 + x308 - x464;
     let x466 = x4 * x462;
     let x467 = x5 * x461;
     let x468 = x466 - x467;
-    let x469 = x2 * x38 * x69;
+    let x469 = x2 * pr2;
     let x470 = x3 * x468;
     let x471 = x469 - x470;
     let x472 = rr - x124;
@@ -4533,25 +4866,28 @@ pub fn dynamics_jacobian(
     let x478 = rr + x26 - x107;
     let x479 = x3 * x478;
     let x480 = x24 + x96 + x479;
-    let x481 = d1 + x6 * x106;
+    let x481 = d1 + pr19;
     let x482 = x4 * x481;
     let x483 = x108 + x482;
     let x484 = x1 * x483;
     let x485 = rr + x26 - x27;
     let x486 = x3 * x485;
     let x487 = x24 + x486;
-    let x488 = rr * md * x0 * x3 - mh * (x1 * x454 - x0 * x460)
-        - mj * (x1 * x465 + x0 * x476) + mc * (x57 + x0 * x3 * x54)
-        + me * (x0 * x480 + x484) + mf * (x324 + x0 * x487);
+    let pr61 = rr * md;
+    let x488 = pr14 * pr61 - mh * (x1 * x454 - x0 * x460) - mj * (x1 * x465 + x0 * x476)
+        + mc * (x57 + x54 * pr14) + me * (x0 * x480 + x484) + mf * (x324 + x0 * x487);
     let x489 = x5 * x481;
     let x490 = rr - x107 + x489;
-    let x491 = x3 * x7 * x106;
-    let x492 = x2 * x490;
+    let pr189 = x3 * pr12;
+    let x491 = pr189;
+    let pr284 = x2 * x490;
+    let x492 = pr284;
     let x493 = x491 - x492;
     let x494 = rr - x27 + x116;
-    let x495 = x2 * x494;
+    let pr285 = x2 * x494;
+    let x495 = pr285;
     let x496 = x115 - x495;
-    let x497 = l6 * x33 * x61;
+    let x497 = l6 * pr10;
     let x498 = rr - x124 - x130 - x497;
     let x499 = x2 * x498;
     let x500 = x141 + x499;
@@ -4559,13 +4895,19 @@ pub fn dynamics_jacobian(
     let x502 = rr - x124 - x147 - x309 - x501;
     let x503 = x39 + x146 - x181;
     let x504 = x2 * x502;
-    let x505 = x3 * x503;
+    let pr289 = x3 * x503;
+    let x505 = pr289;
     let x506 = x504 + x505;
-    let x507 = mc * x54 + rr * md;
-    let x508 = me * x1 * x493 + mf * x1 * x496 - x1 * mh * x500 - x1 * mj * x506
-        - x1 * x2 * x507;
+    let pr66 = mc * x54;
+    let x507 = pr66 + pr61;
+    let pr170 = me * x1;
+    let pr172 = mf * x496;
+    let pr145 = mh * x500;
+    let pr132 = x1 * mj;
+    let pr87 = x1 * x2;
+    let x508 = x493 * pr170 + x1 * pr172 - x1 * pr145 - x506 * pr132 - x507 * pr87;
     let x509 = x107 - x489;
-    let x510 = d4 + l6 * x33;
+    let x510 = d4 + pr113;
     let x511 = x31 * x510;
     let x512 = x133 + x511;
     let x513 = x32 * x510;
@@ -4589,28 +4931,32 @@ pub fn dynamics_jacobian(
     let x531 = x4 * x527;
     let x532 = x5 * x524;
     let x533 = x531 - x532;
-    let x534 = me * (x0 * x509 - x1 * x3 * x483);
-    let x535 = x91 + x121 + x534 + mh * (x0 * x517 - x1 * x3 * x520)
-        + mj * (x0 * x530 + x1 * x3 * x533);
-    let x536 = x3 * x5 * x7 * x106 - x2 * x6 * x106;
-    let x537 = d3 * mf * (x0 * x4 * x7 + x1 * x14);
+    let x534 = me * (x0 * x509 - x483 * pr15);
+    let x535 = x91 + x121 + x534 + mh * (x0 * x517 - x520 * pr15)
+        + mj * (x0 * x530 + x533 * pr15);
+    let pr185 = x2 * pr19;
+    let x536 = pr12 * pr31 - pr185;
+    let pr21 = d3 * mf;
+    let x537 = (x0 * pr5 + x1 * x14) * pr21;
     let x538 = me * (x109 - x1 * x536) + x537;
-    let x539 = x3 * x34 * x61;
+    let x539 = x3 * pr4;
     let x540 = x65 - x539;
-    let x541 = x33 * x64 * x152;
-    let x542 = x34 * x64 * x163;
+    let x541 = x152 * pr3;
+    let x542 = x163 * pr1;
     let x543 = x541 - x542;
-    let x544 = x33 * x61 * x152;
-    let x545 = x34 * x61 * x163;
+    let x544 = x152 * pr10;
+    let x545 = x163 * pr4;
     let x546 = x544 - x545;
     let x547 = x2 * x172 + x3 * x546;
-    let x548 = l6 * mh * (x1 * x540 + x0 * x34 * x64);
+    let pr16 = l6 * mh;
+    let x548 = (x1 * x540 + x0 * pr1) * pr16;
     let x549 = x548 + mj * (x1 * x547 - x0 * x543);
     let x550 = x2 * x175;
     let x551 = x550 + x3 * x178;
     let x552 = x0 * x166 + x1 * x551;
-    let x553 = x32 * x38 - x31 * x37 * x72;
-    let x554 = x31 * x38 + x32 * x37 * x72;
+    let pr27 = x37 * x72;
+    let x553 = x32 * x38 - x31 * pr27;
+    let x554 = x31 * x38 + x32 * pr27;
     let x555 = x4 * x554;
     let x556 = x5 * x553;
     let x557 = x555 + x556;
@@ -4618,193 +4964,212 @@ pub fn dynamics_jacobian(
     let x559 = x4 * x553;
     let x560 = x558 - x559;
     let x561 = x3 * x560;
-    let x562 = x561 - x2 * x37 * x69;
+    let pr0 = x37 * x69;
+    let x562 = x561 - x2 * pr0;
     let x563 = x1 * x562 - x0 * x557;
     let x564 = x0 * x483;
-    let x565 = rr * md * x1 * x3 - mc * (x58 - x1 * x3 * x54) - me * (x564 - x1 * x480)
+    let x565 = pr15 * pr61 - mc * (x58 - x54 * pr15) - me * (x564 - x1 * x480)
         - mf * (x312 - x1 * x487) + mh * (x1 * x460 + x0 * x454)
         + mj * (x0 * x465 - x1 * x476);
-    let x566 = x0 * x2 * x507 + x0 * mh * x500 + x0 * mj * x506 - me * x0 * x493
-        - mf * x0 * x496;
-    let x567 = me * (x1 * x509 + x0 * x3 * x483);
-    let x568 = x92 + x122 + x567 + mh * (x1 * x517 + x0 * x3 * x520)
-        + mj * (x1 * x530 - x0 * x3 * x533);
-    let x569 = d3 * mf * (x0 * x14 - x1 * x4 * x7);
+    let pr86 = x0 * x2;
+    let pr131 = x0 * mj;
+    let pr169 = me * x0;
+    let x566 = x507 * pr86 + x0 * pr145 + x506 * pr131 - x493 * pr169 - x0 * pr172;
+    let x567 = me * (x1 * x509 + x483 * pr14);
+    let x568 = x92 + x122 + x567 + mh * (x1 * x517 + x520 * pr14)
+        + mj * (x1 * x530 - x533 * pr14);
+    let x569 = (x0 * x14 - x1 * pr5) * pr21;
     let x570 = x569 - me * (x110 + x0 * x536);
-    let x571 = l6 * mh * (x1 * x34 * x64 - x0 * x540);
+    let x571 = (x1 * pr1 - x0 * x540) * pr16;
     let x572 = x571 - mj * (x1 * x543 + x0 * x547);
     let x573 = x1 * x166 - x0 * x551;
     let x574 = x1 * x557 + x0 * x562;
     let x575 = x2 * x374;
     let x576 = x2 * x372;
-    let x577 = x3 * x34 - x2 * x33 * x61;
-    let x578 = x2 * ih11 * x64 - ih31 * x577;
-    let x579 = x3 * x33 + x2 * x34 * x61;
-    let x580 = x2 * ih31 * x64 - ih33 * x577;
-    let x581 = x3 * x38 * x69 + x2 * x468;
+    let x577 = x3 * x34 - x2 * pr10;
+    let x578 = ih11 * pr32 - ih31 * x577;
+    let x579 = x3 * x33 + x2 * pr4;
+    let pr210 = ih31 * pr32;
+    let x580 = pr210 - ih33 * x577;
+    let x581 = x3 * pr2 + x2 * x468;
     let x582 = ij31 * x88 + ij11 * x581;
-    let x583 = x3 * x37 * x69 + x2 * x560;
+    let x583 = x3 * pr0 + x2 * x560;
     let x584 = ij33 * x88 + ij31 * x581;
     let x585 = x64 * x578;
     let x586 = ie33 + if11;
-    let x587 = ih31 * x33 * x64;
+    let x587 = ih31 * pr3;
     let x588 = x291 - x587;
-    let x589 = ih33 * x33 * x64;
+    let x589 = ih33 * pr3;
     let x590 = x292 - x589;
     let x591 = ij11 * x463;
     let x592 = x306 + x591;
     let x593 = ij33 * x77 + ij31 * x463;
     let x594 = ie22 - if11 + if22;
-    let x595 = ij11 * x38 * x69;
+    let x595 = ij11 * pr2;
     let x596 = x307 - x595;
-    let x597 = ij33 * x72 - ij31 * x38 * x69;
+    let x597 = ij33 * x72 - ij31 * pr2;
     let x598 = x5 * x120;
     let x599 = x557.powi(2i32);
     let x600 = x3 * x52;
-    let x601 = u3 * (x18 - x600) - 2.0 * (u5 * x52);
+    let pr242 = u5 * x52;
+    let x601 = u3 * (x18 - x600) - 2.0 * pr242;
     let x602 = u4.powi(2i32) * x54;
-    let x603 = u3 * x3 * x601;
+    let x603 = x601 * pr6;
     let x604 = u5.powi(2i32) * x52;
     let x605 = x602 + x603 - x604;
-    let x606 = u4 * rr + u4 * x54;
+    let pr98 = u4 * rr;
+    let x606 = pr98 + u4 * x54;
     let x607 = u5.powi(2i32) * x49;
-    let x608 = u3 * (x53 + 2.0 * (u5 * x3 * x49) - u4 * x2 * x52 + x2 * x606) + x607;
-    let x609 = u4 * u5 * x49;
-    let x610 = u3 * x2 * x601;
+    let pr40 = u5 * x3;
+    let pr18 = u4 * x2;
+    let x608 = u3 * (x53 + 2.0 * (x49 * pr40) - x52 * pr18 + x2 * x606) + x607;
+    let x609 = u5 * pr165;
+    let x610 = x601 * pr8;
     let x611 = 2.0 * x609 - x610;
     let x612 = x3 * x605 - x2 * x611;
     let x613 = u4.powi(2i32);
     let x614 = u3.powi(2i32) + x613;
     let x615 = rr - x27 - x100 + x101 + x116;
     let x616 = u4 * x615;
-    let x617 = u7 * x106;
+    let pr123 = u7 * x106;
+    let x617 = pr123;
     let x618 = u5 * (x100 - x101);
-    let x619 = u5 * x4 * x105;
-    let x620 = u5 * x5 * x481;
-    let x621 = u7 * d3 + x617;
-    let x622 = x4 * x7 * x621;
+    let x619 = x105 * pr11;
+    let x620 = x481 * pr9;
+    let x621 = pr168 + x617;
+    let x622 = x621 * pr5;
     let x623 = u5 * x117;
     let x624 = x103 - x618 + u3 * (x24 + x96 - x97 + x486) - x619 + x620 + x622 - x623;
     let x625 = x388 - 2.0 * x393;
-    let x626 = u7 * x6 * x106;
+    let x626 = pr101;
     let x627 = u4 * (x616 + 2.0 * x626);
-    let x628 = u7.powi(2i32) * x6 * x106;
+    let x628 = u7.powi(2i32) * pr19;
     let x629 = u5.powi(2i32) * x481 + x628;
     let x630 = x5 * x629;
-    let x631 = u3 * x3 * x624;
-    let x632 = u5 * x4 * x625;
+    let x631 = x624 * pr6;
+    let x632 = x625 * pr11;
     let x633 = x627 + x630 + x631 - x632;
-    let x634 = u7 * x5;
+    let pr245 = u7 * x5;
+    let x634 = pr245;
     let x635 = u4 + x634;
-    let x636 = u5 * x4 * x6 - x7 * x635;
+    let pr300 = x6 * pr11;
+    let x636 = pr300 - x7 * x635;
     let x637 = x3 * x636;
     let x638 = u7 + x187;
-    let x639 = x2 * x6 * x638;
+    let x639 = x638 * pr88;
     let x640 = x637 + x639;
     let x641 = l3 * x640;
     let x642 = x22 + x93 + x94 + x119;
-    let x643 = u4 * x7 * x106;
-    let x644 = u5 * x5 * x105;
-    let x645 = u5 * x4 * x481;
+    let x643 = u4 * pr12;
+    let x644 = x105 * pr9;
+    let x645 = x481 * pr11;
     let x646 = x644 + x645;
     let x647 = x2 * x485;
-    let x648 = u4 * x2 * x485;
-    let x649 = u5 * x3 * x23;
+    let x648 = x485 * pr18;
+    let x649 = x23 * pr40;
     let x650 = d3 * x640;
-    let x651 = u7 * x14 * x106;
+    let x651 = x14 * pr123;
     let x652 = x4 * x629;
-    let x653 = u5 * x5 * x625;
+    let x653 = x625 * pr9;
     let x654 = u3
-        * (x641 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * x642 + u4 * x2 * x615
-            - u4 * x3 * x7 * x106 + x3 * x646 + x648 + x649 + x650 + x651) + x652 + x653;
+        * (x641 - l4 * (x4 * pr18 - x3 * pr9) + u3 * x642 + x615 * pr18 - pr12 * pr20
+            + x3 * x646 + x648 + x649 + x650 + x651) + x652 + x653;
     let x655 = u5 * x95;
     let x656 = u5 * x120;
-    let x657 = x5 * x7 * x621;
-    let x658 = u3 * x2 * x624;
-    let x659 = u7.powi(2i32) * x7 * x106;
+    let x657 = x621 * pr108;
+    let x658 = x624 * pr8;
+    let x659 = u7.powi(2i32) * pr12;
     let x660 = u4 * (x104 + x643 - x644 - x645 - x655 - x656 + x657);
     let x661 = x658 + x659 + x660;
     let x662 = x3 * x633 + x2 * x661;
-    let x663 = x41 - 2.0 * x42 - x389 + x623 - u3 * x487;
+    let pr157 = u3 * x487;
+    let x663 = x41 - 2.0 * x42 - x389 + x623 - pr157;
     let x664 = x102 - 2.0 * x113;
     let x665 = u4 * (2.0 * x112 + u4 * x494);
-    let x666 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x114;
+    let pr246 = u7.powi(2i32) * x6;
+    let x666 = d3 * pr246 + u5.powi(2i32) * x114;
     let x667 = x5 * x666;
-    let x668 = u3 * x3 * x663;
-    let x669 = u5 * x4 * x664;
+    let x668 = x663 * pr6;
+    let x669 = x664 * pr11;
     let x670 = x665 + x667 - x668 - x669;
-    let x671 = u4 * x2 * x494;
+    let x671 = x494 * pr18;
     let x672 = x111 + x391;
     let x673 = u7 * x14;
     let x674 = d3 * (x637 + x639 + x673);
     let x675 = x4 * x666;
-    let x676 = u5 * x5 * x664;
-    let x677 = u3
-        * (u4 * d3 * x3 * x7 - x648 - x649 - u3 * x120 - x671 - x3 * x672 - x674);
+    let x676 = x664 * pr9;
+    let x677 = u3 * (pr13 * pr20 - x648 - x649 - u3 * x120 - x671 - x3 * x672 - x674);
     let x678 = x675 + x676 - x677;
     let x679 = u4 + 2.0 * x634;
-    let x680 = u4 * (x111 + x391 + x656 - d3 * x7 * x679);
-    let x681 = u3 * x2 * x663;
+    let x680 = u4 * (x111 + x391 + x656 - x679 * pr13);
+    let x681 = x663 * pr8;
     let x682 = x118 - x680 - x681;
     let x683 = x3 * x670 + x2 * x682;
     let x684 = u5 * x61;
-    let x685 = u5 * x33 * x64;
-    let x686 = u9 * x34 * x61;
+    let x685 = u5 * pr3;
+    let pr112 = u9 * pr4;
+    let x686 = pr112;
     let x687 = x685 - x686;
     let x688 = x3 * x687;
     let x689 = u4 * x577;
     let x690 = x138 + x688 - x689;
     let x691 = u4 * x498;
-    let x692 = u5 * x5 * x139;
-    let x693 = u5 * x4 * x140;
+    let x692 = x139 * pr9;
+    let x693 = x140 * pr11;
     let x694 = x692 - x693;
     let x695 = 2.0 * x137 - u5 * x140;
     let x696 = 2.0 * x136 + u5 * x139;
     let x697 = x2 * x472;
-    let x698 = u4 * x2 * x472;
-    let x699 = u5 * x3 * d4 * x64;
+    let x698 = x472 * pr18;
+    let x699 = pr40 * pr321;
+    let pr313 = u9 * l6;
     let x700 = u3
-        * (u4 * x3 * l6 * x34 - l5 * (u4 * x2 * x64 - u5 * x3 * x61) - l6 * x690
-            - u3 * x454 + u4 * x2 * x498 + x3 * x694 + x698 - u9 * l6 * x540 - x699);
-    let x701 = u5 * x4 * x695;
-    let x702 = u5 * x5 * x696;
-    let x703 = u9.powi(2i32) * l6 * x33 * x64;
+        * (pr20 * pr33 - l5 * (x64 * pr18 - x61 * pr40) - l6 * x690 - u3 * x454
+            + x498 * pr18 + x3 * x694 + x698 - x540 * pr313 - x699);
+    let x701 = x695 * pr11;
+    let x702 = x696 * pr9;
+    let pr316 = u9.powi(2i32) * l6;
+    let x703 = pr3 * pr316;
     let x704 = x700 + x701 + x702 - x703;
-    let x705 = u5 * l5 * x61;
+    let pr241 = u5 * l5;
+    let x705 = x61 * pr241;
     let x706 = l6 * x687;
-    let x707 = u5 * x33 * x61;
-    let x708 = u9 * x34 * x64;
+    let x707 = u5 * pr10;
+    let pr111 = u9 * pr1;
+    let x708 = pr111;
     let x709 = x707 + x708;
     let x710 = l6 * x709;
-    let x711 = u5 * l5 * x64;
-    let x712 = u5 * x4 * x139;
-    let x713 = u5 * x5 * x140;
-    let x714 = u5 * d4 * x61;
-    let x715 = u9 * l6 * x34 * x64;
+    let x711 = x64 * pr241;
+    let x712 = x139 * pr11;
+    let x713 = x140 * pr9;
+    let pr167 = u5 * d4;
+    let x714 = x61 * pr167;
+    let pr59 = l6 * pr1;
+    let x715 = u9 * pr59;
     let x716 = x710 + x711 + u3 * (x128 + x459 - x473) + x712 + x713 + x714 + x715;
     let x717 = u4 * x34;
-    let x718 = u5 * d4 * x64;
+    let x718 = x64 * pr167;
     let x719 = u4 * (x692 - x693 + x705 - x706 + l6 * (x686 + x717) - x718);
-    let x720 = u3 * x2 * x716;
+    let x720 = x716 * pr8;
     let x721 = x142 + x719 + x720;
     let x722 = u4 * (2.0 * x135 - x691);
-    let x723 = u3 * x3 * x716;
-    let x724 = u5 * x5 * x695;
-    let x725 = u5 * x4 * x696;
-    let x726 = u9.powi(2i32) * l6 * x33 * x61;
+    let x723 = x716 * pr6;
+    let x724 = x695 * pr9;
+    let x725 = x696 * pr11;
+    let x726 = pr10 * pr316;
     let x727 = x722 + x723 - x724 + x725 + x726;
     let x728 = x2 * x721 + x3 * x727;
     let x729 = u9 * x72;
     let x730 = u10 * x72;
     let x731 = x729 + x730;
-    let x732 = u11 * x37 * x69;
+    let x732 = u11 * pr0;
     let x733 = x38 * x731;
     let x734 = x732 - x733;
     let x735 = u9 * x69;
     let x736 = u10 * x69;
     let x737 = x735 + x736;
     let x738 = x38 * x737;
-    let x739 = u11 * x37 * x72;
+    let x739 = u11 * pr27;
     let x740 = x738 + x739;
     let x741 = x31 * x740;
     let x742 = x161 - x741;
@@ -4817,8 +5182,8 @@ pub fn dynamics_jacobian(
     let x749 = x2 * x734;
     let x750 = x3 * x748;
     let x751 = u4 * x581;
-    let x752 = x5 * x32 * x731;
-    let x753 = x4 * x31 * x731;
+    let x752 = x731 * pr72;
+    let x753 = x731 * pr69;
     let x754 = u5 * x77;
     let x755 = x752 + x753 + x754;
     let x756 = u4 * x88;
@@ -4831,103 +5196,116 @@ pub fn dynamics_jacobian(
     let x763 = x149 + x523 + x762;
     let x764 = x32 * x761;
     let x765 = x148 - x526 + x764;
-    let x766 = u5 * x5 * x763;
-    let x767 = u5 * x4 * x765;
+    let x766 = x763 * pr9;
+    let x767 = x765 * pr11;
     let x768 = x766 - x767;
-    let x769 = u9 * x163 * x540;
-    let x770 = u9 * x152 * x456;
-    let x771 = u9 * x34 * x163;
+    let pr75 = u9 * x163;
+    let x769 = x540 * pr75;
+    let x770 = x456 * pr74;
+    let x771 = x163 * pr45;
     let x772 = x317 - x771;
-    let x773 = u9 * d5 * x31 * x34 - u5 * x765 + l7 * x742 + l8 * x31 * x731 - x31 * x772
-        + u10 * x31 * x182 + u11 * l7 * x553;
-    let x774 = x32 * x182;
-    let x775 = u9 * d5 * x32 * x34 + u5 * x763 - l7 * x744 + l8 * x32 * x731 - x32 * x772
-        + u10 * x32 * x182 - u11 * l7 * x554;
+    let pr202 = d5 * pr45;
+    let pr205 = l8 * x731;
+    let pr116 = x31 * x182;
+    let pr46 = u11 * l7;
+    let x773 = x31 * pr202 - u5 * x765 + l7 * x742 + x31 * pr205 - x31 * x772
+        + u10 * pr116 + x553 * pr46;
+    let pr117 = x32 * x182;
+    let x774 = pr117;
+    let x775 = x32 * pr202 + u5 * x763 - l7 * x744 + x32 * pr205 - x32 * x772
+        + u10 * pr117 - x554 * pr46;
     let x776 = x156 + 2.0 * x159 + 2.0 * (u10 * x152);
     let x777 = u10 * x155;
-    let x778 = 2.0 * x158 - u9 * x163 - 2.0 * x777;
+    let x778 = 2.0 * x158 - pr75 - 2.0 * x777;
     let x779 = 2.0 * x160 - x394;
     let x780 = d5 * x690;
-    let x781 = l7 * (u10.powi(2i32) * x38 * x75 + u11.powi(2i32) * x463);
-    let x782 = u5 * x4 * x773;
-    let x783 = u5 * x5 * x775;
-    let x784 = u9 * x33 * x64 * x778;
-    let x785 = u10 * x77 * x779;
-    let x786 = u9 * x34 * x64 * x776;
+    let pr142 = u10.powi(2i32) * x38;
+    let x781 = l7 * (x75 * pr142 + u11.powi(2i32) * x463);
+    let x782 = x773 * pr11;
+    let x783 = x775 * pr9;
+    let pr140 = u9 * pr3;
+    let x784 = x778 * pr140;
+    let pr89 = u10 * x779;
+    let x785 = x77 * pr89;
+    let x786 = x776 * pr111;
     let x787 = u3
         * (x698 - x699 + l7 * (x749 + x750 - x751) - l8 * (x756 + x757 - x758)
-            - u3 * x465 + u4 * x2 * x502 + u4 * x3 * x503 + x3 * x768 - x769 - x770
-            - u10 * x169 - x780 - u11 * l7 * x562) + x781 + x782 + x783 + x784 - x785
-        - x786;
+            - u3 * x465 + x502 * pr18 + x503 * pr20 + x3 * x768 - x769 - x770
+            - u10 * x169 - x780 - x562 * pr46) + x781 + x782 + x783 + x784 - x785 - x786;
     let x788 = l7 * x748;
     let x789 = l8 * x755;
-    let x790 = u9 * x33 * x61 * x152;
-    let x791 = u9 * x34 * x61 * x163;
+    let x790 = pr10 * pr74;
+    let x791 = pr4 * pr75;
     let x792 = u10 * x178;
     let x793 = x4 * x744;
     let x794 = x5 * x742;
     let x795 = u5 * x468;
     let x796 = x793 + x794 - x795;
     let x797 = u5 * x80;
-    let x798 = x5 * x31 * x731;
-    let x799 = x4 * x32 * x731;
+    let x798 = x731 * pr71;
+    let x799 = x731 * pr70;
     let x800 = x797 - x798 + x799;
     let x801 = l7 * x796;
     let x802 = l8 * x800;
-    let x803 = u5 * x4 * x763;
-    let x804 = u5 * x5 * x765;
-    let x805 = u9 * x33 * x64 * x152;
-    let x806 = u9 * x34 * x64 * x163;
-    let x807 = u10 * x166;
+    let x803 = x763 * pr11;
+    let x804 = x765 * pr9;
+    let x805 = pr3 * pr74;
+    let x806 = pr1 * pr75;
+    let pr319 = u10 * x166;
+    let x807 = pr319;
     let x808 = d5 * x709;
-    let x809 = u11 * l7 * x557;
+    let x809 = x557 * pr46;
     let x810 = x714 - x801 + x802 + u3 * x476 + x803 + x804 - x805 + x806 + x807 + x808
         - x809;
     let x811 = d5 * x687;
-    let x812 = u11 * l7 * x560;
-    let x813 = u3 * x2 * x810;
-    let x814 = u9 * x33 * x776;
-    let x815 = u10 * x72 * x779;
-    let x816 = u9 * x34 * x778;
-    let x817 = l7 * (u10.powi(2i32) * x38 * x69 + u11.powi(2i32) * x38 * x69);
+    let x812 = x560 * pr46;
+    let x813 = x810 * pr8;
+    let x814 = x776 * pr37;
+    let x815 = x72 * pr89;
+    let x816 = x778 * pr45;
+    let x817 = l7 * (u10.powi(2i32) * pr2 + u11.powi(2i32) * pr2);
     let x818 = u4
         * (x718 - x760 - x766 + x767 - x788 - x789 + x790 - x791 + x792 + x811 + x812);
     let x819 = x813 - x814 - x815 - x816 - x817 - x818;
     let x820 = l7 * x734;
     let x821 = l8 * x737;
     let x822 = x820 - x821;
-    let x823 = u9 * x33 * x163;
+    let x823 = x163 * pr37;
     let x824 = x157 + x823;
-    let x825 = u11 * l7 * x37 * x69;
-    let x826 = u4 * (x157 + x386 - x759 - x820 + x821 + x823 + u10 * x175 - x825);
-    let x827 = l7 * (u10.powi(2i32) * x38 * x76 + u11.powi(2i32) * x468);
-    let x828 = u3 * x3 * x810;
-    let x829 = u5 * x5 * x773;
-    let x830 = u5 * x4 * x775;
-    let x831 = u9 * x34 * x61 * x776;
-    let x832 = u10 * x80 * x779;
-    let x833 = u9 * x33 * x61 * x778;
+    let pr218 = pr0 * pr46;
+    let x825 = pr218;
+    let pr199 = u10 * x175;
+    let x826 = u4 * (x157 + x386 - x759 - x820 + x821 + x823 + pr199 - x825);
+    let x827 = l7 * (x76 * pr142 + u11.powi(2i32) * x468);
+    let x828 = x810 * pr6;
+    let x829 = x773 * pr9;
+    let x830 = x775 * pr11;
+    let x831 = x776 * pr112;
+    let x832 = x80 * pr89;
+    let pr141 = u9 * pr10;
+    let x833 = x778 * pr141;
     let x834 = x826 + x827 + x828 - x829 + x830 + x831 - x832 - x833;
     let x835 = x2 * x819 + x3 * x834;
     let x836 = x3 * x197;
     let x837 = x194 - x836;
     let x838 = u4 + x191 - x192;
-    let x839 = u5 * x2;
+    let pr83 = u5 * x2;
+    let x839 = pr83;
     let x840 = x194 - x836 + x839;
-    let x841 = x3 * x5 * x838;
+    let x841 = x838 * pr31;
     let x842 = 2.0 * u5 + x184;
-    let x843 = x198 - u3 * (x4 * x840 - x841) - u4 * x5 * x842;
-    let x844 = x3 * x4 * x838;
-    let x845 = x199 - u3 * (x844 + x5 * x840) + u4 * x4 * x842;
+    let x843 = x198 - u3 * (x4 * x840 - x841) - x842 * pr56;
+    let x844 = x838 * pr23;
+    let x845 = x199 - u3 * (x844 + x5 * x840) + x842 * pr99;
     let x846 = ic11 * x843;
     let x847 = ic31 * x845;
-    let x848 = u3 * x2 * x838;
+    let x848 = x838 * pr8;
     let x849 = ic31 * x843;
     let x850 = ic33 * x845;
     let x851 = x216 - x836;
     let x852 = x216 - x836 + x839;
     let x853 = 2.0 * u5 + u6 + x184;
-    let x854 = x3 * x6 * x638;
+    let x854 = x638 * pr286;
     let x855 = x2 * x636;
     let x856 = x854 - x855;
     let x857 = x4 * x240;
@@ -4935,24 +5313,27 @@ pub fn dynamics_jacobian(
     let x859 = x5 * x240;
     let x860 = x237 - x859;
     let x861 = u5 * (2.0 * u7 + x185);
-    let x862 = u3 * x4 * x230 + u4 * x5 * x236 - x861;
+    let pr34 = u3 * x4;
+    let x862 = x230 * pr34 + x236 * pr56 - x861;
     let x863 = x10 * x858;
     let x864 = u7 * x4;
     let x865 = x237 - x859 + x864;
-    let x866 = x241 - u3 * (x854 - x855 + x863) + u4 * x7 * x865 + x6 * x862;
+    let pr121 = u4 * x7;
+    let x866 = x241 - u3 * (x854 - x855 + x863) + x865 * pr121 + x6 * x862;
     let x867 = u4 + x226 + x857;
     let x868 = x227 + x228 - x229 + x839;
     let x869 = u5 + x234 + x235;
-    let x870 = u5 * x240 + u3 * (x3 * x4 * x867 + x5 * x868) - u4 * x4 * x869;
+    let x870 = u5 * x240 + u3 * (x867 * pr23 + x5 * x868) - x869 * pr99;
     let x871 = ie31 * x870;
     let x872 = ie11 * x866;
     let x873 = x250 - x251 - x871 - x872;
-    let x874 = u5 * x4 * x7;
+    let x874 = u5 * pr5;
     let x875 = x6 * x635 + x874;
     let x876 = x2 * x875;
-    let x877 = x3 * x7 * x638;
+    let x877 = x638 * pr287;
     let x878 = x14 * x858;
-    let x879 = x242 + x7 * x862 + u3 * (x876 - x877 + x878) - u4 * x6 * x865;
+    let pr120 = u4 * x6;
+    let x879 = x242 + x7 * x862 + u3 * (x876 - x877 + x878) - x865 * pr120;
     let x880 = ie22 * x879;
     let x881 = x252 - x253 + x880;
     let x882 = ie33 * x870;
@@ -4961,53 +5342,54 @@ pub fn dynamics_jacobian(
     let x885 = x226 + x884;
     let x886 = x5 * x276;
     let x887 = x237 - x886;
-    let x888 = u3 * x4 * x271 + u4 * x5 * x274 - x861;
+    let x888 = x271 * pr34 + x274 * pr56 - x861;
     let x889 = x10 * x885;
     let x890 = x237 + x864 - x886;
     let x891 = if11
-        * (u7 * x269 - u3 * (x854 - x855 + x889) + u4 * x7 * x890 + x6 * x888
+        * (u7 * x269 - u3 * (x854 - x855 + x889) + x890 * pr121 + x6 * x888
             - x225 * x269);
     let x892 = x278 + x891;
     let x893 = x7 * x888;
     let x894 = x14 * x885;
     let x895 = u3 * (x876 - x877 + x894);
-    let x896 = u4 * x6 * x890;
+    let x896 = x890 * pr120;
     let x897 = x242 + x893 + x895 - x896;
     let x898 = u4 + x226 + x884;
     let x899 = x227 - x229 + x270 + x839;
     let x900 = u5 + x234 + x273;
     let x901 = if11
-        * (u5 * x276 + u3 * (x3 * x4 * x898 + x5 * x899) - u4 * x4 * x900 + x223 * x269);
+        * (u5 * x276 + u3 * (x898 * pr23 + x5 * x899) - x900 * pr99 + x223 * x269);
     let x902 = x2 * x687;
     let x903 = u4 * x456;
     let x904 = x288 - x902 + x903;
     let x905 = u3 * x579;
     let x906 = x283 - x449 + x905;
     let x907 = x284 + x450 + u3 * x577;
-    let x908 = x3 * x64 * x285 - x540 * x906 - x456 * x907;
-    let x909 = x33 * x64 * x907;
-    let x910 = x34 * x64 * x906;
+    let x908 = x285 * pr57 - x540 * x906 - x456 * x907;
+    let x909 = x907 * pr3;
+    let x910 = x906 * pr1;
     let x911 = x286 + x909 - x910;
-    let x912 = x34 * x61 * x906;
-    let x913 = x33 * x61 * x907;
+    let x912 = x906 * pr4;
+    let x913 = x907 * pr10;
     let x914 = x287 + x912 - x913;
     let x915 = x33 * x906 + x34 * x907;
-    let x916 = x34 * x906;
+    let pr348 = x34 * x906;
+    let x916 = pr348;
     let x917 = x33 * x907;
     let x918 = x916 - x917;
     let x919 = x32 * x285 + x31 * x918;
     let x920 = x31 * x285 - x32 * x918;
-    let x921 = x33 * x64 * x908;
+    let x921 = x908 * pr3;
     let x922 = x456 * x911;
-    let x923 = x33 * x61 * x915;
+    let x923 = x915 * pr10;
     let x924 = x32 * x919;
     let x925 = x31 * x920;
     let x926 = u9 + x924 + x925;
-    let x927 = u4 * (x707 + x708 + x34 * x914 + x923) + u9 * x906 - u5 * x33 * x926
+    let x927 = u4 * (x707 + x708 + x34 * x914 + x923) + u9 * x906 - x926 * pr100
         - u3 * (x288 - x902 + x903 + x921 + x922);
     let x928 = x64 * x911;
     let x929 = x347 + x928;
-    let x930 = u5 * x2 * x61;
+    let x930 = x61 * pr83;
     let x931 = x61 * x908;
     let x932 = x64 * x915;
     let x933 = x31 * x919;
@@ -5015,20 +5397,22 @@ pub fn dynamics_jacobian(
     let x935 = u3 * (x3 * x929 + x930 - x931) - u4 * (u5 * x64 + x932)
         - u5 * (x933 - x934);
     let x936 = x290 - ih33 * x907;
-    let x937 = ih31 * x927 - ih11 * x935 + x906 * x936 + ih22 * x906 * x907;
-    let x938 = u5 * x34 * x64;
-    let x939 = u9 * x33 * x61;
+    let pr207 = ih22 * x906;
+    let x937 = ih31 * x927 - ih11 * x935 + x906 * x936 + x907 * pr207;
+    let x938 = u5 * pr1;
+    let x939 = pr141;
     let x940 = x938 + x939;
     let x941 = x2 * x940;
-    let x942 = u5 * x34 * x61;
-    let x943 = u9 * x33 * x64;
+    let x942 = u5 * pr4;
+    let x943 = pr140;
     let x944 = x942 - x943;
     let x945 = x540 * x911;
-    let x946 = x34 * x64 * x908;
-    let x947 = x34 * x61 * x915;
-    let x948 = u4 * (x942 - x943 + x947 - x33 * x914) + u9 * x907 - u5 * x34 * x926
-        - u3 * (x3 * u9 * x34 - u4 * x540 - x941 - x945 + x946);
-    let x949 = ih31 * x907;
+    let x946 = x908 * pr1;
+    let x947 = x915 * pr4;
+    let x948 = u4 * (x942 - x943 + x947 - x33 * x914) + u9 * x907 - x926 * pr60
+        - u3 * (x3 * pr45 - u4 * x540 - x941 - x945 + x946);
+    let pr341 = ih31 * x907;
+    let x949 = pr341;
     let x950 = x289 - x949;
     let x951 = ih22 * x948;
     let x952 = x285 * x936;
@@ -5036,7 +5420,7 @@ pub fn dynamics_jacobian(
     let x954 = x951 - x952 - x953;
     let x955 = ih33 * x927;
     let x956 = ih31 * x935;
-    let x957 = ih22 * x285 * x906;
+    let x957 = x285 * pr207;
     let x958 = x906 * x950;
     let x959 = x955 - x956 + x957 - x958;
     let x960 = u4 * x471;
@@ -5044,24 +5428,25 @@ pub fn dynamics_jacobian(
     let x962 = x2 * x748;
     let x963 = u9 + u10;
     let x964 = u3 * x583;
-    let x965 = u5 * x37 * x69;
+    let x965 = u5 * pr0;
     let x966 = u4 * x557;
     let x967 = x38 * x963;
     let x968 = x964 + x965 - x966 - x967;
-    let x969 = x37 * x963;
-    let x970 = x969 + u3 * x581 + u4 * x463 + u5 * x38 * x69;
+    let pr213 = x37 * x963;
+    let x969 = pr213;
+    let x970 = x969 + u3 * x581 + u4 * x463 + u5 * pr2;
     let x971 = x463 * x970;
     let x972 = x557 * x968;
     let x973 = x297 + x971 - x972;
     let x974 = x87 * x296 - x471 * x970 + x562 * x968;
-    let x975 = x38 * x69 * x970;
-    let x976 = x37 * x69 * x968;
+    let x975 = x970 * pr2;
+    let x976 = x968 * pr0;
     let x977 = x298 - x975 - x976;
     let x978 = x468 * x970;
     let x979 = x560 * x968;
     let x980 = x299 + x978 + x979;
-    let x981 = x31 * x69 * x296 + x462 * x970 - x553 * x968;
-    let x982 = x32 * x69 * x296 - x461 * x970 + x554 * x968;
+    let x981 = x296 * pr29 + x462 * x970 - x553 * x968;
+    let x982 = x296 * pr30 - x461 * x970 + x554 * x968;
     let x983 = x38 * x970;
     let x984 = x37 * x968;
     let x985 = x983 + x984;
@@ -5074,7 +5459,7 @@ pub fn dynamics_jacobian(
     let x992 = u9 * (u11 + x990 + x991) + u10 * (2.0 * u11 + x293 + x294 - x295);
     let x993 = x471 * x973;
     let x994 = x463 * x974;
-    let x995 = x38 * x69 * x980;
+    let x995 = x980 * pr2;
     let x996 = x468 * x977;
     let x997 = x461 * x981;
     let x998 = x462 * x982;
@@ -5087,25 +5472,27 @@ pub fn dynamics_jacobian(
     let x1004 = x77 * x974;
     let x1005 = x72 * x980;
     let x1006 = x80 * x977;
-    let x1007 = x32 * x69 * x981;
-    let x1008 = x31 * x69 * x982;
+    let x1007 = x981 * pr30;
+    let x1008 = x982 * pr29;
     let x1009 = x36 * x989;
     let x1010 = x35 * x987;
     let x1011 = u4 * (x797 - x798 + x799 + x1005 - x1006) + u9 * (x1009 - x1010)
         + u10 * x985 - u5 * (x735 + x736 + x1007 - x1008)
         - u3 * (x1000 + x1001 + x1002 + x1003 - x1004);
-    let x1012 = ij31 * x970;
+    let pr346 = ij31 * x970;
+    let x1012 = pr346;
     let x1013 = x305 + x1012;
     let x1014 = ij11 * x999;
     let x1015 = ij31 * x1011;
     let x1016 = x968 * x1013;
-    let x1017 = ij22 * x296 * x968;
+    let pr211 = ij22 * x296;
+    let x1017 = x968 * pr211;
     let x1018 = x1014 + x1015 + x1016 - x1017;
     let x1019 = x37 * x731;
-    let x1020 = u11 * x38 * x69;
+    let x1020 = u11 * pr2;
     let x1021 = x1019 + x1020;
     let x1022 = x37 * x737;
-    let x1023 = u11 * x38 * x72;
+    let x1023 = u11 * pr22;
     let x1024 = x1022 - x1023;
     let x1025 = x32 * x1024;
     let x1026 = x302 + x1025;
@@ -5122,7 +5509,7 @@ pub fn dynamics_jacobian(
     let x1037 = x5 * x1028;
     let x1038 = x557 * x974;
     let x1039 = x562 * x973;
-    let x1040 = x37 * x69 * x980;
+    let x1040 = x980 * pr0;
     let x1041 = x560 * x977;
     let x1042 = x554 * x981;
     let x1043 = x553 * x982;
@@ -5135,24 +5522,28 @@ pub fn dynamics_jacobian(
     let x1048 = x296 * x1046;
     let x1049 = x970 * x1013;
     let x1050 = x1047 + x1048 - x1049;
-    let x1051 = ij31 * x999 + ij33 * x1011 + ij22 * x968 * x970 - x968 * x1046;
+    let pr344 = ij22 * x968;
+    let x1051 = ij31 * x999 + ij33 * x1011 + x970 * pr344 - x968 * x1046;
     let x1052 = x64 * x937;
-    let x1053 = x2 * x7 * x106;
+    let x1053 = x2 * pr12;
     let x1054 = x3 * x490 + x1053;
-    let x1055 = d3 * x2 * x7 + x3 * x494;
-    let x1056 = x2 * l6 * x34 - x3 * x498;
+    let x1055 = x2 * pr13 + x3 * x494;
+    let x1056 = x2 * pr33 - x3 * x498;
     let x1057 = x3 * x502 - x2 * x503;
     let x1058 = x15 * ir0;
     let x1059 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x1058;
     let x1060 = x3 * ir0;
-    let x1061 = x6 * x15 * ir0;
-    let x1062 = x10 * x15 * ir0;
+    let x1061 = pr137 * ir0;
+    let pr306 = x10 * x15;
+    let x1062 = pr306 * ir0;
     let x1063 = x3 * x875;
-    let x1064 = x2 * x7 * x638;
+    let x1064 = x638 * pr67;
     let x1065 = x1063 + x1064;
-    let x1066 = x2 * x52;
+    let pr181 = x2 * x52;
+    let x1066 = pr181;
     let x1067 = rr * x2 - x1066;
-    let x1068 = l6 * x577;
+    let pr323 = l6 * x577;
+    let x1068 = pr323;
     let x1069 = x129 - x697 - x1068;
     let x1070 = l7 * x581;
     let x1071 = d5 * x577;
@@ -5160,116 +5551,129 @@ pub fn dynamics_jacobian(
     let x1073 = x15.powi(2i32) * ir0;
     let x1074 = lam_3 + lam_5;
     let x1075 = lam_2 + lam_4;
-    let x1076 = u3.powi(2i32) * x3 * x1067;
-    let x1077 = u4 * x3 * x52 + 2.0 * (u5 * x2 * x49) - x3 * x606;
-    let x1078 = u3.powi(2i32) * x2 * x1067;
+    let pr97 = u3.powi(2i32) * x3;
+    let x1076 = x1067 * pr97;
+    let pr358 = x49 * pr83;
+    let x1077 = x52 * pr20 + 2.0 * pr358 - x3 * x606;
+    let pr96 = u3.powi(2i32) * x2;
+    let x1078 = x1067 * pr96;
     let x1079 = x603 - x1078;
     let x1080 = x2 * (x602 - x604 + x1078) + x3 * (2.0 * x609 + x1076);
     let x1081 = x25 + x98 + x99 - x647;
-    let x1082 = u3.powi(2i32) * x3 * x1081;
+    let x1082 = x1081 * pr97;
     let x1083 = x658 - x1082;
-    let x1084 = u4 * x3 * x485;
-    let x1085 = u5 * x2 * x23;
-    let x1086 = l3 * x856 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) + u4 * x3 * x615
-        + u4 * x2 * x7 * x106 - x2 * x646 + x1084 + d3 * x856 + u7 * x15 * x106 - x1085;
-    let x1087 = u3.powi(2i32) * x2 * x1081;
+    let x1084 = x485 * pr20;
+    let x1085 = x23 * pr83;
+    let x1086 = l3 * x856 - l4 * (x4 * pr20 + x2 * pr9) + x615 * pr20 + pr12 * pr18
+        - x2 * x646 + x1084 + d3 * x856 + x15 * pr123 - x1085;
+    let x1087 = x1081 * pr96;
     let x1088 = x631 + x1087;
     let x1089 = x2 * (x627 + x630 - x632 - x1087) - x3 * (x659 + x660 + x1082);
     let x1090 = x25 - x647;
-    let x1091 = u3.powi(2i32) * x3 * x1090;
+    let x1091 = x1090 * pr97;
     let x1092 = x681 + x1091;
-    let x1093 = u4 * d3 * x2 * x7 + x1084 - x1085 + u4 * x3 * x494 - x2 * x672
+    let x1093 = pr13 * pr18 + x1084 - x1085 + x494 * pr20 - x2 * x672
         + d3 * (x399 + x854 - x855);
-    let x1094 = u3.powi(2i32) * x2 * x1090;
+    let x1094 = x1090 * pr96;
     let x1095 = x668 - x1094;
     let x1096 = x2 * (x665 + x667 - x669 - x1094) - x3 * (x118 - x680 + x1091);
-    let x1097 = u4 * x3 * x472;
-    let x1098 = u5 * x2 * d4 * x64;
-    let x1099 = u4 * x2 * l6 * x34 + l5 * (u4 * x3 * x64 + x930) + l6 * x904
-        - u4 * x3 * x498 + x2 * x694 - x1097 + u9 * l6 * x579 - x1098;
-    let x1100 = u3.powi(2i32) * x2 * x1069;
+    let x1097 = x472 * pr20;
+    let x1098 = pr32 * pr167;
+    let x1099 = pr18 * pr33 + l5 * (x64 * pr20 + x930) + l6 * x904 - x498 * pr20
+        + x2 * x694 - x1097 + x579 * pr313 - x1098;
+    let x1100 = x1069 * pr96;
     let x1101 = x723 - x1100;
-    let x1102 = u3.powi(2i32) * x3 * x1069;
+    let x1102 = x1069 * pr97;
     let x1103 = x720 + x1102;
     let x1104 = x3 * (x142 + x719 - x1102) - x2 * (x722 - x724 + x725 + x726 + x1100);
     let x1105 = x1097 + x1098 + l7 * (x960 + x961 - x962) - l8 * (x1000 + x1001 + x1002)
-        + u4 * x3 * x502 - u4 * x2 * x503 - x2 * x768 - u9 * x163 * x579
-        - u9 * x152 * x577 + u10 * (l7 * x38 * x88 - l8 * x84) + u11 * l7 * x583
-        - d5 * x904;
-    let x1106 = u3.powi(2i32) * x2 * x1072;
+        + x502 * pr20 - x503 * pr18 - x2 * x768 - x579 * pr75 - x577 * pr74
+        + u10 * (x88 * pr47 - l8 * x84) + x583 * pr46 - d5 * x904;
+    let x1106 = x1072 * pr96;
     let x1107 = x828 - x1106;
-    let x1108 = u3.powi(2i32) * x3 * x1072;
+    let x1108 = x1072 * pr97;
     let x1109 = x813 + x1108;
     let x1110 = x2 * (x826 + x827 - x829 + x830 + x831 - x832 - x833 + x1106)
         + x3 * (x814 + x815 + x816 + x817 + x818 + x1108);
     let x1111 = x1068 + x2 * x457;
     let x1112 = x25 + x98 - x2 * x478;
-    let x1113 = rr * md * x2 + mh * x1111 + mc * x2 * x54 - mj * x1072 - me * x1112
-        - mf * x1090;
-    let x1114 = x1 * x3 * x507 + me * x1 * x1054 + mf * x1 * x1055 + x1 * mj * x1057
-        - x1 * mh * x1056;
+    let pr335 = mh * x1111;
+    let pr338 = mj * x1072;
+    let pr254 = me * x1112;
+    let pr257 = mf * x1090;
+    let x1113 = x2 * pr61 + pr335 + x2 * pr66 - pr338 - pr254 - pr257;
+    let pr256 = mf * x1055;
+    let pr334 = mh * x1056;
+    let x1114 = x507 * pr15 + x1054 * pr170 + x1 * pr256 + x1057 * pr132 - x1 * pr334;
     let x1115 = mc * x49;
-    let x1116 = me * x483;
-    let x1117 = mf * x120;
+    let pr171 = me * x483;
+    let x1116 = pr171;
+    let pr255 = mf * x120;
+    let x1117 = pr255;
     let x1118 = x1115 + x1116 + x1117 - mj * x533 + mh * x520;
-    let x1119 = x2 * x5 * x7 * x106 + x3 * x6 * x106;
-    let x1120 = me * x1 * x1119 + d3 * mf * x1 * x15;
+    let x1119 = pr12 * pr36 + x3 * pr19;
+    let pr310 = x15 * pr21;
+    let x1120 = x1119 * pr170 + x1 * pr310;
     let x1121 = x3 * x172 - x2 * x546;
-    let x1122 = x1 * l6 * mh * x579;
-    let x1123 = x1122 + x1 * mj * x1121;
+    let pr367 = x579 * pr16;
+    let x1122 = x1 * pr367;
+    let x1123 = x1122 + x1121 * pr132;
     let x1124 = x3 * x175;
     let x1125 = x1124 - x2 * x178;
-    let x1126 = u3 * x3 * x49;
+    let x1126 = x49 * pr6;
     let x1127 = 2.0 * (u5 * x49) + x1126;
-    let x1128 = u4.powi(2i32) * x49 + x607 + u3 * x3 * x1127;
-    let x1129 = x604 + u3 * (u3 * x52 + 2.0 * (u4 * x2 * x49) + 2.0 * (u5 * x3 * x52));
-    let x1130 = 2.0 * (u4 * u5 * x52) - u3 * x2 * x1127;
+    let x1128 = u4.powi(2i32) * x49 + x607 + x1127 * pr6;
+    let pr155 = u3 * x52;
+    let x1129 = x604 + u3 * (pr155 + 2.0 * (x49 * pr18) + 2.0 * (x52 * pr40));
+    let x1130 = 2.0 * (u4 * pr242) - x1127 * pr8;
     let x1131 = x3 * x1128 - x2 * x1130;
     let x1132 = x3 * x95;
-    let x1133 = x3 * x120;
+    let pr41 = x3 * x120;
+    let x1133 = pr41;
     let x1134 = x104 - x644 - x645 - x655 - x656 + x657 - u3 * (x1132 + x1133);
-    let x1135 = x652 + x653 + u4.powi(2i32) * x642 - u3 * x3 * x1134;
-    let x1136 = u5 * x5 * x6 + u7 * x4 * x7;
-    let x1137 = u4 * x2 * x4 * x6 - x3 * x1136;
+    let x1135 = x652 + x653 + u4.powi(2i32) * x642 - x1134 * pr6;
+    let x1136 = x6 * pr9 + u7 * pr5;
+    let x1137 = pr18 * pr26 - x3 * x1136;
     let x1138 = u4 * x23;
     let x1139 = u5 * (x26 - x27);
     let x1140 = d3 * x1137;
     let x1141 = x630 - x632
         - u3
-            * (l4 * (u4 * x2 * x5 + u5 * x3 * x4) + l3 * x1137
+            * (l4 * (x5 * pr18 + x3 * pr11) + l3 * x1137
                 + u3 * (x27 + x100 - x101 - x116) + x3 * (x619 - x620)
-                - x3 * (x1139 + u7 * x4 * x7 * x106) + x1140 + x2 * (u4 * x642 + x1138));
-    let x1142 = u4 * (x103 - x618 - x619 + x620 + x622 - x623) - u3 * x2 * x1134;
+                - x3 * (x1139 + u7 * pr49) + x1140 + x2 * (u4 * x642 + x1138));
+    let x1142 = u4 * (x103 - x618 - x619 + x620 + x622 - x623) - x1134 * pr8;
     let x1143 = x2 * x1142 + x3 * x1135;
-    let x1144 = u3 * x3 * x120;
-    let x1145 = x111 - 2.0 * (u7 * d3 * x5 * x7) + x391 + x656 + x1144;
+    let x1144 = x120 * pr6;
+    let x1145 = x111 - 2.0 * (pr13 * pr245) + x391 + x656 + x1144;
     let x1146 = u4.powi(2i32) * x120;
-    let x1147 = u3 * x3 * x1145;
+    let x1147 = x1145 * pr6;
     let x1148 = x675 + x676 + x1146 + x1147;
+    let pr156 = u3 * x117;
     let x1149 = u3
-        * (u3 * x117 + x1140 + x3 * (x41 - x389) - x3 * (x42 + x1139)
+        * (pr156 + x1140 + x3 * (x41 - x389) - x3 * (x42 + x1139)
             + x2 * (u4 * x120 + x1138));
     let x1150 = x667 - x669 - x1149;
-    let x1151 = u3 * x2 * x1145 - u4 * (x41 - 2.0 * x42 - x389 + x623);
+    let x1151 = x1145 * pr8 - u4 * (x41 - 2.0 * x42 - x389 + x623);
     let x1152 = x3 * x1148 + x2 * x1151;
-    let x1153 = x3 * x709 - u4 * x2 * x33 * x64;
+    let x1153 = x3 * x709 - pr3 * pr18;
     let x1154 = x124 + x130 + x497;
     let x1155 = u3
-        * (l5 * (u4 * x2 * x61 + u5 * x3 * x64) + l6 * x1153 + u3 * x1154
-            + x3 * (x712 + x713) - x2 * (x310 + u4 * x454) + x3 * (x714 + x715));
+        * (l5 * (x61 * pr18 + x64 * pr40) + l6 * x1153 + u3 * x1154 + x3 * (x712 + x713)
+            - x2 * (x310 + u4 * x454) + x3 * (x714 + x715));
     let x1156 = x724 - x725 - x726 - x1155;
     let x1157 = x3 * (x127 - x453);
-    let x1158 = x692 - x693 + x705 - x706 - x718 - u3 * (x311 - x1157)
-        + u9 * l6 * x34 * x61;
-    let x1159 = u4 * (x710 + x711 + x712 + x713 + x714 + x715) - u3 * x2 * x1158;
+    let pr76 = l6 * pr4;
+    let x1158 = x692 - x693 + x705 - x706 - x718 - u3 * (x311 - x1157) + u9 * pr76;
+    let x1159 = u4 * (x710 + x711 + x712 + x713 + x714 + x715) - x1158 * pr8;
     let x1160 = u4.powi(2i32) * x454;
-    let x1161 = u3 * x3 * x1158;
+    let x1161 = x1158 * pr6;
     let x1162 = x701 + x702 - x703 - x1160 + x1161;
     let x1163 = x2 * x1159 - x3 * x1162;
     let x1164 = x124 + x147 + x309 + x501;
     let x1165 = u3
-        * (l7 * (u4 * x2 * x463 - x3 * x796) + l8 * (u4 * x2 * x77 + x3 * x800)
-            + u3 * x1164 + x3 * (x803 + x804) - x3 * (x805 - x806) + x3 * u10 * x166
+        * (l7 * (x463 * pr18 - x3 * x796) + l8 * (x77 * pr18 + x3 * x800) + u3 * x1164
+            + x3 * (x803 + x804) - x3 * (x805 - x806) + x3 * pr319
             - x2 * (x310 + u4 * x465) + d5 * x1153 + x3 * (x714 - x809));
     let x1166 = x827 - x829 + x830 + x831 - x832 - x833 + x1165;
     let x1167 = x3 * (x143 + x464);
@@ -5278,284 +5682,292 @@ pub fn dynamics_jacobian(
         - u3 * (x1167 - x1168);
     let x1170 = u4
         * (x714 - x801 + x802 + x803 + x804 - x805 + x806 + x807 + x808 - x809)
-        + u3 * x2 * x1169;
+        + x1169 * pr8;
     let x1171 = x781 + x782 + x783 + x784 - x785 - x786 - u4.powi(2i32) * x465
-        - u3 * x3 * x1169;
+        - x1169 * pr6;
     let x1172 = x2 * x1170 - x3 * x1171;
-    let x1173 = x92 + x122 + x567 + mh * (x1 * x1154 - x0 * x3 * x454)
-        + mj * (x1 * x1164 - x0 * x3 * x465);
-    let x1174 = x1115 + x1116 + x1117 - mh * x454 - mj * x465;
-    let x1175 = mc * (x58 + x1 * x3 * x52) + mf * (x312 + x1 * x3 * x117)
-        + me * (x564 + x1 * x3 * x509) - mj * (x0 * x533 - x1 * x3 * x530)
-        + mh * (x1 * x3 * x517 + x0 * x520);
-    let x1176 = d3 * mf * x7 * x55;
-    let x1177 = me * x7 * (x1 * x3 * x4 * x106 + x0 * x5 * x106) + x1176;
-    let x1178 = l6 * mh * (x0 * x34 * x61 + x1 * x3 * x34 * x64)
-        - mj * (x0 * x546 + x1 * x3 * x543);
-    let x1179 = x0 * x560 + x1 * x3 * x557;
+    let x1173 = x92 + x122 + x567 + mh * (x1 * x1154 - x454 * pr14)
+        + mj * (x1 * x1164 - x465 * pr14);
+    let pr333 = mh * x454;
+    let pr336 = mj * x465;
+    let x1174 = x1115 + x1116 + x1117 - pr333 - pr336;
+    let x1175 = mc * (x58 + x52 * pr15) + mf * (x312 + x117 * pr15)
+        + me * (x564 + x509 * pr15) - mj * (x0 * x533 - x530 * pr15)
+        + mh * (x517 * pr15 + x0 * x520);
+    let pr103 = mf * pr13;
+    let x1176 = x55 * pr103;
+    let pr43 = x4 * x106;
+    let pr44 = x5 * x106;
+    let pr253 = me * x7;
+    let x1177 = (pr15 * pr43 + x0 * pr44) * pr253 + x1176;
+    let x1178 = (x0 * pr4 + pr1 * pr15) * pr16 - mj * (x0 * x546 + x543 * pr15);
+    let x1179 = x0 * x560 + x557 * pr15;
     let x1180 = x427 - x428;
-    let x1181 = x392 + l3 * x1180 + u3 * x315 - u5 * x5 * x7 * x106 + d3 * x1180;
-    let x1182 = x659 + u5.powi(2i32) * x7 * x106;
-    let x1183 = u4 * (u4 * x5 * x7 * x106 + 2.0 * x393) + x5 * x1182 - u3 * x3 * x1181
-        - 2.0 * (u5 * u7 * x4 * x6 * x106);
+    let x1181 = x392 + l3 * x1180 + u3 * x315 - pr9 * pr12 + d3 * x1180;
+    let x1182 = x659 + u5.powi(2i32) * pr12;
+    let x1183 = u4 * (pr12 * pr56 + 2.0 * x393) + x5 * x1182 - x1181 * pr6
+        - 2.0 * (pr11 * pr101);
+    let pr109 = x5 * pr12;
     let x1184 = u3
-        * (u3 * x4 * x7 * x106 + u4 * x2 * x5 * x7 * x106 + u4 * x3 * x6 * x106
-            + d3 * x1065 + l3 * x1065 + u5 * x3 * x4 * x7 * x106 + u7 * x10 * x106)
-        + x4 * x1182 + 2.0 * (u5 * u7 * x5 * x6 * x106);
-    let x1185 = u7 * x5 * x6;
+        * (u3 * pr49 + pr18 * pr109 + pr19 * pr20 + d3 * x1065 + l3 * x1065 + pr40 * pr49
+            + x10 * pr123) + x4 * x1182 + 2.0 * (pr9 * pr101);
+    let x1185 = u7 * pr51;
     let x1186 = x874 + x1185;
     let x1187 = x628
-        + u4
-            * (u4 * x6 * x106 + u7 * x5 * x6 * x106 + l3 * x1186 + d3 * x1186
-                + u5 * x4 * x7 * x106) + u3 * x2 * x1181;
+        + u4 * (u4 * pr19 + x5 * pr101 + l3 * x1186 + d3 * x1186 + u5 * pr49)
+        + x1181 * pr8;
     let x1188 = x3 * x1183 - x2 * x1187;
     let x1189 = x326 + 2.0 * x427 - 2.0 * x428;
     let x1190 = d3
         * (x7 * (x5 * (x613 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
-            - 2.0 * (u5 * u7 * x4 * x6));
-    let x1191 = u3 * d3 * x3 * x1189;
+            - 2.0 * (u7 * pr300));
+    let pr251 = d3 * x1189;
+    let x1191 = pr6 * pr251;
     let x1192 = x1190 - x1191;
-    let x1193 = u5 * x3;
+    let x1193 = pr40;
     let x1194 = u7 * x10;
     let x1195 = d3
-        * (u3 * (x1063 + x1064 + x4 * x7 * (u3 + x1193) + x1194)
-            + u5 * (x874 + 2.0 * x1185) + u7.powi(2i32) * x4 * x7) + u3 * u4 * d3 * x15;
-    let x1196 = d3 * (u4 * (2.0 * x874 + x6 * x679) + u7.powi(2i32) * x6);
-    let x1197 = u3 * d3 * x2 * x1189;
+        * (u3 * (x1063 + x1064 + (u3 + x1193) * pr5 + x1194) + u5 * (x874 + 2.0 * x1185)
+            + u7.powi(2i32) * pr5) + u4 * d3 * pr221;
+    let x1196 = d3 * (u4 * (2.0 * x874 + x6 * x679) + pr246);
+    let x1197 = pr8 * pr251;
     let x1198 = x1196 + x1197;
     let x1199 = x3 * x1192 - x2 * x1198;
     let x1200 = x569 - me * (x110 - x0 * x315);
-    let x1201 = x1176 + me * x7 * x55 * x106;
-    let x1202 = x1053 + x3 * x5 * x6 * x106;
-    let x1203 = me * (x0 * x4 * x6 * x106 - x1 * x1202)
-        + d3 * mf * (x0 * x4 * x6 - x1 * x10);
-    let x1204 = u4 * x579;
+    let pr127 = me * pr12;
+    let x1201 = x1176 + x55 * pr127;
+    let x1202 = x1053 + pr19 * pr31;
+    let pr295 = x4 * pr19;
+    let x1203 = me * (x0 * pr295 - x1 * x1202) + (x0 * pr26 - x1 * x10) * pr21;
+    let pr236 = u4 * x579;
+    let x1204 = pr236;
     let x1205 = x3 * x940;
-    let x1206 = 2.0 * (u9 * x31 * x33) + u5 * x32 * x34;
-    let x1207 = 2.0 * (u9 * x32 * x33) - u5 * x31 * x34;
+    let x1206 = 2.0 * (x31 * pr37) + x32 * pr60;
+    let x1207 = 2.0 * (x32 * pr37) - x31 * pr60;
     let x1208 = u9 * x456;
+    let pr119 = u3 * pr1;
+    let pr324 = l6 * x1206;
+    let pr325 = l6 * x1207;
     let x1209 = u3
-        * (u4 * l6 * x579 + u5 * x3 * l6 * x34 * x64
-            + l6 * (x316 + x1204 + x1205 + x1208 + u3 * x34 * x64))
-        + u5 * x4 * l6 * x1206 + u5 * x5 * l6 * x1207 + u9.powi(2i32) * l6 * x34 * x64;
+        * (l6 * pr236 + pr40 * pr59 + l6 * (x316 + x1204 + x1205 + x1208 + pr119))
+        + pr11 * pr324 + pr9 * pr325 + u9.powi(2i32) * pr59;
     let x1210 = u3 * x540;
-    let x1211 = u5 * l6 * x34 * x61 + l6 * (x942 - 2.0 * x943 - x1210);
+    let x1211 = u5 * pr76 + l6 * (x942 - 2.0 * x943 - x1210);
     let x1212 = u4 * x33;
-    let x1213 = u9.powi(2i32) * l6 * x33
-        + u4 * (u5 * l6 * x34 * x64 + l6 * (x938 + 2.0 * x939 + x1212))
-        - u3 * x2 * x1211;
-    let x1214 = u4 * x34 * x61;
-    let x1215 = l6 * (u4 * (2.0 * x443 + x1214) + u9.powi(2i32) * x34 * x61)
-        + u3 * x3 * x1211 + u5 * x5 * l6 * x1206 - u5 * x4 * l6 * x1207;
+    let x1213 = u9.powi(2i32) * pr113
+        + u4 * (u5 * pr59 + l6 * (x938 + 2.0 * x939 + x1212)) - x1211 * pr8;
+    let x1214 = u4 * pr4;
+    let x1215 = l6 * (u4 * (2.0 * x443 + x1214) + u9.powi(2i32) * pr4) + x1211 * pr6
+        + pr9 * pr324 - pr11 * pr325;
     let x1216 = x2 * x1213 - x3 * x1215;
-    let x1217 = x4 * x31 * x734 + x5 * x32 * x734 + u5 * x38 * x64 * x69;
-    let x1218 = x3 * x38 * x72;
-    let x1219 = x2 * x38 * x61 * x69;
+    let pr48 = x64 * pr2;
+    let x1217 = x734 * pr69 + x734 * pr72 + u5 * pr48;
+    let x1218 = x3 * pr22;
+    let pr82 = x61 * pr2;
+    let x1219 = x2 * pr82;
     let x1220 = x1218 - x1219;
-    let x1221 = x5 * x32 * x737 + x4 * x31 * x737 - u5 * x75;
+    let x1221 = x737 * pr72 + x737 * pr69 - u5 * x75;
     let x1222 = l7 * (x2 * x740 + x3 * x1217 - u4 * x1220);
     let x1223 = l8 * (u4 * x84 + x2 * x731 + x3 * x1221);
-    let x1224 = l7 * x38 * x64 * x69;
+    let x1224 = l7 * pr48;
     let x1225 = x165 + x1224;
     let x1226 = x165 - x369 + x1224;
-    let x1227 = l7 * x38 * x61 * x69;
+    let x1227 = l7 * pr82;
     let x1228 = x177 - x1227;
     let x1229 = x177 + x381 - x1227;
     let x1230 = x40 + x173 + x174;
-    let x1231 = x31 * x182;
+    let x1231 = pr116;
     let x1232 = x318 + x1231;
     let x1233 = x319 + x774;
-    let x1234 = u5 * x5 * x1232;
-    let x1235 = u5 * x4 * x1233;
-    let x1236 = u10 * (x144 - l7 * x38 * x81);
-    let x1237 = x2 * x37 * x72 + x3 * x37 * x61 * x69;
+    let x1234 = x1232 * pr9;
+    let x1235 = x1233 * pr11;
+    let x1236 = u10 * (x144 - x81 * pr47);
+    let pr39 = x61 * pr0;
+    let x1237 = x2 * pr27 + x3 * pr39;
     let x1238 = x31 * x822;
-    let x1239 = u10 * x31 * x175;
+    let x1239 = x31 * pr199;
     let x1240 = x386 - x825;
     let x1241 = u5 * x1233 - x1238 + x31 * x824 + x1239 + x31 * x1240;
     let x1242 = x32 * x822;
-    let x1243 = u10 * x32 * x175;
+    let x1243 = x32 * pr199;
     let x1244 = u5 * x1232 + x1242 - x32 * x824 - x1243 - x32 * x1240;
-    let x1245 = u11 * l7 * x1237;
-    let x1246 = l7 * (u10.powi(2i32) * x38 * x77 - u11.powi(2i32) * x38 * x64 * x69);
-    let x1247 = u10 * x75 * x779;
-    let x1248 = u9 * x33 * x64 * x776;
-    let x1249 = x1246 + u5 * x4 * x1241 - u9 * x34 * x64 * x778 + x1247 - u5 * x5 * x1244
-        - x1248
+    let x1245 = x1237 * pr46;
+    let x1246 = l7 * (x77 * pr142 - u11.powi(2i32) * pr48);
+    let x1247 = x75 * pr89;
+    let x1248 = x776 * pr140;
+    let x1249 = x1246 + x1241 * pr11 - x778 * pr111 + x1247 - x1244 * pr9 - x1248
         - u3
-            * (x1222 - x1223 + u3 * x1226 - u4 * x2 * x1229 - u4 * x3 * x1230
-                + x3 * (x1234 - x1235) - u9 * x163 * x456 + u9 * x152 * x540 - x1236
+            * (x1222 - x1223 + u3 * x1226 - x1229 * pr18 - x1230 * pr20
+                + x3 * (x1234 - x1235) - x456 * pr75 + x540 * pr74 - x1236
                 - d5 * (x316 + x1204 + x1205) + x1245);
     let x1250 = l8 * x1221;
     let x1251 = l7 * x1217;
     let x1252 = u10 * x321;
-    let x1253 = u5 * x38 * x61 * x69;
-    let x1254 = x4 * x32 * x734;
-    let x1255 = x5 * x31 * x734;
+    let x1253 = u5 * pr82;
+    let x1254 = x734 * pr70;
+    let x1255 = x734 * pr71;
     let x1256 = u5 * x76;
-    let x1257 = x5 * x31 * x737;
-    let x1258 = x4 * x32 * x737;
+    let x1257 = x737 * pr71;
+    let x1258 = x737 * pr70;
     let x1259 = l7 * (x1253 - x1254 + x1255);
     let x1260 = l8 * (x1256 + x1257 - x1258);
-    let x1261 = x2 * x38 * x72 + x3 * x38 * x61 * x69;
+    let x1261 = x2 * pr22 + x3 * pr82;
     let x1262 = l7 * x1261;
     let x1263 = x167 + x1262;
     let x1264 = d5 * x540;
     let x1265 = x167 + x1262 + x1264;
     let x1266 = u10 * x320;
-    let x1267 = u11 * l7 * x37 * x64 * x69;
-    let x1268 = x1259 - x1260 + u3 * x1265 - u5 * x4 * x1232 - u5 * x5 * x1233
-        + u9 * x34 * x64 * x152 + u9 * x33 * x64 * x163 - x1266 - d5 * x944 - x1267;
-    let x1269 = u11 * l7 * x37 * x61 * x69;
-    let x1270 = l7 * (u10.powi(2i32) * x38 * x72 + u11.powi(2i32) * x38 * x72);
-    let x1271 = u9 * x34 * x776;
-    let x1272 = u10 * x69 * x779;
+    let pr28 = x64 * pr0;
+    let x1267 = pr28 * pr46;
+    let x1268 = x1259 - x1260 + u3 * x1265 - x1232 * pr11 - x1233 * pr9 + pr1 * pr74
+        + pr3 * pr75 - x1266 - d5 * x944 - x1267;
+    let x1269 = pr39 * pr46;
+    let x1270 = l7 * (u10.powi(2i32) * pr22 + u11.powi(2i32) * pr22);
+    let x1271 = x776 * pr45;
+    let x1272 = x69 * pr89;
     let x1273 = u4
-        * (u4 * x1230 - x1234 + x1235 + x1250 - x1251 + u9 * x34 * x61 * x152
-            + u9 * x33 * x61 * x163 + x1252 + d5 * x940 - x1269) + x1270 + x1271 - x1272
-        - u9 * x33 * x778 + u3 * x2 * x1268;
+        * (u4 * x1230 - x1234 + x1235 + x1250 - x1251 + pr4 * pr74 + pr10 * pr75 + x1252
+            + d5 * x940 - x1269) + x1270 + x1271 - x1272 - x778 * pr37 + x1268 * pr8;
     let x1274 = l7 * x740;
-    let x1275 = l8 * x731;
+    let x1275 = pr205;
     let x1276 = u10 * x182;
-    let x1277 = u11 * l7 * x37 * x72;
-    let x1278 = u9 * x33 * x61 * x776;
-    let x1279 = u10 * x76 * x779;
-    let x1280 = l7 * (u10.powi(2i32) * x38 * x80 + u11.powi(2i32) * x38 * x61 * x69);
-    let x1281 = u5 * x5 * x1241 - x1278 - x1279 - u3 * x3 * x1268 + u5 * x4 * x1244
-        - u9 * x34 * x61 * x778 - x1280
-        - u4
-            * (x317 - x771 - u4 * x1229 + x1274 - x1275 - x1276 - u9 * d5 * x34 + x1277);
+    let pr77 = x72 * pr7;
+    let x1277 = u11 * pr77;
+    let x1278 = x776 * pr141;
+    let x1279 = x76 * pr89;
+    let x1280 = l7 * (x80 * pr142 + u11.powi(2i32) * pr82);
+    let x1281 = x1241 * pr9 - x1278 - x1279 - x1268 * pr6 + x1244 * pr11 - x778 * pr112
+        - x1280
+        - u4 * (x317 - x771 - u4 * x1229 + x1274 - x1275 - x1276 - pr202 + x1277);
     let x1282 = x2 * x1273 - x3 * x1281;
     let x1283 = x571 - mj * (x1 * x1226 + x0 * x1265);
     let x1284 = x2 * x1229 + x3 * x1230;
-    let x1285 = x1122 + x1 * mj * x1284;
-    let x1286 = x4 * x31 * x503 + x5 * x32 * x503;
-    let x1287 = x4 * x32 * x503 - x5 * x31 * x503;
-    let x1288 = mh * (x0 * l6 * x34 * x61 + x1 * x3 * l6 * x34 * x64)
-        + mj * (x0 * x1286 + x1 * x3 * x1287);
-    let x1289 = x34 * x64 * x152;
-    let x1290 = x1289 + x33 * x64 * x163;
-    let x1291 = x34 * x61 * x152;
-    let x1292 = x1291 + x33 * x61 * x163;
+    let x1285 = x1122 + x1284 * pr132;
+    let x1286 = x503 * pr69 + x503 * pr72;
+    let x1287 = x503 * pr70 - x503 * pr71;
+    let x1288 = mh * (x0 * pr76 + pr15 * pr59) + mj * (x0 * x1286 + x1287 * pr15);
+    let x1289 = x152 * pr1;
+    let x1290 = x1289 + x163 * pr3;
+    let x1291 = x152 * pr4;
+    let x1292 = x1291 + x163 * pr10;
     let x1293 = x2 * x180 - x3 * x1292;
-    let x1294 = l6 * mh * (x1 * x456 - x0 * x33 * x64) - mj * (x0 * x1290 + x1 * x1293);
+    let x1294 = (x1 * x456 - x0 * pr3) * pr16 - mj * (x0 * x1290 + x1 * x1293);
     let x1295 = x2 * x182 + x3 * x321;
     let x1296 = x0 * x320 + x1 * x1295;
-    let x1297 = x1 * x1237 - x0 * x37 * x64 * x69;
+    let x1297 = x1 * x1237 - x0 * pr28;
     let x1298 = u10d * x1296;
-    let x1299 = l7 * u11d * x1297;
+    let pr38 = l7 * u11d;
+    let x1299 = x1297 * pr38;
     let x1300 = x1124 + x2 * x1228;
-    let x1301 = x5 * x31 * x182 - x4 * x32 * x182;
+    let x1301 = x182 * pr71 - x182 * pr70;
     let x1302 = x171 + x33 * x155;
-    let x1303 = x1238 - x1239 - u9 * x31 * x1302 + u11 * l7 * x31 * x37 * x69
-        - u5 * x32 * x182;
-    let x1304 = x1242 - x1243 - u9 * x32 * x1302 + u11 * l7 * x32 * x37 * x69
-        + u5 * x31 * x182;
+    let x1303 = x1238 - x1239 - x1302 * pr196 + x31 * pr218 - u5 * pr117;
+    let x1304 = x1242 - x1243 - x1302 * pr197 + x32 * pr218 + u5 * pr116;
     let x1305 = u9 * x155 - 2.0 * x158 + 2.0 * x777;
     let x1306 = x1246 + x1247 - x1248
         - u3
-            * (x1222 - x1223 - x1236 + x1245 - u4 * x1300 + u5 * x3 * x1301
-                + u9 * (x152 * x540 - x155 * x456) + u3 * x1225) - u5 * x4 * x1303
-        - u5 * x5 * x1304 + u9 * x34 * x64 * x1305;
-    let x1307 = x33 * x61 * x155;
+            * (x1222 - x1223 - x1236 + x1245 - u4 * x1300 + x1301 * pr40
+                + u9 * (x152 * x540 - x155 * x456) + u3 * x1225) - x1303 * pr11
+        - x1304 * pr9 + x1305 * pr111;
+    let x1307 = x155 * pr10;
     let x1308 = x1291 + x1307;
-    let x1309 = x4 * x31 * x182 + x5 * x32 * x182;
-    let x1310 = x33 * x64 * x155;
+    let x1309 = x182 * pr69 + x182 * pr72;
+    let x1310 = x155 * pr3;
     let x1311 = x1289 + x1310;
     let x1312 = x1259 - x1260 - x1266 - x1267 - u5 * x1309 + u9 * x1311 + u3 * x1263;
     let x1313 = x1270 + x1271 - x1272
         + u4 * (u4 * x175 + x1250 - x1251 + x1252 - x1269 - u5 * x1301 + u9 * x1308)
-        + u3 * x2 * x1312 + u9 * x33 * x1305;
+        + x1312 * pr8 + x1305 * pr37;
     let x1314 = x1278 + x1279 + x1280
-        + u4 * (x1274 - x1275 - x1276 + x1277 + u9 * x323 - u4 * x1228) + u3 * x3 * x1312
-        + u5 * x5 * x1303 - u5 * x4 * x1304 - u9 * x34 * x61 * x1305;
+        + u4 * (x1274 - x1275 - x1276 + x1277 + u9 * x323 - u4 * x1228) + x1312 * pr6
+        + x1303 * pr9 - x1304 * pr11 - x1305 * pr112;
     let x1315 = x2 * x1313 + x3 * x1314;
     let x1316 = x1 * x1225 + x0 * x1263;
-    let x1317 = x0 * x1309 - x1 * x3 * x1301;
+    let x1317 = x0 * x1309 - x1301 * pr15;
     let x1318 = x2 * x323 - x3 * x1308;
     let x1319 = x0 * x1311 + x1 * x1318;
-    let x1320 = u4 * x583;
+    let pr237 = u4 * x583;
+    let x1320 = pr237;
     let x1321 = x2 * x1021;
     let x1322 = x3 * x1032;
-    let x1323 = u9 * l7 * x31 * x37 * x69
-        - l7 * (x303 - x1027 - u5 * x554 - u10 * x31 * x37 * x69 + u11 * x462);
-    let x1324 = u9 * l7 * x32 * x37 * x69
-        + l7 * (x302 + x1025 + u10 * x32 * x37 * x69 + u11 * x461 + u5 * x553);
-    let x1325 = u11 * x36 * x38;
-    let x1326 = l7 * (u10 * x35 * x37 - x1325) - l7 * (x1325 - x35 * x37 * x963);
-    let x1327 = u11 * x35 * x38;
-    let x1328 = l7 * (u10 * x36 * x37 + x1327) + l7 * (x1327 + x36 * x37 * x963);
-    let x1329 = u10 * x37 * x87;
+    let pr330 = l7 * pr0;
+    let pr200 = u10 * pr0;
+    let x1323 = pr196 * pr330
+        - l7 * (x303 - x1027 - u5 * x554 - x31 * pr200 + u11 * x462);
+    let x1324 = pr197 * pr330
+        + l7 * (x302 + x1025 + x32 * pr200 + u11 * x461 + u5 * x553);
+    let x1325 = x36 * pr90;
+    let pr80 = u10 * x37;
+    let x1326 = l7 * (x35 * pr80 - x1325) - l7 * (x1325 - x35 * pr213);
+    let x1327 = x35 * pr90;
+    let x1328 = l7 * (x36 * pr80 + x1327) + l7 * (x1327 + x36 * pr213);
+    let x1329 = x87 * pr80;
     let x1330 = u11 * x471;
+    let pr53 = l7 * x557;
     let x1331 = u3
-        * (u4 * l7 * x583 + u5 * x3 * l7 * x557
-            + u9 * l7 * x37 * (x36 * x540 + x35 * x456)
+        * (l7 * pr237 + pr40 * pr53 + u9 * (x36 * x540 + x35 * x456) * pr7
             + l7 * (x1320 + x1321 + x1322 + x1329 + x1330 + u3 * x557))
-        + l7
-            * (u11.powi(2i32) * x557 - u10 * (2.0 * (u11 * x38 * x77) + u10 * x37 * x75))
-        + u5 * x4 * x1323 + u5 * x5 * x1324 + u9 * x34 * x64 * x1326
-        + u9 * x33 * x64 * x1328;
-    let x1332 = x33 * x35 * x61;
-    let x1333 = x34 * x36 * x61;
+        + l7 * (u11.powi(2i32) * x557 - u10 * (2.0 * (x77 * pr90) + x75 * pr80))
+        + x1323 * pr11 + x1324 * pr9 + x1326 * pr111 + x1328 * pr140;
+    let x1332 = x35 * pr10;
+    let x1333 = x36 * pr4;
     let x1334 = x1332 - x1333;
-    let x1335 = x33 * x35 * x64;
-    let x1336 = x34 * x36 * x64;
+    let x1335 = x35 * pr3;
+    let x1336 = x36 * pr1;
     let x1337 = x1335 - x1336;
     let x1338 = u11 * x463;
     let x1339 = u3 * x562;
-    let x1340 = u5 * l7 * x560 - u9 * l7 * x37 * x1337
-        + l7 * (u10 * x37 * x77 + x1035 - x1036 - x1037 - x1338 + x1339);
-    let x1341 = u4 * x37 * x69;
+    let pr62 = l7 * x560;
+    let pr64 = x1337 * pr7;
+    let x1340 = u5 * pr62 - u9 * pr64
+        + l7 * (x77 * pr80 + x1035 - x1036 - x1037 - x1338 + x1339);
+    let x1341 = u4 * pr0;
     let x1342 = u11 * x468;
+    let pr63 = x1334 * pr7;
     let x1343 = l7
-        * (u4 * (x1029 + x1030 - x1031 + x1341 + u10 * x37 * x80 - x1342)
-            + u11.powi(2i32) * x37 * x69 - u10 * (2.0 * x1023 - u10 * x37 * x69))
-        + u4 * (u5 * l7 * x557 + u9 * l7 * x37 * x1334) - u3 * x2 * x1340
-        - u9 * x34 * x1328 + u9 * x33 * x1326;
+        * (u4 * (x1029 + x1030 - x1031 + x1341 + x80 * pr80 - x1342)
+            + u11.powi(2i32) * pr0 - u10 * (2.0 * x1023 - pr200))
+        + u4 * (u5 * pr53 + u9 * pr63) - x1340 * pr8 - x1328 * pr45 + x1326 * pr37;
     let x1344 = u4 * x560;
     let x1345 = l7
-        * (u4 * (u10 * x37 * x72 + x1019 + 2.0 * x1020 + x1344)
-            + u10 * (2.0 * (u11 * x38 * x80) + u10 * x37 * x76) + u11.powi(2i32) * x560)
-        + u4 * u9 * l7 * x37 * x72 + u3 * x3 * x1340 + u5 * x5 * x1323 - u5 * x4 * x1324
-        + u9 * x34 * x61 * x1326 + u9 * x33 * x61 * x1328;
+        * (u4 * (u10 * pr27 + x1019 + 2.0 * x1020 + x1344)
+            + u10 * (2.0 * (x80 * pr90) + x76 * pr80) + u11.powi(2i32) * x560)
+        + u4 * u9 * pr77 + x1340 * pr6 + x1323 * pr9 - x1324 * pr11 + x1326 * pr112
+        + x1328 * pr141;
     let x1346 = x2 * x1343 - x3 * x1345;
-    let x1347 = x0 * l7 * x560 + x1 * x3 * l7 * x557;
-    let x1348 = x2 * l7 * x37 * x72 + x3 * l7 * x37 * x1334;
-    let x1349 = x1 * x1348 - x0 * l7 * x37 * x1337;
+    let x1347 = x0 * pr62 + pr15 * pr53;
+    let x1348 = x2 * pr77 + x3 * pr63;
+    let x1349 = x1 * x1348 - x0 * pr64;
     let x1350 = x0 * x463 - x1 * x471;
-    let x1351 = x0 * x3 * x507 + me * x0 * x1054 + mf * x0 * x1055 + x0 * mj * x1057
-        - x0 * mh * x1056;
-    let x1352 = me * x0 * x1119 + d3 * mf * x0 * x15;
-    let x1353 = x0 * l6 * mh * x579;
-    let x1354 = x1353 + x0 * mj * x1121;
-    let x1355 = x91 + x121 + x534 + mh * (x0 * x1154 + x1 * x3 * x454)
-        + mj * (x0 * x1164 + x1 * x3 * x465);
-    let x1356 = mc * (x57 - x0 * x3 * x52) + mf * (x324 - x0 * x3 * x117)
-        + me * (x484 - x0 * x3 * x509) - mh * (x0 * x3 * x517 - x1 * x520)
-        - mj * (x1 * x533 + x0 * x3 * x530);
-    let x1357 = d3 * mf * x7 * x56;
-    let x1358 = me * x7 * (x1 * x5 * x106 - x0 * x3 * x4 * x106) + x1357;
-    let x1359 = l6 * mh * (x1 * x34 * x61 - x0 * x3 * x34 * x64)
-        - mj * (x1 * x546 - x0 * x3 * x543);
-    let x1360 = x1 * x560 - x0 * x3 * x557;
+    let x1351 = x507 * pr14 + x1054 * pr169 + x0 * pr256 + x1057 * pr131 - x0 * pr334;
+    let x1352 = x1119 * pr169 + x0 * pr310;
+    let x1353 = x0 * pr367;
+    let x1354 = x1353 + x1121 * pr131;
+    let x1355 = x91 + x121 + x534 + mh * (x0 * x1154 + x454 * pr15)
+        + mj * (x0 * x1164 + x465 * pr15);
+    let x1356 = mc * (x57 - x52 * pr14) + mf * (x324 - x117 * pr14)
+        + me * (x484 - x509 * pr14) - mh * (x517 * pr14 - x1 * x520)
+        - mj * (x1 * x533 + x530 * pr14);
+    let x1357 = x56 * pr103;
+    let x1358 = (x1 * pr44 - pr14 * pr43) * pr253 + x1357;
+    let x1359 = (x1 * pr4 - pr1 * pr14) * pr16 - mj * (x1 * x546 - x543 * pr14);
+    let x1360 = x1 * x560 - x557 * pr14;
     let x1361 = x537 + me * (x109 + x1 * x315);
-    let x1362 = x1357 + me * x7 * x56 * x106;
-    let x1363 = me * (x1 * x4 * x6 * x106 + x0 * x1202)
-        + d3 * mf * (x1 * x4 * x6 + x0 * x10);
+    let x1362 = x1357 + x56 * pr127;
+    let x1363 = me * (x1 * pr295 + x0 * x1202) + (x1 * pr26 + x0 * x10) * pr21;
     let x1364 = x548 + mj * (x1 * x1265 - x0 * x1226);
-    let x1365 = x1353 + x0 * mj * x1284;
-    let x1366 = mh * (x1 * l6 * x34 * x61 - x0 * x3 * l6 * x34 * x64)
-        + mj * (x1 * x1286 - x0 * x3 * x1287);
-    let x1367 = l6 * mh * (x0 * x456 + x1 * x33 * x64) - mj * (x0 * x1293 - x1 * x1290);
+    let x1365 = x1353 + x1284 * pr131;
+    let x1366 = mh * (x1 * pr76 - pr14 * pr59) + mj * (x1 * x1286 - x1287 * pr14);
+    let x1367 = (x0 * x456 + x1 * pr3) * pr16 - mj * (x0 * x1293 - x1 * x1290);
     let x1368 = x1 * x320 - x0 * x1295;
-    let x1369 = x1 * x37 * x64 * x69 + x0 * x1237;
+    let x1369 = x1 * pr28 + x0 * x1237;
     let x1370 = u10d * x1368;
-    let x1371 = l7 * u11d * x1369;
+    let x1371 = x1369 * pr38;
     let x1372 = x1 * x1263 - x0 * x1225;
-    let x1373 = x1 * x1309 + x0 * x3 * x1301;
+    let x1373 = x1 * x1309 + x1301 * pr14;
     let x1374 = x0 * x1318 - x1 * x1311;
-    let x1375 = x1 * l7 * x560 - x0 * x3 * l7 * x557;
-    let x1376 = x1 * l7 * x37 * x1337 + x0 * x1348;
+    let x1375 = x1 * pr62 - pr14 * pr53;
+    let x1376 = x1 * pr64 + x0 * x1348;
     let x1377 = x0 * x471 + x1 * x463;
     let x1378 = x49 * x611;
     let x1379 = x49 * (x610 + x1076);
@@ -5567,66 +5979,78 @@ pub fn dynamics_jacobian(
     let x1385 = x465 * x819;
     let x1386 = x2 * x197;
     let x1387 = u3 - x3 * x190 - x1386;
-    let x1388 = x2 * x5 * x193;
+    let x1388 = x193 * pr36;
     let x1389 = x1388 - x4 * x1387;
-    let x1390 = x2 * x4 * x193;
+    let x1390 = x193 * pr25;
     let x1391 = x5 * x1387 + x1390;
-    let x1392 = x2 * x189;
-    let x1393 = u3 * (x2 * x205 - ic22 * (x1392 - x3 * x4 * x190));
+    let pr282 = x2 * x189;
+    let x1392 = pr282;
+    let x1393 = u3 * (x2 * x205 - ic22 * (x1392 - x190 * pr23));
     let x1394 = u3 * ic11 * x1389;
-    let x1395 = u3 * ic31 * x1391;
-    let x1396 = u3 * x3 * x190 * x374;
+    let pr219 = u3 * ic31;
+    let x1395 = x1391 * pr219;
+    let pr362 = x190 * pr6;
+    let x1396 = x374 * pr362;
     let x1397 = ic22 * x193;
     let x1398 = x4 * x202;
     let x1399 = x5 * x205;
     let x1400 = x1397 + x1398 + x1399;
-    let x1401 = u3 * x3 * x189 * x372;
-    let x1402 = u3 * x3 * x188 * x374;
-    let x1403 = x2 * x188;
+    let x1401 = x189 * x372 * pr6;
+    let x1402 = x188 * x374 * pr6;
+    let pr281 = x2 * x188;
+    let x1403 = pr281;
     let x1404 = u3 - x3 * x215 - x1386;
-    let x1405 = x1392 - x3 * x4 * x215;
+    let x1405 = x1392 - x215 * pr23;
     let x1406 = u3 * (id11 * x1405 - id22 * x1405);
-    let x1407 = u3 * id11 * (x1388 - x4 * x1404);
-    let x1408 = x1403 - x3 * x5 * x215;
+    let pr220 = u3 * id11;
+    let x1407 = (x1388 - x4 * x1404) * pr220;
+    let x1408 = x1403 - x215 * pr31;
     let x1409 = x6 * x10;
     let x1410 = x7 * x14;
     let x1411 = x19 - x1409 + x1410;
     let x1412 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
     let x1413 = x1409 - x1410;
-    let x1414 = x5 * x1413 + x3 * x4.powi(2i32);
+    let pr107 = x3 * x4.powi(2i32);
+    let x1414 = x5 * x1413 + pr107;
     let x1415 = x231 + x232 + x233 - x1193 - x1412;
-    let x1416 = u3 * x4 * x10 * x1411;
-    let x1417 = u4 * (u3 * x7 * x1414 - u3 * x5 * x6 * x440);
-    let x1418 = u3 * (x637 + x639 - x673 + x4 * x6 * x1415 - x11 * x858 - x1416) + x1417;
-    let x1419 = u3 * x3 * x4 * x1411;
-    let x1420 = u3 * u4 * x4 * x440;
+    let pr368 = x1411 * pr34;
+    let x1416 = x10 * pr368;
+    let pr234 = u3 * x1414;
+    let pr227 = u3 * x440;
+    let x1417 = u4 * (x7 * pr234 - pr51 * pr227);
+    let x1418 = u3 * (x637 + x639 - x673 + x1415 * pr26 - x11 * x858 - x1416) + x1417;
+    let pr294 = x4 * x1411;
+    let x1419 = pr6 * pr294;
+    let pr364 = x440 * pr34;
+    let x1420 = u4 * pr364;
     let x1421 = u3 * u5 * x1413;
     let x1422 = u3
         * (x4 * (x2 * x867 - x1419) - x5 * (x231 + x232 + x233 + x1193 - x1412)) - x1420
         + x1421;
     let x1423 = x14 * x225;
-    let x1424 = u3 * (x14 * x249 - ie22 * (x1423 - x3 * x4 * x224));
+    let x1424 = u3 * (x14 * x249 - ie22 * (x1423 - x224 * pr23));
     let x1425 = ie11 * x1418;
     let x1426 = ie31 * x1422;
-    let x1427 = u3 * x224 * x332;
-    let x1428 = u3 * x4 * x14 * x1411;
-    let x1429 = u4 * (u3 * x5 * x7 * x440 + u3 * x6 * x1414);
-    let x1430 = u3 * (x3 * x4 * x245 + x10 * x249);
+    let pr226 = u3 * x224;
+    let x1427 = x332 * pr226;
+    let x1428 = x14 * pr368;
+    let x1429 = u4 * (pr108 * pr227 + x6 * pr234);
+    let x1430 = u3 * (x245 * pr23 + x10 * x249);
     let x1431 = ie22
-        * (u3 * (x1063 + x1064 - x1194 + x4 * x7 * x1415 + x15 * x858 + x1428) - x1429);
+        * (u3 * (x1063 + x1064 - x1194 + x1415 * pr5 + x15 * x858 + x1428) - x1429);
     let x1432 = u3 * x225 * x329;
     let x1433 = u3 * x223 * x332;
     let x1434 = ie22 * (x352 + x353);
     let x1435 = x14 * x245;
     let x1436 = ie31 * x1418;
     let x1437 = ie33 * x1422;
-    let x1438 = u3 * x224 * x329;
+    let x1438 = x329 * pr226;
     let x1439 = x231 + x233 + x272 - x1193 - x1412;
-    let x1440 = x1423 - x3 * x4 * x269;
+    let x1440 = x1423 - x269 * pr23;
     let x1441 = u3 * (if11 * x1440 - if22 * x1440);
     let x1442 = if11
-        * (x1417 + u3 * (x637 + x639 - x673 - x1416 + x4 * x6 * x1439 - x11 * x885));
-    let x1443 = u3 * (x1063 + x1064 - x1194 + x1428 + x4 * x7 * x1439 + x15 * x885);
+        * (x1417 + u3 * (x637 + x639 - x673 - x1416 + x1439 * pr26 - x11 * x885));
+    let x1443 = u3 * (x1063 + x1064 - x1194 + x1428 + x1439 * pr5 + x15 * x885);
     let x1444 = x1429 - x1443;
     let x1445 = if11 * x361;
     let x1446 = if22 * x361;
@@ -5635,121 +6059,148 @@ pub fn dynamics_jacobian(
             + u3
                 * (x4 * (x1419 - x2 * x898)
                     + x5 * (x231 + x233 + x272 + x1193 - x1412)));
-    let x1448 = x2 * x64 * x285 + x579 * x906 + x577 * x907
+    let x1448 = x285 * pr32 + x579 * x906 + x577 * x907
         - u3 * (x540.powi(2i32) + x3.powi(2i32) * x64.powi(2i32) + x456.powi(2i32));
-    let x1449 = x3 * x61 * x64 + x34 * x64 * x540 - x33 * x64 * x456;
-    let x1450 = x3 * x64.powi(2i32) - x34 * x61 * x540 + x33 * x61 * x456;
+    let pr366 = x540 * pr1;
+    let x1449 = x61 * pr57 + pr366 - x456 * pr3;
+    let pr136 = x3 * x64.powi(2i32);
+    let x1450 = pr136 - x540 * pr4 + x456 * pr10;
     let x1451 = x33 * x540;
     let x1452 = x34 * x456;
     let x1453 = x1451 + x1452;
     let x1454 = x34 * x540 - x33 * x456;
-    let x1455 = x3 * x32 * x64 - x31 * x1454;
-    let x1456 = x32 * x1454 + x3 * x31 * x64;
+    let x1455 = x32 * pr57 - x31 * x1454;
+    let x1456 = x32 * x1454 + x31 * pr57;
     let x1457 = u9 * x540;
-    let x1458 = u3 * x32 * x1455 + u3 * x31 * x1456;
+    let pr223 = u3 * x32;
+    let pr222 = u3 * x31;
+    let x1458 = x1455 * pr223 + x1456 * pr222;
+    let pr158 = u3 * x1449;
+    let pr235 = u3 * x1450;
+    let pr159 = u3 * x1453;
     let x1459 = u3
-        * (x138 + x688 - x689 - x1457 - u3 * x456 * x1449 + x33 * x64 * x1448
-            - x577 * x911) + u4 * (u3 * x34 * x1450 - u3 * x33 * x61 * x1453)
-        - u5 * x33 * x1458;
-    let x1460 = u3 * (x2 * x929 - x61 * x1448 - x3 * (x684 + u3 * x64 * x1449))
-        + u5 * (u3 * x31 * x1455 - u3 * x32 * x1456) - u3 * u4 * x64 * x1453;
-    let x1461 = x3 * ih31 * x64 + ih33 * x456;
+        * (x138 + x688 - x689 - x1457 - x456 * pr158 + x1448 * pr3 - x577 * x911)
+        + u4 * (x34 * pr235 - pr10 * pr159) - x1458 * pr100;
+    let x1460 = u3 * (x2 * x929 - x61 * x1448 - x3 * (x684 + x64 * pr158))
+        + u5 * (x1455 * pr222 - x1456 * pr223) - pr122 * pr159;
+    let x1461 = ih31 * pr57 + ih33 * x456;
     let x1462 = ih31 * x1459;
     let x1463 = ih11 * x1460;
-    let x1464 = u3 * x906 * x1461;
+    let pr232 = u3 * x906;
+    let x1464 = x1461 * pr232;
     let x1465 = u3 * (x540 * x936 + ih22 * (x456 * x906 + x540 * x907));
     let x1466 = x1462 + x1463 + x1464 - x1465;
     let x1467 = ih31 * x456;
     let x1468 = x333 + x1467;
-    let x1469 = u3 * (x456 * x950 - x3 * x64 * x936)
+    let x1469 = u3 * (x456 * x950 - x936 * pr57)
         + ih22
             * (u3
-                * (x316 + x1204 + x1205 - x1208 + x579 * x911 + u3 * x540 * x1449
-                    + x34 * x64 * x1448)
-                - u4 * (u3 * x34 * x61 * x1453 + u3 * x33 * x1450) - u5 * x34 * x1458)
+                * (x316 + x1204 + x1205 - x1208 + x579 * x911 + x540 * pr158
+                    + x1448 * pr1) - u4 * (pr4 * pr159 + x33 * pr235) - x1458 * pr60)
         - u3 * x285 * x1461 - u3 * x907 * x1468;
-    let x1470 = u3 * (x540 * x950 - ih22 * (x285 * x540 - x3 * x64 * x906))
-        + ih33 * x1459 + ih31 * x1460 - u3 * x906 * x1468;
+    let x1470 = u3 * (x540 * x950 - ih22 * (x285 * x540 - x906 * pr57)) + ih33 * x1459
+        + ih31 * x1460 - x1468 * pr232;
     let x1471 = x77 * x87 - x463 * x471 - x557 * x562;
     let x1472 = x88 * x296 + x581 * x970 + x583 * x968
         - u3 * (x471.powi(2i32) + x562.powi(2i32) + x87.powi(2i32));
-    let x1473 = x38 * x69 * x471;
-    let x1474 = x37 * x69 * x562;
+    let x1473 = x471 * pr2;
+    let x1474 = x562 * pr0;
     let x1475 = x444 + x1473 - x1474;
     let x1476 = x468 * x471 - x80 * x87 - x560 * x562;
-    let x1477 = x462 * x471 + x553 * x562 - x31 * x69 * x87;
-    let x1478 = x461 * x471 + x32 * x69 * x87 + x554 * x562;
+    let x1477 = x462 * x471 + x553 * x562 - x87 * pr29;
+    let x1478 = x461 * x471 + x87 * pr30 + x554 * x562;
     let x1479 = x38 * x471 - x37 * x562;
     let x1480 = x35 * x1479 + x36 * x87;
     let x1481 = x36 * x1479 - x35 * x87;
-    let x1482 = u10 * x38 * x87;
+    let pr198 = u10 * x38;
+    let x1482 = x87 * pr198;
     let x1483 = u11 * x562;
-    let x1484 = u3 * x36 * x1480 - u3 * x35 * x1481;
+    let pr225 = u3 * x36;
+    let pr224 = u3 * x35;
+    let x1484 = x1480 * pr225 - x1481 * pr224;
+    let pr160 = u3 * x1471;
+    let pr161 = u3 * x1475;
+    let pr162 = u3 * x1476;
+    let pr163 = u3 * x1477;
+    let pr164 = u3 * x1478;
+    let pr315 = u9 * x38;
     let x1485 = u3
         * (x749 + x750 - x751 - x581 * x973 + x463 * x1472 + x1482 + x1483
-            - u3 * x471 * x1471) + u4 * (u3 * x468 * x1475 - u3 * x38 * x69 * x1476)
-        + u5 * (u3 * x461 * x1477 - u3 * x462 * x1478) + u9 * x38 * x1484;
-    let x1486 = u4 * (u3 * x72 * x1476 + u3 * x80 * x1475)
-        + u9 * (u3 * x36 * x1481 + u3 * x35 * x1480) + u3 * u10 * x1479
-        - u5 * (u3 * x32 * x69 * x1477 + u3 * x31 * x69 * x1478)
-        - u3 * (x756 + x757 - x758 - x77 * x1472 + x88 * x973 - u3 * x87 * x1471);
+            - x471 * pr160) + u4 * (x468 * pr161 - pr2 * pr162)
+        + u5 * (x461 * pr163 - x462 * pr164) + x1484 * pr315;
+    let x1486 = u4 * (x72 * pr162 + x80 * pr161) + u9 * (x1481 * pr225 + x1480 * pr224)
+        + u3 * u10 * x1479 - u5 * (pr30 * pr163 + pr29 * pr164)
+        - u3 * (x756 + x757 - x758 - x77 * x1472 + x88 * x973 - x87 * pr160);
     let x1487 = ij31 * x471;
     let x1488 = x334 - x1487;
+    let pr233 = u3 * x968;
     let x1489 = u3 * (ij22 * (x87 * x968 + x296 * x562) - x562 * x1013) + ij11 * x1485
-        + ij31 * x1486 - u3 * x968 * x1488;
+        + ij31 * x1486 - x1488 * pr233;
     let x1490 = ij31 * x87 - ij11 * x471;
+    let pr314 = u9 * x37;
     let x1491 = u3 * (x87 * x1046 + x471 * x1013)
         + ij22
             * (u3
-                * (x1320 + x1321 + x1322 - x1329 - x1330 - u3 * x562 * x1471
-                    + x583 * x973 + x557 * x1472)
-                + u5 * (u3 * x554 * x1477 - u3 * x553 * x1478) - u9 * x37 * x1484
-                - u4 * (u3 * x560 * x1475 - u3 * x37 * x69 * x1476)) + u3 * x296 * x1490
+                * (x1320 + x1321 + x1322 - x1329 - x1330 - x562 * pr160 + x583 * x973
+                    + x557 * x1472) + u5 * (x554 * pr163 - x553 * pr164) - x1484 * pr314
+                - u4 * (x560 * pr161 - pr0 * pr162)) + u3 * x296 * x1490
         - u3 * x970 * x1488;
     let x1492 = u3 * (ij22 * (x471 * x968 - x562 * x970) + x562 * x1046);
     let x1493 = ij31 * x1485;
     let x1494 = ij33 * x1486;
-    let x1495 = u3 * x968 * x1490;
+    let x1495 = x1490 * pr233;
     let x1496 = x1492 + x1493 + x1494 + x1495;
     let x1497 = x330 - x331 + x3 * x374;
     let x1498 = ie22 * x14 + if22 * x14;
-    let x1499 = mc * x3 * x49 * x54
+    let pr78 = x3 * x49;
+    let pr42 = x3 * x483;
+    let pr106 = x2 * x483;
+    let pr105 = x2 * x120;
+    let pr81 = ij22 * x557;
+    let pr50 = x3 * x454;
+    let pr68 = x2 * x454;
+    let pr24 = x3 * x465;
+    let pr35 = x2 * x465;
+    let x1499 = pr66 * pr78
         + x4 * (x3 * x372 + if11 * (x19 - x1409) + x7 * x1498 - x6 * x329)
-        + me * (x3 * x483 * x490 + x2 * x7 * x106 * x483)
-        + mf * (x3 * x120 * x494 + d3 * x2 * x7 * x120) + x61 * x1468
-        - ij22 * x557 * x562 - mh * (x3 * x454 * x498 - x2 * l6 * x34 * x454)
-        - mj * (x3 * x465 * x502 - x2 * x465 * x503) + ih22 * x34 * x64 * x540
-        - x33 * x64 * x1461 + x463 * x1490 + x77 * x1488 - x5 * x1497;
+        + me * (x490 * pr42 + pr12 * pr106) + mf * (x494 * pr41 + pr13 * pr105)
+        + x61 * x1468 - x562 * pr81 - mh * (x498 * pr50 - pr33 * pr68)
+        - mj * (x502 * pr24 - x503 * pr35) + ih22 * pr366 - x1461 * pr3 + x463 * x1490
+        + x77 * x1488 - x5 * x1497;
+    let pr206 = ih22 * x33;
+    let pr345 = ij22 * pr0;
     let x1500 = x2 * (ic22 + id22) + x6 * x1498 + x7 * (x327 - x328 + if11 * x10)
-        + mc * (x2 * x49.powi(2i32) - x2 * x52 * x54)
+        + mc * (x2 * x49.powi(2i32) - x54 * pr181)
         + me * (x2 * x483.powi(2i32) + x509 * x1112)
-        + mf * (x2 * x120.powi(2i32) + x117 * x1090)
-        + mj * (x2 * x465 * x533 + x530 * x1072) + ih22 * x33 * x540 + x34 * x1461
-        - mh * (x517 * x1111 + x2 * x454 * x520) - x38 * x69 * x1490
-        - ij22 * x37 * x69 * x562 + x72 * x1488;
-    let x1501 = x3 * x6 * x120;
-    let x1502 = x330
-        - me * (x3 * x6 * x106 * x483 + x7 * (x2 * x5 * x106 * x483 + x4 * x106 * x1112))
-        - d3 * mf * (x1501 + x7 * (x2 * x5 * x120 + x4 * x1090)) - x3 * x4 * x586;
+        + mf * (x2 * x120.powi(2i32) + x117 * x1090) + mj * (x533 * pr35 + x530 * x1072)
+        + x540 * pr206 + x34 * x1461 - mh * (x517 * x1111 + x520 * pr68) - x1490 * pr2
+        - x562 * pr345 + x72 * x1488;
+    let x1501 = x6 * pr41;
+    let pr215 = x106 * x483;
+    let x1502 = x330 - me * (pr19 * pr42 + x7 * (pr36 * pr215 + x1112 * pr43))
+        - (x1501 + x7 * (x120 * pr36 + x4 * x1090)) * pr21 - x586 * pr23;
     let x1503 = x37 * x1490;
-    let x1504 = ij22 * x38 * x562;
-    let x1505 = x333 + x1467 + mj * (x3 * x172 * x465 - x2 * x465 * x546 + x543 * x1072)
-        + l6 * mh * (x3 * x33 * x454 + x2 * x34 * x61 * x454 + x34 * x64 * x1111) + x1503
-        - x1504;
-    let x1506 = x1503 - x1504
-        + mj * (x3 * x175 * x465 - x2 * x178 * x465 - x166 * x1072);
-    let x1507 = x334 - x1487
-        - l7 * mj * (x2 * x465 * x560 - x557 * x1072 + x3 * x37 * x69 * x465);
+    let pr148 = ij22 * x38;
+    let x1504 = x562 * pr148;
+    let x1505 = x333 + x1467 + mj * (x172 * pr24 - x546 * pr35 + x543 * x1072)
+        + (x33 * pr50 + pr4 * pr68 + x1111 * pr1) * pr16 + x1503 - x1504;
+    let x1506 = x1503 - x1504 + mj * (x175 * pr24 - x178 * pr35 - x166 * x1072);
+    let pr17 = l7 * mj;
+    let x1507 = x334 - x1487 - (x560 * pr35 - x557 * x1072 + pr0 * pr24) * pr17;
     let x1508 = x14.powi(2i32) * ir0;
-    let x1509 = x14.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32);
+    let pr309 = x14.powi(2i32) * x15.powi(2i32);
+    let x1509 = pr309 * ir0.powi(3i32);
     let x1510 = x14 * ir0;
-    let x1511 = x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let pr195 = x14 * x15.powi(2i32);
+    let x1511 = pr195 * ir0.powi(3i32);
     let x1512 = x1510 + x1511;
-    let x1513 = id22 * x193;
-    let x1514 = x1513 + 2.0 * (u4 * rr.powi(2i32) * md);
-    let x1515 = u3 * ic31 * x1389 - u3 * ic33 * x1391 + u3 * x3 * x190 * x372
-        - u3 * (x2 * x202 + ic22 * (x1403 - x3 * x5 * x190))
-        - u3 * (id22 * x1408 - id11 * x1408) - u3 * id11 * (x1390 + x5 * x1404)
+    let x1513 = pr262;
+    let pr125 = rr.powi(2i32) * md;
+    let pr239 = u4 * pr125;
+    let x1514 = x1513 + 2.0 * pr239;
+    let x1515 = x1389 * pr219 - u3 * ic33 * x1391 + x372 * pr362
+        - u3 * (x2 * x202 + ic22 * (x1403 - x190 * pr31))
+        - u3 * (id22 * x1408 - id11 * x1408) - (x1390 + x5 * x1404) * pr220
         + u3 * (x1434 - x1435) + x1436 - x1437 - x1438 - u3 * (x1445 - x1446) + x1447;
     let x1516 = x52 * x605;
     let x1517 = x49 * x1128;
@@ -5765,33 +6216,36 @@ pub fn dynamics_jacobian(
     let x1527 = x5 * x1525 - x1526;
     let x1528 = x4 * x1525;
     let x1529 = x3 * (x226 + x1528);
-    let x1530 = x6 * x10 * x189;
-    let x1531 = x7 * x14 * x189;
+    let pr73 = x6 * x189;
+    let x1530 = x10 * pr73;
+    let pr79 = x7 * x189;
+    let x1531 = x14 * pr79;
     let x1532 = x5 * x1524;
-    let x1533 = x199 - u3 * x5 * x230
+    let pr154 = u3 * x5;
+    let x1533 = x199 - x230 * pr154
         + x4 * (u3 * (x1529 - x1530 + x1531 - x3 * x858) + u4 * x869);
     let x1534 = x634 + x1528 + x1532;
-    let x1535 = u7 * x7 * x189;
-    let x1536 = u3 * (x344 + x1523 - x10 * x1527) + u4 * x7 * x1534 - x1535 - x6 * x1533;
+    let x1535 = u7 * pr79;
+    let x1536 = u3 * (x344 + x1523 - x10 * x1527) + x1534 * pr121 - x1535 - x6 * x1533;
     let x1537 = x198
         - u3 * (x4 * x868 + x5 * (x1529 - x1530 + x1531) - x3 * (x4 * x1527 + x5 * x867))
-        - u4 * x5 * x869;
-    let x1538 = ie33 * x188 + ie31 * x6 * x189;
-    let x1539 = x7 * x189 * x225;
+        - x869 * pr56;
+    let x1538 = ie33 * x188 + ie31 * pr73;
+    let x1539 = x225 * pr79;
     let x1540 = ie11 * x1536;
-    let x1541 = x7 * x189 * x249;
+    let x1541 = x249 * pr79;
     let x1542 = x224 * x1538;
     let x1543 = ie31 * x1537;
     let x1544 = ie22 * (x1539 - x188 * x224);
     let x1545 = x2 * x1180;
-    let x1546 = u7 * x6 * x189;
-    let x1547 = ie31 * x188 + ie11 * x6 * x189;
+    let x1546 = u7 * pr73;
+    let x1547 = ie31 * x188 + ie11 * pr73;
     let x1548 = ie22
-        * (u3 * (x345 - x1545 + x14 * x1527) + x1546 - u4 * x6 * x1534 - x7 * x1533);
+        * (u3 * (x345 - x1545 + x14 * x1527) + x1546 - x1534 * pr120 - x7 * x1533);
     let x1549 = x225 * x1547;
-    let x1550 = x6 * x189 * x249;
+    let x1550 = x249 * pr73;
     let x1551 = x223 * x1538;
-    let x1552 = x7 * x189 * x223;
+    let x1552 = x223 * pr79;
     let x1553 = ie31 * x1536;
     let x1554 = x224 * x1547;
     let x1555 = ie33 * x1537;
@@ -5799,41 +6253,40 @@ pub fn dynamics_jacobian(
     let x1557 = x1526 - x5 * x1556;
     let x1558 = x4 * x1556;
     let x1559 = x3 * (x226 + x1558);
-    let x1560 = x199 - u3 * x5 * x271
+    let x1560 = x199 - x271 * pr154
         - x4 * (u3 * (x1530 - x1531 - x1559 + x3 * x885) - u4 * x900);
     let x1561 = x634 + x1532 + x1558;
     let x1562 = x188 * x269;
     let x1563 = if11
-        * (x1535 - x1539 - u3 * (x344 + x1523 + x10 * x1557) - u4 * x7 * x1561
-            + x6 * x1560 + x1562);
+        * (x1535 - x1539 - u3 * (x344 + x1523 + x10 * x1557) - x1561 * pr121 + x6 * x1560
+            + x1562);
     let x1564 = if22 * (x1539 - x1562);
-    let x1565 = x1546 + u3 * (x345 - x1545 - x14 * x1557) - u4 * x6 * x1561 - x7 * x1560;
+    let x1565 = x1546 + u3 * (x345 - x1545 - x14 * x1557) - x1561 * pr120 - x7 * x1560;
     let x1566 = u3
         * (x3 * (x4 * x1557 - x5 * x898) + x4 * x899 - x5 * (x1530 - x1531 - x1559));
-    let x1567 = u4 * x5 * x900;
-    let x1568 = x6 * x189 * x269;
-    let x1569 = u3 * x2 * x34 * x64;
+    let x1567 = x900 * pr56;
+    let x1568 = x269 * pr73;
+    let x1569 = pr1 * pr8;
     let x1570 = x1214 + x1569;
-    let x1571 = u4 * x33 * x61;
-    let x1572 = x1571 + u3 * x2 * x33 * x64;
+    let x1571 = u4 * pr10;
+    let x1572 = x1571 + pr3 * pr8;
     let x1573 = x3 * (x286 + x349 + x909 - x910);
     let x1574 = x540 * x1570;
     let x1575 = x456 * x1572;
-    let x1576 = x287 - x61 * x348 + x912 - x913 - x34 * x64 * x1570 - x33 * x64 * x1572;
-    let x1577 = x286 + x349 + x909 - x910 - x34 * x61 * x1570 - x33 * x61 * x1572;
+    let x1576 = x287 - x61 * x348 + x912 - x913 - x1570 * pr1 - x1572 * pr3;
+    let x1577 = x286 + x349 + x909 - x910 - x1570 * pr4 - x1572 * pr10;
     let x1578 = x33 * x1570 - x34 * x1572;
     let x1579 = x34 * x1570 + x33 * x1572;
     let x1580 = x32 * x348 - x31 * x1579;
     let x1581 = x31 * x348 + x32 * x1579;
     let x1582 = x1573 + x1574 - x1575 - x3 * x911;
     let x1583 = x32 * x1580 + x31 * x1581;
-    let x1584 = u3
-        * (x2 * x709 + u4 * x3 * x33 * x64 + x456 * x1576 - x33 * x61 * x908
-            - x33 * x64 * x1582) - u9 * x1570 - u5 * x33 * x1583
-        - u4 * (x685 - x686 - x34 * x1577 + x33 * x64 * x915 + x33 * x61 * x1578);
+    let x1584 = u3 * (x2 * x709 + pr3 * pr20 + x456 * x1576 - x908 * pr10 - x1582 * pr3)
+        - u9 * x1570 - x1583 * pr100
+        - u4 * (x685 - x686 - x34 * x1577 + x915 * pr3 + x1578 * pr10);
     let x1585 = u3
         * (x3 * (x282 - x64 * x1576 + x61 * x911) - x61 * (x1573 + x1574 - x1575)
-            - u5 * x2 * x64 + x64 * x908) - u4 * (x684 + x61 * x915 - x64 * x1578)
+            - u5 * pr32 + x64 * x908) - u4 * (x684 + x61 * x915 - x64 * x1578)
         - u5 * (x31 * x1580 - x32 * x1581);
     let x1586 = ih31 * x348 - ih33 * x1572;
     let x1587 = ih31 * x1584;
@@ -5844,38 +6297,38 @@ pub fn dynamics_jacobian(
     let x1592 = x1587 - x1588 + x1589 - x1590 - x1591;
     let x1593 = ih11 * x348 - ih31 * x1572;
     let x1594 = ih22
-        * (u3
-            * (x2 * x944 + u4 * x3 * x34 * x64 - x540 * x1576 - x34 * x61 * x908
-                - x34 * x64 * x1582) + u9 * x1572 - u5 * x34 * x1583
-            - u4 * (x938 + x939 + x33 * x1577 + x34 * x64 * x915 + x34 * x61 * x1578))
-        - x348 * x936 - x285 * x1586 - x950 * x1572 - x907 * x1593;
+        * (u3 * (x2 * x944 + pr1 * pr20 - x540 * x1576 - x908 * pr4 - x1582 * pr1)
+            + u9 * x1572 - x1583 * pr60
+            - u4 * (x938 + x939 + x33 * x1577 + x915 * pr1 + x1578 * pr4)) - x348 * x936
+        - x285 * x1586 - x950 * x1572 - x907 * x1593;
     let x1595 = ih22 * (x348 * x906 - x285 * x1570) + ih33 * x1584 - ih31 * x1585
         - x906 * x1593 + x950 * x1570;
-    let x1596 = u3 * x2 * x557;
+    let x1596 = x557 * pr8;
     let x1597 = x1344 + x1596;
-    let x1598 = u3 * x2 * x463 - u4 * x468;
+    let x1598 = x463 * pr8 - u4 * x468;
     let x1599 = x299 - x77 * x350 + x978 + x979 - x463 * x1598 - x557 * x1597;
     let x1600 = x471 * x1598;
     let x1601 = x562 * x1597;
-    let x1602 = x351 + x3 * x973 - x1600 - x1601;
-    let x1603 = x72 * x350 - x38 * x69 * x1598 + x37 * x69 * x1597;
+    let pr188 = x3 * x973;
+    let x1602 = x351 + pr188 - x1600 - x1601;
+    let x1603 = x72 * x350 - x1598 * pr2 + x1597 * pr0;
     let x1604 = x297 + x80 * x350 + x971 - x972 + x468 * x1598 - x560 * x1597;
-    let x1605 = x31 * x69 * x350 + x462 * x1598 + x553 * x1597;
-    let x1606 = x32 * x69 * x350 - x461 * x1598 - x554 * x1597;
+    let x1605 = x350 * pr29 + x462 * x1598 + x553 * x1597;
+    let x1606 = x350 * pr30 - x461 * x1598 - x554 * x1597;
     let x1607 = x38 * x1598 - x37 * x1597;
     let x1608 = x36 * x350 - x35 * x1607;
     let x1609 = x35 * x350 + x36 * x1607;
     let x1610 = u9 * (x35 * x1609 + x36 * x1608) + u10 * x350;
     let x1611 = u3
-        * (u4 * x3 * x463 + x2 * x796 + x3 * x463 * x973 + x471 * x1599 - x463 * x1602
+        * (x463 * pr20 + x2 * x796 + x463 * pr188 + x471 * x1599 - x463 * x1602
             + x468 * x974) + x38 * x1610 - u11 * x1597
         - u5 * (x461 * x1605 + x462 * x1606)
-        - u4 * (x745 + x746 - x747 - x38 * x69 * x1604 - x463 * x977 - x468 * x1603);
+        - u4 * (x745 + x746 - x747 - x1604 * pr2 - x463 * x977 - x468 * x1603);
     let x1612 = u4 * (x752 + x753 + x754 + x72 * x1604 - x77 * x977 - x80 * x1603)
         + u9 * (x36 * x1609 - x35 * x1608) + u10 * x1607
-        - u5 * (x32 * x69 * x1605 - x31 * x69 * x1606)
+        - u5 * (x1605 * pr30 - x1606 * pr29)
         - u3
-            * (u4 * x3 * x77 - x2 * x800 - x77 * x1602 - x87 * x1599 + x3 * x77 * x973
+            * (x77 * pr20 - x2 * x800 - x77 * x1602 - x87 * x1599 + x77 * pr188
                 + x80 * x974);
     let x1613 = ij33 * x350 + ij31 * x1598;
     let x1614 = ij22 * (x350 * x968 - x296 * x1597) + ij11 * x1611 - ij31 * x1612
@@ -5883,13 +6336,11 @@ pub fn dynamics_jacobian(
     let x1615 = ij31 * x350 + ij11 * x1598;
     let x1616 = ij22
         * (u3
-            * (x2 * (x1035 - x1036 - x1037) + u4 * x3 * x557 + x562 * x1599 - x560 * x974
+            * (x2 * (x1035 - x1036 - x1037) + x557 * pr20 + x562 * x1599 - x560 * x974
                 - x557 * (x351 - x1600 - x1601)) + u11 * x1598
             - u5 * (x554 * x1605 + x553 * x1606) - x37 * x1610
-            - u4
-                * (x1029 + x1030 - x1031 - x557 * x977 + x37 * x69 * x1604
-                    + x560 * x1603)) + x350 * x1046 + x296 * x1615 - x1013 * x1598
-        - x970 * x1613;
+            - u4 * (x1029 + x1030 - x1031 - x557 * x977 + x1604 * pr0 + x560 * x1603))
+        + x350 * x1046 + x296 * x1615 - x1013 * x1598 - x970 * x1613;
     let x1617 = ij31 * x1611;
     let x1618 = ij33 * x1612;
     let x1619 = x968 * x1615;
@@ -5899,62 +6350,62 @@ pub fn dynamics_jacobian(
     let x1623 = x2 * x214;
     let x1624 = x2 * x211;
     let x1625 = x2 * x268;
-    let x1626 = x585 + x4 * (x260 + x261 - x575 - x1624 - x2 * x6 * x265)
-        + me * (x2 * (x483.powi(2i32) + x490 * x509) - x3 * x7 * x106 * x509)
-        + mf * (x2 * (x120.powi(2i32) + x117 * x494) - d3 * x3 * x7 * x117)
-        - x2 * x61 * x588 + ih22 * x34 * x61 * x579 + x33 * x61 * x580 + x468 * x582
-        - x2 * x463 * x592 + ij22 * x560 * x583 + x80 * x584 - x2 * x77 * x593
-        + mh * (x2 * (x454.powi(2i32) + x498 * x1154) + x3 * l6 * x34 * x1154)
-        + mj * (x2 * (x465.powi(2i32) + x502 * x1164) + x3 * x503 * x1164)
-        + x2 * x33 * x64 * x590
+    let pr280 = x2 * x61;
+    let pr146 = ih22 * x579;
+    let pr133 = x2 * x592;
+    let pr149 = ij22 * x583;
+    let pr134 = x2 * x593;
+    let pr183 = x2 * x590;
+    let pr339 = ih22 * x34.powi(2i32);
+    let x1626 = x585 + x4 * (x260 + x261 - x575 - x1624 - x265 * pr88)
+        + me * (x2 * (x483.powi(2i32) + x490 * x509) - x509 * pr189)
+        + mf * (x2 * (x120.powi(2i32) + x117 * x494) - x117 * pr190) - x588 * pr280
+        + pr4 * pr146 + x580 * pr10 + x468 * x582 - x463 * pr133 + x560 * pr149
+        + x80 * x584 - x77 * pr134
+        + mh * (x2 * (x454.powi(2i32) + x498 * x1154) + x1154 * pr290)
+        + mj * (x2 * (x465.powi(2i32) + x502 * x1164) + x1164 * pr289) + pr3 * pr183
         - x5 * (x576 - x7 * (x259 + x281) + x1623 + x1625 + x6 * (x256 + x257 + x280))
         - x2
-            * (if11 * x5.powi(2i32) + ih22 * x34.powi(2i32) * x64.powi(2i32)
-                + ij22 * x557.powi(2i32) - mc * (x49.powi(2i32) + x52 * x54)
+            * (if11 * x5.powi(2i32) + x64.powi(2i32) * pr339 + ij22 * x557.powi(2i32)
+                - mc * (x49.powi(2i32) + x52 * x54)
                 + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x441 - 1.0)));
-    let x1627 = x2
-        * (ih22 * x33 * x34 * x64 + ij22 * x37 * x69 * x557 + x4 * x6 * x7 * x594)
-        + mc * (x3 * x49 * x52 + x3 * x49 * x54) + me * (x3 * x483 * x509 + x480 * x483)
-        + mf * (x3 * x117 * x120 + x120 * x487)
-        - mh * (x3 * (x454 * x517 - x520 * x1154) - x3 * x454 * x517 - x460 * x520)
-        - mj * (x3 * (x533 * x1164 + x465 * x530) - x3 * x465 * x530 - x476 * x533)
-        - x2 * x7 * x265 + x2 * x34 * x590 - x2 * x38 * x69 * x592 + x2 * x72 * x593;
+    let x1627 = x2 * (pr1 * pr206 + pr0 * pr81 + x6 * x594 * pr5)
+        + mc * (x52 * pr78 + x54 * pr78) + me * (x509 * pr42 + x480 * x483)
+        + mf * (x117 * pr41 + x120 * x487)
+        - mh * (x3 * (x454 * x517 - x520 * x1154) - x517 * pr50 - x460 * x520)
+        - mj * (x3 * (x533 * x1164 + x465 * x530) - x530 * pr24 - x476 * x533)
+        - x265 * pr67 + x34 * pr183 - pr2 * pr133 + x72 * pr134;
     let x1628 = x4 * x120;
     let x1629 = x5 * x117;
     let x1630 = x5 * x487;
     let x1631 = x2 * (x266 + x5 * x586)
         - me
-            * (x7
-                * (x3 * x4 * x106 * x483 - x5 * x106 * x480
-                    - x3 * (x4 * x106 * x483 + x5 * x106 * x509))
-                + x2 * x6 * x106 * x509)
-        - d3 * mf
-            * (x7 * (x3 * x4 * x120 - x1630 - x3 * (x1628 + x1629)) + x2 * x6 * x117);
-    let x1632 = x34 * x64 * x454;
-    let x1633 = x2 * x37 * x592;
-    let x1634 = x2 * (x291 - x587 + ij22 * x38 * x557)
-        - l6 * mh
-            * (x3 * (x34 * x61 * x1154 - x1632) + x34 * x61 * x460
-                + x3 * x34 * x64 * x454 - x2 * x33 * x1154)
+            * (x7 * (pr23 * pr215 - x480 * pr44 - x3 * (x483 * pr43 + x509 * pr44))
+                + x509 * pr185)
+        - (x7 * (x120 * pr23 - x1630 - x3 * (x1628 + x1629)) + x117 * pr88) * pr21;
+    let x1632 = x454 * pr1;
+    let x1633 = x37 * pr133;
+    let pr350 = x38 * pr81;
+    let pr184 = x2 * x1164;
+    let x1634 = x2 * (x291 - x587 + pr350)
+        - (x3 * (x1154 * pr4 - x1632) + x460 * pr4 + pr1 * pr50 - x1154 * pr279) * pr16
         + mj
-            * (x3 * (x546 * x1164 - x465 * x543) + x2 * x172 * x1164 + x3 * x465 * x543
+            * (x3 * (x546 * x1164 - x465 * x543) + x172 * pr184 + x543 * pr24
                 - x476 * x546) + x1633;
     let x1635 = x1633
         + mj
-            * (x3 * (x178 * x1164 + x166 * x465) + x2 * x175 * x1164 - x3 * x166 * x465
-                - x178 * x476) + x2 * ij22 * x38 * x557;
+            * (x3 * (x178 * x1164 + x166 * x465) + x175 * pr184 - x166 * pr24
+                - x178 * x476) + x2 * pr350;
     let x1636 = x465 * x557;
-    let x1637 = x2 * x593
-        + l7 * mj
-            * (x3 * (x560 * x1164 - x1636) + x3 * x465 * x557 - x2 * x37 * x69 * x1164
-                - x476 * x560);
+    let x1637 = pr134
+        + (x3 * (x560 * x1164 - x1636) + x557 * pr24 - pr0 * pr184 - x476 * x560) * pr17;
     let x1638 = x3 * x114;
     let x1639 = x15.powi(2i32) * ir0.powi(3i32);
     let x1640 = x17 + x1639;
     let x1641 = if22 * (u8d + x242 + x893 + x895 - x896);
     let x1642 = x207 - x190 * x339 + x846 + 2.0 * x847
         + x6 * (x250 - x251 - x278 - x871 - x872 - x891) - ic33 * x843
-        - ie22 * (x1552 - x6 * x189 * x224) - x1553 + x7 * x189 * x245 - x1554 - x1555
+        - ie22 * (x1552 - x224 * pr73) - x1553 + x245 * pr79 - x1554 - x1555
         - if11 * (x198 - x1552 - x1566 - x1567 + x1568) - if22 * (x1552 - x1568)
         - x7 * (x252 - x253 + x880 + x1641);
     let x1643 = x483 * x1183;
@@ -5964,48 +6415,49 @@ pub fn dynamics_jacobian(
     let x1647 = ie22 * (x224.powi(2i32) - x1646);
     let x1648 = ie31 * x879;
     let x1649 = 2.0 * u7 + x185 + x187;
+    let pr193 = x6 * x7;
+    let pr305 = x7 * pr51;
+    let pr247 = u8 * pr26;
     let x1650 = if11
-        * (x242 + u4 * (x5 * (x7 * x900 + u8 * x6 * x7) - u8 * x5 * x6 * x7 - x6 * x890)
-            + u3
-                * (x876 - x877 + x894 + x4 * (x7 * x271 - x6 * x362)
-                    - u8 * x4 * x6 * x10) - u5 * x7 * x1649 - x223 * x225);
+        * (x242 + u4 * (x5 * (x7 * x900 + u8 * pr193) - u8 * pr305 - x6 * x890)
+            + u3 * (x876 - x877 + x894 + x4 * (x7 * x271 - x6 * x362) - x10 * pr247)
+            - x1649 * pr240 - x223 * x225);
     let x1651 = u4
         * (x5 * (u8 * x7.powi(2i32) - x6 * x900) + u8 * x5 * x6.powi(2i32) - x7 * x890);
-    let x1652 = u3
-        * (x854 - x855 + x889 + u8 * x4 * x6 * x14 - x4 * (x6 * x271 + x7 * x362));
-    let x1653 = u5 * x6 * x1649;
+    let x1652 = u3 * (x854 - x855 + x889 + x14 * pr247 - x4 * (x6 * x271 + x7 * x362));
+    let x1653 = x1649 * pr166;
     let x1654 = x241 - x1651 - x1652 - x1653;
     let x1655 = x224 * x269;
     let x1656 = if22 * (x1646 - x1655);
+    let pr301 = x6 * pr107;
     let x1657 = if11
-        * (x1646 - u3 * (x5 * x362 - u8 * x3 * x4.powi(2i32) * x6) - u4 * u8 * x4 * x7
-            + u5 * u8 * x6 - x1655);
-    let x1658 = x6 * x106 * x483;
-    let x1659 = x4 * x7.powi(2i32) * x106.powi(2i32);
+        * (x1646 - u3 * (x5 * x362 - u8 * pr301) - u8 * pr238 + u8 * pr166 - x1655);
+    let x1658 = x483 * pr19;
+    let pr292 = x4 * x7.powi(2i32);
+    let x1659 = x106.powi(2i32) * pr292;
     let x1660 = x259 + x281 - ie11 * x15 - if11 * x15;
     let x1661 = x256 + x257 + x280 - ie22 * x11 - if22 * x11;
-    let x1662 = ie31 * x5 * x15 - x4 * (x6 * x1660 + x7 * x1661)
-        - me
-            * (x2 * (x4 * x7 * x106 * x490 + x5 * x7 * x106 * x483)
-                + x3 * (x1658 - x1659))
-        - d3 * mf * (x1501 - x7 * (d3 * x3 * x4 * x7 - x2 * (x598 + x4 * x494)));
+    let pr252 = d3 * pr5;
+    let x1662 = x15 * pr175 - x4 * (x6 * x1660 + x7 * x1661)
+        - me * (x2 * (x490 * pr49 + x483 * pr109) + x3 * (x1658 - x1659))
+        - (x1501 - x7 * (x3 * pr252 - x2 * (x598 + x4 * x494))) * pr21;
     let x1663 = 2.0 * x22 + 2.0 * x119;
-    let x1664 = x7 * x1660
-        + me * (x315 * x509 + x5 * x7 * x106 * x480 + 2.0 * (x3 * x4 * x7 * x106 * x483))
-        + d3 * mf * (x7 * (x1630 + x3 * x4 * x1663) + x14 * x117) - x6 * x1661;
+    let x1664 = x7 * x1660 + me * (x315 * x509 + x480 * pr109 + 2.0 * (pr42 * pr49))
+        + (x7 * (x1630 + x1663 * pr23) + x14 * x117) * pr21 - x6 * x1661;
+    let pr361 = x106.powi(2i32) * pr5;
+    let pr298 = x6 * x120;
     let x1665 = ie31 * x15
         + me
-            * (x6
-                * (x4 * x106 * x480 - x3 * x5 * x106 * x483
-                    - x2 * x4 * x7 * x106.powi(2i32))
-                + x7
-                    * (x4 * x106 * x315 - x2 * x106 * x483
-                        + x3 * x4 * x5 * x7 * x106.powi(2i32)))
-        - d3 * mf * (x2 * x7 * x120 + x3 * x5 * x6 * x120 - x4 * x6 * x487);
-    let x1666 = x11 * x14 * ir0;
-    let x1667 = x11 * x14 * x15.powi(2i32) * ir0.powi(3i32);
+            * (x6 * (x480 * pr43 - pr31 * pr215 - x2 * pr361)
+                + x7 * (x315 * pr43 - x106 * pr106 + pr31 * pr361))
+        - (x120 * pr67 + pr31 * pr298 - x487 * pr26) * pr21;
+    let pr110 = x11 * x14;
+    let x1666 = pr110 * ir0;
+    let pr312 = x15.powi(2i32) * pr110;
+    let x1667 = pr312 * ir0.powi(3i32);
     let x1668 = x11 * ir0;
-    let x1669 = x11 * x15.powi(2i32) * ir0.powi(3i32);
+    let pr307 = x11 * x15.powi(2i32);
+    let x1669 = pr307 * ir0.powi(3i32);
     let x1670 = x1668 + x1669;
     let x1671 = x28 - rf * (x1061 - x7 * x1670);
     let x1672 = x358 - x359 - x1647 - x1648 + x1656 - x1657;
@@ -6015,22 +6467,23 @@ pub fn dynamics_jacobian(
     let x1676 = x907 * x936;
     let x1677 = x1673 + x1674 + x1675 + x1676;
     let x1678 = ih22 * x927;
-    let x1679 = ih33 * x285 * x906;
-    let x1680 = ih31 * x906 * x907;
+    let pr340 = ih33 * x285;
+    let x1679 = x906 * pr340;
+    let x1680 = x906 * pr341;
     let x1681 = x289 - x949 - ih22 * x285;
-    let x1682 = x3 * x37 * x72;
-    let x1683 = x2 * x37 * x61 * x69;
+    let x1682 = x3 * pr27;
+    let x1683 = x2 * pr39;
     let x1684 = x1682 - x1683;
-    let x1685 = u3 * x1684 + u5 * x37 * x72 + u4 * x37 * x64 * x69;
-    let x1686 = u3 * x1220 + u4 * x38 * x64 * x69 + u5 * x38 * x72;
-    let x1687 = x75 * x296 + x77 * x368 + x38 * x64 * x69 * x970 + x463 * x1686
-        + x37 * x64 * x69 * x968 - x557 * x1685;
+    let x1685 = u3 * x1684 + u5 * pr27 + u4 * pr28;
+    let x1686 = u3 * x1220 + u4 * pr48 + u5 * pr22;
+    let x1687 = x75 * x296 + x77 * x368 + x970 * pr48 + x463 * x1686 + x968 * pr28
+        - x557 * x1685;
     let x1688 = x81 * x296 - x87 * x368 + x970 * x1261 + x471 * x1686 + x968 * x1237
         - x562 * x1685;
-    let x1689 = x69 * x296 - x72 * x368 + x38 * x72 * x970 + x38 * x69 * x1686
-        + x37 * x72 * x968 + x37 * x69 * x1685;
-    let x1690 = x76 * x296 + x80 * x368 - x38 * x61 * x69 * x970 + x468 * x1686
-        - x37 * x61 * x69 * x968 + x560 * x1685;
+    let x1689 = x69 * x296 - x72 * x368 + x970 * pr22 + x1686 * pr2 + x968 * pr27
+        + x1685 * pr0;
+    let x1690 = x76 * x296 + x80 * x368 - x970 * pr82 + x468 * x1686 - x968 * pr39
+        + x560 * x1685;
     let x1691 = x298 - x975 - x976 + x69 * x368;
     let x1692 = x462 * x1686 - x553 * x1685 + x31 * x1691;
     let x1693 = x461 * x1686 - x554 * x1685 - x32 * x1691;
@@ -6041,15 +6494,15 @@ pub fn dynamics_jacobian(
     let x1698 = x35 * x368 + x36 * x1696;
     let x1699 = u3
         * (u4 * x1261 + x3 * x740 - x2 * x1217 + x973 * x1261 + x471 * x1687
-            - x463 * x1688 + x38 * x64 * x69 * x974);
+            - x463 * x1688 + x974 * pr48);
     let x1700 = x32 * x981 - x31 * x982;
-    let x1701 = u5 * (x738 + x739 + x38 * x69 * x1700 - x462 * x1693 + x461 * x1692);
+    let x1701 = u5 * (x738 + x739 + x1700 * pr2 - x462 * x1693 + x461 * x1692);
     let x1702 = u10 * x368;
     let x1703 = x1702 + u9 * (x35 * x1698 + x36 * x1697);
     let x1704 = u11 * x1685;
     let x1705 = u4
-        * (x1253 - x1254 + x1255 - x468 * x1689 + x38 * x72 * x980
-            - x38 * x61 * x69 * x977 + x38 * x69 * x1690);
+        * (x1253 - x1254 + x1255 - x468 * x1689 + x980 * pr22 - x977 * pr82
+            + x1690 * pr2);
     let x1706 = x1699 + x1701 - x1704 - x38 * x1703 - x1705;
     let x1707 = u3
         * (u4 * x81 + x2 * x1221 - x3 * x731 - x77 * x1688 + x81 * x973 - x87 * x1687
@@ -6067,14 +6520,13 @@ pub fn dynamics_jacobian(
     let x1715 = ij22 * (x296 * x1685 + x368 * x968);
     let x1716 = ij11 * x1706 + ij31 * x1711 + x1713 + x1714 - x1715;
     let x1717 = u3
-        * (u4 * x1237 + x3 * x1024
-            - x2 * (u5 * x37 * x64 * x69 - x5 * x32 * x1021 - x4 * x31 * x1021)
-            + x973 * x1237 + x37 * x64 * x69 * x974 - x562 * x1687 + x557 * x1688);
-    let x1718 = u5 * (x1022 - x1023 + x37 * x69 * x1700 - x554 * x1692 + x553 * x1693);
+        * (u4 * x1237 + x3 * x1024 - x2 * (u5 * pr28 - x1021 * pr72 - x1021 * pr69)
+            + x973 * x1237 + x974 * pr28 - x562 * x1687 + x557 * x1688);
+    let x1718 = u5 * (x1022 - x1023 + x1700 * pr0 - x554 * x1692 + x553 * x1693);
     let x1719 = u11 * x1686;
     let x1720 = u4
-        * (u5 * x37 * x61 * x69 - x5 * x31 * x1021 + x4 * x32 * x1021 - x560 * x1689
-            + x37 * x72 * x980 - x37 * x61 * x69 * x977 + x37 * x69 * x1690);
+        * (u5 * pr39 - x1021 * pr71 + x1021 * pr70 - x560 * x1689 + x980 * pr27
+            - x977 * pr39 + x1690 * pr0);
     let x1721 = ij31 * x368 + ij11 * x1686;
     let x1722 = x368 * x1046;
     let x1723 = x296 * x1721;
@@ -6093,39 +6545,36 @@ pub fn dynamics_jacobian(
     let x1735 = x370 + x1734;
     let x1736 = x582 * x1220;
     let x1737 = x581 * x1733;
-    let x1738 = ij22 * x583 * x1684;
+    let x1738 = x1684 * pr149;
     let x1739 = x84 * x584;
     let x1740 = x88 * x1735;
     let x1741 = x33 * x454;
     let x1742 = l6 * x34.powi(2i32) * x64;
-    let x1743 = ij22 * (x37 * x64 * x69 * x583 - x557 * x1684);
-    let x1744 = x38 * x64 * x69 * x582;
+    let x1743 = ij22 * (x583 * pr28 - x557 * x1684);
+    let x1744 = x582 * pr48;
     let x1745 = x463 * x1733;
     let x1746 = x75 * x584;
     let x1747 = x77 * x1735;
-    let x1748 = x1743 + ih31 * x61 * x579 + x1744 + x1745 + x1746 + x1747
-        + l6 * mh * (x2 * (x34 * x61 * x454 - x34 * x64 * x498) + x3 * (x1741 - x1742))
+    let pr208 = ih33 * x579;
+    let x1748 = x1743 + x579 * pr209 + x1744 + x1745 + x1746 + x1747
+        + (x2 * (x454 * pr4 - x498 * pr1) + x3 * (x1741 - x1742)) * pr16
         + mj * (x2 * (x502 * x1226 + x465 * x1229) + x3 * (x503 * x1226 + x465 * x1230))
-        - x34 * x64 * x580 - ih33 * x33 * x64 * x579
-        - ih22 * (x34 * x64 * x577 - x33 * x64 * x579);
-    let x1749 = l6 * x34 * x64 * x520;
+        - x580 * pr1 - pr3 * pr208 - ih22 * (x577 * pr1 - x579 * pr3);
+    let x1749 = x520 * pr59;
     let x1750 = x34 * x579;
     let x1751 = x33 * x577;
-    let x1752 = x38 * x72 * x582;
-    let x1753 = x38 * x69 * x1733;
+    let x1752 = x582 * pr22;
+    let x1753 = x1733 * pr2;
     let x1754 = x69 * x584;
     let x1755 = x72 * x1735;
-    let x1756 = ij22 * (x37 * x72 * x583 + x37 * x69 * x1684);
-    let x1757 = mh
-        * (x3 * (x1749 - l6 * x34 * x64 * x454) + l6 * x517 * x540
-            + l6 * x34 * x61 * x460)
+    let x1756 = ij22 * (x583 * pr27 + x1684 * pr0);
+    let x1757 = mh * (x3 * (x1749 - x454 * pr59) + l6 * x517 * x540 + x460 * pr76)
         + mj * (x3 * (x533 * x1226 - x465 * x1287) + x530 * x1265 - x476 * x1286)
-        - x33 * x580 + ih33 * x34 * x579 - x1752 - x1753 - x1754 + x1755 - x1756
+        - x33 * x580 + x34 * pr208 - x1752 - x1753 - x1754 + x1755 - x1756
         - ih22 * (x1750 + x1751);
     let x1758 = x37 * x1733;
-    let x1759 = ij22 * x38 * x1684;
-    let x1760 = ih31 * x579
-        + l6 * mh * (x2 * x34 * x454 + x3 * x33 * x61 * x454 + x33 * x64 * x460)
+    let x1759 = x1684 * pr148;
+    let x1760 = ih31 * x579 + (x34 * pr68 + pr10 * pr50 + x460 * pr3) * pr16
         - mj
             * (x2 * (x172 * x1226 + x180 * x465) + x3 * (x546 * x1226 - x465 * x1292)
                 + x476 * x1290 - x543 * x1265) + x1758 - x1759;
@@ -6136,13 +6585,12 @@ pub fn dynamics_jacobian(
         - mj
             * (x2 * (x175 * x1226 - x1761) + x3 * (x178 * x1226 - x1762) + x166 * x1265
                 - x1763);
-    let x1765 = x37 * x72 * x465;
-    let x1766 = x37 * x61 * x69 * x465;
-    let x1767 = x37 * x64 * x69 * x476;
+    let x1765 = x465 * pr27;
+    let x1766 = x465 * pr39;
+    let x1767 = x476 * pr28;
     let x1768 = x370 + x1734
-        - l7 * mj
-            * (x3 * (x1766 + x560 * x1226) - x1767 - x557 * x1265
-                - x2 * (x37 * x69 * x1226 - x1765));
+        - (x3 * (x1766 + x560 * x1226) - x1767 - x557 * x1265
+            - x2 * (x1226 * pr0 - x1765)) * pr17;
     let x1769 = x951 - x952 - x953 - ih33 * x948 + ih31 * x906.powi(2i32) + x907 * x1681;
     let x1770 = x1018 * x1220;
     let x1771 = x1050 * x1684;
@@ -6174,69 +6622,67 @@ pub fn dynamics_jacobian(
             * (x1763 + x2 * (x1761 - x175 * x1225) + x3 * (x1762 - x178 * x1225)
                 - x166 * x1263);
     let x1790 = x370 + x1734
-        + l7 * mj
-            * (x1767 - x2 * (x1765 - x37 * x69 * x1225) - x3 * (x1766 + x560 * x1225)
-                + x557 * x1263);
+        + (x1767 - x2 * (x1765 - x1225 * pr0) - x3 * (x1766 + x560 * x1225)
+            + x557 * x1263) * pr17;
     let x1791 = ij11 * x1044;
     let x1792 = ij31 * x968.powi(2i32);
-    let x1793 = ij22 * x296 * x970;
+    let x1793 = x970 * pr211;
     let x1794 = x1049 - x1791 - x1792 - x1793;
     let x1795 = ij22 * x999;
-    let x1796 = ij11 * x296 * x968;
-    let x1797 = ij31 * x968 * x970;
+    let pr343 = ij11 * x296;
+    let x1796 = x968 * pr343;
+    let x1797 = x968 * pr346;
     let x1798 = ij22 * (x968.powi(2i32) - x970.powi(2i32));
     let x1799 = ij31 * x1044;
     let x1800 = ij11 * x968.powi(2i32);
     let x1801 = x970 * x1046;
     let x1802 = x1798 + x1799 - x1800 + x1801;
-    let x1803 = x37 * x69 * x465;
-    let x1804 = x503 * x557;
-    let x1805 = ij11 * x463 * x583 + ij31 * x77 * x583
-        + l7 * mj * (x2 * (x465 * x560 - x502 * x557) + x3 * (x1803 - x1804))
-        - x557 * x582 - ij22 * (x463 * x583 - x557 * x581);
-    let x1806 = l7 * x533 * x557;
-    let x1807 = mj
-        * (x3 * (l7 * x465 * x557 + x1806) + l7 * x530 * x562 + l7 * x476 * x560)
-        + x37 * x69 * x582 + ij11 * x38 * x69 * x583 - ij31 * x72 * x583
-        - ij22 * (x38 * x69 * x583 + x37 * x69 * x581);
+    let x1803 = x465 * pr0;
+    let pr365 = x503 * x557;
+    let x1804 = pr365;
+    let pr147 = ij11 * x583;
+    let pr150 = ij31 * x583;
+    let x1805 = x463 * pr147 + x77 * pr150
+        + (x2 * (x465 * x560 - x502 * x557) + x3 * (x1803 - x1804)) * pr17 - x557 * x582
+        - ij22 * (x463 * x583 - x557 * x581);
+    let x1806 = x533 * pr53;
+    let x1807 = mj * (x3 * (x465 * pr53 + x1806) + l7 * x530 * x562 + x476 * pr62)
+        + x582 * pr0 + pr2 * pr147 - x72 * pr150 - ij22 * (x583 * pr2 + x581 * pr0);
     let x1808 = x37 * x583;
     let x1809 = x38 * x581;
-    let x1810 = ij11 * x37 * x583;
+    let x1810 = x37 * pr147;
     let x1811 = x38 * x582;
     let x1812 = ij22 * (x1808 - x1809);
     let x1813 = mj
-        * (l7 * (x547 * x557 - x543 * x562) + x2 * l7 * x37 * x72 * x465
-            + x3 * l7 * x37 * x465 * x1334 - l7 * x37 * x476 * x1337) + x1810 - x1811
-        - x1812;
+        * (l7 * (x547 * x557 - x543 * x562) + pr35 * pr77 + pr24 * pr63 - x476 * pr64)
+        + x1810 - x1811 - x1812;
     let x1814 = x1810 - x1811 - x1812
-        + l7 * mj
-            * (x37 * (x2 * x72 * x465 + x3 * x80 * x465 + x77 * x476) + x551 * x557
-                + x166 * x562);
-    let x1815 = ij31 * x583
-        - l7 * mj * (x3 * x465 * x468 - x2 * x38 * x69 * x465 + x463 * x476);
-    let x1816 = l7 * u2d * x563;
-    let x1817 = l7 * u1d * x574;
+        + (x37 * (x72 * pr35 + x80 * pr24 + x77 * x476) + x551 * x557 + x166 * x562)
+            * pr17;
+    let x1815 = pr150 - (x468 * pr24 - pr2 * pr35 + x463 * x476) * pr17;
+    let pr115 = l7 * u2d;
+    let x1816 = x563 * pr115;
+    let pr114 = l7 * u1d;
+    let x1817 = x574 * pr114;
     let x1818 = x15.powi(4i32) * ir0.powi(3i32);
-    let x1819 = rf * x5 * x7 * x1512;
+    let x1819 = x5 * x1512 * pr65;
     let x1820 = x1424 + x1425 - x1426 + x1427 + x1441 + x1442;
     let x1821 = x1430 + x1431 - x1432 + x1433 - if22 * x1444;
-    let x1822 = ih31 * x33 * x61;
-    let x1823 = ih33 * x33 * x61;
+    let x1822 = ih31 * pr10;
+    let x1823 = ih33 * pr10;
     let x1824 = ij31 * x80 + ij11 * x468;
     let x1825 = ij31 * x468;
     let x1826 = x380 + x1825;
-    let x1827 = x7 * (x375 - x376 + d3 * mf * x117 - x5 * x6 * x594)
-        + x34 * (x379 + x1823 - l6 * mh * x517) - ih22 * x33 * x34 * x61
-        - x38 * x69 * x1824 - ij22 * x37 * x69 * x560 + x72 * x1826
-        + me * x7 * x106 * x509 - mj * x503 * x530;
-    let x1828 = x377 - x4 * x586 - me * (x1658 + x1659)
-        - d3 * mf * (x6 * x120 + d3 * x4 * x7.powi(2i32));
+    let x1827 = x7 * (x375 - x376 + x117 * pr21 - x594 * pr51)
+        + x34 * (x379 + x1823 - x517 * pr16) - pr4 * pr206 - x1824 * pr2 - x560 * pr345
+        + x72 * x1826 + x509 * pr127 - mj * x503 * x530;
+    let x1828 = x377 - x4 * x586 - me * (x1658 + x1659) - (pr298 + d3 * pr292) * pr21;
     let x1829 = x37 * x1824;
-    let x1830 = ij22 * x38 * x560;
+    let x1830 = x560 * pr148;
     let x1831 = x378 + x1822 + x1829 - x1830 + mj * (x172 * x465 - x503 * x543)
-        + l6 * mh * (x1741 + x1742);
+        + (x1741 + x1742) * pr16;
     let x1832 = x1829 - x1830 + mj * (x1785 + x166 * x503);
-    let x1833 = x380 + x1825 - l7 * mj * (x1803 + x1804);
+    let x1833 = x380 + x1825 - (x1803 + x1804) * pr17;
     let x1834 = x1540 + x1541 - x1542 + x1543 - x1544 - x1563 - x1564;
     let x1835 = if22 * x1565;
     let x1836 = x346 + x1548 + x1549 - x1550 - x1551 + x1835;
@@ -6244,145 +6690,147 @@ pub fn dynamics_jacobian(
         * (x45
             + x4
                 * (x1638
-                    - rf * x7
-                        * (x2
-                            * (2.0 * x1510 + 5.0 * x1511 - x14 * ir0.powi(3i32)
-                                - 3.0 * (x14 * x15.powi(2i32) * ir0.powi(5i32))
-                                + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
-                            + x3 * x1059)));
+                    - (x2
+                        * (2.0 * x1510 + 5.0 * x1511 - x14 * ir0.powi(3i32)
+                            - 3.0 * (pr195 * ir0.powi(5i32))
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x1059) * pr65));
     let x1838 = x4
         * (me * x7.powi(2i32) * x106.powi(2i32) - x6.powi(2i32) * x594
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
-        + x6 * (x263 + x264 - d3 * mf * x120) - me * x6 * x106 * x483;
-    let x1839 = ie31 * x4 * x7 + me * (x7 * x106 * x490 - x5 * x6 * x7 * x106.powi(2i32))
-        + d3 * mf * x7 * (rr - x27 - d3 * x5 * x6 + x116);
+        + x6 * (x263 + x264 - x120 * pr21) - pr19 * pr171;
+    let x1839 = ie31 * pr5 + me * (x490 * pr12 - x106.powi(2i32) * pr305)
+        + (rr - x27 - d3 * pr51 + x116) * pr103;
     let x1840 = x6 * x1670;
-    let x1841 = x7 * x15 * ir0;
+    let x1841 = pr302 * ir0;
     let x1842 = x251 + x278 - x356 + x357 + x871 + x872 + x891 - x1645 - if22 * x1654;
-    let x1843 = d3 * g * x14;
+    let pr250 = d3 * g;
+    let x1843 = x14 * pr250;
     let x1844 = u1d * x1120;
     let x1845 = u2d * x1352;
     let x1846 = lam_1
         * (x46
             + rf
-                * (2.0 * x1062 + 2.0 * x1666 + 5.0 * x1667 - x10 * x15 * ir0.powi(3i32)
-                    - x11 * x14 * ir0.powi(3i32)
-                    - 3.0 * (x11 * x14 * x15.powi(2i32) * ir0.powi(5i32))
+                * (2.0 * x1062 + 2.0 * x1666 + 5.0 * x1667 - pr306 * ir0.powi(3i32)
+                    - pr110 * ir0.powi(3i32) - 3.0 * (pr312 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x11 * x14 * x15.powi(4i32) * ir0.powi(5i32))));
-    let x1847 = ij31 * x75 + ij11 * x38 * x64 * x69;
-    let x1848 = ij31 * x38 * x64 * x69;
+                    + 3.0 * (x15.powi(4i32) * pr110 * ir0.powi(5i32))));
+    let x1847 = ij31 * x75 + ij11 * pr48;
+    let x1848 = ij31 * pr48;
     let x1849 = x382 + x1848;
-    let x1850 = x38 * x64 * x69 * x592;
+    let x1850 = x592 * pr48;
     let x1851 = x463 * x1847;
-    let x1852 = ij22 * x37 * x64 * x69 * x557;
+    let x1852 = pr28 * pr81;
     let x1853 = x75 * x593;
     let x1854 = x77 * x1849;
-    let x1855 = x38 * x72 * x592;
-    let x1856 = x38 * x69 * x1847;
+    let x1855 = x592 * pr22;
+    let x1856 = x1847 * pr2;
     let x1857 = x69 * x593;
     let x1858 = x72 * x1849;
-    let x1859 = ij22 * (x37.powi(2i32) * x64 * x69.powi(2i32) - x37 * x72 * x557);
-    let x1860 = x34 * (x34 * x64 * (ih22 - ih33) + l6.powi(2i32) * mh * x34 * x64)
-        - x1855 - x1856 - x1857 + x1858 - x1859 - mj * (x533 * x1230 - x503 * x1287)
-        - x33 * (x292 - x589 - l6 * mh * x520 + ih22 * x33 * x64);
+    let x1859 = ij22 * (x37.powi(2i32) * x64 * x69.powi(2i32) - x557 * pr27);
+    let pr326 = l6.powi(2i32) * mh;
+    let x1860 = x34 * ((ih22 - ih33) * pr1 + pr1 * pr326) - x1855 - x1856 - x1857 + x1858
+        - x1859 - mj * (x533 * x1230 - x503 * x1287)
+        - x33 * (x292 - x589 - x520 * pr16 + ih22 * pr3);
     let x1861 = x37 * x1847;
-    let x1862 = ij22 * x37 * x38 * x64 * x69;
-    let x1863 = l6 * mh * x34 * x457 - x1861
-        - mj * (x172 * x1229 + x180 * x502 + x546 * x1230 - x503 * x1292)
-        + ih31 * x34 * x64 + x1862;
+    let x1862 = pr28 * pr148;
+    let x1863 = x34 * x457 * pr16 - x1861
+        - mj * (x172 * x1229 + x180 * x502 + x546 * x1230 - x503 * x1292) + ih31 * pr1
+        + x1862;
     let x1864 = x182 * x502;
     let x1865 = x321 * x503;
     let x1866 = x1861 - x1862 + mj * (x175 * x1229 - x1864 + x178 * x1230 - x1865);
-    let x1867 = x37 * x72 * x502;
-    let x1868 = x37 * x61 * x69 * x503;
-    let x1869 = x382 + x1848
-        - l7 * mj * (x37 * x69 * x1229 - x1867 - x1868 - x560 * x1230);
-    let x1870 = l6 * mh * x540;
+    let x1867 = x502 * pr27;
+    let x1868 = x503 * pr39;
+    let x1869 = x382 + x1848 - (x1229 * pr0 - x1867 - x1868 - x560 * x1230) * pr17;
+    let x1870 = x540 * pr16;
     let x1871 = x955 - x956 + x957 - x1678 - x1679 - x1680;
-    let x1872 = x38 * x64 * x69 * x1018;
+    let x1872 = x1018 * pr48;
     let x1873 = x75 * x1051;
-    let x1874 = x37 * x64 * x69 * x1050;
+    let x1874 = x1050 * pr28;
     let x1875 = x1855 + x1856 + x1857 - x1858 + x1859
         + mj * (x175 * x533 + x503 * x1301);
     let x1876 = x1861 - x1862
         + mj * (x172 * x1228 + x323 * x502 + x175 * x546 - x503 * x1308);
     let x1877 = x1861 - x1862 - mj * (x1864 + x1865 - x175 * x1228 - x175 * x178);
     let x1878 = x175 * x560;
-    let x1879 = x382 + x1848 + l7 * mj * (x1867 + x1868 - x37 * x69 * x1228 + x1878);
+    let x1879 = x382 + x1848 + (x1867 + x1868 - x1228 * pr0 + x1878) * pr17;
     let x1880 = ij22 * x463;
-    let x1881 = x557 * (x307 - x38 * x69 * (ij11 - ij22))
-        + x37 * x69 * (x306 + x591 - x1880 + l7 * mj * x533) - l7 * mj * x503 * x557;
+    let x1881 = x557 * (x307 - (ij11 - ij22) * pr2)
+        + (x306 + x591 - x1880 + x533 * pr17) * pr0 - pr17 * pr365;
     let x1882 = x38 * x463;
     let x1883 = x37 * x557;
     let x1884 = ij22 * (x1882 + x1883);
     let x1885 = x38 * x592;
-    let x1886 = ij11 * x37 * x557;
+    let pr342 = ij11 * x37;
+    let x1886 = x557 * pr342;
     let x1887 = x1884 - x1885
-        - mj
-            * (l7 * x37 * x72 * x502 + l7 * x37 * x503 * x1334
-                - l7 * (x172 * x560 + x37 * x69 * x546)) - x1886;
+        - mj * (x502 * pr77 + x503 * pr63 - l7 * (x172 * x560 + x546 * pr0)) - x1886;
     let x1888 = x1884 - x1885 - x1886
-        + l7 * mj * (x1878 - x37 * (x72 * x502 + x80 * x503) + x37 * x69 * x178);
-    let x1889 = l7 * mj * (x38 * x69 * x502 - x468 * x503) + ij31 * x557;
-    let x1890 = g * l7 * x562;
-    let x1891 = x1 * l7 * u1d * x583;
-    let x1892 = x0 * l7 * u2d * x583;
+        + (x1878 - x37 * (x72 * x502 + x80 * x503) + x178 * pr0) * pr17;
+    let x1889 = (x502 * pr2 - x468 * x503) * pr17 + ij31 * x557;
+    let pr177 = g * l7;
+    let x1890 = x562 * pr177;
+    let pr179 = x1 * x583;
+    let x1891 = pr114 * pr179;
+    let pr178 = x0 * x583;
+    let x1892 = pr115 * pr178;
     let x1893 = x1014 + x1015 - x1017 - x1795 + x1796 - x1797;
     let x1894 = x1397 + x1398 + x1399 + x1513;
     let x1895 = x700 + x1160 - x1161;
-    let x1896 = d2 + rf * x2 * x4 * x7.powi(2i32) * x1640;
-    let x1897 = ie31 * x6 - me * x6 * (x4 * x106 * x509 + x5 * x106 * x483)
-        - d3 * mf * x6 * (x4 * x117 + x598);
-    let x1898 = g * x2 * x4 * x7 * x106;
-    let x1899 = x2 * x4 * lam_1
+    let x1896 = d2 + rf * x7.powi(2i32) * x1640 * pr25;
+    let x1897 = ie31 * x6 - me * x6 * (x509 * pr43 + x483 * pr44)
+        - x6 * (x4 * x117 + x598) * pr21;
+    let pr104 = g * x2;
+    let x1898 = pr49 * pr104;
+    let x1899 = lam_1
         * (x28
             + rf
                 * (x7
                     * (2.0 * x1668 + 5.0 * x1669 - x11 * ir0.powi(3i32)
-                        - 3.0 * (x11 * x15.powi(2i32) * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x1059));
-    let x1900 = ij31 * x69 + ij11 * x38 * x72;
-    let x1901 = ij31 * x38 * x72;
-    let x1902 = x38 * x69 * x1900;
-    let x1903 = ij22 * x37.powi(2i32) * x69 * x72;
+                        - 3.0 * (pr307 * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x1059))
+        * pr25;
+    let x1900 = ij31 * x69 + ij11 * pr22;
+    let x1901 = ij31 * pr22;
+    let x1902 = x1900 * pr2;
+    let pr118 = x37.powi(2i32) * x69;
+    let pr214 = x72 * pr118;
+    let x1903 = ij22 * pr214;
     let x1904 = x72 * (x383 + x1901);
-    let x1905 = x38 * x72 * x596;
+    let x1905 = x596 * pr22;
     let x1906 = x69 * x597;
     let x1907 = x37 * x1900;
-    let x1908 = ij22 * x37 * x38 * x72;
+    let x1908 = ij22 * x37 * pr22;
     let x1909 = ih31 * x33
         + mj * (x546 * x1287 + x533 * x1292 - x543 * x1286 - x530 * x1290) + x1907
-        - x1908 - l6 * mh * (x33 * x64 * x517 + x33 * x61 * x520);
+        - x1908 - (x517 * pr3 + x520 * pr10) * pr16;
     let x1910 = x320 * x530;
     let x1911 = x321 * x533;
     let x1912 = x1907 - x1908 + mj * (x166 * x1286 + x1910 + x178 * x1287 + x1911);
-    let x1913 = x37 * x61 * x69 * x533;
-    let x1914 = x37 * x64 * x69 * x530;
-    let x1915 = x383 + x1901 - l7 * mj * (x1913 - x560 * x1287 - x1914 + x557 * x1286);
-    let x1916 = x2 * l6 * mh * x34 * x64;
-    let x1917 = x38 * x72 * x1018;
-    let x1918 = x37 * x72 * x1050;
+    let x1913 = x533 * pr39;
+    let x1914 = x530 * pr28;
+    let x1915 = x383 + x1901 - (x1913 - x560 * x1287 - x1914 + x557 * x1286) * pr17;
+    let x1916 = x2 * pr1 * pr16;
+    let x1917 = x1018 * pr22;
+    let x1918 = x1050 * pr27;
     let x1919 = x69 * x1051;
     let x1920 = x1907 - x1908
         + mj * (x533 * x1308 - x543 * x1309 - x530 * x1311 - x546 * x1301);
     let x1921 = x1907 - x1908 + mj * (x1910 + x1911 + x166 * x1309 - x178 * x1301);
-    let x1922 = x383 + x1901 - l7 * mj * (x1913 - x1914 + x557 * x1309 + x560 * x1301);
-    let x1923 = ij11 * x37.powi(2i32) * x69;
+    let x1922 = x383 + x1901 - (x1913 - x1914 + x557 * x1309 + x560 * x1301) * pr17;
+    let x1923 = ij11 * pr118;
     let x1924 = x38 * x596;
-    let x1925 = ij22 * (x37.powi(2i32) * x69 - x38.powi(2i32) * x69);
-    let x1926 = mj
-        * (l7 * x546 * x557 + l7 * x37 * x533 * x1334 - l7 * x543 * x560
-            - l7 * x37 * x530 * x1337) + x1923 + x1924 - x1925;
+    let x1925 = ij22 * (pr118 - x38.powi(2i32) * x69);
+    let x1926 = mj * (x546 * pr53 + x533 * pr63 - x543 * pr62 - x530 * pr64) + x1923
+        + x1924 - x1925;
     let x1927 = x1923 + x1924 - x1925
-        + mj
-            * (l7 * x37 * (x77 * x530 + x80 * x533) + l7 * x166 * x560
-                + l7 * x178 * x557);
-    let x1928 = ij31 * x37 * x69 - l7 * mj * (x463 * x530 + x468 * x533);
-    let x1929 = g * x2 * l7 * x557;
+        + mj * ((x77 * x530 + x80 * x533) * pr7 + x166 * pr62 + x178 * pr53);
+    let x1928 = ij31 * pr0 - (x463 * x530 + x468 * x533) * pr17;
+    let x1929 = pr53 * pr104;
     let x1930 = x1047 + x1048 - x1791 - x1792 - x1793;
     let x1931 = x10 * ir0;
-    let x1932 = x243 + x244 + if11 * x223 - x448 - ie22 * x223;
+    let x1932 = x243 + x244 + if11 * x223 - x448 - pr174;
     let x1933 = x246 + x277 - x447;
     let x1934 = x163 * x540;
     let x1935 = x152 * x456;
@@ -6395,68 +6843,67 @@ pub fn dynamics_jacobian(
     let x1942 = x321 * x546;
     let x1943 = x320 * x543;
     let x1944 = x175 * x180 - x384 - x178 * x1292 - x1942 + x166 * x1290 + x1943;
-    let x1945 = x37 * x64 * x69 * x543;
-    let x1946 = x37 * x61 * x69 * x546;
-    let x1947 = x37 * x72 * x172;
-    let x1948 = x1945 - x557 * x1290 + x1946 - x560 * x1292 - x37 * x69 * x180 + x1947;
+    let x1945 = x543 * pr28;
+    let x1946 = x546 * pr39;
+    let x1947 = x172 * pr27;
+    let x1948 = x1945 - x557 * x1290 + x1946 - x560 * x1292 - x180 * pr0 + x1947;
     let x1949 = x37 * x1716;
     let x1950 = x38 * x1726;
     let x1951 = x384 - x175 * x323 + x1942 - x1943 + x178 * x1308 - x166 * x1311;
-    let x1952 = x1945 + x1946 + x1947 - x557 * x1311 - x560 * x1308 - x37 * x69 * x323;
+    let x1952 = x1945 + x1946 + x1947 - x557 * x1311 - x560 * x1308 - x323 * pr0;
     let x1953 = x37 * x1780;
     let x1954 = x38 * x1781;
-    let x1955 = x37 * x38 * (2.0 * ij11 - 2.0 * ij22);
+    let pr349 = x37 * x38;
+    let x1955 = (2.0 * ij11 - 2.0 * ij22) * pr349;
     let x1956 = x1955
         - mj
-            * (l7 * x37 * x72 * x175 + l7 * x37 * (x72 * x172 + x80 * x546 - x77 * x543)
-                + l7 * x37 * x178 * x1334 - l7 * x37 * x166 * x1337);
+            * (x175 * pr77 + (x72 * x172 + x80 * x546 - x77 * x543) * pr7 + x178 * pr63
+                - x166 * pr64);
     let x1957 = x385
-        - l7 * mj
-            * (l7 * x37 * x557 * x1337 + l7 * x37 * x560 * x1334 - x468 * x546
-                - l7 * x37.powi(2i32) * x69 * x72 + x38 * x69 * x172 + x463 * x543);
+        - (x557 * pr64 + x560 * pr63 - x468 * x546 - l7 * pr214 + x172 * pr2
+            + x463 * x543) * pr17;
     let x1958 = x37 * x1930;
     let x1959 = x38 * x1893;
     let x1960 = x320 * x787;
     let x1961 = x182 * x819;
     let x1962 = x321 * x834;
-    let x1963 = x37 * x61 * x69 * x178 - x321 * x560 + x37 * x72 * x175
-        + x37 * x69 * x182 - x37 * x64 * x69 * x166 + x320 * x557;
-    let x1964 = g * (x145 + l7 * x38 * x84);
+    let x1963 = x178 * pr39 - x321 * x560 + x175 * pr27 + x182 * pr0 - x166 * pr28
+        + x320 * x557;
+    let x1964 = g * (x145 + x84 * pr47);
     let x1965 = u1d * x1296;
     let x1966 = u2d * x1368;
     let x1967 = u10d * (2.0 * (x166 * x320) + 2.0 * (x175 * x182) + 2.0 * (x178 * x321));
-    let x1968 = l7 * u11d * x1963;
+    let x1968 = x1963 * pr38;
     let x1969 = x385
-        - l7 * mj
-            * (l7 * x37 * (x80 * x560 - x37 * x69 * x72 - x77 * x557) - x166 * x463
-                - x178 * x468 + x38 * x69 * x175);
-    let x1970 = x37 * x72 * x819;
-    let x1971 = x37 * x61 * x69 * x834;
-    let x1972 = x37 * x64 * x69 * x787;
-    let x1973 = g * l7 * x1684;
-    let x1974 = l7 * u1d * x1297;
+        - ((x80 * x560 - x72 * pr0 - x77 * x557) * pr7 - x166 * x463 - x178 * x468
+            + x175 * pr2) * pr17;
+    let x1970 = x819 * pr27;
+    let x1971 = x834 * pr39;
+    let x1972 = x787 * pr28;
+    let x1973 = x1684 * pr177;
+    let x1974 = x1297 * pr114;
     let x1975 = l7 * u10d * x1963;
-    let x1976 = l7.powi(2i32) * u11d
-        * (2.0 * (x37 * x64 * x69 * x557) - 2.0 * (x37.powi(2i32) * x69 * x72)
-            + 2.0 * (x37 * x61 * x69 * x560));
-    let x1977 = l7 * u2d * x1369;
+    let pr332 = l7.powi(2i32) * u11d;
+    let x1976 = (2.0 * (x557 * pr28) - 2.0 * pr214 + 2.0 * (x560 * pr39)) * pr332;
+    let x1977 = x1369 * pr115;
     let x1978 = u5 * (2.0 * x50 - 2.0 * x51);
-    let x1979 = u3 * (x18 + x3 * x54 - x600) - x1978;
+    let pr135 = x3 * x54;
+    let x1979 = u3 * (x18 + pr135 - x600) - x1978;
     let x1980 = 2.0 * x47 + 2.0 * x48;
-    let x1981 = 2.0 * x53 + u5 * x3 * x1980 + 2.0 * (u4 * x2 * x54);
+    let x1981 = 2.0 * x53 + x1980 * pr40 + 2.0 * (x54 * pr18);
     let x1982 = 2.0 * x620 + u3 * (2.0 * x24 + 2.0 * x96 - x97 + x479 + x3 * x477)
-        - x4 * (2.0 * x388 - 2.0 * x393 + u3 * d2 * x3);
+        - x4 * (2.0 * x388 - 2.0 * x393 + d2 * pr6);
     let x1983 = x22 + x93 + x94 + x108 + x119 + x482;
     let x1984 = x641 + x650 + x651 + u3 * x1983 + x2 * (x616 + u4 * x478)
         - x3 * (x643 - x644 - x645 - u5 * (x21 + x108));
     let x1985 = 2.0 * x42 + x389 + u3 * (2.0 * x24 + 2.0 * x486)
         - u5 * (2.0 * x27 - x116);
     let x1986 = 2.0 * x22 + x119;
-    let x1987 = 2.0 * (u5 * d2 * x3 * x5) + x671 + x674
-        + x4 * (u3 * x114 + x3 * (u5 * d1 + u5 * x114) - u4 * d2 * x2) + u3 * x1986
+    let x1987 = 2.0 * (x3 * pr249) + x671 + x674
+        + x4 * (u3 * x114 + x3 * (u5 * d1 + u5 * x114) - d2 * pr18) + u3 * x1986
         - u4 * (x115 - x2 * x477);
-    let x1988 = x3 * (u4 * l6 * x34 + x692 - x693 + x705 - x718)
-        + x2 * (x691 + u4 * x457) - u3 * (2.0 * x123 - 2.0 * x127 + 2.0 * x453)
+    let x1988 = x3 * (u4 * pr33 + x692 - x693 + x705 - x718) + x2 * (x691 + u4 * x457)
+        - u3 * (2.0 * x123 - 2.0 * x127 + 2.0 * x453)
         - l6 * (x138 + x688 - x689 + x1457);
     let x1989 = x711 + x712 + x713 + x714 + l6 * (x707 + 2.0 * x708)
         + u3 * (x128 - x458 + 2.0 * x459 - x473);
@@ -6465,13 +6912,15 @@ pub fn dynamics_jacobian(
         + l8 * (x756 + x757 - x758 + u10 * x81) + x3 * (x718 - x760 - x766 + x767)
         + u3 * (2.0 * x123 - 2.0 * x143 + 2.0 * x308 - 2.0 * x464);
     let x1991 = u11 * x557;
+    let pr317 = u10 * x75;
     let x1992 = x714 + x803 + x804 - x805 + x806 + x808
-        + l8 * (x797 - x798 + x799 - u10 * x75)
-        + l7 * (u10 * x38 * x77 - x793 - x794 + x795 - x1991)
+        + l8 * (x797 - x798 + x799 - pr317)
+        + l7 * (x77 * pr198 - x793 - x794 + x795 - x1991)
         + u3 * (2.0 * x144 - 2.0 * x473 + 2.0 * x474 - 2.0 * x475);
     let x1993 = 2.0 * rr - 2.0 * x50 + 2.0 * x51;
     let x1994 = x1066 - x2 * (2.0 * rr - x50 + x51);
-    let x1995 = u4 * x3 * x1993 - u5 * x2 * x1980;
+    let pr369 = x1993 * pr20;
+    let x1995 = pr369 - x1980 * pr83;
     let x1996 = 2.0 * x626 + u4 * (2.0 * rr - x27 - x100 + x101 - x107 + x116 + x489);
     let x1997 = x25 + x98 + x99 + x491 - x492 - x647;
     let x1998 = 2.0 * x643 - 2.0 * x645 - x5 * (2.0 * x388 - 2.0 * x393);
@@ -6479,90 +6928,98 @@ pub fn dynamics_jacobian(
     let x2000 = 2.0 * x112 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x116);
     let x2001 = x25 + x115 - x495 - x647;
     let x2002 = 2.0 * u4 + 2.0 * x634;
-    let x2003 = x391 - d3 * x7 * x2002 + u5 * x1986;
+    let x2003 = x391 - x2002 * pr13 + u5 * x1986;
     let x2004 = x3 * x2000 - x2 * x2003;
     let x2005 = x129 - x141 - x499 - x697 - x1068;
     let x2006 = x692 - x693 + x705 - x718 - l6 * (x685 - 2.0 * x686 - 2.0 * x717);
     let x2007 = 2.0 * x135 - u4 * (2.0 * rr - 2.0 * x124 - 2.0 * x130 - 2.0 * x497);
     let x2008 = x2 * x2006 + x3 * x2007;
     let x2009 = x145 - x504 - x505 - x697 + x1070 - x1071;
+    let pr318 = u10 * x76;
     let x2010 = x718 - x766 + x767 + x790 - x791 + x811
         - u4 * (2.0 * x39 + 2.0 * x146 - 2.0 * x181)
-        - l7 * (x745 + x746 - x747 - u10 * x38 * x80 - u11 * x560)
-        - l8 * (x752 + x753 + x754 + u10 * x76);
+        - l7 * (x745 + x746 - x747 - x80 * pr198 - u11 * x560)
+        - l8 * (x752 + x753 + x754 + pr318);
     let x2011 = x823
         - u4 * (2.0 * rr - 2.0 * x124 - 2.0 * x147 - 2.0 * x309 - 2.0 * x501)
         + l8 * (x735 + 2.0 * x736) + u9 * (x40 + x171)
-        + l7 * (u10 * x38 * x72 - 2.0 * x732 + x733);
+        + l7 * (u10 * pr22 - 2.0 * x732 + x733);
     let x2012 = x2 * x2010 - x3 * x2011;
-    let x2013 = 2.0 * (u3 * x3 * x52) + x1978;
-    let x2014 = 2.0 * x1126 + u5 * x1980;
-    let x2015 = x3 * x2013 + x2 * x387;
+    let x2013 = 2.0 * (x52 * pr6) + x1978;
+    let pr243 = u5 * x1980;
+    let x2014 = 2.0 * x1126 + pr243;
+    let pr283 = x2 * x387;
+    let x2015 = x3 * x2013 + pr283;
     let x2016 = x27 + x100 - x101 + x107 - x116 - x489;
     let x2017 = 2.0 * x393 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x2018 = 2.0 * x620 - u3 * x3 * x2016 + x4 * x2017;
-    let x2019 = 2.0 * x645 + u3 * (x1132 + x1133 + x3 * x483) - x5 * x2017;
-    let x2020 = u4 * x1983 + u3 * x2 * x2016;
+    let x2018 = 2.0 * x620 - x2016 * pr6 + x4 * x2017;
+    let x2019 = 2.0 * x645 + u3 * (x1132 + x1133 + pr42) - x5 * x2017;
+    let x2020 = u4 * x1983 + x2016 * pr8;
     let x2021 = x3 * x2018 - x2 * x2020;
     let x2022 = 2.0 * x27 - 2.0 * x116;
-    let x2023 = 2.0 * x389 - x4 * x390 - u3 * x3 * x2022;
+    let x2023 = 2.0 * x389 - x4 * x390 - x2022 * pr6;
     let x2024 = x5 * x390 + 2.0 * x391 + 2.0 * x1144;
-    let x2025 = u4 * x1663 + u3 * x2 * x2022;
+    let x2025 = u4 * x1663 + x2022 * pr8;
     let x2026 = x3 * x2023 - x2 * x2025;
     let x2027 = 2.0 * x137 - u5 * (x125 - 2.0 * x131 + x132 + x513);
     let x2028 = 2.0 * x136 + u5 * (x126 + 2.0 * x133 + x134 + x511);
-    let x2029 = u3 * (x311 - x1157 - x3 * x520) - x5 * x2028 - x4 * x2027;
+    let pr186 = x3 * x520;
+    let x2029 = u3 * (x311 - x1157 - pr186) - x5 * x2028 - x4 * x2027;
     let x2030 = x124 + x130 + x497 + x515 - x516;
-    let x2031 = u4 * (x123 - x127 + x453 - x518 - x519) - u3 * x2 * x2030;
-    let x2032 = u3 * x3 * x2030 + x4 * x2028 - x5 * x2027;
+    let x2031 = u4 * (x123 - x127 + x453 - x518 - x519) - x2030 * pr8;
+    let x2032 = x2030 * pr6 + x4 * x2028 - x5 * x2027;
     let x2033 = x2 * x2031 - x3 * x2032;
     let x2034 = x771 + x1275 + x1276 + u9 * (x39 - x179);
     let x2035 = u5 * (x148 + x525 - 2.0 * x526 + x764) - l7 * (x161 - x741 + u11 * x553)
         - x31 * x2034;
     let x2036 = x32 * x2034 + u5 * (x149 + x522 + 2.0 * x523 + x762)
         - l7 * (x162 + x743 + u11 * x554);
-    let x2037 = x4 * x2035 - x5 * x2036 - u3 * (x1167 - x1168 - x3 * x533);
+    let pr187 = x3 * x533;
+    let x2037 = x4 * x2035 - x5 * x2036 - u3 * (x1167 - x1168 - pr187);
     let x2038 = x124 + x147 + x309 + x501 + x528 + x529;
-    let x2039 = u4 * (x123 - x143 + x308 - x464 + x531 - x532) - u3 * x2 * x2038;
-    let x2040 = u3 * x3 * x2038 + x5 * x2035 + x4 * x2036;
+    let x2039 = u4 * (x123 - x143 + x308 - x464 + x531 - x532) - x2038 * pr8;
+    let x2040 = x2038 * pr6 + x5 * x2035 + x4 * x2036;
     let x2041 = x2 * x2039 - x3 * x2040;
     let x2042 = 2.0 * d3 + 2.0 * l3;
-    let x2043 = x6 * (u4 * x2042 + 2.0 * (u7 * x5 * x106)) + u3 * x3 * x4 * x7 * x2042
-        + u5 * x4 * x7 * x2042;
-    let x2044 = 2.0 * x392 + u3 * (x46 + x14 * x106 + x314) - u5 * x5 * x7 * x2042;
-    let x2045 = x7 * (2.0 * x617 + u4 * x5 * x2042) + u3 * x2 * x4 * x7 * x2042;
+    let pr216 = x2042 * pr5;
+    let x2043 = x6 * (u4 * x2042 + 2.0 * (u7 * pr44)) + pr6 * pr216 + u5 * pr216;
+    let x2044 = 2.0 * x392 + u3 * (x46 + x14 * x106 + x314) - x2042 * pr303;
+    let x2045 = x7 * (2.0 * x617 + x2042 * pr56) + pr8 * pr216;
     let x2046 = x3 * x2043 + x2 * x2045;
-    let x2047 = x4 * x7 * (2.0 * u5 + 2.0 * x184) + x6 * x2002;
+    let x2047 = (2.0 * u5 + 2.0 * x184) * pr5 + x6 * x2002;
     let x2048 = 2.0 * x326 + 2.0 * x427 - 2.0 * x428;
     let x2049 = 2.0 * u7 + 2.0 * x185 + 2.0 * x187;
-    let x2050 = d3 * x3 * x2047 + d3 * x2 * x7 * x2049;
-    let x2051 = 2.0 * x943 + 2.0 * x1210 - u5 * x34 * (2.0 * x59 + 2.0 * x60);
+    let pr126 = d3 * x2047;
+    let pr153 = x2049 * pr13;
+    let x2050 = x3 * pr126 + x2 * pr153;
+    let x2051 = 2.0 * x943 + 2.0 * x1210 - (2.0 * x59 + 2.0 * x60) * pr60;
     let x2052 = 2.0 * x443 + 2.0 * x1214 + 2.0 * x1569;
-    let x2053 = 2.0 * x939 + 2.0 * x1212 + u5 * x34 * (2.0 * x62 - 2.0 * x63)
-        + 2.0 * (u3 * x3 * x34 * x64);
-    let x2054 = x2 * l6 * x2052 + x3 * l6 * x2053;
+    let x2053 = 2.0 * x939 + 2.0 * x1212 + (2.0 * x62 - 2.0 * x63) * pr60
+        + 2.0 * (pr1 * pr6);
+    let pr203 = l6 * x2052;
+    let pr204 = l6 * x2053;
+    let x2054 = x2 * pr203 + x3 * pr204;
     let x2055 = x318 + x1231 - x31 * x180;
     let x2056 = x319 + x774 - x32 * x180;
     let x2057 = 2.0 * x156 + 2.0 * x159 + u10 * (2.0 * x150 - 2.0 * x151);
     let x2058 = 2.0 * x158 - u9 * (2.0 * d5 + 2.0 * x153 + 2.0 * x154)
         - u10 * (2.0 * x153 + 2.0 * x154);
-    let x2059 = u3 * (x167 + x1262 + x1264 + x1934 + x1935) - u5 * x4 * x2055
-        - u5 * x5 * x2056 - x33 * x64 * x2058 + x34 * x64 * x2057;
+    let x2059 = u3 * (x167 + x1262 + x1264 + x1934 + x1935) - x2055 * pr11 - x2056 * pr9
+        - x2058 * pr3 + x2057 * pr1;
     let x2060 = x165 - x369 + x541 - x542 + x1224;
-    let x2061 = u4 * (x177 + x381 - x544 + x545 - x1227) - u3 * x2 * x2060 - x33 * x2057
+    let x2061 = u4 * (x177 + x381 - x544 + x545 - x1227) - x2060 * pr8 - x33 * x2057
         - x34 * x2058;
-    let x2062 = u4 * (x40 + x170 + x171 + x173 + x174) - u3 * x3 * x2060
-        - u5 * x5 * x2055 + u5 * x4 * x2056 + x34 * x61 * x2057 - x33 * x61 * x2058;
+    let x2062 = u4 * (x40 + x170 + x171 + x173 + x174) - x2060 * pr6 - x2055 * pr9
+        + x2056 * pr11 + x2057 * pr4 - x2058 * pr10;
     let x2063 = x2 * x2061 + x3 * x2062;
-    let x2064 = 2.0 * (u10 * l7 * x38 * x75) - x77 * x395
-        - u3 * (2.0 * x167 + x168 + x1262) - u9 * (2.0 * x1289 + 2.0 * x1310)
-        + 2.0 * (u5 * x4 * x31 * x182) + 2.0 * (u5 * x5 * x32 * x182);
+    let x2064 = 2.0 * (pr47 * pr317) - x77 * x395 - u3 * (2.0 * x167 + x168 + x1262)
+        - u9 * (2.0 * x1289 + 2.0 * x1310) + 2.0 * (pr11 * pr116) + 2.0 * (pr9 * pr117);
     let x2065 = x164 - 2.0 * x165 - x1224;
-    let x2066 = 2.0 * (u10 * l7 * x38 * x69) + x72 * x395 - u3 * x2 * x2065
+    let x2066 = 2.0 * (u10 * pr331) + x72 * x395 - x2065 * pr8
         + u9 * (2.0 * x179 - 2.0 * x322) + u4 * (x176 - 2.0 * x177 + x1227);
-    let x2067 = 2.0 * (u10 * l7 * x38 * x76) - x80 * x395
-        + u4 * (2.0 * x173 + 2.0 * x174) + u9 * (2.0 * x1291 + 2.0 * x1307)
-        + u3 * x3 * x2065 - 2.0 * (u5 * x5 * x31 * x182) + 2.0 * (u5 * x4 * x32 * x182);
+    let x2067 = 2.0 * (pr47 * pr318) - x80 * x395 + u4 * (2.0 * x173 + 2.0 * x174)
+        + u9 * (2.0 * x1291 + 2.0 * x1307) + x2065 * pr6 - 2.0 * (pr9 * pr116)
+        + 2.0 * (pr11 * pr117);
     let x2068 = x3 * x2067 - x2 * x2066;
     let x2069 = u10 * x77;
     let x2070 = 2.0 * x1338 - 2.0 * x1339
@@ -6572,48 +7029,53 @@ pub fn dynamics_jacobian(
         + x37 * (2.0 * x730 + u9 * (2.0 * x70 + 2.0 * x71));
     let x2072 = 2.0 * x1341 - 2.0 * x1342
         + x37 * (u9 * (2.0 * x1332 - 2.0 * x1333) + 2.0 * (u10 * x80))
-        + u5 * (2.0 * x555 + 2.0 * x556) + 2.0 * (u3 * x3 * x557);
-    let x2073 = x2 * l7 * x2071 + x3 * l7 * x2072;
+        + u5 * (2.0 * x555 + 2.0 * x556) + 2.0 * (x557 * pr6);
+    let pr92 = l7 * x2071;
+    let pr93 = l7 * x2072;
+    let x2073 = x2 * pr92 + x3 * pr93;
     let x2074 = x396 - x4 * x837;
     let x2075 = x397 + x5 * x837;
     let x2076 = x3 * x189;
     let x2077 = ic11 * x2074;
     let x2078 = ic31 * x2075;
-    let x2079 = x2 * x190 * x374;
-    let x2080 = ic22 * (x2 * x4 * x190 + x2076);
-    let x2081 = x2 * x189 * x372;
-    let x2082 = x2 * x188 * x374;
+    let x2079 = x374 * pr182;
+    let x2080 = ic22 * (x190 * pr25 + x2076);
+    let x2081 = x372 * pr282;
+    let x2082 = x374 * pr281;
     let x2083 = x3 * x188;
-    let x2084 = x2 * x4 * x215;
+    let x2084 = x215 * pr25;
     let x2085 = id11 * (x396 + x2076 - x4 * x851 + x2084);
     let x2086 = id22 * (x2076 + x2084);
-    let x2087 = x2 * x5 * x215;
+    let x2087 = x215 * pr36;
     let x2088 = x20 + x402 - x403;
-    let x2089 = u4 * x5 * (x3 - x400 - x401);
-    let x2090 = u3 * (x14 * x15 - x2 * x3 * x4.powi(2i32) + x10 * x11);
+    let x2089 = (x3 - x400 - x401) * pr56;
+    let pr58 = x14 * x15;
+    let pr139 = x10 * x11;
+    let x2090 = u3 * (pr58 - x2 * pr107 + pr139);
     let x2091 = u7 * x3;
     let x2092 = x2089 + x2091 - x4 * (x227 + x228 - x229 + x2090);
-    let x2093 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x404) + u7 * x2 * x5;
+    let x2093 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x404) + u7 * pr36;
     let x2094 = x7 * x2093;
-    let x2095 = u3 * x4 * x10 * x2088;
+    let pr217 = x2088 * pr34;
+    let x2095 = x10 * pr217;
     let x2096 = x399 - x863 - x6 * x2092 - x2094 - x2095;
-    let x2097 = u3 * x4 * x2088;
+    let x2097 = pr217;
     let x2098 = u4 * (x400 + x401);
     let x2099 = x405 + x4 * (x3 * (u4 + x226 + x857 + x2097) - x2098)
         + x5 * (x227 + x228 - x229 + x839 + x2090);
     let x2100 = x15 * x225;
     let x2101 = ie31 * x2099;
     let x2102 = ie11 * x2096;
-    let x2103 = ie22 * (x2100 + x2 * x4 * x224);
+    let x2103 = ie22 * (x2100 + x224 * pr25);
     let x2104 = x6 * x2093;
-    let x2105 = u3 * x4 * x14 * x2088;
+    let x2105 = x14 * pr217;
     let x2106 = ie22 * (x408 + x878 + x2104 + x2105 - x7 * x2092);
     let x2107 = x15 * x223;
     let x2108 = ie22 * (x11 * x224 + x2107);
     let x2109 = ie33 * x2099;
     let x2110 = ie31 * x2096;
     let x2111 = x2089 + x2091 - x4 * (x227 - x229 + x270 + x2090);
-    let x2112 = x2 * x4 * x269;
+    let x2112 = x269 * pr25;
     let x2113 = if11 * (x399 - x889 - x2094 - x2095 - x2100 - x6 * x2111 - x2112);
     let x2114 = if22 * (x2100 + x2112);
     let x2115 = x408 + x894 + x2104 + x2105 - x7 * x2111;
@@ -6622,21 +7084,20 @@ pub fn dynamics_jacobian(
         * (x405 + x2107 + x5 * (x227 - x229 + x270 + x839 + x2090)
             - x4 * (x2098 - x3 * (u4 + x226 + x884 + x2097)) + x2116);
     let x2118 = if22 * (x2107 + x2116);
-    let x2119 = x2 * x3 * x64.powi(2i32) - x540 * x579 - x456 * x577;
-    let x2120 = x2 * x61 * x64 + x33 * x64 * x577 - x34 * x64 * x579;
+    let x2119 = x2 * pr136 - x540 * x579 - x456 * x577;
+    let x2120 = x61 * pr32 + x577 * pr3 - x579 * pr1;
     let x2121 = x33 * x579;
     let x2122 = x34 * x577;
     let x2123 = x1750 - x1751;
-    let x2124 = x2 * x32 * x64 + x31 * x2123;
-    let x2125 = x2 * x31 * x64 - x32 * x2123;
-    let x2126 = x2 - x2 * x64.powi(2i32) - x34 * x61 * x579 + x33 * x61 * x577;
+    let x2124 = x32 * pr32 + x31 * x2123;
+    let x2125 = x31 * pr32 - x32 * x2123;
+    let x2126 = x2 - x2 * x64.powi(2i32) - x579 * pr4 + x577 * pr10;
     let x2127 = x3 - x2121 - x2122;
     let x2128 = x3 * u9 + u5 * (x32 * x2124 + x31 * x2125);
-    let x2129 = x902 - x921 - x922 + u9 * x579 - u3 * (x33 * x64 * x2119 + x456 * x2120)
-        - x33 * x2128 - u4 * (x34 * x2126 + x33 * x61 * x2127);
+    let x2129 = x902 - x921 - x922 + u9 * x579 - u3 * (x2119 * pr3 + x456 * x2120)
+        - x33 * x2128 - u4 * (x34 * x2126 + x2127 * pr10);
     let x2130 = x930 - x931 + x3 * (x347 + x928 + u3 * x64 * x2120)
-        - u4 * x64 * (x2121 + x2122) - u3 * x61 * x2119
-        - u5 * (x31 * x2124 - x32 * x2125);
+        - (x2121 + x2122) * pr122 - u3 * x61 * x2119 - u5 * (x31 * x2124 - x32 * x2125);
     let x2131 = ih22 * (x579 * x907 + x577 * x906);
     let x2132 = ih31 * x2129;
     let x2133 = ih11 * x2130;
@@ -6644,18 +7105,18 @@ pub fn dynamics_jacobian(
     let x2135 = x580 * x906;
     let x2136 = x2131 + x2132 - x2133 + x2134 + x2135;
     let x2137 = ih22
-        * (x941 + x945 - x946 + u4 * (x33 * x2126 - x34 * x61 * x2127)
-            + u3 * (x540 * x2120 - x34 * x64 * x2119) + u9 * x577 - x34 * x2128)
-        - x2 * x64 * x936 - x285 * x580 - x577 * x950 - x578 * x907;
-    let x2138 = ih22 * (x285 * x579 + x2 * x64 * x906) + ih33 * x2129 - ih31 * x2130
+        * (x941 + x945 - x946 + u4 * (x33 * x2126 - x2127 * pr4)
+            + u3 * (x540 * x2120 - x2119 * pr1) + u9 * x577 - x34 * x2128) - x936 * pr32
+        - x285 * x580 - x577 * x950 - x578 * x907;
+    let x2138 = ih22 * (x285 * x579 + x906 * pr32) + ih33 * x2129 - ih31 * x2130
         - x579 * x950 - x578 * x906;
     let x2139 = x77 * x88 + x463 * x581 - x557 * x583;
     let x2140 = x87 * x88 - x471 * x581 + x562 * x583;
-    let x2141 = x72 * x88 - x38 * x69 * x581 - x37 * x69 * x583;
+    let x2141 = x72 * x88 - x581 * pr2 - x583 * pr0;
     let x2142 = x468 * x581;
     let x2143 = x560 * x583;
-    let x2144 = x31 * x69 * x88 + x462 * x581 - x553 * x583;
-    let x2145 = x32 * x69 * x88 - x461 * x581 + x554 * x583;
+    let x2144 = x88 * pr29 + x462 * x581 - x553 * x583;
+    let x2145 = x88 * pr30 - x461 * x581 + x554 * x583;
     let x2146 = x1808 + x1809;
     let x2147 = x36 * x88 - x35 * x2146;
     let x2148 = x35 * x88 + x36 * x2146;
@@ -6663,9 +7124,9 @@ pub fn dynamics_jacobian(
     let x2150 = u10 * x88 + u9 * (x35 * x2148 + x36 * x2147);
     let x2151 = x961 - x962 + x993 + x994 + u3 * (x471 * x2139 + x463 * x2140)
         + u5 * (x461 * x2144 + x462 * x2145) - u11 * x583 - x38 * x2150
-        - u4 * (x470 - x38 * x69 * x2149 + x468 * x2141);
+        - u4 * (x470 - x2149 * pr2 + x468 * x2141);
     let x2152 = x1000 + x1001 + x1003 - x1004 - u9 * (x36 * x2148 - x35 * x2147)
-        - u10 * x2146 + u5 * (x32 * x69 * x2144 - x31 * x69 * x2145)
+        - u10 * x2146 + u5 * (x2144 * pr30 - x2145 * pr29)
         + u3 * (x87 * x2139 - x77 * x2140)
         + u4 * (x85 + x86 - x72 * (x415 + x2142 + x2143) + x80 * x2141);
     let x2153 = ij11 * x2151 + x583 * x1013 + x584 * x968 - ij31 * x2152
@@ -6674,64 +7135,64 @@ pub fn dynamics_jacobian(
         - ij22
             * (x1033 - x1034 + x1038 + x1039 - u11 * x581
                 + u5 * (x554 * x2144 + x553 * x2145) + u3 * (x557 * x2140 + x562 * x2139)
-                + x37 * x2150 + u4 * (x561 - x37 * x69 * x2149 + x560 * x2141));
+                + x37 * x2150 + u4 * (x561 - x2149 * pr0 + x560 * x2141));
     let x2155 = ij22 * (x581 * x968 + x583 * x970);
     let x2156 = ij31 * x2151;
     let x2157 = x583 * x1046;
     let x2158 = x582 * x968;
     let x2159 = ij33 * x2152;
     let x2160 = x2155 + x2156 - x2157 - x2158 - x2159;
-    let x2161 = x3 * x202 + x413 + x414 - ic31 * x2074 + ic33 * x2075 + x2 * x190 * x372
-        + ic22 * (x2 * x5 * x190 + x2083) + id11 * (x397 - x2083 + x5 * x851 - x2087)
+    let x2161 = x3 * x202 + x413 + x414 - ic31 * x2074 + ic33 * x2075 + x372 * pr182
+        + ic22 * (x190 * pr36 + x2083) + id11 * (x397 - x2083 + x5 * x851 - x2087)
         + id22 * (x2083 + x2087) - x2108 + x2109 + x2110 + x2117 - x2118;
     let x2162 = u5 - x184;
-    let x2163 = ic11 * x5 * x2162;
-    let x2164 = ic31 * x4 * x2162;
+    let x2163 = x2162 * pr258;
+    let x2164 = x2162 * pr260;
     let x2165 = u5 + u6 - x184;
     let x2166 = id11 * (x5 * x215 - x5 * x2165);
-    let x2167 = u3 * (2.0 * x8 + 2.0 * x9 + x4.powi(2i32) * x6 * x1411);
-    let x2168 = x5 * x6 * x236 - x2167 + x7 * x860;
-    let x2169 = u3 * (2.0 * (x3 * x4) - x4 * x5 * x1411);
+    let pr296 = x4.powi(2i32) * x1411;
+    let x2167 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr296);
+    let x2168 = x236 * pr51 - x2167 + x7 * x860;
+    let x2169 = u3 * (2.0 * pr23 - x5 * pr294);
     let x2170 = x4 * x236 - x2169;
-    let x2171 = x4 * x7 * x225;
+    let x2171 = x225 * pr5;
     let x2172 = ie11 * x2168;
     let x2173 = ie31 * x2170;
     let x2174 = ie22 * (x5 * x224 - x2171);
-    let x2175 = u3 * (2.0 * x12 - 2.0 * x13 - x4.powi(2i32) * x7 * x1411);
-    let x2176 = ie22 * (x5 * x7 * x236 + x2175 - x6 * x860);
+    let x2175 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr296);
+    let x2176 = ie22 * (x236 * pr108 + x2175 - x6 * x860);
     let x2177 = ie31 * x2168;
     let x2178 = ie33 * x2170;
     let x2179 = x5 * x269;
     let x2180 = if22 * (x2171 - x2179);
-    let x2181 = if11 * (x5 * x6 * x274 - x2167 + x2171 + x7 * x887 - x2179);
-    let x2182 = x5 * x7 * x274 + x2175 - x6 * x887;
+    let x2181 = if11 * (x274 * pr51 - x2167 + x2171 + x7 * x887 - x2179);
+    let x2182 = x274 * pr108 + x2175 - x6 * x887;
     let x2183 = if11 * (x4 * x274 - x2169);
     let x2184 = x61.powi(2i32) + x64.powi(2i32);
     let x2185 = x4 - x31 * x61 - x32 * x64;
     let x2186 = x5 - x32 * x61 + x31 * x64;
     let x2187 = x31 * x2185 + x32 * x2186;
     let x2188 = x287 + x912 - x913 + u9 * x64;
-    let x2189 = x708 - x923 - u5 * x33 * x2187 - x34 * x2188
-        + u3 * (x66 + x455 + x33 * x64 * x1449 + x456 * x2184);
+    let x2189 = x708 - x923 - x2187 * pr100 - x34 * x2188
+        + u3 * (x66 + x455 + x1449 * pr3 + x456 * x2184);
     let x2190 = x932 - u5 * (x31 * x2186 - x32 * x2185)
         - u3 * (x3 * (x62 - x63 + x64 * x2184) - x61 * x1449);
     let x2191 = x590 * x906;
     let x2192 = ih31 * x2189;
     let x2193 = ih11 * x2190;
-    let x2194 = x34 * x64 * x936;
-    let x2195 = ih22 * (x34 * x64 * x907 - x33 * x64 * x906);
+    let x2194 = x936 * pr1;
+    let x2195 = ih22 * (x907 * pr1 - x906 * pr3);
     let x2196 = x2191 - x2192 + x2193 - x2194 - x2195;
     let x2197 = ih22
-        * (x943 + x947 + u5 * x34 * x2187
-            + u3 * (x65 - x539 + x540 * x2184 - x34 * x64 * x1449) - x33 * x2188)
-        - x61 * x936 - x285 * x590 - x33 * x64 * x950 - x588 * x907;
-    let x2198 = ih22 * (x61 * x906 - x34 * x64 * x285) - x588 * x906 - ih33 * x2189
-        + ih31 * x2190 + x34 * x64 * x950;
+        * (x943 + x947 + x2187 * pr60 + u3 * (x65 - x539 + x540 * x2184 - x1449 * pr1)
+            - x33 * x2188) - x61 * x936 - x285 * x590 - x950 * pr3 - x588 * x907;
+    let x2198 = ih22 * (x61 * x906 - x285 * pr1) - x588 * x906 - ih33 * x2189
+        + ih31 * x2190 + x950 * pr1;
     let x2199 = x463.powi(2i32);
     let x2200 = x434 + x599 + x2199;
-    let x2201 = x72 * x77 - x38 * x69 * x463 + x37 * x69 * x557;
+    let x2201 = x72 * x77 - x463 * pr2 + x557 * pr0;
     let x2202 = x77 * x80 + x463 * x468 - x557 * x560;
-    let x2203 = x31 * x69 * x77 + x462 * x463 + x553 * x557;
+    let x2203 = x77 * pr29 + x462 * x463 + x553 * x557;
     let x2204 = x461 * x463;
     let x2205 = x554 * x557;
     let x2206 = x435 - x2204 - x2205;
@@ -6740,7 +7201,7 @@ pub fn dynamics_jacobian(
     let x2209 = x35 * x77 + x36 * x2207;
     let x2210 = x2069 + u9 * (x35 * x2209 + x36 * x2208);
     let x2211 = x793 + x794 + x995 + x996 - x1991 + x38 * x2210
-        + u4 * (x38 * x69 * x2202 + x468 * x2201)
+        + u4 * (x2202 * pr2 + x468 * x2201)
         - u3 * (x469 - x470 + x471 * x2200 + x463 * x1471)
         - u5 * (x466 - x467 + x461 * x2203 + x462 * x2206);
     let x2212 = x798 - x799 - x1005 + x1006
@@ -6753,7 +7214,7 @@ pub fn dynamics_jacobian(
         - ij22
             * (x1036 + x1037 + x1040 + x1041 - x1338
                 - u5 * (x558 - x554 * x2203 - x553 * (x4 + x435 - x2204 - x2205))
-                + u4 * (x37 * x69 * x2202 + x560 * x2201) + x37 * x2210
+                + u4 * (x2202 * pr0 + x560 * x2201) + x37 * x2210
                 + u3 * (x557 * x1471 + x562 * (1.0 + x434 + x599 + x2199)));
     let x2215 = ij31 * x2211;
     let x2216 = x592 * x968;
@@ -6761,104 +7222,106 @@ pub fn dynamics_jacobian(
     let x2218 = x557 * x1046;
     let x2219 = ij22 * (x463 * x968 - x557 * x970);
     let x2220 = x2215 + x2216 + x2217 - x2218 - x2219;
-    let x2221 = x190 * x211 - ic22 * x4 * x190 - id22 * x4 * x215 + x433
-        + ic31 * x5 * x2162 - ic33 * x4 * x2162 + id11 * (x4 * x215 - x4 * x2165)
+    let x2221 = x190 * x211 - x4 * pr128 - x4 * pr129 + x433 + x2162 * pr261
+        - x2162 * pr259 + id11 * (x4 * x215 - x4 * x2165)
         - x4 * (x7 * x245 - ie22 * (x234 - x235)) + x2177 - x2178
         + x4 * (if22 * x364 - if11 * x364) - x2183;
-    let x2222 = u3 * rr.powi(2i32) * md * x3;
+    let x2222 = pr6 * pr125;
     let x2223 = x2 + x438 + x439;
-    let x2224 = u7 + x185 - x187 - u3 * x4 * x2223;
-    let x2225 = u3 * x5 * x2223;
-    let x2226 = ie11 * x6 * x2224;
+    let x2224 = u7 + x185 - x187 - x2223 * pr34;
+    let x2225 = x2223 * pr154;
+    let pr194 = x6 * x2224;
+    let x2226 = ie11 * pr194;
     let x2227 = x6 * (x247 + x248 - ie22 * x225);
     let x2228 = ie31 * (2.0 * x186 - x238 + 2.0 * x239 - x2225);
-    let x2229 = ie22 * x7 * x2224;
+    let pr138 = x7 * x2224;
+    let x2229 = ie22 * pr138;
     let x2230 = x7 * (2.0 * x247 + x248 - ie11 * x225);
-    let x2231 = ie31 * x6 * x2224;
+    let x2231 = ie31 * pr194;
     let x2232 = ie33 * (2.0 * x186 - x238 + x239 - x2225);
-    let x2233 = if11 * (x6 * x225 + x6 * x2224);
+    let x2233 = if11 * (x6 * x225 + pr194);
     let x2234 = x2 + x1451 + x1452;
     let x2235 = x924 + x925;
-    let x2236 = 2.0 * x1571 - x33 * x2235 + u3 * x33 * x64 * x2234;
-    let x2237 = u3 * (x2 * x61 + x61 * x1453);
+    let x2236 = 2.0 * x1571 - x33 * x2235 + u3 * x2234 * pr3;
+    let x2237 = u3 * (pr280 + x61 * x1453);
     let x2238 = x33 * x936;
-    let x2239 = ih33 * x34 * x906;
+    let x2239 = ih33 * pr348;
     let x2240 = ih31 * x2236;
     let x2241 = ih11 * (2.0 * x347 + x933 - x934 - x2237);
     let x2242 = ih22 * (x916 + x917);
     let x2243 = x2238 - x2239 + x2240 + x2241 + x2242;
-    let x2244 = x34 * (x289 - 2.0 * x949 - ih33 * x285)
-        - ih22 * (2.0 * x1214 - x34 * x2235 + u3 * x34 * x64 * x2234);
+    let x2244 = x34 * (x289 - 2.0 * x949 - pr340)
+        - ih22 * (2.0 * x1214 - x34 * x2235 + x2234 * pr119);
     let x2245 = x33 * x1681 - ih33 * x2236
         - ih31 * (2.0 * x347 + x916 + x933 - x934 - x2237);
     let x2246 = x72.powi(2i32) + x69.powi(2i32);
-    let x2247 = x72 * x80 - x38 * x69 * x468 - x37 * x69 * x560;
-    let x2248 = x31 * x69 * x72 - x38 * x69 * x462 + x37 * x69 * x553;
-    let x2249 = x32 * x69 * x72 + x38 * x69 * x461 - x37 * x69 * x554;
+    let x2247 = x72 * x80 - x468 * pr2 - x560 * pr0;
+    let x2248 = x72 * pr29 - x462 * pr2 + x553 * pr0;
+    let x2249 = x72 * pr30 + x461 * pr2 - x554 * pr0;
     let x2250 = x34 - x35 * x72 + x36 * x69;
     let x2251 = x33 - x36 * x72 - x35 * x69;
     let x2252 = x35 * x2250 + x36 * x2251;
-    let x2253 = x997 + x998 + u4 * (x466 - x467 + x468 * x2246 + x38 * x69 * x2247)
+    let x2253 = x997 + x998 + u4 * (x466 - x467 + x468 * x2246 + x2247 * pr2)
         - u5 * (x462 * x2249 + x461 * x2248)
-        - u3 * (x2 * x463 + x463 * x1475 + x471 * x2201) - u9 * x38 * x2252;
+        - u3 * (x2 * x463 + x463 * x1475 + x471 * x2201) - x2252 * pr315;
     let x2254 = x1007 - x1008 + u9 * (x35 * x2251 - x36 * x2250)
         + u3 * (x2 * x77 + x77 * x1475 - x87 * x2201)
-        + u5 * (x31 * x69 * x2249 - x32 * x69 * x2248)
+        + u5 * (x2249 * pr29 - x2248 * pr30)
         - u4 * (x78 + x79 + x80 * x2246 - x72 * x2247);
-    let x2255 = ij11 * x2253 - ij31 * x2254 + x37 * x69 * x1013 - x597 * x968
-        - ij22 * (x37 * x69 * x296 - x72 * x968);
+    let x2255 = ij11 * x2253 - ij31 * x2254 + x1013 * pr0 - x597 * x968
+        - ij22 * (x296 * pr0 - x72 * x968);
     let x2256 = ij22
-        * (x1042 + x1043 + u9 * x37 * x2252 - u5 * (x554 * x2248 + x553 * x2249)
-            - u4 * (x558 - x559 + x560 * x2246 + x37 * x69 * x2247)
+        * (x1042 + x1043 + x2252 * pr314 - u5 * (x554 * x2248 + x553 * x2249)
+            - u4 * (x558 - x559 + x560 * x2246 + x2247 * pr0)
             - u3 * (x562 * x2201 + x557 * (x2 + x444 + x1473 - x1474))) + x72 * x1046
-        + x38 * x69 * x1013 + x296 * x596 - x597 * x970;
-    let x2257 = ij22 * (x38 * x69 * x968 + x37 * x69 * x970);
+        + x1013 * pr2 + x296 * x596 - x597 * x970;
+    let x2257 = ij22 * (x968 * pr2 + x970 * pr0);
     let x2258 = ij31 * x2253;
     let x2259 = ij33 * x2254;
-    let x2260 = x37 * x69 * x1046;
+    let x2260 = x1046 * pr0;
     let x2261 = x596 * x968;
     let x2262 = x2257 + x2258 - x2259 - x2260 + x2261;
     let x2263 = 2.0 * x200 - x201 + x335 + ic22 * x188 + id22 * x188 + x6 * x245
-        + ie11 * x7 * x224 - x2231 - x2232 - ie22 * (x238 + x239)
+        + x7 * pr173 - x2231 - x2232 - ie22 * (x238 + x239)
         - if11 * (2.0 * x186 - 2.0 * x238 - x2225) - if22 * (x238 + x275);
-    let x2264 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
+    let x2264 = u3 * (x5 * x10 + pr301);
     let x2265 = ie11 * (x220 - x222 - x2264);
-    let x2266 = u3 * (x3 * x4.powi(2i32) * x7 - x5 * x14);
+    let x2266 = u3 * (x7 * pr107 - x5 * x14);
     let x2267 = x219 + x221 + x2266;
     let x2268 = ie22 * x2267;
     let x2269 = x218 - x2264;
     let x2270 = if11 * (x218 - 2.0 * x220 + 2.0 * x222 + x2264);
-    let x2271 = if22 * x225 - if11 * (x185 - u3 * x4 * x440);
+    let x2271 = pr130 - if11 * (x185 - pr364);
     let x2272 = x448 - if11 * (x217 - x2266);
-    let x2273 = u3 * (x61 * x456 + x3 * x33 * x64.powi(2i32));
+    let x2273 = u3 * (x61 * x456 + x33 * pr136);
     let x2274 = x905 - x2273;
     let x2275 = 2.0 * x290 + x907 * (ih11 - ih33)
-        + ih22 * (x284 + x450 - u3 * (x61 * x540 - x3 * x34 * x64.powi(2i32)));
-    let x2276 = ih22 * x906 - ih33 * (x283 - x449 + x2273) - ih11 * x906;
+        + ih22 * (x284 + x450 - u3 * (x61 * x540 - x34 * pr136));
+    let x2276 = pr207 - ih33 * (x283 - x449 + x2273) - ih11 * x906;
     let x2277 = x37 * x463 + x38 * x557;
     let x2278 = x37 * x471 + x38 * x562;
     let x2279 = x37 * x468 - x38 * x560;
     let x2280 = x37 * x462 + x38 * x553;
     let x2281 = x37 * x461 + x38 * x554;
     let x2282 = u3 * (x1218 - x1219 - x471 * x2277 + x463 * x2278);
-    let x2283 = u4 * (x38 * x64 * x69 + x38 * x69 * x2279);
-    let x2284 = u5 * (x38 * x72 - x461 * x2280 + x462 * x2281);
+    let x2283 = u4 * (pr48 + x2279 * pr2);
+    let x2284 = u5 * (pr22 - x461 * x2280 + x462 * x2281);
     let x2285 = x990 + x991;
     let x2286 = x2282 + x2283 + x2284 + x38 * x2285;
     let x2287 = u3 * (x82 + x83 + x77 * x2278 + x87 * x2277);
     let x2288 = u4 * (x73 - x74 - x72 * x2279);
-    let x2289 = u5 * (x67 - x68 + x32 * x69 * x2280 + x31 * x69 * x2281);
-    let x2290 = x38 * (x305 + x1012 - ij22 * x296);
+    let x2289 = u5 * (x67 - x68 + x2280 * pr30 + x2281 * pr29);
+    let x2290 = x38 * (x305 + x1012 - pr211);
     let x2291 = x2290 + ij11 * x2286
         - ij31 * (x984 + x1009 - x1010 - x2287 - x2288 - x2289);
     let x2292 = u3 * (x1682 - x1683 + x562 * x2277 - x557 * x2278);
-    let x2293 = u4 * (x37 * x64 * x69 + x37 * x69 * x2279);
-    let x2294 = u5 * (x37 * x72 + x554 * x2280 - x553 * x2281);
-    let x2295 = x37 * (x305 + 2.0 * x1012 - ij11 * x296);
+    let x2293 = u4 * (pr28 + x2279 * pr0);
+    let x2294 = u5 * (pr27 + x554 * x2280 - x553 * x2281);
+    let x2295 = x37 * (x305 + 2.0 * x1012 - pr343);
     let x2296 = x2295 + ij22 * (x2292 + x2293 + x2294 + x37 * x2285);
     let x2297 = ij22 * (x983 - x984);
     let x2298 = ij31 * x2286;
-    let x2299 = ij11 * x37 * x968;
+    let x2299 = x968 * pr342;
     let x2300 = x38 * x1046;
     let x2301 = ij33 * (x1009 - x1010 - x2287 - x2288 - x2289);
     let x2302 = x2297 + x2298 + x2299 - x2300 - x2301;
@@ -6869,15 +7332,14 @@ pub fn dynamics_jacobian(
     let x2306 = ij31 * x2303;
     let x2307 = ij33 * (x983 + x984 - x2287 - x2288 - x2289);
     let x2308 = x2297 + x2299 - x2300 + x2306 - x2307;
-    let x2309 = u4 * (x72 * x468 + x38 * x69 * x80);
-    let x2310 = u5 * (x31 * x69 * x461 + x32 * x69 * x462);
+    let x2309 = u4 * (x72 * x468 + x80 * pr2);
+    let x2310 = u5 * (x461 * pr29 + x462 * pr30);
     let x2311 = u3 * (x77 * x471 + x87 * x463);
-    let x2312 = ij22 * x968 + ij11 * (x967 + x2309 - x2310 - x2311) - ij33 * x968;
+    let x2312 = pr344 + ij11 * (x967 + x2309 - x2310 - x2311) - ij33 * x968;
     let x2313 = 2.0 * x304 + x1045
         - ij22
-            * (x969 + u3 * (x77 * x562 + x87 * x557)
-                + u4 * (x72 * x560 + x37 * x69 * x80)
-                + u5 * (x31 * x69 * x554 + x32 * x69 * x553)) - ij33 * x970;
+            * (x969 + u3 * (x77 * x562 + x87 * x557) + u4 * (x72 * x560 + x80 * pr0)
+                + u5 * (x554 * pr29 + x553 * pr30)) - ij33 * x970;
     let x2314 = x964 + x965 - x966 + x2309 - x2310 - x2311;
     let x2315 = x406 + x407 - x2101 - x2102 - x2103 - x2113 - x2114;
     let x2316 = if22 * x2115;
@@ -6886,9 +7348,11 @@ pub fn dynamics_jacobian(
     let x2319 = if22 * x2182;
     let x2320 = x429 + x430 - x431 - x432 + x2176 + x2319;
     let x2321 = x442 - x2226 - x2227 - x2228 - x2233;
-    let x2322 = x2229 + x2230 + if22 * x7 * x2224;
+    let pr268 = if22 * pr138;
+    let x2322 = x2229 + x2230 + pr268;
     let x2323 = x246 + x277 - x445 + x2265 - x2270;
-    let x2324 = x243 + 2.0 * x244 - x446 - x2268 - if22 * x2267;
+    let pr267 = if22 * x2267;
+    let x2324 = x243 + 2.0 * x244 - x446 - x2268 - pr267;
     let x2325 = x37 * x2153;
     let x2326 = x38 * x2154;
     let x2327 = x37 * x2213;
@@ -6903,22 +7367,28 @@ pub fn dynamics_jacobian(
     let x2336 = x38 * x2313;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
-    dq[2usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x614)
-        - mh * (x0 * x728 - x1 * x704) + mc * (x1 * x608 + x0 * x612)
-        + me * (x1 * x654 + x0 * x662) + mf * (x1 * x678 + x0 * x683)
-        - mj * (x0 * x835 - x1 * x787 + u10d * x573 - l7 * u11d * x574) - u4d * x566
+    let pr278 = x1 * pr8;
+    let pr84 = rr * x614;
+    dq[2usize] = md * (2.0 * (pr98 * pr278) + pr14 * pr84) - mh * (x0 * x728 - x1 * x704)
+        + mc * (x1 * x608 + x0 * x612) + me * (x1 * x654 + x0 * x662)
+        + mf * (x1 * x678 + x0 * x683)
+        - mj * (x0 * x835 - x1 * x787 + u10d * x573 - x574 * pr38) - u4d * x566
         - u5d * x568 - u7d * x570 - u9d * x572 + u3d * x565 + x1 * x1075 + x0 * x1074;
-    dq[3usize] = mj
-        * (u3 * x0 * x1105 - x1 * x1110 - x1 * u10d * x1125 + x1 * l7 * u11d * x583)
-        + mc * (x1 * x1080 - u3 * x0 * x1077)
-        + md * (2.0 * (u3 * u4 * rr * x0 * x3) + rr * x1 * x2 * x614)
-        + me * (x1 * x1089 + u3 * x0 * x1086) + mf * (x1 * x1096 + u3 * x0 * x1093)
-        + mh * (x1 * x1104 - u3 * x0 * x1099) - x0 * u3d * x1113 + u4d * x1114
-        - x1 * x2 * u5d * x1118 + u7d * x1120 - u9d * x1123;
+    let pr54 = u3 * x0;
+    let pr356 = u10d * x1125;
+    let pr273 = x0 * pr6;
+    let pr272 = x0 * x1113;
+    let pr355 = u5d * x1118;
+    dq[3usize] = mj * (x1105 * pr54 - x1 * x1110 - x1 * pr356 + pr38 * pr179)
+        + mc * (x1 * x1080 - x1077 * pr54) + md * (2.0 * (pr98 * pr273) + pr84 * pr87)
+        + me * (x1 * x1089 + x1086 * pr54) + mf * (x1 * x1096 + x1093 * pr54)
+        + mh * (x1 * x1104 - x1099 * pr54) - u3d * pr272 + u4d * x1114 - pr87 * pr355
+        + u7d * x1120 - u9d * x1123;
+    let pr353 = u4d * x1174;
     dq[4usize] = mc * (x1 * x1131 - x0 * x1129) + mf * (x1 * x1152 + x0 * x1150)
-        + mh * (x0 * x1156 - x1 * x1163) - u3d * x1173 - x1 * x2 * u4d * x1174
-        - u5d * x1175 + u7d * x1177 - u9d * x1178 + me * (x0 * x1141 + x1 * x1143)
-        - mj * (x0 * x1166 + x1 * x1172 - u10d * x313 - l7 * u11d * x1179);
+        + mh * (x0 * x1156 - x1 * x1163) - u3d * x1173 - pr87 * pr353 - u5d * x1175
+        + u7d * x1177 - u9d * x1178 + me * (x0 * x1141 + x1 * x1143)
+        - mj * (x0 * x1166 + x1 * x1172 - u10d * x313 - x1179 * pr38);
     dq[5usize] = 0.0;
     dq[6usize] = -(me * (x1 * x1188 - x0 * x1184) + mf * (x1 * x1199 - x0 * x1195)
         + u3d * x1200 - u4d * x1120 - u5d * x1201 + u7d * x1203);
@@ -6926,31 +7396,36 @@ pub fn dynamics_jacobian(
     dq[8usize] = -(mj * (x1 * x1282 + x0 * x1249 + x1298 - x1299)
         + mh * (x1 * x1216 + x0 * x1209) + u4d * x1285 + u5d * x1288 + u9d * x1294
         + u3d * x1283);
+    let pr354 = u4d * x1300;
     dq[9usize] = -(mj
-        * (x1298 - x1299 + x0 * x1306 + x1 * x1315 - u3d * x1316 + x1 * u4d * x1300
+        * (x1298 - x1299 + x0 * x1306 + x1 * x1315 - u3d * x1316 + x1 * pr354
             + u5d * x1317 - u9d * x1319));
+    let pr328 = l7 * u4d;
+    let pr357 = u10d * pr7;
+    let pr327 = l7 * u3d;
     dq[10usize] = mj
-        * (x1 * x1346 + x0 * x1331 + x1 * l7 * u4d * x583 + u5d * x1347 + u9d * x1349
-            + l7 * x37 * u10d * x89 - l7 * u11d * x1350 + l7 * u3d * x574);
+        * (x1 * x1346 + x0 * x1331 + pr179 * pr328 + u5d * x1347 + u9d * x1349
+            + x89 * pr357 - x1350 * pr38 + x574 * pr327);
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
+    let pr274 = x0 * pr8;
     dq[13usize] = mc * (x1 * x612 - x0 * x608)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x614)
-        + me * (x1 * x662 - x0 * x654) + mf * (x1 * x683 - x0 * x678)
-        - mh * (x1 * x728 + x0 * x704) + x1 * x1074 + u4d * x508 + u5d * x535
-        + u9d * x549 - u3d * x488 - u7d * x538 - x0 * x1075
-        - mj * (x1 * x835 + x0 * x787 - u10d * x552 - l7 * u11d * x563);
-    dq[14usize] = mj
-        * (u3 * x1 * x1105 + x0 * x1110 + x0 * u10d * x1125 - x0 * l7 * u11d * x583)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x3) - rr * x0 * x2 * x614)
-        + me * (u3 * x1 * x1086 - x0 * x1089) + mf * (u3 * x1 * x1093 - x0 * x1096)
-        - mh * (x0 * x1104 + u3 * x1 * x1099) - x1 * u3d * x1113 - u4d * x1351
-        + x0 * x2 * u5d * x1118 - u7d * x1352 + u9d * x1354
-        - mc * (u3 * x1 * x1077 + x0 * x1080);
-    dq[15usize] = mj * (x0 * x1172 - x1 * x1166 + u10d * x325 + l7 * u11d * x1360)
+        - md * (2.0 * (pr98 * pr274) - pr15 * pr84) + me * (x1 * x662 - x0 * x654)
+        + mf * (x1 * x683 - x0 * x678) - mh * (x1 * x728 + x0 * x704) + x1 * x1074
+        + u4d * x508 + u5d * x535 + u9d * x549 - u3d * x488 - u7d * x538 - x0 * x1075
+        - mj * (x1 * x835 + x0 * x787 - u10d * x552 - x563 * pr38);
+    let pr55 = u3 * x1;
+    let pr277 = x1 * pr6;
+    let pr276 = x1 * x1113;
+    dq[14usize] = mj * (x1105 * pr55 + x0 * x1110 + x0 * pr356 - pr38 * pr178)
+        + md * (2.0 * (pr98 * pr277) - pr84 * pr86) + me * (x1086 * pr55 - x0 * x1089)
+        + mf * (x1093 * pr55 - x0 * x1096) - mh * (x0 * x1104 + x1099 * pr55)
+        - u3d * pr276 - u4d * x1351 + pr86 * pr355 - u7d * x1352 + u9d * x1354
+        - mc * (x1077 * pr55 + x0 * x1080);
+    dq[15usize] = mj * (x0 * x1172 - x1 * x1166 + u10d * x325 + x1360 * pr38)
         - me * (x0 * x1143 - x1 * x1141) - mf * (x0 * x1152 - x1 * x1150)
-        + mh * (x0 * x1163 + x1 * x1156) + u3d * x1355 + x0 * x2 * u4d * x1174
-        - u5d * x1356 + u7d * x1358 - u9d * x1359 - mc * (x1 * x1129 + x0 * x1131);
+        + mh * (x0 * x1163 + x1 * x1156) + u3d * x1355 + pr86 * pr353 - u5d * x1356
+        + u7d * x1358 - u9d * x1359 - mc * (x1 * x1129 + x0 * x1131);
     dq[16usize] = 0.0;
     dq[17usize] = -(u3d * x1361 + u4d * x1352 - u5d * x1362 + u7d * x1363
         - me * (x1 * x1184 + x0 * x1188) - mf * (x1 * x1195 + x0 * x1199));
@@ -6959,150 +7434,152 @@ pub fn dynamics_jacobian(
         + mh * (x0 * x1216 - x1 * x1209) + u4d * x1365 - u5d * x1366 + u9d * x1367
         + u3d * x1364;
     dq[20usize] = -(mj
-        * (x1370 + x1371 - x0 * x1315 + x1 * x1306 - u3d * x1372 - x0 * u4d * x1300
+        * (x1370 + x1371 - x0 * x1315 + x1 * x1306 - u3d * x1372 - x0 * pr354
             + u5d * x1373 + u9d * x1374));
     dq[21usize] = -(mj
-        * (x0 * x1346 - x1 * x1331 - l7 * u3d * x563 + x0 * l7 * u4d * x583 - u5d * x1375
-            - l7 * x37 * u10d * x90 + l7 * u11d * x1377 + u9d * x1376));
+        * (x0 * x1346 - x1 * x1331 - x563 * pr327 + pr178 * pr328 - u5d * x1375
+            - x90 * pr357 + x1377 * pr38 + u9d * x1376));
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
     dq[24usize] = u1d * x565 - u2d * x488;
+    let pr359 = x54 * pr6;
+    let pr228 = u3 * x460;
+    let pr94 = u3 * x1105;
+    let pr124 = rf * pr5;
+    let pr229 = u3 * x480;
     dq[25usize] = x2
         * (x189 * x202 + x188 * x205 - ic22 * (x206 - x848) + x4 * x1515
-            + id22 * (u6d - x206 + x848) - x64 * x1466
-            + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2)
+            + id22 * (u6d - x206 + x848) - x64 * x1466 + 2.0 * (pr8 * pr239)
             - x5 * (x1393 + x1394 - x1395 + x1396 + x1406 + x1407))
         + if22 * (x14 * x897 + x14 * u8d + x15 * x1444)
         + mc
-            * (x2 * x54 * x608 + u3 * x3 * x54 * x1077 - x3 * (x1378 + x1379)
+            * (x2 * x54 * x608 + x1077 * pr359 - x3 * (x1378 + x1379)
                 - x2 * (x49 * x605 - x49 * x1079))
         + mf
-            * (x3 * (x1382 + x1383) - u3 * x487 * x1093 - x678 * x1090
+            * (x3 * (x1382 + x1383) - x1093 * pr157 - x678 * x1090
                 - x2 * (x120 * x670 + x120 * x1095))
         + mh
             * (x2 * (x454 * x1101 - x454 * x727) + x3 * (x1384 - x454 * x1103)
-                + x704 * x1111 + u3 * x460 * x1099)
+                + x704 * x1111 + x1099 * pr228)
         + mj
             * (x2 * (x465 * x1107 - x465 * x834) + x3 * (x1385 - x465 * x1109)
-                - x787 * x1072 + u3 * x476 * x1105) + x10 * x873
+                - x787 * x1072 + x476 * pr94) + x10 * x873
         + x11 * (x1424 + x1425 - x1426 + x1427) + x14 * x881
         - x15 * (x1430 + x1431 - x1432 + x1433) + x11 * (x1441 + x1442) + x540 * x954
         - x579 * x1469 - x456 * x959 + x471 * x1018 + x581 * x1489 - x583 * x1491
-        + x88 * x1496 - x87 * x1051 - x0 * u1d * x1113 - x1 * u2d * x1113
+        + x88 * x1496 - x87 * x1051 - u1d * pr272 - u2d * pr276
         + u3d
-            * (x10 * x258 + x11 * x329 + 2.0 * (ie22 * x14 * x15)
-                + 2.0 * (if11 * x10 * x11) + 2.0 * (if22 * x14 * x15)
+            * (x10 * x258 + x11 * x329 + 2.0 * (ie22 * pr58) + 2.0 * (if11 * pr139)
+                + 2.0 * (if22 * pr58)
                 + x2
                     * (x3
-                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22
-                            + 2.0 * (rr.powi(2i32) * md) - 2.0 * (if11 * x4.powi(2i32)))
-                        + x4 * x1497 + x3 * x5 * x372 - x64 * x1468)
-                + x3 * (x2 * x5 * x372 - x585 - x4 * (x260 + x261 - x575))
-                + 2.0 * (mc * x2 * x3 * x54.powi(2i32)) + 2.0 * (mh * x460 * x1111)
-                + 2.0 * (mj * x476 * x1072) + 2.0 * (ih22 * x540 * x579) - x456 * x580
-                + x471 * x582 - x87 * x584 - 2.0 * (me * x480 * x1112)
-                - 2.0 * (mf * x487 * x1090) + x577 * x1461 - x581 * x1490
-                - 2.0 * (ij22 * x562 * x583) - x88 * x1488) - u4d * x1499 + u5d * x1500
-        + u7d * x1502 - u9d * x1505 - rf * x4 * x7 * lam_5 * x1512
+                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr125
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1497 + x372 * pr31
+                        - x64 * x1468)
+                + x3 * (x372 * pr36 - x585 - x4 * (x260 + x261 - x575))
+                + 2.0 * (mc * x2 * x3 * x54.powi(2i32)) + 2.0 * (x460 * pr335)
+                + 2.0 * (x476 * pr338) + 2.0 * (x540 * pr146) - x456 * x580 + x471 * x582
+                - x87 * x584 - 2.0 * (x480 * pr254) - 2.0 * (x487 * pr257) + x577 * x1461
+                - x581 * x1490 - 2.0 * (x562 * pr149) - x88 * x1488) - u4d * x1499
+        + u5d * x1500 + u7d * x1502 - u9d * x1505 - lam_5 * x1512 * pr124
         - me
-            * (u3 * x480 * x1086 + x654 * x1112 + x3 * (x1380 - x1381)
+            * (x1086 * pr229 + x654 * x1112 + x3 * (x1380 - x1381)
                 + x2 * (x483 * x633 - x483 * x1088)) - x10 * x892 + x577 * x1470
         - x562 * x1050 - u10d * x1506 - u11d * x1507
         - lam_4 * (x25 - x647 - rf * (x1073 - x1508 - x1509))
         - x3
             * (x1052
                 - x5
-                    * (x207 - ic22 * x189 * x190 - id22 * x189 * x215 + x846 + x847
+                    * (x207 - x189 * pr128 - x189 * pr129 + x846 + x847
                         + id11
-                            * (x198 - u4 * x5 * x853 + u3 * (x841 - x4 * x852)
+                            * (x198 - x853 * pr56 + u3 * (x841 - x4 * x852)
                                 + x189 * x215))
                 - x4
-                    * (x208 + ic22 * x188 * x190 + id22 * x188 * x215 - x254 + x255
-                        - x279 - x849 - x850
+                    * (x208 + x188 * pr128 + x188 * pr129 - x254 + x255 - x279 - x849
+                        - x850
                         - id11
-                            * (x199 - u3 * (x844 + x5 * x852) + u4 * x4 * x853
-                                + x188 * x215) + x882 + x883 + x901) + u3 * x3 * x1400
-                + x1401 - x1402 + u3 * x3 * x1514);
+                            * (x199 - u3 * (x844 + x5 * x852) + x853 * pr99
+                                + x188 * x215) + x882 + x883 + x901) + x1400 * pr6 + x1401
+                - x1402 + x1514 * pr6);
+    let pr288 = x3 * x15;
+    let pr297 = x5 * x15;
+    let pr192 = x4.powi(2i32) * pr67;
     dq[26usize] = -(x3 * (x340 + x341 - x342 + x343)
         - mc
-            * (x2 * (x52 * x611 + x49 * x1130) + x3 * x49 * x608 + x3 * x54 * x1129
+            * (x2 * (x52 * x611 + x49 * x1130) + x608 * pr78 + x1129 * pr135
                 - x3 * (x1516 + x1517))
         - me
-            * (x3 * x483 * x654 - x480 * x1141 - x3 * (x1518 + x1519)
+            * (x654 * pr42 - x480 * x1141 - x3 * (x1518 + x1519)
                 - x2 * (x509 * x661 + x483 * x1142))
         - mf
-            * (x3 * x120 * x678 - x487 * x1150 - x3 * (x1520 + x1521)
+            * (x678 * pr41 - x487 * x1150 - x3 * (x1520 + x1521)
                 - x2 * (x117 * x682 + x120 * x1151))
         - mh
-            * (x3 * (x727 * x1154 + x454 * x1162) - x460 * x1156 - x3 * x454 * x704
+            * (x3 * (x727 * x1154 + x454 * x1162) - x460 * x1156 - x704 * pr50
                 - x2 * (x454 * x1159 - x721 * x1154))
         - mj
-            * (x3 * (x834 * x1164 + x465 * x1171) - x476 * x1166 - x3 * x465 * x787
+            * (x3 * (x834 * x1164 + x465 * x1171) - x476 * x1166 - x787 * pr24
                 - x2 * (x465 * x1170 - x819 * x1164))
         - x11 * (x1540 + x1541 - x1542 + x1543 - x1544)
-        + x15 * (x346 + x1548 + x1549 - x1550 - x1551) + if22 * x15 * x1565
-        + x579 * x1594 - x581 * x1614 + x583 * x1616 - x88 * x1622 + u1d * x1173
-        - u2d * x1355
+        + x15 * (x346 + x1548 + x1549 - x1550 - x1551) + x1565 * pr85 + x579 * x1594
+        - x581 * x1614 + x583 * x1616 - x88 * x1622 + u1d * x1173 - u2d * x1355
         - u3d
             * (mc * (2.0 * (x49 * x52) + 2.0 * (x3.powi(2i32) * x49 * x54))
-                + me * (2.0 * (x3 * x480 * x483) + 2.0 * (x483 * x509))
-                + mf * (2.0 * (x117 * x120) + 2.0 * (x3 * x120 * x487))
-                + mj * (2.0 * (x3 * x465 * x476) - 2.0 * (x465 * x1164))
-                - x2 * x11 * x265 - x2 * x581 * x592 - x2 * x88 * x593
-                - mh * (2.0 * (x454 * x1154) + 2.0 * (x3 * x454 * x460))
-                + x2 * x577 * x590
+                + me * (2.0 * (x480 * pr42) + 2.0 * (x483 * x509))
+                + mf * (2.0 * (x117 * x120) + 2.0 * (x487 * pr41))
+                + mj * (2.0 * (x476 * pr24) - 2.0 * (x465 * x1164)) - x2 * x11 * x265
+                - x581 * pr133 - x88 * pr134
+                - mh * (2.0 * (x454 * x1154) + 2.0 * (x460 * pr50)) + x577 * pr183
                 - x2
-                    * (x61 * x578 + x463 * x582 + x77 * x584
-                        - 2.0 * (ih22 * x34 * x64 * x579) - x33 * x64 * x580
-                        - 2.0 * (ij22 * x557 * x583) + x2 * x64 * x588
+                    * (x61 * x578 + x463 * x582 + x77 * x584 - 2.0 * (pr1 * pr146)
+                        - x580 * pr3 - 2.0 * (x583 * pr81) + x588 * pr32
                         + x5 * (x260 + x261 - x575 - x1624)
                         + x4
                             * (x6 * x258 + x576 + x1623 + x1625
                                 - x7 * (2.0 * x259 + 2.0 * x281)
                                 + if11 * (2.0 * x20 + 2.0 * x402)))) - u4d * x1626
         - u5d * x1627 + u7d * x1631 + u9d * x1634 + u10d * x1635 + u11d * x1637
-        - lam_4 * (x45 + x4 * (rf * x7 * (x3 * x15 * ir0 - x2 * x1512) + x1638))
+        - lam_4 * (x45 + x4 * ((pr288 * ir0 - x2 * x1512) * pr65 + x1638))
         + x11 * (x1563 + x1564) - x577 * x1595
-        + lam_5
-            * (x27 - x116 - rf * x7 * (x5 * x15 * ir0 - x2 * x4.powi(2i32) * x7 * x1640))
+        + lam_5 * (x27 - x116 - (pr297 * ir0 - x1640 * pr192) * pr65)
         + x2
-            * (x61 * x937 + x463 * x1018 + x77 * x1051 - x34 * x64 * x954
-                - x33 * x64 * x959 - x557 * x1050
+            * (x61 * x937 + x463 * x1018 + x77 * x1051 - x954 * pr1 - x959 * pr3
+                - x557 * x1050
                 - x5
                     * (x208 - x254 + x255 - x279 + x337 - 2.0 * x849 - x850 + x882 + x883
                         + x901 + x1522) + x64 * x1592 + x4 * x1642));
     dq[27usize] = 0.0;
+    let pr52 = x11 * x15;
+    let pr191 = x4 * lam_5;
     dq[28usize] = me
-        * (x3 * (x4 * x7 * x106 * x633 + x1643) + x315 * x654 - x480 * x1184
-            - x2 * (x483 * x1187 - x4 * x7 * x106 * x661))
+        * (x3 * (x633 * pr49 + x1643) + x315 * x654 - x480 * x1184
+            - x2 * (x483 * x1187 - x661 * pr49))
         + mf
-            * (d3 * (x4 * x7 * x683 + x14 * x678) - x487 * x1195 - x2 * x120 * x1198
-                + x3 * x120 * x1192) + x15 * x873 - x11 * (x253 - x354 - x355 - x1644)
+            * (d3 * (x683 * pr5 + x14 * x678) - x487 * x1195 - x1198 * pr105
+                + x1192 * pr41) + x15 * x873 - x11 * (x253 - x354 - x355 - x1644)
         - x11 * x881 - x15 * (x250 - x356 + x357 - x1645) - u1d * x1200 - u2d * x1361
         + u3d
-            * (x15 * x258 + ie11 * x11 * x15 - 2.0 * (ie22 * x11 * x15)
-                + ie31 * x2 * x4 * x15 + 2.0 * (if11 * x11 * x15)
-                - 2.0 * (if22 * x11 * x15)
-                + me * (2.0 * (x315 * x480) - 2.0 * (x4 * x7 * x106 * x483))
-                + d3 * mf * (2.0 * (x14 * x487) - 2.0 * (x4 * x7 * x120))) - u5d * x1664
+            * (x15 * x258 + ie11 * pr52 - 2.0 * (ie22 * pr52) + x15 * pr176
+                + 2.0 * (if11 * pr52) - 2.0 * (if22 * pr52)
+                + me * (2.0 * (x315 * x480) - 2.0 * (x483 * pr49))
+                + (2.0 * (x14 * x487) - 2.0 * (x120 * pr5)) * pr21) - u5d * x1664
         + u7d * x1665 + lam_4 * (x46 + rf * (x1062 + x1666 + x1667)) - x15 * x892
-        + x11 * (x363 + x1650) + u4d * x1662 + x4 * lam_5 * x1671 - x2 * x4 * x1672
+        + x11 * (x363 + x1650) + u4d * x1662 + x1671 * pr191 - x1672 * pr25
         - if22 * (x11 * x897 + x11 * u8d - x15 * x1654);
     dq[29usize] = 0.0;
     dq[30usize] = mh
-        * (l6 * (x34 * x64 * x728 - x540 * x704) + x460 * x1209 - x2 * x454 * x1213
-            + x3 * x454 * x1215) - x579 * (x958 - x1678 - x1679 - x1680) - x579 * x959
-        - x1770 - x581 * x1716 - x1771 - x583 * x1726 - x1772 - x88 * x1732
+        * (l6 * (x728 * pr1 - x540 * x704) + x460 * x1209 - x1213 * pr68 + x1215 * pr50)
+        - x579 * (x958 - x1678 - x1679 - x1680) - x579 * x959 - x1770 - x581 * x1716
+        - x1771 - x583 * x1726 - x1772 - x88 * x1732
         - u3d
-            * (x577 * (2.0 * (ih22 * x579) - ih33 * x579)
-                + l6 * mh * (2.0 * x1632 + 2.0 * (x460 * x540)) + x2 * ih31 * x64 * x579
-                + x579 * x580 + x1736 + x1737 + 2.0 * x1738 + x1739 + x1740
-                - mj * (2.0 * (x465 * x1226) + 2.0 * (x476 * x1265))) - u4d * x1748
-        + u5d * x1757 - u9d * x1760 - u10d * x1764 - u11d * x1768
+            * (x577 * (2.0 * pr146 - pr208) + (2.0 * x1632 + 2.0 * (x460 * x540)) * pr16
+                + x579 * pr210 + x579 * x580 + x1736 + x1737 + 2.0 * x1738 + x1739
+                + x1740 - mj * (2.0 * (x465 * x1226) + 2.0 * (x476 * x1265)))
+        - u4d * x1748 + u5d * x1757 - u9d * x1760 - u10d * x1764 - u11d * x1768
         - mj
             * (x787 * x1265 + x476 * x1249 + x3 * (x834 * x1226 - x465 * x1281)
                 + x2 * (x819 * x1226 + x465 * x1273)) - u1d * x1283 + u2d * x1364
-        - x577 * x1769 - x2 * x64 * x1677;
+        - x577 * x1769 - x1677 * pr32;
     dq[31usize] = -(x1770 + x1771 + x1772
         + mj
             * (x2 * (x819 * x1225 + x465 * x1313) + x3 * (x834 * x1225 + x465 * x1314)
@@ -7113,204 +7590,196 @@ pub fn dynamics_jacobian(
                 - mj * (2.0 * (x465 * x1225) + 2.0 * (x476 * x1263))) + u4d * x1786
         + u5d * x1787 + u9d * x1788 + u10d * x1789 + u11d * x1790);
     dq[32usize] = mj
-        * (x2 * x465 * x1343 - x3 * x465 * x1345 + x476 * x1331
-            - l7 * (x562 * x787 + x557 * x835) + x1816 + x1817) + x583 * x1018
-        - x581 * x1794 - x581 * x1050 - x583 * (x1016 + x1795 - x1796 + x1797)
-        + x88 * x1802
+        * (x1343 * pr35 - x1345 * pr24 + x476 * x1331 - l7 * (x562 * x787 + x557 * x835)
+            + x1816 + x1817) + x583 * x1018 - x581 * x1794 - x581 * x1050
+        - x583 * (x1016 + x1795 - x1796 + x1797) + x88 * x1802
         + u3d
-            * (l7 * mj * (2.0 * x1636 + 2.0 * (x476 * x562)) + x582 * x583
-                + ij11 * x581 * x583 - 2.0 * (ij22 * x581 * x583) + ij31 * x88 * x583)
-        + u4d * x1805 + u5d * x1807 + u9d * x1813 + u10d * x1814 + u11d * x1815;
+            * ((2.0 * x1636 + 2.0 * (x476 * x562)) * pr17 + x582 * x583 + x581 * pr147
+                - 2.0 * (x581 * pr149) + x88 * pr150) + u4d * x1805 + u5d * x1807
+        + u9d * x1813 + u10d * x1814 + u11d * x1815;
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
     dq[35usize] = -(u1d * x566 - u2d * x508);
-    dq[36usize] = -(g * (x2 * x507 + mh * x500 + mj * x506 - me * x493 - mf * x496)
-        - mc * x54 * x1079
-        - rr * md
-            * (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32))
-                - rr * x2.powi(2i32) * x614 + rr * x3.powi(2i32) * x614)
-        - me * (x490 * x1088 + x7 * x106 * x1083)
-        + mh * (x498 * x1101 - l6 * x34 * x1103) + mj * (x502 * x1107 - x503 * x1109)
+    let pr337 = mj * x506;
+    let pr299 = x6 * x1512;
+    dq[36usize] = -(g * (x2 * x507 + pr145 + pr337 - me * x493 - pr172) - x1079 * pr66
+        - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr84
+            + x3.powi(2i32) * pr84) * pr61 - me * (x490 * x1088 + x1083 * pr12)
+        + mh * (x498 * x1101 - x1103 * pr33) + mj * (x502 * x1107 - x503 * x1109)
         + x61 * x1466 - x463 * x1489 - x77 * x1496 - u1d * x1114 + u2d * x1351
         + u3d * x1499
         - lam_5
-            * (rf * x14 * x15 * ir0.powi(3i32) + x2 * (x28 - rf * x6 * x15 * ir0 - x1819)
-                + x3 * (rr - x27 + x44 - rf * x6 * x1512))
-        + mf * (x494 * x1095 + d3 * x7 * x1092) - x34 * x64 * x1469 - x33 * x64 * x1470
-        - x557 * x1491
+            * (rf * pr58 * ir0.powi(3i32) + x2 * (x28 - rf * pr137 * ir0 - x1819)
+                + x3 * (rr - x27 + x44 - rf * pr299))
+        + mf * (x494 * x1095 + x1092 * pr13) - x1469 * pr1 - x1470 * pr3 - x557 * x1491
         - lam_1
             * (x25 - x647
                 - rf
                     * (2.0 * x1073 - 2.0 * x1508 - 5.0 * x1509 - x1639
                         + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x14.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
-                        + x1818
+                        + 3.0 * (pr309 * ir0.powi(5i32)) + x1818
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
         - x5 * x1515
         - x4
             * (x1393 + x1394 - x1395 + x1396 + x1406 + x1407 + x7 * x1821 + x6 * x1820));
-    dq[37usize] = x1052 + mc * (x1378 + x54 * x1130) - x61 * x1592 + x34 * x61 * x954
-        + x33 * x61 * x959 + x468 * x1018 + x463 * x1614 + x560 * x1050 + x80 * x1051
-        + x77 * x1622 - x1 * x2 * u1d * x1174 + x0 * x2 * u2d * x1174 + u3d * x1626
+    let pr351 = u1d * pr87;
+    let pr352 = u2d * pr86;
+    let pr291 = x3 * pr124;
+    dq[37usize] = x1052 + mc * (x1378 + x54 * x1130) - x61 * x1592 + x954 * pr4
+        + x959 * pr10 + x468 * x1018 + x463 * x1614 + x560 * x1050 + x80 * x1051
+        + x77 * x1622 - x1174 * pr351 + x1174 * pr352 + u3d * x1626
         + u4d
-            * (2.0 * (mc * x49 * x54)
+            * (2.0 * (x49 * pr66)
                 + x4
                     * (2.0 * x212 + x213 + x266 + x267 - x371 - x6 * (x375 - x376)
                         - x5
                             * (if11 * (2.0 * x441 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (me * x483 * x490) + 2.0 * (mf * x120 * x494)
-                - 2.0 * (mh * x454 * x498) - 2.0 * (mj * x465 * x502) + x64 * x588
-                + x61 * (x378 + x1822) + x33 * x61 * x590 + x468 * x592 + x463 * x1824
-                + x80 * x593 + x77 * x1826 - 2.0 * (ih22 * x34.powi(2i32) * x61 * x64)
-                - x33 * x64 * (x379 + x1823) - 2.0 * (ij22 * x557 * x560)
+                + 2.0 * (x490 * pr171) + 2.0 * (x494 * pr255) - 2.0 * (x498 * pr333)
+                - 2.0 * (x502 * pr336) + x64 * x588 + x61 * (x378 + x1822) + x590 * pr10
+                + x468 * x592 + x463 * x1824 + x80 * x593 + x77 * x1826
+                - 2.0 * (x61 * x64 * pr339) - (x379 + x1823) * pr3 - 2.0 * (x560 * pr81)
                 - x5 * (x209 + 2.0 * x210 - x373 + x377 - ie33 * x4 + x6 * x265))
         - u5d * x1827 - u7d * x1828 + u9d * x1831 + u10d * x1832 + u11d * x1833 - x1837
-        - me * (x1381 + x490 * x1142 - x7 * x106 * x1135)
-        - mf * (x1382 + x494 * x1151 - d3 * x7 * x1148)
-        - mh * (x1384 - x498 * x1159 + l6 * x34 * x1162)
-        - mj * (x1385 - x502 * x1170 + x503 * x1171) + x34 * x64 * x1594
-        + x33 * x64 * x1595 + x557 * x1616
+        - me * (x1381 + x490 * x1142 - x1135 * pr12)
+        - mf * (x1382 + x494 * x1151 - x1148 * pr13)
+        - mh * (x1384 - x498 * x1159 + x1162 * pr33)
+        - mj * (x1385 - x502 * x1170 + x503 * x1171) + x1594 * pr1 + x1595 * pr3
+        + x557 * x1616
         - lam_5
-            * (rf * x2 * x3 * x4 * x6 * x7 * x1640
+            * (x1640 * pr88 * pr291
                 + x2
-                    * (x22 + x4 * (d1 + x29 + rf * x7 * (x1058 + x2 * x5 * x7 * x1640))
-                        - rf * x4 * x7 * x15 * ir0.powi(3i32))) - g * x3 * x1174
+                    * (x22 + x4 * (d1 + x29 + (x1058 + x1640 * pr304) * pr65)
+                        - x15 * pr124 * ir0.powi(3i32))) - g * x3 * x1174
         - x4
             * (x208 - x254 + x255 - x279 + x337 - 2.0 * x849 - x850 + x882 + x883 + x901
                 + x1522 - x6 * x1834 - x7 * x1836) - x5 * x1642;
     dq[38usize] = 0.0;
+    let pr248 = rf * pr52;
     dq[39usize] = -(x4
         * (x6 * (x252 - x354 - x355 - x363 + x880 + x1641 - x1644 - x1650) - x7 * x1842)
-        + me
-            * (x490 * x1187 - x6 * x106 * x633 + x7 * x106 * x1183
-                - x5 * x7 * x106 * x661 - g * x536)
+        + me * (x490 * x1187 - x633 * pr19 + x1183 * pr12 - x661 * pr109 - g * x536)
         + mf
             * (d3 * (x7 * (x1190 - x1191 - x5 * x682) - x6 * x670) + x494 * x1198
                 + x1843) + x5 * x1672 - x1844 + x1845
         + u4d
-            * (x4 * x7
-                * (x263 + 2.0 * x264
-                    + x4 * x6 * (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22))
-                + me
-                    * (2.0 * (x5 * x7 * x106 * x490) - 2.0 * (x6 * x7 * x106.powi(2i32)))
-                - d3 * mf * x7 * (2.0 * x29 - 2.0 * (x5 * x494))) - u5d * x1838
-        + u7d * x1839 + x1846
+            * ((x263 + 2.0 * x264 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr26)
+                * pr5 + me * (2.0 * (x490 * pr109) - 2.0 * (x106.powi(2i32) * pr193))
+                - (2.0 * x29 - 2.0 * (x5 * x494)) * pr103) - u5d * x1838 + u7d * x1839
+        + x1846
         + lam_5
-            * (rf * x11 * x15 * ir0.powi(3i32) - x2 * x5 * x1671
-                - x3 * (x29 + rf * (x1840 + x1841))) - u3d * x1662);
+            * (pr248 * ir0.powi(3i32) - x1671 * pr36 - x3 * (x29 + rf * (x1840 + x1841)))
+        - u3d * x1662);
     dq[40usize] = 0.0;
-    dq[41usize] = x34 * x64 * x1871
-        + mh * (l6 * (x34 * x61 * x721 + x33 * x727 - x34 * x1215) + x498 * x1213)
+    dq[41usize] = x1871 * pr1
+        + mh * (l6 * (x721 * pr4 + x33 * x727 - x34 * x1215) + x498 * x1213)
         + mj * (x819 * x1229 + x502 * x1273 + x834 * x1230 - x503 * x1281) - x61 * x1677
         - x1872 - x463 * x1716 - x1873 - x77 * x1732 - u1d * x1285 + u2d * x1365
         - u3d * x1748
         + u4d
-            * (x34 * x64 * (2.0 * x292 - x589 + x33 * x64 * (2.0 * ih22 - ih33))
-                + l6 * mh * (2.0 * (x34 * x61 * x498) + 2.0 * (l6 * x33 * x34))
+            * ((2.0 * x292 - x589 + (2.0 * ih22 - ih33) * pr3) * pr1
+                + (2.0 * (x498 * pr4) + 2.0 * (x33 * pr33)) * pr16
                 + mj * (2.0 * (x502 * x1229) + 2.0 * (x503 * x1230)) - x1850 - x1851
                 + 2.0 * x1852 - x1853 - x1854) + u5d * x1860 - u10d * x1866
-        - u11d * x1869 - x1874 + x557 * x1726 + u9d * x1863 - x33 * x64 * x1769
+        - u11d * x1869 - x1874 + x557 * x1726 + u9d * x1863 - x1769 * pr3
         - g * (mj * (x3 * x1229 - x2 * x1230) - x1870);
+    let pr275 = x1 * u1d;
+    let pr271 = x0 * u2d;
     dq[42usize] = -(x1872 + x1873 + x1874 + x463 * x1780 + x77 * x1784 + u3d * x1786
         + u4d
             * (x1850 + x1851 - 2.0 * x1852 + x1853 + x1854
                 - mj * (2.0 * (x502 * x1228) + 2.0 * (x175 * x503))) + u5d * x1875
         + u9d * x1876 + u10d * x1877 + u11d * x1879 - x557 * x1781
         - mj
-            * (x819 * x1228 + x502 * x1313 + x175 * x834 + x503 * x1314
-                - x1 * u1d * x1300 + x0 * u2d * x1300 + g * (x550 - x3 * x1228)));
+            * (x819 * x1228 + x502 * x1313 + x175 * x834 + x503 * x1314 - x1300 * pr275
+                + x1300 * pr271 + g * (x550 - x3 * x1228)));
     dq[43usize] = -(mj
-        * (l7 * (x560 * x819 + x37 * x69 * x834) + x502 * x1343 - x503 * x1345 - x1890
-            - x1891 + x1892) + x557 * x1893 + x463 * x1794 + x463 * x1050 - x77 * x1802
+        * (l7 * (x560 * x819 + x834 * pr0) + x502 * x1343 - x503 * x1345 - x1890 - x1891
+            + x1892) + x557 * x1893 + x463 * x1794 + x463 * x1050 - x77 * x1802
         - u3d * x1805
         + u4d
             * (x557 * (2.0 * x306 + 2.0 * x591 - 2.0 * x1880)
-                + l7 * mj * (2.0 * (x502 * x560) + 2.0 * (x37 * x69 * x503)))
-        - u5d * x1881 - u9d * x1887 - u10d * x1888 + u11d * x1889);
+                + (2.0 * (x502 * x560) + 2.0 * (x503 * pr0)) * pr17) - u5d * x1881
+        - u9d * x1887 - u10d * x1888 + u11d * x1889);
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
     dq[46usize] = -(u1d * x568 - u2d * x535);
+    let pr230 = u3 * x509;
+    let pr231 = u3 * x517;
     dq[47usize] = -(x1401 - x1402 + x1837
-        + g
-            * (mc * x3 * x49 + me * x3 * x483 + mf * x3 * x120 + x3 * mh * x520
-                - x3 * mj * x533) + u3 * x3 * x1894 + x6 * x1821
-        - mf * (x1383 + u3 * x117 * x1093) - mj * (u3 * x530 * x1105 - x533 * x1109)
-        + x33 * x1469 - x34 * x1470 - x38 * x69 * x1489 + x37 * x69 * x1491 + x72 * x1496
-        + x1 * x2 * u1d * x1118 - x0 * x2 * u2d * x1118 - u3d * x1500
-        + lam_5 * (x2 * (x22 + x4 * x43) + rf * x3 * x4 * x7 * x1512)
-        + mc * (x1379 + u3 * x52 * x1077) + me * (x1380 - u3 * x509 * x1086)
-        + mh * (u3 * x517 * x1099 - x520 * x1103)
-        - lam_4 * (x1819 + rf * (x1060 - x2 * x14 * x15 * ir0.powi(3i32))) - x7 * x1820);
+        + g * (mc * pr78 + me * pr42 + mf * pr41 + mh * pr186 - mj * pr187) + x1894 * pr6
+        + x6 * x1821 - mf * (x1383 + x1093 * pr156) - mj * (x530 * pr94 - x533 * x1109)
+        + x33 * x1469 - x34 * x1470 - x1489 * pr2 + x1491 * pr0 + x72 * x1496
+        + x1118 * pr351 - x1118 * pr352 - u3d * x1500
+        + lam_5 * (x2 * (x22 + x4 * x43) + x1512 * pr291) + mc * (x1379 + x1077 * pr155)
+        + me * (x1380 - x1086 * pr230) + mh * (x1099 * pr231 - x520 * x1103)
+        - lam_4 * (x1819 + rf * (x1060 - x2 * pr58 * ir0.powi(3i32))) - x7 * x1820);
+    let pr180 = x2 * mj;
     dq[48usize] = -(x340 + x341 - x342 + x343 + x6 * x1836
         + mj * (x533 * x787 - x533 * x1171 - x530 * x834 + x530 * x1166) + x33 * x1594
-        - x34 * x1595 - x38 * x69 * x1614 + x37 * x69 * x1616 + x72 * x1622 + u1d * x1175
+        - x34 * x1595 - x1614 * pr2 + x1616 * pr0 + x72 * x1622 + u1d * x1175
         + u2d * x1356 - u3d * x1627 + u4d * x1827
         - x2 * lam_1
             * (x27 - x116
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x17 + 5.0 * x1639 - ir0.powi(3i32)
-                            - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) + x5 * x1059))
+                + ((2.0 * x17 + 5.0 * x1639 - ir0.powi(3i32)
+                    - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr192 + x5 * x1059)
+                    * pr65)
         - lam_4
-            * (x4 * (d1 + x29 + x30 - rf * x2.powi(2i32) * x7 * x15 * ir0.powi(3i32))
+            * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr311 * ir0.powi(3i32))
                 + x5 * x1896) + mc * (x1516 + x1517 - x49 * x608 + x52 * x1129)
         + me * (x1518 + x1519 - x509 * x1141 - x483 * x654)
         + mf * (x1520 + x1521 - x117 * x1150 - x120 * x678)
         - mh * (x517 * x1156 + x517 * x727 + x520 * x1895)
         - x3 * lam_5 * (x44 - x4 * x1896) - x7 * x1834
         - g
-            * (mc * x2 * x52 + me * x2 * x509 + mf * x2 * x117 + x2 * mh * x517
-                + x2 * mj * x530));
+            * (mc * pr181 + me * x2 * x509 + mf * x2 * x117 + x2 * mh * x517
+                + x530 * pr180));
     dq[49usize] = 0.0;
     dq[50usize] = -(x7
-        * (x252 - x354 - x355 - x363 + x880 + x1641 - x1644 - x1650
-            + d3 * mf * g * x2 * x4) + x6 * x1842
-        + mf * (d3 * x7 * (x5 * x678 - x4 * x670) - x117 * x1195 - x120 * x1192)
+        * (x252 - x354 - x355 - x363 + x880 + x1641 - x1644 - x1650 + g * pr21 * pr25)
+        + x6 * x1842
+        + mf * ((x5 * x678 - x4 * x670) * pr13 - x117 * x1195 - x120 * x1192)
         - u1d * x1201 - u2d * x1362 + u3d * x1664 - u4d * x1838
         - u5d
-            * (x6 * x7 * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22)
-                + me * x7 * x106 * (2.0 * (x5 * x509) - 2.0 * (x4 * x483))
-                - d3 * mf * x7 * (2.0 * x1628 - 2.0 * x1629)) - u7d * x1897 + x1899
-        - lam_4 * (rf * x2 * x11 * x15 * ir0.powi(3i32) - x5 * x1671)
-        - x3 * x4 * lam_5 * x1671
-        - me * (x1643 - x7 * x106 * (x5 * x654 - x4 * x633) + x509 * x1184 - x1898));
+            * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr193
+                + (2.0 * (x5 * x509) - 2.0 * (x4 * x483)) * pr127
+                - (2.0 * x1628 - 2.0 * x1629) * pr103) - u7d * x1897 + x1899
+        - lam_4 * (x2 * pr248 * ir0.powi(3i32) - x5 * x1671) - lam_5 * x1671 * pr23
+        - me * (x1643 - (x5 * x654 - x4 * x633) * pr12 + x509 * x1184 - x1898));
     dq[51usize] = 0.0;
+    let pr152 = x33 * x34;
     dq[52usize] = -(x33 * x1871 + x34 * x1769
-        + mh
-            * (x517 * x1209 - l6 * x34 * x61 * x704 - l6 * x34 * x64 * x727
-                + x520 * x1215)
+        + mh * (x517 * x1209 - x704 * pr76 - x727 * pr59 + x520 * x1215)
         + mj * (x530 * x1249 - x787 * x1286 - x533 * x1281 - x834 * x1287) + x1917
-        + x38 * x69 * x1716 + x1918 + x37 * x69 * x1726 + x1919 - x72 * x1732
-        + u1d * x1288 + u2d * x1366 - u3d * x1757 - u4d * x1860
+        + x1716 * pr2 + x1918 + x1726 * pr0 + x1919 - x72 * x1732 + u1d * x1288
+        + u2d * x1366 - u3d * x1757 - u4d * x1860
         + u5d
-            * (x33 * x34 * (2.0 * ih22 - 2.0 * ih33)
+            * ((2.0 * ih22 - 2.0 * ih33) * pr152
                 + mj * (2.0 * (x530 * x1286) + 2.0 * (x533 * x1287)) + x1902
-                + 2.0 * x1903 - x1904
-                - mh * (2.0 * x1749 - 2.0 * (l6 * x34 * x61 * x517)) - x1905 - x1906)
-        + u9d * x1909 + u10d * x1912 + u11d * x1915 - g * (x1916 + x2 * mj * x1287));
-    dq[53usize] = -(x1917 + x1918 + x1919 + x38 * x69 * x1780 + x37 * x69 * x1781
-        - x72 * x1784 + u3d * x1787 + u4d * x1875
+                + 2.0 * x1903 - x1904 - mh * (2.0 * x1749 - 2.0 * (x517 * pr76)) - x1905
+                - x1906) + u9d * x1909 + u10d * x1912 + u11d * x1915
+        - g * (x1916 + x1287 * pr180));
+    dq[53usize] = -(x1917 + x1918 + x1919 + x1780 * pr2 + x1781 * pr0 - x72 * x1784
+        + u3d * x1787 + u4d * x1875
         + u5d
             * (x1902 + 2.0 * x1903 - x1904 - x1905 - x1906
                 + mj * (2.0 * (x530 * x1309) - 2.0 * (x533 * x1301))) + u9d * x1920
         + u10d * x1921 + u11d * x1922
         - mj
             * (x787 * x1309 - x533 * x1314 - x530 * x1306 - x834 * x1301 - u1d * x1317
-                - u2d * x1373 - g * x2 * x1301));
+                - u2d * x1373 - x1301 * pr104));
     dq[54usize] = -(mj
-        * (l7 * x560 * x787 - x530 * x1331 + x533 * x1345 + l7 * x557 * x834 + x1929
-            - u1d * x1347 - u2d * x1375) + x38 * x69 * x1930 + x72 * x1802 - u3d * x1807
-        - u4d * x1881
+        * (x787 * pr62 - x530 * x1331 + x533 * x1345 + x834 * pr53 + x1929 - u1d * x1347
+            - u2d * x1375) + x1930 * pr2 + x72 * x1802 - u3d * x1807 - u4d * x1881
         - u5d
-            * (mj * (2.0 * x1806 + 2.0 * (l7 * x530 * x560))
-                - x37 * x69 * (2.0 * x307 - x595 - x38 * x69 * (ij11 - 2.0 * ij22)))
-        - u9d * x1926 - u10d * x1927 - u11d * x1928 - x37 * x69 * x1893);
+            * (mj * (2.0 * x1806 + 2.0 * (x530 * pr62))
+                - (2.0 * x307 - x595 - (ij11 - 2.0 * ij22) * pr2) * pr0) - u9d * x1926
+        - u10d * x1927 - u11d * x1928 - x1893 * pr0);
     dq[55usize] = 0.0;
     dq[56usize] = 0.0;
     dq[57usize] = 0.0;
-    dq[58usize] = -(id22 * (u3 * x3 * x193 - x2 * u3d));
+    dq[58usize] = -(id22 * (x193 * pr6 - x2 * u3d));
     dq[59usize] = 0.0;
     dq[60usize] = 0.0;
     dq[61usize] = 0.0;
@@ -7321,52 +7790,51 @@ pub fn dynamics_jacobian(
     dq[66usize] = 0.0;
     dq[67usize] = 0.0;
     dq[68usize] = -(u1d * x570 + u2d * x538);
+    let pr293 = x4 * lam_4;
+    let pr360 = x106 * pr34;
+    let pr269 = g * x106;
     dq[69usize] = x1436 - x1437 - x1438 + x1447 + x1844 - x1845 - x1846
         + u3 * (x1434 - x1435 - x1445 + x1446) + u3d * x1502
         + lam_5
             * (d3 * x15
                 + rf
-                    * (x11 * x15 * ir0 + x5 * x14 * x15 * ir0.powi(3i32)
-                        - x10 * x14 * ir0 - x10 * x14 * x15.powi(2i32) * ir0.powi(3i32)))
-        - rf * x4 * lam_4 * (x6 * x1512 - x2 * ir0 - x3 * x14 * x15 * ir0.powi(3i32))
-        - mf * (x1843 + d3 * (x7 * (u3 * x4 * x1093 + x5 * x1092) + x6 * x1095))
-        - me
-            * (x7 * (u3 * x4 * x106 * x1086 - x5 * x106 * x1083) - x6 * x106 * x1088
-                + g * x14 * x106);
+                    * (pr52 * ir0 + x5 * pr58 * ir0.powi(3i32) - x10 * x14 * ir0
+                        - x10 * pr195 * ir0.powi(3i32)))
+        - rf * (pr299 - x2 * ir0 - x3 * pr58 * ir0.powi(3i32)) * pr293
+        - mf * (x1843 + d3 * (x7 * (x1093 * pr34 + x5 * x1092) + x6 * x1095))
+        - me * (x7 * (x1086 * pr360 - x1083 * pr44) - x1088 * pr19 + x14 * pr269);
     dq[70usize] = x1553 + x1554 + x1555 - x1899 + u1d * x1177 + u2d * x1358 - u3d * x1631
         - u4d * x1828
         - lam_4
-            * (d3 * x5 * x7
+            * (x5 * pr13
                 + rf
-                    * (x2 * x4.powi(2i32) * x7 * (x6 * x1640 - x3 * x15 * ir0.powi(3i32))
+                    * ((x6 * x1640 - pr288 * ir0.powi(3i32)) * pr192
                         + x5 * (x1060 - x1061)))
-        + x4 * lam_5
-            * (x115
-                + rf
-                    * (x17
-                        + x2 * x7
-                            * (x5 * x15 * ir0.powi(3i32) - x1931
-                                - x10 * x15.powi(2i32) * ir0.powi(3i32))
-                        - x3 * x6 * x15 * ir0)) + if11 * (x198 - x1566 - x1567)
+        + (x115
+            + rf
+                * (x17
+                    + (pr297 * ir0.powi(3i32) - x1931
+                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr67
+                    - x3 * pr137 * ir0)) * pr191 + if11 * (x198 - x1566 - x1567)
         - mf
             * (d3
                 * (x6 * x1151
                     - x7 * (x4 * (x665 - x668 + x1149) + x5 * (x677 + x1146 + x1147)))
-                + d3 * g * x2 * x4 * x7)
+                + pr104 * pr252)
         - me
             * (x1898
                 + x7
                     * (x4 * (x106 * x1141 - x106 * x633)
-                        + x5 * (x106 * x654 - x106 * x1135)) + x6 * x106 * x1142)
-        - x6 * x189 * x1933 - x7 * x189 * x1932;
+                        + x5 * (x106 * x654 - x106 * x1135)) + x1142 * pr19)
+        - x1933 * pr73 - x1932 * pr79;
     dq[71usize] = 0.0;
+    let pr308 = x11.powi(2i32) * x15.powi(2i32);
     dq[72usize] = -(x358 - x359 - x1647 - x1648 + x1656 - x1657
         - me
-            * (x6 * (x4 * x106 * x654 + x5 * x106 * x633 - x106 * x1187)
-                - x7 * (x4 * x106 * x1184 + x5 * x106 * x1183 - x106 * x661)
-                + g * x11 * x106)
+            * (x6 * (x654 * pr43 + x633 * pr44 - x106 * x1187)
+                - x7 * (x1184 * pr43 + x1183 * pr44 - x106 * x661) + x11 * pr269)
         - mf
-            * (d3 * g * x11
+            * (x11 * pr250
                 + d3
                     * (x6 * (x4 * x678 + x5 * x670 - x1196 - x1197)
                         + x7 * (x118 - x680 - x681 - x4 * x1195 - x5 * x1192)))
@@ -7375,17 +7843,15 @@ pub fn dynamics_jacobian(
             * (x25
                 - rf
                     * (2.0 * x1073 - x1639 + x1818 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr308 * ir0.powi(5i32)) - 5.0 * (pr308 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
-        - x4 * lam_4 * (x29 + rf * (x1840 + x1841 - x3 * x11 * x15 * ir0.powi(3i32)))
+        - (x29 + rf * (x1840 + x1841 - x3 * pr52 * ir0.powi(3i32))) * pr293
         - lam_5
             * (x24
                 - rf
-                    * (x14 * x15 * ir0 + x5 * x11 * x15 * ir0.powi(3i32)
-                        - x10 * x11 * ir0 - x10 * x11 * x15.powi(2i32) * ir0.powi(3i32)))
-        + u1d * x1203);
+                    * (pr58 * ir0 + x5 * pr52 * ir0.powi(3i32) - pr139 * ir0
+                        - x15.powi(2i32) * pr139 * ir0.powi(3i32))) + u1d * x1203);
     dq[73usize] = 0.0;
     dq[74usize] = 0.0;
     dq[75usize] = 0.0;
@@ -7393,8 +7859,9 @@ pub fn dynamics_jacobian(
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
     dq[79usize] = 0.0;
+    let pr363 = lam_5 * pr5;
     dq[80usize] = -(rf
-        * (x4 * x7 * x14 * x15 * lam_5 * ir0.powi(3i32)
+        * (pr58 * pr363 * ir0.powi(3i32)
             - lam_4 * (x1058 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
         - if22 * (x1429 - x1443 + x14 * u3d));
     dq[81usize] = -(x1835
@@ -7402,14 +7869,14 @@ pub fn dynamics_jacobian(
             * (rf
                 * (x4
                     * (x2
-                        * (x14 * x15 * lam_4 * ir0.powi(3i32)
-                            + x4 * x7 * x15 * lam_5 * ir0.powi(3i32)) - x3 * lam_4 * ir0)
-                    - x5 * lam_5 * ir0) - if22 * (x2 * x4 * u3d + x5 * u4d)));
+                        * (lam_4 * pr58 * ir0.powi(3i32) + x15 * pr363 * ir0.powi(3i32))
+                        - x3 * lam_4 * ir0) - x5 * lam_5 * ir0)
+                - if22 * (u3d * pr25 + x5 * u4d)));
     dq[82usize] = 0.0;
     dq[83usize] = -(rf
-        * (x4 * lam_5 * (x6 * ir0 - x7 * x11 * x15 * ir0.powi(3i32))
-            - lam_4 * (x1931 + x11 * x14 * x15 * ir0.powi(3i32)))
-        + if22 * (x11 * u3d + x4 * x6 * u4d + x7 * u5d - x241 + x1651 + x1652 + x1653));
+        * ((x6 * ir0 - x7 * pr52 * ir0.powi(3i32)) * pr191
+            - lam_4 * (x1931 + x14 * pr52 * ir0.powi(3i32)))
+        + if22 * (x11 * u3d + u4d * pr26 + x7 * u5d - x241 + x1651 + x1652 + x1653));
     dq[84usize] = 0.0;
     dq[85usize] = 0.0;
     dq[86usize] = 0.0;
@@ -7418,65 +7885,62 @@ pub fn dynamics_jacobian(
     dq[89usize] = 0.0;
     dq[90usize] = -(u1d * x572 - u2d * x549);
     dq[91usize] = -(x1462 + x1463 + x1464 - x1465
-        + l6 * mh * (u3 * x34 * x64 * x1099 - x34 * x61 * x1103 - x33 * x1101)
-        - mj * (x172 * x1107 - x546 * x1109 - u3 * x543 * x1105) - x1936 - x1937
-        + u1d * x1123 - u2d * x1354 + u3d * x1505 - g * (x1870 + mj * (x1934 + x1935)));
+        + (x1099 * pr119 - x1103 * pr4 - x33 * x1101) * pr16
+        - mj * (x172 * x1107 - x546 * x1109 - x543 * pr94) - x1936 - x1937 + u1d * x1123
+        - u2d * x1354 + u3d * x1505 - g * (x1870 + mj * (x1934 + x1935)));
     dq[92usize] = -(x1587 - x1588 + x1589 - x1590 - x1591
-        - l6 * mh * (x34 * x64 * (x722 + x723 - x1155) + x34 * x61 * x1895 - x33 * x1159)
+        - ((x722 + x723 - x1155) * pr1 + x1895 * pr4 - x33 * x1159) * pr16
         + mj * (x543 * x1938 + x546 * x787 + x172 * x1170 - x546 * x1171) - x1939 - x1940
         + u1d * x1178 + u2d * x1359 + u3d * x1634 - u4d * x1831
-        - g * (x1916 - x2 * mj * x543));
+        - g * (x1916 - x543 * pr180));
     dq[93usize] = 0.0;
     dq[94usize] = 0.0;
     dq[95usize] = 0.0;
+    let pr347 = k9 * stiffness_factor;
+    let pr212 = c9 * damping_factor;
     dq[96usize] = -(x1673 + x1674 + x1675 + x1676
         + mj
             * (x172 * x1273 + x180 * x819 - x546 * x1281 - x834 * x1292 - x543 * x1249
-                + x787 * x1290 - g * (x1941 - x163 * x577) - l7 * u11d * x1948
-                - u10d * x1944) + x1949 - x1950 + u1d * x1294 - u2d * x1367 + u3d * x1760
-        + u5d * x1909
+                + x787 * x1290 - g * (x1941 - x163 * x577) - x1948 * pr38 - u10d * x1944)
+        + x1949 - x1950 + u1d * x1294 - u2d * x1367 + u3d * x1760 + u5d * x1909
         + u9d
-            * (l6.powi(2i32) * mh
-                * (2.0 * (x33 * x34) - 2.0 * (x33 * x34 * x64.powi(2i32))
-                    - 2.0 * (x33 * x34 * x61.powi(2i32)))
+            * ((2.0 * pr152 - 2.0 * (x64.powi(2i32) * pr152)
+                - 2.0 * (x61.powi(2i32) * pr152)) * pr326
                 - mj
                     * (2.0 * (x172 * x180) - 2.0 * (x543 * x1290)
                         - 2.0 * (x546 * x1292))) - u4d * x1863
         - mh
             * (l6
-                * (x33 * x61 * x727 - x34 * x61 * x1215 - x33 * x1213 + x34 * x721
-                    - x33 * x64 * x704 - x34 * x64 * x1209) - g * l6 * x577)
+                * (x727 * pr10 - x1215 * pr4 - x33 * x1213 + x34 * x721 - x704 * pr3
+                    - x1209 * pr1) - g * pr323)
         - d5
-            * (d5 * x33 * (k9 * stiffness_factor * x33 - u9 * c9 * damping_factor * x34)
-                - d5 * x34
-                    * (k9 * stiffness_factor * x34 + u9 * c9 * damping_factor * x33)));
+            * ((x33 * pr347 - pr45 * pr212) * pr322
+                - (x34 * pr347 + pr37 * pr212) * pr143));
     dq[97usize] = mj
         * (x543 * x1306 - x172 * x1313 - x323 * x819 - x546 * x1314 + x834 * x1308
             - x787 * x1311 + g * (x1941 - x155 * x577) - u2d * x1374 - u10d * x1951
-            + l7 * u11d * x1952 + u1d * x1319
+            + x1952 * pr38 + u1d * x1319
             + u9d * (2.0 * (x172 * x323) - 2.0 * (x543 * x1311) - 2.0 * (x546 * x1308)))
         - x1953 + x1954 - u3d * x1788 - u4d * x1876 - u5d * x1920;
+    let pr270 = g * pr7;
     dq[98usize] = -(mj
-        * (l7 * x37 * x72 * x819 - x172 * x1343 + x546 * x1345 + l7 * x37 * x834 * x1334
-            - l7 * x37 * x787 * x1337 + x543 * x1331 - u1d * x1349
-            - g * l7 * x37 * (x36 * x579 + x35 * x577) + u2d * x1376) + x1958 + x1959
-        - u3d * x1813 - u4d * x1887 - u5d * x1926
+        * (x819 * pr77 - x172 * x1343 + x546 * x1345 + x834 * pr63 - x787 * pr64
+            + x543 * x1331 - u1d * x1349 - (x36 * x579 + x35 * x577) * pr270
+            + u2d * x1376) + x1958 + x1959 - u3d * x1813 - u4d * x1887 - u5d * x1926
         - u9d
-            * (mj
-                * (2.0 * (l7 * x37 * x72 * x172) + 2.0 * (l7 * x37 * x543 * x1337)
-                    + 2.0 * (l7 * x37 * x546 * x1334)) - x1955) + u10d * x1956
-        + u11d * x1957);
+            * (mj * (2.0 * (x172 * pr77) + 2.0 * (x543 * pr64) + 2.0 * (x546 * pr63))
+                - x1955) + u10d * x1956 + u11d * x1957);
     dq[99usize] = 0.0;
     dq[100usize] = 0.0;
     dq[101usize] = -(mj * (u1d * x573 - u2d * x552));
     dq[102usize] = x1936 + x1937
         + mj
-            * (u3 * x166 * x1105 + x175 * x1107 - x178 * x1109 + g * x169
-                - x1 * u1d * x1125 + x0 * u2d * x1125) - u3d * x1506;
+            * (x166 * pr94 + x175 * x1107 - x178 * x1109 + g * x169 - x1125 * pr275
+                + x1125 * pr271) - u3d * x1506;
     dq[103usize] = x1939 + x1940 - u3d * x1635 + u4d * x1832
         - mj
             * (x178 * x787 + x175 * x1170 - x178 * x1171 - x166 * x834 + x166 * x1166
-                - g * x2 * x166 - u1d * x313 - u2d * x325);
+                - x166 * pr104 - u1d * x313 - u2d * x325);
     dq[104usize] = 0.0;
     dq[105usize] = 0.0;
     dq[106usize] = 0.0;
@@ -7492,214 +7956,198 @@ pub fn dynamics_jacobian(
         - u4d * x1877 - u5d * x1921;
     dq[109usize] = -(x1958 + x1959
         + mj
-            * (l7 * x37 * (x77 * x787 + x72 * x819 + x80 * x834) - x166 * x1331
-                - x175 * x1343 + x178 * x1345 + g * l7 * x37 * x88 - l7 * x37 * u1d * x89
-                - l7 * x37 * u2d * x90) - u3d * x1814 - u4d * x1888 - u5d * x1927
-        + u9d * x1956
+            * ((x77 * x787 + x72 * x819 + x80 * x834) * pr7 - x166 * x1331 - x175 * x1343
+                + x178 * x1345 + x88 * pr270 - u1d * x89 * pr7 - u2d * x90 * pr7)
+        - u3d * x1814 - u4d * x1888 - u5d * x1927 + u9d * x1956
         + u10d
             * (x1955
-                - l7 * mj * x37
-                    * (2.0 * (x77 * x166) + 2.0 * (x72 * x175) + 2.0 * (x80 * x178)))
-        + u11d * x1969);
+                - mj * (2.0 * (x77 * x166) + 2.0 * (x72 * x175) + 2.0 * (x80 * x178))
+                    * pr7) + u11d * x1969);
     dq[110usize] = 0.0;
     dq[111usize] = 0.0;
     dq[112usize] = mj * (x1816 + x1817);
     dq[113usize] = x1492 + x1493 + x1494 + x1495
-        + mj
-            * (x1890 + x1891 - x1892
-                - l7 * (x37 * x69 * x1107 + x560 * x1109 + u3 * x557 * x1105))
+        + mj * (x1890 + x1891 - x1892 - l7 * (x1107 * pr0 + x560 * x1109 + x557 * pr94))
         - u3d * x1507;
     dq[114usize] = x1617 - x1618 + x1619 - x1620 - x1621 - u3d * x1637 + u4d * x1833
         - mj
-            * (x1929
-                - l7 * (x37 * x69 * x1170 - x560 * x787 + x560 * x1171 - x557 * x1938)
-                - l7 * u1d * x1179 - l7 * u2d * x1360);
+            * (x1929 - l7 * (x1170 * pr0 - x560 * x787 + x560 * x1171 - x557 * x1938)
+                - x1179 * pr114 - x1360 * pr115);
     dq[115usize] = 0.0;
     dq[116usize] = 0.0;
     dq[117usize] = 0.0;
+    let pr329 = l7 * u9d;
     dq[118usize] = -(x1727 + x1728 + x1729 - x1730 - x1731 + u3d * x1768 + u4d * x1869
         + u5d * x1915
         - mj
-            * (l7
-                * (x37 * x69 * x1273 - x1970 - x1971 + x560 * x1281 + x1972
-                    + x557 * x1249) + x1973 + x1974 + l7 * u9d * x1948 + x1975 + x1976
-                - x1977));
+            * (l7 * (x1273 * pr0 - x1970 - x1971 + x560 * x1281 + x1972 + x557 * x1249)
+                + x1973 + x1974 + x1948 * pr329 + x1975 + x1976 - x1977));
     dq[119usize] = -(x1727 - x1730 - x1731 + x1782 + x1783 + u3d * x1790 + u4d * x1879
         + u5d * x1922
         - mj
             * (x1973 + x1974 + x1975 + x1976 - x1977
                 - l7
-                    * (x1970 + x1971 - x1972 - x37 * x69 * x1313 - x557 * x1306
-                        + x560 * x1314) + l7 * u9d * x1952));
+                    * (x1970 + x1971 - x1972 - x1313 * pr0 - x557 * x1306 + x560 * x1314)
+                + x1952 * pr329));
     dq[120usize] = k11 * stiffness_factor + x1798 + x1799 - x1800 + x1801 + u3d * x1815
         + u5d * x1928 - u10d * x1969 - u4d * x1889 - u9d * x1957
         - mj
             * (l7
-                * (x38 * x69 * x819 + x37 * x69 * x1343 - x463 * x787 + x560 * x1345
-                    - x468 * x834 + x557 * x1331) - g * l7 * x581 + l7 * u1d * x1350
-                + l7 * u2d * x1377
-                + l7.powi(2i32) * u11d
-                    * (2.0 * (x37 * x38 * x69.powi(2i32)) + 2.0 * (x468 * x560)
-                        - 2.0 * (x463 * x557)));
+                * (x819 * pr2 + x1343 * pr0 - x463 * x787 + x560 * x1345 - x468 * x834
+                    + x557 * x1331) - x581 * pr177 + x1350 * pr114 + x1377 * pr115
+                + (2.0 * (x69.powi(2i32) * pr349) + 2.0 * (x468 * x560)
+                    - 2.0 * (x463 * x557)) * pr332);
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = mc * (x1 * x1979 - x0 * x1981)
-        - rr * md * (2.0 * (u4 * x0 * x2) - 2.0 * (u3 * x1 * x3))
-        + me * (x1 * x1982 - x0 * x1984) + mf * (x1 * x1985 - x0 * x1987)
-        - mh * (x0 * x1988 + x1 * x1989) + mj * (x0 * x1990 - x1 * x1992);
-    du[3usize] = mc * (x1 * x1995 + u3 * x0 * x1994)
-        - rr * md * (2.0 * (u3 * x0 * x2) - 2.0 * (u4 * x1 * x3))
-        + me * (x1 * x1999 + u3 * x0 * x1997) + mf * (x1 * x2004 + u3 * x0 * x2001)
-        - mh * (x1 * x2008 - u3 * x0 * x2005) + mj * (u3 * x0 * x2009 + x1 * x2012);
+        - (2.0 * (x0 * pr18) - 2.0 * pr277) * pr61 + me * (x1 * x1982 - x0 * x1984)
+        + mf * (x1 * x1985 - x0 * x1987) - mh * (x0 * x1988 + x1 * x1989)
+        + mj * (x0 * x1990 - x1 * x1992);
+    du[3usize] = mc * (x1 * x1995 + x1994 * pr54)
+        - (2.0 * pr274 - 2.0 * (u4 * pr15)) * pr61 + me * (x1 * x1999 + x1997 * pr54)
+        + mf * (x1 * x2004 + x2001 * pr54) - mh * (x1 * x2008 - x2005 * pr54)
+        + mj * (x2009 * pr54 + x1 * x2012);
     du[4usize] = -(mc * (x1 * x2015 + x0 * x2014) - me * (x1 * x2021 - x0 * x2019)
         - mf * (x1 * x2026 - x0 * x2024) - mh * (x1 * x2033 + x0 * x2029)
         - mj * (x1 * x2041 + x0 * x2037));
     du[5usize] = 0.0;
-    du[6usize] = me * (x1 * x2046 - x0 * x2044) + mf * (x1 * x2050 - d3 * x0 * x2048);
+    let pr102 = d3 * x2048;
+    du[6usize] = me * (x1 * x2046 - x0 * x2044) + mf * (x1 * x2050 - x0 * pr102);
     du[7usize] = 0.0;
-    du[8usize] = mh * (x0 * l6 * x2051 - x1 * x2054) + mj * (x0 * x2059 - x1 * x2063);
+    let pr144 = l6 * x2051;
+    du[8usize] = mh * (x0 * pr144 - x1 * x2054) + mj * (x0 * x2059 - x1 * x2063);
     du[9usize] = -(mj * (x0 * x2064 + x1 * x2068));
-    du[10usize] = -(mj * (x0 * l7 * x2070 - x1 * x2073));
+    let pr91 = l7 * x2070;
+    du[10usize] = -(mj * (x0 * pr91 - x1 * x2073));
     du[11usize] = 0.0;
     du[12usize] = 0.0;
     du[13usize] = -(mc * (x1 * x1981 + x0 * x1979)
-        + rr * md * (2.0 * (u4 * x1 * x2) + 2.0 * (u3 * x0 * x3))
-        + me * (x1 * x1984 + x0 * x1982) + mf * (x1 * x1987 + x0 * x1985)
-        + mh * (x1 * x1988 - x0 * x1989) - mj * (x0 * x1992 + x1 * x1990));
-    du[14usize] = mc * (u3 * x1 * x1994 - x0 * x1995)
-        - rr * md * (2.0 * (u3 * x1 * x2) + 2.0 * (u4 * x0 * x3))
-        - me * (x0 * x1999 - u3 * x1 * x1997) - mf * (x0 * x2004 - u3 * x1 * x2001)
-        + mj * (u3 * x1 * x2009 - x0 * x2012) + mh * (u3 * x1 * x2005 + x0 * x2008);
+        + (2.0 * (x1 * pr18) + 2.0 * pr273) * pr61 + me * (x1 * x1984 + x0 * x1982)
+        + mf * (x1 * x1987 + x0 * x1985) + mh * (x1 * x1988 - x0 * x1989)
+        - mj * (x0 * x1992 + x1 * x1990));
+    du[14usize] = mc * (x1994 * pr55 - x0 * x1995)
+        - (2.0 * pr278 + 2.0 * (u4 * pr14)) * pr61 - me * (x0 * x1999 - x1997 * pr55)
+        - mf * (x0 * x2004 - x2001 * pr55) + mj * (x2009 * pr55 - x0 * x2012)
+        + mh * (x2005 * pr55 + x0 * x2008);
     du[15usize] = mc * (x0 * x2015 - x1 * x2014) - mh * (x0 * x2033 - x1 * x2029)
         - mj * (x0 * x2041 - x1 * x2037) - me * (x1 * x2019 + x0 * x2021)
         - mf * (x1 * x2024 + x0 * x2026);
     du[16usize] = 0.0;
-    du[17usize] = -(me * (x0 * x2046 + x1 * x2044)
-        + mf * (x0 * x2050 + d3 * x1 * x2048));
+    du[17usize] = -(me * (x0 * x2046 + x1 * x2044) + mf * (x0 * x2050 + x1 * pr102));
     du[18usize] = 0.0;
-    du[19usize] = mh * (x0 * x2054 + x1 * l6 * x2051) + mj * (x0 * x2063 + x1 * x2059);
+    du[19usize] = mh * (x0 * x2054 + x1 * pr144) + mj * (x0 * x2063 + x1 * x2059);
     du[20usize] = mj * (x0 * x2068 - x1 * x2064);
-    du[21usize] = -(mj * (x0 * x2073 + x1 * l7 * x2070));
+    du[21usize] = -(mj * (x0 * x2073 + x1 * pr91));
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = x2
         * (x3 * x1514 + x64 * x2136
             - x5 * (x398 + x2077 - x2078 - x2079 - x2080 + x2085 - x2086) - x4 * x2161)
-        + mc * (x3 * x54 * x1981 - x49 * x1979) + me * (x480 * x1984 - x483 * x1982)
+        + mc * (x1981 * pr135 - x49 * x1979) + me * (x480 * x1984 - x483 * x1982)
         + mf * (x487 * x1987 - x120 * x1985) + mh * (x460 * x1988 - x454 * x1989)
         + mj * (x476 * x1990 - x465 * x1992) + x3 * (x2 * x1400 + x2081 - x2082)
         + x11 * (x406 + x407 - x2101 - x2102 - x2103)
-        + x15 * (x409 + x410 - x411 - x412 + x2106) + if22 * x15 * x2115 + x579 * x2137
+        + x15 * (x409 + x410 - x411 - x412 + x2106) + x2115 * pr85 + x579 * x2137
         + x581 * x2153 + x583 * x2154 + x88 * x2160 - x11 * (x2113 + x2114)
         - x577 * x2138;
+    let pr95 = u3 * x2009;
     du[25usize] = x2
         * (x64 * x2196 + 2.0 * x2222 - x5 * (x416 - x417 - x424 - x2163 + x2164 + x2166)
-            - x4 * x2221)
-        + mc * (u5 * x2 * x49 * x1980 - u4 * x3 * x49 * x1993 - u3 * x3 * x54 * x1994)
-        + mj * (u3 * x476 * x2009 + x2 * x465 * x2010 - x3 * x465 * x2011)
+            - x4 * x2221) + mc * (x1980 * pr358 - x49 * pr369 - x1994 * pr359)
+        + mj * (x476 * pr95 + x2010 * pr35 - x2011 * pr24)
         + x11 * (x425 - x426 - x2172 + x2173 - x2174)
         + x15 * (x429 + x430 - x431 - x432 + x2176) + x11 * (x2180 - x2181)
-        + if22 * x15 * x2182 + x579 * x2197 - x581 * x2213 + x583 * x2214 - x88 * x2220
-        - me * (x2 * x483 * x1998 + x3 * x483 * x1996 + u3 * x480 * x1997)
-        - mf * (x3 * x120 * x2000 + u3 * x487 * x2001 - x2 * x120 * x2003)
-        - mh * (u3 * x460 * x2005 + x2 * x454 * x2006 + x3 * x454 * x2007) - x577 * x2198
+        + x2182 * pr85 + x579 * x2197 - x581 * x2213 + x583 * x2214 - x88 * x2220
+        - me * (x1998 * pr106 + x1996 * pr42 + x1997 * pr229)
+        - mf * (x2000 * pr41 + x2001 * pr157 - x2003 * pr105)
+        - mh * (x2005 * pr228 + x2006 * pr68 + x2007 * pr50) - x577 * x2198
         - x3 * (x419 - x420 - x421 - x422 + x423 + x452);
     du[26usize] = x2
         * (x64 * x2243 - x5 * (x203 - 2.0 * x204 - x338 - x436 - x437) - x4 * x2263)
-        + mc * (x2 * x49 * x387 + x3 * x54 * x2014 + x3 * x49 * x2013)
-        + me * (x480 * x2019 + x2 * x483 * x2020 - x3 * x483 * x2018)
-        + mf * (x487 * x2024 + x2 * x120 * x2025 - x3 * x120 * x2023)
-        - mh * (x460 * x2029 - x2 * x454 * x2031 + x3 * x454 * x2032)
-        - x11 * (x442 - x2233) - x579 * x2244 + x581 * x2255 - x583 * x2256 + x88 * x2262
-        + mj * (x2 * x465 * x2039 - x3 * x465 * x2040 + x476 * x2037)
-        + x11 * (x2226 + x2227 + x2228) - x15 * (x2229 + x2230) - if22 * x7 * x15 * x2224
+        + mc * (x49 * pr283 + x2014 * pr135 + x2013 * pr78)
+        + me * (x480 * x2019 + x2020 * pr106 - x2018 * pr42)
+        + mf * (x487 * x2024 + x2025 * pr105 - x2023 * pr41)
+        - mh * (x460 * x2029 - x2031 * pr68 + x2032 * pr50) - x11 * (x442 - x2233)
+        - x579 * x2244 + x581 * x2255 - x583 * x2256 + x88 * x2262
+        + mj * (x2039 * pr35 - x2040 * pr24 + x476 * x2037)
+        + x11 * (x2226 + x2227 + x2228) - x15 * (x2229 + x2230) - pr85 * pr138
         + x577 * x2245;
     du[27usize] = x451;
-    du[28usize] = me * (x480 * x2044 - x2 * x483 * x2045 - x3 * x483 * x2043)
-        + mf * (d3 * x487 * x2048 - d3 * x2 * x7 * x120 * x2049 - d3 * x3 * x120 * x2047)
+    du[28usize] = me * (x480 * x2044 - x2045 * pr106 - x2043 * pr42)
+        + mf * (x487 * pr102 - pr105 * pr153 - pr41 * pr126)
         - x11 * (x246 - x445 + x2265) + x15 * (x243 + 2.0 * x244 - x446 - x2268)
-        - ie31 * x2 * x4 * x2269 - x11 * (x277 - x2270) - if22 * x15 * x2267;
-    du[29usize] = -(x11 * x2271 - x2 * x4 * x2272);
-    du[30usize] = -(mh
-        * (l6 * x460 * x2051 + x2 * l6 * x454 * x2052 + x3 * l6 * x454 * x2053)
-        + mj * (x2 * x465 * x2061 + x3 * x465 * x2062 - x476 * x2059) + x579 * x2275
-        + x581 * x2291 + x583 * x2296 + x88 * x2302 + x577 * x2276
-        - x2 * ih31 * x64 * x2274);
-    du[31usize] = -(mj * (x476 * x2064 + x3 * x465 * x2067 - x2 * x465 * x2066)
-        + x581 * x2304 + x583 * x2305 + x88 * x2308);
-    du[32usize] = mj
-        * (x2 * l7 * x465 * x2071 + x3 * l7 * x465 * x2072 - l7 * x476 * x2070)
-        - x581 * x2312 + x583 * x2313 - ij31 * x88 * x2314;
+        - x2269 * pr176 - x11 * (x277 - x2270) - x2267 * pr85;
+    du[29usize] = -(x11 * x2271 - x2272 * pr25);
+    du[30usize] = -(mh * (x460 * pr144 + pr68 * pr203 + pr50 * pr204)
+        + mj * (x2061 * pr35 + x2062 * pr24 - x476 * x2059) + x579 * x2275 + x581 * x2291
+        + x583 * x2296 + x88 * x2302 + x577 * x2276 - x2274 * pr210);
+    du[31usize] = -(mj * (x476 * x2064 + x2067 * pr24 - x2066 * pr35) + x581 * x2304
+        + x583 * x2305 + x88 * x2308);
+    let pr151 = ij31 * x2314;
+    du[32usize] = mj * (pr35 * pr92 + pr24 * pr93 - x476 * pr91) - x581 * x2312
+        + x583 * x2313 - x88 * pr151;
     du[33usize] = 0.0;
     du[34usize] = 0.0;
-    du[35usize] = -(x5 * x2161 + x2 * (2.0 * x2222 + mc * x54 * x1979)
-        + me * (x2 * x490 * x1982 - x3 * x7 * x106 * x1982)
-        + mf * (x2 * x494 * x1985 - d3 * x3 * x7 * x1985) - x61 * x2136 - x463 * x2153
-        - x77 * x2160 - mh * x500 * x1989 - mj * x506 * x1992 + x34 * x64 * x2137
-        + x33 * x64 * x2138 + x557 * x2154
+    du[35usize] = -(x5 * x2161 + x2 * (2.0 * x2222 + x1979 * pr66)
+        + me * (x1982 * pr284 - x1982 * pr189) + mf * (x1985 * pr285 - x1985 * pr190)
+        - x61 * x2136 - x463 * x2153 - x77 * x2160 - x1989 * pr145 - x1992 * pr337
+        + x2137 * pr1 + x2138 * pr3 + x557 * x2154
         - x4
             * (x398 + x2077 - x2078 - x2079 - x2080 + x2085 - x2086 - x7 * x2317
                 + x6 * x2315));
     du[36usize] = x4
         * (x416 - x417 - x424 - x2163 + x2164 + x2166 + x6 * x2318 - x7 * x2320)
-        + u5 * mc * x54 * x1980 - me * (x490 * x1998 - x7 * x106 * x1996) + x61 * x2196
-        - x463 * x2213 - x77 * x2220 + mf * (d3 * x7 * x2000 + x494 * x2003)
-        + mh * (x498 * x2006 + l6 * x34 * x2007) - mj * (x502 * x2010 - x503 * x2011)
-        - x34 * x64 * x2197 - x33 * x64 * x2198 - x557 * x2214 - x5 * x2221;
-    du[37usize] = mc * x54 * x387
+        + pr66 * pr243 - me * (x490 * x1998 - x1996 * pr12) + x61 * x2196 - x463 * x2213
+        - x77 * x2220 + mf * (x2000 * pr13 + x494 * x2003)
+        + mh * (x498 * x2006 + x2007 * pr33) - mj * (x502 * x2010 - x503 * x2011)
+        - x2197 * pr1 - x2198 * pr3 - x557 * x2214 - x5 * x2221;
+    du[37usize] = x387 * pr66
         + x4 * (x203 - 2.0 * x204 - x338 - x436 - x437 + x7 * x2322 - x6 * x2321)
-        + me * (x490 * x2020 + x7 * x106 * x2018) + mf * (x494 * x2025 + d3 * x7 * x2023)
-        - mh * (x498 * x2031 - l6 * x34 * x2032) - mj * (x502 * x2039 - x503 * x2040)
-        + x463 * x2255 + x77 * x2262 + x61 * x2243 + x34 * x64 * x2244
-        + x33 * x64 * x2245 + x557 * x2256 - x5 * x2263;
+        + me * (x490 * x2020 + x2018 * pr12) + mf * (x494 * x2025 + x2023 * pr13)
+        - mh * (x498 * x2031 - x2032 * pr33) - mj * (x502 * x2039 - x503 * x2040)
+        + x463 * x2255 + x77 * x2262 + x61 * x2243 + x2244 * pr1 + x2245 * pr3
+        + x557 * x2256 - x5 * x2263;
     du[38usize] = -(id22 * x197);
-    du[39usize] = -(x4 * (x6 * x2323 + x7 * x2324)
-        + me * (x490 * x2045 - x7 * x106 * x2043)
-        + mf * (d3 * x7 * x494 * x2049 - d3.powi(2i32) * x7 * x2047)
-        + ie31 * x5 * x2269);
-    du[40usize] = -(x4 * x6 * x2271 - x5 * x2272);
-    du[41usize] = mh * (l6 * x498 * x2052 + l6.powi(2i32) * x34 * x2053)
-        + mj * (x502 * x2061 + x503 * x2062) + ih31 * x61 * x2274 - x463 * x2291
-        - x77 * x2302 + x34 * x64 * x2275 - x33 * x64 * x2276 + x557 * x2296;
+    du[39usize] = -(x4 * (x6 * x2323 + x7 * x2324) + me * (x490 * x2045 - x2043 * pr12)
+        + mf * (x494 * pr153 - d3.powi(2i32) * x7 * x2047) + x2269 * pr175);
+    du[40usize] = -(x2271 * pr26 - x5 * x2272);
+    du[41usize] = mh * (x498 * pr203 + l6.powi(2i32) * x34 * x2053)
+        + mj * (x502 * x2061 + x503 * x2062) + x2274 * pr209 - x463 * x2291 - x77 * x2302
+        + x2275 * pr1 - x2276 * pr3 + x557 * x2296;
     du[42usize] = mj * (x503 * x2067 - x502 * x2066) + x557 * x2305 - x463 * x2304
         - x77 * x2308;
-    du[43usize] = -(mj * (l7 * x502 * x2071 + l7 * x503 * x2072) + x463 * x2312
-        + ij31 * x77 * x2314 + x557 * x2313);
+    du[43usize] = -(mj * (x502 * pr92 + x503 * pr93) + x463 * x2312 + x77 * pr151
+        + x557 * x2313);
     du[44usize] = 0.0;
     du[45usize] = 0.0;
     du[46usize] = x2081 - x2082 + x2 * x1894 + x6 * x2317 + x7 * x2315
-        - mc * (x52 * x1981 + x3 * x49 * x1979) - me * (x509 * x1984 + x3 * x483 * x1982)
-        - mf * (x117 * x1987 + x3 * x120 * x1985)
-        - mh * (x517 * x1988 - x3 * x520 * x1989) + x33 * x2137 - x34 * x2138
-        + x38 * x69 * x2153 + x37 * x69 * x2154 - x72 * x2160
-        + mj * (x530 * x1990 - x3 * x533 * x1992);
+        - mc * (x52 * x1981 + x1979 * pr78) - me * (x509 * x1984 + x1982 * pr42)
+        - mf * (x117 * x1987 + x1985 * pr41) - mh * (x517 * x1988 - x1989 * pr186)
+        + x33 * x2137 - x34 * x2138 + x2153 * pr2 + x2154 * pr0 - x72 * x2160
+        + mj * (x530 * x1990 - x1992 * pr187);
     du[47usize] = -(x419 - x420 - x421 - x422 + x423 + x452
-        + mc * (u4 * x49 * x1993 - u3 * x52 * x1994)
-        + me * (x483 * x1996 - u3 * x509 * x1997)
-        + mf * (x120 * x2000 - u3 * x117 * x2001) - x33 * x2197 + x34 * x2198
-        + x38 * x69 * x2213 - x37 * x69 * x2214 - x72 * x2220
-        - mh * (x520 * x2007 + u3 * x517 * x2005)
-        - mj * (u3 * x530 * x2009 - x533 * x2011) - x7 * x2318 - x6 * x2320);
+        + mc * (x1993 * pr165 - x1994 * pr155) + me * (x483 * x1996 - x1997 * pr230)
+        + mf * (x120 * x2000 - x2001 * pr156) - x33 * x2197 + x34 * x2198 + x2213 * pr2
+        - x2214 * pr0 - x72 * x2220 - mh * (x520 * x2007 + x2005 * pr231)
+        - mj * (x530 * pr95 - x533 * x2011) - x7 * x2318 - x6 * x2320);
     du[48usize] = -(x6 * x2322 + x7 * x2321 + mc * (x52 * x2014 - x49 * x2013)
         + me * (x509 * x2019 + x483 * x2018) + mf * (x117 * x2024 + x120 * x2023)
         - mh * (x517 * x2029 + x520 * x2032) - mj * (x530 * x2037 - x533 * x2040)
-        + x33 * x2244 - x34 * x2245 - x38 * x69 * x2255 + x37 * x69 * x2256
-        + x72 * x2262);
+        + x33 * x2244 - x34 * x2245 - x2255 * pr2 + x2256 * pr0 + x72 * x2262);
     du[49usize] = 0.0;
     du[50usize] = -(x7 * x2323 + me * (x509 * x2044 + x483 * x2043)
-        + mf * (d3 * x117 * x2048 + d3 * x120 * x2047) - x6 * x2324);
+        + mf * (x117 * pr102 + x120 * pr126) - x6 * x2324);
     du[51usize] = -(x7 * x2271);
-    du[52usize] = mh * (l6 * x517 * x2051 + l6 * x520 * x2053)
-        + mj * (x530 * x2059 - x533 * x2062) - x33 * x2275 - x34 * x2276
-        - x38 * x69 * x2291 - x37 * x69 * x2296 + x72 * x2302;
-    du[53usize] = -(mj * (x533 * x2067 + x530 * x2064) + x38 * x69 * x2304
-        + x37 * x69 * x2305 - x72 * x2308);
-    du[54usize] = -(mj * (l7 * x530 * x2070 - l7 * x533 * x2072) + x38 * x69 * x2312
-        - x37 * x69 * x2313 - ij31 * x72 * x2314);
+    du[52usize] = mh * (x517 * pr144 + x520 * pr204) + mj * (x530 * x2059 - x533 * x2062)
+        - x33 * x2275 - x34 * x2276 - x2291 * pr2 - x2296 * pr0 + x72 * x2302;
+    du[53usize] = -(mj * (x533 * x2067 + x530 * x2064) + x2304 * pr2 + x2305 * pr0
+        - x72 * x2308);
+    du[54usize] = -(mj * (x530 * pr91 - x533 * pr93) + x2312 * pr2 - x2313 * pr0
+        - x72 * pr151);
     du[55usize] = 0.0;
     du[56usize] = 0.0;
     du[57usize] = x451;
-    du[58usize] = -(id22 * x418);
+    du[58usize] = -pr263;
     du[59usize] = 0.0;
     du[60usize] = 0.0;
     du[61usize] = 0.0;
@@ -7710,22 +8158,19 @@ pub fn dynamics_jacobian(
     du[66usize] = 0.0;
     du[67usize] = 0.0;
     du[68usize] = -(x413 + x414 - x2108 + x2109 + x2110 + x2117 - x2118
-        - me
-            * (x7 * (x4 * x106 * x1984 + x3 * x5 * x106 * x1982)
-                - x2 * x6 * x106 * x1982)
-        - d3 * mf * (x7 * (x4 * x1987 + x3 * x5 * x1985) - x2 * x6 * x1985));
+        - me * (x7 * (x1984 * pr43 + x106 * x1982 * pr31) - x1982 * pr185)
+        - (x7 * (x4 * x1987 + x1985 * pr31) - x1985 * pr88) * pr21);
     du[69usize] = -(x433 + x2177 - x2178 - x2183 - x4 * (x7 * x1932 + x6 * x1933)
-        - me * (x7 * (x5 * x106 * x1996 - u3 * x4 * x106 * x1997) - x6 * x106 * x1998)
-        - d3 * mf * (x7 * (x5 * x2000 - u3 * x4 * x2001) + x6 * x2003));
+        - me * (x7 * (x1996 * pr44 - x1997 * pr360) - x1998 * pr19)
+        - (x7 * (x5 * x2000 - x2001 * pr34) + x6 * x2003) * pr21);
     du[70usize] = x2231 + x2232 - x6 * x1932
-        + me * (x7 * (x4 * x106 * x2019 + x5 * x106 * x2018) + x6 * x106 * x2020)
-        + d3 * mf * (x7 * (x4 * x2024 + x5 * x2023) + x6 * x2025)
-        + if11 * (2.0 * x186 - x238 + x275 - x2225)
-        + x7 * (x246 + x277 - ie11 * x224 - x447);
+        + me * (x7 * (x2019 * pr43 + x2018 * pr44) + x2020 * pr19)
+        + (x7 * (x4 * x2024 + x5 * x2023) + x6 * x2025) * pr21
+        + if11 * (2.0 * x186 - x238 + x275 - x2225) + x7 * (x246 + x277 - pr173 - x447);
     du[71usize] = 0.0;
     du[72usize] = -(ie31 * x2269
-        - me * (x7 * (x4 * x106 * x2044 + x5 * x106 * x2043) - x6 * x106 * x2045)
-        - d3 * mf * (x7 * (d3 * x4 * x2048 + d3 * x5 * x2047) - d3 * x6 * x7 * x2049));
+        - me * (x7 * (x2044 * pr43 + x2043 * pr44) - x2045 * pr19)
+        - (x7 * (x4 * pr102 + x5 * pr126) - x6 * pr153) * pr21);
     du[73usize] = x2272;
     du[74usize] = 0.0;
     du[75usize] = 0.0;
@@ -7734,9 +8179,9 @@ pub fn dynamics_jacobian(
     du[78usize] = 0.0;
     du[79usize] = x2316;
     du[80usize] = x2319;
-    du[81usize] = -(if22 * x7 * x2224);
+    du[81usize] = -pr268;
     du[82usize] = 0.0;
-    du[83usize] = -(if22 * x2267);
+    du[83usize] = -pr267;
     du[84usize] = 0.0;
     du[85usize] = 0.0;
     du[86usize] = 0.0;
@@ -7745,28 +8190,25 @@ pub fn dynamics_jacobian(
     du[89usize] = 0.0;
     du[90usize] = x2131 + x2132 - x2133 + x2134 + x2135
         - mj * (x547 * x1992 + x543 * x1990) + x2325 - x2326
-        - l6 * mh * (x34 * x64 * x1988 + x540 * x1989);
+        - (x1988 * pr1 + x540 * x1989) * pr16;
     du[91usize] = x2191 - x2192 + x2193 - x2194 - x2195
-        + l6 * mh * (u3 * x34 * x64 * x2005 + x34 * x61 * x2007 - x33 * x2006)
-        - mj * (u3 * x543 * x2009 - x172 * x2010 + x546 * x2011) - x2327 - x2328;
+        + (x2005 * pr119 + x2007 * pr4 - x33 * x2006) * pr16
+        - mj * (x543 * pr95 - x172 * x2010 + x546 * x2011) - x2327 - x2328;
     du[92usize] = x2238 - x2239 + x2240 + x2241 + x2242
         + mj * (x172 * x2039 - x546 * x2040 - x543 * x2037) + x2329 + x2330
-        + l6 * mh * (x34 * x61 * x2032 + x33 * x2031 + x34 * x64 * x2029);
+        + (x2032 * pr4 + x33 * x2031 + x2029 * pr1) * pr16;
     du[93usize] = 0.0;
     du[94usize] = 0.0;
     du[95usize] = 0.0;
-    du[96usize] = d5.powi(2i32) * c9 * damping_factor * x33.powi(2i32) + ih31 * x2274
-        - x2331 + x2332
-        + l6 * mh * (l6 * x34 * x61 * x2053 - l6 * x33 * x2052 + l6 * x34 * x64 * x2051)
+    du[96usize] = d5.powi(2i32) * x33.powi(2i32) * pr212 + ih31 * x2274 - x2331 + x2332
+        + (x2053 * pr76 - x2052 * pr113 + x2051 * pr59) * pr16
         - mj * (x172 * x2061 + x546 * x2062 + x543 * x2059);
     du[97usize] = mj * (x543 * x2064 - x546 * x2067 + x172 * x2066) - x2333 + x2334;
-    du[98usize] = -(x2335 + x2336
-        - mj * (l7 * x172 * x2071 + l7 * x546 * x2072 + l7 * x543 * x2070));
+    du[98usize] = -(x2335 + x2336 - mj * (x172 * pr92 + x546 * pr93 + x543 * pr91));
     du[99usize] = 0.0;
     du[100usize] = 0.0;
     du[101usize] = x2325 - x2326 - mj * (x551 * x1992 - x166 * x1990);
-    du[102usize] = -(x2327 + x2328
-        - mj * (u3 * x166 * x2009 + x175 * x2010 - x178 * x2011));
+    du[102usize] = -(x2327 + x2328 - mj * (x166 * pr95 + x175 * x2010 - x178 * x2011));
     du[103usize] = x2329 + x2330 + mj * (x166 * x2037 + x175 * x2039 - x178 * x2040);
     du[104usize] = 0.0;
     du[105usize] = 0.0;
@@ -7774,25 +8216,24 @@ pub fn dynamics_jacobian(
     du[107usize] = -(x2331 - x2332 - mj * (x166 * x2059 - x175 * x2061 - x178 * x2062));
     du[108usize] = c10 * damping_factor - x2333 + x2334
         - mj * (x178 * x2067 + x166 * x2064 - x175 * x2066);
-    du[109usize] = -(x2335 + x2336
-        + mj * (l7 * x166 * x2070 - l7 * x175 * x2071 - l7 * x178 * x2072));
+    du[109usize] = -(x2335 + x2336 + mj * (x166 * pr91 - x175 * pr92 - x178 * pr93));
     du[110usize] = 0.0;
     du[111usize] = 0.0;
     du[112usize] = x2155 + x2156 - x2157 - x2158 - x2159
-        - l7 * mj * (x562 * x1992 + x557 * x1990);
+        - (x562 * x1992 + x557 * x1990) * pr17;
     du[113usize] = -(x2215 + x2216 + x2217 - x2218 - x2219
-        + l7 * mj * (u3 * x557 * x2009 + x37 * x69 * x2010 + x560 * x2011));
+        + (x557 * pr95 + x2010 * pr0 + x560 * x2011) * pr17);
     du[114usize] = x2257 + x2258 - x2259 - x2260 + x2261
-        - l7 * mj * (x37 * x69 * x2039 + x560 * x2040 + x557 * x2037);
+        - (x2039 * pr0 + x560 * x2040 + x557 * x2037) * pr17;
     du[115usize] = 0.0;
     du[116usize] = 0.0;
     du[117usize] = 0.0;
     du[118usize] = -(x2297 + x2298 + x2299 - x2300 - x2301
-        - l7 * mj * (x37 * x69 * x2061 - x560 * x2062 - x557 * x2059));
+        - (x2061 * pr0 - x560 * x2062 - x557 * x2059) * pr17);
     du[119usize] = -(x2297 + x2299 - x2300 + x2306 - x2307
-        - l7 * mj * (x557 * x2064 - x560 * x2067 - x37 * x69 * x2066));
-    du[120usize] = c11 * damping_factor - ij31 * x2314
-        - l7 * mj * (l7 * x37 * x69 * x2071 - l7 * x560 * x2072 - l7 * x557 * x2070);
+        - (x557 * x2064 - x560 * x2067 - x2066 * pr0) * pr17);
+    du[120usize] = c11 * damping_factor - pr151
+        - (pr0 * pr92 - x2072 * pr62 - x2070 * pr53) * pr17;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -7860,7 +8301,7 @@ pub fn dynamics_jacobian(
     dr[64usize] = 0.0;
     dr[65usize] = -1.0;
 }
-/// `d(B u)/dq`, row-major. 623 operations.
+/// `d(B u)/dq`, row-major. 536 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -7892,24 +8333,33 @@ pub fn velocity_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr1 = x2 * x7;
+    let pr7 = x3 * x6;
+    let x8 = pr1 + x5 * pr7;
+    let pr19 = x3 * x7;
+    let pr18 = x2 * x5;
+    let x9 = pr19 - x6 * pr18;
+    let x10 = x2 * x6 - x5 * pr19;
+    let pr22 = x5 * pr1;
+    let x11 = pr7 + pr22;
     let x12 = -(x11.powi(2i32) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = ir0;
-    let x14 = d2 * x5;
+    let pr17 = d2 * x5;
+    let x14 = pr17;
     let x15 = d3 * x9;
     let x16 = d2 * x4;
-    let x17 = d3 * x7;
+    let pr10 = d3 * x7;
+    let x17 = pr10;
     let x18 = d3 * x6;
-    let x19 = rf * x7 * x11 * ir0;
+    let pr0 = rf * x7;
+    let pr28 = x11 * pr0;
+    let x19 = pr28 * ir0;
     let x20 = u2 * x0 - u1 * x1;
     let x21 = d1 + x18 + x19;
     let x22 = x5 * x21;
-    let x23 = d2 * x3 * x5;
+    let x23 = x3 * pr17;
     let x24 = d3 * x10;
     let x25 = d1 + x18;
     let x26 = x5 * x25;
@@ -7919,49 +8369,55 @@ pub fn velocity_constraint_jacobian(
     let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
     let x31 = x3 * ir0;
     let x32 = x6 * x11 * ir0;
-    let x33 = x8 * x11 * ir0;
+    let pr23 = x8 * x11;
+    let x33 = pr23 * ir0;
     let x34 = x11.powi(2i32) * ir0;
     let x35 = x10.powi(2i32) * ir0;
-    let x36 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let pr27 = x10.powi(2i32) * x11.powi(2i32);
+    let x36 = pr27 * ir0.powi(3i32);
     let x37 = x10 * ir0;
-    let x38 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr26 = x10 * x11.powi(2i32);
+    let x38 = pr26 * ir0.powi(3i32);
     let x39 = x37 + x38;
     let x40 = x3 * x25;
     let x41 = x11.powi(2i32) * ir0.powi(3i32);
     let x42 = x13 + x41;
-    let x43 = x9 * x10 * ir0;
-    let x44 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr5 = x9 * x10;
+    let x43 = pr5 * ir0;
+    let pr29 = x11.powi(2i32) * pr5;
+    let x44 = pr29 * ir0.powi(3i32);
     let x45 = x9 * ir0;
-    let x46 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr24 = x9 * x11.powi(2i32);
+    let x46 = pr24 * ir0.powi(3i32);
     let x47 = x45 + x46;
     let x48 = x17 - rf * (x32 - x7 * x47);
     let x49 = x11.powi(4i32) * ir0.powi(3i32);
-    let x50 = rf * x5 * x7 * x39;
+    let x50 = x5 * x39 * pr0;
     let x51 = x23
         + x4
             * (x40
-                - rf * x7
-                    * (x2
-                        * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x30));
+                - (x2
+                    * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
+                        - 3.0 * (pr26 * ir0.powi(5i32))
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x30)
+                    * pr0);
     let x52 = x24
         + rf
-            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - x8 * x11 * ir0.powi(3i32)
-                - x9 * x10 * ir0.powi(3i32)
-                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
+                - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+                + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
     let x53 = x6 * x47;
     let x54 = x7 * x11 * ir0;
-    let x55 = x31 - x2 * x10 * x11 * ir0.powi(3i32);
-    let x56 = d2 + rf * x2 * x4 * x7.powi(2i32) * x42;
+    let pr4 = x10 * x11;
+    let x55 = x31 - x2 * pr4 * ir0.powi(3i32);
+    let pr15 = rf * x2;
+    let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
     let x57 = x17
         + rf
             * (x7
                 * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
-                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    - 3.0 * (pr24 * ir0.powi(5i32))
                     + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
     let x58 = x8 * ir0;
     dq[0usize] = 0.0;
@@ -7972,26 +8428,26 @@ pub fn velocity_constraint_jacobian(
             * (x15 - x28
                 - rf
                     * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
-                        + x10.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x49
+                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
+                        + x49
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
+    let pr8 = x4.powi(2i32) * pr1;
+    let pr12 = u5 * x2;
+    let pr6 = u7 * x4;
     dq[4usize] = u4 * x51
-        - u5 * x2
-            * (x16 - x26
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
-                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x30))
-        + u7 * x2 * x4 * x57;
+        - (x16 - x26
+            + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
+                - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x30) * pr0)
+            * pr12 + x2 * x57 * pr6;
     dq[5usize] = 0.0;
-    dq[6usize] = u4 * x52 + u5 * x2 * x4 * x57
+    let pr25 = x9.powi(2i32) * x11.powi(2i32);
+    dq[6usize] = u4 * x52 + x4 * x57 * pr12
         - u7
             * (x15
                 - rf
                     * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr25 * ir0.powi(5i32)) - 5.0 * (pr25 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0)));
     dq[7usize] = 0.0;
@@ -8023,22 +8479,26 @@ pub fn velocity_constraint_jacobian(
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
     dq[35usize] = x20;
+    let pr9 = u8 * rf;
     dq[36usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
-        - u7 * rf * x4 * (x6 * x39 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32))
-        + u8 * rf * (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)));
+        - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
+        + (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+    let pr20 = x3 * x11;
+    let pr3 = x4 * pr0;
+    let pr14 = u8 * pr3;
     dq[37usize] = -(u5
-        * (x4 * (d1 + x18 + x19 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
-            + x5 * x56) + u3 * (x23 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x39) + x40))
+        * (x4 * (d1 + x18 + x19 - x2.powi(2i32) * pr28 * ir0.powi(3i32)) + x5 * x56)
+        + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
         - u7
-            * (d3 * x5 * x7
-                + rf
-                    * (x2 * x4.powi(2i32) * x7 * (x6 * x42 - x3 * x11 * ir0.powi(3i32))
-                        + x5 * (x31 - x32))) + u8 * rf * x4 * x7 * x55);
+            * (x5 * pr10
+                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x31 - x32)))
+        + x55 * pr14);
     dq[38usize] = 0.0;
-    dq[39usize] = -(u8 * rf * (x58 + x9 * x10 * x11 * ir0.powi(3i32))
-        + u5 * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x48)
+    let pr2 = x9 * x11;
+    dq[39usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
+        + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
         + u3 * (x24 + rf * (x33 + x43 + x44))
-        + u7 * x4 * (x18 + rf * (x53 + x54 - x3 * x9 * x11 * ir0.powi(3i32))));
+        + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
     dq[42usize] = 0.0;
@@ -8046,50 +8506,46 @@ pub fn velocity_constraint_jacobian(
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
     dq[46usize] = x27;
-    dq[47usize] = u8 * rf * x4 * x7 * x10 * x11 * ir0.powi(3i32)
-        + u3 * rf * x4 * x7 * x39
-        + u5 * (x2 * (x14 + x4 * x21) + rf * x3 * x4 * x7 * x39)
+    let pr30 = x39 * pr3;
+    let pr16 = rf * x6;
+    let pr11 = x8 * x11.powi(2i32);
+    dq[47usize] = pr4 * pr14 * ir0.powi(3i32) + u3 * pr30
+        + u5 * (x2 * (x14 + x4 * x21) + x3 * pr30)
         - u4
-            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x17 - rf * x6 * x11 * ir0 - x50)
-                + x3 * (rr - x16 + x22 - rf * x6 * x39))
+            * (rf * pr4 * ir0.powi(3i32) + x2 * (x17 - x11 * pr16 * ir0 - x50)
+                + x3 * (rr - x16 + x22 - x39 * pr16))
         - u7
             * (d3 * x11
                 + rf
-                    * (x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
-                        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32)));
-    dq[48usize] = -(u7 * x4
-        * (d3 * x3 * x7
-            + rf
-                * (x13
-                    + x2 * x7
-                        * (x5 * x11 * ir0.powi(3i32) - x58
-                            - x8 * x11.powi(2i32) * ir0.powi(3i32))
-                    - x3 * x6 * x11 * ir0))
-        - u3 * (x16 - x26 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x42))
-        + u5 * x3 * (x22 - x4 * x56)
+                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3i32) - x8 * x10 * ir0
+                        - x10 * pr11 * ir0.powi(3i32)));
+    let pr21 = x5 * x11;
+    let pr13 = u5 * x3;
+    dq[48usize] = -((x3 * pr10
+        + rf
+            * (x13 + (pr21 * ir0.powi(3i32) - x58 - pr11 * ir0.powi(3i32)) * pr1
+                - x11 * pr7 * ir0)) * pr6
+        - u3 * (x16 - x26 - (pr21 * ir0 - x42 * pr8) * pr0) + (x22 - x4 * x56) * pr13
         - u4
-            * (rf * x2 * x3 * x4 * x6 * x7 * x42
+            * (x2 * x42 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + rf * x7 * (x29 + x2 * x5 * x7 * x42))
-                        - rf * x4 * x7 * x11 * ir0.powi(3i32)))
-        + u8 * rf * x7 * (x5 * ir0 - x2 * x4.powi(2i32) * x7 * x11 * ir0.powi(3i32)));
+                    * (x14 + x4 * (d1 + x18 + (x29 + x42 * pr22) * pr0)
+                        - x11 * pr3 * ir0.powi(3i32)))
+        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
     dq[49usize] = 0.0;
-    dq[50usize] = x4
-        * (u8 * rf * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32)) - u5 * x3 * x48)
-        + u4
-            * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x48
-                - x3 * (x18 + rf * (x53 + x54)))
+    dq[50usize] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3i32)) * pr9 - x48 * pr13)
+        + u4 * (rf * pr2 * ir0.powi(3i32) - x48 * pr18 - x3 * (x18 + rf * (x53 + x54)))
         - u7
             * (d3 * x8
                 - rf
-                    * (x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
-                        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32))) - u3 * x4 * x48;
+                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3i32) - x8 * x9 * ir0
+                        - x9 * pr11 * ir0.powi(3i32))) - u3 * x4 * x48;
     dq[51usize] = 0.0;
     dq[52usize] = 0.0;
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2478 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2038 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -8130,24 +8586,35 @@ pub fn acceleration_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr7 = x2 * x7;
+    let pr8 = x3 * x6;
+    let x8 = pr7 + x5 * pr8;
+    let pr17 = x3 * x7;
+    let pr21 = x2 * x6;
+    let x9 = pr17 - x5 * pr21;
+    let x10 = pr21 - x5 * pr17;
+    let pr67 = x5 * pr7;
+    let x11 = pr8 + pr67;
     let x12 = -(x11.powi(2i32) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = ir0;
     let x14 = d1 * x4;
-    let x15 = d2 * x5;
+    let pr59 = d2 * x5;
+    let x15 = pr59;
     let x16 = x14 + x15;
     let x17 = d3 * x9;
     let x18 = d1 * x5;
     let x19 = d2 * x4;
-    let x20 = d3 * x7;
-    let x21 = d3 * x6;
-    let x22 = rf * x6 * x11 * ir0;
-    let x23 = rf * x7 * x11 * ir0;
+    let pr61 = d3 * x7;
+    let x20 = pr61;
+    let pr60 = d3 * x6;
+    let x21 = pr60;
+    let pr68 = x6 * x11;
+    let x22 = rf * pr68 * ir0;
+    let pr6 = rf * x7;
+    let pr87 = x11 * pr6;
+    let x23 = pr87 * ir0;
     let x24 = u1 * x0;
     let x25 = u2 * x1;
     let x26 = u2 * x0;
@@ -8155,72 +8622,98 @@ pub fn acceleration_constraint_jacobian(
     let x28 = x26 - x27;
     let x29 = d1 + x21 + x23;
     let x30 = x5 * x29;
-    let x31 = d2 * x3 * x5;
+    let x31 = x3 * pr59;
     let x32 = d3 * x10;
     let x33 = u5 * d2;
-    let x34 = u5 * d2 * x5;
-    let x35 = u7 * d3 * x6;
-    let x36 = u7 * d3 * x7;
+    let pr2 = u5 * x5;
+    let x34 = d2 * pr2;
+    let pr12 = u7 * x6;
+    let x35 = d3 * pr12;
+    let pr25 = u7 * d3;
+    let x36 = x7 * pr25;
     let x37 = d1 + x21;
     let x38 = x5 * x37;
-    let x39 = u3 * x3;
-    let x40 = u4 * x5;
-    let x41 = u4 * x3 * x4 * x7;
-    let x42 = u5 * x5 * x6;
-    let x43 = u7 * x4 * x7;
-    let x44 = u7 * x4 * x6;
-    let x45 = u5 * x5 * x7;
-    let x46 = u4 * x2 * x4 * x7;
+    let pr34 = u3 * x3;
+    let x39 = pr34;
+    let pr52 = u4 * x5;
+    let x40 = pr52;
+    let pr0 = x4 * x7;
+    let pr11 = u4 * x3;
+    let x41 = pr0 * pr11;
+    let x42 = x6 * pr2;
+    let x43 = u7 * pr0;
+    let pr65 = x4 * pr12;
+    let x44 = pr65;
+    let pr69 = x7 * pr2;
+    let x45 = pr69;
+    let pr4 = u4 * x2;
+    let x46 = pr0 * pr4;
     let x47 = -(u3 * x1);
-    let x48 = u3 * x0;
-    let x49 = -(u3 * x0);
+    let pr51 = u3 * x0;
+    let x48 = pr51;
+    let x49 = -pr51;
     let x50 = x24 + x25;
-    let x51 = u5 * x4 * x29;
+    let pr16 = u5 * x4;
+    let x51 = x29 * pr16;
     let x52 = rr + x18 - x19;
-    let x53 = u7 * x5;
+    let pr36 = u7 * x5;
+    let x53 = pr36;
     let x54 = u4 + x53;
-    let x55 = u5 * x4 * x6;
+    let x55 = x6 * pr16;
     let x56 = x55 - x7 * x54;
     let x57 = u7 + x40;
-    let x58 = x3 * x56 + x2 * x6 * x57;
+    let x58 = x3 * x56 + x57 * pr21;
     let x59 = x2 * x52;
     let x60 = u4 + 2.0 * x53;
-    let x61 = x3 * x6 * x57 - x2 * x56;
-    let x62 = u5 * x4 * x7;
+    let x61 = x57 * pr8 - x2 * x56;
+    let pr35 = u5 * pr0;
+    let x62 = pr35;
     let x63 = x6 * x54 + x62;
-    let x64 = x2 * x63 - x3 * x7 * x57;
+    let x64 = x2 * x63 - x57 * pr17;
     let x65 = x11 * ir0;
     let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
     let x67 = x3 * ir0;
-    let x68 = x6 * x11 * ir0;
+    let x68 = pr68 * ir0;
     let x69 = x67 - x68;
-    let x70 = x8 * x11 * ir0;
+    let pr70 = x8 * x11;
+    let x70 = pr70 * ir0;
     let x71 = 2.0 * x55 - x7 * x60;
     let x72 = 2.0 * u7 + x40;
-    let x73 = u5.powi(2i32) * x2 * x5 * x6 + u4 * (x3 * x71 + x2 * x6 * x72)
-        + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * x9);
+    let pr20 = u5.powi(2i32) * x5;
+    let pr9 = u5 * x2;
+    let pr100 = pr0 * pr9;
+    let x73 = pr20 * pr21 + u4 * (x3 * x71 + x72 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
     let x74 = 2.0 * x62 + x6 * x60;
-    let x75 = u5.powi(2i32) * x2 * x5 * x7 + u4 * (x3 * x74 + x2 * x7 * x72)
-        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x11);
+    let pr39 = x4 * x6;
+    let pr56 = u7 * x11;
+    let x75 = pr7 * pr20 + u4 * (x3 * x74 + x72 * pr7)
+        - u7 * (2.0 * (pr9 * pr39) - pr56);
     let x76 = 2.0 * x14 + 2.0 * x15;
     let x77 = x3 * x63;
-    let x78 = x2 * x7 * x57;
+    let x78 = x57 * pr7;
     let x79 = x77 + x78;
     let x80 = u5 * x29;
     let x81 = x64 * ir0;
-    let x82 = x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let pr5 = x11.powi(2i32) * x64;
+    let x82 = pr5 * ir0.powi(3i32);
     let x83 = x81 + x82;
-    let x84 = u7 * x6 * x11 * ir0;
+    let x84 = x11 * pr12 * ir0;
     let x85 = rf * (x84 + x7 * x83);
     let x86 = x36 - x85;
-    let x87 = u4 * x2 * ir0;
-    let x88 = x3 * x11 * x64 * ir0.powi(3i32);
-    let x89 = u7 * x7 * x11 * ir0;
+    let x87 = pr4 * ir0;
+    let pr14 = x11 * x64;
+    let x88 = x3 * pr14 * ir0.powi(3i32);
+    let pr27 = u7 * x7;
+    let x89 = x11 * pr27 * ir0;
     let x90 = x6 * x83;
-    let x91 = x10 * x64 * ir0;
-    let x92 = x10 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x93 = x11 * x79 * ir0;
-    let x94 = x10 * x11 * x64 * ir0.powi(3i32);
+    let pr45 = x10 * x64;
+    let x91 = pr45 * ir0;
+    let pr76 = x10 * pr5;
+    let x92 = pr76 * ir0.powi(3i32);
+    let pr82 = x11 * x79;
+    let x93 = pr82 * ir0;
+    let pr3 = x10 * x11;
+    let x94 = x64 * pr3 * ir0.powi(3i32);
     let x95 = x79 * ir0;
     let x96 = u4 * (rr - x19 + x30);
     let x97 = u4 * (x20 - x22);
@@ -8228,240 +8721,263 @@ pub fn acceleration_constraint_jacobian(
     let x99 = u3 * x11 * ir0 + u8 * ir0;
     let x100 = u5 * ir0;
     let x101 = x11 * x58 * ir0;
-    let x102 = x8 * x64 * ir0;
-    let x103 = x8 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x104 = u5 * x5 * x29;
-    let x105 = u5 * x4 * x86;
+    let pr42 = x8 * x64;
+    let x102 = pr42 * ir0;
+    let x103 = x8 * pr5 * ir0.powi(3i32);
+    let x104 = x29 * pr2;
+    let x105 = x86 * pr16;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = u4 * x3 * x52;
+    let x107 = x52 * pr11;
     let x108 = x42 + x43;
-    let x109 = u4 * x2 * x4 * x6 - x3 * x108;
+    let x109 = pr4 * pr39 - x3 * x108;
     let x110 = x44 - x45;
     let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
     let x112 = u7 * x8;
     let x113 = x10.powi(2i32) * ir0;
-    let x114 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let pr78 = x10.powi(2i32) * x11.powi(2i32);
+    let x114 = pr78 * ir0.powi(3i32);
     let x115 = x106 - x113 - x114;
     let x116 = x10 * ir0;
-    let x117 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr10 = x10 * x11.powi(2i32);
+    let x117 = pr10 * ir0.powi(3i32);
     let x118 = x116 + x117;
     let x119 = x41 - x2 * x110;
     let x120 = x3 * x37;
     let x121 = x11.powi(2i32) * ir0.powi(3i32);
     let x122 = x13 + x121;
-    let x123 = x9 * x10 * ir0;
-    let x124 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr22 = x9 * x10;
+    let x123 = pr22 * ir0;
+    let pr73 = x9 * pr10;
+    let x124 = pr73 * ir0.powi(3i32);
     let x125 = x70 + x123 + x124;
     let x126 = x9 * ir0;
-    let x127 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr18 = x9 * x11.powi(2i32);
+    let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
     let x129 = x68 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
-    let x132 = rf * x5 * x7 * x118;
+    let pr32 = x118 * pr6;
+    let x132 = x5 * pr32;
     let x133 = x31
         + x4
             * (x120
-                - rf * x7
-                    * (x2
-                        * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x66));
-    let x134 = x4 * (d1 + x21 + rf * x7 * (x65 + x2 * x5 * x7 * x122));
+                - (x2
+                    * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                        - 3.0 * (pr10 * ir0.powi(5i32))
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x66)
+                    * pr6);
+    let x134 = x4 * (d1 + x21 + (x65 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - x8 * x11 * ir0.powi(3i32)
-                - x9 * x10 * ir0.powi(3i32)
-                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+                - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+                + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
     let x137 = x6 * x128;
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x67 - x2 * x10 * x11 * ir0.powi(3i32);
-    let x142 = d2 + rf * x2 * x4 * x7.powi(2i32) * x122;
+    let x141 = x67 - x2 * pr3 * ir0.powi(3i32);
+    let pr28 = rf * x4;
+    let pr30 = x7.powi(2i32) * x122;
+    let x142 = d2 + x2 * pr28 * pr30;
     let x143 = x20
         + rf
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
-                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    - 3.0 * (pr18 * ir0.powi(5i32))
                     + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
-    let x144 = x6 * x118 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32);
-    let x145 = x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
-        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32);
-    let x146 = x6 * x122 - x3 * x11 * ir0.powi(3i32);
+    let pr41 = x6 * x118;
+    let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+    let pr1 = x9 * x11;
+    let x145 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
+        - x8 * pr10 * ir0.powi(3i32);
+    let pr62 = x3 * x11;
+    let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
     let x147 = x5 * x69;
     let x148 = x8 * ir0;
-    let x149 = x5 * x11 * ir0.powi(3i32) - x148 - x8 * x11.powi(2i32) * ir0.powi(3i32);
-    let x150 = x3 * x6 * x11 * ir0;
-    let x151 = x3 * x9 * x11 * ir0.powi(3i32);
+    let pr66 = x5 * x11;
+    let pr31 = x8 * x11.powi(2i32);
+    let x149 = pr66 * ir0.powi(3i32) - x148 - pr31 * ir0.powi(3i32);
+    let x150 = x11 * pr8 * ir0;
+    let x151 = x3 * pr1 * ir0.powi(3i32);
     let x152 = x137 + x138 - x151;
-    let x153 = x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
-        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
+        - x8 * pr18 * ir0.powi(3i32);
     let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x155 = x148 + x9 * x10 * x11 * ir0.powi(3i32);
-    let x156 = u4 * d2 * x2;
+    let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
+    let x156 = d2 * pr4;
     let x157 = 2.0 * u4 + 2.0 * x53;
     let x158 = 2.0 * x42 + 2.0 * x43;
     let x159 = 2.0 * x44 - 2.0 * x45;
-    let x160 = x2 * (x4 * x7 * x111 + 2.0 * (u5 * u7 * x5 * x6)) + u4 * x3 * x159;
-    let x161 = u4 * x2 * x16;
+    let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
+    let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
     let x163 = x0 * u2d - x1 * u1d - u3 * x50;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+    let pr15 = x11.powi(3i32) * x64;
+    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
         - x11.powi(2i32) * x79 * ir0.powi(3i32);
-    let x166 = x7 * x165 + u7 * x6 * x118;
-    let x167 = x10 * x64 * ir0.powi(3i32);
-    let x168 = x10 * x11.powi(2i32) * x64 * ir0.powi(5i32);
-    let x169 = x11 * x79 * ir0.powi(3i32);
+    let x166 = x7 * x165 + x118 * pr12;
+    let x167 = pr45 * ir0.powi(3i32);
+    let x168 = pr76 * ir0.powi(5i32);
+    let x169 = pr82 * ir0.powi(3i32);
     let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
     let x171 = x6 * x165;
-    let x172 = u4 * x10 * x11 * ir0.powi(3i32);
-    let x173 = x11 * x64 * ir0.powi(3i32);
+    let x172 = u4 * pr3 * ir0.powi(3i32);
+    let x173 = pr14 * ir0.powi(3i32);
     let x174 = x172 + x173;
-    let x175 = u7 * x7 * x118;
+    let x175 = x118 * pr27;
     let x176 = x3 * x110;
     let x177 = x46 + x176;
-    let x178 = 3.0 * x173 + 3.0 * (x11.powi(3i32) * x64 * ir0.powi(5i32));
-    let x179 = u7 * x6 * x122 + x7 * x178;
+    let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
+    let x179 = x122 * pr12 + x7 * x178;
     let x180 = x119 * ir0;
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
-    let x182 = x2 * x4 * x179 - x180 - x181;
+    let pr37 = x2 * x4;
+    let x182 = x179 * pr37 - x180 - x181;
     let x183 = x64 * ir0.powi(3i32);
-    let x184 = x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
-    let x187 = u7 * x7 * x122;
+    let x187 = x122 * pr27;
     let x188 = u3 * x165;
     let x189 = x167 + 3.0 * x168 - x169;
     let x190 = u8 * x189;
-    let x191 = x10 * x11 * u8d * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * x11 * x64 * ir0.powi(3i32) + u3 * x83;
-    let x193 = x180 + x181 + u5 * x11 * ir0;
-    let x194 = x11 * x119 * ir0.powi(3i32);
+    let x191 = u8d * pr3 * ir0.powi(3i32);
+    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x83;
+    let pr53 = u5 * x11;
+    let x193 = x180 + x181 + pr53 * ir0;
+    let pr47 = x11 * x119;
+    let x194 = pr47 * ir0.powi(3i32);
     let x195 = x100 + x194;
-    let x196 = x9 * x11 * x64 * ir0.powi(3i32);
+    let x196 = x64 * pr1 * ir0.powi(3i32);
     let x197 = x61 * ir0;
-    let x198 = x9 * x11.powi(3i32) * x64 * ir0.powi(5i32);
+    let x198 = x9 * pr15 * ir0.powi(5i32);
     let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
-    let x200 = u7 * x11 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
+    let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
     let x201 = x81 + x82 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let x204 = x9 * x64 * ir0.powi(3i32);
-    let x205 = x9 * x11.powi(2i32) * x64 * ir0.powi(5i32);
-    let x206 = x204 + 3.0 * x205 + x11 * x61 * ir0.powi(3i32);
+    let pr71 = x9 * x64;
+    let x204 = pr71 * ir0.powi(3i32);
+    let pr72 = x9 * pr5;
+    let x205 = pr72 * ir0.powi(5i32);
+    let pr79 = x11 * x61;
+    let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
-    let x209 = x8 * x11 * x64 * ir0.powi(3i32);
+    let x209 = x8 * pr14 * ir0.powi(3i32);
     let x210 = x58 * ir0;
     let x211 = u3 * x118;
-    let x212 = u8 * x10 * x11 * ir0.powi(3i32);
+    let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
-    let x214 = x9 * x64 * ir0;
-    let x215 = x9 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x216 = u5 * rf * x4 * x7 * x118;
+    let x214 = pr71 * ir0;
+    let x215 = pr72 * ir0.powi(3i32);
+    let pr13 = rf * pr0;
+    let pr33 = x118 * pr13;
+    let x216 = u5 * pr33;
     let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
-    let x218 = u5 * x3 * x29;
+    let pr19 = u5 * x3;
+    let x218 = x29 * pr19;
     let x219 = u3 * x129;
-    let x220 = u8 * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32));
-    let x221 = u4 * x140 + u5 * x4 * x130;
+    let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
+    let x221 = u4 * x140 + x130 * pr16;
     let x222 = 2.0 * x55 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
     let x224 = 2.0 * x62 + x6 * x157;
-    let x225 = x3 * x224 + x2 * x7 * x223;
+    let x225 = x3 * x224 + x223 * pr7;
     let x226 = 2.0 * x41 - x2 * x159;
-    let x227 = x3 * x6 * x223 - x2 * x222;
-    let x228 = rf * (x84 + x7 * (x81 + x82 + u5 * x2 * x4 * x7 * x122));
+    let x227 = x223 * pr8 - x2 * x222;
+    let x228 = rf * (x84 + x7 * (x81 + x82 + x122 * pr100));
     let x229 = x81 + x82 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
+    let pr94 = x64.powi(2i32) * pr3;
+    let pr91 = x64 * x79;
+    let pr23 = x11.powi(3i32) * x64.powi(2i32);
+    let pr77 = x10 * pr23;
+    let pr97 = x79 * pr5;
+    let pr48 = x11.powi(5i32) * x64.powi(2i32);
+    let pr24 = x11.powi(4i32) * x64;
+    let pr46 = x10 * x75;
+    let pr95 = x75 * pr10;
     dq[3usize] = rf
         * (x66
-            * (u5.powi(2i32) * x3 * x5 * x7 - u4 * (x2 * x74 - x3 * x7 * x72)
-                - u7 * (2.0 * (u5 * x3 * x4 * x6) + u7 * x10))
-            + 9.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(5i32))
-            - 2.0 * (x64 * x79 * ir0.powi(3i32))
-            + 15.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-            - 6.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(5i32))
-            - 12.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(3i32))
-            - 27.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-            + 10.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(3i32))
-            - 15.0 * (x10 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x11.powi(4i32) * x64 * x79 * ir0.powi(5i32))
-            + 4.0 * (x64 * x79 * ir0) - x10 * x75 * ir0.powi(3i32)
-            - 3.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(5i32))
-            + 5.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(3i32))
-            + 3.0 * (x10 * x11.powi(4i32) * x75 * ir0.powi(5i32))
-            + 2.0 * (x10 * x75 * ir0))
+            * (pr17 * pr20 - u4 * (x2 * x74 - x72 * pr17)
+                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
+            - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
+            - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
+            - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
+            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x79 * pr24 * ir0.powi(5i32))
+            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
+            + 5.0 * (pr95 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (u5.powi(2i32) * x3 * x5 * x6 + u4 * (x3 * x6 * x72 - x2 * x71)
-                + u7 * (2.0 * (u5 * x3 * x4 * x7) + x112)) + u5d * x133 + u7d * x136
+            * (pr8 * pr20 + u4 * (x72 * pr8 - x2 * x71)
+                + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
             * (x17 - x59
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
-                        + x10.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x131
+                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
+                        + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - u5 * x2 * x76);
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x76 * pr9);
+    let pr80 = x11 * x64.powi(2i32);
+    let pr88 = x11.powi(2i32) * x75;
+    let pr38 = x2 * pr0;
+    let pr92 = x64 * x119;
+    let pr98 = x119 * pr5;
+    let pr83 = x11 * x160;
+    let pr40 = x4.powi(2i32) * pr7;
+    let pr99 = x143 * pr37;
     dq[4usize] = rf
-        * (x2 * x4 * x7
-            * (9.0 * (x11 * x64.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-                - 12.0 * (x11 * x64.powi(2i32) * ir0.powi(3i32))
-                - 27.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-                - 15.0 * (x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-                - x75 * ir0.powi(3i32) - 3.0 * (x11.powi(2i32) * x75 * ir0.powi(5i32))
-                + 5.0 * (x11.powi(2i32) * x75 * ir0.powi(3i32))
-                + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0))
-            - 2.0 * (x64 * x119 * ir0.powi(3i32))
-            - 6.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(5i32))
-            + 10.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(3i32))
-            + 6.0 * (x11.powi(4i32) * x64 * x119 * ir0.powi(5i32))
-            + 4.0 * (x64 * x119 * ir0) - x11 * x160 * ir0.powi(3i32)
-            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (x11 * x160 * ir0))
-        + u4 * (x161 - u5 * x3 * x162) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (u5 * u7 * x5 * x7) - x4 * x6 * x111) + u4 * x3 * x158)
-        + u4d * x133
+        * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
+            - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x75 * ir0.powi(3i32)
+            - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0)) * pr38
+            - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
+            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
+            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
+            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
+        + u4 * (x161 - x162 * pr19) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x111 * pr39) + x158 * pr11) + u4d * x133
         - x2 * u5d
             * (x19 - x38
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
-                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x66))
-        + x2 * x4 * u7d * x143;
+                + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                    - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x66) * pr6)
+        + u7d * pr99;
     dq[5usize] = 0.0;
+    let pr93 = x64.powi(2i32) * pr1;
+    let pr89 = x61 * x64;
+    let pr74 = x9 * pr23;
+    let pr90 = x61 * pr5;
+    let pr81 = x11 * x73;
+    let pr44 = x9 * x75;
+    let pr96 = x75 * pr18;
+    let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
-        * (9.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x61 * x64 * ir0.powi(3i32))
-            + 15.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(5i32))
-            - 12.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(3i32))
-            - 27.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-            - 10.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(3i32))
-            - 15.0 * (x9 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-            - 6.0 * (x11.powi(4i32) * x61 * x64 * ir0.powi(5i32))
-            - 4.0 * (x61 * x64 * ir0) + x11 * x73 * ir0.powi(3i32)
-            - x9 * x75 * ir0.powi(3i32)
-            - 3.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(5i32))
-            - x11.powi(3i32) * x73 * ir0.powi(3i32)
-            + 5.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(3i32))
-            + 3.0 * (x9 * x11.powi(4i32) * x75 * ir0.powi(5i32))
-            - 2.0 * (x11 * x73 * ir0) + 2.0 * (x9 * x75 * ir0)) + d3 * x75 - u4d * x136
-        - x2 * x4 * u5d * x143
+        * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
+            + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
+            - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
+            - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
+            - 6.0 * (x61 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            + 5.0 * (pr96 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
+            + 2.0 * (pr44 * ir0)) + d3 * x75 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
                     * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0))));
     dq[7usize] = 0.0;
@@ -8493,22 +9009,24 @@ pub fn acceleration_constraint_jacobian(
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
     dq[35usize] = x163;
+    let pr57 = rf * x166;
     dq[36usize] = rf
-        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - u5 * x5 * x144)
+        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
             + u3
-                * (3.0 * (x10.powi(2i32) * x11 * x64 * ir0.powi(3i32))
-                    - 2.0 * (x11 * x64 * ir0) - 2.0 * (x10 * x79 * ir0)
-                    - x11.powi(3i32) * x64 * ir0.powi(3i32)
-                    + 3.0 * (x10.powi(2i32) * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                    - 2.0 * (x10 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+                * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
+                    - 2.0 * (x10 * x79 * ir0) - pr15 * ir0.powi(3i32)
+                    + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
+                    - 2.0 * (x79 * pr10 * ir0.powi(3i32)))
             - u8
                 * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
-                    - 3.0 * (x10.powi(2i32) * x11.powi(2i32) * x64 * ir0.powi(5i32))
-                    + 2.0 * (x10 * x11 * x79 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - u5 * x2 * x16)
-        - u5.powi(2i32) * rf * x4 * x7 * x118 - u5 * rf * x5 * x166
-        - u5d * (x132 + rf * x141) + u3d * (x17 - x59 - rf * x115)
-        + rf * x4 * u7d * x144;
+                    - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
+                    + 2.0 * (x79 * pr3 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - x16 * pr9)
+        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
+        + u3d * (x17 - x59 - rf * x115) + u7d * x144 * pr28;
+    let pr50 = pr9 * pr30;
+    let pr102 = pr28 * pr50;
+    let pr54 = u5 * x182;
     dq[37usize] = x105
         + rf
             * (x4
@@ -8516,46 +9034,41 @@ pub fn acceleration_constraint_jacobian(
                     * (x2
                         * (u7
                             * (x4
-                                * (x186 - u4 * x2 * x11 * ir0.powi(3i32) - x3 * x185 - x187)
-                                - u5 * x5 * x146) + x188
-                            + u5 * (x2 * x185 - u4 * x3 * x11 * ir0.powi(3i32)) + x190
+                                * (x186 - x11 * pr4 * ir0.powi(3i32) - x3 * x185 - x187)
+                                - x146 * pr2) + x188
+                            + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
                             + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + u7 * x5 * (x87 + x88 + x89 - x90)
-                - u5 * x2 * x11 * x119 * ir0.powi(3i32)
-                - u8 * (x10 * x11 * x119 * ir0.powi(3i32) + x177 * ir0)
+                + (x87 + x88 + x89 - x90) * pr36 - pr9 * pr47 * ir0.powi(3i32)
+                - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
                 - u3
-                    * (x10 * x119 * ir0 + x10 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                    * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
                         + x11 * x177 * ir0))
-        + u5
-            * (x4 * (x36 - u5 * rf * x2 * x4 * x7.powi(2i32) * x122 - d2 * (u5 + x39))
-                + x5 * (x80 + u3 * d1 * x3))
-        + x5 * (u7.powi(2i32) * d3 * x6 - u5 * rf * x7 * x182)
+        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x80 + d1 * pr34))
+        + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
-            * (x4 * (d1 + x21 + x23 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
-                + x5 * x142)
-        - u3d * (x31 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x118) + x120))
-        + u7d * (d3 * x5 * x7 + rf * (x2 * x4.powi(2i32) * x7 * x146 + x147))
-        - u3 * (d3 * x109 + x161);
+            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
+        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x118) * pr6 + x120))
+        + u7d * (x5 * pr61 + rf * (x146 * pr40 + x147)) - u3 * (d3 * x109 + x161);
     dq[38usize] = 0.0;
+    let pr64 = x4 * x130;
+    let pr58 = rf * pr1;
+    let pr29 = x5 * x130;
+    let pr63 = x4 * u7d;
     dq[39usize] = rf
         * (u7
-            * (x4 * (x3 * x206 + u4 * x2 * x9 * x11 * ir0.powi(3i32) - x207 - x208)
-                + u5 * x5 * x152)
-            + u5 * (u4 * x3 * x9 * x11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x9 * x10 * x64 * ir0.powi(3i32)
-                    + 3.0 * (x9 * x10 * x11.powi(2i32) * x64 * ir0.powi(5i32))
-                    + x10 * x11 * x61 * ir0.powi(3i32) + x210
-                    - x9 * x11 * x79 * ir0.powi(3i32))
+                * (x209 + x64 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x61 * pr3 * ir0.powi(3i32)
+                    + x210 - x79 * pr1 * ir0.powi(3i32))
             - u3
-                * (x101 + x102 + x103 + 3.0 * (x9 * x10 * x11 * x64 * ir0.powi(3i32))
-                    + x10 * x61 * ir0
-                    + 3.0 * (x9 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                    + x10 * x11.powi(2i32) * x61 * ir0.powi(3i32) - x9 * x79 * ir0
-                    - x9 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
-        + d3 * (u7 * x108 + u3 * x79) + u5.powi(2i32) * x4 * x130 + u5 * x5 * x203
-        - u5d * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x130)
-        - u3d * (x32 + rf * x125) - x4 * u7d * (x21 + rf * x152);
+                * (x101 + x102 + x103 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
+                    + x10 * x61 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x61 * pr10 * ir0.powi(3i32) - x9 * x79 * ir0
+                    - x79 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x79)
+        + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
+        - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
     dq[42usize] = 0.0;
@@ -8563,96 +9076,82 @@ pub fn acceleration_constraint_jacobian(
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
     dq[46usize] = x164;
+    let pr43 = x8 * pr15;
+    let pr26 = u4 * rf;
     dq[47usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * x10 * x11 * ir0.powi(3i32)) + x10 * x58 * ir0
-                + x10 * x11.powi(2i32) * x58 * ir0.powi(3i32) - x11 * x61 * ir0
-                + 3.0 * (x8 * x10 * x11 * x64 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0
-                - x215 + 3.0 * (x8 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                - x8 * x11.powi(2i32) * x79 * ir0.powi(3i32) - x5 * x189)
-            + x7 * (x4 * (x188 + x190 + x191) - u5 * x5 * x213) - u4 * x189)
-        - u7 * d3 * x64 + rf * x4 * x7 * u3d * x118
-        + u5d * (x2 * (x15 + x4 * x29) + rf * x3 * x4 * x7 * x118)
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x58 * ir0
+                + x58 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0 - x215
+                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x79 * pr31 * ir0.powi(3i32)
+                - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
+        - x64 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
-            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
-                + x3 * (rr - x19 + x30 - rf * x6 * x118)) - u7d * (d3 * x11 + rf * x145)
+            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
+                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
         - x3
-            * (u4 * (x51 + x5 * x98) - u4 * rf * (x171 - x175)
-                + u5.powi(2i32) * rf * x5 * x7 * x118 - u5 * rf * x4 * x166
-                + u4 * (x34 + x51 - x97 + u4 * rf * x5 * x7 * x118))
+            * (u4 * (x51 + x5 * x98) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x34 + x51 - x97 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (u5 * d2 * x4 - x104)
-                - u4 * rf * (x5 * x166 + u5 * x4 * x7 * x118)
-                + u4 * (x96 - u4 * rf * x6 * x118 - x216));
+            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (d2 * pr16 - x104)
+                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x96 - pr26 * pr41 - x216));
+    let pr49 = x122 * pr13;
+    let pr101 = pr4 * pr49;
     dq[48usize] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (u5 * x5 * x217
+                        * (x217 * pr2
                             - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
                         + u4 * x185
                         - u7
                             * (3.0 * x209 + x210
-                                - x4 * (u5 * x11 * ir0.powi(3i32) - x6 * x217) - x5 * x185
+                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
                                 + x11.powi(2i32) * x58 * ir0.powi(3i32)
-                                + 3.0 * (x8 * x11.powi(3i32) * x64 * ir0.powi(5i32))))
-                    + u3 * x193 + u8 * x195) + x5 * x192)
+                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
+                + x5 * x192)
             + u7
-                * (x4 * (x173 - x3 * x6 * x83) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x8 * x11.powi(2i32) * x119 * ir0.powi(3i32)
-                    - x5 * (x100 - x6 * x99 + x194)) - u4 * x11 * x119 * ir0.powi(3i32))
-        + u5
-            * (x4 * (u3 * x37 - x156 + x218)
-                + x5
-                    * (d2 * (u3 + u5 * x3)
-                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x122))
-        + u4
-            * (x2
-                * (x104 - u4 * rf * x2 * x4 * x6 * x7 * x122
-                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x122)
-                + u4 * x3 * x135) + u7 * d3 * (x46 + x176 - u3 * x5 * x7)
-        + u4 * x2
-            * (u7 * d3 * x4 * x7 - u5 * (x19 - x38)
-                + rf
-                    * (x7
-                        * (x5 * x193
-                            - x4 * (x81 + x82 + x2 * (x5 * x179 + u5 * x4 * x7 * x122)))
-                        - u7 * x4 * x6 * x11 * ir0))
-        + x4 * u7d * (d3 * x3 * x7 + rf * (x13 + x2 * x7 * x149 - x150))
-        - u3d * (x19 - x38 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x122))
+                * (x4 * (x173 - x83 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x100 - x6 * x99 + x194))
+            - u4 * pr47 * ir0.powi(3i32))
+        + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x104 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
+        + (x46 + x176 - u3 * x5 * x7) * pr25
+        + (pr0 * pr25 - u5 * (x19 - x38)
+            + rf
+                * (x7 * (x5 * x193 - x4 * (x81 + x82 + x2 * (x5 * x179 + x122 * pr35)))
+                    - x11 * pr65 * ir0)) * pr4
+        + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
+        - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
         + x3 * u5d * (x30 - x4 * x142)
-        - u4d
-            * (rf * x2 * x3 * x4 * x6 * x7 * x122
-                + x2 * (x15 + x134 - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (u5 * x5 * x86
-                + u4 * rf * (x2 * x4 * x7 * (x186 - x187) - x6 * (x180 + x181))
-                + u5 * rf * x4 * x7 * x182));
+            * (x86 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+                + pr13 * pr54));
     dq[49usize] = 0.0;
     dq[50usize] = rf
         * (u7
             * (x91 + x92 - x93
                 + x4
-                    * (u5 * x9 * x11 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * x9 * x11 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x58 * ir0 - x9 * x11.powi(2i32) * x58 * ir0.powi(3i32)
-                - 3.0 * (x8 * x9 * x11 * x64 * ir0.powi(3i32)) - x8 * x61 * ir0
-                - 3.0 * (x8 * x9 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                - x8 * x11.powi(2i32) * x61 * ir0.powi(3i32))
+                    * (u5 * pr1 * ir0.powi(3i32)
+                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
+                + x5 * x206 - x9 * x58 * ir0 - x58 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x61 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x61 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
-                        * (x9 * x11 * u8d * ir0.powi(3i32) + u8 * x206
+                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x206
                             + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
-            - u5 * x5 * (x219 + x220))
+            - (x219 + x220) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * x5 * x130
-                + u5.powi(2i32) * x5 * x130 - x4 * (u5 * x203 + u5d * x130))
-        + u4d * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x130 - x3 * x140)
-        - u7d * (d3 * x8 - rf * x153) - x4 * u3d * x130
+            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * pr29 + x130 * pr20
+                - x4 * (u5 * x203 + u5d * x130))
+        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
+        - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x62 + u7 * x5 * x6) + rf * (x5 * x202 - u5 * x4 * x129))
+            * (u4 * (d3 * (x62 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
                 + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
     dq[51usize] = 0.0;
     dq[52usize] = 0.0;
@@ -8661,26 +9160,26 @@ pub fn acceleration_constraint_jacobian(
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
-    du[3usize] = u5 * x3 * x76 + u4 * x2 * (2.0 * rr + 2.0 * x18 - 2.0 * x19)
-        + d3 * (x3 * x222 + x2 * x6 * x223)
+    let pr84 = x11 * x225;
+    du[3usize] = x76 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+        + d3 * (x3 * x222 + x223 * pr21)
         - rf
             * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
-                + 6.0 * (x10 * x11.powi(4i32) * x64 * ir0.powi(5i32))
-                + x11 * x225 * ir0.powi(3i32) - x11.powi(3i32) * x225 * ir0.powi(3i32)
-                - 2.0 * (x11 * x225 * ir0));
+                + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
+                - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
+    let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * (x2 * x4 * x7
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
-                + 6.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)))
-            + x11 * x226 * ir0.powi(3i32) - x11.powi(3i32) * x226 * ir0.powi(3i32)
-            - 2.0 * (x11 * x226 * ir0)) - d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * x158)
-        - u5 * x2 * x162 - u4 * x3 * x76);
+        * ((4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+            + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
+            - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x76 * pr11);
     du[5usize] = 0.0;
+    let pr86 = x11 * x227;
     du[6usize] = -(rf
         * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
-            - 6.0 * (x9 * x11.powi(4i32) * x64 * ir0.powi(5i32))
-            + x11 * x227 * ir0.powi(3i32) - x11.powi(3i32) * x227 * ir0.powi(3i32)
-            - 2.0 * (x11 * x227 * ir0)) - d3 * (x2 * x224 - x3 * x7 * x223));
+            - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
+            - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
+        - d3 * (x2 * x224 - x223 * pr17));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
     du[9usize] = 0.0;
@@ -8709,25 +9208,22 @@ pub fn acceleration_constraint_jacobian(
     du[32usize] = 0.0;
     du[33usize] = x47;
     du[34usize] = x48;
-    du[35usize] = x26 - x27 - u4 * x2 * x52 - u5 * x3 * x16 - d3 * x58
-        + rf * (x91 + x92 - x93);
+    du[35usize] = x26 - x27 - x52 * pr4 - x16 * pr19 - d3 * x58 + rf * (x91 + x92 - x93);
+    let pr55 = u7 * x4;
     du[36usize] = u3 * (x17 - x59)
-        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - u7 * x4 * x144)
-        - u5 * rf * x5 * x7 * x118;
-    du[37usize] = -(x4 * (2.0 * x80 + u3 * x3 * x37)
+        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
+    du[37usize] = -(x4 * (2.0 * x80 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
-            * (x2 * x11 * x64 * ir0.powi(3i32) - u4 * x3 * ir0
-                - x4 * x7
-                    * (x3 * x99
-                        - x2
-                            * (x211 + x212 + u5 * x2 * x11 * ir0.powi(3i32)
-                                + u7 * x4 * x146)) + u7 * x5 * x69));
+            * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
+                - (x3 * x99
+                    - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
+                    * pr0 + x69 * pr36));
     du[38usize] = 0.0;
     du[39usize] = -(rf
         * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
-            + u8 * x155 - u5 * (x147 - x2 * x9 * x11 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x44 - x45) - u5 * x5 * x130);
+            + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x44 - x45) - x130 * pr2);
     du[40usize] = rf * (x94 - x95);
     du[41usize] = 0.0;
     du[42usize] = 0.0;
@@ -8735,29 +9231,27 @@ pub fn acceleration_constraint_jacobian(
     du[44usize] = x49;
     du[45usize] = x47;
     du[46usize] = -(x24 + x25 + x104 - x4 * x98);
-    du[47usize] = -(u7 * d3 * x11
+    du[47usize] = -(x11 * pr25
         - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
         + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
-        + rf * (x172 + x173 - x4 * x7 * x213 + u7 * x145));
+        + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
     du[48usize] = -(x4
         * (rf
-            * (x2 * x7 * (u7 * x149 + u4 * x11 * ir0.powi(3i32) - x4 * x7 * x217)
-                + u7 * (x13 - x150)) - u3 * d2 - u4 * x2 * x29
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - u4 * x2 * x135
-        - u4 * rf * x2 * x3 * x4 * x6 * x7 * x122
-        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * rf * x7 * ir0));
+            * ((u7 * x149 + u4 * x11 * ir0.powi(3i32) - x217 * pr0) * pr7
+                + u7 * (x13 - x150)) - u3 * d2 - x29 * pr4
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x135 * pr4 - pr8 * pr101
+        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
     du[49usize] = 0.0;
     du[50usize] = -(rf
-        * (x5 * x11 * x64 * ir0.powi(3i32) - x101 - x102 - x103
-            + x4 * (x100 - x219 - x220) - u4 * x9 * x11 * ir0.powi(3i32) - u7 * x153)
-        + d3 * (x77 + x78 + x112 + u3 * x4 * x7) + x3 * x221 + u4 * x2 * x5 * x130);
-    du[51usize] = rf
-        * (x4 * (u7 * x6 * ir0 + x7 * x11 * x64 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
+        * (x5 * pr14 * ir0.powi(3i32) - x101 - x102 - x103 + x4 * (x100 - x219 - x220)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x77 + x78 + x112 + u3 * pr0)
+        + x3 * x221 + pr4 * pr29);
+    du[51usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[52usize] = 0.0;
     du[53usize] = 0.0;
     du[54usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 730 operations.
+/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 720 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
     m: &[f64; NU * NU],
@@ -9014,49 +9508,48 @@ pub fn constrained_accelerations(
         - elimination_75 * elimination_77.powi(2i32);
     let i1 = 1.0 / elimination_82;
     let elimination_83 = i1;
+    let pr0 = elimination_75 * elimination_77;
     let elimination_84 = elimination_83
         * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x6
             + elimination_63 * x8 + elimination_53 * x10 + elimination_58 * x18
-            - elimination_75 * elimination_77 * elimination_78);
+            - elimination_78 * pr0);
     let elimination_85 = elimination_83
         * (m_0_8_ * elimination_68 + m_1_8_ * elimination_63 + m_2_8_ * elimination_53
-            - elimination_75 * elimination_77 * elimination_79);
+            - elimination_79 * pr0);
     let elimination_86 = elimination_83
         * (m_0_9_ * elimination_68 + m_1_9_ * elimination_63 + m_2_9_ * elimination_53
-            - elimination_75 * elimination_77 * elimination_80);
+            - elimination_80 * pr0);
     let elimination_87 = elimination_83
         * (m_0_10_ * elimination_68 + m_1_10_ * elimination_63 + m_2_10_ * elimination_53
-            - elimination_75 * elimination_77 * elimination_81);
+            - elimination_81 * pr0);
     let elimination_88 = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33
         - elimination_75 * elimination_78.powi(2i32)
         - elimination_82 * elimination_84.powi(2i32);
     let i2 = 1.0 / elimination_88;
     let elimination_89 = i2;
+    let pr1 = elimination_75 * elimination_78;
+    let pr2 = elimination_82 * elimination_84;
     let elimination_90 = elimination_89
         * (m_0_8_ * elimination_69 + m_1_8_ * elimination_64 + m_2_8_ * elimination_54
-            + m_4_8_ * elimination_73 - elimination_75 * elimination_78 * elimination_79
-            - elimination_82 * elimination_84 * elimination_85);
+            + m_4_8_ * elimination_73 - elimination_79 * pr1 - elimination_85 * pr2);
     let elimination_91 = elimination_89
         * (m_0_9_ * elimination_69 + m_1_9_ * elimination_64 + m_2_9_ * elimination_54
-            + m_4_9_ * elimination_73 - elimination_75 * elimination_78 * elimination_80
-            - elimination_82 * elimination_84 * elimination_86);
+            + m_4_9_ * elimination_73 - elimination_80 * pr1 - elimination_86 * pr2);
     let elimination_92 = elimination_89
         * (m_0_10_ * elimination_69 + m_1_10_ * elimination_64 + m_2_10_ * elimination_54
-            + m_4_10_ * elimination_73 - elimination_75 * elimination_78 * elimination_81
-            - elimination_82 * elimination_84 * elimination_87);
+            + m_4_10_ * elimination_73 - elimination_81 * pr1 - elimination_87 * pr2);
     let elimination_93 = m_8_8_ - elimination_75 * elimination_79.powi(2i32)
         - elimination_82 * elimination_85.powi(2i32)
         - elimination_88 * elimination_90.powi(2i32);
     let i3 = 1.0 / elimination_93;
     let elimination_94 = i3;
+    let pr3 = elimination_75 * elimination_79;
+    let pr4 = elimination_82 * elimination_85;
+    let pr5 = elimination_88 * elimination_90;
     let elimination_95 = elimination_94
-        * (m_8_9_ - elimination_75 * elimination_79 * elimination_80
-            - elimination_82 * elimination_85 * elimination_86
-            - elimination_88 * elimination_90 * elimination_91);
+        * (m_8_9_ - elimination_80 * pr3 - elimination_86 * pr4 - elimination_91 * pr5);
     let elimination_96 = elimination_94
-        * (m_8_10_ - elimination_75 * elimination_79 * elimination_81
-            - elimination_82 * elimination_85 * elimination_87
-            - elimination_88 * elimination_90 * elimination_92);
+        * (m_8_10_ - elimination_81 * pr3 - elimination_87 * pr4 - elimination_92 * pr5);
     let elimination_97 = m_9_9_ - elimination_75 * elimination_80.powi(2i32)
         - elimination_82 * elimination_86.powi(2i32)
         - elimination_88 * elimination_91.powi(2i32)

@@ -407,18 +407,18 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 529usize),
-        ("forcing", 980usize),
-        ("constraint_matrix", 137usize),
-        ("constraint_bias", 382usize),
-        ("state_terms", 1829usize),
-        ("outputs", 632usize),
-        ("holonomic", 31usize),
-        ("holonomic_jacobian", 82usize),
-        ("dynamics_jacobian", 6569usize),
-        ("velocity_constraint_jacobian", 623usize),
-        ("acceleration_constraint_jacobian", 2478usize),
-        ("constrained_accelerations", 542usize),
+        ("mass_matrix", 472usize),
+        ("forcing", 875usize),
+        ("constraint_matrix", 129usize),
+        ("constraint_bias", 333usize),
+        ("state_terms", 1620usize),
+        ("outputs", 567usize),
+        ("holonomic", 30usize),
+        ("holonomic_jacobian", 78usize),
+        ("dynamics_jacobian", 5698usize),
+        ("velocity_constraint_jacobian", 536usize),
+        ("acceleration_constraint_jacobian", 2038usize),
+        ("constrained_accelerations", 541usize),
     ],
     components: &["whipple", "gyro"],
     roles: Roles {
@@ -836,7 +836,7 @@ pub fn kinematics_jacobian(
     du[79usize] = 0.0;
     du[80usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 529 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 472 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let q3 = q[2usize];
@@ -878,10 +878,15 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr10 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr10;
+    let pr0 = x3 * x7;
+    let pr5 = x2 * x6;
+    let x9 = pr0 - x5 * pr5;
+    let pr23 = x5 * pr0;
+    let x10 = pr5 - pr23;
+    let pr9 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr9;
     let x12 = d3 * x8;
     let x13 = d1 * x5;
     let x14 = d2 * x4;
@@ -899,85 +904,102 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x26 = x5 * x25;
     let x27 = x14 - x26;
     let x28 = d2 * x5 + x4 * x25;
-    let x29 = x0 * x27 - x1 * x3 * x28;
-    let x30 = x1 * x27 + x0 * x3 * x28;
+    let pr4 = x1 * x3;
+    let x29 = x0 * x27 - x28 * pr4;
+    let pr3 = x0 * x3;
+    let x30 = x1 * x27 + x28 * pr3;
     let x31 = x28.powi(2i32);
     let x32 = x27.powi(2i32) + x31;
     let x33 = ic31 * x5;
     let x34 = ic31 * x4;
     let x35 = id22 * x3;
     let x36 = ie11 * x9;
-    let x37 = ie31 * x2 * x4;
+    let pr7 = x2 * x4;
+    let x37 = ie31 * pr7;
     let x38 = ie31 * x9;
-    let x39 = ie33 * x2 * x4;
-    let x40 = ie11 * x4 * x6;
+    let x39 = ie33 * pr7;
+    let pr11 = x4 * x6;
+    let x40 = ie11 * pr11;
     let x41 = ie31 * x5;
-    let x42 = ie31 * x4 * x6;
+    let x42 = ie31 * pr11;
     let x43 = if22 * x11;
     let x44 = x11 * ig22;
-    let x45 = -(x4 * x7 * ig22);
+    let pr1 = x4 * x7;
+    let x45 = -(ig22 * pr1);
     let x46 = x6 * ig22;
     let x47 = mc + md + me + mf + mg;
     let x48 = x43 + x44;
     let x49 = if22 + ig22;
     let x50 = x34 - ic11 * x5;
     let x51 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
-    let x52 = d1 + x6 * x23;
+    let pr24 = x6 * x23;
+    let x52 = d1 + pr24;
     let x53 = x5 * x22 + x4 * x52;
     let x54 = x12 + x3 * (rr + x13 - x14);
     let x55 = x1 * x28 + x0 * x54;
-    let x56 = -(rr * md * x0 * x3 + mc * (x1 * x15 + x0 * x3 * x19)
-        + me * (x0 * x51 + x1 * x53) + mf * x55 + mg * x55);
+    let pr8 = rr * md;
+    let x56 = -(pr3 * pr8 + mc * (x1 * x15 + x19 * pr3) + me * (x0 * x51 + x1 * x53)
+        + mf * x55 + mg * x55);
     let x57 = x5 * x52;
     let x58 = rr - x24 + x57;
-    let x59 = x3 * x7 * x23 - x2 * x58;
+    let pr18 = x2 * x58;
+    let x59 = x23 * pr0 - pr18;
     let x60 = rr - x14 + x26;
-    let x61 = d3 * x3 * x7 - x2 * x60;
-    let x62 = mc * x19 + rr * md;
+    let pr12 = d3 * pr0;
+    let pr19 = x2 * x60;
+    let x61 = pr12 - pr19;
+    let pr13 = mc * x19;
+    let x62 = pr13 + pr8;
     let x63 = mf + mg;
-    let x64 = x1 * x61 * x63 + me * x1 * x59 - x1 * x2 * x62;
+    let pr25 = x61 * x63;
+    let pr15 = me * x59;
+    let pr20 = x2 * x62;
+    let x64 = x1 * pr25 + x1 * pr15 - x1 * pr20;
     let x65 = x24 - x57;
-    let x66 = mc * (x0 * x18 - x1 * x3 * x15) + mf * x29 + mg * x29
-        + me * (x0 * x65 - x1 * x3 * x53);
-    let x67 = x3 * x5 * x7 * x23 - x2 * x6 * x23;
-    let x68 = -(me * (x0 * x4 * x7 * x23 - x1 * x67)
-        + d3 * (x0 * x4 * x7 + x1 * x10) * x63);
+    let x66 = mc * (x0 * x18 - x15 * pr4) + mf * x29 + mg * x29
+        + me * (x0 * x65 - x53 * pr4);
+    let x67 = x23 * pr23 - x23 * pr5;
+    let pr16 = x0 * pr1;
+    let pr2 = d3 * x63;
+    let x68 = -(me * (x23 * pr16 - x1 * x67) + (pr16 + x1 * x10) * pr2);
     let x69 = x0 * x28 - x1 * x54;
-    let x70 = -(rr * md * x1 * x3 - mc * (x0 * x15 - x1 * x3 * x19)
-        - me * (x0 * x53 - x1 * x51) - mf * x69 - mg * x69);
-    let x71 = x0 * x2 * x62 - me * x0 * x59 - x0 * x61 * x63;
-    let x72 = mc * (x1 * x18 + x0 * x3 * x15) + mf * x30 + mg * x30
-        + me * (x1 * x65 + x0 * x3 * x53);
-    let x73 = d3 * (x0 * x10 - x1 * x4 * x7) * x63
-        - me * (x1 * x4 * x7 * x23 + x0 * x67);
+    let x70 = -(pr4 * pr8 - mc * (x0 * x15 - x19 * pr4) - me * (x0 * x53 - x1 * x51)
+        - mf * x69 - mg * x69);
+    let x71 = x0 * pr20 - x0 * pr15 - x0 * pr25;
+    let x72 = mc * (x1 * x18 + x15 * pr3) + mf * x30 + mg * x30
+        + me * (x1 * x65 + x53 * pr3);
+    let pr17 = x1 * pr1;
+    let x73 = (x0 * x10 - pr17) * pr2 - me * (x23 * pr17 + x0 * x67);
     let x74 = x53.powi(2i32);
     let x75 = x31 + x54.powi(2i32);
     let x76 = x2 * (x33 - ic33 * x4);
     let x77 = if11 + ig11;
-    let x78 = x2 * x28 * x60 - d3 * x3 * x7 * x28;
+    let x78 = x28 * pr19 - x28 * pr12;
     let x79 = x36 + x37 + if11 * x9 + x9 * ig11;
     let x80 = ie22 * x11 + x43 + x44;
-    let x81 = mc * x2 * x15 * x19 + x4 * (x2 * x50 + x6 * x79 + x2 * x5 * x77 - x7 * x80)
-        + x5 * (x38 + x39 - x76) + me * (x2 * x53 * x58 - x3 * x7 * x23 * x53) + mf * x78
-        + mg * x78;
+    let pr6 = x23 * x53;
+    let x81 = x2 * x15 * pr13 + x4 * (x2 * x50 + x6 * x79 + x77 * pr9 - x7 * x80)
+        + x5 * (x38 + x39 - x76) + me * (x53 * pr18 - pr0 * pr6) + mf * x78 + mg * x78;
     let x82 = x3 * x28.powi(2i32) - x27 * x54;
     let x83 = x6 * x80 + x7 * x79 + x3 * (ic22 + id22)
         + mc * (x3 * x15.powi(2i32) - x3 * x18 * x19)
         + me * (x3 * x53.powi(2i32) - x51 * x65) + mf * x82 + mg * x82;
     let x84 = ie33 + if11 + ig11;
-    let x85 = x38 + x2 * x4 * x84
-        + d3 * x63 * (x7 * (x4 * x54 - x3 * x5 * x28) + x2 * x6 * x28)
-        + me * (x7 * (x4 * x23 * x51 - x3 * x5 * x23 * x53) + x2 * x6 * x23 * x53);
+    let pr21 = x4 * x23;
+    let x85 = x38 + x84 * pr7 + (x7 * (x4 * x54 - x28 * pr10) + x28 * pr5) * pr2
+        + me * (x7 * (x51 * pr21 - pr6 * pr10) + pr5 * pr6);
     let x86 = d3.powi(2i32) * x7.powi(2i32) + x60.powi(2i32);
     let x87 = ie22 + if22 + ig22;
+    let pr14 = me * x7;
     let x88 = x7
         * (x40 + x41 - d3 * (mf * x28 + mg * x28)
-            - x4 * x6 * (ie22 - if11 + if22 - ig11 + ig22)) - me * x7 * x23 * x53;
-    let x89 = x42 + x5 * x84 + d3 * x63 * (d3 * x5 * x7.powi(2i32) + x6 * x60)
-        + me * (x6 * x23 * x58 + x5 * x7.powi(2i32) * x23.powi(2i32));
-    let x90 = -(x4 * x7 * x49);
-    let x91 = ie31 * x7 - me * x7 * (x4 * x23 * x65 + x5 * x23 * x53)
-        - d3 * x7 * x63 * (x4 * x27 + x5 * x28);
+            - (ie22 - if11 + if22 - ig11 + ig22) * pr11) - pr6 * pr14;
+    let pr22 = x5 * x7.powi(2i32);
+    let x89 = x42 + x5 * x84 + (d3 * pr22 + x6 * x60) * pr2
+        + me * (x58 * pr24 + x23.powi(2i32) * pr22);
+    let x90 = -(x49 * pr1);
+    let x91 = ie31 * x7 - (x65 * pr21 + x5 * pr6) * pr14
+        - x7 * (x4 * x27 + x5 * x28) * pr2;
     let x92 = x6 * x49;
     m[0usize] = x47;
     m[1usize] = 0.0;
@@ -1001,7 +1023,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[19usize] = x70;
     m[20usize] = x9 * (x36 + x37) + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32) + x9.powi(2i32) * ig11 + x11.powi(2i32) * ig22
-        + x2 * (x4 * (x38 + x39 - x76 + x2 * x4 * x77) - x2 * x5 * x50 + id11 * x2)
+        + x2 * (x4 * (x38 + x39 - x76 + x77 * pr7) - x50 * pr9 + id11 * x2)
         + x3.powi(2i32) * (ic22 + id22 + x21)
         + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x51.powi(2i32) + x74)
         + mf * x75 + mg * x75;
@@ -1073,7 +1095,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[79usize] = ig22;
     m[80usize] = ig22;
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 980 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 875 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1133,10 +1155,14 @@ pub fn forcing(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr20 = x3 * x6;
+    let x8 = x2 * x7 + x5 * pr20;
+    let pr36 = x3 * x7;
+    let pr19 = x2 * x6;
+    let x9 = pr36 - x5 * pr19;
+    let pr11 = x5 * x7;
+    let x10 = pr19 - x3 * pr11;
+    let x11 = pr20 + x2 * pr11;
     let x12 = d2 * x5;
     let x13 = d3 * x8;
     let x14 = d1 * x5;
@@ -1146,24 +1172,31 @@ pub fn forcing(
     let x18 = l1 * x5;
     let x19 = x17 - x18;
     let x20 = rr - x17 + x18;
-    let x21 = l3 * x4 * x6;
+    let pr26 = l3 * x6;
+    let x21 = x4 * pr26;
     let x22 = l4 * x5;
     let x23 = l3 * x8;
     let x24 = l4 * x4;
-    let x25 = l3 * x5 * x6;
+    let x25 = x5 * pr26;
     let x26 = d2 + l4;
     let x27 = d3 + l3;
     let x28 = x4 * x26;
-    let x29 = u5 * d2 * x5;
-    let x30 = d1 + d3 * x6;
+    let pr3 = u5 * x5;
+    let x29 = d2 * pr3;
+    let pr18 = d3 * x6;
+    let x30 = d1 + pr18;
     let x31 = x5 * x30;
     let x32 = x15 - x31;
     let x33 = x4 * x30;
     let x34 = x12 + x33;
-    let x35 = u3 * x3;
-    let x36 = u3 * x2 * x4;
-    let x37 = u4 * x5;
-    let x38 = u3 * x2 * x5 - u4 * x4;
+    let pr8 = u3 * x3;
+    let x35 = pr8;
+    let pr1 = u3 * x2;
+    let x36 = x4 * pr1;
+    let pr5 = u4 * x5;
+    let x37 = pr5;
+    let pr0 = u4 * x4;
+    let x38 = x5 * pr1 - pr0;
     let x39 = x36 + x37;
     let x40 = u5 + x35;
     let x41 = x5 * x38 + x4 * x39;
@@ -1172,21 +1205,24 @@ pub fn forcing(
     let x44 = ic31 * x39 - ic11 * x38;
     let x45 = ic33 * x39 - ic31 * x38;
     let x46 = x40 * x45;
-    let x47 = ic22 * x39 * x40;
+    let pr28 = ic22 * x40;
+    let x47 = x39 * pr28;
     let x48 = x39 * x44;
     let x49 = x38 * x45;
     let x50 = u5 + u6 + x35;
-    let x51 = id22 * x39 * x50;
+    let pr29 = id22 * x50;
+    let x51 = x39 * pr29;
     let x52 = u3 * x11;
-    let x53 = u4 * x4 * x7;
+    let x53 = x7 * pr0;
     let x54 = u5 * x6;
-    let x55 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
+    let x55 = u3 * x9 + x6 * pr0 + u5 * x7;
     let x56 = x52 - x53 + x54;
     let x57 = u7 + x36 + x37;
     let x58 = x5 * x57;
     let x59 = x8 * x55;
     let x60 = x10 * x56;
-    let x61 = x3 * x4 * x57;
+    let pr6 = x3 * x4;
+    let x61 = x57 * pr6;
     let x62 = x7 * x55;
     let x63 = x6 * x56;
     let x64 = x4 * x57;
@@ -1196,25 +1232,30 @@ pub fn forcing(
     let x68 = ie11 * x55 + ie31 * x57;
     let x69 = ie31 * x55 + ie33 * x57;
     let x70 = x56 * x69;
-    let x71 = ie22 * x56 * x57;
+    let pr30 = ie22 * x56;
+    let x71 = x57 * pr30;
     let x72 = x57 * x68;
     let x73 = x55 * x69;
-    let x74 = ie22 * x55 * x56;
+    let x74 = x55 * pr30;
     let x75 = x56 * x68;
     let x76 = u8 + x52 - x53 + x54;
     let x77 = x10 * x76;
     let x78 = x6 * x76;
     let x79 = x65 - x7 * x76;
-    let x80 = if22 * x57 * x76;
-    let x81 = if22 * x55 * x76;
+    let pr31 = if22 * x76;
+    let x80 = x57 * pr31;
+    let x81 = x55 * pr31;
     let x82 = u8 + u9 + x52 - x53 + x54;
     let x83 = x10 * x82;
     let x84 = x6 * x82;
     let x85 = x65 - x7 * x82;
-    let x86 = ig22 * x57 * x82;
-    let x87 = ig22 * x55 * x82;
-    let x88 = u5 * x4 * x30;
-    let x89 = d1 + x6 * x27;
+    let pr40 = ig22 * x82;
+    let x86 = x57 * pr40;
+    let x87 = x55 * pr40;
+    let pr2 = u5 * x4;
+    let x88 = x30 * pr2;
+    let pr12 = x6 * x27;
+    let x89 = d1 + pr12;
     let x90 = x5 * x26 + x4 * x89;
     let x91 = rr + x14 - x15;
     let x92 = x3 * x91;
@@ -1223,164 +1264,176 @@ pub fn forcing(
     let x95 = rr - x28 + x94;
     let x96 = rr - x15 + x31;
     let x97 = mf + mg;
-    let x98 = u3 * (rr * x3 - x3 * x19) - 2.0 * (u5 * x19);
-    let x99 = u4.powi(2i32) * x20 + u3 * x3 * x98 - u5.powi(2i32) * x19;
-    let x100 = u3
-        * (u3 * x16 + 2.0 * (u5 * x3 * x16) - u4 * x2 * x19 + x2 * (u4 * rr + u4 * x20))
+    let pr9 = rr * x3;
+    let x98 = u3 * (pr9 - x3 * x19) - 2.0 * (u5 * x19);
+    let x99 = u4.powi(2i32) * x20 + x98 * pr8 - u5.powi(2i32) * x19;
+    let pr23 = u5 * x3;
+    let pr10 = u4 * x2;
+    let pr14 = u4 * rr;
+    let x100 = u3 * (u3 * x16 + 2.0 * (x16 * pr23) - x19 * pr10 + x2 * (pr14 + u4 * x20))
         + u5.powi(2i32) * x16;
-    let x101 = 2.0 * (u4 * u5 * x16) - u3 * x2 * x98;
-    let x102 = x3 * x99 - x2 * x101;
+    let x101 = 2.0 * (u4 * u5 * x16) - x98 * pr1;
+    let pr37 = x3 * x99;
+    let x102 = pr37 - x2 * x101;
     let x103 = u3.powi(2i32) + u4.powi(2i32);
     let x104 = rr - x15 - x24 + x25 + x31;
     let x105 = u7 * d3 + u7 * x27;
     let x106 = u5 * x32;
-    let x107 = u7 * l3 * x4 * x7 - u5 * (x24 - x25)
-        + u3 * (x13 + x23 - l4 * x3 * x4 + x92) - u5 * x4 * x26 + u5 * x5 * x89
-        + x4 * x7 * x105 - x106;
-    let x108 = u5 * x26 - 2.0 * (u7 * x7 * x27);
-    let x109 = u5.powi(2i32) * x89 + u7.powi(2i32) * x6 * x27;
-    let x110 = u4 * (u4 * x104 + 2.0 * (u7 * x6 * x27)) + x5 * x109 + u3 * x3 * x107
-        - u5 * x4 * x108;
+    let pr17 = u7 * x4;
+    let x107 = l3 * x7 * pr17 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr6 + x92)
+        - x26 * pr2 + x89 * pr3 + x4 * x7 * x105 - x106;
+    let pr7 = x7 * x27;
+    let x108 = u5 * x26 - 2.0 * (u7 * pr7);
+    let x109 = u5.powi(2i32) * x89 + u7.powi(2i32) * pr12;
+    let x110 = u4 * (u4 * x104 + 2.0 * (u7 * pr12)) + x5 * x109 + x107 * pr8
+        - x108 * pr2;
     let x111 = u7 * x5;
     let x112 = u4 + x111;
-    let x113 = u5 * x4 * x6 - x7 * x112;
+    let x113 = x6 * pr2 - x7 * x112;
     let x114 = x3 * x113;
     let x115 = u7 + x37;
-    let x116 = x2 * x6 * x115;
+    let x116 = x115 * pr19;
     let x117 = x114 + x116;
-    let x118 = u5 * x5 * x26;
-    let x119 = u5 * x4 * x89;
-    let x120 = u4 * x2 * x91;
-    let x121 = u5 * x3 * (d1 * x4 + x12);
+    let x118 = x26 * pr3;
+    let x119 = x89 * pr2;
+    let x120 = x91 * pr10;
+    let x121 = (d1 * x4 + x12) * pr23;
+    let pr22 = u4 * x3;
+    let pr24 = u7 * x10;
     let x122 = u3
-        * (l3 * x117 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * (x12 + x21 + x22 + x33)
-            + u4 * x2 * x104 - u4 * x3 * x7 * x27 + x3 * (x118 + x119) + x120 + x121
-            + d3 * x117 + u7 * x10 * x27) + x4 * x109 + u5 * x5 * x108;
+        * (l3 * x117 - l4 * (x2 * pr0 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
+            + x104 * pr10 - pr7 * pr22 + x3 * (x118 + x119) + x120 + x121 + d3 * x117
+            + x27 * pr24) + x4 * x109 + x108 * pr3;
     let x123 = u5 * x34;
-    let x124 = u3 * x2 * x107 + u7.powi(2i32) * x7 * x27
+    let x124 = x107 * pr1 + u7.powi(2i32) * pr7
         + u4
-            * (u7 * l3 * x5 * x7 + u4 * x7 * x27 - x118 - x119 - u5 * (x21 + x22) - x123
-                + x5 * x7 * x105);
-    let x125 = x3 * x110 + x2 * x124;
-    let x126 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) - u5 * x5 * x30 + x106
-        - u3 * x93;
-    let x127 = u5 * d2 - 2.0 * (u7 * d3 * x7);
-    let x128 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x30;
-    let x129 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x96) + x5 * x128 - u3 * x3 * x126
-        - u5 * x4 * x127;
-    let x130 = x4 * x128 + u5 * x5 * x127
+            * (u7 * l3 * pr11 + u4 * pr7 - x118 - x119 - u5 * (x21 + x22) - x123
+                + x105 * pr11);
+    let pr38 = x3 * x110;
+    let x125 = pr38 + x2 * x124;
+    let pr4 = d3 * x7;
+    let x126 = d2 * pr2 - 2.0 * (pr4 * pr17) - x30 * pr3 + x106 - u3 * x93;
+    let x127 = u5 * d2 - 2.0 * (u7 * pr4);
+    let x128 = u7.powi(2i32) * pr18 + u5.powi(2i32) * x30;
+    let x129 = u4 * (2.0 * (u7 * pr18) + u4 * x96) + x5 * x128 - x126 * pr8 - x127 * pr2;
+    let x130 = x4 * x128 + x127 * pr3
         - u3
-            * (u4 * d3 * x3 * x7 - x120 - x121 - u3 * x34 - u4 * x2 * x96
-                - x3 * (x29 + x88) - d3 * (x114 + x116 + u7 * x10));
-    let x131 = u7.powi(2i32) * d3 * x7
-        - u4 * (x29 + x88 + x123 - d3 * x7 * (u4 + 2.0 * x111)) - u3 * x2 * x126;
-    let x132 = x3 * x129 + x2 * x131;
+            * (pr4 * pr22 - x120 - x121 - u3 * x34 - x96 * pr10 - x3 * (x29 + x88)
+                - d3 * (x114 + x116 + pr24));
+    let x131 = u7.powi(2i32) * pr4 - u4 * (x29 + x88 + x123 - (u4 + 2.0 * x111) * pr4)
+        - x126 * pr1;
+    let pr39 = x3 * x129;
+    let x132 = pr39 + x2 * x131;
     let x133 = x1 * x132 - x0 * x130;
-    let x134 = x93 * x130 - x3 * x34 * x129 - x2 * x34 * x131;
+    let pr34 = x2 * x34;
+    let x134 = x93 * x130 - x34 * pr39 - x131 * pr34;
     let x135 = x3 * x41;
     let x136 = u4 + x5 * x39 - x4 * x38;
     let x137 = u5 * x2;
     let x138 = x2 * x40 - x135 + x137;
     let x139 = x3 * x5 * x136;
     let x140 = 2.0 * u5 + x35;
-    let x141 = x42 - u3 * (x4 * x138 - x139) - u4 * x5 * x140;
-    let x142 = x3 * x4 * x136;
-    let x143 = x43 - u3 * (x142 + x5 * x138) + u4 * x4 * x140;
+    let x141 = x42 - u3 * (x4 * x138 - x139) - x140 * pr5;
+    let x142 = x136 * pr6;
+    let x143 = x43 - u3 * (x142 + x5 * x138) + x140 * pr0;
     let x144 = ic11 * x141;
     let x145 = ic31 * x143;
-    let x146 = u4 * x41 - u3 * x2 * x136;
+    let x146 = u4 * x41 - x136 * pr1;
     let x147 = x2 * x50 - x135 + x137;
     let x148 = 2.0 * u5 + u6 + x35;
-    let x149 = id11 * (x42 - u4 * x5 * x148 + u3 * (x139 - x4 * x147) + x39 * x50);
-    let x150 = x3 * x6 * x115;
+    let x149 = id11 * (x42 - x148 * pr5 + u3 * (x139 - x4 * x147) + x39 * x50);
+    let x150 = x115 * pr20;
     let x151 = x2 * x113;
     let x152 = x4 * x66;
     let x153 = x58 + x152;
     let x154 = u5 * (2.0 * u7 + x36);
-    let x155 = u3 * x4 * (x59 + x60 - x61) + u4 * x5 * (x62 + x63) - x154;
-    let x156 = u7 * x4;
+    let pr13 = u3 * x4;
+    let x155 = (x59 + x60 - x61) * pr13 + (x62 + x63) * pr5 - x154;
+    let x156 = pr17;
     let x157 = x64 - x5 * x66 + x156;
-    let x158 = u7 * x56 - u3 * (x150 - x151 + x8 * x153) + u4 * x7 * x157 + x6 * x155;
-    let x159 = u5 * x66
-        + u3 * (x3 * x4 * (u4 + x58 + x152) + x5 * (x59 + x60 - x61 + x137))
-        - u4 * x4 * (u5 + x62 + x63);
+    let pr16 = u4 * x7;
+    let x158 = u7 * x56 - u3 * (x150 - x151 + x8 * x153) + x157 * pr16 + x6 * x155;
+    let x159 = u5 * x66 + u3 * ((u4 + x58 + x152) * pr6 + x5 * (x59 + x60 - x61 + x137))
+        - (u5 + x62 + x63) * pr0;
     let x160 = ie31 * x159;
     let x161 = ie11 * x158;
-    let x162 = x2 * (x6 * x112 + u5 * x4 * x7);
-    let x163 = x3 * x7 * x115;
-    let x164 = ie22
-        * (x67 + x7 * x155 + u3 * (x162 - x163 + x10 * x153) - u4 * x6 * x157);
+    let x162 = x2 * (x6 * x112 + x7 * pr2);
+    let x163 = x115 * pr36;
+    let pr15 = u4 * x6;
+    let x164 = ie22 * (x67 + x7 * x155 + u3 * (x162 - x163 + x10 * x153) - x157 * pr15);
     let x165 = ie33 * x159;
     let x166 = ie31 * x158;
     let x167 = x4 * x79;
     let x168 = x58 + x167;
-    let x169 = u3 * x4 * (x59 - x61 + x77) + u4 * x5 * (x62 + x78) - x154;
+    let x169 = (x59 - x61 + x77) * pr13 + (x62 + x78) * pr5 - x154;
     let x170 = x64 + x156 - x5 * x79;
     let x171 = if11
-        * (u7 * x76 - u3 * (x150 - x151 + x8 * x168) + u4 * x7 * x170 + x6 * x169
+        * (u7 * x76 - u3 * (x150 - x151 + x8 * x168) + x170 * pr16 + x6 * x169
             - x57 * x76);
-    let x172 = x67 + x7 * x169 + u3 * (x162 - x163 + x10 * x168) - u4 * x6 * x170;
+    let x172 = x67 + x7 * x169 + u3 * (x162 - x163 + x10 * x168) - x170 * pr15;
     let x173 = if11
-        * (u5 * x79 + u3 * (x3 * x4 * (u4 + x58 + x167) + x5 * (x59 - x61 + x77 + x137))
-            - u4 * x4 * (u5 + x62 + x78) + x55 * x76);
+        * (u5 * x79 + u3 * ((u4 + x58 + x167) * pr6 + x5 * (x59 - x61 + x77 + x137))
+            - (u5 + x62 + x78) * pr0 + x55 * x76);
     let x174 = x4 * x85;
     let x175 = x58 + x174;
-    let x176 = u3 * x4 * (x59 - x61 + x83) + u4 * x5 * (x62 + x84) - x154;
+    let x176 = (x59 - x61 + x83) * pr13 + (x62 + x84) * pr5 - x154;
     let x177 = x64 + x156 - x5 * x85;
     let x178 = ig11
-        * (u7 * x82 - u3 * (x150 - x151 + x8 * x175) + u4 * x7 * x177 + x6 * x176
+        * (u7 * x82 - u3 * (x150 - x151 + x8 * x175) + x177 * pr16 + x6 * x176
             - x57 * x82);
-    let x179 = x67 + x7 * x176 + u3 * (x162 - x163 + x10 * x175) - u4 * x6 * x177;
+    let x179 = x67 + x7 * x176 + u3 * (x162 - x163 + x10 * x175) - x177 * pr15;
     let x180 = ig11
-        * (u5 * x85 + u3 * (x3 * x4 * (u4 + x58 + x174) + x5 * (x59 - x61 + x83 + x137))
-            - u4 * x4 * (u5 + x62 + x84) + x55 * x82);
-    let x181 = x40 * x44 + ic22 * x38 * x40 + id22 * x38 * x50 - x74 + x75 - x81 - x87
-        - ic31 * x141 - ic33 * x143
-        - id11 * (x43 - u3 * (x142 + x5 * x147) + u4 * x4 * x148 + x38 * x50) + x165
-        + x166 + x173 + x180;
+        * (u5 * x85 + u3 * ((u4 + x58 + x174) * pr6 + x5 * (x59 - x61 + x83 + x137))
+            - (u5 + x62 + x84) * pr0 + x55 * x82);
+    let x181 = x40 * x44 + x38 * pr28 + x38 * pr29 - x74 + x75 - x81 - x87 - ic31 * x141
+        - ic33 * x143 - id11 * (x43 - u3 * (x142 + x5 * x147) + x148 * pr0 + x38 * x50)
+        + x165 + x166 + x173 + x180;
     let x182 = id22 * x146;
-    let x183 = d3 * x7 * x129 - x96 * x131;
-    let x184 = d3 * x2 * x7 + x3 * x96;
+    let x183 = x129 * pr4 - x96 * x131;
+    let x184 = x2 * pr4 + x3 * x96;
     let x185 = x70 - x71 - x80 - x86 - x160 - x161 - x171 - x178;
-    let x186 = if22 * x172;
-    let x187 = ig22 * x179;
+    let pr32 = if22 * x172;
+    let x186 = pr32;
+    let pr41 = ig22 * x179;
+    let x187 = pr41;
     let x188 = x72 - x73 + x164 + x186 + x187;
     let x189 = x32 * x130 + x34 * x129;
-    f[0usize] = -(mc * (x1 * x102 - x0 * x100)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x103)
+    let pr42 = pr1 * pr14;
+    let pr21 = x103 * pr9;
+    f[0usize] = -(mc * (x1 * x102 - x0 * x100) - md * (2.0 * (x0 * pr42) - x1 * pr21)
         + me * (x1 * x125 - x0 * x122) + mf * x133 + mg * x133);
-    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x103)
-        + mc * (x1 * x100 + x0 * x102) + me * (x1 * x122 + x0 * x125)
-        + x97 * (x1 * x130 + x0 * x132);
+    f[1usize] = md * (2.0 * (x1 * pr42) + x0 * pr21) + mc * (x1 * x100 + x0 * x102)
+        + me * (x1 * x122 + x0 * x125) + x97 * (x1 * x130 + x0 * x132);
+    let pr33 = x2 * x16;
+    let pr35 = x2 * x90;
     f[2usize] = -(x2
-        * (2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)
+        * (2.0 * (u4 * rr.powi(2i32) * md * pr8)
             - x5 * (x46 - x47 - x51 + x144 + x145 + x149) - x4 * x181)
         + x3 * (x48 + x49 - ic22 * x146 - x182)
-        + mc * (x3 * x20 * x100 + x2 * x16 * x101 - x3 * x16 * x99)
-        + me
-            * ((x13 + x23 + x3 * (rr + x14 - x28)) * x122 - x3 * x90 * x110
-                - x2 * x90 * x124) + mf * x134 + mg * x134
-        + x9 * (x70 - x71 - x160 - x161) + x11 * (x72 - x73 + x164) + if22 * x11 * x172
-        + x11 * ig22 * x179 - x9 * (x80 + x171) - x9 * (x86 + x178));
+        + mc * (x3 * x20 * x100 + x101 * pr33 - x16 * pr37)
+        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x122 - x90 * pr38 - x124 * pr35)
+        + mf * x134 + mg * x134 + x9 * (x70 - x71 - x160 - x161)
+        + x11 * (x72 - x73 + x164) + x11 * pr32 + x11 * pr41 - x9 * (x80 + x171)
+        - x9 * (x86 + x178));
+    let pr27 = mc * x20;
+    let pr25 = rr * md;
     f[3usize] = t4
-        + g
-            * (x3 * (mc * x20 + rr * md) + me * (x3 * x95 + x2 * x7 * x27) + mf * x184
-                + mg * x184) + x5 * x181 - mc * x20 * x101
-        - rr * md * x2 * (u4.powi(2i32) * rr * x3 - rr * x3 * x103)
-        - me * (x7 * x27 * x110 - x95 * x124) - mf * x183 - mg * x183
+        + g * (x3 * (pr27 + pr25) + me * (x3 * x95 + x2 * pr7) + mf * x184 + mg * x184)
+        + x5 * x181 - x101 * pr27 - x2 * (u4.powi(2i32) * pr9 - pr21) * pr25
+        - me * (x110 * pr7 - x95 * x124) - mf * x183 - mg * x183
         - x4 * (x46 - x47 - x51 + x144 + x145 + x149 - x7 * x188 + x6 * x185);
     f[4usize] = -(x48 + x49 - (ic22 + id22) * x146 - mc * (x19 * x100 + x16 * x99)
         - me * ((x28 - x94) * x122 + x90 * x110) - mf * x189 - mg * x189 + x7 * x185
-        + x6 * x188 + g * (mc * x2 * x16 + me * x2 * x90 + x2 * x34 * x97));
+        + x6 * x188 + g * (mc * pr33 + me * pr35 + x97 * pr34));
     f[5usize] = t6 + x182;
     f[6usize] = t7 - x74 + x75 - x81 - x87 + x165 + x166 + x173 + x180
         + g * (d3 * (mf * x11 + x11 * mg) + me * x11 * x27)
-        - me * (x7 * (x4 * x27 * x122 + x5 * x27 * x110) - x6 * x27 * x124)
+        - me * (x7 * (x4 * x27 * x122 + x5 * x27 * x110) - x124 * pr12)
         - d3 * x97 * (x7 * (x4 * x130 + x5 * x129) - x6 * x131);
     f[7usize] = -(x186 + x187);
     f[8usize] = t9 - x187;
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 137 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let q3 = q[2usize];
@@ -1401,10 +1454,12 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8 - x3 * x6 * x7;
-    let x11 = x3 * x7 - x4 * x6 * x8;
-    let x12 = x4 * x7 + x3 * x6 * x8;
+    let pr3 = x4 * x6;
+    let x9 = x3 * x8 + x7 * pr3;
+    let pr2 = x3 * x6;
+    let x10 = x4 * x8 - x7 * pr2;
+    let x11 = x3 * x7 - x8 * pr3;
+    let x12 = x4 * x7 + x8 * pr2;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
@@ -1413,29 +1468,31 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x16 = d2 * x5;
     let x17 = d3 * x8;
     let x18 = d3 * x7;
-    let x19 = d1 + x18 + rf * x8 * x12 * ir0;
+    let pr0 = rf * x8;
+    let x19 = d1 + x18 + x12 * pr0 * ir0;
     let x20 = x6 * x19;
     let x21 = x4 * (rr + d1 * x6 - x16);
     let x22 = x14 + x5 * x19;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
+    let pr1 = x11 * x12;
     b[3usize] = x15 + x21
         - rf
-            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+            * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x14
             + x5
                 * (d1 + x18
-                    - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                            - 2.0 * (x12 * ir0)))));
+                    - (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        - 2.0 * (x12 * ir0)) * pr0)));
     b[5usize] = 0.0;
+    let pr5 = x10 * x12;
     b[6usize] = d3 * x12
         - rf
-            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x10 * x12 * ir0));
+            * (pr5 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr5 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = x0;
@@ -1458,24 +1515,25 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = -(x15 - rf * x11 * x12 * ir0 + x21);
+    b[29usize] = -(x15 - rf * pr1 * ir0 + x21);
     b[30usize] = 0.0;
     b[31usize] = x16 + rf * x3 * ir0 - x20;
     b[32usize] = 0.0;
-    b[33usize] = -(x5 * (x17 + rf * (x4 * ir0 - x7 * x12 * ir0)));
+    let pr4 = x7 * x12;
+    b[33usize] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
     b[34usize] = rf * x11 * ir0;
     b[35usize] = 0.0;
     b[36usize] = x2;
     b[37usize] = x0;
     b[38usize] = x22;
-    b[39usize] = -(rf * ir0 + x4 * (x17 - rf * x7 * x12 * ir0) - x3 * (rr - x16 + x20));
+    b[39usize] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
     b[40usize] = x4 * x22;
     b[41usize] = 0.0;
     b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[43usize] = rf * x5 * x8 * ir0;
+    b[43usize] = x5 * pr0 * ir0;
     b[44usize] = 0.0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 382 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 333 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -1507,9 +1565,13 @@ pub fn constraint_bias(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x2 * x6 - x3 * x5 * x7;
-    let x10 = x3 * x6 + x2 * x5 * x7;
+    let pr3 = x2 * x7;
+    let pr14 = x3 * x6;
+    let x8 = pr3 + x5 * pr14;
+    let pr2 = x2 * x6;
+    let pr7 = x3 * x7;
+    let x9 = pr2 - x5 * pr7;
+    let x10 = pr14 + x5 * pr3;
     let x11 = -(x10.powi(2i32) - 1.0);
     let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
@@ -1517,81 +1579,89 @@ pub fn constraint_bias(
     let x13 = d2 * x5;
     let x14 = d1 * x5;
     let x15 = d2 * x4;
-    let x16 = d3 * x6;
+    let pr13 = d3 * x6;
+    let x16 = pr13;
     let x17 = u1 * x0;
     let x18 = u2 * x1;
     let x19 = u2 * x0;
     let x20 = u1 * x1;
-    let x21 = d1 + x16 + rf * x7 * x10 * ir0;
+    let pr12 = rf * x10;
+    let x21 = d1 + x16 + x7 * pr12 * ir0;
     let x22 = u5 * d2;
-    let x23 = u7 * d3 * x7;
+    let pr5 = u7 * d3;
+    let pr15 = x7 * pr5;
+    let x23 = pr15;
     let x24 = u4 * x5;
-    let x25 = u5 * x4 * x21;
+    let pr0 = u5 * x4;
+    let x25 = x21 * pr0;
     let x26 = u7 * x5;
     let x27 = u4 + x26;
-    let x28 = u5 * x4 * x6;
+    let x28 = x6 * pr0;
     let x29 = u7 + x24;
-    let x30 = x3 * (x28 - x7 * x27) + x2 * x6 * x29;
-    let x31 = u4 * x2 * (rr + x14 - x15);
+    let x30 = x3 * (x28 - x7 * x27) + x29 * pr2;
+    let pr9 = u4 * x2;
+    let x31 = (rr + x14 - x15) * pr9;
     let x32 = u4 + 2.0 * x26;
-    let x33 = u5 * x4 * x7;
+    let x33 = x7 * pr0;
     let x34 = x6 * x27 + x33;
-    let x35 = x2 * x34 - x3 * x7 * x29;
+    let x35 = x2 * x34 - x29 * pr7;
     let x36 = 2.0 * u7 + x24;
-    let x37 = u5.powi(2i32) * x2 * x5 * x7
-        + u4 * (x3 * (2.0 * x33 + x6 * x32) + x2 * x7 * x36)
-        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x10);
-    let x38 = x3 * x34 + x2 * x7 * x29;
-    let x39 = x35 * ir0 + x10.powi(2i32) * x35 * ir0.powi(3i32);
-    let x40 = rf * (u7 * x6 * x10 * ir0 + x7 * x39);
+    let pr11 = u5.powi(2i32) * x5;
+    let pr6 = u7 * x10;
+    let x37 = pr3 * pr11 + u4 * (x3 * (2.0 * x33 + x6 * x32) + x36 * pr3)
+        - u7 * (2.0 * (pr0 * pr2) - pr6);
+    let x38 = x3 * x34 + x29 * pr3;
+    let pr8 = x10.powi(2i32) * x35;
+    let x39 = x35 * ir0 + pr8 * ir0.powi(3i32);
+    let x40 = rf * (x6 * pr6 * ir0 + x7 * x39);
     let x41 = x23 - x40;
-    let x42 = u7 * x7 * x10 * ir0;
+    let x42 = x7 * pr6 * ir0;
     let x43 = x6 * x39;
+    let pr10 = u5 * x3;
+    let pr17 = x10.powi(2i32) * x35.powi(2i32);
+    let pr16 = x10 * x37;
     bias[0usize] = d3
-        * (u5.powi(2i32) * x2 * x5 * x6
-            + u4 * (x3 * (2.0 * x28 - x7 * x32) + x2 * x6 * x36)
-            + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * (x3 * x7 - x2 * x5 * x6)))
-        + u5.powi(2i32) * x2 * (x14 - x15)
-        + u4 * (x31 + u5 * x3 * (2.0 * x12 + 2.0 * x13))
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x28 - x7 * x32) + x36 * pr2)
+            + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
+        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x31 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x35.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 5.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(3i32))
+            * (x35.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
+                - 5.0 * (pr17 * ir0.powi(3i32))
                 - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x35.powi(2i32) * ir0) - x10 * x37 * ir0.powi(3i32)
-                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (x10 * x37 * ir0));
+                - 2.0 * (x35.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
+                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
     bias[1usize] = u3 * (x19 - x20);
     bias[2usize] = -(u3 * (x17 + x18));
-    bias[3usize] = -(u7.powi(2i32) * d3 * x4 * x6
+    let pr4 = x10 * x35;
+    let pr1 = u5 * x5;
+    bias[3usize] = -(u7.powi(2i32) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (u4 * x2 * ir0 + x3 * x10 * x35 * ir0.powi(3i32) + x42 - x43)
-                    - u5 * x5 * (x3 * ir0 - x6 * x10 * ir0))
-                - u5 * (x2 * x10 * x35 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * x10 * x35 * ir0.powi(3i32) - x38 * ir0)
-                - u3
-                    * (x9 * x35 * ir0 + x9 * x10.powi(2i32) * x35 * ir0.powi(3i32)
-                        - x10 * x38 * ir0)) + u5 * (x25 + x5 * (x22 - x23))
-        - u5 * x5 * x41 - u3 * (x19 - x20 - x31 - u5 * x3 * (x12 + x13) - d3 * x30));
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x42 - x43)
+                    - (x3 * ir0 - x6 * x10 * ir0) * pr1)
+                - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
+                - u8 * (x9 * pr4 * ir0.powi(3i32) - x38 * ir0)
+                - u3 * (x9 * x35 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x38 * ir0))
+        + u5 * (x25 + x5 * (x22 - x23)) - x41 * pr1
+        - u3 * (x19 - x20 - x31 - (x12 + x13) * pr10 - d3 * x30));
     bias[4usize] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * x10 * x35 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
-                - x8 * x10.powi(2i32) * x35 * ir0.powi(3i32))
+                + x5 * pr4 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                - x8 * pr8 * ir0.powi(3i32))
             + x7
-                * (u3 * (u5 * x5 * x10 * ir0 - x4 * x39)
-                    - u8 * (x4 * x10 * x35 * ir0.powi(3i32) - u5 * x5 * ir0))
-            + u4 * x10 * x35 * ir0.powi(3i32))
-        + u3 * (x17 + x18 + u7 * d3 * x4 * x7 - u5 * (x15 - x5 * (d1 + x16)))
+                * (u3 * (x10 * pr1 * ir0 - x4 * x39)
+                    - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr4 * ir0.powi(3i32))
+        + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (u7 * d3 * x6 + rf * (x42 - x43))
-                + u4.powi(2i32) * (rr - x15 + x5 * x21) + u5 * x4 * x41
-                - u5 * (u5 * d2 * x4 - u5 * x5 * x21)) + u7 * d3 * x38
+            * (u4 * (x6 * pr5 + rf * (x42 - x43)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
+                + x41 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x38 * pr5
         - x2
             * (u4 * (x25 + x5 * (x22 - x23 + x40))
-                + u4 * (u5 * d2 * x5 + x25 - u4 * (d3 * x7 - rf * x6 * x10 * ir0))));
+                + u4 * (d2 * pr1 + x25 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1829 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1620 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -1658,10 +1728,15 @@ pub fn state_terms(
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8 - x3 * x6 * x7;
-    let x11 = x3 * x7 - x4 * x6 * x8;
-    let x12 = x4 * x7 + x3 * x6 * x8;
+    let pr16 = x3 * x8;
+    let pr11 = x4 * x6;
+    let x9 = pr16 + x7 * pr11;
+    let pr59 = x4 * x8;
+    let pr5 = x3 * x7;
+    let x10 = pr59 - x6 * pr5;
+    let x11 = pr5 - x8 * pr11;
+    let pr58 = x4 * x7;
+    let x12 = pr58 + x6 * pr16;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
@@ -1670,25 +1745,32 @@ pub fn state_terms(
     let x16 = d3 * x9;
     let x17 = d1 * x6;
     let x18 = d2 * x5;
-    let x19 = d3 * x8;
+    let pr3 = d3 * x8;
+    let x19 = pr3;
     let x20 = d3 * x7;
     let x21 = u1 * x0;
     let x22 = u2 * x1;
     let x23 = u2 * x0;
     let x24 = u1 * x1;
-    let x25 = u5 * d2 * x5;
-    let x26 = u7 * d3 * x5 * x8;
-    let x27 = d1 + x20 + rf * x8 * x12 * ir0;
+    let pr2 = u5 * x5;
+    let x25 = d2 * pr2;
+    let pr0 = x5 * x8;
+    let pr19 = u7 * d3;
+    let x26 = pr0 * pr19;
+    let pr30 = rf * x12;
+    let x27 = d1 + x20 + x8 * pr30 * ir0;
     let x28 = x6 * x27;
-    let x29 = x19 - rf * x7 * x12 * ir0;
+    let x29 = x19 - x7 * pr30 * ir0;
     let x30 = l1 * x5 + l2 * x6;
     let x31 = l2 * x5;
     let x32 = l1 * x6;
     let x33 = x31 - x32;
     let x34 = rr - x31 + x32;
     let x35 = x30.powi(2i32);
-    let x36 = rr.powi(2i32) * md;
-    let x37 = l3 * x5 * x7;
+    let pr46 = rr.powi(2i32) * md;
+    let x36 = pr46;
+    let pr17 = x5 * x7;
+    let x37 = l3 * pr17;
     let x38 = l4 * x6;
     let x39 = l3 * x9;
     let x40 = l4 * x5;
@@ -1697,22 +1779,29 @@ pub fn state_terms(
     let x43 = d2 + l4;
     let x44 = d3 + l3;
     let x45 = x5 * x43;
-    let x46 = u5 * d2 * x6;
-    let x47 = u7 * d3 * x7;
-    let x48 = u7 * d3 * x8;
+    let pr1 = u5 * x6;
+    let x46 = d2 * pr1;
+    let x47 = x7 * pr19;
+    let x48 = u7 * pr3;
     let x49 = d1 + x20;
     let x50 = x6 * x49;
     let x51 = x18 - x50;
     let x52 = x5 * x49;
     let x53 = x15 + x52;
-    let x54 = x0 * x51 - x1 * x4 * x53;
-    let x55 = x1 * x51 + x0 * x4 * x53;
+    let pr21 = x1 * x4;
+    let x54 = x0 * x51 - x53 * pr21;
+    let pr20 = x0 * x4;
+    let x55 = x1 * x51 + x53 * pr20;
     let x56 = x53.powi(2i32);
     let x57 = x51.powi(2i32) + x56;
-    let x58 = u3 * x4;
-    let x59 = u3 * x3 * x5;
-    let x60 = u4 * x6;
-    let x61 = u3 * x3 * x6 - u4 * x5;
+    let pr13 = u3 * x4;
+    let x58 = pr13;
+    let pr6 = u3 * x3;
+    let x59 = x5 * pr6;
+    let pr9 = u4 * x6;
+    let x60 = pr9;
+    let pr7 = u4 * x5;
+    let x61 = x6 * pr6 - pr7;
     let x62 = x59 + x60;
     let x63 = u5 + x58;
     let x64 = x6 * x61 + x5 * x62;
@@ -1721,24 +1810,28 @@ pub fn state_terms(
     let x67 = ic31 * x62 - ic11 * x61;
     let x68 = ic33 * x62 - ic31 * x61;
     let x69 = x63 * x68;
-    let x70 = ic22 * x62 * x63;
+    let pr49 = ic22 * x63;
+    let x70 = x62 * pr49;
     let x71 = x62 * x67;
     let x72 = x61 * x68;
     let x73 = ic31 * x6;
     let x74 = ic31 * x5;
     let x75 = u5 + u6 + x58;
-    let x76 = id22 * x62 * x75;
+    let pr50 = id22 * x75;
+    let x76 = x62 * pr50;
     let x77 = id22 * x4;
-    let x78 = u3 * x12;
-    let x79 = u4 * x5 * x8;
+    let pr39 = u3 * x12;
+    let x78 = pr39;
+    let x79 = u4 * pr0;
     let x80 = u5 * x7;
-    let x81 = u3 * x10 + u4 * x5 * x7 + u5 * x8;
+    let x81 = u3 * x10 + x7 * pr7 + u5 * x8;
     let x82 = x78 - x79 + x80;
     let x83 = u7 + x59 + x60;
     let x84 = x6 * x83;
     let x85 = x9 * x81;
     let x86 = x11 * x82;
-    let x87 = x4 * x5 * x83;
+    let pr10 = x4 * x5;
+    let x87 = x83 * pr10;
     let x88 = x8 * x81;
     let x89 = x7 * x82;
     let x90 = x5 * x83;
@@ -1748,227 +1841,256 @@ pub fn state_terms(
     let x94 = ie11 * x81 + ie31 * x83;
     let x95 = ie31 * x81 + ie33 * x83;
     let x96 = x82 * x95;
-    let x97 = ie22 * x82 * x83;
+    let pr51 = ie22 * x82;
+    let x97 = x83 * pr51;
     let x98 = x83 * x94;
     let x99 = x81 * x95;
-    let x100 = ie22 * x81 * x82;
+    let x100 = x81 * pr51;
     let x101 = x82 * x94;
     let x102 = ie11 * x10;
-    let x103 = ie31 * x3 * x5;
+    let pr22 = x3 * x5;
+    let x103 = ie31 * pr22;
     let x104 = ie31 * x10;
-    let x105 = ie33 * x3 * x5;
-    let x106 = ie11 * x5 * x7;
+    let x105 = ie33 * pr22;
+    let x106 = ie11 * pr17;
     let x107 = ie31 * x6;
-    let x108 = ie31 * x5 * x7;
+    let x108 = ie31 * pr17;
     let x109 = u8 + x78 - x79 + x80;
     let x110 = x11 * x109;
     let x111 = x7 * x109;
     let x112 = x91 - x8 * x109;
-    let x113 = if22 * x83 * x109;
-    let x114 = if22 * x81 * x109;
-    let x115 = if22 * x12;
+    let pr53 = if22 * x109;
+    let x113 = x83 * pr53;
+    let x114 = x81 * pr53;
+    let pr52 = if22 * x12;
+    let x115 = pr52;
     let x116 = u8 + u9 + x78 - x79 + x80;
     let x117 = x11 * x116;
     let x118 = x7 * x116;
     let x119 = x91 - x8 * x116;
-    let x120 = ig22 * x83 * x116;
-    let x121 = ig22 * x81 * x116;
-    let x122 = x12 * ig22;
-    let x123 = -(x5 * x8 * ig22);
+    let pr71 = ig22 * x116;
+    let x120 = x83 * pr71;
+    let x121 = x81 * pr71;
+    let pr68 = x12 * ig22;
+    let x122 = pr68;
+    let x123 = -(ig22 * pr0);
     let x124 = x7 * ig22;
     let x125 = mc + md + me + mf + mg;
     let x126 = x115 + x122;
     let x127 = if22 + ig22;
     let x128 = x74 - ic11 * x6;
-    let x129 = u5 * x5 * x49;
-    let x130 = u5 * x5 * x27;
+    let x129 = x49 * pr2;
+    let x130 = x27 * pr2;
     let x131 = x16 + x39 + x4 * (rr + x17 - x45);
-    let x132 = d1 + x7 * x44;
+    let pr18 = x7 * x44;
+    let x132 = d1 + pr18;
     let x133 = x6 * x43 + x5 * x132;
     let x134 = rr + x17 - x18;
     let x135 = x4 * x134;
     let x136 = x16 + x135;
     let x137 = x1 * x53 + x0 * x136;
-    let x138 = -(rr * md * x0 * x4 + mc * (x1 * x30 + x0 * x4 * x34)
-        + me * (x0 * x131 + x1 * x133) + mf * x137 + mg * x137);
+    let pr8 = rr * x4;
+    let pr47 = md * pr8;
+    let x138 = -(x0 * pr47 + mc * (x1 * x30 + x34 * pr20) + me * (x0 * x131 + x1 * x133)
+        + mf * x137 + mg * x137);
     let x139 = x6 * x132;
     let x140 = rr - x45 + x139;
-    let x141 = x4 * x8 * x44 - x3 * x140;
+    let pr4 = x8 * x44;
+    let x141 = x4 * pr4 - x3 * x140;
     let x142 = rr - x18 + x50;
-    let x143 = d3 * x4 * x8 - x3 * x142;
-    let x144 = mc * x34 + rr * md;
+    let x143 = x4 * pr3 - x3 * x142;
+    let pr31 = mc * x34;
+    let pr45 = rr * md;
+    let x144 = pr31 + pr45;
     let x145 = mf + mg;
-    let x146 = x1 * x143 * x145 + me * x1 * x141 - x1 * x3 * x144;
+    let pr72 = x143 * x145;
+    let pr48 = me * x141;
+    let pr57 = x3 * x144;
+    let x146 = x1 * pr72 + x1 * pr48 - x1 * pr57;
     let x147 = x45 - x139;
-    let x148 = mc * (x0 * x33 - x1 * x4 * x30) + mf * x54 + mg * x54
-        + me * (x0 * x147 - x1 * x4 * x133);
-    let x149 = x4 * x6 * x8 * x44 - x3 * x7 * x44;
-    let x150 = -(me * (x0 * x5 * x8 * x44 - x1 * x149)
-        + d3 * (x0 * x5 * x8 + x1 * x11) * x145);
+    let x148 = mc * (x0 * x33 - x30 * pr21) + mf * x54 + mg * x54
+        + me * (x0 * x147 - x133 * pr21);
+    let x149 = pr4 * pr11 - x44 * pr5;
+    let pr54 = x0 * pr0;
+    let pr15 = d3 * x145;
+    let x150 = -(me * (x44 * pr54 - x1 * x149) + (pr54 + x1 * x11) * pr15);
     let x151 = x0 * x53 - x1 * x136;
-    let x152 = -(rr * md * x1 * x4 - mc * (x0 * x30 - x1 * x4 * x34)
-        - me * (x0 * x133 - x1 * x131) - mf * x151 - mg * x151);
-    let x153 = x0 * x3 * x144 - me * x0 * x141 - x0 * x143 * x145;
-    let x154 = mc * (x1 * x33 + x0 * x4 * x30) + mf * x55 + mg * x55
-        + me * (x1 * x147 + x0 * x4 * x133);
-    let x155 = d3 * (x0 * x11 - x1 * x5 * x8) * x145
-        - me * (x1 * x5 * x8 * x44 + x0 * x149);
+    let x152 = -(x1 * pr47 - mc * (x0 * x30 - x34 * pr21) - me * (x0 * x133 - x1 * x131)
+        - mf * x151 - mg * x151);
+    let x153 = x0 * pr57 - x0 * pr48 - x0 * pr72;
+    let x154 = mc * (x1 * x33 + x30 * pr20) + mf * x55 + mg * x55
+        + me * (x1 * x147 + x133 * pr20);
+    let pr55 = x1 * pr0;
+    let x155 = (x0 * x11 - pr55) * pr15 - me * (x44 * pr55 + x0 * x149);
     let x156 = x133.powi(2i32);
     let x157 = x56 + x136.powi(2i32);
     let x158 = x3 * (x73 - ic33 * x5);
     let x159 = if11 + ig11;
-    let x160 = x3 * x53 * x142 - d3 * x4 * x8 * x53;
+    let pr33 = x3 * x53;
+    let pr61 = x4 * x53;
+    let x160 = x142 * pr33 - pr3 * pr61;
     let x161 = x102 + x103 + if11 * x10 + x10 * ig11;
     let x162 = ie22 * x12 + x115 + x122;
-    let x163 = mc * x3 * x30 * x34
-        + x5 * (x3 * x128 + x7 * x161 + x3 * x6 * x159 - x8 * x162)
-        + x6 * (x104 + x105 - x158) + me * (x3 * x133 * x140 - x4 * x8 * x44 * x133)
-        + mf * x160 + mg * x160;
+    let pr32 = x3 * x30;
+    let pr56 = x3 * x6;
+    let pr34 = x3 * x133;
+    let pr62 = x4 * x133;
+    let x163 = pr31 * pr32 + x5 * (x3 * x128 + x7 * x161 + x159 * pr56 - x8 * x162)
+        + x6 * (x104 + x105 - x158) + me * (x140 * pr34 - pr4 * pr62) + mf * x160
+        + mg * x160;
     let x164 = x4 * x53.powi(2i32) - x51 * x136;
     let x165 = ic22 + id22;
+    let pr60 = x4 * x33;
     let x166 = x7 * x162 + x8 * x161 + x4 * x165
-        + mc * (x4 * x30.powi(2i32) - x4 * x33 * x34)
+        + mc * (x4 * x30.powi(2i32) - x34 * pr60)
         + me * (x4 * x133.powi(2i32) - x131 * x147) + mf * x164 + mg * x164;
     let x167 = ie33 + if11 + ig11;
-    let x168 = x104 + x3 * x5 * x167
-        + d3 * x145 * (x8 * (x5 * x136 - x4 * x6 * x53) + x3 * x7 * x53)
-        + me * (x8 * (x5 * x44 * x131 - x4 * x6 * x44 * x133) + x3 * x7 * x44 * x133);
+    let pr35 = x5 * x44;
+    let pr37 = x44 * x133;
+    let x168 = x104 + x167 * pr22 + (x8 * (x5 * x136 - x53 * pr11) + x53 * pr5) * pr15
+        + me * (x8 * (x131 * pr35 - pr11 * pr37) + pr5 * pr37);
     let x169 = d3.powi(2i32) * x8.powi(2i32) + x142.powi(2i32);
     let x170 = ie22 + if22 + ig22;
     let x171 = x8
         * (x106 + x107 - d3 * (mf * x53 + mg * x53)
-            - x5 * x7 * (ie22 - if11 + if22 - ig11 + ig22)) - me * x8 * x44 * x133;
-    let x172 = x108 + x6 * x167 + d3 * x145 * (d3 * x6 * x8.powi(2i32) + x7 * x142)
-        + me * (x7 * x44 * x140 + x6 * x8.powi(2i32) * x44.powi(2i32));
-    let x173 = -(x5 * x8 * x127);
-    let x174 = ie31 * x8 - me * x8 * (x5 * x44 * x147 + x6 * x44 * x133)
-        - d3 * x8 * x145 * (x5 * x51 + x6 * x53);
+            - (ie22 - if11 + if22 - ig11 + ig22) * pr17) - me * x133 * pr4;
+    let pr65 = x6 * x8.powi(2i32);
+    let x172 = x108 + x6 * x167 + (d3 * pr65 + x7 * x142) * pr15
+        + me * (x140 * pr18 + x44.powi(2i32) * pr65);
+    let x173 = -(x127 * pr0);
+    let x174 = ie31 * x8 - me * x8 * (x147 * pr35 + x6 * pr37)
+        - x145 * (x5 * x51 + x6 * x53) * pr3;
     let x175 = x7 * x127;
-    let x176 = u3 * (rr * x4 - x4 * x33) - 2.0 * (u5 * x33);
-    let x177 = u4.powi(2i32) * x34 + u3 * x4 * x176 - u5.powi(2i32) * x33;
-    let x178 = u3
-        * (u3 * x30 + 2.0 * (u5 * x4 * x30) - u4 * x3 * x33 + x3 * (u4 * rr + u4 * x34))
+    let x176 = u3 * (pr8 - pr60) - 2.0 * (u5 * x33);
+    let x177 = u4.powi(2i32) * x34 + x176 * pr13 - u5.powi(2i32) * x33;
+    let pr28 = u5 * x4;
+    let pr14 = u4 * x3;
+    let pr24 = u4 * rr;
+    let x178 = u3 * (u3 * x30 + 2.0 * (x30 * pr28) - x33 * pr14 + x3 * (pr24 + u4 * x34))
         + u5.powi(2i32) * x30;
-    let x179 = 2.0 * (u4 * u5 * x30) - u3 * x3 * x176;
-    let x180 = x4 * x177 - x3 * x179;
+    let x179 = 2.0 * (u4 * u5 * x30) - x176 * pr6;
+    let pr63 = x4 * x177;
+    let x180 = pr63 - x3 * x179;
     let x181 = u3.powi(2i32) + u4.powi(2i32);
     let x182 = rr - x18 - x40 + x41 + x50;
-    let x183 = u7 * d3 + u7 * x44;
+    let x183 = pr19 + u7 * x44;
     let x184 = u5 * x51;
-    let x185 = u7 * l3 * x5 * x8 - u5 * (x40 - x41)
-        + u3 * (x16 + x39 - l4 * x4 * x5 + x135) - u5 * x5 * x43 + u5 * x6 * x132
-        + x5 * x8 * x183 - x184;
-    let x186 = u5 * x43 - 2.0 * (u7 * x8 * x44);
-    let x187 = u5.powi(2i32) * x132 + u7.powi(2i32) * x7 * x44;
-    let x188 = u4 * (u4 * x182 + 2.0 * (u7 * x7 * x44)) + x6 * x187 + u3 * x4 * x185
-        - u5 * x5 * x186;
+    let pr42 = u7 * l3;
+    let x185 = pr0 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr10 + x135)
+        - x43 * pr2 + x132 * pr1 + x183 * pr0 - x184;
+    let x186 = u5 * x43 - 2.0 * (u7 * pr4);
+    let x187 = u5.powi(2i32) * x132 + u7.powi(2i32) * pr18;
+    let x188 = u4 * (u4 * x182 + 2.0 * (u7 * pr18)) + x6 * x187 + x185 * pr13
+        - x186 * pr2;
     let x189 = u7 * x6;
     let x190 = u4 + x189;
-    let x191 = u5 * x5 * x7;
+    let x191 = x7 * pr2;
     let x192 = x191 - x8 * x190;
     let x193 = x4 * x192;
     let x194 = u7 + x60;
-    let x195 = x3 * x7 * x194;
+    let x195 = x194 * pr5;
     let x196 = x193 + x195;
-    let x197 = u5 * x6 * x43;
-    let x198 = u5 * x5 * x132;
-    let x199 = u4 * x3 * x134;
-    let x200 = u5 * x4 * (x14 + x15);
+    let x197 = x43 * pr1;
+    let x198 = x132 * pr2;
+    let x199 = x134 * pr14;
+    let x200 = (x14 + x15) * pr28;
     let x201 = d3 * x196;
+    let pr25 = u4 * x4;
+    let pr43 = u7 * x11;
     let x202 = u3
-        * (l3 * x196 - l4 * (u4 * x3 * x5 - u5 * x4 * x6) + u3 * (x15 + x37 + x38 + x52)
-            + u4 * x3 * x182 - u4 * x4 * x8 * x44 + x4 * (x197 + x198) + x199 + x200
-            + x201 + u7 * x11 * x44) + x5 * x187 + u5 * x6 * x186;
+        * (l3 * x196 - l4 * (x3 * pr7 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
+            + x182 * pr14 - pr4 * pr25 + x4 * (x197 + x198) + x199 + x200 + x201
+            + x44 * pr43) + x5 * x187 + x186 * pr1;
     let x203 = u5 * x53;
-    let x204 = u3 * x3 * x185 + u7.powi(2i32) * x8 * x44
+    let pr64 = x6 * x8;
+    let x204 = x185 * pr6 + u7.powi(2i32) * pr4
         + u4
-            * (u7 * l3 * x6 * x8 + u4 * x8 * x44 - x197 - x198 - u5 * (x37 + x38) - x203
-                + x6 * x8 * x183);
+            * (pr42 * pr64 + u4 * pr4 - x197 - x198 - u5 * (x37 + x38) - x203
+                + x183 * pr64);
     let x205 = x4 * x188 + x3 * x204;
-    let x206 = x25 - 2.0 * x26 - u5 * x6 * x49 + x184 - u3 * x136;
+    let x206 = x25 - 2.0 * x26 - x49 * pr1 + x184 - u3 * x136;
     let x207 = x42 - 2.0 * x48;
-    let x208 = u7.powi(2i32) * d3 * x7 + u5.powi(2i32) * x49;
-    let x209 = u4 * (2.0 * x47 + u4 * x142) + x6 * x208 - u3 * x4 * x206
-        - u5 * x5 * x207;
-    let x210 = x5 * x208 + u5 * x6 * x207
+    let pr44 = u7.powi(2i32) * d3;
+    let x208 = x7 * pr44 + u5.powi(2i32) * x49;
+    let x209 = u4 * (2.0 * x47 + u4 * x142) + x6 * x208 - x206 * pr13 - x207 * pr2;
+    let x210 = x5 * x208 + x207 * pr1
         - u3
-            * (u4 * d3 * x4 * x8 - x199 - x200 - u3 * x53 - u4 * x3 * x142
-                - x4 * (x46 + x129) - d3 * (x193 + x195 + u7 * x11));
+            * (pr3 * pr25 - x199 - x200 - u3 * x53 - x142 * pr14 - x4 * (x46 + x129)
+                - d3 * (x193 + x195 + pr43));
     let x211 = u4 + 2.0 * x189;
-    let x212 = u7.powi(2i32) * d3 * x8 - u4 * (x46 + x129 + x203 - d3 * x8 * x211)
-        - u3 * x3 * x206;
+    let x212 = u7.powi(2i32) * pr3 - u4 * (x46 + x129 + x203 - x211 * pr3) - x206 * pr6;
     let x213 = x4 * x209 + x3 * x212;
     let x214 = x1 * x213 - x0 * x210;
-    let x215 = x136 * x210 - x4 * x53 * x209 - x3 * x53 * x212;
+    let x215 = x136 * x210 - x209 * pr61 - x212 * pr33;
     let x216 = x4 * x64;
     let x217 = u4 + x6 * x62 - x5 * x61;
-    let x218 = u5 * x3;
+    let pr40 = u5 * x3;
+    let x218 = pr40;
     let x219 = x3 * x63 - x216 + x218;
-    let x220 = x4 * x6 * x217;
+    let x220 = x217 * pr11;
     let x221 = 2.0 * u5 + x58;
-    let x222 = x65 - u3 * (x5 * x219 - x220) - u4 * x6 * x221;
-    let x223 = x4 * x5 * x217;
-    let x224 = x66 - u3 * (x223 + x6 * x219) + u4 * x5 * x221;
+    let x222 = x65 - u3 * (x5 * x219 - x220) - x221 * pr9;
+    let x223 = x217 * pr10;
+    let x224 = x66 - u3 * (x223 + x6 * x219) + x221 * pr7;
     let x225 = ic11 * x222;
     let x226 = ic31 * x224;
-    let x227 = u4 * x64 - u3 * x3 * x217;
+    let x227 = u4 * x64 - x217 * pr6;
     let x228 = x3 * x75 - x216 + x218;
     let x229 = 2.0 * u5 + u6 + x58;
-    let x230 = id11 * (x65 - u4 * x6 * x229 + u3 * (x220 - x5 * x228) + x62 * x75);
-    let x231 = x4 * x7 * x194;
+    let x230 = id11 * (x65 - x229 * pr9 + u3 * (x220 - x5 * x228) + x62 * x75);
+    let x231 = x194 * pr58;
     let x232 = x3 * x192;
     let x233 = x5 * x92;
     let x234 = x84 + x233;
     let x235 = u5 * (2.0 * u7 + x59);
-    let x236 = u3 * x5 * (x85 + x86 - x87) + u4 * x6 * (x88 + x89) - x235;
+    let pr23 = u3 * x5;
+    let x236 = (x85 + x86 - x87) * pr23 + (x88 + x89) * pr9 - x235;
     let x237 = u7 * x5;
     let x238 = x90 - x6 * x92 + x237;
-    let x239 = u7 * x82 - u3 * (x231 - x232 + x9 * x234) + u4 * x8 * x238 + x7 * x236;
-    let x240 = u5 * x92
-        + u3 * (x4 * x5 * (u4 + x84 + x233) + x6 * (x85 + x86 - x87 + x218))
-        - u4 * x5 * (u5 + x88 + x89);
+    let pr27 = u4 * x8;
+    let x239 = u7 * x82 - u3 * (x231 - x232 + x9 * x234) + x238 * pr27 + x7 * x236;
+    let x240 = u5 * x92 + u3 * ((u4 + x84 + x233) * pr10 + x6 * (x85 + x86 - x87 + x218))
+        - (u5 + x88 + x89) * pr7;
     let x241 = ie31 * x240;
     let x242 = ie11 * x239;
-    let x243 = u5 * x5 * x8;
+    let x243 = u5 * pr0;
     let x244 = x7 * x190 + x243;
     let x245 = x3 * x244;
-    let x246 = x4 * x8 * x194;
+    let x246 = x194 * pr59;
     let x247 = x245 - x246;
-    let x248 = ie22
-        * (x93 + x8 * x236 + u3 * (x245 - x246 + x11 * x234) - u4 * x7 * x238);
+    let pr26 = u4 * x7;
+    let x248 = ie22 * (x93 + x8 * x236 + u3 * (x245 - x246 + x11 * x234) - x238 * pr26);
     let x249 = ie33 * x240;
     let x250 = ie31 * x239;
     let x251 = x5 * x112;
     let x252 = x84 + x251;
-    let x253 = u3 * x5 * (x85 - x87 + x110) + u4 * x6 * (x88 + x111) - x235;
+    let x253 = (x85 - x87 + x110) * pr23 + (x88 + x111) * pr9 - x235;
     let x254 = x90 + x237 - x6 * x112;
     let x255 = if11
-        * (u7 * x109 - u3 * (x231 - x232 + x9 * x252) + u4 * x8 * x254 + x7 * x253
+        * (u7 * x109 - u3 * (x231 - x232 + x9 * x252) + x254 * pr27 + x7 * x253
             - x83 * x109);
-    let x256 = x93 + x8 * x253 + u3 * (x245 - x246 + x11 * x252) - u4 * x7 * x254;
+    let x256 = x93 + x8 * x253 + u3 * (x245 - x246 + x11 * x252) - x254 * pr26;
     let x257 = if11
-        * (u5 * x112
-            + u3 * (x4 * x5 * (u4 + x84 + x251) + x6 * (x85 - x87 + x110 + x218))
-            - u4 * x5 * (u5 + x88 + x111) + x81 * x109);
+        * (u5 * x112 + u3 * ((u4 + x84 + x251) * pr10 + x6 * (x85 - x87 + x110 + x218))
+            - (u5 + x88 + x111) * pr7 + x81 * x109);
     let x258 = x5 * x119;
     let x259 = x84 + x258;
-    let x260 = u3 * x5 * (x85 - x87 + x117) + u4 * x6 * (x88 + x118) - x235;
+    let x260 = (x85 - x87 + x117) * pr23 + (x88 + x118) * pr9 - x235;
     let x261 = x90 + x237 - x6 * x119;
     let x262 = ig11
-        * (u7 * x116 - u3 * (x231 - x232 + x9 * x259) + u4 * x8 * x261 + x7 * x260
+        * (u7 * x116 - u3 * (x231 - x232 + x9 * x259) + x261 * pr27 + x7 * x260
             - x83 * x116);
-    let x263 = x93 + x8 * x260 + u3 * (x245 - x246 + x11 * x259) - u4 * x7 * x261;
+    let x263 = x93 + x8 * x260 + u3 * (x245 - x246 + x11 * x259) - x261 * pr26;
     let x264 = ig11
-        * (u5 * x119
-            + u3 * (x4 * x5 * (u4 + x84 + x258) + x6 * (x85 - x87 + x117 + x218))
-            - u4 * x5 * (u5 + x88 + x118) + x81 * x116);
-    let x265 = x63 * x67 + ic22 * x61 * x63 + id22 * x61 * x75 - x100 + x101 - x114
-        - x121 - ic31 * x222 - ic33 * x224
-        - id11 * (x66 - u3 * (x223 + x6 * x228) + u4 * x5 * x229 + x61 * x75) + x249
-        + x250 + x257 + x264;
+        * (u5 * x119 + u3 * ((u4 + x84 + x258) * pr10 + x6 * (x85 - x87 + x117 + x218))
+            - (u5 + x88 + x118) * pr7 + x81 * x116);
+    let x265 = x63 * x67 + x61 * pr49 + x61 * pr50 - x100 + x101 - x114 - x121
+        - ic31 * x222 - ic33 * x224
+        - id11 * (x66 - u3 * (x223 + x6 * x228) + x229 * pr7 + x61 * x75) + x249 + x250
+        + x257 + x264;
     let x266 = id22 * x227;
-    let x267 = d3 * x8 * x209 - x142 * x212;
-    let x268 = d3 * x3 * x8 + x4 * x142;
+    let x267 = x209 * pr3 - x142 * x212;
+    let x268 = x3 * pr3 + x4 * x142;
     let x269 = x96 - x97 - x113 - x120 - x241 - x242 - x255 - x262;
     let x270 = if22 * x256;
     let x271 = ig22 * x263;
@@ -1978,14 +2100,16 @@ pub fn state_terms(
     let x275 = x15 + x5 * x27;
     let x276 = rr - x18 + x28;
     let x277 = 2.0 * u7 + x60;
-    let x278 = u5.powi(2i32) * x3 * x6 * x8
-        + u4 * (x4 * (2.0 * x243 + x7 * x211) + x3 * x8 * x277)
-        - u7 * (2.0 * (u5 * x3 * x5 * x7) - u7 * x12);
-    let x279 = x4 * x244 + x3 * x8 * x194;
-    let x280 = x247 * ir0 + x12.powi(2i32) * x247 * ir0.powi(3i32);
-    let x281 = rf * (u7 * x7 * x12 * ir0 + x8 * x280);
+    let pr41 = u5.powi(2i32) * x6;
+    let pr29 = u7 * x12;
+    let x278 = pr16 * pr41 + u4 * (x4 * (2.0 * x243 + x7 * x211) + x277 * pr16)
+        - u7 * (2.0 * (pr2 * pr5) - pr29);
+    let x279 = x4 * x244 + x194 * pr16;
+    let pr36 = x12.powi(2i32) * x247;
+    let x280 = x247 * ir0 + pr36 * ir0.powi(3i32);
+    let x281 = rf * (x7 * pr29 * ir0 + x8 * x280);
     let x282 = x48 - x281;
-    let x283 = u7 * x8 * x12 * ir0;
+    let x283 = x8 * pr29 * ir0;
     let x284 = x7 * x280;
     m[0usize] = x125;
     m[1usize] = 0.0;
@@ -2009,7 +2133,7 @@ pub fn state_terms(
     m[19usize] = x152;
     m[20usize] = x10 * (x102 + x103) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11 + x12.powi(2i32) * ig22
-        + x3 * (x5 * (x104 + x105 - x158 + x3 * x5 * x159) - x3 * x6 * x128 + id11 * x3)
+        + x3 * (x5 * (x104 + x105 - x158 + x159 * pr22) - x128 * pr56 + id11 * x3)
         + x4.powi(2i32) * (ic22 + id22 + x36)
         + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x131.powi(2i32) + x156)
         + mf * x157 + mg * x157;
@@ -2081,43 +2205,41 @@ pub fn state_terms(
     m[78usize] = 0.0;
     m[79usize] = ig22;
     m[80usize] = ig22;
-    f[0usize] = -(mc * (x1 * x180 - x0 * x178)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x4 * x181)
+    let pr73 = pr6 * pr24;
+    let pr38 = x181 * pr8;
+    f[0usize] = -(mc * (x1 * x180 - x0 * x178) - md * (2.0 * (x0 * pr73) - x1 * pr38)
         + me * (x1 * x205 - x0 * x202) + mf * x214 + mg * x214);
-    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x4 * x181)
-        + mc * (x1 * x178 + x0 * x180) + me * (x1 * x202 + x0 * x205)
-        + x145 * (x1 * x210 + x0 * x213);
+    f[1usize] = md * (2.0 * (x1 * pr73) + x0 * pr38) + mc * (x1 * x178 + x0 * x180)
+        + me * (x1 * x202 + x0 * x205) + x145 * (x1 * x210 + x0 * x213);
     f[2usize] = -(x3
-        * (2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)
-            - x6 * (x69 - x70 - x76 + x225 + x226 + x230) - x5 * x265)
-        + x4 * (x71 + x72 - ic22 * x227 - x266)
-        + mc * (x4 * x34 * x178 + x3 * x30 * x179 - x4 * x30 * x177)
-        + me * (x131 * x202 - x4 * x133 * x188 - x3 * x133 * x204) + mf * x215
-        + mg * x215 + x10 * (x96 - x97 - x241 - x242) + x12 * (x98 - x99 + x248)
-        + if22 * x12 * x256 + x12 * ig22 * x263 - x10 * (x113 + x255)
-        - x10 * (x120 + x262));
+        * (2.0 * (u4 * pr13 * pr46) - x6 * (x69 - x70 - x76 + x225 + x226 + x230)
+            - x5 * x265) + x4 * (x71 + x72 - ic22 * x227 - x266)
+        + mc * (x4 * x34 * x178 + x179 * pr32 - x30 * pr63)
+        + me * (x131 * x202 - x188 * pr62 - x204 * pr34) + mf * x215 + mg * x215
+        + x10 * (x96 - x97 - x241 - x242) + x12 * (x98 - x99 + x248) + x256 * pr52
+        + x263 * pr68 - x10 * (x113 + x255) - x10 * (x120 + x262));
     f[3usize] = t4
-        + g * (x4 * x144 + me * (x4 * x140 + x3 * x8 * x44) + mf * x268 + mg * x268)
-        + x6 * x265 - mc * x34 * x179
-        - rr * md * x3 * (u4.powi(2i32) * rr * x4 - rr * x4 * x181)
-        - me * (x8 * x44 * x188 - x140 * x204) - mf * x267 - mg * x267
+        + g * (x4 * x144 + me * (x4 * x140 + x3 * pr4) + mf * x268 + mg * x268)
+        + x6 * x265 - x179 * pr31 - x3 * (u4.powi(2i32) * pr8 - pr38) * pr45
+        - me * (x188 * pr4 - x140 * x204) - mf * x267 - mg * x267
         - x5 * (x69 - x70 - x76 + x225 + x226 + x230 - x8 * x272 + x7 * x269);
     f[4usize] = -(x71 + x72 - x165 * x227 - mc * (x33 * x178 + x30 * x177)
         - me * (x147 * x202 + x133 * x188) - mf * x273 - mg * x273 + x8 * x269
-        + x7 * x272 + g * (mc * x3 * x30 + me * x3 * x133 + x3 * x53 * x145));
+        + x7 * x272 + g * (mc * pr32 + me * pr34 + x145 * pr33));
     f[5usize] = t6 + x266;
     f[6usize] = t7 - x100 + x101 - x114 - x121 + x249 + x250 + x257 + x264
         + g * (d3 * (mf * x12 + x12 * mg) + me * x12 * x44)
-        - me * (x8 * (x5 * x44 * x202 + x6 * x44 * x188) - x7 * x44 * x204)
-        - d3 * x145 * (x8 * (x5 * x210 + x6 * x209) - x7 * x212);
+        - me * (x8 * (x202 * pr35 + x6 * x44 * x188) - x204 * pr18)
+        - (x8 * (x5 * x210 + x6 * x209) - x7 * x212) * pr15;
     f[7usize] = -(x270 + x271);
     f[8usize] = t9 - x271;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
+    let pr67 = x11 * x12;
     b[3usize] = x16 + x135
         - rf
-            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+            * (2.0 * (pr67 * ir0) - pr67 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x15
@@ -2127,10 +2249,11 @@ pub fn state_terms(
                         * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
+    let pr66 = x10 * x12;
     b[6usize] = d3 * x12
         - rf
-            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x10 * x12 * ir0));
+            * (pr66 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr66 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = x0;
@@ -2153,7 +2276,7 @@ pub fn state_terms(
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = -(x16 - rf * x11 * x12 * ir0 + x135);
+    b[29usize] = -(x16 - x11 * pr30 * ir0 + x135);
     b[30usize] = 0.0;
     b[31usize] = x18 + rf * x3 * ir0 - x28;
     b[32usize] = 0.0;
@@ -2167,49 +2290,48 @@ pub fn state_terms(
     b[40usize] = x4 * x275;
     b[41usize] = 0.0;
     b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[43usize] = rf * x5 * x8 * ir0;
+    b[43usize] = rf * pr0 * ir0;
     b[44usize] = 0.0;
+    let pr70 = x12.powi(2i32) * x247.powi(2i32);
+    let pr69 = x12 * x278;
     bias[0usize] = d3
-        * (u5.powi(2i32) * x3 * x6 * x7
-            + u4 * (x4 * (2.0 * x191 - x8 * x211) + x3 * x7 * x277)
-            + u7 * (2.0 * (u5 * x3 * x5 * x8) - u7 * x10))
-        + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x199 + u5 * x4 * (2.0 * x14 + 2.0 * x15))
+        * (pr5 * pr41 + u4 * (x4 * (2.0 * x191 - x8 * x211) + x277 * pr5)
+            + u7 * (2.0 * (pr0 * pr40) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
+        + u4 * (x199 + (2.0 * x14 + 2.0 * x15) * pr28)
         + rf
-            * (x247.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x12.powi(2i32) * x247.powi(2i32) * ir0.powi(5i32))
-                - 5.0 * (x12.powi(2i32) * x247.powi(2i32) * ir0.powi(3i32))
+            * (x247.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr70 * ir0.powi(5i32))
+                - 5.0 * (pr70 * ir0.powi(3i32))
                 - 3.0 * (x12.powi(4i32) * x247.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x247.powi(2i32) * ir0) - x12 * x278 * ir0.powi(3i32)
-                + x12.powi(3i32) * x278 * ir0.powi(3i32) + 2.0 * (x12 * x278 * ir0));
+                - 2.0 * (x247.powi(2i32) * ir0) - pr69 * ir0.powi(3i32)
+                + x12.powi(3i32) * x278 * ir0.powi(3i32) + 2.0 * (pr69 * ir0));
     bias[1usize] = u3 * (x23 - x24);
     bias[2usize] = -(u3 * (x21 + x22));
-    bias[3usize] = -(u7.powi(2i32) * d3 * x5 * x7
+    let pr12 = x12 * x247;
+    bias[3usize] = -(pr17 * pr44
         + rf
             * (u7
-                * (x5 * (u4 * x3 * ir0 + x4 * x12 * x247 * ir0.powi(3i32) + x283 - x284)
-                    - u5 * x6 * x274)
-                - u5 * (x3 * x12 * x247 * ir0.powi(3i32) - u4 * x4 * ir0)
-                - u8 * (x11 * x12 * x247 * ir0.powi(3i32) - x279 * ir0)
+                * (x5 * (pr14 * ir0 + x4 * pr12 * ir0.powi(3i32) + x283 - x284)
+                    - x274 * pr1) - u5 * (x3 * pr12 * ir0.powi(3i32) - pr25 * ir0)
+                - u8 * (x11 * pr12 * ir0.powi(3i32) - x279 * ir0)
                 - u3
-                    * (x11 * x247 * ir0 + x11 * x12.powi(2i32) * x247 * ir0.powi(3i32)
+                    * (x11 * x247 * ir0 + x11 * pr36 * ir0.powi(3i32)
                         - x12 * x279 * ir0)) + u5 * (x130 + x6 * (x42 - x48))
-        - u5 * x6 * x282 - u3 * (x23 - x24 - x199 - x200 - x201));
+        - x282 * pr1 - u3 * (x23 - x24 - x199 - x200 - x201));
     bias[4usize] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (u3 * x12 * ir0 + u8 * ir0))
-                + x6 * x12 * x247 * ir0.powi(3i32) - x12 * x196 * ir0 - x9 * x247 * ir0
-                - x9 * x12.powi(2i32) * x247 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr39 * ir0 + u8 * ir0))
+                + x6 * pr12 * ir0.powi(3i32) - x12 * x196 * ir0 - x9 * x247 * ir0
+                - x9 * pr36 * ir0.powi(3i32))
             + x8
-                * (u3 * (u5 * x6 * x12 * ir0 - x5 * x280)
-                    - u8 * (x5 * x12 * x247 * ir0.powi(3i32) - u5 * x6 * ir0))
-            + u4 * x12 * x247 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x184)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x280)
+                    - u8 * (x5 * pr12 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr12 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x184)
         + x4
-            * (u4 * (x47 + rf * (x283 - x284)) + u4.powi(2i32) * x276 + u5 * x5 * x282
-                - u5 * (x25 - u5 * x6 * x27)) + u7 * d3 * x279
+            * (u4 * (x47 + rf * (x283 - x284)) + u4.powi(2i32) * x276 + x282 * pr2
+                - u5 * (x25 - x27 * pr1)) + x279 * pr19
         - x3 * (u4 * (x130 + x6 * (x42 - x48 + x281)) + u4 * (x46 + x130 - u4 * x29)));
 }
-/// The named outputs of `INFO.outputs` at a state. 632 operations.
+/// The named outputs of `INFO.outputs` at a state. 567 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -2261,10 +2383,15 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr12 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr12;
+    let pr0 = x3 * x7;
+    let pr6 = x2 * x6;
+    let x9 = pr0 - x5 * pr6;
+    let pr26 = x5 * pr0;
+    let x10 = pr6 - pr26;
+    let pr11 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr11;
     let x12 = rr * x2;
     let x13 = d3 * x8;
     let x14 = d1 * x5;
@@ -2283,44 +2410,54 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x27 = x5 * x26;
     let x28 = x15 - x27;
     let x29 = d2 * x5 + x4 * x26;
-    let x30 = x0 * x28 - x1 * x3 * x29;
-    let x31 = x1 * x28 + x0 * x3 * x29;
+    let pr4 = x1 * x3;
+    let x30 = x0 * x28 - x29 * pr4;
+    let pr3 = x0 * x3;
+    let x31 = x1 * x28 + x29 * pr3;
     let x32 = x29.powi(2i32);
     let x33 = x28.powi(2i32) + x32;
     let x34 = ic31 * x5;
     let x35 = ic31 * x4;
     let x36 = ie11 * x9;
-    let x37 = ie31 * x2 * x4;
+    let pr5 = x2 * x4;
+    let x37 = ie31 * pr5;
     let x38 = ie31 * x9;
-    let x39 = ie33 * x2 * x4;
-    let x40 = ie11 * x4 * x6;
+    let x39 = ie33 * pr5;
+    let pr13 = x4 * x6;
+    let x40 = ie11 * pr13;
     let x41 = ie31 * x5;
-    let x42 = ie31 * x4 * x6;
+    let x42 = ie31 * pr13;
     let x43 = if22 * x11;
     let x44 = x11 * ig22;
     let x45 = mc + md + me + mf + mg;
     let x46 = if22 + ig22;
     let x47 = x35 - ic11 * x5;
     let x48 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
-    let x49 = d1 + x6 * x24;
+    let pr27 = x6 * x24;
+    let x49 = d1 + pr27;
     let x50 = x5 * x23 + x4 * x49;
     let x51 = x13 + x3 * (rr + x14 - x15);
     let x52 = x1 * x29 + x0 * x51;
     let x53 = x5 * x49;
     let x54 = rr - x25 + x53;
-    let x55 = x3 * x7 * x24 - x2 * x54;
+    let pr21 = x2 * x54;
+    let x55 = x24 * pr0 - pr21;
     let x56 = rr - x15 + x27;
-    let x57 = d3 * x3 * x7 - x2 * x56;
-    let x58 = mc * x20 + rr * md;
+    let pr15 = d3 * pr0;
+    let pr22 = x2 * x56;
+    let x57 = pr15 - pr22;
+    let pr16 = mc * x20;
+    let pr8 = rr * md;
+    let x58 = pr16 + pr8;
     let x59 = mf + mg;
     let x60 = x25 - x53;
-    let x61 = x3 * x5 * x7 * x24 - x2 * x6 * x24;
+    let x61 = x24 * pr26 - x24 * pr6;
     let x62 = x0 * x29 - x1 * x51;
     let x63 = x50.powi(2i32);
     let x64 = x32 + x51.powi(2i32);
     let x65 = x2 * (x34 - ic33 * x4);
     let x66 = if11 + ig11;
-    let x67 = x2 * x29 * x56 - d3 * x3 * x7 * x29;
+    let x67 = x29 * pr22 - x29 * pr15;
     let x68 = x36 + x37 + if11 * x9 + x9 * ig11;
     let x69 = ie22 * x11 + x43 + x44;
     let x70 = x3 * x29.powi(2i32) - x28 * x51;
@@ -2328,55 +2465,64 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x72 = d3.powi(2i32) * x7.powi(2i32) + x56.powi(2i32);
     let x73 = ie22 + if22 + ig22;
     let x74 = x2 * (x14 - x15);
+    let pr14 = u6 * id22;
+    let pr9 = u9 * ig22;
+    let pr7 = x24 * x50;
+    let pr2 = d3 * x59;
+    let pr24 = x4 * x24;
+    let pr17 = me * x7;
+    let pr10 = u8 * x46;
+    let pr28 = x57 * x59;
+    let pr18 = me * x55;
+    let pr23 = x2 * x58;
+    let pr25 = x5 * x7.powi(2i32);
+    let pr1 = x4 * x7;
+    let pr20 = x1 * pr1;
+    let pr19 = x0 * pr1;
     out[0usize] = 0.5 * (u1.powi(2i32) * x45) + 0.5 * (u2.powi(2i32) * x45)
         + 0.5 * (u6.powi(2i32) * id22) + 0.5 * (u9.powi(2i32) * ig22)
         + u3
-            * (u6 * id22 * x3 + u8 * (x43 + x44) + x11 * u9 * ig22
+            * (x3 * pr14 + u8 * (x43 + x44) + x11 * pr9
                 + 0.5
                     * (u3
                         * (x9 * (x36 + x37) + ie22 * x11.powi(2i32)
                             + if11 * x9.powi(2i32) + if22 * x11.powi(2i32)
                             + x9.powi(2i32) * ig11 + x11.powi(2i32) * ig22
                             + x2
-                                * (x4 * (x38 + x39 - x65 + x2 * x4 * x66) - x2 * x5 * x47
+                                * (x4 * (x38 + x39 - x65 + x66 * pr5) - x47 * pr11
                                     + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x22)
                             + mc * (x21 + x3.powi(2i32) * x20.powi(2i32))
                             + me * (x48.powi(2i32) + x63) + mf * x64 + mg * x64))
                 + u4
-                    * (mc * x2 * x16 * x20
-                        + x4 * (x2 * x47 + x6 * x68 + x2 * x5 * x66 - x7 * x69)
-                        + x5 * (x38 + x39 - x65)
-                        + me * (x2 * x50 * x54 - x3 * x7 * x24 * x50) + mf * x67
-                        + mg * x67)
+                    * (x2 * x16 * pr16
+                        + x4 * (x2 * x47 + x6 * x68 + x66 * pr11 - x7 * x69)
+                        + x5 * (x38 + x39 - x65) + me * (x50 * pr21 - pr0 * pr7)
+                        + mf * x67 + mg * x67)
                 + u5
                     * (x6 * x69 + x7 * x68 + x3 * (ic22 + id22)
                         + mc * (x3 * x16.powi(2i32) - x3 * x19 * x20)
                         + me * (x3 * x50.powi(2i32) - x48 * x60) + mf * x70 + mg * x70)
                 + u7
-                    * (x38 + x2 * x4 * x71
-                        + d3 * x59 * (x7 * (x4 * x51 - x3 * x5 * x29) + x2 * x6 * x29)
-                        + me
-                            * (x7 * (x4 * x24 * x48 - x3 * x5 * x24 * x50)
-                                + x2 * x6 * x24 * x50))
+                    * (x38 + x71 * pr5 + (x7 * (x4 * x51 - x29 * pr12) + x29 * pr6) * pr2
+                        + me * (x7 * (x48 * pr24 - pr7 * pr12) + pr6 * pr7))
                 - u1
-                    * (rr * md * x0 * x3 + mc * (x1 * x16 + x0 * x3 * x20)
+                    * (pr3 * pr8 + mc * (x1 * x16 + x20 * pr3)
                         + me * (x0 * x48 + x1 * x50) + mf * x52 + mg * x52)
                 - u2
-                    * (rr * md * x1 * x3 - mc * (x0 * x16 - x1 * x3 * x20)
+                    * (pr4 * pr8 - mc * (x0 * x16 - x20 * pr4)
                         - me * (x0 * x50 - x1 * x48) - mf * x62 - mg * x62))
         + u5
-            * (u6 * id22 + x6 * u9 * ig22
+            * (pr14 + x6 * pr9
                 + u1
-                    * (mc * (x0 * x19 - x1 * x3 * x16) + mf * x30 + mg * x30
-                        + me * (x0 * x60 - x1 * x3 * x50))
+                    * (mc * (x0 * x19 - x16 * pr4) + mf * x30 + mg * x30
+                        + me * (x0 * x60 - x50 * pr4))
                 + u2
-                    * (mc * (x1 * x19 + x0 * x3 * x16) + mf * x31 + mg * x31
-                        + me * (x1 * x60 + x0 * x3 * x50))
+                    * (mc * (x1 * x19 + x16 * pr3) + mf * x31 + mg * x31
+                        + me * (x1 * x60 + x50 * pr3))
                 + u4
                     * (x7
                         * (x40 + x41 - d3 * (mf * x29 + mg * x29)
-                            - x4 * x6 * (ie22 - if11 + if22 - ig11 + ig22))
-                        - me * x7 * x24 * x50)
+                            - (ie22 - if11 + if22 - ig11 + ig22) * pr13) - pr7 * pr17)
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x21 + x19.powi(2i32)) + mf * x33
@@ -2384,11 +2530,11 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + x7.powi(2i32) * (ie11 + if11 + ig11)
                             + me * (x63 + x60.powi(2i32))))
                 + u7
-                    * (ie31 * x7 - me * x7 * (x4 * x24 * x60 + x5 * x24 * x50)
-                        - d3 * x7 * x59 * (x4 * x28 + x5 * x29)) + u8 * x6 * x46)
+                    * (ie31 * x7 - (x60 * pr24 + x5 * pr7) * pr17
+                        - x7 * (x4 * x28 + x5 * x29) * pr2) + x6 * pr10)
         + u4
-            * (u1 * (x1 * x57 * x59 + me * x1 * x55 - x1 * x2 * x58)
-                + u2 * (x0 * x2 * x58 - me * x0 * x55 - x0 * x57 * x59)
+            * (u1 * (x1 * pr28 + x1 * pr18 - x1 * pr23)
+                + u2 * (x0 * pr23 - x0 * pr18 - x0 * pr28)
                 + 0.5
                     * (u4
                         * (id11 + mc * x20.powi(2i32) + x22
@@ -2399,25 +2545,21 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + me * (x7.powi(2i32) * x24.powi(2i32) + x54.powi(2i32))
                             + mf * x72 + mg * x72))
                 + u7
-                    * (x42 + x5 * x71 + d3 * x59 * (d3 * x5 * x7.powi(2i32) + x6 * x56)
-                        + me * (x6 * x24 * x54 + x5 * x7.powi(2i32) * x24.powi(2i32)))
-                - u8 * x4 * x7 * x46 - x4 * x7 * u9 * ig22)
+                    * (x42 + x5 * x71 + (d3 * pr25 + x6 * x56) * pr2
+                        + me * (x54 * pr27 + x24.powi(2i32) * pr25)) - pr1 * pr10
+                - pr1 * pr9)
         + u7
-            * (u2
-                * (d3 * (x0 * x10 - x1 * x4 * x7) * x59
-                    - me * (x1 * x4 * x7 * x24 + x0 * x61))
+            * (u2 * ((x0 * x10 - pr20) * pr2 - me * (x24 * pr20 + x0 * x61))
                 + 0.5
                     * (u7
                         * (ie33 + if11 + ig11 + me * x24.powi(2i32)
                             + d3.powi(2i32) * x59))
-                - u1
-                    * (me * (x0 * x4 * x7 * x24 - x1 * x61)
-                        + d3 * (x0 * x4 * x7 + x1 * x10) * x59))
-        + u8 * (0.5 * (u8 * x46) + u9 * ig22);
-    out[1usize] = rr * md * g * x2 + g * x59 * (x12 - d3 * x9 + x74)
-        + mc * g * (x12 - x2 * x19) + me * g * (x12 - l4 * x2 * x4 - x9 * x24 + x74);
+                - u1 * (me * (x24 * pr19 - x1 * x61) + (pr19 + x1 * x10) * pr2))
+        + u8 * (0.5 * pr10 + pr9);
+    out[1usize] = g * x2 * pr8 + g * x59 * (x12 - d3 * x9 + x74)
+        + mc * g * (x12 - x2 * x19) + me * g * (x12 - l4 * pr5 - x9 * x24 + x74);
 }
-/// Holonomic constraint residuals `f_h(q)`. 31 operations.
+/// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
 pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let q4 = q[3usize];
@@ -2433,14 +2575,15 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x2 = q5.sin();
     let x3 = q7.cos();
     let x4 = q7.sin();
-    let x5 = x1 * x3 + x0 * x2 * x4;
+    let pr0 = x0 * x2;
+    let x5 = x1 * x3 + x4 * pr0;
     let x6 = -(x5.powi(2i32) - 1.0);
     let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+    fh[0usize] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
         + rf * (ir0 - x5.powi(2i32) * ir0);
 }
-/// `df_h/dq`, row-major. 82 operations.
+/// `df_h/dq`, row-major. 78 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize]) {
     let q4 = q[3usize];
@@ -2457,18 +2600,21 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize])
     let x3 = q5.sin();
     let x4 = q7.cos();
     let x5 = q7.sin();
-    let x6 = x1 * x5 - x0 * x3 * x4;
-    let x7 = x0 * x4 - x1 * x3 * x5;
-    let x8 = x1 * x4 + x0 * x3 * x5;
+    let pr0 = x0 * x3;
+    let x6 = x1 * x5 - x4 * pr0;
+    let pr1 = x1 * x3;
+    let x7 = x0 * x4 - x5 * pr1;
+    let x8 = x1 * x4 + x5 * pr0;
     let x9 = -(x8.powi(2i32) - 1.0);
     let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
     jac[0usize] = 0.0;
     jac[1usize] = 0.0;
     jac[2usize] = 0.0;
-    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4) + x1 * (rr + d1 * x3 - d2 * x2)
+    let pr3 = x7 * x8;
+    jac[3usize] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
         - rf
-            * (2.0 * (x7 * x8 * ir0) - x7 * x8 * ir0.powi(3i32)
+            * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3i32)
                 + x7 * x8.powi(3i32) * ir0.powi(3i32));
     jac[4usize] = -(x0
         * (d2 * x3
@@ -2478,14 +2624,15 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize])
                         * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x8 * ir0)))));
     jac[5usize] = 0.0;
+    let pr2 = x6 * x8;
     jac[6usize] = d3 * x8
         - rf
-            * (x6 * x8 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x6 * x8 * ir0));
+            * (pr2 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr2 * ir0));
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 6569 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 5698 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -2560,14 +2707,21 @@ pub fn dynamics_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
+    let pr33 = x2 * x7;
+    let x8 = pr33;
+    let pr10 = x3 * x5;
+    let x9 = x6 * pr10;
     let x10 = x8 + x9;
-    let x11 = x3 * x7 - x2 * x5 * x6;
-    let x12 = x2 * x6;
-    let x13 = x3 * x5 * x7;
+    let pr162 = x3 * x7;
+    let pr11 = x2 * x5;
+    let x11 = pr162 - x6 * pr11;
+    let pr50 = x2 * x6;
+    let x12 = pr50;
+    let x13 = x7 * pr10;
     let x14 = x12 - x13;
-    let x15 = x3 * x6 + x2 * x5 * x7;
+    let pr34 = x3 * x6;
+    let pr174 = x7 * pr11;
+    let x15 = pr34 + pr174;
     let x16 = -(x15.powi(2i32) - 1.0);
     let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
@@ -2580,14 +2734,20 @@ pub fn dynamics_jacobian(
     let x23 = d3 * x11;
     let x24 = d1 * x5;
     let x25 = d2 * x4;
-    let x26 = d3 * x7;
+    let pr6 = d3 * x7;
+    let x26 = pr6;
     let x27 = d3 * x6;
-    let x28 = rf * x7 * x15 * ir0;
-    let x29 = u5 * d2 * x4;
-    let x30 = u7 * d3 * x4 * x7;
+    let pr29 = rf * x7;
+    let pr181 = x15 * pr29;
+    let x28 = pr181 * ir0;
+    let pr41 = u5 * x4;
+    let x29 = d2 * pr41;
+    let pr0 = x4 * x7;
+    let pr83 = u7 * d3;
+    let x30 = pr0 * pr83;
     let x31 = d1 + x27 + x28;
     let x32 = x5 * x31;
-    let x33 = d2 * x3 * x5;
+    let x33 = d2 * pr10;
     let x34 = d3 * x14;
     let x35 = l1 * x4;
     let x36 = l2 * x5;
@@ -2597,53 +2757,70 @@ pub fn dynamics_jacobian(
     let x40 = x38 - x39;
     let x41 = u3 * x37;
     let x42 = rr - x38 + x39;
-    let x43 = x0 * x5 + x1 * x3 * x4;
-    let x44 = x1 * x5 - x0 * x3 * x4;
+    let pr5 = x3 * x4;
+    let x43 = x0 * x5 + x1 * pr5;
+    let x44 = x1 * x5 - x0 * pr5;
     let x45 = x1 * x37;
     let x46 = x0 * x37;
-    let x47 = mc * (x0 * x40 - x1 * x3 * x37);
-    let x48 = l3 * x4 * x6;
+    let pr24 = x3 * x37;
+    let x47 = mc * (x0 * x40 - x1 * pr24);
+    let pr3 = x4 * x6;
+    let x48 = l3 * pr3;
     let x49 = l4 * x5;
     let x50 = x48 + x49;
     let x51 = l3 * x10;
-    let x52 = l4 * x3 * x4;
+    let x52 = l4 * pr5;
     let x53 = l3 * x11;
-    let x54 = l4 * x2 * x4;
+    let pr7 = x2 * x4;
+    let x54 = l4 * pr7;
     let x55 = l4 * x4;
-    let x56 = l3 * x5 * x6;
-    let x57 = u5 * d2;
-    let x58 = u7 * l3 * x4 * x7;
-    let x59 = u7 * l3 * x5 * x7;
+    let pr15 = x5 * x6;
+    let x56 = l3 * pr15;
+    let pr123 = u5 * d2;
+    let x57 = pr123;
+    let pr128 = u7 * l3;
+    let x58 = pr0 * pr128;
+    let pr22 = x5 * x7;
+    let x59 = pr22 * pr128;
     let x60 = d2 + l4;
     let x61 = d3 + l3;
     let x62 = x4 * x60;
     let x63 = x5 * x60;
-    let x64 = x0 * x4 * x7 * x61;
-    let x65 = x1 * x4 * x7 * x61;
-    let x66 = u5 * d2 * x5;
-    let x67 = u7 * d3 * x6;
-    let x68 = u7 * d3 * x7;
+    let pr21 = x61 * pr0;
+    let x64 = x0 * pr21;
+    let x65 = x1 * pr21;
+    let pr28 = u5 * x5;
+    let x66 = d2 * pr28;
+    let x67 = x6 * pr83;
+    let x68 = u7 * pr6;
     let x69 = d1 + x27;
-    let x70 = d3 * x3 * x7;
+    let pr101 = x3 * pr6;
+    let x70 = pr101;
     let x71 = x5 * x69;
     let x72 = x25 - x71;
-    let x73 = u7.powi(2i32) * d3 * x7;
+    let x73 = u7.powi(2i32) * pr6;
     let x74 = x4 * x69;
     let x75 = x20 + x74;
-    let x76 = x0 * x72 - x1 * x3 * x75;
-    let x77 = x1 * x72 + x0 * x3 * x75;
-    let x78 = u3 * x2 * x5;
-    let x79 = u3 * x3;
-    let x80 = u3 * x2 * x4;
-    let x81 = u4 * x4;
-    let x82 = u4 * x5;
+    let pr13 = x3 * x75;
+    let x76 = x0 * x72 - x1 * pr13;
+    let x77 = x1 * x72 + x0 * pr13;
+    let pr9 = u3 * x2;
+    let x78 = x5 * pr9;
+    let pr1 = u3 * x3;
+    let x79 = pr1;
+    let x80 = u3 * pr7;
+    let pr38 = u4 * x4;
+    let x81 = pr38;
+    let pr19 = u4 * x5;
+    let x82 = pr19;
     let x83 = x78 - x81;
     let x84 = x80 + x82;
     let x85 = u5 + x79;
     let x86 = x5 * x84;
     let x87 = x4 * x83;
     let x88 = x86 - x87;
-    let x89 = x2 * x85;
+    let pr96 = x2 * x85;
+    let x89 = pr96;
     let x90 = x5 * x83;
     let x91 = x4 * x84;
     let x92 = x90 + x91;
@@ -2659,30 +2836,36 @@ pub fn dynamics_jacobian(
     let x102 = x85 * x100;
     let x103 = x85 * x97;
     let x104 = ic11 * x4;
-    let x105 = ic31 * x5;
+    let pr141 = ic31 * x5;
+    let x105 = pr141;
     let x106 = x104 + x105;
-    let x107 = ic31 * x4;
+    let pr140 = ic31 * x4;
+    let x107 = pr140;
     let x108 = ic33 * x5;
     let x109 = x107 + x108;
     let x110 = u5 + u6 + x79;
     let x111 = x2 * x110;
     let x112 = u3 * x11;
-    let x113 = u3 * x15;
-    let x114 = u4 * x4 * x6;
-    let x115 = u4 * x4 * x7;
-    let x116 = u5 * x7;
-    let x117 = u5 * x6;
+    let pr115 = u3 * x15;
+    let x113 = pr115;
+    let x114 = u4 * pr3;
+    let pr81 = u4 * pr0;
+    let x115 = pr81;
+    let pr124 = u5 * x7;
+    let x116 = pr124;
+    let pr60 = u5 * x6;
+    let x117 = pr60;
     let x118 = x112 + x114 + x116;
     let x119 = x113 - x115 + x117;
     let x120 = u7 + x80 + x82;
     let x121 = x5 * x120;
     let x122 = x10 * x118;
     let x123 = x14 * x119;
-    let x124 = x3 * x4 * x120;
+    let x124 = x120 * pr5;
     let x125 = x122 + x123 - x124;
     let x126 = x11 * x118;
     let x127 = x15 * x119;
-    let x128 = x2 * x4 * x120;
+    let x128 = x120 * pr7;
     let x129 = x7 * x118;
     let x130 = x6 * x119;
     let x131 = x129 + x130;
@@ -2695,27 +2878,32 @@ pub fn dynamics_jacobian(
     let x138 = ie11 * x118;
     let x139 = ie31 * x120;
     let x140 = x138 + x139;
-    let x141 = ie22 * x119;
-    let x142 = ie31 * x118;
+    let pr144 = ie22 * x119;
+    let x141 = pr144;
+    let pr145 = ie31 * x118;
+    let x142 = pr145;
     let x143 = ie33 * x120;
     let x144 = x142 + x143;
     let x145 = x119 * x144;
-    let x146 = ie22 * x119 * x120;
+    let x146 = x120 * pr144;
     let x147 = x120 * x140;
     let x148 = x118 * x144;
-    let x149 = ie22 * x118 * x119;
+    let pr90 = ie22 * x118;
+    let x149 = x119 * pr90;
     let x150 = x119 * x140;
     let x151 = ie11 * x11;
-    let x152 = ie31 * x2 * x4;
+    let pr92 = ie31 * pr7;
+    let x152 = pr92;
     let x153 = x151 + x152;
     let x154 = ie22 * x15;
     let x155 = ie31 * x11;
-    let x156 = ie33 * x2 * x4;
+    let x156 = ie33 * pr7;
     let x157 = x155 + x156;
-    let x158 = ie11 * x4 * x6;
-    let x159 = ie31 * x5;
+    let x158 = ie11 * pr3;
+    let pr91 = ie31 * x5;
+    let x159 = pr91;
     let x160 = x158 + x159;
-    let x161 = ie31 * x4 * x6;
+    let x161 = ie31 * pr3;
     let x162 = ie33 * x5;
     let x163 = x161 + x162;
     let x164 = u8 + x113 - x115 + x117;
@@ -2727,10 +2915,13 @@ pub fn dynamics_jacobian(
     let x170 = x7 * x164;
     let x171 = x133 - x170;
     let x172 = if22 * x164;
-    let x173 = if22 * x120 * x164;
-    let x174 = if22 * x118 * x164;
+    let pr67 = if22 * x120;
+    let x173 = x164 * pr67;
+    let pr146 = if22 * x118;
+    let x174 = x164 * pr146;
     let x175 = if11 * x11;
-    let x176 = if22 * x15;
+    let pr49 = if22 * x15;
+    let x176 = pr49;
     let x177 = u8 + u9 + x113 - x115 + x117;
     let x178 = x14 * x177;
     let x179 = x122 - x124 + x178;
@@ -2741,23 +2932,28 @@ pub fn dynamics_jacobian(
     let x184 = x133 - x183;
     let x185 = ig11 * x118;
     let x186 = ig22 * x177;
-    let x187 = ig22 * x120 * x177;
-    let x188 = ig22 * x118 * x177;
+    let pr72 = ig22 * x120;
+    let x187 = x177 * pr72;
+    let pr184 = ig22 * x118;
+    let x188 = x177 * pr184;
     let x189 = x11 * ig11;
-    let x190 = x15 * ig22;
+    let pr58 = x15 * ig22;
+    let x190 = pr58;
     let x191 = if22 + ig22;
     let x192 = x0 * x75;
-    let x193 = x192 + x1 * x3 * x72;
+    let pr32 = x1 * x3;
+    let x193 = x192 + x72 * pr32;
     let x194 = l3 * x14;
     let x195 = x34 + x194;
     let x196 = x1 * x75;
-    let x197 = x196 - x0 * x3 * x72;
+    let pr31 = x0 * x3;
+    let x197 = x196 - x72 * pr31;
     let x198 = u3 * x14;
     let x199 = ie11 * x10;
-    let x200 = ie31 * x3 * x4;
+    let x200 = ie31 * pr5;
     let x201 = x199 - x200;
     let x202 = ie31 * x10;
-    let x203 = ie33 * x3 * x4;
+    let x203 = ie33 * pr5;
     let x204 = x202 - x203;
     let x205 = if22 * x14;
     let x206 = x14 * ig22;
@@ -2771,78 +2967,90 @@ pub fn dynamics_jacobian(
     let x214 = x84 * x212;
     let x215 = x84 * x100;
     let x216 = x83 * x209;
-    let x217 = u4 * x3 * x4 * x6;
-    let x218 = u4 * x3 * x4 * x7;
+    let pr16 = u4 * x3;
+    let x217 = pr3 * pr16;
+    let x218 = pr0 * pr16;
     let x219 = x83 * x140;
     let x220 = x14 * x118;
     let x221 = x10 * x119;
     let x222 = ie31 * x119.powi(2i32);
-    let x223 = ie22 * x118 * x120;
-    let x224 = ie11 * x119 * x120;
-    let x225 = ie31 * x118 * x119;
+    let x223 = x120 * pr90;
+    let pr89 = ie11 * x119;
+    let x224 = x120 * pr89;
+    let x225 = x119 * pr145;
     let x226 = ie11 * x119.powi(2i32);
     let x227 = x118 * x140;
     let x228 = x10 * x164;
     let x229 = x220 + x228;
     let x230 = x221 - x228;
-    let x231 = if22 * x118 * x120;
+    let x231 = x118 * pr67;
     let x232 = x129 - x168;
     let x233 = x10 * x177;
     let x234 = x220 + x233;
     let x235 = x221 - x233;
-    let x236 = ig22 * x118 * x120;
+    let x236 = x118 * pr72;
     let x237 = if22 * x11;
     let x238 = x11 * ig22;
     let x239 = x237 + x238;
-    let x240 = ic11 * x5;
+    let pr138 = ic11 * x5;
+    let x240 = pr138;
     let x241 = x107 - x240;
-    let x242 = ic33 * x4;
+    let pr139 = ic33 * x4;
+    let x242 = pr139;
     let x243 = x105 - x242;
-    let x244 = ie11 * x5 * x6;
+    let x244 = ie11 * pr15;
     let x245 = ie31 * x4;
-    let x246 = ie31 * x5 * x6;
-    let x247 = 2.0 * (u4 * x37) + 2.0 * (u3 * x2 * x40);
+    let x246 = ie31 * pr15;
+    let pr80 = u4 * x37;
+    let x247 = 2.0 * pr80 + 2.0 * (x40 * pr9);
     let x248 = u5 * x60;
-    let x249 = u5 * x5 * x69;
+    let x249 = x69 * pr28;
     let x250 = 2.0 * x57 - 2.0 * x68;
-    let x251 = u5 * x4 * x69;
-    let x252 = u7 * x4 * x6 * x61;
-    let x253 = u7 * x7 * x61;
-    let x254 = x3 * x5 * x88;
-    let x255 = x3 * x4 * x88;
+    let x251 = x69 * pr41;
+    let pr42 = u7 * x61;
+    let x252 = pr3 * pr42;
+    let pr2 = x7 * x61;
+    let x253 = u7 * pr2;
+    let x254 = x88 * pr10;
+    let x255 = x88 * pr5;
     let x256 = x3 * x100;
     let x257 = u7 * x15;
     let x258 = x7 * x11;
-    let x259 = x6 * x15;
+    let pr105 = x6 * x15;
+    let x259 = pr105;
     let x260 = x6 * x11;
-    let x261 = x7 * x15;
+    let pr172 = x7 * x15;
+    let x261 = pr172;
     let x262 = x260 - x261;
     let x263 = u5 * x262;
     let x264 = x15 * x144;
     let x265 = x119 * x157;
     let x266 = u7 * x11;
-    let x267 = x2 * x4 * x140;
+    let x267 = x140 * pr7;
     let x268 = x120 * x153;
     let x269 = x11 * x144;
     let x270 = x118 * x157;
     let x271 = x15 * x140;
     let x272 = x119 * x153;
     let x273 = x85 * x109;
-    let x274 = ic22 * x5 * x85;
-    let x275 = x90 + x91 - 2.0 * (u3 * x2);
+    let pr65 = ic22 * x85;
+    let x274 = x5 * pr65;
+    let x275 = x90 + x91 - 2.0 * pr9;
     let x276 = ic22 * x275;
     let x277 = x5 * x97;
     let x278 = x84 * x106;
     let x279 = x83 * x109;
     let x280 = x4 * x100;
-    let x281 = id22 * x5 * x110;
+    let pr66 = id22 * x110;
+    let x281 = x5 * pr66;
     let x282 = x119 * x163;
-    let x283 = x4 * x7 * x144;
-    let x284 = u7 * x4 * x6;
-    let x285 = u5 * x5 * x7;
+    let x283 = x144 * pr0;
+    let x284 = u7 * pr3;
+    let pr127 = u5 * pr22;
+    let x285 = pr127;
     let x286 = x5 * x140;
     let x287 = x120 * x160;
-    let x288 = x4 * x6 * x144;
+    let x288 = x144 * pr3;
     let x289 = x118 * x163;
     let x290 = x119 * x160;
     let x291 = ic22 * x84;
@@ -2851,22 +3059,25 @@ pub fn dynamics_jacobian(
     let x294 = x6 * x14;
     let x295 = x293 + x294;
     let x296 = x6.powi(2i32);
-    let x297 = if22 * x6 * x120;
+    let x297 = x6 * pr67;
     let x298 = ie33 * x119;
     let x299 = ie33 * x118;
     let x300 = if11 * x164;
     let x301 = ig11 * x177;
-    let x302 = if22 * x120;
-    let x303 = if22 * x118;
-    let x304 = ig22 * x120;
-    let x305 = ig22 * x118;
-    let x306 = id22 * x2 * x88;
-    let x307 = id22 * x275;
+    let x302 = pr67;
+    let x303 = pr146;
+    let x304 = pr72;
+    let x305 = pr184;
+    let pr142 = id22 * x88;
+    let x306 = x2 * pr142;
+    let pr143 = id22 * x275;
+    let x307 = pr143;
     let x308 = rr + x24;
     let x309 = rr + x24 - x62;
     let x310 = x3 * x309;
     let x311 = x22 + x51 + x310;
-    let x312 = d1 + x6 * x61;
+    let pr8 = x6 * x61;
+    let x312 = d1 + pr8;
     let x313 = x4 * x312;
     let x314 = x63 + x313;
     let x315 = x1 * x314;
@@ -2874,149 +3085,173 @@ pub fn dynamics_jacobian(
     let x317 = x3 * x316;
     let x318 = x22 + x317;
     let x319 = x196 + x0 * x318;
-    let x320 = rr * md * x0 * x3 + mc * (x45 + x0 * x3 * x42) + me * (x0 * x311 + x315)
+    let pr26 = rr * md;
+    let x320 = pr26 * pr31 + mc * (x45 + x42 * pr31) + me * (x0 * x311 + x315)
         + mf * x319 + mg * x319;
     let x321 = x5 * x312;
     let x322 = rr - x62 + x321;
-    let x323 = x3 * x7 * x61;
-    let x324 = x2 * x322;
+    let pr100 = x3 * pr2;
+    let x323 = pr100;
+    let pr159 = x2 * x322;
+    let x324 = pr159;
     let x325 = x323 - x324;
     let x326 = rr - x25 + x71;
-    let x327 = x2 * x326;
+    let pr160 = x2 * x326;
+    let x327 = pr160;
     let x328 = x70 - x327;
-    let x329 = mc * x42 + rr * md;
+    let pr30 = mc * x42;
+    let x329 = pr30 + pr26;
     let x330 = mf + mg;
-    let x331 = x1 * x328 * x330 + me * x1 * x325 - x1 * x2 * x329;
+    let pr110 = x328 * x330;
+    let pr86 = me * x1;
+    let pr97 = x2 * x329;
+    let x331 = x1 * pr110 + x325 * pr86 - x1 * pr97;
     let x332 = x62 - x321;
-    let x333 = me * (x0 * x332 - x1 * x3 * x314);
+    let pr14 = x3 * x314;
+    let x333 = me * (x0 * x332 - x1 * pr14);
     let x334 = x47 + mf * x76 + mg * x76 + x333;
-    let x335 = x3 * x5 * x7 * x61 - x2 * x6 * x61;
-    let x336 = d3 * (x0 * x4 * x7 + x1 * x14) * x330;
+    let pr98 = x2 * pr8;
+    let x335 = pr2 * pr10 - pr98;
+    let pr4 = d3 * x330;
+    let x336 = (x0 * pr0 + x1 * x14) * pr4;
     let x337 = me * (x64 - x1 * x335) + x336;
     let x338 = x0 * x314;
     let x339 = x192 - x1 * x318;
-    let x340 = rr * md * x1 * x3 - mc * (x46 - x1 * x3 * x42) - me * (x338 - x1 * x311)
+    let x340 = pr26 * pr32 - mc * (x46 - x42 * pr32) - me * (x338 - x1 * x311)
         - mf * x339 - mg * x339;
-    let x341 = x0 * x2 * x329 - me * x0 * x325 - x0 * x328 * x330;
-    let x342 = mc * (x1 * x40 + x0 * x3 * x37) + mf * x77 + mg * x77
-        + me * (x1 * x332 + x0 * x3 * x314);
-    let x343 = d3 * (x0 * x14 - x1 * x4 * x7) * x330;
+    let pr85 = me * x0;
+    let x341 = x0 * pr97 - x325 * pr85 - x0 * pr110;
+    let x342 = mc * (x1 * x40 + x0 * pr24) + mf * x77 + mg * x77
+        + me * (x1 * x332 + x0 * pr14);
+    let x343 = (x0 * x14 - x1 * pr0) * pr4;
     let x344 = x343 - me * (x65 + x0 * x335);
     let x345 = x2 * x243;
     let x346 = x2 * x241;
     let x347 = if11 + ig11;
     let x348 = ie33 + if11 + ig11;
     let x349 = ie22 - if11 + if22 - ig11 + ig22;
-    let x350 = mf * x75;
-    let x351 = mg * x75;
+    let pr137 = mf * x75;
+    let x350 = pr137;
+    let pr183 = mg * x75;
+    let x351 = pr183;
     let x352 = x5 * x75;
     let x353 = x3 * x40;
-    let x354 = u3 * (x18 - x353) - 2.0 * (u5 * x40);
+    let pr125 = u5 * x40;
+    let x354 = u3 * (x18 - x353) - 2.0 * pr125;
     let x355 = u4.powi(2i32) * x42;
-    let x356 = u3 * x3 * x354;
+    let x356 = x354 * pr1;
     let x357 = u5.powi(2i32) * x40;
     let x358 = x355 + x356 - x357;
-    let x359 = u4 * rr + u4 * x42;
+    let pr45 = u4 * rr;
+    let x359 = pr45 + u4 * x42;
     let x360 = u5.powi(2i32) * x37;
-    let x361 = u3 * (x41 + 2.0 * (u5 * x3 * x37) - u4 * x2 * x40 + x2 * x359) + x360;
-    let x362 = u4 * u5 * x37;
-    let x363 = u3 * x2 * x354;
+    let pr18 = u4 * x2;
+    let x361 = u3 * (x41 + 2.0 * (u5 * pr24) - x40 * pr18 + x2 * x359) + x360;
+    let x362 = u5 * pr80;
+    let x363 = x354 * pr9;
     let x364 = 2.0 * x362 - x363;
     let x365 = x3 * x358 - x2 * x364;
     let x366 = u4.powi(2i32);
     let x367 = u3.powi(2i32) + x366;
     let x368 = rr - x25 - x55 + x56 + x71;
     let x369 = u4 * x368;
-    let x370 = u7 * x61;
+    let x370 = pr42;
     let x371 = u5 * (x55 - x56);
-    let x372 = u5 * x4 * x60;
-    let x373 = u5 * x5 * x312;
-    let x374 = u7 * d3 + x370;
-    let x375 = x4 * x7 * x374;
+    let x372 = x60 * pr41;
+    let x373 = x312 * pr28;
+    let x374 = pr83 + x370;
+    let x375 = x374 * pr0;
     let x376 = u5 * x72;
     let x377 = x58 - x371 + u3 * (x22 + x51 - x52 + x317) - x372 + x373 + x375 - x376;
     let x378 = x248 - 2.0 * x253;
-    let x379 = u7 * x6 * x61;
+    let pr129 = u7 * pr8;
+    let x379 = pr129;
     let x380 = u4 * (x369 + 2.0 * x379);
-    let x381 = u7.powi(2i32) * x6 * x61;
+    let x381 = u7.powi(2i32) * pr8;
     let x382 = u5.powi(2i32) * x312 + x381;
     let x383 = x5 * x382;
-    let x384 = u3 * x3 * x377;
-    let x385 = u5 * x4 * x378;
+    let x384 = x377 * pr1;
+    let x385 = x378 * pr41;
     let x386 = x380 + x383 + x384 - x385;
-    let x387 = u7 * x5;
+    let pr84 = u7 * x5;
+    let x387 = pr84;
     let x388 = u4 + x387;
-    let x389 = u5 * x4 * x6 - x7 * x388;
+    let pr82 = u5 * pr3;
+    let x389 = pr82 - x7 * x388;
     let x390 = x3 * x389;
     let x391 = u7 + x82;
-    let x392 = x2 * x6 * x391;
+    let x392 = x391 * pr50;
     let x393 = x390 + x392;
     let x394 = l3 * x393;
     let x395 = x20 + x48 + x49 + x74;
-    let x396 = u4 * x7 * x61;
-    let x397 = u5 * x5 * x60;
-    let x398 = u5 * x4 * x312;
+    let pr121 = u4 * pr2;
+    let x396 = pr121;
+    let x397 = x60 * pr28;
+    let x398 = x312 * pr41;
     let x399 = x397 + x398;
     let x400 = x2 * x316;
-    let x401 = u4 * x2 * x316;
-    let x402 = u5 * x3 * x21;
+    let x401 = x316 * pr18;
+    let pr47 = u5 * x3;
+    let x402 = x21 * pr47;
     let x403 = d3 * x393;
-    let x404 = u7 * x14 * x61;
+    let x404 = x14 * pr42;
     let x405 = x4 * x382;
-    let x406 = u5 * x5 * x378;
+    let x406 = x378 * pr28;
     let x407 = u3
-        * (x394 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * x395 + u4 * x2 * x368
-            - u4 * x3 * x7 * x61 + x3 * x399 + x401 + x402 + x403 + x404) + x405 + x406;
+        * (x394 - l4 * (u4 * pr7 - u5 * pr10) + u3 * x395 + x368 * pr18 - pr2 * pr16
+            + x3 * x399 + x401 + x402 + x403 + x404) + x405 + x406;
     let x408 = u5 * x50;
     let x409 = u5 * x75;
-    let x410 = x5 * x7 * x374;
-    let x411 = u3 * x2 * x377;
-    let x412 = u7.powi(2i32) * x7 * x61;
+    let x410 = x374 * pr22;
+    let x411 = x377 * pr9;
+    let x412 = u7.powi(2i32) * pr2;
     let x413 = u4 * (x59 + x396 - x397 - x398 - x408 - x409 + x410);
     let x414 = x411 + x412 + x413;
     let x415 = x3 * x386 + x2 * x414;
-    let x416 = x29 - 2.0 * x30 - x249 + x376 - u3 * x318;
+    let pr77 = u3 * x318;
+    let x416 = x29 - 2.0 * x30 - x249 + x376 - pr77;
     let x417 = x57 - 2.0 * x68;
     let x418 = u4 * (2.0 * x67 + u4 * x326);
-    let x419 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x69;
+    let pr130 = u7.powi(2i32) * x6;
+    let x419 = d3 * pr130 + u5.powi(2i32) * x69;
     let x420 = x5 * x419;
-    let x421 = u3 * x3 * x416;
-    let x422 = u5 * x4 * x417;
+    let x421 = x416 * pr1;
+    let x422 = x417 * pr41;
     let x423 = x418 + x420 - x421 - x422;
-    let x424 = u4 * x2 * x326;
+    let x424 = x326 * pr18;
     let x425 = x66 + x251;
     let x426 = u7 * x14;
     let x427 = d3 * (x390 + x392 + x426);
     let x428 = x4 * x419;
-    let x429 = u5 * x5 * x417;
-    let x430 = u3
-        * (u4 * d3 * x3 * x7 - x401 - x402 - u3 * x75 - x424 - x3 * x425 - x427);
+    let x429 = x417 * pr28;
+    let x430 = u3 * (pr6 * pr16 - x401 - x402 - u3 * x75 - x424 - x3 * x425 - x427);
     let x431 = x428 + x429 - x430;
     let x432 = u4 + 2.0 * x387;
-    let x433 = u4 * (x66 + x251 + x409 - d3 * x7 * x432);
-    let x434 = u3 * x2 * x416;
+    let x433 = u4 * (x66 + x251 + x409 - x432 * pr6);
+    let x434 = x416 * pr9;
     let x435 = x73 - x433 - x434;
     let x436 = x3 * x423 + x2 * x435;
     let x437 = x1 * x436 - x0 * x431;
     let x438 = x3 * x92;
     let x439 = x89 - x438;
     let x440 = u4 + x86 - x87;
-    let x441 = u5 * x2;
+    let pr46 = u5 * x2;
+    let x441 = pr46;
     let x442 = x89 - x438 + x441;
-    let x443 = x3 * x5 * x440;
+    let x443 = x440 * pr10;
     let x444 = 2.0 * u5 + x79;
-    let x445 = x93 - u3 * (x4 * x442 - x443) - u4 * x5 * x444;
-    let x446 = x3 * x4 * x440;
-    let x447 = x94 - u3 * (x446 + x5 * x442) + u4 * x4 * x444;
+    let x445 = x93 - u3 * (x4 * x442 - x443) - x444 * pr19;
+    let x446 = x440 * pr5;
+    let x447 = x94 - u3 * (x446 + x5 * x442) + x444 * pr38;
     let x448 = ic11 * x445;
     let x449 = ic31 * x447;
-    let x450 = u3 * x2 * x440;
+    let x450 = x440 * pr9;
     let x451 = ic31 * x445;
     let x452 = ic33 * x447;
     let x453 = x111 - x438;
     let x454 = x111 - x438 + x441;
     let x455 = 2.0 * u5 + u6 + x79;
-    let x456 = x3 * x6 * x391;
+    let x456 = x391 * pr34;
     let x457 = x2 * x389;
     let x458 = x456 - x457;
     let x459 = x4 * x135;
@@ -3024,24 +3259,27 @@ pub fn dynamics_jacobian(
     let x461 = x5 * x135;
     let x462 = x132 - x461;
     let x463 = u5 * (2.0 * u7 + x80);
-    let x464 = u3 * x4 * x125 + u4 * x5 * x131 - x463;
+    let pr12 = u3 * x4;
+    let x464 = x125 * pr12 + x131 * pr19 - x463;
     let x465 = x10 * x460;
     let x466 = u7 * x4;
     let x467 = x132 - x461 + x466;
-    let x468 = x136 - u3 * (x456 - x457 + x465) + u4 * x7 * x467 + x6 * x464;
+    let pr40 = u4 * x7;
+    let x468 = x136 - u3 * (x456 - x457 + x465) + x467 * pr40 + x6 * x464;
     let x469 = u4 + x121 + x459;
     let x470 = x122 + x123 - x124 + x441;
     let x471 = u5 + x129 + x130;
-    let x472 = u5 * x135 + u3 * (x3 * x4 * x469 + x5 * x470) - u4 * x4 * x471;
+    let x472 = u5 * x135 + u3 * (x469 * pr5 + x5 * x470) - x471 * pr38;
     let x473 = ie31 * x472;
     let x474 = ie11 * x468;
     let x475 = x145 - x146 - x473 - x474;
-    let x476 = u5 * x4 * x7;
+    let x476 = u5 * pr0;
     let x477 = x6 * x388 + x476;
     let x478 = x2 * x477;
-    let x479 = x3 * x7 * x391;
+    let x479 = x391 * pr162;
     let x480 = x14 * x460;
-    let x481 = x137 + x7 * x464 + u3 * (x478 - x479 + x480) - u4 * x6 * x467;
+    let pr39 = u4 * x6;
+    let x481 = x137 + x7 * x464 + u3 * (x478 - x479 + x480) - x467 * pr39;
     let x482 = ie22 * x481;
     let x483 = x147 - x148 + x482;
     let x484 = ie33 * x472;
@@ -3050,245 +3288,272 @@ pub fn dynamics_jacobian(
     let x487 = x121 + x486;
     let x488 = x5 * x171;
     let x489 = x132 - x488;
-    let x490 = u3 * x4 * x166 + u4 * x5 * x169 - x463;
+    let x490 = x166 * pr12 + x169 * pr19 - x463;
     let x491 = x10 * x487;
     let x492 = x132 + x466 - x488;
     let x493 = if11
-        * (u7 * x164 - u3 * (x456 - x457 + x491) + u4 * x7 * x492 + x6 * x490
+        * (u7 * x164 - u3 * (x456 - x457 + x491) + x492 * pr40 + x6 * x490
             - x120 * x164);
     let x494 = x173 + x493;
     let x495 = x14 * x487;
-    let x496 = x137 + x7 * x490 + u3 * (x478 - x479 + x495) - u4 * x6 * x492;
+    let x496 = x137 + x7 * x490 + u3 * (x478 - x479 + x495) - x492 * pr39;
     let x497 = u4 + x121 + x486;
     let x498 = x122 - x124 + x165 + x441;
     let x499 = u5 + x129 + x168;
     let x500 = if11
-        * (u5 * x171 + u3 * (x3 * x4 * x497 + x5 * x498) - u4 * x4 * x499 + x118 * x164);
+        * (u5 * x171 + u3 * (x497 * pr5 + x5 * x498) - x499 * pr38 + x118 * x164);
     let x501 = x4 * x184;
     let x502 = x121 + x501;
     let x503 = x5 * x184;
     let x504 = x132 - x503;
-    let x505 = u3 * x4 * x179 + u4 * x5 * x182 - x463;
+    let x505 = x179 * pr12 + x182 * pr19 - x463;
     let x506 = x10 * x502;
     let x507 = x132 + x466 - x503;
     let x508 = ig11
-        * (u7 * x177 - u3 * (x456 - x457 + x506) + u4 * x7 * x507 + x6 * x505
+        * (u7 * x177 - u3 * (x456 - x457 + x506) + x507 * pr40 + x6 * x505
             - x120 * x177);
     let x509 = x187 + x508;
     let x510 = x7 * x505;
     let x511 = x14 * x502;
     let x512 = u3 * (x478 - x479 + x511);
-    let x513 = u4 * x6 * x507;
+    let x513 = x507 * pr39;
     let x514 = x137 + x510 + x512 - x513;
     let x515 = u4 + x121 + x501;
     let x516 = x122 - x124 + x178 + x441;
     let x517 = u5 + x129 + x181;
     let x518 = ig11
-        * (u5 * x184 + u3 * (x3 * x4 * x515 + x5 * x516) - u4 * x4 * x517 + x118 * x177);
-    let x519 = x2 * x7 * x61;
+        * (u5 * x184 + u3 * (x515 * pr5 + x5 * x516) - x517 * pr38 + x118 * x177);
+    let x519 = x2 * pr2;
     let x520 = x3 * x322 + x519;
-    let x521 = d3 * x2 * x7 + x3 * x326;
+    let x521 = x2 * pr6 + x3 * x326;
     let x522 = if22 * x496;
     let x523 = x15 * ir0;
     let x524 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x523;
     let x525 = x3 * ir0;
-    let x526 = x6 * x15 * ir0;
-    let x527 = x10 * x15 * ir0;
+    let x526 = pr105 * ir0;
+    let pr175 = x10 * x15;
+    let x527 = pr175 * ir0;
     let x528 = x3 * x477;
-    let x529 = x2 * x7 * x391;
+    let x529 = x391 * pr33;
     let x530 = x528 + x529;
-    let x531 = x2 * x40;
+    let pr95 = x2 * x40;
+    let x531 = pr95;
     let x532 = rr * x2 - x531;
     let x533 = x15.powi(2i32) * ir0;
     let x534 = lam_3 + lam_5;
     let x535 = lam_2 + lam_4;
-    let x536 = u3.powi(2i32) * x3 * x532;
-    let x537 = u4 * x3 * x40 + 2.0 * (u5 * x2 * x37) - x3 * x359;
-    let x538 = u3.powi(2i32) * x2 * x532;
+    let pr79 = u3.powi(2i32) * x3;
+    let x536 = x532 * pr79;
+    let pr187 = x37 * pr46;
+    let x537 = x40 * pr16 + 2.0 * pr187 - x3 * x359;
+    let pr78 = u3.powi(2i32) * x2;
+    let x538 = x532 * pr78;
     let x539 = x356 - x538;
     let x540 = x2 * (x355 - x357 + x538) + x3 * (2.0 * x362 + x536);
     let x541 = x23 + x53 + x54 - x400;
-    let x542 = u3.powi(2i32) * x3 * x541;
+    let x542 = x541 * pr79;
     let x543 = x411 - x542;
-    let x544 = u4 * x3 * x316;
-    let x545 = u5 * x2 * x21;
-    let x546 = l3 * x458 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) + u4 * x3 * x368
-        + u4 * x2 * x7 * x61 - x2 * x399 + x544 + d3 * x458 + u7 * x15 * x61 - x545;
-    let x547 = u3.powi(2i32) * x2 * x541;
+    let x544 = x316 * pr16;
+    let x545 = x21 * pr46;
+    let x546 = l3 * x458 - l4 * (u4 * pr5 + u5 * pr11) + x368 * pr16 + pr2 * pr18
+        - x2 * x399 + x544 + d3 * x458 + x15 * pr42 - x545;
+    let x547 = x541 * pr78;
     let x548 = x384 + x547;
     let x549 = x2 * (x380 + x383 - x385 - x547) - x3 * (x412 + x413 + x542);
     let x550 = x23 - x400;
-    let x551 = u3.powi(2i32) * x3 * x550;
+    let x551 = x550 * pr79;
     let x552 = x434 + x551;
-    let x553 = u4 * d3 * x2 * x7 + x544 - x545 + u4 * x3 * x326 - x2 * x425
+    let x553 = pr6 * pr18 + x544 - x545 + x326 * pr16 - x2 * x425
         + d3 * (x257 + x456 - x457);
-    let x554 = u3.powi(2i32) * x2 * x550;
+    let x554 = x550 * pr78;
     let x555 = x421 - x554;
     let x556 = x2 * (x418 + x420 - x422 - x554) - x3 * (x73 - x433 + x551);
-    let x557 = x1 * x556 + u3 * x0 * x553;
-    let x558 = x1 * x3 * x329 + x1 * x330 * x521 + me * x1 * x520;
-    let x559 = x350 + x351 + mc * x37 + me * x314;
-    let x560 = x2 * x5 * x7 * x61 + x3 * x6 * x61;
-    let x561 = d3 * x1 * x15 * x330 + me * x1 * x560;
+    let pr36 = u3 * x0;
+    let x557 = x1 * x556 + x553 * pr36;
+    let pr193 = x330 * x521;
+    let x558 = x329 * pr32 + x1 * pr193 + x520 * pr86;
+    let pr88 = me * x314;
+    let x559 = x350 + x351 + mc * x37 + pr88;
+    let x560 = pr2 * pr11 + x3 * pr8;
+    let pr180 = x15 * pr4;
+    let x561 = x1 * pr180 + x560 * pr86;
     let x562 = x23 + x53 - x2 * x309;
-    let x563 = rr * md * x2 + mc * x2 * x42 - me * x562 - x330 * x550;
-    let x564 = u3 * x3 * x37;
+    let pr136 = me * x562;
+    let x563 = x2 * pr26 + x2 * pr30 - pr136 - x330 * x550;
+    let x564 = x37 * pr1;
     let x565 = 2.0 * (u5 * x37) + x564;
-    let x566 = u4.powi(2i32) * x37 + x360 + u3 * x3 * x565;
-    let x567 = x357 + u3 * (u3 * x40 + 2.0 * (u4 * x2 * x37) + 2.0 * (u5 * x3 * x40));
-    let x568 = 2.0 * (u4 * u5 * x40) - u3 * x2 * x565;
+    let x566 = u4.powi(2i32) * x37 + x360 + x565 * pr1;
+    let pr75 = u3 * x40;
+    let x567 = x357 + u3 * (pr75 + 2.0 * (x37 * pr18) + 2.0 * (x40 * pr47));
+    let x568 = 2.0 * (u4 * pr125) - x565 * pr9;
     let x569 = x3 * x566 - x2 * x568;
     let x570 = x3 * x50;
-    let x571 = x3 * x75;
+    let x571 = pr13;
     let x572 = x59 - x397 - x398 - x408 - x409 + x410 - u3 * (x570 + x571);
-    let x573 = x405 + x406 + u4.powi(2i32) * x395 - u3 * x3 * x572;
-    let x574 = u5 * x5 * x6 + u7 * x4 * x7;
-    let x575 = u4 * x2 * x4 * x6 - x3 * x574;
+    let x573 = x405 + x406 + u4.powi(2i32) * x395 - x572 * pr1;
+    let x574 = u5 * pr15 + u7 * pr0;
+    let x575 = pr3 * pr18 - x3 * x574;
     let x576 = u4 * x21;
     let x577 = u5 * (x24 - x25);
     let x578 = d3 * x575;
     let x579 = x383 - x385
         - u3
-            * (l4 * (u4 * x2 * x5 + u5 * x3 * x4) + l3 * x575
-                + u3 * (x25 + x55 - x56 - x71) + x3 * (x372 - x373)
-                - x3 * (x577 + u7 * x4 * x7 * x61) + x578 + x2 * (u4 * x395 + x576));
-    let x580 = u4 * (x58 - x371 - x372 + x373 + x375 - x376) - u3 * x2 * x572;
+            * (l4 * (u4 * pr11 + u5 * pr5) + l3 * x575 + u3 * (x25 + x55 - x56 - x71)
+                + x3 * (x372 - x373) - x3 * (x577 + u7 * pr21) + x578
+                + x2 * (u4 * x395 + x576));
+    let x580 = u4 * (x58 - x371 - x372 + x373 + x375 - x376) - x572 * pr9;
     let x581 = x2 * x580 + x3 * x573;
-    let x582 = u3 * x3 * x75;
-    let x583 = x66 - 2.0 * (u7 * d3 * x5 * x7) + x251 + x409 + x582;
+    let x582 = x75 * pr1;
+    let x583 = x66 - 2.0 * (pr6 * pr84) + x251 + x409 + x582;
     let x584 = u4.powi(2i32) * x75;
-    let x585 = u3 * x3 * x583;
+    let x585 = x583 * pr1;
     let x586 = x428 + x429 + x584 + x585;
+    let pr76 = u3 * x72;
     let x587 = u3
-        * (u3 * x72 + x578 + x3 * (x29 - x249) - x3 * (x30 + x577)
-            + x2 * (u4 * x75 + x576));
+        * (pr76 + x578 + x3 * (x29 - x249) - x3 * (x30 + x577) + x2 * (u4 * x75 + x576));
     let x588 = x420 - x422 - x587;
-    let x589 = u3 * x2 * x583 - u4 * (x29 - 2.0 * x30 - x249 + x376);
+    let x589 = x583 * pr9 - u4 * (x29 - 2.0 * x30 - x249 + x376);
     let x590 = x3 * x586 + x2 * x589;
     let x591 = x1 * x590 + x0 * x588;
-    let x592 = mc * (x46 + x1 * x3 * x40) + mf * x193 + mg * x193
-        + me * (x338 + x1 * x3 * x332);
-    let x593 = d3 * x7 * x43 * x330;
-    let x594 = x593 + me * x7 * (x1 * x3 * x4 * x61 + x0 * x5 * x61);
+    let x592 = mc * (x46 + x40 * pr32) + mf * x193 + mg * x193
+        + me * (x338 + x332 * pr32);
+    let pr55 = x7 * pr4;
+    let x593 = x43 * pr55;
+    let pr151 = x1 * x61;
+    let pr20 = x5 * x61;
+    let pr135 = me * x7;
+    let x594 = x593 + (pr5 * pr151 + x0 * pr20) * pr135;
     let x595 = x284 - x285;
-    let x596 = x252 + l3 * x595 + u3 * x195 - u5 * x5 * x7 * x61 + d3 * x595;
-    let x597 = x412 + u5.powi(2i32) * x7 * x61;
-    let x598 = u4 * (u4 * x5 * x7 * x61 + 2.0 * x253) + x5 * x597 - u3 * x3 * x596
-        - 2.0 * (u5 * u7 * x4 * x6 * x61);
+    let x596 = x252 + l3 * x595 + u3 * x195 - pr2 * pr28 + d3 * x595;
+    let x597 = x412 + u5.powi(2i32) * pr2;
+    let x598 = u4 * (pr2 * pr19 + 2.0 * x253) + x5 * x597 - x596 * pr1
+        - 2.0 * (pr42 * pr82);
     let x599 = u3
-        * (u3 * x4 * x7 * x61 + u4 * x2 * x5 * x7 * x61 + u4 * x3 * x6 * x61 + d3 * x530
-            + l3 * x530 + u5 * x3 * x4 * x7 * x61 + u7 * x10 * x61) + x4 * x597
-        + 2.0 * (u5 * u7 * x5 * x6 * x61);
-    let x600 = u7 * x5 * x6;
+        * (u3 * pr21 + pr11 * pr121 + pr8 * pr16 + d3 * x530 + l3 * x530 + pr21 * pr47
+            + x10 * pr42) + x4 * x597 + 2.0 * (pr28 * pr129);
+    let x600 = u7 * pr15;
     let x601 = x476 + x600;
-    let x602 = x381
-        + u4
-            * (u4 * x6 * x61 + u7 * x5 * x6 * x61 + l3 * x601 + d3 * x601
-                + u5 * x4 * x7 * x61) + u3 * x2 * x596;
+    let x602 = x381 + u4 * (u4 * pr8 + pr8 * pr84 + l3 * x601 + d3 * x601 + u5 * pr21)
+        + x596 * pr9;
     let x603 = x3 * x598 - x2 * x602;
     let x604 = x198 + 2.0 * x284 - 2.0 * x285;
     let x605 = d3
         * (x7 * (x5 * (x366 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
-            - 2.0 * (u5 * u7 * x4 * x6));
-    let x606 = u3 * d3 * x3 * x604;
+            - 2.0 * (u7 * pr82));
+    let pr134 = d3 * x604;
+    let x606 = pr1 * pr134;
     let x607 = x605 - x606;
-    let x608 = u5 * x3;
+    let x608 = pr47;
     let x609 = u7 * x10;
     let x610 = d3
-        * (u3 * (x528 + x529 + x4 * x7 * (u3 + x608) + x609) + u5 * (x476 + 2.0 * x600)
-            + u7.powi(2i32) * x4 * x7) + u3 * u4 * d3 * x15;
-    let x611 = d3 * (u4 * (2.0 * x476 + x6 * x432) + u7.powi(2i32) * x6);
-    let x612 = u3 * d3 * x2 * x604;
+        * (u3 * (x528 + x529 + (u3 + x608) * pr0 + x609) + u5 * (x476 + 2.0 * x600)
+            + u7.powi(2i32) * pr0) + u4 * d3 * pr115;
+    let x611 = d3 * (u4 * (2.0 * x476 + x6 * x432) + pr130);
+    let x612 = pr9 * pr134;
     let x613 = x611 + x612;
     let x614 = x3 * x607 - x2 * x613;
     let x615 = x1 * x614 - x0 * x610;
-    let x616 = x593 + me * x7 * x43 * x61;
-    let x617 = x519 + x3 * x5 * x6 * x61;
-    let x618 = me * (x0 * x4 * x6 * x61 - x1 * x617)
-        + d3 * (x0 * x4 * x6 - x1 * x10) * x330;
+    let pr64 = me * pr2;
+    let x616 = x593 + x43 * pr64;
+    let x617 = x519 + pr8 * pr10;
+    let pr147 = x0 * x61;
+    let x618 = me * (pr3 * pr147 - x1 * x617) + (x0 * pr3 - x1 * x10) * pr4;
     let x619 = x343 - me * (x65 - x0 * x195);
-    let x620 = u3 * x1 * x553 - x0 * x556;
-    let x621 = x0 * x3 * x329 + x0 * x330 * x521 + me * x0 * x520;
-    let x622 = d3 * x0 * x15 * x330 + me * x0 * x560;
+    let pr37 = u3 * x1;
+    let x620 = x553 * pr37 - x0 * x556;
+    let x621 = x329 * pr31 + x0 * pr193 + x520 * pr85;
+    let x622 = x0 * pr180 + x560 * pr85;
     let x623 = x0 * x590 - x1 * x588;
     let x624 = x47 + x333 + x76 * x330;
-    let x625 = mc * (x45 - x0 * x3 * x40) + mf * x197 + mg * x197
-        + me * (x315 - x0 * x3 * x332);
-    let x626 = d3 * x7 * x44 * x330;
-    let x627 = x626 + me * x7 * (x1 * x5 * x61 - x0 * x3 * x4 * x61);
+    let x625 = mc * (x45 - x40 * pr31) + mf * x197 + mg * x197
+        + me * (x315 - x332 * pr31);
+    let x626 = x44 * pr55;
+    let x627 = x626 + (x1 * pr20 - pr5 * pr147) * pr135;
     let x628 = x336 + me * (x64 + x1 * x195);
-    let x629 = x626 + me * x7 * x44 * x61;
-    let x630 = d3 * (x1 * x4 * x6 + x0 * x10) * x330
-        + me * (x1 * x4 * x6 * x61 + x0 * x617);
+    let x629 = x626 + x44 * pr64;
+    let x630 = (x1 * pr3 + x0 * x10) * pr4 + me * (pr3 * pr151 + x0 * x617);
     let x631 = x37 * x364;
     let x632 = x37 * (x363 + x536);
     let x633 = x314 * x543;
     let x634 = x314 * x414;
     let x635 = x75 * x435;
     let x636 = x75 * x552;
-    let x637 = x3 * (x635 + x636) - u3 * x318 * x553 - x431 * x550
+    let x637 = x3 * (x635 + x636) - x553 * pr77 - x431 * x550
         - x2 * (x75 * x423 + x75 * x555);
     let x638 = x2 * x92;
     let x639 = u3 - x3 * x85 - x638;
-    let x640 = x2 * x5 * x88;
+    let x640 = x88 * pr11;
     let x641 = x640 - x4 * x639;
-    let x642 = x2 * x4 * x88;
+    let x642 = x88 * pr7;
     let x643 = x5 * x639 + x642;
-    let x644 = x2 * x84;
-    let x645 = u3 * (x2 * x100 - ic22 * (x644 - x3 * x4 * x85));
+    let pr156 = x2 * x84;
+    let x644 = pr156;
+    let x645 = u3 * (x2 * x100 - ic22 * (x644 - x85 * pr5));
     let x646 = u3 * ic11 * x641;
-    let x647 = u3 * ic31 * x643;
-    let x648 = u3 * x3 * x85 * x243;
+    let pr113 = u3 * ic31;
+    let x647 = x643 * pr113;
+    let pr190 = x85 * pr1;
+    let x648 = x243 * pr190;
     let x649 = ic22 * x88;
     let x650 = x4 * x97;
     let x651 = x5 * x100;
     let x652 = x649 + x650 + x651;
-    let x653 = u3 * x3 * x84 * x241;
-    let x654 = u3 * x3 * x83 * x243;
-    let x655 = x2 * x83;
+    let x653 = x84 * x241 * pr1;
+    let x654 = x83 * x243 * pr1;
+    let pr155 = x2 * x83;
+    let x655 = pr155;
     let x656 = u3 - x3 * x110 - x638;
-    let x657 = x644 - x3 * x4 * x110;
+    let x657 = x644 - x110 * pr5;
     let x658 = u3 * (id11 * x657 - id22 * x657);
-    let x659 = u3 * id11 * (x640 - x4 * x656);
-    let x660 = x655 - x3 * x5 * x110;
+    let pr114 = u3 * id11;
+    let x659 = (x640 - x4 * x656) * pr114;
+    let x660 = x655 - x110 * pr10;
     let x661 = x6 * x10;
     let x662 = x7 * x14;
-    let x663 = x3 * x5 - x661 + x662;
+    let x663 = pr10 - x661 + x662;
     let x664 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
     let x665 = x661 - x662;
-    let x666 = x5 * x665 + x3 * x4.powi(2i32);
+    let pr99 = x3 * x4.powi(2i32);
+    let x666 = x5 * x665 + pr99;
     let x667 = x126 + x127 + x128 - x608 - x664;
-    let x668 = u3 * x4 * x10 * x663;
-    let x669 = u4 * (u3 * x7 * x666 - u3 * x5 * x6 * x295);
-    let x670 = u3 * (x390 + x392 - x426 + x4 * x6 * x667 - x11 * x460 - x668) + x669;
-    let x671 = u3 * x3 * x4 * x663;
-    let x672 = u3 * u4 * x4 * x295;
+    let pr194 = x663 * pr12;
+    let x668 = x10 * pr194;
+    let pr120 = u3 * x666;
+    let pr117 = u3 * x295;
+    let x669 = u4 * (x7 * pr120 - pr15 * pr117);
+    let x670 = u3 * (x390 + x392 - x426 + x667 * pr3 - x11 * x460 - x668) + x669;
+    let pr167 = x4 * x663;
+    let x671 = pr1 * pr167;
+    let pr192 = x295 * pr12;
+    let x672 = u4 * pr192;
     let x673 = u3 * u5 * x665;
     let x674 = u3 * (x4 * (x2 * x469 - x671) - x5 * (x126 + x127 + x128 + x608 - x664))
         - x672 + x673;
-    let x675 = x14 * x120;
-    let x676 = u3 * (x14 * x144 - ie22 * (x675 - x3 * x4 * x119));
+    let pr178 = x14 * x120;
+    let x675 = pr178;
+    let x676 = u3 * (x14 * x144 - ie22 * (x675 - x119 * pr5));
     let x677 = ie11 * x670;
     let x678 = ie31 * x674;
-    let x679 = u3 * x119 * x204;
-    let x680 = u3 * x4 * x14 * x663;
-    let x681 = u4 * (u3 * x5 * x7 * x295 + u3 * x6 * x666);
-    let x682 = u3 * (x3 * x4 * x140 + x10 * x144);
+    let pr116 = u3 * x119;
+    let x679 = x204 * pr116;
+    let x680 = x14 * pr194;
+    let x681 = u4 * (pr22 * pr117 + x6 * pr120);
+    let x682 = u3 * (x140 * pr5 + x10 * x144);
     let x683 = ie22
-        * (u3 * (x528 + x529 - x609 + x4 * x7 * x667 + x15 * x460 + x680) - x681);
+        * (u3 * (x528 + x529 - x609 + x667 * pr0 + x15 * x460 + x680) - x681);
     let x684 = u3 * x120 * x201;
     let x685 = u3 * x118 * x204;
     let x686 = ie22 * (x220 + x221);
     let x687 = x14 * x140;
     let x688 = ie31 * x670;
     let x689 = ie33 * x674;
-    let x690 = u3 * x119 * x201;
+    let x690 = x201 * pr116;
     let x691 = x126 + x128 + x167 - x608 - x664;
-    let x692 = x675 - x3 * x4 * x164;
+    let x692 = x675 - x164 * pr5;
     let x693 = u3 * (if11 * x692 - if22 * x692);
     let x694 = if11
-        * (x669 + u3 * (x390 + x392 - x426 - x668 + x4 * x6 * x691 - x11 * x487));
-    let x695 = x681 - u3 * (x528 + x529 - x609 + x680 + x4 * x7 * x691 + x15 * x487);
+        * (x669 + u3 * (x390 + x392 - x426 - x668 + x691 * pr3 - x11 * x487));
+    let x695 = x681 - u3 * (x528 + x529 - x609 + x680 + x691 * pr0 + x15 * x487);
     let x696 = if11 * x229;
     let x697 = if22 * x229;
     let x698 = if11
@@ -3296,10 +3561,10 @@ pub fn dynamics_jacobian(
             + u3 * (x4 * (x671 - x2 * x497) + x5 * (x126 + x128 + x167 + x608 - x664)));
     let x699 = x126 + x128 + x180 - x608 - x664;
     let x700 = x186 - x301;
-    let x701 = u3 * (x3 * x4 * x700 + x14 * ig11 * x120 - x14 * ig22 * x120);
+    let x701 = u3 * (x700 * pr5 + ig11 * pr178 - x14 * pr72);
     let x702 = ig11
-        * (x669 + u3 * (x390 + x392 - x426 - x668 + x4 * x6 * x699 - x11 * x502));
-    let x703 = u3 * (x528 + x529 - x609 + x680 + x4 * x7 * x699 + x15 * x502);
+        * (x669 + u3 * (x390 + x392 - x426 - x668 + x699 * pr3 - x11 * x502));
+    let x703 = u3 * (x528 + x529 - x609 + x680 + x699 * pr0 + x15 * x502);
     let x704 = x681 - x703;
     let x705 = ig11 * x234;
     let x706 = ig22 * x234;
@@ -3308,40 +3573,44 @@ pub fn dynamics_jacobian(
             + u3 * (x4 * (x671 - x2 * x515) + x5 * (x126 + x128 + x180 + x608 - x664)));
     let x708 = 2.0 * if11 + 2.0 * ig11;
     let x709 = x202 - x203 + x3 * x243;
-    let x710 = x3 * x75 * x326 + d3 * x2 * x7 * x75;
+    let pr51 = x2 * x75;
+    let x710 = x326 * pr13 + pr6 * pr51;
     let x711 = x199 - x200 + if11 * x10 + x10 * ig11;
     let x712 = x205 + x206 + ie22 * x14;
-    let x713 = mc * x3 * x37 * x42
-        + x4 * (x3 * x241 + x7 * x712 + x3 * x5 * x347 - x6 * x711)
-        + me * (x3 * x314 * x322 + x2 * x7 * x61 * x314) + mf * x710 + mg * x710
-        - x5 * x709;
+    let pr52 = x2 * x314;
+    let x713 = pr24 * pr30 + x4 * (x3 * x241 + x7 * x712 + x347 * pr10 - x6 * x711)
+        + me * (x322 * pr14 + pr2 * pr52) + mf * x710 + mg * x710 - x5 * x709;
     let x714 = x2 * x75.powi(2i32) + x72 * x550;
     let x715 = x6 * x712 + x7 * x711 + x2 * (ic22 + id22)
-        + mc * (x2 * x37.powi(2i32) - x2 * x40 * x42)
+        + mc * (x2 * x37.powi(2i32) - x42 * pr95)
         + me * (x2 * x314.powi(2i32) + x332 * x562) + mf * x714 + mg * x714;
-    let x716 = x3 * x6 * x75;
-    let x717 = x202
-        - me * (x3 * x6 * x61 * x314 + x7 * (x2 * x5 * x61 * x314 + x4 * x61 * x562))
-        - d3 * x330 * (x716 + x7 * (x2 * x5 * x75 + x4 * x550)) - x3 * x4 * x348;
+    let x716 = x6 * pr13;
+    let pr108 = x61 * x314;
+    let pr25 = x4 * x61;
+    let x717 = x202 - me * (pr8 * pr14 + x7 * (pr11 * pr108 + x562 * pr25))
+        - (x716 + x7 * (x75 * pr11 + x4 * x550)) * pr4 - x348 * pr5;
     let x718 = x14.powi(2i32) * ir0;
-    let x719 = x14.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32);
+    let pr179 = x14.powi(2i32) * x15.powi(2i32);
+    let x719 = pr179 * ir0.powi(3i32);
     let x720 = x14 * ir0;
-    let x721 = x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let pr107 = x14 * x15.powi(2i32);
+    let x721 = pr107 * ir0.powi(3i32);
     let x722 = x720 + x721;
-    let x723 = u3 * ic31 * x641 - u3 * ic33 * x643 + u3 * x3 * x85 * x241
-        - u3 * (x2 * x97 + ic22 * (x655 - x3 * x5 * x85))
-        - u3 * (id22 * x660 - id11 * x660) - u3 * id11 * (x642 + x5 * x656)
-        + u3 * (x686 - x687) + x688 - x689 - x690 - u3 * (x696 - x697) + x698
-        - u3 * (x705 - x706) + x707;
-    let x724 = id22 * x88;
-    let x725 = x724 + 2.0 * (u4 * rr.powi(2i32) * md);
+    let x723 = x641 * pr113 - u3 * ic33 * x643 + x241 * pr190
+        - u3 * (x2 * x97 + ic22 * (x655 - x85 * pr10)) - u3 * (id22 * x660 - id11 * x660)
+        - (x642 + x5 * x656) * pr114 + u3 * (x686 - x687) + x688 - x689 - x690
+        - u3 * (x696 - x697) + x698 - u3 * (x705 - x706) + x707;
+    let x724 = pr142;
+    let pr62 = rr.powi(2i32) * md;
+    let pr122 = u4 * pr62;
+    let x725 = x724 + 2.0 * pr122;
     let x726 = x40 * x358;
     let x727 = x37 * x566;
     let x728 = x332 * x386;
     let x729 = x314 * x573;
     let x730 = x75 * x586;
     let x731 = x72 * x423;
-    let x732 = x3 * x75 * x431 - x318 * x588 - x3 * (x730 + x731)
+    let x732 = x431 * pr13 - x318 * x588 - x3 * (x730 + x731)
         - x2 * (x72 * x435 + x75 * x589);
     let x733 = ic11 * x447;
     let x734 = x2 * x574;
@@ -3351,33 +3620,35 @@ pub fn dynamics_jacobian(
     let x738 = x5 * x736 - x737;
     let x739 = x4 * x736;
     let x740 = x3 * (x121 + x739);
-    let x741 = x6 * x10 * x84;
-    let x742 = x7 * x14 * x84;
+    let pr27 = x6 * x84;
+    let x741 = x10 * pr27;
+    let pr35 = x7 * x84;
+    let x742 = x14 * pr35;
     let x743 = x5 * x735;
-    let x744 = x94 - u3 * x5 * x125
+    let pr59 = u3 * x5;
+    let x744 = x94 - x125 * pr59
         + x4 * (u3 * (x740 - x741 + x742 - x3 * x460) + u4 * x471);
     let x745 = x387 + x739 + x743;
-    let x746 = u7 * x7 * x84;
-    let x747 = u3 * (x217 + x734 - x10 * x738) + u4 * x7 * x745 - x746 - x6 * x744;
+    let x746 = u7 * pr35;
+    let x747 = u3 * (x217 + x734 - x10 * x738) + x745 * pr40 - x746 - x6 * x744;
     let x748 = x93
         - u3 * (x4 * x470 + x5 * (x740 - x741 + x742) - x3 * (x4 * x738 + x5 * x469))
-        - u4 * x5 * x471;
-    let x749 = ie33 * x83 + ie31 * x6 * x84;
-    let x750 = x7 * x84 * x120;
+        - x471 * pr19;
+    let x749 = ie33 * x83 + ie31 * pr27;
+    let x750 = x120 * pr35;
     let x751 = ie11 * x747;
-    let x752 = x7 * x84 * x144;
+    let x752 = x144 * pr35;
     let x753 = x119 * x749;
     let x754 = ie31 * x748;
     let x755 = ie22 * (x750 - x83 * x119);
     let x756 = x2 * x595;
-    let x757 = u7 * x6 * x84;
-    let x758 = ie31 * x83 + ie11 * x6 * x84;
-    let x759 = ie22
-        * (u3 * (x218 - x756 + x14 * x738) + x757 - u4 * x6 * x745 - x7 * x744);
+    let x757 = u7 * pr27;
+    let x758 = ie31 * x83 + ie11 * pr27;
+    let x759 = ie22 * (u3 * (x218 - x756 + x14 * x738) + x757 - x745 * pr39 - x7 * x744);
     let x760 = x120 * x758;
-    let x761 = x6 * x84 * x144;
+    let x761 = x144 * pr27;
     let x762 = x118 * x749;
-    let x763 = x7 * x84 * x118;
+    let x763 = x118 * pr35;
     let x764 = ie31 * x747;
     let x765 = x119 * x758;
     let x766 = ie33 * x748;
@@ -3385,189 +3656,187 @@ pub fn dynamics_jacobian(
     let x768 = x737 - x5 * x767;
     let x769 = x4 * x767;
     let x770 = x3 * (x121 + x769);
-    let x771 = x94 - u3 * x5 * x166
+    let x771 = x94 - x166 * pr59
         - x4 * (u3 * (x741 - x742 - x770 + x3 * x487) - u4 * x499);
     let x772 = x387 + x743 + x769;
     let x773 = x83 * x164;
     let x774 = if11
-        * (x746 - x750 - u3 * (x217 + x734 + x10 * x768) - u4 * x7 * x772 + x6 * x771
+        * (x746 - x750 - u3 * (x217 + x734 + x10 * x768) - x772 * pr40 + x6 * x771
             + x773);
     let x775 = if22 * (x750 - x773);
-    let x776 = x757 + u3 * (x218 - x756 - x14 * x768) - u4 * x6 * x772 - x7 * x771;
+    let x776 = x757 + u3 * (x218 - x756 - x14 * x768) - x772 * pr39 - x7 * x771;
     let x777 = u3
         * (x3 * (x4 * x768 - x5 * x497) + x4 * x498 - x5 * (x741 - x742 - x770));
-    let x778 = u4 * x5 * x499;
-    let x779 = x6 * x84 * x164;
+    let x778 = x499 * pr19;
+    let x779 = x164 * pr27;
     let x780 = x78 - x81 + x133 - x183;
     let x781 = x737 - x5 * x780;
     let x782 = x4 * x780;
     let x783 = x3 * (x121 + x782);
-    let x784 = x94 - u3 * x5 * x179
+    let x784 = x94 - x179 * pr59
         - x4 * (u3 * (x741 - x742 - x783 + x3 * x502) - u4 * x517);
     let x785 = x387 + x743 + x782;
     let x786 = x83 * x177;
     let x787 = ig11
-        * (x746 - x750 - u3 * (x217 + x734 + x10 * x781) - u4 * x7 * x785 + x6 * x784
+        * (x746 - x750 - u3 * (x217 + x734 + x10 * x781) - x785 * pr40 + x6 * x784
             + x786);
     let x788 = ig22 * (x750 - x786);
     let x789 = u3 * (x218 - x756 - x14 * x781);
-    let x790 = u4 * x6 * x785;
+    let x790 = x785 * pr39;
     let x791 = x7 * x784;
     let x792 = x757 + x789 - x790 - x791;
     let x793 = u3
         * (x3 * (x4 * x781 - x5 * x515) + x4 * x516 - x5 * (x741 - x742 - x783));
-    let x794 = u4 * x5 * x517;
-    let x795 = x6 * x84 * x177;
-    let x796 = 2.0 * (x72 * x75) + 2.0 * (x3 * x75 * x318);
+    let x794 = x517 * pr19;
+    let x795 = x177 * pr27;
+    let x796 = 2.0 * (x72 * x75) + 2.0 * (x318 * pr13);
     let x797 = x2 * x109;
     let x798 = x2 * x106;
     let x799 = x2 * x163;
-    let x800 = x2 * (x75.powi(2i32) + x72 * x326) - d3 * x3 * x7 * x72;
+    let x800 = x2 * (x75.powi(2i32) + x72 * x326) - x72 * pr101;
     let x801 = x296 - 1.0;
     let x802 = x2
         * (mc * (x37.powi(2i32) + x40 * x42) - x5.powi(2i32) * x347
             - x4.powi(2i32)
                 * (x7.powi(2i32) * (ie22 + if22 + ig22) + if11 * x801 + ig11 * x801))
-        + x4 * (x155 + x156 - x345 - x798 - x2 * x6 * x160)
-        + me * (x2 * (x314.powi(2i32) + x322 * x332) - x3 * x7 * x61 * x332) + mf * x800
+        + x4 * (x155 + x156 - x345 - x798 - x160 * pr50)
+        + me * (x2 * (x314.powi(2i32) + x322 * x332) - x332 * pr100) + mf * x800
         + mg * x800
         - x5
             * (x346 + x6 * (x151 + x152 + x175 + x189) - x7 * (x154 + x176 + x190) + x797
                 + x799);
-    let x803 = x3 * x72 * x75 + x75 * x318;
-    let x804 = mc * (x3 * x37 * x40 + x3 * x37 * x42)
-        + me * (x3 * x314 * x332 + x311 * x314) + mf * x803 + mg * x803
-        - x7 * (x2 * x160 - x2 * x4 * x6 * x349);
+    let x803 = x72 * pr13 + x75 * x318;
+    let pr157 = x2 * x160;
+    let x804 = mc * (x40 * pr24 + x42 * pr24) + me * (x332 * pr14 + x311 * x314)
+        + mf * x803 + mg * x803 - x7 * (pr157 - x2 * x349 * pr3);
     let x805 = x4 * x75;
     let x806 = x5 * x72;
     let x807 = x5 * x318;
     let x808 = x2 * (x161 + x5 * x348)
         - me
-            * (x7
-                * (x3 * x4 * x61 * x314 - x5 * x61 * x311
-                    - x3 * (x4 * x61 * x314 + x5 * x61 * x332)) + x2 * x6 * x61 * x332)
-        - d3 * x330 * (x7 * (x3 * x4 * x75 - x807 - x3 * (x805 + x806)) + x2 * x6 * x72);
+            * (x7 * (pr5 * pr108 - x311 * pr20 - x3 * (x314 * pr25 + x332 * pr20))
+                + x332 * pr98)
+        - (x7 * (x75 * pr5 - x807 - x3 * (x805 + x806)) + x72 * pr50) * pr4;
     let x809 = x3 * x69;
     let x810 = x15.powi(2i32) * ir0.powi(3i32);
     let x811 = x17 + x810;
     let x812 = ig22 * (u9d + x137 + x510 + x512 - x513);
     let x813 = x102 - x85 * x212 + x448 + 2.0 * x449
         + x6 * (x145 - x146 - x173 - x187 - x473 - x474 - x493 - x508) - ic33 * x445
-        - ie22 * (x763 - x6 * x84 * x119) - x764 + x7 * x84 * x140 - x765 - x766
+        - ie22 * (x763 - x119 * pr27) - x764 + x140 * pr35 - x765 - x766
         - if11 * (x93 - x763 - x777 - x778 + x779) - if22 * (x763 - x779)
         - ig11 * (x93 - x763 - x793 - x794 + x795) - ig22 * (x763 - x795)
         - x7 * (x147 - x148 + x482 + x522 + x812);
     let x814 = u1d * x342;
     let x815 = x314 * x598;
-    let x816 = d3 * (x4 * x7 * x436 + x14 * x431) - x318 * x610 - x2 * x75 * x613
-        + x3 * x75 * x607;
+    let x816 = d3 * (x436 * pr0 + x14 * x431) - x318 * x610 - x613 * pr51 + x607 * pr13;
     let x817 = ie11 * x481;
     let x818 = ie22 * x468;
     let x819 = x118.powi(2i32);
     let x820 = ie22 * (x119.powi(2i32) - x819);
     let x821 = ie31 * x481;
     let x822 = 2.0 * u7 + x80 + x82;
-    let x823 = u5 * x7 * x822;
+    let x823 = x822 * pr124;
     let x824 = x118 * x120;
+    let pr70 = x6 * x7;
+    let pr106 = x7 * pr15;
+    let pr131 = u8 * pr3;
     let x825 = if11
-        * (x137 + u4 * (x5 * (x7 * x499 + u8 * x6 * x7) - u8 * x5 * x6 * x7 - x6 * x492)
-            + u3
-                * (x478 - x479 + x495 + x4 * (x7 * x166 - x6 * x230)
-                    - u8 * x4 * x6 * x10) - x823 - x824);
-    let x826 = u5 * x6 * x822;
+        * (x137 + u4 * (x5 * (x7 * x499 + u8 * pr70) - u8 * pr106 - x6 * x492)
+            + u3 * (x478 - x479 + x495 + x4 * (x7 * x166 - x6 * x230) - x10 * pr131)
+            - x823 - x824);
+    let x826 = x822 * pr60;
+    let pr169 = x5 * x6.powi(2i32);
     let x827 = x136
-        - u4
-            * (x5 * (u8 * x7.powi(2i32) - x6 * x499) + u8 * x5 * x6.powi(2i32)
-                - x7 * x492)
-        - u3 * (x456 - x457 + x491 + u8 * x4 * x6 * x14 - x4 * (x6 * x166 + x7 * x230))
-        - x826;
+        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x499) + u8 * pr169 - x7 * x492)
+        - u3 * (x456 - x457 + x491 + x14 * pr131 - x4 * (x6 * x166 + x7 * x230)) - x826;
     let x828 = x119 * x164;
     let x829 = if22 * (x819 - x828);
+    let pr104 = x4.powi(2i32) * pr34;
     let x830 = if11
-        * (x819 - u3 * (x5 * x230 - u8 * x3 * x4.powi(2i32) * x6) - u4 * u8 * x4 * x7
-            + u5 * u8 * x6 - x828);
+        * (x819 - u3 * (x5 * x230 - u8 * pr104) - u8 * pr81 + u8 * pr60 - x828);
     let x831 = u8 + u9;
+    let pr195 = x831 * pr3;
     let x832 = ig11
         * (x137 - x823 - x824
-            + u4 * (x5 * (x7 * x517 + x6 * x7 * x831) - x5 * x6 * x7 * x831 - x6 * x507)
-            + u3
-                * (x478 - x479 + x511 + x4 * (x7 * x179 - x6 * x235)
-                    - x4 * x6 * x10 * x831));
-    let x833 = u4
-        * (x5 * (x7.powi(2i32) * x831 - x6 * x517) + x5 * x6.powi(2i32) * x831
-            - x7 * x507);
-    let x834 = u3
-        * (x456 - x457 + x506 + x4 * x6 * x14 * x831 - x4 * (x6 * x179 + x7 * x235));
+            + u4 * (x5 * (x7 * x517 + x831 * pr70) - x831 * pr106 - x6 * x507)
+            + u3 * (x478 - x479 + x511 + x4 * (x7 * x179 - x6 * x235) - x10 * pr195));
+    let x833 = u4 * (x5 * (x7.powi(2i32) * x831 - x6 * x517) + x831 * pr169 - x7 * x507);
+    let x834 = u3 * (x456 - x457 + x506 + x14 * pr195 - x4 * (x6 * x179 + x7 * x235));
     let x835 = x136 - x826 - x833 - x834;
     let x836 = x119 * x177;
     let x837 = ig22 * (x819 - x836);
     let x838 = ig11
-        * (x819 - u3 * (x5 * x235 - x3 * x4.powi(2i32) * x6 * x831) - u4 * x4 * x7 * x831
-            + u5 * x6 * x831 - x836);
-    let x839 = x6 * x61 * x314;
-    let x840 = x4 * x7.powi(2i32) * x61.powi(2i32);
+        * (x819 - u3 * (x5 * x235 - x831 * pr104) - x831 * pr81 + x831 * pr60 - x836);
+    let x839 = x314 * pr8;
+    let pr165 = x4 * x7.powi(2i32);
+    let x840 = x61.powi(2i32) * pr165;
     let x841 = x154 + x176 + x190 - ie11 * x15 - if11 * x15 - x15 * ig11;
     let x842 = x151 + x152 + x175 + x189 - x237 - x238 - ie22 * x11;
-    let x843 = ie31 * x5 * x15 - x4 * (x6 * x841 + x7 * x842)
-        - d3 * x330 * (x716 - x7 * (d3 * x3 * x4 * x7 - x2 * (x352 + x4 * x326)))
-        - me * (x2 * (x4 * x7 * x61 * x322 + x5 * x7 * x61 * x314) + x3 * (x839 - x840));
+    let pr164 = x3 * pr0;
+    let pr69 = x5 * pr2;
+    let x843 = x15 * pr91 - x4 * (x6 * x841 + x7 * x842)
+        - (x716 - x7 * (d3 * pr164 - x2 * (x352 + x4 * x326))) * pr4
+        - me * (x2 * (x322 * pr21 + x314 * pr69) + x3 * (x839 - x840));
     let x844 = 2.0 * x20 + 2.0 * x74;
-    let x845 = x7 * x841 + d3 * x330 * (x7 * (x807 + x3 * x4 * x844) + x14 * x72)
-        + me * (x195 * x332 + x5 * x7 * x61 * x311 + 2.0 * (x3 * x4 * x7 * x61 * x314))
-        - x6 * x842;
+    let x845 = x7 * x841 + (x7 * (x807 + x844 * pr5) + x14 * x72) * pr4
+        + me * (x195 * x332 + x311 * pr69 + 2.0 * (pr14 * pr21)) - x6 * x842;
+    let pr53 = x2 * pr0;
+    let pr171 = x6 * x75;
     let x846 = ie31 * x15
         + me
-            * (x6
-                * (x4 * x61 * x311 - x3 * x5 * x61 * x314
-                    - x2 * x4 * x7 * x61.powi(2i32))
-                + x7
-                    * (x4 * x61 * x195 - x2 * x61 * x314
-                        + x3 * x4 * x5 * x7 * x61.powi(2i32)))
-        - d3 * x330 * (x2 * x7 * x75 + x3 * x5 * x6 * x75 - x4 * x6 * x318);
-    let x847 = x11 * x14 * ir0;
-    let x848 = x11 * x14 * x15.powi(2i32) * ir0.powi(3i32);
+            * (x6 * (x311 * pr25 - pr10 * pr108 - x61.powi(2i32) * pr53)
+                + x7 * (x195 * pr25 - x61 * pr52 + x61.powi(2i32) * pr0 * pr10))
+        - (x75 * pr33 + pr10 * pr171 - x318 * pr3) * pr4;
+    let pr57 = x11 * x14;
+    let x847 = pr57 * ir0;
+    let pr182 = x15.powi(2i32) * pr57;
+    let x848 = pr182 * ir0.powi(3i32);
     let x849 = x11 * ir0;
-    let x850 = x11 * x15.powi(2i32) * ir0.powi(3i32);
+    let pr176 = x11 * x15.powi(2i32);
+    let x850 = pr176 * ir0.powi(3i32);
     let x851 = x849 + x850;
     let x852 = x26 - rf * (x526 - x7 * x851);
     let x853 = x226 - x227 - x820 - x821 + x829 - x830 + x837 - x838;
     let x854 = x15.powi(4i32) * ir0.powi(3i32);
-    let x855 = rf * x5 * x7 * x722;
+    let pr61 = rf * x722;
+    let x855 = pr22 * pr61;
     let x856 = x676 + x677 - x678 + x679 + x693 + x694 + x701 + x702;
     let x857 = if22 * x695;
     let x858 = ig22 * x704;
     let x859 = x682 + x683 - x684 + x685 - x857 - x858;
     let x860 = 2.0 * x296 - 2.0;
-    let x861 = x7 * (x244 - x245 + d3 * (mf * x72 + mg * x72) - x5 * x6 * x349)
-        + me * x7 * x61 * x332;
-    let x862 = x246 - x4 * x348 - me * (x839 + x840)
-        - d3 * x330 * (x6 * x75 + d3 * x4 * x7.powi(2i32));
+    let x861 = x7 * (x244 - x245 + d3 * (mf * x72 + mg * x72) - x349 * pr15)
+        + x332 * pr64;
+    let x862 = x246 - x4 * x348 - me * (x839 + x840) - (pr171 + d3 * pr165) * pr4;
     let x863 = x751 + x752 - x753 + x754 - x755 - x774 - x775 - x787 - x788;
     let x864 = if22 * x776;
     let x865 = ig22 * x792;
     let x866 = x219 + x759 + x760 - x761 - x762 + x864 + x865;
-    let x867 = x1 * x2 * u1d * x559;
-    let x868 = x0 * x2 * u2d * x559;
+    let pr44 = x2 * x559;
+    let pr94 = x1 * pr44;
+    let x867 = u1d * pr94;
+    let pr93 = x0 * pr44;
+    let x868 = u2d * pr93;
     let x869 = lam_1
         * (x33
             + x4
                 * (x809
-                    - rf * x7
-                        * (x2
-                            * (2.0 * x720 + 5.0 * x721 - x14 * ir0.powi(3i32)
-                                - 3.0 * (x14 * x15.powi(2i32) * ir0.powi(5i32))
-                                + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
-                            + x3 * x524)));
+                    - (x2
+                        * (2.0 * x720 + 5.0 * x721 - x14 * ir0.powi(3i32)
+                            - 3.0 * (pr107 * ir0.powi(5i32))
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x524)
+                        * pr29));
     let x870 = d3 * (x7 * (x605 - x606 - x5 * x435) - x6 * x423) + x326 * x613;
     let x871 = x4
         * (me * x7.powi(2i32) * x61.powi(2i32) - x6.powi(2i32) * x349
             - x7.powi(2i32)
                 * (ie11 - ie22 + if11 - if22 + ig11 - ig22 - d3.powi(2i32) * x330))
-        + x6 * (x158 + x159 - d3 * (x350 + x351)) - me * x6 * x61 * x314;
-    let x872 = ie31 * x4 * x7 + d3 * x7 * x330 * (rr - x25 - d3 * x5 * x6 + x71)
-        + me * (x7 * x61 * x322 - x5 * x6 * x7 * x61.powi(2i32));
+        + x6 * (x158 + x159 - d3 * (x350 + x351)) - pr8 * pr88;
+    let x872 = ie31 * pr0 + (rr - x25 - d3 * pr15 + x71) * pr55
+        + me * (x322 * pr2 - x61.powi(2i32) * pr106);
     let x873 = x6 * x851;
-    let x874 = x7 * x15 * ir0;
+    let x874 = pr172 * ir0;
     let x875 = if22 * x827;
     let x876 = ig22 * x835;
     let x877 = x146 + x173 + x187 - x224 + x225 + x473 + x474 + x493 + x508 - x818 - x875
@@ -3577,45 +3846,48 @@ pub fn dynamics_jacobian(
     let x880 = lam_1
         * (x34
             + rf
-                * (2.0 * x527 + 2.0 * x847 + 5.0 * x848 - x10 * x15 * ir0.powi(3i32)
-                    - x11 * x14 * ir0.powi(3i32)
-                    - 3.0 * (x11 * x14 * x15.powi(2i32) * ir0.powi(5i32))
+                * (2.0 * x527 + 2.0 * x847 + 5.0 * x848 - pr175 * ir0.powi(3i32)
+                    - pr57 * ir0.powi(3i32) - 3.0 * (pr182 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x11 * x14 * x15.powi(4i32) * ir0.powi(5i32))));
-    let x881 = x636 + u3 * x72 * x553;
+                    + 3.0 * (x15.powi(4i32) * pr57 * ir0.powi(5i32))));
+    let x881 = x636 + x553 * pr76;
     let x882 = x649 + x650 + x651 + x724;
-    let x883 = d2 + rf * x2 * x4 * x7.powi(2i32) * x811;
-    let x884 = d3 * x7 * (x5 * x431 - x4 * x423) - x72 * x610 - x75 * x607;
-    let x885 = ie31 * x6 - me * x6 * (x4 * x61 * x332 + x5 * x61 * x314)
-        - d3 * x6 * x330 * (x4 * x72 + x352);
-    let x886 = x2 * x4 * lam_1
+    let pr132 = rf * x811;
+    let x883 = d2 + x7.powi(2i32) * pr7 * pr132;
+    let x884 = (x5 * x431 - x4 * x423) * pr6 - x72 * x610 - x75 * x607;
+    let x885 = ie31 * x6 - me * x6 * (x332 * pr25 + x314 * pr20)
+        - x6 * (x4 * x72 + x352) * pr4;
+    let x886 = lam_1
         * (x26
             + rf
                 * (x7
                     * (2.0 * x849 + 5.0 * x850 - x11 * ir0.powi(3i32)
-                        - 3.0 * (x11 * x15.powi(2i32) * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x524));
+                        - 3.0 * (pr176 * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x524))
+        * pr7;
     let x887 = x10 * ir0;
-    let x888 = x138 + x139 + if11 * x118 + x185 - x303 - x305 - ie22 * x118;
+    let x888 = x138 + x139 + if11 * x118 + x185 - x303 - x305 - pr90;
     let x889 = x141 + x172 + x186 - x300 - x301;
     let x890 = u5 * (2.0 * x38 - 2.0 * x39);
-    let x891 = u3 * (x18 + x3 * x42 - x353) - x890;
+    let pr68 = x3 * x42;
+    let x891 = u3 * (x18 + pr68 - x353) - x890;
     let x892 = 2.0 * x35 + 2.0 * x36;
-    let x893 = 2.0 * x41 + u5 * x3 * x892 + 2.0 * (u4 * x2 * x42);
+    let x893 = 2.0 * x41 + x892 * pr47 + 2.0 * (x42 * pr18);
     let x894 = 2.0 * x373 + u3 * (2.0 * x22 + 2.0 * x51 - x52 + x310 + x3 * x308)
-        - x4 * (2.0 * x248 - 2.0 * x253 + u3 * d2 * x3);
+        - x4 * (2.0 * x248 - 2.0 * x253 + d2 * pr1);
     let x895 = x20 + x48 + x49 + x63 + x74 + x313;
     let x896 = x394 + x403 + x404 + u3 * x895 + x2 * (x369 + u4 * x309)
         - x3 * (x396 - x397 - x398 - u5 * (x19 + x63));
     let x897 = 2.0 * x30 + x249 + u3 * (2.0 * x22 + 2.0 * x317) - u5 * (2.0 * x25 - x71);
     let x898 = 2.0 * x20 + x74;
-    let x899 = 2.0 * (u5 * d2 * x3 * x5) + x424 + x427
-        + x4 * (u3 * x69 + x3 * (u5 * d1 + u5 * x69) - u4 * d2 * x2) + u3 * x898
+    let x899 = 2.0 * (pr10 * pr123) + x424 + x427
+        + x4 * (u3 * x69 + x3 * (u5 * d1 + u5 * x69) - d2 * pr18) + u3 * x898
         - u4 * (x70 - x2 * x308);
     let x900 = x1 * x897 - x0 * x899;
     let x901 = 2.0 * rr - 2.0 * x38 + 2.0 * x39;
     let x902 = x531 - x2 * (2.0 * rr - x38 + x39);
-    let x903 = u4 * x3 * x901 - u5 * x2 * x892;
+    let pr196 = x901 * pr16;
+    let x903 = pr196 - x892 * pr46;
     let x904 = 2.0 * x379 + u4 * (2.0 * rr - x25 - x55 + x56 - x62 + x71 + x321);
     let x905 = x23 + x53 + x54 + x323 - x324 - x400;
     let x906 = 2.0 * x396 - 2.0 * x398 - x5 * (2.0 * x248 - 2.0 * x253);
@@ -3623,79 +3895,87 @@ pub fn dynamics_jacobian(
     let x908 = 2.0 * x67 + u4 * (2.0 * rr - 2.0 * x25 + 2.0 * x71);
     let x909 = x23 + x70 - x327 - x400;
     let x910 = 2.0 * u4 + 2.0 * x387;
-    let x911 = x251 - d3 * x7 * x910 + u5 * x898;
+    let x911 = x251 - x910 * pr6 + u5 * x898;
     let x912 = x3 * x908 - x2 * x911;
-    let x913 = x1 * x912 + u3 * x0 * x909;
-    let x914 = 2.0 * (u3 * x3 * x40) + x890;
-    let x915 = 2.0 * x564 + u5 * x892;
-    let x916 = x3 * x914 + x2 * x247;
+    let x913 = x1 * x912 + x909 * pr36;
+    let x914 = 2.0 * (x40 * pr1) + x890;
+    let pr126 = u5 * x892;
+    let x915 = 2.0 * x564 + pr126;
+    let pr158 = x2 * x247;
+    let x916 = x3 * x914 + pr158;
     let x917 = x25 + x55 - x56 + x62 - x71 - x321;
     let x918 = 2.0 * x253 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x919 = 2.0 * x373 - u3 * x3 * x917 + x4 * x918;
-    let x920 = 2.0 * x398 + u3 * (x570 + x571 + x3 * x314) - x5 * x918;
-    let x921 = u4 * x895 + u3 * x2 * x917;
+    let x919 = 2.0 * x373 - x917 * pr1 + x4 * x918;
+    let x920 = 2.0 * x398 + u3 * (x570 + x571 + pr14) - x5 * x918;
+    let x921 = u4 * x895 + x917 * pr9;
     let x922 = x3 * x919 - x2 * x921;
     let x923 = 2.0 * x25 - 2.0 * x71;
-    let x924 = 2.0 * x249 - x4 * x250 - u3 * x3 * x923;
+    let x924 = 2.0 * x249 - x4 * x250 - x923 * pr1;
     let x925 = x5 * x250 + 2.0 * x251 + 2.0 * x582;
-    let x926 = u4 * x844 + u3 * x2 * x923;
+    let x926 = u4 * x844 + x923 * pr9;
     let x927 = x3 * x924 - x2 * x926;
     let x928 = x1 * x927 - x0 * x925;
     let x929 = 2.0 * d3 + 2.0 * l3;
-    let x930 = x6 * (u4 * x929 + 2.0 * (u7 * x5 * x61)) + u3 * x3 * x4 * x7 * x929
-        + u5 * x4 * x7 * x929;
-    let x931 = 2.0 * x252 + u3 * (x34 + x14 * x61 + x194) - u5 * x5 * x7 * x929;
-    let x932 = x7 * (2.0 * x370 + u4 * x5 * x929) + u3 * x2 * x4 * x7 * x929;
+    let pr111 = x929 * pr0;
+    let x930 = x6 * (u4 * x929 + 2.0 * (u7 * pr20)) + pr1 * pr111 + u5 * pr111;
+    let x931 = 2.0 * x252 + u3 * (x34 + x14 * x61 + x194) - x929 * pr127;
+    let x932 = x7 * (2.0 * x370 + x929 * pr19) + pr9 * pr111;
     let x933 = x3 * x930 + x2 * x932;
-    let x934 = x4 * x7 * (2.0 * u5 + 2.0 * x79) + x6 * x910;
+    let x934 = (2.0 * u5 + 2.0 * x79) * pr0 + x6 * x910;
     let x935 = 2.0 * x198 + 2.0 * x284 - 2.0 * x285;
     let x936 = 2.0 * u7 + 2.0 * x80 + 2.0 * x82;
-    let x937 = d3 * x3 * x934 + d3 * x2 * x7 * x936;
-    let x938 = x1 * x937 - d3 * x0 * x935;
+    let pr63 = d3 * x934;
+    let pr74 = x936 * pr6;
+    let x937 = x3 * pr63 + x2 * pr74;
+    let pr48 = d3 * x935;
+    let x938 = x1 * x937 - x0 * pr48;
     let x939 = x1 * x899 + x0 * x897;
-    let x940 = x0 * x912 - u3 * x1 * x909;
-    let x941 = x0 * x937 + d3 * x1 * x935;
+    let x940 = x0 * x912 - x909 * pr37;
+    let x941 = x0 * x937 + x1 * pr48;
     let x942 = x318 * x899 - x75 * x897;
     let x943 = x254 - x4 * x439;
     let x944 = x255 + x5 * x439;
     let x945 = x3 * x84;
     let x946 = ic11 * x943;
     let x947 = ic31 * x944;
-    let x948 = x2 * x85 * x243;
-    let x949 = ic22 * (x2 * x4 * x85 + x945);
-    let x950 = x2 * x84 * x241;
-    let x951 = x2 * x83 * x243;
+    let x948 = x243 * pr96;
+    let x949 = ic22 * (x85 * pr7 + x945);
+    let x950 = x241 * pr156;
+    let x951 = x243 * pr155;
     let x952 = x3 * x83;
-    let x953 = x2 * x4 * x110;
+    let x953 = x110 * pr7;
     let x954 = id11 * (x254 + x945 - x4 * x453 + x953);
     let x955 = id22 * (x945 + x953);
-    let x956 = x2 * x5 * x110;
-    let x957 = x2 * x5 + x260 - x261;
-    let x958 = u4 * x5 * (x3 - x258 - x259);
-    let x959 = u3 * (x14 * x15 - x2 * x3 * x4.powi(2i32) + x10 * x11);
+    let x956 = x110 * pr11;
+    let x957 = pr11 + x260 - x261;
+    let x958 = (x3 - x258 - x259) * pr19;
+    let pr23 = x14 * x15;
+    let pr56 = x10 * x11;
+    let x959 = u3 * (pr23 - x2 * pr99 + pr56);
     let x960 = u7 * x3;
     let x961 = x958 + x960 - x4 * (x122 + x123 - x124 + x959);
-    let x962 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x262) + u7 * x2 * x5;
+    let x962 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x262) + u7 * pr11;
     let x963 = x7 * x962;
-    let x964 = u3 * x4 * x10 * x957;
+    let pr112 = x957 * pr12;
+    let x964 = x10 * pr112;
     let x965 = x257 - x465 - x6 * x961 - x963 - x964;
-    let x966 = u3 * x4 * x957;
+    let x966 = pr112;
     let x967 = u4 * (x258 + x259);
     let x968 = x263 + x4 * (x3 * (u4 + x121 + x459 + x966) - x967)
         + x5 * (x122 + x123 - x124 + x441 + x959);
     let x969 = x15 * x120;
     let x970 = ie31 * x968;
     let x971 = ie11 * x965;
-    let x972 = ie22 * (x969 + x2 * x4 * x119);
+    let x972 = ie22 * (x969 + x119 * pr7);
     let x973 = x6 * x962;
-    let x974 = u3 * x4 * x14 * x957;
+    let x974 = x14 * pr112;
     let x975 = ie22 * (x266 + x480 + x973 + x974 - x7 * x961);
     let x976 = x15 * x118;
     let x977 = ie22 * (x11 * x119 + x976);
     let x978 = ie33 * x968;
     let x979 = ie31 * x965;
     let x980 = x958 + x960 - x4 * (x122 - x124 + x165 + x959);
-    let x981 = x2 * x4 * x164;
+    let x981 = x164 * pr7;
     let x982 = if11 * (x257 - x491 - x963 - x964 - x969 - x6 * x980 - x981);
     let x983 = if22 * (x969 + x981);
     let x984 = x266 + x495 + x973 + x974 - x7 * x980;
@@ -3705,7 +3985,7 @@ pub fn dynamics_jacobian(
             - x4 * (x967 - x3 * (u4 + x121 + x486 + x966)) + x985);
     let x987 = if22 * (x976 + x985);
     let x988 = x958 + x960 - x4 * (x122 - x124 + x178 + x959);
-    let x989 = x2 * x4 * x177;
+    let x989 = x177 * pr7;
     let x990 = ig11 * (x257 - x506 - x963 - x964 - x969 - x6 * x988 - x989);
     let x991 = ig22 * (x969 + x989);
     let x992 = x266 + x511 + x973 + x974 - x7 * x988;
@@ -3714,71 +3994,73 @@ pub fn dynamics_jacobian(
         * (x263 + x976 + x5 * (x122 - x124 + x178 + x441 + x959)
             - x4 * (x967 - x3 * (u4 + x121 + x501 + x966)) + x993);
     let x995 = ig22 * (x976 + x993);
-    let x996 = x3 * x97 + x271 + x272 - ic31 * x943 + ic33 * x944 + x2 * x85 * x241
-        + ic22 * (x2 * x5 * x85 + x952) + id11 * (x255 - x952 + x5 * x453 - x956)
+    let x996 = x3 * x97 + x271 + x272 - ic31 * x943 + ic33 * x944 + x241 * pr96
+        + ic22 * (x85 * pr11 + x952) + id11 * (x255 - x952 + x5 * x453 - x956)
         + id22 * (x952 + x956) - x977 + x978 + x979 + x986 - x987 + x994 - x995;
     let x997 = u5 - x79;
-    let x998 = ic11 * x5 * x997;
-    let x999 = ic31 * x4 * x997;
+    let x998 = x997 * pr138;
+    let x999 = x997 * pr140;
     let x1000 = u5 + u6 - x79;
     let x1001 = id11 * (x5 * x110 - x5 * x1000);
-    let x1002 = u3 * (2.0 * x8 + 2.0 * x9 + x4.powi(2i32) * x6 * x663);
-    let x1003 = x5 * x6 * x131 - x1002 + x7 * x462;
-    let x1004 = u3 * (2.0 * (x3 * x4) - x4 * x5 * x663);
+    let pr168 = x4.powi(2i32) * x663;
+    let x1002 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr168);
+    let x1003 = x131 * pr15 - x1002 + x7 * x462;
+    let x1004 = u3 * (2.0 * pr5 - x5 * pr167);
     let x1005 = x4 * x131 - x1004;
-    let x1006 = x4 * x7 * x120;
+    let x1006 = x120 * pr0;
     let x1007 = ie11 * x1003;
     let x1008 = ie31 * x1005;
     let x1009 = ie22 * (x5 * x119 - x1006);
-    let x1010 = u3 * (2.0 * x12 - 2.0 * x13 - x4.powi(2i32) * x7 * x663);
-    let x1011 = ie22 * (x5 * x7 * x131 + x1010 - x6 * x462);
+    let x1010 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr168);
+    let x1011 = ie22 * (x131 * pr22 + x1010 - x6 * x462);
     let x1012 = ie31 * x1003;
     let x1013 = ie33 * x1005;
     let x1014 = x5 * x164;
     let x1015 = if22 * (x1006 - x1014);
-    let x1016 = if11 * (x5 * x6 * x169 - x1002 + x1006 + x7 * x489 - x1014);
-    let x1017 = x5 * x7 * x169 + x1010 - x6 * x489;
+    let x1016 = if11 * (x169 * pr15 - x1002 + x1006 + x7 * x489 - x1014);
+    let x1017 = x169 * pr22 + x1010 - x6 * x489;
     let x1018 = if11 * (x4 * x169 - x1004);
     let x1019 = x5 * x177;
     let x1020 = ig22 * (x1006 - x1019);
-    let x1021 = ig11 * (x5 * x6 * x182 - x1002 + x1006 + x7 * x504 - x1019);
-    let x1022 = x5 * x7 * x182 + x1010 - x6 * x504;
+    let x1021 = ig11 * (x182 * pr15 - x1002 + x1006 + x7 * x504 - x1019);
+    let x1022 = x182 * pr22 + x1010 - x6 * x504;
     let x1023 = ig11 * (x4 * x182 - x1004);
-    let x1024 = x85 * x106 - ic22 * x4 * x85 - id22 * x4 * x110 + x290 + ic31 * x5 * x997
-        - ic33 * x4 * x997 + id11 * (x4 * x110 - x4 * x1000)
-        - x4 * (x7 * x140 - ie22 * (x129 - x130)) + x1012 - x1013
-        + x4 * (if22 * x232 - if11 * x232) - x1018 - x1023
+    let x1024 = x85 * x106 - x4 * pr65 - x4 * pr66 + x290 + x997 * pr141 - x997 * pr139
+        + id11 * (x4 * x110 - x4 * x1000) - x4 * (x7 * x140 - ie22 * (x129 - x130))
+        + x1012 - x1013 + x4 * (if22 * x232 - if11 * x232) - x1018 - x1023
         - x4 * (x6 * x700 + x7 * (x185 - x305));
-    let x1025 = u3 * rr.powi(2i32) * md * x3;
-    let x1026 = x318 * x925 + x2 * x75 * x926 - x3 * x75 * x924;
+    let x1025 = pr1 * pr62;
+    let x1026 = x318 * x925 + x926 * pr51 - x924 * pr13;
     let x1027 = x2 + x293 + x294;
-    let x1028 = u7 + x80 - x82 - u3 * x4 * x1027;
-    let x1029 = u3 * x5 * x1027;
-    let x1030 = ie11 * x6 * x1028;
+    let x1028 = u7 + x80 - x82 - x1027 * pr12;
+    let x1029 = x1027 * pr59;
+    let pr71 = x6 * x1028;
+    let x1030 = ie11 * pr71;
     let x1031 = x6 * (x142 + x143 - ie22 * x120);
     let x1032 = ie31 * (2.0 * x81 - x133 + 2.0 * x134 - x1029);
-    let x1033 = ie22 * x7 * x1028;
+    let pr54 = x7 * x1028;
+    let x1033 = ie22 * pr54;
     let x1034 = x7 * (2.0 * x142 + x143 - ie11 * x120);
-    let x1035 = ie31 * x6 * x1028;
+    let x1035 = ie31 * pr71;
     let x1036 = ie33 * (2.0 * x81 - x133 + x134 - x1029);
-    let x1037 = if11 * (x6 * x120 + x6 * x1028);
+    let x1037 = if11 * (x6 * x120 + pr71);
     let x1038 = 2.0 * x81 - 2.0 * x133 - x1029;
-    let x1039 = x6 * ig11 * x1028;
+    let x1039 = ig11 * pr71;
     let x1040 = x6 * (ig11 * x120 - x304);
-    let x1041 = 2.0 * x95 - x96 + x208 + ic22 * x83 + id22 * x83 + x6 * x140
-        + ie11 * x7 * x119 - x1035 - x1036 - ie22 * (x133 + x134) - if11 * x1038
-        - if22 * (x133 + x170) - ig11 * x1038 - ig22 * (x133 + x183);
-    let x1042 = d3 * x318 * x935 - d3 * x2 * x7 * x75 * x936 - d3 * x3 * x75 * x934;
-    let x1043 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
+    let x1041 = 2.0 * x95 - x96 + x208 + ic22 * x83 + id22 * x83 + x6 * x140 + x7 * pr89
+        - x1035 - x1036 - ie22 * (x133 + x134) - if11 * x1038 - if22 * (x133 + x170)
+        - ig11 * x1038 - ig22 * (x133 + x183);
+    let x1042 = x318 * pr48 - pr51 * pr74 - pr13 * pr63;
+    let x1043 = u3 * (x5 * x10 + pr104);
     let x1044 = ie11 * (x115 - x117 - x1043);
-    let x1045 = u3 * (x3 * x4.powi(2i32) * x7 - x5 * x14);
+    let x1045 = u3 * (x7 * pr99 - x5 * x14);
     let x1046 = x114 + x116 + x1045;
     let x1047 = ie22 * x1046;
     let x1048 = x113 - x1043;
     let x1049 = x113 - 2.0 * x115 + 2.0 * x117 + x1043;
     let x1050 = if11 * x1049;
     let x1051 = ig11 * x1049;
-    let x1052 = x80 - u3 * x4 * x295;
+    let x1052 = x80 - pr192;
     let x1053 = if11 * x1052;
     let x1054 = x112 - x1045;
     let x1055 = ig11 * x1052;
@@ -3787,7 +4069,7 @@ pub fn dynamics_jacobian(
     let x1058 = x305 - x1057;
     let x1059 = x303 + x305 - if11 * x1054 - x1057;
     let x1060 = x11 * x1056;
-    let x1061 = x2 * x326 * x897 - d3 * x3 * x7 * x897;
+    let x1061 = x897 * pr160 - x897 * pr101;
     let x1062 = x264 + x265 - x970 - x971 - x972 - x982 - x983 - x990 - x991;
     let x1063 = if22 * x984;
     let x1064 = ig22 * x992;
@@ -3796,32 +4078,36 @@ pub fn dynamics_jacobian(
     let x1067 = if22 * x1017;
     let x1068 = ig22 * x1022;
     let x1069 = x286 + x287 - x288 - x289 + x1011 + x1067 + x1068;
-    let x1070 = x326 * x926 + d3 * x7 * x924;
+    let x1070 = x326 * x926 + x924 * pr6;
     let x1071 = x297 - x1030 - x1031 - x1032 - x1037 - x1039 - x1040;
-    let x1072 = x1033 + x1034 + x7 * x191 * x1028;
-    let x1073 = d3 * x7 * x326 * x936 - d3.powi(2i32) * x7 * x934;
+    let pr191 = x191 * pr54;
+    let x1072 = x1033 + x1034 + pr191;
+    let x1073 = x326 * pr74 - d3.powi(2i32) * x7 * x934;
     let x1074 = x141 + x172 + x186 - x298 + x1044 - x1050 - x1051;
     let x1075 = if22 * x1046;
-    let x1076 = ig22 * x1046;
+    let pr185 = ig22 * x1046;
+    let x1076 = pr185;
     let x1077 = x138 + 2.0 * x139 - x299 - x1047 - x1075 - x1076;
     let x1078 = x302 + x304 - x1053 - x1055;
-    let x1079 = x72 * x899 + x3 * x75 * x897;
-    let x1080 = x75 * x908 - u3 * x72 * x909;
+    let x1079 = x72 * x899 + x897 * pr13;
+    let x1080 = x75 * x908 - x909 * pr76;
     let x1081 = x72 * x925 + x75 * x924;
-    let x1082 = d3 * x72 * x935 + d3 * x75 * x934;
+    let x1082 = x72 * pr48 + x75 * pr63;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
-    dq[2usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x367)
-        + mc * (x1 * x361 + x0 * x365) + me * (x1 * x407 + x0 * x415)
-        + x330 * (x1 * x431 + x0 * x436) - u4d * x341 - u5d * x342 - u7d * x344
-        + u3d * x340 + x1 * x535 + x0 * x534;
-    dq[3usize] = mc * (x1 * x540 - u3 * x0 * x537)
-        + md * (2.0 * (u3 * u4 * rr * x0 * x3) + rr * x1 * x2 * x367)
-        + me * (x1 * x549 + u3 * x0 * x546) + mf * x557 + mg * x557 + u4d * x558
-        - x1 * x2 * u5d * x559 + u7d * x561 - x0 * u3d * x563;
-    dq[4usize] = mc * (x1 * x569 - x0 * x567) + mf * x591 + mg * x591
-        - x1 * x2 * u4d * x559 - u5d * x592 + u7d * x594 - u3d * x342
-        + me * (x0 * x579 + x1 * x581);
+    let pr154 = x1 * pr9;
+    let pr43 = rr * x367;
+    dq[2usize] = md * (2.0 * (pr45 * pr154) + pr31 * pr43) + mc * (x1 * x361 + x0 * x365)
+        + me * (x1 * x407 + x0 * x415) + x330 * (x1 * x431 + x0 * x436) - u4d * x341
+        - u5d * x342 - u7d * x344 + u3d * x340 + x1 * x535 + x0 * x534;
+    let pr149 = x0 * pr1;
+    let pr161 = x2 * pr43;
+    let pr148 = x0 * x563;
+    dq[3usize] = mc * (x1 * x540 - x537 * pr36)
+        + md * (2.0 * (pr45 * pr149) + x1 * pr161) + me * (x1 * x549 + x546 * pr36)
+        + mf * x557 + mg * x557 + u4d * x558 - u5d * pr94 + u7d * x561 - u3d * pr148;
+    dq[4usize] = mc * (x1 * x569 - x0 * x567) + mf * x591 + mg * x591 - u4d * pr94
+        - u5d * x592 + u7d * x594 - u3d * x342 + me * (x0 * x579 + x1 * x581);
     dq[5usize] = 0.0;
     dq[6usize] = -(me * (x1 * x603 - x0 * x599) + mf * x615 + mg * x615 - u4d * x561
         - u5d * x616 + u3d * x619 + u7d * x618);
@@ -3829,16 +4115,18 @@ pub fn dynamics_jacobian(
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
+    let pr150 = x0 * pr9;
     dq[11usize] = mc * (x1 * x365 - x0 * x361)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x367)
-        + me * (x1 * x415 - x0 * x407) + mf * x437 + mg * x437 + x1 * x534 + u4d * x331
-        + u5d * x334 - u3d * x320 - u7d * x337 - x0 * x535;
-    dq[12usize] = md * (2.0 * (u3 * u4 * rr * x1 * x3) - rr * x0 * x2 * x367)
-        + me * (u3 * x1 * x546 - x0 * x549) + mf * x620 + mg * x620 - x1 * u3d * x563
-        - u4d * x621 + x0 * x2 * u5d * x559 - u7d * x622
-        - mc * (u3 * x1 * x537 + x0 * x540);
+        - md * (2.0 * (pr45 * pr150) - pr32 * pr43) + me * (x1 * x415 - x0 * x407)
+        + mf * x437 + mg * x437 + x1 * x534 + u4d * x331 + u5d * x334 - u3d * x320
+        - u7d * x337 - x0 * x535;
+    let pr153 = x1 * pr1;
+    let pr152 = x1 * x563;
+    dq[12usize] = md * (2.0 * (pr45 * pr153) - x0 * pr161)
+        + me * (x546 * pr37 - x0 * x549) + mf * x620 + mg * x620 - u3d * pr152
+        - u4d * x621 + u5d * pr93 - u7d * x622 - mc * (x537 * pr37 + x0 * x540);
     dq[13usize] = -(me * (x0 * x581 - x1 * x579) + mf * x623 + mg * x623 - u3d * x624
-        - x0 * x2 * u4d * x559 + u5d * x625 - u7d * x627 + mc * (x1 * x567 + x0 * x569));
+        - u4d * pr93 + u5d * x625 - u7d * x627 + mc * (x1 * x567 + x0 * x569));
     dq[14usize] = 0.0;
     dq[15usize] = -(u3d * x628 + u4d * x622 - u5d * x629 + u7d * x630
         - me * (x1 * x599 + x0 * x603) - x330 * (x1 * x610 + x0 * x614));
@@ -3847,208 +4135,200 @@ pub fn dynamics_jacobian(
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
     dq[20usize] = -(u2d * x320 - u1d * x340);
+    let pr188 = x42 * pr1;
+    let pr109 = lam_5 * pr0;
+    let pr118 = u3 * x311;
     dq[21usize] = u8d * x207
         + x2
             * (x84 * x97 + x83 * x100 - ic22 * (x101 - x450) + x4 * x723
-                + id22 * (u6d - x101 + x450) + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2)
+                + id22 * (u6d - x101 + x450) + 2.0 * (pr9 * pr122)
                 - x5 * (x645 + x646 - x647 + x648 + x658 + x659))
         + x3
             * (x5
-                * (x102 - ic22 * x84 * x85 - id22 * x84 * x110 + x448 + x449
-                    + id11
-                        * (x93 - u4 * x5 * x455 + u3 * (x443 - x4 * x454) + x84 * x110))
+                * (x102 - x84 * pr65 - x84 * pr66 + x448 + x449
+                    + id11 * (x93 - x455 * pr19 + u3 * (x443 - x4 * x454) + x84 * x110))
                 + x4
-                    * (x103 + ic22 * x83 * x85 + id22 * x83 * x110 - x149 + x150 - x174
-                        - x188 - x451 - x452
+                    * (x103 + x83 * pr65 + x83 * pr66 - x149 + x150 - x174 - x188 - x451
+                        - x452
                         - id11
-                            * (x94 - u3 * (x446 + x5 * x454) + u4 * x4 * x455
-                                + x83 * x110) + x484 + x485 + x500 + x518) - u3 * x3 * x652
-                - x653 + x654 - u3 * x3 * x725)
-        + ig22 * (x14 * x514 + x14 * u9d + x15 * x704) + if22 * (x14 * x496 + x15 * x695)
+                            * (x94 - u3 * (x446 + x5 * x454) + x455 * pr38 + x83 * x110)
+                        + x484 + x485 + x500 + x518) - x652 * pr1 - x653 + x654
+                - x725 * pr1) + ig22 * (x14 * x514 + x14 * u9d + x15 * x704)
+        + if22 * (x14 * x496 + x15 * x695)
         + mc
-            * (x2 * x42 * x361 + u3 * x3 * x42 * x537 - x3 * (x631 + x632)
+            * (x2 * x42 * x361 + x537 * pr188 - x3 * (x631 + x632)
                 - x2 * (x37 * x358 - x37 * x539)) + mf * x637 + mg * x637 + x10 * x475
         + x11 * (x676 + x677 - x678 + x679) + x14 * x483
         - x15 * (x682 + x683 - x684 + x685) + x11 * (x693 + x694) + x11 * (x701 + x702)
-        - x1 * u2d * x563
+        - u2d * pr152
         + u3d
-            * (x10 * x153 + x11 * x201 + 2.0 * (ie22 * x14 * x15)
-                + 2.0 * (if11 * x10 * x11) + 2.0 * (if22 * x14 * x15)
-                + 2.0 * (x10 * x11 * ig11) + 2.0 * (x14 * x15 * ig22)
+            * (x10 * x153 + x11 * x201 + 2.0 * (ie22 * pr23) + 2.0 * (if11 * pr56)
+                + 2.0 * (if22 * pr23) + 2.0 * (ig11 * pr56) + 2.0 * (ig22 * pr23)
                 + x2
                     * (x3
-                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22
-                            + 2.0 * (rr.powi(2i32) * md) - x4.powi(2i32) * x708)
-                        + x4 * x709 + x3 * x5 * x241)
-                + x3 * (x2 * x5 * x241 - x4 * (x155 + x156 - x345))
-                + 2.0 * (mc * x2 * x3 * x42.powi(2i32)) - 2.0 * (me * x311 * x562)
+                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr62
+                            - x4.powi(2i32) * x708) + x4 * x709 + x241 * pr10)
+                + x3 * (x241 * pr11 - x4 * (x155 + x156 - x345))
+                + 2.0 * (mc * x2 * x3 * x42.powi(2i32)) - 2.0 * (x311 * pr136)
                 - x550 * (2.0 * (mf * x318) + 2.0 * (mg * x318))) - u4d * x713
-        + u5d * x715 + u7d * x717 - rf * x4 * x7 * lam_5 * x722 - x0 * u1d * x563
+        + u5d * x715 + u7d * x717 - pr61 * pr109 - u1d * pr148
         - me
-            * (u3 * x311 * x546 + x407 * x562 + x3 * (x633 - x634)
+            * (x546 * pr118 + x407 * x562 + x3 * (x633 - x634)
                 + x2 * (x314 * x386 - x314 * x548)) - x10 * x494 - x10 * x509
         - lam_4 * (x23 - x400 - rf * (x533 - x718 - x719));
+    let pr73 = u8d * x191;
+    let pr163 = x3 * x15;
+    let pr170 = x5 * x15;
+    let pr103 = x4.powi(2i32) * pr33;
     dq[22usize] = -(x3 * (x213 + x214 - x215 + x216)
         - x2
             * (x5
                 * (x103 - x149 + x150 - x174 - x188 + x210 - 2.0 * x451 - x452 + x484
                     + x485 + x500 + x518 + x733) - x4 * x813)
         - mc
-            * (x2 * (x40 * x364 + x37 * x568) + x3 * x37 * x361 + x3 * x42 * x567
+            * (x2 * (x40 * x364 + x37 * x568) + x361 * pr24 + x567 * pr68
                 - x3 * (x726 + x727))
         - me
-            * (x3 * x314 * x407 - x311 * x579 - x3 * (x728 + x729)
+            * (x407 * pr14 - x311 * x579 - x3 * (x728 + x729)
                 - x2 * (x332 * x414 + x314 * x580)) - mf * x732 - mg * x732
         - x11 * (x751 + x752 - x753 + x754 - x755)
-        + x15 * (x219 + x759 + x760 - x761 - x762) + if22 * x15 * x776
-        + x15 * ig22 * x792 - u2d * x624
+        + x15 * (x219 + x759 + x760 - x761 - x762) + x776 * pr49 + x792 * pr58
+        - u2d * x624
         - u3d
             * (mc * (2.0 * (x37 * x40) + 2.0 * (x3.powi(2i32) * x37 * x42))
-                + me * (2.0 * (x3 * x311 * x314) + 2.0 * (x314 * x332)) + mf * x796
-                + mg * x796 - x2 * x11 * x160
+                + me * (2.0 * (x311 * pr14) + 2.0 * (x314 * x332)) + mf * x796
+                + mg * x796 - x11 * pr157
                 - x2
                     * (x4
                         * (x346 + x797 + x799
-                            - x7 * (2.0 * x154 + 2.0 * x176 + 2.0 * x190)
-                            + x2 * x5 * x708
+                            - x7 * (2.0 * x154 + 2.0 * x176 + 2.0 * x190) + x708 * pr11
                             + x6 * (x151 + x152 + 2.0 * x175 + 2.0 * x189))
                         + x5 * (x155 + x156 - x345 - x798))) - u4d * x802 - u5d * x804
-        + u7d * x808 - x2 * x4 * x7 * u8d * x191
-        - lam_4 * (x33 + x4 * (rf * x7 * (x3 * x15 * ir0 - x2 * x722) + x809)) + x814
+        + u7d * x808 - pr53 * pr73
+        - lam_4 * (x33 + x4 * ((pr163 * ir0 - x2 * x722) * pr29 + x809)) + x814
         + x11 * (x774 + x775) + x11 * (x787 + x788)
-        + lam_5
-            * (x25 - x71 - rf * x7 * (x5 * x15 * ir0 - x2 * x4.powi(2i32) * x7 * x811)));
+        + lam_5 * (x25 - x71 - (pr170 * ir0 - x811 * pr103) * pr29));
     dq[23usize] = 0.0;
+    let pr17 = x11 * x15;
+    let pr102 = x4 * lam_5;
     dq[24usize] = -(u8d * x239
         - me
-            * (x3 * (x4 * x7 * x61 * x386 + x815) + x195 * x407 - x311 * x599
-                - x2 * (x314 * x602 - x4 * x7 * x61 * x414)) - mf * x816 - mg * x816
-        - x15 * x475 + x11 * (x148 - x222 - x223 - x817) + x11 * x483
+            * (x3 * (x386 * pr21 + x815) + x195 * x407 - x311 * x599
+                - x2 * (x314 * x602 - x414 * pr21)) - mf * x816 - mg * x816 - x15 * x475
+        + x11 * (x148 - x222 - x223 - x817) + x11 * x483
         + x15 * (x145 - x224 + x225 - x818) + u2d * x628
         - u3d
-            * (x15 * x153 + ie11 * x11 * x15 - 2.0 * (ie22 * x11 * x15)
-                + ie31 * x2 * x4 * x15 + 2.0 * (if11 * x11 * x15)
-                - 2.0 * (if22 * x11 * x15) + 2.0 * (x11 * x15 * ig11)
-                - 2.0 * (x11 * x15 * ig22)
-                + d3 * x330 * (2.0 * (x14 * x318) - 2.0 * (x4 * x7 * x75))
-                + me * (2.0 * (x195 * x311) - 2.0 * (x4 * x7 * x61 * x314))) + u5d * x845
+            * (x15 * x153 + ie11 * pr17 - 2.0 * (ie22 * pr17) + x15 * pr92
+                + 2.0 * (if11 * pr17) - 2.0 * (if22 * pr17) + 2.0 * (ig11 * pr17)
+                - 2.0 * (ig22 * pr17) + (2.0 * (x14 * x318) - 2.0 * (x75 * pr0)) * pr4
+                + me * (2.0 * (x195 * x311) - 2.0 * (x314 * pr21))) + u5d * x845
         - u7d * x846 - lam_4 * (x34 + rf * (x527 + x847 + x848)) + u1d * x619
         + x15 * x494 - x11 * (x231 + x825) + x15 * x509 - x11 * (x236 + x832)
-        - u4d * x843 - x4 * lam_5 * x852 + if22 * (x11 * x496 - x15 * x827)
-        + ig22 * (x11 * x514 + x11 * u9d - x15 * x835) + x2 * x4 * x853);
+        - u4d * x843 - x852 * pr102 + if22 * (x11 * x496 - x15 * x827)
+        + ig22 * (x11 * x514 + x11 * u9d - x15 * x835) + x853 * pr7);
     dq[25usize] = 0.0;
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
     dq[29usize] = -(u1d * x341 - u2d * x331);
-    dq[30usize] = -(g * (x2 * x329 - me * x325 - x328 * x330)
-        + x330 * (x326 * x555 + d3 * x7 * x552) - mc * x42 * x539
-        - rr * md
-            * (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32))
-                - rr * x2.powi(2i32) * x367 + rr * x3.powi(2i32) * x367)
-        - me * (x322 * x548 + x7 * x61 * x543) - u1d * x558 + u2d * x621 + u3d * x713
+    dq[30usize] = -(g * (pr97 - me * x325 - pr110) + x330 * (x326 * x555 + x552 * pr6)
+        - x539 * pr30
+        - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr43
+            + x3.powi(2i32) * pr43) * pr26 - me * (x322 * x548 + x543 * pr2) - u1d * x558
+        + u2d * x621 + u3d * x713
         - lam_5
-            * (rf * x14 * x15 * ir0.powi(3i32) + x2 * (x26 - rf * x6 * x15 * ir0 - x855)
-                + x3 * (rr - x25 + x32 - rf * x6 * x722))
+            * (rf * pr23 * ir0.powi(3i32) + x2 * (x26 - rf * pr105 * ir0 - x855)
+                + x3 * (rr - x25 + x32 - x6 * pr61))
         - lam_1
             * (x23 - x400
                 - rf
                     * (2.0 * x533 - 2.0 * x718 - 5.0 * x719 - x810
                         + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x14.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32)) + x854
+                        + 3.0 * (pr179 * ir0.powi(5i32)) + x854
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
         - x5 * x723
         - x4 * (x645 + x646 - x647 + x648 + x658 + x659 + x7 * x859 + x6 * x856));
     dq[31usize] = mc * (x631 + x42 * x568) - x867 + x868 + u3d * x802
         + u4d
-            * (2.0 * (mc * x37 * x42)
+            * (2.0 * (x37 * pr30)
                 + x4
                     * (2.0 * x107 + x108 + x161 + x162 - x240 - x6 * (x244 - x245)
                         - x5
                             * (if11 * x860 + ig11 * x860
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22)))
-                + 2.0 * (me * x314 * x322) + 2.0 * (mf * x75 * x326)
-                + 2.0 * (mg * x75 * x326)
+                + 2.0 * (x322 * pr88) + 2.0 * (x326 * pr137) + 2.0 * (x326 * pr183)
                 - x5 * (x104 + 2.0 * x105 - x242 + x246 - ie33 * x4 + x6 * x160))
-        - u5d * x861 - u7d * x862 - x869 + x5 * x7 * u8d * x191
-        - me * (x634 + x322 * x580 - x7 * x61 * x573)
+        - u5d * x861 - u7d * x862 - x869 + pr22 * pr73
+        - me * (x634 + x322 * x580 - x573 * pr2)
         - lam_5
-            * (rf * x2 * x3 * x4 * x6 * x7 * x811
+            * (pr34 * pr53 * pr132
                 + x2
-                    * (x20 + x4 * (d1 + x27 + rf * x7 * (x523 + x2 * x5 * x7 * x811))
-                        - rf * x4 * x7 * x15 * ir0.powi(3i32)))
-        - x330 * (x635 + x326 * x589 - d3 * x7 * x586) - g * x3 * x559
+                    * (x20 + x4 * (d1 + x27 + (x523 + x811 * pr174) * pr29)
+                        - rf * x15 * pr0 * ir0.powi(3i32)))
+        - x330 * (x635 + x326 * x589 - x586 * pr6) - g * x3 * x559
         - x4
             * (x103 - x149 + x150 - x174 - x188 + x210 - 2.0 * x451 - x452 + x484 + x485
                 + x500 + x518 + x733 - x6 * x863 - x7 * x866) - x5 * x813;
     dq[32usize] = 0.0;
+    let pr133 = rf * pr17;
     dq[33usize] = -(x4
         * (x6
             * (x147 - x222 - x223 - x231 - x236 + x482 + x522 + x812 - x817 - x825
-                - x832) - x7 * x877) + g * (d3 * x14 * x330 - me * x335) + x5 * x853
-        + me * (x322 * x602 - x6 * x61 * x386 + x7 * x61 * x598 - x5 * x7 * x61 * x414)
-        + mf * x870 + mg * x870 - x878 + x879
+                - x832) - x7 * x877) + g * (x14 * pr4 - me * x335) + x5 * x853
+        + me * (x322 * x602 - x386 * pr8 + x598 * pr2 - x414 * pr69) + mf * x870
+        + mg * x870 - x878 + x879
         + u4d
-            * (x4 * x7
-                * (x158 + 2.0 * x159
-                    + x4 * x6
-                        * (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11
-                            - 2.0 * ig22))
-                + me * (2.0 * (x5 * x7 * x61 * x322) - 2.0 * (x6 * x7 * x61.powi(2i32)))
-                - d3 * x7 * x330 * (2.0 * x27 - 2.0 * (x5 * x326))) - u5d * x871
-        + u7d * x872 + x880
+            * ((x158 + 2.0 * x159
+                + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11 - 2.0 * ig22)
+                    * pr3) * pr0
+                + me * (2.0 * (x322 * pr69) - 2.0 * (x61.powi(2i32) * pr70))
+                - (2.0 * x27 - 2.0 * (x5 * x326)) * pr55) - u5d * x871 + u7d * x872
+        + x880
         + lam_5
-            * (rf * x11 * x15 * ir0.powi(3i32) - x2 * x5 * x852
-                - x3 * (x27 + rf * (x873 + x874))) + x4 * x6 * u8d * x191 - u3d * x843);
+            * (pr133 * ir0.powi(3i32) - x852 * pr11 - x3 * (x27 + rf * (x873 + x874)))
+        + pr3 * pr73 - u3d * x843);
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
     dq[38usize] = -(x814 - u2d * x334);
-    dq[39usize] = -(x653 - x654 + x867 - x868 + x869 + u3 * x3 * x882
-        + g * (x3 * x75 * x330 + mc * x3 * x37 + me * x3 * x314) + x6 * x859 - mf * x881
-        - mg * x881 - u3d * x715
-        + lam_5 * (x2 * (x20 + x4 * x31) + rf * x3 * x4 * x7 * x722)
-        + mc * (x632 + u3 * x40 * x537) + me * (x633 - u3 * x332 * x546)
-        - lam_4 * (x855 + rf * (x525 - x2 * x14 * x15 * ir0.powi(3i32))) - x7 * x856);
+    let pr119 = u3 * x332;
+    dq[39usize] = -(x653 - x654 + x867 - x868 + x869 + x882 * pr1
+        + g * (x330 * pr13 + mc * pr24 + me * pr14) + x6 * x859 - mf * x881 - mg * x881
+        - u3d * x715 + lam_5 * (x2 * (x20 + x4 * x31) + pr61 * pr164)
+        + mc * (x632 + x537 * pr75) + me * (x633 - x546 * pr119)
+        - lam_4 * (x855 + rf * (x525 - x2 * pr23 * ir0.powi(3i32))) - x7 * x856);
     dq[40usize] = -(x213 + x214 - x215 + x216 + x6 * x866
         + x330 * (x730 + x731 - x72 * x588 - x75 * x431) + u1d * x592 + u2d * x625
         - u3d * x804 + u4d * x861
         - x2 * lam_1
             * (x25 - x71
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x17 + 5.0 * x810 - ir0.powi(3i32)
-                            - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) + x5 * x524))
+                + ((2.0 * x17 + 5.0 * x810 - ir0.powi(3i32)
+                    - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr103 + x5 * x524)
+                    * pr29)
         - lam_4
-            * (x4 * (d1 + x27 + x28 - rf * x2.powi(2i32) * x7 * x15 * ir0.powi(3i32))
+            * (x4 * (d1 + x27 + x28 - x2.powi(2i32) * pr181 * ir0.powi(3i32))
                 + x5 * x883) + mc * (x726 + x727 - x37 * x361 + x40 * x567)
         + me * (x728 + x729 - x332 * x579 - x314 * x407) - x3 * lam_5 * (x32 - x4 * x883)
-        - x7 * x863 - g * (mc * x2 * x40 + me * x2 * x332 + x2 * x72 * x330));
+        - x7 * x863 - g * (mc * pr95 + me * x2 * x332 + x2 * x72 * x330));
     dq[41usize] = 0.0;
     dq[42usize] = -(x7
         * (x147 - x222 - x223 - x231 - x236 + x482 + x522 + x812 - x817 - x825 - x832
-            + d3 * g * x2 * x4 * x330) + x6 * x877 + mf * x884 + mg * x884 - u1d * x616
+            + g * pr4 * pr7) + x6 * x877 + mf * x884 + mg * x884 - u1d * x616
         - u2d * x629 + u3d * x845 - u4d * x871
         - u5d
-            * (x6 * x7
-                * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11
-                    - 2.0 * ig22)
-                + me * x7 * x61 * (2.0 * (x5 * x332) - 2.0 * (x4 * x314))
-                - d3 * x7 * x330 * (2.0 * x805 - 2.0 * x806)) - u7d * x885
-        + x7 * u8d * x191 + x886
-        - lam_4 * (rf * x2 * x11 * x15 * ir0.powi(3i32) - x5 * x852)
-        - x3 * x4 * lam_5 * x852
-        - me
-            * (x815 - x7 * x61 * (x5 * x407 - x4 * x386) + x332 * x599
-                - g * x2 * x4 * x7 * x61));
+            * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11
+                - 2.0 * ig22) * pr70 + (2.0 * (x5 * x332) - 2.0 * (x4 * x314)) * pr64
+                - (2.0 * x805 - 2.0 * x806) * pr55) - u7d * x885 + x7 * pr73 + x886
+        - lam_4 * (x2 * pr133 * ir0.powi(3i32) - x5 * x852) - lam_5 * x852 * pr5
+        - me * (x815 - (x5 * x407 - x4 * x386) * pr2 + x332 * x599 - g * x2 * pr21));
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
     dq[46usize] = 0.0;
     dq[47usize] = 0.0;
-    dq[48usize] = -(id22 * (u3 * x3 * x88 - x2 * u3d));
+    dq[48usize] = -(id22 * (x88 * pr1 - x2 * u3d));
     dq[49usize] = 0.0;
     dq[50usize] = 0.0;
     dq[51usize] = 0.0;
@@ -4057,64 +4337,61 @@ pub fn dynamics_jacobian(
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
     dq[56usize] = -(u1d * x344 + u2d * x337);
+    let pr189 = x61 * pr12;
+    let pr166 = x4 * lam_4;
+    let pr87 = me * x61;
     dq[57usize] = x688 - x689 - x690 + x698 + x707 + x878 - x879 - x880
         + u3 * (x686 - x687 - x696 + x697 - x705 + x706)
-        - me * (x7 * (u3 * x4 * x61 * x546 - x5 * x61 * x543) - x6 * x61 * x548)
-        + u3d * x717
+        - me * (x7 * (x546 * pr189 - x543 * pr20) - x548 * pr8) + u3d * x717
         + lam_5
             * (d3 * x15
                 + rf
-                    * (x11 * x15 * ir0 + x5 * x14 * x15 * ir0.powi(3i32)
-                        - x10 * x14 * ir0 - x10 * x14 * x15.powi(2i32) * ir0.powi(3i32)))
-        - rf * x4 * lam_4 * (x6 * x722 - x2 * ir0 - x3 * x14 * x15 * ir0.powi(3i32))
-        - d3 * x330 * (x7 * (u3 * x4 * x553 + x5 * x552) + x6 * x555)
-        - g * (me * x14 * x61 + d3 * (mf * x14 + x14 * mg));
+                    * (pr17 * ir0 + x5 * pr23 * ir0.powi(3i32) - x10 * x14 * ir0
+                        - x10 * pr107 * ir0.powi(3i32)))
+        - rf * (x6 * x722 - x2 * ir0 - x3 * pr23 * ir0.powi(3i32)) * pr166
+        - (x7 * (x553 * pr12 + x5 * x552) + x6 * x555) * pr4
+        - g * (x14 * pr87 + d3 * (mf * x14 + x14 * mg));
     dq[58usize] = x764 + x765 + x766 - x886
         - me
             * (x7 * (x4 * (x61 * x579 - x61 * x386) + x5 * (x61 * x407 - x61 * x573))
-                + x6 * x61 * x580) + u1d * x594 + u2d * x627 - u3d * x808 - u4d * x862
+                + x580 * pr8) + u1d * x594 + u2d * x627 - u3d * x808 - u4d * x862
         - lam_4
-            * (d3 * x5 * x7
+            * (x5 * pr6
                 + rf
-                    * (x2 * x4.powi(2i32) * x7 * (x6 * x811 - x3 * x15 * ir0.powi(3i32))
+                    * ((x6 * x811 - pr163 * ir0.powi(3i32)) * pr103
                         + x5 * (x525 - x526)))
-        + x4 * lam_5
-            * (x70
-                + rf
-                    * (x17
-                        + x2 * x7
-                            * (x5 * x15 * ir0.powi(3i32) - x887
-                                - x10 * x15.powi(2i32) * ir0.powi(3i32))
-                        - x3 * x6 * x15 * ir0)) + if11 * (x93 - x777 - x778)
+        + (x70
+            + rf
+                * (x17
+                    + (pr170 * ir0.powi(3i32) - x887
+                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr33
+                    - x15 * pr34 * ir0)) * pr102 + if11 * (x93 - x777 - x778)
         + ig11 * (x93 - x793 - x794)
-        - d3 * x330
-            * (x6 * x589 - x7 * (x4 * (x418 - x421 + x587) + x5 * (x430 + x584 + x585)))
-        - g * x2 * x4 * x7 * (d3 * x330 + me * x61) - x6 * x84 * x889 - x7 * x84 * x888;
+        - (x6 * x589 - x7 * (x4 * (x418 - x421 + x587) + x5 * (x430 + x584 + x585)))
+            * pr4 - g * (pr4 + pr87) * pr53 - x889 * pr27 - x888 * pr35;
     dq[59usize] = 0.0;
+    let pr177 = x11.powi(2i32) * x15.powi(2i32);
     dq[60usize] = -(x226 - x227 - x820 - x821 + x829 - x830 + x837 - x838
-        - g * (d3 * (mf * x11 + x11 * mg) + me * x11 * x61)
-        - d3 * x330
-            * (x6 * (x4 * x431 + x5 * x423 - x611 - x612)
-                + x7 * (x73 - x433 - x434 - x4 * x610 - x5 * x607))
+        - g * (d3 * (mf * x11 + x11 * mg) + x11 * pr87)
+        - (x6 * (x4 * x431 + x5 * x423 - x611 - x612)
+            + x7 * (x73 - x433 - x434 - x4 * x610 - x5 * x607)) * pr4
         - me
-            * (x6 * (x4 * x61 * x407 + x5 * x61 * x386 - x61 * x602)
-                - x7 * (x4 * x61 * x599 + x5 * x61 * x598 - x61 * x414)) + u2d * x630
+            * (x6 * (x407 * pr25 + x386 * pr20 - x61 * x602)
+                - x7 * (x599 * pr25 + x598 * pr20 - x61 * x414)) + u2d * x630
         - u3d * x846 + u4d * x872 - u5d * x885
         - lam_1
             * (x23
                 - rf
                     * (2.0 * x533 - x810 + x854 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr177 * ir0.powi(5i32)) - 5.0 * (pr177 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
-        - x4 * lam_4 * (x27 + rf * (x873 + x874 - x3 * x11 * x15 * ir0.powi(3i32)))
+        - (x27 + rf * (x873 + x874 - x3 * pr17 * ir0.powi(3i32))) * pr166
         - lam_5
             * (x22
                 - rf
-                    * (x14 * x15 * ir0 + x5 * x11 * x15 * ir0.powi(3i32)
-                        - x10 * x11 * ir0 - x10 * x11 * x15.powi(2i32) * ir0.powi(3i32)))
-        + u1d * x618);
+                    * (pr23 * ir0 + x5 * pr17 * ir0.powi(3i32) - pr56 * ir0
+                        - x15.powi(2i32) * pr56 * ir0.powi(3i32))) + u1d * x618);
     dq[61usize] = 0.0;
     dq[62usize] = 0.0;
     dq[63usize] = 0.0;
@@ -4122,42 +4399,39 @@ pub fn dynamics_jacobian(
     dq[65usize] = 0.0;
     dq[66usize] = u3d * x207 + x857 + x858
         - rf
-            * (x4 * x7 * x14 * x15 * lam_5 * ir0.powi(3i32)
+            * (pr23 * pr109 * ir0.powi(3i32)
                 - lam_4 * (x523 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
+    let pr186 = u4d * x191;
     dq[67usize] = -(x864 + x865
-        + rf * x7
-            * (x4
-                * (x2
-                    * (x14 * x15 * lam_4 * ir0.powi(3i32)
-                        + x4 * x7 * x15 * lam_5 * ir0.powi(3i32)) - x3 * lam_4 * ir0)
-                - x5 * lam_5 * ir0) - x2 * x4 * x7 * u3d * x191 - x5 * x7 * u4d * x191);
+        + (x4
+            * (x2 * (lam_4 * pr23 * ir0.powi(3i32) + x15 * pr109 * ir0.powi(3i32))
+                - x3 * lam_4 * ir0) - x5 * lam_5 * ir0) * pr29 - u3d * x191 * pr53
+        - pr22 * pr186);
     dq[68usize] = 0.0;
+    let pr173 = x7 * u5d;
     dq[69usize] = -(u3d * x239 - x875 - x876
         + rf
-            * (x4 * lam_5 * (x6 * ir0 - x7 * x11 * x15 * ir0.powi(3i32))
-                - lam_4 * (x887 + x11 * x14 * x15 * ir0.powi(3i32))) + x7 * u5d * x191
-        + x4 * x6 * u4d * x191);
+            * ((x6 * ir0 - x7 * pr17 * ir0.powi(3i32)) * pr102
+                - lam_4 * (x887 + x14 * pr17 * ir0.powi(3i32))) + x191 * pr173
+        + pr3 * pr186);
     dq[70usize] = 0.0;
     dq[71usize] = 0.0;
     dq[72usize] = 0.0;
     dq[73usize] = 0.0;
     dq[74usize] = 0.0;
     dq[75usize] = ig22 * (x681 - x703 + x14 * u3d);
-    dq[76usize] = -(ig22
-        * (x757 + x789 - x790 - x791 - x7 * (x2 * x4 * u3d + x5 * u4d)));
+    dq[76usize] = -(ig22 * (x757 + x789 - x790 - x791 - x7 * (u3d * pr7 + x5 * u4d)));
     dq[77usize] = 0.0;
-    dq[78usize] = -(ig22
-        * (x11 * u3d + x4 * x6 * u4d + x7 * u5d - x136 + x826 + x833 + x834));
+    dq[78usize] = -(ig22 * (x11 * u3d + u4d * pr3 + pr173 - x136 + x826 + x833 + x834));
     dq[79usize] = 0.0;
     dq[80usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x891 - x0 * x893)
-        - rr * md * (2.0 * (u4 * x0 * x2) - 2.0 * (u3 * x1 * x3))
+    du[2usize] = mc * (x1 * x891 - x0 * x893) - (2.0 * (x0 * pr18) - 2.0 * pr153) * pr26
         + me * (x1 * x894 - x0 * x896) + mf * x900 + mg * x900;
-    du[3usize] = mc * (x1 * x903 + u3 * x0 * x902)
-        - rr * md * (2.0 * (u3 * x0 * x2) - 2.0 * (u4 * x1 * x3))
-        + me * (x1 * x907 + u3 * x0 * x905) + mf * x913 + mg * x913;
+    du[3usize] = mc * (x1 * x903 + x902 * pr36)
+        - (2.0 * pr150 - 2.0 * (x1 * pr16)) * pr26 + me * (x1 * x907 + x905 * pr36)
+        + mf * x913 + mg * x913;
     du[4usize] = -(mc * (x1 * x916 + x0 * x915) - me * (x1 * x922 - x0 * x920)
         - mf * x928 - mg * x928);
     du[5usize] = 0.0;
@@ -4167,11 +4441,11 @@ pub fn dynamics_jacobian(
     du[9usize] = 0.0;
     du[10usize] = 0.0;
     du[11usize] = -(mc * (x1 * x893 + x0 * x891)
-        + rr * md * (2.0 * (u4 * x1 * x2) + 2.0 * (u3 * x0 * x3))
-        + me * (x1 * x896 + x0 * x894) + mf * x939 + mg * x939);
-    du[12usize] = mc * (u3 * x1 * x902 - x0 * x903)
-        - rr * md * (2.0 * (u3 * x1 * x2) + 2.0 * (u4 * x0 * x3))
-        - me * (x0 * x907 - u3 * x1 * x905) - mf * x940 - mg * x940;
+        + (2.0 * (x1 * pr18) + 2.0 * pr149) * pr26 + me * (x1 * x896 + x0 * x894)
+        + mf * x939 + mg * x939);
+    du[12usize] = mc * (x902 * pr37 - x0 * x903)
+        - (2.0 * pr154 + 2.0 * (x0 * pr16)) * pr26 - me * (x0 * x907 - x905 * pr37)
+        - mf * x940 - mg * x940;
     du[13usize] = mc * (x0 * x916 - x1 * x915) - me * (x1 * x920 + x0 * x922)
         - x330 * (x1 * x925 + x0 * x927);
     du[14usize] = 0.0;
@@ -4182,61 +4456,59 @@ pub fn dynamics_jacobian(
     du[19usize] = 0.0;
     du[20usize] = x2
         * (x3 * x725 - x5 * (x256 + x946 - x947 - x948 - x949 + x954 - x955) - x4 * x996)
-        + mc * (x3 * x42 * x893 - x37 * x891) + me * (x311 * x896 - x314 * x894)
-        + mf * x942 + mg * x942 + x3 * (x2 * x652 + x950 - x951)
+        + mc * (x893 * pr68 - x37 * x891) + me * (x311 * x896 - x314 * x894) + mf * x942
+        + mg * x942 + x3 * (x2 * x652 + x950 - x951)
         + x11 * (x264 + x265 - x970 - x971 - x972)
-        + x15 * (x267 + x268 - x269 - x270 + x975) + if22 * x15 * x984
-        + x15 * ig22 * x992 - x11 * (x982 + x983) - x11 * (x990 + x991);
+        + x15 * (x267 + x268 - x269 - x270 + x975) + x984 * pr49 + x992 * pr58
+        - x11 * (x982 + x983) - x11 * (x990 + x991);
     du[21usize] = x2
         * (2.0 * x1025 - x5 * (x273 - x274 - x281 - x998 + x999 + x1001) - x4 * x1024)
-        + mc * (u5 * x2 * x37 * x892 - u4 * x3 * x37 * x901 - u3 * x3 * x42 * x902)
+        + mc * (x892 * pr187 - x37 * pr196 - x902 * pr188)
         + x11 * (x282 - x283 - x1007 + x1008 - x1009)
         + x15 * (x286 + x287 - x288 - x289 + x1011) + x11 * (x1015 - x1016)
-        + if22 * x15 * x1017 + x11 * (x1020 - x1021) + x15 * ig22 * x1022
-        - me * (x2 * x314 * x906 + x3 * x314 * x904 + u3 * x311 * x905)
-        - x330 * (x3 * x75 * x908 + u3 * x318 * x909 - x2 * x75 * x911)
+        + x1017 * pr49 + x11 * (x1020 - x1021) + x1022 * pr58
+        - me * (x906 * pr52 + x904 * pr14 + x905 * pr118)
+        - x330 * (x908 * pr13 + x909 * pr77 - x911 * pr51)
         - x3 * (x276 - x277 - x278 - x279 + x280 + x307);
-    du[22usize] = mc * (x2 * x37 * x247 + x3 * x42 * x915 + x3 * x37 * x914)
-        + me * (x311 * x920 + x2 * x314 * x921 - x3 * x314 * x919) + mf * x1026
-        + mg * x1026 - x11 * (x297 - x1037) + x11 * (x1030 + x1031 + x1032)
-        - x15 * (x1033 + x1034) + x11 * (x1039 + x1040) - x7 * (x176 + x190) * x1028
+    du[22usize] = mc * (x37 * pr158 + x915 * pr68 + x914 * pr24)
+        + me * (x311 * x920 + x921 * pr52 - x919 * pr14) + mf * x1026 + mg * x1026
+        - x11 * (x297 - x1037) + x11 * (x1030 + x1031 + x1032) - x15 * (x1033 + x1034)
+        + x11 * (x1039 + x1040) - (x176 + x190) * pr54
         - x2 * (x4 * x1041 + x5 * (x98 - 2.0 * x99 - x211 - x291 - x292));
     du[23usize] = x306;
-    du[24usize] = me * (x311 * x931 - x2 * x314 * x932 - x3 * x314 * x930) + mf * x1042
+    du[24usize] = me * (x311 * x931 - x932 * pr52 - x930 * pr14) + mf * x1042
         + mg * x1042 - x11 * (x141 - x298 + x1044)
-        + x15 * (x138 + 2.0 * x139 - x299 - x1047) - ie31 * x2 * x4 * x1048
-        - x11 * (x172 - x1050) - if22 * x15 * x1046 - x11 * (x186 - x1051)
-        - x15 * ig22 * x1046;
-    du[25usize] = x2 * x4 * x1059 - x11 * (x302 - x1053) - x1060;
-    du[26usize] = -(x1060 - x2 * x4 * x1058);
+        + x15 * (x138 + 2.0 * x139 - x299 - x1047) - x1048 * pr92 - x11 * (x172 - x1050)
+        - x1046 * pr49 - x11 * (x186 - x1051) - x1046 * pr58;
+    du[25usize] = x1059 * pr7 - x11 * (x302 - x1053) - x1060;
+    du[26usize] = -(x1060 - x1058 * pr7);
     du[27usize] = 0.0;
     du[28usize] = 0.0;
-    du[29usize] = -(x5 * x996 + x2 * (2.0 * x1025 + mc * x42 * x891)
-        + me * (x2 * x322 * x894 - x3 * x7 * x61 * x894) + mf * x1061 + mg * x1061
+    du[29usize] = -(x5 * x996 + x2 * (2.0 * x1025 + x891 * pr30)
+        + me * (x894 * pr159 - x894 * pr100) + mf * x1061 + mg * x1061
         - x4
             * (x256 + x946 - x947 - x948 - x949 + x954 - x955 - x7 * x1065
                 + x6 * x1062));
     du[30usize] = x4
         * (x273 - x274 - x281 - x998 + x999 + x1001 + x6 * x1066 - x7 * x1069)
-        + x330 * (d3 * x7 * x908 + x326 * x911) + u5 * mc * x42 * x892
-        - me * (x322 * x906 - x7 * x61 * x904) - x5 * x1024;
-    du[31usize] = mc * x42 * x247
+        + x330 * (x908 * pr6 + x326 * x911) + pr30 * pr126
+        - me * (x322 * x906 - x904 * pr2) - x5 * x1024;
+    du[31usize] = x247 * pr30
         + x4 * (x98 - 2.0 * x99 - x211 - x291 - x292 + x7 * x1072 - x6 * x1071)
-        + me * (x322 * x921 + x7 * x61 * x919) + mf * x1070 + mg * x1070 - x5 * x1041;
+        + me * (x322 * x921 + x919 * pr2) + mf * x1070 + mg * x1070 - x5 * x1041;
     du[32usize] = -(id22 * x92);
-    du[33usize] = -(x4 * (x6 * x1074 + x7 * x1077) + me * (x322 * x932 - x7 * x61 * x930)
-        + mf * x1073 + mg * x1073 + ie31 * x5 * x1048);
-    du[34usize] = x5 * x1059 - x4 * x6 * x1078;
-    du[35usize] = -(x4 * x6 * x1056 - x5 * x1058);
+    du[33usize] = -(x4 * (x6 * x1074 + x7 * x1077) + me * (x322 * x932 - x930 * pr2)
+        + mf * x1073 + mg * x1073 + x1048 * pr91);
+    du[34usize] = x5 * x1059 - x1078 * pr3;
+    du[35usize] = -(x1056 * pr3 - x5 * x1058);
     du[36usize] = 0.0;
     du[37usize] = 0.0;
     du[38usize] = x950 - x951 + x2 * x882 + x6 * x1065 + x7 * x1062
-        - mc * (x40 * x893 + x3 * x37 * x891) - me * (x332 * x896 + x3 * x314 * x894)
-        - mf * x1079 - mg * x1079;
+        - mc * (x40 * x893 + x891 * pr24) - me * (x332 * x896 + x894 * pr14) - mf * x1079
+        - mg * x1079;
     du[39usize] = -(x276 - x277 - x278 - x279 + x280 + x307
-        + mc * (u4 * x37 * x901 - u3 * x40 * x902)
-        + me * (x314 * x904 - u3 * x332 * x905) + mf * x1080 + mg * x1080 - x7 * x1066
-        - x6 * x1069);
+        + mc * (x901 * pr80 - x902 * pr75) + me * (x314 * x904 - x905 * pr119)
+        + mf * x1080 + mg * x1080 - x7 * x1066 - x6 * x1069);
     du[40usize] = -(x6 * x1072 + x7 * x1071 + mc * (x40 * x915 - x37 * x914)
         + me * (x332 * x920 + x314 * x919) + mf * x1081 + mg * x1081);
     du[41usize] = 0.0;
@@ -4247,7 +4519,7 @@ pub fn dynamics_jacobian(
     du[45usize] = 0.0;
     du[46usize] = 0.0;
     du[47usize] = x306;
-    du[48usize] = -(id22 * x275);
+    du[48usize] = -pr143;
     du[49usize] = 0.0;
     du[50usize] = 0.0;
     du[51usize] = 0.0;
@@ -4256,28 +4528,27 @@ pub fn dynamics_jacobian(
     du[54usize] = 0.0;
     du[55usize] = 0.0;
     du[56usize] = -(x271 + x272 - x977 + x978 + x979 + x986 - x987 + x994 - x995
-        - d3 * x330 * (x7 * (x4 * x899 + x3 * x5 * x897) - x2 * x6 * x897)
-        - me * (x7 * (x4 * x61 * x896 + x3 * x5 * x61 * x894) - x2 * x6 * x61 * x894));
+        - (x7 * (x4 * x899 + x897 * pr10) - x897 * pr50) * pr4
+        - me * (x7 * (x896 * pr25 + x61 * x894 * pr10) - x894 * pr98));
     du[57usize] = -(x290 + x1012 - x1013 - x1018 - x1023 - x4 * (x7 * x888 + x6 * x889)
-        - d3 * x330 * (x7 * (x5 * x908 - u3 * x4 * x909) + x6 * x911)
-        - me * (x7 * (x5 * x61 * x904 - u3 * x4 * x61 * x905) - x6 * x61 * x906));
+        - (x7 * (x5 * x908 - x909 * pr12) + x6 * x911) * pr4
+        - me * (x7 * (x904 * pr20 - x905 * pr189) - x906 * pr8));
     du[58usize] = x1035 + x1036 - x6 * x888
-        + me * (x7 * (x4 * x61 * x920 + x5 * x61 * x919) + x6 * x61 * x921)
+        + me * (x7 * (x920 * pr25 + x919 * pr20) + x921 * pr8)
         + if11 * (2.0 * x81 - x133 + x170 - x1029)
         + ig11 * (2.0 * x81 - x133 + x183 - x1029)
-        + d3 * x330 * (x7 * (x4 * x925 + x5 * x924) + x6 * x926)
-        + x7 * (x141 + x172 + x186 - ie11 * x119 - x300 - x301);
+        + (x7 * (x4 * x925 + x5 * x924) + x6 * x926) * pr4
+        + x7 * (x141 + x172 + x186 - pr89 - x300 - x301);
     du[59usize] = 0.0;
-    du[60usize] = -(ie31 * x1048
-        - me * (x7 * (x4 * x61 * x931 + x5 * x61 * x930) - x6 * x61 * x932)
-        - d3 * x330 * (x7 * (d3 * x4 * x935 + d3 * x5 * x934) - d3 * x6 * x7 * x936));
+    du[60usize] = -(ie31 * x1048 - me * (x7 * (x931 * pr25 + x930 * pr20) - x932 * pr8)
+        - (x7 * (x4 * pr48 + x5 * pr63) - x6 * pr74) * pr4);
     du[61usize] = x1059;
     du[62usize] = x1058;
     du[63usize] = 0.0;
     du[64usize] = 0.0;
     du[65usize] = x1063 + x1064;
     du[66usize] = x1067 + x1068;
-    du[67usize] = -(x7 * x191 * x1028);
+    du[67usize] = -pr191;
     du[68usize] = 0.0;
     du[69usize] = -(x1075 + x1076);
     du[70usize] = 0.0;
@@ -4286,9 +4557,9 @@ pub fn dynamics_jacobian(
     du[73usize] = 0.0;
     du[74usize] = x1064;
     du[75usize] = x1068;
-    du[76usize] = -(x7 * ig22 * x1028);
+    du[76usize] = -(ig22 * pr54);
     du[77usize] = 0.0;
-    du[78usize] = -(ig22 * x1046);
+    du[78usize] = -pr185;
     du[79usize] = 0.0;
     du[80usize] = 0.0;
     dr[0usize] = 0.0;
@@ -4328,7 +4599,7 @@ pub fn dynamics_jacobian(
     dr[34usize] = 0.0;
     dr[35usize] = -1.0;
 }
-/// `d(B u)/dq`, row-major. 623 operations.
+/// `d(B u)/dq`, row-major. 536 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -4360,24 +4631,33 @@ pub fn velocity_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr1 = x2 * x7;
+    let pr7 = x3 * x6;
+    let x8 = pr1 + x5 * pr7;
+    let pr19 = x3 * x7;
+    let pr18 = x2 * x5;
+    let x9 = pr19 - x6 * pr18;
+    let x10 = x2 * x6 - x5 * pr19;
+    let pr22 = x5 * pr1;
+    let x11 = pr7 + pr22;
     let x12 = -(x11.powi(2i32) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = ir0;
-    let x14 = d2 * x5;
+    let pr17 = d2 * x5;
+    let x14 = pr17;
     let x15 = d3 * x9;
     let x16 = d2 * x4;
-    let x17 = d3 * x7;
+    let pr10 = d3 * x7;
+    let x17 = pr10;
     let x18 = d3 * x6;
-    let x19 = rf * x7 * x11 * ir0;
+    let pr0 = rf * x7;
+    let pr28 = x11 * pr0;
+    let x19 = pr28 * ir0;
     let x20 = u2 * x0 - u1 * x1;
     let x21 = d1 + x18 + x19;
     let x22 = x5 * x21;
-    let x23 = d2 * x3 * x5;
+    let x23 = x3 * pr17;
     let x24 = d3 * x10;
     let x25 = d1 + x18;
     let x26 = x5 * x25;
@@ -4387,49 +4667,55 @@ pub fn velocity_constraint_jacobian(
     let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
     let x31 = x3 * ir0;
     let x32 = x6 * x11 * ir0;
-    let x33 = x8 * x11 * ir0;
+    let pr23 = x8 * x11;
+    let x33 = pr23 * ir0;
     let x34 = x11.powi(2i32) * ir0;
     let x35 = x10.powi(2i32) * ir0;
-    let x36 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let pr27 = x10.powi(2i32) * x11.powi(2i32);
+    let x36 = pr27 * ir0.powi(3i32);
     let x37 = x10 * ir0;
-    let x38 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr26 = x10 * x11.powi(2i32);
+    let x38 = pr26 * ir0.powi(3i32);
     let x39 = x37 + x38;
     let x40 = x3 * x25;
     let x41 = x11.powi(2i32) * ir0.powi(3i32);
     let x42 = x13 + x41;
-    let x43 = x9 * x10 * ir0;
-    let x44 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr5 = x9 * x10;
+    let x43 = pr5 * ir0;
+    let pr29 = x11.powi(2i32) * pr5;
+    let x44 = pr29 * ir0.powi(3i32);
     let x45 = x9 * ir0;
-    let x46 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr24 = x9 * x11.powi(2i32);
+    let x46 = pr24 * ir0.powi(3i32);
     let x47 = x45 + x46;
     let x48 = x17 - rf * (x32 - x7 * x47);
     let x49 = x11.powi(4i32) * ir0.powi(3i32);
-    let x50 = rf * x5 * x7 * x39;
+    let x50 = x5 * x39 * pr0;
     let x51 = x23
         + x4
             * (x40
-                - rf * x7
-                    * (x2
-                        * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x30));
+                - (x2
+                    * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
+                        - 3.0 * (pr26 * ir0.powi(5i32))
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x30)
+                    * pr0);
     let x52 = x24
         + rf
-            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - x8 * x11 * ir0.powi(3i32)
-                - x9 * x10 * ir0.powi(3i32)
-                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
+                - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+                + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
     let x53 = x6 * x47;
     let x54 = x7 * x11 * ir0;
-    let x55 = x31 - x2 * x10 * x11 * ir0.powi(3i32);
-    let x56 = d2 + rf * x2 * x4 * x7.powi(2i32) * x42;
+    let pr4 = x10 * x11;
+    let x55 = x31 - x2 * pr4 * ir0.powi(3i32);
+    let pr15 = rf * x2;
+    let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
     let x57 = x17
         + rf
             * (x7
                 * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
-                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    - 3.0 * (pr24 * ir0.powi(5i32))
                     + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
     let x58 = x8 * ir0;
     dq[0usize] = 0.0;
@@ -4440,26 +4726,26 @@ pub fn velocity_constraint_jacobian(
             * (x15 - x28
                 - rf
                     * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
-                        + x10.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x49
+                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
+                        + x49
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
+    let pr8 = x4.powi(2i32) * pr1;
+    let pr12 = u5 * x2;
+    let pr6 = u7 * x4;
     dq[4usize] = u4 * x51
-        - u5 * x2
-            * (x16 - x26
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
-                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x30))
-        + u7 * x2 * x4 * x57;
+        - (x16 - x26
+            + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
+                - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x30) * pr0)
+            * pr12 + x2 * x57 * pr6;
     dq[5usize] = 0.0;
-    dq[6usize] = u4 * x52 + u5 * x2 * x4 * x57
+    let pr25 = x9.powi(2i32) * x11.powi(2i32);
+    dq[6usize] = u4 * x52 + x4 * x57 * pr12
         - u7
             * (x15
                 - rf
                     * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr25 * ir0.powi(5i32)) - 5.0 * (pr25 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0)));
     dq[7usize] = 0.0;
@@ -4485,69 +4771,69 @@ pub fn velocity_constraint_jacobian(
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
     dq[29usize] = x20;
+    let pr9 = u8 * rf;
     dq[30usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
-        - u7 * rf * x4 * (x6 * x39 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32))
-        + u8 * rf * (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)));
+        - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
+        + (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+    let pr20 = x3 * x11;
+    let pr3 = x4 * pr0;
+    let pr14 = u8 * pr3;
     dq[31usize] = -(u5
-        * (x4 * (d1 + x18 + x19 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
-            + x5 * x56) + u3 * (x23 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x39) + x40))
+        * (x4 * (d1 + x18 + x19 - x2.powi(2i32) * pr28 * ir0.powi(3i32)) + x5 * x56)
+        + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
         - u7
-            * (d3 * x5 * x7
-                + rf
-                    * (x2 * x4.powi(2i32) * x7 * (x6 * x42 - x3 * x11 * ir0.powi(3i32))
-                        + x5 * (x31 - x32))) + u8 * rf * x4 * x7 * x55);
+            * (x5 * pr10
+                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x31 - x32)))
+        + x55 * pr14);
     dq[32usize] = 0.0;
-    dq[33usize] = -(u8 * rf * (x58 + x9 * x10 * x11 * ir0.powi(3i32))
-        + u5 * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x48)
+    let pr2 = x9 * x11;
+    dq[33usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
+        + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
         + u3 * (x24 + rf * (x33 + x43 + x44))
-        + u7 * x4 * (x18 + rf * (x53 + x54 - x3 * x9 * x11 * ir0.powi(3i32))));
+        + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
     dq[38usize] = x27;
-    dq[39usize] = u8 * rf * x4 * x7 * x10 * x11 * ir0.powi(3i32)
-        + u3 * rf * x4 * x7 * x39
-        + u5 * (x2 * (x14 + x4 * x21) + rf * x3 * x4 * x7 * x39)
+    let pr30 = x39 * pr3;
+    let pr16 = rf * x6;
+    let pr11 = x8 * x11.powi(2i32);
+    dq[39usize] = pr4 * pr14 * ir0.powi(3i32) + u3 * pr30
+        + u5 * (x2 * (x14 + x4 * x21) + x3 * pr30)
         - u4
-            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x17 - rf * x6 * x11 * ir0 - x50)
-                + x3 * (rr - x16 + x22 - rf * x6 * x39))
+            * (rf * pr4 * ir0.powi(3i32) + x2 * (x17 - x11 * pr16 * ir0 - x50)
+                + x3 * (rr - x16 + x22 - x39 * pr16))
         - u7
             * (d3 * x11
                 + rf
-                    * (x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
-                        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32)));
-    dq[40usize] = -(u7 * x4
-        * (d3 * x3 * x7
-            + rf
-                * (x13
-                    + x2 * x7
-                        * (x5 * x11 * ir0.powi(3i32) - x58
-                            - x8 * x11.powi(2i32) * ir0.powi(3i32))
-                    - x3 * x6 * x11 * ir0))
-        - u3 * (x16 - x26 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x42))
-        + u5 * x3 * (x22 - x4 * x56)
+                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3i32) - x8 * x10 * ir0
+                        - x10 * pr11 * ir0.powi(3i32)));
+    let pr21 = x5 * x11;
+    let pr13 = u5 * x3;
+    dq[40usize] = -((x3 * pr10
+        + rf
+            * (x13 + (pr21 * ir0.powi(3i32) - x58 - pr11 * ir0.powi(3i32)) * pr1
+                - x11 * pr7 * ir0)) * pr6
+        - u3 * (x16 - x26 - (pr21 * ir0 - x42 * pr8) * pr0) + (x22 - x4 * x56) * pr13
         - u4
-            * (rf * x2 * x3 * x4 * x6 * x7 * x42
+            * (x2 * x42 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + rf * x7 * (x29 + x2 * x5 * x7 * x42))
-                        - rf * x4 * x7 * x11 * ir0.powi(3i32)))
-        + u8 * rf * x7 * (x5 * ir0 - x2 * x4.powi(2i32) * x7 * x11 * ir0.powi(3i32)));
+                    * (x14 + x4 * (d1 + x18 + (x29 + x42 * pr22) * pr0)
+                        - x11 * pr3 * ir0.powi(3i32)))
+        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
     dq[41usize] = 0.0;
-    dq[42usize] = x4
-        * (u8 * rf * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32)) - u5 * x3 * x48)
-        + u4
-            * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x48
-                - x3 * (x18 + rf * (x53 + x54)))
+    dq[42usize] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3i32)) * pr9 - x48 * pr13)
+        + u4 * (rf * pr2 * ir0.powi(3i32) - x48 * pr18 - x3 * (x18 + rf * (x53 + x54)))
         - u7
             * (d3 * x8
                 - rf
-                    * (x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
-                        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32))) - u3 * x4 * x48;
+                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3i32) - x8 * x9 * ir0
+                        - x9 * pr11 * ir0.powi(3i32))) - u3 * x4 * x48;
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2478 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2038 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -4588,24 +4874,35 @@ pub fn acceleration_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr7 = x2 * x7;
+    let pr8 = x3 * x6;
+    let x8 = pr7 + x5 * pr8;
+    let pr17 = x3 * x7;
+    let pr21 = x2 * x6;
+    let x9 = pr17 - x5 * pr21;
+    let x10 = pr21 - x5 * pr17;
+    let pr67 = x5 * pr7;
+    let x11 = pr8 + pr67;
     let x12 = -(x11.powi(2i32) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = ir0;
     let x14 = d1 * x4;
-    let x15 = d2 * x5;
+    let pr59 = d2 * x5;
+    let x15 = pr59;
     let x16 = x14 + x15;
     let x17 = d3 * x9;
     let x18 = d1 * x5;
     let x19 = d2 * x4;
-    let x20 = d3 * x7;
-    let x21 = d3 * x6;
-    let x22 = rf * x6 * x11 * ir0;
-    let x23 = rf * x7 * x11 * ir0;
+    let pr61 = d3 * x7;
+    let x20 = pr61;
+    let pr60 = d3 * x6;
+    let x21 = pr60;
+    let pr68 = x6 * x11;
+    let x22 = rf * pr68 * ir0;
+    let pr6 = rf * x7;
+    let pr87 = x11 * pr6;
+    let x23 = pr87 * ir0;
     let x24 = u1 * x0;
     let x25 = u2 * x1;
     let x26 = u2 * x0;
@@ -4613,72 +4910,98 @@ pub fn acceleration_constraint_jacobian(
     let x28 = x26 - x27;
     let x29 = d1 + x21 + x23;
     let x30 = x5 * x29;
-    let x31 = d2 * x3 * x5;
+    let x31 = x3 * pr59;
     let x32 = d3 * x10;
     let x33 = u5 * d2;
-    let x34 = u5 * d2 * x5;
-    let x35 = u7 * d3 * x6;
-    let x36 = u7 * d3 * x7;
+    let pr2 = u5 * x5;
+    let x34 = d2 * pr2;
+    let pr12 = u7 * x6;
+    let x35 = d3 * pr12;
+    let pr25 = u7 * d3;
+    let x36 = x7 * pr25;
     let x37 = d1 + x21;
     let x38 = x5 * x37;
-    let x39 = u3 * x3;
-    let x40 = u4 * x5;
-    let x41 = u4 * x3 * x4 * x7;
-    let x42 = u5 * x5 * x6;
-    let x43 = u7 * x4 * x7;
-    let x44 = u7 * x4 * x6;
-    let x45 = u5 * x5 * x7;
-    let x46 = u4 * x2 * x4 * x7;
+    let pr34 = u3 * x3;
+    let x39 = pr34;
+    let pr52 = u4 * x5;
+    let x40 = pr52;
+    let pr0 = x4 * x7;
+    let pr11 = u4 * x3;
+    let x41 = pr0 * pr11;
+    let x42 = x6 * pr2;
+    let x43 = u7 * pr0;
+    let pr65 = x4 * pr12;
+    let x44 = pr65;
+    let pr69 = x7 * pr2;
+    let x45 = pr69;
+    let pr4 = u4 * x2;
+    let x46 = pr0 * pr4;
     let x47 = -(u3 * x1);
-    let x48 = u3 * x0;
-    let x49 = -(u3 * x0);
+    let pr51 = u3 * x0;
+    let x48 = pr51;
+    let x49 = -pr51;
     let x50 = x24 + x25;
-    let x51 = u5 * x4 * x29;
+    let pr16 = u5 * x4;
+    let x51 = x29 * pr16;
     let x52 = rr + x18 - x19;
-    let x53 = u7 * x5;
+    let pr36 = u7 * x5;
+    let x53 = pr36;
     let x54 = u4 + x53;
-    let x55 = u5 * x4 * x6;
+    let x55 = x6 * pr16;
     let x56 = x55 - x7 * x54;
     let x57 = u7 + x40;
-    let x58 = x3 * x56 + x2 * x6 * x57;
+    let x58 = x3 * x56 + x57 * pr21;
     let x59 = x2 * x52;
     let x60 = u4 + 2.0 * x53;
-    let x61 = x3 * x6 * x57 - x2 * x56;
-    let x62 = u5 * x4 * x7;
+    let x61 = x57 * pr8 - x2 * x56;
+    let pr35 = u5 * pr0;
+    let x62 = pr35;
     let x63 = x6 * x54 + x62;
-    let x64 = x2 * x63 - x3 * x7 * x57;
+    let x64 = x2 * x63 - x57 * pr17;
     let x65 = x11 * ir0;
     let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
     let x67 = x3 * ir0;
-    let x68 = x6 * x11 * ir0;
+    let x68 = pr68 * ir0;
     let x69 = x67 - x68;
-    let x70 = x8 * x11 * ir0;
+    let pr70 = x8 * x11;
+    let x70 = pr70 * ir0;
     let x71 = 2.0 * x55 - x7 * x60;
     let x72 = 2.0 * u7 + x40;
-    let x73 = u5.powi(2i32) * x2 * x5 * x6 + u4 * (x3 * x71 + x2 * x6 * x72)
-        + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * x9);
+    let pr20 = u5.powi(2i32) * x5;
+    let pr9 = u5 * x2;
+    let pr100 = pr0 * pr9;
+    let x73 = pr20 * pr21 + u4 * (x3 * x71 + x72 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
     let x74 = 2.0 * x62 + x6 * x60;
-    let x75 = u5.powi(2i32) * x2 * x5 * x7 + u4 * (x3 * x74 + x2 * x7 * x72)
-        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x11);
+    let pr39 = x4 * x6;
+    let pr56 = u7 * x11;
+    let x75 = pr7 * pr20 + u4 * (x3 * x74 + x72 * pr7)
+        - u7 * (2.0 * (pr9 * pr39) - pr56);
     let x76 = 2.0 * x14 + 2.0 * x15;
     let x77 = x3 * x63;
-    let x78 = x2 * x7 * x57;
+    let x78 = x57 * pr7;
     let x79 = x77 + x78;
     let x80 = u5 * x29;
     let x81 = x64 * ir0;
-    let x82 = x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let pr5 = x11.powi(2i32) * x64;
+    let x82 = pr5 * ir0.powi(3i32);
     let x83 = x81 + x82;
-    let x84 = u7 * x6 * x11 * ir0;
+    let x84 = x11 * pr12 * ir0;
     let x85 = rf * (x84 + x7 * x83);
     let x86 = x36 - x85;
-    let x87 = u4 * x2 * ir0;
-    let x88 = x3 * x11 * x64 * ir0.powi(3i32);
-    let x89 = u7 * x7 * x11 * ir0;
+    let x87 = pr4 * ir0;
+    let pr14 = x11 * x64;
+    let x88 = x3 * pr14 * ir0.powi(3i32);
+    let pr27 = u7 * x7;
+    let x89 = x11 * pr27 * ir0;
     let x90 = x6 * x83;
-    let x91 = x10 * x64 * ir0;
-    let x92 = x10 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x93 = x11 * x79 * ir0;
-    let x94 = x10 * x11 * x64 * ir0.powi(3i32);
+    let pr45 = x10 * x64;
+    let x91 = pr45 * ir0;
+    let pr76 = x10 * pr5;
+    let x92 = pr76 * ir0.powi(3i32);
+    let pr82 = x11 * x79;
+    let x93 = pr82 * ir0;
+    let pr3 = x10 * x11;
+    let x94 = x64 * pr3 * ir0.powi(3i32);
     let x95 = x79 * ir0;
     let x96 = u4 * (rr - x19 + x30);
     let x97 = u4 * (x20 - x22);
@@ -4686,240 +5009,263 @@ pub fn acceleration_constraint_jacobian(
     let x99 = u3 * x11 * ir0 + u8 * ir0;
     let x100 = u5 * ir0;
     let x101 = x11 * x58 * ir0;
-    let x102 = x8 * x64 * ir0;
-    let x103 = x8 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x104 = u5 * x5 * x29;
-    let x105 = u5 * x4 * x86;
+    let pr42 = x8 * x64;
+    let x102 = pr42 * ir0;
+    let x103 = x8 * pr5 * ir0.powi(3i32);
+    let x104 = x29 * pr2;
+    let x105 = x86 * pr16;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = u4 * x3 * x52;
+    let x107 = x52 * pr11;
     let x108 = x42 + x43;
-    let x109 = u4 * x2 * x4 * x6 - x3 * x108;
+    let x109 = pr4 * pr39 - x3 * x108;
     let x110 = x44 - x45;
     let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
     let x112 = u7 * x8;
     let x113 = x10.powi(2i32) * ir0;
-    let x114 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let pr78 = x10.powi(2i32) * x11.powi(2i32);
+    let x114 = pr78 * ir0.powi(3i32);
     let x115 = x106 - x113 - x114;
     let x116 = x10 * ir0;
-    let x117 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr10 = x10 * x11.powi(2i32);
+    let x117 = pr10 * ir0.powi(3i32);
     let x118 = x116 + x117;
     let x119 = x41 - x2 * x110;
     let x120 = x3 * x37;
     let x121 = x11.powi(2i32) * ir0.powi(3i32);
     let x122 = x13 + x121;
-    let x123 = x9 * x10 * ir0;
-    let x124 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr22 = x9 * x10;
+    let x123 = pr22 * ir0;
+    let pr73 = x9 * pr10;
+    let x124 = pr73 * ir0.powi(3i32);
     let x125 = x70 + x123 + x124;
     let x126 = x9 * ir0;
-    let x127 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr18 = x9 * x11.powi(2i32);
+    let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
     let x129 = x68 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
-    let x132 = rf * x5 * x7 * x118;
+    let pr32 = x118 * pr6;
+    let x132 = x5 * pr32;
     let x133 = x31
         + x4
             * (x120
-                - rf * x7
-                    * (x2
-                        * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x66));
-    let x134 = x4 * (d1 + x21 + rf * x7 * (x65 + x2 * x5 * x7 * x122));
+                - (x2
+                    * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                        - 3.0 * (pr10 * ir0.powi(5i32))
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x66)
+                    * pr6);
+    let x134 = x4 * (d1 + x21 + (x65 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - x8 * x11 * ir0.powi(3i32)
-                - x9 * x10 * ir0.powi(3i32)
-                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+                - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+                + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
     let x137 = x6 * x128;
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x67 - x2 * x10 * x11 * ir0.powi(3i32);
-    let x142 = d2 + rf * x2 * x4 * x7.powi(2i32) * x122;
+    let x141 = x67 - x2 * pr3 * ir0.powi(3i32);
+    let pr28 = rf * x4;
+    let pr30 = x7.powi(2i32) * x122;
+    let x142 = d2 + x2 * pr28 * pr30;
     let x143 = x20
         + rf
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
-                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    - 3.0 * (pr18 * ir0.powi(5i32))
                     + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
-    let x144 = x6 * x118 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32);
-    let x145 = x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
-        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32);
-    let x146 = x6 * x122 - x3 * x11 * ir0.powi(3i32);
+    let pr41 = x6 * x118;
+    let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+    let pr1 = x9 * x11;
+    let x145 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
+        - x8 * pr10 * ir0.powi(3i32);
+    let pr62 = x3 * x11;
+    let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
     let x147 = x5 * x69;
     let x148 = x8 * ir0;
-    let x149 = x5 * x11 * ir0.powi(3i32) - x148 - x8 * x11.powi(2i32) * ir0.powi(3i32);
-    let x150 = x3 * x6 * x11 * ir0;
-    let x151 = x3 * x9 * x11 * ir0.powi(3i32);
+    let pr66 = x5 * x11;
+    let pr31 = x8 * x11.powi(2i32);
+    let x149 = pr66 * ir0.powi(3i32) - x148 - pr31 * ir0.powi(3i32);
+    let x150 = x11 * pr8 * ir0;
+    let x151 = x3 * pr1 * ir0.powi(3i32);
     let x152 = x137 + x138 - x151;
-    let x153 = x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
-        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
+        - x8 * pr18 * ir0.powi(3i32);
     let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x155 = x148 + x9 * x10 * x11 * ir0.powi(3i32);
-    let x156 = u4 * d2 * x2;
+    let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
+    let x156 = d2 * pr4;
     let x157 = 2.0 * u4 + 2.0 * x53;
     let x158 = 2.0 * x42 + 2.0 * x43;
     let x159 = 2.0 * x44 - 2.0 * x45;
-    let x160 = x2 * (x4 * x7 * x111 + 2.0 * (u5 * u7 * x5 * x6)) + u4 * x3 * x159;
-    let x161 = u4 * x2 * x16;
+    let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
+    let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
     let x163 = x0 * u2d - x1 * u1d - u3 * x50;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+    let pr15 = x11.powi(3i32) * x64;
+    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
         - x11.powi(2i32) * x79 * ir0.powi(3i32);
-    let x166 = x7 * x165 + u7 * x6 * x118;
-    let x167 = x10 * x64 * ir0.powi(3i32);
-    let x168 = x10 * x11.powi(2i32) * x64 * ir0.powi(5i32);
-    let x169 = x11 * x79 * ir0.powi(3i32);
+    let x166 = x7 * x165 + x118 * pr12;
+    let x167 = pr45 * ir0.powi(3i32);
+    let x168 = pr76 * ir0.powi(5i32);
+    let x169 = pr82 * ir0.powi(3i32);
     let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
     let x171 = x6 * x165;
-    let x172 = u4 * x10 * x11 * ir0.powi(3i32);
-    let x173 = x11 * x64 * ir0.powi(3i32);
+    let x172 = u4 * pr3 * ir0.powi(3i32);
+    let x173 = pr14 * ir0.powi(3i32);
     let x174 = x172 + x173;
-    let x175 = u7 * x7 * x118;
+    let x175 = x118 * pr27;
     let x176 = x3 * x110;
     let x177 = x46 + x176;
-    let x178 = 3.0 * x173 + 3.0 * (x11.powi(3i32) * x64 * ir0.powi(5i32));
-    let x179 = u7 * x6 * x122 + x7 * x178;
+    let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
+    let x179 = x122 * pr12 + x7 * x178;
     let x180 = x119 * ir0;
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
-    let x182 = x2 * x4 * x179 - x180 - x181;
+    let pr37 = x2 * x4;
+    let x182 = x179 * pr37 - x180 - x181;
     let x183 = x64 * ir0.powi(3i32);
-    let x184 = x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
-    let x187 = u7 * x7 * x122;
+    let x187 = x122 * pr27;
     let x188 = u3 * x165;
     let x189 = x167 + 3.0 * x168 - x169;
     let x190 = u8 * x189;
-    let x191 = x10 * x11 * u8d * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * x11 * x64 * ir0.powi(3i32) + u3 * x83;
-    let x193 = x180 + x181 + u5 * x11 * ir0;
-    let x194 = x11 * x119 * ir0.powi(3i32);
+    let x191 = u8d * pr3 * ir0.powi(3i32);
+    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x83;
+    let pr53 = u5 * x11;
+    let x193 = x180 + x181 + pr53 * ir0;
+    let pr47 = x11 * x119;
+    let x194 = pr47 * ir0.powi(3i32);
     let x195 = x100 + x194;
-    let x196 = x9 * x11 * x64 * ir0.powi(3i32);
+    let x196 = x64 * pr1 * ir0.powi(3i32);
     let x197 = x61 * ir0;
-    let x198 = x9 * x11.powi(3i32) * x64 * ir0.powi(5i32);
+    let x198 = x9 * pr15 * ir0.powi(5i32);
     let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
-    let x200 = u7 * x11 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
+    let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
     let x201 = x81 + x82 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let x204 = x9 * x64 * ir0.powi(3i32);
-    let x205 = x9 * x11.powi(2i32) * x64 * ir0.powi(5i32);
-    let x206 = x204 + 3.0 * x205 + x11 * x61 * ir0.powi(3i32);
+    let pr71 = x9 * x64;
+    let x204 = pr71 * ir0.powi(3i32);
+    let pr72 = x9 * pr5;
+    let x205 = pr72 * ir0.powi(5i32);
+    let pr79 = x11 * x61;
+    let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
-    let x209 = x8 * x11 * x64 * ir0.powi(3i32);
+    let x209 = x8 * pr14 * ir0.powi(3i32);
     let x210 = x58 * ir0;
     let x211 = u3 * x118;
-    let x212 = u8 * x10 * x11 * ir0.powi(3i32);
+    let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
-    let x214 = x9 * x64 * ir0;
-    let x215 = x9 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x216 = u5 * rf * x4 * x7 * x118;
+    let x214 = pr71 * ir0;
+    let x215 = pr72 * ir0.powi(3i32);
+    let pr13 = rf * pr0;
+    let pr33 = x118 * pr13;
+    let x216 = u5 * pr33;
     let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
-    let x218 = u5 * x3 * x29;
+    let pr19 = u5 * x3;
+    let x218 = x29 * pr19;
     let x219 = u3 * x129;
-    let x220 = u8 * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32));
-    let x221 = u4 * x140 + u5 * x4 * x130;
+    let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
+    let x221 = u4 * x140 + x130 * pr16;
     let x222 = 2.0 * x55 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
     let x224 = 2.0 * x62 + x6 * x157;
-    let x225 = x3 * x224 + x2 * x7 * x223;
+    let x225 = x3 * x224 + x223 * pr7;
     let x226 = 2.0 * x41 - x2 * x159;
-    let x227 = x3 * x6 * x223 - x2 * x222;
-    let x228 = rf * (x84 + x7 * (x81 + x82 + u5 * x2 * x4 * x7 * x122));
+    let x227 = x223 * pr8 - x2 * x222;
+    let x228 = rf * (x84 + x7 * (x81 + x82 + x122 * pr100));
     let x229 = x81 + x82 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
+    let pr94 = x64.powi(2i32) * pr3;
+    let pr91 = x64 * x79;
+    let pr23 = x11.powi(3i32) * x64.powi(2i32);
+    let pr77 = x10 * pr23;
+    let pr97 = x79 * pr5;
+    let pr48 = x11.powi(5i32) * x64.powi(2i32);
+    let pr24 = x11.powi(4i32) * x64;
+    let pr46 = x10 * x75;
+    let pr95 = x75 * pr10;
     dq[3usize] = rf
         * (x66
-            * (u5.powi(2i32) * x3 * x5 * x7 - u4 * (x2 * x74 - x3 * x7 * x72)
-                - u7 * (2.0 * (u5 * x3 * x4 * x6) + u7 * x10))
-            + 9.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(5i32))
-            - 2.0 * (x64 * x79 * ir0.powi(3i32))
-            + 15.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-            - 6.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(5i32))
-            - 12.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(3i32))
-            - 27.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-            + 10.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(3i32))
-            - 15.0 * (x10 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x11.powi(4i32) * x64 * x79 * ir0.powi(5i32))
-            + 4.0 * (x64 * x79 * ir0) - x10 * x75 * ir0.powi(3i32)
-            - 3.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(5i32))
-            + 5.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(3i32))
-            + 3.0 * (x10 * x11.powi(4i32) * x75 * ir0.powi(5i32))
-            + 2.0 * (x10 * x75 * ir0))
+            * (pr17 * pr20 - u4 * (x2 * x74 - x72 * pr17)
+                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
+            - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
+            - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
+            - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
+            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x79 * pr24 * ir0.powi(5i32))
+            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
+            + 5.0 * (pr95 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (u5.powi(2i32) * x3 * x5 * x6 + u4 * (x3 * x6 * x72 - x2 * x71)
-                + u7 * (2.0 * (u5 * x3 * x4 * x7) + x112)) + u5d * x133 + u7d * x136
+            * (pr8 * pr20 + u4 * (x72 * pr8 - x2 * x71)
+                + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
             * (x17 - x59
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
-                        + x10.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x131
+                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
+                        + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - u5 * x2 * x76);
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x76 * pr9);
+    let pr80 = x11 * x64.powi(2i32);
+    let pr88 = x11.powi(2i32) * x75;
+    let pr38 = x2 * pr0;
+    let pr92 = x64 * x119;
+    let pr98 = x119 * pr5;
+    let pr83 = x11 * x160;
+    let pr40 = x4.powi(2i32) * pr7;
+    let pr99 = x143 * pr37;
     dq[4usize] = rf
-        * (x2 * x4 * x7
-            * (9.0 * (x11 * x64.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-                - 12.0 * (x11 * x64.powi(2i32) * ir0.powi(3i32))
-                - 27.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-                - 15.0 * (x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-                - x75 * ir0.powi(3i32) - 3.0 * (x11.powi(2i32) * x75 * ir0.powi(5i32))
-                + 5.0 * (x11.powi(2i32) * x75 * ir0.powi(3i32))
-                + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0))
-            - 2.0 * (x64 * x119 * ir0.powi(3i32))
-            - 6.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(5i32))
-            + 10.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(3i32))
-            + 6.0 * (x11.powi(4i32) * x64 * x119 * ir0.powi(5i32))
-            + 4.0 * (x64 * x119 * ir0) - x11 * x160 * ir0.powi(3i32)
-            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (x11 * x160 * ir0))
-        + u4 * (x161 - u5 * x3 * x162) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (u5 * u7 * x5 * x7) - x4 * x6 * x111) + u4 * x3 * x158)
-        + u4d * x133
+        * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
+            - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x75 * ir0.powi(3i32)
+            - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0)) * pr38
+            - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
+            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
+            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
+            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
+        + u4 * (x161 - x162 * pr19) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x111 * pr39) + x158 * pr11) + u4d * x133
         - x2 * u5d
             * (x19 - x38
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
-                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x66))
-        + x2 * x4 * u7d * x143;
+                + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                    - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x66) * pr6)
+        + u7d * pr99;
     dq[5usize] = 0.0;
+    let pr93 = x64.powi(2i32) * pr1;
+    let pr89 = x61 * x64;
+    let pr74 = x9 * pr23;
+    let pr90 = x61 * pr5;
+    let pr81 = x11 * x73;
+    let pr44 = x9 * x75;
+    let pr96 = x75 * pr18;
+    let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
-        * (9.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x61 * x64 * ir0.powi(3i32))
-            + 15.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(5i32))
-            - 12.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(3i32))
-            - 27.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-            - 10.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(3i32))
-            - 15.0 * (x9 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-            - 6.0 * (x11.powi(4i32) * x61 * x64 * ir0.powi(5i32))
-            - 4.0 * (x61 * x64 * ir0) + x11 * x73 * ir0.powi(3i32)
-            - x9 * x75 * ir0.powi(3i32)
-            - 3.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(5i32))
-            - x11.powi(3i32) * x73 * ir0.powi(3i32)
-            + 5.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(3i32))
-            + 3.0 * (x9 * x11.powi(4i32) * x75 * ir0.powi(5i32))
-            - 2.0 * (x11 * x73 * ir0) + 2.0 * (x9 * x75 * ir0)) + d3 * x75 - u4d * x136
-        - x2 * x4 * u5d * x143
+        * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
+            + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
+            - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
+            - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
+            - 6.0 * (x61 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            + 5.0 * (pr96 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
+            + 2.0 * (pr44 * ir0)) + d3 * x75 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
                     * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0))));
     dq[7usize] = 0.0;
@@ -4945,22 +5291,24 @@ pub fn acceleration_constraint_jacobian(
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
     dq[29usize] = x163;
+    let pr57 = rf * x166;
     dq[30usize] = rf
-        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - u5 * x5 * x144)
+        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
             + u3
-                * (3.0 * (x10.powi(2i32) * x11 * x64 * ir0.powi(3i32))
-                    - 2.0 * (x11 * x64 * ir0) - 2.0 * (x10 * x79 * ir0)
-                    - x11.powi(3i32) * x64 * ir0.powi(3i32)
-                    + 3.0 * (x10.powi(2i32) * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                    - 2.0 * (x10 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+                * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
+                    - 2.0 * (x10 * x79 * ir0) - pr15 * ir0.powi(3i32)
+                    + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
+                    - 2.0 * (x79 * pr10 * ir0.powi(3i32)))
             - u8
                 * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
-                    - 3.0 * (x10.powi(2i32) * x11.powi(2i32) * x64 * ir0.powi(5i32))
-                    + 2.0 * (x10 * x11 * x79 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - u5 * x2 * x16)
-        - u5.powi(2i32) * rf * x4 * x7 * x118 - u5 * rf * x5 * x166
-        - u5d * (x132 + rf * x141) + u3d * (x17 - x59 - rf * x115)
-        + rf * x4 * u7d * x144;
+                    - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
+                    + 2.0 * (x79 * pr3 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - x16 * pr9)
+        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
+        + u3d * (x17 - x59 - rf * x115) + u7d * x144 * pr28;
+    let pr50 = pr9 * pr30;
+    let pr102 = pr28 * pr50;
+    let pr54 = u5 * x182;
     dq[31usize] = x105
         + rf
             * (x4
@@ -4968,167 +5316,148 @@ pub fn acceleration_constraint_jacobian(
                     * (x2
                         * (u7
                             * (x4
-                                * (x186 - u4 * x2 * x11 * ir0.powi(3i32) - x3 * x185 - x187)
-                                - u5 * x5 * x146) + x188
-                            + u5 * (x2 * x185 - u4 * x3 * x11 * ir0.powi(3i32)) + x190
+                                * (x186 - x11 * pr4 * ir0.powi(3i32) - x3 * x185 - x187)
+                                - x146 * pr2) + x188
+                            + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
                             + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + u7 * x5 * (x87 + x88 + x89 - x90)
-                - u5 * x2 * x11 * x119 * ir0.powi(3i32)
-                - u8 * (x10 * x11 * x119 * ir0.powi(3i32) + x177 * ir0)
+                + (x87 + x88 + x89 - x90) * pr36 - pr9 * pr47 * ir0.powi(3i32)
+                - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
                 - u3
-                    * (x10 * x119 * ir0 + x10 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                    * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
                         + x11 * x177 * ir0))
-        + u5
-            * (x4 * (x36 - u5 * rf * x2 * x4 * x7.powi(2i32) * x122 - d2 * (u5 + x39))
-                + x5 * (x80 + u3 * d1 * x3))
-        + x5 * (u7.powi(2i32) * d3 * x6 - u5 * rf * x7 * x182)
+        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x80 + d1 * pr34))
+        + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
-            * (x4 * (d1 + x21 + x23 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
-                + x5 * x142)
-        - u3d * (x31 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x118) + x120))
-        + u7d * (d3 * x5 * x7 + rf * (x2 * x4.powi(2i32) * x7 * x146 + x147))
-        - u3 * (d3 * x109 + x161);
+            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
+        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x118) * pr6 + x120))
+        + u7d * (x5 * pr61 + rf * (x146 * pr40 + x147)) - u3 * (d3 * x109 + x161);
     dq[32usize] = 0.0;
+    let pr64 = x4 * x130;
+    let pr58 = rf * pr1;
+    let pr29 = x5 * x130;
+    let pr63 = x4 * u7d;
     dq[33usize] = rf
         * (u7
-            * (x4 * (x3 * x206 + u4 * x2 * x9 * x11 * ir0.powi(3i32) - x207 - x208)
-                + u5 * x5 * x152)
-            + u5 * (u4 * x3 * x9 * x11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x9 * x10 * x64 * ir0.powi(3i32)
-                    + 3.0 * (x9 * x10 * x11.powi(2i32) * x64 * ir0.powi(5i32))
-                    + x10 * x11 * x61 * ir0.powi(3i32) + x210
-                    - x9 * x11 * x79 * ir0.powi(3i32))
+                * (x209 + x64 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x61 * pr3 * ir0.powi(3i32)
+                    + x210 - x79 * pr1 * ir0.powi(3i32))
             - u3
-                * (x101 + x102 + x103 + 3.0 * (x9 * x10 * x11 * x64 * ir0.powi(3i32))
-                    + x10 * x61 * ir0
-                    + 3.0 * (x9 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                    + x10 * x11.powi(2i32) * x61 * ir0.powi(3i32) - x9 * x79 * ir0
-                    - x9 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
-        + d3 * (u7 * x108 + u3 * x79) + u5.powi(2i32) * x4 * x130 + u5 * x5 * x203
-        - u5d * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x130)
-        - u3d * (x32 + rf * x125) - x4 * u7d * (x21 + rf * x152);
+                * (x101 + x102 + x103 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
+                    + x10 * x61 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x61 * pr10 * ir0.powi(3i32) - x9 * x79 * ir0
+                    - x79 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x79)
+        + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
+        - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
     dq[38usize] = x164;
+    let pr43 = x8 * pr15;
+    let pr26 = u4 * rf;
     dq[39usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * x10 * x11 * ir0.powi(3i32)) + x10 * x58 * ir0
-                + x10 * x11.powi(2i32) * x58 * ir0.powi(3i32) - x11 * x61 * ir0
-                + 3.0 * (x8 * x10 * x11 * x64 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0
-                - x215 + 3.0 * (x8 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                - x8 * x11.powi(2i32) * x79 * ir0.powi(3i32) - x5 * x189)
-            + x7 * (x4 * (x188 + x190 + x191) - u5 * x5 * x213) - u4 * x189)
-        - u7 * d3 * x64 + rf * x4 * x7 * u3d * x118
-        + u5d * (x2 * (x15 + x4 * x29) + rf * x3 * x4 * x7 * x118)
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x58 * ir0
+                + x58 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0 - x215
+                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x79 * pr31 * ir0.powi(3i32)
+                - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
+        - x64 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
-            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
-                + x3 * (rr - x19 + x30 - rf * x6 * x118)) - u7d * (d3 * x11 + rf * x145)
+            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
+                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
         - x3
-            * (u4 * (x51 + x5 * x98) - u4 * rf * (x171 - x175)
-                + u5.powi(2i32) * rf * x5 * x7 * x118 - u5 * rf * x4 * x166
-                + u4 * (x34 + x51 - x97 + u4 * rf * x5 * x7 * x118))
+            * (u4 * (x51 + x5 * x98) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x34 + x51 - x97 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (u5 * d2 * x4 - x104)
-                - u4 * rf * (x5 * x166 + u5 * x4 * x7 * x118)
-                + u4 * (x96 - u4 * rf * x6 * x118 - x216));
+            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (d2 * pr16 - x104)
+                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x96 - pr26 * pr41 - x216));
+    let pr49 = x122 * pr13;
+    let pr101 = pr4 * pr49;
     dq[40usize] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (u5 * x5 * x217
+                        * (x217 * pr2
                             - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
                         + u4 * x185
                         - u7
                             * (3.0 * x209 + x210
-                                - x4 * (u5 * x11 * ir0.powi(3i32) - x6 * x217) - x5 * x185
+                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
                                 + x11.powi(2i32) * x58 * ir0.powi(3i32)
-                                + 3.0 * (x8 * x11.powi(3i32) * x64 * ir0.powi(5i32))))
-                    + u3 * x193 + u8 * x195) + x5 * x192)
+                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
+                + x5 * x192)
             + u7
-                * (x4 * (x173 - x3 * x6 * x83) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x8 * x11.powi(2i32) * x119 * ir0.powi(3i32)
-                    - x5 * (x100 - x6 * x99 + x194)) - u4 * x11 * x119 * ir0.powi(3i32))
-        + u5
-            * (x4 * (u3 * x37 - x156 + x218)
-                + x5
-                    * (d2 * (u3 + u5 * x3)
-                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x122))
-        + u4
-            * (x2
-                * (x104 - u4 * rf * x2 * x4 * x6 * x7 * x122
-                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x122)
-                + u4 * x3 * x135) + u7 * d3 * (x46 + x176 - u3 * x5 * x7)
-        + u4 * x2
-            * (u7 * d3 * x4 * x7 - u5 * (x19 - x38)
-                + rf
-                    * (x7
-                        * (x5 * x193
-                            - x4 * (x81 + x82 + x2 * (x5 * x179 + u5 * x4 * x7 * x122)))
-                        - u7 * x4 * x6 * x11 * ir0))
-        + x4 * u7d * (d3 * x3 * x7 + rf * (x13 + x2 * x7 * x149 - x150))
-        - u3d * (x19 - x38 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x122))
+                * (x4 * (x173 - x83 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x100 - x6 * x99 + x194))
+            - u4 * pr47 * ir0.powi(3i32))
+        + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x104 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
+        + (x46 + x176 - u3 * x5 * x7) * pr25
+        + (pr0 * pr25 - u5 * (x19 - x38)
+            + rf
+                * (x7 * (x5 * x193 - x4 * (x81 + x82 + x2 * (x5 * x179 + x122 * pr35)))
+                    - x11 * pr65 * ir0)) * pr4
+        + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
+        - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
         + x3 * u5d * (x30 - x4 * x142)
-        - u4d
-            * (rf * x2 * x3 * x4 * x6 * x7 * x122
-                + x2 * (x15 + x134 - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (u5 * x5 * x86
-                + u4 * rf * (x2 * x4 * x7 * (x186 - x187) - x6 * (x180 + x181))
-                + u5 * rf * x4 * x7 * x182));
+            * (x86 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+                + pr13 * pr54));
     dq[41usize] = 0.0;
     dq[42usize] = rf
         * (u7
             * (x91 + x92 - x93
                 + x4
-                    * (u5 * x9 * x11 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * x9 * x11 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x58 * ir0 - x9 * x11.powi(2i32) * x58 * ir0.powi(3i32)
-                - 3.0 * (x8 * x9 * x11 * x64 * ir0.powi(3i32)) - x8 * x61 * ir0
-                - 3.0 * (x8 * x9 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                - x8 * x11.powi(2i32) * x61 * ir0.powi(3i32))
+                    * (u5 * pr1 * ir0.powi(3i32)
+                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
+                + x5 * x206 - x9 * x58 * ir0 - x58 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x61 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x61 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
-                        * (x9 * x11 * u8d * ir0.powi(3i32) + u8 * x206
+                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x206
                             + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
-            - u5 * x5 * (x219 + x220))
+            - (x219 + x220) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * x5 * x130
-                + u5.powi(2i32) * x5 * x130 - x4 * (u5 * x203 + u5d * x130))
-        + u4d * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x130 - x3 * x140)
-        - u7d * (d3 * x8 - rf * x153) - x4 * u3d * x130
+            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * pr29 + x130 * pr20
+                - x4 * (u5 * x203 + u5d * x130))
+        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
+        - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x62 + u7 * x5 * x6) + rf * (x5 * x202 - u5 * x4 * x129))
+            * (u4 * (d3 * (x62 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
                 + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
-    du[3usize] = u5 * x3 * x76 + u4 * x2 * (2.0 * rr + 2.0 * x18 - 2.0 * x19)
-        + d3 * (x3 * x222 + x2 * x6 * x223)
+    let pr84 = x11 * x225;
+    du[3usize] = x76 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+        + d3 * (x3 * x222 + x223 * pr21)
         - rf
             * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
-                + 6.0 * (x10 * x11.powi(4i32) * x64 * ir0.powi(5i32))
-                + x11 * x225 * ir0.powi(3i32) - x11.powi(3i32) * x225 * ir0.powi(3i32)
-                - 2.0 * (x11 * x225 * ir0));
+                + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
+                - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
+    let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * (x2 * x4 * x7
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
-                + 6.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)))
-            + x11 * x226 * ir0.powi(3i32) - x11.powi(3i32) * x226 * ir0.powi(3i32)
-            - 2.0 * (x11 * x226 * ir0)) - d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * x158)
-        - u5 * x2 * x162 - u4 * x3 * x76);
+        * ((4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+            + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
+            - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x76 * pr11);
     du[5usize] = 0.0;
+    let pr86 = x11 * x227;
     du[6usize] = -(rf
         * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
-            - 6.0 * (x9 * x11.powi(4i32) * x64 * ir0.powi(5i32))
-            + x11 * x227 * ir0.powi(3i32) - x11.powi(3i32) * x227 * ir0.powi(3i32)
-            - 2.0 * (x11 * x227 * ir0)) - d3 * (x2 * x224 - x3 * x7 * x223));
+            - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
+            - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
+        - d3 * (x2 * x224 - x223 * pr17));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
     du[9usize] = x47;
@@ -5151,51 +5480,46 @@ pub fn acceleration_constraint_jacobian(
     du[26usize] = 0.0;
     du[27usize] = x47;
     du[28usize] = x48;
-    du[29usize] = x26 - x27 - u4 * x2 * x52 - u5 * x3 * x16 - d3 * x58
-        + rf * (x91 + x92 - x93);
+    du[29usize] = x26 - x27 - x52 * pr4 - x16 * pr19 - d3 * x58 + rf * (x91 + x92 - x93);
+    let pr55 = u7 * x4;
     du[30usize] = u3 * (x17 - x59)
-        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - u7 * x4 * x144)
-        - u5 * rf * x5 * x7 * x118;
-    du[31usize] = -(x4 * (2.0 * x80 + u3 * x3 * x37)
+        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
+    du[31usize] = -(x4 * (2.0 * x80 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
-            * (x2 * x11 * x64 * ir0.powi(3i32) - u4 * x3 * ir0
-                - x4 * x7
-                    * (x3 * x99
-                        - x2
-                            * (x211 + x212 + u5 * x2 * x11 * ir0.powi(3i32)
-                                + u7 * x4 * x146)) + u7 * x5 * x69));
+            * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
+                - (x3 * x99
+                    - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
+                    * pr0 + x69 * pr36));
     du[32usize] = 0.0;
     du[33usize] = -(rf
         * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
-            + u8 * x155 - u5 * (x147 - x2 * x9 * x11 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x44 - x45) - u5 * x5 * x130);
+            + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x44 - x45) - x130 * pr2);
     du[34usize] = rf * (x94 - x95);
     du[35usize] = 0.0;
     du[36usize] = x49;
     du[37usize] = x47;
     du[38usize] = -(x24 + x25 + x104 - x4 * x98);
-    du[39usize] = -(u7 * d3 * x11
+    du[39usize] = -(x11 * pr25
         - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
         + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
-        + rf * (x172 + x173 - x4 * x7 * x213 + u7 * x145));
+        + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
     du[40usize] = -(x4
         * (rf
-            * (x2 * x7 * (u7 * x149 + u4 * x11 * ir0.powi(3i32) - x4 * x7 * x217)
-                + u7 * (x13 - x150)) - u3 * d2 - u4 * x2 * x29
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - u4 * x2 * x135
-        - u4 * rf * x2 * x3 * x4 * x6 * x7 * x122
-        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * rf * x7 * ir0));
+            * ((u7 * x149 + u4 * x11 * ir0.powi(3i32) - x217 * pr0) * pr7
+                + u7 * (x13 - x150)) - u3 * d2 - x29 * pr4
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x135 * pr4 - pr8 * pr101
+        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
     du[41usize] = 0.0;
     du[42usize] = -(rf
-        * (x5 * x11 * x64 * ir0.powi(3i32) - x101 - x102 - x103
-            + x4 * (x100 - x219 - x220) - u4 * x9 * x11 * ir0.powi(3i32) - u7 * x153)
-        + d3 * (x77 + x78 + x112 + u3 * x4 * x7) + x3 * x221 + u4 * x2 * x5 * x130);
-    du[43usize] = rf
-        * (x4 * (u7 * x6 * ir0 + x7 * x11 * x64 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
+        * (x5 * pr14 * ir0.powi(3i32) - x101 - x102 - x103 + x4 * (x100 - x219 - x220)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x77 + x78 + x112 + u3 * pr0)
+        + x3 * x221 + pr4 * pr29);
+    du[43usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[44usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 542 operations.
+/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 541 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
     m: &[f64; NU * NU],
@@ -5430,13 +5754,13 @@ pub fn constrained_accelerations(
         - elimination_75 * elimination_77.powi(2i32);
     let i1 = 1.0 / elimination_80;
     let elimination_81 = i1;
+    let pr0 = elimination_75 * elimination_77;
     let elimination_82 = elimination_81
         * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x6
             + elimination_63 * x8 + elimination_53 * x10 + elimination_58 * x18
-            - elimination_75 * elimination_77 * elimination_78);
+            - elimination_78 * pr0);
     let elimination_83 = elimination_81
-        * (m_2_8_ * elimination_53 + m_7_8_ * elimination_58
-            - elimination_75 * elimination_77 * elimination_79);
+        * (m_2_8_ * elimination_53 + m_7_8_ * elimination_58 - elimination_79 * pr0);
     let elimination_84 = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33
         - elimination_75 * elimination_78.powi(2i32)
         - elimination_80 * elimination_82.powi(2i32);

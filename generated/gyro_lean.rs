@@ -505,18 +505,18 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 771usize),
-        ("forcing", 1432usize),
-        ("constraint_matrix", 137usize),
-        ("constraint_bias", 382usize),
-        ("state_terms", 2465usize),
-        ("outputs", 902usize),
-        ("holonomic", 31usize),
-        ("holonomic_jacobian", 82usize),
-        ("dynamics_jacobian", 9173usize),
-        ("velocity_constraint_jacobian", 623usize),
-        ("acceleration_constraint_jacobian", 2478usize),
-        ("constrained_accelerations", 622usize),
+        ("mass_matrix", 680usize),
+        ("forcing", 1257usize),
+        ("constraint_matrix", 129usize),
+        ("constraint_bias", 333usize),
+        ("state_terms", 2157usize),
+        ("outputs", 800usize),
+        ("holonomic", 30usize),
+        ("holonomic_jacobian", 78usize),
+        ("dynamics_jacobian", 7866usize),
+        ("velocity_constraint_jacobian", 536usize),
+        ("acceleration_constraint_jacobian", 2038usize),
+        ("constrained_accelerations", 618usize),
     ],
     components: &["whipple", "gyro", "lean"],
     roles: Roles {
@@ -1040,7 +1040,7 @@ pub fn kinematics_jacobian(
     du[98usize] = 0.0;
     du[99usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 771 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 680 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     let q3 = q[2usize];
@@ -1092,10 +1092,15 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr15 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr15;
+    let pr0 = x3 * x7;
+    let pr7 = x2 * x6;
+    let x9 = pr0 - x5 * pr7;
+    let pr32 = x5 * pr0;
+    let x10 = pr7 - pr32;
+    let pr13 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr13;
     let x12 = d3 * x8;
     let x13 = d1 * x5;
     let x14 = d2 * x4;
@@ -1119,8 +1124,10 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     let x32 = x5 * x31;
     let x33 = x14 - x32;
     let x34 = d2 * x5 + x4 * x31;
-    let x35 = x0 * x33 - x1 * x3 * x34;
-    let x36 = x1 * x33 + x0 * x3 * x34;
+    let pr2 = x1 * x3;
+    let x35 = x0 * x33 - x34 * pr2;
+    let pr1 = x0 * x3;
+    let x36 = x1 * x33 + x34 * pr1;
     let x37 = x34.powi(2i32);
     let x38 = x33.powi(2i32) + x37;
     let x39 = l5 * x25;
@@ -1128,17 +1135,21 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     let x41 = ic31 * x4;
     let x42 = id22 * x3;
     let x43 = ie11 * x9;
-    let x44 = ie31 * x2 * x4;
+    let pr11 = x2 * x4;
+    let x44 = ie31 * pr11;
     let x45 = ie31 * x9;
-    let x46 = ie33 * x2 * x4;
-    let x47 = ie11 * x4 * x6;
+    let x46 = ie33 * pr11;
+    let pr16 = x4 * x6;
+    let x47 = ie11 * pr16;
     let x48 = ie31 * x5;
-    let x49 = ie31 * x4 * x6;
+    let x49 = ie31 * pr16;
     let x50 = if22 * x11;
     let x51 = x11 * ig22_gyro;
-    let x52 = -(x4 * x7 * ig22_gyro);
+    let pr3 = x4 * x7;
+    let x52 = -(ig22_gyro * pr3);
     let x53 = x6 * ig22_gyro;
-    let x54 = x2 * ig11_lean * x25;
+    let pr24 = x2 * x25;
+    let x54 = ig11_lean * pr24;
     let x55 = ig11_lean * x24;
     let x56 = ig31 * x24;
     let x57 = mc + md + me + mf + mg_gyro + mg_lean;
@@ -1146,94 +1157,115 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     let x59 = if22 + ig22_gyro;
     let x60 = x41 - ic11 * x5;
     let x61 = x12 + l3 * x8 + x3 * (rr + x13 - x30);
-    let x62 = d1 + x6 * x29;
+    let pr33 = x6 * x29;
+    let x62 = d1 + pr33;
     let x63 = x5 * x28 + x4 * x62;
     let x64 = x12 + x3 * (rr + x13 - x14);
     let x65 = x1 * x34 + x0 * x64;
     let x66 = d4 * x24;
-    let x67 = x3 * (rr - x39 - x66) - l6 * (x2 * x18 + x3 * x17 * x24);
-    let x68 = l5 * x24 - l6 * x17 * x25 - d4 * x25;
-    let x69 = -(rr * md * x0 * x3 + mc * (x1 * x19 + x0 * x3 * x23)
-        + me * (x0 * x61 + x1 * x63) + mf * x65 + mg_gyro * x65
-        + mg_lean * (x0 * x67 + x1 * x68));
+    let pr23 = x2 * x18;
+    let pr29 = x3 * x17;
+    let x67 = x3 * (rr - x39 - x66) - l6 * (pr23 + x24 * pr29);
+    let pr5 = x17 * x25;
+    let x68 = l5 * x24 - l6 * pr5 - d4 * x25;
+    let pr12 = rr * md;
+    let x69 = -(pr1 * pr12 + mc * (x1 * x19 + x23 * pr1) + me * (x0 * x61 + x1 * x63)
+        + mf * x65 + mg_gyro * x65 + mg_lean * (x0 * x67 + x1 * x68));
     let x70 = x5 * x62;
     let x71 = rr - x30 + x70;
-    let x72 = x3 * x7 * x29 - x2 * x71;
+    let pr25 = x2 * x71;
+    let x72 = x29 * pr0 - pr25;
     let x73 = rr - x14 + x32;
-    let x74 = d3 * x3 * x7 - x2 * x73;
-    let x75 = rr - x39 - x66 - l6 * x17 * x24;
-    let x76 = x3 * l6 * x18 + x2 * x75;
-    let x77 = mc * x23 + rr * md;
+    let pr17 = d3 * pr0;
+    let pr26 = x2 * x73;
+    let x74 = pr17 - pr26;
+    let pr34 = l6 * x17;
+    let x75 = rr - x39 - x66 - x24 * pr34;
+    let pr8 = x3 * x18;
+    let pr35 = l6 * pr8;
+    let pr27 = x2 * x75;
+    let x76 = pr35 + pr27;
+    let pr18 = mc * x23;
+    let x77 = pr18 + pr12;
     let x78 = mf + mg_gyro;
-    let x79 = x1 * x74 * x78 + me * x1 * x72 - x1 * mg_lean * x76 - x1 * x2 * x77;
+    let pr40 = x74 * x78;
+    let pr20 = me * x72;
+    let pr36 = mg_lean * x76;
+    let pr28 = x2 * x77;
+    let x79 = x1 * pr40 + x1 * pr20 - x1 * pr36 - x1 * pr28;
     let x80 = x30 - x70;
-    let x81 = d4 + l6 * x17;
+    let x81 = d4 + pr34;
     let x82 = l5 * x16 + x15 * x81;
     let x83 = l5 * x15 - x16 * x81;
     let x84 = x4 * x82 - x5 * x83;
     let x85 = x5 * x82 + x4 * x83;
-    let x86 = mc * (x0 * x22 - x1 * x3 * x19) + mf * x35 + mg_gyro * x35
-        + me * (x0 * x80 - x1 * x3 * x63) + mg_lean * (x0 * x84 - x1 * x3 * x85);
-    let x87 = x3 * x5 * x7 * x29 - x2 * x6 * x29;
-    let x88 = -(me * (x0 * x4 * x7 * x29 - x1 * x87)
-        + d3 * (x0 * x4 * x7 + x1 * x10) * x78);
-    let x89 = x2 * x17 - x3 * x18 * x24;
-    let x90 = l6 * mg_lean * (x1 * x89 + x0 * x18 * x25);
+    let x86 = mc * (x0 * x22 - x19 * pr2) + mf * x35 + mg_gyro * x35
+        + me * (x0 * x80 - x63 * pr2) + mg_lean * (x0 * x84 - x85 * pr2);
+    let x87 = x29 * pr32 - x29 * pr7;
+    let pr21 = x0 * pr3;
+    let pr6 = d3 * x78;
+    let x88 = -(me * (x29 * pr21 - x1 * x87) + (pr21 + x1 * x10) * pr6);
+    let pr14 = x2 * x17;
+    let pr39 = x24 * pr8;
+    let x89 = pr14 - pr39;
+    let pr9 = x18 * x25;
+    let pr4 = l6 * mg_lean;
+    let x90 = (x1 * x89 + x0 * pr9) * pr4;
     let x91 = x0 * x34 - x1 * x64;
-    let x92 = -(rr * md * x1 * x3 - mc * (x0 * x19 - x1 * x3 * x23)
-        - me * (x0 * x63 - x1 * x61) - mf * x91 - mg_gyro * x91
-        - mg_lean * (x0 * x68 - x1 * x67));
-    let x93 = x0 * x2 * x77 + x0 * mg_lean * x76 - me * x0 * x72 - x0 * x74 * x78;
-    let x94 = mc * (x1 * x22 + x0 * x3 * x19) + mf * x36 + mg_gyro * x36
-        + me * (x1 * x80 + x0 * x3 * x63) + mg_lean * (x1 * x84 + x0 * x3 * x85);
-    let x95 = d3 * (x0 * x10 - x1 * x4 * x7) * x78
-        - me * (x1 * x4 * x7 * x29 + x0 * x87);
-    let x96 = l6 * mg_lean * (x1 * x18 * x25 - x0 * x89);
+    let x92 = -(pr2 * pr12 - mc * (x0 * x19 - x23 * pr2) - me * (x0 * x63 - x1 * x61)
+        - mf * x91 - mg_gyro * x91 - mg_lean * (x0 * x68 - x1 * x67));
+    let x93 = x0 * pr28 + x0 * pr36 - x0 * pr20 - x0 * pr40;
+    let x94 = mc * (x1 * x22 + x19 * pr1) + mf * x36 + mg_gyro * x36
+        + me * (x1 * x80 + x63 * pr1) + mg_lean * (x1 * x84 + x85 * pr1);
+    let pr22 = x1 * pr3;
+    let x95 = (x0 * x10 - pr22) * pr6 - me * (x29 * pr22 + x0 * x87);
+    let x96 = (x1 * pr9 - x0 * x89) * pr4;
     let x97 = x63.powi(2i32);
     let x98 = x37 + x64.powi(2i32);
     let x99 = x2 * (x40 - ic33 * x4);
-    let x100 = x3 * x18 - x2 * x17 * x24;
+    let x100 = pr8 - x24 * pr14;
     let x101 = ig31 * x100;
     let x102 = x54 - x101;
-    let x103 = x3 * x17 + x2 * x18 * x24;
-    let x104 = x2 * ig31 * x25 - ig33 * x100;
+    let x103 = pr29 + x24 * pr23;
+    let x104 = ig31 * pr24 - ig33 * x100;
     let x105 = if11 + ig11_gyro;
-    let x106 = x2 * x34 * x73 - d3 * x3 * x7 * x34;
+    let x106 = x34 * pr26 - x34 * pr17;
     let x107 = x43 + x44 + if11 * x9 + x9 * ig11_gyro;
     let x108 = ie22 * x11 + x50 + x51;
-    let x109 = mc * x2 * x19 * x23
-        + x4 * (x2 * x60 + x6 * x107 + x2 * x5 * x105 - x7 * x108)
-        + x5 * (x45 + x46 - x99) + me * (x2 * x63 * x71 - x3 * x7 * x29 * x63)
-        + mf * x106 + mg_gyro * x106 + mg_lean * (x2 * x68 * x75 + x3 * l6 * x18 * x68)
-        + x24 * x102 - ig22_lean * x18 * x25 * x103 - x17 * x25 * x104;
+    let pr10 = x29 * x63;
+    let pr37 = ig22_lean * x103;
+    let x109 = x2 * x19 * pr18 + x4 * (x2 * x60 + x6 * x107 + x105 * pr13 - x7 * x108)
+        + x5 * (x45 + x46 - x99) + me * (x63 * pr25 - pr0 * pr10) + mf * x106
+        + mg_gyro * x106 + mg_lean * (x68 * pr27 + x68 * pr35) + x24 * x102 - pr9 * pr37
+        - x104 * pr5;
     let x110 = x3 * x34.powi(2i32) - x33 * x64;
     let x111 = x6 * x108 + x7 * x107 + x3 * (ic22 + id22)
         + mc * (x3 * x19.powi(2i32) - x3 * x22 * x23)
         + me * (x3 * x63.powi(2i32) - x61 * x80) + mf * x110 + mg_gyro * x110
-        + ig22_lean * x17 * x103 - x18 * x104 - mg_lean * (x67 * x84 - x3 * x68 * x85);
+        + x17 * pr37 - x18 * x104 - mg_lean * (x67 * x84 - x3 * x68 * x85);
     let x112 = ie33 + if11 + ig11_gyro;
-    let x113 = x45 + x2 * x4 * x112
-        + d3 * x78 * (x7 * (x4 * x64 - x3 * x5 * x34) + x2 * x6 * x34)
-        + me * (x7 * (x4 * x29 * x61 - x3 * x5 * x29 * x63) + x2 * x6 * x29 * x63);
-    let x114 = x54 - x101
-        + l6 * mg_lean * (x3 * x18 * x24 * x68 - x2 * x17 * x68 - x18 * x25 * x67);
+    let pr30 = x4 * x29;
+    let x113 = x45 + x112 * pr11 + (x7 * (x4 * x64 - x34 * pr15) + x34 * pr7) * pr6
+        + me * (x7 * (x61 * pr30 - pr10 * pr15) + pr7 * pr10);
+    let x114 = x54 - x101 + (x68 * pr39 - x68 * pr14 - x67 * pr9) * pr4;
     let x115 = d3.powi(2i32) * x7.powi(2i32) + x73.powi(2i32);
-    let x116 = ig31 * x17 * x25;
-    let x117 = ig33 * x17 * x25;
+    let x116 = ig31 * pr5;
+    let x117 = ig33 * pr5;
     let x118 = ie22 + if22 + ig22_gyro;
+    let pr19 = me * x7;
     let x119 = x7
         * (x47 + x48 - d3 * (mf * x34 + mg_gyro * x34)
-            - x4 * x6 * (ie22 - if11 + if22 - ig11_gyro + ig22_gyro))
-        - me * x7 * x29 * x63 - ig22_lean * x17 * x18 * x25
-        - x18 * (x56 - x117 - l6 * mg_lean * x85);
-    let x120 = x49 + x5 * x112 + d3 * x78 * (d3 * x5 * x7.powi(2i32) + x6 * x73)
-        + me * (x6 * x29 * x71 + x5 * x7.powi(2i32) * x29.powi(2i32));
-    let x121 = -(x4 * x7 * x59);
-    let x122 = x55 - x116 + l6 * mg_lean * (l6 * x18.powi(2i32) * x24 - x17 * x75);
-    let x123 = ie31 * x7 - me * x7 * (x4 * x29 * x80 + x5 * x29 * x63)
-        - d3 * x7 * x78 * (x4 * x33 + x5 * x34);
+            - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr16) - pr10 * pr19
+        - ig22_lean * x18 * pr5 - x18 * (x56 - x117 - x85 * pr4);
+    let pr31 = x5 * x7.powi(2i32);
+    let x120 = x49 + x5 * x112 + (d3 * pr31 + x6 * x73) * pr6
+        + me * (x71 * pr33 + x29.powi(2i32) * pr31);
+    let x121 = -(x59 * pr3);
+    let x122 = x55 - x116 + (l6 * x18.powi(2i32) * x24 - x17 * x75) * pr4;
+    let x123 = ie31 * x7 - (x80 * pr30 + x5 * pr10) * pr19
+        - x7 * (x4 * x33 + x5 * x34) * pr6;
     let x124 = x6 * x59;
-    let x125 = -(ig31 * x18 - l6 * mg_lean * (x18 * x25 * x84 + x18 * x24 * x85));
+    let x125 = -(ig31 * x18 - (x84 * pr9 + x18 * x24 * x85) * pr4);
     m[0usize] = x57;
     m[1usize] = 0.0;
     m[2usize] = x69;
@@ -1259,7 +1291,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     m[22usize] = x9 * (x43 + x44) + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32) + x9.powi(2i32) * ig11_gyro + x11.powi(2i32) * ig22_gyro
         + x2
-            * (x4 * (x45 + x46 - x99 + x2 * x4 * x105) - x2 * x5 * x60 + id11 * x2
+            * (x4 * (x45 + x46 - x99 + x105 * pr11) - x60 * pr13 + id11 * x2
                 + x25 * x102) + x3.powi(2i32) * (ic22 + id22 + x27)
         + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x61.powi(2i32) + x97)
         + mf * x98 + mg_gyro * x98 + mg_lean * (x67.powi(2i32) + x68.powi(2i32))
@@ -1274,6 +1306,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     m[30usize] = x79;
     m[31usize] = x93;
     m[32usize] = x109;
+    let pr38 = x18.powi(2i32) * x25.powi(2i32);
     m[33usize] = id11 + mc * x23.powi(2i32) + x27
         + x4
             * (ic11 * x4 + x40 + x6 * (x47 + x48)
@@ -1281,8 +1314,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
         + x5 * (x41 + ic33 * x5 + x49 + ie33 * x5 + x5 * x105)
         + me * (x7.powi(2i32) * x29.powi(2i32) + x71.powi(2i32)) + mf * x115
         + mg_gyro * x115 + mg_lean * (l6.powi(2i32) * x18.powi(2i32) + x75.powi(2i32))
-        + x24 * (x55 - x116) + ig22_lean * x18.powi(2i32) * x25.powi(2i32)
-        - x17 * x25 * (x56 - x117);
+        + x24 * (x55 - x116) + ig22_lean * pr38 - (x56 - x117) * pr5;
     m[34usize] = x119;
     m[35usize] = 0.0;
     m[36usize] = x120;
@@ -1353,10 +1385,9 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     m[98usize] = 0.0;
     m[99usize] = ig11_lean
         + l6.powi(2i32) * mg_lean
-            * (x17.powi(2i32) + x18.powi(2i32) * x25.powi(2i32)
-                + x18.powi(2i32) * x24.powi(2i32));
+            * (x17.powi(2i32) + pr38 + x18.powi(2i32) * x24.powi(2i32));
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 1432 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 1257 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1430,11 +1461,16 @@ pub fn forcing(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
-    let x12 = rr * x3;
+    let pr30 = x3 * x6;
+    let x8 = x2 * x7 + x5 * pr30;
+    let pr49 = x3 * x7;
+    let pr29 = x2 * x6;
+    let x9 = pr49 - x5 * pr29;
+    let pr18 = x5 * x7;
+    let x10 = pr29 - x3 * pr18;
+    let x11 = pr30 + x2 * pr18;
+    let pr16 = rr * x3;
+    let x12 = pr16;
     let x13 = d2 * x5;
     let x14 = d3 * x8;
     let x15 = d1 * x5;
@@ -1450,16 +1486,19 @@ pub fn forcing(
     let x25 = rr - x22 + x23;
     let x26 = x4 * x17 + x5 * x18;
     let x27 = x4 * x18 - x5 * x17;
-    let x28 = l3 * x4 * x6;
+    let pr37 = l3 * x6;
+    let x28 = x4 * pr37;
     let x29 = l4 * x5;
     let x30 = l3 * x8;
     let x31 = l4 * x4;
-    let x32 = l3 * x5 * x6;
+    let x32 = x5 * pr37;
     let x33 = d2 + l4;
     let x34 = d3 + l3;
     let x35 = x4 * x33;
-    let x36 = u5 * d2 * x5;
-    let x37 = d1 + d3 * x6;
+    let pr2 = u5 * x5;
+    let x36 = d2 * pr2;
+    let pr28 = d3 * x6;
+    let x37 = d1 + pr28;
     let x38 = x5 * x37;
     let x39 = x16 - x38;
     let x40 = x4 * x37;
@@ -1467,12 +1506,17 @@ pub fn forcing(
     let x42 = l5 * x27;
     let x43 = l5 * x17;
     let x44 = l5 * x18;
-    let x45 = d4 * x17 + x44 + l6 * x17 * x19;
-    let x46 = d4 * x18 - x43 + l6 * x18 * x19;
-    let x47 = u3 * x3;
-    let x48 = u3 * x2 * x4;
-    let x49 = u4 * x5;
-    let x50 = u3 * x2 * x5 - u4 * x4;
+    let pr5 = l6 * x19;
+    let x45 = d4 * x17 + x44 + x17 * pr5;
+    let x46 = d4 * x18 - x43 + x18 * pr5;
+    let pr9 = u3 * x3;
+    let x47 = pr9;
+    let pr3 = u3 * x2;
+    let x48 = x4 * pr3;
+    let pr10 = u4 * x5;
+    let x49 = pr10;
+    let pr4 = u4 * x4;
+    let x50 = x5 * pr3 - pr4;
     let x51 = x48 + x49;
     let x52 = u5 + x47;
     let x53 = x5 * x50 + x4 * x51;
@@ -1481,21 +1525,24 @@ pub fn forcing(
     let x56 = ic31 * x51 - ic11 * x50;
     let x57 = ic33 * x51 - ic31 * x50;
     let x58 = x52 * x57;
-    let x59 = ic22 * x51 * x52;
+    let pr39 = ic22 * x52;
+    let x59 = x51 * pr39;
     let x60 = x51 * x56;
     let x61 = x50 * x57;
     let x62 = u5 + u6 + x47;
-    let x63 = id22 * x51 * x62;
+    let pr40 = id22 * x62;
+    let x63 = x51 * pr40;
     let x64 = u3 * x11;
-    let x65 = u4 * x4 * x7;
+    let x65 = x7 * pr4;
     let x66 = u5 * x6;
-    let x67 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
+    let x67 = u3 * x9 + x6 * pr4 + u5 * x7;
     let x68 = x64 - x65 + x66;
     let x69 = u7 + x48 + x49;
     let x70 = x5 * x69;
     let x71 = x8 * x67;
     let x72 = x10 * x68;
-    let x73 = x3 * x4 * x69;
+    let pr11 = x3 * x4;
+    let x73 = x69 * pr11;
     let x74 = x7 * x67;
     let x75 = x6 * x68;
     let x76 = x4 * x69;
@@ -1505,268 +1552,301 @@ pub fn forcing(
     let x80 = ie11 * x67 + ie31 * x69;
     let x81 = ie31 * x67 + ie33 * x69;
     let x82 = x68 * x81;
-    let x83 = ie22 * x68 * x69;
+    let pr41 = ie22 * x68;
+    let x83 = x69 * pr41;
     let x84 = x69 * x80;
     let x85 = x67 * x81;
-    let x86 = ie22 * x67 * x68;
+    let x86 = x67 * pr41;
     let x87 = x68 * x80;
     let x88 = u8 + x64 - x65 + x66;
     let x89 = x10 * x88;
     let x90 = x6 * x88;
     let x91 = x77 - x7 * x88;
-    let x92 = if22 * x69 * x88;
-    let x93 = if22 * x67 * x88;
+    let pr42 = if22 * x88;
+    let x92 = x69 * pr42;
+    let x93 = x67 * pr42;
     let x94 = u8 + u9 + x64 - x65 + x66;
     let x95 = x10 * x94;
     let x96 = x6 * x94;
     let x97 = x77 - x7 * x94;
-    let x98 = ig22_gyro * x69 * x94;
-    let x99 = ig22_gyro * x67 * x94;
-    let x100 = u10 + u3 * x2 * x27 + u4 * x26;
-    let x101 = u5 * x4 * x37;
-    let x102 = d1 + x6 * x34;
+    let pr56 = ig22_gyro * x94;
+    let x98 = x69 * pr56;
+    let x99 = x67 * pr56;
+    let x100 = u10 + x27 * pr3 + u4 * x26;
+    let pr0 = u5 * x4;
+    let x101 = x37 * pr0;
+    let pr19 = x6 * x34;
+    let x102 = d1 + pr19;
     let x103 = x5 * x33 + x4 * x102;
     let x104 = rr + x15 - x16;
     let x105 = x3 * x104;
     let x106 = x14 + x105;
-    let x107 = x2 * x20 + x3 * x19 * x26;
-    let x108 = d4 * x26;
+    let pr14 = x19 * x26;
+    let x107 = x2 * x20 + x3 * pr14;
+    let pr61 = d4 * x26;
+    let x108 = pr61;
     let x109 = l6 * x107;
-    let x110 = l5 * x26 - l6 * x19 * x27 - d4 * x27;
+    let x110 = l5 * x26 - x27 * pr5 - d4 * x27;
     let x111 = x5 * x102;
     let x112 = rr - x35 + x111;
     let x113 = rr - x16 + x38;
-    let x114 = rr - x42 - x108 - l6 * x19 * x26;
+    let x114 = rr - x42 - x108 - x26 * pr5;
     let x115 = mf + mg_gyro;
-    let x116 = d4 + l6 * x19;
+    let x116 = d4 + pr5;
     let x117 = x44 + x17 * x116;
     let x118 = x43 - x18 * x116;
     let x119 = x5 * x117 + x4 * x118;
-    let x120 = x2 * x19 - x3 * x20 * x26;
-    let x121 = x3 * x20 - x2 * x19 * x26;
-    let x122 = x3 * x19 + x2 * x20 * x26;
+    let pr44 = x2 * x19;
+    let pr8 = x20 * x26;
+    let x120 = pr44 - x3 * pr8;
+    let x121 = x3 * x20 - x2 * pr14;
+    let x122 = x3 * x19 + x2 * pr8;
     let x123 = u3 * (x12 - x3 * x24) - 2.0 * (u5 * x24);
-    let x124 = u4.powi(2i32) * x25 + u3 * x3 * x123 - u5.powi(2i32) * x24;
+    let x124 = u4.powi(2i32) * x25 + x123 * pr9 - u5.powi(2i32) * x24;
+    let pr17 = u5 * x3;
+    let pr1 = u4 * x2;
     let x125 = u3
-        * (u3 * x21 + 2.0 * (u5 * x3 * x21) - u4 * x2 * x24 + x2 * (u4 * rr + u4 * x25))
+        * (u3 * x21 + 2.0 * (x21 * pr17) - x24 * pr1 + x2 * (u4 * rr + u4 * x25))
         + u5.powi(2i32) * x21;
-    let x126 = 2.0 * (u4 * u5 * x21) - u3 * x2 * x123;
-    let x127 = x3 * x124 - x2 * x126;
+    let x126 = 2.0 * (u4 * u5 * x21) - x123 * pr3;
+    let pr52 = x3 * x124;
+    let x127 = pr52 - x2 * x126;
     let x128 = u3.powi(2i32) + u4.powi(2i32);
     let x129 = rr - x16 - x31 + x32 + x38;
     let x130 = u7 * d3 + u7 * x34;
     let x131 = u5 * x39;
-    let x132 = u7 * l3 * x4 * x7 - u5 * (x31 - x32)
-        + u3 * (x14 + x30 - l4 * x3 * x4 + x105) - u5 * x4 * x33 + u5 * x5 * x102
-        + x4 * x7 * x130 - x131;
-    let x133 = u5 * x33 - 2.0 * (u7 * x7 * x34);
-    let x134 = u5.powi(2i32) * x102 + u7.powi(2i32) * x6 * x34;
-    let x135 = u4 * (u4 * x129 + 2.0 * (u7 * x6 * x34)) + x5 * x134 + u3 * x3 * x132
-        - u5 * x4 * x133;
+    let pr26 = u7 * x4;
+    let x132 = l3 * x7 * pr26 - u5 * (x31 - x32) + u3 * (x14 + x30 - l4 * pr11 + x105)
+        - x33 * pr0 + x102 * pr2 + x4 * x7 * x130 - x131;
+    let pr12 = x7 * x34;
+    let x133 = u5 * x33 - 2.0 * (u7 * pr12);
+    let x134 = u5.powi(2i32) * x102 + u7.powi(2i32) * pr19;
+    let x135 = u4 * (u4 * x129 + 2.0 * (u7 * pr19)) + x5 * x134 + x132 * pr9
+        - x133 * pr0;
     let x136 = u7 * x5;
     let x137 = u4 + x136;
-    let x138 = u5 * x4 * x6 - x7 * x137;
+    let x138 = x6 * pr0 - x7 * x137;
     let x139 = x3 * x138;
     let x140 = u7 + x49;
-    let x141 = x2 * x6 * x140;
+    let x141 = x140 * pr29;
     let x142 = x139 + x141;
-    let x143 = u5 * x5 * x33;
-    let x144 = u5 * x4 * x102;
-    let x145 = u4 * x2 * x104;
-    let x146 = u5 * x3 * (d1 * x4 + x13);
+    let x143 = x33 * pr2;
+    let x144 = x102 * pr0;
+    let x145 = x104 * pr1;
+    let x146 = (d1 * x4 + x13) * pr17;
+    let pr21 = u4 * x3;
+    let pr35 = u7 * x10;
     let x147 = u3
-        * (l3 * x142 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * (x13 + x28 + x29 + x40)
-            + u4 * x2 * x129 - u4 * x3 * x7 * x34 + x3 * (x143 + x144) + x145 + x146
-            + d3 * x142 + u7 * x10 * x34) + x4 * x134 + u5 * x5 * x133;
+        * (l3 * x142 - l4 * (x4 * pr1 - x3 * pr2) + u3 * (x13 + x28 + x29 + x40)
+            + x129 * pr1 - pr12 * pr21 + x3 * (x143 + x144) + x145 + x146 + d3 * x142
+            + x34 * pr35) + x4 * x134 + x133 * pr2;
     let x148 = u5 * x41;
-    let x149 = u3 * x2 * x132 + u7.powi(2i32) * x7 * x34
+    let x149 = x132 * pr3 + u7.powi(2i32) * pr12
         + u4
-            * (u7 * l3 * x5 * x7 + u4 * x7 * x34 - x143 - x144 - u5 * (x28 + x29) - x148
-                + x5 * x7 * x130);
-    let x150 = x3 * x135 + x2 * x149;
-    let x151 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) - u5 * x5 * x37 + x131
-        - u3 * x106;
-    let x152 = u5 * d2 - 2.0 * (u7 * d3 * x7);
-    let x153 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x37;
-    let x154 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x113) + x5 * x153 - u3 * x3 * x151
-        - u5 * x4 * x152;
-    let x155 = x4 * x153 + u5 * x5 * x152
+            * (u7 * l3 * pr18 + u4 * pr12 - x143 - x144 - u5 * (x28 + x29) - x148
+                + x130 * pr18);
+    let pr53 = x3 * x135;
+    let x150 = pr53 + x2 * x149;
+    let pr7 = d3 * x7;
+    let x151 = d2 * pr0 - 2.0 * (pr7 * pr26) - x37 * pr2 + x131 - u3 * x106;
+    let x152 = u5 * d2 - 2.0 * (u7 * pr7);
+    let x153 = u7.powi(2i32) * pr28 + u5.powi(2i32) * x37;
+    let x154 = u4 * (2.0 * (u7 * pr28) + u4 * x113) + x5 * x153 - x151 * pr9
+        - x152 * pr0;
+    let x155 = x4 * x153 + x152 * pr2
         - u3
-            * (u4 * d3 * x3 * x7 - x145 - x146 - u3 * x41 - u4 * x2 * x113
-                - x3 * (x36 + x101) - d3 * (x139 + x141 + u7 * x10));
-    let x156 = u7.powi(2i32) * d3 * x7
-        - u4 * (x36 + x101 + x148 - d3 * x7 * (u4 + 2.0 * x136)) - u3 * x2 * x151;
-    let x157 = x3 * x154 + x2 * x156;
+            * (pr7 * pr21 - x145 - x146 - u3 * x41 - x113 * pr1 - x3 * (x36 + x101)
+                - d3 * (x139 + x141 + pr35));
+    let x156 = u7.powi(2i32) * pr7 - u4 * (x36 + x101 + x148 - (u4 + 2.0 * x136) * pr7)
+        - x151 * pr3;
+    let pr54 = x3 * x154;
+    let x157 = pr54 + x2 * x156;
     let x158 = x1 * x157 - x0 * x155;
-    let x159 = u10 * x20 * x26;
-    let x160 = u5 * x19 * x27 - x159;
-    let x161 = u5 * x4 * x46;
-    let x162 = u5 * x5 * x45;
-    let x163 = u5 * x19 * x26;
-    let x164 = u10 * x20 * x27;
-    let x165 = u5 * d4 * x26 + l6 * (x163 + x164) + u5 * l5 * x27
-        - u3 * (x12 - x3 * l5 * x27 - x109 - x3 * d4 * x26) + u5 * x4 * x45
-        + u5 * x5 * x46 + u10 * l6 * x20 * x27;
-    let x166 = u10.powi(2i32) * l6 * x20
-        - u4
-            * (u5 * d4 * x27 - u5 * l5 * x26 + l6 * x160 + x161 - x162
-                - l6 * (x159 + u4 * x20)) + u3 * x2 * x165;
-    let x167 = 2.0 * (u10 * l6 * x17 * x20) - u5 * x46;
-    let x168 = 2.0 * (u10 * l6 * x18 * x20) + u5 * x45;
+    let x159 = u10 * pr8;
+    let pr15 = x19 * x27;
+    let x160 = u5 * pr15 - x159;
+    let x161 = x46 * pr0;
+    let x162 = x45 * pr2;
+    let x163 = u5 * pr14;
+    let pr6 = x20 * x27;
+    let x164 = u10 * pr6;
+    let pr24 = u5 * x26;
+    let pr25 = u5 * x27;
+    let pr51 = x3 * x27;
+    let pr58 = u10 * l6;
+    let x165 = d4 * pr24 + l6 * (x163 + x164) + l5 * pr25
+        - u3 * (x12 - l5 * pr51 - x109 - x3 * pr61) + x45 * pr0 + x46 * pr2 + pr6 * pr58;
+    let pr13 = l6 * x20;
+    let x166 = u10.powi(2i32) * pr13
+        - u4 * (d4 * pr25 - l5 * pr24 + l6 * x160 + x161 - x162 - l6 * (x159 + u4 * x20))
+        + x165 * pr3;
+    let pr59 = u10 * pr13;
+    let x167 = 2.0 * (x17 * pr59) - u5 * x46;
+    let x168 = 2.0 * (x18 * pr59) + u5 * x45;
+    let pr27 = rr * pr1;
+    let pr60 = u10.powi(2i32) * pr5;
     let x169 = u3
-        * (u4 * rr * x2 + u4 * x3 * l6 * x20 - d4 * (u4 * x2 * x26 + u5 * x3 * x27)
-            - l5 * (u4 * x2 * x27 - u5 * x3 * x26)
-            - l6 * (x2 * u10 * x19 + x3 * x160 - u4 * x121) + u3 * x110 + u4 * x2 * x114
-            - x3 * (x161 - x162) - u10 * l6 * x120) + u5 * x4 * x167 + u5 * x5 * x168
-        - u10.powi(2i32) * l6 * x19 * x27;
-    let x170 = u4 * (2.0 * (u10 * l6 * x19) - u4 * x114) + u3 * x3 * x165
-        - u5 * x5 * x167 + u5 * x4 * x168 + u10.powi(2i32) * l6 * x19 * x26;
-    let x171 = x3 * x170 + x2 * x166;
-    let x172 = x106 * x155 - x3 * x41 * x154 - x2 * x41 * x156;
+        * (pr27 + pr13 * pr21 - d4 * (x26 * pr1 + x27 * pr17)
+            - l5 * (x27 * pr1 - x26 * pr17) - l6 * (u10 * pr44 + x3 * x160 - u4 * x121)
+            + u3 * x110 + x114 * pr1 - x3 * (x161 - x162) - x120 * pr58) + x167 * pr0
+        + x168 * pr2 - x27 * pr60;
+    let x170 = u4 * (2.0 * (u10 * pr5) - u4 * x114) + x165 * pr9 - x167 * pr2
+        + x168 * pr0 + x26 * pr60;
+    let pr55 = x3 * x170;
+    let pr48 = x2 * x166;
+    let x171 = pr55 + pr48;
+    let pr46 = x2 * x41;
+    let x172 = x106 * x155 - x41 * pr54 - x156 * pr46;
     let x173 = x3 * x53;
     let x174 = u4 + x5 * x51 - x4 * x50;
     let x175 = u5 * x2;
     let x176 = x2 * x52 - x173 + x175;
     let x177 = x3 * x5 * x174;
     let x178 = 2.0 * u5 + x47;
-    let x179 = x54 - u3 * (x4 * x176 - x177) - u4 * x5 * x178;
-    let x180 = x3 * x4 * x174;
-    let x181 = x55 - u3 * (x180 + x5 * x176) + u4 * x4 * x178;
+    let x179 = x54 - u3 * (x4 * x176 - x177) - x178 * pr10;
+    let x180 = x174 * pr11;
+    let x181 = x55 - u3 * (x180 + x5 * x176) + x178 * pr4;
     let x182 = ic11 * x179;
     let x183 = ic31 * x181;
-    let x184 = u4 * x53 - u3 * x2 * x174;
+    let x184 = u4 * x53 - x174 * pr3;
     let x185 = x2 * x62 - x173 + x175;
     let x186 = 2.0 * u5 + u6 + x47;
-    let x187 = id11 * (x54 - u4 * x5 * x186 + u3 * (x177 - x4 * x185) + x51 * x62);
-    let x188 = x3 * x6 * x140;
+    let x187 = id11 * (x54 - x186 * pr10 + u3 * (x177 - x4 * x185) + x51 * x62);
+    let x188 = x140 * pr30;
     let x189 = x2 * x138;
     let x190 = x4 * x78;
     let x191 = x70 + x190;
     let x192 = u5 * (2.0 * u7 + x48);
-    let x193 = u3 * x4 * (x71 + x72 - x73) + u4 * x5 * (x74 + x75) - x192;
-    let x194 = u7 * x4;
+    let pr20 = u3 * x4;
+    let x193 = (x71 + x72 - x73) * pr20 + (x74 + x75) * pr10 - x192;
+    let x194 = pr26;
     let x195 = x76 - x5 * x78 + x194;
-    let x196 = u7 * x68 - u3 * (x188 - x189 + x8 * x191) + u4 * x7 * x195 + x6 * x193;
-    let x197 = u5 * x78
-        + u3 * (x3 * x4 * (u4 + x70 + x190) + x5 * (x71 + x72 - x73 + x175))
-        - u4 * x4 * (u5 + x74 + x75);
+    let pr23 = u4 * x7;
+    let x196 = u7 * x68 - u3 * (x188 - x189 + x8 * x191) + x195 * pr23 + x6 * x193;
+    let x197 = u5 * x78 + u3 * ((u4 + x70 + x190) * pr11 + x5 * (x71 + x72 - x73 + x175))
+        - (u5 + x74 + x75) * pr4;
     let x198 = ie31 * x197;
     let x199 = ie11 * x196;
-    let x200 = x2 * (x6 * x137 + u5 * x4 * x7);
-    let x201 = x3 * x7 * x140;
-    let x202 = ie22
-        * (x79 + x7 * x193 + u3 * (x200 - x201 + x10 * x191) - u4 * x6 * x195);
+    let x200 = x2 * (x6 * x137 + x7 * pr0);
+    let x201 = x140 * pr49;
+    let pr22 = u4 * x6;
+    let x202 = ie22 * (x79 + x7 * x193 + u3 * (x200 - x201 + x10 * x191) - x195 * pr22);
     let x203 = ie33 * x197;
     let x204 = ie31 * x196;
     let x205 = x4 * x91;
     let x206 = x70 + x205;
-    let x207 = u3 * x4 * (x71 - x73 + x89) + u4 * x5 * (x74 + x90) - x192;
+    let x207 = (x71 - x73 + x89) * pr20 + (x74 + x90) * pr10 - x192;
     let x208 = x76 + x194 - x5 * x91;
     let x209 = if11
-        * (u7 * x88 - u3 * (x188 - x189 + x8 * x206) + u4 * x7 * x208 + x6 * x207
+        * (u7 * x88 - u3 * (x188 - x189 + x8 * x206) + x208 * pr23 + x6 * x207
             - x69 * x88);
-    let x210 = x79 + x7 * x207 + u3 * (x200 - x201 + x10 * x206) - u4 * x6 * x208;
+    let x210 = x79 + x7 * x207 + u3 * (x200 - x201 + x10 * x206) - x208 * pr22;
     let x211 = if11
-        * (u5 * x91 + u3 * (x3 * x4 * (u4 + x70 + x205) + x5 * (x71 - x73 + x89 + x175))
-            - u4 * x4 * (u5 + x74 + x90) + x67 * x88);
+        * (u5 * x91 + u3 * ((u4 + x70 + x205) * pr11 + x5 * (x71 - x73 + x89 + x175))
+            - (u5 + x74 + x90) * pr4 + x67 * x88);
     let x212 = x4 * x97;
     let x213 = x70 + x212;
-    let x214 = u3 * x4 * (x71 - x73 + x95) + u4 * x5 * (x74 + x96) - x192;
+    let x214 = (x71 - x73 + x95) * pr20 + (x74 + x96) * pr10 - x192;
     let x215 = x76 + x194 - x5 * x97;
     let x216 = ig11_gyro
-        * (u7 * x94 - u3 * (x188 - x189 + x8 * x213) + u4 * x7 * x215 + x6 * x214
+        * (u7 * x94 - u3 * (x188 - x189 + x8 * x213) + x215 * pr23 + x6 * x214
             - x69 * x94);
-    let x217 = x79 + x7 * x214 + u3 * (x200 - x201 + x10 * x213) - u4 * x6 * x215;
+    let x217 = x79 + x7 * x214 + u3 * (x200 - x201 + x10 * x213) - x215 * pr22;
     let x218 = ig11_gyro
-        * (u5 * x97 + u3 * (x3 * x4 * (u4 + x70 + x212) + x5 * (x71 - x73 + x95 + x175))
-            - u4 * x4 * (u5 + x74 + x96) + x67 * x94);
-    let x219 = u5 * x19 - u4 * x20 * x27 + u3 * x122;
-    let x220 = u5 * x20 + u4 * x19 * x27 + u3 * x121;
-    let x221 = x3 * x27 * x100 - x120 * x219 - x107 * x220;
-    let x222 = x26 * x100 + x19 * x27 * x220 - x20 * x27 * x219;
-    let x223 = x27 * x100 + x20 * x26 * x219 - x19 * x26 * x220;
+        * (u5 * x97 + u3 * ((u4 + x70 + x212) * pr11 + x5 * (x71 - x73 + x95 + x175))
+            - (u5 + x74 + x96) * pr4 + x67 * x94);
+    let pr33 = u5 * x19;
+    let x219 = pr33 - u4 * pr6 + u3 * x122;
+    let pr34 = u5 * x20;
+    let x220 = pr34 + u4 * pr15 + u3 * x121;
+    let x221 = x100 * pr51 - x120 * x219 - x107 * x220;
+    let x222 = x26 * x100 + x220 * pr15 - x219 * pr6;
+    let x223 = x27 * x100 + x219 * pr8 - x220 * pr14;
     let x224 = x19 * x219 + x20 * x220;
     let x225 = x20 * x219 - x19 * x220;
     let x226 = x18 * x100 + x17 * x225;
     let x227 = x17 * x100 - x18 * x225;
     let x228 = u10 + x18 * x226 + x17 * x227;
-    let x229 = u4 * (x163 + x164 + x20 * x223 + x19 * x26 * x224) + u10 * x219
-        - u5 * x19 * x228
-        - u3 * (x3 * u10 * x19 - x2 * x160 + u4 * x107 + x19 * x27 * x221 + x107 * x222);
-    let x230 = u3 * (x3 * (u4 * x27 + x27 * x222) + u5 * x2 * x26 - x26 * x221)
-        - u4 * (u5 * x27 + x27 * x224) - u5 * (x17 * x226 - x18 * x227);
+    let pr50 = x3 * u10;
+    let x229 = u4 * (x163 + x164 + x20 * x223 + x224 * pr14) + u10 * x219 - x228 * pr33
+        - u3 * (x19 * pr50 - x2 * x160 + u4 * x107 + x221 * pr15 + x107 * x222);
+    let x230 = u3 * (x3 * (u4 * x27 + x27 * x222) + x2 * pr24 - x26 * x221)
+        - u4 * (pr25 + x27 * x224) - u5 * (x17 * x226 - x18 * x227);
     let x231 = ig31 * x100 - ig33 * x220;
     let x232 = ig31 * x229;
     let x233 = ig11_lean * x230;
     let x234 = x219 * x231;
-    let x235 = ig22_lean * x219 * x220;
+    let pr62 = ig22_lean * x219;
+    let x235 = x220 * pr62;
     let x236 = x232 - x233 + x234 + x235;
     let x237 = ig11_lean * x100 - ig31 * x220;
     let x238 = ig22_lean
-        * (u4 * (u5 * x20 * x26 - u10 * x19 * x27 + x20 * x26 * x224 - x19 * x223)
-            + u10 * x220 - u5 * x20 * x228
+        * (u4 * (u5 * pr8 - u10 * pr15 + x224 * pr8 - x19 * x223) + u10 * x220
+            - x228 * pr34
             - u3
-                * (x3 * u10 * x20 - u4 * x120 - x2 * (u5 * x20 * x27 + u10 * x19 * x26)
-                    - x120 * x222 + x20 * x27 * x221)) - x100 * x231 - x220 * x237;
-    let x239 = ig33 * x229 - ig31 * x230 + ig22_lean * x100 * x219 - x219 * x237;
-    let x240 = x52 * x56 + ic22 * x50 * x52 + id22 * x50 * x62 - x86 + x87 - x93 - x99
-        - ic31 * x179 - ic33 * x181
-        - id11 * (x55 - u3 * (x180 + x5 * x185) + u4 * x4 * x186 + x50 * x62) + x203
-        + x204 + x211 + x218;
+                * (x20 * pr50 - u4 * x120 - x2 * (u5 * pr6 + u10 * pr14) - x120 * x222
+                    + x221 * pr6)) - x100 * x231 - x220 * x237;
+    let x239 = ig33 * x229 - ig31 * x230 + x100 * pr62 - x219 * x237;
+    let x240 = x52 * x56 + x50 * pr39 + x50 * pr40 - x86 + x87 - x93 - x99 - ic31 * x179
+        - ic33 * x181 - id11 * (x55 - u3 * (x180 + x5 * x185) + x186 * pr4 + x50 * x62)
+        + x203 + x204 + x211 + x218;
     let x241 = id22 * x184;
-    let x242 = d3 * x7 * x154 - x113 * x156;
-    let x243 = d3 * x2 * x7 + x3 * x113;
+    let x242 = x154 * pr7 - x113 * x156;
+    let x243 = x2 * pr7 + x3 * x113;
     let x244 = x82 - x83 - x92 - x98 - x198 - x199 - x209 - x216;
-    let x245 = if22 * x210;
-    let x246 = ig22_gyro * x217;
+    let pr43 = if22 * x210;
+    let x245 = pr43;
+    let pr57 = ig22_gyro * x217;
+    let x246 = pr57;
     let x247 = x84 - x85 + x202 + x245 + x246;
     let x248 = x39 * x155 + x41 * x154;
-    f[0usize] = -(mc * (x1 * x127 - x0 * x125)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x128)
+    let pr32 = u3 * pr27;
+    let pr31 = x128 * pr16;
+    f[0usize] = -(mc * (x1 * x127 - x0 * x125) - md * (2.0 * (x0 * pr32) - x1 * pr31)
         + me * (x1 * x150 - x0 * x147) + mf * x158 + mg_gyro * x158
         - mg_lean * (x0 * x169 + x1 * x171));
-    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x128)
-        - mg_lean * (x0 * x171 - x1 * x169) + mc * (x1 * x125 + x0 * x127)
-        + me * (x1 * x147 + x0 * x150) + x115 * (x1 * x155 + x0 * x157);
+    f[1usize] = md * (2.0 * (x1 * pr32) + x0 * pr31) - mg_lean * (x0 * x171 - x1 * x169)
+        + mc * (x1 * x125 + x0 * x127) + me * (x1 * x147 + x0 * x150)
+        + x115 * (x1 * x155 + x0 * x157);
+    let pr45 = x2 * x21;
+    let pr47 = x2 * x103;
     f[2usize] = -(x2
-        * (x27 * x236 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)
+        * (x27 * x236 + 2.0 * (u4 * rr.powi(2i32) * md * pr9)
             - x5 * (x58 - x59 - x63 + x182 + x183 + x187) - x4 * x240)
         + x3 * (x60 + x61 - ic22 * x184 - x241)
-        + mc * (x3 * x25 * x125 + x2 * x21 * x126 - x3 * x21 * x124)
-        + me
-            * ((x14 + x30 + x3 * (rr + x15 - x35)) * x147 - x3 * x103 * x135
-                - x2 * x103 * x149) + mf * x172 + mg_gyro * x172
-        + mg_lean
-            * ((x3 * (rr - x42 - x108) - x109) * x169 + x3 * x110 * x170
-                + x2 * x110 * x166) + x9 * (x82 - x83 - x198 - x199)
-        + x11 * (x84 - x85 + x202) + if22 * x11 * x210 + x11 * ig22_gyro * x217
-        + x122 * x238 - x9 * (x92 + x209) - x9 * (x98 + x216) - x121 * x239);
+        + mc * (x3 * x25 * x125 + x126 * pr45 - x21 * pr52)
+        + me * ((x14 + x30 + x3 * (rr + x15 - x35)) * x147 - x103 * pr53 - x149 * pr47)
+        + mf * x172 + mg_gyro * x172
+        + mg_lean * ((x3 * (rr - x42 - x108) - x109) * x169 + x110 * pr55 + x110 * pr48)
+        + x9 * (x82 - x83 - x198 - x199) + x11 * (x84 - x85 + x202) + x11 * pr43
+        + x11 * pr57 + x122 * x238 - x9 * (x92 + x209) - x9 * (x98 + x216)
+        - x121 * x239);
+    let pr38 = mc * x25;
+    let pr36 = rr * md;
     f[3usize] = t4
         + g
-            * (x3 * (mc * x25 + rr * md) + me * (x3 * x112 + x2 * x7 * x34) + mf * x243
-                + mg_gyro * x243 - mg_lean * (x2 * l6 * x20 - x3 * x114)) + x5 * x240
-        - mc * x25 * x126 - rr * md * x2 * (u4.powi(2i32) * rr * x3 - rr * x3 * x128)
-        - me * (x7 * x34 * x135 - x112 * x149) - mf * x242 - mg_gyro * x242
-        - mg_lean * (l6 * x20 * x170 + x114 * x166) - x26 * x236 + x20 * x27 * x238
-        + x19 * x27 * x239
+            * (x3 * (pr38 + pr36) + me * (x3 * x112 + x2 * pr12) + mf * x243
+                + mg_gyro * x243 - mg_lean * (x2 * pr13 - x3 * x114)) + x5 * x240
+        - x126 * pr38 - x2 * (u4.powi(2i32) * pr16 - pr31) * pr36
+        - me * (x135 * pr12 - x112 * x149) - mf * x242 - mg_gyro * x242
+        - mg_lean * (x170 * pr13 + x114 * x166) - x26 * x236 + x238 * pr6 + x239 * pr15
         - x4 * (x58 - x59 - x63 + x182 + x183 + x187 - x7 * x247 + x6 * x244);
     f[4usize] = -(x60 + x61 - (ic22 + id22) * x184 - mc * (x24 * x125 + x21 * x124)
         - me * ((x35 - x111) * x147 + x103 * x135) - mf * x248 - mg_gyro * x248
         - mg_lean * ((x4 * x117 - x5 * x118) * x169 - x119 * x170) + x19 * x238
         - x20 * x239 + x7 * x244 + x6 * x247
-        + g * (mc * x2 * x21 + me * x2 * x103 + x2 * mg_lean * x119 + x2 * x41 * x115));
+        + g * (mc * pr45 + me * pr47 + x2 * mg_lean * x119 + x115 * pr46));
     f[5usize] = t6 + x241;
     f[6usize] = t7 - x86 + x87 - x93 - x99 + x203 + x204 + x211 + x218
         + g * (d3 * (mf * x11 + x11 * mg_gyro) + me * x11 * x34)
-        - me * (x7 * (x4 * x34 * x147 + x5 * x34 * x135) - x6 * x34 * x149)
+        - me * (x7 * (x4 * x34 * x147 + x5 * x34 * x135) - x149 * pr19)
         - d3 * x115 * (x7 * (x4 * x155 + x5 * x154) - x6 * x156);
     f[7usize] = -(x245 + x246);
     f[8usize] = t9 - x246;
     f[9usize] = t10 - q10 * k9 - u10 * c9 - x232 + x233 - x234 - x235
-        - mg_lean
-            * (l6 * (x20 * x26 * x170 - x20 * x27 * x169 - x19 * x166) + g * l6 * x122);
+        - mg_lean * (l6 * (x170 * pr8 - x169 * pr6 - x19 * x166) + g * l6 * x122);
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 137 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 50usize]) {
     let q3 = q[2usize];
@@ -1787,10 +1867,12 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 50usize]) {
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8 - x3 * x6 * x7;
-    let x11 = x3 * x7 - x4 * x6 * x8;
-    let x12 = x4 * x7 + x3 * x6 * x8;
+    let pr3 = x4 * x6;
+    let x9 = x3 * x8 + x7 * pr3;
+    let pr2 = x3 * x6;
+    let x10 = x4 * x8 - x7 * pr2;
+    let x11 = x3 * x7 - x8 * pr3;
+    let x12 = x4 * x7 + x8 * pr2;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
@@ -1799,29 +1881,31 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 50usize]) {
     let x16 = d2 * x5;
     let x17 = d3 * x8;
     let x18 = d3 * x7;
-    let x19 = d1 + x18 + rf * x8 * x12 * ir0;
+    let pr0 = rf * x8;
+    let x19 = d1 + x18 + x12 * pr0 * ir0;
     let x20 = x6 * x19;
     let x21 = x4 * (rr + d1 * x6 - x16);
     let x22 = x14 + x5 * x19;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
+    let pr1 = x11 * x12;
     b[3usize] = x15 + x21
         - rf
-            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+            * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x14
             + x5
                 * (d1 + x18
-                    - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                            - 2.0 * (x12 * ir0)))));
+                    - (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        - 2.0 * (x12 * ir0)) * pr0)));
     b[5usize] = 0.0;
+    let pr5 = x10 * x12;
     b[6usize] = d3 * x12
         - rf
-            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x10 * x12 * ir0));
+            * (pr5 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr5 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = 0.0;
@@ -1847,26 +1931,27 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 50usize]) {
     b[29usize] = 0.0;
     b[30usize] = x0;
     b[31usize] = x1;
-    b[32usize] = -(x15 - rf * x11 * x12 * ir0 + x21);
+    b[32usize] = -(x15 - rf * pr1 * ir0 + x21);
     b[33usize] = 0.0;
     b[34usize] = x16 + rf * x3 * ir0 - x20;
     b[35usize] = 0.0;
-    b[36usize] = -(x5 * (x17 + rf * (x4 * ir0 - x7 * x12 * ir0)));
+    let pr4 = x7 * x12;
+    b[36usize] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
     b[37usize] = rf * x11 * ir0;
     b[38usize] = 0.0;
     b[39usize] = 0.0;
     b[40usize] = x2;
     b[41usize] = x0;
     b[42usize] = x22;
-    b[43usize] = -(rf * ir0 + x4 * (x17 - rf * x7 * x12 * ir0) - x3 * (rr - x16 + x20));
+    b[43usize] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
     b[44usize] = x4 * x22;
     b[45usize] = 0.0;
     b[46usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[47usize] = rf * x5 * x8 * ir0;
+    b[47usize] = x5 * pr0 * ir0;
     b[48usize] = 0.0;
     b[49usize] = 0.0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 382 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 333 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -1898,9 +1983,13 @@ pub fn constraint_bias(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x2 * x6 - x3 * x5 * x7;
-    let x10 = x3 * x6 + x2 * x5 * x7;
+    let pr3 = x2 * x7;
+    let pr14 = x3 * x6;
+    let x8 = pr3 + x5 * pr14;
+    let pr2 = x2 * x6;
+    let pr7 = x3 * x7;
+    let x9 = pr2 - x5 * pr7;
+    let x10 = pr14 + x5 * pr3;
     let x11 = -(x10.powi(2i32) - 1.0);
     let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
@@ -1908,81 +1997,89 @@ pub fn constraint_bias(
     let x13 = d2 * x5;
     let x14 = d1 * x5;
     let x15 = d2 * x4;
-    let x16 = d3 * x6;
+    let pr13 = d3 * x6;
+    let x16 = pr13;
     let x17 = u1 * x0;
     let x18 = u2 * x1;
     let x19 = u2 * x0;
     let x20 = u1 * x1;
-    let x21 = d1 + x16 + rf * x7 * x10 * ir0;
+    let pr12 = rf * x10;
+    let x21 = d1 + x16 + x7 * pr12 * ir0;
     let x22 = u5 * d2;
-    let x23 = u7 * d3 * x7;
+    let pr5 = u7 * d3;
+    let pr15 = x7 * pr5;
+    let x23 = pr15;
     let x24 = u4 * x5;
-    let x25 = u5 * x4 * x21;
+    let pr0 = u5 * x4;
+    let x25 = x21 * pr0;
     let x26 = u7 * x5;
     let x27 = u4 + x26;
-    let x28 = u5 * x4 * x6;
+    let x28 = x6 * pr0;
     let x29 = u7 + x24;
-    let x30 = x3 * (x28 - x7 * x27) + x2 * x6 * x29;
-    let x31 = u4 * x2 * (rr + x14 - x15);
+    let x30 = x3 * (x28 - x7 * x27) + x29 * pr2;
+    let pr9 = u4 * x2;
+    let x31 = (rr + x14 - x15) * pr9;
     let x32 = u4 + 2.0 * x26;
-    let x33 = u5 * x4 * x7;
+    let x33 = x7 * pr0;
     let x34 = x6 * x27 + x33;
-    let x35 = x2 * x34 - x3 * x7 * x29;
+    let x35 = x2 * x34 - x29 * pr7;
     let x36 = 2.0 * u7 + x24;
-    let x37 = u5.powi(2i32) * x2 * x5 * x7
-        + u4 * (x3 * (2.0 * x33 + x6 * x32) + x2 * x7 * x36)
-        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x10);
-    let x38 = x3 * x34 + x2 * x7 * x29;
-    let x39 = x35 * ir0 + x10.powi(2i32) * x35 * ir0.powi(3i32);
-    let x40 = rf * (u7 * x6 * x10 * ir0 + x7 * x39);
+    let pr11 = u5.powi(2i32) * x5;
+    let pr6 = u7 * x10;
+    let x37 = pr3 * pr11 + u4 * (x3 * (2.0 * x33 + x6 * x32) + x36 * pr3)
+        - u7 * (2.0 * (pr0 * pr2) - pr6);
+    let x38 = x3 * x34 + x29 * pr3;
+    let pr8 = x10.powi(2i32) * x35;
+    let x39 = x35 * ir0 + pr8 * ir0.powi(3i32);
+    let x40 = rf * (x6 * pr6 * ir0 + x7 * x39);
     let x41 = x23 - x40;
-    let x42 = u7 * x7 * x10 * ir0;
+    let x42 = x7 * pr6 * ir0;
     let x43 = x6 * x39;
+    let pr10 = u5 * x3;
+    let pr17 = x10.powi(2i32) * x35.powi(2i32);
+    let pr16 = x10 * x37;
     bias[0usize] = d3
-        * (u5.powi(2i32) * x2 * x5 * x6
-            + u4 * (x3 * (2.0 * x28 - x7 * x32) + x2 * x6 * x36)
-            + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * (x3 * x7 - x2 * x5 * x6)))
-        + u5.powi(2i32) * x2 * (x14 - x15)
-        + u4 * (x31 + u5 * x3 * (2.0 * x12 + 2.0 * x13))
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x28 - x7 * x32) + x36 * pr2)
+            + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
+        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x31 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x35.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 5.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(3i32))
+            * (x35.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
+                - 5.0 * (pr17 * ir0.powi(3i32))
                 - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x35.powi(2i32) * ir0) - x10 * x37 * ir0.powi(3i32)
-                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (x10 * x37 * ir0));
+                - 2.0 * (x35.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
+                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
     bias[1usize] = u3 * (x19 - x20);
     bias[2usize] = -(u3 * (x17 + x18));
-    bias[3usize] = -(u7.powi(2i32) * d3 * x4 * x6
+    let pr4 = x10 * x35;
+    let pr1 = u5 * x5;
+    bias[3usize] = -(u7.powi(2i32) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (u4 * x2 * ir0 + x3 * x10 * x35 * ir0.powi(3i32) + x42 - x43)
-                    - u5 * x5 * (x3 * ir0 - x6 * x10 * ir0))
-                - u5 * (x2 * x10 * x35 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * x10 * x35 * ir0.powi(3i32) - x38 * ir0)
-                - u3
-                    * (x9 * x35 * ir0 + x9 * x10.powi(2i32) * x35 * ir0.powi(3i32)
-                        - x10 * x38 * ir0)) + u5 * (x25 + x5 * (x22 - x23))
-        - u5 * x5 * x41 - u3 * (x19 - x20 - x31 - u5 * x3 * (x12 + x13) - d3 * x30));
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x42 - x43)
+                    - (x3 * ir0 - x6 * x10 * ir0) * pr1)
+                - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
+                - u8 * (x9 * pr4 * ir0.powi(3i32) - x38 * ir0)
+                - u3 * (x9 * x35 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x38 * ir0))
+        + u5 * (x25 + x5 * (x22 - x23)) - x41 * pr1
+        - u3 * (x19 - x20 - x31 - (x12 + x13) * pr10 - d3 * x30));
     bias[4usize] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * x10 * x35 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
-                - x8 * x10.powi(2i32) * x35 * ir0.powi(3i32))
+                + x5 * pr4 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                - x8 * pr8 * ir0.powi(3i32))
             + x7
-                * (u3 * (u5 * x5 * x10 * ir0 - x4 * x39)
-                    - u8 * (x4 * x10 * x35 * ir0.powi(3i32) - u5 * x5 * ir0))
-            + u4 * x10 * x35 * ir0.powi(3i32))
-        + u3 * (x17 + x18 + u7 * d3 * x4 * x7 - u5 * (x15 - x5 * (d1 + x16)))
+                * (u3 * (x10 * pr1 * ir0 - x4 * x39)
+                    - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr4 * ir0.powi(3i32))
+        + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (u7 * d3 * x6 + rf * (x42 - x43))
-                + u4.powi(2i32) * (rr - x15 + x5 * x21) + u5 * x4 * x41
-                - u5 * (u5 * d2 * x4 - u5 * x5 * x21)) + u7 * d3 * x38
+            * (u4 * (x6 * pr5 + rf * (x42 - x43)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
+                + x41 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x38 * pr5
         - x2
             * (u4 * (x25 + x5 * (x22 - x23 + x40))
-                + u4 * (u5 * d2 * x5 + x25 - u4 * (d3 * x7 - rf * x6 * x10 * ir0))));
+                + u4 * (d2 * pr1 + x25 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 2465 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 2157 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -2063,20 +2160,27 @@ pub fn state_terms(
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8 - x3 * x6 * x7;
-    let x11 = x3 * x7 - x4 * x6 * x8;
-    let x12 = x4 * x7 + x3 * x6 * x8;
+    let pr17 = x3 * x8;
+    let pr19 = x4 * x6;
+    let x9 = pr17 + x7 * pr19;
+    let pr73 = x4 * x8;
+    let pr7 = x3 * x7;
+    let x10 = pr73 - x6 * pr7;
+    let x11 = pr7 - x8 * pr19;
+    let pr72 = x4 * x7;
+    let x12 = pr72 + x6 * pr17;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x14 = rr * x4;
+    let pr13 = rr * x4;
+    let x14 = pr13;
     let x15 = d1 * x5;
     let x16 = d2 * x6;
     let x17 = d3 * x9;
     let x18 = d1 * x6;
     let x19 = d2 * x5;
-    let x20 = d3 * x8;
+    let pr6 = d3 * x8;
+    let x20 = pr6;
     let x21 = d3 * x7;
     let x22 = lam_.cos();
     let x23 = lam_.sin();
@@ -2086,11 +2190,14 @@ pub fn state_terms(
     let x27 = u2 * x1;
     let x28 = u2 * x0;
     let x29 = u1 * x1;
-    let x30 = u5 * d2 * x5;
-    let x31 = u7 * d3 * x5 * x8;
-    let x32 = d1 + x21 + rf * x8 * x12 * ir0;
+    let pr0 = u5 * x5;
+    let x30 = d2 * pr0;
+    let pr56 = u7 * x5;
+    let x31 = pr6 * pr56;
+    let pr39 = rf * x12;
+    let x32 = d1 + x21 + x8 * pr39 * ir0;
     let x33 = x6 * x32;
-    let x34 = x20 - rf * x7 * x12 * ir0;
+    let x34 = x20 - x7 * pr39 * ir0;
     let x35 = l1 * x5 + l2 * x6;
     let x36 = l2 * x5;
     let x37 = l1 * x6;
@@ -2099,8 +2206,10 @@ pub fn state_terms(
     let x40 = x5 * x22 + x6 * x23;
     let x41 = x5 * x23 - x6 * x22;
     let x42 = x35.powi(2i32);
-    let x43 = rr.powi(2i32) * md;
-    let x44 = l3 * x5 * x7;
+    let pr60 = rr.powi(2i32) * md;
+    let x43 = pr60;
+    let pr26 = x5 * x7;
+    let x44 = l3 * pr26;
     let x45 = l4 * x6;
     let x46 = l3 * x9;
     let x47 = l4 * x5;
@@ -2109,27 +2218,36 @@ pub fn state_terms(
     let x50 = d2 + l4;
     let x51 = d3 + l3;
     let x52 = x5 * x50;
-    let x53 = u5 * d2 * x6;
-    let x54 = u7 * d3 * x7;
-    let x55 = u7 * d3 * x8;
+    let pr1 = u5 * x6;
+    let x53 = d2 * pr1;
+    let pr37 = u7 * d3;
+    let x54 = x7 * pr37;
+    let x55 = u7 * pr6;
     let x56 = d1 + x21;
     let x57 = x6 * x56;
     let x58 = x19 - x57;
     let x59 = x5 * x56;
     let x60 = x16 + x59;
-    let x61 = x0 * x58 - x1 * x4 * x60;
-    let x62 = x1 * x58 + x0 * x4 * x60;
+    let pr25 = x1 * x4;
+    let x61 = x0 * x58 - x60 * pr25;
+    let pr24 = x0 * x4;
+    let x62 = x1 * x58 + x60 * pr24;
     let x63 = x60.powi(2i32);
     let x64 = x58.powi(2i32) + x63;
     let x65 = l5 * x41;
     let x66 = l5 * x22;
     let x67 = l5 * x23;
-    let x68 = d4 * x22 + x67 + l6 * x22 * x24;
-    let x69 = d4 * x23 - x66 + l6 * x23 * x24;
-    let x70 = u3 * x4;
-    let x71 = u3 * x3 * x5;
-    let x72 = u4 * x6;
-    let x73 = u3 * x3 * x6 - u4 * x5;
+    let pr31 = l6 * x24;
+    let x68 = d4 * x22 + x67 + x22 * pr31;
+    let x69 = d4 * x23 - x66 + x23 * pr31;
+    let pr15 = u3 * x4;
+    let x70 = pr15;
+    let pr9 = u3 * x3;
+    let x71 = x5 * pr9;
+    let pr16 = u4 * x6;
+    let x72 = pr16;
+    let pr10 = u4 * x5;
+    let x73 = x6 * pr9 - pr10;
     let x74 = x71 + x72;
     let x75 = u5 + x70;
     let x76 = x6 * x73 + x5 * x74;
@@ -2138,24 +2256,28 @@ pub fn state_terms(
     let x79 = ic31 * x74 - ic11 * x73;
     let x80 = ic33 * x74 - ic31 * x73;
     let x81 = x75 * x80;
-    let x82 = ic22 * x74 * x75;
+    let pr63 = ic22 * x75;
+    let x82 = x74 * pr63;
     let x83 = x74 * x79;
     let x84 = x73 * x80;
     let x85 = ic31 * x6;
     let x86 = ic31 * x5;
     let x87 = u5 + u6 + x70;
-    let x88 = id22 * x74 * x87;
+    let pr64 = id22 * x87;
+    let x88 = x74 * pr64;
     let x89 = id22 * x4;
-    let x90 = u3 * x12;
-    let x91 = u4 * x5 * x8;
+    let pr50 = u3 * x12;
+    let x90 = pr50;
+    let x91 = x8 * pr10;
     let x92 = u5 * x7;
-    let x93 = u3 * x10 + u4 * x5 * x7 + u5 * x8;
+    let x93 = u3 * x10 + x7 * pr10 + u5 * x8;
     let x94 = x90 - x91 + x92;
     let x95 = u7 + x71 + x72;
     let x96 = x6 * x95;
     let x97 = x9 * x93;
     let x98 = x11 * x94;
-    let x99 = x4 * x5 * x95;
+    let pr18 = x4 * x5;
+    let x99 = x95 * pr18;
     let x100 = x8 * x93;
     let x101 = x7 * x94;
     let x102 = x5 * x95;
@@ -2165,318 +2287,360 @@ pub fn state_terms(
     let x106 = ie11 * x93 + ie31 * x95;
     let x107 = ie31 * x93 + ie33 * x95;
     let x108 = x94 * x107;
-    let x109 = ie22 * x94 * x95;
+    let pr65 = ie22 * x94;
+    let x109 = x95 * pr65;
     let x110 = x95 * x106;
     let x111 = x93 * x107;
-    let x112 = ie22 * x93 * x94;
+    let x112 = x93 * pr65;
     let x113 = x94 * x106;
     let x114 = ie11 * x10;
-    let x115 = ie31 * x3 * x5;
+    let pr29 = x3 * x5;
+    let x115 = ie31 * pr29;
     let x116 = ie31 * x10;
-    let x117 = ie33 * x3 * x5;
-    let x118 = ie11 * x5 * x7;
+    let x117 = ie33 * pr29;
+    let x118 = ie11 * pr26;
     let x119 = ie31 * x6;
-    let x120 = ie31 * x5 * x7;
+    let x120 = ie31 * pr26;
     let x121 = u8 + x90 - x91 + x92;
     let x122 = x11 * x121;
     let x123 = x7 * x121;
     let x124 = x103 - x8 * x121;
-    let x125 = if22 * x95 * x121;
-    let x126 = if22 * x93 * x121;
-    let x127 = if22 * x12;
+    let pr67 = if22 * x121;
+    let x125 = x95 * pr67;
+    let x126 = x93 * pr67;
+    let pr66 = if22 * x12;
+    let x127 = pr66;
     let x128 = u8 + u9 + x90 - x91 + x92;
     let x129 = x11 * x128;
     let x130 = x7 * x128;
     let x131 = x103 - x8 * x128;
-    let x132 = ig22_gyro * x95 * x128;
-    let x133 = ig22_gyro * x93 * x128;
-    let x134 = x12 * ig22_gyro;
-    let x135 = -(x5 * x8 * ig22_gyro);
+    let pr88 = ig22_gyro * x128;
+    let x132 = x95 * pr88;
+    let x133 = x93 * pr88;
+    let pr85 = x12 * ig22_gyro;
+    let x134 = pr85;
+    let pr14 = x5 * x8;
+    let x135 = -(ig22_gyro * pr14);
     let x136 = x7 * ig22_gyro;
-    let x137 = u10 + u3 * x3 * x41 + u4 * x40;
-    let x138 = x3 * ig11_lean * x41;
+    let x137 = u10 + x41 * pr9 + u4 * x40;
+    let pr69 = x3 * x41;
+    let x138 = ig11_lean * pr69;
     let x139 = ig11_lean * x40;
     let x140 = ig31 * x40;
     let x141 = mc + md + me + mf + mg_gyro + mg_lean;
     let x142 = x127 + x134;
     let x143 = if22 + ig22_gyro;
     let x144 = x86 - ic11 * x6;
-    let x145 = u5 * x5 * x56;
-    let x146 = u5 * x5 * x32;
+    let x145 = x56 * pr0;
+    let x146 = x32 * pr0;
     let x147 = x17 + x46 + x4 * (rr + x18 - x52);
-    let x148 = d1 + x7 * x51;
+    let pr27 = x7 * x51;
+    let x148 = d1 + pr27;
     let x149 = x6 * x50 + x5 * x148;
     let x150 = rr + x18 - x19;
     let x151 = x4 * x150;
     let x152 = x17 + x151;
     let x153 = x1 * x60 + x0 * x152;
-    let x154 = x3 * x25 + x4 * x24 * x40;
-    let x155 = d4 * x40;
+    let pr12 = x24 * x40;
+    let x154 = x3 * x25 + x4 * pr12;
+    let pr92 = d4 * x40;
+    let x155 = pr92;
     let x156 = l6 * x154;
     let x157 = x4 * (rr - x65 - x155) - x156;
-    let x158 = l5 * x40 - l6 * x24 * x41 - d4 * x41;
-    let x159 = -(rr * md * x0 * x4 + mc * (x1 * x35 + x0 * x4 * x39)
-        + me * (x0 * x147 + x1 * x149) + mf * x153 + mg_gyro * x153
-        + mg_lean * (x0 * x157 + x1 * x158));
+    let pr5 = x24 * x41;
+    let x158 = l5 * x40 - l6 * pr5 - d4 * x41;
+    let pr61 = md * pr13;
+    let x159 = -(x0 * pr61 + mc * (x1 * x35 + x39 * pr24) + me * (x0 * x147 + x1 * x149)
+        + mf * x153 + mg_gyro * x153 + mg_lean * (x0 * x157 + x1 * x158));
     let x160 = x6 * x148;
     let x161 = rr - x52 + x160;
-    let x162 = x4 * x8 * x51 - x3 * x161;
+    let pr4 = x8 * x51;
+    let x162 = x4 * pr4 - x3 * x161;
     let x163 = rr - x19 + x57;
-    let x164 = d3 * x4 * x8 - x3 * x163;
-    let x165 = rr - x65 - x155 - l6 * x24 * x40;
-    let x166 = x4 * l6 * x25 + x3 * x165;
-    let x167 = mc * x39 + rr * md;
+    let x164 = x4 * pr6 - x3 * x163;
+    let x165 = rr - x65 - x155 - l6 * pr12;
+    let pr11 = l6 * x25;
+    let x166 = x4 * pr11 + x3 * x165;
+    let pr41 = mc * x39;
+    let pr59 = rr * md;
+    let x167 = pr41 + pr59;
     let x168 = mf + mg_gyro;
-    let x169 = x1 * x164 * x168 + me * x1 * x162 - x1 * mg_lean * x166 - x1 * x3 * x167;
+    let pr97 = x164 * x168;
+    let pr62 = me * x162;
+    let pr93 = mg_lean * x166;
+    let pr71 = x3 * x167;
+    let x169 = x1 * pr97 + x1 * pr62 - x1 * pr93 - x1 * pr71;
     let x170 = x52 - x160;
-    let x171 = d4 + l6 * x24;
+    let x171 = d4 + pr31;
     let x172 = x67 + x22 * x171;
     let x173 = x66 - x23 * x171;
     let x174 = x5 * x172 - x6 * x173;
     let x175 = x6 * x172 + x5 * x173;
-    let x176 = mc * (x0 * x38 - x1 * x4 * x35) + mf * x61 + mg_gyro * x61
-        + me * (x0 * x170 - x1 * x4 * x149) + mg_lean * (x0 * x174 - x1 * x4 * x175);
-    let x177 = x4 * x6 * x8 * x51 - x3 * x7 * x51;
-    let x178 = -(me * (x0 * x5 * x8 * x51 - x1 * x177)
-        + d3 * (x0 * x5 * x8 + x1 * x11) * x168);
-    let x179 = x3 * x24 - x4 * x25 * x40;
-    let x180 = l6 * mg_lean * (x1 * x179 + x0 * x25 * x41);
+    let x176 = mc * (x0 * x38 - x35 * pr25) + mf * x61 + mg_gyro * x61
+        + me * (x0 * x170 - x149 * pr25) + mg_lean * (x0 * x174 - x175 * pr25);
+    let x177 = pr4 * pr19 - x51 * pr7;
+    let pr80 = x5 * pr4;
+    let pr23 = d3 * x168;
+    let x178 = -(me * (x0 * pr80 - x1 * x177) + (x0 * pr14 + x1 * x11) * pr23);
+    let pr42 = x3 * x24;
+    let pr8 = x25 * x40;
+    let x179 = pr42 - x4 * pr8;
+    let pr2 = x25 * x41;
+    let pr21 = l6 * mg_lean;
+    let x180 = (x1 * x179 + x0 * pr2) * pr21;
     let x181 = x0 * x60 - x1 * x152;
-    let x182 = -(rr * md * x1 * x4 - mc * (x0 * x35 - x1 * x4 * x39)
-        - me * (x0 * x149 - x1 * x147) - mf * x181 - mg_gyro * x181
-        - mg_lean * (x0 * x158 - x1 * x157));
-    let x183 = x0 * x3 * x167 + x0 * mg_lean * x166 - me * x0 * x162 - x0 * x164 * x168;
-    let x184 = mc * (x1 * x38 + x0 * x4 * x35) + mf * x62 + mg_gyro * x62
-        + me * (x1 * x170 + x0 * x4 * x149) + mg_lean * (x1 * x174 + x0 * x4 * x175);
-    let x185 = d3 * (x0 * x11 - x1 * x5 * x8) * x168
-        - me * (x1 * x5 * x8 * x51 + x0 * x177);
-    let x186 = l6 * mg_lean * (x1 * x25 * x41 - x0 * x179);
+    let x182 = -(x1 * pr61 - mc * (x0 * x35 - x39 * pr25) - me * (x0 * x149 - x1 * x147)
+        - mf * x181 - mg_gyro * x181 - mg_lean * (x0 * x158 - x1 * x157));
+    let x183 = x0 * pr71 + x0 * pr93 - x0 * pr62 - x0 * pr97;
+    let x184 = mc * (x1 * x38 + x35 * pr24) + mf * x62 + mg_gyro * x62
+        + me * (x1 * x170 + x149 * pr24) + mg_lean * (x1 * x174 + x175 * pr24);
+    let x185 = (x0 * x11 - x1 * pr14) * pr23 - me * (x1 * pr80 + x0 * x177);
+    let x186 = (x1 * pr2 - x0 * x179) * pr21;
     let x187 = x149.powi(2i32);
     let x188 = x63 + x152.powi(2i32);
     let x189 = x3 * (x85 - ic33 * x5);
-    let x190 = x4 * x25 - x3 * x24 * x40;
+    let x190 = x4 * x25 - x3 * pr12;
     let x191 = ig31 * x190;
     let x192 = x138 - x191;
-    let x193 = x4 * x24 + x3 * x25 * x40;
-    let x194 = x3 * ig31 * x41 - ig33 * x190;
+    let x193 = x4 * x24 + x3 * pr8;
+    let x194 = ig31 * pr69 - ig33 * x190;
     let x195 = if11 + ig11_gyro;
-    let x196 = x3 * x60 * x163 - d3 * x4 * x8 * x60;
+    let pr44 = x3 * x60;
+    let pr77 = x4 * x60;
+    let x196 = x163 * pr44 - pr6 * pr77;
     let x197 = x114 + x115 + if11 * x10 + x10 * ig11_gyro;
     let x198 = ie22 * x12 + x127 + x134;
-    let x199 = mc * x3 * x35 * x39
-        + x5 * (x3 * x144 + x7 * x197 + x3 * x6 * x195 - x8 * x198)
-        + x6 * (x116 + x117 - x189) + me * (x3 * x149 * x161 - x4 * x8 * x51 * x149)
-        + mf * x196 + mg_gyro * x196
-        + mg_lean * (x3 * x158 * x165 + x4 * l6 * x25 * x158) + x40 * x192
-        - ig22_lean * x25 * x41 * x193 - x24 * x41 * x194;
+    let pr43 = x3 * x35;
+    let pr68 = x3 * x6;
+    let pr45 = x3 * x149;
+    let pr78 = x4 * x149;
+    let pr70 = x3 * x158;
+    let pr30 = x4 * x158;
+    let x199 = pr41 * pr43 + x5 * (x3 * x144 + x7 * x197 + x195 * pr68 - x8 * x198)
+        + x6 * (x116 + x117 - x189) + me * (x161 * pr45 - pr4 * pr78) + mf * x196
+        + mg_gyro * x196 + mg_lean * (x165 * pr70 + pr11 * pr30) + x40 * x192
+        - ig22_lean * x193 * pr2 - x194 * pr5;
     let x200 = x4 * x60.powi(2i32) - x58 * x152;
     let x201 = ic22 + id22;
+    let pr75 = x4 * x38;
+    let pr94 = ig22_lean * x24;
     let x202 = x7 * x198 + x8 * x197 + x4 * x201
-        + mc * (x4 * x35.powi(2i32) - x4 * x38 * x39)
+        + mc * (x4 * x35.powi(2i32) - x39 * pr75)
         + me * (x4 * x149.powi(2i32) - x147 * x170) + mf * x200 + mg_gyro * x200
-        + ig22_lean * x24 * x193 - x25 * x194
-        - mg_lean * (x157 * x174 - x4 * x158 * x175);
+        + x193 * pr94 - x25 * x194 - mg_lean * (x157 * x174 - x175 * pr30);
     let x203 = ie33 + if11 + ig11_gyro;
-    let x204 = x116 + x3 * x5 * x203
-        + d3 * x168 * (x8 * (x5 * x152 - x4 * x6 * x60) + x3 * x7 * x60)
-        + me * (x8 * (x5 * x51 * x147 - x4 * x6 * x51 * x149) + x3 * x7 * x51 * x149);
-    let x205 = x138 - x191
-        + l6 * mg_lean * (x4 * x25 * x40 * x158 - x3 * x24 * x158 - x25 * x41 * x157);
+    let pr46 = x5 * x51;
+    let pr48 = x51 * x149;
+    let x204 = x116 + x203 * pr29 + (x8 * (x5 * x152 - x60 * pr19) + x60 * pr7) * pr23
+        + me * (x8 * (x147 * pr46 - pr19 * pr48) + pr7 * pr48);
+    let x205 = x138 - x191 + (pr8 * pr30 - x158 * pr42 - x157 * pr2) * pr21;
     let x206 = d3.powi(2i32) * x8.powi(2i32) + x163.powi(2i32);
-    let x207 = ig31 * x24 * x41;
-    let x208 = ig33 * x24 * x41;
+    let x207 = ig31 * pr5;
+    let x208 = ig33 * pr5;
     let x209 = ie22 + if22 + ig22_gyro;
     let x210 = x8
         * (x118 + x119 - d3 * (mf * x60 + mg_gyro * x60)
-            - x5 * x7 * (ie22 - if11 + if22 - ig11_gyro + ig22_gyro))
-        - me * x8 * x51 * x149 - ig22_lean * x24 * x25 * x41
-        - x25 * (x140 - x208 - l6 * mg_lean * x175);
-    let x211 = x120 + x6 * x203 + d3 * x168 * (d3 * x6 * x8.powi(2i32) + x7 * x163)
-        + me * (x7 * x51 * x161 + x6 * x8.powi(2i32) * x51.powi(2i32));
-    let x212 = -(x5 * x8 * x143);
-    let x213 = x139 - x207 + l6 * mg_lean * (l6 * x25.powi(2i32) * x40 - x24 * x165);
-    let x214 = ie31 * x8 - me * x8 * (x5 * x51 * x170 + x6 * x51 * x149)
-        - d3 * x8 * x168 * (x5 * x58 + x6 * x60);
+            - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr26) - me * x149 * pr4
+        - pr2 * pr94 - x25 * (x140 - x208 - x175 * pr21);
+    let pr82 = x6 * x8.powi(2i32);
+    let x211 = x120 + x6 * x203 + (d3 * pr82 + x7 * x163) * pr23
+        + me * (x161 * pr27 + x51.powi(2i32) * pr82);
+    let x212 = -(x143 * pr14);
+    let x213 = x139 - x207 + (l6 * x25.powi(2i32) * x40 - x24 * x165) * pr21;
+    let x214 = ie31 * x8 - me * x8 * (x170 * pr46 + x6 * pr48)
+        - x168 * (x5 * x58 + x6 * x60) * pr6;
     let x215 = x7 * x143;
-    let x216 = -(ig31 * x25 - l6 * mg_lean * (x25 * x41 * x174 + x25 * x40 * x175));
-    let x217 = u3 * (x14 - x4 * x38) - 2.0 * (u5 * x38);
-    let x218 = u4.powi(2i32) * x39 + u3 * x4 * x217 - u5.powi(2i32) * x38;
+    let x216 = -(ig31 * x25 - (x174 * pr2 + x175 * pr8) * pr21);
+    let x217 = u3 * (x14 - pr75) - 2.0 * (u5 * x38);
+    let x218 = u4.powi(2i32) * x39 + x217 * pr15 - u5.powi(2i32) * x38;
+    let pr22 = u5 * x4;
+    let pr3 = u4 * x3;
     let x219 = u3
-        * (u3 * x35 + 2.0 * (u5 * x4 * x35) - u4 * x3 * x38 + x3 * (u4 * rr + u4 * x39))
+        * (u3 * x35 + 2.0 * (x35 * pr22) - x38 * pr3 + x3 * (u4 * rr + u4 * x39))
         + u5.powi(2i32) * x35;
-    let x220 = 2.0 * (u4 * u5 * x35) - u3 * x3 * x217;
-    let x221 = x4 * x218 - x3 * x220;
+    let x220 = 2.0 * (u4 * u5 * x35) - x217 * pr9;
+    let pr79 = x4 * x218;
+    let x221 = pr79 - x3 * x220;
     let x222 = u3.powi(2i32) + u4.powi(2i32);
     let x223 = rr - x19 - x47 + x48 + x57;
-    let x224 = u7 * d3 + u7 * x51;
+    let x224 = pr37 + u7 * x51;
     let x225 = u5 * x58;
-    let x226 = u7 * l3 * x5 * x8 - u5 * (x47 - x48)
-        + u3 * (x17 + x46 - l4 * x4 * x5 + x151) - u5 * x5 * x50 + u5 * x6 * x148
-        + x5 * x8 * x224 - x225;
-    let x227 = u5 * x50 - 2.0 * (u7 * x8 * x51);
-    let x228 = u5.powi(2i32) * x148 + u7.powi(2i32) * x7 * x51;
-    let x229 = u4 * (u4 * x223 + 2.0 * (u7 * x7 * x51)) + x6 * x228 + u3 * x4 * x226
-        - u5 * x5 * x227;
+    let pr55 = u7 * l3;
+    let x226 = pr14 * pr55 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr18 + x151)
+        - x50 * pr0 + x148 * pr1 + x224 * pr14 - x225;
+    let x227 = u5 * x50 - 2.0 * (u7 * pr4);
+    let x228 = u5.powi(2i32) * x148 + u7.powi(2i32) * pr27;
+    let x229 = u4 * (u4 * x223 + 2.0 * (u7 * pr27)) + x6 * x228 + x226 * pr15
+        - x227 * pr0;
     let x230 = u7 * x6;
     let x231 = u4 + x230;
-    let x232 = u5 * x5 * x7;
+    let x232 = x7 * pr0;
     let x233 = x232 - x8 * x231;
     let x234 = x4 * x233;
     let x235 = u7 + x72;
-    let x236 = x3 * x7 * x235;
+    let x236 = x235 * pr7;
     let x237 = x234 + x236;
-    let x238 = u5 * x6 * x50;
-    let x239 = u5 * x5 * x148;
-    let x240 = u4 * x3 * x150;
-    let x241 = u5 * x4 * (x15 + x16);
+    let x238 = x50 * pr1;
+    let x239 = x148 * pr0;
+    let x240 = x150 * pr3;
+    let x241 = (x15 + x16) * pr22;
     let x242 = d3 * x237;
+    let pr28 = u4 * x4;
+    let pr57 = u7 * x11;
     let x243 = u3
-        * (l3 * x237 - l4 * (u4 * x3 * x5 - u5 * x4 * x6) + u3 * (x16 + x44 + x45 + x59)
-            + u4 * x3 * x223 - u4 * x4 * x8 * x51 + x4 * (x238 + x239) + x240 + x241
-            + x242 + u7 * x11 * x51) + x5 * x228 + u5 * x6 * x227;
+        * (l3 * x237 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
+            + x223 * pr3 - pr4 * pr28 + x4 * (x238 + x239) + x240 + x241 + x242
+            + x51 * pr57) + x5 * x228 + x227 * pr1;
     let x244 = u5 * x60;
-    let x245 = u3 * x3 * x226 + u7.powi(2i32) * x8 * x51
+    let pr81 = x6 * x8;
+    let x245 = x226 * pr9 + u7.powi(2i32) * pr4
         + u4
-            * (u7 * l3 * x6 * x8 + u4 * x8 * x51 - x238 - x239 - u5 * (x44 + x45) - x244
-                + x6 * x8 * x224);
+            * (pr55 * pr81 + u4 * pr4 - x238 - x239 - u5 * (x44 + x45) - x244
+                + x224 * pr81);
     let x246 = x4 * x229 + x3 * x245;
-    let x247 = x30 - 2.0 * x31 - u5 * x6 * x56 + x225 - u3 * x152;
+    let x247 = x30 - 2.0 * x31 - x56 * pr1 + x225 - u3 * x152;
     let x248 = x49 - 2.0 * x55;
-    let x249 = u7.powi(2i32) * d3 * x7 + u5.powi(2i32) * x56;
-    let x250 = u4 * (2.0 * x54 + u4 * x163) + x6 * x249 - u3 * x4 * x247
-        - u5 * x5 * x248;
-    let x251 = x5 * x249 + u5 * x6 * x248
+    let pr58 = u7.powi(2i32) * d3;
+    let x249 = x7 * pr58 + u5.powi(2i32) * x56;
+    let x250 = u4 * (2.0 * x54 + u4 * x163) + x6 * x249 - x247 * pr15 - x248 * pr0;
+    let x251 = x5 * x249 + x248 * pr1
         - u3
-            * (u4 * d3 * x4 * x8 - x240 - x241 - u3 * x60 - u4 * x3 * x163
-                - x4 * (x53 + x145) - d3 * (x234 + x236 + u7 * x11));
+            * (pr6 * pr28 - x240 - x241 - u3 * x60 - x163 * pr3 - x4 * (x53 + x145)
+                - d3 * (x234 + x236 + pr57));
     let x252 = u4 + 2.0 * x230;
-    let x253 = u7.powi(2i32) * d3 * x8 - u4 * (x53 + x145 + x244 - d3 * x8 * x252)
-        - u3 * x3 * x247;
+    let x253 = u7.powi(2i32) * pr6 - u4 * (x53 + x145 + x244 - x252 * pr6) - x247 * pr9;
     let x254 = x4 * x250 + x3 * x253;
     let x255 = x1 * x254 - x0 * x251;
-    let x256 = u10 * x25 * x40;
-    let x257 = u5 * x24 * x41 - x256;
-    let x258 = u5 * x5 * x69;
-    let x259 = u5 * x6 * x68;
-    let x260 = u5 * x24 * x40;
-    let x261 = u10 * x25 * x41;
-    let x262 = u5 * d4 * x40 + l6 * (x260 + x261) + u5 * l5 * x41
-        - u3 * (x14 - x4 * l5 * x41 - x156 - x4 * d4 * x40) + u5 * x5 * x68
-        + u5 * x6 * x69 + u10 * l6 * x25 * x41;
-    let x263 = u10.powi(2i32) * l6 * x25
-        - u4
-            * (u5 * d4 * x41 - u5 * l5 * x40 + l6 * x257 + x258 - x259
-                - l6 * (x256 + u4 * x25)) + u3 * x3 * x262;
-    let x264 = 2.0 * (u10 * l6 * x22 * x25) - u5 * x69;
-    let x265 = 2.0 * (u10 * l6 * x23 * x25) + u5 * x68;
+    let x256 = u10 * pr8;
+    let x257 = u5 * pr5 - x256;
+    let x258 = x69 * pr0;
+    let x259 = x68 * pr1;
+    let x260 = u5 * pr12;
+    let x261 = u10 * pr2;
+    let pr35 = u5 * x40;
+    let pr36 = u5 * x41;
+    let pr76 = x4 * x41;
+    let pr89 = u10 * l6;
+    let x262 = d4 * pr35 + l6 * (x260 + x261) + l5 * pr36
+        - u3 * (x14 - l5 * pr76 - x156 - x4 * pr92) + x68 * pr0 + x69 * pr1 + pr2 * pr89;
+    let x263 = u10.powi(2i32) * pr11
+        - u4 * (d4 * pr36 - l5 * pr35 + l6 * x257 + x258 - x259 - l6 * (x256 + u4 * x25))
+        + x262 * pr9;
+    let pr90 = u10 * pr11;
+    let x264 = 2.0 * (x22 * pr90) - u5 * x69;
+    let x265 = 2.0 * (x23 * pr90) + u5 * x68;
+    let pr40 = rr * pr3;
+    let pr91 = u10.powi(2i32) * l6;
     let x266 = u3
-        * (u4 * rr * x3 + u4 * x4 * l6 * x25 - d4 * (u4 * x3 * x40 + u5 * x4 * x41)
-            - l5 * (u4 * x3 * x41 - u5 * x4 * x40)
-            - l6 * (x3 * u10 * x24 + x4 * x257 - u4 * x190) + u3 * x158 + u4 * x3 * x165
-            - x4 * (x258 - x259) - u10 * l6 * x179) + u5 * x5 * x264 + u5 * x6 * x265
-        - u10.powi(2i32) * l6 * x24 * x41;
-    let x267 = u4 * (2.0 * (u10 * l6 * x24) - u4 * x165) + u3 * x4 * x262
-        - u5 * x6 * x264 + u5 * x5 * x265 + u10.powi(2i32) * l6 * x24 * x40;
+        * (pr40 + pr11 * pr28 - d4 * (x40 * pr3 + x41 * pr22)
+            - l5 * (x41 * pr3 - x40 * pr22) - l6 * (u10 * pr42 + x4 * x257 - u4 * x190)
+            + u3 * x158 + x165 * pr3 - x4 * (x258 - x259) - x179 * pr89) + x264 * pr0
+        + x265 * pr1 - pr5 * pr91;
+    let x267 = u4 * (2.0 * (u10 * pr31) - u4 * x165) + x262 * pr15 - x264 * pr1
+        + x265 * pr0 + pr12 * pr91;
     let x268 = x4 * x267 + x3 * x263;
-    let x269 = x152 * x251 - x4 * x60 * x250 - x3 * x60 * x253;
+    let x269 = x152 * x251 - x250 * pr77 - x253 * pr44;
     let x270 = x4 * x76;
     let x271 = u4 + x6 * x74 - x5 * x73;
     let x272 = u5 * x3;
     let x273 = x3 * x75 - x270 + x272;
-    let x274 = x4 * x6 * x271;
+    let x274 = x271 * pr19;
     let x275 = 2.0 * u5 + x70;
-    let x276 = x77 - u3 * (x5 * x273 - x274) - u4 * x6 * x275;
-    let x277 = x4 * x5 * x271;
-    let x278 = x78 - u3 * (x277 + x6 * x273) + u4 * x5 * x275;
+    let x276 = x77 - u3 * (x5 * x273 - x274) - x275 * pr16;
+    let x277 = x271 * pr18;
+    let x278 = x78 - u3 * (x277 + x6 * x273) + x275 * pr10;
     let x279 = ic11 * x276;
     let x280 = ic31 * x278;
-    let x281 = u4 * x76 - u3 * x3 * x271;
+    let x281 = u4 * x76 - x271 * pr9;
     let x282 = x3 * x87 - x270 + x272;
     let x283 = 2.0 * u5 + u6 + x70;
-    let x284 = id11 * (x77 - u4 * x6 * x283 + u3 * (x274 - x5 * x282) + x74 * x87);
-    let x285 = x4 * x7 * x235;
+    let x284 = id11 * (x77 - x283 * pr16 + u3 * (x274 - x5 * x282) + x74 * x87);
+    let x285 = x235 * pr72;
     let x286 = x3 * x233;
     let x287 = x5 * x104;
     let x288 = x96 + x287;
     let x289 = u5 * (2.0 * u7 + x71);
-    let x290 = u3 * x5 * (x97 + x98 - x99) + u4 * x6 * (x100 + x101) - x289;
-    let x291 = u7 * x5;
+    let pr32 = u3 * x5;
+    let x290 = (x97 + x98 - x99) * pr32 + (x100 + x101) * pr16 - x289;
+    let x291 = pr56;
     let x292 = x102 - x6 * x104 + x291;
-    let x293 = u7 * x94 - u3 * (x285 - x286 + x9 * x288) + u4 * x8 * x292 + x7 * x290;
+    let pr34 = u4 * x8;
+    let x293 = u7 * x94 - u3 * (x285 - x286 + x9 * x288) + x292 * pr34 + x7 * x290;
     let x294 = u5 * x104
-        + u3 * (x4 * x5 * (u4 + x96 + x287) + x6 * (x97 + x98 - x99 + x272))
-        - u4 * x5 * (u5 + x100 + x101);
+        + u3 * ((u4 + x96 + x287) * pr18 + x6 * (x97 + x98 - x99 + x272))
+        - (u5 + x100 + x101) * pr10;
     let x295 = ie31 * x294;
     let x296 = ie11 * x293;
-    let x297 = u5 * x5 * x8;
+    let x297 = x8 * pr0;
     let x298 = x7 * x231 + x297;
     let x299 = x3 * x298;
-    let x300 = x4 * x8 * x235;
+    let x300 = x235 * pr73;
     let x301 = x299 - x300;
-    let x302 = ie22
-        * (x105 + x8 * x290 + u3 * (x299 - x300 + x11 * x288) - u4 * x7 * x292);
+    let pr33 = u4 * x7;
+    let x302 = ie22 * (x105 + x8 * x290 + u3 * (x299 - x300 + x11 * x288) - x292 * pr33);
     let x303 = ie33 * x294;
     let x304 = ie31 * x293;
     let x305 = x5 * x124;
     let x306 = x96 + x305;
-    let x307 = u3 * x5 * (x97 - x99 + x122) + u4 * x6 * (x100 + x123) - x289;
+    let x307 = (x97 - x99 + x122) * pr32 + (x100 + x123) * pr16 - x289;
     let x308 = x102 + x291 - x6 * x124;
     let x309 = if11
-        * (u7 * x121 - u3 * (x285 - x286 + x9 * x306) + u4 * x8 * x308 + x7 * x307
+        * (u7 * x121 - u3 * (x285 - x286 + x9 * x306) + x308 * pr34 + x7 * x307
             - x95 * x121);
-    let x310 = x105 + x8 * x307 + u3 * (x299 - x300 + x11 * x306) - u4 * x7 * x308;
+    let x310 = x105 + x8 * x307 + u3 * (x299 - x300 + x11 * x306) - x308 * pr33;
     let x311 = if11
-        * (u5 * x124
-            + u3 * (x4 * x5 * (u4 + x96 + x305) + x6 * (x97 - x99 + x122 + x272))
-            - u4 * x5 * (u5 + x100 + x123) + x93 * x121);
+        * (u5 * x124 + u3 * ((u4 + x96 + x305) * pr18 + x6 * (x97 - x99 + x122 + x272))
+            - (u5 + x100 + x123) * pr10 + x93 * x121);
     let x312 = x5 * x131;
     let x313 = x96 + x312;
-    let x314 = u3 * x5 * (x97 - x99 + x129) + u4 * x6 * (x100 + x130) - x289;
+    let x314 = (x97 - x99 + x129) * pr32 + (x100 + x130) * pr16 - x289;
     let x315 = x102 + x291 - x6 * x131;
     let x316 = ig11_gyro
-        * (u7 * x128 - u3 * (x285 - x286 + x9 * x313) + u4 * x8 * x315 + x7 * x314
+        * (u7 * x128 - u3 * (x285 - x286 + x9 * x313) + x315 * pr34 + x7 * x314
             - x95 * x128);
-    let x317 = x105 + x8 * x314 + u3 * (x299 - x300 + x11 * x313) - u4 * x7 * x315;
+    let x317 = x105 + x8 * x314 + u3 * (x299 - x300 + x11 * x313) - x315 * pr33;
     let x318 = ig11_gyro
-        * (u5 * x131
-            + u3 * (x4 * x5 * (u4 + x96 + x312) + x6 * (x97 - x99 + x129 + x272))
-            - u4 * x5 * (u5 + x100 + x130) + x93 * x128);
-    let x319 = u5 * x24 - u4 * x25 * x41 + u3 * x193;
-    let x320 = u5 * x25 + u4 * x24 * x41 + u3 * x190;
-    let x321 = x4 * x41 * x137 - x179 * x319 - x154 * x320;
-    let x322 = x40 * x137 + x24 * x41 * x320 - x25 * x41 * x319;
-    let x323 = x41 * x137 + x25 * x40 * x319 - x24 * x40 * x320;
+        * (u5 * x131 + u3 * ((u4 + x96 + x312) * pr18 + x6 * (x97 - x99 + x129 + x272))
+            - (u5 + x100 + x130) * pr10 + x93 * x128);
+    let pr52 = u5 * x24;
+    let x319 = pr52 - u4 * pr2 + u3 * x193;
+    let pr53 = u5 * x25;
+    let x320 = pr53 + u4 * pr5 + u3 * x190;
+    let x321 = x137 * pr76 - x179 * x319 - x154 * x320;
+    let x322 = x40 * x137 + x320 * pr5 - x319 * pr2;
+    let x323 = x41 * x137 + x319 * pr8 - x320 * pr12;
     let x324 = x24 * x319 + x25 * x320;
     let x325 = x25 * x319 - x24 * x320;
     let x326 = x23 * x137 + x22 * x325;
     let x327 = x22 * x137 - x23 * x325;
     let x328 = u10 + x23 * x326 + x22 * x327;
-    let x329 = u4 * (x260 + x261 + x25 * x323 + x24 * x40 * x324) + u10 * x319
-        - u5 * x24 * x328
-        - u3 * (x4 * u10 * x24 - x3 * x257 + u4 * x154 + x24 * x41 * x321 + x154 * x322);
-    let x330 = u3 * (x4 * (u4 * x41 + x41 * x322) + u5 * x3 * x40 - x40 * x321)
-        - u4 * (u5 * x41 + x41 * x324) - u5 * (x22 * x326 - x23 * x327);
+    let pr74 = x4 * u10;
+    let x329 = u4 * (x260 + x261 + x25 * x323 + x324 * pr12) + u10 * x319 - x328 * pr52
+        - u3 * (x24 * pr74 - x3 * x257 + u4 * x154 + x321 * pr5 + x154 * x322);
+    let x330 = u3 * (x4 * (u4 * x41 + x41 * x322) + x3 * pr35 - x40 * x321)
+        - u4 * (pr36 + x41 * x324) - u5 * (x22 * x326 - x23 * x327);
     let x331 = ig31 * x137 - ig33 * x320;
     let x332 = ig31 * x329;
     let x333 = ig11_lean * x330;
     let x334 = x319 * x331;
-    let x335 = ig22_lean * x319 * x320;
+    let pr95 = ig22_lean * x319;
+    let x335 = x320 * pr95;
     let x336 = x332 - x333 + x334 + x335;
     let x337 = ig11_lean * x137 - ig31 * x320;
     let x338 = ig22_lean
-        * (u4 * (u5 * x25 * x40 - u10 * x24 * x41 + x25 * x40 * x324 - x24 * x323)
-            + u10 * x320 - u5 * x25 * x328
+        * (u4 * (u5 * pr8 - u10 * pr5 + x324 * pr8 - x24 * x323) + u10 * x320
+            - x328 * pr53
             - u3
-                * (x4 * u10 * x25 - u4 * x179 - x3 * (u5 * x25 * x41 + u10 * x24 * x40)
-                    - x179 * x322 + x25 * x41 * x321)) - x137 * x331 - x320 * x337;
-    let x339 = ig33 * x329 - ig31 * x330 + ig22_lean * x137 * x319 - x319 * x337;
-    let x340 = x75 * x79 + ic22 * x73 * x75 + id22 * x73 * x87 - x112 + x113 - x126
-        - x133 - ic31 * x276 - ic33 * x278
-        - id11 * (x78 - u3 * (x277 + x6 * x282) + u4 * x5 * x283 + x73 * x87) + x303
-        + x304 + x311 + x318;
+                * (x25 * pr74 - u4 * x179 - x3 * (u5 * pr2 + u10 * pr12) - x179 * x322
+                    + x321 * pr2)) - x137 * x331 - x320 * x337;
+    let x339 = ig33 * x329 - ig31 * x330 + x137 * pr95 - x319 * x337;
+    let x340 = x75 * x79 + x73 * pr63 + x73 * pr64 - x112 + x113 - x126 - x133
+        - ic31 * x276 - ic33 * x278
+        - id11 * (x78 - u3 * (x277 + x6 * x282) + x283 * pr10 + x73 * x87) + x303 + x304
+        + x311 + x318;
     let x341 = id22 * x281;
-    let x342 = d3 * x8 * x250 - x163 * x253;
-    let x343 = d3 * x3 * x8 + x4 * x163;
+    let x342 = x250 * pr6 - x163 * x253;
+    let x343 = x3 * pr6 + x4 * x163;
     let x344 = x108 - x109 - x125 - x132 - x295 - x296 - x309 - x316;
     let x345 = if22 * x310;
     let x346 = ig22_gyro * x317;
@@ -2486,14 +2650,16 @@ pub fn state_terms(
     let x350 = x16 + x5 * x32;
     let x351 = rr - x19 + x33;
     let x352 = 2.0 * u7 + x72;
-    let x353 = u5.powi(2i32) * x3 * x6 * x8
-        + u4 * (x4 * (2.0 * x297 + x7 * x252) + x3 * x8 * x352)
-        - u7 * (2.0 * (u5 * x3 * x5 * x7) - u7 * x12);
-    let x354 = x4 * x298 + x3 * x8 * x235;
-    let x355 = x301 * ir0 + x12.powi(2i32) * x301 * ir0.powi(3i32);
-    let x356 = rf * (u7 * x7 * x12 * ir0 + x8 * x355);
+    let pr54 = u5.powi(2i32) * x6;
+    let pr38 = u7 * x12;
+    let x353 = pr17 * pr54 + u4 * (x4 * (2.0 * x297 + x7 * x252) + x352 * pr17)
+        - u7 * (2.0 * (pr0 * pr7) - pr38);
+    let x354 = x4 * x298 + x235 * pr17;
+    let pr47 = x12.powi(2i32) * x301;
+    let x355 = x301 * ir0 + pr47 * ir0.powi(3i32);
+    let x356 = rf * (x7 * pr38 * ir0 + x8 * x355);
     let x357 = x55 - x356;
-    let x358 = u7 * x8 * x12 * ir0;
+    let x358 = x8 * pr38 * ir0;
     let x359 = x7 * x355;
     m[0usize] = x141;
     m[1usize] = 0.0;
@@ -2520,7 +2686,7 @@ pub fn state_terms(
     m[22usize] = x10 * (x114 + x115) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11_gyro + x12.powi(2i32) * ig22_gyro
         + x3
-            * (x5 * (x116 + x117 - x189 + x3 * x5 * x195) - x3 * x6 * x144 + id11 * x3
+            * (x5 * (x116 + x117 - x189 + x195 * pr29) - x144 * pr68 + id11 * x3
                 + x41 * x192) + x4.powi(2i32) * (ic22 + id22 + x43)
         + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x147.powi(2i32) + x187)
         + mf * x188 + mg_gyro * x188 + mg_lean * (x157.powi(2i32) + x158.powi(2i32))
@@ -2535,6 +2701,7 @@ pub fn state_terms(
     m[30usize] = x169;
     m[31usize] = x183;
     m[32usize] = x199;
+    let pr96 = x25.powi(2i32) * x41.powi(2i32);
     m[33usize] = id11 + mc * x39.powi(2i32) + x43
         + x5
             * (ic11 * x5 + x85 + x7 * (x118 + x119)
@@ -2542,8 +2709,7 @@ pub fn state_terms(
         + x6 * (x86 + ic33 * x6 + x120 + ie33 * x6 + x6 * x195)
         + me * (x8.powi(2i32) * x51.powi(2i32) + x161.powi(2i32)) + mf * x206
         + mg_gyro * x206 + mg_lean * (l6.powi(2i32) * x25.powi(2i32) + x165.powi(2i32))
-        + x40 * (x139 - x207) + ig22_lean * x25.powi(2i32) * x41.powi(2i32)
-        - x24 * x41 * (x140 - x208);
+        + x40 * (x139 - x207) + ig22_lean * pr96 - (x140 - x208) * pr5;
     m[34usize] = x210;
     m[35usize] = 0.0;
     m[36usize] = x211;
@@ -2614,55 +2780,53 @@ pub fn state_terms(
     m[98usize] = 0.0;
     m[99usize] = ig11_lean
         + l6.powi(2i32) * mg_lean
-            * (x24.powi(2i32) + x25.powi(2i32) * x41.powi(2i32)
-                + x25.powi(2i32) * x40.powi(2i32));
-    f[0usize] = -(mc * (x1 * x221 - x0 * x219)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x4 * x222)
+            * (x24.powi(2i32) + pr96 + x25.powi(2i32) * x40.powi(2i32));
+    let pr51 = u3 * pr40;
+    let pr49 = x222 * pr13;
+    f[0usize] = -(mc * (x1 * x221 - x0 * x219) - md * (2.0 * (x0 * pr51) - x1 * pr49)
         + me * (x1 * x246 - x0 * x243) + mf * x255 + mg_gyro * x255
         - mg_lean * (x0 * x266 + x1 * x268));
-    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x4 * x222)
-        - mg_lean * (x0 * x268 - x1 * x266) + mc * (x1 * x219 + x0 * x221)
-        + me * (x1 * x243 + x0 * x246) + x168 * (x1 * x251 + x0 * x254);
+    f[1usize] = md * (2.0 * (x1 * pr51) + x0 * pr49) - mg_lean * (x0 * x268 - x1 * x266)
+        + mc * (x1 * x219 + x0 * x221) + me * (x1 * x243 + x0 * x246)
+        + x168 * (x1 * x251 + x0 * x254);
     f[2usize] = -(x3
-        * (x41 * x336 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)
+        * (x41 * x336 + 2.0 * (u4 * pr15 * pr60)
             - x6 * (x81 - x82 - x88 + x279 + x280 + x284) - x5 * x340)
         + x4 * (x83 + x84 - ic22 * x281 - x341)
-        + mc * (x4 * x39 * x219 + x3 * x35 * x220 - x4 * x35 * x218)
-        + me * (x147 * x243 - x4 * x149 * x229 - x3 * x149 * x245) + mf * x269
-        + mg_gyro * x269 + mg_lean * (x157 * x266 + x4 * x158 * x267 + x3 * x158 * x263)
-        + x10 * (x108 - x109 - x295 - x296) + x12 * (x110 - x111 + x302)
-        + if22 * x12 * x310 + x12 * ig22_gyro * x317 + x193 * x338 - x10 * (x125 + x309)
-        - x10 * (x132 + x316) - x190 * x339);
+        + mc * (x4 * x39 * x219 + x220 * pr43 - x35 * pr79)
+        + me * (x147 * x243 - x229 * pr78 - x245 * pr45) + mf * x269 + mg_gyro * x269
+        + mg_lean * (x157 * x266 + x267 * pr30 + x263 * pr70)
+        + x10 * (x108 - x109 - x295 - x296) + x12 * (x110 - x111 + x302) + x310 * pr66
+        + x317 * pr85 + x193 * x338 - x10 * (x125 + x309) - x10 * (x132 + x316)
+        - x190 * x339);
     f[3usize] = t4
         + g
-            * (x4 * x167 + me * (x4 * x161 + x3 * x8 * x51) + mf * x343 + mg_gyro * x343
-                - mg_lean * (x3 * l6 * x25 - x4 * x165)) + x6 * x340 - mc * x39 * x220
-        - rr * md * x3 * (u4.powi(2i32) * rr * x4 - rr * x4 * x222)
-        - me * (x8 * x51 * x229 - x161 * x245) - mf * x342 - mg_gyro * x342
-        - mg_lean * (l6 * x25 * x267 + x165 * x263) - x40 * x336 + x25 * x41 * x338
-        + x24 * x41 * x339
+            * (x4 * x167 + me * (x4 * x161 + x3 * pr4) + mf * x343 + mg_gyro * x343
+                - mg_lean * (x3 * pr11 - x4 * x165)) + x6 * x340 - x220 * pr41
+        - x3 * (u4.powi(2i32) * pr13 - pr49) * pr59 - me * (x229 * pr4 - x161 * x245)
+        - mf * x342 - mg_gyro * x342 - mg_lean * (x267 * pr11 + x165 * x263) - x40 * x336
+        + x338 * pr2 + x339 * pr5
         - x5 * (x81 - x82 - x88 + x279 + x280 + x284 - x8 * x347 + x7 * x344);
     f[4usize] = -(x83 + x84 - x201 * x281 - mc * (x38 * x219 + x35 * x218)
         - me * (x170 * x243 + x149 * x229) - mf * x348 - mg_gyro * x348
         - mg_lean * (x174 * x266 - x175 * x267) + x24 * x338 - x25 * x339 + x8 * x344
-        + x7 * x347
-        + g * (mc * x3 * x35 + me * x3 * x149 + x3 * mg_lean * x175 + x3 * x60 * x168));
+        + x7 * x347 + g * (mc * pr43 + me * pr45 + x3 * mg_lean * x175 + x168 * pr44));
     f[5usize] = t6 + x341;
     f[6usize] = t7 - x112 + x113 - x126 - x133 + x303 + x304 + x311 + x318
         + g * (d3 * (mf * x12 + x12 * mg_gyro) + me * x12 * x51)
-        - me * (x8 * (x5 * x51 * x243 + x6 * x51 * x229) - x7 * x51 * x245)
-        - d3 * x168 * (x8 * (x5 * x251 + x6 * x250) - x7 * x253);
+        - me * (x8 * (x243 * pr46 + x6 * x51 * x229) - x245 * pr27)
+        - (x8 * (x5 * x251 + x6 * x250) - x7 * x253) * pr23;
     f[7usize] = -(x345 + x346);
     f[8usize] = t9 - x346;
     f[9usize] = t10 - q10 * k9 - u10 * c9 - x332 + x333 - x334 - x335
-        - mg_lean
-            * (l6 * (x25 * x40 * x267 - x25 * x41 * x266 - x24 * x263) + g * l6 * x193);
+        - mg_lean * (l6 * (x267 * pr8 - x266 * pr2 - x24 * x263) + g * l6 * x193);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
+    let pr84 = x11 * x12;
     b[3usize] = x17 + x151
         - rf
-            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+            * (2.0 * (pr84 * ir0) - pr84 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x16
@@ -2672,10 +2836,11 @@ pub fn state_terms(
                         * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
+    let pr83 = x10 * x12;
     b[6usize] = d3 * x12
         - rf
-            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x10 * x12 * ir0));
+            * (pr83 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr83 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = 0.0;
@@ -2701,7 +2866,7 @@ pub fn state_terms(
     b[29usize] = 0.0;
     b[30usize] = x0;
     b[31usize] = x1;
-    b[32usize] = -(x17 - rf * x11 * x12 * ir0 + x151);
+    b[32usize] = -(x17 - x11 * pr39 * ir0 + x151);
     b[33usize] = 0.0;
     b[34usize] = x19 + rf * x3 * ir0 - x33;
     b[35usize] = 0.0;
@@ -2716,50 +2881,49 @@ pub fn state_terms(
     b[44usize] = x4 * x350;
     b[45usize] = 0.0;
     b[46usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[47usize] = rf * x5 * x8 * ir0;
+    b[47usize] = rf * pr14 * ir0;
     b[48usize] = 0.0;
     b[49usize] = 0.0;
+    let pr87 = x12.powi(2i32) * x301.powi(2i32);
+    let pr86 = x12 * x353;
     bias[0usize] = d3
-        * (u5.powi(2i32) * x3 * x6 * x7
-            + u4 * (x4 * (2.0 * x232 - x8 * x252) + x3 * x7 * x352)
-            + u7 * (2.0 * (u5 * x3 * x5 * x8) - u7 * x10))
-        + u5.powi(2i32) * x3 * (x18 - x19)
-        + u4 * (x240 + u5 * x4 * (2.0 * x15 + 2.0 * x16))
+        * (pr7 * pr54 + u4 * (x4 * (2.0 * x232 - x8 * x252) + x352 * pr7)
+            + u7 * (2.0 * (pr0 * pr17) - u7 * x10)) + u5.powi(2i32) * x3 * (x18 - x19)
+        + u4 * (x240 + (2.0 * x15 + 2.0 * x16) * pr22)
         + rf
-            * (x301.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x12.powi(2i32) * x301.powi(2i32) * ir0.powi(5i32))
-                - 5.0 * (x12.powi(2i32) * x301.powi(2i32) * ir0.powi(3i32))
+            * (x301.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr87 * ir0.powi(5i32))
+                - 5.0 * (pr87 * ir0.powi(3i32))
                 - 3.0 * (x12.powi(4i32) * x301.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x301.powi(2i32) * ir0) - x12 * x353 * ir0.powi(3i32)
-                + x12.powi(3i32) * x353 * ir0.powi(3i32) + 2.0 * (x12 * x353 * ir0));
+                - 2.0 * (x301.powi(2i32) * ir0) - pr86 * ir0.powi(3i32)
+                + x12.powi(3i32) * x353 * ir0.powi(3i32) + 2.0 * (pr86 * ir0));
     bias[1usize] = u3 * (x28 - x29);
     bias[2usize] = -(u3 * (x26 + x27));
-    bias[3usize] = -(u7.powi(2i32) * d3 * x5 * x7
+    let pr20 = x12 * x301;
+    bias[3usize] = -(pr26 * pr58
         + rf
             * (u7
-                * (x5 * (u4 * x3 * ir0 + x4 * x12 * x301 * ir0.powi(3i32) + x358 - x359)
-                    - u5 * x6 * x349)
-                - u5 * (x3 * x12 * x301 * ir0.powi(3i32) - u4 * x4 * ir0)
-                - u8 * (x11 * x12 * x301 * ir0.powi(3i32) - x354 * ir0)
+                * (x5 * (pr3 * ir0 + x4 * pr20 * ir0.powi(3i32) + x358 - x359)
+                    - x349 * pr1) - u5 * (x3 * pr20 * ir0.powi(3i32) - pr28 * ir0)
+                - u8 * (x11 * pr20 * ir0.powi(3i32) - x354 * ir0)
                 - u3
-                    * (x11 * x301 * ir0 + x11 * x12.powi(2i32) * x301 * ir0.powi(3i32)
+                    * (x11 * x301 * ir0 + x11 * pr47 * ir0.powi(3i32)
                         - x12 * x354 * ir0)) + u5 * (x146 + x6 * (x49 - x55))
-        - u5 * x6 * x357 - u3 * (x28 - x29 - x240 - x241 - x242));
+        - x357 * pr1 - u3 * (x28 - x29 - x240 - x241 - x242));
     bias[4usize] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (u3 * x12 * ir0 + u8 * ir0))
-                + x6 * x12 * x301 * ir0.powi(3i32) - x12 * x237 * ir0 - x9 * x301 * ir0
-                - x9 * x12.powi(2i32) * x301 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr50 * ir0 + u8 * ir0))
+                + x6 * pr20 * ir0.powi(3i32) - x12 * x237 * ir0 - x9 * x301 * ir0
+                - x9 * pr47 * ir0.powi(3i32))
             + x8
-                * (u3 * (u5 * x6 * x12 * ir0 - x5 * x355)
-                    - u8 * (x5 * x12 * x301 * ir0.powi(3i32) - u5 * x6 * ir0))
-            + u4 * x12 * x301 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x225)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x355)
+                    - u8 * (x5 * pr20 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr20 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x225)
         + x4
-            * (u4 * (x54 + rf * (x358 - x359)) + u4.powi(2i32) * x351 + u5 * x5 * x357
-                - u5 * (x30 - u5 * x6 * x32)) + u7 * d3 * x354
+            * (u4 * (x54 + rf * (x358 - x359)) + u4.powi(2i32) * x351 + x357 * pr0
+                - u5 * (x30 - x32 * pr1)) + x354 * pr37
         - x3 * (u4 * (x146 + x6 * (x49 - x55 + x356)) + u4 * (x53 + x146 - u4 * x34)));
 }
-/// The named outputs of `INFO.outputs` at a state. 902 operations.
+/// The named outputs of `INFO.outputs` at a state. 800 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -2823,10 +2987,15 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr18 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr18;
+    let pr0 = x3 * x7;
+    let pr8 = x2 * x6;
+    let x9 = pr0 - x5 * pr8;
+    let pr35 = x5 * pr0;
+    let x10 = pr8 - pr35;
+    let pr15 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr15;
     let x12 = rr * x2;
     let x13 = d3 * x8;
     let x14 = d1 * x5;
@@ -2851,83 +3020,124 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x33 = x5 * x32;
     let x34 = x15 - x33;
     let x35 = d2 * x5 + x4 * x32;
-    let x36 = x0 * x34 - x1 * x3 * x35;
-    let x37 = x1 * x34 + x0 * x3 * x35;
+    let pr2 = x1 * x3;
+    let x36 = x0 * x34 - x35 * pr2;
+    let pr1 = x0 * x3;
+    let x37 = x1 * x34 + x35 * pr1;
     let x38 = x35.powi(2i32);
     let x39 = x34.powi(2i32) + x38;
     let x40 = l5 * x26;
     let x41 = ic31 * x5;
     let x42 = ic31 * x4;
     let x43 = ie11 * x9;
-    let x44 = ie31 * x2 * x4;
+    let pr7 = x2 * x4;
+    let x44 = ie31 * pr7;
     let x45 = ie31 * x9;
-    let x46 = ie33 * x2 * x4;
-    let x47 = ie11 * x4 * x6;
+    let x46 = ie33 * pr7;
+    let pr19 = x4 * x6;
+    let x47 = ie11 * pr19;
     let x48 = ie31 * x5;
-    let x49 = ie31 * x4 * x6;
+    let x49 = ie31 * pr19;
     let x50 = if22 * x11;
     let x51 = x11 * ig22_gyro;
-    let x52 = x2 * ig11_lean * x26;
+    let pr17 = x2 * x26;
+    let x52 = ig11_lean * pr17;
     let x53 = ig11_lean * x25;
     let x54 = ig31 * x25;
     let x55 = mc + md + me + mf + mg_gyro + mg_lean;
     let x56 = if22 + ig22_gyro;
     let x57 = x42 - ic11 * x5;
     let x58 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
-    let x59 = d1 + x6 * x30;
+    let pr36 = x6 * x30;
+    let x59 = d1 + pr36;
     let x60 = x5 * x29 + x4 * x59;
     let x61 = x13 + x3 * (rr + x14 - x15);
     let x62 = x1 * x35 + x0 * x61;
-    let x63 = d4 * x25;
-    let x64 = x3 * (rr - x40 - x63) - l6 * (x2 * x19 + x3 * x18 * x25);
-    let x65 = l5 * x25 - l6 * x18 * x26 - d4 * x26;
+    let pr38 = d4 * x25;
+    let x63 = pr38;
+    let pr27 = x2 * x19;
+    let pr32 = x3 * x18;
+    let x64 = x3 * (rr - x40 - x63) - l6 * (pr27 + x25 * pr32);
+    let pr5 = x18 * x26;
+    let x65 = l5 * x25 - l6 * pr5 - d4 * x26;
     let x66 = x5 * x59;
     let x67 = rr - x31 + x66;
-    let x68 = x3 * x7 * x30 - x2 * x67;
+    let pr28 = x2 * x67;
+    let x68 = x30 * pr0 - pr28;
     let x69 = rr - x15 + x33;
-    let x70 = d3 * x3 * x7 - x2 * x69;
-    let x71 = rr - x40 - x63 - l6 * x18 * x25;
-    let x72 = x3 * l6 * x19 + x2 * x71;
-    let x73 = mc * x24 + rr * md;
+    let pr21 = d3 * pr0;
+    let pr29 = x2 * x69;
+    let x70 = pr21 - pr29;
+    let pr39 = l6 * x18;
+    let x71 = rr - x40 - x63 - x25 * pr39;
+    let pr9 = x3 * x19;
+    let pr40 = l6 * pr9;
+    let pr30 = x2 * x71;
+    let x72 = pr40 + pr30;
+    let pr22 = mc * x24;
+    let pr12 = rr * md;
+    let x73 = pr22 + pr12;
     let x74 = mf + mg_gyro;
     let x75 = x31 - x66;
-    let x76 = d4 + l6 * x18;
+    let x76 = d4 + pr39;
     let x77 = l5 * x17 + x16 * x76;
     let x78 = l5 * x16 - x17 * x76;
     let x79 = x4 * x77 - x5 * x78;
     let x80 = x5 * x77 + x4 * x78;
-    let x81 = x3 * x5 * x7 * x30 - x2 * x6 * x30;
-    let x82 = x2 * x18 - x3 * x19 * x25;
+    let x81 = x30 * pr35 - x30 * pr8;
+    let pr16 = x2 * x18;
+    let pr44 = x25 * pr9;
+    let x82 = pr16 - pr44;
     let x83 = x0 * x35 - x1 * x61;
     let x84 = x60.powi(2i32);
     let x85 = x38 + x61.powi(2i32);
     let x86 = x2 * (x41 - ic33 * x4);
-    let x87 = x3 * x19 - x2 * x18 * x25;
+    let x87 = pr9 - x25 * pr16;
     let x88 = ig31 * x87;
     let x89 = x52 - x88;
-    let x90 = x3 * x18 + x2 * x19 * x25;
-    let x91 = x2 * ig31 * x26 - ig33 * x87;
+    let x90 = pr32 + x25 * pr27;
+    let x91 = ig31 * pr17 - ig33 * x87;
     let x92 = if11 + ig11_gyro;
-    let x93 = x2 * x35 * x69 - d3 * x3 * x7 * x35;
+    let x93 = x35 * pr29 - x35 * pr21;
     let x94 = x43 + x44 + if11 * x9 + x9 * ig11_gyro;
     let x95 = ie22 * x11 + x50 + x51;
     let x96 = x3 * x35.powi(2i32) - x34 * x61;
     let x97 = ie33 + if11 + ig11_gyro;
     let x98 = d3.powi(2i32) * x7.powi(2i32) + x69.powi(2i32);
-    let x99 = ig31 * x18 * x26;
-    let x100 = ig33 * x18 * x26;
+    let x99 = ig31 * pr5;
+    let x100 = ig33 * pr5;
     let x101 = ie22 + if22 + ig22_gyro;
     let x102 = x2 * (x14 - x15);
+    let pr20 = u6 * id22;
+    let pr13 = u9 * ig22_gyro;
+    let pr11 = x30 * x60;
+    let pr10 = x19 * x26;
+    let pr42 = ig22_lean * x90;
+    let pr6 = d3 * x74;
+    let pr33 = x4 * x30;
+    let pr4 = l6 * mg_lean;
+    let pr23 = me * x7;
+    let pr14 = u8 * x56;
+    let pr45 = x70 * x74;
+    let pr24 = me * x68;
+    let pr41 = mg_lean * x72;
+    let pr31 = x2 * x73;
+    let pr43 = x19.powi(2i32) * x26.powi(2i32);
+    let pr34 = x5 * x7.powi(2i32);
+    let pr3 = x4 * x7;
+    let pr37 = u10 * pr4;
+    let pr25 = x0 * pr3;
+    let pr26 = x1 * pr3;
     out[0usize] = 0.5 * (u6.powi(2i32) * id22) + 0.5 * (u9.powi(2i32) * ig22_gyro)
         + u3
-            * (u6 * id22 * x3 + u8 * (x50 + x51) + x11 * u9 * ig22_gyro
+            * (x3 * pr20 + u8 * (x50 + x51) + x11 * pr13
                 + 0.5
                     * (u3
                         * (x9 * (x43 + x44) + ie22 * x11.powi(2i32)
                             + if11 * x9.powi(2i32) + if22 * x11.powi(2i32)
                             + x9.powi(2i32) * ig11_gyro + x11.powi(2i32) * ig22_gyro
                             + x2
-                                * (x4 * (x45 + x46 - x86 + x2 * x4 * x92) - x2 * x5 * x57
+                                * (x4 * (x45 + x46 - x86 + x92 * pr7) - x57 * pr15
                                     + id11 * x2 + x26 * x89)
                             + x3.powi(2i32) * (ic22 + id22 + x28)
                             + mc * (x27 + x3.powi(2i32) * x24.powi(2i32))
@@ -2935,53 +3145,43 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + mg_lean * (x64.powi(2i32) + x65.powi(2i32))
                             + ig22_lean * x90.powi(2i32) - x87 * x91))
                 + u4
-                    * (mc * x2 * x20 * x24
-                        + x4 * (x2 * x57 + x6 * x94 + x2 * x5 * x92 - x7 * x95)
-                        + x5 * (x45 + x46 - x86)
-                        + me * (x2 * x60 * x67 - x3 * x7 * x30 * x60) + mf * x93
-                        + mg_gyro * x93
-                        + mg_lean * (x2 * x65 * x71 + x3 * l6 * x19 * x65) + x25 * x89
-                        - ig22_lean * x19 * x26 * x90 - x18 * x26 * x91)
+                    * (x2 * x20 * pr22
+                        + x4 * (x2 * x57 + x6 * x94 + x92 * pr15 - x7 * x95)
+                        + x5 * (x45 + x46 - x86) + me * (x60 * pr28 - pr0 * pr11)
+                        + mf * x93 + mg_gyro * x93 + mg_lean * (x65 * pr30 + x65 * pr40)
+                        + x25 * x89 - pr10 * pr42 - x91 * pr5)
                 + u5
                     * (x6 * x95 + x7 * x94 + x3 * (ic22 + id22)
                         + mc * (x3 * x20.powi(2i32) - x3 * x23 * x24)
                         + me * (x3 * x60.powi(2i32) - x58 * x75) + mf * x96
-                        + mg_gyro * x96 + ig22_lean * x18 * x90 - x19 * x91
+                        + mg_gyro * x96 + x18 * pr42 - x19 * x91
                         - mg_lean * (x64 * x79 - x3 * x65 * x80))
                 + u7
-                    * (x45 + x2 * x4 * x97
-                        + d3 * x74 * (x7 * (x4 * x61 - x3 * x5 * x35) + x2 * x6 * x35)
-                        + me
-                            * (x7 * (x4 * x30 * x58 - x3 * x5 * x30 * x60)
-                                + x2 * x6 * x30 * x60))
-                + u10
-                    * (x52 - x88
-                        + l6 * mg_lean
-                            * (x3 * x19 * x25 * x65 - x2 * x18 * x65 - x19 * x26 * x64))
+                    * (x45 + x97 * pr7 + (x7 * (x4 * x61 - x35 * pr18) + x35 * pr8) * pr6
+                        + me * (x7 * (x58 * pr33 - pr11 * pr18) + pr8 * pr11))
+                + u10 * (x52 - x88 + (x65 * pr44 - x65 * pr16 - x64 * pr10) * pr4)
                 - u1
-                    * (rr * md * x0 * x3 + mc * (x1 * x20 + x0 * x3 * x24)
+                    * (pr1 * pr12 + mc * (x1 * x20 + x24 * pr1)
                         + me * (x0 * x58 + x1 * x60) + mf * x62 + mg_gyro * x62
                         + mg_lean * (x0 * x64 + x1 * x65))
                 - u2
-                    * (rr * md * x1 * x3 - mc * (x0 * x20 - x1 * x3 * x24)
+                    * (pr2 * pr12 - mc * (x0 * x20 - x24 * pr2)
                         - me * (x0 * x60 - x1 * x58) - mf * x83 - mg_gyro * x83
                         - mg_lean * (x0 * x65 - x1 * x64)))
         + u5
-            * (u6 * id22 + x6 * u9 * ig22_gyro
+            * (pr20 + x6 * pr13
                 + u1
-                    * (mc * (x0 * x23 - x1 * x3 * x20) + mf * x36 + mg_gyro * x36
-                        + me * (x0 * x75 - x1 * x3 * x60)
-                        + mg_lean * (x0 * x79 - x1 * x3 * x80))
+                    * (mc * (x0 * x23 - x20 * pr2) + mf * x36 + mg_gyro * x36
+                        + me * (x0 * x75 - x60 * pr2) + mg_lean * (x0 * x79 - x80 * pr2))
                 + u2
-                    * (mc * (x1 * x23 + x0 * x3 * x20) + mf * x37 + mg_gyro * x37
-                        + me * (x1 * x75 + x0 * x3 * x60)
-                        + mg_lean * (x1 * x79 + x0 * x3 * x80))
+                    * (mc * (x1 * x23 + x20 * pr1) + mf * x37 + mg_gyro * x37
+                        + me * (x1 * x75 + x60 * pr1) + mg_lean * (x1 * x79 + x80 * pr1))
                 + u4
                     * (x7
                         * (x47 + x48 - d3 * (mf * x35 + mg_gyro * x35)
-                            - x4 * x6 * (ie22 - if11 + if22 - ig11_gyro + ig22_gyro))
-                        - me * x7 * x30 * x60 - ig22_lean * x18 * x19 * x26
-                        - x19 * (x54 - x100 - l6 * mg_lean * x80))
+                            - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr19)
+                        - pr11 * pr23 - ig22_lean * x19 * pr5
+                        - x19 * (x54 - x100 - x80 * pr4))
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x27 + x23.powi(2i32)) + mf * x39
@@ -2991,15 +3191,12 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + me * (x84 + x75.powi(2i32))
                             + mg_lean * (x79.powi(2i32) + x80.powi(2i32))))
                 + u7
-                    * (ie31 * x7 - me * x7 * (x4 * x30 * x75 + x5 * x30 * x60)
-                        - d3 * x7 * x74 * (x4 * x34 + x5 * x35)) + u8 * x6 * x56
-                - u10
-                    * (ig31 * x19 - l6 * mg_lean * (x19 * x26 * x79 + x19 * x25 * x80)))
+                    * (ie31 * x7 - (x75 * pr33 + x5 * pr11) * pr23
+                        - x7 * (x4 * x34 + x5 * x35) * pr6) + x6 * pr14
+                - u10 * (ig31 * x19 - (x79 * pr10 + x19 * x25 * x80) * pr4))
         + u4
-            * (u1 * (x1 * x70 * x74 + me * x1 * x68 - x1 * mg_lean * x72 - x1 * x2 * x73)
-                + u2
-                    * (x0 * x2 * x73 + x0 * mg_lean * x72 - me * x0 * x68
-                        - x0 * x70 * x74)
+            * (u1 * (x1 * pr45 + x1 * pr24 - x1 * pr41 - x1 * pr31)
+                + u2 * (x0 * pr31 + x0 * pr41 - x0 * pr24 - x0 * pr45)
                 + 0.5
                     * (u4
                         * (id11 + mc * x24.powi(2i32) + x28
@@ -3010,28 +3207,19 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + me * (x7.powi(2i32) * x30.powi(2i32) + x67.powi(2i32))
                             + mf * x98 + mg_gyro * x98
                             + mg_lean * (l6.powi(2i32) * x19.powi(2i32) + x71.powi(2i32))
-                            + x25 * (x53 - x99)
-                            + ig22_lean * x19.powi(2i32) * x26.powi(2i32)
-                            - x18 * x26 * (x54 - x100)))
+                            + x25 * (x53 - x99) + ig22_lean * pr43 - (x54 - x100) * pr5))
                 + u7
-                    * (x49 + x5 * x97 + d3 * x74 * (d3 * x5 * x7.powi(2i32) + x6 * x69)
-                        + me * (x6 * x30 * x67 + x5 * x7.powi(2i32) * x30.powi(2i32)))
-                + u10
-                    * (x53 - x99
-                        + l6 * mg_lean * (l6 * x19.powi(2i32) * x25 - x18 * x71))
-                - u8 * x4 * x7 * x56 - x4 * x7 * u9 * ig22_gyro)
+                    * (x49 + x5 * x97 + (d3 * pr34 + x6 * x69) * pr6
+                        + me * (x67 * pr36 + x30.powi(2i32) * pr34))
+                + u10 * (x53 - x99 + (l6 * x19.powi(2i32) * x25 - x18 * x71) * pr4)
+                - pr3 * pr14 - pr3 * pr13)
         + u1
-            * (0.5 * (u1 * x55) + u10 * l6 * mg_lean * (x1 * x82 + x0 * x19 * x26)
-                - u7
-                    * (me * (x0 * x4 * x7 * x30 - x1 * x81)
-                        + d3 * (x0 * x4 * x7 + x1 * x10) * x74))
+            * (0.5 * (u1 * x55) + (x1 * x82 + x0 * pr10) * pr37
+                - u7 * (me * (x30 * pr25 - x1 * x81) + (pr25 + x1 * x10) * pr6))
         + u2
             * (0.5 * (u2 * x55)
-                + u7
-                    * (d3 * (x0 * x10 - x1 * x4 * x7) * x74
-                        - me * (x1 * x4 * x7 * x30 + x0 * x81))
-                + u10 * l6 * mg_lean * (x1 * x19 * x26 - x0 * x82))
-        + u8 * (0.5 * (u8 * x56) + u9 * ig22_gyro)
+                + u7 * ((x0 * x10 - pr26) * pr6 - me * (x30 * pr26 + x0 * x81))
+                + (x1 * pr10 - x0 * x82) * pr37) + u8 * (0.5 * pr14 + pr13)
         + 0.5
             * (u7.powi(2i32)
                 * (ie33 + if11 + ig11_gyro + me * x30.powi(2i32) + d3.powi(2i32) * x74))
@@ -3039,14 +3227,13 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
             * (u10.powi(2i32)
                 * (ig11_lean
                     + l6.powi(2i32) * mg_lean
-                        * (x18.powi(2i32) + x19.powi(2i32) * x26.powi(2i32)
-                            + x19.powi(2i32) * x25.powi(2i32))));
-    out[1usize] = rr * md * g * x2 + 0.5 * (q10.powi(2i32) * k9)
+                        * (x18.powi(2i32) + pr43 + x19.powi(2i32) * x25.powi(2i32))));
+    out[1usize] = g * x2 * pr12 + 0.5 * (q10.powi(2i32) * k9)
         + g * x74 * (x12 - d3 * x9 + x102) + mc * g * (x12 - x2 * x23)
-        + me * g * (x12 - l4 * x2 * x4 - x9 * x30 + x102)
-        + g * mg_lean * (x12 - x2 * l5 * x26 - x2 * d4 * x25 + l6 * x87);
+        + me * g * (x12 - l4 * pr7 - x9 * x30 + x102)
+        + g * mg_lean * (x12 - l5 * pr17 - x2 * pr38 + l6 * x87);
 }
-/// Holonomic constraint residuals `f_h(q)`. 31 operations.
+/// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
 pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let q4 = q[3usize];
@@ -3062,14 +3249,15 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x2 = q5.sin();
     let x3 = q7.cos();
     let x4 = q7.sin();
-    let x5 = x1 * x3 + x0 * x2 * x4;
+    let pr0 = x0 * x2;
+    let x5 = x1 * x3 + x4 * pr0;
     let x6 = -(x5.powi(2i32) - 1.0);
     let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+    fh[0usize] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
         + rf * (ir0 - x5.powi(2i32) * ir0);
 }
-/// `df_h/dq`, row-major. 82 operations.
+/// `df_h/dq`, row-major. 78 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 10usize]) {
     let q4 = q[3usize];
@@ -3086,18 +3274,21 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 10usize]
     let x3 = q5.sin();
     let x4 = q7.cos();
     let x5 = q7.sin();
-    let x6 = x1 * x5 - x0 * x3 * x4;
-    let x7 = x0 * x4 - x1 * x3 * x5;
-    let x8 = x1 * x4 + x0 * x3 * x5;
+    let pr0 = x0 * x3;
+    let x6 = x1 * x5 - x4 * pr0;
+    let pr1 = x1 * x3;
+    let x7 = x0 * x4 - x5 * pr1;
+    let x8 = x1 * x4 + x5 * pr0;
     let x9 = -(x8.powi(2i32) - 1.0);
     let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
     jac[0usize] = 0.0;
     jac[1usize] = 0.0;
     jac[2usize] = 0.0;
-    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4) + x1 * (rr + d1 * x3 - d2 * x2)
+    let pr3 = x7 * x8;
+    jac[3usize] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
         - rf
-            * (2.0 * (x7 * x8 * ir0) - x7 * x8 * ir0.powi(3i32)
+            * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3i32)
                 + x7 * x8.powi(3i32) * ir0.powi(3i32));
     jac[4usize] = -(x0
         * (d2 * x3
@@ -3107,15 +3298,16 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 10usize]
                         * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x8 * ir0)))));
     jac[5usize] = 0.0;
+    let pr2 = x6 * x8;
     jac[6usize] = d3 * x8
         - rf
-            * (x6 * x8 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x6 * x8 * ir0));
+            * (pr2 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr2 * ir0));
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
     jac[9usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 9173 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 7866 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -3204,14 +3396,21 @@ pub fn dynamics_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
+    let pr46 = x2 * x7;
+    let x8 = pr46;
+    let pr17 = x3 * x5;
+    let x9 = x6 * pr17;
     let x10 = x8 + x9;
-    let x11 = x3 * x7 - x2 * x5 * x6;
-    let x12 = x2 * x6;
-    let x13 = x3 * x5 * x7;
+    let pr211 = x3 * x7;
+    let pr22 = x2 * x5;
+    let x11 = pr211 - x6 * pr22;
+    let pr68 = x2 * x6;
+    let x12 = pr68;
+    let x13 = x7 * pr17;
     let x14 = x12 - x13;
-    let x15 = x3 * x6 + x2 * x5 * x7;
+    let pr51 = x3 * x6;
+    let pr225 = x7 * pr22;
+    let x15 = pr51 + pr225;
     let x16 = -(x15.powi(2i32) - 1.0);
     let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
@@ -3225,20 +3424,26 @@ pub fn dynamics_jacobian(
     let x24 = d3 * x11;
     let x25 = d1 * x5;
     let x26 = d2 * x4;
-    let x27 = d3 * x7;
+    let pr11 = d3 * x7;
+    let x27 = pr11;
     let x28 = d3 * x6;
-    let x29 = rf * x7 * x15 * ir0;
+    let pr39 = rf * x7;
+    let pr232 = x15 * pr39;
+    let x29 = pr232 * ir0;
     let x30 = lam_.cos();
     let x31 = lam_.sin();
     let x32 = q10.cos();
     let x33 = q10.sin();
     let x34 = d4 * x31;
     let x35 = d4 * x30;
-    let x36 = u5 * d2 * x4;
-    let x37 = u7 * d3 * x4 * x7;
+    let pr28 = u5 * x4;
+    let x36 = d2 * pr28;
+    let pr1 = x4 * x7;
+    let pr110 = u7 * d3;
+    let x37 = pr1 * pr110;
     let x38 = d1 + x28 + x29;
     let x39 = x5 * x38;
-    let x40 = d2 * x3 * x5;
+    let x40 = d2 * pr17;
     let x41 = d3 * x14;
     let x42 = l1 * x4;
     let x43 = l2 * x5;
@@ -3248,8 +3453,9 @@ pub fn dynamics_jacobian(
     let x47 = x45 - x46;
     let x48 = u3 * x44;
     let x49 = rr - x45 + x46;
-    let x50 = x0 * x5 + x1 * x3 * x4;
-    let x51 = x1 * x5 - x0 * x3 * x4;
+    let pr9 = x3 * x4;
+    let x50 = x0 * x5 + x1 * pr9;
+    let x51 = x1 * x5 - x0 * pr9;
     let x52 = x1 * x44;
     let x53 = x0 * x44;
     let x54 = x4 * x30;
@@ -3258,70 +3464,95 @@ pub fn dynamics_jacobian(
     let x57 = x4 * x31;
     let x58 = x5 * x30;
     let x59 = x57 - x58;
-    let x60 = x2 * x32;
-    let x61 = x2 * x33;
-    let x62 = mc * (x0 * x47 - x1 * x3 * x44);
-    let x63 = mc * (x1 * x47 + x0 * x3 * x44);
-    let x64 = l3 * x4 * x6;
+    let pr121 = x2 * x32;
+    let x60 = pr121;
+    let pr122 = x2 * x33;
+    let x61 = pr122;
+    let pr21 = x1 * x3;
+    let x62 = mc * (x0 * x47 - x44 * pr21);
+    let pr20 = x0 * x3;
+    let x63 = mc * (x1 * x47 + x44 * pr20);
+    let pr6 = x4 * x6;
+    let x64 = l3 * pr6;
     let x65 = l4 * x5;
     let x66 = x64 + x65;
     let x67 = l3 * x10;
-    let x68 = l4 * x3 * x4;
+    let x68 = l4 * pr9;
     let x69 = l3 * x11;
-    let x70 = l4 * x2 * x4;
+    let pr16 = x2 * x4;
+    let x70 = l4 * pr16;
     let x71 = l4 * x4;
-    let x72 = l3 * x5 * x6;
+    let pr25 = x5 * x6;
+    let x72 = l3 * pr25;
     let x73 = u5 * d2;
-    let x74 = u7 * l3 * x4 * x7;
-    let x75 = u7 * l3 * x5 * x7;
+    let pr173 = u7 * l3;
+    let x74 = pr1 * pr173;
+    let pr48 = x5 * x7;
+    let x75 = pr48 * pr173;
     let x76 = d2 + l4;
     let x77 = d3 + l3;
     let x78 = x4 * x76;
     let x79 = x5 * x76;
-    let x80 = x0 * x4 * x7 * x77;
-    let x81 = x1 * x4 * x7 * x77;
-    let x82 = u5 * d2 * x5;
-    let x83 = u7 * d3 * x6;
-    let x84 = u7 * d3 * x7;
+    let pr33 = x77 * pr1;
+    let x80 = x0 * pr33;
+    let x81 = x1 * pr33;
+    let pr15 = u5 * x5;
+    let pr179 = d2 * pr15;
+    let x82 = pr179;
+    let x83 = x6 * pr110;
+    let x84 = u7 * pr11;
     let x85 = d1 + x28;
-    let x86 = d3 * x3 * x7;
+    let pr129 = x3 * pr11;
+    let x86 = pr129;
     let x87 = x5 * x85;
     let x88 = x26 - x87;
-    let x89 = u7.powi(2i32) * d3 * x7;
+    let x89 = u7.powi(2i32) * pr11;
     let x90 = x4 * x85;
     let x91 = x21 + x90;
-    let x92 = x0 * x88 - x1 * x3 * x91;
-    let x93 = x1 * x88 + x0 * x3 * x91;
+    let x92 = x0 * x88 - x91 * pr21;
+    let x93 = x1 * x88 + x91 * pr20;
     let x94 = mf * x93;
     let x95 = mg_gyro * x93;
     let x96 = l5 * x56;
-    let x97 = x3 * l5 * x59;
-    let x98 = x2 * l5 * x59;
+    let pr34 = x3 * x59;
+    let x97 = l5 * pr34;
+    let pr23 = x2 * x59;
+    let x98 = l5 * pr23;
     let x99 = l5 * x59;
     let x100 = l5 * x30;
-    let x101 = l6 * x31 * x32;
+    let pr62 = l6 * x32;
+    let x101 = x31 * pr62;
     let x102 = l5 * x31;
-    let x103 = l6 * x30 * x32;
-    let x104 = u10 * l6 * x32;
-    let x105 = u10 * l6 * x31 * x33;
-    let x106 = u10 * l6 * x30 * x33;
-    let x107 = x2 * u10 * x32;
+    let x103 = x30 * pr62;
+    let x104 = u10 * pr62;
+    let pr18 = l6 * x33;
+    let pr238 = u10 * x31;
+    let x105 = pr18 * pr238;
+    let pr237 = u10 * x30;
+    let x106 = pr18 * pr237;
+    let x107 = u10 * pr121;
     let x108 = x35 + x102 + x103;
     let x109 = x34 - x100 + x101;
-    let x110 = x3 * l6 * x33;
-    let x111 = u10.powi(2i32) * l6 * x33;
-    let x112 = u3 * x2 * x5;
-    let x113 = u3 * x3;
-    let x114 = u3 * x2 * x4;
-    let x115 = u4 * x4;
-    let x116 = u4 * x5;
+    let pr214 = x3 * pr18;
+    let x110 = pr214;
+    let x111 = u10.powi(2i32) * pr18;
+    let pr7 = u3 * x2;
+    let x112 = x5 * pr7;
+    let pr4 = u3 * x3;
+    let x113 = pr4;
+    let x114 = x4 * pr7;
+    let pr54 = u4 * x4;
+    let x115 = pr54;
+    let pr27 = u4 * x5;
+    let x116 = pr27;
     let x117 = x112 - x115;
     let x118 = x114 + x116;
     let x119 = u5 + x113;
     let x120 = x5 * x118;
     let x121 = x4 * x117;
     let x122 = x120 - x121;
-    let x123 = x2 * x119;
+    let pr124 = x2 * x119;
+    let x123 = pr124;
     let x124 = x5 * x117;
     let x125 = x4 * x118;
     let x126 = x124 + x125;
@@ -3337,30 +3568,36 @@ pub fn dynamics_jacobian(
     let x136 = x119 * x134;
     let x137 = x119 * x131;
     let x138 = ic11 * x4;
-    let x139 = ic31 * x5;
+    let pr187 = ic31 * x5;
+    let x139 = pr187;
     let x140 = x138 + x139;
-    let x141 = ic31 * x4;
+    let pr186 = ic31 * x4;
+    let x141 = pr186;
     let x142 = ic33 * x5;
     let x143 = x141 + x142;
     let x144 = u5 + u6 + x113;
     let x145 = x2 * x144;
     let x146 = u3 * x11;
-    let x147 = u3 * x15;
-    let x148 = u4 * x4 * x6;
-    let x149 = u4 * x4 * x7;
-    let x150 = u5 * x7;
-    let x151 = u5 * x6;
+    let pr153 = u3 * x15;
+    let x147 = pr153;
+    let x148 = u4 * pr6;
+    let pr107 = u4 * pr1;
+    let x149 = pr107;
+    let pr169 = u5 * x7;
+    let x150 = pr169;
+    let pr82 = u5 * x6;
+    let x151 = pr82;
     let x152 = x146 + x148 + x150;
     let x153 = x147 - x149 + x151;
     let x154 = u7 + x114 + x116;
     let x155 = x5 * x154;
     let x156 = x10 * x152;
     let x157 = x14 * x153;
-    let x158 = x3 * x4 * x154;
+    let x158 = x154 * pr9;
     let x159 = x156 + x157 - x158;
     let x160 = x11 * x152;
     let x161 = x15 * x153;
-    let x162 = x2 * x4 * x154;
+    let x162 = x154 * pr16;
     let x163 = x7 * x152;
     let x164 = x6 * x153;
     let x165 = x163 + x164;
@@ -3373,27 +3610,32 @@ pub fn dynamics_jacobian(
     let x172 = ie11 * x152;
     let x173 = ie31 * x154;
     let x174 = x172 + x173;
-    let x175 = ie22 * x153;
-    let x176 = ie31 * x152;
+    let pr190 = ie22 * x153;
+    let x175 = pr190;
+    let pr191 = ie31 * x152;
+    let x176 = pr191;
     let x177 = ie33 * x154;
     let x178 = x176 + x177;
     let x179 = x153 * x178;
-    let x180 = ie22 * x153 * x154;
+    let x180 = x154 * pr190;
     let x181 = x154 * x174;
     let x182 = x152 * x178;
-    let x183 = ie22 * x152 * x153;
+    let pr118 = ie22 * x152;
+    let x183 = x153 * pr118;
     let x184 = x153 * x174;
     let x185 = ie11 * x11;
-    let x186 = ie31 * x2 * x4;
+    let pr120 = ie31 * pr16;
+    let x186 = pr120;
     let x187 = x185 + x186;
     let x188 = ie22 * x15;
     let x189 = ie31 * x11;
-    let x190 = ie33 * x2 * x4;
+    let x190 = ie33 * pr16;
     let x191 = x189 + x190;
-    let x192 = ie11 * x4 * x6;
-    let x193 = ie31 * x5;
+    let x192 = ie11 * pr6;
+    let pr119 = ie31 * x5;
+    let x193 = pr119;
     let x194 = x192 + x193;
-    let x195 = ie31 * x4 * x6;
+    let x195 = ie31 * pr6;
     let x196 = ie33 * x5;
     let x197 = x195 + x196;
     let x198 = u8 + x147 - x149 + x151;
@@ -3405,10 +3647,13 @@ pub fn dynamics_jacobian(
     let x204 = x7 * x198;
     let x205 = x167 - x204;
     let x206 = if22 * x198;
-    let x207 = if22 * x154 * x198;
-    let x208 = if22 * x152 * x198;
+    let pr88 = if22 * x154;
+    let x207 = x198 * pr88;
+    let pr192 = if22 * x152;
+    let x208 = x198 * pr192;
     let x209 = if11 * x11;
-    let x210 = if22 * x15;
+    let pr67 = if22 * x15;
+    let x210 = pr67;
     let x211 = u8 + u9 + x147 - x149 + x151;
     let x212 = x14 * x211;
     let x213 = x156 - x158 + x212;
@@ -3419,36 +3664,43 @@ pub fn dynamics_jacobian(
     let x218 = x167 - x217;
     let x219 = ig11_gyro * x152;
     let x220 = ig22_gyro * x211;
-    let x221 = ig22_gyro * x154 * x211;
-    let x222 = ig22_gyro * x152 * x211;
+    let pr94 = ig22_gyro * x154;
+    let x221 = x211 * pr94;
+    let pr235 = ig22_gyro * x152;
+    let x222 = x211 * pr235;
     let x223 = x11 * ig11_gyro;
-    let x224 = x15 * ig22_gyro;
+    let pr77 = x15 * ig22_gyro;
+    let x224 = pr77;
     let x225 = u4 * x56;
-    let x226 = u5 * x32;
-    let x227 = u5 * x33;
-    let x228 = u10 + u3 * x2 * x59 + x225;
+    let pr65 = u5 * x32;
+    let x226 = pr65;
+    let pr38 = u5 * x33;
+    let x227 = pr38;
+    let x228 = u10 + x59 * pr7 + x225;
     let x229 = x56 * x228;
     let x230 = x59 * x228;
-    let x231 = x3 * u10 * x32;
+    let pr89 = x3 * u10;
+    let x231 = x32 * pr89;
     let x232 = ig11_lean * x228;
     let x233 = ig31 * x228;
-    let x234 = ig31 * x56;
+    let pr144 = ig31 * x56;
+    let x234 = pr144;
     let x235 = if22 + ig22_gyro;
     let x236 = x0 * x91;
-    let x237 = x236 + x1 * x3 * x88;
+    let x237 = x236 + x88 * pr21;
     let x238 = l3 * x14;
     let x239 = x41 + x238;
-    let x240 = x2 * u10 * x33;
+    let x240 = u10 * pr122;
     let x241 = x1 * x91;
-    let x242 = x241 - x0 * x3 * x88;
+    let x242 = x241 - x88 * pr20;
     let x243 = u3 * x14;
     let x244 = ie11 * x10;
-    let x245 = ie31 * x3 * x4;
+    let x245 = ie31 * pr9;
     let x246 = x244 - x245;
     let x247 = ie31 * x10;
-    let x248 = ie33 * x3 * x4;
+    let x248 = ie33 * pr9;
     let x249 = x247 - x248;
-    let x250 = x3 * ig11_lean * x59;
+    let x250 = ig11_lean * pr34;
     let x251 = if22 * x14;
     let x252 = x14 * ig22_gyro;
     let x253 = x251 + x252;
@@ -3461,83 +3713,96 @@ pub fn dynamics_jacobian(
     let x260 = x118 * x258;
     let x261 = x118 * x134;
     let x262 = x117 * x255;
-    let x263 = u4 * x3 * x4 * x6;
-    let x264 = u4 * x3 * x4 * x7;
+    let pr14 = u4 * x3;
+    let x263 = pr6 * pr14;
+    let x264 = pr1 * pr14;
     let x265 = x117 * x174;
-    let x266 = u4 * x59;
-    let x267 = u3 * x2 * x56 - x266;
+    let pr167 = u4 * x59;
+    let x266 = pr167;
+    let x267 = x56 * pr7 - x266;
     let x268 = x59 * x267;
     let x269 = x14 * x152;
     let x270 = x10 * x153;
     let x271 = ie31 * x153.powi(2i32);
-    let x272 = ie22 * x152 * x154;
-    let x273 = ie11 * x153 * x154;
-    let x274 = ie31 * x152 * x153;
+    let x272 = x154 * pr118;
+    let pr117 = ie11 * x153;
+    let x273 = x154 * pr117;
+    let x274 = x153 * pr191;
     let x275 = ie11 * x153.powi(2i32);
     let x276 = x152 * x174;
     let x277 = x10 * x198;
     let x278 = x269 + x277;
     let x279 = x270 - x277;
-    let x280 = if22 * x152 * x154;
+    let x280 = x152 * pr88;
     let x281 = x163 - x202;
     let x282 = x10 * x211;
     let x283 = x269 + x282;
     let x284 = x270 - x282;
-    let x285 = ig22_gyro * x152 * x154;
+    let x285 = x152 * pr94;
     let x286 = if22 * x11;
     let x287 = x11 * ig22_gyro;
     let x288 = x286 + x287;
-    let x289 = ic11 * x5;
+    let pr184 = ic11 * x5;
+    let x289 = pr184;
     let x290 = x141 - x289;
-    let x291 = ic33 * x4;
+    let pr185 = ic33 * x4;
+    let x291 = pr185;
     let x292 = x139 - x291;
-    let x293 = ie11 * x5 * x6;
+    let x293 = ie11 * pr25;
     let x294 = ie31 * x4;
-    let x295 = ie31 * x5 * x6;
+    let x295 = ie31 * pr25;
     let x296 = ig11_lean * x59;
     let x297 = ig31 * x59;
-    let x298 = 2.0 * (u4 * x44) + 2.0 * (u3 * x2 * x47);
+    let pr106 = u4 * x44;
+    let x298 = 2.0 * pr106 + 2.0 * (x47 * pr7);
     let x299 = u5 * x76;
-    let x300 = u5 * x5 * x85;
+    let x300 = x85 * pr15;
     let x301 = 2.0 * x73 - 2.0 * x84;
-    let x302 = u5 * x4 * x85;
-    let x303 = u7 * x4 * x6 * x77;
-    let x304 = u7 * x7 * x77;
-    let x305 = x3 * x5 * x122;
-    let x306 = x3 * x4 * x122;
+    let x302 = x85 * pr28;
+    let pr58 = u7 * x77;
+    let x303 = pr6 * pr58;
+    let pr5 = x7 * x77;
+    let x304 = u7 * pr5;
+    let x305 = x122 * pr17;
+    let x306 = x122 * pr9;
     let x307 = x3 * x134;
     let x308 = u7 * x15;
     let x309 = x7 * x11;
-    let x310 = x6 * x15;
+    let pr133 = x6 * x15;
+    let x310 = pr133;
     let x311 = x6 * x11;
-    let x312 = x7 * x15;
+    let pr222 = x7 * x15;
+    let x312 = pr222;
     let x313 = x311 - x312;
     let x314 = u5 * x313;
     let x315 = x15 * x178;
     let x316 = x153 * x191;
     let x317 = u7 * x11;
-    let x318 = x2 * x4 * x174;
+    let x318 = x174 * pr16;
     let x319 = x154 * x187;
     let x320 = x11 * x178;
     let x321 = x152 * x191;
     let x322 = x15 * x174;
     let x323 = x153 * x187;
     let x324 = x119 * x143;
-    let x325 = ic22 * x5 * x119;
-    let x326 = x124 + x125 - 2.0 * (u3 * x2);
+    let pr86 = ic22 * x119;
+    let x325 = x5 * pr86;
+    let x326 = x124 + x125 - 2.0 * pr7;
     let x327 = ic22 * x326;
     let x328 = x5 * x131;
     let x329 = x118 * x140;
     let x330 = x117 * x143;
     let x331 = x4 * x134;
-    let x332 = id22 * x5 * x144;
+    let pr87 = id22 * x144;
+    let x332 = x5 * pr87;
     let x333 = x153 * x197;
-    let x334 = x4 * x7 * x178;
-    let x335 = u7 * x4 * x6;
-    let x336 = u5 * x5 * x7;
+    let x334 = x178 * pr1;
+    let x335 = u7 * pr6;
+    let pr224 = x7 * pr15;
+    let x336 = pr224;
     let x337 = x5 * x174;
     let x338 = x154 * x194;
-    let x339 = x4 * x6 * x178;
+    let x339 = x178 * pr6;
     let x340 = x152 * x197;
     let x341 = x153 * x194;
     let x342 = ic22 * x118;
@@ -3546,25 +3811,30 @@ pub fn dynamics_jacobian(
     let x345 = x6 * x14;
     let x346 = x344 + x345;
     let x347 = x6.powi(2i32);
-    let x348 = if22 * x6 * x154;
+    let x348 = x6 * pr88;
     let x349 = u10 * x33;
     let x350 = ie33 * x153;
     let x351 = ie33 * x152;
     let x352 = if11 * x198;
     let x353 = ig11_gyro * x211;
-    let x354 = if22 * x154;
-    let x355 = if22 * x152;
-    let x356 = ig22_gyro * x154;
-    let x357 = ig22_gyro * x152;
-    let x358 = u4 * x33 * x59;
-    let x359 = u4 * x32 * x59;
-    let x360 = id22 * x2 * x122;
-    let x361 = id22 * x326;
+    let x354 = pr88;
+    let x355 = pr192;
+    let x356 = pr94;
+    let x357 = pr235;
+    let pr0 = x33 * x59;
+    let x358 = u4 * pr0;
+    let pr2 = x32 * x59;
+    let x359 = u4 * pr2;
+    let pr188 = id22 * x122;
+    let x360 = x2 * pr188;
+    let pr189 = id22 * x326;
+    let x361 = pr189;
     let x362 = rr + x25;
     let x363 = rr + x25 - x78;
     let x364 = x3 * x363;
     let x365 = x23 + x67 + x364;
-    let x366 = d1 + x6 * x77;
+    let pr13 = x6 * x77;
+    let x366 = d1 + pr13;
     let x367 = x4 * x366;
     let x368 = x79 + x367;
     let x369 = x1 * x368;
@@ -3572,35 +3842,46 @@ pub fn dynamics_jacobian(
     let x371 = x3 * x370;
     let x372 = x23 + x371;
     let x373 = x241 + x0 * x372;
-    let x374 = x3 * x32 * x56;
+    let pr10 = x32 * x56;
+    let x374 = x3 * pr10;
     let x375 = x61 + x374;
-    let x376 = d4 * x56;
+    let pr95 = d4 * x56;
+    let x376 = pr95;
     let x377 = rr - x99 - x376;
     let x378 = x3 * x377;
     let x379 = l6 * x375;
     let x380 = x378 - x379;
-    let x381 = l6 * x32 * x59;
+    let x381 = l6 * pr2;
     let x382 = d4 * x59;
     let x383 = x96 - x381 - x382;
-    let x384 = rr * md * x0 * x3 + mc * (x52 + x0 * x3 * x49) + me * (x0 * x365 + x369)
+    let pr40 = rr * md;
+    let x384 = pr20 * pr40 + mc * (x52 + x49 * pr20) + me * (x0 * x365 + x369)
         + mf * x373 + mg_gyro * x373 + mg_lean * (x0 * x380 + x1 * x383);
     let x385 = x5 * x366;
     let x386 = rr - x78 + x385;
-    let x387 = x3 * x7 * x77;
-    let x388 = x2 * x386;
+    let pr128 = x3 * pr5;
+    let x387 = pr128;
+    let pr208 = x2 * x386;
+    let x388 = pr208;
     let x389 = x387 - x388;
     let x390 = rr - x26 + x87;
-    let x391 = x2 * x390;
+    let pr209 = x2 * x390;
+    let x391 = pr209;
     let x392 = x86 - x391;
-    let x393 = l6 * x32 * x56;
+    let x393 = l6 * pr10;
     let x394 = rr - x99 - x376 - x393;
     let x395 = x2 * x394;
     let x396 = x110 + x395;
-    let x397 = mc * x49 + rr * md;
+    let pr45 = mc * x49;
+    let x397 = pr45 + pr40;
     let x398 = mf + mg_gyro;
-    let x399 = x1 * x392 * x398 + me * x1 * x389 - x1 * mg_lean * x396 - x1 * x2 * x397;
+    let pr148 = x392 * x398;
+    let pr114 = me * x1;
+    let pr97 = mg_lean * x396;
+    let pr61 = x1 * x2;
+    let x399 = x1 * pr148 + x389 * pr114 - x1 * pr97 - x397 * pr61;
     let x400 = x78 - x385;
-    let x401 = d4 + l6 * x32;
+    let x401 = d4 + pr62;
     let x402 = x30 * x401;
     let x403 = x102 + x402;
     let x404 = x31 * x401;
@@ -3611,195 +3892,216 @@ pub fn dynamics_jacobian(
     let x409 = x5 * x403;
     let x410 = x4 * x405;
     let x411 = x409 + x410;
-    let x412 = me * (x0 * x400 - x1 * x3 * x368);
+    let x412 = me * (x0 * x400 - x368 * pr21);
     let x413 = x62 + mf * x92 + mg_gyro * x92 + x412
-        + mg_lean * (x0 * x408 - x1 * x3 * x411);
-    let x414 = x3 * x5 * x7 * x77 - x2 * x6 * x77;
-    let x415 = d3 * (x0 * x4 * x7 + x1 * x14) * x398;
+        + mg_lean * (x0 * x408 - x411 * pr21);
+    let pr125 = x2 * pr13;
+    let x414 = pr5 * pr17 - pr125;
+    let pr8 = d3 * x398;
+    let x415 = (x0 * pr1 + x1 * x14) * pr8;
     let x416 = me * (x80 - x1 * x414) + x415;
-    let x417 = x3 * x33 * x56;
+    let pr3 = x33 * x56;
+    let x417 = x3 * pr3;
     let x418 = x60 - x417;
-    let x419 = x1 * x418 + x0 * x33 * x59;
+    let x419 = x1 * x418 + x0 * pr0;
     let x420 = x0 * x368;
     let x421 = x236 - x1 * x372;
-    let x422 = rr * md * x1 * x3 - mc * (x53 - x1 * x3 * x49) - me * (x420 - x1 * x365)
+    let x422 = pr21 * pr40 - mc * (x53 - x49 * pr21) - me * (x420 - x1 * x365)
         - mf * x421 - mg_gyro * x421 - mg_lean * (x0 * x383 - x1 * x380);
-    let x423 = x0 * x2 * x397 + x0 * mg_lean * x396 - me * x0 * x389 - x0 * x392 * x398;
-    let x424 = me * (x1 * x400 + x0 * x3 * x368);
-    let x425 = x63 + x94 + x95 + x424 + mg_lean * (x1 * x408 + x0 * x3 * x411);
-    let x426 = d3 * (x0 * x14 - x1 * x4 * x7) * x398;
+    let pr60 = x0 * x2;
+    let pr113 = me * x0;
+    let x423 = x397 * pr60 + x0 * pr97 - x389 * pr113 - x0 * pr148;
+    let x424 = me * (x1 * x400 + x368 * pr20);
+    let x425 = x63 + x94 + x95 + x424 + mg_lean * (x1 * x408 + x411 * pr20);
+    let x426 = (x0 * x14 - x1 * pr1) * pr8;
     let x427 = x426 - me * (x81 + x0 * x414);
-    let x428 = x1 * x33 * x59 - x0 * x418;
+    let x428 = x1 * pr0 - x0 * x418;
     let x429 = x2 * x292;
     let x430 = x2 * x290;
-    let x431 = x3 * x33 - x2 * x32 * x56;
-    let x432 = x2 * ig11_lean * x59 - ig31 * x431;
-    let x433 = x3 * x32 + x2 * x33 * x56;
-    let x434 = x2 * ig31 * x59 - ig33 * x431;
+    let x431 = x3 * x33 - x2 * pr10;
+    let x432 = ig11_lean * pr23 - ig31 * x431;
+    let x433 = x3 * x32 + x2 * pr3;
+    let pr145 = ig31 * pr23;
+    let x434 = pr145 - ig33 * x431;
     let x435 = if11 + ig11_gyro;
     let x436 = x59 * x432;
     let x437 = ie33 + if11 + ig11_gyro;
-    let x438 = ig11_lean * x56 - ig31 * x32 * x59;
-    let x439 = ig33 * x32 * x59;
+    let x438 = ig11_lean * x56 - ig31 * pr2;
+    let x439 = ig33 * pr2;
     let x440 = x234 - x439;
     let x441 = ie22 - if11 + if22 - ig11_gyro + ig22_gyro;
-    let x442 = mf * x91;
-    let x443 = mg_gyro * x91;
+    let pr183 = mf * x91;
+    let x442 = pr183;
+    let pr234 = mg_gyro * x91;
+    let x443 = pr234;
     let x444 = x5 * x91;
     let x445 = x3 * x47;
-    let x446 = u3 * (x18 - x445) - 2.0 * (u5 * x47);
+    let pr170 = u5 * x47;
+    let x446 = u3 * (x18 - x445) - 2.0 * pr170;
     let x447 = u4.powi(2i32) * x49;
-    let x448 = u3 * x3 * x446;
+    let x448 = x446 * pr4;
     let x449 = u5.powi(2i32) * x47;
     let x450 = x447 + x448 - x449;
-    let x451 = u4 * rr + u4 * x49;
+    let pr64 = u4 * rr;
+    let x451 = pr64 + u4 * x49;
     let x452 = u5.powi(2i32) * x44;
-    let x453 = u3 * (x48 + 2.0 * (u5 * x3 * x44) - u4 * x2 * x47 + x2 * x451) + x452;
-    let x454 = u4 * u5 * x44;
-    let x455 = u3 * x2 * x446;
+    let pr44 = u5 * x3;
+    let pr12 = u4 * x2;
+    let x453 = u3 * (x48 + 2.0 * (x44 * pr44) - x47 * pr12 + x2 * x451) + x452;
+    let x454 = u5 * pr106;
+    let x455 = x446 * pr7;
     let x456 = 2.0 * x454 - x455;
     let x457 = x3 * x450 - x2 * x456;
     let x458 = u4.powi(2i32);
     let x459 = u3.powi(2i32) + x458;
     let x460 = rr - x26 - x71 + x72 + x87;
     let x461 = u4 * x460;
-    let x462 = u7 * x77;
+    let x462 = pr58;
     let x463 = u5 * (x71 - x72);
-    let x464 = u5 * x4 * x76;
-    let x465 = u5 * x5 * x366;
-    let x466 = u7 * d3 + x462;
-    let x467 = x4 * x7 * x466;
+    let x464 = x76 * pr28;
+    let x465 = x366 * pr15;
+    let x466 = pr110 + x462;
+    let x467 = x466 * pr1;
     let x468 = u5 * x88;
     let x469 = x74 - x463 + u3 * (x23 + x67 - x68 + x371) - x464 + x465 + x467 - x468;
     let x470 = x299 - 2.0 * x304;
-    let x471 = u7 * x6 * x77;
+    let pr174 = u7 * pr13;
+    let x471 = pr174;
     let x472 = u4 * (x461 + 2.0 * x471);
-    let x473 = u7.powi(2i32) * x6 * x77;
+    let x473 = u7.powi(2i32) * pr13;
     let x474 = u5.powi(2i32) * x366 + x473;
     let x475 = x5 * x474;
-    let x476 = u3 * x3 * x469;
-    let x477 = u5 * x4 * x470;
+    let x476 = x469 * pr4;
+    let x477 = x470 * pr28;
     let x478 = x472 + x475 + x476 - x477;
-    let x479 = u7 * x5;
+    let pr111 = u7 * x5;
+    let x479 = pr111;
     let x480 = u4 + x479;
-    let x481 = u5 * x4 * x6 - x7 * x480;
+    let pr109 = u5 * pr6;
+    let x481 = pr109 - x7 * x480;
     let x482 = x3 * x481;
     let x483 = u7 + x116;
-    let x484 = x2 * x6 * x483;
+    let x484 = x483 * pr68;
     let x485 = x482 + x484;
     let x486 = l3 * x485;
     let x487 = x21 + x64 + x65 + x90;
-    let x488 = u4 * x7 * x77;
-    let x489 = u5 * x5 * x76;
-    let x490 = u5 * x4 * x366;
+    let x488 = u4 * pr5;
+    let x489 = x76 * pr15;
+    let x490 = x366 * pr28;
     let x491 = x489 + x490;
     let x492 = x2 * x370;
-    let x493 = u4 * x2 * x370;
-    let x494 = u5 * x3 * x22;
+    let x493 = x370 * pr12;
+    let x494 = x22 * pr44;
     let x495 = d3 * x485;
-    let x496 = u7 * x14 * x77;
+    let x496 = x14 * pr58;
     let x497 = x4 * x474;
-    let x498 = u5 * x5 * x470;
+    let x498 = x470 * pr15;
     let x499 = u3
-        * (x486 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * x487 + u4 * x2 * x460
-            - u4 * x3 * x7 * x77 + x3 * x491 + x493 + x494 + x495 + x496) + x497 + x498;
+        * (x486 - l4 * (x4 * pr12 - x3 * pr15) + u3 * x487 + x460 * pr12 - pr5 * pr14
+            + x3 * x491 + x493 + x494 + x495 + x496) + x497 + x498;
     let x500 = u5 * x66;
     let x501 = u5 * x91;
-    let x502 = x5 * x7 * x466;
-    let x503 = u3 * x2 * x469;
-    let x504 = u7.powi(2i32) * x7 * x77;
+    let x502 = x466 * pr48;
+    let x503 = x469 * pr7;
+    let x504 = u7.powi(2i32) * pr5;
     let x505 = u4 * (x75 + x488 - x489 - x490 - x500 - x501 + x502);
     let x506 = x503 + x504 + x505;
     let x507 = x3 * x478 + x2 * x506;
-    let x508 = x36 - 2.0 * x37 - x300 + x468 - u3 * x372;
+    let pr105 = u3 * x372;
+    let x508 = x36 - 2.0 * x37 - x300 + x468 - pr105;
     let x509 = x73 - 2.0 * x84;
     let x510 = u4 * (2.0 * x83 + u4 * x390);
-    let x511 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x85;
+    let pr175 = u7.powi(2i32) * x6;
+    let x511 = d3 * pr175 + u5.powi(2i32) * x85;
     let x512 = x5 * x511;
-    let x513 = u3 * x3 * x508;
-    let x514 = u5 * x4 * x509;
+    let x513 = x508 * pr4;
+    let x514 = x509 * pr28;
     let x515 = x510 + x512 - x513 - x514;
-    let x516 = u4 * x2 * x390;
+    let x516 = x390 * pr12;
     let x517 = x82 + x302;
     let x518 = u7 * x14;
     let x519 = d3 * (x482 + x484 + x518);
     let x520 = x4 * x511;
-    let x521 = u5 * x5 * x509;
-    let x522 = u3
-        * (u4 * d3 * x3 * x7 - x493 - x494 - u3 * x91 - x516 - x3 * x517 - x519);
+    let x521 = x509 * pr15;
+    let x522 = u3 * (pr11 * pr14 - x493 - x494 - u3 * x91 - x516 - x3 * x517 - x519);
     let x523 = x520 + x521 - x522;
     let x524 = u4 + 2.0 * x479;
-    let x525 = u4 * (x82 + x302 + x501 - d3 * x7 * x524);
-    let x526 = u3 * x2 * x508;
+    let x525 = u4 * (x82 + x302 + x501 - x524 * pr11);
+    let x526 = x508 * pr7;
     let x527 = x89 - x525 - x526;
     let x528 = x3 * x515 + x2 * x527;
     let x529 = x1 * x528 - x0 * x523;
-    let x530 = u5 * d4 * x59;
-    let x531 = u5 * x56;
-    let x532 = u5 * x32 * x59;
-    let x533 = u10 * x33 * x56;
+    let pr108 = u5 * x59;
+    let x530 = d4 * pr108;
+    let pr171 = u5 * x56;
+    let x531 = pr171;
+    let x532 = u5 * pr2;
+    let x533 = u10 * pr3;
     let x534 = x532 - x533;
-    let x535 = u5 * l5 * x56;
+    let x535 = l5 * pr171;
     let x536 = l6 * x534;
-    let x537 = u5 * x4 * x109;
-    let x538 = u5 * x5 * x108;
+    let x537 = x109 * pr28;
+    let x538 = x108 * pr15;
     let x539 = x537 - x538;
-    let x540 = u5 * d4 * x56;
-    let x541 = u5 * x32 * x56;
-    let x542 = u10 * x33 * x59;
+    let x540 = u5 * pr95;
+    let x541 = u5 * pr10;
+    let x542 = u10 * pr0;
     let x543 = x541 + x542;
     let x544 = l6 * x543;
-    let x545 = u5 * l5 * x59;
-    let x546 = x3 * d4 * x56;
-    let x547 = u5 * x4 * x108;
-    let x548 = u5 * x5 * x109;
-    let x549 = u10 * l6 * x33 * x59;
+    let x545 = l5 * pr108;
+    let x546 = x3 * pr95;
+    let x547 = x108 * pr28;
+    let x548 = x109 * pr15;
+    let pr32 = l6 * pr0;
+    let x549 = u10 * pr32;
     let x550 = x540 + x544 + x545 - u3 * (x18 - x97 - x379 - x546) + x547 + x548 + x549;
     let x551 = u4 * x33;
     let x552 = u4 * (x530 - x535 + x536 + x537 - x538 - l6 * (x533 + x551));
-    let x553 = u3 * x2 * x550;
+    let x553 = x550 * pr7;
     let x554 = x111 - x552 + x553;
-    let x555 = u4 * x2 * x56 + u5 * x3 * x59;
+    let x555 = x56 * pr12 + u5 * pr34;
     let x556 = x3 * x534;
     let x557 = u4 * x431;
-    let x558 = u4 * x2 * x59 - u5 * x3 * x56;
+    let x558 = x59 * pr12 - x56 * pr44;
     let x559 = u4 * x394;
     let x560 = 2.0 * x106 - u5 * x109;
     let x561 = 2.0 * x105 + u5 * x108;
+    let pr138 = l6 * x418;
     let x562 = u3
-        * (u4 * rr * x2 + u4 * x3 * l6 * x33 - d4 * x555 - l5 * x558
-            - l6 * (x107 + x556 - x557) + u3 * x383 + u4 * x2 * x394 - x3 * x539
-            - u10 * l6 * x418);
-    let x563 = u5 * x4 * x560;
-    let x564 = u5 * x5 * x561;
-    let x565 = u10.powi(2i32) * l6 * x32 * x59;
+        * (rr * pr12 + pr14 * pr18 - d4 * x555 - l5 * x558 - l6 * (x107 + x556 - x557)
+            + u3 * x383 + x394 * pr12 - x3 * x539 - u10 * pr138);
+    let x563 = x560 * pr28;
+    let x564 = x561 * pr15;
+    let pr239 = u10.powi(2i32) * l6;
+    let x565 = pr2 * pr239;
     let x566 = x562 + x563 + x564 - x565;
     let x567 = u4 * (2.0 * x104 - x559);
-    let x568 = u3 * x3 * x550;
-    let x569 = u5 * x5 * x560;
-    let x570 = u5 * x4 * x561;
-    let x571 = u10.powi(2i32) * l6 * x32 * x56;
+    let x568 = x550 * pr4;
+    let x569 = x560 * pr15;
+    let x570 = x561 * pr28;
+    let x571 = pr10 * pr239;
     let x572 = x567 + x568 - x569 + x570 + x571;
     let x573 = x3 * x572 + x2 * x554;
     let x574 = x3 * x126;
     let x575 = x123 - x574;
     let x576 = u4 + x120 - x121;
-    let x577 = u5 * x2;
+    let pr57 = u5 * x2;
+    let x577 = pr57;
     let x578 = x123 - x574 + x577;
-    let x579 = x3 * x5 * x576;
+    let x579 = x576 * pr17;
     let x580 = 2.0 * u5 + x113;
-    let x581 = x127 - u3 * (x4 * x578 - x579) - u4 * x5 * x580;
-    let x582 = x3 * x4 * x576;
-    let x583 = x128 - u3 * (x582 + x5 * x578) + u4 * x4 * x580;
+    let x581 = x127 - u3 * (x4 * x578 - x579) - x580 * pr27;
+    let x582 = x576 * pr9;
+    let x583 = x128 - u3 * (x582 + x5 * x578) + x580 * pr54;
     let x584 = ic11 * x581;
     let x585 = ic31 * x583;
-    let x586 = u3 * x2 * x576;
+    let x586 = x576 * pr7;
     let x587 = ic31 * x581;
     let x588 = ic33 * x583;
     let x589 = x145 - x574;
     let x590 = x145 - x574 + x577;
     let x591 = 2.0 * u5 + u6 + x113;
-    let x592 = x3 * x6 * x483;
+    let x592 = x483 * pr51;
     let x593 = x2 * x481;
     let x594 = x592 - x593;
     let x595 = x4 * x169;
@@ -3807,24 +4109,27 @@ pub fn dynamics_jacobian(
     let x597 = x5 * x169;
     let x598 = x166 - x597;
     let x599 = u5 * (2.0 * u7 + x114);
-    let x600 = u3 * x4 * x159 + u4 * x5 * x165 - x599;
+    let pr19 = u3 * x4;
+    let x600 = x159 * pr19 + x165 * pr27 - x599;
     let x601 = x10 * x596;
     let x602 = u7 * x4;
     let x603 = x166 - x597 + x602;
-    let x604 = x170 - u3 * (x592 - x593 + x601) + u4 * x7 * x603 + x6 * x600;
+    let pr56 = u4 * x7;
+    let x604 = x170 - u3 * (x592 - x593 + x601) + x603 * pr56 + x6 * x600;
     let x605 = u4 + x155 + x595;
     let x606 = x156 + x157 - x158 + x577;
     let x607 = u5 + x163 + x164;
-    let x608 = u5 * x169 + u3 * (x3 * x4 * x605 + x5 * x606) - u4 * x4 * x607;
+    let x608 = u5 * x169 + u3 * (x605 * pr9 + x5 * x606) - x607 * pr54;
     let x609 = ie31 * x608;
     let x610 = ie11 * x604;
     let x611 = x179 - x180 - x609 - x610;
-    let x612 = u5 * x4 * x7;
+    let x612 = u5 * pr1;
     let x613 = x6 * x480 + x612;
     let x614 = x2 * x613;
-    let x615 = x3 * x7 * x483;
+    let x615 = x483 * pr211;
     let x616 = x14 * x596;
-    let x617 = x171 + x7 * x600 + u3 * (x614 - x615 + x616) - u4 * x6 * x603;
+    let pr55 = u4 * x6;
+    let x617 = x171 + x7 * x600 + u3 * (x614 - x615 + x616) - x603 * pr55;
     let x618 = ie22 * x617;
     let x619 = x181 - x182 + x618;
     let x620 = ie33 * x608;
@@ -3833,90 +4138,92 @@ pub fn dynamics_jacobian(
     let x623 = x155 + x622;
     let x624 = x5 * x205;
     let x625 = x166 - x624;
-    let x626 = u3 * x4 * x200 + u4 * x5 * x203 - x599;
+    let x626 = x200 * pr19 + x203 * pr27 - x599;
     let x627 = x10 * x623;
     let x628 = x166 + x602 - x624;
     let x629 = if11
-        * (u7 * x198 - u3 * (x592 - x593 + x627) + u4 * x7 * x628 + x6 * x626
+        * (u7 * x198 - u3 * (x592 - x593 + x627) + x628 * pr56 + x6 * x626
             - x154 * x198);
     let x630 = x207 + x629;
     let x631 = x14 * x623;
-    let x632 = x171 + x7 * x626 + u3 * (x614 - x615 + x631) - u4 * x6 * x628;
+    let x632 = x171 + x7 * x626 + u3 * (x614 - x615 + x631) - x628 * pr55;
     let x633 = u4 + x155 + x622;
     let x634 = x156 - x158 + x199 + x577;
     let x635 = u5 + x163 + x202;
     let x636 = if11
-        * (u5 * x205 + u3 * (x3 * x4 * x633 + x5 * x634) - u4 * x4 * x635 + x152 * x198);
+        * (u5 * x205 + u3 * (x633 * pr9 + x5 * x634) - x635 * pr54 + x152 * x198);
     let x637 = x4 * x218;
     let x638 = x155 + x637;
     let x639 = x5 * x218;
     let x640 = x166 - x639;
-    let x641 = u3 * x4 * x213 + u4 * x5 * x216 - x599;
+    let x641 = x213 * pr19 + x216 * pr27 - x599;
     let x642 = x10 * x638;
     let x643 = x166 + x602 - x639;
     let x644 = ig11_gyro
-        * (u7 * x211 - u3 * (x592 - x593 + x642) + u4 * x7 * x643 + x6 * x641
+        * (u7 * x211 - u3 * (x592 - x593 + x642) + x643 * pr56 + x6 * x641
             - x154 * x211);
     let x645 = x221 + x644;
     let x646 = x7 * x641;
     let x647 = x14 * x638;
     let x648 = u3 * (x614 - x615 + x647);
-    let x649 = u4 * x6 * x643;
+    let x649 = x643 * pr55;
     let x650 = x171 + x646 + x648 - x649;
     let x651 = u4 + x155 + x637;
     let x652 = x156 - x158 + x212 + x577;
     let x653 = u5 + x163 + x215;
     let x654 = ig11_gyro
-        * (u5 * x218 + u3 * (x3 * x4 * x651 + x5 * x652) - u4 * x4 * x653 + x152 * x211);
+        * (u5 * x218 + u3 * (x651 * pr9 + x5 * x652) - x653 * pr54 + x152 * x211);
     let x655 = x2 * x534;
     let x656 = u4 * x375;
     let x657 = u3 * x433;
     let x658 = x226 - x358 + x657;
     let x659 = x227 + x359 + u3 * x431;
-    let x660 = x3 * x59 * x228 - x418 * x658 - x375 * x659;
-    let x661 = x32 * x59 * x659;
-    let x662 = x33 * x59 * x658;
+    let x660 = x228 * pr34 - x418 * x658 - x375 * x659;
+    let x661 = x659 * pr2;
+    let x662 = x658 * pr0;
     let x663 = x229 + x661 - x662;
-    let x664 = x33 * x56 * x658;
-    let x665 = x32 * x56 * x659;
+    let x664 = x658 * pr3;
+    let x665 = x659 * pr10;
     let x666 = x230 + x664 - x665;
     let x667 = x32 * x658 + x33 * x659;
-    let x668 = x33 * x658;
+    let pr250 = x33 * x658;
+    let x668 = pr250;
     let x669 = x32 * x659;
     let x670 = x668 - x669;
     let x671 = x31 * x228 + x30 * x670;
     let x672 = x30 * x228 - x31 * x670;
-    let x673 = x32 * x59 * x660;
+    let x673 = x660 * pr2;
     let x674 = x375 * x663;
-    let x675 = x32 * x56 * x667;
+    let x675 = x667 * pr10;
     let x676 = x31 * x671;
     let x677 = x30 * x672;
     let x678 = u10 + x676 + x677;
-    let x679 = u4 * (x541 + x542 + x33 * x666 + x675) + u10 * x658 - u5 * x32 * x678
+    let x679 = u4 * (x541 + x542 + x33 * x666 + x675) + u10 * x658 - x678 * pr65
         - u3 * (x231 - x655 + x656 + x673 + x674);
     let x680 = x59 * x663;
     let x681 = x266 + x680;
-    let x682 = u5 * x2 * x56;
+    let x682 = x56 * pr57;
     let x683 = x56 * x660;
     let x684 = x59 * x667;
     let x685 = x30 * x671;
     let x686 = x31 * x672;
-    let x687 = u3 * (x3 * x681 + x682 - x683) - u4 * (u5 * x59 + x684)
-        - u5 * (x685 - x686);
+    let x687 = u3 * (x3 * x681 + x682 - x683) - u4 * (pr108 + x684) - u5 * (x685 - x686);
     let x688 = x233 - ig33 * x659;
-    let x689 = ig31 * x679 - ig11_lean * x687 + x658 * x688 + ig22_lean * x658 * x659;
-    let x690 = u5 * x33 * x59;
-    let x691 = u10 * x32 * x56;
+    let pr142 = ig22_lean * x658;
+    let x689 = ig31 * x679 - ig11_lean * x687 + x658 * x688 + x659 * pr142;
+    let x690 = u5 * pr0;
+    let x691 = u10 * pr10;
     let x692 = x690 + x691;
     let x693 = x2 * x692;
-    let x694 = u5 * x33 * x56;
-    let x695 = u10 * x32 * x59;
+    let x694 = u5 * pr3;
+    let x695 = u10 * pr2;
     let x696 = x418 * x663;
-    let x697 = x33 * x59 * x660;
-    let x698 = x33 * x56 * x667;
-    let x699 = u4 * (x694 - x695 + x698 - x32 * x666) + u10 * x659 - u5 * x33 * x678
-        - u3 * (x3 * u10 * x33 - u4 * x418 - x693 - x696 + x697);
-    let x700 = ig31 * x659;
+    let x697 = x660 * pr0;
+    let x698 = x667 * pr3;
+    let x699 = u4 * (x694 - x695 + x698 - x32 * x666) + u10 * x659 - x678 * pr38
+        - u3 * (x33 * pr89 - u4 * x418 - x693 - x696 + x697);
+    let pr249 = ig31 * x659;
+    let x700 = pr249;
     let x701 = x232 - x700;
     let x702 = ig22_lean * x699;
     let x703 = x228 * x688;
@@ -3924,271 +4231,308 @@ pub fn dynamics_jacobian(
     let x705 = x702 - x703 - x704;
     let x706 = ig33 * x679;
     let x707 = ig31 * x687;
-    let x708 = ig22_lean * x228 * x658;
+    let x708 = x228 * pr142;
     let x709 = x658 * x701;
     let x710 = x706 - x707 + x708 - x709;
     let x711 = x59 * x689;
-    let x712 = x2 * x7 * x77;
+    let x712 = x2 * pr5;
     let x713 = x3 * x386 + x712;
-    let x714 = d3 * x2 * x7 + x3 * x390;
-    let x715 = x2 * l6 * x33 - x3 * x394;
+    let x714 = x2 * pr11 + x3 * x390;
+    let x715 = x2 * pr18 - x3 * x394;
     let x716 = if22 * x632;
     let x717 = x15 * ir0;
     let x718 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x717;
     let x719 = x3 * ir0;
-    let x720 = x6 * x15 * ir0;
-    let x721 = x10 * x15 * ir0;
+    let x720 = pr133 * ir0;
+    let pr226 = x10 * x15;
+    let x721 = pr226 * ir0;
     let x722 = x3 * x613;
-    let x723 = x2 * x7 * x483;
+    let x723 = x483 * pr46;
     let x724 = x722 + x723;
-    let x725 = x2 * x47;
+    let pr123 = x2 * x47;
+    let x725 = pr123;
     let x726 = x19 - x725;
-    let x727 = x2 * d4 * x56;
-    let x728 = l6 * x431;
+    let x727 = x2 * pr95;
+    let pr241 = l6 * x431;
+    let x728 = pr241;
     let x729 = x19 - x98 - x727 + x728;
     let x730 = x15.powi(2i32) * ir0;
     let x731 = lam_3 + lam_5;
     let x732 = lam_2 + lam_4;
-    let x733 = u3.powi(2i32) * x3 * x726;
-    let x734 = u4 * x3 * x47 + 2.0 * (u5 * x2 * x44) - x3 * x451;
-    let x735 = u3.powi(2i32) * x2 * x726;
+    let pr81 = u3.powi(2i32) * x3;
+    let x733 = x726 * pr81;
+    let pr256 = x44 * pr57;
+    let x734 = x47 * pr14 + 2.0 * pr256 - x3 * x451;
+    let pr80 = u3.powi(2i32) * x2;
+    let x735 = x726 * pr80;
     let x736 = x448 - x735;
     let x737 = x2 * (x447 - x449 + x735) + x3 * (2.0 * x454 + x733);
     let x738 = x24 + x69 + x70 - x492;
-    let x739 = u3.powi(2i32) * x3 * x738;
+    let x739 = x738 * pr81;
     let x740 = x503 - x739;
-    let x741 = u4 * x3 * x370;
-    let x742 = u5 * x2 * x22;
-    let x743 = l3 * x594 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) + u4 * x3 * x460
-        + u4 * x2 * x7 * x77 - x2 * x491 + x741 + d3 * x594 + u7 * x15 * x77 - x742;
-    let x744 = u3.powi(2i32) * x2 * x738;
+    let x741 = x370 * pr14;
+    let x742 = x22 * pr57;
+    let x743 = l3 * x594 - l4 * (u4 * pr9 + x2 * pr15) + x460 * pr14 + pr5 * pr12
+        - x2 * x491 + x741 + d3 * x594 + x15 * pr58 - x742;
+    let x744 = x738 * pr80;
     let x745 = x476 + x744;
     let x746 = x2 * (x472 + x475 - x477 - x744) - x3 * (x504 + x505 + x739);
     let x747 = x24 - x492;
-    let x748 = u3.powi(2i32) * x3 * x747;
+    let x748 = x747 * pr81;
     let x749 = x526 + x748;
-    let x750 = u4 * d3 * x2 * x7 + x741 - x742 + u4 * x3 * x390 - x2 * x517
+    let x750 = pr11 * pr12 + x741 - x742 + x390 * pr14 - x2 * x517
         + d3 * (x308 + x592 - x593);
-    let x751 = u3.powi(2i32) * x2 * x747;
+    let x751 = x747 * pr80;
     let x752 = x513 - x751;
     let x753 = x2 * (x510 + x512 - x514 - x751) - x3 * (x89 - x525 + x748);
-    let x754 = x1 * x753 + u3 * x0 * x750;
-    let x755 = u3.powi(2i32) * x2 * x729;
+    let pr42 = u3 * x0;
+    let x754 = x1 * x753 + x750 * pr42;
+    let x755 = x729 * pr80;
     let x756 = x568 + x755;
-    let x757 = u5 * x2 * x59;
-    let x758 = u4 * rr * x3 - u4 * x2 * l6 * x33 - d4 * (u4 * x3 * x56 - x757)
-        - l5 * (u4 * x3 * x59 + x682) - l6 * (x231 - x655 + x656) + u4 * x3 * x394
-        + x2 * x539 - u10 * l6 * x433;
-    let x759 = u3.powi(2i32) * x3 * x729;
+    let x757 = u5 * pr23;
+    let pr63 = l6 * x433;
+    let x758 = rr * pr14 - pr12 * pr18 - d4 * (x56 * pr14 - x757)
+        - l5 * (x59 * pr14 + x682) - l6 * (x231 - x655 + x656) + x394 * pr14 + x2 * x539
+        - u10 * pr63;
+    let x759 = x729 * pr81;
     let x760 = x553 - x759;
     let x761 = x3 * (x111 - x552 + x759) - x2 * (x567 - x569 + x570 + x571 - x755);
-    let x762 = x1 * x3 * x397 + x1 * x398 * x714 + me * x1 * x713 - x1 * mg_lean * x715;
+    let pr262 = x398 * x714;
+    let pr245 = mg_lean * x715;
+    let x762 = x397 * pr21 + x1 * pr262 + x713 * pr114 - x1 * pr245;
     let x763 = mc * x44;
-    let x764 = me * x368;
+    let pr116 = me * x368;
+    let x764 = pr116;
     let x765 = x442 + x443 + x763 + x764 + mg_lean * x411;
-    let x766 = x2 * x5 * x7 * x77 + x3 * x6 * x77;
-    let x767 = d3 * x1 * x15 * x398 + me * x1 * x766;
+    let x766 = pr5 * pr22 + x3 * pr13;
+    let pr231 = x15 * pr8;
+    let x767 = x1 * pr231 + x766 * pr114;
     let x768 = x24 + x69 - x2 * x363;
     let x769 = x728 + x2 * x377;
-    let x770 = rr * md * x2 + mc * x2 * x49 + mg_lean * x769 - me * x768 - x398 * x747;
-    let x771 = u3 * x3 * x44;
+    let pr246 = mg_lean * x769;
+    let pr182 = me * x768;
+    let x770 = x2 * pr40 + x2 * pr45 + pr246 - pr182 - x398 * x747;
+    let x771 = x44 * pr4;
     let x772 = 2.0 * (u5 * x44) + x771;
-    let x773 = u4.powi(2i32) * x44 + x452 + u3 * x3 * x772;
-    let x774 = x449 + u3 * (u3 * x47 + 2.0 * (u4 * x2 * x44) + 2.0 * (u5 * x3 * x47));
-    let x775 = 2.0 * (u4 * u5 * x47) - u3 * x2 * x772;
+    let x773 = u4.powi(2i32) * x44 + x452 + x772 * pr4;
+    let pr102 = u3 * x47;
+    let x774 = x449 + u3 * (pr102 + 2.0 * (x44 * pr12) + 2.0 * (x47 * pr44));
+    let x775 = 2.0 * (u4 * pr170) - x772 * pr7;
     let x776 = x3 * x773 - x2 * x775;
     let x777 = x3 * x66;
-    let x778 = x3 * x91;
+    let pr29 = x3 * x91;
+    let x778 = pr29;
     let x779 = x75 - x489 - x490 - x500 - x501 + x502 - u3 * (x777 + x778);
-    let x780 = x497 + x498 + u4.powi(2i32) * x487 - u3 * x3 * x779;
-    let x781 = u5 * x5 * x6 + u7 * x4 * x7;
-    let x782 = u4 * x2 * x4 * x6 - x3 * x781;
+    let x780 = x497 + x498 + u4.powi(2i32) * x487 - x779 * pr4;
+    let x781 = x6 * pr15 + u7 * pr1;
+    let x782 = pr6 * pr12 - x3 * x781;
     let x783 = u4 * x22;
     let x784 = u5 * (x25 - x26);
     let x785 = d3 * x782;
     let x786 = x475 - x477
         - u3
-            * (l4 * (u4 * x2 * x5 + u5 * x3 * x4) + l3 * x782
-                + u3 * (x26 + x71 - x72 - x87) + x3 * (x464 - x465)
-                - x3 * (x784 + u7 * x4 * x7 * x77) + x785 + x2 * (u4 * x487 + x783));
-    let x787 = u4 * (x74 - x463 - x464 + x465 + x467 - x468) - u3 * x2 * x779;
+            * (l4 * (x5 * pr12 + u5 * pr9) + l3 * x782 + u3 * (x26 + x71 - x72 - x87)
+                + x3 * (x464 - x465) - x3 * (x784 + u7 * pr33) + x785
+                + x2 * (u4 * x487 + x783));
+    let x787 = u4 * (x74 - x463 - x464 + x465 + x467 - x468) - x779 * pr7;
     let x788 = x2 * x787 + x3 * x780;
-    let x789 = u3 * x3 * x91;
-    let x790 = x82 - 2.0 * (u7 * d3 * x5 * x7) + x302 + x501 + x789;
+    let x789 = x91 * pr4;
+    let x790 = x82 - 2.0 * (pr11 * pr111) + x302 + x501 + x789;
     let x791 = u4.powi(2i32) * x91;
-    let x792 = u3 * x3 * x790;
+    let x792 = x790 * pr4;
     let x793 = x520 + x521 + x791 + x792;
+    let pr104 = u3 * x88;
     let x794 = u3
-        * (u3 * x88 + x785 + x3 * (x36 - x300) - x3 * (x37 + x784)
+        * (pr104 + x785 + x3 * (x36 - x300) - x3 * (x37 + x784)
             + x2 * (u4 * x91 + x783));
     let x795 = x512 - x514 - x794;
-    let x796 = u3 * x2 * x790 - u4 * (x36 - 2.0 * x37 - x300 + x468);
+    let x796 = x790 * pr7 - u4 * (x36 - 2.0 * x37 - x300 + x468);
     let x797 = x3 * x793 + x2 * x796;
     let x798 = x1 * x797 + x0 * x795;
-    let x799 = x3 * d4 * x59;
+    let x799 = d4 * pr34;
     let x800 = x3 * (x96 - x381);
-    let x801 = x530 - x535 + x536 + x537 - x538 + u3 * (x799 - x800)
-        - u10 * l6 * x33 * x56;
-    let x802 = u4 * (x540 + x544 + x545 + x547 + x548 + x549) + u3 * x2 * x801;
+    let pr50 = l6 * pr3;
+    let x801 = x530 - x535 + x536 + x537 - x538 + u3 * (x799 - x800) - u10 * pr50;
+    let x802 = u4 * (x540 + x544 + x545 + x547 + x548 + x549) + x801 * pr7;
     let x803 = x99 + x376 + x393;
     let x804 = u3
-        * (d4 * x558 - l5 * x555 - l6 * (x3 * x543 - u4 * x2 * x32 * x59) - u3 * x803
-            - x3 * (x547 + x548) - u4 * x2 * x383 - x3 * u10 * l6 * x33 * x59);
+        * (d4 * x558 - l5 * x555 - l6 * (x3 * x543 - pr2 * pr12) - u3 * x803
+            - x3 * (x547 + x548) - x383 * pr12 - pr32 * pr89);
     let x805 = x569 - x570 - x571 + x804;
     let x806 = u4.powi(2i32) * x383;
-    let x807 = u3 * x3 * x801;
+    let x807 = x801 * pr4;
     let x808 = x563 + x564 - x565 + x806 - x807;
     let x809 = x2 * x802 - x3 * x808;
-    let x810 = x442 + x443 + x763 + x764 + mg_lean * x383;
-    let x811 = mc * (x53 + x1 * x3 * x47) + mf * x237 + mg_gyro * x237
-        + me * (x420 + x1 * x3 * x400) + mg_lean * (x1 * x3 * x408 + x0 * x411);
-    let x812 = d3 * x7 * x50 * x398;
-    let x813 = x812 + me * x7 * (x1 * x3 * x4 * x77 + x0 * x5 * x77);
-    let x814 = x0 * x33 * x56 + x1 * x3 * x33 * x59;
-    let x815 = x63 + x94 + x95 + x424 + mg_lean * (x1 * x803 + x0 * x3 * x383);
+    let pr244 = mg_lean * x383;
+    let x810 = x442 + x443 + x763 + x764 + pr244;
+    let x811 = mc * (x53 + x47 * pr21) + mf * x237 + mg_gyro * x237
+        + me * (x420 + x400 * pr21) + mg_lean * (x408 * pr21 + x0 * x411);
+    let pr74 = x7 * pr8;
+    let x812 = x50 * pr74;
+    let pr199 = x1 * x77;
+    let pr31 = x5 * x77;
+    let pr181 = me * x7;
+    let x813 = x812 + (pr9 * pr199 + x0 * pr31) * pr181;
+    let x814 = x0 * pr3 + pr0 * pr21;
+    let x815 = x63 + x94 + x95 + x424 + mg_lean * (x1 * x803 + x383 * pr20);
     let x816 = x335 - x336;
-    let x817 = x303 + l3 * x816 + u3 * x239 - u5 * x5 * x7 * x77 + d3 * x816;
-    let x818 = x504 + u5.powi(2i32) * x7 * x77;
-    let x819 = u4 * (u4 * x5 * x7 * x77 + 2.0 * x304) + x5 * x818 - u3 * x3 * x817
-        - 2.0 * (u5 * u7 * x4 * x6 * x77);
+    let x817 = x303 + l3 * x816 + u3 * x239 - pr5 * pr15 + d3 * x816;
+    let x818 = x504 + u5.powi(2i32) * pr5;
+    let x819 = u4 * (pr5 * pr27 + 2.0 * x304) + x5 * x818 - x817 * pr4
+        - 2.0 * (pr58 * pr109);
+    let pr72 = x5 * pr5;
     let x820 = u3
-        * (u3 * x4 * x7 * x77 + u4 * x2 * x5 * x7 * x77 + u4 * x3 * x6 * x77 + d3 * x724
-            + l3 * x724 + u5 * x3 * x4 * x7 * x77 + u7 * x10 * x77) + x4 * x818
-        + 2.0 * (u5 * u7 * x5 * x6 * x77);
-    let x821 = u7 * x5 * x6;
+        * (u3 * pr33 + pr12 * pr72 + pr13 * pr14 + d3 * x724 + l3 * x724 + pr33 * pr44
+            + x10 * pr58) + x4 * x818 + 2.0 * (pr15 * pr174);
+    let x821 = u7 * pr25;
     let x822 = x612 + x821;
-    let x823 = x473
-        + u4
-            * (u4 * x6 * x77 + u7 * x5 * x6 * x77 + l3 * x822 + d3 * x822
-                + u5 * x4 * x7 * x77) + u3 * x2 * x817;
+    let x823 = x473 + u4 * (u4 * pr13 + pr13 * pr111 + l3 * x822 + d3 * x822 + u5 * pr33)
+        + x817 * pr7;
     let x824 = x3 * x819 - x2 * x823;
     let x825 = x243 + 2.0 * x335 - 2.0 * x336;
     let x826 = d3
         * (x7 * (x5 * (x458 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
-            - 2.0 * (u5 * u7 * x4 * x6));
-    let x827 = u3 * d3 * x3 * x825;
+            - 2.0 * (u7 * pr109));
+    let pr180 = d3 * x825;
+    let x827 = pr4 * pr180;
     let x828 = x826 - x827;
-    let x829 = u5 * x3;
+    let x829 = pr44;
     let x830 = u7 * x10;
     let x831 = d3
-        * (u3 * (x722 + x723 + x4 * x7 * (u3 + x829) + x830) + u5 * (x612 + 2.0 * x821)
-            + u7.powi(2i32) * x4 * x7) + u3 * u4 * d3 * x15;
-    let x832 = d3 * (u4 * (2.0 * x612 + x6 * x524) + u7.powi(2i32) * x6);
-    let x833 = u3 * d3 * x2 * x825;
+        * (u3 * (x722 + x723 + (u3 + x829) * pr1 + x830) + u5 * (x612 + 2.0 * x821)
+            + u7.powi(2i32) * pr1) + u4 * d3 * pr153;
+    let x832 = d3 * (u4 * (2.0 * x612 + x6 * x524) + pr175);
+    let x833 = pr7 * pr180;
     let x834 = x832 + x833;
     let x835 = x3 * x828 - x2 * x834;
     let x836 = x1 * x835 - x0 * x831;
-    let x837 = x812 + me * x7 * x50 * x77;
-    let x838 = x712 + x3 * x5 * x6 * x77;
-    let x839 = me * (x0 * x4 * x6 * x77 - x1 * x838)
-        + d3 * (x0 * x4 * x6 - x1 * x10) * x398;
+    let pr85 = me * pr5;
+    let x837 = x812 + x50 * pr85;
+    let x838 = x712 + pr13 * pr17;
+    let pr194 = x0 * x77;
+    let x839 = me * (pr6 * pr194 - x1 * x838) + (x0 * pr6 - x1 * x10) * pr8;
     let x840 = x426 - me * (x81 - x0 * x239);
-    let x841 = u3 * x418;
-    let x842 = u5 * l6 * x33 * x56 + l6 * (x694 - 2.0 * x695 - x841);
+    let pr162 = u3 * x418;
+    let x841 = pr162;
+    let x842 = u5 * pr50 + l6 * (x694 - 2.0 * x695 - x841);
     let x843 = u4 * x32;
-    let x844 = u10.powi(2i32) * l6 * x32
-        + u4 * (u5 * l6 * x33 * x59 + l6 * (x690 + 2.0 * x691 + x843)) - u3 * x2 * x842;
+    let x844 = u10.powi(2i32) * pr62 + u4 * (u5 * pr32 + l6 * (x690 + 2.0 * x691 + x843))
+        - x842 * pr7;
     let x845 = u4 * x433;
     let x846 = x3 * x692;
-    let x847 = 2.0 * (u10 * x30 * x32) + u5 * x31 * x33;
-    let x848 = 2.0 * (u10 * x31 * x32) - u5 * x30 * x33;
+    let x847 = 2.0 * (x32 * pr237) + x31 * pr38;
+    let x848 = 2.0 * (x32 * pr238) - x30 * pr38;
     let x849 = u10 * x375;
-    let x850 = u3
-        * (u4 * l6 * x433 + u5 * x3 * l6 * x33 * x59
-            + l6 * (x240 + x845 + x846 + x849 + u3 * x33 * x59)) + u5 * x4 * l6 * x847
-        + u5 * x5 * l6 * x848 + u10.powi(2i32) * l6 * x33 * x59;
-    let x851 = u4 * x33 * x56;
-    let x852 = l6 * (u4 * (2.0 * x349 + x851) + u10.powi(2i32) * x33 * x56)
-        + u3 * x3 * x842 + u5 * x5 * l6 * x847 - u5 * x4 * l6 * x848;
+    let pr79 = u3 * pr0;
+    let pr242 = l6 * x847;
+    let pr243 = l6 * x848;
+    let x850 = u3 * (u4 * pr63 + pr32 * pr44 + l6 * (x240 + x845 + x846 + x849 + pr79))
+        + pr28 * pr242 + pr15 * pr243 + u10.powi(2i32) * pr32;
+    let x851 = u4 * pr3;
+    let x852 = l6 * (u4 * (2.0 * x349 + x851) + u10.powi(2i32) * pr3) + x842 * pr4
+        + pr15 * pr242 - pr28 * pr243;
     let x853 = x2 * x844 - x3 * x852;
-    let x854 = x0 * l6 * x33 * x56 + x1 * x3 * l6 * x33 * x59;
-    let x855 = x1 * x375 - x0 * x32 * x59;
-    let x856 = u3 * x1 * x750 - x0 * x753;
-    let x857 = x0 * x3 * x397 + x0 * x398 * x714 + me * x0 * x713 - x0 * mg_lean * x715;
-    let x858 = d3 * x0 * x15 * x398 + me * x0 * x766;
+    let x854 = x0 * pr50 + pr21 * pr32;
+    let x855 = x1 * x375 - x0 * pr2;
+    let pr43 = u3 * x1;
+    let x856 = x750 * pr43 - x0 * x753;
+    let x857 = x397 * pr20 + x0 * pr262 + x713 * pr113 - x0 * pr245;
+    let x858 = x0 * pr231 + x766 * pr113;
     let x859 = x0 * x797 - x1 * x795;
-    let x860 = x62 + x412 + x92 * x398 + mg_lean * (x0 * x803 - x1 * x3 * x383);
-    let x861 = mc * (x52 - x0 * x3 * x47) + mf * x242 + mg_gyro * x242
-        + me * (x369 - x0 * x3 * x400) - mg_lean * (x0 * x3 * x408 - x1 * x411);
-    let x862 = d3 * x7 * x51 * x398;
-    let x863 = x862 + me * x7 * (x1 * x5 * x77 - x0 * x3 * x4 * x77);
-    let x864 = x1 * x33 * x56 - x0 * x3 * x33 * x59;
+    let x860 = x62 + x412 + x92 * x398 + mg_lean * (x0 * x803 - x383 * pr21);
+    let x861 = mc * (x52 - x47 * pr20) + mf * x242 + mg_gyro * x242
+        + me * (x369 - x400 * pr20) - mg_lean * (x408 * pr20 - x1 * x411);
+    let x862 = x51 * pr74;
+    let x863 = x862 + (x1 * pr31 - pr9 * pr194) * pr181;
+    let x864 = x1 * pr3 - pr0 * pr20;
     let x865 = x415 + me * (x80 + x1 * x239);
-    let x866 = x862 + me * x7 * x51 * x77;
-    let x867 = d3 * (x1 * x4 * x6 + x0 * x10) * x398
-        + me * (x1 * x4 * x6 * x77 + x0 * x838);
-    let x868 = x1 * l6 * x33 * x56 - x0 * x3 * l6 * x33 * x59;
-    let x869 = x0 * x375 + x1 * x32 * x59;
+    let x866 = x862 + x51 * pr85;
+    let x867 = (x1 * pr6 + x0 * x10) * pr8 + me * (pr6 * pr199 + x0 * x838);
+    let x868 = x1 * pr50 - pr20 * pr32;
+    let x869 = x0 * x375 + x1 * pr2;
     let x870 = x44 * x456;
     let x871 = x44 * (x455 + x733);
     let x872 = x368 * x740;
     let x873 = x368 * x506;
     let x874 = x91 * x527;
     let x875 = x91 * x749;
-    let x876 = x3 * (x874 + x875) - u3 * x372 * x750 - x523 * x747
+    let x876 = x3 * (x874 + x875) - x750 * pr105 - x523 * x747
         - x2 * (x91 * x515 + x91 * x752);
     let x877 = x383 * x554;
     let x878 = x2 * x126;
     let x879 = u3 - x3 * x119 - x878;
-    let x880 = x2 * x5 * x122;
+    let x880 = x122 * pr22;
     let x881 = x880 - x4 * x879;
-    let x882 = x2 * x4 * x122;
+    let x882 = x122 * pr16;
     let x883 = x5 * x879 + x882;
-    let x884 = x2 * x118;
-    let x885 = u3 * (x2 * x134 - ic22 * (x884 - x3 * x4 * x119));
+    let pr206 = x2 * x118;
+    let x884 = pr206;
+    let x885 = u3 * (x2 * x134 - ic22 * (x884 - x119 * pr9));
     let x886 = u3 * ic11 * x881;
-    let x887 = u3 * ic31 * x883;
-    let x888 = u3 * x3 * x119 * x292;
+    let pr151 = u3 * ic31;
+    let x887 = x883 * pr151;
+    let pr259 = x119 * pr4;
+    let x888 = x292 * pr259;
     let x889 = ic22 * x122;
     let x890 = x4 * x131;
     let x891 = x5 * x134;
     let x892 = x889 + x890 + x891;
-    let x893 = u3 * x3 * x118 * x290;
-    let x894 = u3 * x3 * x117 * x292;
-    let x895 = x2 * x117;
+    let x893 = x118 * x290 * pr4;
+    let x894 = x117 * x292 * pr4;
+    let pr205 = x2 * x117;
+    let x895 = pr205;
     let x896 = u3 - x3 * x144 - x878;
-    let x897 = x884 - x3 * x4 * x144;
+    let x897 = x884 - x144 * pr9;
     let x898 = u3 * (id11 * x897 - id22 * x897);
-    let x899 = u3 * id11 * (x880 - x4 * x896);
-    let x900 = x895 - x3 * x5 * x144;
+    let pr152 = u3 * id11;
+    let x899 = (x880 - x4 * x896) * pr152;
+    let x900 = x895 - x144 * pr17;
     let x901 = x6 * x10;
     let x902 = x7 * x14;
-    let x903 = x3 * x5 - x901 + x902;
+    let x903 = pr17 - x901 + x902;
     let x904 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
     let x905 = x901 - x902;
-    let x906 = x5 * x905 + x3 * x4.powi(2i32);
+    let pr126 = x3 * x4.powi(2i32);
+    let x906 = x5 * x905 + pr126;
     let x907 = x160 + x161 + x162 - x829 - x904;
-    let x908 = u3 * x4 * x10 * x903;
-    let x909 = u4 * (u3 * x7 * x906 - u3 * x5 * x6 * x346);
-    let x910 = u3 * (x482 + x484 - x518 + x4 * x6 * x907 - x11 * x596 - x908) + x909;
-    let x911 = u3 * x3 * x4 * x903;
-    let x912 = u3 * u4 * x4 * x346;
+    let pr265 = x903 * pr19;
+    let x908 = x10 * pr265;
+    let pr164 = u3 * x906;
+    let pr157 = u3 * x346;
+    let x909 = u4 * (x7 * pr164 - pr25 * pr157);
+    let x910 = u3 * (x482 + x484 - x518 + x907 * pr6 - x11 * x596 - x908) + x909;
+    let pr217 = x4 * x903;
+    let x911 = pr4 * pr217;
+    let pr261 = x346 * pr19;
+    let x912 = u4 * pr261;
     let x913 = u3 * u5 * x905;
     let x914 = u3 * (x4 * (x2 * x605 - x911) - x5 * (x160 + x161 + x162 + x829 - x904))
         - x912 + x913;
-    let x915 = x14 * x154;
-    let x916 = u3 * (x14 * x178 - ie22 * (x915 - x3 * x4 * x153));
+    let pr229 = x14 * x154;
+    let x915 = pr229;
+    let x916 = u3 * (x14 * x178 - ie22 * (x915 - x153 * pr9));
     let x917 = ie11 * x910;
     let x918 = ie31 * x914;
-    let x919 = u3 * x153 * x249;
-    let x920 = u3 * x4 * x14 * x903;
-    let x921 = u4 * (u3 * x5 * x7 * x346 + u3 * x6 * x906);
-    let x922 = u3 * (x3 * x4 * x174 + x10 * x178);
+    let pr156 = u3 * x153;
+    let x919 = x249 * pr156;
+    let x920 = x14 * pr265;
+    let x921 = u4 * (pr48 * pr157 + x6 * pr164);
+    let x922 = u3 * (x174 * pr9 + x10 * x178);
     let x923 = ie22
-        * (u3 * (x722 + x723 - x830 + x4 * x7 * x907 + x15 * x596 + x920) - x921);
+        * (u3 * (x722 + x723 - x830 + x907 * pr1 + x15 * x596 + x920) - x921);
     let x924 = u3 * x154 * x246;
     let x925 = u3 * x152 * x249;
     let x926 = ie22 * (x269 + x270);
     let x927 = x14 * x174;
     let x928 = ie31 * x910;
     let x929 = ie33 * x914;
-    let x930 = u3 * x153 * x246;
+    let x930 = x246 * pr156;
     let x931 = x160 + x162 + x201 - x829 - x904;
-    let x932 = x915 - x3 * x4 * x198;
+    let x932 = x915 - x198 * pr9;
     let x933 = u3 * (if11 * x932 - if22 * x932);
     let x934 = if11
-        * (x909 + u3 * (x482 + x484 - x518 - x908 + x4 * x6 * x931 - x11 * x623));
-    let x935 = x921 - u3 * (x722 + x723 - x830 + x920 + x4 * x7 * x931 + x15 * x623);
+        * (x909 + u3 * (x482 + x484 - x518 - x908 + x931 * pr6 - x11 * x623));
+    let x935 = x921 - u3 * (x722 + x723 - x830 + x920 + x931 * pr1 + x15 * x623);
     let x936 = if11 * x278;
     let x937 = if22 * x278;
     let x938 = if11
@@ -4196,90 +4540,107 @@ pub fn dynamics_jacobian(
             + u3 * (x4 * (x911 - x2 * x633) + x5 * (x160 + x162 + x201 + x829 - x904)));
     let x939 = x160 + x162 + x214 - x829 - x904;
     let x940 = x220 - x353;
-    let x941 = u3 * (x3 * x4 * x940 + x14 * ig11_gyro * x154 - x14 * ig22_gyro * x154);
+    let x941 = u3 * (x940 * pr9 + ig11_gyro * pr229 - x14 * pr94);
     let x942 = ig11_gyro
-        * (x909 + u3 * (x482 + x484 - x518 - x908 + x4 * x6 * x939 - x11 * x638));
-    let x943 = u3 * (x722 + x723 - x830 + x920 + x4 * x7 * x939 + x15 * x638);
+        * (x909 + u3 * (x482 + x484 - x518 - x908 + x939 * pr6 - x11 * x638));
+    let x943 = u3 * (x722 + x723 - x830 + x920 + x939 * pr1 + x15 * x638);
     let x944 = x921 - x943;
     let x945 = ig11_gyro * x283;
     let x946 = ig22_gyro * x283;
     let x947 = ig11_gyro
         * (x912 - x913
             + u3 * (x4 * (x911 - x2 * x651) + x5 * (x160 + x162 + x214 + x829 - x904)));
-    let x948 = x2 * x59 * x228 + x433 * x658 + x431 * x659
+    let x948 = x228 * pr23 + x433 * x658 + x431 * x659
         - u3 * (x418.powi(2i32) + x3.powi(2i32) * x59.powi(2i32) + x375.powi(2i32));
-    let x949 = x3 * x56 * x59 + x33 * x59 * x418 - x32 * x59 * x375;
-    let x950 = x3 * x59.powi(2i32) - x33 * x56 * x418 + x32 * x56 * x375;
+    let pr263 = x418 * pr0;
+    let x949 = x56 * pr34 + pr263 - x375 * pr2;
+    let pr91 = x3 * x59.powi(2i32);
+    let x950 = pr91 - x418 * pr3 + x375 * pr10;
     let x951 = x32 * x418;
     let x952 = x33 * x375;
     let x953 = x951 + x952;
     let x954 = x33 * x418 - x32 * x375;
-    let x955 = x3 * x31 * x59 - x30 * x954;
-    let x956 = x31 * x954 + x3 * x30 * x59;
+    let x955 = x31 * pr34 - x30 * x954;
+    let x956 = x31 * x954 + x30 * pr34;
     let x957 = u10 * x418;
-    let x958 = u3 * x31 * x955 + u3 * x30 * x956;
+    let pr155 = u3 * x31;
+    let pr154 = u3 * x30;
+    let x958 = x955 * pr155 + x956 * pr154;
+    let pr165 = u3 * x950;
+    let pr166 = u3 * x953;
     let x959 = u3
-        * (x107 + x556 - x557 - x957 - u3 * x375 * x949 + x32 * x59 * x948 - x431 * x663)
-        + u4 * (u3 * x33 * x950 - u3 * x32 * x56 * x953) - u5 * x32 * x958;
-    let x960 = u3 * (x2 * x681 - x56 * x948 - x3 * (x531 + u3 * x59 * x949))
-        + u5 * (u3 * x30 * x955 - u3 * x31 * x956) - u3 * u4 * x59 * x953;
-    let x961 = x3 * ig31 * x59 + ig33 * x375;
+        * (x107 + x556 - x557 - x957 - u3 * x375 * x949 + x948 * pr2 - x431 * x663)
+        + u4 * (x33 * pr165 - pr10 * pr166) - x958 * pr65;
+    let pr103 = u3 * x59;
+    let x960 = u3 * (x2 * x681 - x56 * x948 - x3 * (x531 + x949 * pr103))
+        + u5 * (x955 * pr154 - x956 * pr155) - u4 * x953 * pr103;
+    let x961 = ig31 * pr34 + ig33 * x375;
     let x962 = ig31 * x959;
     let x963 = ig11_lean * x960;
-    let x964 = u3 * x658 * x961;
+    let pr163 = u3 * x658;
+    let x964 = x961 * pr163;
     let x965 = u3 * (x418 * x688 + ig22_lean * (x375 * x658 + x418 * x659));
     let x966 = x962 + x963 + x964 - x965;
     let x967 = ig31 * x375;
     let x968 = x250 + x967;
-    let x969 = u3 * (x375 * x701 - x3 * x59 * x688)
+    let x969 = u3 * (x375 * x701 - x688 * pr34)
         + ig22_lean
-            * (u3
-                * (x240 + x845 + x846 - x849 + x433 * x663 + u3 * x418 * x949
-                    + x33 * x59 * x948) - u4 * (u3 * x33 * x56 * x953 + u3 * x32 * x950)
-                - u5 * x33 * x958) - u3 * x228 * x961 - u3 * x659 * x968;
-    let x970 = u3 * (x418 * x701 - ig22_lean * (x228 * x418 - x3 * x59 * x658))
-        + ig33 * x959 + ig31 * x960 - u3 * x658 * x968;
+            * (u3 * (x240 + x845 + x846 - x849 + x433 * x663 + x949 * pr162 + x948 * pr0)
+                - u4 * (pr3 * pr166 + x32 * pr165) - x958 * pr38) - u3 * x228 * x961
+        - u3 * x659 * x968;
+    let x970 = u3 * (x418 * x701 - ig22_lean * (x228 * x418 - x658 * pr34)) + ig33 * x959
+        + ig31 * x960 - x968 * pr163;
     let x971 = 2.0 * if11 + 2.0 * ig11_gyro;
     let x972 = x247 - x248 + x3 * x292;
-    let x973 = x3 * x91 * x390 + d3 * x2 * x7 * x91;
+    let pr69 = x2 * x91;
+    let x973 = x390 * pr29 + pr11 * pr69;
     let x974 = x244 - x245 + if11 * x10 + x10 * ig11_gyro;
     let x975 = x251 + x252 + ie22 * x14;
-    let x976 = mc * x3 * x44 * x49
-        + x4 * (x3 * x290 + x7 * x975 + x3 * x5 * x435 - x6 * x974)
-        + me * (x3 * x368 * x386 + x2 * x7 * x77 * x368) + mf * x973 + mg_gyro * x973
-        + mg_lean * (x3 * x383 * x394 - x2 * l6 * x33 * x383) + x56 * x968
-        + ig22_lean * x33 * x59 * x418 - x32 * x59 * x961 - x5 * x972;
+    let pr52 = x3 * x44;
+    let pr30 = x3 * x368;
+    let pr70 = x2 * x368;
+    let pr35 = x3 * x383;
+    let pr47 = x2 * x383;
+    let x976 = pr45 * pr52 + x4 * (x3 * x290 + x7 * x975 + x435 * pr17 - x6 * x974)
+        + me * (x386 * pr30 + pr5 * pr70) + mf * x973 + mg_gyro * x973
+        + mg_lean * (x394 * pr35 - pr18 * pr47) + x56 * x968 + ig22_lean * pr263
+        - x961 * pr2 - x5 * x972;
     let x977 = x2 * x91.powi(2i32) + x88 * x747;
+    let pr141 = ig22_lean * x32;
     let x978 = x6 * x975 + x7 * x974 + x2 * (ic22 + id22)
-        + mc * (x2 * x44.powi(2i32) - x2 * x47 * x49)
+        + mc * (x2 * x44.powi(2i32) - x49 * pr123)
         + me * (x2 * x368.powi(2i32) + x400 * x768) + mf * x977 + mg_gyro * x977
-        + ig22_lean * x32 * x418 + x33 * x961
-        - mg_lean * (x408 * x769 - x2 * x383 * x411);
-    let x979 = x3 * x6 * x91;
-    let x980 = x247
-        - me * (x3 * x6 * x77 * x368 + x7 * (x2 * x5 * x77 * x368 + x4 * x77 * x768))
-        - d3 * x398 * (x979 + x7 * (x2 * x5 * x91 + x4 * x747)) - x3 * x4 * x437;
-    let x981 = x250 + x967
-        - l6 * mg_lean * (x2 * x33 * x56 * x383 + x3 * x32 * x383 - x33 * x59 * x769);
+        + x418 * pr141 + x33 * x961 - mg_lean * (x408 * x769 - x411 * pr47);
+    let x979 = x6 * pr29;
+    let pr146 = x77 * x368;
+    let pr37 = x4 * x77;
+    let x980 = x247 - me * (pr13 * pr30 + x7 * (pr22 * pr146 + x768 * pr37))
+        - (x979 + x7 * (x91 * pr22 + x4 * x747)) * pr8 - x437 * pr9;
+    let pr24 = l6 * mg_lean;
+    let x981 = x250 + x967 - (pr3 * pr47 + x32 * pr35 - x769 * pr0) * pr24;
     let x982 = x14.powi(2i32) * ir0;
-    let x983 = x14.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32);
+    let pr230 = x14.powi(2i32) * x15.powi(2i32);
+    let x983 = pr230 * ir0.powi(3i32);
     let x984 = x14 * ir0;
-    let x985 = x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let pr135 = x14 * x15.powi(2i32);
+    let x985 = pr135 * ir0.powi(3i32);
     let x986 = x984 + x985;
-    let x987 = u3 * ic31 * x881 - u3 * ic33 * x883 + u3 * x3 * x119 * x290
-        - u3 * (x2 * x131 + ic22 * (x895 - x3 * x5 * x119))
-        - u3 * (id22 * x900 - id11 * x900) - u3 * id11 * (x882 + x5 * x896)
+    let x987 = x881 * pr151 - u3 * ic33 * x883 + x290 * pr259
+        - u3 * (x2 * x131 + ic22 * (x895 - x119 * pr17))
+        - u3 * (id22 * x900 - id11 * x900) - (x882 + x5 * x896) * pr152
         + u3 * (x926 - x927) + x928 - x929 - x930 - u3 * (x936 - x937) + x938
         - u3 * (x945 - x946) + x947;
-    let x988 = id22 * x122;
-    let x989 = x988 + 2.0 * (u4 * rr.powi(2i32) * md);
+    let x988 = pr188;
+    let pr83 = rr.powi(2i32) * md;
+    let pr168 = u4 * pr83;
+    let x989 = x988 + 2.0 * pr168;
     let x990 = x47 * x450;
     let x991 = x44 * x773;
     let x992 = x400 * x478;
     let x993 = x368 * x780;
     let x994 = x91 * x793;
     let x995 = x88 * x515;
-    let x996 = x3 * x91 * x523 - x372 * x795 - x3 * (x994 + x995)
+    let x996 = x523 * pr29 - x372 * x795 - x3 * (x994 + x995)
         - x2 * (x88 * x527 + x91 * x796);
     let x997 = ic11 * x583;
     let x998 = x2 * x781;
@@ -4289,33 +4650,36 @@ pub fn dynamics_jacobian(
     let x1002 = x5 * x1000 - x1001;
     let x1003 = x4 * x1000;
     let x1004 = x3 * (x155 + x1003);
-    let x1005 = x6 * x10 * x118;
-    let x1006 = x7 * x14 * x118;
+    let pr41 = x6 * x118;
+    let x1005 = x10 * pr41;
+    let pr53 = x7 * x118;
+    let x1006 = x14 * pr53;
     let x1007 = x5 * x999;
-    let x1008 = x128 - u3 * x5 * x159
+    let pr78 = u3 * x5;
+    let x1008 = x128 - x159 * pr78
         + x4 * (u3 * (x1004 - x1005 + x1006 - x3 * x596) + u4 * x607);
     let x1009 = x479 + x1003 + x1007;
-    let x1010 = u7 * x7 * x118;
-    let x1011 = u3 * (x263 + x998 - x10 * x1002) + u4 * x7 * x1009 - x1010 - x6 * x1008;
+    let x1010 = u7 * pr53;
+    let x1011 = u3 * (x263 + x998 - x10 * x1002) + x1009 * pr56 - x1010 - x6 * x1008;
     let x1012 = x127
         - u3 * (x4 * x606 + x5 * (x1004 - x1005 + x1006) - x3 * (x4 * x1002 + x5 * x605))
-        - u4 * x5 * x607;
-    let x1013 = ie33 * x117 + ie31 * x6 * x118;
-    let x1014 = x7 * x118 * x154;
+        - x607 * pr27;
+    let x1013 = ie33 * x117 + ie31 * pr41;
+    let x1014 = x154 * pr53;
     let x1015 = ie11 * x1011;
-    let x1016 = x7 * x118 * x178;
+    let x1016 = x178 * pr53;
     let x1017 = x153 * x1013;
     let x1018 = ie31 * x1012;
     let x1019 = ie22 * (x1014 - x117 * x153);
     let x1020 = x2 * x816;
-    let x1021 = u7 * x6 * x118;
-    let x1022 = ie31 * x117 + ie11 * x6 * x118;
+    let x1021 = u7 * pr41;
+    let x1022 = ie31 * x117 + ie11 * pr41;
     let x1023 = ie22
-        * (u3 * (x264 - x1020 + x14 * x1002) + x1021 - u4 * x6 * x1009 - x7 * x1008);
+        * (u3 * (x264 - x1020 + x14 * x1002) + x1021 - x1009 * pr55 - x7 * x1008);
     let x1024 = x154 * x1022;
-    let x1025 = x6 * x118 * x178;
+    let x1025 = x178 * pr41;
     let x1026 = x152 * x1013;
-    let x1027 = x7 * x118 * x152;
+    let x1027 = x152 * pr53;
     let x1028 = ie31 * x1011;
     let x1029 = x153 * x1022;
     let x1030 = ie33 * x1012;
@@ -4323,58 +4687,57 @@ pub fn dynamics_jacobian(
     let x1032 = x1001 - x5 * x1031;
     let x1033 = x4 * x1031;
     let x1034 = x3 * (x155 + x1033);
-    let x1035 = x128 - u3 * x5 * x200
+    let x1035 = x128 - x200 * pr78
         - x4 * (u3 * (x1005 - x1006 - x1034 + x3 * x623) - u4 * x635);
     let x1036 = x479 + x1007 + x1033;
     let x1037 = x117 * x198;
     let x1038 = if11
-        * (x1010 - x1014 - u3 * (x263 + x998 + x10 * x1032) - u4 * x7 * x1036
-            + x6 * x1035 + x1037);
+        * (x1010 - x1014 - u3 * (x263 + x998 + x10 * x1032) - x1036 * pr56 + x6 * x1035
+            + x1037);
     let x1039 = if22 * (x1014 - x1037);
-    let x1040 = x1021 + u3 * (x264 - x1020 - x14 * x1032) - u4 * x6 * x1036 - x7 * x1035;
+    let x1040 = x1021 + u3 * (x264 - x1020 - x14 * x1032) - x1036 * pr55 - x7 * x1035;
     let x1041 = u3
         * (x3 * (x4 * x1032 - x5 * x633) + x4 * x634 - x5 * (x1005 - x1006 - x1034));
-    let x1042 = u4 * x5 * x635;
-    let x1043 = x6 * x118 * x198;
+    let x1042 = x635 * pr27;
+    let x1043 = x198 * pr41;
     let x1044 = x112 - x115 + x167 - x217;
     let x1045 = x1001 - x5 * x1044;
     let x1046 = x4 * x1044;
     let x1047 = x3 * (x155 + x1046);
-    let x1048 = x128 - u3 * x5 * x213
+    let x1048 = x128 - x213 * pr78
         - x4 * (u3 * (x1005 - x1006 - x1047 + x3 * x638) - u4 * x653);
     let x1049 = x479 + x1007 + x1046;
     let x1050 = x117 * x211;
     let x1051 = ig11_gyro
-        * (x1010 - x1014 - u3 * (x263 + x998 + x10 * x1045) - u4 * x7 * x1049
-            + x6 * x1048 + x1050);
+        * (x1010 - x1014 - u3 * (x263 + x998 + x10 * x1045) - x1049 * pr56 + x6 * x1048
+            + x1050);
     let x1052 = ig22_gyro * (x1014 - x1050);
     let x1053 = u3 * (x264 - x1020 - x14 * x1045);
-    let x1054 = u4 * x6 * x1049;
+    let x1054 = x1049 * pr55;
     let x1055 = x7 * x1048;
     let x1056 = x1021 + x1053 - x1054 - x1055;
     let x1057 = u3
         * (x3 * (x4 * x1045 - x5 * x651) + x4 * x652 - x5 * (x1005 - x1006 - x1047));
-    let x1058 = u4 * x5 * x653;
-    let x1059 = x6 * x118 * x211;
-    let x1060 = u3 * x2 * x33 * x59;
+    let x1058 = x653 * pr27;
+    let x1059 = x211 * pr41;
+    let x1060 = pr0 * pr7;
     let x1061 = x851 + x1060;
-    let x1062 = u4 * x32 * x56;
-    let x1063 = x1062 + u3 * x2 * x32 * x59;
+    let x1062 = u4 * pr10;
+    let x1063 = x1062 + pr2 * pr7;
     let x1064 = x3 * (x229 + x268 + x661 - x662);
     let x1065 = x418 * x1061;
     let x1066 = x375 * x1063;
-    let x1067 = x230 - x56 * x267 + x664 - x665 - x33 * x59 * x1061 - x32 * x59 * x1063;
-    let x1068 = x229 + x268 + x661 - x662 - x33 * x56 * x1061 - x32 * x56 * x1063;
+    let x1067 = x230 - x56 * x267 + x664 - x665 - x1061 * pr0 - x1063 * pr2;
+    let x1068 = x229 + x268 + x661 - x662 - x1061 * pr3 - x1063 * pr10;
     let x1069 = x32 * x1061 - x33 * x1063;
     let x1070 = x33 * x1061 + x32 * x1063;
     let x1071 = x31 * x267 - x30 * x1070;
     let x1072 = x30 * x267 + x31 * x1070;
     let x1073 = x1064 + x1065 - x1066 - x3 * x663;
     let x1074 = x31 * x1071 + x30 * x1072;
-    let x1075 = u3
-        * (x2 * x543 + u4 * x3 * x32 * x59 + x375 * x1067 - x32 * x56 * x660
-            - x32 * x59 * x1073) - u10 * x1061 - u5 * x32 * x1074
-        - u4 * (x532 - x533 - x33 * x1068 + x32 * x59 * x667 + x32 * x56 * x1069);
+    let x1075 = u3 * (x2 * x543 + pr2 * pr14 + x375 * x1067 - x660 * pr10 - x1073 * pr2)
+        - u10 * x1061 - x1074 * pr65
+        - u4 * (x532 - x533 - x33 * x1068 + x667 * pr2 + x1069 * pr10);
     let x1076 = u4 * (x531 + x56 * x667 - x59 * x1069) + u5 * (x30 * x1071 - x31 * x1072)
         + u3
             * (x757 - x3 * (x225 - x59 * x1067 + x56 * x663)
@@ -4389,136 +4752,130 @@ pub fn dynamics_jacobian(
     let x1084 = ig11_lean * x267 - ig31 * x1063;
     let x1085 = ig22_lean
         * (u3
-            * (x2 * (x694 - x695) + u4 * x3 * x33 * x59 - x418 * x1067 - x33 * x56 * x660
-                - x33 * x59 * x1073) + u10 * x1063 - u5 * x33 * x1074
-            - u4 * (x690 + x691 + x32 * x1068 + x33 * x59 * x667 + x33 * x56 * x1069))
-        - x267 * x688 - x228 * x1077 - x701 * x1063 - x659 * x1084;
+            * (x2 * (x694 - x695) + pr0 * pr14 - x418 * x1067 - x660 * pr3 - x1073 * pr0)
+            + u10 * x1063 - x1074 * pr38
+            - u4 * (x690 + x691 + x32 * x1068 + x667 * pr0 + x1069 * pr3)) - x267 * x688
+        - x228 * x1077 - x701 * x1063 - x659 * x1084;
     let x1086 = ig22_lean * (x267 * x658 - x228 * x1061) + ig33 * x1075 - x658 * x1084
         + ig31 * x1076 + x701 * x1061;
-    let x1087 = 2.0 * (x88 * x91) + 2.0 * (x3 * x91 * x372);
+    let x1087 = 2.0 * (x88 * x91) + 2.0 * (x372 * pr29);
     let x1088 = x2 * x143;
     let x1089 = x2 * x140;
     let x1090 = x2 * x197;
-    let x1091 = x2 * (x91.powi(2i32) + x88 * x390) - d3 * x3 * x7 * x88;
+    let x1091 = x2 * (x91.powi(2i32) + x88 * x390) - x88 * pr129;
     let x1092 = x347 - 1.0;
-    let x1093 = x436 + x4 * (x189 + x190 - x429 - x1089 - x2 * x6 * x194)
-        + me * (x2 * (x368.powi(2i32) + x386 * x400) - x3 * x7 * x77 * x400) + mf * x1091
+    let pr204 = x2 * x56;
+    let pr98 = ig22_lean * x433;
+    let pr210 = x2 * x440;
+    let pr247 = ig22_lean * x33.powi(2i32);
+    let x1093 = x436 + x4 * (x189 + x190 - x429 - x1089 - x194 * pr68)
+        + me * (x2 * (x368.powi(2i32) + x386 * x400) - x400 * pr128) + mf * x1091
         + mg_gyro * x1091
-        + mg_lean * (x2 * (x383.powi(2i32) + x394 * x803) + x3 * l6 * x33 * x803)
-        - x2 * x56 * x438 + ig22_lean * x33 * x56 * x433 + x32 * x56 * x434
-        + x2 * x32 * x59 * x440
+        + mg_lean * (x2 * (x383.powi(2i32) + x394 * x803) + x803 * pr214) - x438 * pr204
+        + pr3 * pr98 + x434 * pr10 + pr2 * pr210
         - x5
             * (x430 + x6 * (x185 + x186 + x209 + x223) - x7 * (x188 + x210 + x224)
                 + x1088 + x1090)
         - x2
-            * (ig22_lean * x33.powi(2i32) * x59.powi(2i32)
-                - mc * (x44.powi(2i32) + x47 * x49) + x5.powi(2i32) * x435
+            * (x59.powi(2i32) * pr247 - mc * (x44.powi(2i32) + x47 * x49)
+                + x5.powi(2i32) * x435
                 + x4.powi(2i32)
                     * (x7.powi(2i32) * (ie22 + if22 + ig22_gyro) + if11 * x1092
                         + ig11_gyro * x1092));
-    let x1094 = x3 * x88 * x91 + x91 * x372;
-    let x1095 = x2 * (ig22_lean * x32 * x33 * x59 + x4 * x6 * x7 * x441)
-        + mc * (x3 * x44 * x47 + x3 * x44 * x49) + me * (x3 * x368 * x400 + x365 * x368)
-        + mf * x1094 + mg_gyro * x1094 - x2 * x7 * x194 + x2 * x33 * x440
-        + mg_lean * (x380 * x411 - x3 * x383 * x408 + x3 * (x383 * x408 + x411 * x803));
+    let x1094 = x88 * pr29 + x91 * x372;
+    let x1095 = x2 * (pr0 * pr141 + x6 * x441 * pr1) + mc * (x47 * pr52 + x49 * pr52)
+        + me * (x400 * pr30 + x365 * x368) + mf * x1094 + mg_gyro * x1094 - x194 * pr46
+        + x440 * pr122
+        + mg_lean * (x380 * x411 - x408 * pr35 + x3 * (x383 * x408 + x411 * x803));
     let x1096 = x4 * x91;
     let x1097 = x5 * x88;
     let x1098 = x5 * x372;
     let x1099 = x2 * (x195 + x5 * x437)
         - me
-            * (x7
-                * (x3 * x4 * x77 * x368 - x5 * x77 * x365
-                    - x3 * (x4 * x77 * x368 + x5 * x77 * x400)) + x2 * x6 * x77 * x400)
-        - d3 * x398
-            * (x7 * (x3 * x4 * x91 - x1098 - x3 * (x1096 + x1097)) + x2 * x6 * x88);
-    let x1100 = x33 * x59 * x383;
+            * (x7 * (pr9 * pr146 - x365 * pr31 - x3 * (x368 * pr37 + x400 * pr31))
+                + x400 * pr125)
+        - (x7 * (x91 * pr9 - x1098 - x3 * (x1096 + x1097)) + x88 * pr68) * pr8;
+    let x1100 = x383 * pr0;
     let x1101 = x2 * x438
-        - l6 * mg_lean
-            * (x3 * (x33 * x56 * x803 + x1100) + x33 * x56 * x380 - x3 * x33 * x59 * x383
-                - x2 * x32 * x803);
+        - (x3 * (x803 * pr3 + x1100) + x380 * pr3 - pr0 * pr35 - x803 * pr121) * pr24;
     let x1102 = x3 * x85;
     let x1103 = x15.powi(2i32) * ir0.powi(3i32);
     let x1104 = x17 + x1103;
     let x1105 = ig22_gyro * (u9d + x171 + x646 + x648 - x649);
     let x1106 = x136 - x119 * x258 + x584 + 2.0 * x585
         + x6 * (x179 - x180 - x207 - x221 - x609 - x610 - x629 - x644) - ic33 * x581
-        - ie22 * (x1027 - x6 * x118 * x153) - x1028 + x7 * x118 * x174 - x1029 - x1030
+        - ie22 * (x1027 - x153 * pr41) - x1028 + x174 * pr53 - x1029 - x1030
         - if11 * (x127 - x1027 - x1041 - x1042 + x1043) - if22 * (x1027 - x1043)
         - ig11_gyro * (x127 - x1027 - x1057 - x1058 + x1059)
         - ig22_gyro * (x1027 - x1059) - x7 * (x181 - x182 + x618 + x716 + x1105);
     let x1107 = x368 * x819;
-    let x1108 = d3 * (x4 * x7 * x528 + x14 * x523) - x372 * x831 - x2 * x91 * x834
-        + x3 * x91 * x828;
+    let x1108 = d3 * (x528 * pr1 + x14 * x523) - x372 * x831 - x834 * pr69 + x828 * pr29;
     let x1109 = ie11 * x617;
     let x1110 = ie22 * x604;
     let x1111 = x152.powi(2i32);
     let x1112 = ie22 * (x153.powi(2i32) - x1111);
     let x1113 = ie31 * x617;
     let x1114 = 2.0 * u7 + x114 + x116;
-    let x1115 = u5 * x7 * x1114;
+    let x1115 = x1114 * pr169;
     let x1116 = x152 * x154;
+    let pr92 = x6 * x7;
+    let pr134 = x7 * pr25;
+    let pr176 = u8 * pr6;
     let x1117 = if11
-        * (x171 + u4 * (x5 * (x7 * x635 + u8 * x6 * x7) - u8 * x5 * x6 * x7 - x6 * x628)
-            + u3
-                * (x614 - x615 + x631 + x4 * (x7 * x200 - x6 * x279)
-                    - u8 * x4 * x6 * x10) - x1115 - x1116);
-    let x1118 = u5 * x6 * x1114;
+        * (x171 + u4 * (x5 * (x7 * x635 + u8 * pr92) - u8 * pr134 - x6 * x628)
+            + u3 * (x614 - x615 + x631 + x4 * (x7 * x200 - x6 * x279) - x10 * pr176)
+            - x1115 - x1116);
+    let x1118 = x1114 * pr82;
+    let pr219 = x5 * x6.powi(2i32);
     let x1119 = x170
-        - u4
-            * (x5 * (u8 * x7.powi(2i32) - x6 * x635) + u8 * x5 * x6.powi(2i32)
-                - x7 * x628)
-        - u3 * (x592 - x593 + x627 + u8 * x4 * x6 * x14 - x4 * (x6 * x200 + x7 * x279))
-        - x1118;
+        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x635) + u8 * pr219 - x7 * x628)
+        - u3 * (x592 - x593 + x627 + x14 * pr176 - x4 * (x6 * x200 + x7 * x279)) - x1118;
     let x1120 = x153 * x198;
     let x1121 = if22 * (x1111 - x1120);
+    let pr132 = x4.powi(2i32) * pr51;
     let x1122 = if11
-        * (x1111 - u3 * (x5 * x279 - u8 * x3 * x4.powi(2i32) * x6) - u4 * u8 * x4 * x7
-            + u5 * u8 * x6 - x1120);
+        * (x1111 - u3 * (x5 * x279 - u8 * pr132) - u8 * pr107 + u8 * pr82 - x1120);
     let x1123 = u8 + u9;
+    let pr266 = x1123 * pr6;
     let x1124 = ig11_gyro
         * (x171 - x1115 - x1116
-            + u4
-                * (x5 * (x7 * x653 + x6 * x7 * x1123) - x5 * x6 * x7 * x1123 - x6 * x643)
-            + u3
-                * (x614 - x615 + x647 + x4 * (x7 * x213 - x6 * x284)
-                    - x4 * x6 * x10 * x1123));
+            + u4 * (x5 * (x7 * x653 + x1123 * pr92) - x1123 * pr134 - x6 * x643)
+            + u3 * (x614 - x615 + x647 + x4 * (x7 * x213 - x6 * x284) - x10 * pr266));
     let x1125 = u4
-        * (x5 * (x7.powi(2i32) * x1123 - x6 * x653) + x5 * x6.powi(2i32) * x1123
-            - x7 * x643);
-    let x1126 = u3
-        * (x592 - x593 + x642 + x4 * x6 * x14 * x1123 - x4 * (x6 * x213 + x7 * x284));
+        * (x5 * (x7.powi(2i32) * x1123 - x6 * x653) + x1123 * pr219 - x7 * x643);
+    let x1126 = u3 * (x592 - x593 + x642 + x14 * pr266 - x4 * (x6 * x213 + x7 * x284));
     let x1127 = x170 - x1118 - x1125 - x1126;
     let x1128 = x153 * x211;
     let x1129 = ig22_gyro * (x1111 - x1128);
     let x1130 = ig11_gyro
-        * (x1111 - u3 * (x5 * x284 - x3 * x4.powi(2i32) * x6 * x1123)
-            - u4 * x4 * x7 * x1123 + u5 * x6 * x1123 - x1128);
-    let x1131 = x6 * x77 * x368;
-    let x1132 = x4 * x7.powi(2i32) * x77.powi(2i32);
+        * (x1111 - u3 * (x5 * x284 - x1123 * pr132) - x1123 * pr107 + x1123 * pr82
+            - x1128);
+    let x1131 = x368 * pr13;
+    let pr215 = x4 * x7.powi(2i32);
+    let x1132 = x77.powi(2i32) * pr215;
     let x1133 = x188 + x210 + x224 - ie11 * x15 - if11 * x15 - x15 * ig11_gyro;
     let x1134 = x185 + x186 + x209 + x223 - x286 - x287 - ie22 * x11;
-    let x1135 = ie31 * x5 * x15 - x4 * (x6 * x1133 + x7 * x1134)
-        - d3 * x398 * (x979 - x7 * (d3 * x3 * x4 * x7 - x2 * (x444 + x4 * x390)))
-        - me
-            * (x2 * (x4 * x7 * x77 * x386 + x5 * x7 * x77 * x368)
-                + x3 * (x1131 - x1132));
+    let pr213 = x3 * pr1;
+    let x1135 = x15 * pr119 - x4 * (x6 * x1133 + x7 * x1134)
+        - (x979 - x7 * (d3 * pr213 - x2 * (x444 + x4 * x390))) * pr8
+        - me * (x2 * (x386 * pr33 + x368 * pr72) + x3 * (x1131 - x1132));
     let x1136 = 2.0 * x21 + 2.0 * x90;
-    let x1137 = x7 * x1133 + d3 * x398 * (x7 * (x1098 + x3 * x4 * x1136) + x14 * x88)
-        + me * (x239 * x400 + x5 * x7 * x77 * x365 + 2.0 * (x3 * x4 * x7 * x77 * x368))
-        - x6 * x1134;
+    let x1137 = x7 * x1133 + (x7 * (x1098 + x1136 * pr9) + x14 * x88) * pr8
+        + me * (x239 * x400 + x365 * pr72 + 2.0 * (pr30 * pr33)) - x6 * x1134;
+    let pr71 = x2 * pr1;
+    let pr221 = x6 * x91;
     let x1138 = ie31 * x15
         + me
-            * (x6
-                * (x4 * x77 * x365 - x3 * x5 * x77 * x368
-                    - x2 * x4 * x7 * x77.powi(2i32))
-                + x7
-                    * (x4 * x77 * x239 - x2 * x77 * x368
-                        + x3 * x4 * x5 * x7 * x77.powi(2i32)))
-        - d3 * x398 * (x2 * x7 * x91 + x3 * x5 * x6 * x91 - x4 * x6 * x372);
-    let x1139 = x11 * x14 * ir0;
-    let x1140 = x11 * x14 * x15.powi(2i32) * ir0.powi(3i32);
+            * (x6 * (x365 * pr37 - pr17 * pr146 - x77.powi(2i32) * pr71)
+                + x7 * (x239 * pr37 - x77 * pr70 + x77.powi(2i32) * pr1 * pr17))
+        - (x91 * pr46 + pr17 * pr221 - x372 * pr6) * pr8;
+    let pr76 = x11 * x14;
+    let x1139 = pr76 * ir0;
+    let pr233 = x15.powi(2i32) * pr76;
+    let x1140 = pr233 * ir0.powi(3i32);
     let x1141 = x11 * ir0;
-    let x1142 = x11 * x15.powi(2i32) * ir0.powi(3i32);
+    let pr227 = x11 * x15.powi(2i32);
+    let x1142 = pr227 * ir0.powi(3i32);
     let x1143 = x1141 + x1142;
     let x1144 = x27 - rf * (x720 - x7 * x1143);
     let x1145 = x275 - x276 - x1112 - x1113 + x1121 - x1122 + x1129 - x1130;
@@ -4528,42 +4885,41 @@ pub fn dynamics_jacobian(
     let x1149 = x659 * x688;
     let x1150 = x1146 + x1147 + x1148 + x1149;
     let x1151 = ig22_lean * x679;
-    let x1152 = ig33 * x228 * x658;
-    let x1153 = ig31 * x658 * x659;
+    let pr248 = ig33 * x228;
+    let x1152 = x658 * pr248;
+    let x1153 = x658 * pr249;
     let x1154 = x232 - x700 - ig22_lean * x228;
     let x1155 = x32 * x383;
     let x1156 = l6 * x33.powi(2i32) * x59;
-    let x1157 = ig22_lean * (x33 * x59 * x431 - x32 * x59 * x433)
-        + l6 * mg_lean
-            * (x2 * (x33 * x56 * x383 + x33 * x59 * x394) + x3 * (x1155 + x1156))
-        - ig31 * x56 * x433 + x33 * x59 * x434 + ig33 * x32 * x59 * x433;
-    let x1158 = l6 * x33 * x59 * x411;
+    let pr143 = ig33 * x433;
+    let x1157 = ig22_lean * (x431 * pr0 - x433 * pr2)
+        + (x2 * (x383 * pr3 + x394 * pr0) + x3 * (x1155 + x1156)) * pr24 - x433 * pr144
+        + x434 * pr0 + pr2 * pr143;
+    let x1158 = x411 * pr32;
     let x1159 = x33 * x433;
     let x1160 = x32 * x431;
-    let x1161 = x32 * x434 - ig33 * x33 * x433
-        - mg_lean
-            * (x3 * (x1158 + l6 * x33 * x59 * x383) + l6 * x408 * x418
-                + l6 * x33 * x56 * x380) + ig22_lean * (x1159 + x1160);
-    let x1162 = ig31 * x433
-        - l6 * mg_lean * (x2 * x33 * x383 + x3 * x32 * x56 * x383 - x32 * x59 * x380);
-    let x1163 = l6 * u2d * x419;
-    let x1164 = l6 * u1d * x428;
+    let x1161 = x32 * x434 - x33 * pr143
+        - mg_lean * (x3 * (x1158 + x383 * pr32) + x408 * pr138 + x380 * pr50)
+        + ig22_lean * (x1159 + x1160);
+    let x1162 = ig31 * x433 - (x33 * pr47 + pr10 * pr35 - x380 * pr2) * pr24;
+    let pr137 = l6 * u2d;
+    let x1163 = x419 * pr137;
+    let pr136 = l6 * u1d;
+    let x1164 = x428 * pr136;
     let x1165 = x702 - x703 - x704 - ig33 * x699 + ig31 * x658.powi(2i32) + x659 * x1154;
     let x1166 = x15.powi(4i32) * ir0.powi(3i32);
-    let x1167 = rf * x5 * x7 * x986;
+    let x1167 = x5 * x986 * pr39;
     let x1168 = x916 + x917 - x918 + x919 + x933 + x934 + x941 + x942;
     let x1169 = if22 * x935;
     let x1170 = ig22_gyro * x944;
     let x1171 = x922 + x923 - x924 + x925 - x1169 - x1170;
-    let x1172 = ig31 * x32 * x56;
-    let x1173 = ig33 * x32 * x56;
+    let x1172 = ig31 * pr10;
+    let x1173 = ig33 * pr10;
     let x1174 = 2.0 * x347 - 2.0;
-    let x1175 = x7 * (x293 - x294 + d3 * (mf * x88 + mg_gyro * x88) - x5 * x6 * x441)
-        + x33 * (x297 + x1173 - l6 * mg_lean * x408) - ig22_lean * x32 * x33 * x56
-        + me * x7 * x77 * x400;
-    let x1176 = x295 - x4 * x437 - me * (x1131 + x1132)
-        - d3 * x398 * (x6 * x91 + d3 * x4 * x7.powi(2i32));
-    let x1177 = x296 + x1172 - l6 * mg_lean * (x1155 - x1156);
+    let x1175 = x7 * (x293 - x294 + d3 * (mf * x88 + mg_gyro * x88) - x441 * pr25)
+        + x33 * (x297 + x1173 - x408 * pr24) - pr3 * pr141 + x400 * pr85;
+    let x1176 = x295 - x4 * x437 - me * (x1131 + x1132) - (pr221 + d3 * pr215) * pr8;
+    let x1177 = x296 + x1172 - (x1155 - x1156) * pr24;
     let x1178 = x1015 + x1016 - x1017 + x1018 - x1019 - x1038 - x1039 - x1051 - x1052;
     let x1179 = if22 * x1040;
     let x1180 = ig22_gyro * x1056;
@@ -4572,23 +4928,22 @@ pub fn dynamics_jacobian(
         * (x40
             + x4
                 * (x1102
-                    - rf * x7
-                        * (x2
-                            * (2.0 * x984 + 5.0 * x985 - x14 * ir0.powi(3i32)
-                                - 3.0 * (x14 * x15.powi(2i32) * ir0.powi(5i32))
-                                + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
-                            + x3 * x718)));
+                    - (x2
+                        * (2.0 * x984 + 5.0 * x985 - x14 * ir0.powi(3i32)
+                            - 3.0 * (pr135 * ir0.powi(5i32))
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x718)
+                        * pr39));
     let x1183 = d3 * (x7 * (x826 - x827 - x5 * x527) - x6 * x515) + x390 * x834;
     let x1184 = x4
         * (me * x7.powi(2i32) * x77.powi(2i32) - x6.powi(2i32) * x441
             - x7.powi(2i32)
                 * (ie11 - ie22 + if11 - if22 + ig11_gyro - ig22_gyro
                     - d3.powi(2i32) * x398)) + x6 * (x192 + x193 - d3 * (x442 + x443))
-        - me * x6 * x77 * x368;
-    let x1185 = ie31 * x4 * x7 + d3 * x7 * x398 * (rr - x26 - d3 * x5 * x6 + x87)
-        + me * (x7 * x77 * x386 - x5 * x6 * x7 * x77.powi(2i32));
+        - pr13 * pr116;
+    let x1185 = ie31 * pr1 + (rr - x26 - d3 * pr25 + x87) * pr74
+        + me * (x386 * pr5 - x77.powi(2i32) * pr134);
     let x1186 = x6 * x1143;
-    let x1187 = x7 * x15 * ir0;
+    let x1187 = pr222 * ir0;
     let x1188 = if22 * x1119;
     let x1189 = ig22_gyro * x1127;
     let x1190 = x180 + x207 + x221 - x273 + x274 + x609 + x610 + x629 + x644 - x1110
@@ -4598,62 +4953,66 @@ pub fn dynamics_jacobian(
     let x1193 = lam_1
         * (x41
             + rf
-                * (2.0 * x721 + 2.0 * x1139 + 5.0 * x1140 - x10 * x15 * ir0.powi(3i32)
-                    - x11 * x14 * ir0.powi(3i32)
-                    - 3.0 * (x11 * x14 * x15.powi(2i32) * ir0.powi(5i32))
+                * (2.0 * x721 + 2.0 * x1139 + 5.0 * x1140 - pr226 * ir0.powi(3i32)
+                    - pr76 * ir0.powi(3i32) - 3.0 * (pr233 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x11 * x14 * x15.powi(4i32) * ir0.powi(5i32))));
-    let x1194 = x33
-        * (x33 * x59 * (ig22_lean - ig33) + l6.powi(2i32) * mg_lean * x33 * x59)
-        - x32 * (x234 - x439 - l6 * mg_lean * x411 + ig22_lean * x32 * x59);
-    let x1195 = l6 * mg_lean * x33 * x377 + ig31 * x33 * x59;
-    let x1196 = x1 * l6 * u1d * x433;
-    let x1197 = x0 * l6 * u2d * x433;
-    let x1198 = g * l6 * x418;
+                    + 3.0 * (x15.powi(4i32) * pr76 * ir0.powi(5i32))));
+    let x1194 = x33 * ((ig22_lean - ig33) * pr0 + l6.powi(2i32) * mg_lean * pr0)
+        - x32 * (x234 - x439 - x411 * pr24 + ig22_lean * pr2);
+    let x1195 = mg_lean * x377 * pr18 + ig31 * pr0;
+    let pr203 = x1 * pr63;
+    let x1196 = u1d * pr203;
+    let pr198 = x0 * pr63;
+    let x1197 = u2d * pr198;
+    let x1198 = g * pr138;
     let x1199 = x706 - x707 + x708 - x1151 - x1152 - x1153;
-    let x1200 = x875 + u3 * x88 * x750;
+    let x1200 = x875 + x750 * pr104;
     let x1201 = x889 + x890 + x891 + x988;
     let x1202 = x562 - x806 + x807;
-    let x1203 = d2 + rf * x2 * x4 * x7.powi(2i32) * x1104;
-    let x1204 = d3 * x7 * (x5 * x523 - x4 * x515) - x88 * x831 - x91 * x828;
-    let x1205 = ie31 * x6 - me * x6 * (x4 * x77 * x400 + x5 * x77 * x368)
-        - d3 * x6 * x398 * (x4 * x88 + x444);
-    let x1206 = x2 * x4 * lam_1
+    let pr177 = rf * x1104;
+    let x1203 = d2 + x7.powi(2i32) * pr16 * pr177;
+    let x1204 = (x5 * x523 - x4 * x515) * pr11 - x88 * x831 - x91 * x828;
+    let x1205 = ie31 * x6 - me * x6 * (x400 * pr37 + x368 * pr31)
+        - x6 * (x4 * x88 + x444) * pr8;
+    let x1206 = lam_1
         * (x27
             + rf
                 * (x7
                     * (2.0 * x1141 + 5.0 * x1142 - x11 * ir0.powi(3i32)
-                        - 3.0 * (x11 * x15.powi(2i32) * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x718));
-    let x1207 = ig31 * x32 - l6 * mg_lean * (x32 * x59 * x408 + x32 * x56 * x411);
-    let x1208 = g * x2 * l6 * x33 * x59;
+                        - 3.0 * (pr227 * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x718))
+        * pr16;
+    let x1207 = ig31 * x32 - (x408 * pr2 + x411 * pr10) * pr24;
+    let pr193 = g * x2;
+    let x1208 = pr32 * pr193;
     let x1209 = x10 * ir0;
-    let x1210 = x172 + x173 + if11 * x152 + x219 - x355 - x357 - ie22 * x152;
+    let x1210 = x172 + x173 + if11 * x152 + x219 - x355 - x357 - pr118;
     let x1211 = x175 + x206 + x220 - x352 - x353;
     let x1212 = u5 * (2.0 * x45 - 2.0 * x46);
-    let x1213 = u3 * (x18 + x3 * x49 - x445) - x1212;
+    let pr90 = x3 * x49;
+    let x1213 = u3 * (x18 + pr90 - x445) - x1212;
     let x1214 = 2.0 * x42 + 2.0 * x43;
-    let x1215 = 2.0 * x48 + u5 * x3 * x1214 + 2.0 * (u4 * x2 * x49);
+    let x1215 = 2.0 * x48 + x1214 * pr44 + 2.0 * (x49 * pr12);
     let x1216 = 2.0 * x465 + u3 * (2.0 * x23 + 2.0 * x67 - x68 + x364 + x3 * x362)
-        - x4 * (2.0 * x299 - 2.0 * x304 + u3 * d2 * x3);
+        - x4 * (2.0 * x299 - 2.0 * x304 + d2 * pr4);
     let x1217 = x21 + x64 + x65 + x79 + x90 + x367;
     let x1218 = x486 + x495 + x496 + u3 * x1217 + x2 * (x461 + u4 * x363)
         - x3 * (x488 - x489 - x490 - u5 * (x20 + x79));
     let x1219 = 2.0 * x37 + x300 + u3 * (2.0 * x23 + 2.0 * x371)
         - u5 * (2.0 * x26 - x87);
     let x1220 = 2.0 * x21 + x90;
-    let x1221 = 2.0 * (u5 * d2 * x3 * x5) + x516 + x519
-        + x4 * (u3 * x85 + x3 * (u5 * d1 + u5 * x85) - u4 * d2 * x2) + u3 * x1220
+    let x1221 = 2.0 * (x3 * pr179) + x516 + x519
+        + x4 * (u3 * x85 + x3 * (u5 * d1 + u5 * x85) - d2 * pr12) + u3 * x1220
         - u4 * (x86 - x2 * x362);
     let x1222 = x1 * x1219 - x0 * x1221;
-    let x1223 = x3 * (u4 * l6 * x33 - x530 + x535 - x537 + x538)
-        + x2 * (x559 + u4 * x377) + u3 * (2.0 * x96 - 2.0 * x381 - 2.0 * x382)
-        - l6 * (x107 + x556 - x557 + x957);
+    let x1223 = x3 * (u4 * pr18 - x530 + x535 - x537 + x538) + x2 * (x559 + u4 * x377)
+        + u3 * (2.0 * x96 - 2.0 * x381 - 2.0 * x382) - l6 * (x107 + x556 - x557 + x957);
     let x1224 = x540 + x545 + x547 + x548 - u3 * (x18 - x97 + x378 - 2.0 * x379 - x546)
         + l6 * (x541 + 2.0 * x542);
     let x1225 = 2.0 * rr - 2.0 * x45 + 2.0 * x46;
     let x1226 = x725 - x2 * (2.0 * rr - x45 + x46);
-    let x1227 = u4 * x3 * x1225 - u5 * x2 * x1214;
+    let pr267 = x1225 * pr14;
+    let x1227 = pr267 - x1214 * pr57;
     let x1228 = 2.0 * x471 + u4 * (2.0 * rr - x26 - x71 + x72 - x78 + x87 + x385);
     let x1229 = x24 + x69 + x70 + x387 - x388 - x492;
     let x1230 = 2.0 * x488 - 2.0 * x490 - x5 * (2.0 * x299 - 2.0 * x304);
@@ -4661,95 +5020,106 @@ pub fn dynamics_jacobian(
     let x1232 = 2.0 * x83 + u4 * (2.0 * rr - 2.0 * x26 + 2.0 * x87);
     let x1233 = x24 + x86 - x391 - x492;
     let x1234 = 2.0 * u4 + 2.0 * x479;
-    let x1235 = x302 - d3 * x7 * x1234 + u5 * x1220;
+    let x1235 = x302 - x1234 * pr11 + u5 * x1220;
     let x1236 = x3 * x1232 - x2 * x1235;
-    let x1237 = x1 * x1236 + u3 * x0 * x1233;
+    let x1237 = x1 * x1236 + x1233 * pr42;
     let x1238 = x530 - x535 + x537 - x538 + l6 * (x532 - 2.0 * x533 - 2.0 * x551);
     let x1239 = x19 - x98 + x110 + x395 - x727 + x728;
     let x1240 = 2.0 * x104 - u4 * (2.0 * rr - 2.0 * x99 - 2.0 * x376 - 2.0 * x393);
     let x1241 = x2 * x1238 - x3 * x1240;
-    let x1242 = 2.0 * (u3 * x3 * x47) + x1212;
-    let x1243 = 2.0 * x771 + u5 * x1214;
-    let x1244 = x3 * x1242 + x2 * x298;
+    let x1242 = 2.0 * (x47 * pr4) + x1212;
+    let pr172 = u5 * x1214;
+    let x1243 = 2.0 * x771 + pr172;
+    let pr207 = x2 * x298;
+    let x1244 = x3 * x1242 + pr207;
     let x1245 = x26 + x71 - x72 + x78 - x87 - x385;
     let x1246 = 2.0 * x304 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x1247 = 2.0 * x465 - u3 * x3 * x1245 + x4 * x1246;
-    let x1248 = 2.0 * x490 + u3 * (x777 + x778 + x3 * x368) - x5 * x1246;
-    let x1249 = u4 * x1217 + u3 * x2 * x1245;
+    let x1247 = 2.0 * x465 - x1245 * pr4 + x4 * x1246;
+    let x1248 = 2.0 * x490 + u3 * (x777 + x778 + pr30) - x5 * x1246;
+    let x1249 = u4 * x1217 + x1245 * pr7;
     let x1250 = x3 * x1247 - x2 * x1249;
     let x1251 = 2.0 * x26 - 2.0 * x87;
-    let x1252 = 2.0 * x300 - x4 * x301 - u3 * x3 * x1251;
+    let x1252 = 2.0 * x300 - x4 * x301 - x1251 * pr4;
     let x1253 = x5 * x301 + 2.0 * x302 + 2.0 * x789;
-    let x1254 = u4 * x1136 + u3 * x2 * x1251;
+    let x1254 = u4 * x1136 + x1251 * pr7;
     let x1255 = x3 * x1252 - x2 * x1254;
     let x1256 = x1 * x1255 - x0 * x1253;
     let x1257 = x99 + x376 + x393 + x406 - x407;
-    let x1258 = u4 * (x96 - x381 - x382 + x409 + x410) + u3 * x2 * x1257;
+    let x1258 = u4 * (x96 - x381 - x382 + x409 + x410) + x1257 * pr7;
     let x1259 = 2.0 * x106 - u5 * (x34 - 2.0 * x100 + x101 + x404);
     let x1260 = 2.0 * x105 + u5 * (x35 + 2.0 * x102 + x103 + x402);
-    let x1261 = u3 * (x799 - x800 - x3 * x411) - x5 * x1260 - x4 * x1259;
-    let x1262 = u3 * x3 * x1257 + x4 * x1260 - x5 * x1259;
+    let pr127 = x3 * x411;
+    let x1261 = u3 * (x799 - x800 - pr127) - x5 * x1260 - x4 * x1259;
+    let x1262 = x1257 * pr4 + x4 * x1260 - x5 * x1259;
     let x1263 = x2 * x1258 + x3 * x1262;
     let x1264 = 2.0 * d3 + 2.0 * l3;
-    let x1265 = x6 * (u4 * x1264 + 2.0 * (u7 * x5 * x77)) + u3 * x3 * x4 * x7 * x1264
-        + u5 * x4 * x7 * x1264;
-    let x1266 = 2.0 * x303 + u3 * (x41 + x14 * x77 + x238) - u5 * x5 * x7 * x1264;
-    let x1267 = x7 * (2.0 * x462 + u4 * x5 * x1264) + u3 * x2 * x4 * x7 * x1264;
+    let pr149 = x1264 * pr1;
+    let x1265 = x6 * (u4 * x1264 + 2.0 * (u7 * pr31)) + pr4 * pr149 + u5 * pr149;
+    let x1266 = 2.0 * x303 + u3 * (x41 + x14 * x77 + x238) - x1264 * pr224;
+    let x1267 = x7 * (2.0 * x462 + x1264 * pr27) + pr7 * pr149;
     let x1268 = x3 * x1265 + x2 * x1267;
-    let x1269 = x4 * x7 * (2.0 * u5 + 2.0 * x113) + x6 * x1234;
+    let x1269 = (2.0 * u5 + 2.0 * x113) * pr1 + x6 * x1234;
     let x1270 = 2.0 * x243 + 2.0 * x335 - 2.0 * x336;
     let x1271 = 2.0 * u7 + 2.0 * x114 + 2.0 * x116;
-    let x1272 = d3 * x3 * x1269 + d3 * x2 * x7 * x1271;
-    let x1273 = x1 * x1272 - d3 * x0 * x1270;
+    let pr84 = d3 * x1269;
+    let pr101 = x1271 * pr11;
+    let x1272 = x3 * pr84 + x2 * pr101;
+    let pr66 = d3 * x1270;
+    let x1273 = x1 * x1272 - x0 * pr66;
     let x1274 = 2.0 * x349 + 2.0 * x851 + 2.0 * x1060;
-    let x1275 = 2.0 * x695 + 2.0 * x841 - u5 * x33 * (2.0 * x54 + 2.0 * x55);
-    let x1276 = 2.0 * x691 + 2.0 * x843 + u5 * x33 * (2.0 * x57 - 2.0 * x58)
-        + 2.0 * (u3 * x3 * x33 * x59);
-    let x1277 = x2 * l6 * x1274 + x3 * l6 * x1276;
+    let x1275 = 2.0 * x695 + 2.0 * x841 - (2.0 * x54 + 2.0 * x55) * pr38;
+    let x1276 = 2.0 * x691 + 2.0 * x843 + (2.0 * x57 - 2.0 * x58) * pr38
+        + 2.0 * (pr0 * pr4);
+    let pr139 = l6 * x1274;
+    let pr140 = l6 * x1276;
+    let x1277 = x2 * pr139 + x3 * pr140;
     let x1278 = x1 * x1221 + x0 * x1219;
-    let x1279 = x0 * x1236 - u3 * x1 * x1233;
-    let x1280 = x0 * x1272 + d3 * x1 * x1270;
+    let x1279 = x0 * x1236 - x1233 * pr43;
+    let x1280 = x0 * x1272 + x1 * pr66;
     let x1281 = x372 * x1221 - x91 * x1219;
     let x1282 = x305 - x4 * x575;
     let x1283 = x306 + x5 * x575;
     let x1284 = x3 * x118;
     let x1285 = ic11 * x1282;
     let x1286 = ic31 * x1283;
-    let x1287 = x2 * x119 * x292;
-    let x1288 = ic22 * (x2 * x4 * x119 + x1284);
-    let x1289 = x2 * x118 * x290;
-    let x1290 = x2 * x117 * x292;
+    let x1287 = x292 * pr124;
+    let x1288 = ic22 * (x119 * pr16 + x1284);
+    let x1289 = x290 * pr206;
+    let x1290 = x292 * pr205;
     let x1291 = x3 * x117;
-    let x1292 = x2 * x4 * x144;
+    let x1292 = x144 * pr16;
     let x1293 = id11 * (x305 + x1284 - x4 * x589 + x1292);
     let x1294 = id22 * (x1284 + x1292);
-    let x1295 = x2 * x5 * x144;
-    let x1296 = x2 * x5 + x311 - x312;
-    let x1297 = u4 * x5 * (x3 - x309 - x310);
-    let x1298 = u3 * (x14 * x15 - x2 * x3 * x4.powi(2i32) + x10 * x11);
+    let x1295 = x144 * pr22;
+    let x1296 = pr22 + x311 - x312;
+    let x1297 = (x3 - x309 - x310) * pr27;
+    let pr36 = x14 * x15;
+    let pr75 = x10 * x11;
+    let x1298 = u3 * (pr36 - x2 * pr126 + pr75);
     let x1299 = u7 * x3;
     let x1300 = x1297 + x1299 - x4 * (x156 + x157 - x158 + x1298);
-    let x1301 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x313) + u7 * x2 * x5;
+    let x1301 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x313) + u7 * pr22;
     let x1302 = x7 * x1301;
-    let x1303 = u3 * x4 * x10 * x1296;
+    let pr150 = x1296 * pr19;
+    let x1303 = x10 * pr150;
     let x1304 = x308 - x601 - x6 * x1300 - x1302 - x1303;
-    let x1305 = u3 * x4 * x1296;
+    let x1305 = pr150;
     let x1306 = u4 * (x309 + x310);
     let x1307 = x314 + x4 * (x3 * (u4 + x155 + x595 + x1305) - x1306)
         + x5 * (x156 + x157 - x158 + x577 + x1298);
     let x1308 = x15 * x154;
     let x1309 = ie31 * x1307;
     let x1310 = ie11 * x1304;
-    let x1311 = ie22 * (x1308 + x2 * x4 * x153);
+    let x1311 = ie22 * (x1308 + x153 * pr16);
     let x1312 = x6 * x1301;
-    let x1313 = u3 * x4 * x14 * x1296;
+    let x1313 = x14 * pr150;
     let x1314 = ie22 * (x317 + x616 + x1312 + x1313 - x7 * x1300);
     let x1315 = x15 * x152;
     let x1316 = ie22 * (x11 * x153 + x1315);
     let x1317 = ie33 * x1307;
     let x1318 = ie31 * x1304;
     let x1319 = x1297 + x1299 - x4 * (x156 - x158 + x199 + x1298);
-    let x1320 = x2 * x4 * x198;
+    let x1320 = x198 * pr16;
     let x1321 = if11 * (x308 - x627 - x1302 - x1303 - x1308 - x6 * x1319 - x1320);
     let x1322 = if22 * (x1308 + x1320);
     let x1323 = x317 + x631 + x1312 + x1313 - x7 * x1319;
@@ -4759,7 +5129,7 @@ pub fn dynamics_jacobian(
             - x4 * (x1306 - x3 * (u4 + x155 + x622 + x1305)) + x1324);
     let x1326 = if22 * (x1315 + x1324);
     let x1327 = x1297 + x1299 - x4 * (x156 - x158 + x212 + x1298);
-    let x1328 = x2 * x4 * x211;
+    let x1328 = x211 * pr16;
     let x1329 = ig11_gyro * (x308 - x642 - x1302 - x1303 - x1308 - x6 * x1327 - x1328);
     let x1330 = ig22_gyro * (x1308 + x1328);
     let x1331 = x317 + x647 + x1312 + x1313 - x7 * x1327;
@@ -4768,21 +5138,20 @@ pub fn dynamics_jacobian(
         * (x314 + x1315 + x5 * (x156 - x158 + x212 + x577 + x1298)
             - x4 * (x1306 - x3 * (u4 + x155 + x637 + x1305)) + x1332);
     let x1334 = ig22_gyro * (x1315 + x1332);
-    let x1335 = x2 * x3 * x59.powi(2i32) - x418 * x433 - x375 * x431;
-    let x1336 = x2 * x56 * x59 + x32 * x59 * x431 - x33 * x59 * x433;
+    let x1335 = x2 * pr91 - x418 * x433 - x375 * x431;
+    let x1336 = x56 * pr23 + x431 * pr2 - x433 * pr0;
     let x1337 = x32 * x433;
     let x1338 = x33 * x431;
     let x1339 = x1159 - x1160;
-    let x1340 = x2 * x31 * x59 + x30 * x1339;
-    let x1341 = x2 * x30 * x59 - x31 * x1339;
-    let x1342 = x2 - x2 * x59.powi(2i32) - x33 * x56 * x433 + x32 * x56 * x431;
+    let x1340 = x31 * pr23 + x30 * x1339;
+    let x1341 = x30 * pr23 - x31 * x1339;
+    let x1342 = x2 - x2 * x59.powi(2i32) - x433 * pr3 + x431 * pr10;
     let x1343 = x3 - x1337 - x1338;
-    let x1344 = x3 * u10 + u5 * (x31 * x1340 + x30 * x1341);
-    let x1345 = x655 - x673 - x674 + u10 * x433 - u3 * (x32 * x59 * x1335 + x375 * x1336)
-        - x32 * x1344 - u4 * (x33 * x1342 + x32 * x56 * x1343);
-    let x1346 = x682 - x683 + x3 * (x266 + x680 + u3 * x59 * x1336)
-        - u4 * x59 * (x1337 + x1338) - u3 * x56 * x1335
-        - u5 * (x30 * x1340 - x31 * x1341);
+    let x1344 = pr89 + u5 * (x31 * x1340 + x30 * x1341);
+    let x1345 = x655 - x673 - x674 + u10 * x433 - u3 * (x1335 * pr2 + x375 * x1336)
+        - x32 * x1344 - u4 * (x33 * x1342 + x1343 * pr10);
+    let x1346 = x682 - x683 + x3 * (x266 + x680 + x1336 * pr103)
+        - (x1337 + x1338) * pr167 - u3 * x56 * x1335 - u5 * (x30 * x1340 - x31 * x1341);
     let x1347 = ig22_lean * (x433 * x659 + x431 * x658);
     let x1348 = ig31 * x1345;
     let x1349 = ig11_lean * x1346;
@@ -4790,111 +5159,113 @@ pub fn dynamics_jacobian(
     let x1351 = x434 * x658;
     let x1352 = x1347 + x1348 - x1349 + x1350 + x1351;
     let x1353 = ig22_lean
-        * (x693 + x696 - x697 + u4 * (x32 * x1342 - x33 * x56 * x1343)
-            + u3 * (x418 * x1336 - x33 * x59 * x1335) + u10 * x431 - x33 * x1344)
-        - x2 * x59 * x688 - x228 * x434 - x431 * x701 - x432 * x659;
-    let x1354 = ig22_lean * (x228 * x433 + x2 * x59 * x658) + ig33 * x1345 - ig31 * x1346
+        * (x693 + x696 - x697 + u4 * (x32 * x1342 - x1343 * pr3)
+            + u3 * (x418 * x1336 - x1335 * pr0) + u10 * x431 - x33 * x1344) - x688 * pr23
+        - x228 * x434 - x431 * x701 - x432 * x659;
+    let x1354 = ig22_lean * (x228 * x433 + x658 * pr23) + ig33 * x1345 - ig31 * x1346
         - x433 * x701 - x432 * x658;
-    let x1355 = x3 * x131 + x322 + x323 - ic31 * x1282 + ic33 * x1283 + x2 * x119 * x290
-        + ic22 * (x2 * x5 * x119 + x1291) + id11 * (x306 - x1291 + x5 * x589 - x1295)
+    let x1355 = x3 * x131 + x322 + x323 - ic31 * x1282 + ic33 * x1283 + x290 * pr124
+        + ic22 * (x119 * pr22 + x1291) + id11 * (x306 - x1291 + x5 * x589 - x1295)
         + id22 * (x1291 + x1295) - x1316 + x1317 + x1318 + x1325 - x1326 + x1333 - x1334;
     let x1356 = u5 - x113;
-    let x1357 = ic11 * x5 * x1356;
-    let x1358 = ic31 * x4 * x1356;
+    let x1357 = x1356 * pr184;
+    let x1358 = x1356 * pr186;
     let x1359 = u5 + u6 - x113;
     let x1360 = id11 * (x5 * x144 - x5 * x1359);
-    let x1361 = u3 * (2.0 * x8 + 2.0 * x9 + x4.powi(2i32) * x6 * x903);
-    let x1362 = x5 * x6 * x165 - x1361 + x7 * x598;
-    let x1363 = u3 * (2.0 * (x3 * x4) - x4 * x5 * x903);
+    let pr218 = x4.powi(2i32) * x903;
+    let x1361 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr218);
+    let x1362 = x165 * pr25 - x1361 + x7 * x598;
+    let x1363 = u3 * (2.0 * pr9 - x5 * pr217);
     let x1364 = x4 * x165 - x1363;
-    let x1365 = x4 * x7 * x154;
+    let x1365 = x154 * pr1;
     let x1366 = ie11 * x1362;
     let x1367 = ie31 * x1364;
     let x1368 = ie22 * (x5 * x153 - x1365);
-    let x1369 = u3 * (2.0 * x12 - 2.0 * x13 - x4.powi(2i32) * x7 * x903);
-    let x1370 = ie22 * (x5 * x7 * x165 + x1369 - x6 * x598);
+    let x1369 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr218);
+    let x1370 = ie22 * (x165 * pr48 + x1369 - x6 * x598);
     let x1371 = ie31 * x1362;
     let x1372 = ie33 * x1364;
     let x1373 = x5 * x198;
     let x1374 = if22 * (x1365 - x1373);
-    let x1375 = if11 * (x5 * x6 * x203 - x1361 + x1365 + x7 * x625 - x1373);
-    let x1376 = x5 * x7 * x203 + x1369 - x6 * x625;
+    let x1375 = if11 * (x203 * pr25 - x1361 + x1365 + x7 * x625 - x1373);
+    let x1376 = x203 * pr48 + x1369 - x6 * x625;
     let x1377 = if11 * (x4 * x203 - x1363);
     let x1378 = x5 * x211;
     let x1379 = ig22_gyro * (x1365 - x1378);
-    let x1380 = ig11_gyro * (x5 * x6 * x216 - x1361 + x1365 + x7 * x640 - x1378);
-    let x1381 = x5 * x7 * x216 + x1369 - x6 * x640;
+    let x1380 = ig11_gyro * (x216 * pr25 - x1361 + x1365 + x7 * x640 - x1378);
+    let x1381 = x216 * pr48 + x1369 - x6 * x640;
     let x1382 = ig11_gyro * (x4 * x216 - x1363);
     let x1383 = x56.powi(2i32) + x59.powi(2i32);
     let x1384 = x4 - x30 * x56 - x31 * x59;
     let x1385 = x5 - x31 * x56 + x30 * x59;
     let x1386 = x30 * x1384 + x31 * x1385;
     let x1387 = x230 + x664 - x665 + u10 * x59;
-    let x1388 = x542 - x675 - u5 * x32 * x1386 - x33 * x1387
-        + u3 * (x61 + x374 + x32 * x59 * x949 + x375 * x1383);
+    let x1388 = x542 - x675 - x1386 * pr65 - x33 * x1387
+        + u3 * (x61 + x374 + x949 * pr2 + x375 * x1383);
     let x1389 = x684 - u5 * (x30 * x1385 - x31 * x1384)
         - u3 * (x3 * (x57 - x58 + x59 * x1383) - x56 * x949);
     let x1390 = x440 * x658;
     let x1391 = ig31 * x1388;
     let x1392 = ig11_lean * x1389;
-    let x1393 = x33 * x59 * x688;
-    let x1394 = ig22_lean * (x33 * x59 * x659 - x32 * x59 * x658);
+    let x1393 = x688 * pr0;
+    let x1394 = ig22_lean * (x659 * pr0 - x658 * pr2);
     let x1395 = x1390 - x1391 + x1392 - x1393 - x1394;
     let x1396 = ig22_lean
-        * (x695 + x698 + u5 * x33 * x1386
-            + u3 * (x60 - x417 + x418 * x1383 - x33 * x59 * x949) - x32 * x1387)
-        - x56 * x688 - x228 * x440 - x32 * x59 * x701 - x438 * x659;
-    let x1397 = ig22_lean * (x56 * x658 - x33 * x59 * x228) - x438 * x658 - ig33 * x1388
-        + ig31 * x1389 + x33 * x59 * x701;
-    let x1398 = x119 * x140 - ic22 * x4 * x119 - id22 * x4 * x144 + x341
-        + ic31 * x5 * x1356 - ic33 * x4 * x1356 + id11 * (x4 * x144 - x4 * x1359)
+        * (x695 + x698 + x1386 * pr38 + u3 * (x60 - x417 + x418 * x1383 - x949 * pr0)
+            - x32 * x1387) - x56 * x688 - x228 * x440 - x701 * pr2 - x438 * x659;
+    let x1397 = ig22_lean * (x56 * x658 - x228 * pr0) - x438 * x658 - ig33 * x1388
+        + ig31 * x1389 + x701 * pr0;
+    let x1398 = x119 * x140 - x4 * pr86 - x4 * pr87 + x341 + x1356 * pr187
+        - x1356 * pr185 + id11 * (x4 * x144 - x4 * x1359)
         - x4 * (x7 * x174 - ie22 * (x163 - x164)) + x1371 - x1372
         + x4 * (if22 * x281 - if11 * x281) - x1377 - x1382
         - x4 * (x6 * x940 + x7 * (x219 - x357));
-    let x1399 = u3 * rr.powi(2i32) * md * x3;
-    let x1400 = x372 * x1253 + x2 * x91 * x1254 - x3 * x91 * x1252;
+    let x1399 = pr4 * pr83;
+    let x1400 = x372 * x1253 + x1254 * pr69 - x1252 * pr29;
     let x1401 = x2 + x344 + x345;
-    let x1402 = u7 + x114 - x116 - u3 * x4 * x1401;
-    let x1403 = u3 * x5 * x1401;
-    let x1404 = ie11 * x6 * x1402;
+    let x1402 = u7 + x114 - x116 - x1401 * pr19;
+    let x1403 = x1401 * pr78;
+    let pr93 = x6 * x1402;
+    let x1404 = ie11 * pr93;
     let x1405 = x6 * (x176 + x177 - ie22 * x154);
     let x1406 = ie31 * (2.0 * x115 - x167 + 2.0 * x168 - x1403);
-    let x1407 = ie22 * x7 * x1402;
+    let pr73 = x7 * x1402;
+    let x1407 = ie22 * pr73;
     let x1408 = x7 * (2.0 * x176 + x177 - ie11 * x154);
-    let x1409 = ie31 * x6 * x1402;
+    let x1409 = ie31 * pr93;
     let x1410 = ie33 * (2.0 * x115 - x167 + x168 - x1403);
-    let x1411 = if11 * (x6 * x154 + x6 * x1402);
+    let x1411 = if11 * (x6 * x154 + pr93);
     let x1412 = 2.0 * x115 - 2.0 * x167 - x1403;
-    let x1413 = x6 * ig11_gyro * x1402;
+    let x1413 = ig11_gyro * pr93;
     let x1414 = x6 * (ig11_gyro * x154 - x356);
     let x1415 = x2 + x951 + x952;
     let x1416 = x676 + x677;
-    let x1417 = 2.0 * x1062 - x32 * x1416 + u3 * x32 * x59 * x1415;
-    let x1418 = u3 * (x2 * x56 + x56 * x953);
+    let x1417 = 2.0 * x1062 - x32 * x1416 + u3 * x1415 * pr2;
+    let x1418 = u3 * (pr204 + x56 * x953);
     let x1419 = x32 * x688;
-    let x1420 = ig33 * x33 * x658;
+    let x1420 = ig33 * pr250;
     let x1421 = ig31 * x1417;
     let x1422 = ig11_lean * (2.0 * x266 + x685 - x686 - x1418);
     let x1423 = ig22_lean * (x668 + x669);
     let x1424 = x1419 - x1420 + x1421 + x1422 + x1423;
-    let x1425 = x33 * (x232 - 2.0 * x700 - ig33 * x228)
-        - ig22_lean * (2.0 * x851 - x33 * x1416 + u3 * x33 * x59 * x1415);
+    let x1425 = x33 * (x232 - 2.0 * x700 - pr248)
+        - ig22_lean * (2.0 * x851 - x33 * x1416 + x1415 * pr79);
     let x1426 = x32 * x1154 - ig33 * x1417
         - ig31 * (2.0 * x266 + x668 + x685 - x686 - x1418);
     let x1427 = 2.0 * x129 - x130 + x254 + ic22 * x117 + id22 * x117 + x6 * x174
-        + ie11 * x7 * x153 - x1409 - x1410 - ie22 * (x167 + x168) - if11 * x1412
+        + x7 * pr117 - x1409 - x1410 - ie22 * (x167 + x168) - if11 * x1412
         - if22 * (x167 + x204) - ig11_gyro * x1412 - ig22_gyro * (x167 + x217);
-    let x1428 = d3 * x372 * x1270 - d3 * x2 * x7 * x91 * x1271 - d3 * x3 * x91 * x1269;
-    let x1429 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
+    let x1428 = x372 * pr66 - pr69 * pr101 - pr29 * pr84;
+    let x1429 = u3 * (x5 * x10 + pr132);
     let x1430 = ie11 * (x149 - x151 - x1429);
-    let x1431 = u3 * (x3 * x4.powi(2i32) * x7 - x5 * x14);
+    let x1431 = u3 * (x7 * pr126 - x5 * x14);
     let x1432 = x148 + x150 + x1431;
     let x1433 = ie22 * x1432;
     let x1434 = x147 - x1429;
     let x1435 = x147 - 2.0 * x149 + 2.0 * x151 + x1429;
     let x1436 = if11 * x1435;
     let x1437 = ig11_gyro * x1435;
-    let x1438 = x114 - u3 * x4 * x346;
+    let x1438 = x114 - pr261;
     let x1439 = if11 * x1438;
     let x1440 = x146 - x1431;
     let x1441 = ig11_gyro * x1438;
@@ -4903,12 +5274,12 @@ pub fn dynamics_jacobian(
     let x1444 = x357 - x1443;
     let x1445 = x355 + x357 - if11 * x1440 - x1443;
     let x1446 = x11 * x1442;
-    let x1447 = u3 * (x56 * x375 + x3 * x32 * x59.powi(2i32));
+    let x1447 = u3 * (x56 * x375 + x32 * pr91);
     let x1448 = x657 - x1447;
     let x1449 = 2.0 * x233 + x659 * (ig11_lean - ig33)
-        + ig22_lean * (x227 + x359 - u3 * (x56 * x418 - x3 * x33 * x59.powi(2i32)));
-    let x1450 = ig22_lean * x658 - ig33 * (x226 - x358 + x1447) - ig11_lean * x658;
-    let x1451 = x2 * x390 * x1219 - d3 * x3 * x7 * x1219;
+        + ig22_lean * (x227 + x359 - u3 * (x56 * x418 - x33 * pr91));
+    let x1450 = pr142 - ig33 * (x226 - x358 + x1447) - ig11_lean * x658;
+    let x1451 = x1219 * pr209 - x1219 * pr129;
     let x1452 = x315 + x316 - x1309 - x1310 - x1311 - x1321 - x1322 - x1329 - x1330;
     let x1453 = if22 * x1323;
     let x1454 = ig22_gyro * x1331;
@@ -4917,328 +5288,327 @@ pub fn dynamics_jacobian(
     let x1457 = if22 * x1376;
     let x1458 = ig22_gyro * x1381;
     let x1459 = x337 + x338 - x339 - x340 + x1370 + x1457 + x1458;
-    let x1460 = x390 * x1254 + d3 * x7 * x1252;
+    let x1460 = x390 * x1254 + x1252 * pr11;
     let x1461 = x348 - x1404 - x1405 - x1406 - x1411 - x1413 - x1414;
-    let x1462 = x1407 + x1408 + x7 * x235 * x1402;
-    let x1463 = d3 * x7 * x390 * x1271 - d3.powi(2i32) * x7 * x1269;
+    let pr260 = x235 * pr73;
+    let x1462 = x1407 + x1408 + pr260;
+    let x1463 = x390 * pr101 - d3.powi(2i32) * x7 * x1269;
     let x1464 = x175 + x206 + x220 - x350 + x1430 - x1436 - x1437;
     let x1465 = if22 * x1432;
-    let x1466 = ig22_gyro * x1432;
+    let pr236 = ig22_gyro * x1432;
+    let x1466 = pr236;
     let x1467 = x172 + 2.0 * x173 - x351 - x1433 - x1465 - x1466;
     let x1468 = x354 + x356 - x1439 - x1441;
-    let x1469 = x88 * x1221 + x3 * x91 * x1219;
-    let x1470 = x91 * x1232 - u3 * x88 * x1233;
+    let x1469 = x88 * x1221 + x1219 * pr29;
+    let x1470 = x91 * x1232 - x1233 * pr104;
     let x1471 = x88 * x1253 + x91 * x1252;
-    let x1472 = d3 * x88 * x1270 + d3 * x91 * x1269;
+    let x1472 = x88 * pr66 + x91 * pr84;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
-    dq[2usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x459)
-        + mc * (x1 * x453 + x0 * x457) + me * (x1 * x499 + x0 * x507)
-        + x398 * (x1 * x523 + x0 * x528)
-        - mg_lean * (x0 * x573 - x1 * x566 + l6 * u10d * x428) - u4d * x423 - u5d * x425
+    let pr202 = x1 * pr7;
+    let pr59 = rr * x459;
+    let pr49 = l6 * u10d;
+    dq[2usize] = md * (2.0 * (pr64 * pr202) + pr20 * pr59) + mc * (x1 * x453 + x0 * x457)
+        + me * (x1 * x499 + x0 * x507) + x398 * (x1 * x523 + x0 * x528)
+        - mg_lean * (x0 * x573 - x1 * x566 + x428 * pr49) - u4d * x423 - u5d * x425
         - u7d * x427 + u3d * x422 + x1 * x732 + x0 * x731;
-    dq[3usize] = mg_lean * (x1 * x761 + u3 * x0 * x758 - x1 * l6 * u10d * x433)
-        + mc * (x1 * x737 - u3 * x0 * x734)
-        + md * (2.0 * (u3 * u4 * rr * x0 * x3) + rr * x1 * x2 * x459)
-        + me * (x1 * x746 + u3 * x0 * x743) + mf * x754 + mg_gyro * x754 + u4d * x762
-        - x1 * x2 * u5d * x765 + u7d * x767 - x0 * u3d * x770;
-    dq[4usize] = mc * (x1 * x776 - x0 * x774) + mf * x798 + mg_gyro * x798
-        - x1 * x2 * u4d * x810 - u5d * x811 + u7d * x813 - u3d * x815
-        + me * (x0 * x786 + x1 * x788)
-        - mg_lean * (x1 * x809 - x0 * x805 + l6 * u10d * x814);
+    let pr264 = x433 * pr49;
+    let pr196 = x0 * pr4;
+    let pr255 = u5d * x765;
+    let pr195 = x0 * x770;
+    dq[3usize] = mg_lean * (x1 * x761 + x758 * pr42 - x1 * pr264)
+        + mc * (x1 * x737 - x734 * pr42) + md * (2.0 * (pr64 * pr196) + pr59 * pr61)
+        + me * (x1 * x746 + x743 * pr42) + mf * x754 + mg_gyro * x754 + u4d * x762
+        - pr61 * pr255 + u7d * x767 - u3d * pr195;
+    let pr254 = u4d * x810;
+    dq[4usize] = mc * (x1 * x776 - x0 * x774) + mf * x798 + mg_gyro * x798 - pr61 * pr254
+        - u5d * x811 + u7d * x813 - u3d * x815 + me * (x0 * x786 + x1 * x788)
+        - mg_lean * (x1 * x809 - x0 * x805 + x814 * pr49);
     dq[5usize] = 0.0;
     dq[6usize] = -(me * (x1 * x824 - x0 * x820) + mf * x836 + mg_gyro * x836 - u4d * x767
         - u5d * x837 + u3d * x840 + u7d * x839);
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
+    let pr240 = l6 * u3d;
     dq[9usize] = -(mg_lean
-        * (x1 * x853 + x0 * x850 + x1 * l6 * u4d * x433 + u5d * x854 + l6 * u10d * x855
-            + l6 * u3d * x428));
+        * (x1 * x853 + x0 * x850 + u4d * pr203 + u5d * x854 + x855 * pr49
+            + x428 * pr240));
     dq[10usize] = 0.0;
     dq[11usize] = 0.0;
+    let pr197 = x0 * pr7;
     dq[12usize] = mc * (x1 * x457 - x0 * x453)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x459)
-        + me * (x1 * x507 - x0 * x499) + mf * x529 + mg_gyro * x529 + x1 * x731
-        + u4d * x399 + u5d * x413 - u3d * x384 - u7d * x416
-        - mg_lean * (x0 * x566 + x1 * x573 - l6 * u10d * x419) - x0 * x732;
-    dq[13usize] = mg_lean * (u3 * x1 * x758 - x0 * x761 + x0 * l6 * u10d * x433)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x3) - rr * x0 * x2 * x459)
-        + me * (u3 * x1 * x743 - x0 * x746) + mf * x856 + mg_gyro * x856
-        - x1 * u3d * x770 - u4d * x857 + x0 * x2 * u5d * x765 - u7d * x858
-        - mc * (u3 * x1 * x734 + x0 * x737);
-    dq[14usize] = mg_lean * (x1 * x805 + x0 * x809 - l6 * u10d * x864)
+        - md * (2.0 * (pr64 * pr197) - pr21 * pr59) + me * (x1 * x507 - x0 * x499)
+        + mf * x529 + mg_gyro * x529 + x1 * x731 + u4d * x399 + u5d * x413 - u3d * x384
+        - u7d * x416 - mg_lean * (x0 * x566 + x1 * x573 - x419 * pr49) - x0 * x732;
+    let pr201 = x1 * pr4;
+    let pr200 = x1 * x770;
+    dq[13usize] = mg_lean * (x758 * pr43 - x0 * x761 + x0 * pr264)
+        + md * (2.0 * (pr64 * pr201) - pr59 * pr60) + me * (x743 * pr43 - x0 * x746)
+        + mf * x856 + mg_gyro * x856 - u3d * pr200 - u4d * x857 + pr60 * pr255
+        - u7d * x858 - mc * (x734 * pr43 + x0 * x737);
+    dq[14usize] = mg_lean * (x1 * x805 + x0 * x809 - x864 * pr49)
         - me * (x0 * x788 - x1 * x786) - mf * x859 - mg_gyro * x859 + u3d * x860
-        + x0 * x2 * u4d * x810 - u5d * x861 + u7d * x863 - mc * (x1 * x774 + x0 * x776);
+        + pr60 * pr254 - u5d * x861 + u7d * x863 - mc * (x1 * x774 + x0 * x776);
     dq[15usize] = 0.0;
     dq[16usize] = -(u3d * x865 + u4d * x858 - u5d * x866 + u7d * x867
         - me * (x1 * x820 + x0 * x824) - x398 * (x1 * x831 + x0 * x835));
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = -(mg_lean
-        * (x1 * x850 - x0 * x853 - x0 * l6 * u4d * x433 + u5d * x868 - l6 * u10d * x869
-            - l6 * u3d * x419));
+        * (x1 * x850 - x0 * x853 - u4d * pr198 + u5d * x868 - x869 * pr49
+            - x419 * pr240));
     dq[20usize] = 0.0;
     dq[21usize] = 0.0;
     dq[22usize] = -(u2d * x384 - u1d * x422);
+    let pr257 = x49 * pr4;
+    let pr159 = u3 * x380;
+    let pr112 = rf * x986;
+    let pr147 = lam_5 * pr1;
+    let pr158 = u3 * x365;
     dq[23usize] = u8d * x253
         + x2
             * (x118 * x131 + x117 * x134 - ic22 * (x135 - x586) + x4 * x987
-                + id22 * (u6d - x135 + x586) - x59 * x966
-                + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2)
+                + id22 * (u6d - x135 + x586) - x59 * x966 + 2.0 * (pr7 * pr168)
                 - x5 * (x885 + x886 - x887 + x888 + x898 + x899))
         + ig22_gyro * (x14 * x650 + x14 * u9d + x15 * x944)
         + if22 * (x14 * x632 + x15 * x935)
         + mc
-            * (x2 * x49 * x453 + u3 * x3 * x49 * x734 - x3 * (x870 + x871)
+            * (x2 * x49 * x453 + x734 * pr257 - x3 * (x870 + x871)
                 - x2 * (x44 * x450 - x44 * x736)) + mf * x876 + mg_gyro * x876
         + mg_lean
             * (x2 * (x383 * x572 - x383 * x756) + x3 * (x383 * x760 - x877) + x566 * x769
-                - u3 * x380 * x758) + x10 * x611 + x11 * (x916 + x917 - x918 + x919)
+                - x758 * pr159) + x10 * x611 + x11 * (x916 + x917 - x918 + x919)
         + x14 * x619 - x15 * (x922 + x923 - x924 + x925) + x11 * (x933 + x934)
-        + x11 * (x941 + x942) + x418 * x705 - x433 * x969 - x375 * x710 - x1 * u2d * x770
+        + x11 * (x941 + x942) + x418 * x705 - x433 * x969 - x375 * x710 - u2d * pr200
         + u3d
-            * (x10 * x187 + x11 * x246 + 2.0 * (ie22 * x14 * x15)
-                + 2.0 * (if11 * x10 * x11) + 2.0 * (if22 * x14 * x15)
-                + 2.0 * (x10 * x11 * ig11_gyro) + 2.0 * (x14 * x15 * ig22_gyro)
+            * (x10 * x187 + x11 * x246 + 2.0 * (ie22 * pr36) + 2.0 * (if11 * pr75)
+                + 2.0 * (if22 * pr36) + 2.0 * (ig11_gyro * pr75)
+                + 2.0 * (ig22_gyro * pr36)
                 + x2
                     * (x3
-                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22
-                            + 2.0 * (rr.powi(2i32) * md) - x4.powi(2i32) * x971)
-                        + x4 * x972 + x3 * x5 * x290 - x59 * x968)
-                + x3 * (x2 * x5 * x290 - x436 - x4 * (x189 + x190 - x429))
-                + 2.0 * (mc * x2 * x3 * x49.powi(2i32)) + 2.0 * (mg_lean * x380 * x769)
-                + 2.0 * (ig22_lean * x418 * x433) - x375 * x434
-                - 2.0 * (me * x365 * x768) + x431 * x961
+                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr83
+                            - x4.powi(2i32) * x971) + x4 * x972 + x290 * pr17
+                        - x59 * x968)
+                + x3 * (x290 * pr22 - x436 - x4 * (x189 + x190 - x429))
+                + 2.0 * (mc * x2 * x3 * x49.powi(2i32)) + 2.0 * (x380 * pr246)
+                + 2.0 * (x418 * pr98) - x375 * x434 - 2.0 * (x365 * pr182) + x431 * x961
                 - x747 * (2.0 * (mf * x372) + 2.0 * (mg_gyro * x372))) - u4d * x976
-        + u5d * x978 + u7d * x980 - u10d * x981 - rf * x4 * x7 * lam_5 * x986
-        - x0 * u1d * x770
+        + u5d * x978 + u7d * x980 - u10d * x981 - pr112 * pr147 - u1d * pr195
         - me
-            * (u3 * x365 * x743 + x499 * x768 + x3 * (x872 - x873)
+            * (x743 * pr158 + x499 * x768 + x3 * (x872 - x873)
                 + x2 * (x368 * x478 - x368 * x745)) - x10 * x630 - x10 * x645
         + x431 * x970 - lam_4 * (x24 - x492 - rf * (x730 - x982 - x983))
         - x3
             * (x711
                 - x5
-                    * (x136 - ic22 * x118 * x119 - id22 * x118 * x144 + x584 + x585
+                    * (x136 - x118 * pr86 - x118 * pr87 + x584 + x585
                         + id11
-                            * (x127 - u4 * x5 * x591 + u3 * (x579 - x4 * x590)
+                            * (x127 - x591 * pr27 + u3 * (x579 - x4 * x590)
                                 + x118 * x144))
                 - x4
-                    * (x137 + ic22 * x117 * x119 + id22 * x117 * x144 - x183 + x184
-                        - x208 - x222 - x587 - x588
+                    * (x137 + x117 * pr86 + x117 * pr87 - x183 + x184 - x208 - x222
+                        - x587 - x588
                         - id11
-                            * (x128 - u3 * (x582 + x5 * x590) + u4 * x4 * x591
-                                + x117 * x144) + x620 + x621 + x636 + x654) + u3 * x3 * x892
-                + x893 - x894 + u3 * x3 * x989);
+                            * (x128 - u3 * (x582 + x5 * x590) + x591 * pr54
+                                + x117 * x144) + x620 + x621 + x636 + x654) + x892 * pr4
+                + x893 - x894 + x989 * pr4);
+    let pr100 = u8d * x235;
+    let pr212 = x3 * x15;
+    let pr220 = x5 * x15;
+    let pr131 = x4.powi(2i32) * pr46;
     dq[24usize] = -(x3 * (x259 + x260 - x261 + x262)
         - mc
-            * (x2 * (x47 * x456 + x44 * x775) + x3 * x44 * x453 + x3 * x49 * x774
+            * (x2 * (x47 * x456 + x44 * x775) + x453 * pr52 + x774 * pr90
                 - x3 * (x990 + x991))
         - me
-            * (x3 * x368 * x499 - x365 * x786 - x3 * (x992 + x993)
+            * (x499 * pr30 - x365 * x786 - x3 * (x992 + x993)
                 - x2 * (x400 * x506 + x368 * x787)) - mf * x996 - mg_gyro * x996
         + mg_lean
-            * (x380 * x805 - x3 * x383 * x566 - x3 * (x572 * x803 - x383 * x808)
+            * (x380 * x805 - x566 * pr35 - x3 * (x572 * x803 - x383 * x808)
                 - x2 * (x383 * x802 + x554 * x803))
         - x11 * (x1015 + x1016 - x1017 + x1018 - x1019)
-        + x15 * (x265 + x1023 + x1024 - x1025 - x1026) + if22 * x15 * x1040
-        + x15 * ig22_gyro * x1056 + x433 * x1085 - u2d * x860
+        + x15 * (x265 + x1023 + x1024 - x1025 - x1026) + x1040 * pr67 + x1056 * pr77
+        + x433 * x1085 - u2d * x860
         - u3d
             * (mc * (2.0 * (x44 * x47) + 2.0 * (x3.powi(2i32) * x44 * x49))
-                + me * (2.0 * (x3 * x365 * x368) + 2.0 * (x368 * x400)) + mf * x1087
+                + me * (2.0 * (x365 * pr30) + 2.0 * (x368 * x400)) + mf * x1087
                 + mg_gyro * x1087 - x2 * x11 * x194
-                + mg_lean * (2.0 * (x383 * x803) + 2.0 * (x3 * x380 * x383))
-                + x2 * x431 * x440
+                + mg_lean * (2.0 * (x383 * x803) + 2.0 * (x380 * pr35)) + x431 * pr210
                 - x2
-                    * (x56 * x432 - 2.0 * (ig22_lean * x33 * x59 * x433)
-                        - x32 * x59 * x434 + x2 * x59 * x438
+                    * (x56 * x432 - 2.0 * (pr0 * pr98) - x434 * pr2 + x438 * pr23
                         + x5 * (x189 + x190 - x429 - x1089)
                         + x4
                             * (x430 + x1088 + x1090
-                                - x7 * (2.0 * x188 + 2.0 * x210 + 2.0 * x224)
-                                + x2 * x5 * x971
+                                - x7 * (2.0 * x188 + 2.0 * x210 + 2.0 * x224) + x971 * pr22
                                 + x6 * (x185 + x186 + 2.0 * x209 + 2.0 * x223))))
-        - u4d * x1093 - u5d * x1095 + u7d * x1099 - x2 * x4 * x7 * u8d * x235
-        + u10d * x1101
-        - lam_4 * (x40 + x4 * (rf * x7 * (x3 * x15 * ir0 - x2 * x986) + x1102))
-        + u1d * x815 + x11 * (x1038 + x1039) + x11 * (x1051 + x1052) - x431 * x1086
-        + lam_5
-            * (x26 - x87 - rf * x7 * (x5 * x15 * ir0 - x2 * x4.powi(2i32) * x7 * x1104))
+        - u4d * x1093 - u5d * x1095 + u7d * x1099 - pr71 * pr100 + u10d * x1101
+        - lam_4 * (x40 + x4 * ((pr212 * ir0 - x2 * x986) * pr39 + x1102)) + u1d * x815
+        + x11 * (x1038 + x1039) + x11 * (x1051 + x1052) - x431 * x1086
+        + lam_5 * (x26 - x87 - (pr220 * ir0 - x1104 * pr131) * pr39)
         + x2
-            * (x56 * x689 - x33 * x59 * x705 - x32 * x59 * x710
+            * (x56 * x689 - x705 * pr0 - x710 * pr2
                 - x5
                     * (x137 - x183 + x184 - x208 - x222 + x256 - 2.0 * x587 - x588 + x620
                         + x621 + x636 + x654 + x997) + x59 * x1083 + x4 * x1106));
     dq[25usize] = 0.0;
+    let pr26 = x11 * x15;
+    let pr130 = x4 * lam_5;
     dq[26usize] = -(u8d * x288
         - me
-            * (x3 * (x4 * x7 * x77 * x478 + x1107) + x239 * x499 - x365 * x820
-                - x2 * (x368 * x823 - x4 * x7 * x77 * x506)) - mf * x1108
-        - mg_gyro * x1108 - x15 * x611 + x11 * (x182 - x271 - x272 - x1109) + x11 * x619
+            * (x3 * (x478 * pr33 + x1107) + x239 * x499 - x365 * x820
+                - x2 * (x368 * x823 - x506 * pr33)) - mf * x1108 - mg_gyro * x1108
+        - x15 * x611 + x11 * (x182 - x271 - x272 - x1109) + x11 * x619
         + x15 * (x179 - x273 + x274 - x1110) + u2d * x865
         - u3d
-            * (x15 * x187 + ie11 * x11 * x15 - 2.0 * (ie22 * x11 * x15)
-                + ie31 * x2 * x4 * x15 + 2.0 * (if11 * x11 * x15)
-                - 2.0 * (if22 * x11 * x15) + 2.0 * (x11 * x15 * ig11_gyro)
-                - 2.0 * (x11 * x15 * ig22_gyro)
-                + d3 * x398 * (2.0 * (x14 * x372) - 2.0 * (x4 * x7 * x91))
-                + me * (2.0 * (x239 * x365) - 2.0 * (x4 * x7 * x77 * x368)))
-        + u5d * x1137 - u7d * x1138 - lam_4 * (x41 + rf * (x721 + x1139 + x1140))
-        + u1d * x840 + x15 * x630 - x11 * (x280 + x1117) + x15 * x645
-        - x11 * (x285 + x1124) - u4d * x1135 - x4 * lam_5 * x1144
-        + if22 * (x11 * x632 - x15 * x1119)
-        + ig22_gyro * (x11 * x650 + x11 * u9d - x15 * x1127) + x2 * x4 * x1145);
+            * (x15 * x187 + ie11 * pr26 - 2.0 * (ie22 * pr26) + x15 * pr120
+                + 2.0 * (if11 * pr26) - 2.0 * (if22 * pr26) + 2.0 * (ig11_gyro * pr26)
+                - 2.0 * (ig22_gyro * pr26)
+                + (2.0 * (x14 * x372) - 2.0 * (x91 * pr1)) * pr8
+                + me * (2.0 * (x239 * x365) - 2.0 * (x368 * pr33))) + u5d * x1137
+        - u7d * x1138 - lam_4 * (x41 + rf * (x721 + x1139 + x1140)) + u1d * x840
+        + x15 * x630 - x11 * (x280 + x1117) + x15 * x645 - x11 * (x285 + x1124)
+        - u4d * x1135 - x1144 * pr130 + if22 * (x11 * x632 - x15 * x1119)
+        + ig22_gyro * (x11 * x650 + x11 * u9d - x15 * x1127) + x1145 * pr16);
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
     dq[29usize] = mg_lean
-        * (l6 * (x33 * x59 * x573 - x418 * x566) + x380 * x850 - x3 * x383 * x852
-            + x2 * x383 * x844 + x1163 - x1164) - x2 * x59 * x1150
-        - x433 * (x709 - x1151 - x1152 - x1153) - x433 * x710
+        * (l6 * (x573 * pr0 - x418 * x566) + x380 * x850 - x852 * pr35 + x844 * pr47
+            + x1163 - x1164) - x1150 * pr23 - x433 * (x709 - x1151 - x1152 - x1153)
+        - x433 * x710
         - u3d
-            * (x431 * (2.0 * (ig22_lean * x433) - ig33 * x433) + x2 * ig31 * x59 * x433
-                + x433 * x434 - l6 * mg_lean * (2.0 * x1100 - 2.0 * (x380 * x418)))
-        + u4d * x1157 - u10d * x1162 - u5d * x1161 - x431 * x1165;
+            * (x431 * (2.0 * pr98 - pr143) + x433 * pr145 + x433 * x434
+                - (2.0 * x1100 - 2.0 * (x380 * x418)) * pr24) + u4d * x1157
+        - u10d * x1162 - u5d * x1161 - x431 * x1165;
     dq[30usize] = 0.0;
     dq[31usize] = 0.0;
     dq[32usize] = -(u1d * x423 - u2d * x399);
-    dq[33usize] = -(g * (x2 * x397 + mg_lean * x396 - me * x389 - x392 * x398)
-        + x398 * (x390 * x752 + d3 * x7 * x749) - mc * x49 * x736
-        - rr * md
-            * (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32))
-                - rr * x2.powi(2i32) * x459 + rr * x3.powi(2i32) * x459)
-        - me * (x386 * x745 + x7 * x77 * x740)
-        - mg_lean * (l6 * x33 * x760 - x394 * x756) + x56 * x966 - u1d * x762
-        + u2d * x857 + u3d * x976
+    dq[33usize] = -(g * (x2 * x397 + pr97 - me * x389 - pr148)
+        + x398 * (x390 * x752 + x749 * pr11) - x736 * pr45
+        - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr59
+            + x3.powi(2i32) * pr59) * pr40 - me * (x386 * x745 + x740 * pr5)
+        - mg_lean * (x760 * pr18 - x394 * x756) + x56 * x966 - u1d * x762 + u2d * x857
+        + u3d * x976
         - lam_5
-            * (rf * x14 * x15 * ir0.powi(3i32) + x2 * (x27 - rf * x6 * x15 * ir0 - x1167)
-                + x3 * (rr - x26 + x39 - rf * x6 * x986)) - x33 * x59 * x969
-        - x32 * x59 * x970
+            * (rf * pr36 * ir0.powi(3i32) + x2 * (x27 - rf * pr133 * ir0 - x1167)
+                + x3 * (rr - x26 + x39 - x6 * pr112)) - x969 * pr0 - x970 * pr2
         - lam_1
             * (x24 - x492
                 - rf
                     * (2.0 * x730 - 2.0 * x982 - 5.0 * x983 - x1103
                         + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x14.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
-                        + x1166
+                        + 3.0 * (pr230 * ir0.powi(5i32)) + x1166
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
         - x5 * x987
         - x4 * (x885 + x886 - x887 + x888 + x898 + x899 + x7 * x1171 + x6 * x1168));
-    dq[34usize] = x711 + mc * (x870 + x49 * x775) - x56 * x1083 + x33 * x56 * x705
-        + x32 * x56 * x710 - x1 * x2 * u1d * x810 + x0 * x2 * u2d * x810 + u3d * x1093
+    let pr251 = u1d * pr61;
+    let pr252 = u2d * pr60;
+    dq[34usize] = x711 + mc * (x870 + x49 * x775) - x56 * x1083 + x705 * pr3
+        + x710 * pr10 - x810 * pr251 + x810 * pr252 + u3d * x1093
         + u4d
-            * (2.0 * (mc * x44 * x49)
+            * (2.0 * (x44 * pr45)
                 + x4
                     * (2.0 * x141 + x142 + x195 + x196 - x289 - x6 * (x293 - x294)
                         - x5
                             * (if11 * x1174 + ig11_gyro * x1174
                                 + x7.powi(2i32)
                                     * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22_gyro)))
-                + 2.0 * (me * x368 * x386) + 2.0 * (mf * x91 * x390)
-                + 2.0 * (mg_gyro * x91 * x390) + 2.0 * (mg_lean * x383 * x394)
-                + x59 * x438 + x56 * (x296 + x1172) + x32 * x56 * x440
-                - 2.0 * (ig22_lean * x33.powi(2i32) * x56 * x59)
-                - x32 * x59 * (x297 + x1173)
+                + 2.0 * (x386 * pr116) + 2.0 * (x390 * pr183) + 2.0 * (x390 * pr234)
+                + 2.0 * (x394 * pr244) + x59 * x438 + x56 * (x296 + x1172) + x440 * pr10
+                - 2.0 * (x56 * x59 * pr247) - (x297 + x1173) * pr2
                 - x5 * (x138 + 2.0 * x139 - x291 + x295 - ie33 * x4 + x6 * x194))
-        - u5d * x1175 - u7d * x1176 + u10d * x1177 - x1182 + x5 * x7 * u8d * x235
-        - me * (x873 + x386 * x787 - x7 * x77 * x780)
-        + mg_lean * (x877 - l6 * x33 * x808 + x394 * x802) + x33 * x59 * x1085
-        + x32 * x59 * x1086
+        - u5d * x1175 - u7d * x1176 + u10d * x1177 - x1182 + pr48 * pr100
+        - me * (x873 + x386 * x787 - x780 * pr5)
+        + mg_lean * (x877 - x808 * pr18 + x394 * x802) + x1085 * pr0 + x1086 * pr2
         - lam_5
-            * (rf * x2 * x3 * x4 * x6 * x7 * x1104
+            * (pr51 * pr71 * pr177
                 + x2
-                    * (x21 + x4 * (d1 + x28 + rf * x7 * (x717 + x2 * x5 * x7 * x1104))
-                        - rf * x4 * x7 * x15 * ir0.powi(3i32)))
-        - x398 * (x874 + x390 * x796 - d3 * x7 * x793) - g * x3 * x810
+                    * (x21 + x4 * (d1 + x28 + (x717 + x1104 * pr225) * pr39)
+                        - rf * x15 * pr1 * ir0.powi(3i32)))
+        - x398 * (x874 + x390 * x796 - x793 * pr11) - g * x3 * x810
         - x4
             * (x137 - x183 + x184 - x208 - x222 + x256 - 2.0 * x587 - x588 + x620 + x621
                 + x636 + x654 + x997 - x6 * x1178 - x7 * x1181) - x5 * x1106;
     dq[35usize] = 0.0;
+    let pr178 = rf * pr26;
     dq[36usize] = -(x4
         * (x6
             * (x181 - x271 - x272 - x280 - x285 + x618 + x716 + x1105 - x1109 - x1117
-                - x1124) - x7 * x1190) + g * (d3 * x14 * x398 - me * x414) + x5 * x1145
-        + me * (x386 * x823 - x6 * x77 * x478 + x7 * x77 * x819 - x5 * x7 * x77 * x506)
-        + mf * x1183 + mg_gyro * x1183 - x1191 + x1192
+                - x1124) - x7 * x1190) + g * (x14 * pr8 - me * x414) + x5 * x1145
+        + me * (x386 * x823 - x478 * pr13 + x819 * pr5 - x506 * pr72) + mf * x1183
+        + mg_gyro * x1183 - x1191 + x1192
         + u4d
-            * (x4 * x7
-                * (x192 + 2.0 * x193
-                    + x4 * x6
-                        * (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11_gyro
-                            - 2.0 * ig22_gyro))
-                + me * (2.0 * (x5 * x7 * x77 * x386) - 2.0 * (x6 * x7 * x77.powi(2i32)))
-                - d3 * x7 * x398 * (2.0 * x28 - 2.0 * (x5 * x390))) - u5d * x1184
-        + u7d * x1185 + x1193
+            * ((x192 + 2.0 * x193
+                + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11_gyro
+                    - 2.0 * ig22_gyro) * pr6) * pr1
+                + me * (2.0 * (x386 * pr72) - 2.0 * (x77.powi(2i32) * pr92))
+                - (2.0 * x28 - 2.0 * (x5 * x390)) * pr74) - u5d * x1184 + u7d * x1185
+        + x1193
         + lam_5
-            * (rf * x11 * x15 * ir0.powi(3i32) - x2 * x5 * x1144
-                - x3 * (x28 + rf * (x1186 + x1187))) + x4 * x6 * u8d * x235
-        - u3d * x1135);
+            * (pr178 * ir0.powi(3i32) - x1144 * pr22 - x3 * (x28 + rf * (x1186 + x1187)))
+        + pr6 * pr100 - u3d * x1135);
     dq[37usize] = 0.0;
     dq[38usize] = 0.0;
     dq[39usize] = mg_lean
-        * (l6 * (x32 * x572 - x33 * x852 + x33 * x56 * x554) + x394 * x844 - x1196
-            + x1197 + x1198) + x33 * x59 * x1199 - x56 * x1150 + u3d * x1157
+        * (l6 * (x32 * x572 - x33 * x852 + x554 * pr3) + x394 * x844 - x1196 + x1197
+            + x1198) + x1199 * pr0 - x56 * x1150 + u3d * x1157
         + u4d
-            * (x33 * x59 * (2.0 * x234 - x439 + x32 * x59 * (2.0 * ig22_lean - ig33))
-                + l6 * mg_lean * (2.0 * (x33 * x56 * x394) + 2.0 * (l6 * x32 * x33)))
-        + u5d * x1194 + u10d * x1195 - x32 * x59 * x1165;
+            * ((2.0 * x234 - x439 + (2.0 * ig22_lean - ig33) * pr2) * pr0
+                + (2.0 * (x394 * pr3) + 2.0 * (x32 * pr18)) * pr24) + u5d * x1194
+        + u10d * x1195 - x1165 * pr2;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
     dq[42usize] = -(u1d * x425 - u2d * x413);
+    let pr161 = u3 * x408;
+    let pr160 = u3 * x400;
     dq[43usize] = -(x893 - x894 + x1182
-        + g * (x3 * x91 * x398 + mc * x3 * x44 + me * x3 * x368 + x3 * mg_lean * x411)
-        + u3 * x3 * x1201 + x6 * x1171 - mf * x1200 - mg_gyro * x1200
-        - mg_lean * (u3 * x408 * x758 + x411 * x760) + x32 * x969 - x33 * x970
-        + x1 * x2 * u1d * x765 - x0 * x2 * u2d * x765 - u3d * x978
-        + lam_5 * (x2 * (x21 + x4 * x38) + rf * x3 * x4 * x7 * x986)
-        + mc * (x871 + u3 * x47 * x734) + me * (x872 - u3 * x400 * x743)
-        - lam_4 * (x1167 + rf * (x719 - x2 * x14 * x15 * ir0.powi(3i32))) - x7 * x1168);
+        + g * (x398 * pr29 + mc * pr52 + me * pr30 + mg_lean * pr127) + x1201 * pr4
+        + x6 * x1171 - mf * x1200 - mg_gyro * x1200
+        - mg_lean * (x758 * pr161 + x411 * x760) + x32 * x969 - x33 * x970 + x765 * pr251
+        - x765 * pr252 - u3d * x978 + lam_5 * (x2 * (x21 + x4 * x38) + pr112 * pr213)
+        + mc * (x871 + x734 * pr102) + me * (x872 - x743 * pr160)
+        - lam_4 * (x1167 + rf * (x719 - x2 * pr36 * ir0.powi(3i32))) - x7 * x1168);
     dq[44usize] = -(x259 + x260 - x261 + x262 + x6 * x1181
         + x398 * (x994 + x995 - x88 * x795 - x91 * x523) + x32 * x1085 - x33 * x1086
         + u1d * x811 + u2d * x861 - u3d * x1095 + u4d * x1175
         - x2 * lam_1
             * (x26 - x87
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x17 + 5.0 * x1103 - ir0.powi(3i32)
-                            - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) + x5 * x718))
+                + ((2.0 * x17 + 5.0 * x1103 - ir0.powi(3i32)
+                    - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr131 + x5 * x718)
+                    * pr39)
         - lam_4
-            * (x4 * (d1 + x28 + x29 - rf * x2.powi(2i32) * x7 * x15 * ir0.powi(3i32))
+            * (x4 * (d1 + x28 + x29 - x2.powi(2i32) * pr232 * ir0.powi(3i32))
                 + x5 * x1203) + mc * (x990 + x991 - x44 * x453 + x47 * x774)
         + me * (x992 + x993 - x400 * x786 - x368 * x499)
         - mg_lean * (x408 * x805 + x408 * x572 + x411 * x1202)
         - x3 * lam_5 * (x39 - x4 * x1203) - x7 * x1178
-        - g * (mc * x2 * x47 + me * x2 * x400 + x2 * mg_lean * x408 + x2 * x88 * x398));
+        - g * (mc * pr123 + me * x2 * x400 + x2 * mg_lean * x408 + x2 * x88 * x398));
     dq[45usize] = 0.0;
     dq[46usize] = -(x7
         * (x181 - x271 - x272 - x280 - x285 + x618 + x716 + x1105 - x1109 - x1117 - x1124
-            + d3 * g * x2 * x4 * x398) + x6 * x1190 + mf * x1204 + mg_gyro * x1204
-        - u1d * x837 - u2d * x866 + u3d * x1137 - u4d * x1184
+            + g * pr8 * pr16) + x6 * x1190 + mf * x1204 + mg_gyro * x1204 - u1d * x837
+        - u2d * x866 + u3d * x1137 - u4d * x1184
         - u5d
-            * (x6 * x7
-                * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11_gyro
-                    - 2.0 * ig22_gyro)
-                + me * x7 * x77 * (2.0 * (x5 * x400) - 2.0 * (x4 * x368))
-                - d3 * x7 * x398 * (2.0 * x1096 - 2.0 * x1097)) - u7d * x1205
-        + x7 * u8d * x235 + x1206
-        - lam_4 * (rf * x2 * x11 * x15 * ir0.powi(3i32) - x5 * x1144)
-        - x3 * x4 * lam_5 * x1144
-        - me
-            * (x1107 - x7 * x77 * (x5 * x499 - x4 * x478) + x400 * x820
-                - g * x2 * x4 * x7 * x77));
+            * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11_gyro
+                - 2.0 * ig22_gyro) * pr92
+                + (2.0 * (x5 * x400) - 2.0 * (x4 * x368)) * pr85
+                - (2.0 * x1096 - 2.0 * x1097) * pr74) - u7d * x1205 + x7 * pr100 + x1206
+        - lam_4 * (x2 * pr178 * ir0.powi(3i32) - x5 * x1144) - lam_5 * x1144 * pr9
+        - me * (x1107 - (x5 * x499 - x4 * x478) * pr5 + x400 * x820 - pr33 * pr193));
     dq[47usize] = 0.0;
     dq[48usize] = 0.0;
+    let pr99 = x32 * x33;
     dq[49usize] = -(mg_lean
-        * (x408 * x850 - l6 * x33 * x56 * x566 - l6 * x33 * x59 * x572 + x411 * x852
-            - x1208 + u1d * x854 + u2d * x868) + x32 * x1199 + x33 * x1165 - u4d * x1194
+        * (x408 * x850 - x566 * pr50 - x572 * pr32 + x411 * x852 - x1208 + u1d * x854
+            + u2d * x868) + x32 * x1199 + x33 * x1165 - u4d * x1194
         + u5d
-            * (x32 * x33 * (2.0 * ig22_lean - 2.0 * ig33)
-                - mg_lean * (2.0 * x1158 - 2.0 * (l6 * x33 * x56 * x408))) + u10d * x1207
+            * ((2.0 * ig22_lean - 2.0 * ig33) * pr99
+                - mg_lean * (2.0 * x1158 - 2.0 * (x408 * pr50))) + u10d * x1207
         + u3d * x1161);
     dq[50usize] = 0.0;
     dq[51usize] = 0.0;
     dq[52usize] = 0.0;
-    dq[53usize] = -(id22 * (u3 * x3 * x122 - x2 * u3d));
+    dq[53usize] = -(id22 * (x122 * pr4 - x2 * u3d));
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
     dq[56usize] = 0.0;
@@ -5248,65 +5618,61 @@ pub fn dynamics_jacobian(
     dq[60usize] = 0.0;
     dq[61usize] = 0.0;
     dq[62usize] = -(u1d * x427 + u2d * x416);
+    let pr258 = x77 * pr19;
+    let pr216 = x4 * lam_4;
+    let pr115 = me * x77;
     dq[63usize] = x928 - x929 - x930 + x938 + x947 + x1191 - x1192 - x1193
         + u3 * (x926 - x927 - x936 + x937 - x945 + x946)
-        - me * (x7 * (u3 * x4 * x77 * x743 - x5 * x77 * x740) - x6 * x77 * x745)
-        + u3d * x980
+        - me * (x7 * (x743 * pr258 - x740 * pr31) - x745 * pr13) + u3d * x980
         + lam_5
             * (d3 * x15
                 + rf
-                    * (x11 * x15 * ir0 + x5 * x14 * x15 * ir0.powi(3i32)
-                        - x10 * x14 * ir0 - x10 * x14 * x15.powi(2i32) * ir0.powi(3i32)))
-        - rf * x4 * lam_4 * (x6 * x986 - x2 * ir0 - x3 * x14 * x15 * ir0.powi(3i32))
-        - d3 * x398 * (x7 * (u3 * x4 * x750 + x5 * x749) + x6 * x752)
-        - g * (me * x14 * x77 + d3 * (mf * x14 + x14 * mg_gyro));
+                    * (pr26 * ir0 + x5 * pr36 * ir0.powi(3i32) - x10 * x14 * ir0
+                        - x10 * pr135 * ir0.powi(3i32)))
+        - rf * (x6 * x986 - x2 * ir0 - x3 * pr36 * ir0.powi(3i32)) * pr216
+        - (x7 * (x750 * pr19 + x5 * x749) + x6 * x752) * pr8
+        - g * (x14 * pr115 + d3 * (mf * x14 + x14 * mg_gyro));
     dq[64usize] = x1028 + x1029 + x1030 - x1206
         - me
             * (x7 * (x4 * (x77 * x786 - x77 * x478) + x5 * (x77 * x499 - x77 * x780))
-                + x6 * x77 * x787) + u1d * x813 + u2d * x863 - u3d * x1099 - u4d * x1176
+                + x787 * pr13) + u1d * x813 + u2d * x863 - u3d * x1099 - u4d * x1176
         - lam_4
-            * (d3 * x5 * x7
+            * (x5 * pr11
                 + rf
-                    * (x2 * x4.powi(2i32) * x7 * (x6 * x1104 - x3 * x15 * ir0.powi(3i32))
+                    * ((x6 * x1104 - pr212 * ir0.powi(3i32)) * pr131
                         + x5 * (x719 - x720)))
-        + x4 * lam_5
-            * (x86
-                + rf
-                    * (x17
-                        + x2 * x7
-                            * (x5 * x15 * ir0.powi(3i32) - x1209
-                                - x10 * x15.powi(2i32) * ir0.powi(3i32))
-                        - x3 * x6 * x15 * ir0)) + if11 * (x127 - x1041 - x1042)
+        + (x86
+            + rf
+                * (x17
+                    + (pr220 * ir0.powi(3i32) - x1209
+                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr46
+                    - x15 * pr51 * ir0)) * pr130 + if11 * (x127 - x1041 - x1042)
         + ig11_gyro * (x127 - x1057 - x1058)
-        - d3 * x398
-            * (x6 * x796 - x7 * (x4 * (x510 - x513 + x794) + x5 * (x522 + x791 + x792)))
-        - g * x2 * x4 * x7 * (d3 * x398 + me * x77) - x6 * x118 * x1211
-        - x7 * x118 * x1210;
+        - (x6 * x796 - x7 * (x4 * (x510 - x513 + x794) + x5 * (x522 + x791 + x792)))
+            * pr8 - g * (pr8 + pr115) * pr71 - x1211 * pr41 - x1210 * pr53;
     dq[65usize] = 0.0;
+    let pr228 = x11.powi(2i32) * x15.powi(2i32);
     dq[66usize] = -(x275 - x276 - x1112 - x1113 + x1121 - x1122 + x1129 - x1130
-        - g * (d3 * (mf * x11 + x11 * mg_gyro) + me * x11 * x77)
-        - d3 * x398
-            * (x6 * (x4 * x523 + x5 * x515 - x832 - x833)
-                + x7 * (x89 - x525 - x526 - x4 * x831 - x5 * x828))
+        - g * (d3 * (mf * x11 + x11 * mg_gyro) + x11 * pr115)
+        - (x6 * (x4 * x523 + x5 * x515 - x832 - x833)
+            + x7 * (x89 - x525 - x526 - x4 * x831 - x5 * x828)) * pr8
         - me
-            * (x6 * (x4 * x77 * x499 + x5 * x77 * x478 - x77 * x823)
-                - x7 * (x4 * x77 * x820 + x5 * x77 * x819 - x77 * x506)) + u2d * x867
+            * (x6 * (x499 * pr37 + x478 * pr31 - x77 * x823)
+                - x7 * (x820 * pr37 + x819 * pr31 - x77 * x506)) + u2d * x867
         - u3d * x1138 + u4d * x1185 - u5d * x1205
         - lam_1
             * (x24
                 - rf
                     * (2.0 * x730 - x1103 + x1166 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr228 * ir0.powi(5i32)) - 5.0 * (pr228 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
-        - x4 * lam_4 * (x28 + rf * (x1186 + x1187 - x3 * x11 * x15 * ir0.powi(3i32)))
+        - (x28 + rf * (x1186 + x1187 - x3 * pr26 * ir0.powi(3i32))) * pr216
         - lam_5
             * (x23
                 - rf
-                    * (x14 * x15 * ir0 + x5 * x11 * x15 * ir0.powi(3i32)
-                        - x10 * x11 * ir0 - x10 * x11 * x15.powi(2i32) * ir0.powi(3i32)))
-        + u1d * x839);
+                    * (pr36 * ir0 + x5 * pr26 * ir0.powi(3i32) - pr75 * ir0
+                        - x15.powi(2i32) * pr75 * ir0.powi(3i32))) + u1d * x839);
     dq[67usize] = 0.0;
     dq[68usize] = 0.0;
     dq[69usize] = 0.0;
@@ -5315,21 +5681,21 @@ pub fn dynamics_jacobian(
     dq[72usize] = 0.0;
     dq[73usize] = u3d * x253 + x1169 + x1170
         - rf
-            * (x4 * x7 * x14 * x15 * lam_5 * ir0.powi(3i32)
+            * (pr36 * pr147 * ir0.powi(3i32)
                 - lam_4 * (x717 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
+    let pr253 = u4d * x235;
     dq[74usize] = -(x1179 + x1180
-        + rf * x7
-            * (x4
-                * (x2
-                    * (x14 * x15 * lam_4 * ir0.powi(3i32)
-                        + x4 * x7 * x15 * lam_5 * ir0.powi(3i32)) - x3 * lam_4 * ir0)
-                - x5 * lam_5 * ir0) - x2 * x4 * x7 * u3d * x235 - x5 * x7 * u4d * x235);
+        + (x4
+            * (x2 * (lam_4 * pr36 * ir0.powi(3i32) + x15 * pr147 * ir0.powi(3i32))
+                - x3 * lam_4 * ir0) - x5 * lam_5 * ir0) * pr39 - u3d * x235 * pr71
+        - pr48 * pr253);
     dq[75usize] = 0.0;
+    let pr223 = x7 * u5d;
     dq[76usize] = -(u3d * x288 - x1188 - x1189
         + rf
-            * (x4 * lam_5 * (x6 * ir0 - x7 * x11 * x15 * ir0.powi(3i32))
-                - lam_4 * (x1209 + x11 * x14 * x15 * ir0.powi(3i32))) + x7 * u5d * x235
-        + x4 * x6 * u4d * x235);
+            * ((x6 * ir0 - x7 * pr26 * ir0.powi(3i32)) * pr130
+                - lam_4 * (x1209 + x14 * pr26 * ir0.powi(3i32))) + x235 * pr223
+        + pr6 * pr253);
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
     dq[79usize] = 0.0;
@@ -5338,10 +5704,10 @@ pub fn dynamics_jacobian(
     dq[82usize] = 0.0;
     dq[83usize] = ig22_gyro * (x921 - x943 + x14 * u3d);
     dq[84usize] = -(ig22_gyro
-        * (x1021 + x1053 - x1054 - x1055 - x7 * (x2 * x4 * u3d + x5 * u4d)));
+        * (x1021 + x1053 - x1054 - x1055 - x7 * (u3d * pr16 + x5 * u4d)));
     dq[85usize] = 0.0;
     dq[86usize] = -(ig22_gyro
-        * (x11 * u3d + x4 * x6 * u4d + x7 * u5d - x170 + x1118 + x1125 + x1126));
+        * (x11 * u3d + u4d * pr6 + pr223 - x170 + x1118 + x1125 + x1126));
     dq[87usize] = 0.0;
     dq[88usize] = 0.0;
     dq[89usize] = 0.0;
@@ -5350,15 +5716,12 @@ pub fn dynamics_jacobian(
     dq[92usize] = mg_lean * (x1163 - x1164);
     dq[93usize] = -(x962 + x963 + x964 - x965
         + mg_lean
-            * (x1196 - x1197 - x1198
-                - l6 * (x32 * x756 + x33 * x56 * x760 + u3 * x33 * x59 * x758))
+            * (x1196 - x1197 - x1198 - l6 * (x32 * x756 + x760 * pr3 + x758 * pr79))
         + u3d * x981);
     dq[94usize] = -(x1078 + x1079 + x1080 - x1081 - x1082 + u3d * x1101 - u4d * x1177
         - mg_lean
-            * (x1208
-                + l6
-                    * (x33 * x59 * (x567 + x568 + x804) + x33 * x56 * x1202 - x32 * x802)
-                - l6 * u1d * x814 - l6 * u2d * x864));
+            * (x1208 + l6 * ((x567 + x568 + x804) * pr0 + x1202 * pr3 - x32 * x802)
+                - x814 * pr136 - x864 * pr137));
     dq[95usize] = 0.0;
     dq[96usize] = 0.0;
     dq[97usize] = 0.0;
@@ -5367,125 +5730,114 @@ pub fn dynamics_jacobian(
         + u4d * x1195
         - mg_lean
             * (l6
-                * (x32 * x844 - x32 * x56 * x572 + x33 * x56 * x852 + x32 * x59 * x566
-                    + x33 * x59 * x850 - x33 * x554) + l6 * u1d * x855 - l6 * u2d * x869
+                * (x32 * x844 - x572 * pr10 + x852 * pr3 + x566 * pr2 + x850 * pr0
+                    - x33 * x554) + x855 * pr136 - x869 * pr137
                 + l6.powi(2i32) * u10d
-                    * (2.0 * (x32 * x33) - 2.0 * (x32 * x33 * x59.powi(2i32))
-                        - 2.0 * (x32 * x33 * x56.powi(2i32))) + g * l6 * x431);
+                    * (2.0 * pr99 - 2.0 * (x59.powi(2i32) * pr99)
+                        - 2.0 * (x56.powi(2i32) * pr99)) + g * pr241);
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = mc * (x1 * x1213 - x0 * x1215)
-        - rr * md * (2.0 * (u4 * x0 * x2) - 2.0 * (u3 * x1 * x3))
-        + me * (x1 * x1216 - x0 * x1218) + mf * x1222 + mg_gyro * x1222
-        - mg_lean * (x0 * x1223 + x1 * x1224);
-    du[3usize] = mc * (x1 * x1227 + u3 * x0 * x1226)
-        - rr * md * (2.0 * (u3 * x0 * x2) - 2.0 * (u4 * x1 * x3))
-        + me * (x1 * x1231 + u3 * x0 * x1229) + mf * x1237 + mg_gyro * x1237
-        + mg_lean * (x1 * x1241 - u3 * x0 * x1239);
+        - (2.0 * (x0 * pr12) - 2.0 * pr201) * pr40 + me * (x1 * x1216 - x0 * x1218)
+        + mf * x1222 + mg_gyro * x1222 - mg_lean * (x0 * x1223 + x1 * x1224);
+    du[3usize] = mc * (x1 * x1227 + x1226 * pr42)
+        - (2.0 * pr197 - 2.0 * (x1 * pr14)) * pr40 + me * (x1 * x1231 + x1229 * pr42)
+        + mf * x1237 + mg_gyro * x1237 + mg_lean * (x1 * x1241 - x1239 * pr42);
     du[4usize] = -(mc * (x1 * x1244 + x0 * x1243) - me * (x1 * x1250 - x0 * x1248)
         - mf * x1256 - mg_gyro * x1256 + mg_lean * (x1 * x1263 - x0 * x1261));
     du[5usize] = 0.0;
     du[6usize] = me * (x1 * x1268 - x0 * x1266) + mf * x1273 + mg_gyro * x1273;
     du[7usize] = 0.0;
     du[8usize] = 0.0;
-    du[9usize] = -(mg_lean * (x1 * x1277 - x0 * l6 * x1275));
+    let pr96 = l6 * x1275;
+    du[9usize] = -(mg_lean * (x1 * x1277 - x0 * pr96));
     du[10usize] = 0.0;
     du[11usize] = 0.0;
     du[12usize] = -(mc * (x1 * x1215 + x0 * x1213)
-        + rr * md * (2.0 * (u4 * x1 * x2) + 2.0 * (u3 * x0 * x3))
-        + me * (x1 * x1218 + x0 * x1216) + mf * x1278 + mg_gyro * x1278
-        + mg_lean * (x1 * x1223 - x0 * x1224));
-    du[13usize] = mc * (u3 * x1 * x1226 - x0 * x1227)
-        - rr * md * (2.0 * (u3 * x1 * x2) + 2.0 * (u4 * x0 * x3))
-        - me * (x0 * x1231 - u3 * x1 * x1229) - mf * x1279 - mg_gyro * x1279
-        - mg_lean * (x0 * x1241 + u3 * x1 * x1239);
+        + (2.0 * (x1 * pr12) + 2.0 * pr196) * pr40 + me * (x1 * x1218 + x0 * x1216)
+        + mf * x1278 + mg_gyro * x1278 + mg_lean * (x1 * x1223 - x0 * x1224));
+    du[13usize] = mc * (x1226 * pr43 - x0 * x1227)
+        - (2.0 * pr202 + 2.0 * (x0 * pr14)) * pr40 - me * (x0 * x1231 - x1229 * pr43)
+        - mf * x1279 - mg_gyro * x1279 - mg_lean * (x0 * x1241 + x1239 * pr43);
     du[14usize] = mc * (x0 * x1244 - x1 * x1243) + mg_lean * (x0 * x1263 + x1 * x1261)
         - me * (x1 * x1248 + x0 * x1250) - x398 * (x1 * x1253 + x0 * x1255);
     du[15usize] = 0.0;
     du[16usize] = -(me * (x0 * x1268 + x1 * x1266) + mf * x1280 + mg_gyro * x1280);
     du[17usize] = 0.0;
     du[18usize] = 0.0;
-    du[19usize] = mg_lean * (x0 * x1277 + x1 * l6 * x1275);
+    du[19usize] = mg_lean * (x0 * x1277 + x1 * pr96);
     du[20usize] = 0.0;
     du[21usize] = 0.0;
     du[22usize] = x2
         * (x3 * x989 + x59 * x1352
             - x5 * (x307 + x1285 - x1286 - x1287 - x1288 + x1293 - x1294) - x4 * x1355)
-        + mc * (x3 * x49 * x1215 - x44 * x1213) + me * (x365 * x1218 - x368 * x1216)
+        + mc * (x1215 * pr90 - x44 * x1213) + me * (x365 * x1218 - x368 * x1216)
         + mf * x1281 + mg_gyro * x1281 + mg_lean * (x380 * x1223 + x383 * x1224)
         + x3 * (x2 * x892 + x1289 - x1290) + x11 * (x315 + x316 - x1309 - x1310 - x1311)
-        + x15 * (x318 + x319 - x320 - x321 + x1314) + if22 * x15 * x1323
-        + x15 * ig22_gyro * x1331 + x433 * x1353 - x11 * (x1321 + x1322)
-        - x11 * (x1329 + x1330) - x431 * x1354;
+        + x15 * (x318 + x319 - x320 - x321 + x1314) + x1323 * pr67 + x1331 * pr77
+        + x433 * x1353 - x11 * (x1321 + x1322) - x11 * (x1329 + x1330) - x431 * x1354;
     du[23usize] = x2
         * (x59 * x1395 + 2.0 * x1399 - x5 * (x324 - x325 - x332 - x1357 + x1358 + x1360)
-            - x4 * x1398)
-        + mc * (u5 * x2 * x44 * x1214 - u4 * x3 * x44 * x1225 - u3 * x3 * x49 * x1226)
-        + mg_lean * (u3 * x380 * x1239 - x2 * x383 * x1238 + x3 * x383 * x1240)
+            - x4 * x1398) + mc * (x1214 * pr256 - x44 * pr267 - x1226 * pr257)
+        + mg_lean * (x1239 * pr159 - x1238 * pr47 + x1240 * pr35)
         + x11 * (x333 - x334 - x1366 + x1367 - x1368)
         + x15 * (x337 + x338 - x339 - x340 + x1370) + x11 * (x1374 - x1375)
-        + if22 * x15 * x1376 + x11 * (x1379 - x1380) + x15 * ig22_gyro * x1381
-        + x433 * x1396 - me * (x2 * x368 * x1230 + x3 * x368 * x1228 + u3 * x365 * x1229)
-        - x431 * x1397 - x398 * (x3 * x91 * x1232 + u3 * x372 * x1233 - x2 * x91 * x1235)
+        + x1376 * pr67 + x11 * (x1379 - x1380) + x1381 * pr77 + x433 * x1396
+        - me * (x1230 * pr70 + x1228 * pr30 + x1229 * pr158) - x431 * x1397
+        - x398 * (x1232 * pr29 + x1233 * pr105 - x1235 * pr69)
         - x3 * (x327 - x328 - x329 - x330 + x331 + x361);
     du[24usize] = x2
         * (x59 * x1424 - x5 * (x132 - 2.0 * x133 - x257 - x342 - x343) - x4 * x1427)
-        + mc * (x2 * x44 * x298 + x3 * x49 * x1243 + x3 * x44 * x1242)
-        + me * (x365 * x1248 + x2 * x368 * x1249 - x3 * x368 * x1247) + mf * x1400
-        + mg_gyro * x1400
-        - mg_lean * (x380 * x1261 - x3 * x383 * x1262 - x2 * x383 * x1258)
+        + mc * (x44 * pr207 + x1243 * pr90 + x1242 * pr52)
+        + me * (x365 * x1248 + x1249 * pr70 - x1247 * pr30) + mf * x1400
+        + mg_gyro * x1400 - mg_lean * (x380 * x1261 - x1262 * pr35 - x1258 * pr47)
         - x11 * (x348 - x1411) - x433 * x1425 + x11 * (x1404 + x1405 + x1406)
         - x15 * (x1407 + x1408) + x11 * (x1413 + x1414) + x431 * x1426
-        - x7 * (x210 + x224) * x1402;
+        - (x210 + x224) * pr73;
     du[25usize] = x360;
-    du[26usize] = me * (x365 * x1266 - x2 * x368 * x1267 - x3 * x368 * x1265)
-        + mf * x1428 + mg_gyro * x1428 - x11 * (x175 - x350 + x1430)
-        + x15 * (x172 + 2.0 * x173 - x351 - x1433) - ie31 * x2 * x4 * x1434
-        - x11 * (x206 - x1436) - if22 * x15 * x1432 - x11 * (x220 - x1437)
-        - x15 * ig22_gyro * x1432;
-    du[27usize] = x2 * x4 * x1445 - x11 * (x354 - x1439) - x1446;
-    du[28usize] = -(x1446 - x2 * x4 * x1444);
-    du[29usize] = -(mg_lean
-        * (l6 * x380 * x1275 - x3 * l6 * x383 * x1276 - x2 * l6 * x383 * x1274)
-        - x2 * ig31 * x59 * x1448 + x433 * x1449 + x431 * x1450);
+    du[26usize] = me * (x365 * x1266 - x1267 * pr70 - x1265 * pr30) + mf * x1428
+        + mg_gyro * x1428 - x11 * (x175 - x350 + x1430)
+        + x15 * (x172 + 2.0 * x173 - x351 - x1433) - x1434 * pr120 - x11 * (x206 - x1436)
+        - x1432 * pr67 - x11 * (x220 - x1437) - x1432 * pr77;
+    du[27usize] = x1445 * pr16 - x11 * (x354 - x1439) - x1446;
+    du[28usize] = -(x1446 - x1444 * pr16);
+    du[29usize] = -(mg_lean * (x380 * pr96 - pr35 * pr140 - pr47 * pr139) - x1448 * pr145
+        + x433 * x1449 + x431 * x1450);
     du[30usize] = 0.0;
     du[31usize] = 0.0;
-    du[32usize] = -(x5 * x1355 + x2 * (2.0 * x1399 + mc * x49 * x1213)
-        + me * (x2 * x386 * x1216 - x3 * x7 * x77 * x1216) + mf * x1451 + mg_gyro * x1451
-        - x56 * x1352 - mg_lean * x396 * x1224 + x33 * x59 * x1353 + x32 * x59 * x1354
+    du[32usize] = -(x5 * x1355 + x2 * (2.0 * x1399 + x1213 * pr45)
+        + me * (x1216 * pr208 - x1216 * pr128) + mf * x1451 + mg_gyro * x1451
+        - x56 * x1352 - x1224 * pr97 + x1353 * pr0 + x1354 * pr2
         - x4
             * (x307 + x1285 - x1286 - x1287 - x1288 + x1293 - x1294 - x7 * x1455
                 + x6 * x1452));
     du[33usize] = x4
         * (x324 - x325 - x332 - x1357 + x1358 + x1360 + x6 * x1456 - x7 * x1459)
-        + x398 * (d3 * x7 * x1232 + x390 * x1235) + u5 * mc * x49 * x1214
-        - me * (x386 * x1230 - x7 * x77 * x1228)
-        - mg_lean * (x394 * x1238 - l6 * x33 * x1240) + x56 * x1395 - x33 * x59 * x1396
-        - x32 * x59 * x1397 - x5 * x1398;
-    du[34usize] = mc * x49 * x298
+        + x398 * (x1232 * pr11 + x390 * x1235) + pr45 * pr172
+        - me * (x386 * x1230 - x1228 * pr5) - mg_lean * (x394 * x1238 - x1240 * pr18)
+        + x56 * x1395 - x1396 * pr0 - x1397 * pr2 - x5 * x1398;
+    du[34usize] = x298 * pr45
         + x4 * (x132 - 2.0 * x133 - x257 - x342 - x343 + x7 * x1462 - x6 * x1461)
-        + me * (x386 * x1249 + x7 * x77 * x1247) + mf * x1460 + mg_gyro * x1460
-        + mg_lean * (l6 * x33 * x1262 + x394 * x1258) + x56 * x1424 + x33 * x59 * x1425
-        + x32 * x59 * x1426 - x5 * x1427;
+        + me * (x386 * x1249 + x1247 * pr5) + mf * x1460 + mg_gyro * x1460
+        + mg_lean * (x1262 * pr18 + x394 * x1258) + x56 * x1424 + x1425 * pr0
+        + x1426 * pr2 - x5 * x1427;
     du[35usize] = -(id22 * x126);
-    du[36usize] = -(x4 * (x6 * x1464 + x7 * x1467)
-        + me * (x386 * x1267 - x7 * x77 * x1265) + mf * x1463 + mg_gyro * x1463
-        + ie31 * x5 * x1434);
-    du[37usize] = x5 * x1445 - x4 * x6 * x1468;
-    du[38usize] = -(x4 * x6 * x1442 - x5 * x1444);
-    du[39usize] = mg_lean * (l6.powi(2i32) * x33 * x1276 + l6 * x394 * x1274)
-        + ig31 * x56 * x1448 + x33 * x59 * x1449 - x32 * x59 * x1450;
+    du[36usize] = -(x4 * (x6 * x1464 + x7 * x1467) + me * (x386 * x1267 - x1265 * pr5)
+        + mf * x1463 + mg_gyro * x1463 + x1434 * pr119);
+    du[37usize] = x5 * x1445 - x1468 * pr6;
+    du[38usize] = -(x1442 * pr6 - x5 * x1444);
+    du[39usize] = mg_lean * (l6.powi(2i32) * x33 * x1276 + x394 * pr139) + x1448 * pr144
+        + x1449 * pr0 - x1450 * pr2;
     du[40usize] = 0.0;
     du[41usize] = 0.0;
     du[42usize] = x1289 - x1290 + x2 * x1201 + x6 * x1455 + x7 * x1452
-        - mc * (x47 * x1215 + x3 * x44 * x1213) - me * (x400 * x1218 + x3 * x368 * x1216)
-        - mf * x1469 - mg_gyro * x1469 - mg_lean * (x408 * x1223 - x3 * x411 * x1224)
+        - mc * (x47 * x1215 + x1213 * pr52) - me * (x400 * x1218 + x1216 * pr30)
+        - mf * x1469 - mg_gyro * x1469 - mg_lean * (x408 * x1223 - x1224 * pr127)
         + x32 * x1353 - x33 * x1354;
     du[43usize] = -(x327 - x328 - x329 - x330 + x331 + x361
-        + mc * (u4 * x44 * x1225 - u3 * x47 * x1226)
-        + me * (x368 * x1228 - u3 * x400 * x1229) + mf * x1470 + mg_gyro * x1470
-        + mg_lean * (u3 * x408 * x1239 - x411 * x1240) - x32 * x1396 + x33 * x1397
-        - x7 * x1456 - x6 * x1459);
+        + mc * (x1225 * pr106 - x1226 * pr102) + me * (x368 * x1228 - x1229 * pr160)
+        + mf * x1470 + mg_gyro * x1470 + mg_lean * (x1239 * pr161 - x411 * x1240)
+        - x32 * x1396 + x33 * x1397 - x7 * x1456 - x6 * x1459);
     du[44usize] = -(x6 * x1462 + x7 * x1461 + mc * (x47 * x1243 - x44 * x1242)
         + me * (x400 * x1248 + x368 * x1247) + mf * x1471 + mg_gyro * x1471
         - mg_lean * (x408 * x1261 + x411 * x1262) + x32 * x1425 - x33 * x1426);
@@ -5494,12 +5846,11 @@ pub fn dynamics_jacobian(
         + mg_gyro * x1472 - x6 * x1467);
     du[47usize] = -(x7 * x1468);
     du[48usize] = -(x7 * x1442);
-    du[49usize] = mg_lean * (l6 * x408 * x1275 + l6 * x411 * x1276) - x32 * x1449
-        - x33 * x1450;
+    du[49usize] = mg_lean * (x408 * pr96 + x411 * pr140) - x32 * x1449 - x33 * x1450;
     du[50usize] = 0.0;
     du[51usize] = 0.0;
     du[52usize] = x360;
-    du[53usize] = -(id22 * x326);
+    du[53usize] = -pr189;
     du[54usize] = 0.0;
     du[55usize] = 0.0;
     du[56usize] = 0.0;
@@ -5509,22 +5860,21 @@ pub fn dynamics_jacobian(
     du[60usize] = 0.0;
     du[61usize] = 0.0;
     du[62usize] = -(x322 + x323 - x1316 + x1317 + x1318 + x1325 - x1326 + x1333 - x1334
-        - d3 * x398 * (x7 * (x4 * x1221 + x3 * x5 * x1219) - x2 * x6 * x1219)
-        - me
-            * (x7 * (x4 * x77 * x1218 + x3 * x5 * x77 * x1216) - x2 * x6 * x77 * x1216));
+        - (x7 * (x4 * x1221 + x1219 * pr17) - x1219 * pr68) * pr8
+        - me * (x7 * (x1218 * pr37 + x77 * x1216 * pr17) - x1216 * pr125));
     du[63usize] = -(x341 + x1371 - x1372 - x1377 - x1382 - x4 * (x7 * x1210 + x6 * x1211)
-        - d3 * x398 * (x7 * (x5 * x1232 - u3 * x4 * x1233) + x6 * x1235)
-        - me * (x7 * (x5 * x77 * x1228 - u3 * x4 * x77 * x1229) - x6 * x77 * x1230));
+        - (x7 * (x5 * x1232 - x1233 * pr19) + x6 * x1235) * pr8
+        - me * (x7 * (x1228 * pr31 - x1229 * pr258) - x1230 * pr13));
     du[64usize] = x1409 + x1410 - x6 * x1210
-        + me * (x7 * (x4 * x77 * x1248 + x5 * x77 * x1247) + x6 * x77 * x1249)
+        + me * (x7 * (x1248 * pr37 + x1247 * pr31) + x1249 * pr13)
         + if11 * (2.0 * x115 - x167 + x204 - x1403)
         + ig11_gyro * (2.0 * x115 - x167 + x217 - x1403)
-        + d3 * x398 * (x7 * (x4 * x1253 + x5 * x1252) + x6 * x1254)
-        + x7 * (x175 + x206 + x220 - ie11 * x153 - x352 - x353);
+        + (x7 * (x4 * x1253 + x5 * x1252) + x6 * x1254) * pr8
+        + x7 * (x175 + x206 + x220 - pr117 - x352 - x353);
     du[65usize] = 0.0;
     du[66usize] = -(ie31 * x1434
-        - me * (x7 * (x4 * x77 * x1266 + x5 * x77 * x1265) - x6 * x77 * x1267)
-        - d3 * x398 * (x7 * (d3 * x4 * x1270 + d3 * x5 * x1269) - d3 * x6 * x7 * x1271));
+        - me * (x7 * (x1266 * pr37 + x1265 * pr31) - x1267 * pr13)
+        - (x7 * (x4 * pr66 + x5 * pr84) - x6 * pr101) * pr8);
     du[67usize] = x1445;
     du[68usize] = x1444;
     du[69usize] = 0.0;
@@ -5532,7 +5882,7 @@ pub fn dynamics_jacobian(
     du[71usize] = 0.0;
     du[72usize] = x1453 + x1454;
     du[73usize] = x1457 + x1458;
-    du[74usize] = -(x7 * x235 * x1402);
+    du[74usize] = -pr260;
     du[75usize] = 0.0;
     du[76usize] = -(x1465 + x1466);
     du[77usize] = 0.0;
@@ -5542,27 +5892,26 @@ pub fn dynamics_jacobian(
     du[81usize] = 0.0;
     du[82usize] = x1454;
     du[83usize] = x1458;
-    du[84usize] = -(x7 * ig22_gyro * x1402);
+    du[84usize] = -(ig22_gyro * pr73);
     du[85usize] = 0.0;
-    du[86usize] = -(ig22_gyro * x1432);
+    du[86usize] = -pr236;
     du[87usize] = 0.0;
     du[88usize] = 0.0;
     du[89usize] = 0.0;
     du[90usize] = 0.0;
     du[91usize] = 0.0;
     du[92usize] = x1347 + x1348 - x1349 + x1350 + x1351
-        - l6 * mg_lean * (x33 * x59 * x1223 + x418 * x1224);
+        - (x1223 * pr0 + x418 * x1224) * pr24;
     du[93usize] = x1390 - x1391 + x1392 - x1393 - x1394
-        + l6 * mg_lean * (x32 * x1238 - u3 * x33 * x59 * x1239 + x33 * x56 * x1240);
+        + (x32 * x1238 - x1239 * pr79 + x1240 * pr3) * pr24;
     du[94usize] = x1419 - x1420 + x1421 + x1422 + x1423
-        - l6 * mg_lean * (x32 * x1258 - x33 * x56 * x1262 - x33 * x59 * x1261);
+        - (x32 * x1258 - x1262 * pr3 - x1261 * pr0) * pr24;
     du[95usize] = 0.0;
     du[96usize] = 0.0;
     du[97usize] = 0.0;
     du[98usize] = 0.0;
     du[99usize] = c9 + ig31 * x1448
-        - l6 * mg_lean
-            * (l6 * x32 * x1274 - l6 * x33 * x56 * x1276 - l6 * x33 * x59 * x1275);
+        - (x1274 * pr62 - x1276 * pr50 - x1275 * pr32) * pr24;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -5614,7 +5963,7 @@ pub fn dynamics_jacobian(
     dr[48usize] = 0.0;
     dr[49usize] = -1.0;
 }
-/// `d(B u)/dq`, row-major. 623 operations.
+/// `d(B u)/dq`, row-major. 536 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -5646,24 +5995,33 @@ pub fn velocity_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr1 = x2 * x7;
+    let pr7 = x3 * x6;
+    let x8 = pr1 + x5 * pr7;
+    let pr19 = x3 * x7;
+    let pr18 = x2 * x5;
+    let x9 = pr19 - x6 * pr18;
+    let x10 = x2 * x6 - x5 * pr19;
+    let pr22 = x5 * pr1;
+    let x11 = pr7 + pr22;
     let x12 = -(x11.powi(2i32) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = ir0;
-    let x14 = d2 * x5;
+    let pr17 = d2 * x5;
+    let x14 = pr17;
     let x15 = d3 * x9;
     let x16 = d2 * x4;
-    let x17 = d3 * x7;
+    let pr10 = d3 * x7;
+    let x17 = pr10;
     let x18 = d3 * x6;
-    let x19 = rf * x7 * x11 * ir0;
+    let pr0 = rf * x7;
+    let pr28 = x11 * pr0;
+    let x19 = pr28 * ir0;
     let x20 = u2 * x0 - u1 * x1;
     let x21 = d1 + x18 + x19;
     let x22 = x5 * x21;
-    let x23 = d2 * x3 * x5;
+    let x23 = x3 * pr17;
     let x24 = d3 * x10;
     let x25 = d1 + x18;
     let x26 = x5 * x25;
@@ -5673,49 +6031,55 @@ pub fn velocity_constraint_jacobian(
     let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
     let x31 = x3 * ir0;
     let x32 = x6 * x11 * ir0;
-    let x33 = x8 * x11 * ir0;
+    let pr23 = x8 * x11;
+    let x33 = pr23 * ir0;
     let x34 = x11.powi(2i32) * ir0;
     let x35 = x10.powi(2i32) * ir0;
-    let x36 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let pr27 = x10.powi(2i32) * x11.powi(2i32);
+    let x36 = pr27 * ir0.powi(3i32);
     let x37 = x10 * ir0;
-    let x38 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr26 = x10 * x11.powi(2i32);
+    let x38 = pr26 * ir0.powi(3i32);
     let x39 = x37 + x38;
     let x40 = x3 * x25;
     let x41 = x11.powi(2i32) * ir0.powi(3i32);
     let x42 = x13 + x41;
-    let x43 = x9 * x10 * ir0;
-    let x44 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr5 = x9 * x10;
+    let x43 = pr5 * ir0;
+    let pr29 = x11.powi(2i32) * pr5;
+    let x44 = pr29 * ir0.powi(3i32);
     let x45 = x9 * ir0;
-    let x46 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr24 = x9 * x11.powi(2i32);
+    let x46 = pr24 * ir0.powi(3i32);
     let x47 = x45 + x46;
     let x48 = x17 - rf * (x32 - x7 * x47);
     let x49 = x11.powi(4i32) * ir0.powi(3i32);
-    let x50 = rf * x5 * x7 * x39;
+    let x50 = x5 * x39 * pr0;
     let x51 = x23
         + x4
             * (x40
-                - rf * x7
-                    * (x2
-                        * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x30));
+                - (x2
+                    * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
+                        - 3.0 * (pr26 * ir0.powi(5i32))
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x30)
+                    * pr0);
     let x52 = x24
         + rf
-            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - x8 * x11 * ir0.powi(3i32)
-                - x9 * x10 * ir0.powi(3i32)
-                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
+                - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+                + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
     let x53 = x6 * x47;
     let x54 = x7 * x11 * ir0;
-    let x55 = x31 - x2 * x10 * x11 * ir0.powi(3i32);
-    let x56 = d2 + rf * x2 * x4 * x7.powi(2i32) * x42;
+    let pr4 = x10 * x11;
+    let x55 = x31 - x2 * pr4 * ir0.powi(3i32);
+    let pr15 = rf * x2;
+    let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
     let x57 = x17
         + rf
             * (x7
                 * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
-                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    - 3.0 * (pr24 * ir0.powi(5i32))
                     + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
     let x58 = x8 * ir0;
     dq[0usize] = 0.0;
@@ -5726,26 +6090,26 @@ pub fn velocity_constraint_jacobian(
             * (x15 - x28
                 - rf
                     * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
-                        + x10.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x49
+                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
+                        + x49
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
+    let pr8 = x4.powi(2i32) * pr1;
+    let pr12 = u5 * x2;
+    let pr6 = u7 * x4;
     dq[4usize] = u4 * x51
-        - u5 * x2
-            * (x16 - x26
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
-                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x30))
-        + u7 * x2 * x4 * x57;
+        - (x16 - x26
+            + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
+                - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x30) * pr0)
+            * pr12 + x2 * x57 * pr6;
     dq[5usize] = 0.0;
-    dq[6usize] = u4 * x52 + u5 * x2 * x4 * x57
+    let pr25 = x9.powi(2i32) * x11.powi(2i32);
+    dq[6usize] = u4 * x52 + x4 * x57 * pr12
         - u7
             * (x15
                 - rf
                     * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr25 * ir0.powi(5i32)) - 5.0 * (pr25 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0)));
     dq[7usize] = 0.0;
@@ -5774,71 +6138,71 @@ pub fn velocity_constraint_jacobian(
     dq[30usize] = 0.0;
     dq[31usize] = 0.0;
     dq[32usize] = x20;
+    let pr9 = u8 * rf;
     dq[33usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
-        - u7 * rf * x4 * (x6 * x39 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32))
-        + u8 * rf * (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)));
+        - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
+        + (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+    let pr20 = x3 * x11;
+    let pr3 = x4 * pr0;
+    let pr14 = u8 * pr3;
     dq[34usize] = -(u5
-        * (x4 * (d1 + x18 + x19 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
-            + x5 * x56) + u3 * (x23 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x39) + x40))
+        * (x4 * (d1 + x18 + x19 - x2.powi(2i32) * pr28 * ir0.powi(3i32)) + x5 * x56)
+        + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
         - u7
-            * (d3 * x5 * x7
-                + rf
-                    * (x2 * x4.powi(2i32) * x7 * (x6 * x42 - x3 * x11 * ir0.powi(3i32))
-                        + x5 * (x31 - x32))) + u8 * rf * x4 * x7 * x55);
+            * (x5 * pr10
+                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x31 - x32)))
+        + x55 * pr14);
     dq[35usize] = 0.0;
-    dq[36usize] = -(u8 * rf * (x58 + x9 * x10 * x11 * ir0.powi(3i32))
-        + u5 * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x48)
+    let pr2 = x9 * x11;
+    dq[36usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
+        + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
         + u3 * (x24 + rf * (x33 + x43 + x44))
-        + u7 * x4 * (x18 + rf * (x53 + x54 - x3 * x9 * x11 * ir0.powi(3i32))));
+        + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
     dq[37usize] = 0.0;
     dq[38usize] = 0.0;
     dq[39usize] = 0.0;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
     dq[42usize] = x27;
-    dq[43usize] = u8 * rf * x4 * x7 * x10 * x11 * ir0.powi(3i32)
-        + u3 * rf * x4 * x7 * x39
-        + u5 * (x2 * (x14 + x4 * x21) + rf * x3 * x4 * x7 * x39)
+    let pr30 = x39 * pr3;
+    let pr16 = rf * x6;
+    let pr11 = x8 * x11.powi(2i32);
+    dq[43usize] = pr4 * pr14 * ir0.powi(3i32) + u3 * pr30
+        + u5 * (x2 * (x14 + x4 * x21) + x3 * pr30)
         - u4
-            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x17 - rf * x6 * x11 * ir0 - x50)
-                + x3 * (rr - x16 + x22 - rf * x6 * x39))
+            * (rf * pr4 * ir0.powi(3i32) + x2 * (x17 - x11 * pr16 * ir0 - x50)
+                + x3 * (rr - x16 + x22 - x39 * pr16))
         - u7
             * (d3 * x11
                 + rf
-                    * (x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
-                        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32)));
-    dq[44usize] = -(u7 * x4
-        * (d3 * x3 * x7
-            + rf
-                * (x13
-                    + x2 * x7
-                        * (x5 * x11 * ir0.powi(3i32) - x58
-                            - x8 * x11.powi(2i32) * ir0.powi(3i32))
-                    - x3 * x6 * x11 * ir0))
-        - u3 * (x16 - x26 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x42))
-        + u5 * x3 * (x22 - x4 * x56)
+                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3i32) - x8 * x10 * ir0
+                        - x10 * pr11 * ir0.powi(3i32)));
+    let pr21 = x5 * x11;
+    let pr13 = u5 * x3;
+    dq[44usize] = -((x3 * pr10
+        + rf
+            * (x13 + (pr21 * ir0.powi(3i32) - x58 - pr11 * ir0.powi(3i32)) * pr1
+                - x11 * pr7 * ir0)) * pr6
+        - u3 * (x16 - x26 - (pr21 * ir0 - x42 * pr8) * pr0) + (x22 - x4 * x56) * pr13
         - u4
-            * (rf * x2 * x3 * x4 * x6 * x7 * x42
+            * (x2 * x42 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + rf * x7 * (x29 + x2 * x5 * x7 * x42))
-                        - rf * x4 * x7 * x11 * ir0.powi(3i32)))
-        + u8 * rf * x7 * (x5 * ir0 - x2 * x4.powi(2i32) * x7 * x11 * ir0.powi(3i32)));
+                    * (x14 + x4 * (d1 + x18 + (x29 + x42 * pr22) * pr0)
+                        - x11 * pr3 * ir0.powi(3i32)))
+        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
     dq[45usize] = 0.0;
-    dq[46usize] = x4
-        * (u8 * rf * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32)) - u5 * x3 * x48)
-        + u4
-            * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x48
-                - x3 * (x18 + rf * (x53 + x54)))
+    dq[46usize] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3i32)) * pr9 - x48 * pr13)
+        + u4 * (rf * pr2 * ir0.powi(3i32) - x48 * pr18 - x3 * (x18 + rf * (x53 + x54)))
         - u7
             * (d3 * x8
                 - rf
-                    * (x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
-                        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32))) - u3 * x4 * x48;
+                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3i32) - x8 * x9 * ir0
+                        - x9 * pr11 * ir0.powi(3i32))) - u3 * x4 * x48;
     dq[47usize] = 0.0;
     dq[48usize] = 0.0;
     dq[49usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2478 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2038 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -5879,24 +6243,35 @@ pub fn acceleration_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr7 = x2 * x7;
+    let pr8 = x3 * x6;
+    let x8 = pr7 + x5 * pr8;
+    let pr17 = x3 * x7;
+    let pr21 = x2 * x6;
+    let x9 = pr17 - x5 * pr21;
+    let x10 = pr21 - x5 * pr17;
+    let pr67 = x5 * pr7;
+    let x11 = pr8 + pr67;
     let x12 = -(x11.powi(2i32) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = ir0;
     let x14 = d1 * x4;
-    let x15 = d2 * x5;
+    let pr59 = d2 * x5;
+    let x15 = pr59;
     let x16 = x14 + x15;
     let x17 = d3 * x9;
     let x18 = d1 * x5;
     let x19 = d2 * x4;
-    let x20 = d3 * x7;
-    let x21 = d3 * x6;
-    let x22 = rf * x6 * x11 * ir0;
-    let x23 = rf * x7 * x11 * ir0;
+    let pr61 = d3 * x7;
+    let x20 = pr61;
+    let pr60 = d3 * x6;
+    let x21 = pr60;
+    let pr68 = x6 * x11;
+    let x22 = rf * pr68 * ir0;
+    let pr6 = rf * x7;
+    let pr87 = x11 * pr6;
+    let x23 = pr87 * ir0;
     let x24 = u1 * x0;
     let x25 = u2 * x1;
     let x26 = u2 * x0;
@@ -5904,72 +6279,98 @@ pub fn acceleration_constraint_jacobian(
     let x28 = x26 - x27;
     let x29 = d1 + x21 + x23;
     let x30 = x5 * x29;
-    let x31 = d2 * x3 * x5;
+    let x31 = x3 * pr59;
     let x32 = d3 * x10;
     let x33 = u5 * d2;
-    let x34 = u5 * d2 * x5;
-    let x35 = u7 * d3 * x6;
-    let x36 = u7 * d3 * x7;
+    let pr2 = u5 * x5;
+    let x34 = d2 * pr2;
+    let pr12 = u7 * x6;
+    let x35 = d3 * pr12;
+    let pr25 = u7 * d3;
+    let x36 = x7 * pr25;
     let x37 = d1 + x21;
     let x38 = x5 * x37;
-    let x39 = u3 * x3;
-    let x40 = u4 * x5;
-    let x41 = u4 * x3 * x4 * x7;
-    let x42 = u5 * x5 * x6;
-    let x43 = u7 * x4 * x7;
-    let x44 = u7 * x4 * x6;
-    let x45 = u5 * x5 * x7;
-    let x46 = u4 * x2 * x4 * x7;
+    let pr34 = u3 * x3;
+    let x39 = pr34;
+    let pr52 = u4 * x5;
+    let x40 = pr52;
+    let pr0 = x4 * x7;
+    let pr11 = u4 * x3;
+    let x41 = pr0 * pr11;
+    let x42 = x6 * pr2;
+    let x43 = u7 * pr0;
+    let pr65 = x4 * pr12;
+    let x44 = pr65;
+    let pr69 = x7 * pr2;
+    let x45 = pr69;
+    let pr4 = u4 * x2;
+    let x46 = pr0 * pr4;
     let x47 = -(u3 * x1);
-    let x48 = u3 * x0;
-    let x49 = -(u3 * x0);
+    let pr51 = u3 * x0;
+    let x48 = pr51;
+    let x49 = -pr51;
     let x50 = x24 + x25;
-    let x51 = u5 * x4 * x29;
+    let pr16 = u5 * x4;
+    let x51 = x29 * pr16;
     let x52 = rr + x18 - x19;
-    let x53 = u7 * x5;
+    let pr36 = u7 * x5;
+    let x53 = pr36;
     let x54 = u4 + x53;
-    let x55 = u5 * x4 * x6;
+    let x55 = x6 * pr16;
     let x56 = x55 - x7 * x54;
     let x57 = u7 + x40;
-    let x58 = x3 * x56 + x2 * x6 * x57;
+    let x58 = x3 * x56 + x57 * pr21;
     let x59 = x2 * x52;
     let x60 = u4 + 2.0 * x53;
-    let x61 = x3 * x6 * x57 - x2 * x56;
-    let x62 = u5 * x4 * x7;
+    let x61 = x57 * pr8 - x2 * x56;
+    let pr35 = u5 * pr0;
+    let x62 = pr35;
     let x63 = x6 * x54 + x62;
-    let x64 = x2 * x63 - x3 * x7 * x57;
+    let x64 = x2 * x63 - x57 * pr17;
     let x65 = x11 * ir0;
     let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
     let x67 = x3 * ir0;
-    let x68 = x6 * x11 * ir0;
+    let x68 = pr68 * ir0;
     let x69 = x67 - x68;
-    let x70 = x8 * x11 * ir0;
+    let pr70 = x8 * x11;
+    let x70 = pr70 * ir0;
     let x71 = 2.0 * x55 - x7 * x60;
     let x72 = 2.0 * u7 + x40;
-    let x73 = u5.powi(2i32) * x2 * x5 * x6 + u4 * (x3 * x71 + x2 * x6 * x72)
-        + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * x9);
+    let pr20 = u5.powi(2i32) * x5;
+    let pr9 = u5 * x2;
+    let pr100 = pr0 * pr9;
+    let x73 = pr20 * pr21 + u4 * (x3 * x71 + x72 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
     let x74 = 2.0 * x62 + x6 * x60;
-    let x75 = u5.powi(2i32) * x2 * x5 * x7 + u4 * (x3 * x74 + x2 * x7 * x72)
-        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x11);
+    let pr39 = x4 * x6;
+    let pr56 = u7 * x11;
+    let x75 = pr7 * pr20 + u4 * (x3 * x74 + x72 * pr7)
+        - u7 * (2.0 * (pr9 * pr39) - pr56);
     let x76 = 2.0 * x14 + 2.0 * x15;
     let x77 = x3 * x63;
-    let x78 = x2 * x7 * x57;
+    let x78 = x57 * pr7;
     let x79 = x77 + x78;
     let x80 = u5 * x29;
     let x81 = x64 * ir0;
-    let x82 = x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let pr5 = x11.powi(2i32) * x64;
+    let x82 = pr5 * ir0.powi(3i32);
     let x83 = x81 + x82;
-    let x84 = u7 * x6 * x11 * ir0;
+    let x84 = x11 * pr12 * ir0;
     let x85 = rf * (x84 + x7 * x83);
     let x86 = x36 - x85;
-    let x87 = u4 * x2 * ir0;
-    let x88 = x3 * x11 * x64 * ir0.powi(3i32);
-    let x89 = u7 * x7 * x11 * ir0;
+    let x87 = pr4 * ir0;
+    let pr14 = x11 * x64;
+    let x88 = x3 * pr14 * ir0.powi(3i32);
+    let pr27 = u7 * x7;
+    let x89 = x11 * pr27 * ir0;
     let x90 = x6 * x83;
-    let x91 = x10 * x64 * ir0;
-    let x92 = x10 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x93 = x11 * x79 * ir0;
-    let x94 = x10 * x11 * x64 * ir0.powi(3i32);
+    let pr45 = x10 * x64;
+    let x91 = pr45 * ir0;
+    let pr76 = x10 * pr5;
+    let x92 = pr76 * ir0.powi(3i32);
+    let pr82 = x11 * x79;
+    let x93 = pr82 * ir0;
+    let pr3 = x10 * x11;
+    let x94 = x64 * pr3 * ir0.powi(3i32);
     let x95 = x79 * ir0;
     let x96 = u4 * (rr - x19 + x30);
     let x97 = u4 * (x20 - x22);
@@ -5977,240 +6378,263 @@ pub fn acceleration_constraint_jacobian(
     let x99 = u3 * x11 * ir0 + u8 * ir0;
     let x100 = u5 * ir0;
     let x101 = x11 * x58 * ir0;
-    let x102 = x8 * x64 * ir0;
-    let x103 = x8 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x104 = u5 * x5 * x29;
-    let x105 = u5 * x4 * x86;
+    let pr42 = x8 * x64;
+    let x102 = pr42 * ir0;
+    let x103 = x8 * pr5 * ir0.powi(3i32);
+    let x104 = x29 * pr2;
+    let x105 = x86 * pr16;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = u4 * x3 * x52;
+    let x107 = x52 * pr11;
     let x108 = x42 + x43;
-    let x109 = u4 * x2 * x4 * x6 - x3 * x108;
+    let x109 = pr4 * pr39 - x3 * x108;
     let x110 = x44 - x45;
     let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
     let x112 = u7 * x8;
     let x113 = x10.powi(2i32) * ir0;
-    let x114 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let pr78 = x10.powi(2i32) * x11.powi(2i32);
+    let x114 = pr78 * ir0.powi(3i32);
     let x115 = x106 - x113 - x114;
     let x116 = x10 * ir0;
-    let x117 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr10 = x10 * x11.powi(2i32);
+    let x117 = pr10 * ir0.powi(3i32);
     let x118 = x116 + x117;
     let x119 = x41 - x2 * x110;
     let x120 = x3 * x37;
     let x121 = x11.powi(2i32) * ir0.powi(3i32);
     let x122 = x13 + x121;
-    let x123 = x9 * x10 * ir0;
-    let x124 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr22 = x9 * x10;
+    let x123 = pr22 * ir0;
+    let pr73 = x9 * pr10;
+    let x124 = pr73 * ir0.powi(3i32);
     let x125 = x70 + x123 + x124;
     let x126 = x9 * ir0;
-    let x127 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr18 = x9 * x11.powi(2i32);
+    let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
     let x129 = x68 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
-    let x132 = rf * x5 * x7 * x118;
+    let pr32 = x118 * pr6;
+    let x132 = x5 * pr32;
     let x133 = x31
         + x4
             * (x120
-                - rf * x7
-                    * (x2
-                        * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x66));
-    let x134 = x4 * (d1 + x21 + rf * x7 * (x65 + x2 * x5 * x7 * x122));
+                - (x2
+                    * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                        - 3.0 * (pr10 * ir0.powi(5i32))
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x66)
+                    * pr6);
+    let x134 = x4 * (d1 + x21 + (x65 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - x8 * x11 * ir0.powi(3i32)
-                - x9 * x10 * ir0.powi(3i32)
-                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+                - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+                + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
     let x137 = x6 * x128;
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x67 - x2 * x10 * x11 * ir0.powi(3i32);
-    let x142 = d2 + rf * x2 * x4 * x7.powi(2i32) * x122;
+    let x141 = x67 - x2 * pr3 * ir0.powi(3i32);
+    let pr28 = rf * x4;
+    let pr30 = x7.powi(2i32) * x122;
+    let x142 = d2 + x2 * pr28 * pr30;
     let x143 = x20
         + rf
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
-                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    - 3.0 * (pr18 * ir0.powi(5i32))
                     + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
-    let x144 = x6 * x118 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32);
-    let x145 = x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
-        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32);
-    let x146 = x6 * x122 - x3 * x11 * ir0.powi(3i32);
+    let pr41 = x6 * x118;
+    let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+    let pr1 = x9 * x11;
+    let x145 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
+        - x8 * pr10 * ir0.powi(3i32);
+    let pr62 = x3 * x11;
+    let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
     let x147 = x5 * x69;
     let x148 = x8 * ir0;
-    let x149 = x5 * x11 * ir0.powi(3i32) - x148 - x8 * x11.powi(2i32) * ir0.powi(3i32);
-    let x150 = x3 * x6 * x11 * ir0;
-    let x151 = x3 * x9 * x11 * ir0.powi(3i32);
+    let pr66 = x5 * x11;
+    let pr31 = x8 * x11.powi(2i32);
+    let x149 = pr66 * ir0.powi(3i32) - x148 - pr31 * ir0.powi(3i32);
+    let x150 = x11 * pr8 * ir0;
+    let x151 = x3 * pr1 * ir0.powi(3i32);
     let x152 = x137 + x138 - x151;
-    let x153 = x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
-        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
+        - x8 * pr18 * ir0.powi(3i32);
     let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x155 = x148 + x9 * x10 * x11 * ir0.powi(3i32);
-    let x156 = u4 * d2 * x2;
+    let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
+    let x156 = d2 * pr4;
     let x157 = 2.0 * u4 + 2.0 * x53;
     let x158 = 2.0 * x42 + 2.0 * x43;
     let x159 = 2.0 * x44 - 2.0 * x45;
-    let x160 = x2 * (x4 * x7 * x111 + 2.0 * (u5 * u7 * x5 * x6)) + u4 * x3 * x159;
-    let x161 = u4 * x2 * x16;
+    let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
+    let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
     let x163 = x0 * u2d - x1 * u1d - u3 * x50;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+    let pr15 = x11.powi(3i32) * x64;
+    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
         - x11.powi(2i32) * x79 * ir0.powi(3i32);
-    let x166 = x7 * x165 + u7 * x6 * x118;
-    let x167 = x10 * x64 * ir0.powi(3i32);
-    let x168 = x10 * x11.powi(2i32) * x64 * ir0.powi(5i32);
-    let x169 = x11 * x79 * ir0.powi(3i32);
+    let x166 = x7 * x165 + x118 * pr12;
+    let x167 = pr45 * ir0.powi(3i32);
+    let x168 = pr76 * ir0.powi(5i32);
+    let x169 = pr82 * ir0.powi(3i32);
     let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
     let x171 = x6 * x165;
-    let x172 = u4 * x10 * x11 * ir0.powi(3i32);
-    let x173 = x11 * x64 * ir0.powi(3i32);
+    let x172 = u4 * pr3 * ir0.powi(3i32);
+    let x173 = pr14 * ir0.powi(3i32);
     let x174 = x172 + x173;
-    let x175 = u7 * x7 * x118;
+    let x175 = x118 * pr27;
     let x176 = x3 * x110;
     let x177 = x46 + x176;
-    let x178 = 3.0 * x173 + 3.0 * (x11.powi(3i32) * x64 * ir0.powi(5i32));
-    let x179 = u7 * x6 * x122 + x7 * x178;
+    let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
+    let x179 = x122 * pr12 + x7 * x178;
     let x180 = x119 * ir0;
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
-    let x182 = x2 * x4 * x179 - x180 - x181;
+    let pr37 = x2 * x4;
+    let x182 = x179 * pr37 - x180 - x181;
     let x183 = x64 * ir0.powi(3i32);
-    let x184 = x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
-    let x187 = u7 * x7 * x122;
+    let x187 = x122 * pr27;
     let x188 = u3 * x165;
     let x189 = x167 + 3.0 * x168 - x169;
     let x190 = u8 * x189;
-    let x191 = x10 * x11 * u8d * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * x11 * x64 * ir0.powi(3i32) + u3 * x83;
-    let x193 = x180 + x181 + u5 * x11 * ir0;
-    let x194 = x11 * x119 * ir0.powi(3i32);
+    let x191 = u8d * pr3 * ir0.powi(3i32);
+    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x83;
+    let pr53 = u5 * x11;
+    let x193 = x180 + x181 + pr53 * ir0;
+    let pr47 = x11 * x119;
+    let x194 = pr47 * ir0.powi(3i32);
     let x195 = x100 + x194;
-    let x196 = x9 * x11 * x64 * ir0.powi(3i32);
+    let x196 = x64 * pr1 * ir0.powi(3i32);
     let x197 = x61 * ir0;
-    let x198 = x9 * x11.powi(3i32) * x64 * ir0.powi(5i32);
+    let x198 = x9 * pr15 * ir0.powi(5i32);
     let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
-    let x200 = u7 * x11 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
+    let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
     let x201 = x81 + x82 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let x204 = x9 * x64 * ir0.powi(3i32);
-    let x205 = x9 * x11.powi(2i32) * x64 * ir0.powi(5i32);
-    let x206 = x204 + 3.0 * x205 + x11 * x61 * ir0.powi(3i32);
+    let pr71 = x9 * x64;
+    let x204 = pr71 * ir0.powi(3i32);
+    let pr72 = x9 * pr5;
+    let x205 = pr72 * ir0.powi(5i32);
+    let pr79 = x11 * x61;
+    let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
-    let x209 = x8 * x11 * x64 * ir0.powi(3i32);
+    let x209 = x8 * pr14 * ir0.powi(3i32);
     let x210 = x58 * ir0;
     let x211 = u3 * x118;
-    let x212 = u8 * x10 * x11 * ir0.powi(3i32);
+    let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
-    let x214 = x9 * x64 * ir0;
-    let x215 = x9 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x216 = u5 * rf * x4 * x7 * x118;
+    let x214 = pr71 * ir0;
+    let x215 = pr72 * ir0.powi(3i32);
+    let pr13 = rf * pr0;
+    let pr33 = x118 * pr13;
+    let x216 = u5 * pr33;
     let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
-    let x218 = u5 * x3 * x29;
+    let pr19 = u5 * x3;
+    let x218 = x29 * pr19;
     let x219 = u3 * x129;
-    let x220 = u8 * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32));
-    let x221 = u4 * x140 + u5 * x4 * x130;
+    let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
+    let x221 = u4 * x140 + x130 * pr16;
     let x222 = 2.0 * x55 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
     let x224 = 2.0 * x62 + x6 * x157;
-    let x225 = x3 * x224 + x2 * x7 * x223;
+    let x225 = x3 * x224 + x223 * pr7;
     let x226 = 2.0 * x41 - x2 * x159;
-    let x227 = x3 * x6 * x223 - x2 * x222;
-    let x228 = rf * (x84 + x7 * (x81 + x82 + u5 * x2 * x4 * x7 * x122));
+    let x227 = x223 * pr8 - x2 * x222;
+    let x228 = rf * (x84 + x7 * (x81 + x82 + x122 * pr100));
     let x229 = x81 + x82 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
+    let pr94 = x64.powi(2i32) * pr3;
+    let pr91 = x64 * x79;
+    let pr23 = x11.powi(3i32) * x64.powi(2i32);
+    let pr77 = x10 * pr23;
+    let pr97 = x79 * pr5;
+    let pr48 = x11.powi(5i32) * x64.powi(2i32);
+    let pr24 = x11.powi(4i32) * x64;
+    let pr46 = x10 * x75;
+    let pr95 = x75 * pr10;
     dq[3usize] = rf
         * (x66
-            * (u5.powi(2i32) * x3 * x5 * x7 - u4 * (x2 * x74 - x3 * x7 * x72)
-                - u7 * (2.0 * (u5 * x3 * x4 * x6) + u7 * x10))
-            + 9.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(5i32))
-            - 2.0 * (x64 * x79 * ir0.powi(3i32))
-            + 15.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-            - 6.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(5i32))
-            - 12.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(3i32))
-            - 27.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-            + 10.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(3i32))
-            - 15.0 * (x10 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x11.powi(4i32) * x64 * x79 * ir0.powi(5i32))
-            + 4.0 * (x64 * x79 * ir0) - x10 * x75 * ir0.powi(3i32)
-            - 3.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(5i32))
-            + 5.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(3i32))
-            + 3.0 * (x10 * x11.powi(4i32) * x75 * ir0.powi(5i32))
-            + 2.0 * (x10 * x75 * ir0))
+            * (pr17 * pr20 - u4 * (x2 * x74 - x72 * pr17)
+                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
+            - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
+            - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
+            - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
+            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x79 * pr24 * ir0.powi(5i32))
+            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
+            + 5.0 * (pr95 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (u5.powi(2i32) * x3 * x5 * x6 + u4 * (x3 * x6 * x72 - x2 * x71)
-                + u7 * (2.0 * (u5 * x3 * x4 * x7) + x112)) + u5d * x133 + u7d * x136
+            * (pr8 * pr20 + u4 * (x72 * pr8 - x2 * x71)
+                + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
             * (x17 - x59
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
-                        + x10.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x131
+                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
+                        + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - u5 * x2 * x76);
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x76 * pr9);
+    let pr80 = x11 * x64.powi(2i32);
+    let pr88 = x11.powi(2i32) * x75;
+    let pr38 = x2 * pr0;
+    let pr92 = x64 * x119;
+    let pr98 = x119 * pr5;
+    let pr83 = x11 * x160;
+    let pr40 = x4.powi(2i32) * pr7;
+    let pr99 = x143 * pr37;
     dq[4usize] = rf
-        * (x2 * x4 * x7
-            * (9.0 * (x11 * x64.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-                - 12.0 * (x11 * x64.powi(2i32) * ir0.powi(3i32))
-                - 27.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-                - 15.0 * (x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-                - x75 * ir0.powi(3i32) - 3.0 * (x11.powi(2i32) * x75 * ir0.powi(5i32))
-                + 5.0 * (x11.powi(2i32) * x75 * ir0.powi(3i32))
-                + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0))
-            - 2.0 * (x64 * x119 * ir0.powi(3i32))
-            - 6.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(5i32))
-            + 10.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(3i32))
-            + 6.0 * (x11.powi(4i32) * x64 * x119 * ir0.powi(5i32))
-            + 4.0 * (x64 * x119 * ir0) - x11 * x160 * ir0.powi(3i32)
-            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (x11 * x160 * ir0))
-        + u4 * (x161 - u5 * x3 * x162) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (u5 * u7 * x5 * x7) - x4 * x6 * x111) + u4 * x3 * x158)
-        + u4d * x133
+        * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
+            - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x75 * ir0.powi(3i32)
+            - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0)) * pr38
+            - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
+            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
+            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
+            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
+        + u4 * (x161 - x162 * pr19) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x111 * pr39) + x158 * pr11) + u4d * x133
         - x2 * u5d
             * (x19 - x38
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
-                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x66))
-        + x2 * x4 * u7d * x143;
+                + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                    - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x66) * pr6)
+        + u7d * pr99;
     dq[5usize] = 0.0;
+    let pr93 = x64.powi(2i32) * pr1;
+    let pr89 = x61 * x64;
+    let pr74 = x9 * pr23;
+    let pr90 = x61 * pr5;
+    let pr81 = x11 * x73;
+    let pr44 = x9 * x75;
+    let pr96 = x75 * pr18;
+    let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
-        * (9.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x61 * x64 * ir0.powi(3i32))
-            + 15.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(5i32))
-            - 12.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(3i32))
-            - 27.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-            - 10.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(3i32))
-            - 15.0 * (x9 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-            - 6.0 * (x11.powi(4i32) * x61 * x64 * ir0.powi(5i32))
-            - 4.0 * (x61 * x64 * ir0) + x11 * x73 * ir0.powi(3i32)
-            - x9 * x75 * ir0.powi(3i32)
-            - 3.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(5i32))
-            - x11.powi(3i32) * x73 * ir0.powi(3i32)
-            + 5.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(3i32))
-            + 3.0 * (x9 * x11.powi(4i32) * x75 * ir0.powi(5i32))
-            - 2.0 * (x11 * x73 * ir0) + 2.0 * (x9 * x75 * ir0)) + d3 * x75 - u4d * x136
-        - x2 * x4 * u5d * x143
+        * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
+            + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
+            - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
+            - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
+            - 6.0 * (x61 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            + 5.0 * (pr96 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
+            + 2.0 * (pr44 * ir0)) + d3 * x75 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
                     * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0))));
     dq[7usize] = 0.0;
@@ -6239,22 +6663,24 @@ pub fn acceleration_constraint_jacobian(
     dq[30usize] = 0.0;
     dq[31usize] = 0.0;
     dq[32usize] = x163;
+    let pr57 = rf * x166;
     dq[33usize] = rf
-        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - u5 * x5 * x144)
+        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
             + u3
-                * (3.0 * (x10.powi(2i32) * x11 * x64 * ir0.powi(3i32))
-                    - 2.0 * (x11 * x64 * ir0) - 2.0 * (x10 * x79 * ir0)
-                    - x11.powi(3i32) * x64 * ir0.powi(3i32)
-                    + 3.0 * (x10.powi(2i32) * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                    - 2.0 * (x10 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+                * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
+                    - 2.0 * (x10 * x79 * ir0) - pr15 * ir0.powi(3i32)
+                    + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
+                    - 2.0 * (x79 * pr10 * ir0.powi(3i32)))
             - u8
                 * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
-                    - 3.0 * (x10.powi(2i32) * x11.powi(2i32) * x64 * ir0.powi(5i32))
-                    + 2.0 * (x10 * x11 * x79 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - u5 * x2 * x16)
-        - u5.powi(2i32) * rf * x4 * x7 * x118 - u5 * rf * x5 * x166
-        - u5d * (x132 + rf * x141) + u3d * (x17 - x59 - rf * x115)
-        + rf * x4 * u7d * x144;
+                    - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
+                    + 2.0 * (x79 * pr3 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - x16 * pr9)
+        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
+        + u3d * (x17 - x59 - rf * x115) + u7d * x144 * pr28;
+    let pr50 = pr9 * pr30;
+    let pr102 = pr28 * pr50;
+    let pr54 = u5 * x182;
     dq[34usize] = x105
         + rf
             * (x4
@@ -6262,142 +6688,123 @@ pub fn acceleration_constraint_jacobian(
                     * (x2
                         * (u7
                             * (x4
-                                * (x186 - u4 * x2 * x11 * ir0.powi(3i32) - x3 * x185 - x187)
-                                - u5 * x5 * x146) + x188
-                            + u5 * (x2 * x185 - u4 * x3 * x11 * ir0.powi(3i32)) + x190
+                                * (x186 - x11 * pr4 * ir0.powi(3i32) - x3 * x185 - x187)
+                                - x146 * pr2) + x188
+                            + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
                             + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + u7 * x5 * (x87 + x88 + x89 - x90)
-                - u5 * x2 * x11 * x119 * ir0.powi(3i32)
-                - u8 * (x10 * x11 * x119 * ir0.powi(3i32) + x177 * ir0)
+                + (x87 + x88 + x89 - x90) * pr36 - pr9 * pr47 * ir0.powi(3i32)
+                - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
                 - u3
-                    * (x10 * x119 * ir0 + x10 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                    * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
                         + x11 * x177 * ir0))
-        + u5
-            * (x4 * (x36 - u5 * rf * x2 * x4 * x7.powi(2i32) * x122 - d2 * (u5 + x39))
-                + x5 * (x80 + u3 * d1 * x3))
-        + x5 * (u7.powi(2i32) * d3 * x6 - u5 * rf * x7 * x182)
+        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x80 + d1 * pr34))
+        + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
-            * (x4 * (d1 + x21 + x23 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
-                + x5 * x142)
-        - u3d * (x31 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x118) + x120))
-        + u7d * (d3 * x5 * x7 + rf * (x2 * x4.powi(2i32) * x7 * x146 + x147))
-        - u3 * (d3 * x109 + x161);
+            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
+        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x118) * pr6 + x120))
+        + u7d * (x5 * pr61 + rf * (x146 * pr40 + x147)) - u3 * (d3 * x109 + x161);
     dq[35usize] = 0.0;
+    let pr64 = x4 * x130;
+    let pr58 = rf * pr1;
+    let pr29 = x5 * x130;
+    let pr63 = x4 * u7d;
     dq[36usize] = rf
         * (u7
-            * (x4 * (x3 * x206 + u4 * x2 * x9 * x11 * ir0.powi(3i32) - x207 - x208)
-                + u5 * x5 * x152)
-            + u5 * (u4 * x3 * x9 * x11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x9 * x10 * x64 * ir0.powi(3i32)
-                    + 3.0 * (x9 * x10 * x11.powi(2i32) * x64 * ir0.powi(5i32))
-                    + x10 * x11 * x61 * ir0.powi(3i32) + x210
-                    - x9 * x11 * x79 * ir0.powi(3i32))
+                * (x209 + x64 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x61 * pr3 * ir0.powi(3i32)
+                    + x210 - x79 * pr1 * ir0.powi(3i32))
             - u3
-                * (x101 + x102 + x103 + 3.0 * (x9 * x10 * x11 * x64 * ir0.powi(3i32))
-                    + x10 * x61 * ir0
-                    + 3.0 * (x9 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                    + x10 * x11.powi(2i32) * x61 * ir0.powi(3i32) - x9 * x79 * ir0
-                    - x9 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
-        + d3 * (u7 * x108 + u3 * x79) + u5.powi(2i32) * x4 * x130 + u5 * x5 * x203
-        - u5d * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x130)
-        - u3d * (x32 + rf * x125) - x4 * u7d * (x21 + rf * x152);
+                * (x101 + x102 + x103 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
+                    + x10 * x61 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x61 * pr10 * ir0.powi(3i32) - x9 * x79 * ir0
+                    - x79 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x79)
+        + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
+        - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
     dq[37usize] = 0.0;
     dq[38usize] = 0.0;
     dq[39usize] = 0.0;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
     dq[42usize] = x164;
+    let pr43 = x8 * pr15;
+    let pr26 = u4 * rf;
     dq[43usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * x10 * x11 * ir0.powi(3i32)) + x10 * x58 * ir0
-                + x10 * x11.powi(2i32) * x58 * ir0.powi(3i32) - x11 * x61 * ir0
-                + 3.0 * (x8 * x10 * x11 * x64 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0
-                - x215 + 3.0 * (x8 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                - x8 * x11.powi(2i32) * x79 * ir0.powi(3i32) - x5 * x189)
-            + x7 * (x4 * (x188 + x190 + x191) - u5 * x5 * x213) - u4 * x189)
-        - u7 * d3 * x64 + rf * x4 * x7 * u3d * x118
-        + u5d * (x2 * (x15 + x4 * x29) + rf * x3 * x4 * x7 * x118)
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x58 * ir0
+                + x58 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0 - x215
+                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x79 * pr31 * ir0.powi(3i32)
+                - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
+        - x64 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
-            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
-                + x3 * (rr - x19 + x30 - rf * x6 * x118)) - u7d * (d3 * x11 + rf * x145)
+            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
+                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
         - x3
-            * (u4 * (x51 + x5 * x98) - u4 * rf * (x171 - x175)
-                + u5.powi(2i32) * rf * x5 * x7 * x118 - u5 * rf * x4 * x166
-                + u4 * (x34 + x51 - x97 + u4 * rf * x5 * x7 * x118))
+            * (u4 * (x51 + x5 * x98) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x34 + x51 - x97 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (u5 * d2 * x4 - x104)
-                - u4 * rf * (x5 * x166 + u5 * x4 * x7 * x118)
-                + u4 * (x96 - u4 * rf * x6 * x118 - x216));
+            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (d2 * pr16 - x104)
+                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x96 - pr26 * pr41 - x216));
+    let pr49 = x122 * pr13;
+    let pr101 = pr4 * pr49;
     dq[44usize] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (u5 * x5 * x217
+                        * (x217 * pr2
                             - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
                         + u4 * x185
                         - u7
                             * (3.0 * x209 + x210
-                                - x4 * (u5 * x11 * ir0.powi(3i32) - x6 * x217) - x5 * x185
+                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
                                 + x11.powi(2i32) * x58 * ir0.powi(3i32)
-                                + 3.0 * (x8 * x11.powi(3i32) * x64 * ir0.powi(5i32))))
-                    + u3 * x193 + u8 * x195) + x5 * x192)
+                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
+                + x5 * x192)
             + u7
-                * (x4 * (x173 - x3 * x6 * x83) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x8 * x11.powi(2i32) * x119 * ir0.powi(3i32)
-                    - x5 * (x100 - x6 * x99 + x194)) - u4 * x11 * x119 * ir0.powi(3i32))
-        + u5
-            * (x4 * (u3 * x37 - x156 + x218)
-                + x5
-                    * (d2 * (u3 + u5 * x3)
-                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x122))
-        + u4
-            * (x2
-                * (x104 - u4 * rf * x2 * x4 * x6 * x7 * x122
-                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x122)
-                + u4 * x3 * x135) + u7 * d3 * (x46 + x176 - u3 * x5 * x7)
-        + u4 * x2
-            * (u7 * d3 * x4 * x7 - u5 * (x19 - x38)
-                + rf
-                    * (x7
-                        * (x5 * x193
-                            - x4 * (x81 + x82 + x2 * (x5 * x179 + u5 * x4 * x7 * x122)))
-                        - u7 * x4 * x6 * x11 * ir0))
-        + x4 * u7d * (d3 * x3 * x7 + rf * (x13 + x2 * x7 * x149 - x150))
-        - u3d * (x19 - x38 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x122))
+                * (x4 * (x173 - x83 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x100 - x6 * x99 + x194))
+            - u4 * pr47 * ir0.powi(3i32))
+        + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x104 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
+        + (x46 + x176 - u3 * x5 * x7) * pr25
+        + (pr0 * pr25 - u5 * (x19 - x38)
+            + rf
+                * (x7 * (x5 * x193 - x4 * (x81 + x82 + x2 * (x5 * x179 + x122 * pr35)))
+                    - x11 * pr65 * ir0)) * pr4
+        + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
+        - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
         + x3 * u5d * (x30 - x4 * x142)
-        - u4d
-            * (rf * x2 * x3 * x4 * x6 * x7 * x122
-                + x2 * (x15 + x134 - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (u5 * x5 * x86
-                + u4 * rf * (x2 * x4 * x7 * (x186 - x187) - x6 * (x180 + x181))
-                + u5 * rf * x4 * x7 * x182));
+            * (x86 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+                + pr13 * pr54));
     dq[45usize] = 0.0;
     dq[46usize] = rf
         * (u7
             * (x91 + x92 - x93
                 + x4
-                    * (u5 * x9 * x11 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * x9 * x11 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x58 * ir0 - x9 * x11.powi(2i32) * x58 * ir0.powi(3i32)
-                - 3.0 * (x8 * x9 * x11 * x64 * ir0.powi(3i32)) - x8 * x61 * ir0
-                - 3.0 * (x8 * x9 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                - x8 * x11.powi(2i32) * x61 * ir0.powi(3i32))
+                    * (u5 * pr1 * ir0.powi(3i32)
+                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
+                + x5 * x206 - x9 * x58 * ir0 - x58 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x61 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x61 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
-                        * (x9 * x11 * u8d * ir0.powi(3i32) + u8 * x206
+                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x206
                             + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
-            - u5 * x5 * (x219 + x220))
+            - (x219 + x220) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * x5 * x130
-                + u5.powi(2i32) * x5 * x130 - x4 * (u5 * x203 + u5d * x130))
-        + u4d * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x130 - x3 * x140)
-        - u7d * (d3 * x8 - rf * x153) - x4 * u3d * x130
+            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * pr29 + x130 * pr20
+                - x4 * (u5 * x203 + u5d * x130))
+        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
+        - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x62 + u7 * x5 * x6) + rf * (x5 * x202 - u5 * x4 * x129))
+            * (u4 * (d3 * (x62 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
                 + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
     dq[47usize] = 0.0;
     dq[48usize] = 0.0;
@@ -6405,26 +6812,26 @@ pub fn acceleration_constraint_jacobian(
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
-    du[3usize] = u5 * x3 * x76 + u4 * x2 * (2.0 * rr + 2.0 * x18 - 2.0 * x19)
-        + d3 * (x3 * x222 + x2 * x6 * x223)
+    let pr84 = x11 * x225;
+    du[3usize] = x76 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+        + d3 * (x3 * x222 + x223 * pr21)
         - rf
             * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
-                + 6.0 * (x10 * x11.powi(4i32) * x64 * ir0.powi(5i32))
-                + x11 * x225 * ir0.powi(3i32) - x11.powi(3i32) * x225 * ir0.powi(3i32)
-                - 2.0 * (x11 * x225 * ir0));
+                + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
+                - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
+    let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * (x2 * x4 * x7
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
-                + 6.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)))
-            + x11 * x226 * ir0.powi(3i32) - x11.powi(3i32) * x226 * ir0.powi(3i32)
-            - 2.0 * (x11 * x226 * ir0)) - d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * x158)
-        - u5 * x2 * x162 - u4 * x3 * x76);
+        * ((4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+            + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
+            - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x76 * pr11);
     du[5usize] = 0.0;
+    let pr86 = x11 * x227;
     du[6usize] = -(rf
         * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
-            - 6.0 * (x9 * x11.powi(4i32) * x64 * ir0.powi(5i32))
-            + x11 * x227 * ir0.powi(3i32) - x11.powi(3i32) * x227 * ir0.powi(3i32)
-            - 2.0 * (x11 * x227 * ir0)) - d3 * (x2 * x224 - x3 * x7 * x223));
+            - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
+            - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
+        - d3 * (x2 * x224 - x223 * pr17));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
     du[9usize] = 0.0;
@@ -6450,53 +6857,48 @@ pub fn acceleration_constraint_jacobian(
     du[29usize] = 0.0;
     du[30usize] = x47;
     du[31usize] = x48;
-    du[32usize] = x26 - x27 - u4 * x2 * x52 - u5 * x3 * x16 - d3 * x58
-        + rf * (x91 + x92 - x93);
+    du[32usize] = x26 - x27 - x52 * pr4 - x16 * pr19 - d3 * x58 + rf * (x91 + x92 - x93);
+    let pr55 = u7 * x4;
     du[33usize] = u3 * (x17 - x59)
-        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - u7 * x4 * x144)
-        - u5 * rf * x5 * x7 * x118;
-    du[34usize] = -(x4 * (2.0 * x80 + u3 * x3 * x37)
+        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
+    du[34usize] = -(x4 * (2.0 * x80 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
-            * (x2 * x11 * x64 * ir0.powi(3i32) - u4 * x3 * ir0
-                - x4 * x7
-                    * (x3 * x99
-                        - x2
-                            * (x211 + x212 + u5 * x2 * x11 * ir0.powi(3i32)
-                                + u7 * x4 * x146)) + u7 * x5 * x69));
+            * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
+                - (x3 * x99
+                    - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
+                    * pr0 + x69 * pr36));
     du[35usize] = 0.0;
     du[36usize] = -(rf
         * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
-            + u8 * x155 - u5 * (x147 - x2 * x9 * x11 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x44 - x45) - u5 * x5 * x130);
+            + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x44 - x45) - x130 * pr2);
     du[37usize] = rf * (x94 - x95);
     du[38usize] = 0.0;
     du[39usize] = 0.0;
     du[40usize] = x49;
     du[41usize] = x47;
     du[42usize] = -(x24 + x25 + x104 - x4 * x98);
-    du[43usize] = -(u7 * d3 * x11
+    du[43usize] = -(x11 * pr25
         - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
         + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
-        + rf * (x172 + x173 - x4 * x7 * x213 + u7 * x145));
+        + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
     du[44usize] = -(x4
         * (rf
-            * (x2 * x7 * (u7 * x149 + u4 * x11 * ir0.powi(3i32) - x4 * x7 * x217)
-                + u7 * (x13 - x150)) - u3 * d2 - u4 * x2 * x29
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - u4 * x2 * x135
-        - u4 * rf * x2 * x3 * x4 * x6 * x7 * x122
-        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * rf * x7 * ir0));
+            * ((u7 * x149 + u4 * x11 * ir0.powi(3i32) - x217 * pr0) * pr7
+                + u7 * (x13 - x150)) - u3 * d2 - x29 * pr4
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x135 * pr4 - pr8 * pr101
+        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
     du[45usize] = 0.0;
     du[46usize] = -(rf
-        * (x5 * x11 * x64 * ir0.powi(3i32) - x101 - x102 - x103
-            + x4 * (x100 - x219 - x220) - u4 * x9 * x11 * ir0.powi(3i32) - u7 * x153)
-        + d3 * (x77 + x78 + x112 + u3 * x4 * x7) + x3 * x221 + u4 * x2 * x5 * x130);
-    du[47usize] = rf
-        * (x4 * (u7 * x6 * ir0 + x7 * x11 * x64 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
+        * (x5 * pr14 * ir0.powi(3i32) - x101 - x102 - x103 + x4 * (x100 - x219 - x220)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x77 + x78 + x112 + u3 * pr0)
+        + x3 * x221 + pr4 * pr29);
+    du[47usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[48usize] = 0.0;
     du[49usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 622 operations.
+/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 618 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
     m: &[f64; NU * NU],
@@ -6740,29 +7142,29 @@ pub fn constrained_accelerations(
         - elimination_75 * elimination_77.powi(2i32);
     let i1 = 1.0 / elimination_81;
     let elimination_82 = i1;
+    let pr0 = elimination_75 * elimination_77;
     let elimination_83 = elimination_82
         * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x6
             + elimination_63 * x8 + elimination_53 * x10 + elimination_58 * x18
-            - elimination_75 * elimination_77 * elimination_78);
+            - elimination_78 * pr0);
     let elimination_84 = elimination_82
-        * (m_2_8_ * elimination_53 + m_7_8_ * elimination_58
-            - elimination_75 * elimination_77 * elimination_79);
+        * (m_2_8_ * elimination_53 + m_7_8_ * elimination_58 - elimination_79 * pr0);
     let elimination_85 = elimination_82
         * (m_0_9_ * elimination_68 + m_1_9_ * elimination_63 + m_2_9_ * elimination_53
-            - elimination_75 * elimination_77 * elimination_80);
+            - elimination_80 * pr0);
     let elimination_86 = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33
         - elimination_75 * elimination_78.powi(2i32)
         - elimination_81 * elimination_83.powi(2i32);
     let i2 = 1.0 / elimination_86;
     let elimination_87 = i2;
+    let pr1 = elimination_75 * elimination_78;
+    let pr2 = elimination_81 * elimination_83;
     let elimination_88 = elimination_87
         * (m_2_8_ * elimination_54 + m_4_8_ * elimination_73 + m_7_8_ * elimination_59
-            - elimination_75 * elimination_78 * elimination_79
-            - elimination_81 * elimination_83 * elimination_84);
+            - elimination_79 * pr1 - elimination_84 * pr2);
     let elimination_89 = elimination_87
         * (m_0_9_ * elimination_69 + m_1_9_ * elimination_64 + m_2_9_ * elimination_54
-            + m_4_9_ * elimination_73 - elimination_75 * elimination_78 * elimination_80
-            - elimination_81 * elimination_83 * elimination_85);
+            + m_4_9_ * elimination_73 - elimination_80 * pr1 - elimination_85 * pr2);
     let elimination_90 = m_8_8_ - elimination_75 * elimination_79.powi(2i32)
         - elimination_81 * elimination_84.powi(2i32)
         - elimination_86 * elimination_88.powi(2i32);

@@ -386,17 +386,17 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 486usize),
-        ("forcing", 912usize),
-        ("constraint_matrix", 137usize),
-        ("constraint_bias", 382usize),
-        ("state_terms", 1719usize),
-        ("outputs", 578usize),
-        ("holonomic", 31usize),
-        ("holonomic_jacobian", 82usize),
-        ("dynamics_jacobian", 5908usize),
-        ("velocity_constraint_jacobian", 623usize),
-        ("acceleration_constraint_jacobian", 2478usize),
+        ("mass_matrix", 429usize),
+        ("forcing", 811usize),
+        ("constraint_matrix", 129usize),
+        ("constraint_bias", 333usize),
+        ("state_terms", 1515usize),
+        ("outputs", 516usize),
+        ("holonomic", 30usize),
+        ("holonomic_jacobian", 78usize),
+        ("dynamics_jacobian", 5086usize),
+        ("velocity_constraint_jacobian", 536usize),
+        ("acceleration_constraint_jacobian", 2038usize),
         ("constrained_accelerations", 487usize),
     ],
     components: &["whipple", "lateral"],
@@ -773,7 +773,7 @@ pub fn kinematics_jacobian(
     du[62usize] = 0.0;
     du[63usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 486 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 429 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let q3 = q[2usize];
@@ -812,10 +812,15 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr10 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr10;
+    let pr0 = x3 * x7;
+    let pr4 = x2 * x6;
+    let x9 = pr0 - x5 * pr4;
+    let pr24 = x5 * pr0;
+    let x10 = pr4 - pr24;
+    let pr9 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr9;
     let x12 = d3 * x8;
     let x13 = d1 * x5;
     let x14 = d2 * x4;
@@ -838,66 +843,83 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let x31 = ic31 * x4;
     let x32 = id22 * x3;
     let x33 = ie11 * x9;
-    let x34 = ie31 * x2 * x4;
+    let pr7 = x2 * x4;
+    let x34 = ie31 * pr7;
     let x35 = x33 + x34;
     let x36 = ie31 * x9;
-    let x37 = ie33 * x2 * x4;
-    let x38 = ie11 * x4 * x6;
+    let x37 = ie33 * pr7;
+    let pr11 = x4 * x6;
+    let x38 = ie11 * pr11;
     let x39 = ie31 * x5;
-    let x40 = ie31 * x4 * x6;
+    let x40 = ie31 * pr11;
     let x41 = if22 * x11;
-    let x42 = -(if22 * x4 * x7);
+    let pr5 = x4 * x7;
+    let x42 = -(if22 * pr5);
     let x43 = if22 * x6;
     let x44 = mc + md + me + mf;
     let x45 = x31 - ic11 * x5;
     let x46 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
-    let x47 = d1 + x6 * x23;
+    let pr25 = x6 * x23;
+    let x47 = d1 + pr25;
     let x48 = x5 * x22 + x4 * x47;
     let x49 = x12 + x3 * (rr + x13 - x14);
-    let x50 = -(rr * md * x0 * x3 + mc * (x1 * x15 + x0 * x3 * x19)
-        + me * (x0 * x46 + x1 * x48) + mf * (x1 * x28 + x0 * x49));
+    let pr2 = x0 * x3;
+    let pr8 = rr * md;
+    let x50 = -(pr2 * pr8 + mc * (x1 * x15 + x19 * pr2) + me * (x0 * x46 + x1 * x48)
+        + mf * (x1 * x28 + x0 * x49));
     let x51 = x5 * x47;
     let x52 = rr - x24 + x51;
-    let x53 = x3 * x7 * x23 - x2 * x52;
+    let pr19 = x2 * x52;
+    let x53 = x23 * pr0 - pr19;
     let x54 = rr - x14 + x26;
-    let x55 = d3 * x3 * x7 - x2 * x54;
-    let x56 = mc * x19 + rr * md;
-    let x57 = me * x1 * x53 + mf * x1 * x55 - x1 * x2 * x56;
+    let pr12 = d3 * pr0;
+    let pr20 = x2 * x54;
+    let x55 = pr12 - pr20;
+    let pr13 = mc * x19;
+    let x56 = pr13 + pr8;
+    let pr15 = me * x53;
+    let pr16 = mf * x55;
+    let pr21 = x2 * x56;
+    let x57 = x1 * pr15 + x1 * pr16 - x1 * pr21;
     let x58 = x24 - x51;
-    let x59 = mc * (x0 * x18 - x1 * x3 * x15) + mf * (x0 * x27 - x1 * x3 * x28)
-        + me * (x0 * x58 - x1 * x3 * x48);
-    let x60 = x3 * x5 * x7 * x23 - x2 * x6 * x23;
-    let x61 = -(me * (x0 * x4 * x7 * x23 - x1 * x60)
-        + d3 * mf * (x0 * x4 * x7 + x1 * x10));
-    let x62 = -(rr * md * x1 * x3 - mc * (x0 * x15 - x1 * x3 * x19)
-        - me * (x0 * x48 - x1 * x46) - mf * (x0 * x28 - x1 * x49));
-    let x63 = x0 * x2 * x56 - me * x0 * x53 - mf * x0 * x55;
-    let x64 = mc * (x1 * x18 + x0 * x3 * x15) + mf * (x1 * x27 + x0 * x3 * x28)
-        + me * (x1 * x58 + x0 * x3 * x48);
-    let x65 = d3 * mf * (x0 * x10 - x1 * x4 * x7) - me * (x1 * x4 * x7 * x23 + x0 * x60);
+    let pr3 = x1 * x3;
+    let x59 = mc * (x0 * x18 - x15 * pr3) + mf * (x0 * x27 - x28 * pr3)
+        + me * (x0 * x58 - x48 * pr3);
+    let x60 = x23 * pr24 - x23 * pr4;
+    let pr17 = x0 * pr5;
+    let pr1 = d3 * mf;
+    let x61 = -(me * (x23 * pr17 - x1 * x60) + (pr17 + x1 * x10) * pr1);
+    let x62 = -(pr3 * pr8 - mc * (x0 * x15 - x19 * pr3) - me * (x0 * x48 - x1 * x46)
+        - mf * (x0 * x28 - x1 * x49));
+    let x63 = x0 * pr21 - x0 * pr15 - x0 * pr16;
+    let x64 = mc * (x1 * x18 + x15 * pr2) + mf * (x1 * x27 + x28 * pr2)
+        + me * (x1 * x58 + x48 * pr2);
+    let pr18 = x1 * pr5;
+    let x65 = (x0 * x10 - pr18) * pr1 - me * (x23 * pr18 + x0 * x60);
     let x66 = x48.powi(2i32);
     let x67 = x2 * (x30 - ic33 * x4);
     let x68 = ie22 * x11 + x41;
-    let x69 = mc * x2 * x15 * x19
-        + x4 * (x6 * x35 + x2 * x45 + if11 * (x2 * x5 + x6 * x9) - x7 * x68)
-        + x5 * (x36 + x37 - x67) + me * (x2 * x48 * x52 - x3 * x7 * x23 * x48)
-        + mf * (x2 * x28 * x54 - d3 * x3 * x7 * x28);
+    let pr6 = x23 * x48;
+    let x69 = x2 * x15 * pr13
+        + x4 * (x6 * x35 + x2 * x45 + if11 * (pr9 + x6 * x9) - x7 * x68)
+        + x5 * (x36 + x37 - x67) + me * (x48 * pr19 - pr0 * pr6)
+        + mf * (x28 * pr20 - x28 * pr12);
     let x70 = x3 * (ic22 + id22) + x6 * x68 + x7 * (x33 + x34 + if11 * x9)
         + mc * (x3 * x15.powi(2i32) - x3 * x18 * x19)
         + me * (x3 * x48.powi(2i32) - x46 * x58)
         + mf * (x3 * x28.powi(2i32) - x27 * x49);
     let x71 = ie33 + if11;
-    let x72 = x36 + x2 * x4 * x71
-        + me * (x7 * (x4 * x23 * x46 - x3 * x5 * x23 * x48) + x2 * x6 * x23 * x48)
-        + d3 * mf * (x7 * (x4 * x49 - x3 * x5 * x28) + x2 * x6 * x28);
+    let pr22 = x4 * x23;
+    let x72 = x36 + x71 * pr7 + me * (x7 * (x46 * pr22 - pr6 * pr10) + pr4 * pr6)
+        + (x7 * (x4 * x49 - x28 * pr10) + x28 * pr4) * pr1;
     let x73 = ie22 + if22;
-    let x74 = x7 * (x38 + x39 - d3 * mf * x28 - x4 * x6 * (ie22 - if11 + if22))
-        - me * x7 * x23 * x48;
-    let x75 = x40 + x5 * x71
-        + me * (x6 * x23 * x52 + x5 * x7.powi(2i32) * x23.powi(2i32))
-        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x54);
-    let x76 = ie31 * x7 - me * x7 * (x4 * x23 * x58 + x5 * x23 * x48)
-        - d3 * mf * x7 * (x4 * x27 + x5 * x28);
+    let pr14 = me * x7;
+    let x74 = x7 * (x38 + x39 - x28 * pr1 - (ie22 - if11 + if22) * pr11) - pr6 * pr14;
+    let pr23 = x5 * x7.powi(2i32);
+    let x75 = x40 + x5 * x71 + me * (x52 * pr25 + x23.powi(2i32) * pr23)
+        + (d3 * pr23 + x6 * x54) * pr1;
+    let x76 = ie31 * x7 - (x58 * pr22 + x5 * pr6) * pr14
+        - x7 * (x4 * x27 + x5 * x28) * pr1;
     m[0usize] = x44;
     m[1usize] = 0.0;
     m[2usize] = x50;
@@ -918,7 +940,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     m[17usize] = x62;
     m[18usize] = x9 * x35 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32)
-        + x2 * (x4 * (x36 + x37 + if11 * x2 * x4 - x67) - x2 * x5 * x45 + id11 * x2)
+        + x2 * (x4 * (x36 + x37 + if11 * pr7 - x67) - x45 * pr9 + id11 * x2)
         + x3.powi(2i32) * (ic22 + id22 + x21)
         + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x46.powi(2i32) + x66)
         + mf * (x29 + x49.powi(2i32));
@@ -976,7 +998,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     m[62usize] = 0.0;
     m[63usize] = if22;
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 912 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 811 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1034,10 +1056,15 @@ pub fn forcing(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr11 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr11;
+    let pr38 = x3 * x7;
+    let pr17 = x2 * x6;
+    let x9 = pr38 - x5 * pr17;
+    let x10 = pr17 - x7 * pr11;
+    let pr37 = x3 * x6;
+    let pr18 = x5 * x7;
+    let x11 = pr37 + x2 * pr18;
     let x12 = d2 * x5;
     let x13 = d3 * x8;
     let x14 = d1 * x5;
@@ -1047,24 +1074,31 @@ pub fn forcing(
     let x18 = l1 * x5;
     let x19 = x17 - x18;
     let x20 = rr - x17 + x18;
-    let x21 = l3 * x4 * x6;
+    let pr27 = l3 * x6;
+    let x21 = x4 * pr27;
     let x22 = l4 * x5;
     let x23 = l3 * x8;
     let x24 = l4 * x4;
-    let x25 = l3 * x5 * x6;
+    let x25 = x5 * pr27;
     let x26 = d2 + l4;
     let x27 = d3 + l3;
     let x28 = x4 * x26;
-    let x29 = u5 * d2 * x5;
-    let x30 = d1 + d3 * x6;
+    let pr3 = u5 * x5;
+    let x29 = d2 * pr3;
+    let pr15 = d3 * x6;
+    let x30 = d1 + pr15;
     let x31 = x5 * x30;
     let x32 = x15 - x31;
     let x33 = x4 * x30;
     let x34 = x12 + x33;
-    let x35 = u3 * x3;
-    let x36 = u3 * x2 * x4;
-    let x37 = u4 * x5;
-    let x38 = u3 * x2 * x5 - u4 * x4;
+    let pr7 = u3 * x3;
+    let x35 = pr7;
+    let pr0 = u3 * x2;
+    let x36 = x4 * pr0;
+    let pr8 = u4 * x5;
+    let x37 = pr8;
+    let pr1 = u4 * x4;
+    let x38 = x5 * pr0 - pr1;
     let x39 = x36 + x37;
     let x40 = u5 + x35;
     let x41 = x5 * x38 + x4 * x39;
@@ -1073,21 +1107,24 @@ pub fn forcing(
     let x44 = ic31 * x39 - ic11 * x38;
     let x45 = ic33 * x39 - ic31 * x38;
     let x46 = x40 * x45;
-    let x47 = ic22 * x39 * x40;
+    let pr29 = ic22 * x40;
+    let x47 = x39 * pr29;
     let x48 = x39 * x44;
     let x49 = x38 * x45;
     let x50 = u5 + u6 + x35;
-    let x51 = id22 * x39 * x50;
+    let pr30 = id22 * x50;
+    let x51 = x39 * pr30;
     let x52 = u3 * x11;
-    let x53 = u4 * x4 * x7;
+    let x53 = x7 * pr1;
     let x54 = u5 * x6;
-    let x55 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
+    let x55 = u3 * x9 + x6 * pr1 + u5 * x7;
     let x56 = x52 - x53 + x54;
     let x57 = u7 + x36 + x37;
     let x58 = x5 * x57;
     let x59 = x8 * x55;
     let x60 = x10 * x56;
-    let x61 = x3 * x4 * x57;
+    let pr5 = x3 * x4;
+    let x61 = x57 * pr5;
     let x62 = x7 * x55;
     let x63 = x6 * x56;
     let x64 = x4 * x57;
@@ -1097,20 +1134,24 @@ pub fn forcing(
     let x68 = ie11 * x55 + ie31 * x57;
     let x69 = ie31 * x55 + ie33 * x57;
     let x70 = x56 * x69;
-    let x71 = ie22 * x56 * x57;
+    let pr31 = ie22 * x56;
+    let x71 = x57 * pr31;
     let x72 = x57 * x68;
     let x73 = x55 * x69;
-    let x74 = ie22 * x55 * x56;
+    let x74 = x55 * pr31;
     let x75 = x56 * x68;
     let x76 = u8 + x52 - x53 + x54;
     let x77 = x10 * x76;
     let x78 = x6 * x76;
     let x79 = x65 - x7 * x76;
-    let x80 = if22 * x57 * x76;
-    let x81 = if22 * x55 * x76;
+    let pr32 = if22 * x76;
+    let x80 = x57 * pr32;
+    let x81 = x55 * pr32;
     let x82 = rr - x4 * d5 + x5 * d4;
-    let x83 = u5 * x4 * x30;
-    let x84 = d1 + x6 * x27;
+    let pr2 = u5 * x4;
+    let x83 = x30 * pr2;
+    let pr12 = x6 * x27;
+    let x84 = d1 + pr12;
     let x85 = x5 * x26 + x4 * x84;
     let x86 = rr + x14 - x15;
     let x87 = x3 * x86;
@@ -1118,149 +1159,159 @@ pub fn forcing(
     let x89 = x5 * x84;
     let x90 = rr - x28 + x89;
     let x91 = rr - x15 + x31;
-    let x92 = u3 * (rr * x3 - x3 * x19) - 2.0 * (u5 * x19);
-    let x93 = u4.powi(2i32) * x20 + u3 * x3 * x92 - u5.powi(2i32) * x19;
-    let x94 = u3
-        * (u3 * x16 + 2.0 * (u5 * x3 * x16) - u4 * x2 * x19 + x2 * (u4 * rr + u4 * x20))
+    let pr9 = rr * x3;
+    let x92 = u3 * (pr9 - x3 * x19) - 2.0 * (u5 * x19);
+    let x93 = u4.powi(2i32) * x20 + x92 * pr7 - u5.powi(2i32) * x19;
+    let pr24 = u5 * x3;
+    let pr10 = u4 * x2;
+    let pr13 = u4 * rr;
+    let x94 = u3 * (u3 * x16 + 2.0 * (x16 * pr24) - x19 * pr10 + x2 * (pr13 + u4 * x20))
         + u5.powi(2i32) * x16;
-    let x95 = 2.0 * (u4 * u5 * x16) - u3 * x2 * x92;
-    let x96 = x3 * x93 - x2 * x95;
+    let x95 = 2.0 * (u4 * u5 * x16) - x92 * pr0;
+    let pr39 = x3 * x93;
+    let x96 = pr39 - x2 * x95;
     let x97 = u3.powi(2i32) + u4.powi(2i32);
     let x98 = rr - x15 - x24 + x25 + x31;
     let x99 = u7 * d3 + u7 * x27;
     let x100 = u5 * x32;
-    let x101 = u7 * l3 * x4 * x7 - u5 * (x24 - x25)
-        + u3 * (x13 + x23 - l4 * x3 * x4 + x87) - u5 * x4 * x26 + u5 * x5 * x84
-        + x4 * x7 * x99 - x100;
-    let x102 = u5 * x26 - 2.0 * (u7 * x7 * x27);
-    let x103 = u5.powi(2i32) * x84 + u7.powi(2i32) * x6 * x27;
-    let x104 = u4 * (u4 * x98 + 2.0 * (u7 * x6 * x27)) + x5 * x103 + u3 * x3 * x101
-        - u5 * x4 * x102;
+    let pr14 = u7 * x4;
+    let x101 = l3 * x7 * pr14 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr5 + x87)
+        - x26 * pr2 + x84 * pr3 + x4 * x7 * x99 - x100;
+    let pr6 = x7 * x27;
+    let x102 = u5 * x26 - 2.0 * (u7 * pr6);
+    let x103 = u5.powi(2i32) * x84 + u7.powi(2i32) * pr12;
+    let x104 = u4 * (u4 * x98 + 2.0 * (u7 * pr12)) + x5 * x103 + x101 * pr7 - x102 * pr2;
     let x105 = u7 * x5;
     let x106 = u4 + x105;
-    let x107 = u5 * x4 * x6 - x7 * x106;
+    let x107 = x6 * pr2 - x7 * x106;
     let x108 = x3 * x107;
     let x109 = u7 + x37;
-    let x110 = x2 * x6 * x109;
+    let x110 = x109 * pr17;
     let x111 = x108 + x110;
-    let x112 = u5 * x5 * x26;
-    let x113 = u5 * x4 * x84;
-    let x114 = u4 * x2 * x86;
-    let x115 = u5 * x3 * (d1 * x4 + x12);
+    let x112 = x26 * pr3;
+    let x113 = x84 * pr2;
+    let x114 = x86 * pr10;
+    let x115 = (d1 * x4 + x12) * pr24;
+    let pr21 = u4 * x3;
+    let pr25 = u7 * x10;
     let x116 = u3
-        * (l3 * x111 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * (x12 + x21 + x22 + x33)
-            + u4 * x2 * x98 - u4 * x3 * x7 * x27 + x3 * (x112 + x113) + x114 + x115
-            + d3 * x111 + u7 * x10 * x27) + x4 * x103 + u5 * x5 * x102;
+        * (l3 * x111 - l4 * (x2 * pr1 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
+            + x98 * pr10 - pr6 * pr21 + x3 * (x112 + x113) + x114 + x115 + d3 * x111
+            + x27 * pr25) + x4 * x103 + x102 * pr3;
     let x117 = u5 * x34;
-    let x118 = u3 * x2 * x101 + u7.powi(2i32) * x7 * x27
+    let x118 = x101 * pr0 + u7.powi(2i32) * pr6
         + u4
-            * (u7 * l3 * x5 * x7 + u4 * x7 * x27 - x112 - x113 - u5 * (x21 + x22) - x117
-                + x5 * x7 * x99);
-    let x119 = x3 * x104 + x2 * x118;
-    let x120 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) - u5 * x5 * x30 + x100
-        - u3 * x88;
-    let x121 = u5 * d2 - 2.0 * (u7 * d3 * x7);
-    let x122 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x30;
-    let x123 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x91) + x5 * x122 - u3 * x3 * x120
-        - u5 * x4 * x121;
-    let x124 = x4 * x122 + u5 * x5 * x121
+            * (u7 * l3 * pr18 + u4 * pr6 - x112 - x113 - u5 * (x21 + x22) - x117
+                + x99 * pr18);
+    let pr40 = x3 * x104;
+    let x119 = pr40 + x2 * x118;
+    let pr4 = d3 * x7;
+    let x120 = d2 * pr2 - 2.0 * (pr4 * pr14) - x30 * pr3 + x100 - u3 * x88;
+    let x121 = u5 * d2 - 2.0 * (u7 * pr4);
+    let x122 = u7.powi(2i32) * pr15 + u5.powi(2i32) * x30;
+    let x123 = u4 * (2.0 * (u7 * pr15) + u4 * x91) + x5 * x122 - x120 * pr7 - x121 * pr2;
+    let x124 = x4 * x122 + x121 * pr3
         - u3
-            * (u4 * d3 * x3 * x7 - x114 - x115 - u3 * x34 - u4 * x2 * x91
-                - x3 * (x29 + x83) - d3 * (x108 + x110 + u7 * x10));
-    let x125 = u7.powi(2i32) * d3 * x7
-        - u4 * (x29 + x83 + x117 - d3 * x7 * (u4 + 2.0 * x105)) - u3 * x2 * x120;
-    let x126 = x3 * x123 + x2 * x125;
+            * (pr4 * pr21 - x114 - x115 - u3 * x34 - x91 * pr10 - x3 * (x29 + x83)
+                - d3 * (x108 + x110 + pr25));
+    let x125 = u7.powi(2i32) * pr4 - u4 * (x29 + x83 + x117 - (u4 + 2.0 * x105) * pr4)
+        - x120 * pr0;
+    let pr41 = x3 * x123;
+    let x126 = pr41 + x2 * x125;
     let x127 = x3 * x41;
     let x128 = u4 + x5 * x39 - x4 * x38;
     let x129 = u5 * x2;
     let x130 = x2 * x40 - x127 + x129;
-    let x131 = x3 * x5 * x128;
+    let x131 = x128 * pr11;
     let x132 = 2.0 * u5 + x35;
-    let x133 = x42 - u3 * (x4 * x130 - x131) - u4 * x5 * x132;
-    let x134 = x3 * x4 * x128;
-    let x135 = x43 - u3 * (x134 + x5 * x130) + u4 * x4 * x132;
+    let x133 = x42 - u3 * (x4 * x130 - x131) - x132 * pr8;
+    let x134 = x128 * pr5;
+    let x135 = x43 - u3 * (x134 + x5 * x130) + x132 * pr1;
     let x136 = ic11 * x133;
     let x137 = ic31 * x135;
-    let x138 = u4 * x41 - u3 * x2 * x128;
+    let x138 = u4 * x41 - x128 * pr0;
     let x139 = x2 * x50 - x127 + x129;
     let x140 = 2.0 * u5 + u6 + x35;
-    let x141 = id11 * (x42 - u4 * x5 * x140 + u3 * (x131 - x4 * x139) + x39 * x50);
-    let x142 = x3 * x6 * x109;
+    let x141 = id11 * (x42 - x140 * pr8 + u3 * (x131 - x4 * x139) + x39 * x50);
+    let x142 = x109 * pr37;
     let x143 = x2 * x107;
     let x144 = x4 * x66;
     let x145 = x58 + x144;
     let x146 = u5 * (2.0 * u7 + x36);
-    let x147 = u3 * x4 * (x59 + x60 - x61) + u4 * x5 * (x62 + x63) - x146;
-    let x148 = u7 * x4;
+    let pr20 = u3 * x4;
+    let x147 = (x59 + x60 - x61) * pr20 + (x62 + x63) * pr8 - x146;
+    let x148 = pr14;
     let x149 = x64 - x5 * x66 + x148;
-    let x150 = u7 * x56 - u3 * (x142 - x143 + x8 * x145) + u4 * x7 * x149 + x6 * x147;
-    let x151 = u5 * x66
-        + u3 * (x3 * x4 * (u4 + x58 + x144) + x5 * (x59 + x60 - x61 + x129))
-        - u4 * x4 * (u5 + x62 + x63);
+    let pr23 = u4 * x7;
+    let x150 = u7 * x56 - u3 * (x142 - x143 + x8 * x145) + x149 * pr23 + x6 * x147;
+    let x151 = u5 * x66 + u3 * ((u4 + x58 + x144) * pr5 + x5 * (x59 + x60 - x61 + x129))
+        - (u5 + x62 + x63) * pr1;
     let x152 = ie31 * x151;
     let x153 = ie11 * x150;
-    let x154 = x2 * (x6 * x106 + u5 * x4 * x7);
-    let x155 = x3 * x7 * x109;
-    let x156 = ie22
-        * (x67 + x7 * x147 + u3 * (x154 - x155 + x10 * x145) - u4 * x6 * x149);
+    let x154 = x2 * (x6 * x106 + x7 * pr2);
+    let x155 = x109 * pr38;
+    let pr22 = u4 * x6;
+    let x156 = ie22 * (x67 + x7 * x147 + u3 * (x154 - x155 + x10 * x145) - x149 * pr22);
     let x157 = ie33 * x151;
     let x158 = ie31 * x150;
     let x159 = x4 * x79;
     let x160 = x58 + x159;
-    let x161 = u3 * x4 * (x59 - x61 + x77) + u4 * x5 * (x62 + x78) - x146;
+    let x161 = (x59 - x61 + x77) * pr20 + (x62 + x78) * pr8 - x146;
     let x162 = x64 + x148 - x5 * x79;
     let x163 = if11
-        * (u7 * x76 - u3 * (x142 - x143 + x8 * x160) + u4 * x7 * x162 + x6 * x161
+        * (u7 * x76 - u3 * (x142 - x143 + x8 * x160) + x162 * pr23 + x6 * x161
             - x57 * x76);
-    let x164 = x67 + x7 * x161 + u3 * (x154 - x155 + x10 * x160) - u4 * x6 * x162;
+    let x164 = x67 + x7 * x161 + u3 * (x154 - x155 + x10 * x160) - x162 * pr22;
     let x165 = if11
-        * (u5 * x79 + u3 * (x3 * x4 * (u4 + x58 + x159) + x5 * (x59 - x61 + x77 + x129))
-            - u4 * x4 * (u5 + x62 + x78) + x55 * x76);
-    let x166 = x40 * x44 + ic22 * x38 * x40 + id22 * x38 * x50 - x74 + x75 - x81
-        - ic31 * x133 - ic33 * x135
-        - id11 * (x43 - u3 * (x134 + x5 * x139) + u4 * x4 * x140 + x38 * x50) + x157
-        + x158 + x165;
+        * (u5 * x79 + u3 * ((u4 + x58 + x159) * pr5 + x5 * (x59 - x61 + x77 + x129))
+            - (u5 + x62 + x78) * pr1 + x55 * x76);
+    let x166 = x40 * x44 + x38 * pr29 + x38 * pr30 - x74 + x75 - x81 - ic31 * x133
+        - ic33 * x135 - id11 * (x43 - u3 * (x134 + x5 * x139) + x140 * pr1 + x38 * x50)
+        + x157 + x158 + x165;
     let x167 = id22 * x138;
     let x168 = x70 - x71 - x80 - x152 - x153 - x163;
-    let x169 = x72 - x73 + x156 + if22 * x164;
-    f[0usize] = -(mc * (x1 * x96 - x0 * x94)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x97)
+    let pr16 = if22 * x164;
+    let x169 = x72 - x73 + x156 + pr16;
+    let pr42 = pr0 * pr13;
+    let pr19 = x97 * pr9;
+    f[0usize] = -(mc * (x1 * x96 - x0 * x94) - md * (2.0 * (x0 * pr42) - x1 * pr19)
         + me * (x1 * x119 - x0 * x116) + mf * (x1 * x126 - x0 * x124));
-    f[1usize] = fcl + md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x97)
-        + mc * (x1 * x94 + x0 * x96) + me * (x1 * x116 + x0 * x119)
-        + mf * (x1 * x124 + x0 * x126);
+    f[1usize] = fcl + md * (2.0 * (x1 * pr42) + x0 * pr19) + mc * (x1 * x94 + x0 * x96)
+        + me * (x1 * x116 + x0 * x119) + mf * (x1 * x124 + x0 * x126);
+    let pr34 = x2 * x16;
+    let pr36 = x2 * x85;
+    let pr35 = x2 * x34;
     f[2usize] = -(x2
-        * (2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)
+        * (2.0 * (u4 * rr.powi(2i32) * md * pr7)
             - x5 * (x46 - x47 - x51 + x136 + x137 + x141) - x4 * x166)
         + x3 * (x48 + x49 - ic22 * x138 - x167)
-        + mc * (x3 * x20 * x94 + x2 * x16 * x95 - x3 * x16 * x93)
-        + me
-            * ((x13 + x23 + x3 * (rr + x14 - x28)) * x116 - x3 * x85 * x104
-                - x2 * x85 * x118)
-        + mf * (x88 * x124 - x3 * x34 * x123 - x2 * x34 * x125)
-        + x9 * (x70 - x71 - x152 - x153) + x11 * (x72 - x73 + x156) + if22 * x11 * x164
+        + mc * (x3 * x20 * x94 + x95 * pr34 - x16 * pr39)
+        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x116 - x85 * pr40 - x118 * pr36)
+        + mf * (x88 * x124 - x34 * pr41 - x125 * pr35) + x9 * (x70 - x71 - x152 - x153)
+        + x11 * (x72 - x73 + x156) + x11 * pr16
         - fcl * (x0 * (x4 * d4 + x5 * d5) - x1 * x3 * x82) - x9 * (x80 + x163));
+    let pr28 = mc * x20;
+    let pr26 = rr * md;
     f[3usize] = t4 + x0 * x2 * fcl * x82
         + g
-            * (x3 * (mc * x20 + rr * md) + me * (x3 * x90 + x2 * x7 * x27)
-                + mf * (d3 * x2 * x7 + x3 * x91)) + x5 * x166 - mc * x20 * x95
-        - rr * md * x2 * (u4.powi(2i32) * rr * x3 - rr * x3 * x97)
-        - me * (x7 * x27 * x104 - x90 * x118) - mf * (d3 * x7 * x123 - x91 * x125)
+            * (x3 * (pr28 + pr26) + me * (x3 * x90 + x2 * pr6)
+                + mf * (x2 * pr4 + x3 * x91)) + x5 * x166 - x95 * pr28
+        - x2 * (u4.powi(2i32) * pr9 - pr19) * pr26 - me * (x104 * pr6 - x90 * x118)
+        - mf * (x123 * pr4 - x91 * x125)
         - x4 * (x46 - x47 - x51 + x136 + x137 + x141 - x7 * x169 + x6 * x168);
     f[4usize] = -(x48 + x49
-        - fcl * (d5 * (x1 * x4 + x0 * x3 * x5) - d4 * (x1 * x5 - x0 * x3 * x4))
+        - fcl * (d5 * (x1 * x4 + x0 * pr11) - d4 * (x1 * x5 - x0 * pr5))
         - (ic22 + id22) * x138 - mc * (x19 * x94 + x16 * x93)
         - me * ((x28 - x89) * x116 + x85 * x104) - mf * (x32 * x124 + x34 * x123)
-        + x7 * x168 + x6 * x169 + g * (mc * x2 * x16 + me * x2 * x85 + mf * x2 * x34));
+        + x7 * x168 + x6 * x169 + g * (mc * pr34 + me * pr36 + mf * pr35));
     f[5usize] = t6 + x167;
+    let pr33 = g * x11;
     f[6usize] = t7 - x74 + x75 - x81 + x157 + x158 + x165
-        - mf * (d3 * (x7 * (x4 * x124 + x5 * x123) - x6 * x125) - d3 * g * x11)
-        - me
-            * (x7 * (x4 * x27 * x116 + x5 * x27 * x104) - x6 * x27 * x118
-                - g * x11 * x27);
-    f[7usize] = -(if22 * x164);
+        - mf * (d3 * (x7 * (x4 * x124 + x5 * x123) - x6 * x125) - d3 * pr33)
+        - me * (x7 * (x4 * x27 * x116 + x5 * x27 * x104) - x118 * pr12 - x27 * pr33);
+    f[7usize] = -pr16;
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 137 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
     let q3 = q[2usize];
@@ -1281,10 +1332,12 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8 - x3 * x6 * x7;
-    let x11 = x3 * x7 - x4 * x6 * x8;
-    let x12 = x4 * x7 + x3 * x6 * x8;
+    let pr3 = x4 * x6;
+    let x9 = x3 * x8 + x7 * pr3;
+    let pr2 = x3 * x6;
+    let x10 = x4 * x8 - x7 * pr2;
+    let x11 = x3 * x7 - x8 * pr3;
+    let x12 = x4 * x7 + x8 * pr2;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
@@ -1293,29 +1346,31 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
     let x16 = d2 * x5;
     let x17 = d3 * x8;
     let x18 = d3 * x7;
-    let x19 = d1 + x18 + rf * x8 * x12 * ir0;
+    let pr0 = rf * x8;
+    let x19 = d1 + x18 + x12 * pr0 * ir0;
     let x20 = x6 * x19;
     let x21 = x4 * (rr + d1 * x6 - x16);
     let x22 = x14 + x5 * x19;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
+    let pr1 = x11 * x12;
     b[3usize] = x15 + x21
         - rf
-            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+            * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x14
             + x5
                 * (d1 + x18
-                    - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                            - 2.0 * (x12 * ir0)))));
+                    - (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        - 2.0 * (x12 * ir0)) * pr0)));
     b[5usize] = 0.0;
+    let pr5 = x10 * x12;
     b[6usize] = d3 * x12
         - rf
-            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x10 * x12 * ir0));
+            * (pr5 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr5 * ir0));
     b[7usize] = 0.0;
     b[8usize] = x0;
     b[9usize] = x1;
@@ -1335,22 +1390,23 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
     b[23usize] = 0.0;
     b[24usize] = x0;
     b[25usize] = x1;
-    b[26usize] = -(x15 - rf * x11 * x12 * ir0 + x21);
+    b[26usize] = -(x15 - rf * pr1 * ir0 + x21);
     b[27usize] = 0.0;
     b[28usize] = x16 + rf * x3 * ir0 - x20;
     b[29usize] = 0.0;
-    b[30usize] = -(x5 * (x17 + rf * (x4 * ir0 - x7 * x12 * ir0)));
+    let pr4 = x7 * x12;
+    b[30usize] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
     b[31usize] = rf * x11 * ir0;
     b[32usize] = x2;
     b[33usize] = x0;
     b[34usize] = x22;
-    b[35usize] = -(rf * ir0 + x4 * (x17 - rf * x7 * x12 * ir0) - x3 * (rr - x16 + x20));
+    b[35usize] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
     b[36usize] = x4 * x22;
     b[37usize] = 0.0;
     b[38usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[39usize] = rf * x5 * x8 * ir0;
+    b[39usize] = x5 * pr0 * ir0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 382 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 333 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -1382,9 +1438,13 @@ pub fn constraint_bias(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x2 * x6 - x3 * x5 * x7;
-    let x10 = x3 * x6 + x2 * x5 * x7;
+    let pr3 = x2 * x7;
+    let pr14 = x3 * x6;
+    let x8 = pr3 + x5 * pr14;
+    let pr2 = x2 * x6;
+    let pr7 = x3 * x7;
+    let x9 = pr2 - x5 * pr7;
+    let x10 = pr14 + x5 * pr3;
     let x11 = -(x10.powi(2i32) - 1.0);
     let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
@@ -1392,81 +1452,89 @@ pub fn constraint_bias(
     let x13 = d2 * x5;
     let x14 = d1 * x5;
     let x15 = d2 * x4;
-    let x16 = d3 * x6;
+    let pr13 = d3 * x6;
+    let x16 = pr13;
     let x17 = u1 * x0;
     let x18 = u2 * x1;
     let x19 = u2 * x0;
     let x20 = u1 * x1;
-    let x21 = d1 + x16 + rf * x7 * x10 * ir0;
+    let pr12 = rf * x10;
+    let x21 = d1 + x16 + x7 * pr12 * ir0;
     let x22 = u5 * d2;
-    let x23 = u7 * d3 * x7;
+    let pr5 = u7 * d3;
+    let pr15 = x7 * pr5;
+    let x23 = pr15;
     let x24 = u4 * x5;
-    let x25 = u5 * x4 * x21;
+    let pr0 = u5 * x4;
+    let x25 = x21 * pr0;
     let x26 = u7 * x5;
     let x27 = u4 + x26;
-    let x28 = u5 * x4 * x6;
+    let x28 = x6 * pr0;
     let x29 = u7 + x24;
-    let x30 = x3 * (x28 - x7 * x27) + x2 * x6 * x29;
-    let x31 = u4 * x2 * (rr + x14 - x15);
+    let x30 = x3 * (x28 - x7 * x27) + x29 * pr2;
+    let pr9 = u4 * x2;
+    let x31 = (rr + x14 - x15) * pr9;
     let x32 = u4 + 2.0 * x26;
-    let x33 = u5 * x4 * x7;
+    let x33 = x7 * pr0;
     let x34 = x6 * x27 + x33;
-    let x35 = x2 * x34 - x3 * x7 * x29;
+    let x35 = x2 * x34 - x29 * pr7;
     let x36 = 2.0 * u7 + x24;
-    let x37 = u5.powi(2i32) * x2 * x5 * x7
-        + u4 * (x3 * (2.0 * x33 + x6 * x32) + x2 * x7 * x36)
-        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x10);
-    let x38 = x3 * x34 + x2 * x7 * x29;
-    let x39 = x35 * ir0 + x10.powi(2i32) * x35 * ir0.powi(3i32);
-    let x40 = rf * (u7 * x6 * x10 * ir0 + x7 * x39);
+    let pr11 = u5.powi(2i32) * x5;
+    let pr6 = u7 * x10;
+    let x37 = pr3 * pr11 + u4 * (x3 * (2.0 * x33 + x6 * x32) + x36 * pr3)
+        - u7 * (2.0 * (pr0 * pr2) - pr6);
+    let x38 = x3 * x34 + x29 * pr3;
+    let pr8 = x10.powi(2i32) * x35;
+    let x39 = x35 * ir0 + pr8 * ir0.powi(3i32);
+    let x40 = rf * (x6 * pr6 * ir0 + x7 * x39);
     let x41 = x23 - x40;
-    let x42 = u7 * x7 * x10 * ir0;
+    let x42 = x7 * pr6 * ir0;
     let x43 = x6 * x39;
+    let pr10 = u5 * x3;
+    let pr17 = x10.powi(2i32) * x35.powi(2i32);
+    let pr16 = x10 * x37;
     bias[0usize] = d3
-        * (u5.powi(2i32) * x2 * x5 * x6
-            + u4 * (x3 * (2.0 * x28 - x7 * x32) + x2 * x6 * x36)
-            + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * (x3 * x7 - x2 * x5 * x6)))
-        + u5.powi(2i32) * x2 * (x14 - x15)
-        + u4 * (x31 + u5 * x3 * (2.0 * x12 + 2.0 * x13))
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x28 - x7 * x32) + x36 * pr2)
+            + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
+        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x31 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x35.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 5.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(3i32))
+            * (x35.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
+                - 5.0 * (pr17 * ir0.powi(3i32))
                 - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x35.powi(2i32) * ir0) - x10 * x37 * ir0.powi(3i32)
-                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (x10 * x37 * ir0));
+                - 2.0 * (x35.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
+                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
     bias[1usize] = u3 * (x19 - x20);
     bias[2usize] = -(u3 * (x17 + x18));
-    bias[3usize] = -(u7.powi(2i32) * d3 * x4 * x6
+    let pr4 = x10 * x35;
+    let pr1 = u5 * x5;
+    bias[3usize] = -(u7.powi(2i32) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (u4 * x2 * ir0 + x3 * x10 * x35 * ir0.powi(3i32) + x42 - x43)
-                    - u5 * x5 * (x3 * ir0 - x6 * x10 * ir0))
-                - u5 * (x2 * x10 * x35 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * x10 * x35 * ir0.powi(3i32) - x38 * ir0)
-                - u3
-                    * (x9 * x35 * ir0 + x9 * x10.powi(2i32) * x35 * ir0.powi(3i32)
-                        - x10 * x38 * ir0)) + u5 * (x25 + x5 * (x22 - x23))
-        - u5 * x5 * x41 - u3 * (x19 - x20 - x31 - u5 * x3 * (x12 + x13) - d3 * x30));
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x42 - x43)
+                    - (x3 * ir0 - x6 * x10 * ir0) * pr1)
+                - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
+                - u8 * (x9 * pr4 * ir0.powi(3i32) - x38 * ir0)
+                - u3 * (x9 * x35 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x38 * ir0))
+        + u5 * (x25 + x5 * (x22 - x23)) - x41 * pr1
+        - u3 * (x19 - x20 - x31 - (x12 + x13) * pr10 - d3 * x30));
     bias[4usize] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * x10 * x35 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
-                - x8 * x10.powi(2i32) * x35 * ir0.powi(3i32))
+                + x5 * pr4 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                - x8 * pr8 * ir0.powi(3i32))
             + x7
-                * (u3 * (u5 * x5 * x10 * ir0 - x4 * x39)
-                    - u8 * (x4 * x10 * x35 * ir0.powi(3i32) - u5 * x5 * ir0))
-            + u4 * x10 * x35 * ir0.powi(3i32))
-        + u3 * (x17 + x18 + u7 * d3 * x4 * x7 - u5 * (x15 - x5 * (d1 + x16)))
+                * (u3 * (x10 * pr1 * ir0 - x4 * x39)
+                    - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr4 * ir0.powi(3i32))
+        + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (u7 * d3 * x6 + rf * (x42 - x43))
-                + u4.powi(2i32) * (rr - x15 + x5 * x21) + u5 * x4 * x41
-                - u5 * (u5 * d2 * x4 - u5 * x5 * x21)) + u7 * d3 * x38
+            * (u4 * (x6 * pr5 + rf * (x42 - x43)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
+                + x41 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x38 * pr5
         - x2
             * (u4 * (x25 + x5 * (x22 - x23 + x40))
-                + u4 * (u5 * d2 * x5 + x25 - u4 * (d3 * x7 - rf * x6 * x10 * ir0))));
+                + u4 * (d2 * pr1 + x25 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1719 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1515 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -1531,10 +1599,15 @@ pub fn state_terms(
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8 - x3 * x6 * x7;
-    let x11 = x3 * x7 - x4 * x6 * x8;
-    let x12 = x4 * x7 + x3 * x6 * x8;
+    let pr9 = x3 * x8;
+    let pr10 = x4 * x6;
+    let x9 = pr9 + x7 * pr10;
+    let pr59 = x4 * x8;
+    let pr4 = x3 * x7;
+    let x10 = pr59 - x6 * pr4;
+    let x11 = pr4 - x8 * pr10;
+    let pr58 = x4 * x7;
+    let x12 = pr58 + x6 * pr9;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
@@ -1543,25 +1616,31 @@ pub fn state_terms(
     let x16 = d3 * x9;
     let x17 = d1 * x6;
     let x18 = d2 * x5;
-    let x19 = d3 * x8;
+    let pr3 = d3 * x8;
+    let x19 = pr3;
     let x20 = d3 * x7;
     let x21 = u1 * x0;
     let x22 = u2 * x1;
     let x23 = u2 * x0;
     let x24 = u1 * x1;
-    let x25 = u5 * d2 * x5;
-    let x26 = u7 * d3 * x5 * x8;
-    let x27 = d1 + x20 + rf * x8 * x12 * ir0;
+    let pr0 = u5 * x5;
+    let x25 = d2 * pr0;
+    let pr43 = u7 * x5;
+    let x26 = pr3 * pr43;
+    let pr27 = rf * x12;
+    let x27 = d1 + x20 + x8 * pr27 * ir0;
     let x28 = x6 * x27;
-    let x29 = x19 - rf * x7 * x12 * ir0;
+    let x29 = x19 - x7 * pr27 * ir0;
     let x30 = l1 * x5 + l2 * x6;
     let x31 = l2 * x5;
     let x32 = l1 * x6;
     let x33 = x31 - x32;
     let x34 = rr - x31 + x32;
     let x35 = x30.powi(2i32);
-    let x36 = rr.powi(2i32) * md;
-    let x37 = l3 * x5 * x7;
+    let pr47 = rr.powi(2i32) * md;
+    let x36 = pr47;
+    let pr18 = x5 * x7;
+    let x37 = l3 * pr18;
     let x38 = l4 * x6;
     let x39 = l3 * x9;
     let x40 = l4 * x5;
@@ -1570,19 +1649,25 @@ pub fn state_terms(
     let x43 = d2 + l4;
     let x44 = d3 + l3;
     let x45 = x5 * x43;
-    let x46 = u5 * d2 * x6;
-    let x47 = u7 * d3 * x7;
-    let x48 = u7 * d3 * x8;
+    let pr1 = u5 * x6;
+    let x46 = d2 * pr1;
+    let pr25 = u7 * d3;
+    let x47 = x7 * pr25;
+    let x48 = u7 * pr3;
     let x49 = d1 + x20;
     let x50 = x6 * x49;
     let x51 = x18 - x50;
     let x52 = x5 * x49;
     let x53 = x15 + x52;
     let x54 = x53.powi(2i32);
-    let x55 = u3 * x4;
-    let x56 = u3 * x3 * x5;
-    let x57 = u4 * x6;
-    let x58 = u3 * x3 * x6 - u4 * x5;
+    let pr13 = u3 * x4;
+    let x55 = pr13;
+    let pr5 = u3 * x3;
+    let x56 = x5 * pr5;
+    let pr15 = u4 * x6;
+    let x57 = pr15;
+    let pr6 = u4 * x5;
+    let x58 = x6 * pr5 - pr6;
     let x59 = x56 + x57;
     let x60 = u5 + x55;
     let x61 = x6 * x58 + x5 * x59;
@@ -1591,24 +1676,28 @@ pub fn state_terms(
     let x64 = ic31 * x59 - ic11 * x58;
     let x65 = ic33 * x59 - ic31 * x58;
     let x66 = x60 * x65;
-    let x67 = ic22 * x59 * x60;
+    let pr51 = ic22 * x60;
+    let x67 = x59 * pr51;
     let x68 = x59 * x64;
     let x69 = x58 * x65;
     let x70 = ic31 * x6;
     let x71 = ic31 * x5;
     let x72 = u5 + u6 + x55;
-    let x73 = id22 * x59 * x72;
+    let pr52 = id22 * x72;
+    let x73 = x59 * pr52;
     let x74 = id22 * x4;
-    let x75 = u3 * x12;
-    let x76 = u4 * x5 * x8;
+    let pr38 = u3 * x12;
+    let x75 = pr38;
+    let x76 = x8 * pr6;
     let x77 = u5 * x7;
-    let x78 = u3 * x10 + u4 * x5 * x7 + u5 * x8;
+    let x78 = u3 * x10 + x7 * pr6 + u5 * x8;
     let x79 = x75 - x76 + x77;
     let x80 = u7 + x56 + x57;
     let x81 = x6 * x80;
     let x82 = x9 * x78;
     let x83 = x11 * x79;
-    let x84 = x4 * x5 * x80;
+    let pr17 = x4 * x5;
+    let x84 = x80 * pr17;
     let x85 = x8 * x78;
     let x86 = x7 * x79;
     let x87 = x5 * x80;
@@ -1618,208 +1707,237 @@ pub fn state_terms(
     let x91 = ie11 * x78 + ie31 * x80;
     let x92 = ie31 * x78 + ie33 * x80;
     let x93 = x79 * x92;
-    let x94 = ie22 * x79 * x80;
+    let pr53 = ie22 * x79;
+    let x94 = x80 * pr53;
     let x95 = x80 * x91;
     let x96 = x78 * x92;
-    let x97 = ie22 * x78 * x79;
+    let x97 = x78 * pr53;
     let x98 = x79 * x91;
     let x99 = ie11 * x10;
-    let x100 = ie31 * x3 * x5;
+    let pr21 = x3 * x5;
+    let x100 = ie31 * pr21;
     let x101 = x99 + x100;
     let x102 = ie31 * x10;
-    let x103 = ie33 * x3 * x5;
-    let x104 = ie11 * x5 * x7;
+    let x103 = ie33 * pr21;
+    let x104 = ie11 * pr18;
     let x105 = ie31 * x6;
-    let x106 = ie31 * x5 * x7;
+    let x106 = ie31 * pr18;
     let x107 = u8 + x75 - x76 + x77;
     let x108 = x11 * x107;
     let x109 = x7 * x107;
     let x110 = x88 - x8 * x107;
-    let x111 = if22 * x80 * x107;
-    let x112 = if22 * x78 * x107;
+    let pr54 = if22 * x107;
+    let x111 = x80 * pr54;
+    let x112 = x78 * pr54;
     let x113 = if22 * x12;
-    let x114 = -(if22 * x5 * x8);
+    let pr11 = x5 * x8;
+    let x114 = -(if22 * pr11);
     let x115 = if22 * x7;
     let x116 = rr - x5 * d5 + x6 * d4;
     let x117 = mc + md + me + mf;
     let x118 = x71 - ic11 * x6;
-    let x119 = u5 * x5 * x49;
-    let x120 = u5 * x5 * x27;
+    let x119 = x49 * pr0;
+    let x120 = x27 * pr0;
     let x121 = x16 + x39 + x4 * (rr + x17 - x45);
-    let x122 = d1 + x7 * x44;
+    let pr19 = x7 * x44;
+    let x122 = d1 + pr19;
     let x123 = x6 * x43 + x5 * x122;
     let x124 = rr + x17 - x18;
     let x125 = x4 * x124;
     let x126 = x16 + x125;
-    let x127 = -(rr * md * x0 * x4 + mc * (x1 * x30 + x0 * x4 * x34)
-        + me * (x0 * x121 + x1 * x123) + mf * (x1 * x53 + x0 * x126));
+    let pr7 = x0 * x4;
+    let pr20 = rr * md;
+    let x127 = -(pr7 * pr20 + mc * (x1 * x30 + x34 * pr7) + me * (x0 * x121 + x1 * x123)
+        + mf * (x1 * x53 + x0 * x126));
     let x128 = x6 * x122;
     let x129 = rr - x45 + x128;
-    let x130 = x4 * x8 * x44 - x3 * x129;
+    let pr2 = x8 * x44;
+    let x130 = x4 * pr2 - x3 * x129;
     let x131 = rr - x18 + x50;
-    let x132 = d3 * x4 * x8 - x3 * x131;
-    let x133 = mc * x34 + rr * md;
-    let x134 = me * x1 * x130 + mf * x1 * x132 - x1 * x3 * x133;
+    let x132 = x4 * pr3 - x3 * x131;
+    let pr29 = mc * x34;
+    let x133 = pr29 + pr20;
+    let pr49 = me * x130;
+    let pr50 = mf * x132;
+    let x134 = x1 * pr49 + x1 * pr50 - x1 * x3 * x133;
     let x135 = x45 - x128;
-    let x136 = mc * (x0 * x33 - x1 * x4 * x30) + mf * (x0 * x51 - x1 * x4 * x53)
-        + me * (x0 * x135 - x1 * x4 * x123);
-    let x137 = x4 * x6 * x8 * x44 - x3 * x7 * x44;
-    let x138 = -(me * (x0 * x5 * x8 * x44 - x1 * x137)
-        + d3 * mf * (x0 * x5 * x8 + x1 * x11));
-    let x139 = -(rr * md * x1 * x4 - mc * (x0 * x30 - x1 * x4 * x34)
-        - me * (x0 * x123 - x1 * x121) - mf * (x0 * x53 - x1 * x126));
-    let x140 = x0 * x3 * x133 - me * x0 * x130 - mf * x0 * x132;
-    let x141 = mc * (x1 * x33 + x0 * x4 * x30) + mf * (x1 * x51 + x0 * x4 * x53)
-        + me * (x1 * x135 + x0 * x4 * x123);
-    let x142 = d3 * mf * (x0 * x11 - x1 * x5 * x8)
-        - me * (x1 * x5 * x8 * x44 + x0 * x137);
+    let pr8 = x1 * x4;
+    let x136 = mc * (x0 * x33 - x30 * pr8) + mf * (x0 * x51 - x53 * pr8)
+        + me * (x0 * x135 - x123 * pr8);
+    let x137 = pr2 * pr10 - x44 * pr4;
+    let pr16 = d3 * mf;
+    let x138 = -(me * (x0 * x5 * pr2 - x1 * x137) + (x0 * pr11 + x1 * x11) * pr16);
+    let x139 = -(pr8 * pr20 - mc * (x0 * x30 - x34 * pr8) - me * (x0 * x123 - x1 * x121)
+        - mf * (x0 * x53 - x1 * x126));
+    let pr55 = x0 * x3;
+    let x140 = x133 * pr55 - x0 * pr49 - x0 * pr50;
+    let x141 = mc * (x1 * x33 + x30 * pr7) + mf * (x1 * x51 + x53 * pr7)
+        + me * (x1 * x135 + x123 * pr7);
+    let pr56 = x1 * x5;
+    let x142 = (x0 * x11 - x1 * pr11) * pr16 - me * (pr2 * pr56 + x0 * x137);
     let x143 = x123.powi(2i32);
     let x144 = x3 * (x70 - ic33 * x5);
     let x145 = ie22 * x12 + x113;
-    let x146 = mc * x3 * x30 * x34
-        + x5 * (x7 * x101 + x3 * x118 + if11 * (x3 * x6 + x7 * x10) - x8 * x145)
-        + x6 * (x102 + x103 - x144) + me * (x3 * x123 * x129 - x4 * x8 * x44 * x123)
-        + mf * (x3 * x53 * x131 - d3 * x4 * x8 * x53);
+    let pr31 = x3 * x30;
+    let pr57 = x3 * x6;
+    let pr33 = x3 * x123;
+    let pr62 = x4 * x123;
+    let pr32 = x3 * x53;
+    let pr61 = x4 * x53;
+    let x146 = pr29 * pr31
+        + x5 * (x7 * x101 + x3 * x118 + if11 * (pr57 + x7 * x10) - x8 * x145)
+        + x6 * (x102 + x103 - x144) + me * (x129 * pr33 - pr2 * pr62)
+        + mf * (x131 * pr32 - pr3 * pr61);
     let x147 = ic22 + id22;
+    let pr60 = x4 * x33;
     let x148 = x4 * x147 + x7 * x145 + x8 * (x99 + x100 + if11 * x10)
-        + mc * (x4 * x30.powi(2i32) - x4 * x33 * x34)
+        + mc * (x4 * x30.powi(2i32) - x34 * pr60)
         + me * (x4 * x123.powi(2i32) - x121 * x135)
         + mf * (x4 * x53.powi(2i32) - x51 * x126);
     let x149 = ie33 + if11;
-    let x150 = x102 + x3 * x5 * x149
-        + me * (x8 * (x5 * x44 * x121 - x4 * x6 * x44 * x123) + x3 * x7 * x44 * x123)
-        + d3 * mf * (x8 * (x5 * x126 - x4 * x6 * x53) + x3 * x7 * x53);
+    let pr34 = x5 * x44;
+    let pr36 = x44 * x123;
+    let x150 = x102 + x149 * pr21 + me * (x8 * (x121 * pr34 - pr10 * pr36) + pr4 * pr36)
+        + (x8 * (x5 * x126 - x53 * pr10) + x53 * pr4) * pr16;
     let x151 = ie22 + if22;
-    let x152 = x8 * (x104 + x105 - d3 * mf * x53 - x5 * x7 * (ie22 - if11 + if22))
-        - me * x8 * x44 * x123;
-    let x153 = x106 + x6 * x149
-        + me * (x7 * x44 * x129 + x6 * x8.powi(2i32) * x44.powi(2i32))
-        + d3 * mf * (d3 * x6 * x8.powi(2i32) + x7 * x131);
-    let x154 = ie31 * x8 - me * x8 * (x5 * x44 * x135 + x6 * x44 * x123)
-        - d3 * mf * x8 * (x5 * x51 + x6 * x53);
-    let x155 = u3 * (rr * x4 - x4 * x33) - 2.0 * (u5 * x33);
-    let x156 = u4.powi(2i32) * x34 + u3 * x4 * x155 - u5.powi(2i32) * x33;
-    let x157 = u3
-        * (u3 * x30 + 2.0 * (u5 * x4 * x30) - u4 * x3 * x33 + x3 * (u4 * rr + u4 * x34))
+    let x152 = x8 * (x104 + x105 - x53 * pr16 - (ie22 - if11 + if22) * pr18)
+        - me * x123 * pr2;
+    let pr65 = x6 * x8.powi(2i32);
+    let x153 = x106 + x6 * x149 + me * (x129 * pr19 + x44.powi(2i32) * pr65)
+        + (d3 * pr65 + x7 * x131) * pr16;
+    let x154 = ie31 * x8 - me * x8 * (x135 * pr34 + x6 * pr36)
+        - mf * (x5 * x51 + x6 * x53) * pr3;
+    let pr28 = rr * x4;
+    let x155 = u3 * (pr28 - pr60) - 2.0 * (u5 * x33);
+    let x156 = u4.powi(2i32) * x34 + x155 * pr13 - u5.powi(2i32) * x33;
+    let pr24 = u5 * x4;
+    let pr14 = u4 * x3;
+    let pr22 = u4 * rr;
+    let x157 = u3 * (u3 * x30 + 2.0 * (x30 * pr24) - x33 * pr14 + x3 * (pr22 + u4 * x34))
         + u5.powi(2i32) * x30;
-    let x158 = 2.0 * (u4 * u5 * x30) - u3 * x3 * x155;
-    let x159 = x4 * x156 - x3 * x158;
+    let x158 = 2.0 * (u4 * u5 * x30) - x155 * pr5;
+    let pr63 = x4 * x156;
+    let x159 = pr63 - x3 * x158;
     let x160 = u3.powi(2i32) + u4.powi(2i32);
     let x161 = rr - x18 - x40 + x41 + x50;
-    let x162 = u7 * d3 + u7 * x44;
+    let x162 = pr25 + u7 * x44;
     let x163 = u5 * x51;
-    let x164 = u7 * l3 * x5 * x8 - u5 * (x40 - x41)
-        + u3 * (x16 + x39 - l4 * x4 * x5 + x125) - u5 * x5 * x43 + u5 * x6 * x122
-        + x5 * x8 * x162 - x163;
-    let x165 = u5 * x43 - 2.0 * (u7 * x8 * x44);
-    let x166 = u5.powi(2i32) * x122 + u7.powi(2i32) * x7 * x44;
-    let x167 = u4 * (u4 * x161 + 2.0 * (u7 * x7 * x44)) + x6 * x166 + u3 * x4 * x164
-        - u5 * x5 * x165;
+    let pr42 = u7 * l3;
+    let x164 = pr11 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr17 + x125)
+        - x43 * pr0 + x122 * pr1 + x162 * pr11 - x163;
+    let x165 = u5 * x43 - 2.0 * (u7 * pr2);
+    let x166 = u5.powi(2i32) * x122 + u7.powi(2i32) * pr19;
+    let x167 = u4 * (u4 * x161 + 2.0 * (u7 * pr19)) + x6 * x166 + x164 * pr13
+        - x165 * pr0;
     let x168 = u7 * x6;
     let x169 = u4 + x168;
-    let x170 = u5 * x5 * x7;
+    let x170 = x7 * pr0;
     let x171 = x170 - x8 * x169;
     let x172 = x4 * x171;
     let x173 = u7 + x57;
-    let x174 = x3 * x7 * x173;
+    let x174 = x173 * pr4;
     let x175 = x172 + x174;
-    let x176 = u5 * x6 * x43;
-    let x177 = u5 * x5 * x122;
-    let x178 = u4 * x3 * x124;
-    let x179 = u5 * x4 * (x14 + x15);
+    let x176 = x43 * pr1;
+    let x177 = x122 * pr0;
+    let x178 = x124 * pr14;
+    let x179 = (x14 + x15) * pr24;
     let x180 = d3 * x175;
+    let pr23 = u4 * x4;
+    let pr44 = u7 * x11;
     let x181 = u3
-        * (l3 * x175 - l4 * (u4 * x3 * x5 - u5 * x4 * x6) + u3 * (x15 + x37 + x38 + x52)
-            + u4 * x3 * x161 - u4 * x4 * x8 * x44 + x4 * (x176 + x177) + x178 + x179
-            + x180 + u7 * x11 * x44) + x5 * x166 + u5 * x6 * x165;
+        * (l3 * x175 - l4 * (x3 * pr6 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
+            + x161 * pr14 - pr2 * pr23 + x4 * (x176 + x177) + x178 + x179 + x180
+            + x44 * pr44) + x5 * x166 + x165 * pr1;
     let x182 = u5 * x53;
-    let x183 = u3 * x3 * x164 + u7.powi(2i32) * x8 * x44
+    let pr64 = x6 * x8;
+    let x183 = x164 * pr5 + u7.powi(2i32) * pr2
         + u4
-            * (u7 * l3 * x6 * x8 + u4 * x8 * x44 - x176 - x177 - u5 * (x37 + x38) - x182
-                + x6 * x8 * x162);
+            * (pr42 * pr64 + u4 * pr2 - x176 - x177 - u5 * (x37 + x38) - x182
+                + x162 * pr64);
     let x184 = x4 * x167 + x3 * x183;
-    let x185 = x25 - 2.0 * x26 - u5 * x6 * x49 + x163 - u3 * x126;
+    let x185 = x25 - 2.0 * x26 - x49 * pr1 + x163 - u3 * x126;
     let x186 = x42 - 2.0 * x48;
-    let x187 = u7.powi(2i32) * d3 * x7 + u5.powi(2i32) * x49;
-    let x188 = u4 * (2.0 * x47 + u4 * x131) + x6 * x187 - u3 * x4 * x185
-        - u5 * x5 * x186;
-    let x189 = x5 * x187 + u5 * x6 * x186
+    let pr45 = u7.powi(2i32) * d3;
+    let x187 = x7 * pr45 + u5.powi(2i32) * x49;
+    let x188 = u4 * (2.0 * x47 + u4 * x131) + x6 * x187 - x185 * pr13 - x186 * pr0;
+    let x189 = x5 * x187 + x186 * pr1
         - u3
-            * (u4 * d3 * x4 * x8 - x178 - x179 - u3 * x53 - u4 * x3 * x131
-                - x4 * (x46 + x119) - d3 * (x172 + x174 + u7 * x11));
+            * (pr3 * pr23 - x178 - x179 - u3 * x53 - x131 * pr14 - x4 * (x46 + x119)
+                - d3 * (x172 + x174 + pr44));
     let x190 = u4 + 2.0 * x168;
-    let x191 = u7.powi(2i32) * d3 * x8 - u4 * (x46 + x119 + x182 - d3 * x8 * x190)
-        - u3 * x3 * x185;
+    let x191 = u7.powi(2i32) * pr3 - u4 * (x46 + x119 + x182 - x190 * pr3) - x185 * pr5;
     let x192 = x4 * x188 + x3 * x191;
     let x193 = x4 * x61;
     let x194 = u4 + x6 * x59 - x5 * x58;
     let x195 = u5 * x3;
     let x196 = x3 * x60 - x193 + x195;
-    let x197 = x4 * x6 * x194;
+    let x197 = x194 * pr10;
     let x198 = 2.0 * u5 + x55;
-    let x199 = x62 - u3 * (x5 * x196 - x197) - u4 * x6 * x198;
-    let x200 = x4 * x5 * x194;
-    let x201 = x63 - u3 * (x200 + x6 * x196) + u4 * x5 * x198;
+    let x199 = x62 - u3 * (x5 * x196 - x197) - x198 * pr15;
+    let x200 = x194 * pr17;
+    let x201 = x63 - u3 * (x200 + x6 * x196) + x198 * pr6;
     let x202 = ic11 * x199;
     let x203 = ic31 * x201;
-    let x204 = u4 * x61 - u3 * x3 * x194;
+    let x204 = u4 * x61 - x194 * pr5;
     let x205 = x3 * x72 - x193 + x195;
     let x206 = 2.0 * u5 + u6 + x55;
-    let x207 = id11 * (x62 - u4 * x6 * x206 + u3 * (x197 - x5 * x205) + x59 * x72);
-    let x208 = x4 * x7 * x173;
+    let x207 = id11 * (x62 - x206 * pr15 + u3 * (x197 - x5 * x205) + x59 * x72);
+    let x208 = x173 * pr58;
     let x209 = x3 * x171;
     let x210 = x5 * x89;
     let x211 = x81 + x210;
     let x212 = u5 * (2.0 * u7 + x56);
-    let x213 = u3 * x5 * (x82 + x83 - x84) + u4 * x6 * (x85 + x86) - x212;
-    let x214 = u7 * x5;
+    let pr37 = u3 * x5;
+    let x213 = (x82 + x83 - x84) * pr37 + (x85 + x86) * pr15 - x212;
+    let x214 = pr43;
     let x215 = x87 - x6 * x89 + x214;
-    let x216 = u7 * x79 - u3 * (x208 - x209 + x9 * x211) + u4 * x8 * x215 + x7 * x213;
-    let x217 = u5 * x89
-        + u3 * (x4 * x5 * (u4 + x81 + x210) + x6 * (x82 + x83 - x84 + x195))
-        - u4 * x5 * (u5 + x85 + x86);
+    let pr40 = u4 * x8;
+    let x216 = u7 * x79 - u3 * (x208 - x209 + x9 * x211) + x215 * pr40 + x7 * x213;
+    let x217 = u5 * x89 + u3 * ((u4 + x81 + x210) * pr17 + x6 * (x82 + x83 - x84 + x195))
+        - (u5 + x85 + x86) * pr6;
     let x218 = ie31 * x217;
     let x219 = ie11 * x216;
-    let x220 = u5 * x5 * x8;
+    let x220 = x8 * pr0;
     let x221 = x7 * x169 + x220;
     let x222 = x3 * x221;
-    let x223 = x4 * x8 * x173;
+    let x223 = x173 * pr59;
     let x224 = x222 - x223;
-    let x225 = ie22
-        * (x90 + x8 * x213 + u3 * (x222 - x223 + x11 * x211) - u4 * x7 * x215);
+    let pr39 = u4 * x7;
+    let x225 = ie22 * (x90 + x8 * x213 + u3 * (x222 - x223 + x11 * x211) - x215 * pr39);
     let x226 = ie33 * x217;
     let x227 = ie31 * x216;
     let x228 = x5 * x110;
     let x229 = x81 + x228;
-    let x230 = u3 * x5 * (x82 - x84 + x108) + u4 * x6 * (x85 + x109) - x212;
+    let x230 = (x82 - x84 + x108) * pr37 + (x85 + x109) * pr15 - x212;
     let x231 = x87 + x214 - x6 * x110;
     let x232 = if11
-        * (u7 * x107 - u3 * (x208 - x209 + x9 * x229) + u4 * x8 * x231 + x7 * x230
+        * (u7 * x107 - u3 * (x208 - x209 + x9 * x229) + x231 * pr40 + x7 * x230
             - x80 * x107);
-    let x233 = x90 + x8 * x230 + u3 * (x222 - x223 + x11 * x229) - u4 * x7 * x231;
+    let x233 = x90 + x8 * x230 + u3 * (x222 - x223 + x11 * x229) - x231 * pr39;
     let x234 = if11
-        * (u5 * x110
-            + u3 * (x4 * x5 * (u4 + x81 + x228) + x6 * (x82 - x84 + x108 + x195))
-            - u4 * x5 * (u5 + x85 + x109) + x78 * x107);
-    let x235 = x60 * x64 + ic22 * x58 * x60 + id22 * x58 * x72 - x97 + x98 - x112
-        - ic31 * x199 - ic33 * x201
-        - id11 * (x63 - u3 * (x200 + x6 * x205) + u4 * x5 * x206 + x58 * x72) + x226
-        + x227 + x234;
+        * (u5 * x110 + u3 * ((u4 + x81 + x228) * pr17 + x6 * (x82 - x84 + x108 + x195))
+            - (u5 + x85 + x109) * pr6 + x78 * x107);
+    let x235 = x60 * x64 + x58 * pr51 + x58 * pr52 - x97 + x98 - x112 - ic31 * x199
+        - ic33 * x201 - id11 * (x63 - u3 * (x200 + x6 * x205) + x206 * pr6 + x58 * x72)
+        + x226 + x227 + x234;
     let x236 = id22 * x204;
     let x237 = x93 - x94 - x111 - x218 - x219 - x232;
-    let x238 = x95 - x96 + x225 + if22 * x233;
+    let pr30 = if22 * x233;
+    let x238 = x95 - x96 + x225 + pr30;
     let x239 = x4 * ir0 - x7 * x12 * ir0;
     let x240 = x15 + x5 * x27;
     let x241 = rr - x18 + x28;
     let x242 = 2.0 * u7 + x57;
-    let x243 = u5.powi(2i32) * x3 * x6 * x8
-        + u4 * (x4 * (2.0 * x220 + x7 * x190) + x3 * x8 * x242)
-        - u7 * (2.0 * (u5 * x3 * x5 * x7) - u7 * x12);
-    let x244 = x4 * x221 + x3 * x8 * x173;
-    let x245 = x224 * ir0 + x12.powi(2i32) * x224 * ir0.powi(3i32);
-    let x246 = rf * (u7 * x7 * x12 * ir0 + x8 * x245);
+    let pr41 = u5.powi(2i32) * x6;
+    let pr26 = u7 * x12;
+    let x243 = pr9 * pr41 + u4 * (x4 * (2.0 * x220 + x7 * x190) + x242 * pr9)
+        - u7 * (2.0 * (pr0 * pr4) - pr26);
+    let x244 = x4 * x221 + x173 * pr9;
+    let pr35 = x12.powi(2i32) * x224;
+    let x245 = x224 * ir0 + pr35 * ir0.powi(3i32);
+    let x246 = rf * (x7 * pr26 * ir0 + x8 * x245);
     let x247 = x48 - x246;
-    let x248 = u7 * x8 * x12 * ir0;
+    let x248 = x8 * pr26 * ir0;
     let x249 = x7 * x245;
     m[0usize] = x117;
     m[1usize] = 0.0;
@@ -1841,7 +1959,7 @@ pub fn state_terms(
     m[17usize] = x139;
     m[18usize] = x10 * x101 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
-        + x3 * (x5 * (x102 + x103 + if11 * x3 * x5 - x144) - x3 * x6 * x118 + id11 * x3)
+        + x3 * (x5 * (x102 + x103 + if11 * pr21 - x144) - x118 * pr57 + id11 * x3)
         + x4.powi(2i32) * (ic22 + id22 + x36)
         + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x121.powi(2i32) + x143)
         + mf * (x54 + x126.powi(2i32));
@@ -1898,46 +2016,43 @@ pub fn state_terms(
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = if22;
-    f[0usize] = -(mc * (x1 * x159 - x0 * x157)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x4 * x160)
+    let pr70 = pr5 * pr22;
+    let pr46 = rr * x160;
+    f[0usize] = -(mc * (x1 * x159 - x0 * x157) - md * (2.0 * (x0 * pr70) - pr8 * pr46)
         + me * (x1 * x184 - x0 * x181) + mf * (x1 * x192 - x0 * x189));
-    f[1usize] = fcl + md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x4 * x160)
+    f[1usize] = fcl + md * (2.0 * (x1 * pr70) + pr7 * pr46)
         + mc * (x1 * x157 + x0 * x159) + me * (x1 * x181 + x0 * x184)
         + mf * (x1 * x189 + x0 * x192);
     f[2usize] = -(x3
-        * (2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)
-            - x6 * (x66 - x67 - x73 + x202 + x203 + x207) - x5 * x235)
-        + x4 * (x68 + x69 - ic22 * x204 - x236)
-        + mc * (x4 * x34 * x157 + x3 * x30 * x158 - x4 * x30 * x156)
-        + me * (x121 * x181 - x4 * x123 * x167 - x3 * x123 * x183)
-        + mf * (x126 * x189 - x4 * x53 * x188 - x3 * x53 * x191)
-        + x10 * (x93 - x94 - x218 - x219) + x12 * (x95 - x96 + x225) + if22 * x12 * x233
-        - fcl * (x0 * (x5 * d4 + x6 * d5) - x1 * x4 * x116) - x10 * (x111 + x232));
-    f[3usize] = t4 + x0 * x3 * fcl * x116
-        + g
-            * (x4 * x133 + me * (x4 * x129 + x3 * x8 * x44)
-                + mf * (d3 * x3 * x8 + x4 * x131)) + x6 * x235 - mc * x34 * x158
-        - rr * md * x3 * (u4.powi(2i32) * rr * x4 - rr * x4 * x160)
-        - me * (x8 * x44 * x167 - x129 * x183) - mf * (d3 * x8 * x188 - x131 * x191)
+        * (2.0 * (u4 * pr13 * pr47) - x6 * (x66 - x67 - x73 + x202 + x203 + x207)
+            - x5 * x235) + x4 * (x68 + x69 - ic22 * x204 - x236)
+        + mc * (x4 * x34 * x157 + x158 * pr31 - x30 * pr63)
+        + me * (x121 * x181 - x167 * pr62 - x183 * pr33)
+        + mf * (x126 * x189 - x188 * pr61 - x191 * pr32)
+        + x10 * (x93 - x94 - x218 - x219) + x12 * (x95 - x96 + x225) + x12 * pr30
+        - fcl * (x0 * (x5 * d4 + x6 * d5) - x116 * pr8) - x10 * (x111 + x232));
+    f[3usize] = t4 + fcl * x116 * pr55
+        + g * (x4 * x133 + me * (x4 * x129 + x3 * pr2) + mf * (x3 * pr3 + x4 * x131))
+        + x6 * x235 - x158 * pr29 - x3 * (u4.powi(2i32) * pr28 - x160 * pr28) * pr20
+        - me * (x167 * pr2 - x129 * x183) - mf * (x188 * pr3 - x131 * x191)
         - x5 * (x66 - x67 - x73 + x202 + x203 + x207 - x8 * x238 + x7 * x237);
-    f[4usize] = -(x68 + x69
-        - fcl * (d5 * (x1 * x5 + x0 * x4 * x6) - d4 * (x1 * x6 - x0 * x4 * x5))
+    f[4usize] = -(x68 + x69 - fcl * (d5 * (pr56 + x6 * pr7) - d4 * (x1 * x6 - x5 * pr7))
         - x147 * x204 - mc * (x33 * x157 + x30 * x156) - me * (x135 * x181 + x123 * x167)
         - mf * (x51 * x189 + x53 * x188) + x8 * x237 + x7 * x238
-        + g * (mc * x3 * x30 + me * x3 * x123 + mf * x3 * x53));
+        + g * (mc * pr31 + me * pr33 + mf * pr32));
     f[5usize] = t6 + x236;
+    let pr48 = d3 * x12;
     f[6usize] = t7 - x97 + x98 - x112 + x226 + x227 + x234
-        - mf * (d3 * (x8 * (x5 * x189 + x6 * x188) - x7 * x191) - d3 * g * x12)
-        - me
-            * (x8 * (x5 * x44 * x181 + x6 * x44 * x167) - x7 * x44 * x183
-                - g * x12 * x44);
-    f[7usize] = -(if22 * x233);
+        - mf * (d3 * (x8 * (x5 * x189 + x6 * x188) - x7 * x191) - g * pr48)
+        - me * (x8 * (x181 * pr34 + x6 * x44 * x167) - x183 * pr19 - g * x12 * x44);
+    f[7usize] = -pr30;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
+    let pr67 = x11 * x12;
     b[3usize] = x16 + x125
         - rf
-            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+            * (2.0 * (pr67 * ir0) - pr67 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x15
@@ -1947,10 +2062,11 @@ pub fn state_terms(
                         * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x12
+    let pr66 = x10 * x12;
+    b[6usize] = pr48
         - rf
-            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x10 * x12 * ir0));
+            * (pr66 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr66 * ir0));
     b[7usize] = 0.0;
     b[8usize] = x0;
     b[9usize] = x1;
@@ -1970,7 +2086,7 @@ pub fn state_terms(
     b[23usize] = 0.0;
     b[24usize] = x0;
     b[25usize] = x1;
-    b[26usize] = -(x16 - rf * x11 * x12 * ir0 + x125);
+    b[26usize] = -(x16 - x11 * pr27 * ir0 + x125);
     b[27usize] = 0.0;
     b[28usize] = x18 + rf * x3 * ir0 - x28;
     b[29usize] = 0.0;
@@ -1983,48 +2099,47 @@ pub fn state_terms(
     b[36usize] = x4 * x240;
     b[37usize] = 0.0;
     b[38usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[39usize] = rf * x5 * x8 * ir0;
+    b[39usize] = rf * pr11 * ir0;
+    let pr69 = x12.powi(2i32) * x224.powi(2i32);
+    let pr68 = x12 * x243;
     bias[0usize] = d3
-        * (u5.powi(2i32) * x3 * x6 * x7
-            + u4 * (x4 * (2.0 * x170 - x8 * x190) + x3 * x7 * x242)
-            + u7 * (2.0 * (u5 * x3 * x5 * x8) - u7 * x10))
-        + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x178 + u5 * x4 * (2.0 * x14 + 2.0 * x15))
+        * (pr4 * pr41 + u4 * (x4 * (2.0 * x170 - x8 * x190) + x242 * pr4)
+            + u7 * (2.0 * (pr0 * pr9) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
+        + u4 * (x178 + (2.0 * x14 + 2.0 * x15) * pr24)
         + rf
-            * (x224.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x12.powi(2i32) * x224.powi(2i32) * ir0.powi(5i32))
-                - 5.0 * (x12.powi(2i32) * x224.powi(2i32) * ir0.powi(3i32))
+            * (x224.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr69 * ir0.powi(5i32))
+                - 5.0 * (pr69 * ir0.powi(3i32))
                 - 3.0 * (x12.powi(4i32) * x224.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x224.powi(2i32) * ir0) - x12 * x243 * ir0.powi(3i32)
-                + x12.powi(3i32) * x243 * ir0.powi(3i32) + 2.0 * (x12 * x243 * ir0));
+                - 2.0 * (x224.powi(2i32) * ir0) - pr68 * ir0.powi(3i32)
+                + x12.powi(3i32) * x243 * ir0.powi(3i32) + 2.0 * (pr68 * ir0));
     bias[1usize] = u3 * (x23 - x24);
     bias[2usize] = -(u3 * (x21 + x22));
-    bias[3usize] = -(u7.powi(2i32) * d3 * x5 * x7
+    let pr12 = x12 * x224;
+    bias[3usize] = -(pr18 * pr45
         + rf
             * (u7
-                * (x5 * (u4 * x3 * ir0 + x4 * x12 * x224 * ir0.powi(3i32) + x248 - x249)
-                    - u5 * x6 * x239)
-                - u5 * (x3 * x12 * x224 * ir0.powi(3i32) - u4 * x4 * ir0)
-                - u8 * (x11 * x12 * x224 * ir0.powi(3i32) - x244 * ir0)
+                * (x5 * (pr14 * ir0 + x4 * pr12 * ir0.powi(3i32) + x248 - x249)
+                    - x239 * pr1) - u5 * (x3 * pr12 * ir0.powi(3i32) - pr23 * ir0)
+                - u8 * (x11 * pr12 * ir0.powi(3i32) - x244 * ir0)
                 - u3
-                    * (x11 * x224 * ir0 + x11 * x12.powi(2i32) * x224 * ir0.powi(3i32)
+                    * (x11 * x224 * ir0 + x11 * pr35 * ir0.powi(3i32)
                         - x12 * x244 * ir0)) + u5 * (x120 + x6 * (x42 - x48))
-        - u5 * x6 * x247 - u3 * (x23 - x24 - x178 - x179 - x180));
+        - x247 * pr1 - u3 * (x23 - x24 - x178 - x179 - x180));
     bias[4usize] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (u3 * x12 * ir0 + u8 * ir0))
-                + x6 * x12 * x224 * ir0.powi(3i32) - x12 * x175 * ir0 - x9 * x224 * ir0
-                - x9 * x12.powi(2i32) * x224 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr38 * ir0 + u8 * ir0))
+                + x6 * pr12 * ir0.powi(3i32) - x12 * x175 * ir0 - x9 * x224 * ir0
+                - x9 * pr35 * ir0.powi(3i32))
             + x8
-                * (u3 * (u5 * x6 * x12 * ir0 - x5 * x245)
-                    - u8 * (x5 * x12 * x224 * ir0.powi(3i32) - u5 * x6 * ir0))
-            + u4 * x12 * x224 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x163)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x245)
+                    - u8 * (x5 * pr12 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr12 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x163)
         + x4
-            * (u4 * (x47 + rf * (x248 - x249)) + u4.powi(2i32) * x241 + u5 * x5 * x247
-                - u5 * (x25 - u5 * x6 * x27)) + u7 * d3 * x244
+            * (u4 * (x47 + rf * (x248 - x249)) + u4.powi(2i32) * x241 + x247 * pr0
+                - u5 * (x25 - x27 * pr1)) + x244 * pr25
         - x3 * (u4 * (x120 + x6 * (x42 - x48 + x246)) + u4 * (x46 + x120 - u4 * x29)));
 }
-/// The named outputs of `INFO.outputs` at a state. 578 operations.
+/// The named outputs of `INFO.outputs` at a state. 516 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -2072,10 +2187,15 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr11 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr11;
+    let pr0 = x3 * x7;
+    let pr5 = x2 * x6;
+    let x9 = pr0 - x5 * pr5;
+    let pr26 = x5 * pr0;
+    let x10 = pr5 - pr26;
+    let pr10 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr10;
     let x12 = rr * x2;
     let x13 = d3 * x8;
     let x14 = d1 * x5;
@@ -2098,81 +2218,100 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x31 = ic31 * x5;
     let x32 = ic31 * x4;
     let x33 = ie11 * x9;
-    let x34 = ie31 * x2 * x4;
+    let pr4 = x2 * x4;
+    let x34 = ie31 * pr4;
     let x35 = x33 + x34;
     let x36 = ie31 * x9;
-    let x37 = ie33 * x2 * x4;
-    let x38 = ie11 * x4 * x6;
+    let x37 = ie33 * pr4;
+    let pr12 = x4 * x6;
+    let x38 = ie11 * pr12;
     let x39 = ie31 * x5;
-    let x40 = ie31 * x4 * x6;
+    let x40 = ie31 * pr12;
     let x41 = mc + md + me + mf;
     let x42 = x32 - ic11 * x5;
     let x43 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
-    let x44 = d1 + x6 * x24;
+    let pr27 = x6 * x24;
+    let x44 = d1 + pr27;
     let x45 = x5 * x23 + x4 * x44;
     let x46 = x13 + x3 * (rr + x14 - x15);
     let x47 = x5 * x44;
     let x48 = rr - x25 + x47;
-    let x49 = x3 * x7 * x24 - x2 * x48;
+    let pr21 = x2 * x48;
+    let x49 = x24 * pr0 - pr21;
     let x50 = rr - x15 + x27;
-    let x51 = d3 * x3 * x7 - x2 * x50;
-    let x52 = mc * x20 + rr * md;
+    let pr14 = d3 * pr0;
+    let pr22 = x2 * x50;
+    let x51 = pr14 - pr22;
+    let pr15 = mc * x20;
+    let pr8 = rr * md;
+    let x52 = pr15 + pr8;
     let x53 = x25 - x47;
-    let x54 = x3 * x5 * x7 * x24 - x2 * x6 * x24;
+    let x54 = x24 * pr26 - x24 * pr5;
     let x55 = x45.powi(2i32);
     let x56 = x2 * (x31 - ic33 * x4);
     let x57 = ie22 * x11 + if22 * x11;
     let x58 = ie33 + if11;
     let x59 = ie22 + if22;
     let x60 = x2 * (x14 - x15);
+    let pr13 = u6 * id22;
+    let pr9 = u8 * if22;
+    let pr7 = x24 * x45;
+    let pr24 = x4 * x24;
+    let pr1 = d3 * mf;
+    let pr2 = x0 * x3;
+    let pr3 = x1 * x3;
+    let pr16 = me * x7;
+    let pr17 = me * x49;
+    let pr18 = mf * x51;
+    let pr23 = x2 * x52;
+    let pr25 = x5 * x7.powi(2i32);
+    let pr6 = x4 * x7;
+    let pr20 = x1 * pr6;
+    let pr19 = x0 * pr6;
     out[0usize] = 0.5 * (u1.powi(2i32) * x41) + 0.5 * (u2.powi(2i32) * x41)
         + 0.5 * (u6.powi(2i32) * id22) + 0.5 * (u8.powi(2i32) * if22)
         + u3
-            * (u6 * id22 * x3 + u8 * if22 * x11
+            * (x3 * pr13 + x11 * pr9
                 + 0.5
                     * (u3
                         * (x9 * x35 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
                             + if22 * x11.powi(2i32)
                             + x2
-                                * (x4 * (x36 + x37 + if11 * x2 * x4 - x56) - x2 * x5 * x42
+                                * (x4 * (x36 + x37 + if11 * pr4 - x56) - x42 * pr10
                                     + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x22)
                             + mc * (x21 + x3.powi(2i32) * x20.powi(2i32))
                             + me * (x43.powi(2i32) + x55) + mf * (x30 + x46.powi(2i32))))
                 + u4
-                    * (mc * x2 * x16 * x20
-                        + x4
-                            * (x6 * x35 + x2 * x42 + if11 * (x2 * x5 + x6 * x9)
-                                - x7 * x57) + x5 * (x36 + x37 - x56)
-                        + me * (x2 * x45 * x48 - x3 * x7 * x24 * x45)
-                        + mf * (x2 * x29 * x50 - d3 * x3 * x7 * x29))
+                    * (x2 * x16 * pr15
+                        + x4 * (x6 * x35 + x2 * x42 + if11 * (pr10 + x6 * x9) - x7 * x57)
+                        + x5 * (x36 + x37 - x56) + me * (x45 * pr21 - pr0 * pr7)
+                        + mf * (x29 * pr22 - x29 * pr14))
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x57 + x7 * (x33 + x34 + if11 * x9)
                         + mc * (x3 * x16.powi(2i32) - x3 * x19 * x20)
                         + me * (x3 * x45.powi(2i32) - x43 * x53)
                         + mf * (x3 * x29.powi(2i32) - x28 * x46))
                 + u7
-                    * (x36 + x2 * x4 * x58
-                        + me
-                            * (x7 * (x4 * x24 * x43 - x3 * x5 * x24 * x45)
-                                + x2 * x6 * x24 * x45)
-                        + d3 * mf * (x7 * (x4 * x46 - x3 * x5 * x29) + x2 * x6 * x29))
+                    * (x36 + x58 * pr4
+                        + me * (x7 * (x43 * pr24 - pr7 * pr11) + pr5 * pr7)
+                        + (x7 * (x4 * x46 - x29 * pr11) + x29 * pr5) * pr1)
                 - u1
-                    * (rr * md * x0 * x3 + mc * (x1 * x16 + x0 * x3 * x20)
+                    * (pr2 * pr8 + mc * (x1 * x16 + x20 * pr2)
                         + me * (x0 * x43 + x1 * x45) + mf * (x1 * x29 + x0 * x46))
                 - u2
-                    * (rr * md * x1 * x3 - mc * (x0 * x16 - x1 * x3 * x20)
+                    * (pr3 * pr8 - mc * (x0 * x16 - x20 * pr3)
                         - me * (x0 * x45 - x1 * x43) - mf * (x0 * x29 - x1 * x46)))
         + u5
-            * (u6 * id22 + u8 * if22 * x6
+            * (pr13 + x6 * pr9
                 + u1
-                    * (mc * (x0 * x19 - x1 * x3 * x16) + mf * (x0 * x28 - x1 * x3 * x29)
-                        + me * (x0 * x53 - x1 * x3 * x45))
+                    * (mc * (x0 * x19 - x16 * pr3) + mf * (x0 * x28 - x29 * pr3)
+                        + me * (x0 * x53 - x45 * pr3))
                 + u2
-                    * (mc * (x1 * x19 + x0 * x3 * x16) + mf * (x1 * x28 + x0 * x3 * x29)
-                        + me * (x1 * x53 + x0 * x3 * x45))
+                    * (mc * (x1 * x19 + x16 * pr2) + mf * (x1 * x28 + x29 * pr2)
+                        + me * (x1 * x53 + x45 * pr2))
                 + u4
-                    * (x7 * (x38 + x39 - d3 * mf * x29 - x4 * x6 * (ie22 - if11 + if22))
-                        - me * x7 * x24 * x45)
+                    * (x7 * (x38 + x39 - x29 * pr1 - (ie22 - if11 + if22) * pr12)
+                        - pr7 * pr16)
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x21 + x19.powi(2i32))
@@ -2180,11 +2319,11 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + x7.powi(2i32) * (ie11 + if11)
                             + me * (x55 + x53.powi(2i32))))
                 + u7
-                    * (ie31 * x7 - me * x7 * (x4 * x24 * x53 + x5 * x24 * x45)
-                        - d3 * mf * x7 * (x4 * x28 + x5 * x29)))
+                    * (ie31 * x7 - (x53 * pr24 + x5 * pr7) * pr16
+                        - x7 * (x4 * x28 + x5 * x29) * pr1))
         + u4
-            * (u1 * (me * x1 * x49 + mf * x1 * x51 - x1 * x2 * x52)
-                + u2 * (x0 * x2 * x52 - me * x0 * x49 - mf * x0 * x51)
+            * (u1 * (x1 * pr17 + x1 * pr18 - x1 * pr23)
+                + u2 * (x0 * pr23 - x0 * pr17 - x0 * pr18)
                 + 0.5
                     * (u4
                         * (id11 + mc * x20.powi(2i32) + x22
@@ -2195,23 +2334,16 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + me * (x7.powi(2i32) * x24.powi(2i32) + x48.powi(2i32))
                             + mf * (d3.powi(2i32) * x7.powi(2i32) + x50.powi(2i32))))
                 + u7
-                    * (x40 + x5 * x58
-                        + me * (x6 * x24 * x48 + x5 * x7.powi(2i32) * x24.powi(2i32))
-                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x50))
-                - u8 * if22 * x4 * x7)
+                    * (x40 + x5 * x58 + me * (x48 * pr27 + x24.powi(2i32) * pr25)
+                        + (d3 * pr25 + x6 * x50) * pr1) - pr6 * pr9)
         + u7
             * (0.5 * (u7 * (ie33 + if11 + me * x24.powi(2i32) + d3.powi(2i32) * mf))
-                + u2
-                    * (d3 * mf * (x0 * x10 - x1 * x4 * x7)
-                        - me * (x1 * x4 * x7 * x24 + x0 * x54))
-                - u1
-                    * (me * (x0 * x4 * x7 * x24 - x1 * x54)
-                        + d3 * mf * (x0 * x4 * x7 + x1 * x10)));
-    out[1usize] = rr * md * g * x2 + mc * g * (x12 - x2 * x19)
-        + me * g * (x12 - l4 * x2 * x4 - x9 * x24 + x60)
-        + mf * g * (x12 - d3 * x9 + x60);
+                + u2 * ((x0 * x10 - pr20) * pr1 - me * (x24 * pr20 + x0 * x54))
+                - u1 * (me * (x24 * pr19 - x1 * x54) + (pr19 + x1 * x10) * pr1));
+    out[1usize] = g * x2 * pr8 + mc * g * (x12 - x2 * x19)
+        + me * g * (x12 - l4 * pr4 - x9 * x24 + x60) + mf * g * (x12 - d3 * x9 + x60);
 }
-/// Holonomic constraint residuals `f_h(q)`. 31 operations.
+/// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
 pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let q4 = q[3usize];
@@ -2227,14 +2359,15 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x2 = q5.sin();
     let x3 = q7.cos();
     let x4 = q7.sin();
-    let x5 = x1 * x3 + x0 * x2 * x4;
+    let pr0 = x0 * x2;
+    let x5 = x1 * x3 + x4 * pr0;
     let x6 = -(x5.powi(2i32) - 1.0);
     let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+    fh[0usize] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
         + rf * (ir0 - x5.powi(2i32) * ir0);
 }
-/// `df_h/dq`, row-major. 82 operations.
+/// `df_h/dq`, row-major. 78 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 8usize]) {
     let q4 = q[3usize];
@@ -2251,18 +2384,21 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 8usize])
     let x3 = q5.sin();
     let x4 = q7.cos();
     let x5 = q7.sin();
-    let x6 = x1 * x5 - x0 * x3 * x4;
-    let x7 = x0 * x4 - x1 * x3 * x5;
-    let x8 = x1 * x4 + x0 * x3 * x5;
+    let pr0 = x0 * x3;
+    let x6 = x1 * x5 - x4 * pr0;
+    let pr1 = x1 * x3;
+    let x7 = x0 * x4 - x5 * pr1;
+    let x8 = x1 * x4 + x5 * pr0;
     let x9 = -(x8.powi(2i32) - 1.0);
     let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
     jac[0usize] = 0.0;
     jac[1usize] = 0.0;
     jac[2usize] = 0.0;
-    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4) + x1 * (rr + d1 * x3 - d2 * x2)
+    let pr3 = x7 * x8;
+    jac[3usize] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
         - rf
-            * (2.0 * (x7 * x8 * ir0) - x7 * x8 * ir0.powi(3i32)
+            * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3i32)
                 + x7 * x8.powi(3i32) * ir0.powi(3i32));
     jac[4usize] = -(x0
         * (d2 * x3
@@ -2272,13 +2408,14 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 8usize])
                         * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x8 * ir0)))));
     jac[5usize] = 0.0;
+    let pr2 = x6 * x8;
     jac[6usize] = d3 * x8
         - rf
-            * (x6 * x8 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x6 * x8 * ir0));
+            * (pr2 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr2 * ir0));
     jac[7usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 5908 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 5086 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -2351,21 +2488,28 @@ pub fn dynamics_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
+    let pr34 = x2 * x7;
+    let x8 = pr34;
+    let pr9 = x3 * x5;
+    let x9 = x6 * pr9;
     let x10 = x8 + x9;
-    let x11 = x3 * x7 - x2 * x5 * x6;
-    let x12 = x2 * x6;
-    let x13 = x3 * x5 * x7;
+    let pr161 = x3 * x7;
+    let pr11 = x2 * x5;
+    let x11 = pr161 - x6 * pr11;
+    let pr42 = x2 * x6;
+    let x12 = pr42;
+    let x13 = x7 * pr9;
     let x14 = x12 - x13;
-    let x15 = x3 * x6 + x2 * x5 * x7;
+    let pr160 = x3 * x6;
+    let pr173 = x7 * pr11;
+    let x15 = pr160 + pr173;
     let x16 = -(x15.powi(2i32) - 1.0);
     let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
     let x17 = ir0;
     let x18 = rr * x3;
-    let x19 = x3 * x5;
-    let x20 = x2 * x5;
+    let x19 = pr9;
+    let x20 = pr11;
     let x21 = d1 * x4;
     let x22 = d2 * x5;
     let x23 = x21 + x22;
@@ -2373,14 +2517,20 @@ pub fn dynamics_jacobian(
     let x25 = d3 * x11;
     let x26 = d1 * x5;
     let x27 = d2 * x4;
-    let x28 = d3 * x7;
+    let pr3 = d3 * x7;
+    let x28 = pr3;
     let x29 = d3 * x6;
-    let x30 = rf * x7 * x15 * ir0;
-    let x31 = u5 * d2 * x4;
-    let x32 = u7 * d3 * x4 * x7;
+    let pr29 = rf * x7;
+    let pr181 = x15 * pr29;
+    let x30 = pr181 * ir0;
+    let pr32 = u5 * x4;
+    let x31 = d2 * pr32;
+    let pr0 = x4 * x7;
+    let pr78 = u7 * d3;
+    let x32 = pr0 * pr78;
     let x33 = d1 + x29 + x30;
     let x34 = x5 * x33;
-    let x35 = d2 * x3 * x5;
+    let x35 = d2 * pr9;
     let x36 = d3 * x14;
     let x37 = l1 * x4;
     let x38 = l2 * x5;
@@ -2390,51 +2540,69 @@ pub fn dynamics_jacobian(
     let x42 = x40 - x41;
     let x43 = u3 * x39;
     let x44 = rr - x40 + x41;
-    let x45 = x1 * x4 + x0 * x3 * x5;
-    let x46 = x0 * x5 + x1 * x3 * x4;
-    let x47 = x1 * x5 - x0 * x3 * x4;
+    let pr147 = x1 * x4;
+    let x45 = pr147 + x0 * pr9;
+    let pr4 = x3 * x4;
+    let pr150 = x1 * pr4;
+    let x46 = x0 * x5 + pr150;
+    let pr145 = x0 * pr4;
+    let x47 = x1 * x5 - pr145;
     let x48 = x1 * x39;
     let x49 = x0 * x39;
-    let x50 = l3 * x4 * x6;
+    let pr10 = x4 * x6;
+    let x50 = l3 * pr10;
     let x51 = l4 * x5;
     let x52 = x50 + x51;
     let x53 = l3 * x10;
-    let x54 = l4 * x3 * x4;
+    let x54 = l4 * pr4;
     let x55 = l3 * x11;
-    let x56 = l4 * x2 * x4;
+    let pr6 = x2 * x4;
+    let x56 = l4 * pr6;
     let x57 = l4 * x4;
-    let x58 = l3 * x5 * x6;
-    let x59 = u5 * d2;
-    let x60 = u7 * l3 * x4 * x7;
-    let x61 = u7 * l3 * x5 * x7;
+    let pr16 = x5 * x6;
+    let x58 = l3 * pr16;
+    let pr114 = u5 * d2;
+    let x59 = pr114;
+    let pr119 = u7 * l3;
+    let x60 = pr0 * pr119;
+    let pr53 = x5 * x7;
+    let x61 = pr53 * pr119;
     let x62 = d2 + l4;
     let x63 = d3 + l3;
     let x64 = x4 * x62;
     let x65 = x5 * x62;
-    let x66 = x0 * x4 * x7 * x63;
-    let x67 = x1 * x4 * x7 * x63;
-    let x68 = u5 * d2 * x5;
-    let x69 = u7 * d3 * x6;
-    let x70 = u7 * d3 * x7;
+    let pr18 = x63 * pr0;
+    let x66 = x0 * pr18;
+    let x67 = x1 * pr18;
+    let pr23 = u5 * x5;
+    let x68 = d2 * pr23;
+    let x69 = x6 * pr78;
+    let x70 = u7 * pr3;
     let x71 = d1 + x29;
-    let x72 = d3 * x3 * x7;
+    let pr92 = x3 * pr3;
+    let x72 = pr92;
     let x73 = x5 * x71;
     let x74 = x27 - x73;
-    let x75 = u7.powi(2i32) * d3 * x7;
+    let x75 = u7.powi(2i32) * pr3;
     let x76 = x4 * x71;
     let x77 = x22 + x76;
-    let x78 = u3 * x2 * x5;
-    let x79 = u3 * x3;
-    let x80 = u3 * x2 * x4;
-    let x81 = u4 * x4;
-    let x82 = u4 * x5;
+    let pr8 = u3 * x2;
+    let x78 = x5 * pr8;
+    let pr1 = u3 * x3;
+    let x79 = pr1;
+    let x80 = u3 * pr6;
+    let pr44 = u4 * x4;
+    let x81 = pr44;
+    let pr22 = u4 * x5;
+    let x82 = pr22;
     let x83 = x78 - x81;
     let x84 = x80 + x82;
     let x85 = u5 + x79;
     let x86 = x5 * x84;
     let x87 = x4 * x83;
     let x88 = x86 - x87;
-    let x89 = x2 * x85;
+    let pr89 = x2 * x85;
+    let x89 = pr89;
     let x90 = x5 * x83;
     let x91 = x4 * x84;
     let x92 = x90 + x91;
@@ -2450,30 +2618,36 @@ pub fn dynamics_jacobian(
     let x102 = x85 * x100;
     let x103 = x85 * x97;
     let x104 = ic11 * x4;
-    let x105 = ic31 * x5;
+    let pr133 = ic31 * x5;
+    let x105 = pr133;
     let x106 = x104 + x105;
-    let x107 = ic31 * x4;
+    let pr132 = ic31 * x4;
+    let x107 = pr132;
     let x108 = ic33 * x5;
     let x109 = x107 + x108;
     let x110 = u5 + u6 + x79;
     let x111 = x2 * x110;
     let x112 = u3 * x11;
-    let x113 = u3 * x15;
-    let x114 = u4 * x4 * x6;
-    let x115 = u4 * x4 * x7;
-    let x116 = u5 * x7;
-    let x117 = u5 * x6;
+    let pr105 = u3 * x15;
+    let x113 = pr105;
+    let x114 = u4 * pr10;
+    let pr111 = u4 * pr0;
+    let x115 = pr111;
+    let pr115 = u5 * x7;
+    let x116 = pr115;
+    let pr77 = u5 * x6;
+    let x117 = pr77;
     let x118 = x112 + x114 + x116;
     let x119 = x113 - x115 + x117;
     let x120 = u7 + x80 + x82;
     let x121 = x5 * x120;
     let x122 = x10 * x118;
     let x123 = x14 * x119;
-    let x124 = x3 * x4 * x120;
+    let x124 = x120 * pr4;
     let x125 = x122 + x123 - x124;
     let x126 = x11 * x118;
     let x127 = x15 * x119;
-    let x128 = x2 * x4 * x120;
+    let x128 = x120 * pr6;
     let x129 = x7 * x118;
     let x130 = x6 * x119;
     let x131 = x129 + x130;
@@ -2486,27 +2660,32 @@ pub fn dynamics_jacobian(
     let x138 = ie11 * x118;
     let x139 = ie31 * x120;
     let x140 = x138 + x139;
-    let x141 = ie22 * x119;
-    let x142 = ie31 * x118;
+    let pr136 = ie22 * x119;
+    let x141 = pr136;
+    let pr137 = ie31 * x118;
+    let x142 = pr137;
     let x143 = ie33 * x120;
     let x144 = x142 + x143;
     let x145 = x119 * x144;
-    let x146 = ie22 * x119 * x120;
+    let x146 = x120 * pr136;
     let x147 = x120 * x140;
     let x148 = x118 * x144;
-    let x149 = ie22 * x118 * x119;
+    let pr86 = ie22 * x118;
+    let x149 = x119 * pr86;
     let x150 = x119 * x140;
     let x151 = ie11 * x11;
-    let x152 = ie31 * x2 * x4;
+    let pr88 = ie31 * pr6;
+    let x152 = pr88;
     let x153 = x151 + x152;
     let x154 = ie22 * x15;
     let x155 = ie31 * x11;
-    let x156 = ie33 * x2 * x4;
+    let x156 = ie33 * pr6;
     let x157 = x155 + x156;
-    let x158 = ie11 * x4 * x6;
-    let x159 = ie31 * x5;
+    let x158 = ie11 * pr10;
+    let pr87 = ie31 * x5;
+    let x159 = pr87;
     let x160 = x158 + x159;
-    let x161 = ie31 * x4 * x6;
+    let x161 = ie31 * pr10;
     let x162 = ie33 * x5;
     let x163 = x161 + x162;
     let x164 = u8 + x113 - x115 + x117;
@@ -2518,9 +2697,12 @@ pub fn dynamics_jacobian(
     let x170 = x7 * x164;
     let x171 = x133 - x170;
     let x172 = if22 * x164;
-    let x173 = if22 * x120 * x164;
-    let x174 = if22 * x118 * x164;
-    let x175 = if22 * x15;
+    let pr63 = if22 * x120;
+    let x173 = x164 * pr63;
+    let pr138 = if22 * x118;
+    let x174 = x164 * pr138;
+    let pr40 = if22 * x15;
+    let x175 = pr40;
     let x176 = x4 * d4 + x5 * d5;
     let x177 = x4 * d5;
     let x178 = x5 * d4;
@@ -2531,10 +2713,10 @@ pub fn dynamics_jacobian(
     let x183 = x1 * x77;
     let x184 = u3 * x14;
     let x185 = ie11 * x10;
-    let x186 = ie31 * x3 * x4;
+    let x186 = ie31 * pr4;
     let x187 = x185 - x186;
     let x188 = ie31 * x10;
-    let x189 = ie33 * x3 * x4;
+    let x189 = ie33 * pr4;
     let x190 = x188 - x189;
     let x191 = ic33 * x83;
     let x192 = x95 + x191;
@@ -2545,74 +2727,91 @@ pub fn dynamics_jacobian(
     let x197 = x84 * x195;
     let x198 = x84 * x100;
     let x199 = x83 * x192;
-    let x200 = u4 * x3 * x4 * x6;
-    let x201 = u4 * x3 * x4 * x7;
+    let pr38 = u4 * x6;
+    let x200 = pr4 * pr38;
+    let pr15 = u4 * x3;
+    let x201 = pr0 * pr15;
     let x202 = x83 * x140;
     let x203 = x14 * x118;
     let x204 = x10 * x119;
     let x205 = ie31 * x119.powi(2i32);
-    let x206 = ie22 * x118 * x120;
-    let x207 = ie11 * x119 * x120;
-    let x208 = ie31 * x118 * x119;
+    let x206 = x120 * pr86;
+    let pr85 = ie11 * x119;
+    let x207 = x120 * pr85;
+    let x208 = x119 * pr137;
     let x209 = ie11 * x119.powi(2i32);
     let x210 = x118 * x140;
     let x211 = x10 * x164;
     let x212 = x203 + x211;
     let x213 = x204 - x211;
-    let x214 = if22 * x118 * x120;
+    let x214 = x118 * pr63;
     let x215 = x129 - x168;
     let x216 = x6 * x153;
-    let x217 = x1 * x2 * fcl * x179;
-    let x218 = x0 * x2 * fcl * x176;
-    let x219 = ic11 * x5;
+    let pr41 = x1 * x2;
+    let pr183 = fcl * x179;
+    let x217 = pr41 * pr183;
+    let pr33 = x0 * x2;
+    let x218 = fcl * x176 * pr33;
+    let pr130 = ic11 * x5;
+    let x219 = pr130;
     let x220 = x107 - x219;
-    let x221 = ic33 * x4;
+    let pr131 = ic33 * x4;
+    let x221 = pr131;
     let x222 = x105 - x221;
-    let x223 = ie11 * x5 * x6;
+    let x223 = ie11 * pr16;
     let x224 = ie31 * x4;
-    let x225 = ie31 * x5 * x6;
-    let x226 = 2.0 * (u4 * x39) + 2.0 * (u3 * x2 * x42);
+    let x225 = ie31 * pr16;
+    let pr76 = u4 * x39;
+    let x226 = 2.0 * pr76 + 2.0 * (x42 * pr8);
     let x227 = u5 * x62;
-    let x228 = u5 * x5 * x71;
+    let x228 = x71 * pr23;
     let x229 = 2.0 * x59 - 2.0 * x70;
-    let x230 = u5 * x4 * x71;
-    let x231 = u7 * x4 * x6 * x63;
-    let x232 = u7 * x7 * x63;
-    let x233 = x3 * x5 * x88;
-    let x234 = x3 * x4 * x88;
+    let x230 = x71 * pr32;
+    let pr5 = x6 * x63;
+    let pr47 = u7 * pr5;
+    let x231 = x4 * pr47;
+    let pr2 = x7 * x63;
+    let x232 = u7 * pr2;
+    let x233 = x88 * pr9;
+    let x234 = x88 * pr4;
     let x235 = x3 * x100;
     let x236 = u7 * x15;
     let x237 = x7 * x11;
-    let x238 = x6 * x15;
+    let pr66 = x6 * x15;
+    let x238 = pr66;
     let x239 = x6 * x11;
-    let x240 = x7 * x15;
+    let pr172 = x7 * x15;
+    let x240 = pr172;
     let x241 = x239 - x240;
     let x242 = u5 * x241;
     let x243 = x15 * x144;
     let x244 = x119 * x157;
     let x245 = u7 * x11;
-    let x246 = x2 * x4 * x140;
+    let x246 = x140 * pr6;
     let x247 = x120 * x153;
     let x248 = x11 * x144;
     let x249 = x118 * x157;
     let x250 = x15 * x140;
     let x251 = x119 * x153;
     let x252 = x85 * x109;
-    let x253 = ic22 * x5 * x85;
-    let x254 = x90 + x91 - 2.0 * (u3 * x2);
+    let pr61 = ic22 * x85;
+    let x253 = x5 * pr61;
+    let x254 = x90 + x91 - 2.0 * pr8;
     let x255 = ic22 * x254;
     let x256 = x5 * x97;
     let x257 = x84 * x106;
     let x258 = x83 * x109;
     let x259 = x4 * x100;
-    let x260 = id22 * x5 * x110;
+    let pr62 = id22 * x110;
+    let x260 = x5 * pr62;
     let x261 = x119 * x163;
-    let x262 = x4 * x7 * x144;
-    let x263 = u7 * x4 * x6;
-    let x264 = u5 * x5 * x7;
+    let x262 = x144 * pr0;
+    let x263 = u7 * pr10;
+    let pr175 = x7 * pr23;
+    let x264 = pr175;
     let x265 = x5 * x140;
     let x266 = x120 * x160;
-    let x267 = x4 * x6 * x144;
+    let x267 = x144 * pr10;
     let x268 = x118 * x163;
     let x269 = x119 * x160;
     let x270 = ic22 * x84;
@@ -2621,49 +2820,66 @@ pub fn dynamics_jacobian(
     let x273 = x6 * x14;
     let x274 = x272 + x273;
     let x275 = x6.powi(2i32);
-    let x276 = if22 * x6 * x120;
+    let x276 = x6 * pr63;
     let x277 = ie33 * x119;
     let x278 = ie33 * x118;
     let x279 = if11 * x164;
-    let x280 = if22 * x118;
-    let x281 = id22 * x2 * x88;
-    let x282 = id22 * x254;
+    let x280 = pr138;
+    let pr134 = id22 * x88;
+    let x281 = x2 * pr134;
+    let pr135 = id22 * x254;
+    let x282 = pr135;
     let x283 = rr + x26;
     let x284 = rr + x26 - x64;
     let x285 = x3 * x284;
     let x286 = x24 + x53 + x285;
-    let x287 = d1 + x6 * x63;
+    let x287 = d1 + pr5;
     let x288 = x4 * x287;
     let x289 = x65 + x288;
     let x290 = x1 * x289;
     let x291 = rr + x26 - x27;
     let x292 = x3 * x291;
     let x293 = x24 + x292;
-    let x294 = rr * md * x0 * x3 + mc * (x48 + x0 * x3 * x44) + me * (x0 * x286 + x290)
+    let pr26 = rr * md;
+    let pr27 = x0 * x3;
+    let x294 = pr26 * pr27 + mc * (x48 + x44 * pr27) + me * (x0 * x286 + x290)
         + mf * (x183 + x0 * x293);
     let x295 = x5 * x287;
     let x296 = rr - x64 + x295;
-    let x297 = x3 * x7 * x63;
-    let x298 = x2 * x296;
+    let pr91 = x3 * pr2;
+    let x297 = pr91;
+    let pr157 = x2 * x296;
+    let x298 = pr157;
     let x299 = x297 - x298;
     let x300 = rr - x27 + x73;
-    let x301 = x2 * x300;
+    let pr158 = x2 * x300;
+    let x301 = pr158;
     let x302 = x72 - x301;
-    let x303 = mc * x44 + rr * md;
-    let x304 = me * x1 * x299 + mf * x1 * x302 - x1 * x2 * x303;
+    let pr30 = mc * x44;
+    let x303 = pr30 + pr26;
+    let pr82 = me * x1;
+    let pr84 = mf * x302;
+    let x304 = x299 * pr82 + x1 * pr84 - x303 * pr41;
     let x305 = x64 - x295;
-    let x306 = mc * (x0 * x42 - x1 * x3 * x39) + mf * (x0 * x74 - x1 * x3 * x77)
-        + me * (x0 * x305 - x1 * x3 * x289);
-    let x307 = x3 * x5 * x7 * x63 - x2 * x6 * x63;
-    let x308 = d3 * mf * (x0 * x4 * x7 + x1 * x14);
+    let pr20 = x3 * x39;
+    let pr12 = x3 * x77;
+    let pr13 = x3 * x289;
+    let x306 = mc * (x0 * x42 - x1 * pr20) + mf * (x0 * x74 - x1 * pr12)
+        + me * (x0 * x305 - x1 * pr13);
+    let pr90 = x2 * pr5;
+    let x307 = pr2 * pr9 - pr90;
+    let pr7 = d3 * mf;
+    let x308 = (x0 * pr0 + x1 * x14) * pr7;
     let x309 = me * (x66 - x1 * x307) + x308;
     let x310 = x0 * x289;
-    let x311 = rr * md * x1 * x3 - mc * (x49 - x1 * x3 * x44) - me * (x310 - x1 * x286)
+    let pr28 = x1 * x3;
+    let x311 = pr26 * pr28 - mc * (x49 - x44 * pr28) - me * (x310 - x1 * x286)
         - mf * (x180 - x1 * x293);
-    let x312 = x0 * x2 * x303 - me * x0 * x299 - mf * x0 * x302;
-    let x313 = mc * (x1 * x42 + x0 * x3 * x39) + mf * (x1 * x74 + x0 * x3 * x77)
-        + me * (x1 * x305 + x0 * x3 * x289);
-    let x314 = d3 * mf * (x0 * x14 - x1 * x4 * x7);
+    let pr81 = me * x0;
+    let x312 = x303 * pr33 - x299 * pr81 - x0 * pr84;
+    let x313 = mc * (x1 * x42 + x0 * pr20) + mf * (x1 * x74 + x0 * pr12)
+        + me * (x1 * x305 + x0 * pr13);
+    let x314 = (x0 * x14 - x1 * pr0) * pr7;
     let x315 = x314 - me * (x67 + x0 * x307);
     let x316 = x2 * x222;
     let x317 = x2 * x220;
@@ -2671,111 +2887,121 @@ pub fn dynamics_jacobian(
     let x319 = ie22 - if11 + if22;
     let x320 = x5 * x77;
     let x321 = x3 * x42;
-    let x322 = u3 * (x18 - x321) - 2.0 * (u5 * x42);
+    let pr116 = u5 * x42;
+    let x322 = u3 * (x18 - x321) - 2.0 * pr116;
     let x323 = u4.powi(2i32) * x44;
-    let x324 = u3 * x3 * x322;
+    let x324 = x322 * pr1;
     let x325 = u5.powi(2i32) * x42;
     let x326 = x323 + x324 - x325;
-    let x327 = u4 * rr + u4 * x44;
+    let pr43 = u4 * rr;
+    let x327 = pr43 + u4 * x44;
     let x328 = u5.powi(2i32) * x39;
-    let x329 = u3 * (x43 + 2.0 * (u5 * x3 * x39) - u4 * x2 * x42 + x2 * x327) + x328;
-    let x330 = u4 * u5 * x39;
-    let x331 = u3 * x2 * x322;
+    let pr19 = u4 * x2;
+    let x329 = u3 * (x43 + 2.0 * (u5 * pr20) - x42 * pr19 + x2 * x327) + x328;
+    let x330 = u5 * pr76;
+    let x331 = x322 * pr8;
     let x332 = 2.0 * x330 - x331;
     let x333 = x3 * x326 - x2 * x332;
     let x334 = u4.powi(2i32);
     let x335 = u3.powi(2i32) + x334;
     let x336 = rr - x27 - x57 + x58 + x73;
     let x337 = u4 * x336;
-    let x338 = u7 * x63;
+    let pr56 = u7 * x63;
+    let x338 = pr56;
     let x339 = u5 * (x57 - x58);
-    let x340 = u5 * x4 * x62;
-    let x341 = u5 * x5 * x287;
-    let x342 = u7 * d3 + x338;
-    let x343 = x4 * x7 * x342;
+    let x340 = x62 * pr32;
+    let x341 = x287 * pr23;
+    let x342 = pr78 + x338;
+    let x343 = x342 * pr0;
     let x344 = u5 * x74;
     let x345 = x60 - x339 + u3 * (x24 + x53 - x54 + x292) - x340 + x341 + x343 - x344;
     let x346 = x227 - 2.0 * x232;
-    let x347 = u7 * x6 * x63;
+    let x347 = pr47;
     let x348 = u4 * (x337 + 2.0 * x347);
-    let x349 = u7.powi(2i32) * x6 * x63;
+    let x349 = u7.powi(2i32) * pr5;
     let x350 = u5.powi(2i32) * x287 + x349;
     let x351 = x5 * x350;
-    let x352 = u3 * x3 * x345;
-    let x353 = u5 * x4 * x346;
+    let x352 = x345 * pr1;
+    let x353 = x346 * pr32;
     let x354 = x348 + x351 + x352 - x353;
-    let x355 = u7 * x5;
+    let pr120 = u7 * x5;
+    let x355 = pr120;
     let x356 = u4 + x355;
-    let x357 = u5 * x4 * x6 - x7 * x356;
+    let pr118 = u5 * pr10;
+    let x357 = pr118 - x7 * x356;
     let x358 = x3 * x357;
     let x359 = u7 + x82;
-    let x360 = x2 * x6 * x359;
+    let x360 = x359 * pr42;
     let x361 = x358 + x360;
     let x362 = l3 * x361;
     let x363 = x22 + x50 + x51 + x76;
-    let x364 = u4 * x7 * x63;
-    let x365 = u5 * x5 * x62;
-    let x366 = u5 * x4 * x287;
+    let pr112 = u4 * pr2;
+    let x364 = pr112;
+    let x365 = x62 * pr23;
+    let x366 = x287 * pr32;
     let x367 = x365 + x366;
     let x368 = x2 * x291;
-    let x369 = u4 * x2 * x291;
-    let x370 = u5 * x3 * x23;
+    let x369 = x291 * pr19;
+    let pr46 = u5 * x3;
+    let x370 = x23 * pr46;
     let x371 = d3 * x361;
-    let x372 = u7 * x14 * x63;
+    let x372 = x14 * pr56;
     let x373 = x4 * x350;
-    let x374 = u5 * x5 * x346;
+    let x374 = x346 * pr23;
     let x375 = u3
-        * (x362 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * x363 + u4 * x2 * x336
-            - u4 * x3 * x7 * x63 + x3 * x367 + x369 + x370 + x371 + x372) + x373 + x374;
+        * (x362 - l4 * (u4 * pr6 - u5 * pr9) + u3 * x363 + x336 * pr19 - pr2 * pr15
+            + x3 * x367 + x369 + x370 + x371 + x372) + x373 + x374;
     let x376 = u5 * x52;
     let x377 = u5 * x77;
-    let x378 = x5 * x7 * x342;
-    let x379 = u3 * x2 * x345;
-    let x380 = u7.powi(2i32) * x7 * x63;
+    let x378 = x342 * pr53;
+    let x379 = x345 * pr8;
+    let x380 = u7.powi(2i32) * pr2;
     let x381 = u4 * (x61 + x364 - x365 - x366 - x376 - x377 + x378);
     let x382 = x379 + x380 + x381;
     let x383 = x3 * x354 + x2 * x382;
-    let x384 = x31 - 2.0 * x32 - x228 + x344 - u3 * x293;
+    let pr73 = u3 * x293;
+    let x384 = x31 - 2.0 * x32 - x228 + x344 - pr73;
     let x385 = x59 - 2.0 * x70;
     let x386 = u4 * (2.0 * x69 + u4 * x300);
-    let x387 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x71;
+    let pr121 = u7.powi(2i32) * x6;
+    let x387 = d3 * pr121 + u5.powi(2i32) * x71;
     let x388 = x5 * x387;
-    let x389 = u3 * x3 * x384;
-    let x390 = u5 * x4 * x385;
+    let x389 = x384 * pr1;
+    let x390 = x385 * pr32;
     let x391 = x386 + x388 - x389 - x390;
-    let x392 = u4 * x2 * x300;
+    let x392 = x300 * pr19;
     let x393 = x68 + x230;
     let x394 = u7 * x14;
     let x395 = d3 * (x358 + x360 + x394);
     let x396 = x4 * x387;
-    let x397 = u5 * x5 * x385;
-    let x398 = u3
-        * (u4 * d3 * x3 * x7 - x369 - x370 - u3 * x77 - x392 - x3 * x393 - x395);
+    let x397 = x385 * pr23;
+    let x398 = u3 * (pr3 * pr15 - x369 - x370 - u3 * x77 - x392 - x3 * x393 - x395);
     let x399 = x396 + x397 - x398;
     let x400 = u4 + 2.0 * x355;
-    let x401 = u4 * (x68 + x230 + x377 - d3 * x7 * x400);
-    let x402 = u3 * x2 * x384;
+    let x401 = u4 * (x68 + x230 + x377 - x400 * pr3);
+    let x402 = x384 * pr8;
     let x403 = x75 - x401 - x402;
     let x404 = x3 * x391 + x2 * x403;
     let x405 = x3 * x92;
     let x406 = x89 - x405;
     let x407 = u4 + x86 - x87;
-    let x408 = u5 * x2;
+    let pr45 = u5 * x2;
+    let x408 = pr45;
     let x409 = x89 - x405 + x408;
-    let x410 = x3 * x5 * x407;
+    let x410 = x407 * pr9;
     let x411 = 2.0 * u5 + x79;
-    let x412 = x93 - u3 * (x4 * x409 - x410) - u4 * x5 * x411;
-    let x413 = x3 * x4 * x407;
-    let x414 = x94 - u3 * (x413 + x5 * x409) + u4 * x4 * x411;
+    let x412 = x93 - u3 * (x4 * x409 - x410) - x411 * pr22;
+    let x413 = x407 * pr4;
+    let x414 = x94 - u3 * (x413 + x5 * x409) + x411 * pr44;
     let x415 = ic11 * x412;
     let x416 = ic31 * x414;
-    let x417 = u3 * x2 * x407;
+    let x417 = x407 * pr8;
     let x418 = ic31 * x412;
     let x419 = ic33 * x414;
     let x420 = x111 - x405;
     let x421 = x111 - x405 + x408;
     let x422 = 2.0 * u5 + u6 + x79;
-    let x423 = x3 * x6 * x359;
+    let x423 = x359 * pr160;
     let x424 = x2 * x357;
     let x425 = x423 - x424;
     let x426 = x4 * x135;
@@ -2783,24 +3009,26 @@ pub fn dynamics_jacobian(
     let x428 = x5 * x135;
     let x429 = x132 - x428;
     let x430 = u5 * (2.0 * u7 + x80);
-    let x431 = u3 * x4 * x125 + u4 * x5 * x131 - x430;
+    let pr14 = u3 * x4;
+    let x431 = x125 * pr14 + x131 * pr22 - x430;
     let x432 = x10 * x427;
     let x433 = u7 * x4;
     let x434 = x132 - x428 + x433;
-    let x435 = x136 - u3 * (x423 - x424 + x432) + u4 * x7 * x434 + x6 * x431;
+    let pr55 = u4 * x7;
+    let x435 = x136 - u3 * (x423 - x424 + x432) + x434 * pr55 + x6 * x431;
     let x436 = u4 + x121 + x426;
     let x437 = x122 + x123 - x124 + x408;
     let x438 = u5 + x129 + x130;
-    let x439 = u5 * x135 + u3 * (x3 * x4 * x436 + x5 * x437) - u4 * x4 * x438;
+    let x439 = u5 * x135 + u3 * (x436 * pr4 + x5 * x437) - x438 * pr44;
     let x440 = ie31 * x439;
     let x441 = ie11 * x435;
     let x442 = x145 - x146 - x440 - x441;
-    let x443 = u5 * x4 * x7;
+    let x443 = u5 * pr0;
     let x444 = x6 * x356 + x443;
     let x445 = x2 * x444;
-    let x446 = x3 * x7 * x359;
+    let x446 = x359 * pr161;
     let x447 = x14 * x427;
-    let x448 = x137 + x7 * x431 + u3 * (x445 - x446 + x447) - u4 * x6 * x434;
+    let x448 = x137 + x7 * x431 + u3 * (x445 - x446 + x447) - x434 * pr38;
     let x449 = ie22 * x448;
     let x450 = x147 - x148 + x449;
     let x451 = ie33 * x439;
@@ -2809,151 +3037,164 @@ pub fn dynamics_jacobian(
     let x454 = x121 + x453;
     let x455 = x5 * x171;
     let x456 = x132 - x455;
-    let x457 = u3 * x4 * x166 + u4 * x5 * x169 - x430;
+    let x457 = x166 * pr14 + x169 * pr22 - x430;
     let x458 = x10 * x454;
     let x459 = x132 + x433 - x455;
     let x460 = if11
-        * (u7 * x164 - u3 * (x423 - x424 + x458) + u4 * x7 * x459 + x6 * x457
+        * (u7 * x164 - u3 * (x423 - x424 + x458) + x459 * pr55 + x6 * x457
             - x120 * x164);
     let x461 = x173 + x460;
     let x462 = x7 * x457;
     let x463 = x14 * x454;
     let x464 = u3 * (x445 - x446 + x463);
-    let x465 = u4 * x6 * x459;
+    let x465 = x459 * pr38;
     let x466 = x137 + x462 + x464 - x465;
     let x467 = u4 + x121 + x453;
     let x468 = x122 - x124 + x165 + x408;
     let x469 = u5 + x129 + x168;
     let x470 = if11
-        * (u5 * x171 + u3 * (x3 * x4 * x467 + x5 * x468) - u4 * x4 * x469 + x118 * x164);
-    let x471 = x2 * x7 * x63;
+        * (u5 * x171 + u3 * (x467 * pr4 + x5 * x468) - x469 * pr44 + x118 * x164);
+    let x471 = x2 * pr2;
     let x472 = x3 * x296 + x471;
-    let x473 = d3 * x2 * x7 + x3 * x300;
+    let x473 = x2 * pr3 + x3 * x300;
     let x474 = x15 * ir0;
     let x475 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x474;
     let x476 = x3 * ir0;
-    let x477 = x6 * x15 * ir0;
-    let x478 = x10 * x15 * ir0;
+    let x477 = pr66 * ir0;
+    let pr176 = x10 * x15;
+    let x478 = pr176 * ir0;
     let x479 = x3 * x444;
-    let x480 = x2 * x7 * x359;
+    let x480 = x359 * pr34;
     let x481 = x479 + x480;
-    let x482 = x2 * x42;
+    let pr152 = x2 * x42;
+    let x482 = pr152;
     let x483 = rr * x2 - x482;
     let x484 = x15.powi(2i32) * ir0;
     let x485 = lam_3 + lam_5;
     let x486 = lam_2 + lam_4;
-    let x487 = u3.powi(2i32) * x3 * x483;
-    let x488 = u4 * x3 * x42 + 2.0 * (u5 * x2 * x39) - x3 * x327;
-    let x489 = u3.powi(2i32) * x2 * x483;
+    let pr75 = u3.powi(2i32) * x3;
+    let x487 = x483 * pr75;
+    let pr184 = x39 * pr45;
+    let x488 = x42 * pr15 + 2.0 * pr184 - x3 * x327;
+    let pr74 = u3.powi(2i32) * x2;
+    let x489 = x483 * pr74;
     let x490 = x324 - x489;
     let x491 = x2 * (x323 - x325 + x489) + x3 * (2.0 * x330 + x487);
     let x492 = x25 + x55 + x56 - x368;
-    let x493 = u3.powi(2i32) * x3 * x492;
+    let x493 = x492 * pr75;
     let x494 = x379 - x493;
-    let x495 = u4 * x3 * x291;
-    let x496 = u5 * x2 * x23;
-    let x497 = l3 * x425 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) + u4 * x3 * x336
-        + u4 * x2 * x7 * x63 - x2 * x367 + x495 + d3 * x425 + u7 * x15 * x63 - x496;
-    let x498 = u3.powi(2i32) * x2 * x492;
+    let x495 = x291 * pr15;
+    let x496 = x23 * pr45;
+    let x497 = l3 * x425 - l4 * (u4 * pr4 + u5 * pr11) + x336 * pr15 + pr2 * pr19
+        - x2 * x367 + x495 + d3 * x425 + x15 * pr56 - x496;
+    let x498 = x492 * pr74;
     let x499 = x352 + x498;
     let x500 = x2 * (x348 + x351 - x353 - x498) - x3 * (x380 + x381 + x493);
     let x501 = x25 - x368;
-    let x502 = u3.powi(2i32) * x3 * x501;
+    let x502 = x501 * pr75;
     let x503 = x402 + x502;
-    let x504 = u4 * d3 * x2 * x7 + x495 - x496 + u4 * x3 * x300 - x2 * x393
+    let x504 = pr3 * pr19 + x495 - x496 + x300 * pr15 - x2 * x393
         + d3 * (x236 + x423 - x424);
-    let x505 = u3.powi(2i32) * x2 * x501;
+    let x505 = x501 * pr74;
     let x506 = x389 - x505;
     let x507 = x2 * (x386 + x388 - x390 - x505) - x3 * (x75 - x401 + x502);
-    let x508 = x1 * x3 * x303 + me * x1 * x472 + mf * x1 * x473;
-    let x509 = mc * x39 + me * x289 + mf * x77;
-    let x510 = x2 * x5 * x7 * x63 + x3 * x6 * x63;
-    let x511 = me * x1 * x510 + d3 * mf * x1 * x15;
+    let pr128 = mf * x473;
+    let x508 = x303 * pr28 + x472 * pr82 + x1 * pr128;
+    let pr83 = me * x289;
+    let pr127 = mf * x77;
+    let x509 = mc * x39 + pr83 + pr127;
+    let x510 = pr2 * pr11 + x3 * pr5;
+    let pr180 = x15 * pr7;
+    let x511 = x510 * pr82 + x1 * pr180;
     let x512 = x25 + x55 - x2 * x284;
-    let x513 = rr * md * x2 + mc * x2 * x44 - me * x512 - mf * x501;
-    let x514 = u3 * x3 * x39;
+    let pr126 = me * x512;
+    let pr129 = mf * x501;
+    let x513 = x2 * pr26 + x2 * pr30 - pr126 - pr129;
+    let x514 = x39 * pr1;
     let x515 = 2.0 * (u5 * x39) + x514;
-    let x516 = u4.powi(2i32) * x39 + x328 + u3 * x3 * x515;
-    let x517 = x325 + u3 * (u3 * x42 + 2.0 * (u4 * x2 * x39) + 2.0 * (u5 * x3 * x42));
-    let x518 = 2.0 * (u4 * u5 * x42) - u3 * x2 * x515;
+    let x516 = u4.powi(2i32) * x39 + x328 + x515 * pr1;
+    let pr71 = u3 * x42;
+    let x517 = x325 + u3 * (pr71 + 2.0 * (x39 * pr19) + 2.0 * (x42 * pr46));
+    let x518 = 2.0 * (u4 * pr116) - x515 * pr8;
     let x519 = x3 * x516 - x2 * x518;
     let x520 = x3 * x52;
-    let x521 = x3 * x77;
+    let x521 = pr12;
     let x522 = x61 - x365 - x366 - x376 - x377 + x378 - u3 * (x520 + x521);
-    let x523 = x373 + x374 + u4.powi(2i32) * x363 - u3 * x3 * x522;
-    let x524 = u5 * x5 * x6 + u7 * x4 * x7;
-    let x525 = u4 * x2 * x4 * x6 - x3 * x524;
+    let x523 = x373 + x374 + u4.powi(2i32) * x363 - x522 * pr1;
+    let x524 = u5 * pr16 + u7 * pr0;
+    let x525 = pr6 * pr38 - x3 * x524;
     let x526 = u4 * x23;
     let x527 = u5 * (x26 - x27);
     let x528 = d3 * x525;
     let x529 = x351 - x353
         - u3
-            * (l4 * (u4 * x2 * x5 + u5 * x3 * x4) + l3 * x525
-                + u3 * (x27 + x57 - x58 - x73) + x3 * (x340 - x341)
-                - x3 * (x527 + u7 * x4 * x7 * x63) + x528 + x2 * (u4 * x363 + x526));
-    let x530 = u4 * (x60 - x339 - x340 + x341 + x343 - x344) - u3 * x2 * x522;
+            * (l4 * (u4 * pr11 + u5 * pr4) + l3 * x525 + u3 * (x27 + x57 - x58 - x73)
+                + x3 * (x340 - x341) - x3 * (x527 + u7 * pr18) + x528
+                + x2 * (u4 * x363 + x526));
+    let x530 = u4 * (x60 - x339 - x340 + x341 + x343 - x344) - x522 * pr8;
     let x531 = x2 * x530 + x3 * x523;
-    let x532 = u3 * x3 * x77;
-    let x533 = x68 - 2.0 * (u7 * d3 * x5 * x7) + x230 + x377 + x532;
+    let x532 = x77 * pr1;
+    let x533 = x68 - 2.0 * (pr3 * pr120) + x230 + x377 + x532;
     let x534 = u4.powi(2i32) * x77;
-    let x535 = u3 * x3 * x533;
+    let x535 = x533 * pr1;
     let x536 = x396 + x397 + x534 + x535;
+    let pr72 = u3 * x74;
     let x537 = u3
-        * (u3 * x74 + x528 + x3 * (x31 - x228) - x3 * (x32 + x527)
-            + x2 * (u4 * x77 + x526));
+        * (pr72 + x528 + x3 * (x31 - x228) - x3 * (x32 + x527) + x2 * (u4 * x77 + x526));
     let x538 = x388 - x390 - x537;
-    let x539 = u3 * x2 * x533 - u4 * (x31 - 2.0 * x32 - x228 + x344);
+    let x539 = x533 * pr8 - u4 * (x31 - 2.0 * x32 - x228 + x344);
     let x540 = x3 * x536 + x2 * x539;
-    let x541 = mc * (x49 + x1 * x3 * x42) + mf * (x180 + x1 * x3 * x74)
-        + me * (x310 + x1 * x3 * x305);
-    let x542 = d3 * mf * x7 * x46;
-    let x543 = me * x7 * (x1 * x3 * x4 * x63 + x0 * x5 * x63) + x542;
+    let x541 = mc * (x49 + x42 * pr28) + mf * (x180 + x74 * pr28)
+        + me * (x310 + x305 * pr28);
+    let pr49 = mf * pr3;
+    let x542 = x46 * pr49;
+    let pr17 = x5 * x63;
+    let pr125 = me * x7;
+    let x543 = (x63 * pr150 + x0 * pr17) * pr125 + x542;
     let x544 = x263 - x264;
-    let x545 = x231 + l3 * x544 + u3 * x182 - u5 * x5 * x7 * x63 + d3 * x544;
-    let x546 = x380 + u5.powi(2i32) * x7 * x63;
-    let x547 = u4 * (u4 * x5 * x7 * x63 + 2.0 * x232) + x5 * x546 - u3 * x3 * x545
-        - 2.0 * (u5 * u7 * x4 * x6 * x63);
+    let x545 = x231 + l3 * x544 + u3 * x182 - pr2 * pr23 + d3 * x544;
+    let x546 = x380 + u5.powi(2i32) * pr2;
+    let x547 = u4 * (pr2 * pr22 + 2.0 * x232) + x5 * x546 - x545 * pr1
+        - 2.0 * (pr32 * pr47);
     let x548 = u3
-        * (u3 * x4 * x7 * x63 + u4 * x2 * x5 * x7 * x63 + u4 * x3 * x6 * x63 + d3 * x481
-            + l3 * x481 + u5 * x3 * x4 * x7 * x63 + u7 * x10 * x63) + x4 * x546
-        + 2.0 * (u5 * u7 * x5 * x6 * x63);
-    let x549 = u7 * x5 * x6;
+        * (u3 * pr18 + pr11 * pr112 + pr5 * pr15 + d3 * x481 + l3 * x481 + pr18 * pr46
+            + x10 * pr56) + x4 * x546 + 2.0 * (pr23 * pr47);
+    let x549 = u7 * pr16;
     let x550 = x443 + x549;
-    let x551 = x349
-        + u4
-            * (u4 * x6 * x63 + u7 * x5 * x6 * x63 + l3 * x550 + d3 * x550
-                + u5 * x4 * x7 * x63) + u3 * x2 * x545;
+    let x551 = x349 + u4 * (u4 * pr5 + x5 * pr47 + l3 * x550 + d3 * x550 + u5 * pr18)
+        + x545 * pr8;
     let x552 = x3 * x547 - x2 * x551;
     let x553 = x184 + 2.0 * x263 - 2.0 * x264;
     let x554 = d3
         * (x7 * (x5 * (x334 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
-            - 2.0 * (u5 * u7 * x4 * x6));
-    let x555 = u3 * d3 * x3 * x553;
+            - 2.0 * (u7 * pr118));
+    let pr124 = d3 * x553;
+    let x555 = pr1 * pr124;
     let x556 = x554 - x555;
-    let x557 = u5 * x3;
+    let x557 = pr46;
     let x558 = u7 * x10;
     let x559 = d3
-        * (u3 * (x479 + x480 + x4 * x7 * (u3 + x557) + x558) + u5 * (x443 + 2.0 * x549)
-            + u7.powi(2i32) * x4 * x7) + u3 * u4 * d3 * x15;
-    let x560 = d3 * (u4 * (2.0 * x443 + x6 * x400) + u7.powi(2i32) * x6);
-    let x561 = u3 * d3 * x2 * x553;
+        * (u3 * (x479 + x480 + (u3 + x557) * pr0 + x558) + u5 * (x443 + 2.0 * x549)
+            + u7.powi(2i32) * pr0) + u4 * d3 * pr105;
+    let x560 = d3 * (u4 * (2.0 * x443 + x6 * x400) + pr121);
+    let x561 = pr8 * pr124;
     let x562 = x560 + x561;
     let x563 = x3 * x556 - x2 * x562;
-    let x564 = x542 + me * x7 * x46 * x63;
-    let x565 = x471 + x3 * x5 * x6 * x63;
-    let x566 = me * (x0 * x4 * x6 * x63 - x1 * x565)
-        + d3 * mf * (x0 * x4 * x6 - x1 * x10);
+    let pr60 = me * pr2;
+    let x564 = x542 + x46 * pr60;
+    let x565 = x471 + pr5 * pr9;
+    let pr142 = x0 * x4;
+    let x566 = me * (pr5 * pr142 - x1 * x565) + (x0 * pr10 - x1 * x10) * pr7;
     let x567 = x314 - me * (x67 - x0 * x182);
-    let x568 = x0 * x3 * x303 + me * x0 * x472 + mf * x0 * x473;
-    let x569 = me * x0 * x510 + d3 * mf * x0 * x15;
-    let x570 = mc * (x48 - x0 * x3 * x42) + mf * (x183 - x0 * x3 * x74)
-        + me * (x290 - x0 * x3 * x305);
-    let x571 = d3 * mf * x7 * x47;
-    let x572 = me * x7 * (x1 * x5 * x63 - x0 * x3 * x4 * x63) + x571;
+    let x568 = x303 * pr27 + x472 * pr81 + x0 * pr128;
+    let x569 = x510 * pr81 + x0 * pr180;
+    let x570 = mc * (x48 - x42 * pr27) + mf * (x183 - x74 * pr27)
+        + me * (x290 - x305 * pr27);
+    let x571 = x47 * pr49;
+    let x572 = (x1 * pr17 - x63 * pr145) * pr125 + x571;
     let x573 = x308 + me * (x66 + x1 * x182);
-    let x574 = x571 + me * x7 * x47 * x63;
-    let x575 = me * (x1 * x4 * x6 * x63 + x0 * x565)
-        + d3 * mf * (x1 * x4 * x6 + x0 * x10);
+    let x574 = x571 + x47 * pr60;
+    let x575 = me * (pr5 * pr147 + x0 * x565) + (x1 * pr10 + x0 * x10) * pr7;
     let x576 = x39 * x332;
     let x577 = x39 * (x331 + x487);
     let x578 = x289 * x494;
@@ -2962,65 +3203,77 @@ pub fn dynamics_jacobian(
     let x581 = x77 * x503;
     let x582 = x2 * x92;
     let x583 = u3 - x3 * x85 - x582;
-    let x584 = x2 * x5 * x88;
+    let x584 = x88 * pr11;
     let x585 = x584 - x4 * x583;
-    let x586 = x2 * x4 * x88;
+    let x586 = x88 * pr6;
     let x587 = x5 * x583 + x586;
-    let x588 = x2 * x84;
-    let x589 = u3 * (x2 * x100 - ic22 * (x588 - x3 * x4 * x85));
+    let pr154 = x2 * x84;
+    let x588 = pr154;
+    let x589 = u3 * (x2 * x100 - ic22 * (x588 - x85 * pr4));
     let x590 = u3 * ic11 * x585;
-    let x591 = u3 * ic31 * x587;
-    let x592 = u3 * x3 * x85 * x222;
+    let pr103 = u3 * ic31;
+    let x591 = x587 * pr103;
+    let pr187 = x85 * pr1;
+    let x592 = x222 * pr187;
     let x593 = ic22 * x88;
     let x594 = x4 * x97;
     let x595 = x5 * x100;
     let x596 = x593 + x594 + x595;
-    let x597 = u3 * x3 * x84 * x220;
-    let x598 = u3 * x3 * x83 * x222;
-    let x599 = x2 * x83;
+    let x597 = x84 * x220 * pr1;
+    let x598 = x83 * x222 * pr1;
+    let pr153 = x2 * x83;
+    let x599 = pr153;
     let x600 = u3 - x3 * x110 - x582;
-    let x601 = x588 - x3 * x4 * x110;
+    let x601 = x588 - x110 * pr4;
     let x602 = u3 * (id11 * x601 - id22 * x601);
-    let x603 = u3 * id11 * (x584 - x4 * x600);
-    let x604 = x599 - x3 * x5 * x110;
+    let pr104 = u3 * id11;
+    let x603 = (x584 - x4 * x600) * pr104;
+    let x604 = x599 - x110 * pr9;
     let x605 = x6 * x10;
     let x606 = x7 * x14;
     let x607 = x19 - x605 + x606;
     let x608 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
     let x609 = x605 - x606;
-    let x610 = x5 * x609 + x3 * x4.powi(2i32);
+    let pr52 = x3 * x4.powi(2i32);
+    let x610 = x5 * x609 + pr52;
     let x611 = x126 + x127 + x128 - x557 - x608;
-    let x612 = u3 * x4 * x10 * x607;
-    let x613 = u4 * (u3 * x7 * x610 - u3 * x5 * x6 * x274);
-    let x614 = u3 * (x358 + x360 - x394 + x4 * x6 * x611 - x11 * x427 - x612) + x613;
-    let x615 = u3 * x3 * x4 * x607;
-    let x616 = u3 * u4 * x4 * x274;
+    let pr190 = x607 * pr14;
+    let x612 = x10 * pr190;
+    let pr110 = u3 * x610;
+    let pr107 = u3 * x274;
+    let x613 = u4 * (x7 * pr110 - pr16 * pr107);
+    let x614 = u3 * (x358 + x360 - x394 + x611 * pr10 - x11 * x427 - x612) + x613;
+    let pr166 = x4 * x607;
+    let x615 = pr1 * pr166;
+    let pr189 = x274 * pr14;
+    let x616 = u4 * pr189;
     let x617 = u3 * u5 * x609;
     let x618 = u3 * (x4 * (x2 * x436 - x615) - x5 * (x126 + x127 + x128 + x557 - x608))
         - x616 + x617;
     let x619 = x14 * x120;
-    let x620 = u3 * (x14 * x144 - ie22 * (x619 - x3 * x4 * x119));
+    let x620 = u3 * (x14 * x144 - ie22 * (x619 - x119 * pr4));
     let x621 = ie11 * x614;
     let x622 = ie31 * x618;
-    let x623 = u3 * x119 * x190;
-    let x624 = u3 * x4 * x14 * x607;
-    let x625 = u4 * (u3 * x5 * x7 * x274 + u3 * x6 * x610);
-    let x626 = u3 * (x3 * x4 * x140 + x10 * x144);
+    let pr106 = u3 * x119;
+    let x623 = x190 * pr106;
+    let x624 = x14 * pr190;
+    let x625 = u4 * (pr53 * pr107 + x6 * pr110);
+    let x626 = u3 * (x140 * pr4 + x10 * x144);
     let x627 = ie22
-        * (u3 * (x479 + x480 - x558 + x4 * x7 * x611 + x15 * x427 + x624) - x625);
+        * (u3 * (x479 + x480 - x558 + x611 * pr0 + x15 * x427 + x624) - x625);
     let x628 = u3 * x120 * x187;
     let x629 = u3 * x118 * x190;
     let x630 = ie22 * (x203 + x204);
     let x631 = x14 * x140;
     let x632 = ie31 * x614;
     let x633 = ie33 * x618;
-    let x634 = u3 * x119 * x187;
+    let x634 = x187 * pr106;
     let x635 = x126 + x128 + x167 - x557 - x608;
-    let x636 = x619 - x3 * x4 * x164;
+    let x636 = x619 - x164 * pr4;
     let x637 = u3 * (if11 * x636 - if22 * x636);
     let x638 = if11
-        * (x613 + u3 * (x358 + x360 - x394 - x612 + x4 * x6 * x635 - x11 * x454));
-    let x639 = u3 * (x479 + x480 - x558 + x624 + x4 * x7 * x635 + x15 * x454);
+        * (x613 + u3 * (x358 + x360 - x394 - x612 + x635 * pr10 - x11 * x454));
+    let x639 = u3 * (x479 + x480 - x558 + x624 + x635 * pr0 + x15 * x454);
     let x640 = x625 - x639;
     let x641 = if11 * x212;
     let x642 = if22 * x212;
@@ -3029,29 +3282,35 @@ pub fn dynamics_jacobian(
             + u3 * (x4 * (x615 - x2 * x467) + x5 * (x126 + x128 + x167 + x557 - x608)));
     let x644 = x188 - x189 + x3 * x222;
     let x645 = ie22 * x14 + if22 * x14;
-    let x646 = mc * x3 * x39 * x44
+    let pr51 = x2 * x289;
+    let pr50 = x2 * x77;
+    let x646 = pr20 * pr30
         + x4 * (x3 * x220 + if11 * (x19 - x605) + x7 * x645 - x6 * x187)
-        + me * (x3 * x289 * x296 + x2 * x7 * x63 * x289)
-        + mf * (x3 * x77 * x300 + d3 * x2 * x7 * x77) - x5 * x644;
+        + me * (x296 * pr13 + pr2 * pr51) + mf * (x300 * pr12 + pr3 * pr50) - x5 * x644;
     let x647 = x2 * (ic22 + id22) + x6 * x645 + x7 * (x185 - x186 + if11 * x10)
-        + mc * (x2 * x39.powi(2i32) - x2 * x42 * x44)
+        + mc * (x2 * x39.powi(2i32) - x44 * pr152)
         + me * (x2 * x289.powi(2i32) + x305 * x512)
         + mf * (x2 * x77.powi(2i32) + x74 * x501);
-    let x648 = x3 * x6 * x77;
-    let x649 = x188
-        - me * (x3 * x6 * x63 * x289 + x7 * (x2 * x5 * x63 * x289 + x4 * x63 * x512))
-        - d3 * mf * (x648 + x7 * (x2 * x5 * x77 + x4 * x501)) - x3 * x4 * x318;
+    let x648 = x6 * pr12;
+    let pr98 = x63 * x289;
+    let pr24 = x4 * x63;
+    let x649 = x188 - me * (pr5 * pr13 + x7 * (pr11 * pr98 + x512 * pr24))
+        - (x648 + x7 * (x77 * pr11 + x4 * x501)) * pr7 - x318 * pr4;
     let x650 = x14.powi(2i32) * ir0;
-    let x651 = x14.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32);
+    let pr179 = x14.powi(2i32) * x15.powi(2i32);
+    let x651 = pr179 * ir0.powi(3i32);
     let x652 = x14 * ir0;
-    let x653 = x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let pr97 = x14 * x15.powi(2i32);
+    let x653 = pr97 * ir0.powi(3i32);
     let x654 = x652 + x653;
-    let x655 = u3 * ic31 * x585 - u3 * ic33 * x587 + u3 * x3 * x85 * x220
-        - u3 * (x2 * x97 + ic22 * (x599 - x3 * x5 * x85))
-        - u3 * (id22 * x604 - id11 * x604) - u3 * id11 * (x586 + x5 * x600)
-        + u3 * (x630 - x631) + x632 - x633 - x634 - u3 * (x641 - x642) + x643;
-    let x656 = id22 * x88;
-    let x657 = x656 + 2.0 * (u4 * rr.powi(2i32) * md);
+    let x655 = x585 * pr103 - u3 * ic33 * x587 + x220 * pr187
+        - u3 * (x2 * x97 + ic22 * (x599 - x85 * pr9)) - u3 * (id22 * x604 - id11 * x604)
+        - (x586 + x5 * x600) * pr104 + u3 * (x630 - x631) + x632 - x633 - x634
+        - u3 * (x641 - x642) + x643;
+    let x656 = pr134;
+    let pr58 = rr.powi(2i32) * md;
+    let pr113 = u4 * pr58;
+    let x657 = x656 + 2.0 * pr113;
     let x658 = x42 * x326;
     let x659 = x39 * x516;
     let x660 = x305 * x354;
@@ -3066,33 +3325,35 @@ pub fn dynamics_jacobian(
     let x669 = x5 * x667 - x668;
     let x670 = x4 * x667;
     let x671 = x3 * (x121 + x670);
-    let x672 = x6 * x10 * x84;
-    let x673 = x7 * x14 * x84;
+    let pr31 = x6 * x84;
+    let x672 = x10 * pr31;
+    let pr35 = x7 * x84;
+    let x673 = x14 * pr35;
     let x674 = x5 * x666;
-    let x675 = x94 - u3 * x5 * x125
+    let pr70 = u3 * x5;
+    let x675 = x94 - x125 * pr70
         + x4 * (u3 * (x671 - x672 + x673 - x3 * x427) + u4 * x438);
     let x676 = x355 + x670 + x674;
-    let x677 = u7 * x7 * x84;
-    let x678 = u3 * (x200 + x665 - x10 * x669) + u4 * x7 * x676 - x677 - x6 * x675;
+    let x677 = u7 * pr35;
+    let x678 = u3 * (x200 + x665 - x10 * x669) + x676 * pr55 - x677 - x6 * x675;
     let x679 = x93
         - u3 * (x4 * x437 + x5 * (x671 - x672 + x673) - x3 * (x4 * x669 + x5 * x436))
-        - u4 * x5 * x438;
-    let x680 = ie33 * x83 + ie31 * x6 * x84;
-    let x681 = x7 * x84 * x120;
+        - x438 * pr22;
+    let x680 = ie33 * x83 + ie31 * pr31;
+    let x681 = x120 * pr35;
     let x682 = ie11 * x678;
-    let x683 = x7 * x84 * x144;
+    let x683 = x144 * pr35;
     let x684 = x119 * x680;
     let x685 = ie31 * x679;
     let x686 = ie22 * (x681 - x83 * x119);
     let x687 = x2 * x544;
-    let x688 = u7 * x6 * x84;
-    let x689 = ie31 * x83 + ie11 * x6 * x84;
-    let x690 = ie22
-        * (u3 * (x201 - x687 + x14 * x669) + x688 - u4 * x6 * x676 - x7 * x675);
+    let x688 = u7 * pr31;
+    let x689 = ie31 * x83 + ie11 * pr31;
+    let x690 = ie22 * (u3 * (x201 - x687 + x14 * x669) + x688 - x676 * pr38 - x7 * x675);
     let x691 = x120 * x689;
-    let x692 = x6 * x84 * x144;
+    let x692 = x144 * pr31;
     let x693 = x118 * x680;
-    let x694 = x7 * x84 * x118;
+    let x694 = x118 * pr35;
     let x695 = ie31 * x678;
     let x696 = x119 * x689;
     let x697 = ie33 * x679;
@@ -3100,48 +3361,48 @@ pub fn dynamics_jacobian(
     let x699 = x668 - x5 * x698;
     let x700 = x4 * x698;
     let x701 = x3 * (x121 + x700);
-    let x702 = x94 - u3 * x5 * x166
+    let x702 = x94 - x166 * pr70
         - x4 * (u3 * (x672 - x673 - x701 + x3 * x454) - u4 * x469);
     let x703 = x355 + x674 + x700;
     let x704 = x83 * x164;
     let x705 = if11
-        * (x677 - x681 - u3 * (x200 + x665 + x10 * x699) - u4 * x7 * x703 + x6 * x702
+        * (x677 - x681 - u3 * (x200 + x665 + x10 * x699) - x703 * pr55 + x6 * x702
             + x704);
     let x706 = if22 * (x681 - x704);
-    let x707 = x688 + u3 * (x201 - x687 - x14 * x699) - u4 * x6 * x703 - x7 * x702;
+    let x707 = x688 + u3 * (x201 - x687 - x14 * x699) - x703 * pr38 - x7 * x702;
     let x708 = u3
         * (x3 * (x4 * x699 - x5 * x467) + x4 * x468 - x5 * (x672 - x673 - x701));
-    let x709 = u4 * x5 * x469;
-    let x710 = x6 * x84 * x164;
+    let x709 = x469 * pr22;
+    let x710 = x164 * pr31;
     let x711 = x2 * x109;
     let x712 = x2 * x106;
     let x713 = x2 * x163;
+    let pr80 = mc * x2;
     let x714 = x4
-        * (x155 + x156 - x316 - x712 - x2 * x6 * x160
-            - x2 * x4 * (x7.powi(2i32) * (ie22 + if22) + if11 * (x275 - 1.0)))
-        + mc * x2 * (x39.powi(2i32) + x42 * x44)
-        + me * (x2 * (x289.powi(2i32) + x296 * x305) - x3 * x7 * x63 * x305)
-        + mf * (x2 * (x77.powi(2i32) + x74 * x300) - d3 * x3 * x7 * x74)
+        * (x155 + x156 - x316 - x712 - x160 * pr42
+            - (x7.powi(2i32) * (ie22 + if22) + if11 * (x275 - 1.0)) * pr6)
+        + (x39.powi(2i32) + x42 * x44) * pr80
+        + me * (x2 * (x289.powi(2i32) + x296 * x305) - x305 * pr91)
+        + mf * (x2 * (x77.powi(2i32) + x74 * x300) - x74 * pr92)
         - x5 * (x216 + x317 + if11 * (x20 + x239) - x7 * (x154 + x175) + x711 + x713);
-    let x715 = mc * (x3 * x39 * x42 + x3 * x39 * x44)
-        + me * (x3 * x289 * x305 + x286 * x289) + mf * (x3 * x74 * x77 + x77 * x293)
-        - x7 * (x2 * x160 - x2 * x4 * x6 * x319);
+    let pr155 = x2 * x160;
+    let x715 = mc * (x42 * pr20 + x44 * pr20) + me * (x305 * pr13 + x286 * x289)
+        + mf * (x74 * pr12 + x77 * x293) - x7 * (pr155 - x6 * x319 * pr6);
     let x716 = x4 * x77;
     let x717 = x5 * x74;
     let x718 = x5 * x293;
     let x719 = x2 * (x161 + x5 * x318)
         - me
-            * (x7
-                * (x3 * x4 * x63 * x289 - x5 * x63 * x286
-                    - x3 * (x4 * x63 * x289 + x5 * x63 * x305)) + x2 * x6 * x63 * x305)
-        - d3 * mf * (x7 * (x3 * x4 * x77 - x718 - x3 * (x716 + x717)) + x2 * x6 * x74);
+            * (x7 * (pr4 * pr98 - x286 * pr17 - x3 * (x289 * pr24 + x305 * pr17))
+                + x305 * pr90)
+        - (x7 * (x77 * pr4 - x718 - x3 * (x716 + x717)) + x74 * pr42) * pr7;
     let x720 = x3 * x71;
     let x721 = x15.powi(2i32) * ir0.powi(3i32);
     let x722 = x17 + x721;
     let x723 = if22 * (u8d + x137 + x462 + x464 - x465);
     let x724 = x102 - x85 * x195 + x415 + 2.0 * x416
         + x6 * (x145 - x146 - x173 - x440 - x441 - x460) - ic33 * x412
-        - ie22 * (x694 - x6 * x84 * x119) - x695 + x7 * x84 * x140 - x696 - x697
+        - ie22 * (x694 - x119 * pr31) - x695 + x140 * pr35 - x696 - x697
         - if11 * (x93 - x694 - x708 - x709 + x710) - if22 * (x694 - x710)
         - x7 * (x147 - x148 + x449 + x723);
     let x725 = u2d * x306;
@@ -3153,124 +3414,129 @@ pub fn dynamics_jacobian(
     let x731 = ie22 * (x119.powi(2i32) - x730);
     let x732 = ie31 * x448;
     let x733 = 2.0 * u7 + x80 + x82;
+    let pr95 = x6 * x7;
+    let pr174 = x7 * pr16;
+    let pr122 = u8 * pr10;
     let x734 = if11
-        * (x137 + u4 * (x5 * (x7 * x469 + u8 * x6 * x7) - u8 * x5 * x6 * x7 - x6 * x459)
-            + u3
-                * (x445 - x446 + x463 + x4 * (x7 * x166 - x6 * x213)
-                    - u8 * x4 * x6 * x10) - u5 * x7 * x733 - x118 * x120);
+        * (x137 + u4 * (x5 * (x7 * x469 + u8 * pr95) - u8 * pr174 - x6 * x459)
+            + u3 * (x445 - x446 + x463 + x4 * (x7 * x166 - x6 * x213) - x10 * pr122)
+            - x733 * pr115 - x118 * x120);
     let x735 = u4
         * (x5 * (u8 * x7.powi(2i32) - x6 * x469) + u8 * x5 * x6.powi(2i32) - x7 * x459);
-    let x736 = u3
-        * (x423 - x424 + x458 + u8 * x4 * x6 * x14 - x4 * (x6 * x166 + x7 * x213));
-    let x737 = u5 * x6 * x733;
+    let x736 = u3 * (x423 - x424 + x458 + x14 * pr122 - x4 * (x6 * x166 + x7 * x213));
+    let x737 = x733 * pr77;
     let x738 = x136 - x735 - x736 - x737;
     let x739 = x119 * x164;
     let x740 = if22 * (x730 - x739);
+    let pr171 = x6 * pr52;
     let x741 = if11
-        * (x730 - u3 * (x5 * x213 - u8 * x3 * x4.powi(2i32) * x6) - u4 * u8 * x4 * x7
-            + u5 * u8 * x6 - x739);
-    let x742 = x6 * x63 * x289;
-    let x743 = x4 * x7.powi(2i32) * x63.powi(2i32);
+        * (x730 - u3 * (x5 * x213 - u8 * pr171) - u8 * pr111 + u8 * pr77 - x739);
+    let x742 = x289 * pr5;
+    let pr164 = x4 * x7.powi(2i32);
+    let x743 = x63.powi(2i32) * pr164;
     let x744 = x154 + x175 - ie11 * x15 - if11 * x15;
     let x745 = x151 + x152 + if11 * x11 - ie22 * x11 - if22 * x11;
-    let x746 = ie31 * x5 * x15 - x4 * (x6 * x744 + x7 * x745)
-        - me * (x2 * (x4 * x7 * x63 * x296 + x5 * x7 * x63 * x289) + x3 * (x742 - x743))
-        - d3 * mf * (x648 - x7 * (d3 * x3 * x4 * x7 - x2 * (x320 + x4 * x300)));
+    let pr65 = x5 * pr2;
+    let x746 = x15 * pr87 - x4 * (x6 * x744 + x7 * x745)
+        - me * (x2 * (x296 * pr18 + x289 * pr65) + x3 * (x742 - x743))
+        - (x648 - x7 * (d3 * x3 * pr0 - x2 * (x320 + x4 * x300))) * pr7;
     let x747 = 2.0 * x22 + 2.0 * x76;
-    let x748 = x7 * x744
-        + me * (x182 * x305 + x5 * x7 * x63 * x286 + 2.0 * (x3 * x4 * x7 * x63 * x289))
-        + d3 * mf * (x7 * (x718 + x3 * x4 * x747) + x14 * x74) - x6 * x745;
+    let x748 = x7 * x744 + me * (x182 * x305 + x286 * pr65 + 2.0 * (pr13 * pr18))
+        + (x7 * (x718 + x747 * pr4) + x14 * x74) * pr7 - x6 * x745;
+    let pr159 = x2 * pr0;
+    let pr169 = x6 * x77;
     let x749 = ie31 * x15
         + me
-            * (x6
-                * (x4 * x63 * x286 - x3 * x5 * x63 * x289
-                    - x2 * x4 * x7 * x63.powi(2i32))
-                + x7
-                    * (x4 * x63 * x182 - x2 * x63 * x289
-                        + x3 * x4 * x5 * x7 * x63.powi(2i32)))
-        - d3 * mf * (x2 * x7 * x77 + x3 * x5 * x6 * x77 - x4 * x6 * x293);
-    let x750 = x11 * x14 * ir0;
-    let x751 = x11 * x14 * x15.powi(2i32) * ir0.powi(3i32);
+            * (x6 * (x286 * pr24 - pr9 * pr98 - x63.powi(2i32) * pr159)
+                + x7 * (x182 * pr24 - x63 * pr51 + x63.powi(2i32) * pr0 * pr9))
+        - (x77 * pr34 + pr9 * pr169 - x293 * pr10) * pr7;
+    let pr54 = x11 * x14;
+    let x750 = pr54 * ir0;
+    let pr182 = x15.powi(2i32) * pr54;
+    let x751 = pr182 * ir0.powi(3i32);
     let x752 = x11 * ir0;
-    let x753 = x11 * x15.powi(2i32) * ir0.powi(3i32);
+    let pr177 = x11 * x15.powi(2i32);
+    let x753 = pr177 * ir0.powi(3i32);
     let x754 = x752 + x753;
     let x755 = x28 - rf * (x477 - x7 * x754);
     let x756 = x209 - x210 - x731 - x732 + x740 - x741;
     let x757 = x15.powi(4i32) * ir0.powi(3i32);
-    let x758 = rf * x5 * x7 * x654;
+    let x758 = x5 * x654 * pr29;
     let x759 = x620 + x621 - x622 + x623 + x637 + x638;
     let x760 = x626 + x627 - x628 + x629 - if22 * x640;
-    let x761 = x7 * (x223 - x224 + d3 * mf * x74 - x5 * x6 * x319)
-        + me * x7 * x63 * x305;
-    let x762 = x225 - x4 * x318 - me * (x742 + x743)
-        - d3 * mf * (x6 * x77 + d3 * x4 * x7.powi(2i32));
+    let x761 = x7 * (x223 - x224 + x74 * pr7 - x319 * pr16) + x305 * pr60;
+    let x762 = x225 - x4 * x318 - me * (x742 + x743) - (pr169 + d3 * pr164) * pr7;
     let x763 = x682 + x683 - x684 + x685 - x686 - x705 - x706;
     let x764 = if22 * x707;
     let x765 = x202 + x690 + x691 - x692 - x693 + x764;
-    let x766 = x1 * x2 * u1d * x509;
-    let x767 = x0 * x2 * u2d * x509;
+    let pr100 = x509 * pr41;
+    let x766 = u1d * pr100;
+    let pr99 = x509 * pr33;
+    let x767 = u2d * pr99;
     let x768 = lam_1
         * (x35
             + x4
                 * (x720
-                    - rf * x7
-                        * (x2
-                            * (2.0 * x652 + 5.0 * x653 - x14 * ir0.powi(3i32)
-                                - 3.0 * (x14 * x15.powi(2i32) * ir0.powi(5i32))
-                                + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
-                            + x3 * x475)));
+                    - (x2
+                        * (2.0 * x652 + 5.0 * x653 - x14 * ir0.powi(3i32)
+                            - 3.0 * (pr97 * ir0.powi(5i32))
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x475)
+                        * pr29));
     let x769 = x4
         * (me * x7.powi(2i32) * x63.powi(2i32) - x6.powi(2i32) * x319
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
-        + x6 * (x158 + x159 - d3 * mf * x77) - me * x6 * x63 * x289;
-    let x770 = ie31 * x4 * x7 + me * (x7 * x63 * x296 - x5 * x6 * x7 * x63.powi(2i32))
-        + d3 * mf * x7 * (rr - x27 - d3 * x5 * x6 + x73);
+        + x6 * (x158 + x159 - x77 * pr7) - pr5 * pr83;
+    let x770 = ie31 * pr0 + me * (x296 * pr2 - x63.powi(2i32) * pr174)
+        + (rr - x27 - d3 * pr16 + x73) * pr49;
     let x771 = x6 * x754;
-    let x772 = x7 * x15 * ir0;
+    let x772 = pr172 * ir0;
     let x773 = x146 + x173 - x207 + x208 + x440 + x441 + x460 - x729 - if22 * x738;
-    let x774 = d3 * g * x14;
+    let pr79 = d3 * g;
+    let x774 = x14 * pr79;
     let x775 = u1d * x511;
     let x776 = u2d * x569;
     let x777 = lam_1
         * (x36
             + rf
-                * (2.0 * x478 + 2.0 * x750 + 5.0 * x751 - x10 * x15 * ir0.powi(3i32)
-                    - x11 * x14 * ir0.powi(3i32)
-                    - 3.0 * (x11 * x14 * x15.powi(2i32) * ir0.powi(5i32))
+                * (2.0 * x478 + 2.0 * x750 + 5.0 * x751 - pr176 * ir0.powi(3i32)
+                    - pr54 * ir0.powi(3i32) - 3.0 * (pr182 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x11 * x14 * x15.powi(4i32) * ir0.powi(5i32))));
+                    + 3.0 * (x15.powi(4i32) * pr54 * ir0.powi(5i32))));
     let x778 = x593 + x594 + x595 + x656;
-    let x779 = d2 + rf * x2 * x4 * x7.powi(2i32) * x722;
-    let x780 = ie31 * x6 - me * x6 * (x4 * x63 * x305 + x5 * x63 * x289)
-        - d3 * mf * x6 * (x4 * x74 + x320);
-    let x781 = g * x2 * x4 * x7 * x63;
-    let x782 = x2 * x4 * lam_1
+    let x779 = d2 + rf * x7.powi(2i32) * x722 * pr6;
+    let x780 = ie31 * x6 - me * x6 * (x305 * pr24 + x289 * pr17)
+        - x6 * (x4 * x74 + x320) * pr7;
+    let x781 = g * x2 * pr18;
+    let x782 = lam_1
         * (x28
             + rf
                 * (x7
                     * (2.0 * x752 + 5.0 * x753 - x11 * ir0.powi(3i32)
-                        - 3.0 * (x11 * x15.powi(2i32) * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x475));
+                        - 3.0 * (pr177 * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x475))
+        * pr6;
     let x783 = x10 * ir0;
-    let x784 = x138 + x139 + if11 * x118 - x280 - ie22 * x118;
+    let x784 = x138 + x139 + if11 * x118 - x280 - pr86;
     let x785 = x141 + x172 - x279;
     let x786 = u5 * (2.0 * x40 - 2.0 * x41);
-    let x787 = u3 * (x18 + x3 * x44 - x321) - x786;
+    let pr64 = x3 * x44;
+    let x787 = u3 * (x18 + pr64 - x321) - x786;
     let x788 = 2.0 * x37 + 2.0 * x38;
-    let x789 = 2.0 * x43 + u5 * x3 * x788 + 2.0 * (u4 * x2 * x44);
+    let x789 = 2.0 * x43 + x788 * pr46 + 2.0 * (x44 * pr19);
     let x790 = 2.0 * x341 + u3 * (2.0 * x24 + 2.0 * x53 - x54 + x285 + x3 * x283)
-        - x4 * (2.0 * x227 - 2.0 * x232 + u3 * d2 * x3);
+        - x4 * (2.0 * x227 - 2.0 * x232 + d2 * pr1);
     let x791 = x22 + x50 + x51 + x65 + x76 + x288;
     let x792 = x362 + x371 + x372 + u3 * x791 + x2 * (x337 + u4 * x284)
         - x3 * (x364 - x365 - x366 - u5 * (x21 + x65));
     let x793 = 2.0 * x32 + x228 + u3 * (2.0 * x24 + 2.0 * x292) - u5 * (2.0 * x27 - x73);
     let x794 = 2.0 * x22 + x76;
-    let x795 = 2.0 * (u5 * d2 * x3 * x5) + x392 + x395
-        + x4 * (u3 * x71 + x3 * (u5 * d1 + u5 * x71) - u4 * d2 * x2) + u3 * x794
+    let x795 = 2.0 * (pr9 * pr114) + x392 + x395
+        + x4 * (u3 * x71 + x3 * (u5 * d1 + u5 * x71) - d2 * pr19) + u3 * x794
         - u4 * (x72 - x2 * x283);
     let x796 = 2.0 * rr - 2.0 * x40 + 2.0 * x41;
     let x797 = x482 - x2 * (2.0 * rr - x40 + x41);
-    let x798 = u4 * x3 * x796 - u5 * x2 * x788;
+    let pr191 = x796 * pr15;
+    let x798 = pr191 - x788 * pr45;
     let x799 = 2.0 * x347 + u4 * (2.0 * rr - x27 - x57 + x58 - x64 + x73 + x295);
     let x800 = x25 + x55 + x56 + x297 - x298 - x368;
     let x801 = 2.0 * x364 - 2.0 * x366 - x5 * (2.0 * x227 - 2.0 * x232);
@@ -3278,72 +3544,79 @@ pub fn dynamics_jacobian(
     let x803 = 2.0 * x69 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x73);
     let x804 = x25 + x72 - x301 - x368;
     let x805 = 2.0 * u4 + 2.0 * x355;
-    let x806 = x230 - d3 * x7 * x805 + u5 * x794;
+    let x806 = x230 - x805 * pr3 + u5 * x794;
     let x807 = x3 * x803 - x2 * x806;
-    let x808 = 2.0 * (u3 * x3 * x42) + x786;
-    let x809 = 2.0 * x514 + u5 * x788;
-    let x810 = x3 * x808 + x2 * x226;
+    let x808 = 2.0 * (x42 * pr1) + x786;
+    let pr117 = u5 * x788;
+    let x809 = 2.0 * x514 + pr117;
+    let pr156 = x2 * x226;
+    let x810 = x3 * x808 + pr156;
     let x811 = x27 + x57 - x58 + x64 - x73 - x295;
     let x812 = 2.0 * x232 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x813 = 2.0 * x341 - u3 * x3 * x811 + x4 * x812;
-    let x814 = 2.0 * x366 + u3 * (x520 + x521 + x3 * x289) - x5 * x812;
-    let x815 = u4 * x791 + u3 * x2 * x811;
+    let x813 = 2.0 * x341 - x811 * pr1 + x4 * x812;
+    let x814 = 2.0 * x366 + u3 * (x520 + x521 + pr13) - x5 * x812;
+    let x815 = u4 * x791 + x811 * pr8;
     let x816 = x3 * x813 - x2 * x815;
     let x817 = 2.0 * x27 - 2.0 * x73;
-    let x818 = 2.0 * x228 - x4 * x229 - u3 * x3 * x817;
+    let x818 = 2.0 * x228 - x4 * x229 - x817 * pr1;
     let x819 = x5 * x229 + 2.0 * x230 + 2.0 * x532;
-    let x820 = u4 * x747 + u3 * x2 * x817;
+    let x820 = u4 * x747 + x817 * pr8;
     let x821 = x3 * x818 - x2 * x820;
     let x822 = 2.0 * d3 + 2.0 * l3;
-    let x823 = x6 * (u4 * x822 + 2.0 * (u7 * x5 * x63)) + u3 * x3 * x4 * x7 * x822
-        + u5 * x4 * x7 * x822;
-    let x824 = 2.0 * x231 + u3 * (x36 + x14 * x63 + x181) - u5 * x5 * x7 * x822;
-    let x825 = x7 * (2.0 * x338 + u4 * x5 * x822) + u3 * x2 * x4 * x7 * x822;
+    let pr101 = x822 * pr0;
+    let x823 = x6 * (u4 * x822 + 2.0 * (u7 * pr17)) + pr1 * pr101 + u5 * pr101;
+    let x824 = 2.0 * x231 + u3 * (x36 + x14 * x63 + x181) - x822 * pr175;
+    let x825 = x7 * (2.0 * x338 + x822 * pr22) + pr8 * pr101;
     let x826 = x3 * x823 + x2 * x825;
-    let x827 = x4 * x7 * (2.0 * u5 + 2.0 * x79) + x6 * x805;
+    let x827 = (2.0 * u5 + 2.0 * x79) * pr0 + x6 * x805;
     let x828 = 2.0 * x184 + 2.0 * x263 - 2.0 * x264;
     let x829 = 2.0 * u7 + 2.0 * x80 + 2.0 * x82;
-    let x830 = d3 * x3 * x827 + d3 * x2 * x7 * x829;
+    let pr59 = d3 * x827;
+    let pr69 = x829 * pr3;
+    let x830 = x3 * pr59 + x2 * pr69;
     let x831 = x233 - x4 * x406;
     let x832 = x234 + x5 * x406;
     let x833 = x3 * x84;
     let x834 = ic11 * x831;
     let x835 = ic31 * x832;
-    let x836 = x2 * x85 * x222;
-    let x837 = ic22 * (x2 * x4 * x85 + x833);
-    let x838 = x2 * x84 * x220;
-    let x839 = x2 * x83 * x222;
+    let x836 = x222 * pr89;
+    let x837 = ic22 * (x85 * pr6 + x833);
+    let x838 = x220 * pr154;
+    let x839 = x222 * pr153;
     let x840 = x3 * x83;
-    let x841 = x2 * x4 * x110;
+    let x841 = x110 * pr6;
     let x842 = id11 * (x233 + x833 - x4 * x420 + x841);
     let x843 = id22 * (x833 + x841);
-    let x844 = x2 * x5 * x110;
+    let x844 = x110 * pr11;
     let x845 = x20 + x239 - x240;
-    let x846 = u4 * x5 * (x3 - x237 - x238);
-    let x847 = u3 * (x14 * x15 - x2 * x3 * x4.powi(2i32) + x10 * x11);
+    let x846 = (x3 - x237 - x238) * pr22;
+    let pr25 = x14 * x15;
+    let pr68 = x10 * x11;
+    let x847 = u3 * (pr25 - x2 * pr52 + pr68);
     let x848 = u7 * x3;
     let x849 = x846 + x848 - x4 * (x122 + x123 - x124 + x847);
-    let x850 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x241) + u7 * x2 * x5;
+    let x850 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x241) + u7 * pr11;
     let x851 = x7 * x850;
-    let x852 = u3 * x4 * x10 * x845;
+    let pr102 = x845 * pr14;
+    let x852 = x10 * pr102;
     let x853 = x236 - x432 - x6 * x849 - x851 - x852;
-    let x854 = u3 * x4 * x845;
+    let x854 = pr102;
     let x855 = u4 * (x237 + x238);
     let x856 = x242 + x4 * (x3 * (u4 + x121 + x426 + x854) - x855)
         + x5 * (x122 + x123 - x124 + x408 + x847);
     let x857 = x15 * x120;
     let x858 = ie31 * x856;
     let x859 = ie11 * x853;
-    let x860 = ie22 * (x857 + x2 * x4 * x119);
+    let x860 = ie22 * (x857 + x119 * pr6);
     let x861 = x6 * x850;
-    let x862 = u3 * x4 * x14 * x845;
+    let x862 = x14 * pr102;
     let x863 = ie22 * (x245 + x447 + x861 + x862 - x7 * x849);
     let x864 = x15 * x118;
     let x865 = ie22 * (x11 * x119 + x864);
     let x866 = ie33 * x856;
     let x867 = ie31 * x853;
     let x868 = x846 + x848 - x4 * (x122 - x124 + x165 + x847);
-    let x869 = x2 * x4 * x164;
+    let x869 = x164 * pr6;
     let x870 = if11 * (x236 - x458 - x851 - x852 - x857 - x6 * x868 - x869);
     let x871 = if22 * (x857 + x869);
     let x872 = x245 + x463 + x861 + x862 - x7 * x868;
@@ -3352,58 +3625,60 @@ pub fn dynamics_jacobian(
         * (x242 + x864 + x5 * (x122 - x124 + x165 + x408 + x847)
             - x4 * (x855 - x3 * (u4 + x121 + x453 + x854)) + x873);
     let x875 = if22 * (x864 + x873);
-    let x876 = x3 * x97 + x250 + x251 - ic31 * x831 + ic33 * x832 + x2 * x85 * x220
-        + ic22 * (x2 * x5 * x85 + x840) + id11 * (x234 - x840 + x5 * x420 - x844)
+    let x876 = x3 * x97 + x250 + x251 - ic31 * x831 + ic33 * x832 + x220 * pr89
+        + ic22 * (x85 * pr11 + x840) + id11 * (x234 - x840 + x5 * x420 - x844)
         + id22 * (x840 + x844) - x865 + x866 + x867 + x874 - x875;
     let x877 = u5 - x79;
-    let x878 = ic11 * x5 * x877;
-    let x879 = ic31 * x4 * x877;
+    let x878 = x877 * pr130;
+    let x879 = x877 * pr132;
     let x880 = u5 + u6 - x79;
     let x881 = id11 * (x5 * x110 - x5 * x880);
-    let x882 = u3 * (2.0 * x8 + 2.0 * x9 + x4.powi(2i32) * x6 * x607);
-    let x883 = x5 * x6 * x131 - x882 + x7 * x429;
-    let x884 = u3 * (2.0 * (x3 * x4) - x4 * x5 * x607);
+    let pr167 = x4.powi(2i32) * x607;
+    let x882 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr167);
+    let x883 = x131 * pr16 - x882 + x7 * x429;
+    let x884 = u3 * (2.0 * pr4 - x5 * pr166);
     let x885 = x4 * x131 - x884;
-    let x886 = x4 * x7 * x120;
+    let x886 = x120 * pr0;
     let x887 = ie11 * x883;
     let x888 = ie31 * x885;
     let x889 = ie22 * (x5 * x119 - x886);
-    let x890 = u3 * (2.0 * x12 - 2.0 * x13 - x4.powi(2i32) * x7 * x607);
-    let x891 = ie22 * (x5 * x7 * x131 + x890 - x6 * x429);
+    let x890 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr167);
+    let x891 = ie22 * (x131 * pr53 + x890 - x6 * x429);
     let x892 = ie31 * x883;
     let x893 = ie33 * x885;
     let x894 = x5 * x164;
     let x895 = if22 * (x886 - x894);
-    let x896 = if11 * (x5 * x6 * x169 - x882 + x886 + x7 * x456 - x894);
-    let x897 = x5 * x7 * x169 + x890 - x6 * x456;
+    let x896 = if11 * (x169 * pr16 - x882 + x886 + x7 * x456 - x894);
+    let x897 = x169 * pr53 + x890 - x6 * x456;
     let x898 = if11 * (x4 * x169 - x884);
-    let x899 = x85 * x106 - ic22 * x4 * x85 - id22 * x4 * x110 + x269 + ic31 * x5 * x877
-        - ic33 * x4 * x877 + id11 * (x4 * x110 - x4 * x880)
-        - x4 * (x7 * x140 - ie22 * (x129 - x130)) + x892 - x893
-        + x4 * (if22 * x215 - if11 * x215) - x898;
-    let x900 = u3 * rr.powi(2i32) * md * x3;
+    let x899 = x85 * x106 - x4 * pr61 - x4 * pr62 + x269 + x877 * pr133 - x877 * pr131
+        + id11 * (x4 * x110 - x4 * x880) - x4 * (x7 * x140 - ie22 * (x129 - x130)) + x892
+        - x893 + x4 * (if22 * x215 - if11 * x215) - x898;
+    let x900 = pr1 * pr58;
     let x901 = x2 + x272 + x273;
-    let x902 = u7 + x80 - x82 - u3 * x4 * x901;
-    let x903 = u3 * x5 * x901;
-    let x904 = ie11 * x6 * x902;
+    let x902 = u7 + x80 - x82 - x901 * pr14;
+    let x903 = x901 * pr70;
+    let pr96 = x6 * x902;
+    let x904 = ie11 * pr96;
     let x905 = x6 * (x142 + x143 - ie22 * x120);
     let x906 = ie31 * (2.0 * x81 - x133 + 2.0 * x134 - x903);
-    let x907 = ie22 * x7 * x902;
+    let pr67 = x7 * x902;
+    let x907 = ie22 * pr67;
     let x908 = x7 * (2.0 * x142 + x143 - ie11 * x120);
-    let x909 = ie31 * x6 * x902;
+    let x909 = ie31 * pr96;
     let x910 = ie33 * (2.0 * x81 - x133 + x134 - x903);
-    let x911 = if11 * (x6 * x120 + x6 * x902);
-    let x912 = 2.0 * x95 - x96 + x191 + ic22 * x83 + id22 * x83 + x6 * x140
-        + ie11 * x7 * x119 - x909 - x910 - ie22 * (x133 + x134)
-        - if11 * (2.0 * x81 - 2.0 * x133 - x903) - if22 * (x133 + x170);
-    let x913 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
+    let x911 = if11 * (x6 * x120 + pr96);
+    let x912 = 2.0 * x95 - x96 + x191 + ic22 * x83 + id22 * x83 + x6 * x140 + x7 * pr85
+        - x909 - x910 - ie22 * (x133 + x134) - if11 * (2.0 * x81 - 2.0 * x133 - x903)
+        - if22 * (x133 + x170);
+    let x913 = u3 * (x5 * x10 + pr171);
     let x914 = ie11 * (x115 - x117 - x913);
-    let x915 = u3 * (x3 * x4.powi(2i32) * x7 - x5 * x14);
+    let x915 = u3 * (x7 * pr52 - x5 * x14);
     let x916 = x114 + x116 + x915;
     let x917 = ie22 * x916;
     let x918 = x113 - x913;
     let x919 = if11 * (x113 - 2.0 * x115 + 2.0 * x117 + x913);
-    let x920 = if22 * x120 - if11 * (x80 - u3 * x4 * x274);
+    let x920 = pr63 - if11 * (x80 - pr189);
     let x921 = x280 - if11 * (x112 - x915);
     let x922 = x243 + x244 - x858 - x859 - x860 - x870 - x871;
     let x923 = if22 * x872;
@@ -3412,21 +3687,27 @@ pub fn dynamics_jacobian(
     let x926 = if22 * x897;
     let x927 = x265 + x266 - x267 - x268 + x891 + x926;
     let x928 = x276 - x904 - x905 - x906 - x911;
-    let x929 = x907 + x908 + if22 * x7 * x902;
+    let pr140 = if22 * pr67;
+    let x929 = x907 + x908 + pr140;
     let x930 = x141 + x172 - x277 + x914 - x919;
-    let x931 = x138 + 2.0 * x139 - x278 - x917 - if22 * x916;
+    let pr139 = if22 * x916;
+    let x931 = x138 + 2.0 * x139 - x278 - x917 - pr139;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
-    dq[2usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x335)
-        + mc * (x1 * x329 + x0 * x333) + me * (x1 * x375 + x0 * x383)
-        + mf * (x1 * x399 + x0 * x404) - u4d * x312 - u5d * x313 - u7d * x315
-        + u3d * x311 + x1 * x486 + x0 * x485;
-    dq[3usize] = mc * (x1 * x491 - u3 * x0 * x488)
-        + md * (2.0 * (u3 * u4 * rr * x0 * x3) + rr * x1 * x2 * x335)
-        + me * (x1 * x500 + u3 * x0 * x497) + mf * (x1 * x507 + u3 * x0 * x504)
-        + u4d * x508 - x1 * x2 * u5d * x509 + u7d * x511 - x0 * u3d * x513;
+    let pr151 = x1 * pr8;
+    let pr39 = rr * x335;
+    dq[2usize] = md * (2.0 * (pr43 * pr151) + pr27 * pr39) + mc * (x1 * x329 + x0 * x333)
+        + me * (x1 * x375 + x0 * x383) + mf * (x1 * x399 + x0 * x404) - u4d * x312
+        - u5d * x313 - u7d * x315 + u3d * x311 + x1 * x486 + x0 * x485;
+    let pr36 = u3 * x0;
+    let pr144 = x0 * pr1;
+    let pr143 = x0 * x513;
+    dq[3usize] = mc * (x1 * x491 - x488 * pr36)
+        + md * (2.0 * (pr43 * pr144) + pr39 * pr41) + me * (x1 * x500 + x497 * pr36)
+        + mf * (x1 * x507 + x504 * pr36) + u4d * x508 - u5d * pr100 + u7d * x511
+        - u3d * pr143;
     dq[4usize] = mc * (x1 * x519 - x0 * x517) + mf * (x1 * x540 + x0 * x538)
-        - x1 * x2 * u4d * x509 - u5d * x541 + u7d * x543 - u3d * x313
+        - u4d * pr100 - u5d * x541 + u7d * x543 - u3d * x313
         + me * (x0 * x529 + x1 * x531);
     dq[5usize] = 0.0;
     dq[6usize] = -(me * (x1 * x552 - x0 * x548) + mf * (x1 * x563 - x0 * x559)
@@ -3434,16 +3715,19 @@ pub fn dynamics_jacobian(
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
+    let pr146 = x0 * pr8;
     dq[10usize] = mc * (x1 * x333 - x0 * x329)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x335)
-        + me * (x1 * x383 - x0 * x375) + mf * (x1 * x404 - x0 * x399) + x1 * x485
-        + u4d * x304 + u5d * x306 - u3d * x294 - u7d * x309 - x0 * x486;
-    dq[11usize] = md * (2.0 * (u3 * u4 * rr * x1 * x3) - rr * x0 * x2 * x335)
-        + me * (u3 * x1 * x497 - x0 * x500) + mf * (u3 * x1 * x504 - x0 * x507)
-        - x1 * u3d * x513 - u4d * x568 + x0 * x2 * u5d * x509 - u7d * x569
-        - mc * (u3 * x1 * x488 + x0 * x491);
+        - md * (2.0 * (pr43 * pr146) - pr28 * pr39) + me * (x1 * x383 - x0 * x375)
+        + mf * (x1 * x404 - x0 * x399) + x1 * x485 + u4d * x304 + u5d * x306 - u3d * x294
+        - u7d * x309 - x0 * x486;
+    let pr149 = x1 * pr1;
+    let pr37 = u3 * x1;
+    let pr148 = x1 * x513;
+    dq[11usize] = md * (2.0 * (pr43 * pr149) - pr33 * pr39)
+        + me * (x497 * pr37 - x0 * x500) + mf * (x504 * pr37 - x0 * x507) - u3d * pr148
+        - u4d * x568 + u5d * pr99 - u7d * x569 - mc * (x488 * pr37 + x0 * x491);
     dq[12usize] = -(me * (x0 * x531 - x1 * x529) + mf * (x0 * x540 - x1 * x538)
-        - u3d * x306 - x0 * x2 * u4d * x509 + u5d * x570 - u7d * x572
+        - u3d * x306 - u4d * pr99 + u5d * x570 - u7d * x572
         + mc * (x1 * x517 + x0 * x519));
     dq[13usize] = 0.0;
     dq[14usize] = -(u3d * x573 + u4d * x569 - u5d * x574 + u7d * x575
@@ -3451,201 +3735,195 @@ pub fn dynamics_jacobian(
     dq[15usize] = 0.0;
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
-    dq[18usize] = fcl * (x1 * x176 + x0 * x3 * x179) - u2d * x294 + u1d * x311;
+    dq[18usize] = fcl * (x1 * x176 + x179 * pr27) - u2d * x294 + u1d * x311;
+    let pr185 = x44 * pr1;
+    let pr57 = rf * pr0;
+    let pr108 = u3 * x286;
     dq[19usize] = x217
         + x2
             * (x84 * x97 + x83 * x100 - ic22 * (x101 - x417) + x4 * x655
-                + id22 * (u6d - x101 + x417) + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2)
+                + id22 * (u6d - x101 + x417) + 2.0 * (pr8 * pr113)
                 - x5 * (x589 + x590 - x591 + x592 + x602 + x603))
         + x3
             * (x5
-                * (x102 - ic22 * x84 * x85 - id22 * x84 * x110 + x415 + x416
-                    + id11
-                        * (x93 - u4 * x5 * x422 + u3 * (x410 - x4 * x421) + x84 * x110))
+                * (x102 - x84 * pr61 - x84 * pr62 + x415 + x416
+                    + id11 * (x93 - x422 * pr22 + u3 * (x410 - x4 * x421) + x84 * x110))
                 + x4
-                    * (x103 + ic22 * x83 * x85 + id22 * x83 * x110 - x149 + x150 - x174
-                        - x418 - x419
+                    * (x103 + x83 * pr61 + x83 * pr62 - x149 + x150 - x174 - x418 - x419
                         - id11
-                            * (x94 - u3 * (x413 + x5 * x421) + u4 * x4 * x422
-                                + x83 * x110) + x451 + x452 + x470) - u3 * x3 * x596 - x597
-                + x598 - u3 * x3 * x657) + if22 * (x14 * x466 + x14 * u8d + x15 * x640)
+                            * (x94 - u3 * (x413 + x5 * x421) + x422 * pr44 + x83 * x110)
+                        + x451 + x452 + x470) - x596 * pr1 - x597 + x598 - x657 * pr1)
+        + if22 * (x14 * x466 + x14 * u8d + x15 * x640)
         + mc
-            * (x2 * x44 * x329 + u3 * x3 * x44 * x488 - x3 * (x576 + x577)
+            * (x2 * x44 * x329 + x488 * pr185 - x3 * (x576 + x577)
                 - x2 * (x39 * x326 - x39 * x490))
         + mf
-            * (x3 * (x580 + x581) - u3 * x293 * x504 - x399 * x501
+            * (x3 * (x580 + x581) - x504 * pr73 - x399 * x501
                 - x2 * (x77 * x391 + x77 * x506)) + x10 * x442
         + x11 * (x620 + x621 - x622 + x623) + x14 * x450
-        - x15 * (x626 + x627 - x628 + x629) + x11 * (x637 + x638) - x1 * u2d * x513
+        - x15 * (x626 + x627 - x628 + x629) + x11 * (x637 + x638) - u2d * pr148
         + u3d
-            * (x10 * x153 + x11 * x187 + 2.0 * (ie22 * x14 * x15)
-                + 2.0 * (if11 * x10 * x11) + 2.0 * (if22 * x14 * x15)
+            * (x10 * x153 + x11 * x187 + 2.0 * (ie22 * pr25) + 2.0 * (if11 * pr68)
+                + 2.0 * (if22 * pr25)
                 + x2
                     * (x3
-                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22
-                            + 2.0 * (rr.powi(2i32) * md) - 2.0 * (if11 * x4.powi(2i32)))
-                        + x4 * x644 + x3 * x5 * x220)
-                + x3 * (x2 * x5 * x220 - x4 * (x155 + x156 - x316))
-                + 2.0 * (mc * x2 * x3 * x44.powi(2i32)) - 2.0 * (me * x286 * x512)
-                - 2.0 * (mf * x293 * x501)) - u4d * x646 + u5d * x647 + u7d * x649
-        - rf * x4 * x7 * lam_5 * x654 - x0 * u1d * x513
+                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr58
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x644 + x220 * pr9)
+                + x3 * (x220 * pr11 - x4 * (x155 + x156 - x316))
+                + 2.0 * (x3 * x44.powi(2i32) * pr80) - 2.0 * (x286 * pr126)
+                - 2.0 * (x293 * pr129)) - u4d * x646 + u5d * x647 + u7d * x649
+        - lam_5 * x654 * pr57 - u1d * pr143
         - me
-            * (u3 * x286 * x497 + x375 * x512 + x3 * (x578 - x579)
+            * (x497 * pr108 + x375 * x512 + x3 * (x578 - x579)
                 + x2 * (x289 * x354 - x289 * x499)) - x10 * x461
         - lam_4 * (x25 - x368 - rf * (x484 - x650 - x651));
+    let pr162 = x3 * x15;
+    let pr168 = x5 * x15;
+    let pr94 = x4.powi(2i32) * pr34;
     dq[20usize] = -(x3 * (x196 + x197 - x198 + x199)
         - x2
             * (x5
                 * (x103 - x149 + x150 - x174 + x193 - 2.0 * x418 - x419 + x451 + x452
                     + x470 + x664) - x4 * x724)
         - mc
-            * (x2 * (x42 * x332 + x39 * x518) + x3 * x39 * x329 + x3 * x44 * x517
+            * (x2 * (x42 * x332 + x39 * x518) + x329 * pr20 + x517 * pr64
                 - x3 * (x658 + x659))
         - me
-            * (x3 * x289 * x375 - x286 * x529 - x3 * (x660 + x661)
+            * (x375 * pr13 - x286 * x529 - x3 * (x660 + x661)
                 - x2 * (x305 * x382 + x289 * x530))
         - mf
-            * (x3 * x77 * x399 - x293 * x538 - x3 * (x662 + x663)
+            * (x399 * pr12 - x293 * x538 - x3 * (x662 + x663)
                 - x2 * (x74 * x403 + x77 * x539))
         - x11 * (x682 + x683 - x684 + x685 - x686)
-        + x15 * (x202 + x690 + x691 - x692 - x693) + if22 * x15 * x707
-        + fcl * (x0 * (x177 - x178) - x1 * x3 * x176) - x725
+        + x15 * (x202 + x690 + x691 - x692 - x693) + x707 * pr40
+        + fcl * (x0 * (x177 - x178) - x176 * pr28) - x725
         - u3d
             * (mc * (2.0 * (x39 * x42) + 2.0 * (x3.powi(2i32) * x39 * x44))
-                + me * (2.0 * (x3 * x286 * x289) + 2.0 * (x289 * x305))
-                + mf * (2.0 * (x74 * x77) + 2.0 * (x3 * x77 * x293)) - x2 * x11 * x160
+                + me * (2.0 * (x286 * pr13) + 2.0 * (x289 * x305))
+                + mf * (2.0 * (x74 * x77) + 2.0 * (x293 * pr12)) - x11 * pr155
                 - x2
                     * (x4
                         * (x216 + x317 + x711 + x713 - x7 * (2.0 * x154 + 2.0 * x175)
                             + if11 * (2.0 * x20 + 2.0 * x239))
                         + x5 * (x155 + x156 - x316 - x712))) - u4d * x714 - u5d * x715
-        + u7d * x719
-        - lam_4 * (x35 + x4 * (rf * x7 * (x3 * x15 * ir0 - x2 * x654) + x720)) + x726
-        + x11 * (x705 + x706)
-        + lam_5
-            * (x27 - x73 - rf * x7 * (x5 * x15 * ir0 - x2 * x4.powi(2i32) * x7 * x722)));
+        + u7d * x719 - lam_4 * (x35 + x4 * ((pr162 * ir0 - x2 * x654) * pr29 + x720))
+        + x726 + x11 * (x705 + x706)
+        + lam_5 * (x27 - x73 - (pr168 * ir0 - x722 * pr94) * pr29));
     dq[21usize] = 0.0;
+    let pr21 = x11 * x15;
+    let pr93 = x4 * lam_5;
     dq[22usize] = me
-        * (x3 * (x4 * x7 * x63 * x354 + x727) + x182 * x375 - x286 * x548
-            - x2 * (x289 * x551 - x4 * x7 * x63 * x382))
-        + mf
-            * (d3 * (x4 * x7 * x404 + x14 * x399) - x293 * x559 - x2 * x77 * x562
-                + x3 * x77 * x556) + x15 * x442 - x11 * (x148 - x205 - x206 - x728)
-        - x11 * x450 - x15 * (x145 - x207 + x208 - x729) - u2d * x573
+        * (x3 * (x354 * pr18 + x727) + x182 * x375 - x286 * x548
+            - x2 * (x289 * x551 - x382 * pr18))
+        + mf * (d3 * (x404 * pr0 + x14 * x399) - x293 * x559 - x562 * pr50 + x556 * pr12)
+        + x15 * x442 - x11 * (x148 - x205 - x206 - x728) - x11 * x450
+        - x15 * (x145 - x207 + x208 - x729) - u2d * x573
         + u3d
-            * (x15 * x153 + ie11 * x11 * x15 - 2.0 * (ie22 * x11 * x15)
-                + ie31 * x2 * x4 * x15 + 2.0 * (if11 * x11 * x15)
-                - 2.0 * (if22 * x11 * x15)
-                + me * (2.0 * (x182 * x286) - 2.0 * (x4 * x7 * x63 * x289))
-                + d3 * mf * (2.0 * (x14 * x293) - 2.0 * (x4 * x7 * x77))) - u5d * x748
+            * (x15 * x153 + ie11 * pr21 - 2.0 * (ie22 * pr21) + x15 * pr88
+                + 2.0 * (if11 * pr21) - 2.0 * (if22 * pr21)
+                + me * (2.0 * (x182 * x286) - 2.0 * (x289 * pr18))
+                + (2.0 * (x14 * x293) - 2.0 * (x77 * pr0)) * pr7) - u5d * x748
         + u7d * x749 + lam_4 * (x36 + rf * (x478 + x750 + x751)) - u1d * x567
-        - x15 * x461 + x11 * (x214 + x734) + u4d * x746 + x4 * lam_5 * x755
-        - x2 * x4 * x756 - if22 * (x11 * x466 + x11 * u8d - x15 * x738);
+        - x15 * x461 + x11 * (x214 + x734) + u4d * x746 + x755 * pr93 - x756 * pr6
+        - if22 * (x11 * x466 + x11 * u8d - x15 * x738);
     dq[23usize] = 0.0;
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
     dq[26usize] = x217 - u1d * x312 + u2d * x304;
-    dq[27usize] = x0 * x3 * fcl * x179 - g * (x2 * x303 - me * x299 - mf * x302)
-        + mc * x44 * x490
-        + rr * md
-            * (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32))
-                - rr * x2.powi(2i32) * x335 + rr * x3.powi(2i32) * x335)
-        + me * (x296 * x499 + x7 * x63 * x494) + u1d * x508 - u2d * x568 - u3d * x646
+    let pr170 = x6 * x654;
+    dq[27usize] = pr27 * pr183 - g * (x2 * x303 - me * x299 - pr84) + x490 * pr30
+        + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr39
+            + x3.powi(2i32) * pr39) * pr26 + me * (x296 * x499 + x494 * pr2) + u1d * x508
+        - u2d * x568 - u3d * x646
         + lam_5
-            * (rf * x14 * x15 * ir0.powi(3i32) + x2 * (x28 - rf * x6 * x15 * ir0 - x758)
-                + x3 * (rr - x27 + x34 - rf * x6 * x654))
-        - mf * (x300 * x506 + d3 * x7 * x503)
+            * (rf * pr25 * ir0.powi(3i32) + x2 * (x28 - rf * pr66 * ir0 - x758)
+                + x3 * (rr - x27 + x34 - rf * pr170)) - mf * (x300 * x506 + x503 * pr3)
         + lam_1
             * (x25 - x368
                 - rf
                     * (2.0 * x484 - 2.0 * x650 - 5.0 * x651 - x721
                         + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x14.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32)) + x757
+                        + 3.0 * (pr179 * ir0.powi(5i32)) + x757
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
         + x5 * x655
         + x4 * (x589 + x590 - x591 + x592 + x602 + x603 + x7 * x760 + x6 * x759);
-    dq[28usize] = -(x218 - mc * (x576 + x44 * x518 - g * x3 * x39) + x766 - x767
-        - u3d * x714
+    let pr163 = x3 * pr57;
+    dq[28usize] = -(x218 - mc * (x576 + x44 * x518 - g * pr20) + x766 - x767 - u3d * x714
         - u4d
-            * (2.0 * (mc * x39 * x44)
+            * (2.0 * (x39 * pr30)
                 + x4
                     * (2.0 * x107 + x108 + x161 + x162 - x219 - x6 * (x223 - x224)
                         - x5
                             * (if11 * (2.0 * x275 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (me * x289 * x296) + 2.0 * (mf * x77 * x300)
+                + 2.0 * (x296 * pr83) + 2.0 * (x300 * pr127)
                 - x5 * (x104 + 2.0 * x105 - x221 + x225 - ie33 * x4 + x6 * x160))
         + u5d * x761 + u7d * x762 + x768
         + lam_5
-            * (rf * x2 * x3 * x4 * x6 * x7 * x722
+            * (x722 * pr42 * pr163
                 + x2
-                    * (x22 + x4 * (d1 + x29 + rf * x7 * (x474 + x2 * x5 * x7 * x722))
-                        - rf * x4 * x7 * x15 * ir0.powi(3i32)))
-        + mf * (x580 + x300 * x539 - d3 * x7 * x536 + g * x3 * x77)
-        + me * (x579 + x296 * x530 - x7 * x63 * x523 + g * x3 * x289)
+                    * (x22 + x4 * (d1 + x29 + (x474 + x722 * pr173) * pr29)
+                        - x15 * pr57 * ir0.powi(3i32)))
+        + mf * (x580 + x300 * x539 - x536 * pr3 + g * pr12)
+        + me * (x579 + x296 * x530 - x523 * pr2 + g * pr13)
         + x4
             * (x103 - x149 + x150 - x174 + x193 - 2.0 * x418 - x419 + x451 + x452 + x470
                 + x664 - x6 * x763 - x7 * x765) + x5 * x724);
     dq[29usize] = 0.0;
+    let pr123 = rf * pr21;
     dq[30usize] = -(x4
         * (x6 * (x147 - x205 - x206 - x214 + x449 + x723 - x728 - x734) - x7 * x773)
-        + me
-            * (x296 * x551 - x6 * x63 * x354 + x7 * x63 * x547 - x5 * x7 * x63 * x382
-                - g * x307)
+        + me * (x296 * x551 - x354 * pr5 + x547 * pr2 - x382 * pr65 - g * x307)
         + mf * (d3 * (x7 * (x554 - x555 - x5 * x403) - x6 * x391) + x300 * x562 + x774)
         + x5 * x756 - x775 + x776
         + u4d
-            * (x4 * x7
-                * (x158 + 2.0 * x159
-                    + x4 * x6 * (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22))
-                + me * (2.0 * (x5 * x7 * x63 * x296) - 2.0 * (x6 * x7 * x63.powi(2i32)))
-                - d3 * mf * x7 * (2.0 * x29 - 2.0 * (x5 * x300))) - u5d * x769
-        + u7d * x770 + x777
+            * ((x158 + 2.0 * x159 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr10)
+                * pr0 + me * (2.0 * (x296 * pr65) - 2.0 * (x63.powi(2i32) * pr95))
+                - (2.0 * x29 - 2.0 * (x5 * x300)) * pr49) - u5d * x769 + u7d * x770
+        + x777
         + lam_5
-            * (rf * x11 * x15 * ir0.powi(3i32) - x2 * x5 * x755
-                - x3 * (x29 + rf * (x771 + x772))) - u3d * x746);
+            * (pr123 * ir0.powi(3i32) - x755 * pr11 - x3 * (x29 + rf * (x771 + x772)))
+        - u3d * x746);
     dq[31usize] = 0.0;
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
-    dq[34usize] = -(fcl * (d5 * (x0 * x4 - x1 * x3 * x5) - d4 * x46) - x725 + x726);
-    dq[35usize] = -(x218 + x597 - x598 + x766 - x767 + x768 + u3 * x3 * x778
-        + g * (mc * x3 * x39 + me * x3 * x289 + mf * x3 * x77) + x6 * x760
-        - mf * (x581 + u3 * x74 * x504) - u3d * x647
-        + lam_5 * (x2 * (x22 + x4 * x33) + rf * x3 * x4 * x7 * x654)
-        + mc * (x577 + u3 * x42 * x488) + me * (x578 - u3 * x305 * x497)
-        - lam_4 * (x758 + rf * (x476 - x2 * x14 * x15 * ir0.powi(3i32))) - x7 * x759);
+    dq[34usize] = -(fcl * (d5 * (pr142 - x1 * pr9) - d4 * x46) - x725 + x726);
+    let pr109 = u3 * x305;
+    dq[35usize] = -(x218 + x597 - x598 + x766 - x767 + x768 + x778 * pr1
+        + g * (mc * pr20 + me * pr13 + mf * pr12) + x6 * x760 - mf * (x581 + x504 * pr72)
+        - u3d * x647 + lam_5 * (x2 * (x22 + x4 * x33) + x654 * pr163)
+        + mc * (x577 + x488 * pr71) + me * (x578 - x497 * pr109)
+        - lam_4 * (x758 + rf * (x476 - x2 * pr25 * ir0.powi(3i32))) - x7 * x759);
     dq[36usize] = -(x196 + x197 - x198 + x199 - fcl * (d5 * x47 + d4 * x45) + x6 * x765
         + u1d * x541 + u2d * x570 - u3d * x715 + u4d * x761
         - x2 * lam_1
             * (x27 - x73
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x17 + 5.0 * x721 - ir0.powi(3i32)
-                            - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) + x5 * x475))
+                + ((2.0 * x17 + 5.0 * x721 - ir0.powi(3i32)
+                    - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr94 + x5 * x475)
+                    * pr29)
         - lam_4
-            * (x4 * (d1 + x29 + x30 - rf * x2.powi(2i32) * x7 * x15 * ir0.powi(3i32))
+            * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr181 * ir0.powi(3i32))
                 + x5 * x779) + mc * (x658 + x659 - x39 * x329 + x42 * x517)
         + me * (x660 + x661 - x305 * x529 - x289 * x375)
         + mf * (x662 + x663 - x74 * x538 - x77 * x399) - x3 * lam_5 * (x34 - x4 * x779)
-        - x7 * x763 - g * (mc * x2 * x42 + me * x2 * x305 + mf * x2 * x74));
+        - x7 * x763 - g * (x42 * pr80 + me * x2 * x305 + mf * x2 * x74));
     dq[37usize] = 0.0;
     dq[38usize] = -(x7
-        * (x147 - x205 - x206 - x214 + x449 + x723 - x728 - x734 + d3 * mf * g * x2 * x4)
-        + x6 * x773 + mf * (d3 * x7 * (x5 * x399 - x4 * x391) - x74 * x559 - x77 * x556)
+        * (x147 - x205 - x206 - x214 + x449 + x723 - x728 - x734 + g * pr6 * pr7)
+        + x6 * x773 + mf * ((x5 * x399 - x4 * x391) * pr3 - x74 * x559 - x77 * x556)
         - u1d * x564 - u2d * x574 + u3d * x748 - u4d * x769
         - u5d
-            * (x6 * x7 * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22)
-                + me * x7 * x63 * (2.0 * (x5 * x305) - 2.0 * (x4 * x289))
-                - d3 * mf * x7 * (2.0 * x716 - 2.0 * x717)) - u7d * x780 + x782
-        - lam_4 * (rf * x2 * x11 * x15 * ir0.powi(3i32) - x5 * x755)
-        - x3 * x4 * lam_5 * x755
-        - me * (x727 - x7 * x63 * (x5 * x375 - x4 * x354) + x305 * x548 - x781));
+            * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr95
+                + (2.0 * (x5 * x305) - 2.0 * (x4 * x289)) * pr60
+                - (2.0 * x716 - 2.0 * x717) * pr49) - u7d * x780 + x782
+        - lam_4 * (x2 * pr123 * ir0.powi(3i32) - x5 * x755) - lam_5 * x755 * pr4
+        - me * (x727 - (x5 * x375 - x4 * x354) * pr2 + x305 * x548 - x781));
     dq[39usize] = 0.0;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
     dq[42usize] = 0.0;
-    dq[43usize] = -(id22 * (u3 * x3 * x88 - x2 * u3d));
+    dq[43usize] = -(id22 * (x88 * pr1 - x2 * u3d));
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
     dq[46usize] = 0.0;
@@ -3653,49 +3931,48 @@ pub fn dynamics_jacobian(
     dq[48usize] = 0.0;
     dq[49usize] = 0.0;
     dq[50usize] = -(u1d * x315 + u2d * x309);
+    let pr165 = x4 * lam_4;
+    let pr186 = x63 * pr14;
+    let pr141 = g * x63;
     dq[51usize] = x632 - x633 - x634 + x643 + x775 - x776 - x777
         + u3 * (x630 - x631 - x641 + x642) + u3d * x649
         + lam_5
             * (d3 * x15
                 + rf
-                    * (x11 * x15 * ir0 + x5 * x14 * x15 * ir0.powi(3i32)
-                        - x10 * x14 * ir0 - x10 * x14 * x15.powi(2i32) * ir0.powi(3i32)))
-        - rf * x4 * lam_4 * (x6 * x654 - x2 * ir0 - x3 * x14 * x15 * ir0.powi(3i32))
-        - mf * (x774 + d3 * (x7 * (u3 * x4 * x504 + x5 * x503) + x6 * x506))
-        - me
-            * (x7 * (u3 * x4 * x63 * x497 - x5 * x63 * x494) - x6 * x63 * x499
-                + g * x14 * x63);
+                    * (pr21 * ir0 + x5 * pr25 * ir0.powi(3i32) - x10 * x14 * ir0
+                        - x10 * pr97 * ir0.powi(3i32)))
+        - rf * (pr170 - x2 * ir0 - x3 * pr25 * ir0.powi(3i32)) * pr165
+        - mf * (x774 + d3 * (x7 * (x504 * pr14 + x5 * x503) + x6 * x506))
+        - me * (x7 * (x497 * pr186 - x494 * pr17) - x499 * pr5 + x14 * pr141);
     dq[52usize] = x695 + x696 + x697 - x782 + u1d * x543 + u2d * x572 - u3d * x719
         - u4d * x762
         - lam_4
-            * (d3 * x5 * x7
+            * (x5 * pr3
                 + rf
-                    * (x2 * x4.powi(2i32) * x7 * (x6 * x722 - x3 * x15 * ir0.powi(3i32))
-                        + x5 * (x476 - x477)))
-        + x4 * lam_5
-            * (x72
-                + rf
-                    * (x17
-                        + x2 * x7
-                            * (x5 * x15 * ir0.powi(3i32) - x783
-                                - x10 * x15.powi(2i32) * ir0.powi(3i32))
-                        - x3 * x6 * x15 * ir0)) + if11 * (x93 - x708 - x709)
+                    * ((x6 * x722 - pr162 * ir0.powi(3i32)) * pr94 + x5 * (x476 - x477)))
+        + (x72
+            + rf
+                * (x17
+                    + (pr168 * ir0.powi(3i32) - x783
+                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr34
+                    - x3 * pr66 * ir0)) * pr93 + if11 * (x93 - x708 - x709)
         - mf
             * (d3
                 * (x6 * x539
                     - x7 * (x4 * (x386 - x389 + x537) + x5 * (x398 + x534 + x535)))
-                + d3 * g * x2 * x4 * x7)
+                + pr79 * pr159)
         - me
             * (x781
                 + x7 * (x4 * (x63 * x529 - x63 * x354) + x5 * (x63 * x375 - x63 * x523))
-                + x6 * x63 * x530) - x6 * x84 * x785 - x7 * x84 * x784;
+                + x530 * pr5) - x785 * pr31 - x784 * pr35;
     dq[53usize] = 0.0;
+    let pr178 = x11.powi(2i32) * x15.powi(2i32);
     dq[54usize] = -(x209 - x210 - x731 - x732 + x740 - x741
         - me
-            * (x6 * (x4 * x63 * x375 + x5 * x63 * x354 - x63 * x551)
-                - x7 * (x4 * x63 * x548 + x5 * x63 * x547 - x63 * x382) + g * x11 * x63)
+            * (x6 * (x375 * pr24 + x354 * pr17 - x63 * x551)
+                - x7 * (x548 * pr24 + x547 * pr17 - x63 * x382) + x11 * pr141)
         - mf
-            * (d3 * g * x11
+            * (x11 * pr79
                 + d3
                     * (x6 * (x4 * x399 + x5 * x391 - x560 - x561)
                         + x7 * (x75 - x401 - x402 - x4 * x559 - x5 * x556))) + u2d * x575
@@ -3704,23 +3981,22 @@ pub fn dynamics_jacobian(
             * (x25
                 - rf
                     * (2.0 * x484 - x721 + x757 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr178 * ir0.powi(5i32)) - 5.0 * (pr178 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
-        - x4 * lam_4 * (x29 + rf * (x771 + x772 - x3 * x11 * x15 * ir0.powi(3i32)))
+        - (x29 + rf * (x771 + x772 - x3 * pr21 * ir0.powi(3i32))) * pr165
         - lam_5
             * (x24
                 - rf
-                    * (x14 * x15 * ir0 + x5 * x11 * x15 * ir0.powi(3i32)
-                        - x10 * x11 * ir0 - x10 * x11 * x15.powi(2i32) * ir0.powi(3i32)))
-        + u1d * x566);
+                    * (pr25 * ir0 + x5 * pr21 * ir0.powi(3i32) - pr68 * ir0
+                        - x15.powi(2i32) * pr68 * ir0.powi(3i32))) + u1d * x566);
     dq[55usize] = 0.0;
     dq[56usize] = 0.0;
     dq[57usize] = 0.0;
     dq[58usize] = 0.0;
+    let pr188 = lam_5 * pr0;
     dq[59usize] = -(rf
-        * (x4 * x7 * x14 * x15 * lam_5 * ir0.powi(3i32)
+        * (pr25 * pr188 * ir0.powi(3i32)
             - lam_4 * (x474 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
         - if22 * (x625 - x639 + x14 * u3d));
     dq[60usize] = -(x764
@@ -3728,106 +4004,101 @@ pub fn dynamics_jacobian(
             * (rf
                 * (x4
                     * (x2
-                        * (x14 * x15 * lam_4 * ir0.powi(3i32)
-                            + x4 * x7 * x15 * lam_5 * ir0.powi(3i32)) - x3 * lam_4 * ir0)
-                    - x5 * lam_5 * ir0) - if22 * (x2 * x4 * u3d + x5 * u4d)));
+                        * (lam_4 * pr25 * ir0.powi(3i32) + x15 * pr188 * ir0.powi(3i32))
+                        - x3 * lam_4 * ir0) - x5 * lam_5 * ir0)
+                - if22 * (u3d * pr6 + x5 * u4d)));
     dq[61usize] = 0.0;
     dq[62usize] = -(rf
-        * (x4 * lam_5 * (x6 * ir0 - x7 * x11 * x15 * ir0.powi(3i32))
-            - lam_4 * (x783 + x11 * x14 * x15 * ir0.powi(3i32)))
-        + if22 * (x11 * u3d + x4 * x6 * u4d + x7 * u5d - x136 + x735 + x736 + x737));
+        * ((x6 * ir0 - x7 * pr21 * ir0.powi(3i32)) * pr93
+            - lam_4 * (x783 + x14 * pr21 * ir0.powi(3i32)))
+        + if22 * (x11 * u3d + u4d * pr10 + x7 * u5d - x136 + x735 + x736 + x737));
     dq[63usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x787 - x0 * x789)
-        - rr * md * (2.0 * (u4 * x0 * x2) - 2.0 * (u3 * x1 * x3))
+    du[2usize] = mc * (x1 * x787 - x0 * x789) - (2.0 * (x0 * pr19) - 2.0 * pr149) * pr26
         + me * (x1 * x790 - x0 * x792) + mf * (x1 * x793 - x0 * x795);
-    du[3usize] = mc * (x1 * x798 + u3 * x0 * x797)
-        - rr * md * (2.0 * (u3 * x0 * x2) - 2.0 * (u4 * x1 * x3))
-        + me * (x1 * x802 + u3 * x0 * x800) + mf * (x1 * x807 + u3 * x0 * x804);
+    du[3usize] = mc * (x1 * x798 + x797 * pr36)
+        - (2.0 * pr146 - 2.0 * (x1 * pr15)) * pr26 + me * (x1 * x802 + x800 * pr36)
+        + mf * (x1 * x807 + x804 * pr36);
     du[4usize] = -(mc * (x1 * x810 + x0 * x809) - me * (x1 * x816 - x0 * x814)
         - mf * (x1 * x821 - x0 * x819));
     du[5usize] = 0.0;
-    du[6usize] = me * (x1 * x826 - x0 * x824) + mf * (x1 * x830 - d3 * x0 * x828);
+    let pr48 = d3 * x828;
+    du[6usize] = me * (x1 * x826 - x0 * x824) + mf * (x1 * x830 - x0 * pr48);
     du[7usize] = 0.0;
     du[8usize] = 0.0;
     du[9usize] = 0.0;
     du[10usize] = -(mc * (x1 * x789 + x0 * x787)
-        + rr * md * (2.0 * (u4 * x1 * x2) + 2.0 * (u3 * x0 * x3))
-        + me * (x1 * x792 + x0 * x790) + mf * (x1 * x795 + x0 * x793));
-    du[11usize] = mc * (u3 * x1 * x797 - x0 * x798)
-        - rr * md * (2.0 * (u3 * x1 * x2) + 2.0 * (u4 * x0 * x3))
-        - me * (x0 * x802 - u3 * x1 * x800) - mf * (x0 * x807 - u3 * x1 * x804);
+        + (2.0 * (x1 * pr19) + 2.0 * pr144) * pr26 + me * (x1 * x792 + x0 * x790)
+        + mf * (x1 * x795 + x0 * x793));
+    du[11usize] = mc * (x797 * pr37 - x0 * x798)
+        - (2.0 * pr151 + 2.0 * (x0 * pr15)) * pr26 - me * (x0 * x802 - x800 * pr37)
+        - mf * (x0 * x807 - x804 * pr37);
     du[12usize] = mc * (x0 * x810 - x1 * x809) - me * (x1 * x814 + x0 * x816)
         - mf * (x1 * x819 + x0 * x821);
     du[13usize] = 0.0;
-    du[14usize] = -(me * (x0 * x826 + x1 * x824) + mf * (x0 * x830 + d3 * x1 * x828));
+    du[14usize] = -(me * (x0 * x826 + x1 * x824) + mf * (x0 * x830 + x1 * pr48));
     du[15usize] = 0.0;
     du[16usize] = 0.0;
     du[17usize] = 0.0;
     du[18usize] = x2
         * (x3 * x657 - x5 * (x235 + x834 - x835 - x836 - x837 + x842 - x843) - x4 * x876)
-        + mc * (x3 * x44 * x789 - x39 * x787) + me * (x286 * x792 - x289 * x790)
+        + mc * (x789 * pr64 - x39 * x787) + me * (x286 * x792 - x289 * x790)
         + mf * (x293 * x795 - x77 * x793) + x3 * (x2 * x596 + x838 - x839)
         + x11 * (x243 + x244 - x858 - x859 - x860)
-        + x15 * (x246 + x247 - x248 - x249 + x863) + if22 * x15 * x872
-        - x11 * (x870 + x871);
+        + x15 * (x246 + x247 - x248 - x249 + x863) + x872 * pr40 - x11 * (x870 + x871);
     du[19usize] = x2
         * (2.0 * x900 - x5 * (x252 - x253 - x260 - x878 + x879 + x881) - x4 * x899)
-        + mc * (u5 * x2 * x39 * x788 - u4 * x3 * x39 * x796 - u3 * x3 * x44 * x797)
+        + mc * (x788 * pr184 - x39 * pr191 - x797 * pr185)
         + x11 * (x261 - x262 - x887 + x888 - x889)
-        + x15 * (x265 + x266 - x267 - x268 + x891) + x11 * (x895 - x896)
-        + if22 * x15 * x897
-        - me * (x2 * x289 * x801 + x3 * x289 * x799 + u3 * x286 * x800)
-        - mf * (x3 * x77 * x803 + u3 * x293 * x804 - x2 * x77 * x806)
+        + x15 * (x265 + x266 - x267 - x268 + x891) + x11 * (x895 - x896) + x897 * pr40
+        - me * (x801 * pr51 + x799 * pr13 + x800 * pr108)
+        - mf * (x803 * pr12 + x804 * pr73 - x806 * pr50)
         - x3 * (x255 - x256 - x257 - x258 + x259 + x282);
-    du[20usize] = mc * (x2 * x39 * x226 + x3 * x44 * x809 + x3 * x39 * x808)
-        + me * (x286 * x814 + x2 * x289 * x815 - x3 * x289 * x813)
-        + mf * (x293 * x819 + x2 * x77 * x820 - x3 * x77 * x818) - x11 * (x276 - x911)
-        + x11 * (x904 + x905 + x906) - x15 * (x907 + x908) - if22 * x7 * x15 * x902
+    du[20usize] = mc * (x39 * pr156 + x809 * pr64 + x808 * pr20)
+        + me * (x286 * x814 + x815 * pr51 - x813 * pr13)
+        + mf * (x293 * x819 + x820 * pr50 - x818 * pr12) - x11 * (x276 - x911)
+        + x11 * (x904 + x905 + x906) - x15 * (x907 + x908) - pr40 * pr67
         - x2 * (x4 * x912 + x5 * (x98 - 2.0 * x99 - x194 - x270 - x271));
     du[21usize] = x281;
-    du[22usize] = me * (x286 * x824 - x2 * x289 * x825 - x3 * x289 * x823)
-        + mf * (d3 * x293 * x828 - d3 * x2 * x7 * x77 * x829 - d3 * x3 * x77 * x827)
-        - x11 * (x141 - x277 + x914) + x15 * (x138 + 2.0 * x139 - x278 - x917)
-        - ie31 * x2 * x4 * x918 - x11 * (x172 - x919) - if22 * x15 * x916;
-    du[23usize] = -(x11 * x920 - x2 * x4 * x921);
+    du[22usize] = me * (x286 * x824 - x825 * pr51 - x823 * pr13)
+        + mf * (x293 * pr48 - pr50 * pr69 - pr12 * pr59) - x11 * (x141 - x277 + x914)
+        + x15 * (x138 + 2.0 * x139 - x278 - x917) - x918 * pr88 - x11 * (x172 - x919)
+        - x916 * pr40;
+    du[23usize] = -(x11 * x920 - x921 * pr6);
     du[24usize] = 0.0;
     du[25usize] = 0.0;
-    du[26usize] = -(x5 * x876 + x2 * (2.0 * x900 + mc * x44 * x787)
-        + me * (x2 * x296 * x790 - x3 * x7 * x63 * x790)
-        + mf * (x2 * x300 * x793 - d3 * x3 * x7 * x793)
+    du[26usize] = -(x5 * x876 + x2 * (2.0 * x900 + x787 * pr30)
+        + me * (x790 * pr157 - x790 * pr91) + mf * (x793 * pr158 - x793 * pr92)
         - x4 * (x235 + x834 - x835 - x836 - x837 + x842 - x843 - x7 * x924 + x6 * x922));
     du[27usize] = x4 * (x252 - x253 - x260 - x878 + x879 + x881 + x6 * x925 - x7 * x927)
-        + u5 * mc * x44 * x788 - me * (x296 * x801 - x7 * x63 * x799)
-        + mf * (d3 * x7 * x803 + x300 * x806) - x5 * x899;
-    du[28usize] = mc * x44 * x226
+        + pr30 * pr117 - me * (x296 * x801 - x799 * pr2)
+        + mf * (x803 * pr3 + x300 * x806) - x5 * x899;
+    du[28usize] = x226 * pr30
         + x4 * (x98 - 2.0 * x99 - x194 - x270 - x271 + x7 * x929 - x6 * x928)
-        + me * (x296 * x815 + x7 * x63 * x813) + mf * (x300 * x820 + d3 * x7 * x818)
-        - x5 * x912;
+        + me * (x296 * x815 + x813 * pr2) + mf * (x300 * x820 + x818 * pr3) - x5 * x912;
     du[29usize] = -(id22 * x92);
-    du[30usize] = -(x4 * (x6 * x930 + x7 * x931) + me * (x296 * x825 - x7 * x63 * x823)
-        + mf * (d3 * x7 * x300 * x829 - d3.powi(2i32) * x7 * x827) + ie31 * x5 * x918);
-    du[31usize] = -(x4 * x6 * x920 - x5 * x921);
+    du[30usize] = -(x4 * (x6 * x930 + x7 * x931) + me * (x296 * x825 - x823 * pr2)
+        + mf * (x300 * pr69 - d3.powi(2i32) * x7 * x827) + x918 * pr87);
+    du[31usize] = -(x920 * pr10 - x5 * x921);
     du[32usize] = 0.0;
     du[33usize] = 0.0;
     du[34usize] = x838 - x839 + x2 * x778 + x6 * x924 + x7 * x922
-        - mc * (x42 * x789 + x3 * x39 * x787) - me * (x305 * x792 + x3 * x289 * x790)
-        - mf * (x74 * x795 + x3 * x77 * x793);
+        - mc * (x42 * x789 + x787 * pr20) - me * (x305 * x792 + x790 * pr13)
+        - mf * (x74 * x795 + x793 * pr12);
     du[35usize] = -(x255 - x256 - x257 - x258 + x259 + x282
-        + mc * (u4 * x39 * x796 - u3 * x42 * x797)
-        + me * (x289 * x799 - u3 * x305 * x800) + mf * (x77 * x803 - u3 * x74 * x804)
-        - x7 * x925 - x6 * x927);
+        + mc * (x796 * pr76 - x797 * pr71) + me * (x289 * x799 - x800 * pr109)
+        + mf * (x77 * x803 - x804 * pr72) - x7 * x925 - x6 * x927);
     du[36usize] = -(x6 * x929 + x7 * x928 + mc * (x42 * x809 - x39 * x808)
         + me * (x305 * x814 + x289 * x813) + mf * (x74 * x819 + x77 * x818));
     du[37usize] = 0.0;
     du[38usize] = -(x7 * x930 + me * (x305 * x824 + x289 * x823)
-        + mf * (d3 * x74 * x828 + d3 * x77 * x827) - x6 * x931);
+        + mf * (x74 * pr48 + x77 * pr59) - x6 * x931);
     du[39usize] = -(x7 * x920);
     du[40usize] = 0.0;
     du[41usize] = 0.0;
     du[42usize] = x281;
-    du[43usize] = -(id22 * x254);
+    du[43usize] = -pr135;
     du[44usize] = 0.0;
     du[45usize] = 0.0;
     du[46usize] = 0.0;
@@ -3835,28 +4106,26 @@ pub fn dynamics_jacobian(
     du[48usize] = 0.0;
     du[49usize] = 0.0;
     du[50usize] = -(x250 + x251 - x865 + x866 + x867 + x874 - x875
-        - me * (x7 * (x4 * x63 * x792 + x3 * x5 * x63 * x790) - x2 * x6 * x63 * x790)
-        - d3 * mf * (x7 * (x4 * x795 + x3 * x5 * x793) - x2 * x6 * x793));
+        - me * (x7 * (x792 * pr24 + x63 * x790 * pr9) - x790 * pr90)
+        - (x7 * (x4 * x795 + x793 * pr9) - x793 * pr42) * pr7);
     du[51usize] = -(x269 + x892 - x893 - x898 - x4 * (x7 * x784 + x6 * x785)
-        - me * (x7 * (x5 * x63 * x799 - u3 * x4 * x63 * x800) - x6 * x63 * x801)
-        - d3 * mf * (x7 * (x5 * x803 - u3 * x4 * x804) + x6 * x806));
+        - me * (x7 * (x799 * pr17 - x800 * pr186) - x801 * pr5)
+        - (x7 * (x5 * x803 - x804 * pr14) + x6 * x806) * pr7);
     du[52usize] = x909 + x910 - x6 * x784
-        + me * (x7 * (x4 * x63 * x814 + x5 * x63 * x813) + x6 * x63 * x815)
-        + d3 * mf * (x7 * (x4 * x819 + x5 * x818) + x6 * x820)
-        + if11 * (2.0 * x81 - x133 + x170 - x903)
-        + x7 * (x141 + x172 - ie11 * x119 - x279);
+        + me * (x7 * (x814 * pr24 + x813 * pr17) + x815 * pr5)
+        + (x7 * (x4 * x819 + x5 * x818) + x6 * x820) * pr7
+        + if11 * (2.0 * x81 - x133 + x170 - x903) + x7 * (x141 + x172 - pr85 - x279);
     du[53usize] = 0.0;
-    du[54usize] = -(ie31 * x918
-        - me * (x7 * (x4 * x63 * x824 + x5 * x63 * x823) - x6 * x63 * x825)
-        - d3 * mf * (x7 * (d3 * x4 * x828 + d3 * x5 * x827) - d3 * x6 * x7 * x829));
+    du[54usize] = -(ie31 * x918 - me * (x7 * (x824 * pr24 + x823 * pr17) - x825 * pr5)
+        - (x7 * (x4 * pr48 + x5 * pr59) - x6 * pr69) * pr7);
     du[55usize] = x921;
     du[56usize] = 0.0;
     du[57usize] = 0.0;
     du[58usize] = x923;
     du[59usize] = x926;
-    du[60usize] = -(if22 * x7 * x902);
+    du[60usize] = -pr140;
     du[61usize] = 0.0;
-    du[62usize] = -(if22 * x916);
+    du[62usize] = -pr139;
     du[63usize] = 0.0;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
@@ -3869,11 +4138,11 @@ pub fn dynamics_jacobian(
     dr[8usize] = 0.0;
     dr[9usize] = 0.0;
     dr[10usize] = 0.0;
-    dr[11usize] = -(x0 * x176 - x1 * x3 * x179);
+    dr[11usize] = -(x0 * x176 - x179 * pr28);
     dr[12usize] = -1.0;
     dr[13usize] = 0.0;
     dr[14usize] = 0.0;
-    dr[15usize] = -(x0 * x2 * x179);
+    dr[15usize] = -(x179 * pr33);
     dr[16usize] = 0.0;
     dr[17usize] = 0.0;
     dr[18usize] = 0.0;
@@ -3891,7 +4160,7 @@ pub fn dynamics_jacobian(
     dr[30usize] = 0.0;
     dr[31usize] = 0.0;
 }
-/// `d(B u)/dq`, row-major. 623 operations.
+/// `d(B u)/dq`, row-major. 536 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -3923,24 +4192,33 @@ pub fn velocity_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr1 = x2 * x7;
+    let pr7 = x3 * x6;
+    let x8 = pr1 + x5 * pr7;
+    let pr19 = x3 * x7;
+    let pr18 = x2 * x5;
+    let x9 = pr19 - x6 * pr18;
+    let x10 = x2 * x6 - x5 * pr19;
+    let pr22 = x5 * pr1;
+    let x11 = pr7 + pr22;
     let x12 = -(x11.powi(2i32) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = ir0;
-    let x14 = d2 * x5;
+    let pr17 = d2 * x5;
+    let x14 = pr17;
     let x15 = d3 * x9;
     let x16 = d2 * x4;
-    let x17 = d3 * x7;
+    let pr10 = d3 * x7;
+    let x17 = pr10;
     let x18 = d3 * x6;
-    let x19 = rf * x7 * x11 * ir0;
+    let pr0 = rf * x7;
+    let pr28 = x11 * pr0;
+    let x19 = pr28 * ir0;
     let x20 = u2 * x0 - u1 * x1;
     let x21 = d1 + x18 + x19;
     let x22 = x5 * x21;
-    let x23 = d2 * x3 * x5;
+    let x23 = x3 * pr17;
     let x24 = d3 * x10;
     let x25 = d1 + x18;
     let x26 = x5 * x25;
@@ -3950,49 +4228,55 @@ pub fn velocity_constraint_jacobian(
     let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
     let x31 = x3 * ir0;
     let x32 = x6 * x11 * ir0;
-    let x33 = x8 * x11 * ir0;
+    let pr23 = x8 * x11;
+    let x33 = pr23 * ir0;
     let x34 = x11.powi(2i32) * ir0;
     let x35 = x10.powi(2i32) * ir0;
-    let x36 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let pr27 = x10.powi(2i32) * x11.powi(2i32);
+    let x36 = pr27 * ir0.powi(3i32);
     let x37 = x10 * ir0;
-    let x38 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr26 = x10 * x11.powi(2i32);
+    let x38 = pr26 * ir0.powi(3i32);
     let x39 = x37 + x38;
     let x40 = x3 * x25;
     let x41 = x11.powi(2i32) * ir0.powi(3i32);
     let x42 = x13 + x41;
-    let x43 = x9 * x10 * ir0;
-    let x44 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr5 = x9 * x10;
+    let x43 = pr5 * ir0;
+    let pr29 = x11.powi(2i32) * pr5;
+    let x44 = pr29 * ir0.powi(3i32);
     let x45 = x9 * ir0;
-    let x46 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr24 = x9 * x11.powi(2i32);
+    let x46 = pr24 * ir0.powi(3i32);
     let x47 = x45 + x46;
     let x48 = x17 - rf * (x32 - x7 * x47);
     let x49 = x11.powi(4i32) * ir0.powi(3i32);
-    let x50 = rf * x5 * x7 * x39;
+    let x50 = x5 * x39 * pr0;
     let x51 = x23
         + x4
             * (x40
-                - rf * x7
-                    * (x2
-                        * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x30));
+                - (x2
+                    * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
+                        - 3.0 * (pr26 * ir0.powi(5i32))
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x30)
+                    * pr0);
     let x52 = x24
         + rf
-            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - x8 * x11 * ir0.powi(3i32)
-                - x9 * x10 * ir0.powi(3i32)
-                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
+                - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+                + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
     let x53 = x6 * x47;
     let x54 = x7 * x11 * ir0;
-    let x55 = x31 - x2 * x10 * x11 * ir0.powi(3i32);
-    let x56 = d2 + rf * x2 * x4 * x7.powi(2i32) * x42;
+    let pr4 = x10 * x11;
+    let x55 = x31 - x2 * pr4 * ir0.powi(3i32);
+    let pr15 = rf * x2;
+    let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
     let x57 = x17
         + rf
             * (x7
                 * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
-                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    - 3.0 * (pr24 * ir0.powi(5i32))
                     + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
     let x58 = x8 * ir0;
     dq[0usize] = 0.0;
@@ -4003,26 +4287,26 @@ pub fn velocity_constraint_jacobian(
             * (x15 - x28
                 - rf
                     * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
-                        + x10.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x49
+                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
+                        + x49
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
+    let pr8 = x4.powi(2i32) * pr1;
+    let pr12 = u5 * x2;
+    let pr6 = u7 * x4;
     dq[4usize] = u4 * x51
-        - u5 * x2
-            * (x16 - x26
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
-                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x30))
-        + u7 * x2 * x4 * x57;
+        - (x16 - x26
+            + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
+                - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x30) * pr0)
+            * pr12 + x2 * x57 * pr6;
     dq[5usize] = 0.0;
-    dq[6usize] = u4 * x52 + u5 * x2 * x4 * x57
+    let pr25 = x9.powi(2i32) * x11.powi(2i32);
+    dq[6usize] = u4 * x52 + x4 * x57 * pr12
         - u7
             * (x15
                 - rf
                     * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr25 * ir0.powi(5i32)) - 5.0 * (pr25 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0)));
     dq[7usize] = 0.0;
@@ -4045,67 +4329,67 @@ pub fn velocity_constraint_jacobian(
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
     dq[26usize] = x20;
+    let pr9 = u8 * rf;
     dq[27usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
-        - u7 * rf * x4 * (x6 * x39 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32))
-        + u8 * rf * (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)));
+        - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
+        + (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+    let pr20 = x3 * x11;
+    let pr3 = x4 * pr0;
+    let pr14 = u8 * pr3;
     dq[28usize] = -(u5
-        * (x4 * (d1 + x18 + x19 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
-            + x5 * x56) + u3 * (x23 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x39) + x40))
+        * (x4 * (d1 + x18 + x19 - x2.powi(2i32) * pr28 * ir0.powi(3i32)) + x5 * x56)
+        + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
         - u7
-            * (d3 * x5 * x7
-                + rf
-                    * (x2 * x4.powi(2i32) * x7 * (x6 * x42 - x3 * x11 * ir0.powi(3i32))
-                        + x5 * (x31 - x32))) + u8 * rf * x4 * x7 * x55);
+            * (x5 * pr10
+                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x31 - x32)))
+        + x55 * pr14);
     dq[29usize] = 0.0;
-    dq[30usize] = -(u8 * rf * (x58 + x9 * x10 * x11 * ir0.powi(3i32))
-        + u5 * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x48)
+    let pr2 = x9 * x11;
+    dq[30usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
+        + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
         + u3 * (x24 + rf * (x33 + x43 + x44))
-        + u7 * x4 * (x18 + rf * (x53 + x54 - x3 * x9 * x11 * ir0.powi(3i32))));
+        + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
     dq[31usize] = 0.0;
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
     dq[34usize] = x27;
-    dq[35usize] = u8 * rf * x4 * x7 * x10 * x11 * ir0.powi(3i32)
-        + u3 * rf * x4 * x7 * x39
-        + u5 * (x2 * (x14 + x4 * x21) + rf * x3 * x4 * x7 * x39)
+    let pr30 = x39 * pr3;
+    let pr16 = rf * x6;
+    let pr11 = x8 * x11.powi(2i32);
+    dq[35usize] = pr4 * pr14 * ir0.powi(3i32) + u3 * pr30
+        + u5 * (x2 * (x14 + x4 * x21) + x3 * pr30)
         - u4
-            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x17 - rf * x6 * x11 * ir0 - x50)
-                + x3 * (rr - x16 + x22 - rf * x6 * x39))
+            * (rf * pr4 * ir0.powi(3i32) + x2 * (x17 - x11 * pr16 * ir0 - x50)
+                + x3 * (rr - x16 + x22 - x39 * pr16))
         - u7
             * (d3 * x11
                 + rf
-                    * (x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
-                        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32)));
-    dq[36usize] = -(u7 * x4
-        * (d3 * x3 * x7
-            + rf
-                * (x13
-                    + x2 * x7
-                        * (x5 * x11 * ir0.powi(3i32) - x58
-                            - x8 * x11.powi(2i32) * ir0.powi(3i32))
-                    - x3 * x6 * x11 * ir0))
-        - u3 * (x16 - x26 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x42))
-        + u5 * x3 * (x22 - x4 * x56)
+                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3i32) - x8 * x10 * ir0
+                        - x10 * pr11 * ir0.powi(3i32)));
+    let pr21 = x5 * x11;
+    let pr13 = u5 * x3;
+    dq[36usize] = -((x3 * pr10
+        + rf
+            * (x13 + (pr21 * ir0.powi(3i32) - x58 - pr11 * ir0.powi(3i32)) * pr1
+                - x11 * pr7 * ir0)) * pr6
+        - u3 * (x16 - x26 - (pr21 * ir0 - x42 * pr8) * pr0) + (x22 - x4 * x56) * pr13
         - u4
-            * (rf * x2 * x3 * x4 * x6 * x7 * x42
+            * (x2 * x42 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + rf * x7 * (x29 + x2 * x5 * x7 * x42))
-                        - rf * x4 * x7 * x11 * ir0.powi(3i32)))
-        + u8 * rf * x7 * (x5 * ir0 - x2 * x4.powi(2i32) * x7 * x11 * ir0.powi(3i32)));
+                    * (x14 + x4 * (d1 + x18 + (x29 + x42 * pr22) * pr0)
+                        - x11 * pr3 * ir0.powi(3i32)))
+        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
     dq[37usize] = 0.0;
-    dq[38usize] = x4
-        * (u8 * rf * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32)) - u5 * x3 * x48)
-        + u4
-            * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x48
-                - x3 * (x18 + rf * (x53 + x54)))
+    dq[38usize] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3i32)) * pr9 - x48 * pr13)
+        + u4 * (rf * pr2 * ir0.powi(3i32) - x48 * pr18 - x3 * (x18 + rf * (x53 + x54)))
         - u7
             * (d3 * x8
                 - rf
-                    * (x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
-                        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32))) - u3 * x4 * x48;
+                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3i32) - x8 * x9 * ir0
+                        - x9 * pr11 * ir0.powi(3i32))) - u3 * x4 * x48;
     dq[39usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2478 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2038 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -4146,24 +4430,35 @@ pub fn acceleration_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr7 = x2 * x7;
+    let pr8 = x3 * x6;
+    let x8 = pr7 + x5 * pr8;
+    let pr17 = x3 * x7;
+    let pr21 = x2 * x6;
+    let x9 = pr17 - x5 * pr21;
+    let x10 = pr21 - x5 * pr17;
+    let pr67 = x5 * pr7;
+    let x11 = pr8 + pr67;
     let x12 = -(x11.powi(2i32) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = ir0;
     let x14 = d1 * x4;
-    let x15 = d2 * x5;
+    let pr59 = d2 * x5;
+    let x15 = pr59;
     let x16 = x14 + x15;
     let x17 = d3 * x9;
     let x18 = d1 * x5;
     let x19 = d2 * x4;
-    let x20 = d3 * x7;
-    let x21 = d3 * x6;
-    let x22 = rf * x6 * x11 * ir0;
-    let x23 = rf * x7 * x11 * ir0;
+    let pr61 = d3 * x7;
+    let x20 = pr61;
+    let pr60 = d3 * x6;
+    let x21 = pr60;
+    let pr68 = x6 * x11;
+    let x22 = rf * pr68 * ir0;
+    let pr6 = rf * x7;
+    let pr87 = x11 * pr6;
+    let x23 = pr87 * ir0;
     let x24 = u1 * x0;
     let x25 = u2 * x1;
     let x26 = u2 * x0;
@@ -4171,72 +4466,98 @@ pub fn acceleration_constraint_jacobian(
     let x28 = x26 - x27;
     let x29 = d1 + x21 + x23;
     let x30 = x5 * x29;
-    let x31 = d2 * x3 * x5;
+    let x31 = x3 * pr59;
     let x32 = d3 * x10;
     let x33 = u5 * d2;
-    let x34 = u5 * d2 * x5;
-    let x35 = u7 * d3 * x6;
-    let x36 = u7 * d3 * x7;
+    let pr2 = u5 * x5;
+    let x34 = d2 * pr2;
+    let pr12 = u7 * x6;
+    let x35 = d3 * pr12;
+    let pr25 = u7 * d3;
+    let x36 = x7 * pr25;
     let x37 = d1 + x21;
     let x38 = x5 * x37;
-    let x39 = u3 * x3;
-    let x40 = u4 * x5;
-    let x41 = u4 * x3 * x4 * x7;
-    let x42 = u5 * x5 * x6;
-    let x43 = u7 * x4 * x7;
-    let x44 = u7 * x4 * x6;
-    let x45 = u5 * x5 * x7;
-    let x46 = u4 * x2 * x4 * x7;
+    let pr34 = u3 * x3;
+    let x39 = pr34;
+    let pr52 = u4 * x5;
+    let x40 = pr52;
+    let pr0 = x4 * x7;
+    let pr11 = u4 * x3;
+    let x41 = pr0 * pr11;
+    let x42 = x6 * pr2;
+    let x43 = u7 * pr0;
+    let pr65 = x4 * pr12;
+    let x44 = pr65;
+    let pr69 = x7 * pr2;
+    let x45 = pr69;
+    let pr4 = u4 * x2;
+    let x46 = pr0 * pr4;
     let x47 = -(u3 * x1);
-    let x48 = u3 * x0;
-    let x49 = -(u3 * x0);
+    let pr51 = u3 * x0;
+    let x48 = pr51;
+    let x49 = -pr51;
     let x50 = x24 + x25;
-    let x51 = u5 * x4 * x29;
+    let pr16 = u5 * x4;
+    let x51 = x29 * pr16;
     let x52 = rr + x18 - x19;
-    let x53 = u7 * x5;
+    let pr36 = u7 * x5;
+    let x53 = pr36;
     let x54 = u4 + x53;
-    let x55 = u5 * x4 * x6;
+    let x55 = x6 * pr16;
     let x56 = x55 - x7 * x54;
     let x57 = u7 + x40;
-    let x58 = x3 * x56 + x2 * x6 * x57;
+    let x58 = x3 * x56 + x57 * pr21;
     let x59 = x2 * x52;
     let x60 = u4 + 2.0 * x53;
-    let x61 = x3 * x6 * x57 - x2 * x56;
-    let x62 = u5 * x4 * x7;
+    let x61 = x57 * pr8 - x2 * x56;
+    let pr35 = u5 * pr0;
+    let x62 = pr35;
     let x63 = x6 * x54 + x62;
-    let x64 = x2 * x63 - x3 * x7 * x57;
+    let x64 = x2 * x63 - x57 * pr17;
     let x65 = x11 * ir0;
     let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
     let x67 = x3 * ir0;
-    let x68 = x6 * x11 * ir0;
+    let x68 = pr68 * ir0;
     let x69 = x67 - x68;
-    let x70 = x8 * x11 * ir0;
+    let pr70 = x8 * x11;
+    let x70 = pr70 * ir0;
     let x71 = 2.0 * x55 - x7 * x60;
     let x72 = 2.0 * u7 + x40;
-    let x73 = u5.powi(2i32) * x2 * x5 * x6 + u4 * (x3 * x71 + x2 * x6 * x72)
-        + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * x9);
+    let pr20 = u5.powi(2i32) * x5;
+    let pr9 = u5 * x2;
+    let pr100 = pr0 * pr9;
+    let x73 = pr20 * pr21 + u4 * (x3 * x71 + x72 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
     let x74 = 2.0 * x62 + x6 * x60;
-    let x75 = u5.powi(2i32) * x2 * x5 * x7 + u4 * (x3 * x74 + x2 * x7 * x72)
-        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x11);
+    let pr39 = x4 * x6;
+    let pr56 = u7 * x11;
+    let x75 = pr7 * pr20 + u4 * (x3 * x74 + x72 * pr7)
+        - u7 * (2.0 * (pr9 * pr39) - pr56);
     let x76 = 2.0 * x14 + 2.0 * x15;
     let x77 = x3 * x63;
-    let x78 = x2 * x7 * x57;
+    let x78 = x57 * pr7;
     let x79 = x77 + x78;
     let x80 = u5 * x29;
     let x81 = x64 * ir0;
-    let x82 = x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let pr5 = x11.powi(2i32) * x64;
+    let x82 = pr5 * ir0.powi(3i32);
     let x83 = x81 + x82;
-    let x84 = u7 * x6 * x11 * ir0;
+    let x84 = x11 * pr12 * ir0;
     let x85 = rf * (x84 + x7 * x83);
     let x86 = x36 - x85;
-    let x87 = u4 * x2 * ir0;
-    let x88 = x3 * x11 * x64 * ir0.powi(3i32);
-    let x89 = u7 * x7 * x11 * ir0;
+    let x87 = pr4 * ir0;
+    let pr14 = x11 * x64;
+    let x88 = x3 * pr14 * ir0.powi(3i32);
+    let pr27 = u7 * x7;
+    let x89 = x11 * pr27 * ir0;
     let x90 = x6 * x83;
-    let x91 = x10 * x64 * ir0;
-    let x92 = x10 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x93 = x11 * x79 * ir0;
-    let x94 = x10 * x11 * x64 * ir0.powi(3i32);
+    let pr45 = x10 * x64;
+    let x91 = pr45 * ir0;
+    let pr76 = x10 * pr5;
+    let x92 = pr76 * ir0.powi(3i32);
+    let pr82 = x11 * x79;
+    let x93 = pr82 * ir0;
+    let pr3 = x10 * x11;
+    let x94 = x64 * pr3 * ir0.powi(3i32);
     let x95 = x79 * ir0;
     let x96 = u4 * (rr - x19 + x30);
     let x97 = u4 * (x20 - x22);
@@ -4244,240 +4565,263 @@ pub fn acceleration_constraint_jacobian(
     let x99 = u3 * x11 * ir0 + u8 * ir0;
     let x100 = u5 * ir0;
     let x101 = x11 * x58 * ir0;
-    let x102 = x8 * x64 * ir0;
-    let x103 = x8 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x104 = u5 * x5 * x29;
-    let x105 = u5 * x4 * x86;
+    let pr42 = x8 * x64;
+    let x102 = pr42 * ir0;
+    let x103 = x8 * pr5 * ir0.powi(3i32);
+    let x104 = x29 * pr2;
+    let x105 = x86 * pr16;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = u4 * x3 * x52;
+    let x107 = x52 * pr11;
     let x108 = x42 + x43;
-    let x109 = u4 * x2 * x4 * x6 - x3 * x108;
+    let x109 = pr4 * pr39 - x3 * x108;
     let x110 = x44 - x45;
     let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
     let x112 = u7 * x8;
     let x113 = x10.powi(2i32) * ir0;
-    let x114 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let pr78 = x10.powi(2i32) * x11.powi(2i32);
+    let x114 = pr78 * ir0.powi(3i32);
     let x115 = x106 - x113 - x114;
     let x116 = x10 * ir0;
-    let x117 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr10 = x10 * x11.powi(2i32);
+    let x117 = pr10 * ir0.powi(3i32);
     let x118 = x116 + x117;
     let x119 = x41 - x2 * x110;
     let x120 = x3 * x37;
     let x121 = x11.powi(2i32) * ir0.powi(3i32);
     let x122 = x13 + x121;
-    let x123 = x9 * x10 * ir0;
-    let x124 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr22 = x9 * x10;
+    let x123 = pr22 * ir0;
+    let pr73 = x9 * pr10;
+    let x124 = pr73 * ir0.powi(3i32);
     let x125 = x70 + x123 + x124;
     let x126 = x9 * ir0;
-    let x127 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr18 = x9 * x11.powi(2i32);
+    let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
     let x129 = x68 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
-    let x132 = rf * x5 * x7 * x118;
+    let pr32 = x118 * pr6;
+    let x132 = x5 * pr32;
     let x133 = x31
         + x4
             * (x120
-                - rf * x7
-                    * (x2
-                        * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x66));
-    let x134 = x4 * (d1 + x21 + rf * x7 * (x65 + x2 * x5 * x7 * x122));
+                - (x2
+                    * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                        - 3.0 * (pr10 * ir0.powi(5i32))
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x66)
+                    * pr6);
+    let x134 = x4 * (d1 + x21 + (x65 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - x8 * x11 * ir0.powi(3i32)
-                - x9 * x10 * ir0.powi(3i32)
-                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+                - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+                + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
     let x137 = x6 * x128;
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x67 - x2 * x10 * x11 * ir0.powi(3i32);
-    let x142 = d2 + rf * x2 * x4 * x7.powi(2i32) * x122;
+    let x141 = x67 - x2 * pr3 * ir0.powi(3i32);
+    let pr28 = rf * x4;
+    let pr30 = x7.powi(2i32) * x122;
+    let x142 = d2 + x2 * pr28 * pr30;
     let x143 = x20
         + rf
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
-                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    - 3.0 * (pr18 * ir0.powi(5i32))
                     + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
-    let x144 = x6 * x118 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32);
-    let x145 = x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
-        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32);
-    let x146 = x6 * x122 - x3 * x11 * ir0.powi(3i32);
+    let pr41 = x6 * x118;
+    let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+    let pr1 = x9 * x11;
+    let x145 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
+        - x8 * pr10 * ir0.powi(3i32);
+    let pr62 = x3 * x11;
+    let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
     let x147 = x5 * x69;
     let x148 = x8 * ir0;
-    let x149 = x5 * x11 * ir0.powi(3i32) - x148 - x8 * x11.powi(2i32) * ir0.powi(3i32);
-    let x150 = x3 * x6 * x11 * ir0;
-    let x151 = x3 * x9 * x11 * ir0.powi(3i32);
+    let pr66 = x5 * x11;
+    let pr31 = x8 * x11.powi(2i32);
+    let x149 = pr66 * ir0.powi(3i32) - x148 - pr31 * ir0.powi(3i32);
+    let x150 = x11 * pr8 * ir0;
+    let x151 = x3 * pr1 * ir0.powi(3i32);
     let x152 = x137 + x138 - x151;
-    let x153 = x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
-        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
+        - x8 * pr18 * ir0.powi(3i32);
     let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x155 = x148 + x9 * x10 * x11 * ir0.powi(3i32);
-    let x156 = u4 * d2 * x2;
+    let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
+    let x156 = d2 * pr4;
     let x157 = 2.0 * u4 + 2.0 * x53;
     let x158 = 2.0 * x42 + 2.0 * x43;
     let x159 = 2.0 * x44 - 2.0 * x45;
-    let x160 = x2 * (x4 * x7 * x111 + 2.0 * (u5 * u7 * x5 * x6)) + u4 * x3 * x159;
-    let x161 = u4 * x2 * x16;
+    let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
+    let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
     let x163 = x0 * u2d - x1 * u1d - u3 * x50;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+    let pr15 = x11.powi(3i32) * x64;
+    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
         - x11.powi(2i32) * x79 * ir0.powi(3i32);
-    let x166 = x7 * x165 + u7 * x6 * x118;
-    let x167 = x10 * x64 * ir0.powi(3i32);
-    let x168 = x10 * x11.powi(2i32) * x64 * ir0.powi(5i32);
-    let x169 = x11 * x79 * ir0.powi(3i32);
+    let x166 = x7 * x165 + x118 * pr12;
+    let x167 = pr45 * ir0.powi(3i32);
+    let x168 = pr76 * ir0.powi(5i32);
+    let x169 = pr82 * ir0.powi(3i32);
     let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
     let x171 = x6 * x165;
-    let x172 = u4 * x10 * x11 * ir0.powi(3i32);
-    let x173 = x11 * x64 * ir0.powi(3i32);
+    let x172 = u4 * pr3 * ir0.powi(3i32);
+    let x173 = pr14 * ir0.powi(3i32);
     let x174 = x172 + x173;
-    let x175 = u7 * x7 * x118;
+    let x175 = x118 * pr27;
     let x176 = x3 * x110;
     let x177 = x46 + x176;
-    let x178 = 3.0 * x173 + 3.0 * (x11.powi(3i32) * x64 * ir0.powi(5i32));
-    let x179 = u7 * x6 * x122 + x7 * x178;
+    let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
+    let x179 = x122 * pr12 + x7 * x178;
     let x180 = x119 * ir0;
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
-    let x182 = x2 * x4 * x179 - x180 - x181;
+    let pr37 = x2 * x4;
+    let x182 = x179 * pr37 - x180 - x181;
     let x183 = x64 * ir0.powi(3i32);
-    let x184 = x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
-    let x187 = u7 * x7 * x122;
+    let x187 = x122 * pr27;
     let x188 = u3 * x165;
     let x189 = x167 + 3.0 * x168 - x169;
     let x190 = u8 * x189;
-    let x191 = x10 * x11 * u8d * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * x11 * x64 * ir0.powi(3i32) + u3 * x83;
-    let x193 = x180 + x181 + u5 * x11 * ir0;
-    let x194 = x11 * x119 * ir0.powi(3i32);
+    let x191 = u8d * pr3 * ir0.powi(3i32);
+    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x83;
+    let pr53 = u5 * x11;
+    let x193 = x180 + x181 + pr53 * ir0;
+    let pr47 = x11 * x119;
+    let x194 = pr47 * ir0.powi(3i32);
     let x195 = x100 + x194;
-    let x196 = x9 * x11 * x64 * ir0.powi(3i32);
+    let x196 = x64 * pr1 * ir0.powi(3i32);
     let x197 = x61 * ir0;
-    let x198 = x9 * x11.powi(3i32) * x64 * ir0.powi(5i32);
+    let x198 = x9 * pr15 * ir0.powi(5i32);
     let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
-    let x200 = u7 * x11 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
+    let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
     let x201 = x81 + x82 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let x204 = x9 * x64 * ir0.powi(3i32);
-    let x205 = x9 * x11.powi(2i32) * x64 * ir0.powi(5i32);
-    let x206 = x204 + 3.0 * x205 + x11 * x61 * ir0.powi(3i32);
+    let pr71 = x9 * x64;
+    let x204 = pr71 * ir0.powi(3i32);
+    let pr72 = x9 * pr5;
+    let x205 = pr72 * ir0.powi(5i32);
+    let pr79 = x11 * x61;
+    let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
-    let x209 = x8 * x11 * x64 * ir0.powi(3i32);
+    let x209 = x8 * pr14 * ir0.powi(3i32);
     let x210 = x58 * ir0;
     let x211 = u3 * x118;
-    let x212 = u8 * x10 * x11 * ir0.powi(3i32);
+    let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
-    let x214 = x9 * x64 * ir0;
-    let x215 = x9 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x216 = u5 * rf * x4 * x7 * x118;
+    let x214 = pr71 * ir0;
+    let x215 = pr72 * ir0.powi(3i32);
+    let pr13 = rf * pr0;
+    let pr33 = x118 * pr13;
+    let x216 = u5 * pr33;
     let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
-    let x218 = u5 * x3 * x29;
+    let pr19 = u5 * x3;
+    let x218 = x29 * pr19;
     let x219 = u3 * x129;
-    let x220 = u8 * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32));
-    let x221 = u4 * x140 + u5 * x4 * x130;
+    let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
+    let x221 = u4 * x140 + x130 * pr16;
     let x222 = 2.0 * x55 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
     let x224 = 2.0 * x62 + x6 * x157;
-    let x225 = x3 * x224 + x2 * x7 * x223;
+    let x225 = x3 * x224 + x223 * pr7;
     let x226 = 2.0 * x41 - x2 * x159;
-    let x227 = x3 * x6 * x223 - x2 * x222;
-    let x228 = rf * (x84 + x7 * (x81 + x82 + u5 * x2 * x4 * x7 * x122));
+    let x227 = x223 * pr8 - x2 * x222;
+    let x228 = rf * (x84 + x7 * (x81 + x82 + x122 * pr100));
     let x229 = x81 + x82 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
+    let pr94 = x64.powi(2i32) * pr3;
+    let pr91 = x64 * x79;
+    let pr23 = x11.powi(3i32) * x64.powi(2i32);
+    let pr77 = x10 * pr23;
+    let pr97 = x79 * pr5;
+    let pr48 = x11.powi(5i32) * x64.powi(2i32);
+    let pr24 = x11.powi(4i32) * x64;
+    let pr46 = x10 * x75;
+    let pr95 = x75 * pr10;
     dq[3usize] = rf
         * (x66
-            * (u5.powi(2i32) * x3 * x5 * x7 - u4 * (x2 * x74 - x3 * x7 * x72)
-                - u7 * (2.0 * (u5 * x3 * x4 * x6) + u7 * x10))
-            + 9.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(5i32))
-            - 2.0 * (x64 * x79 * ir0.powi(3i32))
-            + 15.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-            - 6.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(5i32))
-            - 12.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(3i32))
-            - 27.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-            + 10.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(3i32))
-            - 15.0 * (x10 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x11.powi(4i32) * x64 * x79 * ir0.powi(5i32))
-            + 4.0 * (x64 * x79 * ir0) - x10 * x75 * ir0.powi(3i32)
-            - 3.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(5i32))
-            + 5.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(3i32))
-            + 3.0 * (x10 * x11.powi(4i32) * x75 * ir0.powi(5i32))
-            + 2.0 * (x10 * x75 * ir0))
+            * (pr17 * pr20 - u4 * (x2 * x74 - x72 * pr17)
+                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
+            - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
+            - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
+            - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
+            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x79 * pr24 * ir0.powi(5i32))
+            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
+            + 5.0 * (pr95 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (u5.powi(2i32) * x3 * x5 * x6 + u4 * (x3 * x6 * x72 - x2 * x71)
-                + u7 * (2.0 * (u5 * x3 * x4 * x7) + x112)) + u5d * x133 + u7d * x136
+            * (pr8 * pr20 + u4 * (x72 * pr8 - x2 * x71)
+                + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
             * (x17 - x59
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
-                        + x10.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x131
+                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
+                        + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - u5 * x2 * x76);
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x76 * pr9);
+    let pr80 = x11 * x64.powi(2i32);
+    let pr88 = x11.powi(2i32) * x75;
+    let pr38 = x2 * pr0;
+    let pr92 = x64 * x119;
+    let pr98 = x119 * pr5;
+    let pr83 = x11 * x160;
+    let pr40 = x4.powi(2i32) * pr7;
+    let pr99 = x143 * pr37;
     dq[4usize] = rf
-        * (x2 * x4 * x7
-            * (9.0 * (x11 * x64.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-                - 12.0 * (x11 * x64.powi(2i32) * ir0.powi(3i32))
-                - 27.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-                - 15.0 * (x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-                - x75 * ir0.powi(3i32) - 3.0 * (x11.powi(2i32) * x75 * ir0.powi(5i32))
-                + 5.0 * (x11.powi(2i32) * x75 * ir0.powi(3i32))
-                + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0))
-            - 2.0 * (x64 * x119 * ir0.powi(3i32))
-            - 6.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(5i32))
-            + 10.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(3i32))
-            + 6.0 * (x11.powi(4i32) * x64 * x119 * ir0.powi(5i32))
-            + 4.0 * (x64 * x119 * ir0) - x11 * x160 * ir0.powi(3i32)
-            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (x11 * x160 * ir0))
-        + u4 * (x161 - u5 * x3 * x162) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (u5 * u7 * x5 * x7) - x4 * x6 * x111) + u4 * x3 * x158)
-        + u4d * x133
+        * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
+            - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x75 * ir0.powi(3i32)
+            - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0)) * pr38
+            - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
+            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
+            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
+            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
+        + u4 * (x161 - x162 * pr19) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x111 * pr39) + x158 * pr11) + u4d * x133
         - x2 * u5d
             * (x19 - x38
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
-                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x66))
-        + x2 * x4 * u7d * x143;
+                + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                    - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x66) * pr6)
+        + u7d * pr99;
     dq[5usize] = 0.0;
+    let pr93 = x64.powi(2i32) * pr1;
+    let pr89 = x61 * x64;
+    let pr74 = x9 * pr23;
+    let pr90 = x61 * pr5;
+    let pr81 = x11 * x73;
+    let pr44 = x9 * x75;
+    let pr96 = x75 * pr18;
+    let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
-        * (9.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x61 * x64 * ir0.powi(3i32))
-            + 15.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(5i32))
-            - 12.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(3i32))
-            - 27.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-            - 10.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(3i32))
-            - 15.0 * (x9 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-            - 6.0 * (x11.powi(4i32) * x61 * x64 * ir0.powi(5i32))
-            - 4.0 * (x61 * x64 * ir0) + x11 * x73 * ir0.powi(3i32)
-            - x9 * x75 * ir0.powi(3i32)
-            - 3.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(5i32))
-            - x11.powi(3i32) * x73 * ir0.powi(3i32)
-            + 5.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(3i32))
-            + 3.0 * (x9 * x11.powi(4i32) * x75 * ir0.powi(5i32))
-            - 2.0 * (x11 * x73 * ir0) + 2.0 * (x9 * x75 * ir0)) + d3 * x75 - u4d * x136
-        - x2 * x4 * u5d * x143
+        * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
+            + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
+            - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
+            - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
+            - 6.0 * (x61 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            + 5.0 * (pr96 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
+            + 2.0 * (pr44 * ir0)) + d3 * x75 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
                     * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0))));
     dq[7usize] = 0.0;
@@ -4500,22 +4844,24 @@ pub fn acceleration_constraint_jacobian(
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
     dq[26usize] = x163;
+    let pr57 = rf * x166;
     dq[27usize] = rf
-        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - u5 * x5 * x144)
+        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
             + u3
-                * (3.0 * (x10.powi(2i32) * x11 * x64 * ir0.powi(3i32))
-                    - 2.0 * (x11 * x64 * ir0) - 2.0 * (x10 * x79 * ir0)
-                    - x11.powi(3i32) * x64 * ir0.powi(3i32)
-                    + 3.0 * (x10.powi(2i32) * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                    - 2.0 * (x10 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+                * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
+                    - 2.0 * (x10 * x79 * ir0) - pr15 * ir0.powi(3i32)
+                    + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
+                    - 2.0 * (x79 * pr10 * ir0.powi(3i32)))
             - u8
                 * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
-                    - 3.0 * (x10.powi(2i32) * x11.powi(2i32) * x64 * ir0.powi(5i32))
-                    + 2.0 * (x10 * x11 * x79 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - u5 * x2 * x16)
-        - u5.powi(2i32) * rf * x4 * x7 * x118 - u5 * rf * x5 * x166
-        - u5d * (x132 + rf * x141) + u3d * (x17 - x59 - rf * x115)
-        + rf * x4 * u7d * x144;
+                    - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
+                    + 2.0 * (x79 * pr3 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - x16 * pr9)
+        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
+        + u3d * (x17 - x59 - rf * x115) + u7d * x144 * pr28;
+    let pr50 = pr9 * pr30;
+    let pr102 = pr28 * pr50;
+    let pr54 = u5 * x182;
     dq[28usize] = x105
         + rf
             * (x4
@@ -4523,165 +4869,146 @@ pub fn acceleration_constraint_jacobian(
                     * (x2
                         * (u7
                             * (x4
-                                * (x186 - u4 * x2 * x11 * ir0.powi(3i32) - x3 * x185 - x187)
-                                - u5 * x5 * x146) + x188
-                            + u5 * (x2 * x185 - u4 * x3 * x11 * ir0.powi(3i32)) + x190
+                                * (x186 - x11 * pr4 * ir0.powi(3i32) - x3 * x185 - x187)
+                                - x146 * pr2) + x188
+                            + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
                             + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + u7 * x5 * (x87 + x88 + x89 - x90)
-                - u5 * x2 * x11 * x119 * ir0.powi(3i32)
-                - u8 * (x10 * x11 * x119 * ir0.powi(3i32) + x177 * ir0)
+                + (x87 + x88 + x89 - x90) * pr36 - pr9 * pr47 * ir0.powi(3i32)
+                - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
                 - u3
-                    * (x10 * x119 * ir0 + x10 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                    * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
                         + x11 * x177 * ir0))
-        + u5
-            * (x4 * (x36 - u5 * rf * x2 * x4 * x7.powi(2i32) * x122 - d2 * (u5 + x39))
-                + x5 * (x80 + u3 * d1 * x3))
-        + x5 * (u7.powi(2i32) * d3 * x6 - u5 * rf * x7 * x182)
+        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x80 + d1 * pr34))
+        + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
-            * (x4 * (d1 + x21 + x23 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
-                + x5 * x142)
-        - u3d * (x31 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x118) + x120))
-        + u7d * (d3 * x5 * x7 + rf * (x2 * x4.powi(2i32) * x7 * x146 + x147))
-        - u3 * (d3 * x109 + x161);
+            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
+        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x118) * pr6 + x120))
+        + u7d * (x5 * pr61 + rf * (x146 * pr40 + x147)) - u3 * (d3 * x109 + x161);
     dq[29usize] = 0.0;
+    let pr64 = x4 * x130;
+    let pr58 = rf * pr1;
+    let pr29 = x5 * x130;
+    let pr63 = x4 * u7d;
     dq[30usize] = rf
         * (u7
-            * (x4 * (x3 * x206 + u4 * x2 * x9 * x11 * ir0.powi(3i32) - x207 - x208)
-                + u5 * x5 * x152)
-            + u5 * (u4 * x3 * x9 * x11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x9 * x10 * x64 * ir0.powi(3i32)
-                    + 3.0 * (x9 * x10 * x11.powi(2i32) * x64 * ir0.powi(5i32))
-                    + x10 * x11 * x61 * ir0.powi(3i32) + x210
-                    - x9 * x11 * x79 * ir0.powi(3i32))
+                * (x209 + x64 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x61 * pr3 * ir0.powi(3i32)
+                    + x210 - x79 * pr1 * ir0.powi(3i32))
             - u3
-                * (x101 + x102 + x103 + 3.0 * (x9 * x10 * x11 * x64 * ir0.powi(3i32))
-                    + x10 * x61 * ir0
-                    + 3.0 * (x9 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                    + x10 * x11.powi(2i32) * x61 * ir0.powi(3i32) - x9 * x79 * ir0
-                    - x9 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
-        + d3 * (u7 * x108 + u3 * x79) + u5.powi(2i32) * x4 * x130 + u5 * x5 * x203
-        - u5d * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x130)
-        - u3d * (x32 + rf * x125) - x4 * u7d * (x21 + rf * x152);
+                * (x101 + x102 + x103 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
+                    + x10 * x61 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x61 * pr10 * ir0.powi(3i32) - x9 * x79 * ir0
+                    - x79 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x79)
+        + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
+        - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
     dq[31usize] = 0.0;
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
     dq[34usize] = x164;
+    let pr43 = x8 * pr15;
+    let pr26 = u4 * rf;
     dq[35usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * x10 * x11 * ir0.powi(3i32)) + x10 * x58 * ir0
-                + x10 * x11.powi(2i32) * x58 * ir0.powi(3i32) - x11 * x61 * ir0
-                + 3.0 * (x8 * x10 * x11 * x64 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0
-                - x215 + 3.0 * (x8 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                - x8 * x11.powi(2i32) * x79 * ir0.powi(3i32) - x5 * x189)
-            + x7 * (x4 * (x188 + x190 + x191) - u5 * x5 * x213) - u4 * x189)
-        - u7 * d3 * x64 + rf * x4 * x7 * u3d * x118
-        + u5d * (x2 * (x15 + x4 * x29) + rf * x3 * x4 * x7 * x118)
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x58 * ir0
+                + x58 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0 - x215
+                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x79 * pr31 * ir0.powi(3i32)
+                - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
+        - x64 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
-            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
-                + x3 * (rr - x19 + x30 - rf * x6 * x118)) - u7d * (d3 * x11 + rf * x145)
+            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
+                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
         - x3
-            * (u4 * (x51 + x5 * x98) - u4 * rf * (x171 - x175)
-                + u5.powi(2i32) * rf * x5 * x7 * x118 - u5 * rf * x4 * x166
-                + u4 * (x34 + x51 - x97 + u4 * rf * x5 * x7 * x118))
+            * (u4 * (x51 + x5 * x98) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x34 + x51 - x97 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (u5 * d2 * x4 - x104)
-                - u4 * rf * (x5 * x166 + u5 * x4 * x7 * x118)
-                + u4 * (x96 - u4 * rf * x6 * x118 - x216));
+            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (d2 * pr16 - x104)
+                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x96 - pr26 * pr41 - x216));
+    let pr49 = x122 * pr13;
+    let pr101 = pr4 * pr49;
     dq[36usize] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (u5 * x5 * x217
+                        * (x217 * pr2
                             - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
                         + u4 * x185
                         - u7
                             * (3.0 * x209 + x210
-                                - x4 * (u5 * x11 * ir0.powi(3i32) - x6 * x217) - x5 * x185
+                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
                                 + x11.powi(2i32) * x58 * ir0.powi(3i32)
-                                + 3.0 * (x8 * x11.powi(3i32) * x64 * ir0.powi(5i32))))
-                    + u3 * x193 + u8 * x195) + x5 * x192)
+                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
+                + x5 * x192)
             + u7
-                * (x4 * (x173 - x3 * x6 * x83) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x8 * x11.powi(2i32) * x119 * ir0.powi(3i32)
-                    - x5 * (x100 - x6 * x99 + x194)) - u4 * x11 * x119 * ir0.powi(3i32))
-        + u5
-            * (x4 * (u3 * x37 - x156 + x218)
-                + x5
-                    * (d2 * (u3 + u5 * x3)
-                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x122))
-        + u4
-            * (x2
-                * (x104 - u4 * rf * x2 * x4 * x6 * x7 * x122
-                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x122)
-                + u4 * x3 * x135) + u7 * d3 * (x46 + x176 - u3 * x5 * x7)
-        + u4 * x2
-            * (u7 * d3 * x4 * x7 - u5 * (x19 - x38)
-                + rf
-                    * (x7
-                        * (x5 * x193
-                            - x4 * (x81 + x82 + x2 * (x5 * x179 + u5 * x4 * x7 * x122)))
-                        - u7 * x4 * x6 * x11 * ir0))
-        + x4 * u7d * (d3 * x3 * x7 + rf * (x13 + x2 * x7 * x149 - x150))
-        - u3d * (x19 - x38 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x122))
+                * (x4 * (x173 - x83 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x100 - x6 * x99 + x194))
+            - u4 * pr47 * ir0.powi(3i32))
+        + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x104 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
+        + (x46 + x176 - u3 * x5 * x7) * pr25
+        + (pr0 * pr25 - u5 * (x19 - x38)
+            + rf
+                * (x7 * (x5 * x193 - x4 * (x81 + x82 + x2 * (x5 * x179 + x122 * pr35)))
+                    - x11 * pr65 * ir0)) * pr4
+        + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
+        - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
         + x3 * u5d * (x30 - x4 * x142)
-        - u4d
-            * (rf * x2 * x3 * x4 * x6 * x7 * x122
-                + x2 * (x15 + x134 - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (u5 * x5 * x86
-                + u4 * rf * (x2 * x4 * x7 * (x186 - x187) - x6 * (x180 + x181))
-                + u5 * rf * x4 * x7 * x182));
+            * (x86 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+                + pr13 * pr54));
     dq[37usize] = 0.0;
     dq[38usize] = rf
         * (u7
             * (x91 + x92 - x93
                 + x4
-                    * (u5 * x9 * x11 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * x9 * x11 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x58 * ir0 - x9 * x11.powi(2i32) * x58 * ir0.powi(3i32)
-                - 3.0 * (x8 * x9 * x11 * x64 * ir0.powi(3i32)) - x8 * x61 * ir0
-                - 3.0 * (x8 * x9 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                - x8 * x11.powi(2i32) * x61 * ir0.powi(3i32))
+                    * (u5 * pr1 * ir0.powi(3i32)
+                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
+                + x5 * x206 - x9 * x58 * ir0 - x58 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x61 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x61 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
-                        * (x9 * x11 * u8d * ir0.powi(3i32) + u8 * x206
+                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x206
                             + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
-            - u5 * x5 * (x219 + x220))
+            - (x219 + x220) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * x5 * x130
-                + u5.powi(2i32) * x5 * x130 - x4 * (u5 * x203 + u5d * x130))
-        + u4d * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x130 - x3 * x140)
-        - u7d * (d3 * x8 - rf * x153) - x4 * u3d * x130
+            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * pr29 + x130 * pr20
+                - x4 * (u5 * x203 + u5d * x130))
+        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
+        - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x62 + u7 * x5 * x6) + rf * (x5 * x202 - u5 * x4 * x129))
+            * (u4 * (d3 * (x62 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
                 + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
     dq[39usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
-    du[3usize] = u5 * x3 * x76 + u4 * x2 * (2.0 * rr + 2.0 * x18 - 2.0 * x19)
-        + d3 * (x3 * x222 + x2 * x6 * x223)
+    let pr84 = x11 * x225;
+    du[3usize] = x76 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+        + d3 * (x3 * x222 + x223 * pr21)
         - rf
             * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
-                + 6.0 * (x10 * x11.powi(4i32) * x64 * ir0.powi(5i32))
-                + x11 * x225 * ir0.powi(3i32) - x11.powi(3i32) * x225 * ir0.powi(3i32)
-                - 2.0 * (x11 * x225 * ir0));
+                + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
+                - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
+    let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * (x2 * x4 * x7
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
-                + 6.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)))
-            + x11 * x226 * ir0.powi(3i32) - x11.powi(3i32) * x226 * ir0.powi(3i32)
-            - 2.0 * (x11 * x226 * ir0)) - d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * x158)
-        - u5 * x2 * x162 - u4 * x3 * x76);
+        * ((4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+            + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
+            - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x76 * pr11);
     du[5usize] = 0.0;
+    let pr86 = x11 * x227;
     du[6usize] = -(rf
         * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
-            - 6.0 * (x9 * x11.powi(4i32) * x64 * ir0.powi(5i32))
-            + x11 * x227 * ir0.powi(3i32) - x11.powi(3i32) * x227 * ir0.powi(3i32)
-            - 2.0 * (x11 * x227 * ir0)) - d3 * (x2 * x224 - x3 * x7 * x223));
+            - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
+            - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
+        - d3 * (x2 * x224 - x223 * pr17));
     du[7usize] = 0.0;
     du[8usize] = x47;
     du[9usize] = x48;
@@ -4701,47 +5028,42 @@ pub fn acceleration_constraint_jacobian(
     du[23usize] = 0.0;
     du[24usize] = x47;
     du[25usize] = x48;
-    du[26usize] = x26 - x27 - u4 * x2 * x52 - u5 * x3 * x16 - d3 * x58
-        + rf * (x91 + x92 - x93);
+    du[26usize] = x26 - x27 - x52 * pr4 - x16 * pr19 - d3 * x58 + rf * (x91 + x92 - x93);
+    let pr55 = u7 * x4;
     du[27usize] = u3 * (x17 - x59)
-        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - u7 * x4 * x144)
-        - u5 * rf * x5 * x7 * x118;
-    du[28usize] = -(x4 * (2.0 * x80 + u3 * x3 * x37)
+        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
+    du[28usize] = -(x4 * (2.0 * x80 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
-            * (x2 * x11 * x64 * ir0.powi(3i32) - u4 * x3 * ir0
-                - x4 * x7
-                    * (x3 * x99
-                        - x2
-                            * (x211 + x212 + u5 * x2 * x11 * ir0.powi(3i32)
-                                + u7 * x4 * x146)) + u7 * x5 * x69));
+            * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
+                - (x3 * x99
+                    - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
+                    * pr0 + x69 * pr36));
     du[29usize] = 0.0;
     du[30usize] = -(rf
         * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
-            + u8 * x155 - u5 * (x147 - x2 * x9 * x11 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x44 - x45) - u5 * x5 * x130);
+            + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x44 - x45) - x130 * pr2);
     du[31usize] = rf * (x94 - x95);
     du[32usize] = x49;
     du[33usize] = x47;
     du[34usize] = -(x24 + x25 + x104 - x4 * x98);
-    du[35usize] = -(u7 * d3 * x11
+    du[35usize] = -(x11 * pr25
         - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
         + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
-        + rf * (x172 + x173 - x4 * x7 * x213 + u7 * x145));
+        + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
     du[36usize] = -(x4
         * (rf
-            * (x2 * x7 * (u7 * x149 + u4 * x11 * ir0.powi(3i32) - x4 * x7 * x217)
-                + u7 * (x13 - x150)) - u3 * d2 - u4 * x2 * x29
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - u4 * x2 * x135
-        - u4 * rf * x2 * x3 * x4 * x6 * x7 * x122
-        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * rf * x7 * ir0));
+            * ((u7 * x149 + u4 * x11 * ir0.powi(3i32) - x217 * pr0) * pr7
+                + u7 * (x13 - x150)) - u3 * d2 - x29 * pr4
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x135 * pr4 - pr8 * pr101
+        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
     du[37usize] = 0.0;
     du[38usize] = -(rf
-        * (x5 * x11 * x64 * ir0.powi(3i32) - x101 - x102 - x103
-            + x4 * (x100 - x219 - x220) - u4 * x9 * x11 * ir0.powi(3i32) - u7 * x153)
-        + d3 * (x77 + x78 + x112 + u3 * x4 * x7) + x3 * x221 + u4 * x2 * x5 * x130);
-    du[39usize] = rf
-        * (x4 * (u7 * x6 * ir0 + x7 * x11 * x64 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
+        * (x5 * pr14 * ir0.powi(3i32) - x101 - x102 - x103 + x4 * (x100 - x219 - x220)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x77 + x78 + x112 + u3 * pr0)
+        + x3 * x221 + pr4 * pr29);
+    du[39usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
 }
 /// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 487 operations.
 #[inline(never)]

@@ -624,18 +624,18 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 1198usize),
-        ("forcing", 2187usize),
-        ("constraint_matrix", 137usize),
-        ("constraint_bias", 382usize),
-        ("state_terms", 3490usize),
-        ("outputs", 1365usize),
-        ("holonomic", 31usize),
-        ("holonomic_jacobian", 82usize),
-        ("dynamics_jacobian", 15071usize),
-        ("velocity_constraint_jacobian", 623usize),
-        ("acceleration_constraint_jacobian", 2478usize),
-        ("constrained_accelerations", 730usize),
+        ("mass_matrix", 1051usize),
+        ("forcing", 1907usize),
+        ("constraint_matrix", 129usize),
+        ("constraint_bias", 333usize),
+        ("state_terms", 3043usize),
+        ("outputs", 1213usize),
+        ("holonomic", 30usize),
+        ("holonomic_jacobian", 78usize),
+        ("dynamics_jacobian", 12950usize),
+        ("velocity_constraint_jacobian", 536usize),
+        ("acceleration_constraint_jacobian", 2038usize),
+        ("constrained_accelerations", 720usize),
     ],
     components: &["whipple", "lateral", "flexible_rider"],
     roles: Roles {
@@ -1281,7 +1281,7 @@ pub fn kinematics_jacobian(
     du[119usize] = 0.0;
     du[120usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 1198 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 1051 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let q3 = q[2usize];
@@ -1340,10 +1340,15 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr23 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr23;
+    let pr5 = x3 * x7;
+    let pr10 = x2 * x6;
+    let x9 = pr5 - x5 * pr10;
+    let pr46 = x5 * pr5;
+    let x10 = pr10 - pr46;
+    let pr22 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr22;
     let x12 = d3 * x8;
     let x13 = d1 * x5;
     let x14 = d2 * x4;
@@ -1360,12 +1365,16 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x25 = l1 * x5;
     let x26 = x24 - x25;
     let x27 = rr - x24 + x25;
-    let x28 = x4 * x15 + x5 * x16;
-    let x29 = x4 * x16 - x5 * x15;
+    let pr40 = x4 * x15;
+    let pr45 = x5 * x16;
+    let x28 = pr40 + pr45;
+    let pr41 = x4 * x16;
+    let pr44 = x5 * x15;
+    let x29 = pr41 - pr44;
     let x30 = x17 * x19 - x18 * x20;
     let x31 = x18 * x19 + x17 * x20;
-    let x32 = x5 * x15 * x30 - x4 * x16 * x30;
-    let x33 = x5 * x16 * x30 + x4 * x15 * x30;
+    let x32 = x30 * pr44 - x30 * pr41;
+    let x33 = x30 * pr45 + x30 * pr40;
     let x34 = x2 * x33 - x3 * x31;
     let x35 = x23.powi(2i32);
     let x36 = rr.powi(2i32) * md;
@@ -1380,28 +1389,35 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x45 = d4_flexible_rider * x29;
     let x46 = d4_flexible_rider * x28;
     let x47 = l5 * x29;
-    let x48 = l7 * x19 * x22 - l8 * x20;
-    let x49 = d5_flexible_rider + l7 * x20 * x22 + l8 * x19;
-    let x50 = l7 * x22 * x32 - l8 * (x5 * x15 * x31 - x4 * x16 * x31);
+    let pr14 = l7 * x22;
+    let x48 = x19 * pr14 - l8 * x20;
+    let x49 = d5_flexible_rider + x20 * pr14 + l8 * x19;
+    let pr19 = x15 * x31;
+    let pr20 = x16 * x31;
+    let x50 = x32 * pr14 - l8 * (x5 * pr19 - x4 * pr20);
     let x51 = x17 * x49 + x18 * x48;
     let x52 = l8 * x30;
-    let x53 = x52 + l7 * x22 * x31;
-    let x54 = l7 * x22 * x33 - l8 * (x5 * x16 * x31 + x4 * x15 * x31);
+    let x53 = x52 + x31 * pr14;
+    let x54 = x33 * pr14 - l8 * (x5 * pr20 + x4 * pr19);
     let x55 = ic31 * x5;
     let x56 = ic31 * x4;
     let x57 = id22 * x3;
     let x58 = ie11 * x9;
-    let x59 = ie31 * x2 * x4;
+    let pr17 = x2 * x4;
+    let x59 = ie31 * pr17;
     let x60 = x58 + x59;
     let x61 = ie31 * x9;
-    let x62 = ie33 * x2 * x4;
-    let x63 = ie11 * x4 * x6;
+    let x62 = ie33 * pr17;
+    let pr24 = x4 * x6;
+    let x63 = ie11 * pr24;
     let x64 = ie31 * x5;
-    let x65 = ie31 * x4 * x6;
+    let x65 = ie31 * pr24;
     let x66 = if22 * x11;
-    let x67 = -(if22 * x4 * x7);
+    let pr13 = x4 * x7;
+    let x67 = -(if22 * pr13);
     let x68 = if22 * x6;
-    let x69 = x2 * ih11 * x29;
+    let pr35 = x2 * x29;
+    let x69 = ih11 * pr35;
     let x70 = ih11 * x28;
     let x71 = ih31 * x28;
     let x72 = ij33 * x34;
@@ -1412,36 +1428,53 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x77 = ij22 * x22.powi(2i32);
     let x78 = mc + md + me + mf + mh + mj;
     let x79 = x56 - ic11 * x5;
-    let x80 = x45 - l5 * x28 + l6 * x17 * x29;
-    let x81 = x2 * x18 + x3 * x17 * x28;
+    let pr1 = x17 * x29;
+    let x80 = x45 - l5 * x28 + l6 * pr1;
+    let pr15 = x17 * x28;
+    let x81 = x2 * x18 + x3 * pr15;
     let x82 = x3 * (rr - x46 - x47) - l6 * x81;
-    let x83 = x15 * x21 - x16 * x22 * x31;
-    let x84 = x16 * x21 + x15 * x22 * x31;
+    let x83 = x15 * x21 - x22 * pr20;
+    let x84 = x16 * x21 + x22 * pr19;
     let x85 = x4 * x83 + x5 * x84;
-    let x86 = x45 - l8 * x32 + d5_flexible_rider * x17 * x29 - l7 * x85;
+    let x86 = x45 - l8 * x32 + d5_flexible_rider * pr1 - l7 * x85;
     let x87 = x4 * x84 - x5 * x83;
+    let pr2 = x22 * x30;
     let x88 = l8 * (x2 * x31 + x3 * x33) - x3 * (rr - x46) + d5_flexible_rider * x81
-        - l7 * (x2 * x22 * x30 - x3 * x87);
+        - l7 * (x2 * pr2 - x3 * x87);
     let x89 = x12 + l3 * x8 + x3 * (rr + x13 - x39);
-    let x90 = d1 + x6 * x38;
+    let pr47 = x6 * x38;
+    let x90 = d1 + pr47;
     let x91 = x5 * x37 + x4 * x90;
     let x92 = x12 + x3 * (rr + x13 - x14);
-    let x93 = -(rr * md * x0 * x3 - mh * (x1 * x80 - x0 * x82)
-        - mj * (x1 * x86 + x0 * x88) + mc * (x1 * x23 + x0 * x3 * x27)
-        + me * (x0 * x89 + x1 * x91) + mf * (x1 * x43 + x0 * x92));
+    let pr3 = x0 * x3;
+    let pr21 = rr * md;
+    let x93 = -(pr3 * pr21 - mh * (x1 * x80 - x0 * x82) - mj * (x1 * x86 + x0 * x88)
+        + mc * (x1 * x23 + x27 * pr3) + me * (x0 * x89 + x1 * x91)
+        + mf * (x1 * x43 + x0 * x92));
     let x94 = x5 * x90;
     let x95 = rr - x39 + x94;
-    let x96 = x3 * x7 * x38 - x2 * x95;
+    let pr36 = x2 * x95;
+    let x96 = x38 * pr5 - pr36;
     let x97 = rr - x14 + x41;
-    let x98 = d3 * x3 * x7 - x2 * x97;
-    let x99 = rr - x46 - x47 - l6 * x17 * x28;
-    let x100 = x3 * l6 * x18 + x2 * x99;
-    let x101 = rr - x46 - l8 * x33 - d5_flexible_rider * x17 * x28 - l7 * x87;
-    let x102 = d5_flexible_rider * x18 + l8 * x31 - l7 * x22 * x30;
+    let pr27 = d3 * pr5;
+    let pr37 = x2 * x97;
+    let x98 = pr27 - pr37;
+    let x99 = rr - x46 - x47 - l6 * pr15;
+    let pr11 = x3 * x18;
+    let pr48 = l6 * pr11;
+    let pr38 = x2 * x99;
+    let x100 = pr48 + pr38;
+    let x101 = rr - x46 - l8 * x33 - d5_flexible_rider * pr15 - l7 * x87;
+    let x102 = d5_flexible_rider * x18 + l8 * x31 - l7 * pr2;
     let x103 = x2 * x101 + x3 * x102;
-    let x104 = mc * x27 + rr * md;
-    let x105 = me * x1 * x96 + mf * x1 * x98 - x1 * mh * x100 - x1 * mj * x103
-        - x1 * x2 * x104;
+    let pr28 = mc * x27;
+    let x104 = pr28 + pr21;
+    let pr30 = me * x96;
+    let pr31 = mf * x98;
+    let pr49 = mh * x100;
+    let pr50 = mj * x103;
+    let pr39 = x2 * x104;
+    let x105 = x1 * pr30 + x1 * pr31 - x1 * pr49 - x1 * pr50 - x1 * pr39;
     let x106 = x39 - x94;
     let x107 = d4_flexible_rider + l6 * x17;
     let x108 = l5 * x16 + x15 * x107;
@@ -1453,108 +1486,119 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x114 = x16 * x112 - l7 * x83;
     let x115 = x4 * x113 + x5 * x114;
     let x116 = x4 * x114 - x5 * x113;
-    let x117 = mc * (x0 * x26 - x1 * x3 * x23) + mf * (x0 * x42 - x1 * x3 * x43)
-        + me * (x0 * x106 - x1 * x3 * x91) + mh * (x0 * x110 - x1 * x3 * x111)
-        + mj * (x0 * x115 + x1 * x3 * x116);
-    let x118 = x3 * x5 * x7 * x38 - x2 * x6 * x38;
-    let x119 = -(me * (x0 * x4 * x7 * x38 - x1 * x118)
-        + d3 * mf * (x0 * x4 * x7 + x1 * x10));
-    let x120 = x2 * x17 - x3 * x18 * x28;
-    let x121 = x17 * x29 * x48 - x18 * x29 * x49;
-    let x122 = x17 * x28 * x48 - x18 * x28 * x49;
+    let pr4 = x1 * x3;
+    let x117 = mc * (x0 * x26 - x23 * pr4) + mf * (x0 * x42 - x43 * pr4)
+        + me * (x0 * x106 - x91 * pr4) + mh * (x0 * x110 - x111 * pr4)
+        + mj * (x0 * x115 + x116 * pr4);
+    let x118 = x38 * pr46 - x38 * pr10;
+    let pr32 = x0 * pr13;
+    let pr7 = d3 * mf;
+    let x119 = -(me * (x38 * pr32 - x1 * x118) + (pr32 + x1 * x10) * pr7);
+    let pr34 = x2 * x17;
+    let pr55 = x28 * pr11;
+    let x120 = pr34 - pr55;
+    let pr9 = x18 * x29;
+    let x121 = x48 * pr1 - x49 * pr9;
+    let pr26 = x18 * x28;
+    let x122 = x48 * pr15 - x49 * pr26;
     let x123 = x2 * x51 + x3 * x122;
-    let x124 = l6 * mh * (x1 * x120 + x0 * x18 * x29) + mj * (x1 * x123 - x0 * x121);
+    let pr8 = l6 * mh;
+    let x124 = (x1 * x120 + x0 * pr9) * pr8 + mj * (x1 * x123 - x0 * x121);
     let x125 = x2 * x53 + x3 * x54;
     let x126 = mj * (x0 * x50 + x1 * x125);
-    let x127 = x16 * x22 - x15 * x21 * x31;
-    let x128 = x15 * x22 + x16 * x21 * x31;
+    let x127 = x16 * x22 - x21 * pr19;
+    let x128 = x15 * x22 + x21 * pr20;
     let x129 = x4 * x128 + x5 * x127;
     let x130 = x5 * x128 - x4 * x127;
-    let x131 = x3 * x130 - x2 * x21 * x30;
-    let x132 = l7 * mj * (x1 * x131 - x0 * x129);
-    let x133 = -(rr * md * x1 * x3 - mc * (x0 * x23 - x1 * x3 * x27)
-        - me * (x0 * x91 - x1 * x89) - mf * (x0 * x43 - x1 * x92)
-        + mh * (x1 * x82 + x0 * x80) + mj * (x0 * x86 - x1 * x88));
-    let x134 = x0 * x2 * x104 + x0 * mh * x100 + x0 * mj * x103 - me * x0 * x96
-        - mf * x0 * x98;
-    let x135 = mc * (x1 * x26 + x0 * x3 * x23) + mf * (x1 * x42 + x0 * x3 * x43)
-        + me * (x1 * x106 + x0 * x3 * x91) + mh * (x1 * x110 + x0 * x3 * x111)
-        + mj * (x1 * x115 - x0 * x3 * x116);
-    let x136 = d3 * mf * (x0 * x10 - x1 * x4 * x7)
-        - me * (x1 * x4 * x7 * x38 + x0 * x118);
-    let x137 = l6 * mh * (x1 * x18 * x29 - x0 * x120) - mj * (x1 * x121 + x0 * x123);
+    let pr0 = x21 * x30;
+    let x131 = x3 * x130 - x2 * pr0;
+    let pr6 = l7 * mj;
+    let x132 = (x1 * x131 - x0 * x129) * pr6;
+    let x133 = -(pr4 * pr21 - mc * (x0 * x23 - x27 * pr4) - me * (x0 * x91 - x1 * x89)
+        - mf * (x0 * x43 - x1 * x92) + mh * (x1 * x82 + x0 * x80)
+        + mj * (x0 * x86 - x1 * x88));
+    let x134 = x0 * pr39 + x0 * pr49 + x0 * pr50 - x0 * pr30 - x0 * pr31;
+    let x135 = mc * (x1 * x26 + x23 * pr3) + mf * (x1 * x42 + x43 * pr3)
+        + me * (x1 * x106 + x91 * pr3) + mh * (x1 * x110 + x111 * pr3)
+        + mj * (x1 * x115 - x116 * pr3);
+    let pr33 = x1 * pr13;
+    let x136 = (x0 * x10 - pr33) * pr7 - me * (x38 * pr33 + x0 * x118);
+    let x137 = (x1 * pr9 - x0 * x120) * pr8 - mj * (x1 * x121 + x0 * x123);
     let x138 = mj * (x1 * x50 - x0 * x125);
-    let x139 = -(l7 * mj * (x1 * x129 + x0 * x131));
+    let x139 = -((x1 * x129 + x0 * x131) * pr6);
     let x140 = x91.powi(2i32);
     let x141 = x2 * (x55 - ic33 * x4);
-    let x142 = x3 * x18 - x2 * x17 * x28;
+    let x142 = pr11 - x2 * pr15;
     let x143 = ih31 * x142;
     let x144 = x69 - x143;
-    let x145 = x3 * x17 + x2 * x18 * x28;
-    let x146 = x2 * ih31 * x29 - ih33 * x142;
-    let x147 = x3 * x22 * x30 + x2 * x87;
+    let x145 = x3 * x17 + x2 * pr26;
+    let x146 = ih31 * pr35 - ih33 * x142;
+    let x147 = x3 * pr2 + x2 * x87;
     let x148 = ij31 * x34 + ij11 * x147;
-    let x149 = x3 * x21 * x30 + x2 * x130;
+    let x149 = x3 * pr0 + x2 * x130;
     let x150 = ij31 * x147;
     let x151 = x72 + x150;
     let x152 = ie22 * x11 + x66;
-    let x153 = mc * x2 * x23 * x27
-        + x4 * (x6 * x60 + x2 * x79 + if11 * (x2 * x5 + x6 * x9) - x7 * x152)
-        + x5 * (x61 + x62 - x141) + me * (x2 * x91 * x95 - x3 * x7 * x38 * x91)
-        + mf * (x2 * x43 * x97 - d3 * x3 * x7 * x43) + x28 * x144 + x85 * x148
-        + x32 * x151 - mh * (x2 * x80 * x99 + x3 * l6 * x18 * x80)
-        - mj * (x2 * x86 * x101 + x3 * x86 * x102) - ih22 * x18 * x29 * x145
-        - x17 * x29 * x146 - ij22 * x129 * x149;
+    let pr16 = x38 * x91;
+    let pr18 = x2 * x86;
+    let pr12 = x3 * x86;
+    let pr51 = ih22 * x145;
+    let pr52 = ij22 * x129;
+    let x153 = x2 * x23 * pr28
+        + x4 * (x6 * x60 + x2 * x79 + if11 * (pr22 + x6 * x9) - x7 * x152)
+        + x5 * (x61 + x62 - x141) + me * (x91 * pr36 - pr5 * pr16)
+        + mf * (x43 * pr37 - x43 * pr27) + x28 * x144 + x85 * x148 + x32 * x151
+        - mh * (x80 * pr38 + x80 * pr48) - mj * (x101 * pr18 + x102 * pr12) - pr9 * pr51
+        - x146 * pr1 - x149 * pr52;
     let x154 = x3 * (ic22 + id22) + x6 * x152 + x7 * (x58 + x59 + if11 * x9)
         + mc * (x3 * x23.powi(2i32) - x3 * x26 * x27)
         + me * (x3 * x91.powi(2i32) - x89 * x106)
-        + mf * (x3 * x43.powi(2i32) - x42 * x92) + mj * (x3 * x86 * x116 + x88 * x115)
-        + ih22 * x17 * x145 - x18 * x146 + x22 * x30 * x148 + ij22 * x21 * x30 * x149
-        - x31 * x151 - mh * (x82 * x110 + x3 * x80 * x111);
+        + mf * (x3 * x43.powi(2i32) - x42 * x92) + mj * (x116 * pr12 + x88 * x115)
+        + x17 * pr51 - x18 * x146 + x148 * pr2 + ij22 * x149 * pr0 - x31 * x151
+        - mh * (x82 * x110 + x3 * x80 * x111);
     let x155 = ie33 + if11;
-    let x156 = x61 + x2 * x4 * x155
-        + me * (x7 * (x4 * x38 * x89 - x3 * x5 * x38 * x91) + x2 * x6 * x38 * x91)
-        + d3 * mf * (x7 * (x4 * x92 - x3 * x5 * x43) + x2 * x6 * x43);
+    let pr42 = x4 * x38;
+    let x156 = x61 + x155 * pr17 + me * (x7 * (x89 * pr42 - pr16 * pr23) + pr10 * pr16)
+        + (x7 * (x4 * x92 - x43 * pr23) + x43 * pr10) * pr7;
     let x157 = x21 * x148;
-    let x158 = ij22 * x22 * x149;
-    let x159 = x69 - x143
-        + l6 * mh * (x2 * x17 * x80 - x3 * x18 * x28 * x80 - x18 * x29 * x82)
-        + mj * (x2 * x51 * x86 + x3 * x86 * x122 - x88 * x121) + x157 - x158;
-    let x160 = x157 - x158 + mj * (x2 * x53 * x86 + x3 * x54 * x86 + x50 * x88);
-    let x161 = x72 + x150
-        + l7 * mj * (x3 * x86 * x130 - x88 * x129 - x2 * x21 * x30 * x86);
-    let x162 = ih31 * x17 * x29;
-    let x163 = ih33 * x17 * x29;
+    let pr25 = ij22 * x22;
+    let x158 = x149 * pr25;
+    let x159 = x69 - x143 + (x80 * pr34 - x80 * pr55 - x82 * pr9) * pr8
+        + mj * (x51 * pr18 + x122 * pr12 - x88 * x121) + x157 - x158;
+    let x160 = x157 - x158 + mj * (x53 * pr18 + x54 * pr12 + x50 * x88);
+    let x161 = x72 + x150 + (x130 * pr12 - x88 * x129 - pr0 * pr18) * pr6;
+    let x162 = ih31 * pr1;
+    let x163 = ih33 * pr1;
     let x164 = ij31 * x32 + ij11 * x85;
     let x165 = ij31 * x85;
     let x166 = x73 + x165;
     let x167 = ie22 + if22;
-    let x168 = x7 * (x63 + x64 - d3 * mf * x43 - x4 * x6 * (ie22 - if11 + if22))
-        + x22 * x30 * x164 - x31 * x166 - me * x7 * x38 * x91 - mj * x102 * x116
-        - ih22 * x17 * x18 * x29 - ij22 * x21 * x30 * x129
-        - x18 * (x71 - x163 - l6 * mh * x111);
-    let x169 = x65 + x5 * x155
-        + me * (x6 * x38 * x95 + x5 * x7.powi(2i32) * x38.powi(2i32))
-        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x97);
+    let pr29 = me * x7;
+    let x168 = x7 * (x63 + x64 - x43 * pr7 - (ie22 - if11 + if22) * pr24) + x164 * pr2
+        - x31 * x166 - pr16 * pr29 - mj * x102 * x116 - ih22 * x18 * pr1 - pr0 * pr52
+        - x18 * (x71 - x163 - x111 * pr8);
+    let pr43 = x5 * x7.powi(2i32);
+    let x169 = x65 + x5 * x155 + me * (x95 * pr47 + x38.powi(2i32) * pr43)
+        + (d3 * pr43 + x6 * x97) * pr7;
     let x170 = x21 * x164;
-    let x171 = ij22 * x22 * x129;
-    let x172 = x70 - x162 + l6 * mh * (l6 * x18.powi(2i32) * x28 - x17 * x99) + x170
+    let x171 = x129 * pr25;
+    let x172 = x70 - x162 + (l6 * x18.powi(2i32) * x28 - x17 * x99) * pr8 + x170
         - mj * (x51 * x101 + x102 * x122) + x171;
     let x173 = x170 + x171 - mj * (x53 * x101 + x54 * x102);
-    let x174 = x73 + x165 + l7 * mj * (x21 * x30 * x101 - x102 * x130);
-    let x175 = ij31 * x31 - ij11 * x22 * x30;
-    let x176 = ij31 * x22 * x30;
-    let x177 = ie31 * x7 - me * x7 * (x4 * x38 * x106 + x5 * x38 * x91)
-        - d3 * mf * x7 * (x4 * x42 + x5 * x43);
-    let x178 = ij22 * x21 * x22 * x30;
+    let x174 = x73 + x165 + (x101 * pr0 - x102 * x130) * pr6;
+    let x175 = ij31 * x31 - ij11 * pr2;
+    let x176 = ij31 * pr2;
+    let x177 = ie31 * x7 - (x106 * pr42 + x5 * pr16) * pr29
+        - x7 * (x4 * x42 + x5 * x43) * pr7;
+    let x178 = pr0 * pr25;
     let x179 = x21 * x175;
     let x180 = -(ih31 * x18 - mj * (x116 * x122 - x115 * x121) + x178 + x179
-        - l6 * mh * (x18 * x29 * x110 + x18 * x28 * x111));
+        - (x110 * pr9 + x111 * pr26) * pr8);
     let x181 = -(x178 + x179 - mj * (x50 * x115 + x54 * x116));
-    let x182 = -(x74 - x176 - l7 * mj * (x116 * x130 - x115 * x129));
+    let x182 = -(x74 - x176 - (x116 * x130 - x115 * x129) * pr6);
     let x183 = x76 + x77 + mj * (x51 * x53 + x54 * x122 - x50 * x121);
-    let x184 = x75 + l7 * mj * (x121 * x129 + x122 * x130 - x21 * x30 * x51);
-    let x185 = x75 + l7 * mj * (x54 * x130 - x21 * x30 * x53 - x50 * x129);
+    let x184 = x75 + (x121 * x129 + x122 * x130 - x51 * pr0) * pr6;
+    let x185 = x75 + (x54 * x130 - x53 * pr0 - x50 * x129) * pr6;
     m[0usize] = x78;
     m[1usize] = 0.0;
     m[2usize] = x93;
@@ -1582,7 +1626,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[24usize] = x9 * x60 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32)
         + x2
-            * (x4 * (x61 + x62 + if11 * x2 * x4 - x141) - x2 * x5 * x79 + id11 * x2
+            * (x4 * (x61 + x62 + if11 * pr17 - x141) - x79 * pr22 + id11 * x2
                 + x29 * x144) + x3.powi(2i32) * (ic22 + id22 + x36)
         + mc * (x35 + x3.powi(2i32) * x27.powi(2i32)) + me * (x89.powi(2i32) + x140)
         + mf * (x44 + x92.powi(2i32)) + mh * (x82.powi(2i32) + x80.powi(2i32))
@@ -1599,6 +1643,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[33usize] = x105;
     m[34usize] = x134;
     m[35usize] = x153;
+    let pr53 = x18.powi(2i32) * x29.powi(2i32);
     m[36usize] = id11 + mc * x27.powi(2i32) + x36
         + x4
             * (ic11 * x4 + x55 + x6 * (x63 + x64)
@@ -1607,9 +1652,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
         + me * (x7.powi(2i32) * x38.powi(2i32) + x95.powi(2i32))
         + mf * (d3.powi(2i32) * x7.powi(2i32) + x97.powi(2i32))
         + mh * (l6.powi(2i32) * x18.powi(2i32) + x99.powi(2i32))
-        + mj * (x101.powi(2i32) + x102.powi(2i32)) + x28 * (x70 - x162)
-        + ih22 * x18.powi(2i32) * x29.powi(2i32) + x85 * x164 + ij22 * x129.powi(2i32)
-        + x32 * x166 - x17 * x29 * (x71 - x163);
+        + mj * (x101.powi(2i32) + x102.powi(2i32)) + x28 * (x70 - x162) + ih22 * pr53
+        + x85 * x164 + ij22 * x129.powi(2i32) + x32 * x166 - (x71 - x163) * pr1;
     m[37usize] = x168;
     m[38usize] = 0.0;
     m[39usize] = x169;
@@ -1621,12 +1665,13 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[45usize] = x135;
     m[46usize] = x154;
     m[47usize] = x168;
+    let pr54 = x21.powi(2i32) * x30.powi(2i32);
     m[48usize] = ic22 + id22 + mc * (x35 + x26.powi(2i32)) + mf * (x42.powi(2i32) + x44)
         + ih22 * x17.powi(2i32) + ih33 * x18.powi(2i32) + x6.powi(2i32) * x167
         + x7.powi(2i32) * (ie11 + if11) + me * (x140 + x106.powi(2i32))
         + mh * (x110.powi(2i32) + x111.powi(2i32))
-        + mj * (x115.powi(2i32) + x116.powi(2i32))
-        + ij22 * x21.powi(2i32) * x30.powi(2i32) - x22 * x30 * x175 + x31 * (x74 - x176);
+        + mj * (x115.powi(2i32) + x116.powi(2i32)) + ij22 * pr54 - x175 * pr2
+        + x31 * (x74 - x176);
     m[49usize] = id22;
     m[50usize] = x177;
     m[51usize] = x68;
@@ -1675,9 +1720,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[94usize] = 0.0;
     m[95usize] = 0.0;
     m[96usize] = ih11 + x76 + x77
-        + l6.powi(2i32) * mh
-            * (x17.powi(2i32) + x18.powi(2i32) * x29.powi(2i32)
-                + x18.powi(2i32) * x28.powi(2i32))
+        + l6.powi(2i32) * mh * (x17.powi(2i32) + pr53 + x18.powi(2i32) * x28.powi(2i32))
         + mj * (x51.powi(2i32) + x121.powi(2i32) + x122.powi(2i32));
     m[97usize] = x183;
     m[98usize] = x184;
@@ -1702,11 +1745,9 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[117usize] = 0.0;
     m[118usize] = x184;
     m[119usize] = x185;
-    m[120usize] = ij33
-        + l7.powi(2i32) * mj
-            * (x129.powi(2i32) + x21.powi(2i32) * x30.powi(2i32) + x130.powi(2i32));
+    m[120usize] = ij33 + l7.powi(2i32) * mj * (x129.powi(2i32) + pr54 + x130.powi(2i32));
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 2187 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 1907 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1798,10 +1839,15 @@ pub fn forcing(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr25 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr25;
+    let pr70 = x3 * x7;
+    let pr37 = x2 * x6;
+    let x9 = pr70 - x5 * pr37;
+    let x10 = pr37 - x7 * pr25;
+    let pr69 = x3 * x6;
+    let pr38 = x5 * x7;
+    let x11 = pr69 + x2 * pr38;
     let x12 = d2 * x5;
     let x13 = d3 * x8;
     let x14 = d1 * x5;
@@ -1824,48 +1870,63 @@ pub fn forcing(
     let x31 = x4 * x17 - x5 * x16;
     let x32 = x18 * x20 - x19 * x21;
     let x33 = x19 * x20 + x18 * x21;
-    let x34 = x5 * x16 * x33 - x4 * x17 * x33;
-    let x35 = x5 * x17 * x33 + x4 * x16 * x33;
-    let x36 = x5 * x16 * x32 - x4 * x17 * x32;
-    let x37 = x5 * x17 * x32 + x4 * x16 * x32;
+    let pr28 = x16 * x33;
+    let pr29 = x17 * x33;
+    let x34 = x5 * pr28 - x4 * pr29;
+    let x35 = x5 * pr29 + x4 * pr28;
+    let pr21 = x16 * x32;
+    let pr22 = x17 * x32;
+    let x36 = x5 * pr21 - x4 * pr22;
+    let x37 = x5 * pr22 + x4 * pr21;
     let x38 = x2 * x33 + x3 * x37;
     let x39 = x2 * x37 - x3 * x33;
-    let x40 = l3 * x4 * x6;
+    let pr57 = l3 * x6;
+    let x40 = x4 * pr57;
     let x41 = l4 * x5;
     let x42 = l3 * x8;
     let x43 = l4 * x4;
-    let x44 = l3 * x5 * x6;
+    let x44 = x5 * pr57;
     let x45 = d2 + l4;
     let x46 = d3 + l3;
     let x47 = x4 * x45;
-    let x48 = u5 * d2 * x5;
-    let x49 = d1 + d3 * x6;
+    let pr1 = u5 * x5;
+    let x48 = d2 * pr1;
+    let pr35 = d3 * x6;
+    let x49 = d1 + pr35;
     let x50 = x5 * x49;
     let x51 = x15 - x50;
     let x52 = x4 * x49;
     let x53 = x12 + x52;
-    let x54 = d4_flexible_rider * x31;
+    let pr82 = d4_flexible_rider * x31;
+    let x54 = pr82;
     let x55 = d4_flexible_rider * x30;
     let x56 = l5 * x31;
     let x57 = l5 * x16;
     let x58 = l5 * x17;
-    let x59 = d4_flexible_rider * x16 + x58 + l6 * x16 * x18;
-    let x60 = d4_flexible_rider * x17 - x57 + l6 * x17 * x18;
+    let pr42 = l6 * x18;
+    let x59 = d4_flexible_rider * x16 + x58 + x16 * pr42;
+    let x60 = d4_flexible_rider * x17 - x57 + x17 * pr42;
     let x61 = l8 * x33;
-    let x62 = l7 * x20 * x23 - l8 * x21;
-    let x63 = l7 * x21 * x23;
+    let pr14 = l7 * x23;
+    let x62 = x20 * pr14 - l8 * x21;
+    let x63 = x21 * pr14;
     let x64 = l8 * x20;
     let x65 = d5_flexible_rider + x63 + x64;
-    let x66 = l7 * x23 * x36 - l8 * x34;
+    let x66 = x36 * pr14 - l8 * x34;
     let x67 = l8 * x32;
-    let x68 = x67 + l7 * x23 * x33;
-    let x69 = l7 * x23 * x37 - l8 * x35;
-    let x70 = l7 * x23 * x32;
+    let x68 = x67 + x33 * pr14;
+    let x69 = x37 * pr14 - l8 * x35;
+    let pr5 = x23 * x32;
+    let x70 = l7 * pr5;
     let x71 = x61 - x70;
-    let x72 = u3 * x3;
-    let x73 = u3 * x2 * x4;
-    let x74 = u4 * x5;
-    let x75 = u3 * x2 * x5 - u4 * x4;
+    let pr11 = u3 * x3;
+    let x72 = pr11;
+    let pr4 = u3 * x2;
+    let x73 = x4 * pr4;
+    let pr19 = u4 * x5;
+    let x74 = pr19;
+    let pr12 = u4 * x4;
+    let x75 = x5 * pr4 - pr12;
     let x76 = x73 + x74;
     let x77 = u5 + x72;
     let x78 = x5 * x75 + x4 * x76;
@@ -1874,21 +1935,24 @@ pub fn forcing(
     let x81 = ic31 * x76 - ic11 * x75;
     let x82 = ic33 * x76 - ic31 * x75;
     let x83 = x77 * x82;
-    let x84 = ic22 * x76 * x77;
+    let pr59 = ic22 * x77;
+    let x84 = x76 * pr59;
     let x85 = x76 * x81;
     let x86 = x75 * x82;
     let x87 = u5 + u6 + x72;
-    let x88 = id22 * x76 * x87;
+    let pr60 = id22 * x87;
+    let x88 = x76 * pr60;
     let x89 = u3 * x11;
-    let x90 = u4 * x4 * x7;
+    let x90 = x7 * pr12;
     let x91 = u5 * x6;
-    let x92 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
+    let x92 = u3 * x9 + x6 * pr12 + u5 * x7;
     let x93 = x89 - x90 + x91;
     let x94 = u7 + x73 + x74;
     let x95 = x5 * x94;
     let x96 = x8 * x92;
     let x97 = x10 * x93;
-    let x98 = x3 * x4 * x94;
+    let pr17 = x3 * x4;
+    let x98 = x94 * pr17;
     let x99 = x7 * x92;
     let x100 = x6 * x93;
     let x101 = x4 * x94;
@@ -1898,37 +1962,43 @@ pub fn forcing(
     let x105 = ie11 * x92 + ie31 * x94;
     let x106 = ie31 * x92 + ie33 * x94;
     let x107 = x93 * x106;
-    let x108 = ie22 * x93 * x94;
+    let pr61 = ie22 * x93;
+    let x108 = x94 * pr61;
     let x109 = x94 * x105;
     let x110 = x92 * x106;
-    let x111 = ie22 * x92 * x93;
+    let x111 = x92 * pr61;
     let x112 = x93 * x105;
     let x113 = u8 + x89 - x90 + x91;
     let x114 = x10 * x113;
     let x115 = x6 * x113;
     let x116 = x102 - x7 * x113;
-    let x117 = if22 * x94 * x113;
-    let x118 = if22 * x92 * x113;
-    let x119 = u9 + u3 * x2 * x31 + u4 * x30;
+    let pr62 = if22 * x113;
+    let x117 = x94 * pr62;
+    let x118 = x92 * pr62;
+    let x119 = u9 + x31 * pr4 + u4 * x30;
     let x120 = u3 * x39;
     let x121 = u4 * x36;
     let x122 = u5 * x33;
     let x123 = u11 + x120 + x121 - x122;
     let x124 = rr - x4 * d5_lateral + x5 * d4_lateral;
-    let x125 = u5 * x4 * x49;
-    let x126 = x54 - l5 * x30 + l6 * x18 * x31;
-    let x127 = x2 * x19 + x3 * x18 * x30;
+    let pr0 = u5 * x4;
+    let x125 = x49 * pr0;
+    let pr9 = x18 * x31;
+    let x126 = x54 - l5 * x30 + l6 * pr9;
+    let pr8 = x18 * x30;
+    let x127 = x2 * x19 + x3 * pr8;
     let x128 = l6 * x127;
-    let x129 = x16 * x22 - x17 * x23 * x33;
-    let x130 = x17 * x22 + x16 * x23 * x33;
+    let x129 = x16 * x22 - x23 * pr29;
+    let x130 = x17 * x22 + x23 * pr28;
     let x131 = x4 * x129 + x5 * x130;
-    let x132 = x54 - l8 * x36 + d5_flexible_rider * x18 * x31 - l7 * x131;
+    let x132 = x54 - l8 * x36 + d5_flexible_rider * pr9 - l7 * x131;
     let x133 = x4 * x130 - x5 * x129;
-    let x134 = x2 * x23 * x32 - x3 * x133;
+    let x134 = x2 * pr5 - x3 * x133;
     let x135 = rr - x55;
     let x136 = x3 * x135;
     let x137 = l8 * x38 - x136 + d5_flexible_rider * x127 - l7 * x134;
-    let x138 = d1 + x6 * x46;
+    let pr26 = x6 * x46;
+    let x138 = d1 + pr26;
     let x139 = x5 * x45 + x4 * x138;
     let x140 = rr + x14 - x15;
     let x141 = x3 * x140;
@@ -1936,10 +2006,10 @@ pub fn forcing(
     let x143 = x5 * x138;
     let x144 = rr - x47 + x143;
     let x145 = rr - x15 + x50;
-    let x146 = rr - x55 - x56 - l6 * x18 * x30;
-    let x147 = rr - x55 - l8 * x37 - d5_flexible_rider * x18 * x30 - l7 * x133;
+    let x146 = rr - x55 - x56 - l6 * pr8;
+    let x147 = rr - x55 - l8 * x37 - d5_flexible_rider * pr8 - l7 * x133;
     let x148 = d5_flexible_rider * x19 + x61 - x70;
-    let x149 = d4_flexible_rider + l6 * x18;
+    let x149 = d4_flexible_rider + pr42;
     let x150 = x58 + x16 * x149;
     let x151 = x57 - x17 * x149;
     let x152 = x5 * x150 + x4 * x151;
@@ -1949,235 +2019,273 @@ pub fn forcing(
     let x156 = l7 * x129;
     let x157 = x17 * x153 - x156;
     let x158 = x4 * x157 - x5 * x155;
-    let x159 = x2 * x18 - x3 * x19 * x30;
-    let x160 = x17 * x23 - x16 * x22 * x33;
-    let x161 = x16 * x23 + x17 * x22 * x33;
+    let pr15 = x19 * x30;
+    let x159 = x2 * x18 - x3 * pr15;
+    let x160 = x17 * x23 - x22 * pr28;
+    let x161 = x16 * x23 + x22 * pr29;
     let x162 = x4 * x161 + x5 * x160;
     let x163 = x5 * x161 - x4 * x160;
-    let x164 = x3 * x163 - x2 * x22 * x32;
-    let x165 = x3 * x19 - x2 * x18 * x30;
-    let x166 = x3 * x18 + x2 * x19 * x30;
-    let x167 = x3 * x23 * x32 + x2 * x133;
-    let x168 = x3 * x22 * x32 + x2 * x163;
-    let x169 = u3 * (rr * x3 - x3 * x28) - 2.0 * (u5 * x28);
-    let x170 = u4.powi(2i32) * x29 + u3 * x3 * x169 - u5.powi(2i32) * x28;
-    let x171 = u3
-        * (u3 * x25 + 2.0 * (u5 * x3 * x25) - u4 * x2 * x28 + x2 * (u4 * rr + u4 * x29))
+    let pr10 = x22 * x32;
+    let x164 = x3 * x163 - x2 * pr10;
+    let x165 = x3 * x19 - x2 * pr8;
+    let x166 = x3 * x18 + x2 * pr15;
+    let x167 = x3 * pr5 + x2 * x133;
+    let x168 = x3 * pr10 + x2 * x163;
+    let pr20 = rr * x3;
+    let x169 = u3 * (pr20 - x3 * x28) - 2.0 * (u5 * x28);
+    let x170 = u4.powi(2i32) * x29 + x169 * pr11 - u5.powi(2i32) * x28;
+    let pr24 = u5 * x3;
+    let pr6 = u4 * x2;
+    let pr31 = u4 * rr;
+    let x171 = u3 * (u3 * x25 + 2.0 * (x25 * pr24) - x28 * pr6 + x2 * (pr31 + u4 * x29))
         + u5.powi(2i32) * x25;
-    let x172 = 2.0 * (u4 * u5 * x25) - u3 * x2 * x169;
-    let x173 = x3 * x170 - x2 * x172;
+    let x172 = 2.0 * (u4 * u5 * x25) - x169 * pr4;
+    let pr72 = x3 * x170;
+    let x173 = pr72 - x2 * x172;
     let x174 = u3.powi(2i32) + u4.powi(2i32);
     let x175 = rr - x15 - x43 + x44 + x50;
     let x176 = u7 * d3 + u7 * x46;
     let x177 = u5 * x51;
-    let x178 = u7 * l3 * x4 * x7 - u5 * (x43 - x44)
-        + u3 * (x13 + x42 - l4 * x3 * x4 + x141) - u5 * x4 * x45 + u5 * x5 * x138
-        + x4 * x7 * x176 - x177;
-    let x179 = u5 * x45 - 2.0 * (u7 * x7 * x46);
-    let x180 = u5.powi(2i32) * x138 + u7.powi(2i32) * x6 * x46;
-    let x181 = u4 * (u4 * x175 + 2.0 * (u7 * x6 * x46)) + x5 * x180 + u3 * x3 * x178
-        - u5 * x4 * x179;
+    let pr34 = u7 * x4;
+    let x178 = l3 * x7 * pr34 - u5 * (x43 - x44) + u3 * (x13 + x42 - l4 * pr17 + x141)
+        - x45 * pr0 + x138 * pr1 + x4 * x7 * x176 - x177;
+    let pr18 = x7 * x46;
+    let x179 = u5 * x45 - 2.0 * (u7 * pr18);
+    let x180 = u5.powi(2i32) * x138 + u7.powi(2i32) * pr26;
+    let x181 = u4 * (u4 * x175 + 2.0 * (u7 * pr26)) + x5 * x180 + x178 * pr11
+        - x179 * pr0;
     let x182 = u7 * x5;
     let x183 = u4 + x182;
-    let x184 = u5 * x4 * x6 - x7 * x183;
+    let x184 = x6 * pr0 - x7 * x183;
     let x185 = x3 * x184;
     let x186 = u7 + x74;
-    let x187 = x2 * x6 * x186;
+    let x187 = x186 * pr37;
     let x188 = x185 + x187;
-    let x189 = u5 * x5 * x45;
-    let x190 = u5 * x4 * x138;
-    let x191 = u4 * x2 * x140;
-    let x192 = u5 * x3 * (d1 * x4 + x12);
+    let x189 = x45 * pr1;
+    let x190 = x138 * pr0;
+    let x191 = x140 * pr6;
+    let x192 = (d1 * x4 + x12) * pr24;
+    let pr23 = u4 * x3;
+    let pr55 = u7 * x10;
     let x193 = u3
-        * (l3 * x188 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * (x12 + x40 + x41 + x52)
-            + u4 * x2 * x175 - u4 * x3 * x7 * x46 + x3 * (x189 + x190) + x191 + x192
-            + d3 * x188 + u7 * x10 * x46) + x4 * x180 + u5 * x5 * x179;
+        * (l3 * x188 - l4 * (x4 * pr6 - x3 * pr1) + u3 * (x12 + x40 + x41 + x52)
+            + x175 * pr6 - pr18 * pr23 + x3 * (x189 + x190) + x191 + x192 + d3 * x188
+            + x46 * pr55) + x4 * x180 + x179 * pr1;
     let x194 = u5 * x53;
-    let x195 = u3 * x2 * x178 + u7.powi(2i32) * x7 * x46
+    let x195 = x178 * pr4 + u7.powi(2i32) * pr18
         + u4
-            * (u7 * l3 * x5 * x7 + u4 * x7 * x46 - x189 - x190 - u5 * (x40 + x41) - x194
-                + x5 * x7 * x176);
-    let x196 = x3 * x181 + x2 * x195;
-    let x197 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) - u5 * x5 * x49 + x177
-        - u3 * x142;
-    let x198 = u5 * d2 - 2.0 * (u7 * d3 * x7);
-    let x199 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x49;
-    let x200 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x145) + x5 * x199 - u3 * x3 * x197
-        - u5 * x4 * x198;
-    let x201 = x4 * x199 + u5 * x5 * x198
+            * (u7 * l3 * pr38 + u4 * pr18 - x189 - x190 - u5 * (x40 + x41) - x194
+                + x176 * pr38);
+    let pr73 = x3 * x181;
+    let x196 = pr73 + x2 * x195;
+    let pr13 = d3 * x7;
+    let x197 = d2 * pr0 - 2.0 * (pr13 * pr34) - x49 * pr1 + x177 - u3 * x142;
+    let x198 = u5 * d2 - 2.0 * (u7 * pr13);
+    let x199 = u7.powi(2i32) * pr35 + u5.powi(2i32) * x49;
+    let x200 = u4 * (2.0 * (u7 * pr35) + u4 * x145) + x5 * x199 - x197 * pr11
+        - x198 * pr0;
+    let x201 = x4 * x199 + x198 * pr1
         - u3
-            * (u4 * d3 * x3 * x7 - x191 - x192 - u3 * x53 - u4 * x2 * x145
-                - x3 * (x48 + x125) - d3 * (x185 + x187 + u7 * x10));
-    let x202 = u7.powi(2i32) * d3 * x7
-        - u4 * (x48 + x125 + x194 - d3 * x7 * (u4 + 2.0 * x182)) - u3 * x2 * x197;
-    let x203 = x3 * x200 + x2 * x202;
-    let x204 = u9 * x19 * x30;
-    let x205 = u5 * x18 * x31 - x204;
-    let x206 = x2 * u9 * x18 + x3 * x205 - u4 * x165;
-    let x207 = u5 * x5 * x59;
-    let x208 = u5 * x4 * x60;
-    let x209 = 2.0 * (u9 * l6 * x16 * x19) - u5 * x60;
-    let x210 = 2.0 * (u9 * l6 * x17 * x19) + u5 * x59;
-    let x211 = u4 * x2 * x135;
-    let x212 = u5 * x3 * d4_flexible_rider * x31;
+            * (pr13 * pr23 - x191 - x192 - u3 * x53 - x145 * pr6 - x3 * (x48 + x125)
+                - d3 * (x185 + x187 + pr55));
+    let x202 = u7.powi(2i32) * pr13 - u4 * (x48 + x125 + x194 - (u4 + 2.0 * x182) * pr13)
+        - x197 * pr4;
+    let pr74 = x3 * x200;
+    let x203 = pr74 + x2 * x202;
+    let pr2 = u9 * x19;
+    let pr46 = x30 * pr2;
+    let x204 = pr46;
+    let x205 = u5 * pr9 - x204;
+    let pr3 = u9 * x18;
+    let x206 = x2 * pr3 + x3 * x205 - u4 * x165;
+    let x207 = x59 * pr1;
+    let x208 = x60 * pr0;
+    let pr85 = l6 * pr2;
+    let x209 = 2.0 * (x16 * pr85) - u5 * x60;
+    let x210 = 2.0 * (x17 * pr85) + u5 * x59;
+    let x211 = x135 * pr6;
+    let x212 = pr24 * pr82;
+    let pr27 = l6 * x19;
+    let pr79 = u9.powi(2i32) * l6;
     let x213 = u3
-        * (u4 * x3 * l6 * x19 - l5 * (u4 * x2 * x31 - u5 * x3 * x30) - l6 * x206
-            - u3 * x126 + u4 * x2 * x146 + x3 * (x207 - x208) + x211 - u9 * l6 * x159
-            - x212) + u5 * x4 * x209 + u5 * x5 * x210 - u9.powi(2i32) * l6 * x18 * x31;
-    let x214 = u5 * x18 * x30;
-    let x215 = u9 * x19 * x31;
+        * (pr23 * pr27 - l5 * (x31 * pr6 - x30 * pr24) - l6 * x206 - u3 * x126
+            + x146 * pr6 + x3 * (x207 - x208) + x211 - u9 * l6 * x159 - x212)
+        + x209 * pr0 + x210 * pr1 - pr9 * pr79;
+    let x214 = u5 * pr8;
+    let pr30 = x31 * pr2;
+    let x215 = pr30;
     let x216 = x214 + x215;
-    let x217 = u5 * d4_flexible_rider * x30;
-    let x218 = l6 * x216 + u5 * l5 * x31 + u3 * (x3 * l5 * x31 + x128 - x136)
-        + u5 * x4 * x59 + u5 * x5 * x60 + x217 + u9 * l6 * x19 * x31;
-    let x219 = u5 * d4_flexible_rider * x31;
-    let x220 = u9.powi(2i32) * l6 * x19
-        + u4 * (x207 - x208 + u5 * l5 * x30 - l6 * x205 + l6 * (x204 + u4 * x19) - x219)
-        + u3 * x2 * x218;
-    let x221 = u4 * (2.0 * (u9 * l6 * x18) - u4 * x146) + u3 * x3 * x218 - u5 * x5 * x209
-        + u5 * x4 * x210 + u9.powi(2i32) * l6 * x18 * x30;
-    let x222 = x2 * x220 + x3 * x221;
+    let pr32 = u5 * x30;
+    let x217 = d4_flexible_rider * pr32;
+    let pr33 = u5 * x31;
+    let pr71 = x3 * x31;
+    let x218 = l6 * x216 + l5 * pr33 + u3 * (l5 * pr71 + x128 - x136) + x59 * pr0
+        + x60 * pr1 + x217 + l6 * pr30;
+    let x219 = d4_flexible_rider * pr33;
+    let x220 = u9.powi(2i32) * pr27
+        + u4 * (x207 - x208 + l5 * pr32 - l6 * x205 + l6 * (x204 + u4 * x19) - x219)
+        + x218 * pr4;
+    let x221 = u4 * (2.0 * (l6 * pr3) - u4 * x146) + x218 * pr11 - x209 * pr1
+        + x210 * pr0 + pr8 * pr79;
+    let pr67 = x2 * x220;
+    let pr75 = x3 * x221;
+    let x222 = pr67 + pr75;
     let x223 = u9 * x33 + u10 * x33;
-    let x224 = u11 * x22 * x32;
+    let x224 = u11 * pr10;
     let x225 = x23 * x223;
     let x226 = x224 - x225;
     let x227 = u9 * x32;
     let x228 = u10 * x32;
     let x229 = x227 + x228;
-    let x230 = x23 * x229 + u11 * x22 * x33;
-    let x231 = u11 * x17 * x23 - x16 * x230;
-    let x232 = u11 * x16 * x23 + x17 * x230;
+    let pr40 = u11 * x22;
+    let x230 = x23 * x229 + x33 * pr40;
+    let pr41 = u11 * x23;
+    let x231 = x17 * pr41 - x16 * x230;
+    let x232 = x16 * pr41 + x17 * x230;
     let x233 = u5 * x131 + x4 * x231 - x5 * x232;
-    let x234 = x5 * x17 * x223 + x4 * x16 * x223 + u5 * x36;
+    let pr44 = x17 * x223;
+    let pr43 = x16 * x223;
+    let x234 = x5 * pr44 + x4 * pr43 + u5 * x36;
     let x235 = d4_flexible_rider + x24;
-    let x236 = l8 * x16 * x32 + x154 + x16 * x235;
-    let x237 = l8 * x17 * x32 - x156 + x17 * x235;
-    let x238 = u5 * x5 * x236;
-    let x239 = u5 * x4 * x237;
-    let x240 = u9 * x18 * x62 - u9 * x19 * x65;
-    let x241 = u9 * d5_flexible_rider * x16 * x19 - u5 * x237 + l7 * x231
-        + l8 * x16 * x223 - x16 * x240 + u10 * x16 * x71 + u11 * l7 * x160;
-    let x242 = u9 * d5_flexible_rider * x17 * x19 + u5 * x236 - l7 * x232
-        + l8 * x17 * x223 - x17 * x240 + u10 * x17 * x71 - u11 * l7 * x161;
-    let x243 = u9 * x62 + 2.0 * (u11 * l7 * x21 * x22) + 2.0 * (u10 * x62);
-    let x244 = 2.0 * (u11 * l7 * x20 * x22) - u9 * x65 - 2.0 * (u10 * (x63 + x64));
-    let x245 = 2.0 * (u11 * l7 * x22) - u10 * l8;
+    let x236 = l8 * pr21 + x154 + x16 * x235;
+    let x237 = l8 * pr22 - x156 + x17 * x235;
+    let x238 = x236 * pr1;
+    let x239 = x237 * pr0;
+    let x240 = x62 * pr3 - x65 * pr2;
+    let pr83 = d5_flexible_rider * pr2;
+    let pr80 = u10 * x71;
+    let pr7 = u11 * l7;
+    let x241 = x16 * pr83 - u5 * x237 + l7 * x231 + l8 * pr43 - x16 * x240 + x16 * pr80
+        + x160 * pr7;
+    let x242 = x17 * pr83 + u5 * x236 - l7 * x232 + l8 * pr44 - x17 * x240 + x17 * pr80
+        - x161 * pr7;
+    let pr77 = u9 * x62;
+    let pr45 = x22 * pr7;
+    let x243 = pr77 + 2.0 * (x21 * pr45) + 2.0 * (u10 * x62);
+    let pr78 = u9 * x65;
+    let x244 = 2.0 * (x20 * pr45) - pr78 - 2.0 * (u10 * (x63 + x64));
+    let x245 = 2.0 * pr45 - u10 * l8;
+    let pr81 = u10.powi(2i32) * x23;
+    let pr48 = x31 * pr3;
+    let pr39 = u10 * x245;
     let x246 = u3
         * (x211 - x212 + l7 * (x2 * x226 + x3 * x233 - u4 * x167)
-            - l8 * (u4 * x39 + x2 * x229 - x3 * x234) - u3 * x132 + u4 * x2 * x147
-            + u4 * x3 * x148 + x3 * (x238 - x239) - u9 * x65 * x159 - u9 * x62 * x127
-            - u10 * (l8 * (x2 * x32 - x3 * x35) + l7 * x23 * x38)
-            - d5_flexible_rider * x206 - u11 * l7 * x164)
-        + l7 * (u10.powi(2i32) * x23 * x34 + u11.powi(2i32) * x131) + u5 * x4 * x241
-        + u5 * x5 * x242 + u9 * x18 * x31 * x244 - u10 * x36 * x245
-        - u9 * x19 * x31 * x243;
+            - l8 * (u4 * x39 + x2 * x229 - x3 * x234) - u3 * x132 + x147 * pr6
+            + x148 * pr23 + x3 * (x238 - x239) - x159 * pr78 - x127 * pr77
+            - u10 * (l8 * (x2 * x32 - x3 * x35) + x38 * pr14) - d5_flexible_rider * x206
+            - x164 * pr7) + l7 * (x34 * pr81 + u11.powi(2i32) * x131) + x241 * pr0
+        + x242 * pr1 + x244 * pr48 - x36 * pr39 - x243 * pr30;
     let x247 = x4 * x232;
     let x248 = x5 * x231;
     let x249 = u5 * x133;
     let x250 = u5 * x37;
-    let x251 = x5 * x16 * x223;
-    let x252 = x4 * x17 * x223;
+    let x251 = x5 * pr43;
+    let x252 = x4 * pr44;
     let x253 = x217 - l7 * (x247 + x248 - x249) + l8 * (x250 - x251 + x252) + u3 * x137
-        + u5 * x4 * x236 + u5 * x5 * x237 - u9 * x18 * x31 * x62 + u9 * x19 * x31 * x65
-        + u10 * x66 + d5_flexible_rider * x216 - u11 * l7 * x162;
-    let x254 = u3 * x2 * x253 - u9 * x18 * x243 - u10 * x33 * x245 - u9 * x19 * x244
-        - l7 * (u10.powi(2i32) * x23 * x32 + u11.powi(2i32) * x23 * x32)
+        + x236 * pr0 + x237 * pr1 - x62 * pr48 + x65 * pr30 + u10 * x66
+        + d5_flexible_rider * x216 - x162 * pr7;
+    let pr47 = x30 * pr3;
+    let x254 = x253 * pr4 - x243 * pr3 - x33 * pr39 - x244 * pr2
+        - l7 * (u10.powi(2i32) * pr5 + u11.powi(2i32) * pr5)
         - u4
-            * (x219 - u4 * x148 - x238 + x239 - l7 * x233 - l8 * x234
-                + u9 * x18 * x30 * x62 - u9 * x19 * x30 * x65 + u10 * x69
-                + d5_flexible_rider * x205 + u11 * l7 * x163);
+            * (x219 - u4 * x148 - x238 + x239 - l7 * x233 - l8 * x234 + x62 * pr47
+                - x65 * pr46 + u10 * x69 + d5_flexible_rider * x205 + x163 * pr7);
     let x255 = u4
-        * (u9 * x19 * x62 + u9 * d5_flexible_rider * x18 - u4 * x147 - l7 * x226
-            + l8 * x229 + u9 * x18 * x65 + u10 * x68 - u11 * l7 * x22 * x32)
-        + l7 * (u10.powi(2i32) * x23 * x35 + u11.powi(2i32) * x133) + u3 * x3 * x253
-        - u5 * x5 * x241 + u5 * x4 * x242 + u9 * x19 * x30 * x243 - u10 * x37 * x245
-        - u9 * x18 * x30 * x244;
-    let x256 = x2 * x254 + x3 * x255;
+        * (x62 * pr2 + d5_flexible_rider * pr3 - u4 * x147 - l7 * x226 + l8 * x229
+            + x65 * pr3 + u10 * x68 - pr7 * pr10)
+        + l7 * (x35 * pr81 + u11.powi(2i32) * x133) + x253 * pr11 - x241 * pr1
+        + x242 * pr0 + x243 * pr46 - x37 * pr39 - x244 * pr47;
+    let pr68 = x2 * x254;
+    let pr76 = x3 * x255;
+    let x256 = pr68 + pr76;
     let x257 = x3 * x78;
     let x258 = u4 + x5 * x76 - x4 * x75;
     let x259 = u5 * x2;
     let x260 = x2 * x77 - x257 + x259;
-    let x261 = x3 * x5 * x258;
+    let x261 = x258 * pr25;
     let x262 = 2.0 * u5 + x72;
-    let x263 = x79 - u3 * (x4 * x260 - x261) - u4 * x5 * x262;
-    let x264 = x3 * x4 * x258;
-    let x265 = x80 - u3 * (x264 + x5 * x260) + u4 * x4 * x262;
+    let x263 = x79 - u3 * (x4 * x260 - x261) - x262 * pr19;
+    let x264 = x258 * pr17;
+    let x265 = x80 - u3 * (x264 + x5 * x260) + x262 * pr12;
     let x266 = ic11 * x263;
     let x267 = ic31 * x265;
-    let x268 = u4 * x78 - u3 * x2 * x258;
+    let x268 = u4 * x78 - x258 * pr4;
     let x269 = x2 * x87 - x257 + x259;
     let x270 = 2.0 * u5 + u6 + x72;
-    let x271 = id11 * (x79 - u4 * x5 * x270 + u3 * (x261 - x4 * x269) + x76 * x87);
-    let x272 = x3 * x6 * x186;
+    let x271 = id11 * (x79 - x270 * pr19 + u3 * (x261 - x4 * x269) + x76 * x87);
+    let x272 = x186 * pr69;
     let x273 = x2 * x184;
     let x274 = x4 * x103;
     let x275 = x95 + x274;
     let x276 = u5 * (2.0 * u7 + x73);
-    let x277 = u3 * x4 * (x96 + x97 - x98) + u4 * x5 * (x99 + x100) - x276;
-    let x278 = u7 * x4;
+    let pr50 = u3 * x4;
+    let x277 = (x96 + x97 - x98) * pr50 + (x99 + x100) * pr19 - x276;
+    let x278 = pr34;
     let x279 = x101 - x5 * x103 + x278;
-    let x280 = u7 * x93 - u3 * (x272 - x273 + x8 * x275) + u4 * x7 * x279 + x6 * x277;
+    let pr52 = u4 * x7;
+    let x280 = u7 * x93 - u3 * (x272 - x273 + x8 * x275) + x279 * pr52 + x6 * x277;
     let x281 = u5 * x103
-        + u3 * (x3 * x4 * (u4 + x95 + x274) + x5 * (x96 + x97 - x98 + x259))
-        - u4 * x4 * (u5 + x99 + x100);
+        + u3 * ((u4 + x95 + x274) * pr17 + x5 * (x96 + x97 - x98 + x259))
+        - (u5 + x99 + x100) * pr12;
     let x282 = ie31 * x281;
     let x283 = ie11 * x280;
-    let x284 = x2 * (x6 * x183 + u5 * x4 * x7);
-    let x285 = x3 * x7 * x186;
-    let x286 = ie22
-        * (x104 + x7 * x277 + u3 * (x284 - x285 + x10 * x275) - u4 * x6 * x279);
+    let x284 = x2 * (x6 * x183 + x7 * pr0);
+    let x285 = x186 * pr70;
+    let pr51 = u4 * x6;
+    let x286 = ie22 * (x104 + x7 * x277 + u3 * (x284 - x285 + x10 * x275) - x279 * pr51);
     let x287 = ie33 * x281;
     let x288 = ie31 * x280;
     let x289 = x4 * x116;
     let x290 = x95 + x289;
-    let x291 = u3 * x4 * (x96 - x98 + x114) + u4 * x5 * (x99 + x115) - x276;
+    let x291 = (x96 - x98 + x114) * pr50 + (x99 + x115) * pr19 - x276;
     let x292 = x101 + x278 - x5 * x116;
     let x293 = if11
-        * (u7 * x113 - u3 * (x272 - x273 + x8 * x290) + u4 * x7 * x292 + x6 * x291
+        * (u7 * x113 - u3 * (x272 - x273 + x8 * x290) + x292 * pr52 + x6 * x291
             - x94 * x113);
-    let x294 = x104 + x7 * x291 + u3 * (x284 - x285 + x10 * x290) - u4 * x6 * x292;
+    let x294 = x104 + x7 * x291 + u3 * (x284 - x285 + x10 * x290) - x292 * pr51;
     let x295 = if11
-        * (u5 * x116
-            + u3 * (x3 * x4 * (u4 + x95 + x289) + x5 * (x96 - x98 + x114 + x259))
-            - u4 * x4 * (u5 + x99 + x115) + x92 * x113);
-    let x296 = u5 * x18 - u4 * x19 * x31 + u3 * x166;
-    let x297 = u5 * x19 + u4 * x18 * x31 + u3 * x165;
-    let x298 = x3 * x31 * x119 - x159 * x296 - x127 * x297;
-    let x299 = x30 * x119 + x18 * x31 * x297 - x19 * x31 * x296;
-    let x300 = x31 * x119 + x19 * x30 * x296 - x18 * x30 * x297;
+        * (u5 * x116 + u3 * ((u4 + x95 + x289) * pr17 + x5 * (x96 - x98 + x114 + x259))
+            - (u5 + x99 + x115) * pr12 + x92 * x113);
+    let pr53 = u5 * x18;
+    let pr16 = x19 * x31;
+    let x296 = pr53 - u4 * pr16 + u3 * x166;
+    let pr54 = u5 * x19;
+    let x297 = pr54 + u4 * pr9 + u3 * x165;
+    let x298 = x119 * pr71 - x159 * x296 - x127 * x297;
+    let x299 = x30 * x119 + x297 * pr9 - x296 * pr16;
+    let x300 = x31 * x119 + x296 * pr15 - x297 * pr8;
     let x301 = x18 * x296 + x19 * x297;
     let x302 = x19 * x296 - x18 * x297;
     let x303 = x17 * x119 + x16 * x302;
     let x304 = x16 * x119 - x17 * x302;
     let x305 = u9 + x17 * x303 + x16 * x304;
-    let x306 = u4 * (x214 + x215 + x19 * x300 + x18 * x30 * x301) + u9 * x296
-        - u5 * x18 * x305
-        - u3 * (x3 * u9 * x18 - x2 * x205 + u4 * x127 + x18 * x31 * x298 + x127 * x299);
-    let x307 = u3 * (x3 * (u4 * x31 + x31 * x299) + u5 * x2 * x30 - x30 * x298)
-        - u4 * (u5 * x31 + x31 * x301) - u5 * (x16 * x303 - x17 * x304);
+    let x306 = u4 * (x214 + x215 + x19 * x300 + x301 * pr8) + u9 * x296 - x305 * pr53
+        - u3 * (x3 * pr3 - x2 * x205 + u4 * x127 + x298 * pr9 + x127 * x299);
+    let x307 = u3 * (x3 * (u4 * x31 + x31 * x299) + x2 * pr32 - x30 * x298)
+        - u4 * (pr33 + x31 * x301) - u5 * (x16 * x303 - x17 * x304);
     let x308 = ih31 * x119 - ih33 * x297;
     let x309 = ih31 * x306;
     let x310 = ih11 * x307;
     let x311 = x296 * x308;
-    let x312 = ih22 * x296 * x297;
+    let pr86 = ih22 * x296;
+    let x312 = x297 * pr86;
     let x313 = x309 - x310 + x311 + x312;
     let x314 = ih11 * x119 - ih31 * x297;
     let x315 = ih22
-        * (u4 * (u5 * x19 * x30 - u9 * x18 * x31 + x19 * x30 * x301 - x18 * x300)
-            + u9 * x297 - u5 * x19 * x305
+        * (u4 * (u5 * pr15 - pr48 + x301 * pr15 - x18 * x300) + u9 * x297 - x305 * pr54
             - u3
-                * (x3 * u9 * x19 - u4 * x159 - x2 * (u5 * x19 * x31 + u9 * x18 * x30)
-                    - x159 * x299 + x19 * x31 * x298)) - x119 * x308 - x297 * x314;
-    let x316 = ih33 * x306 - ih31 * x307 + ih22 * x119 * x296 - x296 * x314;
+                * (x3 * pr2 - u4 * x159 - x2 * (u5 * pr16 + pr47) - x159 * x299
+                    + x298 * pr16)) - x119 * x308 - x297 * x314;
+    let x316 = ih33 * x306 - ih31 * x307 + x119 * pr86 - x296 * x314;
     let x317 = u9 + u10;
-    let x318 = u3 * x168 + u5 * x22 * x32 - u4 * x162 - x23 * x317;
-    let x319 = x22 * x317 + u3 * x167 + u4 * x131 + u5 * x23 * x32;
+    let x318 = u3 * x168 + u5 * pr10 - u4 * x162 - x23 * x317;
+    let x319 = x22 * x317 + u3 * x167 + u4 * x131 + u5 * pr5;
     let x320 = x36 * x123 + x131 * x319 - x162 * x318;
     let x321 = x38 * x123 - x134 * x319 + x164 * x318;
-    let x322 = x33 * x123 - x23 * x32 * x319 - x22 * x32 * x318;
+    let x322 = x33 * x123 - x319 * pr5 - x318 * pr10;
     let x323 = x37 * x123 + x133 * x319 + x163 * x318;
-    let x324 = x16 * x32 * x123 + x130 * x319 - x160 * x318;
-    let x325 = x17 * x32 * x123 - x129 * x319 + x161 * x318;
+    let x324 = x123 * pr21 + x130 * x319 - x160 * x318;
+    let x325 = x123 * pr22 - x129 * x319 + x161 * x318;
     let x326 = x23 * x319 + x22 * x318;
     let x327 = x21 * x123 - x20 * x326;
     let x328 = x20 * x123 + x21 * x326;
@@ -2185,21 +2293,22 @@ pub fn forcing(
         + u10 * (2.0 * u11 + x120 + x121 - x122);
     let x330 = u3 * (u4 * x134 + x3 * x226 - x2 * x233 + x134 * x320 + x131 * x321)
         + u5 * (x224 - x225 + x129 * x324 + x130 * x325) - u11 * x318
-        - u4 * (x247 + x248 - x249 + x23 * x32 * x323 + x133 * x322) - x23 * x329;
+        - u4 * (x247 + x248 - x249 + x323 * pr5 + x133 * x322) - x23 * x329;
     let x331 = u4 * (x250 - x251 + x252 + x33 * x323 - x37 * x322)
         + u9 * (x21 * x328 - x20 * x327) + u10 * x326
-        - u5 * (x227 + x228 + x17 * x32 * x324 - x16 * x32 * x325)
+        - u5 * (x227 + x228 + x324 * pr22 - x325 * pr21)
         - u3 * (x3 * x229 + x2 * x234 + u4 * x38 + x38 * x320 - x36 * x321);
     let x332 = ij33 * x123 + ij31 * x319;
-    let x333 = ij11 * x330 + ij31 * x331 + x318 * x332 - ij22 * x123 * x318;
+    let pr87 = ij22 * x318;
+    let x333 = ij11 * x330 + ij31 * x331 + x318 * x332 - x123 * pr87;
     let x334 = x22 * x223;
-    let x335 = u11 * x23 * x32;
-    let x336 = x22 * x229 - u11 * x23 * x33;
-    let x337 = u11 * x16 * x22 + x17 * x336;
-    let x338 = u11 * x17 * x22 - x16 * x336;
+    let x335 = u11 * pr5;
+    let x336 = x22 * x229 - x33 * pr41;
+    let x337 = x16 * pr40 + x17 * x336;
+    let x338 = x17 * pr40 - x16 * x336;
     let x339 = ij31 * x123 + ij11 * x319;
     let x340 = ij22
-        * (u4 * (u5 * x163 - x4 * x337 - x5 * x338 - x22 * x32 * x323 - x163 * x322)
+        * (u4 * (u5 * x163 - x4 * x337 - x5 * x338 - x323 * pr10 - x163 * x322)
             + u11 * x319 - u5 * (x334 + x335 + x161 * x324 + x160 * x325)
             - u3
                 * (x3 * (x334 + x335) - x2 * (u5 * x162 + x5 * x337 - x4 * x338)
@@ -2207,92 +2316,87 @@ pub fn forcing(
         - x319 * x332;
     let x341 = ij31 * x330;
     let x342 = ij33 * x331;
-    let x343 = ij22 * x318 * x319;
+    let x343 = x319 * pr87;
     let x344 = x318 * x339;
     let x345 = x341 + x342 + x343 - x344;
-    let x346 = x77 * x81 + ic22 * x75 * x77 + id22 * x75 * x87 - x111 + x112 - x118
-        - ic31 * x263 - ic33 * x265
-        - id11 * (x80 - u3 * (x264 + x5 * x269) + u4 * x4 * x270 + x75 * x87) + x287
-        + x288 + x295;
+    let x346 = x77 * x81 + x75 * pr59 + x75 * pr60 - x111 + x112 - x118 - ic31 * x263
+        - ic33 * x265 - id11 * (x80 - u3 * (x264 + x5 * x269) + x270 * pr12 + x75 * x87)
+        + x287 + x288 + x295;
     let x347 = id22 * x268;
     let x348 = x107 - x108 - x117 - x282 - x283 - x293;
-    let x349 = x109 - x110 + x286 + if22 * x294;
+    let pr36 = if22 * x294;
+    let x349 = x109 - x110 + x286 + pr36;
     let x350 = x22 * x333;
     let x351 = x23 * x340;
-    f[0usize] = -(mc * (x1 * x173 - x0 * x171)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x174)
+    let pr88 = pr4 * pr31;
+    let pr49 = x174 * pr20;
+    f[0usize] = -(mc * (x1 * x173 - x0 * x171) - md * (2.0 * (x0 * pr88) - x1 * pr49)
         + me * (x1 * x196 - x0 * x193) + mf * (x1 * x203 - x0 * x201)
         - mh * (x1 * x222 + x0 * x213) - mj * (x1 * x256 + x0 * x246));
-    f[1usize] = fcl + md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x174)
-        - mh * (x0 * x222 - x1 * x213) - mj * (x0 * x256 - x1 * x246)
-        + mc * (x1 * x171 + x0 * x173) + me * (x1 * x193 + x0 * x196)
-        + mf * (x1 * x201 + x0 * x203);
+    f[1usize] = fcl + md * (2.0 * (x1 * pr88) + x0 * pr49) - mh * (x0 * x222 - x1 * x213)
+        - mj * (x0 * x256 - x1 * x246) + mc * (x1 * x171 + x0 * x173)
+        + me * (x1 * x193 + x0 * x196) + mf * (x1 * x201 + x0 * x203);
+    let pr64 = x2 * x25;
+    let pr66 = x2 * x139;
+    let pr65 = x2 * x53;
     f[2usize] = -(x2
-        * (x31 * x313 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)
+        * (x31 * x313 + 2.0 * (u4 * rr.powi(2i32) * md * pr11)
             - x5 * (x83 - x84 - x88 + x266 + x267 + x271) - x4 * x346)
         + x3 * (x85 + x86 - ic22 * x268 - x347)
-        + mc * (x3 * x29 * x171 + x2 * x25 * x172 - x3 * x25 * x170)
-        + me
-            * ((x13 + x42 + x3 * (rr + x14 - x47)) * x193 - x3 * x139 * x181
-                - x2 * x139 * x195)
-        + mf * (x142 * x201 - x3 * x53 * x200 - x2 * x53 * x202)
-        + mh
-            * ((x3 * (rr - x55 - x56) - x128) * x213 - x2 * x126 * x220
-                - x3 * x126 * x221) + x9 * (x107 - x108 - x282 - x283)
-        + x11 * (x109 - x110 + x286) + if22 * x11 * x294 + x166 * x315 + x167 * x333
-        + x168 * x340 + x39 * x345
+        + mc * (x3 * x29 * x171 + x172 * pr64 - x25 * pr72)
+        + me * ((x13 + x42 + x3 * (rr + x14 - x47)) * x193 - x139 * pr73 - x195 * pr66)
+        + mf * (x142 * x201 - x53 * pr74 - x202 * pr65)
+        + mh * ((x3 * (rr - x55 - x56) - x128) * x213 - x126 * pr67 - x126 * pr75)
+        + x9 * (x107 - x108 - x282 - x283) + x11 * (x109 - x110 + x286) + x11 * pr36
+        + x166 * x315 + x167 * x333 + x168 * x340 + x39 * x345
         - fcl * (x0 * (x4 * d4_lateral + x5 * d5_lateral) - x1 * x3 * x124)
-        - mj * (x2 * x132 * x254 + x3 * x132 * x255 + x137 * x246) - x9 * (x117 + x293)
+        - mj * (x132 * pr68 + x132 * pr76 + x137 * x246) - x9 * (x117 + x293)
         - x165 * x316);
+    let pr58 = mc * x29;
+    let pr56 = rr * md;
     f[3usize] = t4 + x0 * x2 * fcl * x124
         + g
-            * (x3 * (mc * x29 + rr * md) + me * (x3 * x144 + x2 * x7 * x46)
-                + mf * (d3 * x2 * x7 + x3 * x145) + mj * (x3 * x147 - x2 * x148)
-                - mh * (x2 * l6 * x19 - x3 * x146)) + x5 * x346 - mc * x29 * x172
-        - rr * md * x2 * (u4.powi(2i32) * rr * x3 - rr * x3 * x174)
-        - me * (x7 * x46 * x181 - x144 * x195) - mf * (d3 * x7 * x200 - x145 * x202)
-        - mh * (x146 * x220 + l6 * x19 * x221) - mj * (x147 * x254 + x148 * x255)
-        - x30 * x313 - x131 * x333 - x36 * x345 + x19 * x31 * x315 + x18 * x31 * x316
-        + x162 * x340
+            * (x3 * (pr58 + pr56) + me * (x3 * x144 + x2 * pr18)
+                + mf * (x2 * pr13 + x3 * x145) + mj * (x3 * x147 - x2 * x148)
+                - mh * (x2 * pr27 - x3 * x146)) + x5 * x346 - x172 * pr58
+        - x2 * (u4.powi(2i32) * pr20 - pr49) * pr56 - me * (x181 * pr18 - x144 * x195)
+        - mf * (x200 * pr13 - x145 * x202) - mh * (x146 * x220 + x221 * pr27)
+        - mj * (x147 * x254 + x148 * x255) - x30 * x313 - x131 * x333 - x36 * x345
+        + x315 * pr16 + x316 * pr9 + x162 * x340
         - x4 * (x83 - x84 - x88 + x266 + x267 + x271 - x7 * x349 + x6 * x348);
     f[4usize] = -(x85 + x86
-        - fcl
-            * (d5_lateral * (x1 * x4 + x0 * x3 * x5)
-                - d4_lateral * (x1 * x5 - x0 * x3 * x4)) - (ic22 + id22) * x268
-        - mc * (x28 * x171 + x25 * x170) - me * ((x47 - x143) * x193 + x139 * x181)
-        - mf * (x51 * x201 + x53 * x200)
+        - fcl * (d5_lateral * (x1 * x4 + x0 * pr25) - d4_lateral * (x1 * x5 - x0 * pr17))
+        - (ic22 + id22) * x268 - mc * (x28 * x171 + x25 * x170)
+        - me * ((x47 - x143) * x193 + x139 * x181) - mf * (x51 * x201 + x53 * x200)
         - mh * ((x4 * x150 - x5 * x151) * x213 - x152 * x221)
         - mj * ((x4 * x155 + x5 * x157) * x246 + x158 * x255) + x18 * x315 - x19 * x316
-        + x23 * x32 * x333 + x22 * x32 * x340 - x33 * x345 + x7 * x348 + x6 * x349
-        + g
-            * (mc * x2 * x25 + me * x2 * x139 + mf * x2 * x53 - x2 * mj * x158
-                + x2 * mh * x152));
+        + x333 * pr5 + x340 * pr10 - x33 * x345 + x7 * x348 + x6 * x349
+        + g * (mc * pr64 + me * pr66 + mf * pr65 - x2 * mj * x158 + x2 * mh * x152));
     f[5usize] = t6 + x347;
+    let pr63 = g * x11;
     f[6usize] = t7 - x111 + x112 - x118 + x287 + x288 + x295
-        - mf * (d3 * (x7 * (x4 * x201 + x5 * x200) - x6 * x202) - d3 * g * x11)
-        - me
-            * (x7 * (x4 * x46 * x193 + x5 * x46 * x181) - x6 * x46 * x195
-                - g * x11 * x46);
-    f[7usize] = -(if22 * x294);
+        - mf * (d3 * (x7 * (x4 * x201 + x5 * x200) - x6 * x202) - d3 * pr63)
+        - me * (x7 * (x4 * x46 * x193 + x5 * x46 * x181) - x195 * pr26 - x46 * pr63);
+    f[7usize] = -pr36;
+    let pr84 = l6 * mh;
     f[8usize] = t9 - x309 + x310 - x311 - x312
-        - l6 * mh * (x19 * x30 * x221 - x18 * x220 - x19 * x31 * x213)
+        - (x221 * pr15 - x18 * x220 - x213 * pr16) * pr84
         + mj
-            * ((x18 * x65 + x19 * x62) * x254
-                + (x18 * x30 * x62 - x19 * x30 * x65) * x255
-                - (x18 * x31 * x62 - x19 * x31 * x65) * x246) - x350 + x351
+            * ((x18 * x65 + x19 * x62) * x254 + (x62 * pr8 - x65 * pr15) * x255
+                - (x62 * pr9 - x65 * pr16) * x246) - x350 + x351
         - d5_flexible_rider.powi(2i32) * x18
-            * (k9 * stiffness_factor * x19 + u9 * c9 * damping_factor * x18)
-        - g * (l6 * mh * x166 + mj * (x65 * x166 + x62 * x165));
+            * (k9 * stiffness_factor * x19 + c9 * damping_factor * pr3)
+        - g * (x166 * pr84 + mj * (x65 * x166 + x62 * x165));
     f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x350
         + x351
         + mj
             * (x66 * x246 + x68 * x254 + x69 * x255
-                + g * (l7 * x23 * x39 - l8 * (x3 * x32 + x2 * x35)));
+                + g * (x39 * pr14 - l8 * (x3 * x32 + x2 * x35)));
     f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x341
         - x342 - x343 + x344
-        - mj * (l7 * (x22 * x32 * x254 - x163 * x255 + x162 * x246) - g * l7 * x168);
+        - mj * (l7 * (x254 * pr10 - x163 * x255 + x162 * x246) - g * l7 * x168);
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 137 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     let q3 = q[2usize];
@@ -2313,10 +2417,12 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8 - x3 * x6 * x7;
-    let x11 = x3 * x7 - x4 * x6 * x8;
-    let x12 = x4 * x7 + x3 * x6 * x8;
+    let pr3 = x4 * x6;
+    let x9 = x3 * x8 + x7 * pr3;
+    let pr2 = x3 * x6;
+    let x10 = x4 * x8 - x7 * pr2;
+    let x11 = x3 * x7 - x8 * pr3;
+    let x12 = x4 * x7 + x8 * pr2;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
@@ -2325,29 +2431,31 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     let x16 = d2 * x5;
     let x17 = d3 * x8;
     let x18 = d3 * x7;
-    let x19 = d1 + x18 + rf * x8 * x12 * ir0;
+    let pr0 = rf * x8;
+    let x19 = d1 + x18 + x12 * pr0 * ir0;
     let x20 = x6 * x19;
     let x21 = x4 * (rr + d1 * x6 - x16);
     let x22 = x14 + x5 * x19;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
+    let pr1 = x11 * x12;
     b[3usize] = x15 + x21
         - rf
-            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+            * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x14
             + x5
                 * (d1 + x18
-                    - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                            - 2.0 * (x12 * ir0)))));
+                    - (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        - 2.0 * (x12 * ir0)) * pr0)));
     b[5usize] = 0.0;
+    let pr5 = x10 * x12;
     b[6usize] = d3 * x12
         - rf
-            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x10 * x12 * ir0));
+            * (pr5 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr5 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = 0.0;
@@ -2376,11 +2484,12 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     b[32usize] = 0.0;
     b[33usize] = x0;
     b[34usize] = x1;
-    b[35usize] = -(x15 - rf * x11 * x12 * ir0 + x21);
+    b[35usize] = -(x15 - rf * pr1 * ir0 + x21);
     b[36usize] = 0.0;
     b[37usize] = x16 + rf * x3 * ir0 - x20;
     b[38usize] = 0.0;
-    b[39usize] = -(x5 * (x17 + rf * (x4 * ir0 - x7 * x12 * ir0)));
+    let pr4 = x7 * x12;
+    b[39usize] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
     b[40usize] = rf * x11 * ir0;
     b[41usize] = 0.0;
     b[42usize] = 0.0;
@@ -2388,16 +2497,16 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     b[44usize] = x2;
     b[45usize] = x0;
     b[46usize] = x22;
-    b[47usize] = -(rf * ir0 + x4 * (x17 - rf * x7 * x12 * ir0) - x3 * (rr - x16 + x20));
+    b[47usize] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
     b[48usize] = x4 * x22;
     b[49usize] = 0.0;
     b[50usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[51usize] = rf * x5 * x8 * ir0;
+    b[51usize] = x5 * pr0 * ir0;
     b[52usize] = 0.0;
     b[53usize] = 0.0;
     b[54usize] = 0.0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 382 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 333 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -2429,9 +2538,13 @@ pub fn constraint_bias(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x2 * x6 - x3 * x5 * x7;
-    let x10 = x3 * x6 + x2 * x5 * x7;
+    let pr3 = x2 * x7;
+    let pr14 = x3 * x6;
+    let x8 = pr3 + x5 * pr14;
+    let pr2 = x2 * x6;
+    let pr7 = x3 * x7;
+    let x9 = pr2 - x5 * pr7;
+    let x10 = pr14 + x5 * pr3;
     let x11 = -(x10.powi(2i32) - 1.0);
     let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
@@ -2439,81 +2552,89 @@ pub fn constraint_bias(
     let x13 = d2 * x5;
     let x14 = d1 * x5;
     let x15 = d2 * x4;
-    let x16 = d3 * x6;
+    let pr13 = d3 * x6;
+    let x16 = pr13;
     let x17 = u1 * x0;
     let x18 = u2 * x1;
     let x19 = u2 * x0;
     let x20 = u1 * x1;
-    let x21 = d1 + x16 + rf * x7 * x10 * ir0;
+    let pr12 = rf * x10;
+    let x21 = d1 + x16 + x7 * pr12 * ir0;
     let x22 = u5 * d2;
-    let x23 = u7 * d3 * x7;
+    let pr5 = u7 * d3;
+    let pr15 = x7 * pr5;
+    let x23 = pr15;
     let x24 = u4 * x5;
-    let x25 = u5 * x4 * x21;
+    let pr0 = u5 * x4;
+    let x25 = x21 * pr0;
     let x26 = u7 * x5;
     let x27 = u4 + x26;
-    let x28 = u5 * x4 * x6;
+    let x28 = x6 * pr0;
     let x29 = u7 + x24;
-    let x30 = x3 * (x28 - x7 * x27) + x2 * x6 * x29;
-    let x31 = u4 * x2 * (rr + x14 - x15);
+    let x30 = x3 * (x28 - x7 * x27) + x29 * pr2;
+    let pr9 = u4 * x2;
+    let x31 = (rr + x14 - x15) * pr9;
     let x32 = u4 + 2.0 * x26;
-    let x33 = u5 * x4 * x7;
+    let x33 = x7 * pr0;
     let x34 = x6 * x27 + x33;
-    let x35 = x2 * x34 - x3 * x7 * x29;
+    let x35 = x2 * x34 - x29 * pr7;
     let x36 = 2.0 * u7 + x24;
-    let x37 = u5.powi(2i32) * x2 * x5 * x7
-        + u4 * (x3 * (2.0 * x33 + x6 * x32) + x2 * x7 * x36)
-        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x10);
-    let x38 = x3 * x34 + x2 * x7 * x29;
-    let x39 = x35 * ir0 + x10.powi(2i32) * x35 * ir0.powi(3i32);
-    let x40 = rf * (u7 * x6 * x10 * ir0 + x7 * x39);
+    let pr11 = u5.powi(2i32) * x5;
+    let pr6 = u7 * x10;
+    let x37 = pr3 * pr11 + u4 * (x3 * (2.0 * x33 + x6 * x32) + x36 * pr3)
+        - u7 * (2.0 * (pr0 * pr2) - pr6);
+    let x38 = x3 * x34 + x29 * pr3;
+    let pr8 = x10.powi(2i32) * x35;
+    let x39 = x35 * ir0 + pr8 * ir0.powi(3i32);
+    let x40 = rf * (x6 * pr6 * ir0 + x7 * x39);
     let x41 = x23 - x40;
-    let x42 = u7 * x7 * x10 * ir0;
+    let x42 = x7 * pr6 * ir0;
     let x43 = x6 * x39;
+    let pr10 = u5 * x3;
+    let pr17 = x10.powi(2i32) * x35.powi(2i32);
+    let pr16 = x10 * x37;
     bias[0usize] = d3
-        * (u5.powi(2i32) * x2 * x5 * x6
-            + u4 * (x3 * (2.0 * x28 - x7 * x32) + x2 * x6 * x36)
-            + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * (x3 * x7 - x2 * x5 * x6)))
-        + u5.powi(2i32) * x2 * (x14 - x15)
-        + u4 * (x31 + u5 * x3 * (2.0 * x12 + 2.0 * x13))
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x28 - x7 * x32) + x36 * pr2)
+            + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
+        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x31 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x35.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 5.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(3i32))
+            * (x35.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
+                - 5.0 * (pr17 * ir0.powi(3i32))
                 - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x35.powi(2i32) * ir0) - x10 * x37 * ir0.powi(3i32)
-                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (x10 * x37 * ir0));
+                - 2.0 * (x35.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
+                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
     bias[1usize] = u3 * (x19 - x20);
     bias[2usize] = -(u3 * (x17 + x18));
-    bias[3usize] = -(u7.powi(2i32) * d3 * x4 * x6
+    let pr4 = x10 * x35;
+    let pr1 = u5 * x5;
+    bias[3usize] = -(u7.powi(2i32) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (u4 * x2 * ir0 + x3 * x10 * x35 * ir0.powi(3i32) + x42 - x43)
-                    - u5 * x5 * (x3 * ir0 - x6 * x10 * ir0))
-                - u5 * (x2 * x10 * x35 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * x10 * x35 * ir0.powi(3i32) - x38 * ir0)
-                - u3
-                    * (x9 * x35 * ir0 + x9 * x10.powi(2i32) * x35 * ir0.powi(3i32)
-                        - x10 * x38 * ir0)) + u5 * (x25 + x5 * (x22 - x23))
-        - u5 * x5 * x41 - u3 * (x19 - x20 - x31 - u5 * x3 * (x12 + x13) - d3 * x30));
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x42 - x43)
+                    - (x3 * ir0 - x6 * x10 * ir0) * pr1)
+                - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
+                - u8 * (x9 * pr4 * ir0.powi(3i32) - x38 * ir0)
+                - u3 * (x9 * x35 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x38 * ir0))
+        + u5 * (x25 + x5 * (x22 - x23)) - x41 * pr1
+        - u3 * (x19 - x20 - x31 - (x12 + x13) * pr10 - d3 * x30));
     bias[4usize] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * x10 * x35 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
-                - x8 * x10.powi(2i32) * x35 * ir0.powi(3i32))
+                + x5 * pr4 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                - x8 * pr8 * ir0.powi(3i32))
             + x7
-                * (u3 * (u5 * x5 * x10 * ir0 - x4 * x39)
-                    - u8 * (x4 * x10 * x35 * ir0.powi(3i32) - u5 * x5 * ir0))
-            + u4 * x10 * x35 * ir0.powi(3i32))
-        + u3 * (x17 + x18 + u7 * d3 * x4 * x7 - u5 * (x15 - x5 * (d1 + x16)))
+                * (u3 * (x10 * pr1 * ir0 - x4 * x39)
+                    - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr4 * ir0.powi(3i32))
+        + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (u7 * d3 * x6 + rf * (x42 - x43))
-                + u4.powi(2i32) * (rr - x15 + x5 * x21) + u5 * x4 * x41
-                - u5 * (u5 * d2 * x4 - u5 * x5 * x21)) + u7 * d3 * x38
+            * (u4 * (x6 * pr5 + rf * (x42 - x43)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
+                + x41 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x38 * pr5
         - x2
             * (u4 * (x25 + x5 * (x22 - x23 + x40))
-                + u4 * (u5 * d2 * x5 + x25 - u4 * (d3 * x7 - rf * x6 * x10 * ir0))));
+                + u4 * (d2 * pr1 + x25 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 3490 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 3043 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -2612,10 +2733,15 @@ pub fn state_terms(
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8 - x3 * x6 * x7;
-    let x11 = x3 * x7 - x4 * x6 * x8;
-    let x12 = x4 * x7 + x3 * x6 * x8;
+    let pr23 = x3 * x8;
+    let pr24 = x4 * x6;
+    let x9 = pr23 + x7 * pr24;
+    let pr96 = x4 * x8;
+    let pr14 = x3 * x7;
+    let x10 = pr96 - x6 * pr14;
+    let x11 = pr14 - x8 * pr24;
+    let pr95 = x4 * x7;
+    let x12 = pr95 + x6 * pr23;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
@@ -2624,7 +2750,8 @@ pub fn state_terms(
     let x16 = d3 * x9;
     let x17 = d1 * x6;
     let x18 = d2 * x5;
-    let x19 = d3 * x8;
+    let pr10 = d3 * x8;
+    let x19 = pr10;
     let x20 = d3 * x7;
     let x21 = lam_.cos();
     let x22 = lam_.sin();
@@ -2639,11 +2766,14 @@ pub fn state_terms(
     let x31 = u2 * x1;
     let x32 = u2 * x0;
     let x33 = u1 * x1;
-    let x34 = u5 * d2 * x5;
-    let x35 = u7 * d3 * x5 * x8;
-    let x36 = d1 + x20 + rf * x8 * x12 * ir0;
+    let pr0 = u5 * x5;
+    let x34 = d2 * pr0;
+    let pr79 = u7 * x5;
+    let x35 = pr10 * pr79;
+    let pr50 = rf * x12;
+    let x36 = d1 + x20 + x8 * pr50 * ir0;
     let x37 = x6 * x36;
-    let x38 = x19 - rf * x7 * x12 * ir0;
+    let x38 = x19 - x7 * pr50 * ir0;
     let x39 = l1 * x5 + l2 * x6;
     let x40 = l2 * x5;
     let x41 = l1 * x6;
@@ -2653,15 +2783,21 @@ pub fn state_terms(
     let x45 = x5 * x22 - x6 * x21;
     let x46 = x23 * x25 - x24 * x26;
     let x47 = x24 * x25 + x23 * x26;
-    let x48 = x6 * x21 * x47 - x5 * x22 * x47;
-    let x49 = x6 * x22 * x47 + x5 * x21 * x47;
-    let x50 = x6 * x21 * x46 - x5 * x22 * x46;
-    let x51 = x6 * x22 * x46 + x5 * x21 * x46;
+    let pr44 = x21 * x47;
+    let pr45 = x22 * x47;
+    let x48 = x6 * pr44 - x5 * pr45;
+    let x49 = x6 * pr45 + x5 * pr44;
+    let pr37 = x21 * x46;
+    let pr38 = x22 * x46;
+    let x50 = x6 * pr37 - x5 * pr38;
+    let x51 = x6 * pr38 + x5 * pr37;
     let x52 = x3 * x47 + x4 * x51;
     let x53 = x3 * x51 - x4 * x47;
     let x54 = x39.powi(2i32);
-    let x55 = rr.powi(2i32) * md;
-    let x56 = l3 * x5 * x7;
+    let pr83 = rr.powi(2i32) * md;
+    let x55 = pr83;
+    let pr35 = x5 * x7;
+    let x56 = l3 * pr35;
     let x57 = l4 * x6;
     let x58 = l3 * x9;
     let x59 = l4 * x5;
@@ -2670,38 +2806,48 @@ pub fn state_terms(
     let x62 = d2 + l4;
     let x63 = d3 + l3;
     let x64 = x5 * x62;
-    let x65 = u5 * d2 * x6;
-    let x66 = u7 * d3 * x7;
-    let x67 = u7 * d3 * x8;
+    let pr1 = u5 * x6;
+    let x65 = d2 * pr1;
+    let pr48 = u7 * d3;
+    let x66 = x7 * pr48;
+    let x67 = u7 * pr10;
     let x68 = d1 + x20;
     let x69 = x6 * x68;
     let x70 = x18 - x69;
     let x71 = x5 * x68;
     let x72 = x15 + x71;
     let x73 = x72.powi(2i32);
-    let x74 = d4_flexible_rider * x45;
+    let pr113 = d4_flexible_rider * x45;
+    let x74 = pr113;
     let x75 = d4_flexible_rider * x44;
     let x76 = l5 * x45;
     let x77 = l5 * x21;
     let x78 = l5 * x22;
-    let x79 = d4_flexible_rider * x21 + x78 + l6 * x21 * x23;
-    let x80 = d4_flexible_rider * x22 - x77 + l6 * x22 * x23;
+    let pr64 = l6 * x23;
+    let x79 = d4_flexible_rider * x21 + x78 + x21 * pr64;
+    let x80 = d4_flexible_rider * x22 - x77 + x22 * pr64;
     let x81 = l8 * x47;
-    let x82 = l7 * x25 * x28 - l8 * x26;
-    let x83 = l7 * x26 * x28;
+    let pr22 = l7 * x28;
+    let x82 = x25 * pr22 - l8 * x26;
+    let x83 = x26 * pr22;
     let x84 = l8 * x25;
     let x85 = d5_flexible_rider + x83 + x84;
-    let x86 = l7 * x28 * x50 - l8 * x48;
+    let x86 = x50 * pr22 - l8 * x48;
     let x87 = x23 * x85 + x24 * x82;
     let x88 = l8 * x46;
-    let x89 = x88 + l7 * x28 * x47;
-    let x90 = l7 * x28 * x51 - l8 * x49;
-    let x91 = l7 * x28 * x46;
+    let x89 = x88 + x47 * pr22;
+    let x90 = x51 * pr22 - l8 * x49;
+    let pr5 = x28 * x46;
+    let x91 = l7 * pr5;
     let x92 = x81 - x91;
-    let x93 = u3 * x4;
-    let x94 = u3 * x3 * x5;
-    let x95 = u4 * x6;
-    let x96 = u3 * x3 * x6 - u4 * x5;
+    let pr19 = u3 * x4;
+    let x93 = pr19;
+    let pr12 = u3 * x3;
+    let x94 = x5 * pr12;
+    let pr30 = u4 * x6;
+    let x95 = pr30;
+    let pr20 = u4 * x5;
+    let x96 = x6 * pr12 - pr20;
     let x97 = x94 + x95;
     let x98 = u5 + x93;
     let x99 = x6 * x96 + x5 * x97;
@@ -2710,24 +2856,28 @@ pub fn state_terms(
     let x102 = ic31 * x97 - ic11 * x96;
     let x103 = ic33 * x97 - ic31 * x96;
     let x104 = x98 * x103;
-    let x105 = ic22 * x97 * x98;
+    let pr87 = ic22 * x98;
+    let x105 = x97 * pr87;
     let x106 = x97 * x102;
     let x107 = x96 * x103;
     let x108 = ic31 * x6;
     let x109 = ic31 * x5;
     let x110 = u5 + u6 + x93;
-    let x111 = id22 * x97 * x110;
+    let pr88 = id22 * x110;
+    let x111 = x97 * pr88;
     let x112 = id22 * x4;
-    let x113 = u3 * x12;
-    let x114 = u4 * x5 * x8;
+    let pr72 = u3 * x12;
+    let x113 = pr72;
+    let x114 = x8 * pr20;
     let x115 = u5 * x7;
-    let x116 = u3 * x10 + u4 * x5 * x7 + u5 * x8;
+    let x116 = u3 * x10 + x7 * pr20 + u5 * x8;
     let x117 = x113 - x114 + x115;
     let x118 = u7 + x94 + x95;
     let x119 = x6 * x118;
     let x120 = x9 * x116;
     let x121 = x11 * x117;
-    let x122 = x4 * x5 * x118;
+    let pr34 = x4 * x5;
+    let x122 = x118 * pr34;
     let x123 = x8 * x116;
     let x124 = x7 * x117;
     let x125 = x5 * x118;
@@ -2737,30 +2887,35 @@ pub fn state_terms(
     let x129 = ie11 * x116 + ie31 * x118;
     let x130 = ie31 * x116 + ie33 * x118;
     let x131 = x117 * x130;
-    let x132 = ie22 * x117 * x118;
+    let pr89 = ie22 * x117;
+    let x132 = x118 * pr89;
     let x133 = x118 * x129;
     let x134 = x116 * x130;
-    let x135 = ie22 * x116 * x117;
+    let x135 = x116 * pr89;
     let x136 = x117 * x129;
     let x137 = ie11 * x10;
-    let x138 = ie31 * x3 * x5;
+    let pr40 = x3 * x5;
+    let x138 = ie31 * pr40;
     let x139 = x137 + x138;
     let x140 = ie31 * x10;
-    let x141 = ie33 * x3 * x5;
-    let x142 = ie11 * x5 * x7;
+    let x141 = ie33 * pr40;
+    let x142 = ie11 * pr35;
     let x143 = ie31 * x6;
-    let x144 = ie31 * x5 * x7;
+    let x144 = ie31 * pr35;
     let x145 = u8 + x113 - x114 + x115;
     let x146 = x11 * x145;
     let x147 = x7 * x145;
     let x148 = x126 - x8 * x145;
-    let x149 = if22 * x118 * x145;
-    let x150 = if22 * x116 * x145;
+    let pr90 = if22 * x145;
+    let x149 = x118 * pr90;
+    let x150 = x116 * pr90;
     let x151 = if22 * x12;
-    let x152 = -(if22 * x5 * x8);
+    let pr26 = x5 * x8;
+    let x152 = -(if22 * pr26);
     let x153 = if22 * x7;
-    let x154 = u9 + u3 * x3 * x45 + u4 * x44;
-    let x155 = x3 * ih11 * x45;
+    let x154 = u9 + x45 * pr12 + u4 * x44;
+    let pr94 = x3 * x45;
+    let x155 = ih11 * pr94;
     let x156 = ih11 * x44;
     let x157 = ih31 * x44;
     let x158 = u3 * x53;
@@ -2776,45 +2931,56 @@ pub fn state_terms(
     let x168 = rr - x5 * d5_lateral + x6 * d4_lateral;
     let x169 = mc + md + me + mf + mh + mj;
     let x170 = x109 - ic11 * x6;
-    let x171 = u5 * x5 * x68;
-    let x172 = u5 * x5 * x36;
-    let x173 = x74 - l5 * x44 + l6 * x23 * x45;
-    let x174 = x3 * x24 + x4 * x23 * x44;
+    let x171 = x68 * pr0;
+    let x172 = x36 * pr0;
+    let pr2 = x23 * x45;
+    let x173 = x74 - l5 * x44 + l6 * pr2;
+    let pr8 = x23 * x44;
+    let x174 = x3 * x24 + x4 * pr8;
     let x175 = l6 * x174;
     let x176 = x4 * (rr - x75 - x76) - x175;
-    let x177 = x21 * x27 - x22 * x28 * x47;
-    let x178 = x22 * x27 + x21 * x28 * x47;
+    let x177 = x21 * x27 - x28 * pr45;
+    let x178 = x22 * x27 + x28 * pr44;
     let x179 = x5 * x177 + x6 * x178;
-    let x180 = x74 - l8 * x50 + d5_flexible_rider * x23 * x45 - l7 * x179;
+    let x180 = x74 - l8 * x50 + d5_flexible_rider * pr2 - l7 * x179;
     let x181 = x5 * x178 - x6 * x177;
-    let x182 = x3 * x28 * x46 - x4 * x181;
+    let x182 = x3 * pr5 - x4 * x181;
     let x183 = rr - x75;
     let x184 = x4 * x183;
     let x185 = l8 * x52 - x184 + d5_flexible_rider * x174 - l7 * x182;
     let x186 = x16 + x58 + x4 * (rr + x17 - x64);
-    let x187 = d1 + x7 * x63;
+    let pr36 = x7 * x63;
+    let x187 = d1 + pr36;
     let x188 = x6 * x62 + x5 * x187;
     let x189 = rr + x17 - x18;
     let x190 = x4 * x189;
     let x191 = x16 + x190;
-    let x192 = -(rr * md * x0 * x4 - mh * (x1 * x173 - x0 * x176)
-        - mj * (x1 * x180 + x0 * x185) + mc * (x1 * x39 + x0 * x4 * x43)
+    let pr11 = x0 * x4;
+    let pr39 = rr * md;
+    let x192 = -(pr11 * pr39 - mh * (x1 * x173 - x0 * x176)
+        - mj * (x1 * x180 + x0 * x185) + mc * (x1 * x39 + x43 * pr11)
         + me * (x0 * x186 + x1 * x188) + mf * (x1 * x72 + x0 * x191));
     let x193 = x6 * x187;
     let x194 = rr - x64 + x193;
-    let x195 = x4 * x8 * x63 - x3 * x194;
+    let pr7 = x8 * x63;
+    let x195 = x4 * pr7 - x3 * x194;
     let x196 = rr - x18 + x69;
-    let x197 = d3 * x4 * x8 - x3 * x196;
-    let x198 = rr - x75 - x76 - l6 * x23 * x44;
-    let x199 = x4 * l6 * x24 + x3 * x198;
-    let x200 = rr - x75 - l8 * x51 - d5_flexible_rider * x23 * x44 - l7 * x181;
+    let x197 = x4 * pr10 - x3 * x196;
+    let x198 = rr - x75 - x76 - l6 * pr8;
+    let pr28 = l6 * x24;
+    let x199 = x4 * pr28 + x3 * x198;
+    let x200 = rr - x75 - l8 * x51 - d5_flexible_rider * pr8 - l7 * x181;
     let x201 = d5_flexible_rider * x24 + x81 - x91;
     let x202 = x3 * x200 + x4 * x201;
-    let x203 = mc * x43 + rr * md;
-    let x204 = me * x1 * x195 + mf * x1 * x197 - x1 * mh * x199 - x1 * mj * x202
-        - x1 * x3 * x203;
+    let pr52 = mc * x43;
+    let x203 = pr52 + pr39;
+    let pr85 = me * x195;
+    let pr86 = mf * x197;
+    let pr116 = mh * x199;
+    let pr117 = mj * x202;
+    let x204 = x1 * pr85 + x1 * pr86 - x1 * pr116 - x1 * pr117 - x1 * x3 * x203;
     let x205 = x64 - x193;
-    let x206 = d4_flexible_rider + l6 * x23;
+    let x206 = d4_flexible_rider + pr64;
     let x207 = x78 + x21 * x206;
     let x208 = x77 - x22 * x206;
     let x209 = x5 * x207 - x6 * x208;
@@ -2826,333 +2992,379 @@ pub fn state_terms(
     let x215 = x22 * x211 - x214;
     let x216 = x5 * x213 + x6 * x215;
     let x217 = x5 * x215 - x6 * x213;
-    let x218 = mc * (x0 * x42 - x1 * x4 * x39) + mf * (x0 * x70 - x1 * x4 * x72)
-        + me * (x0 * x205 - x1 * x4 * x188) + mh * (x0 * x209 - x1 * x4 * x210)
-        + mj * (x0 * x216 + x1 * x4 * x217);
-    let x219 = x4 * x6 * x8 * x63 - x3 * x7 * x63;
-    let x220 = -(me * (x0 * x5 * x8 * x63 - x1 * x219)
-        + d3 * mf * (x0 * x5 * x8 + x1 * x11));
-    let x221 = x3 * x23 - x4 * x24 * x44;
-    let x222 = x23 * x45 * x82 - x24 * x45 * x85;
-    let x223 = x23 * x44 * x82 - x24 * x44 * x85;
+    let pr13 = x1 * x4;
+    let x218 = mc * (x0 * x42 - x39 * pr13) + mf * (x0 * x70 - x72 * pr13)
+        + me * (x0 * x205 - x188 * pr13) + mh * (x0 * x209 - x210 * pr13)
+        + mj * (x0 * x216 + x217 * pr13);
+    let x219 = pr7 * pr24 - x63 * pr14;
+    let pr32 = d3 * mf;
+    let x220 = -(me * (x0 * x5 * pr7 - x1 * x219) + (x0 * pr26 + x1 * x11) * pr32);
+    let pr9 = x24 * x44;
+    let x221 = x3 * x23 - x4 * pr9;
+    let pr3 = x24 * x45;
+    let x222 = x82 * pr2 - x85 * pr3;
+    let x223 = x82 * pr8 - x85 * pr9;
     let x224 = x3 * x87 + x4 * x223;
-    let x225 = l6 * mh * (x1 * x221 + x0 * x24 * x45) + mj * (x1 * x224 - x0 * x222);
+    let pr18 = l6 * mh;
+    let x225 = (x1 * x221 + x0 * pr3) * pr18 + mj * (x1 * x224 - x0 * x222);
     let x226 = x3 * x89 + x4 * x90;
     let x227 = mj * (x0 * x86 + x1 * x226);
-    let x228 = x22 * x28 - x21 * x27 * x47;
-    let x229 = x21 * x28 + x22 * x27 * x47;
+    let x228 = x22 * x28 - x27 * pr44;
+    let x229 = x21 * x28 + x27 * pr45;
     let x230 = x5 * x229 + x6 * x228;
     let x231 = x6 * x229 - x5 * x228;
-    let x232 = x4 * x231 - x3 * x27 * x46;
-    let x233 = l7 * mj * (x1 * x232 - x0 * x230);
-    let x234 = -(rr * md * x1 * x4 - mc * (x0 * x39 - x1 * x4 * x43)
+    let pr4 = x27 * x46;
+    let x232 = x4 * x231 - x3 * pr4;
+    let pr21 = l7 * mj;
+    let x233 = (x1 * x232 - x0 * x230) * pr21;
+    let x234 = -(pr13 * pr39 - mc * (x0 * x39 - x43 * pr13)
         - me * (x0 * x188 - x1 * x186) - mf * (x0 * x72 - x1 * x191)
         + mh * (x1 * x176 + x0 * x173) + mj * (x0 * x180 - x1 * x185));
-    let x235 = x0 * x3 * x203 + x0 * mh * x199 + x0 * mj * x202 - me * x0 * x195
-        - mf * x0 * x197;
-    let x236 = mc * (x1 * x42 + x0 * x4 * x39) + mf * (x1 * x70 + x0 * x4 * x72)
-        + me * (x1 * x205 + x0 * x4 * x188) + mh * (x1 * x209 + x0 * x4 * x210)
-        + mj * (x1 * x216 - x0 * x4 * x217);
-    let x237 = d3 * mf * (x0 * x11 - x1 * x5 * x8)
-        - me * (x1 * x5 * x8 * x63 + x0 * x219);
-    let x238 = l6 * mh * (x1 * x24 * x45 - x0 * x221) - mj * (x1 * x222 + x0 * x224);
+    let pr91 = x0 * x3;
+    let x235 = x203 * pr91 + x0 * pr116 + x0 * pr117 - x0 * pr85 - x0 * pr86;
+    let x236 = mc * (x1 * x42 + x39 * pr11) + mf * (x1 * x70 + x72 * pr11)
+        + me * (x1 * x205 + x188 * pr11) + mh * (x1 * x209 + x210 * pr11)
+        + mj * (x1 * x216 - x217 * pr11);
+    let pr92 = x1 * x5;
+    let x237 = (x0 * x11 - x1 * pr26) * pr32 - me * (pr7 * pr92 + x0 * x219);
+    let x238 = (x1 * pr3 - x0 * x221) * pr18 - mj * (x1 * x222 + x0 * x224);
     let x239 = mj * (x1 * x86 - x0 * x226);
-    let x240 = -(l7 * mj * (x1 * x230 + x0 * x232));
+    let x240 = -((x1 * x230 + x0 * x232) * pr21);
     let x241 = x188.powi(2i32);
     let x242 = x3 * (x108 - ic33 * x5);
-    let x243 = x4 * x24 - x3 * x23 * x44;
+    let x243 = x4 * x24 - x3 * pr8;
     let x244 = ih31 * x243;
     let x245 = x155 - x244;
-    let x246 = x4 * x23 + x3 * x24 * x44;
-    let x247 = x3 * ih31 * x45 - ih33 * x243;
-    let x248 = x4 * x28 * x46 + x3 * x181;
+    let x246 = x4 * x23 + x3 * pr9;
+    let x247 = ih31 * pr94 - ih33 * x243;
+    let x248 = x4 * pr5 + x3 * x181;
     let x249 = ij31 * x53 + ij11 * x248;
-    let x250 = x4 * x27 * x46 + x3 * x231;
+    let x250 = x4 * pr4 + x3 * x231;
     let x251 = ij31 * x248;
     let x252 = x162 + x251;
     let x253 = ie22 * x12 + x151;
-    let x254 = mc * x3 * x39 * x43
-        + x5 * (x7 * x139 + x3 * x170 + if11 * (x3 * x6 + x7 * x10) - x8 * x253)
-        + x6 * (x140 + x141 - x242) + me * (x3 * x188 * x194 - x4 * x8 * x63 * x188)
-        + mf * (x3 * x72 * x196 - d3 * x4 * x8 * x72) + x44 * x245 + x179 * x249
-        + x50 * x252 - mh * (x3 * x173 * x198 + x4 * l6 * x24 * x173)
-        - mj * (x3 * x180 * x200 + x4 * x180 * x201) - ih22 * x24 * x45 * x246
-        - x23 * x45 * x247 - ij22 * x230 * x250;
+    let pr54 = x3 * x39;
+    let pr93 = x3 * x6;
+    let pr57 = x3 * x188;
+    let pr100 = x4 * x188;
+    let pr55 = x3 * x72;
+    let pr99 = x4 * x72;
+    let pr56 = x3 * x173;
+    let pr41 = x4 * x173;
+    let pr33 = x3 * x180;
+    let pr25 = x4 * x180;
+    let pr119 = ih22 * x246;
+    let pr121 = ij22 * x230;
+    let x254 = pr52 * pr54
+        + x5 * (x7 * x139 + x3 * x170 + if11 * (pr93 + x7 * x10) - x8 * x253)
+        + x6 * (x140 + x141 - x242) + me * (x194 * pr57 - pr7 * pr100)
+        + mf * (x196 * pr55 - pr10 * pr99) + x44 * x245 + x179 * x249 + x50 * x252
+        - mh * (x198 * pr56 + pr28 * pr41) - mj * (x200 * pr33 + x201 * pr25)
+        - pr3 * pr119 - x247 * pr2 - x250 * pr121;
     let x255 = ic22 + id22;
+    let pr97 = x4 * x42;
     let x256 = x4 * x255 + x7 * x253 + x8 * (x137 + x138 + if11 * x10)
-        + mc * (x4 * x39.powi(2i32) - x4 * x42 * x43)
+        + mc * (x4 * x39.powi(2i32) - x43 * pr97)
         + me * (x4 * x188.powi(2i32) - x186 * x205)
-        + mf * (x4 * x72.powi(2i32) - x70 * x191) + mj * (x4 * x180 * x217 + x185 * x216)
-        + ih22 * x23 * x246 - x24 * x247 + x28 * x46 * x249 + ij22 * x27 * x46 * x250
-        - x47 * x252 - mh * (x176 * x209 + x4 * x173 * x210);
+        + mf * (x4 * x72.powi(2i32) - x70 * x191) + mj * (x217 * pr25 + x185 * x216)
+        + x23 * pr119 - x24 * x247 + x249 * pr5 + ij22 * x250 * pr4 - x47 * x252
+        - mh * (x176 * x209 + x210 * pr41);
     let x257 = ie33 + if11;
-    let x258 = x140 + x3 * x5 * x257
-        + me * (x8 * (x5 * x63 * x186 - x4 * x6 * x63 * x188) + x3 * x7 * x63 * x188)
-        + d3 * mf * (x8 * (x5 * x191 - x4 * x6 * x72) + x3 * x7 * x72);
+    let pr58 = x5 * x63;
+    let pr69 = x63 * x188;
+    let x258 = x140 + x257 * pr40 + me * (x8 * (x186 * pr58 - pr24 * pr69) + pr14 * pr69)
+        + (x8 * (x5 * x191 - x72 * pr24) + x72 * pr14) * pr32;
     let x259 = x27 * x249;
-    let x260 = ij22 * x28 * x250;
-    let x261 = x155 - x244
-        + l6 * mh * (x3 * x23 * x173 - x4 * x24 * x44 * x173 - x24 * x45 * x176)
-        + mj * (x3 * x87 * x180 + x4 * x180 * x223 - x185 * x222) + x259 - x260;
-    let x262 = x259 - x260 + mj * (x3 * x89 * x180 + x4 * x90 * x180 + x86 * x185);
-    let x263 = x162 + x251
-        + l7 * mj * (x4 * x180 * x231 - x185 * x230 - x3 * x27 * x46 * x180);
-    let x264 = ih31 * x23 * x45;
-    let x265 = ih33 * x23 * x45;
+    let pr65 = ij22 * x28;
+    let x260 = x250 * pr65;
+    let x261 = x155 - x244 + (x23 * pr56 - pr9 * pr41 - x176 * pr3) * pr18
+        + mj * (x87 * pr33 + x223 * pr25 - x185 * x222) + x259 - x260;
+    let x262 = x259 - x260 + mj * (x89 * pr33 + x90 * pr25 + x86 * x185);
+    let x263 = x162 + x251 + (x231 * pr25 - x185 * x230 - pr4 * pr33) * pr21;
+    let x264 = ih31 * pr2;
+    let x265 = ih33 * pr2;
     let x266 = ij31 * x50 + ij11 * x179;
     let x267 = ij31 * x179;
     let x268 = x163 + x267;
     let x269 = ie22 + if22;
-    let x270 = x8 * (x142 + x143 - d3 * mf * x72 - x5 * x7 * (ie22 - if11 + if22))
-        + x28 * x46 * x266 - x47 * x268 - me * x8 * x63 * x188 - mj * x201 * x217
-        - ih22 * x23 * x24 * x45 - ij22 * x27 * x46 * x230
-        - x24 * (x157 - x265 - l6 * mh * x210);
-    let x271 = x144 + x6 * x257
-        + me * (x7 * x63 * x194 + x6 * x8.powi(2i32) * x63.powi(2i32))
-        + d3 * mf * (d3 * x6 * x8.powi(2i32) + x7 * x196);
+    let pr118 = mj * x217;
+    let x270 = x8 * (x142 + x143 - x72 * pr32 - (ie22 - if11 + if22) * pr35) + x266 * pr5
+        - x47 * x268 - me * x188 * pr7 - x201 * pr118 - ih22 * x24 * pr2 - pr4 * pr121
+        - x24 * (x157 - x265 - x210 * pr18);
+    let pr103 = x6 * x8.powi(2i32);
+    let x271 = x144 + x6 * x257 + me * (x194 * pr36 + x63.powi(2i32) * pr103)
+        + (d3 * pr103 + x7 * x196) * pr32;
     let x272 = x27 * x266;
-    let x273 = ij22 * x28 * x230;
-    let x274 = x156 - x264 + l6 * mh * (l6 * x24.powi(2i32) * x44 - x23 * x198) + x272
+    let x273 = x230 * pr65;
+    let x274 = x156 - x264 + (l6 * x24.powi(2i32) * x44 - x23 * x198) * pr18 + x272
         - mj * (x87 * x200 + x201 * x223) + x273;
     let x275 = x272 + x273 - mj * (x89 * x200 + x90 * x201);
-    let x276 = x163 + x267 + l7 * mj * (x27 * x46 * x200 - x201 * x231);
-    let x277 = ij31 * x47 - ij11 * x28 * x46;
-    let x278 = ij31 * x28 * x46;
-    let x279 = ie31 * x8 - me * x8 * (x5 * x63 * x205 + x6 * x63 * x188)
-        - d3 * mf * x8 * (x5 * x70 + x6 * x72);
-    let x280 = ij22 * x27 * x28 * x46;
+    let x276 = x163 + x267 + (x200 * pr4 - x201 * x231) * pr21;
+    let x277 = ij31 * x47 - ij11 * pr5;
+    let x278 = ij31 * pr5;
+    let x279 = ie31 * x8 - me * x8 * (x205 * pr58 + x6 * pr69)
+        - mf * (x5 * x70 + x6 * x72) * pr10;
+    let x280 = pr4 * pr65;
     let x281 = x27 * x277;
     let x282 = -(ih31 * x24 - mj * (x217 * x223 - x216 * x222) + x280 + x281
-        - l6 * mh * (x24 * x45 * x209 + x24 * x44 * x210));
+        - (x209 * pr3 + x210 * pr9) * pr18);
     let x283 = -(x280 + x281 - mj * (x86 * x216 + x90 * x217));
-    let x284 = -(x164 - x278 - l7 * mj * (x217 * x231 - x216 * x230));
+    let x284 = -(x164 - x278 - (x217 * x231 - x216 * x230) * pr21);
     let x285 = x166 + x167 + mj * (x87 * x89 + x90 * x223 - x86 * x222);
-    let x286 = x165 + l7 * mj * (x222 * x230 + x223 * x231 - x27 * x46 * x87);
-    let x287 = x165 + l7 * mj * (x90 * x231 - x27 * x46 * x89 - x86 * x230);
-    let x288 = u3 * (rr * x4 - x4 * x42) - 2.0 * (u5 * x42);
-    let x289 = u4.powi(2i32) * x43 + u3 * x4 * x288 - u5.powi(2i32) * x42;
+    let x286 = x165 + (x222 * x230 + x223 * x231 - x87 * pr4) * pr21;
+    let x287 = x165 + (x90 * x231 - x89 * pr4 - x86 * x230) * pr21;
+    let pr51 = rr * x4;
+    let x288 = u3 * (pr51 - pr97) - 2.0 * (u5 * x42);
+    let x289 = u4.powi(2i32) * x43 + x288 * pr19 - u5.powi(2i32) * x42;
+    let pr31 = u5 * x4;
+    let pr6 = u4 * x3;
     let x290 = u3
-        * (u3 * x39 + 2.0 * (u5 * x4 * x39) - u4 * x3 * x42 + x3 * (u4 * rr + u4 * x43))
+        * (u3 * x39 + 2.0 * (x39 * pr31) - x42 * pr6 + x3 * (u4 * rr + u4 * x43))
         + u5.powi(2i32) * x39;
-    let x291 = 2.0 * (u4 * u5 * x39) - u3 * x3 * x288;
-    let x292 = x4 * x289 - x3 * x291;
+    let x291 = 2.0 * (u4 * u5 * x39) - x288 * pr12;
+    let pr101 = x4 * x289;
+    let x292 = pr101 - x3 * x291;
     let x293 = u3.powi(2i32) + u4.powi(2i32);
     let x294 = rr - x18 - x59 + x60 + x69;
-    let x295 = u7 * d3 + u7 * x63;
+    let x295 = pr48 + u7 * x63;
     let x296 = u5 * x70;
-    let x297 = u7 * l3 * x5 * x8 - u5 * (x59 - x60)
-        + u3 * (x16 + x58 - l4 * x4 * x5 + x190) - u5 * x5 * x62 + u5 * x6 * x187
-        + x5 * x8 * x295 - x296;
-    let x298 = u5 * x62 - 2.0 * (u7 * x8 * x63);
-    let x299 = u5.powi(2i32) * x187 + u7.powi(2i32) * x7 * x63;
-    let x300 = u4 * (u4 * x294 + 2.0 * (u7 * x7 * x63)) + x6 * x299 + u3 * x4 * x297
-        - u5 * x5 * x298;
+    let pr78 = u7 * l3;
+    let x297 = pr26 * pr78 - u5 * (x59 - x60) + u3 * (x16 + x58 - l4 * pr34 + x190)
+        - x62 * pr0 + x187 * pr1 + x295 * pr26 - x296;
+    let x298 = u5 * x62 - 2.0 * (u7 * pr7);
+    let x299 = u5.powi(2i32) * x187 + u7.powi(2i32) * pr36;
+    let x300 = u4 * (u4 * x294 + 2.0 * (u7 * pr36)) + x6 * x299 + x297 * pr19
+        - x298 * pr0;
     let x301 = u7 * x6;
     let x302 = u4 + x301;
-    let x303 = u5 * x5 * x7;
+    let x303 = x7 * pr0;
     let x304 = x303 - x8 * x302;
     let x305 = x4 * x304;
     let x306 = u7 + x95;
-    let x307 = x3 * x7 * x306;
+    let x307 = x306 * pr14;
     let x308 = x305 + x307;
-    let x309 = u5 * x6 * x62;
-    let x310 = u5 * x5 * x187;
-    let x311 = u4 * x3 * x189;
-    let x312 = u5 * x4 * (x14 + x15);
+    let x309 = x62 * pr1;
+    let x310 = x187 * pr0;
+    let x311 = x189 * pr6;
+    let x312 = (x14 + x15) * pr31;
     let x313 = d3 * x308;
+    let pr29 = u4 * x4;
+    let pr80 = u7 * x11;
     let x314 = u3
-        * (l3 * x308 - l4 * (u4 * x3 * x5 - u5 * x4 * x6) + u3 * (x15 + x56 + x57 + x71)
-            + u4 * x3 * x294 - u4 * x4 * x8 * x63 + x4 * (x309 + x310) + x311 + x312
-            + x313 + u7 * x11 * x63) + x5 * x299 + u5 * x6 * x298;
+        * (l3 * x308 - l4 * (x5 * pr6 - x4 * pr1) + u3 * (x15 + x56 + x57 + x71)
+            + x294 * pr6 - pr7 * pr29 + x4 * (x309 + x310) + x311 + x312 + x313
+            + x63 * pr80) + x5 * x299 + x298 * pr1;
     let x315 = u5 * x72;
-    let x316 = u3 * x3 * x297 + u7.powi(2i32) * x8 * x63
+    let pr102 = x6 * x8;
+    let x316 = x297 * pr12 + u7.powi(2i32) * pr7
         + u4
-            * (u7 * l3 * x6 * x8 + u4 * x8 * x63 - x309 - x310 - u5 * (x56 + x57) - x315
-                + x6 * x8 * x295);
+            * (pr78 * pr102 + u4 * pr7 - x309 - x310 - u5 * (x56 + x57) - x315
+                + x295 * pr102);
     let x317 = x4 * x300 + x3 * x316;
-    let x318 = x34 - 2.0 * x35 - u5 * x6 * x68 + x296 - u3 * x191;
+    let x318 = x34 - 2.0 * x35 - x68 * pr1 + x296 - u3 * x191;
     let x319 = x61 - 2.0 * x67;
-    let x320 = u7.powi(2i32) * d3 * x7 + u5.powi(2i32) * x68;
-    let x321 = u4 * (2.0 * x66 + u4 * x196) + x6 * x320 - u3 * x4 * x318
-        - u5 * x5 * x319;
-    let x322 = x5 * x320 + u5 * x6 * x319
+    let pr81 = u7.powi(2i32) * d3;
+    let x320 = x7 * pr81 + u5.powi(2i32) * x68;
+    let x321 = u4 * (2.0 * x66 + u4 * x196) + x6 * x320 - x318 * pr19 - x319 * pr0;
+    let x322 = x5 * x320 + x319 * pr1
         - u3
-            * (u4 * d3 * x4 * x8 - x311 - x312 - u3 * x72 - u4 * x3 * x196
-                - x4 * (x65 + x171) - d3 * (x305 + x307 + u7 * x11));
+            * (pr10 * pr29 - x311 - x312 - u3 * x72 - x196 * pr6 - x4 * (x65 + x171)
+                - d3 * (x305 + x307 + pr80));
     let x323 = u4 + 2.0 * x301;
-    let x324 = u7.powi(2i32) * d3 * x8 - u4 * (x65 + x171 + x315 - d3 * x8 * x323)
-        - u3 * x3 * x318;
+    let x324 = u7.powi(2i32) * pr10 - u4 * (x65 + x171 + x315 - x323 * pr10)
+        - x318 * pr12;
     let x325 = x4 * x321 + x3 * x324;
-    let x326 = u9 * x24 * x44;
-    let x327 = u5 * x23 * x45 - x326;
-    let x328 = x3 * u9 * x23 + x4 * x327 - u4 * x243;
-    let x329 = u5 * x6 * x79;
-    let x330 = u5 * x5 * x80;
-    let x331 = 2.0 * (u9 * l6 * x21 * x24) - u5 * x80;
-    let x332 = 2.0 * (u9 * l6 * x22 * x24) + u5 * x79;
-    let x333 = u4 * x3 * x183;
-    let x334 = u5 * x4 * d4_flexible_rider * x45;
+    let pr109 = u9 * pr9;
+    let x326 = pr109;
+    let x327 = u5 * pr2 - x326;
+    let pr16 = u9 * x23;
+    let x328 = x3 * pr16 + x4 * x327 - u4 * x243;
+    let x329 = x79 * pr1;
+    let x330 = x80 * pr0;
+    let pr17 = u9 * x24;
+    let pr115 = l6 * pr17;
+    let x331 = 2.0 * (x21 * pr115) - u5 * x80;
+    let x332 = 2.0 * (x22 * pr115) + u5 * x79;
+    let x333 = x183 * pr6;
+    let x334 = pr31 * pr113;
+    let pr110 = u9.powi(2i32) * l6;
     let x335 = u3
-        * (u4 * x4 * l6 * x24 - l5 * (u4 * x3 * x45 - u5 * x4 * x44) - l6 * x328
-            - u3 * x173 + u4 * x3 * x198 + x4 * (x329 - x330) + x333 - u9 * l6 * x221
-            - x334) + u5 * x5 * x331 + u5 * x6 * x332 - u9.powi(2i32) * l6 * x23 * x45;
-    let x336 = u5 * x23 * x44;
-    let x337 = u9 * x24 * x45;
+        * (pr28 * pr29 - l5 * (x45 * pr6 - x44 * pr31) - l6 * x328 - u3 * x173
+            + x198 * pr6 + x4 * (x329 - x330) + x333 - u9 * l6 * x221 - x334)
+        + x331 * pr0 + x332 * pr1 - pr2 * pr110;
+    let x336 = u5 * pr8;
+    let pr60 = u9 * pr3;
+    let x337 = pr60;
     let x338 = x336 + x337;
-    let x339 = u5 * d4_flexible_rider * x44;
-    let x340 = l6 * x338 + u5 * l5 * x45 + u3 * (x4 * l5 * x45 + x175 - x184)
-        + u5 * x5 * x79 + u5 * x6 * x80 + x339 + u9 * l6 * x24 * x45;
-    let x341 = u5 * d4_flexible_rider * x45;
-    let x342 = u9.powi(2i32) * l6 * x24
-        + u4 * (x329 - x330 + u5 * l5 * x44 - l6 * x327 + l6 * (x326 + u4 * x24) - x341)
-        + u3 * x3 * x340;
-    let x343 = u4 * (2.0 * (u9 * l6 * x23) - u4 * x198) + u3 * x4 * x340 - u5 * x6 * x331
-        + u5 * x5 * x332 + u9.powi(2i32) * l6 * x23 * x44;
+    let pr46 = u5 * x44;
+    let x339 = d4_flexible_rider * pr46;
+    let pr47 = u5 * x45;
+    let pr98 = x4 * x45;
+    let x340 = l6 * x338 + l5 * pr47 + u3 * (l5 * pr98 + x175 - x184) + x79 * pr0
+        + x80 * pr1 + x339 + l6 * pr60;
+    let x341 = d4_flexible_rider * pr47;
+    let x342 = u9.powi(2i32) * pr28
+        + u4 * (x329 - x330 + l5 * pr46 - l6 * x327 + l6 * (x326 + u4 * x24) - x341)
+        + x340 * pr12;
+    let x343 = u4 * (2.0 * (l6 * pr16) - u4 * x198) + x340 * pr19 - x331 * pr1
+        + x332 * pr0 + pr8 * pr110;
     let x344 = x3 * x342 + x4 * x343;
     let x345 = u9 * x47 + u10 * x47;
-    let x346 = u11 * x27 * x46;
+    let x346 = u11 * pr4;
     let x347 = x28 * x345;
     let x348 = x346 - x347;
     let x349 = u9 * x46;
     let x350 = u10 * x46;
     let x351 = x349 + x350;
-    let x352 = x28 * x351 + u11 * x27 * x47;
-    let x353 = u11 * x22 * x28 - x21 * x352;
-    let x354 = u11 * x21 * x28 + x22 * x352;
+    let pr62 = u11 * x27;
+    let x352 = x28 * x351 + x47 * pr62;
+    let pr63 = u11 * x28;
+    let x353 = x22 * pr63 - x21 * x352;
+    let x354 = x21 * pr63 + x22 * x352;
     let x355 = u5 * x179 + x5 * x353 - x6 * x354;
-    let x356 = x6 * x22 * x345 + x5 * x21 * x345 + u5 * x50;
+    let pr67 = x22 * x345;
+    let pr66 = x21 * x345;
+    let x356 = x6 * pr67 + x5 * pr66 + u5 * x50;
     let x357 = d4_flexible_rider + x29;
-    let x358 = l8 * x21 * x46 + x212 + x21 * x357;
-    let x359 = l8 * x22 * x46 - x214 + x22 * x357;
-    let x360 = u5 * x6 * x358;
-    let x361 = u5 * x5 * x359;
-    let x362 = u9 * x23 * x82 - u9 * x24 * x85;
-    let x363 = u9 * d5_flexible_rider * x21 * x24 - u5 * x359 + l7 * x353
-        + l8 * x21 * x345 - x21 * x362 + u10 * x21 * x92 + u11 * l7 * x228;
-    let x364 = u9 * d5_flexible_rider * x22 * x24 + u5 * x358 - l7 * x354
-        + l8 * x22 * x345 - x22 * x362 + u10 * x22 * x92 - u11 * l7 * x229;
-    let x365 = u9 * x82 + 2.0 * (u11 * l7 * x26 * x27) + 2.0 * (u10 * x82);
-    let x366 = 2.0 * (u11 * l7 * x25 * x27) - u9 * x85 - 2.0 * (u10 * (x83 + x84));
-    let x367 = 2.0 * (u11 * l7 * x27) - u10 * l8;
+    let x358 = l8 * pr37 + x212 + x21 * x357;
+    let x359 = l8 * pr38 - x214 + x22 * x357;
+    let x360 = x358 * pr1;
+    let x361 = x359 * pr0;
+    let x362 = x82 * pr16 - x85 * pr17;
+    let pr114 = d5_flexible_rider * pr17;
+    let pr111 = u10 * x92;
+    let pr15 = u11 * l7;
+    let x363 = x21 * pr114 - u5 * x359 + l7 * x353 + l8 * pr66 - x21 * x362 + x21 * pr111
+        + x228 * pr15;
+    let x364 = x22 * pr114 + u5 * x358 - l7 * x354 + l8 * pr67 - x22 * x362 + x22 * pr111
+        - x229 * pr15;
+    let pr42 = u9 * x82;
+    let pr68 = x27 * pr15;
+    let x365 = pr42 + 2.0 * (x26 * pr68) + 2.0 * (u10 * x82);
+    let pr43 = u9 * x85;
+    let x366 = 2.0 * (x25 * pr68) - pr43 - 2.0 * (u10 * (x83 + x84));
+    let x367 = 2.0 * pr68 - u10 * l8;
+    let pr112 = u10.powi(2i32) * x28;
+    let pr108 = u9 * x366;
+    let pr61 = u10 * x367;
     let x368 = u3
         * (x333 - x334 + l7 * (x3 * x348 + x4 * x355 - u4 * x248)
-            - l8 * (u4 * x53 + x3 * x351 - x4 * x356) - u3 * x180 + u4 * x3 * x200
-            + u4 * x4 * x201 + x4 * (x360 - x361) - u9 * x85 * x221 - u9 * x82 * x174
-            - u10 * (l8 * (x3 * x46 - x4 * x49) + l7 * x28 * x52)
-            - d5_flexible_rider * x328 - u11 * l7 * x232)
-        + l7 * (u10.powi(2i32) * x28 * x48 + u11.powi(2i32) * x179) + u5 * x5 * x363
-        + u5 * x6 * x364 + u9 * x23 * x45 * x366 - u10 * x50 * x367
-        - u9 * x24 * x45 * x365;
+            - l8 * (u4 * x53 + x3 * x351 - x4 * x356) - u3 * x180 + x200 * pr6
+            + x201 * pr29 + x4 * (x360 - x361) - x221 * pr43 - x174 * pr42
+            - u10 * (l8 * (x3 * x46 - x4 * x49) + x52 * pr22) - d5_flexible_rider * x328
+            - x232 * pr15) + l7 * (x48 * pr112 + u11.powi(2i32) * x179) + x363 * pr0
+        + x364 * pr1 + pr2 * pr108 - x50 * pr61 - x365 * pr60;
     let x369 = x5 * x354;
     let x370 = x6 * x353;
     let x371 = u5 * x181;
     let x372 = u5 * x51;
-    let x373 = x6 * x21 * x345;
-    let x374 = x5 * x22 * x345;
+    let x373 = x6 * pr66;
+    let x374 = x5 * pr67;
     let x375 = x339 - l7 * (x369 + x370 - x371) + l8 * (x372 - x373 + x374) + u3 * x185
-        + u5 * x5 * x358 + u5 * x6 * x359 - u9 * x23 * x45 * x82 + u9 * x24 * x45 * x85
-        + u10 * x86 + d5_flexible_rider * x338 - u11 * l7 * x230;
-    let x376 = u3 * x3 * x375 - u9 * x23 * x365 - u10 * x47 * x367 - u9 * x24 * x366
-        - l7 * (u10.powi(2i32) * x28 * x46 + u11.powi(2i32) * x28 * x46)
+        + x358 * pr0 + x359 * pr1 - pr2 * pr42 + pr3 * pr43 + u10 * x86
+        + d5_flexible_rider * x338 - x230 * pr15;
+    let x376 = x375 * pr12 - x365 * pr16 - x47 * pr61 - x366 * pr17
+        - l7 * (u10.powi(2i32) * pr5 + u11.powi(2i32) * pr5)
         - u4
-            * (x341 - u4 * x201 - x360 + x361 - l7 * x355 - l8 * x356
-                + u9 * x23 * x44 * x82 - u9 * x24 * x44 * x85 + u10 * x90
-                + d5_flexible_rider * x327 + u11 * l7 * x231);
+            * (x341 - u4 * x201 - x360 + x361 - l7 * x355 - l8 * x356 + pr8 * pr42
+                - pr9 * pr43 + u10 * x90 + d5_flexible_rider * x327 + x231 * pr15);
     let x377 = u4
-        * (u9 * x24 * x82 + u9 * d5_flexible_rider * x23 - u4 * x200 - l7 * x348
-            + l8 * x351 + u9 * x23 * x85 + u10 * x89 - u11 * l7 * x27 * x46)
-        + l7 * (u10.powi(2i32) * x28 * x49 + u11.powi(2i32) * x181) + u3 * x4 * x375
-        - u5 * x6 * x363 + u5 * x5 * x364 + u9 * x24 * x44 * x365 - u10 * x51 * x367
-        - u9 * x23 * x44 * x366;
+        * (x82 * pr17 + d5_flexible_rider * pr16 - u4 * x200 - l7 * x348 + l8 * x351
+            + x85 * pr16 + u10 * x89 - pr4 * pr15)
+        + l7 * (x49 * pr112 + u11.powi(2i32) * x181) + x375 * pr19 - x363 * pr1
+        + x364 * pr0 + x365 * pr109 - x51 * pr61 - pr8 * pr108;
     let x378 = x3 * x376 + x4 * x377;
     let x379 = x4 * x99;
     let x380 = u4 + x6 * x97 - x5 * x96;
     let x381 = u5 * x3;
     let x382 = x3 * x98 - x379 + x381;
-    let x383 = x4 * x6 * x380;
+    let x383 = x380 * pr24;
     let x384 = 2.0 * u5 + x93;
-    let x385 = x100 - u3 * (x5 * x382 - x383) - u4 * x6 * x384;
-    let x386 = x4 * x5 * x380;
-    let x387 = x101 - u3 * (x386 + x6 * x382) + u4 * x5 * x384;
+    let x385 = x100 - u3 * (x5 * x382 - x383) - x384 * pr30;
+    let x386 = x380 * pr34;
+    let x387 = x101 - u3 * (x386 + x6 * x382) + x384 * pr20;
     let x388 = ic11 * x385;
     let x389 = ic31 * x387;
-    let x390 = u4 * x99 - u3 * x3 * x380;
+    let x390 = u4 * x99 - x380 * pr12;
     let x391 = x3 * x110 - x379 + x381;
     let x392 = 2.0 * u5 + u6 + x93;
-    let x393 = id11 * (x100 - u4 * x6 * x392 + u3 * (x383 - x5 * x391) + x97 * x110);
-    let x394 = x4 * x7 * x306;
+    let x393 = id11 * (x100 - x392 * pr30 + u3 * (x383 - x5 * x391) + x97 * x110);
+    let x394 = x306 * pr95;
     let x395 = x3 * x304;
     let x396 = x5 * x127;
     let x397 = x119 + x396;
     let x398 = u5 * (2.0 * u7 + x94);
-    let x399 = u3 * x5 * (x120 + x121 - x122) + u4 * x6 * (x123 + x124) - x398;
-    let x400 = u7 * x5;
+    let pr71 = u3 * x5;
+    let x399 = (x120 + x121 - x122) * pr71 + (x123 + x124) * pr30 - x398;
+    let x400 = pr79;
     let x401 = x125 - x6 * x127 + x400;
-    let x402 = u7 * x117 - u3 * (x394 - x395 + x9 * x397) + u4 * x8 * x401 + x7 * x399;
+    let pr74 = u4 * x8;
+    let x402 = u7 * x117 - u3 * (x394 - x395 + x9 * x397) + x401 * pr74 + x7 * x399;
     let x403 = u5 * x127
-        + u3 * (x4 * x5 * (u4 + x119 + x396) + x6 * (x120 + x121 - x122 + x381))
-        - u4 * x5 * (u5 + x123 + x124);
+        + u3 * ((u4 + x119 + x396) * pr34 + x6 * (x120 + x121 - x122 + x381))
+        - (u5 + x123 + x124) * pr20;
     let x404 = ie31 * x403;
     let x405 = ie11 * x402;
-    let x406 = u5 * x5 * x8;
+    let x406 = x8 * pr0;
     let x407 = x7 * x302 + x406;
     let x408 = x3 * x407;
-    let x409 = x4 * x8 * x306;
+    let x409 = x306 * pr96;
     let x410 = x408 - x409;
-    let x411 = ie22
-        * (x128 + x8 * x399 + u3 * (x408 - x409 + x11 * x397) - u4 * x7 * x401);
+    let pr73 = u4 * x7;
+    let x411 = ie22 * (x128 + x8 * x399 + u3 * (x408 - x409 + x11 * x397) - x401 * pr73);
     let x412 = ie33 * x403;
     let x413 = ie31 * x402;
     let x414 = x5 * x148;
     let x415 = x119 + x414;
-    let x416 = u3 * x5 * (x120 - x122 + x146) + u4 * x6 * (x123 + x147) - x398;
+    let x416 = (x120 - x122 + x146) * pr71 + (x123 + x147) * pr30 - x398;
     let x417 = x125 + x400 - x6 * x148;
     let x418 = if11
-        * (u7 * x145 - u3 * (x394 - x395 + x9 * x415) + u4 * x8 * x417 + x7 * x416
+        * (u7 * x145 - u3 * (x394 - x395 + x9 * x415) + x417 * pr74 + x7 * x416
             - x118 * x145);
-    let x419 = x128 + x8 * x416 + u3 * (x408 - x409 + x11 * x415) - u4 * x7 * x417;
+    let x419 = x128 + x8 * x416 + u3 * (x408 - x409 + x11 * x415) - x417 * pr73;
     let x420 = if11
         * (u5 * x148
-            + u3 * (x4 * x5 * (u4 + x119 + x414) + x6 * (x120 - x122 + x146 + x381))
-            - u4 * x5 * (u5 + x123 + x147) + x116 * x145);
-    let x421 = u5 * x23 - u4 * x24 * x45 + u3 * x246;
-    let x422 = u5 * x24 + u4 * x23 * x45 + u3 * x243;
-    let x423 = x4 * x45 * x154 - x221 * x421 - x174 * x422;
-    let x424 = x44 * x154 + x23 * x45 * x422 - x24 * x45 * x421;
-    let x425 = x45 * x154 + x24 * x44 * x421 - x23 * x44 * x422;
+            + u3 * ((u4 + x119 + x414) * pr34 + x6 * (x120 - x122 + x146 + x381))
+            - (u5 + x123 + x147) * pr20 + x116 * x145);
+    let pr75 = u5 * x23;
+    let x421 = pr75 - u4 * pr3 + u3 * x246;
+    let pr76 = u5 * x24;
+    let x422 = pr76 + u4 * pr2 + u3 * x243;
+    let x423 = x154 * pr98 - x221 * x421 - x174 * x422;
+    let x424 = x44 * x154 + x422 * pr2 - x421 * pr3;
+    let x425 = x45 * x154 + x421 * pr9 - x422 * pr8;
     let x426 = x23 * x421 + x24 * x422;
     let x427 = x24 * x421 - x23 * x422;
     let x428 = x22 * x154 + x21 * x427;
     let x429 = x21 * x154 - x22 * x427;
     let x430 = u9 + x22 * x428 + x21 * x429;
-    let x431 = u4 * (x336 + x337 + x24 * x425 + x23 * x44 * x426) + u9 * x421
-        - u5 * x23 * x430
-        - u3 * (x4 * u9 * x23 - x3 * x327 + u4 * x174 + x23 * x45 * x423 + x174 * x424);
-    let x432 = u3 * (x4 * (u4 * x45 + x45 * x424) + u5 * x3 * x44 - x44 * x423)
-        - u4 * (u5 * x45 + x45 * x426) - u5 * (x21 * x428 - x22 * x429);
+    let x431 = u4 * (x336 + x337 + x24 * x425 + x426 * pr8) + u9 * x421 - x430 * pr75
+        - u3 * (x4 * pr16 - x3 * x327 + u4 * x174 + x423 * pr2 + x174 * x424);
+    let x432 = u3 * (x4 * (u4 * x45 + x45 * x424) + x3 * pr46 - x44 * x423)
+        - u4 * (pr47 + x45 * x426) - u5 * (x21 * x428 - x22 * x429);
     let x433 = ih31 * x154 - ih33 * x422;
     let x434 = ih31 * x431;
     let x435 = ih11 * x432;
     let x436 = x421 * x433;
-    let x437 = ih22 * x421 * x422;
+    let pr120 = ih22 * x421;
+    let x437 = x422 * pr120;
     let x438 = x434 - x435 + x436 + x437;
     let x439 = ih11 * x154 - ih31 * x422;
     let x440 = ih22
-        * (u4 * (u5 * x24 * x44 - u9 * x23 * x45 + x24 * x44 * x426 - x23 * x425)
-            + u9 * x422 - u5 * x24 * x430
+        * (u4 * (u5 * pr9 - u9 * pr2 + x426 * pr9 - x23 * x425) + u9 * x422 - x430 * pr76
             - u3
-                * (x4 * u9 * x24 - u4 * x221 - x3 * (u5 * x24 * x45 + u9 * x23 * x44)
-                    - x221 * x424 + x24 * x45 * x423)) - x154 * x433 - x422 * x439;
-    let x441 = ih33 * x431 - ih31 * x432 + ih22 * x154 * x421 - x421 * x439;
+                * (x4 * pr17 - u4 * x221 - x3 * (u5 * pr3 + u9 * pr8) - x221 * x424
+                    + x423 * pr3)) - x154 * x433 - x422 * x439;
+    let x441 = ih33 * x431 - ih31 * x432 + x154 * pr120 - x421 * x439;
     let x442 = u9 + u10;
-    let x443 = u3 * x250 + u5 * x27 * x46 - u4 * x230 - x28 * x442;
-    let x444 = x27 * x442 + u3 * x248 + u4 * x179 + u5 * x28 * x46;
+    let x443 = u3 * x250 + u5 * pr4 - u4 * x230 - x28 * x442;
+    let x444 = x27 * x442 + u3 * x248 + u4 * x179 + u5 * pr5;
     let x445 = x50 * x161 + x179 * x444 - x230 * x443;
     let x446 = x52 * x161 - x182 * x444 + x232 * x443;
-    let x447 = x47 * x161 - x28 * x46 * x444 - x27 * x46 * x443;
+    let x447 = x47 * x161 - x444 * pr5 - x443 * pr4;
     let x448 = x51 * x161 + x181 * x444 + x231 * x443;
-    let x449 = x21 * x46 * x161 + x178 * x444 - x228 * x443;
-    let x450 = x22 * x46 * x161 - x177 * x444 + x229 * x443;
+    let x449 = x161 * pr37 + x178 * x444 - x228 * x443;
+    let x450 = x161 * pr38 - x177 * x444 + x229 * x443;
     let x451 = x28 * x444 + x27 * x443;
     let x452 = x26 * x161 - x25 * x451;
     let x453 = x25 * x161 + x26 * x451;
@@ -3160,21 +3372,22 @@ pub fn state_terms(
         + u10 * (2.0 * u11 + x158 + x159 - x160);
     let x455 = u3 * (u4 * x182 + x4 * x348 - x3 * x355 + x182 * x445 + x179 * x446)
         + u5 * (x346 - x347 + x177 * x449 + x178 * x450) - u11 * x443
-        - u4 * (x369 + x370 - x371 + x28 * x46 * x448 + x181 * x447) - x28 * x454;
+        - u4 * (x369 + x370 - x371 + x448 * pr5 + x181 * x447) - x28 * x454;
     let x456 = u4 * (x372 - x373 + x374 + x47 * x448 - x51 * x447)
         + u9 * (x26 * x453 - x25 * x452) + u10 * x451
-        - u5 * (x349 + x350 + x22 * x46 * x449 - x21 * x46 * x450)
+        - u5 * (x349 + x350 + x449 * pr38 - x450 * pr37)
         - u3 * (x4 * x351 + x3 * x356 + u4 * x52 + x52 * x445 - x50 * x446);
     let x457 = ij33 * x161 + ij31 * x444;
-    let x458 = ij11 * x455 + ij31 * x456 + x443 * x457 - ij22 * x161 * x443;
+    let pr122 = ij22 * x443;
+    let x458 = ij11 * x455 + ij31 * x456 + x443 * x457 - x161 * pr122;
     let x459 = x27 * x345;
-    let x460 = u11 * x28 * x46;
-    let x461 = x27 * x351 - u11 * x28 * x47;
-    let x462 = u11 * x21 * x27 + x22 * x461;
-    let x463 = u11 * x22 * x27 - x21 * x461;
+    let x460 = u11 * pr5;
+    let x461 = x27 * x351 - x47 * pr63;
+    let x462 = x21 * pr62 + x22 * x461;
+    let x463 = x22 * pr62 - x21 * x461;
     let x464 = ij31 * x161 + ij11 * x444;
     let x465 = ij22
-        * (u4 * (u5 * x231 - x5 * x462 - x6 * x463 - x27 * x46 * x448 - x231 * x447)
+        * (u4 * (u5 * x231 - x5 * x462 - x6 * x463 - x448 * pr4 - x231 * x447)
             + u11 * x444 - u5 * (x459 + x460 + x229 * x449 + x228 * x450)
             - u3
                 * (x4 * (x459 + x460) - x3 * (u5 * x230 + x6 * x462 - x5 * x463)
@@ -3182,30 +3395,33 @@ pub fn state_terms(
         - x444 * x457;
     let x466 = ij31 * x455;
     let x467 = ij33 * x456;
-    let x468 = ij22 * x443 * x444;
+    let x468 = x444 * pr122;
     let x469 = x443 * x464;
     let x470 = x466 + x467 + x468 - x469;
-    let x471 = x98 * x102 + ic22 * x96 * x98 + id22 * x96 * x110 - x135 + x136 - x150
-        - ic31 * x385 - ic33 * x387
-        - id11 * (x101 - u3 * (x386 + x6 * x391) + u4 * x5 * x392 + x96 * x110) + x412
+    let x471 = x98 * x102 + x96 * pr87 + x96 * pr88 - x135 + x136 - x150 - ic31 * x385
+        - ic33 * x387
+        - id11 * (x101 - u3 * (x386 + x6 * x391) + x392 * pr20 + x96 * x110) + x412
         + x413 + x420;
     let x472 = id22 * x390;
     let x473 = x131 - x132 - x149 - x404 - x405 - x418;
-    let x474 = x133 - x134 + x411 + if22 * x419;
+    let pr53 = if22 * x419;
+    let x474 = x133 - x134 + x411 + pr53;
     let x475 = x27 * x458;
     let x476 = x28 * x465;
     let x477 = x4 * ir0 - x7 * x12 * ir0;
     let x478 = x15 + x5 * x36;
     let x479 = rr - x18 + x37;
     let x480 = 2.0 * u7 + x95;
-    let x481 = u5.powi(2i32) * x3 * x6 * x8
-        + u4 * (x4 * (2.0 * x406 + x7 * x323) + x3 * x8 * x480)
-        - u7 * (2.0 * (u5 * x3 * x5 * x7) - u7 * x12);
-    let x482 = x4 * x407 + x3 * x8 * x306;
-    let x483 = x410 * ir0 + x12.powi(2i32) * x410 * ir0.powi(3i32);
-    let x484 = rf * (u7 * x7 * x12 * ir0 + x8 * x483);
+    let pr77 = u5.powi(2i32) * x6;
+    let pr49 = u7 * x12;
+    let x481 = pr23 * pr77 + u4 * (x4 * (2.0 * x406 + x7 * x323) + x480 * pr23)
+        - u7 * (2.0 * (pr0 * pr14) - pr49);
+    let x482 = x4 * x407 + x306 * pr23;
+    let pr59 = x12.powi(2i32) * x410;
+    let x483 = x410 * ir0 + pr59 * ir0.powi(3i32);
+    let x484 = rf * (x7 * pr49 * ir0 + x8 * x483);
     let x485 = x67 - x484;
-    let x486 = u7 * x8 * x12 * ir0;
+    let x486 = x8 * pr49 * ir0;
     let x487 = x7 * x483;
     m[0usize] = x169;
     m[1usize] = 0.0;
@@ -3234,7 +3450,7 @@ pub fn state_terms(
     m[24usize] = x10 * x139 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
         + x3
-            * (x5 * (x140 + x141 + if11 * x3 * x5 - x242) - x3 * x6 * x170 + id11 * x3
+            * (x5 * (x140 + x141 + if11 * pr40 - x242) - x170 * pr93 + id11 * x3
                 + x45 * x245) + x4.powi(2i32) * (ic22 + id22 + x55)
         + mc * (x54 + x4.powi(2i32) * x43.powi(2i32)) + me * (x186.powi(2i32) + x241)
         + mf * (x73 + x191.powi(2i32)) + mh * (x176.powi(2i32) + x173.powi(2i32))
@@ -3251,6 +3467,7 @@ pub fn state_terms(
     m[33usize] = x204;
     m[34usize] = x235;
     m[35usize] = x254;
+    let pr123 = x24.powi(2i32) * x45.powi(2i32);
     m[36usize] = id11 + mc * x43.powi(2i32) + x55
         + x5
             * (ic11 * x5 + x108 + x7 * (x142 + x143)
@@ -3259,9 +3476,8 @@ pub fn state_terms(
         + me * (x8.powi(2i32) * x63.powi(2i32) + x194.powi(2i32))
         + mf * (d3.powi(2i32) * x8.powi(2i32) + x196.powi(2i32))
         + mh * (l6.powi(2i32) * x24.powi(2i32) + x198.powi(2i32))
-        + mj * (x200.powi(2i32) + x201.powi(2i32)) + x44 * (x156 - x264)
-        + ih22 * x24.powi(2i32) * x45.powi(2i32) + x179 * x266 + ij22 * x230.powi(2i32)
-        + x50 * x268 - x23 * x45 * (x157 - x265);
+        + mj * (x200.powi(2i32) + x201.powi(2i32)) + x44 * (x156 - x264) + ih22 * pr123
+        + x179 * x266 + ij22 * x230.powi(2i32) + x50 * x268 - (x157 - x265) * pr2;
     m[37usize] = x270;
     m[38usize] = 0.0;
     m[39usize] = x271;
@@ -3273,12 +3489,12 @@ pub fn state_terms(
     m[45usize] = x236;
     m[46usize] = x256;
     m[47usize] = x270;
+    let pr124 = x27.powi(2i32) * x46.powi(2i32);
     m[48usize] = ic22 + id22 + mc * (x54 + x42.powi(2i32)) + mf * (x70.powi(2i32) + x73)
         + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x269
         + x8.powi(2i32) * (ie11 + if11) + me * (x241 + x205.powi(2i32))
         + mh * (x209.powi(2i32) + x210.powi(2i32))
-        + mj * (x216.powi(2i32) + x217.powi(2i32))
-        + ij22 * x27.powi(2i32) * x46.powi(2i32) - x28 * x46 * x277
+        + mj * (x216.powi(2i32) + x217.powi(2i32)) + ij22 * pr124 - x277 * pr5
         + x47 * (x164 - x278);
     m[49usize] = id22;
     m[50usize] = x279;
@@ -3328,9 +3544,7 @@ pub fn state_terms(
     m[94usize] = 0.0;
     m[95usize] = 0.0;
     m[96usize] = ih11 + x166 + x167
-        + l6.powi(2i32) * mh
-            * (x23.powi(2i32) + x24.powi(2i32) * x45.powi(2i32)
-                + x24.powi(2i32) * x44.powi(2i32))
+        + l6.powi(2i32) * mh * (x23.powi(2i32) + pr123 + x24.powi(2i32) * x44.powi(2i32))
         + mj * (x87.powi(2i32) + x222.powi(2i32) + x223.powi(2i32));
     m[97usize] = x285;
     m[98usize] = x286;
@@ -3356,78 +3570,73 @@ pub fn state_terms(
     m[118usize] = x286;
     m[119usize] = x287;
     m[120usize] = ij33
-        + l7.powi(2i32) * mj
-            * (x230.powi(2i32) + x27.powi(2i32) * x46.powi(2i32) + x231.powi(2i32));
-    f[0usize] = -(mc * (x1 * x292 - x0 * x290)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x4 * x293)
+        + l7.powi(2i32) * mj * (x230.powi(2i32) + pr124 + x231.powi(2i32));
+    let pr70 = u3 * rr;
+    let pr125 = pr6 * pr70;
+    let pr82 = rr * x293;
+    f[0usize] = -(mc * (x1 * x292 - x0 * x290) - md * (2.0 * (x0 * pr125) - pr13 * pr82)
         + me * (x1 * x317 - x0 * x314) + mf * (x1 * x325 - x0 * x322)
         - mh * (x1 * x344 + x0 * x335) - mj * (x1 * x378 + x0 * x368));
-    f[1usize] = fcl + md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x4 * x293)
+    f[1usize] = fcl + md * (2.0 * (x1 * pr125) + pr11 * pr82)
         - mh * (x0 * x344 - x1 * x335) - mj * (x0 * x378 - x1 * x368)
         + mc * (x1 * x290 + x0 * x292) + me * (x1 * x314 + x0 * x317)
         + mf * (x1 * x322 + x0 * x325);
     f[2usize] = -(x3
-        * (x45 * x438 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)
+        * (x45 * x438 + 2.0 * (u4 * pr19 * pr83)
             - x6 * (x104 - x105 - x111 + x388 + x389 + x393) - x5 * x471)
         + x4 * (x106 + x107 - ic22 * x390 - x472)
-        + mc * (x4 * x43 * x290 + x3 * x39 * x291 - x4 * x39 * x289)
-        + me * (x186 * x314 - x4 * x188 * x300 - x3 * x188 * x316)
-        + mf * (x191 * x322 - x4 * x72 * x321 - x3 * x72 * x324)
-        + mh * (x176 * x335 - x3 * x173 * x342 - x4 * x173 * x343)
-        + x10 * (x131 - x132 - x404 - x405) + x12 * (x133 - x134 + x411)
-        + if22 * x12 * x419 + x246 * x440 + x248 * x458 + x250 * x465 + x53 * x470
-        - fcl * (x0 * (x5 * d4_lateral + x6 * d5_lateral) - x1 * x4 * x168)
-        - mj * (x3 * x180 * x376 + x4 * x180 * x377 + x185 * x368) - x10 * (x149 + x418)
+        + mc * (x4 * x43 * x290 + x291 * pr54 - x39 * pr101)
+        + me * (x186 * x314 - x300 * pr100 - x316 * pr57)
+        + mf * (x191 * x322 - x321 * pr99 - x324 * pr55)
+        + mh * (x176 * x335 - x342 * pr56 - x343 * pr41)
+        + x10 * (x131 - x132 - x404 - x405) + x12 * (x133 - x134 + x411) + x12 * pr53
+        + x246 * x440 + x248 * x458 + x250 * x465 + x53 * x470
+        - fcl * (x0 * (x5 * d4_lateral + x6 * d5_lateral) - x168 * pr13)
+        - mj * (x376 * pr33 + x377 * pr25 + x185 * x368) - x10 * (x149 + x418)
         - x243 * x441);
-    f[3usize] = t4 + x0 * x3 * fcl * x168
+    f[3usize] = t4 + fcl * x168 * pr91
         + g
-            * (x4 * x203 + me * (x4 * x194 + x3 * x8 * x63)
-                + mf * (d3 * x3 * x8 + x4 * x196) + mj * (x4 * x200 - x3 * x201)
-                - mh * (x3 * l6 * x24 - x4 * x198)) + x6 * x471 - mc * x43 * x291
-        - rr * md * x3 * (u4.powi(2i32) * rr * x4 - rr * x4 * x293)
-        - me * (x8 * x63 * x300 - x194 * x316) - mf * (d3 * x8 * x321 - x196 * x324)
-        - mh * (x198 * x342 + l6 * x24 * x343) - mj * (x200 * x376 + x201 * x377)
-        - x44 * x438 - x179 * x458 - x50 * x470 + x24 * x45 * x440 + x23 * x45 * x441
-        + x230 * x465
+            * (x4 * x203 + me * (x4 * x194 + x3 * pr7) + mf * (x3 * pr10 + x4 * x196)
+                + mj * (x4 * x200 - x3 * x201) - mh * (x3 * pr28 - x4 * x198))
+        + x6 * x471 - x291 * pr52 - x3 * (u4.powi(2i32) * pr51 - x293 * pr51) * pr39
+        - me * (x300 * pr7 - x194 * x316) - mf * (x321 * pr10 - x196 * x324)
+        - mh * (x198 * x342 + x343 * pr28) - mj * (x200 * x376 + x201 * x377)
+        - x44 * x438 - x179 * x458 - x50 * x470 + x440 * pr3 + x441 * pr2 + x230 * x465
         - x5 * (x104 - x105 - x111 + x388 + x389 + x393 - x8 * x474 + x7 * x473);
     f[4usize] = -(x106 + x107
-        - fcl
-            * (d5_lateral * (x1 * x5 + x0 * x4 * x6)
-                - d4_lateral * (x1 * x6 - x0 * x4 * x5)) - x255 * x390
-        - mc * (x42 * x290 + x39 * x289) - me * (x205 * x314 + x188 * x300)
+        - fcl * (d5_lateral * (pr92 + x6 * pr11) - d4_lateral * (x1 * x6 - x5 * pr11))
+        - x255 * x390 - mc * (x42 * x290 + x39 * x289) - me * (x205 * x314 + x188 * x300)
         - mf * (x70 * x322 + x72 * x321) - mh * (x209 * x335 - x210 * x343)
-        - mj * (x216 * x368 + x217 * x377) + x23 * x440 - x24 * x441 + x28 * x46 * x458
-        + x27 * x46 * x465 - x47 * x470 + x8 * x473 + x7 * x474
-        + g
-            * (mc * x3 * x39 + me * x3 * x188 + mf * x3 * x72 - x3 * mj * x217
-                + x3 * mh * x210));
+        - mj * (x216 * x368 + x217 * x377) + x23 * x440 - x24 * x441 + x458 * pr5
+        + x465 * pr4 - x47 * x470 + x8 * x473 + x7 * x474
+        + g * (mc * pr54 + me * pr57 + mf * pr55 - x3 * pr118 + x3 * mh * x210));
     f[5usize] = t6 + x472;
+    let pr84 = d3 * x12;
     f[6usize] = t7 - x135 + x136 - x150 + x412 + x413 + x420
-        - mf * (d3 * (x8 * (x5 * x322 + x6 * x321) - x7 * x324) - d3 * g * x12)
-        - me
-            * (x8 * (x5 * x63 * x314 + x6 * x63 * x300) - x7 * x63 * x316
-                - g * x12 * x63);
-    f[7usize] = -(if22 * x419);
+        - mf * (d3 * (x8 * (x5 * x322 + x6 * x321) - x7 * x324) - g * pr84)
+        - me * (x8 * (x314 * pr58 + x6 * x63 * x300) - x316 * pr36 - g * x12 * x63);
+    f[7usize] = -pr53;
     f[8usize] = t9 - x434 + x435 - x436 - x437
-        - l6 * mh * (x24 * x44 * x343 - x23 * x342 - x24 * x45 * x335)
+        - (x343 * pr9 - x23 * x342 - x335 * pr3) * pr18
         + mj * (x87 * x376 + x223 * x377 - x222 * x368) - x475 + x476
         - d5_flexible_rider.powi(2i32) * x23
-            * (k9 * stiffness_factor * x24 + u9 * c9 * damping_factor * x23)
-        - g * (l6 * mh * x246 + mj * (x85 * x246 + x82 * x243));
+            * (k9 * stiffness_factor * x24 + c9 * damping_factor * pr16)
+        - g * (x246 * pr18 + mj * (x85 * x246 + x82 * x243));
     f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x475
         + x476
         + mj
             * (x86 * x368 + x89 * x376 + x90 * x377
-                + g * (l7 * x28 * x53 - l8 * (x4 * x46 + x3 * x49)));
+                + g * (x53 * pr22 - l8 * (x4 * x46 + x3 * x49)));
     f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x466
         - x467 - x468 + x469
-        - mj * (l7 * (x27 * x46 * x376 - x231 * x377 + x230 * x368) - g * l7 * x250);
+        - mj * (l7 * (x376 * pr4 - x231 * x377 + x230 * x368) - g * l7 * x250);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
+    let pr105 = x11 * x12;
     b[3usize] = x16 + x190
         - rf
-            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+            * (2.0 * (pr105 * ir0) - pr105 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x15
@@ -3437,10 +3646,11 @@ pub fn state_terms(
                         * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x12
+    let pr104 = x10 * x12;
+    b[6usize] = pr84
         - rf
-            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x10 * x12 * ir0));
+            * (pr104 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr104 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = 0.0;
@@ -3469,7 +3679,7 @@ pub fn state_terms(
     b[32usize] = 0.0;
     b[33usize] = x0;
     b[34usize] = x1;
-    b[35usize] = -(x16 - rf * x11 * x12 * ir0 + x190);
+    b[35usize] = -(x16 - x11 * pr50 * ir0 + x190);
     b[36usize] = 0.0;
     b[37usize] = x18 + rf * x3 * ir0 - x37;
     b[38usize] = 0.0;
@@ -3485,51 +3695,50 @@ pub fn state_terms(
     b[48usize] = x4 * x478;
     b[49usize] = 0.0;
     b[50usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[51usize] = rf * x5 * x8 * ir0;
+    b[51usize] = rf * pr26 * ir0;
     b[52usize] = 0.0;
     b[53usize] = 0.0;
     b[54usize] = 0.0;
+    let pr107 = x12.powi(2i32) * x410.powi(2i32);
+    let pr106 = x12 * x481;
     bias[0usize] = d3
-        * (u5.powi(2i32) * x3 * x6 * x7
-            + u4 * (x4 * (2.0 * x303 - x8 * x323) + x3 * x7 * x480)
-            + u7 * (2.0 * (u5 * x3 * x5 * x8) - u7 * x10))
-        + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x311 + u5 * x4 * (2.0 * x14 + 2.0 * x15))
+        * (pr14 * pr77 + u4 * (x4 * (2.0 * x303 - x8 * x323) + x480 * pr14)
+            + u7 * (2.0 * (pr0 * pr23) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
+        + u4 * (x311 + (2.0 * x14 + 2.0 * x15) * pr31)
         + rf
-            * (x410.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x12.powi(2i32) * x410.powi(2i32) * ir0.powi(5i32))
-                - 5.0 * (x12.powi(2i32) * x410.powi(2i32) * ir0.powi(3i32))
+            * (x410.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr107 * ir0.powi(5i32))
+                - 5.0 * (pr107 * ir0.powi(3i32))
                 - 3.0 * (x12.powi(4i32) * x410.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x410.powi(2i32) * ir0) - x12 * x481 * ir0.powi(3i32)
-                + x12.powi(3i32) * x481 * ir0.powi(3i32) + 2.0 * (x12 * x481 * ir0));
+                - 2.0 * (x410.powi(2i32) * ir0) - pr106 * ir0.powi(3i32)
+                + x12.powi(3i32) * x481 * ir0.powi(3i32) + 2.0 * (pr106 * ir0));
     bias[1usize] = u3 * (x32 - x33);
     bias[2usize] = -(u3 * (x30 + x31));
-    bias[3usize] = -(u7.powi(2i32) * d3 * x5 * x7
+    let pr27 = x12 * x410;
+    bias[3usize] = -(pr35 * pr81
         + rf
             * (u7
-                * (x5 * (u4 * x3 * ir0 + x4 * x12 * x410 * ir0.powi(3i32) + x486 - x487)
-                    - u5 * x6 * x477)
-                - u5 * (x3 * x12 * x410 * ir0.powi(3i32) - u4 * x4 * ir0)
-                - u8 * (x11 * x12 * x410 * ir0.powi(3i32) - x482 * ir0)
+                * (x5 * (pr6 * ir0 + x4 * pr27 * ir0.powi(3i32) + x486 - x487)
+                    - x477 * pr1) - u5 * (x3 * pr27 * ir0.powi(3i32) - pr29 * ir0)
+                - u8 * (x11 * pr27 * ir0.powi(3i32) - x482 * ir0)
                 - u3
-                    * (x11 * x410 * ir0 + x11 * x12.powi(2i32) * x410 * ir0.powi(3i32)
+                    * (x11 * x410 * ir0 + x11 * pr59 * ir0.powi(3i32)
                         - x12 * x482 * ir0)) + u5 * (x172 + x6 * (x61 - x67))
-        - u5 * x6 * x485 - u3 * (x32 - x33 - x311 - x312 - x313));
+        - x485 * pr1 - u3 * (x32 - x33 - x311 - x312 - x313));
     bias[4usize] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (u3 * x12 * ir0 + u8 * ir0))
-                + x6 * x12 * x410 * ir0.powi(3i32) - x12 * x308 * ir0 - x9 * x410 * ir0
-                - x9 * x12.powi(2i32) * x410 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr72 * ir0 + u8 * ir0))
+                + x6 * pr27 * ir0.powi(3i32) - x12 * x308 * ir0 - x9 * x410 * ir0
+                - x9 * pr59 * ir0.powi(3i32))
             + x8
-                * (u3 * (u5 * x6 * x12 * ir0 - x5 * x483)
-                    - u8 * (x5 * x12 * x410 * ir0.powi(3i32) - u5 * x6 * ir0))
-            + u4 * x12 * x410 * ir0.powi(3i32)) + u3 * (x30 + x31 + x35 - x296)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x483)
+                    - u8 * (x5 * pr27 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr27 * ir0.powi(3i32)) + u3 * (x30 + x31 + x35 - x296)
         + x4
-            * (u4 * (x66 + rf * (x486 - x487)) + u4.powi(2i32) * x479 + u5 * x5 * x485
-                - u5 * (x34 - u5 * x6 * x36)) + u7 * d3 * x482
+            * (u4 * (x66 + rf * (x486 - x487)) + u4.powi(2i32) * x479 + x485 * pr0
+                - u5 * (x34 - x36 * pr1)) + x482 * pr48
         - x3 * (u4 * (x172 + x6 * (x61 - x67 + x484)) + u4 * (x65 + x172 - u4 * x38)));
 }
-/// The named outputs of `INFO.outputs` at a state. 1365 operations.
+/// The named outputs of `INFO.outputs` at a state. 1213 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -3604,10 +3813,15 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr25 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr25;
+    let pr5 = x3 * x7;
+    let pr10 = x2 * x6;
+    let x9 = pr5 - x5 * pr10;
+    let pr48 = x5 * pr5;
+    let x10 = pr10 - pr48;
+    let pr23 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr23;
     let x12 = rr * x2;
     let x13 = d3 * x8;
     let x14 = d1 * x5;
@@ -3625,12 +3839,16 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x26 = l1 * x5;
     let x27 = x25 - x26;
     let x28 = rr - x25 + x26;
-    let x29 = x4 * x16 + x5 * x17;
-    let x30 = x4 * x17 - x5 * x16;
+    let pr42 = x4 * x16;
+    let pr47 = x5 * x17;
+    let x29 = pr42 + pr47;
+    let pr43 = x4 * x17;
+    let pr46 = x5 * x16;
+    let x30 = pr43 - pr46;
     let x31 = x18 * x20 - x19 * x21;
     let x32 = x19 * x20 + x18 * x21;
-    let x33 = x5 * x16 * x31 - x4 * x17 * x31;
-    let x34 = x5 * x17 * x31 + x4 * x16 * x31;
+    let x33 = x31 * pr46 - x31 * pr43;
+    let x34 = x31 * pr47 + x31 * pr42;
     let x35 = x2 * x34 - x3 * x32;
     let x36 = x24.powi(2i32);
     let x37 = rr.powi(2i32) * md;
@@ -3645,24 +3863,30 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x46 = d4_flexible_rider * x30;
     let x47 = d4_flexible_rider * x29;
     let x48 = l5 * x30;
-    let x49 = l7 * x20 * x23 - l8 * x21;
-    let x50 = d5_flexible_rider + l7 * x21 * x23 + l8 * x20;
-    let x51 = l7 * x23 * x33 - l8 * (x5 * x16 * x32 - x4 * x17 * x32);
+    let pr15 = l7 * x23;
+    let x49 = x20 * pr15 - l8 * x21;
+    let x50 = d5_flexible_rider + x21 * pr15 + l8 * x20;
+    let pr20 = x16 * x32;
+    let pr21 = x17 * x32;
+    let x51 = x33 * pr15 - l8 * (x5 * pr20 - x4 * pr21);
     let x52 = x18 * x50 + x19 * x49;
     let x53 = l8 * x31;
-    let x54 = x53 + l7 * x23 * x32;
-    let x55 = l7 * x23 * x34 - l8 * (x5 * x17 * x32 + x4 * x16 * x32);
+    let x54 = x53 + x32 * pr15;
+    let x55 = x34 * pr15 - l8 * (x5 * pr21 + x4 * pr20);
     let x56 = ic31 * x5;
     let x57 = ic31 * x4;
     let x58 = ie11 * x9;
-    let x59 = ie31 * x2 * x4;
+    let pr9 = x2 * x4;
+    let x59 = ie31 * pr9;
     let x60 = x58 + x59;
     let x61 = ie31 * x9;
-    let x62 = ie33 * x2 * x4;
-    let x63 = ie11 * x4 * x6;
+    let x62 = ie33 * pr9;
+    let pr26 = x4 * x6;
+    let x63 = ie11 * pr26;
     let x64 = ie31 * x5;
-    let x65 = ie31 * x4 * x6;
-    let x66 = x2 * ih11 * x30;
+    let x65 = ie31 * pr26;
+    let pr24 = x2 * x30;
+    let x66 = ih11 * pr24;
     let x67 = ih11 * x29;
     let x68 = ih31 * x29;
     let x69 = ij33 * x35;
@@ -3673,32 +3897,44 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x74 = ij22 * x23.powi(2i32);
     let x75 = mc + md + me + mf + mh + mj;
     let x76 = x57 - ic11 * x5;
-    let x77 = x46 - l5 * x29 + l6 * x18 * x30;
-    let x78 = x2 * x19 + x3 * x18 * x29;
+    let pr1 = x18 * x30;
+    let x77 = x46 - l5 * x29 + l6 * pr1;
+    let pr16 = x18 * x29;
+    let x78 = x2 * x19 + x3 * pr16;
     let x79 = x3 * (rr - x47 - x48) - l6 * x78;
-    let x80 = x16 * x22 - x17 * x23 * x32;
-    let x81 = x17 * x22 + x16 * x23 * x32;
+    let x80 = x16 * x22 - x23 * pr21;
+    let x81 = x17 * x22 + x23 * pr20;
     let x82 = x4 * x80 + x5 * x81;
-    let x83 = x46 - l8 * x33 + d5_flexible_rider * x18 * x30 - l7 * x82;
+    let x83 = x46 - l8 * x33 + d5_flexible_rider * pr1 - l7 * x82;
     let x84 = x4 * x81 - x5 * x80;
     let x85 = rr - x47;
+    let pr2 = x23 * x31;
     let x86 = l8 * (x2 * x32 + x3 * x34) - x3 * x85 + d5_flexible_rider * x78
-        - l7 * (x2 * x23 * x31 - x3 * x84);
+        - l7 * (x2 * pr2 - x3 * x84);
     let x87 = x13 + l3 * x8 + x3 * (rr + x14 - x40);
-    let x88 = d1 + x6 * x39;
+    let pr49 = x6 * x39;
+    let x88 = d1 + pr49;
     let x89 = x5 * x38 + x4 * x88;
     let x90 = x13 + x3 * (rr + x14 - x15);
     let x91 = x5 * x88;
     let x92 = rr - x40 + x91;
-    let x93 = x3 * x7 * x39 - x2 * x92;
+    let pr38 = x2 * x92;
+    let x93 = x39 * pr5 - pr38;
     let x94 = rr - x15 + x42;
-    let x95 = d3 * x3 * x7 - x2 * x94;
-    let x96 = rr - x47 - x48 - l6 * x18 * x29;
-    let x97 = x3 * l6 * x19 + x2 * x96;
-    let x98 = rr - x47 - l8 * x34 - d5_flexible_rider * x18 * x29 - l7 * x84;
-    let x99 = d5_flexible_rider * x19 + l8 * x32 - l7 * x23 * x31;
+    let pr30 = d3 * pr5;
+    let pr39 = x2 * x94;
+    let x95 = pr30 - pr39;
+    let x96 = rr - x47 - x48 - l6 * pr16;
+    let pr11 = x3 * x19;
+    let pr51 = l6 * pr11;
+    let pr40 = x2 * x96;
+    let x97 = pr51 + pr40;
+    let x98 = rr - x47 - l8 * x34 - d5_flexible_rider * pr16 - l7 * x84;
+    let x99 = d5_flexible_rider * x19 + l8 * x32 - l7 * pr2;
     let x100 = x2 * x98 + x3 * x99;
-    let x101 = mc * x28 + rr * md;
+    let pr31 = mc * x28;
+    let pr18 = rr * md;
+    let x101 = pr31 + pr18;
     let x102 = x40 - x91;
     let x103 = d4_flexible_rider + l6 * x18;
     let x104 = l5 * x17 + x16 * x103;
@@ -3710,59 +3946,91 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x110 = x17 * x108 - l7 * x80;
     let x111 = x4 * x109 + x5 * x110;
     let x112 = x4 * x110 - x5 * x109;
-    let x113 = x3 * x5 * x7 * x39 - x2 * x6 * x39;
-    let x114 = x2 * x18 - x3 * x19 * x29;
-    let x115 = x18 * x30 * x49 - x19 * x30 * x50;
-    let x116 = x18 * x29 * x49 - x19 * x29 * x50;
+    let x113 = x39 * pr48 - x39 * pr10;
+    let pr37 = x2 * x18;
+    let pr58 = x29 * pr11;
+    let x114 = pr37 - pr58;
+    let pr8 = x19 * x30;
+    let x115 = x49 * pr1 - x50 * pr8;
+    let pr28 = x19 * x29;
+    let x116 = x49 * pr16 - x50 * pr28;
     let x117 = x2 * x52 + x3 * x116;
     let x118 = x2 * x54 + x3 * x55;
-    let x119 = x17 * x23 - x16 * x22 * x32;
-    let x120 = x16 * x23 + x17 * x22 * x32;
+    let x119 = x17 * x23 - x22 * pr20;
+    let x120 = x16 * x23 + x22 * pr21;
     let x121 = x4 * x120 + x5 * x119;
     let x122 = x5 * x120 - x4 * x119;
-    let x123 = x3 * x122 - x2 * x22 * x31;
+    let pr0 = x22 * x31;
+    let x123 = x3 * x122 - x2 * pr0;
     let x124 = x89.powi(2i32);
     let x125 = x2 * (x56 - ic33 * x4);
-    let x126 = x3 * x19 - x2 * x18 * x29;
+    let x126 = pr11 - x2 * pr16;
     let x127 = ih31 * x126;
     let x128 = x66 - x127;
-    let x129 = x3 * x18 + x2 * x19 * x29;
-    let x130 = x2 * ih31 * x30 - ih33 * x126;
-    let x131 = x3 * x23 * x31 + x2 * x84;
+    let x129 = x3 * x18 + x2 * pr28;
+    let x130 = ih31 * pr24 - ih33 * x126;
+    let x131 = x3 * pr2 + x2 * x84;
     let x132 = ij31 * x35 + ij11 * x131;
-    let x133 = x3 * x22 * x31 + x2 * x122;
+    let x133 = x3 * pr0 + x2 * x122;
     let x134 = ij31 * x131;
     let x135 = x69 + x134;
     let x136 = ie22 * x11 + if22 * x11;
     let x137 = ie33 + if11;
     let x138 = x22 * x132;
-    let x139 = ij22 * x23 * x133;
-    let x140 = ih31 * x18 * x30;
-    let x141 = ih33 * x18 * x30;
+    let pr27 = ij22 * x23;
+    let x139 = x133 * pr27;
+    let x140 = ih31 * pr1;
+    let x141 = ih33 * pr1;
     let x142 = ij31 * x33 + ij11 * x82;
     let x143 = ij31 * x82;
     let x144 = x70 + x143;
     let x145 = ie22 + if22;
     let x146 = x22 * x142;
-    let x147 = ij22 * x23 * x121;
-    let x148 = ij31 * x32 - ij11 * x23 * x31;
-    let x149 = ij31 * x23 * x31;
-    let x150 = ij22 * x22 * x23 * x31;
+    let x147 = x121 * pr27;
+    let x148 = ij31 * x32 - ij11 * pr2;
+    let x149 = ij31 * pr2;
+    let x150 = pr0 * pr27;
     let x151 = x22 * x148;
     let x152 = x2 * x85;
     let x153 = x2 * (x14 - x15);
+    let pr29 = u6 * id22;
+    let pr22 = u8 * if22;
+    let pr17 = x39 * x89;
+    let pr19 = x2 * x83;
+    let pr12 = x3 * x83;
+    let pr54 = ih22 * x129;
+    let pr55 = ij22 * x121;
+    let pr44 = x4 * x39;
+    let pr6 = d3 * mf;
+    let pr7 = l6 * mh;
+    let pr14 = l7 * mj;
+    let pr3 = x0 * x3;
+    let pr4 = x1 * x3;
+    let pr32 = me * x7;
+    let pr57 = x22.powi(2i32) * x31.powi(2i32);
+    let pr33 = me * x93;
+    let pr34 = mf * x95;
+    let pr52 = mh * x97;
+    let pr53 = mj * x100;
+    let pr41 = x2 * x101;
+    let pr56 = x19.powi(2i32) * x30.powi(2i32);
+    let pr45 = x5 * x7.powi(2i32);
+    let pr13 = x4 * x7;
+    let pr50 = u11 * l7;
+    let pr35 = x0 * pr13;
+    let pr36 = x1 * pr13;
     out[0usize] = 0.5 * (u6.powi(2i32) * id22)
         + 0.5
             * (u7.powi(2i32) * (ie33 + if11 + me * x39.powi(2i32) + d3.powi(2i32) * mf))
         + 0.5 * (u8.powi(2i32) * if22)
         + u3
-            * (u6 * id22 * x3 + u8 * if22 * x11
+            * (x3 * pr29 + x11 * pr22
                 + 0.5
                     * (u3
                         * (x9 * x60 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
                             + if22 * x11.powi(2i32)
                             + x2
-                                * (x4 * (x61 + x62 + if11 * x2 * x4 - x125) - x2 * x5 * x76
+                                * (x4 * (x61 + x62 + if11 * pr9 - x125) - x76 * pr23
                                     + id11 * x2 + x30 * x128)
                             + x3.powi(2i32) * (ic22 + id22 + x37)
                             + mc * (x36 + x3.powi(2i32) * x28.powi(2i32))
@@ -3772,68 +4040,54 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + ih22 * x129.powi(2i32) + x131 * x132
                             + ij22 * x133.powi(2i32) + x35 * x135 - x126 * x130))
                 + u4
-                    * (mc * x2 * x24 * x28
+                    * (x2 * x24 * pr31
                         + x4
-                            * (x6 * x60 + x2 * x76 + if11 * (x2 * x5 + x6 * x9)
-                                - x7 * x136) + x5 * (x61 + x62 - x125)
-                        + me * (x2 * x89 * x92 - x3 * x7 * x39 * x89)
-                        + mf * (x2 * x44 * x94 - d3 * x3 * x7 * x44) + x29 * x128
-                        + x82 * x132 + x33 * x135
-                        - mh * (x2 * x77 * x96 + x3 * l6 * x19 * x77)
-                        - mj * (x2 * x83 * x98 + x3 * x83 * x99)
-                        - ih22 * x19 * x30 * x129 - x18 * x30 * x130
-                        - ij22 * x121 * x133)
+                            * (x6 * x60 + x2 * x76 + if11 * (pr23 + x6 * x9) - x7 * x136)
+                        + x5 * (x61 + x62 - x125) + me * (x89 * pr38 - pr5 * pr17)
+                        + mf * (x44 * pr39 - x44 * pr30) + x29 * x128 + x82 * x132
+                        + x33 * x135 - mh * (x77 * pr40 + x77 * pr51)
+                        - mj * (x98 * pr19 + x99 * pr12) - pr8 * pr54 - x130 * pr1
+                        - x133 * pr55)
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x136 + x7 * (x58 + x59 + if11 * x9)
                         + mc * (x3 * x24.powi(2i32) - x3 * x27 * x28)
                         + me * (x3 * x89.powi(2i32) - x87 * x102)
                         + mf * (x3 * x44.powi(2i32) - x43 * x90)
-                        + mj * (x3 * x83 * x112 + x86 * x111) + ih22 * x18 * x129
-                        - x19 * x130 + x23 * x31 * x132 + ij22 * x22 * x31 * x133
-                        - x32 * x135 - mh * (x79 * x106 + x3 * x77 * x107))
+                        + mj * (x112 * pr12 + x86 * x111) + x18 * pr54 - x19 * x130
+                        + x132 * pr2 + ij22 * x133 * pr0 - x32 * x135
+                        - mh * (x79 * x106 + x3 * x77 * x107))
                 + u7
-                    * (x61 + x2 * x4 * x137
-                        + me
-                            * (x7 * (x4 * x39 * x87 - x3 * x5 * x39 * x89)
-                                + x2 * x6 * x39 * x89)
-                        + d3 * mf * (x7 * (x4 * x90 - x3 * x5 * x44) + x2 * x6 * x44))
+                    * (x61 + x137 * pr9
+                        + me * (x7 * (x87 * pr44 - pr17 * pr25) + pr10 * pr17)
+                        + (x7 * (x4 * x90 - x44 * pr25) + x44 * pr10) * pr6)
                 + u9
-                    * (x66 - x127
-                        + l6 * mh
-                            * (x2 * x18 * x77 - x3 * x19 * x29 * x77 - x19 * x30 * x79)
-                        + mj * (x2 * x52 * x83 + x3 * x83 * x116 - x86 * x115) + x138
-                        - x139)
-                + u10
-                    * (x138 - x139 + mj * (x2 * x54 * x83 + x3 * x55 * x83 + x51 * x86))
-                + u11
-                    * (x69 + x134
-                        + l7 * mj
-                            * (x3 * x83 * x122 - x86 * x121 - x2 * x22 * x31 * x83))
+                    * (x66 - x127 + (x77 * pr37 - x77 * pr58 - x79 * pr8) * pr7
+                        + mj * (x52 * pr19 + x116 * pr12 - x86 * x115) + x138 - x139)
+                + u10 * (x138 - x139 + mj * (x54 * pr19 + x55 * pr12 + x51 * x86))
+                + u11 * (x69 + x134 + (x122 * pr12 - x86 * x121 - pr0 * pr19) * pr14)
                 - u1
-                    * (rr * md * x0 * x3 - mh * (x1 * x77 - x0 * x79)
-                        - mj * (x1 * x83 + x0 * x86) + mc * (x1 * x24 + x0 * x3 * x28)
+                    * (pr3 * pr18 - mh * (x1 * x77 - x0 * x79)
+                        - mj * (x1 * x83 + x0 * x86) + mc * (x1 * x24 + x28 * pr3)
                         + me * (x0 * x87 + x1 * x89) + mf * (x1 * x44 + x0 * x90))
                 - u2
-                    * (rr * md * x1 * x3 - mc * (x0 * x24 - x1 * x3 * x28)
+                    * (pr4 * pr18 - mc * (x0 * x24 - x28 * pr4)
                         - me * (x0 * x89 - x1 * x87) - mf * (x0 * x44 - x1 * x90)
                         + mh * (x1 * x79 + x0 * x77) + mj * (x0 * x83 - x1 * x86)))
         + u5
-            * (u6 * id22 + u8 * if22 * x6
+            * (pr29 + x6 * pr22
                 + u1
-                    * (mc * (x0 * x27 - x1 * x3 * x24) + mf * (x0 * x43 - x1 * x3 * x44)
-                        + me * (x0 * x102 - x1 * x3 * x89)
-                        + mh * (x0 * x106 - x1 * x3 * x107)
-                        + mj * (x0 * x111 + x1 * x3 * x112))
+                    * (mc * (x0 * x27 - x24 * pr4) + mf * (x0 * x43 - x44 * pr4)
+                        + me * (x0 * x102 - x89 * pr4) + mh * (x0 * x106 - x107 * pr4)
+                        + mj * (x0 * x111 + x112 * pr4))
                 + u2
-                    * (mc * (x1 * x27 + x0 * x3 * x24) + mf * (x1 * x43 + x0 * x3 * x44)
-                        + me * (x1 * x102 + x0 * x3 * x89)
-                        + mh * (x1 * x106 + x0 * x3 * x107)
-                        + mj * (x1 * x111 - x0 * x3 * x112))
+                    * (mc * (x1 * x27 + x24 * pr3) + mf * (x1 * x43 + x44 * pr3)
+                        + me * (x1 * x102 + x89 * pr3) + mh * (x1 * x106 + x107 * pr3)
+                        + mj * (x1 * x111 - x112 * pr3))
                 + u4
-                    * (x7 * (x63 + x64 - d3 * mf * x44 - x4 * x6 * (ie22 - if11 + if22))
-                        + x23 * x31 * x142 - x32 * x144 - me * x7 * x39 * x89
-                        - mj * x99 * x112 - ih22 * x18 * x19 * x30
-                        - ij22 * x22 * x31 * x121 - x19 * (x68 - x141 - l6 * mh * x107))
+                    * (x7 * (x63 + x64 - x44 * pr6 - (ie22 - if11 + if22) * pr26)
+                        + x142 * pr2 - x32 * x144 - pr17 * pr32 - mj * x99 * x112
+                        - ih22 * x19 * pr1 - pr0 * pr55
+                        - x19 * (x68 - x141 - x107 * pr7))
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x36 + x27.powi(2i32))
@@ -3842,24 +4096,19 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + x7.powi(2i32) * (ie11 + if11)
                             + me * (x124 + x102.powi(2i32))
                             + mh * (x106.powi(2i32) + x107.powi(2i32))
-                            + mj * (x111.powi(2i32) + x112.powi(2i32))
-                            + ij22 * x22.powi(2i32) * x31.powi(2i32) - x23 * x31 * x148
-                            + x32 * (x71 - x149)))
+                            + mj * (x111.powi(2i32) + x112.powi(2i32)) + ij22 * pr57
+                            - x148 * pr2 + x32 * (x71 - x149)))
                 + u7
-                    * (ie31 * x7 - me * x7 * (x4 * x39 * x102 + x5 * x39 * x89)
-                        - d3 * mf * x7 * (x4 * x43 + x5 * x44))
+                    * (ie31 * x7 - (x102 * pr44 + x5 * pr17) * pr32
+                        - x7 * (x4 * x43 + x5 * x44) * pr6)
                 - u9
                     * (ih31 * x19 - mj * (x112 * x116 - x111 * x115) + x150 + x151
-                        - l6 * mh * (x19 * x30 * x106 + x19 * x29 * x107))
+                        - (x106 * pr8 + x107 * pr28) * pr7)
                 - u10 * (x150 + x151 - mj * (x51 * x111 + x55 * x112))
-                - u11 * (x71 - x149 - l7 * mj * (x112 * x122 - x111 * x121)))
+                - u11 * (x71 - x149 - (x112 * x122 - x111 * x121) * pr14))
         + u4
-            * (u1
-                * (me * x1 * x93 + mf * x1 * x95 - x1 * mh * x97 - x1 * mj * x100
-                    - x1 * x2 * x101)
-                + u2
-                    * (x0 * x2 * x101 + x0 * mh * x97 + x0 * mj * x100 - me * x0 * x93
-                        - mf * x0 * x95)
+            * (u1 * (x1 * pr33 + x1 * pr34 - x1 * pr52 - x1 * pr53 - x1 * pr41)
+                + u2 * (x0 * pr41 + x0 * pr52 + x0 * pr53 - x0 * pr33 - x0 * pr34)
                 + 0.5
                     * (u4
                         * (id11 + mc * x28.powi(2i32) + x37
@@ -3871,70 +4120,54 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + mf * (d3.powi(2i32) * x7.powi(2i32) + x94.powi(2i32))
                             + mh * (l6.powi(2i32) * x19.powi(2i32) + x96.powi(2i32))
                             + mj * (x98.powi(2i32) + x99.powi(2i32)) + x29 * (x67 - x140)
-                            + ih22 * x19.powi(2i32) * x30.powi(2i32) + x82 * x142
-                            + ij22 * x121.powi(2i32) + x33 * x144
-                            - x18 * x30 * (x68 - x141)))
+                            + ih22 * pr56 + x82 * x142 + ij22 * x121.powi(2i32)
+                            + x33 * x144 - (x68 - x141) * pr1))
                 + u7
-                    * (x65 + x5 * x137
-                        + me * (x6 * x39 * x92 + x5 * x7.powi(2i32) * x39.powi(2i32))
-                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x94))
+                    * (x65 + x5 * x137 + me * (x92 * pr49 + x39.powi(2i32) * pr45)
+                        + (d3 * pr45 + x6 * x94) * pr6)
                 + u9
-                    * (x67 - x140 + l6 * mh * (l6 * x19.powi(2i32) * x29 - x18 * x96)
-                        + x146 - mj * (x52 * x98 + x99 * x116) + x147)
+                    * (x67 - x140 + (l6 * x19.powi(2i32) * x29 - x18 * x96) * pr7 + x146
+                        - mj * (x52 * x98 + x99 * x116) + x147)
                 + u10 * (x146 + x147 - mj * (x54 * x98 + x55 * x99))
-                + u11 * (x70 + x143 + l7 * mj * (x22 * x31 * x98 - x99 * x122))
-                - u8 * if22 * x4 * x7)
+                + u11 * (x70 + x143 + (x98 * pr0 - x99 * x122) * pr14) - pr13 * pr22)
         + u1
             * (0.5 * (u1 * x75)
-                + mj
-                    * (u10 * (x0 * x51 + x1 * x118) + u11 * l7 * (x1 * x123 - x0 * x121))
-                + u9
-                    * (l6 * mh * (x1 * x114 + x0 * x19 * x30)
-                        + mj * (x1 * x117 - x0 * x115))
-                - u7
-                    * (me * (x0 * x4 * x7 * x39 - x1 * x113)
-                        + d3 * mf * (x0 * x4 * x7 + x1 * x10)))
+                + mj * (u10 * (x0 * x51 + x1 * x118) + (x1 * x123 - x0 * x121) * pr50)
+                + u9 * ((x1 * x114 + x0 * pr8) * pr7 + mj * (x1 * x117 - x0 * x115))
+                - u7 * (me * (x39 * pr35 - x1 * x113) + (pr35 + x1 * x10) * pr6))
         + u2
             * (0.5 * (u2 * x75)
-                + mj
-                    * (u10 * (x1 * x51 - x0 * x118) - u11 * l7 * (x1 * x121 + x0 * x123))
-                + u7
-                    * (d3 * mf * (x0 * x10 - x1 * x4 * x7)
-                        - me * (x1 * x4 * x7 * x39 + x0 * x113))
-                + u9
-                    * (l6 * mh * (x1 * x19 * x30 - x0 * x114)
-                        - mj * (x1 * x115 + x0 * x117)))
+                + mj * (u10 * (x1 * x51 - x0 * x118) - (x1 * x121 + x0 * x123) * pr50)
+                + u7 * ((x0 * x10 - pr36) * pr6 - me * (x39 * pr36 + x0 * x113))
+                + u9 * ((x1 * pr8 - x0 * x114) * pr7 - mj * (x1 * x115 + x0 * x117)))
         + u9
             * (0.5
                 * (u9
                     * (ih11 + x73 + x74
                         + l6.powi(2i32) * mh
-                            * (x18.powi(2i32) + x19.powi(2i32) * x30.powi(2i32)
-                                + x19.powi(2i32) * x29.powi(2i32))
+                            * (x18.powi(2i32) + pr56 + x19.powi(2i32) * x29.powi(2i32))
                         + mj * (x52.powi(2i32) + x115.powi(2i32) + x116.powi(2i32))))
                 + u10 * (x73 + x74 + mj * (x52 * x54 + x55 * x116 - x51 * x115))
-                + u11 * (x72 + l7 * mj * (x115 * x121 + x116 * x122 - x22 * x31 * x52)))
+                + u11 * (x72 + (x115 * x121 + x116 * x122 - x52 * pr0) * pr14))
         + u10
             * (0.5
                 * (u10
                     * (mj * (x51.powi(2i32) + x54.powi(2i32) + x55.powi(2i32)) + x73
                         + x74))
-                + u11 * (x72 + l7 * mj * (x55 * x122 - x22 * x31 * x54 - x51 * x121)))
+                + u11 * (x72 + (x55 * x122 - x54 * pr0 - x51 * x121) * pr14))
         + 0.5
             * (u11.powi(2i32)
                 * (ij33
-                    + l7.powi(2i32) * mj
-                        * (x121.powi(2i32) + x22.powi(2i32) * x31.powi(2i32)
-                            + x122.powi(2i32))));
-    out[1usize] = rr * md * g * x2
+                    + l7.powi(2i32) * mj * (x121.powi(2i32) + pr57 + x122.powi(2i32))));
+    out[1usize] = g * x2 * pr18
         + stiffness_factor
             * (0.5 * (d5_flexible_rider.powi(2i32) * k9 * x19.powi(2i32))
                 + 0.5 * (q10.powi(2i32) * k10) + 0.5 * (q11.powi(2i32) * k11))
-        + mc * g * (x12 - x2 * x27) + me * g * (x12 - l4 * x2 * x4 - x9 * x39 + x153)
-        + mf * g * (x12 - d3 * x9 + x153) - g * mh * (x2 * l5 * x30 - x152 - l6 * x126)
+        + mc * g * (x12 - x2 * x27) + me * g * (x12 - l4 * pr9 - x9 * x39 + x153)
+        + mf * g * (x12 - d3 * x9 + x153) - g * mh * (l5 * pr24 - x152 - l6 * x126)
         - g * mj * (l8 * x35 - x152 + l7 * x131 - d5_flexible_rider * x126);
 }
-/// Holonomic constraint residuals `f_h(q)`. 31 operations.
+/// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
 pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let q4 = q[3usize];
@@ -3950,14 +4183,15 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x2 = q5.sin();
     let x3 = q7.cos();
     let x4 = q7.sin();
-    let x5 = x1 * x3 + x0 * x2 * x4;
+    let pr0 = x0 * x2;
+    let x5 = x1 * x3 + x4 * pr0;
     let x6 = -(x5.powi(2i32) - 1.0);
     let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+    fh[0usize] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
         + rf * (ir0 - x5.powi(2i32) * ir0);
 }
-/// `df_h/dq`, row-major. 82 operations.
+/// `df_h/dq`, row-major. 78 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]) {
     let q4 = q[3usize];
@@ -3974,18 +4208,21 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]
     let x3 = q5.sin();
     let x4 = q7.cos();
     let x5 = q7.sin();
-    let x6 = x1 * x5 - x0 * x3 * x4;
-    let x7 = x0 * x4 - x1 * x3 * x5;
-    let x8 = x1 * x4 + x0 * x3 * x5;
+    let pr0 = x0 * x3;
+    let x6 = x1 * x5 - x4 * pr0;
+    let pr1 = x1 * x3;
+    let x7 = x0 * x4 - x5 * pr1;
+    let x8 = x1 * x4 + x5 * pr0;
     let x9 = -(x8.powi(2i32) - 1.0);
     let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
     jac[0usize] = 0.0;
     jac[1usize] = 0.0;
     jac[2usize] = 0.0;
-    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4) + x1 * (rr + d1 * x3 - d2 * x2)
+    let pr3 = x7 * x8;
+    jac[3usize] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
         - rf
-            * (2.0 * (x7 * x8 * ir0) - x7 * x8 * ir0.powi(3i32)
+            * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3i32)
                 + x7 * x8.powi(3i32) * ir0.powi(3i32));
     jac[4usize] = -(x0
         * (d2 * x3
@@ -3995,16 +4232,17 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]
                         * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x8 * ir0)))));
     jac[5usize] = 0.0;
+    let pr2 = x6 * x8;
     jac[6usize] = d3 * x8
         - rf
-            * (x6 * x8 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x6 * x8 * ir0));
+            * (pr2 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr2 * ir0));
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
     jac[9usize] = 0.0;
     jac[10usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 15071 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 12950 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -4111,21 +4349,28 @@ pub fn dynamics_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
+    let pr68 = x2 * x7;
+    let x8 = pr68;
+    let pr31 = x3 * x5;
+    let x9 = x6 * pr31;
     let x10 = x8 + x9;
-    let x11 = x3 * x7 - x2 * x5 * x6;
-    let x12 = x2 * x6;
-    let x13 = x3 * x5 * x7;
+    let pr289 = x3 * x7;
+    let pr36 = x2 * x5;
+    let x11 = pr289 - x6 * pr36;
+    let pr88 = x2 * x6;
+    let x12 = pr88;
+    let x13 = x7 * pr31;
     let x14 = x12 - x13;
-    let x15 = x3 * x6 + x2 * x5 * x7;
+    let pr288 = x3 * x6;
+    let pr305 = x7 * pr36;
+    let x15 = pr288 + pr305;
     let x16 = -(x15.powi(2i32) - 1.0);
     let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
     let x17 = ir0;
     let x18 = rr * x3;
-    let x19 = x3 * x5;
-    let x20 = x2 * x5;
+    let x19 = pr31;
+    let x20 = pr36;
     let x21 = d1 * x4;
     let x22 = d2 * x5;
     let x23 = x21 + x22;
@@ -4133,9 +4378,12 @@ pub fn dynamics_jacobian(
     let x25 = d3 * x11;
     let x26 = d1 * x5;
     let x27 = d2 * x4;
-    let x28 = d3 * x7;
+    let pr15 = d3 * x7;
+    let x28 = pr15;
     let x29 = d3 * x6;
-    let x30 = rf * x7 * x15 * ir0;
+    let pr65 = rf * x7;
+    let pr312 = x15 * pr65;
+    let x30 = pr312 * ir0;
     let x31 = lam_.cos();
     let x32 = lam_.sin();
     let x33 = q9.cos();
@@ -4144,13 +4392,18 @@ pub fn dynamics_jacobian(
     let x36 = q10.sin();
     let x37 = q11.cos();
     let x38 = q11.sin();
-    let x39 = d5_flexible_rider * x34;
-    let x40 = d5_flexible_rider * x33;
-    let x41 = u5 * d2 * x4;
-    let x42 = u7 * d3 * x4 * x7;
+    let pr143 = d5_flexible_rider * x34;
+    let x39 = pr143;
+    let pr324 = d5_flexible_rider * x33;
+    let x40 = pr324;
+    let pr11 = u5 * x4;
+    let x41 = d2 * pr11;
+    let pr5 = x4 * x7;
+    let pr168 = u7 * d3;
+    let x42 = pr5 * pr168;
     let x43 = d1 + x29 + x30;
     let x44 = x5 * x43;
-    let x45 = d2 * x3 * x5;
+    let x45 = d2 * pr31;
     let x46 = d3 * x14;
     let x47 = l1 * x4;
     let x48 = l2 * x5;
@@ -4160,18 +4413,26 @@ pub fn dynamics_jacobian(
     let x52 = x50 - x51;
     let x53 = u3 * x49;
     let x54 = rr - x50 + x51;
-    let x55 = x1 * x4 + x0 * x3 * x5;
-    let x56 = x0 * x5 + x1 * x3 * x4;
-    let x57 = x1 * x5 - x0 * x3 * x4;
+    let pr276 = x1 * x4;
+    let pr13 = x0 * x3;
+    let x55 = pr276 + x5 * pr13;
+    let pr14 = x1 * x3;
+    let x56 = x0 * x5 + x4 * pr14;
+    let x57 = x1 * x5 - x4 * pr13;
     let x58 = x1 * x49;
     let x59 = x0 * x49;
-    let x60 = x4 * x31;
-    let x61 = x5 * x32;
+    let pr70 = x4 * x31;
+    let x60 = pr70;
+    let pr73 = x5 * x32;
+    let x61 = pr73;
     let x62 = x60 + x61;
-    let x63 = x4 * x32;
-    let x64 = x5 * x31;
+    let pr71 = x4 * x32;
+    let x63 = pr71;
+    let pr72 = x5 * x31;
+    let x64 = pr72;
     let x65 = x63 - x64;
-    let x66 = x2 * x33;
+    let pr281 = x2 * x33;
+    let x66 = pr281;
     let x67 = x2 * x34;
     let x68 = x33 * x35;
     let x69 = x34 * x36;
@@ -4179,13 +4440,15 @@ pub fn dynamics_jacobian(
     let x71 = x34 * x35;
     let x72 = x33 * x36;
     let x73 = x71 + x72;
-    let x74 = x5 * x31 * x73;
-    let x75 = x4 * x32 * x73;
+    let x74 = x73 * pr72;
+    let x75 = x73 * pr71;
     let x76 = x74 - x75;
-    let x77 = x5 * x32 * x73 + x4 * x31 * x73;
-    let x78 = x5 * x31 * x70 - x4 * x32 * x70;
-    let x79 = x5 * x32 * x70;
-    let x80 = x4 * x31 * x70;
+    let x77 = x73 * pr73 + x73 * pr70;
+    let pr29 = x31 * x70;
+    let pr30 = x32 * x70;
+    let x78 = x5 * pr29 - x4 * pr30;
+    let x79 = x5 * pr30;
+    let x80 = x4 * pr29;
     let x81 = x79 + x80;
     let x82 = x2 * x70 - x3 * x77;
     let x83 = x3 * x70;
@@ -4197,110 +4460,143 @@ pub fn dynamics_jacobian(
     let x89 = x2 * x81 - x3 * x73;
     let x90 = x0 * x78 + x1 * x88;
     let x91 = x1 * x78 - x0 * x88;
-    let x92 = mc * (x0 * x52 - x1 * x3 * x49);
-    let x93 = mc * (x1 * x52 + x0 * x3 * x49);
-    let x94 = l3 * x4 * x6;
+    let x92 = mc * (x0 * x52 - x49 * pr14);
+    let x93 = mc * (x1 * x52 + x49 * pr13);
+    let pr26 = x4 * x6;
+    let x94 = l3 * pr26;
     let x95 = l4 * x5;
     let x96 = x94 + x95;
     let x97 = l3 * x10;
-    let x98 = l4 * x3 * x4;
+    let pr23 = x3 * x4;
+    let x98 = l4 * pr23;
     let x99 = l3 * x11;
-    let x100 = l4 * x2 * x4;
+    let pr25 = x2 * x4;
+    let x100 = l4 * pr25;
     let x101 = l4 * x4;
-    let x102 = l3 * x5 * x6;
+    let pr51 = x5 * x6;
+    let x102 = l3 * pr51;
     let x103 = u5 * d2;
-    let x104 = u7 * l3 * x4 * x7;
-    let x105 = u7 * l3 * x5 * x7;
+    let pr244 = u7 * l3;
+    let x104 = pr5 * pr244;
+    let pr108 = x5 * x7;
+    let x105 = pr108 * pr244;
     let x106 = d2 + l4;
     let x107 = d3 + l3;
     let x108 = x4 * x106;
     let x109 = x5 * x106;
-    let x110 = x0 * x4 * x7 * x107;
-    let x111 = x1 * x4 * x7 * x107;
-    let x112 = u5 * d2 * x5;
-    let x113 = u7 * d3 * x6;
-    let x114 = u7 * d3 * x7;
+    let pr49 = x107 * pr5;
+    let x110 = x0 * pr49;
+    let x111 = x1 * pr49;
+    let pr9 = u5 * x5;
+    let pr249 = d2 * pr9;
+    let x112 = pr249;
+    let x113 = x6 * pr168;
+    let x114 = u7 * pr15;
     let x115 = d1 + x29;
-    let x116 = d3 * x3 * x7;
+    let pr190 = x3 * pr15;
+    let x116 = pr190;
     let x117 = x5 * x115;
     let x118 = x27 - x117;
-    let x119 = u7.powi(2i32) * d3 * x7;
+    let x119 = u7.powi(2i32) * pr15;
     let x120 = x4 * x115;
     let x121 = x22 + x120;
-    let x122 = mf * (x0 * x118 - x1 * x3 * x121);
-    let x123 = mf * (x1 * x118 + x0 * x3 * x121);
-    let x124 = d4_flexible_rider * x65;
+    let x122 = mf * (x0 * x118 - x121 * pr14);
+    let x123 = mf * (x1 * x118 + x121 * pr13);
+    let pr323 = d4_flexible_rider * x65;
+    let x124 = pr323;
     let x125 = d4_flexible_rider * x62;
     let x126 = d4_flexible_rider * x32;
     let x127 = d4_flexible_rider * x31;
     let x128 = l5 * x62;
-    let x129 = x3 * l5 * x65;
-    let x130 = x2 * l5 * x65;
+    let pr57 = x3 * x65;
+    let x129 = l5 * pr57;
+    let pr32 = x2 * x65;
+    let x130 = l5 * pr32;
     let x131 = l5 * x65;
     let x132 = l5 * x31;
-    let x133 = l6 * x32 * x33;
+    let pr113 = l6 * x33;
+    let x133 = x32 * pr113;
     let x134 = l5 * x32;
-    let x135 = l6 * x31 * x33;
-    let x136 = u9 * l6 * x33;
-    let x137 = u9 * l6 * x32 * x34;
-    let x138 = u9 * l6 * x31 * x34;
-    let x139 = x2 * u9 * x33;
+    let x135 = x31 * pr113;
+    let pr37 = u9 * x33;
+    let x136 = l6 * pr37;
+    let pr33 = l6 * x34;
+    let pr197 = u9 * x32;
+    let x137 = pr33 * pr197;
+    let pr196 = u9 * x31;
+    let x138 = pr33 * pr196;
+    let x139 = x2 * pr37;
     let x140 = x127 + x134 + x135;
     let x141 = x126 - x132 + x133;
-    let x142 = x3 * l6 * x34;
-    let x143 = u9.powi(2i32) * l6 * x34;
+    let pr292 = x3 * pr33;
+    let x142 = pr292;
+    let x143 = u9.powi(2i32) * pr33;
     let x144 = l8 * x78;
     let x145 = l8 * x88;
     let x146 = l8 * x89;
     let x147 = l8 * x73;
     let x148 = l8 * x81;
-    let x149 = l8 * x32 * x70;
-    let x150 = l8 * x31 * x70;
-    let x151 = l7 * x35 * x38;
+    let x149 = l8 * pr30;
+    let x150 = l8 * pr29;
+    let pr47 = l7 * x38;
+    let x151 = x35 * pr47;
     let x152 = l8 * x36;
     let x153 = x151 - x152;
-    let x154 = l7 * x36 * x38;
+    let x154 = x36 * pr47;
     let x155 = l8 * x35;
     let x156 = x154 + x155;
-    let x157 = u9 * x153;
-    let x158 = u9 * x34 * x153;
-    let x159 = u11 * l7 * x35 * x37;
-    let x160 = u11 * l7 * x36 * x37;
-    let x161 = u11 * l7 * x37;
-    let x162 = u11 * x32 * x38;
-    let x163 = u11 * x31 * x38;
+    let pr75 = u9 * x153;
+    let x157 = pr75;
+    let pr45 = u9 * x34;
+    let x158 = x153 * pr45;
+    let pr7 = l7 * x37;
+    let pr201 = u11 * pr7;
+    let x159 = x35 * pr201;
+    let x160 = x36 * pr201;
+    let x161 = pr201;
+    let pr90 = u11 * x38;
+    let x162 = x32 * pr90;
+    let x163 = x31 * pr90;
     let x164 = d5_flexible_rider + x154 + x155;
-    let x165 = l7 * x38 * x78;
+    let x165 = x78 * pr47;
     let x166 = l8 * x76;
     let x167 = x165 - x166;
     let x168 = l8 * x82;
-    let x169 = l7 * x38 * x88;
+    let x169 = x88 * pr47;
     let x170 = x168 + x169;
     let x171 = x33 * x164;
     let x172 = x34 * x153;
     let x173 = x171 + x172;
     let x174 = l8 * x70;
-    let x175 = l7 * x38 * x73;
+    let pr22 = x38 * x73;
+    let x175 = l7 * pr22;
     let x176 = x174 + x175;
-    let x177 = l7 * x38 * x81;
+    let x177 = x81 * pr47;
     let x178 = l8 * x77;
     let x179 = x177 - x178;
     let x180 = x33 * x153;
     let x181 = x180 - x34 * x164;
-    let x182 = l7 * x38 * x70;
+    let pr2 = x38 * x70;
+    let pr333 = l7 * pr2;
+    let x182 = pr333;
     let x183 = x147 - x182;
-    let x184 = u3 * x2 * x5;
-    let x185 = u3 * x3;
-    let x186 = u3 * x2 * x4;
-    let x187 = u4 * x4;
-    let x188 = u4 * x5;
+    let pr8 = u3 * x2;
+    let x184 = x5 * pr8;
+    let pr6 = u3 * x3;
+    let x185 = pr6;
+    let x186 = x4 * pr8;
+    let pr99 = u4 * x4;
+    let x187 = pr99;
+    let pr56 = u4 * x5;
+    let x188 = pr56;
     let x189 = x184 - x187;
     let x190 = x186 + x188;
     let x191 = u5 + x185;
     let x192 = x5 * x190;
     let x193 = x4 * x189;
     let x194 = x192 - x193;
-    let x195 = x2 * x191;
+    let pr182 = x2 * x191;
+    let x195 = pr182;
     let x196 = x5 * x189;
     let x197 = x4 * x190;
     let x198 = x196 + x197;
@@ -4316,30 +4612,36 @@ pub fn dynamics_jacobian(
     let x208 = x191 * x206;
     let x209 = x191 * x203;
     let x210 = ic11 * x4;
-    let x211 = ic31 * x5;
+    let pr261 = ic31 * x5;
+    let x211 = pr261;
     let x212 = x210 + x211;
-    let x213 = ic31 * x4;
+    let pr260 = ic31 * x4;
+    let x213 = pr260;
     let x214 = ic33 * x5;
     let x215 = x213 + x214;
     let x216 = u5 + u6 + x185;
     let x217 = x2 * x216;
     let x218 = u3 * x11;
-    let x219 = u3 * x15;
-    let x220 = u4 * x4 * x6;
-    let x221 = u4 * x4 * x7;
-    let x222 = u5 * x7;
-    let x223 = u5 * x6;
+    let pr221 = u3 * x15;
+    let x219 = pr221;
+    let x220 = u4 * pr26;
+    let pr238 = u4 * pr5;
+    let x221 = pr238;
+    let pr240 = u5 * x7;
+    let x222 = pr240;
+    let pr166 = u5 * x6;
+    let x223 = pr166;
     let x224 = x218 + x220 + x222;
     let x225 = x219 - x221 + x223;
     let x226 = u7 + x186 + x188;
     let x227 = x5 * x226;
     let x228 = x10 * x224;
     let x229 = x14 * x225;
-    let x230 = x3 * x4 * x226;
+    let x230 = x226 * pr23;
     let x231 = x228 + x229 - x230;
     let x232 = x11 * x224;
     let x233 = x15 * x225;
-    let x234 = x2 * x4 * x226;
+    let x234 = x226 * pr25;
     let x235 = x7 * x224;
     let x236 = x6 * x225;
     let x237 = x235 + x236;
@@ -4352,27 +4654,32 @@ pub fn dynamics_jacobian(
     let x244 = ie11 * x224;
     let x245 = ie31 * x226;
     let x246 = x244 + x245;
-    let x247 = ie22 * x225;
-    let x248 = ie31 * x224;
+    let pr264 = ie22 * x225;
+    let x247 = pr264;
+    let pr265 = ie31 * x224;
+    let x248 = pr265;
     let x249 = ie33 * x226;
     let x250 = x248 + x249;
     let x251 = x225 * x250;
-    let x252 = ie22 * x225 * x226;
+    let x252 = x226 * pr264;
     let x253 = x226 * x246;
     let x254 = x224 * x250;
-    let x255 = ie22 * x224 * x225;
+    let pr174 = ie22 * x224;
+    let x255 = x225 * pr174;
     let x256 = x225 * x246;
     let x257 = ie11 * x11;
-    let x258 = ie31 * x2 * x4;
+    let pr176 = ie31 * pr25;
+    let x258 = pr176;
     let x259 = x257 + x258;
     let x260 = ie22 * x15;
     let x261 = ie31 * x11;
-    let x262 = ie33 * x2 * x4;
+    let x262 = ie33 * pr25;
     let x263 = x261 + x262;
-    let x264 = ie11 * x4 * x6;
-    let x265 = ie31 * x5;
+    let x264 = ie11 * pr26;
+    let pr175 = ie31 * x5;
+    let x265 = pr175;
     let x266 = x264 + x265;
-    let x267 = ie31 * x4 * x6;
+    let x267 = ie31 * pr26;
     let x268 = ie33 * x5;
     let x269 = x267 + x268;
     let x270 = u8 + x219 - x221 + x223;
@@ -4384,21 +4691,27 @@ pub fn dynamics_jacobian(
     let x276 = x7 * x270;
     let x277 = x239 - x276;
     let x278 = if22 * x270;
-    let x279 = if22 * x226 * x270;
-    let x280 = if22 * x224 * x270;
+    let pr130 = if22 * x226;
+    let x279 = x270 * pr130;
+    let pr266 = if22 * x224;
+    let x280 = x270 * pr266;
     let x281 = if11 * x11;
-    let x282 = if22 * x15;
+    let pr87 = if22 * x15;
+    let x282 = pr87;
     let x283 = u4 * x62;
-    let x284 = u5 * x33;
-    let x285 = u5 * x34;
-    let x286 = u9 + u3 * x2 * x65 + x283;
+    let pr100 = u5 * x33;
+    let x284 = pr100;
+    let pr60 = u5 * x34;
+    let x285 = pr60;
+    let x286 = u9 + x65 * pr8 + x283;
     let x287 = x62 * x286;
     let x288 = x65 * x286;
-    let x289 = x3 * u9 * x33;
+    let x289 = x3 * pr37;
     let x290 = ih11 * x286;
     let x291 = ih31 * x286;
     let x292 = ih11 * x62;
-    let x293 = ih31 * x62;
+    let pr209 = ih31 * x62;
+    let x293 = pr209;
     let x294 = u3 * x89;
     let x295 = u4 * x78;
     let x296 = u5 * x73;
@@ -4408,8 +4721,9 @@ pub fn dynamics_jacobian(
     let x300 = x81 * x297;
     let x301 = x36 * x297;
     let x302 = x35 * x297;
-    let x303 = u11 * x31 * x37;
-    let x304 = u11 * x32 * x37;
+    let pr322 = u11 * x37;
+    let x303 = x31 * pr322;
+    let x304 = x32 * pr322;
     let x305 = ij31 * x297;
     let x306 = ij33 * x297;
     let x307 = ij31 * x78;
@@ -4418,32 +4732,35 @@ pub fn dynamics_jacobian(
     let x310 = x4 * d5_lateral;
     let x311 = x5 * d4_lateral;
     let x312 = rr - x310 + x311;
-    let x313 = d5_flexible_rider * x33 * x65;
-    let x314 = d5_flexible_rider * x33 * x62;
-    let x315 = u4 * d4_flexible_rider * x65;
-    let x316 = x3 * d4_flexible_rider * x65;
+    let pr3 = x33 * x65;
+    let x313 = d5_flexible_rider * pr3;
+    let pr10 = x33 * x62;
+    let x314 = d5_flexible_rider * pr10;
+    let pr122 = u4 * x65;
+    let x315 = d4_flexible_rider * pr122;
+    let x316 = d4_flexible_rider * pr57;
     let x317 = x0 * x121;
-    let x318 = x0 * x179 - x1 * x3 * x167;
+    let x318 = x0 * x179 - x167 * pr14;
     let x319 = l3 * x14;
     let x320 = x46 + x319;
-    let x321 = x2 * u9 * x34;
-    let x322 = u9 * x33 * x153;
-    let x323 = d5_flexible_rider * x31 * x34;
-    let x324 = d5_flexible_rider * x32 * x34;
-    let x325 = x144 + l7 * x38 * x76;
-    let x326 = x148 + l7 * x38 * x77;
+    let x321 = x2 * pr45;
+    let x322 = x153 * pr37;
+    let x323 = x31 * pr143;
+    let x324 = x32 * pr143;
+    let x325 = x144 + x76 * pr47;
+    let x326 = x148 + x77 * pr47;
     let x327 = x34 * x156;
     let x328 = x180 - x327;
     let x329 = x1 * x121;
-    let x330 = x1 * x179 + x0 * x3 * x167;
+    let x330 = x1 * x179 + x167 * pr13;
     let x331 = u3 * x14;
     let x332 = ie11 * x10;
-    let x333 = ie31 * x3 * x4;
+    let x333 = ie31 * pr23;
     let x334 = x332 - x333;
     let x335 = ie31 * x10;
-    let x336 = ie33 * x3 * x4;
+    let x336 = ie33 * pr23;
     let x337 = x335 - x336;
-    let x338 = x3 * ih11 * x65;
+    let x338 = ih11 * pr57;
     let x339 = ij33 * x88;
     let x340 = ic33 * x189;
     let x341 = x201 + x340;
@@ -4454,74 +4771,89 @@ pub fn dynamics_jacobian(
     let x346 = x190 * x344;
     let x347 = x190 * x206;
     let x348 = x189 * x341;
-    let x349 = u4 * x3 * x4 * x6;
-    let x350 = u4 * x3 * x4 * x7;
+    let pr20 = u4 * x3;
+    let x349 = pr20 * pr26;
+    let x350 = pr5 * pr20;
     let x351 = x189 * x246;
-    let x352 = u4 * x65;
-    let x353 = u3 * x2 * x62 - x352;
+    let x352 = pr122;
+    let x353 = x62 * pr8 - x352;
     let x354 = x65 * x353;
-    let x355 = u3 * x2 * x78 - u4 * x81;
+    let x355 = x78 * pr8 - u4 * x81;
     let x356 = x88 * x355;
     let x357 = x14 * x224;
     let x358 = x10 * x225;
     let x359 = ie31 * x225.powi(2i32);
-    let x360 = ie22 * x224 * x226;
-    let x361 = ie11 * x225 * x226;
-    let x362 = ie31 * x224 * x225;
+    let x360 = x226 * pr174;
+    let pr173 = ie11 * x225;
+    let x361 = x226 * pr173;
+    let x362 = x225 * pr265;
     let x363 = ie11 * x225.powi(2i32);
     let x364 = x224 * x246;
     let x365 = x10 * x270;
     let x366 = x357 + x365;
     let x367 = x358 - x365;
-    let x368 = if22 * x224 * x226;
+    let x368 = x224 * pr130;
     let x369 = x235 - x274;
     let x370 = u3 * x85;
     let x371 = u4 * x76;
     let x372 = u5 * x70;
     let x373 = x370 + x371 + x372;
-    let x374 = d5_flexible_rider * x34 * x65;
+    let pr1 = x34 * x65;
+    let x374 = d5_flexible_rider * pr1;
     let x375 = ij33 * x85;
-    let x376 = x1 * x2 * fcl * x312;
-    let x377 = x0 * x2 * fcl * x309;
-    let x378 = ic11 * x5;
+    let pr79 = x1 * x2;
+    let pr314 = fcl * x312;
+    let x376 = pr79 * pr314;
+    let pr67 = x0 * x2;
+    let x377 = fcl * x309 * pr67;
+    let pr258 = ic11 * x5;
+    let x378 = pr258;
     let x379 = x213 - x378;
-    let x380 = ic33 * x4;
+    let pr259 = ic33 * x4;
+    let x380 = pr259;
     let x381 = x211 - x380;
-    let x382 = ie11 * x5 * x6;
+    let x382 = ie11 * pr51;
     let x383 = ie31 * x4;
-    let x384 = ie31 * x5 * x6;
+    let x384 = ie31 * pr51;
     let x385 = ih11 * x65;
     let x386 = ih31 * x65;
     let x387 = ij33 * x81;
-    let x388 = d5_flexible_rider * x34 * x62;
+    let pr4 = x34 * x62;
+    let x388 = d5_flexible_rider * pr4;
     let x389 = ij33 * x76;
     let x390 = ij33 * x70;
     let x391 = x173 * x183;
     let x392 = ij31 * x38;
-    let x393 = u9 * d5_flexible_rider * x33;
-    let x394 = 2.0 * (u4 * x49) + 2.0 * (u3 * x2 * x52);
+    let x393 = d5_flexible_rider * pr37;
+    let pr165 = u4 * x49;
+    let x394 = 2.0 * pr165 + 2.0 * (x52 * pr8);
     let x395 = u5 * x106;
-    let x396 = u5 * x5 * x115;
+    let x396 = x115 * pr9;
     let x397 = 2.0 * x103 - 2.0 * x114;
-    let x398 = u5 * x4 * x115;
-    let x399 = u7 * x4 * x6 * x107;
-    let x400 = u7 * x7 * x107;
+    let x398 = x115 * pr11;
+    let pr19 = x6 * x107;
+    let pr101 = u7 * pr19;
+    let x399 = x4 * pr101;
+    let pr12 = x7 * x107;
+    let x400 = u7 * pr12;
     let x401 = u10 * l8;
     let x402 = 2.0 * x161 - 2.0 * x401;
-    let x403 = x3 * x5 * x194;
-    let x404 = x3 * x4 * x194;
+    let x403 = x194 * pr31;
+    let x404 = x194 * pr23;
     let x405 = x3 * x206;
     let x406 = u7 * x15;
     let x407 = x7 * x11;
-    let x408 = x6 * x15;
+    let pr137 = x6 * x15;
+    let x408 = pr137;
     let x409 = x6 * x11;
-    let x410 = x7 * x15;
+    let pr303 = x7 * x15;
+    let x410 = pr303;
     let x411 = x409 - x410;
     let x412 = u5 * x411;
     let x413 = x15 * x250;
     let x414 = x225 * x263;
     let x415 = u7 * x11;
-    let x416 = x2 * x4 * x246;
+    let x416 = x246 * pr25;
     let x417 = x226 * x259;
     let x418 = x11 * x250;
     let x419 = x224 * x263;
@@ -4529,59 +4861,64 @@ pub fn dynamics_jacobian(
     let x421 = x225 * x259;
     let x422 = x81 * x89;
     let x423 = x191 * x215;
-    let x424 = ic22 * x5 * x191;
-    let x425 = x196 + x197 - 2.0 * (u3 * x2);
+    let pr128 = ic22 * x191;
+    let x424 = x5 * pr128;
+    let x425 = x196 + x197 - 2.0 * pr8;
     let x426 = ic22 * x425;
     let x427 = x5 * x203;
     let x428 = x190 * x212;
     let x429 = x189 * x215;
     let x430 = x4 * x206;
-    let x431 = id22 * x5 * x216;
+    let pr129 = id22 * x216;
+    let x431 = x5 * pr129;
     let x432 = x225 * x269;
-    let x433 = x4 * x7 * x250;
-    let x434 = u7 * x4 * x6;
-    let x435 = u5 * x5 * x7;
+    let x433 = x250 * pr5;
+    let x434 = u7 * pr26;
+    let pr304 = x7 * pr9;
+    let x435 = pr304;
     let x436 = x5 * x246;
     let x437 = x226 * x266;
-    let x438 = x4 * x6 * x250;
+    let x438 = x250 * pr26;
     let x439 = x224 * x269;
     let x440 = x225 * x266;
     let x441 = x78.powi(2i32);
-    let x442 = x32 * x70 * x78;
+    let x442 = x78 * pr30;
     let x443 = ic22 * x190;
     let x444 = id22 * x190;
     let x445 = x7 * x10;
     let x446 = x6 * x14;
     let x447 = x445 + x446;
     let x448 = x6.powi(2i32);
-    let x449 = if22 * x6 * x226;
-    let x450 = u9 * x34;
+    let x449 = x6 * pr130;
+    let x450 = pr45;
     let x451 = x73 * x88;
     let x452 = ie33 * x225;
     let x453 = ie33 * x224;
     let x454 = if11 * x270;
-    let x455 = if22 * x224;
-    let x456 = u4 * x34 * x65;
-    let x457 = u4 * x33 * x65;
-    let x458 = id22 * x2 * x194;
-    let x459 = id22 * x425;
-    let x460 = l6 * x33 * x65;
+    let x455 = pr266;
+    let x456 = u4 * pr1;
+    let x457 = u4 * pr3;
+    let pr262 = id22 * x194;
+    let x458 = x2 * pr262;
+    let pr263 = id22 * x425;
+    let x459 = pr263;
+    let x460 = l6 * pr3;
     let x461 = x124 - x128 + x460;
-    let x462 = x3 * x33 * x62;
+    let x462 = x3 * pr10;
     let x463 = x67 + x462;
     let x464 = rr - x125 - x131;
     let x465 = x3 * x464;
     let x466 = l6 * x463;
     let x467 = x465 - x466;
-    let x468 = x31 * x37 - x32 * x38 * x73;
-    let x469 = x32 * x37 + x31 * x38 * x73;
+    let x468 = x31 * x37 - x32 * pr22;
+    let x469 = x32 * x37 + x31 * pr22;
     let x470 = x4 * x468 + x5 * x469;
     let x471 = l7 * x470;
     let x472 = x124 - x144 + x313 - x471;
     let x473 = x4 * x469;
     let x474 = x5 * x468;
     let x475 = x473 - x474;
-    let x476 = x2 * x38 * x70;
+    let x476 = x2 * pr2;
     let x477 = x3 * x475;
     let x478 = x476 - x477;
     let x479 = rr - x125;
@@ -4593,25 +4930,28 @@ pub fn dynamics_jacobian(
     let x485 = rr + x26 - x108;
     let x486 = x3 * x485;
     let x487 = x24 + x97 + x486;
-    let x488 = d1 + x6 * x107;
+    let x488 = d1 + pr19;
     let x489 = x4 * x488;
     let x490 = x109 + x489;
     let x491 = x1 * x490;
     let x492 = rr + x26 - x27;
     let x493 = x3 * x492;
     let x494 = x24 + x493;
-    let x495 = rr * md * x0 * x3 - mh * (x1 * x461 - x0 * x467)
-        - mj * (x1 * x472 + x0 * x483) + mc * (x58 + x0 * x3 * x54)
-        + me * (x0 * x487 + x491) + mf * (x329 + x0 * x494);
+    let pr61 = rr * md;
+    let x495 = pr13 * pr61 - mh * (x1 * x461 - x0 * x467) - mj * (x1 * x472 + x0 * x483)
+        + mc * (x58 + x54 * pr13) + me * (x0 * x487 + x491) + mf * (x329 + x0 * x494);
     let x496 = x5 * x488;
     let x497 = rr - x108 + x496;
-    let x498 = x3 * x7 * x107;
-    let x499 = x2 * x497;
+    let pr189 = x3 * pr12;
+    let x498 = pr189;
+    let pr286 = x2 * x497;
+    let x499 = pr286;
     let x500 = x498 - x499;
     let x501 = rr - x27 + x117;
-    let x502 = x2 * x501;
+    let pr287 = x2 * x501;
+    let x502 = pr287;
     let x503 = x116 - x502;
-    let x504 = l6 * x33 * x62;
+    let x504 = l6 * pr10;
     let x505 = rr - x125 - x131 - x504;
     let x506 = x2 * x505;
     let x507 = x142 + x506;
@@ -4619,13 +4959,18 @@ pub fn dynamics_jacobian(
     let x509 = rr - x125 - x148 - x314 - x508;
     let x510 = x39 + x147 - x182;
     let x511 = x2 * x509;
-    let x512 = x3 * x510;
+    let pr291 = x3 * x510;
+    let x512 = pr291;
     let x513 = x511 + x512;
-    let x514 = mc * x54 + rr * md;
-    let x515 = me * x1 * x500 + mf * x1 * x503 - x1 * mh * x507 - x1 * mj * x513
-        - x1 * x2 * x514;
+    let pr66 = mc * x54;
+    let x514 = pr66 + pr61;
+    let pr170 = me * x1;
+    let pr172 = mf * x503;
+    let pr145 = mh * x507;
+    let pr132 = x1 * mj;
+    let x515 = x500 * pr170 + x1 * pr172 - x1 * pr145 - x513 * pr132 - x514 * pr79;
     let x516 = x108 - x496;
-    let x517 = d4_flexible_rider + l6 * x33;
+    let x517 = d4_flexible_rider + pr113;
     let x518 = x31 * x517;
     let x519 = x134 + x518;
     let x520 = x32 * x517;
@@ -4649,28 +4994,32 @@ pub fn dynamics_jacobian(
     let x538 = x4 * x534;
     let x539 = x5 * x531;
     let x540 = x538 - x539;
-    let x541 = me * (x0 * x516 - x1 * x3 * x490);
-    let x542 = x92 + x122 + x541 + mh * (x0 * x524 - x1 * x3 * x527)
-        + mj * (x0 * x537 + x1 * x3 * x540);
-    let x543 = x3 * x5 * x7 * x107 - x2 * x6 * x107;
-    let x544 = d3 * mf * (x0 * x4 * x7 + x1 * x14);
+    let x541 = me * (x0 * x516 - x490 * pr14);
+    let x542 = x92 + x122 + x541 + mh * (x0 * x524 - x527 * pr14)
+        + mj * (x0 * x537 + x540 * pr14);
+    let pr185 = x2 * pr19;
+    let x543 = pr12 * pr31 - pr185;
+    let pr21 = d3 * mf;
+    let x544 = (x0 * pr5 + x1 * x14) * pr21;
     let x545 = me * (x110 - x1 * x543) + x544;
-    let x546 = x3 * x34 * x62;
+    let x546 = x3 * pr4;
     let x547 = x66 - x546;
-    let x548 = x33 * x65 * x153;
-    let x549 = x34 * x65 * x164;
+    let x548 = x153 * pr3;
+    let x549 = x164 * pr1;
     let x550 = x548 - x549;
-    let x551 = x33 * x62 * x153;
-    let x552 = x34 * x62 * x164;
+    let x551 = x153 * pr10;
+    let x552 = x164 * pr4;
     let x553 = x551 - x552;
     let x554 = x2 * x173 + x3 * x553;
-    let x555 = l6 * mh * (x1 * x547 + x0 * x34 * x65);
+    let pr16 = l6 * mh;
+    let x555 = (x1 * x547 + x0 * pr1) * pr16;
     let x556 = x555 + mj * (x1 * x554 - x0 * x550);
     let x557 = x2 * x176;
     let x558 = x557 + x3 * x179;
     let x559 = x0 * x167 + x1 * x558;
-    let x560 = x32 * x38 - x31 * x37 * x73;
-    let x561 = x31 * x38 + x32 * x37 * x73;
+    let pr27 = x37 * x73;
+    let x560 = x32 * x38 - x31 * pr27;
+    let x561 = x31 * x38 + x32 * pr27;
     let x562 = x4 * x561;
     let x563 = x5 * x560;
     let x564 = x562 + x563;
@@ -4678,193 +5027,211 @@ pub fn dynamics_jacobian(
     let x566 = x4 * x560;
     let x567 = x565 - x566;
     let x568 = x3 * x567;
-    let x569 = x568 - x2 * x37 * x70;
+    let pr0 = x37 * x70;
+    let x569 = x568 - x2 * pr0;
     let x570 = x1 * x569 - x0 * x564;
     let x571 = x0 * x490;
-    let x572 = rr * md * x1 * x3 - mc * (x59 - x1 * x3 * x54) - me * (x571 - x1 * x487)
+    let x572 = pr14 * pr61 - mc * (x59 - x54 * pr14) - me * (x571 - x1 * x487)
         - mf * (x317 - x1 * x494) + mh * (x1 * x467 + x0 * x461)
         + mj * (x0 * x472 - x1 * x483);
-    let x573 = x0 * x2 * x514 + x0 * mh * x507 + x0 * mj * x513 - me * x0 * x500
-        - mf * x0 * x503;
-    let x574 = me * (x1 * x516 + x0 * x3 * x490);
-    let x575 = x93 + x123 + x574 + mh * (x1 * x524 + x0 * x3 * x527)
-        + mj * (x1 * x537 - x0 * x3 * x540);
-    let x576 = d3 * mf * (x0 * x14 - x1 * x4 * x7);
+    let pr131 = x0 * mj;
+    let pr169 = me * x0;
+    let x573 = x514 * pr67 + x0 * pr145 + x513 * pr131 - x500 * pr169 - x0 * pr172;
+    let x574 = me * (x1 * x516 + x490 * pr13);
+    let x575 = x93 + x123 + x574 + mh * (x1 * x524 + x527 * pr13)
+        + mj * (x1 * x537 - x540 * pr13);
+    let x576 = (x0 * x14 - x1 * pr5) * pr21;
     let x577 = x576 - me * (x111 + x0 * x543);
-    let x578 = l6 * mh * (x1 * x34 * x65 - x0 * x547);
+    let x578 = (x1 * pr1 - x0 * x547) * pr16;
     let x579 = x578 - mj * (x1 * x550 + x0 * x554);
     let x580 = x1 * x167 - x0 * x558;
     let x581 = x1 * x564 + x0 * x569;
     let x582 = x2 * x381;
     let x583 = x2 * x379;
-    let x584 = x3 * x34 - x2 * x33 * x62;
-    let x585 = x2 * ih11 * x65 - ih31 * x584;
-    let x586 = x3 * x33 + x2 * x34 * x62;
-    let x587 = x2 * ih31 * x65 - ih33 * x584;
-    let x588 = x3 * x38 * x70 + x2 * x475;
+    let x584 = x3 * x34 - x2 * pr10;
+    let x585 = ih11 * pr32 - ih31 * x584;
+    let x586 = x3 * x33 + x2 * pr4;
+    let pr210 = ih31 * pr32;
+    let x587 = pr210 - ih33 * x584;
+    let x588 = x3 * pr2 + x2 * x475;
     let x589 = ij31 * x89 + ij11 * x588;
-    let x590 = x3 * x37 * x70 + x2 * x567;
+    let x590 = x3 * pr0 + x2 * x567;
     let x591 = ij33 * x89 + ij31 * x588;
     let x592 = x65 * x585;
     let x593 = ie33 + if11;
-    let x594 = ih31 * x33 * x65;
+    let x594 = ih31 * pr3;
     let x595 = x292 - x594;
-    let x596 = ih33 * x33 * x65;
+    let x596 = ih33 * pr3;
     let x597 = x293 - x596;
     let x598 = ij11 * x470;
     let x599 = x307 + x598;
     let x600 = ij33 * x78 + ij31 * x470;
     let x601 = ie22 - if11 + if22;
-    let x602 = ij11 * x38 * x70;
+    let x602 = ij11 * pr2;
     let x603 = x308 - x602;
-    let x604 = ij33 * x73 - ij31 * x38 * x70;
+    let x604 = ij33 * x73 - ij31 * pr2;
     let x605 = x5 * x121;
     let x606 = x564.powi(2i32);
     let x607 = x3 * x52;
-    let x608 = u3 * (x18 - x607) - 2.0 * (u5 * x52);
+    let pr242 = u5 * x52;
+    let x608 = u3 * (x18 - x607) - 2.0 * pr242;
     let x609 = u4.powi(2i32) * x54;
-    let x610 = u3 * x3 * x608;
+    let x610 = x608 * pr6;
     let x611 = u5.powi(2i32) * x52;
     let x612 = x609 + x610 - x611;
-    let x613 = u4 * rr + u4 * x54;
+    let pr98 = u4 * rr;
+    let x613 = pr98 + u4 * x54;
     let x614 = u5.powi(2i32) * x49;
-    let x615 = u3 * (x53 + 2.0 * (u5 * x3 * x49) - u4 * x2 * x52 + x2 * x613) + x614;
-    let x616 = u4 * u5 * x49;
-    let x617 = u3 * x2 * x608;
+    let pr40 = u5 * x3;
+    let pr18 = u4 * x2;
+    let x615 = u3 * (x53 + 2.0 * (x49 * pr40) - x52 * pr18 + x2 * x613) + x614;
+    let x616 = u5 * pr165;
+    let x617 = x608 * pr8;
     let x618 = 2.0 * x616 - x617;
     let x619 = x3 * x612 - x2 * x618;
     let x620 = u4.powi(2i32);
     let x621 = u3.powi(2i32) + x620;
     let x622 = rr - x27 - x101 + x102 + x117;
     let x623 = u4 * x622;
-    let x624 = u7 * x107;
+    let pr123 = u7 * x107;
+    let x624 = pr123;
     let x625 = u5 * (x101 - x102);
-    let x626 = u5 * x4 * x106;
-    let x627 = u5 * x5 * x488;
-    let x628 = u7 * d3 + x624;
-    let x629 = x4 * x7 * x628;
+    let x626 = x106 * pr11;
+    let x627 = x488 * pr9;
+    let x628 = pr168 + x624;
+    let x629 = x628 * pr5;
     let x630 = u5 * x118;
     let x631 = x104 - x625 + u3 * (x24 + x97 - x98 + x493) - x626 + x627 + x629 - x630;
     let x632 = x395 - 2.0 * x400;
-    let x633 = u7 * x6 * x107;
+    let x633 = pr101;
     let x634 = u4 * (x623 + 2.0 * x633);
-    let x635 = u7.powi(2i32) * x6 * x107;
+    let x635 = u7.powi(2i32) * pr19;
     let x636 = u5.powi(2i32) * x488 + x635;
     let x637 = x5 * x636;
-    let x638 = u3 * x3 * x631;
-    let x639 = u5 * x4 * x632;
+    let x638 = x631 * pr6;
+    let x639 = x632 * pr11;
     let x640 = x634 + x637 + x638 - x639;
-    let x641 = u7 * x5;
+    let pr245 = u7 * x5;
+    let x641 = pr245;
     let x642 = u4 + x641;
-    let x643 = u5 * x4 * x6 - x7 * x642;
+    let pr301 = x6 * pr11;
+    let x643 = pr301 - x7 * x642;
     let x644 = x3 * x643;
     let x645 = u7 + x188;
-    let x646 = x2 * x6 * x645;
+    let x646 = x645 * pr88;
     let x647 = x644 + x646;
     let x648 = l3 * x647;
     let x649 = x22 + x94 + x95 + x120;
-    let x650 = u4 * x7 * x107;
-    let x651 = u5 * x5 * x106;
-    let x652 = u5 * x4 * x488;
+    let x650 = u4 * pr12;
+    let x651 = x106 * pr9;
+    let x652 = x488 * pr11;
     let x653 = x651 + x652;
     let x654 = x2 * x492;
-    let x655 = u4 * x2 * x492;
-    let x656 = u5 * x3 * x23;
+    let x655 = x492 * pr18;
+    let x656 = x23 * pr40;
     let x657 = d3 * x647;
-    let x658 = u7 * x14 * x107;
+    let x658 = x14 * pr123;
     let x659 = x4 * x636;
-    let x660 = u5 * x5 * x632;
+    let x660 = x632 * pr9;
     let x661 = u3
-        * (x648 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * x649 + u4 * x2 * x622
-            - u4 * x3 * x7 * x107 + x3 * x653 + x655 + x656 + x657 + x658) + x659 + x660;
+        * (x648 - l4 * (x4 * pr18 - x3 * pr9) + u3 * x649 + x622 * pr18 - pr12 * pr20
+            + x3 * x653 + x655 + x656 + x657 + x658) + x659 + x660;
     let x662 = u5 * x96;
     let x663 = u5 * x121;
-    let x664 = x5 * x7 * x628;
-    let x665 = u3 * x2 * x631;
-    let x666 = u7.powi(2i32) * x7 * x107;
+    let x664 = x628 * pr108;
+    let x665 = x631 * pr8;
+    let x666 = u7.powi(2i32) * pr12;
     let x667 = u4 * (x105 + x650 - x651 - x652 - x662 - x663 + x664);
     let x668 = x665 + x666 + x667;
     let x669 = x3 * x640 + x2 * x668;
-    let x670 = x41 - 2.0 * x42 - x396 + x630 - u3 * x494;
+    let pr157 = u3 * x494;
+    let x670 = x41 - 2.0 * x42 - x396 + x630 - pr157;
     let x671 = x103 - 2.0 * x114;
     let x672 = u4 * (2.0 * x113 + u4 * x501);
-    let x673 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x115;
+    let pr246 = u7.powi(2i32) * x6;
+    let x673 = d3 * pr246 + u5.powi(2i32) * x115;
     let x674 = x5 * x673;
-    let x675 = u3 * x3 * x670;
-    let x676 = u5 * x4 * x671;
+    let x675 = x670 * pr6;
+    let x676 = x671 * pr11;
     let x677 = x672 + x674 - x675 - x676;
-    let x678 = u4 * x2 * x501;
+    let x678 = x501 * pr18;
     let x679 = x112 + x398;
     let x680 = u7 * x14;
     let x681 = d3 * (x644 + x646 + x680);
     let x682 = x4 * x673;
-    let x683 = u5 * x5 * x671;
-    let x684 = u3
-        * (u4 * d3 * x3 * x7 - x655 - x656 - u3 * x121 - x678 - x3 * x679 - x681);
+    let x683 = x671 * pr9;
+    let x684 = u3 * (pr15 * pr20 - x655 - x656 - u3 * x121 - x678 - x3 * x679 - x681);
     let x685 = x682 + x683 - x684;
     let x686 = u4 + 2.0 * x641;
-    let x687 = u4 * (x112 + x398 + x663 - d3 * x7 * x686);
-    let x688 = u3 * x2 * x670;
+    let x687 = u4 * (x112 + x398 + x663 - x686 * pr15);
+    let x688 = x670 * pr8;
     let x689 = x119 - x687 - x688;
     let x690 = x3 * x677 + x2 * x689;
     let x691 = u5 * x62;
-    let x692 = u5 * x33 * x65;
-    let x693 = u9 * x34 * x62;
+    let x692 = u5 * pr3;
+    let pr112 = u9 * pr4;
+    let x693 = pr112;
     let x694 = x692 - x693;
     let x695 = x3 * x694;
     let x696 = u4 * x584;
     let x697 = x139 + x695 - x696;
     let x698 = u4 * x505;
-    let x699 = u5 * x5 * x140;
-    let x700 = u5 * x4 * x141;
+    let x699 = x140 * pr9;
+    let x700 = x141 * pr11;
     let x701 = x699 - x700;
     let x702 = 2.0 * x138 - u5 * x141;
     let x703 = 2.0 * x137 + u5 * x140;
     let x704 = x2 * x479;
-    let x705 = u4 * x2 * x479;
-    let x706 = u5 * x3 * d4_flexible_rider * x65;
+    let x705 = x479 * pr18;
+    let x706 = pr40 * pr323;
+    let pr315 = u9 * l6;
     let x707 = u3
-        * (u4 * x3 * l6 * x34 - l5 * (u4 * x2 * x65 - u5 * x3 * x62) - l6 * x697
-            - u3 * x461 + u4 * x2 * x505 + x3 * x701 + x705 - u9 * l6 * x547 - x706);
-    let x708 = u5 * x4 * x702;
-    let x709 = u5 * x5 * x703;
-    let x710 = u9.powi(2i32) * l6 * x33 * x65;
+        * (pr20 * pr33 - l5 * (x65 * pr18 - x62 * pr40) - l6 * x697 - u3 * x461
+            + x505 * pr18 + x3 * x701 + x705 - x547 * pr315 - x706);
+    let x708 = x702 * pr11;
+    let x709 = x703 * pr9;
+    let pr318 = u9.powi(2i32) * l6;
+    let x710 = pr3 * pr318;
     let x711 = x707 + x708 + x709 - x710;
-    let x712 = u5 * l5 * x62;
+    let pr241 = u5 * l5;
+    let x712 = x62 * pr241;
     let x713 = l6 * x694;
-    let x714 = u5 * x33 * x62;
-    let x715 = u9 * x34 * x65;
+    let x714 = u5 * pr10;
+    let pr111 = u9 * pr1;
+    let x715 = pr111;
     let x716 = x714 + x715;
     let x717 = l6 * x716;
-    let x718 = u5 * l5 * x65;
-    let x719 = u5 * x4 * x140;
-    let x720 = u5 * x5 * x141;
-    let x721 = u5 * d4_flexible_rider * x62;
-    let x722 = u9 * l6 * x34 * x65;
+    let x718 = x65 * pr241;
+    let x719 = x140 * pr11;
+    let x720 = x141 * pr9;
+    let pr167 = u5 * d4_flexible_rider;
+    let x721 = x62 * pr167;
+    let pr59 = l6 * pr1;
+    let x722 = u9 * pr59;
     let x723 = x717 + x718 + u3 * (x129 + x466 - x480) + x719 + x720 + x721 + x722;
     let x724 = u4 * x34;
-    let x725 = u5 * d4_flexible_rider * x65;
+    let x725 = x65 * pr167;
     let x726 = u4 * (x699 - x700 + x712 - x713 + l6 * (x693 + x724) - x725);
-    let x727 = u3 * x2 * x723;
+    let x727 = x723 * pr8;
     let x728 = x143 + x726 + x727;
     let x729 = u4 * (2.0 * x136 - x698);
-    let x730 = u3 * x3 * x723;
-    let x731 = u5 * x5 * x702;
-    let x732 = u5 * x4 * x703;
-    let x733 = u9.powi(2i32) * l6 * x33 * x62;
+    let x730 = x723 * pr6;
+    let x731 = x702 * pr9;
+    let x732 = x703 * pr11;
+    let x733 = pr10 * pr318;
     let x734 = x729 + x730 - x731 + x732 + x733;
     let x735 = x2 * x728 + x3 * x734;
     let x736 = u9 * x73;
     let x737 = u10 * x73;
     let x738 = x736 + x737;
-    let x739 = u11 * x37 * x70;
+    let x739 = u11 * pr0;
     let x740 = x38 * x738;
     let x741 = x739 - x740;
     let x742 = u9 * x70;
     let x743 = u10 * x70;
     let x744 = x742 + x743;
     let x745 = x38 * x744;
-    let x746 = u11 * x37 * x73;
+    let x746 = u11 * pr27;
     let x747 = x745 + x746;
     let x748 = x31 * x747;
     let x749 = x162 - x748;
@@ -4877,8 +5244,8 @@ pub fn dynamics_jacobian(
     let x756 = x2 * x741;
     let x757 = x3 * x755;
     let x758 = u4 * x588;
-    let x759 = x5 * x32 * x738;
-    let x760 = x4 * x31 * x738;
+    let x759 = x738 * pr73;
+    let x760 = x738 * pr70;
     let x761 = u5 * x78;
     let x762 = x759 + x760 + x761;
     let x763 = u4 * x89;
@@ -4891,103 +5258,116 @@ pub fn dynamics_jacobian(
     let x770 = x150 + x530 + x769;
     let x771 = x32 * x768;
     let x772 = x149 - x533 + x771;
-    let x773 = u5 * x5 * x770;
-    let x774 = u5 * x4 * x772;
+    let x773 = x770 * pr9;
+    let x774 = x772 * pr11;
     let x775 = x773 - x774;
-    let x776 = u9 * x164 * x547;
-    let x777 = u9 * x153 * x463;
-    let x778 = u9 * x34 * x164;
+    let pr76 = u9 * x164;
+    let x776 = x547 * pr76;
+    let x777 = x463 * pr75;
+    let x778 = x164 * pr45;
     let x779 = x322 - x778;
-    let x780 = u9 * d5_flexible_rider * x31 * x34 - u5 * x772 + l7 * x749
-        + l8 * x31 * x738 - x31 * x779 + u10 * x31 * x183 + u11 * l7 * x560;
-    let x781 = x32 * x183;
-    let x782 = u9 * d5_flexible_rider * x32 * x34 + u5 * x770 - l7 * x751
-        + l8 * x32 * x738 - x32 * x779 + u10 * x32 * x183 - u11 * l7 * x561;
+    let pr202 = d5_flexible_rider * pr45;
+    let pr205 = l8 * x738;
+    let pr116 = x31 * x183;
+    let pr46 = u11 * l7;
+    let x780 = x31 * pr202 - u5 * x772 + l7 * x749 + x31 * pr205 - x31 * x779
+        + u10 * pr116 + x560 * pr46;
+    let pr117 = x32 * x183;
+    let x781 = pr117;
+    let x782 = x32 * pr202 + u5 * x770 - l7 * x751 + x32 * pr205 - x32 * x779
+        + u10 * pr117 - x561 * pr46;
     let x783 = x157 + 2.0 * x160 + 2.0 * (u10 * x153);
     let x784 = u10 * x156;
-    let x785 = 2.0 * x159 - u9 * x164 - 2.0 * x784;
+    let x785 = 2.0 * x159 - pr76 - 2.0 * x784;
     let x786 = 2.0 * x161 - x401;
     let x787 = d5_flexible_rider * x697;
-    let x788 = l7 * (u10.powi(2i32) * x38 * x76 + u11.powi(2i32) * x470);
-    let x789 = u5 * x4 * x780;
-    let x790 = u5 * x5 * x782;
-    let x791 = u9 * x33 * x65 * x785;
-    let x792 = u10 * x78 * x786;
-    let x793 = u9 * x34 * x65 * x783;
+    let pr142 = u10.powi(2i32) * x38;
+    let x788 = l7 * (x76 * pr142 + u11.powi(2i32) * x470);
+    let x789 = x780 * pr11;
+    let x790 = x782 * pr9;
+    let pr140 = u9 * pr3;
+    let x791 = x785 * pr140;
+    let pr89 = u10 * x786;
+    let x792 = x78 * pr89;
+    let x793 = x783 * pr111;
     let x794 = u3
         * (x705 - x706 + l7 * (x756 + x757 - x758) - l8 * (x763 + x764 - x765)
-            - u3 * x472 + u4 * x2 * x509 + u4 * x3 * x510 + x3 * x775 - x776 - x777
-            - u10 * x170 - x787 - u11 * l7 * x569) + x788 + x789 + x790 + x791 - x792
-        - x793;
+            - u3 * x472 + x509 * pr18 + x510 * pr20 + x3 * x775 - x776 - x777
+            - u10 * x170 - x787 - x569 * pr46) + x788 + x789 + x790 + x791 - x792 - x793;
     let x795 = l7 * x755;
     let x796 = l8 * x762;
-    let x797 = u9 * x33 * x62 * x153;
-    let x798 = u9 * x34 * x62 * x164;
+    let x797 = pr10 * pr75;
+    let x798 = pr4 * pr76;
     let x799 = u10 * x179;
     let x800 = x4 * x751;
     let x801 = x5 * x749;
     let x802 = u5 * x475;
     let x803 = x800 + x801 - x802;
     let x804 = u5 * x81;
-    let x805 = x5 * x31 * x738;
-    let x806 = x4 * x32 * x738;
+    let x805 = x738 * pr72;
+    let x806 = x738 * pr71;
     let x807 = x804 - x805 + x806;
     let x808 = l7 * x803;
     let x809 = l8 * x807;
-    let x810 = u5 * x4 * x770;
-    let x811 = u5 * x5 * x772;
-    let x812 = u9 * x33 * x65 * x153;
-    let x813 = u9 * x34 * x65 * x164;
-    let x814 = u10 * x167;
+    let x810 = x770 * pr11;
+    let x811 = x772 * pr9;
+    let x812 = pr3 * pr75;
+    let x813 = pr1 * pr76;
+    let pr321 = u10 * x167;
+    let x814 = pr321;
     let x815 = d5_flexible_rider * x716;
-    let x816 = u11 * l7 * x564;
+    let x816 = x564 * pr46;
     let x817 = x721 - x808 + x809 + u3 * x483 + x810 + x811 - x812 + x813 + x814 + x815
         - x816;
     let x818 = d5_flexible_rider * x694;
-    let x819 = u11 * l7 * x567;
-    let x820 = u3 * x2 * x817;
-    let x821 = u9 * x33 * x783;
-    let x822 = u10 * x73 * x786;
-    let x823 = u9 * x34 * x785;
-    let x824 = l7 * (u10.powi(2i32) * x38 * x70 + u11.powi(2i32) * x38 * x70);
+    let x819 = x567 * pr46;
+    let x820 = x817 * pr8;
+    let x821 = x783 * pr37;
+    let x822 = x73 * pr89;
+    let x823 = x785 * pr45;
+    let x824 = l7 * (u10.powi(2i32) * pr2 + u11.powi(2i32) * pr2);
     let x825 = u4
         * (x725 - x767 - x773 + x774 - x795 - x796 + x797 - x798 + x799 + x818 + x819);
     let x826 = x820 - x821 - x822 - x823 - x824 - x825;
     let x827 = l7 * x741;
     let x828 = l8 * x744;
     let x829 = x827 - x828;
-    let x830 = u9 * x33 * x164;
+    let x830 = x164 * pr37;
     let x831 = x158 + x830;
-    let x832 = u11 * l7 * x37 * x70;
-    let x833 = u4 * (x158 + x393 - x766 - x827 + x828 + x830 + u10 * x176 - x832);
-    let x834 = l7 * (u10.powi(2i32) * x38 * x77 + u11.powi(2i32) * x475);
-    let x835 = u3 * x3 * x817;
-    let x836 = u5 * x5 * x780;
-    let x837 = u5 * x4 * x782;
-    let x838 = u9 * x34 * x62 * x783;
-    let x839 = u10 * x81 * x786;
-    let x840 = u9 * x33 * x62 * x785;
+    let pr218 = pr0 * pr46;
+    let x832 = pr218;
+    let pr199 = u10 * x176;
+    let x833 = u4 * (x158 + x393 - x766 - x827 + x828 + x830 + pr199 - x832);
+    let x834 = l7 * (x77 * pr142 + u11.powi(2i32) * x475);
+    let x835 = x817 * pr6;
+    let x836 = x780 * pr9;
+    let x837 = x782 * pr11;
+    let x838 = x783 * pr112;
+    let x839 = x81 * pr89;
+    let pr141 = u9 * pr10;
+    let x840 = x785 * pr141;
     let x841 = x833 + x834 + x835 - x836 + x837 + x838 - x839 - x840;
     let x842 = x2 * x826 + x3 * x841;
     let x843 = x3 * x198;
     let x844 = x195 - x843;
     let x845 = u4 + x192 - x193;
-    let x846 = u5 * x2;
+    let pr85 = u5 * x2;
+    let x846 = pr85;
     let x847 = x195 - x843 + x846;
-    let x848 = x3 * x5 * x845;
+    let x848 = x845 * pr31;
     let x849 = 2.0 * u5 + x185;
-    let x850 = x199 - u3 * (x4 * x847 - x848) - u4 * x5 * x849;
-    let x851 = x3 * x4 * x845;
-    let x852 = x200 - u3 * (x851 + x5 * x847) + u4 * x4 * x849;
+    let x850 = x199 - u3 * (x4 * x847 - x848) - x849 * pr56;
+    let x851 = x845 * pr23;
+    let x852 = x200 - u3 * (x851 + x5 * x847) + x849 * pr99;
     let x853 = ic11 * x850;
     let x854 = ic31 * x852;
-    let x855 = u3 * x2 * x845;
+    let x855 = x845 * pr8;
     let x856 = ic31 * x850;
     let x857 = ic33 * x852;
     let x858 = x217 - x843;
     let x859 = x217 - x843 + x846;
     let x860 = 2.0 * u5 + u6 + x185;
-    let x861 = x3 * x6 * x645;
+    let x861 = x645 * pr288;
     let x862 = x2 * x643;
     let x863 = x861 - x862;
     let x864 = x4 * x241;
@@ -4995,24 +5375,27 @@ pub fn dynamics_jacobian(
     let x866 = x5 * x241;
     let x867 = x238 - x866;
     let x868 = u5 * (2.0 * u7 + x186);
-    let x869 = u3 * x4 * x231 + u4 * x5 * x237 - x868;
+    let pr34 = u3 * x4;
+    let x869 = x231 * pr34 + x237 * pr56 - x868;
     let x870 = x10 * x865;
     let x871 = u7 * x4;
     let x872 = x238 - x866 + x871;
-    let x873 = x242 - u3 * (x861 - x862 + x870) + u4 * x7 * x872 + x6 * x869;
+    let pr121 = u4 * x7;
+    let x873 = x242 - u3 * (x861 - x862 + x870) + x872 * pr121 + x6 * x869;
     let x874 = u4 + x227 + x864;
     let x875 = x228 + x229 - x230 + x846;
     let x876 = u5 + x235 + x236;
-    let x877 = u5 * x241 + u3 * (x3 * x4 * x874 + x5 * x875) - u4 * x4 * x876;
+    let x877 = u5 * x241 + u3 * (x874 * pr23 + x5 * x875) - x876 * pr99;
     let x878 = ie31 * x877;
     let x879 = ie11 * x873;
     let x880 = x251 - x252 - x878 - x879;
-    let x881 = u5 * x4 * x7;
+    let x881 = u5 * pr5;
     let x882 = x6 * x642 + x881;
     let x883 = x2 * x882;
-    let x884 = x3 * x7 * x645;
+    let x884 = x645 * pr289;
     let x885 = x14 * x865;
-    let x886 = x243 + x7 * x869 + u3 * (x883 - x884 + x885) - u4 * x6 * x872;
+    let pr120 = u4 * x6;
+    let x886 = x243 + x7 * x869 + u3 * (x883 - x884 + x885) - x872 * pr120;
     let x887 = ie22 * x886;
     let x888 = x253 - x254 + x887;
     let x889 = ie33 * x877;
@@ -5021,53 +5404,54 @@ pub fn dynamics_jacobian(
     let x892 = x227 + x891;
     let x893 = x5 * x277;
     let x894 = x238 - x893;
-    let x895 = u3 * x4 * x272 + u4 * x5 * x275 - x868;
+    let x895 = x272 * pr34 + x275 * pr56 - x868;
     let x896 = x10 * x892;
     let x897 = x238 + x871 - x893;
     let x898 = if11
-        * (u7 * x270 - u3 * (x861 - x862 + x896) + u4 * x7 * x897 + x6 * x895
+        * (u7 * x270 - u3 * (x861 - x862 + x896) + x897 * pr121 + x6 * x895
             - x226 * x270);
     let x899 = x279 + x898;
     let x900 = x7 * x895;
     let x901 = x14 * x892;
     let x902 = u3 * (x883 - x884 + x901);
-    let x903 = u4 * x6 * x897;
+    let x903 = x897 * pr120;
     let x904 = x243 + x900 + x902 - x903;
     let x905 = u4 + x227 + x891;
     let x906 = x228 - x230 + x271 + x846;
     let x907 = u5 + x235 + x274;
     let x908 = if11
-        * (u5 * x277 + u3 * (x3 * x4 * x905 + x5 * x906) - u4 * x4 * x907 + x224 * x270);
+        * (u5 * x277 + u3 * (x905 * pr23 + x5 * x906) - x907 * pr99 + x224 * x270);
     let x909 = x2 * x694;
     let x910 = u4 * x463;
     let x911 = x289 - x909 + x910;
     let x912 = u3 * x586;
     let x913 = x284 - x456 + x912;
     let x914 = x285 + x457 + u3 * x584;
-    let x915 = x3 * x65 * x286 - x547 * x913 - x463 * x914;
-    let x916 = x33 * x65 * x914;
-    let x917 = x34 * x65 * x913;
+    let x915 = x286 * pr57 - x547 * x913 - x463 * x914;
+    let x916 = x914 * pr3;
+    let x917 = x913 * pr1;
     let x918 = x287 + x916 - x917;
-    let x919 = x34 * x62 * x913;
-    let x920 = x33 * x62 * x914;
+    let x919 = x913 * pr4;
+    let x920 = x914 * pr10;
     let x921 = x288 + x919 - x920;
     let x922 = x33 * x913 + x34 * x914;
-    let x923 = x34 * x913;
+    let pr350 = x34 * x913;
+    let x923 = pr350;
     let x924 = x33 * x914;
     let x925 = x923 - x924;
     let x926 = x32 * x286 + x31 * x925;
     let x927 = x31 * x286 - x32 * x925;
-    let x928 = x33 * x65 * x915;
+    let x928 = x915 * pr3;
     let x929 = x463 * x918;
-    let x930 = x33 * x62 * x922;
+    let x930 = x922 * pr10;
     let x931 = x32 * x926;
     let x932 = x31 * x927;
     let x933 = u9 + x931 + x932;
-    let x934 = u4 * (x714 + x715 + x34 * x921 + x930) + u9 * x913 - u5 * x33 * x933
+    let x934 = u4 * (x714 + x715 + x34 * x921 + x930) + u9 * x913 - x933 * pr100
         - u3 * (x289 - x909 + x910 + x928 + x929);
     let x935 = x65 * x918;
     let x936 = x352 + x935;
-    let x937 = u5 * x2 * x62;
+    let x937 = x62 * pr85;
     let x938 = x62 * x915;
     let x939 = x65 * x922;
     let x940 = x31 * x926;
@@ -5075,20 +5459,22 @@ pub fn dynamics_jacobian(
     let x942 = u3 * (x3 * x936 + x937 - x938) - u4 * (u5 * x65 + x939)
         - u5 * (x940 - x941);
     let x943 = x291 - ih33 * x914;
-    let x944 = ih31 * x934 - ih11 * x942 + x913 * x943 + ih22 * x913 * x914;
-    let x945 = u5 * x34 * x65;
-    let x946 = u9 * x33 * x62;
+    let pr207 = ih22 * x913;
+    let x944 = ih31 * x934 - ih11 * x942 + x913 * x943 + x914 * pr207;
+    let x945 = u5 * pr1;
+    let x946 = pr141;
     let x947 = x945 + x946;
     let x948 = x2 * x947;
-    let x949 = u5 * x34 * x62;
-    let x950 = u9 * x33 * x65;
+    let x949 = u5 * pr4;
+    let x950 = pr140;
     let x951 = x949 - x950;
     let x952 = x547 * x918;
-    let x953 = x34 * x65 * x915;
-    let x954 = x34 * x62 * x922;
-    let x955 = u4 * (x949 - x950 + x954 - x33 * x921) + u9 * x914 - u5 * x34 * x933
-        - u3 * (x3 * u9 * x34 - u4 * x547 - x948 - x952 + x953);
-    let x956 = ih31 * x914;
+    let x953 = x915 * pr1;
+    let x954 = x922 * pr4;
+    let x955 = u4 * (x949 - x950 + x954 - x33 * x921) + u9 * x914 - x933 * pr60
+        - u3 * (x3 * pr45 - u4 * x547 - x948 - x952 + x953);
+    let pr343 = ih31 * x914;
+    let x956 = pr343;
     let x957 = x290 - x956;
     let x958 = ih22 * x955;
     let x959 = x286 * x943;
@@ -5096,7 +5482,7 @@ pub fn dynamics_jacobian(
     let x961 = x958 - x959 - x960;
     let x962 = ih33 * x934;
     let x963 = ih31 * x942;
-    let x964 = ih22 * x286 * x913;
+    let x964 = x286 * pr207;
     let x965 = x913 * x957;
     let x966 = x962 - x963 + x964 - x965;
     let x967 = u4 * x478;
@@ -5104,24 +5490,25 @@ pub fn dynamics_jacobian(
     let x969 = x2 * x755;
     let x970 = u9 + u10;
     let x971 = u3 * x590;
-    let x972 = u5 * x37 * x70;
+    let x972 = u5 * pr0;
     let x973 = u4 * x564;
     let x974 = x38 * x970;
     let x975 = x971 + x972 - x973 - x974;
-    let x976 = x37 * x970;
-    let x977 = x976 + u3 * x588 + u4 * x470 + u5 * x38 * x70;
+    let pr213 = x37 * x970;
+    let x976 = pr213;
+    let x977 = x976 + u3 * x588 + u4 * x470 + u5 * pr2;
     let x978 = x470 * x977;
     let x979 = x564 * x975;
     let x980 = x298 + x978 - x979;
     let x981 = x88 * x297 - x478 * x977 + x569 * x975;
-    let x982 = x38 * x70 * x977;
-    let x983 = x37 * x70 * x975;
+    let x982 = x977 * pr2;
+    let x983 = x975 * pr0;
     let x984 = x299 - x982 - x983;
     let x985 = x475 * x977;
     let x986 = x567 * x975;
     let x987 = x300 + x985 + x986;
-    let x988 = x31 * x70 * x297 + x469 * x977 - x560 * x975;
-    let x989 = x32 * x70 * x297 - x468 * x977 + x561 * x975;
+    let x988 = x297 * pr29 + x469 * x977 - x560 * x975;
+    let x989 = x297 * pr30 - x468 * x977 + x561 * x975;
     let x990 = x38 * x977;
     let x991 = x37 * x975;
     let x992 = x990 + x991;
@@ -5134,7 +5521,7 @@ pub fn dynamics_jacobian(
     let x999 = u9 * (u11 + x997 + x998) + u10 * (2.0 * u11 + x294 + x295 - x296);
     let x1000 = x478 * x980;
     let x1001 = x470 * x981;
-    let x1002 = x38 * x70 * x987;
+    let x1002 = x987 * pr2;
     let x1003 = x475 * x984;
     let x1004 = x468 * x988;
     let x1005 = x469 * x989;
@@ -5148,25 +5535,27 @@ pub fn dynamics_jacobian(
     let x1011 = x78 * x981;
     let x1012 = x73 * x987;
     let x1013 = x81 * x984;
-    let x1014 = x32 * x70 * x988;
-    let x1015 = x31 * x70 * x989;
+    let x1014 = x988 * pr30;
+    let x1015 = x989 * pr29;
     let x1016 = x36 * x996;
     let x1017 = x35 * x994;
     let x1018 = u4 * (x804 - x805 + x806 + x1012 - x1013) + u9 * (x1016 - x1017)
         + u10 * x992 - u5 * (x742 + x743 + x1014 - x1015)
         - u3 * (x1007 + x1008 + x1009 + x1010 - x1011);
-    let x1019 = ij31 * x977;
+    let pr348 = ij31 * x977;
+    let x1019 = pr348;
     let x1020 = x306 + x1019;
     let x1021 = ij11 * x1006;
     let x1022 = ij31 * x1018;
     let x1023 = x975 * x1020;
-    let x1024 = ij22 * x297 * x975;
+    let pr211 = ij22 * x297;
+    let x1024 = x975 * pr211;
     let x1025 = x1021 + x1022 + x1023 - x1024;
     let x1026 = x37 * x738;
-    let x1027 = u11 * x38 * x70;
+    let x1027 = u11 * pr2;
     let x1028 = x1026 + x1027;
     let x1029 = x37 * x744;
-    let x1030 = u11 * x38 * x73;
+    let x1030 = u11 * pr22;
     let x1031 = x1029 - x1030;
     let x1032 = x32 * x1031;
     let x1033 = x303 + x1032;
@@ -5183,7 +5572,7 @@ pub fn dynamics_jacobian(
     let x1044 = x5 * x1035;
     let x1045 = x564 * x981;
     let x1046 = x569 * x980;
-    let x1047 = x37 * x70 * x987;
+    let x1047 = x987 * pr0;
     let x1048 = x567 * x984;
     let x1049 = x561 * x988;
     let x1050 = x560 * x989;
@@ -5196,24 +5585,28 @@ pub fn dynamics_jacobian(
     let x1055 = x297 * x1053;
     let x1056 = x977 * x1020;
     let x1057 = x1054 + x1055 - x1056;
-    let x1058 = ij31 * x1006 + ij33 * x1018 + ij22 * x975 * x977 - x975 * x1053;
+    let pr346 = ij22 * x975;
+    let x1058 = ij31 * x1006 + ij33 * x1018 + x977 * pr346 - x975 * x1053;
     let x1059 = x65 * x944;
-    let x1060 = x2 * x7 * x107;
+    let x1060 = x2 * pr12;
     let x1061 = x3 * x497 + x1060;
-    let x1062 = d3 * x2 * x7 + x3 * x501;
-    let x1063 = x2 * l6 * x34 - x3 * x505;
+    let x1062 = x2 * pr15 + x3 * x501;
+    let x1063 = x2 * pr33 - x3 * x505;
     let x1064 = x3 * x509 - x2 * x510;
     let x1065 = x15 * ir0;
     let x1066 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x1065;
     let x1067 = x3 * ir0;
-    let x1068 = x6 * x15 * ir0;
-    let x1069 = x10 * x15 * ir0;
+    let x1068 = pr137 * ir0;
+    let pr307 = x10 * x15;
+    let x1069 = pr307 * ir0;
     let x1070 = x3 * x882;
-    let x1071 = x2 * x7 * x645;
+    let x1071 = x645 * pr68;
     let x1072 = x1070 + x1071;
-    let x1073 = x2 * x52;
+    let pr181 = x2 * x52;
+    let x1073 = pr181;
     let x1074 = rr * x2 - x1073;
-    let x1075 = l6 * x584;
+    let pr325 = l6 * x584;
+    let x1075 = pr325;
     let x1076 = x130 - x704 - x1075;
     let x1077 = l7 * x588;
     let x1078 = d5_flexible_rider * x584;
@@ -5221,116 +5614,129 @@ pub fn dynamics_jacobian(
     let x1080 = x15.powi(2i32) * ir0;
     let x1081 = lam_3 + lam_5;
     let x1082 = lam_2 + lam_4;
-    let x1083 = u3.powi(2i32) * x3 * x1074;
-    let x1084 = u4 * x3 * x52 + 2.0 * (u5 * x2 * x49) - x3 * x613;
-    let x1085 = u3.powi(2i32) * x2 * x1074;
+    let pr97 = u3.powi(2i32) * x3;
+    let x1083 = x1074 * pr97;
+    let pr360 = x49 * pr85;
+    let x1084 = x52 * pr20 + 2.0 * pr360 - x3 * x613;
+    let pr96 = u3.powi(2i32) * x2;
+    let x1085 = x1074 * pr96;
     let x1086 = x610 - x1085;
     let x1087 = x2 * (x609 - x611 + x1085) + x3 * (2.0 * x616 + x1083);
     let x1088 = x25 + x99 + x100 - x654;
-    let x1089 = u3.powi(2i32) * x3 * x1088;
+    let x1089 = x1088 * pr97;
     let x1090 = x665 - x1089;
-    let x1091 = u4 * x3 * x492;
-    let x1092 = u5 * x2 * x23;
-    let x1093 = l3 * x863 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) + u4 * x3 * x622
-        + u4 * x2 * x7 * x107 - x2 * x653 + x1091 + d3 * x863 + u7 * x15 * x107 - x1092;
-    let x1094 = u3.powi(2i32) * x2 * x1088;
+    let x1091 = x492 * pr20;
+    let x1092 = x23 * pr85;
+    let x1093 = l3 * x863 - l4 * (x4 * pr20 + x2 * pr9) + x622 * pr20 + pr12 * pr18
+        - x2 * x653 + x1091 + d3 * x863 + x15 * pr123 - x1092;
+    let x1094 = x1088 * pr96;
     let x1095 = x638 + x1094;
     let x1096 = x2 * (x634 + x637 - x639 - x1094) - x3 * (x666 + x667 + x1089);
     let x1097 = x25 - x654;
-    let x1098 = u3.powi(2i32) * x3 * x1097;
+    let x1098 = x1097 * pr97;
     let x1099 = x688 + x1098;
-    let x1100 = u4 * d3 * x2 * x7 + x1091 - x1092 + u4 * x3 * x501 - x2 * x679
+    let x1100 = pr15 * pr18 + x1091 - x1092 + x501 * pr20 - x2 * x679
         + d3 * (x406 + x861 - x862);
-    let x1101 = u3.powi(2i32) * x2 * x1097;
+    let x1101 = x1097 * pr96;
     let x1102 = x675 - x1101;
     let x1103 = x2 * (x672 + x674 - x676 - x1101) - x3 * (x119 - x687 + x1098);
-    let x1104 = u4 * x3 * x479;
-    let x1105 = u5 * x2 * d4_flexible_rider * x65;
-    let x1106 = u4 * x2 * l6 * x34 + l5 * (u4 * x3 * x65 + x937) + l6 * x911
-        - u4 * x3 * x505 + x2 * x701 - x1104 + u9 * l6 * x586 - x1105;
-    let x1107 = u3.powi(2i32) * x2 * x1076;
+    let x1104 = x479 * pr20;
+    let x1105 = pr32 * pr167;
+    let x1106 = pr18 * pr33 + l5 * (x65 * pr20 + x937) + l6 * x911 - x505 * pr20
+        + x2 * x701 - x1104 + x586 * pr315 - x1105;
+    let x1107 = x1076 * pr96;
     let x1108 = x730 - x1107;
-    let x1109 = u3.powi(2i32) * x3 * x1076;
+    let x1109 = x1076 * pr97;
     let x1110 = x727 + x1109;
     let x1111 = x3 * (x143 + x726 - x1109) - x2 * (x729 - x731 + x732 + x733 + x1107);
     let x1112 = x1104 + x1105 + l7 * (x967 + x968 - x969) - l8 * (x1007 + x1008 + x1009)
-        + u4 * x3 * x509 - u4 * x2 * x510 - x2 * x775 - u9 * x164 * x586
-        - u9 * x153 * x584 + u10 * (l7 * x38 * x89 - l8 * x85) + u11 * l7 * x590
-        - d5_flexible_rider * x911;
-    let x1113 = u3.powi(2i32) * x2 * x1079;
+        + x509 * pr20 - x510 * pr18 - x2 * x775 - x586 * pr76 - x584 * pr75
+        + u10 * (x89 * pr47 - l8 * x85) + x590 * pr46 - d5_flexible_rider * x911;
+    let x1113 = x1079 * pr96;
     let x1114 = x835 - x1113;
-    let x1115 = u3.powi(2i32) * x3 * x1079;
+    let x1115 = x1079 * pr97;
     let x1116 = x820 + x1115;
     let x1117 = x2 * (x833 + x834 - x836 + x837 + x838 - x839 - x840 + x1113)
         + x3 * (x821 + x822 + x823 + x824 + x825 + x1115);
     let x1118 = x1075 + x2 * x464;
     let x1119 = x25 + x99 - x2 * x485;
-    let x1120 = rr * md * x2 + mh * x1118 + mc * x2 * x54 - mj * x1079 - me * x1119
-        - mf * x1097;
-    let x1121 = x1 * x3 * x514 + me * x1 * x1061 + mf * x1 * x1062 + x1 * mj * x1064
-        - x1 * mh * x1063;
+    let pr337 = mh * x1118;
+    let pr340 = mj * x1079;
+    let pr254 = me * x1119;
+    let pr257 = mf * x1097;
+    let x1120 = x2 * pr61 + pr337 + x2 * pr66 - pr340 - pr254 - pr257;
+    let pr256 = mf * x1062;
+    let pr336 = mh * x1063;
+    let x1121 = x514 * pr14 + x1061 * pr170 + x1 * pr256 + x1064 * pr132 - x1 * pr336;
     let x1122 = mc * x49;
-    let x1123 = me * x490;
-    let x1124 = mf * x121;
+    let pr171 = me * x490;
+    let x1123 = pr171;
+    let pr255 = mf * x121;
+    let x1124 = pr255;
     let x1125 = x1122 + x1123 + x1124 - mj * x540 + mh * x527;
-    let x1126 = x2 * x5 * x7 * x107 + x3 * x6 * x107;
-    let x1127 = me * x1 * x1126 + d3 * mf * x1 * x15;
+    let x1126 = pr12 * pr36 + x3 * pr19;
+    let pr311 = x15 * pr21;
+    let x1127 = x1126 * pr170 + x1 * pr311;
     let x1128 = x3 * x173 - x2 * x553;
-    let x1129 = x1 * l6 * mh * x586;
-    let x1130 = x1129 + x1 * mj * x1128;
+    let pr369 = x586 * pr16;
+    let x1129 = x1 * pr369;
+    let x1130 = x1129 + x1128 * pr132;
     let x1131 = x3 * x176;
     let x1132 = x1131 - x2 * x179;
-    let x1133 = u3 * x3 * x49;
+    let x1133 = x49 * pr6;
     let x1134 = 2.0 * (u5 * x49) + x1133;
-    let x1135 = u4.powi(2i32) * x49 + x614 + u3 * x3 * x1134;
-    let x1136 = x611 + u3 * (u3 * x52 + 2.0 * (u4 * x2 * x49) + 2.0 * (u5 * x3 * x52));
-    let x1137 = 2.0 * (u4 * u5 * x52) - u3 * x2 * x1134;
+    let x1135 = u4.powi(2i32) * x49 + x614 + x1134 * pr6;
+    let pr155 = u3 * x52;
+    let x1136 = x611 + u3 * (pr155 + 2.0 * (x49 * pr18) + 2.0 * (x52 * pr40));
+    let x1137 = 2.0 * (u4 * pr242) - x1134 * pr8;
     let x1138 = x3 * x1135 - x2 * x1137;
     let x1139 = x3 * x96;
-    let x1140 = x3 * x121;
+    let pr41 = x3 * x121;
+    let x1140 = pr41;
     let x1141 = x105 - x651 - x652 - x662 - x663 + x664 - u3 * (x1139 + x1140);
-    let x1142 = x659 + x660 + u4.powi(2i32) * x649 - u3 * x3 * x1141;
-    let x1143 = u5 * x5 * x6 + u7 * x4 * x7;
-    let x1144 = u4 * x2 * x4 * x6 - x3 * x1143;
+    let x1142 = x659 + x660 + u4.powi(2i32) * x649 - x1141 * pr6;
+    let x1143 = x6 * pr9 + u7 * pr5;
+    let x1144 = pr18 * pr26 - x3 * x1143;
     let x1145 = u4 * x23;
     let x1146 = u5 * (x26 - x27);
     let x1147 = d3 * x1144;
     let x1148 = x637 - x639
         - u3
-            * (l4 * (u4 * x2 * x5 + u5 * x3 * x4) + l3 * x1144
+            * (l4 * (x5 * pr18 + x3 * pr11) + l3 * x1144
                 + u3 * (x27 + x101 - x102 - x117) + x3 * (x626 - x627)
-                - x3 * (x1146 + u7 * x4 * x7 * x107) + x1147 + x2 * (u4 * x649 + x1145));
-    let x1149 = u4 * (x104 - x625 - x626 + x627 + x629 - x630) - u3 * x2 * x1141;
+                - x3 * (x1146 + u7 * pr49) + x1147 + x2 * (u4 * x649 + x1145));
+    let x1149 = u4 * (x104 - x625 - x626 + x627 + x629 - x630) - x1141 * pr8;
     let x1150 = x2 * x1149 + x3 * x1142;
-    let x1151 = u3 * x3 * x121;
-    let x1152 = x112 - 2.0 * (u7 * d3 * x5 * x7) + x398 + x663 + x1151;
+    let x1151 = x121 * pr6;
+    let x1152 = x112 - 2.0 * (pr15 * pr245) + x398 + x663 + x1151;
     let x1153 = u4.powi(2i32) * x121;
-    let x1154 = u3 * x3 * x1152;
+    let x1154 = x1152 * pr6;
     let x1155 = x682 + x683 + x1153 + x1154;
+    let pr156 = u3 * x118;
     let x1156 = u3
-        * (u3 * x118 + x1147 + x3 * (x41 - x396) - x3 * (x42 + x1146)
+        * (pr156 + x1147 + x3 * (x41 - x396) - x3 * (x42 + x1146)
             + x2 * (u4 * x121 + x1145));
     let x1157 = x674 - x676 - x1156;
-    let x1158 = u3 * x2 * x1152 - u4 * (x41 - 2.0 * x42 - x396 + x630);
+    let x1158 = x1152 * pr8 - u4 * (x41 - 2.0 * x42 - x396 + x630);
     let x1159 = x3 * x1155 + x2 * x1158;
-    let x1160 = x3 * x716 - u4 * x2 * x33 * x65;
+    let x1160 = x3 * x716 - pr3 * pr18;
     let x1161 = x125 + x131 + x504;
     let x1162 = u3
-        * (l5 * (u4 * x2 * x62 + u5 * x3 * x65) + l6 * x1160 + u3 * x1161
-            + x3 * (x719 + x720) - x2 * (x315 + u4 * x461) + x3 * (x721 + x722));
+        * (l5 * (x62 * pr18 + x65 * pr40) + l6 * x1160 + u3 * x1161 + x3 * (x719 + x720)
+            - x2 * (x315 + u4 * x461) + x3 * (x721 + x722));
     let x1163 = x731 - x732 - x733 - x1162;
     let x1164 = x3 * (x128 - x460);
-    let x1165 = x699 - x700 + x712 - x713 - x725 - u3 * (x316 - x1164)
-        + u9 * l6 * x34 * x62;
-    let x1166 = u4 * (x717 + x718 + x719 + x720 + x721 + x722) - u3 * x2 * x1165;
+    let pr77 = l6 * pr4;
+    let x1165 = x699 - x700 + x712 - x713 - x725 - u3 * (x316 - x1164) + u9 * pr77;
+    let x1166 = u4 * (x717 + x718 + x719 + x720 + x721 + x722) - x1165 * pr8;
     let x1167 = u4.powi(2i32) * x461;
-    let x1168 = u3 * x3 * x1165;
+    let x1168 = x1165 * pr6;
     let x1169 = x708 + x709 - x710 - x1167 + x1168;
     let x1170 = x2 * x1166 - x3 * x1169;
     let x1171 = x125 + x148 + x314 + x508;
     let x1172 = u3
-        * (l7 * (u4 * x2 * x470 - x3 * x803) + l8 * (u4 * x2 * x78 + x3 * x807)
-            + u3 * x1171 + x3 * (x810 + x811) - x3 * (x812 - x813) + x3 * u10 * x167
+        * (l7 * (x470 * pr18 - x3 * x803) + l8 * (x78 * pr18 + x3 * x807) + u3 * x1171
+            + x3 * (x810 + x811) - x3 * (x812 - x813) + x3 * pr321
             - x2 * (x315 + u4 * x472) + d5_flexible_rider * x1160 + x3 * (x721 - x816));
     let x1173 = x834 - x836 + x837 + x838 - x839 - x840 + x1172;
     let x1174 = x3 * (x144 + x471);
@@ -5339,286 +5745,293 @@ pub fn dynamics_jacobian(
         - u3 * (x1174 - x1175);
     let x1177 = u4
         * (x721 - x808 + x809 + x810 + x811 - x812 + x813 + x814 + x815 - x816)
-        + u3 * x2 * x1176;
+        + x1176 * pr8;
     let x1178 = x788 + x789 + x790 + x791 - x792 - x793 - u4.powi(2i32) * x472
-        - u3 * x3 * x1176;
+        - x1176 * pr6;
     let x1179 = x2 * x1177 - x3 * x1178;
-    let x1180 = x93 + x123 + x574 + mh * (x1 * x1161 - x0 * x3 * x461)
-        + mj * (x1 * x1171 - x0 * x3 * x472);
-    let x1181 = x1122 + x1123 + x1124 - mh * x461 - mj * x472;
-    let x1182 = mc * (x59 + x1 * x3 * x52) + mf * (x317 + x1 * x3 * x118)
-        + me * (x571 + x1 * x3 * x516) - mj * (x0 * x540 - x1 * x3 * x537)
-        + mh * (x1 * x3 * x524 + x0 * x527);
-    let x1183 = d3 * mf * x7 * x56;
-    let x1184 = me * x7 * (x1 * x3 * x4 * x107 + x0 * x5 * x107) + x1183;
-    let x1185 = l6 * mh * (x0 * x34 * x62 + x1 * x3 * x34 * x65)
-        - mj * (x0 * x553 + x1 * x3 * x550);
-    let x1186 = x0 * x567 + x1 * x3 * x564;
+    let x1180 = x93 + x123 + x574 + mh * (x1 * x1161 - x461 * pr13)
+        + mj * (x1 * x1171 - x472 * pr13);
+    let pr335 = mh * x461;
+    let pr338 = mj * x472;
+    let x1181 = x1122 + x1123 + x1124 - pr335 - pr338;
+    let x1182 = mc * (x59 + x52 * pr14) + mf * (x317 + x118 * pr14)
+        + me * (x571 + x516 * pr14) - mj * (x0 * x540 - x537 * pr14)
+        + mh * (x524 * pr14 + x0 * x527);
+    let pr103 = mf * pr15;
+    let x1183 = x56 * pr103;
+    let pr43 = x4 * x107;
+    let pr44 = x5 * x107;
+    let pr253 = me * x7;
+    let x1184 = (pr14 * pr43 + x0 * pr44) * pr253 + x1183;
+    let x1185 = (x0 * pr4 + pr1 * pr14) * pr16 - mj * (x0 * x553 + x550 * pr14);
+    let x1186 = x0 * x567 + x564 * pr14;
     let x1187 = x434 - x435;
-    let x1188 = x399 + l3 * x1187 + u3 * x320 - u5 * x5 * x7 * x107 + d3 * x1187;
-    let x1189 = x666 + u5.powi(2i32) * x7 * x107;
-    let x1190 = u4 * (u4 * x5 * x7 * x107 + 2.0 * x400) + x5 * x1189 - u3 * x3 * x1188
-        - 2.0 * (u5 * u7 * x4 * x6 * x107);
+    let x1188 = x399 + l3 * x1187 + u3 * x320 - pr9 * pr12 + d3 * x1187;
+    let x1189 = x666 + u5.powi(2i32) * pr12;
+    let x1190 = u4 * (pr12 * pr56 + 2.0 * x400) + x5 * x1189 - x1188 * pr6
+        - 2.0 * (pr11 * pr101);
+    let pr109 = x5 * pr12;
     let x1191 = u3
-        * (u3 * x4 * x7 * x107 + u4 * x2 * x5 * x7 * x107 + u4 * x3 * x6 * x107
-            + d3 * x1072 + l3 * x1072 + u5 * x3 * x4 * x7 * x107 + u7 * x10 * x107)
-        + x4 * x1189 + 2.0 * (u5 * u7 * x5 * x6 * x107);
-    let x1192 = u7 * x5 * x6;
+        * (u3 * pr49 + pr18 * pr109 + pr19 * pr20 + d3 * x1072 + l3 * x1072 + pr40 * pr49
+            + x10 * pr123) + x4 * x1189 + 2.0 * (pr9 * pr101);
+    let x1192 = u7 * pr51;
     let x1193 = x881 + x1192;
     let x1194 = x635
-        + u4
-            * (u4 * x6 * x107 + u7 * x5 * x6 * x107 + l3 * x1193 + d3 * x1193
-                + u5 * x4 * x7 * x107) + u3 * x2 * x1188;
+        + u4 * (u4 * pr19 + x5 * pr101 + l3 * x1193 + d3 * x1193 + u5 * pr49)
+        + x1188 * pr8;
     let x1195 = x3 * x1190 - x2 * x1194;
     let x1196 = x331 + 2.0 * x434 - 2.0 * x435;
     let x1197 = d3
         * (x7 * (x5 * (x620 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
-            - 2.0 * (u5 * u7 * x4 * x6));
-    let x1198 = u3 * d3 * x3 * x1196;
+            - 2.0 * (u7 * pr301));
+    let pr251 = d3 * x1196;
+    let x1198 = pr6 * pr251;
     let x1199 = x1197 - x1198;
-    let x1200 = u5 * x3;
+    let x1200 = pr40;
     let x1201 = u7 * x10;
     let x1202 = d3
-        * (u3 * (x1070 + x1071 + x4 * x7 * (u3 + x1200) + x1201)
-            + u5 * (x881 + 2.0 * x1192) + u7.powi(2i32) * x4 * x7) + u3 * u4 * d3 * x15;
-    let x1203 = d3 * (u4 * (2.0 * x881 + x6 * x686) + u7.powi(2i32) * x6);
-    let x1204 = u3 * d3 * x2 * x1196;
+        * (u3 * (x1070 + x1071 + (u3 + x1200) * pr5 + x1201) + u5 * (x881 + 2.0 * x1192)
+            + u7.powi(2i32) * pr5) + u4 * d3 * pr221;
+    let x1203 = d3 * (u4 * (2.0 * x881 + x6 * x686) + pr246);
+    let x1204 = pr8 * pr251;
     let x1205 = x1203 + x1204;
     let x1206 = x3 * x1199 - x2 * x1205;
     let x1207 = x576 - me * (x111 - x0 * x320);
-    let x1208 = x1183 + me * x7 * x56 * x107;
-    let x1209 = x1060 + x3 * x5 * x6 * x107;
-    let x1210 = me * (x0 * x4 * x6 * x107 - x1 * x1209)
-        + d3 * mf * (x0 * x4 * x6 - x1 * x10);
-    let x1211 = u4 * x586;
+    let pr127 = me * pr12;
+    let x1208 = x1183 + x56 * pr127;
+    let x1209 = x1060 + pr19 * pr31;
+    let pr271 = x0 * x4;
+    let x1210 = me * (pr19 * pr271 - x1 * x1209) + (x0 * pr26 - x1 * x10) * pr21;
+    let pr236 = u4 * x586;
+    let x1211 = pr236;
     let x1212 = x3 * x947;
-    let x1213 = 2.0 * (u9 * x31 * x33) + u5 * x32 * x34;
-    let x1214 = 2.0 * (u9 * x32 * x33) - u5 * x31 * x34;
+    let x1213 = 2.0 * (x31 * pr37) + x32 * pr60;
+    let x1214 = 2.0 * (x32 * pr37) - x31 * pr60;
     let x1215 = u9 * x463;
+    let pr119 = u3 * pr1;
+    let pr326 = l6 * x1213;
+    let pr327 = l6 * x1214;
     let x1216 = u3
-        * (u4 * l6 * x586 + u5 * x3 * l6 * x34 * x65
-            + l6 * (x321 + x1211 + x1212 + x1215 + u3 * x34 * x65))
-        + u5 * x4 * l6 * x1213 + u5 * x5 * l6 * x1214 + u9.powi(2i32) * l6 * x34 * x65;
+        * (l6 * pr236 + pr40 * pr59 + l6 * (x321 + x1211 + x1212 + x1215 + pr119))
+        + pr11 * pr326 + pr9 * pr327 + u9.powi(2i32) * pr59;
     let x1217 = u3 * x547;
-    let x1218 = u5 * l6 * x34 * x62 + l6 * (x949 - 2.0 * x950 - x1217);
+    let x1218 = u5 * pr77 + l6 * (x949 - 2.0 * x950 - x1217);
     let x1219 = u4 * x33;
-    let x1220 = u9.powi(2i32) * l6 * x33
-        + u4 * (u5 * l6 * x34 * x65 + l6 * (x945 + 2.0 * x946 + x1219))
-        - u3 * x2 * x1218;
-    let x1221 = u4 * x34 * x62;
-    let x1222 = l6 * (u4 * (2.0 * x450 + x1221) + u9.powi(2i32) * x34 * x62)
-        + u3 * x3 * x1218 + u5 * x5 * l6 * x1213 - u5 * x4 * l6 * x1214;
+    let x1220 = u9.powi(2i32) * pr113
+        + u4 * (u5 * pr59 + l6 * (x945 + 2.0 * x946 + x1219)) - x1218 * pr8;
+    let x1221 = u4 * pr4;
+    let x1222 = l6 * (u4 * (2.0 * x450 + x1221) + u9.powi(2i32) * pr4) + x1218 * pr6
+        + pr9 * pr326 - pr11 * pr327;
     let x1223 = x2 * x1220 - x3 * x1222;
-    let x1224 = x4 * x31 * x741 + x5 * x32 * x741 + u5 * x38 * x65 * x70;
-    let x1225 = x3 * x38 * x73;
-    let x1226 = x2 * x38 * x62 * x70;
+    let pr48 = x65 * pr2;
+    let x1224 = x741 * pr70 + x741 * pr73 + u5 * pr48;
+    let x1225 = x3 * pr22;
+    let pr84 = x62 * pr2;
+    let x1226 = x2 * pr84;
     let x1227 = x1225 - x1226;
-    let x1228 = x5 * x32 * x744 + x4 * x31 * x744 - u5 * x76;
+    let x1228 = x744 * pr73 + x744 * pr70 - u5 * x76;
     let x1229 = l7 * (x2 * x747 + x3 * x1224 - u4 * x1227);
     let x1230 = l8 * (u4 * x85 + x2 * x738 + x3 * x1228);
-    let x1231 = l7 * x38 * x65 * x70;
+    let x1231 = l7 * pr48;
     let x1232 = x166 + x1231;
     let x1233 = x166 - x374 + x1231;
-    let x1234 = l7 * x38 * x62 * x70;
+    let x1234 = l7 * pr84;
     let x1235 = x178 - x1234;
     let x1236 = x178 + x388 - x1234;
     let x1237 = x40 + x174 + x175;
-    let x1238 = x31 * x183;
+    let x1238 = pr116;
     let x1239 = x323 + x1238;
     let x1240 = x324 + x781;
-    let x1241 = u5 * x5 * x1239;
-    let x1242 = u5 * x4 * x1240;
-    let x1243 = u10 * (x145 - l7 * x38 * x82);
-    let x1244 = x2 * x37 * x73 + x3 * x37 * x62 * x70;
+    let x1241 = x1239 * pr9;
+    let x1242 = x1240 * pr11;
+    let x1243 = u10 * (x145 - x82 * pr47);
+    let pr39 = x62 * pr0;
+    let x1244 = x2 * pr27 + x3 * pr39;
     let x1245 = x31 * x829;
-    let x1246 = u10 * x31 * x176;
+    let x1246 = x31 * pr199;
     let x1247 = x393 - x832;
     let x1248 = u5 * x1240 - x1245 + x31 * x831 + x1246 + x31 * x1247;
     let x1249 = x32 * x829;
-    let x1250 = u10 * x32 * x176;
+    let x1250 = x32 * pr199;
     let x1251 = u5 * x1239 + x1249 - x32 * x831 - x1250 - x32 * x1247;
-    let x1252 = u11 * l7 * x1244;
-    let x1253 = l7 * (u10.powi(2i32) * x38 * x78 - u11.powi(2i32) * x38 * x65 * x70);
-    let x1254 = u10 * x76 * x786;
-    let x1255 = u9 * x33 * x65 * x783;
-    let x1256 = x1253 + u5 * x4 * x1248 - u9 * x34 * x65 * x785 + x1254 - u5 * x5 * x1251
-        - x1255
+    let x1252 = x1244 * pr46;
+    let x1253 = l7 * (x78 * pr142 - u11.powi(2i32) * pr48);
+    let x1254 = x76 * pr89;
+    let x1255 = x783 * pr140;
+    let x1256 = x1253 + x1248 * pr11 - x785 * pr111 + x1254 - x1251 * pr9 - x1255
         - u3
-            * (x1229 - x1230 + u3 * x1233 - u4 * x2 * x1236 - u4 * x3 * x1237
-                + x3 * (x1241 - x1242) - u9 * x164 * x463 + u9 * x153 * x547 - x1243
+            * (x1229 - x1230 + u3 * x1233 - x1236 * pr18 - x1237 * pr20
+                + x3 * (x1241 - x1242) - x463 * pr76 + x547 * pr75 - x1243
                 - d5_flexible_rider * (x321 + x1211 + x1212) + x1252);
     let x1257 = l8 * x1228;
     let x1258 = l7 * x1224;
     let x1259 = u10 * x326;
-    let x1260 = u5 * x38 * x62 * x70;
-    let x1261 = x4 * x32 * x741;
-    let x1262 = x5 * x31 * x741;
+    let x1260 = u5 * pr84;
+    let x1261 = x741 * pr71;
+    let x1262 = x741 * pr72;
     let x1263 = u5 * x77;
-    let x1264 = x5 * x31 * x744;
-    let x1265 = x4 * x32 * x744;
+    let x1264 = x744 * pr72;
+    let x1265 = x744 * pr71;
     let x1266 = l7 * (x1260 - x1261 + x1262);
     let x1267 = l8 * (x1263 + x1264 - x1265);
-    let x1268 = x2 * x38 * x73 + x3 * x38 * x62 * x70;
+    let x1268 = x2 * pr22 + x3 * pr84;
     let x1269 = l7 * x1268;
     let x1270 = x168 + x1269;
     let x1271 = d5_flexible_rider * x547;
     let x1272 = x168 + x1269 + x1271;
     let x1273 = u10 * x325;
-    let x1274 = u11 * l7 * x37 * x65 * x70;
-    let x1275 = x1266 - x1267 + u3 * x1272 - u5 * x4 * x1239 - u5 * x5 * x1240
-        + u9 * x34 * x65 * x153 + u9 * x33 * x65 * x164 - x1273
-        - d5_flexible_rider * x951 - x1274;
-    let x1276 = u11 * l7 * x37 * x62 * x70;
-    let x1277 = l7 * (u10.powi(2i32) * x38 * x73 + u11.powi(2i32) * x38 * x73);
-    let x1278 = u9 * x34 * x783;
-    let x1279 = u10 * x70 * x786;
+    let pr28 = x65 * pr0;
+    let x1274 = pr28 * pr46;
+    let x1275 = x1266 - x1267 + u3 * x1272 - x1239 * pr11 - x1240 * pr9 + pr1 * pr75
+        + pr3 * pr76 - x1273 - d5_flexible_rider * x951 - x1274;
+    let x1276 = pr39 * pr46;
+    let x1277 = l7 * (u10.powi(2i32) * pr22 + u11.powi(2i32) * pr22);
+    let x1278 = x783 * pr45;
+    let x1279 = x70 * pr89;
     let x1280 = u4
-        * (u4 * x1237 - x1241 + x1242 + x1257 - x1258 + u9 * x34 * x62 * x153
-            + u9 * x33 * x62 * x164 + x1259 + d5_flexible_rider * x947 - x1276) + x1277
-        + x1278 - x1279 - u9 * x33 * x785 + u3 * x2 * x1275;
+        * (u4 * x1237 - x1241 + x1242 + x1257 - x1258 + pr4 * pr75 + pr10 * pr76 + x1259
+            + d5_flexible_rider * x947 - x1276) + x1277 + x1278 - x1279 - x785 * pr37
+        + x1275 * pr8;
     let x1281 = l7 * x747;
-    let x1282 = l8 * x738;
+    let x1282 = pr205;
     let x1283 = u10 * x183;
-    let x1284 = u11 * l7 * x37 * x73;
-    let x1285 = u9 * x33 * x62 * x783;
-    let x1286 = u10 * x77 * x786;
-    let x1287 = l7 * (u10.powi(2i32) * x38 * x81 + u11.powi(2i32) * x38 * x62 * x70);
-    let x1288 = u5 * x5 * x1248 - x1285 - x1286 - u3 * x3 * x1275 + u5 * x4 * x1251
-        - u9 * x34 * x62 * x785 - x1287
-        - u4
-            * (x322 - x778 - u4 * x1236 + x1281 - x1282 - x1283
-                - u9 * d5_flexible_rider * x34 + x1284);
+    let pr78 = x73 * pr7;
+    let x1284 = u11 * pr78;
+    let x1285 = x783 * pr141;
+    let x1286 = x77 * pr89;
+    let x1287 = l7 * (x81 * pr142 + u11.powi(2i32) * pr84);
+    let x1288 = x1248 * pr9 - x1285 - x1286 - x1275 * pr6 + x1251 * pr11 - x785 * pr112
+        - x1287
+        - u4 * (x322 - x778 - u4 * x1236 + x1281 - x1282 - x1283 - pr202 + x1284);
     let x1289 = x2 * x1280 - x3 * x1288;
     let x1290 = x578 - mj * (x1 * x1233 + x0 * x1272);
     let x1291 = x2 * x1236 + x3 * x1237;
-    let x1292 = x1129 + x1 * mj * x1291;
-    let x1293 = x4 * x31 * x510 + x5 * x32 * x510;
-    let x1294 = x4 * x32 * x510 - x5 * x31 * x510;
-    let x1295 = mh * (x0 * l6 * x34 * x62 + x1 * x3 * l6 * x34 * x65)
-        + mj * (x0 * x1293 + x1 * x3 * x1294);
-    let x1296 = x34 * x65 * x153;
-    let x1297 = x1296 + x33 * x65 * x164;
-    let x1298 = x34 * x62 * x153;
-    let x1299 = x1298 + x33 * x62 * x164;
+    let x1292 = x1129 + x1291 * pr132;
+    let x1293 = x510 * pr70 + x510 * pr73;
+    let x1294 = x510 * pr71 - x510 * pr72;
+    let x1295 = mh * (x0 * pr77 + pr14 * pr59) + mj * (x0 * x1293 + x1294 * pr14);
+    let x1296 = x153 * pr1;
+    let x1297 = x1296 + x164 * pr3;
+    let x1298 = x153 * pr4;
+    let x1299 = x1298 + x164 * pr10;
     let x1300 = x2 * x181 - x3 * x1299;
-    let x1301 = l6 * mh * (x1 * x463 - x0 * x33 * x65) - mj * (x0 * x1297 + x1 * x1300);
+    let x1301 = (x1 * x463 - x0 * pr3) * pr16 - mj * (x0 * x1297 + x1 * x1300);
     let x1302 = x2 * x183 + x3 * x326;
     let x1303 = x0 * x325 + x1 * x1302;
-    let x1304 = x1 * x1244 - x0 * x37 * x65 * x70;
+    let x1304 = x1 * x1244 - x0 * pr28;
     let x1305 = u10d * x1303;
-    let x1306 = l7 * u11d * x1304;
+    let pr38 = l7 * u11d;
+    let x1306 = x1304 * pr38;
     let x1307 = x1131 + x2 * x1235;
-    let x1308 = x5 * x31 * x183 - x4 * x32 * x183;
+    let x1308 = x183 * pr72 - x183 * pr71;
     let x1309 = x172 + x33 * x156;
-    let x1310 = x1245 - x1246 - u9 * x31 * x1309 + u11 * l7 * x31 * x37 * x70
-        - u5 * x32 * x183;
-    let x1311 = x1249 - x1250 - u9 * x32 * x1309 + u11 * l7 * x32 * x37 * x70
-        + u5 * x31 * x183;
+    let x1310 = x1245 - x1246 - x1309 * pr196 + x31 * pr218 - u5 * pr117;
+    let x1311 = x1249 - x1250 - x1309 * pr197 + x32 * pr218 + u5 * pr116;
     let x1312 = u9 * x156 - 2.0 * x159 + 2.0 * x784;
     let x1313 = x1253 + x1254 - x1255
         - u3
-            * (x1229 - x1230 - x1243 + x1252 - u4 * x1307 + u5 * x3 * x1308
-                + u9 * (x153 * x547 - x156 * x463) + u3 * x1232) - u5 * x4 * x1310
-        - u5 * x5 * x1311 + u9 * x34 * x65 * x1312;
-    let x1314 = x33 * x62 * x156;
+            * (x1229 - x1230 - x1243 + x1252 - u4 * x1307 + x1308 * pr40
+                + u9 * (x153 * x547 - x156 * x463) + u3 * x1232) - x1310 * pr11
+        - x1311 * pr9 + x1312 * pr111;
+    let x1314 = x156 * pr10;
     let x1315 = x1298 + x1314;
-    let x1316 = x4 * x31 * x183 + x5 * x32 * x183;
-    let x1317 = x33 * x65 * x156;
+    let x1316 = x183 * pr70 + x183 * pr73;
+    let x1317 = x156 * pr3;
     let x1318 = x1296 + x1317;
     let x1319 = x1266 - x1267 - x1273 - x1274 - u5 * x1316 + u9 * x1318 + u3 * x1270;
     let x1320 = x1277 + x1278 - x1279
         + u4 * (u4 * x176 + x1257 - x1258 + x1259 - x1276 - u5 * x1308 + u9 * x1315)
-        + u3 * x2 * x1319 + u9 * x33 * x1312;
+        + x1319 * pr8 + x1312 * pr37;
     let x1321 = x1285 + x1286 + x1287
-        + u4 * (x1281 - x1282 - x1283 + x1284 + u9 * x328 - u4 * x1235) + u3 * x3 * x1319
-        + u5 * x5 * x1310 - u5 * x4 * x1311 - u9 * x34 * x62 * x1312;
+        + u4 * (x1281 - x1282 - x1283 + x1284 + u9 * x328 - u4 * x1235) + x1319 * pr6
+        + x1310 * pr9 - x1311 * pr11 - x1312 * pr112;
     let x1322 = x2 * x1320 + x3 * x1321;
     let x1323 = x1 * x1232 + x0 * x1270;
-    let x1324 = x0 * x1316 - x1 * x3 * x1308;
+    let x1324 = x0 * x1316 - x1308 * pr14;
     let x1325 = x2 * x328 - x3 * x1315;
     let x1326 = x0 * x1318 + x1 * x1325;
-    let x1327 = u4 * x590;
+    let pr237 = u4 * x590;
+    let x1327 = pr237;
     let x1328 = x2 * x1028;
     let x1329 = x3 * x1039;
-    let x1330 = u9 * l7 * x31 * x37 * x70
-        - l7 * (x304 - x1034 - u5 * x561 - u10 * x31 * x37 * x70 + u11 * x469);
-    let x1331 = u9 * l7 * x32 * x37 * x70
-        + l7 * (x303 + x1032 + u10 * x32 * x37 * x70 + u11 * x468 + u5 * x560);
-    let x1332 = u11 * x36 * x38;
-    let x1333 = l7 * (u10 * x35 * x37 - x1332) - l7 * (x1332 - x35 * x37 * x970);
-    let x1334 = u11 * x35 * x38;
-    let x1335 = l7 * (u10 * x36 * x37 + x1334) + l7 * (x1334 + x36 * x37 * x970);
-    let x1336 = u10 * x37 * x88;
+    let pr332 = l7 * pr0;
+    let pr200 = u10 * pr0;
+    let x1330 = pr196 * pr332
+        - l7 * (x304 - x1034 - u5 * x561 - x31 * pr200 + u11 * x469);
+    let x1331 = pr197 * pr332
+        + l7 * (x303 + x1032 + x32 * pr200 + u11 * x468 + u5 * x560);
+    let x1332 = x36 * pr90;
+    let pr82 = u10 * x37;
+    let x1333 = l7 * (x35 * pr82 - x1332) - l7 * (x1332 - x35 * pr213);
+    let x1334 = x35 * pr90;
+    let x1335 = l7 * (x36 * pr82 + x1334) + l7 * (x1334 + x36 * pr213);
+    let x1336 = x88 * pr82;
     let x1337 = u11 * x478;
+    let pr53 = l7 * x564;
     let x1338 = u3
-        * (u4 * l7 * x590 + u5 * x3 * l7 * x564
-            + u9 * l7 * x37 * (x36 * x547 + x35 * x463)
+        * (l7 * pr237 + pr40 * pr53 + u9 * (x36 * x547 + x35 * x463) * pr7
             + l7 * (x1327 + x1328 + x1329 + x1336 + x1337 + u3 * x564))
-        + l7
-            * (u11.powi(2i32) * x564 - u10 * (2.0 * (u11 * x38 * x78) + u10 * x37 * x76))
-        + u5 * x4 * x1330 + u5 * x5 * x1331 + u9 * x34 * x65 * x1333
-        + u9 * x33 * x65 * x1335;
-    let x1339 = x33 * x35 * x62;
-    let x1340 = x34 * x36 * x62;
+        + l7 * (u11.powi(2i32) * x564 - u10 * (2.0 * (x78 * pr90) + x76 * pr82))
+        + x1330 * pr11 + x1331 * pr9 + x1333 * pr111 + x1335 * pr140;
+    let x1339 = x35 * pr10;
+    let x1340 = x36 * pr4;
     let x1341 = x1339 - x1340;
-    let x1342 = x33 * x35 * x65;
-    let x1343 = x34 * x36 * x65;
+    let x1342 = x35 * pr3;
+    let x1343 = x36 * pr1;
     let x1344 = x1342 - x1343;
     let x1345 = u11 * x470;
     let x1346 = u3 * x569;
-    let x1347 = u5 * l7 * x567 - u9 * l7 * x37 * x1344
-        + l7 * (u10 * x37 * x78 + x1042 - x1043 - x1044 - x1345 + x1346);
-    let x1348 = u4 * x37 * x70;
+    let pr62 = l7 * x567;
+    let pr64 = x1344 * pr7;
+    let x1347 = u5 * pr62 - u9 * pr64
+        + l7 * (x78 * pr82 + x1042 - x1043 - x1044 - x1345 + x1346);
+    let x1348 = u4 * pr0;
     let x1349 = u11 * x475;
+    let pr63 = x1341 * pr7;
     let x1350 = l7
-        * (u4 * (x1036 + x1037 - x1038 + x1348 + u10 * x37 * x81 - x1349)
-            + u11.powi(2i32) * x37 * x70 - u10 * (2.0 * x1030 - u10 * x37 * x70))
-        + u4 * (u5 * l7 * x564 + u9 * l7 * x37 * x1341) - u3 * x2 * x1347
-        - u9 * x34 * x1335 + u9 * x33 * x1333;
+        * (u4 * (x1036 + x1037 - x1038 + x1348 + x81 * pr82 - x1349)
+            + u11.powi(2i32) * pr0 - u10 * (2.0 * x1030 - pr200))
+        + u4 * (u5 * pr53 + u9 * pr63) - x1347 * pr8 - x1335 * pr45 + x1333 * pr37;
     let x1351 = u4 * x567;
     let x1352 = l7
-        * (u4 * (u10 * x37 * x73 + x1026 + 2.0 * x1027 + x1351)
-            + u10 * (2.0 * (u11 * x38 * x81) + u10 * x37 * x77) + u11.powi(2i32) * x567)
-        + u4 * u9 * l7 * x37 * x73 + u3 * x3 * x1347 + u5 * x5 * x1330 - u5 * x4 * x1331
-        + u9 * x34 * x62 * x1333 + u9 * x33 * x62 * x1335;
+        * (u4 * (u10 * pr27 + x1026 + 2.0 * x1027 + x1351)
+            + u10 * (2.0 * (x81 * pr90) + x77 * pr82) + u11.powi(2i32) * x567)
+        + u4 * u9 * pr78 + x1347 * pr6 + x1330 * pr9 - x1331 * pr11 + x1333 * pr112
+        + x1335 * pr141;
     let x1353 = x2 * x1350 - x3 * x1352;
-    let x1354 = x0 * l7 * x567 + x1 * x3 * l7 * x564;
-    let x1355 = x2 * l7 * x37 * x73 + x3 * l7 * x37 * x1341;
-    let x1356 = x1 * x1355 - x0 * l7 * x37 * x1344;
+    let x1354 = x0 * pr62 + pr14 * pr53;
+    let x1355 = x2 * pr78 + x3 * pr63;
+    let x1356 = x1 * x1355 - x0 * pr64;
     let x1357 = x0 * x470 - x1 * x478;
-    let x1358 = x0 * x3 * x514 + me * x0 * x1061 + mf * x0 * x1062 + x0 * mj * x1064
-        - x0 * mh * x1063;
-    let x1359 = me * x0 * x1126 + d3 * mf * x0 * x15;
-    let x1360 = x0 * l6 * mh * x586;
-    let x1361 = x1360 + x0 * mj * x1128;
-    let x1362 = x92 + x122 + x541 + mh * (x0 * x1161 + x1 * x3 * x461)
-        + mj * (x0 * x1171 + x1 * x3 * x472);
-    let x1363 = mc * (x58 - x0 * x3 * x52) + mf * (x329 - x0 * x3 * x118)
-        + me * (x491 - x0 * x3 * x516) - mh * (x0 * x3 * x524 - x1 * x527)
-        - mj * (x1 * x540 + x0 * x3 * x537);
-    let x1364 = d3 * mf * x7 * x57;
-    let x1365 = me * x7 * (x1 * x5 * x107 - x0 * x3 * x4 * x107) + x1364;
-    let x1366 = l6 * mh * (x1 * x34 * x62 - x0 * x3 * x34 * x65)
-        - mj * (x1 * x553 - x0 * x3 * x550);
-    let x1367 = x1 * x567 - x0 * x3 * x564;
+    let x1358 = x514 * pr13 + x1061 * pr169 + x0 * pr256 + x1064 * pr131 - x0 * pr336;
+    let x1359 = x1126 * pr169 + x0 * pr311;
+    let x1360 = x0 * pr369;
+    let x1361 = x1360 + x1128 * pr131;
+    let x1362 = x92 + x122 + x541 + mh * (x0 * x1161 + x461 * pr14)
+        + mj * (x0 * x1171 + x472 * pr14);
+    let x1363 = mc * (x58 - x52 * pr13) + mf * (x329 - x118 * pr13)
+        + me * (x491 - x516 * pr13) - mh * (x524 * pr13 - x1 * x527)
+        - mj * (x1 * x540 + x537 * pr13);
+    let x1364 = x57 * pr103;
+    let x1365 = (x1 * pr44 - pr13 * pr43) * pr253 + x1364;
+    let x1366 = (x1 * pr4 - pr1 * pr13) * pr16 - mj * (x1 * x553 - x550 * pr13);
+    let x1367 = x1 * x567 - x564 * pr13;
     let x1368 = x544 + me * (x110 + x1 * x320);
-    let x1369 = x1364 + me * x7 * x57 * x107;
-    let x1370 = me * (x1 * x4 * x6 * x107 + x0 * x1209)
-        + d3 * mf * (x1 * x4 * x6 + x0 * x10);
+    let x1369 = x1364 + x57 * pr127;
+    let x1370 = me * (pr19 * pr276 + x0 * x1209) + (x1 * pr26 + x0 * x10) * pr21;
     let x1371 = x555 + mj * (x1 * x1272 - x0 * x1233);
-    let x1372 = x1360 + x0 * mj * x1291;
-    let x1373 = mh * (x1 * l6 * x34 * x62 - x0 * x3 * l6 * x34 * x65)
-        + mj * (x1 * x1293 - x0 * x3 * x1294);
-    let x1374 = l6 * mh * (x0 * x463 + x1 * x33 * x65) - mj * (x0 * x1300 - x1 * x1297);
+    let x1372 = x1360 + x1291 * pr131;
+    let x1373 = mh * (x1 * pr77 - pr13 * pr59) + mj * (x1 * x1293 - x1294 * pr13);
+    let x1374 = (x0 * x463 + x1 * pr3) * pr16 - mj * (x0 * x1300 - x1 * x1297);
     let x1375 = x1 * x325 - x0 * x1302;
-    let x1376 = x1 * x37 * x65 * x70 + x0 * x1244;
+    let x1376 = x1 * pr28 + x0 * x1244;
     let x1377 = u10d * x1375;
-    let x1378 = l7 * u11d * x1376;
+    let x1378 = x1376 * pr38;
     let x1379 = x1 * x1270 - x0 * x1232;
-    let x1380 = x1 * x1316 + x0 * x3 * x1308;
+    let x1380 = x1 * x1316 + x1308 * pr13;
     let x1381 = x0 * x1325 - x1 * x1318;
-    let x1382 = x1 * l7 * x567 - x0 * x3 * l7 * x564;
-    let x1383 = x1 * l7 * x37 * x1344 + x0 * x1355;
+    let x1382 = x1 * pr62 - pr13 * pr53;
+    let x1383 = x1 * pr64 + x0 * x1355;
     let x1384 = x0 * x478 + x1 * x470;
     let x1385 = x49 * x618;
     let x1386 = x49 * (x617 + x1083);
@@ -5630,66 +6043,78 @@ pub fn dynamics_jacobian(
     let x1392 = x472 * x826;
     let x1393 = x2 * x198;
     let x1394 = u3 - x3 * x191 - x1393;
-    let x1395 = x2 * x5 * x194;
+    let x1395 = x194 * pr36;
     let x1396 = x1395 - x4 * x1394;
-    let x1397 = x2 * x4 * x194;
+    let x1397 = x194 * pr25;
     let x1398 = x5 * x1394 + x1397;
-    let x1399 = x2 * x190;
-    let x1400 = u3 * (x2 * x206 - ic22 * (x1399 - x3 * x4 * x191));
+    let pr284 = x2 * x190;
+    let x1399 = pr284;
+    let x1400 = u3 * (x2 * x206 - ic22 * (x1399 - x191 * pr23));
     let x1401 = u3 * ic11 * x1396;
-    let x1402 = u3 * ic31 * x1398;
-    let x1403 = u3 * x3 * x191 * x381;
+    let pr219 = u3 * ic31;
+    let x1402 = x1398 * pr219;
+    let pr364 = x191 * pr6;
+    let x1403 = x381 * pr364;
     let x1404 = ic22 * x194;
     let x1405 = x4 * x203;
     let x1406 = x5 * x206;
     let x1407 = x1404 + x1405 + x1406;
-    let x1408 = u3 * x3 * x190 * x379;
-    let x1409 = u3 * x3 * x189 * x381;
-    let x1410 = x2 * x189;
+    let x1408 = x190 * x379 * pr6;
+    let x1409 = x189 * x381 * pr6;
+    let pr283 = x2 * x189;
+    let x1410 = pr283;
     let x1411 = u3 - x3 * x216 - x1393;
-    let x1412 = x1399 - x3 * x4 * x216;
+    let x1412 = x1399 - x216 * pr23;
     let x1413 = u3 * (id11 * x1412 - id22 * x1412);
-    let x1414 = u3 * id11 * (x1395 - x4 * x1411);
-    let x1415 = x1410 - x3 * x5 * x216;
+    let pr220 = u3 * id11;
+    let x1414 = (x1395 - x4 * x1411) * pr220;
+    let x1415 = x1410 - x216 * pr31;
     let x1416 = x6 * x10;
     let x1417 = x7 * x14;
     let x1418 = x19 - x1416 + x1417;
     let x1419 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
     let x1420 = x1416 - x1417;
-    let x1421 = x5 * x1420 + x3 * x4.powi(2i32);
+    let pr107 = x3 * x4.powi(2i32);
+    let x1421 = x5 * x1420 + pr107;
     let x1422 = x232 + x233 + x234 - x1200 - x1419;
-    let x1423 = u3 * x4 * x10 * x1418;
-    let x1424 = u4 * (u3 * x7 * x1421 - u3 * x5 * x6 * x447);
-    let x1425 = u3 * (x644 + x646 - x680 + x4 * x6 * x1422 - x11 * x865 - x1423) + x1424;
-    let x1426 = u3 * x3 * x4 * x1418;
-    let x1427 = u3 * u4 * x4 * x447;
+    let pr370 = x1418 * pr34;
+    let x1423 = x10 * pr370;
+    let pr234 = u3 * x1421;
+    let pr227 = u3 * x447;
+    let x1424 = u4 * (x7 * pr234 - pr51 * pr227);
+    let x1425 = u3 * (x644 + x646 - x680 + x1422 * pr26 - x11 * x865 - x1423) + x1424;
+    let pr296 = x4 * x1418;
+    let x1426 = pr6 * pr296;
+    let pr366 = x447 * pr34;
+    let x1427 = u4 * pr366;
     let x1428 = u3 * u5 * x1420;
     let x1429 = u3
         * (x4 * (x2 * x874 - x1426) - x5 * (x232 + x233 + x234 + x1200 - x1419)) - x1427
         + x1428;
     let x1430 = x14 * x226;
-    let x1431 = u3 * (x14 * x250 - ie22 * (x1430 - x3 * x4 * x225));
+    let x1431 = u3 * (x14 * x250 - ie22 * (x1430 - x225 * pr23));
     let x1432 = ie11 * x1425;
     let x1433 = ie31 * x1429;
-    let x1434 = u3 * x225 * x337;
-    let x1435 = u3 * x4 * x14 * x1418;
-    let x1436 = u4 * (u3 * x5 * x7 * x447 + u3 * x6 * x1421);
-    let x1437 = u3 * (x3 * x4 * x246 + x10 * x250);
+    let pr226 = u3 * x225;
+    let x1434 = x337 * pr226;
+    let x1435 = x14 * pr370;
+    let x1436 = u4 * (pr108 * pr227 + x6 * pr234);
+    let x1437 = u3 * (x246 * pr23 + x10 * x250);
     let x1438 = ie22
-        * (u3 * (x1070 + x1071 - x1201 + x4 * x7 * x1422 + x15 * x865 + x1435) - x1436);
+        * (u3 * (x1070 + x1071 - x1201 + x1422 * pr5 + x15 * x865 + x1435) - x1436);
     let x1439 = u3 * x226 * x334;
     let x1440 = u3 * x224 * x337;
     let x1441 = ie22 * (x357 + x358);
     let x1442 = x14 * x246;
     let x1443 = ie31 * x1425;
     let x1444 = ie33 * x1429;
-    let x1445 = u3 * x225 * x334;
+    let x1445 = x334 * pr226;
     let x1446 = x232 + x234 + x273 - x1200 - x1419;
-    let x1447 = x1430 - x3 * x4 * x270;
+    let x1447 = x1430 - x270 * pr23;
     let x1448 = u3 * (if11 * x1447 - if22 * x1447);
     let x1449 = if11
-        * (x1424 + u3 * (x644 + x646 - x680 - x1423 + x4 * x6 * x1446 - x11 * x892));
-    let x1450 = u3 * (x1070 + x1071 - x1201 + x1435 + x4 * x7 * x1446 + x15 * x892);
+        * (x1424 + u3 * (x644 + x646 - x680 - x1423 + x1446 * pr26 - x11 * x892));
+    let x1450 = u3 * (x1070 + x1071 - x1201 + x1435 + x1446 * pr5 + x15 * x892);
     let x1451 = x1436 - x1450;
     let x1452 = if11 * x366;
     let x1453 = if22 * x366;
@@ -5698,121 +6123,148 @@ pub fn dynamics_jacobian(
             + u3
                 * (x4 * (x1426 - x2 * x905)
                     + x5 * (x232 + x234 + x273 + x1200 - x1419)));
-    let x1455 = x2 * x65 * x286 + x586 * x913 + x584 * x914
+    let x1455 = x286 * pr32 + x586 * x913 + x584 * x914
         - u3 * (x547.powi(2i32) + x3.powi(2i32) * x65.powi(2i32) + x463.powi(2i32));
-    let x1456 = x3 * x62 * x65 + x34 * x65 * x547 - x33 * x65 * x463;
-    let x1457 = x3 * x65.powi(2i32) - x34 * x62 * x547 + x33 * x62 * x463;
+    let pr368 = x547 * pr1;
+    let x1456 = x62 * pr57 + pr368 - x463 * pr3;
+    let pr136 = x3 * x65.powi(2i32);
+    let x1457 = pr136 - x547 * pr4 + x463 * pr10;
     let x1458 = x33 * x547;
     let x1459 = x34 * x463;
     let x1460 = x1458 + x1459;
     let x1461 = x34 * x547 - x33 * x463;
-    let x1462 = x3 * x32 * x65 - x31 * x1461;
-    let x1463 = x32 * x1461 + x3 * x31 * x65;
+    let x1462 = x32 * pr57 - x31 * x1461;
+    let x1463 = x32 * x1461 + x31 * pr57;
     let x1464 = u9 * x547;
-    let x1465 = u3 * x32 * x1462 + u3 * x31 * x1463;
+    let pr223 = u3 * x32;
+    let pr222 = u3 * x31;
+    let x1465 = x1462 * pr223 + x1463 * pr222;
+    let pr158 = u3 * x1456;
+    let pr235 = u3 * x1457;
+    let pr159 = u3 * x1460;
     let x1466 = u3
-        * (x139 + x695 - x696 - x1464 - u3 * x463 * x1456 + x33 * x65 * x1455
-            - x584 * x918) + u4 * (u3 * x34 * x1457 - u3 * x33 * x62 * x1460)
-        - u5 * x33 * x1465;
-    let x1467 = u3 * (x2 * x936 - x62 * x1455 - x3 * (x691 + u3 * x65 * x1456))
-        + u5 * (u3 * x31 * x1462 - u3 * x32 * x1463) - u3 * u4 * x65 * x1460;
-    let x1468 = x3 * ih31 * x65 + ih33 * x463;
+        * (x139 + x695 - x696 - x1464 - x463 * pr158 + x1455 * pr3 - x584 * x918)
+        + u4 * (x34 * pr235 - pr10 * pr159) - x1465 * pr100;
+    let x1467 = u3 * (x2 * x936 - x62 * x1455 - x3 * (x691 + x65 * pr158))
+        + u5 * (x1462 * pr222 - x1463 * pr223) - pr122 * pr159;
+    let x1468 = ih31 * pr57 + ih33 * x463;
     let x1469 = ih31 * x1466;
     let x1470 = ih11 * x1467;
-    let x1471 = u3 * x913 * x1468;
+    let pr232 = u3 * x913;
+    let x1471 = x1468 * pr232;
     let x1472 = u3 * (x547 * x943 + ih22 * (x463 * x913 + x547 * x914));
     let x1473 = x1469 + x1470 + x1471 - x1472;
     let x1474 = ih31 * x463;
     let x1475 = x338 + x1474;
-    let x1476 = u3 * (x463 * x957 - x3 * x65 * x943)
+    let x1476 = u3 * (x463 * x957 - x943 * pr57)
         + ih22
             * (u3
-                * (x321 + x1211 + x1212 - x1215 + x586 * x918 + u3 * x547 * x1456
-                    + x34 * x65 * x1455)
-                - u4 * (u3 * x34 * x62 * x1460 + u3 * x33 * x1457) - u5 * x34 * x1465)
+                * (x321 + x1211 + x1212 - x1215 + x586 * x918 + x547 * pr158
+                    + x1455 * pr1) - u4 * (pr4 * pr159 + x33 * pr235) - x1465 * pr60)
         - u3 * x286 * x1468 - u3 * x914 * x1475;
-    let x1477 = u3 * (x547 * x957 - ih22 * (x286 * x547 - x3 * x65 * x913))
-        + ih33 * x1466 + ih31 * x1467 - u3 * x913 * x1475;
+    let x1477 = u3 * (x547 * x957 - ih22 * (x286 * x547 - x913 * pr57)) + ih33 * x1466
+        + ih31 * x1467 - x1475 * pr232;
     let x1478 = x78 * x88 - x470 * x478 - x564 * x569;
     let x1479 = x89 * x297 + x588 * x977 + x590 * x975
         - u3 * (x478.powi(2i32) + x569.powi(2i32) + x88.powi(2i32));
-    let x1480 = x38 * x70 * x478;
-    let x1481 = x37 * x70 * x569;
+    let x1480 = x478 * pr2;
+    let x1481 = x569 * pr0;
     let x1482 = x451 + x1480 - x1481;
     let x1483 = x475 * x478 - x81 * x88 - x567 * x569;
-    let x1484 = x469 * x478 + x560 * x569 - x31 * x70 * x88;
-    let x1485 = x468 * x478 + x32 * x70 * x88 + x561 * x569;
+    let x1484 = x469 * x478 + x560 * x569 - x88 * pr29;
+    let x1485 = x468 * x478 + x88 * pr30 + x561 * x569;
     let x1486 = x38 * x478 - x37 * x569;
     let x1487 = x35 * x1486 + x36 * x88;
     let x1488 = x36 * x1486 - x35 * x88;
-    let x1489 = u10 * x38 * x88;
+    let pr198 = u10 * x38;
+    let x1489 = x88 * pr198;
     let x1490 = u11 * x569;
-    let x1491 = u3 * x36 * x1487 - u3 * x35 * x1488;
+    let pr225 = u3 * x36;
+    let pr224 = u3 * x35;
+    let x1491 = x1487 * pr225 - x1488 * pr224;
+    let pr160 = u3 * x1478;
+    let pr161 = u3 * x1482;
+    let pr162 = u3 * x1483;
+    let pr163 = u3 * x1484;
+    let pr164 = u3 * x1485;
+    let pr317 = u9 * x38;
     let x1492 = u3
         * (x756 + x757 - x758 - x588 * x980 + x470 * x1479 + x1489 + x1490
-            - u3 * x478 * x1478) + u4 * (u3 * x475 * x1482 - u3 * x38 * x70 * x1483)
-        + u5 * (u3 * x468 * x1484 - u3 * x469 * x1485) + u9 * x38 * x1491;
-    let x1493 = u4 * (u3 * x73 * x1483 + u3 * x81 * x1482)
-        + u9 * (u3 * x36 * x1488 + u3 * x35 * x1487) + u3 * u10 * x1486
-        - u5 * (u3 * x32 * x70 * x1484 + u3 * x31 * x70 * x1485)
-        - u3 * (x763 + x764 - x765 - x78 * x1479 + x89 * x980 - u3 * x88 * x1478);
+            - x478 * pr160) + u4 * (x475 * pr161 - pr2 * pr162)
+        + u5 * (x468 * pr163 - x469 * pr164) + x1491 * pr317;
+    let x1493 = u4 * (x73 * pr162 + x81 * pr161) + u9 * (x1488 * pr225 + x1487 * pr224)
+        + u3 * u10 * x1486 - u5 * (pr30 * pr163 + pr29 * pr164)
+        - u3 * (x763 + x764 - x765 - x78 * x1479 + x89 * x980 - x88 * pr160);
     let x1494 = ij31 * x478;
     let x1495 = x339 - x1494;
+    let pr233 = u3 * x975;
     let x1496 = u3 * (ij22 * (x88 * x975 + x297 * x569) - x569 * x1020) + ij11 * x1492
-        + ij31 * x1493 - u3 * x975 * x1495;
+        + ij31 * x1493 - x1495 * pr233;
     let x1497 = ij31 * x88 - ij11 * x478;
+    let pr316 = u9 * x37;
     let x1498 = u3 * (x88 * x1053 + x478 * x1020)
         + ij22
             * (u3
-                * (x1327 + x1328 + x1329 - x1336 - x1337 - u3 * x569 * x1478
-                    + x590 * x980 + x564 * x1479)
-                + u5 * (u3 * x561 * x1484 - u3 * x560 * x1485) - u9 * x37 * x1491
-                - u4 * (u3 * x567 * x1482 - u3 * x37 * x70 * x1483)) + u3 * x297 * x1497
+                * (x1327 + x1328 + x1329 - x1336 - x1337 - x569 * pr160 + x590 * x980
+                    + x564 * x1479) + u5 * (x561 * pr163 - x560 * pr164) - x1491 * pr316
+                - u4 * (x567 * pr161 - pr0 * pr162)) + u3 * x297 * x1497
         - u3 * x977 * x1495;
     let x1499 = u3 * (ij22 * (x478 * x975 - x569 * x977) + x569 * x1053);
     let x1500 = ij31 * x1492;
     let x1501 = ij33 * x1493;
-    let x1502 = u3 * x975 * x1497;
+    let x1502 = x1497 * pr233;
     let x1503 = x1499 + x1500 + x1501 + x1502;
     let x1504 = x335 - x336 + x3 * x381;
     let x1505 = ie22 * x14 + if22 * x14;
-    let x1506 = mc * x3 * x49 * x54
+    let pr80 = x3 * x49;
+    let pr42 = x3 * x490;
+    let pr106 = x2 * x490;
+    let pr105 = x2 * x121;
+    let pr83 = ij22 * x564;
+    let pr50 = x3 * x461;
+    let pr69 = x2 * x461;
+    let pr24 = x3 * x472;
+    let pr35 = x2 * x472;
+    let x1506 = pr66 * pr80
         + x4 * (x3 * x379 + if11 * (x19 - x1416) + x7 * x1505 - x6 * x334)
-        + me * (x3 * x490 * x497 + x2 * x7 * x107 * x490)
-        + mf * (x3 * x121 * x501 + d3 * x2 * x7 * x121) + x62 * x1475
-        - ij22 * x564 * x569 - mh * (x3 * x461 * x505 - x2 * l6 * x34 * x461)
-        - mj * (x3 * x472 * x509 - x2 * x472 * x510) + ih22 * x34 * x65 * x547
-        - x33 * x65 * x1468 + x470 * x1497 + x78 * x1495 - x5 * x1504;
+        + me * (x497 * pr42 + pr12 * pr106) + mf * (x501 * pr41 + pr15 * pr105)
+        + x62 * x1475 - x569 * pr83 - mh * (x505 * pr50 - pr33 * pr69)
+        - mj * (x509 * pr24 - x510 * pr35) + ih22 * pr368 - x1468 * pr3 + x470 * x1497
+        + x78 * x1495 - x5 * x1504;
+    let pr206 = ih22 * x33;
+    let pr347 = ij22 * pr0;
     let x1507 = x2 * (ic22 + id22) + x6 * x1505 + x7 * (x332 - x333 + if11 * x10)
-        + mc * (x2 * x49.powi(2i32) - x2 * x52 * x54)
+        + mc * (x2 * x49.powi(2i32) - x54 * pr181)
         + me * (x2 * x490.powi(2i32) + x516 * x1119)
-        + mf * (x2 * x121.powi(2i32) + x118 * x1097)
-        + mj * (x2 * x472 * x540 + x537 * x1079) + ih22 * x33 * x547 + x34 * x1468
-        - mh * (x524 * x1118 + x2 * x461 * x527) - x38 * x70 * x1497
-        - ij22 * x37 * x70 * x569 + x73 * x1495;
-    let x1508 = x3 * x6 * x121;
-    let x1509 = x335
-        - me * (x3 * x6 * x107 * x490 + x7 * (x2 * x5 * x107 * x490 + x4 * x107 * x1119))
-        - d3 * mf * (x1508 + x7 * (x2 * x5 * x121 + x4 * x1097)) - x3 * x4 * x593;
+        + mf * (x2 * x121.powi(2i32) + x118 * x1097) + mj * (x540 * pr35 + x537 * x1079)
+        + x547 * pr206 + x34 * x1468 - mh * (x524 * x1118 + x527 * pr69) - x1497 * pr2
+        - x569 * pr347 + x73 * x1495;
+    let x1508 = x6 * pr41;
+    let pr215 = x107 * x490;
+    let x1509 = x335 - me * (pr19 * pr42 + x7 * (pr36 * pr215 + x1119 * pr43))
+        - (x1508 + x7 * (x121 * pr36 + x4 * x1097)) * pr21 - x593 * pr23;
     let x1510 = x37 * x1497;
-    let x1511 = ij22 * x38 * x569;
-    let x1512 = x338 + x1474 + mj * (x3 * x173 * x472 - x2 * x472 * x553 + x550 * x1079)
-        + l6 * mh * (x3 * x33 * x461 + x2 * x34 * x62 * x461 + x34 * x65 * x1118) + x1510
-        - x1511;
-    let x1513 = x1510 - x1511
-        + mj * (x3 * x176 * x472 - x2 * x179 * x472 - x167 * x1079);
-    let x1514 = x339 - x1494
-        - l7 * mj * (x2 * x472 * x567 - x564 * x1079 + x3 * x37 * x70 * x472);
+    let pr148 = ij22 * x38;
+    let x1511 = x569 * pr148;
+    let x1512 = x338 + x1474 + mj * (x173 * pr24 - x553 * pr35 + x550 * x1079)
+        + (x33 * pr50 + pr4 * pr69 + x1118 * pr1) * pr16 + x1510 - x1511;
+    let x1513 = x1510 - x1511 + mj * (x176 * pr24 - x179 * pr35 - x167 * x1079);
+    let pr17 = l7 * mj;
+    let x1514 = x339 - x1494 - (x567 * pr35 - x564 * x1079 + pr0 * pr24) * pr17;
     let x1515 = x14.powi(2i32) * ir0;
-    let x1516 = x14.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32);
+    let pr310 = x14.powi(2i32) * x15.powi(2i32);
+    let x1516 = pr310 * ir0.powi(3i32);
     let x1517 = x14 * ir0;
-    let x1518 = x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let pr195 = x14 * x15.powi(2i32);
+    let x1518 = pr195 * ir0.powi(3i32);
     let x1519 = x1517 + x1518;
-    let x1520 = id22 * x194;
-    let x1521 = x1520 + 2.0 * (u4 * rr.powi(2i32) * md);
-    let x1522 = u3 * ic31 * x1396 - u3 * ic33 * x1398 + u3 * x3 * x191 * x379
-        - u3 * (x2 * x203 + ic22 * (x1410 - x3 * x5 * x191))
-        - u3 * (id22 * x1415 - id11 * x1415) - u3 * id11 * (x1397 + x5 * x1411)
+    let x1520 = pr262;
+    let pr125 = rr.powi(2i32) * md;
+    let pr239 = u4 * pr125;
+    let x1521 = x1520 + 2.0 * pr239;
+    let x1522 = x1396 * pr219 - u3 * ic33 * x1398 + x379 * pr364
+        - u3 * (x2 * x203 + ic22 * (x1410 - x191 * pr31))
+        - u3 * (id22 * x1415 - id11 * x1415) - (x1397 + x5 * x1411) * pr220
         + u3 * (x1441 - x1442) + x1443 - x1444 - x1445 - u3 * (x1452 - x1453) + x1454;
     let x1523 = x52 * x612;
     let x1524 = x49 * x1135;
@@ -5828,33 +6280,36 @@ pub fn dynamics_jacobian(
     let x1534 = x5 * x1532 - x1533;
     let x1535 = x4 * x1532;
     let x1536 = x3 * (x227 + x1535);
-    let x1537 = x6 * x10 * x190;
-    let x1538 = x7 * x14 * x190;
+    let pr74 = x6 * x190;
+    let x1537 = x10 * pr74;
+    let pr81 = x7 * x190;
+    let x1538 = x14 * pr81;
     let x1539 = x5 * x1531;
-    let x1540 = x200 - u3 * x5 * x231
+    let pr154 = u3 * x5;
+    let x1540 = x200 - x231 * pr154
         + x4 * (u3 * (x1536 - x1537 + x1538 - x3 * x865) + u4 * x876);
     let x1541 = x641 + x1535 + x1539;
-    let x1542 = u7 * x7 * x190;
-    let x1543 = u3 * (x349 + x1530 - x10 * x1534) + u4 * x7 * x1541 - x1542 - x6 * x1540;
+    let x1542 = u7 * pr81;
+    let x1543 = u3 * (x349 + x1530 - x10 * x1534) + x1541 * pr121 - x1542 - x6 * x1540;
     let x1544 = x199
         - u3 * (x4 * x875 + x5 * (x1536 - x1537 + x1538) - x3 * (x4 * x1534 + x5 * x874))
-        - u4 * x5 * x876;
-    let x1545 = ie33 * x189 + ie31 * x6 * x190;
-    let x1546 = x7 * x190 * x226;
+        - x876 * pr56;
+    let x1545 = ie33 * x189 + ie31 * pr74;
+    let x1546 = x226 * pr81;
     let x1547 = ie11 * x1543;
-    let x1548 = x7 * x190 * x250;
+    let x1548 = x250 * pr81;
     let x1549 = x225 * x1545;
     let x1550 = ie31 * x1544;
     let x1551 = ie22 * (x1546 - x189 * x225);
     let x1552 = x2 * x1187;
-    let x1553 = u7 * x6 * x190;
-    let x1554 = ie31 * x189 + ie11 * x6 * x190;
+    let x1553 = u7 * pr74;
+    let x1554 = ie31 * x189 + ie11 * pr74;
     let x1555 = ie22
-        * (u3 * (x350 - x1552 + x14 * x1534) + x1553 - u4 * x6 * x1541 - x7 * x1540);
+        * (u3 * (x350 - x1552 + x14 * x1534) + x1553 - x1541 * pr120 - x7 * x1540);
     let x1556 = x226 * x1554;
-    let x1557 = x6 * x190 * x250;
+    let x1557 = x250 * pr74;
     let x1558 = x224 * x1545;
-    let x1559 = x7 * x190 * x224;
+    let x1559 = x224 * pr81;
     let x1560 = ie31 * x1543;
     let x1561 = x225 * x1554;
     let x1562 = ie33 * x1544;
@@ -5862,41 +6317,40 @@ pub fn dynamics_jacobian(
     let x1564 = x1533 - x5 * x1563;
     let x1565 = x4 * x1563;
     let x1566 = x3 * (x227 + x1565);
-    let x1567 = x200 - u3 * x5 * x272
+    let x1567 = x200 - x272 * pr154
         - x4 * (u3 * (x1537 - x1538 - x1566 + x3 * x892) - u4 * x907);
     let x1568 = x641 + x1539 + x1565;
     let x1569 = x189 * x270;
     let x1570 = if11
-        * (x1542 - x1546 - u3 * (x349 + x1530 + x10 * x1564) - u4 * x7 * x1568
-            + x6 * x1567 + x1569);
+        * (x1542 - x1546 - u3 * (x349 + x1530 + x10 * x1564) - x1568 * pr121 + x6 * x1567
+            + x1569);
     let x1571 = if22 * (x1546 - x1569);
-    let x1572 = x1553 + u3 * (x350 - x1552 - x14 * x1564) - u4 * x6 * x1568 - x7 * x1567;
+    let x1572 = x1553 + u3 * (x350 - x1552 - x14 * x1564) - x1568 * pr120 - x7 * x1567;
     let x1573 = u3
         * (x3 * (x4 * x1564 - x5 * x905) + x4 * x906 - x5 * (x1537 - x1538 - x1566));
-    let x1574 = u4 * x5 * x907;
-    let x1575 = x6 * x190 * x270;
-    let x1576 = u3 * x2 * x34 * x65;
+    let x1574 = x907 * pr56;
+    let x1575 = x270 * pr74;
+    let x1576 = pr1 * pr8;
     let x1577 = x1221 + x1576;
-    let x1578 = u4 * x33 * x62;
-    let x1579 = x1578 + u3 * x2 * x33 * x65;
+    let x1578 = u4 * pr10;
+    let x1579 = x1578 + pr3 * pr8;
     let x1580 = x3 * (x287 + x354 + x916 - x917);
     let x1581 = x547 * x1577;
     let x1582 = x463 * x1579;
-    let x1583 = x288 - x62 * x353 + x919 - x920 - x34 * x65 * x1577 - x33 * x65 * x1579;
-    let x1584 = x287 + x354 + x916 - x917 - x34 * x62 * x1577 - x33 * x62 * x1579;
+    let x1583 = x288 - x62 * x353 + x919 - x920 - x1577 * pr1 - x1579 * pr3;
+    let x1584 = x287 + x354 + x916 - x917 - x1577 * pr4 - x1579 * pr10;
     let x1585 = x33 * x1577 - x34 * x1579;
     let x1586 = x34 * x1577 + x33 * x1579;
     let x1587 = x32 * x353 - x31 * x1586;
     let x1588 = x31 * x353 + x32 * x1586;
     let x1589 = x1580 + x1581 - x1582 - x3 * x918;
     let x1590 = x32 * x1587 + x31 * x1588;
-    let x1591 = u3
-        * (x2 * x716 + u4 * x3 * x33 * x65 + x463 * x1583 - x33 * x62 * x915
-            - x33 * x65 * x1589) - u9 * x1577 - u5 * x33 * x1590
-        - u4 * (x692 - x693 - x34 * x1584 + x33 * x65 * x922 + x33 * x62 * x1585);
+    let x1591 = u3 * (x2 * x716 + pr3 * pr20 + x463 * x1583 - x915 * pr10 - x1589 * pr3)
+        - u9 * x1577 - x1590 * pr100
+        - u4 * (x692 - x693 - x34 * x1584 + x922 * pr3 + x1585 * pr10);
     let x1592 = u3
         * (x3 * (x283 - x65 * x1583 + x62 * x918) - x62 * (x1580 + x1581 - x1582)
-            - u5 * x2 * x65 + x65 * x915) - u4 * (x691 + x62 * x922 - x65 * x1585)
+            - u5 * pr32 + x65 * x915) - u4 * (x691 + x62 * x922 - x65 * x1585)
         - u5 * (x31 * x1587 - x32 * x1588);
     let x1593 = ih31 * x353 - ih33 * x1579;
     let x1594 = ih31 * x1591;
@@ -5907,38 +6361,38 @@ pub fn dynamics_jacobian(
     let x1599 = x1594 - x1595 + x1596 - x1597 - x1598;
     let x1600 = ih11 * x353 - ih31 * x1579;
     let x1601 = ih22
-        * (u3
-            * (x2 * x951 + u4 * x3 * x34 * x65 - x547 * x1583 - x34 * x62 * x915
-                - x34 * x65 * x1589) + u9 * x1579 - u5 * x34 * x1590
-            - u4 * (x945 + x946 + x33 * x1584 + x34 * x65 * x922 + x34 * x62 * x1585))
-        - x353 * x943 - x286 * x1593 - x957 * x1579 - x914 * x1600;
+        * (u3 * (x2 * x951 + pr1 * pr20 - x547 * x1583 - x915 * pr4 - x1589 * pr1)
+            + u9 * x1579 - x1590 * pr60
+            - u4 * (x945 + x946 + x33 * x1584 + x922 * pr1 + x1585 * pr4)) - x353 * x943
+        - x286 * x1593 - x957 * x1579 - x914 * x1600;
     let x1602 = ih22 * (x353 * x913 - x286 * x1577) + ih33 * x1591 - ih31 * x1592
         - x913 * x1600 + x957 * x1577;
-    let x1603 = u3 * x2 * x564;
+    let x1603 = x564 * pr8;
     let x1604 = x1351 + x1603;
-    let x1605 = u3 * x2 * x470 - u4 * x475;
+    let x1605 = x470 * pr8 - u4 * x475;
     let x1606 = x300 - x78 * x355 + x985 + x986 - x470 * x1605 - x564 * x1604;
     let x1607 = x478 * x1605;
     let x1608 = x569 * x1604;
-    let x1609 = x356 + x3 * x980 - x1607 - x1608;
-    let x1610 = x73 * x355 - x38 * x70 * x1605 + x37 * x70 * x1604;
+    let pr188 = x3 * x980;
+    let x1609 = x356 + pr188 - x1607 - x1608;
+    let x1610 = x73 * x355 - x1605 * pr2 + x1604 * pr0;
     let x1611 = x298 + x81 * x355 + x978 - x979 + x475 * x1605 - x567 * x1604;
-    let x1612 = x31 * x70 * x355 + x469 * x1605 + x560 * x1604;
-    let x1613 = x32 * x70 * x355 - x468 * x1605 - x561 * x1604;
+    let x1612 = x355 * pr29 + x469 * x1605 + x560 * x1604;
+    let x1613 = x355 * pr30 - x468 * x1605 - x561 * x1604;
     let x1614 = x38 * x1605 - x37 * x1604;
     let x1615 = x36 * x355 - x35 * x1614;
     let x1616 = x35 * x355 + x36 * x1614;
     let x1617 = u9 * (x35 * x1616 + x36 * x1615) + u10 * x355;
     let x1618 = u3
-        * (u4 * x3 * x470 + x2 * x803 + x3 * x470 * x980 + x478 * x1606 - x470 * x1609
+        * (x470 * pr20 + x2 * x803 + x470 * pr188 + x478 * x1606 - x470 * x1609
             + x475 * x981) + x38 * x1617 - u11 * x1604
         - u5 * (x468 * x1612 + x469 * x1613)
-        - u4 * (x752 + x753 - x754 - x38 * x70 * x1611 - x470 * x984 - x475 * x1610);
+        - u4 * (x752 + x753 - x754 - x1611 * pr2 - x470 * x984 - x475 * x1610);
     let x1619 = u4 * (x759 + x760 + x761 + x73 * x1611 - x78 * x984 - x81 * x1610)
         + u9 * (x36 * x1616 - x35 * x1615) + u10 * x1614
-        - u5 * (x32 * x70 * x1612 - x31 * x70 * x1613)
+        - u5 * (x1612 * pr30 - x1613 * pr29)
         - u3
-            * (u4 * x3 * x78 - x2 * x807 - x78 * x1609 - x88 * x1606 + x3 * x78 * x980
+            * (x78 * pr20 - x2 * x807 - x78 * x1609 - x88 * x1606 + x78 * pr188
                 + x81 * x981);
     let x1620 = ij33 * x355 + ij31 * x1605;
     let x1621 = ij22 * (x355 * x975 - x297 * x1604) + ij11 * x1618 - ij31 * x1619
@@ -5946,13 +6400,11 @@ pub fn dynamics_jacobian(
     let x1622 = ij31 * x355 + ij11 * x1605;
     let x1623 = ij22
         * (u3
-            * (x2 * (x1042 - x1043 - x1044) + u4 * x3 * x564 + x569 * x1606 - x567 * x981
+            * (x2 * (x1042 - x1043 - x1044) + x564 * pr20 + x569 * x1606 - x567 * x981
                 - x564 * (x356 - x1607 - x1608)) + u11 * x1605
             - u5 * (x561 * x1612 + x560 * x1613) - x37 * x1617
-            - u4
-                * (x1036 + x1037 - x1038 - x564 * x984 + x37 * x70 * x1611
-                    + x567 * x1610)) + x355 * x1053 + x297 * x1622 - x1020 * x1605
-        - x977 * x1620;
+            - u4 * (x1036 + x1037 - x1038 - x564 * x984 + x1611 * pr0 + x567 * x1610))
+        + x355 * x1053 + x297 * x1622 - x1020 * x1605 - x977 * x1620;
     let x1624 = ij31 * x1618;
     let x1625 = ij33 * x1619;
     let x1626 = x975 * x1622;
@@ -5962,62 +6414,62 @@ pub fn dynamics_jacobian(
     let x1630 = x2 * x215;
     let x1631 = x2 * x212;
     let x1632 = x2 * x269;
-    let x1633 = x592 + x4 * (x261 + x262 - x582 - x1631 - x2 * x6 * x266)
-        + me * (x2 * (x490.powi(2i32) + x497 * x516) - x3 * x7 * x107 * x516)
-        + mf * (x2 * (x121.powi(2i32) + x118 * x501) - d3 * x3 * x7 * x118)
-        - x2 * x62 * x595 + ih22 * x34 * x62 * x586 + x33 * x62 * x587 + x475 * x589
-        - x2 * x470 * x599 + ij22 * x567 * x590 + x81 * x591 - x2 * x78 * x600
-        + mh * (x2 * (x461.powi(2i32) + x505 * x1161) + x3 * l6 * x34 * x1161)
-        + mj * (x2 * (x472.powi(2i32) + x509 * x1171) + x3 * x510 * x1171)
-        + x2 * x33 * x65 * x597
+    let pr282 = x2 * x62;
+    let pr146 = ih22 * x586;
+    let pr133 = x2 * x599;
+    let pr149 = ij22 * x590;
+    let pr134 = x2 * x600;
+    let pr183 = x2 * x597;
+    let pr341 = ih22 * x34.powi(2i32);
+    let x1633 = x592 + x4 * (x261 + x262 - x582 - x1631 - x266 * pr88)
+        + me * (x2 * (x490.powi(2i32) + x497 * x516) - x516 * pr189)
+        + mf * (x2 * (x121.powi(2i32) + x118 * x501) - x118 * pr190) - x595 * pr282
+        + pr4 * pr146 + x587 * pr10 + x475 * x589 - x470 * pr133 + x567 * pr149
+        + x81 * x591 - x78 * pr134
+        + mh * (x2 * (x461.powi(2i32) + x505 * x1161) + x1161 * pr292)
+        + mj * (x2 * (x472.powi(2i32) + x509 * x1171) + x1171 * pr291) + pr3 * pr183
         - x5 * (x583 - x7 * (x260 + x282) + x1630 + x1632 + x6 * (x257 + x258 + x281))
         - x2
-            * (if11 * x5.powi(2i32) + ih22 * x34.powi(2i32) * x65.powi(2i32)
-                + ij22 * x564.powi(2i32) - mc * (x49.powi(2i32) + x52 * x54)
+            * (if11 * x5.powi(2i32) + x65.powi(2i32) * pr341 + ij22 * x564.powi(2i32)
+                - mc * (x49.powi(2i32) + x52 * x54)
                 + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x448 - 1.0)));
-    let x1634 = x2
-        * (ih22 * x33 * x34 * x65 + ij22 * x37 * x70 * x564 + x4 * x6 * x7 * x601)
-        + mc * (x3 * x49 * x52 + x3 * x49 * x54) + me * (x3 * x490 * x516 + x487 * x490)
-        + mf * (x3 * x118 * x121 + x121 * x494)
-        - mh * (x3 * (x461 * x524 - x527 * x1161) - x3 * x461 * x524 - x467 * x527)
-        - mj * (x3 * (x540 * x1171 + x472 * x537) - x3 * x472 * x537 - x483 * x540)
-        - x2 * x7 * x266 + x2 * x34 * x597 - x2 * x38 * x70 * x599 + x2 * x73 * x600;
+    let x1634 = x2 * (pr1 * pr206 + pr0 * pr83 + x6 * x601 * pr5)
+        + mc * (x52 * pr80 + x54 * pr80) + me * (x516 * pr42 + x487 * x490)
+        + mf * (x118 * pr41 + x121 * x494)
+        - mh * (x3 * (x461 * x524 - x527 * x1161) - x524 * pr50 - x467 * x527)
+        - mj * (x3 * (x540 * x1171 + x472 * x537) - x537 * pr24 - x483 * x540)
+        - x266 * pr68 + x34 * pr183 - pr2 * pr133 + x73 * pr134;
     let x1635 = x4 * x121;
     let x1636 = x5 * x118;
     let x1637 = x5 * x494;
     let x1638 = x2 * (x267 + x5 * x593)
         - me
-            * (x7
-                * (x3 * x4 * x107 * x490 - x5 * x107 * x487
-                    - x3 * (x4 * x107 * x490 + x5 * x107 * x516))
-                + x2 * x6 * x107 * x516)
-        - d3 * mf
-            * (x7 * (x3 * x4 * x121 - x1637 - x3 * (x1635 + x1636)) + x2 * x6 * x118);
-    let x1639 = x34 * x65 * x461;
-    let x1640 = x2 * x37 * x599;
-    let x1641 = x2 * (x292 - x594 + ij22 * x38 * x564)
-        - l6 * mh
-            * (x3 * (x34 * x62 * x1161 - x1639) + x34 * x62 * x467
-                + x3 * x34 * x65 * x461 - x2 * x33 * x1161)
+            * (x7 * (pr23 * pr215 - x487 * pr44 - x3 * (x490 * pr43 + x516 * pr44))
+                + x516 * pr185)
+        - (x7 * (x121 * pr23 - x1637 - x3 * (x1635 + x1636)) + x118 * pr88) * pr21;
+    let x1639 = x461 * pr1;
+    let x1640 = x37 * pr133;
+    let pr352 = x38 * pr83;
+    let pr184 = x2 * x1171;
+    let x1641 = x2 * (x292 - x594 + pr352)
+        - (x3 * (x1161 * pr4 - x1639) + x467 * pr4 + pr1 * pr50 - x1161 * pr281) * pr16
         + mj
-            * (x3 * (x553 * x1171 - x472 * x550) + x2 * x173 * x1171 + x3 * x472 * x550
+            * (x3 * (x553 * x1171 - x472 * x550) + x173 * pr184 + x550 * pr24
                 - x483 * x553) + x1640;
     let x1642 = x1640
         + mj
-            * (x3 * (x179 * x1171 + x167 * x472) + x2 * x176 * x1171 - x3 * x167 * x472
-                - x179 * x483) + x2 * ij22 * x38 * x564;
+            * (x3 * (x179 * x1171 + x167 * x472) + x176 * pr184 - x167 * pr24
+                - x179 * x483) + x2 * pr352;
     let x1643 = x472 * x564;
-    let x1644 = x2 * x600
-        + l7 * mj
-            * (x3 * (x567 * x1171 - x1643) + x3 * x472 * x564 - x2 * x37 * x70 * x1171
-                - x483 * x567);
+    let x1644 = pr134
+        + (x3 * (x567 * x1171 - x1643) + x564 * pr24 - pr0 * pr184 - x483 * x567) * pr17;
     let x1645 = x3 * x115;
     let x1646 = x15.powi(2i32) * ir0.powi(3i32);
     let x1647 = x17 + x1646;
     let x1648 = if22 * (u8d + x243 + x900 + x902 - x903);
     let x1649 = x208 - x191 * x344 + x853 + 2.0 * x854
         + x6 * (x251 - x252 - x279 - x878 - x879 - x898) - ic33 * x850
-        - ie22 * (x1559 - x6 * x190 * x225) - x1560 + x7 * x190 * x246 - x1561 - x1562
+        - ie22 * (x1559 - x225 * pr74) - x1560 + x246 * pr81 - x1561 - x1562
         - if11 * (x199 - x1559 - x1573 - x1574 + x1575) - if22 * (x1559 - x1575)
         - x7 * (x253 - x254 + x887 + x1648);
     let x1650 = x490 * x1190;
@@ -6027,48 +6479,49 @@ pub fn dynamics_jacobian(
     let x1654 = ie22 * (x225.powi(2i32) - x1653);
     let x1655 = ie31 * x886;
     let x1656 = 2.0 * u7 + x186 + x188;
+    let pr193 = x6 * x7;
+    let pr306 = x7 * pr51;
+    let pr247 = u8 * pr26;
     let x1657 = if11
-        * (x243 + u4 * (x5 * (x7 * x907 + u8 * x6 * x7) - u8 * x5 * x6 * x7 - x6 * x897)
-            + u3
-                * (x883 - x884 + x901 + x4 * (x7 * x272 - x6 * x367)
-                    - u8 * x4 * x6 * x10) - u5 * x7 * x1656 - x224 * x226);
+        * (x243 + u4 * (x5 * (x7 * x907 + u8 * pr193) - u8 * pr306 - x6 * x897)
+            + u3 * (x883 - x884 + x901 + x4 * (x7 * x272 - x6 * x367) - x10 * pr247)
+            - x1656 * pr240 - x224 * x226);
     let x1658 = u4
         * (x5 * (u8 * x7.powi(2i32) - x6 * x907) + u8 * x5 * x6.powi(2i32) - x7 * x897);
-    let x1659 = u3
-        * (x861 - x862 + x896 + u8 * x4 * x6 * x14 - x4 * (x6 * x272 + x7 * x367));
-    let x1660 = u5 * x6 * x1656;
+    let x1659 = u3 * (x861 - x862 + x896 + x14 * pr247 - x4 * (x6 * x272 + x7 * x367));
+    let x1660 = x1656 * pr166;
     let x1661 = x242 - x1658 - x1659 - x1660;
     let x1662 = x225 * x270;
     let x1663 = if22 * (x1653 - x1662);
+    let pr302 = x6 * pr107;
     let x1664 = if11
-        * (x1653 - u3 * (x5 * x367 - u8 * x3 * x4.powi(2i32) * x6) - u4 * u8 * x4 * x7
-            + u5 * u8 * x6 - x1662);
-    let x1665 = x6 * x107 * x490;
-    let x1666 = x4 * x7.powi(2i32) * x107.powi(2i32);
+        * (x1653 - u3 * (x5 * x367 - u8 * pr302) - u8 * pr238 + u8 * pr166 - x1662);
+    let x1665 = x490 * pr19;
+    let pr294 = x4 * x7.powi(2i32);
+    let x1666 = x107.powi(2i32) * pr294;
     let x1667 = x260 + x282 - ie11 * x15 - if11 * x15;
     let x1668 = x257 + x258 + x281 - ie22 * x11 - if22 * x11;
-    let x1669 = ie31 * x5 * x15 - x4 * (x6 * x1667 + x7 * x1668)
-        - me
-            * (x2 * (x4 * x7 * x107 * x497 + x5 * x7 * x107 * x490)
-                + x3 * (x1665 - x1666))
-        - d3 * mf * (x1508 - x7 * (d3 * x3 * x4 * x7 - x2 * (x605 + x4 * x501)));
+    let pr252 = d3 * pr5;
+    let x1669 = x15 * pr175 - x4 * (x6 * x1667 + x7 * x1668)
+        - me * (x2 * (x497 * pr49 + x490 * pr109) + x3 * (x1665 - x1666))
+        - (x1508 - x7 * (x3 * pr252 - x2 * (x605 + x4 * x501))) * pr21;
     let x1670 = 2.0 * x22 + 2.0 * x120;
-    let x1671 = x7 * x1667
-        + me * (x320 * x516 + x5 * x7 * x107 * x487 + 2.0 * (x3 * x4 * x7 * x107 * x490))
-        + d3 * mf * (x7 * (x1637 + x3 * x4 * x1670) + x14 * x118) - x6 * x1668;
+    let x1671 = x7 * x1667 + me * (x320 * x516 + x487 * pr109 + 2.0 * (pr42 * pr49))
+        + (x7 * (x1637 + x1670 * pr23) + x14 * x118) * pr21 - x6 * x1668;
+    let pr363 = x107.powi(2i32) * pr5;
+    let pr299 = x6 * x121;
     let x1672 = ie31 * x15
         + me
-            * (x6
-                * (x4 * x107 * x487 - x3 * x5 * x107 * x490
-                    - x2 * x4 * x7 * x107.powi(2i32))
-                + x7
-                    * (x4 * x107 * x320 - x2 * x107 * x490
-                        + x3 * x4 * x5 * x7 * x107.powi(2i32)))
-        - d3 * mf * (x2 * x7 * x121 + x3 * x5 * x6 * x121 - x4 * x6 * x494);
-    let x1673 = x11 * x14 * ir0;
-    let x1674 = x11 * x14 * x15.powi(2i32) * ir0.powi(3i32);
+            * (x6 * (x487 * pr43 - pr31 * pr215 - x2 * pr363)
+                + x7 * (x320 * pr43 - x107 * pr106 + pr31 * pr363))
+        - (x121 * pr68 + pr31 * pr299 - x494 * pr26) * pr21;
+    let pr110 = x11 * x14;
+    let x1673 = pr110 * ir0;
+    let pr313 = x15.powi(2i32) * pr110;
+    let x1674 = pr313 * ir0.powi(3i32);
     let x1675 = x11 * ir0;
-    let x1676 = x11 * x15.powi(2i32) * ir0.powi(3i32);
+    let pr308 = x11 * x15.powi(2i32);
+    let x1676 = pr308 * ir0.powi(3i32);
     let x1677 = x1675 + x1676;
     let x1678 = x28 - rf * (x1068 - x7 * x1677);
     let x1679 = x363 - x364 - x1654 - x1655 + x1663 - x1664;
@@ -6078,22 +6531,23 @@ pub fn dynamics_jacobian(
     let x1683 = x914 * x943;
     let x1684 = x1680 + x1681 + x1682 + x1683;
     let x1685 = ih22 * x934;
-    let x1686 = ih33 * x286 * x913;
-    let x1687 = ih31 * x913 * x914;
+    let pr342 = ih33 * x286;
+    let x1686 = x913 * pr342;
+    let x1687 = x913 * pr343;
     let x1688 = x290 - x956 - ih22 * x286;
-    let x1689 = x3 * x37 * x73;
-    let x1690 = x2 * x37 * x62 * x70;
+    let x1689 = x3 * pr27;
+    let x1690 = x2 * pr39;
     let x1691 = x1689 - x1690;
-    let x1692 = u3 * x1691 + u5 * x37 * x73 + u4 * x37 * x65 * x70;
-    let x1693 = u3 * x1227 + u4 * x38 * x65 * x70 + u5 * x38 * x73;
-    let x1694 = x76 * x297 + x78 * x373 + x38 * x65 * x70 * x977 + x470 * x1693
-        + x37 * x65 * x70 * x975 - x564 * x1692;
+    let x1692 = u3 * x1691 + u5 * pr27 + u4 * pr28;
+    let x1693 = u3 * x1227 + u4 * pr48 + u5 * pr22;
+    let x1694 = x76 * x297 + x78 * x373 + x977 * pr48 + x470 * x1693 + x975 * pr28
+        - x564 * x1692;
     let x1695 = x82 * x297 - x88 * x373 + x977 * x1268 + x478 * x1693 + x975 * x1244
         - x569 * x1692;
-    let x1696 = x70 * x297 - x73 * x373 + x38 * x73 * x977 + x38 * x70 * x1693
-        + x37 * x73 * x975 + x37 * x70 * x1692;
-    let x1697 = x77 * x297 + x81 * x373 - x38 * x62 * x70 * x977 + x475 * x1693
-        - x37 * x62 * x70 * x975 + x567 * x1692;
+    let x1696 = x70 * x297 - x73 * x373 + x977 * pr22 + x1693 * pr2 + x975 * pr27
+        + x1692 * pr0;
+    let x1697 = x77 * x297 + x81 * x373 - x977 * pr84 + x475 * x1693 - x975 * pr39
+        + x567 * x1692;
     let x1698 = x299 - x982 - x983 + x70 * x373;
     let x1699 = x469 * x1693 - x560 * x1692 + x31 * x1698;
     let x1700 = x468 * x1693 - x561 * x1692 - x32 * x1698;
@@ -6104,15 +6558,15 @@ pub fn dynamics_jacobian(
     let x1705 = x35 * x373 + x36 * x1703;
     let x1706 = u3
         * (u4 * x1268 + x3 * x747 - x2 * x1224 + x980 * x1268 + x478 * x1694
-            - x470 * x1695 + x38 * x65 * x70 * x981);
+            - x470 * x1695 + x981 * pr48);
     let x1707 = x32 * x988 - x31 * x989;
-    let x1708 = u5 * (x745 + x746 + x38 * x70 * x1707 - x469 * x1700 + x468 * x1699);
+    let x1708 = u5 * (x745 + x746 + x1707 * pr2 - x469 * x1700 + x468 * x1699);
     let x1709 = u10 * x373;
     let x1710 = x1709 + u9 * (x35 * x1705 + x36 * x1704);
     let x1711 = u11 * x1692;
     let x1712 = u4
-        * (x1260 - x1261 + x1262 - x475 * x1696 + x38 * x73 * x987
-            - x38 * x62 * x70 * x984 + x38 * x70 * x1697);
+        * (x1260 - x1261 + x1262 - x475 * x1696 + x987 * pr22 - x984 * pr84
+            + x1697 * pr2);
     let x1713 = x1706 + x1708 - x1711 - x38 * x1710 - x1712;
     let x1714 = u3
         * (u4 * x82 + x2 * x1228 - x3 * x738 - x78 * x1695 + x82 * x980 - x88 * x1694
@@ -6130,14 +6584,13 @@ pub fn dynamics_jacobian(
     let x1722 = ij22 * (x297 * x1692 + x373 * x975);
     let x1723 = ij11 * x1713 + ij31 * x1718 + x1720 + x1721 - x1722;
     let x1724 = u3
-        * (u4 * x1244 + x3 * x1031
-            - x2 * (u5 * x37 * x65 * x70 - x5 * x32 * x1028 - x4 * x31 * x1028)
-            + x980 * x1244 + x37 * x65 * x70 * x981 - x569 * x1694 + x564 * x1695);
-    let x1725 = u5 * (x1029 - x1030 + x37 * x70 * x1707 - x561 * x1699 + x560 * x1700);
+        * (u4 * x1244 + x3 * x1031 - x2 * (u5 * pr28 - x1028 * pr73 - x1028 * pr70)
+            + x980 * x1244 + x981 * pr28 - x569 * x1694 + x564 * x1695);
+    let x1725 = u5 * (x1029 - x1030 + x1707 * pr0 - x561 * x1699 + x560 * x1700);
     let x1726 = u11 * x1693;
     let x1727 = u4
-        * (u5 * x37 * x62 * x70 - x5 * x31 * x1028 + x4 * x32 * x1028 - x567 * x1696
-            + x37 * x73 * x987 - x37 * x62 * x70 * x984 + x37 * x70 * x1697);
+        * (u5 * pr39 - x1028 * pr72 + x1028 * pr71 - x567 * x1696 + x987 * pr27
+            - x984 * pr39 + x1697 * pr0);
     let x1728 = ij31 * x373 + ij11 * x1693;
     let x1729 = x373 * x1053;
     let x1730 = x297 * x1728;
@@ -6156,39 +6609,36 @@ pub fn dynamics_jacobian(
     let x1742 = x375 + x1741;
     let x1743 = x589 * x1227;
     let x1744 = x588 * x1740;
-    let x1745 = ij22 * x590 * x1691;
+    let x1745 = x1691 * pr149;
     let x1746 = x85 * x591;
     let x1747 = x89 * x1742;
     let x1748 = x33 * x461;
     let x1749 = l6 * x34.powi(2i32) * x65;
-    let x1750 = ij22 * (x37 * x65 * x70 * x590 - x564 * x1691);
-    let x1751 = x38 * x65 * x70 * x589;
+    let x1750 = ij22 * (x590 * pr28 - x564 * x1691);
+    let x1751 = x589 * pr48;
     let x1752 = x470 * x1740;
     let x1753 = x76 * x591;
     let x1754 = x78 * x1742;
-    let x1755 = x1750 + ih31 * x62 * x586 + x1751 + x1752 + x1753 + x1754
-        + l6 * mh * (x2 * (x34 * x62 * x461 - x34 * x65 * x505) + x3 * (x1748 - x1749))
+    let pr208 = ih33 * x586;
+    let x1755 = x1750 + x586 * pr209 + x1751 + x1752 + x1753 + x1754
+        + (x2 * (x461 * pr4 - x505 * pr1) + x3 * (x1748 - x1749)) * pr16
         + mj * (x2 * (x509 * x1233 + x472 * x1236) + x3 * (x510 * x1233 + x472 * x1237))
-        - x34 * x65 * x587 - ih33 * x33 * x65 * x586
-        - ih22 * (x34 * x65 * x584 - x33 * x65 * x586);
-    let x1756 = l6 * x34 * x65 * x527;
+        - x587 * pr1 - pr3 * pr208 - ih22 * (x584 * pr1 - x586 * pr3);
+    let x1756 = x527 * pr59;
     let x1757 = x34 * x586;
     let x1758 = x33 * x584;
-    let x1759 = x38 * x73 * x589;
-    let x1760 = x38 * x70 * x1740;
+    let x1759 = x589 * pr22;
+    let x1760 = x1740 * pr2;
     let x1761 = x70 * x591;
     let x1762 = x73 * x1742;
-    let x1763 = ij22 * (x37 * x73 * x590 + x37 * x70 * x1691);
-    let x1764 = mh
-        * (x3 * (x1756 - l6 * x34 * x65 * x461) + l6 * x524 * x547
-            + l6 * x34 * x62 * x467)
+    let x1763 = ij22 * (x590 * pr27 + x1691 * pr0);
+    let x1764 = mh * (x3 * (x1756 - x461 * pr59) + l6 * x524 * x547 + x467 * pr77)
         + mj * (x3 * (x540 * x1233 - x472 * x1294) + x537 * x1272 - x483 * x1293)
-        - x33 * x587 + ih33 * x34 * x586 - x1759 - x1760 - x1761 + x1762 - x1763
+        - x33 * x587 + x34 * pr208 - x1759 - x1760 - x1761 + x1762 - x1763
         - ih22 * (x1757 + x1758);
     let x1765 = x37 * x1740;
-    let x1766 = ij22 * x38 * x1691;
-    let x1767 = ih31 * x586
-        + l6 * mh * (x2 * x34 * x461 + x3 * x33 * x62 * x461 + x33 * x65 * x467)
+    let x1766 = x1691 * pr148;
+    let x1767 = ih31 * x586 + (x34 * pr69 + pr10 * pr50 + x467 * pr3) * pr16
         - mj
             * (x2 * (x173 * x1233 + x181 * x472) + x3 * (x553 * x1233 - x472 * x1299)
                 + x483 * x1297 - x550 * x1272) + x1765 - x1766;
@@ -6199,13 +6649,12 @@ pub fn dynamics_jacobian(
         - mj
             * (x2 * (x176 * x1233 - x1768) + x3 * (x179 * x1233 - x1769) + x167 * x1272
                 - x1770);
-    let x1772 = x37 * x73 * x472;
-    let x1773 = x37 * x62 * x70 * x472;
-    let x1774 = x37 * x65 * x70 * x483;
+    let x1772 = x472 * pr27;
+    let x1773 = x472 * pr39;
+    let x1774 = x483 * pr28;
     let x1775 = x375 + x1741
-        - l7 * mj
-            * (x3 * (x1773 + x567 * x1233) - x1774 - x564 * x1272
-                - x2 * (x37 * x70 * x1233 - x1772));
+        - (x3 * (x1773 + x567 * x1233) - x1774 - x564 * x1272
+            - x2 * (x1233 * pr0 - x1772)) * pr17;
     let x1776 = x958 - x959 - x960 - ih33 * x955 + ih31 * x913.powi(2i32) + x914 * x1688;
     let x1777 = x1025 * x1227;
     let x1778 = x1057 * x1691;
@@ -6237,69 +6686,67 @@ pub fn dynamics_jacobian(
             * (x1770 + x2 * (x1768 - x176 * x1232) + x3 * (x1769 - x179 * x1232)
                 - x167 * x1270);
     let x1797 = x375 + x1741
-        + l7 * mj
-            * (x1774 - x2 * (x1772 - x37 * x70 * x1232) - x3 * (x1773 + x567 * x1232)
-                + x564 * x1270);
+        + (x1774 - x2 * (x1772 - x1232 * pr0) - x3 * (x1773 + x567 * x1232)
+            + x564 * x1270) * pr17;
     let x1798 = ij11 * x1051;
     let x1799 = ij31 * x975.powi(2i32);
-    let x1800 = ij22 * x297 * x977;
+    let x1800 = x977 * pr211;
     let x1801 = x1056 - x1798 - x1799 - x1800;
     let x1802 = ij22 * x1006;
-    let x1803 = ij11 * x297 * x975;
-    let x1804 = ij31 * x975 * x977;
+    let pr345 = ij11 * x297;
+    let x1803 = x975 * pr345;
+    let x1804 = x975 * pr348;
     let x1805 = ij22 * (x975.powi(2i32) - x977.powi(2i32));
     let x1806 = ij31 * x1051;
     let x1807 = ij11 * x975.powi(2i32);
     let x1808 = x977 * x1053;
     let x1809 = x1805 + x1806 - x1807 + x1808;
-    let x1810 = x37 * x70 * x472;
-    let x1811 = x510 * x564;
-    let x1812 = ij11 * x470 * x590 + ij31 * x78 * x590
-        + l7 * mj * (x2 * (x472 * x567 - x509 * x564) + x3 * (x1810 - x1811))
-        - x564 * x589 - ij22 * (x470 * x590 - x564 * x588);
-    let x1813 = l7 * x540 * x564;
-    let x1814 = mj
-        * (x3 * (l7 * x472 * x564 + x1813) + l7 * x537 * x569 + l7 * x483 * x567)
-        + x37 * x70 * x589 + ij11 * x38 * x70 * x590 - ij31 * x73 * x590
-        - ij22 * (x38 * x70 * x590 + x37 * x70 * x588);
+    let x1810 = x472 * pr0;
+    let pr367 = x510 * x564;
+    let x1811 = pr367;
+    let pr147 = ij11 * x590;
+    let pr150 = ij31 * x590;
+    let x1812 = x470 * pr147 + x78 * pr150
+        + (x2 * (x472 * x567 - x509 * x564) + x3 * (x1810 - x1811)) * pr17 - x564 * x589
+        - ij22 * (x470 * x590 - x564 * x588);
+    let x1813 = x540 * pr53;
+    let x1814 = mj * (x3 * (x472 * pr53 + x1813) + l7 * x537 * x569 + x483 * pr62)
+        + x589 * pr0 + pr2 * pr147 - x73 * pr150 - ij22 * (x590 * pr2 + x588 * pr0);
     let x1815 = x37 * x590;
     let x1816 = x38 * x588;
-    let x1817 = ij11 * x37 * x590;
+    let x1817 = x37 * pr147;
     let x1818 = x38 * x589;
     let x1819 = ij22 * (x1815 - x1816);
     let x1820 = mj
-        * (l7 * (x554 * x564 - x550 * x569) + x2 * l7 * x37 * x73 * x472
-            + x3 * l7 * x37 * x472 * x1341 - l7 * x37 * x483 * x1344) + x1817 - x1818
-        - x1819;
+        * (l7 * (x554 * x564 - x550 * x569) + pr35 * pr78 + pr24 * pr63 - x483 * pr64)
+        + x1817 - x1818 - x1819;
     let x1821 = x1817 - x1818 - x1819
-        + l7 * mj
-            * (x37 * (x2 * x73 * x472 + x3 * x81 * x472 + x78 * x483) + x558 * x564
-                + x167 * x569);
-    let x1822 = ij31 * x590
-        - l7 * mj * (x3 * x472 * x475 - x2 * x38 * x70 * x472 + x470 * x483);
-    let x1823 = l7 * u2d * x570;
-    let x1824 = l7 * u1d * x581;
+        + (x37 * (x73 * pr35 + x81 * pr24 + x78 * x483) + x558 * x564 + x167 * x569)
+            * pr17;
+    let x1822 = pr150 - (x475 * pr24 - pr2 * pr35 + x470 * x483) * pr17;
+    let pr115 = l7 * u2d;
+    let x1823 = x570 * pr115;
+    let pr114 = l7 * u1d;
+    let x1824 = x581 * pr114;
     let x1825 = x15.powi(4i32) * ir0.powi(3i32);
-    let x1826 = rf * x5 * x7 * x1519;
+    let x1826 = x5 * x1519 * pr65;
     let x1827 = x1431 + x1432 - x1433 + x1434 + x1448 + x1449;
     let x1828 = x1437 + x1438 - x1439 + x1440 - if22 * x1451;
-    let x1829 = ih31 * x33 * x62;
-    let x1830 = ih33 * x33 * x62;
+    let x1829 = ih31 * pr10;
+    let x1830 = ih33 * pr10;
     let x1831 = ij31 * x81 + ij11 * x475;
     let x1832 = ij31 * x475;
     let x1833 = x387 + x1832;
-    let x1834 = x7 * (x382 - x383 + d3 * mf * x118 - x5 * x6 * x601)
-        + x34 * (x386 + x1830 - l6 * mh * x524) - ih22 * x33 * x34 * x62
-        - x38 * x70 * x1831 - ij22 * x37 * x70 * x567 + x73 * x1833
-        + me * x7 * x107 * x516 - mj * x510 * x537;
-    let x1835 = x384 - x4 * x593 - me * (x1665 + x1666)
-        - d3 * mf * (x6 * x121 + d3 * x4 * x7.powi(2i32));
+    let x1834 = x7 * (x382 - x383 + x118 * pr21 - x601 * pr51)
+        + x34 * (x386 + x1830 - x524 * pr16) - pr4 * pr206 - x1831 * pr2 - x567 * pr347
+        + x73 * x1833 + x516 * pr127 - mj * x510 * x537;
+    let x1835 = x384 - x4 * x593 - me * (x1665 + x1666) - (pr299 + d3 * pr294) * pr21;
     let x1836 = x37 * x1831;
-    let x1837 = ij22 * x38 * x567;
+    let x1837 = x567 * pr148;
     let x1838 = x385 + x1829 + x1836 - x1837 + mj * (x173 * x472 - x510 * x550)
-        + l6 * mh * (x1748 + x1749);
+        + (x1748 + x1749) * pr16;
     let x1839 = x1836 - x1837 + mj * (x1792 + x167 * x510);
-    let x1840 = x387 + x1832 - l7 * mj * (x1810 + x1811);
+    let x1840 = x387 + x1832 - (x1810 + x1811) * pr17;
     let x1841 = x1547 + x1548 - x1549 + x1550 - x1551 - x1570 - x1571;
     let x1842 = if22 * x1572;
     let x1843 = x351 + x1555 + x1556 - x1557 - x1558 + x1842;
@@ -6307,145 +6754,147 @@ pub fn dynamics_jacobian(
         * (x45
             + x4
                 * (x1645
-                    - rf * x7
-                        * (x2
-                            * (2.0 * x1517 + 5.0 * x1518 - x14 * ir0.powi(3i32)
-                                - 3.0 * (x14 * x15.powi(2i32) * ir0.powi(5i32))
-                                + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
-                            + x3 * x1066)));
+                    - (x2
+                        * (2.0 * x1517 + 5.0 * x1518 - x14 * ir0.powi(3i32)
+                            - 3.0 * (pr195 * ir0.powi(5i32))
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
+                        + x3 * x1066) * pr65));
     let x1845 = x4
         * (me * x7.powi(2i32) * x107.powi(2i32) - x6.powi(2i32) * x601
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
-        + x6 * (x264 + x265 - d3 * mf * x121) - me * x6 * x107 * x490;
-    let x1846 = ie31 * x4 * x7 + me * (x7 * x107 * x497 - x5 * x6 * x7 * x107.powi(2i32))
-        + d3 * mf * x7 * (rr - x27 - d3 * x5 * x6 + x117);
+        + x6 * (x264 + x265 - x121 * pr21) - pr19 * pr171;
+    let x1846 = ie31 * pr5 + me * (x497 * pr12 - x107.powi(2i32) * pr306)
+        + (rr - x27 - d3 * pr51 + x117) * pr103;
     let x1847 = x6 * x1677;
-    let x1848 = x7 * x15 * ir0;
+    let x1848 = pr303 * ir0;
     let x1849 = x252 + x279 - x361 + x362 + x878 + x879 + x898 - x1652 - if22 * x1661;
-    let x1850 = d3 * g * x14;
+    let pr250 = d3 * g;
+    let x1850 = x14 * pr250;
     let x1851 = u1d * x1127;
     let x1852 = u2d * x1359;
     let x1853 = lam_1
         * (x46
             + rf
-                * (2.0 * x1069 + 2.0 * x1673 + 5.0 * x1674 - x10 * x15 * ir0.powi(3i32)
-                    - x11 * x14 * ir0.powi(3i32)
-                    - 3.0 * (x11 * x14 * x15.powi(2i32) * ir0.powi(5i32))
+                * (2.0 * x1069 + 2.0 * x1673 + 5.0 * x1674 - pr307 * ir0.powi(3i32)
+                    - pr110 * ir0.powi(3i32) - 3.0 * (pr313 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x11 * x14 * x15.powi(4i32) * ir0.powi(5i32))));
-    let x1854 = ij31 * x76 + ij11 * x38 * x65 * x70;
-    let x1855 = ij31 * x38 * x65 * x70;
+                    + 3.0 * (x15.powi(4i32) * pr110 * ir0.powi(5i32))));
+    let x1854 = ij31 * x76 + ij11 * pr48;
+    let x1855 = ij31 * pr48;
     let x1856 = x389 + x1855;
-    let x1857 = x38 * x65 * x70 * x599;
+    let x1857 = x599 * pr48;
     let x1858 = x470 * x1854;
-    let x1859 = ij22 * x37 * x65 * x70 * x564;
+    let x1859 = pr28 * pr83;
     let x1860 = x76 * x600;
     let x1861 = x78 * x1856;
-    let x1862 = x38 * x73 * x599;
-    let x1863 = x38 * x70 * x1854;
+    let x1862 = x599 * pr22;
+    let x1863 = x1854 * pr2;
     let x1864 = x70 * x600;
     let x1865 = x73 * x1856;
-    let x1866 = ij22 * (x37.powi(2i32) * x65 * x70.powi(2i32) - x37 * x73 * x564);
-    let x1867 = x34 * (x34 * x65 * (ih22 - ih33) + l6.powi(2i32) * mh * x34 * x65)
-        - x1862 - x1863 - x1864 + x1865 - x1866 - mj * (x540 * x1237 - x510 * x1294)
-        - x33 * (x293 - x596 - l6 * mh * x527 + ih22 * x33 * x65);
+    let x1866 = ij22 * (x37.powi(2i32) * x65 * x70.powi(2i32) - x564 * pr27);
+    let pr328 = l6.powi(2i32) * mh;
+    let x1867 = x34 * ((ih22 - ih33) * pr1 + pr1 * pr328) - x1862 - x1863 - x1864 + x1865
+        - x1866 - mj * (x540 * x1237 - x510 * x1294)
+        - x33 * (x293 - x596 - x527 * pr16 + ih22 * pr3);
     let x1868 = x37 * x1854;
-    let x1869 = ij22 * x37 * x38 * x65 * x70;
-    let x1870 = l6 * mh * x34 * x464 - x1868
-        - mj * (x173 * x1236 + x181 * x509 + x553 * x1237 - x510 * x1299)
-        + ih31 * x34 * x65 + x1869;
+    let x1869 = pr28 * pr148;
+    let x1870 = x34 * x464 * pr16 - x1868
+        - mj * (x173 * x1236 + x181 * x509 + x553 * x1237 - x510 * x1299) + ih31 * pr1
+        + x1869;
     let x1871 = x183 * x509;
     let x1872 = x326 * x510;
     let x1873 = x1868 - x1869 + mj * (x176 * x1236 - x1871 + x179 * x1237 - x1872);
-    let x1874 = x37 * x73 * x509;
-    let x1875 = x37 * x62 * x70 * x510;
-    let x1876 = x389 + x1855
-        - l7 * mj * (x37 * x70 * x1236 - x1874 - x1875 - x567 * x1237);
-    let x1877 = l6 * mh * x547;
+    let x1874 = x509 * pr27;
+    let x1875 = x510 * pr39;
+    let x1876 = x389 + x1855 - (x1236 * pr0 - x1874 - x1875 - x567 * x1237) * pr17;
+    let x1877 = x547 * pr16;
     let x1878 = x962 - x963 + x964 - x1685 - x1686 - x1687;
-    let x1879 = x38 * x65 * x70 * x1025;
+    let x1879 = x1025 * pr48;
     let x1880 = x76 * x1058;
-    let x1881 = x37 * x65 * x70 * x1057;
+    let x1881 = x1057 * pr28;
     let x1882 = x1862 + x1863 + x1864 - x1865 + x1866
         + mj * (x176 * x540 + x510 * x1308);
     let x1883 = x1868 - x1869
         + mj * (x173 * x1235 + x328 * x509 + x176 * x553 - x510 * x1315);
     let x1884 = x1868 - x1869 - mj * (x1871 + x1872 - x176 * x1235 - x176 * x179);
     let x1885 = x176 * x567;
-    let x1886 = x389 + x1855 + l7 * mj * (x1874 + x1875 - x37 * x70 * x1235 + x1885);
+    let x1886 = x389 + x1855 + (x1874 + x1875 - x1235 * pr0 + x1885) * pr17;
     let x1887 = ij22 * x470;
-    let x1888 = x564 * (x308 - x38 * x70 * (ij11 - ij22))
-        + x37 * x70 * (x307 + x598 - x1887 + l7 * mj * x540) - l7 * mj * x510 * x564;
+    let x1888 = x564 * (x308 - (ij11 - ij22) * pr2)
+        + (x307 + x598 - x1887 + x540 * pr17) * pr0 - pr17 * pr367;
     let x1889 = x38 * x470;
     let x1890 = x37 * x564;
     let x1891 = ij22 * (x1889 + x1890);
     let x1892 = x38 * x599;
-    let x1893 = ij11 * x37 * x564;
+    let pr344 = ij11 * x37;
+    let x1893 = x564 * pr344;
     let x1894 = x1891 - x1892
-        - mj
-            * (l7 * x37 * x73 * x509 + l7 * x37 * x510 * x1341
-                - l7 * (x173 * x567 + x37 * x70 * x553)) - x1893;
+        - mj * (x509 * pr78 + x510 * pr63 - l7 * (x173 * x567 + x553 * pr0)) - x1893;
     let x1895 = x1891 - x1892 - x1893
-        + l7 * mj * (x1885 - x37 * (x73 * x509 + x81 * x510) + x37 * x70 * x179);
-    let x1896 = l7 * mj * (x38 * x70 * x509 - x475 * x510) + ij31 * x564;
-    let x1897 = g * l7 * x569;
-    let x1898 = x1 * l7 * u1d * x590;
-    let x1899 = x0 * l7 * u2d * x590;
+        + (x1885 - x37 * (x73 * x509 + x81 * x510) + x179 * pr0) * pr17;
+    let x1896 = (x509 * pr2 - x475 * x510) * pr17 + ij31 * x564;
+    let pr177 = g * l7;
+    let x1897 = x569 * pr177;
+    let pr179 = x1 * x590;
+    let x1898 = pr114 * pr179;
+    let pr178 = x0 * x590;
+    let x1899 = pr115 * pr178;
     let x1900 = x1021 + x1022 - x1024 - x1802 + x1803 - x1804;
     let x1901 = x1404 + x1405 + x1406 + x1520;
     let x1902 = x707 + x1167 - x1168;
-    let x1903 = d2 + rf * x2 * x4 * x7.powi(2i32) * x1647;
-    let x1904 = ie31 * x6 - me * x6 * (x4 * x107 * x516 + x5 * x107 * x490)
-        - d3 * mf * x6 * (x4 * x118 + x605);
-    let x1905 = g * x2 * x4 * x7 * x107;
-    let x1906 = x2 * x4 * lam_1
+    let x1903 = d2 + rf * x7.powi(2i32) * x1647 * pr25;
+    let x1904 = ie31 * x6 - me * x6 * (x516 * pr43 + x490 * pr44)
+        - x6 * (x4 * x118 + x605) * pr21;
+    let pr104 = g * x2;
+    let x1905 = pr49 * pr104;
+    let x1906 = lam_1
         * (x28
             + rf
                 * (x7
                     * (2.0 * x1675 + 5.0 * x1676 - x11 * ir0.powi(3i32)
-                        - 3.0 * (x11 * x15.powi(2i32) * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x1066));
-    let x1907 = ij31 * x70 + ij11 * x38 * x73;
-    let x1908 = ij31 * x38 * x73;
-    let x1909 = x38 * x70 * x1907;
-    let x1910 = ij22 * x37.powi(2i32) * x70 * x73;
+                        - 3.0 * (pr308 * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x1066))
+        * pr25;
+    let x1907 = ij31 * x70 + ij11 * pr22;
+    let x1908 = ij31 * pr22;
+    let x1909 = x1907 * pr2;
+    let pr118 = x37.powi(2i32) * x70;
+    let pr214 = x73 * pr118;
+    let x1910 = ij22 * pr214;
     let x1911 = x73 * (x390 + x1908);
-    let x1912 = x38 * x73 * x603;
+    let x1912 = x603 * pr22;
     let x1913 = x70 * x604;
     let x1914 = x37 * x1907;
-    let x1915 = ij22 * x37 * x38 * x73;
+    let x1915 = ij22 * x37 * pr22;
     let x1916 = ih31 * x33
         + mj * (x553 * x1294 + x540 * x1299 - x550 * x1293 - x537 * x1297) + x1914
-        - x1915 - l6 * mh * (x33 * x65 * x524 + x33 * x62 * x527);
+        - x1915 - (x524 * pr3 + x527 * pr10) * pr16;
     let x1917 = x325 * x537;
     let x1918 = x326 * x540;
     let x1919 = x1914 - x1915 + mj * (x167 * x1293 + x1917 + x179 * x1294 + x1918);
-    let x1920 = x37 * x62 * x70 * x540;
-    let x1921 = x37 * x65 * x70 * x537;
-    let x1922 = x390 + x1908 - l7 * mj * (x1920 - x567 * x1294 - x1921 + x564 * x1293);
-    let x1923 = x2 * l6 * mh * x34 * x65;
-    let x1924 = x38 * x73 * x1025;
-    let x1925 = x37 * x73 * x1057;
+    let x1920 = x540 * pr39;
+    let x1921 = x537 * pr28;
+    let x1922 = x390 + x1908 - (x1920 - x567 * x1294 - x1921 + x564 * x1293) * pr17;
+    let x1923 = x2 * pr1 * pr16;
+    let x1924 = x1025 * pr22;
+    let x1925 = x1057 * pr27;
     let x1926 = x70 * x1058;
     let x1927 = x1914 - x1915
         + mj * (x540 * x1315 - x550 * x1316 - x537 * x1318 - x553 * x1308);
     let x1928 = x1914 - x1915 + mj * (x1917 + x1918 + x167 * x1316 - x179 * x1308);
-    let x1929 = x390 + x1908 - l7 * mj * (x1920 - x1921 + x564 * x1316 + x567 * x1308);
-    let x1930 = ij11 * x37.powi(2i32) * x70;
+    let x1929 = x390 + x1908 - (x1920 - x1921 + x564 * x1316 + x567 * x1308) * pr17;
+    let x1930 = ij11 * pr118;
     let x1931 = x38 * x603;
-    let x1932 = ij22 * (x37.powi(2i32) * x70 - x38.powi(2i32) * x70);
-    let x1933 = mj
-        * (l7 * x553 * x564 + l7 * x37 * x540 * x1341 - l7 * x550 * x567
-            - l7 * x37 * x537 * x1344) + x1930 + x1931 - x1932;
+    let x1932 = ij22 * (pr118 - x38.powi(2i32) * x70);
+    let x1933 = mj * (x553 * pr53 + x540 * pr63 - x550 * pr62 - x537 * pr64) + x1930
+        + x1931 - x1932;
     let x1934 = x1930 + x1931 - x1932
-        + mj
-            * (l7 * x37 * (x78 * x537 + x81 * x540) + l7 * x167 * x567
-                + l7 * x179 * x564);
-    let x1935 = ij31 * x37 * x70 - l7 * mj * (x470 * x537 + x475 * x540);
-    let x1936 = g * x2 * l7 * x564;
+        + mj * ((x78 * x537 + x81 * x540) * pr7 + x167 * pr62 + x179 * pr53);
+    let x1935 = ij31 * pr0 - (x470 * x537 + x475 * x540) * pr17;
+    let x1936 = pr53 * pr104;
     let x1937 = x1054 + x1055 - x1798 - x1799 - x1800;
     let x1938 = x10 * ir0;
-    let x1939 = x244 + x245 + if11 * x224 - x455 - ie22 * x224;
+    let x1939 = x244 + x245 + if11 * x224 - x455 - pr174;
     let x1940 = x247 + x278 - x454;
     let x1941 = x164 * x547;
     let x1942 = x153 * x463;
@@ -6458,68 +6907,67 @@ pub fn dynamics_jacobian(
     let x1949 = x326 * x553;
     let x1950 = x325 * x550;
     let x1951 = x176 * x181 - x391 - x179 * x1299 - x1949 + x167 * x1297 + x1950;
-    let x1952 = x37 * x65 * x70 * x550;
-    let x1953 = x37 * x62 * x70 * x553;
-    let x1954 = x37 * x73 * x173;
-    let x1955 = x1952 - x564 * x1297 + x1953 - x567 * x1299 - x37 * x70 * x181 + x1954;
+    let x1952 = x550 * pr28;
+    let x1953 = x553 * pr39;
+    let x1954 = x173 * pr27;
+    let x1955 = x1952 - x564 * x1297 + x1953 - x567 * x1299 - x181 * pr0 + x1954;
     let x1956 = x37 * x1723;
     let x1957 = x38 * x1733;
     let x1958 = x391 - x176 * x328 + x1949 - x1950 + x179 * x1315 - x167 * x1318;
-    let x1959 = x1952 + x1953 + x1954 - x564 * x1318 - x567 * x1315 - x37 * x70 * x328;
+    let x1959 = x1952 + x1953 + x1954 - x564 * x1318 - x567 * x1315 - x328 * pr0;
     let x1960 = x37 * x1787;
     let x1961 = x38 * x1788;
-    let x1962 = x37 * x38 * (2.0 * ij11 - 2.0 * ij22);
+    let pr351 = x37 * x38;
+    let x1962 = (2.0 * ij11 - 2.0 * ij22) * pr351;
     let x1963 = x1962
         - mj
-            * (l7 * x37 * x73 * x176 + l7 * x37 * (x73 * x173 + x81 * x553 - x78 * x550)
-                + l7 * x37 * x179 * x1341 - l7 * x37 * x167 * x1344);
+            * (x176 * pr78 + (x73 * x173 + x81 * x553 - x78 * x550) * pr7 + x179 * pr63
+                - x167 * pr64);
     let x1964 = x392
-        - l7 * mj
-            * (l7 * x37 * x564 * x1344 + l7 * x37 * x567 * x1341 - x475 * x553
-                - l7 * x37.powi(2i32) * x70 * x73 + x38 * x70 * x173 + x470 * x550);
+        - (x564 * pr64 + x567 * pr63 - x475 * x553 - l7 * pr214 + x173 * pr2
+            + x470 * x550) * pr17;
     let x1965 = x37 * x1937;
     let x1966 = x38 * x1900;
     let x1967 = x325 * x794;
     let x1968 = x183 * x826;
     let x1969 = x326 * x841;
-    let x1970 = x37 * x62 * x70 * x179 - x326 * x567 + x37 * x73 * x176
-        + x37 * x70 * x183 - x37 * x65 * x70 * x167 + x325 * x564;
-    let x1971 = g * (x146 + l7 * x38 * x85);
+    let x1970 = x179 * pr39 - x326 * x567 + x176 * pr27 + x183 * pr0 - x167 * pr28
+        + x325 * x564;
+    let x1971 = g * (x146 + x85 * pr47);
     let x1972 = u1d * x1303;
     let x1973 = u2d * x1375;
     let x1974 = u10d * (2.0 * (x167 * x325) + 2.0 * (x176 * x183) + 2.0 * (x179 * x326));
-    let x1975 = l7 * u11d * x1970;
+    let x1975 = x1970 * pr38;
     let x1976 = x392
-        - l7 * mj
-            * (l7 * x37 * (x81 * x567 - x37 * x70 * x73 - x78 * x564) - x167 * x470
-                - x179 * x475 + x38 * x70 * x176);
-    let x1977 = x37 * x73 * x826;
-    let x1978 = x37 * x62 * x70 * x841;
-    let x1979 = x37 * x65 * x70 * x794;
-    let x1980 = g * l7 * x1691;
-    let x1981 = l7 * u1d * x1304;
+        - ((x81 * x567 - x73 * pr0 - x78 * x564) * pr7 - x167 * x470 - x179 * x475
+            + x176 * pr2) * pr17;
+    let x1977 = x826 * pr27;
+    let x1978 = x841 * pr39;
+    let x1979 = x794 * pr28;
+    let x1980 = x1691 * pr177;
+    let x1981 = x1304 * pr114;
     let x1982 = l7 * u10d * x1970;
-    let x1983 = l7.powi(2i32) * u11d
-        * (2.0 * (x37 * x65 * x70 * x564) - 2.0 * (x37.powi(2i32) * x70 * x73)
-            + 2.0 * (x37 * x62 * x70 * x567));
-    let x1984 = l7 * u2d * x1376;
+    let pr334 = l7.powi(2i32) * u11d;
+    let x1983 = (2.0 * (x564 * pr28) - 2.0 * pr214 + 2.0 * (x567 * pr39)) * pr334;
+    let x1984 = x1376 * pr115;
     let x1985 = u5 * (2.0 * x50 - 2.0 * x51);
-    let x1986 = u3 * (x18 + x3 * x54 - x607) - x1985;
+    let pr135 = x3 * x54;
+    let x1986 = u3 * (x18 + pr135 - x607) - x1985;
     let x1987 = 2.0 * x47 + 2.0 * x48;
-    let x1988 = 2.0 * x53 + u5 * x3 * x1987 + 2.0 * (u4 * x2 * x54);
+    let x1988 = 2.0 * x53 + x1987 * pr40 + 2.0 * (x54 * pr18);
     let x1989 = 2.0 * x627 + u3 * (2.0 * x24 + 2.0 * x97 - x98 + x486 + x3 * x484)
-        - x4 * (2.0 * x395 - 2.0 * x400 + u3 * d2 * x3);
+        - x4 * (2.0 * x395 - 2.0 * x400 + d2 * pr6);
     let x1990 = x22 + x94 + x95 + x109 + x120 + x489;
     let x1991 = x648 + x657 + x658 + u3 * x1990 + x2 * (x623 + u4 * x485)
         - x3 * (x650 - x651 - x652 - u5 * (x21 + x109));
     let x1992 = 2.0 * x42 + x396 + u3 * (2.0 * x24 + 2.0 * x493)
         - u5 * (2.0 * x27 - x117);
     let x1993 = 2.0 * x22 + x120;
-    let x1994 = 2.0 * (u5 * d2 * x3 * x5) + x678 + x681
-        + x4 * (u3 * x115 + x3 * (u5 * d1 + u5 * x115) - u4 * d2 * x2) + u3 * x1993
+    let x1994 = 2.0 * (x3 * pr249) + x678 + x681
+        + x4 * (u3 * x115 + x3 * (u5 * d1 + u5 * x115) - d2 * pr18) + u3 * x1993
         - u4 * (x116 - x2 * x484);
-    let x1995 = x3 * (u4 * l6 * x34 + x699 - x700 + x712 - x725)
-        + x2 * (x698 + u4 * x464) - u3 * (2.0 * x124 - 2.0 * x128 + 2.0 * x460)
+    let x1995 = x3 * (u4 * pr33 + x699 - x700 + x712 - x725) + x2 * (x698 + u4 * x464)
+        - u3 * (2.0 * x124 - 2.0 * x128 + 2.0 * x460)
         - l6 * (x139 + x695 - x696 + x1464);
     let x1996 = x718 + x719 + x720 + x721 + l6 * (x714 + 2.0 * x715)
         + u3 * (x129 - x465 + 2.0 * x466 - x480);
@@ -6528,13 +6976,15 @@ pub fn dynamics_jacobian(
         + l8 * (x763 + x764 - x765 + u10 * x82) + x3 * (x725 - x767 - x773 + x774)
         + u3 * (2.0 * x124 - 2.0 * x144 + 2.0 * x313 - 2.0 * x471);
     let x1998 = u11 * x564;
+    let pr319 = u10 * x76;
     let x1999 = x721 + x810 + x811 - x812 + x813 + x815
-        + l8 * (x804 - x805 + x806 - u10 * x76)
-        + l7 * (u10 * x38 * x78 - x800 - x801 + x802 - x1998)
+        + l8 * (x804 - x805 + x806 - pr319)
+        + l7 * (x78 * pr198 - x800 - x801 + x802 - x1998)
         + u3 * (2.0 * x145 - 2.0 * x480 + 2.0 * x481 - 2.0 * x482);
     let x2000 = 2.0 * rr - 2.0 * x50 + 2.0 * x51;
     let x2001 = x1073 - x2 * (2.0 * rr - x50 + x51);
-    let x2002 = u4 * x3 * x2000 - u5 * x2 * x1987;
+    let pr371 = x2000 * pr20;
+    let x2002 = pr371 - x1987 * pr85;
     let x2003 = 2.0 * x633 + u4 * (2.0 * rr - x27 - x101 + x102 - x108 + x117 + x496);
     let x2004 = x25 + x99 + x100 + x498 - x499 - x654;
     let x2005 = 2.0 * x650 - 2.0 * x652 - x5 * (2.0 * x395 - 2.0 * x400);
@@ -6542,90 +6992,98 @@ pub fn dynamics_jacobian(
     let x2007 = 2.0 * x113 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x117);
     let x2008 = x25 + x116 - x502 - x654;
     let x2009 = 2.0 * u4 + 2.0 * x641;
-    let x2010 = x398 - d3 * x7 * x2009 + u5 * x1993;
+    let x2010 = x398 - x2009 * pr15 + u5 * x1993;
     let x2011 = x3 * x2007 - x2 * x2010;
     let x2012 = x130 - x142 - x506 - x704 - x1075;
     let x2013 = x699 - x700 + x712 - x725 - l6 * (x692 - 2.0 * x693 - 2.0 * x724);
     let x2014 = 2.0 * x136 - u4 * (2.0 * rr - 2.0 * x125 - 2.0 * x131 - 2.0 * x504);
     let x2015 = x2 * x2013 + x3 * x2014;
     let x2016 = x146 - x511 - x512 - x704 + x1077 - x1078;
+    let pr320 = u10 * x77;
     let x2017 = x725 - x773 + x774 + x797 - x798 + x818
         - u4 * (2.0 * x39 + 2.0 * x147 - 2.0 * x182)
-        - l7 * (x752 + x753 - x754 - u10 * x38 * x81 - u11 * x567)
-        - l8 * (x759 + x760 + x761 + u10 * x77);
+        - l7 * (x752 + x753 - x754 - x81 * pr198 - u11 * x567)
+        - l8 * (x759 + x760 + x761 + pr320);
     let x2018 = x830
         - u4 * (2.0 * rr - 2.0 * x125 - 2.0 * x148 - 2.0 * x314 - 2.0 * x508)
         + l8 * (x742 + 2.0 * x743) + u9 * (x40 + x172)
-        + l7 * (u10 * x38 * x73 - 2.0 * x739 + x740);
+        + l7 * (u10 * pr22 - 2.0 * x739 + x740);
     let x2019 = x2 * x2017 - x3 * x2018;
-    let x2020 = 2.0 * (u3 * x3 * x52) + x1985;
-    let x2021 = 2.0 * x1133 + u5 * x1987;
-    let x2022 = x3 * x2020 + x2 * x394;
+    let x2020 = 2.0 * (x52 * pr6) + x1985;
+    let pr243 = u5 * x1987;
+    let x2021 = 2.0 * x1133 + pr243;
+    let pr285 = x2 * x394;
+    let x2022 = x3 * x2020 + pr285;
     let x2023 = x27 + x101 - x102 + x108 - x117 - x496;
     let x2024 = 2.0 * x400 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x2025 = 2.0 * x627 - u3 * x3 * x2023 + x4 * x2024;
-    let x2026 = 2.0 * x652 + u3 * (x1139 + x1140 + x3 * x490) - x5 * x2024;
-    let x2027 = u4 * x1990 + u3 * x2 * x2023;
+    let x2025 = 2.0 * x627 - x2023 * pr6 + x4 * x2024;
+    let x2026 = 2.0 * x652 + u3 * (x1139 + x1140 + pr42) - x5 * x2024;
+    let x2027 = u4 * x1990 + x2023 * pr8;
     let x2028 = x3 * x2025 - x2 * x2027;
     let x2029 = 2.0 * x27 - 2.0 * x117;
-    let x2030 = 2.0 * x396 - x4 * x397 - u3 * x3 * x2029;
+    let x2030 = 2.0 * x396 - x4 * x397 - x2029 * pr6;
     let x2031 = x5 * x397 + 2.0 * x398 + 2.0 * x1151;
-    let x2032 = u4 * x1670 + u3 * x2 * x2029;
+    let x2032 = u4 * x1670 + x2029 * pr8;
     let x2033 = x3 * x2030 - x2 * x2032;
     let x2034 = 2.0 * x138 - u5 * (x126 - 2.0 * x132 + x133 + x520);
     let x2035 = 2.0 * x137 + u5 * (x127 + 2.0 * x134 + x135 + x518);
-    let x2036 = u3 * (x316 - x1164 - x3 * x527) - x5 * x2035 - x4 * x2034;
+    let pr186 = x3 * x527;
+    let x2036 = u3 * (x316 - x1164 - pr186) - x5 * x2035 - x4 * x2034;
     let x2037 = x125 + x131 + x504 + x522 - x523;
-    let x2038 = u4 * (x124 - x128 + x460 - x525 - x526) - u3 * x2 * x2037;
-    let x2039 = u3 * x3 * x2037 + x4 * x2035 - x5 * x2034;
+    let x2038 = u4 * (x124 - x128 + x460 - x525 - x526) - x2037 * pr8;
+    let x2039 = x2037 * pr6 + x4 * x2035 - x5 * x2034;
     let x2040 = x2 * x2038 - x3 * x2039;
     let x2041 = x778 + x1282 + x1283 + u9 * (x39 - x180);
     let x2042 = u5 * (x149 + x532 - 2.0 * x533 + x771) - l7 * (x162 - x748 + u11 * x560)
         - x31 * x2041;
     let x2043 = x32 * x2041 + u5 * (x150 + x529 + 2.0 * x530 + x769)
         - l7 * (x163 + x750 + u11 * x561);
-    let x2044 = x4 * x2042 - x5 * x2043 - u3 * (x1174 - x1175 - x3 * x540);
+    let pr187 = x3 * x540;
+    let x2044 = x4 * x2042 - x5 * x2043 - u3 * (x1174 - x1175 - pr187);
     let x2045 = x125 + x148 + x314 + x508 + x535 + x536;
-    let x2046 = u4 * (x124 - x144 + x313 - x471 + x538 - x539) - u3 * x2 * x2045;
-    let x2047 = u3 * x3 * x2045 + x5 * x2042 + x4 * x2043;
+    let x2046 = u4 * (x124 - x144 + x313 - x471 + x538 - x539) - x2045 * pr8;
+    let x2047 = x2045 * pr6 + x5 * x2042 + x4 * x2043;
     let x2048 = x2 * x2046 - x3 * x2047;
     let x2049 = 2.0 * d3 + 2.0 * l3;
-    let x2050 = x6 * (u4 * x2049 + 2.0 * (u7 * x5 * x107)) + u3 * x3 * x4 * x7 * x2049
-        + u5 * x4 * x7 * x2049;
-    let x2051 = 2.0 * x399 + u3 * (x46 + x14 * x107 + x319) - u5 * x5 * x7 * x2049;
-    let x2052 = x7 * (2.0 * x624 + u4 * x5 * x2049) + u3 * x2 * x4 * x7 * x2049;
+    let pr216 = x2049 * pr5;
+    let x2050 = x6 * (u4 * x2049 + 2.0 * (u7 * pr44)) + pr6 * pr216 + u5 * pr216;
+    let x2051 = 2.0 * x399 + u3 * (x46 + x14 * x107 + x319) - x2049 * pr304;
+    let x2052 = x7 * (2.0 * x624 + x2049 * pr56) + pr8 * pr216;
     let x2053 = x3 * x2050 + x2 * x2052;
-    let x2054 = x4 * x7 * (2.0 * u5 + 2.0 * x185) + x6 * x2009;
+    let x2054 = (2.0 * u5 + 2.0 * x185) * pr5 + x6 * x2009;
     let x2055 = 2.0 * x331 + 2.0 * x434 - 2.0 * x435;
     let x2056 = 2.0 * u7 + 2.0 * x186 + 2.0 * x188;
-    let x2057 = d3 * x3 * x2054 + d3 * x2 * x7 * x2056;
-    let x2058 = 2.0 * x950 + 2.0 * x1217 - u5 * x34 * (2.0 * x60 + 2.0 * x61);
+    let pr126 = d3 * x2054;
+    let pr153 = x2056 * pr15;
+    let x2057 = x3 * pr126 + x2 * pr153;
+    let x2058 = 2.0 * x950 + 2.0 * x1217 - (2.0 * x60 + 2.0 * x61) * pr60;
     let x2059 = 2.0 * x450 + 2.0 * x1221 + 2.0 * x1576;
-    let x2060 = 2.0 * x946 + 2.0 * x1219 + u5 * x34 * (2.0 * x63 - 2.0 * x64)
-        + 2.0 * (u3 * x3 * x34 * x65);
-    let x2061 = x2 * l6 * x2059 + x3 * l6 * x2060;
+    let x2060 = 2.0 * x946 + 2.0 * x1219 + (2.0 * x63 - 2.0 * x64) * pr60
+        + 2.0 * (pr1 * pr6);
+    let pr203 = l6 * x2059;
+    let pr204 = l6 * x2060;
+    let x2061 = x2 * pr203 + x3 * pr204;
     let x2062 = x323 + x1238 - x31 * x181;
     let x2063 = x324 + x781 - x32 * x181;
     let x2064 = 2.0 * x157 + 2.0 * x160 + u10 * (2.0 * x151 - 2.0 * x152);
     let x2065 = 2.0 * x159 - u9 * (2.0 * d5_flexible_rider + 2.0 * x154 + 2.0 * x155)
         - u10 * (2.0 * x154 + 2.0 * x155);
-    let x2066 = u3 * (x168 + x1269 + x1271 + x1941 + x1942) - u5 * x4 * x2062
-        - u5 * x5 * x2063 - x33 * x65 * x2065 + x34 * x65 * x2064;
+    let x2066 = u3 * (x168 + x1269 + x1271 + x1941 + x1942) - x2062 * pr11 - x2063 * pr9
+        - x2065 * pr3 + x2064 * pr1;
     let x2067 = x166 - x374 + x548 - x549 + x1231;
-    let x2068 = u4 * (x178 + x388 - x551 + x552 - x1234) - u3 * x2 * x2067 - x33 * x2064
+    let x2068 = u4 * (x178 + x388 - x551 + x552 - x1234) - x2067 * pr8 - x33 * x2064
         - x34 * x2065;
-    let x2069 = u4 * (x40 + x171 + x172 + x174 + x175) - u3 * x3 * x2067
-        - u5 * x5 * x2062 + u5 * x4 * x2063 + x34 * x62 * x2064 - x33 * x62 * x2065;
+    let x2069 = u4 * (x40 + x171 + x172 + x174 + x175) - x2067 * pr6 - x2062 * pr9
+        + x2063 * pr11 + x2064 * pr4 - x2065 * pr10;
     let x2070 = x2 * x2068 + x3 * x2069;
-    let x2071 = 2.0 * (u10 * l7 * x38 * x76) - x78 * x402
-        - u3 * (2.0 * x168 + x169 + x1269) - u9 * (2.0 * x1296 + 2.0 * x1317)
-        + 2.0 * (u5 * x4 * x31 * x183) + 2.0 * (u5 * x5 * x32 * x183);
+    let x2071 = 2.0 * (pr47 * pr319) - x78 * x402 - u3 * (2.0 * x168 + x169 + x1269)
+        - u9 * (2.0 * x1296 + 2.0 * x1317) + 2.0 * (pr11 * pr116) + 2.0 * (pr9 * pr117);
     let x2072 = x165 - 2.0 * x166 - x1231;
-    let x2073 = 2.0 * (u10 * l7 * x38 * x70) + x73 * x402 - u3 * x2 * x2072
+    let x2073 = 2.0 * (u10 * pr333) + x73 * x402 - x2072 * pr8
         + u9 * (2.0 * x180 - 2.0 * x327) + u4 * (x177 - 2.0 * x178 + x1234);
-    let x2074 = 2.0 * (u10 * l7 * x38 * x77) - x81 * x402
-        + u4 * (2.0 * x174 + 2.0 * x175) + u9 * (2.0 * x1298 + 2.0 * x1314)
-        + u3 * x3 * x2072 - 2.0 * (u5 * x5 * x31 * x183) + 2.0 * (u5 * x4 * x32 * x183);
+    let x2074 = 2.0 * (pr47 * pr320) - x81 * x402 + u4 * (2.0 * x174 + 2.0 * x175)
+        + u9 * (2.0 * x1298 + 2.0 * x1314) + x2072 * pr6 - 2.0 * (pr9 * pr116)
+        + 2.0 * (pr11 * pr117);
     let x2075 = x3 * x2074 - x2 * x2073;
     let x2076 = u10 * x78;
     let x2077 = 2.0 * x1345 - 2.0 * x1346
@@ -6635,48 +7093,53 @@ pub fn dynamics_jacobian(
         + x37 * (2.0 * x737 + u9 * (2.0 * x71 + 2.0 * x72));
     let x2079 = 2.0 * x1348 - 2.0 * x1349
         + x37 * (u9 * (2.0 * x1339 - 2.0 * x1340) + 2.0 * (u10 * x81))
-        + u5 * (2.0 * x562 + 2.0 * x563) + 2.0 * (u3 * x3 * x564);
-    let x2080 = x2 * l7 * x2078 + x3 * l7 * x2079;
+        + u5 * (2.0 * x562 + 2.0 * x563) + 2.0 * (x564 * pr6);
+    let pr92 = l7 * x2078;
+    let pr93 = l7 * x2079;
+    let x2080 = x2 * pr92 + x3 * pr93;
     let x2081 = x403 - x4 * x844;
     let x2082 = x404 + x5 * x844;
     let x2083 = x3 * x190;
     let x2084 = ic11 * x2081;
     let x2085 = ic31 * x2082;
-    let x2086 = x2 * x191 * x381;
-    let x2087 = ic22 * (x2 * x4 * x191 + x2083);
-    let x2088 = x2 * x190 * x379;
-    let x2089 = x2 * x189 * x381;
+    let x2086 = x381 * pr182;
+    let x2087 = ic22 * (x191 * pr25 + x2083);
+    let x2088 = x379 * pr284;
+    let x2089 = x381 * pr283;
     let x2090 = x3 * x189;
-    let x2091 = x2 * x4 * x216;
+    let x2091 = x216 * pr25;
     let x2092 = id11 * (x403 + x2083 - x4 * x858 + x2091);
     let x2093 = id22 * (x2083 + x2091);
-    let x2094 = x2 * x5 * x216;
+    let x2094 = x216 * pr36;
     let x2095 = x20 + x409 - x410;
-    let x2096 = u4 * x5 * (x3 - x407 - x408);
-    let x2097 = u3 * (x14 * x15 - x2 * x3 * x4.powi(2i32) + x10 * x11);
+    let x2096 = (x3 - x407 - x408) * pr56;
+    let pr58 = x14 * x15;
+    let pr139 = x10 * x11;
+    let x2097 = u3 * (pr58 - x2 * pr107 + pr139);
     let x2098 = u7 * x3;
     let x2099 = x2096 + x2098 - x4 * (x228 + x229 - x230 + x2097);
-    let x2100 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x411) + u7 * x2 * x5;
+    let x2100 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x411) + u7 * pr36;
     let x2101 = x7 * x2100;
-    let x2102 = u3 * x4 * x10 * x2095;
+    let pr217 = x2095 * pr34;
+    let x2102 = x10 * pr217;
     let x2103 = x406 - x870 - x6 * x2099 - x2101 - x2102;
-    let x2104 = u3 * x4 * x2095;
+    let x2104 = pr217;
     let x2105 = u4 * (x407 + x408);
     let x2106 = x412 + x4 * (x3 * (u4 + x227 + x864 + x2104) - x2105)
         + x5 * (x228 + x229 - x230 + x846 + x2097);
     let x2107 = x15 * x226;
     let x2108 = ie31 * x2106;
     let x2109 = ie11 * x2103;
-    let x2110 = ie22 * (x2107 + x2 * x4 * x225);
+    let x2110 = ie22 * (x2107 + x225 * pr25);
     let x2111 = x6 * x2100;
-    let x2112 = u3 * x4 * x14 * x2095;
+    let x2112 = x14 * pr217;
     let x2113 = ie22 * (x415 + x885 + x2111 + x2112 - x7 * x2099);
     let x2114 = x15 * x224;
     let x2115 = ie22 * (x11 * x225 + x2114);
     let x2116 = ie33 * x2106;
     let x2117 = ie31 * x2103;
     let x2118 = x2096 + x2098 - x4 * (x228 - x230 + x271 + x2097);
-    let x2119 = x2 * x4 * x270;
+    let x2119 = x270 * pr25;
     let x2120 = if11 * (x406 - x896 - x2101 - x2102 - x2107 - x6 * x2118 - x2119);
     let x2121 = if22 * (x2107 + x2119);
     let x2122 = x415 + x901 + x2111 + x2112 - x7 * x2118;
@@ -6685,21 +7148,20 @@ pub fn dynamics_jacobian(
         * (x412 + x2114 + x5 * (x228 - x230 + x271 + x846 + x2097)
             - x4 * (x2105 - x3 * (u4 + x227 + x891 + x2104)) + x2123);
     let x2125 = if22 * (x2114 + x2123);
-    let x2126 = x2 * x3 * x65.powi(2i32) - x547 * x586 - x463 * x584;
-    let x2127 = x2 * x62 * x65 + x33 * x65 * x584 - x34 * x65 * x586;
+    let x2126 = x2 * pr136 - x547 * x586 - x463 * x584;
+    let x2127 = x62 * pr32 + x584 * pr3 - x586 * pr1;
     let x2128 = x33 * x586;
     let x2129 = x34 * x584;
     let x2130 = x1757 - x1758;
-    let x2131 = x2 * x32 * x65 + x31 * x2130;
-    let x2132 = x2 * x31 * x65 - x32 * x2130;
-    let x2133 = x2 - x2 * x65.powi(2i32) - x34 * x62 * x586 + x33 * x62 * x584;
+    let x2131 = x32 * pr32 + x31 * x2130;
+    let x2132 = x31 * pr32 - x32 * x2130;
+    let x2133 = x2 - x2 * x65.powi(2i32) - x586 * pr4 + x584 * pr10;
     let x2134 = x3 - x2128 - x2129;
     let x2135 = x3 * u9 + u5 * (x32 * x2131 + x31 * x2132);
-    let x2136 = x909 - x928 - x929 + u9 * x586 - u3 * (x33 * x65 * x2126 + x463 * x2127)
-        - x33 * x2135 - u4 * (x34 * x2133 + x33 * x62 * x2134);
+    let x2136 = x909 - x928 - x929 + u9 * x586 - u3 * (x2126 * pr3 + x463 * x2127)
+        - x33 * x2135 - u4 * (x34 * x2133 + x2134 * pr10);
     let x2137 = x937 - x938 + x3 * (x352 + x935 + u3 * x65 * x2127)
-        - u4 * x65 * (x2128 + x2129) - u3 * x62 * x2126
-        - u5 * (x31 * x2131 - x32 * x2132);
+        - (x2128 + x2129) * pr122 - u3 * x62 * x2126 - u5 * (x31 * x2131 - x32 * x2132);
     let x2138 = ih22 * (x586 * x914 + x584 * x913);
     let x2139 = ih31 * x2136;
     let x2140 = ih11 * x2137;
@@ -6707,18 +7169,18 @@ pub fn dynamics_jacobian(
     let x2142 = x587 * x913;
     let x2143 = x2138 + x2139 - x2140 + x2141 + x2142;
     let x2144 = ih22
-        * (x948 + x952 - x953 + u4 * (x33 * x2133 - x34 * x62 * x2134)
-            + u3 * (x547 * x2127 - x34 * x65 * x2126) + u9 * x584 - x34 * x2135)
-        - x2 * x65 * x943 - x286 * x587 - x584 * x957 - x585 * x914;
-    let x2145 = ih22 * (x286 * x586 + x2 * x65 * x913) + ih33 * x2136 - ih31 * x2137
+        * (x948 + x952 - x953 + u4 * (x33 * x2133 - x2134 * pr4)
+            + u3 * (x547 * x2127 - x2126 * pr1) + u9 * x584 - x34 * x2135) - x943 * pr32
+        - x286 * x587 - x584 * x957 - x585 * x914;
+    let x2145 = ih22 * (x286 * x586 + x913 * pr32) + ih33 * x2136 - ih31 * x2137
         - x586 * x957 - x585 * x913;
     let x2146 = x78 * x89 + x470 * x588 - x564 * x590;
     let x2147 = x88 * x89 - x478 * x588 + x569 * x590;
-    let x2148 = x73 * x89 - x38 * x70 * x588 - x37 * x70 * x590;
+    let x2148 = x73 * x89 - x588 * pr2 - x590 * pr0;
     let x2149 = x475 * x588;
     let x2150 = x567 * x590;
-    let x2151 = x31 * x70 * x89 + x469 * x588 - x560 * x590;
-    let x2152 = x32 * x70 * x89 - x468 * x588 + x561 * x590;
+    let x2151 = x89 * pr29 + x469 * x588 - x560 * x590;
+    let x2152 = x89 * pr30 - x468 * x588 + x561 * x590;
     let x2153 = x1815 + x1816;
     let x2154 = x36 * x89 - x35 * x2153;
     let x2155 = x35 * x89 + x36 * x2153;
@@ -6726,9 +7188,9 @@ pub fn dynamics_jacobian(
     let x2157 = u10 * x89 + u9 * (x35 * x2155 + x36 * x2154);
     let x2158 = x968 - x969 + x1000 + x1001 + u3 * (x478 * x2146 + x470 * x2147)
         + u5 * (x468 * x2151 + x469 * x2152) - u11 * x590 - x38 * x2157
-        - u4 * (x477 - x38 * x70 * x2156 + x475 * x2148);
+        - u4 * (x477 - x2156 * pr2 + x475 * x2148);
     let x2159 = x1007 + x1008 + x1010 - x1011 - u9 * (x36 * x2155 - x35 * x2154)
-        - u10 * x2153 + u5 * (x32 * x70 * x2151 - x31 * x70 * x2152)
+        - u10 * x2153 + u5 * (x2151 * pr30 - x2152 * pr29)
         + u3 * (x88 * x2146 - x78 * x2147)
         + u4 * (x86 + x87 - x73 * (x422 + x2149 + x2150) + x81 * x2148);
     let x2160 = ij11 * x2158 + x590 * x1020 + x591 * x975 - ij31 * x2159
@@ -6737,64 +7199,64 @@ pub fn dynamics_jacobian(
         - ij22
             * (x1040 - x1041 + x1045 + x1046 - u11 * x588
                 + u5 * (x561 * x2151 + x560 * x2152) + u3 * (x564 * x2147 + x569 * x2146)
-                + x37 * x2157 + u4 * (x568 - x37 * x70 * x2156 + x567 * x2148));
+                + x37 * x2157 + u4 * (x568 - x2156 * pr0 + x567 * x2148));
     let x2162 = ij22 * (x588 * x975 + x590 * x977);
     let x2163 = ij31 * x2158;
     let x2164 = x590 * x1053;
     let x2165 = x589 * x975;
     let x2166 = ij33 * x2159;
     let x2167 = x2162 + x2163 - x2164 - x2165 - x2166;
-    let x2168 = x3 * x203 + x420 + x421 - ic31 * x2081 + ic33 * x2082 + x2 * x191 * x379
-        + ic22 * (x2 * x5 * x191 + x2090) + id11 * (x404 - x2090 + x5 * x858 - x2094)
+    let x2168 = x3 * x203 + x420 + x421 - ic31 * x2081 + ic33 * x2082 + x379 * pr182
+        + ic22 * (x191 * pr36 + x2090) + id11 * (x404 - x2090 + x5 * x858 - x2094)
         + id22 * (x2090 + x2094) - x2115 + x2116 + x2117 + x2124 - x2125;
     let x2169 = u5 - x185;
-    let x2170 = ic11 * x5 * x2169;
-    let x2171 = ic31 * x4 * x2169;
+    let x2170 = x2169 * pr258;
+    let x2171 = x2169 * pr260;
     let x2172 = u5 + u6 - x185;
     let x2173 = id11 * (x5 * x216 - x5 * x2172);
-    let x2174 = u3 * (2.0 * x8 + 2.0 * x9 + x4.powi(2i32) * x6 * x1418);
-    let x2175 = x5 * x6 * x237 - x2174 + x7 * x867;
-    let x2176 = u3 * (2.0 * (x3 * x4) - x4 * x5 * x1418);
+    let pr297 = x4.powi(2i32) * x1418;
+    let x2174 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr297);
+    let x2175 = x237 * pr51 - x2174 + x7 * x867;
+    let x2176 = u3 * (2.0 * pr23 - x5 * pr296);
     let x2177 = x4 * x237 - x2176;
-    let x2178 = x4 * x7 * x226;
+    let x2178 = x226 * pr5;
     let x2179 = ie11 * x2175;
     let x2180 = ie31 * x2177;
     let x2181 = ie22 * (x5 * x225 - x2178);
-    let x2182 = u3 * (2.0 * x12 - 2.0 * x13 - x4.powi(2i32) * x7 * x1418);
-    let x2183 = ie22 * (x5 * x7 * x237 + x2182 - x6 * x867);
+    let x2182 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr297);
+    let x2183 = ie22 * (x237 * pr108 + x2182 - x6 * x867);
     let x2184 = ie31 * x2175;
     let x2185 = ie33 * x2177;
     let x2186 = x5 * x270;
     let x2187 = if22 * (x2178 - x2186);
-    let x2188 = if11 * (x5 * x6 * x275 - x2174 + x2178 + x7 * x894 - x2186);
-    let x2189 = x5 * x7 * x275 + x2182 - x6 * x894;
+    let x2188 = if11 * (x275 * pr51 - x2174 + x2178 + x7 * x894 - x2186);
+    let x2189 = x275 * pr108 + x2182 - x6 * x894;
     let x2190 = if11 * (x4 * x275 - x2176);
     let x2191 = x62.powi(2i32) + x65.powi(2i32);
     let x2192 = x4 - x31 * x62 - x32 * x65;
     let x2193 = x5 - x32 * x62 + x31 * x65;
     let x2194 = x31 * x2192 + x32 * x2193;
     let x2195 = x288 + x919 - x920 + u9 * x65;
-    let x2196 = x715 - x930 - u5 * x33 * x2194 - x34 * x2195
-        + u3 * (x67 + x462 + x33 * x65 * x1456 + x463 * x2191);
+    let x2196 = x715 - x930 - x2194 * pr100 - x34 * x2195
+        + u3 * (x67 + x462 + x1456 * pr3 + x463 * x2191);
     let x2197 = x939 - u5 * (x31 * x2193 - x32 * x2192)
         - u3 * (x3 * (x63 - x64 + x65 * x2191) - x62 * x1456);
     let x2198 = x597 * x913;
     let x2199 = ih31 * x2196;
     let x2200 = ih11 * x2197;
-    let x2201 = x34 * x65 * x943;
-    let x2202 = ih22 * (x34 * x65 * x914 - x33 * x65 * x913);
+    let x2201 = x943 * pr1;
+    let x2202 = ih22 * (x914 * pr1 - x913 * pr3);
     let x2203 = x2198 - x2199 + x2200 - x2201 - x2202;
     let x2204 = ih22
-        * (x950 + x954 + u5 * x34 * x2194
-            + u3 * (x66 - x546 + x547 * x2191 - x34 * x65 * x1456) - x33 * x2195)
-        - x62 * x943 - x286 * x597 - x33 * x65 * x957 - x595 * x914;
-    let x2205 = ih22 * (x62 * x913 - x34 * x65 * x286) - x595 * x913 - ih33 * x2196
-        + ih31 * x2197 + x34 * x65 * x957;
+        * (x950 + x954 + x2194 * pr60 + u3 * (x66 - x546 + x547 * x2191 - x1456 * pr1)
+            - x33 * x2195) - x62 * x943 - x286 * x597 - x957 * pr3 - x595 * x914;
+    let x2205 = ih22 * (x62 * x913 - x286 * pr1) - x595 * x913 - ih33 * x2196
+        + ih31 * x2197 + x957 * pr1;
     let x2206 = x470.powi(2i32);
     let x2207 = x441 + x606 + x2206;
-    let x2208 = x73 * x78 - x38 * x70 * x470 + x37 * x70 * x564;
+    let x2208 = x73 * x78 - x470 * pr2 + x564 * pr0;
     let x2209 = x78 * x81 + x470 * x475 - x564 * x567;
-    let x2210 = x31 * x70 * x78 + x469 * x470 + x560 * x564;
+    let x2210 = x78 * pr29 + x469 * x470 + x560 * x564;
     let x2211 = x468 * x470;
     let x2212 = x561 * x564;
     let x2213 = x442 - x2211 - x2212;
@@ -6803,7 +7265,7 @@ pub fn dynamics_jacobian(
     let x2216 = x35 * x78 + x36 * x2214;
     let x2217 = x2076 + u9 * (x35 * x2216 + x36 * x2215);
     let x2218 = x800 + x801 + x1002 + x1003 - x1998 + x38 * x2217
-        + u4 * (x38 * x70 * x2209 + x475 * x2208)
+        + u4 * (x2209 * pr2 + x475 * x2208)
         - u3 * (x476 - x477 + x478 * x2207 + x470 * x1478)
         - u5 * (x473 - x474 + x468 * x2210 + x469 * x2213);
     let x2219 = x805 - x806 - x1012 + x1013
@@ -6816,7 +7278,7 @@ pub fn dynamics_jacobian(
         - ij22
             * (x1043 + x1044 + x1047 + x1048 - x1345
                 - u5 * (x565 - x561 * x2210 - x560 * (x4 + x442 - x2211 - x2212))
-                + u4 * (x37 * x70 * x2209 + x567 * x2208) + x37 * x2217
+                + u4 * (x2209 * pr0 + x567 * x2208) + x37 * x2217
                 + u3 * (x564 * x1478 + x569 * (1.0 + x441 + x606 + x2206)));
     let x2222 = ij31 * x2218;
     let x2223 = x599 * x975;
@@ -6824,104 +7286,106 @@ pub fn dynamics_jacobian(
     let x2225 = x564 * x1053;
     let x2226 = ij22 * (x470 * x975 - x564 * x977);
     let x2227 = x2222 + x2223 + x2224 - x2225 - x2226;
-    let x2228 = x191 * x212 - ic22 * x4 * x191 - id22 * x4 * x216 + x440
-        + ic31 * x5 * x2169 - ic33 * x4 * x2169 + id11 * (x4 * x216 - x4 * x2172)
+    let x2228 = x191 * x212 - x4 * pr128 - x4 * pr129 + x440 + x2169 * pr261
+        - x2169 * pr259 + id11 * (x4 * x216 - x4 * x2172)
         - x4 * (x7 * x246 - ie22 * (x235 - x236)) + x2184 - x2185
         + x4 * (if22 * x369 - if11 * x369) - x2190;
-    let x2229 = u3 * rr.powi(2i32) * md * x3;
+    let x2229 = pr6 * pr125;
     let x2230 = x2 + x445 + x446;
-    let x2231 = u7 + x186 - x188 - u3 * x4 * x2230;
-    let x2232 = u3 * x5 * x2230;
-    let x2233 = ie11 * x6 * x2231;
+    let x2231 = u7 + x186 - x188 - x2230 * pr34;
+    let x2232 = x2230 * pr154;
+    let pr194 = x6 * x2231;
+    let x2233 = ie11 * pr194;
     let x2234 = x6 * (x248 + x249 - ie22 * x226);
     let x2235 = ie31 * (2.0 * x187 - x239 + 2.0 * x240 - x2232);
-    let x2236 = ie22 * x7 * x2231;
+    let pr138 = x7 * x2231;
+    let x2236 = ie22 * pr138;
     let x2237 = x7 * (2.0 * x248 + x249 - ie11 * x226);
-    let x2238 = ie31 * x6 * x2231;
+    let x2238 = ie31 * pr194;
     let x2239 = ie33 * (2.0 * x187 - x239 + x240 - x2232);
-    let x2240 = if11 * (x6 * x226 + x6 * x2231);
+    let x2240 = if11 * (x6 * x226 + pr194);
     let x2241 = x2 + x1458 + x1459;
     let x2242 = x931 + x932;
-    let x2243 = 2.0 * x1578 - x33 * x2242 + u3 * x33 * x65 * x2241;
-    let x2244 = u3 * (x2 * x62 + x62 * x1460);
+    let x2243 = 2.0 * x1578 - x33 * x2242 + u3 * x2241 * pr3;
+    let x2244 = u3 * (pr282 + x62 * x1460);
     let x2245 = x33 * x943;
-    let x2246 = ih33 * x34 * x913;
+    let x2246 = ih33 * pr350;
     let x2247 = ih31 * x2243;
     let x2248 = ih11 * (2.0 * x352 + x940 - x941 - x2244);
     let x2249 = ih22 * (x923 + x924);
     let x2250 = x2245 - x2246 + x2247 + x2248 + x2249;
-    let x2251 = x34 * (x290 - 2.0 * x956 - ih33 * x286)
-        - ih22 * (2.0 * x1221 - x34 * x2242 + u3 * x34 * x65 * x2241);
+    let x2251 = x34 * (x290 - 2.0 * x956 - pr342)
+        - ih22 * (2.0 * x1221 - x34 * x2242 + x2241 * pr119);
     let x2252 = x33 * x1688 - ih33 * x2243
         - ih31 * (2.0 * x352 + x923 + x940 - x941 - x2244);
     let x2253 = x73.powi(2i32) + x70.powi(2i32);
-    let x2254 = x73 * x81 - x38 * x70 * x475 - x37 * x70 * x567;
-    let x2255 = x31 * x70 * x73 - x38 * x70 * x469 + x37 * x70 * x560;
-    let x2256 = x32 * x70 * x73 + x38 * x70 * x468 - x37 * x70 * x561;
+    let x2254 = x73 * x81 - x475 * pr2 - x567 * pr0;
+    let x2255 = x73 * pr29 - x469 * pr2 + x560 * pr0;
+    let x2256 = x73 * pr30 + x468 * pr2 - x561 * pr0;
     let x2257 = x34 - x35 * x73 + x36 * x70;
     let x2258 = x33 - x36 * x73 - x35 * x70;
     let x2259 = x35 * x2257 + x36 * x2258;
-    let x2260 = x1004 + x1005 + u4 * (x473 - x474 + x475 * x2253 + x38 * x70 * x2254)
+    let x2260 = x1004 + x1005 + u4 * (x473 - x474 + x475 * x2253 + x2254 * pr2)
         - u5 * (x469 * x2256 + x468 * x2255)
-        - u3 * (x2 * x470 + x470 * x1482 + x478 * x2208) - u9 * x38 * x2259;
+        - u3 * (x2 * x470 + x470 * x1482 + x478 * x2208) - x2259 * pr317;
     let x2261 = x1014 - x1015 + u9 * (x35 * x2258 - x36 * x2257)
         + u3 * (x2 * x78 + x78 * x1482 - x88 * x2208)
-        + u5 * (x31 * x70 * x2256 - x32 * x70 * x2255)
+        + u5 * (x2256 * pr29 - x2255 * pr30)
         - u4 * (x79 + x80 + x81 * x2253 - x73 * x2254);
-    let x2262 = ij11 * x2260 - ij31 * x2261 + x37 * x70 * x1020 - x604 * x975
-        - ij22 * (x37 * x70 * x297 - x73 * x975);
+    let x2262 = ij11 * x2260 - ij31 * x2261 + x1020 * pr0 - x604 * x975
+        - ij22 * (x297 * pr0 - x73 * x975);
     let x2263 = ij22
-        * (x1049 + x1050 + u9 * x37 * x2259 - u5 * (x561 * x2255 + x560 * x2256)
-            - u4 * (x565 - x566 + x567 * x2253 + x37 * x70 * x2254)
+        * (x1049 + x1050 + x2259 * pr316 - u5 * (x561 * x2255 + x560 * x2256)
+            - u4 * (x565 - x566 + x567 * x2253 + x2254 * pr0)
             - u3 * (x569 * x2208 + x564 * (x2 + x451 + x1480 - x1481))) + x73 * x1053
-        + x38 * x70 * x1020 + x297 * x603 - x604 * x977;
-    let x2264 = ij22 * (x38 * x70 * x975 + x37 * x70 * x977);
+        + x1020 * pr2 + x297 * x603 - x604 * x977;
+    let x2264 = ij22 * (x975 * pr2 + x977 * pr0);
     let x2265 = ij31 * x2260;
     let x2266 = ij33 * x2261;
-    let x2267 = x37 * x70 * x1053;
+    let x2267 = x1053 * pr0;
     let x2268 = x603 * x975;
     let x2269 = x2264 + x2265 - x2266 - x2267 + x2268;
     let x2270 = 2.0 * x201 - x202 + x340 + ic22 * x189 + id22 * x189 + x6 * x246
-        + ie11 * x7 * x225 - x2238 - x2239 - ie22 * (x239 + x240)
+        + x7 * pr173 - x2238 - x2239 - ie22 * (x239 + x240)
         - if11 * (2.0 * x187 - 2.0 * x239 - x2232) - if22 * (x239 + x276);
-    let x2271 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
+    let x2271 = u3 * (x5 * x10 + pr302);
     let x2272 = ie11 * (x221 - x223 - x2271);
-    let x2273 = u3 * (x3 * x4.powi(2i32) * x7 - x5 * x14);
+    let x2273 = u3 * (x7 * pr107 - x5 * x14);
     let x2274 = x220 + x222 + x2273;
     let x2275 = ie22 * x2274;
     let x2276 = x219 - x2271;
     let x2277 = if11 * (x219 - 2.0 * x221 + 2.0 * x223 + x2271);
-    let x2278 = if22 * x226 - if11 * (x186 - u3 * x4 * x447);
+    let x2278 = pr130 - if11 * (x186 - pr366);
     let x2279 = x455 - if11 * (x218 - x2273);
-    let x2280 = u3 * (x62 * x463 + x3 * x33 * x65.powi(2i32));
+    let x2280 = u3 * (x62 * x463 + x33 * pr136);
     let x2281 = x912 - x2280;
     let x2282 = 2.0 * x291 + x914 * (ih11 - ih33)
-        + ih22 * (x285 + x457 - u3 * (x62 * x547 - x3 * x34 * x65.powi(2i32)));
-    let x2283 = ih22 * x913 - ih33 * (x284 - x456 + x2280) - ih11 * x913;
+        + ih22 * (x285 + x457 - u3 * (x62 * x547 - x34 * pr136));
+    let x2283 = pr207 - ih33 * (x284 - x456 + x2280) - ih11 * x913;
     let x2284 = x37 * x470 + x38 * x564;
     let x2285 = x37 * x478 + x38 * x569;
     let x2286 = x37 * x475 - x38 * x567;
     let x2287 = x37 * x469 + x38 * x560;
     let x2288 = x37 * x468 + x38 * x561;
     let x2289 = u3 * (x1225 - x1226 - x478 * x2284 + x470 * x2285);
-    let x2290 = u4 * (x38 * x65 * x70 + x38 * x70 * x2286);
-    let x2291 = u5 * (x38 * x73 - x468 * x2287 + x469 * x2288);
+    let x2290 = u4 * (pr48 + x2286 * pr2);
+    let x2291 = u5 * (pr22 - x468 * x2287 + x469 * x2288);
     let x2292 = x997 + x998;
     let x2293 = x2289 + x2290 + x2291 + x38 * x2292;
     let x2294 = u3 * (x83 + x84 + x78 * x2285 + x88 * x2284);
     let x2295 = u4 * (x74 - x75 - x73 * x2286);
-    let x2296 = u5 * (x68 - x69 + x32 * x70 * x2287 + x31 * x70 * x2288);
-    let x2297 = x38 * (x306 + x1019 - ij22 * x297);
+    let x2296 = u5 * (x68 - x69 + x2287 * pr30 + x2288 * pr29);
+    let x2297 = x38 * (x306 + x1019 - pr211);
     let x2298 = x2297 + ij11 * x2293
         - ij31 * (x991 + x1016 - x1017 - x2294 - x2295 - x2296);
     let x2299 = u3 * (x1689 - x1690 + x569 * x2284 - x564 * x2285);
-    let x2300 = u4 * (x37 * x65 * x70 + x37 * x70 * x2286);
-    let x2301 = u5 * (x37 * x73 + x561 * x2287 - x560 * x2288);
-    let x2302 = x37 * (x306 + 2.0 * x1019 - ij11 * x297);
+    let x2300 = u4 * (pr28 + x2286 * pr0);
+    let x2301 = u5 * (pr27 + x561 * x2287 - x560 * x2288);
+    let x2302 = x37 * (x306 + 2.0 * x1019 - pr345);
     let x2303 = x2302 + ij22 * (x2299 + x2300 + x2301 + x37 * x2292);
     let x2304 = ij22 * (x990 - x991);
     let x2305 = ij31 * x2293;
-    let x2306 = ij11 * x37 * x975;
+    let x2306 = x975 * pr344;
     let x2307 = x38 * x1053;
     let x2308 = ij33 * (x1016 - x1017 - x2294 - x2295 - x2296);
     let x2309 = x2304 + x2305 + x2306 - x2307 - x2308;
@@ -6932,15 +7396,14 @@ pub fn dynamics_jacobian(
     let x2313 = ij31 * x2310;
     let x2314 = ij33 * (x990 + x991 - x2294 - x2295 - x2296);
     let x2315 = x2304 + x2306 - x2307 + x2313 - x2314;
-    let x2316 = u4 * (x73 * x475 + x38 * x70 * x81);
-    let x2317 = u5 * (x31 * x70 * x468 + x32 * x70 * x469);
+    let x2316 = u4 * (x73 * x475 + x81 * pr2);
+    let x2317 = u5 * (x468 * pr29 + x469 * pr30);
     let x2318 = u3 * (x78 * x478 + x88 * x470);
-    let x2319 = ij22 * x975 + ij11 * (x974 + x2316 - x2317 - x2318) - ij33 * x975;
+    let x2319 = pr346 + ij11 * (x974 + x2316 - x2317 - x2318) - ij33 * x975;
     let x2320 = 2.0 * x305 + x1052
         - ij22
-            * (x976 + u3 * (x78 * x569 + x88 * x564)
-                + u4 * (x73 * x567 + x37 * x70 * x81)
-                + u5 * (x31 * x70 * x561 + x32 * x70 * x560)) - ij33 * x977;
+            * (x976 + u3 * (x78 * x569 + x88 * x564) + u4 * (x73 * x567 + x81 * pr0)
+                + u5 * (x561 * pr29 + x560 * pr30)) - ij33 * x977;
     let x2321 = x971 + x972 - x973 + x2316 - x2317 - x2318;
     let x2322 = x413 + x414 - x2108 - x2109 - x2110 - x2120 - x2121;
     let x2323 = if22 * x2122;
@@ -6949,9 +7412,11 @@ pub fn dynamics_jacobian(
     let x2326 = if22 * x2189;
     let x2327 = x436 + x437 - x438 - x439 + x2183 + x2326;
     let x2328 = x449 - x2233 - x2234 - x2235 - x2240;
-    let x2329 = x2236 + x2237 + if22 * x7 * x2231;
+    let pr268 = if22 * pr138;
+    let x2329 = x2236 + x2237 + pr268;
     let x2330 = x247 + x278 - x452 + x2272 - x2277;
-    let x2331 = x244 + 2.0 * x245 - x453 - x2275 - if22 * x2274;
+    let pr267 = if22 * x2274;
+    let x2331 = x244 + 2.0 * x245 - x453 - x2275 - pr267;
     let x2332 = x37 * x2160;
     let x2333 = x38 * x2161;
     let x2334 = x37 * x2220;
@@ -6966,22 +7431,28 @@ pub fn dynamics_jacobian(
     let x2343 = x38 * x2320;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
-    dq[2usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x621)
-        - mh * (x0 * x735 - x1 * x711) + mc * (x1 * x615 + x0 * x619)
-        + me * (x1 * x661 + x0 * x669) + mf * (x1 * x685 + x0 * x690)
-        - mj * (x0 * x842 - x1 * x794 + u10d * x580 - l7 * u11d * x581) - u4d * x573
+    let pr280 = x1 * pr8;
+    let pr86 = rr * x621;
+    dq[2usize] = md * (2.0 * (pr98 * pr280) + pr13 * pr86) - mh * (x0 * x735 - x1 * x711)
+        + mc * (x1 * x615 + x0 * x619) + me * (x1 * x661 + x0 * x669)
+        + mf * (x1 * x685 + x0 * x690)
+        - mj * (x0 * x842 - x1 * x794 + u10d * x580 - x581 * pr38) - u4d * x573
         - u5d * x575 - u7d * x577 - u9d * x579 + u3d * x572 + x1 * x1082 + x0 * x1081;
-    dq[3usize] = mj
-        * (u3 * x0 * x1112 - x1 * x1117 - x1 * u10d * x1132 + x1 * l7 * u11d * x590)
-        + mc * (x1 * x1087 - u3 * x0 * x1084)
-        + md * (2.0 * (u3 * u4 * rr * x0 * x3) + rr * x1 * x2 * x621)
-        + me * (x1 * x1096 + u3 * x0 * x1093) + mf * (x1 * x1103 + u3 * x0 * x1100)
-        + mh * (x1 * x1111 - u3 * x0 * x1106) - x0 * u3d * x1120 + u4d * x1121
-        - x1 * x2 * u5d * x1125 + u7d * x1127 - u9d * x1130;
+    let pr54 = u3 * x0;
+    let pr358 = u10d * x1132;
+    let pr274 = x0 * pr6;
+    let pr273 = x0 * x1120;
+    let pr357 = u5d * x1125;
+    dq[3usize] = mj * (x1112 * pr54 - x1 * x1117 - x1 * pr358 + pr38 * pr179)
+        + mc * (x1 * x1087 - x1084 * pr54) + md * (2.0 * (pr98 * pr274) + pr79 * pr86)
+        + me * (x1 * x1096 + x1093 * pr54) + mf * (x1 * x1103 + x1100 * pr54)
+        + mh * (x1 * x1111 - x1106 * pr54) - u3d * pr273 + u4d * x1121 - pr79 * pr357
+        + u7d * x1127 - u9d * x1130;
+    let pr355 = u4d * x1181;
     dq[4usize] = mc * (x1 * x1138 - x0 * x1136) + mf * (x1 * x1159 + x0 * x1157)
-        + mh * (x0 * x1163 - x1 * x1170) - u3d * x1180 - x1 * x2 * u4d * x1181
-        - u5d * x1182 + u7d * x1184 - u9d * x1185 + me * (x0 * x1148 + x1 * x1150)
-        - mj * (x0 * x1173 + x1 * x1179 - u10d * x318 - l7 * u11d * x1186);
+        + mh * (x0 * x1163 - x1 * x1170) - u3d * x1180 - pr79 * pr355 - u5d * x1182
+        + u7d * x1184 - u9d * x1185 + me * (x0 * x1148 + x1 * x1150)
+        - mj * (x0 * x1173 + x1 * x1179 - u10d * x318 - x1186 * pr38);
     dq[5usize] = 0.0;
     dq[6usize] = -(me * (x1 * x1195 - x0 * x1191) + mf * (x1 * x1206 - x0 * x1202)
         + u3d * x1207 - u4d * x1127 - u5d * x1208 + u7d * x1210);
@@ -6989,31 +7460,36 @@ pub fn dynamics_jacobian(
     dq[8usize] = -(mj * (x1 * x1289 + x0 * x1256 + x1305 - x1306)
         + mh * (x1 * x1223 + x0 * x1216) + u4d * x1292 + u5d * x1295 + u9d * x1301
         + u3d * x1290);
+    let pr356 = u4d * x1307;
     dq[9usize] = -(mj
-        * (x1305 - x1306 + x0 * x1313 + x1 * x1322 - u3d * x1323 + x1 * u4d * x1307
+        * (x1305 - x1306 + x0 * x1313 + x1 * x1322 - u3d * x1323 + x1 * pr356
             + u5d * x1324 - u9d * x1326));
+    let pr330 = l7 * u4d;
+    let pr359 = u10d * pr7;
+    let pr329 = l7 * u3d;
     dq[10usize] = mj
-        * (x1 * x1353 + x0 * x1338 + x1 * l7 * u4d * x590 + u5d * x1354 + u9d * x1356
-            + l7 * x37 * u10d * x90 - l7 * u11d * x1357 + l7 * u3d * x581);
+        * (x1 * x1353 + x0 * x1338 + pr179 * pr330 + u5d * x1354 + u9d * x1356
+            + x90 * pr359 - x1357 * pr38 + x581 * pr329);
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
+    let pr275 = x0 * pr8;
     dq[13usize] = mc * (x1 * x619 - x0 * x615)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x621)
-        + me * (x1 * x669 - x0 * x661) + mf * (x1 * x690 - x0 * x685)
-        - mh * (x1 * x735 + x0 * x711) + x1 * x1081 + u4d * x515 + u5d * x542
-        + u9d * x556 - u3d * x495 - u7d * x545 - x0 * x1082
-        - mj * (x1 * x842 + x0 * x794 - u10d * x559 - l7 * u11d * x570);
-    dq[14usize] = mj
-        * (u3 * x1 * x1112 + x0 * x1117 + x0 * u10d * x1132 - x0 * l7 * u11d * x590)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x3) - rr * x0 * x2 * x621)
-        + me * (u3 * x1 * x1093 - x0 * x1096) + mf * (u3 * x1 * x1100 - x0 * x1103)
-        - mh * (x0 * x1111 + u3 * x1 * x1106) - x1 * u3d * x1120 - u4d * x1358
-        + x0 * x2 * u5d * x1125 - u7d * x1359 + u9d * x1361
-        - mc * (u3 * x1 * x1084 + x0 * x1087);
-    dq[15usize] = mj * (x0 * x1179 - x1 * x1173 + u10d * x330 + l7 * u11d * x1367)
+        - md * (2.0 * (pr98 * pr275) - pr14 * pr86) + me * (x1 * x669 - x0 * x661)
+        + mf * (x1 * x690 - x0 * x685) - mh * (x1 * x735 + x0 * x711) + x1 * x1081
+        + u4d * x515 + u5d * x542 + u9d * x556 - u3d * x495 - u7d * x545 - x0 * x1082
+        - mj * (x1 * x842 + x0 * x794 - u10d * x559 - x570 * pr38);
+    let pr55 = u3 * x1;
+    let pr279 = x1 * pr6;
+    let pr278 = x1 * x1120;
+    dq[14usize] = mj * (x1112 * pr55 + x0 * x1117 + x0 * pr358 - pr38 * pr178)
+        + md * (2.0 * (pr98 * pr279) - pr67 * pr86) + me * (x1093 * pr55 - x0 * x1096)
+        + mf * (x1100 * pr55 - x0 * x1103) - mh * (x0 * x1111 + x1106 * pr55)
+        - u3d * pr278 - u4d * x1358 + pr67 * pr357 - u7d * x1359 + u9d * x1361
+        - mc * (x1084 * pr55 + x0 * x1087);
+    dq[15usize] = mj * (x0 * x1179 - x1 * x1173 + u10d * x330 + x1367 * pr38)
         - me * (x0 * x1150 - x1 * x1148) - mf * (x0 * x1159 - x1 * x1157)
-        + mh * (x0 * x1170 + x1 * x1163) + u3d * x1362 + x0 * x2 * u4d * x1181
-        - u5d * x1363 + u7d * x1365 - u9d * x1366 - mc * (x1 * x1136 + x0 * x1138);
+        + mh * (x0 * x1170 + x1 * x1163) + u3d * x1362 + pr67 * pr355 - u5d * x1363
+        + u7d * x1365 - u9d * x1366 - mc * (x1 * x1136 + x0 * x1138);
     dq[16usize] = 0.0;
     dq[17usize] = -(u3d * x1368 + u4d * x1359 - u5d * x1369 + u7d * x1370
         - me * (x1 * x1191 + x0 * x1195) - mf * (x1 * x1202 + x0 * x1206));
@@ -7022,151 +7498,154 @@ pub fn dynamics_jacobian(
         + mh * (x0 * x1223 - x1 * x1216) + u4d * x1372 - u5d * x1373 + u9d * x1374
         + u3d * x1371;
     dq[20usize] = -(mj
-        * (x1377 + x1378 - x0 * x1322 + x1 * x1313 - u3d * x1379 - x0 * u4d * x1307
+        * (x1377 + x1378 - x0 * x1322 + x1 * x1313 - u3d * x1379 - x0 * pr356
             + u5d * x1380 + u9d * x1381));
     dq[21usize] = -(mj
-        * (x0 * x1353 - x1 * x1338 - l7 * u3d * x570 + x0 * l7 * u4d * x590 - u5d * x1382
-            - l7 * x37 * u10d * x91 + l7 * u11d * x1384 + u9d * x1383));
+        * (x0 * x1353 - x1 * x1338 - x570 * pr329 + pr178 * pr330 - u5d * x1382
+            - x91 * pr359 + x1384 * pr38 + u9d * x1383));
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
-    dq[24usize] = fcl * (x1 * x309 + x0 * x3 * x312) + u1d * x572 - u2d * x495;
+    dq[24usize] = fcl * (x1 * x309 + x312 * pr13) + u1d * x572 - u2d * x495;
+    let pr361 = x54 * pr6;
+    let pr228 = u3 * x467;
+    let pr94 = u3 * x1112;
+    let pr124 = rf * pr5;
+    let pr229 = u3 * x487;
     dq[25usize] = x376
         + x2
             * (x190 * x203 + x189 * x206 - ic22 * (x207 - x855) + x4 * x1522
-                + id22 * (u6d - x207 + x855) - x65 * x1473
-                + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2)
+                + id22 * (u6d - x207 + x855) - x65 * x1473 + 2.0 * (pr8 * pr239)
                 - x5 * (x1400 + x1401 - x1402 + x1403 + x1413 + x1414))
         + if22 * (x14 * x904 + x14 * u8d + x15 * x1451)
         + mc
-            * (x2 * x54 * x615 + u3 * x3 * x54 * x1084 - x3 * (x1385 + x1386)
+            * (x2 * x54 * x615 + x1084 * pr361 - x3 * (x1385 + x1386)
                 - x2 * (x49 * x612 - x49 * x1086))
         + mf
-            * (x3 * (x1389 + x1390) - u3 * x494 * x1100 - x685 * x1097
+            * (x3 * (x1389 + x1390) - x1100 * pr157 - x685 * x1097
                 - x2 * (x121 * x677 + x121 * x1102))
         + mh
             * (x2 * (x461 * x1108 - x461 * x734) + x3 * (x1391 - x461 * x1110)
-                + x711 * x1118 + u3 * x467 * x1106)
+                + x711 * x1118 + x1106 * pr228)
         + mj
             * (x2 * (x472 * x1114 - x472 * x841) + x3 * (x1392 - x472 * x1116)
-                - x794 * x1079 + u3 * x483 * x1112) + x10 * x880
+                - x794 * x1079 + x483 * pr94) + x10 * x880
         + x11 * (x1431 + x1432 - x1433 + x1434) + x14 * x888
         - x15 * (x1437 + x1438 - x1439 + x1440) + x11 * (x1448 + x1449) + x547 * x961
         - x586 * x1476 - x463 * x966 + x478 * x1025 + x588 * x1496 - x590 * x1498
-        + x89 * x1503 - x88 * x1058 - x0 * u1d * x1120 - x1 * u2d * x1120
+        + x89 * x1503 - x88 * x1058 - u1d * pr273 - u2d * pr278
         + u3d
-            * (x10 * x259 + x11 * x334 + 2.0 * (ie22 * x14 * x15)
-                + 2.0 * (if11 * x10 * x11) + 2.0 * (if22 * x14 * x15)
+            * (x10 * x259 + x11 * x334 + 2.0 * (ie22 * pr58) + 2.0 * (if11 * pr139)
+                + 2.0 * (if22 * pr58)
                 + x2
                     * (x3
-                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22
-                            + 2.0 * (rr.powi(2i32) * md) - 2.0 * (if11 * x4.powi(2i32)))
-                        + x4 * x1504 + x3 * x5 * x379 - x65 * x1475)
-                + x3 * (x2 * x5 * x379 - x592 - x4 * (x261 + x262 - x582))
-                + 2.0 * (mc * x2 * x3 * x54.powi(2i32)) + 2.0 * (mh * x467 * x1118)
-                + 2.0 * (mj * x483 * x1079) + 2.0 * (ih22 * x547 * x586) - x463 * x587
-                + x478 * x589 - x88 * x591 - 2.0 * (me * x487 * x1119)
-                - 2.0 * (mf * x494 * x1097) + x584 * x1468 - x588 * x1497
-                - 2.0 * (ij22 * x569 * x590) - x89 * x1495) - u4d * x1506 + u5d * x1507
-        + u7d * x1509 - u9d * x1512 - rf * x4 * x7 * lam_5 * x1519
+                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr125
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1504 + x379 * pr31
+                        - x65 * x1475)
+                + x3 * (x379 * pr36 - x592 - x4 * (x261 + x262 - x582))
+                + 2.0 * (mc * x2 * x3 * x54.powi(2i32)) + 2.0 * (x467 * pr337)
+                + 2.0 * (x483 * pr340) + 2.0 * (x547 * pr146) - x463 * x587 + x478 * x589
+                - x88 * x591 - 2.0 * (x487 * pr254) - 2.0 * (x494 * pr257) + x584 * x1468
+                - x588 * x1497 - 2.0 * (x569 * pr149) - x89 * x1495) - u4d * x1506
+        + u5d * x1507 + u7d * x1509 - u9d * x1512 - lam_5 * x1519 * pr124
         - me
-            * (u3 * x487 * x1093 + x661 * x1119 + x3 * (x1387 - x1388)
+            * (x1093 * pr229 + x661 * x1119 + x3 * (x1387 - x1388)
                 + x2 * (x490 * x640 - x490 * x1095)) - x10 * x899 + x584 * x1477
         - x569 * x1057 - u10d * x1513 - u11d * x1514
         - lam_4 * (x25 - x654 - rf * (x1080 - x1515 - x1516))
         - x3
             * (x1059
                 - x5
-                    * (x208 - ic22 * x190 * x191 - id22 * x190 * x216 + x853 + x854
+                    * (x208 - x190 * pr128 - x190 * pr129 + x853 + x854
                         + id11
-                            * (x199 - u4 * x5 * x860 + u3 * (x848 - x4 * x859)
+                            * (x199 - x860 * pr56 + u3 * (x848 - x4 * x859)
                                 + x190 * x216))
                 - x4
-                    * (x209 + ic22 * x189 * x191 + id22 * x189 * x216 - x255 + x256
-                        - x280 - x856 - x857
+                    * (x209 + x189 * pr128 + x189 * pr129 - x255 + x256 - x280 - x856
+                        - x857
                         - id11
-                            * (x200 - u3 * (x851 + x5 * x859) + u4 * x4 * x860
-                                + x189 * x216) + x889 + x890 + x908) + u3 * x3 * x1407
-                + x1408 - x1409 + u3 * x3 * x1521);
+                            * (x200 - u3 * (x851 + x5 * x859) + x860 * pr99
+                                + x189 * x216) + x889 + x890 + x908) + x1407 * pr6 + x1408
+                - x1409 + x1521 * pr6);
+    let pr290 = x3 * x15;
+    let pr298 = x5 * x15;
+    let pr192 = x4.powi(2i32) * pr68;
     dq[26usize] = -(x3 * (x345 + x346 - x347 + x348)
         - mc
-            * (x2 * (x52 * x618 + x49 * x1137) + x3 * x49 * x615 + x3 * x54 * x1136
+            * (x2 * (x52 * x618 + x49 * x1137) + x615 * pr80 + x1136 * pr135
                 - x3 * (x1523 + x1524))
         - me
-            * (x3 * x490 * x661 - x487 * x1148 - x3 * (x1525 + x1526)
+            * (x661 * pr42 - x487 * x1148 - x3 * (x1525 + x1526)
                 - x2 * (x516 * x668 + x490 * x1149))
         - mf
-            * (x3 * x121 * x685 - x494 * x1157 - x3 * (x1527 + x1528)
+            * (x685 * pr41 - x494 * x1157 - x3 * (x1527 + x1528)
                 - x2 * (x118 * x689 + x121 * x1158))
         - mh
-            * (x3 * (x734 * x1161 + x461 * x1169) - x467 * x1163 - x3 * x461 * x711
+            * (x3 * (x734 * x1161 + x461 * x1169) - x467 * x1163 - x711 * pr50
                 - x2 * (x461 * x1166 - x728 * x1161))
         - mj
-            * (x3 * (x841 * x1171 + x472 * x1178) - x483 * x1173 - x3 * x472 * x794
+            * (x3 * (x841 * x1171 + x472 * x1178) - x483 * x1173 - x794 * pr24
                 - x2 * (x472 * x1177 - x826 * x1171))
         - x11 * (x1547 + x1548 - x1549 + x1550 - x1551)
-        + x15 * (x351 + x1555 + x1556 - x1557 - x1558) + if22 * x15 * x1572
-        + x586 * x1601 - x588 * x1621 + x590 * x1623 - x89 * x1629
-        + fcl * (x0 * (x310 - x311) - x1 * x3 * x309) + u1d * x1180 - u2d * x1362
+        + x15 * (x351 + x1555 + x1556 - x1557 - x1558) + x1572 * pr87 + x586 * x1601
+        - x588 * x1621 + x590 * x1623 - x89 * x1629
+        + fcl * (x0 * (x310 - x311) - x309 * pr14) + u1d * x1180 - u2d * x1362
         - u3d
             * (mc * (2.0 * (x49 * x52) + 2.0 * (x3.powi(2i32) * x49 * x54))
-                + me * (2.0 * (x3 * x487 * x490) + 2.0 * (x490 * x516))
-                + mf * (2.0 * (x118 * x121) + 2.0 * (x3 * x121 * x494))
-                + mj * (2.0 * (x3 * x472 * x483) - 2.0 * (x472 * x1171))
-                - x2 * x11 * x266 - x2 * x588 * x599 - x2 * x89 * x600
-                - mh * (2.0 * (x461 * x1161) + 2.0 * (x3 * x461 * x467))
-                + x2 * x584 * x597
+                + me * (2.0 * (x487 * pr42) + 2.0 * (x490 * x516))
+                + mf * (2.0 * (x118 * x121) + 2.0 * (x494 * pr41))
+                + mj * (2.0 * (x483 * pr24) - 2.0 * (x472 * x1171)) - x2 * x11 * x266
+                - x588 * pr133 - x89 * pr134
+                - mh * (2.0 * (x461 * x1161) + 2.0 * (x467 * pr50)) + x584 * pr183
                 - x2
-                    * (x62 * x585 + x470 * x589 + x78 * x591
-                        - 2.0 * (ih22 * x34 * x65 * x586) - x33 * x65 * x587
-                        - 2.0 * (ij22 * x564 * x590) + x2 * x65 * x595
+                    * (x62 * x585 + x470 * x589 + x78 * x591 - 2.0 * (pr1 * pr146)
+                        - x587 * pr3 - 2.0 * (x590 * pr83) + x595 * pr32
                         + x5 * (x261 + x262 - x582 - x1631)
                         + x4
                             * (x6 * x259 + x583 + x1630 + x1632
                                 - x7 * (2.0 * x260 + 2.0 * x282)
                                 + if11 * (2.0 * x20 + 2.0 * x409)))) - u4d * x1633
         - u5d * x1634 + u7d * x1638 + u9d * x1641 + u10d * x1642 + u11d * x1644
-        - lam_4 * (x45 + x4 * (rf * x7 * (x3 * x15 * ir0 - x2 * x1519) + x1645))
+        - lam_4 * (x45 + x4 * ((pr290 * ir0 - x2 * x1519) * pr65 + x1645))
         + x11 * (x1570 + x1571) - x584 * x1602
-        + lam_5
-            * (x27 - x117 - rf * x7 * (x5 * x15 * ir0 - x2 * x4.powi(2i32) * x7 * x1647))
+        + lam_5 * (x27 - x117 - (pr298 * ir0 - x1647 * pr192) * pr65)
         + x2
-            * (x62 * x944 + x470 * x1025 + x78 * x1058 - x34 * x65 * x961
-                - x33 * x65 * x966 - x564 * x1057
+            * (x62 * x944 + x470 * x1025 + x78 * x1058 - x961 * pr1 - x966 * pr3
+                - x564 * x1057
                 - x5
                     * (x209 - x255 + x256 - x280 + x342 - 2.0 * x856 - x857 + x889 + x890
                         + x908 + x1529) + x65 * x1599 + x4 * x1649));
     dq[27usize] = 0.0;
+    let pr52 = x11 * x15;
+    let pr191 = x4 * lam_5;
     dq[28usize] = me
-        * (x3 * (x4 * x7 * x107 * x640 + x1650) + x320 * x661 - x487 * x1191
-            - x2 * (x490 * x1194 - x4 * x7 * x107 * x668))
+        * (x3 * (x640 * pr49 + x1650) + x320 * x661 - x487 * x1191
+            - x2 * (x490 * x1194 - x668 * pr49))
         + mf
-            * (d3 * (x4 * x7 * x690 + x14 * x685) - x494 * x1202 - x2 * x121 * x1205
-                + x3 * x121 * x1199) + x15 * x880 - x11 * (x254 - x359 - x360 - x1651)
+            * (d3 * (x690 * pr5 + x14 * x685) - x494 * x1202 - x1205 * pr105
+                + x1199 * pr41) + x15 * x880 - x11 * (x254 - x359 - x360 - x1651)
         - x11 * x888 - x15 * (x251 - x361 + x362 - x1652) - u1d * x1207 - u2d * x1368
         + u3d
-            * (x15 * x259 + ie11 * x11 * x15 - 2.0 * (ie22 * x11 * x15)
-                + ie31 * x2 * x4 * x15 + 2.0 * (if11 * x11 * x15)
-                - 2.0 * (if22 * x11 * x15)
-                + me * (2.0 * (x320 * x487) - 2.0 * (x4 * x7 * x107 * x490))
-                + d3 * mf * (2.0 * (x14 * x494) - 2.0 * (x4 * x7 * x121))) - u5d * x1671
+            * (x15 * x259 + ie11 * pr52 - 2.0 * (ie22 * pr52) + x15 * pr176
+                + 2.0 * (if11 * pr52) - 2.0 * (if22 * pr52)
+                + me * (2.0 * (x320 * x487) - 2.0 * (x490 * pr49))
+                + (2.0 * (x14 * x494) - 2.0 * (x121 * pr5)) * pr21) - u5d * x1671
         + u7d * x1672 + lam_4 * (x46 + rf * (x1069 + x1673 + x1674)) - x15 * x899
-        + x11 * (x368 + x1657) + u4d * x1669 + x4 * lam_5 * x1678 - x2 * x4 * x1679
+        + x11 * (x368 + x1657) + u4d * x1669 + x1678 * pr191 - x1679 * pr25
         - if22 * (x11 * x904 + x11 * u8d - x15 * x1661);
     dq[29usize] = 0.0;
     dq[30usize] = mh
-        * (l6 * (x34 * x65 * x735 - x547 * x711) + x467 * x1216 - x2 * x461 * x1220
-            + x3 * x461 * x1222) - x586 * (x965 - x1685 - x1686 - x1687) - x586 * x966
-        - x1777 - x588 * x1723 - x1778 - x590 * x1733 - x1779 - x89 * x1739
+        * (l6 * (x735 * pr1 - x547 * x711) + x467 * x1216 - x1220 * pr69 + x1222 * pr50)
+        - x586 * (x965 - x1685 - x1686 - x1687) - x586 * x966 - x1777 - x588 * x1723
+        - x1778 - x590 * x1733 - x1779 - x89 * x1739
         - u3d
-            * (x584 * (2.0 * (ih22 * x586) - ih33 * x586)
-                + l6 * mh * (2.0 * x1639 + 2.0 * (x467 * x547)) + x2 * ih31 * x65 * x586
-                + x586 * x587 + x1743 + x1744 + 2.0 * x1745 + x1746 + x1747
-                - mj * (2.0 * (x472 * x1233) + 2.0 * (x483 * x1272))) - u4d * x1755
-        + u5d * x1764 - u9d * x1767 - u10d * x1771 - u11d * x1775
+            * (x584 * (2.0 * pr146 - pr208) + (2.0 * x1639 + 2.0 * (x467 * x547)) * pr16
+                + x586 * pr210 + x586 * x587 + x1743 + x1744 + 2.0 * x1745 + x1746
+                + x1747 - mj * (2.0 * (x472 * x1233) + 2.0 * (x483 * x1272)))
+        - u4d * x1755 + u5d * x1764 - u9d * x1767 - u10d * x1771 - u11d * x1775
         - mj
             * (x794 * x1272 + x483 * x1256 + x3 * (x841 * x1233 - x472 * x1288)
                 + x2 * (x826 * x1233 + x472 * x1280)) - u1d * x1290 + u2d * x1371
-        - x584 * x1776 - x2 * x65 * x1684;
+        - x584 * x1776 - x1684 * pr32;
     dq[31usize] = -(x1777 + x1778 + x1779
         + mj
             * (x2 * (x826 * x1232 + x472 * x1320) + x3 * (x841 * x1232 + x472 * x1321)
@@ -7177,207 +7656,198 @@ pub fn dynamics_jacobian(
                 - mj * (2.0 * (x472 * x1232) + 2.0 * (x483 * x1270))) + u4d * x1793
         + u5d * x1794 + u9d * x1795 + u10d * x1796 + u11d * x1797);
     dq[32usize] = mj
-        * (x2 * x472 * x1350 - x3 * x472 * x1352 + x483 * x1338
-            - l7 * (x569 * x794 + x564 * x842) + x1823 + x1824) + x590 * x1025
-        - x588 * x1801 - x588 * x1057 - x590 * (x1023 + x1802 - x1803 + x1804)
-        + x89 * x1809
+        * (x1350 * pr35 - x1352 * pr24 + x483 * x1338 - l7 * (x569 * x794 + x564 * x842)
+            + x1823 + x1824) + x590 * x1025 - x588 * x1801 - x588 * x1057
+        - x590 * (x1023 + x1802 - x1803 + x1804) + x89 * x1809
         + u3d
-            * (l7 * mj * (2.0 * x1643 + 2.0 * (x483 * x569)) + x589 * x590
-                + ij11 * x588 * x590 - 2.0 * (ij22 * x588 * x590) + ij31 * x89 * x590)
-        + u4d * x1812 + u5d * x1814 + u9d * x1820 + u10d * x1821 + u11d * x1822;
+            * ((2.0 * x1643 + 2.0 * (x483 * x569)) * pr17 + x589 * x590 + x588 * pr147
+                - 2.0 * (x588 * pr149) + x89 * pr150) + u4d * x1812 + u5d * x1814
+        + u9d * x1820 + u10d * x1821 + u11d * x1822;
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
     dq[35usize] = x376 - u1d * x573 + u2d * x515;
-    dq[36usize] = x0 * x3 * fcl * x312
-        - g * (x2 * x514 + mh * x507 + mj * x513 - me * x500 - mf * x503)
-        + mc * x54 * x1086
-        + rr * md
-            * (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32))
-                - rr * x2.powi(2i32) * x621 + rr * x3.powi(2i32) * x621)
-        + me * (x497 * x1095 + x7 * x107 * x1090)
-        - mh * (x505 * x1108 - l6 * x34 * x1110) - mj * (x509 * x1114 - x510 * x1116)
+    let pr339 = mj * x513;
+    let pr300 = x6 * x1519;
+    dq[36usize] = pr13 * pr314 - g * (x2 * x514 + pr145 + pr339 - me * x500 - pr172)
+        + x1086 * pr66
+        + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr86
+            + x3.powi(2i32) * pr86) * pr61 + me * (x497 * x1095 + x1090 * pr12)
+        - mh * (x505 * x1108 - x1110 * pr33) - mj * (x509 * x1114 - x510 * x1116)
         - x62 * x1473 + x470 * x1496 + x78 * x1503 + u1d * x1121 - u2d * x1358
         - u3d * x1506
         + lam_5
-            * (rf * x14 * x15 * ir0.powi(3i32) + x2 * (x28 - rf * x6 * x15 * ir0 - x1826)
-                + x3 * (rr - x27 + x44 - rf * x6 * x1519))
-        - mf * (x501 * x1102 + d3 * x7 * x1099) + x34 * x65 * x1476 + x33 * x65 * x1477
-        + x564 * x1498
+            * (rf * pr58 * ir0.powi(3i32) + x2 * (x28 - rf * pr137 * ir0 - x1826)
+                + x3 * (rr - x27 + x44 - rf * pr300))
+        - mf * (x501 * x1102 + x1099 * pr15) + x1476 * pr1 + x1477 * pr3 + x564 * x1498
         + lam_1
             * (x25 - x654
                 - rf
                     * (2.0 * x1080 - 2.0 * x1515 - 5.0 * x1516 - x1646
                         + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x14.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
-                        + x1825
+                        + 3.0 * (pr310 * ir0.powi(5i32)) + x1825
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
         + x5 * x1522
         + x4 * (x1400 + x1401 - x1402 + x1403 + x1413 + x1414 + x7 * x1828 + x6 * x1827);
-    dq[37usize] = -(x377 - x1059 - mc * (x1385 + x54 * x1137) + x62 * x1599
-        - x34 * x62 * x961 - x33 * x62 * x966 - x475 * x1025 - x470 * x1621
-        - x567 * x1057 - x81 * x1058 - x78 * x1629 + x1 * x2 * u1d * x1181
-        - x0 * x2 * u2d * x1181 - u3d * x1633
+    let pr353 = u1d * pr79;
+    let pr354 = u2d * pr67;
+    let pr293 = x3 * pr124;
+    dq[37usize] = -(x377 - x1059 - mc * (x1385 + x54 * x1137) + x62 * x1599 - x961 * pr4
+        - x966 * pr10 - x475 * x1025 - x470 * x1621 - x567 * x1057 - x81 * x1058
+        - x78 * x1629 + x1181 * pr353 - x1181 * pr354 - u3d * x1633
         - u4d
-            * (2.0 * (mc * x49 * x54)
+            * (2.0 * (x49 * pr66)
                 + x4
                     * (2.0 * x213 + x214 + x267 + x268 - x378 - x6 * (x382 - x383)
                         - x5
                             * (if11 * (2.0 * x448 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (me * x490 * x497) + 2.0 * (mf * x121 * x501)
-                - 2.0 * (mh * x461 * x505) - 2.0 * (mj * x472 * x509) + x65 * x595
-                + x62 * (x385 + x1829) + x33 * x62 * x597 + x475 * x599 + x470 * x1831
-                + x81 * x600 + x78 * x1833 - 2.0 * (ih22 * x34.powi(2i32) * x62 * x65)
-                - x33 * x65 * (x386 + x1830) - 2.0 * (ij22 * x564 * x567)
+                + 2.0 * (x497 * pr171) + 2.0 * (x501 * pr255) - 2.0 * (x505 * pr335)
+                - 2.0 * (x509 * pr338) + x65 * x595 + x62 * (x385 + x1829) + x597 * pr10
+                + x475 * x599 + x470 * x1831 + x81 * x600 + x78 * x1833
+                - 2.0 * (x62 * x65 * pr341) - (x386 + x1830) * pr3 - 2.0 * (x567 * pr83)
                 - x5 * (x210 + 2.0 * x211 - x380 + x384 - ie33 * x4 + x6 * x266))
         + u5d * x1834 + u7d * x1835 - u9d * x1838 - u10d * x1839 - u11d * x1840 + x1844
-        + me * (x1388 + x497 * x1149 - x7 * x107 * x1142)
-        + mf * (x1389 + x501 * x1158 - d3 * x7 * x1155)
-        + mh * (x1391 - x505 * x1166 + l6 * x34 * x1169)
-        + mj * (x1392 - x509 * x1177 + x510 * x1178) - x34 * x65 * x1601
-        - x33 * x65 * x1602 - x564 * x1623
+        + me * (x1388 + x497 * x1149 - x1142 * pr12)
+        + mf * (x1389 + x501 * x1158 - x1155 * pr15)
+        + mh * (x1391 - x505 * x1166 + x1169 * pr33)
+        + mj * (x1392 - x509 * x1177 + x510 * x1178) - x1601 * pr1 - x1602 * pr3
+        - x564 * x1623
         + lam_5
-            * (rf * x2 * x3 * x4 * x6 * x7 * x1647
+            * (x1647 * pr88 * pr293
                 + x2
-                    * (x22 + x4 * (d1 + x29 + rf * x7 * (x1065 + x2 * x5 * x7 * x1647))
-                        - rf * x4 * x7 * x15 * ir0.powi(3i32))) + g * x3 * x1181
+                    * (x22 + x4 * (d1 + x29 + (x1065 + x1647 * pr305) * pr65)
+                        - x15 * pr124 * ir0.powi(3i32))) + g * x3 * x1181
         + x4
             * (x209 - x255 + x256 - x280 + x342 - 2.0 * x856 - x857 + x889 + x890 + x908
                 + x1529 - x6 * x1841 - x7 * x1843) + x5 * x1649);
     dq[38usize] = 0.0;
+    let pr248 = rf * pr52;
     dq[39usize] = -(x4
         * (x6 * (x253 - x359 - x360 - x368 + x887 + x1648 - x1651 - x1657) - x7 * x1849)
-        + me
-            * (x497 * x1194 - x6 * x107 * x640 + x7 * x107 * x1190
-                - x5 * x7 * x107 * x668 - g * x543)
+        + me * (x497 * x1194 - x640 * pr19 + x1190 * pr12 - x668 * pr109 - g * x543)
         + mf
             * (d3 * (x7 * (x1197 - x1198 - x5 * x689) - x6 * x677) + x501 * x1205
                 + x1850) + x5 * x1679 - x1851 + x1852
         + u4d
-            * (x4 * x7
-                * (x264 + 2.0 * x265
-                    + x4 * x6 * (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22))
-                + me
-                    * (2.0 * (x5 * x7 * x107 * x497) - 2.0 * (x6 * x7 * x107.powi(2i32)))
-                - d3 * mf * x7 * (2.0 * x29 - 2.0 * (x5 * x501))) - u5d * x1845
-        + u7d * x1846 + x1853
+            * ((x264 + 2.0 * x265 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr26)
+                * pr5 + me * (2.0 * (x497 * pr109) - 2.0 * (x107.powi(2i32) * pr193))
+                - (2.0 * x29 - 2.0 * (x5 * x501)) * pr103) - u5d * x1845 + u7d * x1846
+        + x1853
         + lam_5
-            * (rf * x11 * x15 * ir0.powi(3i32) - x2 * x5 * x1678
-                - x3 * (x29 + rf * (x1847 + x1848))) - u3d * x1669);
+            * (pr248 * ir0.powi(3i32) - x1678 * pr36 - x3 * (x29 + rf * (x1847 + x1848)))
+        - u3d * x1669);
     dq[40usize] = 0.0;
-    dq[41usize] = x34 * x65 * x1878
-        + mh * (l6 * (x34 * x62 * x728 + x33 * x734 - x34 * x1222) + x505 * x1220)
+    dq[41usize] = x1878 * pr1
+        + mh * (l6 * (x728 * pr4 + x33 * x734 - x34 * x1222) + x505 * x1220)
         + mj * (x826 * x1236 + x509 * x1280 + x841 * x1237 - x510 * x1288) - x62 * x1684
         - x1879 - x470 * x1723 - x1880 - x78 * x1739 - u1d * x1292 + u2d * x1372
         - u3d * x1755
         + u4d
-            * (x34 * x65 * (2.0 * x293 - x596 + x33 * x65 * (2.0 * ih22 - ih33))
-                + l6 * mh * (2.0 * (x34 * x62 * x505) + 2.0 * (l6 * x33 * x34))
+            * ((2.0 * x293 - x596 + (2.0 * ih22 - ih33) * pr3) * pr1
+                + (2.0 * (x505 * pr4) + 2.0 * (x33 * pr33)) * pr16
                 + mj * (2.0 * (x509 * x1236) + 2.0 * (x510 * x1237)) - x1857 - x1858
                 + 2.0 * x1859 - x1860 - x1861) + u5d * x1867 - u10d * x1873
-        - u11d * x1876 - x1881 + x564 * x1733 + u9d * x1870 - x33 * x65 * x1776
+        - u11d * x1876 - x1881 + x564 * x1733 + u9d * x1870 - x1776 * pr3
         - g * (mj * (x3 * x1236 - x2 * x1237) - x1877);
+    let pr277 = x1 * u1d;
+    let pr272 = x0 * u2d;
     dq[42usize] = -(x1879 + x1880 + x1881 + x470 * x1787 + x78 * x1791 + u3d * x1793
         + u4d
             * (x1857 + x1858 - 2.0 * x1859 + x1860 + x1861
                 - mj * (2.0 * (x509 * x1235) + 2.0 * (x176 * x510))) + u5d * x1882
         + u9d * x1883 + u10d * x1884 + u11d * x1886 - x564 * x1788
         - mj
-            * (x826 * x1235 + x509 * x1320 + x176 * x841 + x510 * x1321
-                - x1 * u1d * x1307 + x0 * u2d * x1307 + g * (x557 - x3 * x1235)));
+            * (x826 * x1235 + x509 * x1320 + x176 * x841 + x510 * x1321 - x1307 * pr277
+                + x1307 * pr272 + g * (x557 - x3 * x1235)));
     dq[43usize] = -(mj
-        * (l7 * (x567 * x826 + x37 * x70 * x841) + x509 * x1350 - x510 * x1352 - x1897
-            - x1898 + x1899) + x564 * x1900 + x470 * x1801 + x470 * x1057 - x78 * x1809
+        * (l7 * (x567 * x826 + x841 * pr0) + x509 * x1350 - x510 * x1352 - x1897 - x1898
+            + x1899) + x564 * x1900 + x470 * x1801 + x470 * x1057 - x78 * x1809
         - u3d * x1812
         + u4d
             * (x564 * (2.0 * x307 + 2.0 * x598 - 2.0 * x1887)
-                + l7 * mj * (2.0 * (x509 * x567) + 2.0 * (x37 * x70 * x510)))
-        - u5d * x1888 - u9d * x1894 - u10d * x1895 + u11d * x1896);
+                + (2.0 * (x509 * x567) + 2.0 * (x510 * pr0)) * pr17) - u5d * x1888
+        - u9d * x1894 - u10d * x1895 + u11d * x1896);
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
-    dq[46usize] = -(fcl * (d5_lateral * (x0 * x4 - x1 * x3 * x5) - d4_lateral * x56)
+    dq[46usize] = -(fcl * (d5_lateral * (pr271 - x5 * pr14) - d4_lateral * x56)
         + u1d * x575 - u2d * x542);
+    let pr230 = u3 * x516;
+    let pr231 = u3 * x524;
     dq[47usize] = -(x377 + x1408 - x1409 + x1844
-        + g
-            * (mc * x3 * x49 + me * x3 * x490 + mf * x3 * x121 + x3 * mh * x527
-                - x3 * mj * x540) + u3 * x3 * x1901 + x6 * x1828
-        - mf * (x1390 + u3 * x118 * x1100) - mj * (u3 * x537 * x1112 - x540 * x1116)
-        + x33 * x1476 - x34 * x1477 - x38 * x70 * x1496 + x37 * x70 * x1498 + x73 * x1503
-        + x1 * x2 * u1d * x1125 - x0 * x2 * u2d * x1125 - u3d * x1507
-        + lam_5 * (x2 * (x22 + x4 * x43) + rf * x3 * x4 * x7 * x1519)
-        + mc * (x1386 + u3 * x52 * x1084) + me * (x1387 - u3 * x516 * x1093)
-        + mh * (u3 * x524 * x1106 - x527 * x1110)
-        - lam_4 * (x1826 + rf * (x1067 - x2 * x14 * x15 * ir0.powi(3i32))) - x7 * x1827);
+        + g * (mc * pr80 + me * pr42 + mf * pr41 + mh * pr186 - mj * pr187) + x1901 * pr6
+        + x6 * x1828 - mf * (x1390 + x1100 * pr156) - mj * (x537 * pr94 - x540 * x1116)
+        + x33 * x1476 - x34 * x1477 - x1496 * pr2 + x1498 * pr0 + x73 * x1503
+        + x1125 * pr353 - x1125 * pr354 - u3d * x1507
+        + lam_5 * (x2 * (x22 + x4 * x43) + x1519 * pr293) + mc * (x1386 + x1084 * pr155)
+        + me * (x1387 - x1093 * pr230) + mh * (x1106 * pr231 - x527 * x1110)
+        - lam_4 * (x1826 + rf * (x1067 - x2 * pr58 * ir0.powi(3i32))) - x7 * x1827);
+    let pr180 = x2 * mj;
     dq[48usize] = -(x345 + x346 - x347 + x348
         - fcl * (d5_lateral * x57 + d4_lateral * x55) + x6 * x1843
         + mj * (x540 * x794 - x540 * x1178 - x537 * x841 + x537 * x1173) + x33 * x1601
-        - x34 * x1602 - x38 * x70 * x1621 + x37 * x70 * x1623 + x73 * x1629 + u1d * x1182
+        - x34 * x1602 - x1621 * pr2 + x1623 * pr0 + x73 * x1629 + u1d * x1182
         + u2d * x1363 - u3d * x1634 + u4d * x1834
         - x2 * lam_1
             * (x27 - x117
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x17 + 5.0 * x1646 - ir0.powi(3i32)
-                            - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) + x5 * x1066))
+                + ((2.0 * x17 + 5.0 * x1646 - ir0.powi(3i32)
+                    - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr192 + x5 * x1066)
+                    * pr65)
         - lam_4
-            * (x4 * (d1 + x29 + x30 - rf * x2.powi(2i32) * x7 * x15 * ir0.powi(3i32))
+            * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr312 * ir0.powi(3i32))
                 + x5 * x1903) + mc * (x1523 + x1524 - x49 * x615 + x52 * x1136)
         + me * (x1525 + x1526 - x516 * x1148 - x490 * x661)
         + mf * (x1527 + x1528 - x118 * x1157 - x121 * x685)
         - mh * (x524 * x1163 + x524 * x734 + x527 * x1902)
         - x3 * lam_5 * (x44 - x4 * x1903) - x7 * x1841
         - g
-            * (mc * x2 * x52 + me * x2 * x516 + mf * x2 * x118 + x2 * mh * x524
-                + x2 * mj * x537));
+            * (mc * pr181 + me * x2 * x516 + mf * x2 * x118 + x2 * mh * x524
+                + x537 * pr180));
     dq[49usize] = 0.0;
     dq[50usize] = -(x7
-        * (x253 - x359 - x360 - x368 + x887 + x1648 - x1651 - x1657
-            + d3 * mf * g * x2 * x4) + x6 * x1849
-        + mf * (d3 * x7 * (x5 * x685 - x4 * x677) - x118 * x1202 - x121 * x1199)
+        * (x253 - x359 - x360 - x368 + x887 + x1648 - x1651 - x1657 + g * pr21 * pr25)
+        + x6 * x1849
+        + mf * ((x5 * x685 - x4 * x677) * pr15 - x118 * x1202 - x121 * x1199)
         - u1d * x1208 - u2d * x1369 + u3d * x1671 - u4d * x1845
         - u5d
-            * (x6 * x7 * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22)
-                + me * x7 * x107 * (2.0 * (x5 * x516) - 2.0 * (x4 * x490))
-                - d3 * mf * x7 * (2.0 * x1635 - 2.0 * x1636)) - u7d * x1904 + x1906
-        - lam_4 * (rf * x2 * x11 * x15 * ir0.powi(3i32) - x5 * x1678)
-        - x3 * x4 * lam_5 * x1678
-        - me * (x1650 - x7 * x107 * (x5 * x661 - x4 * x640) + x516 * x1191 - x1905));
+            * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr193
+                + (2.0 * (x5 * x516) - 2.0 * (x4 * x490)) * pr127
+                - (2.0 * x1635 - 2.0 * x1636) * pr103) - u7d * x1904 + x1906
+        - lam_4 * (x2 * pr248 * ir0.powi(3i32) - x5 * x1678) - lam_5 * x1678 * pr23
+        - me * (x1650 - (x5 * x661 - x4 * x640) * pr12 + x516 * x1191 - x1905));
     dq[51usize] = 0.0;
+    let pr152 = x33 * x34;
     dq[52usize] = -(x33 * x1878 + x34 * x1776
-        + mh
-            * (x524 * x1216 - l6 * x34 * x62 * x711 - l6 * x34 * x65 * x734
-                + x527 * x1222)
+        + mh * (x524 * x1216 - x711 * pr77 - x734 * pr59 + x527 * x1222)
         + mj * (x537 * x1256 - x794 * x1293 - x540 * x1288 - x841 * x1294) + x1924
-        + x38 * x70 * x1723 + x1925 + x37 * x70 * x1733 + x1926 - x73 * x1739
-        + u1d * x1295 + u2d * x1373 - u3d * x1764 - u4d * x1867
+        + x1723 * pr2 + x1925 + x1733 * pr0 + x1926 - x73 * x1739 + u1d * x1295
+        + u2d * x1373 - u3d * x1764 - u4d * x1867
         + u5d
-            * (x33 * x34 * (2.0 * ih22 - 2.0 * ih33)
+            * ((2.0 * ih22 - 2.0 * ih33) * pr152
                 + mj * (2.0 * (x537 * x1293) + 2.0 * (x540 * x1294)) + x1909
-                + 2.0 * x1910 - x1911
-                - mh * (2.0 * x1756 - 2.0 * (l6 * x34 * x62 * x524)) - x1912 - x1913)
-        + u9d * x1916 + u10d * x1919 + u11d * x1922 - g * (x1923 + x2 * mj * x1294));
-    dq[53usize] = -(x1924 + x1925 + x1926 + x38 * x70 * x1787 + x37 * x70 * x1788
-        - x73 * x1791 + u3d * x1794 + u4d * x1882
+                + 2.0 * x1910 - x1911 - mh * (2.0 * x1756 - 2.0 * (x524 * pr77)) - x1912
+                - x1913) + u9d * x1916 + u10d * x1919 + u11d * x1922
+        - g * (x1923 + x1294 * pr180));
+    dq[53usize] = -(x1924 + x1925 + x1926 + x1787 * pr2 + x1788 * pr0 - x73 * x1791
+        + u3d * x1794 + u4d * x1882
         + u5d
             * (x1909 + 2.0 * x1910 - x1911 - x1912 - x1913
                 + mj * (2.0 * (x537 * x1316) - 2.0 * (x540 * x1308))) + u9d * x1927
         + u10d * x1928 + u11d * x1929
         - mj
             * (x794 * x1316 - x540 * x1321 - x537 * x1313 - x841 * x1308 - u1d * x1324
-                - u2d * x1380 - g * x2 * x1308));
+                - u2d * x1380 - x1308 * pr104));
     dq[54usize] = -(mj
-        * (l7 * x567 * x794 - x537 * x1338 + x540 * x1352 + l7 * x564 * x841 + x1936
-            - u1d * x1354 - u2d * x1382) + x38 * x70 * x1937 + x73 * x1809 - u3d * x1814
-        - u4d * x1888
+        * (x794 * pr62 - x537 * x1338 + x540 * x1352 + x841 * pr53 + x1936 - u1d * x1354
+            - u2d * x1382) + x1937 * pr2 + x73 * x1809 - u3d * x1814 - u4d * x1888
         - u5d
-            * (mj * (2.0 * x1813 + 2.0 * (l7 * x537 * x567))
-                - x37 * x70 * (2.0 * x308 - x602 - x38 * x70 * (ij11 - 2.0 * ij22)))
-        - u9d * x1933 - u10d * x1934 - u11d * x1935 - x37 * x70 * x1900);
+            * (mj * (2.0 * x1813 + 2.0 * (x537 * pr62))
+                - (2.0 * x308 - x602 - (ij11 - 2.0 * ij22) * pr2) * pr0) - u9d * x1933
+        - u10d * x1934 - u11d * x1935 - x1900 * pr0);
     dq[55usize] = 0.0;
     dq[56usize] = 0.0;
     dq[57usize] = 0.0;
-    dq[58usize] = -(id22 * (u3 * x3 * x194 - x2 * u3d));
+    dq[58usize] = -(id22 * (x194 * pr6 - x2 * u3d));
     dq[59usize] = 0.0;
     dq[60usize] = 0.0;
     dq[61usize] = 0.0;
@@ -7388,52 +7858,51 @@ pub fn dynamics_jacobian(
     dq[66usize] = 0.0;
     dq[67usize] = 0.0;
     dq[68usize] = -(u1d * x577 + u2d * x545);
+    let pr295 = x4 * lam_4;
+    let pr362 = x107 * pr34;
+    let pr269 = g * x107;
     dq[69usize] = x1443 - x1444 - x1445 + x1454 + x1851 - x1852 - x1853
         + u3 * (x1441 - x1442 - x1452 + x1453) + u3d * x1509
         + lam_5
             * (d3 * x15
                 + rf
-                    * (x11 * x15 * ir0 + x5 * x14 * x15 * ir0.powi(3i32)
-                        - x10 * x14 * ir0 - x10 * x14 * x15.powi(2i32) * ir0.powi(3i32)))
-        - rf * x4 * lam_4 * (x6 * x1519 - x2 * ir0 - x3 * x14 * x15 * ir0.powi(3i32))
-        - mf * (x1850 + d3 * (x7 * (u3 * x4 * x1100 + x5 * x1099) + x6 * x1102))
-        - me
-            * (x7 * (u3 * x4 * x107 * x1093 - x5 * x107 * x1090) - x6 * x107 * x1095
-                + g * x14 * x107);
+                    * (pr52 * ir0 + x5 * pr58 * ir0.powi(3i32) - x10 * x14 * ir0
+                        - x10 * pr195 * ir0.powi(3i32)))
+        - rf * (pr300 - x2 * ir0 - x3 * pr58 * ir0.powi(3i32)) * pr295
+        - mf * (x1850 + d3 * (x7 * (x1100 * pr34 + x5 * x1099) + x6 * x1102))
+        - me * (x7 * (x1093 * pr362 - x1090 * pr44) - x1095 * pr19 + x14 * pr269);
     dq[70usize] = x1560 + x1561 + x1562 - x1906 + u1d * x1184 + u2d * x1365 - u3d * x1638
         - u4d * x1835
         - lam_4
-            * (d3 * x5 * x7
+            * (x5 * pr15
                 + rf
-                    * (x2 * x4.powi(2i32) * x7 * (x6 * x1647 - x3 * x15 * ir0.powi(3i32))
+                    * ((x6 * x1647 - pr290 * ir0.powi(3i32)) * pr192
                         + x5 * (x1067 - x1068)))
-        + x4 * lam_5
-            * (x116
-                + rf
-                    * (x17
-                        + x2 * x7
-                            * (x5 * x15 * ir0.powi(3i32) - x1938
-                                - x10 * x15.powi(2i32) * ir0.powi(3i32))
-                        - x3 * x6 * x15 * ir0)) + if11 * (x199 - x1573 - x1574)
+        + (x116
+            + rf
+                * (x17
+                    + (pr298 * ir0.powi(3i32) - x1938
+                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr68
+                    - x3 * pr137 * ir0)) * pr191 + if11 * (x199 - x1573 - x1574)
         - mf
             * (d3
                 * (x6 * x1158
                     - x7 * (x4 * (x672 - x675 + x1156) + x5 * (x684 + x1153 + x1154)))
-                + d3 * g * x2 * x4 * x7)
+                + pr104 * pr252)
         - me
             * (x1905
                 + x7
                     * (x4 * (x107 * x1148 - x107 * x640)
-                        + x5 * (x107 * x661 - x107 * x1142)) + x6 * x107 * x1149)
-        - x6 * x190 * x1940 - x7 * x190 * x1939;
+                        + x5 * (x107 * x661 - x107 * x1142)) + x1149 * pr19)
+        - x1940 * pr74 - x1939 * pr81;
     dq[71usize] = 0.0;
+    let pr309 = x11.powi(2i32) * x15.powi(2i32);
     dq[72usize] = -(x363 - x364 - x1654 - x1655 + x1663 - x1664
         - me
-            * (x6 * (x4 * x107 * x661 + x5 * x107 * x640 - x107 * x1194)
-                - x7 * (x4 * x107 * x1191 + x5 * x107 * x1190 - x107 * x668)
-                + g * x11 * x107)
+            * (x6 * (x661 * pr43 + x640 * pr44 - x107 * x1194)
+                - x7 * (x1191 * pr43 + x1190 * pr44 - x107 * x668) + x11 * pr269)
         - mf
-            * (d3 * g * x11
+            * (x11 * pr250
                 + d3
                     * (x6 * (x4 * x685 + x5 * x677 - x1203 - x1204)
                         + x7 * (x119 - x687 - x688 - x4 * x1202 - x5 * x1199)))
@@ -7442,17 +7911,15 @@ pub fn dynamics_jacobian(
             * (x25
                 - rf
                     * (2.0 * x1080 - x1646 + x1825 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr309 * ir0.powi(5i32)) - 5.0 * (pr309 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
-        - x4 * lam_4 * (x29 + rf * (x1847 + x1848 - x3 * x11 * x15 * ir0.powi(3i32)))
+        - (x29 + rf * (x1847 + x1848 - x3 * pr52 * ir0.powi(3i32))) * pr295
         - lam_5
             * (x24
                 - rf
-                    * (x14 * x15 * ir0 + x5 * x11 * x15 * ir0.powi(3i32)
-                        - x10 * x11 * ir0 - x10 * x11 * x15.powi(2i32) * ir0.powi(3i32)))
-        + u1d * x1210);
+                    * (pr58 * ir0 + x5 * pr52 * ir0.powi(3i32) - pr139 * ir0
+                        - x15.powi(2i32) * pr139 * ir0.powi(3i32))) + u1d * x1210);
     dq[73usize] = 0.0;
     dq[74usize] = 0.0;
     dq[75usize] = 0.0;
@@ -7460,8 +7927,9 @@ pub fn dynamics_jacobian(
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
     dq[79usize] = 0.0;
+    let pr365 = lam_5 * pr5;
     dq[80usize] = -(rf
-        * (x4 * x7 * x14 * x15 * lam_5 * ir0.powi(3i32)
+        * (pr58 * pr365 * ir0.powi(3i32)
             - lam_4 * (x1065 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
         - if22 * (x1436 - x1450 + x14 * u3d));
     dq[81usize] = -(x1842
@@ -7469,14 +7937,14 @@ pub fn dynamics_jacobian(
             * (rf
                 * (x4
                     * (x2
-                        * (x14 * x15 * lam_4 * ir0.powi(3i32)
-                            + x4 * x7 * x15 * lam_5 * ir0.powi(3i32)) - x3 * lam_4 * ir0)
-                    - x5 * lam_5 * ir0) - if22 * (x2 * x4 * u3d + x5 * u4d)));
+                        * (lam_4 * pr58 * ir0.powi(3i32) + x15 * pr365 * ir0.powi(3i32))
+                        - x3 * lam_4 * ir0) - x5 * lam_5 * ir0)
+                - if22 * (u3d * pr25 + x5 * u4d)));
     dq[82usize] = 0.0;
     dq[83usize] = -(rf
-        * (x4 * lam_5 * (x6 * ir0 - x7 * x11 * x15 * ir0.powi(3i32))
-            - lam_4 * (x1938 + x11 * x14 * x15 * ir0.powi(3i32)))
-        + if22 * (x11 * u3d + x4 * x6 * u4d + x7 * u5d - x242 + x1658 + x1659 + x1660));
+        * ((x6 * ir0 - x7 * pr52 * ir0.powi(3i32)) * pr191
+            - lam_4 * (x1938 + x14 * pr52 * ir0.powi(3i32)))
+        + if22 * (x11 * u3d + u4d * pr26 + x7 * u5d - x242 + x1658 + x1659 + x1660));
     dq[84usize] = 0.0;
     dq[85usize] = 0.0;
     dq[86usize] = 0.0;
@@ -7485,66 +7953,62 @@ pub fn dynamics_jacobian(
     dq[89usize] = 0.0;
     dq[90usize] = -(u1d * x579 - u2d * x556);
     dq[91usize] = -(x1469 + x1470 + x1471 - x1472
-        + l6 * mh * (u3 * x34 * x65 * x1106 - x34 * x62 * x1110 - x33 * x1108)
-        - mj * (x173 * x1114 - x553 * x1116 - u3 * x550 * x1112) - x1943 - x1944
-        + u1d * x1130 - u2d * x1361 + u3d * x1512 - g * (x1877 + mj * (x1941 + x1942)));
+        + (x1106 * pr119 - x1110 * pr4 - x33 * x1108) * pr16
+        - mj * (x173 * x1114 - x553 * x1116 - x550 * pr94) - x1943 - x1944 + u1d * x1130
+        - u2d * x1361 + u3d * x1512 - g * (x1877 + mj * (x1941 + x1942)));
     dq[92usize] = -(x1594 - x1595 + x1596 - x1597 - x1598
-        - l6 * mh * (x34 * x65 * (x729 + x730 - x1162) + x34 * x62 * x1902 - x33 * x1166)
+        - ((x729 + x730 - x1162) * pr1 + x1902 * pr4 - x33 * x1166) * pr16
         + mj * (x550 * x1945 + x553 * x794 + x173 * x1177 - x553 * x1178) - x1946 - x1947
         + u1d * x1185 + u2d * x1366 + u3d * x1641 - u4d * x1838
-        - g * (x1923 - x2 * mj * x550));
+        - g * (x1923 - x550 * pr180));
     dq[93usize] = 0.0;
     dq[94usize] = 0.0;
     dq[95usize] = 0.0;
+    let pr349 = k9 * stiffness_factor;
+    let pr212 = c9 * damping_factor;
     dq[96usize] = -(x1680 + x1681 + x1682 + x1683
         + mj
             * (x173 * x1280 + x181 * x826 - x553 * x1288 - x841 * x1299 - x550 * x1256
-                + x794 * x1297 - g * (x1948 - x164 * x584) - l7 * u11d * x1955
-                - u10d * x1951) + x1956 - x1957 + u1d * x1301 - u2d * x1374 + u3d * x1767
-        + u5d * x1916
+                + x794 * x1297 - g * (x1948 - x164 * x584) - x1955 * pr38 - u10d * x1951)
+        + x1956 - x1957 + u1d * x1301 - u2d * x1374 + u3d * x1767 + u5d * x1916
         + u9d
-            * (l6.powi(2i32) * mh
-                * (2.0 * (x33 * x34) - 2.0 * (x33 * x34 * x65.powi(2i32))
-                    - 2.0 * (x33 * x34 * x62.powi(2i32)))
+            * ((2.0 * pr152 - 2.0 * (x65.powi(2i32) * pr152)
+                - 2.0 * (x62.powi(2i32) * pr152)) * pr328
                 - mj
                     * (2.0 * (x173 * x181) - 2.0 * (x550 * x1297)
                         - 2.0 * (x553 * x1299))) - u4d * x1870
         - mh
             * (l6
-                * (x33 * x62 * x734 - x34 * x62 * x1222 - x33 * x1220 + x34 * x728
-                    - x33 * x65 * x711 - x34 * x65 * x1216) - g * l6 * x584)
+                * (x734 * pr10 - x1222 * pr4 - x33 * x1220 + x34 * x728 - x711 * pr3
+                    - x1216 * pr1) - g * pr325)
         - d5_flexible_rider
-            * (d5_flexible_rider * x33
-                * (k9 * stiffness_factor * x33 - u9 * c9 * damping_factor * x34)
-                - d5_flexible_rider * x34
-                    * (k9 * stiffness_factor * x34 + u9 * c9 * damping_factor * x33)));
+            * ((x33 * pr349 - pr45 * pr212) * pr324
+                - (x34 * pr349 + pr37 * pr212) * pr143));
     dq[97usize] = mj
         * (x550 * x1313 - x173 * x1320 - x328 * x826 - x553 * x1321 + x841 * x1315
             - x794 * x1318 + g * (x1948 - x156 * x584) - u2d * x1381 - u10d * x1958
-            + l7 * u11d * x1959 + u1d * x1326
+            + x1959 * pr38 + u1d * x1326
             + u9d * (2.0 * (x173 * x328) - 2.0 * (x550 * x1318) - 2.0 * (x553 * x1315)))
         - x1960 + x1961 - u3d * x1795 - u4d * x1883 - u5d * x1927;
+    let pr270 = g * pr7;
     dq[98usize] = -(mj
-        * (l7 * x37 * x73 * x826 - x173 * x1350 + x553 * x1352 + l7 * x37 * x841 * x1341
-            - l7 * x37 * x794 * x1344 + x550 * x1338 - u1d * x1356
-            - g * l7 * x37 * (x36 * x586 + x35 * x584) + u2d * x1383) + x1965 + x1966
-        - u3d * x1820 - u4d * x1894 - u5d * x1933
+        * (x826 * pr78 - x173 * x1350 + x553 * x1352 + x841 * pr63 - x794 * pr64
+            + x550 * x1338 - u1d * x1356 - (x36 * x586 + x35 * x584) * pr270
+            + u2d * x1383) + x1965 + x1966 - u3d * x1820 - u4d * x1894 - u5d * x1933
         - u9d
-            * (mj
-                * (2.0 * (l7 * x37 * x73 * x173) + 2.0 * (l7 * x37 * x550 * x1344)
-                    + 2.0 * (l7 * x37 * x553 * x1341)) - x1962) + u10d * x1963
-        + u11d * x1964);
+            * (mj * (2.0 * (x173 * pr78) + 2.0 * (x550 * pr64) + 2.0 * (x553 * pr63))
+                - x1962) + u10d * x1963 + u11d * x1964);
     dq[99usize] = 0.0;
     dq[100usize] = 0.0;
     dq[101usize] = -(mj * (u1d * x580 - u2d * x559));
     dq[102usize] = x1943 + x1944
         + mj
-            * (u3 * x167 * x1112 + x176 * x1114 - x179 * x1116 + g * x170
-                - x1 * u1d * x1132 + x0 * u2d * x1132) - u3d * x1513;
+            * (x167 * pr94 + x176 * x1114 - x179 * x1116 + g * x170 - x1132 * pr277
+                + x1132 * pr272) - u3d * x1513;
     dq[103usize] = x1946 + x1947 - u3d * x1642 + u4d * x1839
         - mj
             * (x179 * x794 + x176 * x1177 - x179 * x1178 - x167 * x841 + x167 * x1173
-                - g * x2 * x167 - u1d * x318 - u2d * x330);
+                - x167 * pr104 - u1d * x318 - u2d * x330);
     dq[104usize] = 0.0;
     dq[105usize] = 0.0;
     dq[106usize] = 0.0;
@@ -7560,214 +8024,198 @@ pub fn dynamics_jacobian(
         - u4d * x1884 - u5d * x1928;
     dq[109usize] = -(x1965 + x1966
         + mj
-            * (l7 * x37 * (x78 * x794 + x73 * x826 + x81 * x841) - x167 * x1338
-                - x176 * x1350 + x179 * x1352 + g * l7 * x37 * x89 - l7 * x37 * u1d * x90
-                - l7 * x37 * u2d * x91) - u3d * x1821 - u4d * x1895 - u5d * x1934
-        + u9d * x1963
+            * ((x78 * x794 + x73 * x826 + x81 * x841) * pr7 - x167 * x1338 - x176 * x1350
+                + x179 * x1352 + x89 * pr270 - u1d * x90 * pr7 - u2d * x91 * pr7)
+        - u3d * x1821 - u4d * x1895 - u5d * x1934 + u9d * x1963
         + u10d
             * (x1962
-                - l7 * mj * x37
-                    * (2.0 * (x78 * x167) + 2.0 * (x73 * x176) + 2.0 * (x81 * x179)))
-        + u11d * x1976);
+                - mj * (2.0 * (x78 * x167) + 2.0 * (x73 * x176) + 2.0 * (x81 * x179))
+                    * pr7) + u11d * x1976);
     dq[110usize] = 0.0;
     dq[111usize] = 0.0;
     dq[112usize] = mj * (x1823 + x1824);
     dq[113usize] = x1499 + x1500 + x1501 + x1502
-        + mj
-            * (x1897 + x1898 - x1899
-                - l7 * (x37 * x70 * x1114 + x567 * x1116 + u3 * x564 * x1112))
+        + mj * (x1897 + x1898 - x1899 - l7 * (x1114 * pr0 + x567 * x1116 + x564 * pr94))
         - u3d * x1514;
     dq[114usize] = x1624 - x1625 + x1626 - x1627 - x1628 - u3d * x1644 + u4d * x1840
         - mj
-            * (x1936
-                - l7 * (x37 * x70 * x1177 - x567 * x794 + x567 * x1178 - x564 * x1945)
-                - l7 * u1d * x1186 - l7 * u2d * x1367);
+            * (x1936 - l7 * (x1177 * pr0 - x567 * x794 + x567 * x1178 - x564 * x1945)
+                - x1186 * pr114 - x1367 * pr115);
     dq[115usize] = 0.0;
     dq[116usize] = 0.0;
     dq[117usize] = 0.0;
+    let pr331 = l7 * u9d;
     dq[118usize] = -(x1734 + x1735 + x1736 - x1737 - x1738 + u3d * x1775 + u4d * x1876
         + u5d * x1922
         - mj
-            * (l7
-                * (x37 * x70 * x1280 - x1977 - x1978 + x567 * x1288 + x1979
-                    + x564 * x1256) + x1980 + x1981 + l7 * u9d * x1955 + x1982 + x1983
-                - x1984));
+            * (l7 * (x1280 * pr0 - x1977 - x1978 + x567 * x1288 + x1979 + x564 * x1256)
+                + x1980 + x1981 + x1955 * pr331 + x1982 + x1983 - x1984));
     dq[119usize] = -(x1734 - x1737 - x1738 + x1789 + x1790 + u3d * x1797 + u4d * x1886
         + u5d * x1929
         - mj
             * (x1980 + x1981 + x1982 + x1983 - x1984
                 - l7
-                    * (x1977 + x1978 - x1979 - x37 * x70 * x1320 - x564 * x1313
-                        + x567 * x1321) + l7 * u9d * x1959));
+                    * (x1977 + x1978 - x1979 - x1320 * pr0 - x564 * x1313 + x567 * x1321)
+                + x1959 * pr331));
     dq[120usize] = k11 * stiffness_factor + x1805 + x1806 - x1807 + x1808 + u3d * x1822
         + u5d * x1935 - u10d * x1976 - u4d * x1896 - u9d * x1964
         - mj
             * (l7
-                * (x38 * x70 * x826 + x37 * x70 * x1350 - x470 * x794 + x567 * x1352
-                    - x475 * x841 + x564 * x1338) - g * l7 * x588 + l7 * u1d * x1357
-                + l7 * u2d * x1384
-                + l7.powi(2i32) * u11d
-                    * (2.0 * (x37 * x38 * x70.powi(2i32)) + 2.0 * (x475 * x567)
-                        - 2.0 * (x470 * x564)));
+                * (x826 * pr2 + x1350 * pr0 - x470 * x794 + x567 * x1352 - x475 * x841
+                    + x564 * x1338) - x588 * pr177 + x1357 * pr114 + x1384 * pr115
+                + (2.0 * (x70.powi(2i32) * pr351) + 2.0 * (x475 * x567)
+                    - 2.0 * (x470 * x564)) * pr334);
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = mc * (x1 * x1986 - x0 * x1988)
-        - rr * md * (2.0 * (u4 * x0 * x2) - 2.0 * (u3 * x1 * x3))
-        + me * (x1 * x1989 - x0 * x1991) + mf * (x1 * x1992 - x0 * x1994)
-        - mh * (x0 * x1995 + x1 * x1996) + mj * (x0 * x1997 - x1 * x1999);
-    du[3usize] = mc * (x1 * x2002 + u3 * x0 * x2001)
-        - rr * md * (2.0 * (u3 * x0 * x2) - 2.0 * (u4 * x1 * x3))
-        + me * (x1 * x2006 + u3 * x0 * x2004) + mf * (x1 * x2011 + u3 * x0 * x2008)
-        - mh * (x1 * x2015 - u3 * x0 * x2012) + mj * (u3 * x0 * x2016 + x1 * x2019);
+        - (2.0 * (x0 * pr18) - 2.0 * pr279) * pr61 + me * (x1 * x1989 - x0 * x1991)
+        + mf * (x1 * x1992 - x0 * x1994) - mh * (x0 * x1995 + x1 * x1996)
+        + mj * (x0 * x1997 - x1 * x1999);
+    du[3usize] = mc * (x1 * x2002 + x2001 * pr54)
+        - (2.0 * pr275 - 2.0 * (u4 * pr14)) * pr61 + me * (x1 * x2006 + x2004 * pr54)
+        + mf * (x1 * x2011 + x2008 * pr54) - mh * (x1 * x2015 - x2012 * pr54)
+        + mj * (x2016 * pr54 + x1 * x2019);
     du[4usize] = -(mc * (x1 * x2022 + x0 * x2021) - me * (x1 * x2028 - x0 * x2026)
         - mf * (x1 * x2033 - x0 * x2031) - mh * (x1 * x2040 + x0 * x2036)
         - mj * (x1 * x2048 + x0 * x2044));
     du[5usize] = 0.0;
-    du[6usize] = me * (x1 * x2053 - x0 * x2051) + mf * (x1 * x2057 - d3 * x0 * x2055);
+    let pr102 = d3 * x2055;
+    du[6usize] = me * (x1 * x2053 - x0 * x2051) + mf * (x1 * x2057 - x0 * pr102);
     du[7usize] = 0.0;
-    du[8usize] = mh * (x0 * l6 * x2058 - x1 * x2061) + mj * (x0 * x2066 - x1 * x2070);
+    let pr144 = l6 * x2058;
+    du[8usize] = mh * (x0 * pr144 - x1 * x2061) + mj * (x0 * x2066 - x1 * x2070);
     du[9usize] = -(mj * (x0 * x2071 + x1 * x2075));
-    du[10usize] = -(mj * (x0 * l7 * x2077 - x1 * x2080));
+    let pr91 = l7 * x2077;
+    du[10usize] = -(mj * (x0 * pr91 - x1 * x2080));
     du[11usize] = 0.0;
     du[12usize] = 0.0;
     du[13usize] = -(mc * (x1 * x1988 + x0 * x1986)
-        + rr * md * (2.0 * (u4 * x1 * x2) + 2.0 * (u3 * x0 * x3))
-        + me * (x1 * x1991 + x0 * x1989) + mf * (x1 * x1994 + x0 * x1992)
-        + mh * (x1 * x1995 - x0 * x1996) - mj * (x0 * x1999 + x1 * x1997));
-    du[14usize] = mc * (u3 * x1 * x2001 - x0 * x2002)
-        - rr * md * (2.0 * (u3 * x1 * x2) + 2.0 * (u4 * x0 * x3))
-        - me * (x0 * x2006 - u3 * x1 * x2004) - mf * (x0 * x2011 - u3 * x1 * x2008)
-        + mj * (u3 * x1 * x2016 - x0 * x2019) + mh * (u3 * x1 * x2012 + x0 * x2015);
+        + (2.0 * (x1 * pr18) + 2.0 * pr274) * pr61 + me * (x1 * x1991 + x0 * x1989)
+        + mf * (x1 * x1994 + x0 * x1992) + mh * (x1 * x1995 - x0 * x1996)
+        - mj * (x0 * x1999 + x1 * x1997));
+    du[14usize] = mc * (x2001 * pr55 - x0 * x2002)
+        - (2.0 * pr280 + 2.0 * (u4 * pr13)) * pr61 - me * (x0 * x2006 - x2004 * pr55)
+        - mf * (x0 * x2011 - x2008 * pr55) + mj * (x2016 * pr55 - x0 * x2019)
+        + mh * (x2012 * pr55 + x0 * x2015);
     du[15usize] = mc * (x0 * x2022 - x1 * x2021) - mh * (x0 * x2040 - x1 * x2036)
         - mj * (x0 * x2048 - x1 * x2044) - me * (x1 * x2026 + x0 * x2028)
         - mf * (x1 * x2031 + x0 * x2033);
     du[16usize] = 0.0;
-    du[17usize] = -(me * (x0 * x2053 + x1 * x2051)
-        + mf * (x0 * x2057 + d3 * x1 * x2055));
+    du[17usize] = -(me * (x0 * x2053 + x1 * x2051) + mf * (x0 * x2057 + x1 * pr102));
     du[18usize] = 0.0;
-    du[19usize] = mh * (x0 * x2061 + x1 * l6 * x2058) + mj * (x0 * x2070 + x1 * x2066);
+    du[19usize] = mh * (x0 * x2061 + x1 * pr144) + mj * (x0 * x2070 + x1 * x2066);
     du[20usize] = mj * (x0 * x2075 - x1 * x2071);
-    du[21usize] = -(mj * (x0 * x2080 + x1 * l7 * x2077));
+    du[21usize] = -(mj * (x0 * x2080 + x1 * pr91));
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = x2
         * (x3 * x1521 + x65 * x2143
             - x5 * (x405 + x2084 - x2085 - x2086 - x2087 + x2092 - x2093) - x4 * x2168)
-        + mc * (x3 * x54 * x1988 - x49 * x1986) + me * (x487 * x1991 - x490 * x1989)
+        + mc * (x1988 * pr135 - x49 * x1986) + me * (x487 * x1991 - x490 * x1989)
         + mf * (x494 * x1994 - x121 * x1992) + mh * (x467 * x1995 - x461 * x1996)
         + mj * (x483 * x1997 - x472 * x1999) + x3 * (x2 * x1407 + x2088 - x2089)
         + x11 * (x413 + x414 - x2108 - x2109 - x2110)
-        + x15 * (x416 + x417 - x418 - x419 + x2113) + if22 * x15 * x2122 + x586 * x2144
+        + x15 * (x416 + x417 - x418 - x419 + x2113) + x2122 * pr87 + x586 * x2144
         + x588 * x2160 + x590 * x2161 + x89 * x2167 - x11 * (x2120 + x2121)
         - x584 * x2145;
+    let pr95 = u3 * x2016;
     du[25usize] = x2
         * (x65 * x2203 + 2.0 * x2229 - x5 * (x423 - x424 - x431 - x2170 + x2171 + x2173)
-            - x4 * x2228)
-        + mc * (u5 * x2 * x49 * x1987 - u4 * x3 * x49 * x2000 - u3 * x3 * x54 * x2001)
-        + mj * (u3 * x483 * x2016 + x2 * x472 * x2017 - x3 * x472 * x2018)
+            - x4 * x2228) + mc * (x1987 * pr360 - x49 * pr371 - x2001 * pr361)
+        + mj * (x483 * pr95 + x2017 * pr35 - x2018 * pr24)
         + x11 * (x432 - x433 - x2179 + x2180 - x2181)
         + x15 * (x436 + x437 - x438 - x439 + x2183) + x11 * (x2187 - x2188)
-        + if22 * x15 * x2189 + x586 * x2204 - x588 * x2220 + x590 * x2221 - x89 * x2227
-        - me * (x2 * x490 * x2005 + x3 * x490 * x2003 + u3 * x487 * x2004)
-        - mf * (x3 * x121 * x2007 + u3 * x494 * x2008 - x2 * x121 * x2010)
-        - mh * (u3 * x467 * x2012 + x2 * x461 * x2013 + x3 * x461 * x2014) - x584 * x2205
+        + x2189 * pr87 + x586 * x2204 - x588 * x2220 + x590 * x2221 - x89 * x2227
+        - me * (x2005 * pr106 + x2003 * pr42 + x2004 * pr229)
+        - mf * (x2007 * pr41 + x2008 * pr157 - x2010 * pr105)
+        - mh * (x2012 * pr228 + x2013 * pr69 + x2014 * pr50) - x584 * x2205
         - x3 * (x426 - x427 - x428 - x429 + x430 + x459);
     du[26usize] = x2
         * (x65 * x2250 - x5 * (x204 - 2.0 * x205 - x343 - x443 - x444) - x4 * x2270)
-        + mc * (x2 * x49 * x394 + x3 * x54 * x2021 + x3 * x49 * x2020)
-        + me * (x487 * x2026 + x2 * x490 * x2027 - x3 * x490 * x2025)
-        + mf * (x494 * x2031 + x2 * x121 * x2032 - x3 * x121 * x2030)
-        - mh * (x467 * x2036 - x2 * x461 * x2038 + x3 * x461 * x2039)
-        - x11 * (x449 - x2240) - x586 * x2251 + x588 * x2262 - x590 * x2263 + x89 * x2269
-        + mj * (x2 * x472 * x2046 - x3 * x472 * x2047 + x483 * x2044)
-        + x11 * (x2233 + x2234 + x2235) - x15 * (x2236 + x2237) - if22 * x7 * x15 * x2231
+        + mc * (x49 * pr285 + x2021 * pr135 + x2020 * pr80)
+        + me * (x487 * x2026 + x2027 * pr106 - x2025 * pr42)
+        + mf * (x494 * x2031 + x2032 * pr105 - x2030 * pr41)
+        - mh * (x467 * x2036 - x2038 * pr69 + x2039 * pr50) - x11 * (x449 - x2240)
+        - x586 * x2251 + x588 * x2262 - x590 * x2263 + x89 * x2269
+        + mj * (x2046 * pr35 - x2047 * pr24 + x483 * x2044)
+        + x11 * (x2233 + x2234 + x2235) - x15 * (x2236 + x2237) - pr87 * pr138
         + x584 * x2252;
     du[27usize] = x458;
-    du[28usize] = me * (x487 * x2051 - x2 * x490 * x2052 - x3 * x490 * x2050)
-        + mf * (d3 * x494 * x2055 - d3 * x2 * x7 * x121 * x2056 - d3 * x3 * x121 * x2054)
+    du[28usize] = me * (x487 * x2051 - x2052 * pr106 - x2050 * pr42)
+        + mf * (x494 * pr102 - pr105 * pr153 - pr41 * pr126)
         - x11 * (x247 - x452 + x2272) + x15 * (x244 + 2.0 * x245 - x453 - x2275)
-        - ie31 * x2 * x4 * x2276 - x11 * (x278 - x2277) - if22 * x15 * x2274;
-    du[29usize] = -(x11 * x2278 - x2 * x4 * x2279);
-    du[30usize] = -(mh
-        * (l6 * x467 * x2058 + x2 * l6 * x461 * x2059 + x3 * l6 * x461 * x2060)
-        + mj * (x2 * x472 * x2068 + x3 * x472 * x2069 - x483 * x2066) + x586 * x2282
-        + x588 * x2298 + x590 * x2303 + x89 * x2309 + x584 * x2283
-        - x2 * ih31 * x65 * x2281);
-    du[31usize] = -(mj * (x483 * x2071 + x3 * x472 * x2074 - x2 * x472 * x2073)
-        + x588 * x2311 + x590 * x2312 + x89 * x2315);
-    du[32usize] = mj
-        * (x2 * l7 * x472 * x2078 + x3 * l7 * x472 * x2079 - l7 * x483 * x2077)
-        - x588 * x2319 + x590 * x2320 - ij31 * x89 * x2321;
+        - x2276 * pr176 - x11 * (x278 - x2277) - x2274 * pr87;
+    du[29usize] = -(x11 * x2278 - x2279 * pr25);
+    du[30usize] = -(mh * (x467 * pr144 + pr69 * pr203 + pr50 * pr204)
+        + mj * (x2068 * pr35 + x2069 * pr24 - x483 * x2066) + x586 * x2282 + x588 * x2298
+        + x590 * x2303 + x89 * x2309 + x584 * x2283 - x2281 * pr210);
+    du[31usize] = -(mj * (x483 * x2071 + x2074 * pr24 - x2073 * pr35) + x588 * x2311
+        + x590 * x2312 + x89 * x2315);
+    let pr151 = ij31 * x2321;
+    du[32usize] = mj * (pr35 * pr92 + pr24 * pr93 - x483 * pr91) - x588 * x2319
+        + x590 * x2320 - x89 * pr151;
     du[33usize] = 0.0;
     du[34usize] = 0.0;
-    du[35usize] = -(x5 * x2168 + x2 * (2.0 * x2229 + mc * x54 * x1986)
-        + me * (x2 * x497 * x1989 - x3 * x7 * x107 * x1989)
-        + mf * (x2 * x501 * x1992 - d3 * x3 * x7 * x1992) - x62 * x2143 - x470 * x2160
-        - x78 * x2167 - mh * x507 * x1996 - mj * x513 * x1999 + x34 * x65 * x2144
-        + x33 * x65 * x2145 + x564 * x2161
+    du[35usize] = -(x5 * x2168 + x2 * (2.0 * x2229 + x1986 * pr66)
+        + me * (x1989 * pr286 - x1989 * pr189) + mf * (x1992 * pr287 - x1992 * pr190)
+        - x62 * x2143 - x470 * x2160 - x78 * x2167 - x1996 * pr145 - x1999 * pr339
+        + x2144 * pr1 + x2145 * pr3 + x564 * x2161
         - x4
             * (x405 + x2084 - x2085 - x2086 - x2087 + x2092 - x2093 - x7 * x2324
                 + x6 * x2322));
     du[36usize] = x4
         * (x423 - x424 - x431 - x2170 + x2171 + x2173 + x6 * x2325 - x7 * x2327)
-        + u5 * mc * x54 * x1987 - me * (x497 * x2005 - x7 * x107 * x2003) + x62 * x2203
-        - x470 * x2220 - x78 * x2227 + mf * (d3 * x7 * x2007 + x501 * x2010)
-        + mh * (x505 * x2013 + l6 * x34 * x2014) - mj * (x509 * x2017 - x510 * x2018)
-        - x34 * x65 * x2204 - x33 * x65 * x2205 - x564 * x2221 - x5 * x2228;
-    du[37usize] = mc * x54 * x394
+        + pr66 * pr243 - me * (x497 * x2005 - x2003 * pr12) + x62 * x2203 - x470 * x2220
+        - x78 * x2227 + mf * (x2007 * pr15 + x501 * x2010)
+        + mh * (x505 * x2013 + x2014 * pr33) - mj * (x509 * x2017 - x510 * x2018)
+        - x2204 * pr1 - x2205 * pr3 - x564 * x2221 - x5 * x2228;
+    du[37usize] = x394 * pr66
         + x4 * (x204 - 2.0 * x205 - x343 - x443 - x444 + x7 * x2329 - x6 * x2328)
-        + me * (x497 * x2027 + x7 * x107 * x2025) + mf * (x501 * x2032 + d3 * x7 * x2030)
-        - mh * (x505 * x2038 - l6 * x34 * x2039) - mj * (x509 * x2046 - x510 * x2047)
-        + x470 * x2262 + x78 * x2269 + x62 * x2250 + x34 * x65 * x2251
-        + x33 * x65 * x2252 + x564 * x2263 - x5 * x2270;
+        + me * (x497 * x2027 + x2025 * pr12) + mf * (x501 * x2032 + x2030 * pr15)
+        - mh * (x505 * x2038 - x2039 * pr33) - mj * (x509 * x2046 - x510 * x2047)
+        + x470 * x2262 + x78 * x2269 + x62 * x2250 + x2251 * pr1 + x2252 * pr3
+        + x564 * x2263 - x5 * x2270;
     du[38usize] = -(id22 * x198);
-    du[39usize] = -(x4 * (x6 * x2330 + x7 * x2331)
-        + me * (x497 * x2052 - x7 * x107 * x2050)
-        + mf * (d3 * x7 * x501 * x2056 - d3.powi(2i32) * x7 * x2054)
-        + ie31 * x5 * x2276);
-    du[40usize] = -(x4 * x6 * x2278 - x5 * x2279);
-    du[41usize] = mh * (l6 * x505 * x2059 + l6.powi(2i32) * x34 * x2060)
-        + mj * (x509 * x2068 + x510 * x2069) + ih31 * x62 * x2281 - x470 * x2298
-        - x78 * x2309 + x34 * x65 * x2282 - x33 * x65 * x2283 + x564 * x2303;
+    du[39usize] = -(x4 * (x6 * x2330 + x7 * x2331) + me * (x497 * x2052 - x2050 * pr12)
+        + mf * (x501 * pr153 - d3.powi(2i32) * x7 * x2054) + x2276 * pr175);
+    du[40usize] = -(x2278 * pr26 - x5 * x2279);
+    du[41usize] = mh * (x505 * pr203 + l6.powi(2i32) * x34 * x2060)
+        + mj * (x509 * x2068 + x510 * x2069) + x2281 * pr209 - x470 * x2298 - x78 * x2309
+        + x2282 * pr1 - x2283 * pr3 + x564 * x2303;
     du[42usize] = mj * (x510 * x2074 - x509 * x2073) + x564 * x2312 - x470 * x2311
         - x78 * x2315;
-    du[43usize] = -(mj * (l7 * x509 * x2078 + l7 * x510 * x2079) + x470 * x2319
-        + ij31 * x78 * x2321 + x564 * x2320);
+    du[43usize] = -(mj * (x509 * pr92 + x510 * pr93) + x470 * x2319 + x78 * pr151
+        + x564 * x2320);
     du[44usize] = 0.0;
     du[45usize] = 0.0;
     du[46usize] = x2088 - x2089 + x2 * x1901 + x6 * x2324 + x7 * x2322
-        - mc * (x52 * x1988 + x3 * x49 * x1986) - me * (x516 * x1991 + x3 * x490 * x1989)
-        - mf * (x118 * x1994 + x3 * x121 * x1992)
-        - mh * (x524 * x1995 - x3 * x527 * x1996) + x33 * x2144 - x34 * x2145
-        + x38 * x70 * x2160 + x37 * x70 * x2161 - x73 * x2167
-        + mj * (x537 * x1997 - x3 * x540 * x1999);
+        - mc * (x52 * x1988 + x1986 * pr80) - me * (x516 * x1991 + x1989 * pr42)
+        - mf * (x118 * x1994 + x1992 * pr41) - mh * (x524 * x1995 - x1996 * pr186)
+        + x33 * x2144 - x34 * x2145 + x2160 * pr2 + x2161 * pr0 - x73 * x2167
+        + mj * (x537 * x1997 - x1999 * pr187);
     du[47usize] = -(x426 - x427 - x428 - x429 + x430 + x459
-        + mc * (u4 * x49 * x2000 - u3 * x52 * x2001)
-        + me * (x490 * x2003 - u3 * x516 * x2004)
-        + mf * (x121 * x2007 - u3 * x118 * x2008) - x33 * x2204 + x34 * x2205
-        + x38 * x70 * x2220 - x37 * x70 * x2221 - x73 * x2227
-        - mh * (x527 * x2014 + u3 * x524 * x2012)
-        - mj * (u3 * x537 * x2016 - x540 * x2018) - x7 * x2325 - x6 * x2327);
+        + mc * (x2000 * pr165 - x2001 * pr155) + me * (x490 * x2003 - x2004 * pr230)
+        + mf * (x121 * x2007 - x2008 * pr156) - x33 * x2204 + x34 * x2205 + x2220 * pr2
+        - x2221 * pr0 - x73 * x2227 - mh * (x527 * x2014 + x2012 * pr231)
+        - mj * (x537 * pr95 - x540 * x2018) - x7 * x2325 - x6 * x2327);
     du[48usize] = -(x6 * x2329 + x7 * x2328 + mc * (x52 * x2021 - x49 * x2020)
         + me * (x516 * x2026 + x490 * x2025) + mf * (x118 * x2031 + x121 * x2030)
         - mh * (x524 * x2036 + x527 * x2039) - mj * (x537 * x2044 - x540 * x2047)
-        + x33 * x2251 - x34 * x2252 - x38 * x70 * x2262 + x37 * x70 * x2263
-        + x73 * x2269);
+        + x33 * x2251 - x34 * x2252 - x2262 * pr2 + x2263 * pr0 + x73 * x2269);
     du[49usize] = 0.0;
     du[50usize] = -(x7 * x2330 + me * (x516 * x2051 + x490 * x2050)
-        + mf * (d3 * x118 * x2055 + d3 * x121 * x2054) - x6 * x2331);
+        + mf * (x118 * pr102 + x121 * pr126) - x6 * x2331);
     du[51usize] = -(x7 * x2278);
-    du[52usize] = mh * (l6 * x524 * x2058 + l6 * x527 * x2060)
-        + mj * (x537 * x2066 - x540 * x2069) - x33 * x2282 - x34 * x2283
-        - x38 * x70 * x2298 - x37 * x70 * x2303 + x73 * x2309;
-    du[53usize] = -(mj * (x540 * x2074 + x537 * x2071) + x38 * x70 * x2311
-        + x37 * x70 * x2312 - x73 * x2315);
-    du[54usize] = -(mj * (l7 * x537 * x2077 - l7 * x540 * x2079) + x38 * x70 * x2319
-        - x37 * x70 * x2320 - ij31 * x73 * x2321);
+    du[52usize] = mh * (x524 * pr144 + x527 * pr204) + mj * (x537 * x2066 - x540 * x2069)
+        - x33 * x2282 - x34 * x2283 - x2298 * pr2 - x2303 * pr0 + x73 * x2309;
+    du[53usize] = -(mj * (x540 * x2074 + x537 * x2071) + x2311 * pr2 + x2312 * pr0
+        - x73 * x2315);
+    du[54usize] = -(mj * (x537 * pr91 - x540 * pr93) + x2319 * pr2 - x2320 * pr0
+        - x73 * pr151);
     du[55usize] = 0.0;
     du[56usize] = 0.0;
     du[57usize] = x458;
-    du[58usize] = -(id22 * x425);
+    du[58usize] = -pr263;
     du[59usize] = 0.0;
     du[60usize] = 0.0;
     du[61usize] = 0.0;
@@ -7778,22 +8226,19 @@ pub fn dynamics_jacobian(
     du[66usize] = 0.0;
     du[67usize] = 0.0;
     du[68usize] = -(x420 + x421 - x2115 + x2116 + x2117 + x2124 - x2125
-        - me
-            * (x7 * (x4 * x107 * x1991 + x3 * x5 * x107 * x1989)
-                - x2 * x6 * x107 * x1989)
-        - d3 * mf * (x7 * (x4 * x1994 + x3 * x5 * x1992) - x2 * x6 * x1992));
+        - me * (x7 * (x1991 * pr43 + x107 * x1989 * pr31) - x1989 * pr185)
+        - (x7 * (x4 * x1994 + x1992 * pr31) - x1992 * pr88) * pr21);
     du[69usize] = -(x440 + x2184 - x2185 - x2190 - x4 * (x7 * x1939 + x6 * x1940)
-        - me * (x7 * (x5 * x107 * x2003 - u3 * x4 * x107 * x2004) - x6 * x107 * x2005)
-        - d3 * mf * (x7 * (x5 * x2007 - u3 * x4 * x2008) + x6 * x2010));
+        - me * (x7 * (x2003 * pr44 - x2004 * pr362) - x2005 * pr19)
+        - (x7 * (x5 * x2007 - x2008 * pr34) + x6 * x2010) * pr21);
     du[70usize] = x2238 + x2239 - x6 * x1939
-        + me * (x7 * (x4 * x107 * x2026 + x5 * x107 * x2025) + x6 * x107 * x2027)
-        + d3 * mf * (x7 * (x4 * x2031 + x5 * x2030) + x6 * x2032)
-        + if11 * (2.0 * x187 - x239 + x276 - x2232)
-        + x7 * (x247 + x278 - ie11 * x225 - x454);
+        + me * (x7 * (x2026 * pr43 + x2025 * pr44) + x2027 * pr19)
+        + (x7 * (x4 * x2031 + x5 * x2030) + x6 * x2032) * pr21
+        + if11 * (2.0 * x187 - x239 + x276 - x2232) + x7 * (x247 + x278 - pr173 - x454);
     du[71usize] = 0.0;
     du[72usize] = -(ie31 * x2276
-        - me * (x7 * (x4 * x107 * x2051 + x5 * x107 * x2050) - x6 * x107 * x2052)
-        - d3 * mf * (x7 * (d3 * x4 * x2055 + d3 * x5 * x2054) - d3 * x6 * x7 * x2056));
+        - me * (x7 * (x2051 * pr43 + x2050 * pr44) - x2052 * pr19)
+        - (x7 * (x4 * pr102 + x5 * pr126) - x6 * pr153) * pr21);
     du[73usize] = x2279;
     du[74usize] = 0.0;
     du[75usize] = 0.0;
@@ -7802,9 +8247,9 @@ pub fn dynamics_jacobian(
     du[78usize] = 0.0;
     du[79usize] = x2323;
     du[80usize] = x2326;
-    du[81usize] = -(if22 * x7 * x2231);
+    du[81usize] = -pr268;
     du[82usize] = 0.0;
-    du[83usize] = -(if22 * x2274);
+    du[83usize] = -pr267;
     du[84usize] = 0.0;
     du[85usize] = 0.0;
     du[86usize] = 0.0;
@@ -7813,28 +8258,25 @@ pub fn dynamics_jacobian(
     du[89usize] = 0.0;
     du[90usize] = x2138 + x2139 - x2140 + x2141 + x2142
         - mj * (x554 * x1999 + x550 * x1997) + x2332 - x2333
-        - l6 * mh * (x34 * x65 * x1995 + x547 * x1996);
+        - (x1995 * pr1 + x547 * x1996) * pr16;
     du[91usize] = x2198 - x2199 + x2200 - x2201 - x2202
-        + l6 * mh * (u3 * x34 * x65 * x2012 + x34 * x62 * x2014 - x33 * x2013)
-        - mj * (u3 * x550 * x2016 - x173 * x2017 + x553 * x2018) - x2334 - x2335;
+        + (x2012 * pr119 + x2014 * pr4 - x33 * x2013) * pr16
+        - mj * (x550 * pr95 - x173 * x2017 + x553 * x2018) - x2334 - x2335;
     du[92usize] = x2245 - x2246 + x2247 + x2248 + x2249
         + mj * (x173 * x2046 - x553 * x2047 - x550 * x2044) + x2336 + x2337
-        + l6 * mh * (x34 * x62 * x2039 + x33 * x2038 + x34 * x65 * x2036);
+        + (x2039 * pr4 + x33 * x2038 + x2036 * pr1) * pr16;
     du[93usize] = 0.0;
     du[94usize] = 0.0;
     du[95usize] = 0.0;
-    du[96usize] = d5_flexible_rider.powi(2i32) * c9 * damping_factor * x33.powi(2i32)
-        + ih31 * x2281 - x2338 + x2339
-        + l6 * mh * (l6 * x34 * x62 * x2060 - l6 * x33 * x2059 + l6 * x34 * x65 * x2058)
+    du[96usize] = d5_flexible_rider.powi(2i32) * x33.powi(2i32) * pr212 + ih31 * x2281
+        - x2338 + x2339 + (x2060 * pr77 - x2059 * pr113 + x2058 * pr59) * pr16
         - mj * (x173 * x2068 + x553 * x2069 + x550 * x2066);
     du[97usize] = mj * (x550 * x2071 - x553 * x2074 + x173 * x2073) - x2340 + x2341;
-    du[98usize] = -(x2342 + x2343
-        - mj * (l7 * x173 * x2078 + l7 * x553 * x2079 + l7 * x550 * x2077));
+    du[98usize] = -(x2342 + x2343 - mj * (x173 * pr92 + x553 * pr93 + x550 * pr91));
     du[99usize] = 0.0;
     du[100usize] = 0.0;
     du[101usize] = x2332 - x2333 - mj * (x558 * x1999 - x167 * x1997);
-    du[102usize] = -(x2334 + x2335
-        - mj * (u3 * x167 * x2016 + x176 * x2017 - x179 * x2018));
+    du[102usize] = -(x2334 + x2335 - mj * (x167 * pr95 + x176 * x2017 - x179 * x2018));
     du[103usize] = x2336 + x2337 + mj * (x167 * x2044 + x176 * x2046 - x179 * x2047);
     du[104usize] = 0.0;
     du[105usize] = 0.0;
@@ -7842,25 +8284,24 @@ pub fn dynamics_jacobian(
     du[107usize] = -(x2338 - x2339 - mj * (x167 * x2066 - x176 * x2068 - x179 * x2069));
     du[108usize] = c10 * damping_factor - x2340 + x2341
         - mj * (x179 * x2074 + x167 * x2071 - x176 * x2073);
-    du[109usize] = -(x2342 + x2343
-        + mj * (l7 * x167 * x2077 - l7 * x176 * x2078 - l7 * x179 * x2079));
+    du[109usize] = -(x2342 + x2343 + mj * (x167 * pr91 - x176 * pr92 - x179 * pr93));
     du[110usize] = 0.0;
     du[111usize] = 0.0;
     du[112usize] = x2162 + x2163 - x2164 - x2165 - x2166
-        - l7 * mj * (x569 * x1999 + x564 * x1997);
+        - (x569 * x1999 + x564 * x1997) * pr17;
     du[113usize] = -(x2222 + x2223 + x2224 - x2225 - x2226
-        + l7 * mj * (u3 * x564 * x2016 + x37 * x70 * x2017 + x567 * x2018));
+        + (x564 * pr95 + x2017 * pr0 + x567 * x2018) * pr17);
     du[114usize] = x2264 + x2265 - x2266 - x2267 + x2268
-        - l7 * mj * (x37 * x70 * x2046 + x567 * x2047 + x564 * x2044);
+        - (x2046 * pr0 + x567 * x2047 + x564 * x2044) * pr17;
     du[115usize] = 0.0;
     du[116usize] = 0.0;
     du[117usize] = 0.0;
     du[118usize] = -(x2304 + x2305 + x2306 - x2307 - x2308
-        - l7 * mj * (x37 * x70 * x2068 - x567 * x2069 - x564 * x2066));
+        - (x2068 * pr0 - x567 * x2069 - x564 * x2066) * pr17);
     du[119usize] = -(x2304 + x2306 - x2307 + x2313 - x2314
-        - l7 * mj * (x564 * x2071 - x567 * x2074 - x37 * x70 * x2073));
-    du[120usize] = c11 * damping_factor - ij31 * x2321
-        - l7 * mj * (l7 * x37 * x70 * x2078 - l7 * x567 * x2079 - l7 * x564 * x2077);
+        - (x564 * x2071 - x567 * x2074 - x2073 * pr0) * pr17);
+    du[120usize] = c11 * damping_factor - pr151
+        - (pr0 * pr92 - x2079 * pr62 - x2077 * pr53) * pr17;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -7878,14 +8319,14 @@ pub fn dynamics_jacobian(
     dr[14usize] = 0.0;
     dr[15usize] = 0.0;
     dr[16usize] = 0.0;
-    dr[17usize] = -(x0 * x309 - x1 * x3 * x312);
+    dr[17usize] = -(x0 * x309 - x312 * pr14);
     dr[18usize] = 0.0;
     dr[19usize] = 0.0;
     dr[20usize] = 0.0;
     dr[21usize] = -1.0;
     dr[22usize] = 0.0;
     dr[23usize] = 0.0;
-    dr[24usize] = -(x0 * x2 * x312);
+    dr[24usize] = -(x312 * pr67);
     dr[25usize] = 0.0;
     dr[26usize] = 0.0;
     dr[27usize] = 0.0;
@@ -7939,7 +8380,7 @@ pub fn dynamics_jacobian(
     dr[75usize] = 0.0;
     dr[76usize] = -1.0;
 }
-/// `d(B u)/dq`, row-major. 623 operations.
+/// `d(B u)/dq`, row-major. 536 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -7971,24 +8412,33 @@ pub fn velocity_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr1 = x2 * x7;
+    let pr7 = x3 * x6;
+    let x8 = pr1 + x5 * pr7;
+    let pr19 = x3 * x7;
+    let pr18 = x2 * x5;
+    let x9 = pr19 - x6 * pr18;
+    let x10 = x2 * x6 - x5 * pr19;
+    let pr22 = x5 * pr1;
+    let x11 = pr7 + pr22;
     let x12 = -(x11.powi(2i32) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = ir0;
-    let x14 = d2 * x5;
+    let pr17 = d2 * x5;
+    let x14 = pr17;
     let x15 = d3 * x9;
     let x16 = d2 * x4;
-    let x17 = d3 * x7;
+    let pr10 = d3 * x7;
+    let x17 = pr10;
     let x18 = d3 * x6;
-    let x19 = rf * x7 * x11 * ir0;
+    let pr0 = rf * x7;
+    let pr28 = x11 * pr0;
+    let x19 = pr28 * ir0;
     let x20 = u2 * x0 - u1 * x1;
     let x21 = d1 + x18 + x19;
     let x22 = x5 * x21;
-    let x23 = d2 * x3 * x5;
+    let x23 = x3 * pr17;
     let x24 = d3 * x10;
     let x25 = d1 + x18;
     let x26 = x5 * x25;
@@ -7998,49 +8448,55 @@ pub fn velocity_constraint_jacobian(
     let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
     let x31 = x3 * ir0;
     let x32 = x6 * x11 * ir0;
-    let x33 = x8 * x11 * ir0;
+    let pr23 = x8 * x11;
+    let x33 = pr23 * ir0;
     let x34 = x11.powi(2i32) * ir0;
     let x35 = x10.powi(2i32) * ir0;
-    let x36 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let pr27 = x10.powi(2i32) * x11.powi(2i32);
+    let x36 = pr27 * ir0.powi(3i32);
     let x37 = x10 * ir0;
-    let x38 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr26 = x10 * x11.powi(2i32);
+    let x38 = pr26 * ir0.powi(3i32);
     let x39 = x37 + x38;
     let x40 = x3 * x25;
     let x41 = x11.powi(2i32) * ir0.powi(3i32);
     let x42 = x13 + x41;
-    let x43 = x9 * x10 * ir0;
-    let x44 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr5 = x9 * x10;
+    let x43 = pr5 * ir0;
+    let pr29 = x11.powi(2i32) * pr5;
+    let x44 = pr29 * ir0.powi(3i32);
     let x45 = x9 * ir0;
-    let x46 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr24 = x9 * x11.powi(2i32);
+    let x46 = pr24 * ir0.powi(3i32);
     let x47 = x45 + x46;
     let x48 = x17 - rf * (x32 - x7 * x47);
     let x49 = x11.powi(4i32) * ir0.powi(3i32);
-    let x50 = rf * x5 * x7 * x39;
+    let x50 = x5 * x39 * pr0;
     let x51 = x23
         + x4
             * (x40
-                - rf * x7
-                    * (x2
-                        * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x30));
+                - (x2
+                    * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
+                        - 3.0 * (pr26 * ir0.powi(5i32))
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x30)
+                    * pr0);
     let x52 = x24
         + rf
-            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - x8 * x11 * ir0.powi(3i32)
-                - x9 * x10 * ir0.powi(3i32)
-                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
+                - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+                + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
     let x53 = x6 * x47;
     let x54 = x7 * x11 * ir0;
-    let x55 = x31 - x2 * x10 * x11 * ir0.powi(3i32);
-    let x56 = d2 + rf * x2 * x4 * x7.powi(2i32) * x42;
+    let pr4 = x10 * x11;
+    let x55 = x31 - x2 * pr4 * ir0.powi(3i32);
+    let pr15 = rf * x2;
+    let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
     let x57 = x17
         + rf
             * (x7
                 * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
-                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    - 3.0 * (pr24 * ir0.powi(5i32))
                     + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
     let x58 = x8 * ir0;
     dq[0usize] = 0.0;
@@ -8051,26 +8507,26 @@ pub fn velocity_constraint_jacobian(
             * (x15 - x28
                 - rf
                     * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
-                        + x10.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x49
+                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
+                        + x49
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
+    let pr8 = x4.powi(2i32) * pr1;
+    let pr12 = u5 * x2;
+    let pr6 = u7 * x4;
     dq[4usize] = u4 * x51
-        - u5 * x2
-            * (x16 - x26
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
-                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x30))
-        + u7 * x2 * x4 * x57;
+        - (x16 - x26
+            + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
+                - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x30) * pr0)
+            * pr12 + x2 * x57 * pr6;
     dq[5usize] = 0.0;
-    dq[6usize] = u4 * x52 + u5 * x2 * x4 * x57
+    let pr25 = x9.powi(2i32) * x11.powi(2i32);
+    dq[6usize] = u4 * x52 + x4 * x57 * pr12
         - u7
             * (x15
                 - rf
                     * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr25 * ir0.powi(5i32)) - 5.0 * (pr25 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0)));
     dq[7usize] = 0.0;
@@ -8102,22 +8558,26 @@ pub fn velocity_constraint_jacobian(
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
     dq[35usize] = x20;
+    let pr9 = u8 * rf;
     dq[36usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
-        - u7 * rf * x4 * (x6 * x39 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32))
-        + u8 * rf * (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)));
+        - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
+        + (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+    let pr20 = x3 * x11;
+    let pr3 = x4 * pr0;
+    let pr14 = u8 * pr3;
     dq[37usize] = -(u5
-        * (x4 * (d1 + x18 + x19 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
-            + x5 * x56) + u3 * (x23 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x39) + x40))
+        * (x4 * (d1 + x18 + x19 - x2.powi(2i32) * pr28 * ir0.powi(3i32)) + x5 * x56)
+        + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
         - u7
-            * (d3 * x5 * x7
-                + rf
-                    * (x2 * x4.powi(2i32) * x7 * (x6 * x42 - x3 * x11 * ir0.powi(3i32))
-                        + x5 * (x31 - x32))) + u8 * rf * x4 * x7 * x55);
+            * (x5 * pr10
+                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x31 - x32)))
+        + x55 * pr14);
     dq[38usize] = 0.0;
-    dq[39usize] = -(u8 * rf * (x58 + x9 * x10 * x11 * ir0.powi(3i32))
-        + u5 * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x48)
+    let pr2 = x9 * x11;
+    dq[39usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
+        + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
         + u3 * (x24 + rf * (x33 + x43 + x44))
-        + u7 * x4 * (x18 + rf * (x53 + x54 - x3 * x9 * x11 * ir0.powi(3i32))));
+        + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
     dq[42usize] = 0.0;
@@ -8125,50 +8585,46 @@ pub fn velocity_constraint_jacobian(
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
     dq[46usize] = x27;
-    dq[47usize] = u8 * rf * x4 * x7 * x10 * x11 * ir0.powi(3i32)
-        + u3 * rf * x4 * x7 * x39
-        + u5 * (x2 * (x14 + x4 * x21) + rf * x3 * x4 * x7 * x39)
+    let pr30 = x39 * pr3;
+    let pr16 = rf * x6;
+    let pr11 = x8 * x11.powi(2i32);
+    dq[47usize] = pr4 * pr14 * ir0.powi(3i32) + u3 * pr30
+        + u5 * (x2 * (x14 + x4 * x21) + x3 * pr30)
         - u4
-            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x17 - rf * x6 * x11 * ir0 - x50)
-                + x3 * (rr - x16 + x22 - rf * x6 * x39))
+            * (rf * pr4 * ir0.powi(3i32) + x2 * (x17 - x11 * pr16 * ir0 - x50)
+                + x3 * (rr - x16 + x22 - x39 * pr16))
         - u7
             * (d3 * x11
                 + rf
-                    * (x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
-                        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32)));
-    dq[48usize] = -(u7 * x4
-        * (d3 * x3 * x7
-            + rf
-                * (x13
-                    + x2 * x7
-                        * (x5 * x11 * ir0.powi(3i32) - x58
-                            - x8 * x11.powi(2i32) * ir0.powi(3i32))
-                    - x3 * x6 * x11 * ir0))
-        - u3 * (x16 - x26 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x42))
-        + u5 * x3 * (x22 - x4 * x56)
+                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3i32) - x8 * x10 * ir0
+                        - x10 * pr11 * ir0.powi(3i32)));
+    let pr21 = x5 * x11;
+    let pr13 = u5 * x3;
+    dq[48usize] = -((x3 * pr10
+        + rf
+            * (x13 + (pr21 * ir0.powi(3i32) - x58 - pr11 * ir0.powi(3i32)) * pr1
+                - x11 * pr7 * ir0)) * pr6
+        - u3 * (x16 - x26 - (pr21 * ir0 - x42 * pr8) * pr0) + (x22 - x4 * x56) * pr13
         - u4
-            * (rf * x2 * x3 * x4 * x6 * x7 * x42
+            * (x2 * x42 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + rf * x7 * (x29 + x2 * x5 * x7 * x42))
-                        - rf * x4 * x7 * x11 * ir0.powi(3i32)))
-        + u8 * rf * x7 * (x5 * ir0 - x2 * x4.powi(2i32) * x7 * x11 * ir0.powi(3i32)));
+                    * (x14 + x4 * (d1 + x18 + (x29 + x42 * pr22) * pr0)
+                        - x11 * pr3 * ir0.powi(3i32)))
+        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
     dq[49usize] = 0.0;
-    dq[50usize] = x4
-        * (u8 * rf * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32)) - u5 * x3 * x48)
-        + u4
-            * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x48
-                - x3 * (x18 + rf * (x53 + x54)))
+    dq[50usize] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3i32)) * pr9 - x48 * pr13)
+        + u4 * (rf * pr2 * ir0.powi(3i32) - x48 * pr18 - x3 * (x18 + rf * (x53 + x54)))
         - u7
             * (d3 * x8
                 - rf
-                    * (x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
-                        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32))) - u3 * x4 * x48;
+                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3i32) - x8 * x9 * ir0
+                        - x9 * pr11 * ir0.powi(3i32))) - u3 * x4 * x48;
     dq[51usize] = 0.0;
     dq[52usize] = 0.0;
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2478 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2038 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -8209,24 +8665,35 @@ pub fn acceleration_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr7 = x2 * x7;
+    let pr8 = x3 * x6;
+    let x8 = pr7 + x5 * pr8;
+    let pr17 = x3 * x7;
+    let pr21 = x2 * x6;
+    let x9 = pr17 - x5 * pr21;
+    let x10 = pr21 - x5 * pr17;
+    let pr67 = x5 * pr7;
+    let x11 = pr8 + pr67;
     let x12 = -(x11.powi(2i32) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = ir0;
     let x14 = d1 * x4;
-    let x15 = d2 * x5;
+    let pr59 = d2 * x5;
+    let x15 = pr59;
     let x16 = x14 + x15;
     let x17 = d3 * x9;
     let x18 = d1 * x5;
     let x19 = d2 * x4;
-    let x20 = d3 * x7;
-    let x21 = d3 * x6;
-    let x22 = rf * x6 * x11 * ir0;
-    let x23 = rf * x7 * x11 * ir0;
+    let pr61 = d3 * x7;
+    let x20 = pr61;
+    let pr60 = d3 * x6;
+    let x21 = pr60;
+    let pr68 = x6 * x11;
+    let x22 = rf * pr68 * ir0;
+    let pr6 = rf * x7;
+    let pr87 = x11 * pr6;
+    let x23 = pr87 * ir0;
     let x24 = u1 * x0;
     let x25 = u2 * x1;
     let x26 = u2 * x0;
@@ -8234,72 +8701,98 @@ pub fn acceleration_constraint_jacobian(
     let x28 = x26 - x27;
     let x29 = d1 + x21 + x23;
     let x30 = x5 * x29;
-    let x31 = d2 * x3 * x5;
+    let x31 = x3 * pr59;
     let x32 = d3 * x10;
     let x33 = u5 * d2;
-    let x34 = u5 * d2 * x5;
-    let x35 = u7 * d3 * x6;
-    let x36 = u7 * d3 * x7;
+    let pr2 = u5 * x5;
+    let x34 = d2 * pr2;
+    let pr12 = u7 * x6;
+    let x35 = d3 * pr12;
+    let pr25 = u7 * d3;
+    let x36 = x7 * pr25;
     let x37 = d1 + x21;
     let x38 = x5 * x37;
-    let x39 = u3 * x3;
-    let x40 = u4 * x5;
-    let x41 = u4 * x3 * x4 * x7;
-    let x42 = u5 * x5 * x6;
-    let x43 = u7 * x4 * x7;
-    let x44 = u7 * x4 * x6;
-    let x45 = u5 * x5 * x7;
-    let x46 = u4 * x2 * x4 * x7;
+    let pr34 = u3 * x3;
+    let x39 = pr34;
+    let pr52 = u4 * x5;
+    let x40 = pr52;
+    let pr0 = x4 * x7;
+    let pr11 = u4 * x3;
+    let x41 = pr0 * pr11;
+    let x42 = x6 * pr2;
+    let x43 = u7 * pr0;
+    let pr65 = x4 * pr12;
+    let x44 = pr65;
+    let pr69 = x7 * pr2;
+    let x45 = pr69;
+    let pr4 = u4 * x2;
+    let x46 = pr0 * pr4;
     let x47 = -(u3 * x1);
-    let x48 = u3 * x0;
-    let x49 = -(u3 * x0);
+    let pr51 = u3 * x0;
+    let x48 = pr51;
+    let x49 = -pr51;
     let x50 = x24 + x25;
-    let x51 = u5 * x4 * x29;
+    let pr16 = u5 * x4;
+    let x51 = x29 * pr16;
     let x52 = rr + x18 - x19;
-    let x53 = u7 * x5;
+    let pr36 = u7 * x5;
+    let x53 = pr36;
     let x54 = u4 + x53;
-    let x55 = u5 * x4 * x6;
+    let x55 = x6 * pr16;
     let x56 = x55 - x7 * x54;
     let x57 = u7 + x40;
-    let x58 = x3 * x56 + x2 * x6 * x57;
+    let x58 = x3 * x56 + x57 * pr21;
     let x59 = x2 * x52;
     let x60 = u4 + 2.0 * x53;
-    let x61 = x3 * x6 * x57 - x2 * x56;
-    let x62 = u5 * x4 * x7;
+    let x61 = x57 * pr8 - x2 * x56;
+    let pr35 = u5 * pr0;
+    let x62 = pr35;
     let x63 = x6 * x54 + x62;
-    let x64 = x2 * x63 - x3 * x7 * x57;
+    let x64 = x2 * x63 - x57 * pr17;
     let x65 = x11 * ir0;
     let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
     let x67 = x3 * ir0;
-    let x68 = x6 * x11 * ir0;
+    let x68 = pr68 * ir0;
     let x69 = x67 - x68;
-    let x70 = x8 * x11 * ir0;
+    let pr70 = x8 * x11;
+    let x70 = pr70 * ir0;
     let x71 = 2.0 * x55 - x7 * x60;
     let x72 = 2.0 * u7 + x40;
-    let x73 = u5.powi(2i32) * x2 * x5 * x6 + u4 * (x3 * x71 + x2 * x6 * x72)
-        + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * x9);
+    let pr20 = u5.powi(2i32) * x5;
+    let pr9 = u5 * x2;
+    let pr100 = pr0 * pr9;
+    let x73 = pr20 * pr21 + u4 * (x3 * x71 + x72 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
     let x74 = 2.0 * x62 + x6 * x60;
-    let x75 = u5.powi(2i32) * x2 * x5 * x7 + u4 * (x3 * x74 + x2 * x7 * x72)
-        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x11);
+    let pr39 = x4 * x6;
+    let pr56 = u7 * x11;
+    let x75 = pr7 * pr20 + u4 * (x3 * x74 + x72 * pr7)
+        - u7 * (2.0 * (pr9 * pr39) - pr56);
     let x76 = 2.0 * x14 + 2.0 * x15;
     let x77 = x3 * x63;
-    let x78 = x2 * x7 * x57;
+    let x78 = x57 * pr7;
     let x79 = x77 + x78;
     let x80 = u5 * x29;
     let x81 = x64 * ir0;
-    let x82 = x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let pr5 = x11.powi(2i32) * x64;
+    let x82 = pr5 * ir0.powi(3i32);
     let x83 = x81 + x82;
-    let x84 = u7 * x6 * x11 * ir0;
+    let x84 = x11 * pr12 * ir0;
     let x85 = rf * (x84 + x7 * x83);
     let x86 = x36 - x85;
-    let x87 = u4 * x2 * ir0;
-    let x88 = x3 * x11 * x64 * ir0.powi(3i32);
-    let x89 = u7 * x7 * x11 * ir0;
+    let x87 = pr4 * ir0;
+    let pr14 = x11 * x64;
+    let x88 = x3 * pr14 * ir0.powi(3i32);
+    let pr27 = u7 * x7;
+    let x89 = x11 * pr27 * ir0;
     let x90 = x6 * x83;
-    let x91 = x10 * x64 * ir0;
-    let x92 = x10 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x93 = x11 * x79 * ir0;
-    let x94 = x10 * x11 * x64 * ir0.powi(3i32);
+    let pr45 = x10 * x64;
+    let x91 = pr45 * ir0;
+    let pr76 = x10 * pr5;
+    let x92 = pr76 * ir0.powi(3i32);
+    let pr82 = x11 * x79;
+    let x93 = pr82 * ir0;
+    let pr3 = x10 * x11;
+    let x94 = x64 * pr3 * ir0.powi(3i32);
     let x95 = x79 * ir0;
     let x96 = u4 * (rr - x19 + x30);
     let x97 = u4 * (x20 - x22);
@@ -8307,240 +8800,263 @@ pub fn acceleration_constraint_jacobian(
     let x99 = u3 * x11 * ir0 + u8 * ir0;
     let x100 = u5 * ir0;
     let x101 = x11 * x58 * ir0;
-    let x102 = x8 * x64 * ir0;
-    let x103 = x8 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x104 = u5 * x5 * x29;
-    let x105 = u5 * x4 * x86;
+    let pr42 = x8 * x64;
+    let x102 = pr42 * ir0;
+    let x103 = x8 * pr5 * ir0.powi(3i32);
+    let x104 = x29 * pr2;
+    let x105 = x86 * pr16;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = u4 * x3 * x52;
+    let x107 = x52 * pr11;
     let x108 = x42 + x43;
-    let x109 = u4 * x2 * x4 * x6 - x3 * x108;
+    let x109 = pr4 * pr39 - x3 * x108;
     let x110 = x44 - x45;
     let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
     let x112 = u7 * x8;
     let x113 = x10.powi(2i32) * ir0;
-    let x114 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let pr78 = x10.powi(2i32) * x11.powi(2i32);
+    let x114 = pr78 * ir0.powi(3i32);
     let x115 = x106 - x113 - x114;
     let x116 = x10 * ir0;
-    let x117 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr10 = x10 * x11.powi(2i32);
+    let x117 = pr10 * ir0.powi(3i32);
     let x118 = x116 + x117;
     let x119 = x41 - x2 * x110;
     let x120 = x3 * x37;
     let x121 = x11.powi(2i32) * ir0.powi(3i32);
     let x122 = x13 + x121;
-    let x123 = x9 * x10 * ir0;
-    let x124 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr22 = x9 * x10;
+    let x123 = pr22 * ir0;
+    let pr73 = x9 * pr10;
+    let x124 = pr73 * ir0.powi(3i32);
     let x125 = x70 + x123 + x124;
     let x126 = x9 * ir0;
-    let x127 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr18 = x9 * x11.powi(2i32);
+    let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
     let x129 = x68 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
-    let x132 = rf * x5 * x7 * x118;
+    let pr32 = x118 * pr6;
+    let x132 = x5 * pr32;
     let x133 = x31
         + x4
             * (x120
-                - rf * x7
-                    * (x2
-                        * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x66));
-    let x134 = x4 * (d1 + x21 + rf * x7 * (x65 + x2 * x5 * x7 * x122));
+                - (x2
+                    * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                        - 3.0 * (pr10 * ir0.powi(5i32))
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x66)
+                    * pr6);
+    let x134 = x4 * (d1 + x21 + (x65 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - x8 * x11 * ir0.powi(3i32)
-                - x9 * x10 * ir0.powi(3i32)
-                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+                - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+                + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
     let x137 = x6 * x128;
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x67 - x2 * x10 * x11 * ir0.powi(3i32);
-    let x142 = d2 + rf * x2 * x4 * x7.powi(2i32) * x122;
+    let x141 = x67 - x2 * pr3 * ir0.powi(3i32);
+    let pr28 = rf * x4;
+    let pr30 = x7.powi(2i32) * x122;
+    let x142 = d2 + x2 * pr28 * pr30;
     let x143 = x20
         + rf
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
-                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    - 3.0 * (pr18 * ir0.powi(5i32))
                     + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
-    let x144 = x6 * x118 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32);
-    let x145 = x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
-        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32);
-    let x146 = x6 * x122 - x3 * x11 * ir0.powi(3i32);
+    let pr41 = x6 * x118;
+    let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+    let pr1 = x9 * x11;
+    let x145 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
+        - x8 * pr10 * ir0.powi(3i32);
+    let pr62 = x3 * x11;
+    let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
     let x147 = x5 * x69;
     let x148 = x8 * ir0;
-    let x149 = x5 * x11 * ir0.powi(3i32) - x148 - x8 * x11.powi(2i32) * ir0.powi(3i32);
-    let x150 = x3 * x6 * x11 * ir0;
-    let x151 = x3 * x9 * x11 * ir0.powi(3i32);
+    let pr66 = x5 * x11;
+    let pr31 = x8 * x11.powi(2i32);
+    let x149 = pr66 * ir0.powi(3i32) - x148 - pr31 * ir0.powi(3i32);
+    let x150 = x11 * pr8 * ir0;
+    let x151 = x3 * pr1 * ir0.powi(3i32);
     let x152 = x137 + x138 - x151;
-    let x153 = x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
-        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
+        - x8 * pr18 * ir0.powi(3i32);
     let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x155 = x148 + x9 * x10 * x11 * ir0.powi(3i32);
-    let x156 = u4 * d2 * x2;
+    let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
+    let x156 = d2 * pr4;
     let x157 = 2.0 * u4 + 2.0 * x53;
     let x158 = 2.0 * x42 + 2.0 * x43;
     let x159 = 2.0 * x44 - 2.0 * x45;
-    let x160 = x2 * (x4 * x7 * x111 + 2.0 * (u5 * u7 * x5 * x6)) + u4 * x3 * x159;
-    let x161 = u4 * x2 * x16;
+    let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
+    let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
     let x163 = x0 * u2d - x1 * u1d - u3 * x50;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+    let pr15 = x11.powi(3i32) * x64;
+    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
         - x11.powi(2i32) * x79 * ir0.powi(3i32);
-    let x166 = x7 * x165 + u7 * x6 * x118;
-    let x167 = x10 * x64 * ir0.powi(3i32);
-    let x168 = x10 * x11.powi(2i32) * x64 * ir0.powi(5i32);
-    let x169 = x11 * x79 * ir0.powi(3i32);
+    let x166 = x7 * x165 + x118 * pr12;
+    let x167 = pr45 * ir0.powi(3i32);
+    let x168 = pr76 * ir0.powi(5i32);
+    let x169 = pr82 * ir0.powi(3i32);
     let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
     let x171 = x6 * x165;
-    let x172 = u4 * x10 * x11 * ir0.powi(3i32);
-    let x173 = x11 * x64 * ir0.powi(3i32);
+    let x172 = u4 * pr3 * ir0.powi(3i32);
+    let x173 = pr14 * ir0.powi(3i32);
     let x174 = x172 + x173;
-    let x175 = u7 * x7 * x118;
+    let x175 = x118 * pr27;
     let x176 = x3 * x110;
     let x177 = x46 + x176;
-    let x178 = 3.0 * x173 + 3.0 * (x11.powi(3i32) * x64 * ir0.powi(5i32));
-    let x179 = u7 * x6 * x122 + x7 * x178;
+    let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
+    let x179 = x122 * pr12 + x7 * x178;
     let x180 = x119 * ir0;
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
-    let x182 = x2 * x4 * x179 - x180 - x181;
+    let pr37 = x2 * x4;
+    let x182 = x179 * pr37 - x180 - x181;
     let x183 = x64 * ir0.powi(3i32);
-    let x184 = x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
-    let x187 = u7 * x7 * x122;
+    let x187 = x122 * pr27;
     let x188 = u3 * x165;
     let x189 = x167 + 3.0 * x168 - x169;
     let x190 = u8 * x189;
-    let x191 = x10 * x11 * u8d * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * x11 * x64 * ir0.powi(3i32) + u3 * x83;
-    let x193 = x180 + x181 + u5 * x11 * ir0;
-    let x194 = x11 * x119 * ir0.powi(3i32);
+    let x191 = u8d * pr3 * ir0.powi(3i32);
+    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x83;
+    let pr53 = u5 * x11;
+    let x193 = x180 + x181 + pr53 * ir0;
+    let pr47 = x11 * x119;
+    let x194 = pr47 * ir0.powi(3i32);
     let x195 = x100 + x194;
-    let x196 = x9 * x11 * x64 * ir0.powi(3i32);
+    let x196 = x64 * pr1 * ir0.powi(3i32);
     let x197 = x61 * ir0;
-    let x198 = x9 * x11.powi(3i32) * x64 * ir0.powi(5i32);
+    let x198 = x9 * pr15 * ir0.powi(5i32);
     let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
-    let x200 = u7 * x11 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
+    let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
     let x201 = x81 + x82 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let x204 = x9 * x64 * ir0.powi(3i32);
-    let x205 = x9 * x11.powi(2i32) * x64 * ir0.powi(5i32);
-    let x206 = x204 + 3.0 * x205 + x11 * x61 * ir0.powi(3i32);
+    let pr71 = x9 * x64;
+    let x204 = pr71 * ir0.powi(3i32);
+    let pr72 = x9 * pr5;
+    let x205 = pr72 * ir0.powi(5i32);
+    let pr79 = x11 * x61;
+    let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
-    let x209 = x8 * x11 * x64 * ir0.powi(3i32);
+    let x209 = x8 * pr14 * ir0.powi(3i32);
     let x210 = x58 * ir0;
     let x211 = u3 * x118;
-    let x212 = u8 * x10 * x11 * ir0.powi(3i32);
+    let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
-    let x214 = x9 * x64 * ir0;
-    let x215 = x9 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x216 = u5 * rf * x4 * x7 * x118;
+    let x214 = pr71 * ir0;
+    let x215 = pr72 * ir0.powi(3i32);
+    let pr13 = rf * pr0;
+    let pr33 = x118 * pr13;
+    let x216 = u5 * pr33;
     let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
-    let x218 = u5 * x3 * x29;
+    let pr19 = u5 * x3;
+    let x218 = x29 * pr19;
     let x219 = u3 * x129;
-    let x220 = u8 * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32));
-    let x221 = u4 * x140 + u5 * x4 * x130;
+    let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
+    let x221 = u4 * x140 + x130 * pr16;
     let x222 = 2.0 * x55 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
     let x224 = 2.0 * x62 + x6 * x157;
-    let x225 = x3 * x224 + x2 * x7 * x223;
+    let x225 = x3 * x224 + x223 * pr7;
     let x226 = 2.0 * x41 - x2 * x159;
-    let x227 = x3 * x6 * x223 - x2 * x222;
-    let x228 = rf * (x84 + x7 * (x81 + x82 + u5 * x2 * x4 * x7 * x122));
+    let x227 = x223 * pr8 - x2 * x222;
+    let x228 = rf * (x84 + x7 * (x81 + x82 + x122 * pr100));
     let x229 = x81 + x82 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
+    let pr94 = x64.powi(2i32) * pr3;
+    let pr91 = x64 * x79;
+    let pr23 = x11.powi(3i32) * x64.powi(2i32);
+    let pr77 = x10 * pr23;
+    let pr97 = x79 * pr5;
+    let pr48 = x11.powi(5i32) * x64.powi(2i32);
+    let pr24 = x11.powi(4i32) * x64;
+    let pr46 = x10 * x75;
+    let pr95 = x75 * pr10;
     dq[3usize] = rf
         * (x66
-            * (u5.powi(2i32) * x3 * x5 * x7 - u4 * (x2 * x74 - x3 * x7 * x72)
-                - u7 * (2.0 * (u5 * x3 * x4 * x6) + u7 * x10))
-            + 9.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(5i32))
-            - 2.0 * (x64 * x79 * ir0.powi(3i32))
-            + 15.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-            - 6.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(5i32))
-            - 12.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(3i32))
-            - 27.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-            + 10.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(3i32))
-            - 15.0 * (x10 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x11.powi(4i32) * x64 * x79 * ir0.powi(5i32))
-            + 4.0 * (x64 * x79 * ir0) - x10 * x75 * ir0.powi(3i32)
-            - 3.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(5i32))
-            + 5.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(3i32))
-            + 3.0 * (x10 * x11.powi(4i32) * x75 * ir0.powi(5i32))
-            + 2.0 * (x10 * x75 * ir0))
+            * (pr17 * pr20 - u4 * (x2 * x74 - x72 * pr17)
+                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
+            - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
+            - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
+            - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
+            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x79 * pr24 * ir0.powi(5i32))
+            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
+            + 5.0 * (pr95 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (u5.powi(2i32) * x3 * x5 * x6 + u4 * (x3 * x6 * x72 - x2 * x71)
-                + u7 * (2.0 * (u5 * x3 * x4 * x7) + x112)) + u5d * x133 + u7d * x136
+            * (pr8 * pr20 + u4 * (x72 * pr8 - x2 * x71)
+                + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
             * (x17 - x59
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
-                        + x10.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x131
+                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
+                        + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - u5 * x2 * x76);
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x76 * pr9);
+    let pr80 = x11 * x64.powi(2i32);
+    let pr88 = x11.powi(2i32) * x75;
+    let pr38 = x2 * pr0;
+    let pr92 = x64 * x119;
+    let pr98 = x119 * pr5;
+    let pr83 = x11 * x160;
+    let pr40 = x4.powi(2i32) * pr7;
+    let pr99 = x143 * pr37;
     dq[4usize] = rf
-        * (x2 * x4 * x7
-            * (9.0 * (x11 * x64.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-                - 12.0 * (x11 * x64.powi(2i32) * ir0.powi(3i32))
-                - 27.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-                - 15.0 * (x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-                - x75 * ir0.powi(3i32) - 3.0 * (x11.powi(2i32) * x75 * ir0.powi(5i32))
-                + 5.0 * (x11.powi(2i32) * x75 * ir0.powi(3i32))
-                + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0))
-            - 2.0 * (x64 * x119 * ir0.powi(3i32))
-            - 6.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(5i32))
-            + 10.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(3i32))
-            + 6.0 * (x11.powi(4i32) * x64 * x119 * ir0.powi(5i32))
-            + 4.0 * (x64 * x119 * ir0) - x11 * x160 * ir0.powi(3i32)
-            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (x11 * x160 * ir0))
-        + u4 * (x161 - u5 * x3 * x162) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (u5 * u7 * x5 * x7) - x4 * x6 * x111) + u4 * x3 * x158)
-        + u4d * x133
+        * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
+            - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x75 * ir0.powi(3i32)
+            - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0)) * pr38
+            - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
+            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
+            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
+            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
+        + u4 * (x161 - x162 * pr19) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x111 * pr39) + x158 * pr11) + u4d * x133
         - x2 * u5d
             * (x19 - x38
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
-                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x66))
-        + x2 * x4 * u7d * x143;
+                + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                    - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x66) * pr6)
+        + u7d * pr99;
     dq[5usize] = 0.0;
+    let pr93 = x64.powi(2i32) * pr1;
+    let pr89 = x61 * x64;
+    let pr74 = x9 * pr23;
+    let pr90 = x61 * pr5;
+    let pr81 = x11 * x73;
+    let pr44 = x9 * x75;
+    let pr96 = x75 * pr18;
+    let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
-        * (9.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x61 * x64 * ir0.powi(3i32))
-            + 15.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(5i32))
-            - 12.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(3i32))
-            - 27.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-            - 10.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(3i32))
-            - 15.0 * (x9 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-            - 6.0 * (x11.powi(4i32) * x61 * x64 * ir0.powi(5i32))
-            - 4.0 * (x61 * x64 * ir0) + x11 * x73 * ir0.powi(3i32)
-            - x9 * x75 * ir0.powi(3i32)
-            - 3.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(5i32))
-            - x11.powi(3i32) * x73 * ir0.powi(3i32)
-            + 5.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(3i32))
-            + 3.0 * (x9 * x11.powi(4i32) * x75 * ir0.powi(5i32))
-            - 2.0 * (x11 * x73 * ir0) + 2.0 * (x9 * x75 * ir0)) + d3 * x75 - u4d * x136
-        - x2 * x4 * u5d * x143
+        * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
+            + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
+            - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
+            - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
+            - 6.0 * (x61 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            + 5.0 * (pr96 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
+            + 2.0 * (pr44 * ir0)) + d3 * x75 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
                     * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0))));
     dq[7usize] = 0.0;
@@ -8572,22 +9088,24 @@ pub fn acceleration_constraint_jacobian(
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
     dq[35usize] = x163;
+    let pr57 = rf * x166;
     dq[36usize] = rf
-        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - u5 * x5 * x144)
+        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
             + u3
-                * (3.0 * (x10.powi(2i32) * x11 * x64 * ir0.powi(3i32))
-                    - 2.0 * (x11 * x64 * ir0) - 2.0 * (x10 * x79 * ir0)
-                    - x11.powi(3i32) * x64 * ir0.powi(3i32)
-                    + 3.0 * (x10.powi(2i32) * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                    - 2.0 * (x10 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+                * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
+                    - 2.0 * (x10 * x79 * ir0) - pr15 * ir0.powi(3i32)
+                    + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
+                    - 2.0 * (x79 * pr10 * ir0.powi(3i32)))
             - u8
                 * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
-                    - 3.0 * (x10.powi(2i32) * x11.powi(2i32) * x64 * ir0.powi(5i32))
-                    + 2.0 * (x10 * x11 * x79 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - u5 * x2 * x16)
-        - u5.powi(2i32) * rf * x4 * x7 * x118 - u5 * rf * x5 * x166
-        - u5d * (x132 + rf * x141) + u3d * (x17 - x59 - rf * x115)
-        + rf * x4 * u7d * x144;
+                    - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
+                    + 2.0 * (x79 * pr3 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - x16 * pr9)
+        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
+        + u3d * (x17 - x59 - rf * x115) + u7d * x144 * pr28;
+    let pr50 = pr9 * pr30;
+    let pr102 = pr28 * pr50;
+    let pr54 = u5 * x182;
     dq[37usize] = x105
         + rf
             * (x4
@@ -8595,46 +9113,41 @@ pub fn acceleration_constraint_jacobian(
                     * (x2
                         * (u7
                             * (x4
-                                * (x186 - u4 * x2 * x11 * ir0.powi(3i32) - x3 * x185 - x187)
-                                - u5 * x5 * x146) + x188
-                            + u5 * (x2 * x185 - u4 * x3 * x11 * ir0.powi(3i32)) + x190
+                                * (x186 - x11 * pr4 * ir0.powi(3i32) - x3 * x185 - x187)
+                                - x146 * pr2) + x188
+                            + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
                             + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + u7 * x5 * (x87 + x88 + x89 - x90)
-                - u5 * x2 * x11 * x119 * ir0.powi(3i32)
-                - u8 * (x10 * x11 * x119 * ir0.powi(3i32) + x177 * ir0)
+                + (x87 + x88 + x89 - x90) * pr36 - pr9 * pr47 * ir0.powi(3i32)
+                - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
                 - u3
-                    * (x10 * x119 * ir0 + x10 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                    * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
                         + x11 * x177 * ir0))
-        + u5
-            * (x4 * (x36 - u5 * rf * x2 * x4 * x7.powi(2i32) * x122 - d2 * (u5 + x39))
-                + x5 * (x80 + u3 * d1 * x3))
-        + x5 * (u7.powi(2i32) * d3 * x6 - u5 * rf * x7 * x182)
+        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x80 + d1 * pr34))
+        + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
-            * (x4 * (d1 + x21 + x23 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
-                + x5 * x142)
-        - u3d * (x31 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x118) + x120))
-        + u7d * (d3 * x5 * x7 + rf * (x2 * x4.powi(2i32) * x7 * x146 + x147))
-        - u3 * (d3 * x109 + x161);
+            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
+        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x118) * pr6 + x120))
+        + u7d * (x5 * pr61 + rf * (x146 * pr40 + x147)) - u3 * (d3 * x109 + x161);
     dq[38usize] = 0.0;
+    let pr64 = x4 * x130;
+    let pr58 = rf * pr1;
+    let pr29 = x5 * x130;
+    let pr63 = x4 * u7d;
     dq[39usize] = rf
         * (u7
-            * (x4 * (x3 * x206 + u4 * x2 * x9 * x11 * ir0.powi(3i32) - x207 - x208)
-                + u5 * x5 * x152)
-            + u5 * (u4 * x3 * x9 * x11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x9 * x10 * x64 * ir0.powi(3i32)
-                    + 3.0 * (x9 * x10 * x11.powi(2i32) * x64 * ir0.powi(5i32))
-                    + x10 * x11 * x61 * ir0.powi(3i32) + x210
-                    - x9 * x11 * x79 * ir0.powi(3i32))
+                * (x209 + x64 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x61 * pr3 * ir0.powi(3i32)
+                    + x210 - x79 * pr1 * ir0.powi(3i32))
             - u3
-                * (x101 + x102 + x103 + 3.0 * (x9 * x10 * x11 * x64 * ir0.powi(3i32))
-                    + x10 * x61 * ir0
-                    + 3.0 * (x9 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                    + x10 * x11.powi(2i32) * x61 * ir0.powi(3i32) - x9 * x79 * ir0
-                    - x9 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
-        + d3 * (u7 * x108 + u3 * x79) + u5.powi(2i32) * x4 * x130 + u5 * x5 * x203
-        - u5d * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x130)
-        - u3d * (x32 + rf * x125) - x4 * u7d * (x21 + rf * x152);
+                * (x101 + x102 + x103 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
+                    + x10 * x61 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x61 * pr10 * ir0.powi(3i32) - x9 * x79 * ir0
+                    - x79 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x79)
+        + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
+        - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
     dq[42usize] = 0.0;
@@ -8642,96 +9155,82 @@ pub fn acceleration_constraint_jacobian(
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
     dq[46usize] = x164;
+    let pr43 = x8 * pr15;
+    let pr26 = u4 * rf;
     dq[47usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * x10 * x11 * ir0.powi(3i32)) + x10 * x58 * ir0
-                + x10 * x11.powi(2i32) * x58 * ir0.powi(3i32) - x11 * x61 * ir0
-                + 3.0 * (x8 * x10 * x11 * x64 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0
-                - x215 + 3.0 * (x8 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                - x8 * x11.powi(2i32) * x79 * ir0.powi(3i32) - x5 * x189)
-            + x7 * (x4 * (x188 + x190 + x191) - u5 * x5 * x213) - u4 * x189)
-        - u7 * d3 * x64 + rf * x4 * x7 * u3d * x118
-        + u5d * (x2 * (x15 + x4 * x29) + rf * x3 * x4 * x7 * x118)
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x58 * ir0
+                + x58 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0 - x215
+                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x79 * pr31 * ir0.powi(3i32)
+                - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
+        - x64 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
-            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
-                + x3 * (rr - x19 + x30 - rf * x6 * x118)) - u7d * (d3 * x11 + rf * x145)
+            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
+                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
         - x3
-            * (u4 * (x51 + x5 * x98) - u4 * rf * (x171 - x175)
-                + u5.powi(2i32) * rf * x5 * x7 * x118 - u5 * rf * x4 * x166
-                + u4 * (x34 + x51 - x97 + u4 * rf * x5 * x7 * x118))
+            * (u4 * (x51 + x5 * x98) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x34 + x51 - x97 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (u5 * d2 * x4 - x104)
-                - u4 * rf * (x5 * x166 + u5 * x4 * x7 * x118)
-                + u4 * (x96 - u4 * rf * x6 * x118 - x216));
+            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (d2 * pr16 - x104)
+                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x96 - pr26 * pr41 - x216));
+    let pr49 = x122 * pr13;
+    let pr101 = pr4 * pr49;
     dq[48usize] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (u5 * x5 * x217
+                        * (x217 * pr2
                             - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
                         + u4 * x185
                         - u7
                             * (3.0 * x209 + x210
-                                - x4 * (u5 * x11 * ir0.powi(3i32) - x6 * x217) - x5 * x185
+                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
                                 + x11.powi(2i32) * x58 * ir0.powi(3i32)
-                                + 3.0 * (x8 * x11.powi(3i32) * x64 * ir0.powi(5i32))))
-                    + u3 * x193 + u8 * x195) + x5 * x192)
+                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
+                + x5 * x192)
             + u7
-                * (x4 * (x173 - x3 * x6 * x83) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x8 * x11.powi(2i32) * x119 * ir0.powi(3i32)
-                    - x5 * (x100 - x6 * x99 + x194)) - u4 * x11 * x119 * ir0.powi(3i32))
-        + u5
-            * (x4 * (u3 * x37 - x156 + x218)
-                + x5
-                    * (d2 * (u3 + u5 * x3)
-                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x122))
-        + u4
-            * (x2
-                * (x104 - u4 * rf * x2 * x4 * x6 * x7 * x122
-                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x122)
-                + u4 * x3 * x135) + u7 * d3 * (x46 + x176 - u3 * x5 * x7)
-        + u4 * x2
-            * (u7 * d3 * x4 * x7 - u5 * (x19 - x38)
-                + rf
-                    * (x7
-                        * (x5 * x193
-                            - x4 * (x81 + x82 + x2 * (x5 * x179 + u5 * x4 * x7 * x122)))
-                        - u7 * x4 * x6 * x11 * ir0))
-        + x4 * u7d * (d3 * x3 * x7 + rf * (x13 + x2 * x7 * x149 - x150))
-        - u3d * (x19 - x38 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x122))
+                * (x4 * (x173 - x83 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x100 - x6 * x99 + x194))
+            - u4 * pr47 * ir0.powi(3i32))
+        + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x104 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
+        + (x46 + x176 - u3 * x5 * x7) * pr25
+        + (pr0 * pr25 - u5 * (x19 - x38)
+            + rf
+                * (x7 * (x5 * x193 - x4 * (x81 + x82 + x2 * (x5 * x179 + x122 * pr35)))
+                    - x11 * pr65 * ir0)) * pr4
+        + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
+        - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
         + x3 * u5d * (x30 - x4 * x142)
-        - u4d
-            * (rf * x2 * x3 * x4 * x6 * x7 * x122
-                + x2 * (x15 + x134 - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (u5 * x5 * x86
-                + u4 * rf * (x2 * x4 * x7 * (x186 - x187) - x6 * (x180 + x181))
-                + u5 * rf * x4 * x7 * x182));
+            * (x86 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+                + pr13 * pr54));
     dq[49usize] = 0.0;
     dq[50usize] = rf
         * (u7
             * (x91 + x92 - x93
                 + x4
-                    * (u5 * x9 * x11 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * x9 * x11 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x58 * ir0 - x9 * x11.powi(2i32) * x58 * ir0.powi(3i32)
-                - 3.0 * (x8 * x9 * x11 * x64 * ir0.powi(3i32)) - x8 * x61 * ir0
-                - 3.0 * (x8 * x9 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                - x8 * x11.powi(2i32) * x61 * ir0.powi(3i32))
+                    * (u5 * pr1 * ir0.powi(3i32)
+                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
+                + x5 * x206 - x9 * x58 * ir0 - x58 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x61 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x61 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
-                        * (x9 * x11 * u8d * ir0.powi(3i32) + u8 * x206
+                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x206
                             + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
-            - u5 * x5 * (x219 + x220))
+            - (x219 + x220) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * x5 * x130
-                + u5.powi(2i32) * x5 * x130 - x4 * (u5 * x203 + u5d * x130))
-        + u4d * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x130 - x3 * x140)
-        - u7d * (d3 * x8 - rf * x153) - x4 * u3d * x130
+            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * pr29 + x130 * pr20
+                - x4 * (u5 * x203 + u5d * x130))
+        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
+        - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x62 + u7 * x5 * x6) + rf * (x5 * x202 - u5 * x4 * x129))
+            * (u4 * (d3 * (x62 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
                 + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
     dq[51usize] = 0.0;
     dq[52usize] = 0.0;
@@ -8740,26 +9239,26 @@ pub fn acceleration_constraint_jacobian(
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
-    du[3usize] = u5 * x3 * x76 + u4 * x2 * (2.0 * rr + 2.0 * x18 - 2.0 * x19)
-        + d3 * (x3 * x222 + x2 * x6 * x223)
+    let pr84 = x11 * x225;
+    du[3usize] = x76 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+        + d3 * (x3 * x222 + x223 * pr21)
         - rf
             * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
-                + 6.0 * (x10 * x11.powi(4i32) * x64 * ir0.powi(5i32))
-                + x11 * x225 * ir0.powi(3i32) - x11.powi(3i32) * x225 * ir0.powi(3i32)
-                - 2.0 * (x11 * x225 * ir0));
+                + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
+                - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
+    let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * (x2 * x4 * x7
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
-                + 6.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)))
-            + x11 * x226 * ir0.powi(3i32) - x11.powi(3i32) * x226 * ir0.powi(3i32)
-            - 2.0 * (x11 * x226 * ir0)) - d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * x158)
-        - u5 * x2 * x162 - u4 * x3 * x76);
+        * ((4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+            + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
+            - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x76 * pr11);
     du[5usize] = 0.0;
+    let pr86 = x11 * x227;
     du[6usize] = -(rf
         * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
-            - 6.0 * (x9 * x11.powi(4i32) * x64 * ir0.powi(5i32))
-            + x11 * x227 * ir0.powi(3i32) - x11.powi(3i32) * x227 * ir0.powi(3i32)
-            - 2.0 * (x11 * x227 * ir0)) - d3 * (x2 * x224 - x3 * x7 * x223));
+            - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
+            - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
+        - d3 * (x2 * x224 - x223 * pr17));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
     du[9usize] = 0.0;
@@ -8788,25 +9287,22 @@ pub fn acceleration_constraint_jacobian(
     du[32usize] = 0.0;
     du[33usize] = x47;
     du[34usize] = x48;
-    du[35usize] = x26 - x27 - u4 * x2 * x52 - u5 * x3 * x16 - d3 * x58
-        + rf * (x91 + x92 - x93);
+    du[35usize] = x26 - x27 - x52 * pr4 - x16 * pr19 - d3 * x58 + rf * (x91 + x92 - x93);
+    let pr55 = u7 * x4;
     du[36usize] = u3 * (x17 - x59)
-        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - u7 * x4 * x144)
-        - u5 * rf * x5 * x7 * x118;
-    du[37usize] = -(x4 * (2.0 * x80 + u3 * x3 * x37)
+        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
+    du[37usize] = -(x4 * (2.0 * x80 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
-            * (x2 * x11 * x64 * ir0.powi(3i32) - u4 * x3 * ir0
-                - x4 * x7
-                    * (x3 * x99
-                        - x2
-                            * (x211 + x212 + u5 * x2 * x11 * ir0.powi(3i32)
-                                + u7 * x4 * x146)) + u7 * x5 * x69));
+            * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
+                - (x3 * x99
+                    - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
+                    * pr0 + x69 * pr36));
     du[38usize] = 0.0;
     du[39usize] = -(rf
         * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
-            + u8 * x155 - u5 * (x147 - x2 * x9 * x11 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x44 - x45) - u5 * x5 * x130);
+            + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x44 - x45) - x130 * pr2);
     du[40usize] = rf * (x94 - x95);
     du[41usize] = 0.0;
     du[42usize] = 0.0;
@@ -8814,29 +9310,27 @@ pub fn acceleration_constraint_jacobian(
     du[44usize] = x49;
     du[45usize] = x47;
     du[46usize] = -(x24 + x25 + x104 - x4 * x98);
-    du[47usize] = -(u7 * d3 * x11
+    du[47usize] = -(x11 * pr25
         - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
         + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
-        + rf * (x172 + x173 - x4 * x7 * x213 + u7 * x145));
+        + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
     du[48usize] = -(x4
         * (rf
-            * (x2 * x7 * (u7 * x149 + u4 * x11 * ir0.powi(3i32) - x4 * x7 * x217)
-                + u7 * (x13 - x150)) - u3 * d2 - u4 * x2 * x29
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - u4 * x2 * x135
-        - u4 * rf * x2 * x3 * x4 * x6 * x7 * x122
-        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * rf * x7 * ir0));
+            * ((u7 * x149 + u4 * x11 * ir0.powi(3i32) - x217 * pr0) * pr7
+                + u7 * (x13 - x150)) - u3 * d2 - x29 * pr4
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x135 * pr4 - pr8 * pr101
+        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
     du[49usize] = 0.0;
     du[50usize] = -(rf
-        * (x5 * x11 * x64 * ir0.powi(3i32) - x101 - x102 - x103
-            + x4 * (x100 - x219 - x220) - u4 * x9 * x11 * ir0.powi(3i32) - u7 * x153)
-        + d3 * (x77 + x78 + x112 + u3 * x4 * x7) + x3 * x221 + u4 * x2 * x5 * x130);
-    du[51usize] = rf
-        * (x4 * (u7 * x6 * ir0 + x7 * x11 * x64 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
+        * (x5 * pr14 * ir0.powi(3i32) - x101 - x102 - x103 + x4 * (x100 - x219 - x220)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x77 + x78 + x112 + u3 * pr0)
+        + x3 * x221 + pr4 * pr29);
+    du[51usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[52usize] = 0.0;
     du[53usize] = 0.0;
     du[54usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 730 operations.
+/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 720 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
     m: &[f64; NU * NU],
@@ -9093,49 +9587,48 @@ pub fn constrained_accelerations(
         - elimination_75 * elimination_77.powi(2i32);
     let i1 = 1.0 / elimination_82;
     let elimination_83 = i1;
+    let pr0 = elimination_75 * elimination_77;
     let elimination_84 = elimination_83
         * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x6
             + elimination_63 * x8 + elimination_53 * x10 + elimination_58 * x18
-            - elimination_75 * elimination_77 * elimination_78);
+            - elimination_78 * pr0);
     let elimination_85 = elimination_83
         * (m_0_8_ * elimination_68 + m_1_8_ * elimination_63 + m_2_8_ * elimination_53
-            - elimination_75 * elimination_77 * elimination_79);
+            - elimination_79 * pr0);
     let elimination_86 = elimination_83
         * (m_0_9_ * elimination_68 + m_1_9_ * elimination_63 + m_2_9_ * elimination_53
-            - elimination_75 * elimination_77 * elimination_80);
+            - elimination_80 * pr0);
     let elimination_87 = elimination_83
         * (m_0_10_ * elimination_68 + m_1_10_ * elimination_63 + m_2_10_ * elimination_53
-            - elimination_75 * elimination_77 * elimination_81);
+            - elimination_81 * pr0);
     let elimination_88 = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33
         - elimination_75 * elimination_78.powi(2i32)
         - elimination_82 * elimination_84.powi(2i32);
     let i2 = 1.0 / elimination_88;
     let elimination_89 = i2;
+    let pr1 = elimination_75 * elimination_78;
+    let pr2 = elimination_82 * elimination_84;
     let elimination_90 = elimination_89
         * (m_0_8_ * elimination_69 + m_1_8_ * elimination_64 + m_2_8_ * elimination_54
-            + m_4_8_ * elimination_73 - elimination_75 * elimination_78 * elimination_79
-            - elimination_82 * elimination_84 * elimination_85);
+            + m_4_8_ * elimination_73 - elimination_79 * pr1 - elimination_85 * pr2);
     let elimination_91 = elimination_89
         * (m_0_9_ * elimination_69 + m_1_9_ * elimination_64 + m_2_9_ * elimination_54
-            + m_4_9_ * elimination_73 - elimination_75 * elimination_78 * elimination_80
-            - elimination_82 * elimination_84 * elimination_86);
+            + m_4_9_ * elimination_73 - elimination_80 * pr1 - elimination_86 * pr2);
     let elimination_92 = elimination_89
         * (m_0_10_ * elimination_69 + m_1_10_ * elimination_64 + m_2_10_ * elimination_54
-            + m_4_10_ * elimination_73 - elimination_75 * elimination_78 * elimination_81
-            - elimination_82 * elimination_84 * elimination_87);
+            + m_4_10_ * elimination_73 - elimination_81 * pr1 - elimination_87 * pr2);
     let elimination_93 = m_8_8_ - elimination_75 * elimination_79.powi(2i32)
         - elimination_82 * elimination_85.powi(2i32)
         - elimination_88 * elimination_90.powi(2i32);
     let i3 = 1.0 / elimination_93;
     let elimination_94 = i3;
+    let pr3 = elimination_75 * elimination_79;
+    let pr4 = elimination_82 * elimination_85;
+    let pr5 = elimination_88 * elimination_90;
     let elimination_95 = elimination_94
-        * (m_8_9_ - elimination_75 * elimination_79 * elimination_80
-            - elimination_82 * elimination_85 * elimination_86
-            - elimination_88 * elimination_90 * elimination_91);
+        * (m_8_9_ - elimination_80 * pr3 - elimination_86 * pr4 - elimination_91 * pr5);
     let elimination_96 = elimination_94
-        * (m_8_10_ - elimination_75 * elimination_79 * elimination_81
-            - elimination_82 * elimination_85 * elimination_87
-            - elimination_88 * elimination_90 * elimination_92);
+        * (m_8_10_ - elimination_81 * pr3 - elimination_87 * pr4 - elimination_92 * pr5);
     let elimination_97 = m_9_9_ - elimination_75 * elimination_80.powi(2i32)
         - elimination_82 * elimination_86.powi(2i32)
         - elimination_88 * elimination_91.powi(2i32)

@@ -428,18 +428,18 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 529usize),
-        ("forcing", 1011usize),
-        ("constraint_matrix", 137usize),
-        ("constraint_bias", 382usize),
-        ("state_terms", 1860usize),
-        ("outputs", 632usize),
-        ("holonomic", 31usize),
-        ("holonomic_jacobian", 82usize),
-        ("dynamics_jacobian", 6632usize),
-        ("velocity_constraint_jacobian", 623usize),
-        ("acceleration_constraint_jacobian", 2478usize),
-        ("constrained_accelerations", 542usize),
+        ("mass_matrix", 472usize),
+        ("forcing", 904usize),
+        ("constraint_matrix", 129usize),
+        ("constraint_bias", 333usize),
+        ("state_terms", 1648usize),
+        ("outputs", 567usize),
+        ("holonomic", 30usize),
+        ("holonomic_jacobian", 78usize),
+        ("dynamics_jacobian", 5751usize),
+        ("velocity_constraint_jacobian", 536usize),
+        ("acceleration_constraint_jacobian", 2038usize),
+        ("constrained_accelerations", 541usize),
     ],
     components: &["whipple", "lateral", "gyro"],
     roles: Roles {
@@ -869,7 +869,7 @@ pub fn kinematics_jacobian(
     du[79usize] = 0.0;
     du[80usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 529 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 472 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let q3 = q[2usize];
@@ -911,10 +911,15 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr10 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr10;
+    let pr0 = x3 * x7;
+    let pr5 = x2 * x6;
+    let x9 = pr0 - x5 * pr5;
+    let pr23 = x5 * pr0;
+    let x10 = pr5 - pr23;
+    let pr9 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr9;
     let x12 = d3 * x8;
     let x13 = d1 * x5;
     let x14 = d2 * x4;
@@ -932,85 +937,102 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x26 = x5 * x25;
     let x27 = x14 - x26;
     let x28 = d2 * x5 + x4 * x25;
-    let x29 = x0 * x27 - x1 * x3 * x28;
-    let x30 = x1 * x27 + x0 * x3 * x28;
+    let pr4 = x1 * x3;
+    let x29 = x0 * x27 - x28 * pr4;
+    let pr3 = x0 * x3;
+    let x30 = x1 * x27 + x28 * pr3;
     let x31 = x28.powi(2i32);
     let x32 = x27.powi(2i32) + x31;
     let x33 = ic31 * x5;
     let x34 = ic31 * x4;
     let x35 = id22 * x3;
     let x36 = ie11 * x9;
-    let x37 = ie31 * x2 * x4;
+    let pr7 = x2 * x4;
+    let x37 = ie31 * pr7;
     let x38 = ie31 * x9;
-    let x39 = ie33 * x2 * x4;
-    let x40 = ie11 * x4 * x6;
+    let x39 = ie33 * pr7;
+    let pr11 = x4 * x6;
+    let x40 = ie11 * pr11;
     let x41 = ie31 * x5;
-    let x42 = ie31 * x4 * x6;
+    let x42 = ie31 * pr11;
     let x43 = if22 * x11;
     let x44 = x11 * ig22;
-    let x45 = -(x4 * x7 * ig22);
+    let pr1 = x4 * x7;
+    let x45 = -(ig22 * pr1);
     let x46 = x6 * ig22;
     let x47 = mc + md + me + mf + mg;
     let x48 = x43 + x44;
     let x49 = if22 + ig22;
     let x50 = x34 - ic11 * x5;
     let x51 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
-    let x52 = d1 + x6 * x23;
+    let pr24 = x6 * x23;
+    let x52 = d1 + pr24;
     let x53 = x5 * x22 + x4 * x52;
     let x54 = x12 + x3 * (rr + x13 - x14);
     let x55 = x1 * x28 + x0 * x54;
-    let x56 = -(rr * md * x0 * x3 + mc * (x1 * x15 + x0 * x3 * x19)
-        + me * (x0 * x51 + x1 * x53) + mf * x55 + mg * x55);
+    let pr8 = rr * md;
+    let x56 = -(pr3 * pr8 + mc * (x1 * x15 + x19 * pr3) + me * (x0 * x51 + x1 * x53)
+        + mf * x55 + mg * x55);
     let x57 = x5 * x52;
     let x58 = rr - x24 + x57;
-    let x59 = x3 * x7 * x23 - x2 * x58;
+    let pr18 = x2 * x58;
+    let x59 = x23 * pr0 - pr18;
     let x60 = rr - x14 + x26;
-    let x61 = d3 * x3 * x7 - x2 * x60;
-    let x62 = mc * x19 + rr * md;
+    let pr12 = d3 * pr0;
+    let pr19 = x2 * x60;
+    let x61 = pr12 - pr19;
+    let pr13 = mc * x19;
+    let x62 = pr13 + pr8;
     let x63 = mf + mg;
-    let x64 = x1 * x61 * x63 + me * x1 * x59 - x1 * x2 * x62;
+    let pr25 = x61 * x63;
+    let pr15 = me * x59;
+    let pr20 = x2 * x62;
+    let x64 = x1 * pr25 + x1 * pr15 - x1 * pr20;
     let x65 = x24 - x57;
-    let x66 = mc * (x0 * x18 - x1 * x3 * x15) + mf * x29 + mg * x29
-        + me * (x0 * x65 - x1 * x3 * x53);
-    let x67 = x3 * x5 * x7 * x23 - x2 * x6 * x23;
-    let x68 = -(me * (x0 * x4 * x7 * x23 - x1 * x67)
-        + d3 * (x0 * x4 * x7 + x1 * x10) * x63);
+    let x66 = mc * (x0 * x18 - x15 * pr4) + mf * x29 + mg * x29
+        + me * (x0 * x65 - x53 * pr4);
+    let x67 = x23 * pr23 - x23 * pr5;
+    let pr16 = x0 * pr1;
+    let pr2 = d3 * x63;
+    let x68 = -(me * (x23 * pr16 - x1 * x67) + (pr16 + x1 * x10) * pr2);
     let x69 = x0 * x28 - x1 * x54;
-    let x70 = -(rr * md * x1 * x3 - mc * (x0 * x15 - x1 * x3 * x19)
-        - me * (x0 * x53 - x1 * x51) - mf * x69 - mg * x69);
-    let x71 = x0 * x2 * x62 - me * x0 * x59 - x0 * x61 * x63;
-    let x72 = mc * (x1 * x18 + x0 * x3 * x15) + mf * x30 + mg * x30
-        + me * (x1 * x65 + x0 * x3 * x53);
-    let x73 = d3 * (x0 * x10 - x1 * x4 * x7) * x63
-        - me * (x1 * x4 * x7 * x23 + x0 * x67);
+    let x70 = -(pr4 * pr8 - mc * (x0 * x15 - x19 * pr4) - me * (x0 * x53 - x1 * x51)
+        - mf * x69 - mg * x69);
+    let x71 = x0 * pr20 - x0 * pr15 - x0 * pr25;
+    let x72 = mc * (x1 * x18 + x15 * pr3) + mf * x30 + mg * x30
+        + me * (x1 * x65 + x53 * pr3);
+    let pr17 = x1 * pr1;
+    let x73 = (x0 * x10 - pr17) * pr2 - me * (x23 * pr17 + x0 * x67);
     let x74 = x53.powi(2i32);
     let x75 = x31 + x54.powi(2i32);
     let x76 = x2 * (x33 - ic33 * x4);
     let x77 = if11 + ig11;
-    let x78 = x2 * x28 * x60 - d3 * x3 * x7 * x28;
+    let x78 = x28 * pr19 - x28 * pr12;
     let x79 = x36 + x37 + if11 * x9 + x9 * ig11;
     let x80 = ie22 * x11 + x43 + x44;
-    let x81 = mc * x2 * x15 * x19 + x4 * (x2 * x50 + x6 * x79 + x2 * x5 * x77 - x7 * x80)
-        + x5 * (x38 + x39 - x76) + me * (x2 * x53 * x58 - x3 * x7 * x23 * x53) + mf * x78
-        + mg * x78;
+    let pr6 = x23 * x53;
+    let x81 = x2 * x15 * pr13 + x4 * (x2 * x50 + x6 * x79 + x77 * pr9 - x7 * x80)
+        + x5 * (x38 + x39 - x76) + me * (x53 * pr18 - pr0 * pr6) + mf * x78 + mg * x78;
     let x82 = x3 * x28.powi(2i32) - x27 * x54;
     let x83 = x6 * x80 + x7 * x79 + x3 * (ic22 + id22)
         + mc * (x3 * x15.powi(2i32) - x3 * x18 * x19)
         + me * (x3 * x53.powi(2i32) - x51 * x65) + mf * x82 + mg * x82;
     let x84 = ie33 + if11 + ig11;
-    let x85 = x38 + x2 * x4 * x84
-        + d3 * x63 * (x7 * (x4 * x54 - x3 * x5 * x28) + x2 * x6 * x28)
-        + me * (x7 * (x4 * x23 * x51 - x3 * x5 * x23 * x53) + x2 * x6 * x23 * x53);
+    let pr21 = x4 * x23;
+    let x85 = x38 + x84 * pr7 + (x7 * (x4 * x54 - x28 * pr10) + x28 * pr5) * pr2
+        + me * (x7 * (x51 * pr21 - pr6 * pr10) + pr5 * pr6);
     let x86 = d3.powi(2i32) * x7.powi(2i32) + x60.powi(2i32);
     let x87 = ie22 + if22 + ig22;
+    let pr14 = me * x7;
     let x88 = x7
         * (x40 + x41 - d3 * (mf * x28 + mg * x28)
-            - x4 * x6 * (ie22 - if11 + if22 - ig11 + ig22)) - me * x7 * x23 * x53;
-    let x89 = x42 + x5 * x84 + d3 * x63 * (d3 * x5 * x7.powi(2i32) + x6 * x60)
-        + me * (x6 * x23 * x58 + x5 * x7.powi(2i32) * x23.powi(2i32));
-    let x90 = -(x4 * x7 * x49);
-    let x91 = ie31 * x7 - me * x7 * (x4 * x23 * x65 + x5 * x23 * x53)
-        - d3 * x7 * x63 * (x4 * x27 + x5 * x28);
+            - (ie22 - if11 + if22 - ig11 + ig22) * pr11) - pr6 * pr14;
+    let pr22 = x5 * x7.powi(2i32);
+    let x89 = x42 + x5 * x84 + (d3 * pr22 + x6 * x60) * pr2
+        + me * (x58 * pr24 + x23.powi(2i32) * pr22);
+    let x90 = -(x49 * pr1);
+    let x91 = ie31 * x7 - (x65 * pr21 + x5 * pr6) * pr14
+        - x7 * (x4 * x27 + x5 * x28) * pr2;
     let x92 = x6 * x49;
     m[0usize] = x47;
     m[1usize] = 0.0;
@@ -1034,7 +1056,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[19usize] = x70;
     m[20usize] = x9 * (x36 + x37) + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32) + x9.powi(2i32) * ig11 + x11.powi(2i32) * ig22
-        + x2 * (x4 * (x38 + x39 - x76 + x2 * x4 * x77) - x2 * x5 * x50 + id11 * x2)
+        + x2 * (x4 * (x38 + x39 - x76 + x77 * pr7) - x50 * pr9 + id11 * x2)
         + x3.powi(2i32) * (ic22 + id22 + x21)
         + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x51.powi(2i32) + x74)
         + mf * x75 + mg * x75;
@@ -1106,7 +1128,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[79usize] = ig22;
     m[80usize] = ig22;
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 1011 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 904 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1169,10 +1191,15 @@ pub fn forcing(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr11 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr11;
+    let pr37 = x3 * x7;
+    let pr19 = x2 * x6;
+    let x9 = pr37 - x5 * pr19;
+    let x10 = pr19 - x7 * pr11;
+    let pr36 = x3 * x6;
+    let pr20 = x5 * x7;
+    let x11 = pr36 + x2 * pr20;
     let x12 = d2 * x5;
     let x13 = d3 * x8;
     let x14 = d1 * x5;
@@ -1182,24 +1209,31 @@ pub fn forcing(
     let x18 = l1 * x5;
     let x19 = x17 - x18;
     let x20 = rr - x17 + x18;
-    let x21 = l3 * x4 * x6;
+    let pr26 = l3 * x6;
+    let x21 = x4 * pr26;
     let x22 = l4 * x5;
     let x23 = l3 * x8;
     let x24 = l4 * x4;
-    let x25 = l3 * x5 * x6;
+    let x25 = x5 * pr26;
     let x26 = d2 + l4;
     let x27 = d3 + l3;
     let x28 = x4 * x26;
-    let x29 = u5 * d2 * x5;
-    let x30 = d1 + d3 * x6;
+    let pr3 = u5 * x5;
+    let x29 = d2 * pr3;
+    let pr18 = d3 * x6;
+    let x30 = d1 + pr18;
     let x31 = x5 * x30;
     let x32 = x15 - x31;
     let x33 = x4 * x30;
     let x34 = x12 + x33;
-    let x35 = u3 * x3;
-    let x36 = u3 * x2 * x4;
-    let x37 = u4 * x5;
-    let x38 = u3 * x2 * x5 - u4 * x4;
+    let pr8 = u3 * x3;
+    let x35 = pr8;
+    let pr1 = u3 * x2;
+    let x36 = x4 * pr1;
+    let pr6 = u4 * x5;
+    let x37 = pr6;
+    let pr0 = u4 * x4;
+    let x38 = x5 * pr1 - pr0;
     let x39 = x36 + x37;
     let x40 = u5 + x35;
     let x41 = x5 * x38 + x4 * x39;
@@ -1208,21 +1242,24 @@ pub fn forcing(
     let x44 = ic31 * x39 - ic11 * x38;
     let x45 = ic33 * x39 - ic31 * x38;
     let x46 = x40 * x45;
-    let x47 = ic22 * x39 * x40;
+    let pr28 = ic22 * x40;
+    let x47 = x39 * pr28;
     let x48 = x39 * x44;
     let x49 = x38 * x45;
     let x50 = u5 + u6 + x35;
-    let x51 = id22 * x39 * x50;
+    let pr29 = id22 * x50;
+    let x51 = x39 * pr29;
     let x52 = u3 * x11;
-    let x53 = u4 * x4 * x7;
+    let x53 = x7 * pr0;
     let x54 = u5 * x6;
-    let x55 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
+    let x55 = u3 * x9 + x6 * pr0 + u5 * x7;
     let x56 = x52 - x53 + x54;
     let x57 = u7 + x36 + x37;
     let x58 = x5 * x57;
     let x59 = x8 * x55;
     let x60 = x10 * x56;
-    let x61 = x3 * x4 * x57;
+    let pr5 = x3 * x4;
+    let x61 = x57 * pr5;
     let x62 = x7 * x55;
     let x63 = x6 * x56;
     let x64 = x4 * x57;
@@ -1232,26 +1269,31 @@ pub fn forcing(
     let x68 = ie11 * x55 + ie31 * x57;
     let x69 = ie31 * x55 + ie33 * x57;
     let x70 = x56 * x69;
-    let x71 = ie22 * x56 * x57;
+    let pr30 = ie22 * x56;
+    let x71 = x57 * pr30;
     let x72 = x57 * x68;
     let x73 = x55 * x69;
-    let x74 = ie22 * x55 * x56;
+    let x74 = x55 * pr30;
     let x75 = x56 * x68;
     let x76 = u8 + x52 - x53 + x54;
     let x77 = x10 * x76;
     let x78 = x6 * x76;
     let x79 = x65 - x7 * x76;
-    let x80 = if22 * x57 * x76;
-    let x81 = if22 * x55 * x76;
+    let pr31 = if22 * x76;
+    let x80 = x57 * pr31;
+    let x81 = x55 * pr31;
     let x82 = u8 + u9 + x52 - x53 + x54;
     let x83 = x10 * x82;
     let x84 = x6 * x82;
     let x85 = x65 - x7 * x82;
-    let x86 = ig22 * x57 * x82;
-    let x87 = ig22 * x55 * x82;
+    let pr41 = ig22 * x82;
+    let x86 = x57 * pr41;
+    let x87 = x55 * pr41;
     let x88 = rr - x4 * d5 + x5 * d4;
-    let x89 = u5 * x4 * x30;
-    let x90 = d1 + x6 * x27;
+    let pr2 = u5 * x4;
+    let x89 = x30 * pr2;
+    let pr12 = x6 * x27;
+    let x90 = d1 + pr12;
     let x91 = x5 * x26 + x4 * x90;
     let x92 = rr + x14 - x15;
     let x93 = x3 * x92;
@@ -1260,167 +1302,180 @@ pub fn forcing(
     let x96 = rr - x28 + x95;
     let x97 = rr - x15 + x31;
     let x98 = mf + mg;
-    let x99 = u3 * (rr * x3 - x3 * x19) - 2.0 * (u5 * x19);
-    let x100 = u4.powi(2i32) * x20 + u3 * x3 * x99 - u5.powi(2i32) * x19;
-    let x101 = u3
-        * (u3 * x16 + 2.0 * (u5 * x3 * x16) - u4 * x2 * x19 + x2 * (u4 * rr + u4 * x20))
+    let pr9 = rr * x3;
+    let x99 = u3 * (pr9 - x3 * x19) - 2.0 * (u5 * x19);
+    let x100 = u4.powi(2i32) * x20 + x99 * pr8 - u5.powi(2i32) * x19;
+    let pr23 = u5 * x3;
+    let pr10 = u4 * x2;
+    let pr14 = u4 * rr;
+    let x101 = u3 * (u3 * x16 + 2.0 * (x16 * pr23) - x19 * pr10 + x2 * (pr14 + u4 * x20))
         + u5.powi(2i32) * x16;
-    let x102 = 2.0 * (u4 * u5 * x16) - u3 * x2 * x99;
-    let x103 = x3 * x100 - x2 * x102;
+    let x102 = 2.0 * (u4 * u5 * x16) - x99 * pr1;
+    let pr38 = x3 * x100;
+    let x103 = pr38 - x2 * x102;
     let x104 = u3.powi(2i32) + u4.powi(2i32);
     let x105 = rr - x15 - x24 + x25 + x31;
     let x106 = u7 * d3 + u7 * x27;
     let x107 = u5 * x32;
-    let x108 = u7 * l3 * x4 * x7 - u5 * (x24 - x25)
-        + u3 * (x13 + x23 - l4 * x3 * x4 + x93) - u5 * x4 * x26 + u5 * x5 * x90
-        + x4 * x7 * x106 - x107;
-    let x109 = u5 * x26 - 2.0 * (u7 * x7 * x27);
-    let x110 = u5.powi(2i32) * x90 + u7.powi(2i32) * x6 * x27;
-    let x111 = u4 * (u4 * x105 + 2.0 * (u7 * x6 * x27)) + x5 * x110 + u3 * x3 * x108
-        - u5 * x4 * x109;
+    let pr17 = u7 * x4;
+    let x108 = l3 * x7 * pr17 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr5 + x93)
+        - x26 * pr2 + x90 * pr3 + x4 * x7 * x106 - x107;
+    let pr7 = x7 * x27;
+    let x109 = u5 * x26 - 2.0 * (u7 * pr7);
+    let x110 = u5.powi(2i32) * x90 + u7.powi(2i32) * pr12;
+    let x111 = u4 * (u4 * x105 + 2.0 * (u7 * pr12)) + x5 * x110 + x108 * pr8
+        - x109 * pr2;
     let x112 = u7 * x5;
     let x113 = u4 + x112;
-    let x114 = u5 * x4 * x6 - x7 * x113;
+    let x114 = x6 * pr2 - x7 * x113;
     let x115 = x3 * x114;
     let x116 = u7 + x37;
-    let x117 = x2 * x6 * x116;
+    let x117 = x116 * pr19;
     let x118 = x115 + x117;
-    let x119 = u5 * x5 * x26;
-    let x120 = u5 * x4 * x90;
-    let x121 = u4 * x2 * x92;
-    let x122 = u5 * x3 * (d1 * x4 + x12);
+    let x119 = x26 * pr3;
+    let x120 = x90 * pr2;
+    let x121 = x92 * pr10;
+    let x122 = (d1 * x4 + x12) * pr23;
+    let pr22 = u4 * x3;
+    let pr24 = u7 * x10;
     let x123 = u3
-        * (l3 * x118 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * (x12 + x21 + x22 + x33)
-            + u4 * x2 * x105 - u4 * x3 * x7 * x27 + x3 * (x119 + x120) + x121 + x122
-            + d3 * x118 + u7 * x10 * x27) + x4 * x110 + u5 * x5 * x109;
+        * (l3 * x118 - l4 * (x2 * pr0 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
+            + x105 * pr10 - pr7 * pr22 + x3 * (x119 + x120) + x121 + x122 + d3 * x118
+            + x27 * pr24) + x4 * x110 + x109 * pr3;
     let x124 = u5 * x34;
-    let x125 = u3 * x2 * x108 + u7.powi(2i32) * x7 * x27
+    let x125 = x108 * pr1 + u7.powi(2i32) * pr7
         + u4
-            * (u7 * l3 * x5 * x7 + u4 * x7 * x27 - x119 - x120 - u5 * (x21 + x22) - x124
-                + x5 * x7 * x106);
-    let x126 = x3 * x111 + x2 * x125;
-    let x127 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) - u5 * x5 * x30 + x107
-        - u3 * x94;
-    let x128 = u5 * d2 - 2.0 * (u7 * d3 * x7);
-    let x129 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x30;
-    let x130 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x97) + x5 * x129 - u3 * x3 * x127
-        - u5 * x4 * x128;
-    let x131 = x4 * x129 + u5 * x5 * x128
+            * (u7 * l3 * pr20 + u4 * pr7 - x119 - x120 - u5 * (x21 + x22) - x124
+                + x106 * pr20);
+    let pr39 = x3 * x111;
+    let x126 = pr39 + x2 * x125;
+    let pr4 = d3 * x7;
+    let x127 = d2 * pr2 - 2.0 * (pr4 * pr17) - x30 * pr3 + x107 - u3 * x94;
+    let x128 = u5 * d2 - 2.0 * (u7 * pr4);
+    let x129 = u7.powi(2i32) * pr18 + u5.powi(2i32) * x30;
+    let x130 = u4 * (2.0 * (u7 * pr18) + u4 * x97) + x5 * x129 - x127 * pr8 - x128 * pr2;
+    let x131 = x4 * x129 + x128 * pr3
         - u3
-            * (u4 * d3 * x3 * x7 - x121 - x122 - u3 * x34 - u4 * x2 * x97
-                - x3 * (x29 + x89) - d3 * (x115 + x117 + u7 * x10));
-    let x132 = u7.powi(2i32) * d3 * x7
-        - u4 * (x29 + x89 + x124 - d3 * x7 * (u4 + 2.0 * x112)) - u3 * x2 * x127;
-    let x133 = x3 * x130 + x2 * x132;
+            * (pr4 * pr22 - x121 - x122 - u3 * x34 - x97 * pr10 - x3 * (x29 + x89)
+                - d3 * (x115 + x117 + pr24));
+    let x132 = u7.powi(2i32) * pr4 - u4 * (x29 + x89 + x124 - (u4 + 2.0 * x112) * pr4)
+        - x127 * pr1;
+    let pr40 = x3 * x130;
+    let x133 = pr40 + x2 * x132;
     let x134 = x1 * x133 - x0 * x131;
-    let x135 = x94 * x131 - x3 * x34 * x130 - x2 * x34 * x132;
+    let pr34 = x2 * x34;
+    let x135 = x94 * x131 - x34 * pr40 - x132 * pr34;
     let x136 = x3 * x41;
     let x137 = u4 + x5 * x39 - x4 * x38;
     let x138 = u5 * x2;
     let x139 = x2 * x40 - x136 + x138;
-    let x140 = x3 * x5 * x137;
+    let x140 = x137 * pr11;
     let x141 = 2.0 * u5 + x35;
-    let x142 = x42 - u3 * (x4 * x139 - x140) - u4 * x5 * x141;
-    let x143 = x3 * x4 * x137;
-    let x144 = x43 - u3 * (x143 + x5 * x139) + u4 * x4 * x141;
+    let x142 = x42 - u3 * (x4 * x139 - x140) - x141 * pr6;
+    let x143 = x137 * pr5;
+    let x144 = x43 - u3 * (x143 + x5 * x139) + x141 * pr0;
     let x145 = ic11 * x142;
     let x146 = ic31 * x144;
-    let x147 = u4 * x41 - u3 * x2 * x137;
+    let x147 = u4 * x41 - x137 * pr1;
     let x148 = x2 * x50 - x136 + x138;
     let x149 = 2.0 * u5 + u6 + x35;
-    let x150 = id11 * (x42 - u4 * x5 * x149 + u3 * (x140 - x4 * x148) + x39 * x50);
-    let x151 = x3 * x6 * x116;
+    let x150 = id11 * (x42 - x149 * pr6 + u3 * (x140 - x4 * x148) + x39 * x50);
+    let x151 = x116 * pr36;
     let x152 = x2 * x114;
     let x153 = x4 * x66;
     let x154 = x58 + x153;
     let x155 = u5 * (2.0 * u7 + x36);
-    let x156 = u3 * x4 * (x59 + x60 - x61) + u4 * x5 * (x62 + x63) - x155;
-    let x157 = u7 * x4;
+    let pr13 = u3 * x4;
+    let x156 = (x59 + x60 - x61) * pr13 + (x62 + x63) * pr6 - x155;
+    let x157 = pr17;
     let x158 = x64 - x5 * x66 + x157;
-    let x159 = u7 * x56 - u3 * (x151 - x152 + x8 * x154) + u4 * x7 * x158 + x6 * x156;
-    let x160 = u5 * x66
-        + u3 * (x3 * x4 * (u4 + x58 + x153) + x5 * (x59 + x60 - x61 + x138))
-        - u4 * x4 * (u5 + x62 + x63);
+    let pr16 = u4 * x7;
+    let x159 = u7 * x56 - u3 * (x151 - x152 + x8 * x154) + x158 * pr16 + x6 * x156;
+    let x160 = u5 * x66 + u3 * ((u4 + x58 + x153) * pr5 + x5 * (x59 + x60 - x61 + x138))
+        - (u5 + x62 + x63) * pr0;
     let x161 = ie31 * x160;
     let x162 = ie11 * x159;
-    let x163 = x2 * (x6 * x113 + u5 * x4 * x7);
-    let x164 = x3 * x7 * x116;
-    let x165 = ie22
-        * (x67 + x7 * x156 + u3 * (x163 - x164 + x10 * x154) - u4 * x6 * x158);
+    let x163 = x2 * (x6 * x113 + x7 * pr2);
+    let x164 = x116 * pr37;
+    let pr15 = u4 * x6;
+    let x165 = ie22 * (x67 + x7 * x156 + u3 * (x163 - x164 + x10 * x154) - x158 * pr15);
     let x166 = ie33 * x160;
     let x167 = ie31 * x159;
     let x168 = x4 * x79;
     let x169 = x58 + x168;
-    let x170 = u3 * x4 * (x59 - x61 + x77) + u4 * x5 * (x62 + x78) - x155;
+    let x170 = (x59 - x61 + x77) * pr13 + (x62 + x78) * pr6 - x155;
     let x171 = x64 + x157 - x5 * x79;
     let x172 = if11
-        * (u7 * x76 - u3 * (x151 - x152 + x8 * x169) + u4 * x7 * x171 + x6 * x170
+        * (u7 * x76 - u3 * (x151 - x152 + x8 * x169) + x171 * pr16 + x6 * x170
             - x57 * x76);
-    let x173 = x67 + x7 * x170 + u3 * (x163 - x164 + x10 * x169) - u4 * x6 * x171;
+    let x173 = x67 + x7 * x170 + u3 * (x163 - x164 + x10 * x169) - x171 * pr15;
     let x174 = if11
-        * (u5 * x79 + u3 * (x3 * x4 * (u4 + x58 + x168) + x5 * (x59 - x61 + x77 + x138))
-            - u4 * x4 * (u5 + x62 + x78) + x55 * x76);
+        * (u5 * x79 + u3 * ((u4 + x58 + x168) * pr5 + x5 * (x59 - x61 + x77 + x138))
+            - (u5 + x62 + x78) * pr0 + x55 * x76);
     let x175 = x4 * x85;
     let x176 = x58 + x175;
-    let x177 = u3 * x4 * (x59 - x61 + x83) + u4 * x5 * (x62 + x84) - x155;
+    let x177 = (x59 - x61 + x83) * pr13 + (x62 + x84) * pr6 - x155;
     let x178 = x64 + x157 - x5 * x85;
     let x179 = ig11
-        * (u7 * x82 - u3 * (x151 - x152 + x8 * x176) + u4 * x7 * x178 + x6 * x177
+        * (u7 * x82 - u3 * (x151 - x152 + x8 * x176) + x178 * pr16 + x6 * x177
             - x57 * x82);
-    let x180 = x67 + x7 * x177 + u3 * (x163 - x164 + x10 * x176) - u4 * x6 * x178;
+    let x180 = x67 + x7 * x177 + u3 * (x163 - x164 + x10 * x176) - x178 * pr15;
     let x181 = ig11
-        * (u5 * x85 + u3 * (x3 * x4 * (u4 + x58 + x175) + x5 * (x59 - x61 + x83 + x138))
-            - u4 * x4 * (u5 + x62 + x84) + x55 * x82);
-    let x182 = x40 * x44 + ic22 * x38 * x40 + id22 * x38 * x50 - x74 + x75 - x81 - x87
-        - ic31 * x142 - ic33 * x144
-        - id11 * (x43 - u3 * (x143 + x5 * x148) + u4 * x4 * x149 + x38 * x50) + x166
-        + x167 + x174 + x181;
+        * (u5 * x85 + u3 * ((u4 + x58 + x175) * pr5 + x5 * (x59 - x61 + x83 + x138))
+            - (u5 + x62 + x84) * pr0 + x55 * x82);
+    let x182 = x40 * x44 + x38 * pr28 + x38 * pr29 - x74 + x75 - x81 - x87 - ic31 * x142
+        - ic33 * x144 - id11 * (x43 - u3 * (x143 + x5 * x148) + x149 * pr0 + x38 * x50)
+        + x166 + x167 + x174 + x181;
     let x183 = id22 * x147;
-    let x184 = d3 * x7 * x130 - x97 * x132;
-    let x185 = d3 * x2 * x7 + x3 * x97;
+    let x184 = x130 * pr4 - x97 * x132;
+    let x185 = x2 * pr4 + x3 * x97;
     let x186 = x70 - x71 - x80 - x86 - x161 - x162 - x172 - x179;
-    let x187 = if22 * x173;
-    let x188 = ig22 * x180;
+    let pr32 = if22 * x173;
+    let x187 = pr32;
+    let pr42 = ig22 * x180;
+    let x188 = pr42;
     let x189 = x72 - x73 + x165 + x187 + x188;
     let x190 = x32 * x131 + x34 * x130;
-    f[0usize] = -(mc * (x1 * x103 - x0 * x101)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x104)
+    let pr43 = pr1 * pr14;
+    let pr21 = x104 * pr9;
+    f[0usize] = -(mc * (x1 * x103 - x0 * x101) - md * (2.0 * (x0 * pr43) - x1 * pr21)
         + me * (x1 * x126 - x0 * x123) + mf * x134 + mg * x134);
     f[1usize] = fcl + x98 * (x1 * x131 + x0 * x133)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x104)
-        + mc * (x1 * x101 + x0 * x103) + me * (x1 * x123 + x0 * x126);
+        + md * (2.0 * (x1 * pr43) + x0 * pr21) + mc * (x1 * x101 + x0 * x103)
+        + me * (x1 * x123 + x0 * x126);
+    let pr33 = x2 * x16;
+    let pr35 = x2 * x91;
     f[2usize] = -(x2
-        * (2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)
+        * (2.0 * (u4 * rr.powi(2i32) * md * pr8)
             - x5 * (x46 - x47 - x51 + x145 + x146 + x150) - x4 * x182)
         + x3 * (x48 + x49 - ic22 * x147 - x183)
-        + mc * (x3 * x20 * x101 + x2 * x16 * x102 - x3 * x16 * x100)
-        + me
-            * ((x13 + x23 + x3 * (rr + x14 - x28)) * x123 - x3 * x91 * x111
-                - x2 * x91 * x125) + mf * x135 + mg * x135
-        + x9 * (x70 - x71 - x161 - x162) + x11 * (x72 - x73 + x165) + if22 * x11 * x173
-        + x11 * ig22 * x180 - fcl * (x0 * (x4 * d4 + x5 * d5) - x1 * x3 * x88)
-        - x9 * (x80 + x172) - x9 * (x86 + x179));
+        + mc * (x3 * x20 * x101 + x102 * pr33 - x16 * pr38)
+        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x123 - x91 * pr39 - x125 * pr35)
+        + mf * x135 + mg * x135 + x9 * (x70 - x71 - x161 - x162)
+        + x11 * (x72 - x73 + x165) + x11 * pr32 + x11 * pr42
+        - fcl * (x0 * (x4 * d4 + x5 * d5) - x1 * x3 * x88) - x9 * (x80 + x172)
+        - x9 * (x86 + x179));
+    let pr27 = mc * x20;
+    let pr25 = rr * md;
     f[3usize] = t4 + x0 * x2 * fcl * x88
-        + g
-            * (x3 * (mc * x20 + rr * md) + me * (x3 * x96 + x2 * x7 * x27) + mf * x185
-                + mg * x185) + x5 * x182 - mc * x20 * x102
-        - rr * md * x2 * (u4.powi(2i32) * rr * x3 - rr * x3 * x104)
-        - me * (x7 * x27 * x111 - x96 * x125) - mf * x184 - mg * x184
+        + g * (x3 * (pr27 + pr25) + me * (x3 * x96 + x2 * pr7) + mf * x185 + mg * x185)
+        + x5 * x182 - x102 * pr27 - x2 * (u4.powi(2i32) * pr9 - pr21) * pr25
+        - me * (x111 * pr7 - x96 * x125) - mf * x184 - mg * x184
         - x4 * (x46 - x47 - x51 + x145 + x146 + x150 - x7 * x189 + x6 * x186);
     f[4usize] = -(x48 + x49
-        - fcl * (d5 * (x1 * x4 + x0 * x3 * x5) - d4 * (x1 * x5 - x0 * x3 * x4))
+        - fcl * (d5 * (x1 * x4 + x0 * pr11) - d4 * (x1 * x5 - x0 * pr5))
         - (ic22 + id22) * x147 - mc * (x19 * x101 + x16 * x100)
         - me * ((x28 - x95) * x123 + x91 * x111) - mf * x190 - mg * x190 + x7 * x186
-        + x6 * x189 + g * (mc * x2 * x16 + me * x2 * x91 + x2 * x34 * x98));
+        + x6 * x189 + g * (mc * pr33 + me * pr35 + x98 * pr34));
     f[5usize] = t6 + x183;
     f[6usize] = t7 - x74 + x75 - x81 - x87 + x166 + x167 + x174 + x181
         + g * (d3 * (mf * x11 + x11 * mg) + me * x11 * x27)
-        - me * (x7 * (x4 * x27 * x123 + x5 * x27 * x111) - x6 * x27 * x125)
+        - me * (x7 * (x4 * x27 * x123 + x5 * x27 * x111) - x125 * pr12)
         - d3 * x98 * (x7 * (x4 * x131 + x5 * x130) - x6 * x132);
     f[7usize] = -(x187 + x188);
     f[8usize] = t9 - x188;
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 137 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let q3 = q[2usize];
@@ -1441,10 +1496,12 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8 - x3 * x6 * x7;
-    let x11 = x3 * x7 - x4 * x6 * x8;
-    let x12 = x4 * x7 + x3 * x6 * x8;
+    let pr3 = x4 * x6;
+    let x9 = x3 * x8 + x7 * pr3;
+    let pr2 = x3 * x6;
+    let x10 = x4 * x8 - x7 * pr2;
+    let x11 = x3 * x7 - x8 * pr3;
+    let x12 = x4 * x7 + x8 * pr2;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
@@ -1453,29 +1510,31 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x16 = d2 * x5;
     let x17 = d3 * x8;
     let x18 = d3 * x7;
-    let x19 = d1 + x18 + rf * x8 * x12 * ir0;
+    let pr0 = rf * x8;
+    let x19 = d1 + x18 + x12 * pr0 * ir0;
     let x20 = x6 * x19;
     let x21 = x4 * (rr + d1 * x6 - x16);
     let x22 = x14 + x5 * x19;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
+    let pr1 = x11 * x12;
     b[3usize] = x15 + x21
         - rf
-            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+            * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x14
             + x5
                 * (d1 + x18
-                    - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                            - 2.0 * (x12 * ir0)))));
+                    - (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        - 2.0 * (x12 * ir0)) * pr0)));
     b[5usize] = 0.0;
+    let pr5 = x10 * x12;
     b[6usize] = d3 * x12
         - rf
-            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x10 * x12 * ir0));
+            * (pr5 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr5 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = x0;
@@ -1498,24 +1557,25 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = -(x15 - rf * x11 * x12 * ir0 + x21);
+    b[29usize] = -(x15 - rf * pr1 * ir0 + x21);
     b[30usize] = 0.0;
     b[31usize] = x16 + rf * x3 * ir0 - x20;
     b[32usize] = 0.0;
-    b[33usize] = -(x5 * (x17 + rf * (x4 * ir0 - x7 * x12 * ir0)));
+    let pr4 = x7 * x12;
+    b[33usize] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
     b[34usize] = rf * x11 * ir0;
     b[35usize] = 0.0;
     b[36usize] = x2;
     b[37usize] = x0;
     b[38usize] = x22;
-    b[39usize] = -(rf * ir0 + x4 * (x17 - rf * x7 * x12 * ir0) - x3 * (rr - x16 + x20));
+    b[39usize] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
     b[40usize] = x4 * x22;
     b[41usize] = 0.0;
     b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[43usize] = rf * x5 * x8 * ir0;
+    b[43usize] = x5 * pr0 * ir0;
     b[44usize] = 0.0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 382 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 333 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -1547,9 +1607,13 @@ pub fn constraint_bias(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x2 * x6 - x3 * x5 * x7;
-    let x10 = x3 * x6 + x2 * x5 * x7;
+    let pr3 = x2 * x7;
+    let pr14 = x3 * x6;
+    let x8 = pr3 + x5 * pr14;
+    let pr2 = x2 * x6;
+    let pr7 = x3 * x7;
+    let x9 = pr2 - x5 * pr7;
+    let x10 = pr14 + x5 * pr3;
     let x11 = -(x10.powi(2i32) - 1.0);
     let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
@@ -1557,81 +1621,89 @@ pub fn constraint_bias(
     let x13 = d2 * x5;
     let x14 = d1 * x5;
     let x15 = d2 * x4;
-    let x16 = d3 * x6;
+    let pr13 = d3 * x6;
+    let x16 = pr13;
     let x17 = u1 * x0;
     let x18 = u2 * x1;
     let x19 = u2 * x0;
     let x20 = u1 * x1;
-    let x21 = d1 + x16 + rf * x7 * x10 * ir0;
+    let pr12 = rf * x10;
+    let x21 = d1 + x16 + x7 * pr12 * ir0;
     let x22 = u5 * d2;
-    let x23 = u7 * d3 * x7;
+    let pr5 = u7 * d3;
+    let pr15 = x7 * pr5;
+    let x23 = pr15;
     let x24 = u4 * x5;
-    let x25 = u5 * x4 * x21;
+    let pr0 = u5 * x4;
+    let x25 = x21 * pr0;
     let x26 = u7 * x5;
     let x27 = u4 + x26;
-    let x28 = u5 * x4 * x6;
+    let x28 = x6 * pr0;
     let x29 = u7 + x24;
-    let x30 = x3 * (x28 - x7 * x27) + x2 * x6 * x29;
-    let x31 = u4 * x2 * (rr + x14 - x15);
+    let x30 = x3 * (x28 - x7 * x27) + x29 * pr2;
+    let pr9 = u4 * x2;
+    let x31 = (rr + x14 - x15) * pr9;
     let x32 = u4 + 2.0 * x26;
-    let x33 = u5 * x4 * x7;
+    let x33 = x7 * pr0;
     let x34 = x6 * x27 + x33;
-    let x35 = x2 * x34 - x3 * x7 * x29;
+    let x35 = x2 * x34 - x29 * pr7;
     let x36 = 2.0 * u7 + x24;
-    let x37 = u5.powi(2i32) * x2 * x5 * x7
-        + u4 * (x3 * (2.0 * x33 + x6 * x32) + x2 * x7 * x36)
-        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x10);
-    let x38 = x3 * x34 + x2 * x7 * x29;
-    let x39 = x35 * ir0 + x10.powi(2i32) * x35 * ir0.powi(3i32);
-    let x40 = rf * (u7 * x6 * x10 * ir0 + x7 * x39);
+    let pr11 = u5.powi(2i32) * x5;
+    let pr6 = u7 * x10;
+    let x37 = pr3 * pr11 + u4 * (x3 * (2.0 * x33 + x6 * x32) + x36 * pr3)
+        - u7 * (2.0 * (pr0 * pr2) - pr6);
+    let x38 = x3 * x34 + x29 * pr3;
+    let pr8 = x10.powi(2i32) * x35;
+    let x39 = x35 * ir0 + pr8 * ir0.powi(3i32);
+    let x40 = rf * (x6 * pr6 * ir0 + x7 * x39);
     let x41 = x23 - x40;
-    let x42 = u7 * x7 * x10 * ir0;
+    let x42 = x7 * pr6 * ir0;
     let x43 = x6 * x39;
+    let pr10 = u5 * x3;
+    let pr17 = x10.powi(2i32) * x35.powi(2i32);
+    let pr16 = x10 * x37;
     bias[0usize] = d3
-        * (u5.powi(2i32) * x2 * x5 * x6
-            + u4 * (x3 * (2.0 * x28 - x7 * x32) + x2 * x6 * x36)
-            + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * (x3 * x7 - x2 * x5 * x6)))
-        + u5.powi(2i32) * x2 * (x14 - x15)
-        + u4 * (x31 + u5 * x3 * (2.0 * x12 + 2.0 * x13))
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x28 - x7 * x32) + x36 * pr2)
+            + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
+        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x31 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x35.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 5.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(3i32))
+            * (x35.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
+                - 5.0 * (pr17 * ir0.powi(3i32))
                 - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x35.powi(2i32) * ir0) - x10 * x37 * ir0.powi(3i32)
-                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (x10 * x37 * ir0));
+                - 2.0 * (x35.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
+                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
     bias[1usize] = u3 * (x19 - x20);
     bias[2usize] = -(u3 * (x17 + x18));
-    bias[3usize] = -(u7.powi(2i32) * d3 * x4 * x6
+    let pr4 = x10 * x35;
+    let pr1 = u5 * x5;
+    bias[3usize] = -(u7.powi(2i32) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (u4 * x2 * ir0 + x3 * x10 * x35 * ir0.powi(3i32) + x42 - x43)
-                    - u5 * x5 * (x3 * ir0 - x6 * x10 * ir0))
-                - u5 * (x2 * x10 * x35 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * x10 * x35 * ir0.powi(3i32) - x38 * ir0)
-                - u3
-                    * (x9 * x35 * ir0 + x9 * x10.powi(2i32) * x35 * ir0.powi(3i32)
-                        - x10 * x38 * ir0)) + u5 * (x25 + x5 * (x22 - x23))
-        - u5 * x5 * x41 - u3 * (x19 - x20 - x31 - u5 * x3 * (x12 + x13) - d3 * x30));
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x42 - x43)
+                    - (x3 * ir0 - x6 * x10 * ir0) * pr1)
+                - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
+                - u8 * (x9 * pr4 * ir0.powi(3i32) - x38 * ir0)
+                - u3 * (x9 * x35 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x38 * ir0))
+        + u5 * (x25 + x5 * (x22 - x23)) - x41 * pr1
+        - u3 * (x19 - x20 - x31 - (x12 + x13) * pr10 - d3 * x30));
     bias[4usize] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * x10 * x35 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
-                - x8 * x10.powi(2i32) * x35 * ir0.powi(3i32))
+                + x5 * pr4 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                - x8 * pr8 * ir0.powi(3i32))
             + x7
-                * (u3 * (u5 * x5 * x10 * ir0 - x4 * x39)
-                    - u8 * (x4 * x10 * x35 * ir0.powi(3i32) - u5 * x5 * ir0))
-            + u4 * x10 * x35 * ir0.powi(3i32))
-        + u3 * (x17 + x18 + u7 * d3 * x4 * x7 - u5 * (x15 - x5 * (d1 + x16)))
+                * (u3 * (x10 * pr1 * ir0 - x4 * x39)
+                    - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr4 * ir0.powi(3i32))
+        + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (u7 * d3 * x6 + rf * (x42 - x43))
-                + u4.powi(2i32) * (rr - x15 + x5 * x21) + u5 * x4 * x41
-                - u5 * (u5 * d2 * x4 - u5 * x5 * x21)) + u7 * d3 * x38
+            * (u4 * (x6 * pr5 + rf * (x42 - x43)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
+                + x41 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x38 * pr5
         - x2
             * (u4 * (x25 + x5 * (x22 - x23 + x40))
-                + u4 * (u5 * d2 * x5 + x25 - u4 * (d3 * x7 - rf * x6 * x10 * ir0))));
+                + u4 * (d2 * pr1 + x25 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1860 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1648 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -1701,10 +1773,15 @@ pub fn state_terms(
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8 - x3 * x6 * x7;
-    let x11 = x3 * x7 - x4 * x6 * x8;
-    let x12 = x4 * x7 + x3 * x6 * x8;
+    let pr17 = x3 * x8;
+    let pr12 = x4 * x6;
+    let x9 = pr17 + x7 * pr12;
+    let pr58 = x4 * x8;
+    let pr5 = x3 * x7;
+    let x10 = pr58 - x6 * pr5;
+    let x11 = pr5 - x8 * pr12;
+    let pr57 = x4 * x7;
+    let x12 = pr57 + x6 * pr17;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
@@ -1713,25 +1790,32 @@ pub fn state_terms(
     let x16 = d3 * x9;
     let x17 = d1 * x6;
     let x18 = d2 * x5;
-    let x19 = d3 * x8;
+    let pr3 = d3 * x8;
+    let x19 = pr3;
     let x20 = d3 * x7;
     let x21 = u1 * x0;
     let x22 = u2 * x1;
     let x23 = u2 * x0;
     let x24 = u1 * x1;
-    let x25 = u5 * d2 * x5;
-    let x26 = u7 * d3 * x5 * x8;
-    let x27 = d1 + x20 + rf * x8 * x12 * ir0;
+    let pr2 = u5 * x5;
+    let x25 = d2 * pr2;
+    let pr0 = x5 * x8;
+    let pr20 = u7 * d3;
+    let x26 = pr0 * pr20;
+    let pr30 = rf * x12;
+    let x27 = d1 + x20 + x8 * pr30 * ir0;
     let x28 = x6 * x27;
-    let x29 = x19 - rf * x7 * x12 * ir0;
+    let x29 = x19 - x7 * pr30 * ir0;
     let x30 = l1 * x5 + l2 * x6;
     let x31 = l2 * x5;
     let x32 = l1 * x6;
     let x33 = x31 - x32;
     let x34 = rr - x31 + x32;
     let x35 = x30.powi(2i32);
-    let x36 = rr.powi(2i32) * md;
-    let x37 = l3 * x5 * x7;
+    let pr46 = rr.powi(2i32) * md;
+    let x36 = pr46;
+    let pr18 = x5 * x7;
+    let x37 = l3 * pr18;
     let x38 = l4 * x6;
     let x39 = l3 * x9;
     let x40 = l4 * x5;
@@ -1740,22 +1824,29 @@ pub fn state_terms(
     let x43 = d2 + l4;
     let x44 = d3 + l3;
     let x45 = x5 * x43;
-    let x46 = u5 * d2 * x6;
-    let x47 = u7 * d3 * x7;
-    let x48 = u7 * d3 * x8;
+    let pr1 = u5 * x6;
+    let x46 = d2 * pr1;
+    let x47 = x7 * pr20;
+    let x48 = u7 * pr3;
     let x49 = d1 + x20;
     let x50 = x6 * x49;
     let x51 = x18 - x50;
     let x52 = x5 * x49;
     let x53 = x15 + x52;
-    let x54 = x0 * x51 - x1 * x4 * x53;
-    let x55 = x1 * x51 + x0 * x4 * x53;
+    let pr9 = x1 * x4;
+    let x54 = x0 * x51 - x53 * pr9;
+    let pr8 = x0 * x4;
+    let x55 = x1 * x51 + x53 * pr8;
     let x56 = x53.powi(2i32);
     let x57 = x51.powi(2i32) + x56;
-    let x58 = u3 * x4;
-    let x59 = u3 * x3 * x5;
-    let x60 = u4 * x6;
-    let x61 = u3 * x3 * x6 - u4 * x5;
+    let pr14 = u3 * x4;
+    let x58 = pr14;
+    let pr6 = u3 * x3;
+    let x59 = x5 * pr6;
+    let pr10 = u4 * x6;
+    let x60 = pr10;
+    let pr7 = u4 * x5;
+    let x61 = x6 * pr6 - pr7;
     let x62 = x59 + x60;
     let x63 = u5 + x58;
     let x64 = x6 * x61 + x5 * x62;
@@ -1764,24 +1855,28 @@ pub fn state_terms(
     let x67 = ic31 * x62 - ic11 * x61;
     let x68 = ic33 * x62 - ic31 * x61;
     let x69 = x63 * x68;
-    let x70 = ic22 * x62 * x63;
+    let pr48 = ic22 * x63;
+    let x70 = x62 * pr48;
     let x71 = x62 * x67;
     let x72 = x61 * x68;
     let x73 = ic31 * x6;
     let x74 = ic31 * x5;
     let x75 = u5 + u6 + x58;
-    let x76 = id22 * x62 * x75;
+    let pr49 = id22 * x75;
+    let x76 = x62 * pr49;
     let x77 = id22 * x4;
-    let x78 = u3 * x12;
-    let x79 = u4 * x5 * x8;
+    let pr39 = u3 * x12;
+    let x78 = pr39;
+    let x79 = u4 * pr0;
     let x80 = u5 * x7;
-    let x81 = u3 * x10 + u4 * x5 * x7 + u5 * x8;
+    let x81 = u3 * x10 + x7 * pr7 + u5 * x8;
     let x82 = x78 - x79 + x80;
     let x83 = u7 + x59 + x60;
     let x84 = x6 * x83;
     let x85 = x9 * x81;
     let x86 = x11 * x82;
-    let x87 = x4 * x5 * x83;
+    let pr11 = x4 * x5;
+    let x87 = x83 * pr11;
     let x88 = x8 * x81;
     let x89 = x7 * x82;
     let x90 = x5 * x83;
@@ -1791,228 +1886,256 @@ pub fn state_terms(
     let x94 = ie11 * x81 + ie31 * x83;
     let x95 = ie31 * x81 + ie33 * x83;
     let x96 = x82 * x95;
-    let x97 = ie22 * x82 * x83;
+    let pr50 = ie22 * x82;
+    let x97 = x83 * pr50;
     let x98 = x83 * x94;
     let x99 = x81 * x95;
-    let x100 = ie22 * x81 * x82;
+    let x100 = x81 * pr50;
     let x101 = x82 * x94;
     let x102 = ie11 * x10;
-    let x103 = ie31 * x3 * x5;
+    let pr22 = x3 * x5;
+    let x103 = ie31 * pr22;
     let x104 = ie31 * x10;
-    let x105 = ie33 * x3 * x5;
-    let x106 = ie11 * x5 * x7;
+    let x105 = ie33 * pr22;
+    let x106 = ie11 * pr18;
     let x107 = ie31 * x6;
-    let x108 = ie31 * x5 * x7;
+    let x108 = ie31 * pr18;
     let x109 = u8 + x78 - x79 + x80;
     let x110 = x11 * x109;
     let x111 = x7 * x109;
     let x112 = x91 - x8 * x109;
-    let x113 = if22 * x83 * x109;
-    let x114 = if22 * x81 * x109;
-    let x115 = if22 * x12;
+    let pr52 = if22 * x109;
+    let x113 = x83 * pr52;
+    let x114 = x81 * pr52;
+    let pr51 = if22 * x12;
+    let x115 = pr51;
     let x116 = u8 + u9 + x78 - x79 + x80;
     let x117 = x11 * x116;
     let x118 = x7 * x116;
     let x119 = x91 - x8 * x116;
-    let x120 = ig22 * x83 * x116;
-    let x121 = ig22 * x81 * x116;
-    let x122 = x12 * ig22;
-    let x123 = -(x5 * x8 * ig22);
+    let pr70 = ig22 * x116;
+    let x120 = x83 * pr70;
+    let x121 = x81 * pr70;
+    let pr67 = x12 * ig22;
+    let x122 = pr67;
+    let x123 = -(ig22 * pr0);
     let x124 = x7 * ig22;
     let x125 = rr - x5 * d5 + x6 * d4;
     let x126 = mc + md + me + mf + mg;
     let x127 = x115 + x122;
     let x128 = if22 + ig22;
     let x129 = x74 - ic11 * x6;
-    let x130 = u5 * x5 * x49;
-    let x131 = u5 * x5 * x27;
+    let x130 = x49 * pr2;
+    let x131 = x27 * pr2;
     let x132 = x16 + x39 + x4 * (rr + x17 - x45);
-    let x133 = d1 + x7 * x44;
+    let pr19 = x7 * x44;
+    let x133 = d1 + pr19;
     let x134 = x6 * x43 + x5 * x133;
     let x135 = rr + x17 - x18;
     let x136 = x4 * x135;
     let x137 = x16 + x136;
     let x138 = x1 * x53 + x0 * x137;
-    let x139 = -(rr * md * x0 * x4 + mc * (x1 * x30 + x0 * x4 * x34)
-        + me * (x0 * x132 + x1 * x134) + mf * x138 + mg * x138);
+    let pr21 = rr * md;
+    let x139 = -(pr8 * pr21 + mc * (x1 * x30 + x34 * pr8) + me * (x0 * x132 + x1 * x134)
+        + mf * x138 + mg * x138);
     let x140 = x6 * x133;
     let x141 = rr - x45 + x140;
-    let x142 = x4 * x8 * x44 - x3 * x141;
+    let pr4 = x8 * x44;
+    let x142 = x4 * pr4 - x3 * x141;
     let x143 = rr - x18 + x50;
-    let x144 = d3 * x4 * x8 - x3 * x143;
-    let x145 = mc * x34 + rr * md;
+    let x144 = x4 * pr3 - x3 * x143;
+    let pr32 = mc * x34;
+    let x145 = pr32 + pr21;
     let x146 = mf + mg;
-    let x147 = x1 * x144 * x146 + me * x1 * x142 - x1 * x3 * x145;
+    let pr71 = x144 * x146;
+    let pr47 = me * x142;
+    let x147 = x1 * pr71 + x1 * pr47 - x1 * x3 * x145;
     let x148 = x45 - x140;
-    let x149 = mc * (x0 * x33 - x1 * x4 * x30) + mf * x54 + mg * x54
-        + me * (x0 * x148 - x1 * x4 * x134);
-    let x150 = x4 * x6 * x8 * x44 - x3 * x7 * x44;
-    let x151 = -(me * (x0 * x5 * x8 * x44 - x1 * x150)
-        + d3 * (x0 * x5 * x8 + x1 * x11) * x146);
+    let x149 = mc * (x0 * x33 - x30 * pr9) + mf * x54 + mg * x54
+        + me * (x0 * x148 - x134 * pr9);
+    let x150 = pr4 * pr12 - x44 * pr5;
+    let pr54 = x0 * pr0;
+    let pr16 = d3 * x146;
+    let x151 = -(me * (x44 * pr54 - x1 * x150) + (pr54 + x1 * x11) * pr16);
     let x152 = x0 * x53 - x1 * x137;
-    let x153 = -(rr * md * x1 * x4 - mc * (x0 * x30 - x1 * x4 * x34)
-        - me * (x0 * x134 - x1 * x132) - mf * x152 - mg * x152);
-    let x154 = x0 * x3 * x145 - me * x0 * x142 - x0 * x144 * x146;
-    let x155 = mc * (x1 * x33 + x0 * x4 * x30) + mf * x55 + mg * x55
-        + me * (x1 * x148 + x0 * x4 * x134);
-    let x156 = d3 * (x0 * x11 - x1 * x5 * x8) * x146
-        - me * (x1 * x5 * x8 * x44 + x0 * x150);
+    let x153 = -(pr9 * pr21 - mc * (x0 * x30 - x34 * pr9) - me * (x0 * x134 - x1 * x132)
+        - mf * x152 - mg * x152);
+    let pr53 = x0 * x3;
+    let x154 = x145 * pr53 - x0 * pr47 - x0 * pr71;
+    let x155 = mc * (x1 * x33 + x30 * pr8) + mf * x55 + mg * x55
+        + me * (x1 * x148 + x134 * pr8);
+    let pr55 = x1 * pr0;
+    let x156 = (x0 * x11 - pr55) * pr16 - me * (x44 * pr55 + x0 * x150);
     let x157 = x134.powi(2i32);
     let x158 = x56 + x137.powi(2i32);
     let x159 = x3 * (x73 - ic33 * x5);
     let x160 = if11 + ig11;
-    let x161 = x3 * x53 * x143 - d3 * x4 * x8 * x53;
+    let pr34 = x3 * x53;
+    let pr60 = x4 * x53;
+    let x161 = x143 * pr34 - pr3 * pr60;
     let x162 = x102 + x103 + if11 * x10 + x10 * ig11;
     let x163 = ie22 * x12 + x115 + x122;
-    let x164 = mc * x3 * x30 * x34
-        + x5 * (x3 * x129 + x7 * x162 + x3 * x6 * x160 - x8 * x163)
-        + x6 * (x104 + x105 - x159) + me * (x3 * x134 * x141 - x4 * x8 * x44 * x134)
-        + mf * x161 + mg * x161;
+    let pr33 = x3 * x30;
+    let pr56 = x3 * x6;
+    let pr35 = x3 * x134;
+    let pr61 = x4 * x134;
+    let x164 = pr32 * pr33 + x5 * (x3 * x129 + x7 * x162 + x160 * pr56 - x8 * x163)
+        + x6 * (x104 + x105 - x159) + me * (x141 * pr35 - pr4 * pr61) + mf * x161
+        + mg * x161;
     let x165 = x4 * x53.powi(2i32) - x51 * x137;
     let x166 = ic22 + id22;
+    let pr59 = x4 * x33;
     let x167 = x7 * x163 + x8 * x162 + x4 * x166
-        + mc * (x4 * x30.powi(2i32) - x4 * x33 * x34)
+        + mc * (x4 * x30.powi(2i32) - x34 * pr59)
         + me * (x4 * x134.powi(2i32) - x132 * x148) + mf * x165 + mg * x165;
     let x168 = ie33 + if11 + ig11;
-    let x169 = x104 + x3 * x5 * x168
-        + d3 * x146 * (x8 * (x5 * x137 - x4 * x6 * x53) + x3 * x7 * x53)
-        + me * (x8 * (x5 * x44 * x132 - x4 * x6 * x44 * x134) + x3 * x7 * x44 * x134);
+    let pr36 = x5 * x44;
+    let pr38 = x44 * x134;
+    let x169 = x104 + x168 * pr22 + (x8 * (x5 * x137 - x53 * pr12) + x53 * pr5) * pr16
+        + me * (x8 * (x132 * pr36 - pr12 * pr38) + pr5 * pr38);
     let x170 = d3.powi(2i32) * x8.powi(2i32) + x143.powi(2i32);
     let x171 = ie22 + if22 + ig22;
     let x172 = x8
         * (x106 + x107 - d3 * (mf * x53 + mg * x53)
-            - x5 * x7 * (ie22 - if11 + if22 - ig11 + ig22)) - me * x8 * x44 * x134;
-    let x173 = x108 + x6 * x168 + d3 * x146 * (d3 * x6 * x8.powi(2i32) + x7 * x143)
-        + me * (x7 * x44 * x141 + x6 * x8.powi(2i32) * x44.powi(2i32));
-    let x174 = -(x5 * x8 * x128);
-    let x175 = ie31 * x8 - me * x8 * (x5 * x44 * x148 + x6 * x44 * x134)
-        - d3 * x8 * x146 * (x5 * x51 + x6 * x53);
+            - (ie22 - if11 + if22 - ig11 + ig22) * pr18) - me * x134 * pr4;
+    let pr64 = x6 * x8.powi(2i32);
+    let x173 = x108 + x6 * x168 + (d3 * pr64 + x7 * x143) * pr16
+        + me * (x141 * pr19 + x44.powi(2i32) * pr64);
+    let x174 = -(x128 * pr0);
+    let x175 = ie31 * x8 - me * x8 * (x148 * pr36 + x6 * pr38)
+        - x146 * (x5 * x51 + x6 * x53) * pr3;
     let x176 = x7 * x128;
-    let x177 = u3 * (rr * x4 - x4 * x33) - 2.0 * (u5 * x33);
-    let x178 = u4.powi(2i32) * x34 + u3 * x4 * x177 - u5.powi(2i32) * x33;
-    let x179 = u3
-        * (u3 * x30 + 2.0 * (u5 * x4 * x30) - u4 * x3 * x33 + x3 * (u4 * rr + u4 * x34))
+    let pr31 = rr * x4;
+    let x177 = u3 * (pr31 - pr59) - 2.0 * (u5 * x33);
+    let x178 = u4.powi(2i32) * x34 + x177 * pr14 - u5.powi(2i32) * x33;
+    let pr28 = u5 * x4;
+    let pr15 = u4 * x3;
+    let pr24 = u4 * rr;
+    let x179 = u3 * (u3 * x30 + 2.0 * (x30 * pr28) - x33 * pr15 + x3 * (pr24 + u4 * x34))
         + u5.powi(2i32) * x30;
-    let x180 = 2.0 * (u4 * u5 * x30) - u3 * x3 * x177;
-    let x181 = x4 * x178 - x3 * x180;
+    let x180 = 2.0 * (u4 * u5 * x30) - x177 * pr6;
+    let pr62 = x4 * x178;
+    let x181 = pr62 - x3 * x180;
     let x182 = u3.powi(2i32) + u4.powi(2i32);
     let x183 = rr - x18 - x40 + x41 + x50;
-    let x184 = u7 * d3 + u7 * x44;
+    let x184 = pr20 + u7 * x44;
     let x185 = u5 * x51;
-    let x186 = u7 * l3 * x5 * x8 - u5 * (x40 - x41)
-        + u3 * (x16 + x39 - l4 * x4 * x5 + x136) - u5 * x5 * x43 + u5 * x6 * x133
-        + x5 * x8 * x184 - x185;
-    let x187 = u5 * x43 - 2.0 * (u7 * x8 * x44);
-    let x188 = u5.powi(2i32) * x133 + u7.powi(2i32) * x7 * x44;
-    let x189 = u4 * (u4 * x183 + 2.0 * (u7 * x7 * x44)) + x6 * x188 + u3 * x4 * x186
-        - u5 * x5 * x187;
+    let pr42 = u7 * l3;
+    let x186 = pr0 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr11 + x136)
+        - x43 * pr2 + x133 * pr1 + x184 * pr0 - x185;
+    let x187 = u5 * x43 - 2.0 * (u7 * pr4);
+    let x188 = u5.powi(2i32) * x133 + u7.powi(2i32) * pr19;
+    let x189 = u4 * (u4 * x183 + 2.0 * (u7 * pr19)) + x6 * x188 + x186 * pr14
+        - x187 * pr2;
     let x190 = u7 * x6;
     let x191 = u4 + x190;
-    let x192 = u5 * x5 * x7;
+    let x192 = x7 * pr2;
     let x193 = x192 - x8 * x191;
     let x194 = x4 * x193;
     let x195 = u7 + x60;
-    let x196 = x3 * x7 * x195;
+    let x196 = x195 * pr5;
     let x197 = x194 + x196;
-    let x198 = u5 * x6 * x43;
-    let x199 = u5 * x5 * x133;
-    let x200 = u4 * x3 * x135;
-    let x201 = u5 * x4 * (x14 + x15);
+    let x198 = x43 * pr1;
+    let x199 = x133 * pr2;
+    let x200 = x135 * pr15;
+    let x201 = (x14 + x15) * pr28;
     let x202 = d3 * x197;
+    let pr25 = u4 * x4;
+    let pr43 = u7 * x11;
     let x203 = u3
-        * (l3 * x197 - l4 * (u4 * x3 * x5 - u5 * x4 * x6) + u3 * (x15 + x37 + x38 + x52)
-            + u4 * x3 * x183 - u4 * x4 * x8 * x44 + x4 * (x198 + x199) + x200 + x201
-            + x202 + u7 * x11 * x44) + x5 * x188 + u5 * x6 * x187;
+        * (l3 * x197 - l4 * (x3 * pr7 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
+            + x183 * pr15 - pr4 * pr25 + x4 * (x198 + x199) + x200 + x201 + x202
+            + x44 * pr43) + x5 * x188 + x187 * pr1;
     let x204 = u5 * x53;
-    let x205 = u3 * x3 * x186 + u7.powi(2i32) * x8 * x44
+    let pr63 = x6 * x8;
+    let x205 = x186 * pr6 + u7.powi(2i32) * pr4
         + u4
-            * (u7 * l3 * x6 * x8 + u4 * x8 * x44 - x198 - x199 - u5 * (x37 + x38) - x204
-                + x6 * x8 * x184);
+            * (pr42 * pr63 + u4 * pr4 - x198 - x199 - u5 * (x37 + x38) - x204
+                + x184 * pr63);
     let x206 = x4 * x189 + x3 * x205;
-    let x207 = x25 - 2.0 * x26 - u5 * x6 * x49 + x185 - u3 * x137;
+    let x207 = x25 - 2.0 * x26 - x49 * pr1 + x185 - u3 * x137;
     let x208 = x42 - 2.0 * x48;
-    let x209 = u7.powi(2i32) * d3 * x7 + u5.powi(2i32) * x49;
-    let x210 = u4 * (2.0 * x47 + u4 * x143) + x6 * x209 - u3 * x4 * x207
-        - u5 * x5 * x208;
-    let x211 = x5 * x209 + u5 * x6 * x208
+    let pr44 = u7.powi(2i32) * d3;
+    let x209 = x7 * pr44 + u5.powi(2i32) * x49;
+    let x210 = u4 * (2.0 * x47 + u4 * x143) + x6 * x209 - x207 * pr14 - x208 * pr2;
+    let x211 = x5 * x209 + x208 * pr1
         - u3
-            * (u4 * d3 * x4 * x8 - x200 - x201 - u3 * x53 - u4 * x3 * x143
-                - x4 * (x46 + x130) - d3 * (x194 + x196 + u7 * x11));
+            * (pr3 * pr25 - x200 - x201 - u3 * x53 - x143 * pr15 - x4 * (x46 + x130)
+                - d3 * (x194 + x196 + pr43));
     let x212 = u4 + 2.0 * x190;
-    let x213 = u7.powi(2i32) * d3 * x8 - u4 * (x46 + x130 + x204 - d3 * x8 * x212)
-        - u3 * x3 * x207;
+    let x213 = u7.powi(2i32) * pr3 - u4 * (x46 + x130 + x204 - x212 * pr3) - x207 * pr6;
     let x214 = x4 * x210 + x3 * x213;
     let x215 = x1 * x214 - x0 * x211;
-    let x216 = x137 * x211 - x4 * x53 * x210 - x3 * x53 * x213;
+    let x216 = x137 * x211 - x210 * pr60 - x213 * pr34;
     let x217 = x4 * x64;
     let x218 = u4 + x6 * x62 - x5 * x61;
-    let x219 = u5 * x3;
+    let pr40 = u5 * x3;
+    let x219 = pr40;
     let x220 = x3 * x63 - x217 + x219;
-    let x221 = x4 * x6 * x218;
+    let x221 = x218 * pr12;
     let x222 = 2.0 * u5 + x58;
-    let x223 = x65 - u3 * (x5 * x220 - x221) - u4 * x6 * x222;
-    let x224 = x4 * x5 * x218;
-    let x225 = x66 - u3 * (x224 + x6 * x220) + u4 * x5 * x222;
+    let x223 = x65 - u3 * (x5 * x220 - x221) - x222 * pr10;
+    let x224 = x218 * pr11;
+    let x225 = x66 - u3 * (x224 + x6 * x220) + x222 * pr7;
     let x226 = ic11 * x223;
     let x227 = ic31 * x225;
-    let x228 = u4 * x64 - u3 * x3 * x218;
+    let x228 = u4 * x64 - x218 * pr6;
     let x229 = x3 * x75 - x217 + x219;
     let x230 = 2.0 * u5 + u6 + x58;
-    let x231 = id11 * (x65 - u4 * x6 * x230 + u3 * (x221 - x5 * x229) + x62 * x75);
-    let x232 = x4 * x7 * x195;
+    let x231 = id11 * (x65 - x230 * pr10 + u3 * (x221 - x5 * x229) + x62 * x75);
+    let x232 = x195 * pr57;
     let x233 = x3 * x193;
     let x234 = x5 * x92;
     let x235 = x84 + x234;
     let x236 = u5 * (2.0 * u7 + x59);
-    let x237 = u3 * x5 * (x85 + x86 - x87) + u4 * x6 * (x88 + x89) - x236;
+    let pr23 = u3 * x5;
+    let x237 = (x85 + x86 - x87) * pr23 + (x88 + x89) * pr10 - x236;
     let x238 = u7 * x5;
     let x239 = x90 - x6 * x92 + x238;
-    let x240 = u7 * x82 - u3 * (x232 - x233 + x9 * x235) + u4 * x8 * x239 + x7 * x237;
-    let x241 = u5 * x92
-        + u3 * (x4 * x5 * (u4 + x84 + x234) + x6 * (x85 + x86 - x87 + x219))
-        - u4 * x5 * (u5 + x88 + x89);
+    let pr27 = u4 * x8;
+    let x240 = u7 * x82 - u3 * (x232 - x233 + x9 * x235) + x239 * pr27 + x7 * x237;
+    let x241 = u5 * x92 + u3 * ((u4 + x84 + x234) * pr11 + x6 * (x85 + x86 - x87 + x219))
+        - (u5 + x88 + x89) * pr7;
     let x242 = ie31 * x241;
     let x243 = ie11 * x240;
-    let x244 = u5 * x5 * x8;
+    let x244 = u5 * pr0;
     let x245 = x7 * x191 + x244;
     let x246 = x3 * x245;
-    let x247 = x4 * x8 * x195;
+    let x247 = x195 * pr58;
     let x248 = x246 - x247;
-    let x249 = ie22
-        * (x93 + x8 * x237 + u3 * (x246 - x247 + x11 * x235) - u4 * x7 * x239);
+    let pr26 = u4 * x7;
+    let x249 = ie22 * (x93 + x8 * x237 + u3 * (x246 - x247 + x11 * x235) - x239 * pr26);
     let x250 = ie33 * x241;
     let x251 = ie31 * x240;
     let x252 = x5 * x112;
     let x253 = x84 + x252;
-    let x254 = u3 * x5 * (x85 - x87 + x110) + u4 * x6 * (x88 + x111) - x236;
+    let x254 = (x85 - x87 + x110) * pr23 + (x88 + x111) * pr10 - x236;
     let x255 = x90 + x238 - x6 * x112;
     let x256 = if11
-        * (u7 * x109 - u3 * (x232 - x233 + x9 * x253) + u4 * x8 * x255 + x7 * x254
+        * (u7 * x109 - u3 * (x232 - x233 + x9 * x253) + x255 * pr27 + x7 * x254
             - x83 * x109);
-    let x257 = x93 + x8 * x254 + u3 * (x246 - x247 + x11 * x253) - u4 * x7 * x255;
+    let x257 = x93 + x8 * x254 + u3 * (x246 - x247 + x11 * x253) - x255 * pr26;
     let x258 = if11
-        * (u5 * x112
-            + u3 * (x4 * x5 * (u4 + x84 + x252) + x6 * (x85 - x87 + x110 + x219))
-            - u4 * x5 * (u5 + x88 + x111) + x81 * x109);
+        * (u5 * x112 + u3 * ((u4 + x84 + x252) * pr11 + x6 * (x85 - x87 + x110 + x219))
+            - (u5 + x88 + x111) * pr7 + x81 * x109);
     let x259 = x5 * x119;
     let x260 = x84 + x259;
-    let x261 = u3 * x5 * (x85 - x87 + x117) + u4 * x6 * (x88 + x118) - x236;
+    let x261 = (x85 - x87 + x117) * pr23 + (x88 + x118) * pr10 - x236;
     let x262 = x90 + x238 - x6 * x119;
     let x263 = ig11
-        * (u7 * x116 - u3 * (x232 - x233 + x9 * x260) + u4 * x8 * x262 + x7 * x261
+        * (u7 * x116 - u3 * (x232 - x233 + x9 * x260) + x262 * pr27 + x7 * x261
             - x83 * x116);
-    let x264 = x93 + x8 * x261 + u3 * (x246 - x247 + x11 * x260) - u4 * x7 * x262;
+    let x264 = x93 + x8 * x261 + u3 * (x246 - x247 + x11 * x260) - x262 * pr26;
     let x265 = ig11
-        * (u5 * x119
-            + u3 * (x4 * x5 * (u4 + x84 + x259) + x6 * (x85 - x87 + x117 + x219))
-            - u4 * x5 * (u5 + x88 + x118) + x81 * x116);
-    let x266 = x63 * x67 + ic22 * x61 * x63 + id22 * x61 * x75 - x100 + x101 - x114
-        - x121 - ic31 * x223 - ic33 * x225
-        - id11 * (x66 - u3 * (x224 + x6 * x229) + u4 * x5 * x230 + x61 * x75) + x250
-        + x251 + x258 + x265;
+        * (u5 * x119 + u3 * ((u4 + x84 + x259) * pr11 + x6 * (x85 - x87 + x117 + x219))
+            - (u5 + x88 + x118) * pr7 + x81 * x116);
+    let x266 = x63 * x67 + x61 * pr48 + x61 * pr49 - x100 + x101 - x114 - x121
+        - ic31 * x223 - ic33 * x225
+        - id11 * (x66 - u3 * (x224 + x6 * x229) + x230 * pr7 + x61 * x75) + x250 + x251
+        + x258 + x265;
     let x267 = id22 * x228;
-    let x268 = d3 * x8 * x210 - x143 * x213;
-    let x269 = d3 * x3 * x8 + x4 * x143;
+    let x268 = x210 * pr3 - x143 * x213;
+    let x269 = x3 * pr3 + x4 * x143;
     let x270 = x96 - x97 - x113 - x120 - x242 - x243 - x256 - x263;
     let x271 = if22 * x257;
     let x272 = ig22 * x264;
@@ -2022,14 +2145,16 @@ pub fn state_terms(
     let x276 = x15 + x5 * x27;
     let x277 = rr - x18 + x28;
     let x278 = 2.0 * u7 + x60;
-    let x279 = u5.powi(2i32) * x3 * x6 * x8
-        + u4 * (x4 * (2.0 * x244 + x7 * x212) + x3 * x8 * x278)
-        - u7 * (2.0 * (u5 * x3 * x5 * x7) - u7 * x12);
-    let x280 = x4 * x245 + x3 * x8 * x195;
-    let x281 = x248 * ir0 + x12.powi(2i32) * x248 * ir0.powi(3i32);
-    let x282 = rf * (u7 * x7 * x12 * ir0 + x8 * x281);
+    let pr41 = u5.powi(2i32) * x6;
+    let pr29 = u7 * x12;
+    let x279 = pr17 * pr41 + u4 * (x4 * (2.0 * x244 + x7 * x212) + x278 * pr17)
+        - u7 * (2.0 * (pr2 * pr5) - pr29);
+    let x280 = x4 * x245 + x195 * pr17;
+    let pr37 = x12.powi(2i32) * x248;
+    let x281 = x248 * ir0 + pr37 * ir0.powi(3i32);
+    let x282 = rf * (x7 * pr29 * ir0 + x8 * x281);
     let x283 = x48 - x282;
-    let x284 = u7 * x8 * x12 * ir0;
+    let x284 = x8 * pr29 * ir0;
     let x285 = x7 * x281;
     m[0usize] = x126;
     m[1usize] = 0.0;
@@ -2053,7 +2178,7 @@ pub fn state_terms(
     m[19usize] = x153;
     m[20usize] = x10 * (x102 + x103) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11 + x12.powi(2i32) * ig22
-        + x3 * (x5 * (x104 + x105 - x159 + x3 * x5 * x160) - x3 * x6 * x129 + id11 * x3)
+        + x3 * (x5 * (x104 + x105 - x159 + x160 * pr22) - x129 * pr56 + id11 * x3)
         + x4.powi(2i32) * (ic22 + id22 + x36)
         + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x132.powi(2i32) + x157)
         + mf * x158 + mg * x158;
@@ -2125,46 +2250,44 @@ pub fn state_terms(
     m[78usize] = 0.0;
     m[79usize] = ig22;
     m[80usize] = ig22;
-    f[0usize] = -(mc * (x1 * x181 - x0 * x179)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x4 * x182)
+    let pr72 = pr6 * pr24;
+    let pr45 = rr * x182;
+    f[0usize] = -(mc * (x1 * x181 - x0 * x179) - md * (2.0 * (x0 * pr72) - pr9 * pr45)
         + me * (x1 * x206 - x0 * x203) + mf * x215 + mg * x215);
     f[1usize] = fcl + x146 * (x1 * x211 + x0 * x214)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x4 * x182)
-        + mc * (x1 * x179 + x0 * x181) + me * (x1 * x203 + x0 * x206);
+        + md * (2.0 * (x1 * pr72) + pr8 * pr45) + mc * (x1 * x179 + x0 * x181)
+        + me * (x1 * x203 + x0 * x206);
     f[2usize] = -(x3
-        * (2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)
-            - x6 * (x69 - x70 - x76 + x226 + x227 + x231) - x5 * x266)
-        + x4 * (x71 + x72 - ic22 * x228 - x267)
-        + mc * (x4 * x34 * x179 + x3 * x30 * x180 - x4 * x30 * x178)
-        + me * (x132 * x203 - x4 * x134 * x189 - x3 * x134 * x205) + mf * x216
-        + mg * x216 + x10 * (x96 - x97 - x242 - x243) + x12 * (x98 - x99 + x249)
-        + if22 * x12 * x257 + x12 * ig22 * x264
-        - fcl * (x0 * (x5 * d4 + x6 * d5) - x1 * x4 * x125) - x10 * (x113 + x256)
-        - x10 * (x120 + x263));
-    f[3usize] = t4 + x0 * x3 * fcl * x125
-        + g * (x4 * x145 + me * (x4 * x141 + x3 * x8 * x44) + mf * x269 + mg * x269)
-        + x6 * x266 - mc * x34 * x180
-        - rr * md * x3 * (u4.powi(2i32) * rr * x4 - rr * x4 * x182)
-        - me * (x8 * x44 * x189 - x141 * x205) - mf * x268 - mg * x268
+        * (2.0 * (u4 * pr14 * pr46) - x6 * (x69 - x70 - x76 + x226 + x227 + x231)
+            - x5 * x266) + x4 * (x71 + x72 - ic22 * x228 - x267)
+        + mc * (x4 * x34 * x179 + x180 * pr33 - x30 * pr62)
+        + me * (x132 * x203 - x189 * pr61 - x205 * pr35) + mf * x216 + mg * x216
+        + x10 * (x96 - x97 - x242 - x243) + x12 * (x98 - x99 + x249) + x257 * pr51
+        + x264 * pr67 - fcl * (x0 * (x5 * d4 + x6 * d5) - x125 * pr9)
+        - x10 * (x113 + x256) - x10 * (x120 + x263));
+    f[3usize] = t4 + fcl * x125 * pr53
+        + g * (x4 * x145 + me * (x4 * x141 + x3 * pr4) + mf * x269 + mg * x269)
+        + x6 * x266 - x180 * pr32 - x3 * (u4.powi(2i32) * pr31 - x182 * pr31) * pr21
+        - me * (x189 * pr4 - x141 * x205) - mf * x268 - mg * x268
         - x5 * (x69 - x70 - x76 + x226 + x227 + x231 - x8 * x273 + x7 * x270);
     f[4usize] = -(x71 + x72
-        - fcl * (d5 * (x1 * x5 + x0 * x4 * x6) - d4 * (x1 * x6 - x0 * x4 * x5))
-        - x166 * x228 - mc * (x33 * x179 + x30 * x178) - me * (x148 * x203 + x134 * x189)
-        - mf * x274 - mg * x274 + x8 * x270 + x7 * x273
-        + g * (mc * x3 * x30 + me * x3 * x134 + x3 * x53 * x146));
+        - fcl * (d5 * (x1 * x5 + x6 * pr8) - d4 * (x1 * x6 - x5 * pr8)) - x166 * x228
+        - mc * (x33 * x179 + x30 * x178) - me * (x148 * x203 + x134 * x189) - mf * x274
+        - mg * x274 + x8 * x270 + x7 * x273 + g * (mc * pr33 + me * pr35 + x146 * pr34));
     f[5usize] = t6 + x267;
     f[6usize] = t7 - x100 + x101 - x114 - x121 + x250 + x251 + x258 + x265
         + g * (d3 * (mf * x12 + x12 * mg) + me * x12 * x44)
-        - me * (x8 * (x5 * x44 * x203 + x6 * x44 * x189) - x7 * x44 * x205)
-        - d3 * x146 * (x8 * (x5 * x211 + x6 * x210) - x7 * x213);
+        - me * (x8 * (x203 * pr36 + x6 * x44 * x189) - x205 * pr19)
+        - (x8 * (x5 * x211 + x6 * x210) - x7 * x213) * pr16;
     f[7usize] = -(x271 + x272);
     f[8usize] = t9 - x272;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
+    let pr66 = x11 * x12;
     b[3usize] = x16 + x136
         - rf
-            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+            * (2.0 * (pr66 * ir0) - pr66 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x15
@@ -2174,10 +2297,11 @@ pub fn state_terms(
                         * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
+    let pr65 = x10 * x12;
     b[6usize] = d3 * x12
         - rf
-            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x10 * x12 * ir0));
+            * (pr65 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr65 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = x0;
@@ -2200,7 +2324,7 @@ pub fn state_terms(
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = -(x16 - rf * x11 * x12 * ir0 + x136);
+    b[29usize] = -(x16 - x11 * pr30 * ir0 + x136);
     b[30usize] = 0.0;
     b[31usize] = x18 + rf * x3 * ir0 - x28;
     b[32usize] = 0.0;
@@ -2214,49 +2338,48 @@ pub fn state_terms(
     b[40usize] = x4 * x276;
     b[41usize] = 0.0;
     b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[43usize] = rf * x5 * x8 * ir0;
+    b[43usize] = rf * pr0 * ir0;
     b[44usize] = 0.0;
+    let pr69 = x12.powi(2i32) * x248.powi(2i32);
+    let pr68 = x12 * x279;
     bias[0usize] = d3
-        * (u5.powi(2i32) * x3 * x6 * x7
-            + u4 * (x4 * (2.0 * x192 - x8 * x212) + x3 * x7 * x278)
-            + u7 * (2.0 * (u5 * x3 * x5 * x8) - u7 * x10))
-        + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x200 + u5 * x4 * (2.0 * x14 + 2.0 * x15))
+        * (pr5 * pr41 + u4 * (x4 * (2.0 * x192 - x8 * x212) + x278 * pr5)
+            + u7 * (2.0 * (pr0 * pr40) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
+        + u4 * (x200 + (2.0 * x14 + 2.0 * x15) * pr28)
         + rf
-            * (x248.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x12.powi(2i32) * x248.powi(2i32) * ir0.powi(5i32))
-                - 5.0 * (x12.powi(2i32) * x248.powi(2i32) * ir0.powi(3i32))
+            * (x248.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr69 * ir0.powi(5i32))
+                - 5.0 * (pr69 * ir0.powi(3i32))
                 - 3.0 * (x12.powi(4i32) * x248.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x248.powi(2i32) * ir0) - x12 * x279 * ir0.powi(3i32)
-                + x12.powi(3i32) * x279 * ir0.powi(3i32) + 2.0 * (x12 * x279 * ir0));
+                - 2.0 * (x248.powi(2i32) * ir0) - pr68 * ir0.powi(3i32)
+                + x12.powi(3i32) * x279 * ir0.powi(3i32) + 2.0 * (pr68 * ir0));
     bias[1usize] = u3 * (x23 - x24);
     bias[2usize] = -(u3 * (x21 + x22));
-    bias[3usize] = -(u7.powi(2i32) * d3 * x5 * x7
+    let pr13 = x12 * x248;
+    bias[3usize] = -(pr18 * pr44
         + rf
             * (u7
-                * (x5 * (u4 * x3 * ir0 + x4 * x12 * x248 * ir0.powi(3i32) + x284 - x285)
-                    - u5 * x6 * x275)
-                - u5 * (x3 * x12 * x248 * ir0.powi(3i32) - u4 * x4 * ir0)
-                - u8 * (x11 * x12 * x248 * ir0.powi(3i32) - x280 * ir0)
+                * (x5 * (pr15 * ir0 + x4 * pr13 * ir0.powi(3i32) + x284 - x285)
+                    - x275 * pr1) - u5 * (x3 * pr13 * ir0.powi(3i32) - pr25 * ir0)
+                - u8 * (x11 * pr13 * ir0.powi(3i32) - x280 * ir0)
                 - u3
-                    * (x11 * x248 * ir0 + x11 * x12.powi(2i32) * x248 * ir0.powi(3i32)
+                    * (x11 * x248 * ir0 + x11 * pr37 * ir0.powi(3i32)
                         - x12 * x280 * ir0)) + u5 * (x131 + x6 * (x42 - x48))
-        - u5 * x6 * x283 - u3 * (x23 - x24 - x200 - x201 - x202));
+        - x283 * pr1 - u3 * (x23 - x24 - x200 - x201 - x202));
     bias[4usize] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (u3 * x12 * ir0 + u8 * ir0))
-                + x6 * x12 * x248 * ir0.powi(3i32) - x12 * x197 * ir0 - x9 * x248 * ir0
-                - x9 * x12.powi(2i32) * x248 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr39 * ir0 + u8 * ir0))
+                + x6 * pr13 * ir0.powi(3i32) - x12 * x197 * ir0 - x9 * x248 * ir0
+                - x9 * pr37 * ir0.powi(3i32))
             + x8
-                * (u3 * (u5 * x6 * x12 * ir0 - x5 * x281)
-                    - u8 * (x5 * x12 * x248 * ir0.powi(3i32) - u5 * x6 * ir0))
-            + u4 * x12 * x248 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x185)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x281)
+                    - u8 * (x5 * pr13 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr13 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x185)
         + x4
-            * (u4 * (x47 + rf * (x284 - x285)) + u4.powi(2i32) * x277 + u5 * x5 * x283
-                - u5 * (x25 - u5 * x6 * x27)) + u7 * d3 * x280
+            * (u4 * (x47 + rf * (x284 - x285)) + u4.powi(2i32) * x277 + x283 * pr2
+                - u5 * (x25 - x27 * pr1)) + x280 * pr20
         - x3 * (u4 * (x131 + x6 * (x42 - x48 + x282)) + u4 * (x46 + x131 - u4 * x29)));
 }
-/// The named outputs of `INFO.outputs` at a state. 632 operations.
+/// The named outputs of `INFO.outputs` at a state. 567 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -2308,10 +2431,15 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr12 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr12;
+    let pr0 = x3 * x7;
+    let pr6 = x2 * x6;
+    let x9 = pr0 - x5 * pr6;
+    let pr26 = x5 * pr0;
+    let x10 = pr6 - pr26;
+    let pr11 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr11;
     let x12 = rr * x2;
     let x13 = d3 * x8;
     let x14 = d1 * x5;
@@ -2330,44 +2458,54 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x27 = x5 * x26;
     let x28 = x15 - x27;
     let x29 = d2 * x5 + x4 * x26;
-    let x30 = x0 * x28 - x1 * x3 * x29;
-    let x31 = x1 * x28 + x0 * x3 * x29;
+    let pr4 = x1 * x3;
+    let x30 = x0 * x28 - x29 * pr4;
+    let pr3 = x0 * x3;
+    let x31 = x1 * x28 + x29 * pr3;
     let x32 = x29.powi(2i32);
     let x33 = x28.powi(2i32) + x32;
     let x34 = ic31 * x5;
     let x35 = ic31 * x4;
     let x36 = ie11 * x9;
-    let x37 = ie31 * x2 * x4;
+    let pr5 = x2 * x4;
+    let x37 = ie31 * pr5;
     let x38 = ie31 * x9;
-    let x39 = ie33 * x2 * x4;
-    let x40 = ie11 * x4 * x6;
+    let x39 = ie33 * pr5;
+    let pr13 = x4 * x6;
+    let x40 = ie11 * pr13;
     let x41 = ie31 * x5;
-    let x42 = ie31 * x4 * x6;
+    let x42 = ie31 * pr13;
     let x43 = if22 * x11;
     let x44 = x11 * ig22;
     let x45 = mc + md + me + mf + mg;
     let x46 = if22 + ig22;
     let x47 = x35 - ic11 * x5;
     let x48 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
-    let x49 = d1 + x6 * x24;
+    let pr27 = x6 * x24;
+    let x49 = d1 + pr27;
     let x50 = x5 * x23 + x4 * x49;
     let x51 = x13 + x3 * (rr + x14 - x15);
     let x52 = x1 * x29 + x0 * x51;
     let x53 = x5 * x49;
     let x54 = rr - x25 + x53;
-    let x55 = x3 * x7 * x24 - x2 * x54;
+    let pr21 = x2 * x54;
+    let x55 = x24 * pr0 - pr21;
     let x56 = rr - x15 + x27;
-    let x57 = d3 * x3 * x7 - x2 * x56;
-    let x58 = mc * x20 + rr * md;
+    let pr15 = d3 * pr0;
+    let pr22 = x2 * x56;
+    let x57 = pr15 - pr22;
+    let pr16 = mc * x20;
+    let pr8 = rr * md;
+    let x58 = pr16 + pr8;
     let x59 = mf + mg;
     let x60 = x25 - x53;
-    let x61 = x3 * x5 * x7 * x24 - x2 * x6 * x24;
+    let x61 = x24 * pr26 - x24 * pr6;
     let x62 = x0 * x29 - x1 * x51;
     let x63 = x50.powi(2i32);
     let x64 = x32 + x51.powi(2i32);
     let x65 = x2 * (x34 - ic33 * x4);
     let x66 = if11 + ig11;
-    let x67 = x2 * x29 * x56 - d3 * x3 * x7 * x29;
+    let x67 = x29 * pr22 - x29 * pr15;
     let x68 = x36 + x37 + if11 * x9 + x9 * ig11;
     let x69 = ie22 * x11 + x43 + x44;
     let x70 = x3 * x29.powi(2i32) - x28 * x51;
@@ -2375,55 +2513,64 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x72 = d3.powi(2i32) * x7.powi(2i32) + x56.powi(2i32);
     let x73 = ie22 + if22 + ig22;
     let x74 = x2 * (x14 - x15);
+    let pr14 = u6 * id22;
+    let pr9 = u9 * ig22;
+    let pr7 = x24 * x50;
+    let pr2 = d3 * x59;
+    let pr24 = x4 * x24;
+    let pr17 = me * x7;
+    let pr10 = u8 * x46;
+    let pr28 = x57 * x59;
+    let pr18 = me * x55;
+    let pr23 = x2 * x58;
+    let pr25 = x5 * x7.powi(2i32);
+    let pr1 = x4 * x7;
+    let pr20 = x1 * pr1;
+    let pr19 = x0 * pr1;
     out[0usize] = 0.5 * (u1.powi(2i32) * x45) + 0.5 * (u2.powi(2i32) * x45)
         + 0.5 * (u6.powi(2i32) * id22) + 0.5 * (u9.powi(2i32) * ig22)
         + u3
-            * (u6 * id22 * x3 + u8 * (x43 + x44) + x11 * u9 * ig22
+            * (x3 * pr14 + u8 * (x43 + x44) + x11 * pr9
                 + 0.5
                     * (u3
                         * (x9 * (x36 + x37) + ie22 * x11.powi(2i32)
                             + if11 * x9.powi(2i32) + if22 * x11.powi(2i32)
                             + x9.powi(2i32) * ig11 + x11.powi(2i32) * ig22
                             + x2
-                                * (x4 * (x38 + x39 - x65 + x2 * x4 * x66) - x2 * x5 * x47
+                                * (x4 * (x38 + x39 - x65 + x66 * pr5) - x47 * pr11
                                     + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x22)
                             + mc * (x21 + x3.powi(2i32) * x20.powi(2i32))
                             + me * (x48.powi(2i32) + x63) + mf * x64 + mg * x64))
                 + u4
-                    * (mc * x2 * x16 * x20
-                        + x4 * (x2 * x47 + x6 * x68 + x2 * x5 * x66 - x7 * x69)
-                        + x5 * (x38 + x39 - x65)
-                        + me * (x2 * x50 * x54 - x3 * x7 * x24 * x50) + mf * x67
-                        + mg * x67)
+                    * (x2 * x16 * pr16
+                        + x4 * (x2 * x47 + x6 * x68 + x66 * pr11 - x7 * x69)
+                        + x5 * (x38 + x39 - x65) + me * (x50 * pr21 - pr0 * pr7)
+                        + mf * x67 + mg * x67)
                 + u5
                     * (x6 * x69 + x7 * x68 + x3 * (ic22 + id22)
                         + mc * (x3 * x16.powi(2i32) - x3 * x19 * x20)
                         + me * (x3 * x50.powi(2i32) - x48 * x60) + mf * x70 + mg * x70)
                 + u7
-                    * (x38 + x2 * x4 * x71
-                        + d3 * x59 * (x7 * (x4 * x51 - x3 * x5 * x29) + x2 * x6 * x29)
-                        + me
-                            * (x7 * (x4 * x24 * x48 - x3 * x5 * x24 * x50)
-                                + x2 * x6 * x24 * x50))
+                    * (x38 + x71 * pr5 + (x7 * (x4 * x51 - x29 * pr12) + x29 * pr6) * pr2
+                        + me * (x7 * (x48 * pr24 - pr7 * pr12) + pr6 * pr7))
                 - u1
-                    * (rr * md * x0 * x3 + mc * (x1 * x16 + x0 * x3 * x20)
+                    * (pr3 * pr8 + mc * (x1 * x16 + x20 * pr3)
                         + me * (x0 * x48 + x1 * x50) + mf * x52 + mg * x52)
                 - u2
-                    * (rr * md * x1 * x3 - mc * (x0 * x16 - x1 * x3 * x20)
+                    * (pr4 * pr8 - mc * (x0 * x16 - x20 * pr4)
                         - me * (x0 * x50 - x1 * x48) - mf * x62 - mg * x62))
         + u5
-            * (u6 * id22 + x6 * u9 * ig22
+            * (pr14 + x6 * pr9
                 + u1
-                    * (mc * (x0 * x19 - x1 * x3 * x16) + mf * x30 + mg * x30
-                        + me * (x0 * x60 - x1 * x3 * x50))
+                    * (mc * (x0 * x19 - x16 * pr4) + mf * x30 + mg * x30
+                        + me * (x0 * x60 - x50 * pr4))
                 + u2
-                    * (mc * (x1 * x19 + x0 * x3 * x16) + mf * x31 + mg * x31
-                        + me * (x1 * x60 + x0 * x3 * x50))
+                    * (mc * (x1 * x19 + x16 * pr3) + mf * x31 + mg * x31
+                        + me * (x1 * x60 + x50 * pr3))
                 + u4
                     * (x7
                         * (x40 + x41 - d3 * (mf * x29 + mg * x29)
-                            - x4 * x6 * (ie22 - if11 + if22 - ig11 + ig22))
-                        - me * x7 * x24 * x50)
+                            - (ie22 - if11 + if22 - ig11 + ig22) * pr13) - pr7 * pr17)
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x21 + x19.powi(2i32)) + mf * x33
@@ -2431,11 +2578,11 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + x7.powi(2i32) * (ie11 + if11 + ig11)
                             + me * (x63 + x60.powi(2i32))))
                 + u7
-                    * (ie31 * x7 - me * x7 * (x4 * x24 * x60 + x5 * x24 * x50)
-                        - d3 * x7 * x59 * (x4 * x28 + x5 * x29)) + u8 * x6 * x46)
+                    * (ie31 * x7 - (x60 * pr24 + x5 * pr7) * pr17
+                        - x7 * (x4 * x28 + x5 * x29) * pr2) + x6 * pr10)
         + u4
-            * (u1 * (x1 * x57 * x59 + me * x1 * x55 - x1 * x2 * x58)
-                + u2 * (x0 * x2 * x58 - me * x0 * x55 - x0 * x57 * x59)
+            * (u1 * (x1 * pr28 + x1 * pr18 - x1 * pr23)
+                + u2 * (x0 * pr23 - x0 * pr18 - x0 * pr28)
                 + 0.5
                     * (u4
                         * (id11 + mc * x20.powi(2i32) + x22
@@ -2446,25 +2593,21 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + me * (x7.powi(2i32) * x24.powi(2i32) + x54.powi(2i32))
                             + mf * x72 + mg * x72))
                 + u7
-                    * (x42 + x5 * x71 + d3 * x59 * (d3 * x5 * x7.powi(2i32) + x6 * x56)
-                        + me * (x6 * x24 * x54 + x5 * x7.powi(2i32) * x24.powi(2i32)))
-                - u8 * x4 * x7 * x46 - x4 * x7 * u9 * ig22)
+                    * (x42 + x5 * x71 + (d3 * pr25 + x6 * x56) * pr2
+                        + me * (x54 * pr27 + x24.powi(2i32) * pr25)) - pr1 * pr10
+                - pr1 * pr9)
         + u7
-            * (u2
-                * (d3 * (x0 * x10 - x1 * x4 * x7) * x59
-                    - me * (x1 * x4 * x7 * x24 + x0 * x61))
+            * (u2 * ((x0 * x10 - pr20) * pr2 - me * (x24 * pr20 + x0 * x61))
                 + 0.5
                     * (u7
                         * (ie33 + if11 + ig11 + me * x24.powi(2i32)
                             + d3.powi(2i32) * x59))
-                - u1
-                    * (me * (x0 * x4 * x7 * x24 - x1 * x61)
-                        + d3 * (x0 * x4 * x7 + x1 * x10) * x59))
-        + u8 * (0.5 * (u8 * x46) + u9 * ig22);
-    out[1usize] = rr * md * g * x2 + g * x59 * (x12 - d3 * x9 + x74)
-        + mc * g * (x12 - x2 * x19) + me * g * (x12 - l4 * x2 * x4 - x9 * x24 + x74);
+                - u1 * (me * (x24 * pr19 - x1 * x61) + (pr19 + x1 * x10) * pr2))
+        + u8 * (0.5 * pr10 + pr9);
+    out[1usize] = g * x2 * pr8 + g * x59 * (x12 - d3 * x9 + x74)
+        + mc * g * (x12 - x2 * x19) + me * g * (x12 - l4 * pr5 - x9 * x24 + x74);
 }
-/// Holonomic constraint residuals `f_h(q)`. 31 operations.
+/// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
 pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let q4 = q[3usize];
@@ -2480,14 +2623,15 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x2 = q5.sin();
     let x3 = q7.cos();
     let x4 = q7.sin();
-    let x5 = x1 * x3 + x0 * x2 * x4;
+    let pr0 = x0 * x2;
+    let x5 = x1 * x3 + x4 * pr0;
     let x6 = -(x5.powi(2i32) - 1.0);
     let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+    fh[0usize] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
         + rf * (ir0 - x5.powi(2i32) * ir0);
 }
-/// `df_h/dq`, row-major. 82 operations.
+/// `df_h/dq`, row-major. 78 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize]) {
     let q4 = q[3usize];
@@ -2504,18 +2648,21 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize])
     let x3 = q5.sin();
     let x4 = q7.cos();
     let x5 = q7.sin();
-    let x6 = x1 * x5 - x0 * x3 * x4;
-    let x7 = x0 * x4 - x1 * x3 * x5;
-    let x8 = x1 * x4 + x0 * x3 * x5;
+    let pr0 = x0 * x3;
+    let x6 = x1 * x5 - x4 * pr0;
+    let pr1 = x1 * x3;
+    let x7 = x0 * x4 - x5 * pr1;
+    let x8 = x1 * x4 + x5 * pr0;
     let x9 = -(x8.powi(2i32) - 1.0);
     let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
     jac[0usize] = 0.0;
     jac[1usize] = 0.0;
     jac[2usize] = 0.0;
-    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4) + x1 * (rr + d1 * x3 - d2 * x2)
+    let pr3 = x7 * x8;
+    jac[3usize] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
         - rf
-            * (2.0 * (x7 * x8 * ir0) - x7 * x8 * ir0.powi(3i32)
+            * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3i32)
                 + x7 * x8.powi(3i32) * ir0.powi(3i32));
     jac[4usize] = -(x0
         * (d2 * x3
@@ -2525,14 +2672,15 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize])
                         * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x8 * ir0)))));
     jac[5usize] = 0.0;
+    let pr2 = x6 * x8;
     jac[6usize] = d3 * x8
         - rf
-            * (x6 * x8 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x6 * x8 * ir0));
+            * (pr2 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr2 * ir0));
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 6632 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 5751 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -2610,14 +2758,21 @@ pub fn dynamics_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
+    let pr34 = x2 * x7;
+    let x8 = pr34;
+    let pr8 = x3 * x5;
+    let x9 = x6 * pr8;
     let x10 = x8 + x9;
-    let x11 = x3 * x7 - x2 * x5 * x6;
-    let x12 = x2 * x6;
-    let x13 = x3 * x5 * x7;
+    let pr161 = x3 * x7;
+    let pr11 = x2 * x5;
+    let x11 = pr161 - x6 * pr11;
+    let pr51 = x2 * x6;
+    let x12 = pr51;
+    let x13 = x7 * pr8;
     let x14 = x12 - x13;
-    let x15 = x3 * x6 + x2 * x5 * x7;
+    let pr35 = x3 * x6;
+    let pr173 = x7 * pr11;
+    let x15 = pr35 + pr173;
     let x16 = -(x15.powi(2i32) - 1.0);
     let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
@@ -2630,14 +2785,20 @@ pub fn dynamics_jacobian(
     let x23 = d3 * x11;
     let x24 = d1 * x5;
     let x25 = d2 * x4;
-    let x26 = d3 * x7;
+    let pr6 = d3 * x7;
+    let x26 = pr6;
     let x27 = d3 * x6;
-    let x28 = rf * x7 * x15 * ir0;
-    let x29 = u5 * d2 * x4;
-    let x30 = u7 * d3 * x4 * x7;
+    let pr30 = rf * x7;
+    let pr180 = x15 * pr30;
+    let x28 = pr180 * ir0;
+    let pr42 = u5 * x4;
+    let x29 = d2 * pr42;
+    let pr0 = x4 * x7;
+    let pr84 = u7 * d3;
+    let x30 = pr0 * pr84;
     let x31 = d1 + x27 + x28;
     let x32 = x5 * x31;
-    let x33 = d2 * x3 * x5;
+    let x33 = d2 * pr8;
     let x34 = d3 * x14;
     let x35 = l1 * x4;
     let x36 = l2 * x5;
@@ -2647,54 +2808,71 @@ pub fn dynamics_jacobian(
     let x40 = x38 - x39;
     let x41 = u3 * x37;
     let x42 = rr - x38 + x39;
-    let x43 = x1 * x4 + x0 * x3 * x5;
-    let x44 = x0 * x5 + x1 * x3 * x4;
-    let x45 = x1 * x5 - x0 * x3 * x4;
+    let x43 = x1 * x4 + x0 * pr8;
+    let pr5 = x3 * x4;
+    let x44 = x0 * x5 + x1 * pr5;
+    let x45 = x1 * x5 - x0 * pr5;
     let x46 = x1 * x37;
     let x47 = x0 * x37;
-    let x48 = mc * (x0 * x40 - x1 * x3 * x37);
-    let x49 = l3 * x4 * x6;
+    let pr25 = x1 * x3;
+    let x48 = mc * (x0 * x40 - x37 * pr25);
+    let pr3 = x4 * x6;
+    let x49 = l3 * pr3;
     let x50 = l4 * x5;
     let x51 = x49 + x50;
     let x52 = l3 * x10;
-    let x53 = l4 * x3 * x4;
+    let x53 = l4 * pr5;
     let x54 = l3 * x11;
-    let x55 = l4 * x2 * x4;
+    let pr7 = x2 * x4;
+    let x55 = l4 * pr7;
     let x56 = l4 * x4;
-    let x57 = l3 * x5 * x6;
-    let x58 = u5 * d2;
-    let x59 = u7 * l3 * x4 * x7;
-    let x60 = u7 * l3 * x5 * x7;
+    let pr15 = x5 * x6;
+    let x57 = l3 * pr15;
+    let pr123 = u5 * d2;
+    let x58 = pr123;
+    let pr128 = u7 * l3;
+    let x59 = pr0 * pr128;
+    let pr22 = x5 * x7;
+    let x60 = pr22 * pr128;
     let x61 = d2 + l4;
     let x62 = d3 + l3;
     let x63 = x4 * x61;
     let x64 = x5 * x61;
-    let x65 = x0 * x4 * x7 * x62;
-    let x66 = x1 * x4 * x7 * x62;
-    let x67 = u5 * d2 * x5;
-    let x68 = u7 * d3 * x6;
-    let x69 = u7 * d3 * x7;
+    let pr21 = x62 * pr0;
+    let x65 = x0 * pr21;
+    let x66 = x1 * pr21;
+    let pr29 = u5 * x5;
+    let x67 = d2 * pr29;
+    let x68 = x6 * pr84;
+    let x69 = u7 * pr6;
     let x70 = d1 + x27;
-    let x71 = d3 * x3 * x7;
+    let pr99 = x3 * pr6;
+    let x71 = pr99;
     let x72 = x5 * x70;
     let x73 = x25 - x72;
-    let x74 = u7.powi(2i32) * d3 * x7;
+    let x74 = u7.powi(2i32) * pr6;
     let x75 = x4 * x70;
     let x76 = x20 + x75;
-    let x77 = x0 * x73 - x1 * x3 * x76;
-    let x78 = x1 * x73 + x0 * x3 * x76;
-    let x79 = u3 * x2 * x5;
-    let x80 = u3 * x3;
-    let x81 = u3 * x2 * x4;
-    let x82 = u4 * x4;
-    let x83 = u4 * x5;
+    let pr13 = x3 * x76;
+    let x77 = x0 * x73 - x1 * pr13;
+    let x78 = x1 * x73 + x0 * pr13;
+    let pr10 = u3 * x2;
+    let x79 = x5 * pr10;
+    let pr1 = u3 * x3;
+    let x80 = pr1;
+    let x81 = u3 * pr7;
+    let pr39 = u4 * x4;
+    let x82 = pr39;
+    let pr19 = u4 * x5;
+    let x83 = pr19;
     let x84 = x79 - x82;
     let x85 = x81 + x83;
     let x86 = u5 + x80;
     let x87 = x5 * x85;
     let x88 = x4 * x84;
     let x89 = x87 - x88;
-    let x90 = x2 * x86;
+    let pr95 = x2 * x86;
+    let x90 = pr95;
     let x91 = x5 * x84;
     let x92 = x4 * x85;
     let x93 = x91 + x92;
@@ -2710,30 +2888,36 @@ pub fn dynamics_jacobian(
     let x103 = x86 * x101;
     let x104 = x86 * x98;
     let x105 = ic11 * x4;
-    let x106 = ic31 * x5;
+    let pr141 = ic31 * x5;
+    let x106 = pr141;
     let x107 = x105 + x106;
-    let x108 = ic31 * x4;
+    let pr140 = ic31 * x4;
+    let x108 = pr140;
     let x109 = ic33 * x5;
     let x110 = x108 + x109;
     let x111 = u5 + u6 + x80;
     let x112 = x2 * x111;
     let x113 = u3 * x11;
-    let x114 = u3 * x15;
-    let x115 = u4 * x4 * x6;
-    let x116 = u4 * x4 * x7;
-    let x117 = u5 * x7;
-    let x118 = u5 * x6;
+    let pr115 = u3 * x15;
+    let x114 = pr115;
+    let x115 = u4 * pr3;
+    let pr82 = u4 * pr0;
+    let x116 = pr82;
+    let pr124 = u5 * x7;
+    let x117 = pr124;
+    let pr61 = u5 * x6;
+    let x118 = pr61;
     let x119 = x113 + x115 + x117;
     let x120 = x114 - x116 + x118;
     let x121 = u7 + x81 + x83;
     let x122 = x5 * x121;
     let x123 = x10 * x119;
     let x124 = x14 * x120;
-    let x125 = x3 * x4 * x121;
+    let x125 = x121 * pr5;
     let x126 = x123 + x124 - x125;
     let x127 = x11 * x119;
     let x128 = x15 * x120;
-    let x129 = x2 * x4 * x121;
+    let x129 = x121 * pr7;
     let x130 = x7 * x119;
     let x131 = x6 * x120;
     let x132 = x130 + x131;
@@ -2746,27 +2930,32 @@ pub fn dynamics_jacobian(
     let x139 = ie11 * x119;
     let x140 = ie31 * x121;
     let x141 = x139 + x140;
-    let x142 = ie22 * x120;
-    let x143 = ie31 * x119;
+    let pr144 = ie22 * x120;
+    let x142 = pr144;
+    let pr145 = ie31 * x119;
+    let x143 = pr145;
     let x144 = ie33 * x121;
     let x145 = x143 + x144;
     let x146 = x120 * x145;
-    let x147 = ie22 * x120 * x121;
+    let x147 = x121 * pr144;
     let x148 = x121 * x141;
     let x149 = x119 * x145;
-    let x150 = ie22 * x119 * x120;
+    let pr91 = ie22 * x119;
+    let x150 = x120 * pr91;
     let x151 = x120 * x141;
     let x152 = ie11 * x11;
-    let x153 = ie31 * x2 * x4;
+    let pr93 = ie31 * pr7;
+    let x153 = pr93;
     let x154 = x152 + x153;
     let x155 = ie22 * x15;
     let x156 = ie31 * x11;
-    let x157 = ie33 * x2 * x4;
+    let x157 = ie33 * pr7;
     let x158 = x156 + x157;
-    let x159 = ie11 * x4 * x6;
-    let x160 = ie31 * x5;
+    let x159 = ie11 * pr3;
+    let pr92 = ie31 * x5;
+    let x160 = pr92;
     let x161 = x159 + x160;
-    let x162 = ie31 * x4 * x6;
+    let x162 = ie31 * pr3;
     let x163 = ie33 * x5;
     let x164 = x162 + x163;
     let x165 = u8 + x114 - x116 + x118;
@@ -2778,10 +2967,13 @@ pub fn dynamics_jacobian(
     let x171 = x7 * x165;
     let x172 = x134 - x171;
     let x173 = if22 * x165;
-    let x174 = if22 * x121 * x165;
-    let x175 = if22 * x119 * x165;
+    let pr68 = if22 * x121;
+    let x174 = x165 * pr68;
+    let pr146 = if22 * x119;
+    let x175 = x165 * pr146;
     let x176 = if11 * x11;
-    let x177 = if22 * x15;
+    let pr50 = if22 * x15;
+    let x177 = pr50;
     let x178 = u8 + u9 + x114 - x116 + x118;
     let x179 = x14 * x178;
     let x180 = x123 - x125 + x179;
@@ -2792,27 +2984,31 @@ pub fn dynamics_jacobian(
     let x185 = x134 - x184;
     let x186 = ig11 * x119;
     let x187 = ig22 * x178;
-    let x188 = ig22 * x121 * x178;
-    let x189 = ig22 * x119 * x178;
+    let pr73 = ig22 * x121;
+    let x188 = x178 * pr73;
+    let pr184 = ig22 * x119;
+    let x189 = x178 * pr184;
     let x190 = x11 * ig11;
-    let x191 = x15 * ig22;
+    let pr59 = x15 * ig22;
+    let x191 = pr59;
     let x192 = x4 * d4 + x5 * d5;
     let x193 = x4 * d5;
     let x194 = x5 * d4;
     let x195 = rr - x193 + x194;
     let x196 = if22 + ig22;
     let x197 = x0 * x76;
-    let x198 = x197 + x1 * x3 * x73;
+    let x198 = x197 + x73 * pr25;
     let x199 = l3 * x14;
     let x200 = x34 + x199;
     let x201 = x1 * x76;
-    let x202 = x201 - x0 * x3 * x73;
+    let pr24 = x0 * x3;
+    let x202 = x201 - x73 * pr24;
     let x203 = u3 * x14;
     let x204 = ie11 * x10;
-    let x205 = ie31 * x3 * x4;
+    let x205 = ie31 * pr5;
     let x206 = x204 - x205;
     let x207 = ie31 * x10;
-    let x208 = ie33 * x3 * x4;
+    let x208 = ie33 * pr5;
     let x209 = x207 - x208;
     let x210 = if22 * x14;
     let x211 = x14 * ig22;
@@ -2826,80 +3022,95 @@ pub fn dynamics_jacobian(
     let x219 = x85 * x217;
     let x220 = x85 * x101;
     let x221 = x84 * x214;
-    let x222 = u4 * x3 * x4 * x6;
-    let x223 = u4 * x3 * x4 * x7;
+    let pr16 = u4 * x3;
+    let x222 = pr3 * pr16;
+    let x223 = pr0 * pr16;
     let x224 = x84 * x141;
     let x225 = x14 * x119;
     let x226 = x10 * x120;
     let x227 = ie31 * x120.powi(2i32);
-    let x228 = ie22 * x119 * x121;
-    let x229 = ie11 * x120 * x121;
-    let x230 = ie31 * x119 * x120;
+    let x228 = x121 * pr91;
+    let pr90 = ie11 * x120;
+    let x229 = x121 * pr90;
+    let x230 = x120 * pr145;
     let x231 = ie11 * x120.powi(2i32);
     let x232 = x119 * x141;
     let x233 = x10 * x165;
     let x234 = x225 + x233;
     let x235 = x226 - x233;
-    let x236 = if22 * x119 * x121;
+    let x236 = x119 * pr68;
     let x237 = x130 - x169;
     let x238 = x10 * x178;
     let x239 = x225 + x238;
     let x240 = x226 - x238;
-    let x241 = ig22 * x119 * x121;
+    let x241 = x119 * pr73;
     let x242 = if22 * x11;
     let x243 = x11 * ig22;
     let x244 = x242 + x243;
-    let x245 = x1 * x2 * fcl * x195;
-    let x246 = x0 * x2 * fcl * x192;
-    let x247 = ic11 * x5;
+    let pr45 = x1 * x2;
+    let pr182 = fcl * x195;
+    let x245 = pr45 * pr182;
+    let pr33 = x0 * x2;
+    let x246 = fcl * x192 * pr33;
+    let pr138 = ic11 * x5;
+    let x247 = pr138;
     let x248 = x108 - x247;
-    let x249 = ic33 * x4;
+    let pr139 = ic33 * x4;
+    let x249 = pr139;
     let x250 = x106 - x249;
-    let x251 = ie11 * x5 * x6;
+    let x251 = ie11 * pr15;
     let x252 = ie31 * x4;
-    let x253 = ie31 * x5 * x6;
-    let x254 = 2.0 * (u4 * x37) + 2.0 * (u3 * x2 * x40);
+    let x253 = ie31 * pr15;
+    let pr81 = u4 * x37;
+    let x254 = 2.0 * pr81 + 2.0 * (x40 * pr10);
     let x255 = u5 * x61;
-    let x256 = u5 * x5 * x70;
+    let x256 = x70 * pr29;
     let x257 = 2.0 * x58 - 2.0 * x69;
-    let x258 = u5 * x4 * x70;
-    let x259 = u7 * x4 * x6 * x62;
-    let x260 = u7 * x7 * x62;
-    let x261 = x3 * x5 * x89;
-    let x262 = x3 * x4 * x89;
+    let x258 = x70 * pr42;
+    let pr43 = u7 * x62;
+    let x259 = pr3 * pr43;
+    let pr2 = x7 * x62;
+    let x260 = u7 * pr2;
+    let x261 = x89 * pr8;
+    let x262 = x89 * pr5;
     let x263 = x3 * x101;
     let x264 = u7 * x15;
     let x265 = x7 * x11;
-    let x266 = x6 * x15;
+    let pr103 = x6 * x15;
+    let x266 = pr103;
     let x267 = x6 * x11;
-    let x268 = x7 * x15;
+    let pr171 = x7 * x15;
+    let x268 = pr171;
     let x269 = x267 - x268;
     let x270 = u5 * x269;
     let x271 = x15 * x145;
     let x272 = x120 * x158;
     let x273 = u7 * x11;
-    let x274 = x2 * x4 * x141;
+    let x274 = x141 * pr7;
     let x275 = x121 * x154;
     let x276 = x11 * x145;
     let x277 = x119 * x158;
     let x278 = x15 * x141;
     let x279 = x120 * x154;
     let x280 = x86 * x110;
-    let x281 = ic22 * x5 * x86;
-    let x282 = x91 + x92 - 2.0 * (u3 * x2);
+    let pr66 = ic22 * x86;
+    let x281 = x5 * pr66;
+    let x282 = x91 + x92 - 2.0 * pr10;
     let x283 = ic22 * x282;
     let x284 = x5 * x98;
     let x285 = x85 * x107;
     let x286 = x84 * x110;
     let x287 = x4 * x101;
-    let x288 = id22 * x5 * x111;
+    let pr67 = id22 * x111;
+    let x288 = x5 * pr67;
     let x289 = x120 * x164;
-    let x290 = x4 * x7 * x145;
-    let x291 = u7 * x4 * x6;
-    let x292 = u5 * x5 * x7;
+    let x290 = x145 * pr0;
+    let x291 = u7 * pr3;
+    let pr127 = u5 * pr22;
+    let x292 = pr127;
     let x293 = x5 * x141;
     let x294 = x121 * x161;
-    let x295 = x4 * x6 * x145;
+    let x295 = x145 * pr3;
     let x296 = x119 * x164;
     let x297 = x120 * x161;
     let x298 = ic22 * x85;
@@ -2908,22 +3119,25 @@ pub fn dynamics_jacobian(
     let x301 = x6 * x14;
     let x302 = x300 + x301;
     let x303 = x6.powi(2i32);
-    let x304 = if22 * x6 * x121;
+    let x304 = x6 * pr68;
     let x305 = ie33 * x120;
     let x306 = ie33 * x119;
     let x307 = if11 * x165;
     let x308 = ig11 * x178;
-    let x309 = if22 * x121;
-    let x310 = if22 * x119;
-    let x311 = ig22 * x121;
-    let x312 = ig22 * x119;
-    let x313 = id22 * x2 * x89;
-    let x314 = id22 * x282;
+    let x309 = pr68;
+    let x310 = pr146;
+    let x311 = pr73;
+    let x312 = pr184;
+    let pr142 = id22 * x89;
+    let x313 = x2 * pr142;
+    let pr143 = id22 * x282;
+    let x314 = pr143;
     let x315 = rr + x24;
     let x316 = rr + x24 - x63;
     let x317 = x3 * x316;
     let x318 = x22 + x52 + x317;
-    let x319 = d1 + x6 * x62;
+    let pr9 = x6 * x62;
+    let x319 = d1 + pr9;
     let x320 = x4 * x319;
     let x321 = x64 + x320;
     let x322 = x1 * x321;
@@ -2931,149 +3145,173 @@ pub fn dynamics_jacobian(
     let x324 = x3 * x323;
     let x325 = x22 + x324;
     let x326 = x201 + x0 * x325;
-    let x327 = rr * md * x0 * x3 + mc * (x46 + x0 * x3 * x42) + me * (x0 * x318 + x322)
+    let pr27 = rr * md;
+    let x327 = pr24 * pr27 + mc * (x46 + x42 * pr24) + me * (x0 * x318 + x322)
         + mf * x326 + mg * x326;
     let x328 = x5 * x319;
     let x329 = rr - x63 + x328;
-    let x330 = x3 * x7 * x62;
-    let x331 = x2 * x329;
+    let pr98 = x3 * pr2;
+    let x330 = pr98;
+    let pr159 = x2 * x329;
+    let x331 = pr159;
     let x332 = x330 - x331;
     let x333 = rr - x25 + x72;
-    let x334 = x2 * x333;
+    let pr160 = x2 * x333;
+    let x334 = pr160;
     let x335 = x71 - x334;
-    let x336 = mc * x42 + rr * md;
+    let pr31 = mc * x42;
+    let x336 = pr31 + pr27;
     let x337 = mf + mg;
-    let x338 = x1 * x335 * x337 + me * x1 * x332 - x1 * x2 * x336;
+    let pr108 = x335 * x337;
+    let pr87 = me * x1;
+    let x338 = x1 * pr108 + x332 * pr87 - x336 * pr45;
     let x339 = x63 - x328;
-    let x340 = me * (x0 * x339 - x1 * x3 * x321);
+    let pr14 = x3 * x321;
+    let x340 = me * (x0 * x339 - x1 * pr14);
     let x341 = x48 + mf * x77 + mg * x77 + x340;
-    let x342 = x3 * x5 * x7 * x62 - x2 * x6 * x62;
-    let x343 = d3 * (x0 * x4 * x7 + x1 * x14) * x337;
+    let pr96 = x2 * pr9;
+    let x342 = pr2 * pr8 - pr96;
+    let pr4 = d3 * x337;
+    let x343 = (x0 * pr0 + x1 * x14) * pr4;
     let x344 = me * (x65 - x1 * x342) + x343;
     let x345 = x0 * x321;
     let x346 = x197 - x1 * x325;
-    let x347 = rr * md * x1 * x3 - mc * (x47 - x1 * x3 * x42) - me * (x345 - x1 * x318)
+    let x347 = pr25 * pr27 - mc * (x47 - x42 * pr25) - me * (x345 - x1 * x318)
         - mf * x346 - mg * x346;
-    let x348 = x0 * x2 * x336 - me * x0 * x332 - x0 * x335 * x337;
-    let x349 = mc * (x1 * x40 + x0 * x3 * x37) + mf * x78 + mg * x78
-        + me * (x1 * x339 + x0 * x3 * x321);
-    let x350 = d3 * (x0 * x14 - x1 * x4 * x7) * x337;
+    let pr86 = me * x0;
+    let x348 = x336 * pr33 - x332 * pr86 - x0 * pr108;
+    let x349 = mc * (x1 * x40 + x37 * pr24) + mf * x78 + mg * x78
+        + me * (x1 * x339 + x0 * pr14);
+    let x350 = (x0 * x14 - x1 * pr0) * pr4;
     let x351 = x350 - me * (x66 + x0 * x342);
     let x352 = x2 * x250;
     let x353 = x2 * x248;
     let x354 = if11 + ig11;
     let x355 = ie33 + if11 + ig11;
     let x356 = ie22 - if11 + if22 - ig11 + ig22;
-    let x357 = mf * x76;
-    let x358 = mg * x76;
+    let pr137 = mf * x76;
+    let x357 = pr137;
+    let pr183 = mg * x76;
+    let x358 = pr183;
     let x359 = x5 * x76;
     let x360 = x3 * x40;
-    let x361 = u3 * (x18 - x360) - 2.0 * (u5 * x40);
+    let pr125 = u5 * x40;
+    let x361 = u3 * (x18 - x360) - 2.0 * pr125;
     let x362 = u4.powi(2i32) * x42;
-    let x363 = u3 * x3 * x361;
+    let x363 = x361 * pr1;
     let x364 = u5.powi(2i32) * x40;
     let x365 = x362 + x363 - x364;
-    let x366 = u4 * rr + u4 * x42;
+    let pr46 = u4 * rr;
+    let x366 = pr46 + u4 * x42;
     let x367 = u5.powi(2i32) * x37;
-    let x368 = u3 * (x41 + 2.0 * (u5 * x3 * x37) - u4 * x2 * x40 + x2 * x366) + x367;
-    let x369 = u4 * u5 * x37;
-    let x370 = u3 * x2 * x361;
+    let pr32 = x3 * x37;
+    let pr18 = u4 * x2;
+    let x368 = u3 * (x41 + 2.0 * (u5 * pr32) - x40 * pr18 + x2 * x366) + x367;
+    let x369 = u5 * pr81;
+    let x370 = x361 * pr10;
     let x371 = 2.0 * x369 - x370;
     let x372 = x3 * x365 - x2 * x371;
     let x373 = u4.powi(2i32);
     let x374 = u3.powi(2i32) + x373;
     let x375 = rr - x25 - x56 + x57 + x72;
     let x376 = u4 * x375;
-    let x377 = u7 * x62;
+    let x377 = pr43;
     let x378 = u5 * (x56 - x57);
-    let x379 = u5 * x4 * x61;
-    let x380 = u5 * x5 * x319;
-    let x381 = u7 * d3 + x377;
-    let x382 = x4 * x7 * x381;
+    let x379 = x61 * pr42;
+    let x380 = x319 * pr29;
+    let x381 = pr84 + x377;
+    let x382 = x381 * pr0;
     let x383 = u5 * x73;
     let x384 = x59 - x378 + u3 * (x22 + x52 - x53 + x324) - x379 + x380 + x382 - x383;
     let x385 = x255 - 2.0 * x260;
-    let x386 = u7 * x6 * x62;
+    let pr129 = u7 * pr9;
+    let x386 = pr129;
     let x387 = u4 * (x376 + 2.0 * x386);
-    let x388 = u7.powi(2i32) * x6 * x62;
+    let x388 = u7.powi(2i32) * pr9;
     let x389 = u5.powi(2i32) * x319 + x388;
     let x390 = x5 * x389;
-    let x391 = u3 * x3 * x384;
-    let x392 = u5 * x4 * x385;
+    let x391 = x384 * pr1;
+    let x392 = x385 * pr42;
     let x393 = x387 + x390 + x391 - x392;
-    let x394 = u7 * x5;
+    let pr85 = u7 * x5;
+    let x394 = pr85;
     let x395 = u4 + x394;
-    let x396 = u5 * x4 * x6 - x7 * x395;
+    let pr83 = u5 * pr3;
+    let x396 = pr83 - x7 * x395;
     let x397 = x3 * x396;
     let x398 = u7 + x83;
-    let x399 = x2 * x6 * x398;
+    let x399 = x398 * pr51;
     let x400 = x397 + x399;
     let x401 = l3 * x400;
     let x402 = x20 + x49 + x50 + x75;
-    let x403 = u4 * x7 * x62;
-    let x404 = u5 * x5 * x61;
-    let x405 = u5 * x4 * x319;
+    let pr121 = u4 * pr2;
+    let x403 = pr121;
+    let x404 = x61 * pr29;
+    let x405 = x319 * pr42;
     let x406 = x404 + x405;
     let x407 = x2 * x323;
-    let x408 = u4 * x2 * x323;
-    let x409 = u5 * x3 * x21;
+    let x408 = x323 * pr18;
+    let pr48 = u5 * x3;
+    let x409 = x21 * pr48;
     let x410 = d3 * x400;
-    let x411 = u7 * x14 * x62;
+    let x411 = x14 * pr43;
     let x412 = x4 * x389;
-    let x413 = u5 * x5 * x385;
+    let x413 = x385 * pr29;
     let x414 = u3
-        * (x401 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * x402 + u4 * x2 * x375
-            - u4 * x3 * x7 * x62 + x3 * x406 + x408 + x409 + x410 + x411) + x412 + x413;
+        * (x401 - l4 * (u4 * pr7 - u5 * pr8) + u3 * x402 + x375 * pr18 - pr2 * pr16
+            + x3 * x406 + x408 + x409 + x410 + x411) + x412 + x413;
     let x415 = u5 * x51;
     let x416 = u5 * x76;
-    let x417 = x5 * x7 * x381;
-    let x418 = u3 * x2 * x384;
-    let x419 = u7.powi(2i32) * x7 * x62;
+    let x417 = x381 * pr22;
+    let x418 = x384 * pr10;
+    let x419 = u7.powi(2i32) * pr2;
     let x420 = u4 * (x60 + x403 - x404 - x405 - x415 - x416 + x417);
     let x421 = x418 + x419 + x420;
     let x422 = x3 * x393 + x2 * x421;
-    let x423 = x29 - 2.0 * x30 - x256 + x383 - u3 * x325;
+    let pr78 = u3 * x325;
+    let x423 = x29 - 2.0 * x30 - x256 + x383 - pr78;
     let x424 = x58 - 2.0 * x69;
     let x425 = u4 * (2.0 * x68 + u4 * x333);
-    let x426 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x70;
+    let pr130 = u7.powi(2i32) * x6;
+    let x426 = d3 * pr130 + u5.powi(2i32) * x70;
     let x427 = x5 * x426;
-    let x428 = u3 * x3 * x423;
-    let x429 = u5 * x4 * x424;
+    let x428 = x423 * pr1;
+    let x429 = x424 * pr42;
     let x430 = x425 + x427 - x428 - x429;
-    let x431 = u4 * x2 * x333;
+    let x431 = x333 * pr18;
     let x432 = x67 + x258;
     let x433 = u7 * x14;
     let x434 = d3 * (x397 + x399 + x433);
     let x435 = x4 * x426;
-    let x436 = u5 * x5 * x424;
-    let x437 = u3
-        * (u4 * d3 * x3 * x7 - x408 - x409 - u3 * x76 - x431 - x3 * x432 - x434);
+    let x436 = x424 * pr29;
+    let x437 = u3 * (pr6 * pr16 - x408 - x409 - u3 * x76 - x431 - x3 * x432 - x434);
     let x438 = x435 + x436 - x437;
     let x439 = u4 + 2.0 * x394;
-    let x440 = u4 * (x67 + x258 + x416 - d3 * x7 * x439);
-    let x441 = u3 * x2 * x423;
+    let x440 = u4 * (x67 + x258 + x416 - x439 * pr6);
+    let x441 = x423 * pr10;
     let x442 = x74 - x440 - x441;
     let x443 = x3 * x430 + x2 * x442;
     let x444 = x1 * x443 - x0 * x438;
     let x445 = x3 * x93;
     let x446 = x90 - x445;
     let x447 = u4 + x87 - x88;
-    let x448 = u5 * x2;
+    let pr47 = u5 * x2;
+    let x448 = pr47;
     let x449 = x90 - x445 + x448;
-    let x450 = x3 * x5 * x447;
+    let x450 = x447 * pr8;
     let x451 = 2.0 * u5 + x80;
-    let x452 = x94 - u3 * (x4 * x449 - x450) - u4 * x5 * x451;
-    let x453 = x3 * x4 * x447;
-    let x454 = x95 - u3 * (x453 + x5 * x449) + u4 * x4 * x451;
+    let x452 = x94 - u3 * (x4 * x449 - x450) - x451 * pr19;
+    let x453 = x447 * pr5;
+    let x454 = x95 - u3 * (x453 + x5 * x449) + x451 * pr39;
     let x455 = ic11 * x452;
     let x456 = ic31 * x454;
-    let x457 = u3 * x2 * x447;
+    let x457 = x447 * pr10;
     let x458 = ic31 * x452;
     let x459 = ic33 * x454;
     let x460 = x112 - x445;
     let x461 = x112 - x445 + x448;
     let x462 = 2.0 * u5 + u6 + x80;
-    let x463 = x3 * x6 * x398;
+    let x463 = x398 * pr35;
     let x464 = x2 * x396;
     let x465 = x463 - x464;
     let x466 = x4 * x136;
@@ -3081,24 +3319,27 @@ pub fn dynamics_jacobian(
     let x468 = x5 * x136;
     let x469 = x133 - x468;
     let x470 = u5 * (2.0 * u7 + x81);
-    let x471 = u3 * x4 * x126 + u4 * x5 * x132 - x470;
+    let pr12 = u3 * x4;
+    let x471 = x126 * pr12 + x132 * pr19 - x470;
     let x472 = x10 * x467;
     let x473 = u7 * x4;
     let x474 = x133 - x468 + x473;
-    let x475 = x137 - u3 * (x463 - x464 + x472) + u4 * x7 * x474 + x6 * x471;
+    let pr41 = u4 * x7;
+    let x475 = x137 - u3 * (x463 - x464 + x472) + x474 * pr41 + x6 * x471;
     let x476 = u4 + x122 + x466;
     let x477 = x123 + x124 - x125 + x448;
     let x478 = u5 + x130 + x131;
-    let x479 = u5 * x136 + u3 * (x3 * x4 * x476 + x5 * x477) - u4 * x4 * x478;
+    let x479 = u5 * x136 + u3 * (x476 * pr5 + x5 * x477) - x478 * pr39;
     let x480 = ie31 * x479;
     let x481 = ie11 * x475;
     let x482 = x146 - x147 - x480 - x481;
-    let x483 = u5 * x4 * x7;
+    let x483 = u5 * pr0;
     let x484 = x6 * x395 + x483;
     let x485 = x2 * x484;
-    let x486 = x3 * x7 * x398;
+    let x486 = x398 * pr161;
     let x487 = x14 * x467;
-    let x488 = x138 + x7 * x471 + u3 * (x485 - x486 + x487) - u4 * x6 * x474;
+    let pr40 = u4 * x6;
+    let x488 = x138 + x7 * x471 + u3 * (x485 - x486 + x487) - x474 * pr40;
     let x489 = ie22 * x488;
     let x490 = x148 - x149 + x489;
     let x491 = ie33 * x479;
@@ -3107,245 +3348,272 @@ pub fn dynamics_jacobian(
     let x494 = x122 + x493;
     let x495 = x5 * x172;
     let x496 = x133 - x495;
-    let x497 = u3 * x4 * x167 + u4 * x5 * x170 - x470;
+    let x497 = x167 * pr12 + x170 * pr19 - x470;
     let x498 = x10 * x494;
     let x499 = x133 + x473 - x495;
     let x500 = if11
-        * (u7 * x165 - u3 * (x463 - x464 + x498) + u4 * x7 * x499 + x6 * x497
+        * (u7 * x165 - u3 * (x463 - x464 + x498) + x499 * pr41 + x6 * x497
             - x121 * x165);
     let x501 = x174 + x500;
     let x502 = x14 * x494;
-    let x503 = x138 + x7 * x497 + u3 * (x485 - x486 + x502) - u4 * x6 * x499;
+    let x503 = x138 + x7 * x497 + u3 * (x485 - x486 + x502) - x499 * pr40;
     let x504 = u4 + x122 + x493;
     let x505 = x123 - x125 + x166 + x448;
     let x506 = u5 + x130 + x169;
     let x507 = if11
-        * (u5 * x172 + u3 * (x3 * x4 * x504 + x5 * x505) - u4 * x4 * x506 + x119 * x165);
+        * (u5 * x172 + u3 * (x504 * pr5 + x5 * x505) - x506 * pr39 + x119 * x165);
     let x508 = x4 * x185;
     let x509 = x122 + x508;
     let x510 = x5 * x185;
     let x511 = x133 - x510;
-    let x512 = u3 * x4 * x180 + u4 * x5 * x183 - x470;
+    let x512 = x180 * pr12 + x183 * pr19 - x470;
     let x513 = x10 * x509;
     let x514 = x133 + x473 - x510;
     let x515 = ig11
-        * (u7 * x178 - u3 * (x463 - x464 + x513) + u4 * x7 * x514 + x6 * x512
+        * (u7 * x178 - u3 * (x463 - x464 + x513) + x514 * pr41 + x6 * x512
             - x121 * x178);
     let x516 = x188 + x515;
     let x517 = x7 * x512;
     let x518 = x14 * x509;
     let x519 = u3 * (x485 - x486 + x518);
-    let x520 = u4 * x6 * x514;
+    let x520 = x514 * pr40;
     let x521 = x138 + x517 + x519 - x520;
     let x522 = u4 + x122 + x508;
     let x523 = x123 - x125 + x179 + x448;
     let x524 = u5 + x130 + x182;
     let x525 = ig11
-        * (u5 * x185 + u3 * (x3 * x4 * x522 + x5 * x523) - u4 * x4 * x524 + x119 * x178);
-    let x526 = x2 * x7 * x62;
+        * (u5 * x185 + u3 * (x522 * pr5 + x5 * x523) - x524 * pr39 + x119 * x178);
+    let x526 = x2 * pr2;
     let x527 = x3 * x329 + x526;
-    let x528 = d3 * x2 * x7 + x3 * x333;
+    let x528 = x2 * pr6 + x3 * x333;
     let x529 = if22 * x503;
     let x530 = x15 * ir0;
     let x531 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x530;
     let x532 = x3 * ir0;
-    let x533 = x6 * x15 * ir0;
-    let x534 = x10 * x15 * ir0;
+    let x533 = pr103 * ir0;
+    let pr174 = x10 * x15;
+    let x534 = pr174 * ir0;
     let x535 = x3 * x484;
-    let x536 = x2 * x7 * x398;
+    let x536 = x398 * pr34;
     let x537 = x535 + x536;
-    let x538 = x2 * x40;
+    let pr94 = x2 * x40;
+    let x538 = pr94;
     let x539 = rr * x2 - x538;
     let x540 = x15.powi(2i32) * ir0;
     let x541 = lam_3 + lam_5;
     let x542 = lam_2 + lam_4;
-    let x543 = u3.powi(2i32) * x3 * x539;
-    let x544 = u4 * x3 * x40 + 2.0 * (u5 * x2 * x37) - x3 * x366;
-    let x545 = u3.powi(2i32) * x2 * x539;
+    let pr80 = u3.powi(2i32) * x3;
+    let x543 = x539 * pr80;
+    let pr187 = x37 * pr47;
+    let x544 = x40 * pr16 + 2.0 * pr187 - x3 * x366;
+    let pr79 = u3.powi(2i32) * x2;
+    let x545 = x539 * pr79;
     let x546 = x363 - x545;
     let x547 = x2 * (x362 - x364 + x545) + x3 * (2.0 * x369 + x543);
     let x548 = x23 + x54 + x55 - x407;
-    let x549 = u3.powi(2i32) * x3 * x548;
+    let x549 = x548 * pr80;
     let x550 = x418 - x549;
-    let x551 = u4 * x3 * x323;
-    let x552 = u5 * x2 * x21;
-    let x553 = l3 * x465 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) + u4 * x3 * x375
-        + u4 * x2 * x7 * x62 - x2 * x406 + x551 + d3 * x465 + u7 * x15 * x62 - x552;
-    let x554 = u3.powi(2i32) * x2 * x548;
+    let x551 = x323 * pr16;
+    let x552 = x21 * pr47;
+    let x553 = l3 * x465 - l4 * (u4 * pr5 + u5 * pr11) + x375 * pr16 + pr2 * pr18
+        - x2 * x406 + x551 + d3 * x465 + x15 * pr43 - x552;
+    let x554 = x548 * pr79;
     let x555 = x391 + x554;
     let x556 = x2 * (x387 + x390 - x392 - x554) - x3 * (x419 + x420 + x549);
     let x557 = x23 - x407;
-    let x558 = u3.powi(2i32) * x3 * x557;
+    let x558 = x557 * pr80;
     let x559 = x441 + x558;
-    let x560 = u4 * d3 * x2 * x7 + x551 - x552 + u4 * x3 * x333 - x2 * x432
+    let x560 = pr6 * pr18 + x551 - x552 + x333 * pr16 - x2 * x432
         + d3 * (x264 + x463 - x464);
-    let x561 = u3.powi(2i32) * x2 * x557;
+    let x561 = x557 * pr79;
     let x562 = x428 - x561;
     let x563 = x2 * (x425 + x427 - x429 - x561) - x3 * (x74 - x440 + x558);
-    let x564 = x1 * x563 + u3 * x0 * x560;
-    let x565 = x1 * x3 * x336 + x1 * x337 * x528 + me * x1 * x527;
-    let x566 = x357 + x358 + mc * x37 + me * x321;
-    let x567 = x2 * x5 * x7 * x62 + x3 * x6 * x62;
-    let x568 = d3 * x1 * x15 * x337 + me * x1 * x567;
+    let pr37 = u3 * x0;
+    let x564 = x1 * x563 + x560 * pr37;
+    let pr193 = x337 * x528;
+    let x565 = x336 * pr25 + x1 * pr193 + x527 * pr87;
+    let pr89 = me * x321;
+    let x566 = x357 + x358 + mc * x37 + pr89;
+    let x567 = pr2 * pr11 + x3 * pr9;
+    let pr179 = x15 * pr4;
+    let x568 = x1 * pr179 + x567 * pr87;
     let x569 = x23 + x54 - x2 * x316;
-    let x570 = rr * md * x2 + mc * x2 * x42 - me * x569 - x337 * x557;
-    let x571 = u3 * x3 * x37;
+    let pr136 = me * x569;
+    let x570 = x2 * pr27 + x2 * pr31 - pr136 - x337 * x557;
+    let x571 = x37 * pr1;
     let x572 = 2.0 * (u5 * x37) + x571;
-    let x573 = u4.powi(2i32) * x37 + x367 + u3 * x3 * x572;
-    let x574 = x364 + u3 * (u3 * x40 + 2.0 * (u4 * x2 * x37) + 2.0 * (u5 * x3 * x40));
-    let x575 = 2.0 * (u4 * u5 * x40) - u3 * x2 * x572;
+    let x573 = u4.powi(2i32) * x37 + x367 + x572 * pr1;
+    let pr76 = u3 * x40;
+    let x574 = x364 + u3 * (pr76 + 2.0 * (x37 * pr18) + 2.0 * (x40 * pr48));
+    let x575 = 2.0 * (u4 * pr125) - x572 * pr10;
     let x576 = x3 * x573 - x2 * x575;
     let x577 = x3 * x51;
-    let x578 = x3 * x76;
+    let x578 = pr13;
     let x579 = x60 - x404 - x405 - x415 - x416 + x417 - u3 * (x577 + x578);
-    let x580 = x412 + x413 + u4.powi(2i32) * x402 - u3 * x3 * x579;
-    let x581 = u5 * x5 * x6 + u7 * x4 * x7;
-    let x582 = u4 * x2 * x4 * x6 - x3 * x581;
+    let x580 = x412 + x413 + u4.powi(2i32) * x402 - x579 * pr1;
+    let x581 = u5 * pr15 + u7 * pr0;
+    let x582 = pr3 * pr18 - x3 * x581;
     let x583 = u4 * x21;
     let x584 = u5 * (x24 - x25);
     let x585 = d3 * x582;
     let x586 = x390 - x392
         - u3
-            * (l4 * (u4 * x2 * x5 + u5 * x3 * x4) + l3 * x582
-                + u3 * (x25 + x56 - x57 - x72) + x3 * (x379 - x380)
-                - x3 * (x584 + u7 * x4 * x7 * x62) + x585 + x2 * (u4 * x402 + x583));
-    let x587 = u4 * (x59 - x378 - x379 + x380 + x382 - x383) - u3 * x2 * x579;
+            * (l4 * (u4 * pr11 + u5 * pr5) + l3 * x582 + u3 * (x25 + x56 - x57 - x72)
+                + x3 * (x379 - x380) - x3 * (x584 + u7 * pr21) + x585
+                + x2 * (u4 * x402 + x583));
+    let x587 = u4 * (x59 - x378 - x379 + x380 + x382 - x383) - x579 * pr10;
     let x588 = x2 * x587 + x3 * x580;
-    let x589 = u3 * x3 * x76;
-    let x590 = x67 - 2.0 * (u7 * d3 * x5 * x7) + x258 + x416 + x589;
+    let x589 = x76 * pr1;
+    let x590 = x67 - 2.0 * (pr6 * pr85) + x258 + x416 + x589;
     let x591 = u4.powi(2i32) * x76;
-    let x592 = u3 * x3 * x590;
+    let x592 = x590 * pr1;
     let x593 = x435 + x436 + x591 + x592;
+    let pr77 = u3 * x73;
     let x594 = u3
-        * (u3 * x73 + x585 + x3 * (x29 - x256) - x3 * (x30 + x584)
-            + x2 * (u4 * x76 + x583));
+        * (pr77 + x585 + x3 * (x29 - x256) - x3 * (x30 + x584) + x2 * (u4 * x76 + x583));
     let x595 = x427 - x429 - x594;
-    let x596 = u3 * x2 * x590 - u4 * (x29 - 2.0 * x30 - x256 + x383);
+    let x596 = x590 * pr10 - u4 * (x29 - 2.0 * x30 - x256 + x383);
     let x597 = x3 * x593 + x2 * x596;
     let x598 = x1 * x597 + x0 * x595;
-    let x599 = mc * (x47 + x1 * x3 * x40) + mf * x198 + mg * x198
-        + me * (x345 + x1 * x3 * x339);
-    let x600 = d3 * x7 * x44 * x337;
-    let x601 = x600 + me * x7 * (x1 * x3 * x4 * x62 + x0 * x5 * x62);
+    let x599 = mc * (x47 + x40 * pr25) + mf * x198 + mg * x198
+        + me * (x345 + x339 * pr25);
+    let pr56 = x7 * pr4;
+    let x600 = x44 * pr56;
+    let pr151 = x1 * x62;
+    let pr20 = x5 * x62;
+    let pr135 = me * x7;
+    let x601 = x600 + (pr5 * pr151 + x0 * pr20) * pr135;
     let x602 = x291 - x292;
-    let x603 = x259 + l3 * x602 + u3 * x200 - u5 * x5 * x7 * x62 + d3 * x602;
-    let x604 = x419 + u5.powi(2i32) * x7 * x62;
-    let x605 = u4 * (u4 * x5 * x7 * x62 + 2.0 * x260) + x5 * x604 - u3 * x3 * x603
-        - 2.0 * (u5 * u7 * x4 * x6 * x62);
+    let x603 = x259 + l3 * x602 + u3 * x200 - pr2 * pr29 + d3 * x602;
+    let x604 = x419 + u5.powi(2i32) * pr2;
+    let x605 = u4 * (pr2 * pr19 + 2.0 * x260) + x5 * x604 - x603 * pr1
+        - 2.0 * (pr43 * pr83);
     let x606 = u3
-        * (u3 * x4 * x7 * x62 + u4 * x2 * x5 * x7 * x62 + u4 * x3 * x6 * x62 + d3 * x537
-            + l3 * x537 + u5 * x3 * x4 * x7 * x62 + u7 * x10 * x62) + x4 * x604
-        + 2.0 * (u5 * u7 * x5 * x6 * x62);
-    let x607 = u7 * x5 * x6;
+        * (u3 * pr21 + pr11 * pr121 + pr9 * pr16 + d3 * x537 + l3 * x537 + pr21 * pr48
+            + x10 * pr43) + x4 * x604 + 2.0 * (pr29 * pr129);
+    let x607 = u7 * pr15;
     let x608 = x483 + x607;
-    let x609 = x388
-        + u4
-            * (u4 * x6 * x62 + u7 * x5 * x6 * x62 + l3 * x608 + d3 * x608
-                + u5 * x4 * x7 * x62) + u3 * x2 * x603;
+    let x609 = x388 + u4 * (u4 * pr9 + pr9 * pr85 + l3 * x608 + d3 * x608 + u5 * pr21)
+        + x603 * pr10;
     let x610 = x3 * x605 - x2 * x609;
     let x611 = x203 + 2.0 * x291 - 2.0 * x292;
     let x612 = d3
         * (x7 * (x5 * (x373 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
-            - 2.0 * (u5 * u7 * x4 * x6));
-    let x613 = u3 * d3 * x3 * x611;
+            - 2.0 * (u7 * pr83));
+    let pr134 = d3 * x611;
+    let x613 = pr1 * pr134;
     let x614 = x612 - x613;
-    let x615 = u5 * x3;
+    let x615 = pr48;
     let x616 = u7 * x10;
     let x617 = d3
-        * (u3 * (x535 + x536 + x4 * x7 * (u3 + x615) + x616) + u5 * (x483 + 2.0 * x607)
-            + u7.powi(2i32) * x4 * x7) + u3 * u4 * d3 * x15;
-    let x618 = d3 * (u4 * (2.0 * x483 + x6 * x439) + u7.powi(2i32) * x6);
-    let x619 = u3 * d3 * x2 * x611;
+        * (u3 * (x535 + x536 + (u3 + x615) * pr0 + x616) + u5 * (x483 + 2.0 * x607)
+            + u7.powi(2i32) * pr0) + u4 * d3 * pr115;
+    let x618 = d3 * (u4 * (2.0 * x483 + x6 * x439) + pr130);
+    let x619 = pr10 * pr134;
     let x620 = x618 + x619;
     let x621 = x3 * x614 - x2 * x620;
     let x622 = x1 * x621 - x0 * x617;
-    let x623 = x600 + me * x7 * x44 * x62;
-    let x624 = x526 + x3 * x5 * x6 * x62;
-    let x625 = me * (x0 * x4 * x6 * x62 - x1 * x624)
-        + d3 * (x0 * x4 * x6 - x1 * x10) * x337;
+    let pr65 = me * pr2;
+    let x623 = x600 + x44 * pr65;
+    let x624 = x526 + pr8 * pr9;
+    let pr147 = x0 * x62;
+    let x625 = me * (pr3 * pr147 - x1 * x624) + (x0 * pr3 - x1 * x10) * pr4;
     let x626 = x350 - me * (x66 - x0 * x200);
-    let x627 = u3 * x1 * x560 - x0 * x563;
-    let x628 = x0 * x3 * x336 + x0 * x337 * x528 + me * x0 * x527;
-    let x629 = d3 * x0 * x15 * x337 + me * x0 * x567;
+    let pr38 = u3 * x1;
+    let x627 = x560 * pr38 - x0 * x563;
+    let x628 = x336 * pr24 + x0 * pr193 + x527 * pr86;
+    let x629 = x0 * pr179 + x567 * pr86;
     let x630 = x0 * x597 - x1 * x595;
     let x631 = x48 + x340 + x77 * x337;
-    let x632 = mc * (x46 - x0 * x3 * x40) + mf * x202 + mg * x202
-        + me * (x322 - x0 * x3 * x339);
-    let x633 = d3 * x7 * x45 * x337;
-    let x634 = x633 + me * x7 * (x1 * x5 * x62 - x0 * x3 * x4 * x62);
+    let x632 = mc * (x46 - x40 * pr24) + mf * x202 + mg * x202
+        + me * (x322 - x339 * pr24);
+    let x633 = x45 * pr56;
+    let x634 = x633 + (x1 * pr20 - pr5 * pr147) * pr135;
     let x635 = x343 + me * (x65 + x1 * x200);
-    let x636 = x633 + me * x7 * x45 * x62;
-    let x637 = d3 * (x1 * x4 * x6 + x0 * x10) * x337
-        + me * (x1 * x4 * x6 * x62 + x0 * x624);
+    let x636 = x633 + x45 * pr65;
+    let x637 = (x1 * pr3 + x0 * x10) * pr4 + me * (pr3 * pr151 + x0 * x624);
     let x638 = x37 * x371;
     let x639 = x37 * (x370 + x543);
     let x640 = x321 * x550;
     let x641 = x321 * x421;
     let x642 = x76 * x442;
     let x643 = x76 * x559;
-    let x644 = x3 * (x642 + x643) - u3 * x325 * x560 - x438 * x557
+    let x644 = x3 * (x642 + x643) - x560 * pr78 - x438 * x557
         - x2 * (x76 * x430 + x76 * x562);
     let x645 = x2 * x93;
     let x646 = u3 - x3 * x86 - x645;
-    let x647 = x2 * x5 * x89;
+    let x647 = x89 * pr11;
     let x648 = x647 - x4 * x646;
-    let x649 = x2 * x4 * x89;
+    let x649 = x89 * pr7;
     let x650 = x5 * x646 + x649;
-    let x651 = x2 * x85;
-    let x652 = u3 * (x2 * x101 - ic22 * (x651 - x3 * x4 * x86));
+    let pr156 = x2 * x85;
+    let x651 = pr156;
+    let x652 = u3 * (x2 * x101 - ic22 * (x651 - x86 * pr5));
     let x653 = u3 * ic11 * x648;
-    let x654 = u3 * ic31 * x650;
-    let x655 = u3 * x3 * x86 * x250;
+    let pr113 = u3 * ic31;
+    let x654 = x650 * pr113;
+    let pr190 = x86 * pr1;
+    let x655 = x250 * pr190;
     let x656 = ic22 * x89;
     let x657 = x4 * x98;
     let x658 = x5 * x101;
     let x659 = x656 + x657 + x658;
-    let x660 = u3 * x3 * x85 * x248;
-    let x661 = u3 * x3 * x84 * x250;
-    let x662 = x2 * x84;
+    let x660 = x85 * x248 * pr1;
+    let x661 = x84 * x250 * pr1;
+    let pr155 = x2 * x84;
+    let x662 = pr155;
     let x663 = u3 - x3 * x111 - x645;
-    let x664 = x651 - x3 * x4 * x111;
+    let x664 = x651 - x111 * pr5;
     let x665 = u3 * (id11 * x664 - id22 * x664);
-    let x666 = u3 * id11 * (x647 - x4 * x663);
-    let x667 = x662 - x3 * x5 * x111;
+    let pr114 = u3 * id11;
+    let x666 = (x647 - x4 * x663) * pr114;
+    let x667 = x662 - x111 * pr8;
     let x668 = x6 * x10;
     let x669 = x7 * x14;
-    let x670 = x3 * x5 - x668 + x669;
+    let x670 = pr8 - x668 + x669;
     let x671 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
     let x672 = x668 - x669;
-    let x673 = x5 * x672 + x3 * x4.powi(2i32);
+    let pr97 = x3 * x4.powi(2i32);
+    let x673 = x5 * x672 + pr97;
     let x674 = x127 + x128 + x129 - x615 - x671;
-    let x675 = u3 * x4 * x10 * x670;
-    let x676 = u4 * (u3 * x7 * x673 - u3 * x5 * x6 * x302);
-    let x677 = u3 * (x397 + x399 - x433 + x4 * x6 * x674 - x11 * x467 - x675) + x676;
-    let x678 = u3 * x3 * x4 * x670;
-    let x679 = u3 * u4 * x4 * x302;
+    let pr194 = x670 * pr12;
+    let x675 = x10 * pr194;
+    let pr120 = u3 * x673;
+    let pr117 = u3 * x302;
+    let x676 = u4 * (x7 * pr120 - pr15 * pr117);
+    let x677 = u3 * (x397 + x399 - x433 + x674 * pr3 - x11 * x467 - x675) + x676;
+    let pr166 = x4 * x670;
+    let x678 = pr1 * pr166;
+    let pr192 = x302 * pr12;
+    let x679 = u4 * pr192;
     let x680 = u3 * u5 * x672;
     let x681 = u3 * (x4 * (x2 * x476 - x678) - x5 * (x127 + x128 + x129 + x615 - x671))
         - x679 + x680;
-    let x682 = x14 * x121;
-    let x683 = u3 * (x14 * x145 - ie22 * (x682 - x3 * x4 * x120));
+    let pr177 = x14 * x121;
+    let x682 = pr177;
+    let x683 = u3 * (x14 * x145 - ie22 * (x682 - x120 * pr5));
     let x684 = ie11 * x677;
     let x685 = ie31 * x681;
-    let x686 = u3 * x120 * x209;
-    let x687 = u3 * x4 * x14 * x670;
-    let x688 = u4 * (u3 * x5 * x7 * x302 + u3 * x6 * x673);
-    let x689 = u3 * (x3 * x4 * x141 + x10 * x145);
+    let pr116 = u3 * x120;
+    let x686 = x209 * pr116;
+    let x687 = x14 * pr194;
+    let x688 = u4 * (pr22 * pr117 + x6 * pr120);
+    let x689 = u3 * (x141 * pr5 + x10 * x145);
     let x690 = ie22
-        * (u3 * (x535 + x536 - x616 + x4 * x7 * x674 + x15 * x467 + x687) - x688);
+        * (u3 * (x535 + x536 - x616 + x674 * pr0 + x15 * x467 + x687) - x688);
     let x691 = u3 * x121 * x206;
     let x692 = u3 * x119 * x209;
     let x693 = ie22 * (x225 + x226);
     let x694 = x14 * x141;
     let x695 = ie31 * x677;
     let x696 = ie33 * x681;
-    let x697 = u3 * x120 * x206;
+    let x697 = x206 * pr116;
     let x698 = x127 + x129 + x168 - x615 - x671;
-    let x699 = x682 - x3 * x4 * x165;
+    let x699 = x682 - x165 * pr5;
     let x700 = u3 * (if11 * x699 - if22 * x699);
     let x701 = if11
-        * (x676 + u3 * (x397 + x399 - x433 - x675 + x4 * x6 * x698 - x11 * x494));
-    let x702 = x688 - u3 * (x535 + x536 - x616 + x687 + x4 * x7 * x698 + x15 * x494);
+        * (x676 + u3 * (x397 + x399 - x433 - x675 + x698 * pr3 - x11 * x494));
+    let x702 = x688 - u3 * (x535 + x536 - x616 + x687 + x698 * pr0 + x15 * x494);
     let x703 = if11 * x234;
     let x704 = if22 * x234;
     let x705 = if11
@@ -3353,10 +3621,10 @@ pub fn dynamics_jacobian(
             + u3 * (x4 * (x678 - x2 * x504) + x5 * (x127 + x129 + x168 + x615 - x671)));
     let x706 = x127 + x129 + x181 - x615 - x671;
     let x707 = x187 - x308;
-    let x708 = u3 * (x3 * x4 * x707 + x14 * ig11 * x121 - x14 * ig22 * x121);
+    let x708 = u3 * (x707 * pr5 + ig11 * pr177 - x14 * pr73);
     let x709 = ig11
-        * (x676 + u3 * (x397 + x399 - x433 - x675 + x4 * x6 * x706 - x11 * x509));
-    let x710 = u3 * (x535 + x536 - x616 + x687 + x4 * x7 * x706 + x15 * x509);
+        * (x676 + u3 * (x397 + x399 - x433 - x675 + x706 * pr3 - x11 * x509));
+    let x710 = u3 * (x535 + x536 - x616 + x687 + x706 * pr0 + x15 * x509);
     let x711 = x688 - x710;
     let x712 = ig11 * x239;
     let x713 = ig22 * x239;
@@ -3365,40 +3633,44 @@ pub fn dynamics_jacobian(
             + u3 * (x4 * (x678 - x2 * x522) + x5 * (x127 + x129 + x181 + x615 - x671)));
     let x715 = 2.0 * if11 + 2.0 * ig11;
     let x716 = x207 - x208 + x3 * x250;
-    let x717 = x3 * x76 * x333 + d3 * x2 * x7 * x76;
+    let pr52 = x2 * x76;
+    let x717 = x333 * pr13 + pr6 * pr52;
     let x718 = x204 - x205 + if11 * x10 + x10 * ig11;
     let x719 = x210 + x211 + ie22 * x14;
-    let x720 = mc * x3 * x37 * x42
-        + x4 * (x3 * x248 + x7 * x719 + x3 * x5 * x354 - x6 * x718)
-        + me * (x3 * x321 * x329 + x2 * x7 * x62 * x321) + mf * x717 + mg * x717
-        - x5 * x716;
+    let pr53 = x2 * x321;
+    let x720 = pr31 * pr32 + x4 * (x3 * x248 + x7 * x719 + x354 * pr8 - x6 * x718)
+        + me * (x329 * pr14 + pr2 * pr53) + mf * x717 + mg * x717 - x5 * x716;
     let x721 = x2 * x76.powi(2i32) + x73 * x557;
     let x722 = x6 * x719 + x7 * x718 + x2 * (ic22 + id22)
-        + mc * (x2 * x37.powi(2i32) - x2 * x40 * x42)
+        + mc * (x2 * x37.powi(2i32) - x42 * pr94)
         + me * (x2 * x321.powi(2i32) + x339 * x569) + mf * x721 + mg * x721;
-    let x723 = x3 * x6 * x76;
-    let x724 = x207
-        - me * (x3 * x6 * x62 * x321 + x7 * (x2 * x5 * x62 * x321 + x4 * x62 * x569))
-        - d3 * x337 * (x723 + x7 * (x2 * x5 * x76 + x4 * x557)) - x3 * x4 * x355;
+    let x723 = x6 * pr13;
+    let pr106 = x62 * x321;
+    let pr26 = x4 * x62;
+    let x724 = x207 - me * (pr9 * pr14 + x7 * (pr11 * pr106 + x569 * pr26))
+        - (x723 + x7 * (x76 * pr11 + x4 * x557)) * pr4 - x355 * pr5;
     let x725 = x14.powi(2i32) * ir0;
-    let x726 = x14.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32);
+    let pr178 = x14.powi(2i32) * x15.powi(2i32);
+    let x726 = pr178 * ir0.powi(3i32);
     let x727 = x14 * ir0;
-    let x728 = x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let pr105 = x14 * x15.powi(2i32);
+    let x728 = pr105 * ir0.powi(3i32);
     let x729 = x727 + x728;
-    let x730 = u3 * ic31 * x648 - u3 * ic33 * x650 + u3 * x3 * x86 * x248
-        - u3 * (x2 * x98 + ic22 * (x662 - x3 * x5 * x86))
-        - u3 * (id22 * x667 - id11 * x667) - u3 * id11 * (x649 + x5 * x663)
-        + u3 * (x693 - x694) + x695 - x696 - x697 - u3 * (x703 - x704) + x705
-        - u3 * (x712 - x713) + x714;
-    let x731 = id22 * x89;
-    let x732 = x731 + 2.0 * (u4 * rr.powi(2i32) * md);
+    let x730 = x648 * pr113 - u3 * ic33 * x650 + x248 * pr190
+        - u3 * (x2 * x98 + ic22 * (x662 - x86 * pr8)) - u3 * (id22 * x667 - id11 * x667)
+        - (x649 + x5 * x663) * pr114 + u3 * (x693 - x694) + x695 - x696 - x697
+        - u3 * (x703 - x704) + x705 - u3 * (x712 - x713) + x714;
+    let x731 = pr142;
+    let pr63 = rr.powi(2i32) * md;
+    let pr122 = u4 * pr63;
+    let x732 = x731 + 2.0 * pr122;
     let x733 = x40 * x365;
     let x734 = x37 * x573;
     let x735 = x339 * x393;
     let x736 = x321 * x580;
     let x737 = x76 * x593;
     let x738 = x73 * x430;
-    let x739 = x3 * x76 * x438 - x325 * x595 - x3 * (x737 + x738)
+    let x739 = x438 * pr13 - x325 * x595 - x3 * (x737 + x738)
         - x2 * (x73 * x442 + x76 * x596);
     let x740 = ic11 * x454;
     let x741 = x2 * x581;
@@ -3408,33 +3680,35 @@ pub fn dynamics_jacobian(
     let x745 = x5 * x743 - x744;
     let x746 = x4 * x743;
     let x747 = x3 * (x122 + x746);
-    let x748 = x6 * x10 * x85;
-    let x749 = x7 * x14 * x85;
+    let pr28 = x6 * x85;
+    let x748 = x10 * pr28;
+    let pr36 = x7 * x85;
+    let x749 = x14 * pr36;
     let x750 = x5 * x742;
-    let x751 = x95 - u3 * x5 * x126
+    let pr60 = u3 * x5;
+    let x751 = x95 - x126 * pr60
         + x4 * (u3 * (x747 - x748 + x749 - x3 * x467) + u4 * x478);
     let x752 = x394 + x746 + x750;
-    let x753 = u7 * x7 * x85;
-    let x754 = u3 * (x222 + x741 - x10 * x745) + u4 * x7 * x752 - x753 - x6 * x751;
+    let x753 = u7 * pr36;
+    let x754 = u3 * (x222 + x741 - x10 * x745) + x752 * pr41 - x753 - x6 * x751;
     let x755 = x94
         - u3 * (x4 * x477 + x5 * (x747 - x748 + x749) - x3 * (x4 * x745 + x5 * x476))
-        - u4 * x5 * x478;
-    let x756 = ie33 * x84 + ie31 * x6 * x85;
-    let x757 = x7 * x85 * x121;
+        - x478 * pr19;
+    let x756 = ie33 * x84 + ie31 * pr28;
+    let x757 = x121 * pr36;
     let x758 = ie11 * x754;
-    let x759 = x7 * x85 * x145;
+    let x759 = x145 * pr36;
     let x760 = x120 * x756;
     let x761 = ie31 * x755;
     let x762 = ie22 * (x757 - x84 * x120);
     let x763 = x2 * x602;
-    let x764 = u7 * x6 * x85;
-    let x765 = ie31 * x84 + ie11 * x6 * x85;
-    let x766 = ie22
-        * (u3 * (x223 - x763 + x14 * x745) + x764 - u4 * x6 * x752 - x7 * x751);
+    let x764 = u7 * pr28;
+    let x765 = ie31 * x84 + ie11 * pr28;
+    let x766 = ie22 * (u3 * (x223 - x763 + x14 * x745) + x764 - x752 * pr40 - x7 * x751);
     let x767 = x121 * x765;
-    let x768 = x6 * x85 * x145;
+    let x768 = x145 * pr28;
     let x769 = x119 * x756;
-    let x770 = x7 * x85 * x119;
+    let x770 = x119 * pr36;
     let x771 = ie31 * x754;
     let x772 = x120 * x765;
     let x773 = ie33 * x755;
@@ -3442,189 +3716,186 @@ pub fn dynamics_jacobian(
     let x775 = x744 - x5 * x774;
     let x776 = x4 * x774;
     let x777 = x3 * (x122 + x776);
-    let x778 = x95 - u3 * x5 * x167
+    let x778 = x95 - x167 * pr60
         - x4 * (u3 * (x748 - x749 - x777 + x3 * x494) - u4 * x506);
     let x779 = x394 + x750 + x776;
     let x780 = x84 * x165;
     let x781 = if11
-        * (x753 - x757 - u3 * (x222 + x741 + x10 * x775) - u4 * x7 * x779 + x6 * x778
+        * (x753 - x757 - u3 * (x222 + x741 + x10 * x775) - x779 * pr41 + x6 * x778
             + x780);
     let x782 = if22 * (x757 - x780);
-    let x783 = x764 + u3 * (x223 - x763 - x14 * x775) - u4 * x6 * x779 - x7 * x778;
+    let x783 = x764 + u3 * (x223 - x763 - x14 * x775) - x779 * pr40 - x7 * x778;
     let x784 = u3
         * (x3 * (x4 * x775 - x5 * x504) + x4 * x505 - x5 * (x748 - x749 - x777));
-    let x785 = u4 * x5 * x506;
-    let x786 = x6 * x85 * x165;
+    let x785 = x506 * pr19;
+    let x786 = x165 * pr28;
     let x787 = x79 - x82 + x134 - x184;
     let x788 = x744 - x5 * x787;
     let x789 = x4 * x787;
     let x790 = x3 * (x122 + x789);
-    let x791 = x95 - u3 * x5 * x180
+    let x791 = x95 - x180 * pr60
         - x4 * (u3 * (x748 - x749 - x790 + x3 * x509) - u4 * x524);
     let x792 = x394 + x750 + x789;
     let x793 = x84 * x178;
     let x794 = ig11
-        * (x753 - x757 - u3 * (x222 + x741 + x10 * x788) - u4 * x7 * x792 + x6 * x791
+        * (x753 - x757 - u3 * (x222 + x741 + x10 * x788) - x792 * pr41 + x6 * x791
             + x793);
     let x795 = ig22 * (x757 - x793);
     let x796 = u3 * (x223 - x763 - x14 * x788);
-    let x797 = u4 * x6 * x792;
+    let x797 = x792 * pr40;
     let x798 = x7 * x791;
     let x799 = x764 + x796 - x797 - x798;
     let x800 = u3
         * (x3 * (x4 * x788 - x5 * x522) + x4 * x523 - x5 * (x748 - x749 - x790));
-    let x801 = u4 * x5 * x524;
-    let x802 = x6 * x85 * x178;
-    let x803 = 2.0 * (x73 * x76) + 2.0 * (x3 * x76 * x325);
+    let x801 = x524 * pr19;
+    let x802 = x178 * pr28;
+    let x803 = 2.0 * (x73 * x76) + 2.0 * (x325 * pr13);
     let x804 = x2 * x110;
     let x805 = x2 * x107;
     let x806 = x2 * x164;
-    let x807 = x2 * (x76.powi(2i32) + x73 * x333) - d3 * x3 * x7 * x73;
+    let x807 = x2 * (x76.powi(2i32) + x73 * x333) - x73 * pr99;
     let x808 = x303 - 1.0;
     let x809 = x2
         * (mc * (x37.powi(2i32) + x40 * x42) - x5.powi(2i32) * x354
             - x4.powi(2i32)
                 * (x7.powi(2i32) * (ie22 + if22 + ig22) + if11 * x808 + ig11 * x808))
-        + x4 * (x156 + x157 - x352 - x805 - x2 * x6 * x161)
-        + me * (x2 * (x321.powi(2i32) + x329 * x339) - x3 * x7 * x62 * x339) + mf * x807
+        + x4 * (x156 + x157 - x352 - x805 - x161 * pr51)
+        + me * (x2 * (x321.powi(2i32) + x329 * x339) - x339 * pr98) + mf * x807
         + mg * x807
         - x5
             * (x353 + x6 * (x152 + x153 + x176 + x190) - x7 * (x155 + x177 + x191) + x804
                 + x806);
-    let x810 = x3 * x73 * x76 + x76 * x325;
-    let x811 = mc * (x3 * x37 * x40 + x3 * x37 * x42)
-        + me * (x3 * x321 * x339 + x318 * x321) + mf * x810 + mg * x810
-        - x7 * (x2 * x161 - x2 * x4 * x6 * x356);
+    let x810 = x73 * pr13 + x76 * x325;
+    let pr157 = x2 * x161;
+    let x811 = mc * (x40 * pr32 + x42 * pr32) + me * (x339 * pr14 + x318 * x321)
+        + mf * x810 + mg * x810 - x7 * (pr157 - x2 * x356 * pr3);
     let x812 = x4 * x76;
     let x813 = x5 * x73;
     let x814 = x5 * x325;
     let x815 = x2 * (x162 + x5 * x355)
         - me
-            * (x7
-                * (x3 * x4 * x62 * x321 - x5 * x62 * x318
-                    - x3 * (x4 * x62 * x321 + x5 * x62 * x339)) + x2 * x6 * x62 * x339)
-        - d3 * x337 * (x7 * (x3 * x4 * x76 - x814 - x3 * (x812 + x813)) + x2 * x6 * x73);
+            * (x7 * (pr5 * pr106 - x318 * pr20 - x3 * (x321 * pr26 + x339 * pr20))
+                + x339 * pr96)
+        - (x7 * (x76 * pr5 - x814 - x3 * (x812 + x813)) + x73 * pr51) * pr4;
     let x816 = x3 * x70;
     let x817 = x15.powi(2i32) * ir0.powi(3i32);
     let x818 = x17 + x817;
     let x819 = ig22 * (u9d + x138 + x517 + x519 - x520);
     let x820 = x103 - x86 * x217 + x455 + 2.0 * x456
         + x6 * (x146 - x147 - x174 - x188 - x480 - x481 - x500 - x515) - ic33 * x452
-        - ie22 * (x770 - x6 * x85 * x120) - x771 + x7 * x85 * x141 - x772 - x773
+        - ie22 * (x770 - x120 * pr28) - x771 + x141 * pr36 - x772 - x773
         - if11 * (x94 - x770 - x784 - x785 + x786) - if22 * (x770 - x786)
         - ig11 * (x94 - x770 - x800 - x801 + x802) - ig22 * (x770 - x802)
         - x7 * (x148 - x149 + x489 + x529 + x819);
     let x821 = u1d * x349;
     let x822 = x321 * x605;
-    let x823 = d3 * (x4 * x7 * x443 + x14 * x438) - x325 * x617 - x2 * x76 * x620
-        + x3 * x76 * x614;
+    let x823 = d3 * (x443 * pr0 + x14 * x438) - x325 * x617 - x620 * pr52 + x614 * pr13;
     let x824 = ie11 * x488;
     let x825 = ie22 * x475;
     let x826 = x119.powi(2i32);
     let x827 = ie22 * (x120.powi(2i32) - x826);
     let x828 = ie31 * x488;
     let x829 = 2.0 * u7 + x81 + x83;
-    let x830 = u5 * x7 * x829;
+    let x830 = x829 * pr124;
     let x831 = x119 * x121;
+    let pr71 = x6 * x7;
+    let pr104 = x7 * pr15;
+    let pr131 = u8 * pr3;
     let x832 = if11
-        * (x138 + u4 * (x5 * (x7 * x506 + u8 * x6 * x7) - u8 * x5 * x6 * x7 - x6 * x499)
-            + u3
-                * (x485 - x486 + x502 + x4 * (x7 * x167 - x6 * x235)
-                    - u8 * x4 * x6 * x10) - x830 - x831);
-    let x833 = u5 * x6 * x829;
+        * (x138 + u4 * (x5 * (x7 * x506 + u8 * pr71) - u8 * pr104 - x6 * x499)
+            + u3 * (x485 - x486 + x502 + x4 * (x7 * x167 - x6 * x235) - x10 * pr131)
+            - x830 - x831);
+    let x833 = x829 * pr61;
+    let pr168 = x5 * x6.powi(2i32);
     let x834 = x137
-        - u4
-            * (x5 * (u8 * x7.powi(2i32) - x6 * x506) + u8 * x5 * x6.powi(2i32)
-                - x7 * x499)
-        - u3 * (x463 - x464 + x498 + u8 * x4 * x6 * x14 - x4 * (x6 * x167 + x7 * x235))
-        - x833;
+        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x506) + u8 * pr168 - x7 * x499)
+        - u3 * (x463 - x464 + x498 + x14 * pr131 - x4 * (x6 * x167 + x7 * x235)) - x833;
     let x835 = x120 * x165;
     let x836 = if22 * (x826 - x835);
+    let pr102 = x4.powi(2i32) * pr35;
     let x837 = if11
-        * (x826 - u3 * (x5 * x235 - u8 * x3 * x4.powi(2i32) * x6) - u4 * u8 * x4 * x7
-            + u5 * u8 * x6 - x835);
+        * (x826 - u3 * (x5 * x235 - u8 * pr102) - u8 * pr82 + u8 * pr61 - x835);
     let x838 = u8 + u9;
+    let pr195 = x838 * pr3;
     let x839 = ig11
         * (x138 - x830 - x831
-            + u4 * (x5 * (x7 * x524 + x6 * x7 * x838) - x5 * x6 * x7 * x838 - x6 * x514)
-            + u3
-                * (x485 - x486 + x518 + x4 * (x7 * x180 - x6 * x240)
-                    - x4 * x6 * x10 * x838));
-    let x840 = u4
-        * (x5 * (x7.powi(2i32) * x838 - x6 * x524) + x5 * x6.powi(2i32) * x838
-            - x7 * x514);
-    let x841 = u3
-        * (x463 - x464 + x513 + x4 * x6 * x14 * x838 - x4 * (x6 * x180 + x7 * x240));
+            + u4 * (x5 * (x7 * x524 + x838 * pr71) - x838 * pr104 - x6 * x514)
+            + u3 * (x485 - x486 + x518 + x4 * (x7 * x180 - x6 * x240) - x10 * pr195));
+    let x840 = u4 * (x5 * (x7.powi(2i32) * x838 - x6 * x524) + x838 * pr168 - x7 * x514);
+    let x841 = u3 * (x463 - x464 + x513 + x14 * pr195 - x4 * (x6 * x180 + x7 * x240));
     let x842 = x137 - x833 - x840 - x841;
     let x843 = x120 * x178;
     let x844 = ig22 * (x826 - x843);
     let x845 = ig11
-        * (x826 - u3 * (x5 * x240 - x3 * x4.powi(2i32) * x6 * x838) - u4 * x4 * x7 * x838
-            + u5 * x6 * x838 - x843);
-    let x846 = x6 * x62 * x321;
-    let x847 = x4 * x7.powi(2i32) * x62.powi(2i32);
+        * (x826 - u3 * (x5 * x240 - x838 * pr102) - x838 * pr82 + x838 * pr61 - x843);
+    let x846 = x321 * pr9;
+    let pr164 = x4 * x7.powi(2i32);
+    let x847 = x62.powi(2i32) * pr164;
     let x848 = x155 + x177 + x191 - ie11 * x15 - if11 * x15 - x15 * ig11;
     let x849 = x152 + x153 + x176 + x190 - x242 - x243 - ie22 * x11;
-    let x850 = ie31 * x5 * x15 - x4 * (x6 * x848 + x7 * x849)
-        - d3 * x337 * (x723 - x7 * (d3 * x3 * x4 * x7 - x2 * (x359 + x4 * x333)))
-        - me * (x2 * (x4 * x7 * x62 * x329 + x5 * x7 * x62 * x321) + x3 * (x846 - x847));
+    let pr163 = x3 * pr0;
+    let pr70 = x5 * pr2;
+    let x850 = x15 * pr92 - x4 * (x6 * x848 + x7 * x849)
+        - (x723 - x7 * (d3 * pr163 - x2 * (x359 + x4 * x333))) * pr4
+        - me * (x2 * (x329 * pr21 + x321 * pr70) + x3 * (x846 - x847));
     let x851 = 2.0 * x20 + 2.0 * x75;
-    let x852 = x7 * x848 + d3 * x337 * (x7 * (x814 + x3 * x4 * x851) + x14 * x73)
-        + me * (x200 * x339 + x5 * x7 * x62 * x318 + 2.0 * (x3 * x4 * x7 * x62 * x321))
-        - x6 * x849;
+    let x852 = x7 * x848 + (x7 * (x814 + x851 * pr5) + x14 * x73) * pr4
+        + me * (x200 * x339 + x318 * pr70 + 2.0 * (pr14 * pr21)) - x6 * x849;
+    let pr54 = x2 * pr0;
+    let pr170 = x6 * x76;
     let x853 = ie31 * x15
         + me
-            * (x6
-                * (x4 * x62 * x318 - x3 * x5 * x62 * x321
-                    - x2 * x4 * x7 * x62.powi(2i32))
-                + x7
-                    * (x4 * x62 * x200 - x2 * x62 * x321
-                        + x3 * x4 * x5 * x7 * x62.powi(2i32)))
-        - d3 * x337 * (x2 * x7 * x76 + x3 * x5 * x6 * x76 - x4 * x6 * x325);
-    let x854 = x11 * x14 * ir0;
-    let x855 = x11 * x14 * x15.powi(2i32) * ir0.powi(3i32);
+            * (x6 * (x318 * pr26 - pr8 * pr106 - x62.powi(2i32) * pr54)
+                + x7 * (x200 * pr26 - x62 * pr53 + x62.powi(2i32) * pr0 * pr8))
+        - (x76 * pr34 + pr8 * pr170 - x325 * pr3) * pr4;
+    let pr58 = x11 * x14;
+    let x854 = pr58 * ir0;
+    let pr181 = x15.powi(2i32) * pr58;
+    let x855 = pr181 * ir0.powi(3i32);
     let x856 = x11 * ir0;
-    let x857 = x11 * x15.powi(2i32) * ir0.powi(3i32);
+    let pr175 = x11 * x15.powi(2i32);
+    let x857 = pr175 * ir0.powi(3i32);
     let x858 = x856 + x857;
     let x859 = x26 - rf * (x533 - x7 * x858);
     let x860 = x231 - x232 - x827 - x828 + x836 - x837 + x844 - x845;
     let x861 = x15.powi(4i32) * ir0.powi(3i32);
-    let x862 = rf * x5 * x7 * x729;
+    let pr62 = rf * x729;
+    let x862 = pr22 * pr62;
     let x863 = x683 + x684 - x685 + x686 + x700 + x701 + x708 + x709;
     let x864 = if22 * x702;
     let x865 = ig22 * x711;
     let x866 = x689 + x690 - x691 + x692 - x864 - x865;
     let x867 = 2.0 * x303 - 2.0;
-    let x868 = x7 * (x251 - x252 + d3 * (mf * x73 + mg * x73) - x5 * x6 * x356)
-        + me * x7 * x62 * x339;
-    let x869 = x253 - x4 * x355 - me * (x846 + x847)
-        - d3 * x337 * (x6 * x76 + d3 * x4 * x7.powi(2i32));
+    let x868 = x7 * (x251 - x252 + d3 * (mf * x73 + mg * x73) - x356 * pr15)
+        + x339 * pr65;
+    let x869 = x253 - x4 * x355 - me * (x846 + x847) - (pr170 + d3 * pr164) * pr4;
     let x870 = x758 + x759 - x760 + x761 - x762 - x781 - x782 - x794 - x795;
     let x871 = if22 * x783;
     let x872 = ig22 * x799;
     let x873 = x224 + x766 + x767 - x768 - x769 + x871 + x872;
-    let x874 = x1 * x2 * u1d * x566;
-    let x875 = x0 * x2 * u2d * x566;
+    let pr110 = x566 * pr45;
+    let x874 = u1d * pr110;
+    let pr109 = x566 * pr33;
+    let x875 = u2d * pr109;
     let x876 = lam_1
         * (x33
             + x4
                 * (x816
-                    - rf * x7
-                        * (x2
-                            * (2.0 * x727 + 5.0 * x728 - x14 * ir0.powi(3i32)
-                                - 3.0 * (x14 * x15.powi(2i32) * ir0.powi(5i32))
-                                + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
-                            + x3 * x531)));
+                    - (x2
+                        * (2.0 * x727 + 5.0 * x728 - x14 * ir0.powi(3i32)
+                            - 3.0 * (pr105 * ir0.powi(5i32))
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x531)
+                        * pr30));
     let x877 = d3 * (x7 * (x612 - x613 - x5 * x442) - x6 * x430) + x333 * x620;
     let x878 = x4
         * (me * x7.powi(2i32) * x62.powi(2i32) - x6.powi(2i32) * x356
             - x7.powi(2i32)
                 * (ie11 - ie22 + if11 - if22 + ig11 - ig22 - d3.powi(2i32) * x337))
-        + x6 * (x159 + x160 - d3 * (x357 + x358)) - me * x6 * x62 * x321;
-    let x879 = ie31 * x4 * x7 + d3 * x7 * x337 * (rr - x25 - d3 * x5 * x6 + x72)
-        + me * (x7 * x62 * x329 - x5 * x6 * x7 * x62.powi(2i32));
+        + x6 * (x159 + x160 - d3 * (x357 + x358)) - pr9 * pr89;
+    let x879 = ie31 * pr0 + (rr - x25 - d3 * pr15 + x72) * pr56
+        + me * (x329 * pr2 - x62.powi(2i32) * pr104);
     let x880 = x6 * x858;
-    let x881 = x7 * x15 * ir0;
+    let x881 = pr171 * ir0;
     let x882 = if22 * x834;
     let x883 = ig22 * x842;
     let x884 = x147 + x174 + x188 - x229 + x230 + x480 + x481 + x500 + x515 - x825 - x882
@@ -3634,45 +3905,48 @@ pub fn dynamics_jacobian(
     let x887 = lam_1
         * (x34
             + rf
-                * (2.0 * x534 + 2.0 * x854 + 5.0 * x855 - x10 * x15 * ir0.powi(3i32)
-                    - x11 * x14 * ir0.powi(3i32)
-                    - 3.0 * (x11 * x14 * x15.powi(2i32) * ir0.powi(5i32))
+                * (2.0 * x534 + 2.0 * x854 + 5.0 * x855 - pr174 * ir0.powi(3i32)
+                    - pr58 * ir0.powi(3i32) - 3.0 * (pr181 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x11 * x14 * x15.powi(4i32) * ir0.powi(5i32))));
-    let x888 = x643 + u3 * x73 * x560;
+                    + 3.0 * (x15.powi(4i32) * pr58 * ir0.powi(5i32))));
+    let x888 = x643 + x560 * pr77;
     let x889 = x656 + x657 + x658 + x731;
-    let x890 = d2 + rf * x2 * x4 * x7.powi(2i32) * x818;
-    let x891 = d3 * x7 * (x5 * x438 - x4 * x430) - x73 * x617 - x76 * x614;
-    let x892 = ie31 * x6 - me * x6 * (x4 * x62 * x339 + x5 * x62 * x321)
-        - d3 * x6 * x337 * (x4 * x73 + x359);
-    let x893 = x2 * x4 * lam_1
+    let pr132 = rf * x818;
+    let x890 = d2 + x7.powi(2i32) * pr7 * pr132;
+    let x891 = (x5 * x438 - x4 * x430) * pr6 - x73 * x617 - x76 * x614;
+    let x892 = ie31 * x6 - me * x6 * (x339 * pr26 + x321 * pr20)
+        - x6 * (x4 * x73 + x359) * pr4;
+    let x893 = lam_1
         * (x26
             + rf
                 * (x7
                     * (2.0 * x856 + 5.0 * x857 - x11 * ir0.powi(3i32)
-                        - 3.0 * (x11 * x15.powi(2i32) * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x531));
+                        - 3.0 * (pr175 * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x531))
+        * pr7;
     let x894 = x10 * ir0;
-    let x895 = x139 + x140 + if11 * x119 + x186 - x310 - x312 - ie22 * x119;
+    let x895 = x139 + x140 + if11 * x119 + x186 - x310 - x312 - pr91;
     let x896 = x142 + x173 + x187 - x307 - x308;
     let x897 = u5 * (2.0 * x38 - 2.0 * x39);
-    let x898 = u3 * (x18 + x3 * x42 - x360) - x897;
+    let pr69 = x3 * x42;
+    let x898 = u3 * (x18 + pr69 - x360) - x897;
     let x899 = 2.0 * x35 + 2.0 * x36;
-    let x900 = 2.0 * x41 + u5 * x3 * x899 + 2.0 * (u4 * x2 * x42);
+    let x900 = 2.0 * x41 + x899 * pr48 + 2.0 * (x42 * pr18);
     let x901 = 2.0 * x380 + u3 * (2.0 * x22 + 2.0 * x52 - x53 + x317 + x3 * x315)
-        - x4 * (2.0 * x255 - 2.0 * x260 + u3 * d2 * x3);
+        - x4 * (2.0 * x255 - 2.0 * x260 + d2 * pr1);
     let x902 = x20 + x49 + x50 + x64 + x75 + x320;
     let x903 = x401 + x410 + x411 + u3 * x902 + x2 * (x376 + u4 * x316)
         - x3 * (x403 - x404 - x405 - u5 * (x19 + x64));
     let x904 = 2.0 * x30 + x256 + u3 * (2.0 * x22 + 2.0 * x324) - u5 * (2.0 * x25 - x72);
     let x905 = 2.0 * x20 + x75;
-    let x906 = 2.0 * (u5 * d2 * x3 * x5) + x431 + x434
-        + x4 * (u3 * x70 + x3 * (u5 * d1 + u5 * x70) - u4 * d2 * x2) + u3 * x905
+    let x906 = 2.0 * (pr8 * pr123) + x431 + x434
+        + x4 * (u3 * x70 + x3 * (u5 * d1 + u5 * x70) - d2 * pr18) + u3 * x905
         - u4 * (x71 - x2 * x315);
     let x907 = x1 * x904 - x0 * x906;
     let x908 = 2.0 * rr - 2.0 * x38 + 2.0 * x39;
     let x909 = x538 - x2 * (2.0 * rr - x38 + x39);
-    let x910 = u4 * x3 * x908 - u5 * x2 * x899;
+    let pr196 = x908 * pr16;
+    let x910 = pr196 - x899 * pr47;
     let x911 = 2.0 * x386 + u4 * (2.0 * rr - x25 - x56 + x57 - x63 + x72 + x328);
     let x912 = x23 + x54 + x55 + x330 - x331 - x407;
     let x913 = 2.0 * x403 - 2.0 * x405 - x5 * (2.0 * x255 - 2.0 * x260);
@@ -3680,79 +3954,87 @@ pub fn dynamics_jacobian(
     let x915 = 2.0 * x68 + u4 * (2.0 * rr - 2.0 * x25 + 2.0 * x72);
     let x916 = x23 + x71 - x334 - x407;
     let x917 = 2.0 * u4 + 2.0 * x394;
-    let x918 = x258 - d3 * x7 * x917 + u5 * x905;
+    let x918 = x258 - x917 * pr6 + u5 * x905;
     let x919 = x3 * x915 - x2 * x918;
-    let x920 = x1 * x919 + u3 * x0 * x916;
-    let x921 = 2.0 * (u3 * x3 * x40) + x897;
-    let x922 = 2.0 * x571 + u5 * x899;
-    let x923 = x3 * x921 + x2 * x254;
+    let x920 = x1 * x919 + x916 * pr37;
+    let x921 = 2.0 * (x40 * pr1) + x897;
+    let pr126 = u5 * x899;
+    let x922 = 2.0 * x571 + pr126;
+    let pr158 = x2 * x254;
+    let x923 = x3 * x921 + pr158;
     let x924 = x25 + x56 - x57 + x63 - x72 - x328;
     let x925 = 2.0 * x260 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x926 = 2.0 * x380 - u3 * x3 * x924 + x4 * x925;
-    let x927 = 2.0 * x405 + u3 * (x577 + x578 + x3 * x321) - x5 * x925;
-    let x928 = u4 * x902 + u3 * x2 * x924;
+    let x926 = 2.0 * x380 - x924 * pr1 + x4 * x925;
+    let x927 = 2.0 * x405 + u3 * (x577 + x578 + pr14) - x5 * x925;
+    let x928 = u4 * x902 + x924 * pr10;
     let x929 = x3 * x926 - x2 * x928;
     let x930 = 2.0 * x25 - 2.0 * x72;
-    let x931 = 2.0 * x256 - x4 * x257 - u3 * x3 * x930;
+    let x931 = 2.0 * x256 - x4 * x257 - x930 * pr1;
     let x932 = x5 * x257 + 2.0 * x258 + 2.0 * x589;
-    let x933 = u4 * x851 + u3 * x2 * x930;
+    let x933 = u4 * x851 + x930 * pr10;
     let x934 = x3 * x931 - x2 * x933;
     let x935 = x1 * x934 - x0 * x932;
     let x936 = 2.0 * d3 + 2.0 * l3;
-    let x937 = x6 * (u4 * x936 + 2.0 * (u7 * x5 * x62)) + u3 * x3 * x4 * x7 * x936
-        + u5 * x4 * x7 * x936;
-    let x938 = 2.0 * x259 + u3 * (x34 + x14 * x62 + x199) - u5 * x5 * x7 * x936;
-    let x939 = x7 * (2.0 * x377 + u4 * x5 * x936) + u3 * x2 * x4 * x7 * x936;
+    let pr111 = x936 * pr0;
+    let x937 = x6 * (u4 * x936 + 2.0 * (u7 * pr20)) + pr1 * pr111 + u5 * pr111;
+    let x938 = 2.0 * x259 + u3 * (x34 + x14 * x62 + x199) - x936 * pr127;
+    let x939 = x7 * (2.0 * x377 + x936 * pr19) + pr10 * pr111;
     let x940 = x3 * x937 + x2 * x939;
-    let x941 = x4 * x7 * (2.0 * u5 + 2.0 * x80) + x6 * x917;
+    let x941 = (2.0 * u5 + 2.0 * x80) * pr0 + x6 * x917;
     let x942 = 2.0 * x203 + 2.0 * x291 - 2.0 * x292;
     let x943 = 2.0 * u7 + 2.0 * x81 + 2.0 * x83;
-    let x944 = d3 * x3 * x941 + d3 * x2 * x7 * x943;
-    let x945 = x1 * x944 - d3 * x0 * x942;
+    let pr64 = d3 * x941;
+    let pr75 = x943 * pr6;
+    let x944 = x3 * pr64 + x2 * pr75;
+    let pr49 = d3 * x942;
+    let x945 = x1 * x944 - x0 * pr49;
     let x946 = x1 * x906 + x0 * x904;
-    let x947 = x0 * x919 - u3 * x1 * x916;
-    let x948 = x0 * x944 + d3 * x1 * x942;
+    let x947 = x0 * x919 - x916 * pr38;
+    let x948 = x0 * x944 + x1 * pr49;
     let x949 = x325 * x906 - x76 * x904;
     let x950 = x261 - x4 * x446;
     let x951 = x262 + x5 * x446;
     let x952 = x3 * x85;
     let x953 = ic11 * x950;
     let x954 = ic31 * x951;
-    let x955 = x2 * x86 * x250;
-    let x956 = ic22 * (x2 * x4 * x86 + x952);
-    let x957 = x2 * x85 * x248;
-    let x958 = x2 * x84 * x250;
+    let x955 = x250 * pr95;
+    let x956 = ic22 * (x86 * pr7 + x952);
+    let x957 = x248 * pr156;
+    let x958 = x250 * pr155;
     let x959 = x3 * x84;
-    let x960 = x2 * x4 * x111;
+    let x960 = x111 * pr7;
     let x961 = id11 * (x261 + x952 - x4 * x460 + x960);
     let x962 = id22 * (x952 + x960);
-    let x963 = x2 * x5 * x111;
-    let x964 = x2 * x5 + x267 - x268;
-    let x965 = u4 * x5 * (x3 - x265 - x266);
-    let x966 = u3 * (x14 * x15 - x2 * x3 * x4.powi(2i32) + x10 * x11);
+    let x963 = x111 * pr11;
+    let x964 = pr11 + x267 - x268;
+    let x965 = (x3 - x265 - x266) * pr19;
+    let pr23 = x14 * x15;
+    let pr57 = x10 * x11;
+    let x966 = u3 * (pr23 - x2 * pr97 + pr57);
     let x967 = u7 * x3;
     let x968 = x965 + x967 - x4 * (x123 + x124 - x125 + x966);
-    let x969 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x269) + u7 * x2 * x5;
+    let x969 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x269) + u7 * pr11;
     let x970 = x7 * x969;
-    let x971 = u3 * x4 * x10 * x964;
+    let pr112 = x964 * pr12;
+    let x971 = x10 * pr112;
     let x972 = x264 - x472 - x6 * x968 - x970 - x971;
-    let x973 = u3 * x4 * x964;
+    let x973 = pr112;
     let x974 = u4 * (x265 + x266);
     let x975 = x270 + x4 * (x3 * (u4 + x122 + x466 + x973) - x974)
         + x5 * (x123 + x124 - x125 + x448 + x966);
     let x976 = x15 * x121;
     let x977 = ie31 * x975;
     let x978 = ie11 * x972;
-    let x979 = ie22 * (x976 + x2 * x4 * x120);
+    let x979 = ie22 * (x976 + x120 * pr7);
     let x980 = x6 * x969;
-    let x981 = u3 * x4 * x14 * x964;
+    let x981 = x14 * pr112;
     let x982 = ie22 * (x273 + x487 + x980 + x981 - x7 * x968);
     let x983 = x15 * x119;
     let x984 = ie22 * (x11 * x120 + x983);
     let x985 = ie33 * x975;
     let x986 = ie31 * x972;
     let x987 = x965 + x967 - x4 * (x123 - x125 + x166 + x966);
-    let x988 = x2 * x4 * x165;
+    let x988 = x165 * pr7;
     let x989 = if11 * (x264 - x498 - x970 - x971 - x976 - x6 * x987 - x988);
     let x990 = if22 * (x976 + x988);
     let x991 = x273 + x502 + x980 + x981 - x7 * x987;
@@ -3762,7 +4044,7 @@ pub fn dynamics_jacobian(
             - x4 * (x974 - x3 * (u4 + x122 + x493 + x973)) + x992);
     let x994 = if22 * (x983 + x992);
     let x995 = x965 + x967 - x4 * (x123 - x125 + x179 + x966);
-    let x996 = x2 * x4 * x178;
+    let x996 = x178 * pr7;
     let x997 = ig11 * (x264 - x513 - x970 - x971 - x976 - x6 * x995 - x996);
     let x998 = ig22 * (x976 + x996);
     let x999 = x273 + x518 + x980 + x981 - x7 * x995;
@@ -3771,71 +4053,73 @@ pub fn dynamics_jacobian(
         * (x270 + x983 + x5 * (x123 - x125 + x179 + x448 + x966)
             - x4 * (x974 - x3 * (u4 + x122 + x508 + x973)) + x1000);
     let x1002 = ig22 * (x983 + x1000);
-    let x1003 = x3 * x98 + x278 + x279 - ic31 * x950 + ic33 * x951 + x2 * x86 * x248
-        + ic22 * (x2 * x5 * x86 + x959) + id11 * (x262 - x959 + x5 * x460 - x963)
+    let x1003 = x3 * x98 + x278 + x279 - ic31 * x950 + ic33 * x951 + x248 * pr95
+        + ic22 * (x86 * pr11 + x959) + id11 * (x262 - x959 + x5 * x460 - x963)
         + id22 * (x959 + x963) - x984 + x985 + x986 + x993 - x994 + x1001 - x1002;
     let x1004 = u5 - x80;
-    let x1005 = ic11 * x5 * x1004;
-    let x1006 = ic31 * x4 * x1004;
+    let x1005 = x1004 * pr138;
+    let x1006 = x1004 * pr140;
     let x1007 = u5 + u6 - x80;
     let x1008 = id11 * (x5 * x111 - x5 * x1007);
-    let x1009 = u3 * (2.0 * x8 + 2.0 * x9 + x4.powi(2i32) * x6 * x670);
-    let x1010 = x5 * x6 * x132 - x1009 + x7 * x469;
-    let x1011 = u3 * (2.0 * (x3 * x4) - x4 * x5 * x670);
+    let pr167 = x4.powi(2i32) * x670;
+    let x1009 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr167);
+    let x1010 = x132 * pr15 - x1009 + x7 * x469;
+    let x1011 = u3 * (2.0 * pr5 - x5 * pr166);
     let x1012 = x4 * x132 - x1011;
-    let x1013 = x4 * x7 * x121;
+    let x1013 = x121 * pr0;
     let x1014 = ie11 * x1010;
     let x1015 = ie31 * x1012;
     let x1016 = ie22 * (x5 * x120 - x1013);
-    let x1017 = u3 * (2.0 * x12 - 2.0 * x13 - x4.powi(2i32) * x7 * x670);
-    let x1018 = ie22 * (x5 * x7 * x132 + x1017 - x6 * x469);
+    let x1017 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr167);
+    let x1018 = ie22 * (x132 * pr22 + x1017 - x6 * x469);
     let x1019 = ie31 * x1010;
     let x1020 = ie33 * x1012;
     let x1021 = x5 * x165;
     let x1022 = if22 * (x1013 - x1021);
-    let x1023 = if11 * (x5 * x6 * x170 - x1009 + x1013 + x7 * x496 - x1021);
-    let x1024 = x5 * x7 * x170 + x1017 - x6 * x496;
+    let x1023 = if11 * (x170 * pr15 - x1009 + x1013 + x7 * x496 - x1021);
+    let x1024 = x170 * pr22 + x1017 - x6 * x496;
     let x1025 = if11 * (x4 * x170 - x1011);
     let x1026 = x5 * x178;
     let x1027 = ig22 * (x1013 - x1026);
-    let x1028 = ig11 * (x5 * x6 * x183 - x1009 + x1013 + x7 * x511 - x1026);
-    let x1029 = x5 * x7 * x183 + x1017 - x6 * x511;
+    let x1028 = ig11 * (x183 * pr15 - x1009 + x1013 + x7 * x511 - x1026);
+    let x1029 = x183 * pr22 + x1017 - x6 * x511;
     let x1030 = ig11 * (x4 * x183 - x1011);
-    let x1031 = x86 * x107 - ic22 * x4 * x86 - id22 * x4 * x111 + x297
-        + ic31 * x5 * x1004 - ic33 * x4 * x1004 + id11 * (x4 * x111 - x4 * x1007)
-        - x4 * (x7 * x141 - ie22 * (x130 - x131)) + x1019 - x1020
-        + x4 * (if22 * x237 - if11 * x237) - x1025 - x1030
+    let x1031 = x86 * x107 - x4 * pr66 - x4 * pr67 + x297 + x1004 * pr141 - x1004 * pr139
+        + id11 * (x4 * x111 - x4 * x1007) - x4 * (x7 * x141 - ie22 * (x130 - x131))
+        + x1019 - x1020 + x4 * (if22 * x237 - if11 * x237) - x1025 - x1030
         - x4 * (x6 * x707 + x7 * (x186 - x312));
-    let x1032 = u3 * rr.powi(2i32) * md * x3;
-    let x1033 = x325 * x932 + x2 * x76 * x933 - x3 * x76 * x931;
+    let x1032 = pr1 * pr63;
+    let x1033 = x325 * x932 + x933 * pr52 - x931 * pr13;
     let x1034 = x2 + x300 + x301;
-    let x1035 = u7 + x81 - x83 - u3 * x4 * x1034;
-    let x1036 = u3 * x5 * x1034;
-    let x1037 = ie11 * x6 * x1035;
+    let x1035 = u7 + x81 - x83 - x1034 * pr12;
+    let x1036 = x1034 * pr60;
+    let pr72 = x6 * x1035;
+    let x1037 = ie11 * pr72;
     let x1038 = x6 * (x143 + x144 - ie22 * x121);
     let x1039 = ie31 * (2.0 * x82 - x134 + 2.0 * x135 - x1036);
-    let x1040 = ie22 * x7 * x1035;
+    let pr55 = x7 * x1035;
+    let x1040 = ie22 * pr55;
     let x1041 = x7 * (2.0 * x143 + x144 - ie11 * x121);
-    let x1042 = ie31 * x6 * x1035;
+    let x1042 = ie31 * pr72;
     let x1043 = ie33 * (2.0 * x82 - x134 + x135 - x1036);
-    let x1044 = if11 * (x6 * x121 + x6 * x1035);
+    let x1044 = if11 * (x6 * x121 + pr72);
     let x1045 = 2.0 * x82 - 2.0 * x134 - x1036;
-    let x1046 = x6 * ig11 * x1035;
+    let x1046 = ig11 * pr72;
     let x1047 = x6 * (ig11 * x121 - x311);
-    let x1048 = 2.0 * x96 - x97 + x213 + ic22 * x84 + id22 * x84 + x6 * x141
-        + ie11 * x7 * x120 - x1042 - x1043 - ie22 * (x134 + x135) - if11 * x1045
-        - if22 * (x134 + x171) - ig11 * x1045 - ig22 * (x134 + x184);
-    let x1049 = d3 * x325 * x942 - d3 * x2 * x7 * x76 * x943 - d3 * x3 * x76 * x941;
-    let x1050 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
+    let x1048 = 2.0 * x96 - x97 + x213 + ic22 * x84 + id22 * x84 + x6 * x141 + x7 * pr90
+        - x1042 - x1043 - ie22 * (x134 + x135) - if11 * x1045 - if22 * (x134 + x171)
+        - ig11 * x1045 - ig22 * (x134 + x184);
+    let x1049 = x325 * pr49 - pr52 * pr75 - pr13 * pr64;
+    let x1050 = u3 * (x5 * x10 + pr102);
     let x1051 = ie11 * (x116 - x118 - x1050);
-    let x1052 = u3 * (x3 * x4.powi(2i32) * x7 - x5 * x14);
+    let x1052 = u3 * (x7 * pr97 - x5 * x14);
     let x1053 = x115 + x117 + x1052;
     let x1054 = ie22 * x1053;
     let x1055 = x114 - x1050;
     let x1056 = x114 - 2.0 * x116 + 2.0 * x118 + x1050;
     let x1057 = if11 * x1056;
     let x1058 = ig11 * x1056;
-    let x1059 = x81 - u3 * x4 * x302;
+    let x1059 = x81 - pr192;
     let x1060 = if11 * x1059;
     let x1061 = x113 - x1052;
     let x1062 = ig11 * x1059;
@@ -3844,7 +4128,7 @@ pub fn dynamics_jacobian(
     let x1065 = x312 - x1064;
     let x1066 = x310 + x312 - if11 * x1061 - x1064;
     let x1067 = x11 * x1063;
-    let x1068 = x2 * x333 * x904 - d3 * x3 * x7 * x904;
+    let x1068 = x904 * pr160 - x904 * pr99;
     let x1069 = x271 + x272 - x977 - x978 - x979 - x989 - x990 - x997 - x998;
     let x1070 = if22 * x991;
     let x1071 = ig22 * x999;
@@ -3853,32 +4137,36 @@ pub fn dynamics_jacobian(
     let x1074 = if22 * x1024;
     let x1075 = ig22 * x1029;
     let x1076 = x293 + x294 - x295 - x296 + x1018 + x1074 + x1075;
-    let x1077 = x333 * x933 + d3 * x7 * x931;
+    let x1077 = x333 * x933 + x931 * pr6;
     let x1078 = x304 - x1037 - x1038 - x1039 - x1044 - x1046 - x1047;
-    let x1079 = x1040 + x1041 + x7 * x196 * x1035;
-    let x1080 = d3 * x7 * x333 * x943 - d3.powi(2i32) * x7 * x941;
+    let pr191 = x196 * pr55;
+    let x1079 = x1040 + x1041 + pr191;
+    let x1080 = x333 * pr75 - d3.powi(2i32) * x7 * x941;
     let x1081 = x142 + x173 + x187 - x305 + x1051 - x1057 - x1058;
     let x1082 = if22 * x1053;
-    let x1083 = ig22 * x1053;
+    let pr185 = ig22 * x1053;
+    let x1083 = pr185;
     let x1084 = x139 + 2.0 * x140 - x306 - x1054 - x1082 - x1083;
     let x1085 = x309 + x311 - x1060 - x1062;
-    let x1086 = x73 * x906 + x3 * x76 * x904;
-    let x1087 = x76 * x915 - u3 * x73 * x916;
+    let x1086 = x73 * x906 + x904 * pr13;
+    let x1087 = x76 * x915 - x916 * pr77;
     let x1088 = x73 * x932 + x76 * x931;
-    let x1089 = d3 * x73 * x942 + d3 * x76 * x941;
+    let x1089 = x73 * pr49 + x76 * pr64;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
+    let pr154 = x1 * pr10;
+    let pr44 = rr * x374;
     dq[2usize] = x337 * (x1 * x438 + x0 * x443)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x374)
-        + mc * (x1 * x368 + x0 * x372) + me * (x1 * x414 + x0 * x422) - u4d * x348
-        - u5d * x349 - u7d * x351 + u3d * x347 + x1 * x542 + x0 * x541;
-    dq[3usize] = mc * (x1 * x547 - u3 * x0 * x544)
-        + md * (2.0 * (u3 * u4 * rr * x0 * x3) + rr * x1 * x2 * x374)
-        + me * (x1 * x556 + u3 * x0 * x553) + mf * x564 + mg * x564 + u4d * x565
-        - x1 * x2 * u5d * x566 + u7d * x568 - x0 * u3d * x570;
-    dq[4usize] = mc * (x1 * x576 - x0 * x574) + mf * x598 + mg * x598
-        - x1 * x2 * u4d * x566 - u5d * x599 + u7d * x601 - u3d * x349
-        + me * (x0 * x586 + x1 * x588);
+        + md * (2.0 * (pr46 * pr154) + pr24 * pr44) + mc * (x1 * x368 + x0 * x372)
+        + me * (x1 * x414 + x0 * x422) - u4d * x348 - u5d * x349 - u7d * x351
+        + u3d * x347 + x1 * x542 + x0 * x541;
+    let pr149 = x0 * pr1;
+    let pr148 = x0 * x570;
+    dq[3usize] = mc * (x1 * x547 - x544 * pr37)
+        + md * (2.0 * (pr46 * pr149) + pr44 * pr45) + me * (x1 * x556 + x553 * pr37)
+        + mf * x564 + mg * x564 + u4d * x565 - u5d * pr110 + u7d * x568 - u3d * pr148;
+    dq[4usize] = mc * (x1 * x576 - x0 * x574) + mf * x598 + mg * x598 - u4d * pr110
+        - u5d * x599 + u7d * x601 - u3d * x349 + me * (x0 * x586 + x1 * x588);
     dq[5usize] = 0.0;
     dq[6usize] = -(me * (x1 * x610 - x0 * x606) + mf * x622 + mg * x622 - u4d * x568
         - u5d * x623 + u3d * x626 + u7d * x625);
@@ -3886,16 +4174,18 @@ pub fn dynamics_jacobian(
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
+    let pr150 = x0 * pr10;
     dq[11usize] = mc * (x1 * x372 - x0 * x368)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x374)
-        + me * (x1 * x422 - x0 * x414) + mf * x444 + mg * x444 + x1 * x541 + u4d * x338
-        + u5d * x341 - u3d * x327 - u7d * x344 - x0 * x542;
-    dq[12usize] = md * (2.0 * (u3 * u4 * rr * x1 * x3) - rr * x0 * x2 * x374)
-        + me * (u3 * x1 * x553 - x0 * x556) + mf * x627 + mg * x627 - x1 * u3d * x570
-        - u4d * x628 + x0 * x2 * u5d * x566 - u7d * x629
-        - mc * (u3 * x1 * x544 + x0 * x547);
+        - md * (2.0 * (pr46 * pr150) - pr25 * pr44) + me * (x1 * x422 - x0 * x414)
+        + mf * x444 + mg * x444 + x1 * x541 + u4d * x338 + u5d * x341 - u3d * x327
+        - u7d * x344 - x0 * x542;
+    let pr153 = x1 * pr1;
+    let pr152 = x1 * x570;
+    dq[12usize] = md * (2.0 * (pr46 * pr153) - pr33 * pr44)
+        + me * (x553 * pr38 - x0 * x556) + mf * x627 + mg * x627 - u3d * pr152
+        - u4d * x628 + u5d * pr109 - u7d * x629 - mc * (x544 * pr38 + x0 * x547);
     dq[13usize] = -(me * (x0 * x588 - x1 * x586) + mf * x630 + mg * x630 - u3d * x631
-        - x0 * x2 * u4d * x566 + u5d * x632 - u7d * x634 + mc * (x1 * x574 + x0 * x576));
+        - u4d * pr109 + u5d * x632 - u7d * x634 + mc * (x1 * x574 + x0 * x576));
     dq[14usize] = 0.0;
     dq[15usize] = -(u3d * x635 + u4d * x629 - u5d * x636 + u7d * x637
         - me * (x1 * x606 + x0 * x610) - x337 * (x1 * x617 + x0 * x621));
@@ -3903,210 +4193,201 @@ pub fn dynamics_jacobian(
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = fcl * (x1 * x192 + x0 * x3 * x195) - u2d * x327 + u1d * x347;
+    dq[20usize] = fcl * (x1 * x192 + x195 * pr24) - u2d * x327 + u1d * x347;
+    let pr188 = x42 * pr1;
+    let pr107 = lam_5 * pr0;
+    let pr118 = u3 * x318;
     dq[21usize] = u8d * x212 + x245
         + x2
             * (x85 * x98 + x84 * x101 - ic22 * (x102 - x457) + x4 * x730
-                + id22 * (u6d - x102 + x457) + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2)
+                + id22 * (u6d - x102 + x457) + 2.0 * (pr10 * pr122)
                 - x5 * (x652 + x653 - x654 + x655 + x665 + x666))
         + x3
             * (x5
-                * (x103 - ic22 * x85 * x86 - id22 * x85 * x111 + x455 + x456
-                    + id11
-                        * (x94 - u4 * x5 * x462 + u3 * (x450 - x4 * x461) + x85 * x111))
+                * (x103 - x85 * pr66 - x85 * pr67 + x455 + x456
+                    + id11 * (x94 - x462 * pr19 + u3 * (x450 - x4 * x461) + x85 * x111))
                 + x4
-                    * (x104 + ic22 * x84 * x86 + id22 * x84 * x111 - x150 + x151 - x175
-                        - x189 - x458 - x459
+                    * (x104 + x84 * pr66 + x84 * pr67 - x150 + x151 - x175 - x189 - x458
+                        - x459
                         - id11
-                            * (x95 - u3 * (x453 + x5 * x461) + u4 * x4 * x462
-                                + x84 * x111) + x491 + x492 + x507 + x525) - u3 * x3 * x659
-                - x660 + x661 - u3 * x3 * x732)
-        + ig22 * (x14 * x521 + x14 * u9d + x15 * x711) + if22 * (x14 * x503 + x15 * x702)
+                            * (x95 - u3 * (x453 + x5 * x461) + x462 * pr39 + x84 * x111)
+                        + x491 + x492 + x507 + x525) - x659 * pr1 - x660 + x661
+                - x732 * pr1) + ig22 * (x14 * x521 + x14 * u9d + x15 * x711)
+        + if22 * (x14 * x503 + x15 * x702)
         + mc
-            * (x2 * x42 * x368 + u3 * x3 * x42 * x544 - x3 * (x638 + x639)
+            * (x2 * x42 * x368 + x544 * pr188 - x3 * (x638 + x639)
                 - x2 * (x37 * x365 - x37 * x546)) + mf * x644 + mg * x644 + x10 * x482
         + x11 * (x683 + x684 - x685 + x686) + x14 * x490
         - x15 * (x689 + x690 - x691 + x692) + x11 * (x700 + x701) + x11 * (x708 + x709)
-        - x1 * u2d * x570
+        - u2d * pr152
         + u3d
-            * (x10 * x154 + x11 * x206 + 2.0 * (ie22 * x14 * x15)
-                + 2.0 * (if11 * x10 * x11) + 2.0 * (if22 * x14 * x15)
-                + 2.0 * (x10 * x11 * ig11) + 2.0 * (x14 * x15 * ig22)
+            * (x10 * x154 + x11 * x206 + 2.0 * (ie22 * pr23) + 2.0 * (if11 * pr57)
+                + 2.0 * (if22 * pr23) + 2.0 * (ig11 * pr57) + 2.0 * (ig22 * pr23)
                 + x2
                     * (x3
-                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22
-                            + 2.0 * (rr.powi(2i32) * md) - x4.powi(2i32) * x715)
-                        + x4 * x716 + x3 * x5 * x248)
-                + x3 * (x2 * x5 * x248 - x4 * (x156 + x157 - x352))
-                + 2.0 * (mc * x2 * x3 * x42.powi(2i32)) - 2.0 * (me * x318 * x569)
+                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr63
+                            - x4.powi(2i32) * x715) + x4 * x716 + x248 * pr8)
+                + x3 * (x248 * pr11 - x4 * (x156 + x157 - x352))
+                + 2.0 * (mc * x2 * x3 * x42.powi(2i32)) - 2.0 * (x318 * pr136)
                 - x557 * (2.0 * (mf * x325) + 2.0 * (mg * x325))) - u4d * x720
-        + u5d * x722 + u7d * x724 - rf * x4 * x7 * lam_5 * x729 - x0 * u1d * x570
+        + u5d * x722 + u7d * x724 - pr62 * pr107 - u1d * pr148
         - me
-            * (u3 * x318 * x553 + x414 * x569 + x3 * (x640 - x641)
+            * (x553 * pr118 + x414 * x569 + x3 * (x640 - x641)
                 + x2 * (x321 * x393 - x321 * x555)) - x10 * x501 - x10 * x516
         - lam_4 * (x23 - x407 - rf * (x540 - x725 - x726));
+    let pr74 = u8d * x196;
+    let pr162 = x3 * x15;
+    let pr169 = x5 * x15;
+    let pr101 = x4.powi(2i32) * pr34;
     dq[22usize] = -(x3 * (x218 + x219 - x220 + x221)
         - x2
             * (x5
                 * (x104 - x150 + x151 - x175 - x189 + x215 - 2.0 * x458 - x459 + x491
                     + x492 + x507 + x525 + x740) - x4 * x820)
         - mc
-            * (x2 * (x40 * x371 + x37 * x575) + x3 * x37 * x368 + x3 * x42 * x574
+            * (x2 * (x40 * x371 + x37 * x575) + x368 * pr32 + x574 * pr69
                 - x3 * (x733 + x734))
         - me
-            * (x3 * x321 * x414 - x318 * x586 - x3 * (x735 + x736)
+            * (x414 * pr14 - x318 * x586 - x3 * (x735 + x736)
                 - x2 * (x339 * x421 + x321 * x587)) - mf * x739 - mg * x739
         - x11 * (x758 + x759 - x760 + x761 - x762)
-        + x15 * (x224 + x766 + x767 - x768 - x769) + if22 * x15 * x783
-        + x15 * ig22 * x799 + fcl * (x0 * (x193 - x194) - x1 * x3 * x192) - u2d * x631
+        + x15 * (x224 + x766 + x767 - x768 - x769) + x783 * pr50 + x799 * pr59
+        + fcl * (x0 * (x193 - x194) - x192 * pr25) - u2d * x631
         - u3d
             * (mc * (2.0 * (x37 * x40) + 2.0 * (x3.powi(2i32) * x37 * x42))
-                + me * (2.0 * (x3 * x318 * x321) + 2.0 * (x321 * x339)) + mf * x803
-                + mg * x803 - x2 * x11 * x161
+                + me * (2.0 * (x318 * pr14) + 2.0 * (x321 * x339)) + mf * x803
+                + mg * x803 - x11 * pr157
                 - x2
                     * (x4
                         * (x353 + x804 + x806
-                            - x7 * (2.0 * x155 + 2.0 * x177 + 2.0 * x191)
-                            + x2 * x5 * x715
+                            - x7 * (2.0 * x155 + 2.0 * x177 + 2.0 * x191) + x715 * pr11
                             + x6 * (x152 + x153 + 2.0 * x176 + 2.0 * x190))
                         + x5 * (x156 + x157 - x352 - x805))) - u4d * x809 - u5d * x811
-        + u7d * x815 - x2 * x4 * x7 * u8d * x196
-        - lam_4 * (x33 + x4 * (rf * x7 * (x3 * x15 * ir0 - x2 * x729) + x816)) + x821
+        + u7d * x815 - pr54 * pr74
+        - lam_4 * (x33 + x4 * ((pr162 * ir0 - x2 * x729) * pr30 + x816)) + x821
         + x11 * (x781 + x782) + x11 * (x794 + x795)
-        + lam_5
-            * (x25 - x72 - rf * x7 * (x5 * x15 * ir0 - x2 * x4.powi(2i32) * x7 * x818)));
+        + lam_5 * (x25 - x72 - (pr169 * ir0 - x818 * pr101) * pr30));
     dq[23usize] = 0.0;
+    let pr17 = x11 * x15;
+    let pr100 = x4 * lam_5;
     dq[24usize] = -(u8d * x244
         - me
-            * (x3 * (x4 * x7 * x62 * x393 + x822) + x200 * x414 - x318 * x606
-                - x2 * (x321 * x609 - x4 * x7 * x62 * x421)) - mf * x823 - mg * x823
-        - x15 * x482 + x11 * (x149 - x227 - x228 - x824) + x11 * x490
+            * (x3 * (x393 * pr21 + x822) + x200 * x414 - x318 * x606
+                - x2 * (x321 * x609 - x421 * pr21)) - mf * x823 - mg * x823 - x15 * x482
+        + x11 * (x149 - x227 - x228 - x824) + x11 * x490
         + x15 * (x146 - x229 + x230 - x825) + u2d * x635
         - u3d
-            * (x15 * x154 + ie11 * x11 * x15 - 2.0 * (ie22 * x11 * x15)
-                + ie31 * x2 * x4 * x15 + 2.0 * (if11 * x11 * x15)
-                - 2.0 * (if22 * x11 * x15) + 2.0 * (x11 * x15 * ig11)
-                - 2.0 * (x11 * x15 * ig22)
-                + d3 * x337 * (2.0 * (x14 * x325) - 2.0 * (x4 * x7 * x76))
-                + me * (2.0 * (x200 * x318) - 2.0 * (x4 * x7 * x62 * x321))) + u5d * x852
+            * (x15 * x154 + ie11 * pr17 - 2.0 * (ie22 * pr17) + x15 * pr93
+                + 2.0 * (if11 * pr17) - 2.0 * (if22 * pr17) + 2.0 * (ig11 * pr17)
+                - 2.0 * (ig22 * pr17) + (2.0 * (x14 * x325) - 2.0 * (x76 * pr0)) * pr4
+                + me * (2.0 * (x200 * x318) - 2.0 * (x321 * pr21))) + u5d * x852
         - u7d * x853 - lam_4 * (x34 + rf * (x534 + x854 + x855)) + u1d * x626
         + x15 * x501 - x11 * (x236 + x832) + x15 * x516 - x11 * (x241 + x839)
-        - u4d * x850 - x4 * lam_5 * x859 + if22 * (x11 * x503 - x15 * x834)
-        + ig22 * (x11 * x521 + x11 * u9d - x15 * x842) + x2 * x4 * x860);
+        - u4d * x850 - x859 * pr100 + if22 * (x11 * x503 - x15 * x834)
+        + ig22 * (x11 * x521 + x11 * u9d - x15 * x842) + x860 * pr7);
     dq[25usize] = 0.0;
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
     dq[29usize] = x245 - u1d * x348 + u2d * x338;
-    dq[30usize] = x0 * x3 * fcl * x195 - g * (x2 * x336 - me * x332 - x335 * x337)
-        - x337 * (x333 * x562 + d3 * x7 * x559) + mc * x42 * x546
-        + rr * md
-            * (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32))
-                - rr * x2.powi(2i32) * x374 + rr * x3.powi(2i32) * x374)
-        + me * (x329 * x555 + x7 * x62 * x550) + u1d * x565 - u2d * x628 - u3d * x720
+    dq[30usize] = pr24 * pr182 - g * (x2 * x336 - me * x332 - pr108)
+        - x337 * (x333 * x562 + x559 * pr6) + x546 * pr31
+        + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr44
+            + x3.powi(2i32) * pr44) * pr27 + me * (x329 * x555 + x550 * pr2) + u1d * x565
+        - u2d * x628 - u3d * x720
         + lam_5
-            * (rf * x14 * x15 * ir0.powi(3i32) + x2 * (x26 - rf * x6 * x15 * ir0 - x862)
-                + x3 * (rr - x25 + x32 - rf * x6 * x729))
+            * (rf * pr23 * ir0.powi(3i32) + x2 * (x26 - rf * pr103 * ir0 - x862)
+                + x3 * (rr - x25 + x32 - x6 * pr62))
         + lam_1
             * (x23 - x407
                 - rf
                     * (2.0 * x540 - 2.0 * x725 - 5.0 * x726 - x817
                         + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x14.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32)) + x861
+                        + 3.0 * (pr178 * ir0.powi(5i32)) + x861
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
         + x5 * x730
         + x4 * (x652 + x653 - x654 + x655 + x665 + x666 + x7 * x866 + x6 * x863);
     dq[31usize] = -(x246 - mc * (x638 + x42 * x575) + x874 - x875 - u3d * x809
         - u4d
-            * (2.0 * (mc * x37 * x42)
+            * (2.0 * (x37 * pr31)
                 + x4
                     * (2.0 * x108 + x109 + x162 + x163 - x247 - x6 * (x251 - x252)
                         - x5
                             * (if11 * x867 + ig11 * x867
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22)))
-                + 2.0 * (me * x321 * x329) + 2.0 * (mf * x76 * x333)
-                + 2.0 * (mg * x76 * x333)
+                + 2.0 * (x329 * pr89) + 2.0 * (x333 * pr137) + 2.0 * (x333 * pr183)
                 - x5 * (x105 + 2.0 * x106 - x249 + x253 - ie33 * x4 + x6 * x161))
-        + u5d * x868 + u7d * x869 + x876 - x5 * x7 * u8d * x196
-        + me * (x641 + x329 * x587 - x7 * x62 * x580)
+        + u5d * x868 + u7d * x869 + x876 - pr22 * pr74
+        + me * (x641 + x329 * x587 - x580 * pr2)
         + lam_5
-            * (rf * x2 * x3 * x4 * x6 * x7 * x818
+            * (pr35 * pr54 * pr132
                 + x2
-                    * (x20 + x4 * (d1 + x27 + rf * x7 * (x530 + x2 * x5 * x7 * x818))
-                        - rf * x4 * x7 * x15 * ir0.powi(3i32)))
-        + x337 * (x642 + x333 * x596 - d3 * x7 * x593) + g * x3 * x566
+                    * (x20 + x4 * (d1 + x27 + (x530 + x818 * pr173) * pr30)
+                        - rf * x15 * pr0 * ir0.powi(3i32)))
+        + x337 * (x642 + x333 * x596 - x593 * pr6) + g * x3 * x566
         + x4
             * (x104 - x150 + x151 - x175 - x189 + x215 - 2.0 * x458 - x459 + x491 + x492
                 + x507 + x525 + x740 - x6 * x870 - x7 * x873) + x5 * x820);
     dq[32usize] = 0.0;
+    let pr133 = rf * pr17;
     dq[33usize] = -(x4
         * (x6
             * (x148 - x227 - x228 - x236 - x241 + x489 + x529 + x819 - x824 - x832
-                - x839) - x7 * x884) + g * (d3 * x14 * x337 - me * x342) + x5 * x860
-        + me * (x329 * x609 - x6 * x62 * x393 + x7 * x62 * x605 - x5 * x7 * x62 * x421)
-        + mf * x877 + mg * x877 - x885 + x886
+                - x839) - x7 * x884) + g * (x14 * pr4 - me * x342) + x5 * x860
+        + me * (x329 * x609 - x393 * pr9 + x605 * pr2 - x421 * pr70) + mf * x877
+        + mg * x877 - x885 + x886
         + u4d
-            * (x4 * x7
-                * (x159 + 2.0 * x160
-                    + x4 * x6
-                        * (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11
-                            - 2.0 * ig22))
-                + me * (2.0 * (x5 * x7 * x62 * x329) - 2.0 * (x6 * x7 * x62.powi(2i32)))
-                - d3 * x7 * x337 * (2.0 * x27 - 2.0 * (x5 * x333))) - u5d * x878
-        + u7d * x879 + x887
+            * ((x159 + 2.0 * x160
+                + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11 - 2.0 * ig22)
+                    * pr3) * pr0
+                + me * (2.0 * (x329 * pr70) - 2.0 * (x62.powi(2i32) * pr71))
+                - (2.0 * x27 - 2.0 * (x5 * x333)) * pr56) - u5d * x878 + u7d * x879
+        + x887
         + lam_5
-            * (rf * x11 * x15 * ir0.powi(3i32) - x2 * x5 * x859
-                - x3 * (x27 + rf * (x880 + x881))) + x4 * x6 * u8d * x196 - u3d * x850);
+            * (pr133 * ir0.powi(3i32) - x859 * pr11 - x3 * (x27 + rf * (x880 + x881)))
+        + pr3 * pr74 - u3d * x850);
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = -(fcl * (d5 * (x0 * x4 - x1 * x3 * x5) - d4 * x44) + x821
-        - u2d * x341);
-    dq[39usize] = -(x246 + x660 - x661 + x874 - x875 + x876 + u3 * x3 * x889
-        + g * (x3 * x76 * x337 + mc * x3 * x37 + me * x3 * x321) + x6 * x866 - mf * x888
-        - mg * x888 - u3d * x722
-        + lam_5 * (x2 * (x20 + x4 * x31) + rf * x3 * x4 * x7 * x729)
-        + mc * (x639 + u3 * x40 * x544) + me * (x640 - u3 * x339 * x553)
-        - lam_4 * (x862 + rf * (x532 - x2 * x14 * x15 * ir0.powi(3i32))) - x7 * x863);
+    dq[38usize] = -(fcl * (d5 * (x0 * x4 - x1 * pr8) - d4 * x44) + x821 - u2d * x341);
+    let pr119 = u3 * x339;
+    dq[39usize] = -(x246 + x660 - x661 + x874 - x875 + x876 + x889 * pr1
+        + g * (x337 * pr13 + mc * pr32 + me * pr14) + x6 * x866 - mf * x888 - mg * x888
+        - u3d * x722 + lam_5 * (x2 * (x20 + x4 * x31) + pr62 * pr163)
+        + mc * (x639 + x544 * pr76) + me * (x640 - x553 * pr119)
+        - lam_4 * (x862 + rf * (x532 - x2 * pr23 * ir0.powi(3i32))) - x7 * x863);
     dq[40usize] = -(x218 + x219 - x220 + x221 - fcl * (d5 * x45 + d4 * x43) + x6 * x873
         + x337 * (x737 + x738 - x73 * x595 - x76 * x438) + u1d * x599 + u2d * x632
         - u3d * x811 + u4d * x868
         - x2 * lam_1
             * (x25 - x72
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x17 + 5.0 * x817 - ir0.powi(3i32)
-                            - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) + x5 * x531))
+                + ((2.0 * x17 + 5.0 * x817 - ir0.powi(3i32)
+                    - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr101 + x5 * x531)
+                    * pr30)
         - lam_4
-            * (x4 * (d1 + x27 + x28 - rf * x2.powi(2i32) * x7 * x15 * ir0.powi(3i32))
+            * (x4 * (d1 + x27 + x28 - x2.powi(2i32) * pr180 * ir0.powi(3i32))
                 + x5 * x890) + mc * (x733 + x734 - x37 * x368 + x40 * x574)
         + me * (x735 + x736 - x339 * x586 - x321 * x414) - x3 * lam_5 * (x32 - x4 * x890)
-        - x7 * x870 - g * (mc * x2 * x40 + me * x2 * x339 + x2 * x73 * x337));
+        - x7 * x870 - g * (mc * pr94 + me * x2 * x339 + x2 * x73 * x337));
     dq[41usize] = 0.0;
     dq[42usize] = -(x7
         * (x148 - x227 - x228 - x236 - x241 + x489 + x529 + x819 - x824 - x832 - x839
-            + d3 * g * x2 * x4 * x337) + x6 * x884 + mf * x891 + mg * x891 - u1d * x623
+            + g * pr4 * pr7) + x6 * x884 + mf * x891 + mg * x891 - u1d * x623
         - u2d * x636 + u3d * x852 - u4d * x878
         - u5d
-            * (x6 * x7
-                * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11
-                    - 2.0 * ig22)
-                + me * x7 * x62 * (2.0 * (x5 * x339) - 2.0 * (x4 * x321))
-                - d3 * x7 * x337 * (2.0 * x812 - 2.0 * x813)) - u7d * x892
-        + x7 * u8d * x196 + x893
-        - lam_4 * (rf * x2 * x11 * x15 * ir0.powi(3i32) - x5 * x859)
-        - x3 * x4 * lam_5 * x859
-        - me
-            * (x822 - x7 * x62 * (x5 * x414 - x4 * x393) + x339 * x606
-                - g * x2 * x4 * x7 * x62));
+            * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11
+                - 2.0 * ig22) * pr71 + (2.0 * (x5 * x339) - 2.0 * (x4 * x321)) * pr65
+                - (2.0 * x812 - 2.0 * x813) * pr56) - u7d * x892 + x7 * pr74 + x893
+        - lam_4 * (x2 * pr133 * ir0.powi(3i32) - x5 * x859) - lam_5 * x859 * pr5
+        - me * (x822 - (x5 * x414 - x4 * x393) * pr2 + x339 * x606 - g * x2 * pr21));
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
     dq[46usize] = 0.0;
     dq[47usize] = 0.0;
-    dq[48usize] = -(id22 * (u3 * x3 * x89 - x2 * u3d));
+    dq[48usize] = -(id22 * (x89 * pr1 - x2 * u3d));
     dq[49usize] = 0.0;
     dq[50usize] = 0.0;
     dq[51usize] = 0.0;
@@ -4115,64 +4396,61 @@ pub fn dynamics_jacobian(
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
     dq[56usize] = -(u1d * x351 + u2d * x344);
+    let pr189 = x62 * pr12;
+    let pr165 = x4 * lam_4;
+    let pr88 = me * x62;
     dq[57usize] = x695 - x696 - x697 + x705 + x714 + x885 - x886 - x887
         + u3 * (x693 - x694 - x703 + x704 - x712 + x713)
-        - me * (x7 * (u3 * x4 * x62 * x553 - x5 * x62 * x550) - x6 * x62 * x555)
-        + u3d * x724
+        - me * (x7 * (x553 * pr189 - x550 * pr20) - x555 * pr9) + u3d * x724
         + lam_5
             * (d3 * x15
                 + rf
-                    * (x11 * x15 * ir0 + x5 * x14 * x15 * ir0.powi(3i32)
-                        - x10 * x14 * ir0 - x10 * x14 * x15.powi(2i32) * ir0.powi(3i32)))
-        - rf * x4 * lam_4 * (x6 * x729 - x2 * ir0 - x3 * x14 * x15 * ir0.powi(3i32))
-        - d3 * x337 * (x7 * (u3 * x4 * x560 + x5 * x559) + x6 * x562)
-        - g * (me * x14 * x62 + d3 * (mf * x14 + x14 * mg));
+                    * (pr17 * ir0 + x5 * pr23 * ir0.powi(3i32) - x10 * x14 * ir0
+                        - x10 * pr105 * ir0.powi(3i32)))
+        - rf * (x6 * x729 - x2 * ir0 - x3 * pr23 * ir0.powi(3i32)) * pr165
+        - (x7 * (x560 * pr12 + x5 * x559) + x6 * x562) * pr4
+        - g * (x14 * pr88 + d3 * (mf * x14 + x14 * mg));
     dq[58usize] = x771 + x772 + x773 - x893
         - me
             * (x7 * (x4 * (x62 * x586 - x62 * x393) + x5 * (x62 * x414 - x62 * x580))
-                + x6 * x62 * x587) + u1d * x601 + u2d * x634 - u3d * x815 - u4d * x869
+                + x587 * pr9) + u1d * x601 + u2d * x634 - u3d * x815 - u4d * x869
         - lam_4
-            * (d3 * x5 * x7
+            * (x5 * pr6
                 + rf
-                    * (x2 * x4.powi(2i32) * x7 * (x6 * x818 - x3 * x15 * ir0.powi(3i32))
+                    * ((x6 * x818 - pr162 * ir0.powi(3i32)) * pr101
                         + x5 * (x532 - x533)))
-        + x4 * lam_5
-            * (x71
-                + rf
-                    * (x17
-                        + x2 * x7
-                            * (x5 * x15 * ir0.powi(3i32) - x894
-                                - x10 * x15.powi(2i32) * ir0.powi(3i32))
-                        - x3 * x6 * x15 * ir0)) + if11 * (x94 - x784 - x785)
+        + (x71
+            + rf
+                * (x17
+                    + (pr169 * ir0.powi(3i32) - x894
+                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr34
+                    - x15 * pr35 * ir0)) * pr100 + if11 * (x94 - x784 - x785)
         + ig11 * (x94 - x800 - x801)
-        - d3 * x337
-            * (x6 * x596 - x7 * (x4 * (x425 - x428 + x594) + x5 * (x437 + x591 + x592)))
-        - g * x2 * x4 * x7 * (d3 * x337 + me * x62) - x6 * x85 * x896 - x7 * x85 * x895;
+        - (x6 * x596 - x7 * (x4 * (x425 - x428 + x594) + x5 * (x437 + x591 + x592)))
+            * pr4 - g * (pr4 + pr88) * pr54 - x896 * pr28 - x895 * pr36;
     dq[59usize] = 0.0;
+    let pr176 = x11.powi(2i32) * x15.powi(2i32);
     dq[60usize] = -(x231 - x232 - x827 - x828 + x836 - x837 + x844 - x845
-        - g * (d3 * (mf * x11 + x11 * mg) + me * x11 * x62)
-        - d3 * x337
-            * (x6 * (x4 * x438 + x5 * x430 - x618 - x619)
-                + x7 * (x74 - x440 - x441 - x4 * x617 - x5 * x614))
+        - g * (d3 * (mf * x11 + x11 * mg) + x11 * pr88)
+        - (x6 * (x4 * x438 + x5 * x430 - x618 - x619)
+            + x7 * (x74 - x440 - x441 - x4 * x617 - x5 * x614)) * pr4
         - me
-            * (x6 * (x4 * x62 * x414 + x5 * x62 * x393 - x62 * x609)
-                - x7 * (x4 * x62 * x606 + x5 * x62 * x605 - x62 * x421)) + u2d * x637
+            * (x6 * (x414 * pr26 + x393 * pr20 - x62 * x609)
+                - x7 * (x606 * pr26 + x605 * pr20 - x62 * x421)) + u2d * x637
         - u3d * x853 + u4d * x879 - u5d * x892
         - lam_1
             * (x23
                 - rf
                     * (2.0 * x540 - x817 + x861 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr176 * ir0.powi(5i32)) - 5.0 * (pr176 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
-        - x4 * lam_4 * (x27 + rf * (x880 + x881 - x3 * x11 * x15 * ir0.powi(3i32)))
+        - (x27 + rf * (x880 + x881 - x3 * pr17 * ir0.powi(3i32))) * pr165
         - lam_5
             * (x22
                 - rf
-                    * (x14 * x15 * ir0 + x5 * x11 * x15 * ir0.powi(3i32)
-                        - x10 * x11 * ir0 - x10 * x11 * x15.powi(2i32) * ir0.powi(3i32)))
-        + u1d * x625);
+                    * (pr23 * ir0 + x5 * pr17 * ir0.powi(3i32) - pr57 * ir0
+                        - x15.powi(2i32) * pr57 * ir0.powi(3i32))) + u1d * x625);
     dq[61usize] = 0.0;
     dq[62usize] = 0.0;
     dq[63usize] = 0.0;
@@ -4180,42 +4458,39 @@ pub fn dynamics_jacobian(
     dq[65usize] = 0.0;
     dq[66usize] = u3d * x212 + x864 + x865
         - rf
-            * (x4 * x7 * x14 * x15 * lam_5 * ir0.powi(3i32)
+            * (pr23 * pr107 * ir0.powi(3i32)
                 - lam_4 * (x530 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
+    let pr186 = u4d * x196;
     dq[67usize] = -(x871 + x872
-        + rf * x7
-            * (x4
-                * (x2
-                    * (x14 * x15 * lam_4 * ir0.powi(3i32)
-                        + x4 * x7 * x15 * lam_5 * ir0.powi(3i32)) - x3 * lam_4 * ir0)
-                - x5 * lam_5 * ir0) - x2 * x4 * x7 * u3d * x196 - x5 * x7 * u4d * x196);
+        + (x4
+            * (x2 * (lam_4 * pr23 * ir0.powi(3i32) + x15 * pr107 * ir0.powi(3i32))
+                - x3 * lam_4 * ir0) - x5 * lam_5 * ir0) * pr30 - u3d * x196 * pr54
+        - pr22 * pr186);
     dq[68usize] = 0.0;
+    let pr172 = x7 * u5d;
     dq[69usize] = -(u3d * x244 - x882 - x883
         + rf
-            * (x4 * lam_5 * (x6 * ir0 - x7 * x11 * x15 * ir0.powi(3i32))
-                - lam_4 * (x894 + x11 * x14 * x15 * ir0.powi(3i32))) + x7 * u5d * x196
-        + x4 * x6 * u4d * x196);
+            * ((x6 * ir0 - x7 * pr17 * ir0.powi(3i32)) * pr100
+                - lam_4 * (x894 + x14 * pr17 * ir0.powi(3i32))) + x196 * pr172
+        + pr3 * pr186);
     dq[70usize] = 0.0;
     dq[71usize] = 0.0;
     dq[72usize] = 0.0;
     dq[73usize] = 0.0;
     dq[74usize] = 0.0;
     dq[75usize] = ig22 * (x688 - x710 + x14 * u3d);
-    dq[76usize] = -(ig22
-        * (x764 + x796 - x797 - x798 - x7 * (x2 * x4 * u3d + x5 * u4d)));
+    dq[76usize] = -(ig22 * (x764 + x796 - x797 - x798 - x7 * (u3d * pr7 + x5 * u4d)));
     dq[77usize] = 0.0;
-    dq[78usize] = -(ig22
-        * (x11 * u3d + x4 * x6 * u4d + x7 * u5d - x137 + x833 + x840 + x841));
+    dq[78usize] = -(ig22 * (x11 * u3d + u4d * pr3 + pr172 - x137 + x833 + x840 + x841));
     dq[79usize] = 0.0;
     dq[80usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x898 - x0 * x900)
-        - rr * md * (2.0 * (u4 * x0 * x2) - 2.0 * (u3 * x1 * x3))
+    du[2usize] = mc * (x1 * x898 - x0 * x900) - (2.0 * (x0 * pr18) - 2.0 * pr153) * pr27
         + me * (x1 * x901 - x0 * x903) + mf * x907 + mg * x907;
-    du[3usize] = mc * (x1 * x910 + u3 * x0 * x909)
-        - rr * md * (2.0 * (u3 * x0 * x2) - 2.0 * (u4 * x1 * x3))
-        + me * (x1 * x914 + u3 * x0 * x912) + mf * x920 + mg * x920;
+    du[3usize] = mc * (x1 * x910 + x909 * pr37)
+        - (2.0 * pr150 - 2.0 * (x1 * pr16)) * pr27 + me * (x1 * x914 + x912 * pr37)
+        + mf * x920 + mg * x920;
     du[4usize] = -(mc * (x1 * x923 + x0 * x922) - me * (x1 * x929 - x0 * x927)
         - mf * x935 - mg * x935);
     du[5usize] = 0.0;
@@ -4225,11 +4500,11 @@ pub fn dynamics_jacobian(
     du[9usize] = 0.0;
     du[10usize] = 0.0;
     du[11usize] = -(mc * (x1 * x900 + x0 * x898)
-        + rr * md * (2.0 * (u4 * x1 * x2) + 2.0 * (u3 * x0 * x3))
-        + me * (x1 * x903 + x0 * x901) + mf * x946 + mg * x946);
-    du[12usize] = mc * (u3 * x1 * x909 - x0 * x910)
-        - rr * md * (2.0 * (u3 * x1 * x2) + 2.0 * (u4 * x0 * x3))
-        - me * (x0 * x914 - u3 * x1 * x912) - mf * x947 - mg * x947;
+        + (2.0 * (x1 * pr18) + 2.0 * pr149) * pr27 + me * (x1 * x903 + x0 * x901)
+        + mf * x946 + mg * x946);
+    du[12usize] = mc * (x909 * pr38 - x0 * x910)
+        - (2.0 * pr154 + 2.0 * (x0 * pr16)) * pr27 - me * (x0 * x914 - x912 * pr38)
+        - mf * x947 - mg * x947;
     du[13usize] = mc * (x0 * x923 - x1 * x922) - me * (x1 * x927 + x0 * x929)
         - x337 * (x1 * x932 + x0 * x934);
     du[14usize] = 0.0;
@@ -4240,61 +4515,59 @@ pub fn dynamics_jacobian(
     du[19usize] = 0.0;
     du[20usize] = x2
         * (x3 * x732 - x5 * (x263 + x953 - x954 - x955 - x956 + x961 - x962)
-            - x4 * x1003) + mc * (x3 * x42 * x900 - x37 * x898)
+            - x4 * x1003) + mc * (x900 * pr69 - x37 * x898)
         + me * (x318 * x903 - x321 * x901) + mf * x949 + mg * x949
         + x3 * (x2 * x659 + x957 - x958) + x11 * (x271 + x272 - x977 - x978 - x979)
-        + x15 * (x274 + x275 - x276 - x277 + x982) + if22 * x15 * x991
-        + x15 * ig22 * x999 - x11 * (x989 + x990) - x11 * (x997 + x998);
+        + x15 * (x274 + x275 - x276 - x277 + x982) + x991 * pr50 + x999 * pr59
+        - x11 * (x989 + x990) - x11 * (x997 + x998);
     du[21usize] = x2
         * (2.0 * x1032 - x5 * (x280 - x281 - x288 - x1005 + x1006 + x1008) - x4 * x1031)
-        + mc * (u5 * x2 * x37 * x899 - u4 * x3 * x37 * x908 - u3 * x3 * x42 * x909)
+        + mc * (x899 * pr187 - x37 * pr196 - x909 * pr188)
         + x11 * (x289 - x290 - x1014 + x1015 - x1016)
         + x15 * (x293 + x294 - x295 - x296 + x1018) + x11 * (x1022 - x1023)
-        + if22 * x15 * x1024 + x11 * (x1027 - x1028) + x15 * ig22 * x1029
-        - me * (x2 * x321 * x913 + x3 * x321 * x911 + u3 * x318 * x912)
-        - x337 * (x3 * x76 * x915 + u3 * x325 * x916 - x2 * x76 * x918)
+        + x1024 * pr50 + x11 * (x1027 - x1028) + x1029 * pr59
+        - me * (x913 * pr53 + x911 * pr14 + x912 * pr118)
+        - x337 * (x915 * pr13 + x916 * pr78 - x918 * pr52)
         - x3 * (x283 - x284 - x285 - x286 + x287 + x314);
-    du[22usize] = mc * (x2 * x37 * x254 + x3 * x42 * x922 + x3 * x37 * x921)
-        + me * (x318 * x927 + x2 * x321 * x928 - x3 * x321 * x926) + mf * x1033
-        + mg * x1033 - x11 * (x304 - x1044) + x11 * (x1037 + x1038 + x1039)
-        - x15 * (x1040 + x1041) + x11 * (x1046 + x1047) - x7 * (x177 + x191) * x1035
+    du[22usize] = mc * (x37 * pr158 + x922 * pr69 + x921 * pr32)
+        + me * (x318 * x927 + x928 * pr53 - x926 * pr14) + mf * x1033 + mg * x1033
+        - x11 * (x304 - x1044) + x11 * (x1037 + x1038 + x1039) - x15 * (x1040 + x1041)
+        + x11 * (x1046 + x1047) - (x177 + x191) * pr55
         - x2 * (x4 * x1048 + x5 * (x99 - 2.0 * x100 - x216 - x298 - x299));
     du[23usize] = x313;
-    du[24usize] = me * (x318 * x938 - x2 * x321 * x939 - x3 * x321 * x937) + mf * x1049
+    du[24usize] = me * (x318 * x938 - x939 * pr53 - x937 * pr14) + mf * x1049
         + mg * x1049 - x11 * (x142 - x305 + x1051)
-        + x15 * (x139 + 2.0 * x140 - x306 - x1054) - ie31 * x2 * x4 * x1055
-        - x11 * (x173 - x1057) - if22 * x15 * x1053 - x11 * (x187 - x1058)
-        - x15 * ig22 * x1053;
-    du[25usize] = x2 * x4 * x1066 - x11 * (x309 - x1060) - x1067;
-    du[26usize] = -(x1067 - x2 * x4 * x1065);
+        + x15 * (x139 + 2.0 * x140 - x306 - x1054) - x1055 * pr93 - x11 * (x173 - x1057)
+        - x1053 * pr50 - x11 * (x187 - x1058) - x1053 * pr59;
+    du[25usize] = x1066 * pr7 - x11 * (x309 - x1060) - x1067;
+    du[26usize] = -(x1067 - x1065 * pr7);
     du[27usize] = 0.0;
     du[28usize] = 0.0;
-    du[29usize] = -(x5 * x1003 + x2 * (2.0 * x1032 + mc * x42 * x898)
-        + me * (x2 * x329 * x901 - x3 * x7 * x62 * x901) + mf * x1068 + mg * x1068
+    du[29usize] = -(x5 * x1003 + x2 * (2.0 * x1032 + x898 * pr31)
+        + me * (x901 * pr159 - x901 * pr98) + mf * x1068 + mg * x1068
         - x4
             * (x263 + x953 - x954 - x955 - x956 + x961 - x962 - x7 * x1072
                 + x6 * x1069));
     du[30usize] = x4
         * (x280 - x281 - x288 - x1005 + x1006 + x1008 + x6 * x1073 - x7 * x1076)
-        + x337 * (d3 * x7 * x915 + x333 * x918) + u5 * mc * x42 * x899
-        - me * (x329 * x913 - x7 * x62 * x911) - x5 * x1031;
-    du[31usize] = mc * x42 * x254
+        + x337 * (x915 * pr6 + x333 * x918) + pr31 * pr126
+        - me * (x329 * x913 - x911 * pr2) - x5 * x1031;
+    du[31usize] = x254 * pr31
         + x4 * (x99 - 2.0 * x100 - x216 - x298 - x299 + x7 * x1079 - x6 * x1078)
-        + me * (x329 * x928 + x7 * x62 * x926) + mf * x1077 + mg * x1077 - x5 * x1048;
+        + me * (x329 * x928 + x926 * pr2) + mf * x1077 + mg * x1077 - x5 * x1048;
     du[32usize] = -(id22 * x93);
-    du[33usize] = -(x4 * (x6 * x1081 + x7 * x1084) + me * (x329 * x939 - x7 * x62 * x937)
-        + mf * x1080 + mg * x1080 + ie31 * x5 * x1055);
-    du[34usize] = x5 * x1066 - x4 * x6 * x1085;
-    du[35usize] = -(x4 * x6 * x1063 - x5 * x1065);
+    du[33usize] = -(x4 * (x6 * x1081 + x7 * x1084) + me * (x329 * x939 - x937 * pr2)
+        + mf * x1080 + mg * x1080 + x1055 * pr92);
+    du[34usize] = x5 * x1066 - x1085 * pr3;
+    du[35usize] = -(x1063 * pr3 - x5 * x1065);
     du[36usize] = 0.0;
     du[37usize] = 0.0;
     du[38usize] = x957 - x958 + x2 * x889 + x6 * x1072 + x7 * x1069
-        - mc * (x40 * x900 + x3 * x37 * x898) - me * (x339 * x903 + x3 * x321 * x901)
-        - mf * x1086 - mg * x1086;
+        - mc * (x40 * x900 + x898 * pr32) - me * (x339 * x903 + x901 * pr14) - mf * x1086
+        - mg * x1086;
     du[39usize] = -(x283 - x284 - x285 - x286 + x287 + x314
-        + mc * (u4 * x37 * x908 - u3 * x40 * x909)
-        + me * (x321 * x911 - u3 * x339 * x912) + mf * x1087 + mg * x1087 - x7 * x1073
-        - x6 * x1076);
+        + mc * (x908 * pr81 - x909 * pr76) + me * (x321 * x911 - x912 * pr119)
+        + mf * x1087 + mg * x1087 - x7 * x1073 - x6 * x1076);
     du[40usize] = -(x6 * x1079 + x7 * x1078 + mc * (x40 * x922 - x37 * x921)
         + me * (x339 * x927 + x321 * x926) + mf * x1088 + mg * x1088);
     du[41usize] = 0.0;
@@ -4305,7 +4578,7 @@ pub fn dynamics_jacobian(
     du[45usize] = 0.0;
     du[46usize] = 0.0;
     du[47usize] = x313;
-    du[48usize] = -(id22 * x282);
+    du[48usize] = -pr143;
     du[49usize] = 0.0;
     du[50usize] = 0.0;
     du[51usize] = 0.0;
@@ -4314,28 +4587,27 @@ pub fn dynamics_jacobian(
     du[54usize] = 0.0;
     du[55usize] = 0.0;
     du[56usize] = -(x278 + x279 - x984 + x985 + x986 + x993 - x994 + x1001 - x1002
-        - d3 * x337 * (x7 * (x4 * x906 + x3 * x5 * x904) - x2 * x6 * x904)
-        - me * (x7 * (x4 * x62 * x903 + x3 * x5 * x62 * x901) - x2 * x6 * x62 * x901));
+        - (x7 * (x4 * x906 + x904 * pr8) - x904 * pr51) * pr4
+        - me * (x7 * (x903 * pr26 + x62 * x901 * pr8) - x901 * pr96));
     du[57usize] = -(x297 + x1019 - x1020 - x1025 - x1030 - x4 * (x7 * x895 + x6 * x896)
-        - d3 * x337 * (x7 * (x5 * x915 - u3 * x4 * x916) + x6 * x918)
-        - me * (x7 * (x5 * x62 * x911 - u3 * x4 * x62 * x912) - x6 * x62 * x913));
+        - (x7 * (x5 * x915 - x916 * pr12) + x6 * x918) * pr4
+        - me * (x7 * (x911 * pr20 - x912 * pr189) - x913 * pr9));
     du[58usize] = x1042 + x1043 - x6 * x895
-        + me * (x7 * (x4 * x62 * x927 + x5 * x62 * x926) + x6 * x62 * x928)
+        + me * (x7 * (x927 * pr26 + x926 * pr20) + x928 * pr9)
         + if11 * (2.0 * x82 - x134 + x171 - x1036)
         + ig11 * (2.0 * x82 - x134 + x184 - x1036)
-        + d3 * x337 * (x7 * (x4 * x932 + x5 * x931) + x6 * x933)
-        + x7 * (x142 + x173 + x187 - ie11 * x120 - x307 - x308);
+        + (x7 * (x4 * x932 + x5 * x931) + x6 * x933) * pr4
+        + x7 * (x142 + x173 + x187 - pr90 - x307 - x308);
     du[59usize] = 0.0;
-    du[60usize] = -(ie31 * x1055
-        - me * (x7 * (x4 * x62 * x938 + x5 * x62 * x937) - x6 * x62 * x939)
-        - d3 * x337 * (x7 * (d3 * x4 * x942 + d3 * x5 * x941) - d3 * x6 * x7 * x943));
+    du[60usize] = -(ie31 * x1055 - me * (x7 * (x938 * pr26 + x937 * pr20) - x939 * pr9)
+        - (x7 * (x4 * pr49 + x5 * pr64) - x6 * pr75) * pr4);
     du[61usize] = x1066;
     du[62usize] = x1065;
     du[63usize] = 0.0;
     du[64usize] = 0.0;
     du[65usize] = x1070 + x1071;
     du[66usize] = x1074 + x1075;
-    du[67usize] = -(x7 * x196 * x1035);
+    du[67usize] = -pr191;
     du[68usize] = 0.0;
     du[69usize] = -(x1082 + x1083);
     du[70usize] = 0.0;
@@ -4344,9 +4616,9 @@ pub fn dynamics_jacobian(
     du[73usize] = 0.0;
     du[74usize] = x1071;
     du[75usize] = x1075;
-    du[76usize] = -(x7 * ig22 * x1035);
+    du[76usize] = -(ig22 * pr55);
     du[77usize] = 0.0;
-    du[78usize] = -(ig22 * x1053);
+    du[78usize] = -pr185;
     du[79usize] = 0.0;
     du[80usize] = 0.0;
     dr[0usize] = 0.0;
@@ -4362,12 +4634,12 @@ pub fn dynamics_jacobian(
     dr[10usize] = 0.0;
     dr[11usize] = 0.0;
     dr[12usize] = 0.0;
-    dr[13usize] = -(x0 * x192 - x1 * x3 * x195);
+    dr[13usize] = -(x0 * x192 - x195 * pr25);
     dr[14usize] = 0.0;
     dr[15usize] = -1.0;
     dr[16usize] = 0.0;
     dr[17usize] = 0.0;
-    dr[18usize] = -(x0 * x2 * x195);
+    dr[18usize] = -(x195 * pr33);
     dr[19usize] = 0.0;
     dr[20usize] = 0.0;
     dr[21usize] = 0.0;
@@ -4395,7 +4667,7 @@ pub fn dynamics_jacobian(
     dr[43usize] = 0.0;
     dr[44usize] = -1.0;
 }
-/// `d(B u)/dq`, row-major. 623 operations.
+/// `d(B u)/dq`, row-major. 536 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -4427,24 +4699,33 @@ pub fn velocity_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr1 = x2 * x7;
+    let pr7 = x3 * x6;
+    let x8 = pr1 + x5 * pr7;
+    let pr19 = x3 * x7;
+    let pr18 = x2 * x5;
+    let x9 = pr19 - x6 * pr18;
+    let x10 = x2 * x6 - x5 * pr19;
+    let pr22 = x5 * pr1;
+    let x11 = pr7 + pr22;
     let x12 = -(x11.powi(2i32) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = ir0;
-    let x14 = d2 * x5;
+    let pr17 = d2 * x5;
+    let x14 = pr17;
     let x15 = d3 * x9;
     let x16 = d2 * x4;
-    let x17 = d3 * x7;
+    let pr10 = d3 * x7;
+    let x17 = pr10;
     let x18 = d3 * x6;
-    let x19 = rf * x7 * x11 * ir0;
+    let pr0 = rf * x7;
+    let pr28 = x11 * pr0;
+    let x19 = pr28 * ir0;
     let x20 = u2 * x0 - u1 * x1;
     let x21 = d1 + x18 + x19;
     let x22 = x5 * x21;
-    let x23 = d2 * x3 * x5;
+    let x23 = x3 * pr17;
     let x24 = d3 * x10;
     let x25 = d1 + x18;
     let x26 = x5 * x25;
@@ -4454,49 +4735,55 @@ pub fn velocity_constraint_jacobian(
     let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
     let x31 = x3 * ir0;
     let x32 = x6 * x11 * ir0;
-    let x33 = x8 * x11 * ir0;
+    let pr23 = x8 * x11;
+    let x33 = pr23 * ir0;
     let x34 = x11.powi(2i32) * ir0;
     let x35 = x10.powi(2i32) * ir0;
-    let x36 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let pr27 = x10.powi(2i32) * x11.powi(2i32);
+    let x36 = pr27 * ir0.powi(3i32);
     let x37 = x10 * ir0;
-    let x38 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr26 = x10 * x11.powi(2i32);
+    let x38 = pr26 * ir0.powi(3i32);
     let x39 = x37 + x38;
     let x40 = x3 * x25;
     let x41 = x11.powi(2i32) * ir0.powi(3i32);
     let x42 = x13 + x41;
-    let x43 = x9 * x10 * ir0;
-    let x44 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr5 = x9 * x10;
+    let x43 = pr5 * ir0;
+    let pr29 = x11.powi(2i32) * pr5;
+    let x44 = pr29 * ir0.powi(3i32);
     let x45 = x9 * ir0;
-    let x46 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr24 = x9 * x11.powi(2i32);
+    let x46 = pr24 * ir0.powi(3i32);
     let x47 = x45 + x46;
     let x48 = x17 - rf * (x32 - x7 * x47);
     let x49 = x11.powi(4i32) * ir0.powi(3i32);
-    let x50 = rf * x5 * x7 * x39;
+    let x50 = x5 * x39 * pr0;
     let x51 = x23
         + x4
             * (x40
-                - rf * x7
-                    * (x2
-                        * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x30));
+                - (x2
+                    * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
+                        - 3.0 * (pr26 * ir0.powi(5i32))
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x30)
+                    * pr0);
     let x52 = x24
         + rf
-            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - x8 * x11 * ir0.powi(3i32)
-                - x9 * x10 * ir0.powi(3i32)
-                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
+                - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+                + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
     let x53 = x6 * x47;
     let x54 = x7 * x11 * ir0;
-    let x55 = x31 - x2 * x10 * x11 * ir0.powi(3i32);
-    let x56 = d2 + rf * x2 * x4 * x7.powi(2i32) * x42;
+    let pr4 = x10 * x11;
+    let x55 = x31 - x2 * pr4 * ir0.powi(3i32);
+    let pr15 = rf * x2;
+    let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
     let x57 = x17
         + rf
             * (x7
                 * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
-                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    - 3.0 * (pr24 * ir0.powi(5i32))
                     + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
     let x58 = x8 * ir0;
     dq[0usize] = 0.0;
@@ -4507,26 +4794,26 @@ pub fn velocity_constraint_jacobian(
             * (x15 - x28
                 - rf
                     * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
-                        + x10.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x49
+                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
+                        + x49
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
+    let pr8 = x4.powi(2i32) * pr1;
+    let pr12 = u5 * x2;
+    let pr6 = u7 * x4;
     dq[4usize] = u4 * x51
-        - u5 * x2
-            * (x16 - x26
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
-                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x30))
-        + u7 * x2 * x4 * x57;
+        - (x16 - x26
+            + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
+                - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x30) * pr0)
+            * pr12 + x2 * x57 * pr6;
     dq[5usize] = 0.0;
-    dq[6usize] = u4 * x52 + u5 * x2 * x4 * x57
+    let pr25 = x9.powi(2i32) * x11.powi(2i32);
+    dq[6usize] = u4 * x52 + x4 * x57 * pr12
         - u7
             * (x15
                 - rf
                     * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr25 * ir0.powi(5i32)) - 5.0 * (pr25 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0)));
     dq[7usize] = 0.0;
@@ -4552,69 +4839,69 @@ pub fn velocity_constraint_jacobian(
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
     dq[29usize] = x20;
+    let pr9 = u8 * rf;
     dq[30usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
-        - u7 * rf * x4 * (x6 * x39 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32))
-        + u8 * rf * (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)));
+        - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
+        + (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+    let pr20 = x3 * x11;
+    let pr3 = x4 * pr0;
+    let pr14 = u8 * pr3;
     dq[31usize] = -(u5
-        * (x4 * (d1 + x18 + x19 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
-            + x5 * x56) + u3 * (x23 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x39) + x40))
+        * (x4 * (d1 + x18 + x19 - x2.powi(2i32) * pr28 * ir0.powi(3i32)) + x5 * x56)
+        + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
         - u7
-            * (d3 * x5 * x7
-                + rf
-                    * (x2 * x4.powi(2i32) * x7 * (x6 * x42 - x3 * x11 * ir0.powi(3i32))
-                        + x5 * (x31 - x32))) + u8 * rf * x4 * x7 * x55);
+            * (x5 * pr10
+                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x31 - x32)))
+        + x55 * pr14);
     dq[32usize] = 0.0;
-    dq[33usize] = -(u8 * rf * (x58 + x9 * x10 * x11 * ir0.powi(3i32))
-        + u5 * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x48)
+    let pr2 = x9 * x11;
+    dq[33usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
+        + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
         + u3 * (x24 + rf * (x33 + x43 + x44))
-        + u7 * x4 * (x18 + rf * (x53 + x54 - x3 * x9 * x11 * ir0.powi(3i32))));
+        + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
     dq[38usize] = x27;
-    dq[39usize] = u8 * rf * x4 * x7 * x10 * x11 * ir0.powi(3i32)
-        + u3 * rf * x4 * x7 * x39
-        + u5 * (x2 * (x14 + x4 * x21) + rf * x3 * x4 * x7 * x39)
+    let pr30 = x39 * pr3;
+    let pr16 = rf * x6;
+    let pr11 = x8 * x11.powi(2i32);
+    dq[39usize] = pr4 * pr14 * ir0.powi(3i32) + u3 * pr30
+        + u5 * (x2 * (x14 + x4 * x21) + x3 * pr30)
         - u4
-            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x17 - rf * x6 * x11 * ir0 - x50)
-                + x3 * (rr - x16 + x22 - rf * x6 * x39))
+            * (rf * pr4 * ir0.powi(3i32) + x2 * (x17 - x11 * pr16 * ir0 - x50)
+                + x3 * (rr - x16 + x22 - x39 * pr16))
         - u7
             * (d3 * x11
                 + rf
-                    * (x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
-                        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32)));
-    dq[40usize] = -(u7 * x4
-        * (d3 * x3 * x7
-            + rf
-                * (x13
-                    + x2 * x7
-                        * (x5 * x11 * ir0.powi(3i32) - x58
-                            - x8 * x11.powi(2i32) * ir0.powi(3i32))
-                    - x3 * x6 * x11 * ir0))
-        - u3 * (x16 - x26 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x42))
-        + u5 * x3 * (x22 - x4 * x56)
+                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3i32) - x8 * x10 * ir0
+                        - x10 * pr11 * ir0.powi(3i32)));
+    let pr21 = x5 * x11;
+    let pr13 = u5 * x3;
+    dq[40usize] = -((x3 * pr10
+        + rf
+            * (x13 + (pr21 * ir0.powi(3i32) - x58 - pr11 * ir0.powi(3i32)) * pr1
+                - x11 * pr7 * ir0)) * pr6
+        - u3 * (x16 - x26 - (pr21 * ir0 - x42 * pr8) * pr0) + (x22 - x4 * x56) * pr13
         - u4
-            * (rf * x2 * x3 * x4 * x6 * x7 * x42
+            * (x2 * x42 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + rf * x7 * (x29 + x2 * x5 * x7 * x42))
-                        - rf * x4 * x7 * x11 * ir0.powi(3i32)))
-        + u8 * rf * x7 * (x5 * ir0 - x2 * x4.powi(2i32) * x7 * x11 * ir0.powi(3i32)));
+                    * (x14 + x4 * (d1 + x18 + (x29 + x42 * pr22) * pr0)
+                        - x11 * pr3 * ir0.powi(3i32)))
+        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
     dq[41usize] = 0.0;
-    dq[42usize] = x4
-        * (u8 * rf * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32)) - u5 * x3 * x48)
-        + u4
-            * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x48
-                - x3 * (x18 + rf * (x53 + x54)))
+    dq[42usize] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3i32)) * pr9 - x48 * pr13)
+        + u4 * (rf * pr2 * ir0.powi(3i32) - x48 * pr18 - x3 * (x18 + rf * (x53 + x54)))
         - u7
             * (d3 * x8
                 - rf
-                    * (x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
-                        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32))) - u3 * x4 * x48;
+                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3i32) - x8 * x9 * ir0
+                        - x9 * pr11 * ir0.powi(3i32))) - u3 * x4 * x48;
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2478 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2038 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -4655,24 +4942,35 @@ pub fn acceleration_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr7 = x2 * x7;
+    let pr8 = x3 * x6;
+    let x8 = pr7 + x5 * pr8;
+    let pr17 = x3 * x7;
+    let pr21 = x2 * x6;
+    let x9 = pr17 - x5 * pr21;
+    let x10 = pr21 - x5 * pr17;
+    let pr67 = x5 * pr7;
+    let x11 = pr8 + pr67;
     let x12 = -(x11.powi(2i32) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = ir0;
     let x14 = d1 * x4;
-    let x15 = d2 * x5;
+    let pr59 = d2 * x5;
+    let x15 = pr59;
     let x16 = x14 + x15;
     let x17 = d3 * x9;
     let x18 = d1 * x5;
     let x19 = d2 * x4;
-    let x20 = d3 * x7;
-    let x21 = d3 * x6;
-    let x22 = rf * x6 * x11 * ir0;
-    let x23 = rf * x7 * x11 * ir0;
+    let pr61 = d3 * x7;
+    let x20 = pr61;
+    let pr60 = d3 * x6;
+    let x21 = pr60;
+    let pr68 = x6 * x11;
+    let x22 = rf * pr68 * ir0;
+    let pr6 = rf * x7;
+    let pr87 = x11 * pr6;
+    let x23 = pr87 * ir0;
     let x24 = u1 * x0;
     let x25 = u2 * x1;
     let x26 = u2 * x0;
@@ -4680,72 +4978,98 @@ pub fn acceleration_constraint_jacobian(
     let x28 = x26 - x27;
     let x29 = d1 + x21 + x23;
     let x30 = x5 * x29;
-    let x31 = d2 * x3 * x5;
+    let x31 = x3 * pr59;
     let x32 = d3 * x10;
     let x33 = u5 * d2;
-    let x34 = u5 * d2 * x5;
-    let x35 = u7 * d3 * x6;
-    let x36 = u7 * d3 * x7;
+    let pr2 = u5 * x5;
+    let x34 = d2 * pr2;
+    let pr12 = u7 * x6;
+    let x35 = d3 * pr12;
+    let pr25 = u7 * d3;
+    let x36 = x7 * pr25;
     let x37 = d1 + x21;
     let x38 = x5 * x37;
-    let x39 = u3 * x3;
-    let x40 = u4 * x5;
-    let x41 = u4 * x3 * x4 * x7;
-    let x42 = u5 * x5 * x6;
-    let x43 = u7 * x4 * x7;
-    let x44 = u7 * x4 * x6;
-    let x45 = u5 * x5 * x7;
-    let x46 = u4 * x2 * x4 * x7;
+    let pr34 = u3 * x3;
+    let x39 = pr34;
+    let pr52 = u4 * x5;
+    let x40 = pr52;
+    let pr0 = x4 * x7;
+    let pr11 = u4 * x3;
+    let x41 = pr0 * pr11;
+    let x42 = x6 * pr2;
+    let x43 = u7 * pr0;
+    let pr65 = x4 * pr12;
+    let x44 = pr65;
+    let pr69 = x7 * pr2;
+    let x45 = pr69;
+    let pr4 = u4 * x2;
+    let x46 = pr0 * pr4;
     let x47 = -(u3 * x1);
-    let x48 = u3 * x0;
-    let x49 = -(u3 * x0);
+    let pr51 = u3 * x0;
+    let x48 = pr51;
+    let x49 = -pr51;
     let x50 = x24 + x25;
-    let x51 = u5 * x4 * x29;
+    let pr16 = u5 * x4;
+    let x51 = x29 * pr16;
     let x52 = rr + x18 - x19;
-    let x53 = u7 * x5;
+    let pr36 = u7 * x5;
+    let x53 = pr36;
     let x54 = u4 + x53;
-    let x55 = u5 * x4 * x6;
+    let x55 = x6 * pr16;
     let x56 = x55 - x7 * x54;
     let x57 = u7 + x40;
-    let x58 = x3 * x56 + x2 * x6 * x57;
+    let x58 = x3 * x56 + x57 * pr21;
     let x59 = x2 * x52;
     let x60 = u4 + 2.0 * x53;
-    let x61 = x3 * x6 * x57 - x2 * x56;
-    let x62 = u5 * x4 * x7;
+    let x61 = x57 * pr8 - x2 * x56;
+    let pr35 = u5 * pr0;
+    let x62 = pr35;
     let x63 = x6 * x54 + x62;
-    let x64 = x2 * x63 - x3 * x7 * x57;
+    let x64 = x2 * x63 - x57 * pr17;
     let x65 = x11 * ir0;
     let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
     let x67 = x3 * ir0;
-    let x68 = x6 * x11 * ir0;
+    let x68 = pr68 * ir0;
     let x69 = x67 - x68;
-    let x70 = x8 * x11 * ir0;
+    let pr70 = x8 * x11;
+    let x70 = pr70 * ir0;
     let x71 = 2.0 * x55 - x7 * x60;
     let x72 = 2.0 * u7 + x40;
-    let x73 = u5.powi(2i32) * x2 * x5 * x6 + u4 * (x3 * x71 + x2 * x6 * x72)
-        + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * x9);
+    let pr20 = u5.powi(2i32) * x5;
+    let pr9 = u5 * x2;
+    let pr100 = pr0 * pr9;
+    let x73 = pr20 * pr21 + u4 * (x3 * x71 + x72 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
     let x74 = 2.0 * x62 + x6 * x60;
-    let x75 = u5.powi(2i32) * x2 * x5 * x7 + u4 * (x3 * x74 + x2 * x7 * x72)
-        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x11);
+    let pr39 = x4 * x6;
+    let pr56 = u7 * x11;
+    let x75 = pr7 * pr20 + u4 * (x3 * x74 + x72 * pr7)
+        - u7 * (2.0 * (pr9 * pr39) - pr56);
     let x76 = 2.0 * x14 + 2.0 * x15;
     let x77 = x3 * x63;
-    let x78 = x2 * x7 * x57;
+    let x78 = x57 * pr7;
     let x79 = x77 + x78;
     let x80 = u5 * x29;
     let x81 = x64 * ir0;
-    let x82 = x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let pr5 = x11.powi(2i32) * x64;
+    let x82 = pr5 * ir0.powi(3i32);
     let x83 = x81 + x82;
-    let x84 = u7 * x6 * x11 * ir0;
+    let x84 = x11 * pr12 * ir0;
     let x85 = rf * (x84 + x7 * x83);
     let x86 = x36 - x85;
-    let x87 = u4 * x2 * ir0;
-    let x88 = x3 * x11 * x64 * ir0.powi(3i32);
-    let x89 = u7 * x7 * x11 * ir0;
+    let x87 = pr4 * ir0;
+    let pr14 = x11 * x64;
+    let x88 = x3 * pr14 * ir0.powi(3i32);
+    let pr27 = u7 * x7;
+    let x89 = x11 * pr27 * ir0;
     let x90 = x6 * x83;
-    let x91 = x10 * x64 * ir0;
-    let x92 = x10 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x93 = x11 * x79 * ir0;
-    let x94 = x10 * x11 * x64 * ir0.powi(3i32);
+    let pr45 = x10 * x64;
+    let x91 = pr45 * ir0;
+    let pr76 = x10 * pr5;
+    let x92 = pr76 * ir0.powi(3i32);
+    let pr82 = x11 * x79;
+    let x93 = pr82 * ir0;
+    let pr3 = x10 * x11;
+    let x94 = x64 * pr3 * ir0.powi(3i32);
     let x95 = x79 * ir0;
     let x96 = u4 * (rr - x19 + x30);
     let x97 = u4 * (x20 - x22);
@@ -4753,240 +5077,263 @@ pub fn acceleration_constraint_jacobian(
     let x99 = u3 * x11 * ir0 + u8 * ir0;
     let x100 = u5 * ir0;
     let x101 = x11 * x58 * ir0;
-    let x102 = x8 * x64 * ir0;
-    let x103 = x8 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x104 = u5 * x5 * x29;
-    let x105 = u5 * x4 * x86;
+    let pr42 = x8 * x64;
+    let x102 = pr42 * ir0;
+    let x103 = x8 * pr5 * ir0.powi(3i32);
+    let x104 = x29 * pr2;
+    let x105 = x86 * pr16;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = u4 * x3 * x52;
+    let x107 = x52 * pr11;
     let x108 = x42 + x43;
-    let x109 = u4 * x2 * x4 * x6 - x3 * x108;
+    let x109 = pr4 * pr39 - x3 * x108;
     let x110 = x44 - x45;
     let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
     let x112 = u7 * x8;
     let x113 = x10.powi(2i32) * ir0;
-    let x114 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let pr78 = x10.powi(2i32) * x11.powi(2i32);
+    let x114 = pr78 * ir0.powi(3i32);
     let x115 = x106 - x113 - x114;
     let x116 = x10 * ir0;
-    let x117 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr10 = x10 * x11.powi(2i32);
+    let x117 = pr10 * ir0.powi(3i32);
     let x118 = x116 + x117;
     let x119 = x41 - x2 * x110;
     let x120 = x3 * x37;
     let x121 = x11.powi(2i32) * ir0.powi(3i32);
     let x122 = x13 + x121;
-    let x123 = x9 * x10 * ir0;
-    let x124 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr22 = x9 * x10;
+    let x123 = pr22 * ir0;
+    let pr73 = x9 * pr10;
+    let x124 = pr73 * ir0.powi(3i32);
     let x125 = x70 + x123 + x124;
     let x126 = x9 * ir0;
-    let x127 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr18 = x9 * x11.powi(2i32);
+    let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
     let x129 = x68 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
-    let x132 = rf * x5 * x7 * x118;
+    let pr32 = x118 * pr6;
+    let x132 = x5 * pr32;
     let x133 = x31
         + x4
             * (x120
-                - rf * x7
-                    * (x2
-                        * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x66));
-    let x134 = x4 * (d1 + x21 + rf * x7 * (x65 + x2 * x5 * x7 * x122));
+                - (x2
+                    * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                        - 3.0 * (pr10 * ir0.powi(5i32))
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x66)
+                    * pr6);
+    let x134 = x4 * (d1 + x21 + (x65 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - x8 * x11 * ir0.powi(3i32)
-                - x9 * x10 * ir0.powi(3i32)
-                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+                - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+                + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
     let x137 = x6 * x128;
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x67 - x2 * x10 * x11 * ir0.powi(3i32);
-    let x142 = d2 + rf * x2 * x4 * x7.powi(2i32) * x122;
+    let x141 = x67 - x2 * pr3 * ir0.powi(3i32);
+    let pr28 = rf * x4;
+    let pr30 = x7.powi(2i32) * x122;
+    let x142 = d2 + x2 * pr28 * pr30;
     let x143 = x20
         + rf
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
-                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    - 3.0 * (pr18 * ir0.powi(5i32))
                     + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
-    let x144 = x6 * x118 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32);
-    let x145 = x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
-        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32);
-    let x146 = x6 * x122 - x3 * x11 * ir0.powi(3i32);
+    let pr41 = x6 * x118;
+    let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+    let pr1 = x9 * x11;
+    let x145 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
+        - x8 * pr10 * ir0.powi(3i32);
+    let pr62 = x3 * x11;
+    let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
     let x147 = x5 * x69;
     let x148 = x8 * ir0;
-    let x149 = x5 * x11 * ir0.powi(3i32) - x148 - x8 * x11.powi(2i32) * ir0.powi(3i32);
-    let x150 = x3 * x6 * x11 * ir0;
-    let x151 = x3 * x9 * x11 * ir0.powi(3i32);
+    let pr66 = x5 * x11;
+    let pr31 = x8 * x11.powi(2i32);
+    let x149 = pr66 * ir0.powi(3i32) - x148 - pr31 * ir0.powi(3i32);
+    let x150 = x11 * pr8 * ir0;
+    let x151 = x3 * pr1 * ir0.powi(3i32);
     let x152 = x137 + x138 - x151;
-    let x153 = x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
-        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
+        - x8 * pr18 * ir0.powi(3i32);
     let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x155 = x148 + x9 * x10 * x11 * ir0.powi(3i32);
-    let x156 = u4 * d2 * x2;
+    let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
+    let x156 = d2 * pr4;
     let x157 = 2.0 * u4 + 2.0 * x53;
     let x158 = 2.0 * x42 + 2.0 * x43;
     let x159 = 2.0 * x44 - 2.0 * x45;
-    let x160 = x2 * (x4 * x7 * x111 + 2.0 * (u5 * u7 * x5 * x6)) + u4 * x3 * x159;
-    let x161 = u4 * x2 * x16;
+    let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
+    let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
     let x163 = x0 * u2d - x1 * u1d - u3 * x50;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+    let pr15 = x11.powi(3i32) * x64;
+    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
         - x11.powi(2i32) * x79 * ir0.powi(3i32);
-    let x166 = x7 * x165 + u7 * x6 * x118;
-    let x167 = x10 * x64 * ir0.powi(3i32);
-    let x168 = x10 * x11.powi(2i32) * x64 * ir0.powi(5i32);
-    let x169 = x11 * x79 * ir0.powi(3i32);
+    let x166 = x7 * x165 + x118 * pr12;
+    let x167 = pr45 * ir0.powi(3i32);
+    let x168 = pr76 * ir0.powi(5i32);
+    let x169 = pr82 * ir0.powi(3i32);
     let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
     let x171 = x6 * x165;
-    let x172 = u4 * x10 * x11 * ir0.powi(3i32);
-    let x173 = x11 * x64 * ir0.powi(3i32);
+    let x172 = u4 * pr3 * ir0.powi(3i32);
+    let x173 = pr14 * ir0.powi(3i32);
     let x174 = x172 + x173;
-    let x175 = u7 * x7 * x118;
+    let x175 = x118 * pr27;
     let x176 = x3 * x110;
     let x177 = x46 + x176;
-    let x178 = 3.0 * x173 + 3.0 * (x11.powi(3i32) * x64 * ir0.powi(5i32));
-    let x179 = u7 * x6 * x122 + x7 * x178;
+    let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
+    let x179 = x122 * pr12 + x7 * x178;
     let x180 = x119 * ir0;
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
-    let x182 = x2 * x4 * x179 - x180 - x181;
+    let pr37 = x2 * x4;
+    let x182 = x179 * pr37 - x180 - x181;
     let x183 = x64 * ir0.powi(3i32);
-    let x184 = x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
-    let x187 = u7 * x7 * x122;
+    let x187 = x122 * pr27;
     let x188 = u3 * x165;
     let x189 = x167 + 3.0 * x168 - x169;
     let x190 = u8 * x189;
-    let x191 = x10 * x11 * u8d * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * x11 * x64 * ir0.powi(3i32) + u3 * x83;
-    let x193 = x180 + x181 + u5 * x11 * ir0;
-    let x194 = x11 * x119 * ir0.powi(3i32);
+    let x191 = u8d * pr3 * ir0.powi(3i32);
+    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x83;
+    let pr53 = u5 * x11;
+    let x193 = x180 + x181 + pr53 * ir0;
+    let pr47 = x11 * x119;
+    let x194 = pr47 * ir0.powi(3i32);
     let x195 = x100 + x194;
-    let x196 = x9 * x11 * x64 * ir0.powi(3i32);
+    let x196 = x64 * pr1 * ir0.powi(3i32);
     let x197 = x61 * ir0;
-    let x198 = x9 * x11.powi(3i32) * x64 * ir0.powi(5i32);
+    let x198 = x9 * pr15 * ir0.powi(5i32);
     let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
-    let x200 = u7 * x11 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
+    let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
     let x201 = x81 + x82 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let x204 = x9 * x64 * ir0.powi(3i32);
-    let x205 = x9 * x11.powi(2i32) * x64 * ir0.powi(5i32);
-    let x206 = x204 + 3.0 * x205 + x11 * x61 * ir0.powi(3i32);
+    let pr71 = x9 * x64;
+    let x204 = pr71 * ir0.powi(3i32);
+    let pr72 = x9 * pr5;
+    let x205 = pr72 * ir0.powi(5i32);
+    let pr79 = x11 * x61;
+    let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
-    let x209 = x8 * x11 * x64 * ir0.powi(3i32);
+    let x209 = x8 * pr14 * ir0.powi(3i32);
     let x210 = x58 * ir0;
     let x211 = u3 * x118;
-    let x212 = u8 * x10 * x11 * ir0.powi(3i32);
+    let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
-    let x214 = x9 * x64 * ir0;
-    let x215 = x9 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x216 = u5 * rf * x4 * x7 * x118;
+    let x214 = pr71 * ir0;
+    let x215 = pr72 * ir0.powi(3i32);
+    let pr13 = rf * pr0;
+    let pr33 = x118 * pr13;
+    let x216 = u5 * pr33;
     let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
-    let x218 = u5 * x3 * x29;
+    let pr19 = u5 * x3;
+    let x218 = x29 * pr19;
     let x219 = u3 * x129;
-    let x220 = u8 * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32));
-    let x221 = u4 * x140 + u5 * x4 * x130;
+    let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
+    let x221 = u4 * x140 + x130 * pr16;
     let x222 = 2.0 * x55 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
     let x224 = 2.0 * x62 + x6 * x157;
-    let x225 = x3 * x224 + x2 * x7 * x223;
+    let x225 = x3 * x224 + x223 * pr7;
     let x226 = 2.0 * x41 - x2 * x159;
-    let x227 = x3 * x6 * x223 - x2 * x222;
-    let x228 = rf * (x84 + x7 * (x81 + x82 + u5 * x2 * x4 * x7 * x122));
+    let x227 = x223 * pr8 - x2 * x222;
+    let x228 = rf * (x84 + x7 * (x81 + x82 + x122 * pr100));
     let x229 = x81 + x82 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
+    let pr94 = x64.powi(2i32) * pr3;
+    let pr91 = x64 * x79;
+    let pr23 = x11.powi(3i32) * x64.powi(2i32);
+    let pr77 = x10 * pr23;
+    let pr97 = x79 * pr5;
+    let pr48 = x11.powi(5i32) * x64.powi(2i32);
+    let pr24 = x11.powi(4i32) * x64;
+    let pr46 = x10 * x75;
+    let pr95 = x75 * pr10;
     dq[3usize] = rf
         * (x66
-            * (u5.powi(2i32) * x3 * x5 * x7 - u4 * (x2 * x74 - x3 * x7 * x72)
-                - u7 * (2.0 * (u5 * x3 * x4 * x6) + u7 * x10))
-            + 9.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(5i32))
-            - 2.0 * (x64 * x79 * ir0.powi(3i32))
-            + 15.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-            - 6.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(5i32))
-            - 12.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(3i32))
-            - 27.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-            + 10.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(3i32))
-            - 15.0 * (x10 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x11.powi(4i32) * x64 * x79 * ir0.powi(5i32))
-            + 4.0 * (x64 * x79 * ir0) - x10 * x75 * ir0.powi(3i32)
-            - 3.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(5i32))
-            + 5.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(3i32))
-            + 3.0 * (x10 * x11.powi(4i32) * x75 * ir0.powi(5i32))
-            + 2.0 * (x10 * x75 * ir0))
+            * (pr17 * pr20 - u4 * (x2 * x74 - x72 * pr17)
+                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
+            - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
+            - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
+            - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
+            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x79 * pr24 * ir0.powi(5i32))
+            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
+            + 5.0 * (pr95 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (u5.powi(2i32) * x3 * x5 * x6 + u4 * (x3 * x6 * x72 - x2 * x71)
-                + u7 * (2.0 * (u5 * x3 * x4 * x7) + x112)) + u5d * x133 + u7d * x136
+            * (pr8 * pr20 + u4 * (x72 * pr8 - x2 * x71)
+                + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
             * (x17 - x59
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
-                        + x10.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x131
+                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
+                        + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - u5 * x2 * x76);
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x76 * pr9);
+    let pr80 = x11 * x64.powi(2i32);
+    let pr88 = x11.powi(2i32) * x75;
+    let pr38 = x2 * pr0;
+    let pr92 = x64 * x119;
+    let pr98 = x119 * pr5;
+    let pr83 = x11 * x160;
+    let pr40 = x4.powi(2i32) * pr7;
+    let pr99 = x143 * pr37;
     dq[4usize] = rf
-        * (x2 * x4 * x7
-            * (9.0 * (x11 * x64.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-                - 12.0 * (x11 * x64.powi(2i32) * ir0.powi(3i32))
-                - 27.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-                - 15.0 * (x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-                - x75 * ir0.powi(3i32) - 3.0 * (x11.powi(2i32) * x75 * ir0.powi(5i32))
-                + 5.0 * (x11.powi(2i32) * x75 * ir0.powi(3i32))
-                + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0))
-            - 2.0 * (x64 * x119 * ir0.powi(3i32))
-            - 6.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(5i32))
-            + 10.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(3i32))
-            + 6.0 * (x11.powi(4i32) * x64 * x119 * ir0.powi(5i32))
-            + 4.0 * (x64 * x119 * ir0) - x11 * x160 * ir0.powi(3i32)
-            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (x11 * x160 * ir0))
-        + u4 * (x161 - u5 * x3 * x162) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (u5 * u7 * x5 * x7) - x4 * x6 * x111) + u4 * x3 * x158)
-        + u4d * x133
+        * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
+            - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x75 * ir0.powi(3i32)
+            - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0)) * pr38
+            - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
+            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
+            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
+            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
+        + u4 * (x161 - x162 * pr19) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x111 * pr39) + x158 * pr11) + u4d * x133
         - x2 * u5d
             * (x19 - x38
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
-                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x66))
-        + x2 * x4 * u7d * x143;
+                + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                    - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x66) * pr6)
+        + u7d * pr99;
     dq[5usize] = 0.0;
+    let pr93 = x64.powi(2i32) * pr1;
+    let pr89 = x61 * x64;
+    let pr74 = x9 * pr23;
+    let pr90 = x61 * pr5;
+    let pr81 = x11 * x73;
+    let pr44 = x9 * x75;
+    let pr96 = x75 * pr18;
+    let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
-        * (9.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x61 * x64 * ir0.powi(3i32))
-            + 15.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(5i32))
-            - 12.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(3i32))
-            - 27.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-            - 10.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(3i32))
-            - 15.0 * (x9 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-            - 6.0 * (x11.powi(4i32) * x61 * x64 * ir0.powi(5i32))
-            - 4.0 * (x61 * x64 * ir0) + x11 * x73 * ir0.powi(3i32)
-            - x9 * x75 * ir0.powi(3i32)
-            - 3.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(5i32))
-            - x11.powi(3i32) * x73 * ir0.powi(3i32)
-            + 5.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(3i32))
-            + 3.0 * (x9 * x11.powi(4i32) * x75 * ir0.powi(5i32))
-            - 2.0 * (x11 * x73 * ir0) + 2.0 * (x9 * x75 * ir0)) + d3 * x75 - u4d * x136
-        - x2 * x4 * u5d * x143
+        * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
+            + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
+            - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
+            - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
+            - 6.0 * (x61 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            + 5.0 * (pr96 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
+            + 2.0 * (pr44 * ir0)) + d3 * x75 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
                     * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0))));
     dq[7usize] = 0.0;
@@ -5012,22 +5359,24 @@ pub fn acceleration_constraint_jacobian(
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
     dq[29usize] = x163;
+    let pr57 = rf * x166;
     dq[30usize] = rf
-        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - u5 * x5 * x144)
+        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
             + u3
-                * (3.0 * (x10.powi(2i32) * x11 * x64 * ir0.powi(3i32))
-                    - 2.0 * (x11 * x64 * ir0) - 2.0 * (x10 * x79 * ir0)
-                    - x11.powi(3i32) * x64 * ir0.powi(3i32)
-                    + 3.0 * (x10.powi(2i32) * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                    - 2.0 * (x10 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+                * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
+                    - 2.0 * (x10 * x79 * ir0) - pr15 * ir0.powi(3i32)
+                    + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
+                    - 2.0 * (x79 * pr10 * ir0.powi(3i32)))
             - u8
                 * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
-                    - 3.0 * (x10.powi(2i32) * x11.powi(2i32) * x64 * ir0.powi(5i32))
-                    + 2.0 * (x10 * x11 * x79 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - u5 * x2 * x16)
-        - u5.powi(2i32) * rf * x4 * x7 * x118 - u5 * rf * x5 * x166
-        - u5d * (x132 + rf * x141) + u3d * (x17 - x59 - rf * x115)
-        + rf * x4 * u7d * x144;
+                    - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
+                    + 2.0 * (x79 * pr3 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - x16 * pr9)
+        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
+        + u3d * (x17 - x59 - rf * x115) + u7d * x144 * pr28;
+    let pr50 = pr9 * pr30;
+    let pr102 = pr28 * pr50;
+    let pr54 = u5 * x182;
     dq[31usize] = x105
         + rf
             * (x4
@@ -5035,167 +5384,148 @@ pub fn acceleration_constraint_jacobian(
                     * (x2
                         * (u7
                             * (x4
-                                * (x186 - u4 * x2 * x11 * ir0.powi(3i32) - x3 * x185 - x187)
-                                - u5 * x5 * x146) + x188
-                            + u5 * (x2 * x185 - u4 * x3 * x11 * ir0.powi(3i32)) + x190
+                                * (x186 - x11 * pr4 * ir0.powi(3i32) - x3 * x185 - x187)
+                                - x146 * pr2) + x188
+                            + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
                             + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + u7 * x5 * (x87 + x88 + x89 - x90)
-                - u5 * x2 * x11 * x119 * ir0.powi(3i32)
-                - u8 * (x10 * x11 * x119 * ir0.powi(3i32) + x177 * ir0)
+                + (x87 + x88 + x89 - x90) * pr36 - pr9 * pr47 * ir0.powi(3i32)
+                - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
                 - u3
-                    * (x10 * x119 * ir0 + x10 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                    * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
                         + x11 * x177 * ir0))
-        + u5
-            * (x4 * (x36 - u5 * rf * x2 * x4 * x7.powi(2i32) * x122 - d2 * (u5 + x39))
-                + x5 * (x80 + u3 * d1 * x3))
-        + x5 * (u7.powi(2i32) * d3 * x6 - u5 * rf * x7 * x182)
+        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x80 + d1 * pr34))
+        + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
-            * (x4 * (d1 + x21 + x23 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
-                + x5 * x142)
-        - u3d * (x31 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x118) + x120))
-        + u7d * (d3 * x5 * x7 + rf * (x2 * x4.powi(2i32) * x7 * x146 + x147))
-        - u3 * (d3 * x109 + x161);
+            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
+        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x118) * pr6 + x120))
+        + u7d * (x5 * pr61 + rf * (x146 * pr40 + x147)) - u3 * (d3 * x109 + x161);
     dq[32usize] = 0.0;
+    let pr64 = x4 * x130;
+    let pr58 = rf * pr1;
+    let pr29 = x5 * x130;
+    let pr63 = x4 * u7d;
     dq[33usize] = rf
         * (u7
-            * (x4 * (x3 * x206 + u4 * x2 * x9 * x11 * ir0.powi(3i32) - x207 - x208)
-                + u5 * x5 * x152)
-            + u5 * (u4 * x3 * x9 * x11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x9 * x10 * x64 * ir0.powi(3i32)
-                    + 3.0 * (x9 * x10 * x11.powi(2i32) * x64 * ir0.powi(5i32))
-                    + x10 * x11 * x61 * ir0.powi(3i32) + x210
-                    - x9 * x11 * x79 * ir0.powi(3i32))
+                * (x209 + x64 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x61 * pr3 * ir0.powi(3i32)
+                    + x210 - x79 * pr1 * ir0.powi(3i32))
             - u3
-                * (x101 + x102 + x103 + 3.0 * (x9 * x10 * x11 * x64 * ir0.powi(3i32))
-                    + x10 * x61 * ir0
-                    + 3.0 * (x9 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                    + x10 * x11.powi(2i32) * x61 * ir0.powi(3i32) - x9 * x79 * ir0
-                    - x9 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
-        + d3 * (u7 * x108 + u3 * x79) + u5.powi(2i32) * x4 * x130 + u5 * x5 * x203
-        - u5d * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x130)
-        - u3d * (x32 + rf * x125) - x4 * u7d * (x21 + rf * x152);
+                * (x101 + x102 + x103 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
+                    + x10 * x61 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x61 * pr10 * ir0.powi(3i32) - x9 * x79 * ir0
+                    - x79 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x79)
+        + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
+        - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
     dq[38usize] = x164;
+    let pr43 = x8 * pr15;
+    let pr26 = u4 * rf;
     dq[39usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * x10 * x11 * ir0.powi(3i32)) + x10 * x58 * ir0
-                + x10 * x11.powi(2i32) * x58 * ir0.powi(3i32) - x11 * x61 * ir0
-                + 3.0 * (x8 * x10 * x11 * x64 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0
-                - x215 + 3.0 * (x8 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                - x8 * x11.powi(2i32) * x79 * ir0.powi(3i32) - x5 * x189)
-            + x7 * (x4 * (x188 + x190 + x191) - u5 * x5 * x213) - u4 * x189)
-        - u7 * d3 * x64 + rf * x4 * x7 * u3d * x118
-        + u5d * (x2 * (x15 + x4 * x29) + rf * x3 * x4 * x7 * x118)
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x58 * ir0
+                + x58 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0 - x215
+                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x79 * pr31 * ir0.powi(3i32)
+                - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
+        - x64 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
-            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
-                + x3 * (rr - x19 + x30 - rf * x6 * x118)) - u7d * (d3 * x11 + rf * x145)
+            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
+                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
         - x3
-            * (u4 * (x51 + x5 * x98) - u4 * rf * (x171 - x175)
-                + u5.powi(2i32) * rf * x5 * x7 * x118 - u5 * rf * x4 * x166
-                + u4 * (x34 + x51 - x97 + u4 * rf * x5 * x7 * x118))
+            * (u4 * (x51 + x5 * x98) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x34 + x51 - x97 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (u5 * d2 * x4 - x104)
-                - u4 * rf * (x5 * x166 + u5 * x4 * x7 * x118)
-                + u4 * (x96 - u4 * rf * x6 * x118 - x216));
+            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (d2 * pr16 - x104)
+                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x96 - pr26 * pr41 - x216));
+    let pr49 = x122 * pr13;
+    let pr101 = pr4 * pr49;
     dq[40usize] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (u5 * x5 * x217
+                        * (x217 * pr2
                             - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
                         + u4 * x185
                         - u7
                             * (3.0 * x209 + x210
-                                - x4 * (u5 * x11 * ir0.powi(3i32) - x6 * x217) - x5 * x185
+                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
                                 + x11.powi(2i32) * x58 * ir0.powi(3i32)
-                                + 3.0 * (x8 * x11.powi(3i32) * x64 * ir0.powi(5i32))))
-                    + u3 * x193 + u8 * x195) + x5 * x192)
+                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
+                + x5 * x192)
             + u7
-                * (x4 * (x173 - x3 * x6 * x83) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x8 * x11.powi(2i32) * x119 * ir0.powi(3i32)
-                    - x5 * (x100 - x6 * x99 + x194)) - u4 * x11 * x119 * ir0.powi(3i32))
-        + u5
-            * (x4 * (u3 * x37 - x156 + x218)
-                + x5
-                    * (d2 * (u3 + u5 * x3)
-                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x122))
-        + u4
-            * (x2
-                * (x104 - u4 * rf * x2 * x4 * x6 * x7 * x122
-                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x122)
-                + u4 * x3 * x135) + u7 * d3 * (x46 + x176 - u3 * x5 * x7)
-        + u4 * x2
-            * (u7 * d3 * x4 * x7 - u5 * (x19 - x38)
-                + rf
-                    * (x7
-                        * (x5 * x193
-                            - x4 * (x81 + x82 + x2 * (x5 * x179 + u5 * x4 * x7 * x122)))
-                        - u7 * x4 * x6 * x11 * ir0))
-        + x4 * u7d * (d3 * x3 * x7 + rf * (x13 + x2 * x7 * x149 - x150))
-        - u3d * (x19 - x38 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x122))
+                * (x4 * (x173 - x83 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x100 - x6 * x99 + x194))
+            - u4 * pr47 * ir0.powi(3i32))
+        + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x104 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
+        + (x46 + x176 - u3 * x5 * x7) * pr25
+        + (pr0 * pr25 - u5 * (x19 - x38)
+            + rf
+                * (x7 * (x5 * x193 - x4 * (x81 + x82 + x2 * (x5 * x179 + x122 * pr35)))
+                    - x11 * pr65 * ir0)) * pr4
+        + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
+        - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
         + x3 * u5d * (x30 - x4 * x142)
-        - u4d
-            * (rf * x2 * x3 * x4 * x6 * x7 * x122
-                + x2 * (x15 + x134 - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (u5 * x5 * x86
-                + u4 * rf * (x2 * x4 * x7 * (x186 - x187) - x6 * (x180 + x181))
-                + u5 * rf * x4 * x7 * x182));
+            * (x86 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+                + pr13 * pr54));
     dq[41usize] = 0.0;
     dq[42usize] = rf
         * (u7
             * (x91 + x92 - x93
                 + x4
-                    * (u5 * x9 * x11 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * x9 * x11 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x58 * ir0 - x9 * x11.powi(2i32) * x58 * ir0.powi(3i32)
-                - 3.0 * (x8 * x9 * x11 * x64 * ir0.powi(3i32)) - x8 * x61 * ir0
-                - 3.0 * (x8 * x9 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                - x8 * x11.powi(2i32) * x61 * ir0.powi(3i32))
+                    * (u5 * pr1 * ir0.powi(3i32)
+                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
+                + x5 * x206 - x9 * x58 * ir0 - x58 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x61 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x61 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
-                        * (x9 * x11 * u8d * ir0.powi(3i32) + u8 * x206
+                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x206
                             + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
-            - u5 * x5 * (x219 + x220))
+            - (x219 + x220) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * x5 * x130
-                + u5.powi(2i32) * x5 * x130 - x4 * (u5 * x203 + u5d * x130))
-        + u4d * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x130 - x3 * x140)
-        - u7d * (d3 * x8 - rf * x153) - x4 * u3d * x130
+            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * pr29 + x130 * pr20
+                - x4 * (u5 * x203 + u5d * x130))
+        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
+        - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x62 + u7 * x5 * x6) + rf * (x5 * x202 - u5 * x4 * x129))
+            * (u4 * (d3 * (x62 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
                 + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
-    du[3usize] = u5 * x3 * x76 + u4 * x2 * (2.0 * rr + 2.0 * x18 - 2.0 * x19)
-        + d3 * (x3 * x222 + x2 * x6 * x223)
+    let pr84 = x11 * x225;
+    du[3usize] = x76 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+        + d3 * (x3 * x222 + x223 * pr21)
         - rf
             * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
-                + 6.0 * (x10 * x11.powi(4i32) * x64 * ir0.powi(5i32))
-                + x11 * x225 * ir0.powi(3i32) - x11.powi(3i32) * x225 * ir0.powi(3i32)
-                - 2.0 * (x11 * x225 * ir0));
+                + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
+                - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
+    let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * (x2 * x4 * x7
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
-                + 6.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)))
-            + x11 * x226 * ir0.powi(3i32) - x11.powi(3i32) * x226 * ir0.powi(3i32)
-            - 2.0 * (x11 * x226 * ir0)) - d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * x158)
-        - u5 * x2 * x162 - u4 * x3 * x76);
+        * ((4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+            + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
+            - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x76 * pr11);
     du[5usize] = 0.0;
+    let pr86 = x11 * x227;
     du[6usize] = -(rf
         * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
-            - 6.0 * (x9 * x11.powi(4i32) * x64 * ir0.powi(5i32))
-            + x11 * x227 * ir0.powi(3i32) - x11.powi(3i32) * x227 * ir0.powi(3i32)
-            - 2.0 * (x11 * x227 * ir0)) - d3 * (x2 * x224 - x3 * x7 * x223));
+            - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
+            - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
+        - d3 * (x2 * x224 - x223 * pr17));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
     du[9usize] = x47;
@@ -5218,51 +5548,46 @@ pub fn acceleration_constraint_jacobian(
     du[26usize] = 0.0;
     du[27usize] = x47;
     du[28usize] = x48;
-    du[29usize] = x26 - x27 - u4 * x2 * x52 - u5 * x3 * x16 - d3 * x58
-        + rf * (x91 + x92 - x93);
+    du[29usize] = x26 - x27 - x52 * pr4 - x16 * pr19 - d3 * x58 + rf * (x91 + x92 - x93);
+    let pr55 = u7 * x4;
     du[30usize] = u3 * (x17 - x59)
-        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - u7 * x4 * x144)
-        - u5 * rf * x5 * x7 * x118;
-    du[31usize] = -(x4 * (2.0 * x80 + u3 * x3 * x37)
+        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
+    du[31usize] = -(x4 * (2.0 * x80 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
-            * (x2 * x11 * x64 * ir0.powi(3i32) - u4 * x3 * ir0
-                - x4 * x7
-                    * (x3 * x99
-                        - x2
-                            * (x211 + x212 + u5 * x2 * x11 * ir0.powi(3i32)
-                                + u7 * x4 * x146)) + u7 * x5 * x69));
+            * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
+                - (x3 * x99
+                    - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
+                    * pr0 + x69 * pr36));
     du[32usize] = 0.0;
     du[33usize] = -(rf
         * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
-            + u8 * x155 - u5 * (x147 - x2 * x9 * x11 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x44 - x45) - u5 * x5 * x130);
+            + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x44 - x45) - x130 * pr2);
     du[34usize] = rf * (x94 - x95);
     du[35usize] = 0.0;
     du[36usize] = x49;
     du[37usize] = x47;
     du[38usize] = -(x24 + x25 + x104 - x4 * x98);
-    du[39usize] = -(u7 * d3 * x11
+    du[39usize] = -(x11 * pr25
         - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
         + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
-        + rf * (x172 + x173 - x4 * x7 * x213 + u7 * x145));
+        + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
     du[40usize] = -(x4
         * (rf
-            * (x2 * x7 * (u7 * x149 + u4 * x11 * ir0.powi(3i32) - x4 * x7 * x217)
-                + u7 * (x13 - x150)) - u3 * d2 - u4 * x2 * x29
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - u4 * x2 * x135
-        - u4 * rf * x2 * x3 * x4 * x6 * x7 * x122
-        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * rf * x7 * ir0));
+            * ((u7 * x149 + u4 * x11 * ir0.powi(3i32) - x217 * pr0) * pr7
+                + u7 * (x13 - x150)) - u3 * d2 - x29 * pr4
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x135 * pr4 - pr8 * pr101
+        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
     du[41usize] = 0.0;
     du[42usize] = -(rf
-        * (x5 * x11 * x64 * ir0.powi(3i32) - x101 - x102 - x103
-            + x4 * (x100 - x219 - x220) - u4 * x9 * x11 * ir0.powi(3i32) - u7 * x153)
-        + d3 * (x77 + x78 + x112 + u3 * x4 * x7) + x3 * x221 + u4 * x2 * x5 * x130);
-    du[43usize] = rf
-        * (x4 * (u7 * x6 * ir0 + x7 * x11 * x64 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
+        * (x5 * pr14 * ir0.powi(3i32) - x101 - x102 - x103 + x4 * (x100 - x219 - x220)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x77 + x78 + x112 + u3 * pr0)
+        + x3 * x221 + pr4 * pr29);
+    du[43usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[44usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 542 operations.
+/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 541 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
     m: &[f64; NU * NU],
@@ -5497,13 +5822,13 @@ pub fn constrained_accelerations(
         - elimination_75 * elimination_77.powi(2i32);
     let i1 = 1.0 / elimination_80;
     let elimination_81 = i1;
+    let pr0 = elimination_75 * elimination_77;
     let elimination_82 = elimination_81
         * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x6
             + elimination_63 * x8 + elimination_53 * x10 + elimination_58 * x18
-            - elimination_75 * elimination_77 * elimination_78);
+            - elimination_78 * pr0);
     let elimination_83 = elimination_81
-        * (m_2_8_ * elimination_53 + m_7_8_ * elimination_58
-            - elimination_75 * elimination_77 * elimination_79);
+        * (m_2_8_ * elimination_53 + m_7_8_ * elimination_58 - elimination_79 * pr0);
     let elimination_84 = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33
         - elimination_75 * elimination_78.powi(2i32)
         - elimination_80 * elimination_82.powi(2i32);

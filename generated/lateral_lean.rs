@@ -484,18 +484,18 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 728usize),
-        ("forcing", 1364usize),
-        ("constraint_matrix", 137usize),
-        ("constraint_bias", 382usize),
-        ("state_terms", 2355usize),
-        ("outputs", 848usize),
-        ("holonomic", 31usize),
-        ("holonomic_jacobian", 82usize),
-        ("dynamics_jacobian", 8510usize),
-        ("velocity_constraint_jacobian", 623usize),
-        ("acceleration_constraint_jacobian", 2478usize),
-        ("constrained_accelerations", 550usize),
+        ("mass_matrix", 637usize),
+        ("forcing", 1193usize),
+        ("constraint_matrix", 129usize),
+        ("constraint_bias", 333usize),
+        ("state_terms", 2051usize),
+        ("outputs", 749usize),
+        ("holonomic", 30usize),
+        ("holonomic_jacobian", 78usize),
+        ("dynamics_jacobian", 7256usize),
+        ("velocity_constraint_jacobian", 536usize),
+        ("acceleration_constraint_jacobian", 2038usize),
+        ("constrained_accelerations", 549usize),
     ],
     components: &["whipple", "lateral", "lean"],
     roles: Roles {
@@ -973,7 +973,7 @@ pub fn kinematics_jacobian(
     du[79usize] = 0.0;
     du[80usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 728 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 637 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let q3 = q[2usize];
@@ -1022,10 +1022,15 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr15 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr15;
+    let pr0 = x3 * x7;
+    let pr6 = x2 * x6;
+    let x9 = pr0 - x5 * pr6;
+    let pr33 = x5 * pr0;
+    let x10 = pr6 - pr33;
+    let pr13 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr13;
     let x12 = d3 * x8;
     let x13 = d1 * x5;
     let x14 = d2 * x4;
@@ -1055,98 +1060,125 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x38 = ic31 * x4;
     let x39 = id22 * x3;
     let x40 = ie11 * x9;
-    let x41 = ie31 * x2 * x4;
+    let pr11 = x2 * x4;
+    let x41 = ie31 * pr11;
     let x42 = x40 + x41;
     let x43 = ie31 * x9;
-    let x44 = ie33 * x2 * x4;
-    let x45 = ie11 * x4 * x6;
+    let x44 = ie33 * pr11;
+    let pr16 = x4 * x6;
+    let x45 = ie11 * pr16;
     let x46 = ie31 * x5;
-    let x47 = ie31 * x4 * x6;
+    let x47 = ie31 * pr16;
     let x48 = if22 * x11;
-    let x49 = -(if22 * x4 * x7);
+    let pr8 = x4 * x7;
+    let x49 = -(if22 * pr8);
     let x50 = if22 * x6;
-    let x51 = x2 * ig11 * x25;
+    let pr25 = x2 * x25;
+    let x51 = ig11 * pr25;
     let x52 = ig11 * x24;
     let x53 = ig31 * x24;
     let x54 = mc + md + me + mf + mg;
     let x55 = x38 - ic11 * x5;
     let x56 = x12 + l3 * x8 + x3 * (rr + x13 - x30);
-    let x57 = d1 + x6 * x29;
+    let pr34 = x6 * x29;
+    let x57 = d1 + pr34;
     let x58 = x5 * x28 + x4 * x57;
     let x59 = x12 + x3 * (rr + x13 - x14);
     let x60 = d4_lean * x24;
-    let x61 = x3 * (rr - x36 - x60) - l6 * (x2 * x18 + x3 * x17 * x24);
-    let x62 = l5 * x24 - l6 * x17 * x25 - d4_lean * x25;
-    let x63 = -(rr * md * x0 * x3 + mc * (x1 * x19 + x0 * x3 * x23)
-        + me * (x0 * x56 + x1 * x58) + mf * (x1 * x34 + x0 * x59)
-        + mg * (x0 * x61 + x1 * x62));
+    let pr24 = x2 * x18;
+    let pr30 = x3 * x17;
+    let x61 = x3 * (rr - x36 - x60) - l6 * (pr24 + x24 * pr30);
+    let pr5 = x17 * x25;
+    let x62 = l5 * x24 - l6 * pr5 - d4_lean * x25;
+    let pr2 = x0 * x3;
+    let pr12 = rr * md;
+    let x63 = -(pr2 * pr12 + mc * (x1 * x19 + x23 * pr2) + me * (x0 * x56 + x1 * x58)
+        + mf * (x1 * x34 + x0 * x59) + mg * (x0 * x61 + x1 * x62));
     let x64 = x5 * x57;
     let x65 = rr - x30 + x64;
-    let x66 = x3 * x7 * x29 - x2 * x65;
+    let pr26 = x2 * x65;
+    let x66 = x29 * pr0 - pr26;
     let x67 = rr - x14 + x32;
-    let x68 = d3 * x3 * x7 - x2 * x67;
-    let x69 = rr - x36 - x60 - l6 * x17 * x24;
-    let x70 = x3 * l6 * x18 + x2 * x69;
-    let x71 = mc * x23 + rr * md;
-    let x72 = me * x1 * x66 + mf * x1 * x68 - x1 * mg * x70 - x1 * x2 * x71;
+    let pr17 = d3 * pr0;
+    let pr27 = x2 * x67;
+    let x68 = pr17 - pr27;
+    let pr35 = l6 * x17;
+    let x69 = rr - x36 - x60 - x24 * pr35;
+    let pr7 = x3 * x18;
+    let pr36 = l6 * pr7;
+    let pr28 = x2 * x69;
+    let x70 = pr36 + pr28;
+    let pr18 = mc * x23;
+    let x71 = pr18 + pr12;
+    let pr20 = me * x66;
+    let pr21 = mf * x68;
+    let pr37 = mg * x70;
+    let pr29 = x2 * x71;
+    let x72 = x1 * pr20 + x1 * pr21 - x1 * pr37 - x1 * pr29;
     let x73 = x30 - x64;
-    let x74 = d4_lean + l6 * x17;
+    let x74 = d4_lean + pr35;
     let x75 = l5 * x16 + x15 * x74;
     let x76 = l5 * x15 - x16 * x74;
     let x77 = x4 * x75 - x5 * x76;
     let x78 = x5 * x75 + x4 * x76;
-    let x79 = mc * (x0 * x22 - x1 * x3 * x19) + mf * (x0 * x33 - x1 * x3 * x34)
-        + me * (x0 * x73 - x1 * x3 * x58) + mg * (x0 * x77 - x1 * x3 * x78);
-    let x80 = x3 * x5 * x7 * x29 - x2 * x6 * x29;
-    let x81 = -(me * (x0 * x4 * x7 * x29 - x1 * x80)
-        + d3 * mf * (x0 * x4 * x7 + x1 * x10));
-    let x82 = x2 * x17 - x3 * x18 * x24;
-    let x83 = l6 * mg * (x1 * x82 + x0 * x18 * x25);
-    let x84 = -(rr * md * x1 * x3 - mc * (x0 * x19 - x1 * x3 * x23)
-        - me * (x0 * x58 - x1 * x56) - mf * (x0 * x34 - x1 * x59)
-        - mg * (x0 * x62 - x1 * x61));
-    let x85 = x0 * x2 * x71 + x0 * mg * x70 - me * x0 * x66 - mf * x0 * x68;
-    let x86 = mc * (x1 * x22 + x0 * x3 * x19) + mf * (x1 * x33 + x0 * x3 * x34)
-        + me * (x1 * x73 + x0 * x3 * x58) + mg * (x1 * x77 + x0 * x3 * x78);
-    let x87 = d3 * mf * (x0 * x10 - x1 * x4 * x7) - me * (x1 * x4 * x7 * x29 + x0 * x80);
-    let x88 = l6 * mg * (x1 * x18 * x25 - x0 * x82);
+    let pr3 = x1 * x3;
+    let x79 = mc * (x0 * x22 - x19 * pr3) + mf * (x0 * x33 - x34 * pr3)
+        + me * (x0 * x73 - x58 * pr3) + mg * (x0 * x77 - x78 * pr3);
+    let x80 = x29 * pr33 - x29 * pr6;
+    let pr22 = x0 * pr8;
+    let pr1 = d3 * mf;
+    let x81 = -(me * (x29 * pr22 - x1 * x80) + (pr22 + x1 * x10) * pr1);
+    let pr14 = x2 * x17;
+    let pr40 = x24 * pr7;
+    let x82 = pr14 - pr40;
+    let pr9 = x18 * x25;
+    let pr4 = l6 * mg;
+    let x83 = (x1 * x82 + x0 * pr9) * pr4;
+    let x84 = -(pr3 * pr12 - mc * (x0 * x19 - x23 * pr3) - me * (x0 * x58 - x1 * x56)
+        - mf * (x0 * x34 - x1 * x59) - mg * (x0 * x62 - x1 * x61));
+    let x85 = x0 * pr29 + x0 * pr37 - x0 * pr20 - x0 * pr21;
+    let x86 = mc * (x1 * x22 + x19 * pr2) + mf * (x1 * x33 + x34 * pr2)
+        + me * (x1 * x73 + x58 * pr2) + mg * (x1 * x77 + x78 * pr2);
+    let pr23 = x1 * pr8;
+    let x87 = (x0 * x10 - pr23) * pr1 - me * (x29 * pr23 + x0 * x80);
+    let x88 = (x1 * pr9 - x0 * x82) * pr4;
     let x89 = x58.powi(2i32);
     let x90 = x2 * (x37 - ic33 * x4);
-    let x91 = x3 * x18 - x2 * x17 * x24;
+    let x91 = pr7 - x24 * pr14;
     let x92 = ig31 * x91;
     let x93 = x51 - x92;
-    let x94 = x3 * x17 + x2 * x18 * x24;
-    let x95 = x2 * ig31 * x25 - ig33 * x91;
+    let x94 = pr30 + x24 * pr24;
+    let x95 = ig31 * pr25 - ig33 * x91;
     let x96 = ie22 * x11 + x48;
-    let x97 = mc * x2 * x19 * x23
-        + x4 * (x6 * x42 + x2 * x55 + if11 * (x2 * x5 + x6 * x9) - x7 * x96)
-        + x5 * (x43 + x44 - x90) + me * (x2 * x58 * x65 - x3 * x7 * x29 * x58)
-        + mf * (x2 * x34 * x67 - d3 * x3 * x7 * x34)
-        + mg * (x2 * x62 * x69 + x3 * l6 * x18 * x62) + x24 * x93
-        - ig22 * x18 * x25 * x94 - x17 * x25 * x95;
+    let pr10 = x29 * x58;
+    let pr38 = ig22 * x94;
+    let x97 = x2 * x19 * pr18
+        + x4 * (x6 * x42 + x2 * x55 + if11 * (pr13 + x6 * x9) - x7 * x96)
+        + x5 * (x43 + x44 - x90) + me * (x58 * pr26 - pr0 * pr10)
+        + mf * (x34 * pr27 - x34 * pr17) + mg * (x62 * pr28 + x62 * pr36) + x24 * x93
+        - pr9 * pr38 - x95 * pr5;
     let x98 = x3 * (ic22 + id22) + x6 * x96 + x7 * (x40 + x41 + if11 * x9)
         + mc * (x3 * x19.powi(2i32) - x3 * x22 * x23)
         + me * (x3 * x58.powi(2i32) - x56 * x73) + mf * (x3 * x34.powi(2i32) - x33 * x59)
-        + ig22 * x17 * x94 - x18 * x95 - mg * (x61 * x77 - x3 * x62 * x78);
+        + x17 * pr38 - x18 * x95 - mg * (x61 * x77 - x3 * x62 * x78);
     let x99 = ie33 + if11;
-    let x100 = x43 + x2 * x4 * x99
-        + me * (x7 * (x4 * x29 * x56 - x3 * x5 * x29 * x58) + x2 * x6 * x29 * x58)
-        + d3 * mf * (x7 * (x4 * x59 - x3 * x5 * x34) + x2 * x6 * x34);
-    let x101 = x51 - x92
-        + l6 * mg * (x3 * x18 * x24 * x62 - x2 * x17 * x62 - x18 * x25 * x61);
-    let x102 = ig31 * x17 * x25;
-    let x103 = ig33 * x17 * x25;
+    let pr31 = x4 * x29;
+    let x100 = x43 + x99 * pr11 + me * (x7 * (x56 * pr31 - pr10 * pr15) + pr6 * pr10)
+        + (x7 * (x4 * x59 - x34 * pr15) + x34 * pr6) * pr1;
+    let x101 = x51 - x92 + (x62 * pr40 - x62 * pr14 - x61 * pr9) * pr4;
+    let x102 = ig31 * pr5;
+    let x103 = ig33 * pr5;
     let x104 = ie22 + if22;
-    let x105 = x7 * (x45 + x46 - d3 * mf * x34 - x4 * x6 * (ie22 - if11 + if22))
-        - me * x7 * x29 * x58 - ig22 * x17 * x18 * x25
-        - x18 * (x53 - x103 - l6 * mg * x78);
-    let x106 = x47 + x5 * x99
-        + me * (x6 * x29 * x65 + x5 * x7.powi(2i32) * x29.powi(2i32))
-        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x67);
-    let x107 = x52 - x102 + l6 * mg * (l6 * x18.powi(2i32) * x24 - x17 * x69);
-    let x108 = ie31 * x7 - me * x7 * (x4 * x29 * x73 + x5 * x29 * x58)
-        - d3 * mf * x7 * (x4 * x33 + x5 * x34);
-    let x109 = -(ig31 * x18 - l6 * mg * (x18 * x25 * x77 + x18 * x24 * x78));
+    let pr19 = me * x7;
+    let x105 = x7 * (x45 + x46 - x34 * pr1 - (ie22 - if11 + if22) * pr16) - pr10 * pr19
+        - ig22 * x18 * pr5 - x18 * (x53 - x103 - x78 * pr4);
+    let pr32 = x5 * x7.powi(2i32);
+    let x106 = x47 + x5 * x99 + me * (x65 * pr34 + x29.powi(2i32) * pr32)
+        + (d3 * pr32 + x6 * x67) * pr1;
+    let x107 = x52 - x102 + (l6 * x18.powi(2i32) * x24 - x17 * x69) * pr4;
+    let x108 = ie31 * x7 - (x73 * pr31 + x5 * pr10) * pr19
+        - x7 * (x4 * x33 + x5 * x34) * pr1;
+    let x109 = -(ig31 * x18 - (x77 * pr9 + x18 * x24 * x78) * pr4);
     m[0usize] = x54;
     m[1usize] = 0.0;
     m[2usize] = x63;
@@ -1170,8 +1202,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[20usize] = x9 * x42 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32)
         + x2
-            * (x4 * (x43 + x44 + if11 * x2 * x4 - x90) - x2 * x5 * x55 + id11 * x2
-                + x25 * x93) + x3.powi(2i32) * (ic22 + id22 + x27)
+            * (x4 * (x43 + x44 + if11 * pr11 - x90) - x55 * pr13 + id11 * x2 + x25 * x93)
+        + x3.powi(2i32) * (ic22 + id22 + x27)
         + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x56.powi(2i32) + x89)
         + mf * (x35 + x59.powi(2i32)) + mg * (x61.powi(2i32) + x62.powi(2i32))
         + ig22 * x94.powi(2i32) - x91 * x95;
@@ -1184,6 +1216,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[27usize] = x72;
     m[28usize] = x85;
     m[29usize] = x97;
+    let pr39 = x18.powi(2i32) * x25.powi(2i32);
     m[30usize] = id11 + mc * x23.powi(2i32) + x27
         + x4
             * (ic11 * x4 + x37 + x6 * (x45 + x46)
@@ -1192,7 +1225,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
         + me * (x7.powi(2i32) * x29.powi(2i32) + x65.powi(2i32))
         + mf * (d3.powi(2i32) * x7.powi(2i32) + x67.powi(2i32))
         + mg * (l6.powi(2i32) * x18.powi(2i32) + x69.powi(2i32)) + x24 * (x52 - x102)
-        + ig22 * x18.powi(2i32) * x25.powi(2i32) - x17 * x25 * (x53 - x103);
+        + ig22 * pr39 - (x53 - x103) * pr5;
     m[31usize] = x105;
     m[32usize] = 0.0;
     m[33usize] = x106;
@@ -1246,11 +1279,9 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[78usize] = 0.0;
     m[79usize] = 0.0;
     m[80usize] = ig11
-        + l6.powi(2i32) * mg
-            * (x17.powi(2i32) + x18.powi(2i32) * x25.powi(2i32)
-                + x18.powi(2i32) * x24.powi(2i32));
+        + l6.powi(2i32) * mg * (x17.powi(2i32) + pr39 + x18.powi(2i32) * x24.powi(2i32));
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 1364 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 1193 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1322,11 +1353,17 @@ pub fn forcing(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
-    let x12 = rr * x3;
+    let pr18 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr18;
+    let pr51 = x3 * x7;
+    let pr27 = x2 * x6;
+    let x9 = pr51 - x5 * pr27;
+    let x10 = pr27 - x7 * pr18;
+    let pr50 = x3 * x6;
+    let pr28 = x5 * x7;
+    let x11 = pr50 + x2 * pr28;
+    let pr16 = rr * x3;
+    let x12 = pr16;
     let x13 = d2 * x5;
     let x14 = d3 * x8;
     let x15 = d1 * x5;
@@ -1342,16 +1379,19 @@ pub fn forcing(
     let x25 = rr - x22 + x23;
     let x26 = x4 * x17 + x5 * x18;
     let x27 = x4 * x18 - x5 * x17;
-    let x28 = l3 * x4 * x6;
+    let pr38 = l3 * x6;
+    let x28 = x4 * pr38;
     let x29 = l4 * x5;
     let x30 = l3 * x8;
     let x31 = l4 * x4;
-    let x32 = l3 * x5 * x6;
+    let x32 = x5 * pr38;
     let x33 = d2 + l4;
     let x34 = d3 + l3;
     let x35 = x4 * x33;
-    let x36 = u5 * d2 * x5;
-    let x37 = d1 + d3 * x6;
+    let pr2 = u5 * x5;
+    let x36 = d2 * pr2;
+    let pr25 = d3 * x6;
+    let x37 = d1 + pr25;
     let x38 = x5 * x37;
     let x39 = x16 - x38;
     let x40 = x4 * x37;
@@ -1359,12 +1399,17 @@ pub fn forcing(
     let x42 = l5 * x27;
     let x43 = l5 * x17;
     let x44 = l5 * x18;
-    let x45 = d4_lean * x17 + x44 + l6 * x17 * x19;
-    let x46 = d4_lean * x18 - x43 + l6 * x18 * x19;
-    let x47 = u3 * x3;
-    let x48 = u3 * x2 * x4;
-    let x49 = u4 * x5;
-    let x50 = u3 * x2 * x5 - u4 * x4;
+    let pr4 = l6 * x19;
+    let x45 = d4_lean * x17 + x44 + x17 * pr4;
+    let x46 = d4_lean * x18 - x43 + x18 * pr4;
+    let pr9 = u3 * x3;
+    let x47 = pr9;
+    let pr3 = u3 * x2;
+    let x48 = x4 * pr3;
+    let pr15 = u4 * x5;
+    let x49 = pr15;
+    let pr6 = u4 * x4;
+    let x50 = x5 * pr3 - pr6;
     let x51 = x48 + x49;
     let x52 = u5 + x47;
     let x53 = x5 * x50 + x4 * x51;
@@ -1373,21 +1418,24 @@ pub fn forcing(
     let x56 = ic31 * x51 - ic11 * x50;
     let x57 = ic33 * x51 - ic31 * x50;
     let x58 = x52 * x57;
-    let x59 = ic22 * x51 * x52;
+    let pr40 = ic22 * x52;
+    let x59 = x51 * pr40;
     let x60 = x51 * x56;
     let x61 = x50 * x57;
     let x62 = u5 + u6 + x47;
-    let x63 = id22 * x51 * x62;
+    let pr41 = id22 * x62;
+    let x63 = x51 * pr41;
     let x64 = u3 * x11;
-    let x65 = u4 * x4 * x7;
+    let x65 = x7 * pr6;
     let x66 = u5 * x6;
-    let x67 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
+    let x67 = u3 * x9 + x6 * pr6 + u5 * x7;
     let x68 = x64 - x65 + x66;
     let x69 = u7 + x48 + x49;
     let x70 = x5 * x69;
     let x71 = x8 * x67;
     let x72 = x10 * x68;
-    let x73 = x3 * x4 * x69;
+    let pr10 = x3 * x4;
+    let x73 = x69 * pr10;
     let x74 = x7 * x67;
     let x75 = x6 * x68;
     let x76 = x4 * x69;
@@ -1397,248 +1445,277 @@ pub fn forcing(
     let x80 = ie11 * x67 + ie31 * x69;
     let x81 = ie31 * x67 + ie33 * x69;
     let x82 = x68 * x81;
-    let x83 = ie22 * x68 * x69;
+    let pr42 = ie22 * x68;
+    let x83 = x69 * pr42;
     let x84 = x69 * x80;
     let x85 = x67 * x81;
-    let x86 = ie22 * x67 * x68;
+    let x86 = x67 * pr42;
     let x87 = x68 * x80;
     let x88 = u8 + x64 - x65 + x66;
     let x89 = x10 * x88;
     let x90 = x6 * x88;
     let x91 = x77 - x7 * x88;
-    let x92 = if22 * x69 * x88;
-    let x93 = if22 * x67 * x88;
-    let x94 = u9 + u3 * x2 * x27 + u4 * x26;
+    let pr43 = if22 * x88;
+    let x92 = x69 * pr43;
+    let x93 = x67 * pr43;
+    let x94 = u9 + x27 * pr3 + u4 * x26;
     let x95 = rr - x4 * d5 + x5 * d4_lateral;
-    let x96 = u5 * x4 * x37;
-    let x97 = d1 + x6 * x34;
+    let pr0 = u5 * x4;
+    let x96 = x37 * pr0;
+    let pr19 = x6 * x34;
+    let x97 = d1 + pr19;
     let x98 = x5 * x33 + x4 * x97;
     let x99 = rr + x15 - x16;
     let x100 = x3 * x99;
     let x101 = x14 + x100;
-    let x102 = x2 * x20 + x3 * x19 * x26;
-    let x103 = d4_lean * x26;
+    let pr13 = x19 * x26;
+    let x102 = x2 * x20 + x3 * pr13;
+    let pr61 = d4_lean * x26;
+    let x103 = pr61;
     let x104 = l6 * x102;
-    let x105 = l5 * x26 - l6 * x19 * x27 - d4_lean * x27;
+    let x105 = l5 * x26 - x27 * pr4 - d4_lean * x27;
     let x106 = x5 * x97;
     let x107 = rr - x35 + x106;
     let x108 = rr - x16 + x38;
-    let x109 = rr - x42 - x103 - l6 * x19 * x26;
-    let x110 = d4_lean + l6 * x19;
+    let x109 = rr - x42 - x103 - x26 * pr4;
+    let x110 = d4_lean + pr4;
     let x111 = x44 + x17 * x110;
     let x112 = x43 - x18 * x110;
     let x113 = x5 * x111 + x4 * x112;
-    let x114 = x2 * x19 - x3 * x20 * x26;
-    let x115 = x3 * x20 - x2 * x19 * x26;
-    let x116 = x3 * x19 + x2 * x20 * x26;
+    let pr45 = x2 * x19;
+    let pr8 = x20 * x26;
+    let x114 = pr45 - x3 * pr8;
+    let x115 = x3 * x20 - x2 * pr13;
+    let x116 = x3 * x19 + x2 * pr8;
     let x117 = u3 * (x12 - x3 * x24) - 2.0 * (u5 * x24);
-    let x118 = u4.powi(2i32) * x25 + u3 * x3 * x117 - u5.powi(2i32) * x24;
+    let x118 = u4.powi(2i32) * x25 + x117 * pr9 - u5.powi(2i32) * x24;
+    let pr17 = u5 * x3;
+    let pr1 = u4 * x2;
     let x119 = u3
-        * (u3 * x21 + 2.0 * (u5 * x3 * x21) - u4 * x2 * x24 + x2 * (u4 * rr + u4 * x25))
+        * (u3 * x21 + 2.0 * (x21 * pr17) - x24 * pr1 + x2 * (u4 * rr + u4 * x25))
         + u5.powi(2i32) * x21;
-    let x120 = 2.0 * (u4 * u5 * x21) - u3 * x2 * x117;
-    let x121 = x3 * x118 - x2 * x120;
+    let x120 = 2.0 * (u4 * u5 * x21) - x117 * pr3;
+    let pr54 = x3 * x118;
+    let x121 = pr54 - x2 * x120;
     let x122 = u3.powi(2i32) + u4.powi(2i32);
     let x123 = rr - x16 - x31 + x32 + x38;
     let x124 = u7 * d3 + u7 * x34;
     let x125 = u5 * x39;
-    let x126 = u7 * l3 * x4 * x7 - u5 * (x31 - x32)
-        + u3 * (x14 + x30 - l4 * x3 * x4 + x100) - u5 * x4 * x33 + u5 * x5 * x97
-        + x4 * x7 * x124 - x125;
-    let x127 = u5 * x33 - 2.0 * (u7 * x7 * x34);
-    let x128 = u5.powi(2i32) * x97 + u7.powi(2i32) * x6 * x34;
-    let x129 = u4 * (u4 * x123 + 2.0 * (u7 * x6 * x34)) + x5 * x128 + u3 * x3 * x126
-        - u5 * x4 * x127;
+    let pr23 = u7 * x4;
+    let x126 = l3 * x7 * pr23 - u5 * (x31 - x32) + u3 * (x14 + x30 - l4 * pr10 + x100)
+        - x33 * pr0 + x97 * pr2 + x4 * x7 * x124 - x125;
+    let pr11 = x7 * x34;
+    let x127 = u5 * x33 - 2.0 * (u7 * pr11);
+    let x128 = u5.powi(2i32) * x97 + u7.powi(2i32) * pr19;
+    let x129 = u4 * (u4 * x123 + 2.0 * (u7 * pr19)) + x5 * x128 + x126 * pr9
+        - x127 * pr0;
     let x130 = u7 * x5;
     let x131 = u4 + x130;
-    let x132 = u5 * x4 * x6 - x7 * x131;
+    let x132 = x6 * pr0 - x7 * x131;
     let x133 = x3 * x132;
     let x134 = u7 + x49;
-    let x135 = x2 * x6 * x134;
+    let x135 = x134 * pr27;
     let x136 = x133 + x135;
-    let x137 = u5 * x5 * x33;
-    let x138 = u5 * x4 * x97;
-    let x139 = u4 * x2 * x99;
-    let x140 = u5 * x3 * (d1 * x4 + x13);
+    let x137 = x33 * pr2;
+    let x138 = x97 * pr0;
+    let x139 = x99 * pr1;
+    let x140 = (d1 * x4 + x13) * pr17;
+    let pr20 = u4 * x3;
+    let pr36 = u7 * x10;
     let x141 = u3
-        * (l3 * x136 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * (x13 + x28 + x29 + x40)
-            + u4 * x2 * x123 - u4 * x3 * x7 * x34 + x3 * (x137 + x138) + x139 + x140
-            + d3 * x136 + u7 * x10 * x34) + x4 * x128 + u5 * x5 * x127;
+        * (l3 * x136 - l4 * (x4 * pr1 - x3 * pr2) + u3 * (x13 + x28 + x29 + x40)
+            + x123 * pr1 - pr11 * pr20 + x3 * (x137 + x138) + x139 + x140 + d3 * x136
+            + x34 * pr36) + x4 * x128 + x127 * pr2;
     let x142 = u5 * x41;
-    let x143 = u3 * x2 * x126 + u7.powi(2i32) * x7 * x34
+    let x143 = x126 * pr3 + u7.powi(2i32) * pr11
         + u4
-            * (u7 * l3 * x5 * x7 + u4 * x7 * x34 - x137 - x138 - u5 * (x28 + x29) - x142
-                + x5 * x7 * x124);
-    let x144 = x3 * x129 + x2 * x143;
-    let x145 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) - u5 * x5 * x37 + x125
-        - u3 * x101;
-    let x146 = u5 * d2 - 2.0 * (u7 * d3 * x7);
-    let x147 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x37;
-    let x148 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x108) + x5 * x147 - u3 * x3 * x145
-        - u5 * x4 * x146;
-    let x149 = x4 * x147 + u5 * x5 * x146
+            * (u7 * l3 * pr28 + u4 * pr11 - x137 - x138 - u5 * (x28 + x29) - x142
+                + x124 * pr28);
+    let pr55 = x3 * x129;
+    let x144 = pr55 + x2 * x143;
+    let pr7 = d3 * x7;
+    let x145 = d2 * pr0 - 2.0 * (pr7 * pr23) - x37 * pr2 + x125 - u3 * x101;
+    let x146 = u5 * d2 - 2.0 * (u7 * pr7);
+    let x147 = u7.powi(2i32) * pr25 + u5.powi(2i32) * x37;
+    let x148 = u4 * (2.0 * (u7 * pr25) + u4 * x108) + x5 * x147 - x145 * pr9
+        - x146 * pr0;
+    let x149 = x4 * x147 + x146 * pr2
         - u3
-            * (u4 * d3 * x3 * x7 - x139 - x140 - u3 * x41 - u4 * x2 * x108
-                - x3 * (x36 + x96) - d3 * (x133 + x135 + u7 * x10));
-    let x150 = u7.powi(2i32) * d3 * x7
-        - u4 * (x36 + x96 + x142 - d3 * x7 * (u4 + 2.0 * x130)) - u3 * x2 * x145;
-    let x151 = x3 * x148 + x2 * x150;
-    let x152 = u9 * x20 * x26;
-    let x153 = u5 * x19 * x27 - x152;
-    let x154 = u5 * x4 * x46;
-    let x155 = u5 * x5 * x45;
-    let x156 = u5 * x19 * x26;
-    let x157 = u9 * x20 * x27;
-    let x158 = u5 * d4_lean * x26 + l6 * (x156 + x157) + u5 * l5 * x27
-        - u3 * (x12 - x3 * l5 * x27 - x104 - x3 * d4_lean * x26) + u5 * x4 * x45
-        + u5 * x5 * x46 + u9 * l6 * x20 * x27;
-    let x159 = u9.powi(2i32) * l6 * x20
+            * (pr7 * pr20 - x139 - x140 - u3 * x41 - x108 * pr1 - x3 * (x36 + x96)
+                - d3 * (x133 + x135 + pr36));
+    let x150 = u7.powi(2i32) * pr7 - u4 * (x36 + x96 + x142 - (u4 + 2.0 * x130) * pr7)
+        - x145 * pr3;
+    let pr56 = x3 * x148;
+    let x151 = pr56 + x2 * x150;
+    let x152 = u9 * pr8;
+    let pr14 = x19 * x27;
+    let x153 = u5 * pr14 - x152;
+    let x154 = x46 * pr0;
+    let x155 = x45 * pr2;
+    let x156 = u5 * pr13;
+    let pr5 = x20 * x27;
+    let x157 = u9 * pr5;
+    let pr21 = u5 * x26;
+    let pr22 = u5 * x27;
+    let pr53 = x3 * x27;
+    let pr58 = u9 * l6;
+    let x158 = d4_lean * pr21 + l6 * (x156 + x157) + l5 * pr22
+        - u3 * (x12 - l5 * pr53 - x104 - x3 * pr61) + x45 * pr0 + x46 * pr2 + pr5 * pr58;
+    let pr12 = l6 * x20;
+    let x159 = u9.powi(2i32) * pr12
         - u4
-            * (u5 * d4_lean * x27 - u5 * l5 * x26 + l6 * x153 + x154 - x155
-                - l6 * (x152 + u4 * x20)) + u3 * x2 * x158;
-    let x160 = 2.0 * (u9 * l6 * x17 * x20) - u5 * x46;
-    let x161 = 2.0 * (u9 * l6 * x18 * x20) + u5 * x45;
+            * (d4_lean * pr22 - l5 * pr21 + l6 * x153 + x154 - x155
+                - l6 * (x152 + u4 * x20)) + x158 * pr3;
+    let pr59 = u9 * pr12;
+    let x160 = 2.0 * (x17 * pr59) - u5 * x46;
+    let x161 = 2.0 * (x18 * pr59) + u5 * x45;
+    let pr24 = rr * pr1;
+    let pr60 = u9.powi(2i32) * pr4;
     let x162 = u3
-        * (u4 * rr * x2 + u4 * x3 * l6 * x20 - d4_lean * (u4 * x2 * x26 + u5 * x3 * x27)
-            - l5 * (u4 * x2 * x27 - u5 * x3 * x26)
-            - l6 * (x2 * u9 * x19 + x3 * x153 - u4 * x115) + u3 * x105 + u4 * x2 * x109
-            - x3 * (x154 - x155) - u9 * l6 * x114) + u5 * x4 * x160 + u5 * x5 * x161
-        - u9.powi(2i32) * l6 * x19 * x27;
-    let x163 = u4 * (2.0 * (u9 * l6 * x19) - u4 * x109) + u3 * x3 * x158 - u5 * x5 * x160
-        + u5 * x4 * x161 + u9.powi(2i32) * l6 * x19 * x26;
-    let x164 = x3 * x163 + x2 * x159;
+        * (pr24 + pr12 * pr20 - d4_lean * (x26 * pr1 + x27 * pr17)
+            - l5 * (x27 * pr1 - x26 * pr17) - l6 * (u9 * pr45 + x3 * x153 - u4 * x115)
+            + u3 * x105 + x109 * pr1 - x3 * (x154 - x155) - x114 * pr58) + x160 * pr0
+        + x161 * pr2 - x27 * pr60;
+    let x163 = u4 * (2.0 * (u9 * pr4) - u4 * x109) + x158 * pr9 - x160 * pr2 + x161 * pr0
+        + x26 * pr60;
+    let pr57 = x3 * x163;
+    let pr49 = x2 * x159;
+    let x164 = pr57 + pr49;
     let x165 = x3 * x53;
     let x166 = u4 + x5 * x51 - x4 * x50;
     let x167 = u5 * x2;
     let x168 = x2 * x52 - x165 + x167;
-    let x169 = x3 * x5 * x166;
+    let x169 = x166 * pr18;
     let x170 = 2.0 * u5 + x47;
-    let x171 = x54 - u3 * (x4 * x168 - x169) - u4 * x5 * x170;
-    let x172 = x3 * x4 * x166;
-    let x173 = x55 - u3 * (x172 + x5 * x168) + u4 * x4 * x170;
+    let x171 = x54 - u3 * (x4 * x168 - x169) - x170 * pr15;
+    let x172 = x166 * pr10;
+    let x173 = x55 - u3 * (x172 + x5 * x168) + x170 * pr6;
     let x174 = ic11 * x171;
     let x175 = ic31 * x173;
-    let x176 = u4 * x53 - u3 * x2 * x166;
+    let x176 = u4 * x53 - x166 * pr3;
     let x177 = x2 * x62 - x165 + x167;
     let x178 = 2.0 * u5 + u6 + x47;
-    let x179 = id11 * (x54 - u4 * x5 * x178 + u3 * (x169 - x4 * x177) + x51 * x62);
-    let x180 = x3 * x6 * x134;
+    let x179 = id11 * (x54 - x178 * pr15 + u3 * (x169 - x4 * x177) + x51 * x62);
+    let x180 = x134 * pr50;
     let x181 = x2 * x132;
     let x182 = x4 * x78;
     let x183 = x70 + x182;
     let x184 = u5 * (2.0 * u7 + x48);
-    let x185 = u3 * x4 * (x71 + x72 - x73) + u4 * x5 * (x74 + x75) - x184;
-    let x186 = u7 * x4;
+    let pr30 = u3 * x4;
+    let x185 = (x71 + x72 - x73) * pr30 + (x74 + x75) * pr15 - x184;
+    let x186 = pr23;
     let x187 = x76 - x5 * x78 + x186;
-    let x188 = u7 * x68 - u3 * (x180 - x181 + x8 * x183) + u4 * x7 * x187 + x6 * x185;
-    let x189 = u5 * x78
-        + u3 * (x3 * x4 * (u4 + x70 + x182) + x5 * (x71 + x72 - x73 + x167))
-        - u4 * x4 * (u5 + x74 + x75);
+    let pr33 = u4 * x7;
+    let x188 = u7 * x68 - u3 * (x180 - x181 + x8 * x183) + x187 * pr33 + x6 * x185;
+    let x189 = u5 * x78 + u3 * ((u4 + x70 + x182) * pr10 + x5 * (x71 + x72 - x73 + x167))
+        - (u5 + x74 + x75) * pr6;
     let x190 = ie31 * x189;
     let x191 = ie11 * x188;
-    let x192 = x2 * (x6 * x131 + u5 * x4 * x7);
-    let x193 = x3 * x7 * x134;
-    let x194 = ie22
-        * (x79 + x7 * x185 + u3 * (x192 - x193 + x10 * x183) - u4 * x6 * x187);
+    let x192 = x2 * (x6 * x131 + x7 * pr0);
+    let x193 = x134 * pr51;
+    let pr32 = u4 * x6;
+    let x194 = ie22 * (x79 + x7 * x185 + u3 * (x192 - x193 + x10 * x183) - x187 * pr32);
     let x195 = ie33 * x189;
     let x196 = ie31 * x188;
     let x197 = x4 * x91;
     let x198 = x70 + x197;
-    let x199 = u3 * x4 * (x71 - x73 + x89) + u4 * x5 * (x74 + x90) - x184;
+    let x199 = (x71 - x73 + x89) * pr30 + (x74 + x90) * pr15 - x184;
     let x200 = x76 + x186 - x5 * x91;
     let x201 = if11
-        * (u7 * x88 - u3 * (x180 - x181 + x8 * x198) + u4 * x7 * x200 + x6 * x199
+        * (u7 * x88 - u3 * (x180 - x181 + x8 * x198) + x200 * pr33 + x6 * x199
             - x69 * x88);
-    let x202 = x79 + x7 * x199 + u3 * (x192 - x193 + x10 * x198) - u4 * x6 * x200;
+    let x202 = x79 + x7 * x199 + u3 * (x192 - x193 + x10 * x198) - x200 * pr32;
     let x203 = if11
-        * (u5 * x91 + u3 * (x3 * x4 * (u4 + x70 + x197) + x5 * (x71 - x73 + x89 + x167))
-            - u4 * x4 * (u5 + x74 + x90) + x67 * x88);
-    let x204 = u5 * x19 - u4 * x20 * x27 + u3 * x116;
-    let x205 = u5 * x20 + u4 * x19 * x27 + u3 * x115;
-    let x206 = x3 * x27 * x94 - x114 * x204 - x102 * x205;
-    let x207 = x26 * x94 + x19 * x27 * x205 - x20 * x27 * x204;
-    let x208 = x27 * x94 + x20 * x26 * x204 - x19 * x26 * x205;
+        * (u5 * x91 + u3 * ((u4 + x70 + x197) * pr10 + x5 * (x71 - x73 + x89 + x167))
+            - (u5 + x74 + x90) * pr6 + x67 * x88);
+    let pr34 = u5 * x19;
+    let x204 = pr34 - u4 * pr5 + u3 * x116;
+    let pr35 = u5 * x20;
+    let x205 = pr35 + u4 * pr14 + u3 * x115;
+    let x206 = x94 * pr53 - x114 * x204 - x102 * x205;
+    let x207 = x26 * x94 + x205 * pr14 - x204 * pr5;
+    let x208 = x27 * x94 + x204 * pr8 - x205 * pr13;
     let x209 = x19 * x204 + x20 * x205;
     let x210 = x20 * x204 - x19 * x205;
     let x211 = x18 * x94 + x17 * x210;
     let x212 = x17 * x94 - x18 * x210;
     let x213 = u9 + x18 * x211 + x17 * x212;
-    let x214 = u4 * (x156 + x157 + x20 * x208 + x19 * x26 * x209) + u9 * x204
-        - u5 * x19 * x213
-        - u3 * (x3 * u9 * x19 - x2 * x153 + u4 * x102 + x19 * x27 * x206 + x102 * x207);
-    let x215 = u3 * (x3 * (u4 * x27 + x27 * x207) + u5 * x2 * x26 - x26 * x206)
-        - u4 * (u5 * x27 + x27 * x209) - u5 * (x17 * x211 - x18 * x212);
+    let pr52 = x3 * u9;
+    let x214 = u4 * (x156 + x157 + x20 * x208 + x209 * pr13) + u9 * x204 - x213 * pr34
+        - u3 * (x19 * pr52 - x2 * x153 + u4 * x102 + x206 * pr14 + x102 * x207);
+    let x215 = u3 * (x3 * (u4 * x27 + x27 * x207) + x2 * pr21 - x26 * x206)
+        - u4 * (pr22 + x27 * x209) - u5 * (x17 * x211 - x18 * x212);
     let x216 = ig31 * x94 - ig33 * x205;
     let x217 = ig31 * x214;
     let x218 = ig11 * x215;
     let x219 = x204 * x216;
-    let x220 = ig22 * x204 * x205;
+    let pr62 = ig22 * x204;
+    let x220 = x205 * pr62;
     let x221 = x217 - x218 + x219 + x220;
     let x222 = ig11 * x94 - ig31 * x205;
     let x223 = ig22
-        * (u4 * (u5 * x20 * x26 - u9 * x19 * x27 + x20 * x26 * x209 - x19 * x208)
-            + u9 * x205 - u5 * x20 * x213
+        * (u4 * (u5 * pr8 - u9 * pr14 + x209 * pr8 - x19 * x208) + u9 * x205
+            - x213 * pr35
             - u3
-                * (x3 * u9 * x20 - u4 * x114 - x2 * (u5 * x20 * x27 + u9 * x19 * x26)
-                    - x114 * x207 + x20 * x27 * x206)) - x94 * x216 - x205 * x222;
-    let x224 = ig33 * x214 - ig31 * x215 + ig22 * x94 * x204 - x204 * x222;
-    let x225 = x52 * x56 + ic22 * x50 * x52 + id22 * x50 * x62 - x86 + x87 - x93
-        - ic31 * x171 - ic33 * x173
-        - id11 * (x55 - u3 * (x172 + x5 * x177) + u4 * x4 * x178 + x50 * x62) + x195
-        + x196 + x203;
+                * (x20 * pr52 - u4 * x114 - x2 * (u5 * pr5 + u9 * pr13) - x114 * x207
+                    + x206 * pr5)) - x94 * x216 - x205 * x222;
+    let x224 = ig33 * x214 - ig31 * x215 + x94 * pr62 - x204 * x222;
+    let x225 = x52 * x56 + x50 * pr40 + x50 * pr41 - x86 + x87 - x93 - ic31 * x171
+        - ic33 * x173 - id11 * (x55 - u3 * (x172 + x5 * x177) + x178 * pr6 + x50 * x62)
+        + x195 + x196 + x203;
     let x226 = id22 * x176;
     let x227 = x82 - x83 - x92 - x190 - x191 - x201;
-    let x228 = x84 - x85 + x194 + if22 * x202;
-    f[0usize] = -(mc * (x1 * x121 - x0 * x119)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x122)
+    let pr26 = if22 * x202;
+    let x228 = x84 - x85 + x194 + pr26;
+    let pr31 = u3 * pr24;
+    let pr29 = x122 * pr16;
+    f[0usize] = -(mc * (x1 * x121 - x0 * x119) - md * (2.0 * (x0 * pr31) - x1 * pr29)
         + me * (x1 * x144 - x0 * x141) + mf * (x1 * x151 - x0 * x149)
         - mg * (x0 * x162 + x1 * x164));
-    f[1usize] = fcl + md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x122)
-        - mg * (x0 * x164 - x1 * x162) + mc * (x1 * x119 + x0 * x121)
-        + me * (x1 * x141 + x0 * x144) + mf * (x1 * x149 + x0 * x151);
+    f[1usize] = fcl + md * (2.0 * (x1 * pr31) + x0 * pr29) - mg * (x0 * x164 - x1 * x162)
+        + mc * (x1 * x119 + x0 * x121) + me * (x1 * x141 + x0 * x144)
+        + mf * (x1 * x149 + x0 * x151);
+    let pr46 = x2 * x21;
+    let pr48 = x2 * x98;
+    let pr47 = x2 * x41;
     f[2usize] = -(x2
-        * (x27 * x221 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)
+        * (x27 * x221 + 2.0 * (u4 * rr.powi(2i32) * md * pr9)
             - x5 * (x58 - x59 - x63 + x174 + x175 + x179) - x4 * x225)
         + x3 * (x60 + x61 - ic22 * x176 - x226)
-        + mc * (x3 * x25 * x119 + x2 * x21 * x120 - x3 * x21 * x118)
-        + me
-            * ((x14 + x30 + x3 * (rr + x15 - x35)) * x141 - x3 * x98 * x129
-                - x2 * x98 * x143)
-        + mf * (x101 * x149 - x3 * x41 * x148 - x2 * x41 * x150)
-        + mg
-            * ((x3 * (rr - x42 - x103) - x104) * x162 + x3 * x105 * x163
-                + x2 * x105 * x159) + x9 * (x82 - x83 - x190 - x191)
-        + x11 * (x84 - x85 + x194) + if22 * x11 * x202 + x116 * x223
-        - fcl * (x0 * (x4 * d4_lateral + x5 * d5) - x1 * x3 * x95) - x9 * (x92 + x201)
-        - x115 * x224);
+        + mc * (x3 * x25 * x119 + x120 * pr46 - x21 * pr54)
+        + me * ((x14 + x30 + x3 * (rr + x15 - x35)) * x141 - x98 * pr55 - x143 * pr48)
+        + mf * (x101 * x149 - x41 * pr56 - x150 * pr47)
+        + mg * ((x3 * (rr - x42 - x103) - x104) * x162 + x105 * pr57 + x105 * pr49)
+        + x9 * (x82 - x83 - x190 - x191) + x11 * (x84 - x85 + x194) + x11 * pr26
+        + x116 * x223 - fcl * (x0 * (x4 * d4_lateral + x5 * d5) - x1 * x3 * x95)
+        - x9 * (x92 + x201) - x115 * x224);
+    let pr39 = mc * x25;
+    let pr37 = rr * md;
     f[3usize] = t4 + x0 * x2 * fcl * x95
         + g
-            * (x3 * (mc * x25 + rr * md) + me * (x3 * x107 + x2 * x7 * x34)
-                + mf * (d3 * x2 * x7 + x3 * x108) - mg * (x2 * l6 * x20 - x3 * x109))
-        + x5 * x225 - mc * x25 * x120
-        - rr * md * x2 * (u4.powi(2i32) * rr * x3 - rr * x3 * x122)
-        - me * (x7 * x34 * x129 - x107 * x143) - mf * (d3 * x7 * x148 - x108 * x150)
-        - mg * (l6 * x20 * x163 + x109 * x159) - x26 * x221 + x20 * x27 * x223
-        + x19 * x27 * x224
+            * (x3 * (pr39 + pr37) + me * (x3 * x107 + x2 * pr11)
+                + mf * (x2 * pr7 + x3 * x108) - mg * (x2 * pr12 - x3 * x109)) + x5 * x225
+        - x120 * pr39 - x2 * (u4.powi(2i32) * pr16 - pr29) * pr37
+        - me * (x129 * pr11 - x107 * x143) - mf * (x148 * pr7 - x108 * x150)
+        - mg * (x163 * pr12 + x109 * x159) - x26 * x221 + x223 * pr5 + x224 * pr14
         - x4 * (x58 - x59 - x63 + x174 + x175 + x179 - x7 * x228 + x6 * x227);
     f[4usize] = -(x60 + x61
-        - fcl * (d5 * (x1 * x4 + x0 * x3 * x5) - d4_lateral * (x1 * x5 - x0 * x3 * x4))
+        - fcl * (d5 * (x1 * x4 + x0 * pr18) - d4_lateral * (x1 * x5 - x0 * pr10))
         - (ic22 + id22) * x176 - mc * (x24 * x119 + x21 * x118)
         - me * ((x35 - x106) * x141 + x98 * x129) - mf * (x39 * x149 + x41 * x148)
         - mg * ((x4 * x111 - x5 * x112) * x162 - x113 * x163) + x19 * x223 - x20 * x224
         + x7 * x227 + x6 * x228
-        + g * (mc * x2 * x21 + me * x2 * x98 + mf * x2 * x41 + x2 * mg * x113));
+        + g * (mc * pr46 + me * pr48 + mf * pr47 + x2 * mg * x113));
     f[5usize] = t6 + x226;
+    let pr44 = g * x11;
     f[6usize] = t7 - x86 + x87 - x93 + x195 + x196 + x203
-        - mf * (d3 * (x7 * (x4 * x149 + x5 * x148) - x6 * x150) - d3 * g * x11)
-        - me
-            * (x7 * (x4 * x34 * x141 + x5 * x34 * x129) - x6 * x34 * x143
-                - g * x11 * x34);
-    f[7usize] = -(if22 * x202);
+        - mf * (d3 * (x7 * (x4 * x149 + x5 * x148) - x6 * x150) - d3 * pr44)
+        - me * (x7 * (x4 * x34 * x141 + x5 * x34 * x129) - x143 * pr19 - x34 * pr44);
+    f[7usize] = -pr26;
     f[8usize] = t9 - q9 * k9 - u9 * c9 - x217 + x218 - x219 - x220
-        - mg * (l6 * (x20 * x26 * x163 - x20 * x27 * x162 - x19 * x159) + g * l6 * x116);
+        - mg * (l6 * (x163 * pr8 - x162 * pr5 - x19 * x159) + g * l6 * x116);
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 137 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let q3 = q[2usize];
@@ -1659,10 +1736,12 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8 - x3 * x6 * x7;
-    let x11 = x3 * x7 - x4 * x6 * x8;
-    let x12 = x4 * x7 + x3 * x6 * x8;
+    let pr3 = x4 * x6;
+    let x9 = x3 * x8 + x7 * pr3;
+    let pr2 = x3 * x6;
+    let x10 = x4 * x8 - x7 * pr2;
+    let x11 = x3 * x7 - x8 * pr3;
+    let x12 = x4 * x7 + x8 * pr2;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
@@ -1671,29 +1750,31 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x16 = d2 * x5;
     let x17 = d3 * x8;
     let x18 = d3 * x7;
-    let x19 = d1 + x18 + rf * x8 * x12 * ir0;
+    let pr0 = rf * x8;
+    let x19 = d1 + x18 + x12 * pr0 * ir0;
     let x20 = x6 * x19;
     let x21 = x4 * (rr + d1 * x6 - x16);
     let x22 = x14 + x5 * x19;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
+    let pr1 = x11 * x12;
     b[3usize] = x15 + x21
         - rf
-            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+            * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x14
             + x5
                 * (d1 + x18
-                    - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                            - 2.0 * (x12 * ir0)))));
+                    - (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        - 2.0 * (x12 * ir0)) * pr0)));
     b[5usize] = 0.0;
+    let pr5 = x10 * x12;
     b[6usize] = d3 * x12
         - rf
-            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x10 * x12 * ir0));
+            * (pr5 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr5 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = x0;
@@ -1716,24 +1797,25 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = -(x15 - rf * x11 * x12 * ir0 + x21);
+    b[29usize] = -(x15 - rf * pr1 * ir0 + x21);
     b[30usize] = 0.0;
     b[31usize] = x16 + rf * x3 * ir0 - x20;
     b[32usize] = 0.0;
-    b[33usize] = -(x5 * (x17 + rf * (x4 * ir0 - x7 * x12 * ir0)));
+    let pr4 = x7 * x12;
+    b[33usize] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
     b[34usize] = rf * x11 * ir0;
     b[35usize] = 0.0;
     b[36usize] = x2;
     b[37usize] = x0;
     b[38usize] = x22;
-    b[39usize] = -(rf * ir0 + x4 * (x17 - rf * x7 * x12 * ir0) - x3 * (rr - x16 + x20));
+    b[39usize] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
     b[40usize] = x4 * x22;
     b[41usize] = 0.0;
     b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[43usize] = rf * x5 * x8 * ir0;
+    b[43usize] = x5 * pr0 * ir0;
     b[44usize] = 0.0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 382 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 333 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -1765,9 +1847,13 @@ pub fn constraint_bias(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x2 * x6 - x3 * x5 * x7;
-    let x10 = x3 * x6 + x2 * x5 * x7;
+    let pr3 = x2 * x7;
+    let pr14 = x3 * x6;
+    let x8 = pr3 + x5 * pr14;
+    let pr2 = x2 * x6;
+    let pr7 = x3 * x7;
+    let x9 = pr2 - x5 * pr7;
+    let x10 = pr14 + x5 * pr3;
     let x11 = -(x10.powi(2i32) - 1.0);
     let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
@@ -1775,81 +1861,89 @@ pub fn constraint_bias(
     let x13 = d2 * x5;
     let x14 = d1 * x5;
     let x15 = d2 * x4;
-    let x16 = d3 * x6;
+    let pr13 = d3 * x6;
+    let x16 = pr13;
     let x17 = u1 * x0;
     let x18 = u2 * x1;
     let x19 = u2 * x0;
     let x20 = u1 * x1;
-    let x21 = d1 + x16 + rf * x7 * x10 * ir0;
+    let pr12 = rf * x10;
+    let x21 = d1 + x16 + x7 * pr12 * ir0;
     let x22 = u5 * d2;
-    let x23 = u7 * d3 * x7;
+    let pr5 = u7 * d3;
+    let pr15 = x7 * pr5;
+    let x23 = pr15;
     let x24 = u4 * x5;
-    let x25 = u5 * x4 * x21;
+    let pr0 = u5 * x4;
+    let x25 = x21 * pr0;
     let x26 = u7 * x5;
     let x27 = u4 + x26;
-    let x28 = u5 * x4 * x6;
+    let x28 = x6 * pr0;
     let x29 = u7 + x24;
-    let x30 = x3 * (x28 - x7 * x27) + x2 * x6 * x29;
-    let x31 = u4 * x2 * (rr + x14 - x15);
+    let x30 = x3 * (x28 - x7 * x27) + x29 * pr2;
+    let pr9 = u4 * x2;
+    let x31 = (rr + x14 - x15) * pr9;
     let x32 = u4 + 2.0 * x26;
-    let x33 = u5 * x4 * x7;
+    let x33 = x7 * pr0;
     let x34 = x6 * x27 + x33;
-    let x35 = x2 * x34 - x3 * x7 * x29;
+    let x35 = x2 * x34 - x29 * pr7;
     let x36 = 2.0 * u7 + x24;
-    let x37 = u5.powi(2i32) * x2 * x5 * x7
-        + u4 * (x3 * (2.0 * x33 + x6 * x32) + x2 * x7 * x36)
-        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x10);
-    let x38 = x3 * x34 + x2 * x7 * x29;
-    let x39 = x35 * ir0 + x10.powi(2i32) * x35 * ir0.powi(3i32);
-    let x40 = rf * (u7 * x6 * x10 * ir0 + x7 * x39);
+    let pr11 = u5.powi(2i32) * x5;
+    let pr6 = u7 * x10;
+    let x37 = pr3 * pr11 + u4 * (x3 * (2.0 * x33 + x6 * x32) + x36 * pr3)
+        - u7 * (2.0 * (pr0 * pr2) - pr6);
+    let x38 = x3 * x34 + x29 * pr3;
+    let pr8 = x10.powi(2i32) * x35;
+    let x39 = x35 * ir0 + pr8 * ir0.powi(3i32);
+    let x40 = rf * (x6 * pr6 * ir0 + x7 * x39);
     let x41 = x23 - x40;
-    let x42 = u7 * x7 * x10 * ir0;
+    let x42 = x7 * pr6 * ir0;
     let x43 = x6 * x39;
+    let pr10 = u5 * x3;
+    let pr17 = x10.powi(2i32) * x35.powi(2i32);
+    let pr16 = x10 * x37;
     bias[0usize] = d3
-        * (u5.powi(2i32) * x2 * x5 * x6
-            + u4 * (x3 * (2.0 * x28 - x7 * x32) + x2 * x6 * x36)
-            + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * (x3 * x7 - x2 * x5 * x6)))
-        + u5.powi(2i32) * x2 * (x14 - x15)
-        + u4 * (x31 + u5 * x3 * (2.0 * x12 + 2.0 * x13))
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x28 - x7 * x32) + x36 * pr2)
+            + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
+        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x31 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x35.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 5.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(3i32))
+            * (x35.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
+                - 5.0 * (pr17 * ir0.powi(3i32))
                 - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x35.powi(2i32) * ir0) - x10 * x37 * ir0.powi(3i32)
-                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (x10 * x37 * ir0));
+                - 2.0 * (x35.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
+                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
     bias[1usize] = u3 * (x19 - x20);
     bias[2usize] = -(u3 * (x17 + x18));
-    bias[3usize] = -(u7.powi(2i32) * d3 * x4 * x6
+    let pr4 = x10 * x35;
+    let pr1 = u5 * x5;
+    bias[3usize] = -(u7.powi(2i32) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (u4 * x2 * ir0 + x3 * x10 * x35 * ir0.powi(3i32) + x42 - x43)
-                    - u5 * x5 * (x3 * ir0 - x6 * x10 * ir0))
-                - u5 * (x2 * x10 * x35 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * x10 * x35 * ir0.powi(3i32) - x38 * ir0)
-                - u3
-                    * (x9 * x35 * ir0 + x9 * x10.powi(2i32) * x35 * ir0.powi(3i32)
-                        - x10 * x38 * ir0)) + u5 * (x25 + x5 * (x22 - x23))
-        - u5 * x5 * x41 - u3 * (x19 - x20 - x31 - u5 * x3 * (x12 + x13) - d3 * x30));
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x42 - x43)
+                    - (x3 * ir0 - x6 * x10 * ir0) * pr1)
+                - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
+                - u8 * (x9 * pr4 * ir0.powi(3i32) - x38 * ir0)
+                - u3 * (x9 * x35 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x38 * ir0))
+        + u5 * (x25 + x5 * (x22 - x23)) - x41 * pr1
+        - u3 * (x19 - x20 - x31 - (x12 + x13) * pr10 - d3 * x30));
     bias[4usize] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * x10 * x35 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
-                - x8 * x10.powi(2i32) * x35 * ir0.powi(3i32))
+                + x5 * pr4 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                - x8 * pr8 * ir0.powi(3i32))
             + x7
-                * (u3 * (u5 * x5 * x10 * ir0 - x4 * x39)
-                    - u8 * (x4 * x10 * x35 * ir0.powi(3i32) - u5 * x5 * ir0))
-            + u4 * x10 * x35 * ir0.powi(3i32))
-        + u3 * (x17 + x18 + u7 * d3 * x4 * x7 - u5 * (x15 - x5 * (d1 + x16)))
+                * (u3 * (x10 * pr1 * ir0 - x4 * x39)
+                    - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr4 * ir0.powi(3i32))
+        + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (u7 * d3 * x6 + rf * (x42 - x43))
-                + u4.powi(2i32) * (rr - x15 + x5 * x21) + u5 * x4 * x41
-                - u5 * (u5 * d2 * x4 - u5 * x5 * x21)) + u7 * d3 * x38
+            * (u4 * (x6 * pr5 + rf * (x42 - x43)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
+                + x41 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x38 * pr5
         - x2
             * (u4 * (x25 + x5 * (x22 - x23 + x40))
-                + u4 * (u5 * d2 * x5 + x25 - u4 * (d3 * x7 - rf * x6 * x10 * ir0))));
+                + u4 * (d2 * pr1 + x25 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 2355 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 2051 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -1928,20 +2022,27 @@ pub fn state_terms(
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8 - x3 * x6 * x7;
-    let x11 = x3 * x7 - x4 * x6 * x8;
-    let x12 = x4 * x7 + x3 * x6 * x8;
+    let pr16 = x3 * x8;
+    let pr17 = x4 * x6;
+    let x9 = pr16 + x7 * pr17;
+    let pr75 = x4 * x8;
+    let pr8 = x3 * x7;
+    let x10 = pr75 - x6 * pr8;
+    let x11 = pr8 - x8 * pr17;
+    let pr74 = x4 * x7;
+    let x12 = pr74 + x6 * pr16;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x14 = rr * x4;
+    let pr37 = rr * x4;
+    let x14 = pr37;
     let x15 = d1 * x5;
     let x16 = d2 * x6;
     let x17 = d3 * x9;
     let x18 = d1 * x6;
     let x19 = d2 * x5;
-    let x20 = d3 * x8;
+    let pr6 = d3 * x8;
+    let x20 = pr6;
     let x21 = d3 * x7;
     let x22 = lam_.cos();
     let x23 = lam_.sin();
@@ -1951,11 +2052,14 @@ pub fn state_terms(
     let x27 = u2 * x1;
     let x28 = u2 * x0;
     let x29 = u1 * x1;
-    let x30 = u5 * d2 * x5;
-    let x31 = u7 * d3 * x5 * x8;
-    let x32 = d1 + x21 + rf * x8 * x12 * ir0;
+    let pr0 = u5 * x5;
+    let x30 = d2 * pr0;
+    let pr57 = u7 * x5;
+    let x31 = pr6 * pr57;
+    let pr36 = rf * x12;
+    let x32 = d1 + x21 + x8 * pr36 * ir0;
     let x33 = x6 * x32;
-    let x34 = x20 - rf * x7 * x12 * ir0;
+    let x34 = x20 - x7 * pr36 * ir0;
     let x35 = l1 * x5 + l2 * x6;
     let x36 = l2 * x5;
     let x37 = l1 * x6;
@@ -1964,8 +2068,10 @@ pub fn state_terms(
     let x40 = x5 * x22 + x6 * x23;
     let x41 = x5 * x23 - x6 * x22;
     let x42 = x35.powi(2i32);
-    let x43 = rr.powi(2i32) * md;
-    let x44 = l3 * x5 * x7;
+    let pr61 = rr.powi(2i32) * md;
+    let x43 = pr61;
+    let pr25 = x5 * x7;
+    let x44 = l3 * pr25;
     let x45 = l4 * x6;
     let x46 = l3 * x9;
     let x47 = l4 * x5;
@@ -1974,9 +2080,11 @@ pub fn state_terms(
     let x50 = d2 + l4;
     let x51 = d3 + l3;
     let x52 = x5 * x50;
-    let x53 = u5 * d2 * x6;
-    let x54 = u7 * d3 * x7;
-    let x55 = u7 * d3 * x8;
+    let pr1 = u5 * x6;
+    let x53 = d2 * pr1;
+    let pr34 = u7 * d3;
+    let x54 = x7 * pr34;
+    let x55 = u7 * pr6;
     let x56 = d1 + x21;
     let x57 = x6 * x56;
     let x58 = x19 - x57;
@@ -1986,12 +2094,17 @@ pub fn state_terms(
     let x62 = l5 * x41;
     let x63 = l5 * x22;
     let x64 = l5 * x23;
-    let x65 = d4_lean * x22 + x64 + l6 * x22 * x24;
-    let x66 = d4_lean * x23 - x63 + l6 * x23 * x24;
-    let x67 = u3 * x4;
-    let x68 = u3 * x3 * x5;
-    let x69 = u4 * x6;
-    let x70 = u3 * x3 * x6 - u4 * x5;
+    let pr31 = l6 * x24;
+    let x65 = d4_lean * x22 + x64 + x22 * pr31;
+    let x66 = d4_lean * x23 - x63 + x23 * pr31;
+    let pr15 = u3 * x4;
+    let x67 = pr15;
+    let pr10 = u3 * x3;
+    let x68 = x5 * pr10;
+    let pr21 = u4 * x6;
+    let x69 = pr21;
+    let pr14 = u4 * x5;
+    let x70 = x6 * pr10 - pr14;
     let x71 = x68 + x69;
     let x72 = u5 + x67;
     let x73 = x6 * x70 + x5 * x71;
@@ -2000,24 +2113,28 @@ pub fn state_terms(
     let x76 = ic31 * x71 - ic11 * x70;
     let x77 = ic33 * x71 - ic31 * x70;
     let x78 = x72 * x77;
-    let x79 = ic22 * x71 * x72;
+    let pr65 = ic22 * x72;
+    let x79 = x71 * pr65;
     let x80 = x71 * x76;
     let x81 = x70 * x77;
     let x82 = ic31 * x6;
     let x83 = ic31 * x5;
     let x84 = u5 + u6 + x67;
-    let x85 = id22 * x71 * x84;
+    let pr66 = id22 * x84;
+    let x85 = x71 * pr66;
     let x86 = id22 * x4;
-    let x87 = u3 * x12;
-    let x88 = u4 * x5 * x8;
+    let pr49 = u3 * x12;
+    let x87 = pr49;
+    let x88 = x8 * pr14;
     let x89 = u5 * x7;
-    let x90 = u3 * x10 + u4 * x5 * x7 + u5 * x8;
+    let x90 = u3 * x10 + x7 * pr14 + u5 * x8;
     let x91 = x87 - x88 + x89;
     let x92 = u7 + x68 + x69;
     let x93 = x6 * x92;
     let x94 = x9 * x90;
     let x95 = x11 * x91;
-    let x96 = x4 * x5 * x92;
+    let pr24 = x4 * x5;
+    let x96 = x92 * pr24;
     let x97 = x8 * x90;
     let x98 = x7 * x91;
     let x99 = x5 * x92;
@@ -2027,297 +2144,342 @@ pub fn state_terms(
     let x103 = ie11 * x90 + ie31 * x92;
     let x104 = ie31 * x90 + ie33 * x92;
     let x105 = x91 * x104;
-    let x106 = ie22 * x91 * x92;
+    let pr67 = ie22 * x91;
+    let x106 = x92 * pr67;
     let x107 = x92 * x103;
     let x108 = x90 * x104;
-    let x109 = ie22 * x90 * x91;
+    let x109 = x90 * pr67;
     let x110 = x91 * x103;
     let x111 = ie11 * x10;
-    let x112 = ie31 * x3 * x5;
+    let pr29 = x3 * x5;
+    let x112 = ie31 * pr29;
     let x113 = x111 + x112;
     let x114 = ie31 * x10;
-    let x115 = ie33 * x3 * x5;
-    let x116 = ie11 * x5 * x7;
+    let x115 = ie33 * pr29;
+    let x116 = ie11 * pr25;
     let x117 = ie31 * x6;
-    let x118 = ie31 * x5 * x7;
+    let x118 = ie31 * pr25;
     let x119 = u8 + x87 - x88 + x89;
     let x120 = x11 * x119;
     let x121 = x7 * x119;
     let x122 = x100 - x8 * x119;
-    let x123 = if22 * x92 * x119;
-    let x124 = if22 * x90 * x119;
+    let pr68 = if22 * x119;
+    let x123 = x92 * pr68;
+    let x124 = x90 * pr68;
     let x125 = if22 * x12;
-    let x126 = -(if22 * x5 * x8);
+    let pr18 = x5 * x8;
+    let x126 = -(if22 * pr18);
     let x127 = if22 * x7;
-    let x128 = u9 + u3 * x3 * x41 + u4 * x40;
-    let x129 = x3 * ig11 * x41;
+    let x128 = u9 + x41 * pr10 + u4 * x40;
+    let pr72 = x3 * x41;
+    let x129 = ig11 * pr72;
     let x130 = ig11 * x40;
     let x131 = ig31 * x40;
     let x132 = rr - x5 * d5 + x6 * d4_lateral;
     let x133 = mc + md + me + mf + mg;
     let x134 = x83 - ic11 * x6;
-    let x135 = u5 * x5 * x56;
-    let x136 = u5 * x5 * x32;
+    let x135 = x56 * pr0;
+    let x136 = x32 * pr0;
     let x137 = x17 + x46 + x4 * (rr + x18 - x52);
-    let x138 = d1 + x7 * x51;
+    let pr26 = x7 * x51;
+    let x138 = d1 + pr26;
     let x139 = x6 * x50 + x5 * x138;
     let x140 = rr + x18 - x19;
     let x141 = x4 * x140;
     let x142 = x17 + x141;
-    let x143 = x3 * x25 + x4 * x24 * x40;
-    let x144 = d4_lean * x40;
+    let pr13 = x24 * x40;
+    let x143 = x3 * x25 + x4 * pr13;
+    let pr91 = d4_lean * x40;
+    let x144 = pr91;
     let x145 = l6 * x143;
     let x146 = x4 * (rr - x62 - x144) - x145;
-    let x147 = l5 * x40 - l6 * x24 * x41 - d4_lean * x41;
-    let x148 = -(rr * md * x0 * x4 + mc * (x1 * x35 + x0 * x4 * x39)
-        + me * (x0 * x137 + x1 * x139) + mf * (x1 * x60 + x0 * x142)
-        + mg * (x0 * x146 + x1 * x147));
+    let pr5 = x24 * x41;
+    let x147 = l5 * x40 - l6 * pr5 - d4_lean * x41;
+    let pr7 = x0 * x4;
+    let pr28 = rr * md;
+    let x148 = -(pr7 * pr28 + mc * (x1 * x35 + x39 * pr7) + me * (x0 * x137 + x1 * x139)
+        + mf * (x1 * x60 + x0 * x142) + mg * (x0 * x146 + x1 * x147));
     let x149 = x6 * x138;
     let x150 = rr - x52 + x149;
-    let x151 = x4 * x8 * x51 - x3 * x150;
+    let pr4 = x8 * x51;
+    let x151 = x4 * pr4 - x3 * x150;
     let x152 = rr - x19 + x57;
-    let x153 = d3 * x4 * x8 - x3 * x152;
-    let x154 = rr - x62 - x144 - l6 * x24 * x40;
-    let x155 = x4 * l6 * x25 + x3 * x154;
-    let x156 = mc * x39 + rr * md;
-    let x157 = me * x1 * x151 + mf * x1 * x153 - x1 * mg * x155 - x1 * x3 * x156;
+    let x153 = x4 * pr6 - x3 * x152;
+    let x154 = rr - x62 - x144 - l6 * pr13;
+    let pr12 = l6 * x25;
+    let x155 = x4 * pr12 + x3 * x154;
+    let pr39 = mc * x39;
+    let x156 = pr39 + pr28;
+    let pr63 = me * x151;
+    let pr64 = mf * x153;
+    let pr92 = mg * x155;
+    let x157 = x1 * pr63 + x1 * pr64 - x1 * pr92 - x1 * x3 * x156;
     let x158 = x52 - x149;
-    let x159 = d4_lean + l6 * x24;
+    let x159 = d4_lean + pr31;
     let x160 = x64 + x22 * x159;
     let x161 = x63 - x23 * x159;
     let x162 = x5 * x160 - x6 * x161;
     let x163 = x6 * x160 + x5 * x161;
-    let x164 = mc * (x0 * x38 - x1 * x4 * x35) + mf * (x0 * x58 - x1 * x4 * x60)
-        + me * (x0 * x158 - x1 * x4 * x139) + mg * (x0 * x162 - x1 * x4 * x163);
-    let x165 = x4 * x6 * x8 * x51 - x3 * x7 * x51;
-    let x166 = -(me * (x0 * x5 * x8 * x51 - x1 * x165)
-        + d3 * mf * (x0 * x5 * x8 + x1 * x11));
-    let x167 = x3 * x24 - x4 * x25 * x40;
-    let x168 = l6 * mg * (x1 * x167 + x0 * x25 * x41);
-    let x169 = -(rr * md * x1 * x4 - mc * (x0 * x35 - x1 * x4 * x39)
+    let pr11 = x1 * x4;
+    let x164 = mc * (x0 * x38 - x35 * pr11) + mf * (x0 * x58 - x60 * pr11)
+        + me * (x0 * x158 - x139 * pr11) + mg * (x0 * x162 - x163 * pr11);
+    let x165 = pr4 * pr17 - x51 * pr8;
+    let pr23 = d3 * mf;
+    let x166 = -(me * (x0 * x5 * pr4 - x1 * x165) + (x0 * pr18 + x1 * x11) * pr23);
+    let pr41 = x3 * x24;
+    let pr9 = x25 * x40;
+    let x167 = pr41 - x4 * pr9;
+    let pr2 = x25 * x41;
+    let pr20 = l6 * mg;
+    let x168 = (x1 * x167 + x0 * pr2) * pr20;
+    let x169 = -(pr11 * pr28 - mc * (x0 * x35 - x39 * pr11)
         - me * (x0 * x139 - x1 * x137) - mf * (x0 * x60 - x1 * x142)
         - mg * (x0 * x147 - x1 * x146));
-    let x170 = x0 * x3 * x156 + x0 * mg * x155 - me * x0 * x151 - mf * x0 * x153;
-    let x171 = mc * (x1 * x38 + x0 * x4 * x35) + mf * (x1 * x58 + x0 * x4 * x60)
-        + me * (x1 * x158 + x0 * x4 * x139) + mg * (x1 * x162 + x0 * x4 * x163);
-    let x172 = d3 * mf * (x0 * x11 - x1 * x5 * x8)
-        - me * (x1 * x5 * x8 * x51 + x0 * x165);
-    let x173 = l6 * mg * (x1 * x25 * x41 - x0 * x167);
+    let pr69 = x0 * x3;
+    let x170 = x156 * pr69 + x0 * pr92 - x0 * pr63 - x0 * pr64;
+    let x171 = mc * (x1 * x38 + x35 * pr7) + mf * (x1 * x58 + x60 * pr7)
+        + me * (x1 * x158 + x139 * pr7) + mg * (x1 * x162 + x163 * pr7);
+    let pr70 = x1 * x5;
+    let x172 = (x0 * x11 - x1 * pr18) * pr23 - me * (pr4 * pr70 + x0 * x165);
+    let x173 = (x1 * pr2 - x0 * x167) * pr20;
     let x174 = x139.powi(2i32);
     let x175 = x3 * (x82 - ic33 * x5);
-    let x176 = x4 * x25 - x3 * x24 * x40;
+    let x176 = x4 * x25 - x3 * pr13;
     let x177 = ig31 * x176;
     let x178 = x129 - x177;
-    let x179 = x4 * x24 + x3 * x25 * x40;
-    let x180 = x3 * ig31 * x41 - ig33 * x176;
+    let x179 = x4 * x24 + x3 * pr9;
+    let x180 = ig31 * pr72 - ig33 * x176;
     let x181 = ie22 * x12 + x125;
-    let x182 = mc * x3 * x35 * x39
-        + x5 * (x7 * x113 + x3 * x134 + if11 * (x3 * x6 + x7 * x10) - x8 * x181)
-        + x6 * (x114 + x115 - x175) + me * (x3 * x139 * x150 - x4 * x8 * x51 * x139)
-        + mf * (x3 * x60 * x152 - d3 * x4 * x8 * x60)
-        + mg * (x3 * x147 * x154 + x4 * l6 * x25 * x147) + x40 * x178
-        - ig22 * x25 * x41 * x179 - x24 * x41 * x180;
+    let pr42 = x3 * x35;
+    let pr71 = x3 * x6;
+    let pr44 = x3 * x139;
+    let pr80 = x4 * x139;
+    let pr43 = x3 * x60;
+    let pr79 = x4 * x60;
+    let pr73 = x3 * x147;
+    let pr30 = x4 * x147;
+    let x182 = pr39 * pr42
+        + x5 * (x7 * x113 + x3 * x134 + if11 * (pr71 + x7 * x10) - x8 * x181)
+        + x6 * (x114 + x115 - x175) + me * (x150 * pr44 - pr4 * pr80)
+        + mf * (x152 * pr43 - pr6 * pr79) + mg * (x154 * pr73 + pr12 * pr30) + x40 * x178
+        - ig22 * x179 * pr2 - x180 * pr5;
     let x183 = ic22 + id22;
+    let pr77 = x4 * x38;
+    let pr93 = ig22 * x24;
     let x184 = x4 * x183 + x7 * x181 + x8 * (x111 + x112 + if11 * x10)
-        + mc * (x4 * x35.powi(2i32) - x4 * x38 * x39)
+        + mc * (x4 * x35.powi(2i32) - x39 * pr77)
         + me * (x4 * x139.powi(2i32) - x137 * x158)
-        + mf * (x4 * x60.powi(2i32) - x58 * x142) + ig22 * x24 * x179 - x25 * x180
-        - mg * (x146 * x162 - x4 * x147 * x163);
+        + mf * (x4 * x60.powi(2i32) - x58 * x142) + x179 * pr93 - x25 * x180
+        - mg * (x146 * x162 - x163 * pr30);
     let x185 = ie33 + if11;
-    let x186 = x114 + x3 * x5 * x185
-        + me * (x8 * (x5 * x51 * x137 - x4 * x6 * x51 * x139) + x3 * x7 * x51 * x139)
-        + d3 * mf * (x8 * (x5 * x142 - x4 * x6 * x60) + x3 * x7 * x60);
-    let x187 = x129 - x177
-        + l6 * mg * (x4 * x25 * x40 * x147 - x3 * x24 * x147 - x25 * x41 * x146);
-    let x188 = ig31 * x24 * x41;
-    let x189 = ig33 * x24 * x41;
+    let pr45 = x5 * x51;
+    let pr47 = x51 * x139;
+    let x186 = x114 + x185 * pr29 + me * (x8 * (x137 * pr45 - pr17 * pr47) + pr8 * pr47)
+        + (x8 * (x5 * x142 - x60 * pr17) + x60 * pr8) * pr23;
+    let x187 = x129 - x177 + (pr9 * pr30 - x147 * pr41 - x146 * pr2) * pr20;
+    let x188 = ig31 * pr5;
+    let x189 = ig33 * pr5;
     let x190 = ie22 + if22;
-    let x191 = x8 * (x116 + x117 - d3 * mf * x60 - x5 * x7 * (ie22 - if11 + if22))
-        - me * x8 * x51 * x139 - ig22 * x24 * x25 * x41
-        - x25 * (x131 - x189 - l6 * mg * x163);
-    let x192 = x118 + x6 * x185
-        + me * (x7 * x51 * x150 + x6 * x8.powi(2i32) * x51.powi(2i32))
-        + d3 * mf * (d3 * x6 * x8.powi(2i32) + x7 * x152);
-    let x193 = x130 - x188 + l6 * mg * (l6 * x25.powi(2i32) * x40 - x24 * x154);
-    let x194 = ie31 * x8 - me * x8 * (x5 * x51 * x158 + x6 * x51 * x139)
-        - d3 * mf * x8 * (x5 * x58 + x6 * x60);
-    let x195 = -(ig31 * x25 - l6 * mg * (x25 * x41 * x162 + x25 * x40 * x163));
-    let x196 = u3 * (x14 - x4 * x38) - 2.0 * (u5 * x38);
-    let x197 = u4.powi(2i32) * x39 + u3 * x4 * x196 - u5.powi(2i32) * x38;
+    let x191 = x8 * (x116 + x117 - x60 * pr23 - (ie22 - if11 + if22) * pr25)
+        - me * x139 * pr4 - pr2 * pr93 - x25 * (x131 - x189 - x163 * pr20);
+    let pr83 = x6 * x8.powi(2i32);
+    let x192 = x118 + x6 * x185 + me * (x150 * pr26 + x51.powi(2i32) * pr83)
+        + (d3 * pr83 + x7 * x152) * pr23;
+    let x193 = x130 - x188 + (l6 * x25.powi(2i32) * x40 - x24 * x154) * pr20;
+    let x194 = ie31 * x8 - me * x8 * (x158 * pr45 + x6 * pr47)
+        - mf * (x5 * x58 + x6 * x60) * pr6;
+    let x195 = -(ig31 * x25 - (x162 * pr2 + x163 * pr9) * pr20);
+    let x196 = u3 * (x14 - pr77) - 2.0 * (u5 * x38);
+    let x197 = u4.powi(2i32) * x39 + x196 * pr15 - u5.powi(2i32) * x38;
+    let pr22 = u5 * x4;
+    let pr3 = u4 * x3;
     let x198 = u3
-        * (u3 * x35 + 2.0 * (u5 * x4 * x35) - u4 * x3 * x38 + x3 * (u4 * rr + u4 * x39))
+        * (u3 * x35 + 2.0 * (x35 * pr22) - x38 * pr3 + x3 * (u4 * rr + u4 * x39))
         + u5.powi(2i32) * x35;
-    let x199 = 2.0 * (u4 * u5 * x35) - u3 * x3 * x196;
-    let x200 = x4 * x197 - x3 * x199;
+    let x199 = 2.0 * (u4 * u5 * x35) - x196 * pr10;
+    let pr81 = x4 * x197;
+    let x200 = pr81 - x3 * x199;
     let x201 = u3.powi(2i32) + u4.powi(2i32);
     let x202 = rr - x19 - x47 + x48 + x57;
-    let x203 = u7 * d3 + u7 * x51;
+    let x203 = pr34 + u7 * x51;
     let x204 = u5 * x58;
-    let x205 = u7 * l3 * x5 * x8 - u5 * (x47 - x48)
-        + u3 * (x17 + x46 - l4 * x4 * x5 + x141) - u5 * x5 * x50 + u5 * x6 * x138
-        + x5 * x8 * x203 - x204;
-    let x206 = u5 * x50 - 2.0 * (u7 * x8 * x51);
-    let x207 = u5.powi(2i32) * x138 + u7.powi(2i32) * x7 * x51;
-    let x208 = u4 * (u4 * x202 + 2.0 * (u7 * x7 * x51)) + x6 * x207 + u3 * x4 * x205
-        - u5 * x5 * x206;
+    let pr56 = u7 * l3;
+    let x205 = pr18 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr24 + x141)
+        - x50 * pr0 + x138 * pr1 + x203 * pr18 - x204;
+    let x206 = u5 * x50 - 2.0 * (u7 * pr4);
+    let x207 = u5.powi(2i32) * x138 + u7.powi(2i32) * pr26;
+    let x208 = u4 * (u4 * x202 + 2.0 * (u7 * pr26)) + x6 * x207 + x205 * pr15
+        - x206 * pr0;
     let x209 = u7 * x6;
     let x210 = u4 + x209;
-    let x211 = u5 * x5 * x7;
+    let x211 = x7 * pr0;
     let x212 = x211 - x8 * x210;
     let x213 = x4 * x212;
     let x214 = u7 + x69;
-    let x215 = x3 * x7 * x214;
+    let x215 = x214 * pr8;
     let x216 = x213 + x215;
-    let x217 = u5 * x6 * x50;
-    let x218 = u5 * x5 * x138;
-    let x219 = u4 * x3 * x140;
-    let x220 = u5 * x4 * (x15 + x16);
+    let x217 = x50 * pr1;
+    let x218 = x138 * pr0;
+    let x219 = x140 * pr3;
+    let x220 = (x15 + x16) * pr22;
     let x221 = d3 * x216;
+    let pr27 = u4 * x4;
+    let pr58 = u7 * x11;
     let x222 = u3
-        * (l3 * x216 - l4 * (u4 * x3 * x5 - u5 * x4 * x6) + u3 * (x16 + x44 + x45 + x59)
-            + u4 * x3 * x202 - u4 * x4 * x8 * x51 + x4 * (x217 + x218) + x219 + x220
-            + x221 + u7 * x11 * x51) + x5 * x207 + u5 * x6 * x206;
+        * (l3 * x216 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
+            + x202 * pr3 - pr4 * pr27 + x4 * (x217 + x218) + x219 + x220 + x221
+            + x51 * pr58) + x5 * x207 + x206 * pr1;
     let x223 = u5 * x60;
-    let x224 = u3 * x3 * x205 + u7.powi(2i32) * x8 * x51
+    let pr82 = x6 * x8;
+    let x224 = x205 * pr10 + u7.powi(2i32) * pr4
         + u4
-            * (u7 * l3 * x6 * x8 + u4 * x8 * x51 - x217 - x218 - u5 * (x44 + x45) - x223
-                + x6 * x8 * x203);
+            * (pr56 * pr82 + u4 * pr4 - x217 - x218 - u5 * (x44 + x45) - x223
+                + x203 * pr82);
     let x225 = x4 * x208 + x3 * x224;
-    let x226 = x30 - 2.0 * x31 - u5 * x6 * x56 + x204 - u3 * x142;
+    let x226 = x30 - 2.0 * x31 - x56 * pr1 + x204 - u3 * x142;
     let x227 = x49 - 2.0 * x55;
-    let x228 = u7.powi(2i32) * d3 * x7 + u5.powi(2i32) * x56;
-    let x229 = u4 * (2.0 * x54 + u4 * x152) + x6 * x228 - u3 * x4 * x226
-        - u5 * x5 * x227;
-    let x230 = x5 * x228 + u5 * x6 * x227
+    let pr59 = u7.powi(2i32) * d3;
+    let x228 = x7 * pr59 + u5.powi(2i32) * x56;
+    let x229 = u4 * (2.0 * x54 + u4 * x152) + x6 * x228 - x226 * pr15 - x227 * pr0;
+    let x230 = x5 * x228 + x227 * pr1
         - u3
-            * (u4 * d3 * x4 * x8 - x219 - x220 - u3 * x60 - u4 * x3 * x152
-                - x4 * (x53 + x135) - d3 * (x213 + x215 + u7 * x11));
+            * (pr6 * pr27 - x219 - x220 - u3 * x60 - x152 * pr3 - x4 * (x53 + x135)
+                - d3 * (x213 + x215 + pr58));
     let x231 = u4 + 2.0 * x209;
-    let x232 = u7.powi(2i32) * d3 * x8 - u4 * (x53 + x135 + x223 - d3 * x8 * x231)
-        - u3 * x3 * x226;
+    let x232 = u7.powi(2i32) * pr6 - u4 * (x53 + x135 + x223 - x231 * pr6) - x226 * pr10;
     let x233 = x4 * x229 + x3 * x232;
-    let x234 = u9 * x25 * x40;
-    let x235 = u5 * x24 * x41 - x234;
-    let x236 = u5 * x5 * x66;
-    let x237 = u5 * x6 * x65;
-    let x238 = u5 * x24 * x40;
-    let x239 = u9 * x25 * x41;
-    let x240 = u5 * d4_lean * x40 + l6 * (x238 + x239) + u5 * l5 * x41
-        - u3 * (x14 - x4 * l5 * x41 - x145 - x4 * d4_lean * x40) + u5 * x5 * x65
-        + u5 * x6 * x66 + u9 * l6 * x25 * x41;
-    let x241 = u9.powi(2i32) * l6 * x25
+    let x234 = u9 * pr9;
+    let x235 = u5 * pr5 - x234;
+    let x236 = x66 * pr0;
+    let x237 = x65 * pr1;
+    let x238 = u5 * pr13;
+    let x239 = u9 * pr2;
+    let pr32 = u5 * x40;
+    let pr33 = u5 * x41;
+    let pr78 = x4 * x41;
+    let pr88 = u9 * l6;
+    let x240 = d4_lean * pr32 + l6 * (x238 + x239) + l5 * pr33
+        - u3 * (x14 - l5 * pr78 - x145 - x4 * pr91) + x65 * pr0 + x66 * pr1 + pr2 * pr88;
+    let x241 = u9.powi(2i32) * pr12
         - u4
-            * (u5 * d4_lean * x41 - u5 * l5 * x40 + l6 * x235 + x236 - x237
-                - l6 * (x234 + u4 * x25)) + u3 * x3 * x240;
-    let x242 = 2.0 * (u9 * l6 * x22 * x25) - u5 * x66;
-    let x243 = 2.0 * (u9 * l6 * x23 * x25) + u5 * x65;
+            * (d4_lean * pr33 - l5 * pr32 + l6 * x235 + x236 - x237
+                - l6 * (x234 + u4 * x25)) + x240 * pr10;
+    let pr89 = u9 * pr12;
+    let x242 = 2.0 * (x22 * pr89) - u5 * x66;
+    let x243 = 2.0 * (x23 * pr89) + u5 * x65;
+    let pr38 = rr * pr3;
+    let pr90 = u9.powi(2i32) * l6;
     let x244 = u3
-        * (u4 * rr * x3 + u4 * x4 * l6 * x25 - d4_lean * (u4 * x3 * x40 + u5 * x4 * x41)
-            - l5 * (u4 * x3 * x41 - u5 * x4 * x40)
-            - l6 * (x3 * u9 * x24 + x4 * x235 - u4 * x176) + u3 * x147 + u4 * x3 * x154
-            - x4 * (x236 - x237) - u9 * l6 * x167) + u5 * x5 * x242 + u5 * x6 * x243
-        - u9.powi(2i32) * l6 * x24 * x41;
-    let x245 = u4 * (2.0 * (u9 * l6 * x24) - u4 * x154) + u3 * x4 * x240 - u5 * x6 * x242
-        + u5 * x5 * x243 + u9.powi(2i32) * l6 * x24 * x40;
+        * (pr38 + pr12 * pr27 - d4_lean * (x40 * pr3 + x41 * pr22)
+            - l5 * (x41 * pr3 - x40 * pr22) - l6 * (u9 * pr41 + x4 * x235 - u4 * x176)
+            + u3 * x147 + x154 * pr3 - x4 * (x236 - x237) - x167 * pr88) + x242 * pr0
+        + x243 * pr1 - pr5 * pr90;
+    let x245 = u4 * (2.0 * (u9 * pr31) - u4 * x154) + x240 * pr15 - x242 * pr1
+        + x243 * pr0 + pr13 * pr90;
     let x246 = x4 * x245 + x3 * x241;
     let x247 = x4 * x73;
     let x248 = u4 + x6 * x71 - x5 * x70;
     let x249 = u5 * x3;
     let x250 = x3 * x72 - x247 + x249;
-    let x251 = x4 * x6 * x248;
+    let x251 = x248 * pr17;
     let x252 = 2.0 * u5 + x67;
-    let x253 = x74 - u3 * (x5 * x250 - x251) - u4 * x6 * x252;
-    let x254 = x4 * x5 * x248;
-    let x255 = x75 - u3 * (x254 + x6 * x250) + u4 * x5 * x252;
+    let x253 = x74 - u3 * (x5 * x250 - x251) - x252 * pr21;
+    let x254 = x248 * pr24;
+    let x255 = x75 - u3 * (x254 + x6 * x250) + x252 * pr14;
     let x256 = ic11 * x253;
     let x257 = ic31 * x255;
-    let x258 = u4 * x73 - u3 * x3 * x248;
+    let x258 = u4 * x73 - x248 * pr10;
     let x259 = x3 * x84 - x247 + x249;
     let x260 = 2.0 * u5 + u6 + x67;
-    let x261 = id11 * (x74 - u4 * x6 * x260 + u3 * (x251 - x5 * x259) + x71 * x84);
-    let x262 = x4 * x7 * x214;
+    let x261 = id11 * (x74 - x260 * pr21 + u3 * (x251 - x5 * x259) + x71 * x84);
+    let x262 = x214 * pr74;
     let x263 = x3 * x212;
     let x264 = x5 * x101;
     let x265 = x93 + x264;
     let x266 = u5 * (2.0 * u7 + x68);
-    let x267 = u3 * x5 * (x94 + x95 - x96) + u4 * x6 * (x97 + x98) - x266;
-    let x268 = u7 * x5;
+    let pr48 = u3 * x5;
+    let x267 = (x94 + x95 - x96) * pr48 + (x97 + x98) * pr21 - x266;
+    let x268 = pr57;
     let x269 = x99 - x6 * x101 + x268;
-    let x270 = u7 * x91 - u3 * (x262 - x263 + x9 * x265) + u4 * x8 * x269 + x7 * x267;
+    let pr52 = u4 * x8;
+    let x270 = u7 * x91 - u3 * (x262 - x263 + x9 * x265) + x269 * pr52 + x7 * x267;
     let x271 = u5 * x101
-        + u3 * (x4 * x5 * (u4 + x93 + x264) + x6 * (x94 + x95 - x96 + x249))
-        - u4 * x5 * (u5 + x97 + x98);
+        + u3 * ((u4 + x93 + x264) * pr24 + x6 * (x94 + x95 - x96 + x249))
+        - (u5 + x97 + x98) * pr14;
     let x272 = ie31 * x271;
     let x273 = ie11 * x270;
-    let x274 = u5 * x5 * x8;
+    let x274 = x8 * pr0;
     let x275 = x7 * x210 + x274;
     let x276 = x3 * x275;
-    let x277 = x4 * x8 * x214;
+    let x277 = x214 * pr75;
     let x278 = x276 - x277;
-    let x279 = ie22
-        * (x102 + x8 * x267 + u3 * (x276 - x277 + x11 * x265) - u4 * x7 * x269);
+    let pr51 = u4 * x7;
+    let x279 = ie22 * (x102 + x8 * x267 + u3 * (x276 - x277 + x11 * x265) - x269 * pr51);
     let x280 = ie33 * x271;
     let x281 = ie31 * x270;
     let x282 = x5 * x122;
     let x283 = x93 + x282;
-    let x284 = u3 * x5 * (x94 - x96 + x120) + u4 * x6 * (x97 + x121) - x266;
+    let x284 = (x94 - x96 + x120) * pr48 + (x97 + x121) * pr21 - x266;
     let x285 = x99 + x268 - x6 * x122;
     let x286 = if11
-        * (u7 * x119 - u3 * (x262 - x263 + x9 * x283) + u4 * x8 * x285 + x7 * x284
+        * (u7 * x119 - u3 * (x262 - x263 + x9 * x283) + x285 * pr52 + x7 * x284
             - x92 * x119);
-    let x287 = x102 + x8 * x284 + u3 * (x276 - x277 + x11 * x283) - u4 * x7 * x285;
+    let x287 = x102 + x8 * x284 + u3 * (x276 - x277 + x11 * x283) - x285 * pr51;
     let x288 = if11
-        * (u5 * x122
-            + u3 * (x4 * x5 * (u4 + x93 + x282) + x6 * (x94 - x96 + x120 + x249))
-            - u4 * x5 * (u5 + x97 + x121) + x90 * x119);
-    let x289 = u5 * x24 - u4 * x25 * x41 + u3 * x179;
-    let x290 = u5 * x25 + u4 * x24 * x41 + u3 * x176;
-    let x291 = x4 * x41 * x128 - x167 * x289 - x143 * x290;
-    let x292 = x40 * x128 + x24 * x41 * x290 - x25 * x41 * x289;
-    let x293 = x41 * x128 + x25 * x40 * x289 - x24 * x40 * x290;
+        * (u5 * x122 + u3 * ((u4 + x93 + x282) * pr24 + x6 * (x94 - x96 + x120 + x249))
+            - (u5 + x97 + x121) * pr14 + x90 * x119);
+    let pr53 = u5 * x24;
+    let x289 = pr53 - u4 * pr2 + u3 * x179;
+    let pr54 = u5 * x25;
+    let x290 = pr54 + u4 * pr5 + u3 * x176;
+    let x291 = x128 * pr78 - x167 * x289 - x143 * x290;
+    let x292 = x40 * x128 + x290 * pr5 - x289 * pr2;
+    let x293 = x41 * x128 + x289 * pr9 - x290 * pr13;
     let x294 = x24 * x289 + x25 * x290;
     let x295 = x25 * x289 - x24 * x290;
     let x296 = x23 * x128 + x22 * x295;
     let x297 = x22 * x128 - x23 * x295;
     let x298 = u9 + x23 * x296 + x22 * x297;
-    let x299 = u4 * (x238 + x239 + x25 * x293 + x24 * x40 * x294) + u9 * x289
-        - u5 * x24 * x298
-        - u3 * (x4 * u9 * x24 - x3 * x235 + u4 * x143 + x24 * x41 * x291 + x143 * x292);
-    let x300 = u3 * (x4 * (u4 * x41 + x41 * x292) + u5 * x3 * x40 - x40 * x291)
-        - u4 * (u5 * x41 + x41 * x294) - u5 * (x22 * x296 - x23 * x297);
+    let pr76 = x4 * u9;
+    let x299 = u4 * (x238 + x239 + x25 * x293 + x294 * pr13) + u9 * x289 - x298 * pr53
+        - u3 * (x24 * pr76 - x3 * x235 + u4 * x143 + x291 * pr5 + x143 * x292);
+    let x300 = u3 * (x4 * (u4 * x41 + x41 * x292) + x3 * pr32 - x40 * x291)
+        - u4 * (pr33 + x41 * x294) - u5 * (x22 * x296 - x23 * x297);
     let x301 = ig31 * x128 - ig33 * x290;
     let x302 = ig31 * x299;
     let x303 = ig11 * x300;
     let x304 = x289 * x301;
-    let x305 = ig22 * x289 * x290;
+    let pr94 = ig22 * x289;
+    let x305 = x290 * pr94;
     let x306 = x302 - x303 + x304 + x305;
     let x307 = ig11 * x128 - ig31 * x290;
     let x308 = ig22
-        * (u4 * (u5 * x25 * x40 - u9 * x24 * x41 + x25 * x40 * x294 - x24 * x293)
-            + u9 * x290 - u5 * x25 * x298
+        * (u4 * (u5 * pr9 - u9 * pr5 + x294 * pr9 - x24 * x293) + u9 * x290 - x298 * pr54
             - u3
-                * (x4 * u9 * x25 - u4 * x167 - x3 * (u5 * x25 * x41 + u9 * x24 * x40)
-                    - x167 * x292 + x25 * x41 * x291)) - x128 * x301 - x290 * x307;
-    let x309 = ig33 * x299 - ig31 * x300 + ig22 * x128 * x289 - x289 * x307;
-    let x310 = x72 * x76 + ic22 * x70 * x72 + id22 * x70 * x84 - x109 + x110 - x124
-        - ic31 * x253 - ic33 * x255
-        - id11 * (x75 - u3 * (x254 + x6 * x259) + u4 * x5 * x260 + x70 * x84) + x280
-        + x281 + x288;
+                * (x25 * pr76 - u4 * x167 - x3 * (u5 * pr2 + u9 * pr13) - x167 * x292
+                    + x291 * pr2)) - x128 * x301 - x290 * x307;
+    let x309 = ig33 * x299 - ig31 * x300 + x128 * pr94 - x289 * x307;
+    let x310 = x72 * x76 + x70 * pr65 + x70 * pr66 - x109 + x110 - x124 - ic31 * x253
+        - ic33 * x255 - id11 * (x75 - u3 * (x254 + x6 * x259) + x260 * pr14 + x70 * x84)
+        + x280 + x281 + x288;
     let x311 = id22 * x258;
     let x312 = x105 - x106 - x123 - x272 - x273 - x286;
-    let x313 = x107 - x108 + x279 + if22 * x287;
+    let pr40 = if22 * x287;
+    let x313 = x107 - x108 + x279 + pr40;
     let x314 = x4 * ir0 - x7 * x12 * ir0;
     let x315 = x16 + x5 * x32;
     let x316 = rr - x19 + x33;
     let x317 = 2.0 * u7 + x69;
-    let x318 = u5.powi(2i32) * x3 * x6 * x8
-        + u4 * (x4 * (2.0 * x274 + x7 * x231) + x3 * x8 * x317)
-        - u7 * (2.0 * (u5 * x3 * x5 * x7) - u7 * x12);
-    let x319 = x4 * x275 + x3 * x8 * x214;
-    let x320 = x278 * ir0 + x12.powi(2i32) * x278 * ir0.powi(3i32);
-    let x321 = rf * (u7 * x7 * x12 * ir0 + x8 * x320);
+    let pr55 = u5.powi(2i32) * x6;
+    let pr35 = u7 * x12;
+    let x318 = pr16 * pr55 + u4 * (x4 * (2.0 * x274 + x7 * x231) + x317 * pr16)
+        - u7 * (2.0 * (pr0 * pr8) - pr35);
+    let x319 = x4 * x275 + x214 * pr16;
+    let pr46 = x12.powi(2i32) * x278;
+    let x320 = x278 * ir0 + pr46 * ir0.powi(3i32);
+    let x321 = rf * (x7 * pr35 * ir0 + x8 * x320);
     let x322 = x55 - x321;
-    let x323 = u7 * x8 * x12 * ir0;
+    let x323 = x8 * pr35 * ir0;
     let x324 = x7 * x320;
     m[0usize] = x133;
     m[1usize] = 0.0;
@@ -2342,7 +2504,7 @@ pub fn state_terms(
     m[20usize] = x10 * x113 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
         + x3
-            * (x5 * (x114 + x115 + if11 * x3 * x5 - x175) - x3 * x6 * x134 + id11 * x3
+            * (x5 * (x114 + x115 + if11 * pr29 - x175) - x134 * pr71 + id11 * x3
                 + x41 * x178) + x4.powi(2i32) * (ic22 + id22 + x43)
         + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x137.powi(2i32) + x174)
         + mf * (x61 + x142.powi(2i32)) + mg * (x146.powi(2i32) + x147.powi(2i32))
@@ -2356,6 +2518,7 @@ pub fn state_terms(
     m[27usize] = x157;
     m[28usize] = x170;
     m[29usize] = x182;
+    let pr95 = x25.powi(2i32) * x41.powi(2i32);
     m[30usize] = id11 + mc * x39.powi(2i32) + x43
         + x5
             * (ic11 * x5 + x82 + x7 * (x116 + x117)
@@ -2364,7 +2527,7 @@ pub fn state_terms(
         + me * (x8.powi(2i32) * x51.powi(2i32) + x150.powi(2i32))
         + mf * (d3.powi(2i32) * x8.powi(2i32) + x152.powi(2i32))
         + mg * (l6.powi(2i32) * x25.powi(2i32) + x154.powi(2i32)) + x40 * (x130 - x188)
-        + ig22 * x25.powi(2i32) * x41.powi(2i32) - x24 * x41 * (x131 - x189);
+        + ig22 * pr95 - (x131 - x189) * pr5;
     m[31usize] = x191;
     m[32usize] = 0.0;
     m[33usize] = x192;
@@ -2418,59 +2581,55 @@ pub fn state_terms(
     m[78usize] = 0.0;
     m[79usize] = 0.0;
     m[80usize] = ig11
-        + l6.powi(2i32) * mg
-            * (x24.powi(2i32) + x25.powi(2i32) * x41.powi(2i32)
-                + x25.powi(2i32) * x40.powi(2i32));
-    f[0usize] = -(mc * (x1 * x200 - x0 * x198)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x4 * x201)
+        + l6.powi(2i32) * mg * (x24.powi(2i32) + pr95 + x25.powi(2i32) * x40.powi(2i32));
+    let pr50 = u3 * pr38;
+    let pr60 = rr * x201;
+    f[0usize] = -(mc * (x1 * x200 - x0 * x198) - md * (2.0 * (x0 * pr50) - pr11 * pr60)
         + me * (x1 * x225 - x0 * x222) + mf * (x1 * x233 - x0 * x230)
         - mg * (x0 * x244 + x1 * x246));
-    f[1usize] = fcl + md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x4 * x201)
+    f[1usize] = fcl + md * (2.0 * (x1 * pr50) + pr7 * pr60)
         - mg * (x0 * x246 - x1 * x244) + mc * (x1 * x198 + x0 * x200)
         + me * (x1 * x222 + x0 * x225) + mf * (x1 * x230 + x0 * x233);
     f[2usize] = -(x3
-        * (x41 * x306 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)
+        * (x41 * x306 + 2.0 * (u4 * pr15 * pr61)
             - x6 * (x78 - x79 - x85 + x256 + x257 + x261) - x5 * x310)
         + x4 * (x80 + x81 - ic22 * x258 - x311)
-        + mc * (x4 * x39 * x198 + x3 * x35 * x199 - x4 * x35 * x197)
-        + me * (x137 * x222 - x4 * x139 * x208 - x3 * x139 * x224)
-        + mf * (x142 * x230 - x4 * x60 * x229 - x3 * x60 * x232)
-        + mg * (x146 * x244 + x4 * x147 * x245 + x3 * x147 * x241)
-        + x10 * (x105 - x106 - x272 - x273) + x12 * (x107 - x108 + x279)
-        + if22 * x12 * x287 + x179 * x308
-        - fcl * (x0 * (x5 * d4_lateral + x6 * d5) - x1 * x4 * x132) - x10 * (x123 + x286)
-        - x176 * x309);
-    f[3usize] = t4 + x0 * x3 * fcl * x132
+        + mc * (x4 * x39 * x198 + x199 * pr42 - x35 * pr81)
+        + me * (x137 * x222 - x208 * pr80 - x224 * pr44)
+        + mf * (x142 * x230 - x229 * pr79 - x232 * pr43)
+        + mg * (x146 * x244 + x245 * pr30 + x241 * pr73)
+        + x10 * (x105 - x106 - x272 - x273) + x12 * (x107 - x108 + x279) + x12 * pr40
+        + x179 * x308 - fcl * (x0 * (x5 * d4_lateral + x6 * d5) - x132 * pr11)
+        - x10 * (x123 + x286) - x176 * x309);
+    f[3usize] = t4 + fcl * x132 * pr69
         + g
-            * (x4 * x156 + me * (x4 * x150 + x3 * x8 * x51)
-                + mf * (d3 * x3 * x8 + x4 * x152) - mg * (x3 * l6 * x25 - x4 * x154))
-        + x6 * x310 - mc * x39 * x199
-        - rr * md * x3 * (u4.powi(2i32) * rr * x4 - rr * x4 * x201)
-        - me * (x8 * x51 * x208 - x150 * x224) - mf * (d3 * x8 * x229 - x152 * x232)
-        - mg * (l6 * x25 * x245 + x154 * x241) - x40 * x306 + x25 * x41 * x308
-        + x24 * x41 * x309
+            * (x4 * x156 + me * (x4 * x150 + x3 * pr4) + mf * (x3 * pr6 + x4 * x152)
+                - mg * (x3 * pr12 - x4 * x154)) + x6 * x310 - x199 * pr39
+        - x3 * (u4.powi(2i32) * pr37 - x201 * pr37) * pr28
+        - me * (x208 * pr4 - x150 * x224) - mf * (x229 * pr6 - x152 * x232)
+        - mg * (x245 * pr12 + x154 * x241) - x40 * x306 + x308 * pr2 + x309 * pr5
         - x5 * (x78 - x79 - x85 + x256 + x257 + x261 - x8 * x313 + x7 * x312);
     f[4usize] = -(x80 + x81
-        - fcl * (d5 * (x1 * x5 + x0 * x4 * x6) - d4_lateral * (x1 * x6 - x0 * x4 * x5))
+        - fcl * (d5 * (pr70 + x6 * pr7) - d4_lateral * (x1 * x6 - x5 * pr7))
         - x183 * x258 - mc * (x38 * x198 + x35 * x197) - me * (x158 * x222 + x139 * x208)
         - mf * (x58 * x230 + x60 * x229) - mg * (x162 * x244 - x163 * x245) + x24 * x308
         - x25 * x309 + x8 * x312 + x7 * x313
-        + g * (mc * x3 * x35 + me * x3 * x139 + mf * x3 * x60 + x3 * mg * x163));
+        + g * (mc * pr42 + me * pr44 + mf * pr43 + x3 * mg * x163));
     f[5usize] = t6 + x311;
+    let pr62 = d3 * x12;
     f[6usize] = t7 - x109 + x110 - x124 + x280 + x281 + x288
-        - mf * (d3 * (x8 * (x5 * x230 + x6 * x229) - x7 * x232) - d3 * g * x12)
-        - me
-            * (x8 * (x5 * x51 * x222 + x6 * x51 * x208) - x7 * x51 * x224
-                - g * x12 * x51);
-    f[7usize] = -(if22 * x287);
+        - mf * (d3 * (x8 * (x5 * x230 + x6 * x229) - x7 * x232) - g * pr62)
+        - me * (x8 * (x222 * pr45 + x6 * x51 * x208) - x224 * pr26 - g * x12 * x51);
+    f[7usize] = -pr40;
     f[8usize] = t9 - q9 * k9 - u9 * c9 - x302 + x303 - x304 - x305
-        - mg * (l6 * (x25 * x40 * x245 - x25 * x41 * x244 - x24 * x241) + g * l6 * x179);
+        - mg * (l6 * (x245 * pr9 - x244 * pr2 - x24 * x241) + g * l6 * x179);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
+    let pr85 = x11 * x12;
     b[3usize] = x17 + x141
         - rf
-            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+            * (2.0 * (pr85 * ir0) - pr85 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x16
@@ -2480,10 +2639,11 @@ pub fn state_terms(
                         * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x12
+    let pr84 = x10 * x12;
+    b[6usize] = pr62
         - rf
-            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x10 * x12 * ir0));
+            * (pr84 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr84 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = x0;
@@ -2506,7 +2666,7 @@ pub fn state_terms(
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = -(x17 - rf * x11 * x12 * ir0 + x141);
+    b[29usize] = -(x17 - x11 * pr36 * ir0 + x141);
     b[30usize] = 0.0;
     b[31usize] = x19 + rf * x3 * ir0 - x33;
     b[32usize] = 0.0;
@@ -2520,49 +2680,48 @@ pub fn state_terms(
     b[40usize] = x4 * x315;
     b[41usize] = 0.0;
     b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[43usize] = rf * x5 * x8 * ir0;
+    b[43usize] = rf * pr18 * ir0;
     b[44usize] = 0.0;
+    let pr87 = x12.powi(2i32) * x278.powi(2i32);
+    let pr86 = x12 * x318;
     bias[0usize] = d3
-        * (u5.powi(2i32) * x3 * x6 * x7
-            + u4 * (x4 * (2.0 * x211 - x8 * x231) + x3 * x7 * x317)
-            + u7 * (2.0 * (u5 * x3 * x5 * x8) - u7 * x10))
-        + u5.powi(2i32) * x3 * (x18 - x19)
-        + u4 * (x219 + u5 * x4 * (2.0 * x15 + 2.0 * x16))
+        * (pr8 * pr55 + u4 * (x4 * (2.0 * x211 - x8 * x231) + x317 * pr8)
+            + u7 * (2.0 * (pr0 * pr16) - u7 * x10)) + u5.powi(2i32) * x3 * (x18 - x19)
+        + u4 * (x219 + (2.0 * x15 + 2.0 * x16) * pr22)
         + rf
-            * (x278.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x12.powi(2i32) * x278.powi(2i32) * ir0.powi(5i32))
-                - 5.0 * (x12.powi(2i32) * x278.powi(2i32) * ir0.powi(3i32))
+            * (x278.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr87 * ir0.powi(5i32))
+                - 5.0 * (pr87 * ir0.powi(3i32))
                 - 3.0 * (x12.powi(4i32) * x278.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x278.powi(2i32) * ir0) - x12 * x318 * ir0.powi(3i32)
-                + x12.powi(3i32) * x318 * ir0.powi(3i32) + 2.0 * (x12 * x318 * ir0));
+                - 2.0 * (x278.powi(2i32) * ir0) - pr86 * ir0.powi(3i32)
+                + x12.powi(3i32) * x318 * ir0.powi(3i32) + 2.0 * (pr86 * ir0));
     bias[1usize] = u3 * (x28 - x29);
     bias[2usize] = -(u3 * (x26 + x27));
-    bias[3usize] = -(u7.powi(2i32) * d3 * x5 * x7
+    let pr19 = x12 * x278;
+    bias[3usize] = -(pr25 * pr59
         + rf
             * (u7
-                * (x5 * (u4 * x3 * ir0 + x4 * x12 * x278 * ir0.powi(3i32) + x323 - x324)
-                    - u5 * x6 * x314)
-                - u5 * (x3 * x12 * x278 * ir0.powi(3i32) - u4 * x4 * ir0)
-                - u8 * (x11 * x12 * x278 * ir0.powi(3i32) - x319 * ir0)
+                * (x5 * (pr3 * ir0 + x4 * pr19 * ir0.powi(3i32) + x323 - x324)
+                    - x314 * pr1) - u5 * (x3 * pr19 * ir0.powi(3i32) - pr27 * ir0)
+                - u8 * (x11 * pr19 * ir0.powi(3i32) - x319 * ir0)
                 - u3
-                    * (x11 * x278 * ir0 + x11 * x12.powi(2i32) * x278 * ir0.powi(3i32)
+                    * (x11 * x278 * ir0 + x11 * pr46 * ir0.powi(3i32)
                         - x12 * x319 * ir0)) + u5 * (x136 + x6 * (x49 - x55))
-        - u5 * x6 * x322 - u3 * (x28 - x29 - x219 - x220 - x221));
+        - x322 * pr1 - u3 * (x28 - x29 - x219 - x220 - x221));
     bias[4usize] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (u3 * x12 * ir0 + u8 * ir0))
-                + x6 * x12 * x278 * ir0.powi(3i32) - x12 * x216 * ir0 - x9 * x278 * ir0
-                - x9 * x12.powi(2i32) * x278 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr49 * ir0 + u8 * ir0))
+                + x6 * pr19 * ir0.powi(3i32) - x12 * x216 * ir0 - x9 * x278 * ir0
+                - x9 * pr46 * ir0.powi(3i32))
             + x8
-                * (u3 * (u5 * x6 * x12 * ir0 - x5 * x320)
-                    - u8 * (x5 * x12 * x278 * ir0.powi(3i32) - u5 * x6 * ir0))
-            + u4 * x12 * x278 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x204)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x320)
+                    - u8 * (x5 * pr19 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr19 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x204)
         + x4
-            * (u4 * (x54 + rf * (x323 - x324)) + u4.powi(2i32) * x316 + u5 * x5 * x322
-                - u5 * (x30 - u5 * x6 * x32)) + u7 * d3 * x319
+            * (u4 * (x54 + rf * (x323 - x324)) + u4.powi(2i32) * x316 + x322 * pr0
+                - u5 * (x30 - x32 * pr1)) + x319 * pr34
         - x3 * (u4 * (x136 + x6 * (x49 - x55 + x321)) + u4 * (x53 + x136 - u4 * x34)));
 }
-/// The named outputs of `INFO.outputs` at a state. 848 operations.
+/// The named outputs of `INFO.outputs` at a state. 749 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -2622,10 +2781,15 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr17 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr17;
+    let pr0 = x3 * x7;
+    let pr7 = x2 * x6;
+    let x9 = pr0 - x5 * pr7;
+    let pr35 = x5 * pr0;
+    let x10 = pr7 - pr35;
+    let pr14 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr14;
     let x12 = rr * x2;
     let x13 = d3 * x8;
     let x14 = d1 * x5;
@@ -2655,66 +2819,106 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x38 = ic31 * x5;
     let x39 = ic31 * x4;
     let x40 = ie11 * x9;
-    let x41 = ie31 * x2 * x4;
+    let pr6 = x2 * x4;
+    let x41 = ie31 * pr6;
     let x42 = x40 + x41;
     let x43 = ie31 * x9;
-    let x44 = ie33 * x2 * x4;
-    let x45 = ie11 * x4 * x6;
+    let x44 = ie33 * pr6;
+    let pr18 = x4 * x6;
+    let x45 = ie11 * pr18;
     let x46 = ie31 * x5;
-    let x47 = ie31 * x4 * x6;
-    let x48 = x2 * ig11 * x26;
+    let x47 = ie31 * pr18;
+    let pr16 = x2 * x26;
+    let x48 = ig11 * pr16;
     let x49 = ig11 * x25;
     let x50 = ig31 * x25;
     let x51 = mc + md + me + mf + mg;
     let x52 = x39 - ic11 * x5;
     let x53 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
-    let x54 = d1 + x6 * x30;
+    let pr36 = x6 * x30;
+    let x54 = d1 + pr36;
     let x55 = x5 * x29 + x4 * x54;
     let x56 = x13 + x3 * (rr + x14 - x15);
-    let x57 = d4_lean * x25;
-    let x58 = x3 * (rr - x37 - x57) - l6 * (x2 * x19 + x3 * x18 * x25);
-    let x59 = l5 * x25 - l6 * x18 * x26 - d4_lean * x26;
+    let pr38 = d4_lean * x25;
+    let x57 = pr38;
+    let pr27 = x2 * x19;
+    let pr32 = x3 * x18;
+    let x58 = x3 * (rr - x37 - x57) - l6 * (pr27 + x25 * pr32);
+    let pr5 = x18 * x26;
+    let x59 = l5 * x25 - l6 * pr5 - d4_lean * x26;
     let x60 = x5 * x54;
     let x61 = rr - x31 + x60;
-    let x62 = x3 * x7 * x30 - x2 * x61;
+    let pr28 = x2 * x61;
+    let x62 = x30 * pr0 - pr28;
     let x63 = rr - x15 + x33;
-    let x64 = d3 * x3 * x7 - x2 * x63;
-    let x65 = rr - x37 - x57 - l6 * x18 * x25;
-    let x66 = x3 * l6 * x19 + x2 * x65;
-    let x67 = mc * x24 + rr * md;
+    let pr20 = d3 * pr0;
+    let pr29 = x2 * x63;
+    let x64 = pr20 - pr29;
+    let pr39 = l6 * x18;
+    let x65 = rr - x37 - x57 - x25 * pr39;
+    let pr8 = x3 * x19;
+    let pr40 = l6 * pr8;
+    let pr30 = x2 * x65;
+    let x66 = pr40 + pr30;
+    let pr21 = mc * x24;
+    let pr12 = rr * md;
+    let x67 = pr21 + pr12;
     let x68 = x31 - x60;
-    let x69 = d4_lean + l6 * x18;
+    let x69 = d4_lean + pr39;
     let x70 = l5 * x17 + x16 * x69;
     let x71 = l5 * x16 - x17 * x69;
     let x72 = x4 * x70 - x5 * x71;
     let x73 = x5 * x70 + x4 * x71;
-    let x74 = x3 * x5 * x7 * x30 - x2 * x6 * x30;
-    let x75 = x2 * x18 - x3 * x19 * x25;
+    let x74 = x30 * pr35 - x30 * pr7;
+    let pr15 = x2 * x18;
+    let pr44 = x25 * pr8;
+    let x75 = pr15 - pr44;
     let x76 = x55.powi(2i32);
     let x77 = x2 * (x38 - ic33 * x4);
-    let x78 = x3 * x19 - x2 * x18 * x25;
+    let x78 = pr8 - x25 * pr15;
     let x79 = ig31 * x78;
     let x80 = x48 - x79;
-    let x81 = x3 * x18 + x2 * x19 * x25;
-    let x82 = x2 * ig31 * x26 - ig33 * x78;
+    let x81 = pr32 + x25 * pr27;
+    let x82 = ig31 * pr16 - ig33 * x78;
     let x83 = ie22 * x11 + if22 * x11;
     let x84 = ie33 + if11;
-    let x85 = ig31 * x18 * x26;
-    let x86 = ig33 * x18 * x26;
+    let x85 = ig31 * pr5;
+    let x86 = ig33 * pr5;
     let x87 = ie22 + if22;
     let x88 = x2 * (x14 - x15);
+    let pr19 = u6 * id22;
+    let pr13 = u8 * if22;
+    let pr11 = x30 * x55;
+    let pr10 = x19 * x26;
+    let pr42 = ig22 * x81;
+    let pr33 = x4 * x30;
+    let pr1 = d3 * mf;
+    let pr4 = l6 * mg;
+    let pr2 = x0 * x3;
+    let pr3 = x1 * x3;
+    let pr22 = me * x7;
+    let pr23 = me * x62;
+    let pr24 = mf * x64;
+    let pr41 = mg * x66;
+    let pr31 = x2 * x67;
+    let pr43 = x19.powi(2i32) * x26.powi(2i32);
+    let pr34 = x5 * x7.powi(2i32);
+    let pr9 = x4 * x7;
+    let pr37 = u9 * pr4;
+    let pr25 = x0 * pr9;
+    let pr26 = x1 * pr9;
     out[0usize] = 0.5 * (u6.powi(2i32) * id22)
         + 0.5
             * (u7.powi(2i32) * (ie33 + if11 + me * x30.powi(2i32) + d3.powi(2i32) * mf))
         + 0.5 * (u8.powi(2i32) * if22)
         + u3
-            * (u6 * id22 * x3 + u8 * if22 * x11
+            * (x3 * pr19 + x11 * pr13
                 + 0.5
                     * (u3
                         * (x9 * x42 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
                             + if22 * x11.powi(2i32)
                             + x2
-                                * (x4 * (x43 + x44 + if11 * x2 * x4 - x77) - x2 * x5 * x52
+                                * (x4 * (x43 + x44 + if11 * pr6 - x77) - x52 * pr14
                                     + id11 * x2 + x26 * x80)
                             + x3.powi(2i32) * (ic22 + id22 + x28)
                             + mc * (x27 + x3.powi(2i32) * x24.powi(2i32))
@@ -2722,52 +2926,41 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + mg * (x58.powi(2i32) + x59.powi(2i32))
                             + ig22 * x81.powi(2i32) - x78 * x82))
                 + u4
-                    * (mc * x2 * x20 * x24
-                        + x4
-                            * (x6 * x42 + x2 * x52 + if11 * (x2 * x5 + x6 * x9)
-                                - x7 * x83) + x5 * (x43 + x44 - x77)
-                        + me * (x2 * x55 * x61 - x3 * x7 * x30 * x55)
-                        + mf * (x2 * x35 * x63 - d3 * x3 * x7 * x35)
-                        + mg * (x2 * x59 * x65 + x3 * l6 * x19 * x59) + x25 * x80
-                        - ig22 * x19 * x26 * x81 - x18 * x26 * x82)
+                    * (x2 * x20 * pr21
+                        + x4 * (x6 * x42 + x2 * x52 + if11 * (pr14 + x6 * x9) - x7 * x83)
+                        + x5 * (x43 + x44 - x77) + me * (x55 * pr28 - pr0 * pr11)
+                        + mf * (x35 * pr29 - x35 * pr20) + mg * (x59 * pr30 + x59 * pr40)
+                        + x25 * x80 - pr10 * pr42 - x82 * pr5)
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x83 + x7 * (x40 + x41 + if11 * x9)
                         + mc * (x3 * x20.powi(2i32) - x3 * x23 * x24)
                         + me * (x3 * x55.powi(2i32) - x53 * x68)
-                        + mf * (x3 * x35.powi(2i32) - x34 * x56) + ig22 * x18 * x81
-                        - x19 * x82 - mg * (x58 * x72 - x3 * x59 * x73))
+                        + mf * (x3 * x35.powi(2i32) - x34 * x56) + x18 * pr42 - x19 * x82
+                        - mg * (x58 * x72 - x3 * x59 * x73))
                 + u7
-                    * (x43 + x2 * x4 * x84
-                        + me
-                            * (x7 * (x4 * x30 * x53 - x3 * x5 * x30 * x55)
-                                + x2 * x6 * x30 * x55)
-                        + d3 * mf * (x7 * (x4 * x56 - x3 * x5 * x35) + x2 * x6 * x35))
-                + u9
-                    * (x48 - x79
-                        + l6 * mg
-                            * (x3 * x19 * x25 * x59 - x2 * x18 * x59 - x19 * x26 * x58))
+                    * (x43 + x84 * pr6
+                        + me * (x7 * (x53 * pr33 - pr11 * pr17) + pr7 * pr11)
+                        + (x7 * (x4 * x56 - x35 * pr17) + x35 * pr7) * pr1)
+                + u9 * (x48 - x79 + (x59 * pr44 - x59 * pr15 - x58 * pr10) * pr4)
                 - u1
-                    * (rr * md * x0 * x3 + mc * (x1 * x20 + x0 * x3 * x24)
+                    * (pr2 * pr12 + mc * (x1 * x20 + x24 * pr2)
                         + me * (x0 * x53 + x1 * x55) + mf * (x1 * x35 + x0 * x56)
                         + mg * (x0 * x58 + x1 * x59))
                 - u2
-                    * (rr * md * x1 * x3 - mc * (x0 * x20 - x1 * x3 * x24)
+                    * (pr3 * pr12 - mc * (x0 * x20 - x24 * pr3)
                         - me * (x0 * x55 - x1 * x53) - mf * (x0 * x35 - x1 * x56)
                         - mg * (x0 * x59 - x1 * x58)))
         + u5
-            * (u6 * id22 + u8 * if22 * x6
+            * (pr19 + x6 * pr13
                 + u1
-                    * (mc * (x0 * x23 - x1 * x3 * x20) + mf * (x0 * x34 - x1 * x3 * x35)
-                        + me * (x0 * x68 - x1 * x3 * x55)
-                        + mg * (x0 * x72 - x1 * x3 * x73))
+                    * (mc * (x0 * x23 - x20 * pr3) + mf * (x0 * x34 - x35 * pr3)
+                        + me * (x0 * x68 - x55 * pr3) + mg * (x0 * x72 - x73 * pr3))
                 + u2
-                    * (mc * (x1 * x23 + x0 * x3 * x20) + mf * (x1 * x34 + x0 * x3 * x35)
-                        + me * (x1 * x68 + x0 * x3 * x55)
-                        + mg * (x1 * x72 + x0 * x3 * x73))
+                    * (mc * (x1 * x23 + x20 * pr2) + mf * (x1 * x34 + x35 * pr2)
+                        + me * (x1 * x68 + x55 * pr2) + mg * (x1 * x72 + x73 * pr2))
                 + u4
-                    * (x7 * (x45 + x46 - d3 * mf * x35 - x4 * x6 * (ie22 - if11 + if22))
-                        - me * x7 * x30 * x55 - ig22 * x18 * x19 * x26
-                        - x19 * (x50 - x86 - l6 * mg * x73))
+                    * (x7 * (x45 + x46 - x35 * pr1 - (ie22 - if11 + if22) * pr18)
+                        - pr11 * pr22 - ig22 * x19 * pr5 - x19 * (x50 - x86 - x73 * pr4))
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x27 + x23.powi(2i32))
@@ -2776,12 +2969,12 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + x7.powi(2i32) * (ie11 + if11) + me * (x76 + x68.powi(2i32))
                             + mg * (x72.powi(2i32) + x73.powi(2i32))))
                 + u7
-                    * (ie31 * x7 - me * x7 * (x4 * x30 * x68 + x5 * x30 * x55)
-                        - d3 * mf * x7 * (x4 * x34 + x5 * x35))
-                - u9 * (ig31 * x19 - l6 * mg * (x19 * x26 * x72 + x19 * x25 * x73)))
+                    * (ie31 * x7 - (x68 * pr33 + x5 * pr11) * pr22
+                        - x7 * (x4 * x34 + x5 * x35) * pr1)
+                - u9 * (ig31 * x19 - (x72 * pr10 + x19 * x25 * x73) * pr4))
         + u4
-            * (u1 * (me * x1 * x62 + mf * x1 * x64 - x1 * mg * x66 - x1 * x2 * x67)
-                + u2 * (x0 * x2 * x67 + x0 * mg * x66 - me * x0 * x62 - mf * x0 * x64)
+            * (u1 * (x1 * pr23 + x1 * pr24 - x1 * pr41 - x1 * pr31)
+                + u2 * (x0 * pr31 + x0 * pr41 - x0 * pr23 - x0 * pr24)
                 + 0.5
                     * (u4
                         * (id11 + mc * x24.powi(2i32) + x28
@@ -2792,37 +2985,29 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + me * (x7.powi(2i32) * x30.powi(2i32) + x61.powi(2i32))
                             + mf * (d3.powi(2i32) * x7.powi(2i32) + x63.powi(2i32))
                             + mg * (l6.powi(2i32) * x19.powi(2i32) + x65.powi(2i32))
-                            + x25 * (x49 - x85) + ig22 * x19.powi(2i32) * x26.powi(2i32)
-                            - x18 * x26 * (x50 - x86)))
+                            + x25 * (x49 - x85) + ig22 * pr43 - (x50 - x86) * pr5))
                 + u7
-                    * (x47 + x5 * x84
-                        + me * (x6 * x30 * x61 + x5 * x7.powi(2i32) * x30.powi(2i32))
-                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x63))
-                + u9 * (x49 - x85 + l6 * mg * (l6 * x19.powi(2i32) * x25 - x18 * x65))
-                - u8 * if22 * x4 * x7)
+                    * (x47 + x5 * x84 + me * (x61 * pr36 + x30.powi(2i32) * pr34)
+                        + (d3 * pr34 + x6 * x63) * pr1)
+                + u9 * (x49 - x85 + (l6 * x19.powi(2i32) * x25 - x18 * x65) * pr4)
+                - pr9 * pr13)
         + u1
-            * (0.5 * (u1 * x51) + u9 * l6 * mg * (x1 * x75 + x0 * x19 * x26)
-                - u7
-                    * (me * (x0 * x4 * x7 * x30 - x1 * x74)
-                        + d3 * mf * (x0 * x4 * x7 + x1 * x10)))
+            * (0.5 * (u1 * x51) + (x1 * x75 + x0 * pr10) * pr37
+                - u7 * (me * (x30 * pr25 - x1 * x74) + (pr25 + x1 * x10) * pr1))
         + u2
             * (0.5 * (u2 * x51)
-                + u7
-                    * (d3 * mf * (x0 * x10 - x1 * x4 * x7)
-                        - me * (x1 * x4 * x7 * x30 + x0 * x74))
-                + u9 * l6 * mg * (x1 * x19 * x26 - x0 * x75))
+                + u7 * ((x0 * x10 - pr26) * pr1 - me * (x30 * pr26 + x0 * x74))
+                + (x1 * pr10 - x0 * x75) * pr37)
         + 0.5
             * (u9.powi(2i32)
                 * (ig11
                     + l6.powi(2i32) * mg
-                        * (x18.powi(2i32) + x19.powi(2i32) * x26.powi(2i32)
-                            + x19.powi(2i32) * x25.powi(2i32))));
-    out[1usize] = rr * md * g * x2 + 0.5 * (q9.powi(2i32) * k9)
-        + mc * g * (x12 - x2 * x23) + me * g * (x12 - l4 * x2 * x4 - x9 * x30 + x88)
-        + mf * g * (x12 - d3 * x9 + x88)
-        + g * mg * (x12 - x2 * l5 * x26 - x2 * d4_lean * x25 + l6 * x78);
+                        * (x18.powi(2i32) + pr43 + x19.powi(2i32) * x25.powi(2i32))));
+    out[1usize] = g * x2 * pr12 + 0.5 * (q9.powi(2i32) * k9) + mc * g * (x12 - x2 * x23)
+        + me * g * (x12 - l4 * pr6 - x9 * x30 + x88) + mf * g * (x12 - d3 * x9 + x88)
+        + g * mg * (x12 - l5 * pr16 - x2 * pr38 + l6 * x78);
 }
-/// Holonomic constraint residuals `f_h(q)`. 31 operations.
+/// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
 pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let q4 = q[3usize];
@@ -2838,14 +3023,15 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x2 = q5.sin();
     let x3 = q7.cos();
     let x4 = q7.sin();
-    let x5 = x1 * x3 + x0 * x2 * x4;
+    let pr0 = x0 * x2;
+    let x5 = x1 * x3 + x4 * pr0;
     let x6 = -(x5.powi(2i32) - 1.0);
     let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+    fh[0usize] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
         + rf * (ir0 - x5.powi(2i32) * ir0);
 }
-/// `df_h/dq`, row-major. 82 operations.
+/// `df_h/dq`, row-major. 78 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize]) {
     let q4 = q[3usize];
@@ -2862,18 +3048,21 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize])
     let x3 = q5.sin();
     let x4 = q7.cos();
     let x5 = q7.sin();
-    let x6 = x1 * x5 - x0 * x3 * x4;
-    let x7 = x0 * x4 - x1 * x3 * x5;
-    let x8 = x1 * x4 + x0 * x3 * x5;
+    let pr0 = x0 * x3;
+    let x6 = x1 * x5 - x4 * pr0;
+    let pr1 = x1 * x3;
+    let x7 = x0 * x4 - x5 * pr1;
+    let x8 = x1 * x4 + x5 * pr0;
     let x9 = -(x8.powi(2i32) - 1.0);
     let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
     jac[0usize] = 0.0;
     jac[1usize] = 0.0;
     jac[2usize] = 0.0;
-    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4) + x1 * (rr + d1 * x3 - d2 * x2)
+    let pr3 = x7 * x8;
+    jac[3usize] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
         - rf
-            * (2.0 * (x7 * x8 * ir0) - x7 * x8 * ir0.powi(3i32)
+            * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3i32)
                 + x7 * x8.powi(3i32) * ir0.powi(3i32));
     jac[4usize] = -(x0
         * (d2 * x3
@@ -2883,14 +3072,15 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize])
                         * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x8 * ir0)))));
     jac[5usize] = 0.0;
+    let pr2 = x6 * x8;
     jac[6usize] = d3 * x8
         - rf
-            * (x6 * x8 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x6 * x8 * ir0));
+            * (pr2 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr2 * ir0));
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 8510 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 7256 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -2977,22 +3167,29 @@ pub fn dynamics_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
+    let pr46 = x2 * x7;
+    let x8 = pr46;
+    let pr19 = x3 * x5;
+    let x9 = x6 * pr19;
     let x10 = x8 + x9;
-    let x11 = x3 * x7 - x2 * x5 * x6;
-    let x12 = x2 * x6;
-    let x13 = x3 * x5 * x7;
+    let pr211 = x3 * x7;
+    let pr25 = x2 * x5;
+    let x11 = pr211 - x6 * pr25;
+    let pr57 = x2 * x6;
+    let x12 = pr57;
+    let x13 = x7 * pr19;
     let x14 = x12 - x13;
-    let x15 = x3 * x6 + x2 * x5 * x7;
+    let pr210 = x3 * x6;
+    let pr225 = x7 * pr25;
+    let x15 = pr210 + pr225;
     let x16 = -(x15.powi(2i32) - 1.0);
     let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
     let x17 = ir0;
     let x18 = rr * x3;
     let x19 = rr * x2;
-    let x20 = x3 * x5;
-    let x21 = x2 * x5;
+    let x20 = pr19;
+    let x21 = pr25;
     let x22 = d1 * x4;
     let x23 = d2 * x5;
     let x24 = x22 + x23;
@@ -3000,20 +3197,26 @@ pub fn dynamics_jacobian(
     let x26 = d3 * x11;
     let x27 = d1 * x5;
     let x28 = d2 * x4;
-    let x29 = d3 * x7;
+    let pr7 = d3 * x7;
+    let x29 = pr7;
     let x30 = d3 * x6;
-    let x31 = rf * x7 * x15 * ir0;
+    let pr43 = rf * x7;
+    let pr232 = x15 * pr43;
+    let x31 = pr232 * ir0;
     let x32 = lam_.cos();
     let x33 = lam_.sin();
     let x34 = q9.cos();
     let x35 = q9.sin();
     let x36 = d4_lean * x33;
     let x37 = d4_lean * x32;
-    let x38 = u5 * d2 * x4;
-    let x39 = u7 * d3 * x4 * x7;
+    let pr24 = u5 * x4;
+    let x38 = d2 * pr24;
+    let pr1 = x4 * x7;
+    let pr105 = u7 * d3;
+    let x39 = pr1 * pr105;
     let x40 = d1 + x30 + x31;
     let x41 = x5 * x40;
-    let x42 = d2 * x3 * x5;
+    let x42 = d2 * pr19;
     let x43 = d3 * x14;
     let x44 = l1 * x4;
     let x45 = l2 * x5;
@@ -3023,9 +3226,14 @@ pub fn dynamics_jacobian(
     let x49 = x47 - x48;
     let x50 = u3 * x46;
     let x51 = rr - x47 + x48;
-    let x52 = x1 * x4 + x0 * x3 * x5;
-    let x53 = x0 * x5 + x1 * x3 * x4;
-    let x54 = x1 * x5 - x0 * x3 * x4;
+    let pr196 = x1 * x4;
+    let pr16 = x0 * x3;
+    let x52 = pr196 + x5 * pr16;
+    let pr8 = x3 * x4;
+    let pr200 = x1 * pr8;
+    let x53 = x0 * x5 + pr200;
+    let pr194 = x0 * pr8;
+    let x54 = x1 * x5 - pr194;
     let x55 = x1 * x46;
     let x56 = x0 * x46;
     let x57 = x4 * x32;
@@ -3034,68 +3242,92 @@ pub fn dynamics_jacobian(
     let x60 = x4 * x33;
     let x61 = x5 * x32;
     let x62 = x60 - x61;
-    let x63 = x2 * x34;
-    let x64 = x2 * x35;
-    let x65 = mc * (x0 * x49 - x1 * x3 * x46);
-    let x66 = mc * (x1 * x49 + x0 * x3 * x46);
-    let x67 = l3 * x4 * x6;
+    let pr115 = x2 * x34;
+    let x63 = pr115;
+    let pr116 = x2 * x35;
+    let x64 = pr116;
+    let pr17 = x1 * x3;
+    let x65 = mc * (x0 * x49 - x46 * pr17);
+    let x66 = mc * (x1 * x49 + x46 * pr16);
+    let pr15 = x4 * x6;
+    let x67 = l3 * pr15;
     let x68 = l4 * x5;
     let x69 = x67 + x68;
     let x70 = l3 * x10;
-    let x71 = l4 * x3 * x4;
+    let x71 = l4 * pr8;
     let x72 = l3 * x11;
-    let x73 = l4 * x2 * x4;
+    let pr18 = x2 * x4;
+    let x73 = l4 * pr18;
     let x74 = l4 * x4;
-    let x75 = l3 * x5 * x6;
+    let pr33 = x5 * x6;
+    let x75 = l3 * pr33;
     let x76 = u5 * d2;
-    let x77 = u7 * l3 * x4 * x7;
-    let x78 = u7 * l3 * x5 * x7;
+    let pr165 = u7 * l3;
+    let x77 = pr1 * pr165;
+    let pr70 = x5 * x7;
+    let x78 = pr70 * pr165;
     let x79 = d2 + l4;
     let x80 = d3 + l3;
     let x81 = x4 * x79;
     let x82 = x5 * x79;
-    let x83 = x0 * x4 * x7 * x80;
-    let x84 = x1 * x4 * x7 * x80;
-    let x85 = u5 * d2 * x5;
-    let x86 = u7 * d3 * x6;
-    let x87 = u7 * d3 * x7;
+    let pr30 = x80 * pr1;
+    let x83 = x0 * pr30;
+    let x84 = x1 * pr30;
+    let pr13 = u5 * x5;
+    let pr170 = d2 * pr13;
+    let x85 = pr170;
+    let x86 = x6 * pr105;
+    let x87 = u7 * pr7;
     let x88 = d1 + x30;
-    let x89 = d3 * x3 * x7;
+    let pr122 = x3 * pr7;
+    let x89 = pr122;
     let x90 = x5 * x88;
     let x91 = x28 - x90;
-    let x92 = u7.powi(2i32) * d3 * x7;
+    let x92 = u7.powi(2i32) * pr7;
     let x93 = x4 * x88;
     let x94 = x23 + x93;
-    let x95 = mf * (x0 * x91 - x1 * x3 * x94);
-    let x96 = mf * (x1 * x91 + x0 * x3 * x94);
+    let x95 = mf * (x0 * x91 - x94 * pr17);
+    let x96 = mf * (x1 * x91 + x94 * pr16);
     let x97 = l5 * x59;
-    let x98 = x3 * l5 * x62;
-    let x99 = x2 * l5 * x62;
+    let pr31 = x3 * x62;
+    let x98 = l5 * pr31;
+    let pr22 = x2 * x62;
+    let x99 = l5 * pr22;
     let x100 = l5 * x62;
     let x101 = l5 * x32;
-    let x102 = l6 * x33 * x34;
+    let pr58 = l6 * x34;
+    let x102 = x33 * pr58;
     let x103 = l5 * x33;
-    let x104 = l6 * x32 * x34;
-    let x105 = u9 * l6 * x34;
-    let x106 = u9 * l6 * x33 * x35;
-    let x107 = u9 * l6 * x32 * x35;
-    let x108 = x2 * u9 * x34;
+    let x104 = x32 * pr58;
+    let x105 = u9 * pr58;
+    let pr20 = l6 * x35;
+    let pr236 = u9 * x33;
+    let x106 = pr20 * pr236;
+    let pr235 = u9 * x32;
+    let x107 = pr20 * pr235;
+    let x108 = u9 * pr115;
     let x109 = x37 + x103 + x104;
     let x110 = x36 - x101 + x102;
-    let x111 = x3 * l6 * x35;
-    let x112 = u9.powi(2i32) * l6 * x35;
-    let x113 = u3 * x2 * x5;
-    let x114 = u3 * x3;
-    let x115 = u3 * x2 * x4;
-    let x116 = u4 * x4;
-    let x117 = u4 * x5;
+    let pr213 = x3 * pr20;
+    let x111 = pr213;
+    let x112 = u9.powi(2i32) * pr20;
+    let pr6 = u3 * x2;
+    let x113 = x5 * pr6;
+    let pr4 = u3 * x3;
+    let x114 = pr4;
+    let x115 = x4 * pr6;
+    let pr61 = u4 * x4;
+    let x116 = pr61;
+    let pr35 = u4 * x5;
+    let x117 = pr35;
     let x118 = x113 - x116;
     let x119 = x115 + x117;
     let x120 = u5 + x114;
     let x121 = x5 * x119;
     let x122 = x4 * x118;
     let x123 = x121 - x122;
-    let x124 = x2 * x120;
+    let pr118 = x2 * x120;
+    let x124 = pr118;
     let x125 = x5 * x118;
     let x126 = x4 * x119;
     let x127 = x125 + x126;
@@ -3111,30 +3343,36 @@ pub fn dynamics_jacobian(
     let x137 = x120 * x135;
     let x138 = x120 * x132;
     let x139 = ic11 * x4;
-    let x140 = ic31 * x5;
+    let pr180 = ic31 * x5;
+    let x140 = pr180;
     let x141 = x139 + x140;
-    let x142 = ic31 * x4;
+    let pr179 = ic31 * x4;
+    let x142 = pr179;
     let x143 = ic33 * x5;
     let x144 = x142 + x143;
     let x145 = u5 + u6 + x114;
     let x146 = x2 * x145;
     let x147 = u3 * x11;
-    let x148 = u3 * x15;
-    let x149 = u4 * x4 * x6;
-    let x150 = u4 * x4 * x7;
-    let x151 = u5 * x7;
-    let x152 = u5 * x6;
+    let pr143 = u3 * x15;
+    let x148 = pr143;
+    let x149 = u4 * pr15;
+    let pr158 = u4 * pr1;
+    let x150 = pr158;
+    let pr160 = u5 * x7;
+    let x151 = pr160;
+    let pr103 = u5 * x6;
+    let x152 = pr103;
     let x153 = x147 + x149 + x151;
     let x154 = x148 - x150 + x152;
     let x155 = u7 + x115 + x117;
     let x156 = x5 * x155;
     let x157 = x10 * x153;
     let x158 = x14 * x154;
-    let x159 = x3 * x4 * x155;
+    let x159 = x155 * pr8;
     let x160 = x157 + x158 - x159;
     let x161 = x11 * x153;
     let x162 = x15 * x154;
-    let x163 = x2 * x4 * x155;
+    let x163 = x155 * pr18;
     let x164 = x7 * x153;
     let x165 = x6 * x154;
     let x166 = x164 + x165;
@@ -3147,27 +3385,32 @@ pub fn dynamics_jacobian(
     let x173 = ie11 * x153;
     let x174 = ie31 * x155;
     let x175 = x173 + x174;
-    let x176 = ie22 * x154;
-    let x177 = ie31 * x153;
+    let pr183 = ie22 * x154;
+    let x176 = pr183;
+    let pr184 = ie31 * x153;
+    let x177 = pr184;
     let x178 = ie33 * x155;
     let x179 = x177 + x178;
     let x180 = x154 * x179;
-    let x181 = ie22 * x154 * x155;
+    let x181 = x155 * pr183;
     let x182 = x155 * x175;
     let x183 = x153 * x179;
-    let x184 = ie22 * x153 * x154;
+    let pr112 = ie22 * x153;
+    let x184 = x154 * pr112;
     let x185 = x154 * x175;
     let x186 = ie11 * x11;
-    let x187 = ie31 * x2 * x4;
+    let pr114 = ie31 * pr18;
+    let x187 = pr114;
     let x188 = x186 + x187;
     let x189 = ie22 * x15;
     let x190 = ie31 * x11;
-    let x191 = ie33 * x2 * x4;
+    let x191 = ie33 * pr18;
     let x192 = x190 + x191;
-    let x193 = ie11 * x4 * x6;
-    let x194 = ie31 * x5;
+    let x193 = ie11 * pr15;
+    let pr113 = ie31 * x5;
+    let x194 = pr113;
     let x195 = x193 + x194;
-    let x196 = ie31 * x4 * x6;
+    let x196 = ie31 * pr15;
     let x197 = ie33 * x5;
     let x198 = x196 + x197;
     let x199 = u8 + x148 - x150 + x152;
@@ -3179,20 +3422,27 @@ pub fn dynamics_jacobian(
     let x205 = x7 * x199;
     let x206 = x168 - x205;
     let x207 = if22 * x199;
-    let x208 = if22 * x155 * x199;
-    let x209 = if22 * x153 * x199;
+    let pr84 = if22 * x155;
+    let x208 = x199 * pr84;
+    let pr185 = if22 * x153;
+    let x209 = x199 * pr185;
     let x210 = if11 * x11;
-    let x211 = if22 * x15;
+    let pr56 = if22 * x15;
+    let x211 = pr56;
     let x212 = u4 * x59;
-    let x213 = u5 * x34;
-    let x214 = u5 * x35;
-    let x215 = u9 + u3 * x2 * x62 + x212;
+    let pr63 = u5 * x34;
+    let x213 = pr63;
+    let pr38 = u5 * x35;
+    let x214 = pr38;
+    let x215 = u9 + x62 * pr6 + x212;
     let x216 = x59 * x215;
     let x217 = x62 * x215;
-    let x218 = x3 * u9 * x34;
+    let pr85 = x3 * u9;
+    let x218 = x34 * pr85;
     let x219 = ig11 * x215;
     let x220 = ig31 * x215;
-    let x221 = ig31 * x59;
+    let pr136 = ig31 * x59;
+    let x221 = pr136;
     let x222 = x4 * d4_lateral + x5 * d5;
     let x223 = x4 * d5;
     let x224 = x5 * d4_lateral;
@@ -3200,16 +3450,16 @@ pub fn dynamics_jacobian(
     let x226 = x0 * x94;
     let x227 = l3 * x14;
     let x228 = x43 + x227;
-    let x229 = x2 * u9 * x35;
+    let x229 = u9 * pr116;
     let x230 = x1 * x94;
     let x231 = u3 * x14;
     let x232 = ie11 * x10;
-    let x233 = ie31 * x3 * x4;
+    let x233 = ie31 * pr8;
     let x234 = x232 - x233;
     let x235 = ie31 * x10;
-    let x236 = ie33 * x3 * x4;
+    let x236 = ie33 * pr8;
     let x237 = x235 - x236;
-    let x238 = x3 * ig11 * x62;
+    let x238 = ig11 * pr31;
     let x239 = ic33 * x118;
     let x240 = x130 + x239;
     let x241 = x120 * x240;
@@ -3219,78 +3469,96 @@ pub fn dynamics_jacobian(
     let x245 = x119 * x243;
     let x246 = x119 * x135;
     let x247 = x118 * x240;
-    let x248 = u4 * x3 * x4 * x6;
-    let x249 = u4 * x3 * x4 * x7;
+    let pr62 = u4 * x6;
+    let x248 = pr8 * pr62;
+    let pr14 = u4 * x3;
+    let x249 = pr1 * pr14;
     let x250 = x118 * x175;
-    let x251 = u4 * x62;
-    let x252 = u3 * x2 * x59 - x251;
+    let pr157 = u4 * x62;
+    let x251 = pr157;
+    let x252 = x59 * pr6 - x251;
     let x253 = x62 * x252;
     let x254 = x14 * x153;
     let x255 = x10 * x154;
     let x256 = ie31 * x154.powi(2i32);
-    let x257 = ie22 * x153 * x155;
-    let x258 = ie11 * x154 * x155;
-    let x259 = ie31 * x153 * x154;
+    let x257 = x155 * pr112;
+    let pr111 = ie11 * x154;
+    let x258 = x155 * pr111;
+    let x259 = x154 * pr184;
     let x260 = ie11 * x154.powi(2i32);
     let x261 = x153 * x175;
     let x262 = x10 * x199;
     let x263 = x254 + x262;
     let x264 = x255 - x262;
-    let x265 = if22 * x153 * x155;
+    let x265 = x153 * pr84;
     let x266 = x164 - x203;
-    let x267 = x1 * x2 * fcl * x225;
-    let x268 = x0 * x2 * fcl * x222;
-    let x269 = ic11 * x5;
+    let pr51 = x1 * x2;
+    let pr234 = fcl * x225;
+    let x267 = pr51 * pr234;
+    let pr45 = x0 * x2;
+    let x268 = fcl * x222 * pr45;
+    let pr177 = ic11 * x5;
+    let x269 = pr177;
     let x270 = x142 - x269;
-    let x271 = ic33 * x4;
+    let pr178 = ic33 * x4;
+    let x271 = pr178;
     let x272 = x140 - x271;
-    let x273 = ie11 * x5 * x6;
+    let x273 = ie11 * pr33;
     let x274 = ie31 * x4;
-    let x275 = ie31 * x5 * x6;
+    let x275 = ie31 * pr33;
     let x276 = ig11 * x62;
     let x277 = ig31 * x62;
-    let x278 = 2.0 * (u4 * x46) + 2.0 * (u3 * x2 * x49);
+    let pr102 = u4 * x46;
+    let x278 = 2.0 * pr102 + 2.0 * (x49 * pr6);
     let x279 = u5 * x79;
-    let x280 = u5 * x5 * x88;
+    let x280 = x88 * pr13;
     let x281 = 2.0 * x76 - 2.0 * x87;
-    let x282 = u5 * x4 * x88;
-    let x283 = u7 * x4 * x6 * x80;
-    let x284 = u7 * x7 * x80;
-    let x285 = x3 * x5 * x123;
-    let x286 = x3 * x4 * x123;
+    let x282 = x88 * pr24;
+    let pr9 = x6 * x80;
+    let pr64 = u7 * pr9;
+    let x283 = x4 * pr64;
+    let pr5 = x7 * x80;
+    let x284 = u7 * pr5;
+    let x285 = x123 * pr19;
+    let x286 = x123 * pr8;
     let x287 = x3 * x135;
     let x288 = u7 * x15;
     let x289 = x7 * x11;
-    let x290 = x6 * x15;
+    let pr88 = x6 * x15;
+    let x290 = pr88;
     let x291 = x6 * x11;
-    let x292 = x7 * x15;
+    let pr223 = x7 * x15;
+    let x292 = pr223;
     let x293 = x291 - x292;
     let x294 = u5 * x293;
     let x295 = x15 * x179;
     let x296 = x154 * x192;
     let x297 = u7 * x11;
-    let x298 = x2 * x4 * x175;
+    let x298 = x175 * pr18;
     let x299 = x155 * x188;
     let x300 = x11 * x179;
     let x301 = x153 * x192;
     let x302 = x15 * x175;
     let x303 = x154 * x188;
     let x304 = x120 * x144;
-    let x305 = ic22 * x5 * x120;
-    let x306 = x125 + x126 - 2.0 * (u3 * x2);
+    let pr82 = ic22 * x120;
+    let x305 = x5 * pr82;
+    let x306 = x125 + x126 - 2.0 * pr6;
     let x307 = ic22 * x306;
     let x308 = x5 * x132;
     let x309 = x119 * x141;
     let x310 = x118 * x144;
     let x311 = x4 * x135;
-    let x312 = id22 * x5 * x145;
+    let pr83 = id22 * x145;
+    let x312 = x5 * pr83;
     let x313 = x154 * x198;
-    let x314 = x4 * x7 * x179;
-    let x315 = u7 * x4 * x6;
-    let x316 = u5 * x5 * x7;
+    let x314 = x179 * pr1;
+    let x315 = u7 * pr15;
+    let pr224 = x7 * pr13;
+    let x316 = pr224;
     let x317 = x5 * x175;
     let x318 = x155 * x195;
-    let x319 = x4 * x6 * x179;
+    let x319 = x179 * pr15;
     let x320 = x153 * x198;
     let x321 = x154 * x195;
     let x322 = ic22 * x119;
@@ -3299,55 +3567,69 @@ pub fn dynamics_jacobian(
     let x325 = x6 * x14;
     let x326 = x324 + x325;
     let x327 = x6.powi(2i32);
-    let x328 = if22 * x6 * x155;
+    let x328 = x6 * pr84;
     let x329 = u9 * x35;
     let x330 = ie33 * x154;
     let x331 = ie33 * x153;
     let x332 = if11 * x199;
-    let x333 = if22 * x153;
-    let x334 = u4 * x35 * x62;
-    let x335 = u4 * x34 * x62;
-    let x336 = id22 * x2 * x123;
-    let x337 = id22 * x306;
+    let x333 = pr185;
+    let pr0 = x35 * x62;
+    let x334 = u4 * pr0;
+    let pr2 = x34 * x62;
+    let x335 = u4 * pr2;
+    let pr181 = id22 * x123;
+    let x336 = x2 * pr181;
+    let pr182 = id22 * x306;
+    let x337 = pr182;
     let x338 = rr + x27;
     let x339 = rr + x27 - x81;
     let x340 = x3 * x339;
     let x341 = x25 + x70 + x340;
-    let x342 = d1 + x6 * x80;
+    let x342 = d1 + pr9;
     let x343 = x4 * x342;
     let x344 = x82 + x343;
     let x345 = x1 * x344;
     let x346 = rr + x27 - x28;
     let x347 = x3 * x346;
     let x348 = x25 + x347;
-    let x349 = x3 * x34 * x59;
+    let pr10 = x34 * x59;
+    let x349 = x3 * pr10;
     let x350 = x64 + x349;
-    let x351 = d4_lean * x59;
+    let pr91 = d4_lean * x59;
+    let x351 = pr91;
     let x352 = rr - x100 - x351;
     let x353 = x3 * x352;
     let x354 = l6 * x350;
     let x355 = x353 - x354;
-    let x356 = l6 * x34 * x62;
+    let x356 = l6 * pr2;
     let x357 = d4_lean * x62;
     let x358 = x97 - x356 - x357;
-    let x359 = rr * md * x0 * x3 + mc * (x55 + x0 * x3 * x51) + me * (x0 * x341 + x345)
+    let pr39 = rr * md;
+    let x359 = pr16 * pr39 + mc * (x55 + x51 * pr16) + me * (x0 * x341 + x345)
         + mf * (x230 + x0 * x348) + mg * (x0 * x355 + x1 * x358);
     let x360 = x5 * x342;
     let x361 = rr - x81 + x360;
-    let x362 = x3 * x7 * x80;
-    let x363 = x2 * x361;
+    let pr121 = x3 * pr5;
+    let x362 = pr121;
+    let pr206 = x2 * x361;
+    let x363 = pr206;
     let x364 = x362 - x363;
     let x365 = rr - x28 + x90;
-    let x366 = x2 * x365;
+    let pr207 = x2 * x365;
+    let x366 = pr207;
     let x367 = x89 - x366;
-    let x368 = l6 * x34 * x59;
+    let x368 = l6 * pr10;
     let x369 = rr - x100 - x351 - x368;
     let x370 = x2 * x369;
     let x371 = x111 + x370;
-    let x372 = mc * x51 + rr * md;
-    let x373 = me * x1 * x364 + mf * x1 * x367 - x1 * mg * x371 - x1 * x2 * x372;
+    let pr44 = mc * x51;
+    let x372 = pr44 + pr39;
+    let pr108 = me * x1;
+    let pr110 = mf * x367;
+    let pr93 = mg * x371;
+    let x373 = x364 * pr108 + x1 * pr110 - x1 * pr93 - x372 * pr51;
     let x374 = x81 - x360;
-    let x375 = d4_lean + l6 * x34;
+    let x375 = d4_lean + pr58;
     let x376 = x32 * x375;
     let x377 = x103 + x376;
     let x378 = x33 * x375;
@@ -3358,189 +3640,208 @@ pub fn dynamics_jacobian(
     let x383 = x5 * x377;
     let x384 = x4 * x379;
     let x385 = x383 + x384;
-    let x386 = me * (x0 * x374 - x1 * x3 * x344);
-    let x387 = x65 + x95 + x386 + mg * (x0 * x382 - x1 * x3 * x385);
-    let x388 = x3 * x5 * x7 * x80 - x2 * x6 * x80;
-    let x389 = d3 * mf * (x0 * x4 * x7 + x1 * x14);
+    let x386 = me * (x0 * x374 - x344 * pr17);
+    let x387 = x65 + x95 + x386 + mg * (x0 * x382 - x385 * pr17);
+    let pr119 = x2 * pr9;
+    let x388 = pr5 * pr19 - pr119;
+    let pr12 = d3 * mf;
+    let x389 = (x0 * pr1 + x1 * x14) * pr12;
     let x390 = me * (x83 - x1 * x388) + x389;
-    let x391 = x3 * x35 * x59;
+    let pr3 = x35 * x59;
+    let x391 = x3 * pr3;
     let x392 = x63 - x391;
-    let x393 = x1 * x392 + x0 * x35 * x62;
+    let x393 = x1 * x392 + x0 * pr0;
     let x394 = x0 * x344;
-    let x395 = rr * md * x1 * x3 - mc * (x56 - x1 * x3 * x51) - me * (x394 - x1 * x341)
+    let x395 = pr17 * pr39 - mc * (x56 - x51 * pr17) - me * (x394 - x1 * x341)
         - mf * (x226 - x1 * x348) - mg * (x0 * x358 - x1 * x355);
-    let x396 = x0 * x2 * x372 + x0 * mg * x371 - me * x0 * x364 - mf * x0 * x367;
-    let x397 = me * (x1 * x374 + x0 * x3 * x344);
-    let x398 = x66 + x96 + x397 + mg * (x1 * x382 + x0 * x3 * x385);
-    let x399 = d3 * mf * (x0 * x14 - x1 * x4 * x7);
+    let pr107 = me * x0;
+    let x396 = x372 * pr45 + x0 * pr93 - x364 * pr107 - x0 * pr110;
+    let x397 = me * (x1 * x374 + x344 * pr16);
+    let x398 = x66 + x96 + x397 + mg * (x1 * x382 + x385 * pr16);
+    let x399 = (x0 * x14 - x1 * pr1) * pr12;
     let x400 = x399 - me * (x84 + x0 * x388);
-    let x401 = x1 * x35 * x62 - x0 * x392;
+    let x401 = x1 * pr0 - x0 * x392;
     let x402 = x2 * x272;
     let x403 = x2 * x270;
-    let x404 = x3 * x35 - x2 * x34 * x59;
-    let x405 = x2 * ig11 * x62 - ig31 * x404;
-    let x406 = x3 * x34 + x2 * x35 * x59;
-    let x407 = x2 * ig31 * x62 - ig33 * x404;
+    let x404 = x3 * x35 - x2 * pr10;
+    let x405 = ig11 * pr22 - ig31 * x404;
+    let x406 = x3 * x34 + x2 * pr3;
+    let pr137 = ig31 * pr22;
+    let x407 = pr137 - ig33 * x404;
     let x408 = x62 * x405;
     let x409 = ie33 + if11;
-    let x410 = ig11 * x59 - ig31 * x34 * x62;
-    let x411 = ig33 * x34 * x62;
+    let x410 = ig11 * x59 - ig31 * pr2;
+    let x411 = ig33 * pr2;
     let x412 = x221 - x411;
     let x413 = ie22 - if11 + if22;
     let x414 = x5 * x94;
     let x415 = x3 * x49;
-    let x416 = u3 * (x18 - x415) - 2.0 * (u5 * x49);
+    let pr161 = u5 * x49;
+    let x416 = u3 * (x18 - x415) - 2.0 * pr161;
     let x417 = u4.powi(2i32) * x51;
-    let x418 = u3 * x3 * x416;
+    let x418 = x416 * pr4;
     let x419 = u5.powi(2i32) * x49;
     let x420 = x417 + x418 - x419;
-    let x421 = u4 * rr + u4 * x51;
+    let pr60 = u4 * rr;
+    let x421 = pr60 + u4 * x51;
     let x422 = u5.powi(2i32) * x46;
-    let x423 = u3 * (x50 + 2.0 * (u5 * x3 * x46) - u4 * x2 * x49 + x2 * x421) + x422;
-    let x424 = u4 * u5 * x46;
-    let x425 = u3 * x2 * x416;
+    let pr42 = u5 * x3;
+    let pr11 = u4 * x2;
+    let x423 = u3 * (x50 + 2.0 * (x46 * pr42) - x49 * pr11 + x2 * x421) + x422;
+    let x424 = u5 * pr102;
+    let x425 = x416 * pr6;
     let x426 = 2.0 * x424 - x425;
     let x427 = x3 * x420 - x2 * x426;
     let x428 = u4.powi(2i32);
     let x429 = u3.powi(2i32) + x428;
     let x430 = rr - x28 - x74 + x75 + x90;
     let x431 = u4 * x430;
-    let x432 = u7 * x80;
+    let pr77 = u7 * x80;
+    let x432 = pr77;
     let x433 = u5 * (x74 - x75);
-    let x434 = u5 * x4 * x79;
-    let x435 = u5 * x5 * x342;
-    let x436 = u7 * d3 + x432;
-    let x437 = x4 * x7 * x436;
+    let x434 = x79 * pr24;
+    let x435 = x342 * pr13;
+    let x436 = pr105 + x432;
+    let x437 = x436 * pr1;
     let x438 = u5 * x91;
     let x439 = x77 - x433 + u3 * (x25 + x70 - x71 + x347) - x434 + x435 + x437 - x438;
     let x440 = x279 - 2.0 * x284;
-    let x441 = u7 * x6 * x80;
+    let x441 = pr64;
     let x442 = u4 * (x431 + 2.0 * x441);
-    let x443 = u7.powi(2i32) * x6 * x80;
+    let x443 = u7.powi(2i32) * pr9;
     let x444 = u5.powi(2i32) * x342 + x443;
     let x445 = x5 * x444;
-    let x446 = u3 * x3 * x439;
-    let x447 = u5 * x4 * x440;
+    let x446 = x439 * pr4;
+    let x447 = x440 * pr24;
     let x448 = x442 + x445 + x446 - x447;
-    let x449 = u7 * x5;
+    let pr166 = u7 * x5;
+    let x449 = pr166;
     let x450 = u4 + x449;
-    let x451 = u5 * x4 * x6 - x7 * x450;
+    let pr164 = u5 * pr15;
+    let x451 = pr164 - x7 * x450;
     let x452 = x3 * x451;
     let x453 = u7 + x117;
-    let x454 = x2 * x6 * x453;
+    let x454 = x453 * pr57;
     let x455 = x452 + x454;
     let x456 = l3 * x455;
     let x457 = x23 + x67 + x68 + x93;
-    let x458 = u4 * x7 * x80;
-    let x459 = u5 * x5 * x79;
-    let x460 = u5 * x4 * x342;
+    let x458 = u4 * pr5;
+    let x459 = x79 * pr13;
+    let x460 = x342 * pr24;
     let x461 = x459 + x460;
     let x462 = x2 * x346;
-    let x463 = u4 * x2 * x346;
-    let x464 = u5 * x3 * x24;
+    let x463 = x346 * pr11;
+    let x464 = x24 * pr42;
     let x465 = d3 * x455;
-    let x466 = u7 * x14 * x80;
+    let x466 = x14 * pr77;
     let x467 = x4 * x444;
-    let x468 = u5 * x5 * x440;
+    let x468 = x440 * pr13;
     let x469 = u3
-        * (x456 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * x457 + u4 * x2 * x430
-            - u4 * x3 * x7 * x80 + x3 * x461 + x463 + x464 + x465 + x466) + x467 + x468;
+        * (x456 - l4 * (x4 * pr11 - x3 * pr13) + u3 * x457 + x430 * pr11 - pr5 * pr14
+            + x3 * x461 + x463 + x464 + x465 + x466) + x467 + x468;
     let x470 = u5 * x69;
     let x471 = u5 * x94;
-    let x472 = x5 * x7 * x436;
-    let x473 = u3 * x2 * x439;
-    let x474 = u7.powi(2i32) * x7 * x80;
+    let x472 = x436 * pr70;
+    let x473 = x439 * pr6;
+    let x474 = u7.powi(2i32) * pr5;
     let x475 = u4 * (x78 + x458 - x459 - x460 - x470 - x471 + x472);
     let x476 = x473 + x474 + x475;
     let x477 = x3 * x448 + x2 * x476;
-    let x478 = x38 - 2.0 * x39 - x280 + x438 - u3 * x348;
+    let pr101 = u3 * x348;
+    let x478 = x38 - 2.0 * x39 - x280 + x438 - pr101;
     let x479 = x76 - 2.0 * x87;
     let x480 = u4 * (2.0 * x86 + u4 * x365);
-    let x481 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x88;
+    let pr167 = u7.powi(2i32) * x6;
+    let x481 = d3 * pr167 + u5.powi(2i32) * x88;
     let x482 = x5 * x481;
-    let x483 = u3 * x3 * x478;
-    let x484 = u5 * x4 * x479;
+    let x483 = x478 * pr4;
+    let x484 = x479 * pr24;
     let x485 = x480 + x482 - x483 - x484;
-    let x486 = u4 * x2 * x365;
+    let x486 = x365 * pr11;
     let x487 = x85 + x282;
     let x488 = u7 * x14;
     let x489 = d3 * (x452 + x454 + x488);
     let x490 = x4 * x481;
-    let x491 = u5 * x5 * x479;
-    let x492 = u3
-        * (u4 * d3 * x3 * x7 - x463 - x464 - u3 * x94 - x486 - x3 * x487 - x489);
+    let x491 = x479 * pr13;
+    let x492 = u3 * (pr7 * pr14 - x463 - x464 - u3 * x94 - x486 - x3 * x487 - x489);
     let x493 = x490 + x491 - x492;
     let x494 = u4 + 2.0 * x449;
-    let x495 = u4 * (x85 + x282 + x471 - d3 * x7 * x494);
-    let x496 = u3 * x2 * x478;
+    let x495 = u4 * (x85 + x282 + x471 - x494 * pr7);
+    let x496 = x478 * pr6;
     let x497 = x92 - x495 - x496;
     let x498 = x3 * x485 + x2 * x497;
-    let x499 = u5 * d4_lean * x62;
-    let x500 = u5 * x59;
-    let x501 = u5 * x34 * x62;
-    let x502 = u9 * x35 * x59;
+    let pr104 = u5 * x62;
+    let x499 = d4_lean * pr104;
+    let pr162 = u5 * x59;
+    let x500 = pr162;
+    let x501 = u5 * pr2;
+    let x502 = u9 * pr3;
     let x503 = x501 - x502;
-    let x504 = u5 * l5 * x59;
+    let x504 = l5 * pr162;
     let x505 = l6 * x503;
-    let x506 = u5 * x4 * x110;
-    let x507 = u5 * x5 * x109;
+    let x506 = x110 * pr24;
+    let x507 = x109 * pr13;
     let x508 = x506 - x507;
-    let x509 = u5 * d4_lean * x59;
-    let x510 = u5 * x34 * x59;
-    let x511 = u9 * x35 * x62;
+    let x509 = u5 * pr91;
+    let x510 = u5 * pr10;
+    let x511 = u9 * pr0;
     let x512 = x510 + x511;
     let x513 = l6 * x512;
-    let x514 = u5 * l5 * x62;
-    let x515 = x3 * d4_lean * x59;
-    let x516 = u5 * x4 * x109;
-    let x517 = u5 * x5 * x110;
-    let x518 = u9 * l6 * x35 * x62;
+    let x514 = l5 * pr104;
+    let x515 = x3 * pr91;
+    let x516 = x109 * pr24;
+    let x517 = x110 * pr13;
+    let pr29 = l6 * pr0;
+    let x518 = u9 * pr29;
     let x519 = x509 + x513 + x514 - u3 * (x18 - x98 - x354 - x515) + x516 + x517 + x518;
     let x520 = u4 * x35;
     let x521 = u4 * (x499 - x504 + x505 + x506 - x507 - l6 * (x502 + x520));
-    let x522 = u3 * x2 * x519;
+    let x522 = x519 * pr6;
     let x523 = x112 - x521 + x522;
-    let x524 = u4 * x2 * x59 + u5 * x3 * x62;
+    let x524 = x59 * pr11 + u5 * pr31;
     let x525 = x3 * x503;
     let x526 = u4 * x404;
-    let x527 = u4 * x2 * x62 - u5 * x3 * x59;
+    let x527 = x62 * pr11 - x59 * pr42;
     let x528 = u4 * x369;
     let x529 = 2.0 * x107 - u5 * x110;
     let x530 = 2.0 * x106 + u5 * x109;
+    let pr130 = l6 * x392;
     let x531 = u3
-        * (u4 * rr * x2 + u4 * x3 * l6 * x35 - d4_lean * x524 - l5 * x527
-            - l6 * (x108 + x525 - x526) + u3 * x358 + u4 * x2 * x369 - x3 * x508
-            - u9 * l6 * x392);
-    let x532 = u5 * x4 * x529;
-    let x533 = u5 * x5 * x530;
-    let x534 = u9.powi(2i32) * l6 * x34 * x62;
+        * (rr * pr11 + pr14 * pr20 - d4_lean * x524 - l5 * x527
+            - l6 * (x108 + x525 - x526) + u3 * x358 + x369 * pr11 - x3 * x508
+            - u9 * pr130);
+    let x532 = x529 * pr24;
+    let x533 = x530 * pr13;
+    let pr237 = u9.powi(2i32) * l6;
+    let x534 = pr2 * pr237;
     let x535 = x531 + x532 + x533 - x534;
     let x536 = u4 * (2.0 * x105 - x528);
-    let x537 = u3 * x3 * x519;
-    let x538 = u5 * x5 * x529;
-    let x539 = u5 * x4 * x530;
-    let x540 = u9.powi(2i32) * l6 * x34 * x59;
+    let x537 = x519 * pr4;
+    let x538 = x529 * pr13;
+    let x539 = x530 * pr24;
+    let x540 = pr10 * pr237;
     let x541 = x536 + x537 - x538 + x539 + x540;
     let x542 = x3 * x541 + x2 * x523;
     let x543 = x3 * x127;
     let x544 = x124 - x543;
     let x545 = u4 + x121 - x122;
-    let x546 = u5 * x2;
+    let pr54 = u5 * x2;
+    let x546 = pr54;
     let x547 = x124 - x543 + x546;
-    let x548 = x3 * x5 * x545;
+    let x548 = x545 * pr19;
     let x549 = 2.0 * u5 + x114;
-    let x550 = x128 - u3 * (x4 * x547 - x548) - u4 * x5 * x549;
-    let x551 = x3 * x4 * x545;
-    let x552 = x129 - u3 * (x551 + x5 * x547) + u4 * x4 * x549;
+    let x550 = x128 - u3 * (x4 * x547 - x548) - x549 * pr35;
+    let x551 = x545 * pr8;
+    let x552 = x129 - u3 * (x551 + x5 * x547) + x549 * pr61;
     let x553 = ic11 * x550;
     let x554 = ic31 * x552;
-    let x555 = u3 * x2 * x545;
+    let x555 = x545 * pr6;
     let x556 = ic31 * x550;
     let x557 = ic33 * x552;
     let x558 = x146 - x543;
     let x559 = x146 - x543 + x546;
     let x560 = 2.0 * u5 + u6 + x114;
-    let x561 = x3 * x6 * x453;
+    let x561 = x453 * pr210;
     let x562 = x2 * x451;
     let x563 = x561 - x562;
     let x564 = x4 * x170;
@@ -3548,24 +3849,26 @@ pub fn dynamics_jacobian(
     let x566 = x5 * x170;
     let x567 = x167 - x566;
     let x568 = u5 * (2.0 * u7 + x115);
-    let x569 = u3 * x4 * x160 + u4 * x5 * x166 - x568;
+    let pr21 = u3 * x4;
+    let x569 = x160 * pr21 + x166 * pr35 - x568;
     let x570 = x10 * x565;
     let x571 = u7 * x4;
     let x572 = x167 - x566 + x571;
-    let x573 = x171 - u3 * (x561 - x562 + x570) + u4 * x7 * x572 + x6 * x569;
+    let pr76 = u4 * x7;
+    let x573 = x171 - u3 * (x561 - x562 + x570) + x572 * pr76 + x6 * x569;
     let x574 = u4 + x156 + x564;
     let x575 = x157 + x158 - x159 + x546;
     let x576 = u5 + x164 + x165;
-    let x577 = u5 * x170 + u3 * (x3 * x4 * x574 + x5 * x575) - u4 * x4 * x576;
+    let x577 = u5 * x170 + u3 * (x574 * pr8 + x5 * x575) - x576 * pr61;
     let x578 = ie31 * x577;
     let x579 = ie11 * x573;
     let x580 = x180 - x181 - x578 - x579;
-    let x581 = u5 * x4 * x7;
+    let x581 = u5 * pr1;
     let x582 = x6 * x450 + x581;
     let x583 = x2 * x582;
-    let x584 = x3 * x7 * x453;
+    let x584 = x453 * pr211;
     let x585 = x14 * x565;
-    let x586 = x172 + x7 * x569 + u3 * (x583 - x584 + x585) - u4 * x6 * x572;
+    let x586 = x172 + x7 * x569 + u3 * (x583 - x584 + x585) - x572 * pr62;
     let x587 = ie22 * x586;
     let x588 = x182 - x183 + x587;
     let x589 = ie33 * x577;
@@ -3574,72 +3877,74 @@ pub fn dynamics_jacobian(
     let x592 = x156 + x591;
     let x593 = x5 * x206;
     let x594 = x167 - x593;
-    let x595 = u3 * x4 * x201 + u4 * x5 * x204 - x568;
+    let x595 = x201 * pr21 + x204 * pr35 - x568;
     let x596 = x10 * x592;
     let x597 = x167 + x571 - x593;
     let x598 = if11
-        * (u7 * x199 - u3 * (x561 - x562 + x596) + u4 * x7 * x597 + x6 * x595
+        * (u7 * x199 - u3 * (x561 - x562 + x596) + x597 * pr76 + x6 * x595
             - x155 * x199);
     let x599 = x208 + x598;
     let x600 = x7 * x595;
     let x601 = x14 * x592;
     let x602 = u3 * (x583 - x584 + x601);
-    let x603 = u4 * x6 * x597;
+    let x603 = x597 * pr62;
     let x604 = x172 + x600 + x602 - x603;
     let x605 = u4 + x156 + x591;
     let x606 = x157 - x159 + x200 + x546;
     let x607 = u5 + x164 + x203;
     let x608 = if11
-        * (u5 * x206 + u3 * (x3 * x4 * x605 + x5 * x606) - u4 * x4 * x607 + x153 * x199);
+        * (u5 * x206 + u3 * (x605 * pr8 + x5 * x606) - x607 * pr61 + x153 * x199);
     let x609 = x2 * x503;
     let x610 = u4 * x350;
     let x611 = u3 * x406;
     let x612 = x213 - x334 + x611;
     let x613 = x214 + x335 + u3 * x404;
-    let x614 = x3 * x62 * x215 - x392 * x612 - x350 * x613;
-    let x615 = x34 * x62 * x613;
-    let x616 = x35 * x62 * x612;
+    let x614 = x215 * pr31 - x392 * x612 - x350 * x613;
+    let x615 = x613 * pr2;
+    let x616 = x612 * pr0;
     let x617 = x216 + x615 - x616;
-    let x618 = x35 * x59 * x612;
-    let x619 = x34 * x59 * x613;
+    let x618 = x612 * pr3;
+    let x619 = x613 * pr10;
     let x620 = x217 + x618 - x619;
     let x621 = x34 * x612 + x35 * x613;
-    let x622 = x35 * x612;
+    let pr248 = x35 * x612;
+    let x622 = pr248;
     let x623 = x34 * x613;
     let x624 = x622 - x623;
     let x625 = x33 * x215 + x32 * x624;
     let x626 = x32 * x215 - x33 * x624;
-    let x627 = x34 * x62 * x614;
+    let x627 = x614 * pr2;
     let x628 = x350 * x617;
-    let x629 = x34 * x59 * x621;
+    let x629 = x621 * pr10;
     let x630 = x33 * x625;
     let x631 = x32 * x626;
     let x632 = u9 + x630 + x631;
-    let x633 = u4 * (x510 + x511 + x35 * x620 + x629) + u9 * x612 - u5 * x34 * x632
+    let x633 = u4 * (x510 + x511 + x35 * x620 + x629) + u9 * x612 - x632 * pr63
         - u3 * (x218 - x609 + x610 + x627 + x628);
     let x634 = x62 * x617;
     let x635 = x251 + x634;
-    let x636 = u5 * x2 * x59;
+    let x636 = x59 * pr54;
     let x637 = x59 * x614;
     let x638 = x62 * x621;
     let x639 = x32 * x625;
     let x640 = x33 * x626;
-    let x641 = u3 * (x3 * x635 + x636 - x637) - u4 * (u5 * x62 + x638)
-        - u5 * (x639 - x640);
+    let x641 = u3 * (x3 * x635 + x636 - x637) - u4 * (pr104 + x638) - u5 * (x639 - x640);
     let x642 = x220 - ig33 * x613;
-    let x643 = ig31 * x633 - ig11 * x641 + x612 * x642 + ig22 * x612 * x613;
-    let x644 = u5 * x35 * x62;
-    let x645 = u9 * x34 * x59;
+    let pr134 = ig22 * x612;
+    let x643 = ig31 * x633 - ig11 * x641 + x612 * x642 + x613 * pr134;
+    let x644 = u5 * pr0;
+    let x645 = u9 * pr10;
     let x646 = x644 + x645;
     let x647 = x2 * x646;
-    let x648 = u5 * x35 * x59;
-    let x649 = u9 * x34 * x62;
+    let x648 = u5 * pr3;
+    let x649 = u9 * pr2;
     let x650 = x392 * x617;
-    let x651 = x35 * x62 * x614;
-    let x652 = x35 * x59 * x621;
-    let x653 = u4 * (x648 - x649 + x652 - x34 * x620) + u9 * x613 - u5 * x35 * x632
-        - u3 * (x3 * u9 * x35 - u4 * x392 - x647 - x650 + x651);
-    let x654 = ig31 * x613;
+    let x651 = x614 * pr0;
+    let x652 = x621 * pr3;
+    let x653 = u4 * (x648 - x649 + x652 - x34 * x620) + u9 * x613 - x632 * pr38
+        - u3 * (x35 * pr85 - u4 * x392 - x647 - x650 + x651);
+    let pr247 = ig31 * x613;
+    let x654 = pr247;
     let x655 = x219 - x654;
     let x656 = ig22 * x653;
     let x657 = x215 * x642;
@@ -3647,197 +3952,219 @@ pub fn dynamics_jacobian(
     let x659 = x656 - x657 - x658;
     let x660 = ig33 * x633;
     let x661 = ig31 * x641;
-    let x662 = ig22 * x215 * x612;
+    let x662 = x215 * pr134;
     let x663 = x612 * x655;
     let x664 = x660 - x661 + x662 - x663;
     let x665 = x62 * x643;
-    let x666 = x2 * x7 * x80;
+    let x666 = x2 * pr5;
     let x667 = x3 * x361 + x666;
-    let x668 = d3 * x2 * x7 + x3 * x365;
-    let x669 = x2 * l6 * x35 - x3 * x369;
+    let x668 = x2 * pr7 + x3 * x365;
+    let x669 = x2 * pr20 - x3 * x369;
     let x670 = x15 * ir0;
     let x671 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x670;
     let x672 = x3 * ir0;
-    let x673 = x6 * x15 * ir0;
-    let x674 = x10 * x15 * ir0;
+    let x673 = pr88 * ir0;
+    let pr227 = x10 * x15;
+    let x674 = pr227 * ir0;
     let x675 = x3 * x582;
-    let x676 = x2 * x7 * x453;
+    let x676 = x453 * pr46;
     let x677 = x675 + x676;
-    let x678 = x2 * x49;
+    let pr117 = x2 * x49;
+    let x678 = pr117;
     let x679 = x19 - x678;
-    let x680 = x2 * d4_lean * x59;
-    let x681 = l6 * x404;
+    let x680 = x2 * pr91;
+    let pr239 = l6 * x404;
+    let x681 = pr239;
     let x682 = x19 - x99 - x680 + x681;
     let x683 = x15.powi(2i32) * ir0;
     let x684 = lam_3 + lam_5;
     let x685 = lam_2 + lam_4;
-    let x686 = u3.powi(2i32) * x3 * x679;
-    let x687 = u4 * x3 * x49 + 2.0 * (u5 * x2 * x46) - x3 * x421;
-    let x688 = u3.powi(2i32) * x2 * x679;
+    let pr75 = u3.powi(2i32) * x3;
+    let x686 = x679 * pr75;
+    let pr253 = x46 * pr54;
+    let x687 = x49 * pr14 + 2.0 * pr253 - x3 * x421;
+    let pr74 = u3.powi(2i32) * x2;
+    let x688 = x679 * pr74;
     let x689 = x418 - x688;
     let x690 = x2 * (x417 - x419 + x688) + x3 * (2.0 * x424 + x686);
     let x691 = x26 + x72 + x73 - x462;
-    let x692 = u3.powi(2i32) * x3 * x691;
+    let x692 = x691 * pr75;
     let x693 = x473 - x692;
-    let x694 = u4 * x3 * x346;
-    let x695 = u5 * x2 * x24;
-    let x696 = l3 * x563 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) + u4 * x3 * x430
-        + u4 * x2 * x7 * x80 - x2 * x461 + x694 + d3 * x563 + u7 * x15 * x80 - x695;
-    let x697 = u3.powi(2i32) * x2 * x691;
+    let x694 = x346 * pr14;
+    let x695 = x24 * pr54;
+    let x696 = l3 * x563 - l4 * (u4 * pr8 + x2 * pr13) + x430 * pr14 + pr5 * pr11
+        - x2 * x461 + x694 + d3 * x563 + x15 * pr77 - x695;
+    let x697 = x691 * pr74;
     let x698 = x446 + x697;
     let x699 = x2 * (x442 + x445 - x447 - x697) - x3 * (x474 + x475 + x692);
     let x700 = x26 - x462;
-    let x701 = u3.powi(2i32) * x3 * x700;
+    let x701 = x700 * pr75;
     let x702 = x496 + x701;
-    let x703 = u4 * d3 * x2 * x7 + x694 - x695 + u4 * x3 * x365 - x2 * x487
+    let x703 = pr7 * pr11 + x694 - x695 + x365 * pr14 - x2 * x487
         + d3 * (x288 + x561 - x562);
-    let x704 = u3.powi(2i32) * x2 * x700;
+    let x704 = x700 * pr74;
     let x705 = x483 - x704;
     let x706 = x2 * (x480 + x482 - x484 - x704) - x3 * (x92 - x495 + x701);
-    let x707 = u3.powi(2i32) * x2 * x682;
+    let x707 = x682 * pr74;
     let x708 = x537 + x707;
-    let x709 = u5 * x2 * x62;
-    let x710 = u4 * rr * x3 - u4 * x2 * l6 * x35 - d4_lean * (u4 * x3 * x59 - x709)
-        - l5 * (u4 * x3 * x62 + x636) - l6 * (x218 - x609 + x610) + u4 * x3 * x369
-        + x2 * x508 - u9 * l6 * x406;
-    let x711 = u3.powi(2i32) * x3 * x682;
+    let x709 = u5 * pr22;
+    let pr59 = l6 * x406;
+    let x710 = rr * pr14 - pr11 * pr20 - d4_lean * (x59 * pr14 - x709)
+        - l5 * (x62 * pr14 + x636) - l6 * (x218 - x609 + x610) + x369 * pr14 + x2 * x508
+        - u9 * pr59;
+    let x711 = x682 * pr75;
     let x712 = x522 - x711;
     let x713 = x3 * (x112 - x521 + x711) - x2 * (x536 - x538 + x539 + x540 - x707);
-    let x714 = x1 * x3 * x372 + me * x1 * x667 + mf * x1 * x668 - x1 * mg * x669;
+    let pr175 = mf * x668;
+    let pr243 = mg * x669;
+    let x714 = x372 * pr17 + x667 * pr108 + x1 * pr175 - x1 * pr243;
     let x715 = mc * x46;
-    let x716 = me * x344;
-    let x717 = mf * x94;
+    let pr109 = me * x344;
+    let x716 = pr109;
+    let pr174 = mf * x94;
+    let x717 = pr174;
     let x718 = x715 + x716 + x717 + mg * x385;
-    let x719 = x2 * x5 * x7 * x80 + x3 * x6 * x80;
-    let x720 = me * x1 * x719 + d3 * mf * x1 * x15;
+    let x719 = pr5 * pr25 + x3 * pr9;
+    let pr231 = x15 * pr12;
+    let x720 = x719 * pr108 + x1 * pr231;
     let x721 = x26 + x72 - x2 * x339;
     let x722 = x681 + x2 * x352;
-    let x723 = rr * md * x2 + mc * x2 * x51 + mg * x722 - me * x721 - mf * x700;
-    let x724 = u3 * x3 * x46;
+    let pr244 = mg * x722;
+    let pr173 = me * x721;
+    let pr176 = mf * x700;
+    let x723 = x2 * pr39 + x2 * pr44 + pr244 - pr173 - pr176;
+    let x724 = x46 * pr4;
     let x725 = 2.0 * (u5 * x46) + x724;
-    let x726 = u4.powi(2i32) * x46 + x422 + u3 * x3 * x725;
-    let x727 = x419 + u3 * (u3 * x49 + 2.0 * (u4 * x2 * x46) + 2.0 * (u5 * x3 * x49));
-    let x728 = 2.0 * (u4 * u5 * x49) - u3 * x2 * x725;
+    let x726 = u4.powi(2i32) * x46 + x422 + x725 * pr4;
+    let pr98 = u3 * x49;
+    let x727 = x419 + u3 * (pr98 + 2.0 * (x46 * pr11) + 2.0 * (x49 * pr42));
+    let x728 = 2.0 * (u4 * pr161) - x725 * pr6;
     let x729 = x3 * x726 - x2 * x728;
     let x730 = x3 * x69;
-    let x731 = x3 * x94;
+    let pr26 = x3 * x94;
+    let x731 = pr26;
     let x732 = x78 - x459 - x460 - x470 - x471 + x472 - u3 * (x730 + x731);
-    let x733 = x467 + x468 + u4.powi(2i32) * x457 - u3 * x3 * x732;
-    let x734 = u5 * x5 * x6 + u7 * x4 * x7;
-    let x735 = u4 * x2 * x4 * x6 - x3 * x734;
+    let x733 = x467 + x468 + u4.powi(2i32) * x457 - x732 * pr4;
+    let x734 = x6 * pr13 + u7 * pr1;
+    let x735 = pr11 * pr15 - x3 * x734;
     let x736 = u4 * x24;
     let x737 = u5 * (x27 - x28);
     let x738 = d3 * x735;
     let x739 = x445 - x447
         - u3
-            * (l4 * (u4 * x2 * x5 + u5 * x3 * x4) + l3 * x735
-                + u3 * (x28 + x74 - x75 - x90) + x3 * (x434 - x435)
-                - x3 * (x737 + u7 * x4 * x7 * x80) + x738 + x2 * (u4 * x457 + x736));
-    let x740 = u4 * (x77 - x433 - x434 + x435 + x437 - x438) - u3 * x2 * x732;
+            * (l4 * (x5 * pr11 + u5 * pr8) + l3 * x735 + u3 * (x28 + x74 - x75 - x90)
+                + x3 * (x434 - x435) - x3 * (x737 + u7 * pr30) + x738
+                + x2 * (u4 * x457 + x736));
+    let x740 = u4 * (x77 - x433 - x434 + x435 + x437 - x438) - x732 * pr6;
     let x741 = x2 * x740 + x3 * x733;
-    let x742 = u3 * x3 * x94;
-    let x743 = x85 - 2.0 * (u7 * d3 * x5 * x7) + x282 + x471 + x742;
+    let x742 = x94 * pr4;
+    let x743 = x85 - 2.0 * (pr7 * pr166) + x282 + x471 + x742;
     let x744 = u4.powi(2i32) * x94;
-    let x745 = u3 * x3 * x743;
+    let x745 = x743 * pr4;
     let x746 = x490 + x491 + x744 + x745;
+    let pr100 = u3 * x91;
     let x747 = u3
-        * (u3 * x91 + x738 + x3 * (x38 - x280) - x3 * (x39 + x737)
+        * (pr100 + x738 + x3 * (x38 - x280) - x3 * (x39 + x737)
             + x2 * (u4 * x94 + x736));
     let x748 = x482 - x484 - x747;
-    let x749 = u3 * x2 * x743 - u4 * (x38 - 2.0 * x39 - x280 + x438);
+    let x749 = x743 * pr6 - u4 * (x38 - 2.0 * x39 - x280 + x438);
     let x750 = x3 * x746 + x2 * x749;
-    let x751 = x3 * d4_lean * x62;
+    let x751 = d4_lean * pr31;
     let x752 = x3 * (x97 - x356);
-    let x753 = x499 - x504 + x505 + x506 - x507 + u3 * (x751 - x752)
-        - u9 * l6 * x35 * x59;
-    let x754 = u4 * (x509 + x513 + x514 + x516 + x517 + x518) + u3 * x2 * x753;
+    let pr50 = l6 * pr3;
+    let x753 = x499 - x504 + x505 + x506 - x507 + u3 * (x751 - x752) - u9 * pr50;
+    let x754 = u4 * (x509 + x513 + x514 + x516 + x517 + x518) + x753 * pr6;
     let x755 = x100 + x351 + x368;
     let x756 = u3
-        * (d4_lean * x527 - l5 * x524 - l6 * (x3 * x512 - u4 * x2 * x34 * x62)
-            - u3 * x755 - x3 * (x516 + x517) - u4 * x2 * x358
-            - x3 * u9 * l6 * x35 * x62);
+        * (d4_lean * x527 - l5 * x524 - l6 * (x3 * x512 - pr2 * pr11) - u3 * x755
+            - x3 * (x516 + x517) - x358 * pr11 - pr29 * pr85);
     let x757 = x538 - x539 - x540 + x756;
     let x758 = u4.powi(2i32) * x358;
-    let x759 = u3 * x3 * x753;
+    let x759 = x753 * pr4;
     let x760 = x532 + x533 - x534 + x758 - x759;
     let x761 = x2 * x754 - x3 * x760;
-    let x762 = x715 + x716 + x717 + mg * x358;
-    let x763 = mc * (x56 + x1 * x3 * x49) + mf * (x226 + x1 * x3 * x91)
-        + me * (x394 + x1 * x3 * x374) + mg * (x1 * x3 * x382 + x0 * x385);
-    let x764 = d3 * mf * x7 * x53;
-    let x765 = me * x7 * (x1 * x3 * x4 * x80 + x0 * x5 * x80) + x764;
-    let x766 = x0 * x35 * x59 + x1 * x3 * x35 * x62;
-    let x767 = x66 + x96 + x397 + mg * (x1 * x755 + x0 * x3 * x358);
+    let pr242 = mg * x358;
+    let x762 = x715 + x716 + x717 + pr242;
+    let x763 = mc * (x56 + x49 * pr17) + mf * (x226 + x91 * pr17)
+        + me * (x394 + x374 * pr17) + mg * (x382 * pr17 + x0 * x385);
+    let pr66 = mf * pr7;
+    let x764 = x53 * pr66;
+    let pr28 = x5 * x80;
+    let pr172 = me * x7;
+    let x765 = (x80 * pr200 + x0 * pr28) * pr172 + x764;
+    let x766 = x0 * pr3 + pr0 * pr17;
+    let x767 = x66 + x96 + x397 + mg * (x1 * x755 + x358 * pr16);
     let x768 = x315 - x316;
-    let x769 = x283 + l3 * x768 + u3 * x228 - u5 * x5 * x7 * x80 + d3 * x768;
-    let x770 = x474 + u5.powi(2i32) * x7 * x80;
-    let x771 = u4 * (u4 * x5 * x7 * x80 + 2.0 * x284) + x5 * x770 - u3 * x3 * x769
-        - 2.0 * (u5 * u7 * x4 * x6 * x80);
+    let x769 = x283 + l3 * x768 + u3 * x228 - pr5 * pr13 + d3 * x768;
+    let x770 = x474 + u5.powi(2i32) * pr5;
+    let x771 = u4 * (pr5 * pr35 + 2.0 * x284) + x5 * x770 - x769 * pr4
+        - 2.0 * (pr24 * pr64);
+    let pr71 = x5 * pr5;
     let x772 = u3
-        * (u3 * x4 * x7 * x80 + u4 * x2 * x5 * x7 * x80 + u4 * x3 * x6 * x80 + d3 * x677
-            + l3 * x677 + u5 * x3 * x4 * x7 * x80 + u7 * x10 * x80) + x4 * x770
-        + 2.0 * (u5 * u7 * x5 * x6 * x80);
-    let x773 = u7 * x5 * x6;
+        * (u3 * pr30 + pr11 * pr71 + pr9 * pr14 + d3 * x677 + l3 * x677 + pr30 * pr42
+            + x10 * pr77) + x4 * x770 + 2.0 * (pr13 * pr64);
+    let x773 = u7 * pr33;
     let x774 = x581 + x773;
-    let x775 = x443
-        + u4
-            * (u4 * x6 * x80 + u7 * x5 * x6 * x80 + l3 * x774 + d3 * x774
-                + u5 * x4 * x7 * x80) + u3 * x2 * x769;
+    let x775 = x443 + u4 * (u4 * pr9 + x5 * pr64 + l3 * x774 + d3 * x774 + u5 * pr30)
+        + x769 * pr6;
     let x776 = x3 * x771 - x2 * x775;
     let x777 = x231 + 2.0 * x315 - 2.0 * x316;
     let x778 = d3
         * (x7 * (x5 * (x428 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
-            - 2.0 * (u5 * u7 * x4 * x6));
-    let x779 = u3 * d3 * x3 * x777;
+            - 2.0 * (u7 * pr164));
+    let pr171 = d3 * x777;
+    let x779 = pr4 * pr171;
     let x780 = x778 - x779;
-    let x781 = u5 * x3;
+    let x781 = pr42;
     let x782 = u7 * x10;
     let x783 = d3
-        * (u3 * (x675 + x676 + x4 * x7 * (u3 + x781) + x782) + u5 * (x581 + 2.0 * x773)
-            + u7.powi(2i32) * x4 * x7) + u3 * u4 * d3 * x15;
-    let x784 = d3 * (u4 * (2.0 * x581 + x6 * x494) + u7.powi(2i32) * x6);
-    let x785 = u3 * d3 * x2 * x777;
+        * (u3 * (x675 + x676 + (u3 + x781) * pr1 + x782) + u5 * (x581 + 2.0 * x773)
+            + u7.powi(2i32) * pr1) + u4 * d3 * pr143;
+    let x784 = d3 * (u4 * (2.0 * x581 + x6 * x494) + pr167);
+    let x785 = pr6 * pr171;
     let x786 = x784 + x785;
     let x787 = x3 * x780 - x2 * x786;
-    let x788 = x764 + me * x7 * x53 * x80;
-    let x789 = x666 + x3 * x5 * x6 * x80;
-    let x790 = me * (x0 * x4 * x6 * x80 - x1 * x789)
-        + d3 * mf * (x0 * x4 * x6 - x1 * x10);
+    let pr81 = me * pr5;
+    let x788 = x764 + x53 * pr81;
+    let x789 = x666 + pr9 * pr19;
+    let pr190 = x0 * x4;
+    let x790 = me * (pr9 * pr190 - x1 * x789) + (x0 * pr15 - x1 * x10) * pr12;
     let x791 = x399 - me * (x84 - x0 * x228);
-    let x792 = u3 * x392;
-    let x793 = u5 * l6 * x35 * x59 + l6 * (x648 - 2.0 * x649 - x792);
+    let pr152 = u3 * x392;
+    let x792 = pr152;
+    let x793 = u5 * pr50 + l6 * (x648 - 2.0 * x649 - x792);
     let x794 = u4 * x34;
-    let x795 = u9.powi(2i32) * l6 * x34
-        + u4 * (u5 * l6 * x35 * x62 + l6 * (x644 + 2.0 * x645 + x794)) - u3 * x2 * x793;
+    let x795 = u9.powi(2i32) * pr58 + u4 * (u5 * pr29 + l6 * (x644 + 2.0 * x645 + x794))
+        - x793 * pr6;
     let x796 = u4 * x406;
     let x797 = x3 * x646;
-    let x798 = 2.0 * (u9 * x32 * x34) + u5 * x33 * x35;
-    let x799 = 2.0 * (u9 * x33 * x34) - u5 * x32 * x35;
+    let x798 = 2.0 * (x34 * pr235) + x33 * pr38;
+    let x799 = 2.0 * (x34 * pr236) - x32 * pr38;
     let x800 = u9 * x350;
-    let x801 = u3
-        * (u4 * l6 * x406 + u5 * x3 * l6 * x35 * x62
-            + l6 * (x229 + x796 + x797 + x800 + u3 * x35 * x62)) + u5 * x4 * l6 * x798
-        + u5 * x5 * l6 * x799 + u9.powi(2i32) * l6 * x35 * x62;
-    let x802 = u4 * x35 * x59;
-    let x803 = l6 * (u4 * (2.0 * x329 + x802) + u9.powi(2i32) * x35 * x59)
-        + u3 * x3 * x793 + u5 * x5 * l6 * x798 - u5 * x4 * l6 * x799;
+    let pr73 = u3 * pr0;
+    let pr240 = l6 * x798;
+    let pr241 = l6 * x799;
+    let x801 = u3 * (u4 * pr59 + pr29 * pr42 + l6 * (x229 + x796 + x797 + x800 + pr73))
+        + pr24 * pr240 + pr13 * pr241 + u9.powi(2i32) * pr29;
+    let x802 = u4 * pr3;
+    let x803 = l6 * (u4 * (2.0 * x329 + x802) + u9.powi(2i32) * pr3) + x793 * pr4
+        + pr13 * pr240 - pr24 * pr241;
     let x804 = x2 * x795 - x3 * x803;
-    let x805 = x0 * l6 * x35 * x59 + x1 * x3 * l6 * x35 * x62;
-    let x806 = x1 * x350 - x0 * x34 * x62;
-    let x807 = x0 * x3 * x372 + me * x0 * x667 + mf * x0 * x668 - x0 * mg * x669;
-    let x808 = me * x0 * x719 + d3 * mf * x0 * x15;
-    let x809 = x65 + x95 + x386 + mg * (x0 * x755 - x1 * x3 * x358);
-    let x810 = mc * (x55 - x0 * x3 * x49) + mf * (x230 - x0 * x3 * x91)
-        + me * (x345 - x0 * x3 * x374) - mg * (x0 * x3 * x382 - x1 * x385);
-    let x811 = d3 * mf * x7 * x54;
-    let x812 = me * x7 * (x1 * x5 * x80 - x0 * x3 * x4 * x80) + x811;
-    let x813 = x1 * x35 * x59 - x0 * x3 * x35 * x62;
+    let x805 = x0 * pr50 + pr17 * pr29;
+    let x806 = x1 * x350 - x0 * pr2;
+    let x807 = x372 * pr16 + x667 * pr107 + x0 * pr175 - x0 * pr243;
+    let x808 = x719 * pr107 + x0 * pr231;
+    let x809 = x65 + x95 + x386 + mg * (x0 * x755 - x358 * pr17);
+    let x810 = mc * (x55 - x49 * pr16) + mf * (x230 - x91 * pr16)
+        + me * (x345 - x374 * pr16) - mg * (x382 * pr16 - x1 * x385);
+    let x811 = x54 * pr66;
+    let x812 = (x1 * pr28 - x80 * pr194) * pr172 + x811;
+    let x813 = x1 * pr3 - pr0 * pr16;
     let x814 = x389 + me * (x83 + x1 * x228);
-    let x815 = x811 + me * x7 * x54 * x80;
-    let x816 = me * (x1 * x4 * x6 * x80 + x0 * x789)
-        + d3 * mf * (x1 * x4 * x6 + x0 * x10);
-    let x817 = x1 * l6 * x35 * x59 - x0 * x3 * l6 * x35 * x62;
-    let x818 = x0 * x350 + x1 * x34 * x62;
+    let x815 = x811 + x54 * pr81;
+    let x816 = me * (pr9 * pr196 + x0 * x789) + (x1 * pr15 + x0 * x10) * pr12;
+    let x817 = x1 * pr50 - pr16 * pr29;
+    let x818 = x0 * x350 + x1 * pr2;
     let x819 = x46 * x426;
     let x820 = x46 * (x425 + x686);
     let x821 = x344 * x693;
@@ -3847,134 +4174,164 @@ pub fn dynamics_jacobian(
     let x825 = x358 * x523;
     let x826 = x2 * x127;
     let x827 = u3 - x3 * x120 - x826;
-    let x828 = x2 * x5 * x123;
+    let x828 = x123 * pr25;
     let x829 = x828 - x4 * x827;
-    let x830 = x2 * x4 * x123;
+    let x830 = x123 * pr18;
     let x831 = x5 * x827 + x830;
-    let x832 = x2 * x119;
-    let x833 = u3 * (x2 * x135 - ic22 * (x832 - x3 * x4 * x120));
+    let pr204 = x2 * x119;
+    let x832 = pr204;
+    let x833 = u3 * (x2 * x135 - ic22 * (x832 - x120 * pr8));
     let x834 = u3 * ic11 * x829;
-    let x835 = u3 * ic31 * x831;
-    let x836 = u3 * x3 * x120 * x272;
+    let pr141 = u3 * ic31;
+    let x835 = x831 * pr141;
+    let pr256 = x120 * pr4;
+    let x836 = x272 * pr256;
     let x837 = ic22 * x123;
     let x838 = x4 * x132;
     let x839 = x5 * x135;
     let x840 = x837 + x838 + x839;
-    let x841 = u3 * x3 * x119 * x270;
-    let x842 = u3 * x3 * x118 * x272;
-    let x843 = x2 * x118;
+    let x841 = x119 * x270 * pr4;
+    let x842 = x118 * x272 * pr4;
+    let pr203 = x2 * x118;
+    let x843 = pr203;
     let x844 = u3 - x3 * x145 - x826;
-    let x845 = x832 - x3 * x4 * x145;
+    let x845 = x832 - x145 * pr8;
     let x846 = u3 * (id11 * x845 - id22 * x845);
-    let x847 = u3 * id11 * (x828 - x4 * x844);
-    let x848 = x843 - x3 * x5 * x145;
+    let pr142 = u3 * id11;
+    let x847 = (x828 - x4 * x844) * pr142;
+    let x848 = x843 - x145 * pr19;
     let x849 = x6 * x10;
     let x850 = x7 * x14;
     let x851 = x20 - x849 + x850;
     let x852 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
     let x853 = x849 - x850;
-    let x854 = x5 * x853 + x3 * x4.powi(2i32);
+    let pr69 = x3 * x4.powi(2i32);
+    let x854 = x5 * x853 + pr69;
     let x855 = x161 + x162 + x163 - x781 - x852;
-    let x856 = u3 * x4 * x10 * x851;
-    let x857 = u4 * (u3 * x7 * x854 - u3 * x5 * x6 * x326);
-    let x858 = u3 * (x452 + x454 - x488 + x4 * x6 * x855 - x11 * x565 - x856) + x857;
-    let x859 = u3 * x3 * x4 * x851;
-    let x860 = u3 * u4 * x4 * x326;
+    let pr261 = x851 * pr21;
+    let x856 = x10 * pr261;
+    let pr154 = u3 * x854;
+    let pr147 = u3 * x326;
+    let x857 = u4 * (x7 * pr154 - pr33 * pr147);
+    let x858 = u3 * (x452 + x454 - x488 + x855 * pr15 - x11 * x565 - x856) + x857;
+    let pr217 = x4 * x851;
+    let x859 = pr4 * pr217;
+    let pr258 = x326 * pr21;
+    let x860 = u4 * pr258;
     let x861 = u3 * u5 * x853;
     let x862 = u3 * (x4 * (x2 * x574 - x859) - x5 * (x161 + x162 + x163 + x781 - x852))
         - x860 + x861;
     let x863 = x14 * x155;
-    let x864 = u3 * (x14 * x179 - ie22 * (x863 - x3 * x4 * x154));
+    let x864 = u3 * (x14 * x179 - ie22 * (x863 - x154 * pr8));
     let x865 = ie11 * x858;
     let x866 = ie31 * x862;
-    let x867 = u3 * x154 * x237;
-    let x868 = u3 * x4 * x14 * x851;
-    let x869 = u4 * (u3 * x5 * x7 * x326 + u3 * x6 * x854);
-    let x870 = u3 * (x3 * x4 * x175 + x10 * x179);
+    let pr146 = u3 * x154;
+    let x867 = x237 * pr146;
+    let x868 = x14 * pr261;
+    let x869 = u4 * (pr70 * pr147 + x6 * pr154);
+    let x870 = u3 * (x175 * pr8 + x10 * x179);
     let x871 = ie22
-        * (u3 * (x675 + x676 - x782 + x4 * x7 * x855 + x15 * x565 + x868) - x869);
+        * (u3 * (x675 + x676 - x782 + x855 * pr1 + x15 * x565 + x868) - x869);
     let x872 = u3 * x155 * x234;
     let x873 = u3 * x153 * x237;
     let x874 = ie22 * (x254 + x255);
     let x875 = x14 * x175;
     let x876 = ie31 * x858;
     let x877 = ie33 * x862;
-    let x878 = u3 * x154 * x234;
+    let x878 = x234 * pr146;
     let x879 = x161 + x163 + x202 - x781 - x852;
-    let x880 = x863 - x3 * x4 * x199;
+    let x880 = x863 - x199 * pr8;
     let x881 = u3 * (if11 * x880 - if22 * x880);
     let x882 = if11
-        * (x857 + u3 * (x452 + x454 - x488 - x856 + x4 * x6 * x879 - x11 * x592));
-    let x883 = u3 * (x675 + x676 - x782 + x868 + x4 * x7 * x879 + x15 * x592);
+        * (x857 + u3 * (x452 + x454 - x488 - x856 + x879 * pr15 - x11 * x592));
+    let x883 = u3 * (x675 + x676 - x782 + x868 + x879 * pr1 + x15 * x592);
     let x884 = x869 - x883;
     let x885 = if11 * x263;
     let x886 = if22 * x263;
     let x887 = if11
         * (x860 - x861
             + u3 * (x4 * (x859 - x2 * x605) + x5 * (x161 + x163 + x202 + x781 - x852)));
-    let x888 = x2 * x62 * x215 + x406 * x612 + x404 * x613
+    let x888 = x215 * pr22 + x406 * x612 + x404 * x613
         - u3 * (x392.powi(2i32) + x3.powi(2i32) * x62.powi(2i32) + x350.powi(2i32));
-    let x889 = x3 * x59 * x62 + x35 * x62 * x392 - x34 * x62 * x350;
-    let x890 = x3 * x62.powi(2i32) - x35 * x59 * x392 + x34 * x59 * x350;
+    let pr259 = x392 * pr0;
+    let x889 = x59 * pr31 + pr259 - x350 * pr2;
+    let pr87 = x3 * x62.powi(2i32);
+    let x890 = pr87 - x392 * pr3 + x350 * pr10;
     let x891 = x34 * x392;
     let x892 = x35 * x350;
     let x893 = x891 + x892;
     let x894 = x35 * x392 - x34 * x350;
-    let x895 = x3 * x33 * x62 - x32 * x894;
-    let x896 = x33 * x894 + x3 * x32 * x62;
+    let x895 = x33 * pr31 - x32 * x894;
+    let x896 = x33 * x894 + x32 * pr31;
     let x897 = u9 * x392;
-    let x898 = u3 * x33 * x895 + u3 * x32 * x896;
+    let pr145 = u3 * x33;
+    let pr144 = u3 * x32;
+    let x898 = x895 * pr145 + x896 * pr144;
+    let pr155 = u3 * x890;
+    let pr156 = u3 * x893;
     let x899 = u3
-        * (x108 + x525 - x526 - x897 - u3 * x350 * x889 + x34 * x62 * x888 - x404 * x617)
-        + u4 * (u3 * x35 * x890 - u3 * x34 * x59 * x893) - u5 * x34 * x898;
-    let x900 = u3 * (x2 * x635 - x59 * x888 - x3 * (x500 + u3 * x62 * x889))
-        + u5 * (u3 * x32 * x895 - u3 * x33 * x896) - u3 * u4 * x62 * x893;
-    let x901 = x3 * ig31 * x62 + ig33 * x350;
+        * (x108 + x525 - x526 - x897 - u3 * x350 * x889 + x888 * pr2 - x404 * x617)
+        + u4 * (x35 * pr155 - pr10 * pr156) - x898 * pr63;
+    let pr99 = u3 * x62;
+    let x900 = u3 * (x2 * x635 - x59 * x888 - x3 * (x500 + x889 * pr99))
+        + u5 * (x895 * pr144 - x896 * pr145) - u4 * x893 * pr99;
+    let x901 = ig31 * pr31 + ig33 * x350;
     let x902 = ig31 * x899;
     let x903 = ig11 * x900;
-    let x904 = u3 * x612 * x901;
+    let pr153 = u3 * x612;
+    let x904 = x901 * pr153;
     let x905 = u3 * (x392 * x642 + ig22 * (x350 * x612 + x392 * x613));
     let x906 = x902 + x903 + x904 - x905;
     let x907 = ig31 * x350;
     let x908 = x238 + x907;
-    let x909 = u3 * (x350 * x655 - x3 * x62 * x642)
+    let x909 = u3 * (x350 * x655 - x642 * pr31)
         + ig22
-            * (u3
-                * (x229 + x796 + x797 - x800 + x406 * x617 + u3 * x392 * x889
-                    + x35 * x62 * x888) - u4 * (u3 * x35 * x59 * x893 + u3 * x34 * x890)
-                - u5 * x35 * x898) - u3 * x215 * x901 - u3 * x613 * x908;
-    let x910 = u3 * (x392 * x655 - ig22 * (x215 * x392 - x3 * x62 * x612)) + ig33 * x899
-        + ig31 * x900 - u3 * x612 * x908;
+            * (u3 * (x229 + x796 + x797 - x800 + x406 * x617 + x889 * pr152 + x888 * pr0)
+                - u4 * (pr3 * pr156 + x34 * pr155) - x898 * pr38) - u3 * x215 * x901
+        - u3 * x613 * x908;
+    let x910 = u3 * (x392 * x655 - ig22 * (x215 * x392 - x612 * pr31)) + ig33 * x899
+        + ig31 * x900 - x908 * pr153;
     let x911 = x235 - x236 + x3 * x272;
     let x912 = ie22 * x14 + if22 * x14;
-    let x913 = mc * x3 * x46 * x51
+    let pr52 = x3 * x46;
+    let pr27 = x3 * x344;
+    let pr68 = x2 * x344;
+    let pr67 = x2 * x94;
+    let pr32 = x3 * x358;
+    let pr47 = x2 * x358;
+    let x913 = pr44 * pr52
         + x4 * (x3 * x270 + if11 * (x20 - x849) + x7 * x912 - x6 * x234)
-        + me * (x3 * x344 * x361 + x2 * x7 * x80 * x344)
-        + mf * (x3 * x94 * x365 + d3 * x2 * x7 * x94)
-        + mg * (x3 * x358 * x369 - x2 * l6 * x35 * x358) + x59 * x908
-        + ig22 * x35 * x62 * x392 - x34 * x62 * x901 - x5 * x911;
+        + me * (x361 * pr27 + pr5 * pr68) + mf * (x365 * pr26 + pr7 * pr67)
+        + mg * (x369 * pr32 - pr20 * pr47) + x59 * x908 + ig22 * pr259 - x901 * pr2
+        - x5 * x911;
+    let pr133 = ig22 * x34;
     let x914 = x2 * (ic22 + id22) + x6 * x912 + x7 * (x232 - x233 + if11 * x10)
-        + mc * (x2 * x46.powi(2i32) - x2 * x49 * x51)
+        + mc * (x2 * x46.powi(2i32) - x51 * pr117)
         + me * (x2 * x344.powi(2i32) + x374 * x721)
-        + mf * (x2 * x94.powi(2i32) + x91 * x700) + ig22 * x34 * x392 + x35 * x901
-        - mg * (x382 * x722 - x2 * x358 * x385);
-    let x915 = x3 * x6 * x94;
-    let x916 = x235
-        - me * (x3 * x6 * x80 * x344 + x7 * (x2 * x5 * x80 * x344 + x4 * x80 * x721))
-        - d3 * mf * (x915 + x7 * (x2 * x5 * x94 + x4 * x700)) - x3 * x4 * x409;
-    let x917 = x238 + x907
-        - l6 * mg * (x2 * x35 * x59 * x358 + x3 * x34 * x358 - x35 * x62 * x722);
+        + mf * (x2 * x94.powi(2i32) + x91 * x700) + x392 * pr133 + x35 * x901
+        - mg * (x382 * x722 - x385 * pr47);
+    let x915 = x6 * pr26;
+    let pr138 = x80 * x344;
+    let pr36 = x4 * x80;
+    let x916 = x235 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x721 * pr36))
+        - (x915 + x7 * (x94 * pr25 + x4 * x700)) * pr12 - x409 * pr8;
+    let pr23 = l6 * mg;
+    let x917 = x238 + x907 - (pr3 * pr47 + x34 * pr32 - x722 * pr0) * pr23;
     let x918 = x14.powi(2i32) * ir0;
-    let x919 = x14.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32);
+    let pr230 = x14.powi(2i32) * x15.powi(2i32);
+    let x919 = pr230 * ir0.powi(3i32);
     let x920 = x14 * ir0;
-    let x921 = x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let pr127 = x14 * x15.powi(2i32);
+    let x921 = pr127 * ir0.powi(3i32);
     let x922 = x920 + x921;
-    let x923 = u3 * ic31 * x829 - u3 * ic33 * x831 + u3 * x3 * x120 * x270
-        - u3 * (x2 * x132 + ic22 * (x843 - x3 * x5 * x120))
-        - u3 * (id22 * x848 - id11 * x848) - u3 * id11 * (x830 + x5 * x844)
+    let x923 = x829 * pr141 - u3 * ic33 * x831 + x270 * pr256
+        - u3 * (x2 * x132 + ic22 * (x843 - x120 * pr19))
+        - u3 * (id22 * x848 - id11 * x848) - (x830 + x5 * x844) * pr142
         + u3 * (x874 - x875) + x876 - x877 - x878 - u3 * (x885 - x886) + x887;
-    let x924 = id22 * x123;
-    let x925 = x924 + 2.0 * (u4 * rr.powi(2i32) * md);
+    let x924 = pr181;
+    let pr79 = rr.powi(2i32) * md;
+    let pr159 = u4 * pr79;
+    let x925 = x924 + 2.0 * pr159;
     let x926 = x49 * x420;
     let x927 = x46 * x726;
     let x928 = x374 * x448;
@@ -3989,33 +4346,35 @@ pub fn dynamics_jacobian(
     let x937 = x5 * x935 - x936;
     let x938 = x4 * x935;
     let x939 = x3 * (x156 + x938);
-    let x940 = x6 * x10 * x119;
-    let x941 = x7 * x14 * x119;
+    let pr48 = x6 * x119;
+    let x940 = x10 * pr48;
+    let pr53 = x7 * x119;
+    let x941 = x14 * pr53;
     let x942 = x5 * x934;
-    let x943 = x129 - u3 * x5 * x160
+    let pr97 = u3 * x5;
+    let x943 = x129 - x160 * pr97
         + x4 * (u3 * (x939 - x940 + x941 - x3 * x565) + u4 * x576);
     let x944 = x449 + x938 + x942;
-    let x945 = u7 * x7 * x119;
-    let x946 = u3 * (x248 + x933 - x10 * x937) + u4 * x7 * x944 - x945 - x6 * x943;
+    let x945 = u7 * pr53;
+    let x946 = u3 * (x248 + x933 - x10 * x937) + x944 * pr76 - x945 - x6 * x943;
     let x947 = x128
         - u3 * (x4 * x575 + x5 * (x939 - x940 + x941) - x3 * (x4 * x937 + x5 * x574))
-        - u4 * x5 * x576;
-    let x948 = ie33 * x118 + ie31 * x6 * x119;
-    let x949 = x7 * x119 * x155;
+        - x576 * pr35;
+    let x948 = ie33 * x118 + ie31 * pr48;
+    let x949 = x155 * pr53;
     let x950 = ie11 * x946;
-    let x951 = x7 * x119 * x179;
+    let x951 = x179 * pr53;
     let x952 = x154 * x948;
     let x953 = ie31 * x947;
     let x954 = ie22 * (x949 - x118 * x154);
     let x955 = x2 * x768;
-    let x956 = u7 * x6 * x119;
-    let x957 = ie31 * x118 + ie11 * x6 * x119;
-    let x958 = ie22
-        * (u3 * (x249 - x955 + x14 * x937) + x956 - u4 * x6 * x944 - x7 * x943);
+    let x956 = u7 * pr48;
+    let x957 = ie31 * x118 + ie11 * pr48;
+    let x958 = ie22 * (u3 * (x249 - x955 + x14 * x937) + x956 - x944 * pr62 - x7 * x943);
     let x959 = x155 * x957;
-    let x960 = x6 * x119 * x179;
+    let x960 = x179 * pr48;
     let x961 = x153 * x948;
-    let x962 = x7 * x119 * x153;
+    let x962 = x153 * pr53;
     let x963 = ie31 * x946;
     let x964 = x154 * x957;
     let x965 = ie33 * x947;
@@ -4023,38 +4382,37 @@ pub fn dynamics_jacobian(
     let x967 = x936 - x5 * x966;
     let x968 = x4 * x966;
     let x969 = x3 * (x156 + x968);
-    let x970 = x129 - u3 * x5 * x201
+    let x970 = x129 - x201 * pr97
         - x4 * (u3 * (x940 - x941 - x969 + x3 * x592) - u4 * x607);
     let x971 = x449 + x942 + x968;
     let x972 = x118 * x199;
     let x973 = if11
-        * (x945 - x949 - u3 * (x248 + x933 + x10 * x967) - u4 * x7 * x971 + x6 * x970
+        * (x945 - x949 - u3 * (x248 + x933 + x10 * x967) - x971 * pr76 + x6 * x970
             + x972);
     let x974 = if22 * (x949 - x972);
-    let x975 = x956 + u3 * (x249 - x955 - x14 * x967) - u4 * x6 * x971 - x7 * x970;
+    let x975 = x956 + u3 * (x249 - x955 - x14 * x967) - x971 * pr62 - x7 * x970;
     let x976 = u3
         * (x3 * (x4 * x967 - x5 * x605) + x4 * x606 - x5 * (x940 - x941 - x969));
-    let x977 = u4 * x5 * x607;
-    let x978 = x6 * x119 * x199;
-    let x979 = u3 * x2 * x35 * x62;
+    let x977 = x607 * pr35;
+    let x978 = x199 * pr48;
+    let x979 = pr0 * pr6;
     let x980 = x802 + x979;
-    let x981 = u4 * x34 * x59;
-    let x982 = x981 + u3 * x2 * x34 * x62;
+    let x981 = u4 * pr10;
+    let x982 = x981 + pr2 * pr6;
     let x983 = x3 * (x216 + x253 + x615 - x616);
     let x984 = x392 * x980;
     let x985 = x350 * x982;
-    let x986 = x217 - x59 * x252 + x618 - x619 - x35 * x62 * x980 - x34 * x62 * x982;
-    let x987 = x216 + x253 + x615 - x616 - x35 * x59 * x980 - x34 * x59 * x982;
+    let x986 = x217 - x59 * x252 + x618 - x619 - x980 * pr0 - x982 * pr2;
+    let x987 = x216 + x253 + x615 - x616 - x980 * pr3 - x982 * pr10;
     let x988 = x34 * x980 - x35 * x982;
     let x989 = x35 * x980 + x34 * x982;
     let x990 = x33 * x252 - x32 * x989;
     let x991 = x32 * x252 + x33 * x989;
     let x992 = x983 + x984 - x985 - x3 * x617;
     let x993 = x33 * x990 + x32 * x991;
-    let x994 = u3
-        * (x2 * x512 + u4 * x3 * x34 * x62 + x350 * x986 - x34 * x59 * x614
-            - x34 * x62 * x992) - u9 * x980 - u5 * x34 * x993
-        - u4 * (x501 - x502 - x35 * x987 + x34 * x62 * x621 + x34 * x59 * x988);
+    let x994 = u3 * (x2 * x512 + pr2 * pr14 + x350 * x986 - x614 * pr10 - x992 * pr2)
+        - u9 * x980 - x993 * pr63
+        - u4 * (x501 - x502 - x35 * x987 + x621 * pr2 + x988 * pr10);
     let x995 = u4 * (x500 + x59 * x621 - x62 * x988) + u5 * (x32 * x990 - x33 * x991)
         + u3
             * (x709 - x3 * (x212 - x62 * x986 + x59 * x617) + x59 * (x983 + x984 - x985)
@@ -4068,53 +4426,51 @@ pub fn dynamics_jacobian(
     let x1002 = x997 + x998 + x999 - x1000 - x1001;
     let x1003 = ig11 * x252 - ig31 * x982;
     let x1004 = ig22
-        * (u3
-            * (x2 * (x648 - x649) + u4 * x3 * x35 * x62 - x392 * x986 - x35 * x59 * x614
-                - x35 * x62 * x992) + u9 * x982 - u5 * x35 * x993
-            - u4 * (x644 + x645 + x34 * x987 + x35 * x62 * x621 + x35 * x59 * x988))
-        - x252 * x642 - x215 * x996 - x655 * x982 - x613 * x1003;
+        * (u3 * (x2 * (x648 - x649) + pr0 * pr14 - x392 * x986 - x614 * pr3 - x992 * pr0)
+            + u9 * x982 - x993 * pr38
+            - u4 * (x644 + x645 + x34 * x987 + x621 * pr0 + x988 * pr3)) - x252 * x642
+        - x215 * x996 - x655 * x982 - x613 * x1003;
     let x1005 = ig22 * (x252 * x612 - x215 * x980) + ig33 * x994 - x612 * x1003
         + ig31 * x995 + x655 * x980;
     let x1006 = x2 * x144;
     let x1007 = x2 * x141;
     let x1008 = x2 * x198;
-    let x1009 = x408 + x4 * (x190 + x191 - x402 - x1007 - x2 * x6 * x195)
-        + me * (x2 * (x344.powi(2i32) + x361 * x374) - x3 * x7 * x80 * x374)
-        + mf * (x2 * (x94.powi(2i32) + x91 * x365) - d3 * x3 * x7 * x91)
-        + mg * (x2 * (x358.powi(2i32) + x369 * x755) + x3 * l6 * x35 * x755)
-        - x2 * x59 * x410 + ig22 * x35 * x59 * x406 + x34 * x59 * x407
-        + x2 * x34 * x62 * x412
+    let pr202 = x2 * x59;
+    let pr94 = ig22 * x406;
+    let pr208 = x2 * x412;
+    let pr245 = ig22 * x35.powi(2i32);
+    let x1009 = x408 + x4 * (x190 + x191 - x402 - x1007 - x195 * pr57)
+        + me * (x2 * (x344.powi(2i32) + x361 * x374) - x374 * pr121)
+        + mf * (x2 * (x94.powi(2i32) + x91 * x365) - x91 * pr122)
+        + mg * (x2 * (x358.powi(2i32) + x369 * x755) + x755 * pr213) - x410 * pr202
+        + pr3 * pr94 + x407 * pr10 + pr2 * pr208
         - x5 * (x403 - x7 * (x189 + x211) + x1006 + x1008 + x6 * (x186 + x187 + x210))
         - x2
-            * (if11 * x5.powi(2i32) + ig22 * x35.powi(2i32) * x62.powi(2i32)
+            * (if11 * x5.powi(2i32) + x62.powi(2i32) * pr245
                 - mc * (x46.powi(2i32) + x49 * x51)
                 + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x327 - 1.0)));
-    let x1010 = x2 * (ig22 * x34 * x35 * x62 + x4 * x6 * x7 * x413)
-        + mc * (x3 * x46 * x49 + x3 * x46 * x51) + me * (x3 * x344 * x374 + x341 * x344)
-        + mf * (x3 * x91 * x94 + x94 * x348) - x2 * x7 * x195 + x2 * x35 * x412
-        + mg * (x355 * x385 - x3 * x358 * x382 + x3 * (x358 * x382 + x385 * x755));
+    let x1010 = x2 * (pr0 * pr133 + x6 * x413 * pr1) + mc * (x49 * pr52 + x51 * pr52)
+        + me * (x374 * pr27 + x341 * x344) + mf * (x91 * pr26 + x94 * x348) - x195 * pr46
+        + x412 * pr116
+        + mg * (x355 * x385 - x382 * pr32 + x3 * (x358 * x382 + x385 * x755));
     let x1011 = x4 * x94;
     let x1012 = x5 * x91;
     let x1013 = x5 * x348;
     let x1014 = x2 * (x196 + x5 * x409)
         - me
-            * (x7
-                * (x3 * x4 * x80 * x344 - x5 * x80 * x341
-                    - x3 * (x4 * x80 * x344 + x5 * x80 * x374)) + x2 * x6 * x80 * x374)
-        - d3 * mf
-            * (x7 * (x3 * x4 * x94 - x1013 - x3 * (x1011 + x1012)) + x2 * x6 * x91);
-    let x1015 = x35 * x62 * x358;
+            * (x7 * (pr8 * pr138 - x341 * pr28 - x3 * (x344 * pr36 + x374 * pr28))
+                + x374 * pr119)
+        - (x7 * (x94 * pr8 - x1013 - x3 * (x1011 + x1012)) + x91 * pr57) * pr12;
+    let x1015 = x358 * pr0;
     let x1016 = x2 * x410
-        - l6 * mg
-            * (x3 * (x35 * x59 * x755 + x1015) + x35 * x59 * x355 - x3 * x35 * x62 * x358
-                - x2 * x34 * x755);
+        - (x3 * (x755 * pr3 + x1015) + x355 * pr3 - pr0 * pr32 - x755 * pr115) * pr23;
     let x1017 = x3 * x88;
     let x1018 = x15.powi(2i32) * ir0.powi(3i32);
     let x1019 = x17 + x1018;
     let x1020 = if22 * (u8d + x172 + x600 + x602 - x603);
     let x1021 = x137 - x120 * x243 + x553 + 2.0 * x554
         + x6 * (x180 - x181 - x208 - x578 - x579 - x598) - ic33 * x550
-        - ie22 * (x962 - x6 * x119 * x154) - x963 + x7 * x119 * x175 - x964 - x965
+        - ie22 * (x962 - x154 * pr48) - x963 + x175 * pr53 - x964 - x965
         - if11 * (x128 - x962 - x976 - x977 + x978) - if22 * (x962 - x978)
         - x7 * (x182 - x183 + x587 + x1020);
     let x1022 = x344 * x771;
@@ -4124,47 +4480,48 @@ pub fn dynamics_jacobian(
     let x1026 = ie22 * (x154.powi(2i32) - x1025);
     let x1027 = ie31 * x586;
     let x1028 = 2.0 * u7 + x115 + x117;
+    let pr125 = x6 * x7;
+    let pr226 = x7 * pr33;
+    let pr168 = u8 * pr15;
     let x1029 = if11
-        * (x172 + u4 * (x5 * (x7 * x607 + u8 * x6 * x7) - u8 * x5 * x6 * x7 - x6 * x597)
-            + u3
-                * (x583 - x584 + x601 + x4 * (x7 * x201 - x6 * x264)
-                    - u8 * x4 * x6 * x10) - u5 * x7 * x1028 - x153 * x155);
+        * (x172 + u4 * (x5 * (x7 * x607 + u8 * pr125) - u8 * pr226 - x6 * x597)
+            + u3 * (x583 - x584 + x601 + x4 * (x7 * x201 - x6 * x264) - x10 * pr168)
+            - x1028 * pr160 - x153 * x155);
     let x1030 = u4
         * (x5 * (u8 * x7.powi(2i32) - x6 * x607) + u8 * x5 * x6.powi(2i32) - x7 * x597);
-    let x1031 = u3
-        * (x561 - x562 + x596 + u8 * x4 * x6 * x14 - x4 * (x6 * x201 + x7 * x264));
-    let x1032 = u5 * x6 * x1028;
+    let x1031 = u3 * (x561 - x562 + x596 + x14 * pr168 - x4 * (x6 * x201 + x7 * x264));
+    let x1032 = x1028 * pr103;
     let x1033 = x171 - x1030 - x1031 - x1032;
     let x1034 = x154 * x199;
     let x1035 = if22 * (x1025 - x1034);
+    let pr222 = x6 * pr69;
     let x1036 = if11
-        * (x1025 - u3 * (x5 * x264 - u8 * x3 * x4.powi(2i32) * x6) - u4 * u8 * x4 * x7
-            + u5 * u8 * x6 - x1034);
-    let x1037 = x6 * x80 * x344;
-    let x1038 = x4 * x7.powi(2i32) * x80.powi(2i32);
+        * (x1025 - u3 * (x5 * x264 - u8 * pr222) - u8 * pr158 + u8 * pr103 - x1034);
+    let x1037 = x344 * pr9;
+    let pr215 = x4 * x7.powi(2i32);
+    let x1038 = x80.powi(2i32) * pr215;
     let x1039 = x189 + x211 - ie11 * x15 - if11 * x15;
     let x1040 = x186 + x187 + x210 - ie22 * x11 - if22 * x11;
-    let x1041 = ie31 * x5 * x15 - x4 * (x6 * x1039 + x7 * x1040)
-        - me
-            * (x2 * (x4 * x7 * x80 * x361 + x5 * x7 * x80 * x344) + x3 * (x1037 - x1038))
-        - d3 * mf * (x915 - x7 * (d3 * x3 * x4 * x7 - x2 * (x414 + x4 * x365)));
+    let x1041 = x15 * pr113 - x4 * (x6 * x1039 + x7 * x1040)
+        - me * (x2 * (x361 * pr30 + x344 * pr71) + x3 * (x1037 - x1038))
+        - (x915 - x7 * (d3 * x3 * pr1 - x2 * (x414 + x4 * x365))) * pr12;
     let x1042 = 2.0 * x23 + 2.0 * x93;
-    let x1043 = x7 * x1039
-        + me * (x228 * x374 + x5 * x7 * x80 * x341 + 2.0 * (x3 * x4 * x7 * x80 * x344))
-        + d3 * mf * (x7 * (x1013 + x3 * x4 * x1042) + x14 * x91) - x6 * x1040;
+    let x1043 = x7 * x1039 + me * (x228 * x374 + x341 * pr71 + 2.0 * (pr27 * pr30))
+        + (x7 * (x1013 + x1042 * pr8) + x14 * x91) * pr12 - x6 * x1040;
+    let pr209 = x2 * pr1;
+    let pr220 = x6 * x94;
     let x1044 = ie31 * x15
         + me
-            * (x6
-                * (x4 * x80 * x341 - x3 * x5 * x80 * x344
-                    - x2 * x4 * x7 * x80.powi(2i32))
-                + x7
-                    * (x4 * x80 * x228 - x2 * x80 * x344
-                        + x3 * x4 * x5 * x7 * x80.powi(2i32)))
-        - d3 * mf * (x2 * x7 * x94 + x3 * x5 * x6 * x94 - x4 * x6 * x348);
-    let x1045 = x11 * x14 * ir0;
-    let x1046 = x11 * x14 * x15.powi(2i32) * ir0.powi(3i32);
+            * (x6 * (x341 * pr36 - pr19 * pr138 - x80.powi(2i32) * pr209)
+                + x7 * (x228 * pr36 - x80 * pr68 + x80.powi(2i32) * pr1 * pr19))
+        - (x94 * pr46 + pr19 * pr220 - x348 * pr15) * pr12;
+    let pr72 = x11 * x14;
+    let x1045 = pr72 * ir0;
+    let pr233 = x15.powi(2i32) * pr72;
+    let x1046 = pr233 * ir0.powi(3i32);
     let x1047 = x11 * ir0;
-    let x1048 = x11 * x15.powi(2i32) * ir0.powi(3i32);
+    let pr228 = x11 * x15.powi(2i32);
+    let x1048 = pr228 * ir0.powi(3i32);
     let x1049 = x1047 + x1048;
     let x1050 = x29 - rf * (x673 - x7 * x1049);
     let x1051 = x260 - x261 - x1026 - x1027 + x1035 - x1036;
@@ -4174,38 +4531,38 @@ pub fn dynamics_jacobian(
     let x1055 = x613 * x642;
     let x1056 = x1052 + x1053 + x1054 + x1055;
     let x1057 = ig22 * x633;
-    let x1058 = ig33 * x215 * x612;
-    let x1059 = ig31 * x612 * x613;
+    let pr246 = ig33 * x215;
+    let x1058 = x612 * pr246;
+    let x1059 = x612 * pr247;
     let x1060 = x219 - x654 - ig22 * x215;
     let x1061 = x34 * x358;
     let x1062 = l6 * x35.powi(2i32) * x62;
-    let x1063 = ig22 * (x35 * x62 * x404 - x34 * x62 * x406)
-        + l6 * mg * (x2 * (x35 * x59 * x358 + x35 * x62 * x369) + x3 * (x1061 + x1062))
-        - ig31 * x59 * x406 + x35 * x62 * x407 + ig33 * x34 * x62 * x406;
-    let x1064 = l6 * x35 * x62 * x385;
+    let pr135 = ig33 * x406;
+    let x1063 = ig22 * (x404 * pr0 - x406 * pr2)
+        + (x2 * (x358 * pr3 + x369 * pr0) + x3 * (x1061 + x1062)) * pr23 - x406 * pr136
+        + x407 * pr0 + pr2 * pr135;
+    let x1064 = x385 * pr29;
     let x1065 = x35 * x406;
     let x1066 = x34 * x404;
-    let x1067 = x34 * x407 - ig33 * x35 * x406
-        - mg
-            * (x3 * (x1064 + l6 * x35 * x62 * x358) + l6 * x382 * x392
-                + l6 * x35 * x59 * x355) + ig22 * (x1065 + x1066);
-    let x1068 = ig31 * x406
-        - l6 * mg * (x2 * x35 * x358 + x3 * x34 * x59 * x358 - x34 * x62 * x355);
-    let x1069 = l6 * u2d * x393;
-    let x1070 = l6 * u1d * x401;
+    let x1067 = x34 * x407 - x35 * pr135
+        - mg * (x3 * (x1064 + x358 * pr29) + x382 * pr130 + x355 * pr50)
+        + ig22 * (x1065 + x1066);
+    let x1068 = ig31 * x406 - (x35 * pr47 + pr10 * pr32 - x355 * pr2) * pr23;
+    let pr129 = l6 * u2d;
+    let x1069 = x393 * pr129;
+    let pr128 = l6 * u1d;
+    let x1070 = x401 * pr128;
     let x1071 = x656 - x657 - x658 - ig33 * x653 + ig31 * x612.powi(2i32) + x613 * x1060;
     let x1072 = x15.powi(4i32) * ir0.powi(3i32);
-    let x1073 = rf * x5 * x7 * x922;
+    let x1073 = x5 * x922 * pr43;
     let x1074 = x864 + x865 - x866 + x867 + x881 + x882;
     let x1075 = x870 + x871 - x872 + x873 - if22 * x884;
-    let x1076 = ig31 * x34 * x59;
-    let x1077 = ig33 * x34 * x59;
-    let x1078 = x7 * (x273 - x274 + d3 * mf * x91 - x5 * x6 * x413)
-        + x35 * (x277 + x1077 - l6 * mg * x382) - ig22 * x34 * x35 * x59
-        + me * x7 * x80 * x374;
-    let x1079 = x275 - x4 * x409 - me * (x1037 + x1038)
-        - d3 * mf * (x6 * x94 + d3 * x4 * x7.powi(2i32));
-    let x1080 = x276 + x1076 - l6 * mg * (x1061 - x1062);
+    let x1076 = ig31 * pr10;
+    let x1077 = ig33 * pr10;
+    let x1078 = x7 * (x273 - x274 + x91 * pr12 - x413 * pr33)
+        + x35 * (x277 + x1077 - x382 * pr23) - pr3 * pr133 + x374 * pr81;
+    let x1079 = x275 - x4 * x409 - me * (x1037 + x1038) - (pr220 + d3 * pr215) * pr12;
+    let x1080 = x276 + x1076 - (x1061 - x1062) * pr23;
     let x1081 = x950 + x951 - x952 + x953 - x954 - x973 - x974;
     let x1082 = if22 * x975;
     let x1083 = x250 + x958 + x959 - x960 - x961 + x1082;
@@ -4213,80 +4570,84 @@ pub fn dynamics_jacobian(
         * (x42
             + x4
                 * (x1017
-                    - rf * x7
-                        * (x2
-                            * (2.0 * x920 + 5.0 * x921 - x14 * ir0.powi(3i32)
-                                - 3.0 * (x14 * x15.powi(2i32) * ir0.powi(5i32))
-                                + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
-                            + x3 * x671)));
+                    - (x2
+                        * (2.0 * x920 + 5.0 * x921 - x14 * ir0.powi(3i32)
+                            - 3.0 * (pr127 * ir0.powi(5i32))
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x671)
+                        * pr43));
     let x1085 = x4
         * (me * x7.powi(2i32) * x80.powi(2i32) - x6.powi(2i32) * x413
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
-        + x6 * (x193 + x194 - d3 * mf * x94) - me * x6 * x80 * x344;
-    let x1086 = ie31 * x4 * x7 + me * (x7 * x80 * x361 - x5 * x6 * x7 * x80.powi(2i32))
-        + d3 * mf * x7 * (rr - x28 - d3 * x5 * x6 + x90);
+        + x6 * (x193 + x194 - x94 * pr12) - pr9 * pr109;
+    let x1086 = ie31 * pr1 + me * (x361 * pr5 - x80.powi(2i32) * pr226)
+        + (rr - x28 - d3 * pr33 + x90) * pr66;
     let x1087 = x6 * x1049;
-    let x1088 = x7 * x15 * ir0;
+    let x1088 = pr223 * ir0;
     let x1089 = x181 + x208 - x258 + x259 + x578 + x579 + x598 - x1024 - if22 * x1033;
-    let x1090 = d3 * g * x14;
+    let pr106 = d3 * g;
+    let x1090 = x14 * pr106;
     let x1091 = u1d * x720;
     let x1092 = u2d * x808;
     let x1093 = lam_1
         * (x43
             + rf
-                * (2.0 * x674 + 2.0 * x1045 + 5.0 * x1046 - x10 * x15 * ir0.powi(3i32)
-                    - x11 * x14 * ir0.powi(3i32)
-                    - 3.0 * (x11 * x14 * x15.powi(2i32) * ir0.powi(5i32))
+                * (2.0 * x674 + 2.0 * x1045 + 5.0 * x1046 - pr227 * ir0.powi(3i32)
+                    - pr72 * ir0.powi(3i32) - 3.0 * (pr233 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x11 * x14 * x15.powi(4i32) * ir0.powi(5i32))));
-    let x1094 = x35 * (x35 * x62 * (ig22 - ig33) + l6.powi(2i32) * mg * x35 * x62)
-        - x34 * (x221 - x411 - l6 * mg * x385 + ig22 * x34 * x62);
-    let x1095 = l6 * mg * x35 * x352 + ig31 * x35 * x62;
-    let x1096 = x1 * l6 * u1d * x406;
-    let x1097 = x0 * l6 * u2d * x406;
-    let x1098 = g * l6 * x392;
+                    + 3.0 * (x15.powi(4i32) * pr72 * ir0.powi(5i32))));
+    let x1094 = x35 * ((ig22 - ig33) * pr0 + l6.powi(2i32) * mg * pr0)
+        - x34 * (x221 - x411 - x385 * pr23 + ig22 * pr2);
+    let x1095 = mg * x352 * pr20 + ig31 * pr0;
+    let pr201 = x1 * pr59;
+    let x1096 = u1d * pr201;
+    let pr195 = x0 * pr59;
+    let x1097 = u2d * pr195;
+    let x1098 = g * pr130;
     let x1099 = x660 - x661 + x662 - x1057 - x1058 - x1059;
     let x1100 = x837 + x838 + x839 + x924;
     let x1101 = x531 - x758 + x759;
-    let x1102 = d2 + rf * x2 * x4 * x7.powi(2i32) * x1019;
-    let x1103 = ie31 * x6 - me * x6 * (x4 * x80 * x374 + x5 * x80 * x344)
-        - d3 * mf * x6 * (x4 * x91 + x414);
-    let x1104 = g * x2 * x4 * x7 * x80;
-    let x1105 = x2 * x4 * lam_1
+    let x1102 = d2 + rf * x7.powi(2i32) * x1019 * pr18;
+    let x1103 = ie31 * x6 - me * x6 * (x374 * pr36 + x344 * pr28)
+        - x6 * (x4 * x91 + x414) * pr12;
+    let pr188 = g * x2;
+    let x1104 = pr30 * pr188;
+    let x1105 = lam_1
         * (x29
             + rf
                 * (x7
                     * (2.0 * x1047 + 5.0 * x1048 - x11 * ir0.powi(3i32)
-                        - 3.0 * (x11 * x15.powi(2i32) * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x671));
-    let x1106 = ig31 * x34 - l6 * mg * (x34 * x62 * x382 + x34 * x59 * x385);
-    let x1107 = g * x2 * l6 * x35 * x62;
+                        - 3.0 * (pr228 * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x671))
+        * pr18;
+    let x1106 = ig31 * x34 - (x382 * pr2 + x385 * pr10) * pr23;
+    let x1107 = pr29 * pr188;
     let x1108 = x10 * ir0;
-    let x1109 = x173 + x174 + if11 * x153 - x333 - ie22 * x153;
+    let x1109 = x173 + x174 + if11 * x153 - x333 - pr112;
     let x1110 = x176 + x207 - x332;
     let x1111 = u5 * (2.0 * x47 - 2.0 * x48);
-    let x1112 = u3 * (x18 + x3 * x51 - x415) - x1111;
+    let pr86 = x3 * x51;
+    let x1112 = u3 * (x18 + pr86 - x415) - x1111;
     let x1113 = 2.0 * x44 + 2.0 * x45;
-    let x1114 = 2.0 * x50 + u5 * x3 * x1113 + 2.0 * (u4 * x2 * x51);
+    let x1114 = 2.0 * x50 + x1113 * pr42 + 2.0 * (x51 * pr11);
     let x1115 = 2.0 * x435 + u3 * (2.0 * x25 + 2.0 * x70 - x71 + x340 + x3 * x338)
-        - x4 * (2.0 * x279 - 2.0 * x284 + u3 * d2 * x3);
+        - x4 * (2.0 * x279 - 2.0 * x284 + d2 * pr4);
     let x1116 = x23 + x67 + x68 + x82 + x93 + x343;
     let x1117 = x456 + x465 + x466 + u3 * x1116 + x2 * (x431 + u4 * x339)
         - x3 * (x458 - x459 - x460 - u5 * (x22 + x82));
     let x1118 = 2.0 * x39 + x280 + u3 * (2.0 * x25 + 2.0 * x347)
         - u5 * (2.0 * x28 - x90);
     let x1119 = 2.0 * x23 + x93;
-    let x1120 = 2.0 * (u5 * d2 * x3 * x5) + x486 + x489
-        + x4 * (u3 * x88 + x3 * (u5 * d1 + u5 * x88) - u4 * d2 * x2) + u3 * x1119
+    let x1120 = 2.0 * (x3 * pr170) + x486 + x489
+        + x4 * (u3 * x88 + x3 * (u5 * d1 + u5 * x88) - d2 * pr11) + u3 * x1119
         - u4 * (x89 - x2 * x338);
-    let x1121 = x3 * (u4 * l6 * x35 - x499 + x504 - x506 + x507)
-        + x2 * (x528 + u4 * x352) + u3 * (2.0 * x97 - 2.0 * x356 - 2.0 * x357)
-        - l6 * (x108 + x525 - x526 + x897);
+    let x1121 = x3 * (u4 * pr20 - x499 + x504 - x506 + x507) + x2 * (x528 + u4 * x352)
+        + u3 * (2.0 * x97 - 2.0 * x356 - 2.0 * x357) - l6 * (x108 + x525 - x526 + x897);
     let x1122 = x509 + x514 + x516 + x517 - u3 * (x18 - x98 + x353 - 2.0 * x354 - x515)
         + l6 * (x510 + 2.0 * x511);
     let x1123 = 2.0 * rr - 2.0 * x47 + 2.0 * x48;
     let x1124 = x678 - x2 * (2.0 * rr - x47 + x48);
-    let x1125 = u4 * x3 * x1123 - u5 * x2 * x1113;
+    let pr262 = x1123 * pr14;
+    let x1125 = pr262 - x1113 * pr54;
     let x1126 = 2.0 * x441 + u4 * (2.0 * rr - x28 - x74 + x75 - x81 + x90 + x360);
     let x1127 = x26 + x72 + x73 + x362 - x363 - x462;
     let x1128 = 2.0 * x458 - 2.0 * x460 - x5 * (2.0 * x279 - 2.0 * x284);
@@ -4294,88 +4655,98 @@ pub fn dynamics_jacobian(
     let x1130 = 2.0 * x86 + u4 * (2.0 * rr - 2.0 * x28 + 2.0 * x90);
     let x1131 = x26 + x89 - x366 - x462;
     let x1132 = 2.0 * u4 + 2.0 * x449;
-    let x1133 = x282 - d3 * x7 * x1132 + u5 * x1119;
+    let x1133 = x282 - x1132 * pr7 + u5 * x1119;
     let x1134 = x3 * x1130 - x2 * x1133;
     let x1135 = x499 - x504 + x506 - x507 + l6 * (x501 - 2.0 * x502 - 2.0 * x520);
     let x1136 = x19 - x99 + x111 + x370 - x680 + x681;
     let x1137 = 2.0 * x105 - u4 * (2.0 * rr - 2.0 * x100 - 2.0 * x351 - 2.0 * x368);
     let x1138 = x2 * x1135 - x3 * x1137;
-    let x1139 = 2.0 * (u3 * x3 * x49) + x1111;
-    let x1140 = 2.0 * x724 + u5 * x1113;
-    let x1141 = x3 * x1139 + x2 * x278;
+    let x1139 = 2.0 * (x49 * pr4) + x1111;
+    let pr163 = u5 * x1113;
+    let x1140 = 2.0 * x724 + pr163;
+    let pr205 = x2 * x278;
+    let x1141 = x3 * x1139 + pr205;
     let x1142 = x28 + x74 - x75 + x81 - x90 - x360;
     let x1143 = 2.0 * x284 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x1144 = 2.0 * x435 - u3 * x3 * x1142 + x4 * x1143;
-    let x1145 = 2.0 * x460 + u3 * (x730 + x731 + x3 * x344) - x5 * x1143;
-    let x1146 = u4 * x1116 + u3 * x2 * x1142;
+    let x1144 = 2.0 * x435 - x1142 * pr4 + x4 * x1143;
+    let x1145 = 2.0 * x460 + u3 * (x730 + x731 + pr27) - x5 * x1143;
+    let x1146 = u4 * x1116 + x1142 * pr6;
     let x1147 = x3 * x1144 - x2 * x1146;
     let x1148 = 2.0 * x28 - 2.0 * x90;
-    let x1149 = 2.0 * x280 - x4 * x281 - u3 * x3 * x1148;
+    let x1149 = 2.0 * x280 - x4 * x281 - x1148 * pr4;
     let x1150 = x5 * x281 + 2.0 * x282 + 2.0 * x742;
-    let x1151 = u4 * x1042 + u3 * x2 * x1148;
+    let x1151 = u4 * x1042 + x1148 * pr6;
     let x1152 = x3 * x1149 - x2 * x1151;
     let x1153 = x100 + x351 + x368 + x380 - x381;
-    let x1154 = u4 * (x97 - x356 - x357 + x383 + x384) + u3 * x2 * x1153;
+    let x1154 = u4 * (x97 - x356 - x357 + x383 + x384) + x1153 * pr6;
     let x1155 = 2.0 * x107 - u5 * (x36 - 2.0 * x101 + x102 + x378);
     let x1156 = 2.0 * x106 + u5 * (x37 + 2.0 * x103 + x104 + x376);
-    let x1157 = u3 * (x751 - x752 - x3 * x385) - x5 * x1156 - x4 * x1155;
-    let x1158 = u3 * x3 * x1153 + x4 * x1156 - x5 * x1155;
+    let pr120 = x3 * x385;
+    let x1157 = u3 * (x751 - x752 - pr120) - x5 * x1156 - x4 * x1155;
+    let x1158 = x1153 * pr4 + x4 * x1156 - x5 * x1155;
     let x1159 = x2 * x1154 + x3 * x1158;
     let x1160 = 2.0 * d3 + 2.0 * l3;
-    let x1161 = x6 * (u4 * x1160 + 2.0 * (u7 * x5 * x80)) + u3 * x3 * x4 * x7 * x1160
-        + u5 * x4 * x7 * x1160;
-    let x1162 = 2.0 * x283 + u3 * (x43 + x14 * x80 + x227) - u5 * x5 * x7 * x1160;
-    let x1163 = x7 * (2.0 * x432 + u4 * x5 * x1160) + u3 * x2 * x4 * x7 * x1160;
+    let pr139 = x1160 * pr1;
+    let x1161 = x6 * (u4 * x1160 + 2.0 * (u7 * pr28)) + pr4 * pr139 + u5 * pr139;
+    let x1162 = 2.0 * x283 + u3 * (x43 + x14 * x80 + x227) - x1160 * pr224;
+    let x1163 = x7 * (2.0 * x432 + x1160 * pr35) + pr6 * pr139;
     let x1164 = x3 * x1161 + x2 * x1163;
-    let x1165 = x4 * x7 * (2.0 * u5 + 2.0 * x114) + x6 * x1132;
+    let x1165 = (2.0 * u5 + 2.0 * x114) * pr1 + x6 * x1132;
     let x1166 = 2.0 * x231 + 2.0 * x315 - 2.0 * x316;
     let x1167 = 2.0 * u7 + 2.0 * x115 + 2.0 * x117;
-    let x1168 = d3 * x3 * x1165 + d3 * x2 * x7 * x1167;
+    let pr80 = d3 * x1165;
+    let pr96 = x1167 * pr7;
+    let x1168 = x3 * pr80 + x2 * pr96;
     let x1169 = 2.0 * x329 + 2.0 * x802 + 2.0 * x979;
-    let x1170 = 2.0 * x649 + 2.0 * x792 - u5 * x35 * (2.0 * x57 + 2.0 * x58);
-    let x1171 = 2.0 * x645 + 2.0 * x794 + u5 * x35 * (2.0 * x60 - 2.0 * x61)
-        + 2.0 * (u3 * x3 * x35 * x62);
-    let x1172 = x2 * l6 * x1169 + x3 * l6 * x1171;
+    let x1170 = 2.0 * x649 + 2.0 * x792 - (2.0 * x57 + 2.0 * x58) * pr38;
+    let x1171 = 2.0 * x645 + 2.0 * x794 + (2.0 * x60 - 2.0 * x61) * pr38
+        + 2.0 * (pr0 * pr4);
+    let pr131 = l6 * x1169;
+    let pr132 = l6 * x1171;
+    let x1172 = x2 * pr131 + x3 * pr132;
     let x1173 = x285 - x4 * x544;
     let x1174 = x286 + x5 * x544;
     let x1175 = x3 * x119;
     let x1176 = ic11 * x1173;
     let x1177 = ic31 * x1174;
-    let x1178 = x2 * x120 * x272;
-    let x1179 = ic22 * (x2 * x4 * x120 + x1175);
-    let x1180 = x2 * x119 * x270;
-    let x1181 = x2 * x118 * x272;
+    let x1178 = x272 * pr118;
+    let x1179 = ic22 * (x120 * pr18 + x1175);
+    let x1180 = x270 * pr204;
+    let x1181 = x272 * pr203;
     let x1182 = x3 * x118;
-    let x1183 = x2 * x4 * x145;
+    let x1183 = x145 * pr18;
     let x1184 = id11 * (x285 + x1175 - x4 * x558 + x1183);
     let x1185 = id22 * (x1175 + x1183);
-    let x1186 = x2 * x5 * x145;
+    let x1186 = x145 * pr25;
     let x1187 = x21 + x291 - x292;
-    let x1188 = u4 * x5 * (x3 - x289 - x290);
-    let x1189 = u3 * (x14 * x15 - x2 * x3 * x4.powi(2i32) + x10 * x11);
+    let x1188 = (x3 - x289 - x290) * pr35;
+    let pr37 = x14 * x15;
+    let pr90 = x10 * x11;
+    let x1189 = u3 * (pr37 - x2 * pr69 + pr90);
     let x1190 = u7 * x3;
     let x1191 = x1188 + x1190 - x4 * (x157 + x158 - x159 + x1189);
-    let x1192 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x293) + u7 * x2 * x5;
+    let x1192 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x293) + u7 * pr25;
     let x1193 = x7 * x1192;
-    let x1194 = u3 * x4 * x10 * x1187;
+    let pr140 = x1187 * pr21;
+    let x1194 = x10 * pr140;
     let x1195 = x288 - x570 - x6 * x1191 - x1193 - x1194;
-    let x1196 = u3 * x4 * x1187;
+    let x1196 = pr140;
     let x1197 = u4 * (x289 + x290);
     let x1198 = x294 + x4 * (x3 * (u4 + x156 + x564 + x1196) - x1197)
         + x5 * (x157 + x158 - x159 + x546 + x1189);
     let x1199 = x15 * x155;
     let x1200 = ie31 * x1198;
     let x1201 = ie11 * x1195;
-    let x1202 = ie22 * (x1199 + x2 * x4 * x154);
+    let x1202 = ie22 * (x1199 + x154 * pr18);
     let x1203 = x6 * x1192;
-    let x1204 = u3 * x4 * x14 * x1187;
+    let x1204 = x14 * pr140;
     let x1205 = ie22 * (x297 + x585 + x1203 + x1204 - x7 * x1191);
     let x1206 = x15 * x153;
     let x1207 = ie22 * (x11 * x154 + x1206);
     let x1208 = ie33 * x1198;
     let x1209 = ie31 * x1195;
     let x1210 = x1188 + x1190 - x4 * (x157 - x159 + x200 + x1189);
-    let x1211 = x2 * x4 * x199;
+    let x1211 = x199 * pr18;
     let x1212 = if11 * (x288 - x596 - x1193 - x1194 - x1199 - x6 * x1210 - x1211);
     let x1213 = if22 * (x1199 + x1211);
     let x1214 = x297 + x601 + x1203 + x1204 - x7 * x1210;
@@ -4384,21 +4755,20 @@ pub fn dynamics_jacobian(
         * (x294 + x1206 + x5 * (x157 - x159 + x200 + x546 + x1189)
             - x4 * (x1197 - x3 * (u4 + x156 + x591 + x1196)) + x1215);
     let x1217 = if22 * (x1206 + x1215);
-    let x1218 = x2 * x3 * x62.powi(2i32) - x392 * x406 - x350 * x404;
-    let x1219 = x2 * x59 * x62 + x34 * x62 * x404 - x35 * x62 * x406;
+    let x1218 = x2 * pr87 - x392 * x406 - x350 * x404;
+    let x1219 = x59 * pr22 + x404 * pr2 - x406 * pr0;
     let x1220 = x34 * x406;
     let x1221 = x35 * x404;
     let x1222 = x1065 - x1066;
-    let x1223 = x2 * x33 * x62 + x32 * x1222;
-    let x1224 = x2 * x32 * x62 - x33 * x1222;
-    let x1225 = x2 - x2 * x62.powi(2i32) - x35 * x59 * x406 + x34 * x59 * x404;
+    let x1223 = x33 * pr22 + x32 * x1222;
+    let x1224 = x32 * pr22 - x33 * x1222;
+    let x1225 = x2 - x2 * x62.powi(2i32) - x406 * pr3 + x404 * pr10;
     let x1226 = x3 - x1220 - x1221;
-    let x1227 = x3 * u9 + u5 * (x33 * x1223 + x32 * x1224);
-    let x1228 = x609 - x627 - x628 + u9 * x406 - u3 * (x34 * x62 * x1218 + x350 * x1219)
-        - x34 * x1227 - u4 * (x35 * x1225 + x34 * x59 * x1226);
-    let x1229 = x636 - x637 + x3 * (x251 + x634 + u3 * x62 * x1219)
-        - u4 * x62 * (x1220 + x1221) - u3 * x59 * x1218
-        - u5 * (x32 * x1223 - x33 * x1224);
+    let x1227 = pr85 + u5 * (x33 * x1223 + x32 * x1224);
+    let x1228 = x609 - x627 - x628 + u9 * x406 - u3 * (x1218 * pr2 + x350 * x1219)
+        - x34 * x1227 - u4 * (x35 * x1225 + x1226 * pr10);
+    let x1229 = x636 - x637 + x3 * (x251 + x634 + x1219 * pr99) - (x1220 + x1221) * pr157
+        - u3 * x59 * x1218 - u5 * (x32 * x1223 - x33 * x1224);
     let x1230 = ig22 * (x406 * x613 + x404 * x612);
     let x1231 = ig31 * x1228;
     let x1232 = ig11 * x1229;
@@ -4406,104 +4776,106 @@ pub fn dynamics_jacobian(
     let x1234 = x407 * x612;
     let x1235 = x1230 + x1231 - x1232 + x1233 + x1234;
     let x1236 = ig22
-        * (x647 + x650 - x651 + u4 * (x34 * x1225 - x35 * x59 * x1226)
-            + u3 * (x392 * x1219 - x35 * x62 * x1218) + u9 * x404 - x35 * x1227)
-        - x2 * x62 * x642 - x215 * x407 - x404 * x655 - x405 * x613;
-    let x1237 = ig22 * (x215 * x406 + x2 * x62 * x612) + ig33 * x1228 - ig31 * x1229
+        * (x647 + x650 - x651 + u4 * (x34 * x1225 - x1226 * pr3)
+            + u3 * (x392 * x1219 - x1218 * pr0) + u9 * x404 - x35 * x1227) - x642 * pr22
+        - x215 * x407 - x404 * x655 - x405 * x613;
+    let x1237 = ig22 * (x215 * x406 + x612 * pr22) + ig33 * x1228 - ig31 * x1229
         - x406 * x655 - x405 * x612;
-    let x1238 = x3 * x132 + x302 + x303 - ic31 * x1173 + ic33 * x1174 + x2 * x120 * x270
-        + ic22 * (x2 * x5 * x120 + x1182) + id11 * (x286 - x1182 + x5 * x558 - x1186)
+    let x1238 = x3 * x132 + x302 + x303 - ic31 * x1173 + ic33 * x1174 + x270 * pr118
+        + ic22 * (x120 * pr25 + x1182) + id11 * (x286 - x1182 + x5 * x558 - x1186)
         + id22 * (x1182 + x1186) - x1207 + x1208 + x1209 + x1216 - x1217;
     let x1239 = u5 - x114;
-    let x1240 = ic11 * x5 * x1239;
-    let x1241 = ic31 * x4 * x1239;
+    let x1240 = x1239 * pr177;
+    let x1241 = x1239 * pr179;
     let x1242 = u5 + u6 - x114;
     let x1243 = id11 * (x5 * x145 - x5 * x1242);
-    let x1244 = u3 * (2.0 * x8 + 2.0 * x9 + x4.powi(2i32) * x6 * x851);
-    let x1245 = x5 * x6 * x166 - x1244 + x7 * x567;
-    let x1246 = u3 * (2.0 * (x3 * x4) - x4 * x5 * x851);
+    let pr218 = x4.powi(2i32) * x851;
+    let x1244 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr218);
+    let x1245 = x166 * pr33 - x1244 + x7 * x567;
+    let x1246 = u3 * (2.0 * pr8 - x5 * pr217);
     let x1247 = x4 * x166 - x1246;
-    let x1248 = x4 * x7 * x155;
+    let x1248 = x155 * pr1;
     let x1249 = ie11 * x1245;
     let x1250 = ie31 * x1247;
     let x1251 = ie22 * (x5 * x154 - x1248);
-    let x1252 = u3 * (2.0 * x12 - 2.0 * x13 - x4.powi(2i32) * x7 * x851);
-    let x1253 = ie22 * (x5 * x7 * x166 + x1252 - x6 * x567);
+    let x1252 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr218);
+    let x1253 = ie22 * (x166 * pr70 + x1252 - x6 * x567);
     let x1254 = ie31 * x1245;
     let x1255 = ie33 * x1247;
     let x1256 = x5 * x199;
     let x1257 = if22 * (x1248 - x1256);
-    let x1258 = if11 * (x5 * x6 * x204 - x1244 + x1248 + x7 * x594 - x1256);
-    let x1259 = x5 * x7 * x204 + x1252 - x6 * x594;
+    let x1258 = if11 * (x204 * pr33 - x1244 + x1248 + x7 * x594 - x1256);
+    let x1259 = x204 * pr70 + x1252 - x6 * x594;
     let x1260 = if11 * (x4 * x204 - x1246);
     let x1261 = x59.powi(2i32) + x62.powi(2i32);
     let x1262 = x4 - x32 * x59 - x33 * x62;
     let x1263 = x5 - x33 * x59 + x32 * x62;
     let x1264 = x32 * x1262 + x33 * x1263;
     let x1265 = x217 + x618 - x619 + u9 * x62;
-    let x1266 = x511 - x629 - u5 * x34 * x1264 - x35 * x1265
-        + u3 * (x64 + x349 + x34 * x62 * x889 + x350 * x1261);
+    let x1266 = x511 - x629 - x1264 * pr63 - x35 * x1265
+        + u3 * (x64 + x349 + x889 * pr2 + x350 * x1261);
     let x1267 = x638 - u5 * (x32 * x1263 - x33 * x1262)
         - u3 * (x3 * (x60 - x61 + x62 * x1261) - x59 * x889);
     let x1268 = x412 * x612;
     let x1269 = ig31 * x1266;
     let x1270 = ig11 * x1267;
-    let x1271 = x35 * x62 * x642;
-    let x1272 = ig22 * (x35 * x62 * x613 - x34 * x62 * x612);
+    let x1271 = x642 * pr0;
+    let x1272 = ig22 * (x613 * pr0 - x612 * pr2);
     let x1273 = x1268 - x1269 + x1270 - x1271 - x1272;
     let x1274 = ig22
-        * (x649 + x652 + u5 * x35 * x1264
-            + u3 * (x63 - x391 + x392 * x1261 - x35 * x62 * x889) - x34 * x1265)
-        - x59 * x642 - x215 * x412 - x34 * x62 * x655 - x410 * x613;
-    let x1275 = ig22 * (x59 * x612 - x35 * x62 * x215) - x410 * x612 - ig33 * x1266
-        + ig31 * x1267 + x35 * x62 * x655;
-    let x1276 = x120 * x141 - ic22 * x4 * x120 - id22 * x4 * x145 + x321
-        + ic31 * x5 * x1239 - ic33 * x4 * x1239 + id11 * (x4 * x145 - x4 * x1242)
+        * (x649 + x652 + x1264 * pr38 + u3 * (x63 - x391 + x392 * x1261 - x889 * pr0)
+            - x34 * x1265) - x59 * x642 - x215 * x412 - x655 * pr2 - x410 * x613;
+    let x1275 = ig22 * (x59 * x612 - x215 * pr0) - x410 * x612 - ig33 * x1266
+        + ig31 * x1267 + x655 * pr0;
+    let x1276 = x120 * x141 - x4 * pr82 - x4 * pr83 + x321 + x1239 * pr180
+        - x1239 * pr178 + id11 * (x4 * x145 - x4 * x1242)
         - x4 * (x7 * x175 - ie22 * (x164 - x165)) + x1254 - x1255
         + x4 * (if22 * x266 - if11 * x266) - x1260;
-    let x1277 = u3 * rr.powi(2i32) * md * x3;
+    let x1277 = pr4 * pr79;
     let x1278 = x2 + x324 + x325;
-    let x1279 = u7 + x115 - x117 - u3 * x4 * x1278;
-    let x1280 = u3 * x5 * x1278;
-    let x1281 = ie11 * x6 * x1279;
+    let x1279 = u7 + x115 - x117 - x1278 * pr21;
+    let x1280 = x1278 * pr97;
+    let pr126 = x6 * x1279;
+    let x1281 = ie11 * pr126;
     let x1282 = x6 * (x177 + x178 - ie22 * x155);
     let x1283 = ie31 * (2.0 * x116 - x168 + 2.0 * x169 - x1280);
-    let x1284 = ie22 * x7 * x1279;
+    let pr89 = x7 * x1279;
+    let x1284 = ie22 * pr89;
     let x1285 = x7 * (2.0 * x177 + x178 - ie11 * x155);
-    let x1286 = ie31 * x6 * x1279;
+    let x1286 = ie31 * pr126;
     let x1287 = ie33 * (2.0 * x116 - x168 + x169 - x1280);
-    let x1288 = if11 * (x6 * x155 + x6 * x1279);
+    let x1288 = if11 * (x6 * x155 + pr126);
     let x1289 = x2 + x891 + x892;
     let x1290 = x630 + x631;
-    let x1291 = 2.0 * x981 - x34 * x1290 + u3 * x34 * x62 * x1289;
-    let x1292 = u3 * (x2 * x59 + x59 * x893);
+    let x1291 = 2.0 * x981 - x34 * x1290 + u3 * x1289 * pr2;
+    let x1292 = u3 * (pr202 + x59 * x893);
     let x1293 = x34 * x642;
-    let x1294 = ig33 * x35 * x612;
+    let x1294 = ig33 * pr248;
     let x1295 = ig31 * x1291;
     let x1296 = ig11 * (2.0 * x251 + x639 - x640 - x1292);
     let x1297 = ig22 * (x622 + x623);
     let x1298 = x1293 - x1294 + x1295 + x1296 + x1297;
-    let x1299 = x35 * (x219 - 2.0 * x654 - ig33 * x215)
-        - ig22 * (2.0 * x802 - x35 * x1290 + u3 * x35 * x62 * x1289);
+    let x1299 = x35 * (x219 - 2.0 * x654 - pr246)
+        - ig22 * (2.0 * x802 - x35 * x1290 + x1289 * pr73);
     let x1300 = x34 * x1060 - ig33 * x1291
         - ig31 * (2.0 * x251 + x622 + x639 - x640 - x1292);
     let x1301 = 2.0 * x130 - x131 + x239 + ic22 * x118 + id22 * x118 + x6 * x175
-        + ie11 * x7 * x154 - x1286 - x1287 - ie22 * (x168 + x169)
+        + x7 * pr111 - x1286 - x1287 - ie22 * (x168 + x169)
         - if11 * (2.0 * x116 - 2.0 * x168 - x1280) - if22 * (x168 + x205);
-    let x1302 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
+    let x1302 = u3 * (x5 * x10 + pr222);
     let x1303 = ie11 * (x150 - x152 - x1302);
-    let x1304 = u3 * (x3 * x4.powi(2i32) * x7 - x5 * x14);
+    let x1304 = u3 * (x7 * pr69 - x5 * x14);
     let x1305 = x149 + x151 + x1304;
     let x1306 = ie22 * x1305;
     let x1307 = x148 - x1302;
     let x1308 = if11 * (x148 - 2.0 * x150 + 2.0 * x152 + x1302);
-    let x1309 = if22 * x155 - if11 * (x115 - u3 * x4 * x326);
+    let x1309 = pr84 - if11 * (x115 - pr258);
     let x1310 = x333 - if11 * (x147 - x1304);
-    let x1311 = u3 * (x59 * x350 + x3 * x34 * x62.powi(2i32));
+    let x1311 = u3 * (x59 * x350 + x34 * pr87);
     let x1312 = x611 - x1311;
     let x1313 = 2.0 * x220 + x613 * (ig11 - ig33)
-        + ig22 * (x214 + x335 - u3 * (x59 * x392 - x3 * x35 * x62.powi(2i32)));
-    let x1314 = ig22 * x612 - ig33 * (x213 - x334 + x1311) - ig11 * x612;
+        + ig22 * (x214 + x335 - u3 * (x59 * x392 - x35 * pr87));
+    let x1314 = pr134 - ig33 * (x213 - x334 + x1311) - ig11 * x612;
     let x1315 = x295 + x296 - x1200 - x1201 - x1202 - x1212 - x1213;
     let x1316 = if22 * x1214;
     let x1317 = x298 + x299 - x300 - x301 + x1205 + x1316;
@@ -4511,302 +4883,311 @@ pub fn dynamics_jacobian(
     let x1319 = if22 * x1259;
     let x1320 = x317 + x318 - x319 - x320 + x1253 + x1319;
     let x1321 = x328 - x1281 - x1282 - x1283 - x1288;
-    let x1322 = x1284 + x1285 + if22 * x7 * x1279;
+    let pr187 = if22 * pr89;
+    let x1322 = x1284 + x1285 + pr187;
     let x1323 = x176 + x207 - x330 + x1303 - x1308;
-    let x1324 = x173 + 2.0 * x174 - x331 - x1306 - if22 * x1305;
+    let pr186 = if22 * x1305;
+    let x1324 = x173 + 2.0 * x174 - x331 - x1306 - pr186;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
-    dq[2usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x429)
-        + mc * (x1 * x423 + x0 * x427) + me * (x1 * x469 + x0 * x477)
-        + mf * (x1 * x493 + x0 * x498) - mg * (x0 * x542 - x1 * x535 + l6 * u9d * x401)
-        - u4d * x396 - u5d * x398 - u7d * x400 + u3d * x395 + x1 * x685 + x0 * x684;
-    dq[3usize] = mg * (x1 * x713 + u3 * x0 * x710 - x1 * l6 * u9d * x406)
-        + mc * (x1 * x690 - u3 * x0 * x687)
-        + md * (2.0 * (u3 * u4 * rr * x0 * x3) + rr * x1 * x2 * x429)
-        + me * (x1 * x699 + u3 * x0 * x696) + mf * (x1 * x706 + u3 * x0 * x703)
-        + u4d * x714 - x1 * x2 * u5d * x718 + u7d * x720 - x0 * u3d * x723;
+    let pr199 = x1 * pr6;
+    let pr55 = rr * x429;
+    let pr49 = l6 * u9d;
+    dq[2usize] = md * (2.0 * (pr60 * pr199) + pr16 * pr55) + mc * (x1 * x423 + x0 * x427)
+        + me * (x1 * x469 + x0 * x477) + mf * (x1 * x493 + x0 * x498)
+        - mg * (x0 * x542 - x1 * x535 + x401 * pr49) - u4d * x396 - u5d * x398
+        - u7d * x400 + u3d * x395 + x1 * x685 + x0 * x684;
+    let pr40 = u3 * x0;
+    let pr260 = x406 * pr49;
+    let pr192 = x0 * pr4;
+    let pr252 = u5d * x718;
+    let pr191 = x0 * x723;
+    dq[3usize] = mg * (x1 * x713 + x710 * pr40 - x1 * pr260)
+        + mc * (x1 * x690 - x687 * pr40) + md * (2.0 * (pr60 * pr192) + pr51 * pr55)
+        + me * (x1 * x699 + x696 * pr40) + mf * (x1 * x706 + x703 * pr40) + u4d * x714
+        - pr51 * pr252 + u7d * x720 - u3d * pr191;
+    let pr251 = u4d * x762;
     dq[4usize] = mc * (x1 * x729 - x0 * x727) + mf * (x1 * x750 + x0 * x748)
-        - x1 * x2 * u4d * x762 - u5d * x763 + u7d * x765 - u3d * x767
-        + me * (x0 * x739 + x1 * x741) - mg * (x1 * x761 - x0 * x757 + l6 * u9d * x766);
+        - pr51 * pr251 - u5d * x763 + u7d * x765 - u3d * x767
+        + me * (x0 * x739 + x1 * x741) - mg * (x1 * x761 - x0 * x757 + x766 * pr49);
     dq[5usize] = 0.0;
     dq[6usize] = -(me * (x1 * x776 - x0 * x772) + mf * (x1 * x787 - x0 * x783)
         - u4d * x720 - u5d * x788 + u3d * x791 + u7d * x790);
     dq[7usize] = 0.0;
+    let pr238 = l6 * u3d;
     dq[8usize] = -(mg
-        * (x1 * x804 + x0 * x801 + x1 * l6 * u4d * x406 + u5d * x805 + l6 * u9d * x806
-            + l6 * u3d * x401));
+        * (x1 * x804 + x0 * x801 + u4d * pr201 + u5d * x805 + x806 * pr49
+            + x401 * pr238));
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
+    let pr193 = x0 * pr6;
     dq[11usize] = mc * (x1 * x427 - x0 * x423)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x429)
-        + me * (x1 * x477 - x0 * x469) + mf * (x1 * x498 - x0 * x493) + x1 * x684
-        + u4d * x373 + u5d * x387 - u3d * x359 - u7d * x390
-        - mg * (x0 * x535 + x1 * x542 - l6 * u9d * x393) - x0 * x685;
-    dq[12usize] = mg * (u3 * x1 * x710 - x0 * x713 + x0 * l6 * u9d * x406)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x3) - rr * x0 * x2 * x429)
-        + me * (u3 * x1 * x696 - x0 * x699) + mf * (u3 * x1 * x703 - x0 * x706)
-        - x1 * u3d * x723 - u4d * x807 + x0 * x2 * u5d * x718 - u7d * x808
-        - mc * (u3 * x1 * x687 + x0 * x690);
-    dq[13usize] = mg * (x1 * x757 + x0 * x761 - l6 * u9d * x813)
+        - md * (2.0 * (pr60 * pr193) - pr17 * pr55) + me * (x1 * x477 - x0 * x469)
+        + mf * (x1 * x498 - x0 * x493) + x1 * x684 + u4d * x373 + u5d * x387 - u3d * x359
+        - u7d * x390 - mg * (x0 * x535 + x1 * x542 - x393 * pr49) - x0 * x685;
+    let pr41 = u3 * x1;
+    let pr198 = x1 * pr4;
+    let pr197 = x1 * x723;
+    dq[12usize] = mg * (x710 * pr41 - x0 * x713 + x0 * pr260)
+        + md * (2.0 * (pr60 * pr198) - pr45 * pr55) + me * (x696 * pr41 - x0 * x699)
+        + mf * (x703 * pr41 - x0 * x706) - u3d * pr197 - u4d * x807 + pr45 * pr252
+        - u7d * x808 - mc * (x687 * pr41 + x0 * x690);
+    dq[13usize] = mg * (x1 * x757 + x0 * x761 - x813 * pr49)
         - me * (x0 * x741 - x1 * x739) - mf * (x0 * x750 - x1 * x748) + u3d * x809
-        + x0 * x2 * u4d * x762 - u5d * x810 + u7d * x812 - mc * (x1 * x727 + x0 * x729);
+        + pr45 * pr251 - u5d * x810 + u7d * x812 - mc * (x1 * x727 + x0 * x729);
     dq[14usize] = 0.0;
     dq[15usize] = -(u3d * x814 + u4d * x808 - u5d * x815 + u7d * x816
         - me * (x1 * x772 + x0 * x776) - mf * (x1 * x783 + x0 * x787));
     dq[16usize] = 0.0;
     dq[17usize] = -(mg
-        * (x1 * x801 - x0 * x804 - x0 * l6 * u4d * x406 + u5d * x817 - l6 * u9d * x818
-            - l6 * u3d * x393));
+        * (x1 * x801 - x0 * x804 - u4d * pr195 + u5d * x817 - x818 * pr49
+            - x393 * pr238));
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = fcl * (x1 * x222 + x0 * x3 * x225) - u2d * x359 + u1d * x395;
+    dq[20usize] = fcl * (x1 * x222 + x225 * pr16) - u2d * x359 + u1d * x395;
+    let pr254 = x51 * pr4;
+    let pr149 = u3 * x355;
+    let pr78 = rf * pr1;
+    let pr148 = u3 * x341;
     dq[21usize] = x267
         + x2
             * (x119 * x132 + x118 * x135 - ic22 * (x136 - x555) + x4 * x923
-                + id22 * (u6d - x136 + x555) - x62 * x906
-                + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2)
+                + id22 * (u6d - x136 + x555) - x62 * x906 + 2.0 * (pr6 * pr159)
                 - x5 * (x833 + x834 - x835 + x836 + x846 + x847))
         + if22 * (x14 * x604 + x14 * u8d + x15 * x884)
         + mc
-            * (x2 * x51 * x423 + u3 * x3 * x51 * x687 - x3 * (x819 + x820)
+            * (x2 * x51 * x423 + x687 * pr254 - x3 * (x819 + x820)
                 - x2 * (x46 * x420 - x46 * x689))
         + mf
-            * (x3 * (x823 + x824) - u3 * x348 * x703 - x493 * x700
+            * (x3 * (x823 + x824) - x703 * pr101 - x493 * x700
                 - x2 * (x94 * x485 + x94 * x705))
         + mg
             * (x2 * (x358 * x541 - x358 * x708) + x3 * (x358 * x712 - x825) + x535 * x722
-                - u3 * x355 * x710) + x10 * x580 + x11 * (x864 + x865 - x866 + x867)
+                - x710 * pr149) + x10 * x580 + x11 * (x864 + x865 - x866 + x867)
         + x14 * x588 - x15 * (x870 + x871 - x872 + x873) + x11 * (x881 + x882)
-        + x392 * x659 - x406 * x909 - x350 * x664 - x1 * u2d * x723
+        + x392 * x659 - x406 * x909 - x350 * x664 - u2d * pr197
         + u3d
-            * (x10 * x188 + x11 * x234 + 2.0 * (ie22 * x14 * x15)
-                + 2.0 * (if11 * x10 * x11) + 2.0 * (if22 * x14 * x15)
+            * (x10 * x188 + x11 * x234 + 2.0 * (ie22 * pr37) + 2.0 * (if11 * pr90)
+                + 2.0 * (if22 * pr37)
                 + x2
                     * (x3
-                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22
-                            + 2.0 * (rr.powi(2i32) * md) - 2.0 * (if11 * x4.powi(2i32)))
-                        + x4 * x911 + x3 * x5 * x270 - x62 * x908)
-                + x3 * (x2 * x5 * x270 - x408 - x4 * (x190 + x191 - x402))
-                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (mg * x355 * x722)
-                + 2.0 * (ig22 * x392 * x406) - x350 * x407 - 2.0 * (me * x341 * x721)
-                - 2.0 * (mf * x348 * x700) + x404 * x901) - u4d * x913 + u5d * x914
-        + u7d * x916 - u9d * x917 - rf * x4 * x7 * lam_5 * x922 - x0 * u1d * x723
+                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr79
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x911 + x270 * pr19
+                        - x62 * x908)
+                + x3 * (x270 * pr25 - x408 - x4 * (x190 + x191 - x402))
+                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (x355 * pr244)
+                + 2.0 * (x392 * pr94) - x350 * x407 - 2.0 * (x341 * pr173)
+                - 2.0 * (x348 * pr176) + x404 * x901) - u4d * x913 + u5d * x914
+        + u7d * x916 - u9d * x917 - lam_5 * x922 * pr78 - u1d * pr191
         - me
-            * (u3 * x341 * x696 + x469 * x721 + x3 * (x821 - x822)
+            * (x696 * pr148 + x469 * x721 + x3 * (x821 - x822)
                 + x2 * (x344 * x448 - x344 * x698)) - x10 * x599 + x404 * x910
         - lam_4 * (x26 - x462 - rf * (x683 - x918 - x919))
         - x3
             * (x665
                 - x5
-                    * (x137 - ic22 * x119 * x120 - id22 * x119 * x145 + x553 + x554
+                    * (x137 - x119 * pr82 - x119 * pr83 + x553 + x554
                         + id11
-                            * (x128 - u4 * x5 * x560 + u3 * (x548 - x4 * x559)
+                            * (x128 - x560 * pr35 + u3 * (x548 - x4 * x559)
                                 + x119 * x145))
                 - x4
-                    * (x138 + ic22 * x118 * x120 + id22 * x118 * x145 - x184 + x185
-                        - x209 - x556 - x557
+                    * (x138 + x118 * pr82 + x118 * pr83 - x184 + x185 - x209 - x556
+                        - x557
                         - id11
-                            * (x129 - u3 * (x551 + x5 * x559) + u4 * x4 * x560
-                                + x118 * x145) + x589 + x590 + x608) + u3 * x3 * x840 + x841
-                - x842 + u3 * x3 * x925);
+                            * (x129 - u3 * (x551 + x5 * x559) + x560 * pr61
+                                + x118 * x145) + x589 + x590 + x608) + x840 * pr4 + x841
+                - x842 + x925 * pr4);
+    let pr212 = x3 * x15;
+    let pr219 = x5 * x15;
+    let pr124 = x4.powi(2i32) * pr46;
     dq[22usize] = -(x3 * (x244 + x245 - x246 + x247)
         - mc
-            * (x2 * (x49 * x426 + x46 * x728) + x3 * x46 * x423 + x3 * x51 * x727
+            * (x2 * (x49 * x426 + x46 * x728) + x423 * pr52 + x727 * pr86
                 - x3 * (x926 + x927))
         - me
-            * (x3 * x344 * x469 - x341 * x739 - x3 * (x928 + x929)
+            * (x469 * pr27 - x341 * x739 - x3 * (x928 + x929)
                 - x2 * (x374 * x476 + x344 * x740))
         - mf
-            * (x3 * x94 * x493 - x348 * x748 - x3 * (x930 + x931)
+            * (x493 * pr26 - x348 * x748 - x3 * (x930 + x931)
                 - x2 * (x91 * x497 + x94 * x749))
         + mg
-            * (x355 * x757 - x3 * x358 * x535 - x3 * (x541 * x755 - x358 * x760)
+            * (x355 * x757 - x535 * pr32 - x3 * (x541 * x755 - x358 * x760)
                 - x2 * (x358 * x754 + x523 * x755))
         - x11 * (x950 + x951 - x952 + x953 - x954)
-        + x15 * (x250 + x958 + x959 - x960 - x961) + if22 * x15 * x975 + x406 * x1004
-        + fcl * (x0 * (x223 - x224) - x1 * x3 * x222) - u2d * x809
+        + x15 * (x250 + x958 + x959 - x960 - x961) + x975 * pr56 + x406 * x1004
+        + fcl * (x0 * (x223 - x224) - x222 * pr17) - u2d * x809
         - u3d
             * (mc * (2.0 * (x46 * x49) + 2.0 * (x3.powi(2i32) * x46 * x51))
-                + me * (2.0 * (x3 * x341 * x344) + 2.0 * (x344 * x374))
-                + mf * (2.0 * (x91 * x94) + 2.0 * (x3 * x94 * x348)) - x2 * x11 * x195
-                + mg * (2.0 * (x358 * x755) + 2.0 * (x3 * x355 * x358))
-                + x2 * x404 * x412
+                + me * (2.0 * (x341 * pr27) + 2.0 * (x344 * x374))
+                + mf * (2.0 * (x91 * x94) + 2.0 * (x348 * pr26)) - x2 * x11 * x195
+                + mg * (2.0 * (x358 * x755) + 2.0 * (x355 * pr32)) + x404 * pr208
                 - x2
-                    * (x59 * x405 - 2.0 * (ig22 * x35 * x62 * x406) - x34 * x62 * x407
-                        + x2 * x62 * x410 + x5 * (x190 + x191 - x402 - x1007)
+                    * (x59 * x405 - 2.0 * (pr0 * pr94) - x407 * pr2 + x410 * pr22
+                        + x5 * (x190 + x191 - x402 - x1007)
                         + x4
                             * (x6 * x188 + x403 + x1006 + x1008
                                 - x7 * (2.0 * x189 + 2.0 * x211)
                                 + if11 * (2.0 * x21 + 2.0 * x291)))) - u4d * x1009
         - u5d * x1010 + u7d * x1014 + u9d * x1016
-        - lam_4 * (x42 + x4 * (rf * x7 * (x3 * x15 * ir0 - x2 * x922) + x1017))
-        + u1d * x767 + x11 * (x973 + x974) - x404 * x1005
-        + lam_5
-            * (x28 - x90 - rf * x7 * (x5 * x15 * ir0 - x2 * x4.powi(2i32) * x7 * x1019))
+        - lam_4 * (x42 + x4 * ((pr212 * ir0 - x2 * x922) * pr43 + x1017)) + u1d * x767
+        + x11 * (x973 + x974) - x404 * x1005
+        + lam_5 * (x28 - x90 - (pr219 * ir0 - x1019 * pr124) * pr43)
         + x2
-            * (x59 * x643 - x35 * x62 * x659 - x34 * x62 * x664
+            * (x59 * x643 - x659 * pr0 - x664 * pr2
                 - x5
                     * (x138 - x184 + x185 - x209 + x241 - 2.0 * x556 - x557 + x589 + x590
                         + x608 + x932) + x62 * x1002 + x4 * x1021));
     dq[23usize] = 0.0;
+    let pr34 = x11 * x15;
+    let pr123 = x4 * lam_5;
     dq[24usize] = me
-        * (x3 * (x4 * x7 * x80 * x448 + x1022) + x228 * x469 - x341 * x772
-            - x2 * (x344 * x775 - x4 * x7 * x80 * x476))
-        + mf
-            * (d3 * (x4 * x7 * x498 + x14 * x493) - x348 * x783 - x2 * x94 * x786
-                + x3 * x94 * x780) + x15 * x580 - x11 * (x183 - x256 - x257 - x1023)
-        - x11 * x588 - x15 * (x180 - x258 + x259 - x1024) - u2d * x814
+        * (x3 * (x448 * pr30 + x1022) + x228 * x469 - x341 * x772
+            - x2 * (x344 * x775 - x476 * pr30))
+        + mf * (d3 * (x498 * pr1 + x14 * x493) - x348 * x783 - x786 * pr67 + x780 * pr26)
+        + x15 * x580 - x11 * (x183 - x256 - x257 - x1023) - x11 * x588
+        - x15 * (x180 - x258 + x259 - x1024) - u2d * x814
         + u3d
-            * (x15 * x188 + ie11 * x11 * x15 - 2.0 * (ie22 * x11 * x15)
-                + ie31 * x2 * x4 * x15 + 2.0 * (if11 * x11 * x15)
-                - 2.0 * (if22 * x11 * x15)
-                + me * (2.0 * (x228 * x341) - 2.0 * (x4 * x7 * x80 * x344))
-                + d3 * mf * (2.0 * (x14 * x348) - 2.0 * (x4 * x7 * x94))) - u5d * x1043
+            * (x15 * x188 + ie11 * pr34 - 2.0 * (ie22 * pr34) + x15 * pr114
+                + 2.0 * (if11 * pr34) - 2.0 * (if22 * pr34)
+                + me * (2.0 * (x228 * x341) - 2.0 * (x344 * pr30))
+                + (2.0 * (x14 * x348) - 2.0 * (x94 * pr1)) * pr12) - u5d * x1043
         + u7d * x1044 + lam_4 * (x43 + rf * (x674 + x1045 + x1046)) - u1d * x791
-        - x15 * x599 + x11 * (x265 + x1029) + u4d * x1041 + x4 * lam_5 * x1050
-        - x2 * x4 * x1051 - if22 * (x11 * x604 + x11 * u8d - x15 * x1033);
+        - x15 * x599 + x11 * (x265 + x1029) + u4d * x1041 + x1050 * pr123 - x1051 * pr18
+        - if22 * (x11 * x604 + x11 * u8d - x15 * x1033);
     dq[25usize] = 0.0;
     dq[26usize] = mg
-        * (l6 * (x35 * x62 * x542 - x392 * x535) + x355 * x801 - x3 * x358 * x803
-            + x2 * x358 * x795 + x1069 - x1070) - x2 * x62 * x1056
-        - x406 * (x663 - x1057 - x1058 - x1059) - x406 * x664
+        * (l6 * (x542 * pr0 - x392 * x535) + x355 * x801 - x803 * pr32 + x795 * pr47
+            + x1069 - x1070) - x1056 * pr22 - x406 * (x663 - x1057 - x1058 - x1059)
+        - x406 * x664
         - u3d
-            * (x404 * (2.0 * (ig22 * x406) - ig33 * x406) + x2 * ig31 * x62 * x406
-                + x406 * x407 - l6 * mg * (2.0 * x1015 - 2.0 * (x355 * x392)))
-        + u4d * x1063 - u9d * x1068 - u5d * x1067 - x404 * x1071;
+            * (x404 * (2.0 * pr94 - pr135) + x406 * pr137 + x406 * x407
+                - (2.0 * x1015 - 2.0 * (x355 * x392)) * pr23) + u4d * x1063 - u9d * x1068
+        - u5d * x1067 - x404 * x1071;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
     dq[29usize] = x267 - u1d * x396 + u2d * x373;
-    dq[30usize] = x0 * x3 * fcl * x225
-        - g * (x2 * x372 + mg * x371 - me * x364 - mf * x367) + mc * x51 * x689
-        + rr * md
-            * (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32))
-                - rr * x2.powi(2i32) * x429 + rr * x3.powi(2i32) * x429)
-        + me * (x361 * x698 + x7 * x80 * x693) + mg * (l6 * x35 * x712 - x369 * x708)
-        - x59 * x906 + u1d * x714 - u2d * x807 - u3d * x913
+    let pr221 = x6 * x922;
+    dq[30usize] = pr16 * pr234 - g * (x2 * x372 + pr93 - me * x364 - pr110) + x689 * pr44
+        + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr55
+            + x3.powi(2i32) * pr55) * pr39 + me * (x361 * x698 + x693 * pr5)
+        + mg * (x712 * pr20 - x369 * x708) - x59 * x906 + u1d * x714 - u2d * x807
+        - u3d * x913
         + lam_5
-            * (rf * x14 * x15 * ir0.powi(3i32) + x2 * (x29 - rf * x6 * x15 * ir0 - x1073)
-                + x3 * (rr - x28 + x41 - rf * x6 * x922))
-        - mf * (x365 * x705 + d3 * x7 * x702) + x35 * x62 * x909 + x34 * x62 * x910
+            * (rf * pr37 * ir0.powi(3i32) + x2 * (x29 - rf * pr88 * ir0 - x1073)
+                + x3 * (rr - x28 + x41 - rf * pr221)) - mf * (x365 * x705 + x702 * pr7)
+        + x909 * pr0 + x910 * pr2
         + lam_1
             * (x26 - x462
                 - rf
                     * (2.0 * x683 - 2.0 * x918 - 5.0 * x919 - x1018
                         + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x14.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
-                        + x1072
+                        + 3.0 * (pr230 * ir0.powi(5i32)) + x1072
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
         + x5 * x923
         + x4 * (x833 + x834 - x835 + x836 + x846 + x847 + x7 * x1075 + x6 * x1074);
-    dq[31usize] = -(x268 - x665 - mc * (x819 + x51 * x728) + x59 * x1002
-        - x35 * x59 * x659 - x34 * x59 * x664 + x1 * x2 * u1d * x762
-        - x0 * x2 * u2d * x762 - u3d * x1009
+    let pr249 = u1d * pr51;
+    let pr250 = u2d * pr45;
+    let pr214 = x3 * pr78;
+    dq[31usize] = -(x268 - x665 - mc * (x819 + x51 * x728) + x59 * x1002 - x659 * pr3
+        - x664 * pr10 + x762 * pr249 - x762 * pr250 - u3d * x1009
         - u4d
-            * (2.0 * (mc * x46 * x51)
+            * (2.0 * (x46 * pr44)
                 + x4
                     * (2.0 * x142 + x143 + x196 + x197 - x269 - x6 * (x273 - x274)
                         - x5
                             * (if11 * (2.0 * x327 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (me * x344 * x361) + 2.0 * (mf * x94 * x365)
-                + 2.0 * (mg * x358 * x369) + x62 * x410 + x59 * (x276 + x1076)
-                + x34 * x59 * x412 - 2.0 * (ig22 * x35.powi(2i32) * x59 * x62)
-                - x34 * x62 * (x277 + x1077)
+                + 2.0 * (x361 * pr109) + 2.0 * (x365 * pr174) + 2.0 * (x369 * pr242)
+                + x62 * x410 + x59 * (x276 + x1076) + x412 * pr10
+                - 2.0 * (x59 * x62 * pr245) - (x277 + x1077) * pr2
                 - x5 * (x139 + 2.0 * x140 - x271 + x275 - ie33 * x4 + x6 * x195))
         + u5d * x1078 + u7d * x1079 - u9d * x1080 + x1084
-        + me * (x822 + x361 * x740 - x7 * x80 * x733)
-        + mf * (x823 + x365 * x749 - d3 * x7 * x746)
-        - mg * (x825 - l6 * x35 * x760 + x369 * x754) - x35 * x62 * x1004
-        - x34 * x62 * x1005
+        + me * (x822 + x361 * x740 - x733 * pr5) + mf * (x823 + x365 * x749 - x746 * pr7)
+        - mg * (x825 - x760 * pr20 + x369 * x754) - x1004 * pr0 - x1005 * pr2
         + lam_5
-            * (rf * x2 * x3 * x4 * x6 * x7 * x1019
+            * (x1019 * pr57 * pr214
                 + x2
-                    * (x23 + x4 * (d1 + x30 + rf * x7 * (x670 + x2 * x5 * x7 * x1019))
-                        - rf * x4 * x7 * x15 * ir0.powi(3i32))) + g * x3 * x762
+                    * (x23 + x4 * (d1 + x30 + (x670 + x1019 * pr225) * pr43)
+                        - x15 * pr78 * ir0.powi(3i32))) + g * x3 * x762
         + x4
             * (x138 - x184 + x185 - x209 + x241 - 2.0 * x556 - x557 + x589 + x590 + x608
                 + x932 - x6 * x1081 - x7 * x1083) + x5 * x1021);
     dq[32usize] = 0.0;
+    let pr169 = rf * pr34;
     dq[33usize] = -(x4
         * (x6 * (x182 - x256 - x257 - x265 + x587 + x1020 - x1023 - x1029) - x7 * x1089)
-        + me
-            * (x361 * x775 - x6 * x80 * x448 + x7 * x80 * x771 - x5 * x7 * x80 * x476
-                - g * x388)
+        + me * (x361 * x775 - x448 * pr9 + x771 * pr5 - x476 * pr71 - g * x388)
         + mf * (d3 * (x7 * (x778 - x779 - x5 * x497) - x6 * x485) + x365 * x786 + x1090)
         + x5 * x1051 - x1091 + x1092
         + u4d
-            * (x4 * x7
-                * (x193 + 2.0 * x194
-                    + x4 * x6 * (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22))
-                + me * (2.0 * (x5 * x7 * x80 * x361) - 2.0 * (x6 * x7 * x80.powi(2i32)))
-                - d3 * mf * x7 * (2.0 * x30 - 2.0 * (x5 * x365))) - u5d * x1085
-        + u7d * x1086 + x1093
+            * ((x193 + 2.0 * x194 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr15)
+                * pr1 + me * (2.0 * (x361 * pr71) - 2.0 * (x80.powi(2i32) * pr125))
+                - (2.0 * x30 - 2.0 * (x5 * x365)) * pr66) - u5d * x1085 + u7d * x1086
+        + x1093
         + lam_5
-            * (rf * x11 * x15 * ir0.powi(3i32) - x2 * x5 * x1050
-                - x3 * (x30 + rf * (x1087 + x1088))) - u3d * x1041);
+            * (pr169 * ir0.powi(3i32) - x1050 * pr25 - x3 * (x30 + rf * (x1087 + x1088)))
+        - u3d * x1041);
     dq[34usize] = 0.0;
     dq[35usize] = mg
-        * (l6 * (x34 * x541 - x35 * x803 + x35 * x59 * x523) + x369 * x795 - x1096
-            + x1097 + x1098) + x35 * x62 * x1099 - x59 * x1056 + u3d * x1063
+        * (l6 * (x34 * x541 - x35 * x803 + x523 * pr3) + x369 * x795 - x1096 + x1097
+            + x1098) + x1099 * pr0 - x59 * x1056 + u3d * x1063
         + u4d
-            * (x35 * x62 * (2.0 * x221 - x411 + x34 * x62 * (2.0 * ig22 - ig33))
-                + l6 * mg * (2.0 * (x35 * x59 * x369) + 2.0 * (l6 * x34 * x35)))
-        + u5d * x1094 + u9d * x1095 - x34 * x62 * x1071;
+            * ((2.0 * x221 - x411 + (2.0 * ig22 - ig33) * pr2) * pr0
+                + (2.0 * (x369 * pr3) + 2.0 * (x34 * pr20)) * pr23) + u5d * x1094
+        + u9d * x1095 - x1071 * pr2;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = -(fcl * (d5 * (x0 * x4 - x1 * x3 * x5) - d4_lateral * x53) + u1d * x398
+    dq[38usize] = -(fcl * (d5 * (pr190 - x5 * pr17) - d4_lateral * x53) + u1d * x398
         - u2d * x387);
-    dq[39usize] = -(x268 + x841 - x842 + x1084 + u3 * x3 * x1100
-        + g * (mc * x3 * x46 + me * x3 * x344 + mf * x3 * x94 + x3 * mg * x385)
-        + x6 * x1075 - mf * (x824 + u3 * x91 * x703)
-        - mg * (u3 * x382 * x710 + x385 * x712) + x34 * x909 - x35 * x910
-        + x1 * x2 * u1d * x718 - x0 * x2 * u2d * x718 - u3d * x914
-        + lam_5 * (x2 * (x23 + x4 * x40) + rf * x3 * x4 * x7 * x922)
-        + mc * (x820 + u3 * x49 * x687) + me * (x821 - u3 * x374 * x696)
-        - lam_4 * (x1073 + rf * (x672 - x2 * x14 * x15 * ir0.powi(3i32))) - x7 * x1074);
+    let pr151 = u3 * x382;
+    let pr150 = u3 * x374;
+    dq[39usize] = -(x268 + x841 - x842 + x1084 + x1100 * pr4
+        + g * (mc * pr52 + me * pr27 + mf * pr26 + mg * pr120) + x6 * x1075
+        - mf * (x824 + x703 * pr100) - mg * (x710 * pr151 + x385 * x712) + x34 * x909
+        - x35 * x910 + x718 * pr249 - x718 * pr250 - u3d * x914
+        + lam_5 * (x2 * (x23 + x4 * x40) + x922 * pr214) + mc * (x820 + x687 * pr98)
+        + me * (x821 - x696 * pr150)
+        - lam_4 * (x1073 + rf * (x672 - x2 * pr37 * ir0.powi(3i32))) - x7 * x1074);
     dq[40usize] = -(x244 + x245 - x246 + x247 - fcl * (d5 * x54 + d4_lateral * x52)
         + x6 * x1083 + x34 * x1004 - x35 * x1005 + u1d * x763 + u2d * x810 - u3d * x1010
         + u4d * x1078
         - x2 * lam_1
             * (x28 - x90
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x17 + 5.0 * x1018 - ir0.powi(3i32)
-                            - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) + x5 * x671))
+                + ((2.0 * x17 + 5.0 * x1018 - ir0.powi(3i32)
+                    - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr124 + x5 * x671)
+                    * pr43)
         - lam_4
-            * (x4 * (d1 + x30 + x31 - rf * x2.powi(2i32) * x7 * x15 * ir0.powi(3i32))
+            * (x4 * (d1 + x30 + x31 - x2.powi(2i32) * pr232 * ir0.powi(3i32))
                 + x5 * x1102) + mc * (x926 + x927 - x46 * x423 + x49 * x727)
         + me * (x928 + x929 - x374 * x739 - x344 * x469)
         + mf * (x930 + x931 - x91 * x748 - x94 * x493)
         - mg * (x382 * x757 + x382 * x541 + x385 * x1101)
         - x3 * lam_5 * (x41 - x4 * x1102) - x7 * x1081
-        - g * (mc * x2 * x49 + me * x2 * x374 + mf * x2 * x91 + x2 * mg * x382));
+        - g * (mc * pr117 + me * x2 * x374 + mf * x2 * x91 + x2 * mg * x382));
     dq[41usize] = 0.0;
     dq[42usize] = -(x7
-        * (x182 - x256 - x257 - x265 + x587 + x1020 - x1023 - x1029
-            + d3 * mf * g * x2 * x4) + x6 * x1089
-        + mf * (d3 * x7 * (x5 * x493 - x4 * x485) - x91 * x783 - x94 * x780) - u1d * x788
-        - u2d * x815 + u3d * x1043 - u4d * x1085
+        * (x182 - x256 - x257 - x265 + x587 + x1020 - x1023 - x1029 + g * pr12 * pr18)
+        + x6 * x1089 + mf * ((x5 * x493 - x4 * x485) * pr7 - x91 * x783 - x94 * x780)
+        - u1d * x788 - u2d * x815 + u3d * x1043 - u4d * x1085
         - u5d
-            * (x6 * x7 * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22)
-                + me * x7 * x80 * (2.0 * (x5 * x374) - 2.0 * (x4 * x344))
-                - d3 * mf * x7 * (2.0 * x1011 - 2.0 * x1012)) - u7d * x1103 + x1105
-        - lam_4 * (rf * x2 * x11 * x15 * ir0.powi(3i32) - x5 * x1050)
-        - x3 * x4 * lam_5 * x1050
-        - me * (x1022 - x7 * x80 * (x5 * x469 - x4 * x448) + x374 * x772 - x1104));
+            * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr125
+                + (2.0 * (x5 * x374) - 2.0 * (x4 * x344)) * pr81
+                - (2.0 * x1011 - 2.0 * x1012) * pr66) - u7d * x1103 + x1105
+        - lam_4 * (x2 * pr169 * ir0.powi(3i32) - x5 * x1050) - lam_5 * x1050 * pr8
+        - me * (x1022 - (x5 * x469 - x4 * x448) * pr5 + x374 * x772 - x1104));
     dq[43usize] = 0.0;
+    let pr95 = x34 * x35;
     dq[44usize] = -(mg
-        * (x382 * x801 - l6 * x35 * x59 * x535 - l6 * x35 * x62 * x541 + x385 * x803
-            - x1107 + u1d * x805 + u2d * x817) + x34 * x1099 + x35 * x1071 - u4d * x1094
+        * (x382 * x801 - x535 * pr50 - x541 * pr29 + x385 * x803 - x1107 + u1d * x805
+            + u2d * x817) + x34 * x1099 + x35 * x1071 - u4d * x1094
         + u5d
-            * (x34 * x35 * (2.0 * ig22 - 2.0 * ig33)
-                - mg * (2.0 * x1064 - 2.0 * (l6 * x35 * x59 * x382))) + u9d * x1106
-        + u3d * x1067);
+            * ((2.0 * ig22 - 2.0 * ig33) * pr95
+                - mg * (2.0 * x1064 - 2.0 * (x382 * pr50))) + u9d * x1106 + u3d * x1067);
     dq[45usize] = 0.0;
     dq[46usize] = 0.0;
     dq[47usize] = 0.0;
-    dq[48usize] = -(id22 * (u3 * x3 * x123 - x2 * u3d));
+    dq[48usize] = -(id22 * (x123 * pr4 - x2 * u3d));
     dq[49usize] = 0.0;
     dq[50usize] = 0.0;
     dq[51usize] = 0.0;
@@ -4815,49 +5196,49 @@ pub fn dynamics_jacobian(
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
     dq[56usize] = -(u1d * x400 + u2d * x390);
+    let pr216 = x4 * lam_4;
+    let pr255 = x80 * pr21;
+    let pr189 = g * x80;
     dq[57usize] = x876 - x877 - x878 + x887 + x1091 - x1092 - x1093
         + u3 * (x874 - x875 - x885 + x886) + u3d * x916
         + lam_5
             * (d3 * x15
                 + rf
-                    * (x11 * x15 * ir0 + x5 * x14 * x15 * ir0.powi(3i32)
-                        - x10 * x14 * ir0 - x10 * x14 * x15.powi(2i32) * ir0.powi(3i32)))
-        - rf * x4 * lam_4 * (x6 * x922 - x2 * ir0 - x3 * x14 * x15 * ir0.powi(3i32))
-        - mf * (x1090 + d3 * (x7 * (u3 * x4 * x703 + x5 * x702) + x6 * x705))
-        - me
-            * (x7 * (u3 * x4 * x80 * x696 - x5 * x80 * x693) - x6 * x80 * x698
-                + g * x14 * x80);
+                    * (pr34 * ir0 + x5 * pr37 * ir0.powi(3i32) - x10 * x14 * ir0
+                        - x10 * pr127 * ir0.powi(3i32)))
+        - rf * (pr221 - x2 * ir0 - x3 * pr37 * ir0.powi(3i32)) * pr216
+        - mf * (x1090 + d3 * (x7 * (x703 * pr21 + x5 * x702) + x6 * x705))
+        - me * (x7 * (x696 * pr255 - x693 * pr28) - x698 * pr9 + x14 * pr189);
     dq[58usize] = x963 + x964 + x965 - x1105 + u1d * x765 + u2d * x812 - u3d * x1014
         - u4d * x1079
         - lam_4
-            * (d3 * x5 * x7
+            * (x5 * pr7
                 + rf
-                    * (x2 * x4.powi(2i32) * x7 * (x6 * x1019 - x3 * x15 * ir0.powi(3i32))
+                    * ((x6 * x1019 - pr212 * ir0.powi(3i32)) * pr124
                         + x5 * (x672 - x673)))
-        + x4 * lam_5
-            * (x89
-                + rf
-                    * (x17
-                        + x2 * x7
-                            * (x5 * x15 * ir0.powi(3i32) - x1108
-                                - x10 * x15.powi(2i32) * ir0.powi(3i32))
-                        - x3 * x6 * x15 * ir0)) + if11 * (x128 - x976 - x977)
+        + (x89
+            + rf
+                * (x17
+                    + (pr219 * ir0.powi(3i32) - x1108
+                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr46
+                    - x3 * pr88 * ir0)) * pr123 + if11 * (x128 - x976 - x977)
         - mf
             * (d3
                 * (x6 * x749
                     - x7 * (x4 * (x480 - x483 + x747) + x5 * (x492 + x744 + x745)))
-                + d3 * g * x2 * x4 * x7)
+                + pr106 * pr209)
         - me
             * (x1104
                 + x7 * (x4 * (x80 * x739 - x80 * x448) + x5 * (x80 * x469 - x80 * x733))
-                + x6 * x80 * x740) - x6 * x119 * x1110 - x7 * x119 * x1109;
+                + x740 * pr9) - x1110 * pr48 - x1109 * pr53;
     dq[59usize] = 0.0;
+    let pr229 = x11.powi(2i32) * x15.powi(2i32);
     dq[60usize] = -(x260 - x261 - x1026 - x1027 + x1035 - x1036
         - me
-            * (x6 * (x4 * x80 * x469 + x5 * x80 * x448 - x80 * x775)
-                - x7 * (x4 * x80 * x772 + x5 * x80 * x771 - x80 * x476) + g * x11 * x80)
+            * (x6 * (x469 * pr36 + x448 * pr28 - x80 * x775)
+                - x7 * (x772 * pr36 + x771 * pr28 - x80 * x476) + x11 * pr189)
         - mf
-            * (d3 * g * x11
+            * (x11 * pr106
                 + d3
                     * (x6 * (x4 * x493 + x5 * x485 - x784 - x785)
                         + x7 * (x92 - x495 - x496 - x4 * x783 - x5 * x780))) + u2d * x816
@@ -4866,24 +5247,23 @@ pub fn dynamics_jacobian(
             * (x26
                 - rf
                     * (2.0 * x683 - x1018 + x1072 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr229 * ir0.powi(5i32)) - 5.0 * (pr229 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
-        - x4 * lam_4 * (x30 + rf * (x1087 + x1088 - x3 * x11 * x15 * ir0.powi(3i32)))
+        - (x30 + rf * (x1087 + x1088 - x3 * pr34 * ir0.powi(3i32))) * pr216
         - lam_5
             * (x25
                 - rf
-                    * (x14 * x15 * ir0 + x5 * x11 * x15 * ir0.powi(3i32)
-                        - x10 * x11 * ir0 - x10 * x11 * x15.powi(2i32) * ir0.powi(3i32)))
-        + u1d * x790);
+                    * (pr37 * ir0 + x5 * pr34 * ir0.powi(3i32) - pr90 * ir0
+                        - x15.powi(2i32) * pr90 * ir0.powi(3i32))) + u1d * x790);
     dq[61usize] = 0.0;
     dq[62usize] = 0.0;
     dq[63usize] = 0.0;
     dq[64usize] = 0.0;
     dq[65usize] = 0.0;
+    let pr257 = lam_5 * pr1;
     dq[66usize] = -(rf
-        * (x4 * x7 * x14 * x15 * lam_5 * ir0.powi(3i32)
+        * (pr37 * pr257 * ir0.powi(3i32)
             - lam_4 * (x670 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
         - if22 * (x869 - x883 + x14 * u3d));
     dq[67usize] = -(x1082
@@ -4891,30 +5271,26 @@ pub fn dynamics_jacobian(
             * (rf
                 * (x4
                     * (x2
-                        * (x14 * x15 * lam_4 * ir0.powi(3i32)
-                            + x4 * x7 * x15 * lam_5 * ir0.powi(3i32)) - x3 * lam_4 * ir0)
-                    - x5 * lam_5 * ir0) - if22 * (x2 * x4 * u3d + x5 * u4d)));
+                        * (lam_4 * pr37 * ir0.powi(3i32) + x15 * pr257 * ir0.powi(3i32))
+                        - x3 * lam_4 * ir0) - x5 * lam_5 * ir0)
+                - if22 * (u3d * pr18 + x5 * u4d)));
     dq[68usize] = 0.0;
     dq[69usize] = -(rf
-        * (x4 * lam_5 * (x6 * ir0 - x7 * x11 * x15 * ir0.powi(3i32))
-            - lam_4 * (x1108 + x11 * x14 * x15 * ir0.powi(3i32)))
-        + if22 * (x11 * u3d + x4 * x6 * u4d + x7 * u5d - x171 + x1030 + x1031 + x1032));
+        * ((x6 * ir0 - x7 * pr34 * ir0.powi(3i32)) * pr123
+            - lam_4 * (x1108 + x14 * pr34 * ir0.powi(3i32)))
+        + if22 * (x11 * u3d + u4d * pr15 + x7 * u5d - x171 + x1030 + x1031 + x1032));
     dq[70usize] = 0.0;
     dq[71usize] = 0.0;
     dq[72usize] = 0.0;
     dq[73usize] = 0.0;
     dq[74usize] = mg * (x1069 - x1070);
     dq[75usize] = -(x902 + x903 + x904 - x905
-        + mg
-            * (x1096 - x1097 - x1098
-                - l6 * (x34 * x708 + x35 * x59 * x712 + u3 * x35 * x62 * x710))
+        + mg * (x1096 - x1097 - x1098 - l6 * (x34 * x708 + x712 * pr3 + x710 * pr73))
         + u3d * x917);
     dq[76usize] = -(x997 + x998 + x999 - x1000 - x1001 + u3d * x1016 - u4d * x1080
         - mg
-            * (x1107
-                + l6
-                    * (x35 * x62 * (x536 + x537 + x756) + x35 * x59 * x1101 - x34 * x754)
-                - l6 * u1d * x766 - l6 * u2d * x813));
+            * (x1107 + l6 * ((x536 + x537 + x756) * pr0 + x1101 * pr3 - x34 * x754)
+                - x766 * pr128 - x813 * pr129));
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
     dq[79usize] = 0.0;
@@ -4922,134 +5298,123 @@ pub fn dynamics_jacobian(
         + u4d * x1095
         - mg
             * (l6
-                * (x34 * x795 - x34 * x59 * x541 + x35 * x59 * x803 + x34 * x62 * x535
-                    + x35 * x62 * x801 - x35 * x523) + l6 * u1d * x806 - l6 * u2d * x818
+                * (x34 * x795 - x541 * pr10 + x803 * pr3 + x535 * pr2 + x801 * pr0
+                    - x35 * x523) + x806 * pr128 - x818 * pr129
                 + l6.powi(2i32) * u9d
-                    * (2.0 * (x34 * x35) - 2.0 * (x34 * x35 * x62.powi(2i32))
-                        - 2.0 * (x34 * x35 * x59.powi(2i32))) + g * l6 * x404);
+                    * (2.0 * pr95 - 2.0 * (x62.powi(2i32) * pr95)
+                        - 2.0 * (x59.powi(2i32) * pr95)) + g * pr239);
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = mc * (x1 * x1112 - x0 * x1114)
-        - rr * md * (2.0 * (u4 * x0 * x2) - 2.0 * (u3 * x1 * x3))
-        + me * (x1 * x1115 - x0 * x1117) + mf * (x1 * x1118 - x0 * x1120)
-        - mg * (x0 * x1121 + x1 * x1122);
-    du[3usize] = mc * (x1 * x1125 + u3 * x0 * x1124)
-        - rr * md * (2.0 * (u3 * x0 * x2) - 2.0 * (u4 * x1 * x3))
-        + me * (x1 * x1129 + u3 * x0 * x1127) + mf * (x1 * x1134 + u3 * x0 * x1131)
-        + mg * (x1 * x1138 - u3 * x0 * x1136);
+        - (2.0 * (x0 * pr11) - 2.0 * pr198) * pr39 + me * (x1 * x1115 - x0 * x1117)
+        + mf * (x1 * x1118 - x0 * x1120) - mg * (x0 * x1121 + x1 * x1122);
+    du[3usize] = mc * (x1 * x1125 + x1124 * pr40)
+        - (2.0 * pr193 - 2.0 * (x1 * pr14)) * pr39 + me * (x1 * x1129 + x1127 * pr40)
+        + mf * (x1 * x1134 + x1131 * pr40) + mg * (x1 * x1138 - x1136 * pr40);
     du[4usize] = -(mc * (x1 * x1141 + x0 * x1140) - me * (x1 * x1147 - x0 * x1145)
         - mf * (x1 * x1152 - x0 * x1150) + mg * (x1 * x1159 - x0 * x1157));
     du[5usize] = 0.0;
-    du[6usize] = me * (x1 * x1164 - x0 * x1162) + mf * (x1 * x1168 - d3 * x0 * x1166);
+    let pr65 = d3 * x1166;
+    du[6usize] = me * (x1 * x1164 - x0 * x1162) + mf * (x1 * x1168 - x0 * pr65);
     du[7usize] = 0.0;
-    du[8usize] = -(mg * (x1 * x1172 - x0 * l6 * x1170));
+    let pr92 = l6 * x1170;
+    du[8usize] = -(mg * (x1 * x1172 - x0 * pr92));
     du[9usize] = 0.0;
     du[10usize] = 0.0;
     du[11usize] = -(mc * (x1 * x1114 + x0 * x1112)
-        + rr * md * (2.0 * (u4 * x1 * x2) + 2.0 * (u3 * x0 * x3))
-        + me * (x1 * x1117 + x0 * x1115) + mf * (x1 * x1120 + x0 * x1118)
-        + mg * (x1 * x1121 - x0 * x1122));
-    du[12usize] = mc * (u3 * x1 * x1124 - x0 * x1125)
-        - rr * md * (2.0 * (u3 * x1 * x2) + 2.0 * (u4 * x0 * x3))
-        - me * (x0 * x1129 - u3 * x1 * x1127) - mf * (x0 * x1134 - u3 * x1 * x1131)
-        - mg * (x0 * x1138 + u3 * x1 * x1136);
+        + (2.0 * (x1 * pr11) + 2.0 * pr192) * pr39 + me * (x1 * x1117 + x0 * x1115)
+        + mf * (x1 * x1120 + x0 * x1118) + mg * (x1 * x1121 - x0 * x1122));
+    du[12usize] = mc * (x1124 * pr41 - x0 * x1125)
+        - (2.0 * pr199 + 2.0 * (x0 * pr14)) * pr39 - me * (x0 * x1129 - x1127 * pr41)
+        - mf * (x0 * x1134 - x1131 * pr41) - mg * (x0 * x1138 + x1136 * pr41);
     du[13usize] = mc * (x0 * x1141 - x1 * x1140) + mg * (x0 * x1159 + x1 * x1157)
         - me * (x1 * x1145 + x0 * x1147) - mf * (x1 * x1150 + x0 * x1152);
     du[14usize] = 0.0;
-    du[15usize] = -(me * (x0 * x1164 + x1 * x1162)
-        + mf * (x0 * x1168 + d3 * x1 * x1166));
+    du[15usize] = -(me * (x0 * x1164 + x1 * x1162) + mf * (x0 * x1168 + x1 * pr65));
     du[16usize] = 0.0;
-    du[17usize] = mg * (x0 * x1172 + x1 * l6 * x1170);
+    du[17usize] = mg * (x0 * x1172 + x1 * pr92);
     du[18usize] = 0.0;
     du[19usize] = 0.0;
     du[20usize] = x2
         * (x3 * x925 + x62 * x1235
             - x5 * (x287 + x1176 - x1177 - x1178 - x1179 + x1184 - x1185) - x4 * x1238)
-        + mc * (x3 * x51 * x1114 - x46 * x1112) + me * (x341 * x1117 - x344 * x1115)
+        + mc * (x1114 * pr86 - x46 * x1112) + me * (x341 * x1117 - x344 * x1115)
         + mf * (x348 * x1120 - x94 * x1118) + mg * (x355 * x1121 + x358 * x1122)
         + x3 * (x2 * x840 + x1180 - x1181) + x11 * (x295 + x296 - x1200 - x1201 - x1202)
-        + x15 * (x298 + x299 - x300 - x301 + x1205) + if22 * x15 * x1214 + x406 * x1236
+        + x15 * (x298 + x299 - x300 - x301 + x1205) + x1214 * pr56 + x406 * x1236
         - x11 * (x1212 + x1213) - x404 * x1237;
     du[21usize] = x2
         * (x62 * x1273 + 2.0 * x1277 - x5 * (x304 - x305 - x312 - x1240 + x1241 + x1243)
-            - x4 * x1276)
-        + mc * (u5 * x2 * x46 * x1113 - u4 * x3 * x46 * x1123 - u3 * x3 * x51 * x1124)
-        + mg * (u3 * x355 * x1136 - x2 * x358 * x1135 + x3 * x358 * x1137)
+            - x4 * x1276) + mc * (x1113 * pr253 - x46 * pr262 - x1124 * pr254)
+        + mg * (x1136 * pr149 - x1135 * pr47 + x1137 * pr32)
         + x11 * (x313 - x314 - x1249 + x1250 - x1251)
         + x15 * (x317 + x318 - x319 - x320 + x1253) + x11 * (x1257 - x1258)
-        + if22 * x15 * x1259 + x406 * x1274
-        - me * (x2 * x344 * x1128 + x3 * x344 * x1126 + u3 * x341 * x1127)
-        - mf * (x3 * x94 * x1130 + u3 * x348 * x1131 - x2 * x94 * x1133) - x404 * x1275
+        + x1259 * pr56 + x406 * x1274
+        - me * (x1128 * pr68 + x1126 * pr27 + x1127 * pr148)
+        - mf * (x1130 * pr26 + x1131 * pr101 - x1133 * pr67) - x404 * x1275
         - x3 * (x307 - x308 - x309 - x310 + x311 + x337);
     du[22usize] = x2
         * (x62 * x1298 - x5 * (x133 - 2.0 * x134 - x242 - x322 - x323) - x4 * x1301)
-        + mc * (x2 * x46 * x278 + x3 * x51 * x1140 + x3 * x46 * x1139)
-        + me * (x341 * x1145 + x2 * x344 * x1146 - x3 * x344 * x1144)
-        + mf * (x348 * x1150 + x2 * x94 * x1151 - x3 * x94 * x1149)
-        - mg * (x355 * x1157 - x3 * x358 * x1158 - x2 * x358 * x1154)
-        - x11 * (x328 - x1288) - x406 * x1299 + x11 * (x1281 + x1282 + x1283)
-        - x15 * (x1284 + x1285) - if22 * x7 * x15 * x1279 + x404 * x1300;
+        + mc * (x46 * pr205 + x1140 * pr86 + x1139 * pr52)
+        + me * (x341 * x1145 + x1146 * pr68 - x1144 * pr27)
+        + mf * (x348 * x1150 + x1151 * pr67 - x1149 * pr26)
+        - mg * (x355 * x1157 - x1158 * pr32 - x1154 * pr47) - x11 * (x328 - x1288)
+        - x406 * x1299 + x11 * (x1281 + x1282 + x1283) - x15 * (x1284 + x1285)
+        - pr56 * pr89 + x404 * x1300;
     du[23usize] = x336;
-    du[24usize] = me * (x341 * x1162 - x2 * x344 * x1163 - x3 * x344 * x1161)
-        + mf * (d3 * x348 * x1166 - d3 * x2 * x7 * x94 * x1167 - d3 * x3 * x94 * x1165)
-        - x11 * (x176 - x330 + x1303) + x15 * (x173 + 2.0 * x174 - x331 - x1306)
-        - ie31 * x2 * x4 * x1307 - x11 * (x207 - x1308) - if22 * x15 * x1305;
-    du[25usize] = -(x11 * x1309 - x2 * x4 * x1310);
-    du[26usize] = -(mg
-        * (l6 * x355 * x1170 - x3 * l6 * x358 * x1171 - x2 * l6 * x358 * x1169)
-        - x2 * ig31 * x62 * x1312 + x406 * x1313 + x404 * x1314);
+    du[24usize] = me * (x341 * x1162 - x1163 * pr68 - x1161 * pr27)
+        + mf * (x348 * pr65 - pr67 * pr96 - pr26 * pr80) - x11 * (x176 - x330 + x1303)
+        + x15 * (x173 + 2.0 * x174 - x331 - x1306) - x1307 * pr114 - x11 * (x207 - x1308)
+        - x1305 * pr56;
+    du[25usize] = -(x11 * x1309 - x1310 * pr18);
+    du[26usize] = -(mg * (x355 * pr92 - pr32 * pr132 - pr47 * pr131) - x1312 * pr137
+        + x406 * x1313 + x404 * x1314);
     du[27usize] = 0.0;
     du[28usize] = 0.0;
-    du[29usize] = -(x5 * x1238 + x2 * (2.0 * x1277 + mc * x51 * x1112)
-        + me * (x2 * x361 * x1115 - x3 * x7 * x80 * x1115)
-        + mf * (x2 * x365 * x1118 - d3 * x3 * x7 * x1118) - x59 * x1235
-        - mg * x371 * x1122 + x35 * x62 * x1236 + x34 * x62 * x1237
+    du[29usize] = -(x5 * x1238 + x2 * (2.0 * x1277 + x1112 * pr44)
+        + me * (x1115 * pr206 - x1115 * pr121) + mf * (x1118 * pr207 - x1118 * pr122)
+        - x59 * x1235 - x1122 * pr93 + x1236 * pr0 + x1237 * pr2
         - x4
             * (x287 + x1176 - x1177 - x1178 - x1179 + x1184 - x1185 - x7 * x1317
                 + x6 * x1315));
     du[30usize] = x4
         * (x304 - x305 - x312 - x1240 + x1241 + x1243 + x6 * x1318 - x7 * x1320)
-        + u5 * mc * x51 * x1113 - me * (x361 * x1128 - x7 * x80 * x1126)
-        - mg * (x369 * x1135 - l6 * x35 * x1137) + x59 * x1273
-        + mf * (d3 * x7 * x1130 + x365 * x1133) - x35 * x62 * x1274 - x34 * x62 * x1275
-        - x5 * x1276;
-    du[31usize] = mc * x51 * x278
+        + pr44 * pr163 - me * (x361 * x1128 - x1126 * pr5)
+        - mg * (x369 * x1135 - x1137 * pr20) + x59 * x1273
+        + mf * (x1130 * pr7 + x365 * x1133) - x1274 * pr0 - x1275 * pr2 - x5 * x1276;
+    du[31usize] = x278 * pr44
         + x4 * (x133 - 2.0 * x134 - x242 - x322 - x323 + x7 * x1322 - x6 * x1321)
-        + me * (x361 * x1146 + x7 * x80 * x1144) + mf * (x365 * x1151 + d3 * x7 * x1149)
-        + mg * (l6 * x35 * x1158 + x369 * x1154) + x59 * x1298 + x35 * x62 * x1299
-        + x34 * x62 * x1300 - x5 * x1301;
+        + me * (x361 * x1146 + x1144 * pr5) + mf * (x365 * x1151 + x1149 * pr7)
+        + mg * (x1158 * pr20 + x369 * x1154) + x59 * x1298 + x1299 * pr0 + x1300 * pr2
+        - x5 * x1301;
     du[32usize] = -(id22 * x127);
-    du[33usize] = -(x4 * (x6 * x1323 + x7 * x1324)
-        + me * (x361 * x1163 - x7 * x80 * x1161)
-        + mf * (d3 * x7 * x365 * x1167 - d3.powi(2i32) * x7 * x1165)
-        + ie31 * x5 * x1307);
-    du[34usize] = -(x4 * x6 * x1309 - x5 * x1310);
-    du[35usize] = mg * (l6.powi(2i32) * x35 * x1171 + l6 * x369 * x1169)
-        + ig31 * x59 * x1312 + x35 * x62 * x1313 - x34 * x62 * x1314;
+    du[33usize] = -(x4 * (x6 * x1323 + x7 * x1324) + me * (x361 * x1163 - x1161 * pr5)
+        + mf * (x365 * pr96 - d3.powi(2i32) * x7 * x1165) + x1307 * pr113);
+    du[34usize] = -(x1309 * pr15 - x5 * x1310);
+    du[35usize] = mg * (l6.powi(2i32) * x35 * x1171 + x369 * pr131) + x1312 * pr136
+        + x1313 * pr0 - x1314 * pr2;
     du[36usize] = 0.0;
     du[37usize] = 0.0;
     du[38usize] = x1180 - x1181 + x2 * x1100 + x6 * x1317 + x7 * x1315
-        - mc * (x49 * x1114 + x3 * x46 * x1112) - me * (x374 * x1117 + x3 * x344 * x1115)
-        - mf * (x91 * x1120 + x3 * x94 * x1118) - mg * (x382 * x1121 - x3 * x385 * x1122)
+        - mc * (x49 * x1114 + x1112 * pr52) - me * (x374 * x1117 + x1115 * pr27)
+        - mf * (x91 * x1120 + x1118 * pr26) - mg * (x382 * x1121 - x1122 * pr120)
         + x34 * x1236 - x35 * x1237;
     du[39usize] = -(x307 - x308 - x309 - x310 + x311 + x337
-        + mc * (u4 * x46 * x1123 - u3 * x49 * x1124)
-        + me * (x344 * x1126 - u3 * x374 * x1127) + mf * (x94 * x1130 - u3 * x91 * x1131)
-        + mg * (u3 * x382 * x1136 - x385 * x1137) - x34 * x1274 + x35 * x1275
-        - x7 * x1318 - x6 * x1320);
+        + mc * (x1123 * pr102 - x1124 * pr98) + me * (x344 * x1126 - x1127 * pr150)
+        + mf * (x94 * x1130 - x1131 * pr100) + mg * (x1136 * pr151 - x385 * x1137)
+        - x34 * x1274 + x35 * x1275 - x7 * x1318 - x6 * x1320);
     du[40usize] = -(x6 * x1322 + x7 * x1321 + mc * (x49 * x1140 - x46 * x1139)
         + me * (x374 * x1145 + x344 * x1144) + mf * (x91 * x1150 + x94 * x1149)
         - mg * (x382 * x1157 + x385 * x1158) + x34 * x1299 - x35 * x1300);
     du[41usize] = 0.0;
     du[42usize] = -(x7 * x1323 + me * (x374 * x1162 + x344 * x1161)
-        + mf * (d3 * x91 * x1166 + d3 * x94 * x1165) - x6 * x1324);
+        + mf * (x91 * pr65 + x94 * pr80) - x6 * x1324);
     du[43usize] = -(x7 * x1309);
-    du[44usize] = mg * (l6 * x382 * x1170 + l6 * x385 * x1171) - x34 * x1313
-        - x35 * x1314;
+    du[44usize] = mg * (x382 * pr92 + x385 * pr132) - x34 * x1313 - x35 * x1314;
     du[45usize] = 0.0;
     du[46usize] = 0.0;
     du[47usize] = x336;
-    du[48usize] = -(id22 * x306);
+    du[48usize] = -pr182;
     du[49usize] = 0.0;
     du[50usize] = 0.0;
     du[51usize] = 0.0;
@@ -5058,44 +5423,43 @@ pub fn dynamics_jacobian(
     du[54usize] = 0.0;
     du[55usize] = 0.0;
     du[56usize] = -(x302 + x303 - x1207 + x1208 + x1209 + x1216 - x1217
-        - me * (x7 * (x4 * x80 * x1117 + x3 * x5 * x80 * x1115) - x2 * x6 * x80 * x1115)
-        - d3 * mf * (x7 * (x4 * x1120 + x3 * x5 * x1118) - x2 * x6 * x1118));
+        - me * (x7 * (x1117 * pr36 + x80 * x1115 * pr19) - x1115 * pr119)
+        - (x7 * (x4 * x1120 + x1118 * pr19) - x1118 * pr57) * pr12);
     du[57usize] = -(x321 + x1254 - x1255 - x1260 - x4 * (x7 * x1109 + x6 * x1110)
-        - me * (x7 * (x5 * x80 * x1126 - u3 * x4 * x80 * x1127) - x6 * x80 * x1128)
-        - d3 * mf * (x7 * (x5 * x1130 - u3 * x4 * x1131) + x6 * x1133));
+        - me * (x7 * (x1126 * pr28 - x1127 * pr255) - x1128 * pr9)
+        - (x7 * (x5 * x1130 - x1131 * pr21) + x6 * x1133) * pr12);
     du[58usize] = x1286 + x1287 - x6 * x1109
-        + me * (x7 * (x4 * x80 * x1145 + x5 * x80 * x1144) + x6 * x80 * x1146)
-        + d3 * mf * (x7 * (x4 * x1150 + x5 * x1149) + x6 * x1151)
-        + if11 * (2.0 * x116 - x168 + x205 - x1280)
-        + x7 * (x176 + x207 - ie11 * x154 - x332);
+        + me * (x7 * (x1145 * pr36 + x1144 * pr28) + x1146 * pr9)
+        + (x7 * (x4 * x1150 + x5 * x1149) + x6 * x1151) * pr12
+        + if11 * (2.0 * x116 - x168 + x205 - x1280) + x7 * (x176 + x207 - pr111 - x332);
     du[59usize] = 0.0;
     du[60usize] = -(ie31 * x1307
-        - me * (x7 * (x4 * x80 * x1162 + x5 * x80 * x1161) - x6 * x80 * x1163)
-        - d3 * mf * (x7 * (d3 * x4 * x1166 + d3 * x5 * x1165) - d3 * x6 * x7 * x1167));
+        - me * (x7 * (x1162 * pr36 + x1161 * pr28) - x1163 * pr9)
+        - (x7 * (x4 * pr65 + x5 * pr80) - x6 * pr96) * pr12);
     du[61usize] = x1310;
     du[62usize] = 0.0;
     du[63usize] = 0.0;
     du[64usize] = 0.0;
     du[65usize] = x1316;
     du[66usize] = x1319;
-    du[67usize] = -(if22 * x7 * x1279);
+    du[67usize] = -pr187;
     du[68usize] = 0.0;
-    du[69usize] = -(if22 * x1305);
+    du[69usize] = -pr186;
     du[70usize] = 0.0;
     du[71usize] = 0.0;
     du[72usize] = 0.0;
     du[73usize] = 0.0;
     du[74usize] = x1230 + x1231 - x1232 + x1233 + x1234
-        - l6 * mg * (x35 * x62 * x1121 + x392 * x1122);
+        - (x1121 * pr0 + x392 * x1122) * pr23;
     du[75usize] = x1268 - x1269 + x1270 - x1271 - x1272
-        + l6 * mg * (x34 * x1135 - u3 * x35 * x62 * x1136 + x35 * x59 * x1137);
+        + (x34 * x1135 - x1136 * pr73 + x1137 * pr3) * pr23;
     du[76usize] = x1293 - x1294 + x1295 + x1296 + x1297
-        - l6 * mg * (x34 * x1154 - x35 * x59 * x1158 - x35 * x62 * x1157);
+        - (x34 * x1154 - x1158 * pr3 - x1157 * pr0) * pr23;
     du[77usize] = 0.0;
     du[78usize] = 0.0;
     du[79usize] = 0.0;
     du[80usize] = c9 + ig31 * x1312
-        - l6 * mg * (l6 * x34 * x1169 - l6 * x35 * x59 * x1171 - l6 * x35 * x62 * x1170);
+        - (x1169 * pr58 - x1171 * pr50 - x1170 * pr29) * pr23;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -5109,12 +5473,12 @@ pub fn dynamics_jacobian(
     dr[10usize] = 0.0;
     dr[11usize] = 0.0;
     dr[12usize] = 0.0;
-    dr[13usize] = -(x0 * x222 - x1 * x3 * x225);
+    dr[13usize] = -(x0 * x222 - x225 * pr17);
     dr[14usize] = 0.0;
     dr[15usize] = -1.0;
     dr[16usize] = 0.0;
     dr[17usize] = 0.0;
-    dr[18usize] = -(x0 * x2 * x225);
+    dr[18usize] = -(x225 * pr45);
     dr[19usize] = 0.0;
     dr[20usize] = 0.0;
     dr[21usize] = 0.0;
@@ -5142,7 +5506,7 @@ pub fn dynamics_jacobian(
     dr[43usize] = 0.0;
     dr[44usize] = -1.0;
 }
-/// `d(B u)/dq`, row-major. 623 operations.
+/// `d(B u)/dq`, row-major. 536 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -5174,24 +5538,33 @@ pub fn velocity_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr1 = x2 * x7;
+    let pr7 = x3 * x6;
+    let x8 = pr1 + x5 * pr7;
+    let pr19 = x3 * x7;
+    let pr18 = x2 * x5;
+    let x9 = pr19 - x6 * pr18;
+    let x10 = x2 * x6 - x5 * pr19;
+    let pr22 = x5 * pr1;
+    let x11 = pr7 + pr22;
     let x12 = -(x11.powi(2i32) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = ir0;
-    let x14 = d2 * x5;
+    let pr17 = d2 * x5;
+    let x14 = pr17;
     let x15 = d3 * x9;
     let x16 = d2 * x4;
-    let x17 = d3 * x7;
+    let pr10 = d3 * x7;
+    let x17 = pr10;
     let x18 = d3 * x6;
-    let x19 = rf * x7 * x11 * ir0;
+    let pr0 = rf * x7;
+    let pr28 = x11 * pr0;
+    let x19 = pr28 * ir0;
     let x20 = u2 * x0 - u1 * x1;
     let x21 = d1 + x18 + x19;
     let x22 = x5 * x21;
-    let x23 = d2 * x3 * x5;
+    let x23 = x3 * pr17;
     let x24 = d3 * x10;
     let x25 = d1 + x18;
     let x26 = x5 * x25;
@@ -5201,49 +5574,55 @@ pub fn velocity_constraint_jacobian(
     let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
     let x31 = x3 * ir0;
     let x32 = x6 * x11 * ir0;
-    let x33 = x8 * x11 * ir0;
+    let pr23 = x8 * x11;
+    let x33 = pr23 * ir0;
     let x34 = x11.powi(2i32) * ir0;
     let x35 = x10.powi(2i32) * ir0;
-    let x36 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let pr27 = x10.powi(2i32) * x11.powi(2i32);
+    let x36 = pr27 * ir0.powi(3i32);
     let x37 = x10 * ir0;
-    let x38 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr26 = x10 * x11.powi(2i32);
+    let x38 = pr26 * ir0.powi(3i32);
     let x39 = x37 + x38;
     let x40 = x3 * x25;
     let x41 = x11.powi(2i32) * ir0.powi(3i32);
     let x42 = x13 + x41;
-    let x43 = x9 * x10 * ir0;
-    let x44 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr5 = x9 * x10;
+    let x43 = pr5 * ir0;
+    let pr29 = x11.powi(2i32) * pr5;
+    let x44 = pr29 * ir0.powi(3i32);
     let x45 = x9 * ir0;
-    let x46 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr24 = x9 * x11.powi(2i32);
+    let x46 = pr24 * ir0.powi(3i32);
     let x47 = x45 + x46;
     let x48 = x17 - rf * (x32 - x7 * x47);
     let x49 = x11.powi(4i32) * ir0.powi(3i32);
-    let x50 = rf * x5 * x7 * x39;
+    let x50 = x5 * x39 * pr0;
     let x51 = x23
         + x4
             * (x40
-                - rf * x7
-                    * (x2
-                        * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x30));
+                - (x2
+                    * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
+                        - 3.0 * (pr26 * ir0.powi(5i32))
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x30)
+                    * pr0);
     let x52 = x24
         + rf
-            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - x8 * x11 * ir0.powi(3i32)
-                - x9 * x10 * ir0.powi(3i32)
-                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
+                - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+                + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
     let x53 = x6 * x47;
     let x54 = x7 * x11 * ir0;
-    let x55 = x31 - x2 * x10 * x11 * ir0.powi(3i32);
-    let x56 = d2 + rf * x2 * x4 * x7.powi(2i32) * x42;
+    let pr4 = x10 * x11;
+    let x55 = x31 - x2 * pr4 * ir0.powi(3i32);
+    let pr15 = rf * x2;
+    let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
     let x57 = x17
         + rf
             * (x7
                 * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
-                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    - 3.0 * (pr24 * ir0.powi(5i32))
                     + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
     let x58 = x8 * ir0;
     dq[0usize] = 0.0;
@@ -5254,26 +5633,26 @@ pub fn velocity_constraint_jacobian(
             * (x15 - x28
                 - rf
                     * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
-                        + x10.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x49
+                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
+                        + x49
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
+    let pr8 = x4.powi(2i32) * pr1;
+    let pr12 = u5 * x2;
+    let pr6 = u7 * x4;
     dq[4usize] = u4 * x51
-        - u5 * x2
-            * (x16 - x26
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
-                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x30))
-        + u7 * x2 * x4 * x57;
+        - (x16 - x26
+            + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
+                - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x30) * pr0)
+            * pr12 + x2 * x57 * pr6;
     dq[5usize] = 0.0;
-    dq[6usize] = u4 * x52 + u5 * x2 * x4 * x57
+    let pr25 = x9.powi(2i32) * x11.powi(2i32);
+    dq[6usize] = u4 * x52 + x4 * x57 * pr12
         - u7
             * (x15
                 - rf
                     * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr25 * ir0.powi(5i32)) - 5.0 * (pr25 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0)));
     dq[7usize] = 0.0;
@@ -5299,69 +5678,69 @@ pub fn velocity_constraint_jacobian(
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
     dq[29usize] = x20;
+    let pr9 = u8 * rf;
     dq[30usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
-        - u7 * rf * x4 * (x6 * x39 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32))
-        + u8 * rf * (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)));
+        - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
+        + (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+    let pr20 = x3 * x11;
+    let pr3 = x4 * pr0;
+    let pr14 = u8 * pr3;
     dq[31usize] = -(u5
-        * (x4 * (d1 + x18 + x19 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
-            + x5 * x56) + u3 * (x23 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x39) + x40))
+        * (x4 * (d1 + x18 + x19 - x2.powi(2i32) * pr28 * ir0.powi(3i32)) + x5 * x56)
+        + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
         - u7
-            * (d3 * x5 * x7
-                + rf
-                    * (x2 * x4.powi(2i32) * x7 * (x6 * x42 - x3 * x11 * ir0.powi(3i32))
-                        + x5 * (x31 - x32))) + u8 * rf * x4 * x7 * x55);
+            * (x5 * pr10
+                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x31 - x32)))
+        + x55 * pr14);
     dq[32usize] = 0.0;
-    dq[33usize] = -(u8 * rf * (x58 + x9 * x10 * x11 * ir0.powi(3i32))
-        + u5 * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x48)
+    let pr2 = x9 * x11;
+    dq[33usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
+        + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
         + u3 * (x24 + rf * (x33 + x43 + x44))
-        + u7 * x4 * (x18 + rf * (x53 + x54 - x3 * x9 * x11 * ir0.powi(3i32))));
+        + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
     dq[38usize] = x27;
-    dq[39usize] = u8 * rf * x4 * x7 * x10 * x11 * ir0.powi(3i32)
-        + u3 * rf * x4 * x7 * x39
-        + u5 * (x2 * (x14 + x4 * x21) + rf * x3 * x4 * x7 * x39)
+    let pr30 = x39 * pr3;
+    let pr16 = rf * x6;
+    let pr11 = x8 * x11.powi(2i32);
+    dq[39usize] = pr4 * pr14 * ir0.powi(3i32) + u3 * pr30
+        + u5 * (x2 * (x14 + x4 * x21) + x3 * pr30)
         - u4
-            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x17 - rf * x6 * x11 * ir0 - x50)
-                + x3 * (rr - x16 + x22 - rf * x6 * x39))
+            * (rf * pr4 * ir0.powi(3i32) + x2 * (x17 - x11 * pr16 * ir0 - x50)
+                + x3 * (rr - x16 + x22 - x39 * pr16))
         - u7
             * (d3 * x11
                 + rf
-                    * (x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
-                        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32)));
-    dq[40usize] = -(u7 * x4
-        * (d3 * x3 * x7
-            + rf
-                * (x13
-                    + x2 * x7
-                        * (x5 * x11 * ir0.powi(3i32) - x58
-                            - x8 * x11.powi(2i32) * ir0.powi(3i32))
-                    - x3 * x6 * x11 * ir0))
-        - u3 * (x16 - x26 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x42))
-        + u5 * x3 * (x22 - x4 * x56)
+                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3i32) - x8 * x10 * ir0
+                        - x10 * pr11 * ir0.powi(3i32)));
+    let pr21 = x5 * x11;
+    let pr13 = u5 * x3;
+    dq[40usize] = -((x3 * pr10
+        + rf
+            * (x13 + (pr21 * ir0.powi(3i32) - x58 - pr11 * ir0.powi(3i32)) * pr1
+                - x11 * pr7 * ir0)) * pr6
+        - u3 * (x16 - x26 - (pr21 * ir0 - x42 * pr8) * pr0) + (x22 - x4 * x56) * pr13
         - u4
-            * (rf * x2 * x3 * x4 * x6 * x7 * x42
+            * (x2 * x42 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + rf * x7 * (x29 + x2 * x5 * x7 * x42))
-                        - rf * x4 * x7 * x11 * ir0.powi(3i32)))
-        + u8 * rf * x7 * (x5 * ir0 - x2 * x4.powi(2i32) * x7 * x11 * ir0.powi(3i32)));
+                    * (x14 + x4 * (d1 + x18 + (x29 + x42 * pr22) * pr0)
+                        - x11 * pr3 * ir0.powi(3i32)))
+        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
     dq[41usize] = 0.0;
-    dq[42usize] = x4
-        * (u8 * rf * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32)) - u5 * x3 * x48)
-        + u4
-            * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x48
-                - x3 * (x18 + rf * (x53 + x54)))
+    dq[42usize] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3i32)) * pr9 - x48 * pr13)
+        + u4 * (rf * pr2 * ir0.powi(3i32) - x48 * pr18 - x3 * (x18 + rf * (x53 + x54)))
         - u7
             * (d3 * x8
                 - rf
-                    * (x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
-                        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32))) - u3 * x4 * x48;
+                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3i32) - x8 * x9 * ir0
+                        - x9 * pr11 * ir0.powi(3i32))) - u3 * x4 * x48;
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2478 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2038 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -5402,24 +5781,35 @@ pub fn acceleration_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr7 = x2 * x7;
+    let pr8 = x3 * x6;
+    let x8 = pr7 + x5 * pr8;
+    let pr17 = x3 * x7;
+    let pr21 = x2 * x6;
+    let x9 = pr17 - x5 * pr21;
+    let x10 = pr21 - x5 * pr17;
+    let pr67 = x5 * pr7;
+    let x11 = pr8 + pr67;
     let x12 = -(x11.powi(2i32) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = ir0;
     let x14 = d1 * x4;
-    let x15 = d2 * x5;
+    let pr59 = d2 * x5;
+    let x15 = pr59;
     let x16 = x14 + x15;
     let x17 = d3 * x9;
     let x18 = d1 * x5;
     let x19 = d2 * x4;
-    let x20 = d3 * x7;
-    let x21 = d3 * x6;
-    let x22 = rf * x6 * x11 * ir0;
-    let x23 = rf * x7 * x11 * ir0;
+    let pr61 = d3 * x7;
+    let x20 = pr61;
+    let pr60 = d3 * x6;
+    let x21 = pr60;
+    let pr68 = x6 * x11;
+    let x22 = rf * pr68 * ir0;
+    let pr6 = rf * x7;
+    let pr87 = x11 * pr6;
+    let x23 = pr87 * ir0;
     let x24 = u1 * x0;
     let x25 = u2 * x1;
     let x26 = u2 * x0;
@@ -5427,72 +5817,98 @@ pub fn acceleration_constraint_jacobian(
     let x28 = x26 - x27;
     let x29 = d1 + x21 + x23;
     let x30 = x5 * x29;
-    let x31 = d2 * x3 * x5;
+    let x31 = x3 * pr59;
     let x32 = d3 * x10;
     let x33 = u5 * d2;
-    let x34 = u5 * d2 * x5;
-    let x35 = u7 * d3 * x6;
-    let x36 = u7 * d3 * x7;
+    let pr2 = u5 * x5;
+    let x34 = d2 * pr2;
+    let pr12 = u7 * x6;
+    let x35 = d3 * pr12;
+    let pr25 = u7 * d3;
+    let x36 = x7 * pr25;
     let x37 = d1 + x21;
     let x38 = x5 * x37;
-    let x39 = u3 * x3;
-    let x40 = u4 * x5;
-    let x41 = u4 * x3 * x4 * x7;
-    let x42 = u5 * x5 * x6;
-    let x43 = u7 * x4 * x7;
-    let x44 = u7 * x4 * x6;
-    let x45 = u5 * x5 * x7;
-    let x46 = u4 * x2 * x4 * x7;
+    let pr34 = u3 * x3;
+    let x39 = pr34;
+    let pr52 = u4 * x5;
+    let x40 = pr52;
+    let pr0 = x4 * x7;
+    let pr11 = u4 * x3;
+    let x41 = pr0 * pr11;
+    let x42 = x6 * pr2;
+    let x43 = u7 * pr0;
+    let pr65 = x4 * pr12;
+    let x44 = pr65;
+    let pr69 = x7 * pr2;
+    let x45 = pr69;
+    let pr4 = u4 * x2;
+    let x46 = pr0 * pr4;
     let x47 = -(u3 * x1);
-    let x48 = u3 * x0;
-    let x49 = -(u3 * x0);
+    let pr51 = u3 * x0;
+    let x48 = pr51;
+    let x49 = -pr51;
     let x50 = x24 + x25;
-    let x51 = u5 * x4 * x29;
+    let pr16 = u5 * x4;
+    let x51 = x29 * pr16;
     let x52 = rr + x18 - x19;
-    let x53 = u7 * x5;
+    let pr36 = u7 * x5;
+    let x53 = pr36;
     let x54 = u4 + x53;
-    let x55 = u5 * x4 * x6;
+    let x55 = x6 * pr16;
     let x56 = x55 - x7 * x54;
     let x57 = u7 + x40;
-    let x58 = x3 * x56 + x2 * x6 * x57;
+    let x58 = x3 * x56 + x57 * pr21;
     let x59 = x2 * x52;
     let x60 = u4 + 2.0 * x53;
-    let x61 = x3 * x6 * x57 - x2 * x56;
-    let x62 = u5 * x4 * x7;
+    let x61 = x57 * pr8 - x2 * x56;
+    let pr35 = u5 * pr0;
+    let x62 = pr35;
     let x63 = x6 * x54 + x62;
-    let x64 = x2 * x63 - x3 * x7 * x57;
+    let x64 = x2 * x63 - x57 * pr17;
     let x65 = x11 * ir0;
     let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
     let x67 = x3 * ir0;
-    let x68 = x6 * x11 * ir0;
+    let x68 = pr68 * ir0;
     let x69 = x67 - x68;
-    let x70 = x8 * x11 * ir0;
+    let pr70 = x8 * x11;
+    let x70 = pr70 * ir0;
     let x71 = 2.0 * x55 - x7 * x60;
     let x72 = 2.0 * u7 + x40;
-    let x73 = u5.powi(2i32) * x2 * x5 * x6 + u4 * (x3 * x71 + x2 * x6 * x72)
-        + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * x9);
+    let pr20 = u5.powi(2i32) * x5;
+    let pr9 = u5 * x2;
+    let pr100 = pr0 * pr9;
+    let x73 = pr20 * pr21 + u4 * (x3 * x71 + x72 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
     let x74 = 2.0 * x62 + x6 * x60;
-    let x75 = u5.powi(2i32) * x2 * x5 * x7 + u4 * (x3 * x74 + x2 * x7 * x72)
-        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x11);
+    let pr39 = x4 * x6;
+    let pr56 = u7 * x11;
+    let x75 = pr7 * pr20 + u4 * (x3 * x74 + x72 * pr7)
+        - u7 * (2.0 * (pr9 * pr39) - pr56);
     let x76 = 2.0 * x14 + 2.0 * x15;
     let x77 = x3 * x63;
-    let x78 = x2 * x7 * x57;
+    let x78 = x57 * pr7;
     let x79 = x77 + x78;
     let x80 = u5 * x29;
     let x81 = x64 * ir0;
-    let x82 = x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let pr5 = x11.powi(2i32) * x64;
+    let x82 = pr5 * ir0.powi(3i32);
     let x83 = x81 + x82;
-    let x84 = u7 * x6 * x11 * ir0;
+    let x84 = x11 * pr12 * ir0;
     let x85 = rf * (x84 + x7 * x83);
     let x86 = x36 - x85;
-    let x87 = u4 * x2 * ir0;
-    let x88 = x3 * x11 * x64 * ir0.powi(3i32);
-    let x89 = u7 * x7 * x11 * ir0;
+    let x87 = pr4 * ir0;
+    let pr14 = x11 * x64;
+    let x88 = x3 * pr14 * ir0.powi(3i32);
+    let pr27 = u7 * x7;
+    let x89 = x11 * pr27 * ir0;
     let x90 = x6 * x83;
-    let x91 = x10 * x64 * ir0;
-    let x92 = x10 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x93 = x11 * x79 * ir0;
-    let x94 = x10 * x11 * x64 * ir0.powi(3i32);
+    let pr45 = x10 * x64;
+    let x91 = pr45 * ir0;
+    let pr76 = x10 * pr5;
+    let x92 = pr76 * ir0.powi(3i32);
+    let pr82 = x11 * x79;
+    let x93 = pr82 * ir0;
+    let pr3 = x10 * x11;
+    let x94 = x64 * pr3 * ir0.powi(3i32);
     let x95 = x79 * ir0;
     let x96 = u4 * (rr - x19 + x30);
     let x97 = u4 * (x20 - x22);
@@ -5500,240 +5916,263 @@ pub fn acceleration_constraint_jacobian(
     let x99 = u3 * x11 * ir0 + u8 * ir0;
     let x100 = u5 * ir0;
     let x101 = x11 * x58 * ir0;
-    let x102 = x8 * x64 * ir0;
-    let x103 = x8 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x104 = u5 * x5 * x29;
-    let x105 = u5 * x4 * x86;
+    let pr42 = x8 * x64;
+    let x102 = pr42 * ir0;
+    let x103 = x8 * pr5 * ir0.powi(3i32);
+    let x104 = x29 * pr2;
+    let x105 = x86 * pr16;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = u4 * x3 * x52;
+    let x107 = x52 * pr11;
     let x108 = x42 + x43;
-    let x109 = u4 * x2 * x4 * x6 - x3 * x108;
+    let x109 = pr4 * pr39 - x3 * x108;
     let x110 = x44 - x45;
     let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
     let x112 = u7 * x8;
     let x113 = x10.powi(2i32) * ir0;
-    let x114 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let pr78 = x10.powi(2i32) * x11.powi(2i32);
+    let x114 = pr78 * ir0.powi(3i32);
     let x115 = x106 - x113 - x114;
     let x116 = x10 * ir0;
-    let x117 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr10 = x10 * x11.powi(2i32);
+    let x117 = pr10 * ir0.powi(3i32);
     let x118 = x116 + x117;
     let x119 = x41 - x2 * x110;
     let x120 = x3 * x37;
     let x121 = x11.powi(2i32) * ir0.powi(3i32);
     let x122 = x13 + x121;
-    let x123 = x9 * x10 * ir0;
-    let x124 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr22 = x9 * x10;
+    let x123 = pr22 * ir0;
+    let pr73 = x9 * pr10;
+    let x124 = pr73 * ir0.powi(3i32);
     let x125 = x70 + x123 + x124;
     let x126 = x9 * ir0;
-    let x127 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr18 = x9 * x11.powi(2i32);
+    let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
     let x129 = x68 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
-    let x132 = rf * x5 * x7 * x118;
+    let pr32 = x118 * pr6;
+    let x132 = x5 * pr32;
     let x133 = x31
         + x4
             * (x120
-                - rf * x7
-                    * (x2
-                        * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x66));
-    let x134 = x4 * (d1 + x21 + rf * x7 * (x65 + x2 * x5 * x7 * x122));
+                - (x2
+                    * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                        - 3.0 * (pr10 * ir0.powi(5i32))
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x66)
+                    * pr6);
+    let x134 = x4 * (d1 + x21 + (x65 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - x8 * x11 * ir0.powi(3i32)
-                - x9 * x10 * ir0.powi(3i32)
-                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+                - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+                + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
     let x137 = x6 * x128;
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x67 - x2 * x10 * x11 * ir0.powi(3i32);
-    let x142 = d2 + rf * x2 * x4 * x7.powi(2i32) * x122;
+    let x141 = x67 - x2 * pr3 * ir0.powi(3i32);
+    let pr28 = rf * x4;
+    let pr30 = x7.powi(2i32) * x122;
+    let x142 = d2 + x2 * pr28 * pr30;
     let x143 = x20
         + rf
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
-                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    - 3.0 * (pr18 * ir0.powi(5i32))
                     + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
-    let x144 = x6 * x118 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32);
-    let x145 = x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
-        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32);
-    let x146 = x6 * x122 - x3 * x11 * ir0.powi(3i32);
+    let pr41 = x6 * x118;
+    let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+    let pr1 = x9 * x11;
+    let x145 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
+        - x8 * pr10 * ir0.powi(3i32);
+    let pr62 = x3 * x11;
+    let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
     let x147 = x5 * x69;
     let x148 = x8 * ir0;
-    let x149 = x5 * x11 * ir0.powi(3i32) - x148 - x8 * x11.powi(2i32) * ir0.powi(3i32);
-    let x150 = x3 * x6 * x11 * ir0;
-    let x151 = x3 * x9 * x11 * ir0.powi(3i32);
+    let pr66 = x5 * x11;
+    let pr31 = x8 * x11.powi(2i32);
+    let x149 = pr66 * ir0.powi(3i32) - x148 - pr31 * ir0.powi(3i32);
+    let x150 = x11 * pr8 * ir0;
+    let x151 = x3 * pr1 * ir0.powi(3i32);
     let x152 = x137 + x138 - x151;
-    let x153 = x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
-        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
+        - x8 * pr18 * ir0.powi(3i32);
     let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x155 = x148 + x9 * x10 * x11 * ir0.powi(3i32);
-    let x156 = u4 * d2 * x2;
+    let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
+    let x156 = d2 * pr4;
     let x157 = 2.0 * u4 + 2.0 * x53;
     let x158 = 2.0 * x42 + 2.0 * x43;
     let x159 = 2.0 * x44 - 2.0 * x45;
-    let x160 = x2 * (x4 * x7 * x111 + 2.0 * (u5 * u7 * x5 * x6)) + u4 * x3 * x159;
-    let x161 = u4 * x2 * x16;
+    let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
+    let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
     let x163 = x0 * u2d - x1 * u1d - u3 * x50;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+    let pr15 = x11.powi(3i32) * x64;
+    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
         - x11.powi(2i32) * x79 * ir0.powi(3i32);
-    let x166 = x7 * x165 + u7 * x6 * x118;
-    let x167 = x10 * x64 * ir0.powi(3i32);
-    let x168 = x10 * x11.powi(2i32) * x64 * ir0.powi(5i32);
-    let x169 = x11 * x79 * ir0.powi(3i32);
+    let x166 = x7 * x165 + x118 * pr12;
+    let x167 = pr45 * ir0.powi(3i32);
+    let x168 = pr76 * ir0.powi(5i32);
+    let x169 = pr82 * ir0.powi(3i32);
     let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
     let x171 = x6 * x165;
-    let x172 = u4 * x10 * x11 * ir0.powi(3i32);
-    let x173 = x11 * x64 * ir0.powi(3i32);
+    let x172 = u4 * pr3 * ir0.powi(3i32);
+    let x173 = pr14 * ir0.powi(3i32);
     let x174 = x172 + x173;
-    let x175 = u7 * x7 * x118;
+    let x175 = x118 * pr27;
     let x176 = x3 * x110;
     let x177 = x46 + x176;
-    let x178 = 3.0 * x173 + 3.0 * (x11.powi(3i32) * x64 * ir0.powi(5i32));
-    let x179 = u7 * x6 * x122 + x7 * x178;
+    let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
+    let x179 = x122 * pr12 + x7 * x178;
     let x180 = x119 * ir0;
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
-    let x182 = x2 * x4 * x179 - x180 - x181;
+    let pr37 = x2 * x4;
+    let x182 = x179 * pr37 - x180 - x181;
     let x183 = x64 * ir0.powi(3i32);
-    let x184 = x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
-    let x187 = u7 * x7 * x122;
+    let x187 = x122 * pr27;
     let x188 = u3 * x165;
     let x189 = x167 + 3.0 * x168 - x169;
     let x190 = u8 * x189;
-    let x191 = x10 * x11 * u8d * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * x11 * x64 * ir0.powi(3i32) + u3 * x83;
-    let x193 = x180 + x181 + u5 * x11 * ir0;
-    let x194 = x11 * x119 * ir0.powi(3i32);
+    let x191 = u8d * pr3 * ir0.powi(3i32);
+    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x83;
+    let pr53 = u5 * x11;
+    let x193 = x180 + x181 + pr53 * ir0;
+    let pr47 = x11 * x119;
+    let x194 = pr47 * ir0.powi(3i32);
     let x195 = x100 + x194;
-    let x196 = x9 * x11 * x64 * ir0.powi(3i32);
+    let x196 = x64 * pr1 * ir0.powi(3i32);
     let x197 = x61 * ir0;
-    let x198 = x9 * x11.powi(3i32) * x64 * ir0.powi(5i32);
+    let x198 = x9 * pr15 * ir0.powi(5i32);
     let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
-    let x200 = u7 * x11 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
+    let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
     let x201 = x81 + x82 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let x204 = x9 * x64 * ir0.powi(3i32);
-    let x205 = x9 * x11.powi(2i32) * x64 * ir0.powi(5i32);
-    let x206 = x204 + 3.0 * x205 + x11 * x61 * ir0.powi(3i32);
+    let pr71 = x9 * x64;
+    let x204 = pr71 * ir0.powi(3i32);
+    let pr72 = x9 * pr5;
+    let x205 = pr72 * ir0.powi(5i32);
+    let pr79 = x11 * x61;
+    let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
-    let x209 = x8 * x11 * x64 * ir0.powi(3i32);
+    let x209 = x8 * pr14 * ir0.powi(3i32);
     let x210 = x58 * ir0;
     let x211 = u3 * x118;
-    let x212 = u8 * x10 * x11 * ir0.powi(3i32);
+    let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
-    let x214 = x9 * x64 * ir0;
-    let x215 = x9 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x216 = u5 * rf * x4 * x7 * x118;
+    let x214 = pr71 * ir0;
+    let x215 = pr72 * ir0.powi(3i32);
+    let pr13 = rf * pr0;
+    let pr33 = x118 * pr13;
+    let x216 = u5 * pr33;
     let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
-    let x218 = u5 * x3 * x29;
+    let pr19 = u5 * x3;
+    let x218 = x29 * pr19;
     let x219 = u3 * x129;
-    let x220 = u8 * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32));
-    let x221 = u4 * x140 + u5 * x4 * x130;
+    let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
+    let x221 = u4 * x140 + x130 * pr16;
     let x222 = 2.0 * x55 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
     let x224 = 2.0 * x62 + x6 * x157;
-    let x225 = x3 * x224 + x2 * x7 * x223;
+    let x225 = x3 * x224 + x223 * pr7;
     let x226 = 2.0 * x41 - x2 * x159;
-    let x227 = x3 * x6 * x223 - x2 * x222;
-    let x228 = rf * (x84 + x7 * (x81 + x82 + u5 * x2 * x4 * x7 * x122));
+    let x227 = x223 * pr8 - x2 * x222;
+    let x228 = rf * (x84 + x7 * (x81 + x82 + x122 * pr100));
     let x229 = x81 + x82 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
+    let pr94 = x64.powi(2i32) * pr3;
+    let pr91 = x64 * x79;
+    let pr23 = x11.powi(3i32) * x64.powi(2i32);
+    let pr77 = x10 * pr23;
+    let pr97 = x79 * pr5;
+    let pr48 = x11.powi(5i32) * x64.powi(2i32);
+    let pr24 = x11.powi(4i32) * x64;
+    let pr46 = x10 * x75;
+    let pr95 = x75 * pr10;
     dq[3usize] = rf
         * (x66
-            * (u5.powi(2i32) * x3 * x5 * x7 - u4 * (x2 * x74 - x3 * x7 * x72)
-                - u7 * (2.0 * (u5 * x3 * x4 * x6) + u7 * x10))
-            + 9.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(5i32))
-            - 2.0 * (x64 * x79 * ir0.powi(3i32))
-            + 15.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-            - 6.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(5i32))
-            - 12.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(3i32))
-            - 27.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-            + 10.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(3i32))
-            - 15.0 * (x10 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x11.powi(4i32) * x64 * x79 * ir0.powi(5i32))
-            + 4.0 * (x64 * x79 * ir0) - x10 * x75 * ir0.powi(3i32)
-            - 3.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(5i32))
-            + 5.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(3i32))
-            + 3.0 * (x10 * x11.powi(4i32) * x75 * ir0.powi(5i32))
-            + 2.0 * (x10 * x75 * ir0))
+            * (pr17 * pr20 - u4 * (x2 * x74 - x72 * pr17)
+                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
+            - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
+            - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
+            - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
+            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x79 * pr24 * ir0.powi(5i32))
+            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
+            + 5.0 * (pr95 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (u5.powi(2i32) * x3 * x5 * x6 + u4 * (x3 * x6 * x72 - x2 * x71)
-                + u7 * (2.0 * (u5 * x3 * x4 * x7) + x112)) + u5d * x133 + u7d * x136
+            * (pr8 * pr20 + u4 * (x72 * pr8 - x2 * x71)
+                + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
             * (x17 - x59
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
-                        + x10.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x131
+                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
+                        + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - u5 * x2 * x76);
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x76 * pr9);
+    let pr80 = x11 * x64.powi(2i32);
+    let pr88 = x11.powi(2i32) * x75;
+    let pr38 = x2 * pr0;
+    let pr92 = x64 * x119;
+    let pr98 = x119 * pr5;
+    let pr83 = x11 * x160;
+    let pr40 = x4.powi(2i32) * pr7;
+    let pr99 = x143 * pr37;
     dq[4usize] = rf
-        * (x2 * x4 * x7
-            * (9.0 * (x11 * x64.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-                - 12.0 * (x11 * x64.powi(2i32) * ir0.powi(3i32))
-                - 27.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-                - 15.0 * (x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-                - x75 * ir0.powi(3i32) - 3.0 * (x11.powi(2i32) * x75 * ir0.powi(5i32))
-                + 5.0 * (x11.powi(2i32) * x75 * ir0.powi(3i32))
-                + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0))
-            - 2.0 * (x64 * x119 * ir0.powi(3i32))
-            - 6.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(5i32))
-            + 10.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(3i32))
-            + 6.0 * (x11.powi(4i32) * x64 * x119 * ir0.powi(5i32))
-            + 4.0 * (x64 * x119 * ir0) - x11 * x160 * ir0.powi(3i32)
-            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (x11 * x160 * ir0))
-        + u4 * (x161 - u5 * x3 * x162) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (u5 * u7 * x5 * x7) - x4 * x6 * x111) + u4 * x3 * x158)
-        + u4d * x133
+        * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
+            - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x75 * ir0.powi(3i32)
+            - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0)) * pr38
+            - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
+            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
+            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
+            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
+        + u4 * (x161 - x162 * pr19) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x111 * pr39) + x158 * pr11) + u4d * x133
         - x2 * u5d
             * (x19 - x38
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
-                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x66))
-        + x2 * x4 * u7d * x143;
+                + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                    - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x66) * pr6)
+        + u7d * pr99;
     dq[5usize] = 0.0;
+    let pr93 = x64.powi(2i32) * pr1;
+    let pr89 = x61 * x64;
+    let pr74 = x9 * pr23;
+    let pr90 = x61 * pr5;
+    let pr81 = x11 * x73;
+    let pr44 = x9 * x75;
+    let pr96 = x75 * pr18;
+    let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
-        * (9.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x61 * x64 * ir0.powi(3i32))
-            + 15.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(5i32))
-            - 12.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(3i32))
-            - 27.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-            - 10.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(3i32))
-            - 15.0 * (x9 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-            - 6.0 * (x11.powi(4i32) * x61 * x64 * ir0.powi(5i32))
-            - 4.0 * (x61 * x64 * ir0) + x11 * x73 * ir0.powi(3i32)
-            - x9 * x75 * ir0.powi(3i32)
-            - 3.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(5i32))
-            - x11.powi(3i32) * x73 * ir0.powi(3i32)
-            + 5.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(3i32))
-            + 3.0 * (x9 * x11.powi(4i32) * x75 * ir0.powi(5i32))
-            - 2.0 * (x11 * x73 * ir0) + 2.0 * (x9 * x75 * ir0)) + d3 * x75 - u4d * x136
-        - x2 * x4 * u5d * x143
+        * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
+            + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
+            - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
+            - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
+            - 6.0 * (x61 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            + 5.0 * (pr96 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
+            + 2.0 * (pr44 * ir0)) + d3 * x75 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
                     * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0))));
     dq[7usize] = 0.0;
@@ -5759,22 +6198,24 @@ pub fn acceleration_constraint_jacobian(
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
     dq[29usize] = x163;
+    let pr57 = rf * x166;
     dq[30usize] = rf
-        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - u5 * x5 * x144)
+        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
             + u3
-                * (3.0 * (x10.powi(2i32) * x11 * x64 * ir0.powi(3i32))
-                    - 2.0 * (x11 * x64 * ir0) - 2.0 * (x10 * x79 * ir0)
-                    - x11.powi(3i32) * x64 * ir0.powi(3i32)
-                    + 3.0 * (x10.powi(2i32) * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                    - 2.0 * (x10 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+                * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
+                    - 2.0 * (x10 * x79 * ir0) - pr15 * ir0.powi(3i32)
+                    + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
+                    - 2.0 * (x79 * pr10 * ir0.powi(3i32)))
             - u8
                 * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
-                    - 3.0 * (x10.powi(2i32) * x11.powi(2i32) * x64 * ir0.powi(5i32))
-                    + 2.0 * (x10 * x11 * x79 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - u5 * x2 * x16)
-        - u5.powi(2i32) * rf * x4 * x7 * x118 - u5 * rf * x5 * x166
-        - u5d * (x132 + rf * x141) + u3d * (x17 - x59 - rf * x115)
-        + rf * x4 * u7d * x144;
+                    - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
+                    + 2.0 * (x79 * pr3 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - x16 * pr9)
+        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
+        + u3d * (x17 - x59 - rf * x115) + u7d * x144 * pr28;
+    let pr50 = pr9 * pr30;
+    let pr102 = pr28 * pr50;
+    let pr54 = u5 * x182;
     dq[31usize] = x105
         + rf
             * (x4
@@ -5782,167 +6223,148 @@ pub fn acceleration_constraint_jacobian(
                     * (x2
                         * (u7
                             * (x4
-                                * (x186 - u4 * x2 * x11 * ir0.powi(3i32) - x3 * x185 - x187)
-                                - u5 * x5 * x146) + x188
-                            + u5 * (x2 * x185 - u4 * x3 * x11 * ir0.powi(3i32)) + x190
+                                * (x186 - x11 * pr4 * ir0.powi(3i32) - x3 * x185 - x187)
+                                - x146 * pr2) + x188
+                            + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
                             + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + u7 * x5 * (x87 + x88 + x89 - x90)
-                - u5 * x2 * x11 * x119 * ir0.powi(3i32)
-                - u8 * (x10 * x11 * x119 * ir0.powi(3i32) + x177 * ir0)
+                + (x87 + x88 + x89 - x90) * pr36 - pr9 * pr47 * ir0.powi(3i32)
+                - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
                 - u3
-                    * (x10 * x119 * ir0 + x10 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                    * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
                         + x11 * x177 * ir0))
-        + u5
-            * (x4 * (x36 - u5 * rf * x2 * x4 * x7.powi(2i32) * x122 - d2 * (u5 + x39))
-                + x5 * (x80 + u3 * d1 * x3))
-        + x5 * (u7.powi(2i32) * d3 * x6 - u5 * rf * x7 * x182)
+        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x80 + d1 * pr34))
+        + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
-            * (x4 * (d1 + x21 + x23 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
-                + x5 * x142)
-        - u3d * (x31 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x118) + x120))
-        + u7d * (d3 * x5 * x7 + rf * (x2 * x4.powi(2i32) * x7 * x146 + x147))
-        - u3 * (d3 * x109 + x161);
+            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
+        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x118) * pr6 + x120))
+        + u7d * (x5 * pr61 + rf * (x146 * pr40 + x147)) - u3 * (d3 * x109 + x161);
     dq[32usize] = 0.0;
+    let pr64 = x4 * x130;
+    let pr58 = rf * pr1;
+    let pr29 = x5 * x130;
+    let pr63 = x4 * u7d;
     dq[33usize] = rf
         * (u7
-            * (x4 * (x3 * x206 + u4 * x2 * x9 * x11 * ir0.powi(3i32) - x207 - x208)
-                + u5 * x5 * x152)
-            + u5 * (u4 * x3 * x9 * x11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x9 * x10 * x64 * ir0.powi(3i32)
-                    + 3.0 * (x9 * x10 * x11.powi(2i32) * x64 * ir0.powi(5i32))
-                    + x10 * x11 * x61 * ir0.powi(3i32) + x210
-                    - x9 * x11 * x79 * ir0.powi(3i32))
+                * (x209 + x64 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x61 * pr3 * ir0.powi(3i32)
+                    + x210 - x79 * pr1 * ir0.powi(3i32))
             - u3
-                * (x101 + x102 + x103 + 3.0 * (x9 * x10 * x11 * x64 * ir0.powi(3i32))
-                    + x10 * x61 * ir0
-                    + 3.0 * (x9 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                    + x10 * x11.powi(2i32) * x61 * ir0.powi(3i32) - x9 * x79 * ir0
-                    - x9 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
-        + d3 * (u7 * x108 + u3 * x79) + u5.powi(2i32) * x4 * x130 + u5 * x5 * x203
-        - u5d * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x130)
-        - u3d * (x32 + rf * x125) - x4 * u7d * (x21 + rf * x152);
+                * (x101 + x102 + x103 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
+                    + x10 * x61 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x61 * pr10 * ir0.powi(3i32) - x9 * x79 * ir0
+                    - x79 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x79)
+        + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
+        - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
     dq[38usize] = x164;
+    let pr43 = x8 * pr15;
+    let pr26 = u4 * rf;
     dq[39usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * x10 * x11 * ir0.powi(3i32)) + x10 * x58 * ir0
-                + x10 * x11.powi(2i32) * x58 * ir0.powi(3i32) - x11 * x61 * ir0
-                + 3.0 * (x8 * x10 * x11 * x64 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0
-                - x215 + 3.0 * (x8 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                - x8 * x11.powi(2i32) * x79 * ir0.powi(3i32) - x5 * x189)
-            + x7 * (x4 * (x188 + x190 + x191) - u5 * x5 * x213) - u4 * x189)
-        - u7 * d3 * x64 + rf * x4 * x7 * u3d * x118
-        + u5d * (x2 * (x15 + x4 * x29) + rf * x3 * x4 * x7 * x118)
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x58 * ir0
+                + x58 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0 - x215
+                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x79 * pr31 * ir0.powi(3i32)
+                - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
+        - x64 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
-            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
-                + x3 * (rr - x19 + x30 - rf * x6 * x118)) - u7d * (d3 * x11 + rf * x145)
+            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
+                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
         - x3
-            * (u4 * (x51 + x5 * x98) - u4 * rf * (x171 - x175)
-                + u5.powi(2i32) * rf * x5 * x7 * x118 - u5 * rf * x4 * x166
-                + u4 * (x34 + x51 - x97 + u4 * rf * x5 * x7 * x118))
+            * (u4 * (x51 + x5 * x98) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x34 + x51 - x97 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (u5 * d2 * x4 - x104)
-                - u4 * rf * (x5 * x166 + u5 * x4 * x7 * x118)
-                + u4 * (x96 - u4 * rf * x6 * x118 - x216));
+            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (d2 * pr16 - x104)
+                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x96 - pr26 * pr41 - x216));
+    let pr49 = x122 * pr13;
+    let pr101 = pr4 * pr49;
     dq[40usize] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (u5 * x5 * x217
+                        * (x217 * pr2
                             - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
                         + u4 * x185
                         - u7
                             * (3.0 * x209 + x210
-                                - x4 * (u5 * x11 * ir0.powi(3i32) - x6 * x217) - x5 * x185
+                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
                                 + x11.powi(2i32) * x58 * ir0.powi(3i32)
-                                + 3.0 * (x8 * x11.powi(3i32) * x64 * ir0.powi(5i32))))
-                    + u3 * x193 + u8 * x195) + x5 * x192)
+                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
+                + x5 * x192)
             + u7
-                * (x4 * (x173 - x3 * x6 * x83) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x8 * x11.powi(2i32) * x119 * ir0.powi(3i32)
-                    - x5 * (x100 - x6 * x99 + x194)) - u4 * x11 * x119 * ir0.powi(3i32))
-        + u5
-            * (x4 * (u3 * x37 - x156 + x218)
-                + x5
-                    * (d2 * (u3 + u5 * x3)
-                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x122))
-        + u4
-            * (x2
-                * (x104 - u4 * rf * x2 * x4 * x6 * x7 * x122
-                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x122)
-                + u4 * x3 * x135) + u7 * d3 * (x46 + x176 - u3 * x5 * x7)
-        + u4 * x2
-            * (u7 * d3 * x4 * x7 - u5 * (x19 - x38)
-                + rf
-                    * (x7
-                        * (x5 * x193
-                            - x4 * (x81 + x82 + x2 * (x5 * x179 + u5 * x4 * x7 * x122)))
-                        - u7 * x4 * x6 * x11 * ir0))
-        + x4 * u7d * (d3 * x3 * x7 + rf * (x13 + x2 * x7 * x149 - x150))
-        - u3d * (x19 - x38 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x122))
+                * (x4 * (x173 - x83 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x100 - x6 * x99 + x194))
+            - u4 * pr47 * ir0.powi(3i32))
+        + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x104 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
+        + (x46 + x176 - u3 * x5 * x7) * pr25
+        + (pr0 * pr25 - u5 * (x19 - x38)
+            + rf
+                * (x7 * (x5 * x193 - x4 * (x81 + x82 + x2 * (x5 * x179 + x122 * pr35)))
+                    - x11 * pr65 * ir0)) * pr4
+        + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
+        - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
         + x3 * u5d * (x30 - x4 * x142)
-        - u4d
-            * (rf * x2 * x3 * x4 * x6 * x7 * x122
-                + x2 * (x15 + x134 - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (u5 * x5 * x86
-                + u4 * rf * (x2 * x4 * x7 * (x186 - x187) - x6 * (x180 + x181))
-                + u5 * rf * x4 * x7 * x182));
+            * (x86 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+                + pr13 * pr54));
     dq[41usize] = 0.0;
     dq[42usize] = rf
         * (u7
             * (x91 + x92 - x93
                 + x4
-                    * (u5 * x9 * x11 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * x9 * x11 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x58 * ir0 - x9 * x11.powi(2i32) * x58 * ir0.powi(3i32)
-                - 3.0 * (x8 * x9 * x11 * x64 * ir0.powi(3i32)) - x8 * x61 * ir0
-                - 3.0 * (x8 * x9 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                - x8 * x11.powi(2i32) * x61 * ir0.powi(3i32))
+                    * (u5 * pr1 * ir0.powi(3i32)
+                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
+                + x5 * x206 - x9 * x58 * ir0 - x58 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x61 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x61 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
-                        * (x9 * x11 * u8d * ir0.powi(3i32) + u8 * x206
+                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x206
                             + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
-            - u5 * x5 * (x219 + x220))
+            - (x219 + x220) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * x5 * x130
-                + u5.powi(2i32) * x5 * x130 - x4 * (u5 * x203 + u5d * x130))
-        + u4d * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x130 - x3 * x140)
-        - u7d * (d3 * x8 - rf * x153) - x4 * u3d * x130
+            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * pr29 + x130 * pr20
+                - x4 * (u5 * x203 + u5d * x130))
+        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
+        - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x62 + u7 * x5 * x6) + rf * (x5 * x202 - u5 * x4 * x129))
+            * (u4 * (d3 * (x62 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
                 + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
-    du[3usize] = u5 * x3 * x76 + u4 * x2 * (2.0 * rr + 2.0 * x18 - 2.0 * x19)
-        + d3 * (x3 * x222 + x2 * x6 * x223)
+    let pr84 = x11 * x225;
+    du[3usize] = x76 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+        + d3 * (x3 * x222 + x223 * pr21)
         - rf
             * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
-                + 6.0 * (x10 * x11.powi(4i32) * x64 * ir0.powi(5i32))
-                + x11 * x225 * ir0.powi(3i32) - x11.powi(3i32) * x225 * ir0.powi(3i32)
-                - 2.0 * (x11 * x225 * ir0));
+                + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
+                - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
+    let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * (x2 * x4 * x7
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
-                + 6.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)))
-            + x11 * x226 * ir0.powi(3i32) - x11.powi(3i32) * x226 * ir0.powi(3i32)
-            - 2.0 * (x11 * x226 * ir0)) - d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * x158)
-        - u5 * x2 * x162 - u4 * x3 * x76);
+        * ((4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+            + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
+            - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x76 * pr11);
     du[5usize] = 0.0;
+    let pr86 = x11 * x227;
     du[6usize] = -(rf
         * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
-            - 6.0 * (x9 * x11.powi(4i32) * x64 * ir0.powi(5i32))
-            + x11 * x227 * ir0.powi(3i32) - x11.powi(3i32) * x227 * ir0.powi(3i32)
-            - 2.0 * (x11 * x227 * ir0)) - d3 * (x2 * x224 - x3 * x7 * x223));
+            - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
+            - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
+        - d3 * (x2 * x224 - x223 * pr17));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
     du[9usize] = x47;
@@ -5965,51 +6387,46 @@ pub fn acceleration_constraint_jacobian(
     du[26usize] = 0.0;
     du[27usize] = x47;
     du[28usize] = x48;
-    du[29usize] = x26 - x27 - u4 * x2 * x52 - u5 * x3 * x16 - d3 * x58
-        + rf * (x91 + x92 - x93);
+    du[29usize] = x26 - x27 - x52 * pr4 - x16 * pr19 - d3 * x58 + rf * (x91 + x92 - x93);
+    let pr55 = u7 * x4;
     du[30usize] = u3 * (x17 - x59)
-        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - u7 * x4 * x144)
-        - u5 * rf * x5 * x7 * x118;
-    du[31usize] = -(x4 * (2.0 * x80 + u3 * x3 * x37)
+        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
+    du[31usize] = -(x4 * (2.0 * x80 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
-            * (x2 * x11 * x64 * ir0.powi(3i32) - u4 * x3 * ir0
-                - x4 * x7
-                    * (x3 * x99
-                        - x2
-                            * (x211 + x212 + u5 * x2 * x11 * ir0.powi(3i32)
-                                + u7 * x4 * x146)) + u7 * x5 * x69));
+            * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
+                - (x3 * x99
+                    - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
+                    * pr0 + x69 * pr36));
     du[32usize] = 0.0;
     du[33usize] = -(rf
         * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
-            + u8 * x155 - u5 * (x147 - x2 * x9 * x11 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x44 - x45) - u5 * x5 * x130);
+            + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x44 - x45) - x130 * pr2);
     du[34usize] = rf * (x94 - x95);
     du[35usize] = 0.0;
     du[36usize] = x49;
     du[37usize] = x47;
     du[38usize] = -(x24 + x25 + x104 - x4 * x98);
-    du[39usize] = -(u7 * d3 * x11
+    du[39usize] = -(x11 * pr25
         - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
         + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
-        + rf * (x172 + x173 - x4 * x7 * x213 + u7 * x145));
+        + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
     du[40usize] = -(x4
         * (rf
-            * (x2 * x7 * (u7 * x149 + u4 * x11 * ir0.powi(3i32) - x4 * x7 * x217)
-                + u7 * (x13 - x150)) - u3 * d2 - u4 * x2 * x29
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - u4 * x2 * x135
-        - u4 * rf * x2 * x3 * x4 * x6 * x7 * x122
-        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * rf * x7 * ir0));
+            * ((u7 * x149 + u4 * x11 * ir0.powi(3i32) - x217 * pr0) * pr7
+                + u7 * (x13 - x150)) - u3 * d2 - x29 * pr4
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x135 * pr4 - pr8 * pr101
+        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
     du[41usize] = 0.0;
     du[42usize] = -(rf
-        * (x5 * x11 * x64 * ir0.powi(3i32) - x101 - x102 - x103
-            + x4 * (x100 - x219 - x220) - u4 * x9 * x11 * ir0.powi(3i32) - u7 * x153)
-        + d3 * (x77 + x78 + x112 + u3 * x4 * x7) + x3 * x221 + u4 * x2 * x5 * x130);
-    du[43usize] = rf
-        * (x4 * (u7 * x6 * ir0 + x7 * x11 * x64 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
+        * (x5 * pr14 * ir0.powi(3i32) - x101 - x102 - x103 + x4 * (x100 - x219 - x220)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x77 + x78 + x112 + u3 * pr0)
+        + x3 * x221 + pr4 * pr29);
+    du[43usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[44usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 550 operations.
+/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 549 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
     m: &[f64; NU * NU],
@@ -6245,13 +6662,14 @@ pub fn constrained_accelerations(
         - elimination_75 * elimination_77.powi(2i32);
     let i1 = 1.0 / elimination_80;
     let elimination_81 = i1;
+    let pr0 = elimination_75 * elimination_77;
     let elimination_82 = elimination_81
         * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x6
             + elimination_63 * x8 + elimination_53 * x10 + elimination_58 * x18
-            - elimination_75 * elimination_77 * elimination_78);
+            - elimination_78 * pr0);
     let elimination_83 = elimination_81
         * (m_0_8_ * elimination_68 + m_1_8_ * elimination_63 + m_2_8_ * elimination_53
-            - elimination_75 * elimination_77 * elimination_79);
+            - elimination_79 * pr0);
     let elimination_84 = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33
         - elimination_75 * elimination_78.powi(2i32)
         - elimination_80 * elimination_82.powi(2i32);

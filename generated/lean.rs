@@ -463,18 +463,18 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 728usize),
-        ("forcing", 1333usize),
-        ("constraint_matrix", 137usize),
-        ("constraint_bias", 382usize),
-        ("state_terms", 2324usize),
-        ("outputs", 848usize),
-        ("holonomic", 31usize),
-        ("holonomic_jacobian", 82usize),
-        ("dynamics_jacobian", 8447usize),
-        ("velocity_constraint_jacobian", 623usize),
-        ("acceleration_constraint_jacobian", 2478usize),
-        ("constrained_accelerations", 550usize),
+        ("mass_matrix", 637usize),
+        ("forcing", 1164usize),
+        ("constraint_matrix", 129usize),
+        ("constraint_bias", 333usize),
+        ("state_terms", 2023usize),
+        ("outputs", 749usize),
+        ("holonomic", 30usize),
+        ("holonomic_jacobian", 78usize),
+        ("dynamics_jacobian", 7204usize),
+        ("velocity_constraint_jacobian", 536usize),
+        ("acceleration_constraint_jacobian", 2038usize),
+        ("constrained_accelerations", 549usize),
     ],
     components: &["whipple", "lean"],
     roles: Roles {
@@ -940,7 +940,7 @@ pub fn kinematics_jacobian(
     du[79usize] = 0.0;
     du[80usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 728 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 637 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let q3 = q[2usize];
@@ -989,10 +989,15 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr15 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr15;
+    let pr0 = x3 * x7;
+    let pr6 = x2 * x6;
+    let x9 = pr0 - x5 * pr6;
+    let pr33 = x5 * pr0;
+    let x10 = pr6 - pr33;
+    let pr13 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr13;
     let x12 = d3 * x8;
     let x13 = d1 * x5;
     let x14 = d2 * x4;
@@ -1022,98 +1027,125 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x38 = ic31 * x4;
     let x39 = id22 * x3;
     let x40 = ie11 * x9;
-    let x41 = ie31 * x2 * x4;
+    let pr11 = x2 * x4;
+    let x41 = ie31 * pr11;
     let x42 = x40 + x41;
     let x43 = ie31 * x9;
-    let x44 = ie33 * x2 * x4;
-    let x45 = ie11 * x4 * x6;
+    let x44 = ie33 * pr11;
+    let pr16 = x4 * x6;
+    let x45 = ie11 * pr16;
     let x46 = ie31 * x5;
-    let x47 = ie31 * x4 * x6;
+    let x47 = ie31 * pr16;
     let x48 = if22 * x11;
-    let x49 = -(if22 * x4 * x7);
+    let pr8 = x4 * x7;
+    let x49 = -(if22 * pr8);
     let x50 = if22 * x6;
-    let x51 = x2 * ig11 * x25;
+    let pr25 = x2 * x25;
+    let x51 = ig11 * pr25;
     let x52 = ig11 * x24;
     let x53 = ig31 * x24;
     let x54 = mc + md + me + mf + mg;
     let x55 = x38 - ic11 * x5;
     let x56 = x12 + l3 * x8 + x3 * (rr + x13 - x30);
-    let x57 = d1 + x6 * x29;
+    let pr34 = x6 * x29;
+    let x57 = d1 + pr34;
     let x58 = x5 * x28 + x4 * x57;
     let x59 = x12 + x3 * (rr + x13 - x14);
     let x60 = d4 * x24;
-    let x61 = x3 * (rr - x36 - x60) - l6 * (x2 * x18 + x3 * x17 * x24);
-    let x62 = l5 * x24 - l6 * x17 * x25 - d4 * x25;
-    let x63 = -(rr * md * x0 * x3 + mc * (x1 * x19 + x0 * x3 * x23)
-        + me * (x0 * x56 + x1 * x58) + mf * (x1 * x34 + x0 * x59)
-        + mg * (x0 * x61 + x1 * x62));
+    let pr24 = x2 * x18;
+    let pr30 = x3 * x17;
+    let x61 = x3 * (rr - x36 - x60) - l6 * (pr24 + x24 * pr30);
+    let pr5 = x17 * x25;
+    let x62 = l5 * x24 - l6 * pr5 - d4 * x25;
+    let pr2 = x0 * x3;
+    let pr12 = rr * md;
+    let x63 = -(pr2 * pr12 + mc * (x1 * x19 + x23 * pr2) + me * (x0 * x56 + x1 * x58)
+        + mf * (x1 * x34 + x0 * x59) + mg * (x0 * x61 + x1 * x62));
     let x64 = x5 * x57;
     let x65 = rr - x30 + x64;
-    let x66 = x3 * x7 * x29 - x2 * x65;
+    let pr26 = x2 * x65;
+    let x66 = x29 * pr0 - pr26;
     let x67 = rr - x14 + x32;
-    let x68 = d3 * x3 * x7 - x2 * x67;
-    let x69 = rr - x36 - x60 - l6 * x17 * x24;
-    let x70 = x3 * l6 * x18 + x2 * x69;
-    let x71 = mc * x23 + rr * md;
-    let x72 = me * x1 * x66 + mf * x1 * x68 - x1 * mg * x70 - x1 * x2 * x71;
+    let pr17 = d3 * pr0;
+    let pr27 = x2 * x67;
+    let x68 = pr17 - pr27;
+    let pr35 = l6 * x17;
+    let x69 = rr - x36 - x60 - x24 * pr35;
+    let pr7 = x3 * x18;
+    let pr36 = l6 * pr7;
+    let pr28 = x2 * x69;
+    let x70 = pr36 + pr28;
+    let pr18 = mc * x23;
+    let x71 = pr18 + pr12;
+    let pr20 = me * x66;
+    let pr21 = mf * x68;
+    let pr37 = mg * x70;
+    let pr29 = x2 * x71;
+    let x72 = x1 * pr20 + x1 * pr21 - x1 * pr37 - x1 * pr29;
     let x73 = x30 - x64;
-    let x74 = d4 + l6 * x17;
+    let x74 = d4 + pr35;
     let x75 = l5 * x16 + x15 * x74;
     let x76 = l5 * x15 - x16 * x74;
     let x77 = x4 * x75 - x5 * x76;
     let x78 = x5 * x75 + x4 * x76;
-    let x79 = mc * (x0 * x22 - x1 * x3 * x19) + mf * (x0 * x33 - x1 * x3 * x34)
-        + me * (x0 * x73 - x1 * x3 * x58) + mg * (x0 * x77 - x1 * x3 * x78);
-    let x80 = x3 * x5 * x7 * x29 - x2 * x6 * x29;
-    let x81 = -(me * (x0 * x4 * x7 * x29 - x1 * x80)
-        + d3 * mf * (x0 * x4 * x7 + x1 * x10));
-    let x82 = x2 * x17 - x3 * x18 * x24;
-    let x83 = l6 * mg * (x1 * x82 + x0 * x18 * x25);
-    let x84 = -(rr * md * x1 * x3 - mc * (x0 * x19 - x1 * x3 * x23)
-        - me * (x0 * x58 - x1 * x56) - mf * (x0 * x34 - x1 * x59)
-        - mg * (x0 * x62 - x1 * x61));
-    let x85 = x0 * x2 * x71 + x0 * mg * x70 - me * x0 * x66 - mf * x0 * x68;
-    let x86 = mc * (x1 * x22 + x0 * x3 * x19) + mf * (x1 * x33 + x0 * x3 * x34)
-        + me * (x1 * x73 + x0 * x3 * x58) + mg * (x1 * x77 + x0 * x3 * x78);
-    let x87 = d3 * mf * (x0 * x10 - x1 * x4 * x7) - me * (x1 * x4 * x7 * x29 + x0 * x80);
-    let x88 = l6 * mg * (x1 * x18 * x25 - x0 * x82);
+    let pr3 = x1 * x3;
+    let x79 = mc * (x0 * x22 - x19 * pr3) + mf * (x0 * x33 - x34 * pr3)
+        + me * (x0 * x73 - x58 * pr3) + mg * (x0 * x77 - x78 * pr3);
+    let x80 = x29 * pr33 - x29 * pr6;
+    let pr22 = x0 * pr8;
+    let pr1 = d3 * mf;
+    let x81 = -(me * (x29 * pr22 - x1 * x80) + (pr22 + x1 * x10) * pr1);
+    let pr14 = x2 * x17;
+    let pr40 = x24 * pr7;
+    let x82 = pr14 - pr40;
+    let pr9 = x18 * x25;
+    let pr4 = l6 * mg;
+    let x83 = (x1 * x82 + x0 * pr9) * pr4;
+    let x84 = -(pr3 * pr12 - mc * (x0 * x19 - x23 * pr3) - me * (x0 * x58 - x1 * x56)
+        - mf * (x0 * x34 - x1 * x59) - mg * (x0 * x62 - x1 * x61));
+    let x85 = x0 * pr29 + x0 * pr37 - x0 * pr20 - x0 * pr21;
+    let x86 = mc * (x1 * x22 + x19 * pr2) + mf * (x1 * x33 + x34 * pr2)
+        + me * (x1 * x73 + x58 * pr2) + mg * (x1 * x77 + x78 * pr2);
+    let pr23 = x1 * pr8;
+    let x87 = (x0 * x10 - pr23) * pr1 - me * (x29 * pr23 + x0 * x80);
+    let x88 = (x1 * pr9 - x0 * x82) * pr4;
     let x89 = x58.powi(2i32);
     let x90 = x2 * (x37 - ic33 * x4);
-    let x91 = x3 * x18 - x2 * x17 * x24;
+    let x91 = pr7 - x24 * pr14;
     let x92 = ig31 * x91;
     let x93 = x51 - x92;
-    let x94 = x3 * x17 + x2 * x18 * x24;
-    let x95 = x2 * ig31 * x25 - ig33 * x91;
+    let x94 = pr30 + x24 * pr24;
+    let x95 = ig31 * pr25 - ig33 * x91;
     let x96 = ie22 * x11 + x48;
-    let x97 = mc * x2 * x19 * x23
-        + x4 * (x6 * x42 + x2 * x55 + if11 * (x2 * x5 + x6 * x9) - x7 * x96)
-        + x5 * (x43 + x44 - x90) + me * (x2 * x58 * x65 - x3 * x7 * x29 * x58)
-        + mf * (x2 * x34 * x67 - d3 * x3 * x7 * x34)
-        + mg * (x2 * x62 * x69 + x3 * l6 * x18 * x62) + x24 * x93
-        - ig22 * x18 * x25 * x94 - x17 * x25 * x95;
+    let pr10 = x29 * x58;
+    let pr38 = ig22 * x94;
+    let x97 = x2 * x19 * pr18
+        + x4 * (x6 * x42 + x2 * x55 + if11 * (pr13 + x6 * x9) - x7 * x96)
+        + x5 * (x43 + x44 - x90) + me * (x58 * pr26 - pr0 * pr10)
+        + mf * (x34 * pr27 - x34 * pr17) + mg * (x62 * pr28 + x62 * pr36) + x24 * x93
+        - pr9 * pr38 - x95 * pr5;
     let x98 = x3 * (ic22 + id22) + x6 * x96 + x7 * (x40 + x41 + if11 * x9)
         + mc * (x3 * x19.powi(2i32) - x3 * x22 * x23)
         + me * (x3 * x58.powi(2i32) - x56 * x73) + mf * (x3 * x34.powi(2i32) - x33 * x59)
-        + ig22 * x17 * x94 - x18 * x95 - mg * (x61 * x77 - x3 * x62 * x78);
+        + x17 * pr38 - x18 * x95 - mg * (x61 * x77 - x3 * x62 * x78);
     let x99 = ie33 + if11;
-    let x100 = x43 + x2 * x4 * x99
-        + me * (x7 * (x4 * x29 * x56 - x3 * x5 * x29 * x58) + x2 * x6 * x29 * x58)
-        + d3 * mf * (x7 * (x4 * x59 - x3 * x5 * x34) + x2 * x6 * x34);
-    let x101 = x51 - x92
-        + l6 * mg * (x3 * x18 * x24 * x62 - x2 * x17 * x62 - x18 * x25 * x61);
-    let x102 = ig31 * x17 * x25;
-    let x103 = ig33 * x17 * x25;
+    let pr31 = x4 * x29;
+    let x100 = x43 + x99 * pr11 + me * (x7 * (x56 * pr31 - pr10 * pr15) + pr6 * pr10)
+        + (x7 * (x4 * x59 - x34 * pr15) + x34 * pr6) * pr1;
+    let x101 = x51 - x92 + (x62 * pr40 - x62 * pr14 - x61 * pr9) * pr4;
+    let x102 = ig31 * pr5;
+    let x103 = ig33 * pr5;
     let x104 = ie22 + if22;
-    let x105 = x7 * (x45 + x46 - d3 * mf * x34 - x4 * x6 * (ie22 - if11 + if22))
-        - me * x7 * x29 * x58 - ig22 * x17 * x18 * x25
-        - x18 * (x53 - x103 - l6 * mg * x78);
-    let x106 = x47 + x5 * x99
-        + me * (x6 * x29 * x65 + x5 * x7.powi(2i32) * x29.powi(2i32))
-        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x67);
-    let x107 = x52 - x102 + l6 * mg * (l6 * x18.powi(2i32) * x24 - x17 * x69);
-    let x108 = ie31 * x7 - me * x7 * (x4 * x29 * x73 + x5 * x29 * x58)
-        - d3 * mf * x7 * (x4 * x33 + x5 * x34);
-    let x109 = -(ig31 * x18 - l6 * mg * (x18 * x25 * x77 + x18 * x24 * x78));
+    let pr19 = me * x7;
+    let x105 = x7 * (x45 + x46 - x34 * pr1 - (ie22 - if11 + if22) * pr16) - pr10 * pr19
+        - ig22 * x18 * pr5 - x18 * (x53 - x103 - x78 * pr4);
+    let pr32 = x5 * x7.powi(2i32);
+    let x106 = x47 + x5 * x99 + me * (x65 * pr34 + x29.powi(2i32) * pr32)
+        + (d3 * pr32 + x6 * x67) * pr1;
+    let x107 = x52 - x102 + (l6 * x18.powi(2i32) * x24 - x17 * x69) * pr4;
+    let x108 = ie31 * x7 - (x73 * pr31 + x5 * pr10) * pr19
+        - x7 * (x4 * x33 + x5 * x34) * pr1;
+    let x109 = -(ig31 * x18 - (x77 * pr9 + x18 * x24 * x78) * pr4);
     m[0usize] = x54;
     m[1usize] = 0.0;
     m[2usize] = x63;
@@ -1137,8 +1169,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[20usize] = x9 * x42 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32)
         + x2
-            * (x4 * (x43 + x44 + if11 * x2 * x4 - x90) - x2 * x5 * x55 + id11 * x2
-                + x25 * x93) + x3.powi(2i32) * (ic22 + id22 + x27)
+            * (x4 * (x43 + x44 + if11 * pr11 - x90) - x55 * pr13 + id11 * x2 + x25 * x93)
+        + x3.powi(2i32) * (ic22 + id22 + x27)
         + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x56.powi(2i32) + x89)
         + mf * (x35 + x59.powi(2i32)) + mg * (x61.powi(2i32) + x62.powi(2i32))
         + ig22 * x94.powi(2i32) - x91 * x95;
@@ -1151,6 +1183,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[27usize] = x72;
     m[28usize] = x85;
     m[29usize] = x97;
+    let pr39 = x18.powi(2i32) * x25.powi(2i32);
     m[30usize] = id11 + mc * x23.powi(2i32) + x27
         + x4
             * (ic11 * x4 + x37 + x6 * (x45 + x46)
@@ -1159,7 +1192,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
         + me * (x7.powi(2i32) * x29.powi(2i32) + x65.powi(2i32))
         + mf * (d3.powi(2i32) * x7.powi(2i32) + x67.powi(2i32))
         + mg * (l6.powi(2i32) * x18.powi(2i32) + x69.powi(2i32)) + x24 * (x52 - x102)
-        + ig22 * x18.powi(2i32) * x25.powi(2i32) - x17 * x25 * (x53 - x103);
+        + ig22 * pr39 - (x53 - x103) * pr5;
     m[31usize] = x105;
     m[32usize] = 0.0;
     m[33usize] = x106;
@@ -1213,11 +1246,9 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[78usize] = 0.0;
     m[79usize] = 0.0;
     m[80usize] = ig11
-        + l6.powi(2i32) * mg
-            * (x17.powi(2i32) + x18.powi(2i32) * x25.powi(2i32)
-                + x18.powi(2i32) * x24.powi(2i32));
+        + l6.powi(2i32) * mg * (x17.powi(2i32) + pr39 + x18.powi(2i32) * x24.powi(2i32));
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 1333 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 1164 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1286,11 +1317,16 @@ pub fn forcing(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
-    let x12 = rr * x3;
+    let pr28 = x3 * x6;
+    let x8 = x2 * x7 + x5 * pr28;
+    let pr50 = x3 * x7;
+    let pr27 = x2 * x6;
+    let x9 = pr50 - x5 * pr27;
+    let pr18 = x5 * x7;
+    let x10 = pr27 - x3 * pr18;
+    let x11 = pr28 + x2 * pr18;
+    let pr15 = rr * x3;
+    let x12 = pr15;
     let x13 = d2 * x5;
     let x14 = d3 * x8;
     let x15 = d1 * x5;
@@ -1306,16 +1342,19 @@ pub fn forcing(
     let x25 = rr - x22 + x23;
     let x26 = x4 * x17 + x5 * x18;
     let x27 = x4 * x18 - x5 * x17;
-    let x28 = l3 * x4 * x6;
+    let pr38 = l3 * x6;
+    let x28 = x4 * pr38;
     let x29 = l4 * x5;
     let x30 = l3 * x8;
     let x31 = l4 * x4;
-    let x32 = l3 * x5 * x6;
+    let x32 = x5 * pr38;
     let x33 = d2 + l4;
     let x34 = d3 + l3;
     let x35 = x4 * x33;
-    let x36 = u5 * d2 * x5;
-    let x37 = d1 + d3 * x6;
+    let pr2 = u5 * x5;
+    let x36 = d2 * pr2;
+    let pr25 = d3 * x6;
+    let x37 = d1 + pr25;
     let x38 = x5 * x37;
     let x39 = x16 - x38;
     let x40 = x4 * x37;
@@ -1323,12 +1362,17 @@ pub fn forcing(
     let x42 = l5 * x27;
     let x43 = l5 * x17;
     let x44 = l5 * x18;
-    let x45 = d4 * x17 + x44 + l6 * x17 * x19;
-    let x46 = d4 * x18 - x43 + l6 * x18 * x19;
-    let x47 = u3 * x3;
-    let x48 = u3 * x2 * x4;
-    let x49 = u4 * x5;
-    let x50 = u3 * x2 * x5 - u4 * x4;
+    let pr4 = l6 * x19;
+    let x45 = d4 * x17 + x44 + x17 * pr4;
+    let x46 = d4 * x18 - x43 + x18 * pr4;
+    let pr9 = u3 * x3;
+    let x47 = pr9;
+    let pr3 = u3 * x2;
+    let x48 = x4 * pr3;
+    let pr14 = u4 * x5;
+    let x49 = pr14;
+    let pr6 = u4 * x4;
+    let x50 = x5 * pr3 - pr6;
     let x51 = x48 + x49;
     let x52 = u5 + x47;
     let x53 = x5 * x50 + x4 * x51;
@@ -1337,21 +1381,24 @@ pub fn forcing(
     let x56 = ic31 * x51 - ic11 * x50;
     let x57 = ic33 * x51 - ic31 * x50;
     let x58 = x52 * x57;
-    let x59 = ic22 * x51 * x52;
+    let pr40 = ic22 * x52;
+    let x59 = x51 * pr40;
     let x60 = x51 * x56;
     let x61 = x50 * x57;
     let x62 = u5 + u6 + x47;
-    let x63 = id22 * x51 * x62;
+    let pr41 = id22 * x62;
+    let x63 = x51 * pr41;
     let x64 = u3 * x11;
-    let x65 = u4 * x4 * x7;
+    let x65 = x7 * pr6;
     let x66 = u5 * x6;
-    let x67 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
+    let x67 = u3 * x9 + x6 * pr6 + u5 * x7;
     let x68 = x64 - x65 + x66;
     let x69 = u7 + x48 + x49;
     let x70 = x5 * x69;
     let x71 = x8 * x67;
     let x72 = x10 * x68;
-    let x73 = x3 * x4 * x69;
+    let pr16 = x3 * x4;
+    let x73 = x69 * pr16;
     let x74 = x7 * x67;
     let x75 = x6 * x68;
     let x76 = x4 * x69;
@@ -1361,244 +1408,272 @@ pub fn forcing(
     let x80 = ie11 * x67 + ie31 * x69;
     let x81 = ie31 * x67 + ie33 * x69;
     let x82 = x68 * x81;
-    let x83 = ie22 * x68 * x69;
+    let pr42 = ie22 * x68;
+    let x83 = x69 * pr42;
     let x84 = x69 * x80;
     let x85 = x67 * x81;
-    let x86 = ie22 * x67 * x68;
+    let x86 = x67 * pr42;
     let x87 = x68 * x80;
     let x88 = u8 + x64 - x65 + x66;
     let x89 = x10 * x88;
     let x90 = x6 * x88;
     let x91 = x77 - x7 * x88;
-    let x92 = if22 * x69 * x88;
-    let x93 = if22 * x67 * x88;
-    let x94 = u9 + u3 * x2 * x27 + u4 * x26;
-    let x95 = u5 * x4 * x37;
-    let x96 = d1 + x6 * x34;
+    let pr43 = if22 * x88;
+    let x92 = x69 * pr43;
+    let x93 = x67 * pr43;
+    let x94 = u9 + x27 * pr3 + u4 * x26;
+    let pr0 = u5 * x4;
+    let x95 = x37 * pr0;
+    let pr19 = x6 * x34;
+    let x96 = d1 + pr19;
     let x97 = x5 * x33 + x4 * x96;
     let x98 = rr + x15 - x16;
     let x99 = x3 * x98;
     let x100 = x14 + x99;
-    let x101 = x2 * x20 + x3 * x19 * x26;
-    let x102 = d4 * x26;
+    let pr12 = x19 * x26;
+    let x101 = x2 * x20 + x3 * pr12;
+    let pr60 = d4 * x26;
+    let x102 = pr60;
     let x103 = l6 * x101;
-    let x104 = l5 * x26 - l6 * x19 * x27 - d4 * x27;
+    let x104 = l5 * x26 - x27 * pr4 - d4 * x27;
     let x105 = x5 * x96;
     let x106 = rr - x35 + x105;
     let x107 = rr - x16 + x38;
-    let x108 = rr - x42 - x102 - l6 * x19 * x26;
-    let x109 = d4 + l6 * x19;
+    let x108 = rr - x42 - x102 - x26 * pr4;
+    let x109 = d4 + pr4;
     let x110 = x44 + x17 * x109;
     let x111 = x43 - x18 * x109;
     let x112 = x5 * x110 + x4 * x111;
-    let x113 = x2 * x19 - x3 * x20 * x26;
-    let x114 = x3 * x20 - x2 * x19 * x26;
-    let x115 = x3 * x19 + x2 * x20 * x26;
+    let pr45 = x2 * x19;
+    let pr8 = x20 * x26;
+    let x113 = pr45 - x3 * pr8;
+    let x114 = x3 * x20 - x2 * pr12;
+    let x115 = x3 * x19 + x2 * pr8;
     let x116 = u3 * (x12 - x3 * x24) - 2.0 * (u5 * x24);
-    let x117 = u4.powi(2i32) * x25 + u3 * x3 * x116 - u5.powi(2i32) * x24;
+    let x117 = u4.powi(2i32) * x25 + x116 * pr9 - u5.powi(2i32) * x24;
+    let pr17 = u5 * x3;
+    let pr1 = u4 * x2;
     let x118 = u3
-        * (u3 * x21 + 2.0 * (u5 * x3 * x21) - u4 * x2 * x24 + x2 * (u4 * rr + u4 * x25))
+        * (u3 * x21 + 2.0 * (x21 * pr17) - x24 * pr1 + x2 * (u4 * rr + u4 * x25))
         + u5.powi(2i32) * x21;
-    let x119 = 2.0 * (u4 * u5 * x21) - u3 * x2 * x116;
-    let x120 = x3 * x117 - x2 * x119;
+    let x119 = 2.0 * (u4 * u5 * x21) - x116 * pr3;
+    let pr53 = x3 * x117;
+    let x120 = pr53 - x2 * x119;
     let x121 = u3.powi(2i32) + u4.powi(2i32);
     let x122 = rr - x16 - x31 + x32 + x38;
     let x123 = u7 * d3 + u7 * x34;
     let x124 = u5 * x39;
-    let x125 = u7 * l3 * x4 * x7 - u5 * (x31 - x32)
-        + u3 * (x14 + x30 - l4 * x3 * x4 + x99) - u5 * x4 * x33 + u5 * x5 * x96
-        + x4 * x7 * x123 - x124;
-    let x126 = u5 * x33 - 2.0 * (u7 * x7 * x34);
-    let x127 = u5.powi(2i32) * x96 + u7.powi(2i32) * x6 * x34;
-    let x128 = u4 * (u4 * x122 + 2.0 * (u7 * x6 * x34)) + x5 * x127 + u3 * x3 * x125
-        - u5 * x4 * x126;
+    let pr23 = u7 * x4;
+    let x125 = l3 * x7 * pr23 - u5 * (x31 - x32) + u3 * (x14 + x30 - l4 * pr16 + x99)
+        - x33 * pr0 + x96 * pr2 + x4 * x7 * x123 - x124;
+    let pr10 = x7 * x34;
+    let x126 = u5 * x33 - 2.0 * (u7 * pr10);
+    let x127 = u5.powi(2i32) * x96 + u7.powi(2i32) * pr19;
+    let x128 = u4 * (u4 * x122 + 2.0 * (u7 * pr19)) + x5 * x127 + x125 * pr9
+        - x126 * pr0;
     let x129 = u7 * x5;
     let x130 = u4 + x129;
-    let x131 = u5 * x4 * x6 - x7 * x130;
+    let x131 = x6 * pr0 - x7 * x130;
     let x132 = x3 * x131;
     let x133 = u7 + x49;
-    let x134 = x2 * x6 * x133;
+    let x134 = x133 * pr27;
     let x135 = x132 + x134;
-    let x136 = u5 * x5 * x33;
-    let x137 = u5 * x4 * x96;
-    let x138 = u4 * x2 * x98;
-    let x139 = u5 * x3 * (d1 * x4 + x13);
+    let x136 = x33 * pr2;
+    let x137 = x96 * pr0;
+    let x138 = x98 * pr1;
+    let x139 = (d1 * x4 + x13) * pr17;
+    let pr20 = u4 * x3;
+    let pr36 = u7 * x10;
     let x140 = u3
-        * (l3 * x135 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * (x13 + x28 + x29 + x40)
-            + u4 * x2 * x122 - u4 * x3 * x7 * x34 + x3 * (x136 + x137) + x138 + x139
-            + d3 * x135 + u7 * x10 * x34) + x4 * x127 + u5 * x5 * x126;
+        * (l3 * x135 - l4 * (x4 * pr1 - x3 * pr2) + u3 * (x13 + x28 + x29 + x40)
+            + x122 * pr1 - pr10 * pr20 + x3 * (x136 + x137) + x138 + x139 + d3 * x135
+            + x34 * pr36) + x4 * x127 + x126 * pr2;
     let x141 = u5 * x41;
-    let x142 = u3 * x2 * x125 + u7.powi(2i32) * x7 * x34
+    let x142 = x125 * pr3 + u7.powi(2i32) * pr10
         + u4
-            * (u7 * l3 * x5 * x7 + u4 * x7 * x34 - x136 - x137 - u5 * (x28 + x29) - x141
-                + x5 * x7 * x123);
-    let x143 = x3 * x128 + x2 * x142;
-    let x144 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) - u5 * x5 * x37 + x124
-        - u3 * x100;
-    let x145 = u5 * d2 - 2.0 * (u7 * d3 * x7);
-    let x146 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x37;
-    let x147 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x107) + x5 * x146 - u3 * x3 * x144
-        - u5 * x4 * x145;
-    let x148 = x4 * x146 + u5 * x5 * x145
+            * (u7 * l3 * pr18 + u4 * pr10 - x136 - x137 - u5 * (x28 + x29) - x141
+                + x123 * pr18);
+    let pr54 = x3 * x128;
+    let x143 = pr54 + x2 * x142;
+    let pr7 = d3 * x7;
+    let x144 = d2 * pr0 - 2.0 * (pr7 * pr23) - x37 * pr2 + x124 - u3 * x100;
+    let x145 = u5 * d2 - 2.0 * (u7 * pr7);
+    let x146 = u7.powi(2i32) * pr25 + u5.powi(2i32) * x37;
+    let x147 = u4 * (2.0 * (u7 * pr25) + u4 * x107) + x5 * x146 - x144 * pr9
+        - x145 * pr0;
+    let x148 = x4 * x146 + x145 * pr2
         - u3
-            * (u4 * d3 * x3 * x7 - x138 - x139 - u3 * x41 - u4 * x2 * x107
-                - x3 * (x36 + x95) - d3 * (x132 + x134 + u7 * x10));
-    let x149 = u7.powi(2i32) * d3 * x7
-        - u4 * (x36 + x95 + x141 - d3 * x7 * (u4 + 2.0 * x129)) - u3 * x2 * x144;
-    let x150 = x3 * x147 + x2 * x149;
-    let x151 = u9 * x20 * x26;
-    let x152 = u5 * x19 * x27 - x151;
-    let x153 = u5 * x4 * x46;
-    let x154 = u5 * x5 * x45;
-    let x155 = u5 * x19 * x26;
-    let x156 = u9 * x20 * x27;
-    let x157 = u5 * d4 * x26 + l6 * (x155 + x156) + u5 * l5 * x27
-        - u3 * (x12 - x3 * l5 * x27 - x103 - x3 * d4 * x26) + u5 * x4 * x45
-        + u5 * x5 * x46 + u9 * l6 * x20 * x27;
-    let x158 = u9.powi(2i32) * l6 * x20
-        - u4
-            * (u5 * d4 * x27 - u5 * l5 * x26 + l6 * x152 + x153 - x154
-                - l6 * (x151 + u4 * x20)) + u3 * x2 * x157;
-    let x159 = 2.0 * (u9 * l6 * x17 * x20) - u5 * x46;
-    let x160 = 2.0 * (u9 * l6 * x18 * x20) + u5 * x45;
+            * (pr7 * pr20 - x138 - x139 - u3 * x41 - x107 * pr1 - x3 * (x36 + x95)
+                - d3 * (x132 + x134 + pr36));
+    let x149 = u7.powi(2i32) * pr7 - u4 * (x36 + x95 + x141 - (u4 + 2.0 * x129) * pr7)
+        - x144 * pr3;
+    let pr55 = x3 * x147;
+    let x150 = pr55 + x2 * x149;
+    let x151 = u9 * pr8;
+    let pr13 = x19 * x27;
+    let x152 = u5 * pr13 - x151;
+    let x153 = x46 * pr0;
+    let x154 = x45 * pr2;
+    let x155 = u5 * pr12;
+    let pr5 = x20 * x27;
+    let x156 = u9 * pr5;
+    let pr21 = u5 * x26;
+    let pr22 = u5 * x27;
+    let pr52 = x3 * x27;
+    let pr57 = u9 * l6;
+    let x157 = d4 * pr21 + l6 * (x155 + x156) + l5 * pr22
+        - u3 * (x12 - l5 * pr52 - x103 - x3 * pr60) + x45 * pr0 + x46 * pr2 + pr5 * pr57;
+    let pr11 = l6 * x20;
+    let x158 = u9.powi(2i32) * pr11
+        - u4 * (d4 * pr22 - l5 * pr21 + l6 * x152 + x153 - x154 - l6 * (x151 + u4 * x20))
+        + x157 * pr3;
+    let pr58 = u9 * pr11;
+    let x159 = 2.0 * (x17 * pr58) - u5 * x46;
+    let x160 = 2.0 * (x18 * pr58) + u5 * x45;
+    let pr24 = rr * pr1;
+    let pr59 = u9.powi(2i32) * pr4;
     let x161 = u3
-        * (u4 * rr * x2 + u4 * x3 * l6 * x20 - d4 * (u4 * x2 * x26 + u5 * x3 * x27)
-            - l5 * (u4 * x2 * x27 - u5 * x3 * x26)
-            - l6 * (x2 * u9 * x19 + x3 * x152 - u4 * x114) + u3 * x104 + u4 * x2 * x108
-            - x3 * (x153 - x154) - u9 * l6 * x113) + u5 * x4 * x159 + u5 * x5 * x160
-        - u9.powi(2i32) * l6 * x19 * x27;
-    let x162 = u4 * (2.0 * (u9 * l6 * x19) - u4 * x108) + u3 * x3 * x157 - u5 * x5 * x159
-        + u5 * x4 * x160 + u9.powi(2i32) * l6 * x19 * x26;
-    let x163 = x3 * x162 + x2 * x158;
+        * (pr24 + pr11 * pr20 - d4 * (x26 * pr1 + x27 * pr17)
+            - l5 * (x27 * pr1 - x26 * pr17) - l6 * (u9 * pr45 + x3 * x152 - u4 * x114)
+            + u3 * x104 + x108 * pr1 - x3 * (x153 - x154) - x113 * pr57) + x159 * pr0
+        + x160 * pr2 - x27 * pr59;
+    let x162 = u4 * (2.0 * (u9 * pr4) - u4 * x108) + x157 * pr9 - x159 * pr2 + x160 * pr0
+        + x26 * pr59;
+    let pr56 = x3 * x162;
+    let pr49 = x2 * x158;
+    let x163 = pr56 + pr49;
     let x164 = x3 * x53;
     let x165 = u4 + x5 * x51 - x4 * x50;
     let x166 = u5 * x2;
     let x167 = x2 * x52 - x164 + x166;
     let x168 = x3 * x5 * x165;
     let x169 = 2.0 * u5 + x47;
-    let x170 = x54 - u3 * (x4 * x167 - x168) - u4 * x5 * x169;
-    let x171 = x3 * x4 * x165;
-    let x172 = x55 - u3 * (x171 + x5 * x167) + u4 * x4 * x169;
+    let x170 = x54 - u3 * (x4 * x167 - x168) - x169 * pr14;
+    let x171 = x165 * pr16;
+    let x172 = x55 - u3 * (x171 + x5 * x167) + x169 * pr6;
     let x173 = ic11 * x170;
     let x174 = ic31 * x172;
-    let x175 = u4 * x53 - u3 * x2 * x165;
+    let x175 = u4 * x53 - x165 * pr3;
     let x176 = x2 * x62 - x164 + x166;
     let x177 = 2.0 * u5 + u6 + x47;
-    let x178 = id11 * (x54 - u4 * x5 * x177 + u3 * (x168 - x4 * x176) + x51 * x62);
-    let x179 = x3 * x6 * x133;
+    let x178 = id11 * (x54 - x177 * pr14 + u3 * (x168 - x4 * x176) + x51 * x62);
+    let x179 = x133 * pr28;
     let x180 = x2 * x131;
     let x181 = x4 * x78;
     let x182 = x70 + x181;
     let x183 = u5 * (2.0 * u7 + x48);
-    let x184 = u3 * x4 * (x71 + x72 - x73) + u4 * x5 * (x74 + x75) - x183;
-    let x185 = u7 * x4;
+    let pr30 = u3 * x4;
+    let x184 = (x71 + x72 - x73) * pr30 + (x74 + x75) * pr14 - x183;
+    let x185 = pr23;
     let x186 = x76 - x5 * x78 + x185;
-    let x187 = u7 * x68 - u3 * (x179 - x180 + x8 * x182) + u4 * x7 * x186 + x6 * x184;
-    let x188 = u5 * x78
-        + u3 * (x3 * x4 * (u4 + x70 + x181) + x5 * (x71 + x72 - x73 + x166))
-        - u4 * x4 * (u5 + x74 + x75);
+    let pr33 = u4 * x7;
+    let x187 = u7 * x68 - u3 * (x179 - x180 + x8 * x182) + x186 * pr33 + x6 * x184;
+    let x188 = u5 * x78 + u3 * ((u4 + x70 + x181) * pr16 + x5 * (x71 + x72 - x73 + x166))
+        - (u5 + x74 + x75) * pr6;
     let x189 = ie31 * x188;
     let x190 = ie11 * x187;
-    let x191 = x2 * (x6 * x130 + u5 * x4 * x7);
-    let x192 = x3 * x7 * x133;
-    let x193 = ie22
-        * (x79 + x7 * x184 + u3 * (x191 - x192 + x10 * x182) - u4 * x6 * x186);
+    let x191 = x2 * (x6 * x130 + x7 * pr0);
+    let x192 = x133 * pr50;
+    let pr32 = u4 * x6;
+    let x193 = ie22 * (x79 + x7 * x184 + u3 * (x191 - x192 + x10 * x182) - x186 * pr32);
     let x194 = ie33 * x188;
     let x195 = ie31 * x187;
     let x196 = x4 * x91;
     let x197 = x70 + x196;
-    let x198 = u3 * x4 * (x71 - x73 + x89) + u4 * x5 * (x74 + x90) - x183;
+    let x198 = (x71 - x73 + x89) * pr30 + (x74 + x90) * pr14 - x183;
     let x199 = x76 + x185 - x5 * x91;
     let x200 = if11
-        * (u7 * x88 - u3 * (x179 - x180 + x8 * x197) + u4 * x7 * x199 + x6 * x198
+        * (u7 * x88 - u3 * (x179 - x180 + x8 * x197) + x199 * pr33 + x6 * x198
             - x69 * x88);
-    let x201 = x79 + x7 * x198 + u3 * (x191 - x192 + x10 * x197) - u4 * x6 * x199;
+    let x201 = x79 + x7 * x198 + u3 * (x191 - x192 + x10 * x197) - x199 * pr32;
     let x202 = if11
-        * (u5 * x91 + u3 * (x3 * x4 * (u4 + x70 + x196) + x5 * (x71 - x73 + x89 + x166))
-            - u4 * x4 * (u5 + x74 + x90) + x67 * x88);
-    let x203 = u5 * x19 - u4 * x20 * x27 + u3 * x115;
-    let x204 = u5 * x20 + u4 * x19 * x27 + u3 * x114;
-    let x205 = x3 * x27 * x94 - x113 * x203 - x101 * x204;
-    let x206 = x26 * x94 + x19 * x27 * x204 - x20 * x27 * x203;
-    let x207 = x27 * x94 + x20 * x26 * x203 - x19 * x26 * x204;
+        * (u5 * x91 + u3 * ((u4 + x70 + x196) * pr16 + x5 * (x71 - x73 + x89 + x166))
+            - (u5 + x74 + x90) * pr6 + x67 * x88);
+    let pr34 = u5 * x19;
+    let x203 = pr34 - u4 * pr5 + u3 * x115;
+    let pr35 = u5 * x20;
+    let x204 = pr35 + u4 * pr13 + u3 * x114;
+    let x205 = x94 * pr52 - x113 * x203 - x101 * x204;
+    let x206 = x26 * x94 + x204 * pr13 - x203 * pr5;
+    let x207 = x27 * x94 + x203 * pr8 - x204 * pr12;
     let x208 = x19 * x203 + x20 * x204;
     let x209 = x20 * x203 - x19 * x204;
     let x210 = x18 * x94 + x17 * x209;
     let x211 = x17 * x94 - x18 * x209;
     let x212 = u9 + x18 * x210 + x17 * x211;
-    let x213 = u4 * (x155 + x156 + x20 * x207 + x19 * x26 * x208) + u9 * x203
-        - u5 * x19 * x212
-        - u3 * (x3 * u9 * x19 - x2 * x152 + u4 * x101 + x19 * x27 * x205 + x101 * x206);
-    let x214 = u3 * (x3 * (u4 * x27 + x27 * x206) + u5 * x2 * x26 - x26 * x205)
-        - u4 * (u5 * x27 + x27 * x208) - u5 * (x17 * x210 - x18 * x211);
+    let pr51 = x3 * u9;
+    let x213 = u4 * (x155 + x156 + x20 * x207 + x208 * pr12) + u9 * x203 - x212 * pr34
+        - u3 * (x19 * pr51 - x2 * x152 + u4 * x101 + x205 * pr13 + x101 * x206);
+    let x214 = u3 * (x3 * (u4 * x27 + x27 * x206) + x2 * pr21 - x26 * x205)
+        - u4 * (pr22 + x27 * x208) - u5 * (x17 * x210 - x18 * x211);
     let x215 = ig31 * x94 - ig33 * x204;
     let x216 = ig31 * x213;
     let x217 = ig11 * x214;
     let x218 = x203 * x215;
-    let x219 = ig22 * x203 * x204;
+    let pr61 = ig22 * x203;
+    let x219 = x204 * pr61;
     let x220 = x216 - x217 + x218 + x219;
     let x221 = ig11 * x94 - ig31 * x204;
     let x222 = ig22
-        * (u4 * (u5 * x20 * x26 - u9 * x19 * x27 + x20 * x26 * x208 - x19 * x207)
-            + u9 * x204 - u5 * x20 * x212
+        * (u4 * (u5 * pr8 - u9 * pr13 + x208 * pr8 - x19 * x207) + u9 * x204
+            - x212 * pr35
             - u3
-                * (x3 * u9 * x20 - u4 * x113 - x2 * (u5 * x20 * x27 + u9 * x19 * x26)
-                    - x113 * x206 + x20 * x27 * x205)) - x94 * x215 - x204 * x221;
-    let x223 = ig33 * x213 - ig31 * x214 + ig22 * x94 * x203 - x203 * x221;
-    let x224 = x52 * x56 + ic22 * x50 * x52 + id22 * x50 * x62 - x86 + x87 - x93
-        - ic31 * x170 - ic33 * x172
-        - id11 * (x55 - u3 * (x171 + x5 * x176) + u4 * x4 * x177 + x50 * x62) + x194
-        + x195 + x202;
+                * (x20 * pr51 - u4 * x113 - x2 * (u5 * pr5 + u9 * pr12) - x113 * x206
+                    + x205 * pr5)) - x94 * x215 - x204 * x221;
+    let x223 = ig33 * x213 - ig31 * x214 + x94 * pr61 - x203 * x221;
+    let x224 = x52 * x56 + x50 * pr40 + x50 * pr41 - x86 + x87 - x93 - ic31 * x170
+        - ic33 * x172 - id11 * (x55 - u3 * (x171 + x5 * x176) + x177 * pr6 + x50 * x62)
+        + x194 + x195 + x202;
     let x225 = id22 * x175;
     let x226 = x82 - x83 - x92 - x189 - x190 - x200;
-    let x227 = x84 - x85 + x193 + if22 * x201;
-    f[0usize] = -(mc * (x1 * x120 - x0 * x118)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x121)
+    let pr26 = if22 * x201;
+    let x227 = x84 - x85 + x193 + pr26;
+    let pr31 = u3 * pr24;
+    let pr29 = x121 * pr15;
+    f[0usize] = -(mc * (x1 * x120 - x0 * x118) - md * (2.0 * (x0 * pr31) - x1 * pr29)
         + me * (x1 * x143 - x0 * x140) + mf * (x1 * x150 - x0 * x148)
         - mg * (x0 * x161 + x1 * x163));
-    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x121)
-        - mg * (x0 * x163 - x1 * x161) + mc * (x1 * x118 + x0 * x120)
-        + me * (x1 * x140 + x0 * x143) + mf * (x1 * x148 + x0 * x150);
+    f[1usize] = md * (2.0 * (x1 * pr31) + x0 * pr29) - mg * (x0 * x163 - x1 * x161)
+        + mc * (x1 * x118 + x0 * x120) + me * (x1 * x140 + x0 * x143)
+        + mf * (x1 * x148 + x0 * x150);
+    let pr46 = x2 * x21;
+    let pr48 = x2 * x97;
+    let pr47 = x2 * x41;
     f[2usize] = -(x2
-        * (x27 * x220 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)
+        * (x27 * x220 + 2.0 * (u4 * rr.powi(2i32) * md * pr9)
             - x5 * (x58 - x59 - x63 + x173 + x174 + x178) - x4 * x224)
         + x3 * (x60 + x61 - ic22 * x175 - x225)
-        + mc * (x3 * x25 * x118 + x2 * x21 * x119 - x3 * x21 * x117)
-        + me
-            * ((x14 + x30 + x3 * (rr + x15 - x35)) * x140 - x3 * x97 * x128
-                - x2 * x97 * x142)
-        + mf * (x100 * x148 - x3 * x41 * x147 - x2 * x41 * x149)
-        + mg
-            * ((x3 * (rr - x42 - x102) - x103) * x161 + x3 * x104 * x162
-                + x2 * x104 * x158) + x9 * (x82 - x83 - x189 - x190)
-        + x11 * (x84 - x85 + x193) + if22 * x11 * x201 + x115 * x222 - x9 * (x92 + x200)
-        - x114 * x223);
+        + mc * (x3 * x25 * x118 + x119 * pr46 - x21 * pr53)
+        + me * ((x14 + x30 + x3 * (rr + x15 - x35)) * x140 - x97 * pr54 - x142 * pr48)
+        + mf * (x100 * x148 - x41 * pr55 - x149 * pr47)
+        + mg * ((x3 * (rr - x42 - x102) - x103) * x161 + x104 * pr56 + x104 * pr49)
+        + x9 * (x82 - x83 - x189 - x190) + x11 * (x84 - x85 + x193) + x11 * pr26
+        + x115 * x222 - x9 * (x92 + x200) - x114 * x223);
+    let pr39 = mc * x25;
+    let pr37 = rr * md;
     f[3usize] = t4
         + g
-            * (x3 * (mc * x25 + rr * md) + me * (x3 * x106 + x2 * x7 * x34)
-                + mf * (d3 * x2 * x7 + x3 * x107) - mg * (x2 * l6 * x20 - x3 * x108))
-        + x5 * x224 - mc * x25 * x119
-        - rr * md * x2 * (u4.powi(2i32) * rr * x3 - rr * x3 * x121)
-        - me * (x7 * x34 * x128 - x106 * x142) - mf * (d3 * x7 * x147 - x107 * x149)
-        - mg * (l6 * x20 * x162 + x108 * x158) - x26 * x220 + x20 * x27 * x222
-        + x19 * x27 * x223
+            * (x3 * (pr39 + pr37) + me * (x3 * x106 + x2 * pr10)
+                + mf * (x2 * pr7 + x3 * x107) - mg * (x2 * pr11 - x3 * x108)) + x5 * x224
+        - x119 * pr39 - x2 * (u4.powi(2i32) * pr15 - pr29) * pr37
+        - me * (x128 * pr10 - x106 * x142) - mf * (x147 * pr7 - x107 * x149)
+        - mg * (x162 * pr11 + x108 * x158) - x26 * x220 + x222 * pr5 + x223 * pr13
         - x4 * (x58 - x59 - x63 + x173 + x174 + x178 - x7 * x227 + x6 * x226);
     f[4usize] = -(x60 + x61 - (ic22 + id22) * x175 - mc * (x24 * x118 + x21 * x117)
         - me * ((x35 - x105) * x140 + x97 * x128) - mf * (x39 * x148 + x41 * x147)
         - mg * ((x4 * x110 - x5 * x111) * x161 - x112 * x162) + x19 * x222 - x20 * x223
         + x7 * x226 + x6 * x227
-        + g * (mc * x2 * x21 + me * x2 * x97 + mf * x2 * x41 + x2 * mg * x112));
+        + g * (mc * pr46 + me * pr48 + mf * pr47 + x2 * mg * x112));
     f[5usize] = t6 + x225;
+    let pr44 = g * x11;
     f[6usize] = t7 - x86 + x87 - x93 + x194 + x195 + x202
-        - mf * (d3 * (x7 * (x4 * x148 + x5 * x147) - x6 * x149) - d3 * g * x11)
-        - me
-            * (x7 * (x4 * x34 * x140 + x5 * x34 * x128) - x6 * x34 * x142
-                - g * x11 * x34);
-    f[7usize] = -(if22 * x201);
+        - mf * (d3 * (x7 * (x4 * x148 + x5 * x147) - x6 * x149) - d3 * pr44)
+        - me * (x7 * (x4 * x34 * x140 + x5 * x34 * x128) - x142 * pr19 - x34 * pr44);
+    f[7usize] = -pr26;
     f[8usize] = t9 - q9 * k9 - u9 * c9 - x216 + x217 - x218 - x219
-        - mg * (l6 * (x20 * x26 * x162 - x20 * x27 * x161 - x19 * x158) + g * l6 * x115);
+        - mg * (l6 * (x162 * pr8 - x161 * pr5 - x19 * x158) + g * l6 * x115);
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 137 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let q3 = q[2usize];
@@ -1619,10 +1694,12 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8 - x3 * x6 * x7;
-    let x11 = x3 * x7 - x4 * x6 * x8;
-    let x12 = x4 * x7 + x3 * x6 * x8;
+    let pr3 = x4 * x6;
+    let x9 = x3 * x8 + x7 * pr3;
+    let pr2 = x3 * x6;
+    let x10 = x4 * x8 - x7 * pr2;
+    let x11 = x3 * x7 - x8 * pr3;
+    let x12 = x4 * x7 + x8 * pr2;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
@@ -1631,29 +1708,31 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x16 = d2 * x5;
     let x17 = d3 * x8;
     let x18 = d3 * x7;
-    let x19 = d1 + x18 + rf * x8 * x12 * ir0;
+    let pr0 = rf * x8;
+    let x19 = d1 + x18 + x12 * pr0 * ir0;
     let x20 = x6 * x19;
     let x21 = x4 * (rr + d1 * x6 - x16);
     let x22 = x14 + x5 * x19;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
+    let pr1 = x11 * x12;
     b[3usize] = x15 + x21
         - rf
-            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+            * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x14
             + x5
                 * (d1 + x18
-                    - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                            - 2.0 * (x12 * ir0)))));
+                    - (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        - 2.0 * (x12 * ir0)) * pr0)));
     b[5usize] = 0.0;
+    let pr5 = x10 * x12;
     b[6usize] = d3 * x12
         - rf
-            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x10 * x12 * ir0));
+            * (pr5 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr5 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = x0;
@@ -1676,24 +1755,25 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = -(x15 - rf * x11 * x12 * ir0 + x21);
+    b[29usize] = -(x15 - rf * pr1 * ir0 + x21);
     b[30usize] = 0.0;
     b[31usize] = x16 + rf * x3 * ir0 - x20;
     b[32usize] = 0.0;
-    b[33usize] = -(x5 * (x17 + rf * (x4 * ir0 - x7 * x12 * ir0)));
+    let pr4 = x7 * x12;
+    b[33usize] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
     b[34usize] = rf * x11 * ir0;
     b[35usize] = 0.0;
     b[36usize] = x2;
     b[37usize] = x0;
     b[38usize] = x22;
-    b[39usize] = -(rf * ir0 + x4 * (x17 - rf * x7 * x12 * ir0) - x3 * (rr - x16 + x20));
+    b[39usize] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
     b[40usize] = x4 * x22;
     b[41usize] = 0.0;
     b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[43usize] = rf * x5 * x8 * ir0;
+    b[43usize] = x5 * pr0 * ir0;
     b[44usize] = 0.0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 382 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 333 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -1725,9 +1805,13 @@ pub fn constraint_bias(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x2 * x6 - x3 * x5 * x7;
-    let x10 = x3 * x6 + x2 * x5 * x7;
+    let pr3 = x2 * x7;
+    let pr14 = x3 * x6;
+    let x8 = pr3 + x5 * pr14;
+    let pr2 = x2 * x6;
+    let pr7 = x3 * x7;
+    let x9 = pr2 - x5 * pr7;
+    let x10 = pr14 + x5 * pr3;
     let x11 = -(x10.powi(2i32) - 1.0);
     let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
@@ -1735,81 +1819,89 @@ pub fn constraint_bias(
     let x13 = d2 * x5;
     let x14 = d1 * x5;
     let x15 = d2 * x4;
-    let x16 = d3 * x6;
+    let pr13 = d3 * x6;
+    let x16 = pr13;
     let x17 = u1 * x0;
     let x18 = u2 * x1;
     let x19 = u2 * x0;
     let x20 = u1 * x1;
-    let x21 = d1 + x16 + rf * x7 * x10 * ir0;
+    let pr12 = rf * x10;
+    let x21 = d1 + x16 + x7 * pr12 * ir0;
     let x22 = u5 * d2;
-    let x23 = u7 * d3 * x7;
+    let pr5 = u7 * d3;
+    let pr15 = x7 * pr5;
+    let x23 = pr15;
     let x24 = u4 * x5;
-    let x25 = u5 * x4 * x21;
+    let pr0 = u5 * x4;
+    let x25 = x21 * pr0;
     let x26 = u7 * x5;
     let x27 = u4 + x26;
-    let x28 = u5 * x4 * x6;
+    let x28 = x6 * pr0;
     let x29 = u7 + x24;
-    let x30 = x3 * (x28 - x7 * x27) + x2 * x6 * x29;
-    let x31 = u4 * x2 * (rr + x14 - x15);
+    let x30 = x3 * (x28 - x7 * x27) + x29 * pr2;
+    let pr9 = u4 * x2;
+    let x31 = (rr + x14 - x15) * pr9;
     let x32 = u4 + 2.0 * x26;
-    let x33 = u5 * x4 * x7;
+    let x33 = x7 * pr0;
     let x34 = x6 * x27 + x33;
-    let x35 = x2 * x34 - x3 * x7 * x29;
+    let x35 = x2 * x34 - x29 * pr7;
     let x36 = 2.0 * u7 + x24;
-    let x37 = u5.powi(2i32) * x2 * x5 * x7
-        + u4 * (x3 * (2.0 * x33 + x6 * x32) + x2 * x7 * x36)
-        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x10);
-    let x38 = x3 * x34 + x2 * x7 * x29;
-    let x39 = x35 * ir0 + x10.powi(2i32) * x35 * ir0.powi(3i32);
-    let x40 = rf * (u7 * x6 * x10 * ir0 + x7 * x39);
+    let pr11 = u5.powi(2i32) * x5;
+    let pr6 = u7 * x10;
+    let x37 = pr3 * pr11 + u4 * (x3 * (2.0 * x33 + x6 * x32) + x36 * pr3)
+        - u7 * (2.0 * (pr0 * pr2) - pr6);
+    let x38 = x3 * x34 + x29 * pr3;
+    let pr8 = x10.powi(2i32) * x35;
+    let x39 = x35 * ir0 + pr8 * ir0.powi(3i32);
+    let x40 = rf * (x6 * pr6 * ir0 + x7 * x39);
     let x41 = x23 - x40;
-    let x42 = u7 * x7 * x10 * ir0;
+    let x42 = x7 * pr6 * ir0;
     let x43 = x6 * x39;
+    let pr10 = u5 * x3;
+    let pr17 = x10.powi(2i32) * x35.powi(2i32);
+    let pr16 = x10 * x37;
     bias[0usize] = d3
-        * (u5.powi(2i32) * x2 * x5 * x6
-            + u4 * (x3 * (2.0 * x28 - x7 * x32) + x2 * x6 * x36)
-            + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * (x3 * x7 - x2 * x5 * x6)))
-        + u5.powi(2i32) * x2 * (x14 - x15)
-        + u4 * (x31 + u5 * x3 * (2.0 * x12 + 2.0 * x13))
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x28 - x7 * x32) + x36 * pr2)
+            + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
+        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x31 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x35.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 5.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(3i32))
+            * (x35.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
+                - 5.0 * (pr17 * ir0.powi(3i32))
                 - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x35.powi(2i32) * ir0) - x10 * x37 * ir0.powi(3i32)
-                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (x10 * x37 * ir0));
+                - 2.0 * (x35.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
+                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
     bias[1usize] = u3 * (x19 - x20);
     bias[2usize] = -(u3 * (x17 + x18));
-    bias[3usize] = -(u7.powi(2i32) * d3 * x4 * x6
+    let pr4 = x10 * x35;
+    let pr1 = u5 * x5;
+    bias[3usize] = -(u7.powi(2i32) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (u4 * x2 * ir0 + x3 * x10 * x35 * ir0.powi(3i32) + x42 - x43)
-                    - u5 * x5 * (x3 * ir0 - x6 * x10 * ir0))
-                - u5 * (x2 * x10 * x35 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * x10 * x35 * ir0.powi(3i32) - x38 * ir0)
-                - u3
-                    * (x9 * x35 * ir0 + x9 * x10.powi(2i32) * x35 * ir0.powi(3i32)
-                        - x10 * x38 * ir0)) + u5 * (x25 + x5 * (x22 - x23))
-        - u5 * x5 * x41 - u3 * (x19 - x20 - x31 - u5 * x3 * (x12 + x13) - d3 * x30));
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x42 - x43)
+                    - (x3 * ir0 - x6 * x10 * ir0) * pr1)
+                - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
+                - u8 * (x9 * pr4 * ir0.powi(3i32) - x38 * ir0)
+                - u3 * (x9 * x35 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x38 * ir0))
+        + u5 * (x25 + x5 * (x22 - x23)) - x41 * pr1
+        - u3 * (x19 - x20 - x31 - (x12 + x13) * pr10 - d3 * x30));
     bias[4usize] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * x10 * x35 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
-                - x8 * x10.powi(2i32) * x35 * ir0.powi(3i32))
+                + x5 * pr4 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                - x8 * pr8 * ir0.powi(3i32))
             + x7
-                * (u3 * (u5 * x5 * x10 * ir0 - x4 * x39)
-                    - u8 * (x4 * x10 * x35 * ir0.powi(3i32) - u5 * x5 * ir0))
-            + u4 * x10 * x35 * ir0.powi(3i32))
-        + u3 * (x17 + x18 + u7 * d3 * x4 * x7 - u5 * (x15 - x5 * (d1 + x16)))
+                * (u3 * (x10 * pr1 * ir0 - x4 * x39)
+                    - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr4 * ir0.powi(3i32))
+        + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (u7 * d3 * x6 + rf * (x42 - x43))
-                + u4.powi(2i32) * (rr - x15 + x5 * x21) + u5 * x4 * x41
-                - u5 * (u5 * d2 * x4 - u5 * x5 * x21)) + u7 * d3 * x38
+            * (u4 * (x6 * pr5 + rf * (x42 - x43)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
+                + x41 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x38 * pr5
         - x2
             * (u4 * (x25 + x5 * (x22 - x23 + x40))
-                + u4 * (u5 * d2 * x5 + x25 - u4 * (d3 * x7 - rf * x6 * x10 * ir0))));
+                + u4 * (d2 * pr1 + x25 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 2324 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 2023 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -1885,20 +1977,27 @@ pub fn state_terms(
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8 - x3 * x6 * x7;
-    let x11 = x3 * x7 - x4 * x6 * x8;
-    let x12 = x4 * x7 + x3 * x6 * x8;
+    let pr15 = x3 * x8;
+    let pr16 = x4 * x6;
+    let x9 = pr15 + x7 * pr16;
+    let pr75 = x4 * x8;
+    let pr7 = x3 * x7;
+    let x10 = pr75 - x6 * pr7;
+    let x11 = pr7 - x8 * pr16;
+    let pr74 = x4 * x7;
+    let x12 = pr74 + x6 * pr15;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
-    let x14 = rr * x4;
+    let pr13 = rr * x4;
+    let x14 = pr13;
     let x15 = d1 * x5;
     let x16 = d2 * x6;
     let x17 = d3 * x9;
     let x18 = d1 * x6;
     let x19 = d2 * x5;
-    let x20 = d3 * x8;
+    let pr6 = d3 * x8;
+    let x20 = pr6;
     let x21 = d3 * x7;
     let x22 = lam_.cos();
     let x23 = lam_.sin();
@@ -1908,11 +2007,14 @@ pub fn state_terms(
     let x27 = u2 * x1;
     let x28 = u2 * x0;
     let x29 = u1 * x1;
-    let x30 = u5 * d2 * x5;
-    let x31 = u7 * d3 * x5 * x8;
-    let x32 = d1 + x21 + rf * x8 * x12 * ir0;
+    let pr0 = u5 * x5;
+    let x30 = d2 * pr0;
+    let pr57 = u7 * x5;
+    let x31 = pr6 * pr57;
+    let pr36 = rf * x12;
+    let x32 = d1 + x21 + x8 * pr36 * ir0;
     let x33 = x6 * x32;
-    let x34 = x20 - rf * x7 * x12 * ir0;
+    let x34 = x20 - x7 * pr36 * ir0;
     let x35 = l1 * x5 + l2 * x6;
     let x36 = l2 * x5;
     let x37 = l1 * x6;
@@ -1921,8 +2023,10 @@ pub fn state_terms(
     let x40 = x5 * x22 + x6 * x23;
     let x41 = x5 * x23 - x6 * x22;
     let x42 = x35.powi(2i32);
-    let x43 = rr.powi(2i32) * md;
-    let x44 = l3 * x5 * x7;
+    let pr61 = rr.powi(2i32) * md;
+    let x43 = pr61;
+    let pr26 = x5 * x7;
+    let x44 = l3 * pr26;
     let x45 = l4 * x6;
     let x46 = l3 * x9;
     let x47 = l4 * x5;
@@ -1931,9 +2035,11 @@ pub fn state_terms(
     let x50 = d2 + l4;
     let x51 = d3 + l3;
     let x52 = x5 * x50;
-    let x53 = u5 * d2 * x6;
-    let x54 = u7 * d3 * x7;
-    let x55 = u7 * d3 * x8;
+    let pr1 = u5 * x6;
+    let x53 = d2 * pr1;
+    let pr34 = u7 * d3;
+    let x54 = x7 * pr34;
+    let x55 = u7 * pr6;
     let x56 = d1 + x21;
     let x57 = x6 * x56;
     let x58 = x19 - x57;
@@ -1943,12 +2049,17 @@ pub fn state_terms(
     let x62 = l5 * x41;
     let x63 = l5 * x22;
     let x64 = l5 * x23;
-    let x65 = d4 * x22 + x64 + l6 * x22 * x24;
-    let x66 = d4 * x23 - x63 + l6 * x23 * x24;
-    let x67 = u3 * x4;
-    let x68 = u3 * x3 * x5;
-    let x69 = u4 * x6;
-    let x70 = u3 * x3 * x6 - u4 * x5;
+    let pr31 = l6 * x24;
+    let x65 = d4 * x22 + x64 + x22 * pr31;
+    let x66 = d4 * x23 - x63 + x23 * pr31;
+    let pr14 = u3 * x4;
+    let x67 = pr14;
+    let pr9 = u3 * x3;
+    let x68 = x5 * pr9;
+    let pr20 = u4 * x6;
+    let x69 = pr20;
+    let pr12 = u4 * x5;
+    let x70 = x6 * pr9 - pr12;
     let x71 = x68 + x69;
     let x72 = u5 + x67;
     let x73 = x6 * x70 + x5 * x71;
@@ -1957,24 +2068,28 @@ pub fn state_terms(
     let x76 = ic31 * x71 - ic11 * x70;
     let x77 = ic33 * x71 - ic31 * x70;
     let x78 = x72 * x77;
-    let x79 = ic22 * x71 * x72;
+    let pr66 = ic22 * x72;
+    let x79 = x71 * pr66;
     let x80 = x71 * x76;
     let x81 = x70 * x77;
     let x82 = ic31 * x6;
     let x83 = ic31 * x5;
     let x84 = u5 + u6 + x67;
-    let x85 = id22 * x71 * x84;
+    let pr67 = id22 * x84;
+    let x85 = x71 * pr67;
     let x86 = id22 * x4;
-    let x87 = u3 * x12;
-    let x88 = u4 * x5 * x8;
+    let pr49 = u3 * x12;
+    let x87 = pr49;
+    let x88 = x8 * pr12;
     let x89 = u5 * x7;
-    let x90 = u3 * x10 + u4 * x5 * x7 + u5 * x8;
+    let x90 = u3 * x10 + x7 * pr12 + u5 * x8;
     let x91 = x87 - x88 + x89;
     let x92 = u7 + x68 + x69;
     let x93 = x6 * x92;
     let x94 = x9 * x90;
     let x95 = x11 * x91;
-    let x96 = x4 * x5 * x92;
+    let pr25 = x4 * x5;
+    let x96 = x92 * pr25;
     let x97 = x8 * x90;
     let x98 = x7 * x91;
     let x99 = x5 * x92;
@@ -1984,296 +2099,340 @@ pub fn state_terms(
     let x103 = ie11 * x90 + ie31 * x92;
     let x104 = ie31 * x90 + ie33 * x92;
     let x105 = x91 * x104;
-    let x106 = ie22 * x91 * x92;
+    let pr68 = ie22 * x91;
+    let x106 = x92 * pr68;
     let x107 = x92 * x103;
     let x108 = x90 * x104;
-    let x109 = ie22 * x90 * x91;
+    let x109 = x90 * pr68;
     let x110 = x91 * x103;
     let x111 = ie11 * x10;
-    let x112 = ie31 * x3 * x5;
+    let pr29 = x3 * x5;
+    let x112 = ie31 * pr29;
     let x113 = x111 + x112;
     let x114 = ie31 * x10;
-    let x115 = ie33 * x3 * x5;
-    let x116 = ie11 * x5 * x7;
+    let x115 = ie33 * pr29;
+    let x116 = ie11 * pr26;
     let x117 = ie31 * x6;
-    let x118 = ie31 * x5 * x7;
+    let x118 = ie31 * pr26;
     let x119 = u8 + x87 - x88 + x89;
     let x120 = x11 * x119;
     let x121 = x7 * x119;
     let x122 = x100 - x8 * x119;
-    let x123 = if22 * x92 * x119;
-    let x124 = if22 * x90 * x119;
+    let pr69 = if22 * x119;
+    let x123 = x92 * pr69;
+    let x124 = x90 * pr69;
     let x125 = if22 * x12;
-    let x126 = -(if22 * x5 * x8);
+    let pr17 = x5 * x8;
+    let x126 = -(if22 * pr17);
     let x127 = if22 * x7;
-    let x128 = u9 + u3 * x3 * x41 + u4 * x40;
-    let x129 = x3 * ig11 * x41;
+    let x128 = u9 + x41 * pr9 + u4 * x40;
+    let pr71 = x3 * x41;
+    let x129 = ig11 * pr71;
     let x130 = ig11 * x40;
     let x131 = ig31 * x40;
     let x132 = mc + md + me + mf + mg;
     let x133 = x83 - ic11 * x6;
-    let x134 = u5 * x5 * x56;
-    let x135 = u5 * x5 * x32;
+    let x134 = x56 * pr0;
+    let x135 = x32 * pr0;
     let x136 = x17 + x46 + x4 * (rr + x18 - x52);
-    let x137 = d1 + x7 * x51;
+    let pr27 = x7 * x51;
+    let x137 = d1 + pr27;
     let x138 = x6 * x50 + x5 * x137;
     let x139 = rr + x18 - x19;
     let x140 = x4 * x139;
     let x141 = x17 + x140;
-    let x142 = x3 * x25 + x4 * x24 * x40;
-    let x143 = d4 * x40;
+    let pr11 = x24 * x40;
+    let x142 = x3 * x25 + x4 * pr11;
+    let pr92 = d4 * x40;
+    let x143 = pr92;
     let x144 = l6 * x142;
     let x145 = x4 * (rr - x62 - x143) - x144;
-    let x146 = l5 * x40 - l6 * x24 * x41 - d4 * x41;
-    let x147 = -(rr * md * x0 * x4 + mc * (x1 * x35 + x0 * x4 * x39)
-        + me * (x0 * x136 + x1 * x138) + mf * (x1 * x60 + x0 * x141)
-        + mg * (x0 * x145 + x1 * x146));
+    let pr5 = x24 * x41;
+    let x146 = l5 * x40 - l6 * pr5 - d4 * x41;
+    let pr63 = md * pr13;
+    let pr23 = x0 * x4;
+    let x147 = -(x0 * pr63 + mc * (x1 * x35 + x39 * pr23) + me * (x0 * x136 + x1 * x138)
+        + mf * (x1 * x60 + x0 * x141) + mg * (x0 * x145 + x1 * x146));
     let x148 = x6 * x137;
     let x149 = rr - x52 + x148;
-    let x150 = x4 * x8 * x51 - x3 * x149;
+    let pr4 = x8 * x51;
+    let x150 = x4 * pr4 - x3 * x149;
     let x151 = rr - x19 + x57;
-    let x152 = d3 * x4 * x8 - x3 * x151;
-    let x153 = rr - x62 - x143 - l6 * x24 * x40;
-    let x154 = x4 * l6 * x25 + x3 * x153;
-    let x155 = mc * x39 + rr * md;
-    let x156 = me * x1 * x150 + mf * x1 * x152 - x1 * mg * x154 - x1 * x3 * x155;
+    let x152 = x4 * pr6 - x3 * x151;
+    let x153 = rr - x62 - x143 - l6 * pr11;
+    let pr10 = l6 * x25;
+    let x154 = x4 * pr10 + x3 * x153;
+    let pr38 = mc * x39;
+    let pr60 = rr * md;
+    let x155 = pr38 + pr60;
+    let pr64 = me * x150;
+    let pr65 = mf * x152;
+    let pr93 = mg * x154;
+    let pr73 = x3 * x155;
+    let x156 = x1 * pr64 + x1 * pr65 - x1 * pr93 - x1 * pr73;
     let x157 = x52 - x148;
-    let x158 = d4 + l6 * x24;
+    let x158 = d4 + pr31;
     let x159 = x64 + x22 * x158;
     let x160 = x63 - x23 * x158;
     let x161 = x5 * x159 - x6 * x160;
     let x162 = x6 * x159 + x5 * x160;
-    let x163 = mc * (x0 * x38 - x1 * x4 * x35) + mf * (x0 * x58 - x1 * x4 * x60)
-        + me * (x0 * x157 - x1 * x4 * x138) + mg * (x0 * x161 - x1 * x4 * x162);
-    let x164 = x4 * x6 * x8 * x51 - x3 * x7 * x51;
-    let x165 = -(me * (x0 * x5 * x8 * x51 - x1 * x164)
-        + d3 * mf * (x0 * x5 * x8 + x1 * x11));
-    let x166 = x3 * x24 - x4 * x25 * x40;
-    let x167 = l6 * mg * (x1 * x166 + x0 * x25 * x41);
-    let x168 = -(rr * md * x1 * x4 - mc * (x0 * x35 - x1 * x4 * x39)
-        - me * (x0 * x138 - x1 * x136) - mf * (x0 * x60 - x1 * x141)
-        - mg * (x0 * x146 - x1 * x145));
-    let x169 = x0 * x3 * x155 + x0 * mg * x154 - me * x0 * x150 - mf * x0 * x152;
-    let x170 = mc * (x1 * x38 + x0 * x4 * x35) + mf * (x1 * x58 + x0 * x4 * x60)
-        + me * (x1 * x157 + x0 * x4 * x138) + mg * (x1 * x161 + x0 * x4 * x162);
-    let x171 = d3 * mf * (x0 * x11 - x1 * x5 * x8)
-        - me * (x1 * x5 * x8 * x51 + x0 * x164);
-    let x172 = l6 * mg * (x1 * x25 * x41 - x0 * x166);
+    let pr24 = x1 * x4;
+    let x163 = mc * (x0 * x38 - x35 * pr24) + mf * (x0 * x58 - x60 * pr24)
+        + me * (x0 * x157 - x138 * pr24) + mg * (x0 * x161 - x162 * pr24);
+    let x164 = pr4 * pr16 - x51 * pr7;
+    let pr82 = x5 * pr4;
+    let pr22 = d3 * mf;
+    let x165 = -(me * (x0 * pr82 - x1 * x164) + (x0 * pr17 + x1 * x11) * pr22);
+    let pr40 = x3 * x24;
+    let pr8 = x25 * x40;
+    let x166 = pr40 - x4 * pr8;
+    let pr2 = x25 * x41;
+    let pr19 = l6 * mg;
+    let x167 = (x1 * x166 + x0 * pr2) * pr19;
+    let x168 = -(x1 * pr63 - mc * (x0 * x35 - x39 * pr24) - me * (x0 * x138 - x1 * x136)
+        - mf * (x0 * x60 - x1 * x141) - mg * (x0 * x146 - x1 * x145));
+    let x169 = x0 * pr73 + x0 * pr93 - x0 * pr64 - x0 * pr65;
+    let x170 = mc * (x1 * x38 + x35 * pr23) + mf * (x1 * x58 + x60 * pr23)
+        + me * (x1 * x157 + x138 * pr23) + mg * (x1 * x161 + x162 * pr23);
+    let x171 = (x0 * x11 - x1 * pr17) * pr22 - me * (x1 * pr82 + x0 * x164);
+    let x172 = (x1 * pr2 - x0 * x166) * pr19;
     let x173 = x138.powi(2i32);
     let x174 = x3 * (x82 - ic33 * x5);
-    let x175 = x4 * x25 - x3 * x24 * x40;
+    let x175 = x4 * x25 - x3 * pr11;
     let x176 = ig31 * x175;
     let x177 = x129 - x176;
-    let x178 = x4 * x24 + x3 * x25 * x40;
-    let x179 = x3 * ig31 * x41 - ig33 * x175;
+    let x178 = x4 * x24 + x3 * pr8;
+    let x179 = ig31 * pr71 - ig33 * x175;
     let x180 = ie22 * x12 + x125;
-    let x181 = mc * x3 * x35 * x39
-        + x5 * (x7 * x113 + x3 * x133 + if11 * (x3 * x6 + x7 * x10) - x8 * x180)
-        + x6 * (x114 + x115 - x174) + me * (x3 * x138 * x149 - x4 * x8 * x51 * x138)
-        + mf * (x3 * x60 * x151 - d3 * x4 * x8 * x60)
-        + mg * (x3 * x146 * x153 + x4 * l6 * x25 * x146) + x40 * x177
-        - ig22 * x25 * x41 * x178 - x24 * x41 * x179;
+    let pr41 = x3 * x35;
+    let pr70 = x3 * x6;
+    let pr43 = x3 * x138;
+    let pr80 = x4 * x138;
+    let pr42 = x3 * x60;
+    let pr79 = x4 * x60;
+    let pr72 = x3 * x146;
+    let pr30 = x4 * x146;
+    let x181 = pr38 * pr41
+        + x5 * (x7 * x113 + x3 * x133 + if11 * (pr70 + x7 * x10) - x8 * x180)
+        + x6 * (x114 + x115 - x174) + me * (x149 * pr43 - pr4 * pr80)
+        + mf * (x151 * pr42 - pr6 * pr79) + mg * (x153 * pr72 + pr10 * pr30) + x40 * x177
+        - ig22 * x178 * pr2 - x179 * pr5;
     let x182 = ic22 + id22;
+    let pr77 = x4 * x38;
+    let pr94 = ig22 * x24;
     let x183 = x4 * x182 + x7 * x180 + x8 * (x111 + x112 + if11 * x10)
-        + mc * (x4 * x35.powi(2i32) - x4 * x38 * x39)
+        + mc * (x4 * x35.powi(2i32) - x39 * pr77)
         + me * (x4 * x138.powi(2i32) - x136 * x157)
-        + mf * (x4 * x60.powi(2i32) - x58 * x141) + ig22 * x24 * x178 - x25 * x179
-        - mg * (x145 * x161 - x4 * x146 * x162);
+        + mf * (x4 * x60.powi(2i32) - x58 * x141) + x178 * pr94 - x25 * x179
+        - mg * (x145 * x161 - x162 * pr30);
     let x184 = ie33 + if11;
-    let x185 = x114 + x3 * x5 * x184
-        + me * (x8 * (x5 * x51 * x136 - x4 * x6 * x51 * x138) + x3 * x7 * x51 * x138)
-        + d3 * mf * (x8 * (x5 * x141 - x4 * x6 * x60) + x3 * x7 * x60);
-    let x186 = x129 - x176
-        + l6 * mg * (x4 * x25 * x40 * x146 - x3 * x24 * x146 - x25 * x41 * x145);
-    let x187 = ig31 * x24 * x41;
-    let x188 = ig33 * x24 * x41;
+    let pr44 = x5 * x51;
+    let pr46 = x51 * x138;
+    let x185 = x114 + x184 * pr29 + me * (x8 * (x136 * pr44 - pr16 * pr46) + pr7 * pr46)
+        + (x8 * (x5 * x141 - x60 * pr16) + x60 * pr7) * pr22;
+    let x186 = x129 - x176 + (pr8 * pr30 - x146 * pr40 - x145 * pr2) * pr19;
+    let x187 = ig31 * pr5;
+    let x188 = ig33 * pr5;
     let x189 = ie22 + if22;
-    let x190 = x8 * (x116 + x117 - d3 * mf * x60 - x5 * x7 * (ie22 - if11 + if22))
-        - me * x8 * x51 * x138 - ig22 * x24 * x25 * x41
-        - x25 * (x131 - x188 - l6 * mg * x162);
-    let x191 = x118 + x6 * x184
-        + me * (x7 * x51 * x149 + x6 * x8.powi(2i32) * x51.powi(2i32))
-        + d3 * mf * (d3 * x6 * x8.powi(2i32) + x7 * x151);
-    let x192 = x130 - x187 + l6 * mg * (l6 * x25.powi(2i32) * x40 - x24 * x153);
-    let x193 = ie31 * x8 - me * x8 * (x5 * x51 * x157 + x6 * x51 * x138)
-        - d3 * mf * x8 * (x5 * x58 + x6 * x60);
-    let x194 = -(ig31 * x25 - l6 * mg * (x25 * x41 * x161 + x25 * x40 * x162));
-    let x195 = u3 * (x14 - x4 * x38) - 2.0 * (u5 * x38);
-    let x196 = u4.powi(2i32) * x39 + u3 * x4 * x195 - u5.powi(2i32) * x38;
+    let x190 = x8 * (x116 + x117 - x60 * pr22 - (ie22 - if11 + if22) * pr26)
+        - me * x138 * pr4 - pr2 * pr94 - x25 * (x131 - x188 - x162 * pr19);
+    let pr84 = x6 * x8.powi(2i32);
+    let x191 = x118 + x6 * x184 + me * (x149 * pr27 + x51.powi(2i32) * pr84)
+        + (d3 * pr84 + x7 * x151) * pr22;
+    let x192 = x130 - x187 + (l6 * x25.powi(2i32) * x40 - x24 * x153) * pr19;
+    let x193 = ie31 * x8 - me * x8 * (x157 * pr44 + x6 * pr46)
+        - mf * (x5 * x58 + x6 * x60) * pr6;
+    let x194 = -(ig31 * x25 - (x161 * pr2 + x162 * pr8) * pr19);
+    let x195 = u3 * (x14 - pr77) - 2.0 * (u5 * x38);
+    let x196 = u4.powi(2i32) * x39 + x195 * pr14 - u5.powi(2i32) * x38;
+    let pr21 = u5 * x4;
+    let pr3 = u4 * x3;
     let x197 = u3
-        * (u3 * x35 + 2.0 * (u5 * x4 * x35) - u4 * x3 * x38 + x3 * (u4 * rr + u4 * x39))
+        * (u3 * x35 + 2.0 * (x35 * pr21) - x38 * pr3 + x3 * (u4 * rr + u4 * x39))
         + u5.powi(2i32) * x35;
-    let x198 = 2.0 * (u4 * u5 * x35) - u3 * x3 * x195;
-    let x199 = x4 * x196 - x3 * x198;
+    let x198 = 2.0 * (u4 * u5 * x35) - x195 * pr9;
+    let pr81 = x4 * x196;
+    let x199 = pr81 - x3 * x198;
     let x200 = u3.powi(2i32) + u4.powi(2i32);
     let x201 = rr - x19 - x47 + x48 + x57;
-    let x202 = u7 * d3 + u7 * x51;
+    let x202 = pr34 + u7 * x51;
     let x203 = u5 * x58;
-    let x204 = u7 * l3 * x5 * x8 - u5 * (x47 - x48)
-        + u3 * (x17 + x46 - l4 * x4 * x5 + x140) - u5 * x5 * x50 + u5 * x6 * x137
-        + x5 * x8 * x202 - x203;
-    let x205 = u5 * x50 - 2.0 * (u7 * x8 * x51);
-    let x206 = u5.powi(2i32) * x137 + u7.powi(2i32) * x7 * x51;
-    let x207 = u4 * (u4 * x201 + 2.0 * (u7 * x7 * x51)) + x6 * x206 + u3 * x4 * x204
-        - u5 * x5 * x205;
+    let pr56 = u7 * l3;
+    let x204 = pr17 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr25 + x140)
+        - x50 * pr0 + x137 * pr1 + x202 * pr17 - x203;
+    let x205 = u5 * x50 - 2.0 * (u7 * pr4);
+    let x206 = u5.powi(2i32) * x137 + u7.powi(2i32) * pr27;
+    let x207 = u4 * (u4 * x201 + 2.0 * (u7 * pr27)) + x6 * x206 + x204 * pr14
+        - x205 * pr0;
     let x208 = u7 * x6;
     let x209 = u4 + x208;
-    let x210 = u5 * x5 * x7;
+    let x210 = x7 * pr0;
     let x211 = x210 - x8 * x209;
     let x212 = x4 * x211;
     let x213 = u7 + x69;
-    let x214 = x3 * x7 * x213;
+    let x214 = x213 * pr7;
     let x215 = x212 + x214;
-    let x216 = u5 * x6 * x50;
-    let x217 = u5 * x5 * x137;
-    let x218 = u4 * x3 * x139;
-    let x219 = u5 * x4 * (x15 + x16);
+    let x216 = x50 * pr1;
+    let x217 = x137 * pr0;
+    let x218 = x139 * pr3;
+    let x219 = (x15 + x16) * pr21;
     let x220 = d3 * x215;
+    let pr28 = u4 * x4;
+    let pr58 = u7 * x11;
     let x221 = u3
-        * (l3 * x215 - l4 * (u4 * x3 * x5 - u5 * x4 * x6) + u3 * (x16 + x44 + x45 + x59)
-            + u4 * x3 * x201 - u4 * x4 * x8 * x51 + x4 * (x216 + x217) + x218 + x219
-            + x220 + u7 * x11 * x51) + x5 * x206 + u5 * x6 * x205;
+        * (l3 * x215 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
+            + x201 * pr3 - pr4 * pr28 + x4 * (x216 + x217) + x218 + x219 + x220
+            + x51 * pr58) + x5 * x206 + x205 * pr1;
     let x222 = u5 * x60;
-    let x223 = u3 * x3 * x204 + u7.powi(2i32) * x8 * x51
+    let pr83 = x6 * x8;
+    let x223 = x204 * pr9 + u7.powi(2i32) * pr4
         + u4
-            * (u7 * l3 * x6 * x8 + u4 * x8 * x51 - x216 - x217 - u5 * (x44 + x45) - x222
-                + x6 * x8 * x202);
+            * (pr56 * pr83 + u4 * pr4 - x216 - x217 - u5 * (x44 + x45) - x222
+                + x202 * pr83);
     let x224 = x4 * x207 + x3 * x223;
-    let x225 = x30 - 2.0 * x31 - u5 * x6 * x56 + x203 - u3 * x141;
+    let x225 = x30 - 2.0 * x31 - x56 * pr1 + x203 - u3 * x141;
     let x226 = x49 - 2.0 * x55;
-    let x227 = u7.powi(2i32) * d3 * x7 + u5.powi(2i32) * x56;
-    let x228 = u4 * (2.0 * x54 + u4 * x151) + x6 * x227 - u3 * x4 * x225
-        - u5 * x5 * x226;
-    let x229 = x5 * x227 + u5 * x6 * x226
+    let pr59 = u7.powi(2i32) * d3;
+    let x227 = x7 * pr59 + u5.powi(2i32) * x56;
+    let x228 = u4 * (2.0 * x54 + u4 * x151) + x6 * x227 - x225 * pr14 - x226 * pr0;
+    let x229 = x5 * x227 + x226 * pr1
         - u3
-            * (u4 * d3 * x4 * x8 - x218 - x219 - u3 * x60 - u4 * x3 * x151
-                - x4 * (x53 + x134) - d3 * (x212 + x214 + u7 * x11));
+            * (pr6 * pr28 - x218 - x219 - u3 * x60 - x151 * pr3 - x4 * (x53 + x134)
+                - d3 * (x212 + x214 + pr58));
     let x230 = u4 + 2.0 * x208;
-    let x231 = u7.powi(2i32) * d3 * x8 - u4 * (x53 + x134 + x222 - d3 * x8 * x230)
-        - u3 * x3 * x225;
+    let x231 = u7.powi(2i32) * pr6 - u4 * (x53 + x134 + x222 - x230 * pr6) - x225 * pr9;
     let x232 = x4 * x228 + x3 * x231;
-    let x233 = u9 * x25 * x40;
-    let x234 = u5 * x24 * x41 - x233;
-    let x235 = u5 * x5 * x66;
-    let x236 = u5 * x6 * x65;
-    let x237 = u5 * x24 * x40;
-    let x238 = u9 * x25 * x41;
-    let x239 = u5 * d4 * x40 + l6 * (x237 + x238) + u5 * l5 * x41
-        - u3 * (x14 - x4 * l5 * x41 - x144 - x4 * d4 * x40) + u5 * x5 * x65
-        + u5 * x6 * x66 + u9 * l6 * x25 * x41;
-    let x240 = u9.powi(2i32) * l6 * x25
-        - u4
-            * (u5 * d4 * x41 - u5 * l5 * x40 + l6 * x234 + x235 - x236
-                - l6 * (x233 + u4 * x25)) + u3 * x3 * x239;
-    let x241 = 2.0 * (u9 * l6 * x22 * x25) - u5 * x66;
-    let x242 = 2.0 * (u9 * l6 * x23 * x25) + u5 * x65;
+    let x233 = u9 * pr8;
+    let x234 = u5 * pr5 - x233;
+    let x235 = x66 * pr0;
+    let x236 = x65 * pr1;
+    let x237 = u5 * pr11;
+    let x238 = u9 * pr2;
+    let pr32 = u5 * x40;
+    let pr33 = u5 * x41;
+    let pr78 = x4 * x41;
+    let pr89 = u9 * l6;
+    let x239 = d4 * pr32 + l6 * (x237 + x238) + l5 * pr33
+        - u3 * (x14 - l5 * pr78 - x144 - x4 * pr92) + x65 * pr0 + x66 * pr1 + pr2 * pr89;
+    let x240 = u9.powi(2i32) * pr10
+        - u4 * (d4 * pr33 - l5 * pr32 + l6 * x234 + x235 - x236 - l6 * (x233 + u4 * x25))
+        + x239 * pr9;
+    let pr90 = u9 * pr10;
+    let x241 = 2.0 * (x22 * pr90) - u5 * x66;
+    let x242 = 2.0 * (x23 * pr90) + u5 * x65;
+    let pr37 = rr * pr3;
+    let pr91 = u9.powi(2i32) * l6;
     let x243 = u3
-        * (u4 * rr * x3 + u4 * x4 * l6 * x25 - d4 * (u4 * x3 * x40 + u5 * x4 * x41)
-            - l5 * (u4 * x3 * x41 - u5 * x4 * x40)
-            - l6 * (x3 * u9 * x24 + x4 * x234 - u4 * x175) + u3 * x146 + u4 * x3 * x153
-            - x4 * (x235 - x236) - u9 * l6 * x166) + u5 * x5 * x241 + u5 * x6 * x242
-        - u9.powi(2i32) * l6 * x24 * x41;
-    let x244 = u4 * (2.0 * (u9 * l6 * x24) - u4 * x153) + u3 * x4 * x239 - u5 * x6 * x241
-        + u5 * x5 * x242 + u9.powi(2i32) * l6 * x24 * x40;
+        * (pr37 + pr10 * pr28 - d4 * (x40 * pr3 + x41 * pr21)
+            - l5 * (x41 * pr3 - x40 * pr21) - l6 * (u9 * pr40 + x4 * x234 - u4 * x175)
+            + u3 * x146 + x153 * pr3 - x4 * (x235 - x236) - x166 * pr89) + x241 * pr0
+        + x242 * pr1 - pr5 * pr91;
+    let x244 = u4 * (2.0 * (u9 * pr31) - u4 * x153) + x239 * pr14 - x241 * pr1
+        + x242 * pr0 + pr11 * pr91;
     let x245 = x4 * x244 + x3 * x240;
     let x246 = x4 * x73;
     let x247 = u4 + x6 * x71 - x5 * x70;
     let x248 = u5 * x3;
     let x249 = x3 * x72 - x246 + x248;
-    let x250 = x4 * x6 * x247;
+    let x250 = x247 * pr16;
     let x251 = 2.0 * u5 + x67;
-    let x252 = x74 - u3 * (x5 * x249 - x250) - u4 * x6 * x251;
-    let x253 = x4 * x5 * x247;
-    let x254 = x75 - u3 * (x253 + x6 * x249) + u4 * x5 * x251;
+    let x252 = x74 - u3 * (x5 * x249 - x250) - x251 * pr20;
+    let x253 = x247 * pr25;
+    let x254 = x75 - u3 * (x253 + x6 * x249) + x251 * pr12;
     let x255 = ic11 * x252;
     let x256 = ic31 * x254;
-    let x257 = u4 * x73 - u3 * x3 * x247;
+    let x257 = u4 * x73 - x247 * pr9;
     let x258 = x3 * x84 - x246 + x248;
     let x259 = 2.0 * u5 + u6 + x67;
-    let x260 = id11 * (x74 - u4 * x6 * x259 + u3 * (x250 - x5 * x258) + x71 * x84);
-    let x261 = x4 * x7 * x213;
+    let x260 = id11 * (x74 - x259 * pr20 + u3 * (x250 - x5 * x258) + x71 * x84);
+    let x261 = x213 * pr74;
     let x262 = x3 * x211;
     let x263 = x5 * x101;
     let x264 = x93 + x263;
     let x265 = u5 * (2.0 * u7 + x68);
-    let x266 = u3 * x5 * (x94 + x95 - x96) + u4 * x6 * (x97 + x98) - x265;
-    let x267 = u7 * x5;
+    let pr48 = u3 * x5;
+    let x266 = (x94 + x95 - x96) * pr48 + (x97 + x98) * pr20 - x265;
+    let x267 = pr57;
     let x268 = x99 - x6 * x101 + x267;
-    let x269 = u7 * x91 - u3 * (x261 - x262 + x9 * x264) + u4 * x8 * x268 + x7 * x266;
+    let pr52 = u4 * x8;
+    let x269 = u7 * x91 - u3 * (x261 - x262 + x9 * x264) + x268 * pr52 + x7 * x266;
     let x270 = u5 * x101
-        + u3 * (x4 * x5 * (u4 + x93 + x263) + x6 * (x94 + x95 - x96 + x248))
-        - u4 * x5 * (u5 + x97 + x98);
+        + u3 * ((u4 + x93 + x263) * pr25 + x6 * (x94 + x95 - x96 + x248))
+        - (u5 + x97 + x98) * pr12;
     let x271 = ie31 * x270;
     let x272 = ie11 * x269;
-    let x273 = u5 * x5 * x8;
+    let x273 = x8 * pr0;
     let x274 = x7 * x209 + x273;
     let x275 = x3 * x274;
-    let x276 = x4 * x8 * x213;
+    let x276 = x213 * pr75;
     let x277 = x275 - x276;
-    let x278 = ie22
-        * (x102 + x8 * x266 + u3 * (x275 - x276 + x11 * x264) - u4 * x7 * x268);
+    let pr51 = u4 * x7;
+    let x278 = ie22 * (x102 + x8 * x266 + u3 * (x275 - x276 + x11 * x264) - x268 * pr51);
     let x279 = ie33 * x270;
     let x280 = ie31 * x269;
     let x281 = x5 * x122;
     let x282 = x93 + x281;
-    let x283 = u3 * x5 * (x94 - x96 + x120) + u4 * x6 * (x97 + x121) - x265;
+    let x283 = (x94 - x96 + x120) * pr48 + (x97 + x121) * pr20 - x265;
     let x284 = x99 + x267 - x6 * x122;
     let x285 = if11
-        * (u7 * x119 - u3 * (x261 - x262 + x9 * x282) + u4 * x8 * x284 + x7 * x283
+        * (u7 * x119 - u3 * (x261 - x262 + x9 * x282) + x284 * pr52 + x7 * x283
             - x92 * x119);
-    let x286 = x102 + x8 * x283 + u3 * (x275 - x276 + x11 * x282) - u4 * x7 * x284;
+    let x286 = x102 + x8 * x283 + u3 * (x275 - x276 + x11 * x282) - x284 * pr51;
     let x287 = if11
-        * (u5 * x122
-            + u3 * (x4 * x5 * (u4 + x93 + x281) + x6 * (x94 - x96 + x120 + x248))
-            - u4 * x5 * (u5 + x97 + x121) + x90 * x119);
-    let x288 = u5 * x24 - u4 * x25 * x41 + u3 * x178;
-    let x289 = u5 * x25 + u4 * x24 * x41 + u3 * x175;
-    let x290 = x4 * x41 * x128 - x166 * x288 - x142 * x289;
-    let x291 = x40 * x128 + x24 * x41 * x289 - x25 * x41 * x288;
-    let x292 = x41 * x128 + x25 * x40 * x288 - x24 * x40 * x289;
+        * (u5 * x122 + u3 * ((u4 + x93 + x281) * pr25 + x6 * (x94 - x96 + x120 + x248))
+            - (u5 + x97 + x121) * pr12 + x90 * x119);
+    let pr53 = u5 * x24;
+    let x288 = pr53 - u4 * pr2 + u3 * x178;
+    let pr54 = u5 * x25;
+    let x289 = pr54 + u4 * pr5 + u3 * x175;
+    let x290 = x128 * pr78 - x166 * x288 - x142 * x289;
+    let x291 = x40 * x128 + x289 * pr5 - x288 * pr2;
+    let x292 = x41 * x128 + x288 * pr8 - x289 * pr11;
     let x293 = x24 * x288 + x25 * x289;
     let x294 = x25 * x288 - x24 * x289;
     let x295 = x23 * x128 + x22 * x294;
     let x296 = x22 * x128 - x23 * x294;
     let x297 = u9 + x23 * x295 + x22 * x296;
-    let x298 = u4 * (x237 + x238 + x25 * x292 + x24 * x40 * x293) + u9 * x288
-        - u5 * x24 * x297
-        - u3 * (x4 * u9 * x24 - x3 * x234 + u4 * x142 + x24 * x41 * x290 + x142 * x291);
-    let x299 = u3 * (x4 * (u4 * x41 + x41 * x291) + u5 * x3 * x40 - x40 * x290)
-        - u4 * (u5 * x41 + x41 * x293) - u5 * (x22 * x295 - x23 * x296);
+    let pr76 = x4 * u9;
+    let x298 = u4 * (x237 + x238 + x25 * x292 + x293 * pr11) + u9 * x288 - x297 * pr53
+        - u3 * (x24 * pr76 - x3 * x234 + u4 * x142 + x290 * pr5 + x142 * x291);
+    let x299 = u3 * (x4 * (u4 * x41 + x41 * x291) + x3 * pr32 - x40 * x290)
+        - u4 * (pr33 + x41 * x293) - u5 * (x22 * x295 - x23 * x296);
     let x300 = ig31 * x128 - ig33 * x289;
     let x301 = ig31 * x298;
     let x302 = ig11 * x299;
     let x303 = x288 * x300;
-    let x304 = ig22 * x288 * x289;
+    let pr95 = ig22 * x288;
+    let x304 = x289 * pr95;
     let x305 = x301 - x302 + x303 + x304;
     let x306 = ig11 * x128 - ig31 * x289;
     let x307 = ig22
-        * (u4 * (u5 * x25 * x40 - u9 * x24 * x41 + x25 * x40 * x293 - x24 * x292)
-            + u9 * x289 - u5 * x25 * x297
+        * (u4 * (u5 * pr8 - u9 * pr5 + x293 * pr8 - x24 * x292) + u9 * x289 - x297 * pr54
             - u3
-                * (x4 * u9 * x25 - u4 * x166 - x3 * (u5 * x25 * x41 + u9 * x24 * x40)
-                    - x166 * x291 + x25 * x41 * x290)) - x128 * x300 - x289 * x306;
-    let x308 = ig33 * x298 - ig31 * x299 + ig22 * x128 * x288 - x288 * x306;
-    let x309 = x72 * x76 + ic22 * x70 * x72 + id22 * x70 * x84 - x109 + x110 - x124
-        - ic31 * x252 - ic33 * x254
-        - id11 * (x75 - u3 * (x253 + x6 * x258) + u4 * x5 * x259 + x70 * x84) + x279
-        + x280 + x287;
+                * (x25 * pr76 - u4 * x166 - x3 * (u5 * pr2 + u9 * pr11) - x166 * x291
+                    + x290 * pr2)) - x128 * x300 - x289 * x306;
+    let x308 = ig33 * x298 - ig31 * x299 + x128 * pr95 - x288 * x306;
+    let x309 = x72 * x76 + x70 * pr66 + x70 * pr67 - x109 + x110 - x124 - ic31 * x252
+        - ic33 * x254 - id11 * (x75 - u3 * (x253 + x6 * x258) + x259 * pr12 + x70 * x84)
+        + x279 + x280 + x287;
     let x310 = id22 * x257;
     let x311 = x105 - x106 - x123 - x271 - x272 - x285;
-    let x312 = x107 - x108 + x278 + if22 * x286;
+    let pr39 = if22 * x286;
+    let x312 = x107 - x108 + x278 + pr39;
     let x313 = x4 * ir0 - x7 * x12 * ir0;
     let x314 = x16 + x5 * x32;
     let x315 = rr - x19 + x33;
     let x316 = 2.0 * u7 + x69;
-    let x317 = u5.powi(2i32) * x3 * x6 * x8
-        + u4 * (x4 * (2.0 * x273 + x7 * x230) + x3 * x8 * x316)
-        - u7 * (2.0 * (u5 * x3 * x5 * x7) - u7 * x12);
-    let x318 = x4 * x274 + x3 * x8 * x213;
-    let x319 = x277 * ir0 + x12.powi(2i32) * x277 * ir0.powi(3i32);
-    let x320 = rf * (u7 * x7 * x12 * ir0 + x8 * x319);
+    let pr55 = u5.powi(2i32) * x6;
+    let pr35 = u7 * x12;
+    let x317 = pr15 * pr55 + u4 * (x4 * (2.0 * x273 + x7 * x230) + x316 * pr15)
+        - u7 * (2.0 * (pr0 * pr7) - pr35);
+    let x318 = x4 * x274 + x213 * pr15;
+    let pr45 = x12.powi(2i32) * x277;
+    let x319 = x277 * ir0 + pr45 * ir0.powi(3i32);
+    let x320 = rf * (x7 * pr35 * ir0 + x8 * x319);
     let x321 = x55 - x320;
-    let x322 = u7 * x8 * x12 * ir0;
+    let x322 = x8 * pr35 * ir0;
     let x323 = x7 * x319;
     m[0usize] = x132;
     m[1usize] = 0.0;
@@ -2298,7 +2457,7 @@ pub fn state_terms(
     m[20usize] = x10 * x113 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
         + x3
-            * (x5 * (x114 + x115 + if11 * x3 * x5 - x174) - x3 * x6 * x133 + id11 * x3
+            * (x5 * (x114 + x115 + if11 * pr29 - x174) - x133 * pr70 + id11 * x3
                 + x41 * x177) + x4.powi(2i32) * (ic22 + id22 + x43)
         + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x136.powi(2i32) + x173)
         + mf * (x61 + x141.powi(2i32)) + mg * (x145.powi(2i32) + x146.powi(2i32))
@@ -2312,6 +2471,7 @@ pub fn state_terms(
     m[27usize] = x156;
     m[28usize] = x169;
     m[29usize] = x181;
+    let pr96 = x25.powi(2i32) * x41.powi(2i32);
     m[30usize] = id11 + mc * x39.powi(2i32) + x43
         + x5
             * (ic11 * x5 + x82 + x7 * (x116 + x117)
@@ -2320,7 +2480,7 @@ pub fn state_terms(
         + me * (x8.powi(2i32) * x51.powi(2i32) + x149.powi(2i32))
         + mf * (d3.powi(2i32) * x8.powi(2i32) + x151.powi(2i32))
         + mg * (l6.powi(2i32) * x25.powi(2i32) + x153.powi(2i32)) + x40 * (x130 - x187)
-        + ig22 * x25.powi(2i32) * x41.powi(2i32) - x24 * x41 * (x131 - x188);
+        + ig22 * pr96 - (x131 - x188) * pr5;
     m[31usize] = x190;
     m[32usize] = 0.0;
     m[33usize] = x191;
@@ -2374,56 +2534,52 @@ pub fn state_terms(
     m[78usize] = 0.0;
     m[79usize] = 0.0;
     m[80usize] = ig11
-        + l6.powi(2i32) * mg
-            * (x24.powi(2i32) + x25.powi(2i32) * x41.powi(2i32)
-                + x25.powi(2i32) * x40.powi(2i32));
-    f[0usize] = -(mc * (x1 * x199 - x0 * x197)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x4 * x200)
+        + l6.powi(2i32) * mg * (x24.powi(2i32) + pr96 + x25.powi(2i32) * x40.powi(2i32));
+    let pr50 = u3 * pr37;
+    let pr47 = x200 * pr13;
+    f[0usize] = -(mc * (x1 * x199 - x0 * x197) - md * (2.0 * (x0 * pr50) - x1 * pr47)
         + me * (x1 * x224 - x0 * x221) + mf * (x1 * x232 - x0 * x229)
         - mg * (x0 * x243 + x1 * x245));
-    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x4 * x200)
-        - mg * (x0 * x245 - x1 * x243) + mc * (x1 * x197 + x0 * x199)
-        + me * (x1 * x221 + x0 * x224) + mf * (x1 * x229 + x0 * x232);
+    f[1usize] = md * (2.0 * (x1 * pr50) + x0 * pr47) - mg * (x0 * x245 - x1 * x243)
+        + mc * (x1 * x197 + x0 * x199) + me * (x1 * x221 + x0 * x224)
+        + mf * (x1 * x229 + x0 * x232);
     f[2usize] = -(x3
-        * (x41 * x305 + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)
+        * (x41 * x305 + 2.0 * (u4 * pr14 * pr61)
             - x6 * (x78 - x79 - x85 + x255 + x256 + x260) - x5 * x309)
         + x4 * (x80 + x81 - ic22 * x257 - x310)
-        + mc * (x4 * x39 * x197 + x3 * x35 * x198 - x4 * x35 * x196)
-        + me * (x136 * x221 - x4 * x138 * x207 - x3 * x138 * x223)
-        + mf * (x141 * x229 - x4 * x60 * x228 - x3 * x60 * x231)
-        + mg * (x145 * x243 + x4 * x146 * x244 + x3 * x146 * x240)
-        + x10 * (x105 - x106 - x271 - x272) + x12 * (x107 - x108 + x278)
-        + if22 * x12 * x286 + x178 * x307 - x10 * (x123 + x285) - x175 * x308);
+        + mc * (x4 * x39 * x197 + x198 * pr41 - x35 * pr81)
+        + me * (x136 * x221 - x207 * pr80 - x223 * pr43)
+        + mf * (x141 * x229 - x228 * pr79 - x231 * pr42)
+        + mg * (x145 * x243 + x244 * pr30 + x240 * pr72)
+        + x10 * (x105 - x106 - x271 - x272) + x12 * (x107 - x108 + x278) + x12 * pr39
+        + x178 * x307 - x10 * (x123 + x285) - x175 * x308);
     f[3usize] = t4
         + g
-            * (x4 * x155 + me * (x4 * x149 + x3 * x8 * x51)
-                + mf * (d3 * x3 * x8 + x4 * x151) - mg * (x3 * l6 * x25 - x4 * x153))
-        + x6 * x309 - mc * x39 * x198
-        - rr * md * x3 * (u4.powi(2i32) * rr * x4 - rr * x4 * x200)
-        - me * (x8 * x51 * x207 - x149 * x223) - mf * (d3 * x8 * x228 - x151 * x231)
-        - mg * (l6 * x25 * x244 + x153 * x240) - x40 * x305 + x25 * x41 * x307
-        + x24 * x41 * x308
+            * (x4 * x155 + me * (x4 * x149 + x3 * pr4) + mf * (x3 * pr6 + x4 * x151)
+                - mg * (x3 * pr10 - x4 * x153)) + x6 * x309 - x198 * pr38
+        - x3 * (u4.powi(2i32) * pr13 - pr47) * pr60 - me * (x207 * pr4 - x149 * x223)
+        - mf * (x228 * pr6 - x151 * x231) - mg * (x244 * pr10 + x153 * x240) - x40 * x305
+        + x307 * pr2 + x308 * pr5
         - x5 * (x78 - x79 - x85 + x255 + x256 + x260 - x8 * x312 + x7 * x311);
     f[4usize] = -(x80 + x81 - x182 * x257 - mc * (x38 * x197 + x35 * x196)
         - me * (x157 * x221 + x138 * x207) - mf * (x58 * x229 + x60 * x228)
         - mg * (x161 * x243 - x162 * x244) + x24 * x307 - x25 * x308 + x8 * x311
-        + x7 * x312
-        + g * (mc * x3 * x35 + me * x3 * x138 + mf * x3 * x60 + x3 * mg * x162));
+        + x7 * x312 + g * (mc * pr41 + me * pr43 + mf * pr42 + x3 * mg * x162));
     f[5usize] = t6 + x310;
+    let pr62 = d3 * x12;
     f[6usize] = t7 - x109 + x110 - x124 + x279 + x280 + x287
-        - mf * (d3 * (x8 * (x5 * x229 + x6 * x228) - x7 * x231) - d3 * g * x12)
-        - me
-            * (x8 * (x5 * x51 * x221 + x6 * x51 * x207) - x7 * x51 * x223
-                - g * x12 * x51);
-    f[7usize] = -(if22 * x286);
+        - mf * (d3 * (x8 * (x5 * x229 + x6 * x228) - x7 * x231) - g * pr62)
+        - me * (x8 * (x221 * pr44 + x6 * x51 * x207) - x223 * pr27 - g * x12 * x51);
+    f[7usize] = -pr39;
     f[8usize] = t9 - q9 * k9 - u9 * c9 - x301 + x302 - x303 - x304
-        - mg * (l6 * (x25 * x40 * x244 - x25 * x41 * x243 - x24 * x240) + g * l6 * x178);
+        - mg * (l6 * (x244 * pr8 - x243 * pr2 - x24 * x240) + g * l6 * x178);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
+    let pr86 = x11 * x12;
     b[3usize] = x17 + x140
         - rf
-            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+            * (2.0 * (pr86 * ir0) - pr86 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x16
@@ -2433,10 +2589,11 @@ pub fn state_terms(
                         * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x12
+    let pr85 = x10 * x12;
+    b[6usize] = pr62
         - rf
-            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x10 * x12 * ir0));
+            * (pr85 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr85 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = x0;
@@ -2459,7 +2616,7 @@ pub fn state_terms(
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = -(x17 - rf * x11 * x12 * ir0 + x140);
+    b[29usize] = -(x17 - x11 * pr36 * ir0 + x140);
     b[30usize] = 0.0;
     b[31usize] = x19 + rf * x3 * ir0 - x33;
     b[32usize] = 0.0;
@@ -2473,49 +2630,48 @@ pub fn state_terms(
     b[40usize] = x4 * x314;
     b[41usize] = 0.0;
     b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[43usize] = rf * x5 * x8 * ir0;
+    b[43usize] = rf * pr17 * ir0;
     b[44usize] = 0.0;
+    let pr88 = x12.powi(2i32) * x277.powi(2i32);
+    let pr87 = x12 * x317;
     bias[0usize] = d3
-        * (u5.powi(2i32) * x3 * x6 * x7
-            + u4 * (x4 * (2.0 * x210 - x8 * x230) + x3 * x7 * x316)
-            + u7 * (2.0 * (u5 * x3 * x5 * x8) - u7 * x10))
-        + u5.powi(2i32) * x3 * (x18 - x19)
-        + u4 * (x218 + u5 * x4 * (2.0 * x15 + 2.0 * x16))
+        * (pr7 * pr55 + u4 * (x4 * (2.0 * x210 - x8 * x230) + x316 * pr7)
+            + u7 * (2.0 * (pr0 * pr15) - u7 * x10)) + u5.powi(2i32) * x3 * (x18 - x19)
+        + u4 * (x218 + (2.0 * x15 + 2.0 * x16) * pr21)
         + rf
-            * (x277.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x12.powi(2i32) * x277.powi(2i32) * ir0.powi(5i32))
-                - 5.0 * (x12.powi(2i32) * x277.powi(2i32) * ir0.powi(3i32))
+            * (x277.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr88 * ir0.powi(5i32))
+                - 5.0 * (pr88 * ir0.powi(3i32))
                 - 3.0 * (x12.powi(4i32) * x277.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x277.powi(2i32) * ir0) - x12 * x317 * ir0.powi(3i32)
-                + x12.powi(3i32) * x317 * ir0.powi(3i32) + 2.0 * (x12 * x317 * ir0));
+                - 2.0 * (x277.powi(2i32) * ir0) - pr87 * ir0.powi(3i32)
+                + x12.powi(3i32) * x317 * ir0.powi(3i32) + 2.0 * (pr87 * ir0));
     bias[1usize] = u3 * (x28 - x29);
     bias[2usize] = -(u3 * (x26 + x27));
-    bias[3usize] = -(u7.powi(2i32) * d3 * x5 * x7
+    let pr18 = x12 * x277;
+    bias[3usize] = -(pr26 * pr59
         + rf
             * (u7
-                * (x5 * (u4 * x3 * ir0 + x4 * x12 * x277 * ir0.powi(3i32) + x322 - x323)
-                    - u5 * x6 * x313)
-                - u5 * (x3 * x12 * x277 * ir0.powi(3i32) - u4 * x4 * ir0)
-                - u8 * (x11 * x12 * x277 * ir0.powi(3i32) - x318 * ir0)
+                * (x5 * (pr3 * ir0 + x4 * pr18 * ir0.powi(3i32) + x322 - x323)
+                    - x313 * pr1) - u5 * (x3 * pr18 * ir0.powi(3i32) - pr28 * ir0)
+                - u8 * (x11 * pr18 * ir0.powi(3i32) - x318 * ir0)
                 - u3
-                    * (x11 * x277 * ir0 + x11 * x12.powi(2i32) * x277 * ir0.powi(3i32)
+                    * (x11 * x277 * ir0 + x11 * pr45 * ir0.powi(3i32)
                         - x12 * x318 * ir0)) + u5 * (x135 + x6 * (x49 - x55))
-        - u5 * x6 * x321 - u3 * (x28 - x29 - x218 - x219 - x220));
+        - x321 * pr1 - u3 * (x28 - x29 - x218 - x219 - x220));
     bias[4usize] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (u3 * x12 * ir0 + u8 * ir0))
-                + x6 * x12 * x277 * ir0.powi(3i32) - x12 * x215 * ir0 - x9 * x277 * ir0
-                - x9 * x12.powi(2i32) * x277 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr49 * ir0 + u8 * ir0))
+                + x6 * pr18 * ir0.powi(3i32) - x12 * x215 * ir0 - x9 * x277 * ir0
+                - x9 * pr45 * ir0.powi(3i32))
             + x8
-                * (u3 * (u5 * x6 * x12 * ir0 - x5 * x319)
-                    - u8 * (x5 * x12 * x277 * ir0.powi(3i32) - u5 * x6 * ir0))
-            + u4 * x12 * x277 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x203)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x319)
+                    - u8 * (x5 * pr18 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr18 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x203)
         + x4
-            * (u4 * (x54 + rf * (x322 - x323)) + u4.powi(2i32) * x315 + u5 * x5 * x321
-                - u5 * (x30 - u5 * x6 * x32)) + u7 * d3 * x318
+            * (u4 * (x54 + rf * (x322 - x323)) + u4.powi(2i32) * x315 + x321 * pr0
+                - u5 * (x30 - x32 * pr1)) + x318 * pr34
         - x3 * (u4 * (x135 + x6 * (x49 - x55 + x320)) + u4 * (x53 + x135 - u4 * x34)));
 }
-/// The named outputs of `INFO.outputs` at a state. 848 operations.
+/// The named outputs of `INFO.outputs` at a state. 749 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -2575,10 +2731,15 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr17 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr17;
+    let pr0 = x3 * x7;
+    let pr7 = x2 * x6;
+    let x9 = pr0 - x5 * pr7;
+    let pr35 = x5 * pr0;
+    let x10 = pr7 - pr35;
+    let pr14 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr14;
     let x12 = rr * x2;
     let x13 = d3 * x8;
     let x14 = d1 * x5;
@@ -2608,66 +2769,106 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x38 = ic31 * x5;
     let x39 = ic31 * x4;
     let x40 = ie11 * x9;
-    let x41 = ie31 * x2 * x4;
+    let pr6 = x2 * x4;
+    let x41 = ie31 * pr6;
     let x42 = x40 + x41;
     let x43 = ie31 * x9;
-    let x44 = ie33 * x2 * x4;
-    let x45 = ie11 * x4 * x6;
+    let x44 = ie33 * pr6;
+    let pr18 = x4 * x6;
+    let x45 = ie11 * pr18;
     let x46 = ie31 * x5;
-    let x47 = ie31 * x4 * x6;
-    let x48 = x2 * ig11 * x26;
+    let x47 = ie31 * pr18;
+    let pr16 = x2 * x26;
+    let x48 = ig11 * pr16;
     let x49 = ig11 * x25;
     let x50 = ig31 * x25;
     let x51 = mc + md + me + mf + mg;
     let x52 = x39 - ic11 * x5;
     let x53 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
-    let x54 = d1 + x6 * x30;
+    let pr36 = x6 * x30;
+    let x54 = d1 + pr36;
     let x55 = x5 * x29 + x4 * x54;
     let x56 = x13 + x3 * (rr + x14 - x15);
-    let x57 = d4 * x25;
-    let x58 = x3 * (rr - x37 - x57) - l6 * (x2 * x19 + x3 * x18 * x25);
-    let x59 = l5 * x25 - l6 * x18 * x26 - d4 * x26;
+    let pr38 = d4 * x25;
+    let x57 = pr38;
+    let pr27 = x2 * x19;
+    let pr32 = x3 * x18;
+    let x58 = x3 * (rr - x37 - x57) - l6 * (pr27 + x25 * pr32);
+    let pr5 = x18 * x26;
+    let x59 = l5 * x25 - l6 * pr5 - d4 * x26;
     let x60 = x5 * x54;
     let x61 = rr - x31 + x60;
-    let x62 = x3 * x7 * x30 - x2 * x61;
+    let pr28 = x2 * x61;
+    let x62 = x30 * pr0 - pr28;
     let x63 = rr - x15 + x33;
-    let x64 = d3 * x3 * x7 - x2 * x63;
-    let x65 = rr - x37 - x57 - l6 * x18 * x25;
-    let x66 = x3 * l6 * x19 + x2 * x65;
-    let x67 = mc * x24 + rr * md;
+    let pr20 = d3 * pr0;
+    let pr29 = x2 * x63;
+    let x64 = pr20 - pr29;
+    let pr39 = l6 * x18;
+    let x65 = rr - x37 - x57 - x25 * pr39;
+    let pr8 = x3 * x19;
+    let pr40 = l6 * pr8;
+    let pr30 = x2 * x65;
+    let x66 = pr40 + pr30;
+    let pr21 = mc * x24;
+    let pr12 = rr * md;
+    let x67 = pr21 + pr12;
     let x68 = x31 - x60;
-    let x69 = d4 + l6 * x18;
+    let x69 = d4 + pr39;
     let x70 = l5 * x17 + x16 * x69;
     let x71 = l5 * x16 - x17 * x69;
     let x72 = x4 * x70 - x5 * x71;
     let x73 = x5 * x70 + x4 * x71;
-    let x74 = x3 * x5 * x7 * x30 - x2 * x6 * x30;
-    let x75 = x2 * x18 - x3 * x19 * x25;
+    let x74 = x30 * pr35 - x30 * pr7;
+    let pr15 = x2 * x18;
+    let pr44 = x25 * pr8;
+    let x75 = pr15 - pr44;
     let x76 = x55.powi(2i32);
     let x77 = x2 * (x38 - ic33 * x4);
-    let x78 = x3 * x19 - x2 * x18 * x25;
+    let x78 = pr8 - x25 * pr15;
     let x79 = ig31 * x78;
     let x80 = x48 - x79;
-    let x81 = x3 * x18 + x2 * x19 * x25;
-    let x82 = x2 * ig31 * x26 - ig33 * x78;
+    let x81 = pr32 + x25 * pr27;
+    let x82 = ig31 * pr16 - ig33 * x78;
     let x83 = ie22 * x11 + if22 * x11;
     let x84 = ie33 + if11;
-    let x85 = ig31 * x18 * x26;
-    let x86 = ig33 * x18 * x26;
+    let x85 = ig31 * pr5;
+    let x86 = ig33 * pr5;
     let x87 = ie22 + if22;
     let x88 = x2 * (x14 - x15);
+    let pr19 = u6 * id22;
+    let pr13 = u8 * if22;
+    let pr11 = x30 * x55;
+    let pr10 = x19 * x26;
+    let pr42 = ig22 * x81;
+    let pr33 = x4 * x30;
+    let pr1 = d3 * mf;
+    let pr4 = l6 * mg;
+    let pr2 = x0 * x3;
+    let pr3 = x1 * x3;
+    let pr22 = me * x7;
+    let pr23 = me * x62;
+    let pr24 = mf * x64;
+    let pr41 = mg * x66;
+    let pr31 = x2 * x67;
+    let pr43 = x19.powi(2i32) * x26.powi(2i32);
+    let pr34 = x5 * x7.powi(2i32);
+    let pr9 = x4 * x7;
+    let pr37 = u9 * pr4;
+    let pr25 = x0 * pr9;
+    let pr26 = x1 * pr9;
     out[0usize] = 0.5 * (u6.powi(2i32) * id22)
         + 0.5
             * (u7.powi(2i32) * (ie33 + if11 + me * x30.powi(2i32) + d3.powi(2i32) * mf))
         + 0.5 * (u8.powi(2i32) * if22)
         + u3
-            * (u6 * id22 * x3 + u8 * if22 * x11
+            * (x3 * pr19 + x11 * pr13
                 + 0.5
                     * (u3
                         * (x9 * x42 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
                             + if22 * x11.powi(2i32)
                             + x2
-                                * (x4 * (x43 + x44 + if11 * x2 * x4 - x77) - x2 * x5 * x52
+                                * (x4 * (x43 + x44 + if11 * pr6 - x77) - x52 * pr14
                                     + id11 * x2 + x26 * x80)
                             + x3.powi(2i32) * (ic22 + id22 + x28)
                             + mc * (x27 + x3.powi(2i32) * x24.powi(2i32))
@@ -2675,52 +2876,41 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + mg * (x58.powi(2i32) + x59.powi(2i32))
                             + ig22 * x81.powi(2i32) - x78 * x82))
                 + u4
-                    * (mc * x2 * x20 * x24
-                        + x4
-                            * (x6 * x42 + x2 * x52 + if11 * (x2 * x5 + x6 * x9)
-                                - x7 * x83) + x5 * (x43 + x44 - x77)
-                        + me * (x2 * x55 * x61 - x3 * x7 * x30 * x55)
-                        + mf * (x2 * x35 * x63 - d3 * x3 * x7 * x35)
-                        + mg * (x2 * x59 * x65 + x3 * l6 * x19 * x59) + x25 * x80
-                        - ig22 * x19 * x26 * x81 - x18 * x26 * x82)
+                    * (x2 * x20 * pr21
+                        + x4 * (x6 * x42 + x2 * x52 + if11 * (pr14 + x6 * x9) - x7 * x83)
+                        + x5 * (x43 + x44 - x77) + me * (x55 * pr28 - pr0 * pr11)
+                        + mf * (x35 * pr29 - x35 * pr20) + mg * (x59 * pr30 + x59 * pr40)
+                        + x25 * x80 - pr10 * pr42 - x82 * pr5)
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x83 + x7 * (x40 + x41 + if11 * x9)
                         + mc * (x3 * x20.powi(2i32) - x3 * x23 * x24)
                         + me * (x3 * x55.powi(2i32) - x53 * x68)
-                        + mf * (x3 * x35.powi(2i32) - x34 * x56) + ig22 * x18 * x81
-                        - x19 * x82 - mg * (x58 * x72 - x3 * x59 * x73))
+                        + mf * (x3 * x35.powi(2i32) - x34 * x56) + x18 * pr42 - x19 * x82
+                        - mg * (x58 * x72 - x3 * x59 * x73))
                 + u7
-                    * (x43 + x2 * x4 * x84
-                        + me
-                            * (x7 * (x4 * x30 * x53 - x3 * x5 * x30 * x55)
-                                + x2 * x6 * x30 * x55)
-                        + d3 * mf * (x7 * (x4 * x56 - x3 * x5 * x35) + x2 * x6 * x35))
-                + u9
-                    * (x48 - x79
-                        + l6 * mg
-                            * (x3 * x19 * x25 * x59 - x2 * x18 * x59 - x19 * x26 * x58))
+                    * (x43 + x84 * pr6
+                        + me * (x7 * (x53 * pr33 - pr11 * pr17) + pr7 * pr11)
+                        + (x7 * (x4 * x56 - x35 * pr17) + x35 * pr7) * pr1)
+                + u9 * (x48 - x79 + (x59 * pr44 - x59 * pr15 - x58 * pr10) * pr4)
                 - u1
-                    * (rr * md * x0 * x3 + mc * (x1 * x20 + x0 * x3 * x24)
+                    * (pr2 * pr12 + mc * (x1 * x20 + x24 * pr2)
                         + me * (x0 * x53 + x1 * x55) + mf * (x1 * x35 + x0 * x56)
                         + mg * (x0 * x58 + x1 * x59))
                 - u2
-                    * (rr * md * x1 * x3 - mc * (x0 * x20 - x1 * x3 * x24)
+                    * (pr3 * pr12 - mc * (x0 * x20 - x24 * pr3)
                         - me * (x0 * x55 - x1 * x53) - mf * (x0 * x35 - x1 * x56)
                         - mg * (x0 * x59 - x1 * x58)))
         + u5
-            * (u6 * id22 + u8 * if22 * x6
+            * (pr19 + x6 * pr13
                 + u1
-                    * (mc * (x0 * x23 - x1 * x3 * x20) + mf * (x0 * x34 - x1 * x3 * x35)
-                        + me * (x0 * x68 - x1 * x3 * x55)
-                        + mg * (x0 * x72 - x1 * x3 * x73))
+                    * (mc * (x0 * x23 - x20 * pr3) + mf * (x0 * x34 - x35 * pr3)
+                        + me * (x0 * x68 - x55 * pr3) + mg * (x0 * x72 - x73 * pr3))
                 + u2
-                    * (mc * (x1 * x23 + x0 * x3 * x20) + mf * (x1 * x34 + x0 * x3 * x35)
-                        + me * (x1 * x68 + x0 * x3 * x55)
-                        + mg * (x1 * x72 + x0 * x3 * x73))
+                    * (mc * (x1 * x23 + x20 * pr2) + mf * (x1 * x34 + x35 * pr2)
+                        + me * (x1 * x68 + x55 * pr2) + mg * (x1 * x72 + x73 * pr2))
                 + u4
-                    * (x7 * (x45 + x46 - d3 * mf * x35 - x4 * x6 * (ie22 - if11 + if22))
-                        - me * x7 * x30 * x55 - ig22 * x18 * x19 * x26
-                        - x19 * (x50 - x86 - l6 * mg * x73))
+                    * (x7 * (x45 + x46 - x35 * pr1 - (ie22 - if11 + if22) * pr18)
+                        - pr11 * pr22 - ig22 * x19 * pr5 - x19 * (x50 - x86 - x73 * pr4))
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x27 + x23.powi(2i32))
@@ -2729,12 +2919,12 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + x7.powi(2i32) * (ie11 + if11) + me * (x76 + x68.powi(2i32))
                             + mg * (x72.powi(2i32) + x73.powi(2i32))))
                 + u7
-                    * (ie31 * x7 - me * x7 * (x4 * x30 * x68 + x5 * x30 * x55)
-                        - d3 * mf * x7 * (x4 * x34 + x5 * x35))
-                - u9 * (ig31 * x19 - l6 * mg * (x19 * x26 * x72 + x19 * x25 * x73)))
+                    * (ie31 * x7 - (x68 * pr33 + x5 * pr11) * pr22
+                        - x7 * (x4 * x34 + x5 * x35) * pr1)
+                - u9 * (ig31 * x19 - (x72 * pr10 + x19 * x25 * x73) * pr4))
         + u4
-            * (u1 * (me * x1 * x62 + mf * x1 * x64 - x1 * mg * x66 - x1 * x2 * x67)
-                + u2 * (x0 * x2 * x67 + x0 * mg * x66 - me * x0 * x62 - mf * x0 * x64)
+            * (u1 * (x1 * pr23 + x1 * pr24 - x1 * pr41 - x1 * pr31)
+                + u2 * (x0 * pr31 + x0 * pr41 - x0 * pr23 - x0 * pr24)
                 + 0.5
                     * (u4
                         * (id11 + mc * x24.powi(2i32) + x28
@@ -2745,37 +2935,29 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + me * (x7.powi(2i32) * x30.powi(2i32) + x61.powi(2i32))
                             + mf * (d3.powi(2i32) * x7.powi(2i32) + x63.powi(2i32))
                             + mg * (l6.powi(2i32) * x19.powi(2i32) + x65.powi(2i32))
-                            + x25 * (x49 - x85) + ig22 * x19.powi(2i32) * x26.powi(2i32)
-                            - x18 * x26 * (x50 - x86)))
+                            + x25 * (x49 - x85) + ig22 * pr43 - (x50 - x86) * pr5))
                 + u7
-                    * (x47 + x5 * x84
-                        + me * (x6 * x30 * x61 + x5 * x7.powi(2i32) * x30.powi(2i32))
-                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x63))
-                + u9 * (x49 - x85 + l6 * mg * (l6 * x19.powi(2i32) * x25 - x18 * x65))
-                - u8 * if22 * x4 * x7)
+                    * (x47 + x5 * x84 + me * (x61 * pr36 + x30.powi(2i32) * pr34)
+                        + (d3 * pr34 + x6 * x63) * pr1)
+                + u9 * (x49 - x85 + (l6 * x19.powi(2i32) * x25 - x18 * x65) * pr4)
+                - pr9 * pr13)
         + u1
-            * (0.5 * (u1 * x51) + u9 * l6 * mg * (x1 * x75 + x0 * x19 * x26)
-                - u7
-                    * (me * (x0 * x4 * x7 * x30 - x1 * x74)
-                        + d3 * mf * (x0 * x4 * x7 + x1 * x10)))
+            * (0.5 * (u1 * x51) + (x1 * x75 + x0 * pr10) * pr37
+                - u7 * (me * (x30 * pr25 - x1 * x74) + (pr25 + x1 * x10) * pr1))
         + u2
             * (0.5 * (u2 * x51)
-                + u7
-                    * (d3 * mf * (x0 * x10 - x1 * x4 * x7)
-                        - me * (x1 * x4 * x7 * x30 + x0 * x74))
-                + u9 * l6 * mg * (x1 * x19 * x26 - x0 * x75))
+                + u7 * ((x0 * x10 - pr26) * pr1 - me * (x30 * pr26 + x0 * x74))
+                + (x1 * pr10 - x0 * x75) * pr37)
         + 0.5
             * (u9.powi(2i32)
                 * (ig11
                     + l6.powi(2i32) * mg
-                        * (x18.powi(2i32) + x19.powi(2i32) * x26.powi(2i32)
-                            + x19.powi(2i32) * x25.powi(2i32))));
-    out[1usize] = rr * md * g * x2 + 0.5 * (q9.powi(2i32) * k9)
-        + mc * g * (x12 - x2 * x23) + me * g * (x12 - l4 * x2 * x4 - x9 * x30 + x88)
-        + mf * g * (x12 - d3 * x9 + x88)
-        + g * mg * (x12 - x2 * l5 * x26 - x2 * d4 * x25 + l6 * x78);
+                        * (x18.powi(2i32) + pr43 + x19.powi(2i32) * x25.powi(2i32))));
+    out[1usize] = g * x2 * pr12 + 0.5 * (q9.powi(2i32) * k9) + mc * g * (x12 - x2 * x23)
+        + me * g * (x12 - l4 * pr6 - x9 * x30 + x88) + mf * g * (x12 - d3 * x9 + x88)
+        + g * mg * (x12 - l5 * pr16 - x2 * pr38 + l6 * x78);
 }
-/// Holonomic constraint residuals `f_h(q)`. 31 operations.
+/// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
 pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let q4 = q[3usize];
@@ -2791,14 +2973,15 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x2 = q5.sin();
     let x3 = q7.cos();
     let x4 = q7.sin();
-    let x5 = x1 * x3 + x0 * x2 * x4;
+    let pr0 = x0 * x2;
+    let x5 = x1 * x3 + x4 * pr0;
     let x6 = -(x5.powi(2i32) - 1.0);
     let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+    fh[0usize] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
         + rf * (ir0 - x5.powi(2i32) * ir0);
 }
-/// `df_h/dq`, row-major. 82 operations.
+/// `df_h/dq`, row-major. 78 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize]) {
     let q4 = q[3usize];
@@ -2815,18 +2998,21 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize])
     let x3 = q5.sin();
     let x4 = q7.cos();
     let x5 = q7.sin();
-    let x6 = x1 * x5 - x0 * x3 * x4;
-    let x7 = x0 * x4 - x1 * x3 * x5;
-    let x8 = x1 * x4 + x0 * x3 * x5;
+    let pr0 = x0 * x3;
+    let x6 = x1 * x5 - x4 * pr0;
+    let pr1 = x1 * x3;
+    let x7 = x0 * x4 - x5 * pr1;
+    let x8 = x1 * x4 + x5 * pr0;
     let x9 = -(x8.powi(2i32) - 1.0);
     let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
     jac[0usize] = 0.0;
     jac[1usize] = 0.0;
     jac[2usize] = 0.0;
-    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4) + x1 * (rr + d1 * x3 - d2 * x2)
+    let pr3 = x7 * x8;
+    jac[3usize] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
         - rf
-            * (2.0 * (x7 * x8 * ir0) - x7 * x8 * ir0.powi(3i32)
+            * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3i32)
                 + x7 * x8.powi(3i32) * ir0.powi(3i32));
     jac[4usize] = -(x0
         * (d2 * x3
@@ -2836,14 +3022,15 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize])
                         * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x8 * ir0)))));
     jac[5usize] = 0.0;
+    let pr2 = x6 * x8;
     jac[6usize] = d3 * x8
         - rf
-            * (x6 * x8 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x6 * x8 * ir0));
+            * (pr2 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr2 * ir0));
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 8447 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 7204 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -2927,22 +3114,29 @@ pub fn dynamics_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
+    let pr45 = x2 * x7;
+    let x8 = pr45;
+    let pr17 = x3 * x5;
+    let x9 = x6 * pr17;
     let x10 = x8 + x9;
-    let x11 = x3 * x7 - x2 * x5 * x6;
-    let x12 = x2 * x6;
-    let x13 = x3 * x5 * x7;
+    let pr209 = x3 * x7;
+    let pr25 = x2 * x5;
+    let x11 = pr209 - x6 * pr25;
+    let pr57 = x2 * x6;
+    let x12 = pr57;
+    let x13 = x7 * pr17;
     let x14 = x12 - x13;
-    let x15 = x3 * x6 + x2 * x5 * x7;
+    let pr208 = x3 * x6;
+    let pr224 = x7 * pr25;
+    let x15 = pr208 + pr224;
     let x16 = -(x15.powi(2i32) - 1.0);
     let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
     let x17 = ir0;
     let x18 = rr * x3;
     let x19 = rr * x2;
-    let x20 = x3 * x5;
-    let x21 = x2 * x5;
+    let x20 = pr17;
+    let x21 = pr25;
     let x22 = d1 * x4;
     let x23 = d2 * x5;
     let x24 = x22 + x23;
@@ -2950,20 +3144,26 @@ pub fn dynamics_jacobian(
     let x26 = d3 * x11;
     let x27 = d1 * x5;
     let x28 = d2 * x4;
-    let x29 = d3 * x7;
+    let pr7 = d3 * x7;
+    let x29 = pr7;
     let x30 = d3 * x6;
-    let x31 = rf * x7 * x15 * ir0;
+    let pr43 = rf * x7;
+    let pr231 = x15 * pr43;
+    let x31 = pr231 * ir0;
     let x32 = lam_.cos();
     let x33 = lam_.sin();
     let x34 = q9.cos();
     let x35 = q9.sin();
     let x36 = d4 * x33;
     let x37 = d4 * x32;
-    let x38 = u5 * d2 * x4;
-    let x39 = u7 * d3 * x4 * x7;
+    let pr24 = u5 * x4;
+    let x38 = d2 * pr24;
+    let pr1 = x4 * x7;
+    let pr105 = u7 * d3;
+    let x39 = pr1 * pr105;
     let x40 = d1 + x30 + x31;
     let x41 = x5 * x40;
-    let x42 = d2 * x3 * x5;
+    let x42 = d2 * pr17;
     let x43 = d3 * x14;
     let x44 = l1 * x4;
     let x45 = l2 * x5;
@@ -2973,8 +3173,11 @@ pub fn dynamics_jacobian(
     let x49 = x47 - x48;
     let x50 = u3 * x46;
     let x51 = rr - x47 + x48;
-    let x52 = x0 * x5 + x1 * x3 * x4;
-    let x53 = x1 * x5 - x0 * x3 * x4;
+    let pr8 = x3 * x4;
+    let pr198 = x1 * pr8;
+    let x52 = x0 * x5 + pr198;
+    let pr193 = x0 * pr8;
+    let x53 = x1 * x5 - pr193;
     let x54 = x1 * x46;
     let x55 = x0 * x46;
     let x56 = x4 * x32;
@@ -2983,68 +3186,93 @@ pub fn dynamics_jacobian(
     let x59 = x4 * x33;
     let x60 = x5 * x32;
     let x61 = x59 - x60;
-    let x62 = x2 * x34;
-    let x63 = x2 * x35;
-    let x64 = mc * (x0 * x49 - x1 * x3 * x46);
-    let x65 = mc * (x1 * x49 + x0 * x3 * x46);
-    let x66 = l3 * x4 * x6;
+    let pr115 = x2 * x34;
+    let x62 = pr115;
+    let pr116 = x2 * x35;
+    let x63 = pr116;
+    let pr20 = x1 * x3;
+    let x64 = mc * (x0 * x49 - x46 * pr20);
+    let pr19 = x0 * x3;
+    let x65 = mc * (x1 * x49 + x46 * pr19);
+    let pr15 = x4 * x6;
+    let x66 = l3 * pr15;
     let x67 = l4 * x5;
     let x68 = x66 + x67;
     let x69 = l3 * x10;
-    let x70 = l4 * x3 * x4;
+    let x70 = l4 * pr8;
     let x71 = l3 * x11;
-    let x72 = l4 * x2 * x4;
+    let pr16 = x2 * x4;
+    let x72 = l4 * pr16;
     let x73 = l4 * x4;
-    let x74 = l3 * x5 * x6;
+    let pr33 = x5 * x6;
+    let x74 = l3 * pr33;
     let x75 = u5 * d2;
-    let x76 = u7 * l3 * x4 * x7;
-    let x77 = u7 * l3 * x5 * x7;
+    let pr165 = u7 * l3;
+    let x76 = pr1 * pr165;
+    let pr70 = x5 * x7;
+    let x77 = pr70 * pr165;
     let x78 = d2 + l4;
     let x79 = d3 + l3;
     let x80 = x4 * x78;
     let x81 = x5 * x78;
-    let x82 = x0 * x4 * x7 * x79;
-    let x83 = x1 * x4 * x7 * x79;
-    let x84 = u5 * d2 * x5;
-    let x85 = u7 * d3 * x6;
-    let x86 = u7 * d3 * x7;
+    let pr30 = x79 * pr1;
+    let x82 = x0 * pr30;
+    let x83 = x1 * pr30;
+    let pr13 = u5 * x5;
+    let pr170 = d2 * pr13;
+    let x84 = pr170;
+    let x85 = x6 * pr105;
+    let x86 = u7 * pr7;
     let x87 = d1 + x30;
-    let x88 = d3 * x3 * x7;
+    let pr122 = x3 * pr7;
+    let x88 = pr122;
     let x89 = x5 * x87;
     let x90 = x28 - x89;
-    let x91 = u7.powi(2i32) * d3 * x7;
+    let x91 = u7.powi(2i32) * pr7;
     let x92 = x4 * x87;
     let x93 = x23 + x92;
-    let x94 = mf * (x0 * x90 - x1 * x3 * x93);
-    let x95 = mf * (x1 * x90 + x0 * x3 * x93);
+    let x94 = mf * (x0 * x90 - x93 * pr20);
+    let x95 = mf * (x1 * x90 + x93 * pr19);
     let x96 = l5 * x58;
-    let x97 = x3 * l5 * x61;
-    let x98 = x2 * l5 * x61;
+    let pr31 = x3 * x61;
+    let x97 = l5 * pr31;
+    let pr22 = x2 * x61;
+    let x98 = l5 * pr22;
     let x99 = l5 * x61;
     let x100 = l5 * x32;
-    let x101 = l6 * x33 * x34;
+    let pr58 = l6 * x34;
+    let x101 = x33 * pr58;
     let x102 = l5 * x33;
-    let x103 = l6 * x32 * x34;
-    let x104 = u9 * l6 * x34;
-    let x105 = u9 * l6 * x33 * x35;
-    let x106 = u9 * l6 * x32 * x35;
-    let x107 = x2 * u9 * x34;
+    let x103 = x32 * pr58;
+    let x104 = u9 * pr58;
+    let pr18 = l6 * x35;
+    let pr234 = u9 * x33;
+    let x105 = pr18 * pr234;
+    let pr233 = u9 * x32;
+    let x106 = pr18 * pr233;
+    let x107 = u9 * pr115;
     let x108 = x37 + x102 + x103;
     let x109 = x36 - x100 + x101;
-    let x110 = x3 * l6 * x35;
-    let x111 = u9.powi(2i32) * l6 * x35;
-    let x112 = u3 * x2 * x5;
-    let x113 = u3 * x3;
-    let x114 = u3 * x2 * x4;
-    let x115 = u4 * x4;
-    let x116 = u4 * x5;
+    let pr211 = x3 * pr18;
+    let x110 = pr211;
+    let x111 = u9.powi(2i32) * pr18;
+    let pr6 = u3 * x2;
+    let x112 = x5 * pr6;
+    let pr4 = u3 * x3;
+    let x113 = pr4;
+    let x114 = x4 * pr6;
+    let pr61 = u4 * x4;
+    let x115 = pr61;
+    let pr35 = u4 * x5;
+    let x116 = pr35;
     let x117 = x112 - x115;
     let x118 = x114 + x116;
     let x119 = u5 + x113;
     let x120 = x5 * x118;
     let x121 = x4 * x117;
     let x122 = x120 - x121;
-    let x123 = x2 * x119;
+    let pr118 = x2 * x119;
+    let x123 = pr118;
     let x124 = x5 * x117;
     let x125 = x4 * x118;
     let x126 = x124 + x125;
@@ -3060,30 +3288,36 @@ pub fn dynamics_jacobian(
     let x136 = x119 * x134;
     let x137 = x119 * x131;
     let x138 = ic11 * x4;
-    let x139 = ic31 * x5;
+    let pr180 = ic31 * x5;
+    let x139 = pr180;
     let x140 = x138 + x139;
-    let x141 = ic31 * x4;
+    let pr179 = ic31 * x4;
+    let x141 = pr179;
     let x142 = ic33 * x5;
     let x143 = x141 + x142;
     let x144 = u5 + u6 + x113;
     let x145 = x2 * x144;
     let x146 = u3 * x11;
-    let x147 = u3 * x15;
-    let x148 = u4 * x4 * x6;
-    let x149 = u4 * x4 * x7;
-    let x150 = u5 * x7;
-    let x151 = u5 * x6;
+    let pr143 = u3 * x15;
+    let x147 = pr143;
+    let x148 = u4 * pr15;
+    let pr158 = u4 * pr1;
+    let x149 = pr158;
+    let pr160 = u5 * x7;
+    let x150 = pr160;
+    let pr103 = u5 * x6;
+    let x151 = pr103;
     let x152 = x146 + x148 + x150;
     let x153 = x147 - x149 + x151;
     let x154 = u7 + x114 + x116;
     let x155 = x5 * x154;
     let x156 = x10 * x152;
     let x157 = x14 * x153;
-    let x158 = x3 * x4 * x154;
+    let x158 = x154 * pr8;
     let x159 = x156 + x157 - x158;
     let x160 = x11 * x152;
     let x161 = x15 * x153;
-    let x162 = x2 * x4 * x154;
+    let x162 = x154 * pr16;
     let x163 = x7 * x152;
     let x164 = x6 * x153;
     let x165 = x163 + x164;
@@ -3096,27 +3330,32 @@ pub fn dynamics_jacobian(
     let x172 = ie11 * x152;
     let x173 = ie31 * x154;
     let x174 = x172 + x173;
-    let x175 = ie22 * x153;
-    let x176 = ie31 * x152;
+    let pr183 = ie22 * x153;
+    let x175 = pr183;
+    let pr184 = ie31 * x152;
+    let x176 = pr184;
     let x177 = ie33 * x154;
     let x178 = x176 + x177;
     let x179 = x153 * x178;
-    let x180 = ie22 * x153 * x154;
+    let x180 = x154 * pr183;
     let x181 = x154 * x174;
     let x182 = x152 * x178;
-    let x183 = ie22 * x152 * x153;
+    let pr112 = ie22 * x152;
+    let x183 = x153 * pr112;
     let x184 = x153 * x174;
     let x185 = ie11 * x11;
-    let x186 = ie31 * x2 * x4;
+    let pr114 = ie31 * pr16;
+    let x186 = pr114;
     let x187 = x185 + x186;
     let x188 = ie22 * x15;
     let x189 = ie31 * x11;
-    let x190 = ie33 * x2 * x4;
+    let x190 = ie33 * pr16;
     let x191 = x189 + x190;
-    let x192 = ie11 * x4 * x6;
-    let x193 = ie31 * x5;
+    let x192 = ie11 * pr15;
+    let pr113 = ie31 * x5;
+    let x193 = pr113;
     let x194 = x192 + x193;
-    let x195 = ie31 * x4 * x6;
+    let x195 = ie31 * pr15;
     let x196 = ie33 * x5;
     let x197 = x195 + x196;
     let x198 = u8 + x147 - x149 + x151;
@@ -3128,33 +3367,40 @@ pub fn dynamics_jacobian(
     let x204 = x7 * x198;
     let x205 = x167 - x204;
     let x206 = if22 * x198;
-    let x207 = if22 * x154 * x198;
-    let x208 = if22 * x152 * x198;
+    let pr84 = if22 * x154;
+    let x207 = x198 * pr84;
+    let pr185 = if22 * x152;
+    let x208 = x198 * pr185;
     let x209 = if11 * x11;
-    let x210 = if22 * x15;
+    let pr54 = if22 * x15;
+    let x210 = pr54;
     let x211 = u4 * x58;
-    let x212 = u5 * x34;
-    let x213 = u5 * x35;
-    let x214 = u9 + u3 * x2 * x61 + x211;
+    let pr63 = u5 * x34;
+    let x212 = pr63;
+    let pr38 = u5 * x35;
+    let x213 = pr38;
+    let x214 = u9 + x61 * pr6 + x211;
     let x215 = x58 * x214;
     let x216 = x61 * x214;
-    let x217 = x3 * u9 * x34;
+    let pr85 = x3 * u9;
+    let x217 = x34 * pr85;
     let x218 = ig11 * x214;
     let x219 = ig31 * x214;
-    let x220 = ig31 * x58;
+    let pr136 = ig31 * x58;
+    let x220 = pr136;
     let x221 = x0 * x93;
     let x222 = l3 * x14;
     let x223 = x43 + x222;
-    let x224 = x2 * u9 * x35;
+    let x224 = u9 * pr116;
     let x225 = x1 * x93;
     let x226 = u3 * x14;
     let x227 = ie11 * x10;
-    let x228 = ie31 * x3 * x4;
+    let x228 = ie31 * pr8;
     let x229 = x227 - x228;
     let x230 = ie31 * x10;
-    let x231 = ie33 * x3 * x4;
+    let x231 = ie33 * pr8;
     let x232 = x230 - x231;
-    let x233 = x3 * ig11 * x61;
+    let x233 = ig11 * pr31;
     let x234 = ic33 * x117;
     let x235 = x129 + x234;
     let x236 = x119 * x235;
@@ -3164,76 +3410,91 @@ pub fn dynamics_jacobian(
     let x240 = x118 * x238;
     let x241 = x118 * x134;
     let x242 = x117 * x235;
-    let x243 = u4 * x3 * x4 * x6;
-    let x244 = u4 * x3 * x4 * x7;
+    let pr62 = u4 * x6;
+    let x243 = pr8 * pr62;
+    let pr14 = u4 * x3;
+    let x244 = pr1 * pr14;
     let x245 = x117 * x174;
-    let x246 = u4 * x61;
-    let x247 = u3 * x2 * x58 - x246;
+    let pr157 = u4 * x61;
+    let x246 = pr157;
+    let x247 = x58 * pr6 - x246;
     let x248 = x61 * x247;
     let x249 = x14 * x152;
     let x250 = x10 * x153;
     let x251 = ie31 * x153.powi(2i32);
-    let x252 = ie22 * x152 * x154;
-    let x253 = ie11 * x153 * x154;
-    let x254 = ie31 * x152 * x153;
+    let x252 = x154 * pr112;
+    let pr111 = ie11 * x153;
+    let x253 = x154 * pr111;
+    let x254 = x153 * pr184;
     let x255 = ie11 * x153.powi(2i32);
     let x256 = x152 * x174;
     let x257 = x10 * x198;
     let x258 = x249 + x257;
     let x259 = x250 - x257;
-    let x260 = if22 * x152 * x154;
+    let x260 = x152 * pr84;
     let x261 = x163 - x202;
-    let x262 = ic11 * x5;
+    let pr177 = ic11 * x5;
+    let x262 = pr177;
     let x263 = x141 - x262;
-    let x264 = ic33 * x4;
+    let pr178 = ic33 * x4;
+    let x264 = pr178;
     let x265 = x139 - x264;
-    let x266 = ie11 * x5 * x6;
+    let x266 = ie11 * pr33;
     let x267 = ie31 * x4;
-    let x268 = ie31 * x5 * x6;
+    let x268 = ie31 * pr33;
     let x269 = ig11 * x61;
     let x270 = ig31 * x61;
-    let x271 = 2.0 * (u4 * x46) + 2.0 * (u3 * x2 * x49);
+    let pr102 = u4 * x46;
+    let x271 = 2.0 * pr102 + 2.0 * (x49 * pr6);
     let x272 = u5 * x78;
-    let x273 = u5 * x5 * x87;
+    let x273 = x87 * pr13;
     let x274 = 2.0 * x75 - 2.0 * x86;
-    let x275 = u5 * x4 * x87;
-    let x276 = u7 * x4 * x6 * x79;
-    let x277 = u7 * x7 * x79;
-    let x278 = x3 * x5 * x122;
-    let x279 = x3 * x4 * x122;
+    let x275 = x87 * pr24;
+    let pr9 = x6 * x79;
+    let pr64 = u7 * pr9;
+    let x276 = x4 * pr64;
+    let pr5 = x7 * x79;
+    let x277 = u7 * pr5;
+    let x278 = x122 * pr17;
+    let x279 = x122 * pr8;
     let x280 = x3 * x134;
     let x281 = u7 * x15;
     let x282 = x7 * x11;
-    let x283 = x6 * x15;
+    let pr88 = x6 * x15;
+    let x283 = pr88;
     let x284 = x6 * x11;
-    let x285 = x7 * x15;
+    let pr222 = x7 * x15;
+    let x285 = pr222;
     let x286 = x284 - x285;
     let x287 = u5 * x286;
     let x288 = x15 * x178;
     let x289 = x153 * x191;
     let x290 = u7 * x11;
-    let x291 = x2 * x4 * x174;
+    let x291 = x174 * pr16;
     let x292 = x154 * x187;
     let x293 = x11 * x178;
     let x294 = x152 * x191;
     let x295 = x15 * x174;
     let x296 = x153 * x187;
     let x297 = x119 * x143;
-    let x298 = ic22 * x5 * x119;
-    let x299 = x124 + x125 - 2.0 * (u3 * x2);
+    let pr82 = ic22 * x119;
+    let x298 = x5 * pr82;
+    let x299 = x124 + x125 - 2.0 * pr6;
     let x300 = ic22 * x299;
     let x301 = x5 * x131;
     let x302 = x118 * x140;
     let x303 = x117 * x143;
     let x304 = x4 * x134;
-    let x305 = id22 * x5 * x144;
+    let pr83 = id22 * x144;
+    let x305 = x5 * pr83;
     let x306 = x153 * x197;
-    let x307 = x4 * x7 * x178;
-    let x308 = u7 * x4 * x6;
-    let x309 = u5 * x5 * x7;
+    let x307 = x178 * pr1;
+    let x308 = u7 * pr15;
+    let pr223 = x7 * pr13;
+    let x309 = pr223;
     let x310 = x5 * x174;
     let x311 = x154 * x194;
-    let x312 = x4 * x6 * x178;
+    let x312 = x178 * pr15;
     let x313 = x152 * x197;
     let x314 = x153 * x194;
     let x315 = ic22 * x118;
@@ -3242,55 +3503,70 @@ pub fn dynamics_jacobian(
     let x318 = x6 * x14;
     let x319 = x317 + x318;
     let x320 = x6.powi(2i32);
-    let x321 = if22 * x6 * x154;
+    let x321 = x6 * pr84;
     let x322 = u9 * x35;
     let x323 = ie33 * x153;
     let x324 = ie33 * x152;
     let x325 = if11 * x198;
-    let x326 = if22 * x152;
-    let x327 = u4 * x35 * x61;
-    let x328 = u4 * x34 * x61;
-    let x329 = id22 * x2 * x122;
-    let x330 = id22 * x299;
+    let x326 = pr185;
+    let pr0 = x35 * x61;
+    let x327 = u4 * pr0;
+    let pr2 = x34 * x61;
+    let x328 = u4 * pr2;
+    let pr181 = id22 * x122;
+    let x329 = x2 * pr181;
+    let pr182 = id22 * x299;
+    let x330 = pr182;
     let x331 = rr + x27;
     let x332 = rr + x27 - x80;
     let x333 = x3 * x332;
     let x334 = x25 + x69 + x333;
-    let x335 = d1 + x6 * x79;
+    let x335 = d1 + pr9;
     let x336 = x4 * x335;
     let x337 = x81 + x336;
     let x338 = x1 * x337;
     let x339 = rr + x27 - x28;
     let x340 = x3 * x339;
     let x341 = x25 + x340;
-    let x342 = x3 * x34 * x58;
+    let pr10 = x34 * x58;
+    let x342 = x3 * pr10;
     let x343 = x63 + x342;
-    let x344 = d4 * x58;
+    let pr91 = d4 * x58;
+    let x344 = pr91;
     let x345 = rr - x99 - x344;
     let x346 = x3 * x345;
     let x347 = l6 * x343;
     let x348 = x346 - x347;
-    let x349 = l6 * x34 * x61;
+    let x349 = l6 * pr2;
     let x350 = d4 * x61;
     let x351 = x96 - x349 - x350;
-    let x352 = rr * md * x0 * x3 + mc * (x54 + x0 * x3 * x51) + me * (x0 * x334 + x338)
+    let pr39 = rr * md;
+    let x352 = pr19 * pr39 + mc * (x54 + x51 * pr19) + me * (x0 * x334 + x338)
         + mf * (x225 + x0 * x341) + mg * (x0 * x348 + x1 * x351);
     let x353 = x5 * x335;
     let x354 = rr - x80 + x353;
-    let x355 = x3 * x7 * x79;
-    let x356 = x2 * x354;
+    let pr121 = x3 * pr5;
+    let x355 = pr121;
+    let pr204 = x2 * x354;
+    let x356 = pr204;
     let x357 = x355 - x356;
     let x358 = rr - x28 + x89;
-    let x359 = x2 * x358;
+    let pr205 = x2 * x358;
+    let x359 = pr205;
     let x360 = x88 - x359;
-    let x361 = l6 * x34 * x58;
+    let x361 = l6 * pr10;
     let x362 = rr - x99 - x344 - x361;
     let x363 = x2 * x362;
     let x364 = x110 + x363;
-    let x365 = mc * x51 + rr * md;
-    let x366 = me * x1 * x357 + mf * x1 * x360 - x1 * mg * x364 - x1 * x2 * x365;
+    let pr44 = mc * x51;
+    let x365 = pr44 + pr39;
+    let pr108 = me * x1;
+    let pr110 = mf * x360;
+    let pr93 = mg * x364;
+    let pr56 = x1 * x2;
+    let x366 = x357 * pr108 + x1 * pr110 - x1 * pr93 - x365 * pr56;
     let x367 = x80 - x353;
-    let x368 = d4 + l6 * x34;
+    let x368 = d4 + pr58;
     let x369 = x32 * x368;
     let x370 = x102 + x369;
     let x371 = x33 * x368;
@@ -3301,189 +3577,208 @@ pub fn dynamics_jacobian(
     let x376 = x5 * x370;
     let x377 = x4 * x372;
     let x378 = x376 + x377;
-    let x379 = me * (x0 * x367 - x1 * x3 * x337);
-    let x380 = x64 + x94 + x379 + mg * (x0 * x375 - x1 * x3 * x378);
-    let x381 = x3 * x5 * x7 * x79 - x2 * x6 * x79;
-    let x382 = d3 * mf * (x0 * x4 * x7 + x1 * x14);
+    let x379 = me * (x0 * x367 - x337 * pr20);
+    let x380 = x64 + x94 + x379 + mg * (x0 * x375 - x378 * pr20);
+    let pr119 = x2 * pr9;
+    let x381 = pr5 * pr17 - pr119;
+    let pr12 = d3 * mf;
+    let x382 = (x0 * pr1 + x1 * x14) * pr12;
     let x383 = me * (x82 - x1 * x381) + x382;
-    let x384 = x3 * x35 * x58;
+    let pr3 = x35 * x58;
+    let x384 = x3 * pr3;
     let x385 = x62 - x384;
-    let x386 = x1 * x385 + x0 * x35 * x61;
+    let x386 = x1 * x385 + x0 * pr0;
     let x387 = x0 * x337;
-    let x388 = rr * md * x1 * x3 - mc * (x55 - x1 * x3 * x51) - me * (x387 - x1 * x334)
+    let x388 = pr20 * pr39 - mc * (x55 - x51 * pr20) - me * (x387 - x1 * x334)
         - mf * (x221 - x1 * x341) - mg * (x0 * x351 - x1 * x348);
-    let x389 = x0 * x2 * x365 + x0 * mg * x364 - me * x0 * x357 - mf * x0 * x360;
-    let x390 = me * (x1 * x367 + x0 * x3 * x337);
-    let x391 = x65 + x95 + x390 + mg * (x1 * x375 + x0 * x3 * x378);
-    let x392 = d3 * mf * (x0 * x14 - x1 * x4 * x7);
+    let pr55 = x0 * x2;
+    let pr107 = me * x0;
+    let x389 = x365 * pr55 + x0 * pr93 - x357 * pr107 - x0 * pr110;
+    let x390 = me * (x1 * x367 + x337 * pr19);
+    let x391 = x65 + x95 + x390 + mg * (x1 * x375 + x378 * pr19);
+    let x392 = (x0 * x14 - x1 * pr1) * pr12;
     let x393 = x392 - me * (x83 + x0 * x381);
-    let x394 = x1 * x35 * x61 - x0 * x385;
+    let x394 = x1 * pr0 - x0 * x385;
     let x395 = x2 * x265;
     let x396 = x2 * x263;
-    let x397 = x3 * x35 - x2 * x34 * x58;
-    let x398 = x2 * ig11 * x61 - ig31 * x397;
-    let x399 = x3 * x34 + x2 * x35 * x58;
-    let x400 = x2 * ig31 * x61 - ig33 * x397;
+    let x397 = x3 * x35 - x2 * pr10;
+    let x398 = ig11 * pr22 - ig31 * x397;
+    let x399 = x3 * x34 + x2 * pr3;
+    let pr137 = ig31 * pr22;
+    let x400 = pr137 - ig33 * x397;
     let x401 = x61 * x398;
     let x402 = ie33 + if11;
-    let x403 = ig11 * x58 - ig31 * x34 * x61;
-    let x404 = ig33 * x34 * x61;
+    let x403 = ig11 * x58 - ig31 * pr2;
+    let x404 = ig33 * pr2;
     let x405 = x220 - x404;
     let x406 = ie22 - if11 + if22;
     let x407 = x5 * x93;
     let x408 = x3 * x49;
-    let x409 = u3 * (x18 - x408) - 2.0 * (u5 * x49);
+    let pr161 = u5 * x49;
+    let x409 = u3 * (x18 - x408) - 2.0 * pr161;
     let x410 = u4.powi(2i32) * x51;
-    let x411 = u3 * x3 * x409;
+    let x411 = x409 * pr4;
     let x412 = u5.powi(2i32) * x49;
     let x413 = x410 + x411 - x412;
-    let x414 = u4 * rr + u4 * x51;
+    let pr60 = u4 * rr;
+    let x414 = pr60 + u4 * x51;
     let x415 = u5.powi(2i32) * x46;
-    let x416 = u3 * (x50 + 2.0 * (u5 * x3 * x46) - u4 * x2 * x49 + x2 * x414) + x415;
-    let x417 = u4 * u5 * x46;
-    let x418 = u3 * x2 * x409;
+    let pr42 = u5 * x3;
+    let pr11 = u4 * x2;
+    let x416 = u3 * (x50 + 2.0 * (x46 * pr42) - x49 * pr11 + x2 * x414) + x415;
+    let x417 = u5 * pr102;
+    let x418 = x409 * pr6;
     let x419 = 2.0 * x417 - x418;
     let x420 = x3 * x413 - x2 * x419;
     let x421 = u4.powi(2i32);
     let x422 = u3.powi(2i32) + x421;
     let x423 = rr - x28 - x73 + x74 + x89;
     let x424 = u4 * x423;
-    let x425 = u7 * x79;
+    let pr77 = u7 * x79;
+    let x425 = pr77;
     let x426 = u5 * (x73 - x74);
-    let x427 = u5 * x4 * x78;
-    let x428 = u5 * x5 * x335;
-    let x429 = u7 * d3 + x425;
-    let x430 = x4 * x7 * x429;
+    let x427 = x78 * pr24;
+    let x428 = x335 * pr13;
+    let x429 = pr105 + x425;
+    let x430 = x429 * pr1;
     let x431 = u5 * x90;
     let x432 = x76 - x426 + u3 * (x25 + x69 - x70 + x340) - x427 + x428 + x430 - x431;
     let x433 = x272 - 2.0 * x277;
-    let x434 = u7 * x6 * x79;
+    let x434 = pr64;
     let x435 = u4 * (x424 + 2.0 * x434);
-    let x436 = u7.powi(2i32) * x6 * x79;
+    let x436 = u7.powi(2i32) * pr9;
     let x437 = u5.powi(2i32) * x335 + x436;
     let x438 = x5 * x437;
-    let x439 = u3 * x3 * x432;
-    let x440 = u5 * x4 * x433;
+    let x439 = x432 * pr4;
+    let x440 = x433 * pr24;
     let x441 = x435 + x438 + x439 - x440;
-    let x442 = u7 * x5;
+    let pr166 = u7 * x5;
+    let x442 = pr166;
     let x443 = u4 + x442;
-    let x444 = u5 * x4 * x6 - x7 * x443;
+    let pr164 = u5 * pr15;
+    let x444 = pr164 - x7 * x443;
     let x445 = x3 * x444;
     let x446 = u7 + x116;
-    let x447 = x2 * x6 * x446;
+    let x447 = x446 * pr57;
     let x448 = x445 + x447;
     let x449 = l3 * x448;
     let x450 = x23 + x66 + x67 + x92;
-    let x451 = u4 * x7 * x79;
-    let x452 = u5 * x5 * x78;
-    let x453 = u5 * x4 * x335;
+    let x451 = u4 * pr5;
+    let x452 = x78 * pr13;
+    let x453 = x335 * pr24;
     let x454 = x452 + x453;
     let x455 = x2 * x339;
-    let x456 = u4 * x2 * x339;
-    let x457 = u5 * x3 * x24;
+    let x456 = x339 * pr11;
+    let x457 = x24 * pr42;
     let x458 = d3 * x448;
-    let x459 = u7 * x14 * x79;
+    let x459 = x14 * pr77;
     let x460 = x4 * x437;
-    let x461 = u5 * x5 * x433;
+    let x461 = x433 * pr13;
     let x462 = u3
-        * (x449 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * x450 + u4 * x2 * x423
-            - u4 * x3 * x7 * x79 + x3 * x454 + x456 + x457 + x458 + x459) + x460 + x461;
+        * (x449 - l4 * (x4 * pr11 - x3 * pr13) + u3 * x450 + x423 * pr11 - pr5 * pr14
+            + x3 * x454 + x456 + x457 + x458 + x459) + x460 + x461;
     let x463 = u5 * x68;
     let x464 = u5 * x93;
-    let x465 = x5 * x7 * x429;
-    let x466 = u3 * x2 * x432;
-    let x467 = u7.powi(2i32) * x7 * x79;
+    let x465 = x429 * pr70;
+    let x466 = x432 * pr6;
+    let x467 = u7.powi(2i32) * pr5;
     let x468 = u4 * (x77 + x451 - x452 - x453 - x463 - x464 + x465);
     let x469 = x466 + x467 + x468;
     let x470 = x3 * x441 + x2 * x469;
-    let x471 = x38 - 2.0 * x39 - x273 + x431 - u3 * x341;
+    let pr101 = u3 * x341;
+    let x471 = x38 - 2.0 * x39 - x273 + x431 - pr101;
     let x472 = x75 - 2.0 * x86;
     let x473 = u4 * (2.0 * x85 + u4 * x358);
-    let x474 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x87;
+    let pr167 = u7.powi(2i32) * x6;
+    let x474 = d3 * pr167 + u5.powi(2i32) * x87;
     let x475 = x5 * x474;
-    let x476 = u3 * x3 * x471;
-    let x477 = u5 * x4 * x472;
+    let x476 = x471 * pr4;
+    let x477 = x472 * pr24;
     let x478 = x473 + x475 - x476 - x477;
-    let x479 = u4 * x2 * x358;
+    let x479 = x358 * pr11;
     let x480 = x84 + x275;
     let x481 = u7 * x14;
     let x482 = d3 * (x445 + x447 + x481);
     let x483 = x4 * x474;
-    let x484 = u5 * x5 * x472;
-    let x485 = u3
-        * (u4 * d3 * x3 * x7 - x456 - x457 - u3 * x93 - x479 - x3 * x480 - x482);
+    let x484 = x472 * pr13;
+    let x485 = u3 * (pr7 * pr14 - x456 - x457 - u3 * x93 - x479 - x3 * x480 - x482);
     let x486 = x483 + x484 - x485;
     let x487 = u4 + 2.0 * x442;
-    let x488 = u4 * (x84 + x275 + x464 - d3 * x7 * x487);
-    let x489 = u3 * x2 * x471;
+    let x488 = u4 * (x84 + x275 + x464 - x487 * pr7);
+    let x489 = x471 * pr6;
     let x490 = x91 - x488 - x489;
     let x491 = x3 * x478 + x2 * x490;
-    let x492 = u5 * d4 * x61;
-    let x493 = u5 * x58;
-    let x494 = u5 * x34 * x61;
-    let x495 = u9 * x35 * x58;
+    let pr104 = u5 * x61;
+    let x492 = d4 * pr104;
+    let pr162 = u5 * x58;
+    let x493 = pr162;
+    let x494 = u5 * pr2;
+    let x495 = u9 * pr3;
     let x496 = x494 - x495;
-    let x497 = u5 * l5 * x58;
+    let x497 = l5 * pr162;
     let x498 = l6 * x496;
-    let x499 = u5 * x4 * x109;
-    let x500 = u5 * x5 * x108;
+    let x499 = x109 * pr24;
+    let x500 = x108 * pr13;
     let x501 = x499 - x500;
-    let x502 = u5 * d4 * x58;
-    let x503 = u5 * x34 * x58;
-    let x504 = u9 * x35 * x61;
+    let x502 = u5 * pr91;
+    let x503 = u5 * pr10;
+    let x504 = u9 * pr0;
     let x505 = x503 + x504;
     let x506 = l6 * x505;
-    let x507 = u5 * l5 * x61;
-    let x508 = x3 * d4 * x58;
-    let x509 = u5 * x4 * x108;
-    let x510 = u5 * x5 * x109;
-    let x511 = u9 * l6 * x35 * x61;
+    let x507 = l5 * pr104;
+    let x508 = x3 * pr91;
+    let x509 = x108 * pr24;
+    let x510 = x109 * pr13;
+    let pr29 = l6 * pr0;
+    let x511 = u9 * pr29;
     let x512 = x502 + x506 + x507 - u3 * (x18 - x97 - x347 - x508) + x509 + x510 + x511;
     let x513 = u4 * x35;
     let x514 = u4 * (x492 - x497 + x498 + x499 - x500 - l6 * (x495 + x513));
-    let x515 = u3 * x2 * x512;
+    let x515 = x512 * pr6;
     let x516 = x111 - x514 + x515;
-    let x517 = u4 * x2 * x58 + u5 * x3 * x61;
+    let x517 = x58 * pr11 + u5 * pr31;
     let x518 = x3 * x496;
     let x519 = u4 * x397;
-    let x520 = u4 * x2 * x61 - u5 * x3 * x58;
+    let x520 = x61 * pr11 - x58 * pr42;
     let x521 = u4 * x362;
     let x522 = 2.0 * x106 - u5 * x109;
     let x523 = 2.0 * x105 + u5 * x108;
+    let pr130 = l6 * x385;
     let x524 = u3
-        * (u4 * rr * x2 + u4 * x3 * l6 * x35 - d4 * x517 - l5 * x520
-            - l6 * (x107 + x518 - x519) + u3 * x351 + u4 * x2 * x362 - x3 * x501
-            - u9 * l6 * x385);
-    let x525 = u5 * x4 * x522;
-    let x526 = u5 * x5 * x523;
-    let x527 = u9.powi(2i32) * l6 * x34 * x61;
+        * (rr * pr11 + pr14 * pr18 - d4 * x517 - l5 * x520 - l6 * (x107 + x518 - x519)
+            + u3 * x351 + x362 * pr11 - x3 * x501 - u9 * pr130);
+    let x525 = x522 * pr24;
+    let x526 = x523 * pr13;
+    let pr235 = u9.powi(2i32) * l6;
+    let x527 = pr2 * pr235;
     let x528 = x524 + x525 + x526 - x527;
     let x529 = u4 * (2.0 * x104 - x521);
-    let x530 = u3 * x3 * x512;
-    let x531 = u5 * x5 * x522;
-    let x532 = u5 * x4 * x523;
-    let x533 = u9.powi(2i32) * l6 * x34 * x58;
+    let x530 = x512 * pr4;
+    let x531 = x522 * pr13;
+    let x532 = x523 * pr24;
+    let x533 = pr10 * pr235;
     let x534 = x529 + x530 - x531 + x532 + x533;
     let x535 = x3 * x534 + x2 * x516;
     let x536 = x3 * x126;
     let x537 = x123 - x536;
     let x538 = u4 + x120 - x121;
-    let x539 = u5 * x2;
+    let pr52 = u5 * x2;
+    let x539 = pr52;
     let x540 = x123 - x536 + x539;
-    let x541 = x3 * x5 * x538;
+    let x541 = x538 * pr17;
     let x542 = 2.0 * u5 + x113;
-    let x543 = x127 - u3 * (x4 * x540 - x541) - u4 * x5 * x542;
-    let x544 = x3 * x4 * x538;
-    let x545 = x128 - u3 * (x544 + x5 * x540) + u4 * x4 * x542;
+    let x543 = x127 - u3 * (x4 * x540 - x541) - x542 * pr35;
+    let x544 = x538 * pr8;
+    let x545 = x128 - u3 * (x544 + x5 * x540) + x542 * pr61;
     let x546 = ic11 * x543;
     let x547 = ic31 * x545;
-    let x548 = u3 * x2 * x538;
+    let x548 = x538 * pr6;
     let x549 = ic31 * x543;
     let x550 = ic33 * x545;
     let x551 = x145 - x536;
     let x552 = x145 - x536 + x539;
     let x553 = 2.0 * u5 + u6 + x113;
-    let x554 = x3 * x6 * x446;
+    let x554 = x446 * pr208;
     let x555 = x2 * x444;
     let x556 = x554 - x555;
     let x557 = x4 * x169;
@@ -3491,24 +3786,26 @@ pub fn dynamics_jacobian(
     let x559 = x5 * x169;
     let x560 = x166 - x559;
     let x561 = u5 * (2.0 * u7 + x114);
-    let x562 = u3 * x4 * x159 + u4 * x5 * x165 - x561;
+    let pr21 = u3 * x4;
+    let x562 = x159 * pr21 + x165 * pr35 - x561;
     let x563 = x10 * x558;
     let x564 = u7 * x4;
     let x565 = x166 - x559 + x564;
-    let x566 = x170 - u3 * (x554 - x555 + x563) + u4 * x7 * x565 + x6 * x562;
+    let pr76 = u4 * x7;
+    let x566 = x170 - u3 * (x554 - x555 + x563) + x565 * pr76 + x6 * x562;
     let x567 = u4 + x155 + x557;
     let x568 = x156 + x157 - x158 + x539;
     let x569 = u5 + x163 + x164;
-    let x570 = u5 * x169 + u3 * (x3 * x4 * x567 + x5 * x568) - u4 * x4 * x569;
+    let x570 = u5 * x169 + u3 * (x567 * pr8 + x5 * x568) - x569 * pr61;
     let x571 = ie31 * x570;
     let x572 = ie11 * x566;
     let x573 = x179 - x180 - x571 - x572;
-    let x574 = u5 * x4 * x7;
+    let x574 = u5 * pr1;
     let x575 = x6 * x443 + x574;
     let x576 = x2 * x575;
-    let x577 = x3 * x7 * x446;
+    let x577 = x446 * pr209;
     let x578 = x14 * x558;
-    let x579 = x171 + x7 * x562 + u3 * (x576 - x577 + x578) - u4 * x6 * x565;
+    let x579 = x171 + x7 * x562 + u3 * (x576 - x577 + x578) - x565 * pr62;
     let x580 = ie22 * x579;
     let x581 = x181 - x182 + x580;
     let x582 = ie33 * x570;
@@ -3517,72 +3814,74 @@ pub fn dynamics_jacobian(
     let x585 = x155 + x584;
     let x586 = x5 * x205;
     let x587 = x166 - x586;
-    let x588 = u3 * x4 * x200 + u4 * x5 * x203 - x561;
+    let x588 = x200 * pr21 + x203 * pr35 - x561;
     let x589 = x10 * x585;
     let x590 = x166 + x564 - x586;
     let x591 = if11
-        * (u7 * x198 - u3 * (x554 - x555 + x589) + u4 * x7 * x590 + x6 * x588
+        * (u7 * x198 - u3 * (x554 - x555 + x589) + x590 * pr76 + x6 * x588
             - x154 * x198);
     let x592 = x207 + x591;
     let x593 = x7 * x588;
     let x594 = x14 * x585;
     let x595 = u3 * (x576 - x577 + x594);
-    let x596 = u4 * x6 * x590;
+    let x596 = x590 * pr62;
     let x597 = x171 + x593 + x595 - x596;
     let x598 = u4 + x155 + x584;
     let x599 = x156 - x158 + x199 + x539;
     let x600 = u5 + x163 + x202;
     let x601 = if11
-        * (u5 * x205 + u3 * (x3 * x4 * x598 + x5 * x599) - u4 * x4 * x600 + x152 * x198);
+        * (u5 * x205 + u3 * (x598 * pr8 + x5 * x599) - x600 * pr61 + x152 * x198);
     let x602 = x2 * x496;
     let x603 = u4 * x343;
     let x604 = u3 * x399;
     let x605 = x212 - x327 + x604;
     let x606 = x213 + x328 + u3 * x397;
-    let x607 = x3 * x61 * x214 - x385 * x605 - x343 * x606;
-    let x608 = x34 * x61 * x606;
-    let x609 = x35 * x61 * x605;
+    let x607 = x214 * pr31 - x385 * x605 - x343 * x606;
+    let x608 = x606 * pr2;
+    let x609 = x605 * pr0;
     let x610 = x215 + x608 - x609;
-    let x611 = x35 * x58 * x605;
-    let x612 = x34 * x58 * x606;
+    let x611 = x605 * pr3;
+    let x612 = x606 * pr10;
     let x613 = x216 + x611 - x612;
     let x614 = x34 * x605 + x35 * x606;
-    let x615 = x35 * x605;
+    let pr246 = x35 * x605;
+    let x615 = pr246;
     let x616 = x34 * x606;
     let x617 = x615 - x616;
     let x618 = x33 * x214 + x32 * x617;
     let x619 = x32 * x214 - x33 * x617;
-    let x620 = x34 * x61 * x607;
+    let x620 = x607 * pr2;
     let x621 = x343 * x610;
-    let x622 = x34 * x58 * x614;
+    let x622 = x614 * pr10;
     let x623 = x33 * x618;
     let x624 = x32 * x619;
     let x625 = u9 + x623 + x624;
-    let x626 = u4 * (x503 + x504 + x35 * x613 + x622) + u9 * x605 - u5 * x34 * x625
+    let x626 = u4 * (x503 + x504 + x35 * x613 + x622) + u9 * x605 - x625 * pr63
         - u3 * (x217 - x602 + x603 + x620 + x621);
     let x627 = x61 * x610;
     let x628 = x246 + x627;
-    let x629 = u5 * x2 * x58;
+    let x629 = x58 * pr52;
     let x630 = x58 * x607;
     let x631 = x61 * x614;
     let x632 = x32 * x618;
     let x633 = x33 * x619;
-    let x634 = u3 * (x3 * x628 + x629 - x630) - u4 * (u5 * x61 + x631)
-        - u5 * (x632 - x633);
+    let x634 = u3 * (x3 * x628 + x629 - x630) - u4 * (pr104 + x631) - u5 * (x632 - x633);
     let x635 = x219 - ig33 * x606;
-    let x636 = ig31 * x626 - ig11 * x634 + x605 * x635 + ig22 * x605 * x606;
-    let x637 = u5 * x35 * x61;
-    let x638 = u9 * x34 * x58;
+    let pr134 = ig22 * x605;
+    let x636 = ig31 * x626 - ig11 * x634 + x605 * x635 + x606 * pr134;
+    let x637 = u5 * pr0;
+    let x638 = u9 * pr10;
     let x639 = x637 + x638;
     let x640 = x2 * x639;
-    let x641 = u5 * x35 * x58;
-    let x642 = u9 * x34 * x61;
+    let x641 = u5 * pr3;
+    let x642 = u9 * pr2;
     let x643 = x385 * x610;
-    let x644 = x35 * x61 * x607;
-    let x645 = x35 * x58 * x614;
-    let x646 = u4 * (x641 - x642 + x645 - x34 * x613) + u9 * x606 - u5 * x35 * x625
-        - u3 * (x3 * u9 * x35 - u4 * x385 - x640 - x643 + x644);
-    let x647 = ig31 * x606;
+    let x644 = x607 * pr0;
+    let x645 = x614 * pr3;
+    let x646 = u4 * (x641 - x642 + x645 - x34 * x613) + u9 * x606 - x625 * pr38
+        - u3 * (x35 * pr85 - u4 * x385 - x640 - x643 + x644);
+    let pr245 = ig31 * x606;
+    let x647 = pr245;
     let x648 = x218 - x647;
     let x649 = ig22 * x646;
     let x650 = x214 * x635;
@@ -3590,196 +3889,219 @@ pub fn dynamics_jacobian(
     let x652 = x649 - x650 - x651;
     let x653 = ig33 * x626;
     let x654 = ig31 * x634;
-    let x655 = ig22 * x214 * x605;
+    let x655 = x214 * pr134;
     let x656 = x605 * x648;
     let x657 = x653 - x654 + x655 - x656;
     let x658 = x61 * x636;
-    let x659 = x2 * x7 * x79;
+    let x659 = x2 * pr5;
     let x660 = x3 * x354 + x659;
-    let x661 = d3 * x2 * x7 + x3 * x358;
-    let x662 = x2 * l6 * x35 - x3 * x362;
+    let x661 = x2 * pr7 + x3 * x358;
+    let x662 = x2 * pr18 - x3 * x362;
     let x663 = x15 * ir0;
     let x664 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x663;
     let x665 = x3 * ir0;
-    let x666 = x6 * x15 * ir0;
-    let x667 = x10 * x15 * ir0;
+    let x666 = pr88 * ir0;
+    let pr226 = x10 * x15;
+    let x667 = pr226 * ir0;
     let x668 = x3 * x575;
-    let x669 = x2 * x7 * x446;
+    let x669 = x446 * pr45;
     let x670 = x668 + x669;
-    let x671 = x2 * x49;
+    let pr117 = x2 * x49;
+    let x671 = pr117;
     let x672 = x19 - x671;
-    let x673 = x2 * d4 * x58;
-    let x674 = l6 * x397;
+    let x673 = x2 * pr91;
+    let pr237 = l6 * x397;
+    let x674 = pr237;
     let x675 = x19 - x98 - x673 + x674;
     let x676 = x15.powi(2i32) * ir0;
     let x677 = lam_3 + lam_5;
     let x678 = lam_2 + lam_4;
-    let x679 = u3.powi(2i32) * x3 * x672;
-    let x680 = u4 * x3 * x49 + 2.0 * (u5 * x2 * x46) - x3 * x414;
-    let x681 = u3.powi(2i32) * x2 * x672;
+    let pr75 = u3.powi(2i32) * x3;
+    let x679 = x672 * pr75;
+    let pr251 = x46 * pr52;
+    let x680 = x49 * pr14 + 2.0 * pr251 - x3 * x414;
+    let pr74 = u3.powi(2i32) * x2;
+    let x681 = x672 * pr74;
     let x682 = x411 - x681;
     let x683 = x2 * (x410 - x412 + x681) + x3 * (2.0 * x417 + x679);
     let x684 = x26 + x71 + x72 - x455;
-    let x685 = u3.powi(2i32) * x3 * x684;
+    let x685 = x684 * pr75;
     let x686 = x466 - x685;
-    let x687 = u4 * x3 * x339;
-    let x688 = u5 * x2 * x24;
-    let x689 = l3 * x556 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) + u4 * x3 * x423
-        + u4 * x2 * x7 * x79 - x2 * x454 + x687 + d3 * x556 + u7 * x15 * x79 - x688;
-    let x690 = u3.powi(2i32) * x2 * x684;
+    let x687 = x339 * pr14;
+    let x688 = x24 * pr52;
+    let x689 = l3 * x556 - l4 * (u4 * pr8 + x2 * pr13) + x423 * pr14 + pr5 * pr11
+        - x2 * x454 + x687 + d3 * x556 + x15 * pr77 - x688;
+    let x690 = x684 * pr74;
     let x691 = x439 + x690;
     let x692 = x2 * (x435 + x438 - x440 - x690) - x3 * (x467 + x468 + x685);
     let x693 = x26 - x455;
-    let x694 = u3.powi(2i32) * x3 * x693;
+    let x694 = x693 * pr75;
     let x695 = x489 + x694;
-    let x696 = u4 * d3 * x2 * x7 + x687 - x688 + u4 * x3 * x358 - x2 * x480
+    let x696 = pr7 * pr11 + x687 - x688 + x358 * pr14 - x2 * x480
         + d3 * (x281 + x554 - x555);
-    let x697 = u3.powi(2i32) * x2 * x693;
+    let x697 = x693 * pr74;
     let x698 = x476 - x697;
     let x699 = x2 * (x473 + x475 - x477 - x697) - x3 * (x91 - x488 + x694);
-    let x700 = u3.powi(2i32) * x2 * x675;
+    let x700 = x675 * pr74;
     let x701 = x530 + x700;
-    let x702 = u5 * x2 * x61;
-    let x703 = u4 * rr * x3 - u4 * x2 * l6 * x35 - d4 * (u4 * x3 * x58 - x702)
-        - l5 * (u4 * x3 * x61 + x629) - l6 * (x217 - x602 + x603) + u4 * x3 * x362
-        + x2 * x501 - u9 * l6 * x399;
-    let x704 = u3.powi(2i32) * x3 * x675;
+    let x702 = u5 * pr22;
+    let pr59 = l6 * x399;
+    let x703 = rr * pr14 - pr11 * pr18 - d4 * (x58 * pr14 - x702)
+        - l5 * (x61 * pr14 + x629) - l6 * (x217 - x602 + x603) + x362 * pr14 + x2 * x501
+        - u9 * pr59;
+    let x704 = x675 * pr75;
     let x705 = x515 - x704;
     let x706 = x3 * (x111 - x514 + x704) - x2 * (x529 - x531 + x532 + x533 - x700);
-    let x707 = x1 * x3 * x365 + me * x1 * x660 + mf * x1 * x661 - x1 * mg * x662;
+    let pr175 = mf * x661;
+    let pr241 = mg * x662;
+    let x707 = x365 * pr20 + x660 * pr108 + x1 * pr175 - x1 * pr241;
     let x708 = mc * x46;
-    let x709 = me * x337;
-    let x710 = mf * x93;
+    let pr109 = me * x337;
+    let x709 = pr109;
+    let pr174 = mf * x93;
+    let x710 = pr174;
     let x711 = x708 + x709 + x710 + mg * x378;
-    let x712 = x2 * x5 * x7 * x79 + x3 * x6 * x79;
-    let x713 = me * x1 * x712 + d3 * mf * x1 * x15;
+    let x712 = pr5 * pr25 + x3 * pr9;
+    let pr230 = x15 * pr12;
+    let x713 = x712 * pr108 + x1 * pr230;
     let x714 = x26 + x71 - x2 * x332;
     let x715 = x674 + x2 * x345;
-    let x716 = rr * md * x2 + mc * x2 * x51 + mg * x715 - me * x714 - mf * x693;
-    let x717 = u3 * x3 * x46;
+    let pr242 = mg * x715;
+    let pr173 = me * x714;
+    let pr176 = mf * x693;
+    let x716 = x2 * pr39 + x2 * pr44 + pr242 - pr173 - pr176;
+    let x717 = x46 * pr4;
     let x718 = 2.0 * (u5 * x46) + x717;
-    let x719 = u4.powi(2i32) * x46 + x415 + u3 * x3 * x718;
-    let x720 = x412 + u3 * (u3 * x49 + 2.0 * (u4 * x2 * x46) + 2.0 * (u5 * x3 * x49));
-    let x721 = 2.0 * (u4 * u5 * x49) - u3 * x2 * x718;
+    let x719 = u4.powi(2i32) * x46 + x415 + x718 * pr4;
+    let pr98 = u3 * x49;
+    let x720 = x412 + u3 * (pr98 + 2.0 * (x46 * pr11) + 2.0 * (x49 * pr42));
+    let x721 = 2.0 * (u4 * pr161) - x718 * pr6;
     let x722 = x3 * x719 - x2 * x721;
     let x723 = x3 * x68;
-    let x724 = x3 * x93;
+    let pr26 = x3 * x93;
+    let x724 = pr26;
     let x725 = x77 - x452 - x453 - x463 - x464 + x465 - u3 * (x723 + x724);
-    let x726 = x460 + x461 + u4.powi(2i32) * x450 - u3 * x3 * x725;
-    let x727 = u5 * x5 * x6 + u7 * x4 * x7;
-    let x728 = u4 * x2 * x4 * x6 - x3 * x727;
+    let x726 = x460 + x461 + u4.powi(2i32) * x450 - x725 * pr4;
+    let x727 = x6 * pr13 + u7 * pr1;
+    let x728 = pr11 * pr15 - x3 * x727;
     let x729 = u4 * x24;
     let x730 = u5 * (x27 - x28);
     let x731 = d3 * x728;
     let x732 = x438 - x440
         - u3
-            * (l4 * (u4 * x2 * x5 + u5 * x3 * x4) + l3 * x728
-                + u3 * (x28 + x73 - x74 - x89) + x3 * (x427 - x428)
-                - x3 * (x730 + u7 * x4 * x7 * x79) + x731 + x2 * (u4 * x450 + x729));
-    let x733 = u4 * (x76 - x426 - x427 + x428 + x430 - x431) - u3 * x2 * x725;
+            * (l4 * (x5 * pr11 + u5 * pr8) + l3 * x728 + u3 * (x28 + x73 - x74 - x89)
+                + x3 * (x427 - x428) - x3 * (x730 + u7 * pr30) + x731
+                + x2 * (u4 * x450 + x729));
+    let x733 = u4 * (x76 - x426 - x427 + x428 + x430 - x431) - x725 * pr6;
     let x734 = x2 * x733 + x3 * x726;
-    let x735 = u3 * x3 * x93;
-    let x736 = x84 - 2.0 * (u7 * d3 * x5 * x7) + x275 + x464 + x735;
+    let x735 = x93 * pr4;
+    let x736 = x84 - 2.0 * (pr7 * pr166) + x275 + x464 + x735;
     let x737 = u4.powi(2i32) * x93;
-    let x738 = u3 * x3 * x736;
+    let x738 = x736 * pr4;
     let x739 = x483 + x484 + x737 + x738;
+    let pr100 = u3 * x90;
     let x740 = u3
-        * (u3 * x90 + x731 + x3 * (x38 - x273) - x3 * (x39 + x730)
+        * (pr100 + x731 + x3 * (x38 - x273) - x3 * (x39 + x730)
             + x2 * (u4 * x93 + x729));
     let x741 = x475 - x477 - x740;
-    let x742 = u3 * x2 * x736 - u4 * (x38 - 2.0 * x39 - x273 + x431);
+    let x742 = x736 * pr6 - u4 * (x38 - 2.0 * x39 - x273 + x431);
     let x743 = x3 * x739 + x2 * x742;
-    let x744 = x3 * d4 * x61;
+    let x744 = d4 * pr31;
     let x745 = x3 * (x96 - x349);
-    let x746 = x492 - x497 + x498 + x499 - x500 + u3 * (x744 - x745)
-        - u9 * l6 * x35 * x58;
-    let x747 = u4 * (x502 + x506 + x507 + x509 + x510 + x511) + u3 * x2 * x746;
+    let pr49 = l6 * pr3;
+    let x746 = x492 - x497 + x498 + x499 - x500 + u3 * (x744 - x745) - u9 * pr49;
+    let x747 = u4 * (x502 + x506 + x507 + x509 + x510 + x511) + x746 * pr6;
     let x748 = x99 + x344 + x361;
     let x749 = u3
-        * (d4 * x520 - l5 * x517 - l6 * (x3 * x505 - u4 * x2 * x34 * x61) - u3 * x748
-            - x3 * (x509 + x510) - u4 * x2 * x351 - x3 * u9 * l6 * x35 * x61);
+        * (d4 * x520 - l5 * x517 - l6 * (x3 * x505 - pr2 * pr11) - u3 * x748
+            - x3 * (x509 + x510) - x351 * pr11 - pr29 * pr85);
     let x750 = x531 - x532 - x533 + x749;
     let x751 = u4.powi(2i32) * x351;
-    let x752 = u3 * x3 * x746;
+    let x752 = x746 * pr4;
     let x753 = x525 + x526 - x527 + x751 - x752;
     let x754 = x2 * x747 - x3 * x753;
-    let x755 = x708 + x709 + x710 + mg * x351;
-    let x756 = mc * (x55 + x1 * x3 * x49) + mf * (x221 + x1 * x3 * x90)
-        + me * (x387 + x1 * x3 * x367) + mg * (x1 * x3 * x375 + x0 * x378);
-    let x757 = d3 * mf * x7 * x52;
-    let x758 = me * x7 * (x1 * x3 * x4 * x79 + x0 * x5 * x79) + x757;
-    let x759 = x0 * x35 * x58 + x1 * x3 * x35 * x61;
-    let x760 = x65 + x95 + x390 + mg * (x1 * x748 + x0 * x3 * x351);
+    let pr240 = mg * x351;
+    let x755 = x708 + x709 + x710 + pr240;
+    let x756 = mc * (x55 + x49 * pr20) + mf * (x221 + x90 * pr20)
+        + me * (x387 + x367 * pr20) + mg * (x375 * pr20 + x0 * x378);
+    let pr66 = mf * pr7;
+    let x757 = x52 * pr66;
+    let pr28 = x5 * x79;
+    let pr172 = me * x7;
+    let x758 = (x79 * pr198 + x0 * pr28) * pr172 + x757;
+    let x759 = x0 * pr3 + pr0 * pr20;
+    let x760 = x65 + x95 + x390 + mg * (x1 * x748 + x351 * pr19);
     let x761 = x308 - x309;
-    let x762 = x276 + l3 * x761 + u3 * x223 - u5 * x5 * x7 * x79 + d3 * x761;
-    let x763 = x467 + u5.powi(2i32) * x7 * x79;
-    let x764 = u4 * (u4 * x5 * x7 * x79 + 2.0 * x277) + x5 * x763 - u3 * x3 * x762
-        - 2.0 * (u5 * u7 * x4 * x6 * x79);
+    let x762 = x276 + l3 * x761 + u3 * x223 - pr5 * pr13 + d3 * x761;
+    let x763 = x467 + u5.powi(2i32) * pr5;
+    let x764 = u4 * (pr5 * pr35 + 2.0 * x277) + x5 * x763 - x762 * pr4
+        - 2.0 * (pr24 * pr64);
+    let pr71 = x5 * pr5;
     let x765 = u3
-        * (u3 * x4 * x7 * x79 + u4 * x2 * x5 * x7 * x79 + u4 * x3 * x6 * x79 + d3 * x670
-            + l3 * x670 + u5 * x3 * x4 * x7 * x79 + u7 * x10 * x79) + x4 * x763
-        + 2.0 * (u5 * u7 * x5 * x6 * x79);
-    let x766 = u7 * x5 * x6;
+        * (u3 * pr30 + pr11 * pr71 + pr9 * pr14 + d3 * x670 + l3 * x670 + pr30 * pr42
+            + x10 * pr77) + x4 * x763 + 2.0 * (pr13 * pr64);
+    let x766 = u7 * pr33;
     let x767 = x574 + x766;
-    let x768 = x436
-        + u4
-            * (u4 * x6 * x79 + u7 * x5 * x6 * x79 + l3 * x767 + d3 * x767
-                + u5 * x4 * x7 * x79) + u3 * x2 * x762;
+    let x768 = x436 + u4 * (u4 * pr9 + x5 * pr64 + l3 * x767 + d3 * x767 + u5 * pr30)
+        + x762 * pr6;
     let x769 = x3 * x764 - x2 * x768;
     let x770 = x226 + 2.0 * x308 - 2.0 * x309;
     let x771 = d3
         * (x7 * (x5 * (x421 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
-            - 2.0 * (u5 * u7 * x4 * x6));
-    let x772 = u3 * d3 * x3 * x770;
+            - 2.0 * (u7 * pr164));
+    let pr171 = d3 * x770;
+    let x772 = pr4 * pr171;
     let x773 = x771 - x772;
-    let x774 = u5 * x3;
+    let x774 = pr42;
     let x775 = u7 * x10;
     let x776 = d3
-        * (u3 * (x668 + x669 + x4 * x7 * (u3 + x774) + x775) + u5 * (x574 + 2.0 * x766)
-            + u7.powi(2i32) * x4 * x7) + u3 * u4 * d3 * x15;
-    let x777 = d3 * (u4 * (2.0 * x574 + x6 * x487) + u7.powi(2i32) * x6);
-    let x778 = u3 * d3 * x2 * x770;
+        * (u3 * (x668 + x669 + (u3 + x774) * pr1 + x775) + u5 * (x574 + 2.0 * x766)
+            + u7.powi(2i32) * pr1) + u4 * d3 * pr143;
+    let x777 = d3 * (u4 * (2.0 * x574 + x6 * x487) + pr167);
+    let x778 = pr6 * pr171;
     let x779 = x777 + x778;
     let x780 = x3 * x773 - x2 * x779;
-    let x781 = x757 + me * x7 * x52 * x79;
-    let x782 = x659 + x3 * x5 * x6 * x79;
-    let x783 = me * (x0 * x4 * x6 * x79 - x1 * x782)
-        + d3 * mf * (x0 * x4 * x6 - x1 * x10);
+    let pr81 = me * pr5;
+    let x781 = x757 + x52 * pr81;
+    let x782 = x659 + pr9 * pr17;
+    let pr216 = x4 * pr9;
+    let x783 = me * (x0 * pr216 - x1 * x782) + (x0 * pr15 - x1 * x10) * pr12;
     let x784 = x392 - me * (x83 - x0 * x223);
-    let x785 = u3 * x385;
-    let x786 = u5 * l6 * x35 * x58 + l6 * (x641 - 2.0 * x642 - x785);
+    let pr152 = u3 * x385;
+    let x785 = pr152;
+    let x786 = u5 * pr49 + l6 * (x641 - 2.0 * x642 - x785);
     let x787 = u4 * x34;
-    let x788 = u9.powi(2i32) * l6 * x34
-        + u4 * (u5 * l6 * x35 * x61 + l6 * (x637 + 2.0 * x638 + x787)) - u3 * x2 * x786;
+    let x788 = u9.powi(2i32) * pr58 + u4 * (u5 * pr29 + l6 * (x637 + 2.0 * x638 + x787))
+        - x786 * pr6;
     let x789 = u4 * x399;
     let x790 = x3 * x639;
-    let x791 = 2.0 * (u9 * x32 * x34) + u5 * x33 * x35;
-    let x792 = 2.0 * (u9 * x33 * x34) - u5 * x32 * x35;
+    let x791 = 2.0 * (x34 * pr233) + x33 * pr38;
+    let x792 = 2.0 * (x34 * pr234) - x32 * pr38;
     let x793 = u9 * x343;
-    let x794 = u3
-        * (u4 * l6 * x399 + u5 * x3 * l6 * x35 * x61
-            + l6 * (x224 + x789 + x790 + x793 + u3 * x35 * x61)) + u5 * x4 * l6 * x791
-        + u5 * x5 * l6 * x792 + u9.powi(2i32) * l6 * x35 * x61;
-    let x795 = u4 * x35 * x58;
-    let x796 = l6 * (u4 * (2.0 * x322 + x795) + u9.powi(2i32) * x35 * x58)
-        + u3 * x3 * x786 + u5 * x5 * l6 * x791 - u5 * x4 * l6 * x792;
+    let pr73 = u3 * pr0;
+    let pr238 = l6 * x791;
+    let pr239 = l6 * x792;
+    let x794 = u3 * (u4 * pr59 + pr29 * pr42 + l6 * (x224 + x789 + x790 + x793 + pr73))
+        + pr24 * pr238 + pr13 * pr239 + u9.powi(2i32) * pr29;
+    let x795 = u4 * pr3;
+    let x796 = l6 * (u4 * (2.0 * x322 + x795) + u9.powi(2i32) * pr3) + x786 * pr4
+        + pr13 * pr238 - pr24 * pr239;
     let x797 = x2 * x788 - x3 * x796;
-    let x798 = x0 * l6 * x35 * x58 + x1 * x3 * l6 * x35 * x61;
-    let x799 = x1 * x343 - x0 * x34 * x61;
-    let x800 = x0 * x3 * x365 + me * x0 * x660 + mf * x0 * x661 - x0 * mg * x662;
-    let x801 = me * x0 * x712 + d3 * mf * x0 * x15;
-    let x802 = x64 + x94 + x379 + mg * (x0 * x748 - x1 * x3 * x351);
-    let x803 = mc * (x54 - x0 * x3 * x49) + mf * (x225 - x0 * x3 * x90)
-        + me * (x338 - x0 * x3 * x367) - mg * (x0 * x3 * x375 - x1 * x378);
-    let x804 = d3 * mf * x7 * x53;
-    let x805 = me * x7 * (x1 * x5 * x79 - x0 * x3 * x4 * x79) + x804;
-    let x806 = x1 * x35 * x58 - x0 * x3 * x35 * x61;
+    let x798 = x0 * pr49 + pr20 * pr29;
+    let x799 = x1 * x343 - x0 * pr2;
+    let x800 = x365 * pr19 + x660 * pr107 + x0 * pr175 - x0 * pr241;
+    let x801 = x712 * pr107 + x0 * pr230;
+    let x802 = x64 + x94 + x379 + mg * (x0 * x748 - x351 * pr20);
+    let x803 = mc * (x54 - x49 * pr19) + mf * (x225 - x90 * pr19)
+        + me * (x338 - x367 * pr19) - mg * (x375 * pr19 - x1 * x378);
+    let x804 = x53 * pr66;
+    let x805 = (x1 * pr28 - x79 * pr193) * pr172 + x804;
+    let x806 = x1 * pr3 - pr0 * pr19;
     let x807 = x382 + me * (x82 + x1 * x223);
-    let x808 = x804 + me * x7 * x53 * x79;
-    let x809 = me * (x1 * x4 * x6 * x79 + x0 * x782)
-        + d3 * mf * (x1 * x4 * x6 + x0 * x10);
-    let x810 = x1 * l6 * x35 * x58 - x0 * x3 * l6 * x35 * x61;
-    let x811 = x0 * x343 + x1 * x34 * x61;
+    let x808 = x804 + x53 * pr81;
+    let x809 = me * (x1 * pr216 + x0 * x782) + (x1 * pr15 + x0 * x10) * pr12;
+    let x810 = x1 * pr49 - pr19 * pr29;
+    let x811 = x0 * x343 + x1 * pr2;
     let x812 = x46 * x419;
     let x813 = x46 * (x418 + x679);
     let x814 = x337 * x686;
@@ -3789,134 +4111,164 @@ pub fn dynamics_jacobian(
     let x818 = x351 * x516;
     let x819 = x2 * x126;
     let x820 = u3 - x3 * x119 - x819;
-    let x821 = x2 * x5 * x122;
+    let x821 = x122 * pr25;
     let x822 = x821 - x4 * x820;
-    let x823 = x2 * x4 * x122;
+    let x823 = x122 * pr16;
     let x824 = x5 * x820 + x823;
-    let x825 = x2 * x118;
-    let x826 = u3 * (x2 * x134 - ic22 * (x825 - x3 * x4 * x119));
+    let pr202 = x2 * x118;
+    let x825 = pr202;
+    let x826 = u3 * (x2 * x134 - ic22 * (x825 - x119 * pr8));
     let x827 = u3 * ic11 * x822;
-    let x828 = u3 * ic31 * x824;
-    let x829 = u3 * x3 * x119 * x265;
+    let pr141 = u3 * ic31;
+    let x828 = x824 * pr141;
+    let pr254 = x119 * pr4;
+    let x829 = x265 * pr254;
     let x830 = ic22 * x122;
     let x831 = x4 * x131;
     let x832 = x5 * x134;
     let x833 = x830 + x831 + x832;
-    let x834 = u3 * x3 * x118 * x263;
-    let x835 = u3 * x3 * x117 * x265;
-    let x836 = x2 * x117;
+    let x834 = x118 * x263 * pr4;
+    let x835 = x117 * x265 * pr4;
+    let pr201 = x2 * x117;
+    let x836 = pr201;
     let x837 = u3 - x3 * x144 - x819;
-    let x838 = x825 - x3 * x4 * x144;
+    let x838 = x825 - x144 * pr8;
     let x839 = u3 * (id11 * x838 - id22 * x838);
-    let x840 = u3 * id11 * (x821 - x4 * x837);
-    let x841 = x836 - x3 * x5 * x144;
+    let pr142 = u3 * id11;
+    let x840 = (x821 - x4 * x837) * pr142;
+    let x841 = x836 - x144 * pr17;
     let x842 = x6 * x10;
     let x843 = x7 * x14;
     let x844 = x20 - x842 + x843;
     let x845 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
     let x846 = x842 - x843;
-    let x847 = x5 * x846 + x3 * x4.powi(2i32);
+    let pr69 = x3 * x4.powi(2i32);
+    let x847 = x5 * x846 + pr69;
     let x848 = x160 + x161 + x162 - x774 - x845;
-    let x849 = u3 * x4 * x10 * x844;
-    let x850 = u4 * (u3 * x7 * x847 - u3 * x5 * x6 * x319);
-    let x851 = u3 * (x445 + x447 - x481 + x4 * x6 * x848 - x11 * x558 - x849) + x850;
-    let x852 = u3 * x3 * x4 * x844;
-    let x853 = u3 * u4 * x4 * x319;
+    let pr259 = x844 * pr21;
+    let x849 = x10 * pr259;
+    let pr154 = u3 * x847;
+    let pr147 = u3 * x319;
+    let x850 = u4 * (x7 * pr154 - pr33 * pr147);
+    let x851 = u3 * (x445 + x447 - x481 + x848 * pr15 - x11 * x558 - x849) + x850;
+    let pr215 = x4 * x844;
+    let x852 = pr4 * pr215;
+    let pr256 = x319 * pr21;
+    let x853 = u4 * pr256;
     let x854 = u3 * u5 * x846;
     let x855 = u3 * (x4 * (x2 * x567 - x852) - x5 * (x160 + x161 + x162 + x774 - x845))
         - x853 + x854;
     let x856 = x14 * x154;
-    let x857 = u3 * (x14 * x178 - ie22 * (x856 - x3 * x4 * x153));
+    let x857 = u3 * (x14 * x178 - ie22 * (x856 - x153 * pr8));
     let x858 = ie11 * x851;
     let x859 = ie31 * x855;
-    let x860 = u3 * x153 * x232;
-    let x861 = u3 * x4 * x14 * x844;
-    let x862 = u4 * (u3 * x5 * x7 * x319 + u3 * x6 * x847);
-    let x863 = u3 * (x3 * x4 * x174 + x10 * x178);
+    let pr146 = u3 * x153;
+    let x860 = x232 * pr146;
+    let x861 = x14 * pr259;
+    let x862 = u4 * (pr70 * pr147 + x6 * pr154);
+    let x863 = u3 * (x174 * pr8 + x10 * x178);
     let x864 = ie22
-        * (u3 * (x668 + x669 - x775 + x4 * x7 * x848 + x15 * x558 + x861) - x862);
+        * (u3 * (x668 + x669 - x775 + x848 * pr1 + x15 * x558 + x861) - x862);
     let x865 = u3 * x154 * x229;
     let x866 = u3 * x152 * x232;
     let x867 = ie22 * (x249 + x250);
     let x868 = x14 * x174;
     let x869 = ie31 * x851;
     let x870 = ie33 * x855;
-    let x871 = u3 * x153 * x229;
+    let x871 = x229 * pr146;
     let x872 = x160 + x162 + x201 - x774 - x845;
-    let x873 = x856 - x3 * x4 * x198;
+    let x873 = x856 - x198 * pr8;
     let x874 = u3 * (if11 * x873 - if22 * x873);
     let x875 = if11
-        * (x850 + u3 * (x445 + x447 - x481 - x849 + x4 * x6 * x872 - x11 * x585));
-    let x876 = u3 * (x668 + x669 - x775 + x861 + x4 * x7 * x872 + x15 * x585);
+        * (x850 + u3 * (x445 + x447 - x481 - x849 + x872 * pr15 - x11 * x585));
+    let x876 = u3 * (x668 + x669 - x775 + x861 + x872 * pr1 + x15 * x585);
     let x877 = x862 - x876;
     let x878 = if11 * x258;
     let x879 = if22 * x258;
     let x880 = if11
         * (x853 - x854
             + u3 * (x4 * (x852 - x2 * x598) + x5 * (x160 + x162 + x201 + x774 - x845)));
-    let x881 = x2 * x61 * x214 + x399 * x605 + x397 * x606
+    let x881 = x214 * pr22 + x399 * x605 + x397 * x606
         - u3 * (x385.powi(2i32) + x3.powi(2i32) * x61.powi(2i32) + x343.powi(2i32));
-    let x882 = x3 * x58 * x61 + x35 * x61 * x385 - x34 * x61 * x343;
-    let x883 = x3 * x61.powi(2i32) - x35 * x58 * x385 + x34 * x58 * x343;
+    let pr257 = x385 * pr0;
+    let x882 = x58 * pr31 + pr257 - x343 * pr2;
+    let pr87 = x3 * x61.powi(2i32);
+    let x883 = pr87 - x385 * pr3 + x343 * pr10;
     let x884 = x34 * x385;
     let x885 = x35 * x343;
     let x886 = x884 + x885;
     let x887 = x35 * x385 - x34 * x343;
-    let x888 = x3 * x33 * x61 - x32 * x887;
-    let x889 = x33 * x887 + x3 * x32 * x61;
+    let x888 = x33 * pr31 - x32 * x887;
+    let x889 = x33 * x887 + x32 * pr31;
     let x890 = u9 * x385;
-    let x891 = u3 * x33 * x888 + u3 * x32 * x889;
+    let pr145 = u3 * x33;
+    let pr144 = u3 * x32;
+    let x891 = x888 * pr145 + x889 * pr144;
+    let pr155 = u3 * x883;
+    let pr156 = u3 * x886;
     let x892 = u3
-        * (x107 + x518 - x519 - x890 - u3 * x343 * x882 + x34 * x61 * x881 - x397 * x610)
-        + u4 * (u3 * x35 * x883 - u3 * x34 * x58 * x886) - u5 * x34 * x891;
-    let x893 = u3 * (x2 * x628 - x58 * x881 - x3 * (x493 + u3 * x61 * x882))
-        + u5 * (u3 * x32 * x888 - u3 * x33 * x889) - u3 * u4 * x61 * x886;
-    let x894 = x3 * ig31 * x61 + ig33 * x343;
+        * (x107 + x518 - x519 - x890 - u3 * x343 * x882 + x881 * pr2 - x397 * x610)
+        + u4 * (x35 * pr155 - pr10 * pr156) - x891 * pr63;
+    let pr99 = u3 * x61;
+    let x893 = u3 * (x2 * x628 - x58 * x881 - x3 * (x493 + x882 * pr99))
+        + u5 * (x888 * pr144 - x889 * pr145) - u4 * x886 * pr99;
+    let x894 = ig31 * pr31 + ig33 * x343;
     let x895 = ig31 * x892;
     let x896 = ig11 * x893;
-    let x897 = u3 * x605 * x894;
+    let pr153 = u3 * x605;
+    let x897 = x894 * pr153;
     let x898 = u3 * (x385 * x635 + ig22 * (x343 * x605 + x385 * x606));
     let x899 = x895 + x896 + x897 - x898;
     let x900 = ig31 * x343;
     let x901 = x233 + x900;
-    let x902 = u3 * (x343 * x648 - x3 * x61 * x635)
+    let x902 = u3 * (x343 * x648 - x635 * pr31)
         + ig22
-            * (u3
-                * (x224 + x789 + x790 - x793 + x399 * x610 + u3 * x385 * x882
-                    + x35 * x61 * x881) - u4 * (u3 * x35 * x58 * x886 + u3 * x34 * x883)
-                - u5 * x35 * x891) - u3 * x214 * x894 - u3 * x606 * x901;
-    let x903 = u3 * (x385 * x648 - ig22 * (x214 * x385 - x3 * x61 * x605)) + ig33 * x892
-        + ig31 * x893 - u3 * x605 * x901;
+            * (u3 * (x224 + x789 + x790 - x793 + x399 * x610 + x882 * pr152 + x881 * pr0)
+                - u4 * (pr3 * pr156 + x34 * pr155) - x891 * pr38) - u3 * x214 * x894
+        - u3 * x606 * x901;
+    let x903 = u3 * (x385 * x648 - ig22 * (x214 * x385 - x605 * pr31)) + ig33 * x892
+        + ig31 * x893 - x901 * pr153;
     let x904 = x230 - x231 + x3 * x265;
     let x905 = ie22 * x14 + if22 * x14;
-    let x906 = mc * x3 * x46 * x51
+    let pr50 = x3 * x46;
+    let pr27 = x3 * x337;
+    let pr68 = x2 * x337;
+    let pr67 = x2 * x93;
+    let pr32 = x3 * x351;
+    let pr46 = x2 * x351;
+    let x906 = pr44 * pr50
         + x4 * (x3 * x263 + if11 * (x20 - x842) + x7 * x905 - x6 * x229)
-        + me * (x3 * x337 * x354 + x2 * x7 * x79 * x337)
-        + mf * (x3 * x93 * x358 + d3 * x2 * x7 * x93)
-        + mg * (x3 * x351 * x362 - x2 * l6 * x35 * x351) + x58 * x901
-        + ig22 * x35 * x61 * x385 - x34 * x61 * x894 - x5 * x904;
+        + me * (x354 * pr27 + pr5 * pr68) + mf * (x358 * pr26 + pr7 * pr67)
+        + mg * (x362 * pr32 - pr18 * pr46) + x58 * x901 + ig22 * pr257 - x894 * pr2
+        - x5 * x904;
+    let pr133 = ig22 * x34;
     let x907 = x2 * (ic22 + id22) + x6 * x905 + x7 * (x227 - x228 + if11 * x10)
-        + mc * (x2 * x46.powi(2i32) - x2 * x49 * x51)
+        + mc * (x2 * x46.powi(2i32) - x51 * pr117)
         + me * (x2 * x337.powi(2i32) + x367 * x714)
-        + mf * (x2 * x93.powi(2i32) + x90 * x693) + ig22 * x34 * x385 + x35 * x894
-        - mg * (x375 * x715 - x2 * x351 * x378);
-    let x908 = x3 * x6 * x93;
-    let x909 = x230
-        - me * (x3 * x6 * x79 * x337 + x7 * (x2 * x5 * x79 * x337 + x4 * x79 * x714))
-        - d3 * mf * (x908 + x7 * (x2 * x5 * x93 + x4 * x693)) - x3 * x4 * x402;
-    let x910 = x233 + x900
-        - l6 * mg * (x2 * x35 * x58 * x351 + x3 * x34 * x351 - x35 * x61 * x715);
+        + mf * (x2 * x93.powi(2i32) + x90 * x693) + x385 * pr133 + x35 * x894
+        - mg * (x375 * x715 - x378 * pr46);
+    let x908 = x6 * pr26;
+    let pr138 = x79 * x337;
+    let pr36 = x4 * x79;
+    let x909 = x230 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x714 * pr36))
+        - (x908 + x7 * (x93 * pr25 + x4 * x693)) * pr12 - x402 * pr8;
+    let pr23 = l6 * mg;
+    let x910 = x233 + x900 - (pr3 * pr46 + x34 * pr32 - x715 * pr0) * pr23;
     let x911 = x14.powi(2i32) * ir0;
-    let x912 = x14.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32);
+    let pr229 = x14.powi(2i32) * x15.powi(2i32);
+    let x912 = pr229 * ir0.powi(3i32);
     let x913 = x14 * ir0;
-    let x914 = x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let pr127 = x14 * x15.powi(2i32);
+    let x914 = pr127 * ir0.powi(3i32);
     let x915 = x913 + x914;
-    let x916 = u3 * ic31 * x822 - u3 * ic33 * x824 + u3 * x3 * x119 * x263
-        - u3 * (x2 * x131 + ic22 * (x836 - x3 * x5 * x119))
-        - u3 * (id22 * x841 - id11 * x841) - u3 * id11 * (x823 + x5 * x837)
+    let x916 = x822 * pr141 - u3 * ic33 * x824 + x263 * pr254
+        - u3 * (x2 * x131 + ic22 * (x836 - x119 * pr17))
+        - u3 * (id22 * x841 - id11 * x841) - (x823 + x5 * x837) * pr142
         + u3 * (x867 - x868) + x869 - x870 - x871 - u3 * (x878 - x879) + x880;
-    let x917 = id22 * x122;
-    let x918 = x917 + 2.0 * (u4 * rr.powi(2i32) * md);
+    let x917 = pr181;
+    let pr79 = rr.powi(2i32) * md;
+    let pr159 = u4 * pr79;
+    let x918 = x917 + 2.0 * pr159;
     let x919 = x49 * x413;
     let x920 = x46 * x719;
     let x921 = x367 * x441;
@@ -3931,33 +4283,35 @@ pub fn dynamics_jacobian(
     let x930 = x5 * x928 - x929;
     let x931 = x4 * x928;
     let x932 = x3 * (x155 + x931);
-    let x933 = x6 * x10 * x118;
-    let x934 = x7 * x14 * x118;
+    let pr47 = x6 * x118;
+    let x933 = x10 * pr47;
+    let pr51 = x7 * x118;
+    let x934 = x14 * pr51;
     let x935 = x5 * x927;
-    let x936 = x128 - u3 * x5 * x159
+    let pr97 = u3 * x5;
+    let x936 = x128 - x159 * pr97
         + x4 * (u3 * (x932 - x933 + x934 - x3 * x558) + u4 * x569);
     let x937 = x442 + x931 + x935;
-    let x938 = u7 * x7 * x118;
-    let x939 = u3 * (x243 + x926 - x10 * x930) + u4 * x7 * x937 - x938 - x6 * x936;
+    let x938 = u7 * pr51;
+    let x939 = u3 * (x243 + x926 - x10 * x930) + x937 * pr76 - x938 - x6 * x936;
     let x940 = x127
         - u3 * (x4 * x568 + x5 * (x932 - x933 + x934) - x3 * (x4 * x930 + x5 * x567))
-        - u4 * x5 * x569;
-    let x941 = ie33 * x117 + ie31 * x6 * x118;
-    let x942 = x7 * x118 * x154;
+        - x569 * pr35;
+    let x941 = ie33 * x117 + ie31 * pr47;
+    let x942 = x154 * pr51;
     let x943 = ie11 * x939;
-    let x944 = x7 * x118 * x178;
+    let x944 = x178 * pr51;
     let x945 = x153 * x941;
     let x946 = ie31 * x940;
     let x947 = ie22 * (x942 - x117 * x153);
     let x948 = x2 * x761;
-    let x949 = u7 * x6 * x118;
-    let x950 = ie31 * x117 + ie11 * x6 * x118;
-    let x951 = ie22
-        * (u3 * (x244 - x948 + x14 * x930) + x949 - u4 * x6 * x937 - x7 * x936);
+    let x949 = u7 * pr47;
+    let x950 = ie31 * x117 + ie11 * pr47;
+    let x951 = ie22 * (u3 * (x244 - x948 + x14 * x930) + x949 - x937 * pr62 - x7 * x936);
     let x952 = x154 * x950;
-    let x953 = x6 * x118 * x178;
+    let x953 = x178 * pr47;
     let x954 = x152 * x941;
-    let x955 = x7 * x118 * x152;
+    let x955 = x152 * pr51;
     let x956 = ie31 * x939;
     let x957 = x153 * x950;
     let x958 = ie33 * x940;
@@ -3965,38 +4319,37 @@ pub fn dynamics_jacobian(
     let x960 = x929 - x5 * x959;
     let x961 = x4 * x959;
     let x962 = x3 * (x155 + x961);
-    let x963 = x128 - u3 * x5 * x200
+    let x963 = x128 - x200 * pr97
         - x4 * (u3 * (x933 - x934 - x962 + x3 * x585) - u4 * x600);
     let x964 = x442 + x935 + x961;
     let x965 = x117 * x198;
     let x966 = if11
-        * (x938 - x942 - u3 * (x243 + x926 + x10 * x960) - u4 * x7 * x964 + x6 * x963
+        * (x938 - x942 - u3 * (x243 + x926 + x10 * x960) - x964 * pr76 + x6 * x963
             + x965);
     let x967 = if22 * (x942 - x965);
-    let x968 = x949 + u3 * (x244 - x948 - x14 * x960) - u4 * x6 * x964 - x7 * x963;
+    let x968 = x949 + u3 * (x244 - x948 - x14 * x960) - x964 * pr62 - x7 * x963;
     let x969 = u3
         * (x3 * (x4 * x960 - x5 * x598) + x4 * x599 - x5 * (x933 - x934 - x962));
-    let x970 = u4 * x5 * x600;
-    let x971 = x6 * x118 * x198;
-    let x972 = u3 * x2 * x35 * x61;
+    let x970 = x600 * pr35;
+    let x971 = x198 * pr47;
+    let x972 = pr0 * pr6;
     let x973 = x795 + x972;
-    let x974 = u4 * x34 * x58;
-    let x975 = x974 + u3 * x2 * x34 * x61;
+    let x974 = u4 * pr10;
+    let x975 = x974 + pr2 * pr6;
     let x976 = x3 * (x215 + x248 + x608 - x609);
     let x977 = x385 * x973;
     let x978 = x343 * x975;
-    let x979 = x216 - x58 * x247 + x611 - x612 - x35 * x61 * x973 - x34 * x61 * x975;
-    let x980 = x215 + x248 + x608 - x609 - x35 * x58 * x973 - x34 * x58 * x975;
+    let x979 = x216 - x58 * x247 + x611 - x612 - x973 * pr0 - x975 * pr2;
+    let x980 = x215 + x248 + x608 - x609 - x973 * pr3 - x975 * pr10;
     let x981 = x34 * x973 - x35 * x975;
     let x982 = x35 * x973 + x34 * x975;
     let x983 = x33 * x247 - x32 * x982;
     let x984 = x32 * x247 + x33 * x982;
     let x985 = x976 + x977 - x978 - x3 * x610;
     let x986 = x33 * x983 + x32 * x984;
-    let x987 = u3
-        * (x2 * x505 + u4 * x3 * x34 * x61 + x343 * x979 - x34 * x58 * x607
-            - x34 * x61 * x985) - u9 * x973 - u5 * x34 * x986
-        - u4 * (x494 - x495 - x35 * x980 + x34 * x61 * x614 + x34 * x58 * x981);
+    let x987 = u3 * (x2 * x505 + pr2 * pr14 + x343 * x979 - x607 * pr10 - x985 * pr2)
+        - u9 * x973 - x986 * pr63
+        - u4 * (x494 - x495 - x35 * x980 + x614 * pr2 + x981 * pr10);
     let x988 = u4 * (x493 + x58 * x614 - x61 * x981) + u5 * (x32 * x983 - x33 * x984)
         + u3
             * (x702 - x3 * (x211 - x61 * x979 + x58 * x610) + x58 * (x976 + x977 - x978)
@@ -4010,53 +4363,51 @@ pub fn dynamics_jacobian(
     let x995 = x990 + x991 + x992 - x993 - x994;
     let x996 = ig11 * x247 - ig31 * x975;
     let x997 = ig22
-        * (u3
-            * (x2 * (x641 - x642) + u4 * x3 * x35 * x61 - x385 * x979 - x35 * x58 * x607
-                - x35 * x61 * x985) + u9 * x975 - u5 * x35 * x986
-            - u4 * (x637 + x638 + x34 * x980 + x35 * x61 * x614 + x35 * x58 * x981))
-        - x247 * x635 - x214 * x989 - x648 * x975 - x606 * x996;
+        * (u3 * (x2 * (x641 - x642) + pr0 * pr14 - x385 * x979 - x607 * pr3 - x985 * pr0)
+            + u9 * x975 - x986 * pr38
+            - u4 * (x637 + x638 + x34 * x980 + x614 * pr0 + x981 * pr3)) - x247 * x635
+        - x214 * x989 - x648 * x975 - x606 * x996;
     let x998 = ig22 * (x247 * x605 - x214 * x973) + ig33 * x987 - x605 * x996
         + ig31 * x988 + x648 * x973;
     let x999 = x2 * x143;
     let x1000 = x2 * x140;
     let x1001 = x2 * x197;
-    let x1002 = x401 + x4 * (x189 + x190 - x395 - x1000 - x2 * x6 * x194)
-        + me * (x2 * (x337.powi(2i32) + x354 * x367) - x3 * x7 * x79 * x367)
-        + mf * (x2 * (x93.powi(2i32) + x90 * x358) - d3 * x3 * x7 * x90)
-        + mg * (x2 * (x351.powi(2i32) + x362 * x748) + x3 * l6 * x35 * x748)
-        - x2 * x58 * x403 + ig22 * x35 * x58 * x399 + x34 * x58 * x400
-        + x2 * x34 * x61 * x405
+    let pr200 = x2 * x58;
+    let pr94 = ig22 * x399;
+    let pr206 = x2 * x405;
+    let pr243 = ig22 * x35.powi(2i32);
+    let x1002 = x401 + x4 * (x189 + x190 - x395 - x1000 - x194 * pr57)
+        + me * (x2 * (x337.powi(2i32) + x354 * x367) - x367 * pr121)
+        + mf * (x2 * (x93.powi(2i32) + x90 * x358) - x90 * pr122)
+        + mg * (x2 * (x351.powi(2i32) + x362 * x748) + x748 * pr211) - x403 * pr200
+        + pr3 * pr94 + x400 * pr10 + pr2 * pr206
         - x5 * (x396 - x7 * (x188 + x210) + x999 + x1001 + x6 * (x185 + x186 + x209))
         - x2
-            * (if11 * x5.powi(2i32) + ig22 * x35.powi(2i32) * x61.powi(2i32)
+            * (if11 * x5.powi(2i32) + x61.powi(2i32) * pr243
                 - mc * (x46.powi(2i32) + x49 * x51)
                 + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x320 - 1.0)));
-    let x1003 = x2 * (ig22 * x34 * x35 * x61 + x4 * x6 * x7 * x406)
-        + mc * (x3 * x46 * x49 + x3 * x46 * x51) + me * (x3 * x337 * x367 + x334 * x337)
-        + mf * (x3 * x90 * x93 + x93 * x341) - x2 * x7 * x194 + x2 * x35 * x405
-        + mg * (x348 * x378 - x3 * x351 * x375 + x3 * (x351 * x375 + x378 * x748));
+    let x1003 = x2 * (pr0 * pr133 + x6 * x406 * pr1) + mc * (x49 * pr50 + x51 * pr50)
+        + me * (x367 * pr27 + x334 * x337) + mf * (x90 * pr26 + x93 * x341) - x194 * pr45
+        + x405 * pr116
+        + mg * (x348 * x378 - x375 * pr32 + x3 * (x351 * x375 + x378 * x748));
     let x1004 = x4 * x93;
     let x1005 = x5 * x90;
     let x1006 = x5 * x341;
     let x1007 = x2 * (x195 + x5 * x402)
         - me
-            * (x7
-                * (x3 * x4 * x79 * x337 - x5 * x79 * x334
-                    - x3 * (x4 * x79 * x337 + x5 * x79 * x367)) + x2 * x6 * x79 * x367)
-        - d3 * mf
-            * (x7 * (x3 * x4 * x93 - x1006 - x3 * (x1004 + x1005)) + x2 * x6 * x90);
-    let x1008 = x35 * x61 * x351;
+            * (x7 * (pr8 * pr138 - x334 * pr28 - x3 * (x337 * pr36 + x367 * pr28))
+                + x367 * pr119)
+        - (x7 * (x93 * pr8 - x1006 - x3 * (x1004 + x1005)) + x90 * pr57) * pr12;
+    let x1008 = x351 * pr0;
     let x1009 = x2 * x403
-        - l6 * mg
-            * (x3 * (x35 * x58 * x748 + x1008) + x35 * x58 * x348 - x3 * x35 * x61 * x351
-                - x2 * x34 * x748);
+        - (x3 * (x748 * pr3 + x1008) + x348 * pr3 - pr0 * pr32 - x748 * pr115) * pr23;
     let x1010 = x3 * x87;
     let x1011 = x15.powi(2i32) * ir0.powi(3i32);
     let x1012 = x17 + x1011;
     let x1013 = if22 * (u8d + x171 + x593 + x595 - x596);
     let x1014 = x136 - x119 * x238 + x546 + 2.0 * x547
         + x6 * (x179 - x180 - x207 - x571 - x572 - x591) - ic33 * x543
-        - ie22 * (x955 - x6 * x118 * x153) - x956 + x7 * x118 * x174 - x957 - x958
+        - ie22 * (x955 - x153 * pr47) - x956 + x174 * pr51 - x957 - x958
         - if11 * (x127 - x955 - x969 - x970 + x971) - if22 * (x955 - x971)
         - x7 * (x181 - x182 + x580 + x1013);
     let x1015 = x337 * x764;
@@ -4066,47 +4417,48 @@ pub fn dynamics_jacobian(
     let x1019 = ie22 * (x153.powi(2i32) - x1018);
     let x1020 = ie31 * x579;
     let x1021 = 2.0 * u7 + x114 + x116;
+    let pr125 = x6 * x7;
+    let pr225 = x7 * pr33;
+    let pr168 = u8 * pr15;
     let x1022 = if11
-        * (x171 + u4 * (x5 * (x7 * x600 + u8 * x6 * x7) - u8 * x5 * x6 * x7 - x6 * x590)
-            + u3
-                * (x576 - x577 + x594 + x4 * (x7 * x200 - x6 * x259)
-                    - u8 * x4 * x6 * x10) - u5 * x7 * x1021 - x152 * x154);
+        * (x171 + u4 * (x5 * (x7 * x600 + u8 * pr125) - u8 * pr225 - x6 * x590)
+            + u3 * (x576 - x577 + x594 + x4 * (x7 * x200 - x6 * x259) - x10 * pr168)
+            - x1021 * pr160 - x152 * x154);
     let x1023 = u4
         * (x5 * (u8 * x7.powi(2i32) - x6 * x600) + u8 * x5 * x6.powi(2i32) - x7 * x590);
-    let x1024 = u3
-        * (x554 - x555 + x589 + u8 * x4 * x6 * x14 - x4 * (x6 * x200 + x7 * x259));
-    let x1025 = u5 * x6 * x1021;
+    let x1024 = u3 * (x554 - x555 + x589 + x14 * pr168 - x4 * (x6 * x200 + x7 * x259));
+    let x1025 = x1021 * pr103;
     let x1026 = x170 - x1023 - x1024 - x1025;
     let x1027 = x153 * x198;
     let x1028 = if22 * (x1018 - x1027);
+    let pr221 = x6 * pr69;
     let x1029 = if11
-        * (x1018 - u3 * (x5 * x259 - u8 * x3 * x4.powi(2i32) * x6) - u4 * u8 * x4 * x7
-            + u5 * u8 * x6 - x1027);
-    let x1030 = x6 * x79 * x337;
-    let x1031 = x4 * x7.powi(2i32) * x79.powi(2i32);
+        * (x1018 - u3 * (x5 * x259 - u8 * pr221) - u8 * pr158 + u8 * pr103 - x1027);
+    let x1030 = x337 * pr9;
+    let pr213 = x4 * x7.powi(2i32);
+    let x1031 = x79.powi(2i32) * pr213;
     let x1032 = x188 + x210 - ie11 * x15 - if11 * x15;
     let x1033 = x185 + x186 + x209 - ie22 * x11 - if22 * x11;
-    let x1034 = ie31 * x5 * x15 - x4 * (x6 * x1032 + x7 * x1033)
-        - me
-            * (x2 * (x4 * x7 * x79 * x354 + x5 * x7 * x79 * x337) + x3 * (x1030 - x1031))
-        - d3 * mf * (x908 - x7 * (d3 * x3 * x4 * x7 - x2 * (x407 + x4 * x358)));
+    let x1034 = x15 * pr113 - x4 * (x6 * x1032 + x7 * x1033)
+        - me * (x2 * (x354 * pr30 + x337 * pr71) + x3 * (x1030 - x1031))
+        - (x908 - x7 * (d3 * x3 * pr1 - x2 * (x407 + x4 * x358))) * pr12;
     let x1035 = 2.0 * x23 + 2.0 * x92;
-    let x1036 = x7 * x1032
-        + me * (x223 * x367 + x5 * x7 * x79 * x334 + 2.0 * (x3 * x4 * x7 * x79 * x337))
-        + d3 * mf * (x7 * (x1006 + x3 * x4 * x1035) + x14 * x90) - x6 * x1033;
+    let x1036 = x7 * x1032 + me * (x223 * x367 + x334 * pr71 + 2.0 * (pr27 * pr30))
+        + (x7 * (x1006 + x1035 * pr8) + x14 * x90) * pr12 - x6 * x1033;
+    let pr207 = x2 * pr1;
+    let pr219 = x6 * x93;
     let x1037 = ie31 * x15
         + me
-            * (x6
-                * (x4 * x79 * x334 - x3 * x5 * x79 * x337
-                    - x2 * x4 * x7 * x79.powi(2i32))
-                + x7
-                    * (x4 * x79 * x223 - x2 * x79 * x337
-                        + x3 * x4 * x5 * x7 * x79.powi(2i32)))
-        - d3 * mf * (x2 * x7 * x93 + x3 * x5 * x6 * x93 - x4 * x6 * x341);
-    let x1038 = x11 * x14 * ir0;
-    let x1039 = x11 * x14 * x15.powi(2i32) * ir0.powi(3i32);
+            * (x6 * (x334 * pr36 - pr17 * pr138 - x79.powi(2i32) * pr207)
+                + x7 * (x223 * pr36 - x79 * pr68 + x79.powi(2i32) * pr1 * pr17))
+        - (x93 * pr45 + pr17 * pr219 - x341 * pr15) * pr12;
+    let pr72 = x11 * x14;
+    let x1038 = pr72 * ir0;
+    let pr232 = x15.powi(2i32) * pr72;
+    let x1039 = pr232 * ir0.powi(3i32);
     let x1040 = x11 * ir0;
-    let x1041 = x11 * x15.powi(2i32) * ir0.powi(3i32);
+    let pr227 = x11 * x15.powi(2i32);
+    let x1041 = pr227 * ir0.powi(3i32);
     let x1042 = x1040 + x1041;
     let x1043 = x29 - rf * (x666 - x7 * x1042);
     let x1044 = x255 - x256 - x1019 - x1020 + x1028 - x1029;
@@ -4116,38 +4468,38 @@ pub fn dynamics_jacobian(
     let x1048 = x606 * x635;
     let x1049 = x1045 + x1046 + x1047 + x1048;
     let x1050 = ig22 * x626;
-    let x1051 = ig33 * x214 * x605;
-    let x1052 = ig31 * x605 * x606;
+    let pr244 = ig33 * x214;
+    let x1051 = x605 * pr244;
+    let x1052 = x605 * pr245;
     let x1053 = x218 - x647 - ig22 * x214;
     let x1054 = x34 * x351;
     let x1055 = l6 * x35.powi(2i32) * x61;
-    let x1056 = ig22 * (x35 * x61 * x397 - x34 * x61 * x399)
-        + l6 * mg * (x2 * (x35 * x58 * x351 + x35 * x61 * x362) + x3 * (x1054 + x1055))
-        - ig31 * x58 * x399 + x35 * x61 * x400 + ig33 * x34 * x61 * x399;
-    let x1057 = l6 * x35 * x61 * x378;
+    let pr135 = ig33 * x399;
+    let x1056 = ig22 * (x397 * pr0 - x399 * pr2)
+        + (x2 * (x351 * pr3 + x362 * pr0) + x3 * (x1054 + x1055)) * pr23 - x399 * pr136
+        + x400 * pr0 + pr2 * pr135;
+    let x1057 = x378 * pr29;
     let x1058 = x35 * x399;
     let x1059 = x34 * x397;
-    let x1060 = x34 * x400 - ig33 * x35 * x399
-        - mg
-            * (x3 * (x1057 + l6 * x35 * x61 * x351) + l6 * x375 * x385
-                + l6 * x35 * x58 * x348) + ig22 * (x1058 + x1059);
-    let x1061 = ig31 * x399
-        - l6 * mg * (x2 * x35 * x351 + x3 * x34 * x58 * x351 - x34 * x61 * x348);
-    let x1062 = l6 * u2d * x386;
-    let x1063 = l6 * u1d * x394;
+    let x1060 = x34 * x400 - x35 * pr135
+        - mg * (x3 * (x1057 + x351 * pr29) + x375 * pr130 + x348 * pr49)
+        + ig22 * (x1058 + x1059);
+    let x1061 = ig31 * x399 - (x35 * pr46 + pr10 * pr32 - x348 * pr2) * pr23;
+    let pr129 = l6 * u2d;
+    let x1062 = x386 * pr129;
+    let pr128 = l6 * u1d;
+    let x1063 = x394 * pr128;
     let x1064 = x649 - x650 - x651 - ig33 * x646 + ig31 * x605.powi(2i32) + x606 * x1053;
     let x1065 = x15.powi(4i32) * ir0.powi(3i32);
-    let x1066 = rf * x5 * x7 * x915;
+    let x1066 = x5 * x915 * pr43;
     let x1067 = x857 + x858 - x859 + x860 + x874 + x875;
     let x1068 = x863 + x864 - x865 + x866 - if22 * x877;
-    let x1069 = ig31 * x34 * x58;
-    let x1070 = ig33 * x34 * x58;
-    let x1071 = x7 * (x266 - x267 + d3 * mf * x90 - x5 * x6 * x406)
-        + x35 * (x270 + x1070 - l6 * mg * x375) - ig22 * x34 * x35 * x58
-        + me * x7 * x79 * x367;
-    let x1072 = x268 - x4 * x402 - me * (x1030 + x1031)
-        - d3 * mf * (x6 * x93 + d3 * x4 * x7.powi(2i32));
-    let x1073 = x269 + x1069 - l6 * mg * (x1054 - x1055);
+    let x1069 = ig31 * pr10;
+    let x1070 = ig33 * pr10;
+    let x1071 = x7 * (x266 - x267 + x90 * pr12 - x406 * pr33)
+        + x35 * (x270 + x1070 - x375 * pr23) - pr3 * pr133 + x367 * pr81;
+    let x1072 = x268 - x4 * x402 - me * (x1030 + x1031) - (pr219 + d3 * pr213) * pr12;
+    let x1073 = x269 + x1069 - (x1054 - x1055) * pr23;
     let x1074 = x943 + x944 - x945 + x946 - x947 - x966 - x967;
     let x1075 = if22 * x968;
     let x1076 = x245 + x951 + x952 - x953 - x954 + x1075;
@@ -4155,80 +4507,84 @@ pub fn dynamics_jacobian(
         * (x42
             + x4
                 * (x1010
-                    - rf * x7
-                        * (x2
-                            * (2.0 * x913 + 5.0 * x914 - x14 * ir0.powi(3i32)
-                                - 3.0 * (x14 * x15.powi(2i32) * ir0.powi(5i32))
-                                + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
-                            + x3 * x664)));
+                    - (x2
+                        * (2.0 * x913 + 5.0 * x914 - x14 * ir0.powi(3i32)
+                            - 3.0 * (pr127 * ir0.powi(5i32))
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x664)
+                        * pr43));
     let x1078 = x4
         * (me * x7.powi(2i32) * x79.powi(2i32) - x6.powi(2i32) * x406
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
-        + x6 * (x192 + x193 - d3 * mf * x93) - me * x6 * x79 * x337;
-    let x1079 = ie31 * x4 * x7 + me * (x7 * x79 * x354 - x5 * x6 * x7 * x79.powi(2i32))
-        + d3 * mf * x7 * (rr - x28 - d3 * x5 * x6 + x89);
+        + x6 * (x192 + x193 - x93 * pr12) - pr9 * pr109;
+    let x1079 = ie31 * pr1 + me * (x354 * pr5 - x79.powi(2i32) * pr225)
+        + (rr - x28 - d3 * pr33 + x89) * pr66;
     let x1080 = x6 * x1042;
-    let x1081 = x7 * x15 * ir0;
+    let x1081 = pr222 * ir0;
     let x1082 = x180 + x207 - x253 + x254 + x571 + x572 + x591 - x1017 - if22 * x1026;
-    let x1083 = d3 * g * x14;
+    let pr106 = d3 * g;
+    let x1083 = x14 * pr106;
     let x1084 = u1d * x713;
     let x1085 = u2d * x801;
     let x1086 = lam_1
         * (x43
             + rf
-                * (2.0 * x667 + 2.0 * x1038 + 5.0 * x1039 - x10 * x15 * ir0.powi(3i32)
-                    - x11 * x14 * ir0.powi(3i32)
-                    - 3.0 * (x11 * x14 * x15.powi(2i32) * ir0.powi(5i32))
+                * (2.0 * x667 + 2.0 * x1038 + 5.0 * x1039 - pr226 * ir0.powi(3i32)
+                    - pr72 * ir0.powi(3i32) - 3.0 * (pr232 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x11 * x14 * x15.powi(4i32) * ir0.powi(5i32))));
-    let x1087 = x35 * (x35 * x61 * (ig22 - ig33) + l6.powi(2i32) * mg * x35 * x61)
-        - x34 * (x220 - x404 - l6 * mg * x378 + ig22 * x34 * x61);
-    let x1088 = l6 * mg * x35 * x345 + ig31 * x35 * x61;
-    let x1089 = x1 * l6 * u1d * x399;
-    let x1090 = x0 * l6 * u2d * x399;
-    let x1091 = g * l6 * x385;
+                    + 3.0 * (x15.powi(4i32) * pr72 * ir0.powi(5i32))));
+    let x1087 = x35 * ((ig22 - ig33) * pr0 + l6.powi(2i32) * mg * pr0)
+        - x34 * (x220 - x404 - x378 * pr23 + ig22 * pr2);
+    let x1088 = mg * x345 * pr18 + ig31 * pr0;
+    let pr199 = x1 * pr59;
+    let x1089 = u1d * pr199;
+    let pr194 = x0 * pr59;
+    let x1090 = u2d * pr194;
+    let x1091 = g * pr130;
     let x1092 = x653 - x654 + x655 - x1050 - x1051 - x1052;
     let x1093 = x830 + x831 + x832 + x917;
     let x1094 = x524 - x751 + x752;
-    let x1095 = d2 + rf * x2 * x4 * x7.powi(2i32) * x1012;
-    let x1096 = ie31 * x6 - me * x6 * (x4 * x79 * x367 + x5 * x79 * x337)
-        - d3 * mf * x6 * (x4 * x90 + x407);
-    let x1097 = g * x2 * x4 * x7 * x79;
-    let x1098 = x2 * x4 * lam_1
+    let x1095 = d2 + rf * x7.powi(2i32) * x1012 * pr16;
+    let x1096 = ie31 * x6 - me * x6 * (x367 * pr36 + x337 * pr28)
+        - x6 * (x4 * x90 + x407) * pr12;
+    let pr188 = g * x2;
+    let x1097 = pr30 * pr188;
+    let x1098 = lam_1
         * (x29
             + rf
                 * (x7
                     * (2.0 * x1040 + 5.0 * x1041 - x11 * ir0.powi(3i32)
-                        - 3.0 * (x11 * x15.powi(2i32) * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x664));
-    let x1099 = ig31 * x34 - l6 * mg * (x34 * x61 * x375 + x34 * x58 * x378);
-    let x1100 = g * x2 * l6 * x35 * x61;
+                        - 3.0 * (pr227 * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x664))
+        * pr16;
+    let x1099 = ig31 * x34 - (x375 * pr2 + x378 * pr10) * pr23;
+    let x1100 = pr29 * pr188;
     let x1101 = x10 * ir0;
-    let x1102 = x172 + x173 + if11 * x152 - x326 - ie22 * x152;
+    let x1102 = x172 + x173 + if11 * x152 - x326 - pr112;
     let x1103 = x175 + x206 - x325;
     let x1104 = u5 * (2.0 * x47 - 2.0 * x48);
-    let x1105 = u3 * (x18 + x3 * x51 - x408) - x1104;
+    let pr86 = x3 * x51;
+    let x1105 = u3 * (x18 + pr86 - x408) - x1104;
     let x1106 = 2.0 * x44 + 2.0 * x45;
-    let x1107 = 2.0 * x50 + u5 * x3 * x1106 + 2.0 * (u4 * x2 * x51);
+    let x1107 = 2.0 * x50 + x1106 * pr42 + 2.0 * (x51 * pr11);
     let x1108 = 2.0 * x428 + u3 * (2.0 * x25 + 2.0 * x69 - x70 + x333 + x3 * x331)
-        - x4 * (2.0 * x272 - 2.0 * x277 + u3 * d2 * x3);
+        - x4 * (2.0 * x272 - 2.0 * x277 + d2 * pr4);
     let x1109 = x23 + x66 + x67 + x81 + x92 + x336;
     let x1110 = x449 + x458 + x459 + u3 * x1109 + x2 * (x424 + u4 * x332)
         - x3 * (x451 - x452 - x453 - u5 * (x22 + x81));
     let x1111 = 2.0 * x39 + x273 + u3 * (2.0 * x25 + 2.0 * x340)
         - u5 * (2.0 * x28 - x89);
     let x1112 = 2.0 * x23 + x92;
-    let x1113 = 2.0 * (u5 * d2 * x3 * x5) + x479 + x482
-        + x4 * (u3 * x87 + x3 * (u5 * d1 + u5 * x87) - u4 * d2 * x2) + u3 * x1112
+    let x1113 = 2.0 * (x3 * pr170) + x479 + x482
+        + x4 * (u3 * x87 + x3 * (u5 * d1 + u5 * x87) - d2 * pr11) + u3 * x1112
         - u4 * (x88 - x2 * x331);
-    let x1114 = x3 * (u4 * l6 * x35 - x492 + x497 - x499 + x500)
-        + x2 * (x521 + u4 * x345) + u3 * (2.0 * x96 - 2.0 * x349 - 2.0 * x350)
-        - l6 * (x107 + x518 - x519 + x890);
+    let x1114 = x3 * (u4 * pr18 - x492 + x497 - x499 + x500) + x2 * (x521 + u4 * x345)
+        + u3 * (2.0 * x96 - 2.0 * x349 - 2.0 * x350) - l6 * (x107 + x518 - x519 + x890);
     let x1115 = x502 + x507 + x509 + x510 - u3 * (x18 - x97 + x346 - 2.0 * x347 - x508)
         + l6 * (x503 + 2.0 * x504);
     let x1116 = 2.0 * rr - 2.0 * x47 + 2.0 * x48;
     let x1117 = x671 - x2 * (2.0 * rr - x47 + x48);
-    let x1118 = u4 * x3 * x1116 - u5 * x2 * x1106;
+    let pr260 = x1116 * pr14;
+    let x1118 = pr260 - x1106 * pr52;
     let x1119 = 2.0 * x434 + u4 * (2.0 * rr - x28 - x73 + x74 - x80 + x89 + x353);
     let x1120 = x26 + x71 + x72 + x355 - x356 - x455;
     let x1121 = 2.0 * x451 - 2.0 * x453 - x5 * (2.0 * x272 - 2.0 * x277);
@@ -4236,88 +4592,98 @@ pub fn dynamics_jacobian(
     let x1123 = 2.0 * x85 + u4 * (2.0 * rr - 2.0 * x28 + 2.0 * x89);
     let x1124 = x26 + x88 - x359 - x455;
     let x1125 = 2.0 * u4 + 2.0 * x442;
-    let x1126 = x275 - d3 * x7 * x1125 + u5 * x1112;
+    let x1126 = x275 - x1125 * pr7 + u5 * x1112;
     let x1127 = x3 * x1123 - x2 * x1126;
     let x1128 = x492 - x497 + x499 - x500 + l6 * (x494 - 2.0 * x495 - 2.0 * x513);
     let x1129 = x19 - x98 + x110 + x363 - x673 + x674;
     let x1130 = 2.0 * x104 - u4 * (2.0 * rr - 2.0 * x99 - 2.0 * x344 - 2.0 * x361);
     let x1131 = x2 * x1128 - x3 * x1130;
-    let x1132 = 2.0 * (u3 * x3 * x49) + x1104;
-    let x1133 = 2.0 * x717 + u5 * x1106;
-    let x1134 = x3 * x1132 + x2 * x271;
+    let x1132 = 2.0 * (x49 * pr4) + x1104;
+    let pr163 = u5 * x1106;
+    let x1133 = 2.0 * x717 + pr163;
+    let pr203 = x2 * x271;
+    let x1134 = x3 * x1132 + pr203;
     let x1135 = x28 + x73 - x74 + x80 - x89 - x353;
     let x1136 = 2.0 * x277 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x1137 = 2.0 * x428 - u3 * x3 * x1135 + x4 * x1136;
-    let x1138 = 2.0 * x453 + u3 * (x723 + x724 + x3 * x337) - x5 * x1136;
-    let x1139 = u4 * x1109 + u3 * x2 * x1135;
+    let x1137 = 2.0 * x428 - x1135 * pr4 + x4 * x1136;
+    let x1138 = 2.0 * x453 + u3 * (x723 + x724 + pr27) - x5 * x1136;
+    let x1139 = u4 * x1109 + x1135 * pr6;
     let x1140 = x3 * x1137 - x2 * x1139;
     let x1141 = 2.0 * x28 - 2.0 * x89;
-    let x1142 = 2.0 * x273 - x4 * x274 - u3 * x3 * x1141;
+    let x1142 = 2.0 * x273 - x4 * x274 - x1141 * pr4;
     let x1143 = x5 * x274 + 2.0 * x275 + 2.0 * x735;
-    let x1144 = u4 * x1035 + u3 * x2 * x1141;
+    let x1144 = u4 * x1035 + x1141 * pr6;
     let x1145 = x3 * x1142 - x2 * x1144;
     let x1146 = x99 + x344 + x361 + x373 - x374;
-    let x1147 = u4 * (x96 - x349 - x350 + x376 + x377) + u3 * x2 * x1146;
+    let x1147 = u4 * (x96 - x349 - x350 + x376 + x377) + x1146 * pr6;
     let x1148 = 2.0 * x106 - u5 * (x36 - 2.0 * x100 + x101 + x371);
     let x1149 = 2.0 * x105 + u5 * (x37 + 2.0 * x102 + x103 + x369);
-    let x1150 = u3 * (x744 - x745 - x3 * x378) - x5 * x1149 - x4 * x1148;
-    let x1151 = u3 * x3 * x1146 + x4 * x1149 - x5 * x1148;
+    let pr120 = x3 * x378;
+    let x1150 = u3 * (x744 - x745 - pr120) - x5 * x1149 - x4 * x1148;
+    let x1151 = x1146 * pr4 + x4 * x1149 - x5 * x1148;
     let x1152 = x2 * x1147 + x3 * x1151;
     let x1153 = 2.0 * d3 + 2.0 * l3;
-    let x1154 = x6 * (u4 * x1153 + 2.0 * (u7 * x5 * x79)) + u3 * x3 * x4 * x7 * x1153
-        + u5 * x4 * x7 * x1153;
-    let x1155 = 2.0 * x276 + u3 * (x43 + x14 * x79 + x222) - u5 * x5 * x7 * x1153;
-    let x1156 = x7 * (2.0 * x425 + u4 * x5 * x1153) + u3 * x2 * x4 * x7 * x1153;
+    let pr139 = x1153 * pr1;
+    let x1154 = x6 * (u4 * x1153 + 2.0 * (u7 * pr28)) + pr4 * pr139 + u5 * pr139;
+    let x1155 = 2.0 * x276 + u3 * (x43 + x14 * x79 + x222) - x1153 * pr223;
+    let x1156 = x7 * (2.0 * x425 + x1153 * pr35) + pr6 * pr139;
     let x1157 = x3 * x1154 + x2 * x1156;
-    let x1158 = x4 * x7 * (2.0 * u5 + 2.0 * x113) + x6 * x1125;
+    let x1158 = (2.0 * u5 + 2.0 * x113) * pr1 + x6 * x1125;
     let x1159 = 2.0 * x226 + 2.0 * x308 - 2.0 * x309;
     let x1160 = 2.0 * u7 + 2.0 * x114 + 2.0 * x116;
-    let x1161 = d3 * x3 * x1158 + d3 * x2 * x7 * x1160;
+    let pr80 = d3 * x1158;
+    let pr96 = x1160 * pr7;
+    let x1161 = x3 * pr80 + x2 * pr96;
     let x1162 = 2.0 * x322 + 2.0 * x795 + 2.0 * x972;
-    let x1163 = 2.0 * x642 + 2.0 * x785 - u5 * x35 * (2.0 * x56 + 2.0 * x57);
-    let x1164 = 2.0 * x638 + 2.0 * x787 + u5 * x35 * (2.0 * x59 - 2.0 * x60)
-        + 2.0 * (u3 * x3 * x35 * x61);
-    let x1165 = x2 * l6 * x1162 + x3 * l6 * x1164;
+    let x1163 = 2.0 * x642 + 2.0 * x785 - (2.0 * x56 + 2.0 * x57) * pr38;
+    let x1164 = 2.0 * x638 + 2.0 * x787 + (2.0 * x59 - 2.0 * x60) * pr38
+        + 2.0 * (pr0 * pr4);
+    let pr131 = l6 * x1162;
+    let pr132 = l6 * x1164;
+    let x1165 = x2 * pr131 + x3 * pr132;
     let x1166 = x278 - x4 * x537;
     let x1167 = x279 + x5 * x537;
     let x1168 = x3 * x118;
     let x1169 = ic11 * x1166;
     let x1170 = ic31 * x1167;
-    let x1171 = x2 * x119 * x265;
-    let x1172 = ic22 * (x2 * x4 * x119 + x1168);
-    let x1173 = x2 * x118 * x263;
-    let x1174 = x2 * x117 * x265;
+    let x1171 = x265 * pr118;
+    let x1172 = ic22 * (x119 * pr16 + x1168);
+    let x1173 = x263 * pr202;
+    let x1174 = x265 * pr201;
     let x1175 = x3 * x117;
-    let x1176 = x2 * x4 * x144;
+    let x1176 = x144 * pr16;
     let x1177 = id11 * (x278 + x1168 - x4 * x551 + x1176);
     let x1178 = id22 * (x1168 + x1176);
-    let x1179 = x2 * x5 * x144;
+    let x1179 = x144 * pr25;
     let x1180 = x21 + x284 - x285;
-    let x1181 = u4 * x5 * (x3 - x282 - x283);
-    let x1182 = u3 * (x14 * x15 - x2 * x3 * x4.powi(2i32) + x10 * x11);
+    let x1181 = (x3 - x282 - x283) * pr35;
+    let pr37 = x14 * x15;
+    let pr90 = x10 * x11;
+    let x1182 = u3 * (pr37 - x2 * pr69 + pr90);
     let x1183 = u7 * x3;
     let x1184 = x1181 + x1183 - x4 * (x156 + x157 - x158 + x1182);
-    let x1185 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x286) + u7 * x2 * x5;
+    let x1185 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x286) + u7 * pr25;
     let x1186 = x7 * x1185;
-    let x1187 = u3 * x4 * x10 * x1180;
+    let pr140 = x1180 * pr21;
+    let x1187 = x10 * pr140;
     let x1188 = x281 - x563 - x6 * x1184 - x1186 - x1187;
-    let x1189 = u3 * x4 * x1180;
+    let x1189 = pr140;
     let x1190 = u4 * (x282 + x283);
     let x1191 = x287 + x4 * (x3 * (u4 + x155 + x557 + x1189) - x1190)
         + x5 * (x156 + x157 - x158 + x539 + x1182);
     let x1192 = x15 * x154;
     let x1193 = ie31 * x1191;
     let x1194 = ie11 * x1188;
-    let x1195 = ie22 * (x1192 + x2 * x4 * x153);
+    let x1195 = ie22 * (x1192 + x153 * pr16);
     let x1196 = x6 * x1185;
-    let x1197 = u3 * x4 * x14 * x1180;
+    let x1197 = x14 * pr140;
     let x1198 = ie22 * (x290 + x578 + x1196 + x1197 - x7 * x1184);
     let x1199 = x15 * x152;
     let x1200 = ie22 * (x11 * x153 + x1199);
     let x1201 = ie33 * x1191;
     let x1202 = ie31 * x1188;
     let x1203 = x1181 + x1183 - x4 * (x156 - x158 + x199 + x1182);
-    let x1204 = x2 * x4 * x198;
+    let x1204 = x198 * pr16;
     let x1205 = if11 * (x281 - x589 - x1186 - x1187 - x1192 - x6 * x1203 - x1204);
     let x1206 = if22 * (x1192 + x1204);
     let x1207 = x290 + x594 + x1196 + x1197 - x7 * x1203;
@@ -4326,21 +4692,20 @@ pub fn dynamics_jacobian(
         * (x287 + x1199 + x5 * (x156 - x158 + x199 + x539 + x1182)
             - x4 * (x1190 - x3 * (u4 + x155 + x584 + x1189)) + x1208);
     let x1210 = if22 * (x1199 + x1208);
-    let x1211 = x2 * x3 * x61.powi(2i32) - x385 * x399 - x343 * x397;
-    let x1212 = x2 * x58 * x61 + x34 * x61 * x397 - x35 * x61 * x399;
+    let x1211 = x2 * pr87 - x385 * x399 - x343 * x397;
+    let x1212 = x58 * pr22 + x397 * pr2 - x399 * pr0;
     let x1213 = x34 * x399;
     let x1214 = x35 * x397;
     let x1215 = x1058 - x1059;
-    let x1216 = x2 * x33 * x61 + x32 * x1215;
-    let x1217 = x2 * x32 * x61 - x33 * x1215;
-    let x1218 = x2 - x2 * x61.powi(2i32) - x35 * x58 * x399 + x34 * x58 * x397;
+    let x1216 = x33 * pr22 + x32 * x1215;
+    let x1217 = x32 * pr22 - x33 * x1215;
+    let x1218 = x2 - x2 * x61.powi(2i32) - x399 * pr3 + x397 * pr10;
     let x1219 = x3 - x1213 - x1214;
-    let x1220 = x3 * u9 + u5 * (x33 * x1216 + x32 * x1217);
-    let x1221 = x602 - x620 - x621 + u9 * x399 - u3 * (x34 * x61 * x1211 + x343 * x1212)
-        - x34 * x1220 - u4 * (x35 * x1218 + x34 * x58 * x1219);
-    let x1222 = x629 - x630 + x3 * (x246 + x627 + u3 * x61 * x1212)
-        - u4 * x61 * (x1213 + x1214) - u3 * x58 * x1211
-        - u5 * (x32 * x1216 - x33 * x1217);
+    let x1220 = pr85 + u5 * (x33 * x1216 + x32 * x1217);
+    let x1221 = x602 - x620 - x621 + u9 * x399 - u3 * (x1211 * pr2 + x343 * x1212)
+        - x34 * x1220 - u4 * (x35 * x1218 + x1219 * pr10);
+    let x1222 = x629 - x630 + x3 * (x246 + x627 + x1212 * pr99) - (x1213 + x1214) * pr157
+        - u3 * x58 * x1211 - u5 * (x32 * x1216 - x33 * x1217);
     let x1223 = ig22 * (x399 * x606 + x397 * x605);
     let x1224 = ig31 * x1221;
     let x1225 = ig11 * x1222;
@@ -4348,104 +4713,106 @@ pub fn dynamics_jacobian(
     let x1227 = x400 * x605;
     let x1228 = x1223 + x1224 - x1225 + x1226 + x1227;
     let x1229 = ig22
-        * (x640 + x643 - x644 + u4 * (x34 * x1218 - x35 * x58 * x1219)
-            + u3 * (x385 * x1212 - x35 * x61 * x1211) + u9 * x397 - x35 * x1220)
-        - x2 * x61 * x635 - x214 * x400 - x397 * x648 - x398 * x606;
-    let x1230 = ig22 * (x214 * x399 + x2 * x61 * x605) + ig33 * x1221 - ig31 * x1222
+        * (x640 + x643 - x644 + u4 * (x34 * x1218 - x1219 * pr3)
+            + u3 * (x385 * x1212 - x1211 * pr0) + u9 * x397 - x35 * x1220) - x635 * pr22
+        - x214 * x400 - x397 * x648 - x398 * x606;
+    let x1230 = ig22 * (x214 * x399 + x605 * pr22) + ig33 * x1221 - ig31 * x1222
         - x399 * x648 - x398 * x605;
-    let x1231 = x3 * x131 + x295 + x296 - ic31 * x1166 + ic33 * x1167 + x2 * x119 * x263
-        + ic22 * (x2 * x5 * x119 + x1175) + id11 * (x279 - x1175 + x5 * x551 - x1179)
+    let x1231 = x3 * x131 + x295 + x296 - ic31 * x1166 + ic33 * x1167 + x263 * pr118
+        + ic22 * (x119 * pr25 + x1175) + id11 * (x279 - x1175 + x5 * x551 - x1179)
         + id22 * (x1175 + x1179) - x1200 + x1201 + x1202 + x1209 - x1210;
     let x1232 = u5 - x113;
-    let x1233 = ic11 * x5 * x1232;
-    let x1234 = ic31 * x4 * x1232;
+    let x1233 = x1232 * pr177;
+    let x1234 = x1232 * pr179;
     let x1235 = u5 + u6 - x113;
     let x1236 = id11 * (x5 * x144 - x5 * x1235);
-    let x1237 = u3 * (2.0 * x8 + 2.0 * x9 + x4.powi(2i32) * x6 * x844);
-    let x1238 = x5 * x6 * x165 - x1237 + x7 * x560;
-    let x1239 = u3 * (2.0 * (x3 * x4) - x4 * x5 * x844);
+    let pr217 = x4.powi(2i32) * x844;
+    let x1237 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr217);
+    let x1238 = x165 * pr33 - x1237 + x7 * x560;
+    let x1239 = u3 * (2.0 * pr8 - x5 * pr215);
     let x1240 = x4 * x165 - x1239;
-    let x1241 = x4 * x7 * x154;
+    let x1241 = x154 * pr1;
     let x1242 = ie11 * x1238;
     let x1243 = ie31 * x1240;
     let x1244 = ie22 * (x5 * x153 - x1241);
-    let x1245 = u3 * (2.0 * x12 - 2.0 * x13 - x4.powi(2i32) * x7 * x844);
-    let x1246 = ie22 * (x5 * x7 * x165 + x1245 - x6 * x560);
+    let x1245 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr217);
+    let x1246 = ie22 * (x165 * pr70 + x1245 - x6 * x560);
     let x1247 = ie31 * x1238;
     let x1248 = ie33 * x1240;
     let x1249 = x5 * x198;
     let x1250 = if22 * (x1241 - x1249);
-    let x1251 = if11 * (x5 * x6 * x203 - x1237 + x1241 + x7 * x587 - x1249);
-    let x1252 = x5 * x7 * x203 + x1245 - x6 * x587;
+    let x1251 = if11 * (x203 * pr33 - x1237 + x1241 + x7 * x587 - x1249);
+    let x1252 = x203 * pr70 + x1245 - x6 * x587;
     let x1253 = if11 * (x4 * x203 - x1239);
     let x1254 = x58.powi(2i32) + x61.powi(2i32);
     let x1255 = x4 - x32 * x58 - x33 * x61;
     let x1256 = x5 - x33 * x58 + x32 * x61;
     let x1257 = x32 * x1255 + x33 * x1256;
     let x1258 = x216 + x611 - x612 + u9 * x61;
-    let x1259 = x504 - x622 - u5 * x34 * x1257 - x35 * x1258
-        + u3 * (x63 + x342 + x34 * x61 * x882 + x343 * x1254);
+    let x1259 = x504 - x622 - x1257 * pr63 - x35 * x1258
+        + u3 * (x63 + x342 + x882 * pr2 + x343 * x1254);
     let x1260 = x631 - u5 * (x32 * x1256 - x33 * x1255)
         - u3 * (x3 * (x59 - x60 + x61 * x1254) - x58 * x882);
     let x1261 = x405 * x605;
     let x1262 = ig31 * x1259;
     let x1263 = ig11 * x1260;
-    let x1264 = x35 * x61 * x635;
-    let x1265 = ig22 * (x35 * x61 * x606 - x34 * x61 * x605);
+    let x1264 = x635 * pr0;
+    let x1265 = ig22 * (x606 * pr0 - x605 * pr2);
     let x1266 = x1261 - x1262 + x1263 - x1264 - x1265;
     let x1267 = ig22
-        * (x642 + x645 + u5 * x35 * x1257
-            + u3 * (x62 - x384 + x385 * x1254 - x35 * x61 * x882) - x34 * x1258)
-        - x58 * x635 - x214 * x405 - x34 * x61 * x648 - x403 * x606;
-    let x1268 = ig22 * (x58 * x605 - x35 * x61 * x214) - x403 * x605 - ig33 * x1259
-        + ig31 * x1260 + x35 * x61 * x648;
-    let x1269 = x119 * x140 - ic22 * x4 * x119 - id22 * x4 * x144 + x314
-        + ic31 * x5 * x1232 - ic33 * x4 * x1232 + id11 * (x4 * x144 - x4 * x1235)
+        * (x642 + x645 + x1257 * pr38 + u3 * (x62 - x384 + x385 * x1254 - x882 * pr0)
+            - x34 * x1258) - x58 * x635 - x214 * x405 - x648 * pr2 - x403 * x606;
+    let x1268 = ig22 * (x58 * x605 - x214 * pr0) - x403 * x605 - ig33 * x1259
+        + ig31 * x1260 + x648 * pr0;
+    let x1269 = x119 * x140 - x4 * pr82 - x4 * pr83 + x314 + x1232 * pr180
+        - x1232 * pr178 + id11 * (x4 * x144 - x4 * x1235)
         - x4 * (x7 * x174 - ie22 * (x163 - x164)) + x1247 - x1248
         + x4 * (if22 * x261 - if11 * x261) - x1253;
-    let x1270 = u3 * rr.powi(2i32) * md * x3;
+    let x1270 = pr4 * pr79;
     let x1271 = x2 + x317 + x318;
-    let x1272 = u7 + x114 - x116 - u3 * x4 * x1271;
-    let x1273 = u3 * x5 * x1271;
-    let x1274 = ie11 * x6 * x1272;
+    let x1272 = u7 + x114 - x116 - x1271 * pr21;
+    let x1273 = x1271 * pr97;
+    let pr126 = x6 * x1272;
+    let x1274 = ie11 * pr126;
     let x1275 = x6 * (x176 + x177 - ie22 * x154);
     let x1276 = ie31 * (2.0 * x115 - x167 + 2.0 * x168 - x1273);
-    let x1277 = ie22 * x7 * x1272;
+    let pr89 = x7 * x1272;
+    let x1277 = ie22 * pr89;
     let x1278 = x7 * (2.0 * x176 + x177 - ie11 * x154);
-    let x1279 = ie31 * x6 * x1272;
+    let x1279 = ie31 * pr126;
     let x1280 = ie33 * (2.0 * x115 - x167 + x168 - x1273);
-    let x1281 = if11 * (x6 * x154 + x6 * x1272);
+    let x1281 = if11 * (x6 * x154 + pr126);
     let x1282 = x2 + x884 + x885;
     let x1283 = x623 + x624;
-    let x1284 = 2.0 * x974 - x34 * x1283 + u3 * x34 * x61 * x1282;
-    let x1285 = u3 * (x2 * x58 + x58 * x886);
+    let x1284 = 2.0 * x974 - x34 * x1283 + u3 * x1282 * pr2;
+    let x1285 = u3 * (pr200 + x58 * x886);
     let x1286 = x34 * x635;
-    let x1287 = ig33 * x35 * x605;
+    let x1287 = ig33 * pr246;
     let x1288 = ig31 * x1284;
     let x1289 = ig11 * (2.0 * x246 + x632 - x633 - x1285);
     let x1290 = ig22 * (x615 + x616);
     let x1291 = x1286 - x1287 + x1288 + x1289 + x1290;
-    let x1292 = x35 * (x218 - 2.0 * x647 - ig33 * x214)
-        - ig22 * (2.0 * x795 - x35 * x1283 + u3 * x35 * x61 * x1282);
+    let x1292 = x35 * (x218 - 2.0 * x647 - pr244)
+        - ig22 * (2.0 * x795 - x35 * x1283 + x1282 * pr73);
     let x1293 = x34 * x1053 - ig33 * x1284
         - ig31 * (2.0 * x246 + x615 + x632 - x633 - x1285);
     let x1294 = 2.0 * x129 - x130 + x234 + ic22 * x117 + id22 * x117 + x6 * x174
-        + ie11 * x7 * x153 - x1279 - x1280 - ie22 * (x167 + x168)
+        + x7 * pr111 - x1279 - x1280 - ie22 * (x167 + x168)
         - if11 * (2.0 * x115 - 2.0 * x167 - x1273) - if22 * (x167 + x204);
-    let x1295 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
+    let x1295 = u3 * (x5 * x10 + pr221);
     let x1296 = ie11 * (x149 - x151 - x1295);
-    let x1297 = u3 * (x3 * x4.powi(2i32) * x7 - x5 * x14);
+    let x1297 = u3 * (x7 * pr69 - x5 * x14);
     let x1298 = x148 + x150 + x1297;
     let x1299 = ie22 * x1298;
     let x1300 = x147 - x1295;
     let x1301 = if11 * (x147 - 2.0 * x149 + 2.0 * x151 + x1295);
-    let x1302 = if22 * x154 - if11 * (x114 - u3 * x4 * x319);
+    let x1302 = pr84 - if11 * (x114 - pr256);
     let x1303 = x326 - if11 * (x146 - x1297);
-    let x1304 = u3 * (x58 * x343 + x3 * x34 * x61.powi(2i32));
+    let x1304 = u3 * (x58 * x343 + x34 * pr87);
     let x1305 = x604 - x1304;
     let x1306 = 2.0 * x219 + x606 * (ig11 - ig33)
-        + ig22 * (x213 + x328 - u3 * (x58 * x385 - x3 * x35 * x61.powi(2i32)));
-    let x1307 = ig22 * x605 - ig33 * (x212 - x327 + x1304) - ig11 * x605;
+        + ig22 * (x213 + x328 - u3 * (x58 * x385 - x35 * pr87));
+    let x1307 = pr134 - ig33 * (x212 - x327 + x1304) - ig11 * x605;
     let x1308 = x288 + x289 - x1193 - x1194 - x1195 - x1205 - x1206;
     let x1309 = if22 * x1207;
     let x1310 = x291 + x292 - x293 - x294 + x1198 + x1309;
@@ -4453,297 +4820,308 @@ pub fn dynamics_jacobian(
     let x1312 = if22 * x1252;
     let x1313 = x310 + x311 - x312 - x313 + x1246 + x1312;
     let x1314 = x321 - x1274 - x1275 - x1276 - x1281;
-    let x1315 = x1277 + x1278 + if22 * x7 * x1272;
+    let pr187 = if22 * pr89;
+    let x1315 = x1277 + x1278 + pr187;
     let x1316 = x175 + x206 - x323 + x1296 - x1301;
-    let x1317 = x172 + 2.0 * x173 - x324 - x1299 - if22 * x1298;
+    let pr186 = if22 * x1298;
+    let x1317 = x172 + 2.0 * x173 - x324 - x1299 - pr186;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
-    dq[2usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x422)
-        + mc * (x1 * x416 + x0 * x420) + me * (x1 * x462 + x0 * x470)
-        + mf * (x1 * x486 + x0 * x491) - mg * (x0 * x535 - x1 * x528 + l6 * u9d * x394)
-        - u4d * x389 - u5d * x391 - u7d * x393 + u3d * x388 + x1 * x678 + x0 * x677;
-    dq[3usize] = mg * (x1 * x706 + u3 * x0 * x703 - x1 * l6 * u9d * x399)
-        + mc * (x1 * x683 - u3 * x0 * x680)
-        + md * (2.0 * (u3 * u4 * rr * x0 * x3) + rr * x1 * x2 * x422)
-        + me * (x1 * x692 + u3 * x0 * x689) + mf * (x1 * x699 + u3 * x0 * x696)
-        + u4d * x707 - x1 * x2 * u5d * x711 + u7d * x713 - x0 * u3d * x716;
+    let pr197 = x1 * pr6;
+    let pr53 = rr * x422;
+    let pr48 = l6 * u9d;
+    dq[2usize] = md * (2.0 * (pr60 * pr197) + pr19 * pr53) + mc * (x1 * x416 + x0 * x420)
+        + me * (x1 * x462 + x0 * x470) + mf * (x1 * x486 + x0 * x491)
+        - mg * (x0 * x535 - x1 * x528 + x394 * pr48) - u4d * x389 - u5d * x391
+        - u7d * x393 + u3d * x388 + x1 * x678 + x0 * x677;
+    let pr40 = u3 * x0;
+    let pr258 = x399 * pr48;
+    let pr191 = x0 * pr4;
+    let pr250 = u5d * x711;
+    let pr190 = x0 * x716;
+    dq[3usize] = mg * (x1 * x706 + x703 * pr40 - x1 * pr258)
+        + mc * (x1 * x683 - x680 * pr40) + md * (2.0 * (pr60 * pr191) + pr53 * pr56)
+        + me * (x1 * x692 + x689 * pr40) + mf * (x1 * x699 + x696 * pr40) + u4d * x707
+        - pr56 * pr250 + u7d * x713 - u3d * pr190;
+    let pr249 = u4d * x755;
     dq[4usize] = mc * (x1 * x722 - x0 * x720) + mf * (x1 * x743 + x0 * x741)
-        - x1 * x2 * u4d * x755 - u5d * x756 + u7d * x758 - u3d * x760
-        + me * (x0 * x732 + x1 * x734) - mg * (x1 * x754 - x0 * x750 + l6 * u9d * x759);
+        - pr56 * pr249 - u5d * x756 + u7d * x758 - u3d * x760
+        + me * (x0 * x732 + x1 * x734) - mg * (x1 * x754 - x0 * x750 + x759 * pr48);
     dq[5usize] = 0.0;
     dq[6usize] = -(me * (x1 * x769 - x0 * x765) + mf * (x1 * x780 - x0 * x776)
         - u4d * x713 - u5d * x781 + u3d * x784 + u7d * x783);
     dq[7usize] = 0.0;
+    let pr236 = l6 * u3d;
     dq[8usize] = -(mg
-        * (x1 * x797 + x0 * x794 + x1 * l6 * u4d * x399 + u5d * x798 + l6 * u9d * x799
-            + l6 * u3d * x394));
+        * (x1 * x797 + x0 * x794 + u4d * pr199 + u5d * x798 + x799 * pr48
+            + x394 * pr236));
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
+    let pr192 = x0 * pr6;
     dq[11usize] = mc * (x1 * x420 - x0 * x416)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x422)
-        + me * (x1 * x470 - x0 * x462) + mf * (x1 * x491 - x0 * x486) + x1 * x677
-        + u4d * x366 + u5d * x380 - u3d * x352 - u7d * x383
-        - mg * (x0 * x528 + x1 * x535 - l6 * u9d * x386) - x0 * x678;
-    dq[12usize] = mg * (u3 * x1 * x703 - x0 * x706 + x0 * l6 * u9d * x399)
-        + md * (2.0 * (u3 * u4 * rr * x1 * x3) - rr * x0 * x2 * x422)
-        + me * (u3 * x1 * x689 - x0 * x692) + mf * (u3 * x1 * x696 - x0 * x699)
-        - x1 * u3d * x716 - u4d * x800 + x0 * x2 * u5d * x711 - u7d * x801
-        - mc * (u3 * x1 * x680 + x0 * x683);
-    dq[13usize] = mg * (x1 * x750 + x0 * x754 - l6 * u9d * x806)
+        - md * (2.0 * (pr60 * pr192) - pr20 * pr53) + me * (x1 * x470 - x0 * x462)
+        + mf * (x1 * x491 - x0 * x486) + x1 * x677 + u4d * x366 + u5d * x380 - u3d * x352
+        - u7d * x383 - mg * (x0 * x528 + x1 * x535 - x386 * pr48) - x0 * x678;
+    let pr41 = u3 * x1;
+    let pr196 = x1 * pr4;
+    let pr195 = x1 * x716;
+    dq[12usize] = mg * (x703 * pr41 - x0 * x706 + x0 * pr258)
+        + md * (2.0 * (pr60 * pr196) - pr53 * pr55) + me * (x689 * pr41 - x0 * x692)
+        + mf * (x696 * pr41 - x0 * x699) - u3d * pr195 - u4d * x800 + pr55 * pr250
+        - u7d * x801 - mc * (x680 * pr41 + x0 * x683);
+    dq[13usize] = mg * (x1 * x750 + x0 * x754 - x806 * pr48)
         - me * (x0 * x734 - x1 * x732) - mf * (x0 * x743 - x1 * x741) + u3d * x802
-        + x0 * x2 * u4d * x755 - u5d * x803 + u7d * x805 - mc * (x1 * x720 + x0 * x722);
+        + pr55 * pr249 - u5d * x803 + u7d * x805 - mc * (x1 * x720 + x0 * x722);
     dq[14usize] = 0.0;
     dq[15usize] = -(u3d * x807 + u4d * x801 - u5d * x808 + u7d * x809
         - me * (x1 * x765 + x0 * x769) - mf * (x1 * x776 + x0 * x780));
     dq[16usize] = 0.0;
     dq[17usize] = -(mg
-        * (x1 * x794 - x0 * x797 - x0 * l6 * u4d * x399 + u5d * x810 - l6 * u9d * x811
-            - l6 * u3d * x386));
+        * (x1 * x794 - x0 * x797 - u4d * pr194 + u5d * x810 - x811 * pr48
+            - x386 * pr236));
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
     dq[20usize] = -(u2d * x352 - u1d * x388);
+    let pr252 = x51 * pr4;
+    let pr149 = u3 * x348;
+    let pr78 = rf * pr1;
+    let pr148 = u3 * x334;
     dq[21usize] = x2
         * (x118 * x131 + x117 * x134 - ic22 * (x135 - x548) + x4 * x916
-            + id22 * (u6d - x135 + x548) - x61 * x899
-            + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2)
+            + id22 * (u6d - x135 + x548) - x61 * x899 + 2.0 * (pr6 * pr159)
             - x5 * (x826 + x827 - x828 + x829 + x839 + x840))
         + if22 * (x14 * x597 + x14 * u8d + x15 * x877)
         + mc
-            * (x2 * x51 * x416 + u3 * x3 * x51 * x680 - x3 * (x812 + x813)
+            * (x2 * x51 * x416 + x680 * pr252 - x3 * (x812 + x813)
                 - x2 * (x46 * x413 - x46 * x682))
         + mf
-            * (x3 * (x816 + x817) - u3 * x341 * x696 - x486 * x693
+            * (x3 * (x816 + x817) - x696 * pr101 - x486 * x693
                 - x2 * (x93 * x478 + x93 * x698))
         + mg
             * (x2 * (x351 * x534 - x351 * x701) + x3 * (x351 * x705 - x818) + x528 * x715
-                - u3 * x348 * x703) + x10 * x573 + x11 * (x857 + x858 - x859 + x860)
+                - x703 * pr149) + x10 * x573 + x11 * (x857 + x858 - x859 + x860)
         + x14 * x581 - x15 * (x863 + x864 - x865 + x866) + x11 * (x874 + x875)
-        + x385 * x652 - x399 * x902 - x343 * x657 - x1 * u2d * x716
+        + x385 * x652 - x399 * x902 - x343 * x657 - u2d * pr195
         + u3d
-            * (x10 * x187 + x11 * x229 + 2.0 * (ie22 * x14 * x15)
-                + 2.0 * (if11 * x10 * x11) + 2.0 * (if22 * x14 * x15)
+            * (x10 * x187 + x11 * x229 + 2.0 * (ie22 * pr37) + 2.0 * (if11 * pr90)
+                + 2.0 * (if22 * pr37)
                 + x2
                     * (x3
-                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22
-                            + 2.0 * (rr.powi(2i32) * md) - 2.0 * (if11 * x4.powi(2i32)))
-                        + x4 * x904 + x3 * x5 * x263 - x61 * x901)
-                + x3 * (x2 * x5 * x263 - x401 - x4 * (x189 + x190 - x395))
-                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (mg * x348 * x715)
-                + 2.0 * (ig22 * x385 * x399) - x343 * x400 - 2.0 * (me * x334 * x714)
-                - 2.0 * (mf * x341 * x693) + x397 * x894) - u4d * x906 + u5d * x907
-        + u7d * x909 - u9d * x910 - rf * x4 * x7 * lam_5 * x915 - x0 * u1d * x716
+                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr79
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x904 + x263 * pr17
+                        - x61 * x901)
+                + x3 * (x263 * pr25 - x401 - x4 * (x189 + x190 - x395))
+                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (x348 * pr242)
+                + 2.0 * (x385 * pr94) - x343 * x400 - 2.0 * (x334 * pr173)
+                - 2.0 * (x341 * pr176) + x397 * x894) - u4d * x906 + u5d * x907
+        + u7d * x909 - u9d * x910 - lam_5 * x915 * pr78 - u1d * pr190
         - me
-            * (u3 * x334 * x689 + x462 * x714 + x3 * (x814 - x815)
+            * (x689 * pr148 + x462 * x714 + x3 * (x814 - x815)
                 + x2 * (x337 * x441 - x337 * x691)) - x10 * x592 + x397 * x903
         - lam_4 * (x26 - x455 - rf * (x676 - x911 - x912))
         - x3
             * (x658
                 - x5
-                    * (x136 - ic22 * x118 * x119 - id22 * x118 * x144 + x546 + x547
+                    * (x136 - x118 * pr82 - x118 * pr83 + x546 + x547
                         + id11
-                            * (x127 - u4 * x5 * x553 + u3 * (x541 - x4 * x552)
+                            * (x127 - x553 * pr35 + u3 * (x541 - x4 * x552)
                                 + x118 * x144))
                 - x4
-                    * (x137 + ic22 * x117 * x119 + id22 * x117 * x144 - x183 + x184
-                        - x208 - x549 - x550
+                    * (x137 + x117 * pr82 + x117 * pr83 - x183 + x184 - x208 - x549
+                        - x550
                         - id11
-                            * (x128 - u3 * (x544 + x5 * x552) + u4 * x4 * x553
-                                + x117 * x144) + x582 + x583 + x601) + u3 * x3 * x833 + x834
-                - x835 + u3 * x3 * x918);
+                            * (x128 - u3 * (x544 + x5 * x552) + x553 * pr61
+                                + x117 * x144) + x582 + x583 + x601) + x833 * pr4 + x834
+                - x835 + x918 * pr4);
+    let pr210 = x3 * x15;
+    let pr218 = x5 * x15;
+    let pr124 = x4.powi(2i32) * pr45;
     dq[22usize] = -(x3 * (x239 + x240 - x241 + x242)
         - mc
-            * (x2 * (x49 * x419 + x46 * x721) + x3 * x46 * x416 + x3 * x51 * x720
+            * (x2 * (x49 * x419 + x46 * x721) + x416 * pr50 + x720 * pr86
                 - x3 * (x919 + x920))
         - me
-            * (x3 * x337 * x462 - x334 * x732 - x3 * (x921 + x922)
+            * (x462 * pr27 - x334 * x732 - x3 * (x921 + x922)
                 - x2 * (x367 * x469 + x337 * x733))
         - mf
-            * (x3 * x93 * x486 - x341 * x741 - x3 * (x923 + x924)
+            * (x486 * pr26 - x341 * x741 - x3 * (x923 + x924)
                 - x2 * (x90 * x490 + x93 * x742))
         + mg
-            * (x348 * x750 - x3 * x351 * x528 - x3 * (x534 * x748 - x351 * x753)
+            * (x348 * x750 - x528 * pr32 - x3 * (x534 * x748 - x351 * x753)
                 - x2 * (x351 * x747 + x516 * x748))
         - x11 * (x943 + x944 - x945 + x946 - x947)
-        + x15 * (x245 + x951 + x952 - x953 - x954) + if22 * x15 * x968 + x399 * x997
+        + x15 * (x245 + x951 + x952 - x953 - x954) + x968 * pr54 + x399 * x997
         - u2d * x802
         - u3d
             * (mc * (2.0 * (x46 * x49) + 2.0 * (x3.powi(2i32) * x46 * x51))
-                + me * (2.0 * (x3 * x334 * x337) + 2.0 * (x337 * x367))
-                + mf * (2.0 * (x90 * x93) + 2.0 * (x3 * x93 * x341)) - x2 * x11 * x194
-                + mg * (2.0 * (x351 * x748) + 2.0 * (x3 * x348 * x351))
-                + x2 * x397 * x405
+                + me * (2.0 * (x334 * pr27) + 2.0 * (x337 * x367))
+                + mf * (2.0 * (x90 * x93) + 2.0 * (x341 * pr26)) - x2 * x11 * x194
+                + mg * (2.0 * (x351 * x748) + 2.0 * (x348 * pr32)) + x397 * pr206
                 - x2
-                    * (x58 * x398 - 2.0 * (ig22 * x35 * x61 * x399) - x34 * x61 * x400
-                        + x2 * x61 * x403 + x5 * (x189 + x190 - x395 - x1000)
+                    * (x58 * x398 - 2.0 * (pr0 * pr94) - x400 * pr2 + x403 * pr22
+                        + x5 * (x189 + x190 - x395 - x1000)
                         + x4
                             * (x6 * x187 + x396 + x999 + x1001
                                 - x7 * (2.0 * x188 + 2.0 * x210)
                                 + if11 * (2.0 * x21 + 2.0 * x284)))) - u4d * x1002
         - u5d * x1003 + u7d * x1007 + u9d * x1009
-        - lam_4 * (x42 + x4 * (rf * x7 * (x3 * x15 * ir0 - x2 * x915) + x1010))
-        + u1d * x760 + x11 * (x966 + x967) - x397 * x998
-        + lam_5
-            * (x28 - x89 - rf * x7 * (x5 * x15 * ir0 - x2 * x4.powi(2i32) * x7 * x1012))
+        - lam_4 * (x42 + x4 * ((pr210 * ir0 - x2 * x915) * pr43 + x1010)) + u1d * x760
+        + x11 * (x966 + x967) - x397 * x998
+        + lam_5 * (x28 - x89 - (pr218 * ir0 - x1012 * pr124) * pr43)
         + x2
-            * (x58 * x636 - x35 * x61 * x652 - x34 * x61 * x657
+            * (x58 * x636 - x652 * pr0 - x657 * pr2
                 - x5
                     * (x137 - x183 + x184 - x208 + x236 - 2.0 * x549 - x550 + x582 + x583
                         + x601 + x925) + x61 * x995 + x4 * x1014));
     dq[23usize] = 0.0;
+    let pr34 = x11 * x15;
+    let pr123 = x4 * lam_5;
     dq[24usize] = me
-        * (x3 * (x4 * x7 * x79 * x441 + x1015) + x223 * x462 - x334 * x765
-            - x2 * (x337 * x768 - x4 * x7 * x79 * x469))
-        + mf
-            * (d3 * (x4 * x7 * x491 + x14 * x486) - x341 * x776 - x2 * x93 * x779
-                + x3 * x93 * x773) + x15 * x573 - x11 * (x182 - x251 - x252 - x1016)
-        - x11 * x581 - x15 * (x179 - x253 + x254 - x1017) - u2d * x807
+        * (x3 * (x441 * pr30 + x1015) + x223 * x462 - x334 * x765
+            - x2 * (x337 * x768 - x469 * pr30))
+        + mf * (d3 * (x491 * pr1 + x14 * x486) - x341 * x776 - x779 * pr67 + x773 * pr26)
+        + x15 * x573 - x11 * (x182 - x251 - x252 - x1016) - x11 * x581
+        - x15 * (x179 - x253 + x254 - x1017) - u2d * x807
         + u3d
-            * (x15 * x187 + ie11 * x11 * x15 - 2.0 * (ie22 * x11 * x15)
-                + ie31 * x2 * x4 * x15 + 2.0 * (if11 * x11 * x15)
-                - 2.0 * (if22 * x11 * x15)
-                + me * (2.0 * (x223 * x334) - 2.0 * (x4 * x7 * x79 * x337))
-                + d3 * mf * (2.0 * (x14 * x341) - 2.0 * (x4 * x7 * x93))) - u5d * x1036
+            * (x15 * x187 + ie11 * pr34 - 2.0 * (ie22 * pr34) + x15 * pr114
+                + 2.0 * (if11 * pr34) - 2.0 * (if22 * pr34)
+                + me * (2.0 * (x223 * x334) - 2.0 * (x337 * pr30))
+                + (2.0 * (x14 * x341) - 2.0 * (x93 * pr1)) * pr12) - u5d * x1036
         + u7d * x1037 + lam_4 * (x43 + rf * (x667 + x1038 + x1039)) - u1d * x784
-        - x15 * x592 + x11 * (x260 + x1022) + u4d * x1034 + x4 * lam_5 * x1043
-        - x2 * x4 * x1044 - if22 * (x11 * x597 + x11 * u8d - x15 * x1026);
+        - x15 * x592 + x11 * (x260 + x1022) + u4d * x1034 + x1043 * pr123 - x1044 * pr16
+        - if22 * (x11 * x597 + x11 * u8d - x15 * x1026);
     dq[25usize] = 0.0;
     dq[26usize] = mg
-        * (l6 * (x35 * x61 * x535 - x385 * x528) + x348 * x794 - x3 * x351 * x796
-            + x2 * x351 * x788 + x1062 - x1063) - x2 * x61 * x1049
-        - x399 * (x656 - x1050 - x1051 - x1052) - x399 * x657
+        * (l6 * (x535 * pr0 - x385 * x528) + x348 * x794 - x796 * pr32 + x788 * pr46
+            + x1062 - x1063) - x1049 * pr22 - x399 * (x656 - x1050 - x1051 - x1052)
+        - x399 * x657
         - u3d
-            * (x397 * (2.0 * (ig22 * x399) - ig33 * x399) + x2 * ig31 * x61 * x399
-                + x399 * x400 - l6 * mg * (2.0 * x1008 - 2.0 * (x348 * x385)))
-        + u4d * x1056 - u9d * x1061 - u5d * x1060 - x397 * x1064;
+            * (x397 * (2.0 * pr94 - pr135) + x399 * pr137 + x399 * x400
+                - (2.0 * x1008 - 2.0 * (x348 * x385)) * pr23) + u4d * x1056 - u9d * x1061
+        - u5d * x1060 - x397 * x1064;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
     dq[29usize] = -(u1d * x389 - u2d * x366);
-    dq[30usize] = -(g * (x2 * x365 + mg * x364 - me * x357 - mf * x360) - mc * x51 * x682
-        - rr * md
-            * (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32))
-                - rr * x2.powi(2i32) * x422 + rr * x3.powi(2i32) * x422)
-        - me * (x354 * x691 + x7 * x79 * x686) - mg * (l6 * x35 * x705 - x362 * x701)
-        + x58 * x899 - u1d * x707 + u2d * x800 + u3d * x906
+    let pr220 = x6 * x915;
+    dq[30usize] = -(g * (x2 * x365 + pr93 - me * x357 - pr110) - x682 * pr44
+        - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr53
+            + x3.powi(2i32) * pr53) * pr39 - me * (x354 * x691 + x686 * pr5)
+        - mg * (x705 * pr18 - x362 * x701) + x58 * x899 - u1d * x707 + u2d * x800
+        + u3d * x906
         - lam_5
-            * (rf * x14 * x15 * ir0.powi(3i32) + x2 * (x29 - rf * x6 * x15 * ir0 - x1066)
-                + x3 * (rr - x28 + x41 - rf * x6 * x915))
-        + mf * (x358 * x698 + d3 * x7 * x695) - x35 * x61 * x902 - x34 * x61 * x903
+            * (rf * pr37 * ir0.powi(3i32) + x2 * (x29 - rf * pr88 * ir0 - x1066)
+                + x3 * (rr - x28 + x41 - rf * pr220)) + mf * (x358 * x698 + x695 * pr7)
+        - x902 * pr0 - x903 * pr2
         - lam_1
             * (x26 - x455
                 - rf
                     * (2.0 * x676 - 2.0 * x911 - 5.0 * x912 - x1011
                         + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x14.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
-                        + x1065
+                        + 3.0 * (pr229 * ir0.powi(5i32)) + x1065
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
         - x5 * x916
         - x4 * (x826 + x827 - x828 + x829 + x839 + x840 + x7 * x1068 + x6 * x1067));
-    dq[31usize] = x658 + mc * (x812 + x51 * x721) - x58 * x995 + x35 * x58 * x652
-        + x34 * x58 * x657 - x1 * x2 * u1d * x755 + x0 * x2 * u2d * x755 + u3d * x1002
+    let pr247 = u1d * pr56;
+    let pr248 = u2d * pr55;
+    let pr212 = x3 * pr78;
+    dq[31usize] = x658 + mc * (x812 + x51 * x721) - x58 * x995 + x652 * pr3 + x657 * pr10
+        - x755 * pr247 + x755 * pr248 + u3d * x1002
         + u4d
-            * (2.0 * (mc * x46 * x51)
+            * (2.0 * (x46 * pr44)
                 + x4
                     * (2.0 * x141 + x142 + x195 + x196 - x262 - x6 * (x266 - x267)
                         - x5
                             * (if11 * (2.0 * x320 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (me * x337 * x354) + 2.0 * (mf * x93 * x358)
-                + 2.0 * (mg * x351 * x362) + x61 * x403 + x58 * (x269 + x1069)
-                + x34 * x58 * x405 - 2.0 * (ig22 * x35.powi(2i32) * x58 * x61)
-                - x34 * x61 * (x270 + x1070)
+                + 2.0 * (x354 * pr109) + 2.0 * (x358 * pr174) + 2.0 * (x362 * pr240)
+                + x61 * x403 + x58 * (x269 + x1069) + x405 * pr10
+                - 2.0 * (x58 * x61 * pr243) - (x270 + x1070) * pr2
                 - x5 * (x138 + 2.0 * x139 - x264 + x268 - ie33 * x4 + x6 * x194))
         - u5d * x1071 - u7d * x1072 + u9d * x1073 - x1077
-        - me * (x815 + x354 * x733 - x7 * x79 * x726)
-        - mf * (x816 + x358 * x742 - d3 * x7 * x739)
-        + mg * (x818 - l6 * x35 * x753 + x362 * x747) + x35 * x61 * x997
-        + x34 * x61 * x998
+        - me * (x815 + x354 * x733 - x726 * pr5) - mf * (x816 + x358 * x742 - x739 * pr7)
+        + mg * (x818 - x753 * pr18 + x362 * x747) + x997 * pr0 + x998 * pr2
         - lam_5
-            * (rf * x2 * x3 * x4 * x6 * x7 * x1012
+            * (x1012 * pr57 * pr212
                 + x2
-                    * (x23 + x4 * (d1 + x30 + rf * x7 * (x663 + x2 * x5 * x7 * x1012))
-                        - rf * x4 * x7 * x15 * ir0.powi(3i32))) - g * x3 * x755
+                    * (x23 + x4 * (d1 + x30 + (x663 + x1012 * pr224) * pr43)
+                        - x15 * pr78 * ir0.powi(3i32))) - g * x3 * x755
         - x4
             * (x137 - x183 + x184 - x208 + x236 - 2.0 * x549 - x550 + x582 + x583 + x601
                 + x925 - x6 * x1074 - x7 * x1076) - x5 * x1014;
     dq[32usize] = 0.0;
+    let pr169 = rf * pr34;
     dq[33usize] = -(x4
         * (x6 * (x181 - x251 - x252 - x260 + x580 + x1013 - x1016 - x1022) - x7 * x1082)
-        + me
-            * (x354 * x768 - x6 * x79 * x441 + x7 * x79 * x764 - x5 * x7 * x79 * x469
-                - g * x381)
+        + me * (x354 * x768 - x441 * pr9 + x764 * pr5 - x469 * pr71 - g * x381)
         + mf * (d3 * (x7 * (x771 - x772 - x5 * x490) - x6 * x478) + x358 * x779 + x1083)
         + x5 * x1044 - x1084 + x1085
         + u4d
-            * (x4 * x7
-                * (x192 + 2.0 * x193
-                    + x4 * x6 * (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22))
-                + me * (2.0 * (x5 * x7 * x79 * x354) - 2.0 * (x6 * x7 * x79.powi(2i32)))
-                - d3 * mf * x7 * (2.0 * x30 - 2.0 * (x5 * x358))) - u5d * x1078
-        + u7d * x1079 + x1086
+            * ((x192 + 2.0 * x193 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr15)
+                * pr1 + me * (2.0 * (x354 * pr71) - 2.0 * (x79.powi(2i32) * pr125))
+                - (2.0 * x30 - 2.0 * (x5 * x358)) * pr66) - u5d * x1078 + u7d * x1079
+        + x1086
         + lam_5
-            * (rf * x11 * x15 * ir0.powi(3i32) - x2 * x5 * x1043
-                - x3 * (x30 + rf * (x1080 + x1081))) - u3d * x1034);
+            * (pr169 * ir0.powi(3i32) - x1043 * pr25 - x3 * (x30 + rf * (x1080 + x1081)))
+        - u3d * x1034);
     dq[34usize] = 0.0;
     dq[35usize] = mg
-        * (l6 * (x34 * x534 - x35 * x796 + x35 * x58 * x516) + x362 * x788 - x1089
-            + x1090 + x1091) + x35 * x61 * x1092 - x58 * x1049 + u3d * x1056
+        * (l6 * (x34 * x534 - x35 * x796 + x516 * pr3) + x362 * x788 - x1089 + x1090
+            + x1091) + x1092 * pr0 - x58 * x1049 + u3d * x1056
         + u4d
-            * (x35 * x61 * (2.0 * x220 - x404 + x34 * x61 * (2.0 * ig22 - ig33))
-                + l6 * mg * (2.0 * (x35 * x58 * x362) + 2.0 * (l6 * x34 * x35)))
-        + u5d * x1087 + u9d * x1088 - x34 * x61 * x1064;
+            * ((2.0 * x220 - x404 + (2.0 * ig22 - ig33) * pr2) * pr0
+                + (2.0 * (x362 * pr3) + 2.0 * (x34 * pr18)) * pr23) + u5d * x1087
+        + u9d * x1088 - x1064 * pr2;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
     dq[38usize] = -(u1d * x391 - u2d * x380);
-    dq[39usize] = -(x834 - x835 + x1077 + u3 * x3 * x1093
-        + g * (mc * x3 * x46 + me * x3 * x337 + mf * x3 * x93 + x3 * mg * x378)
-        + x6 * x1068 - mf * (x817 + u3 * x90 * x696)
-        - mg * (u3 * x375 * x703 + x378 * x705) + x34 * x902 - x35 * x903
-        + x1 * x2 * u1d * x711 - x0 * x2 * u2d * x711 - u3d * x907
-        + lam_5 * (x2 * (x23 + x4 * x40) + rf * x3 * x4 * x7 * x915)
-        + mc * (x813 + u3 * x49 * x680) + me * (x814 - u3 * x367 * x689)
-        - lam_4 * (x1066 + rf * (x665 - x2 * x14 * x15 * ir0.powi(3i32))) - x7 * x1067);
+    let pr151 = u3 * x375;
+    let pr150 = u3 * x367;
+    dq[39usize] = -(x834 - x835 + x1077 + x1093 * pr4
+        + g * (mc * pr50 + me * pr27 + mf * pr26 + mg * pr120) + x6 * x1068
+        - mf * (x817 + x696 * pr100) - mg * (x703 * pr151 + x378 * x705) + x34 * x902
+        - x35 * x903 + x711 * pr247 - x711 * pr248 - u3d * x907
+        + lam_5 * (x2 * (x23 + x4 * x40) + x915 * pr212) + mc * (x813 + x680 * pr98)
+        + me * (x814 - x689 * pr150)
+        - lam_4 * (x1066 + rf * (x665 - x2 * pr37 * ir0.powi(3i32))) - x7 * x1067);
     dq[40usize] = -(x239 + x240 - x241 + x242 + x6 * x1076 + x34 * x997 - x35 * x998
         + u1d * x756 + u2d * x803 - u3d * x1003 + u4d * x1071
         - x2 * lam_1
             * (x28 - x89
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x17 + 5.0 * x1011 - ir0.powi(3i32)
-                            - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) + x5 * x664))
+                + ((2.0 * x17 + 5.0 * x1011 - ir0.powi(3i32)
+                    - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr124 + x5 * x664)
+                    * pr43)
         - lam_4
-            * (x4 * (d1 + x30 + x31 - rf * x2.powi(2i32) * x7 * x15 * ir0.powi(3i32))
+            * (x4 * (d1 + x30 + x31 - x2.powi(2i32) * pr231 * ir0.powi(3i32))
                 + x5 * x1095) + mc * (x919 + x920 - x46 * x416 + x49 * x720)
         + me * (x921 + x922 - x367 * x732 - x337 * x462)
         + mf * (x923 + x924 - x90 * x741 - x93 * x486)
         - mg * (x375 * x750 + x375 * x534 + x378 * x1094)
         - x3 * lam_5 * (x41 - x4 * x1095) - x7 * x1074
-        - g * (mc * x2 * x49 + me * x2 * x367 + mf * x2 * x90 + x2 * mg * x375));
+        - g * (mc * pr117 + me * x2 * x367 + mf * x2 * x90 + x2 * mg * x375));
     dq[41usize] = 0.0;
     dq[42usize] = -(x7
-        * (x181 - x251 - x252 - x260 + x580 + x1013 - x1016 - x1022
-            + d3 * mf * g * x2 * x4) + x6 * x1082
-        + mf * (d3 * x7 * (x5 * x486 - x4 * x478) - x90 * x776 - x93 * x773) - u1d * x781
-        - u2d * x808 + u3d * x1036 - u4d * x1078
+        * (x181 - x251 - x252 - x260 + x580 + x1013 - x1016 - x1022 + g * pr12 * pr16)
+        + x6 * x1082 + mf * ((x5 * x486 - x4 * x478) * pr7 - x90 * x776 - x93 * x773)
+        - u1d * x781 - u2d * x808 + u3d * x1036 - u4d * x1078
         - u5d
-            * (x6 * x7 * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22)
-                + me * x7 * x79 * (2.0 * (x5 * x367) - 2.0 * (x4 * x337))
-                - d3 * mf * x7 * (2.0 * x1004 - 2.0 * x1005)) - u7d * x1096 + x1098
-        - lam_4 * (rf * x2 * x11 * x15 * ir0.powi(3i32) - x5 * x1043)
-        - x3 * x4 * lam_5 * x1043
-        - me * (x1015 - x7 * x79 * (x5 * x462 - x4 * x441) + x367 * x765 - x1097));
+            * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr125
+                + (2.0 * (x5 * x367) - 2.0 * (x4 * x337)) * pr81
+                - (2.0 * x1004 - 2.0 * x1005) * pr66) - u7d * x1096 + x1098
+        - lam_4 * (x2 * pr169 * ir0.powi(3i32) - x5 * x1043) - lam_5 * x1043 * pr8
+        - me * (x1015 - (x5 * x462 - x4 * x441) * pr5 + x367 * x765 - x1097));
     dq[43usize] = 0.0;
+    let pr95 = x34 * x35;
     dq[44usize] = -(mg
-        * (x375 * x794 - l6 * x35 * x58 * x528 - l6 * x35 * x61 * x534 + x378 * x796
-            - x1100 + u1d * x798 + u2d * x810) + x34 * x1092 + x35 * x1064 - u4d * x1087
+        * (x375 * x794 - x528 * pr49 - x534 * pr29 + x378 * x796 - x1100 + u1d * x798
+            + u2d * x810) + x34 * x1092 + x35 * x1064 - u4d * x1087
         + u5d
-            * (x34 * x35 * (2.0 * ig22 - 2.0 * ig33)
-                - mg * (2.0 * x1057 - 2.0 * (l6 * x35 * x58 * x375))) + u9d * x1099
-        + u3d * x1060);
+            * ((2.0 * ig22 - 2.0 * ig33) * pr95
+                - mg * (2.0 * x1057 - 2.0 * (x375 * pr49))) + u9d * x1099 + u3d * x1060);
     dq[45usize] = 0.0;
     dq[46usize] = 0.0;
     dq[47usize] = 0.0;
-    dq[48usize] = -(id22 * (u3 * x3 * x122 - x2 * u3d));
+    dq[48usize] = -(id22 * (x122 * pr4 - x2 * u3d));
     dq[49usize] = 0.0;
     dq[50usize] = 0.0;
     dq[51usize] = 0.0;
@@ -4752,49 +5130,49 @@ pub fn dynamics_jacobian(
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
     dq[56usize] = -(u1d * x393 + u2d * x383);
+    let pr214 = x4 * lam_4;
+    let pr253 = x79 * pr21;
+    let pr189 = g * x79;
     dq[57usize] = x869 - x870 - x871 + x880 + x1084 - x1085 - x1086
         + u3 * (x867 - x868 - x878 + x879) + u3d * x909
         + lam_5
             * (d3 * x15
                 + rf
-                    * (x11 * x15 * ir0 + x5 * x14 * x15 * ir0.powi(3i32)
-                        - x10 * x14 * ir0 - x10 * x14 * x15.powi(2i32) * ir0.powi(3i32)))
-        - rf * x4 * lam_4 * (x6 * x915 - x2 * ir0 - x3 * x14 * x15 * ir0.powi(3i32))
-        - mf * (x1083 + d3 * (x7 * (u3 * x4 * x696 + x5 * x695) + x6 * x698))
-        - me
-            * (x7 * (u3 * x4 * x79 * x689 - x5 * x79 * x686) - x6 * x79 * x691
-                + g * x14 * x79);
+                    * (pr34 * ir0 + x5 * pr37 * ir0.powi(3i32) - x10 * x14 * ir0
+                        - x10 * pr127 * ir0.powi(3i32)))
+        - rf * (pr220 - x2 * ir0 - x3 * pr37 * ir0.powi(3i32)) * pr214
+        - mf * (x1083 + d3 * (x7 * (x696 * pr21 + x5 * x695) + x6 * x698))
+        - me * (x7 * (x689 * pr253 - x686 * pr28) - x691 * pr9 + x14 * pr189);
     dq[58usize] = x956 + x957 + x958 - x1098 + u1d * x758 + u2d * x805 - u3d * x1007
         - u4d * x1072
         - lam_4
-            * (d3 * x5 * x7
+            * (x5 * pr7
                 + rf
-                    * (x2 * x4.powi(2i32) * x7 * (x6 * x1012 - x3 * x15 * ir0.powi(3i32))
+                    * ((x6 * x1012 - pr210 * ir0.powi(3i32)) * pr124
                         + x5 * (x665 - x666)))
-        + x4 * lam_5
-            * (x88
-                + rf
-                    * (x17
-                        + x2 * x7
-                            * (x5 * x15 * ir0.powi(3i32) - x1101
-                                - x10 * x15.powi(2i32) * ir0.powi(3i32))
-                        - x3 * x6 * x15 * ir0)) + if11 * (x127 - x969 - x970)
+        + (x88
+            + rf
+                * (x17
+                    + (pr218 * ir0.powi(3i32) - x1101
+                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr45
+                    - x3 * pr88 * ir0)) * pr123 + if11 * (x127 - x969 - x970)
         - mf
             * (d3
                 * (x6 * x742
                     - x7 * (x4 * (x473 - x476 + x740) + x5 * (x485 + x737 + x738)))
-                + d3 * g * x2 * x4 * x7)
+                + pr106 * pr207)
         - me
             * (x1097
                 + x7 * (x4 * (x79 * x732 - x79 * x441) + x5 * (x79 * x462 - x79 * x726))
-                + x6 * x79 * x733) - x6 * x118 * x1103 - x7 * x118 * x1102;
+                + x733 * pr9) - x1103 * pr47 - x1102 * pr51;
     dq[59usize] = 0.0;
+    let pr228 = x11.powi(2i32) * x15.powi(2i32);
     dq[60usize] = -(x255 - x256 - x1019 - x1020 + x1028 - x1029
         - me
-            * (x6 * (x4 * x79 * x462 + x5 * x79 * x441 - x79 * x768)
-                - x7 * (x4 * x79 * x765 + x5 * x79 * x764 - x79 * x469) + g * x11 * x79)
+            * (x6 * (x462 * pr36 + x441 * pr28 - x79 * x768)
+                - x7 * (x765 * pr36 + x764 * pr28 - x79 * x469) + x11 * pr189)
         - mf
-            * (d3 * g * x11
+            * (x11 * pr106
                 + d3
                     * (x6 * (x4 * x486 + x5 * x478 - x777 - x778)
                         + x7 * (x91 - x488 - x489 - x4 * x776 - x5 * x773))) + u2d * x809
@@ -4803,24 +5181,23 @@ pub fn dynamics_jacobian(
             * (x26
                 - rf
                     * (2.0 * x676 - x1011 + x1065 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr228 * ir0.powi(5i32)) - 5.0 * (pr228 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
-        - x4 * lam_4 * (x30 + rf * (x1080 + x1081 - x3 * x11 * x15 * ir0.powi(3i32)))
+        - (x30 + rf * (x1080 + x1081 - x3 * pr34 * ir0.powi(3i32))) * pr214
         - lam_5
             * (x25
                 - rf
-                    * (x14 * x15 * ir0 + x5 * x11 * x15 * ir0.powi(3i32)
-                        - x10 * x11 * ir0 - x10 * x11 * x15.powi(2i32) * ir0.powi(3i32)))
-        + u1d * x783);
+                    * (pr37 * ir0 + x5 * pr34 * ir0.powi(3i32) - pr90 * ir0
+                        - x15.powi(2i32) * pr90 * ir0.powi(3i32))) + u1d * x783);
     dq[61usize] = 0.0;
     dq[62usize] = 0.0;
     dq[63usize] = 0.0;
     dq[64usize] = 0.0;
     dq[65usize] = 0.0;
+    let pr255 = lam_5 * pr1;
     dq[66usize] = -(rf
-        * (x4 * x7 * x14 * x15 * lam_5 * ir0.powi(3i32)
+        * (pr37 * pr255 * ir0.powi(3i32)
             - lam_4 * (x663 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
         - if22 * (x862 - x876 + x14 * u3d));
     dq[67usize] = -(x1075
@@ -4828,30 +5205,26 @@ pub fn dynamics_jacobian(
             * (rf
                 * (x4
                     * (x2
-                        * (x14 * x15 * lam_4 * ir0.powi(3i32)
-                            + x4 * x7 * x15 * lam_5 * ir0.powi(3i32)) - x3 * lam_4 * ir0)
-                    - x5 * lam_5 * ir0) - if22 * (x2 * x4 * u3d + x5 * u4d)));
+                        * (lam_4 * pr37 * ir0.powi(3i32) + x15 * pr255 * ir0.powi(3i32))
+                        - x3 * lam_4 * ir0) - x5 * lam_5 * ir0)
+                - if22 * (u3d * pr16 + x5 * u4d)));
     dq[68usize] = 0.0;
     dq[69usize] = -(rf
-        * (x4 * lam_5 * (x6 * ir0 - x7 * x11 * x15 * ir0.powi(3i32))
-            - lam_4 * (x1101 + x11 * x14 * x15 * ir0.powi(3i32)))
-        + if22 * (x11 * u3d + x4 * x6 * u4d + x7 * u5d - x170 + x1023 + x1024 + x1025));
+        * ((x6 * ir0 - x7 * pr34 * ir0.powi(3i32)) * pr123
+            - lam_4 * (x1101 + x14 * pr34 * ir0.powi(3i32)))
+        + if22 * (x11 * u3d + u4d * pr15 + x7 * u5d - x170 + x1023 + x1024 + x1025));
     dq[70usize] = 0.0;
     dq[71usize] = 0.0;
     dq[72usize] = 0.0;
     dq[73usize] = 0.0;
     dq[74usize] = mg * (x1062 - x1063);
     dq[75usize] = -(x895 + x896 + x897 - x898
-        + mg
-            * (x1089 - x1090 - x1091
-                - l6 * (x34 * x701 + x35 * x58 * x705 + u3 * x35 * x61 * x703))
+        + mg * (x1089 - x1090 - x1091 - l6 * (x34 * x701 + x705 * pr3 + x703 * pr73))
         + u3d * x910);
     dq[76usize] = -(x990 + x991 + x992 - x993 - x994 + u3d * x1009 - u4d * x1073
         - mg
-            * (x1100
-                + l6
-                    * (x35 * x61 * (x529 + x530 + x749) + x35 * x58 * x1094 - x34 * x747)
-                - l6 * u1d * x759 - l6 * u2d * x806));
+            * (x1100 + l6 * ((x529 + x530 + x749) * pr0 + x1094 * pr3 - x34 * x747)
+                - x759 * pr128 - x806 * pr129));
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
     dq[79usize] = 0.0;
@@ -4859,134 +5232,123 @@ pub fn dynamics_jacobian(
         + u4d * x1088
         - mg
             * (l6
-                * (x34 * x788 - x34 * x58 * x534 + x35 * x58 * x796 + x34 * x61 * x528
-                    + x35 * x61 * x794 - x35 * x516) + l6 * u1d * x799 - l6 * u2d * x811
+                * (x34 * x788 - x534 * pr10 + x796 * pr3 + x528 * pr2 + x794 * pr0
+                    - x35 * x516) + x799 * pr128 - x811 * pr129
                 + l6.powi(2i32) * u9d
-                    * (2.0 * (x34 * x35) - 2.0 * (x34 * x35 * x61.powi(2i32))
-                        - 2.0 * (x34 * x35 * x58.powi(2i32))) + g * l6 * x397);
+                    * (2.0 * pr95 - 2.0 * (x61.powi(2i32) * pr95)
+                        - 2.0 * (x58.powi(2i32) * pr95)) + g * pr237);
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = mc * (x1 * x1105 - x0 * x1107)
-        - rr * md * (2.0 * (u4 * x0 * x2) - 2.0 * (u3 * x1 * x3))
-        + me * (x1 * x1108 - x0 * x1110) + mf * (x1 * x1111 - x0 * x1113)
-        - mg * (x0 * x1114 + x1 * x1115);
-    du[3usize] = mc * (x1 * x1118 + u3 * x0 * x1117)
-        - rr * md * (2.0 * (u3 * x0 * x2) - 2.0 * (u4 * x1 * x3))
-        + me * (x1 * x1122 + u3 * x0 * x1120) + mf * (x1 * x1127 + u3 * x0 * x1124)
-        + mg * (x1 * x1131 - u3 * x0 * x1129);
+        - (2.0 * (x0 * pr11) - 2.0 * pr196) * pr39 + me * (x1 * x1108 - x0 * x1110)
+        + mf * (x1 * x1111 - x0 * x1113) - mg * (x0 * x1114 + x1 * x1115);
+    du[3usize] = mc * (x1 * x1118 + x1117 * pr40)
+        - (2.0 * pr192 - 2.0 * (x1 * pr14)) * pr39 + me * (x1 * x1122 + x1120 * pr40)
+        + mf * (x1 * x1127 + x1124 * pr40) + mg * (x1 * x1131 - x1129 * pr40);
     du[4usize] = -(mc * (x1 * x1134 + x0 * x1133) - me * (x1 * x1140 - x0 * x1138)
         - mf * (x1 * x1145 - x0 * x1143) + mg * (x1 * x1152 - x0 * x1150));
     du[5usize] = 0.0;
-    du[6usize] = me * (x1 * x1157 - x0 * x1155) + mf * (x1 * x1161 - d3 * x0 * x1159);
+    let pr65 = d3 * x1159;
+    du[6usize] = me * (x1 * x1157 - x0 * x1155) + mf * (x1 * x1161 - x0 * pr65);
     du[7usize] = 0.0;
-    du[8usize] = -(mg * (x1 * x1165 - x0 * l6 * x1163));
+    let pr92 = l6 * x1163;
+    du[8usize] = -(mg * (x1 * x1165 - x0 * pr92));
     du[9usize] = 0.0;
     du[10usize] = 0.0;
     du[11usize] = -(mc * (x1 * x1107 + x0 * x1105)
-        + rr * md * (2.0 * (u4 * x1 * x2) + 2.0 * (u3 * x0 * x3))
-        + me * (x1 * x1110 + x0 * x1108) + mf * (x1 * x1113 + x0 * x1111)
-        + mg * (x1 * x1114 - x0 * x1115));
-    du[12usize] = mc * (u3 * x1 * x1117 - x0 * x1118)
-        - rr * md * (2.0 * (u3 * x1 * x2) + 2.0 * (u4 * x0 * x3))
-        - me * (x0 * x1122 - u3 * x1 * x1120) - mf * (x0 * x1127 - u3 * x1 * x1124)
-        - mg * (x0 * x1131 + u3 * x1 * x1129);
+        + (2.0 * (x1 * pr11) + 2.0 * pr191) * pr39 + me * (x1 * x1110 + x0 * x1108)
+        + mf * (x1 * x1113 + x0 * x1111) + mg * (x1 * x1114 - x0 * x1115));
+    du[12usize] = mc * (x1117 * pr41 - x0 * x1118)
+        - (2.0 * pr197 + 2.0 * (x0 * pr14)) * pr39 - me * (x0 * x1122 - x1120 * pr41)
+        - mf * (x0 * x1127 - x1124 * pr41) - mg * (x0 * x1131 + x1129 * pr41);
     du[13usize] = mc * (x0 * x1134 - x1 * x1133) + mg * (x0 * x1152 + x1 * x1150)
         - me * (x1 * x1138 + x0 * x1140) - mf * (x1 * x1143 + x0 * x1145);
     du[14usize] = 0.0;
-    du[15usize] = -(me * (x0 * x1157 + x1 * x1155)
-        + mf * (x0 * x1161 + d3 * x1 * x1159));
+    du[15usize] = -(me * (x0 * x1157 + x1 * x1155) + mf * (x0 * x1161 + x1 * pr65));
     du[16usize] = 0.0;
-    du[17usize] = mg * (x0 * x1165 + x1 * l6 * x1163);
+    du[17usize] = mg * (x0 * x1165 + x1 * pr92);
     du[18usize] = 0.0;
     du[19usize] = 0.0;
     du[20usize] = x2
         * (x3 * x918 + x61 * x1228
             - x5 * (x280 + x1169 - x1170 - x1171 - x1172 + x1177 - x1178) - x4 * x1231)
-        + mc * (x3 * x51 * x1107 - x46 * x1105) + me * (x334 * x1110 - x337 * x1108)
+        + mc * (x1107 * pr86 - x46 * x1105) + me * (x334 * x1110 - x337 * x1108)
         + mf * (x341 * x1113 - x93 * x1111) + mg * (x348 * x1114 + x351 * x1115)
         + x3 * (x2 * x833 + x1173 - x1174) + x11 * (x288 + x289 - x1193 - x1194 - x1195)
-        + x15 * (x291 + x292 - x293 - x294 + x1198) + if22 * x15 * x1207 + x399 * x1229
+        + x15 * (x291 + x292 - x293 - x294 + x1198) + x1207 * pr54 + x399 * x1229
         - x11 * (x1205 + x1206) - x397 * x1230;
     du[21usize] = x2
         * (x61 * x1266 + 2.0 * x1270 - x5 * (x297 - x298 - x305 - x1233 + x1234 + x1236)
-            - x4 * x1269)
-        + mc * (u5 * x2 * x46 * x1106 - u4 * x3 * x46 * x1116 - u3 * x3 * x51 * x1117)
-        + mg * (u3 * x348 * x1129 - x2 * x351 * x1128 + x3 * x351 * x1130)
+            - x4 * x1269) + mc * (x1106 * pr251 - x46 * pr260 - x1117 * pr252)
+        + mg * (x1129 * pr149 - x1128 * pr46 + x1130 * pr32)
         + x11 * (x306 - x307 - x1242 + x1243 - x1244)
         + x15 * (x310 + x311 - x312 - x313 + x1246) + x11 * (x1250 - x1251)
-        + if22 * x15 * x1252 + x399 * x1267
-        - me * (x2 * x337 * x1121 + x3 * x337 * x1119 + u3 * x334 * x1120)
-        - mf * (x3 * x93 * x1123 + u3 * x341 * x1124 - x2 * x93 * x1126) - x397 * x1268
+        + x1252 * pr54 + x399 * x1267
+        - me * (x1121 * pr68 + x1119 * pr27 + x1120 * pr148)
+        - mf * (x1123 * pr26 + x1124 * pr101 - x1126 * pr67) - x397 * x1268
         - x3 * (x300 - x301 - x302 - x303 + x304 + x330);
     du[22usize] = x2
         * (x61 * x1291 - x5 * (x132 - 2.0 * x133 - x237 - x315 - x316) - x4 * x1294)
-        + mc * (x2 * x46 * x271 + x3 * x51 * x1133 + x3 * x46 * x1132)
-        + me * (x334 * x1138 + x2 * x337 * x1139 - x3 * x337 * x1137)
-        + mf * (x341 * x1143 + x2 * x93 * x1144 - x3 * x93 * x1142)
-        - mg * (x348 * x1150 - x3 * x351 * x1151 - x2 * x351 * x1147)
-        - x11 * (x321 - x1281) - x399 * x1292 + x11 * (x1274 + x1275 + x1276)
-        - x15 * (x1277 + x1278) - if22 * x7 * x15 * x1272 + x397 * x1293;
+        + mc * (x46 * pr203 + x1133 * pr86 + x1132 * pr50)
+        + me * (x334 * x1138 + x1139 * pr68 - x1137 * pr27)
+        + mf * (x341 * x1143 + x1144 * pr67 - x1142 * pr26)
+        - mg * (x348 * x1150 - x1151 * pr32 - x1147 * pr46) - x11 * (x321 - x1281)
+        - x399 * x1292 + x11 * (x1274 + x1275 + x1276) - x15 * (x1277 + x1278)
+        - pr54 * pr89 + x397 * x1293;
     du[23usize] = x329;
-    du[24usize] = me * (x334 * x1155 - x2 * x337 * x1156 - x3 * x337 * x1154)
-        + mf * (d3 * x341 * x1159 - d3 * x2 * x7 * x93 * x1160 - d3 * x3 * x93 * x1158)
-        - x11 * (x175 - x323 + x1296) + x15 * (x172 + 2.0 * x173 - x324 - x1299)
-        - ie31 * x2 * x4 * x1300 - x11 * (x206 - x1301) - if22 * x15 * x1298;
-    du[25usize] = -(x11 * x1302 - x2 * x4 * x1303);
-    du[26usize] = -(mg
-        * (l6 * x348 * x1163 - x3 * l6 * x351 * x1164 - x2 * l6 * x351 * x1162)
-        - x2 * ig31 * x61 * x1305 + x399 * x1306 + x397 * x1307);
+    du[24usize] = me * (x334 * x1155 - x1156 * pr68 - x1154 * pr27)
+        + mf * (x341 * pr65 - pr67 * pr96 - pr26 * pr80) - x11 * (x175 - x323 + x1296)
+        + x15 * (x172 + 2.0 * x173 - x324 - x1299) - x1300 * pr114 - x11 * (x206 - x1301)
+        - x1298 * pr54;
+    du[25usize] = -(x11 * x1302 - x1303 * pr16);
+    du[26usize] = -(mg * (x348 * pr92 - pr32 * pr132 - pr46 * pr131) - x1305 * pr137
+        + x399 * x1306 + x397 * x1307);
     du[27usize] = 0.0;
     du[28usize] = 0.0;
-    du[29usize] = -(x5 * x1231 + x2 * (2.0 * x1270 + mc * x51 * x1105)
-        + me * (x2 * x354 * x1108 - x3 * x7 * x79 * x1108)
-        + mf * (x2 * x358 * x1111 - d3 * x3 * x7 * x1111) - x58 * x1228
-        - mg * x364 * x1115 + x35 * x61 * x1229 + x34 * x61 * x1230
+    du[29usize] = -(x5 * x1231 + x2 * (2.0 * x1270 + x1105 * pr44)
+        + me * (x1108 * pr204 - x1108 * pr121) + mf * (x1111 * pr205 - x1111 * pr122)
+        - x58 * x1228 - x1115 * pr93 + x1229 * pr0 + x1230 * pr2
         - x4
             * (x280 + x1169 - x1170 - x1171 - x1172 + x1177 - x1178 - x7 * x1310
                 + x6 * x1308));
     du[30usize] = x4
         * (x297 - x298 - x305 - x1233 + x1234 + x1236 + x6 * x1311 - x7 * x1313)
-        + u5 * mc * x51 * x1106 - me * (x354 * x1121 - x7 * x79 * x1119)
-        - mg * (x362 * x1128 - l6 * x35 * x1130) + x58 * x1266
-        + mf * (d3 * x7 * x1123 + x358 * x1126) - x35 * x61 * x1267 - x34 * x61 * x1268
-        - x5 * x1269;
-    du[31usize] = mc * x51 * x271
+        + pr44 * pr163 - me * (x354 * x1121 - x1119 * pr5)
+        - mg * (x362 * x1128 - x1130 * pr18) + x58 * x1266
+        + mf * (x1123 * pr7 + x358 * x1126) - x1267 * pr0 - x1268 * pr2 - x5 * x1269;
+    du[31usize] = x271 * pr44
         + x4 * (x132 - 2.0 * x133 - x237 - x315 - x316 + x7 * x1315 - x6 * x1314)
-        + me * (x354 * x1139 + x7 * x79 * x1137) + mf * (x358 * x1144 + d3 * x7 * x1142)
-        + mg * (l6 * x35 * x1151 + x362 * x1147) + x58 * x1291 + x35 * x61 * x1292
-        + x34 * x61 * x1293 - x5 * x1294;
+        + me * (x354 * x1139 + x1137 * pr5) + mf * (x358 * x1144 + x1142 * pr7)
+        + mg * (x1151 * pr18 + x362 * x1147) + x58 * x1291 + x1292 * pr0 + x1293 * pr2
+        - x5 * x1294;
     du[32usize] = -(id22 * x126);
-    du[33usize] = -(x4 * (x6 * x1316 + x7 * x1317)
-        + me * (x354 * x1156 - x7 * x79 * x1154)
-        + mf * (d3 * x7 * x358 * x1160 - d3.powi(2i32) * x7 * x1158)
-        + ie31 * x5 * x1300);
-    du[34usize] = -(x4 * x6 * x1302 - x5 * x1303);
-    du[35usize] = mg * (l6.powi(2i32) * x35 * x1164 + l6 * x362 * x1162)
-        + ig31 * x58 * x1305 + x35 * x61 * x1306 - x34 * x61 * x1307;
+    du[33usize] = -(x4 * (x6 * x1316 + x7 * x1317) + me * (x354 * x1156 - x1154 * pr5)
+        + mf * (x358 * pr96 - d3.powi(2i32) * x7 * x1158) + x1300 * pr113);
+    du[34usize] = -(x1302 * pr15 - x5 * x1303);
+    du[35usize] = mg * (l6.powi(2i32) * x35 * x1164 + x362 * pr131) + x1305 * pr136
+        + x1306 * pr0 - x1307 * pr2;
     du[36usize] = 0.0;
     du[37usize] = 0.0;
     du[38usize] = x1173 - x1174 + x2 * x1093 + x6 * x1310 + x7 * x1308
-        - mc * (x49 * x1107 + x3 * x46 * x1105) - me * (x367 * x1110 + x3 * x337 * x1108)
-        - mf * (x90 * x1113 + x3 * x93 * x1111) - mg * (x375 * x1114 - x3 * x378 * x1115)
+        - mc * (x49 * x1107 + x1105 * pr50) - me * (x367 * x1110 + x1108 * pr27)
+        - mf * (x90 * x1113 + x1111 * pr26) - mg * (x375 * x1114 - x1115 * pr120)
         + x34 * x1229 - x35 * x1230;
     du[39usize] = -(x300 - x301 - x302 - x303 + x304 + x330
-        + mc * (u4 * x46 * x1116 - u3 * x49 * x1117)
-        + me * (x337 * x1119 - u3 * x367 * x1120) + mf * (x93 * x1123 - u3 * x90 * x1124)
-        + mg * (u3 * x375 * x1129 - x378 * x1130) - x34 * x1267 + x35 * x1268
-        - x7 * x1311 - x6 * x1313);
+        + mc * (x1116 * pr102 - x1117 * pr98) + me * (x337 * x1119 - x1120 * pr150)
+        + mf * (x93 * x1123 - x1124 * pr100) + mg * (x1129 * pr151 - x378 * x1130)
+        - x34 * x1267 + x35 * x1268 - x7 * x1311 - x6 * x1313);
     du[40usize] = -(x6 * x1315 + x7 * x1314 + mc * (x49 * x1133 - x46 * x1132)
         + me * (x367 * x1138 + x337 * x1137) + mf * (x90 * x1143 + x93 * x1142)
         - mg * (x375 * x1150 + x378 * x1151) + x34 * x1292 - x35 * x1293);
     du[41usize] = 0.0;
     du[42usize] = -(x7 * x1316 + me * (x367 * x1155 + x337 * x1154)
-        + mf * (d3 * x90 * x1159 + d3 * x93 * x1158) - x6 * x1317);
+        + mf * (x90 * pr65 + x93 * pr80) - x6 * x1317);
     du[43usize] = -(x7 * x1302);
-    du[44usize] = mg * (l6 * x375 * x1163 + l6 * x378 * x1164) - x34 * x1306
-        - x35 * x1307;
+    du[44usize] = mg * (x375 * pr92 + x378 * pr132) - x34 * x1306 - x35 * x1307;
     du[45usize] = 0.0;
     du[46usize] = 0.0;
     du[47usize] = x329;
-    du[48usize] = -(id22 * x299);
+    du[48usize] = -pr182;
     du[49usize] = 0.0;
     du[50usize] = 0.0;
     du[51usize] = 0.0;
@@ -4995,44 +5357,43 @@ pub fn dynamics_jacobian(
     du[54usize] = 0.0;
     du[55usize] = 0.0;
     du[56usize] = -(x295 + x296 - x1200 + x1201 + x1202 + x1209 - x1210
-        - me * (x7 * (x4 * x79 * x1110 + x3 * x5 * x79 * x1108) - x2 * x6 * x79 * x1108)
-        - d3 * mf * (x7 * (x4 * x1113 + x3 * x5 * x1111) - x2 * x6 * x1111));
+        - me * (x7 * (x1110 * pr36 + x79 * x1108 * pr17) - x1108 * pr119)
+        - (x7 * (x4 * x1113 + x1111 * pr17) - x1111 * pr57) * pr12);
     du[57usize] = -(x314 + x1247 - x1248 - x1253 - x4 * (x7 * x1102 + x6 * x1103)
-        - me * (x7 * (x5 * x79 * x1119 - u3 * x4 * x79 * x1120) - x6 * x79 * x1121)
-        - d3 * mf * (x7 * (x5 * x1123 - u3 * x4 * x1124) + x6 * x1126));
+        - me * (x7 * (x1119 * pr28 - x1120 * pr253) - x1121 * pr9)
+        - (x7 * (x5 * x1123 - x1124 * pr21) + x6 * x1126) * pr12);
     du[58usize] = x1279 + x1280 - x6 * x1102
-        + me * (x7 * (x4 * x79 * x1138 + x5 * x79 * x1137) + x6 * x79 * x1139)
-        + d3 * mf * (x7 * (x4 * x1143 + x5 * x1142) + x6 * x1144)
-        + if11 * (2.0 * x115 - x167 + x204 - x1273)
-        + x7 * (x175 + x206 - ie11 * x153 - x325);
+        + me * (x7 * (x1138 * pr36 + x1137 * pr28) + x1139 * pr9)
+        + (x7 * (x4 * x1143 + x5 * x1142) + x6 * x1144) * pr12
+        + if11 * (2.0 * x115 - x167 + x204 - x1273) + x7 * (x175 + x206 - pr111 - x325);
     du[59usize] = 0.0;
     du[60usize] = -(ie31 * x1300
-        - me * (x7 * (x4 * x79 * x1155 + x5 * x79 * x1154) - x6 * x79 * x1156)
-        - d3 * mf * (x7 * (d3 * x4 * x1159 + d3 * x5 * x1158) - d3 * x6 * x7 * x1160));
+        - me * (x7 * (x1155 * pr36 + x1154 * pr28) - x1156 * pr9)
+        - (x7 * (x4 * pr65 + x5 * pr80) - x6 * pr96) * pr12);
     du[61usize] = x1303;
     du[62usize] = 0.0;
     du[63usize] = 0.0;
     du[64usize] = 0.0;
     du[65usize] = x1309;
     du[66usize] = x1312;
-    du[67usize] = -(if22 * x7 * x1272);
+    du[67usize] = -pr187;
     du[68usize] = 0.0;
-    du[69usize] = -(if22 * x1298);
+    du[69usize] = -pr186;
     du[70usize] = 0.0;
     du[71usize] = 0.0;
     du[72usize] = 0.0;
     du[73usize] = 0.0;
     du[74usize] = x1223 + x1224 - x1225 + x1226 + x1227
-        - l6 * mg * (x35 * x61 * x1114 + x385 * x1115);
+        - (x1114 * pr0 + x385 * x1115) * pr23;
     du[75usize] = x1261 - x1262 + x1263 - x1264 - x1265
-        + l6 * mg * (x34 * x1128 - u3 * x35 * x61 * x1129 + x35 * x58 * x1130);
+        + (x34 * x1128 - x1129 * pr73 + x1130 * pr3) * pr23;
     du[76usize] = x1286 - x1287 + x1288 + x1289 + x1290
-        - l6 * mg * (x34 * x1147 - x35 * x58 * x1151 - x35 * x61 * x1150);
+        - (x34 * x1147 - x1151 * pr3 - x1150 * pr0) * pr23;
     du[77usize] = 0.0;
     du[78usize] = 0.0;
     du[79usize] = 0.0;
     du[80usize] = c9 + ig31 * x1305
-        - l6 * mg * (l6 * x34 * x1162 - l6 * x35 * x58 * x1164 - l6 * x35 * x61 * x1163);
+        - (x1162 * pr58 - x1164 * pr49 - x1163 * pr29) * pr23;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -5070,7 +5431,7 @@ pub fn dynamics_jacobian(
     dr[34usize] = 0.0;
     dr[35usize] = -1.0;
 }
-/// `d(B u)/dq`, row-major. 623 operations.
+/// `d(B u)/dq`, row-major. 536 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -5102,24 +5463,33 @@ pub fn velocity_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr1 = x2 * x7;
+    let pr7 = x3 * x6;
+    let x8 = pr1 + x5 * pr7;
+    let pr19 = x3 * x7;
+    let pr18 = x2 * x5;
+    let x9 = pr19 - x6 * pr18;
+    let x10 = x2 * x6 - x5 * pr19;
+    let pr22 = x5 * pr1;
+    let x11 = pr7 + pr22;
     let x12 = -(x11.powi(2i32) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = ir0;
-    let x14 = d2 * x5;
+    let pr17 = d2 * x5;
+    let x14 = pr17;
     let x15 = d3 * x9;
     let x16 = d2 * x4;
-    let x17 = d3 * x7;
+    let pr10 = d3 * x7;
+    let x17 = pr10;
     let x18 = d3 * x6;
-    let x19 = rf * x7 * x11 * ir0;
+    let pr0 = rf * x7;
+    let pr28 = x11 * pr0;
+    let x19 = pr28 * ir0;
     let x20 = u2 * x0 - u1 * x1;
     let x21 = d1 + x18 + x19;
     let x22 = x5 * x21;
-    let x23 = d2 * x3 * x5;
+    let x23 = x3 * pr17;
     let x24 = d3 * x10;
     let x25 = d1 + x18;
     let x26 = x5 * x25;
@@ -5129,49 +5499,55 @@ pub fn velocity_constraint_jacobian(
     let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
     let x31 = x3 * ir0;
     let x32 = x6 * x11 * ir0;
-    let x33 = x8 * x11 * ir0;
+    let pr23 = x8 * x11;
+    let x33 = pr23 * ir0;
     let x34 = x11.powi(2i32) * ir0;
     let x35 = x10.powi(2i32) * ir0;
-    let x36 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let pr27 = x10.powi(2i32) * x11.powi(2i32);
+    let x36 = pr27 * ir0.powi(3i32);
     let x37 = x10 * ir0;
-    let x38 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr26 = x10 * x11.powi(2i32);
+    let x38 = pr26 * ir0.powi(3i32);
     let x39 = x37 + x38;
     let x40 = x3 * x25;
     let x41 = x11.powi(2i32) * ir0.powi(3i32);
     let x42 = x13 + x41;
-    let x43 = x9 * x10 * ir0;
-    let x44 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr5 = x9 * x10;
+    let x43 = pr5 * ir0;
+    let pr29 = x11.powi(2i32) * pr5;
+    let x44 = pr29 * ir0.powi(3i32);
     let x45 = x9 * ir0;
-    let x46 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr24 = x9 * x11.powi(2i32);
+    let x46 = pr24 * ir0.powi(3i32);
     let x47 = x45 + x46;
     let x48 = x17 - rf * (x32 - x7 * x47);
     let x49 = x11.powi(4i32) * ir0.powi(3i32);
-    let x50 = rf * x5 * x7 * x39;
+    let x50 = x5 * x39 * pr0;
     let x51 = x23
         + x4
             * (x40
-                - rf * x7
-                    * (x2
-                        * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x30));
+                - (x2
+                    * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
+                        - 3.0 * (pr26 * ir0.powi(5i32))
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x30)
+                    * pr0);
     let x52 = x24
         + rf
-            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - x8 * x11 * ir0.powi(3i32)
-                - x9 * x10 * ir0.powi(3i32)
-                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
+                - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+                + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
     let x53 = x6 * x47;
     let x54 = x7 * x11 * ir0;
-    let x55 = x31 - x2 * x10 * x11 * ir0.powi(3i32);
-    let x56 = d2 + rf * x2 * x4 * x7.powi(2i32) * x42;
+    let pr4 = x10 * x11;
+    let x55 = x31 - x2 * pr4 * ir0.powi(3i32);
+    let pr15 = rf * x2;
+    let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
     let x57 = x17
         + rf
             * (x7
                 * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
-                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    - 3.0 * (pr24 * ir0.powi(5i32))
                     + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
     let x58 = x8 * ir0;
     dq[0usize] = 0.0;
@@ -5182,26 +5558,26 @@ pub fn velocity_constraint_jacobian(
             * (x15 - x28
                 - rf
                     * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
-                        + x10.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x49
+                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
+                        + x49
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
+    let pr8 = x4.powi(2i32) * pr1;
+    let pr12 = u5 * x2;
+    let pr6 = u7 * x4;
     dq[4usize] = u4 * x51
-        - u5 * x2
-            * (x16 - x26
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
-                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x30))
-        + u7 * x2 * x4 * x57;
+        - (x16 - x26
+            + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
+                - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x30) * pr0)
+            * pr12 + x2 * x57 * pr6;
     dq[5usize] = 0.0;
-    dq[6usize] = u4 * x52 + u5 * x2 * x4 * x57
+    let pr25 = x9.powi(2i32) * x11.powi(2i32);
+    dq[6usize] = u4 * x52 + x4 * x57 * pr12
         - u7
             * (x15
                 - rf
                     * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr25 * ir0.powi(5i32)) - 5.0 * (pr25 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0)));
     dq[7usize] = 0.0;
@@ -5227,69 +5603,69 @@ pub fn velocity_constraint_jacobian(
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
     dq[29usize] = x20;
+    let pr9 = u8 * rf;
     dq[30usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
-        - u7 * rf * x4 * (x6 * x39 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32))
-        + u8 * rf * (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)));
+        - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
+        + (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+    let pr20 = x3 * x11;
+    let pr3 = x4 * pr0;
+    let pr14 = u8 * pr3;
     dq[31usize] = -(u5
-        * (x4 * (d1 + x18 + x19 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
-            + x5 * x56) + u3 * (x23 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x39) + x40))
+        * (x4 * (d1 + x18 + x19 - x2.powi(2i32) * pr28 * ir0.powi(3i32)) + x5 * x56)
+        + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
         - u7
-            * (d3 * x5 * x7
-                + rf
-                    * (x2 * x4.powi(2i32) * x7 * (x6 * x42 - x3 * x11 * ir0.powi(3i32))
-                        + x5 * (x31 - x32))) + u8 * rf * x4 * x7 * x55);
+            * (x5 * pr10
+                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x31 - x32)))
+        + x55 * pr14);
     dq[32usize] = 0.0;
-    dq[33usize] = -(u8 * rf * (x58 + x9 * x10 * x11 * ir0.powi(3i32))
-        + u5 * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x48)
+    let pr2 = x9 * x11;
+    dq[33usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
+        + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
         + u3 * (x24 + rf * (x33 + x43 + x44))
-        + u7 * x4 * (x18 + rf * (x53 + x54 - x3 * x9 * x11 * ir0.powi(3i32))));
+        + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
     dq[38usize] = x27;
-    dq[39usize] = u8 * rf * x4 * x7 * x10 * x11 * ir0.powi(3i32)
-        + u3 * rf * x4 * x7 * x39
-        + u5 * (x2 * (x14 + x4 * x21) + rf * x3 * x4 * x7 * x39)
+    let pr30 = x39 * pr3;
+    let pr16 = rf * x6;
+    let pr11 = x8 * x11.powi(2i32);
+    dq[39usize] = pr4 * pr14 * ir0.powi(3i32) + u3 * pr30
+        + u5 * (x2 * (x14 + x4 * x21) + x3 * pr30)
         - u4
-            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x17 - rf * x6 * x11 * ir0 - x50)
-                + x3 * (rr - x16 + x22 - rf * x6 * x39))
+            * (rf * pr4 * ir0.powi(3i32) + x2 * (x17 - x11 * pr16 * ir0 - x50)
+                + x3 * (rr - x16 + x22 - x39 * pr16))
         - u7
             * (d3 * x11
                 + rf
-                    * (x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
-                        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32)));
-    dq[40usize] = -(u7 * x4
-        * (d3 * x3 * x7
-            + rf
-                * (x13
-                    + x2 * x7
-                        * (x5 * x11 * ir0.powi(3i32) - x58
-                            - x8 * x11.powi(2i32) * ir0.powi(3i32))
-                    - x3 * x6 * x11 * ir0))
-        - u3 * (x16 - x26 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x42))
-        + u5 * x3 * (x22 - x4 * x56)
+                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3i32) - x8 * x10 * ir0
+                        - x10 * pr11 * ir0.powi(3i32)));
+    let pr21 = x5 * x11;
+    let pr13 = u5 * x3;
+    dq[40usize] = -((x3 * pr10
+        + rf
+            * (x13 + (pr21 * ir0.powi(3i32) - x58 - pr11 * ir0.powi(3i32)) * pr1
+                - x11 * pr7 * ir0)) * pr6
+        - u3 * (x16 - x26 - (pr21 * ir0 - x42 * pr8) * pr0) + (x22 - x4 * x56) * pr13
         - u4
-            * (rf * x2 * x3 * x4 * x6 * x7 * x42
+            * (x2 * x42 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + rf * x7 * (x29 + x2 * x5 * x7 * x42))
-                        - rf * x4 * x7 * x11 * ir0.powi(3i32)))
-        + u8 * rf * x7 * (x5 * ir0 - x2 * x4.powi(2i32) * x7 * x11 * ir0.powi(3i32)));
+                    * (x14 + x4 * (d1 + x18 + (x29 + x42 * pr22) * pr0)
+                        - x11 * pr3 * ir0.powi(3i32)))
+        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
     dq[41usize] = 0.0;
-    dq[42usize] = x4
-        * (u8 * rf * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32)) - u5 * x3 * x48)
-        + u4
-            * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x48
-                - x3 * (x18 + rf * (x53 + x54)))
+    dq[42usize] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3i32)) * pr9 - x48 * pr13)
+        + u4 * (rf * pr2 * ir0.powi(3i32) - x48 * pr18 - x3 * (x18 + rf * (x53 + x54)))
         - u7
             * (d3 * x8
                 - rf
-                    * (x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
-                        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32))) - u3 * x4 * x48;
+                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3i32) - x8 * x9 * ir0
+                        - x9 * pr11 * ir0.powi(3i32))) - u3 * x4 * x48;
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2478 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2038 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -5330,24 +5706,35 @@ pub fn acceleration_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr7 = x2 * x7;
+    let pr8 = x3 * x6;
+    let x8 = pr7 + x5 * pr8;
+    let pr17 = x3 * x7;
+    let pr21 = x2 * x6;
+    let x9 = pr17 - x5 * pr21;
+    let x10 = pr21 - x5 * pr17;
+    let pr67 = x5 * pr7;
+    let x11 = pr8 + pr67;
     let x12 = -(x11.powi(2i32) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = ir0;
     let x14 = d1 * x4;
-    let x15 = d2 * x5;
+    let pr59 = d2 * x5;
+    let x15 = pr59;
     let x16 = x14 + x15;
     let x17 = d3 * x9;
     let x18 = d1 * x5;
     let x19 = d2 * x4;
-    let x20 = d3 * x7;
-    let x21 = d3 * x6;
-    let x22 = rf * x6 * x11 * ir0;
-    let x23 = rf * x7 * x11 * ir0;
+    let pr61 = d3 * x7;
+    let x20 = pr61;
+    let pr60 = d3 * x6;
+    let x21 = pr60;
+    let pr68 = x6 * x11;
+    let x22 = rf * pr68 * ir0;
+    let pr6 = rf * x7;
+    let pr87 = x11 * pr6;
+    let x23 = pr87 * ir0;
     let x24 = u1 * x0;
     let x25 = u2 * x1;
     let x26 = u2 * x0;
@@ -5355,72 +5742,98 @@ pub fn acceleration_constraint_jacobian(
     let x28 = x26 - x27;
     let x29 = d1 + x21 + x23;
     let x30 = x5 * x29;
-    let x31 = d2 * x3 * x5;
+    let x31 = x3 * pr59;
     let x32 = d3 * x10;
     let x33 = u5 * d2;
-    let x34 = u5 * d2 * x5;
-    let x35 = u7 * d3 * x6;
-    let x36 = u7 * d3 * x7;
+    let pr2 = u5 * x5;
+    let x34 = d2 * pr2;
+    let pr12 = u7 * x6;
+    let x35 = d3 * pr12;
+    let pr25 = u7 * d3;
+    let x36 = x7 * pr25;
     let x37 = d1 + x21;
     let x38 = x5 * x37;
-    let x39 = u3 * x3;
-    let x40 = u4 * x5;
-    let x41 = u4 * x3 * x4 * x7;
-    let x42 = u5 * x5 * x6;
-    let x43 = u7 * x4 * x7;
-    let x44 = u7 * x4 * x6;
-    let x45 = u5 * x5 * x7;
-    let x46 = u4 * x2 * x4 * x7;
+    let pr34 = u3 * x3;
+    let x39 = pr34;
+    let pr52 = u4 * x5;
+    let x40 = pr52;
+    let pr0 = x4 * x7;
+    let pr11 = u4 * x3;
+    let x41 = pr0 * pr11;
+    let x42 = x6 * pr2;
+    let x43 = u7 * pr0;
+    let pr65 = x4 * pr12;
+    let x44 = pr65;
+    let pr69 = x7 * pr2;
+    let x45 = pr69;
+    let pr4 = u4 * x2;
+    let x46 = pr0 * pr4;
     let x47 = -(u3 * x1);
-    let x48 = u3 * x0;
-    let x49 = -(u3 * x0);
+    let pr51 = u3 * x0;
+    let x48 = pr51;
+    let x49 = -pr51;
     let x50 = x24 + x25;
-    let x51 = u5 * x4 * x29;
+    let pr16 = u5 * x4;
+    let x51 = x29 * pr16;
     let x52 = rr + x18 - x19;
-    let x53 = u7 * x5;
+    let pr36 = u7 * x5;
+    let x53 = pr36;
     let x54 = u4 + x53;
-    let x55 = u5 * x4 * x6;
+    let x55 = x6 * pr16;
     let x56 = x55 - x7 * x54;
     let x57 = u7 + x40;
-    let x58 = x3 * x56 + x2 * x6 * x57;
+    let x58 = x3 * x56 + x57 * pr21;
     let x59 = x2 * x52;
     let x60 = u4 + 2.0 * x53;
-    let x61 = x3 * x6 * x57 - x2 * x56;
-    let x62 = u5 * x4 * x7;
+    let x61 = x57 * pr8 - x2 * x56;
+    let pr35 = u5 * pr0;
+    let x62 = pr35;
     let x63 = x6 * x54 + x62;
-    let x64 = x2 * x63 - x3 * x7 * x57;
+    let x64 = x2 * x63 - x57 * pr17;
     let x65 = x11 * ir0;
     let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
     let x67 = x3 * ir0;
-    let x68 = x6 * x11 * ir0;
+    let x68 = pr68 * ir0;
     let x69 = x67 - x68;
-    let x70 = x8 * x11 * ir0;
+    let pr70 = x8 * x11;
+    let x70 = pr70 * ir0;
     let x71 = 2.0 * x55 - x7 * x60;
     let x72 = 2.0 * u7 + x40;
-    let x73 = u5.powi(2i32) * x2 * x5 * x6 + u4 * (x3 * x71 + x2 * x6 * x72)
-        + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * x9);
+    let pr20 = u5.powi(2i32) * x5;
+    let pr9 = u5 * x2;
+    let pr100 = pr0 * pr9;
+    let x73 = pr20 * pr21 + u4 * (x3 * x71 + x72 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
     let x74 = 2.0 * x62 + x6 * x60;
-    let x75 = u5.powi(2i32) * x2 * x5 * x7 + u4 * (x3 * x74 + x2 * x7 * x72)
-        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x11);
+    let pr39 = x4 * x6;
+    let pr56 = u7 * x11;
+    let x75 = pr7 * pr20 + u4 * (x3 * x74 + x72 * pr7)
+        - u7 * (2.0 * (pr9 * pr39) - pr56);
     let x76 = 2.0 * x14 + 2.0 * x15;
     let x77 = x3 * x63;
-    let x78 = x2 * x7 * x57;
+    let x78 = x57 * pr7;
     let x79 = x77 + x78;
     let x80 = u5 * x29;
     let x81 = x64 * ir0;
-    let x82 = x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let pr5 = x11.powi(2i32) * x64;
+    let x82 = pr5 * ir0.powi(3i32);
     let x83 = x81 + x82;
-    let x84 = u7 * x6 * x11 * ir0;
+    let x84 = x11 * pr12 * ir0;
     let x85 = rf * (x84 + x7 * x83);
     let x86 = x36 - x85;
-    let x87 = u4 * x2 * ir0;
-    let x88 = x3 * x11 * x64 * ir0.powi(3i32);
-    let x89 = u7 * x7 * x11 * ir0;
+    let x87 = pr4 * ir0;
+    let pr14 = x11 * x64;
+    let x88 = x3 * pr14 * ir0.powi(3i32);
+    let pr27 = u7 * x7;
+    let x89 = x11 * pr27 * ir0;
     let x90 = x6 * x83;
-    let x91 = x10 * x64 * ir0;
-    let x92 = x10 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x93 = x11 * x79 * ir0;
-    let x94 = x10 * x11 * x64 * ir0.powi(3i32);
+    let pr45 = x10 * x64;
+    let x91 = pr45 * ir0;
+    let pr76 = x10 * pr5;
+    let x92 = pr76 * ir0.powi(3i32);
+    let pr82 = x11 * x79;
+    let x93 = pr82 * ir0;
+    let pr3 = x10 * x11;
+    let x94 = x64 * pr3 * ir0.powi(3i32);
     let x95 = x79 * ir0;
     let x96 = u4 * (rr - x19 + x30);
     let x97 = u4 * (x20 - x22);
@@ -5428,240 +5841,263 @@ pub fn acceleration_constraint_jacobian(
     let x99 = u3 * x11 * ir0 + u8 * ir0;
     let x100 = u5 * ir0;
     let x101 = x11 * x58 * ir0;
-    let x102 = x8 * x64 * ir0;
-    let x103 = x8 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x104 = u5 * x5 * x29;
-    let x105 = u5 * x4 * x86;
+    let pr42 = x8 * x64;
+    let x102 = pr42 * ir0;
+    let x103 = x8 * pr5 * ir0.powi(3i32);
+    let x104 = x29 * pr2;
+    let x105 = x86 * pr16;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = u4 * x3 * x52;
+    let x107 = x52 * pr11;
     let x108 = x42 + x43;
-    let x109 = u4 * x2 * x4 * x6 - x3 * x108;
+    let x109 = pr4 * pr39 - x3 * x108;
     let x110 = x44 - x45;
     let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
     let x112 = u7 * x8;
     let x113 = x10.powi(2i32) * ir0;
-    let x114 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let pr78 = x10.powi(2i32) * x11.powi(2i32);
+    let x114 = pr78 * ir0.powi(3i32);
     let x115 = x106 - x113 - x114;
     let x116 = x10 * ir0;
-    let x117 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr10 = x10 * x11.powi(2i32);
+    let x117 = pr10 * ir0.powi(3i32);
     let x118 = x116 + x117;
     let x119 = x41 - x2 * x110;
     let x120 = x3 * x37;
     let x121 = x11.powi(2i32) * ir0.powi(3i32);
     let x122 = x13 + x121;
-    let x123 = x9 * x10 * ir0;
-    let x124 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr22 = x9 * x10;
+    let x123 = pr22 * ir0;
+    let pr73 = x9 * pr10;
+    let x124 = pr73 * ir0.powi(3i32);
     let x125 = x70 + x123 + x124;
     let x126 = x9 * ir0;
-    let x127 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr18 = x9 * x11.powi(2i32);
+    let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
     let x129 = x68 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
-    let x132 = rf * x5 * x7 * x118;
+    let pr32 = x118 * pr6;
+    let x132 = x5 * pr32;
     let x133 = x31
         + x4
             * (x120
-                - rf * x7
-                    * (x2
-                        * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x66));
-    let x134 = x4 * (d1 + x21 + rf * x7 * (x65 + x2 * x5 * x7 * x122));
+                - (x2
+                    * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                        - 3.0 * (pr10 * ir0.powi(5i32))
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x66)
+                    * pr6);
+    let x134 = x4 * (d1 + x21 + (x65 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - x8 * x11 * ir0.powi(3i32)
-                - x9 * x10 * ir0.powi(3i32)
-                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+                - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+                + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
     let x137 = x6 * x128;
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x67 - x2 * x10 * x11 * ir0.powi(3i32);
-    let x142 = d2 + rf * x2 * x4 * x7.powi(2i32) * x122;
+    let x141 = x67 - x2 * pr3 * ir0.powi(3i32);
+    let pr28 = rf * x4;
+    let pr30 = x7.powi(2i32) * x122;
+    let x142 = d2 + x2 * pr28 * pr30;
     let x143 = x20
         + rf
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
-                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    - 3.0 * (pr18 * ir0.powi(5i32))
                     + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
-    let x144 = x6 * x118 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32);
-    let x145 = x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
-        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32);
-    let x146 = x6 * x122 - x3 * x11 * ir0.powi(3i32);
+    let pr41 = x6 * x118;
+    let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+    let pr1 = x9 * x11;
+    let x145 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
+        - x8 * pr10 * ir0.powi(3i32);
+    let pr62 = x3 * x11;
+    let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
     let x147 = x5 * x69;
     let x148 = x8 * ir0;
-    let x149 = x5 * x11 * ir0.powi(3i32) - x148 - x8 * x11.powi(2i32) * ir0.powi(3i32);
-    let x150 = x3 * x6 * x11 * ir0;
-    let x151 = x3 * x9 * x11 * ir0.powi(3i32);
+    let pr66 = x5 * x11;
+    let pr31 = x8 * x11.powi(2i32);
+    let x149 = pr66 * ir0.powi(3i32) - x148 - pr31 * ir0.powi(3i32);
+    let x150 = x11 * pr8 * ir0;
+    let x151 = x3 * pr1 * ir0.powi(3i32);
     let x152 = x137 + x138 - x151;
-    let x153 = x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
-        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
+        - x8 * pr18 * ir0.powi(3i32);
     let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x155 = x148 + x9 * x10 * x11 * ir0.powi(3i32);
-    let x156 = u4 * d2 * x2;
+    let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
+    let x156 = d2 * pr4;
     let x157 = 2.0 * u4 + 2.0 * x53;
     let x158 = 2.0 * x42 + 2.0 * x43;
     let x159 = 2.0 * x44 - 2.0 * x45;
-    let x160 = x2 * (x4 * x7 * x111 + 2.0 * (u5 * u7 * x5 * x6)) + u4 * x3 * x159;
-    let x161 = u4 * x2 * x16;
+    let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
+    let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
     let x163 = x0 * u2d - x1 * u1d - u3 * x50;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+    let pr15 = x11.powi(3i32) * x64;
+    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
         - x11.powi(2i32) * x79 * ir0.powi(3i32);
-    let x166 = x7 * x165 + u7 * x6 * x118;
-    let x167 = x10 * x64 * ir0.powi(3i32);
-    let x168 = x10 * x11.powi(2i32) * x64 * ir0.powi(5i32);
-    let x169 = x11 * x79 * ir0.powi(3i32);
+    let x166 = x7 * x165 + x118 * pr12;
+    let x167 = pr45 * ir0.powi(3i32);
+    let x168 = pr76 * ir0.powi(5i32);
+    let x169 = pr82 * ir0.powi(3i32);
     let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
     let x171 = x6 * x165;
-    let x172 = u4 * x10 * x11 * ir0.powi(3i32);
-    let x173 = x11 * x64 * ir0.powi(3i32);
+    let x172 = u4 * pr3 * ir0.powi(3i32);
+    let x173 = pr14 * ir0.powi(3i32);
     let x174 = x172 + x173;
-    let x175 = u7 * x7 * x118;
+    let x175 = x118 * pr27;
     let x176 = x3 * x110;
     let x177 = x46 + x176;
-    let x178 = 3.0 * x173 + 3.0 * (x11.powi(3i32) * x64 * ir0.powi(5i32));
-    let x179 = u7 * x6 * x122 + x7 * x178;
+    let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
+    let x179 = x122 * pr12 + x7 * x178;
     let x180 = x119 * ir0;
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
-    let x182 = x2 * x4 * x179 - x180 - x181;
+    let pr37 = x2 * x4;
+    let x182 = x179 * pr37 - x180 - x181;
     let x183 = x64 * ir0.powi(3i32);
-    let x184 = x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
-    let x187 = u7 * x7 * x122;
+    let x187 = x122 * pr27;
     let x188 = u3 * x165;
     let x189 = x167 + 3.0 * x168 - x169;
     let x190 = u8 * x189;
-    let x191 = x10 * x11 * u8d * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * x11 * x64 * ir0.powi(3i32) + u3 * x83;
-    let x193 = x180 + x181 + u5 * x11 * ir0;
-    let x194 = x11 * x119 * ir0.powi(3i32);
+    let x191 = u8d * pr3 * ir0.powi(3i32);
+    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x83;
+    let pr53 = u5 * x11;
+    let x193 = x180 + x181 + pr53 * ir0;
+    let pr47 = x11 * x119;
+    let x194 = pr47 * ir0.powi(3i32);
     let x195 = x100 + x194;
-    let x196 = x9 * x11 * x64 * ir0.powi(3i32);
+    let x196 = x64 * pr1 * ir0.powi(3i32);
     let x197 = x61 * ir0;
-    let x198 = x9 * x11.powi(3i32) * x64 * ir0.powi(5i32);
+    let x198 = x9 * pr15 * ir0.powi(5i32);
     let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
-    let x200 = u7 * x11 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
+    let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
     let x201 = x81 + x82 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let x204 = x9 * x64 * ir0.powi(3i32);
-    let x205 = x9 * x11.powi(2i32) * x64 * ir0.powi(5i32);
-    let x206 = x204 + 3.0 * x205 + x11 * x61 * ir0.powi(3i32);
+    let pr71 = x9 * x64;
+    let x204 = pr71 * ir0.powi(3i32);
+    let pr72 = x9 * pr5;
+    let x205 = pr72 * ir0.powi(5i32);
+    let pr79 = x11 * x61;
+    let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
-    let x209 = x8 * x11 * x64 * ir0.powi(3i32);
+    let x209 = x8 * pr14 * ir0.powi(3i32);
     let x210 = x58 * ir0;
     let x211 = u3 * x118;
-    let x212 = u8 * x10 * x11 * ir0.powi(3i32);
+    let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
-    let x214 = x9 * x64 * ir0;
-    let x215 = x9 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x216 = u5 * rf * x4 * x7 * x118;
+    let x214 = pr71 * ir0;
+    let x215 = pr72 * ir0.powi(3i32);
+    let pr13 = rf * pr0;
+    let pr33 = x118 * pr13;
+    let x216 = u5 * pr33;
     let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
-    let x218 = u5 * x3 * x29;
+    let pr19 = u5 * x3;
+    let x218 = x29 * pr19;
     let x219 = u3 * x129;
-    let x220 = u8 * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32));
-    let x221 = u4 * x140 + u5 * x4 * x130;
+    let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
+    let x221 = u4 * x140 + x130 * pr16;
     let x222 = 2.0 * x55 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
     let x224 = 2.0 * x62 + x6 * x157;
-    let x225 = x3 * x224 + x2 * x7 * x223;
+    let x225 = x3 * x224 + x223 * pr7;
     let x226 = 2.0 * x41 - x2 * x159;
-    let x227 = x3 * x6 * x223 - x2 * x222;
-    let x228 = rf * (x84 + x7 * (x81 + x82 + u5 * x2 * x4 * x7 * x122));
+    let x227 = x223 * pr8 - x2 * x222;
+    let x228 = rf * (x84 + x7 * (x81 + x82 + x122 * pr100));
     let x229 = x81 + x82 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
+    let pr94 = x64.powi(2i32) * pr3;
+    let pr91 = x64 * x79;
+    let pr23 = x11.powi(3i32) * x64.powi(2i32);
+    let pr77 = x10 * pr23;
+    let pr97 = x79 * pr5;
+    let pr48 = x11.powi(5i32) * x64.powi(2i32);
+    let pr24 = x11.powi(4i32) * x64;
+    let pr46 = x10 * x75;
+    let pr95 = x75 * pr10;
     dq[3usize] = rf
         * (x66
-            * (u5.powi(2i32) * x3 * x5 * x7 - u4 * (x2 * x74 - x3 * x7 * x72)
-                - u7 * (2.0 * (u5 * x3 * x4 * x6) + u7 * x10))
-            + 9.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(5i32))
-            - 2.0 * (x64 * x79 * ir0.powi(3i32))
-            + 15.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-            - 6.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(5i32))
-            - 12.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(3i32))
-            - 27.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-            + 10.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(3i32))
-            - 15.0 * (x10 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x11.powi(4i32) * x64 * x79 * ir0.powi(5i32))
-            + 4.0 * (x64 * x79 * ir0) - x10 * x75 * ir0.powi(3i32)
-            - 3.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(5i32))
-            + 5.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(3i32))
-            + 3.0 * (x10 * x11.powi(4i32) * x75 * ir0.powi(5i32))
-            + 2.0 * (x10 * x75 * ir0))
+            * (pr17 * pr20 - u4 * (x2 * x74 - x72 * pr17)
+                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
+            - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
+            - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
+            - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
+            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x79 * pr24 * ir0.powi(5i32))
+            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
+            + 5.0 * (pr95 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (u5.powi(2i32) * x3 * x5 * x6 + u4 * (x3 * x6 * x72 - x2 * x71)
-                + u7 * (2.0 * (u5 * x3 * x4 * x7) + x112)) + u5d * x133 + u7d * x136
+            * (pr8 * pr20 + u4 * (x72 * pr8 - x2 * x71)
+                + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
             * (x17 - x59
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
-                        + x10.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x131
+                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
+                        + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - u5 * x2 * x76);
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x76 * pr9);
+    let pr80 = x11 * x64.powi(2i32);
+    let pr88 = x11.powi(2i32) * x75;
+    let pr38 = x2 * pr0;
+    let pr92 = x64 * x119;
+    let pr98 = x119 * pr5;
+    let pr83 = x11 * x160;
+    let pr40 = x4.powi(2i32) * pr7;
+    let pr99 = x143 * pr37;
     dq[4usize] = rf
-        * (x2 * x4 * x7
-            * (9.0 * (x11 * x64.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-                - 12.0 * (x11 * x64.powi(2i32) * ir0.powi(3i32))
-                - 27.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-                - 15.0 * (x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-                - x75 * ir0.powi(3i32) - 3.0 * (x11.powi(2i32) * x75 * ir0.powi(5i32))
-                + 5.0 * (x11.powi(2i32) * x75 * ir0.powi(3i32))
-                + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0))
-            - 2.0 * (x64 * x119 * ir0.powi(3i32))
-            - 6.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(5i32))
-            + 10.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(3i32))
-            + 6.0 * (x11.powi(4i32) * x64 * x119 * ir0.powi(5i32))
-            + 4.0 * (x64 * x119 * ir0) - x11 * x160 * ir0.powi(3i32)
-            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (x11 * x160 * ir0))
-        + u4 * (x161 - u5 * x3 * x162) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (u5 * u7 * x5 * x7) - x4 * x6 * x111) + u4 * x3 * x158)
-        + u4d * x133
+        * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
+            - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x75 * ir0.powi(3i32)
+            - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0)) * pr38
+            - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
+            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
+            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
+            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
+        + u4 * (x161 - x162 * pr19) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x111 * pr39) + x158 * pr11) + u4d * x133
         - x2 * u5d
             * (x19 - x38
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
-                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x66))
-        + x2 * x4 * u7d * x143;
+                + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                    - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x66) * pr6)
+        + u7d * pr99;
     dq[5usize] = 0.0;
+    let pr93 = x64.powi(2i32) * pr1;
+    let pr89 = x61 * x64;
+    let pr74 = x9 * pr23;
+    let pr90 = x61 * pr5;
+    let pr81 = x11 * x73;
+    let pr44 = x9 * x75;
+    let pr96 = x75 * pr18;
+    let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
-        * (9.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x61 * x64 * ir0.powi(3i32))
-            + 15.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(5i32))
-            - 12.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(3i32))
-            - 27.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-            - 10.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(3i32))
-            - 15.0 * (x9 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-            - 6.0 * (x11.powi(4i32) * x61 * x64 * ir0.powi(5i32))
-            - 4.0 * (x61 * x64 * ir0) + x11 * x73 * ir0.powi(3i32)
-            - x9 * x75 * ir0.powi(3i32)
-            - 3.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(5i32))
-            - x11.powi(3i32) * x73 * ir0.powi(3i32)
-            + 5.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(3i32))
-            + 3.0 * (x9 * x11.powi(4i32) * x75 * ir0.powi(5i32))
-            - 2.0 * (x11 * x73 * ir0) + 2.0 * (x9 * x75 * ir0)) + d3 * x75 - u4d * x136
-        - x2 * x4 * u5d * x143
+        * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
+            + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
+            - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
+            - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
+            - 6.0 * (x61 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            + 5.0 * (pr96 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
+            + 2.0 * (pr44 * ir0)) + d3 * x75 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
                     * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0))));
     dq[7usize] = 0.0;
@@ -5687,22 +6123,24 @@ pub fn acceleration_constraint_jacobian(
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
     dq[29usize] = x163;
+    let pr57 = rf * x166;
     dq[30usize] = rf
-        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - u5 * x5 * x144)
+        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
             + u3
-                * (3.0 * (x10.powi(2i32) * x11 * x64 * ir0.powi(3i32))
-                    - 2.0 * (x11 * x64 * ir0) - 2.0 * (x10 * x79 * ir0)
-                    - x11.powi(3i32) * x64 * ir0.powi(3i32)
-                    + 3.0 * (x10.powi(2i32) * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                    - 2.0 * (x10 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+                * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
+                    - 2.0 * (x10 * x79 * ir0) - pr15 * ir0.powi(3i32)
+                    + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
+                    - 2.0 * (x79 * pr10 * ir0.powi(3i32)))
             - u8
                 * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
-                    - 3.0 * (x10.powi(2i32) * x11.powi(2i32) * x64 * ir0.powi(5i32))
-                    + 2.0 * (x10 * x11 * x79 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - u5 * x2 * x16)
-        - u5.powi(2i32) * rf * x4 * x7 * x118 - u5 * rf * x5 * x166
-        - u5d * (x132 + rf * x141) + u3d * (x17 - x59 - rf * x115)
-        + rf * x4 * u7d * x144;
+                    - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
+                    + 2.0 * (x79 * pr3 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - x16 * pr9)
+        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
+        + u3d * (x17 - x59 - rf * x115) + u7d * x144 * pr28;
+    let pr50 = pr9 * pr30;
+    let pr102 = pr28 * pr50;
+    let pr54 = u5 * x182;
     dq[31usize] = x105
         + rf
             * (x4
@@ -5710,167 +6148,148 @@ pub fn acceleration_constraint_jacobian(
                     * (x2
                         * (u7
                             * (x4
-                                * (x186 - u4 * x2 * x11 * ir0.powi(3i32) - x3 * x185 - x187)
-                                - u5 * x5 * x146) + x188
-                            + u5 * (x2 * x185 - u4 * x3 * x11 * ir0.powi(3i32)) + x190
+                                * (x186 - x11 * pr4 * ir0.powi(3i32) - x3 * x185 - x187)
+                                - x146 * pr2) + x188
+                            + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
                             + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + u7 * x5 * (x87 + x88 + x89 - x90)
-                - u5 * x2 * x11 * x119 * ir0.powi(3i32)
-                - u8 * (x10 * x11 * x119 * ir0.powi(3i32) + x177 * ir0)
+                + (x87 + x88 + x89 - x90) * pr36 - pr9 * pr47 * ir0.powi(3i32)
+                - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
                 - u3
-                    * (x10 * x119 * ir0 + x10 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                    * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
                         + x11 * x177 * ir0))
-        + u5
-            * (x4 * (x36 - u5 * rf * x2 * x4 * x7.powi(2i32) * x122 - d2 * (u5 + x39))
-                + x5 * (x80 + u3 * d1 * x3))
-        + x5 * (u7.powi(2i32) * d3 * x6 - u5 * rf * x7 * x182)
+        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x80 + d1 * pr34))
+        + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
-            * (x4 * (d1 + x21 + x23 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
-                + x5 * x142)
-        - u3d * (x31 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x118) + x120))
-        + u7d * (d3 * x5 * x7 + rf * (x2 * x4.powi(2i32) * x7 * x146 + x147))
-        - u3 * (d3 * x109 + x161);
+            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
+        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x118) * pr6 + x120))
+        + u7d * (x5 * pr61 + rf * (x146 * pr40 + x147)) - u3 * (d3 * x109 + x161);
     dq[32usize] = 0.0;
+    let pr64 = x4 * x130;
+    let pr58 = rf * pr1;
+    let pr29 = x5 * x130;
+    let pr63 = x4 * u7d;
     dq[33usize] = rf
         * (u7
-            * (x4 * (x3 * x206 + u4 * x2 * x9 * x11 * ir0.powi(3i32) - x207 - x208)
-                + u5 * x5 * x152)
-            + u5 * (u4 * x3 * x9 * x11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x9 * x10 * x64 * ir0.powi(3i32)
-                    + 3.0 * (x9 * x10 * x11.powi(2i32) * x64 * ir0.powi(5i32))
-                    + x10 * x11 * x61 * ir0.powi(3i32) + x210
-                    - x9 * x11 * x79 * ir0.powi(3i32))
+                * (x209 + x64 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x61 * pr3 * ir0.powi(3i32)
+                    + x210 - x79 * pr1 * ir0.powi(3i32))
             - u3
-                * (x101 + x102 + x103 + 3.0 * (x9 * x10 * x11 * x64 * ir0.powi(3i32))
-                    + x10 * x61 * ir0
-                    + 3.0 * (x9 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                    + x10 * x11.powi(2i32) * x61 * ir0.powi(3i32) - x9 * x79 * ir0
-                    - x9 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
-        + d3 * (u7 * x108 + u3 * x79) + u5.powi(2i32) * x4 * x130 + u5 * x5 * x203
-        - u5d * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x130)
-        - u3d * (x32 + rf * x125) - x4 * u7d * (x21 + rf * x152);
+                * (x101 + x102 + x103 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
+                    + x10 * x61 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x61 * pr10 * ir0.powi(3i32) - x9 * x79 * ir0
+                    - x79 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x79)
+        + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
+        - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
     dq[38usize] = x164;
+    let pr43 = x8 * pr15;
+    let pr26 = u4 * rf;
     dq[39usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * x10 * x11 * ir0.powi(3i32)) + x10 * x58 * ir0
-                + x10 * x11.powi(2i32) * x58 * ir0.powi(3i32) - x11 * x61 * ir0
-                + 3.0 * (x8 * x10 * x11 * x64 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0
-                - x215 + 3.0 * (x8 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                - x8 * x11.powi(2i32) * x79 * ir0.powi(3i32) - x5 * x189)
-            + x7 * (x4 * (x188 + x190 + x191) - u5 * x5 * x213) - u4 * x189)
-        - u7 * d3 * x64 + rf * x4 * x7 * u3d * x118
-        + u5d * (x2 * (x15 + x4 * x29) + rf * x3 * x4 * x7 * x118)
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x58 * ir0
+                + x58 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0 - x215
+                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x79 * pr31 * ir0.powi(3i32)
+                - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
+        - x64 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
-            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
-                + x3 * (rr - x19 + x30 - rf * x6 * x118)) - u7d * (d3 * x11 + rf * x145)
+            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
+                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
         - x3
-            * (u4 * (x51 + x5 * x98) - u4 * rf * (x171 - x175)
-                + u5.powi(2i32) * rf * x5 * x7 * x118 - u5 * rf * x4 * x166
-                + u4 * (x34 + x51 - x97 + u4 * rf * x5 * x7 * x118))
+            * (u4 * (x51 + x5 * x98) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x34 + x51 - x97 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (u5 * d2 * x4 - x104)
-                - u4 * rf * (x5 * x166 + u5 * x4 * x7 * x118)
-                + u4 * (x96 - u4 * rf * x6 * x118 - x216));
+            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (d2 * pr16 - x104)
+                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x96 - pr26 * pr41 - x216));
+    let pr49 = x122 * pr13;
+    let pr101 = pr4 * pr49;
     dq[40usize] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (u5 * x5 * x217
+                        * (x217 * pr2
                             - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
                         + u4 * x185
                         - u7
                             * (3.0 * x209 + x210
-                                - x4 * (u5 * x11 * ir0.powi(3i32) - x6 * x217) - x5 * x185
+                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
                                 + x11.powi(2i32) * x58 * ir0.powi(3i32)
-                                + 3.0 * (x8 * x11.powi(3i32) * x64 * ir0.powi(5i32))))
-                    + u3 * x193 + u8 * x195) + x5 * x192)
+                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
+                + x5 * x192)
             + u7
-                * (x4 * (x173 - x3 * x6 * x83) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x8 * x11.powi(2i32) * x119 * ir0.powi(3i32)
-                    - x5 * (x100 - x6 * x99 + x194)) - u4 * x11 * x119 * ir0.powi(3i32))
-        + u5
-            * (x4 * (u3 * x37 - x156 + x218)
-                + x5
-                    * (d2 * (u3 + u5 * x3)
-                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x122))
-        + u4
-            * (x2
-                * (x104 - u4 * rf * x2 * x4 * x6 * x7 * x122
-                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x122)
-                + u4 * x3 * x135) + u7 * d3 * (x46 + x176 - u3 * x5 * x7)
-        + u4 * x2
-            * (u7 * d3 * x4 * x7 - u5 * (x19 - x38)
-                + rf
-                    * (x7
-                        * (x5 * x193
-                            - x4 * (x81 + x82 + x2 * (x5 * x179 + u5 * x4 * x7 * x122)))
-                        - u7 * x4 * x6 * x11 * ir0))
-        + x4 * u7d * (d3 * x3 * x7 + rf * (x13 + x2 * x7 * x149 - x150))
-        - u3d * (x19 - x38 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x122))
+                * (x4 * (x173 - x83 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x100 - x6 * x99 + x194))
+            - u4 * pr47 * ir0.powi(3i32))
+        + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x104 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
+        + (x46 + x176 - u3 * x5 * x7) * pr25
+        + (pr0 * pr25 - u5 * (x19 - x38)
+            + rf
+                * (x7 * (x5 * x193 - x4 * (x81 + x82 + x2 * (x5 * x179 + x122 * pr35)))
+                    - x11 * pr65 * ir0)) * pr4
+        + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
+        - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
         + x3 * u5d * (x30 - x4 * x142)
-        - u4d
-            * (rf * x2 * x3 * x4 * x6 * x7 * x122
-                + x2 * (x15 + x134 - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (u5 * x5 * x86
-                + u4 * rf * (x2 * x4 * x7 * (x186 - x187) - x6 * (x180 + x181))
-                + u5 * rf * x4 * x7 * x182));
+            * (x86 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+                + pr13 * pr54));
     dq[41usize] = 0.0;
     dq[42usize] = rf
         * (u7
             * (x91 + x92 - x93
                 + x4
-                    * (u5 * x9 * x11 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * x9 * x11 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x58 * ir0 - x9 * x11.powi(2i32) * x58 * ir0.powi(3i32)
-                - 3.0 * (x8 * x9 * x11 * x64 * ir0.powi(3i32)) - x8 * x61 * ir0
-                - 3.0 * (x8 * x9 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                - x8 * x11.powi(2i32) * x61 * ir0.powi(3i32))
+                    * (u5 * pr1 * ir0.powi(3i32)
+                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
+                + x5 * x206 - x9 * x58 * ir0 - x58 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x61 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x61 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
-                        * (x9 * x11 * u8d * ir0.powi(3i32) + u8 * x206
+                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x206
                             + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
-            - u5 * x5 * (x219 + x220))
+            - (x219 + x220) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * x5 * x130
-                + u5.powi(2i32) * x5 * x130 - x4 * (u5 * x203 + u5d * x130))
-        + u4d * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x130 - x3 * x140)
-        - u7d * (d3 * x8 - rf * x153) - x4 * u3d * x130
+            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * pr29 + x130 * pr20
+                - x4 * (u5 * x203 + u5d * x130))
+        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
+        - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x62 + u7 * x5 * x6) + rf * (x5 * x202 - u5 * x4 * x129))
+            * (u4 * (d3 * (x62 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
                 + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
-    du[3usize] = u5 * x3 * x76 + u4 * x2 * (2.0 * rr + 2.0 * x18 - 2.0 * x19)
-        + d3 * (x3 * x222 + x2 * x6 * x223)
+    let pr84 = x11 * x225;
+    du[3usize] = x76 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+        + d3 * (x3 * x222 + x223 * pr21)
         - rf
             * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
-                + 6.0 * (x10 * x11.powi(4i32) * x64 * ir0.powi(5i32))
-                + x11 * x225 * ir0.powi(3i32) - x11.powi(3i32) * x225 * ir0.powi(3i32)
-                - 2.0 * (x11 * x225 * ir0));
+                + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
+                - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
+    let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * (x2 * x4 * x7
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
-                + 6.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)))
-            + x11 * x226 * ir0.powi(3i32) - x11.powi(3i32) * x226 * ir0.powi(3i32)
-            - 2.0 * (x11 * x226 * ir0)) - d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * x158)
-        - u5 * x2 * x162 - u4 * x3 * x76);
+        * ((4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+            + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
+            - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x76 * pr11);
     du[5usize] = 0.0;
+    let pr86 = x11 * x227;
     du[6usize] = -(rf
         * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
-            - 6.0 * (x9 * x11.powi(4i32) * x64 * ir0.powi(5i32))
-            + x11 * x227 * ir0.powi(3i32) - x11.powi(3i32) * x227 * ir0.powi(3i32)
-            - 2.0 * (x11 * x227 * ir0)) - d3 * (x2 * x224 - x3 * x7 * x223));
+            - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
+            - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
+        - d3 * (x2 * x224 - x223 * pr17));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
     du[9usize] = x47;
@@ -5893,51 +6312,46 @@ pub fn acceleration_constraint_jacobian(
     du[26usize] = 0.0;
     du[27usize] = x47;
     du[28usize] = x48;
-    du[29usize] = x26 - x27 - u4 * x2 * x52 - u5 * x3 * x16 - d3 * x58
-        + rf * (x91 + x92 - x93);
+    du[29usize] = x26 - x27 - x52 * pr4 - x16 * pr19 - d3 * x58 + rf * (x91 + x92 - x93);
+    let pr55 = u7 * x4;
     du[30usize] = u3 * (x17 - x59)
-        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - u7 * x4 * x144)
-        - u5 * rf * x5 * x7 * x118;
-    du[31usize] = -(x4 * (2.0 * x80 + u3 * x3 * x37)
+        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
+    du[31usize] = -(x4 * (2.0 * x80 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
-            * (x2 * x11 * x64 * ir0.powi(3i32) - u4 * x3 * ir0
-                - x4 * x7
-                    * (x3 * x99
-                        - x2
-                            * (x211 + x212 + u5 * x2 * x11 * ir0.powi(3i32)
-                                + u7 * x4 * x146)) + u7 * x5 * x69));
+            * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
+                - (x3 * x99
+                    - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
+                    * pr0 + x69 * pr36));
     du[32usize] = 0.0;
     du[33usize] = -(rf
         * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
-            + u8 * x155 - u5 * (x147 - x2 * x9 * x11 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x44 - x45) - u5 * x5 * x130);
+            + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x44 - x45) - x130 * pr2);
     du[34usize] = rf * (x94 - x95);
     du[35usize] = 0.0;
     du[36usize] = x49;
     du[37usize] = x47;
     du[38usize] = -(x24 + x25 + x104 - x4 * x98);
-    du[39usize] = -(u7 * d3 * x11
+    du[39usize] = -(x11 * pr25
         - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
         + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
-        + rf * (x172 + x173 - x4 * x7 * x213 + u7 * x145));
+        + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
     du[40usize] = -(x4
         * (rf
-            * (x2 * x7 * (u7 * x149 + u4 * x11 * ir0.powi(3i32) - x4 * x7 * x217)
-                + u7 * (x13 - x150)) - u3 * d2 - u4 * x2 * x29
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - u4 * x2 * x135
-        - u4 * rf * x2 * x3 * x4 * x6 * x7 * x122
-        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * rf * x7 * ir0));
+            * ((u7 * x149 + u4 * x11 * ir0.powi(3i32) - x217 * pr0) * pr7
+                + u7 * (x13 - x150)) - u3 * d2 - x29 * pr4
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x135 * pr4 - pr8 * pr101
+        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
     du[41usize] = 0.0;
     du[42usize] = -(rf
-        * (x5 * x11 * x64 * ir0.powi(3i32) - x101 - x102 - x103
-            + x4 * (x100 - x219 - x220) - u4 * x9 * x11 * ir0.powi(3i32) - u7 * x153)
-        + d3 * (x77 + x78 + x112 + u3 * x4 * x7) + x3 * x221 + u4 * x2 * x5 * x130);
-    du[43usize] = rf
-        * (x4 * (u7 * x6 * ir0 + x7 * x11 * x64 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
+        * (x5 * pr14 * ir0.powi(3i32) - x101 - x102 - x103 + x4 * (x100 - x219 - x220)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x77 + x78 + x112 + u3 * pr0)
+        + x3 * x221 + pr4 * pr29);
+    du[43usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[44usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 550 operations.
+/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 549 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
     m: &[f64; NU * NU],
@@ -6173,13 +6587,14 @@ pub fn constrained_accelerations(
         - elimination_75 * elimination_77.powi(2i32);
     let i1 = 1.0 / elimination_80;
     let elimination_81 = i1;
+    let pr0 = elimination_75 * elimination_77;
     let elimination_82 = elimination_81
         * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x6
             + elimination_63 * x8 + elimination_53 * x10 + elimination_58 * x18
-            - elimination_75 * elimination_77 * elimination_78);
+            - elimination_78 * pr0);
     let elimination_83 = elimination_81
         * (m_0_8_ * elimination_68 + m_1_8_ * elimination_63 + m_2_8_ * elimination_53
-            - elimination_75 * elimination_77 * elimination_79);
+            - elimination_79 * pr0);
     let elimination_84 = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33
         - elimination_75 * elimination_78.powi(2i32)
         - elimination_80 * elimination_82.powi(2i32);

@@ -365,17 +365,17 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 486usize),
-        ("forcing", 881usize),
-        ("constraint_matrix", 137usize),
-        ("constraint_bias", 382usize),
-        ("state_terms", 1688usize),
-        ("outputs", 578usize),
-        ("holonomic", 31usize),
-        ("holonomic_jacobian", 82usize),
-        ("dynamics_jacobian", 5844usize),
-        ("velocity_constraint_jacobian", 623usize),
-        ("acceleration_constraint_jacobian", 2478usize),
+        ("mass_matrix", 429usize),
+        ("forcing", 782usize),
+        ("constraint_matrix", 129usize),
+        ("constraint_bias", 333usize),
+        ("state_terms", 1487usize),
+        ("outputs", 516usize),
+        ("holonomic", 30usize),
+        ("holonomic_jacobian", 78usize),
+        ("dynamics_jacobian", 5033usize),
+        ("velocity_constraint_jacobian", 536usize),
+        ("acceleration_constraint_jacobian", 2038usize),
         ("constrained_accelerations", 487usize),
     ],
     components: &["whipple"],
@@ -740,7 +740,7 @@ pub fn kinematics_jacobian(
     du[62usize] = 0.0;
     du[63usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 486 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 429 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let q3 = q[2usize];
@@ -779,10 +779,15 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr10 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr10;
+    let pr0 = x3 * x7;
+    let pr4 = x2 * x6;
+    let x9 = pr0 - x5 * pr4;
+    let pr24 = x5 * pr0;
+    let x10 = pr4 - pr24;
+    let pr9 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr9;
     let x12 = d3 * x8;
     let x13 = d1 * x5;
     let x14 = d2 * x4;
@@ -805,66 +810,83 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let x31 = ic31 * x4;
     let x32 = id22 * x3;
     let x33 = ie11 * x9;
-    let x34 = ie31 * x2 * x4;
+    let pr7 = x2 * x4;
+    let x34 = ie31 * pr7;
     let x35 = x33 + x34;
     let x36 = ie31 * x9;
-    let x37 = ie33 * x2 * x4;
-    let x38 = ie11 * x4 * x6;
+    let x37 = ie33 * pr7;
+    let pr11 = x4 * x6;
+    let x38 = ie11 * pr11;
     let x39 = ie31 * x5;
-    let x40 = ie31 * x4 * x6;
+    let x40 = ie31 * pr11;
     let x41 = if22 * x11;
-    let x42 = -(if22 * x4 * x7);
+    let pr5 = x4 * x7;
+    let x42 = -(if22 * pr5);
     let x43 = if22 * x6;
     let x44 = mc + md + me + mf;
     let x45 = x31 - ic11 * x5;
     let x46 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
-    let x47 = d1 + x6 * x23;
+    let pr25 = x6 * x23;
+    let x47 = d1 + pr25;
     let x48 = x5 * x22 + x4 * x47;
     let x49 = x12 + x3 * (rr + x13 - x14);
-    let x50 = -(rr * md * x0 * x3 + mc * (x1 * x15 + x0 * x3 * x19)
-        + me * (x0 * x46 + x1 * x48) + mf * (x1 * x28 + x0 * x49));
+    let pr2 = x0 * x3;
+    let pr8 = rr * md;
+    let x50 = -(pr2 * pr8 + mc * (x1 * x15 + x19 * pr2) + me * (x0 * x46 + x1 * x48)
+        + mf * (x1 * x28 + x0 * x49));
     let x51 = x5 * x47;
     let x52 = rr - x24 + x51;
-    let x53 = x3 * x7 * x23 - x2 * x52;
+    let pr19 = x2 * x52;
+    let x53 = x23 * pr0 - pr19;
     let x54 = rr - x14 + x26;
-    let x55 = d3 * x3 * x7 - x2 * x54;
-    let x56 = mc * x19 + rr * md;
-    let x57 = me * x1 * x53 + mf * x1 * x55 - x1 * x2 * x56;
+    let pr12 = d3 * pr0;
+    let pr20 = x2 * x54;
+    let x55 = pr12 - pr20;
+    let pr13 = mc * x19;
+    let x56 = pr13 + pr8;
+    let pr15 = me * x53;
+    let pr16 = mf * x55;
+    let pr21 = x2 * x56;
+    let x57 = x1 * pr15 + x1 * pr16 - x1 * pr21;
     let x58 = x24 - x51;
-    let x59 = mc * (x0 * x18 - x1 * x3 * x15) + mf * (x0 * x27 - x1 * x3 * x28)
-        + me * (x0 * x58 - x1 * x3 * x48);
-    let x60 = x3 * x5 * x7 * x23 - x2 * x6 * x23;
-    let x61 = -(me * (x0 * x4 * x7 * x23 - x1 * x60)
-        + d3 * mf * (x0 * x4 * x7 + x1 * x10));
-    let x62 = -(rr * md * x1 * x3 - mc * (x0 * x15 - x1 * x3 * x19)
-        - me * (x0 * x48 - x1 * x46) - mf * (x0 * x28 - x1 * x49));
-    let x63 = x0 * x2 * x56 - me * x0 * x53 - mf * x0 * x55;
-    let x64 = mc * (x1 * x18 + x0 * x3 * x15) + mf * (x1 * x27 + x0 * x3 * x28)
-        + me * (x1 * x58 + x0 * x3 * x48);
-    let x65 = d3 * mf * (x0 * x10 - x1 * x4 * x7) - me * (x1 * x4 * x7 * x23 + x0 * x60);
+    let pr3 = x1 * x3;
+    let x59 = mc * (x0 * x18 - x15 * pr3) + mf * (x0 * x27 - x28 * pr3)
+        + me * (x0 * x58 - x48 * pr3);
+    let x60 = x23 * pr24 - x23 * pr4;
+    let pr17 = x0 * pr5;
+    let pr1 = d3 * mf;
+    let x61 = -(me * (x23 * pr17 - x1 * x60) + (pr17 + x1 * x10) * pr1);
+    let x62 = -(pr3 * pr8 - mc * (x0 * x15 - x19 * pr3) - me * (x0 * x48 - x1 * x46)
+        - mf * (x0 * x28 - x1 * x49));
+    let x63 = x0 * pr21 - x0 * pr15 - x0 * pr16;
+    let x64 = mc * (x1 * x18 + x15 * pr2) + mf * (x1 * x27 + x28 * pr2)
+        + me * (x1 * x58 + x48 * pr2);
+    let pr18 = x1 * pr5;
+    let x65 = (x0 * x10 - pr18) * pr1 - me * (x23 * pr18 + x0 * x60);
     let x66 = x48.powi(2i32);
     let x67 = x2 * (x30 - ic33 * x4);
     let x68 = ie22 * x11 + x41;
-    let x69 = mc * x2 * x15 * x19
-        + x4 * (x6 * x35 + x2 * x45 + if11 * (x2 * x5 + x6 * x9) - x7 * x68)
-        + x5 * (x36 + x37 - x67) + me * (x2 * x48 * x52 - x3 * x7 * x23 * x48)
-        + mf * (x2 * x28 * x54 - d3 * x3 * x7 * x28);
+    let pr6 = x23 * x48;
+    let x69 = x2 * x15 * pr13
+        + x4 * (x6 * x35 + x2 * x45 + if11 * (pr9 + x6 * x9) - x7 * x68)
+        + x5 * (x36 + x37 - x67) + me * (x48 * pr19 - pr0 * pr6)
+        + mf * (x28 * pr20 - x28 * pr12);
     let x70 = x3 * (ic22 + id22) + x6 * x68 + x7 * (x33 + x34 + if11 * x9)
         + mc * (x3 * x15.powi(2i32) - x3 * x18 * x19)
         + me * (x3 * x48.powi(2i32) - x46 * x58)
         + mf * (x3 * x28.powi(2i32) - x27 * x49);
     let x71 = ie33 + if11;
-    let x72 = x36 + x2 * x4 * x71
-        + me * (x7 * (x4 * x23 * x46 - x3 * x5 * x23 * x48) + x2 * x6 * x23 * x48)
-        + d3 * mf * (x7 * (x4 * x49 - x3 * x5 * x28) + x2 * x6 * x28);
+    let pr22 = x4 * x23;
+    let x72 = x36 + x71 * pr7 + me * (x7 * (x46 * pr22 - pr6 * pr10) + pr4 * pr6)
+        + (x7 * (x4 * x49 - x28 * pr10) + x28 * pr4) * pr1;
     let x73 = ie22 + if22;
-    let x74 = x7 * (x38 + x39 - d3 * mf * x28 - x4 * x6 * (ie22 - if11 + if22))
-        - me * x7 * x23 * x48;
-    let x75 = x40 + x5 * x71
-        + me * (x6 * x23 * x52 + x5 * x7.powi(2i32) * x23.powi(2i32))
-        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x54);
-    let x76 = ie31 * x7 - me * x7 * (x4 * x23 * x58 + x5 * x23 * x48)
-        - d3 * mf * x7 * (x4 * x27 + x5 * x28);
+    let pr14 = me * x7;
+    let x74 = x7 * (x38 + x39 - x28 * pr1 - (ie22 - if11 + if22) * pr11) - pr6 * pr14;
+    let pr23 = x5 * x7.powi(2i32);
+    let x75 = x40 + x5 * x71 + me * (x52 * pr25 + x23.powi(2i32) * pr23)
+        + (d3 * pr23 + x6 * x54) * pr1;
+    let x76 = ie31 * x7 - (x58 * pr22 + x5 * pr6) * pr14
+        - x7 * (x4 * x27 + x5 * x28) * pr1;
     m[0usize] = x44;
     m[1usize] = 0.0;
     m[2usize] = x50;
@@ -885,7 +907,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     m[17usize] = x62;
     m[18usize] = x9 * x35 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32)
-        + x2 * (x4 * (x36 + x37 + if11 * x2 * x4 - x67) - x2 * x5 * x45 + id11 * x2)
+        + x2 * (x4 * (x36 + x37 + if11 * pr7 - x67) - x45 * pr9 + id11 * x2)
         + x3.powi(2i32) * (ic22 + id22 + x21)
         + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x46.powi(2i32) + x66)
         + mf * (x29 + x49.powi(2i32));
@@ -943,7 +965,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     m[62usize] = 0.0;
     m[63usize] = if22;
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 881 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 782 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -998,10 +1020,14 @@ pub fn forcing(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr18 = x3 * x6;
+    let x8 = x2 * x7 + x5 * pr18;
+    let pr37 = x3 * x7;
+    let pr17 = x2 * x6;
+    let x9 = pr37 - x5 * pr17;
+    let pr11 = x5 * x7;
+    let x10 = pr17 - x3 * pr11;
+    let x11 = pr18 + x2 * pr11;
     let x12 = d2 * x5;
     let x13 = d3 * x8;
     let x14 = d1 * x5;
@@ -1011,24 +1037,31 @@ pub fn forcing(
     let x18 = l1 * x5;
     let x19 = x17 - x18;
     let x20 = rr - x17 + x18;
-    let x21 = l3 * x4 * x6;
+    let pr27 = l3 * x6;
+    let x21 = x4 * pr27;
     let x22 = l4 * x5;
     let x23 = l3 * x8;
     let x24 = l4 * x4;
-    let x25 = l3 * x5 * x6;
+    let x25 = x5 * pr27;
     let x26 = d2 + l4;
     let x27 = d3 + l3;
     let x28 = x4 * x26;
-    let x29 = u5 * d2 * x5;
-    let x30 = d1 + d3 * x6;
+    let pr3 = u5 * x5;
+    let x29 = d2 * pr3;
+    let pr15 = d3 * x6;
+    let x30 = d1 + pr15;
     let x31 = x5 * x30;
     let x32 = x15 - x31;
     let x33 = x4 * x30;
     let x34 = x12 + x33;
-    let x35 = u3 * x3;
-    let x36 = u3 * x2 * x4;
-    let x37 = u4 * x5;
-    let x38 = u3 * x2 * x5 - u4 * x4;
+    let pr6 = u3 * x3;
+    let x35 = pr6;
+    let pr0 = u3 * x2;
+    let x36 = x4 * pr0;
+    let pr7 = u4 * x5;
+    let x37 = pr7;
+    let pr1 = u4 * x4;
+    let x38 = x5 * pr0 - pr1;
     let x39 = x36 + x37;
     let x40 = u5 + x35;
     let x41 = x5 * x38 + x4 * x39;
@@ -1037,21 +1070,24 @@ pub fn forcing(
     let x44 = ic31 * x39 - ic11 * x38;
     let x45 = ic33 * x39 - ic31 * x38;
     let x46 = x40 * x45;
-    let x47 = ic22 * x39 * x40;
+    let pr29 = ic22 * x40;
+    let x47 = x39 * pr29;
     let x48 = x39 * x44;
     let x49 = x38 * x45;
     let x50 = u5 + u6 + x35;
-    let x51 = id22 * x39 * x50;
+    let pr30 = id22 * x50;
+    let x51 = x39 * pr30;
     let x52 = u3 * x11;
-    let x53 = u4 * x4 * x7;
+    let x53 = x7 * pr1;
     let x54 = u5 * x6;
-    let x55 = u3 * x9 + u4 * x4 * x6 + u5 * x7;
+    let x55 = u3 * x9 + x6 * pr1 + u5 * x7;
     let x56 = x52 - x53 + x54;
     let x57 = u7 + x36 + x37;
     let x58 = x5 * x57;
     let x59 = x8 * x55;
     let x60 = x10 * x56;
-    let x61 = x3 * x4 * x57;
+    let pr9 = x3 * x4;
+    let x61 = x57 * pr9;
     let x62 = x7 * x55;
     let x63 = x6 * x56;
     let x64 = x4 * x57;
@@ -1061,19 +1097,23 @@ pub fn forcing(
     let x68 = ie11 * x55 + ie31 * x57;
     let x69 = ie31 * x55 + ie33 * x57;
     let x70 = x56 * x69;
-    let x71 = ie22 * x56 * x57;
+    let pr31 = ie22 * x56;
+    let x71 = x57 * pr31;
     let x72 = x57 * x68;
     let x73 = x55 * x69;
-    let x74 = ie22 * x55 * x56;
+    let x74 = x55 * pr31;
     let x75 = x56 * x68;
     let x76 = u8 + x52 - x53 + x54;
     let x77 = x10 * x76;
     let x78 = x6 * x76;
     let x79 = x65 - x7 * x76;
-    let x80 = if22 * x57 * x76;
-    let x81 = if22 * x55 * x76;
-    let x82 = u5 * x4 * x30;
-    let x83 = d1 + x6 * x27;
+    let pr32 = if22 * x76;
+    let x80 = x57 * pr32;
+    let x81 = x55 * pr32;
+    let pr2 = u5 * x4;
+    let x82 = x30 * pr2;
+    let pr12 = x6 * x27;
+    let x83 = d1 + pr12;
     let x84 = x5 * x26 + x4 * x83;
     let x85 = rr + x14 - x15;
     let x86 = x3 * x85;
@@ -1081,146 +1121,156 @@ pub fn forcing(
     let x88 = x5 * x83;
     let x89 = rr - x28 + x88;
     let x90 = rr - x15 + x31;
-    let x91 = u3 * (rr * x3 - x3 * x19) - 2.0 * (u5 * x19);
-    let x92 = u4.powi(2i32) * x20 + u3 * x3 * x91 - u5.powi(2i32) * x19;
-    let x93 = u3
-        * (u3 * x16 + 2.0 * (u5 * x3 * x16) - u4 * x2 * x19 + x2 * (u4 * rr + u4 * x20))
+    let pr8 = rr * x3;
+    let x91 = u3 * (pr8 - x3 * x19) - 2.0 * (u5 * x19);
+    let x92 = u4.powi(2i32) * x20 + x91 * pr6 - u5.powi(2i32) * x19;
+    let pr24 = u5 * x3;
+    let pr10 = u4 * x2;
+    let pr13 = u4 * rr;
+    let x93 = u3 * (u3 * x16 + 2.0 * (x16 * pr24) - x19 * pr10 + x2 * (pr13 + u4 * x20))
         + u5.powi(2i32) * x16;
-    let x94 = 2.0 * (u4 * u5 * x16) - u3 * x2 * x91;
-    let x95 = x3 * x92 - x2 * x94;
+    let x94 = 2.0 * (u4 * u5 * x16) - x91 * pr0;
+    let pr38 = x3 * x92;
+    let x95 = pr38 - x2 * x94;
     let x96 = u3.powi(2i32) + u4.powi(2i32);
     let x97 = rr - x15 - x24 + x25 + x31;
     let x98 = u7 * d3 + u7 * x27;
     let x99 = u5 * x32;
-    let x100 = u7 * l3 * x4 * x7 - u5 * (x24 - x25)
-        + u3 * (x13 + x23 - l4 * x3 * x4 + x86) - u5 * x4 * x26 + u5 * x5 * x83
-        + x4 * x7 * x98 - x99;
-    let x101 = u5 * x26 - 2.0 * (u7 * x7 * x27);
-    let x102 = u5.powi(2i32) * x83 + u7.powi(2i32) * x6 * x27;
-    let x103 = u4 * (u4 * x97 + 2.0 * (u7 * x6 * x27)) + x5 * x102 + u3 * x3 * x100
-        - u5 * x4 * x101;
+    let pr14 = u7 * x4;
+    let x100 = l3 * x7 * pr14 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr9 + x86)
+        - x26 * pr2 + x83 * pr3 + x4 * x7 * x98 - x99;
+    let pr5 = x7 * x27;
+    let x101 = u5 * x26 - 2.0 * (u7 * pr5);
+    let x102 = u5.powi(2i32) * x83 + u7.powi(2i32) * pr12;
+    let x103 = u4 * (u4 * x97 + 2.0 * (u7 * pr12)) + x5 * x102 + x100 * pr6 - x101 * pr2;
     let x104 = u7 * x5;
     let x105 = u4 + x104;
-    let x106 = u5 * x4 * x6 - x7 * x105;
+    let x106 = x6 * pr2 - x7 * x105;
     let x107 = x3 * x106;
     let x108 = u7 + x37;
-    let x109 = x2 * x6 * x108;
+    let x109 = x108 * pr17;
     let x110 = x107 + x109;
-    let x111 = u5 * x5 * x26;
-    let x112 = u5 * x4 * x83;
-    let x113 = u4 * x2 * x85;
-    let x114 = u5 * x3 * (d1 * x4 + x12);
+    let x111 = x26 * pr3;
+    let x112 = x83 * pr2;
+    let x113 = x85 * pr10;
+    let x114 = (d1 * x4 + x12) * pr24;
+    let pr21 = u4 * x3;
+    let pr25 = u7 * x10;
     let x115 = u3
-        * (l3 * x110 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * (x12 + x21 + x22 + x33)
-            + u4 * x2 * x97 - u4 * x3 * x7 * x27 + x3 * (x111 + x112) + x113 + x114
-            + d3 * x110 + u7 * x10 * x27) + x4 * x102 + u5 * x5 * x101;
+        * (l3 * x110 - l4 * (x2 * pr1 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
+            + x97 * pr10 - pr5 * pr21 + x3 * (x111 + x112) + x113 + x114 + d3 * x110
+            + x27 * pr25) + x4 * x102 + x101 * pr3;
     let x116 = u5 * x34;
-    let x117 = u3 * x2 * x100 + u7.powi(2i32) * x7 * x27
+    let x117 = x100 * pr0 + u7.powi(2i32) * pr5
         + u4
-            * (u7 * l3 * x5 * x7 + u4 * x7 * x27 - x111 - x112 - u5 * (x21 + x22) - x116
-                + x5 * x7 * x98);
-    let x118 = x3 * x103 + x2 * x117;
-    let x119 = u5 * d2 * x4 - 2.0 * (u7 * d3 * x4 * x7) - u5 * x5 * x30 + x99 - u3 * x87;
-    let x120 = u5 * d2 - 2.0 * (u7 * d3 * x7);
-    let x121 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x30;
-    let x122 = u4 * (2.0 * (u7 * d3 * x6) + u4 * x90) + x5 * x121 - u3 * x3 * x119
-        - u5 * x4 * x120;
-    let x123 = x4 * x121 + u5 * x5 * x120
+            * (u7 * l3 * pr11 + u4 * pr5 - x111 - x112 - u5 * (x21 + x22) - x116
+                + x98 * pr11);
+    let pr39 = x3 * x103;
+    let x118 = pr39 + x2 * x117;
+    let pr4 = d3 * x7;
+    let x119 = d2 * pr2 - 2.0 * (pr4 * pr14) - x30 * pr3 + x99 - u3 * x87;
+    let x120 = u5 * d2 - 2.0 * (u7 * pr4);
+    let x121 = u7.powi(2i32) * pr15 + u5.powi(2i32) * x30;
+    let x122 = u4 * (2.0 * (u7 * pr15) + u4 * x90) + x5 * x121 - x119 * pr6 - x120 * pr2;
+    let x123 = x4 * x121 + x120 * pr3
         - u3
-            * (u4 * d3 * x3 * x7 - x113 - x114 - u3 * x34 - u4 * x2 * x90
-                - x3 * (x29 + x82) - d3 * (x107 + x109 + u7 * x10));
-    let x124 = u7.powi(2i32) * d3 * x7
-        - u4 * (x29 + x82 + x116 - d3 * x7 * (u4 + 2.0 * x104)) - u3 * x2 * x119;
-    let x125 = x3 * x122 + x2 * x124;
+            * (pr4 * pr21 - x113 - x114 - u3 * x34 - x90 * pr10 - x3 * (x29 + x82)
+                - d3 * (x107 + x109 + pr25));
+    let x124 = u7.powi(2i32) * pr4 - u4 * (x29 + x82 + x116 - (u4 + 2.0 * x104) * pr4)
+        - x119 * pr0;
+    let pr40 = x3 * x122;
+    let x125 = pr40 + x2 * x124;
     let x126 = x3 * x41;
     let x127 = u4 + x5 * x39 - x4 * x38;
     let x128 = u5 * x2;
     let x129 = x2 * x40 - x126 + x128;
     let x130 = x3 * x5 * x127;
     let x131 = 2.0 * u5 + x35;
-    let x132 = x42 - u3 * (x4 * x129 - x130) - u4 * x5 * x131;
-    let x133 = x3 * x4 * x127;
-    let x134 = x43 - u3 * (x133 + x5 * x129) + u4 * x4 * x131;
+    let x132 = x42 - u3 * (x4 * x129 - x130) - x131 * pr7;
+    let x133 = x127 * pr9;
+    let x134 = x43 - u3 * (x133 + x5 * x129) + x131 * pr1;
     let x135 = ic11 * x132;
     let x136 = ic31 * x134;
-    let x137 = u4 * x41 - u3 * x2 * x127;
+    let x137 = u4 * x41 - x127 * pr0;
     let x138 = x2 * x50 - x126 + x128;
     let x139 = 2.0 * u5 + u6 + x35;
-    let x140 = id11 * (x42 - u4 * x5 * x139 + u3 * (x130 - x4 * x138) + x39 * x50);
-    let x141 = x3 * x6 * x108;
+    let x140 = id11 * (x42 - x139 * pr7 + u3 * (x130 - x4 * x138) + x39 * x50);
+    let x141 = x108 * pr18;
     let x142 = x2 * x106;
     let x143 = x4 * x66;
     let x144 = x58 + x143;
     let x145 = u5 * (2.0 * u7 + x36);
-    let x146 = u3 * x4 * (x59 + x60 - x61) + u4 * x5 * (x62 + x63) - x145;
-    let x147 = u7 * x4;
+    let pr20 = u3 * x4;
+    let x146 = (x59 + x60 - x61) * pr20 + (x62 + x63) * pr7 - x145;
+    let x147 = pr14;
     let x148 = x64 - x5 * x66 + x147;
-    let x149 = u7 * x56 - u3 * (x141 - x142 + x8 * x144) + u4 * x7 * x148 + x6 * x146;
-    let x150 = u5 * x66
-        + u3 * (x3 * x4 * (u4 + x58 + x143) + x5 * (x59 + x60 - x61 + x128))
-        - u4 * x4 * (u5 + x62 + x63);
+    let pr23 = u4 * x7;
+    let x149 = u7 * x56 - u3 * (x141 - x142 + x8 * x144) + x148 * pr23 + x6 * x146;
+    let x150 = u5 * x66 + u3 * ((u4 + x58 + x143) * pr9 + x5 * (x59 + x60 - x61 + x128))
+        - (u5 + x62 + x63) * pr1;
     let x151 = ie31 * x150;
     let x152 = ie11 * x149;
-    let x153 = x2 * (x6 * x105 + u5 * x4 * x7);
-    let x154 = x3 * x7 * x108;
-    let x155 = ie22
-        * (x67 + x7 * x146 + u3 * (x153 - x154 + x10 * x144) - u4 * x6 * x148);
+    let x153 = x2 * (x6 * x105 + x7 * pr2);
+    let x154 = x108 * pr37;
+    let pr22 = u4 * x6;
+    let x155 = ie22 * (x67 + x7 * x146 + u3 * (x153 - x154 + x10 * x144) - x148 * pr22);
     let x156 = ie33 * x150;
     let x157 = ie31 * x149;
     let x158 = x4 * x79;
     let x159 = x58 + x158;
-    let x160 = u3 * x4 * (x59 - x61 + x77) + u4 * x5 * (x62 + x78) - x145;
+    let x160 = (x59 - x61 + x77) * pr20 + (x62 + x78) * pr7 - x145;
     let x161 = x64 + x147 - x5 * x79;
     let x162 = if11
-        * (u7 * x76 - u3 * (x141 - x142 + x8 * x159) + u4 * x7 * x161 + x6 * x160
+        * (u7 * x76 - u3 * (x141 - x142 + x8 * x159) + x161 * pr23 + x6 * x160
             - x57 * x76);
-    let x163 = x67 + x7 * x160 + u3 * (x153 - x154 + x10 * x159) - u4 * x6 * x161;
+    let x163 = x67 + x7 * x160 + u3 * (x153 - x154 + x10 * x159) - x161 * pr22;
     let x164 = if11
-        * (u5 * x79 + u3 * (x3 * x4 * (u4 + x58 + x158) + x5 * (x59 - x61 + x77 + x128))
-            - u4 * x4 * (u5 + x62 + x78) + x55 * x76);
-    let x165 = x40 * x44 + ic22 * x38 * x40 + id22 * x38 * x50 - x74 + x75 - x81
-        - ic31 * x132 - ic33 * x134
-        - id11 * (x43 - u3 * (x133 + x5 * x138) + u4 * x4 * x139 + x38 * x50) + x156
-        + x157 + x164;
+        * (u5 * x79 + u3 * ((u4 + x58 + x158) * pr9 + x5 * (x59 - x61 + x77 + x128))
+            - (u5 + x62 + x78) * pr1 + x55 * x76);
+    let x165 = x40 * x44 + x38 * pr29 + x38 * pr30 - x74 + x75 - x81 - ic31 * x132
+        - ic33 * x134 - id11 * (x43 - u3 * (x133 + x5 * x138) + x139 * pr1 + x38 * x50)
+        + x156 + x157 + x164;
     let x166 = id22 * x137;
     let x167 = x70 - x71 - x80 - x151 - x152 - x162;
-    let x168 = x72 - x73 + x155 + if22 * x163;
-    f[0usize] = -(mc * (x1 * x95 - x0 * x93)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x96)
+    let pr16 = if22 * x163;
+    let x168 = x72 - x73 + x155 + pr16;
+    let pr41 = pr0 * pr13;
+    let pr19 = x96 * pr8;
+    f[0usize] = -(mc * (x1 * x95 - x0 * x93) - md * (2.0 * (x0 * pr41) - x1 * pr19)
         + me * (x1 * x118 - x0 * x115) + mf * (x1 * x125 - x0 * x123));
-    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x96)
-        + mc * (x1 * x93 + x0 * x95) + me * (x1 * x115 + x0 * x118)
-        + mf * (x1 * x123 + x0 * x125);
+    f[1usize] = md * (2.0 * (x1 * pr41) + x0 * pr19) + mc * (x1 * x93 + x0 * x95)
+        + me * (x1 * x115 + x0 * x118) + mf * (x1 * x123 + x0 * x125);
+    let pr34 = x2 * x16;
+    let pr36 = x2 * x84;
+    let pr35 = x2 * x34;
     f[2usize] = -(x2
-        * (2.0 * (u3 * u4 * rr.powi(2i32) * md * x3)
+        * (2.0 * (u4 * rr.powi(2i32) * md * pr6)
             - x5 * (x46 - x47 - x51 + x135 + x136 + x140) - x4 * x165)
         + x3 * (x48 + x49 - ic22 * x137 - x166)
-        + mc * (x3 * x20 * x93 + x2 * x16 * x94 - x3 * x16 * x92)
-        + me
-            * ((x13 + x23 + x3 * (rr + x14 - x28)) * x115 - x3 * x84 * x103
-                - x2 * x84 * x117)
-        + mf * (x87 * x123 - x3 * x34 * x122 - x2 * x34 * x124)
-        + x9 * (x70 - x71 - x151 - x152) + x11 * (x72 - x73 + x155) + if22 * x11 * x163
-        - x9 * (x80 + x162));
+        + mc * (x3 * x20 * x93 + x94 * pr34 - x16 * pr38)
+        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x115 - x84 * pr39 - x117 * pr36)
+        + mf * (x87 * x123 - x34 * pr40 - x124 * pr35) + x9 * (x70 - x71 - x151 - x152)
+        + x11 * (x72 - x73 + x155) + x11 * pr16 - x9 * (x80 + x162));
+    let pr28 = mc * x20;
+    let pr26 = rr * md;
     f[3usize] = t4
         + g
-            * (x3 * (mc * x20 + rr * md) + me * (x3 * x89 + x2 * x7 * x27)
-                + mf * (d3 * x2 * x7 + x3 * x90)) + x5 * x165 - mc * x20 * x94
-        - rr * md * x2 * (u4.powi(2i32) * rr * x3 - rr * x3 * x96)
-        - me * (x7 * x27 * x103 - x89 * x117) - mf * (d3 * x7 * x122 - x90 * x124)
+            * (x3 * (pr28 + pr26) + me * (x3 * x89 + x2 * pr5)
+                + mf * (x2 * pr4 + x3 * x90)) + x5 * x165 - x94 * pr28
+        - x2 * (u4.powi(2i32) * pr8 - pr19) * pr26 - me * (x103 * pr5 - x89 * x117)
+        - mf * (x122 * pr4 - x90 * x124)
         - x4 * (x46 - x47 - x51 + x135 + x136 + x140 - x7 * x168 + x6 * x167);
     f[4usize] = -(x48 + x49 - (ic22 + id22) * x137 - mc * (x19 * x93 + x16 * x92)
         - me * ((x28 - x88) * x115 + x84 * x103) - mf * (x32 * x123 + x34 * x122)
-        + x7 * x167 + x6 * x168 + g * (mc * x2 * x16 + me * x2 * x84 + mf * x2 * x34));
+        + x7 * x167 + x6 * x168 + g * (mc * pr34 + me * pr36 + mf * pr35));
     f[5usize] = t6 + x166;
+    let pr33 = g * x11;
     f[6usize] = t7 - x74 + x75 - x81 + x156 + x157 + x164
-        - mf * (d3 * (x7 * (x4 * x123 + x5 * x122) - x6 * x124) - d3 * g * x11)
-        - me
-            * (x7 * (x4 * x27 * x115 + x5 * x27 * x103) - x6 * x27 * x117
-                - g * x11 * x27);
-    f[7usize] = -(if22 * x163);
+        - mf * (d3 * (x7 * (x4 * x123 + x5 * x122) - x6 * x124) - d3 * pr33)
+        - me * (x7 * (x4 * x27 * x115 + x5 * x27 * x103) - x117 * pr12 - x27 * pr33);
+    f[7usize] = -pr16;
 }
-/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 137 operations.
+/// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
 pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
     let q3 = q[2usize];
@@ -1241,10 +1291,12 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8 - x3 * x6 * x7;
-    let x11 = x3 * x7 - x4 * x6 * x8;
-    let x12 = x4 * x7 + x3 * x6 * x8;
+    let pr3 = x4 * x6;
+    let x9 = x3 * x8 + x7 * pr3;
+    let pr2 = x3 * x6;
+    let x10 = x4 * x8 - x7 * pr2;
+    let x11 = x3 * x7 - x8 * pr3;
+    let x12 = x4 * x7 + x8 * pr2;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
@@ -1253,29 +1305,31 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
     let x16 = d2 * x5;
     let x17 = d3 * x8;
     let x18 = d3 * x7;
-    let x19 = d1 + x18 + rf * x8 * x12 * ir0;
+    let pr0 = rf * x8;
+    let x19 = d1 + x18 + x12 * pr0 * ir0;
     let x20 = x6 * x19;
     let x21 = x4 * (rr + d1 * x6 - x16);
     let x22 = x14 + x5 * x19;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
+    let pr1 = x11 * x12;
     b[3usize] = x15 + x21
         - rf
-            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+            * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x14
             + x5
                 * (d1 + x18
-                    - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                            - 2.0 * (x12 * ir0)))));
+                    - (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        - 2.0 * (x12 * ir0)) * pr0)));
     b[5usize] = 0.0;
+    let pr5 = x10 * x12;
     b[6usize] = d3 * x12
         - rf
-            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x10 * x12 * ir0));
+            * (pr5 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr5 * ir0));
     b[7usize] = 0.0;
     b[8usize] = x0;
     b[9usize] = x1;
@@ -1295,22 +1349,23 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
     b[23usize] = 0.0;
     b[24usize] = x0;
     b[25usize] = x1;
-    b[26usize] = -(x15 - rf * x11 * x12 * ir0 + x21);
+    b[26usize] = -(x15 - rf * pr1 * ir0 + x21);
     b[27usize] = 0.0;
     b[28usize] = x16 + rf * x3 * ir0 - x20;
     b[29usize] = 0.0;
-    b[30usize] = -(x5 * (x17 + rf * (x4 * ir0 - x7 * x12 * ir0)));
+    let pr4 = x7 * x12;
+    b[30usize] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
     b[31usize] = rf * x11 * ir0;
     b[32usize] = x2;
     b[33usize] = x0;
     b[34usize] = x22;
-    b[35usize] = -(rf * ir0 + x4 * (x17 - rf * x7 * x12 * ir0) - x3 * (rr - x16 + x20));
+    b[35usize] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
     b[36usize] = x4 * x22;
     b[37usize] = 0.0;
     b[38usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[39usize] = rf * x5 * x8 * ir0;
+    b[39usize] = x5 * pr0 * ir0;
 }
-/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 382 operations.
+/// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 333 operations.
 #[inline(never)]
 pub fn constraint_bias(
     q: &[f64; NQ],
@@ -1342,9 +1397,13 @@ pub fn constraint_bias(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x2 * x6 - x3 * x5 * x7;
-    let x10 = x3 * x6 + x2 * x5 * x7;
+    let pr3 = x2 * x7;
+    let pr14 = x3 * x6;
+    let x8 = pr3 + x5 * pr14;
+    let pr2 = x2 * x6;
+    let pr7 = x3 * x7;
+    let x9 = pr2 - x5 * pr7;
+    let x10 = pr14 + x5 * pr3;
     let x11 = -(x10.powi(2i32) - 1.0);
     let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
@@ -1352,81 +1411,89 @@ pub fn constraint_bias(
     let x13 = d2 * x5;
     let x14 = d1 * x5;
     let x15 = d2 * x4;
-    let x16 = d3 * x6;
+    let pr13 = d3 * x6;
+    let x16 = pr13;
     let x17 = u1 * x0;
     let x18 = u2 * x1;
     let x19 = u2 * x0;
     let x20 = u1 * x1;
-    let x21 = d1 + x16 + rf * x7 * x10 * ir0;
+    let pr12 = rf * x10;
+    let x21 = d1 + x16 + x7 * pr12 * ir0;
     let x22 = u5 * d2;
-    let x23 = u7 * d3 * x7;
+    let pr5 = u7 * d3;
+    let pr15 = x7 * pr5;
+    let x23 = pr15;
     let x24 = u4 * x5;
-    let x25 = u5 * x4 * x21;
+    let pr0 = u5 * x4;
+    let x25 = x21 * pr0;
     let x26 = u7 * x5;
     let x27 = u4 + x26;
-    let x28 = u5 * x4 * x6;
+    let x28 = x6 * pr0;
     let x29 = u7 + x24;
-    let x30 = x3 * (x28 - x7 * x27) + x2 * x6 * x29;
-    let x31 = u4 * x2 * (rr + x14 - x15);
+    let x30 = x3 * (x28 - x7 * x27) + x29 * pr2;
+    let pr9 = u4 * x2;
+    let x31 = (rr + x14 - x15) * pr9;
     let x32 = u4 + 2.0 * x26;
-    let x33 = u5 * x4 * x7;
+    let x33 = x7 * pr0;
     let x34 = x6 * x27 + x33;
-    let x35 = x2 * x34 - x3 * x7 * x29;
+    let x35 = x2 * x34 - x29 * pr7;
     let x36 = 2.0 * u7 + x24;
-    let x37 = u5.powi(2i32) * x2 * x5 * x7
-        + u4 * (x3 * (2.0 * x33 + x6 * x32) + x2 * x7 * x36)
-        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x10);
-    let x38 = x3 * x34 + x2 * x7 * x29;
-    let x39 = x35 * ir0 + x10.powi(2i32) * x35 * ir0.powi(3i32);
-    let x40 = rf * (u7 * x6 * x10 * ir0 + x7 * x39);
+    let pr11 = u5.powi(2i32) * x5;
+    let pr6 = u7 * x10;
+    let x37 = pr3 * pr11 + u4 * (x3 * (2.0 * x33 + x6 * x32) + x36 * pr3)
+        - u7 * (2.0 * (pr0 * pr2) - pr6);
+    let x38 = x3 * x34 + x29 * pr3;
+    let pr8 = x10.powi(2i32) * x35;
+    let x39 = x35 * ir0 + pr8 * ir0.powi(3i32);
+    let x40 = rf * (x6 * pr6 * ir0 + x7 * x39);
     let x41 = x23 - x40;
-    let x42 = u7 * x7 * x10 * ir0;
+    let x42 = x7 * pr6 * ir0;
     let x43 = x6 * x39;
+    let pr10 = u5 * x3;
+    let pr17 = x10.powi(2i32) * x35.powi(2i32);
+    let pr16 = x10 * x37;
     bias[0usize] = d3
-        * (u5.powi(2i32) * x2 * x5 * x6
-            + u4 * (x3 * (2.0 * x28 - x7 * x32) + x2 * x6 * x36)
-            + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * (x3 * x7 - x2 * x5 * x6)))
-        + u5.powi(2i32) * x2 * (x14 - x15)
-        + u4 * (x31 + u5 * x3 * (2.0 * x12 + 2.0 * x13))
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x28 - x7 * x32) + x36 * pr2)
+            + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
+        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x31 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x35.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 5.0 * (x10.powi(2i32) * x35.powi(2i32) * ir0.powi(3i32))
+            * (x35.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
+                - 5.0 * (pr17 * ir0.powi(3i32))
                 - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x35.powi(2i32) * ir0) - x10 * x37 * ir0.powi(3i32)
-                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (x10 * x37 * ir0));
+                - 2.0 * (x35.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
+                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
     bias[1usize] = u3 * (x19 - x20);
     bias[2usize] = -(u3 * (x17 + x18));
-    bias[3usize] = -(u7.powi(2i32) * d3 * x4 * x6
+    let pr4 = x10 * x35;
+    let pr1 = u5 * x5;
+    bias[3usize] = -(u7.powi(2i32) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (u4 * x2 * ir0 + x3 * x10 * x35 * ir0.powi(3i32) + x42 - x43)
-                    - u5 * x5 * (x3 * ir0 - x6 * x10 * ir0))
-                - u5 * (x2 * x10 * x35 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * x10 * x35 * ir0.powi(3i32) - x38 * ir0)
-                - u3
-                    * (x9 * x35 * ir0 + x9 * x10.powi(2i32) * x35 * ir0.powi(3i32)
-                        - x10 * x38 * ir0)) + u5 * (x25 + x5 * (x22 - x23))
-        - u5 * x5 * x41 - u3 * (x19 - x20 - x31 - u5 * x3 * (x12 + x13) - d3 * x30));
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x42 - x43)
+                    - (x3 * ir0 - x6 * x10 * ir0) * pr1)
+                - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
+                - u8 * (x9 * pr4 * ir0.powi(3i32) - x38 * ir0)
+                - u3 * (x9 * x35 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x38 * ir0))
+        + u5 * (x25 + x5 * (x22 - x23)) - x41 * pr1
+        - u3 * (x19 - x20 - x31 - (x12 + x13) * pr10 - d3 * x30));
     bias[4usize] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * x10 * x35 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
-                - x8 * x10.powi(2i32) * x35 * ir0.powi(3i32))
+                + x5 * pr4 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                - x8 * pr8 * ir0.powi(3i32))
             + x7
-                * (u3 * (u5 * x5 * x10 * ir0 - x4 * x39)
-                    - u8 * (x4 * x10 * x35 * ir0.powi(3i32) - u5 * x5 * ir0))
-            + u4 * x10 * x35 * ir0.powi(3i32))
-        + u3 * (x17 + x18 + u7 * d3 * x4 * x7 - u5 * (x15 - x5 * (d1 + x16)))
+                * (u3 * (x10 * pr1 * ir0 - x4 * x39)
+                    - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr4 * ir0.powi(3i32))
+        + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (u7 * d3 * x6 + rf * (x42 - x43))
-                + u4.powi(2i32) * (rr - x15 + x5 * x21) + u5 * x4 * x41
-                - u5 * (u5 * d2 * x4 - u5 * x5 * x21)) + u7 * d3 * x38
+            * (u4 * (x6 * pr5 + rf * (x42 - x43)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
+                + x41 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x38 * pr5
         - x2
             * (u4 * (x25 + x5 * (x22 - x23 + x40))
-                + u4 * (u5 * d2 * x5 + x25 - u4 * (d3 * x7 - rf * x6 * x10 * ir0))));
+                + u4 * (d2 * pr1 + x25 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1688 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1487 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -1488,10 +1555,15 @@ pub fn state_terms(
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let x9 = x3 * x8 + x4 * x6 * x7;
-    let x10 = x4 * x8 - x3 * x6 * x7;
-    let x11 = x3 * x7 - x4 * x6 * x8;
-    let x12 = x4 * x7 + x3 * x6 * x8;
+    let pr8 = x3 * x8;
+    let pr9 = x4 * x6;
+    let x9 = pr8 + x7 * pr9;
+    let pr59 = x4 * x8;
+    let pr4 = x3 * x7;
+    let x10 = pr59 - x6 * pr4;
+    let x11 = pr4 - x8 * pr9;
+    let pr58 = x4 * x7;
+    let x12 = pr58 + x6 * pr8;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
@@ -1500,25 +1572,31 @@ pub fn state_terms(
     let x16 = d3 * x9;
     let x17 = d1 * x6;
     let x18 = d2 * x5;
-    let x19 = d3 * x8;
+    let pr3 = d3 * x8;
+    let x19 = pr3;
     let x20 = d3 * x7;
     let x21 = u1 * x0;
     let x22 = u2 * x1;
     let x23 = u2 * x0;
     let x24 = u1 * x1;
-    let x25 = u5 * d2 * x5;
-    let x26 = u7 * d3 * x5 * x8;
-    let x27 = d1 + x20 + rf * x8 * x12 * ir0;
+    let pr0 = u5 * x5;
+    let x25 = d2 * pr0;
+    let pr43 = u7 * x5;
+    let x26 = pr3 * pr43;
+    let pr27 = rf * x12;
+    let x27 = d1 + x20 + x8 * pr27 * ir0;
     let x28 = x6 * x27;
-    let x29 = x19 - rf * x7 * x12 * ir0;
+    let x29 = x19 - x7 * pr27 * ir0;
     let x30 = l1 * x5 + l2 * x6;
     let x31 = l2 * x5;
     let x32 = l1 * x6;
     let x33 = x31 - x32;
     let x34 = rr - x31 + x32;
     let x35 = x30.powi(2i32);
-    let x36 = rr.powi(2i32) * md;
-    let x37 = l3 * x5 * x7;
+    let pr47 = rr.powi(2i32) * md;
+    let x36 = pr47;
+    let pr17 = x5 * x7;
+    let x37 = l3 * pr17;
     let x38 = l4 * x6;
     let x39 = l3 * x9;
     let x40 = l4 * x5;
@@ -1527,19 +1605,25 @@ pub fn state_terms(
     let x43 = d2 + l4;
     let x44 = d3 + l3;
     let x45 = x5 * x43;
-    let x46 = u5 * d2 * x6;
-    let x47 = u7 * d3 * x7;
-    let x48 = u7 * d3 * x8;
+    let pr1 = u5 * x6;
+    let x46 = d2 * pr1;
+    let pr25 = u7 * d3;
+    let x47 = x7 * pr25;
+    let x48 = u7 * pr3;
     let x49 = d1 + x20;
     let x50 = x6 * x49;
     let x51 = x18 - x50;
     let x52 = x5 * x49;
     let x53 = x15 + x52;
     let x54 = x53.powi(2i32);
-    let x55 = u3 * x4;
-    let x56 = u3 * x3 * x5;
-    let x57 = u4 * x6;
-    let x58 = u3 * x3 * x6 - u4 * x5;
+    let pr12 = u3 * x4;
+    let x55 = pr12;
+    let pr5 = u3 * x3;
+    let x56 = x5 * pr5;
+    let pr14 = u4 * x6;
+    let x57 = pr14;
+    let pr6 = u4 * x5;
+    let x58 = x6 * pr5 - pr6;
     let x59 = x56 + x57;
     let x60 = u5 + x55;
     let x61 = x6 * x58 + x5 * x59;
@@ -1548,24 +1632,28 @@ pub fn state_terms(
     let x64 = ic31 * x59 - ic11 * x58;
     let x65 = ic33 * x59 - ic31 * x58;
     let x66 = x60 * x65;
-    let x67 = ic22 * x59 * x60;
+    let pr52 = ic22 * x60;
+    let x67 = x59 * pr52;
     let x68 = x59 * x64;
     let x69 = x58 * x65;
     let x70 = ic31 * x6;
     let x71 = ic31 * x5;
     let x72 = u5 + u6 + x55;
-    let x73 = id22 * x59 * x72;
+    let pr53 = id22 * x72;
+    let x73 = x59 * pr53;
     let x74 = id22 * x4;
-    let x75 = u3 * x12;
-    let x76 = u4 * x5 * x8;
+    let pr38 = u3 * x12;
+    let x75 = pr38;
+    let x76 = x8 * pr6;
     let x77 = u5 * x7;
-    let x78 = u3 * x10 + u4 * x5 * x7 + u5 * x8;
+    let x78 = u3 * x10 + x7 * pr6 + u5 * x8;
     let x79 = x75 - x76 + x77;
     let x80 = u7 + x56 + x57;
     let x81 = x6 * x80;
     let x82 = x9 * x78;
     let x83 = x11 * x79;
-    let x84 = x4 * x5 * x80;
+    let pr16 = x4 * x5;
+    let x84 = x80 * pr16;
     let x85 = x8 * x78;
     let x86 = x7 * x79;
     let x87 = x5 * x80;
@@ -1575,207 +1663,237 @@ pub fn state_terms(
     let x91 = ie11 * x78 + ie31 * x80;
     let x92 = ie31 * x78 + ie33 * x80;
     let x93 = x79 * x92;
-    let x94 = ie22 * x79 * x80;
+    let pr54 = ie22 * x79;
+    let x94 = x80 * pr54;
     let x95 = x80 * x91;
     let x96 = x78 * x92;
-    let x97 = ie22 * x78 * x79;
+    let x97 = x78 * pr54;
     let x98 = x79 * x91;
     let x99 = ie11 * x10;
-    let x100 = ie31 * x3 * x5;
+    let pr21 = x3 * x5;
+    let x100 = ie31 * pr21;
     let x101 = x99 + x100;
     let x102 = ie31 * x10;
-    let x103 = ie33 * x3 * x5;
-    let x104 = ie11 * x5 * x7;
+    let x103 = ie33 * pr21;
+    let x104 = ie11 * pr17;
     let x105 = ie31 * x6;
-    let x106 = ie31 * x5 * x7;
+    let x106 = ie31 * pr17;
     let x107 = u8 + x75 - x76 + x77;
     let x108 = x11 * x107;
     let x109 = x7 * x107;
     let x110 = x88 - x8 * x107;
-    let x111 = if22 * x80 * x107;
-    let x112 = if22 * x78 * x107;
+    let pr55 = if22 * x107;
+    let x111 = x80 * pr55;
+    let x112 = x78 * pr55;
     let x113 = if22 * x12;
-    let x114 = -(if22 * x5 * x8);
+    let pr10 = x5 * x8;
+    let x114 = -(if22 * pr10);
     let x115 = if22 * x7;
     let x116 = mc + md + me + mf;
     let x117 = x71 - ic11 * x6;
-    let x118 = u5 * x5 * x49;
-    let x119 = u5 * x5 * x27;
+    let x118 = x49 * pr0;
+    let x119 = x27 * pr0;
     let x120 = x16 + x39 + x4 * (rr + x17 - x45);
-    let x121 = d1 + x7 * x44;
+    let pr18 = x7 * x44;
+    let x121 = d1 + pr18;
     let x122 = x6 * x43 + x5 * x121;
     let x123 = rr + x17 - x18;
     let x124 = x4 * x123;
     let x125 = x16 + x124;
-    let x126 = -(rr * md * x0 * x4 + mc * (x1 * x30 + x0 * x4 * x34)
-        + me * (x0 * x120 + x1 * x122) + mf * (x1 * x53 + x0 * x125));
+    let pr7 = rr * x4;
+    let pr49 = md * pr7;
+    let pr19 = x0 * x4;
+    let x126 = -(x0 * pr49 + mc * (x1 * x30 + x34 * pr19) + me * (x0 * x120 + x1 * x122)
+        + mf * (x1 * x53 + x0 * x125));
     let x127 = x6 * x121;
     let x128 = rr - x45 + x127;
-    let x129 = x4 * x8 * x44 - x3 * x128;
+    let pr2 = x8 * x44;
+    let x129 = x4 * pr2 - x3 * x128;
     let x130 = rr - x18 + x50;
-    let x131 = d3 * x4 * x8 - x3 * x130;
-    let x132 = mc * x34 + rr * md;
-    let x133 = me * x1 * x129 + mf * x1 * x131 - x1 * x3 * x132;
+    let x131 = x4 * pr3 - x3 * x130;
+    let pr28 = mc * x34;
+    let pr46 = rr * md;
+    let x132 = pr28 + pr46;
+    let pr50 = me * x129;
+    let pr51 = mf * x131;
+    let pr57 = x3 * x132;
+    let x133 = x1 * pr50 + x1 * pr51 - x1 * pr57;
     let x134 = x45 - x127;
-    let x135 = mc * (x0 * x33 - x1 * x4 * x30) + mf * (x0 * x51 - x1 * x4 * x53)
-        + me * (x0 * x134 - x1 * x4 * x122);
-    let x136 = x4 * x6 * x8 * x44 - x3 * x7 * x44;
-    let x137 = -(me * (x0 * x5 * x8 * x44 - x1 * x136)
-        + d3 * mf * (x0 * x5 * x8 + x1 * x11));
-    let x138 = -(rr * md * x1 * x4 - mc * (x0 * x30 - x1 * x4 * x34)
-        - me * (x0 * x122 - x1 * x120) - mf * (x0 * x53 - x1 * x125));
-    let x139 = x0 * x3 * x132 - me * x0 * x129 - mf * x0 * x131;
-    let x140 = mc * (x1 * x33 + x0 * x4 * x30) + mf * (x1 * x51 + x0 * x4 * x53)
-        + me * (x1 * x134 + x0 * x4 * x122);
-    let x141 = d3 * mf * (x0 * x11 - x1 * x5 * x8)
-        - me * (x1 * x5 * x8 * x44 + x0 * x136);
+    let pr20 = x1 * x4;
+    let x135 = mc * (x0 * x33 - x30 * pr20) + mf * (x0 * x51 - x53 * pr20)
+        + me * (x0 * x134 - x122 * pr20);
+    let x136 = pr2 * pr9 - x44 * pr4;
+    let pr64 = x5 * pr2;
+    let pr15 = d3 * mf;
+    let x137 = -(me * (x0 * pr64 - x1 * x136) + (x0 * pr10 + x1 * x11) * pr15);
+    let x138 = -(x1 * pr49 - mc * (x0 * x30 - x34 * pr20) - me * (x0 * x122 - x1 * x120)
+        - mf * (x0 * x53 - x1 * x125));
+    let x139 = x0 * pr57 - x0 * pr50 - x0 * pr51;
+    let x140 = mc * (x1 * x33 + x30 * pr19) + mf * (x1 * x51 + x53 * pr19)
+        + me * (x1 * x134 + x122 * pr19);
+    let x141 = (x0 * x11 - x1 * pr10) * pr15 - me * (x1 * pr64 + x0 * x136);
     let x142 = x122.powi(2i32);
     let x143 = x3 * (x70 - ic33 * x5);
     let x144 = ie22 * x12 + x113;
-    let x145 = mc * x3 * x30 * x34
-        + x5 * (x7 * x101 + x3 * x117 + if11 * (x3 * x6 + x7 * x10) - x8 * x144)
-        + x6 * (x102 + x103 - x143) + me * (x3 * x122 * x128 - x4 * x8 * x44 * x122)
-        + mf * (x3 * x53 * x130 - d3 * x4 * x8 * x53);
+    let pr30 = x3 * x30;
+    let pr56 = x3 * x6;
+    let pr32 = x3 * x122;
+    let pr62 = x4 * x122;
+    let pr31 = x3 * x53;
+    let pr61 = x4 * x53;
+    let x145 = pr28 * pr30
+        + x5 * (x7 * x101 + x3 * x117 + if11 * (pr56 + x7 * x10) - x8 * x144)
+        + x6 * (x102 + x103 - x143) + me * (x128 * pr32 - pr2 * pr62)
+        + mf * (x130 * pr31 - pr3 * pr61);
     let x146 = ic22 + id22;
+    let pr60 = x4 * x33;
     let x147 = x4 * x146 + x7 * x144 + x8 * (x99 + x100 + if11 * x10)
-        + mc * (x4 * x30.powi(2i32) - x4 * x33 * x34)
+        + mc * (x4 * x30.powi(2i32) - x34 * pr60)
         + me * (x4 * x122.powi(2i32) - x120 * x134)
         + mf * (x4 * x53.powi(2i32) - x51 * x125);
     let x148 = ie33 + if11;
-    let x149 = x102 + x3 * x5 * x148
-        + me * (x8 * (x5 * x44 * x120 - x4 * x6 * x44 * x122) + x3 * x7 * x44 * x122)
-        + d3 * mf * (x8 * (x5 * x125 - x4 * x6 * x53) + x3 * x7 * x53);
+    let pr33 = x5 * x44;
+    let pr35 = x44 * x122;
+    let x149 = x102 + x148 * pr21 + me * (x8 * (x120 * pr33 - pr9 * pr35) + pr4 * pr35)
+        + (x8 * (x5 * x125 - x53 * pr9) + x53 * pr4) * pr15;
     let x150 = ie22 + if22;
-    let x151 = x8 * (x104 + x105 - d3 * mf * x53 - x5 * x7 * (ie22 - if11 + if22))
-        - me * x8 * x44 * x122;
-    let x152 = x106 + x6 * x148
-        + me * (x7 * x44 * x128 + x6 * x8.powi(2i32) * x44.powi(2i32))
-        + d3 * mf * (d3 * x6 * x8.powi(2i32) + x7 * x130);
-    let x153 = ie31 * x8 - me * x8 * (x5 * x44 * x134 + x6 * x44 * x122)
-        - d3 * mf * x8 * (x5 * x51 + x6 * x53);
-    let x154 = u3 * (rr * x4 - x4 * x33) - 2.0 * (u5 * x33);
-    let x155 = u4.powi(2i32) * x34 + u3 * x4 * x154 - u5.powi(2i32) * x33;
-    let x156 = u3
-        * (u3 * x30 + 2.0 * (u5 * x4 * x30) - u4 * x3 * x33 + x3 * (u4 * rr + u4 * x34))
+    let x151 = x8 * (x104 + x105 - x53 * pr15 - (ie22 - if11 + if22) * pr17)
+        - me * x122 * pr2;
+    let pr66 = x6 * x8.powi(2i32);
+    let x152 = x106 + x6 * x148 + me * (x128 * pr18 + x44.powi(2i32) * pr66)
+        + (d3 * pr66 + x7 * x130) * pr15;
+    let x153 = ie31 * x8 - me * x8 * (x134 * pr33 + x6 * pr35)
+        - mf * (x5 * x51 + x6 * x53) * pr3;
+    let x154 = u3 * (pr7 - pr60) - 2.0 * (u5 * x33);
+    let x155 = u4.powi(2i32) * x34 + x154 * pr12 - u5.powi(2i32) * x33;
+    let pr24 = u5 * x4;
+    let pr13 = u4 * x3;
+    let pr22 = u4 * rr;
+    let x156 = u3 * (u3 * x30 + 2.0 * (x30 * pr24) - x33 * pr13 + x3 * (pr22 + u4 * x34))
         + u5.powi(2i32) * x30;
-    let x157 = 2.0 * (u4 * u5 * x30) - u3 * x3 * x154;
-    let x158 = x4 * x155 - x3 * x157;
+    let x157 = 2.0 * (u4 * u5 * x30) - x154 * pr5;
+    let pr63 = x4 * x155;
+    let x158 = pr63 - x3 * x157;
     let x159 = u3.powi(2i32) + u4.powi(2i32);
     let x160 = rr - x18 - x40 + x41 + x50;
-    let x161 = u7 * d3 + u7 * x44;
+    let x161 = pr25 + u7 * x44;
     let x162 = u5 * x51;
-    let x163 = u7 * l3 * x5 * x8 - u5 * (x40 - x41)
-        + u3 * (x16 + x39 - l4 * x4 * x5 + x124) - u5 * x5 * x43 + u5 * x6 * x121
-        + x5 * x8 * x161 - x162;
-    let x164 = u5 * x43 - 2.0 * (u7 * x8 * x44);
-    let x165 = u5.powi(2i32) * x121 + u7.powi(2i32) * x7 * x44;
-    let x166 = u4 * (u4 * x160 + 2.0 * (u7 * x7 * x44)) + x6 * x165 + u3 * x4 * x163
-        - u5 * x5 * x164;
+    let pr42 = u7 * l3;
+    let x163 = pr10 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr16 + x124)
+        - x43 * pr0 + x121 * pr1 + x161 * pr10 - x162;
+    let x164 = u5 * x43 - 2.0 * (u7 * pr2);
+    let x165 = u5.powi(2i32) * x121 + u7.powi(2i32) * pr18;
+    let x166 = u4 * (u4 * x160 + 2.0 * (u7 * pr18)) + x6 * x165 + x163 * pr12
+        - x164 * pr0;
     let x167 = u7 * x6;
     let x168 = u4 + x167;
-    let x169 = u5 * x5 * x7;
+    let x169 = x7 * pr0;
     let x170 = x169 - x8 * x168;
     let x171 = x4 * x170;
     let x172 = u7 + x57;
-    let x173 = x3 * x7 * x172;
+    let x173 = x172 * pr4;
     let x174 = x171 + x173;
-    let x175 = u5 * x6 * x43;
-    let x176 = u5 * x5 * x121;
-    let x177 = u4 * x3 * x123;
-    let x178 = u5 * x4 * (x14 + x15);
+    let x175 = x43 * pr1;
+    let x176 = x121 * pr0;
+    let x177 = x123 * pr13;
+    let x178 = (x14 + x15) * pr24;
     let x179 = d3 * x174;
+    let pr23 = u4 * x4;
+    let pr44 = u7 * x11;
     let x180 = u3
-        * (l3 * x174 - l4 * (u4 * x3 * x5 - u5 * x4 * x6) + u3 * (x15 + x37 + x38 + x52)
-            + u4 * x3 * x160 - u4 * x4 * x8 * x44 + x4 * (x175 + x176) + x177 + x178
-            + x179 + u7 * x11 * x44) + x5 * x165 + u5 * x6 * x164;
+        * (l3 * x174 - l4 * (x3 * pr6 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
+            + x160 * pr13 - pr2 * pr23 + x4 * (x175 + x176) + x177 + x178 + x179
+            + x44 * pr44) + x5 * x165 + x164 * pr1;
     let x181 = u5 * x53;
-    let x182 = u3 * x3 * x163 + u7.powi(2i32) * x8 * x44
+    let pr65 = x6 * x8;
+    let x182 = x163 * pr5 + u7.powi(2i32) * pr2
         + u4
-            * (u7 * l3 * x6 * x8 + u4 * x8 * x44 - x175 - x176 - u5 * (x37 + x38) - x181
-                + x6 * x8 * x161);
+            * (pr42 * pr65 + u4 * pr2 - x175 - x176 - u5 * (x37 + x38) - x181
+                + x161 * pr65);
     let x183 = x4 * x166 + x3 * x182;
-    let x184 = x25 - 2.0 * x26 - u5 * x6 * x49 + x162 - u3 * x125;
+    let x184 = x25 - 2.0 * x26 - x49 * pr1 + x162 - u3 * x125;
     let x185 = x42 - 2.0 * x48;
-    let x186 = u7.powi(2i32) * d3 * x7 + u5.powi(2i32) * x49;
-    let x187 = u4 * (2.0 * x47 + u4 * x130) + x6 * x186 - u3 * x4 * x184
-        - u5 * x5 * x185;
-    let x188 = x5 * x186 + u5 * x6 * x185
+    let pr45 = u7.powi(2i32) * d3;
+    let x186 = x7 * pr45 + u5.powi(2i32) * x49;
+    let x187 = u4 * (2.0 * x47 + u4 * x130) + x6 * x186 - x184 * pr12 - x185 * pr0;
+    let x188 = x5 * x186 + x185 * pr1
         - u3
-            * (u4 * d3 * x4 * x8 - x177 - x178 - u3 * x53 - u4 * x3 * x130
-                - x4 * (x46 + x118) - d3 * (x171 + x173 + u7 * x11));
+            * (pr3 * pr23 - x177 - x178 - u3 * x53 - x130 * pr13 - x4 * (x46 + x118)
+                - d3 * (x171 + x173 + pr44));
     let x189 = u4 + 2.0 * x167;
-    let x190 = u7.powi(2i32) * d3 * x8 - u4 * (x46 + x118 + x181 - d3 * x8 * x189)
-        - u3 * x3 * x184;
+    let x190 = u7.powi(2i32) * pr3 - u4 * (x46 + x118 + x181 - x189 * pr3) - x184 * pr5;
     let x191 = x4 * x187 + x3 * x190;
     let x192 = x4 * x61;
     let x193 = u4 + x6 * x59 - x5 * x58;
     let x194 = u5 * x3;
     let x195 = x3 * x60 - x192 + x194;
-    let x196 = x4 * x6 * x193;
+    let x196 = x193 * pr9;
     let x197 = 2.0 * u5 + x55;
-    let x198 = x62 - u3 * (x5 * x195 - x196) - u4 * x6 * x197;
-    let x199 = x4 * x5 * x193;
-    let x200 = x63 - u3 * (x199 + x6 * x195) + u4 * x5 * x197;
+    let x198 = x62 - u3 * (x5 * x195 - x196) - x197 * pr14;
+    let x199 = x193 * pr16;
+    let x200 = x63 - u3 * (x199 + x6 * x195) + x197 * pr6;
     let x201 = ic11 * x198;
     let x202 = ic31 * x200;
-    let x203 = u4 * x61 - u3 * x3 * x193;
+    let x203 = u4 * x61 - x193 * pr5;
     let x204 = x3 * x72 - x192 + x194;
     let x205 = 2.0 * u5 + u6 + x55;
-    let x206 = id11 * (x62 - u4 * x6 * x205 + u3 * (x196 - x5 * x204) + x59 * x72);
-    let x207 = x4 * x7 * x172;
+    let x206 = id11 * (x62 - x205 * pr14 + u3 * (x196 - x5 * x204) + x59 * x72);
+    let x207 = x172 * pr58;
     let x208 = x3 * x170;
     let x209 = x5 * x89;
     let x210 = x81 + x209;
     let x211 = u5 * (2.0 * u7 + x56);
-    let x212 = u3 * x5 * (x82 + x83 - x84) + u4 * x6 * (x85 + x86) - x211;
-    let x213 = u7 * x5;
+    let pr37 = u3 * x5;
+    let x212 = (x82 + x83 - x84) * pr37 + (x85 + x86) * pr14 - x211;
+    let x213 = pr43;
     let x214 = x87 - x6 * x89 + x213;
-    let x215 = u7 * x79 - u3 * (x207 - x208 + x9 * x210) + u4 * x8 * x214 + x7 * x212;
-    let x216 = u5 * x89
-        + u3 * (x4 * x5 * (u4 + x81 + x209) + x6 * (x82 + x83 - x84 + x194))
-        - u4 * x5 * (u5 + x85 + x86);
+    let pr40 = u4 * x8;
+    let x215 = u7 * x79 - u3 * (x207 - x208 + x9 * x210) + x214 * pr40 + x7 * x212;
+    let x216 = u5 * x89 + u3 * ((u4 + x81 + x209) * pr16 + x6 * (x82 + x83 - x84 + x194))
+        - (u5 + x85 + x86) * pr6;
     let x217 = ie31 * x216;
     let x218 = ie11 * x215;
-    let x219 = u5 * x5 * x8;
+    let x219 = x8 * pr0;
     let x220 = x7 * x168 + x219;
     let x221 = x3 * x220;
-    let x222 = x4 * x8 * x172;
+    let x222 = x172 * pr59;
     let x223 = x221 - x222;
-    let x224 = ie22
-        * (x90 + x8 * x212 + u3 * (x221 - x222 + x11 * x210) - u4 * x7 * x214);
+    let pr39 = u4 * x7;
+    let x224 = ie22 * (x90 + x8 * x212 + u3 * (x221 - x222 + x11 * x210) - x214 * pr39);
     let x225 = ie33 * x216;
     let x226 = ie31 * x215;
     let x227 = x5 * x110;
     let x228 = x81 + x227;
-    let x229 = u3 * x5 * (x82 - x84 + x108) + u4 * x6 * (x85 + x109) - x211;
+    let x229 = (x82 - x84 + x108) * pr37 + (x85 + x109) * pr14 - x211;
     let x230 = x87 + x213 - x6 * x110;
     let x231 = if11
-        * (u7 * x107 - u3 * (x207 - x208 + x9 * x228) + u4 * x8 * x230 + x7 * x229
+        * (u7 * x107 - u3 * (x207 - x208 + x9 * x228) + x230 * pr40 + x7 * x229
             - x80 * x107);
-    let x232 = x90 + x8 * x229 + u3 * (x221 - x222 + x11 * x228) - u4 * x7 * x230;
+    let x232 = x90 + x8 * x229 + u3 * (x221 - x222 + x11 * x228) - x230 * pr39;
     let x233 = if11
-        * (u5 * x110
-            + u3 * (x4 * x5 * (u4 + x81 + x227) + x6 * (x82 - x84 + x108 + x194))
-            - u4 * x5 * (u5 + x85 + x109) + x78 * x107);
-    let x234 = x60 * x64 + ic22 * x58 * x60 + id22 * x58 * x72 - x97 + x98 - x112
-        - ic31 * x198 - ic33 * x200
-        - id11 * (x63 - u3 * (x199 + x6 * x204) + u4 * x5 * x205 + x58 * x72) + x225
-        + x226 + x233;
+        * (u5 * x110 + u3 * ((u4 + x81 + x227) * pr16 + x6 * (x82 - x84 + x108 + x194))
+            - (u5 + x85 + x109) * pr6 + x78 * x107);
+    let x234 = x60 * x64 + x58 * pr52 + x58 * pr53 - x97 + x98 - x112 - ic31 * x198
+        - ic33 * x200 - id11 * (x63 - u3 * (x199 + x6 * x204) + x205 * pr6 + x58 * x72)
+        + x225 + x226 + x233;
     let x235 = id22 * x203;
     let x236 = x93 - x94 - x111 - x217 - x218 - x231;
-    let x237 = x95 - x96 + x224 + if22 * x232;
+    let pr29 = if22 * x232;
+    let x237 = x95 - x96 + x224 + pr29;
     let x238 = x4 * ir0 - x7 * x12 * ir0;
     let x239 = x15 + x5 * x27;
     let x240 = rr - x18 + x28;
     let x241 = 2.0 * u7 + x57;
-    let x242 = u5.powi(2i32) * x3 * x6 * x8
-        + u4 * (x4 * (2.0 * x219 + x7 * x189) + x3 * x8 * x241)
-        - u7 * (2.0 * (u5 * x3 * x5 * x7) - u7 * x12);
-    let x243 = x4 * x220 + x3 * x8 * x172;
-    let x244 = x223 * ir0 + x12.powi(2i32) * x223 * ir0.powi(3i32);
-    let x245 = rf * (u7 * x7 * x12 * ir0 + x8 * x244);
+    let pr41 = u5.powi(2i32) * x6;
+    let pr26 = u7 * x12;
+    let x242 = pr8 * pr41 + u4 * (x4 * (2.0 * x219 + x7 * x189) + x241 * pr8)
+        - u7 * (2.0 * (pr0 * pr4) - pr26);
+    let x243 = x4 * x220 + x172 * pr8;
+    let pr34 = x12.powi(2i32) * x223;
+    let x244 = x223 * ir0 + pr34 * ir0.powi(3i32);
+    let x245 = rf * (x7 * pr26 * ir0 + x8 * x244);
     let x246 = x48 - x245;
-    let x247 = u7 * x8 * x12 * ir0;
+    let x247 = x8 * pr26 * ir0;
     let x248 = x7 * x244;
     m[0usize] = x116;
     m[1usize] = 0.0;
@@ -1797,7 +1915,7 @@ pub fn state_terms(
     m[17usize] = x138;
     m[18usize] = x10 * x101 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
-        + x3 * (x5 * (x102 + x103 + if11 * x3 * x5 - x143) - x3 * x6 * x117 + id11 * x3)
+        + x3 * (x5 * (x102 + x103 + if11 * pr21 - x143) - x117 * pr56 + id11 * x3)
         + x4.powi(2i32) * (ic22 + id22 + x36)
         + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x120.powi(2i32) + x142)
         + mf * (x54 + x125.powi(2i32));
@@ -1854,44 +1972,41 @@ pub fn state_terms(
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = if22;
-    f[0usize] = -(mc * (x1 * x158 - x0 * x156)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x3) - rr * x1 * x4 * x159)
+    let pr71 = pr5 * pr22;
+    let pr36 = x159 * pr7;
+    f[0usize] = -(mc * (x1 * x158 - x0 * x156) - md * (2.0 * (x0 * pr71) - x1 * pr36)
         + me * (x1 * x183 - x0 * x180) + mf * (x1 * x191 - x0 * x188));
-    f[1usize] = md * (2.0 * (u3 * u4 * rr * x1 * x3) + rr * x0 * x4 * x159)
-        + mc * (x1 * x156 + x0 * x158) + me * (x1 * x180 + x0 * x183)
-        + mf * (x1 * x188 + x0 * x191);
+    f[1usize] = md * (2.0 * (x1 * pr71) + x0 * pr36) + mc * (x1 * x156 + x0 * x158)
+        + me * (x1 * x180 + x0 * x183) + mf * (x1 * x188 + x0 * x191);
     f[2usize] = -(x3
-        * (2.0 * (u3 * u4 * rr.powi(2i32) * md * x4)
-            - x6 * (x66 - x67 - x73 + x201 + x202 + x206) - x5 * x234)
-        + x4 * (x68 + x69 - ic22 * x203 - x235)
-        + mc * (x4 * x34 * x156 + x3 * x30 * x157 - x4 * x30 * x155)
-        + me * (x120 * x180 - x4 * x122 * x166 - x3 * x122 * x182)
-        + mf * (x125 * x188 - x4 * x53 * x187 - x3 * x53 * x190)
-        + x10 * (x93 - x94 - x217 - x218) + x12 * (x95 - x96 + x224) + if22 * x12 * x232
+        * (2.0 * (u4 * pr12 * pr47) - x6 * (x66 - x67 - x73 + x201 + x202 + x206)
+            - x5 * x234) + x4 * (x68 + x69 - ic22 * x203 - x235)
+        + mc * (x4 * x34 * x156 + x157 * pr30 - x30 * pr63)
+        + me * (x120 * x180 - x166 * pr62 - x182 * pr32)
+        + mf * (x125 * x188 - x187 * pr61 - x190 * pr31)
+        + x10 * (x93 - x94 - x217 - x218) + x12 * (x95 - x96 + x224) + x12 * pr29
         - x10 * (x111 + x231));
     f[3usize] = t4
-        + g
-            * (x4 * x132 + me * (x4 * x128 + x3 * x8 * x44)
-                + mf * (d3 * x3 * x8 + x4 * x130)) + x6 * x234 - mc * x34 * x157
-        - rr * md * x3 * (u4.powi(2i32) * rr * x4 - rr * x4 * x159)
-        - me * (x8 * x44 * x166 - x128 * x182) - mf * (d3 * x8 * x187 - x130 * x190)
+        + g * (x4 * x132 + me * (x4 * x128 + x3 * pr2) + mf * (x3 * pr3 + x4 * x130))
+        + x6 * x234 - x157 * pr28 - x3 * (u4.powi(2i32) * pr7 - pr36) * pr46
+        - me * (x166 * pr2 - x128 * x182) - mf * (x187 * pr3 - x130 * x190)
         - x5 * (x66 - x67 - x73 + x201 + x202 + x206 - x8 * x237 + x7 * x236);
     f[4usize] = -(x68 + x69 - x146 * x203 - mc * (x33 * x156 + x30 * x155)
         - me * (x134 * x180 + x122 * x166) - mf * (x51 * x188 + x53 * x187) + x8 * x236
-        + x7 * x237 + g * (mc * x3 * x30 + me * x3 * x122 + mf * x3 * x53));
+        + x7 * x237 + g * (mc * pr30 + me * pr32 + mf * pr31));
     f[5usize] = t6 + x235;
+    let pr48 = d3 * x12;
     f[6usize] = t7 - x97 + x98 - x112 + x225 + x226 + x233
-        - mf * (d3 * (x8 * (x5 * x188 + x6 * x187) - x7 * x190) - d3 * g * x12)
-        - me
-            * (x8 * (x5 * x44 * x180 + x6 * x44 * x166) - x7 * x44 * x182
-                - g * x12 * x44);
-    f[7usize] = -(if22 * x232);
+        - mf * (d3 * (x8 * (x5 * x188 + x6 * x187) - x7 * x190) - g * pr48)
+        - me * (x8 * (x180 * pr33 + x6 * x44 * x166) - x182 * pr18 - g * x12 * x44);
+    f[7usize] = -pr29;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
+    let pr68 = x11 * x12;
     b[3usize] = x16 + x124
         - rf
-            * (2.0 * (x11 * x12 * ir0) - x11 * x12 * ir0.powi(3i32)
+            * (2.0 * (pr68 * ir0) - pr68 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x15
@@ -1901,10 +2016,11 @@ pub fn state_terms(
                         * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    b[6usize] = d3 * x12
+    let pr67 = x10 * x12;
+    b[6usize] = pr48
         - rf
-            * (x10 * x12 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x10 * x12 * ir0));
+            * (pr67 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr67 * ir0));
     b[7usize] = 0.0;
     b[8usize] = x0;
     b[9usize] = x1;
@@ -1924,7 +2040,7 @@ pub fn state_terms(
     b[23usize] = 0.0;
     b[24usize] = x0;
     b[25usize] = x1;
-    b[26usize] = -(x16 - rf * x11 * x12 * ir0 + x124);
+    b[26usize] = -(x16 - x11 * pr27 * ir0 + x124);
     b[27usize] = 0.0;
     b[28usize] = x18 + rf * x3 * ir0 - x28;
     b[29usize] = 0.0;
@@ -1937,48 +2053,47 @@ pub fn state_terms(
     b[36usize] = x4 * x239;
     b[37usize] = 0.0;
     b[38usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[39usize] = rf * x5 * x8 * ir0;
+    b[39usize] = rf * pr10 * ir0;
+    let pr70 = x12.powi(2i32) * x223.powi(2i32);
+    let pr69 = x12 * x242;
     bias[0usize] = d3
-        * (u5.powi(2i32) * x3 * x6 * x7
-            + u4 * (x4 * (2.0 * x169 - x8 * x189) + x3 * x7 * x241)
-            + u7 * (2.0 * (u5 * x3 * x5 * x8) - u7 * x10))
-        + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x177 + u5 * x4 * (2.0 * x14 + 2.0 * x15))
+        * (pr4 * pr41 + u4 * (x4 * (2.0 * x169 - x8 * x189) + x241 * pr4)
+            + u7 * (2.0 * (pr0 * pr8) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
+        + u4 * (x177 + (2.0 * x14 + 2.0 * x15) * pr24)
         + rf
-            * (x223.powi(2i32) * ir0.powi(3i32)
-                + 3.0 * (x12.powi(2i32) * x223.powi(2i32) * ir0.powi(5i32))
-                - 5.0 * (x12.powi(2i32) * x223.powi(2i32) * ir0.powi(3i32))
+            * (x223.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr70 * ir0.powi(5i32))
+                - 5.0 * (pr70 * ir0.powi(3i32))
                 - 3.0 * (x12.powi(4i32) * x223.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x223.powi(2i32) * ir0) - x12 * x242 * ir0.powi(3i32)
-                + x12.powi(3i32) * x242 * ir0.powi(3i32) + 2.0 * (x12 * x242 * ir0));
+                - 2.0 * (x223.powi(2i32) * ir0) - pr69 * ir0.powi(3i32)
+                + x12.powi(3i32) * x242 * ir0.powi(3i32) + 2.0 * (pr69 * ir0));
     bias[1usize] = u3 * (x23 - x24);
     bias[2usize] = -(u3 * (x21 + x22));
-    bias[3usize] = -(u7.powi(2i32) * d3 * x5 * x7
+    let pr11 = x12 * x223;
+    bias[3usize] = -(pr17 * pr45
         + rf
             * (u7
-                * (x5 * (u4 * x3 * ir0 + x4 * x12 * x223 * ir0.powi(3i32) + x247 - x248)
-                    - u5 * x6 * x238)
-                - u5 * (x3 * x12 * x223 * ir0.powi(3i32) - u4 * x4 * ir0)
-                - u8 * (x11 * x12 * x223 * ir0.powi(3i32) - x243 * ir0)
+                * (x5 * (pr13 * ir0 + x4 * pr11 * ir0.powi(3i32) + x247 - x248)
+                    - x238 * pr1) - u5 * (x3 * pr11 * ir0.powi(3i32) - pr23 * ir0)
+                - u8 * (x11 * pr11 * ir0.powi(3i32) - x243 * ir0)
                 - u3
-                    * (x11 * x223 * ir0 + x11 * x12.powi(2i32) * x223 * ir0.powi(3i32)
+                    * (x11 * x223 * ir0 + x11 * pr34 * ir0.powi(3i32)
                         - x12 * x243 * ir0)) + u5 * (x119 + x6 * (x42 - x48))
-        - u5 * x6 * x246 - u3 * (x23 - x24 - x177 - x178 - x179));
+        - x246 * pr1 - u3 * (x23 - x24 - x177 - x178 - x179));
     bias[4usize] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (u3 * x12 * ir0 + u8 * ir0))
-                + x6 * x12 * x223 * ir0.powi(3i32) - x12 * x174 * ir0 - x9 * x223 * ir0
-                - x9 * x12.powi(2i32) * x223 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr38 * ir0 + u8 * ir0))
+                + x6 * pr11 * ir0.powi(3i32) - x12 * x174 * ir0 - x9 * x223 * ir0
+                - x9 * pr34 * ir0.powi(3i32))
             + x8
-                * (u3 * (u5 * x6 * x12 * ir0 - x5 * x244)
-                    - u8 * (x5 * x12 * x223 * ir0.powi(3i32) - u5 * x6 * ir0))
-            + u4 * x12 * x223 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x162)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x244)
+                    - u8 * (x5 * pr11 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr11 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x162)
         + x4
-            * (u4 * (x47 + rf * (x247 - x248)) + u4.powi(2i32) * x240 + u5 * x5 * x246
-                - u5 * (x25 - u5 * x6 * x27)) + u7 * d3 * x243
+            * (u4 * (x47 + rf * (x247 - x248)) + u4.powi(2i32) * x240 + x246 * pr0
+                - u5 * (x25 - x27 * pr1)) + x243 * pr25
         - x3 * (u4 * (x119 + x6 * (x42 - x48 + x245)) + u4 * (x46 + x119 - u4 * x29)));
 }
-/// The named outputs of `INFO.outputs` at a state. 578 operations.
+/// The named outputs of `INFO.outputs` at a state. 516 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -2026,10 +2141,15 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr11 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr11;
+    let pr0 = x3 * x7;
+    let pr5 = x2 * x6;
+    let x9 = pr0 - x5 * pr5;
+    let pr26 = x5 * pr0;
+    let x10 = pr5 - pr26;
+    let pr10 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr10;
     let x12 = rr * x2;
     let x13 = d3 * x8;
     let x14 = d1 * x5;
@@ -2052,81 +2172,100 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x31 = ic31 * x5;
     let x32 = ic31 * x4;
     let x33 = ie11 * x9;
-    let x34 = ie31 * x2 * x4;
+    let pr4 = x2 * x4;
+    let x34 = ie31 * pr4;
     let x35 = x33 + x34;
     let x36 = ie31 * x9;
-    let x37 = ie33 * x2 * x4;
-    let x38 = ie11 * x4 * x6;
+    let x37 = ie33 * pr4;
+    let pr12 = x4 * x6;
+    let x38 = ie11 * pr12;
     let x39 = ie31 * x5;
-    let x40 = ie31 * x4 * x6;
+    let x40 = ie31 * pr12;
     let x41 = mc + md + me + mf;
     let x42 = x32 - ic11 * x5;
     let x43 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
-    let x44 = d1 + x6 * x24;
+    let pr27 = x6 * x24;
+    let x44 = d1 + pr27;
     let x45 = x5 * x23 + x4 * x44;
     let x46 = x13 + x3 * (rr + x14 - x15);
     let x47 = x5 * x44;
     let x48 = rr - x25 + x47;
-    let x49 = x3 * x7 * x24 - x2 * x48;
+    let pr21 = x2 * x48;
+    let x49 = x24 * pr0 - pr21;
     let x50 = rr - x15 + x27;
-    let x51 = d3 * x3 * x7 - x2 * x50;
-    let x52 = mc * x20 + rr * md;
+    let pr14 = d3 * pr0;
+    let pr22 = x2 * x50;
+    let x51 = pr14 - pr22;
+    let pr15 = mc * x20;
+    let pr8 = rr * md;
+    let x52 = pr15 + pr8;
     let x53 = x25 - x47;
-    let x54 = x3 * x5 * x7 * x24 - x2 * x6 * x24;
+    let x54 = x24 * pr26 - x24 * pr5;
     let x55 = x45.powi(2i32);
     let x56 = x2 * (x31 - ic33 * x4);
     let x57 = ie22 * x11 + if22 * x11;
     let x58 = ie33 + if11;
     let x59 = ie22 + if22;
     let x60 = x2 * (x14 - x15);
+    let pr13 = u6 * id22;
+    let pr9 = u8 * if22;
+    let pr7 = x24 * x45;
+    let pr24 = x4 * x24;
+    let pr1 = d3 * mf;
+    let pr2 = x0 * x3;
+    let pr3 = x1 * x3;
+    let pr16 = me * x7;
+    let pr17 = me * x49;
+    let pr18 = mf * x51;
+    let pr23 = x2 * x52;
+    let pr25 = x5 * x7.powi(2i32);
+    let pr6 = x4 * x7;
+    let pr20 = x1 * pr6;
+    let pr19 = x0 * pr6;
     out[0usize] = 0.5 * (u1.powi(2i32) * x41) + 0.5 * (u2.powi(2i32) * x41)
         + 0.5 * (u6.powi(2i32) * id22) + 0.5 * (u8.powi(2i32) * if22)
         + u3
-            * (u6 * id22 * x3 + u8 * if22 * x11
+            * (x3 * pr13 + x11 * pr9
                 + 0.5
                     * (u3
                         * (x9 * x35 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
                             + if22 * x11.powi(2i32)
                             + x2
-                                * (x4 * (x36 + x37 + if11 * x2 * x4 - x56) - x2 * x5 * x42
+                                * (x4 * (x36 + x37 + if11 * pr4 - x56) - x42 * pr10
                                     + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x22)
                             + mc * (x21 + x3.powi(2i32) * x20.powi(2i32))
                             + me * (x43.powi(2i32) + x55) + mf * (x30 + x46.powi(2i32))))
                 + u4
-                    * (mc * x2 * x16 * x20
-                        + x4
-                            * (x6 * x35 + x2 * x42 + if11 * (x2 * x5 + x6 * x9)
-                                - x7 * x57) + x5 * (x36 + x37 - x56)
-                        + me * (x2 * x45 * x48 - x3 * x7 * x24 * x45)
-                        + mf * (x2 * x29 * x50 - d3 * x3 * x7 * x29))
+                    * (x2 * x16 * pr15
+                        + x4 * (x6 * x35 + x2 * x42 + if11 * (pr10 + x6 * x9) - x7 * x57)
+                        + x5 * (x36 + x37 - x56) + me * (x45 * pr21 - pr0 * pr7)
+                        + mf * (x29 * pr22 - x29 * pr14))
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x57 + x7 * (x33 + x34 + if11 * x9)
                         + mc * (x3 * x16.powi(2i32) - x3 * x19 * x20)
                         + me * (x3 * x45.powi(2i32) - x43 * x53)
                         + mf * (x3 * x29.powi(2i32) - x28 * x46))
                 + u7
-                    * (x36 + x2 * x4 * x58
-                        + me
-                            * (x7 * (x4 * x24 * x43 - x3 * x5 * x24 * x45)
-                                + x2 * x6 * x24 * x45)
-                        + d3 * mf * (x7 * (x4 * x46 - x3 * x5 * x29) + x2 * x6 * x29))
+                    * (x36 + x58 * pr4
+                        + me * (x7 * (x43 * pr24 - pr7 * pr11) + pr5 * pr7)
+                        + (x7 * (x4 * x46 - x29 * pr11) + x29 * pr5) * pr1)
                 - u1
-                    * (rr * md * x0 * x3 + mc * (x1 * x16 + x0 * x3 * x20)
+                    * (pr2 * pr8 + mc * (x1 * x16 + x20 * pr2)
                         + me * (x0 * x43 + x1 * x45) + mf * (x1 * x29 + x0 * x46))
                 - u2
-                    * (rr * md * x1 * x3 - mc * (x0 * x16 - x1 * x3 * x20)
+                    * (pr3 * pr8 - mc * (x0 * x16 - x20 * pr3)
                         - me * (x0 * x45 - x1 * x43) - mf * (x0 * x29 - x1 * x46)))
         + u5
-            * (u6 * id22 + u8 * if22 * x6
+            * (pr13 + x6 * pr9
                 + u1
-                    * (mc * (x0 * x19 - x1 * x3 * x16) + mf * (x0 * x28 - x1 * x3 * x29)
-                        + me * (x0 * x53 - x1 * x3 * x45))
+                    * (mc * (x0 * x19 - x16 * pr3) + mf * (x0 * x28 - x29 * pr3)
+                        + me * (x0 * x53 - x45 * pr3))
                 + u2
-                    * (mc * (x1 * x19 + x0 * x3 * x16) + mf * (x1 * x28 + x0 * x3 * x29)
-                        + me * (x1 * x53 + x0 * x3 * x45))
+                    * (mc * (x1 * x19 + x16 * pr2) + mf * (x1 * x28 + x29 * pr2)
+                        + me * (x1 * x53 + x45 * pr2))
                 + u4
-                    * (x7 * (x38 + x39 - d3 * mf * x29 - x4 * x6 * (ie22 - if11 + if22))
-                        - me * x7 * x24 * x45)
+                    * (x7 * (x38 + x39 - x29 * pr1 - (ie22 - if11 + if22) * pr12)
+                        - pr7 * pr16)
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x21 + x19.powi(2i32))
@@ -2134,11 +2273,11 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + x7.powi(2i32) * (ie11 + if11)
                             + me * (x55 + x53.powi(2i32))))
                 + u7
-                    * (ie31 * x7 - me * x7 * (x4 * x24 * x53 + x5 * x24 * x45)
-                        - d3 * mf * x7 * (x4 * x28 + x5 * x29)))
+                    * (ie31 * x7 - (x53 * pr24 + x5 * pr7) * pr16
+                        - x7 * (x4 * x28 + x5 * x29) * pr1))
         + u4
-            * (u1 * (me * x1 * x49 + mf * x1 * x51 - x1 * x2 * x52)
-                + u2 * (x0 * x2 * x52 - me * x0 * x49 - mf * x0 * x51)
+            * (u1 * (x1 * pr17 + x1 * pr18 - x1 * pr23)
+                + u2 * (x0 * pr23 - x0 * pr17 - x0 * pr18)
                 + 0.5
                     * (u4
                         * (id11 + mc * x20.powi(2i32) + x22
@@ -2149,23 +2288,16 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + me * (x7.powi(2i32) * x24.powi(2i32) + x48.powi(2i32))
                             + mf * (d3.powi(2i32) * x7.powi(2i32) + x50.powi(2i32))))
                 + u7
-                    * (x40 + x5 * x58
-                        + me * (x6 * x24 * x48 + x5 * x7.powi(2i32) * x24.powi(2i32))
-                        + d3 * mf * (d3 * x5 * x7.powi(2i32) + x6 * x50))
-                - u8 * if22 * x4 * x7)
+                    * (x40 + x5 * x58 + me * (x48 * pr27 + x24.powi(2i32) * pr25)
+                        + (d3 * pr25 + x6 * x50) * pr1) - pr6 * pr9)
         + u7
             * (0.5 * (u7 * (ie33 + if11 + me * x24.powi(2i32) + d3.powi(2i32) * mf))
-                + u2
-                    * (d3 * mf * (x0 * x10 - x1 * x4 * x7)
-                        - me * (x1 * x4 * x7 * x24 + x0 * x54))
-                - u1
-                    * (me * (x0 * x4 * x7 * x24 - x1 * x54)
-                        + d3 * mf * (x0 * x4 * x7 + x1 * x10)));
-    out[1usize] = rr * md * g * x2 + mc * g * (x12 - x2 * x19)
-        + me * g * (x12 - l4 * x2 * x4 - x9 * x24 + x60)
-        + mf * g * (x12 - d3 * x9 + x60);
+                + u2 * ((x0 * x10 - pr20) * pr1 - me * (x24 * pr20 + x0 * x54))
+                - u1 * (me * (x24 * pr19 - x1 * x54) + (pr19 + x1 * x10) * pr1));
+    out[1usize] = g * x2 * pr8 + mc * g * (x12 - x2 * x19)
+        + me * g * (x12 - l4 * pr4 - x9 * x24 + x60) + mf * g * (x12 - d3 * x9 + x60);
 }
-/// Holonomic constraint residuals `f_h(q)`. 31 operations.
+/// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
 pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let q4 = q[3usize];
@@ -2181,14 +2313,15 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x2 = q5.sin();
     let x3 = q7.cos();
     let x4 = q7.sin();
-    let x5 = x1 * x3 + x0 * x2 * x4;
+    let pr0 = x0 * x2;
+    let x5 = x1 * x3 + x4 * pr0;
     let x6 = -(x5.powi(2i32) - 1.0);
     let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x0 * x2 * x3) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+    fh[0usize] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
         + rf * (ir0 - x5.powi(2i32) * ir0);
 }
-/// `df_h/dq`, row-major. 82 operations.
+/// `df_h/dq`, row-major. 78 operations.
 #[inline(never)]
 pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 8usize]) {
     let q4 = q[3usize];
@@ -2205,18 +2338,21 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 8usize])
     let x3 = q5.sin();
     let x4 = q7.cos();
     let x5 = q7.sin();
-    let x6 = x1 * x5 - x0 * x3 * x4;
-    let x7 = x0 * x4 - x1 * x3 * x5;
-    let x8 = x1 * x4 + x0 * x3 * x5;
+    let pr0 = x0 * x3;
+    let x6 = x1 * x5 - x4 * pr0;
+    let pr1 = x1 * x3;
+    let x7 = x0 * x4 - x5 * pr1;
+    let x8 = x1 * x4 + x5 * pr0;
     let x9 = -(x8.powi(2i32) - 1.0);
     let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
     jac[0usize] = 0.0;
     jac[1usize] = 0.0;
     jac[2usize] = 0.0;
-    jac[3usize] = d3 * (x0 * x5 + x1 * x3 * x4) + x1 * (rr + d1 * x3 - d2 * x2)
+    let pr3 = x7 * x8;
+    jac[3usize] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
         - rf
-            * (2.0 * (x7 * x8 * ir0) - x7 * x8 * ir0.powi(3i32)
+            * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3i32)
                 + x7 * x8.powi(3i32) * ir0.powi(3i32));
     jac[4usize] = -(x0
         * (d2 * x3
@@ -2226,13 +2362,14 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 8usize])
                         * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x8 * ir0)))));
     jac[5usize] = 0.0;
+    let pr2 = x6 * x8;
     jac[6usize] = d3 * x8
         - rf
-            * (x6 * x8 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (x6 * x8 * ir0));
+            * (pr2 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr2 * ir0));
     jac[7usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 5844 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 5033 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -2302,21 +2439,28 @@ pub fn dynamics_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7;
-    let x9 = x3 * x5 * x6;
+    let pr33 = x2 * x7;
+    let x8 = pr33;
+    let pr9 = x3 * x5;
+    let x9 = x6 * pr9;
     let x10 = x8 + x9;
-    let x11 = x3 * x7 - x2 * x5 * x6;
-    let x12 = x2 * x6;
-    let x13 = x3 * x5 * x7;
+    let pr160 = x3 * x7;
+    let pr11 = x2 * x5;
+    let x11 = pr160 - x6 * pr11;
+    let pr40 = x2 * x6;
+    let x12 = pr40;
+    let x13 = x7 * pr9;
     let x14 = x12 - x13;
-    let x15 = x3 * x6 + x2 * x5 * x7;
+    let pr159 = x3 * x6;
+    let pr173 = x7 * pr11;
+    let x15 = pr159 + pr173;
     let x16 = -(x15.powi(2i32) - 1.0);
     let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
     let x17 = ir0;
     let x18 = rr * x3;
-    let x19 = x3 * x5;
-    let x20 = x2 * x5;
+    let x19 = pr9;
+    let x20 = pr11;
     let x21 = d1 * x4;
     let x22 = d2 * x5;
     let x23 = x21 + x22;
@@ -2324,14 +2468,20 @@ pub fn dynamics_jacobian(
     let x25 = d3 * x11;
     let x26 = d1 * x5;
     let x27 = d2 * x4;
-    let x28 = d3 * x7;
+    let pr3 = d3 * x7;
+    let x28 = pr3;
     let x29 = d3 * x6;
-    let x30 = rf * x7 * x15 * ir0;
-    let x31 = u5 * d2 * x4;
-    let x32 = u7 * d3 * x4 * x7;
+    let pr27 = rf * x7;
+    let pr181 = x15 * pr27;
+    let x30 = pr181 * ir0;
+    let pr30 = u5 * x4;
+    let x31 = d2 * pr30;
+    let pr0 = x4 * x7;
+    let pr77 = u7 * d3;
+    let x32 = pr0 * pr77;
     let x33 = d1 + x29 + x30;
     let x34 = x5 * x33;
-    let x35 = d2 * x3 * x5;
+    let x35 = d2 * pr9;
     let x36 = d3 * x14;
     let x37 = l1 * x4;
     let x38 = l2 * x5;
@@ -2341,50 +2491,67 @@ pub fn dynamics_jacobian(
     let x42 = x40 - x41;
     let x43 = u3 * x39;
     let x44 = rr - x40 + x41;
-    let x45 = x0 * x5 + x1 * x3 * x4;
-    let x46 = x1 * x5 - x0 * x3 * x4;
+    let pr4 = x3 * x4;
+    let pr148 = x1 * pr4;
+    let x45 = x0 * x5 + pr148;
+    let pr144 = x0 * pr4;
+    let x46 = x1 * x5 - pr144;
     let x47 = x1 * x39;
     let x48 = x0 * x39;
-    let x49 = l3 * x4 * x6;
+    let pr10 = x4 * x6;
+    let x49 = l3 * pr10;
     let x50 = l4 * x5;
     let x51 = x49 + x50;
     let x52 = l3 * x10;
-    let x53 = l4 * x3 * x4;
+    let x53 = l4 * pr4;
     let x54 = l3 * x11;
-    let x55 = l4 * x2 * x4;
+    let pr6 = x2 * x4;
+    let x55 = l4 * pr6;
     let x56 = l4 * x4;
-    let x57 = l3 * x5 * x6;
-    let x58 = u5 * d2;
-    let x59 = u7 * l3 * x4 * x7;
-    let x60 = u7 * l3 * x5 * x7;
+    let pr16 = x5 * x6;
+    let x57 = l3 * pr16;
+    let pr114 = u5 * d2;
+    let x58 = pr114;
+    let pr119 = u7 * l3;
+    let x59 = pr0 * pr119;
+    let pr52 = x5 * x7;
+    let x60 = pr52 * pr119;
     let x61 = d2 + l4;
     let x62 = d3 + l3;
     let x63 = x4 * x61;
     let x64 = x5 * x61;
-    let x65 = x0 * x4 * x7 * x62;
-    let x66 = x1 * x4 * x7 * x62;
-    let x67 = u5 * d2 * x5;
-    let x68 = u7 * d3 * x6;
-    let x69 = u7 * d3 * x7;
+    let pr18 = x62 * pr0;
+    let x65 = x0 * pr18;
+    let x66 = x1 * pr18;
+    let pr23 = u5 * x5;
+    let x67 = d2 * pr23;
+    let x68 = x6 * pr77;
+    let x69 = u7 * pr3;
     let x70 = d1 + x29;
-    let x71 = d3 * x3 * x7;
+    let pr94 = x3 * pr3;
+    let x71 = pr94;
     let x72 = x5 * x70;
     let x73 = x27 - x72;
-    let x74 = u7.powi(2i32) * d3 * x7;
+    let x74 = u7.powi(2i32) * pr3;
     let x75 = x4 * x70;
     let x76 = x22 + x75;
-    let x77 = u3 * x2 * x5;
-    let x78 = u3 * x3;
-    let x79 = u3 * x2 * x4;
-    let x80 = u4 * x4;
-    let x81 = u4 * x5;
+    let pr8 = u3 * x2;
+    let x77 = x5 * pr8;
+    let pr1 = u3 * x3;
+    let x78 = pr1;
+    let x79 = u3 * pr6;
+    let pr43 = u4 * x4;
+    let x80 = pr43;
+    let pr22 = u4 * x5;
+    let x81 = pr22;
     let x82 = x77 - x80;
     let x83 = x79 + x81;
     let x84 = u5 + x78;
     let x85 = x5 * x83;
     let x86 = x4 * x82;
     let x87 = x85 - x86;
-    let x88 = x2 * x84;
+    let pr90 = x2 * x84;
+    let x88 = pr90;
     let x89 = x5 * x82;
     let x90 = x4 * x83;
     let x91 = x89 + x90;
@@ -2400,30 +2567,36 @@ pub fn dynamics_jacobian(
     let x101 = x84 * x99;
     let x102 = x84 * x96;
     let x103 = ic11 * x4;
-    let x104 = ic31 * x5;
+    let pr133 = ic31 * x5;
+    let x104 = pr133;
     let x105 = x103 + x104;
-    let x106 = ic31 * x4;
+    let pr132 = ic31 * x4;
+    let x106 = pr132;
     let x107 = ic33 * x5;
     let x108 = x106 + x107;
     let x109 = u5 + u6 + x78;
     let x110 = x2 * x109;
     let x111 = u3 * x11;
-    let x112 = u3 * x15;
-    let x113 = u4 * x4 * x6;
-    let x114 = u4 * x4 * x7;
-    let x115 = u5 * x7;
-    let x116 = u5 * x6;
+    let pr105 = u3 * x15;
+    let x112 = pr105;
+    let x113 = u4 * pr10;
+    let pr111 = u4 * pr0;
+    let x114 = pr111;
+    let pr115 = u5 * x7;
+    let x115 = pr115;
+    let pr76 = u5 * x6;
+    let x116 = pr76;
     let x117 = x111 + x113 + x115;
     let x118 = x112 - x114 + x116;
     let x119 = u7 + x79 + x81;
     let x120 = x5 * x119;
     let x121 = x10 * x117;
     let x122 = x14 * x118;
-    let x123 = x3 * x4 * x119;
+    let x123 = x119 * pr4;
     let x124 = x121 + x122 - x123;
     let x125 = x11 * x117;
     let x126 = x15 * x118;
-    let x127 = x2 * x4 * x119;
+    let x127 = x119 * pr6;
     let x128 = x7 * x117;
     let x129 = x6 * x118;
     let x130 = x128 + x129;
@@ -2436,27 +2609,32 @@ pub fn dynamics_jacobian(
     let x137 = ie11 * x117;
     let x138 = ie31 * x119;
     let x139 = x137 + x138;
-    let x140 = ie22 * x118;
-    let x141 = ie31 * x117;
+    let pr136 = ie22 * x118;
+    let x140 = pr136;
+    let pr137 = ie31 * x117;
+    let x141 = pr137;
     let x142 = ie33 * x119;
     let x143 = x141 + x142;
     let x144 = x118 * x143;
-    let x145 = ie22 * x118 * x119;
+    let x145 = x119 * pr136;
     let x146 = x119 * x139;
     let x147 = x117 * x143;
-    let x148 = ie22 * x117 * x118;
+    let pr85 = ie22 * x117;
+    let x148 = x118 * pr85;
     let x149 = x118 * x139;
     let x150 = ie11 * x11;
-    let x151 = ie31 * x2 * x4;
+    let pr87 = ie31 * pr6;
+    let x151 = pr87;
     let x152 = x150 + x151;
     let x153 = ie22 * x15;
     let x154 = ie31 * x11;
-    let x155 = ie33 * x2 * x4;
+    let x155 = ie33 * pr6;
     let x156 = x154 + x155;
-    let x157 = ie11 * x4 * x6;
-    let x158 = ie31 * x5;
+    let x157 = ie11 * pr10;
+    let pr86 = ie31 * x5;
+    let x158 = pr86;
     let x159 = x157 + x158;
-    let x160 = ie31 * x4 * x6;
+    let x160 = ie31 * pr10;
     let x161 = ie33 * x5;
     let x162 = x160 + x161;
     let x163 = u8 + x112 - x114 + x116;
@@ -2468,19 +2646,22 @@ pub fn dynamics_jacobian(
     let x169 = x7 * x163;
     let x170 = x132 - x169;
     let x171 = if22 * x163;
-    let x172 = if22 * x119 * x163;
-    let x173 = if22 * x117 * x163;
-    let x174 = if22 * x15;
+    let pr62 = if22 * x119;
+    let x172 = x163 * pr62;
+    let pr138 = if22 * x117;
+    let x173 = x163 * pr138;
+    let pr39 = if22 * x15;
+    let x174 = pr39;
     let x175 = x0 * x76;
     let x176 = l3 * x14;
     let x177 = x36 + x176;
     let x178 = x1 * x76;
     let x179 = u3 * x14;
     let x180 = ie11 * x10;
-    let x181 = ie31 * x3 * x4;
+    let x181 = ie31 * pr4;
     let x182 = x180 - x181;
     let x183 = ie31 * x10;
-    let x184 = ie33 * x3 * x4;
+    let x184 = ie33 * pr4;
     let x185 = x183 - x184;
     let x186 = ic33 * x82;
     let x187 = x94 + x186;
@@ -2491,72 +2672,86 @@ pub fn dynamics_jacobian(
     let x192 = x83 * x190;
     let x193 = x83 * x99;
     let x194 = x82 * x187;
-    let x195 = u4 * x3 * x4 * x6;
-    let x196 = u4 * x3 * x4 * x7;
+    let pr37 = u4 * x6;
+    let x195 = pr4 * pr37;
+    let pr15 = u4 * x3;
+    let x196 = pr0 * pr15;
     let x197 = x82 * x139;
     let x198 = x14 * x117;
     let x199 = x10 * x118;
     let x200 = ie31 * x118.powi(2i32);
-    let x201 = ie22 * x117 * x119;
-    let x202 = ie11 * x118 * x119;
-    let x203 = ie31 * x117 * x118;
+    let x201 = x119 * pr85;
+    let pr84 = ie11 * x118;
+    let x202 = x119 * pr84;
+    let x203 = x118 * pr137;
     let x204 = ie11 * x118.powi(2i32);
     let x205 = x117 * x139;
     let x206 = x10 * x163;
     let x207 = x198 + x206;
     let x208 = x199 - x206;
-    let x209 = if22 * x117 * x119;
+    let x209 = x117 * pr62;
     let x210 = x128 - x167;
     let x211 = x6 * x152;
-    let x212 = ic11 * x5;
+    let pr130 = ic11 * x5;
+    let x212 = pr130;
     let x213 = x106 - x212;
-    let x214 = ic33 * x4;
+    let pr131 = ic33 * x4;
+    let x214 = pr131;
     let x215 = x104 - x214;
-    let x216 = ie11 * x5 * x6;
+    let x216 = ie11 * pr16;
     let x217 = ie31 * x4;
-    let x218 = ie31 * x5 * x6;
-    let x219 = 2.0 * (u4 * x39) + 2.0 * (u3 * x2 * x42);
+    let x218 = ie31 * pr16;
+    let pr75 = u4 * x39;
+    let x219 = 2.0 * pr75 + 2.0 * (x42 * pr8);
     let x220 = u5 * x61;
-    let x221 = u5 * x5 * x70;
+    let x221 = x70 * pr23;
     let x222 = 2.0 * x58 - 2.0 * x69;
-    let x223 = u5 * x4 * x70;
-    let x224 = u7 * x4 * x6 * x62;
-    let x225 = u7 * x7 * x62;
-    let x226 = x3 * x5 * x87;
-    let x227 = x3 * x4 * x87;
+    let x223 = x70 * pr30;
+    let pr5 = x6 * x62;
+    let pr46 = u7 * pr5;
+    let x224 = x4 * pr46;
+    let pr2 = x7 * x62;
+    let x225 = u7 * pr2;
+    let x226 = x87 * pr9;
+    let x227 = x87 * pr4;
     let x228 = x3 * x99;
     let x229 = u7 * x15;
     let x230 = x7 * x11;
-    let x231 = x6 * x15;
+    let pr65 = x6 * x15;
+    let x231 = pr65;
     let x232 = x6 * x11;
-    let x233 = x7 * x15;
+    let pr172 = x7 * x15;
+    let x233 = pr172;
     let x234 = x232 - x233;
     let x235 = u5 * x234;
     let x236 = x15 * x143;
     let x237 = x118 * x156;
     let x238 = u7 * x11;
-    let x239 = x2 * x4 * x139;
+    let x239 = x139 * pr6;
     let x240 = x119 * x152;
     let x241 = x11 * x143;
     let x242 = x117 * x156;
     let x243 = x15 * x139;
     let x244 = x118 * x152;
     let x245 = x84 * x108;
-    let x246 = ic22 * x5 * x84;
-    let x247 = x89 + x90 - 2.0 * (u3 * x2);
+    let pr60 = ic22 * x84;
+    let x246 = x5 * pr60;
+    let x247 = x89 + x90 - 2.0 * pr8;
     let x248 = ic22 * x247;
     let x249 = x5 * x96;
     let x250 = x83 * x105;
     let x251 = x82 * x108;
     let x252 = x4 * x99;
-    let x253 = id22 * x5 * x109;
+    let pr61 = id22 * x109;
+    let x253 = x5 * pr61;
     let x254 = x118 * x162;
-    let x255 = x4 * x7 * x143;
-    let x256 = u7 * x4 * x6;
-    let x257 = u5 * x5 * x7;
+    let x255 = x143 * pr0;
+    let x256 = u7 * pr10;
+    let pr175 = x7 * pr23;
+    let x257 = pr175;
     let x258 = x5 * x139;
     let x259 = x119 * x159;
-    let x260 = x4 * x6 * x143;
+    let x260 = x143 * pr10;
     let x261 = x117 * x162;
     let x262 = x118 * x159;
     let x263 = ic22 * x83;
@@ -2565,49 +2760,67 @@ pub fn dynamics_jacobian(
     let x266 = x6 * x14;
     let x267 = x265 + x266;
     let x268 = x6.powi(2i32);
-    let x269 = if22 * x6 * x119;
+    let x269 = x6 * pr62;
     let x270 = ie33 * x118;
     let x271 = ie33 * x117;
     let x272 = if11 * x163;
-    let x273 = if22 * x117;
-    let x274 = id22 * x2 * x87;
-    let x275 = id22 * x247;
+    let x273 = pr138;
+    let pr134 = id22 * x87;
+    let x274 = x2 * pr134;
+    let pr135 = id22 * x247;
+    let x275 = pr135;
     let x276 = rr + x26;
     let x277 = rr + x26 - x63;
     let x278 = x3 * x277;
     let x279 = x24 + x52 + x278;
-    let x280 = d1 + x6 * x62;
+    let x280 = d1 + pr5;
     let x281 = x4 * x280;
     let x282 = x64 + x281;
     let x283 = x1 * x282;
     let x284 = rr + x26 - x27;
     let x285 = x3 * x284;
     let x286 = x24 + x285;
-    let x287 = rr * md * x0 * x3 + mc * (x47 + x0 * x3 * x44) + me * (x0 * x279 + x283)
+    let pr26 = rr * md;
+    let pr31 = x0 * x3;
+    let x287 = pr26 * pr31 + mc * (x47 + x44 * pr31) + me * (x0 * x279 + x283)
         + mf * (x178 + x0 * x286);
     let x288 = x5 * x280;
     let x289 = rr - x63 + x288;
-    let x290 = x3 * x7 * x62;
-    let x291 = x2 * x289;
+    let pr93 = x3 * pr2;
+    let x290 = pr93;
+    let pr155 = x2 * x289;
+    let x291 = pr155;
     let x292 = x290 - x291;
     let x293 = rr - x27 + x72;
-    let x294 = x2 * x293;
+    let pr156 = x2 * x293;
+    let x294 = pr156;
     let x295 = x71 - x294;
-    let x296 = mc * x44 + rr * md;
-    let x297 = me * x1 * x292 + mf * x1 * x295 - x1 * x2 * x296;
+    let pr28 = mc * x44;
+    let x296 = pr28 + pr26;
+    let pr81 = me * x1;
+    let pr83 = mf * x295;
+    let pr91 = x2 * x296;
+    let x297 = x292 * pr81 + x1 * pr83 - x1 * pr91;
     let x298 = x63 - x288;
-    let x299 = mc * (x0 * x42 - x1 * x3 * x39) + mf * (x0 * x73 - x1 * x3 * x76)
-        + me * (x0 * x298 - x1 * x3 * x282);
-    let x300 = x3 * x5 * x7 * x62 - x2 * x6 * x62;
-    let x301 = d3 * mf * (x0 * x4 * x7 + x1 * x14);
+    let pr20 = x3 * x39;
+    let pr12 = x3 * x76;
+    let pr13 = x3 * x282;
+    let x299 = mc * (x0 * x42 - x1 * pr20) + mf * (x0 * x73 - x1 * pr12)
+        + me * (x0 * x298 - x1 * pr13);
+    let pr92 = x2 * pr5;
+    let x300 = pr2 * pr9 - pr92;
+    let pr7 = d3 * mf;
+    let x301 = (x0 * pr0 + x1 * x14) * pr7;
     let x302 = me * (x65 - x1 * x300) + x301;
     let x303 = x0 * x282;
-    let x304 = rr * md * x1 * x3 - mc * (x48 - x1 * x3 * x44) - me * (x303 - x1 * x279)
+    let pr32 = x1 * x3;
+    let x304 = pr26 * pr32 - mc * (x48 - x44 * pr32) - me * (x303 - x1 * x279)
         - mf * (x175 - x1 * x286);
-    let x305 = x0 * x2 * x296 - me * x0 * x292 - mf * x0 * x295;
-    let x306 = mc * (x1 * x42 + x0 * x3 * x39) + mf * (x1 * x73 + x0 * x3 * x76)
-        + me * (x1 * x298 + x0 * x3 * x282);
-    let x307 = d3 * mf * (x0 * x14 - x1 * x4 * x7);
+    let pr80 = me * x0;
+    let x305 = x0 * pr91 - x292 * pr80 - x0 * pr83;
+    let x306 = mc * (x1 * x42 + x0 * pr20) + mf * (x1 * x73 + x0 * pr12)
+        + me * (x1 * x298 + x0 * pr13);
+    let x307 = (x0 * x14 - x1 * pr0) * pr7;
     let x308 = x307 - me * (x66 + x0 * x300);
     let x309 = x2 * x215;
     let x310 = x2 * x213;
@@ -2615,111 +2828,121 @@ pub fn dynamics_jacobian(
     let x312 = ie22 - if11 + if22;
     let x313 = x5 * x76;
     let x314 = x3 * x42;
-    let x315 = u3 * (x18 - x314) - 2.0 * (u5 * x42);
+    let pr116 = u5 * x42;
+    let x315 = u3 * (x18 - x314) - 2.0 * pr116;
     let x316 = u4.powi(2i32) * x44;
-    let x317 = u3 * x3 * x315;
+    let x317 = x315 * pr1;
     let x318 = u5.powi(2i32) * x42;
     let x319 = x316 + x317 - x318;
-    let x320 = u4 * rr + u4 * x44;
+    let pr42 = u4 * rr;
+    let x320 = pr42 + u4 * x44;
     let x321 = u5.powi(2i32) * x39;
-    let x322 = u3 * (x43 + 2.0 * (u5 * x3 * x39) - u4 * x2 * x42 + x2 * x320) + x321;
-    let x323 = u4 * u5 * x39;
-    let x324 = u3 * x2 * x315;
+    let pr19 = u4 * x2;
+    let x322 = u3 * (x43 + 2.0 * (u5 * pr20) - x42 * pr19 + x2 * x320) + x321;
+    let x323 = u5 * pr75;
+    let x324 = x315 * pr8;
     let x325 = 2.0 * x323 - x324;
     let x326 = x3 * x319 - x2 * x325;
     let x327 = u4.powi(2i32);
     let x328 = u3.powi(2i32) + x327;
     let x329 = rr - x27 - x56 + x57 + x72;
     let x330 = u4 * x329;
-    let x331 = u7 * x62;
+    let pr55 = u7 * x62;
+    let x331 = pr55;
     let x332 = u5 * (x56 - x57);
-    let x333 = u5 * x4 * x61;
-    let x334 = u5 * x5 * x280;
-    let x335 = u7 * d3 + x331;
-    let x336 = x4 * x7 * x335;
+    let x333 = x61 * pr30;
+    let x334 = x280 * pr23;
+    let x335 = pr77 + x331;
+    let x336 = x335 * pr0;
     let x337 = u5 * x73;
     let x338 = x59 - x332 + u3 * (x24 + x52 - x53 + x285) - x333 + x334 + x336 - x337;
     let x339 = x220 - 2.0 * x225;
-    let x340 = u7 * x6 * x62;
+    let x340 = pr46;
     let x341 = u4 * (x330 + 2.0 * x340);
-    let x342 = u7.powi(2i32) * x6 * x62;
+    let x342 = u7.powi(2i32) * pr5;
     let x343 = u5.powi(2i32) * x280 + x342;
     let x344 = x5 * x343;
-    let x345 = u3 * x3 * x338;
-    let x346 = u5 * x4 * x339;
+    let x345 = x338 * pr1;
+    let x346 = x339 * pr30;
     let x347 = x341 + x344 + x345 - x346;
-    let x348 = u7 * x5;
+    let pr120 = u7 * x5;
+    let x348 = pr120;
     let x349 = u4 + x348;
-    let x350 = u5 * x4 * x6 - x7 * x349;
+    let pr118 = u5 * pr10;
+    let x350 = pr118 - x7 * x349;
     let x351 = x3 * x350;
     let x352 = u7 + x81;
-    let x353 = x2 * x6 * x352;
+    let x353 = x352 * pr40;
     let x354 = x351 + x353;
     let x355 = l3 * x354;
     let x356 = x22 + x49 + x50 + x75;
-    let x357 = u4 * x7 * x62;
-    let x358 = u5 * x5 * x61;
-    let x359 = u5 * x4 * x280;
+    let pr112 = u4 * pr2;
+    let x357 = pr112;
+    let x358 = x61 * pr23;
+    let x359 = x280 * pr30;
     let x360 = x358 + x359;
     let x361 = x2 * x284;
-    let x362 = u4 * x2 * x284;
-    let x363 = u5 * x3 * x23;
+    let x362 = x284 * pr19;
+    let pr45 = u5 * x3;
+    let x363 = x23 * pr45;
     let x364 = d3 * x354;
-    let x365 = u7 * x14 * x62;
+    let x365 = x14 * pr55;
     let x366 = x4 * x343;
-    let x367 = u5 * x5 * x339;
+    let x367 = x339 * pr23;
     let x368 = u3
-        * (x355 - l4 * (u4 * x2 * x4 - u5 * x3 * x5) + u3 * x356 + u4 * x2 * x329
-            - u4 * x3 * x7 * x62 + x3 * x360 + x362 + x363 + x364 + x365) + x366 + x367;
+        * (x355 - l4 * (u4 * pr6 - u5 * pr9) + u3 * x356 + x329 * pr19 - pr2 * pr15
+            + x3 * x360 + x362 + x363 + x364 + x365) + x366 + x367;
     let x369 = u5 * x51;
     let x370 = u5 * x76;
-    let x371 = x5 * x7 * x335;
-    let x372 = u3 * x2 * x338;
-    let x373 = u7.powi(2i32) * x7 * x62;
+    let x371 = x335 * pr52;
+    let x372 = x338 * pr8;
+    let x373 = u7.powi(2i32) * pr2;
     let x374 = u4 * (x60 + x357 - x358 - x359 - x369 - x370 + x371);
     let x375 = x372 + x373 + x374;
     let x376 = x3 * x347 + x2 * x375;
-    let x377 = x31 - 2.0 * x32 - x221 + x337 - u3 * x286;
+    let pr72 = u3 * x286;
+    let x377 = x31 - 2.0 * x32 - x221 + x337 - pr72;
     let x378 = x58 - 2.0 * x69;
     let x379 = u4 * (2.0 * x68 + u4 * x293);
-    let x380 = u7.powi(2i32) * d3 * x6 + u5.powi(2i32) * x70;
+    let pr121 = u7.powi(2i32) * x6;
+    let x380 = d3 * pr121 + u5.powi(2i32) * x70;
     let x381 = x5 * x380;
-    let x382 = u3 * x3 * x377;
-    let x383 = u5 * x4 * x378;
+    let x382 = x377 * pr1;
+    let x383 = x378 * pr30;
     let x384 = x379 + x381 - x382 - x383;
-    let x385 = u4 * x2 * x293;
+    let x385 = x293 * pr19;
     let x386 = x67 + x223;
     let x387 = u7 * x14;
     let x388 = d3 * (x351 + x353 + x387);
     let x389 = x4 * x380;
-    let x390 = u5 * x5 * x378;
-    let x391 = u3
-        * (u4 * d3 * x3 * x7 - x362 - x363 - u3 * x76 - x385 - x3 * x386 - x388);
+    let x390 = x378 * pr23;
+    let x391 = u3 * (pr3 * pr15 - x362 - x363 - u3 * x76 - x385 - x3 * x386 - x388);
     let x392 = x389 + x390 - x391;
     let x393 = u4 + 2.0 * x348;
-    let x394 = u4 * (x67 + x223 + x370 - d3 * x7 * x393);
-    let x395 = u3 * x2 * x377;
+    let x394 = u4 * (x67 + x223 + x370 - x393 * pr3);
+    let x395 = x377 * pr8;
     let x396 = x74 - x394 - x395;
     let x397 = x3 * x384 + x2 * x396;
     let x398 = x3 * x91;
     let x399 = x88 - x398;
     let x400 = u4 + x85 - x86;
-    let x401 = u5 * x2;
+    let pr44 = u5 * x2;
+    let x401 = pr44;
     let x402 = x88 - x398 + x401;
-    let x403 = x3 * x5 * x400;
+    let x403 = x400 * pr9;
     let x404 = 2.0 * u5 + x78;
-    let x405 = x92 - u3 * (x4 * x402 - x403) - u4 * x5 * x404;
-    let x406 = x3 * x4 * x400;
-    let x407 = x93 - u3 * (x406 + x5 * x402) + u4 * x4 * x404;
+    let x405 = x92 - u3 * (x4 * x402 - x403) - x404 * pr22;
+    let x406 = x400 * pr4;
+    let x407 = x93 - u3 * (x406 + x5 * x402) + x404 * pr43;
     let x408 = ic11 * x405;
     let x409 = ic31 * x407;
-    let x410 = u3 * x2 * x400;
+    let x410 = x400 * pr8;
     let x411 = ic31 * x405;
     let x412 = ic33 * x407;
     let x413 = x110 - x398;
     let x414 = x110 - x398 + x401;
     let x415 = 2.0 * u5 + u6 + x78;
-    let x416 = x3 * x6 * x352;
+    let x416 = x352 * pr159;
     let x417 = x2 * x350;
     let x418 = x416 - x417;
     let x419 = x4 * x134;
@@ -2727,24 +2950,26 @@ pub fn dynamics_jacobian(
     let x421 = x5 * x134;
     let x422 = x131 - x421;
     let x423 = u5 * (2.0 * u7 + x79);
-    let x424 = u3 * x4 * x124 + u4 * x5 * x130 - x423;
+    let pr14 = u3 * x4;
+    let x424 = x124 * pr14 + x130 * pr22 - x423;
     let x425 = x10 * x420;
     let x426 = u7 * x4;
     let x427 = x131 - x421 + x426;
-    let x428 = x135 - u3 * (x416 - x417 + x425) + u4 * x7 * x427 + x6 * x424;
+    let pr54 = u4 * x7;
+    let x428 = x135 - u3 * (x416 - x417 + x425) + x427 * pr54 + x6 * x424;
     let x429 = u4 + x120 + x419;
     let x430 = x121 + x122 - x123 + x401;
     let x431 = u5 + x128 + x129;
-    let x432 = u5 * x134 + u3 * (x3 * x4 * x429 + x5 * x430) - u4 * x4 * x431;
+    let x432 = u5 * x134 + u3 * (x429 * pr4 + x5 * x430) - x431 * pr43;
     let x433 = ie31 * x432;
     let x434 = ie11 * x428;
     let x435 = x144 - x145 - x433 - x434;
-    let x436 = u5 * x4 * x7;
+    let x436 = u5 * pr0;
     let x437 = x6 * x349 + x436;
     let x438 = x2 * x437;
-    let x439 = x3 * x7 * x352;
+    let x439 = x352 * pr160;
     let x440 = x14 * x420;
-    let x441 = x136 + x7 * x424 + u3 * (x438 - x439 + x440) - u4 * x6 * x427;
+    let x441 = x136 + x7 * x424 + u3 * (x438 - x439 + x440) - x427 * pr37;
     let x442 = ie22 * x441;
     let x443 = x146 - x147 + x442;
     let x444 = ie33 * x432;
@@ -2753,151 +2978,164 @@ pub fn dynamics_jacobian(
     let x447 = x120 + x446;
     let x448 = x5 * x170;
     let x449 = x131 - x448;
-    let x450 = u3 * x4 * x165 + u4 * x5 * x168 - x423;
+    let x450 = x165 * pr14 + x168 * pr22 - x423;
     let x451 = x10 * x447;
     let x452 = x131 + x426 - x448;
     let x453 = if11
-        * (u7 * x163 - u3 * (x416 - x417 + x451) + u4 * x7 * x452 + x6 * x450
+        * (u7 * x163 - u3 * (x416 - x417 + x451) + x452 * pr54 + x6 * x450
             - x119 * x163);
     let x454 = x172 + x453;
     let x455 = x7 * x450;
     let x456 = x14 * x447;
     let x457 = u3 * (x438 - x439 + x456);
-    let x458 = u4 * x6 * x452;
+    let x458 = x452 * pr37;
     let x459 = x136 + x455 + x457 - x458;
     let x460 = u4 + x120 + x446;
     let x461 = x121 - x123 + x164 + x401;
     let x462 = u5 + x128 + x167;
     let x463 = if11
-        * (u5 * x170 + u3 * (x3 * x4 * x460 + x5 * x461) - u4 * x4 * x462 + x117 * x163);
-    let x464 = x2 * x7 * x62;
+        * (u5 * x170 + u3 * (x460 * pr4 + x5 * x461) - x462 * pr43 + x117 * x163);
+    let x464 = x2 * pr2;
     let x465 = x3 * x289 + x464;
-    let x466 = d3 * x2 * x7 + x3 * x293;
+    let x466 = x2 * pr3 + x3 * x293;
     let x467 = x15 * ir0;
     let x468 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x467;
     let x469 = x3 * ir0;
-    let x470 = x6 * x15 * ir0;
-    let x471 = x10 * x15 * ir0;
+    let x470 = pr65 * ir0;
+    let pr176 = x10 * x15;
+    let x471 = pr176 * ir0;
     let x472 = x3 * x437;
-    let x473 = x2 * x7 * x352;
+    let x473 = x352 * pr33;
     let x474 = x472 + x473;
-    let x475 = x2 * x42;
+    let pr150 = x2 * x42;
+    let x475 = pr150;
     let x476 = rr * x2 - x475;
     let x477 = x15.powi(2i32) * ir0;
     let x478 = lam_3 + lam_5;
     let x479 = lam_2 + lam_4;
-    let x480 = u3.powi(2i32) * x3 * x476;
-    let x481 = u4 * x3 * x42 + 2.0 * (u5 * x2 * x39) - x3 * x320;
-    let x482 = u3.powi(2i32) * x2 * x476;
+    let pr74 = u3.powi(2i32) * x3;
+    let x480 = x476 * pr74;
+    let pr183 = x39 * pr44;
+    let x481 = x42 * pr15 + 2.0 * pr183 - x3 * x320;
+    let pr73 = u3.powi(2i32) * x2;
+    let x482 = x476 * pr73;
     let x483 = x317 - x482;
     let x484 = x2 * (x316 - x318 + x482) + x3 * (2.0 * x323 + x480);
     let x485 = x25 + x54 + x55 - x361;
-    let x486 = u3.powi(2i32) * x3 * x485;
+    let x486 = x485 * pr74;
     let x487 = x372 - x486;
-    let x488 = u4 * x3 * x284;
-    let x489 = u5 * x2 * x23;
-    let x490 = l3 * x418 - l4 * (u4 * x3 * x4 + u5 * x2 * x5) + u4 * x3 * x329
-        + u4 * x2 * x7 * x62 - x2 * x360 + x488 + d3 * x418 + u7 * x15 * x62 - x489;
-    let x491 = u3.powi(2i32) * x2 * x485;
+    let x488 = x284 * pr15;
+    let x489 = x23 * pr44;
+    let x490 = l3 * x418 - l4 * (u4 * pr4 + u5 * pr11) + x329 * pr15 + pr2 * pr19
+        - x2 * x360 + x488 + d3 * x418 + x15 * pr55 - x489;
+    let x491 = x485 * pr73;
     let x492 = x345 + x491;
     let x493 = x2 * (x341 + x344 - x346 - x491) - x3 * (x373 + x374 + x486);
     let x494 = x25 - x361;
-    let x495 = u3.powi(2i32) * x3 * x494;
+    let x495 = x494 * pr74;
     let x496 = x395 + x495;
-    let x497 = u4 * d3 * x2 * x7 + x488 - x489 + u4 * x3 * x293 - x2 * x386
+    let x497 = pr3 * pr19 + x488 - x489 + x293 * pr15 - x2 * x386
         + d3 * (x229 + x416 - x417);
-    let x498 = u3.powi(2i32) * x2 * x494;
+    let x498 = x494 * pr73;
     let x499 = x382 - x498;
     let x500 = x2 * (x379 + x381 - x383 - x498) - x3 * (x74 - x394 + x495);
-    let x501 = x1 * x3 * x296 + me * x1 * x465 + mf * x1 * x466;
-    let x502 = mc * x39 + me * x282 + mf * x76;
-    let x503 = x2 * x5 * x7 * x62 + x3 * x6 * x62;
-    let x504 = me * x1 * x503 + d3 * mf * x1 * x15;
+    let pr128 = mf * x466;
+    let x501 = x296 * pr32 + x465 * pr81 + x1 * pr128;
+    let pr82 = me * x282;
+    let pr127 = mf * x76;
+    let x502 = mc * x39 + pr82 + pr127;
+    let x503 = pr2 * pr11 + x3 * pr5;
+    let pr180 = x15 * pr7;
+    let x504 = x503 * pr81 + x1 * pr180;
     let x505 = x25 + x54 - x2 * x277;
-    let x506 = rr * md * x2 + mc * x2 * x44 - me * x505 - mf * x494;
-    let x507 = u3 * x3 * x39;
+    let pr126 = me * x505;
+    let pr129 = mf * x494;
+    let x506 = x2 * pr26 + x2 * pr28 - pr126 - pr129;
+    let x507 = x39 * pr1;
     let x508 = 2.0 * (u5 * x39) + x507;
-    let x509 = u4.powi(2i32) * x39 + x321 + u3 * x3 * x508;
-    let x510 = x318 + u3 * (u3 * x42 + 2.0 * (u4 * x2 * x39) + 2.0 * (u5 * x3 * x42));
-    let x511 = 2.0 * (u4 * u5 * x42) - u3 * x2 * x508;
+    let x509 = u4.powi(2i32) * x39 + x321 + x508 * pr1;
+    let pr70 = u3 * x42;
+    let x510 = x318 + u3 * (pr70 + 2.0 * (x39 * pr19) + 2.0 * (x42 * pr45));
+    let x511 = 2.0 * (u4 * pr116) - x508 * pr8;
     let x512 = x3 * x509 - x2 * x511;
     let x513 = x3 * x51;
-    let x514 = x3 * x76;
+    let x514 = pr12;
     let x515 = x60 - x358 - x359 - x369 - x370 + x371 - u3 * (x513 + x514);
-    let x516 = x366 + x367 + u4.powi(2i32) * x356 - u3 * x3 * x515;
-    let x517 = u5 * x5 * x6 + u7 * x4 * x7;
-    let x518 = u4 * x2 * x4 * x6 - x3 * x517;
+    let x516 = x366 + x367 + u4.powi(2i32) * x356 - x515 * pr1;
+    let x517 = u5 * pr16 + u7 * pr0;
+    let x518 = pr6 * pr37 - x3 * x517;
     let x519 = u4 * x23;
     let x520 = u5 * (x26 - x27);
     let x521 = d3 * x518;
     let x522 = x344 - x346
         - u3
-            * (l4 * (u4 * x2 * x5 + u5 * x3 * x4) + l3 * x518
-                + u3 * (x27 + x56 - x57 - x72) + x3 * (x333 - x334)
-                - x3 * (x520 + u7 * x4 * x7 * x62) + x521 + x2 * (u4 * x356 + x519));
-    let x523 = u4 * (x59 - x332 - x333 + x334 + x336 - x337) - u3 * x2 * x515;
+            * (l4 * (u4 * pr11 + u5 * pr4) + l3 * x518 + u3 * (x27 + x56 - x57 - x72)
+                + x3 * (x333 - x334) - x3 * (x520 + u7 * pr18) + x521
+                + x2 * (u4 * x356 + x519));
+    let x523 = u4 * (x59 - x332 - x333 + x334 + x336 - x337) - x515 * pr8;
     let x524 = x2 * x523 + x3 * x516;
-    let x525 = u3 * x3 * x76;
-    let x526 = x67 - 2.0 * (u7 * d3 * x5 * x7) + x223 + x370 + x525;
+    let x525 = x76 * pr1;
+    let x526 = x67 - 2.0 * (pr3 * pr120) + x223 + x370 + x525;
     let x527 = u4.powi(2i32) * x76;
-    let x528 = u3 * x3 * x526;
+    let x528 = x526 * pr1;
     let x529 = x389 + x390 + x527 + x528;
+    let pr71 = u3 * x73;
     let x530 = u3
-        * (u3 * x73 + x521 + x3 * (x31 - x221) - x3 * (x32 + x520)
-            + x2 * (u4 * x76 + x519));
+        * (pr71 + x521 + x3 * (x31 - x221) - x3 * (x32 + x520) + x2 * (u4 * x76 + x519));
     let x531 = x381 - x383 - x530;
-    let x532 = u3 * x2 * x526 - u4 * (x31 - 2.0 * x32 - x221 + x337);
+    let x532 = x526 * pr8 - u4 * (x31 - 2.0 * x32 - x221 + x337);
     let x533 = x3 * x529 + x2 * x532;
-    let x534 = mc * (x48 + x1 * x3 * x42) + mf * (x175 + x1 * x3 * x73)
-        + me * (x303 + x1 * x3 * x298);
-    let x535 = d3 * mf * x7 * x45;
-    let x536 = me * x7 * (x1 * x3 * x4 * x62 + x0 * x5 * x62) + x535;
+    let x534 = mc * (x48 + x42 * pr32) + mf * (x175 + x73 * pr32)
+        + me * (x303 + x298 * pr32);
+    let pr48 = mf * pr3;
+    let x535 = x45 * pr48;
+    let pr17 = x5 * x62;
+    let pr125 = me * x7;
+    let x536 = (x62 * pr148 + x0 * pr17) * pr125 + x535;
     let x537 = x256 - x257;
-    let x538 = x224 + l3 * x537 + u3 * x177 - u5 * x5 * x7 * x62 + d3 * x537;
-    let x539 = x373 + u5.powi(2i32) * x7 * x62;
-    let x540 = u4 * (u4 * x5 * x7 * x62 + 2.0 * x225) + x5 * x539 - u3 * x3 * x538
-        - 2.0 * (u5 * u7 * x4 * x6 * x62);
+    let x538 = x224 + l3 * x537 + u3 * x177 - pr2 * pr23 + d3 * x537;
+    let x539 = x373 + u5.powi(2i32) * pr2;
+    let x540 = u4 * (pr2 * pr22 + 2.0 * x225) + x5 * x539 - x538 * pr1
+        - 2.0 * (pr30 * pr46);
     let x541 = u3
-        * (u3 * x4 * x7 * x62 + u4 * x2 * x5 * x7 * x62 + u4 * x3 * x6 * x62 + d3 * x474
-            + l3 * x474 + u5 * x3 * x4 * x7 * x62 + u7 * x10 * x62) + x4 * x539
-        + 2.0 * (u5 * u7 * x5 * x6 * x62);
-    let x542 = u7 * x5 * x6;
+        * (u3 * pr18 + pr11 * pr112 + pr5 * pr15 + d3 * x474 + l3 * x474 + pr18 * pr45
+            + x10 * pr55) + x4 * x539 + 2.0 * (pr23 * pr46);
+    let x542 = u7 * pr16;
     let x543 = x436 + x542;
-    let x544 = x342
-        + u4
-            * (u4 * x6 * x62 + u7 * x5 * x6 * x62 + l3 * x543 + d3 * x543
-                + u5 * x4 * x7 * x62) + u3 * x2 * x538;
+    let x544 = x342 + u4 * (u4 * pr5 + x5 * pr46 + l3 * x543 + d3 * x543 + u5 * pr18)
+        + x538 * pr8;
     let x545 = x3 * x540 - x2 * x544;
     let x546 = x179 + 2.0 * x256 - 2.0 * x257;
     let x547 = d3
         * (x7 * (x5 * (x327 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
-            - 2.0 * (u5 * u7 * x4 * x6));
-    let x548 = u3 * d3 * x3 * x546;
+            - 2.0 * (u7 * pr118));
+    let pr124 = d3 * x546;
+    let x548 = pr1 * pr124;
     let x549 = x547 - x548;
-    let x550 = u5 * x3;
+    let x550 = pr45;
     let x551 = u7 * x10;
     let x552 = d3
-        * (u3 * (x472 + x473 + x4 * x7 * (u3 + x550) + x551) + u5 * (x436 + 2.0 * x542)
-            + u7.powi(2i32) * x4 * x7) + u3 * u4 * d3 * x15;
-    let x553 = d3 * (u4 * (2.0 * x436 + x6 * x393) + u7.powi(2i32) * x6);
-    let x554 = u3 * d3 * x2 * x546;
+        * (u3 * (x472 + x473 + (u3 + x550) * pr0 + x551) + u5 * (x436 + 2.0 * x542)
+            + u7.powi(2i32) * pr0) + u4 * d3 * pr105;
+    let x553 = d3 * (u4 * (2.0 * x436 + x6 * x393) + pr121);
+    let x554 = pr8 * pr124;
     let x555 = x553 + x554;
     let x556 = x3 * x549 - x2 * x555;
-    let x557 = x535 + me * x7 * x45 * x62;
-    let x558 = x464 + x3 * x5 * x6 * x62;
-    let x559 = me * (x0 * x4 * x6 * x62 - x1 * x558)
-        + d3 * mf * (x0 * x4 * x6 - x1 * x10);
+    let pr59 = me * pr2;
+    let x557 = x535 + x45 * pr59;
+    let x558 = x464 + pr5 * pr9;
+    let pr166 = x4 * pr5;
+    let x559 = me * (x0 * pr166 - x1 * x558) + (x0 * pr10 - x1 * x10) * pr7;
     let x560 = x307 - me * (x66 - x0 * x177);
-    let x561 = x0 * x3 * x296 + me * x0 * x465 + mf * x0 * x466;
-    let x562 = me * x0 * x503 + d3 * mf * x0 * x15;
-    let x563 = mc * (x47 - x0 * x3 * x42) + mf * (x178 - x0 * x3 * x73)
-        + me * (x283 - x0 * x3 * x298);
-    let x564 = d3 * mf * x7 * x46;
-    let x565 = me * x7 * (x1 * x5 * x62 - x0 * x3 * x4 * x62) + x564;
+    let x561 = x296 * pr31 + x465 * pr80 + x0 * pr128;
+    let x562 = x503 * pr80 + x0 * pr180;
+    let x563 = mc * (x47 - x42 * pr31) + mf * (x178 - x73 * pr31)
+        + me * (x283 - x298 * pr31);
+    let x564 = x46 * pr48;
+    let x565 = (x1 * pr17 - x62 * pr144) * pr125 + x564;
     let x566 = x301 + me * (x65 + x1 * x177);
-    let x567 = x564 + me * x7 * x46 * x62;
-    let x568 = me * (x1 * x4 * x6 * x62 + x0 * x558)
-        + d3 * mf * (x1 * x4 * x6 + x0 * x10);
+    let x567 = x564 + x46 * pr59;
+    let x568 = me * (x1 * pr166 + x0 * x558) + (x1 * pr10 + x0 * x10) * pr7;
     let x569 = x39 * x325;
     let x570 = x39 * (x324 + x480);
     let x571 = x282 * x487;
@@ -2906,65 +3144,77 @@ pub fn dynamics_jacobian(
     let x574 = x76 * x496;
     let x575 = x2 * x91;
     let x576 = u3 - x3 * x84 - x575;
-    let x577 = x2 * x5 * x87;
+    let x577 = x87 * pr11;
     let x578 = x577 - x4 * x576;
-    let x579 = x2 * x4 * x87;
+    let x579 = x87 * pr6;
     let x580 = x5 * x576 + x579;
-    let x581 = x2 * x83;
-    let x582 = u3 * (x2 * x99 - ic22 * (x581 - x3 * x4 * x84));
+    let pr152 = x2 * x83;
+    let x581 = pr152;
+    let x582 = u3 * (x2 * x99 - ic22 * (x581 - x84 * pr4));
     let x583 = u3 * ic11 * x578;
-    let x584 = u3 * ic31 * x580;
-    let x585 = u3 * x3 * x84 * x215;
+    let pr103 = u3 * ic31;
+    let x584 = x580 * pr103;
+    let pr186 = x84 * pr1;
+    let x585 = x215 * pr186;
     let x586 = ic22 * x87;
     let x587 = x4 * x96;
     let x588 = x5 * x99;
     let x589 = x586 + x587 + x588;
-    let x590 = u3 * x3 * x83 * x213;
-    let x591 = u3 * x3 * x82 * x215;
-    let x592 = x2 * x82;
+    let x590 = x83 * x213 * pr1;
+    let x591 = x82 * x215 * pr1;
+    let pr151 = x2 * x82;
+    let x592 = pr151;
     let x593 = u3 - x3 * x109 - x575;
-    let x594 = x581 - x3 * x4 * x109;
+    let x594 = x581 - x109 * pr4;
     let x595 = u3 * (id11 * x594 - id22 * x594);
-    let x596 = u3 * id11 * (x577 - x4 * x593);
-    let x597 = x592 - x3 * x5 * x109;
+    let pr104 = u3 * id11;
+    let x596 = (x577 - x4 * x593) * pr104;
+    let x597 = x592 - x109 * pr9;
     let x598 = x6 * x10;
     let x599 = x7 * x14;
     let x600 = x19 - x598 + x599;
     let x601 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
     let x602 = x598 - x599;
-    let x603 = x5 * x602 + x3 * x4.powi(2i32);
+    let pr51 = x3 * x4.powi(2i32);
+    let x603 = x5 * x602 + pr51;
     let x604 = x125 + x126 + x127 - x550 - x601;
-    let x605 = u3 * x4 * x10 * x600;
-    let x606 = u4 * (u3 * x7 * x603 - u3 * x5 * x6 * x267);
-    let x607 = u3 * (x351 + x353 - x387 + x4 * x6 * x604 - x11 * x420 - x605) + x606;
-    let x608 = u3 * x3 * x4 * x600;
-    let x609 = u3 * u4 * x4 * x267;
+    let pr189 = x600 * pr14;
+    let x605 = x10 * pr189;
+    let pr110 = u3 * x603;
+    let pr107 = u3 * x267;
+    let x606 = u4 * (x7 * pr110 - pr16 * pr107);
+    let x607 = u3 * (x351 + x353 - x387 + x604 * pr10 - x11 * x420 - x605) + x606;
+    let pr165 = x4 * x600;
+    let x608 = pr1 * pr165;
+    let pr188 = x267 * pr14;
+    let x609 = u4 * pr188;
     let x610 = u3 * u5 * x602;
     let x611 = u3 * (x4 * (x2 * x429 - x608) - x5 * (x125 + x126 + x127 + x550 - x601))
         - x609 + x610;
     let x612 = x14 * x119;
-    let x613 = u3 * (x14 * x143 - ie22 * (x612 - x3 * x4 * x118));
+    let x613 = u3 * (x14 * x143 - ie22 * (x612 - x118 * pr4));
     let x614 = ie11 * x607;
     let x615 = ie31 * x611;
-    let x616 = u3 * x118 * x185;
-    let x617 = u3 * x4 * x14 * x600;
-    let x618 = u4 * (u3 * x5 * x7 * x267 + u3 * x6 * x603);
-    let x619 = u3 * (x3 * x4 * x139 + x10 * x143);
+    let pr106 = u3 * x118;
+    let x616 = x185 * pr106;
+    let x617 = x14 * pr189;
+    let x618 = u4 * (pr52 * pr107 + x6 * pr110);
+    let x619 = u3 * (x139 * pr4 + x10 * x143);
     let x620 = ie22
-        * (u3 * (x472 + x473 - x551 + x4 * x7 * x604 + x15 * x420 + x617) - x618);
+        * (u3 * (x472 + x473 - x551 + x604 * pr0 + x15 * x420 + x617) - x618);
     let x621 = u3 * x119 * x182;
     let x622 = u3 * x117 * x185;
     let x623 = ie22 * (x198 + x199);
     let x624 = x14 * x139;
     let x625 = ie31 * x607;
     let x626 = ie33 * x611;
-    let x627 = u3 * x118 * x182;
+    let x627 = x182 * pr106;
     let x628 = x125 + x127 + x166 - x550 - x601;
-    let x629 = x612 - x3 * x4 * x163;
+    let x629 = x612 - x163 * pr4;
     let x630 = u3 * (if11 * x629 - if22 * x629);
     let x631 = if11
-        * (x606 + u3 * (x351 + x353 - x387 - x605 + x4 * x6 * x628 - x11 * x447));
-    let x632 = u3 * (x472 + x473 - x551 + x617 + x4 * x7 * x628 + x15 * x447);
+        * (x606 + u3 * (x351 + x353 - x387 - x605 + x628 * pr10 - x11 * x447));
+    let x632 = u3 * (x472 + x473 - x551 + x617 + x628 * pr0 + x15 * x447);
     let x633 = x618 - x632;
     let x634 = if11 * x207;
     let x635 = if22 * x207;
@@ -2973,29 +3223,35 @@ pub fn dynamics_jacobian(
             + u3 * (x4 * (x608 - x2 * x460) + x5 * (x125 + x127 + x166 + x550 - x601)));
     let x637 = x183 - x184 + x3 * x215;
     let x638 = ie22 * x14 + if22 * x14;
-    let x639 = mc * x3 * x39 * x44
+    let pr50 = x2 * x282;
+    let pr49 = x2 * x76;
+    let x639 = pr20 * pr28
         + x4 * (x3 * x213 + if11 * (x19 - x598) + x7 * x638 - x6 * x182)
-        + me * (x3 * x282 * x289 + x2 * x7 * x62 * x282)
-        + mf * (x3 * x76 * x293 + d3 * x2 * x7 * x76) - x5 * x637;
+        + me * (x289 * pr13 + pr2 * pr50) + mf * (x293 * pr12 + pr3 * pr49) - x5 * x637;
     let x640 = x2 * (ic22 + id22) + x6 * x638 + x7 * (x180 - x181 + if11 * x10)
-        + mc * (x2 * x39.powi(2i32) - x2 * x42 * x44)
+        + mc * (x2 * x39.powi(2i32) - x44 * pr150)
         + me * (x2 * x282.powi(2i32) + x298 * x505)
         + mf * (x2 * x76.powi(2i32) + x73 * x494);
-    let x641 = x3 * x6 * x76;
-    let x642 = x183
-        - me * (x3 * x6 * x62 * x282 + x7 * (x2 * x5 * x62 * x282 + x4 * x62 * x505))
-        - d3 * mf * (x641 + x7 * (x2 * x5 * x76 + x4 * x494)) - x3 * x4 * x311;
+    let x641 = x6 * pr12;
+    let pr100 = x62 * x282;
+    let pr24 = x4 * x62;
+    let x642 = x183 - me * (pr5 * pr13 + x7 * (pr11 * pr100 + x505 * pr24))
+        - (x641 + x7 * (x76 * pr11 + x4 * x494)) * pr7 - x311 * pr4;
     let x643 = x14.powi(2i32) * ir0;
-    let x644 = x14.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32);
+    let pr179 = x14.powi(2i32) * x15.powi(2i32);
+    let x644 = pr179 * ir0.powi(3i32);
     let x645 = x14 * ir0;
-    let x646 = x14 * x15.powi(2i32) * ir0.powi(3i32);
+    let pr99 = x14 * x15.powi(2i32);
+    let x646 = pr99 * ir0.powi(3i32);
     let x647 = x645 + x646;
-    let x648 = u3 * ic31 * x578 - u3 * ic33 * x580 + u3 * x3 * x84 * x213
-        - u3 * (x2 * x96 + ic22 * (x592 - x3 * x5 * x84))
-        - u3 * (id22 * x597 - id11 * x597) - u3 * id11 * (x579 + x5 * x593)
-        + u3 * (x623 - x624) + x625 - x626 - x627 - u3 * (x634 - x635) + x636;
-    let x649 = id22 * x87;
-    let x650 = x649 + 2.0 * (u4 * rr.powi(2i32) * md);
+    let x648 = x578 * pr103 - u3 * ic33 * x580 + x213 * pr186
+        - u3 * (x2 * x96 + ic22 * (x592 - x84 * pr9)) - u3 * (id22 * x597 - id11 * x597)
+        - (x579 + x5 * x593) * pr104 + u3 * (x623 - x624) + x625 - x626 - x627
+        - u3 * (x634 - x635) + x636;
+    let x649 = pr134;
+    let pr57 = rr.powi(2i32) * md;
+    let pr113 = u4 * pr57;
+    let x650 = x649 + 2.0 * pr113;
     let x651 = x42 * x319;
     let x652 = x39 * x509;
     let x653 = x298 * x347;
@@ -3010,33 +3266,35 @@ pub fn dynamics_jacobian(
     let x662 = x5 * x660 - x661;
     let x663 = x4 * x660;
     let x664 = x3 * (x120 + x663);
-    let x665 = x6 * x10 * x83;
-    let x666 = x7 * x14 * x83;
+    let pr29 = x6 * x83;
+    let x665 = x10 * pr29;
+    let pr34 = x7 * x83;
+    let x666 = x14 * pr34;
     let x667 = x5 * x659;
-    let x668 = x93 - u3 * x5 * x124
+    let pr69 = u3 * x5;
+    let x668 = x93 - x124 * pr69
         + x4 * (u3 * (x664 - x665 + x666 - x3 * x420) + u4 * x431);
     let x669 = x348 + x663 + x667;
-    let x670 = u7 * x7 * x83;
-    let x671 = u3 * (x195 + x658 - x10 * x662) + u4 * x7 * x669 - x670 - x6 * x668;
+    let x670 = u7 * pr34;
+    let x671 = u3 * (x195 + x658 - x10 * x662) + x669 * pr54 - x670 - x6 * x668;
     let x672 = x92
         - u3 * (x4 * x430 + x5 * (x664 - x665 + x666) - x3 * (x4 * x662 + x5 * x429))
-        - u4 * x5 * x431;
-    let x673 = ie33 * x82 + ie31 * x6 * x83;
-    let x674 = x7 * x83 * x119;
+        - x431 * pr22;
+    let x673 = ie33 * x82 + ie31 * pr29;
+    let x674 = x119 * pr34;
     let x675 = ie11 * x671;
-    let x676 = x7 * x83 * x143;
+    let x676 = x143 * pr34;
     let x677 = x118 * x673;
     let x678 = ie31 * x672;
     let x679 = ie22 * (x674 - x82 * x118);
     let x680 = x2 * x537;
-    let x681 = u7 * x6 * x83;
-    let x682 = ie31 * x82 + ie11 * x6 * x83;
-    let x683 = ie22
-        * (u3 * (x196 - x680 + x14 * x662) + x681 - u4 * x6 * x669 - x7 * x668);
+    let x681 = u7 * pr29;
+    let x682 = ie31 * x82 + ie11 * pr29;
+    let x683 = ie22 * (u3 * (x196 - x680 + x14 * x662) + x681 - x669 * pr37 - x7 * x668);
     let x684 = x119 * x682;
-    let x685 = x6 * x83 * x143;
+    let x685 = x143 * pr29;
     let x686 = x117 * x673;
-    let x687 = x7 * x83 * x117;
+    let x687 = x117 * pr34;
     let x688 = ie31 * x671;
     let x689 = x118 * x682;
     let x690 = ie33 * x672;
@@ -3044,48 +3302,48 @@ pub fn dynamics_jacobian(
     let x692 = x661 - x5 * x691;
     let x693 = x4 * x691;
     let x694 = x3 * (x120 + x693);
-    let x695 = x93 - u3 * x5 * x165
+    let x695 = x93 - x165 * pr69
         - x4 * (u3 * (x665 - x666 - x694 + x3 * x447) - u4 * x462);
     let x696 = x348 + x667 + x693;
     let x697 = x82 * x163;
     let x698 = if11
-        * (x670 - x674 - u3 * (x195 + x658 + x10 * x692) - u4 * x7 * x696 + x6 * x695
+        * (x670 - x674 - u3 * (x195 + x658 + x10 * x692) - x696 * pr54 + x6 * x695
             + x697);
     let x699 = if22 * (x674 - x697);
-    let x700 = x681 + u3 * (x196 - x680 - x14 * x692) - u4 * x6 * x696 - x7 * x695;
+    let x700 = x681 + u3 * (x196 - x680 - x14 * x692) - x696 * pr37 - x7 * x695;
     let x701 = u3
         * (x3 * (x4 * x692 - x5 * x460) + x4 * x461 - x5 * (x665 - x666 - x694));
-    let x702 = u4 * x5 * x462;
-    let x703 = x6 * x83 * x163;
+    let x702 = x462 * pr22;
+    let x703 = x163 * pr29;
     let x704 = x2 * x108;
     let x705 = x2 * x105;
     let x706 = x2 * x162;
+    let pr79 = mc * x2;
     let x707 = x4
-        * (x154 + x155 - x309 - x705 - x2 * x6 * x159
-            - x2 * x4 * (x7.powi(2i32) * (ie22 + if22) + if11 * (x268 - 1.0)))
-        + mc * x2 * (x39.powi(2i32) + x42 * x44)
-        + me * (x2 * (x282.powi(2i32) + x289 * x298) - x3 * x7 * x62 * x298)
-        + mf * (x2 * (x76.powi(2i32) + x73 * x293) - d3 * x3 * x7 * x73)
+        * (x154 + x155 - x309 - x705 - x159 * pr40
+            - (x7.powi(2i32) * (ie22 + if22) + if11 * (x268 - 1.0)) * pr6)
+        + (x39.powi(2i32) + x42 * x44) * pr79
+        + me * (x2 * (x282.powi(2i32) + x289 * x298) - x298 * pr93)
+        + mf * (x2 * (x76.powi(2i32) + x73 * x293) - x73 * pr94)
         - x5 * (x211 + x310 + if11 * (x20 + x232) - x7 * (x153 + x174) + x704 + x706);
-    let x708 = mc * (x3 * x39 * x42 + x3 * x39 * x44)
-        + me * (x3 * x282 * x298 + x279 * x282) + mf * (x3 * x73 * x76 + x76 * x286)
-        - x7 * (x2 * x159 - x2 * x4 * x6 * x312);
+    let pr153 = x2 * x159;
+    let x708 = mc * (x42 * pr20 + x44 * pr20) + me * (x298 * pr13 + x279 * x282)
+        + mf * (x73 * pr12 + x76 * x286) - x7 * (pr153 - x6 * x312 * pr6);
     let x709 = x4 * x76;
     let x710 = x5 * x73;
     let x711 = x5 * x286;
     let x712 = x2 * (x160 + x5 * x311)
         - me
-            * (x7
-                * (x3 * x4 * x62 * x282 - x5 * x62 * x279
-                    - x3 * (x4 * x62 * x282 + x5 * x62 * x298)) + x2 * x6 * x62 * x298)
-        - d3 * mf * (x7 * (x3 * x4 * x76 - x711 - x3 * (x709 + x710)) + x2 * x6 * x73);
+            * (x7 * (pr4 * pr100 - x279 * pr17 - x3 * (x282 * pr24 + x298 * pr17))
+                + x298 * pr92)
+        - (x7 * (x76 * pr4 - x711 - x3 * (x709 + x710)) + x73 * pr40) * pr7;
     let x713 = x3 * x70;
     let x714 = x15.powi(2i32) * ir0.powi(3i32);
     let x715 = x17 + x714;
     let x716 = if22 * (u8d + x136 + x455 + x457 - x458);
     let x717 = x101 - x84 * x190 + x408 + 2.0 * x409
         + x6 * (x144 - x145 - x172 - x433 - x434 - x453) - ic33 * x405
-        - ie22 * (x687 - x6 * x83 * x118) - x688 + x7 * x83 * x139 - x689 - x690
+        - ie22 * (x687 - x118 * pr29) - x688 + x139 * pr34 - x689 - x690
         - if11 * (x92 - x687 - x701 - x702 + x703) - if22 * (x687 - x703)
         - x7 * (x146 - x147 + x442 + x716);
     let x718 = u2d * x299;
@@ -3097,124 +3355,130 @@ pub fn dynamics_jacobian(
     let x724 = ie22 * (x118.powi(2i32) - x723);
     let x725 = ie31 * x441;
     let x726 = 2.0 * u7 + x79 + x81;
+    let pr97 = x6 * x7;
+    let pr174 = x7 * pr16;
+    let pr122 = u8 * pr10;
     let x727 = if11
-        * (x136 + u4 * (x5 * (x7 * x462 + u8 * x6 * x7) - u8 * x5 * x6 * x7 - x6 * x452)
-            + u3
-                * (x438 - x439 + x456 + x4 * (x7 * x165 - x6 * x208)
-                    - u8 * x4 * x6 * x10) - u5 * x7 * x726 - x117 * x119);
+        * (x136 + u4 * (x5 * (x7 * x462 + u8 * pr97) - u8 * pr174 - x6 * x452)
+            + u3 * (x438 - x439 + x456 + x4 * (x7 * x165 - x6 * x208) - x10 * pr122)
+            - x726 * pr115 - x117 * x119);
     let x728 = u4
         * (x5 * (u8 * x7.powi(2i32) - x6 * x462) + u8 * x5 * x6.powi(2i32) - x7 * x452);
-    let x729 = u3
-        * (x416 - x417 + x451 + u8 * x4 * x6 * x14 - x4 * (x6 * x165 + x7 * x208));
-    let x730 = u5 * x6 * x726;
+    let x729 = u3 * (x416 - x417 + x451 + x14 * pr122 - x4 * (x6 * x165 + x7 * x208));
+    let x730 = x726 * pr76;
     let x731 = x135 - x728 - x729 - x730;
     let x732 = x118 * x163;
     let x733 = if22 * (x723 - x732);
+    let pr171 = x6 * pr51;
     let x734 = if11
-        * (x723 - u3 * (x5 * x208 - u8 * x3 * x4.powi(2i32) * x6) - u4 * u8 * x4 * x7
-            + u5 * u8 * x6 - x732);
-    let x735 = x6 * x62 * x282;
-    let x736 = x4 * x7.powi(2i32) * x62.powi(2i32);
+        * (x723 - u3 * (x5 * x208 - u8 * pr171) - u8 * pr111 + u8 * pr76 - x732);
+    let x735 = x282 * pr5;
+    let pr163 = x4 * x7.powi(2i32);
+    let x736 = x62.powi(2i32) * pr163;
     let x737 = x153 + x174 - ie11 * x15 - if11 * x15;
     let x738 = x150 + x151 + if11 * x11 - ie22 * x11 - if22 * x11;
-    let x739 = ie31 * x5 * x15 - x4 * (x6 * x737 + x7 * x738)
-        - me * (x2 * (x4 * x7 * x62 * x289 + x5 * x7 * x62 * x282) + x3 * (x735 - x736))
-        - d3 * mf * (x641 - x7 * (d3 * x3 * x4 * x7 - x2 * (x313 + x4 * x293)));
+    let pr64 = x5 * pr2;
+    let x739 = x15 * pr86 - x4 * (x6 * x737 + x7 * x738)
+        - me * (x2 * (x289 * pr18 + x282 * pr64) + x3 * (x735 - x736))
+        - (x641 - x7 * (d3 * x3 * pr0 - x2 * (x313 + x4 * x293))) * pr7;
     let x740 = 2.0 * x22 + 2.0 * x75;
-    let x741 = x7 * x737
-        + me * (x177 * x298 + x5 * x7 * x62 * x279 + 2.0 * (x3 * x4 * x7 * x62 * x282))
-        + d3 * mf * (x7 * (x711 + x3 * x4 * x740) + x14 * x73) - x6 * x738;
+    let x741 = x7 * x737 + me * (x177 * x298 + x279 * pr64 + 2.0 * (pr13 * pr18))
+        + (x7 * (x711 + x740 * pr4) + x14 * x73) * pr7 - x6 * x738;
+    let pr157 = x2 * pr0;
+    let pr169 = x6 * x76;
     let x742 = ie31 * x15
         + me
-            * (x6
-                * (x4 * x62 * x279 - x3 * x5 * x62 * x282
-                    - x2 * x4 * x7 * x62.powi(2i32))
-                + x7
-                    * (x4 * x62 * x177 - x2 * x62 * x282
-                        + x3 * x4 * x5 * x7 * x62.powi(2i32)))
-        - d3 * mf * (x2 * x7 * x76 + x3 * x5 * x6 * x76 - x4 * x6 * x286);
-    let x743 = x11 * x14 * ir0;
-    let x744 = x11 * x14 * x15.powi(2i32) * ir0.powi(3i32);
+            * (x6 * (x279 * pr24 - pr9 * pr100 - x62.powi(2i32) * pr157)
+                + x7 * (x177 * pr24 - x62 * pr50 + x62.powi(2i32) * pr0 * pr9))
+        - (x76 * pr33 + pr9 * pr169 - x286 * pr10) * pr7;
+    let pr53 = x11 * x14;
+    let x743 = pr53 * ir0;
+    let pr182 = x15.powi(2i32) * pr53;
+    let x744 = pr182 * ir0.powi(3i32);
     let x745 = x11 * ir0;
-    let x746 = x11 * x15.powi(2i32) * ir0.powi(3i32);
+    let pr177 = x11 * x15.powi(2i32);
+    let x746 = pr177 * ir0.powi(3i32);
     let x747 = x745 + x746;
     let x748 = x28 - rf * (x470 - x7 * x747);
     let x749 = x204 - x205 - x724 - x725 + x733 - x734;
     let x750 = x15.powi(4i32) * ir0.powi(3i32);
-    let x751 = rf * x5 * x7 * x647;
+    let x751 = x5 * x647 * pr27;
     let x752 = x613 + x614 - x615 + x616 + x630 + x631;
     let x753 = x619 + x620 - x621 + x622 - if22 * x633;
-    let x754 = x7 * (x216 - x217 + d3 * mf * x73 - x5 * x6 * x312)
-        + me * x7 * x62 * x298;
-    let x755 = x218 - x4 * x311 - me * (x735 + x736)
-        - d3 * mf * (x6 * x76 + d3 * x4 * x7.powi(2i32));
+    let x754 = x7 * (x216 - x217 + x73 * pr7 - x312 * pr16) + x298 * pr59;
+    let x755 = x218 - x4 * x311 - me * (x735 + x736) - (pr169 + d3 * pr163) * pr7;
     let x756 = x675 + x676 - x677 + x678 - x679 - x698 - x699;
     let x757 = if22 * x700;
     let x758 = x197 + x683 + x684 - x685 - x686 + x757;
-    let x759 = x1 * x2 * u1d * x502;
-    let x760 = x0 * x2 * u2d * x502;
+    let pr41 = x2 * x502;
+    let pr89 = x1 * pr41;
+    let x759 = u1d * pr89;
+    let pr88 = x0 * pr41;
+    let x760 = u2d * pr88;
     let x761 = lam_1
         * (x35
             + x4
                 * (x713
-                    - rf * x7
-                        * (x2
-                            * (2.0 * x645 + 5.0 * x646 - x14 * ir0.powi(3i32)
-                                - 3.0 * (x14 * x15.powi(2i32) * ir0.powi(5i32))
-                                + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
-                            + x3 * x468)));
+                    - (x2
+                        * (2.0 * x645 + 5.0 * x646 - x14 * ir0.powi(3i32)
+                            - 3.0 * (pr99 * ir0.powi(5i32))
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x468)
+                        * pr27));
     let x762 = x4
         * (me * x7.powi(2i32) * x62.powi(2i32) - x6.powi(2i32) * x312
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
-        + x6 * (x157 + x158 - d3 * mf * x76) - me * x6 * x62 * x282;
-    let x763 = ie31 * x4 * x7 + me * (x7 * x62 * x289 - x5 * x6 * x7 * x62.powi(2i32))
-        + d3 * mf * x7 * (rr - x27 - d3 * x5 * x6 + x72);
+        + x6 * (x157 + x158 - x76 * pr7) - pr5 * pr82;
+    let x763 = ie31 * pr0 + me * (x289 * pr2 - x62.powi(2i32) * pr174)
+        + (rr - x27 - d3 * pr16 + x72) * pr48;
     let x764 = x6 * x747;
-    let x765 = x7 * x15 * ir0;
+    let x765 = pr172 * ir0;
     let x766 = x145 + x172 - x202 + x203 + x433 + x434 + x453 - x722 - if22 * x731;
-    let x767 = d3 * g * x14;
+    let pr78 = d3 * g;
+    let x767 = x14 * pr78;
     let x768 = u1d * x504;
     let x769 = u2d * x562;
     let x770 = lam_1
         * (x36
             + rf
-                * (2.0 * x471 + 2.0 * x743 + 5.0 * x744 - x10 * x15 * ir0.powi(3i32)
-                    - x11 * x14 * ir0.powi(3i32)
-                    - 3.0 * (x11 * x14 * x15.powi(2i32) * ir0.powi(5i32))
+                * (2.0 * x471 + 2.0 * x743 + 5.0 * x744 - pr176 * ir0.powi(3i32)
+                    - pr53 * ir0.powi(3i32) - 3.0 * (pr182 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x11 * x14 * x15.powi(4i32) * ir0.powi(5i32))));
+                    + 3.0 * (x15.powi(4i32) * pr53 * ir0.powi(5i32))));
     let x771 = x586 + x587 + x588 + x649;
-    let x772 = d2 + rf * x2 * x4 * x7.powi(2i32) * x715;
-    let x773 = ie31 * x6 - me * x6 * (x4 * x62 * x298 + x5 * x62 * x282)
-        - d3 * mf * x6 * (x4 * x73 + x313);
-    let x774 = g * x2 * x4 * x7 * x62;
-    let x775 = x2 * x4 * lam_1
+    let x772 = d2 + rf * x7.powi(2i32) * x715 * pr6;
+    let x773 = ie31 * x6 - me * x6 * (x298 * pr24 + x282 * pr17)
+        - x6 * (x4 * x73 + x313) * pr7;
+    let x774 = g * x2 * pr18;
+    let x775 = lam_1
         * (x28
             + rf
                 * (x7
                     * (2.0 * x745 + 5.0 * x746 - x11 * ir0.powi(3i32)
-                        - 3.0 * (x11 * x15.powi(2i32) * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x468));
+                        - 3.0 * (pr177 * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x468))
+        * pr6;
     let x776 = x10 * ir0;
-    let x777 = x137 + x138 + if11 * x117 - x273 - ie22 * x117;
+    let x777 = x137 + x138 + if11 * x117 - x273 - pr85;
     let x778 = x140 + x171 - x272;
     let x779 = u5 * (2.0 * x40 - 2.0 * x41);
-    let x780 = u3 * (x18 + x3 * x44 - x314) - x779;
+    let pr63 = x3 * x44;
+    let x780 = u3 * (x18 + pr63 - x314) - x779;
     let x781 = 2.0 * x37 + 2.0 * x38;
-    let x782 = 2.0 * x43 + u5 * x3 * x781 + 2.0 * (u4 * x2 * x44);
+    let x782 = 2.0 * x43 + x781 * pr45 + 2.0 * (x44 * pr19);
     let x783 = 2.0 * x334 + u3 * (2.0 * x24 + 2.0 * x52 - x53 + x278 + x3 * x276)
-        - x4 * (2.0 * x220 - 2.0 * x225 + u3 * d2 * x3);
+        - x4 * (2.0 * x220 - 2.0 * x225 + d2 * pr1);
     let x784 = x22 + x49 + x50 + x64 + x75 + x281;
     let x785 = x355 + x364 + x365 + u3 * x784 + x2 * (x330 + u4 * x277)
         - x3 * (x357 - x358 - x359 - u5 * (x21 + x64));
     let x786 = 2.0 * x32 + x221 + u3 * (2.0 * x24 + 2.0 * x285) - u5 * (2.0 * x27 - x72);
     let x787 = 2.0 * x22 + x75;
-    let x788 = 2.0 * (u5 * d2 * x3 * x5) + x385 + x388
-        + x4 * (u3 * x70 + x3 * (u5 * d1 + u5 * x70) - u4 * d2 * x2) + u3 * x787
+    let x788 = 2.0 * (pr9 * pr114) + x385 + x388
+        + x4 * (u3 * x70 + x3 * (u5 * d1 + u5 * x70) - d2 * pr19) + u3 * x787
         - u4 * (x71 - x2 * x276);
     let x789 = 2.0 * rr - 2.0 * x40 + 2.0 * x41;
     let x790 = x475 - x2 * (2.0 * rr - x40 + x41);
-    let x791 = u4 * x3 * x789 - u5 * x2 * x781;
+    let pr190 = x789 * pr15;
+    let x791 = pr190 - x781 * pr44;
     let x792 = 2.0 * x340 + u4 * (2.0 * rr - x27 - x56 + x57 - x63 + x72 + x288);
     let x793 = x25 + x54 + x55 + x290 - x291 - x361;
     let x794 = 2.0 * x357 - 2.0 * x359 - x5 * (2.0 * x220 - 2.0 * x225);
@@ -3222,72 +3486,79 @@ pub fn dynamics_jacobian(
     let x796 = 2.0 * x68 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x72);
     let x797 = x25 + x71 - x294 - x361;
     let x798 = 2.0 * u4 + 2.0 * x348;
-    let x799 = x223 - d3 * x7 * x798 + u5 * x787;
+    let x799 = x223 - x798 * pr3 + u5 * x787;
     let x800 = x3 * x796 - x2 * x799;
-    let x801 = 2.0 * (u3 * x3 * x42) + x779;
-    let x802 = 2.0 * x507 + u5 * x781;
-    let x803 = x3 * x801 + x2 * x219;
+    let x801 = 2.0 * (x42 * pr1) + x779;
+    let pr117 = u5 * x781;
+    let x802 = 2.0 * x507 + pr117;
+    let pr154 = x2 * x219;
+    let x803 = x3 * x801 + pr154;
     let x804 = x27 + x56 - x57 + x63 - x72 - x288;
     let x805 = 2.0 * x225 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x806 = 2.0 * x334 - u3 * x3 * x804 + x4 * x805;
-    let x807 = 2.0 * x359 + u3 * (x513 + x514 + x3 * x282) - x5 * x805;
-    let x808 = u4 * x784 + u3 * x2 * x804;
+    let x806 = 2.0 * x334 - x804 * pr1 + x4 * x805;
+    let x807 = 2.0 * x359 + u3 * (x513 + x514 + pr13) - x5 * x805;
+    let x808 = u4 * x784 + x804 * pr8;
     let x809 = x3 * x806 - x2 * x808;
     let x810 = 2.0 * x27 - 2.0 * x72;
-    let x811 = 2.0 * x221 - x4 * x222 - u3 * x3 * x810;
+    let x811 = 2.0 * x221 - x4 * x222 - x810 * pr1;
     let x812 = x5 * x222 + 2.0 * x223 + 2.0 * x525;
-    let x813 = u4 * x740 + u3 * x2 * x810;
+    let x813 = u4 * x740 + x810 * pr8;
     let x814 = x3 * x811 - x2 * x813;
     let x815 = 2.0 * d3 + 2.0 * l3;
-    let x816 = x6 * (u4 * x815 + 2.0 * (u7 * x5 * x62)) + u3 * x3 * x4 * x7 * x815
-        + u5 * x4 * x7 * x815;
-    let x817 = 2.0 * x224 + u3 * (x36 + x14 * x62 + x176) - u5 * x5 * x7 * x815;
-    let x818 = x7 * (2.0 * x331 + u4 * x5 * x815) + u3 * x2 * x4 * x7 * x815;
+    let pr101 = x815 * pr0;
+    let x816 = x6 * (u4 * x815 + 2.0 * (u7 * pr17)) + pr1 * pr101 + u5 * pr101;
+    let x817 = 2.0 * x224 + u3 * (x36 + x14 * x62 + x176) - x815 * pr175;
+    let x818 = x7 * (2.0 * x331 + x815 * pr22) + pr8 * pr101;
     let x819 = x3 * x816 + x2 * x818;
-    let x820 = x4 * x7 * (2.0 * u5 + 2.0 * x78) + x6 * x798;
+    let x820 = (2.0 * u5 + 2.0 * x78) * pr0 + x6 * x798;
     let x821 = 2.0 * x179 + 2.0 * x256 - 2.0 * x257;
     let x822 = 2.0 * u7 + 2.0 * x79 + 2.0 * x81;
-    let x823 = d3 * x3 * x820 + d3 * x2 * x7 * x822;
+    let pr58 = d3 * x820;
+    let pr68 = x822 * pr3;
+    let x823 = x3 * pr58 + x2 * pr68;
     let x824 = x226 - x4 * x399;
     let x825 = x227 + x5 * x399;
     let x826 = x3 * x83;
     let x827 = ic11 * x824;
     let x828 = ic31 * x825;
-    let x829 = x2 * x84 * x215;
-    let x830 = ic22 * (x2 * x4 * x84 + x826);
-    let x831 = x2 * x83 * x213;
-    let x832 = x2 * x82 * x215;
+    let x829 = x215 * pr90;
+    let x830 = ic22 * (x84 * pr6 + x826);
+    let x831 = x213 * pr152;
+    let x832 = x215 * pr151;
     let x833 = x3 * x82;
-    let x834 = x2 * x4 * x109;
+    let x834 = x109 * pr6;
     let x835 = id11 * (x226 + x826 - x4 * x413 + x834);
     let x836 = id22 * (x826 + x834);
-    let x837 = x2 * x5 * x109;
+    let x837 = x109 * pr11;
     let x838 = x20 + x232 - x233;
-    let x839 = u4 * x5 * (x3 - x230 - x231);
-    let x840 = u3 * (x14 * x15 - x2 * x3 * x4.powi(2i32) + x10 * x11);
+    let x839 = (x3 - x230 - x231) * pr22;
+    let pr25 = x14 * x15;
+    let pr67 = x10 * x11;
+    let x840 = u3 * (pr25 - x2 * pr51 + pr67);
     let x841 = u7 * x3;
     let x842 = x839 + x841 - x4 * (x121 + x122 - x123 + x840);
-    let x843 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x234) + u7 * x2 * x5;
+    let x843 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x234) + u7 * pr11;
     let x844 = x7 * x843;
-    let x845 = u3 * x4 * x10 * x838;
+    let pr102 = x838 * pr14;
+    let x845 = x10 * pr102;
     let x846 = x229 - x425 - x6 * x842 - x844 - x845;
-    let x847 = u3 * x4 * x838;
+    let x847 = pr102;
     let x848 = u4 * (x230 + x231);
     let x849 = x235 + x4 * (x3 * (u4 + x120 + x419 + x847) - x848)
         + x5 * (x121 + x122 - x123 + x401 + x840);
     let x850 = x15 * x119;
     let x851 = ie31 * x849;
     let x852 = ie11 * x846;
-    let x853 = ie22 * (x850 + x2 * x4 * x118);
+    let x853 = ie22 * (x850 + x118 * pr6);
     let x854 = x6 * x843;
-    let x855 = u3 * x4 * x14 * x838;
+    let x855 = x14 * pr102;
     let x856 = ie22 * (x238 + x440 + x854 + x855 - x7 * x842);
     let x857 = x15 * x117;
     let x858 = ie22 * (x11 * x118 + x857);
     let x859 = ie33 * x849;
     let x860 = ie31 * x846;
     let x861 = x839 + x841 - x4 * (x121 - x123 + x164 + x840);
-    let x862 = x2 * x4 * x163;
+    let x862 = x163 * pr6;
     let x863 = if11 * (x229 - x451 - x844 - x845 - x850 - x6 * x861 - x862);
     let x864 = if22 * (x850 + x862);
     let x865 = x238 + x456 + x854 + x855 - x7 * x861;
@@ -3296,58 +3567,60 @@ pub fn dynamics_jacobian(
         * (x235 + x857 + x5 * (x121 - x123 + x164 + x401 + x840)
             - x4 * (x848 - x3 * (u4 + x120 + x446 + x847)) + x866);
     let x868 = if22 * (x857 + x866);
-    let x869 = x3 * x96 + x243 + x244 - ic31 * x824 + ic33 * x825 + x2 * x84 * x213
-        + ic22 * (x2 * x5 * x84 + x833) + id11 * (x227 - x833 + x5 * x413 - x837)
+    let x869 = x3 * x96 + x243 + x244 - ic31 * x824 + ic33 * x825 + x213 * pr90
+        + ic22 * (x84 * pr11 + x833) + id11 * (x227 - x833 + x5 * x413 - x837)
         + id22 * (x833 + x837) - x858 + x859 + x860 + x867 - x868;
     let x870 = u5 - x78;
-    let x871 = ic11 * x5 * x870;
-    let x872 = ic31 * x4 * x870;
+    let x871 = x870 * pr130;
+    let x872 = x870 * pr132;
     let x873 = u5 + u6 - x78;
     let x874 = id11 * (x5 * x109 - x5 * x873);
-    let x875 = u3 * (2.0 * x8 + 2.0 * x9 + x4.powi(2i32) * x6 * x600);
-    let x876 = x5 * x6 * x130 - x875 + x7 * x422;
-    let x877 = u3 * (2.0 * (x3 * x4) - x4 * x5 * x600);
+    let pr167 = x4.powi(2i32) * x600;
+    let x875 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr167);
+    let x876 = x130 * pr16 - x875 + x7 * x422;
+    let x877 = u3 * (2.0 * pr4 - x5 * pr165);
     let x878 = x4 * x130 - x877;
-    let x879 = x4 * x7 * x119;
+    let x879 = x119 * pr0;
     let x880 = ie11 * x876;
     let x881 = ie31 * x878;
     let x882 = ie22 * (x5 * x118 - x879);
-    let x883 = u3 * (2.0 * x12 - 2.0 * x13 - x4.powi(2i32) * x7 * x600);
-    let x884 = ie22 * (x5 * x7 * x130 + x883 - x6 * x422);
+    let x883 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr167);
+    let x884 = ie22 * (x130 * pr52 + x883 - x6 * x422);
     let x885 = ie31 * x876;
     let x886 = ie33 * x878;
     let x887 = x5 * x163;
     let x888 = if22 * (x879 - x887);
-    let x889 = if11 * (x5 * x6 * x168 - x875 + x879 + x7 * x449 - x887);
-    let x890 = x5 * x7 * x168 + x883 - x6 * x449;
+    let x889 = if11 * (x168 * pr16 - x875 + x879 + x7 * x449 - x887);
+    let x890 = x168 * pr52 + x883 - x6 * x449;
     let x891 = if11 * (x4 * x168 - x877);
-    let x892 = x84 * x105 - ic22 * x4 * x84 - id22 * x4 * x109 + x262 + ic31 * x5 * x870
-        - ic33 * x4 * x870 + id11 * (x4 * x109 - x4 * x873)
-        - x4 * (x7 * x139 - ie22 * (x128 - x129)) + x885 - x886
-        + x4 * (if22 * x210 - if11 * x210) - x891;
-    let x893 = u3 * rr.powi(2i32) * md * x3;
+    let x892 = x84 * x105 - x4 * pr60 - x4 * pr61 + x262 + x870 * pr133 - x870 * pr131
+        + id11 * (x4 * x109 - x4 * x873) - x4 * (x7 * x139 - ie22 * (x128 - x129)) + x885
+        - x886 + x4 * (if22 * x210 - if11 * x210) - x891;
+    let x893 = pr1 * pr57;
     let x894 = x2 + x265 + x266;
-    let x895 = u7 + x79 - x81 - u3 * x4 * x894;
-    let x896 = u3 * x5 * x894;
-    let x897 = ie11 * x6 * x895;
+    let x895 = u7 + x79 - x81 - x894 * pr14;
+    let x896 = x894 * pr69;
+    let pr98 = x6 * x895;
+    let x897 = ie11 * pr98;
     let x898 = x6 * (x141 + x142 - ie22 * x119);
     let x899 = ie31 * (2.0 * x80 - x132 + 2.0 * x133 - x896);
-    let x900 = ie22 * x7 * x895;
+    let pr66 = x7 * x895;
+    let x900 = ie22 * pr66;
     let x901 = x7 * (2.0 * x141 + x142 - ie11 * x119);
-    let x902 = ie31 * x6 * x895;
+    let x902 = ie31 * pr98;
     let x903 = ie33 * (2.0 * x80 - x132 + x133 - x896);
-    let x904 = if11 * (x6 * x119 + x6 * x895);
-    let x905 = 2.0 * x94 - x95 + x186 + ic22 * x82 + id22 * x82 + x6 * x139
-        + ie11 * x7 * x118 - x902 - x903 - ie22 * (x132 + x133)
-        - if11 * (2.0 * x80 - 2.0 * x132 - x896) - if22 * (x132 + x169);
-    let x906 = u3 * (x5 * x10 + x3 * x4.powi(2i32) * x6);
+    let x904 = if11 * (x6 * x119 + pr98);
+    let x905 = 2.0 * x94 - x95 + x186 + ic22 * x82 + id22 * x82 + x6 * x139 + x7 * pr84
+        - x902 - x903 - ie22 * (x132 + x133) - if11 * (2.0 * x80 - 2.0 * x132 - x896)
+        - if22 * (x132 + x169);
+    let x906 = u3 * (x5 * x10 + pr171);
     let x907 = ie11 * (x114 - x116 - x906);
-    let x908 = u3 * (x3 * x4.powi(2i32) * x7 - x5 * x14);
+    let x908 = u3 * (x7 * pr51 - x5 * x14);
     let x909 = x113 + x115 + x908;
     let x910 = ie22 * x909;
     let x911 = x112 - x906;
     let x912 = if11 * (x112 - 2.0 * x114 + 2.0 * x116 + x906);
-    let x913 = if22 * x119 - if11 * (x79 - u3 * x4 * x267);
+    let x913 = pr62 - if11 * (x79 - pr188);
     let x914 = x273 - if11 * (x111 - x908);
     let x915 = x236 + x237 - x851 - x852 - x853 - x863 - x864;
     let x916 = if22 * x865;
@@ -3356,38 +3629,47 @@ pub fn dynamics_jacobian(
     let x919 = if22 * x890;
     let x920 = x258 + x259 - x260 - x261 + x884 + x919;
     let x921 = x269 - x897 - x898 - x899 - x904;
-    let x922 = x900 + x901 + if22 * x7 * x895;
+    let pr140 = if22 * pr66;
+    let x922 = x900 + x901 + pr140;
     let x923 = x140 + x171 - x270 + x907 - x912;
-    let x924 = x137 + 2.0 * x138 - x271 - x910 - if22 * x909;
+    let pr139 = if22 * x909;
+    let x924 = x137 + 2.0 * x138 - x271 - x910 - pr139;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
-    dq[2usize] = md * (2.0 * (u3 * u4 * rr * x1 * x2) + rr * x0 * x3 * x328)
-        + mc * (x1 * x322 + x0 * x326) + me * (x1 * x368 + x0 * x376)
-        + mf * (x1 * x392 + x0 * x397) - u4d * x305 - u5d * x306 - u7d * x308
-        + u3d * x304 + x1 * x479 + x0 * x478;
-    dq[3usize] = mc * (x1 * x484 - u3 * x0 * x481)
-        + md * (2.0 * (u3 * u4 * rr * x0 * x3) + rr * x1 * x2 * x328)
-        + me * (x1 * x493 + u3 * x0 * x490) + mf * (x1 * x500 + u3 * x0 * x497)
-        + u4d * x501 - x1 * x2 * u5d * x502 + u7d * x504 - x0 * u3d * x506;
-    dq[4usize] = mc * (x1 * x512 - x0 * x510) + mf * (x1 * x533 + x0 * x531)
-        - x1 * x2 * u4d * x502 - u5d * x534 + u7d * x536 - u3d * x306
-        + me * (x0 * x522 + x1 * x524);
+    let pr149 = x1 * pr8;
+    let pr38 = rr * x328;
+    dq[2usize] = md * (2.0 * (pr42 * pr149) + pr31 * pr38) + mc * (x1 * x322 + x0 * x326)
+        + me * (x1 * x368 + x0 * x376) + mf * (x1 * x392 + x0 * x397) - u4d * x305
+        - u5d * x306 - u7d * x308 + u3d * x304 + x1 * x479 + x0 * x478;
+    let pr35 = u3 * x0;
+    let pr143 = x0 * pr1;
+    let pr158 = x2 * pr38;
+    let pr142 = x0 * x506;
+    dq[3usize] = mc * (x1 * x484 - x481 * pr35)
+        + md * (2.0 * (pr42 * pr143) + x1 * pr158) + me * (x1 * x493 + x490 * pr35)
+        + mf * (x1 * x500 + x497 * pr35) + u4d * x501 - u5d * pr89 + u7d * x504
+        - u3d * pr142;
+    dq[4usize] = mc * (x1 * x512 - x0 * x510) + mf * (x1 * x533 + x0 * x531) - u4d * pr89
+        - u5d * x534 + u7d * x536 - u3d * x306 + me * (x0 * x522 + x1 * x524);
     dq[5usize] = 0.0;
     dq[6usize] = -(me * (x1 * x545 - x0 * x541) + mf * (x1 * x556 - x0 * x552)
         - u4d * x504 - u5d * x557 + u3d * x560 + u7d * x559);
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
+    let pr145 = x0 * pr8;
     dq[10usize] = mc * (x1 * x326 - x0 * x322)
-        - md * (2.0 * (u3 * u4 * rr * x0 * x2) - rr * x1 * x3 * x328)
-        + me * (x1 * x376 - x0 * x368) + mf * (x1 * x397 - x0 * x392) + x1 * x478
-        + u4d * x297 + u5d * x299 - u3d * x287 - u7d * x302 - x0 * x479;
-    dq[11usize] = md * (2.0 * (u3 * u4 * rr * x1 * x3) - rr * x0 * x2 * x328)
-        + me * (u3 * x1 * x490 - x0 * x493) + mf * (u3 * x1 * x497 - x0 * x500)
-        - x1 * u3d * x506 - u4d * x561 + x0 * x2 * u5d * x502 - u7d * x562
-        - mc * (u3 * x1 * x481 + x0 * x484);
+        - md * (2.0 * (pr42 * pr145) - pr32 * pr38) + me * (x1 * x376 - x0 * x368)
+        + mf * (x1 * x397 - x0 * x392) + x1 * x478 + u4d * x297 + u5d * x299 - u3d * x287
+        - u7d * x302 - x0 * x479;
+    let pr147 = x1 * pr1;
+    let pr36 = u3 * x1;
+    let pr146 = x1 * x506;
+    dq[11usize] = md * (2.0 * (pr42 * pr147) - x0 * pr158)
+        + me * (x490 * pr36 - x0 * x493) + mf * (x497 * pr36 - x0 * x500) - u3d * pr146
+        - u4d * x561 + u5d * pr88 - u7d * x562 - mc * (x481 * pr36 + x0 * x484);
     dq[12usize] = -(me * (x0 * x524 - x1 * x522) + mf * (x0 * x533 - x1 * x531)
-        - u3d * x299 - x0 * x2 * u4d * x502 + u5d * x563 - u7d * x565
+        - u3d * x299 - u4d * pr88 + u5d * x563 - u7d * x565
         + mc * (x1 * x510 + x0 * x512));
     dq[13usize] = 0.0;
     dq[14usize] = -(u3d * x566 + u4d * x562 - u5d * x567 + u7d * x568
@@ -3396,196 +3678,192 @@ pub fn dynamics_jacobian(
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
     dq[18usize] = -(u2d * x287 - u1d * x304);
+    let pr184 = x44 * pr1;
+    let pr56 = rf * pr0;
+    let pr108 = u3 * x279;
     dq[19usize] = x2
         * (x83 * x96 + x82 * x99 - ic22 * (x100 - x410) + x4 * x648
-            + id22 * (u6d - x100 + x410) + 2.0 * (u3 * u4 * rr.powi(2i32) * md * x2)
+            + id22 * (u6d - x100 + x410) + 2.0 * (pr8 * pr113)
             - x5 * (x582 + x583 - x584 + x585 + x595 + x596))
         + x3
             * (x5
-                * (x101 - ic22 * x83 * x84 - id22 * x83 * x109 + x408 + x409
-                    + id11
-                        * (x92 - u4 * x5 * x415 + u3 * (x403 - x4 * x414) + x83 * x109))
+                * (x101 - x83 * pr60 - x83 * pr61 + x408 + x409
+                    + id11 * (x92 - x415 * pr22 + u3 * (x403 - x4 * x414) + x83 * x109))
                 + x4
-                    * (x102 + ic22 * x82 * x84 + id22 * x82 * x109 - x148 + x149 - x173
-                        - x411 - x412
+                    * (x102 + x82 * pr60 + x82 * pr61 - x148 + x149 - x173 - x411 - x412
                         - id11
-                            * (x93 - u3 * (x406 + x5 * x414) + u4 * x4 * x415
-                                + x82 * x109) + x444 + x445 + x463) - u3 * x3 * x589 - x590
-                + x591 - u3 * x3 * x650) + if22 * (x14 * x459 + x14 * u8d + x15 * x633)
+                            * (x93 - u3 * (x406 + x5 * x414) + x415 * pr43 + x82 * x109)
+                        + x444 + x445 + x463) - x589 * pr1 - x590 + x591 - x650 * pr1)
+        + if22 * (x14 * x459 + x14 * u8d + x15 * x633)
         + mc
-            * (x2 * x44 * x322 + u3 * x3 * x44 * x481 - x3 * (x569 + x570)
+            * (x2 * x44 * x322 + x481 * pr184 - x3 * (x569 + x570)
                 - x2 * (x39 * x319 - x39 * x483))
         + mf
-            * (x3 * (x573 + x574) - u3 * x286 * x497 - x392 * x494
+            * (x3 * (x573 + x574) - x497 * pr72 - x392 * x494
                 - x2 * (x76 * x384 + x76 * x499)) + x10 * x435
         + x11 * (x613 + x614 - x615 + x616) + x14 * x443
-        - x15 * (x619 + x620 - x621 + x622) + x11 * (x630 + x631) - x1 * u2d * x506
+        - x15 * (x619 + x620 - x621 + x622) + x11 * (x630 + x631) - u2d * pr146
         + u3d
-            * (x10 * x152 + x11 * x182 + 2.0 * (ie22 * x14 * x15)
-                + 2.0 * (if11 * x10 * x11) + 2.0 * (if22 * x14 * x15)
+            * (x10 * x152 + x11 * x182 + 2.0 * (ie22 * pr25) + 2.0 * (if11 * pr67)
+                + 2.0 * (if22 * pr25)
                 + x2
                     * (x3
-                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22
-                            + 2.0 * (rr.powi(2i32) * md) - 2.0 * (if11 * x4.powi(2i32)))
-                        + x4 * x637 + x3 * x5 * x213)
-                + x3 * (x2 * x5 * x213 - x4 * (x154 + x155 - x309))
-                + 2.0 * (mc * x2 * x3 * x44.powi(2i32)) - 2.0 * (me * x279 * x505)
-                - 2.0 * (mf * x286 * x494)) - u4d * x639 + u5d * x640 + u7d * x642
-        - rf * x4 * x7 * lam_5 * x647 - x0 * u1d * x506
+                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr57
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x637 + x213 * pr9)
+                + x3 * (x213 * pr11 - x4 * (x154 + x155 - x309))
+                + 2.0 * (x3 * x44.powi(2i32) * pr79) - 2.0 * (x279 * pr126)
+                - 2.0 * (x286 * pr129)) - u4d * x639 + u5d * x640 + u7d * x642
+        - lam_5 * x647 * pr56 - u1d * pr142
         - me
-            * (u3 * x279 * x490 + x368 * x505 + x3 * (x571 - x572)
+            * (x490 * pr108 + x368 * x505 + x3 * (x571 - x572)
                 + x2 * (x282 * x347 - x282 * x492)) - x10 * x454
         - lam_4 * (x25 - x361 - rf * (x477 - x643 - x644));
+    let pr161 = x3 * x15;
+    let pr168 = x5 * x15;
+    let pr96 = x4.powi(2i32) * pr33;
     dq[20usize] = -(x3 * (x191 + x192 - x193 + x194)
         - x2
             * (x5
                 * (x102 - x148 + x149 - x173 + x188 - 2.0 * x411 - x412 + x444 + x445
                     + x463 + x657) - x4 * x717)
         - mc
-            * (x2 * (x42 * x325 + x39 * x511) + x3 * x39 * x322 + x3 * x44 * x510
+            * (x2 * (x42 * x325 + x39 * x511) + x322 * pr20 + x510 * pr63
                 - x3 * (x651 + x652))
         - me
-            * (x3 * x282 * x368 - x279 * x522 - x3 * (x653 + x654)
+            * (x368 * pr13 - x279 * x522 - x3 * (x653 + x654)
                 - x2 * (x298 * x375 + x282 * x523))
         - mf
-            * (x3 * x76 * x392 - x286 * x531 - x3 * (x655 + x656)
+            * (x392 * pr12 - x286 * x531 - x3 * (x655 + x656)
                 - x2 * (x73 * x396 + x76 * x532))
         - x11 * (x675 + x676 - x677 + x678 - x679)
-        + x15 * (x197 + x683 + x684 - x685 - x686) + if22 * x15 * x700 - x718
+        + x15 * (x197 + x683 + x684 - x685 - x686) + x700 * pr39 - x718
         - u3d
             * (mc * (2.0 * (x39 * x42) + 2.0 * (x3.powi(2i32) * x39 * x44))
-                + me * (2.0 * (x3 * x279 * x282) + 2.0 * (x282 * x298))
-                + mf * (2.0 * (x73 * x76) + 2.0 * (x3 * x76 * x286)) - x2 * x11 * x159
+                + me * (2.0 * (x279 * pr13) + 2.0 * (x282 * x298))
+                + mf * (2.0 * (x73 * x76) + 2.0 * (x286 * pr12)) - x11 * pr153
                 - x2
                     * (x4
                         * (x211 + x310 + x704 + x706 - x7 * (2.0 * x153 + 2.0 * x174)
                             + if11 * (2.0 * x20 + 2.0 * x232))
                         + x5 * (x154 + x155 - x309 - x705))) - u4d * x707 - u5d * x708
-        + u7d * x712
-        - lam_4 * (x35 + x4 * (rf * x7 * (x3 * x15 * ir0 - x2 * x647) + x713)) + x719
-        + x11 * (x698 + x699)
-        + lam_5
-            * (x27 - x72 - rf * x7 * (x5 * x15 * ir0 - x2 * x4.powi(2i32) * x7 * x715)));
+        + u7d * x712 - lam_4 * (x35 + x4 * ((pr161 * ir0 - x2 * x647) * pr27 + x713))
+        + x719 + x11 * (x698 + x699)
+        + lam_5 * (x27 - x72 - (pr168 * ir0 - x715 * pr96) * pr27));
     dq[21usize] = 0.0;
+    let pr21 = x11 * x15;
+    let pr95 = x4 * lam_5;
     dq[22usize] = me
-        * (x3 * (x4 * x7 * x62 * x347 + x720) + x177 * x368 - x279 * x541
-            - x2 * (x282 * x544 - x4 * x7 * x62 * x375))
-        + mf
-            * (d3 * (x4 * x7 * x397 + x14 * x392) - x286 * x552 - x2 * x76 * x555
-                + x3 * x76 * x549) + x15 * x435 - x11 * (x147 - x200 - x201 - x721)
-        - x11 * x443 - x15 * (x144 - x202 + x203 - x722) - u2d * x566
+        * (x3 * (x347 * pr18 + x720) + x177 * x368 - x279 * x541
+            - x2 * (x282 * x544 - x375 * pr18))
+        + mf * (d3 * (x397 * pr0 + x14 * x392) - x286 * x552 - x555 * pr49 + x549 * pr12)
+        + x15 * x435 - x11 * (x147 - x200 - x201 - x721) - x11 * x443
+        - x15 * (x144 - x202 + x203 - x722) - u2d * x566
         + u3d
-            * (x15 * x152 + ie11 * x11 * x15 - 2.0 * (ie22 * x11 * x15)
-                + ie31 * x2 * x4 * x15 + 2.0 * (if11 * x11 * x15)
-                - 2.0 * (if22 * x11 * x15)
-                + me * (2.0 * (x177 * x279) - 2.0 * (x4 * x7 * x62 * x282))
-                + d3 * mf * (2.0 * (x14 * x286) - 2.0 * (x4 * x7 * x76))) - u5d * x741
+            * (x15 * x152 + ie11 * pr21 - 2.0 * (ie22 * pr21) + x15 * pr87
+                + 2.0 * (if11 * pr21) - 2.0 * (if22 * pr21)
+                + me * (2.0 * (x177 * x279) - 2.0 * (x282 * pr18))
+                + (2.0 * (x14 * x286) - 2.0 * (x76 * pr0)) * pr7) - u5d * x741
         + u7d * x742 + lam_4 * (x36 + rf * (x471 + x743 + x744)) - u1d * x560
-        - x15 * x454 + x11 * (x209 + x727) + u4d * x739 + x4 * lam_5 * x748
-        - x2 * x4 * x749 - if22 * (x11 * x459 + x11 * u8d - x15 * x731);
+        - x15 * x454 + x11 * (x209 + x727) + u4d * x739 + x748 * pr95 - x749 * pr6
+        - if22 * (x11 * x459 + x11 * u8d - x15 * x731);
     dq[23usize] = 0.0;
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
     dq[26usize] = -(u1d * x305 - u2d * x297);
-    dq[27usize] = -(g * (x2 * x296 - me * x292 - mf * x295) - mc * x44 * x483
-        - rr * md
-            * (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32))
-                - rr * x2.powi(2i32) * x328 + rr * x3.powi(2i32) * x328)
-        - me * (x289 * x492 + x7 * x62 * x487) - u1d * x501 + u2d * x561 + u3d * x639
+    let pr170 = x6 * x647;
+    dq[27usize] = -(g * (pr91 - me * x292 - pr83) - x483 * pr28
+        - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr38
+            + x3.powi(2i32) * pr38) * pr26 - me * (x289 * x492 + x487 * pr2) - u1d * x501
+        + u2d * x561 + u3d * x639
         - lam_5
-            * (rf * x14 * x15 * ir0.powi(3i32) + x2 * (x28 - rf * x6 * x15 * ir0 - x751)
-                + x3 * (rr - x27 + x34 - rf * x6 * x647))
-        + mf * (x293 * x499 + d3 * x7 * x496)
+            * (rf * pr25 * ir0.powi(3i32) + x2 * (x28 - rf * pr65 * ir0 - x751)
+                + x3 * (rr - x27 + x34 - rf * pr170)) + mf * (x293 * x499 + x496 * pr3)
         - lam_1
             * (x25 - x361
                 - rf
                     * (2.0 * x477 - 2.0 * x643 - 5.0 * x644 - x714
                         + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x14.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32)) + x750
+                        + 3.0 * (pr179 * ir0.powi(5i32)) + x750
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
         - x5 * x648
         - x4 * (x582 + x583 - x584 + x585 + x595 + x596 + x7 * x753 + x6 * x752));
-    dq[28usize] = mc * (x569 + x44 * x511 - g * x3 * x39) - x759 + x760 + u3d * x707
+    let pr162 = x3 * pr56;
+    dq[28usize] = mc * (x569 + x44 * x511 - g * pr20) - x759 + x760 + u3d * x707
         + u4d
-            * (2.0 * (mc * x39 * x44)
+            * (2.0 * (x39 * pr28)
                 + x4
                     * (2.0 * x106 + x107 + x160 + x161 - x212 - x6 * (x216 - x217)
                         - x5
                             * (if11 * (2.0 * x268 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (me * x282 * x289) + 2.0 * (mf * x76 * x293)
+                + 2.0 * (x289 * pr82) + 2.0 * (x293 * pr127)
                 - x5 * (x103 + 2.0 * x104 - x214 + x218 - ie33 * x4 + x6 * x159))
         - u5d * x754 - u7d * x755 - x761
         - lam_5
-            * (rf * x2 * x3 * x4 * x6 * x7 * x715
+            * (x715 * pr40 * pr162
                 + x2
-                    * (x22 + x4 * (d1 + x29 + rf * x7 * (x467 + x2 * x5 * x7 * x715))
-                        - rf * x4 * x7 * x15 * ir0.powi(3i32)))
-        - mf * (x573 + x293 * x532 - d3 * x7 * x529 + g * x3 * x76)
-        - me * (x572 + x289 * x523 - x7 * x62 * x516 + g * x3 * x282)
+                    * (x22 + x4 * (d1 + x29 + (x467 + x715 * pr173) * pr27)
+                        - x15 * pr56 * ir0.powi(3i32)))
+        - mf * (x573 + x293 * x532 - x529 * pr3 + g * pr12)
+        - me * (x572 + x289 * x523 - x516 * pr2 + g * pr13)
         - x4
             * (x102 - x148 + x149 - x173 + x188 - 2.0 * x411 - x412 + x444 + x445 + x463
                 + x657 - x6 * x756 - x7 * x758) - x5 * x717;
     dq[29usize] = 0.0;
+    let pr123 = rf * pr21;
     dq[30usize] = -(x4
         * (x6 * (x146 - x200 - x201 - x209 + x442 + x716 - x721 - x727) - x7 * x766)
-        + me
-            * (x289 * x544 - x6 * x62 * x347 + x7 * x62 * x540 - x5 * x7 * x62 * x375
-                - g * x300)
+        + me * (x289 * x544 - x347 * pr5 + x540 * pr2 - x375 * pr64 - g * x300)
         + mf * (d3 * (x7 * (x547 - x548 - x5 * x396) - x6 * x384) + x293 * x555 + x767)
         + x5 * x749 - x768 + x769
         + u4d
-            * (x4 * x7
-                * (x157 + 2.0 * x158
-                    + x4 * x6 * (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22))
-                + me * (2.0 * (x5 * x7 * x62 * x289) - 2.0 * (x6 * x7 * x62.powi(2i32)))
-                - d3 * mf * x7 * (2.0 * x29 - 2.0 * (x5 * x293))) - u5d * x762
-        + u7d * x763 + x770
+            * ((x157 + 2.0 * x158 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr10)
+                * pr0 + me * (2.0 * (x289 * pr64) - 2.0 * (x62.powi(2i32) * pr97))
+                - (2.0 * x29 - 2.0 * (x5 * x293)) * pr48) - u5d * x762 + u7d * x763
+        + x770
         + lam_5
-            * (rf * x11 * x15 * ir0.powi(3i32) - x2 * x5 * x748
-                - x3 * (x29 + rf * (x764 + x765))) - u3d * x739);
+            * (pr123 * ir0.powi(3i32) - x748 * pr11 - x3 * (x29 + rf * (x764 + x765)))
+        - u3d * x739);
     dq[31usize] = 0.0;
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
     dq[34usize] = x718 - x719;
-    dq[35usize] = -(x590 - x591 + x759 - x760 + x761 + u3 * x3 * x771
-        + g * (mc * x3 * x39 + me * x3 * x282 + mf * x3 * x76) + x6 * x753
-        - mf * (x574 + u3 * x73 * x497) - u3d * x640
-        + lam_5 * (x2 * (x22 + x4 * x33) + rf * x3 * x4 * x7 * x647)
-        + mc * (x570 + u3 * x42 * x481) + me * (x571 - u3 * x298 * x490)
-        - lam_4 * (x751 + rf * (x469 - x2 * x14 * x15 * ir0.powi(3i32))) - x7 * x752);
+    let pr109 = u3 * x298;
+    dq[35usize] = -(x590 - x591 + x759 - x760 + x761 + x771 * pr1
+        + g * (mc * pr20 + me * pr13 + mf * pr12) + x6 * x753 - mf * (x574 + x497 * pr71)
+        - u3d * x640 + lam_5 * (x2 * (x22 + x4 * x33) + x647 * pr162)
+        + mc * (x570 + x481 * pr70) + me * (x571 - x490 * pr109)
+        - lam_4 * (x751 + rf * (x469 - x2 * pr25 * ir0.powi(3i32))) - x7 * x752);
     dq[36usize] = -(x191 + x192 - x193 + x194 + x6 * x758 + u1d * x534 + u2d * x563
         - u3d * x708 + u4d * x754
         - x2 * lam_1
             * (x27 - x72
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x17 + 5.0 * x714 - ir0.powi(3i32)
-                            - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) + x5 * x468))
+                + ((2.0 * x17 + 5.0 * x714 - ir0.powi(3i32)
+                    - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr96 + x5 * x468)
+                    * pr27)
         - lam_4
-            * (x4 * (d1 + x29 + x30 - rf * x2.powi(2i32) * x7 * x15 * ir0.powi(3i32))
+            * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr181 * ir0.powi(3i32))
                 + x5 * x772) + mc * (x651 + x652 - x39 * x322 + x42 * x510)
         + me * (x653 + x654 - x298 * x522 - x282 * x368)
         + mf * (x655 + x656 - x73 * x531 - x76 * x392) - x3 * lam_5 * (x34 - x4 * x772)
-        - x7 * x756 - g * (mc * x2 * x42 + me * x2 * x298 + mf * x2 * x73));
+        - x7 * x756 - g * (x42 * pr79 + me * x2 * x298 + mf * x2 * x73));
     dq[37usize] = 0.0;
     dq[38usize] = -(x7
-        * (x146 - x200 - x201 - x209 + x442 + x716 - x721 - x727 + d3 * mf * g * x2 * x4)
-        + x6 * x766 + mf * (d3 * x7 * (x5 * x392 - x4 * x384) - x73 * x552 - x76 * x549)
+        * (x146 - x200 - x201 - x209 + x442 + x716 - x721 - x727 + g * pr6 * pr7)
+        + x6 * x766 + mf * ((x5 * x392 - x4 * x384) * pr3 - x73 * x552 - x76 * x549)
         - u1d * x557 - u2d * x567 + u3d * x741 - u4d * x762
         - u5d
-            * (x6 * x7 * (2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22)
-                + me * x7 * x62 * (2.0 * (x5 * x298) - 2.0 * (x4 * x282))
-                - d3 * mf * x7 * (2.0 * x709 - 2.0 * x710)) - u7d * x773 + x775
-        - lam_4 * (rf * x2 * x11 * x15 * ir0.powi(3i32) - x5 * x748)
-        - x3 * x4 * lam_5 * x748
-        - me * (x720 - x7 * x62 * (x5 * x368 - x4 * x347) + x298 * x541 - x774));
+            * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr97
+                + (2.0 * (x5 * x298) - 2.0 * (x4 * x282)) * pr59
+                - (2.0 * x709 - 2.0 * x710) * pr48) - u7d * x773 + x775
+        - lam_4 * (x2 * pr123 * ir0.powi(3i32) - x5 * x748) - lam_5 * x748 * pr4
+        - me * (x720 - (x5 * x368 - x4 * x347) * pr2 + x298 * x541 - x774));
     dq[39usize] = 0.0;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
     dq[42usize] = 0.0;
-    dq[43usize] = -(id22 * (u3 * x3 * x87 - x2 * u3d));
+    dq[43usize] = -(id22 * (x87 * pr1 - x2 * u3d));
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
     dq[46usize] = 0.0;
@@ -3593,49 +3871,48 @@ pub fn dynamics_jacobian(
     dq[48usize] = 0.0;
     dq[49usize] = 0.0;
     dq[50usize] = -(u1d * x308 + u2d * x302);
+    let pr164 = x4 * lam_4;
+    let pr185 = x62 * pr14;
+    let pr141 = g * x62;
     dq[51usize] = x625 - x626 - x627 + x636 + x768 - x769 - x770
         + u3 * (x623 - x624 - x634 + x635) + u3d * x642
         + lam_5
             * (d3 * x15
                 + rf
-                    * (x11 * x15 * ir0 + x5 * x14 * x15 * ir0.powi(3i32)
-                        - x10 * x14 * ir0 - x10 * x14 * x15.powi(2i32) * ir0.powi(3i32)))
-        - rf * x4 * lam_4 * (x6 * x647 - x2 * ir0 - x3 * x14 * x15 * ir0.powi(3i32))
-        - mf * (x767 + d3 * (x7 * (u3 * x4 * x497 + x5 * x496) + x6 * x499))
-        - me
-            * (x7 * (u3 * x4 * x62 * x490 - x5 * x62 * x487) - x6 * x62 * x492
-                + g * x14 * x62);
+                    * (pr21 * ir0 + x5 * pr25 * ir0.powi(3i32) - x10 * x14 * ir0
+                        - x10 * pr99 * ir0.powi(3i32)))
+        - rf * (pr170 - x2 * ir0 - x3 * pr25 * ir0.powi(3i32)) * pr164
+        - mf * (x767 + d3 * (x7 * (x497 * pr14 + x5 * x496) + x6 * x499))
+        - me * (x7 * (x490 * pr185 - x487 * pr17) - x492 * pr5 + x14 * pr141);
     dq[52usize] = x688 + x689 + x690 - x775 + u1d * x536 + u2d * x565 - u3d * x712
         - u4d * x755
         - lam_4
-            * (d3 * x5 * x7
+            * (x5 * pr3
                 + rf
-                    * (x2 * x4.powi(2i32) * x7 * (x6 * x715 - x3 * x15 * ir0.powi(3i32))
-                        + x5 * (x469 - x470)))
-        + x4 * lam_5
-            * (x71
-                + rf
-                    * (x17
-                        + x2 * x7
-                            * (x5 * x15 * ir0.powi(3i32) - x776
-                                - x10 * x15.powi(2i32) * ir0.powi(3i32))
-                        - x3 * x6 * x15 * ir0)) + if11 * (x92 - x701 - x702)
+                    * ((x6 * x715 - pr161 * ir0.powi(3i32)) * pr96 + x5 * (x469 - x470)))
+        + (x71
+            + rf
+                * (x17
+                    + (pr168 * ir0.powi(3i32) - x776
+                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr33
+                    - x3 * pr65 * ir0)) * pr95 + if11 * (x92 - x701 - x702)
         - mf
             * (d3
                 * (x6 * x532
                     - x7 * (x4 * (x379 - x382 + x530) + x5 * (x391 + x527 + x528)))
-                + d3 * g * x2 * x4 * x7)
+                + pr78 * pr157)
         - me
             * (x774
                 + x7 * (x4 * (x62 * x522 - x62 * x347) + x5 * (x62 * x368 - x62 * x516))
-                + x6 * x62 * x523) - x6 * x83 * x778 - x7 * x83 * x777;
+                + x523 * pr5) - x778 * pr29 - x777 * pr34;
     dq[53usize] = 0.0;
+    let pr178 = x11.powi(2i32) * x15.powi(2i32);
     dq[54usize] = -(x204 - x205 - x724 - x725 + x733 - x734
         - me
-            * (x6 * (x4 * x62 * x368 + x5 * x62 * x347 - x62 * x544)
-                - x7 * (x4 * x62 * x541 + x5 * x62 * x540 - x62 * x375) + g * x11 * x62)
+            * (x6 * (x368 * pr24 + x347 * pr17 - x62 * x544)
+                - x7 * (x541 * pr24 + x540 * pr17 - x62 * x375) + x11 * pr141)
         - mf
-            * (d3 * g * x11
+            * (x11 * pr78
                 + d3
                     * (x6 * (x4 * x392 + x5 * x384 - x553 - x554)
                         + x7 * (x74 - x394 - x395 - x4 * x552 - x5 * x549))) + u2d * x568
@@ -3644,23 +3921,22 @@ pub fn dynamics_jacobian(
             * (x25
                 - rf
                     * (2.0 * x477 - x714 + x750 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x11.powi(2i32) * x15.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr178 * ir0.powi(5i32)) - 5.0 * (pr178 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
-        - x4 * lam_4 * (x29 + rf * (x764 + x765 - x3 * x11 * x15 * ir0.powi(3i32)))
+        - (x29 + rf * (x764 + x765 - x3 * pr21 * ir0.powi(3i32))) * pr164
         - lam_5
             * (x24
                 - rf
-                    * (x14 * x15 * ir0 + x5 * x11 * x15 * ir0.powi(3i32)
-                        - x10 * x11 * ir0 - x10 * x11 * x15.powi(2i32) * ir0.powi(3i32)))
-        + u1d * x559);
+                    * (pr25 * ir0 + x5 * pr21 * ir0.powi(3i32) - pr67 * ir0
+                        - x15.powi(2i32) * pr67 * ir0.powi(3i32))) + u1d * x559);
     dq[55usize] = 0.0;
     dq[56usize] = 0.0;
     dq[57usize] = 0.0;
     dq[58usize] = 0.0;
+    let pr187 = lam_5 * pr0;
     dq[59usize] = -(rf
-        * (x4 * x7 * x14 * x15 * lam_5 * ir0.powi(3i32)
+        * (pr25 * pr187 * ir0.powi(3i32)
             - lam_4 * (x467 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
         - if22 * (x618 - x632 + x14 * u3d));
     dq[60usize] = -(x757
@@ -3668,106 +3944,101 @@ pub fn dynamics_jacobian(
             * (rf
                 * (x4
                     * (x2
-                        * (x14 * x15 * lam_4 * ir0.powi(3i32)
-                            + x4 * x7 * x15 * lam_5 * ir0.powi(3i32)) - x3 * lam_4 * ir0)
-                    - x5 * lam_5 * ir0) - if22 * (x2 * x4 * u3d + x5 * u4d)));
+                        * (lam_4 * pr25 * ir0.powi(3i32) + x15 * pr187 * ir0.powi(3i32))
+                        - x3 * lam_4 * ir0) - x5 * lam_5 * ir0)
+                - if22 * (u3d * pr6 + x5 * u4d)));
     dq[61usize] = 0.0;
     dq[62usize] = -(rf
-        * (x4 * lam_5 * (x6 * ir0 - x7 * x11 * x15 * ir0.powi(3i32))
-            - lam_4 * (x776 + x11 * x14 * x15 * ir0.powi(3i32)))
-        + if22 * (x11 * u3d + x4 * x6 * u4d + x7 * u5d - x135 + x728 + x729 + x730));
+        * ((x6 * ir0 - x7 * pr21 * ir0.powi(3i32)) * pr95
+            - lam_4 * (x776 + x14 * pr21 * ir0.powi(3i32)))
+        + if22 * (x11 * u3d + u4d * pr10 + x7 * u5d - x135 + x728 + x729 + x730));
     dq[63usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x780 - x0 * x782)
-        - rr * md * (2.0 * (u4 * x0 * x2) - 2.0 * (u3 * x1 * x3))
+    du[2usize] = mc * (x1 * x780 - x0 * x782) - (2.0 * (x0 * pr19) - 2.0 * pr147) * pr26
         + me * (x1 * x783 - x0 * x785) + mf * (x1 * x786 - x0 * x788);
-    du[3usize] = mc * (x1 * x791 + u3 * x0 * x790)
-        - rr * md * (2.0 * (u3 * x0 * x2) - 2.0 * (u4 * x1 * x3))
-        + me * (x1 * x795 + u3 * x0 * x793) + mf * (x1 * x800 + u3 * x0 * x797);
+    du[3usize] = mc * (x1 * x791 + x790 * pr35)
+        - (2.0 * pr145 - 2.0 * (x1 * pr15)) * pr26 + me * (x1 * x795 + x793 * pr35)
+        + mf * (x1 * x800 + x797 * pr35);
     du[4usize] = -(mc * (x1 * x803 + x0 * x802) - me * (x1 * x809 - x0 * x807)
         - mf * (x1 * x814 - x0 * x812));
     du[5usize] = 0.0;
-    du[6usize] = me * (x1 * x819 - x0 * x817) + mf * (x1 * x823 - d3 * x0 * x821);
+    let pr47 = d3 * x821;
+    du[6usize] = me * (x1 * x819 - x0 * x817) + mf * (x1 * x823 - x0 * pr47);
     du[7usize] = 0.0;
     du[8usize] = 0.0;
     du[9usize] = 0.0;
     du[10usize] = -(mc * (x1 * x782 + x0 * x780)
-        + rr * md * (2.0 * (u4 * x1 * x2) + 2.0 * (u3 * x0 * x3))
-        + me * (x1 * x785 + x0 * x783) + mf * (x1 * x788 + x0 * x786));
-    du[11usize] = mc * (u3 * x1 * x790 - x0 * x791)
-        - rr * md * (2.0 * (u3 * x1 * x2) + 2.0 * (u4 * x0 * x3))
-        - me * (x0 * x795 - u3 * x1 * x793) - mf * (x0 * x800 - u3 * x1 * x797);
+        + (2.0 * (x1 * pr19) + 2.0 * pr143) * pr26 + me * (x1 * x785 + x0 * x783)
+        + mf * (x1 * x788 + x0 * x786));
+    du[11usize] = mc * (x790 * pr36 - x0 * x791)
+        - (2.0 * pr149 + 2.0 * (x0 * pr15)) * pr26 - me * (x0 * x795 - x793 * pr36)
+        - mf * (x0 * x800 - x797 * pr36);
     du[12usize] = mc * (x0 * x803 - x1 * x802) - me * (x1 * x807 + x0 * x809)
         - mf * (x1 * x812 + x0 * x814);
     du[13usize] = 0.0;
-    du[14usize] = -(me * (x0 * x819 + x1 * x817) + mf * (x0 * x823 + d3 * x1 * x821));
+    du[14usize] = -(me * (x0 * x819 + x1 * x817) + mf * (x0 * x823 + x1 * pr47));
     du[15usize] = 0.0;
     du[16usize] = 0.0;
     du[17usize] = 0.0;
     du[18usize] = x2
         * (x3 * x650 - x5 * (x228 + x827 - x828 - x829 - x830 + x835 - x836) - x4 * x869)
-        + mc * (x3 * x44 * x782 - x39 * x780) + me * (x279 * x785 - x282 * x783)
+        + mc * (x782 * pr63 - x39 * x780) + me * (x279 * x785 - x282 * x783)
         + mf * (x286 * x788 - x76 * x786) + x3 * (x2 * x589 + x831 - x832)
         + x11 * (x236 + x237 - x851 - x852 - x853)
-        + x15 * (x239 + x240 - x241 - x242 + x856) + if22 * x15 * x865
-        - x11 * (x863 + x864);
+        + x15 * (x239 + x240 - x241 - x242 + x856) + x865 * pr39 - x11 * (x863 + x864);
     du[19usize] = x2
         * (2.0 * x893 - x5 * (x245 - x246 - x253 - x871 + x872 + x874) - x4 * x892)
-        + mc * (u5 * x2 * x39 * x781 - u4 * x3 * x39 * x789 - u3 * x3 * x44 * x790)
+        + mc * (x781 * pr183 - x39 * pr190 - x790 * pr184)
         + x11 * (x254 - x255 - x880 + x881 - x882)
-        + x15 * (x258 + x259 - x260 - x261 + x884) + x11 * (x888 - x889)
-        + if22 * x15 * x890
-        - me * (x2 * x282 * x794 + x3 * x282 * x792 + u3 * x279 * x793)
-        - mf * (x3 * x76 * x796 + u3 * x286 * x797 - x2 * x76 * x799)
+        + x15 * (x258 + x259 - x260 - x261 + x884) + x11 * (x888 - x889) + x890 * pr39
+        - me * (x794 * pr50 + x792 * pr13 + x793 * pr108)
+        - mf * (x796 * pr12 + x797 * pr72 - x799 * pr49)
         - x3 * (x248 - x249 - x250 - x251 + x252 + x275);
-    du[20usize] = mc * (x2 * x39 * x219 + x3 * x44 * x802 + x3 * x39 * x801)
-        + me * (x279 * x807 + x2 * x282 * x808 - x3 * x282 * x806)
-        + mf * (x286 * x812 + x2 * x76 * x813 - x3 * x76 * x811) - x11 * (x269 - x904)
-        + x11 * (x897 + x898 + x899) - x15 * (x900 + x901) - if22 * x7 * x15 * x895
+    du[20usize] = mc * (x39 * pr154 + x802 * pr63 + x801 * pr20)
+        + me * (x279 * x807 + x808 * pr50 - x806 * pr13)
+        + mf * (x286 * x812 + x813 * pr49 - x811 * pr12) - x11 * (x269 - x904)
+        + x11 * (x897 + x898 + x899) - x15 * (x900 + x901) - pr39 * pr66
         - x2 * (x4 * x905 + x5 * (x97 - 2.0 * x98 - x189 - x263 - x264));
     du[21usize] = x274;
-    du[22usize] = me * (x279 * x817 - x2 * x282 * x818 - x3 * x282 * x816)
-        + mf * (d3 * x286 * x821 - d3 * x2 * x7 * x76 * x822 - d3 * x3 * x76 * x820)
-        - x11 * (x140 - x270 + x907) + x15 * (x137 + 2.0 * x138 - x271 - x910)
-        - ie31 * x2 * x4 * x911 - x11 * (x171 - x912) - if22 * x15 * x909;
-    du[23usize] = -(x11 * x913 - x2 * x4 * x914);
+    du[22usize] = me * (x279 * x817 - x818 * pr50 - x816 * pr13)
+        + mf * (x286 * pr47 - pr49 * pr68 - pr12 * pr58) - x11 * (x140 - x270 + x907)
+        + x15 * (x137 + 2.0 * x138 - x271 - x910) - x911 * pr87 - x11 * (x171 - x912)
+        - x909 * pr39;
+    du[23usize] = -(x11 * x913 - x914 * pr6);
     du[24usize] = 0.0;
     du[25usize] = 0.0;
-    du[26usize] = -(x5 * x869 + x2 * (2.0 * x893 + mc * x44 * x780)
-        + me * (x2 * x289 * x783 - x3 * x7 * x62 * x783)
-        + mf * (x2 * x293 * x786 - d3 * x3 * x7 * x786)
+    du[26usize] = -(x5 * x869 + x2 * (2.0 * x893 + x780 * pr28)
+        + me * (x783 * pr155 - x783 * pr93) + mf * (x786 * pr156 - x786 * pr94)
         - x4 * (x228 + x827 - x828 - x829 - x830 + x835 - x836 - x7 * x917 + x6 * x915));
     du[27usize] = x4 * (x245 - x246 - x253 - x871 + x872 + x874 + x6 * x918 - x7 * x920)
-        + u5 * mc * x44 * x781 - me * (x289 * x794 - x7 * x62 * x792)
-        + mf * (d3 * x7 * x796 + x293 * x799) - x5 * x892;
-    du[28usize] = mc * x44 * x219
+        + pr28 * pr117 - me * (x289 * x794 - x792 * pr2)
+        + mf * (x796 * pr3 + x293 * x799) - x5 * x892;
+    du[28usize] = x219 * pr28
         + x4 * (x97 - 2.0 * x98 - x189 - x263 - x264 + x7 * x922 - x6 * x921)
-        + me * (x289 * x808 + x7 * x62 * x806) + mf * (x293 * x813 + d3 * x7 * x811)
-        - x5 * x905;
+        + me * (x289 * x808 + x806 * pr2) + mf * (x293 * x813 + x811 * pr3) - x5 * x905;
     du[29usize] = -(id22 * x91);
-    du[30usize] = -(x4 * (x6 * x923 + x7 * x924) + me * (x289 * x818 - x7 * x62 * x816)
-        + mf * (d3 * x7 * x293 * x822 - d3.powi(2i32) * x7 * x820) + ie31 * x5 * x911);
-    du[31usize] = -(x4 * x6 * x913 - x5 * x914);
+    du[30usize] = -(x4 * (x6 * x923 + x7 * x924) + me * (x289 * x818 - x816 * pr2)
+        + mf * (x293 * pr68 - d3.powi(2i32) * x7 * x820) + x911 * pr86);
+    du[31usize] = -(x913 * pr10 - x5 * x914);
     du[32usize] = 0.0;
     du[33usize] = 0.0;
     du[34usize] = x831 - x832 + x2 * x771 + x6 * x917 + x7 * x915
-        - mc * (x42 * x782 + x3 * x39 * x780) - me * (x298 * x785 + x3 * x282 * x783)
-        - mf * (x73 * x788 + x3 * x76 * x786);
+        - mc * (x42 * x782 + x780 * pr20) - me * (x298 * x785 + x783 * pr13)
+        - mf * (x73 * x788 + x786 * pr12);
     du[35usize] = -(x248 - x249 - x250 - x251 + x252 + x275
-        + mc * (u4 * x39 * x789 - u3 * x42 * x790)
-        + me * (x282 * x792 - u3 * x298 * x793) + mf * (x76 * x796 - u3 * x73 * x797)
-        - x7 * x918 - x6 * x920);
+        + mc * (x789 * pr75 - x790 * pr70) + me * (x282 * x792 - x793 * pr109)
+        + mf * (x76 * x796 - x797 * pr71) - x7 * x918 - x6 * x920);
     du[36usize] = -(x6 * x922 + x7 * x921 + mc * (x42 * x802 - x39 * x801)
         + me * (x298 * x807 + x282 * x806) + mf * (x73 * x812 + x76 * x811));
     du[37usize] = 0.0;
     du[38usize] = -(x7 * x923 + me * (x298 * x817 + x282 * x816)
-        + mf * (d3 * x73 * x821 + d3 * x76 * x820) - x6 * x924);
+        + mf * (x73 * pr47 + x76 * pr58) - x6 * x924);
     du[39usize] = -(x7 * x913);
     du[40usize] = 0.0;
     du[41usize] = 0.0;
     du[42usize] = x274;
-    du[43usize] = -(id22 * x247);
+    du[43usize] = -pr135;
     du[44usize] = 0.0;
     du[45usize] = 0.0;
     du[46usize] = 0.0;
@@ -3775,28 +4046,26 @@ pub fn dynamics_jacobian(
     du[48usize] = 0.0;
     du[49usize] = 0.0;
     du[50usize] = -(x243 + x244 - x858 + x859 + x860 + x867 - x868
-        - me * (x7 * (x4 * x62 * x785 + x3 * x5 * x62 * x783) - x2 * x6 * x62 * x783)
-        - d3 * mf * (x7 * (x4 * x788 + x3 * x5 * x786) - x2 * x6 * x786));
+        - me * (x7 * (x785 * pr24 + x62 * x783 * pr9) - x783 * pr92)
+        - (x7 * (x4 * x788 + x786 * pr9) - x786 * pr40) * pr7);
     du[51usize] = -(x262 + x885 - x886 - x891 - x4 * (x7 * x777 + x6 * x778)
-        - me * (x7 * (x5 * x62 * x792 - u3 * x4 * x62 * x793) - x6 * x62 * x794)
-        - d3 * mf * (x7 * (x5 * x796 - u3 * x4 * x797) + x6 * x799));
+        - me * (x7 * (x792 * pr17 - x793 * pr185) - x794 * pr5)
+        - (x7 * (x5 * x796 - x797 * pr14) + x6 * x799) * pr7);
     du[52usize] = x902 + x903 - x6 * x777
-        + me * (x7 * (x4 * x62 * x807 + x5 * x62 * x806) + x6 * x62 * x808)
-        + d3 * mf * (x7 * (x4 * x812 + x5 * x811) + x6 * x813)
-        + if11 * (2.0 * x80 - x132 + x169 - x896)
-        + x7 * (x140 + x171 - ie11 * x118 - x272);
+        + me * (x7 * (x807 * pr24 + x806 * pr17) + x808 * pr5)
+        + (x7 * (x4 * x812 + x5 * x811) + x6 * x813) * pr7
+        + if11 * (2.0 * x80 - x132 + x169 - x896) + x7 * (x140 + x171 - pr84 - x272);
     du[53usize] = 0.0;
-    du[54usize] = -(ie31 * x911
-        - me * (x7 * (x4 * x62 * x817 + x5 * x62 * x816) - x6 * x62 * x818)
-        - d3 * mf * (x7 * (d3 * x4 * x821 + d3 * x5 * x820) - d3 * x6 * x7 * x822));
+    du[54usize] = -(ie31 * x911 - me * (x7 * (x817 * pr24 + x816 * pr17) - x818 * pr5)
+        - (x7 * (x4 * pr47 + x5 * pr58) - x6 * pr68) * pr7);
     du[55usize] = x914;
     du[56usize] = 0.0;
     du[57usize] = 0.0;
     du[58usize] = x916;
     du[59usize] = x919;
-    du[60usize] = -(if22 * x7 * x895);
+    du[60usize] = -pr140;
     du[61usize] = 0.0;
-    du[62usize] = -(if22 * x909);
+    du[62usize] = -pr139;
     du[63usize] = 0.0;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
@@ -3823,7 +4092,7 @@ pub fn dynamics_jacobian(
     dr[22usize] = 0.0;
     dr[23usize] = 0.0;
 }
-/// `d(B u)/dq`, row-major. 623 operations.
+/// `d(B u)/dq`, row-major. 536 operations.
 #[inline(never)]
 pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
@@ -3855,24 +4124,33 @@ pub fn velocity_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr1 = x2 * x7;
+    let pr7 = x3 * x6;
+    let x8 = pr1 + x5 * pr7;
+    let pr19 = x3 * x7;
+    let pr18 = x2 * x5;
+    let x9 = pr19 - x6 * pr18;
+    let x10 = x2 * x6 - x5 * pr19;
+    let pr22 = x5 * pr1;
+    let x11 = pr7 + pr22;
     let x12 = -(x11.powi(2i32) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = ir0;
-    let x14 = d2 * x5;
+    let pr17 = d2 * x5;
+    let x14 = pr17;
     let x15 = d3 * x9;
     let x16 = d2 * x4;
-    let x17 = d3 * x7;
+    let pr10 = d3 * x7;
+    let x17 = pr10;
     let x18 = d3 * x6;
-    let x19 = rf * x7 * x11 * ir0;
+    let pr0 = rf * x7;
+    let pr28 = x11 * pr0;
+    let x19 = pr28 * ir0;
     let x20 = u2 * x0 - u1 * x1;
     let x21 = d1 + x18 + x19;
     let x22 = x5 * x21;
-    let x23 = d2 * x3 * x5;
+    let x23 = x3 * pr17;
     let x24 = d3 * x10;
     let x25 = d1 + x18;
     let x26 = x5 * x25;
@@ -3882,49 +4160,55 @@ pub fn velocity_constraint_jacobian(
     let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
     let x31 = x3 * ir0;
     let x32 = x6 * x11 * ir0;
-    let x33 = x8 * x11 * ir0;
+    let pr23 = x8 * x11;
+    let x33 = pr23 * ir0;
     let x34 = x11.powi(2i32) * ir0;
     let x35 = x10.powi(2i32) * ir0;
-    let x36 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let pr27 = x10.powi(2i32) * x11.powi(2i32);
+    let x36 = pr27 * ir0.powi(3i32);
     let x37 = x10 * ir0;
-    let x38 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr26 = x10 * x11.powi(2i32);
+    let x38 = pr26 * ir0.powi(3i32);
     let x39 = x37 + x38;
     let x40 = x3 * x25;
     let x41 = x11.powi(2i32) * ir0.powi(3i32);
     let x42 = x13 + x41;
-    let x43 = x9 * x10 * ir0;
-    let x44 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr5 = x9 * x10;
+    let x43 = pr5 * ir0;
+    let pr29 = x11.powi(2i32) * pr5;
+    let x44 = pr29 * ir0.powi(3i32);
     let x45 = x9 * ir0;
-    let x46 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr24 = x9 * x11.powi(2i32);
+    let x46 = pr24 * ir0.powi(3i32);
     let x47 = x45 + x46;
     let x48 = x17 - rf * (x32 - x7 * x47);
     let x49 = x11.powi(4i32) * ir0.powi(3i32);
-    let x50 = rf * x5 * x7 * x39;
+    let x50 = x5 * x39 * pr0;
     let x51 = x23
         + x4
             * (x40
-                - rf * x7
-                    * (x2
-                        * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x30));
+                - (x2
+                    * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
+                        - 3.0 * (pr26 * ir0.powi(5i32))
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x30)
+                    * pr0);
     let x52 = x24
         + rf
-            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - x8 * x11 * ir0.powi(3i32)
-                - x9 * x10 * ir0.powi(3i32)
-                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
+                - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+                + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
     let x53 = x6 * x47;
     let x54 = x7 * x11 * ir0;
-    let x55 = x31 - x2 * x10 * x11 * ir0.powi(3i32);
-    let x56 = d2 + rf * x2 * x4 * x7.powi(2i32) * x42;
+    let pr4 = x10 * x11;
+    let x55 = x31 - x2 * pr4 * ir0.powi(3i32);
+    let pr15 = rf * x2;
+    let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
     let x57 = x17
         + rf
             * (x7
                 * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
-                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    - 3.0 * (pr24 * ir0.powi(5i32))
                     + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
     let x58 = x8 * ir0;
     dq[0usize] = 0.0;
@@ -3935,26 +4219,26 @@ pub fn velocity_constraint_jacobian(
             * (x15 - x28
                 - rf
                     * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
-                        + x10.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x49
+                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
+                        + x49
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
+    let pr8 = x4.powi(2i32) * pr1;
+    let pr12 = u5 * x2;
+    let pr6 = u7 * x4;
     dq[4usize] = u4 * x51
-        - u5 * x2
-            * (x16 - x26
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
-                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x30))
-        + u7 * x2 * x4 * x57;
+        - (x16 - x26
+            + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
+                - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x30) * pr0)
+            * pr12 + x2 * x57 * pr6;
     dq[5usize] = 0.0;
-    dq[6usize] = u4 * x52 + u5 * x2 * x4 * x57
+    let pr25 = x9.powi(2i32) * x11.powi(2i32);
+    dq[6usize] = u4 * x52 + x4 * x57 * pr12
         - u7
             * (x15
                 - rf
                     * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr25 * ir0.powi(5i32)) - 5.0 * (pr25 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0)));
     dq[7usize] = 0.0;
@@ -3977,67 +4261,67 @@ pub fn velocity_constraint_jacobian(
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
     dq[26usize] = x20;
+    let pr9 = u8 * rf;
     dq[27usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
-        - u7 * rf * x4 * (x6 * x39 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32))
-        + u8 * rf * (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)));
+        - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
+        + (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+    let pr20 = x3 * x11;
+    let pr3 = x4 * pr0;
+    let pr14 = u8 * pr3;
     dq[28usize] = -(u5
-        * (x4 * (d1 + x18 + x19 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
-            + x5 * x56) + u3 * (x23 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x39) + x40))
+        * (x4 * (d1 + x18 + x19 - x2.powi(2i32) * pr28 * ir0.powi(3i32)) + x5 * x56)
+        + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
         - u7
-            * (d3 * x5 * x7
-                + rf
-                    * (x2 * x4.powi(2i32) * x7 * (x6 * x42 - x3 * x11 * ir0.powi(3i32))
-                        + x5 * (x31 - x32))) + u8 * rf * x4 * x7 * x55);
+            * (x5 * pr10
+                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x31 - x32)))
+        + x55 * pr14);
     dq[29usize] = 0.0;
-    dq[30usize] = -(u8 * rf * (x58 + x9 * x10 * x11 * ir0.powi(3i32))
-        + u5 * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x48)
+    let pr2 = x9 * x11;
+    dq[30usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
+        + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
         + u3 * (x24 + rf * (x33 + x43 + x44))
-        + u7 * x4 * (x18 + rf * (x53 + x54 - x3 * x9 * x11 * ir0.powi(3i32))));
+        + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
     dq[31usize] = 0.0;
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
     dq[34usize] = x27;
-    dq[35usize] = u8 * rf * x4 * x7 * x10 * x11 * ir0.powi(3i32)
-        + u3 * rf * x4 * x7 * x39
-        + u5 * (x2 * (x14 + x4 * x21) + rf * x3 * x4 * x7 * x39)
+    let pr30 = x39 * pr3;
+    let pr16 = rf * x6;
+    let pr11 = x8 * x11.powi(2i32);
+    dq[35usize] = pr4 * pr14 * ir0.powi(3i32) + u3 * pr30
+        + u5 * (x2 * (x14 + x4 * x21) + x3 * pr30)
         - u4
-            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x17 - rf * x6 * x11 * ir0 - x50)
-                + x3 * (rr - x16 + x22 - rf * x6 * x39))
+            * (rf * pr4 * ir0.powi(3i32) + x2 * (x17 - x11 * pr16 * ir0 - x50)
+                + x3 * (rr - x16 + x22 - x39 * pr16))
         - u7
             * (d3 * x11
                 + rf
-                    * (x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
-                        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32)));
-    dq[36usize] = -(u7 * x4
-        * (d3 * x3 * x7
-            + rf
-                * (x13
-                    + x2 * x7
-                        * (x5 * x11 * ir0.powi(3i32) - x58
-                            - x8 * x11.powi(2i32) * ir0.powi(3i32))
-                    - x3 * x6 * x11 * ir0))
-        - u3 * (x16 - x26 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x42))
-        + u5 * x3 * (x22 - x4 * x56)
+                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3i32) - x8 * x10 * ir0
+                        - x10 * pr11 * ir0.powi(3i32)));
+    let pr21 = x5 * x11;
+    let pr13 = u5 * x3;
+    dq[36usize] = -((x3 * pr10
+        + rf
+            * (x13 + (pr21 * ir0.powi(3i32) - x58 - pr11 * ir0.powi(3i32)) * pr1
+                - x11 * pr7 * ir0)) * pr6
+        - u3 * (x16 - x26 - (pr21 * ir0 - x42 * pr8) * pr0) + (x22 - x4 * x56) * pr13
         - u4
-            * (rf * x2 * x3 * x4 * x6 * x7 * x42
+            * (x2 * x42 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + rf * x7 * (x29 + x2 * x5 * x7 * x42))
-                        - rf * x4 * x7 * x11 * ir0.powi(3i32)))
-        + u8 * rf * x7 * (x5 * ir0 - x2 * x4.powi(2i32) * x7 * x11 * ir0.powi(3i32)));
+                    * (x14 + x4 * (d1 + x18 + (x29 + x42 * pr22) * pr0)
+                        - x11 * pr3 * ir0.powi(3i32)))
+        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
     dq[37usize] = 0.0;
-    dq[38usize] = x4
-        * (u8 * rf * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32)) - u5 * x3 * x48)
-        + u4
-            * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x48
-                - x3 * (x18 + rf * (x53 + x54)))
+    dq[38usize] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3i32)) * pr9 - x48 * pr13)
+        + u4 * (rf * pr2 * ir0.powi(3i32) - x48 * pr18 - x3 * (x18 + rf * (x53 + x54)))
         - u7
             * (d3 * x8
                 - rf
-                    * (x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
-                        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32))) - u3 * x4 * x48;
+                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3i32) - x8 * x9 * ir0
+                        - x9 * pr11 * ir0.powi(3i32))) - u3 * x4 * x48;
     dq[39usize] = 0.0;
 }
-/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2478 operations.
+/// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2038 operations.
 #[inline(never)]
 pub fn acceleration_constraint_jacobian(
     q: &[f64; NQ],
@@ -4078,24 +4362,35 @@ pub fn acceleration_constraint_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let x8 = x2 * x7 + x3 * x5 * x6;
-    let x9 = x3 * x7 - x2 * x5 * x6;
-    let x10 = x2 * x6 - x3 * x5 * x7;
-    let x11 = x3 * x6 + x2 * x5 * x7;
+    let pr7 = x2 * x7;
+    let pr8 = x3 * x6;
+    let x8 = pr7 + x5 * pr8;
+    let pr17 = x3 * x7;
+    let pr21 = x2 * x6;
+    let x9 = pr17 - x5 * pr21;
+    let x10 = pr21 - x5 * pr17;
+    let pr67 = x5 * pr7;
+    let x11 = pr8 + pr67;
     let x12 = -(x11.powi(2i32) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = ir0;
     let x14 = d1 * x4;
-    let x15 = d2 * x5;
+    let pr59 = d2 * x5;
+    let x15 = pr59;
     let x16 = x14 + x15;
     let x17 = d3 * x9;
     let x18 = d1 * x5;
     let x19 = d2 * x4;
-    let x20 = d3 * x7;
-    let x21 = d3 * x6;
-    let x22 = rf * x6 * x11 * ir0;
-    let x23 = rf * x7 * x11 * ir0;
+    let pr61 = d3 * x7;
+    let x20 = pr61;
+    let pr60 = d3 * x6;
+    let x21 = pr60;
+    let pr68 = x6 * x11;
+    let x22 = rf * pr68 * ir0;
+    let pr6 = rf * x7;
+    let pr87 = x11 * pr6;
+    let x23 = pr87 * ir0;
     let x24 = u1 * x0;
     let x25 = u2 * x1;
     let x26 = u2 * x0;
@@ -4103,72 +4398,98 @@ pub fn acceleration_constraint_jacobian(
     let x28 = x26 - x27;
     let x29 = d1 + x21 + x23;
     let x30 = x5 * x29;
-    let x31 = d2 * x3 * x5;
+    let x31 = x3 * pr59;
     let x32 = d3 * x10;
     let x33 = u5 * d2;
-    let x34 = u5 * d2 * x5;
-    let x35 = u7 * d3 * x6;
-    let x36 = u7 * d3 * x7;
+    let pr2 = u5 * x5;
+    let x34 = d2 * pr2;
+    let pr12 = u7 * x6;
+    let x35 = d3 * pr12;
+    let pr25 = u7 * d3;
+    let x36 = x7 * pr25;
     let x37 = d1 + x21;
     let x38 = x5 * x37;
-    let x39 = u3 * x3;
-    let x40 = u4 * x5;
-    let x41 = u4 * x3 * x4 * x7;
-    let x42 = u5 * x5 * x6;
-    let x43 = u7 * x4 * x7;
-    let x44 = u7 * x4 * x6;
-    let x45 = u5 * x5 * x7;
-    let x46 = u4 * x2 * x4 * x7;
+    let pr34 = u3 * x3;
+    let x39 = pr34;
+    let pr52 = u4 * x5;
+    let x40 = pr52;
+    let pr0 = x4 * x7;
+    let pr11 = u4 * x3;
+    let x41 = pr0 * pr11;
+    let x42 = x6 * pr2;
+    let x43 = u7 * pr0;
+    let pr65 = x4 * pr12;
+    let x44 = pr65;
+    let pr69 = x7 * pr2;
+    let x45 = pr69;
+    let pr4 = u4 * x2;
+    let x46 = pr0 * pr4;
     let x47 = -(u3 * x1);
-    let x48 = u3 * x0;
-    let x49 = -(u3 * x0);
+    let pr51 = u3 * x0;
+    let x48 = pr51;
+    let x49 = -pr51;
     let x50 = x24 + x25;
-    let x51 = u5 * x4 * x29;
+    let pr16 = u5 * x4;
+    let x51 = x29 * pr16;
     let x52 = rr + x18 - x19;
-    let x53 = u7 * x5;
+    let pr36 = u7 * x5;
+    let x53 = pr36;
     let x54 = u4 + x53;
-    let x55 = u5 * x4 * x6;
+    let x55 = x6 * pr16;
     let x56 = x55 - x7 * x54;
     let x57 = u7 + x40;
-    let x58 = x3 * x56 + x2 * x6 * x57;
+    let x58 = x3 * x56 + x57 * pr21;
     let x59 = x2 * x52;
     let x60 = u4 + 2.0 * x53;
-    let x61 = x3 * x6 * x57 - x2 * x56;
-    let x62 = u5 * x4 * x7;
+    let x61 = x57 * pr8 - x2 * x56;
+    let pr35 = u5 * pr0;
+    let x62 = pr35;
     let x63 = x6 * x54 + x62;
-    let x64 = x2 * x63 - x3 * x7 * x57;
+    let x64 = x2 * x63 - x57 * pr17;
     let x65 = x11 * ir0;
     let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
     let x67 = x3 * ir0;
-    let x68 = x6 * x11 * ir0;
+    let x68 = pr68 * ir0;
     let x69 = x67 - x68;
-    let x70 = x8 * x11 * ir0;
+    let pr70 = x8 * x11;
+    let x70 = pr70 * ir0;
     let x71 = 2.0 * x55 - x7 * x60;
     let x72 = 2.0 * u7 + x40;
-    let x73 = u5.powi(2i32) * x2 * x5 * x6 + u4 * (x3 * x71 + x2 * x6 * x72)
-        + u7 * (2.0 * (u5 * x2 * x4 * x7) - u7 * x9);
+    let pr20 = u5.powi(2i32) * x5;
+    let pr9 = u5 * x2;
+    let pr100 = pr0 * pr9;
+    let x73 = pr20 * pr21 + u4 * (x3 * x71 + x72 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
     let x74 = 2.0 * x62 + x6 * x60;
-    let x75 = u5.powi(2i32) * x2 * x5 * x7 + u4 * (x3 * x74 + x2 * x7 * x72)
-        - u7 * (2.0 * (u5 * x2 * x4 * x6) - u7 * x11);
+    let pr39 = x4 * x6;
+    let pr56 = u7 * x11;
+    let x75 = pr7 * pr20 + u4 * (x3 * x74 + x72 * pr7)
+        - u7 * (2.0 * (pr9 * pr39) - pr56);
     let x76 = 2.0 * x14 + 2.0 * x15;
     let x77 = x3 * x63;
-    let x78 = x2 * x7 * x57;
+    let x78 = x57 * pr7;
     let x79 = x77 + x78;
     let x80 = u5 * x29;
     let x81 = x64 * ir0;
-    let x82 = x11.powi(2i32) * x64 * ir0.powi(3i32);
+    let pr5 = x11.powi(2i32) * x64;
+    let x82 = pr5 * ir0.powi(3i32);
     let x83 = x81 + x82;
-    let x84 = u7 * x6 * x11 * ir0;
+    let x84 = x11 * pr12 * ir0;
     let x85 = rf * (x84 + x7 * x83);
     let x86 = x36 - x85;
-    let x87 = u4 * x2 * ir0;
-    let x88 = x3 * x11 * x64 * ir0.powi(3i32);
-    let x89 = u7 * x7 * x11 * ir0;
+    let x87 = pr4 * ir0;
+    let pr14 = x11 * x64;
+    let x88 = x3 * pr14 * ir0.powi(3i32);
+    let pr27 = u7 * x7;
+    let x89 = x11 * pr27 * ir0;
     let x90 = x6 * x83;
-    let x91 = x10 * x64 * ir0;
-    let x92 = x10 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x93 = x11 * x79 * ir0;
-    let x94 = x10 * x11 * x64 * ir0.powi(3i32);
+    let pr45 = x10 * x64;
+    let x91 = pr45 * ir0;
+    let pr76 = x10 * pr5;
+    let x92 = pr76 * ir0.powi(3i32);
+    let pr82 = x11 * x79;
+    let x93 = pr82 * ir0;
+    let pr3 = x10 * x11;
+    let x94 = x64 * pr3 * ir0.powi(3i32);
     let x95 = x79 * ir0;
     let x96 = u4 * (rr - x19 + x30);
     let x97 = u4 * (x20 - x22);
@@ -4176,240 +4497,263 @@ pub fn acceleration_constraint_jacobian(
     let x99 = u3 * x11 * ir0 + u8 * ir0;
     let x100 = u5 * ir0;
     let x101 = x11 * x58 * ir0;
-    let x102 = x8 * x64 * ir0;
-    let x103 = x8 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x104 = u5 * x5 * x29;
-    let x105 = u5 * x4 * x86;
+    let pr42 = x8 * x64;
+    let x102 = pr42 * ir0;
+    let x103 = x8 * pr5 * ir0.powi(3i32);
+    let x104 = x29 * pr2;
+    let x105 = x86 * pr16;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = u4 * x3 * x52;
+    let x107 = x52 * pr11;
     let x108 = x42 + x43;
-    let x109 = u4 * x2 * x4 * x6 - x3 * x108;
+    let x109 = pr4 * pr39 - x3 * x108;
     let x110 = x44 - x45;
     let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
     let x112 = u7 * x8;
     let x113 = x10.powi(2i32) * ir0;
-    let x114 = x10.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32);
+    let pr78 = x10.powi(2i32) * x11.powi(2i32);
+    let x114 = pr78 * ir0.powi(3i32);
     let x115 = x106 - x113 - x114;
     let x116 = x10 * ir0;
-    let x117 = x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr10 = x10 * x11.powi(2i32);
+    let x117 = pr10 * ir0.powi(3i32);
     let x118 = x116 + x117;
     let x119 = x41 - x2 * x110;
     let x120 = x3 * x37;
     let x121 = x11.powi(2i32) * ir0.powi(3i32);
     let x122 = x13 + x121;
-    let x123 = x9 * x10 * ir0;
-    let x124 = x9 * x10 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr22 = x9 * x10;
+    let x123 = pr22 * ir0;
+    let pr73 = x9 * pr10;
+    let x124 = pr73 * ir0.powi(3i32);
     let x125 = x70 + x123 + x124;
     let x126 = x9 * ir0;
-    let x127 = x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let pr18 = x9 * x11.powi(2i32);
+    let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
     let x129 = x68 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
-    let x132 = rf * x5 * x7 * x118;
+    let pr32 = x118 * pr6;
+    let x132 = x5 * pr32;
     let x133 = x31
         + x4
             * (x120
-                - rf * x7
-                    * (x2
-                        * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
-                            - 3.0 * (x10 * x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x66));
-    let x134 = x4 * (d1 + x21 + rf * x7 * (x65 + x2 * x5 * x7 * x122));
+                - (x2
+                    * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                        - 3.0 * (pr10 * ir0.powi(5i32))
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x66)
+                    * pr6);
+    let x134 = x4 * (d1 + x21 + (x65 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - x8 * x11 * ir0.powi(3i32)
-                - x9 * x10 * ir0.powi(3i32)
-                - 3.0 * (x9 * x10 * x11.powi(2i32) * ir0.powi(5i32))
+            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+                - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x9 * x10 * x11.powi(4i32) * ir0.powi(5i32)));
+                + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
     let x137 = x6 * x128;
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x67 - x2 * x10 * x11 * ir0.powi(3i32);
-    let x142 = d2 + rf * x2 * x4 * x7.powi(2i32) * x122;
+    let x141 = x67 - x2 * pr3 * ir0.powi(3i32);
+    let pr28 = rf * x4;
+    let pr30 = x7.powi(2i32) * x122;
+    let x142 = d2 + x2 * pr28 * pr30;
     let x143 = x20
         + rf
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
-                    - 3.0 * (x9 * x11.powi(2i32) * ir0.powi(5i32))
+                    - 3.0 * (pr18 * ir0.powi(5i32))
                     + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
-    let x144 = x6 * x118 - x2 * ir0 - x3 * x10 * x11 * ir0.powi(3i32);
-    let x145 = x9 * x11 * ir0 + x5 * x10 * x11 * ir0.powi(3i32) - x8 * x10 * ir0
-        - x8 * x10 * x11.powi(2i32) * ir0.powi(3i32);
-    let x146 = x6 * x122 - x3 * x11 * ir0.powi(3i32);
+    let pr41 = x6 * x118;
+    let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+    let pr1 = x9 * x11;
+    let x145 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
+        - x8 * pr10 * ir0.powi(3i32);
+    let pr62 = x3 * x11;
+    let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
     let x147 = x5 * x69;
     let x148 = x8 * ir0;
-    let x149 = x5 * x11 * ir0.powi(3i32) - x148 - x8 * x11.powi(2i32) * ir0.powi(3i32);
-    let x150 = x3 * x6 * x11 * ir0;
-    let x151 = x3 * x9 * x11 * ir0.powi(3i32);
+    let pr66 = x5 * x11;
+    let pr31 = x8 * x11.powi(2i32);
+    let x149 = pr66 * ir0.powi(3i32) - x148 - pr31 * ir0.powi(3i32);
+    let x150 = x11 * pr8 * ir0;
+    let x151 = x3 * pr1 * ir0.powi(3i32);
     let x152 = x137 + x138 - x151;
-    let x153 = x10 * x11 * ir0 + x5 * x9 * x11 * ir0.powi(3i32) - x8 * x9 * ir0
-        - x8 * x9 * x11.powi(2i32) * ir0.powi(3i32);
+    let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
+        - x8 * pr18 * ir0.powi(3i32);
     let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x155 = x148 + x9 * x10 * x11 * ir0.powi(3i32);
-    let x156 = u4 * d2 * x2;
+    let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
+    let x156 = d2 * pr4;
     let x157 = 2.0 * u4 + 2.0 * x53;
     let x158 = 2.0 * x42 + 2.0 * x43;
     let x159 = 2.0 * x44 - 2.0 * x45;
-    let x160 = x2 * (x4 * x7 * x111 + 2.0 * (u5 * u7 * x5 * x6)) + u4 * x3 * x159;
-    let x161 = u4 * x2 * x16;
+    let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
+    let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
     let x163 = x0 * u2d - x1 * u1d - u3 * x50;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
+    let pr15 = x11.powi(3i32) * x64;
+    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
         - x11.powi(2i32) * x79 * ir0.powi(3i32);
-    let x166 = x7 * x165 + u7 * x6 * x118;
-    let x167 = x10 * x64 * ir0.powi(3i32);
-    let x168 = x10 * x11.powi(2i32) * x64 * ir0.powi(5i32);
-    let x169 = x11 * x79 * ir0.powi(3i32);
+    let x166 = x7 * x165 + x118 * pr12;
+    let x167 = pr45 * ir0.powi(3i32);
+    let x168 = pr76 * ir0.powi(5i32);
+    let x169 = pr82 * ir0.powi(3i32);
     let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
     let x171 = x6 * x165;
-    let x172 = u4 * x10 * x11 * ir0.powi(3i32);
-    let x173 = x11 * x64 * ir0.powi(3i32);
+    let x172 = u4 * pr3 * ir0.powi(3i32);
+    let x173 = pr14 * ir0.powi(3i32);
     let x174 = x172 + x173;
-    let x175 = u7 * x7 * x118;
+    let x175 = x118 * pr27;
     let x176 = x3 * x110;
     let x177 = x46 + x176;
-    let x178 = 3.0 * x173 + 3.0 * (x11.powi(3i32) * x64 * ir0.powi(5i32));
-    let x179 = u7 * x6 * x122 + x7 * x178;
+    let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
+    let x179 = x122 * pr12 + x7 * x178;
     let x180 = x119 * ir0;
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
-    let x182 = x2 * x4 * x179 - x180 - x181;
+    let pr37 = x2 * x4;
+    let x182 = x179 * pr37 - x180 - x181;
     let x183 = x64 * ir0.powi(3i32);
-    let x184 = x11.powi(2i32) * x64 * ir0.powi(5i32);
+    let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
-    let x187 = u7 * x7 * x122;
+    let x187 = x122 * pr27;
     let x188 = u3 * x165;
     let x189 = x167 + 3.0 * x168 - x169;
     let x190 = u8 * x189;
-    let x191 = x10 * x11 * u8d * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * x11 * x64 * ir0.powi(3i32) + u3 * x83;
-    let x193 = x180 + x181 + u5 * x11 * ir0;
-    let x194 = x11 * x119 * ir0.powi(3i32);
+    let x191 = u8d * pr3 * ir0.powi(3i32);
+    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x83;
+    let pr53 = u5 * x11;
+    let x193 = x180 + x181 + pr53 * ir0;
+    let pr47 = x11 * x119;
+    let x194 = pr47 * ir0.powi(3i32);
     let x195 = x100 + x194;
-    let x196 = x9 * x11 * x64 * ir0.powi(3i32);
+    let x196 = x64 * pr1 * ir0.powi(3i32);
     let x197 = x61 * ir0;
-    let x198 = x9 * x11.powi(3i32) * x64 * ir0.powi(5i32);
+    let x198 = x9 * pr15 * ir0.powi(5i32);
     let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
-    let x200 = u7 * x11 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
+    let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
     let x201 = x81 + x82 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let x204 = x9 * x64 * ir0.powi(3i32);
-    let x205 = x9 * x11.powi(2i32) * x64 * ir0.powi(5i32);
-    let x206 = x204 + 3.0 * x205 + x11 * x61 * ir0.powi(3i32);
+    let pr71 = x9 * x64;
+    let x204 = pr71 * ir0.powi(3i32);
+    let pr72 = x9 * pr5;
+    let x205 = pr72 * ir0.powi(5i32);
+    let pr79 = x11 * x61;
+    let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
-    let x209 = x8 * x11 * x64 * ir0.powi(3i32);
+    let x209 = x8 * pr14 * ir0.powi(3i32);
     let x210 = x58 * ir0;
     let x211 = u3 * x118;
-    let x212 = u8 * x10 * x11 * ir0.powi(3i32);
+    let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
-    let x214 = x9 * x64 * ir0;
-    let x215 = x9 * x11.powi(2i32) * x64 * ir0.powi(3i32);
-    let x216 = u5 * rf * x4 * x7 * x118;
+    let x214 = pr71 * ir0;
+    let x215 = pr72 * ir0.powi(3i32);
+    let pr13 = rf * pr0;
+    let pr33 = x118 * pr13;
+    let x216 = u5 * pr33;
     let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
-    let x218 = u5 * x3 * x29;
+    let pr19 = u5 * x3;
+    let x218 = x29 * pr19;
     let x219 = u3 * x129;
-    let x220 = u8 * (x6 * ir0 - x7 * x9 * x11 * ir0.powi(3i32));
-    let x221 = u4 * x140 + u5 * x4 * x130;
+    let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
+    let x221 = u4 * x140 + x130 * pr16;
     let x222 = 2.0 * x55 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
     let x224 = 2.0 * x62 + x6 * x157;
-    let x225 = x3 * x224 + x2 * x7 * x223;
+    let x225 = x3 * x224 + x223 * pr7;
     let x226 = 2.0 * x41 - x2 * x159;
-    let x227 = x3 * x6 * x223 - x2 * x222;
-    let x228 = rf * (x84 + x7 * (x81 + x82 + u5 * x2 * x4 * x7 * x122));
+    let x227 = x223 * pr8 - x2 * x222;
+    let x228 = rf * (x84 + x7 * (x81 + x82 + x122 * pr100));
     let x229 = x81 + x82 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
+    let pr94 = x64.powi(2i32) * pr3;
+    let pr91 = x64 * x79;
+    let pr23 = x11.powi(3i32) * x64.powi(2i32);
+    let pr77 = x10 * pr23;
+    let pr97 = x79 * pr5;
+    let pr48 = x11.powi(5i32) * x64.powi(2i32);
+    let pr24 = x11.powi(4i32) * x64;
+    let pr46 = x10 * x75;
+    let pr95 = x75 * pr10;
     dq[3usize] = rf
         * (x66
-            * (u5.powi(2i32) * x3 * x5 * x7 - u4 * (x2 * x74 - x3 * x7 * x72)
-                - u7 * (2.0 * (u5 * x3 * x4 * x6) + u7 * x10))
-            + 9.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(5i32))
-            - 2.0 * (x64 * x79 * ir0.powi(3i32))
-            + 15.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-            - 6.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(5i32))
-            - 12.0 * (x10 * x11 * x64.powi(2i32) * ir0.powi(3i32))
-            - 27.0 * (x10 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-            + 10.0 * (x11.powi(2i32) * x64 * x79 * ir0.powi(3i32))
-            - 15.0 * (x10 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x11.powi(4i32) * x64 * x79 * ir0.powi(5i32))
-            + 4.0 * (x64 * x79 * ir0) - x10 * x75 * ir0.powi(3i32)
-            - 3.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(5i32))
-            + 5.0 * (x10 * x11.powi(2i32) * x75 * ir0.powi(3i32))
-            + 3.0 * (x10 * x11.powi(4i32) * x75 * ir0.powi(5i32))
-            + 2.0 * (x10 * x75 * ir0))
+            * (pr17 * pr20 - u4 * (x2 * x74 - x72 * pr17)
+                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
+            - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
+            - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
+            - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
+            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x79 * pr24 * ir0.powi(5i32))
+            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
+            + 5.0 * (pr95 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (u5.powi(2i32) * x3 * x5 * x6 + u4 * (x3 * x6 * x72 - x2 * x71)
-                + u7 * (2.0 * (u5 * x3 * x4 * x7) + x112)) + u5d * x133 + u7d * x136
+            * (pr8 * pr20 + u4 * (x72 * pr8 - x2 * x71)
+                + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
             * (x17 - x59
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
-                        + x10.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x10.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32)) + x131
+                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
+                        + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - u5 * x2 * x76);
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x76 * pr9);
+    let pr80 = x11 * x64.powi(2i32);
+    let pr88 = x11.powi(2i32) * x75;
+    let pr38 = x2 * pr0;
+    let pr92 = x64 * x119;
+    let pr98 = x119 * pr5;
+    let pr83 = x11 * x160;
+    let pr40 = x4.powi(2i32) * pr7;
+    let pr99 = x143 * pr37;
     dq[4usize] = rf
-        * (x2 * x4 * x7
-            * (9.0 * (x11 * x64.powi(2i32) * ir0.powi(5i32))
-                + 15.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-                - 12.0 * (x11 * x64.powi(2i32) * ir0.powi(3i32))
-                - 27.0 * (x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-                - 15.0 * (x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-                - x75 * ir0.powi(3i32) - 3.0 * (x11.powi(2i32) * x75 * ir0.powi(5i32))
-                + 5.0 * (x11.powi(2i32) * x75 * ir0.powi(3i32))
-                + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0))
-            - 2.0 * (x64 * x119 * ir0.powi(3i32))
-            - 6.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(5i32))
-            + 10.0 * (x11.powi(2i32) * x64 * x119 * ir0.powi(3i32))
-            + 6.0 * (x11.powi(4i32) * x64 * x119 * ir0.powi(5i32))
-            + 4.0 * (x64 * x119 * ir0) - x11 * x160 * ir0.powi(3i32)
-            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (x11 * x160 * ir0))
-        + u4 * (x161 - u5 * x3 * x162) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (u5 * u7 * x5 * x7) - x4 * x6 * x111) + u4 * x3 * x158)
-        + u4d * x133
+        * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
+            - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x75 * ir0.powi(3i32)
+            - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0)) * pr38
+            - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
+            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
+            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
+            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
+        + u4 * (x161 - x162 * pr19) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x111 * pr39) + x158 * pr11) + u4d * x133
         - x2 * u5d
             * (x19 - x38
-                + rf * x7
-                    * (x2 * x4.powi(2i32) * x7
-                        * (2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
-                            - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                            + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) + x5 * x66))
-        + x2 * x4 * u7d * x143;
+                + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                    - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x66) * pr6)
+        + u7d * pr99;
     dq[5usize] = 0.0;
+    let pr93 = x64.powi(2i32) * pr1;
+    let pr89 = x61 * x64;
+    let pr74 = x9 * pr23;
+    let pr90 = x61 * pr5;
+    let pr81 = x11 * x73;
+    let pr44 = x9 * x75;
+    let pr96 = x75 * pr18;
+    let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
-        * (9.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(5i32))
-            + 2.0 * (x61 * x64 * ir0.powi(3i32))
-            + 15.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(7i32))
-            + 6.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(5i32))
-            - 12.0 * (x9 * x11 * x64.powi(2i32) * ir0.powi(3i32))
-            - 27.0 * (x9 * x11.powi(3i32) * x64.powi(2i32) * ir0.powi(5i32))
-            - 10.0 * (x11.powi(2i32) * x61 * x64 * ir0.powi(3i32))
-            - 15.0 * (x9 * x11.powi(5i32) * x64.powi(2i32) * ir0.powi(7i32))
-            - 6.0 * (x11.powi(4i32) * x61 * x64 * ir0.powi(5i32))
-            - 4.0 * (x61 * x64 * ir0) + x11 * x73 * ir0.powi(3i32)
-            - x9 * x75 * ir0.powi(3i32)
-            - 3.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(5i32))
-            - x11.powi(3i32) * x73 * ir0.powi(3i32)
-            + 5.0 * (x9 * x11.powi(2i32) * x75 * ir0.powi(3i32))
-            + 3.0 * (x9 * x11.powi(4i32) * x75 * ir0.powi(5i32))
-            - 2.0 * (x11 * x73 * ir0) + 2.0 * (x9 * x75 * ir0)) + d3 * x75 - u4d * x136
-        - x2 * x4 * u5d * x143
+        * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
+            + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
+            - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
+            - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
+            - 6.0 * (x61 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            + 5.0 * (pr96 * ir0.powi(3i32))
+            + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
+            + 2.0 * (pr44 * ir0)) + d3 * x75 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
                     * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(5i32))
-                        - 5.0 * (x9.powi(2i32) * x11.powi(2i32) * ir0.powi(3i32))
+                        + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0))));
     dq[7usize] = 0.0;
@@ -4432,22 +4776,24 @@ pub fn acceleration_constraint_jacobian(
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
     dq[26usize] = x163;
+    let pr57 = rf * x166;
     dq[27usize] = rf
-        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - u5 * x5 * x144)
+        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
             + u3
-                * (3.0 * (x10.powi(2i32) * x11 * x64 * ir0.powi(3i32))
-                    - 2.0 * (x11 * x64 * ir0) - 2.0 * (x10 * x79 * ir0)
-                    - x11.powi(3i32) * x64 * ir0.powi(3i32)
-                    + 3.0 * (x10.powi(2i32) * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                    - 2.0 * (x10 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
+                * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
+                    - 2.0 * (x10 * x79 * ir0) - pr15 * ir0.powi(3i32)
+                    + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
+                    - 2.0 * (x79 * pr10 * ir0.powi(3i32)))
             - u8
                 * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
-                    - 3.0 * (x10.powi(2i32) * x11.powi(2i32) * x64 * ir0.powi(5i32))
-                    + 2.0 * (x10 * x11 * x79 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - u5 * x2 * x16)
-        - u5.powi(2i32) * rf * x4 * x7 * x118 - u5 * rf * x5 * x166
-        - u5d * (x132 + rf * x141) + u3d * (x17 - x59 - rf * x115)
-        + rf * x4 * u7d * x144;
+                    - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
+                    + 2.0 * (x79 * pr3 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - x16 * pr9)
+        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
+        + u3d * (x17 - x59 - rf * x115) + u7d * x144 * pr28;
+    let pr50 = pr9 * pr30;
+    let pr102 = pr28 * pr50;
+    let pr54 = u5 * x182;
     dq[28usize] = x105
         + rf
             * (x4
@@ -4455,165 +4801,146 @@ pub fn acceleration_constraint_jacobian(
                     * (x2
                         * (u7
                             * (x4
-                                * (x186 - u4 * x2 * x11 * ir0.powi(3i32) - x3 * x185 - x187)
-                                - u5 * x5 * x146) + x188
-                            + u5 * (x2 * x185 - u4 * x3 * x11 * ir0.powi(3i32)) + x190
+                                * (x186 - x11 * pr4 * ir0.powi(3i32) - x3 * x185 - x187)
+                                - x146 * pr2) + x188
+                            + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
                             + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + u7 * x5 * (x87 + x88 + x89 - x90)
-                - u5 * x2 * x11 * x119 * ir0.powi(3i32)
-                - u8 * (x10 * x11 * x119 * ir0.powi(3i32) + x177 * ir0)
+                + (x87 + x88 + x89 - x90) * pr36 - pr9 * pr47 * ir0.powi(3i32)
+                - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
                 - u3
-                    * (x10 * x119 * ir0 + x10 * x11.powi(2i32) * x119 * ir0.powi(3i32)
+                    * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
                         + x11 * x177 * ir0))
-        + u5
-            * (x4 * (x36 - u5 * rf * x2 * x4 * x7.powi(2i32) * x122 - d2 * (u5 + x39))
-                + x5 * (x80 + u3 * d1 * x3))
-        + x5 * (u7.powi(2i32) * d3 * x6 - u5 * rf * x7 * x182)
+        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x80 + d1 * pr34))
+        + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
-            * (x4 * (d1 + x21 + x23 - rf * x2.powi(2i32) * x7 * x11 * ir0.powi(3i32))
-                + x5 * x142)
-        - u3d * (x31 + x4 * (rf * x7 * (x3 * x11 * ir0 - x2 * x118) + x120))
-        + u7d * (d3 * x5 * x7 + rf * (x2 * x4.powi(2i32) * x7 * x146 + x147))
-        - u3 * (d3 * x109 + x161);
+            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
+        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x118) * pr6 + x120))
+        + u7d * (x5 * pr61 + rf * (x146 * pr40 + x147)) - u3 * (d3 * x109 + x161);
     dq[29usize] = 0.0;
+    let pr64 = x4 * x130;
+    let pr58 = rf * pr1;
+    let pr29 = x5 * x130;
+    let pr63 = x4 * u7d;
     dq[30usize] = rf
         * (u7
-            * (x4 * (x3 * x206 + u4 * x2 * x9 * x11 * ir0.powi(3i32) - x207 - x208)
-                + u5 * x5 * x152)
-            + u5 * (u4 * x3 * x9 * x11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x9 * x10 * x64 * ir0.powi(3i32)
-                    + 3.0 * (x9 * x10 * x11.powi(2i32) * x64 * ir0.powi(5i32))
-                    + x10 * x11 * x61 * ir0.powi(3i32) + x210
-                    - x9 * x11 * x79 * ir0.powi(3i32))
+                * (x209 + x64 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x61 * pr3 * ir0.powi(3i32)
+                    + x210 - x79 * pr1 * ir0.powi(3i32))
             - u3
-                * (x101 + x102 + x103 + 3.0 * (x9 * x10 * x11 * x64 * ir0.powi(3i32))
-                    + x10 * x61 * ir0
-                    + 3.0 * (x9 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                    + x10 * x11.powi(2i32) * x61 * ir0.powi(3i32) - x9 * x79 * ir0
-                    - x9 * x11.powi(2i32) * x79 * ir0.powi(3i32)))
-        + d3 * (u7 * x108 + u3 * x79) + u5.powi(2i32) * x4 * x130 + u5 * x5 * x203
-        - u5d * (rf * x2 * x9 * x11 * ir0.powi(3i32) - x5 * x130)
-        - u3d * (x32 + rf * x125) - x4 * u7d * (x21 + rf * x152);
+                * (x101 + x102 + x103 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
+                    + x10 * x61 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x61 * pr10 * ir0.powi(3i32) - x9 * x79 * ir0
+                    - x79 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x79)
+        + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
+        - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
     dq[31usize] = 0.0;
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
     dq[34usize] = x164;
+    let pr43 = x8 * pr15;
+    let pr26 = u4 * rf;
     dq[35usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * x10 * x11 * ir0.powi(3i32)) + x10 * x58 * ir0
-                + x10 * x11.powi(2i32) * x58 * ir0.powi(3i32) - x11 * x61 * ir0
-                + 3.0 * (x8 * x10 * x11 * x64 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0
-                - x215 + 3.0 * (x8 * x10 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                - x8 * x11.powi(2i32) * x79 * ir0.powi(3i32) - x5 * x189)
-            + x7 * (x4 * (x188 + x190 + x191) - u5 * x5 * x213) - u4 * x189)
-        - u7 * d3 * x64 + rf * x4 * x7 * u3d * x118
-        + u5d * (x2 * (x15 + x4 * x29) + rf * x3 * x4 * x7 * x118)
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x58 * ir0
+                + x58 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0 - x215
+                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x79 * pr31 * ir0.powi(3i32)
+                - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
+        - x64 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
-            * (rf * x10 * x11 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
-                + x3 * (rr - x19 + x30 - rf * x6 * x118)) - u7d * (d3 * x11 + rf * x145)
+            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
+                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
         - x3
-            * (u4 * (x51 + x5 * x98) - u4 * rf * (x171 - x175)
-                + u5.powi(2i32) * rf * x5 * x7 * x118 - u5 * rf * x4 * x166
-                + u4 * (x34 + x51 - x97 + u4 * rf * x5 * x7 * x118))
+            * (u4 * (x51 + x5 * x98) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x34 + x51 - x97 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (u5 * d2 * x4 - x104)
-                - u4 * rf * (x5 * x166 + u5 * x4 * x7 * x118)
-                + u4 * (x96 - u4 * rf * x6 * x118 - x216));
+            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (d2 * pr16 - x104)
+                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x96 - pr26 * pr41 - x216));
+    let pr49 = x122 * pr13;
+    let pr101 = pr4 * pr49;
     dq[36usize] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (u5 * x5 * x217
+                        * (x217 * pr2
                             - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
                         + u4 * x185
                         - u7
                             * (3.0 * x209 + x210
-                                - x4 * (u5 * x11 * ir0.powi(3i32) - x6 * x217) - x5 * x185
+                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
                                 + x11.powi(2i32) * x58 * ir0.powi(3i32)
-                                + 3.0 * (x8 * x11.powi(3i32) * x64 * ir0.powi(5i32))))
-                    + u3 * x193 + u8 * x195) + x5 * x192)
+                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
+                + x5 * x192)
             + u7
-                * (x4 * (x173 - x3 * x6 * x83) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x8 * x11.powi(2i32) * x119 * ir0.powi(3i32)
-                    - x5 * (x100 - x6 * x99 + x194)) - u4 * x11 * x119 * ir0.powi(3i32))
-        + u5
-            * (x4 * (u3 * x37 - x156 + x218)
-                + x5
-                    * (d2 * (u3 + u5 * x3)
-                        + u5 * rf * x2 * x3 * x4 * x7.powi(2i32) * x122))
-        + u4
-            * (x2
-                * (x104 - u4 * rf * x2 * x4 * x6 * x7 * x122
-                    - u5 * rf * x2 * x4.powi(2i32) * x7.powi(2i32) * x122)
-                + u4 * x3 * x135) + u7 * d3 * (x46 + x176 - u3 * x5 * x7)
-        + u4 * x2
-            * (u7 * d3 * x4 * x7 - u5 * (x19 - x38)
-                + rf
-                    * (x7
-                        * (x5 * x193
-                            - x4 * (x81 + x82 + x2 * (x5 * x179 + u5 * x4 * x7 * x122)))
-                        - u7 * x4 * x6 * x11 * ir0))
-        + x4 * u7d * (d3 * x3 * x7 + rf * (x13 + x2 * x7 * x149 - x150))
-        - u3d * (x19 - x38 - rf * x7 * (x5 * x11 * ir0 - x2 * x4.powi(2i32) * x7 * x122))
+                * (x4 * (x173 - x83 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x100 - x6 * x99 + x194))
+            - u4 * pr47 * ir0.powi(3i32))
+        + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x104 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
+        + (x46 + x176 - u3 * x5 * x7) * pr25
+        + (pr0 * pr25 - u5 * (x19 - x38)
+            + rf
+                * (x7 * (x5 * x193 - x4 * (x81 + x82 + x2 * (x5 * x179 + x122 * pr35)))
+                    - x11 * pr65 * ir0)) * pr4
+        + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
+        - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
         + x3 * u5d * (x30 - x4 * x142)
-        - u4d
-            * (rf * x2 * x3 * x4 * x6 * x7 * x122
-                + x2 * (x15 + x134 - rf * x4 * x7 * x11 * ir0.powi(3i32)))
+        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (u5 * x5 * x86
-                + u4 * rf * (x2 * x4 * x7 * (x186 - x187) - x6 * (x180 + x181))
-                + u5 * rf * x4 * x7 * x182));
+            * (x86 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+                + pr13 * pr54));
     dq[37usize] = 0.0;
     dq[38usize] = rf
         * (u7
             * (x91 + x92 - x93
                 + x4
-                    * (u5 * x9 * x11 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * x9 * x11 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x58 * ir0 - x9 * x11.powi(2i32) * x58 * ir0.powi(3i32)
-                - 3.0 * (x8 * x9 * x11 * x64 * ir0.powi(3i32)) - x8 * x61 * ir0
-                - 3.0 * (x8 * x9 * x11.powi(3i32) * x64 * ir0.powi(5i32))
-                - x8 * x11.powi(2i32) * x61 * ir0.powi(3i32))
+                    * (u5 * pr1 * ir0.powi(3i32)
+                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
+                + x5 * x206 - x9 * x58 * ir0 - x58 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x61 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x61 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
-                        * (x9 * x11 * u8d * ir0.powi(3i32) + u8 * x206
+                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x206
                             + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
-            - u5 * x5 * (x219 + x220))
+            - (x219 + x220) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * x5 * x130
-                + u5.powi(2i32) * x5 * x130 - x4 * (u5 * x203 + u5d * x130))
-        + u4d * (rf * x9 * x11 * ir0.powi(3i32) - x2 * x5 * x130 - x3 * x140)
-        - u7d * (d3 * x8 - rf * x153) - x4 * u3d * x130
+            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * pr29 + x130 * pr20
+                - x4 * (u5 * x203 + u5d * x130))
+        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
+        - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x62 + u7 * x5 * x6) + rf * (x5 * x202 - u5 * x4 * x129))
+            * (u4 * (d3 * (x62 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
                 + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
     dq[39usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
-    du[3usize] = u5 * x3 * x76 + u4 * x2 * (2.0 * rr + 2.0 * x18 - 2.0 * x19)
-        + d3 * (x3 * x222 + x2 * x6 * x223)
+    let pr84 = x11 * x225;
+    du[3usize] = x76 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+        + d3 * (x3 * x222 + x223 * pr21)
         - rf
             * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
-                + 6.0 * (x10 * x11.powi(4i32) * x64 * ir0.powi(5i32))
-                + x11 * x225 * ir0.powi(3i32) - x11.powi(3i32) * x225 * ir0.powi(3i32)
-                - 2.0 * (x11 * x225 * ir0));
+                + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
+                - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
+    let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * (x2 * x4 * x7
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
-                + 6.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)))
-            + x11 * x226 * ir0.powi(3i32) - x11.powi(3i32) * x226 * ir0.powi(3i32)
-            - 2.0 * (x11 * x226 * ir0)) - d3 * (2.0 * (u4 * x3 * x4 * x6) + x2 * x158)
-        - u5 * x2 * x162 - u4 * x3 * x76);
+        * ((4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+            + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
+            - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x76 * pr11);
     du[5usize] = 0.0;
+    let pr86 = x11 * x227;
     du[6usize] = -(rf
         * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
-            - 6.0 * (x9 * x11.powi(4i32) * x64 * ir0.powi(5i32))
-            + x11 * x227 * ir0.powi(3i32) - x11.powi(3i32) * x227 * ir0.powi(3i32)
-            - 2.0 * (x11 * x227 * ir0)) - d3 * (x2 * x224 - x3 * x7 * x223));
+            - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
+            - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
+        - d3 * (x2 * x224 - x223 * pr17));
     du[7usize] = 0.0;
     du[8usize] = x47;
     du[9usize] = x48;
@@ -4633,47 +4960,42 @@ pub fn acceleration_constraint_jacobian(
     du[23usize] = 0.0;
     du[24usize] = x47;
     du[25usize] = x48;
-    du[26usize] = x26 - x27 - u4 * x2 * x52 - u5 * x3 * x16 - d3 * x58
-        + rf * (x91 + x92 - x93);
+    du[26usize] = x26 - x27 - x52 * pr4 - x16 * pr19 - d3 * x58 + rf * (x91 + x92 - x93);
+    let pr55 = u7 * x4;
     du[27usize] = u3 * (x17 - x59)
-        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - u7 * x4 * x144)
-        - u5 * rf * x5 * x7 * x118;
-    du[28usize] = -(x4 * (2.0 * x80 + u3 * x3 * x37)
+        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
+    du[28usize] = -(x4 * (2.0 * x80 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
-            * (x2 * x11 * x64 * ir0.powi(3i32) - u4 * x3 * ir0
-                - x4 * x7
-                    * (x3 * x99
-                        - x2
-                            * (x211 + x212 + u5 * x2 * x11 * ir0.powi(3i32)
-                                + u7 * x4 * x146)) + u7 * x5 * x69));
+            * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
+                - (x3 * x99
+                    - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
+                    * pr0 + x69 * pr36));
     du[29usize] = 0.0;
     du[30usize] = -(rf
         * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
-            + u8 * x155 - u5 * (x147 - x2 * x9 * x11 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x44 - x45) - u5 * x5 * x130);
+            + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x44 - x45) - x130 * pr2);
     du[31usize] = rf * (x94 - x95);
     du[32usize] = x49;
     du[33usize] = x47;
     du[34usize] = -(x24 + x25 + x104 - x4 * x98);
-    du[35usize] = -(u7 * d3 * x11
+    du[35usize] = -(x11 * pr25
         - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
         + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
-        + rf * (x172 + x173 - x4 * x7 * x213 + u7 * x145));
+        + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
     du[36usize] = -(x4
         * (rf
-            * (x2 * x7 * (u7 * x149 + u4 * x11 * ir0.powi(3i32) - x4 * x7 * x217)
-                + u7 * (x13 - x150)) - u3 * d2 - u4 * x2 * x29
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - u4 * x2 * x135
-        - u4 * rf * x2 * x3 * x4 * x6 * x7 * x122
-        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * rf * x7 * ir0));
+            * ((u7 * x149 + u4 * x11 * ir0.powi(3i32) - x217 * pr0) * pr7
+                + u7 * (x13 - x150)) - u3 * d2 - x29 * pr4
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x135 * pr4 - pr8 * pr101
+        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
     du[37usize] = 0.0;
     du[38usize] = -(rf
-        * (x5 * x11 * x64 * ir0.powi(3i32) - x101 - x102 - x103
-            + x4 * (x100 - x219 - x220) - u4 * x9 * x11 * ir0.powi(3i32) - u7 * x153)
-        + d3 * (x77 + x78 + x112 + u3 * x4 * x7) + x3 * x221 + u4 * x2 * x5 * x130);
-    du[39usize] = rf
-        * (x4 * (u7 * x6 * ir0 + x7 * x11 * x64 * ir0.powi(3i32)) - u5 * x5 * x7 * ir0);
+        * (x5 * pr14 * ir0.powi(3i32) - x101 - x102 - x103 + x4 * (x100 - x219 - x220)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x77 + x78 + x112 + u3 * pr0)
+        + x3 * x221 + pr4 * pr29);
+    du[39usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
 }
 /// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 487 operations.
 #[inline(never)]

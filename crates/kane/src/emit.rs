@@ -10,10 +10,11 @@ use crate::arena::{self, Expr, Node};
 use crate::description::{ModelDescription, Output as NamedOutput, Variable};
 use crate::elimination::Elimination;
 use crate::kanes_method::{EquationSet, ExprMatrix};
-use crate::lower::{children, lower_for_code, reachable_in, shared_divisors, Divisor, Term};
+use crate::lower::{children, lower_for_code, reachable_in, Lowering, Term};
 use crate::Symbol;
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::{format_ident, quote};
+use std::cell::RefCell;
 use std::collections::HashMap;
 
 /// One input array of a generated function.
@@ -94,9 +95,10 @@ const RESERVED: [&str; 19] = [
     "self", "_",
 ];
 
-/// `x12`, `r3`, `i0` and `ir1` are the emitter's temporaries, shared roots and reciprocals.
+/// `x12`, `r3`, `i0`, `ir1` and `pr4` are the emitter's temporaries, shared roots, reciprocals and
+/// partial products.
 fn is_temporary(name: &str) -> bool {
-    ["x", "r", "i", "ir"].iter().any(|prefix| {
+    ["x", "r", "i", "ir", "pr"].iter().any(|prefix| {
         name.strip_prefix(prefix)
             .is_some_and(|digits| !digits.is_empty() && digits.chars().all(|c| c.is_ascii_digit()))
     })
@@ -185,9 +187,9 @@ fn emit_function(f: &Function, table: &SymbolTable) -> (TokenStream, usize) {
         // Bases of shared square roots and reciprocals are bound so their root and reciprocal can
         // follow them.
         let (mut root_bases, mut inv_bases, mut inv_root_bases) = (Vec::new(), Vec::new(), Vec::new());
-        let divisors = shared_divisors(a, &order);
-        for &e in &order {
-            let t = lower_for_code(a, e, &divisors);
+        let plan = Lowering::of(a, &order);
+        let partials = (0..plan.products.partials.len()).map(|k| plan.partial(a, k));
+        for t in order.iter().map(|&e| lower_for_code(a, e, &plan)).chain(partials) {
             t.roots(&mut root_bases);
             t.inverses(&mut inv_bases, &mut inv_root_bases);
         }
@@ -198,7 +200,14 @@ fn emit_function(f: &Function, table: &SymbolTable) -> (TokenStream, usize) {
         for &b in root_bases.iter().chain(&inv_bases) {
             *uses.entry(b).or_insert(0) += 2;
         }
-        let mut shared = Shared { divisors, ..Shared::default() };
+        let mut shared = Shared {
+            plan,
+            roots: HashMap::new(),
+            inverses: HashMap::new(),
+            inverse_roots: HashMap::new(),
+            partials: RefCell::new(HashMap::new()),
+            pending: RefCell::new(TokenStream::new()),
+        };
         let bind_root =
             |e: Expr, code: &TokenStream, body: &mut TokenStream, ops: &mut usize, shared: &mut Shared| {
                 if root_bases.binary_search(&e).is_ok() {
@@ -247,6 +256,7 @@ fn emit_function(f: &Function, table: &SymbolTable) -> (TokenStream, usize) {
                 if let Some(&value) = lets.get(s) {
                     let code = expr_tokens(a, value, &bound, &shared, &mut ops, 0);
                     let name = &table.names[s];
+                    body.extend(shared.pending.take());
                     body.extend(quote!(let #name = #code;));
                     bound.insert(e, quote!(#name));
                     bind_root(e, &quote!(#name), &mut body, &mut ops, &mut shared);
@@ -256,12 +266,13 @@ fn emit_function(f: &Function, table: &SymbolTable) -> (TokenStream, usize) {
             if matches!(a.node(e), Node::Num(_)) {
                 continue;
             }
-            let term = lower_for_code(a, e, &shared.divisors);
             if uses.get(&e).copied().unwrap_or(0) > 1 {
+                let term = lower_for_code(a, e, &shared.plan);
                 ops += term.ops();
                 let code = term_tokens(a, &term, &bound, &shared, &mut ops, 0);
                 let name = format_ident!("x{}", temp);
                 temp += 1;
+                body.extend(shared.pending.take());
                 body.extend(quote!(let #name = #code;));
                 bound.insert(e, quote!(#name));
                 bind_root(e, &quote!(#name), &mut body, &mut ops, &mut shared);
@@ -271,6 +282,7 @@ fn emit_function(f: &Function, table: &SymbolTable) -> (TokenStream, usize) {
             let arr = format_ident!("{}", out.name);
             for (i, &e) in values.iter().enumerate() {
                 let code = expr_tokens(a, e, &bound, &shared, &mut ops, 0);
+                body.extend(shared.pending.take());
                 body.extend(quote!(#arr[#i] = #code;));
             }
         }
@@ -283,14 +295,16 @@ const PRODUCT: u8 = 2;
 const UNARY: u8 = 3;
 const POSTFIX: u8 = 4;
 
-/// The names bound to shared square roots and reciprocals, by base node.
-#[derive(Default)]
+/// The function's lowering plan and the names bound to its shared square roots, reciprocals (by base
+/// node) and partial products (bound where first used: `pending` holds their `let`s until the
+/// statement that uses them is written).
 struct Shared {
-    /// The divisors that get a shared reciprocal.
-    divisors: std::collections::HashSet<Divisor>,
+    plan: Lowering,
     roots: HashMap<Expr, TokenStream>,
     inverses: HashMap<Expr, TokenStream>,
     inverse_roots: HashMap<Expr, TokenStream>,
+    partials: RefCell<HashMap<usize, TokenStream>>,
+    pending: RefCell<TokenStream>,
 }
 
 /// Tokens for a node reference: its binding if it has one, else its inlined lowering.
@@ -305,7 +319,7 @@ fn expr_tokens(
     if let Some(t) = bound.get(&e) {
         return t.clone();
     }
-    let term = lower_for_code(a, e, &shared.divisors);
+    let term = lower_for_code(a, e, &shared.plan);
     *ops += term.ops();
     term_tokens(a, &term, bound, shared, ops, parent)
 }
@@ -333,6 +347,18 @@ fn term_tokens(
         Term::Root(e) => shared.roots.get(e).cloned().expect(bound_after_base),
         Term::Inv(e) => shared.inverses.get(e).cloned().expect(bound_after_base),
         Term::InvRoot(e) => shared.inverse_roots.get(e).cloned().expect(bound_after_base),
+        Term::Partial(k) => {
+            if let Some(name) = shared.partials.borrow().get(k) {
+                return name.clone();
+            }
+            let term = shared.plan.partial(a, *k);
+            *ops += term.ops();
+            let code = term_tokens(a, &term, bound, shared, ops, 0);
+            let name = format_ident!("pr{}", k);
+            shared.pending.borrow_mut().extend(quote!(let #name = #code;));
+            shared.partials.borrow_mut().insert(*k, quote!(#name));
+            quote!(#name)
+        }
         Term::Lit(n) => {
             let lit = float_lit(n.to_f64());
             if parent >= POSTFIX {

@@ -53,6 +53,7 @@ mod lower;
 mod num;
 mod ops;
 mod print;
+mod products;
 mod subs;
 mod symbols;
 

@@ -37,6 +37,9 @@ pub enum Term {
     Inv(Expr),
     /// `1 / sqrt(x)` of a node, computed once from its shared square root (code only).
     InvRoot(Expr),
+    /// A partial product shared by several products, computed once (code only: see
+    /// [`crate::products`]).
+    Partial(usize),
     /// Real power.
     Powf(Box<Term>, Box<Term>),
     /// Elementary function.
@@ -52,7 +55,13 @@ impl Term {
         self.visit(&mut |t| {
             if !matches!(
                 t,
-                Term::Ref(_) | Term::Lit(_) | Term::Sym(_) | Term::Root(_) | Term::Inv(_) | Term::InvRoot(_)
+                Term::Ref(_)
+                    | Term::Lit(_)
+                    | Term::Sym(_)
+                    | Term::Root(_)
+                    | Term::Inv(_)
+                    | Term::InvRoot(_)
+                    | Term::Partial(_)
             ) {
                 n += 1;
             }
@@ -64,7 +73,13 @@ impl Term {
     fn visit(&self, f: &mut impl FnMut(&Term)) {
         f(self);
         match self {
-            Term::Ref(_) | Term::Root(_) | Term::Inv(_) | Term::InvRoot(_) | Term::Lit(_) | Term::Sym(_) => {}
+            Term::Ref(_)
+            | Term::Root(_)
+            | Term::Inv(_)
+            | Term::InvRoot(_)
+            | Term::Partial(_)
+            | Term::Lit(_)
+            | Term::Sym(_) => {}
             Term::Neg(a) | Term::Powi(a, _) | Term::Sqrt(a) | Term::Call(_, a) => a.visit(f),
             Term::Add(a, b)
             | Term::Sub(a, b)
@@ -179,30 +194,59 @@ pub(crate) fn lower_in(a: &Arena, e: Expr) -> Term {
         Node::Sym(s) => Term::Sym(*s),
         Node::Add(c, terms) => sum_term(*c, terms, false),
         Node::Mul(c, factors) => {
-            let mut num: Vec<Term> = Vec::new();
-            if !c.abs().is_one() {
-                num.push(Term::Lit(c.abs()));
-            }
-            let mut den: Vec<Term> = Vec::new();
-            for &(b, x) in factors.iter() {
-                if x.is_negative() {
-                    den.push(power(a, b, x));
-                } else {
-                    num.push(power(a, b, x));
-                }
-            }
-            let mut t = product(num).unwrap_or(Term::Lit(Num::ONE));
-            if let Some(d) = product(den) {
-                t = Term::Div(bx(t), bx(d));
-            }
-            if c.is_negative() {
-                t = Term::Neg(bx(t));
-            }
-            t
+            let num = factors.iter().filter(|f| !f.1.is_negative()).map(|&(b, x)| power(a, b, x)).collect();
+            product_term(a, *c, num, factors)
         }
         Node::Pow(b, x) => Term::Powf(bx(Term::Ref(*b)), bx(Term::Ref(*x))),
         Node::Call(f, x) => Term::Call(*f, bx(Term::Ref(*x))),
         Node::Atan2(y, x) => Term::Atan2(bx(Term::Ref(*y)), bx(Term::Ref(*x))),
+    }
+}
+
+/// `c * num / den` with `den` the negative powers of `factors`, the sign as an explicit negation.
+fn product_term(a: &Arena, c: Num, num: Vec<Term>, factors: &[(Expr, Num)]) -> Term {
+    let mut items = Vec::with_capacity(num.len() + 1);
+    if !c.abs().is_one() {
+        items.push(Term::Lit(c.abs()));
+    }
+    items.extend(num);
+    let den: Vec<Term> = factors.iter().filter(|f| f.1.is_negative()).map(|&(b, x)| power(a, b, x)).collect();
+    let mut t = product(items).unwrap_or(Term::Lit(Num::ONE));
+    if let Some(d) = product(den) {
+        t = Term::Div(bx(t), bx(d));
+    }
+    if c.is_negative() {
+        t = Term::Neg(bx(t));
+    }
+    t
+}
+
+/// How one function's nodes are lowered for code: the divisors with a shared reciprocal and the
+/// shared partial products.
+pub(crate) struct Lowering {
+    pub(crate) divisors: HashSet<Divisor>,
+    pub(crate) products: crate::products::ProductPlan,
+}
+
+impl Lowering {
+    /// The plan for `nodes` (every node a function evaluates).
+    pub(crate) fn of(a: &Arena, nodes: &[Expr]) -> Lowering {
+        Lowering { divisors: shared_divisors(a, nodes), products: crate::products::plan(a, nodes) }
+    }
+
+    /// The term of shared partial product `k`.
+    pub(crate) fn partial(&self, a: &Arena, k: usize) -> Term {
+        let (f, g) = self.products.partials[k];
+        Term::Mul(bx(factor_term(a, f)), bx(factor_term(a, g)))
+    }
+}
+
+fn factor_term(a: &Arena, f: crate::products::Factor) -> Term {
+    match f {
+        crate::products::Factor::Power(b, twice) => {
+            power(a, b, Num::rational(twice as i64, 2).expect("a nonzero denominator"))
+        }
+        crate::products::Factor::Partial(k) => Term::Partial(k),
     }
 }
 
@@ -249,10 +293,16 @@ fn divisors(d: &Term, out: &mut Vec<Divisor>) {
 /// root, or their integer powers) is `shared` is a multiplication by the shared reciprocals
 /// (`1 / x`, `1 / sqrt(x)`, computed once per function), since many products divide by the same
 /// contact-geometry root.
-pub(crate) fn lower_for_code(a: &Arena, e: Expr, shared: &HashSet<Divisor>) -> Term {
-    match lower_in(a, e) {
-        Term::Neg(x) => Term::Neg(bx(invert_division(a, *x, shared))),
-        t => invert_division(a, t, shared),
+pub(crate) fn lower_for_code(a: &Arena, e: Expr, plan: &Lowering) -> Term {
+    let t = match (plan.products.factors.get(&e), a.node(e)) {
+        (Some(fs), Node::Mul(c, factors)) => {
+            product_term(a, *c, fs.iter().map(|&f| factor_term(a, f)).collect(), factors)
+        }
+        _ => lower_in(a, e),
+    };
+    match t {
+        Term::Neg(x) => Term::Neg(bx(invert_division(a, *x, &plan.divisors))),
+        t => invert_division(a, t, &plan.divisors),
     }
 }
 
@@ -312,9 +362,9 @@ pub fn count_ops(roots: &[Expr]) -> usize {
         let (mut shared_roots, mut inverses, mut inverse_roots) = (Vec::new(), Vec::new(), Vec::new());
         let mut ops = 0;
         let nodes = reachable_in(a, roots);
-        let shared = shared_divisors(a, &nodes);
-        for e in nodes {
-            let t = lower_for_code(a, e, &shared);
+        let plan = Lowering::of(a, &nodes);
+        let partials = (0..plan.products.partials.len()).map(|k| plan.partial(a, k));
+        for t in nodes.iter().map(|&e| lower_for_code(a, e, &plan)).chain(partials) {
             ops += t.ops();
             t.roots(&mut shared_roots);
             t.inverses(&mut inverses, &mut inverse_roots);

@@ -34,6 +34,7 @@ fn write_term(a: &Arena, t: &Term, parent: u8, right: bool, out: &mut String) {
         Term::Root(e) => (POWER, format!("{}^(1/2)", sub(a, &Term::Ref(*e), POWER, false))),
         Term::Inv(e) => (POWER, format!("{}^(-1)", sub(a, &Term::Ref(*e), POWER, false))),
         Term::InvRoot(e) => (POWER, format!("{}^(-1/2)", sub(a, &Term::Ref(*e), POWER, false))),
+        Term::Partial(k) => (POWER + 1, format!("partial{k}")),
         Term::Powf(x, y) => (POWER, format!("{}^({})", sub(a, x, POWER, false), sub(a, y, 0, false))),
         Term::Call(f, x) => (POWER + 1, format!("{}({})", f.name(), sub(a, x, 0, false))),
         Term::Atan2(y, x) => (POWER + 1, format!("atan2({}, {})", sub(a, y, 0, false), sub(a, x, 0, false))),

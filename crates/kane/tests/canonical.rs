@@ -521,3 +521,9 @@ fn a_reusable_substitution() {
         assert_eq!(s.apply(z()).to_string(), "z");
     });
 }
+
+#[test]
+fn operation_counts_share_partial_products() {
+    // a*b*c and a*b*d multiply a*b once: 3 operations, not 4.
+    check_ops(|| vec![x() * y() * z(), x() * y() * Expr::constant("w")], 3);
+}
