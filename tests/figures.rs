@@ -1,17 +1,26 @@
-//! `bicycle figures`: every drawable figure of the chapter, with its data, the same bytes every run.
+//! `bicycle figures`: every drawable figure of the chapter, with its data, the same bytes every run,
+//! drawn as the chapter shows it.
 
-use bicycle::figures::{figures, write_figures, NOT_DRAWN};
+use bicycle::commands::FiguresRequest;
+use bicycle::figures::{figures, write_figures, write_figures_with, Figure, FIGURES, NOT_DRAWN};
+use bicycle::plot::ImageFormat;
+use bicycle::progress::Silent;
+
+fn figure(number: &str) -> Figure {
+    FIGURES.iter().find(|f| f.number == number).expect("a drawable figure").draw().unwrap()
+}
 
 #[test]
 fn figures_are_written_with_their_data_and_an_index() {
     let dir = std::env::temp_dir().join(format!("bicycle-figures-{}", std::process::id()));
     let written = write_figures(&dir).unwrap();
-    let names: Vec<&str> = figures().unwrap().iter().map(|f| f.name).collect();
+    let all = figures().unwrap();
+    let names: Vec<&str> = all.iter().map(|f| f.name()).collect();
     // 4.1, 4.2, 4.4-4.16 and 4.18-4.21: every figure but the diagrams (4.3, 4.17) and 4.22's data.
     let numbers: Vec<&str> = names.iter().map(|n| &n[4..8]).collect();
     let expected = [
-        "4-01", "4-02", "4-04", "4-05", "4-06", "4-07", "4-08", "4-09", "4-10", "4-11", "4-12", "4-13", "4-14",
-        "4-15", "4-16", "4-18", "4-19", "4-20", "4-21",
+        "4-01", "4-02", "4-04", "4-05", "4-06", "4-07", "4-08", "4-09", "4-10", "4-11", "4-12", "4-13",
+        "4-14", "4-15", "4-16", "4-18", "4-19", "4-20", "4-21",
     ];
     assert_eq!(numbers, expected);
     for name in &names {
@@ -20,8 +29,9 @@ fn figures_are_written_with_their_data_and_an_index() {
             assert!(written.contains(&path.display().to_string()), "{} written", path.display());
             let text = std::fs::read_to_string(&path).unwrap();
             assert!(text.len() > 200, "{} has content", path.display());
+            let lower = text.to_lowercase();
             assert!(
-                !text.contains("NaN") && !text.contains("inf"),
+                !lower.contains("nan") && !lower.contains("inf"),
                 "{} has only finite numbers",
                 path.display()
             );
@@ -31,10 +41,100 @@ fn figures_are_written_with_their_data_and_an_index() {
     for (figure, _) in NOT_DRAWN {
         assert!(index.contains(figure), "the index says figure {figure} is not drawn");
     }
+    // Each entry: caption, model, parameters and the command that draws it alone.
+    for f in &FIGURES {
+        let line = index.lines().find(|l| l.contains(f.name)).expect("an entry per figure");
+        for part in [f.caption.split_once(": ").unwrap().1, f.model, f.params] {
+            assert!(line.contains(part), "entry of {} has `{part}`: {line}", f.number);
+        }
+        assert!(line.contains(&format!("--only {}`", f.number)), "{line}");
+    }
     // Deterministic: a second run writes the same bytes.
     let first: Vec<String> = written.iter().map(|p| std::fs::read_to_string(p).unwrap()).collect();
     write_figures(&dir).unwrap();
     let second: Vec<String> = written.iter().map(|p| std::fs::read_to_string(p).unwrap()).collect();
     assert!(first == second, "figures differ between runs");
+    // PNG: the same bytes every run, and beside the SVG.
+    let png = FiguresRequest {
+        out: dir.clone(),
+        format: ImageFormat::Png,
+        only: vec!["4.14".into()],
+        ..Default::default()
+    };
+    let files = write_figures_with(&png, &Silent).unwrap();
+    let image = std::fs::read(&files[0]).unwrap();
+    assert!(files[0].ends_with("fig-4-14-gyrobike-simulation.png") && image.starts_with(b"\x89PNG"));
+    write_figures_with(&png, &Silent).unwrap();
+    assert!(std::fs::read(&files[0]).unwrap() == image, "PNG differs between runs");
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_gyrobike_eigenvalue_axis_is_the_chapters_and_the_stable_band_is_shaded() {
+    for number in ["4.10", "4.11", "4.12", "4.13"] {
+        let f = figure(number);
+        assert_eq!(f.chart.panels[0].y.range, Some((-10.0, 10.0)), "figure {number}");
+    }
+    // The bands of flywheel rates where the bicycle is stable (Moore 2012: about 1000 to 3500 rpm
+    // without a rider, 3500 to 7000 rpm with the child).
+    for (number, lo, hi) in [("4.11", 500.0, 4500.0), ("4.13", 2500.0, 8000.0)] {
+        let f = figure(number);
+        let bands = &f.chart.panels[0].bands;
+        assert_eq!(bands.len(), 1, "figure {number}: {bands:?}");
+        assert!(bands[0].from > lo && bands[0].to < hi, "figure {number}: {bands:?}");
+        assert!(f.chart.panels[0].band_label.starts_with("stable "), "{}", f.chart.panels[0].band_label);
+    }
+}
+
+#[test]
+fn figure_4_2_is_a_bode_plot_from_1_to_20_rad_per_s() {
+    let f = figure("4.2");
+    assert_eq!(f.chart.panels.len(), 2, "magnitude and phase");
+    assert!(f.chart.panels.iter().all(|p| p.x.log && p.x.label == "frequency [rad/s]"));
+    let w: Vec<f64> = f.chart.panels[0].series[0].points.iter().map(|p| p.0).collect();
+    assert_eq!((w[0], *w.last().unwrap()), (1.0, 20.0));
+    let svg = f.chart.to_svg();
+    for tick in [">1<", ">2<", ">5<", ">10<", ">20<"] {
+        assert!(svg.contains(tick), "the log axis is labelled in rad/s: {tick}");
+    }
+    // Phases matched at 1 rad/s: roll torque in (-180, 180], lateral force within 180 of it.
+    let phase = &f.chart.panels[1].series;
+    for (torque, force) in [(&phase[0], &phase[2]), (&phase[1], &phase[3])] {
+        let (a, b) = (torque.points[0].1, force.points[0].1);
+        assert!(a > -180.0 && a <= 180.0 && (a - b).abs() <= 180.0, "{} {a} {b}", torque.label);
+    }
+}
+
+#[test]
+fn figure_4_14_is_the_childs_gyrobike_run() {
+    let f = figure("4.14");
+    assert_eq!(f.chart.panels.len(), 2);
+    let labels = |p: usize| f.chart.panels[p].series.iter().map(|s| s.label.clone()).collect::<Vec<_>>();
+    assert_eq!(labels(0), ["roll rate u4", "steer rate u7"]);
+    assert_eq!(labels(1), ["forward speed v (left)", "flywheel rate u9 (right)"]);
+    let speed = &f.chart.panels[1].series[0].points;
+    let rpm = &f.chart.panels[1].series[1].points;
+    assert_eq!(speed.last().unwrap().0, 5.0, "5 s");
+    assert!((speed[0].1 - 0.5).abs() < 1e-12 && (rpm[0].1 + 5000.0).abs() < 1e-9);
+    // The chapter: the steer decays into the fall, the forward speed rises slightly and the
+    // flywheel's rate relative to the front wheel falls (it is measured against the front wheel).
+    assert!(speed.last().unwrap().1 > speed[0].1);
+    assert!(rpm.last().unwrap().1.abs() < rpm[0].1.abs());
+    let roll_rate = &f.chart.panels[0].series[0].points;
+    assert!(roll_rate.last().unwrap().1.abs() < 0.1 * roll_rate[0].1, "the kick decays");
+}
+
+#[test]
+fn plots_and_tables_name_the_modes_the_same_way() {
+    let f = figure("4.5");
+    let legend: Vec<&str> =
+        f.chart.panels[0].series.iter().map(|s| s.label.as_str()).filter(|l| !l.is_empty()).collect();
+    let header = &f.data.header;
+    for name in ["weave", "capsize", "castor"] {
+        assert!(legend.iter().any(|l| l.starts_with(name)), "legend {legend:?} names {name}");
+        assert!(header.iter().any(|h| h.ends_with(name)), "table {header:?} names {name}");
+    }
+    // The leaning rider's extra mode is named by its coordinate.
+    let f = figure("4.15");
+    assert!(f.data.header.iter().any(|h| h.contains("(q9)")), "{:?}", f.data.header);
 }

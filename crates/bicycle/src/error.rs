@@ -96,7 +96,7 @@ pub enum BicycleError {
         name: &'static str,
     },
     /// An analysis failed at one value of a sweep.
-    #[error("at {variable} = {value}: {source}")]
+    #[error("at {variable} = {}: {source}", crate::report::number(*value))]
     AtSweepValue {
         /// The swept variable.
         variable: String,
@@ -120,5 +120,51 @@ pub enum BicycleError {
         input: String,
         /// What is wrong with it.
         reason: String,
+    },
+    /// A chart could not be drawn as an image.
+    #[error("cannot draw the image: {reason}")]
+    Render {
+        /// What went wrong.
+        reason: String,
+    },
+    /// A plot file whose extension names no image format we write.
+    #[error("cannot plot to `{path}`: give a file name ending in .svg or .png")]
+    PlotFormat {
+        /// The file.
+        path: String,
+    },
+    /// A report holds a number that is not finite: it is an error, never printed.
+    #[error("{command}: {quantity} is not finite")]
+    NotFiniteResult {
+        /// The command that made the report.
+        command: &'static str,
+        /// Which number, and where.
+        quantity: String,
+    },
+    /// A file exists that the command did not write and will not replace.
+    #[error("will not write `{path}`: {reason}")]
+    Refused {
+        /// The file or directory.
+        path: String,
+        /// Why, and what to do instead.
+        reason: String,
+    },
+    /// An option that this command does not take.
+    #[error("{command} does not take {option}: {why}")]
+    Unsupported {
+        /// The command.
+        command: &'static str,
+        /// The option.
+        option: &'static str,
+        /// Why, and what to give instead.
+        why: &'static str,
+    },
+    /// A figure could not be drawn.
+    #[error("figure {number}: {source}")]
+    Figure {
+        /// The chapter's figure number.
+        number: &'static str,
+        /// What went wrong.
+        source: Box<BicycleError>,
     },
 }

@@ -2,6 +2,7 @@
 //! sets and conversions, and the named analyses of the chapter.
 #![warn(missing_docs)]
 
+pub mod commands;
 pub mod error;
 pub mod evaluate;
 pub mod figures;
@@ -10,6 +11,8 @@ pub mod models;
 pub mod modes;
 pub mod params;
 pub mod plot;
+pub mod progress;
+pub mod report;
 pub mod response;
 pub mod rider;
 pub mod simulate;

@@ -2,6 +2,7 @@
 
 use crate::error::BicycleError;
 use crate::linear::linearize_reduced;
+use crate::progress::{Progress, Silent};
 use crate::system::System;
 use kane_runtime::{eigensystem, eigenvalues, mode_order, Complex, DVector, LinearSystem, Phase};
 
@@ -20,6 +21,8 @@ pub struct Sweep {
     /// `eigenvectors[step][mode]` in the same order, unit length with the phase of [`Vectors`];
     /// empty unless asked for.
     pub eigenvectors: Vec<Vec<DVector<Complex<f64>>>>,
+    /// The name of each tracked mode (see [`mode_names`]), the same in plots and tables.
+    pub names: Vec<String>,
 }
 
 /// Whether a sweep computes eigenvectors, and how their phase is fixed.
@@ -44,45 +47,56 @@ pub fn state_index(system: &System, v: f64, state: &str) -> Result<usize, Bicycl
     })
 }
 
-/// Linearise at every step with `at`, analyse, and track the modes.
+/// Linearise at every step with `at`, analyse, track and name the modes; `progress` hears of
+/// each step.
 fn sweep(
+    system: &System,
     variable: &str,
     values: &[f64],
     vectors: Vectors,
+    progress: &dyn Progress,
     at: impl Fn(f64) -> Result<LinearSystem, BicycleError>,
 ) -> Result<Sweep, BicycleError> {
     let mut states = Vec::new();
     let (mut raw_values, mut raw_vectors) = (Vec::with_capacity(values.len()), Vec::new());
-    for &x in values {
-        let lin = at(x).map_err(|e| BicycleError::AtSweepValue {
+    let phase = match vectors {
+        Vectors::Phase(Some(k)) => Phase::Component(k),
+        _ => Phase::Largest,
+    };
+    for (step, &x) in values.iter().enumerate() {
+        progress.update("eigenvalues", step as u64, values.len() as u64);
+        let here = |e: BicycleError| BicycleError::AtSweepValue {
             variable: variable.to_string(),
             value: x,
             source: Box::new(e),
-        })?;
-        match vectors {
-            Vectors::None => raw_values.push(eigenvalues(&lin.a)?),
-            Vectors::Phase(k) => {
-                let e = eigensystem(&lin.a, k.map_or(Phase::Largest, Phase::Component))?;
-                raw_values.push(e.values);
-                raw_vectors.push(e.vectors);
-            }
-        }
+        };
+        let lin = at(x).map_err(here)?;
+        // The eigenvectors name the modes, so they are computed even when not reported.
+        let e = eigensystem(&lin.a, phase).map_err(|e| here(e.into()))?;
+        raw_values.push(e.values);
+        raw_vectors.push(e.vectors);
         states = lin.states;
     }
+    progress.update("eigenvalues", values.len() as u64, values.len() as u64);
     let order = mode_order(&raw_values)?;
     let pick =
         |step: usize, o: &[usize]| -> Vec<Complex<f64>> { o.iter().map(|&j| raw_values[step][j]).collect() };
-    let eigenvalues = order.iter().enumerate().map(|(s, o)| pick(s, o)).collect();
-    let eigenvectors = if raw_vectors.is_empty() {
-        Vec::new()
-    } else {
-        order
-            .iter()
-            .enumerate()
-            .map(|(s, o)| o.iter().map(|&j| raw_vectors[s][j].clone()).collect())
-            .collect()
-    };
-    Ok(Sweep { variable: variable.to_string(), values: values.to_vec(), states, eigenvalues, eigenvectors })
+    let eigenvalues: Vec<Vec<Complex<f64>>> = order.iter().enumerate().map(|(s, o)| pick(s, o)).collect();
+    let eigenvectors: Vec<Vec<DVector<Complex<f64>>>> = order
+        .iter()
+        .enumerate()
+        .map(|(s, o)| o.iter().map(|&j| raw_vectors[s][j].clone()).collect())
+        .collect();
+    let names = mode_names(system, &states, &eigenvalues, &eigenvectors);
+    let eigenvectors = if vectors == Vectors::None { Vec::new() } else { eigenvectors };
+    Ok(Sweep {
+        variable: variable.to_string(),
+        values: values.to_vec(),
+        states,
+        eigenvalues,
+        eigenvectors,
+        names,
+    })
 }
 
 /// `count` evenly spaced values from `start` to `stop` inclusive (`START:STOP:COUNT`).
@@ -122,7 +136,17 @@ pub fn eigenvalues_at(system: &System, v: f64) -> Result<Vec<Complex<f64>>, Bicy
 
 /// Eigenvalues (and eigenvectors, if asked) over a sweep of speeds.
 pub fn speed_sweep(system: &System, speeds: &[f64], vectors: Vectors) -> Result<Sweep, BicycleError> {
-    sweep("speed", speeds, vectors, |v| linearize_reduced(system, v))
+    speed_sweep_with(system, speeds, vectors, &Silent)
+}
+
+/// [`speed_sweep`], telling `progress` of each step.
+pub fn speed_sweep_with(
+    system: &System,
+    speeds: &[f64],
+    vectors: Vectors,
+    progress: &dyn Progress,
+) -> Result<Sweep, BicycleError> {
+    sweep(system, "speed", speeds, vectors, progress, |v| linearize_reduced(system, v))
 }
 
 /// Eigenvalues at speed `v` over a sweep of one parameter or nominal speed (for example the flywheel
@@ -134,14 +158,26 @@ pub fn parameter_sweep(
     values: &[f64],
     vectors: Vectors,
 ) -> Result<Sweep, BicycleError> {
+    parameter_sweep_with(system, v, name, values, vectors, &Silent)
+}
+
+/// [`parameter_sweep`], telling `progress` of each step.
+pub fn parameter_sweep_with(
+    system: &System,
+    v: f64,
+    name: &str,
+    values: &[f64],
+    vectors: Vectors,
+    progress: &dyn Progress,
+) -> Result<Sweep, BicycleError> {
     match system.info().parameter(name) {
-        Some(i) => sweep(name, values, vectors, |x| {
+        Some(i) => sweep(system, name, values, vectors, progress, |x| {
             let mut s = system.clone();
             s.p[i] = x;
             s.set.set(name, x);
             linearize_reduced(&s, v)
         }),
-        None => sweep(name, values, vectors, |x| {
+        None => sweep(system, name, values, vectors, progress, |x| {
             let mut nominal: Vec<(String, f64)> =
                 system.nominal.iter().filter(|(n, _)| n != name).cloned().collect();
             nominal.push((name.to_string(), x));
@@ -258,15 +294,226 @@ fn unstable_pair_split(eigs: &[Complex<f64>]) -> Option<f64> {
 /// - capsize: above the weave speed, where a real root becomes unstable (the largest real
 ///   eigenvalue rises through zero).
 pub fn critical_speeds(system: &System, max: f64) -> Result<CriticalSpeeds, BicycleError> {
+    critical_speeds_with(system, max, &Silent)
+}
+
+/// [`critical_speeds`], telling `progress` of each of its three searches.
+pub fn critical_speeds_with(
+    system: &System,
+    max: f64,
+    progress: &dyn Progress,
+) -> Result<CriticalSpeeds, BicycleError> {
     if !max.is_finite() || max <= 0.0 {
         return Err(BicycleError::NotFinite { name: "the highest speed searched (a positive number)" });
     }
     let grid = linspace(0.0, max, ((max / 0.05).ceil() as usize).max(1) + 1);
     let eigs = |v: f64| eigenvalues_at(system, v);
+    progress.update("critical speeds", 0, 3);
     let weave = first_crossing(&grid, false, &|v| Ok(largest_real_part(&eigs(v)?, true)))?;
+    progress.update("critical speeds", 1, 3);
     let below: Vec<f64> = grid.iter().copied().filter(|&v| weave.is_none_or(|w| v < w)).collect();
     let bifurcation = first_crossing(&below, true, &|v| Ok(unstable_pair_split(&eigs(v)?)))?;
+    progress.update("critical speeds", 2, 3);
     let above: Vec<f64> = grid.iter().copied().filter(|&v| weave.is_some_and(|w| v > w)).collect();
     let capsize = first_crossing(&above, true, &|v| Ok(largest_real_part(&eigs(v)?, false)))?;
+    progress.update("critical speeds", 3, 3);
     Ok(CriticalSpeeds { bifurcation, weave, capsize })
+}
+
+/// Tolerance of "the same eigenvalue" when pairing conjugates, relative to its size.
+const PAIR_TOLERANCE: f64 = 1e-8;
+
+/// The group of coordinates a mode belongs to: the bicycle (roll and steer) or one other coordinate
+/// of the reduced model (a rider's lean), with the number of eigenvalues it owns (two per coordinate).
+struct Group {
+    name: String,
+    coordinates: Vec<usize>,
+    capacity: usize,
+}
+
+/// The modes at one step as units: a complex pair (its two indices) or a real root (one).
+fn units(values: &[Complex<f64>]) -> Vec<Vec<usize>> {
+    let mut used = vec![false; values.len()];
+    let mut units = Vec::new();
+    for k in 0..values.len() {
+        if used[k] {
+            continue;
+        }
+        used[k] = true;
+        let z = values[k];
+        let partner = (z.im != 0.0)
+            .then(|| {
+                (0..values.len())
+                    .find(|&j| !used[j] && (values[j] - z.conj()).norm() <= PAIR_TOLERANCE * (1.0 + z.norm()))
+            })
+            .flatten();
+        match partner {
+            Some(j) => {
+                used[j] = true;
+                units.push(vec![k, j]);
+            }
+            None => units.push(vec![k]),
+        }
+    }
+    units
+}
+
+/// The first words of a coordinate's doc, before `angle`, `relative` or `about`.
+pub(crate) fn short_doc(doc: &str) -> &str {
+    let cut = [" angle", " relative", " about", ","].iter().filter_map(|w| doc.find(w)).min();
+    cut.map_or(doc, |c| &doc[..c]).trim()
+}
+
+/// A rider coordinate's mode name from its doc: the words before `angle`, `relative` or `about`
+/// (`upper body lean angle relative to the rear frame` is `upper body lean`), and the coordinate.
+fn coordinate_mode_name(name: &str, doc: &str) -> String {
+    let words = short_doc(doc);
+    if words.is_empty() {
+        format!("{name} mode")
+    } else {
+        format!("{words} ({name})")
+    }
+}
+
+/// Names of the modes at one step, if the bicycle's own four form the Whipple pattern there.
+/// Each mode belongs to the group of coordinates its eigenvector is most in (the bicycle owns four
+/// eigenvalues, every other coordinate two); the bicycle's four are named by [`whipple_modes`] and
+/// every other group's by its coordinate.
+fn names_at(
+    groups: &[Group],
+    values: &[Complex<f64>],
+    vectors: &[DVector<Complex<f64>>],
+) -> Option<Vec<String>> {
+    let units = units(values);
+    let share = |unit: &[usize], g: &Group| -> f64 {
+        let v = &vectors[unit[0]];
+        let all: f64 = groups.iter().flat_map(|g| &g.coordinates).map(|&i| v[i].norm()).sum();
+        g.coordinates.iter().map(|&i| v[i].norm()).sum::<f64>() / all.max(f64::MIN_POSITIVE)
+    };
+    let mut candidates: Vec<(f64, usize, usize)> = Vec::new();
+    for (u, unit) in units.iter().enumerate() {
+        for (g, group) in groups.iter().enumerate() {
+            candidates.push((share(unit, group), u, g));
+        }
+    }
+    candidates.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+    let mut left: Vec<usize> = groups.iter().map(|g| g.capacity).collect();
+    let mut owner: Vec<Option<usize>> = vec![None; units.len()];
+    // Greedy by share, keeping room for the complex pairs still to place (a pair needs two free
+    // places in one group).
+    for (_, u, g) in candidates {
+        if owner[u].is_some() || left[g] < units[u].len() {
+            continue;
+        }
+        left[g] -= units[u].len();
+        let pairs = (0..units.len()).filter(|&k| k != u && owner[k].is_none() && units[k].len() == 2).count();
+        if pairs > left.iter().map(|l| l / 2).sum::<usize>() {
+            left[g] += units[u].len();
+            continue;
+        }
+        owner[u] = Some(g);
+    }
+    let mut names = vec![String::new(); values.len()];
+    let bicycle: Vec<usize> =
+        units.iter().zip(&owner).filter(|(_, o)| **o == Some(0)).flat_map(|(u, _)| u.clone()).collect();
+    let own: Vec<Complex<f64>> = bicycle.iter().map(|&k| values[k]).collect();
+    let modes = whipple_modes(&own)?;
+    // The Whipple pattern: one complex pair and two real roots, or four real roots.
+    for &k in &bicycle {
+        let z = values[k];
+        names[k] = if z == modes.castor {
+            "castor"
+        } else if z == modes.capsize {
+            "capsize"
+        } else {
+            "weave"
+        }
+        .to_string();
+    }
+    for (unit, o) in units.iter().zip(&owner) {
+        if let Some(g) = o.filter(|&g| g > 0) {
+            for &k in unit {
+                names[k] = groups[g].name.clone();
+            }
+        }
+    }
+    names.iter().all(|n| !n.is_empty()).then_some(names)
+}
+
+/// The name of each tracked mode of a sweep, the same in every plot and table:
+/// - at the last step where the bicycle's own four eigenvalues (the modes most in roll and steer)
+///   have the Whipple pattern (a complex pair and two real roots, or else four real roots; the
+///   last, because at high speed the bicycle's modes are most distinct: castor fast and in steer,
+///   capsize slow and in roll), the
+///   bicycle's modes are `weave`, `capsize` and `castor` as [`whipple_modes`] names them, and each
+///   other mode is named by the coordinate it is most in (`upper body lean (q9)`);
+/// - two tracks with different names that are one complex pair somewhere in the sweep cannot be
+///   told apart there, so both are named `A or B` (the GyroBike's castor and capsize at high
+///   flywheel rates) rather than guessed;
+/// - without such a step, the modes are `mode 1`, `mode 2`, ...
+pub fn mode_names(
+    system: &System,
+    states: &[String],
+    eigenvalues: &[Vec<Complex<f64>>],
+    eigenvectors: &[Vec<DVector<Complex<f64>>>],
+) -> Vec<String> {
+    let n = eigenvalues.first().map_or(0, Vec::len);
+    let fallback: Vec<String> = (1..=n).map(|k| format!("mode {k}")).collect();
+    let info = system.info();
+    let roles: Vec<&str> = ["roll", "steer"]
+        .iter()
+        .filter_map(|r| system.role(r).ok())
+        .map(|i| info.coordinates[i].name)
+        .collect();
+    let coordinates: Vec<(usize, &String)> =
+        states.iter().enumerate().filter(|(_, s)| info.coordinate(s).is_some()).collect();
+    let mut groups = vec![Group {
+        name: "bicycle".into(),
+        coordinates: coordinates.iter().filter(|(_, s)| roles.contains(&s.as_str())).map(|c| c.0).collect(),
+        capacity: 2 * roles.len(),
+    }];
+    for &(i, s) in coordinates.iter().filter(|(_, s)| !roles.contains(&s.as_str())) {
+        let doc = info.coordinate(s).map_or("", |k| info.coordinates[k].doc);
+        groups.push(Group { name: coordinate_mode_name(s, doc), coordinates: vec![i], capacity: 2 });
+    }
+    if groups[0].coordinates.len() != 2 || eigenvectors.len() != eigenvalues.len() {
+        return fallback;
+    }
+    let at = |step: usize| names_at(&groups, &eigenvalues[step], &eigenvectors[step]);
+    let pattern = |step: usize, complex: usize| {
+        let names = at(step)?;
+        let count = (0..n).filter(|&k| names[k] == "weave" && eigenvalues[step][k].im != 0.0).count();
+        (count == complex).then_some(names)
+    };
+    let steps = (0..eigenvalues.len()).rev();
+    let Some(mut names) =
+        steps.clone().find_map(|s| pattern(s, 2)).or_else(|| steps.clone().find_map(|s| pattern(s, 0)))
+    else {
+        return fallback;
+    };
+    // Tracks that are one complex pair where their names differ.
+    let mut merged: Vec<(usize, usize)> = Vec::new();
+    for step in eigenvalues {
+        for unit in units(step) {
+            if let [a, b] = unit[..] {
+                if names[a] != names[b] && !merged.contains(&(a.min(b), a.max(b))) {
+                    merged.push((a.min(b), a.max(b)));
+                }
+            }
+        }
+    }
+    let original = names.clone();
+    for (a, b) in merged {
+        let mut pair = [original[a].clone(), original[b].clone()];
+        pair.sort_by_key(|n| match n.as_str() {
+            "weave" => 0,
+            "castor" => 1,
+            "capsize" => 2,
+            _ => 3,
+        });
+        let joint = format!("{} or {}", pair[0], pair[1]);
+        names[a].clone_from(&joint);
+        names[b] = joint;
+    }
+    names
 }

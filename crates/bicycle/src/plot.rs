@@ -1,17 +1,23 @@
-//! Line charts as SVG: a small, dependency-free writer whose output is the same bytes on every run.
+//! Charts as SVG and PNG: a small SVG writer whose output is the same bytes on every run, and a
+//! rasteriser (resvg) with a bundled font (DejaVu Sans), so a PNG is the same bytes on any machine.
 //!
-//! Enough for the eigenvalue plots of the chapter: lines (solid or dashed) over linear axes with
-//! "nice" ticks, axis labels, a title and a legend.
+//! Enough for the chapter's figures: stacked panels of lines, markers or arrows over linear or
+//! logarithmic axes with "nice" ticks labelled in the axis's own units, an optional fixed range
+//! (lines leaving it are clipped), an optional second vertical axis on the right, shaded bands
+//! (the stable range of a sweep), axis labels, a title and a legend.
 
-use crate::modes::{whipple_modes, Sweep};
+use crate::error::BicycleError;
+use crate::modes::Sweep;
 use std::fmt::Write;
+use std::path::Path;
+use std::sync::{Arc, OnceLock};
 
-/// One line (or set of markers) of a chart.
+/// One line (or set of markers, or arrow) of a panel.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Series {
-    /// Legend entry.
+    /// Legend entry (none when empty).
     pub label: String,
-    /// The points, in drawing order.
+    /// The points, in drawing order; a non-finite point breaks the line.
     pub points: Vec<(f64, f64)>,
     /// Dashed instead of solid.
     pub dashed: bool,
@@ -19,31 +25,86 @@ pub struct Series {
     pub color: usize,
     /// A dot at each point instead of a line through them (a root locus).
     pub markers: bool,
+    /// An arrowhead at the last point (a phasor).
+    pub arrow: bool,
+    /// Drawn against the panel's right-hand axis.
+    pub right: bool,
 }
 
-/// A line chart.
+/// An axis: its label, scale and range.
 #[derive(Clone, Debug, PartialEq, Default)]
-pub struct Chart {
-    /// Title above the plot.
+pub struct Axis {
+    /// Label with the unit (`speed [m/s]`).
+    pub label: String,
+    /// Logarithmic (ticks at 1, 2, 5 times powers of ten, labelled in the axis's units).
+    pub log: bool,
+    /// A fixed range; the data's range (padded) when `None`.
+    pub range: Option<(f64, f64)>,
+}
+
+impl Axis {
+    /// A linear axis fitted to the data.
+    pub fn new(label: impl Into<String>) -> Axis {
+        Axis { label: label.into(), ..Axis::default() }
+    }
+}
+
+/// A shaded interval of the horizontal axis.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Band {
+    /// Where it starts.
+    pub from: f64,
+    /// Where it ends.
+    pub to: f64,
+}
+
+/// One panel: axes, bands and series.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Panel {
+    /// A line above the panel (none when empty).
     pub title: String,
-    /// Label of the horizontal axis.
-    pub x_label: String,
-    /// Label of the vertical axis.
-    pub y_label: String,
+    /// Horizontal axis.
+    pub x: Axis,
+    /// Vertical axis (left).
+    pub y: Axis,
+    /// Vertical axis on the right, for the series marked `right`.
+    pub y2: Option<Axis>,
+    /// Shaded intervals of the horizontal axis, drawn under everything else.
+    pub bands: Vec<Band>,
+    /// Legend entry of the bands (none when empty).
+    pub band_label: String,
+    /// The same scale on both axes (phasors).
+    pub square: bool,
     /// The lines.
     pub series: Vec<Series>,
 }
 
-/// A colour-blind-safe palette (Okabe and Ito).
-const PALETTE: [&str; 8] =
-    ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442", "#000000"];
+/// A chart: a title over panels stacked vertically.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Chart {
+    /// Title above the panels.
+    pub title: String,
+    /// The panels, top to bottom.
+    pub panels: Vec<Panel>,
+}
 
-const WIDTH: f64 = 720.0;
-const HEIGHT: f64 = 480.0;
-const LEFT: f64 = 70.0;
-const RIGHT: f64 = 170.0;
+/// A colour-blind-safe palette (Okabe and Ito), then darker shades for more modes.
+const PALETTE: [&str; 12] = [
+    "#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000", "#8C564B", "#7F7F7F",
+    "#BCBD22", "#17BECF", "#9467BD",
+];
+const BAND_FILL: &str = "#dff3e4";
+
+const PLOT_WIDTH: f64 = 470.0;
+const LEFT: f64 = 75.0;
 const TOP: f64 = 40.0;
-const BOTTOM: f64 = 55.0;
+const BOTTOM: f64 = 50.0;
+const GAP: f64 = 18.0;
+const RIGHT_AXIS: f64 = 62.0;
+/// Width of a legend character at font size 12 (DejaVu Sans averages about 7 px).
+const CHAR: f64 = 7.0;
+/// Raster scale of PNG output (pixels per SVG unit).
+const PNG_SCALE: f32 = 2.0;
 
 /// Tick positions covering `[lo, hi]` at a step of 1, 2 or 5 times a power of ten.
 fn ticks(lo: f64, hi: f64) -> Vec<f64> {
@@ -58,11 +119,32 @@ fn ticks(lo: f64, hi: f64) -> Vec<f64> {
     (first..=last).map(|k| k as f64 * step).collect()
 }
 
+/// Ticks of a logarithmic axis over `[lo, hi]` (both positive): 1, 2, 5 times each power of ten
+/// for up to three decades, powers of ten alone beyond.
+fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let (a, b) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
+    let mantissas: &[f64] = if b - a <= 3 { &[1.0, 2.0, 5.0] } else { &[1.0] };
+    let mut ticks = Vec::new();
+    for e in a..=b {
+        for m in mantissas {
+            // Parse the decimal so the tick is the nearest double to it (0.1, not 0.1000...02).
+            let t: f64 = format!("{m}e{e}").parse().expect("a decimal number");
+            if t >= lo * (1.0 - 1e-9) && t <= hi * (1.0 + 1e-9) {
+                ticks.push(t);
+            }
+        }
+    }
+    ticks
+}
+
 fn tick_label(x: f64) -> String {
     let s = format!("{:.6}", x);
     let s = s.trim_end_matches('0').trim_end_matches('.');
     if s == "-0" {
         "0".to_string()
+    } else if s == "0" && x != 0.0 {
+        // Smaller than the fixed format shows: the shortest exact form.
+        format!("{x:e}")
     } else {
         s.to_string()
     }
@@ -72,174 +154,483 @@ fn escape(text: &str) -> String {
     text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
-/// The data range of all series, widened when flat and padded by 5 %.
-fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+/// The data range, widened when flat and (when `pad`) padded by 5 %; a log axis ends on its data.
+fn data_range(values: impl Iterator<Item = f64>, log: bool, pad: bool) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for v in values.filter(|v| v.is_finite()) {
+    for v in values.filter(|v| v.is_finite() && (!log || *v > 0.0)) {
+        let v = if log { v.log10() } else { v };
         lo = lo.min(v);
         hi = hi.max(v);
     }
     if !lo.is_finite() {
-        return (0.0, 1.0);
-    }
-    if hi - lo < 1e-12 * (1.0 + lo.abs()) {
+        (lo, hi) = (0.0, 1.0);
+    } else if hi - lo < 1e-12 * (1.0 + lo.abs()) {
         (lo, hi) = (lo - 1.0, hi + 1.0);
+    }
+    if log {
+        // A log axis ends on its data: the ticks are what the reader needs.
+        return (10f64.powf(lo), 10f64.powf(hi));
+    }
+    if !pad {
+        return (lo, hi);
     }
     let pad = 0.05 * (hi - lo);
     (lo - pad, hi + pad)
 }
 
+/// An axis mapped onto a pixel interval.
+struct Scale {
+    lo: f64,
+    hi: f64,
+    log: bool,
+    from: f64,
+    to: f64,
+}
+
+impl Scale {
+    fn new(axis: &Axis, values: impl Iterator<Item = f64>, from: f64, to: f64, pad: bool) -> Scale {
+        let (lo, hi) = axis.range.unwrap_or_else(|| data_range(values, axis.log, pad));
+        Scale { lo, hi, log: axis.log, from, to }
+    }
+
+    fn t(&self, x: f64) -> f64 {
+        if self.log {
+            x.log10()
+        } else {
+            x
+        }
+    }
+
+    /// Pixel position of `x`, kept within a wide margin of the plot so clipped lines stay lines.
+    fn map(&self, x: f64) -> f64 {
+        let (a, b) = (self.t(self.lo), self.t(self.hi));
+        let p = self.from + (self.t(x) - a) / (b - a) * (self.to - self.from);
+        p.clamp(-1e5, 1e5)
+    }
+
+    fn ticks(&self) -> Vec<f64> {
+        if self.log {
+            log_ticks(self.lo, self.hi)
+        } else {
+            ticks(self.lo, self.hi)
+        }
+    }
+
+    fn contains(&self, x: f64) -> bool {
+        x.is_finite() && (!self.log || x > 0.0)
+    }
+}
+
+fn legend_width(panel: &Panel) -> f64 {
+    let longest =
+        panel.series.iter().map(|s| s.label.chars().count()).chain([panel.band_label.chars().count()]).max();
+    match longest {
+        Some(0) | None => 10.0,
+        Some(n) => 46.0 + CHAR * n as f64,
+    }
+}
+
 impl Chart {
+    /// A chart of one panel.
+    pub fn single(title: impl Into<String>, panel: Panel) -> Chart {
+        Chart { title: title.into(), panels: vec![panel] }
+    }
+
     /// The chart as an SVG document.
     pub fn to_svg(&self) -> String {
-        let (x0, x1) = range(self.series.iter().flat_map(|s| s.points.iter().map(|p| p.0)));
-        let (y0, y1) = range(self.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)));
-        let (pw, ph) = (WIDTH - LEFT - RIGHT, HEIGHT - TOP - BOTTOM);
-        let sx = |x: f64| LEFT + (x - x0) / (x1 - x0) * pw;
-        let sy = |y: f64| TOP + (y1 - y) / (y1 - y0) * ph;
+        let panel_height = if self.panels.len() > 1 { 250.0 } else { 385.0 };
+        let right_axis = |p: &Panel| if p.y2.is_some() { RIGHT_AXIS } else { 0.0 };
+        let right = self.panels.iter().map(|p| right_axis(p) + legend_width(p)).fold(0.0, f64::max);
+        let title_width = LEFT + CHAR * 1.25 * self.title.chars().count() as f64;
+        let width = (LEFT + PLOT_WIDTH + right + 12.0).max(title_width).ceil();
+        // Room for a title above the first panel.
+        let top = TOP + if self.panels.iter().any(|p| !p.title.is_empty()) { 14.0 } else { 0.0 };
+        let height = top + self.panels.len() as f64 * (panel_height + BOTTOM + GAP) - GAP;
         let mut svg = String::new();
         let w = &mut svg;
         let _ = writeln!(
             w,
-            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH}" height="{HEIGHT}" viewBox="0 0 {WIDTH} {HEIGHT}" font-family="sans-serif" font-size="12">"#
+            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" viewBox="0 0 {width} {height}" font-family="DejaVu Sans, sans-serif" font-size="12">"#
         );
-        let _ = writeln!(w, r#"<rect width="{WIDTH}" height="{HEIGHT}" fill="white"/>"#);
+        let _ = writeln!(w, r#"<rect width="{width}" height="{height}" fill="white"/>"#);
         let _ = writeln!(
             w,
-            r#"<text x="{:.1}" y="22" text-anchor="middle" font-size="15">{}</text>"#,
-            LEFT + pw / 2.0,
+            r#"<text x="{:.1}" y="24" text-anchor="middle" font-size="15">{}</text>"#,
+            (LEFT + PLOT_WIDTH / 2.0).max(title_width / 2.0 + 4.0),
             escape(&self.title)
         );
-        for t in ticks(x0, x1) {
-            let x = sx(t);
-            let _ = writeln!(
-                w,
-                r##"<line x1="{x:.2}" y1="{TOP}" x2="{x:.2}" y2="{:.2}" stroke="#e0e0e0"/>"##,
-                TOP + ph
-            );
-            let _ = writeln!(
-                w,
-                r#"<text x="{x:.2}" y="{:.2}" text-anchor="middle">{}</text>"#,
-                TOP + ph + 18.0,
-                tick_label(t)
-            );
-        }
-        for t in ticks(y0, y1) {
-            let y = sy(t);
-            let stroke = if t == 0.0 { "#808080" } else { "#e0e0e0" };
-            let _ = writeln!(
-                w,
-                r#"<line x1="{LEFT}" y1="{y:.2}" x2="{:.2}" y2="{y:.2}" stroke="{stroke}"/>"#,
-                LEFT + pw
-            );
-            let _ = writeln!(
-                w,
-                r#"<text x="{:.2}" y="{:.2}" text-anchor="end">{}</text>"#,
-                LEFT - 6.0,
-                y + 4.0,
-                tick_label(t)
-            );
-        }
-        let _ = writeln!(
-            w,
-            r#"<rect x="{LEFT}" y="{TOP}" width="{pw:.2}" height="{ph:.2}" fill="none" stroke="black"/>"#
-        );
-        let _ = writeln!(
-            w,
-            r#"<text x="{:.2}" y="{:.2}" text-anchor="middle">{}</text>"#,
-            LEFT + pw / 2.0,
-            HEIGHT - 12.0,
-            escape(&self.x_label)
-        );
-        let _ = writeln!(
-            w,
-            r#"<text x="16" y="{:.2}" text-anchor="middle" transform="rotate(-90 16 {:.2})">{}</text>"#,
-            TOP + ph / 2.0,
-            TOP + ph / 2.0,
-            escape(&self.y_label)
-        );
-        let mut legend_row = 0;
-        for s in &self.series {
-            let color = PALETTE[s.color % PALETTE.len()];
-            let dash = if s.dashed { r#" stroke-dasharray="6 4""# } else { "" };
-            let points: Vec<String> = s
-                .points
-                .iter()
-                .filter(|p| p.0.is_finite() && p.1.is_finite())
-                .map(|&(x, y)| format!("{:.2},{:.2}", sx(x), sy(y)))
-                .collect();
-            if s.markers {
-                for p in s.points.iter().filter(|p| p.0.is_finite() && p.1.is_finite()) {
-                    let _ = writeln!(
-                        w,
-                        r#"<circle cx="{:.2}" cy="{:.2}" r="2.2" fill="{color}"/>"#,
-                        sx(p.0),
-                        sy(p.1)
-                    );
-                }
-            } else {
-                let _ = writeln!(
-                    w,
-                    r#"<polyline fill="none" stroke="{color}" stroke-width="1.8"{dash} points="{}"/>"#,
-                    points.join(" ")
-                );
-            }
-            if s.label.is_empty() {
-                continue;
-            }
-            let ly = TOP + 10.0 + 18.0 * legend_row as f64;
-            legend_row += 1;
-            let lx = LEFT + pw + 14.0;
-            if s.markers {
-                let _ = writeln!(w, r#"<circle cx="{:.2}" cy="{ly:.2}" r="3" fill="{color}"/>"#, lx + 13.0);
-            } else {
-                let _ = writeln!(
-                    w,
-                    r#"<line x1="{lx:.2}" y1="{ly:.2}" x2="{:.2}" y2="{ly:.2}" stroke="{color}" stroke-width="1.8"{dash}/>"#,
-                    lx + 26.0
-                );
-            }
-            let _ =
-                writeln!(w, r#"<text x="{:.2}" y="{:.2}">{}</text>"#, lx + 32.0, ly + 4.0, escape(&s.label));
+        for (k, panel) in self.panels.iter().enumerate() {
+            let top = top + k as f64 * (panel_height + BOTTOM + GAP);
+            draw_panel(w, panel, k, top, panel_height);
         }
         let _ = writeln!(w, "</svg>");
         svg
     }
+
+    /// The chart as a PNG image, drawn with the bundled font (the same bytes on any machine).
+    pub fn to_png(&self) -> Result<Vec<u8>, BicycleError> {
+        use resvg::{tiny_skia, usvg};
+        let bad = |reason: String| BicycleError::Render { reason };
+        let options = usvg::Options {
+            fontdb: fonts(),
+            font_family: FONT_FAMILY.to_string(),
+            ..usvg::Options::default()
+        };
+        let tree = usvg::Tree::from_str(&self.to_svg(), &options).map_err(|e| bad(e.to_string()))?;
+        let size = tree
+            .size()
+            .to_int_size()
+            .scale_by(PNG_SCALE)
+            .ok_or_else(|| bad("the image is too large".into()))?;
+        let mut pixmap = tiny_skia::Pixmap::new(size.width(), size.height())
+            .ok_or_else(|| bad("the image is empty or too large".into()))?;
+        pixmap.fill(tiny_skia::Color::WHITE);
+        resvg::render(&tree, tiny_skia::Transform::from_scale(PNG_SCALE, PNG_SCALE), &mut pixmap.as_mut());
+        pixmap.encode_png().map_err(|e| bad(e.to_string()))
+    }
+
+    /// The chart in the format of `path`'s extension (`.svg` or `.png`), written atomically.
+    pub fn write(&self, path: &Path) -> Result<(), BicycleError> {
+        let bytes = match ImageFormat::of(path)? {
+            ImageFormat::Svg => self.to_svg().into_bytes(),
+            ImageFormat::Png => self.to_png()?,
+        };
+        write_atomic(path, &bytes)
+    }
 }
 
-/// Names of the tracked modes of a sweep: for a two-degree-of-freedom bicycle, named by the
-/// Whipple modes at the last step (`weave`, `capsize`, `castor`); otherwise `mode 1`, `mode 2`, ...
-pub fn mode_names(sweep: &Sweep) -> Vec<String> {
-    let n = sweep.eigenvalues.first().map_or(0, Vec::len);
-    let mut names: Vec<String> = (1..=n).map(|k| format!("mode {k}")).collect();
-    if let Some(modes) = sweep.eigenvalues.last().and_then(|last| whipple_modes(last)) {
-        let last = sweep.eigenvalues.last().expect("checked");
-        let named = [
-            ("castor", modes.castor),
-            ("capsize", modes.capsize),
-            ("weave", modes.weave[0]),
-            ("weave", modes.weave[1]),
-        ];
-        for (k, z) in last.iter().enumerate() {
-            if let Some((name, _)) = named.iter().find(|(_, m)| m == z) {
-                names[k] = name.to_string();
+/// The family name of the bundled font.
+const FONT_FAMILY: &str = "DejaVu Sans";
+
+/// The bundled font alone (no system fonts, so the output does not depend on the machine), loaded
+/// once.
+fn fonts() -> Arc<resvg::usvg::fontdb::Database> {
+    static FONTS: OnceLock<Arc<resvg::usvg::fontdb::Database>> = OnceLock::new();
+    FONTS
+        .get_or_init(|| {
+            let mut db = resvg::usvg::fontdb::Database::new();
+            db.load_font_data(dejavu::sans::regular().to_vec());
+            db.set_sans_serif_family(FONT_FAMILY);
+            Arc::new(db)
+        })
+        .clone()
+}
+
+/// The image formats a chart is written in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum ImageFormat {
+    /// Scalable vector graphics.
+    #[default]
+    Svg,
+    /// Portable network graphics, rasterised with the bundled font.
+    Png,
+}
+
+impl ImageFormat {
+    /// The format a file name asks for by its extension.
+    pub fn of(path: &Path) -> Result<ImageFormat, BicycleError> {
+        match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
+            Some("svg") => Ok(ImageFormat::Svg),
+            Some("png") => Ok(ImageFormat::Png),
+            _ => Err(BicycleError::PlotFormat { path: path.display().to_string() }),
+        }
+    }
+
+    /// The file extension.
+    pub fn extension(self) -> &'static str {
+        match self {
+            ImageFormat::Svg => "svg",
+            ImageFormat::Png => "png",
+        }
+    }
+}
+
+/// Write `bytes` to `path` atomically: into a temporary file in the same directory, then renamed
+/// over `path`, so a reader never sees a half-written file and a failure leaves the old one.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), BicycleError> {
+    let io = |e: std::io::Error| BicycleError::Io { path: path.display().to_string(), reason: e.to_string() };
+    let name = path.file_name().ok_or_else(|| BicycleError::Io {
+        path: path.display().to_string(),
+        reason: "it names no file".into(),
+    })?;
+    let mut temporary = name.to_os_string();
+    temporary.push(format!(".{}.tmp", std::process::id()));
+    let temporary = path.with_file_name(temporary);
+    let result = std::fs::write(&temporary, bytes).and_then(|()| std::fs::rename(&temporary, path));
+    if result.is_err() {
+        let _ = std::fs::remove_file(&temporary);
+    }
+    result.map_err(io)
+}
+
+/// Break a series' points into runs of drawable points.
+fn runs<'a>(s: &'a Series, x: &'a Scale, y: &'a Scale) -> impl Iterator<Item = Vec<(f64, f64)>> + 'a {
+    let mut runs = vec![Vec::new()];
+    for &(px, py) in &s.points {
+        if x.contains(px) && y.contains(py) {
+            runs.last_mut().expect("never empty").push((x.map(px), y.map(py)));
+        } else if !runs.last().expect("never empty").is_empty() {
+            runs.push(Vec::new());
+        }
+    }
+    runs.into_iter().filter(|r| !r.is_empty())
+}
+
+fn draw_panel(w: &mut String, panel: &Panel, index: usize, top: f64, height: f64) {
+    let (left, pw) = (LEFT, PLOT_WIDTH);
+    let points = |right: bool| {
+        panel.series.iter().filter(move |s| s.right == right).flat_map(|s| s.points.iter().copied())
+    };
+    // Lines against a swept quantity or time end on their data; dots and arrows get a margin.
+    let pad_x = panel.square || panel.series.iter().any(|s| s.markers || s.arrow);
+    let x = Scale::new(&panel.x, points(false).chain(points(true)).map(|p| p.0), left, left + pw, pad_x);
+    let mut y = Scale::new(&panel.y, points(false).map(|p| p.1), top + height, top, true);
+    let mut x = x;
+    if panel.square {
+        // Widen the narrower axis so a unit is as long on both.
+        let (xs, ys) = ((x.hi - x.lo) / pw, (y.hi - y.lo) / height);
+        if xs > ys {
+            let c = 0.5 * (y.lo + y.hi);
+            (y.lo, y.hi) = (c - 0.5 * xs * height, c + 0.5 * xs * height);
+        } else {
+            let c = 0.5 * (x.lo + x.hi);
+            (x.lo, x.hi) = (c - 0.5 * ys * pw, c + 0.5 * ys * pw);
+        }
+    }
+    let y2 = panel.y2.as_ref().map(|a| Scale::new(a, points(true).map(|p| p.1), top + height, top, true));
+    let bottom = top + height;
+    if !panel.title.is_empty() {
+        let _ = writeln!(w, r#"<text x="{left}" y="{:.2}">{}</text>"#, top - 6.0, escape(&panel.title));
+    }
+    let clip = format!("clip{index}");
+    let _ = writeln!(
+        w,
+        r#"<clipPath id="{clip}"><rect x="{left}" y="{top}" width="{pw}" height="{height}"/></clipPath>"#
+    );
+    for band in &panel.bands {
+        let (a, b) = (x.map(band.from).max(left), x.map(band.to).min(left + pw));
+        if b > a {
+            let _ = writeln!(
+                w,
+                r#"<rect x="{a:.2}" y="{top}" width="{:.2}" height="{height}" fill="{BAND_FILL}"/>"#,
+                b - a
+            );
+        }
+    }
+    for t in x.ticks() {
+        let px = x.map(t);
+        let stroke = if t == 0.0 && !x.log { "#808080" } else { "#e0e0e0" };
+        let _ =
+            writeln!(w, r#"<line x1="{px:.2}" y1="{top}" x2="{px:.2}" y2="{bottom}" stroke="{stroke}"/>"#);
+        let _ = writeln!(
+            w,
+            r#"<text x="{px:.2}" y="{:.2}" text-anchor="middle">{}</text>"#,
+            bottom + 17.0,
+            tick_label(t)
+        );
+    }
+    for t in y.ticks() {
+        let py = y.map(t);
+        let stroke = if t == 0.0 && !y.log { "#808080" } else { "#e0e0e0" };
+        let _ = writeln!(
+            w,
+            r#"<line x1="{left}" y1="{py:.2}" x2="{:.2}" y2="{py:.2}" stroke="{stroke}"/>"#,
+            left + pw
+        );
+        let _ = writeln!(
+            w,
+            r#"<text x="{:.2}" y="{:.2}" text-anchor="end">{}</text>"#,
+            left - 6.0,
+            py + 4.0,
+            tick_label(t)
+        );
+    }
+    if let (Some(y2), Some(axis)) = (&y2, &panel.y2) {
+        for t in y2.ticks() {
+            let py = y2.map(t);
+            let _ = writeln!(
+                w,
+                r##"<line x1="{:.2}" y1="{py:.2}" x2="{:.2}" y2="{py:.2}" stroke="#000000"/>"##,
+                left + pw,
+                left + pw + 4.0
+            );
+            let _ = writeln!(
+                w,
+                r#"<text x="{:.2}" y="{:.2}">{}</text>"#,
+                left + pw + 6.0,
+                py + 4.0,
+                tick_label(t)
+            );
+        }
+        let (lx, ly) = (left + pw + RIGHT_AXIS - 8.0, top + height / 2.0);
+        let _ = writeln!(
+            w,
+            r#"<text x="{lx:.2}" y="{ly:.2}" text-anchor="middle" transform="rotate(90 {lx:.2} {ly:.2})">{}</text>"#,
+            escape(&axis.label)
+        );
+    }
+    let _ = writeln!(
+        w,
+        r#"<rect x="{left}" y="{top}" width="{pw}" height="{height}" fill="none" stroke="black"/>"#
+    );
+    let _ = writeln!(
+        w,
+        r#"<text x="{:.2}" y="{:.2}" text-anchor="middle">{}</text>"#,
+        left + pw / 2.0,
+        bottom + 36.0,
+        escape(&panel.x.label)
+    );
+    let (lx, ly) = (18.0, top + height / 2.0);
+    let _ = writeln!(
+        w,
+        r#"<text x="{lx}" y="{ly:.2}" text-anchor="middle" transform="rotate(-90 {lx} {ly:.2})">{}</text>"#,
+        escape(&panel.y.label)
+    );
+    let _ = writeln!(w, r#"<g clip-path="url(#{clip})">"#);
+    for s in &panel.series {
+        let color = PALETTE[s.color % PALETTE.len()];
+        let ys = if s.right { y2.as_ref().unwrap_or(&y) } else { &y };
+        for run in runs(s, &x, ys) {
+            if s.markers {
+                for (px, py) in &run {
+                    let _ = writeln!(w, r#"<circle cx="{px:.2}" cy="{py:.2}" r="2.2" fill="{color}"/>"#);
+                }
+                continue;
+            }
+            let dash = if s.dashed { r#" stroke-dasharray="6 4""# } else { "" };
+            let text: Vec<String> = run.iter().map(|(px, py)| format!("{px:.2},{py:.2}")).collect();
+            let _ = writeln!(
+                w,
+                r#"<polyline fill="none" stroke="{color}" stroke-width="1.8"{dash} points="{}"/>"#,
+                text.join(" ")
+            );
+            if let (true, [.., (ax, ay), (bx, by)]) = (s.arrow, run.as_slice()) {
+                arrowhead(w, (*ax, *ay), (*bx, *by), color);
             }
         }
     }
-    names
+    let _ = writeln!(w, "</g>");
+    // The legend, right of the plot (and of a right-hand axis).
+    let lx = left + pw + if panel.y2.is_some() { RIGHT_AXIS } else { 0.0 } + 14.0;
+    let mut row = 0;
+    let mut entry = |w: &mut String, symbol: String, label: &str| {
+        let ly = top + 10.0 + 18.0 * row as f64;
+        row += 1;
+        let _ = writeln!(w, "{}", symbol.replace("{ly}", &format!("{ly:.2}")));
+        let _ = writeln!(w, r#"<text x="{:.2}" y="{:.2}">{}</text>"#, lx + 32.0, ly + 4.0, escape(label));
+    };
+    if !panel.band_label.is_empty() && !panel.bands.is_empty() {
+        let symbol = format!(
+            r##"<rect x="{lx:.2}" y="{{ly}}" width="26" height="10" fill="{BAND_FILL}" stroke="#9fd4ad" transform="translate(0 -5)"/>"##
+        );
+        entry(w, symbol, &panel.band_label);
+    }
+    for s in panel.series.iter().filter(|s| !s.label.is_empty()) {
+        let color = PALETTE[s.color % PALETTE.len()];
+        let symbol = if s.markers {
+            format!(r#"<circle cx="{:.2}" cy="{{ly}}" r="3" fill="{color}"/>"#, lx + 13.0)
+        } else {
+            let dash = if s.dashed { r#" stroke-dasharray="6 4""# } else { "" };
+            format!(
+                r#"<line x1="{lx:.2}" y1="{{ly}}" x2="{:.2}" y2="{{ly}}" stroke="{color}" stroke-width="1.8"{dash}/>"#,
+                lx + 26.0
+            )
+        };
+        entry(w, symbol, &s.label);
+    }
 }
 
-/// The eigenvalues of a sweep: real parts solid, positive imaginary parts dashed, one colour per mode
-/// name (the two roots of a pair share one).
-pub fn sweep_chart(sweep: &Sweep, title: &str, x_label: &str) -> Chart {
-    let names = mode_names(sweep);
+/// A filled arrowhead at `tip`, pointing along the segment from `from`.
+fn arrowhead(w: &mut String, from: (f64, f64), tip: (f64, f64), color: &str) {
+    let (dx, dy) = (tip.0 - from.0, tip.1 - from.1);
+    let length = (dx * dx + dy * dy).sqrt();
+    if length < 1e-9 {
+        return;
+    }
+    let (ux, uy) = (dx / length, dy / length);
+    let size = 9.0f64.min(0.6 * length);
+    let base = (tip.0 - size * ux, tip.1 - size * uy);
+    let (nx, ny) = (-uy * size * 0.45, ux * size * 0.45);
+    let _ = writeln!(
+        w,
+        r#"<polygon points="{:.2},{:.2} {:.2},{:.2} {:.2},{:.2}" fill="{color}"/>"#,
+        tip.0,
+        tip.1,
+        base.0 + nx,
+        base.1 + ny,
+        base.0 - nx,
+        base.1 - ny
+    );
+}
+
+/// The intervals of `values` where every eigenvalue has a negative real part (the ends found by
+/// linear interpolation of the largest real part between neighbouring values).
+pub fn stable_bands(values: &[f64], eigenvalues: &[Vec<kane_runtime::Complex<f64>>]) -> Vec<Band> {
+    let largest: Vec<f64> =
+        eigenvalues.iter().map(|e| e.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max)).collect();
+    let mut bands = Vec::new();
+    let mut start: Option<f64> = None;
+    for k in 0..values.len() {
+        let stable = largest[k] < 0.0;
+        let crossing = |k: usize| {
+            let (a, b) = (largest[k - 1], largest[k]);
+            let s = a / (a - b);
+            if s.is_finite() {
+                values[k - 1] + s.clamp(0.0, 1.0) * (values[k] - values[k - 1])
+            } else {
+                values[k]
+            }
+        };
+        match (stable, start) {
+            (true, None) => start = Some(if k == 0 { values[0] } else { crossing(k) }),
+            (false, Some(from)) => {
+                bands.push(Band { from, to: crossing(k) });
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    if let (Some(from), Some(&to)) = (start, values.last()) {
+        bands.push(Band { from, to });
+    }
+    bands
+}
+
+/// The legend entry of stable bands: where they are.
+pub fn band_label(bands: &[Band], unit: &str) -> String {
+    let ranges: Vec<String> =
+        bands.iter().map(|b| format!("{}-{}", round_for_legend(b.from), round_for_legend(b.to))).collect();
+    if ranges.is_empty() {
+        String::new()
+    } else {
+        format!("stable {} {unit}", ranges.join(", "))
+    }
+}
+
+fn round_for_legend(x: f64) -> String {
+    let digits = if x.abs() >= 100.0 { 0 } else { 2 };
+    tick_label(format!("{x:.digits$}").parse().unwrap_or(x))
+}
+
+/// The eigenvalues of a sweep against the swept quantity: real parts solid, positive imaginary
+/// parts dashed, one colour per mode name (the two roots of a pair share one), the stable band
+/// shaded, the vertical axis limited to `y_range` when given.
+pub fn sweep_chart(
+    sweep: &Sweep,
+    names: &[String],
+    title: &str,
+    x: Axis,
+    y_range: Option<(f64, f64)>,
+    unit: &str,
+) -> Chart {
     let mut colors: Vec<&str> = Vec::new();
     let mut series = Vec::new();
     for (mode, name) in names.iter().enumerate() {
-        let color = match colors.iter().position(|c| c == name) {
+        let label = name.as_str();
+        let color = match colors.iter().position(|c| *c == label) {
             Some(c) => c,
             None => {
-                colors.push(name);
+                colors.push(label);
                 colors.len() - 1
             }
         };
@@ -250,8 +641,8 @@ pub fn sweep_chart(sweep: &Sweep, title: &str, x_label: &str) -> Chart {
         let mut push = |points: Vec<(f64, f64)>, dashed: bool| {
             let seen = series.iter().any(|s: &Series| s.color == color && s.dashed == dashed);
             let what = if dashed { "imaginary" } else { "real" };
-            let label = if seen { String::new() } else { format!("{name} {what}") };
-            series.push(Series { label, points, dashed, color, markers: false });
+            let label = if seen { String::new() } else { format!("{label} {what}") };
+            series.push(Series { label, points, dashed, color, ..Series::default() });
         };
         push(line(|z| z.re), false);
         let im = line(|z| z.im);
@@ -260,12 +651,16 @@ pub fn sweep_chart(sweep: &Sweep, title: &str, x_label: &str) -> Chart {
             push(im.into_iter().map(|(x, y)| (x, y.max(0.0))).collect(), true);
         }
     }
-    Chart {
-        title: title.to_string(),
-        x_label: x_label.to_string(),
-        y_label: "eigenvalue [1/s]".to_string(),
+    let bands = stable_bands(&sweep.values, &sweep.eigenvalues);
+    let panel = Panel {
+        x,
+        y: Axis { label: "eigenvalue [1/s]".into(), log: false, range: y_range },
+        band_label: band_label(&bands, unit),
+        bands,
         series,
-    }
+        ..Panel::default()
+    };
+    Chart::single(title, panel)
 }
 
 /// Every state of a time response against time.
@@ -279,31 +674,37 @@ pub fn time_response_chart(r: &crate::response::TimeResponse, title: &str) -> Ch
             points: r.t.iter().zip(&r.x).map(|(&t, x)| (t, x[i])).collect(),
             dashed: name.starts_with('u'),
             color: i,
-            markers: false,
+            ..Series::default()
         })
         .collect();
-    Chart { title: title.to_string(), x_label: "time [s]".into(), y_label: "response".into(), series }
+    Chart::single(
+        title,
+        Panel { x: Axis::new("time [s]"), y: Axis::new("response"), series, ..Panel::default() },
+    )
 }
 
-/// Bode magnitude of every state against log10 of the frequency.
+/// Bode plot of every state: magnitude over phase, against the frequency on a log axis.
 pub fn bode_chart(f: &crate::response::FrequencyResponse, title: &str) -> Chart {
-    let series = f
-        .states
-        .iter()
-        .enumerate()
-        .map(|(i, name)| Series {
-            label: name.clone(),
-            points: f.frequencies.iter().zip(&f.magnitude_db).map(|(&w, m)| (w.log10(), m[i])).collect(),
-            dashed: name.starts_with('u'),
-            color: i,
-            markers: false,
-        })
-        .collect();
+    let panel = |values: &[Vec<f64>], label: &str| Panel {
+        x: Axis { label: "frequency [rad/s]".into(), log: true, range: None },
+        y: Axis::new(label),
+        series: f
+            .states
+            .iter()
+            .enumerate()
+            .map(|(i, name)| Series {
+                label: name.clone(),
+                points: f.frequencies.iter().zip(values).map(|(&w, m)| (w, m[i])).collect(),
+                dashed: name.starts_with('u'),
+                color: i,
+                ..Series::default()
+            })
+            .collect(),
+        ..Panel::default()
+    };
     Chart {
         title: title.to_string(),
-        x_label: "log10 frequency [rad/s]".into(),
-        y_label: "magnitude [dB]".into(),
-        series,
+        panels: vec![panel(&f.magnitude_db, "magnitude [dB]"), panel(&f.phase_deg, "phase [deg]")],
     }
 }
 
@@ -323,12 +724,10 @@ pub fn simulation_chart(
             Some(Series { label: name.clone(), points, color: k, ..Series::default() })
         })
         .collect();
-    Chart {
-        title: title.to_string(),
-        x_label: "time [s]".to_string(),
-        y_label: "angle [rad]".to_string(),
-        series,
-    }
+    Chart::single(
+        title,
+        Panel { x: Axis::new("time [s]"), y: Axis::new("angle [rad]"), series, ..Panel::default() },
+    )
 }
 
 #[cfg(test)]
@@ -346,22 +745,67 @@ mod tests {
     }
 
     #[test]
-    fn charts_are_deterministic_and_escape_text() {
-        let chart = Chart {
-            title: "a < b".into(),
-            x_label: "x".into(),
-            y_label: "y".into(),
-            series: vec![Series {
-                label: "s".into(),
-                points: vec![(0.0, 1.0), (1.0, 2.0)],
-                dashed: true,
-                color: 0,
-                markers: false,
-            }],
+    fn log_ticks_are_labelled_in_the_axis_units() {
+        let labels = |lo, hi| log_ticks(lo, hi).into_iter().map(tick_label).collect::<Vec<_>>();
+        assert_eq!(labels(1.0, 20.0), ["1", "2", "5", "10", "20"]);
+        assert_eq!(labels(0.1, 100.0), ["0.1", "0.2", "0.5", "1", "2", "5", "10", "20", "50", "100"]);
+        assert_eq!(labels(0.01, 1000.0), ["0.01", "0.1", "1", "10", "100", "1000"]);
+    }
+
+    fn chart() -> Chart {
+        let series = Series {
+            label: "s".into(),
+            points: vec![(0.0, 1.0), (1.0, 2.0), (2.0, f64::NAN), (3.0, 50.0)],
+            dashed: true,
+            ..Series::default()
         };
+        let panel = Panel {
+            x: Axis::new("x"),
+            y: Axis { label: "y".into(), log: false, range: Some((-1.0, 3.0)) },
+            bands: vec![Band { from: 0.5, to: 1.5 }],
+            band_label: "stable".into(),
+            series: vec![series],
+            ..Panel::default()
+        };
+        Chart::single("a < b", panel)
+    }
+
+    #[test]
+    fn charts_are_deterministic_and_escape_text() {
+        let chart = chart();
         let svg = chart.to_svg();
         assert_eq!(svg, chart.to_svg());
         assert!(svg.contains("a &lt; b") && svg.contains("stroke-dasharray"));
         assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+        assert!(!svg.contains("NaN") && !svg.contains("inf"));
+        // The NaN breaks the line in two; the range clips the second.
+        assert_eq!(svg.matches("<polyline").count(), 2);
+        assert!(svg.contains("clip-path") && svg.contains(BAND_FILL));
+    }
+
+    #[test]
+    fn png_is_the_same_bytes_every_time() {
+        let chart = chart();
+        let (a, b) = (chart.to_png().unwrap(), chart.to_png().unwrap());
+        assert_eq!(a, b);
+        assert_eq!(&a[1..4], b"PNG");
+    }
+
+    #[test]
+    fn stable_bands_end_where_the_largest_real_part_crosses_zero() {
+        use kane_runtime::Complex;
+        let values = [0.0, 1.0, 2.0, 3.0];
+        let eigs: Vec<Vec<Complex<f64>>> = [1.0, -1.0, -1.0, 3.0]
+            .iter()
+            .map(|&r| vec![Complex::new(r, 0.0), Complex::new(-5.0, 0.0)])
+            .collect();
+        assert_eq!(stable_bands(&values, &eigs), [Band { from: 0.5, to: 2.25 }]);
+        assert_eq!(band_label(&stable_bands(&values, &eigs), "m/s"), "stable 0.5-2.25 m/s");
+    }
+
+    #[test]
+    fn only_svg_and_png_are_written() {
+        assert_eq!(ImageFormat::of(Path::new("a.PNG")).unwrap(), ImageFormat::Png);
+        assert!(ImageFormat::of(Path::new("a.pdf")).is_err());
     }
 }

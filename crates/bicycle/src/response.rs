@@ -59,7 +59,10 @@ pub fn parse_log_range(input: &str) -> Result<Vec<f64>, BicycleError> {
             reason: "frequencies must be positive".into(),
         });
     }
-    Ok(linspace(lo.log10(), hi.log10(), ends.len()).into_iter().map(|e| 10f64.powf(e)).collect())
+    // Each value is snapped to its 15-digit decimal, so the ends are the numbers given (`0.1`, not
+    // `0.10000000000000002`) and the values print plainly.
+    let snap = |x: f64| format!("{x:.14e}").parse().unwrap_or(x);
+    Ok(linspace(lo.log10(), hi.log10(), ends.len()).into_iter().map(|e| snap(10f64.powf(e))).collect())
 }
 
 /// Frequency response of every state to a unit `input` at speed `v`.

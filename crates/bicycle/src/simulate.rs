@@ -6,6 +6,7 @@ use crate::error::BicycleError;
 use crate::evaluate::assign;
 use crate::linear::upright;
 use crate::modes::linspace;
+use crate::progress::{Progress, Silent};
 use crate::system::System;
 use kane_runtime::{integrate, project, projected_state_derivative, OdeOptions, Workspace};
 
@@ -44,7 +45,7 @@ impl Default for SimulationConfig {
 /// A simulated trajectory.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Simulation {
-    /// Output times (up to the fall, if the bicycle fell).
+    /// Output times, ending at the fall if the bicycle fell.
     pub t: Vec<f64>,
     /// Every coordinate at each time (`q[step][coordinate]`), dependent ones solved.
     pub q: Vec<Vec<f64>>,
@@ -63,6 +64,15 @@ pub struct Simulation {
 
 /// Simulate the unforced system from its upright motion with the configured changes.
 pub fn simulate(system: &System, config: &SimulationConfig) -> Result<Simulation, BicycleError> {
+    simulate_with(system, config, &Silent)
+}
+
+/// [`simulate`], telling `progress` how far in time it has got (in thousandths of the duration).
+pub fn simulate_with(
+    system: &System,
+    config: &SimulationConfig,
+    progress: &dyn Progress,
+) -> Result<Simulation, BicycleError> {
     let positive = |x: f64| x.is_finite() && x > 0.0;
     if !positive(config.t_end) {
         return Err(BicycleError::NotFinite { name: "the duration (a positive number)" });
@@ -85,9 +95,25 @@ pub fn simulate(system: &System, config: &SimulationConfig) -> Result<Simulation
     let r = vec![0.0; info.nr()];
     let times = linspace(0.0, config.t_end, config.outputs.max(2));
     let options = OdeOptions { rtol: config.tolerance.0, atol: config.tolerance.1, ..OdeOptions::default() };
-    let rhs = |_t: f64, x: &[f64], dx: &mut [f64]| projected_state_derivative(model, x, &r, p, &mut ws, dx);
+    let reported = std::cell::Cell::new(0);
+    let rhs = |t: f64, x: &[f64], dx: &mut [f64]| {
+        let done = ((t / config.t_end).clamp(0.0, 1.0) * 1000.0) as u64;
+        if done > reported.get() {
+            reported.set(done);
+            progress.update("simulation", done, 1000);
+        }
+        projected_state_derivative(model, x, &r, p, &mut ws, dx)
+    };
     let mut fall = |_t: f64, x: &[f64]| x[roll].abs() - config.fall_angle;
-    let solution = integrate(rhs, &x0, &times, &options, Some(&mut fall))?;
+    let mut solution = integrate(rhs, &x0, &times, &options, Some(&mut fall))?;
+    progress.update("simulation", 1000, 1000);
+    // A fall ends the time series at the fall itself.
+    if let Some(event) = &solution.event {
+        if solution.t.last().is_none_or(|&t| event.t > t) {
+            solution.t.push(event.t);
+            solution.x.push(event.x.clone());
+        }
+    }
 
     let mut ws = Workspace::new(model);
     let (mut fh, mut b, mut out) =

@@ -1,75 +1,80 @@
-//! Output formats: aligned text tables, CSV and JSON, all deterministic.
+//! Where reports go: standard output (a closed pipe ends the program quietly), warnings to standard
+//! error, and a progress bar on standard error for commands that run longer than a second.
 
-use serde_json::Value;
-use std::io::Write;
+use anyhow::Result;
+use bicycle::progress::Progress;
+use bicycle::report::{render, Format, Report};
+use indicatif::{ProgressBar, ProgressStyle};
+use std::cell::RefCell;
+use std::io::{IsTerminal, Write};
+use std::time::{Duration, Instant};
 
-/// Print one line to standard output. A closed pipe (`bicycle eig ... | head`) ends the program
+/// Write `text` to standard output. A closed pipe (`bicycle eig ... | head`) ends the program
 /// quietly instead of panicking.
-pub fn line(text: &str) {
+pub fn write(text: &str) -> Result<()> {
     let mut out = std::io::stdout().lock();
-    if let Err(e) = writeln!(out, "{text}") {
-        if e.kind() == std::io::ErrorKind::BrokenPipe {
-            std::process::exit(0);
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
+        Err(e) => anyhow::bail!("cannot write the output: {e}"),
+    }
+}
+
+/// Print a report in `format`, its warnings to standard error.
+pub fn emit<R: Report>(report: &R, format: Format) -> Result<()> {
+    let text = render(report, format)?;
+    for w in report.warnings() {
+        eprintln!("warning: {w}");
+    }
+    write(&text)
+}
+
+/// How long a command runs before it shows a progress bar.
+const QUIET: Duration = Duration::from_secs(1);
+
+/// A progress bar on standard error, shown only when standard error is a terminal and the command
+/// has run for a second.
+pub struct Bar {
+    start: Instant,
+    terminal: bool,
+    bar: RefCell<Option<(String, ProgressBar)>>,
+}
+
+impl Bar {
+    /// A bar that has not been shown.
+    pub fn new() -> Bar {
+        Bar { start: Instant::now(), terminal: std::io::stderr().is_terminal(), bar: RefCell::new(None) }
+    }
+
+    /// Clear the bar, if it was shown.
+    pub fn finish(&self) {
+        if let Some((_, bar)) = self.bar.borrow_mut().take() {
+            bar.finish_and_clear();
         }
-        eprintln!("error: cannot write the output: {e}");
-        std::process::exit(1);
     }
 }
 
-/// A table of strings printed aligned (text) or comma-separated (CSV).
-pub struct Table {
-    header: Vec<String>,
-    rows: Vec<Vec<String>>,
-}
-
-impl Table {
-    /// A table with these column titles.
-    pub fn new(header: &[&str]) -> Table {
-        Table::owned(header.iter().map(|s| s.to_string()).collect())
-    }
-
-    /// A table with owned column titles.
-    pub fn owned(header: Vec<String>) -> Table {
-        Table { header, rows: Vec::new() }
-    }
-
-    /// Append a row.
-    pub fn row(&mut self, row: Vec<String>) {
-        self.rows.push(row);
-    }
-
-    /// Print to standard output.
-    pub fn print(&self, csv: bool) {
-        if csv {
-            for r in std::iter::once(&self.header).chain(&self.rows) {
-                line(&r.iter().map(|c| csv_field(c)).collect::<Vec<_>>().join(","));
-            }
+impl Progress for Bar {
+    fn update(&self, task: &str, done: u64, total: u64) {
+        if !self.terminal || self.start.elapsed() < QUIET {
             return;
         }
-        let n = self.header.len();
-        let mut width = vec![0; n];
-        for r in std::iter::once(&self.header).chain(&self.rows) {
-            for (w, c) in width.iter_mut().zip(r) {
-                *w = (*w).max(c.chars().count());
+        let mut slot = self.bar.borrow_mut();
+        if slot.as_ref().is_some_and(|(t, _)| t != task) {
+            if let Some((_, bar)) = slot.take() {
+                bar.finish_and_clear();
             }
         }
-        for r in std::iter::once(&self.header).chain(&self.rows) {
-            let cells: Vec<String> = r.iter().zip(&width).map(|(c, w)| format!("{c:<w$}")).collect();
-            line(cells.join("  ").trim_end());
-        }
-    }
-}
-
-/// Print one JSON value, pretty, with a trailing newline.
-pub fn print_json(v: &Value) {
-    line(&serde_json::to_string_pretty(v).expect("JSON values always serialise"));
-}
-
-/// A CSV field (RFC 4180): quoted, with quotes doubled, when it holds a comma, a quote or a line break.
-fn csv_field(cell: &str) -> std::borrow::Cow<'_, str> {
-    if cell.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", cell.replace('"', "\"\"")).into()
-    } else {
-        cell.into()
+        let (_, bar) = slot.get_or_insert_with(|| {
+            let bar = ProgressBar::new(total);
+            let style = ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} ({eta} left)")
+                .expect("a valid template")
+                .progress_chars("=> ");
+            bar.set_style(style);
+            bar.set_message(task.to_string());
+            (task.to_string(), bar)
+        });
+        bar.set_length(total);
+        bar.set_position(done);
     }
 }

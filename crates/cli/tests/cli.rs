@@ -182,7 +182,162 @@ fn eig_plot_writes_a_deterministic_svg_with_named_modes() {
     }
     std::fs::remove_file(a).unwrap();
     std::fs::remove_file(b).unwrap();
-    check_error(&["eig", "--speeds", "0:10:11", "--plot", "eig.png"], "eig.png");
+    // PNG is drawn too (below); other extensions are refused.
+    check_error(&["eig", "--speeds", "0:10:11", "--plot", "eig.pdf"], "eig.pdf");
+}
+
+#[test]
+fn eig_plot_writes_a_png_that_is_the_same_bytes_every_run() {
+    let dir = std::env::temp_dir();
+    let paths: Vec<_> =
+        ["a", "b"].iter().map(|k| dir.join(format!("eig-{k}-{}.png", std::process::id()))).collect();
+    for path in &paths {
+        let (code, _, err) = bicycle(&["eig", "--speeds", "0:10:21", "--plot", path.to_str().unwrap()]);
+        assert_eq!(code, 0, "{err}");
+    }
+    let (a, b) = (std::fs::read(&paths[0]).unwrap(), std::fs::read(&paths[1]).unwrap());
+    assert_eq!(&a[..8], b"\x89PNG\r\n\x1a\n", "a PNG file");
+    assert!(a == b, "the same plot twice is the same bytes");
+    for path in paths {
+        std::fs::remove_file(path).unwrap();
+    }
+}
+
+/// Every line of a CSV output has as many fields as its header (fields may be quoted).
+fn csv_fields(line: &str) -> usize {
+    let (mut fields, mut quoted) = (1, false);
+    for c in line.chars() {
+        match c {
+            '"' => quoted = !quoted,
+            ',' if !quoted => fields += 1,
+            _ => {}
+        }
+    }
+    fields
+}
+
+fn check_csv(args: &[&str]) -> Vec<String> {
+    let (code, out, err) = bicycle(args);
+    assert_eq!(code, 0, "bicycle {args:?} failed: {err}");
+    let lines: Vec<String> = out.lines().map(String::from).collect();
+    let n = csv_fields(&lines[0]);
+    for l in &lines {
+        assert_eq!(csv_fields(l), n, "bicycle {args:?}: `{l}` has another number of fields than the header");
+        assert!(!l.starts_with('#') && !l.is_empty(), "one table, no comments: `{l}`");
+    }
+    lines
+}
+
+#[test]
+fn csv_is_one_valid_table_everywhere() {
+    let models = check_csv(&["models", "--format", "csv"]);
+    assert_eq!(models[0], "model,kind,name,unit,component,set key,meaning");
+    let linearize = check_csv(&["linearize", "--speed", "5", "--format", "csv"]);
+    assert_eq!(linearize[0], "matrix,row,column,value");
+    assert_eq!(linearize.len(), 1 + 16 + 8, "A (4 x 4) and B (4 x 2), an entry a row");
+    check_csv(&["linearize", "--canonical", "--format", "csv"]);
+    check_csv(&["critical-speeds", "--format", "csv"]);
+    check_csv(&["eval", "--u", "u6=-10", "--format", "csv"]);
+    check_csv(&["params", "benchmark", "--format", "csv"]);
+    check_csv(&["simulate", "--speed", "5", "--t-end", "0.1", "--outputs", "3", "--format", "csv"]);
+    check_csv(&["rider", "jason", "--seat-on", "rigid", "--format", "csv"]);
+}
+
+#[test]
+fn eig_tables_name_the_modes_and_show_vectors_in_every_format() {
+    let csv = check_csv(&["eig", "--speeds", "5:6:2", "--format", "csv"]);
+    assert_eq!(
+        csv[0],
+        "speed,re1 castor,im1 castor,re2 weave,im2 weave,re3 weave,im3 weave,re4 capsize,im4 capsize"
+    );
+    let v = json(&["eig", "--speeds", "5:6:2", "--format", "json"]);
+    assert_eq!(v["modes"], serde_json::json!(["castor", "weave", "weave", "capsize"]));
+    // --vectors: a row per speed and mode with each state's component, in text and CSV too.
+    let csv = check_csv(&["eig", "--speeds", "5:6:2", "--vectors", "--format", "csv"]);
+    assert_eq!(csv[0], "speed,mode,name,re,im,q4 re,q4 im,q7 re,q7 im,u4 re,u4 im,u7 re,u7 im");
+    assert_eq!(csv.len(), 1 + 2 * 4);
+    let (code, text, _) = bicycle(&["eig", "--speeds", "5:6:2", "--vectors"]);
+    assert_eq!(code, 0);
+    assert!(text.lines().next().unwrap().contains("q7 re"), "{text}");
+    // --phase implies --vectors.
+    let v = json(&["eig", "--speeds", "5:5:1", "--phase", "q7", "--format", "json"]);
+    let q7 = &v["eigenvectors"][0][0][1];
+    assert!(q7[0].as_f64().unwrap() > 0.0 && q7[1] == 0.0, "q7's component is real and positive: {q7}");
+}
+
+#[test]
+fn numbers_print_in_their_shortest_exact_form() {
+    let (code, out, err) = bicycle(&["params", "benchmark"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.lines().any(|l| l.split_whitespace().collect::<Vec<_>>() == ["rr", "0.3"]), "{out}");
+    let (_, out, _) = bicycle(&["eig", "--speeds", "0:1:11", "--format", "csv"]);
+    let speeds: Vec<&str> = out.lines().skip(1).map(|l| l.split(',').next().unwrap()).collect();
+    assert_eq!(speeds[3], "0.3");
+    let (_, out, _) = bicycle(&["linearize", "--canonical"]);
+    assert!(!out.contains("e0") && out.contains("80.81722"), "{out}");
+    let f = json(&[
+        "response",
+        "frequency",
+        "--speed",
+        "5",
+        "--input",
+        "T4",
+        "--frequencies",
+        "0.1:10:3",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(f["frequencies"], serde_json::json!([0.1, 1.0, 10.0]));
+}
+
+#[test]
+fn eval_refuses_nominal_speeds() {
+    check_error(&["eval", "--model", "gyro", "--params", "gyrobike", "--nominal", "u9=-100"], "--nominal");
+}
+
+#[test]
+fn a_simulation_that_falls_ends_at_the_fall() {
+    let v = json(&[
+        "simulate",
+        "--speed",
+        "1",
+        "--t-end",
+        "10",
+        "--init",
+        "u4=0.5",
+        "--outputs",
+        "11",
+        "--format",
+        "json",
+    ]);
+    let fell = v["fell"].as_f64().expect("the bicycle falls at 1 m/s");
+    let t = v["t"].as_array().unwrap();
+    assert_eq!(t.last().unwrap().as_f64().unwrap(), fell, "the series ends at the fall");
+    let roll = v["q"]["q4"].as_array().unwrap().last().unwrap().as_f64().unwrap();
+    assert!(
+        (roll.abs() - std::f64::consts::FRAC_PI_3).abs() < 1e-6,
+        "roll at the fall is the fall angle: {roll}"
+    );
+    assert_eq!(v["energy"].as_array().unwrap().len(), t.len());
+}
+
+#[test]
+fn figures_refuse_an_empty_directory_and_files_they_did_not_write() {
+    check_error(&["figures", "--out", ""], "empty");
+    let dir = std::env::temp_dir().join(format!("bicycle-cli-figures-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("README.md"), "# My project\n").unwrap();
+    let out = dir.to_str().unwrap();
+    check_error(&["figures", "--out", out, "--only", "4.1"], "README.md");
+    assert_eq!(std::fs::read_to_string(dir.join("README.md")).unwrap(), "# My project\n", "left alone");
+    let (code, _, err) = bicycle(&["figures", "--out", out, "--only", "4.1", "--force"]);
+    assert_eq!(code, 0, "{err}");
+    // Its own files it replaces.
+    let (code, listed, err) = bicycle(&["figures", "--out", out, "--only", "4.1", "--format", "png"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(listed.contains("fig-4-01-lateral-impulse.png") && listed.contains("README.md"), "{listed}");
+    check_error(&["figures", "--out", out, "--only", "4.99"], "4.99");
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
