@@ -223,10 +223,12 @@ pub const FIGURES: [FigureSpec; 19] = [
     FigureSpec {
         number: "4.21",
         name: "fig-4-21-flexible-rider-stiff",
-        caption: "Figure 4.21: flexible rider with stiffness x1000 and damping x30, eigenvalues against speed",
+        caption: "Figure 4.21: flexible rider, stiffness x1000 and damping x30 (the rider modes lie off the axis)",
         model: "flexible_rider",
         params: "delorenzo with --set stiffness_factor=1000 --set damping_factor=30",
-        draw: || speed_figure(&stiff_rider()?, None),
+        // The bicycle's modes, which the stiff rider brings back, within the Whipple range; the
+        // stiff rider's own modes (to -900 1/s) lie off the axis.
+        draw: || speed_figure(&stiff_rider()?, Some((-10.0, 10.0))),
     },
 ];
 
