@@ -29,11 +29,19 @@ impl System {
     /// The model called `model` with parameters from `params` (a built-in set, a file, or parts
     /// joined by `+`) and `overrides` (`name = value`, each a parameter of the model or of the set).
     pub fn new(model: &str, params: &str, overrides: &[(String, f64)]) -> Result<System, BicycleError> {
-        let m = models::find(model).ok_or_else(|| BicycleError::UnknownModel {
-            name: model.to_string(),
-            known: models::catalogue().iter().map(|m| m.info().name).collect::<Vec<_>>().join(", "),
-        })?;
-        let mut set = load_parameters(params, Some(m.info()))?;
+        let set = load_parameters(params, Some(find_model(model)?.info()))?;
+        System::from_set(model, set, overrides)
+    }
+
+    /// The model called `model` with a parameter set already in memory (one built by a program, as
+    /// the Python bindings build one from a dict) and `overrides`; [`System::new`] is this after
+    /// loading `params`. Parameters the bicycle determines are derived as there.
+    pub fn from_set(
+        model: &str,
+        mut set: ParameterSet,
+        overrides: &[(String, f64)],
+    ) -> Result<System, BicycleError> {
+        let m = find_model(model)?;
         set.normalize(m.info());
         set.apply_overrides(overrides, Some(m.info()))?;
         let p = parameter_vector(&set, m.info()).map_err(|e| match e {
@@ -84,6 +92,14 @@ impl System {
     pub fn role(&self, role: &'static str) -> Result<usize, BicycleError> {
         self.info().roles.coordinate(role).ok_or(BicycleError::NoRole { role })
     }
+}
+
+/// The catalogue model called `model` (or an alias), or an error listing the catalogue.
+fn find_model(model: &str) -> Result<&'static dyn Model, BicycleError> {
+    models::find(model).ok_or_else(|| BicycleError::UnknownModel {
+        name: model.to_string(),
+        known: models::catalogue().iter().map(|m| m.info().name).collect::<Vec<_>>().join(", "),
+    })
 }
 
 /// The parameter set `spec` names for a model (any model's Whipple bicycle when `None`): a built-in

@@ -105,6 +105,27 @@ def spread(samples):
     return {"median": median, "min": s[0], "max": s[-1], "repetitions": n}
 
 
+def cython_rhs(w, tmp_dir):
+    """PyDy's Cython right-hand side of the derivation `w` (sympy_whipple.derive), as
+    pydy.system.System sets it up for KanesMethod: the minimal mass-matrix form M(q) u' = F(q, u, r),
+    q' = G(q, u) with KanesMethod's mass_matrix and forcing over all eight speeds (the dependent ones
+    integrated through the differentiated constraints). Returns (rhs, q_order, u_order): rhs(x, t, r, p)
+    with x = [q[q_order], u[u_order]] for q, u in the order of w.q, w.u (KanesMethod's order); also
+    used by crates/python/bench/bench.py."""
+    import sympy as sm
+    from pydy.codegen.ode_function_generators import generate_ode_function
+
+    kane = w.kane
+    kd = kane.kindiffdict()
+    rhs = generate_ode_function(
+        kane.forcing, kane.q, kane.u, w.p, mass_matrix=kane.mass_matrix,
+        coordinate_derivatives=sm.Matrix([kd[x.diff()] for x in kane.q]), specifieds=w.r,
+        generator="cython", constants_arg_type="array", specifieds_arg_type="array",
+        tmp_dir=str(tmp_dir))
+    q_all, u_all = list(w.q), list(w.u)
+    return rhs, [q_all.index(x) for x in kane.q], [u_all.index(x) for x in kane.u]
+
+
 def main():
     bootstrap()
     started = time.perf_counter()
@@ -266,15 +287,8 @@ def main():
     # over all eight speeds (the dependent ones integrated through the differentiated constraints).
     log("PyDy generate_ode_function(generator='cython'): CSE, Cython, compile")
     t0 = time.perf_counter()
-    kd = kane.kindiffdict()
-    rhs = generate_ode_function(
-        F, kane.q, kane.u, w.p, mass_matrix=M,
-        coordinate_derivatives=sm.Matrix([kd[x.diff()] for x in kane.q]), specifieds=w.r,
-        generator="cython", constants_arg_type="array", specifieds_arg_type="array",
-        tmp_dir=str(WORK / "cython"))
+    rhs, q_order, u_order = cython_rhs(w, WORK / "cython")
     cython_codegen = time.perf_counter() - t0
-    q_order = [q_all.index(x) for x in kane.q]
-    u_order = [u_all.index(x) for x in kane.u]
 
     def to_x(q, u):
         return np.ascontiguousarray(np.r_[q[q_order], u[u_order]])

@@ -1,0 +1,40 @@
+"""Bicycle-rider equations of motion in Moore's (2012) formulation, computed in Rust.
+
+The models (``models()``: the Whipple bicycle and its extensions: lateral force, GyroBike flywheel,
+leaning rider, rider arms, flexible rider, and combinations such as ``gyro+lean``) are derived with
+Kane's method and generated as Rust; this package evaluates, linearises, analyses and simulates
+them with numpy arrays in and out, as the ``bicycle`` command line does.
+
+>>> import bicycle_kane as bk
+>>> bike = bk.System("whipple", "benchmark")
+>>> speeds = bike.critical_speeds()
+>>> round(speeds["weave"], 6), round(speeds["capsize"], 6)
+(4.292383, 6.024262)
+
+Parameter sets (``params``) are built-in names (``parameter_sets()``), files, ``BICYCLE+RIDER``
+(``rigid+jason``), dicts in Moore form or in BicycleParameters' benchmark form, or lists of these.
+Bad input raises ``BicycleError`` (a ``ValueError``) with the command line's one-sentence message.
+Long computations release the GIL, so other Python threads keep running.
+"""
+
+from ._native import (
+    BicycleError,
+    System,
+    __version__,
+    model_info,
+    models,
+    parameter_set,
+    parameter_sets,
+    rider,
+)
+
+__all__ = [
+    "BicycleError",
+    "System",
+    "__version__",
+    "model_info",
+    "models",
+    "parameter_set",
+    "parameter_sets",
+    "rider",
+]

@@ -1,0 +1,202 @@
+"""Type stubs of the extension module bicycle_kane._native (re-exported by bicycle_kane)."""
+
+import os
+from typing import Any, Literal, Mapping, Optional, Sequence, Tuple, TypedDict, Union, overload
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+__version__: str
+
+Number = Union[float, int, np.floating, Any]
+"""A number: float, int, numpy scalar or an ``uncertainties`` number (its nominal value)."""
+
+ParameterPart = Union[str, "os.PathLike[str]", Mapping[str, Number], Any]
+"""A set's name or file, a dict (Moore or benchmark form), or a BicycleParameters object."""
+
+Params = Union[ParameterPart, Sequence[ParameterPart]]
+"""A parameter set, or parts of one combined in order (a later part wins)."""
+
+Assignments = Union[Mapping[str, Number], str]
+"""Values by name: ``{"k9": 128}`` or the command line's ``"k9=128,c9=50"``."""
+
+class BicycleError(ValueError):
+    """Bad input or a state the model cannot be solved at, in the one sentence the command line prints."""
+
+class Variable(TypedDict):
+    name: str
+    doc: str
+    unit: str
+    component: str
+    local: str
+
+class Parameter(Variable):
+    key: str
+
+class ModelInfo(TypedDict):
+    name: str
+    doc: str
+    components: list[str]
+    coordinates: list[Variable]
+    speeds: list[Variable]
+    inputs: list[Variable]
+    parameters: list[Parameter]
+    outputs: list[Variable]
+    dependent_coordinates: list[str]
+    dependent_speeds: list[str]
+    reduced_states: list[str]
+    reduced_inputs: list[str]
+    operation_counts: dict[str, int]
+
+class CriticalSpeeds(TypedDict):
+    weave: Optional[float]
+    capsize: Optional[float]
+    bifurcation: Optional[float]
+
+class Evaluation(TypedDict):
+    q: dict[str, float]
+    u: dict[str, float]
+    udot: dict[str, float]
+    residual: float
+
+class Simulation(TypedDict):
+    t: NDArray[np.float64]
+    q: dict[str, NDArray[np.float64]]
+    u: dict[str, NDArray[np.float64]]
+    energy: NDArray[np.float64]
+    residual: NDArray[np.float64]
+    fell: Optional[float]
+    lateral: list[str]
+
+def models() -> list[str]:
+    """The names of the models in the catalogue, in order (``whipple``, ``lateral``, ``gyro``, ...)."""
+
+def model_info(name: str) -> ModelInfo:
+    """A description of model ``name``, as ``bicycle models --format json`` gives it."""
+
+def parameter_sets() -> list[str]:
+    """The names of the built-in parameter sets (``benchmark``, ``rigid-jason``, ``gyrobike``, ...)."""
+
+def parameter_set(params: Params, model: Optional[str] = None) -> dict[str, float]:
+    """A parameter set in Moore form as a dict, as ``bicycle params SET`` shows it."""
+
+def rider(
+    name_or_file: str,
+    cfg: Optional[str] = None,
+    seat_on: Optional[str] = None,
+    densities: Literal["dempster", "chandler", "clauser"] = "dempster",
+) -> dict[str, Any]:
+    """A rider's body from Yeadon's inertia model, alone or seated on a bicycle (``bicycle rider``)."""
+
+class System:
+    """A model of the catalogue with its parameter values: the object every analysis starts from."""
+
+    def __init__(
+        self,
+        model: str = "whipple",
+        params: Optional[Params] = None,
+        set: Optional[Assignments] = None,
+        nominal: Optional[Assignments] = None,
+    ) -> None: ...
+    @property
+    def model(self) -> str:
+        """The model's catalogue name."""
+    @property
+    def info(self) -> ModelInfo:
+        """The model's description (see ``model_info``)."""
+    @property
+    def parameters(self) -> dict[str, float]:
+        """The parameter values by the model's names, in its order (SI units)."""
+    @property
+    def set_name(self) -> str:
+        """The parameter set's name."""
+    @property
+    def source(self) -> str:
+        """Where the parameter set's numbers come from."""
+    @property
+    def nominal(self) -> dict[str, float]:
+        """The nominal speeds of the operating point besides the forward speed."""
+    @property
+    def coordinates(self) -> list[str]:
+        """The names of the coordinates, in the order of ``q``."""
+    @property
+    def speeds(self) -> list[str]:
+        """The names of the speeds, in the order of ``u``."""
+    @property
+    def inputs(self) -> list[str]:
+        """The names of the inputs, in the order of ``r``."""
+    @property
+    def states(self) -> list[str]:
+        """The states of the reduced linear model (coordinates, then their speeds)."""
+    def upright(self, speed: float) -> Tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """The upright, straight-ahead steady motion at ``speed`` [m/s]: ``(q, u)``, dependents solved."""
+    def solve(self, q: ArrayLike, u: ArrayLike) -> Tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Solves the dependent coordinates and speeds of one state or one state per row."""
+    def state_derivative(
+        self, q: ArrayLike, u: ArrayLike, r: Optional[ArrayLike] = None
+    ) -> NDArray[np.float64]:
+        """``[q', u']`` at one state (1-D) or one state per row (2-D), dependents solved first."""
+    def evaluate(
+        self,
+        q: Optional[Assignments] = None,
+        u: Optional[Assignments] = None,
+        r: Optional[Assignments] = None,
+    ) -> Evaluation:
+        """The state derivative at a state given by name, as ``bicycle eval`` prints it."""
+    def linearize(
+        self, speed: float, full: bool = False
+    ) -> Tuple[NDArray[np.float64], NDArray[np.float64], list[str], list[str]]:
+        """``(A, B, states, inputs)`` of the linear model about the upright motion at ``speed``."""
+    def canonical(
+        self,
+    ) -> Tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+        """The benchmark canonical matrices ``(M, C1, K0, K2)`` over the reduced coordinates."""
+    @overload
+    def eig(
+        self, speeds: Union[float, ArrayLike], vectors: Literal[False] = False, phase: None = None
+    ) -> NDArray[np.complex128]: ...
+    @overload
+    def eig(
+        self, speeds: Union[float, ArrayLike], vectors: Literal[True], phase: Optional[str] = None
+    ) -> Tuple[NDArray[np.complex128], NDArray[np.complex128]]: ...
+    @overload
+    def sweep(
+        self,
+        name: str,
+        values: Union[float, ArrayLike],
+        speed: float,
+        vectors: Literal[False] = False,
+        phase: None = None,
+    ) -> NDArray[np.complex128]: ...
+    @overload
+    def sweep(
+        self,
+        name: str,
+        values: Union[float, ArrayLike],
+        speed: float,
+        vectors: Literal[True],
+        phase: Optional[str] = None,
+    ) -> Tuple[NDArray[np.complex128], NDArray[np.complex128]]: ...
+    def critical_speeds(self, max_speed: float = 10.0) -> CriticalSpeeds:
+        """Weave, capsize and bifurcation speeds [m/s] on ``[0, max_speed]``, ``None`` where none."""
+    def response(
+        self,
+        kind: Literal["impulse", "step", "frequency"],
+        input: str,
+        speed: float,
+        t_end: float = 5.0,
+        outputs: int = 501,
+        frequencies: Optional[ArrayLike] = None,
+    ) -> dict[str, Any]:
+        """Impulse, step or frequency response of the reduced linear model to one input."""
+    def simulate(
+        self,
+        speed: float,
+        t_end: float,
+        init: Optional[Assignments] = None,
+        outputs: int = 101,
+        fall_angle: float = 1.0471975511965976,
+        rtol: float = 1e-10,
+        atol: float = 1e-12,
+    ) -> Simulation:
+        """Nonlinear simulation from the upright motion at ``speed``, stopping if the bicycle falls."""
