@@ -132,7 +132,7 @@ impl System {
         })
     }
 
-    /// Converts states `q`, `u` (and inputs `r`) and runs [`System::states`], releasing the GIL for
+    /// Converts states `q`, `u` (and inputs `r`) and runs [`System::solve_states`], releasing the GIL for
     /// many states.
     fn states_py<'py>(
         &self,
@@ -145,6 +145,9 @@ impl System {
         let info = self.metadata();
         let q = rows(&q, info.nq(), "q", info.coordinates)?;
         let u = rows(&u, info.nu(), "u", info.speeds)?;
+        if q.rows.is_some() != u.rows.is_some() {
+            return Err(bad("q and u must both be one state (1-D) or both one state per row (2-D)"));
+        }
         if q.rows != u.rows {
             return Err(bad(format!(
                 "q and u must give the same number of states, not {} and {}",

@@ -80,6 +80,8 @@ def test_bad_arrays():
         b.state_derivative(q[:7], u)
     with pytest.raises(bk.BicycleError, match="same number of states, not 2 and 3"):
         b.state_derivative(np.tile(q, (2, 1)), np.tile(u, (3, 1)))
+    with pytest.raises(bk.BicycleError, match=r"both be one state \(1-D\) or both one state per row"):
+        b.state_derivative(q, np.tile(u, (1, 1)))
     with pytest.raises(bk.BicycleError, match="r must give one row of inputs per state"):
         b.state_derivative(np.tile(q, (2, 1)), np.tile(u, (2, 1)), np.zeros((3, 3)))
     with pytest.raises(bk.BicycleError, match="speeds must be a number or a 1-D array"):
