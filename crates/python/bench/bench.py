@@ -89,7 +89,9 @@ def main():
     p = np.array([peers.BENCHMARK_MOORE[s.name] for s in w.p])
     r = np.zeros(3)
     bike = bk.System("whipple", "benchmark")
-    assert bike.parameters == {s.name: peers.BENCHMARK_MOORE[s.name] for s in w.p}
+    # The same numbers (our conversion reproduces DynamicistToolKit's to 1e-14), in the same order.
+    assert list(bike.parameters) == [s.name for s in w.p]
+    assert np.allclose(list(bike.parameters.values()), p, rtol=1e-13, atol=0)
     assert bike.coordinates == [str(x.func) for x in w.q] and bike.speeds == [str(x.func) for x in w.u]
 
     def to_x(q, u):

@@ -1,65 +1,77 @@
 """Type stubs of the extension module bicycle_kane._native (re-exported by bicycle_kane)."""
 
 import os
-from typing import Any, Literal, Mapping, Optional, Sequence, Tuple, TypedDict, Union, overload
+from typing import Any, Literal, Mapping, Optional, Sequence, Tuple, TypedDict, Union, final, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+__all__ = [
+    "BicycleError",
+    "__version__",
+    "models",
+    "model_info",
+    "parameter_sets",
+    "parameter_set",
+    "rider",
+    "_internal_error_for_tests",
+    "System",
+]
+
 __version__: str
 
-Number = Union[float, int, np.floating, Any]
+_Number = Union[float, int, np.floating, Any]
 """A number: float, int, numpy scalar or an ``uncertainties`` number (its nominal value)."""
 
-ParameterPart = Union[str, "os.PathLike[str]", Mapping[str, Number], Any]
+_ParameterPart = Union[str, "os.PathLike[str]", Mapping[str, _Number], Any]
 """A set's name or file, a dict (Moore or benchmark form), or a BicycleParameters object."""
 
-Params = Union[ParameterPart, Sequence[ParameterPart]]
+_Params = Union[_ParameterPart, Sequence[_ParameterPart]]
 """A parameter set, or parts of one combined in order (a later part wins)."""
 
-Assignments = Union[Mapping[str, Number], str]
+_Assignments = Union[Mapping[str, _Number], str]
 """Values by name: ``{"k9": 128}`` or the command line's ``"k9=128,c9=50"``."""
 
 class BicycleError(ValueError):
     """Bad input or a state the model cannot be solved at, in the one sentence the command line prints."""
 
-class Variable(TypedDict):
+class _Variable(TypedDict):
     name: str
     doc: str
     unit: str
     component: str
     local: str
 
-class Parameter(Variable):
+class _Parameter(_Variable):
     key: str
 
-class ModelInfo(TypedDict):
+class _ModelInfo(TypedDict):
     name: str
     doc: str
     components: list[str]
-    coordinates: list[Variable]
-    speeds: list[Variable]
-    inputs: list[Variable]
-    parameters: list[Parameter]
-    outputs: list[Variable]
+    coordinates: list[_Variable]
+    speeds: list[_Variable]
+    inputs: list[_Variable]
+    parameters: list[_Parameter]
+    outputs: list[_Variable]
     dependent_coordinates: list[str]
     dependent_speeds: list[str]
     reduced_states: list[str]
     reduced_inputs: list[str]
     operation_counts: dict[str, int]
 
-class CriticalSpeeds(TypedDict):
+class _CriticalSpeeds(TypedDict):
     weave: Optional[float]
     capsize: Optional[float]
     bifurcation: Optional[float]
 
-class Evaluation(TypedDict):
+class _Evaluation(TypedDict):
     q: dict[str, float]
     u: dict[str, float]
     udot: dict[str, float]
     residual: float
 
-class Simulation(TypedDict):
+class _Simulation(TypedDict):
     t: NDArray[np.float64]
     q: dict[str, NDArray[np.float64]]
     u: dict[str, NDArray[np.float64]]
@@ -71,13 +83,13 @@ class Simulation(TypedDict):
 def models() -> list[str]:
     """The names of the models in the catalogue, in order (``whipple``, ``lateral``, ``gyro``, ...)."""
 
-def model_info(name: str) -> ModelInfo:
+def model_info(name: str) -> _ModelInfo:
     """A description of model ``name``, as ``bicycle models --format json`` gives it."""
 
 def parameter_sets() -> list[str]:
     """The names of the built-in parameter sets (``benchmark``, ``rigid-jason``, ``gyrobike``, ...)."""
 
-def parameter_set(params: Params, model: Optional[str] = None) -> dict[str, float]:
+def parameter_set(params: _Params, model: Optional[str] = None) -> dict[str, float]:
     """A parameter set in Moore form as a dict, as ``bicycle params SET`` shows it."""
 
 def rider(
@@ -88,21 +100,27 @@ def rider(
 ) -> dict[str, Any]:
     """A rider's body from Yeadon's inertia model, alone or seated on a bicycle (``bicycle rider``)."""
 
-class System:
-    """A model of the catalogue with its parameter values: the object every analysis starts from."""
+def _internal_error_for_tests() -> None:
+    """Panics in Rust, to check that a panic reaches Python as ``RuntimeError``."""
 
-    def __init__(
-        self,
+@final
+class System:
+    """A model of the catalogue with its parameter values: the object every analysis starts from.
+
+    ``params`` defaults to the built-in set ``benchmark``."""
+
+    def __new__(
+        cls,
         model: str = "whipple",
-        params: Optional[Params] = None,
-        set: Optional[Assignments] = None,
-        nominal: Optional[Assignments] = None,
-    ) -> None: ...
+        params: Optional[_Params] = None,
+        set: Optional[_Assignments] = None,
+        nominal: Optional[_Assignments] = None,
+    ) -> "System": ...
     @property
     def model(self) -> str:
         """The model's catalogue name."""
     @property
-    def info(self) -> ModelInfo:
+    def info(self) -> _ModelInfo:
         """The model's description (see ``model_info``)."""
     @property
     def parameters(self) -> dict[str, float]:
@@ -138,10 +156,10 @@ class System:
         """``[q', u']`` at one state (1-D) or one state per row (2-D), dependents solved first."""
     def evaluate(
         self,
-        q: Optional[Assignments] = None,
-        u: Optional[Assignments] = None,
-        r: Optional[Assignments] = None,
-    ) -> Evaluation:
+        q: Optional[_Assignments] = None,
+        u: Optional[_Assignments] = None,
+        r: Optional[_Assignments] = None,
+    ) -> _Evaluation:
         """The state derivative at a state given by name, as ``bicycle eval`` prints it."""
     def linearize(
         self, speed: float, full: bool = False
@@ -177,7 +195,7 @@ class System:
         vectors: Literal[True],
         phase: Optional[str] = None,
     ) -> Tuple[NDArray[np.complex128], NDArray[np.complex128]]: ...
-    def critical_speeds(self, max_speed: float = 10.0) -> CriticalSpeeds:
+    def critical_speeds(self, max_speed: float = 10.0) -> _CriticalSpeeds:
         """Weave, capsize and bifurcation speeds [m/s] on ``[0, max_speed]``, ``None`` where none."""
     def response(
         self,
@@ -193,10 +211,10 @@ class System:
         self,
         speed: float,
         t_end: float,
-        init: Optional[Assignments] = None,
+        init: Optional[_Assignments] = None,
         outputs: int = 101,
         fall_angle: float = 1.0471975511965976,
         rtol: float = 1e-10,
         atol: float = 1e-12,
-    ) -> Simulation:
+    ) -> _Simulation:
         """Nonlinear simulation from the upright motion at ``speed``, stopping if the bicycle falls."""
