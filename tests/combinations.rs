@@ -17,7 +17,7 @@ fn set(pairs: &[(&str, f64)]) -> Vec<(String, f64)> {
 /// A flywheel with no mass and a spin inertia at round-off level (a zero one would leave its spin
 /// undetermined), named as the model `model` names the flywheel's parameters.
 fn massless_flywheel(suffix: &str) -> Vec<(String, f64)> {
-    ["mg", "ig11", "ig22"].iter().zip([0.0, 0.0, 1e-14]).map(|(n, x)| (format!("{n}{suffix}"), x)).collect()
+    ["mg", "ig11", "ig22"].iter().zip([0.0, 5e-15, 1e-14]).map(|(n, x)| (format!("{n}{suffix}"), x)).collect()
 }
 
 /// The columns of `b` for the inputs `names`, in that order.

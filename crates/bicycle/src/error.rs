@@ -25,7 +25,7 @@ pub enum BicycleError {
         fits: String,
     },
     /// A parameter that others determine disagrees with them.
-    #[error("parameter `{name}` = {value} should be {expected}: {why}")]
+    #[error("parameter `{name}` = {} should be {}: {why}", crate::report::number(*.value), crate::report::number(*.expected))]
     Inconsistent {
         /// The parameter.
         name: String,
@@ -88,6 +88,34 @@ pub enum BicycleError {
         name: String,
         /// The role it scales.
         role: &'static str,
+    },
+    /// A nominal speed the operating point cannot have.
+    #[error("cannot set the nominal speed `{name}` of model `{model}`: {why}")]
+    BadNominal {
+        /// The speed named.
+        name: String,
+        /// The model.
+        model: String,
+        /// Why not.
+        why: String,
+    },
+    /// A configuration outside the model's branch (a roll past pi/2, a flipped bicycle).
+    #[error("{name} = {} is not a configuration of the model: {why}", crate::report::number(*.value))]
+    Branch {
+        /// The coordinate.
+        name: String,
+        /// Its value.
+        value: f64,
+        /// Why.
+        why: String,
+    },
+    /// A size or a range beyond what the analyses accept (see `crate::limits`).
+    #[error("{what} {limit}")]
+    Limit {
+        /// The value, e.g. "the speed 1e200 m/s".
+        what: String,
+        /// The rule, e.g. "must be at most 1000 m/s in magnitude".
+        limit: String,
     },
     /// A value that must be finite (a speed, a sweep value) is not.
     #[error("{name} must be a finite number")]

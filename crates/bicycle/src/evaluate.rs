@@ -19,8 +19,10 @@ pub struct Evaluation {
 
 /// Parse `a=1,b=-2.5` into pairs; errors name the offending text.
 pub fn parse_assignments(input: &str) -> Result<Vec<(String, f64)>, BicycleError> {
-    let bad =
-        |reason: &str| BicycleError::BadAssignment { input: input.to_string(), reason: reason.to_string() };
+    let bad = |reason: &str| BicycleError::BadAssignment {
+        input: crate::limits::clip(input),
+        reason: reason.to_string(),
+    };
     if input.trim().is_empty() {
         return Ok(Vec::new());
     }
@@ -54,7 +56,7 @@ pub(crate) fn assign(
         let i = vars.iter().position(|v| v.name == name).ok_or_else(|| BicycleError::UnknownVariable {
             model: system.info().name.to_string(),
             kind,
-            name: name.clone(),
+            name: crate::limits::clip(name),
             known: vars.iter().map(|v| v.name).collect::<Vec<_>>().join(", "),
         })?;
         target[i] = *value;
@@ -85,6 +87,7 @@ pub fn evaluate(
     assign(system, info.inputs, "input", r, &mut rv)?;
     let mut ws = Workspace::new(system.model);
     let report = solve_configuration(system.model, &mut qv, &system.p, &mut ws)?;
+    check_branch(system, &qv)?;
     dependent_speeds(system.model, &qv, &mut uv, &system.p, &mut ws)?;
     let (a, _) = accelerations(system.model, &qv, &uv, &rv, &system.p, &mut ws)?;
     Ok(Evaluation {
@@ -93,4 +96,46 @@ pub fn evaluate(
         udot: named(info.speeds, a),
         residual: report.residual,
     })
+}
+
+/// An error unless the configuration `q` (holonomic constraints solved) is one the model describes:
+/// a roll angle within (-pi/2, pi/2), where the wheel's contact point is its lowest point, and the
+/// pitch on the upright bicycle's branch, not the constraint's other root, a bicycle flipped over
+/// its front wheel (a pitch a quarter turn or more from the nominal one).
+pub(crate) fn check_branch(system: &System, q: &[f64]) -> Result<(), BicycleError> {
+    let info = system.info();
+    let name = |i: usize| info.coordinates[i].name.to_string();
+    if let Some(roll) = info.roles.coordinate("roll") {
+        if q[roll].is_nan() || q[roll].abs() >= std::f64::consts::FRAC_PI_2 {
+            return Err(BicycleError::Branch {
+                name: name(roll),
+                value: q[roll],
+                why: "a roll angle must be strictly between -pi/2 and pi/2 (beyond it the wheel touches the \
+                      ground with its top, and the contact model no longer holds)"
+                    .into(),
+            });
+        }
+    }
+    if let Some(pitch) = info.roles.coordinate("pitch") {
+        let mut nominal = vec![0.0; info.nq()];
+        for &(i, x) in info.roles.guesses {
+            nominal[i] = x;
+        }
+        solve_configuration(system.model, &mut nominal, &system.p, &mut Workspace::new(system.model))?;
+        let turn = std::f64::consts::TAU;
+        let off = (q[pitch] - nominal[pitch]).rem_euclid(turn);
+        let off = off.min(turn - off);
+        if off >= std::f64::consts::FRAC_PI_2 {
+            return Err(BicycleError::Branch {
+                name: name(pitch),
+                value: q[pitch],
+                why: format!(
+                    "the constraints were solved on the branch of a bicycle flipped over, {off:.3} rad from \
+                     the nominal pitch {:.6} rad (start from a guess nearer it)",
+                    nominal[pitch]
+                ),
+            });
+        }
+    }
+    Ok(())
 }

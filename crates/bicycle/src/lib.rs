@@ -6,6 +6,7 @@ pub mod commands;
 pub mod error;
 pub mod evaluate;
 pub mod figures;
+pub mod limits;
 pub mod linear;
 pub mod models;
 pub mod modes;

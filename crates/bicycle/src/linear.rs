@@ -9,9 +9,7 @@ use kane_runtime::{
 /// The upright operating point at forward speed `v`, with the system's other nominal speeds (for
 /// example a spinning flywheel `u9`): returns the solved `(q, u)`.
 pub fn upright(system: &System, v: f64) -> Result<(Vec<f64>, Vec<f64>), BicycleError> {
-    if !v.is_finite() {
-        return Err(BicycleError::NotFinite { name: "the speed" });
-    }
+    crate::limits::check_speed(v)?;
     let info = system.info();
     let mut q = vec![0.0; info.nq()];
     for &(i, x) in info.roles.guesses {
@@ -20,6 +18,7 @@ pub fn upright(system: &System, v: f64) -> Result<(Vec<f64>, Vec<f64>), BicycleE
     let mut u = vec![0.0; info.nu()];
     let (speed, rate) = system.forward_rate(v)?;
     u[speed] = rate;
+    check_nominal(system, speed)?;
     crate::evaluate::assign(system, info.speeds, "speed", &system.nominal, &mut u)?;
     let mut ws = Workspace::new(system.model);
     solve_configuration(system.model, &mut q, &system.p, &mut ws)?;
@@ -27,11 +26,63 @@ pub fn upright(system: &System, v: f64) -> Result<(Vec<f64>, Vec<f64>), BicycleE
     Ok((q, u))
 }
 
+/// Nominal speeds must be the model's nominal rates (a flywheel's): any other speed nonzero is not
+/// a steady motion, and the forward speed is given by the speed itself.
+fn check_nominal(system: &System, forward: usize) -> Result<(), BicycleError> {
+    let info = system.info();
+    let rates: Vec<&str> = info.roles.nominal_rates.iter().map(|&i| info.speeds[i].name).collect();
+    for (name, _) in &system.nominal {
+        if rates.contains(&name.as_str()) {
+            continue;
+        }
+        let why = if info.speed(name) == Some(forward) {
+            "it is the forward speed's, which the speed itself sets".to_string()
+        } else if info.speed(name).is_some() {
+            let allowed = if rates.is_empty() { "none".to_string() } else { rates.join(", ") };
+            format!("only the model's nominal rates ({allowed}) may be nonzero in a steady upright motion")
+        } else {
+            let known = if rates.is_empty() { "none".to_string() } else { rates.join(", ") };
+            format!("the model has no such speed (its nominal rates: {known})")
+        };
+        return Err(BicycleError::BadNominal {
+            name: crate::limits::clip(name),
+            model: info.name.to_string(),
+            why,
+        });
+    }
+    Ok(())
+}
+
 /// The full linear model over the independent states at speed `v`.
 pub fn linearize_full(system: &System, v: f64) -> Result<LinearSystem, BicycleError> {
     let (q, u) = upright(system, v)?;
     let r = vec![0.0; system.info().nr()];
-    Ok(linearize(system.model, &q, &u, &r, &system.p)?)
+    let lin = linearize(system.model, &q, &u, &r, &system.p)?;
+    check_finite(system, v, &lin)?;
+    Ok(lin)
+}
+
+/// An error naming the first non-finite entry of the linear model, and the parameter of largest
+/// magnitude, the likely culprit (the entries are finite for any physical, moderate parameters).
+fn check_finite(system: &System, v: f64, lin: &LinearSystem) -> Result<(), BicycleError> {
+    let entry = |m: &kane_runtime::DMatrix<f64>, columns: &[String]| {
+        (0..m.nrows())
+            .flat_map(|i| (0..m.ncols()).map(move |j| (i, j)))
+            .find(|&(i, j)| !m[(i, j)].is_finite())
+            .map(|(i, j)| format!("d({}')/d({})", lin.states[i], columns[j]))
+    };
+    let Some(where_) = entry(&lin.a, &lin.states).or_else(|| entry(&lin.b, &lin.inputs)) else {
+        return Ok(());
+    };
+    let info = system.info();
+    let largest = (0..info.np()).max_by(|&i, &j| system.p[i].abs().total_cmp(&system.p[j].abs()));
+    let culprit = largest
+        .map(|i| format!(" (the largest parameter is {} = {:e})", info.parameters[i].name, system.p[i]))
+        .unwrap_or_default();
+    Err(BicycleError::NotFiniteResult {
+        command: "linearize",
+        quantity: format!("the linear model's entry {where_} at {v} m/s{culprit}"),
+    })
 }
 
 /// The reduced linear model over the states and inputs the model declares (its roles): for the

@@ -42,7 +42,7 @@ pub fn state_index(system: &System, v: f64, state: &str) -> Result<usize, Bicycl
     lin.states.iter().position(|s| s == state).ok_or_else(|| BicycleError::UnknownVariable {
         model: system.info().name.to_string(),
         kind: "state",
-        name: state.to_string(),
+        name: crate::limits::clip(state),
         known: lin.states.join(", "),
     })
 }
@@ -101,21 +101,31 @@ fn sweep(
 
 /// `count` evenly spaced values from `start` to `stop` inclusive (`START:STOP:COUNT`).
 pub fn parse_range(input: &str) -> Result<Vec<f64>, BicycleError> {
-    let bad = |reason: &str| BicycleError::BadRange { input: input.to_string(), reason: reason.to_string() };
+    let bad = |reason: &str| BicycleError::BadRange {
+        input: crate::limits::clip(input),
+        reason: reason.to_string(),
+    };
     let parts: Vec<&str> = input.split(':').collect();
     let [start, stop, count] = parts[..] else { return Err(bad("it needs three parts separated by `:`")) };
     let number = |s: &str| -> Result<f64, BicycleError> {
-        let x: f64 = s.trim().parse().map_err(|_| bad(&format!("`{s}` is not a number")))?;
+        let x: f64 =
+            s.trim().parse().map_err(|_| bad(&format!("`{}` is not a number", crate::limits::clip(s))))?;
         if x.is_finite() {
             Ok(x)
         } else {
-            Err(bad(&format!("`{s}` is not finite")))
+            Err(bad(&format!("`{}` is not finite", crate::limits::clip(s))))
         }
     };
     let (start, stop) = (number(start)?, number(stop)?);
-    let count: usize = count.trim().parse().map_err(|_| bad(&format!("`{count}` is not a whole number")))?;
+    let count: usize = count
+        .trim()
+        .parse()
+        .map_err(|_| bad(&format!("`{}` is not a whole number", crate::limits::clip(count))))?;
     if count == 0 {
         return Err(bad("COUNT must be at least 1"));
+    }
+    if count > crate::limits::MAX_POINTS {
+        return Err(bad(&format!("COUNT must be at most {}", crate::limits::MAX_POINTS)));
     }
     Ok(linspace(start, stop, count))
 }
@@ -171,11 +181,8 @@ pub fn parameter_sweep_with(
     progress: &dyn Progress,
 ) -> Result<Sweep, BicycleError> {
     match system.info().parameter(name) {
-        Some(i) => sweep(system, name, values, vectors, progress, |x| {
-            let mut s = system.clone();
-            s.p[i] = x;
-            s.set.set(name, x);
-            linearize_reduced(&s, v)
+        Some(_) => sweep(system, name, values, vectors, progress, |x| {
+            linearize_reduced(&system.with_parameter(name, x)?, v)
         }),
         None => sweep(system, name, values, vectors, progress, |x| {
             let mut nominal: Vec<(String, f64)> =
@@ -304,7 +311,16 @@ pub fn critical_speeds_with(
     progress: &dyn Progress,
 ) -> Result<CriticalSpeeds, BicycleError> {
     if !max.is_finite() || max <= 0.0 {
-        return Err(BicycleError::NotFinite { name: "the highest speed searched (a positive number)" });
+        return Err(BicycleError::Limit {
+            what: format!("the highest speed searched, {} m/s,", crate::report::number(max)),
+            limit: "must be positive".into(),
+        });
+    }
+    if max > crate::limits::MAX_SPEED {
+        return Err(BicycleError::Limit {
+            what: format!("the highest speed searched, {} m/s,", crate::report::number(max)),
+            limit: format!("must be at most {} m/s", crate::limits::MAX_SPEED),
+        });
     }
     let grid = linspace(0.0, max, ((max / 0.05).ceil() as usize).max(1) + 1);
     let eigs = |v: f64| eigenvalues_at(system, v);

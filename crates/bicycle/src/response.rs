@@ -40,9 +40,8 @@ pub fn time_response(
     t_end: f64,
     outputs: usize,
 ) -> Result<TimeResponse, BicycleError> {
-    if !(t_end.is_finite() && t_end > 0.0) {
-        return Err(BicycleError::NotFinite { name: "the duration (a positive number)" });
-    }
+    crate::limits::check_duration(t_end)?;
+    crate::limits::check_outputs(outputs)?;
     let lin = linearize_reduced(system, v)?;
     let t = linspace(0.0, t_end, outputs.max(2));
     let x = if step { step_response(&lin, input, &t)? } else { impulse_response(&lin, input, &t)? };
@@ -55,8 +54,14 @@ pub fn parse_log_range(input: &str) -> Result<Vec<f64>, BicycleError> {
     let (lo, hi) = (ends[0], *ends.last().expect("a range has a value"));
     if !(lo > 0.0 && hi > 0.0) {
         return Err(BicycleError::BadRange {
-            input: input.to_string(),
+            input: crate::limits::clip(input),
             reason: "frequencies must be positive".into(),
+        });
+    }
+    if (hi.log10() - lo.log10()).abs() > crate::limits::MAX_DECADES {
+        return Err(BicycleError::BadRange {
+            input: crate::limits::clip(input),
+            reason: format!("it spans more than {} decades", crate::limits::MAX_DECADES),
         });
     }
     // Each value is snapped to its 15-digit decimal, so the ends are the numbers given (`0.1`, not

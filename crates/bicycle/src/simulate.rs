@@ -73,12 +73,14 @@ pub fn simulate_with(
     config: &SimulationConfig,
     progress: &dyn Progress,
 ) -> Result<Simulation, BicycleError> {
-    let positive = |x: f64| x.is_finite() && x > 0.0;
-    if !positive(config.t_end) {
-        return Err(BicycleError::NotFinite { name: "the duration (a positive number)" });
-    }
-    if !positive(config.fall_angle) {
-        return Err(BicycleError::NotFinite { name: "the fall angle (a positive number)" });
+    crate::limits::check_duration(config.t_end)?;
+    crate::limits::check_outputs(config.outputs)?;
+    let fall = config.fall_angle;
+    if !(fall > 0.0 && fall < std::f64::consts::FRAC_PI_2) {
+        return Err(BicycleError::Limit {
+            what: format!("the fall angle {} rad", crate::report::number(fall)),
+            limit: "must be positive and below pi/2 (where the wheel's contact leaves its branch)".into(),
+        });
     }
     let (model, p, info) = (system.model, &system.p, system.info());
     let (nq, nu) = (info.nq(), info.nu());
@@ -90,6 +92,7 @@ pub fn simulate_with(
     let mut x0: Vec<f64> = q.iter().chain(&u).copied().collect();
     let mut ws = Workspace::new(model);
     project(model, &mut x0, p, &mut ws)?;
+    crate::evaluate::check_branch(system, &x0[..nq])?;
 
     let roll = system.role("roll")?;
     let r = vec![0.0; info.nr()];

@@ -2,7 +2,10 @@
 
 use crate::error::BicycleError;
 use crate::models;
-use crate::params::{benchmark_to_moore, builtin, key, ParamError, ParameterSet, BUILTIN_NAMES, CONVERSION};
+use crate::params::{
+    benchmark_to_moore, builtin, check_geometry, check_physical, key, ParamError, ParameterSet,
+    BUILTIN_NAMES, CONVERSION,
+};
 use crate::rider;
 use kane_runtime::{solve_configuration, Model, ModelInfo, Workspace};
 
@@ -66,6 +69,38 @@ impl System {
         self
     }
 
+    /// The same system with the model's parameter `name` set to `value`, re-derived and checked as
+    /// a loaded set is (each step of a parameter sweep goes through here).
+    pub fn with_parameter(&self, name: &str, value: f64) -> Result<System, BicycleError> {
+        let info = self.info();
+        let i = info.parameter(name).ok_or_else(|| BicycleError::UnknownVariable {
+            model: info.name.to_string(),
+            kind: "parameter",
+            name: crate::limits::clip(name),
+            known: info.parameters.iter().map(|v| v.name).collect::<Vec<_>>().join(", "),
+        })?;
+        let mut set = self.set.clone();
+        set.set(&key(info, i), value);
+        let p = parameter_vector(&set, info)?;
+        Ok(System { set, p, ..self.clone() })
+    }
+
+    /// The keys of the set's values that the model does not use (the flywheel's in a Whipple model
+    /// given the `gyrobike` set), in the set's order; values the model derives its own from (a
+    /// lateral-force point `lateral.xcl`, `lateral.zcl`) count as used.
+    pub fn unused_parameters(&self) -> Vec<String> {
+        let info = self.info();
+        let keys: Vec<String> = (0..info.np()).map(|i| key(info, i)).collect();
+        let derives_from =
+            |k: &str| matches!(k, "lateral.xcl" | "lateral.zcl") && keys.iter().any(|x| x == "lateral.d4");
+        self.set
+            .iter()
+            .map(|(k, _)| k)
+            .filter(|k| !keys.iter().any(|x| x == k) && !derives_from(k))
+            .map(String::from)
+            .collect()
+    }
+
     /// The model's metadata.
     pub fn info(&self) -> &'static ModelInfo {
         self.model.info()
@@ -97,7 +132,7 @@ impl System {
 /// The catalogue model called `model` (or an alias), or an error listing the catalogue.
 fn find_model(model: &str) -> Result<&'static dyn Model, BicycleError> {
     models::find(model).ok_or_else(|| BicycleError::UnknownModel {
-        name: model.to_string(),
+        name: crate::limits::clip(model),
         known: models::catalogue().iter().map(|m| m.info().name).collect::<Vec<_>>().join(", "),
     })
 }
@@ -169,7 +204,13 @@ fn parameter_vector(set: &ParameterSet, info: &ModelInfo) -> Result<Vec<f64>, Bi
     let mut set = set.clone();
     set.normalize(info);
     derive_missing(&mut set, info)?;
-    Ok(set.model_vector(info)?)
+    let p = set.model_vector(info)?;
+    check_physical(info, &p)?;
+    if info.components.first() == Some(&"whipple") {
+        let pitch = nominal_pitch(&set, info)?;
+        check_geometry(|name| info.parameter(name).map_or(f64::NAN, |i| p[i]), pitch)?;
+    }
+    Ok(p)
 }
 
 /// Largest difference [rad] accepted between a given `lam` and the nominal pitch it stands for.

@@ -79,13 +79,18 @@ struct Common {
 }
 
 impl Common {
+    /// The system the options name; its warnings go to stderr.
     fn spec(&self) -> Result<SystemSpec> {
-        Ok(SystemSpec {
+        let spec = SystemSpec {
             model: self.model.clone(),
             params: self.params.clone(),
             set: self.set.iter().map(|s| params::parse_override(s)).collect::<Result<Vec<_>, _>>()?,
             nominal: parse_assignments(&self.nominal)?,
-        })
+        };
+        for warning in spec.warnings() {
+            eprintln!("warning: {warning}");
+        }
+        Ok(spec)
     }
 }
 
@@ -221,13 +226,13 @@ enum Command {
         #[arg(long)]
         input: String,
         /// Duration of an impulse or step response (s).
-        #[arg(long, default_value_t = 5.0)]
+        #[arg(long, default_value_t = 5.0, allow_hyphen_values = true)]
         t_end: f64,
         /// Number of output times of an impulse or step response.
-        #[arg(long, default_value_t = 501)]
+        #[arg(long, default_value_t = 501, allow_hyphen_values = true, value_parser = count)]
         outputs: usize,
         /// Frequencies START:STOP:COUNT (rad/s), logarithmically spaced.
-        #[arg(long, default_value = "0.1:100:200")]
+        #[arg(long, default_value = "0.1:100:200", allow_hyphen_values = true)]
         frequencies: String,
         /// Also draw the response into this file (.svg or .png; a Bode plot for `frequency`).
         #[arg(long, value_name = "FILE.svg|FILE.png")]
@@ -241,16 +246,16 @@ enum Command {
         #[arg(long, allow_hyphen_values = true)]
         speed: f64,
         /// Duration (s).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         t_end: f64,
         /// Changes to the initial state, e.g. u4=0.5 (a roll-rate kick); dependents are re-solved.
         #[arg(long, default_value = "", allow_hyphen_values = true)]
         init: String,
         /// Number of output times from 0 to T (and the fall, if the bicycle falls).
-        #[arg(long, default_value_t = 101)]
+        #[arg(long, default_value_t = 101, allow_hyphen_values = true, value_parser = count)]
         outputs: usize,
         /// Stop when the roll angle reaches this magnitude (rad).
-        #[arg(long, default_value_t = std::f64::consts::FRAC_PI_3)]
+        #[arg(long, default_value_t = std::f64::consts::FRAC_PI_3, allow_hyphen_values = true)]
         fall_angle: f64,
         /// Also draw the lateral coordinates against time into this file (.svg or .png).
         #[arg(long, value_name = "FILE.svg|FILE.png")]
@@ -294,9 +299,18 @@ enum Command {
         #[command(flatten)]
         common: Common,
         /// Highest speed searched (m/s).
-        #[arg(long, default_value_t = 10.0)]
+        #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
         max_speed: f64,
     },
+}
+
+/// A count of output times: a whole number of at least two (the library bounds it above).
+fn count(text: &str) -> Result<usize, String> {
+    match text.trim().parse::<i128>() {
+        Ok(n) if n >= 2 => usize::try_from(n).map_err(|_| format!("{n} is too large")),
+        Ok(n) => Err(format!("{n} is too few: it must be at least 2 (both ends of the time range)")),
+        Err(_) => Err("it must be a whole number of at least 2".to_string()),
+    }
 }
 
 /// Each command: parse its arguments, call the library, print the report.

@@ -102,8 +102,8 @@ fn critical_speeds_json() {
 #[test]
 fn set_overrides_a_parameter() {
     let base = json(&["critical-speeds", "--format", "json"]);
-    let heavier = json(&["critical-speeds", "--set", "if22=0.5", "--format", "json"]);
-    // A larger front wheel spin inertia lowers the weave speed (Meijaard et al. 2007).
+    let heavier = json(&["critical-speeds", "--set", "if11=0.25", "--set", "if22=0.5", "--format", "json"]);
+    // A heavier front wheel (larger spin and diametral inertia) lowers the weave speed.
     assert!(heavier["weave"].as_f64().unwrap() < base["weave"].as_f64().unwrap());
 }
 

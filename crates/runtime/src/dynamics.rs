@@ -87,8 +87,11 @@ pub fn accelerations<'w, M: Model + ?Sized>(
     // One call computes M, F, B and b, sharing their common subexpressions.
     model.state_terms(q, u, r, p, &mut ws.mass, &mut ws.forcing, &mut ws.bmat, &mut ws.bias);
     check_terms(info, ws)?;
-    eliminate(info, ws)?;
-    multipliers(ws);
+    if eliminate(info, ws).is_ok() {
+        multipliers(ws);
+    } else {
+        saddle_point(info, ws)?;
+    }
     if let Some(i) = first_non_finite(&ws.acc) {
         return Err(RuntimeError::NonFinite { quantity: "acceleration", name: info.speeds[i].name.into() });
     }
@@ -146,7 +149,8 @@ fn eliminate(info: &ModelInfo, ws: &mut Workspace) -> Result<(), RuntimeError> {
     if nc > 0 && ws.lu_c.factor().is_err() {
         return Err(RuntimeError::SingularConstraintMatrix { speeds: names(info.speeds, dep) });
     }
-    // C (nc x ni, column by column) and c0 = -B_d^-1 b.
+    // C (nc x ni, column by column) and c0 = -B_d^-1 b; a C beyond ILL_CONDITIONED means B_d is
+    // nearly singular (the independent speeds barely determine the dependent ones).
     for (j, &i_col) in ind.iter().enumerate() {
         let col = &mut ws.column[..nc];
         for (i, c) in col.iter_mut().enumerate() {
@@ -156,6 +160,9 @@ fn eliminate(info: &ModelInfo, ws: &mut Workspace) -> Result<(), RuntimeError> {
         for i in 0..nc {
             ws.cmat[i * ni + j] = col[i];
         }
+    }
+    if ws.cmat.iter().any(|c| c.is_nan() || c.abs() > ILL_CONDITIONED) {
+        return Err(RuntimeError::SingularConstraintMatrix { speeds: names(info.speeds, dep) });
     }
     for i in 0..nc {
         ws.c0[i] = -ws.bias[i];
@@ -210,6 +217,42 @@ fn eliminate(info: &ModelInfo, ws: &mut Workspace) -> Result<(), RuntimeError> {
         }
         ws.acc[d] = sum;
     }
+    Ok(())
+}
+
+/// Largest entry of `C = -B_d^-1 B_i` that [`eliminate`] trusts: beyond it the elimination loses
+/// more than six digits, and the saddle-point solve takes over.
+const ILL_CONDITIONED: f64 = 1e6;
+
+/// The constrained accelerations and multipliers from the saddle-point system
+/// `[[M, -B^T], [B, 0]] [a; lam] = [F; -b]`, by LU with partial pivoting. It is regular wherever `B`
+/// has full rank, whichever speeds are dependent, so it covers the configurations where `B_d` is
+/// singular: the Whipple bicycle with its front wheel across the frame (steer near pi/2) may pivot
+/// about its rear contact with roll, rear wheel and steer still.
+fn saddle_point(info: &ModelInfo, ws: &mut Workspace) -> Result<(), RuntimeError> {
+    let (nu, nc) = (info.nu(), info.nc());
+    let n = nu + nc;
+    let s = &mut ws.lu_s.a;
+    for i in 0..nu {
+        s[i * n..i * n + nu].copy_from_slice(&ws.mass[i * nu..(i + 1) * nu]);
+        for k in 0..nc {
+            s[i * n + nu + k] = -ws.bmat[k * nu + i];
+        }
+        ws.rhs[i] = ws.forcing[i];
+    }
+    for k in 0..nc {
+        let row = nu + k;
+        s[row * n..row * n + nu].copy_from_slice(&ws.bmat[k * nu..(k + 1) * nu]);
+        s[row * n + nu..(row + 1) * n].fill(0.0);
+        ws.rhs[row] = -ws.bias[k];
+    }
+    ws.lu_s.scale_by_rows();
+    if ws.lu_s.factor().is_err() {
+        return Err(RuntimeError::SingularDynamics { speeds: names(info.speeds, info.dependent_speeds) });
+    }
+    ws.lu_s.solve(&mut ws.rhs);
+    ws.acc.copy_from_slice(&ws.rhs[..nu]);
+    ws.lam.copy_from_slice(&ws.rhs[nu..]);
     Ok(())
 }
 

@@ -41,7 +41,7 @@ pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex<f64>>, RuntimeError> 
     if n == 0 {
         return Ok(Vec::new());
     }
-    let schur = nalgebra::Schur::try_new(a.clone(), f64::EPSILON, ITERATIONS_PER_DIM * n)
+    let schur = nalgebra::Schur::try_new(balance(a), f64::EPSILON, ITERATIONS_PER_DIM * n)
         .ok_or(RuntimeError::EigenNotConverged(n))?;
     let mut values: Vec<_> = schur.complex_eigenvalues().iter().copied().collect();
     values.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
@@ -203,6 +203,49 @@ fn assign(cost: &[f64], n: usize) -> Vec<usize> {
         result[row_of[col] - 1] = col - 1;
     }
     result
+}
+
+/// `D^-1 A D` for the diagonal `D` of powers of two that makes each row and column of comparable
+/// size (Parlett and Reinsch's balancing, as LAPACK's `gebal` does before its QR iteration). The
+/// eigenvalues are the same (powers of two scale exactly); their rounding error, about
+/// `eps ||A||`, shrinks for badly scaled matrices: a rider's very stiff spring (`k9 = 1e12`) puts
+/// `k/m ~ 5e11` beside entries of order one, and unbalanced the real part of its mode (0.1479 at
+/// 1 m/s) had only four correct digits.
+fn balance(a: &DMatrix<f64>) -> DMatrix<f64> {
+    let n = a.nrows();
+    let mut b = a.clone();
+    let mut converged = false;
+    while !converged {
+        converged = true;
+        for i in 0..n {
+            let column: f64 = (0..n).filter(|&k| k != i).map(|k| b[(k, i)].abs()).sum();
+            let row: f64 = (0..n).filter(|&k| k != i).map(|k| b[(i, k)].abs()).sum();
+            if column == 0.0 || row == 0.0 {
+                continue;
+            }
+            let (mut c, mut r, mut f) = (column, row, 1.0);
+            let sum = c + r;
+            while c < r / 2.0 {
+                c *= 2.0;
+                r /= 2.0;
+                f *= 2.0;
+            }
+            while c >= r * 2.0 {
+                c /= 2.0;
+                r *= 2.0;
+                f /= 2.0;
+            }
+            // Scale only when it reduces the row plus column norm by a clear margin.
+            if c + r < 0.95 * sum {
+                converged = false;
+                for k in 0..n {
+                    b[(i, k)] /= f;
+                    b[(k, i)] *= f;
+                }
+            }
+        }
+    }
+    b
 }
 
 /// Fails unless `a` is square and finite.

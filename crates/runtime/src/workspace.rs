@@ -38,6 +38,8 @@ pub struct Workspace {
     pub(crate) column: Vec<f64>,
     pub(crate) lu_r: Lu,
     pub(crate) fr: Vec<f64>,
+    /// The saddle-point matrix `[[M, -B^T], [B, 0]]`, the fallback where `B_d` is ill-conditioned.
+    pub(crate) lu_s: Lu,
     /// The latest accelerations (nu) and multipliers (nc).
     pub(crate) acc: Vec<f64>,
     pub(crate) lam: Vec<f64>,
@@ -70,6 +72,7 @@ impl Workspace {
             column: vec![0.0; nu],
             lu_r: Lu::new(nu - nc),
             fr: vec![0.0; nu - nc],
+            lu_s: Lu::new(nu + nc),
             acc: vec![0.0; nu],
             lam: vec![0.0; nc],
         }

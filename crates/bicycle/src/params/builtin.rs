@@ -4,7 +4,7 @@
 
 use super::error::ParamError;
 use super::moore_toml::{parse_moore_toml, TomlContext};
-use super::set::ParameterSet;
+use super::set::{key, ParameterSet};
 
 /// The built-in sets: name and TOML text.
 const BUILTINS: [(&str, &str); 9] = [
@@ -30,25 +30,30 @@ pub const BUILTIN_NAMES: [&str; BUILTINS.len()] = {
     names
 };
 
-/// The components a set's tables may name: those of every catalogue model.
-pub fn components() -> Vec<&'static str> {
-    let mut names: Vec<&'static str> = Vec::new();
-    for model in crate::models::catalogue() {
-        for &c in model.info().components.iter().skip(1) {
-            if !names.contains(&c) {
-                names.push(c);
+/// Every key a set may hold: the parameters of every catalogue model (`rr`, `lean.k9`, see
+/// [`key`]), and the lateral-force point in the benchmark frame (`lateral.xcl`, `lateral.zcl`) from
+/// which the lateral component's `d4`, `d5` are derived.
+pub fn known_keys() -> &'static [String] {
+    static KEYS: std::sync::OnceLock<Vec<String>> = std::sync::OnceLock::new();
+    KEYS.get_or_init(|| {
+        let mut keys: Vec<String> = Vec::new();
+        for info in crate::models::catalogue().iter().map(|m| m.info()) {
+            for k in (0..info.np()).map(|i| key(info, i)) {
+                if !keys.contains(&k) {
+                    keys.push(k);
+                }
             }
         }
-    }
-    names
+        keys.extend(["lateral.xcl".to_string(), "lateral.zcl".to_string()]);
+        keys
+    })
 }
 
 /// The built-in set called `name`, if there is one.
 pub fn builtin(name: &str) -> Option<ParameterSet> {
     let text = BUILTINS.iter().find(|b| b.0 == name)?.1;
-    let components = components();
     let base = |base: &str| builtin_or_combination(base);
-    let context = TomlContext { base: &base, components: &components };
+    let context = TomlContext { base: &base, keys: known_keys() };
     let file = format!("crates/bicycle/data/params/{name}.toml");
     Some(parse_moore_toml(text, &file, &context).unwrap_or_else(|e| panic!("built-in set {e}")))
 }

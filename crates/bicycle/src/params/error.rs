@@ -67,6 +67,42 @@ pub enum ParamError {
         /// Why it is rejected.
         reason: &'static str,
     },
+    /// A model parameter that is NaN or infinite (after overrides and derivations).
+    #[error("parameter `{name}` is not a finite number")]
+    NotFiniteValue {
+        /// Parameter name, as the model calls it.
+        name: String,
+    },
+    /// A model parameter that cannot describe a real bicycle.
+    #[error("parameter `{name} = {}` is not physical: {rule}", crate::report::number(*.value))]
+    Unphysical {
+        /// Parameter name, as the model calls it.
+        name: String,
+        /// The value.
+        value: f64,
+        /// The rule it breaks.
+        rule: String,
+    },
+    /// An inertia tensor that no rigid body has.
+    #[error(
+        "the inertia of {body} ({names}) is not physical: its principal moments are {moments}, and {why}"
+    )]
+    Inertia {
+        /// What the tensor belongs to (`the rear frame`).
+        body: String,
+        /// The parameters that make it up, comma separated.
+        names: String,
+        /// Its principal moments, comma separated.
+        moments: String,
+        /// The rule broken.
+        why: String,
+    },
+    /// The bicycle's geometry, from its parameters, is impossible.
+    #[error("the bicycle is not physical: {why}")]
+    Geometry {
+        /// What is wrong, with the numbers.
+        why: String,
+    },
 }
 
 /// What is wrong in a parameter file, without saying where (see [`ParamError::AtLine`]).
@@ -85,6 +121,16 @@ pub enum Problem {
         name: String,
         /// The value as written.
         text: String,
+    },
+    /// The uncertainty after `+/-` is not a number the value can carry.
+    #[error("the uncertainty of `{name}` (`+/-{text}`) is not valid: {reason}")]
+    BadUncertainty {
+        /// Parameter name.
+        name: String,
+        /// The uncertainty as written.
+        text: String,
+        /// Why it is refused.
+        reason: &'static str,
     },
     /// The value is NaN or infinite.
     #[error("`{name} = {text}` is not a finite number")]
@@ -125,14 +171,14 @@ pub enum Problem {
         missing: String,
     },
     /// A value that cannot describe a real bicycle.
-    #[error("`{name} = {value}` is not physical: {rule}")]
+    #[error("`{name} = {}` is not physical: {rule}", crate::report::number(*.value))]
     Unphysical {
         /// Parameter name.
         name: String,
         /// The value.
         value: f64,
         /// The rule it breaks, e.g. "a mass must be positive".
-        rule: &'static str,
+        rule: std::borrow::Cow<'static, str>,
     },
     /// A TOML value of the wrong type.
     #[error("`{key}` is {} {found}, but {expected}", article(.found))]

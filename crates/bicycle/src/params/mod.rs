@@ -25,15 +25,17 @@ mod benchmark;
 mod builtin;
 mod error;
 mod moore_toml;
+mod physical;
 mod set;
 mod text;
 
 use std::path::Path;
 
 pub use benchmark::{benchmark_to_moore, Benchmark, BENCHMARK_NAMES, CONVERSION, MOORE_NAMES};
-pub use builtin::{builtin, components, BUILTIN_NAMES};
+pub use builtin::{builtin, known_keys, BUILTIN_NAMES};
 pub use error::{ParamError, Problem};
 pub use moore_toml::{parse_moore_toml, write_moore_toml, TomlContext};
+pub use physical::{check as check_physical, check_geometry};
 pub use set::{key, parse_override, ParameterSet};
 pub use text::parse_benchmark_text;
 
@@ -60,11 +62,14 @@ impl ParameterSet {
             return Ok(set);
         }
         let path = Path::new(name_or_path);
-        let text = std::fs::read_to_string(path).map_err(|e| {
+        let text = crate::limits::read_file(path).map_err(|e| {
             if e.kind() == std::io::ErrorKind::NotFound {
-                ParamError::NotFound { name: name_or_path.to_string(), builtins: BUILTIN_NAMES.join(", ") }
+                ParamError::NotFound {
+                    name: crate::limits::clip(name_or_path),
+                    builtins: BUILTIN_NAMES.join(", "),
+                }
             } else {
-                ParamError::Read { file: name_or_path.to_string(), reason: e.to_string() }
+                ParamError::Read { file: crate::limits::clip(name_or_path), reason: e.to_string() }
             }
         })?;
         let is_toml = path.extension().is_some_and(|ext| ext.eq_ignore_ascii_case("toml"));
@@ -78,8 +83,7 @@ impl ParameterSet {
     /// Reads Moore-form TOML (see [`parse_moore_toml`]); `file` names it in errors, and a `base` it
     /// names is loaded as `--params` would load it.
     pub fn from_toml(text: &str, file: &str) -> Result<ParameterSet, ParamError> {
-        let components = components();
-        let context = TomlContext { base: &|base| ParameterSet::load(base), components: &components };
+        let context = TomlContext { base: &|base| ParameterSet::load(base), keys: known_keys() };
         parse_moore_toml(text, file, &context)
     }
 

@@ -100,8 +100,38 @@ fn line_of(text: &str, offset: usize) -> usize {
 pub struct TomlContext<'a> {
     /// The set called `name` (a built-in, or a file), for `base = "name"`.
     pub base: &'a dyn Fn(&str) -> Result<ParameterSet, ParamError>,
-    /// The components whose parameters a table may hold.
-    pub components: &'a [&'a str],
+    /// Every key a set may hold (`rr`, `lean.k9`): a top-level key must be one without a dot, a
+    /// table is a component and holds that component's keys.
+    pub keys: &'a [String],
+}
+
+impl TomlContext<'_> {
+    /// The components, in the order of their first key.
+    fn components(&self) -> Vec<&str> {
+        let mut names: Vec<&str> = Vec::new();
+        for table in self.keys.iter().filter_map(|k| k.split_once('.')).map(|(t, _)| t) {
+            if !names.contains(&table) {
+                names.push(table);
+            }
+        }
+        names
+    }
+
+    /// An error unless `key` is one a set may hold; the hint names the closest that is.
+    fn known(&self, key: &str) -> Result<(), Problem> {
+        if self.keys.iter().any(|k| k == key) {
+            return Ok(());
+        }
+        let (table, local) = key.split_once('.').unwrap_or(("", key));
+        let siblings = self.keys.iter().filter_map(|k| match k.split_once('.') {
+            Some((t, l)) if t == table => Some(l),
+            None if table.is_empty() => Some(k.as_str()),
+            _ => None,
+        });
+        let hint = did_you_mean(local, siblings);
+        let name = if table.is_empty() { local.to_string() } else { format!("{local}` in `[{table}]") };
+        Err(Problem::UnknownName { name, hint })
+    }
 }
 
 /// Parses a Moore-form TOML parameter set. `file` names the file in error messages and, when the file
@@ -178,23 +208,31 @@ pub fn parse_moore_toml(text: &str, file: &str, context: &TomlContext) -> Result
                 values.merge(&benchmark_to_moore(&benchmark_from_entries(&entries, file)?));
             }
             (table, Item::Table(rows)) => {
-                if !context.components.contains(&table) {
-                    let hint = did_you_mean(table, context.components.iter().copied().chain(["benchmark"]));
-                    let known = context.components.join(", ");
+                let components = context.components();
+                if !components.contains(&table) {
+                    let hint = did_you_mean(table, components.iter().copied().chain(["benchmark"]));
+                    let known = components.join(", ");
                     return Err(at(Problem::UnknownTable { name: table.to_string(), known, hint }));
                 }
                 for (k, v) in rows {
                     let line = line_of(text, k.span().start);
                     let k = k.into_inner();
+                    let full = format!("{table}.{k}");
+                    context.known(&full).map_err(|problem| ParamError::AtLine {
+                        file: file.to_string(),
+                        line,
+                        problem,
+                    })?;
                     let x = number(&k, v.into_inner(), line)?;
-                    values.set(&format!("{table}.{k}"), x);
+                    values.set(&full, x);
                 }
             }
             (_, item) => {
+                context.known(&key).map_err(at)?;
                 let x = number(&key, item, line)?;
                 if let Some((positive, rule)) = moore_rule(&key) {
                     if x < 0.0 || (positive && x == 0.0) {
-                        return Err(at(Problem::Unphysical { name: key, value: x, rule }));
+                        return Err(at(Problem::Unphysical { name: key, value: x, rule: rule.into() }));
                     }
                 }
                 values.set(&key, x);
@@ -260,13 +298,23 @@ fn toml_float(value: f64) -> String {
 mod tests {
     use super::*;
 
-    /// Parses with the built-in sets as bases and the components `lateral`, `gyro`, `lean`.
+    /// Parses with the built-in sets as bases and the keys of the components `lateral`, `gyro`,
+    /// `lean`.
     fn parse(text: &str, file: &str) -> Result<ParameterSet, ParamError> {
+        let keys: Vec<String> = super::super::known_keys()
+            .iter()
+            .filter(|k| k.split_once('.').is_none_or(|(t, _)| ["lateral", "gyro", "lean"].contains(&t)))
+            .cloned()
+            .collect();
+        parse_with(text, file, &keys)
+    }
+
+    fn parse_with(text: &str, file: &str, keys: &[String]) -> Result<ParameterSet, ParamError> {
         let base = |name: &str| {
             super::super::builtin(name)
                 .ok_or(ParamError::NotFound { name: name.into(), builtins: "benchmark".into() })
         };
-        parse_moore_toml(text, file, &TomlContext { base: &base, components: &["lateral", "gyro", "lean"] })
+        parse_moore_toml(text, file, &TomlContext { base: &base, keys })
     }
 
     fn check(text: &str, expected: &str) {
@@ -309,10 +357,16 @@ mod tests {
     }
 
     #[test]
-    fn unknown_tables_are_refused() {
+    fn unknown_tables_and_keys_are_refused() {
         check(
             "rf = 0.35\n[leen]\nmc = 3\n",
             "bike.toml line 2: `[leen]` is not a component (the components are: lateral, gyro, lean; and `[benchmark]`) (did you mean `lean`?)",
+        );
+        check("rf = 0.35\nrrr = 0.3\n", "bike.toml line 2: unknown parameter `rrr` (did you mean `rr`?)");
+        check("k9 = 128\n", "bike.toml line 1: unknown parameter `k9`");
+        check(
+            "[lean]\nk9 = 128\nkk9 = 1\n",
+            "bike.toml line 3: unknown parameter `kk9` in `[lean]` (did you mean `k9`?)",
         );
     }
 
@@ -320,11 +374,14 @@ mod tests {
     fn reads_numbers_in_file_order() {
         let text =
             "# lean model\nname = \"browser-jason\"\nsource = \"dissertation\"\nrr = 0.34\nrf = 0.343\n\
-                    k9 = 128\nc9 = 50.0\nd4 = -0.67\n";
+                    [lean]\nk9 = 128\nc9 = 50.0\nd4 = -0.67\n";
         let set = parse(text, "dir/lean.toml").unwrap();
         assert_eq!((set.name.as_str(), set.source.as_str()), ("browser-jason", "dissertation"));
         let pairs: Vec<(&str, f64)> = set.iter().collect();
-        assert_eq!(pairs, [("rr", 0.34), ("rf", 0.343), ("k9", 128.0), ("c9", 50.0), ("d4", -0.67)]);
+        assert_eq!(
+            pairs,
+            [("rr", 0.34), ("rf", 0.343), ("lean.k9", 128.0), ("lean.c9", 50.0), ("lean.d4", -0.67)]
+        );
     }
 
     #[test]
@@ -350,7 +407,8 @@ mod tests {
             set.set(name, value);
         }
         let text = write_moore_toml(&set);
-        let back = parse(&text, "x.toml").unwrap();
+        let keys: Vec<String> = set.iter().map(|(k, _)| k.to_string()).collect();
+        let back = parse_with(&text, "x.toml", &keys).unwrap();
         assert_eq!(back, set, "{text}");
         assert!(back.get("negative_zero").unwrap().is_sign_negative());
     }
@@ -391,6 +449,6 @@ mod tests {
             "bike.toml line 1: `ie33 = -0.001` is not physical: a moment of inertia must not be negative",
         );
         // Products of inertia, offsets and extension parameters may be negative.
-        parse("ic31 = -1.0\nd4 = -0.6\nl6 = -0.3\n", "bike.toml").unwrap();
+        parse("ic31 = -1.0\n[lean]\nd4 = -0.6\nl6 = -0.3\n", "bike.toml").unwrap();
     }
 }

@@ -122,18 +122,24 @@ impl ParameterSet {
         overrides: &[(String, f64)],
         model: Option<&ModelInfo>,
     ) -> Result<(), ParamError> {
+        // A model's parameter by its name (`mg_gyro`) or its key (`gyro.mg`), or a key of the set.
         let resolve = |name: &str| -> Option<String> {
-            match model.and_then(|info| info.parameter(name)) {
-                Some(i) => Some(key(model.expect("found in the model"), i)),
-                None => self.contains(name).then(|| name.to_string()),
-            }
+            let of_model = model.and_then(|info| {
+                let i = info.parameter(name).or_else(|| (0..info.np()).find(|&i| key(info, i) == name))?;
+                Some(key(info, i))
+            });
+            of_model.or_else(|| self.contains(name).then(|| name.to_string()))
         };
         let mut keys = Vec::with_capacity(overrides.len());
         for (name, value) in overrides {
             let Some(k) = resolve(name) else {
                 let model_names = model.map(|i| i.parameters.iter().map(|v| v.name)).into_iter().flatten();
                 let hint = did_you_mean(name, model_names.chain(self.names()));
-                return Err(ParamError::UnknownOverride { name: name.clone(), set: self.name.clone(), hint });
+                return Err(ParamError::UnknownOverride {
+                    name: crate::limits::clip(name),
+                    set: self.name.clone(),
+                    hint,
+                });
             };
             if !value.is_finite() {
                 return Err(ParamError::BadOverride {
@@ -163,14 +169,14 @@ pub fn key(info: &ModelInfo, index: usize) -> String {
 
 /// Parses one `--set NAME=VALUE` argument (`k9=128`, `rf = 0.35`, `g=-9.81e0`).
 pub fn parse_override(input: &str) -> Result<(String, f64), ParamError> {
-    let bad = |reason| ParamError::BadOverride { input: input.to_string(), reason };
+    let bad = |reason| ParamError::BadOverride { input: crate::limits::clip(input), reason };
     let (name, value) = input.split_once('=').ok_or_else(|| bad("write it as NAME=VALUE"))?;
     let (name, value) = (name.trim(), value.trim());
     if name.is_empty() {
         return Err(bad("the name before `=` is empty"));
     }
-    if !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
-        return Err(bad("a parameter name has only letters, digits and `_`"));
+    if !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '.') {
+        return Err(bad("a parameter name has only letters, digits, `_` and `.` (as in `lean.k9`)"));
     }
     if value.is_empty() {
         return Err(bad("the value after `=` is empty"));
@@ -305,7 +311,7 @@ mod tests {
         check_override("k9=1=2", Err("override `k9=1=2` is not valid: the value is not a number"));
         check_override(
             "k 9=1",
-            Err("override `k 9=1` is not valid: a parameter name has only letters, digits and `_`"),
+            Err("override `k 9=1` is not valid: a parameter name has only letters, digits, `_` and `.` (as in `lean.k9`)"),
         );
         check_override("k9=NaN", Err("override `k9=NaN` is not valid: the value must be a finite number"));
         check_override("k9=inf", Err("override `k9=inf` is not valid: the value must be a finite number"));

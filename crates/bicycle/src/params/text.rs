@@ -8,6 +8,7 @@
 
 use super::benchmark::{benchmark_rule, Benchmark, BENCHMARK_NAMES};
 use super::error::{did_you_mean, ParamError, Problem};
+use crate::limits::clip;
 
 /// Largest `|yB|`, `|yH|` [m] accepted as zero (BicycleParameters writes e.g. `yB = 2.8e-08`).
 const LATERAL_TOLERANCE: f64 = 1e-6;
@@ -29,28 +30,49 @@ pub(crate) struct Entry<'a> {
 pub fn parse_benchmark_text(text: &str, file: &str) -> Result<Benchmark, ParamError> {
     let at = |line, problem| ParamError::AtLine { file: file.to_string(), line, problem };
     let mut entries: Vec<Entry> = Vec::new();
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     for (index, raw) in text.lines().enumerate() {
         let line = index + 1;
         let content = raw.split('#').next().unwrap_or("").trim();
         if content.is_empty() {
             continue;
         }
-        let not_assignment = || at(line, Problem::NotAnAssignment { text: content.to_string() });
+        let not_assignment = || at(line, Problem::NotAnAssignment { text: clip(content) });
         let (name, value) = content.split_once('=').ok_or_else(not_assignment)?;
         let name = name.trim();
         if name.is_empty() || name.contains(char::is_whitespace) {
             return Err(not_assignment());
         }
-        let nominal = value.split_once("+/-").map_or(value, |(nominal, _)| nominal).trim();
-        let value: f64 = nominal.parse().map_err(|_| {
-            at(line, Problem::NotANumber { name: name.to_string(), text: nominal.to_string() })
-        })?;
-        if !value.is_finite() {
-            return Err(at(line, Problem::NotFinite { name: name.to_string(), text: nominal.to_string() }));
+        let shown = clip(name);
+        let (nominal, uncertainty) = match value.split_once("+/-") {
+            Some((nominal, uncertainty)) => (nominal.trim(), Some(uncertainty.trim())),
+            None => (value.trim(), None),
+        };
+        let value = finite(&shown, if nominal.is_empty() { value.trim() } else { nominal })
+            .map_err(|p| at(line, p))?;
+        if let Some(u) = uncertainty {
+            let bad =
+                |reason| at(line, Problem::BadUncertainty { name: shown.clone(), text: clip(u), reason });
+            match finite(&shown, u) {
+                Ok(x) if x < 0.0 => return Err(bad("it must not be negative")),
+                Ok(_) => {}
+                Err(_) if u.is_empty() => return Err(bad("nothing follows `+/-`")),
+                Err(_) => return Err(bad("it is not a finite number")),
+            }
         }
         entries.push(Entry { name, value, line });
     }
     benchmark_from_entries(&entries, file)
+}
+
+/// The finite number `text` is, or why not (for the value of `name`).
+fn finite(name: &str, text: &str) -> Result<f64, Problem> {
+    let value: f64 =
+        text.parse().map_err(|_| Problem::NotANumber { name: name.to_string(), text: clip(text) })?;
+    if !value.is_finite() {
+        return Err(Problem::NotFinite { name: name.to_string(), text: clip(text) });
+    }
+    Ok(value)
 }
 
 /// A benchmark bicycle from named values (of a text file or a TOML `[benchmark]` table): every
@@ -61,14 +83,17 @@ pub(crate) fn benchmark_from_entries(entries: &[Entry], file: &str) -> Result<Be
         let (name, value, line) = (e.name, e.value, e.line);
         if !BENCHMARK_NAMES.contains(&name) && !OPTIONAL_NAMES.contains(&name) {
             let hint = did_you_mean(name, BENCHMARK_NAMES.iter().chain(&OPTIONAL_NAMES).copied());
-            return Err(at(line, Problem::UnknownName { name: name.to_string(), hint }));
+            return Err(at(line, Problem::UnknownName { name: clip(name), hint }));
         }
         if let Some(first) = entries[..i].iter().find(|e| e.name == name) {
             return Err(at(line, Problem::Duplicate { name: name.to_string(), first: first.line }));
         }
         if let Some((positive, rule)) = benchmark_rule(name) {
             if value < 0.0 || (positive && value == 0.0) {
-                return Err(at(line, Problem::Unphysical { name: name.to_string(), value, rule }));
+                return Err(at(
+                    line,
+                    Problem::Unphysical { name: name.to_string(), value, rule: rule.into() },
+                ));
             }
         }
     }
@@ -88,14 +113,32 @@ pub(crate) fn benchmark_from_entries(entries: &[Entry], file: &str) -> Result<Be
     for name in ["yB", "yH"] {
         if let Some(e) = find(name).filter(|e| e.value.abs() > LATERAL_TOLERANCE) {
             let rule = "the benchmark bicycle is laterally symmetric, so it must be zero (below 1e-6 m)";
-            return Err(at(e.line, Problem::Unphysical { name: name.to_string(), value: e.value, rule }));
+            return Err(at(
+                e.line,
+                Problem::Unphysical { name: name.to_string(), value: e.value, rule: rule.into() },
+            ));
         }
     }
     for (name, equal_to) in [("IRzz", bicycle.IRxx), ("IFzz", bicycle.IFxx)] {
         if let Some(e) = find(name).filter(|e| (e.value - equal_to).abs() > 1e-12 * equal_to.abs()) {
             let rule = "a benchmark wheel is axisymmetric, so it must equal the `xx` inertia";
-            return Err(at(e.line, Problem::Unphysical { name: name.to_string(), value: e.value, rule }));
+            return Err(at(
+                e.line,
+                Problem::Unphysical { name: name.to_string(), value: e.value, rule: rule.into() },
+            ));
         }
+    }
+    if let Some(e) = find("lam").filter(|e| e.value.abs() >= std::f64::consts::FRAC_PI_2) {
+        let hint = if e.value.abs() < 90.0 {
+            format!(" (it looks like degrees: {} degrees is {:.6} rad)", e.value, e.value.to_radians())
+        } else {
+            String::new()
+        };
+        let rule = format!("the steer axis tilt must be strictly between -pi/2 and pi/2 rad{hint}");
+        return Err(at(
+            e.line,
+            Problem::Unphysical { name: "lam".to_string(), value: e.value, rule: rule.into() },
+        ));
     }
     match (find("xcl"), find("zcl")) {
         (Some(x), Some(z)) => (bicycle.xcl, bicycle.zcl) = (Some(x.value), Some(z.value)),

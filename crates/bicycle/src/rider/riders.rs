@@ -120,13 +120,13 @@ impl Rider {
                 .map_or_else(|| name_or_file.to_string(), |s| s.to_string_lossy().into_owned());
             Rider {
                 name,
-                measurements: Measurements::from_file(path)?,
+                measurements: Measurements::parse(&read(name_or_file)?, name_or_file)?,
                 configuration: Configuration::zero(),
                 options: Options::default(),
             }
         };
         Ok(match cfg {
-            Some(file) => rider.with_configuration(Configuration::from_file(file)?),
+            Some(file) => rider.with_configuration(Configuration::parse(&read(file)?, file)?),
             None => rider,
         })
     }
@@ -140,4 +140,10 @@ impl Rider {
     pub fn with_configuration(self, configuration: Configuration) -> Rider {
         Rider { configuration, ..self }
     }
+}
+
+/// A measurement or configuration file's text (at most `crate::limits::MAX_FILE_BYTES`).
+fn read(file: &str) -> Result<String, RiderError> {
+    crate::limits::read_file(Path::new(file))
+        .map_err(|e| RiderError::Geometry { file: file.to_string(), problem: format!("cannot be read: {e}") })
 }
