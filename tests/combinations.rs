@@ -124,26 +124,19 @@ fn lateral_and_lean_has_the_lean_dynamics_and_a_force_one_metre_up_is_a_roll_tor
 
 #[test]
 fn the_leaning_riders_lam_is_the_nominal_pitch() {
-    // Left out, it is computed; given, it must agree.
-    let given = System::new("lean", "browser-jason-lean", &[]).unwrap();
-    let mut set = bicycle::params::ParameterSet::load("browser-jason-lean").unwrap();
-    let published = set.get("lean.lam").unwrap();
-    set = {
-        let mut s = bicycle::params::ParameterSet::new("no-lam", "test");
-        for (n, x) in set.iter().filter(|(n, _)| *n != "lean.lam") {
-            s.set(n, x);
-        }
-        s
-    };
-    let file = std::env::temp_dir().join(format!("no-lam-{}.toml", std::process::id()));
-    std::fs::write(&file, set.to_toml()).unwrap();
-    let derived = System::new("lean", file.to_str().unwrap(), &[]).unwrap();
-    let _ = std::fs::remove_file(&file);
+    // Left out, it is computed and agrees with the dict's published value; given, it must agree.
+    let published = 0.399680398707;
+    let derived = System::new("lean", "browser-jason-lean", &[]).unwrap();
+    assert!(!bicycle::params::ParameterSet::load("browser-jason-lean").unwrap().contains("lean.lam"));
     let lam = derived.parameter("lam").unwrap();
     assert!((lam - published).abs() < 1e-11, "computed {lam}, published {published}");
+    let given = System::new("lean", "browser-jason-lean", &set_lam(published)).unwrap();
     assert_eq!(given.parameter("lam"), Some(published));
     let err = System::new("lean", "browser-jason-lean", &set_lam(0.3)).unwrap_err();
     assert!(err.to_string().starts_with("parameter `lam` = 0.3 should be 0.3996803987"), "{err}");
+    // It follows the bicycle: a sweep of the front wheel radius re-derives it at every step.
+    let bigger = derived.with_parameter("rf", 0.36).unwrap();
+    assert!(bigger.parameter("lam").unwrap() > lam + 1e-3);
 }
 
 fn set_lam(x: f64) -> Vec<(String, f64)> {

@@ -452,12 +452,24 @@ pub struct CanonicalReport {
     pub K0: Vec<Vec<f64>>,
     /// Velocity-squared stiffness.
     pub K2: Vec<Vec<f64>>,
+    /// The inputs, in the order of the columns of `H`.
+    pub inputs: Vec<String>,
+    /// Generalised forces on roll and steer per unit input (`M q'' + ... = H r`).
+    pub H: Vec<Vec<f64>>,
 }
 
-/// `linearize --canonical`: `M, C1, K0, K2` of a two-degree-of-freedom model.
+/// `linearize --canonical`: `M, C1, K0, K2` and the input matrix `H` of a two-degree-of-freedom
+/// model.
 pub fn canonical(spec: &SystemSpec) -> Result<CanonicalReport, BicycleError> {
     let c = crate::linear::canonical(&spec.system()?)?;
-    Ok(CanonicalReport { M: rows(&c.m), C1: rows(&c.c1), K0: rows(&c.k0), K2: rows(&c.k2) })
+    Ok(CanonicalReport {
+        M: rows(&c.m),
+        C1: rows(&c.c1),
+        K0: rows(&c.k0),
+        K2: rows(&c.k2),
+        inputs: c.inputs,
+        H: rows(&c.h),
+    })
 }
 
 impl Report for CanonicalReport {
@@ -470,6 +482,10 @@ impl Report for CanonicalReport {
             for (i, row) in ["roll", "steer"].iter().enumerate() {
                 t.row(vec![name.into(), (*row).into(), m[i][0].into(), m[i][1].into()]);
             }
+        }
+        // H by input: the generalised force of one unit of it on roll and on steer.
+        for (j, input) in self.inputs.iter().enumerate() {
+            t.row(vec!["H".into(), input.as_str().into(), self.H[0][j].into(), self.H[1][j].into()]);
         }
         t
     }

@@ -13,10 +13,12 @@ pub enum BicycleError {
     #[error(transparent)]
     Runtime(#[from] RuntimeError),
     /// A parameter set lacks a parameter the model needs.
-    #[error("parameter set `{set}` has no value for `{name}`, which model `{model}` needs (built-in sets that fit it: {fits}; or add it with --set {name}=VALUE)")]
+    #[error("parameter set `{set}`{origin} has no value for `{name}`, which model `{model}` needs (built-in sets that fit it: {fits}; or add it with --set {name}=VALUE)")]
     MissingParameter {
         /// The set.
         set: String,
+        /// Empty, or ` (file `x.toml`)` when the set was read from a file.
+        origin: String,
         /// The missing parameter.
         name: String,
         /// The model.

@@ -29,15 +29,19 @@ pub fn parse_assignments(input: &str) -> Result<Vec<(String, f64)>, BicycleError
     input
         .split(',')
         .map(|item| {
-            let (name, value) = item.split_once('=').ok_or_else(|| bad(&format!("`{item}` has no `=`")))?;
+            let clip = crate::limits::clip;
+            let (name, value) =
+                item.split_once('=').ok_or_else(|| bad(&format!("`{}` has no `=`", clip(item))))?;
             let name = name.trim();
             if name.is_empty() {
-                return Err(bad(&format!("`{item}` has no name")));
+                return Err(bad(&format!("`{}` has no name", clip(item))));
             }
-            let value: f64 =
-                value.trim().parse().map_err(|_| bad(&format!("`{}` is not a number", value.trim())))?;
+            let value: f64 = value
+                .trim()
+                .parse()
+                .map_err(|_| bad(&format!("`{}` is not a number", clip(value.trim()))))?;
             if !value.is_finite() {
-                return Err(bad(&format!("the value of `{name}` is not finite")));
+                return Err(bad(&format!("the value of `{}` is not finite", clip(name))));
             }
             Ok((name.to_string(), value))
         })
@@ -86,6 +90,7 @@ pub fn evaluate(
     assign(system, info.speeds, "speed", u, &mut uv)?;
     assign(system, info.inputs, "input", r, &mut rv)?;
     let mut ws = Workspace::new(system.model);
+    check_roll(system, &qv)?;
     let report = solve_configuration(system.model, &mut qv, &system.p, &mut ws)?;
     check_branch(system, &qv)?;
     dependent_speeds(system.model, &qv, &mut uv, &system.p, &mut ws)?;
@@ -98,24 +103,32 @@ pub fn evaluate(
     })
 }
 
+/// An error unless the roll angle of `q` is strictly between -pi/2 and pi/2, where the wheels'
+/// contact points are their lowest points (checked before solving, where the solve would divide by
+/// `cos q4`).
+pub(crate) fn check_roll(system: &System, q: &[f64]) -> Result<(), BicycleError> {
+    let info = system.info();
+    let Some(roll) = info.roles.coordinate("roll") else { return Ok(()) };
+    if q[roll].is_nan() || q[roll].abs() >= std::f64::consts::FRAC_PI_2 {
+        return Err(BicycleError::Branch {
+            name: info.coordinates[roll].name.to_string(),
+            value: q[roll],
+            why: "a roll angle must be strictly between -pi/2 and pi/2 (beyond it the wheel touches the \
+                  ground with its top, and the contact model no longer holds)"
+                .into(),
+        });
+    }
+    Ok(())
+}
+
 /// An error unless the configuration `q` (holonomic constraints solved) is one the model describes:
 /// a roll angle within (-pi/2, pi/2), where the wheel's contact point is its lowest point, and the
 /// pitch on the upright bicycle's branch, not the constraint's other root, a bicycle flipped over
 /// its front wheel (a pitch a quarter turn or more from the nominal one).
 pub(crate) fn check_branch(system: &System, q: &[f64]) -> Result<(), BicycleError> {
+    check_roll(system, q)?;
     let info = system.info();
     let name = |i: usize| info.coordinates[i].name.to_string();
-    if let Some(roll) = info.roles.coordinate("roll") {
-        if q[roll].is_nan() || q[roll].abs() >= std::f64::consts::FRAC_PI_2 {
-            return Err(BicycleError::Branch {
-                name: name(roll),
-                value: q[roll],
-                why: "a roll angle must be strictly between -pi/2 and pi/2 (beyond it the wheel touches the \
-                      ground with its top, and the contact model no longer holds)"
-                    .into(),
-            });
-        }
-    }
     if let Some(pitch) = info.roles.coordinate("pitch") {
         let mut nominal = vec![0.0; info.nq()];
         for &(i, x) in info.roles.guesses {

@@ -107,8 +107,10 @@ pub fn reduced_variables(system: &System) -> (Vec<String>, Vec<String>) {
     (coordinates.chain(speeds).map(str::to_string).collect(), inputs.collect())
 }
 
-/// The benchmark canonical matrices `M q'' + v C1 q' + (g K0 + v^2 K2) q = f` of a model whose
-/// reduced linear form has two coordinates (roll and steer).
+/// The benchmark canonical matrices `M q'' + v C1 q' + (g K0 + v^2 K2) q = H r` of a model whose
+/// reduced linear form has two coordinates (roll and steer). The base bicycle's roll and steer
+/// torques (the first two reduced inputs) are the coordinates' generalised forces, so their columns
+/// of `H` are the identity; an extension's input (the lateral force `Fcl`) has its own column.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Canonical {
     /// Mass matrix.
@@ -119,17 +121,30 @@ pub struct Canonical {
     pub k0: kane_runtime::DMatrix<f64>,
     /// Velocity-squared stiffness.
     pub k2: kane_runtime::DMatrix<f64>,
+    /// The reduced inputs, in the order of the columns of `h`.
+    pub inputs: Vec<String>,
+    /// Generalised force on each coordinate per unit of each input.
+    pub h: kane_runtime::DMatrix<f64>,
 }
 
-fn second_order(system: &System, v: f64) -> Result<SecondOrderSystem, BicycleError> {
-    Ok(linearize_reduced(system, v)?.canonical_second_order()?)
+/// The reduced linear model at `v` and its second-order form with the first input per coordinate.
+fn second_order(system: &System, v: f64) -> Result<(LinearSystem, SecondOrderSystem), BicycleError> {
+    let lin = linearize_reduced(system, v)?;
+    let n = lin.states.len() / 2;
+    let states: Vec<&str> = lin.states.iter().map(String::as_str).collect();
+    let own: Vec<&str> = lin.inputs.iter().take(n).map(String::as_str).collect();
+    let second = lin.select(&states, &own)?.canonical_second_order()?;
+    Ok((lin, second))
 }
 
 /// Extract `M, C1, K0, K2` from the exact linearisations at `v = 0` and `v = 1` (the Whipple model's
-/// linear form is exactly quadratic in `v`, so two speeds determine it).
+/// linear form is exactly quadratic in `v`, so two speeds determine it), and `H = M B_u` from the
+/// input matrix's speed rows.
 pub fn canonical(system: &System) -> Result<Canonical, BicycleError> {
     let g = system.parameter("g").ok_or(BicycleError::NoRole { role: "gravity parameter `g`" })?;
-    let at0 = second_order(system, 0.0)?;
-    let at1 = second_order(system, 1.0)?;
-    Ok(Canonical { m: at0.m, c1: at1.c, k0: &at0.k / g, k2: at1.k - at0.k })
+    let (lin, at0) = second_order(system, 0.0)?;
+    let (_, at1) = second_order(system, 1.0)?;
+    let n = at0.m.nrows();
+    let h = &at0.m * lin.b.rows(n, n);
+    Ok(Canonical { m: at0.m, c1: at1.c, k0: &at0.k / g, k2: at1.k - at0.k, inputs: lin.inputs, h })
 }

@@ -45,7 +45,20 @@ pub fn time_response(
     let lin = linearize_reduced(system, v)?;
     let t = linspace(0.0, t_end, outputs.max(2));
     let x = if step { step_response(&lin, input, &t)? } else { impulse_response(&lin, input, &t)? };
-    Ok(TimeResponse { t, states: lin.states, x: x.iter().map(|s| s.iter().copied().collect()).collect() })
+    let x: Vec<Vec<f64>> = x.iter().map(|s| s.iter().copied().collect()).collect();
+    if let Some(k) = x.iter().position(|row| row.iter().any(|v| !v.is_finite())) {
+        let fastest =
+            kane_runtime::eigenvalues(&lin.a)?.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
+        let n = crate::report::number;
+        return Err(BicycleError::Limit {
+            what: format!("the response overflows f64 at t = {} s, so a duration of {} s", n(t[k]), n(t_end)),
+            limit: format!(
+                "is too long for this unstable motion (its fastest mode grows as exp({} t)): shorten --t-end",
+                n(fastest)
+            ),
+        });
+    }
+    Ok(TimeResponse { t, states: lin.states, x })
 }
 
 /// `COUNT` logarithmically spaced frequencies from `START` to `STOP` inclusive (`0.1:100:200`).

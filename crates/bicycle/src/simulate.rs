@@ -91,6 +91,7 @@ pub fn simulate_with(
     assign(system, info.speeds, "speed", &initial_u, &mut u)?;
     let mut x0: Vec<f64> = q.iter().chain(&u).copied().collect();
     let mut ws = Workspace::new(model);
+    crate::evaluate::check_roll(system, &x0[..nq])?;
     project(model, &mut x0, p, &mut ws)?;
     crate::evaluate::check_branch(system, &x0[..nq])?;
 

@@ -33,7 +33,16 @@ impl System {
     /// joined by `+`) and `overrides` (`name = value`, each a parameter of the model or of the set).
     pub fn new(model: &str, params: &str, overrides: &[(String, f64)]) -> Result<System, BicycleError> {
         let set = load_parameters(params, Some(find_model(model)?.info()))?;
-        System::from_set(model, set, overrides)
+        System::from_set(model, set, overrides).map_err(|e| match e {
+            // A file is named as the user named it, not by the set name written inside it.
+            BicycleError::MissingParameter { set, name, model, fits, .. }
+                if std::path::Path::new(params).exists() =>
+            {
+                let origin = format!(" (file `{}`)", crate::limits::clip(params));
+                BicycleError::MissingParameter { set, origin, name, model, fits }
+            }
+            other => other,
+        })
     }
 
     /// The model called `model` with a parameter set already in memory (one built by a program, as
@@ -55,7 +64,13 @@ impl System {
                     .copied()
                     .filter(|b| builtin(b).is_some_and(|s| parameter_vector(&s, m.info()).is_ok()))
                     .collect();
-                BicycleError::MissingParameter { set, name, model: model.to_string(), fits: fits.join(", ") }
+                BicycleError::MissingParameter {
+                    set,
+                    origin: String::new(),
+                    name,
+                    model: model.to_string(),
+                    fits: fits.join(", "),
+                }
             }
             other => other,
         })?;

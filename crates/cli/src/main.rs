@@ -313,6 +313,16 @@ fn count(text: &str) -> Result<usize, String> {
     }
 }
 
+/// clap's error text on one line: its lines up to the usage, joined, without the closing hint.
+fn one_sentence(text: &str) -> String {
+    text.lines()
+        .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"))
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
 /// Each command: parse its arguments, call the library, print the report.
 fn run(cli: Cli, bar: &Bar) -> Result<()> {
     match cli.command {
@@ -387,7 +397,18 @@ fn run(cli: Cli, bar: &Bar) -> Result<()> {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => {
+            // --help and --version: clap's own text on stdout.
+            let _ = e.print();
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            eprintln!("{} (see --help)", one_sentence(&e.render().to_string()));
+            return ExitCode::from(2);
+        }
+    };
     let bar = Bar::new();
     let result = run(cli, &bar);
     bar.finish();

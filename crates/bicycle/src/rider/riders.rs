@@ -50,7 +50,7 @@ impl Rider {
             ),
             _ => {
                 return Err(RiderError::UnknownRider {
-                    name: name.to_string(),
+                    name: crate::limits::clip(name),
                     known: BUILTIN_RIDERS.join(", "),
                 })
             }
@@ -111,7 +111,7 @@ impl Rider {
             let path = Path::new(name_or_file);
             if !path.exists() {
                 return Err(RiderError::UnknownRider {
-                    name: name_or_file.to_string(),
+                    name: crate::limits::clip(name_or_file),
                     known: BUILTIN_RIDERS.join(", "),
                 });
             }
