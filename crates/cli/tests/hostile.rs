@@ -307,6 +307,8 @@ fn messages_give_the_right_reason_and_accept_negative_values() {
     );
     refused(&["critical-speeds", "--max-speed", "-5"], &["-5 m/s", "must be positive"]);
     refused(&["linearize"], &["--speed"]);
+    refused(&["response", "impulse", "--speed", "5", "--input", "Fcl"], &["Fcl", "T4, T7"]);
+    refused(&["eig", "--speeds", "1:2:2", "--phase", "zz"], &["zz", "q4, q7, u4, u7"]);
     refused(&["eig", "--speeds", "1:2:2", "--format", "xml"], &["xml"]);
     // A negative speed is a speed: backwards.
     json(&["linearize", "--speed", "-5", "--format", "json"]);

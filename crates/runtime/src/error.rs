@@ -69,7 +69,7 @@ pub enum RuntimeError {
         residual: f64,
     },
     /// A name (state, input) that the system does not have.
-    #[error("unknown {kind} `{name}`; available: {}", .available.join(", "))]
+    #[error("unknown {kind} `{name}` (the {kind}s are: {})", names_or_none(.available))]
     UnknownName {
         /// `state` or `input`.
         kind: &'static str,
@@ -138,5 +138,14 @@ pub(crate) fn check_len(what: &str, values: &[f64], expected: usize) -> Result<(
             "{what} has {} values but the model has {expected}",
             values.len()
         )))
+    }
+}
+
+/// The names, comma separated, or `none`.
+fn names_or_none(names: &[String]) -> String {
+    if names.is_empty() {
+        "none".to_string()
+    } else {
+        names.join(", ")
     }
 }

@@ -426,7 +426,7 @@ mod tests {
         );
         assert!(err.to_string().contains("cannot drop state `x`"), "{err}");
         let err = system().select(&["z"], &[]).unwrap_err();
-        assert_eq!(err.to_string(), "unknown state `z`; available: x, y, vx, vy");
+        assert_eq!(err.to_string(), "unknown state `z` (the states are: x, y, vx, vy)");
         let err = system().select(&["x", "vx"], &["h"]).unwrap_err();
         assert!(matches!(err, RuntimeError::UnknownName { kind: "input", .. }));
         let err = system().select(&["x", "x"], &[]).unwrap_err();
