@@ -48,7 +48,8 @@ def test_simulation_conserves_energy(benchmark):
 
 
 def test_parameter_sweep(benchmark):
-    values = np.linspace(0.1, 0.5, 5)
+    # A wheel's spin inertia is at most twice its diametral one (if11 = 0.1405).
+    values = np.linspace(0.1, 0.28, 5)
     swept = benchmark.sweep("if22", values, 5.0)
     assert swept.shape == (5, 4)
     for k, x in enumerate(values):
@@ -60,6 +61,9 @@ def test_parameter_sweep(benchmark):
         )
     one = benchmark.sweep("if22", 0.28, 5.0)
     assert one.shape == (4,)
+    # Each step is checked as a loaded set is, and the step is named.
+    with pytest.raises(bk.BicycleError, match=r"at if22 = 0\.5: the inertia of the front wheel"):
+        benchmark.sweep("if22", [0.2, 0.5], 5.0)
 
 
 def test_gil_is_released_during_a_long_sweep(benchmark):
