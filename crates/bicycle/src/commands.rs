@@ -40,24 +40,28 @@ impl SystemSpec {
     /// of the parameter set that the model does not use (they are ignored). Empty if the system
     /// cannot be built (the command itself then says why).
     pub fn warnings(&self) -> Vec<String> {
-        let Ok(system) = self.system() else { return Vec::new() };
-        let unused = system.unused_parameters();
-        if unused.is_empty() {
-            return Vec::new();
-        }
-        let shown: Vec<&str> = unused.iter().take(12).map(String::as_str).collect();
-        let more = if unused.len() > shown.len() {
-            format!(" and {} more", unused.len() - shown.len())
-        } else {
-            String::new()
-        };
-        vec![format!(
-            "parameter set `{}` has values that model `{}` does not use, and they are ignored: {}{more}",
-            crate::limits::clip(&system.set.name),
-            system.info().name,
-            shown.join(", ")
-        )]
+        self.system().ok().and_then(|system| unused_warning(&system)).into_iter().collect()
     }
+}
+
+/// The warning that `system`'s parameter set has values its model does not use, naming them.
+pub fn unused_warning(system: &System) -> Option<String> {
+    let unused = system.unused_parameters();
+    if unused.is_empty() {
+        return None;
+    }
+    let shown: Vec<&str> = unused.iter().take(12).map(String::as_str).collect();
+    let more = if unused.len() > shown.len() {
+        format!(" and {} more", unused.len() - shown.len())
+    } else {
+        String::new()
+    };
+    Some(format!(
+        "parameter set `{}` has values that model `{}` does not use, and they are ignored: {}{more}",
+        crate::limits::clip(&system.set.name),
+        system.info().name,
+        shown.join(", ")
+    ))
 }
 
 fn pairs(z: &[Complex<f64>]) -> Vec<[f64; 2]> {

@@ -254,11 +254,16 @@ impl System {
                 }
             }
             let model = model.to_string();
-            let (set, p) = detached(py, move || {
+            let (set, p, warning) = detached(py, move || {
                 let set = load_set(&parts, Some(info))?;
                 let system = bicycle::System::from_set(&model, set, &overrides).map_err(sentence)?;
-                Ok((system.set, system.p))
+                let warning = bicycle::commands::unused_warning(&system);
+                Ok((system.set, system.p, warning))
             })?;
+            if let Some(warning) = warning {
+                let message = std::ffi::CString::new(warning).unwrap_or_default();
+                PyErr::warn(py, &py.get_type::<pyo3::exceptions::PyUserWarning>(), &message, 1)?;
+            }
             let index = bicycle::models::catalogue()
                 .iter()
                 .position(|m| m.info().name == info.name)

@@ -175,3 +175,8 @@ def test_catalogue_descriptions():
     assert system.info == bk.model_info("gyro+lean")
     assert system.coordinates == [c["name"] for c in system.info["coordinates"]]
     assert repr(system) == "System(model='gyro+lean', params='browser-jason-lean+gyrobike-flywheel')"
+
+
+def test_values_the_model_does_not_use_are_a_warning():
+    with pytest.warns(UserWarning, match=r"model `whipple` does not use.*gyro\.mg"):
+        bk.System("whipple", "gyrobike")
