@@ -1,9 +1,12 @@
-//! Maintainer tasks: `cargo xtask generate [--check]` and `cargo xtask bench [--peers]`.
+//! Maintainer tasks: `cargo xtask generate [--check]`, `cargo xtask bench [MODEL...]` (every
+//! catalogue model's figures in one table, see `bench`) and `cargo xtask bench --peers` (the Whipple
+//! model beside SymPy and PyDy, see `peers`).
 
 use anyhow::{bail, Context, Result};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+mod bench;
 mod peers;
 
 fn workspace_root() -> PathBuf {
@@ -79,24 +82,9 @@ fn main() -> Result<()> {
             peers::bench(&workspace_root(), &rest)
         }
         Some("bench") => {
-            let status = std::process::Command::new(env!("CARGO"))
-                .args(["bench", "--workspace"])
-                .args(&args[1..])
-                .current_dir(workspace_root())
-                .status()?;
-            if !status.success() {
-                bail!("cargo bench failed");
-            }
-            // The SymPy baseline of the same Whipple derivation, when Python with SymPy is installed.
-            let script = workspace_root().join("xtask/scripts/sympy_whipple.py");
-            match std::process::Command::new("python3").arg(&script).status() {
-                Ok(s) if s.success() => {}
-                _ => {
-                    eprintln!("(SymPy baseline skipped: needs python3 with sympy, see {})", script.display())
-                }
-            }
-            Ok(())
+            let models: Vec<String> = args[1..].iter().filter(|a| *a != "--").cloned().collect();
+            bench::bench(&workspace_root(), &models)
         }
-        _ => bail!("usage: cargo xtask generate [--check] | cargo xtask bench [--peers] [-- <filter>]"),
+        _ => bail!("usage: cargo xtask generate [--check] | cargo xtask bench [MODEL...] | cargo xtask bench --peers [-- <filter>]"),
     }
 }

@@ -1,0 +1,182 @@
+//! The numeric figures of every catalogue model, for `cargo xtask bench`, which runs this
+//! (`cargo bench -p bicycle --bench catalogue -- [MODEL...]`) beside `models/benches/catalogue.rs` and
+//! tabulates both: one state derivative (upright at 4 m/s), one linearisation with eigenvalues (at
+//! 5 m/s), a 1,000-speed sweep (0 to 10 m/s, modes tracked and named) and a 10 s simulation at rtol =
+//! atol = 1e-8 (from the upright motion at 5 m/s, or at the model's most stable speed if it is
+//! unstable there, with a roll rate of 0.5 rad/s), each model with a parameter set that fits it.
+//!
+//! Timed with `Instant`; the output is one line per measurement, `time <TAB> model <TAB> what <TAB>
+//! calls per sample <TAB> seconds per call of each sample`, plus `ops` and `note` lines. Each model's
+//! samples are taken round-robin with a baseline's (a dense 13 x 13 LU solve, the size of the Whipple
+//! saddle point), so figures can be compared as ratios on a noisy machine.
+
+use bicycle::linear::upright;
+use bicycle::modes::{eigenvalues_at, linspace, speed_sweep, Vectors};
+use bicycle::simulate::{simulate, SimulationConfig};
+use bicycle::System;
+use kane_runtime::{state_derivative, DMatrix, DVector, Workspace};
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+/// The parameter set each model is measured with: the chapter's set for it. A model not listed
+/// takes the first built-in set that fits it.
+const PARAMETERS: [(&str, &str); 10] = [
+    ("whipple", "benchmark"),
+    ("lateral", "benchmark+lateral-1m"),
+    ("gyro", "gyrobike"),
+    ("lean", "browser-jason-lean"),
+    ("flexible_rider", "delorenzo"),
+    ("gyro+lean", "browser-jason-lean+gyrobike-flywheel"),
+    ("lateral+lean", "browser-jason-lean+lateral-1m"),
+    ("lateral+gyro", "gyrobike+lateral-1m"),
+    ("lateral+flexible_rider", "delorenzo+lateral-1m"),
+    ("lateral+arms", "rigid+jason"),
+];
+
+/// How long one sample of a fast measurement lasts (calls are repeated to fill it).
+const FILL: Duration = Duration::from_millis(2);
+
+fn main() {
+    let wanted: Vec<String> = std::env::args().skip(1).filter(|a| !a.starts_with("--")).collect();
+    for model in bicycle::models::catalogue() {
+        let name = model.info().name;
+        if !wanted.is_empty() && !wanted.iter().any(|w| w == name) {
+            continue;
+        }
+        let system = match system(name) {
+            Ok(s) => s,
+            Err(e) => {
+                println!("note\t{name}\tno parameter set fits it: {e}");
+                continue;
+            }
+        };
+        measure_model(&system);
+    }
+}
+
+/// The model `name` with its parameter set (see [`PARAMETERS`]).
+fn system(name: &str) -> Result<System, bicycle::BicycleError> {
+    if let Some((_, set)) = PARAMETERS.iter().find(|(m, _)| *m == name) {
+        return System::new(name, set, &[]);
+    }
+    let fits = bicycle::params::BUILTIN_NAMES.iter().find_map(|set| System::new(name, set, &[]).ok());
+    fits.map_or_else(|| System::new(name, "benchmark", &[]), Ok)
+}
+
+fn measure_model(s: &System) {
+    let info = s.info();
+    let name = info.name;
+    println!("note\t{name}\tparameters {}", s.set.name);
+    for (function, ops) in info.operation_counts {
+        println!("ops\t{name}\t{function}\t{ops}");
+    }
+
+    let (q, u) = upright(s, 4.0).expect("the upright motion at 4 m/s");
+    let x: Vec<f64> = q.iter().chain(&u).copied().collect();
+    let r = vec![0.0; info.nr()];
+    let mut dx = vec![0.0; x.len()];
+    let mut ws = Workspace::new(s.model);
+    let one = move || {
+        state_derivative(s.model, black_box(&x), &r, &s.p, &mut ws, &mut dx).expect("a state derivative");
+    };
+    let eig = || {
+        black_box(eigenvalues_at(s, black_box(5.0)).expect("eigenvalues at 5 m/s"));
+    };
+    let speeds = linspace(0.0, 10.0, 1000);
+    let sweep = speed_sweep(s, &speeds, Vectors::None).expect("a sweep from 0 to 10 m/s");
+    let sweep_once = || {
+        black_box(speed_sweep(s, black_box(&speeds), Vectors::None).expect("a sweep from 0 to 10 m/s"));
+    };
+    let mut runs: Vec<Run> = vec![
+        Run::new("baseline_lu_13", FILL, lu_13()),
+        Run::new("state_derivative", FILL, Box::new(one)),
+        Run::new("linearize_eigenvalues", FILL, Box::new(eig)),
+        Run::new("sweep_1000", Duration::ZERO, Box::new(sweep_once)),
+    ];
+
+    // 5 m/s, or where the model is most stable if it is unstable there (a fall ends the run early).
+    let roll = s.role("roll").expect("a roll coordinate");
+    let largest_real = |step: usize| sweep.eigenvalues[step].iter().map(|z| z.re).fold(f64::MIN, f64::max);
+    let at_5 = speeds.iter().position(|&v| v >= 5.0).unwrap_or(0);
+    let speed = if largest_real(at_5) < 0.0 {
+        5.0
+    } else {
+        let most = (0..speeds.len()).min_by(|&i, &j| largest_real(i).total_cmp(&largest_real(j)));
+        (speeds[most.unwrap_or(at_5)] * 100.0).round() / 100.0
+    };
+    let config = SimulationConfig {
+        speed,
+        t_end: 10.0,
+        outputs: 2,
+        initial: vec![(info.speeds[roll].name.to_string(), 0.5)],
+        tolerance: (1e-8, 1e-8),
+        ..SimulationConfig::default()
+    };
+    match simulate(s, &config) {
+        Ok(run) => {
+            let fell = run.fell.map_or(String::new(), |t| format!(", falls at {t:.2} s and stops there"));
+            println!("note\t{name}\tsimulation at {speed} m/s from u4 = 0.5 rad/s{fell}");
+            let sim = move || {
+                black_box(simulate(s, black_box(&config)).expect("the simulation runs"));
+            };
+            runs.push(Run::new("simulate_10s", Duration::ZERO, Box::new(sim)));
+        }
+        Err(e) => println!("note\t{name}\tsimulation fails: {e}"),
+    }
+    // Round-robin samples, so a change in the machine's speed affects every figure alike.
+    for _ in 0..ROUNDS {
+        for run in &mut runs {
+            run.sample();
+        }
+    }
+    for run in &runs {
+        report(name, run.what, run.calls, &run.times);
+    }
+}
+
+/// Rounds of samples of each model's figures.
+const ROUNDS: usize = 11;
+
+/// The baseline: a dense 13 x 13 LU solve with nalgebra.
+fn lu_13() -> Box<dyn FnMut()> {
+    let n = 13;
+    let a = DMatrix::from_fn(n, n, |i, j| if i == j { 4.0 } else { 1.0 / (1.0 + (i + 2 * j) as f64) });
+    let b = DVector::from_fn(n, |i, _| i as f64);
+    Box::new(move || {
+        black_box(black_box(a.clone()).lu().solve(&b));
+    })
+}
+
+/// One measured function and its samples.
+struct Run<'a> {
+    what: &'static str,
+    /// Calls per sample: as many as fill the sample's duration, at least one.
+    calls: usize,
+    f: Box<dyn FnMut() + 'a>,
+    /// Seconds per call, one per sample.
+    times: Vec<f64>,
+}
+
+impl<'a> Run<'a> {
+    /// Calibrated by one warm-up call.
+    fn new(what: &'static str, fill: Duration, mut f: Box<dyn FnMut() + 'a>) -> Run<'a> {
+        let start = Instant::now();
+        f();
+        let once = start.elapsed().as_secs_f64().max(1e-9);
+        let calls = ((fill.as_secs_f64() / once).ceil() as usize).max(1);
+        Run { what, calls, f, times: Vec::new() }
+    }
+
+    fn sample(&mut self) {
+        let start = Instant::now();
+        for _ in 0..self.calls {
+            (self.f)();
+        }
+        self.times.push(start.elapsed().as_secs_f64() / self.calls as f64);
+    }
+}
+
+fn report(model: &str, what: &str, calls: usize, times: &[f64]) {
+    let times: Vec<String> = times.iter().map(|t| format!("{t:e}")).collect();
+    println!("time\t{model}\t{what}\t{calls}\t{}", times.join(" "));
+}
