@@ -1,29 +1,88 @@
 //! Linear models of a bicycle about its upright, straight-ahead motion at constant speed.
 
+use std::cell::RefCell;
+
 use crate::error::BicycleError;
 use crate::system::System;
 use kane_runtime::{
-    dependent_speeds, linearize, solve_configuration, LinearSystem, SecondOrderSystem, Workspace,
+    dependent_speeds, solve_configuration, DMatrix, LinearSystem, Linearizer, Model, SecondOrderSystem,
+    Workspace,
 };
 
 /// The upright operating point at forward speed `v`, with the system's other nominal speeds (for
 /// example a spinning flywheel `u9`): returns the solved `(q, u)`.
 pub fn upright(system: &System, v: f64) -> Result<(Vec<f64>, Vec<f64>), BicycleError> {
+    let info = system.info();
+    let (mut q, mut u) = (vec![0.0; info.nq()], vec![0.0; info.nu()]);
+    upright_into(system, v, &mut Workspace::new(system.model), &mut q, &mut u)?;
+    Ok((q, u))
+}
+
+/// [`upright`] into `q` and `u`, solved with `ws`.
+fn upright_into(
+    system: &System,
+    v: f64,
+    ws: &mut Workspace,
+    q: &mut [f64],
+    u: &mut [f64],
+) -> Result<(), BicycleError> {
     crate::limits::check_speed(v)?;
     let info = system.info();
-    let mut q = vec![0.0; info.nq()];
+    q.fill(0.0);
     for &(i, x) in info.roles.guesses {
         q[i] = x;
     }
-    let mut u = vec![0.0; info.nu()];
+    u.fill(0.0);
     let (speed, rate) = system.forward_rate(v)?;
     u[speed] = rate;
     check_nominal(system, speed)?;
-    crate::evaluate::assign(system, info.speeds, "speed", &system.nominal, &mut u)?;
-    let mut ws = Workspace::new(system.model);
-    solve_configuration(system.model, &mut q, &system.p, &mut ws)?;
-    dependent_speeds(system.model, &q, &mut u, &system.p, &mut ws)?;
-    Ok((q, u))
+    crate::evaluate::assign(system, info.speeds, "speed", &system.nominal, u)?;
+    solve_configuration(system.model, q, &system.p, ws)?;
+    dependent_speeds(system.model, q, u, &system.p, ws)?;
+    Ok(())
+}
+
+/// A model's linearisation buffers and operating point, kept per thread: a sweep or a search for
+/// critical speeds linearises the same model thousands of times.
+struct Scratch {
+    lin: Linearizer,
+    q: Vec<f64>,
+    u: Vec<f64>,
+    r: Vec<f64>,
+}
+
+thread_local! {
+    static SCRATCH: RefCell<Vec<Scratch>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Runs `f` with this thread's buffers for `model` (taken out while `f` runs, so a nested call
+/// makes its own).
+fn with_scratch<T>(model: &'static dyn Model, f: impl FnOnce(&mut Scratch) -> T) -> T {
+    let info = model.info();
+    let kept = SCRATCH.with(|cell| {
+        let mut all = cell.borrow_mut();
+        let at = all.iter().position(|s| std::ptr::eq(s.lin.info(), info));
+        at.map(|i| all.swap_remove(i))
+    });
+    let mut scratch = kept.unwrap_or_else(|| Scratch {
+        lin: Linearizer::new(model),
+        q: vec![0.0; info.nq()],
+        u: vec![0.0; info.nu()],
+        r: vec![0.0; info.nr()],
+    });
+    let out = f(&mut scratch);
+    SCRATCH.with(|cell| cell.borrow_mut().push(scratch));
+    out
+}
+
+/// Linearises `system` at speed `v` into the buffers of `s`.
+fn linearize_into(system: &System, v: f64, s: &mut Scratch) -> Result<(), BicycleError> {
+    upright_into(system, v, s.lin.workspace(), &mut s.q, &mut s.u)?;
+    s.lin.linearize(system.model, &s.q, &s.u, &s.r, &system.p)?;
+    if s.lin.a().iter().chain(s.lin.b()).any(|x| !x.is_finite()) {
+        check_finite(system, v, &s.lin.system())?;
+    }
+    Ok(())
 }
 
 /// Nominal speeds must be the model's nominal rates (a flywheel's): any other speed nonzero is not
@@ -55,11 +114,10 @@ fn check_nominal(system: &System, forward: usize) -> Result<(), BicycleError> {
 
 /// The full linear model over the independent states at speed `v`.
 pub fn linearize_full(system: &System, v: f64) -> Result<LinearSystem, BicycleError> {
-    let (q, u) = upright(system, v)?;
-    let r = vec![0.0; system.info().nr()];
-    let lin = linearize(system.model, &q, &u, &r, &system.p)?;
-    check_finite(system, v, &lin)?;
-    Ok(lin)
+    with_scratch(system.model, |s| {
+        linearize_into(system, v, s)?;
+        Ok(s.lin.system())
+    })
 }
 
 /// An error naming the first non-finite entry of the linear model, and the parameter of largest
@@ -92,9 +150,46 @@ fn check_finite(system: &System, v: f64, lin: &LinearSystem) -> Result<(), Bicyc
 /// one is an error (see [`LinearSystem::select`]).
 pub fn linearize_reduced(system: &System, v: f64) -> Result<LinearSystem, BicycleError> {
     let (states, inputs) = reduced_variables(system);
-    let states: Vec<&str> = states.iter().map(String::as_str).collect();
-    let inputs: Vec<&str> = inputs.iter().map(String::as_str).collect();
-    Ok(linearize_full(system, v)?.select(&states, &inputs)?)
+    let (mut a, mut b) = (DMatrix::zeros(0, 0), DMatrix::zeros(0, 0));
+    reduced_matrices(system, v, &mut a, &mut b)?;
+    Ok(LinearSystem { states, inputs, a, b })
+}
+
+/// The `A` and `B` of [`linearize_reduced`] into `a` and `b`, without naming anything.
+pub(crate) fn reduced_matrices(
+    system: &System,
+    v: f64,
+    a: &mut DMatrix<f64>,
+    b: &mut DMatrix<f64>,
+) -> Result<(), BicycleError> {
+    let Some((states, inputs)) = reduced_indices(system) else {
+        // A reduced state that is not an independent one: `select` says which.
+        let lin = linearize_full(system, v)?;
+        let (states, inputs) = reduced_variables(system);
+        let states: Vec<&str> = states.iter().map(String::as_str).collect();
+        let inputs: Vec<&str> = inputs.iter().map(String::as_str).collect();
+        let reduced = lin.select(&states, &inputs)?;
+        (*a, *b) = (reduced.a, reduced.b);
+        return Ok(());
+    };
+    with_scratch(system.model, |s| {
+        linearize_into(system, v, s)?;
+        Ok(s.lin.select_into(&states, &inputs, a, b)?)
+    })
+}
+
+/// The reduced states as indices into the full linear model's states (independent coordinates,
+/// then independent speeds) and the reduced inputs; `None` if a reduced coordinate or its speed is
+/// a dependent one.
+fn reduced_indices(system: &System) -> Option<(Vec<usize>, Vec<usize>)> {
+    let info = system.info();
+    let (qi, ui) = (info.independent_coordinates(), info.independent_speeds());
+    let roles = &info.roles;
+    let coordinates = roles.reduced_coordinates.iter().map(|c| qi.iter().position(|i| i == c));
+    let speeds =
+        roles.reduced_coordinates.iter().map(|c| ui.iter().position(|i| i == c).map(|k| qi.len() + k));
+    let states = coordinates.chain(speeds).collect::<Option<Vec<usize>>>()?;
+    Some((states, roles.reduced_inputs.to_vec()))
 }
 
 /// The names of the reduced linear model's states (coordinates, then their speeds) and inputs.
@@ -147,4 +242,64 @@ pub fn canonical(system: &System) -> Result<Canonical, BicycleError> {
     let n = at0.m.nrows();
     let h = &at0.m * lin.b.rows(n, n);
     Ok(Canonical { m: at0.m, c1: at1.c, k0: &at0.k / g, k2: at1.k - at0.k, inputs: lin.inputs, h })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kane_runtime::Linearizer;
+
+    /// Every catalogue model with a parameter set of the chapter.
+    pub(crate) const MODELS: [(&str, &str); 10] = [
+        ("whipple", "benchmark"),
+        ("lateral", "benchmark+lateral-1m"),
+        ("gyro", "gyrobike"),
+        ("lean", "browser-jason-lean"),
+        ("flexible_rider", "delorenzo"),
+        ("gyro+lean", "browser-jason-lean+gyrobike-flywheel"),
+        ("lateral+lean", "browser-jason-lean+lateral-1m"),
+        ("lateral+gyro", "gyrobike+lateral-1m"),
+        ("lateral+flexible_rider", "delorenzo+lateral-1m"),
+        ("lateral+arms", "rigid+jason"),
+    ];
+
+    /// Largest `|x - y|` over entries, relative to the largest entry of `y`'s row (a row's entries
+    /// are sums of terms of that row's size, so that is the scale of their round-off), or to a
+    /// thousandth of `y`'s largest entry for a row of round-off (the forward speed's).
+    pub(crate) fn row_error(x: &[f64], y: &[f64], columns: usize) -> f64 {
+        let largest = |v: &[f64]| v.iter().fold(0.0, |m: f64, v| m.max(v.abs()));
+        let floor = 1e-3 * largest(y);
+        let mut worst: f64 = 0.0;
+        for (xr, yr) in x.chunks(columns.max(1)).zip(y.chunks(columns.max(1))) {
+            let scale = largest(yr).max(floor);
+            for (a, b) in xr.iter().zip(yr) {
+                let d = (a - b).abs();
+                worst = worst.max(if scale > 0.0 { d / scale } else { d });
+            }
+        }
+        worst
+    }
+
+    #[test]
+    fn the_elimination_agrees_with_the_saddle_point_for_every_model() {
+        for (model, params) in MODELS {
+            let mut s = System::new(model, params, &[]).unwrap();
+            if model.contains("gyro") {
+                s = s.with_nominal(&[("u9".to_string(), -30.0)]);
+            }
+            let r = vec![0.0; s.info().nr()];
+            let mut fast = Linearizer::new(s.model);
+            let mut oracle = Linearizer::new(s.model);
+            oracle.set_saddle_point_only(true);
+            for v in [0.0, 1.5, 4.3, 9.0] {
+                let (q, u) = upright(&s, v).unwrap();
+                fast.linearize(s.model, &q, &u, &r, &s.p).unwrap();
+                oracle.linearize(s.model, &q, &u, &r, &s.p).unwrap();
+                let nx = fast.states();
+                let ea = row_error(fast.a(), oracle.a(), nx);
+                let eb = row_error(fast.b(), oracle.b(), s.info().nr());
+                assert!(ea < 1e-12 && eb < 1e-12, "{model} at {v} m/s: A off by {ea:e}, B by {eb:e}");
+            }
+        }
+    }
 }

@@ -1,10 +1,10 @@
 //! Eigenvalues against speed or any parameter, the Whipple modes by name, and critical speeds.
 
 use crate::error::BicycleError;
-use crate::linear::linearize_reduced;
+use crate::linear::{linearize_reduced, reduced_matrices};
 use crate::progress::{Progress, Silent};
 use crate::system::System;
-use kane_runtime::{eigensystem, eigenvalues, mode_order, Complex, DVector, LinearSystem, Phase};
+use kane_runtime::{eigensystem, eigenvalues, mode_order, Complex, DMatrix, DVector, LinearSystem, Phase};
 
 /// Eigenvalues (and optionally eigenvectors) of the reduced linear model over a sweep, each step
 /// ordered to continue the previous step's modes.
@@ -141,7 +141,9 @@ pub fn linspace(start: f64, stop: f64, count: usize) -> Vec<f64> {
 
 /// Eigenvalues of the reduced linear model at speed `v`, sorted by real part.
 pub fn eigenvalues_at(system: &System, v: f64) -> Result<Vec<Complex<f64>>, BicycleError> {
-    Ok(eigenvalues(&linearize_reduced(system, v)?.a)?)
+    let (mut a, mut b) = (DMatrix::zeros(0, 0), DMatrix::zeros(0, 0));
+    reduced_matrices(system, v, &mut a, &mut b)?;
+    Ok(eigenvalues(&a)?)
 }
 
 /// Eigenvalues (and eigenvectors, if asked) over a sweep of speeds.

@@ -87,7 +87,8 @@ pub fn accelerations<'w, M: Model + ?Sized>(
     // One call computes M, F, B and b, sharing their common subexpressions.
     model.state_terms(q, u, r, p, &mut ws.mass, &mut ws.forcing, &mut ws.bmat, &mut ws.bias);
     check_terms(info, ws)?;
-    if eliminate(info, ws).is_ok() {
+    ws.eliminated = eliminate(info, ws).is_ok();
+    if ws.eliminated {
         multipliers(ws);
     } else {
         saddle_point(info, ws)?;

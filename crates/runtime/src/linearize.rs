@@ -26,7 +26,7 @@ use crate::configuration::{max_abs, residual_scale};
 use crate::dynamics::accelerations;
 use crate::error::{check_len, first_non_finite};
 use crate::lu::Lu;
-use crate::model::Model;
+use crate::model::{Model, ModelInfo};
 use crate::workspace::{names, Workspace};
 use crate::RuntimeError;
 
@@ -71,157 +71,540 @@ pub fn linearize<M: Model + ?Sized>(
     r: &[f64],
     p: &[f64],
 ) -> Result<LinearSystem, RuntimeError> {
-    let info = model.info();
-    let (nq, nu, nc, nh, nr) = (info.nq(), info.nu(), info.nc(), info.nh(), info.nr());
-    check_len("q", q, nq)?;
-    check_len("u", u, nu)?;
-    check_len("r", r, nr)?;
-    check_len("p", p, info.np())?;
-    let qi = info.independent_coordinates();
-    let ui = info.independent_speeds();
-    let (qd, ud) = (info.dependent_coordinates, info.dependent_speeds);
-    let (nqi, nui) = (qi.len(), ui.len());
-    let nx = nqi + nui;
+    let mut lin = Linearizer::new(model);
+    lin.linearize(model, q, u, r, p)?;
+    Ok(lin.system())
+}
 
-    // The operating point must lie on the constraint manifold.
-    let mut fh = vec![0.0; nh];
-    let mut jh = vec![0.0; nh * nq];
-    model.holonomic(q, p, &mut fh);
-    model.holonomic_jacobian(q, p, &mut jh);
-    let residual = max_abs(&fh) / residual_scale(&jh, q);
-    if residual.is_nan() || residual > CONSISTENCY {
-        return Err(RuntimeError::InconsistentOperatingPoint { constraint: "holonomic", residual });
-    }
-    let mut bm = vec![0.0; nc * nu];
-    model.constraint_matrix(q, p, &mut bm);
-    let residual = velocity_residual(&bm, u);
-    if residual.is_nan() || residual > CONSISTENCY {
-        return Err(RuntimeError::InconsistentOperatingPoint { constraint: "velocity", residual });
-    }
+/// Buffers for the linearisation of one model, so repeated linearisations (a sweep) do not
+/// allocate: [`Linearizer::linearize`] fills `A` and `B`, read with [`Linearizer::a`] and
+/// [`Linearizer::b`] or as a [`LinearSystem`].
+///
+/// The perturbations of the dependent speeds and accelerations are eliminated with the factors the
+/// constrained accelerations already computed (`B_d`, `C = -B_d^-1 B_i` and `T^T M T`, see
+/// [`accelerations`]), column by column of `A`, touching only the nonzero entries of each column's
+/// `dq` and `du`; where that elimination is ill-conditioned the saddle-point matrix
+/// `[[M, -B^T], [B, 0]]` is factored instead.
+#[derive(Clone, Debug)]
+pub struct Linearizer {
+    info: &'static ModelInfo,
+    ws: Workspace,
+    qi: Vec<usize>,
+    ui: Vec<usize>,
+    fh: Vec<f64>,
+    jh: Vec<f64>,
+    bm: Vec<f64>,
+    a0: Vec<f64>,
+    lam0: Vec<f64>,
+    kq: Vec<f64>,
+    ku: Vec<f64>,
+    rq: Vec<f64>,
+    ru: Vec<f64>,
+    rr: Vec<f64>,
+    gq: Vec<f64>,
+    cq: Vec<f64>,
+    cu: Vec<f64>,
+    lu_h: Lu,
+    /// The dependent rows of `dq / dq_i` (nh x nqi).
+    pq: Vec<f64>,
+    /// Over the independent states (nx columns, row-major): the dependent rows of `du` (nc), the
+    /// dependent accelerations' constraint part (nc), the dynamic residual (nu) and the reduced
+    /// right-hand side (ni; also `ni x nr` for the inputs).
+    d: Vec<f64>,
+    dt: Vec<f64>,
+    rhs: Vec<f64>,
+    f: Vec<f64>,
+    /// `A` (nx x nx) and `B` (nx x nr), row-major.
+    a: Vec<f64>,
+    b: Vec<f64>,
+    /// Always take the saddle-point path (for tests comparing the two).
+    saddle_point_only: bool,
+}
 
-    let mut ws = Workspace::new(model);
-    let (a0, lam0) = accelerations(model, q, u, r, p, &mut ws)?;
-    let (a0, lam0) = (a0.to_vec(), lam0.to_vec());
-
-    let mut kq = vec![0.0; nq * nq];
-    let mut ku = vec![0.0; nq * nu];
-    let mut mass = vec![0.0; nu * nu];
-    let mut rq = vec![0.0; nu * nq];
-    let mut ru = vec![0.0; nu * nu];
-    let mut rr = vec![0.0; nu * nr];
-    let mut gq = vec![0.0; nc * nq];
-    let mut cq = vec![0.0; nc * nq];
-    let mut cu = vec![0.0; nc * nu];
-    model.kinematics_jacobian(q, u, p, &mut kq, &mut ku);
-    model.mass_matrix(q, p, &mut mass);
-    model.dynamics_jacobian(q, u, &a0, &lam0, r, p, &mut rq, &mut ru, &mut rr);
-    model.velocity_constraint_jacobian(q, u, p, &mut gq);
-    model.acceleration_constraint_jacobian(q, u, &a0, p, &mut cq, &mut cu);
-    for (values, what) in [
-        (&jh, "holonomic_jacobian"),
-        (&kq, "kinematics_jacobian"),
-        (&ku, "kinematics_jacobian"),
-        (&rq, "dynamics_jacobian"),
-        (&ru, "dynamics_jacobian"),
-        (&rr, "dynamics_jacobian"),
-        (&gq, "velocity_constraint_jacobian"),
-        (&cq, "acceleration_constraint_jacobian"),
-        (&cu, "acceleration_constraint_jacobian"),
-    ] {
-        if first_non_finite(values).is_some() {
-            return Err(RuntimeError::NonFinite { quantity: "Jacobian from", name: what.into() });
-        }
-    }
-    let jh = DMatrix::from_row_slice(nh, nq, &jh);
-    let bm = DMatrix::from_row_slice(nc, nu, &bm);
-    let kq = DMatrix::from_row_slice(nq, nq, &kq);
-    let ku = DMatrix::from_row_slice(nq, nu, &ku);
-    let mass = DMatrix::from_row_slice(nu, nu, &mass);
-    let rq = DMatrix::from_row_slice(nu, nq, &rq);
-    let ru = DMatrix::from_row_slice(nu, nu, &ru);
-    let rr = DMatrix::from_row_slice(nu, nr, &rr);
-    let gq = DMatrix::from_row_slice(nc, nq, &gq);
-    let cq = DMatrix::from_row_slice(nc, nq, &cq);
-    let cu = DMatrix::from_row_slice(nc, nu, &cu);
-
-    // dq = Pq dq_i, from J_d dq_d = -J_i dq_i.
-    let mut pq = DMatrix::zeros(nq, nqi);
-    for (col, &i) in qi.iter().enumerate() {
-        pq[(i, col)] = 1.0;
-    }
-    if nh > 0 {
-        let lu = factor_block(&jh, qd).map_err(|()| RuntimeError::SingularHolonomicJacobian {
-            coordinates: names(info.coordinates, qd),
-        })?;
-        let mut x = -jh.select_columns(&qi);
-        lu.solve_columns(&mut x);
-        for (k, &d) in qd.iter().enumerate() {
-            pq.row_mut(d).copy_from(&x.row(k));
-        }
-    }
-
-    // du = Pu du_i + Qu dq, from B_d du_d = -B_i du_i - G_q dq.
-    let mut pu = DMatrix::zeros(nu, nui);
-    for (col, &i) in ui.iter().enumerate() {
-        pu[(i, col)] = 1.0;
-    }
-    let mut qu = DMatrix::zeros(nu, nq);
-    if nc > 0 {
-        let lu = factor_block(&bm, ud)
-            .map_err(|()| RuntimeError::SingularConstraintMatrix { speeds: names(info.speeds, ud) })?;
-        let mut x = -bm.select_columns(&ui);
-        let mut y = -&gq;
-        lu.solve_columns(&mut x);
-        lu.solve_columns(&mut y);
-        for (k, &d) in ud.iter().enumerate() {
-            pu.row_mut(d).copy_from(&x.row(k));
-            qu.row_mut(d).copy_from(&y.row(k));
+impl Linearizer {
+    /// Buffers sized for `model`.
+    pub fn new<M: Model + ?Sized>(model: &M) -> Linearizer {
+        let info = model.info();
+        let (nq, nu, nc, nh, nr) = (info.nq(), info.nu(), info.nc(), info.nh(), info.nr());
+        let (qi, ui) = (info.independent_coordinates(), info.independent_speeds());
+        let nx = qi.len() + ui.len();
+        Linearizer {
+            info,
+            ws: Workspace::new(model),
+            fh: vec![0.0; nh],
+            jh: vec![0.0; nh * nq],
+            bm: vec![0.0; nc * nu],
+            a0: vec![0.0; nu],
+            lam0: vec![0.0; nc],
+            kq: vec![0.0; nq * nq],
+            ku: vec![0.0; nq * nu],
+            rq: vec![0.0; nu * nq],
+            ru: vec![0.0; nu * nu],
+            rr: vec![0.0; nu * nr],
+            gq: vec![0.0; nc * nq],
+            cq: vec![0.0; nc * nq],
+            cu: vec![0.0; nc * nu],
+            lu_h: Lu::new(nh),
+            pq: vec![0.0; nh * qi.len()],
+            d: vec![0.0; nc * nx],
+            dt: vec![0.0; nc * nx],
+            rhs: vec![0.0; nu * nx],
+            f: vec![0.0; ui.len() * nx.max(nr)],
+            a: vec![0.0; nx * nx],
+            b: vec![0.0; nx * nr],
+            saddle_point_only: false,
+            qi,
+            ui,
         }
     }
 
-    // Full dq and du in terms of the independent states x = [dq_i; du_i].
-    let mut dq_x = DMatrix::zeros(nq, nx);
-    dq_x.columns_mut(0, nqi).copy_from(&pq);
-    let mut du_x = DMatrix::zeros(nu, nx);
-    du_x.columns_mut(0, nqi).copy_from(&(&qu * &pq));
-    du_x.columns_mut(nqi, nui).copy_from(&pu);
+    /// The model's metadata.
+    pub fn info(&self) -> &'static ModelInfo {
+        self.info
+    }
 
-    // Saddle point: [M -B^T; B 0] [da; dlam] = -[R_q dq + R_u du + R_r dr; C_q dq + C_u du].
-    let n = nu + nc;
-    let mut saddle = Lu::new(n);
-    for i in 0..nu {
-        for j in 0..nu {
-            saddle.a[i * n + j] = mass[(i, j)];
+    /// The workspace of the constrained dynamics inside, for solving an operating point with the
+    /// same buffers ([`solve_configuration`](crate::solve_configuration),
+    /// [`dependent_speeds`](crate::dependent_speeds)).
+    pub fn workspace(&mut self) -> &mut Workspace {
+        &mut self.ws
+    }
+
+    /// Take the saddle-point path even where the elimination through `B_d` is well-conditioned: the
+    /// oracle tests compare the fast path with.
+    #[doc(hidden)]
+    pub fn set_saddle_point_only(&mut self, on: bool) {
+        self.saddle_point_only = on;
+    }
+
+    /// The number of states, `nx` (independent coordinates, then independent speeds).
+    pub fn states(&self) -> usize {
+        self.qi.len() + self.ui.len()
+    }
+
+    /// `A` of the latest linearisation, `nx x nx` row-major, over the independent coordinates and
+    /// then the independent speeds.
+    pub fn a(&self) -> &[f64] {
+        &self.a
+    }
+
+    /// `B` of the latest linearisation, `nx x nr` row-major.
+    pub fn b(&self) -> &[f64] {
+        &self.b
+    }
+
+    /// The latest linearisation with its state and input names.
+    pub fn system(&self) -> LinearSystem {
+        let info = self.info;
+        let (nx, nr) = (self.states(), info.nr());
+        let mut states = names(info.coordinates, &self.qi);
+        states.extend(names(info.speeds, &self.ui));
+        LinearSystem {
+            states,
+            inputs: info.inputs.iter().map(|v| v.name.to_string()).collect(),
+            a: DMatrix::from_row_slice(nx, nx, &self.a),
+            b: DMatrix::from_row_slice(nx, nr, &self.b),
+        }
+    }
+
+    /// The rows and columns `states` of `A` and the rows `states` and columns `inputs` of `B`
+    /// (indices into the states and inputs), written into `a` and `b`, after checking as
+    /// [`LinearSystem::select`] does that no dropped state feeds a kept one.
+    pub fn select_into(
+        &self,
+        states: &[usize],
+        inputs: &[usize],
+        a: &mut DMatrix<f64>,
+        b: &mut DMatrix<f64>,
+    ) -> Result<(), RuntimeError> {
+        let nqi = self.qi.len();
+        let info = self.info;
+        let name = |i: usize| {
+            if i < nqi {
+                info.coordinates[self.qi[i]].name.to_string()
+            } else {
+                info.speeds[self.ui[i - nqi]].name.to_string()
+            }
+        };
+        select_matrices(&self.a, &self.b, info.nr(), states, inputs, name, a, b)
+    }
+
+    /// Linearises `model` (the model these buffers were made for) about `(q, u, r)`, which must
+    /// satisfy the constraints.
+    #[allow(clippy::needless_range_loop)] // numeric kernels read best with indices
+    pub fn linearize<M: Model + ?Sized>(
+        &mut self,
+        model: &M,
+        q: &[f64],
+        u: &[f64],
+        r: &[f64],
+        p: &[f64],
+    ) -> Result<(), RuntimeError> {
+        let info = model.info();
+        self.ws.check(info)?;
+        let (nq, nu, nc, nh, nr) = (info.nq(), info.nu(), info.nc(), info.nh(), info.nr());
+        check_len("q", q, nq)?;
+        check_len("u", u, nu)?;
+        check_len("r", r, nr)?;
+        check_len("p", p, info.np())?;
+        let (qd, ud) = (info.dependent_coordinates, info.dependent_speeds);
+        let (nqi, nui) = (self.qi.len(), self.ui.len());
+        let nx = nqi + nui;
+
+        // The operating point must lie on the constraint manifold.
+        model.holonomic(q, p, &mut self.fh);
+        model.holonomic_jacobian(q, p, &mut self.jh);
+        let residual = max_abs(&self.fh) / residual_scale(&self.jh, q);
+        if residual.is_nan() || residual > CONSISTENCY {
+            return Err(RuntimeError::InconsistentOperatingPoint { constraint: "holonomic", residual });
+        }
+        model.constraint_matrix(q, p, &mut self.bm);
+        let residual = velocity_residual(&self.bm, u);
+        if residual.is_nan() || residual > CONSISTENCY {
+            return Err(RuntimeError::InconsistentOperatingPoint { constraint: "velocity", residual });
+        }
+
+        {
+            let (a0, lam0) = accelerations(model, q, u, r, p, &mut self.ws)?;
+            self.a0.copy_from_slice(a0);
+            self.lam0.copy_from_slice(lam0);
+        }
+        model.kinematics_jacobian(q, u, p, &mut self.kq, &mut self.ku);
+        model.dynamics_jacobian(q, u, &self.a0, &self.lam0, r, p, &mut self.rq, &mut self.ru, &mut self.rr);
+        model.velocity_constraint_jacobian(q, u, p, &mut self.gq);
+        model.acceleration_constraint_jacobian(q, u, &self.a0, p, &mut self.cq, &mut self.cu);
+        for (values, what) in [
+            (&self.jh, "holonomic_jacobian"),
+            (&self.kq, "kinematics_jacobian"),
+            (&self.ku, "kinematics_jacobian"),
+            (&self.rq, "dynamics_jacobian"),
+            (&self.ru, "dynamics_jacobian"),
+            (&self.rr, "dynamics_jacobian"),
+            (&self.gq, "velocity_constraint_jacobian"),
+            (&self.cq, "acceleration_constraint_jacobian"),
+            (&self.cu, "acceleration_constraint_jacobian"),
+        ] {
+            if first_non_finite(values).is_some() {
+                return Err(RuntimeError::NonFinite { quantity: "Jacobian from", name: what.into() });
+            }
+        }
+
+        // The dependent rows of dq = Pq dq_i, from J_d dq_d = -J_i dq_i.
+        if nh > 0 {
+            for i in 0..nh {
+                let row = &self.jh[i * nq..(i + 1) * nq];
+                for (k, &d) in qd.iter().enumerate() {
+                    self.lu_h.a[i * nh + k] = row[d];
+                }
+                self.lu_h.scale[i] = row.iter().fold(0.0, |m, v| f64::max(m, v.abs()));
+                for (j, &c) in self.qi.iter().enumerate() {
+                    self.pq[i * nqi + j] = -row[c];
+                }
+            }
+            self.lu_h.factor().map_err(|_| RuntimeError::SingularHolonomicJacobian {
+                coordinates: names(info.coordinates, qd),
+            })?;
+            self.lu_h.solve_rows(&mut self.pq, nqi);
+        }
+
+        if !self.ws.eliminated || self.saddle_point_only {
+            return self.saddle_point(info);
+        }
+
+        // With the independent states x = [dq_i; du_i]: dq = [I, 0; pq, 0] x on the rows [qi; qd],
+        // and du = [0, I; W, C] x on the rows [ui; ud], where W = -B_d^-1 G_q Pq (the dependent speeds
+        // a change of configuration takes, from B_d du_d = -G_q dq) and C = -B_d^-1 B_i. `d` holds the
+        // dependent rows of du, [W, C] (nc x nx).
+        let lu_c = &self.ws.lu_c;
+        let cmat = &self.ws.cmat;
+        let d = &mut self.d;
+        for k in 0..nc {
+            let row = &mut d[k * nx..(k + 1) * nx];
+            for (j, &c) in self.qi.iter().enumerate() {
+                row[j] = self.gq[k * nq + c];
+            }
+            row[nqi..].fill(0.0);
+            for (h, &dep) in qd.iter().enumerate() {
+                axpy(self.gq[k * nq + dep], &self.pq[h * nqi..(h + 1) * nqi], &mut row[..nqi]);
+            }
+        }
+        if nc > 0 {
+            lu_c.solve_rows(d, nx);
         }
         for k in 0..nc {
-            saddle.a[i * n + nu + k] = -bm[(k, i)];
-            saddle.a[(nu + k) * n + i] = bm[(k, i)];
+            let row = &mut d[k * nx..(k + 1) * nx];
+            for v in &mut row[..nqi] {
+                *v = -*v;
+            }
+            row[nqi..].copy_from_slice(&cmat[k * nui..(k + 1) * nui]);
+        }
+        let d = &self.d;
+        let basis = Basis { qi: &self.qi, ui: &self.ui, qd, ud, pq: &self.pq, d };
+
+        // The rates of the independent coordinates.
+        for (row, &i) in self.qi.iter().enumerate() {
+            let out = &mut self.a[row * nx..(row + 1) * nx];
+            basis.apply(&self.kq[i * nq..(i + 1) * nq], &self.ku[i * nu..(i + 1) * nu], out);
+        }
+        // da = T da_i + dt with dt_d = -B_d^-1 (C_q dq + C_u du), then
+        // T^T M T da_i = -T^T (R_q dq + R_u du + M dt).
+        let dt = &mut self.dt;
+        for k in 0..nc {
+            let out = &mut dt[k * nx..(k + 1) * nx];
+            basis.apply(&self.cq[k * nq..(k + 1) * nq], &self.cu[k * nu..(k + 1) * nu], out);
+        }
+        if nc > 0 {
+            lu_c.solve_rows(dt, nx);
+        }
+        let mass = &self.ws.mass;
+        let rhs = &mut self.rhs;
+        for i in 0..nu {
+            let out = &mut rhs[i * nx..(i + 1) * nx];
+            basis.apply(&self.rq[i * nq..(i + 1) * nq], &self.ru[i * nu..(i + 1) * nu], out);
+            for (k, &dep) in ud.iter().enumerate() {
+                // dt carries the opposite sign until here.
+                axpy(-mass[i * nu + dep], &dt[k * nx..(k + 1) * nx], out);
+            }
+        }
+        reduce(rhs, nx, &self.ui, ud, cmat, &mut self.f);
+        if nui > 0 {
+            self.ws.lu_r.solve_rows(&mut self.f, nx);
+        }
+        for k in 0..nui {
+            for (a, f) in self.a[(nqi + k) * nx..(nqi + k + 1) * nx].iter_mut().zip(&self.f[k * nx..]) {
+                *a = -f;
+            }
+        }
+        // B: the inputs drive the independent accelerations only.
+        self.b.fill(0.0);
+        if nr > 0 {
+            reduce(&self.rr, nr, &self.ui, ud, cmat, &mut self.f);
+            if nui > 0 {
+                self.ws.lu_r.solve_rows(&mut self.f[..nui * nr], nr);
+            }
+            for k in 0..nui {
+                for (b, f) in self.b[(nqi + k) * nr..(nqi + k + 1) * nr].iter_mut().zip(&self.f[k * nr..]) {
+                    *b = -f;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// `A` and `B` through the saddle-point matrix `[[M, -B^T], [B, 0]]`, where the elimination
+    /// through `B_d` was ill-conditioned at the operating point (the accelerations took that path
+    /// too); `pq` and the Jacobians are already in the buffers.
+    fn saddle_point(&mut self, info: &ModelInfo) -> Result<(), RuntimeError> {
+        let (nq, nu, nc, nr) = (info.nq(), info.nu(), info.nc(), info.nr());
+        let (qd, ud) = (info.dependent_coordinates, info.dependent_speeds);
+        let (qi, ui) = (&self.qi, &self.ui);
+        let (nqi, nui) = (qi.len(), ui.len());
+        let nx = nqi + nui;
+        let bm = DMatrix::from_row_slice(nc, nu, &self.bm);
+        let kq = DMatrix::from_row_slice(nq, nq, &self.kq);
+        let ku = DMatrix::from_row_slice(nq, nu, &self.ku);
+        let rq = DMatrix::from_row_slice(nu, nq, &self.rq);
+        let ru = DMatrix::from_row_slice(nu, nu, &self.ru);
+        let rr = DMatrix::from_row_slice(nu, nr, &self.rr);
+        let gq = DMatrix::from_row_slice(nc, nq, &self.gq);
+        let cq = DMatrix::from_row_slice(nc, nq, &self.cq);
+        let cu = DMatrix::from_row_slice(nc, nu, &self.cu);
+
+        let mut pq = DMatrix::zeros(nq, nqi);
+        for (col, &i) in qi.iter().enumerate() {
+            pq[(i, col)] = 1.0;
+        }
+        for (k, &d) in qd.iter().enumerate() {
+            for col in 0..nqi {
+                pq[(d, col)] = self.pq[k * nqi + col];
+            }
+        }
+
+        // du = Pu du_i + Qu dq, from B_d du_d = -B_i du_i - G_q dq.
+        let mut pu = DMatrix::zeros(nu, nui);
+        for (col, &i) in ui.iter().enumerate() {
+            pu[(i, col)] = 1.0;
+        }
+        let mut qu = DMatrix::zeros(nu, nq);
+        if nc > 0 {
+            let lu = factor_block(&bm, ud)
+                .map_err(|()| RuntimeError::SingularConstraintMatrix { speeds: names(info.speeds, ud) })?;
+            let mut x = -bm.select_columns(ui);
+            let mut y = -&gq;
+            lu.solve_columns(&mut x);
+            lu.solve_columns(&mut y);
+            for (k, &d) in ud.iter().enumerate() {
+                pu.row_mut(d).copy_from(&x.row(k));
+                qu.row_mut(d).copy_from(&y.row(k));
+            }
+        }
+
+        // Full dq and du in terms of the independent states x = [dq_i; du_i].
+        let mut dq_x = DMatrix::zeros(nq, nx);
+        dq_x.columns_mut(0, nqi).copy_from(&pq);
+        let mut du_x = DMatrix::zeros(nu, nx);
+        du_x.columns_mut(0, nqi).copy_from(&(&qu * &pq));
+        du_x.columns_mut(nqi, nui).copy_from(&pu);
+
+        // [M -B^T; B 0] [da; dlam] = -[R_q dq + R_u du + R_r dr; C_q dq + C_u du].
+        let n = nu + nc;
+        let mut saddle = Lu::new(n);
+        let mass = &self.ws.mass;
+        for i in 0..nu {
+            saddle.a[i * n..i * n + nu].copy_from_slice(&mass[i * nu..(i + 1) * nu]);
+            for k in 0..nc {
+                saddle.a[i * n + nu + k] = -bm[(k, i)];
+                saddle.a[(nu + k) * n + i] = bm[(k, i)];
+            }
+        }
+        saddle.scale_by_rows();
+        saddle.factor().map_err(|_| RuntimeError::SingularDynamics { speeds: names(info.speeds, ud) })?;
+        let mut rhs_x = DMatrix::zeros(n, nx);
+        rhs_x.rows_mut(0, nu).copy_from(&-(&rq * &dq_x + &ru * &du_x));
+        rhs_x.rows_mut(nu, nc).copy_from(&-(&cq * &dq_x + &cu * &du_x));
+        let mut rhs_r = DMatrix::zeros(n, nr);
+        rhs_r.rows_mut(0, nu).copy_from(&-&rr);
+        saddle.solve_columns(&mut rhs_x);
+        saddle.solve_columns(&mut rhs_r);
+
+        let qdot_x = &kq * &dq_x + &ku * &du_x;
+        self.b.fill(0.0);
+        for (row, &i) in qi.iter().enumerate() {
+            for col in 0..nx {
+                self.a[row * nx + col] = qdot_x[(i, col)];
+            }
+        }
+        for (k, &i) in ui.iter().enumerate() {
+            for col in 0..nx {
+                self.a[(nqi + k) * nx + col] = rhs_x[(i, col)];
+            }
+            for col in 0..nr {
+                self.b[(nqi + k) * nr + col] = rhs_r[(i, col)];
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The perturbations of every coordinate and speed in terms of the independent states (see
+/// [`Linearizer::linearize`]).
+struct Basis<'a> {
+    qi: &'a [usize],
+    ui: &'a [usize],
+    qd: &'a [usize],
+    ud: &'a [usize],
+    /// Dependent rows of `dq` (nh x nqi) and of `du` (nc x nx), row-major.
+    pq: &'a [f64],
+    d: &'a [f64],
+}
+
+impl Basis<'_> {
+    /// `out = x dq + y du` as a row over the independent states, for one row `x` of a Jacobian with
+    /// respect to `q` and the same row `y` with respect to `u`.
+    fn apply(&self, x: &[f64], y: &[f64], out: &mut [f64]) {
+        let (nqi, nx) = (self.qi.len(), out.len());
+        for (o, &c) in out.iter_mut().zip(self.qi) {
+            *o = x[c];
+        }
+        for (o, &c) in out[nqi..].iter_mut().zip(self.ui) {
+            *o = y[c];
+        }
+        for (h, &dep) in self.qd.iter().enumerate() {
+            axpy(x[dep], &self.pq[h * nqi..(h + 1) * nqi], &mut out[..nqi]);
+        }
+        for (k, &dep) in self.ud.iter().enumerate() {
+            axpy(y[dep], &self.d[k * nx..(k + 1) * nx], out);
         }
     }
-    saddle.scale_by_rows();
-    saddle.factor().map_err(|_| RuntimeError::SingularDynamics { speeds: names(info.speeds, ud) })?;
-    let mut rhs_x = DMatrix::zeros(n, nx);
-    rhs_x.rows_mut(0, nu).copy_from(&-(&rq * &dq_x + &ru * &du_x));
-    rhs_x.rows_mut(nu, nc).copy_from(&-(&cq * &dq_x + &cu * &du_x));
-    let mut rhs_r = DMatrix::zeros(n, nr);
-    rhs_r.rows_mut(0, nu).copy_from(&-&rr);
-    saddle.solve_columns(&mut rhs_x);
-    saddle.solve_columns(&mut rhs_r);
+}
 
-    let qdot_x = &kq * &dq_x + &ku * &du_x;
-    let mut a = DMatrix::zeros(nx, nx);
-    let mut b = DMatrix::zeros(nx, nr);
-    for (row, &i) in qi.iter().enumerate() {
-        a.row_mut(row).copy_from(&qdot_x.row(i));
+/// `y += alpha x`.
+fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
+    if alpha != 0.0 {
+        for (y, x) in y.iter_mut().zip(x) {
+            *y += alpha * x;
+        }
     }
-    for (k, &i) in ui.iter().enumerate() {
-        a.row_mut(nqi + k).copy_from(&rhs_x.row(i));
-        b.row_mut(nqi + k).copy_from(&rhs_r.row(i));
+}
+
+/// `f = T^T rhs` for `T = [I; C]` over the independent speeds `ui` and the dependent ones `ud`:
+/// `rhs` is `nu x m` and `f` `ni x m`, row-major; `C` is `nc x ni`.
+fn reduce(rhs: &[f64], m: usize, ui: &[usize], ud: &[usize], cmat: &[f64], f: &mut [f64]) {
+    let ni = ui.len();
+    for (a, &i) in ui.iter().enumerate() {
+        let out = &mut f[a * m..(a + 1) * m];
+        out.copy_from_slice(&rhs[i * m..(i + 1) * m]);
+        for (k, &dep) in ud.iter().enumerate() {
+            axpy(cmat[k * ni + a], &rhs[dep * m..(dep + 1) * m], out);
+        }
     }
-    let mut states = names(info.coordinates, &qi);
-    states.extend(names(info.speeds, &ui));
-    let inputs = info.inputs.iter().map(|v| v.name.to_string()).collect();
-    Ok(LinearSystem { states, inputs, a, b })
+}
+
+/// The rows and columns `states` of the `nx x nx` row-major `a_full` and the rows `states` and
+/// columns `inputs` of the `nx x nr` row-major `b_full`, written into `a` and `b`, after checking as
+/// [`LinearSystem::select`] does that no dropped state feeds a kept one (`name` names a state by
+/// its index, for the error).
+#[allow(clippy::too_many_arguments)]
+pub fn select_matrices(
+    a_full: &[f64],
+    b_full: &[f64],
+    nr: usize,
+    states: &[usize],
+    inputs: &[usize],
+    name: impl Fn(usize) -> String,
+    a: &mut DMatrix<f64>,
+    b: &mut DMatrix<f64>,
+) -> Result<(), RuntimeError> {
+    let nx = (a_full.len() as f64).sqrt() as usize;
+    if nx * nx != a_full.len() || b_full.len() != nx * nr {
+        return Err(RuntimeError::InvalidArgument(format!(
+            "A has {} entries and B {}: not nx x nx and nx x {nr}",
+            a_full.len(),
+            b_full.len()
+        )));
+    }
+    if let Some(&bad) = states.iter().find(|&&i| i >= nx).or_else(|| inputs.iter().find(|&&k| k >= nr)) {
+        return Err(RuntimeError::InvalidArgument(format!("index {bad} is out of range")));
+    }
+    check_coupling(nx, |i, j| a_full[i * nx + j], states, name)?;
+    let (ns, ni) = (states.len(), inputs.len());
+    if a.shape() != (ns, ns) {
+        *a = DMatrix::zeros(ns, ns);
+    }
+    if b.shape() != (ns, ni) {
+        *b = DMatrix::zeros(ns, ni);
+    }
+    for (r, &i) in states.iter().enumerate() {
+        for (c, &j) in states.iter().enumerate() {
+            a[(r, c)] = a_full[i * nx + j];
+        }
+        for (c, &k) in inputs.iter().enumerate() {
+            b[(r, c)] = b_full[i * nr + k];
+        }
+    }
+    Ok(())
+}
+
+/// Fails with [`RuntimeError::CoupledState`] if a state outside `kept` feeds one in it (an entry
+/// `A[kept, dropped]` above `1e-10 |A|`, `|A|` the Frobenius norm of the `n x n` matrix `a`).
+fn check_coupling(
+    n: usize,
+    a: impl Fn(usize, usize) -> f64,
+    kept: &[usize],
+    name: impl Fn(usize) -> String,
+) -> Result<(), RuntimeError> {
+    // Column by column, as nalgebra's `norm` sums.
+    let norm =
+        (0..n).flat_map(|j| (0..n).map(move |i| (i, j))).map(|(i, j)| a(i, j).powi(2)).sum::<f64>().sqrt();
+    for &k in kept {
+        for d in (0..n).filter(|d| !kept.contains(d)) {
+            let value = a(k, d);
+            if value.abs() > NEGLIGIBLE * norm {
+                return Err(RuntimeError::CoupledState { dropped: name(d), kept: name(k), value, norm });
+            }
+        }
+    }
+    Ok(())
 }
 
 impl LinearSystem {
@@ -232,20 +615,7 @@ impl LinearSystem {
     pub fn select(&self, states: &[&str], inputs: &[&str]) -> Result<LinearSystem, RuntimeError> {
         let si = indices("state", states, &self.states)?;
         let ii = indices("input", inputs, &self.inputs)?;
-        let norm = self.a.norm();
-        for &k in &si {
-            for d in (0..self.states.len()).filter(|d| !si.contains(d)) {
-                let value = self.a[(k, d)];
-                if value.abs() > NEGLIGIBLE * norm {
-                    return Err(RuntimeError::CoupledState {
-                        dropped: self.states[d].clone(),
-                        kept: self.states[k].clone(),
-                        value,
-                        norm,
-                    });
-                }
-            }
-        }
+        check_coupling(self.states.len(), |i, j| self.a[(i, j)], &si, |i| self.states[i].clone())?;
         Ok(LinearSystem {
             states: states.iter().map(|s| s.to_string()).collect(),
             inputs: inputs.iter().map(|s| s.to_string()).collect(),

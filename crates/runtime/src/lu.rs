@@ -109,6 +109,49 @@ impl Lu {
         }
     }
 
+    /// Solves `A X = B` in place for the `n x m` row-major `b`: each column as [`Lu::solve`] solves
+    /// it (the same operations in the same order), the rows updated whole.
+    pub(crate) fn solve_rows(&self, b: &mut [f64], m: usize) {
+        let n = self.n;
+        let a = &self.a;
+        for (row, s) in b.chunks_mut(m.max(1)).zip(&self.scale) {
+            for v in row {
+                *v /= s;
+            }
+        }
+        for k in 0..n {
+            let p = self.perm[k];
+            if p != k {
+                let (top, bottom) = b.split_at_mut(p * m);
+                top[k * m..(k + 1) * m].swap_with_slice(&mut bottom[..m]);
+            }
+        }
+        for i in 1..n {
+            let (done, rest) = b.split_at_mut(i * m);
+            let row = &mut rest[..m];
+            for j in 0..i {
+                let l = a[i * n + j];
+                for (x, y) in row.iter_mut().zip(&done[j * m..(j + 1) * m]) {
+                    *x -= l * y;
+                }
+            }
+        }
+        for i in (0..n).rev() {
+            let (head, tail) = b.split_at_mut((i + 1) * m);
+            let row = &mut head[i * m..];
+            for j in i + 1..n {
+                let u = a[i * n + j];
+                for (x, y) in row.iter_mut().zip(&tail[(j - i - 1) * m..(j - i) * m]) {
+                    *x -= u * y;
+                }
+            }
+            let pivot = a[i * n + i];
+            for x in row {
+                *x /= pivot;
+            }
+        }
+    }
+
     /// Solves `A^T x = b` in place with the factors from [`Lu::factor`]: with the rows scaled by `S`,
     /// `P S^-1 A = L U`, so `A^T = U^T L^T P S` and `x = S^-1 P^T (L^T)^-1 (U^T)^-1 b`.
     pub(crate) fn solve_transposed(&self, b: &mut [f64]) {
@@ -189,6 +232,23 @@ mod tests {
         lu.solve_transposed(&mut b);
         for (bi, xi) in b.iter().zip(x) {
             assert!((bi - xi).abs() < 1e-14, "{b:?} != {x:?}");
+        }
+    }
+
+    #[test]
+    fn solving_rows_is_solving_each_column() {
+        let a = [0.0, 2.0, 1.0, 3.0, -1.0, 4.0, 1.0, 5.0, -2.0];
+        let mut lu = Lu::new(3);
+        lu.a.copy_from_slice(&a);
+        lu.scale_by_rows();
+        lu.factor().unwrap();
+        let b: Vec<f64> = (0..6).map(|k| (k as f64 * 0.7).sin()).collect();
+        let mut rows = b.clone();
+        lu.solve_rows(&mut rows, 2);
+        for col in 0..2 {
+            let mut x = vec![b[col], b[2 + col], b[4 + col]];
+            lu.solve(&mut x);
+            assert_eq!(x, [rows[col], rows[2 + col], rows[4 + col]]);
         }
     }
 

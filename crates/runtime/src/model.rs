@@ -171,7 +171,7 @@ impl ModelInfo {
 /// A generated model. Arguments: `q` coordinates, `u` speeds, `a` accelerations (values for `u'`),
 /// `lam` constraint multipliers (one per velocity constraint), `r` inputs, `p` parameters; outputs
 /// are overwritten, matrices row-major. Implementations never allocate.
-pub trait Model {
+pub trait Model: Sync {
     /// Names, sizes and dependent variables.
     fn info(&self) -> &'static ModelInfo;
 

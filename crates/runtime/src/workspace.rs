@@ -43,6 +43,9 @@ pub struct Workspace {
     /// The latest accelerations (nu) and multipliers (nc).
     pub(crate) acc: Vec<f64>,
     pub(crate) lam: Vec<f64>,
+    /// Whether the latest accelerations came from the elimination through `B_d` (whose factors,
+    /// `C` and the reduced mass matrix's LU are then in the buffers) rather than the saddle point.
+    pub(crate) eliminated: bool,
 }
 
 impl Workspace {
@@ -75,6 +78,7 @@ impl Workspace {
             lu_s: Lu::new(nu + nc),
             acc: vec![0.0; nu],
             lam: vec![0.0; nc],
+            eliminated: false,
         }
     }
 
