@@ -192,6 +192,65 @@ fn reduced_indices(system: &System) -> Option<(Vec<usize>, Vec<usize>)> {
     Some((states, roles.reduced_inputs.to_vec()))
 }
 
+/// The reduced `A` of a system against speed, from three exact linearisations. About the upright,
+/// straight-ahead motion the configuration does not depend on the speed, Kane's equations are
+/// quadratic in the speeds and the dependent speeds are linear in them, so `A(v)` is a polynomial of
+/// degree two in `v`: a sweep of many speeds needs three linearisations, not one per speed.
+/// [`SpeedPolynomial::fit`] checks the degree at a fourth speed, so a model where it does not hold is
+/// linearised speed by speed.
+#[derive(Clone, Debug)]
+pub struct SpeedPolynomial {
+    /// The speeds of the three linearisations.
+    nodes: [f64; 3],
+    /// Newton's divided differences `A[v0]`, `A[v0, v1]`, `A[v0, v1, v2]`.
+    differences: [DMatrix<f64>; 3],
+}
+
+/// How far the fitted `A` may be from the exact one at the check speed, relative to its largest
+/// entry: the round-off of the linearisations, far below what a cubic term would leave.
+const FIT_TOLERANCE: f64 = 1e-12;
+
+impl SpeedPolynomial {
+    /// The polynomial through the linearisations at `lo`, the midpoint and `hi`, or `None` if the
+    /// range is empty or the exact `A` at a fourth speed disagrees with it (the error of a
+    /// linearisation at any of the four speeds is returned as it is).
+    pub fn fit(system: &System, lo: f64, hi: f64) -> Result<Option<SpeedPolynomial>, BicycleError> {
+        if !lo.is_finite() || !hi.is_finite() || lo >= hi {
+            return Ok(None);
+        }
+        let nodes = [lo, 0.5 * (lo + hi), hi];
+        let [a0, a1, a2] = nodes.map(|v| reduced_a(system, v));
+        let (a0, a1, a2) = (a0?, a1?, a2?);
+        let d01 = (&a1 - &a0) / (nodes[1] - nodes[0]);
+        let d12 = (&a2 - &a1) / (nodes[2] - nodes[1]);
+        let d012 = (&d12 - &d01) / (nodes[2] - nodes[0]);
+        let fitted = SpeedPolynomial { nodes, differences: [a0, d01, d012] };
+        let check = lo + 0.3 * (hi - lo);
+        let exact = reduced_a(system, check)?;
+        let scale = exact.amax();
+        let fits = (fitted.at(check) - &exact).amax() <= FIT_TOLERANCE * scale;
+        Ok(fits.then_some(fitted))
+    }
+
+    /// `A(v)`, in Newton's form (stable for `v` between the nodes).
+    pub fn at(&self, v: f64) -> DMatrix<f64> {
+        let [v0, v1, _] = self.nodes;
+        let [d0, d1, d2] = &self.differences;
+        let mut a = d0.clone();
+        for ((a, d1), d2) in a.iter_mut().zip(d1.iter()).zip(d2.iter()) {
+            *a += (d1 + d2 * (v - v1)) * (v - v0);
+        }
+        a
+    }
+}
+
+/// The reduced `A` at speed `v`.
+pub(crate) fn reduced_a(system: &System, v: f64) -> Result<DMatrix<f64>, BicycleError> {
+    let (mut a, mut b) = (DMatrix::zeros(0, 0), DMatrix::zeros(0, 0));
+    reduced_matrices(system, v, &mut a, &mut b)?;
+    Ok(a)
+}
+
 /// The names of the reduced linear model's states (coordinates, then their speeds) and inputs.
 pub fn reduced_variables(system: &System) -> (Vec<String>, Vec<String>) {
     let info = system.info();
@@ -299,6 +358,25 @@ mod tests {
                 let ea = row_error(fast.a(), oracle.a(), nx);
                 let eb = row_error(fast.b(), oracle.b(), s.info().nr());
                 assert!(ea < 1e-12 && eb < 1e-12, "{model} at {v} m/s: A off by {ea:e}, B by {eb:e}");
+            }
+        }
+    }
+    #[test]
+    fn the_speed_polynomial_is_the_exact_linearisation_for_every_model() {
+        for (model, params) in MODELS {
+            let mut s = System::new(model, params, &[]).unwrap();
+            if model.contains("gyro") {
+                s = s.with_nominal(&[("u9".to_string(), -30.0)]);
+            }
+            for (lo, hi) in [(0.0, 10.0), (-3.0, 0.5), (2.0, 2.001)] {
+                let fit = SpeedPolynomial::fit(&s, lo, hi).unwrap();
+                let fit = fit.unwrap_or_else(|| panic!("{model}: A is not quadratic in v on [{lo}, {hi}]"));
+                for k in 0..=20 {
+                    let v = lo + (hi - lo) * k as f64 / 20.0;
+                    let exact = reduced_a(&s, v).unwrap();
+                    let error = (fit.at(v) - &exact).amax() / exact.amax();
+                    assert!(error < 1e-12, "{model} at {v} m/s: off by {error:e} of the largest entry");
+                }
             }
         }
     }

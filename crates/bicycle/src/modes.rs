@@ -1,10 +1,10 @@
 //! Eigenvalues against speed or any parameter, the Whipple modes by name, and critical speeds.
 
 use crate::error::BicycleError;
-use crate::linear::{linearize_reduced, reduced_matrices};
+use crate::linear::{linearize_reduced, reduced_a, reduced_variables, SpeedPolynomial};
 use crate::progress::{Progress, Silent};
 use crate::system::System;
-use kane_runtime::{eigensystem, eigenvalues, mode_order, Complex, DMatrix, DVector, LinearSystem, Phase};
+use kane_runtime::{eigensystem, eigenvalues, mode_order, Complex, DMatrix, DVector, Phase};
 
 /// Eigenvalues (and optionally eigenvectors) of the reduced linear model over a sweep, each step
 /// ordered to continue the previous step's modes.
@@ -47,48 +47,60 @@ pub fn state_index(system: &System, v: f64, state: &str) -> Result<usize, Bicycl
     })
 }
 
-/// Linearise at every step with `at`, analyse, track and name the modes; `progress` hears of
-/// each step.
+/// Linearise at every step with `at` (the reduced `A`), analyse, track and name the modes;
+/// `progress` hears of each step. The steps are independent, so they are spread over the cores; the
+/// results do not depend on how.
 fn sweep(
     system: &System,
     variable: &str,
     values: &[f64],
     vectors: Vectors,
     progress: &dyn Progress,
-    at: impl Fn(f64) -> Result<LinearSystem, BicycleError>,
+    at: impl Fn(f64) -> Result<DMatrix<f64>, BicycleError> + Sync,
 ) -> Result<Sweep, BicycleError> {
-    let mut states = Vec::new();
-    let (mut raw_values, mut raw_vectors) = (Vec::with_capacity(values.len()), Vec::new());
     let phase = match vectors {
         Vectors::Phase(Some(k)) => Phase::Component(k),
         _ => Phase::Largest,
     };
-    for (step, &x) in values.iter().enumerate() {
-        progress.update("eigenvalues", step as u64, values.len() as u64);
-        let here = |e: BicycleError| BicycleError::AtSweepValue {
-            variable: variable.to_string(),
-            value: x,
-            source: Box::new(e),
-        };
-        let lin = at(x).map_err(here)?;
-        // The eigenvectors name the modes, so they are computed even when not reported.
-        let e = eigensystem(&lin.a, phase).map_err(|e| here(e.into()))?;
-        raw_values.push(e.values);
-        raw_vectors.push(e.vectors);
-        states = lin.states;
-    }
-    progress.update("eigenvalues", values.len() as u64, values.len() as u64);
+    let here = |x: f64, e: BicycleError| BicycleError::AtSweepValue {
+        variable: variable.to_string(),
+        value: x,
+        source: Box::new(e),
+    };
+    let analyse = |x: f64| -> Result<StepModes, BicycleError> {
+        let a = at(x).map_err(|e| here(x, e))?;
+        if vectors == Vectors::None {
+            Ok((eigenvalues(&a).map_err(|e| here(x, e.into()))?, Vec::new()))
+        } else {
+            let e = eigensystem(&a, phase).map_err(|e| here(x, e.into()))?;
+            Ok((e.values, e.vectors))
+        }
+    };
+    let (raw_values, raw_vectors): (Vec<_>, Vec<_>) =
+        parallel_map(values, progress, analyse)?.into_iter().unzip();
     let order = mode_order(&raw_values)?;
     let pick =
         |step: usize, o: &[usize]| -> Vec<Complex<f64>> { o.iter().map(|&j| raw_values[step][j]).collect() };
     let eigenvalues: Vec<Vec<Complex<f64>>> = order.iter().enumerate().map(|(s, o)| pick(s, o)).collect();
-    let eigenvectors: Vec<Vec<DVector<Complex<f64>>>> = order
-        .iter()
-        .enumerate()
-        .map(|(s, o)| o.iter().map(|&j| raw_vectors[s][j].clone()).collect())
-        .collect();
-    let names = mode_names(system, &states, &eigenvalues, &eigenvectors);
-    let eigenvectors = if vectors == Vectors::None { Vec::new() } else { eigenvectors };
+    let tracked = |step: usize, raw: &[DVector<Complex<f64>>]| -> Vec<DVector<Complex<f64>>> {
+        order[step].iter().map(|&j| raw[j].clone()).collect()
+    };
+    let eigenvectors: Vec<Vec<DVector<Complex<f64>>>> = if vectors == Vectors::None {
+        Vec::new()
+    } else {
+        raw_vectors.iter().enumerate().map(|(s, raw)| tracked(s, raw)).collect()
+    };
+    let (states, _) = reduced_variables(system);
+    // The eigenvectors name the modes; without them asked for, only the steps the names are read
+    // at compute theirs (the same matrix, so the same eigenvalues in the same order).
+    let vectors_at = |step: usize| -> Option<Vec<DVector<Complex<f64>>>> {
+        if vectors != Vectors::None {
+            return Some(eigenvectors[step].clone());
+        }
+        let a = at(values[step]).ok()?;
+        Some(tracked(step, &eigensystem(&a, phase).ok()?.vectors))
+    };
+    let names = names_by(system, &states, &eigenvalues, &vectors_at);
     Ok(Sweep {
         variable: variable.to_string(),
         values: values.to_vec(),
@@ -97,6 +109,55 @@ fn sweep(
         eigenvectors,
         names,
     })
+}
+
+/// One step's eigenvalues and (if asked for) eigenvectors, in the eigenvalues' sorted order.
+type StepModes = (Vec<Complex<f64>>, Vec<DVector<Complex<f64>>>);
+
+/// Fewest steps per thread worth a thread of its own.
+const STEPS_PER_THREAD: usize = 32;
+
+/// `f` of every value, in order, spread over the available cores in contiguous chunks; the first
+/// error in the order of the values is returned. `progress` hears from this thread how many steps
+/// all threads have finished.
+fn parallel_map<T: Send>(
+    values: &[f64],
+    progress: &dyn Progress,
+    f: impl Fn(f64) -> Result<T, BicycleError> + Sync,
+) -> Result<Vec<T>, BicycleError> {
+    use std::sync::atomic::{AtomicU64, Ordering};
+    let total = values.len() as u64;
+    let cores = std::thread::available_parallelism().map_or(1, usize::from);
+    let threads = cores.min(values.len() / STEPS_PER_THREAD).max(1);
+    let chunk = values.len().div_ceil(threads).max(1);
+    let done = AtomicU64::new(0);
+    let step = |x: f64| -> Result<T, BicycleError> {
+        let y = f(x)?;
+        done.fetch_add(1, Ordering::Relaxed);
+        Ok(y)
+    };
+    let mut parts = values.chunks(chunk);
+    let first = parts.next().unwrap_or(&[]);
+    let results: Vec<Result<Vec<T>, BicycleError>> = std::thread::scope(|scope| {
+        let workers: Vec<_> =
+            parts.map(|part| scope.spawn(|| part.iter().map(|&x| step(x)).collect())).collect();
+        let mine = first
+            .iter()
+            .map(|&x| {
+                progress.update("eigenvalues", done.load(Ordering::Relaxed), total);
+                step(x)
+            })
+            .collect();
+        let mut all = vec![mine];
+        all.extend(workers.into_iter().map(|w| w.join().unwrap_or_else(|p| std::panic::resume_unwind(p))));
+        all
+    });
+    progress.update("eigenvalues", total, total);
+    let mut out = Vec::with_capacity(values.len());
+    for part in results {
+        out.extend(part?);
+    }
+    Ok(out)
 }
 
 /// `count` evenly spaced values from `start` to `stop` inclusive (`START:STOP:COUNT`).
@@ -141,9 +202,7 @@ pub fn linspace(start: f64, stop: f64, count: usize) -> Vec<f64> {
 
 /// Eigenvalues of the reduced linear model at speed `v`, sorted by real part.
 pub fn eigenvalues_at(system: &System, v: f64) -> Result<Vec<Complex<f64>>, BicycleError> {
-    let (mut a, mut b) = (DMatrix::zeros(0, 0), DMatrix::zeros(0, 0));
-    reduced_matrices(system, v, &mut a, &mut b)?;
-    Ok(eigenvalues(&a)?)
+    Ok(eigenvalues(&reduced_a(system, v)?)?)
 }
 
 /// Eigenvalues (and eigenvectors, if asked) over a sweep of speeds.
@@ -158,7 +217,25 @@ pub fn speed_sweep_with(
     vectors: Vectors,
     progress: &dyn Progress,
 ) -> Result<Sweep, BicycleError> {
-    sweep(system, "speed", speeds, vectors, progress, |v| linearize_reduced(system, v))
+    let lo = speeds.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = speeds.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    // Three linearisations instead of one per speed, where the model's A is quadratic in v.
+    let fitted = if speeds.len() > 8 && speeds.iter().all(|&v| crate::limits::check_speed(v).is_ok()) {
+        SpeedPolynomial::fit(system, lo, hi).ok().flatten()
+    } else {
+        None
+    };
+    sweep(system, "speed", speeds, vectors, progress, |v| match &fitted {
+        Some(fit) => {
+            let a = fit.at(v);
+            if a.iter().all(|x| x.is_finite()) {
+                Ok(a)
+            } else {
+                reduced_a(system, v)
+            }
+        }
+        None => reduced_a(system, v),
+    })
 }
 
 /// Eigenvalues at speed `v` over a sweep of one parameter or nominal speed (for example the flywheel
@@ -183,14 +260,14 @@ pub fn parameter_sweep_with(
     progress: &dyn Progress,
 ) -> Result<Sweep, BicycleError> {
     match system.info().parameter(name) {
-        Some(_) => sweep(system, name, values, vectors, progress, |x| {
-            linearize_reduced(&system.with_parameter(name, x)?, v)
-        }),
+        Some(_) => {
+            sweep(system, name, values, vectors, progress, |x| reduced_a(&system.with_parameter(name, x)?, v))
+        }
         None => sweep(system, name, values, vectors, progress, |x| {
             let mut nominal: Vec<(String, f64)> =
                 system.nominal.iter().filter(|(n, _)| n != name).cloned().collect();
             nominal.push((name.to_string(), x));
-            linearize_reduced(&system.clone().with_nominal(&nominal), v)
+            reduced_a(&system.clone().with_nominal(&nominal), v)
         }),
     }
 }
@@ -475,6 +552,21 @@ pub fn mode_names(
     eigenvalues: &[Vec<Complex<f64>>],
     eigenvectors: &[Vec<DVector<Complex<f64>>>],
 ) -> Vec<String> {
+    if eigenvectors.len() != eigenvalues.len() {
+        let n = eigenvalues.first().map_or(0, Vec::len);
+        return (1..=n).map(|k| format!("mode {k}")).collect();
+    }
+    names_by(system, states, eigenvalues, &|step| Some(eigenvectors[step].clone()))
+}
+
+/// [`mode_names`] with the eigenvectors of a step from `vectors_at` (in the tracked order), asked
+/// for only at the steps the names are read at.
+fn names_by(
+    system: &System,
+    states: &[String],
+    eigenvalues: &[Vec<Complex<f64>>],
+    vectors_at: &dyn Fn(usize) -> Option<Vec<DVector<Complex<f64>>>>,
+) -> Vec<String> {
     let n = eigenvalues.first().map_or(0, Vec::len);
     let fallback: Vec<String> = (1..=n).map(|k| format!("mode {k}")).collect();
     let info = system.info();
@@ -494,10 +586,10 @@ pub fn mode_names(
         let doc = info.coordinate(s).map_or("", |k| info.coordinates[k].doc);
         groups.push(Group { name: coordinate_mode_name(s, doc), coordinates: vec![i], capacity: 2 });
     }
-    if groups[0].coordinates.len() != 2 || eigenvectors.len() != eigenvalues.len() {
+    if groups[0].coordinates.len() != 2 {
         return fallback;
     }
-    let at = |step: usize| names_at(&groups, &eigenvalues[step], &eigenvectors[step]);
+    let at = |step: usize| names_at(&groups, &eigenvalues[step], &vectors_at(step)?);
     let pattern = |step: usize, complex: usize| {
         let names = at(step)?;
         let count = (0..n).filter(|&k| names[k] == "weave" && eigenvalues[step][k].im != 0.0).count();
