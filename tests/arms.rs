@@ -28,7 +28,13 @@ fn three_modes_two_real_one_oscillatory_and_no_stable_speed() {
     for v in linspace(0.0, 10.0, 41) {
         let (real, pairs) = modes(&system, v);
         assert_eq!((real.len(), pairs.len()), (2, 1), "at {v} m/s: {real:?} {pairs:?}");
-        assert!(pairs[0].re < 0.0, "the oscillatory mode is stable at {v} m/s: {}", pairs[0]);
+        if v == 0.0 {
+            // At standstill nothing dissipates (no dampers, no speed): the eigenvalues are exactly
+            // symmetric about the imaginary axis, so the pair's real part is zero to rounding.
+            assert!(pairs[0].re.abs() < 1e-12 * pairs[0].im, "at rest the pair is {}", pairs[0]);
+        } else {
+            assert!(pairs[0].re < 0.0, "the oscillatory mode is stable at {v} m/s: {}", pairs[0]);
+        }
         let (low, high) = (real[0].min(real[1]), real[0].max(real[1]));
         assert!(low < 0.0 && high > 0.0, "one real mode stable, one unstable at {v} m/s: {real:?}");
     }

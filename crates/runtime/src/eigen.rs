@@ -1,6 +1,7 @@
 //! Eigenvalues and eigenvectors of a real state matrix, and continuous mode tracking across a sweep.
 //!
-//! Eigenvalues come from nalgebra's real Schur decomposition and are sorted by real part, then
+//! Eigenvalues come from Francis' double-shift QR iteration on the balanced matrix's Hessenberg
+//! form (`hqr`; nalgebra's real Schur decomposition where it does not converge) and are sorted by real part, then
 //! imaginary part, so the same matrix always gives the same order. Each eigenvector is the right
 //! singular vector of the smallest singular value of the complex matrix `A - lambda I`, unit-normalised
 //! with its phase fixed so a reference component is real and positive (so eigenvectors of a sweep
@@ -41,9 +42,21 @@ pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex<f64>>, RuntimeError> 
     if n == 0 {
         return Ok(Vec::new());
     }
-    let schur = nalgebra::Schur::try_new(balance(a), f64::EPSILON, ITERATIONS_PER_DIM * n)
-        .ok_or(RuntimeError::EigenNotConverged(n))?;
-    let mut values: Vec<_> = schur.complex_eigenvalues().iter().copied().collect();
+    // The eigenvalues of A^T are A's: the column-major entries are taken as a row-major matrix.
+    let mut h = a.as_slice().to_vec();
+    balance(&mut h, n);
+    let mut values = vec![Complex::new(0.0, 0.0); n];
+    let fast = n <= crate::hqr::MAX_N && {
+        crate::hqr::hessenberg(&mut h, n);
+        crate::hqr::hessenberg_eigenvalues(&mut h, n, &mut values)
+    };
+    if !fast {
+        let mut balanced = a.clone();
+        balance(balanced.as_mut_slice(), n);
+        let schur = nalgebra::Schur::try_new(balanced, f64::EPSILON, ITERATIONS_PER_DIM * n)
+            .ok_or(RuntimeError::EigenNotConverged(n))?;
+        values = schur.complex_eigenvalues().iter().copied().collect();
+    }
     values.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
     Ok(values)
 }
@@ -211,15 +224,15 @@ fn assign(cost: &[f64], n: usize) -> Vec<usize> {
 /// `eps ||A||`, shrinks for badly scaled matrices: a rider's very stiff spring (`k9 = 1e12`) puts
 /// `k/m ~ 5e11` beside entries of order one, and unbalanced the real part of its mode (0.1479 at
 /// 1 m/s) had only four correct digits.
-fn balance(a: &DMatrix<f64>) -> DMatrix<f64> {
-    let n = a.nrows();
-    let mut b = a.clone();
+///
+/// `b` is `n x n`, balanced in place; either storage order (balancing the transpose is balancing).
+fn balance(b: &mut [f64], n: usize) {
     let mut converged = false;
     while !converged {
         converged = true;
         for i in 0..n {
-            let column: f64 = (0..n).filter(|&k| k != i).map(|k| b[(k, i)].abs()).sum();
-            let row: f64 = (0..n).filter(|&k| k != i).map(|k| b[(i, k)].abs()).sum();
+            let column: f64 = (0..n).filter(|&k| k != i).map(|k| b[k * n + i].abs()).sum();
+            let row: f64 = (0..n).filter(|&k| k != i).map(|k| b[i * n + k].abs()).sum();
             if column == 0.0 || row == 0.0 {
                 continue;
             }
@@ -239,13 +252,12 @@ fn balance(a: &DMatrix<f64>) -> DMatrix<f64> {
             if c + r < 0.95 * sum {
                 converged = false;
                 for k in 0..n {
-                    b[(i, k)] /= f;
-                    b[(k, i)] *= f;
+                    b[i * n + k] /= f;
+                    b[k * n + i] *= f;
                 }
             }
         }
     }
-    b
 }
 
 /// Fails unless `a` is square and finite.

@@ -40,6 +40,7 @@ mod dynamics;
 mod eigen;
 mod error;
 pub mod fixed;
+mod hqr;
 mod linearize;
 mod lu;
 mod model;

@@ -1,0 +1,303 @@
+//! Eigenvalues of a small real matrix without allocation inside: Householder reduction to upper
+//! Hessenberg form, then Francis' implicit double-shift QR iteration (Golub and Van Loan,
+//! *Matrix Computations*, algorithms 7.4.2 and 7.5.1, with Wilkinson's exceptional shifts).
+//!
+//! The bicycle's state matrices are 4 x 4 to 10 x 10: a general Schur decomposition that also
+//! accumulates the orthogonal factor costs several times this. Matrices are row-major slices.
+
+use nalgebra::Complex;
+
+/// Iterations allowed per eigenvalue before giving up (then the caller's general Schur decides).
+const ITERATIONS_PER_VALUE: usize = 60;
+
+/// Reduces the `n x n` row-major `a` to upper Hessenberg form in place by Householder similarity
+/// transformations (the entries below the subdiagonal are set to zero).
+pub(crate) fn hessenberg(a: &mut [f64], n: usize) {
+    for k in 0..n.saturating_sub(2) {
+        // The reflector that zeroes a[k+2.., k]: v = x - alpha e1 with alpha = -sign(x0) |x|.
+        let norm = (k + 1..n).map(|i| a[i * n + k].powi(2)).sum::<f64>().sqrt();
+        if norm == 0.0 {
+            continue;
+        }
+        let x0 = a[(k + 1) * n + k];
+        let alpha = if x0 >= 0.0 { -norm } else { norm };
+        let mut v = [0.0; MAX_N];
+        let v = &mut v[..n];
+        v[k + 1] = x0 - alpha;
+        for i in k + 2..n {
+            v[i] = a[i * n + k];
+        }
+        let vv: f64 = v[k + 1..].iter().map(|x| x * x).sum();
+        if vv == 0.0 {
+            continue;
+        }
+        let beta = 2.0 / vv;
+        // From the left: rows k+1.., columns k...
+        for j in k..n {
+            let s: f64 = (k + 1..n).map(|i| v[i] * a[i * n + j]).sum();
+            let s = beta * s;
+            for i in k + 1..n {
+                a[i * n + j] -= s * v[i];
+            }
+        }
+        // From the right: every row, columns k+1...
+        for i in 0..n {
+            let row = &mut a[i * n..(i + 1) * n];
+            let s: f64 = (k + 1..n).map(|j| row[j] * v[j]).sum();
+            let s = beta * s;
+            for j in k + 1..n {
+                row[j] -= s * v[j];
+            }
+        }
+        a[(k + 1) * n + k] = alpha;
+        for i in k + 2..n {
+            a[i * n + k] = 0.0;
+        }
+    }
+}
+
+/// Largest dimension [`hessenberg`] and [`eigenvalues`] take (their scratch lives on the stack).
+pub(crate) const MAX_N: usize = 32;
+
+/// The eigenvalues of the upper Hessenberg `h` (`n x n` row-major, destroyed), unsorted, written
+/// into `out`; `false` if the iteration did not converge.
+#[allow(clippy::many_single_char_names)] // the textbook's names for the shift and reflector
+pub(crate) fn hessenberg_eigenvalues(h: &mut [f64], n: usize, out: &mut [Complex<f64>]) -> bool {
+    let at = |i: usize, j: usize| i * n + j;
+    let norm: f64 = (0..n).map(|i| (i.saturating_sub(1)..n).map(|j| h[at(i, j)].abs()).sum::<f64>()).sum();
+    if norm == 0.0 {
+        out[..n].fill(Complex::new(0.0, 0.0));
+        return true;
+    }
+    // The active block is rows and columns lo..=hi; eigenvalues are found from the bottom up.
+    let mut hi = n as isize - 1;
+    let mut shift = 0.0; // sum of the exceptional shifts, subtracted from the diagonal
+    let mut iterations = 0;
+    while hi >= 0 {
+        let last = hi as usize;
+        // Deflate: the lowest negligible subdiagonal entry above `last` splits the matrix.
+        let mut lo = last;
+        while lo > 0 {
+            let s = h[at(lo - 1, lo - 1)].abs() + h[at(lo, lo)].abs();
+            let s = if s == 0.0 { norm } else { s };
+            if h[at(lo, lo - 1)].abs() <= f64::EPSILON * s {
+                h[at(lo, lo - 1)] = 0.0;
+                break;
+            }
+            lo -= 1;
+        }
+        let x = h[at(last, last)];
+        if lo == last {
+            // A 1 x 1 block: one real eigenvalue.
+            out[last] = Complex::new(x + shift, 0.0);
+            hi -= 1;
+            iterations = 0;
+            continue;
+        }
+        let y = h[at(last - 1, last - 1)];
+        let w = h[at(last, last - 1)] * h[at(last - 1, last)];
+        if lo == last - 1 {
+            // A 2 x 2 block: a real pair or a complex conjugate pair.
+            let p = 0.5 * (y - x);
+            let q = p * p + w;
+            let z = q.abs().sqrt();
+            let x = x + shift;
+            if q >= 0.0 {
+                let z = p + z.copysign(p);
+                out[last - 1] = Complex::new(x + z, 0.0);
+                out[last] = Complex::new(if z != 0.0 { x - w / z } else { x + z }, 0.0);
+            } else {
+                out[last - 1] = Complex::new(x + p, -z);
+                out[last] = Complex::new(x + p, z);
+            }
+            hi -= 2;
+            iterations = 0;
+            continue;
+        }
+        if iterations == ITERATIONS_PER_VALUE {
+            return false;
+        }
+        let (mut x, mut y, mut w) = (x, y, w);
+        if iterations == 10 || iterations == 20 {
+            // An exceptional shift breaks a cycle of the standard one.
+            shift += x;
+            for i in 0..=last {
+                h[at(i, i)] -= x;
+            }
+            let s = h[at(last, last - 1)].abs() + h[at(last - 1, last - 2)].abs();
+            x = 0.75 * s;
+            y = x;
+            w = -0.4375 * s * s;
+        }
+        iterations += 1;
+        // The first column of (H - s1)(H - s2) for the two shifts (the eigenvalues of the trailing
+        // 2 x 2 block), started at the lowest row m where the bulge does not couple to row m - 1.
+        let mut m = last - 2;
+        let (mut p, mut q, mut r);
+        loop {
+            let z = h[at(m, m)];
+            let (rr, ss) = (x - z, y - z);
+            p = (rr * ss - w) / h[at(m + 1, m)] + h[at(m, m + 1)];
+            q = h[at(m + 1, m + 1)] - z - rr - ss;
+            r = h[at(m + 2, m + 1)];
+            let s = p.abs() + q.abs() + r.abs();
+            p /= s;
+            q /= s;
+            r /= s;
+            if m == lo {
+                break;
+            }
+            let coupling = h[at(m, m - 1)].abs() * (q.abs() + r.abs());
+            let scale = p.abs() * (h[at(m - 1, m - 1)].abs() + z.abs() + h[at(m + 1, m + 1)].abs());
+            if coupling <= f64::EPSILON * scale {
+                break;
+            }
+            m -= 1;
+        }
+        for i in m + 2..=last {
+            h[at(i, i - 2)] = 0.0;
+            if i != m + 2 {
+                h[at(i, i - 3)] = 0.0;
+            }
+        }
+        // Chase the bulge down with 3 x 3 reflectors (2 x 2 in the last step).
+        for k in m..last {
+            let end = k == last - 1;
+            let mut scale = 0.0;
+            if k != m {
+                p = h[at(k, k - 1)];
+                q = h[at(k + 1, k - 1)];
+                r = if end { 0.0 } else { h[at(k + 2, k - 1)] };
+                scale = p.abs() + q.abs() + r.abs();
+                if scale == 0.0 {
+                    continue;
+                }
+                p /= scale;
+                q /= scale;
+                r /= scale;
+            }
+            let s = (p * p + q * q + r * r).sqrt().copysign(p);
+            if s == 0.0 {
+                continue;
+            }
+            if k == m {
+                if lo != m {
+                    h[at(k, k - 1)] = -h[at(k, k - 1)];
+                }
+            } else {
+                h[at(k, k - 1)] = -s * scale;
+            }
+            p += s;
+            let (vx, vy, vz) = (p / s, q / s, r / s);
+            let (q, r) = (q / p, r / p);
+            // Only the active block matters for its eigenvalues.
+            for j in k..=last {
+                let mut t = h[at(k, j)] + q * h[at(k + 1, j)];
+                if !end {
+                    t += r * h[at(k + 2, j)];
+                    h[at(k + 2, j)] -= t * vz;
+                }
+                h[at(k + 1, j)] -= t * vy;
+                h[at(k, j)] -= t * vx;
+            }
+            for i in lo..=last.min(k + 3) {
+                let mut t = vx * h[at(i, k)] + vy * h[at(i, k + 1)];
+                if !end {
+                    t += vz * h[at(i, k + 2)];
+                    h[at(i, k + 2)] -= t * r;
+                }
+                h[at(i, k + 1)] -= t * q;
+                h[at(i, k)] -= t;
+            }
+        }
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A deterministic pseudo-random sequence in [-1, 1) (a linear congruential generator).
+    fn numbers(seed: u64) -> impl FnMut() -> f64 {
+        let mut state = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        move || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        }
+    }
+
+    fn sorted(mut v: Vec<Complex<f64>>) -> Vec<Complex<f64>> {
+        v.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
+        v
+    }
+
+    fn ours(a: &[f64], n: usize) -> Vec<Complex<f64>> {
+        let mut h = a.to_vec();
+        hessenberg(&mut h, n);
+        let mut out = vec![Complex::new(0.0, 0.0); n];
+        assert!(hessenberg_eigenvalues(&mut h, n, &mut out), "no convergence for {a:?}");
+        sorted(out)
+    }
+
+    fn nalgebras(a: &[f64], n: usize) -> Vec<Complex<f64>> {
+        let m = nalgebra::DMatrix::from_row_slice(n, n, a);
+        sorted(nalgebra::Schur::new(m).complex_eigenvalues().iter().copied().collect())
+    }
+
+    #[test]
+    fn the_reduction_is_a_similarity_to_hessenberg_form() {
+        let mut next = numbers(3);
+        let n = 6;
+        let a: Vec<f64> = (0..n * n).map(|_| next()).collect();
+        let mut h = a.clone();
+        hessenberg(&mut h, n);
+        for i in 0..n {
+            for j in 0..i.saturating_sub(1) {
+                assert_eq!(h[i * n + j], 0.0);
+            }
+        }
+        let trace = |m: &[f64]| (0..n).map(|i| m[i * n + i]).sum::<f64>();
+        let frobenius = |m: &[f64]| m.iter().map(|x| x * x).sum::<f64>();
+        assert!((trace(&a) - trace(&h)).abs() < 1e-14);
+        assert!((frobenius(&a) - frobenius(&h)).abs() < 1e-13);
+    }
+
+    #[test]
+    fn random_matrices_agree_with_the_schur_decomposition() {
+        for seed in 0..400 {
+            let mut next = numbers(seed);
+            let n = 1 + (seed as usize % 12);
+            // Entries over six decades, as a state matrix's are.
+            let a: Vec<f64> = (0..n * n).map(|_| next() * 10f64.powf(3.0 * next())).collect();
+            let (x, y) = (ours(&a, n), nalgebras(&a, n));
+            let scale = a.iter().fold(0.0, |m: f64, v| m.max(v.abs()));
+            for (p, q) in x.iter().zip(&y) {
+                assert!((p - q).norm() < 1e-10 * scale, "seed {seed}, n {n}: {x:?} != {y:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn special_matrices() {
+        // Zero, identity, a Jordan block, a rotation, a permutation (eigenvalues on the unit circle,
+        // where the standard shift stalls without the exceptional one), a companion matrix.
+        let c = Complex::new;
+        assert_eq!(ours(&[0.0; 9], 3), [c(0.0, 0.0); 3]);
+        assert_eq!(ours(&[1.0, 0.0, 0.0, 1.0], 2), [c(1.0, 0.0); 2]);
+        let jordan = ours(&[2.0, 1.0, 0.0, 0.0, 2.0, 1.0, 0.0, 0.0, 2.0], 3);
+        assert!(jordan.iter().all(|z| (z - c(2.0, 0.0)).norm() < 1e-5), "{jordan:?}");
+        let rotation = ours(&[0.0, -1.0, 1.0, 0.0], 2);
+        assert_eq!(rotation, [c(0.0, -1.0), c(0.0, 1.0)]);
+        let shift: Vec<f64> = (0..16).map(|k| if (k / 4 + 1) % 4 == k % 4 { 1.0 } else { 0.0 }).collect();
+        let roots = ours(&shift, 4);
+        for (z, e) in roots.iter().zip([c(-1.0, 0.0), c(0.0, -1.0), c(0.0, 1.0), c(1.0, 0.0)]) {
+            assert!((z - e).norm() < 1e-12, "{roots:?}");
+        }
+        // x^3 - 6x^2 + 11x - 6 = (x - 1)(x - 2)(x - 3).
+        let companion = ours(&[6.0, -11.0, 6.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0], 3);
+        for (z, e) in companion.iter().zip([1.0, 2.0, 3.0]) {
+            assert!((z - c(e, 0.0)).norm() < 1e-12, "{companion:?}");
+        }
+    }
+}
