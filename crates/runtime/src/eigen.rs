@@ -122,6 +122,11 @@ fn normalise(v: &mut DVector<Complex<f64>>, phase: Phase) {
 /// For each step of a sweep, the order of its eigenvalues that continues the previous step's modes:
 /// `order[s][mode]` is the index into `sweep[s]` of that mode. The first step keeps its order.
 pub fn mode_order(sweep: &[Vec<Complex<f64>>]) -> Result<Vec<Vec<usize>>, RuntimeError> {
+    order_modes(sweep, true)
+}
+
+/// [`mode_order`], with the nearest-neighbour shortcut or (for the test that compares them) without.
+fn order_modes(sweep: &[Vec<Complex<f64>>], shortcut: bool) -> Result<Vec<Vec<usize>>, RuntimeError> {
     let Some(first) = sweep.first() else { return Ok(Vec::new()) };
     let n = first.len();
     for (s, values) in sweep.iter().enumerate() {
@@ -137,19 +142,54 @@ pub fn mode_order(sweep: &[Vec<Complex<f64>>]) -> Result<Vec<Vec<usize>>, Runtim
     }
     let mut order: Vec<Vec<usize>> = vec![(0..n).collect()];
     let mut cost = vec![0.0; n * n];
+    let mut predicted = vec![Complex::new(0.0, 0.0); n];
     for s in 1..sweep.len() {
         let mode = |step: usize, m: usize| sweep[step][order[step][m]];
-        let predicted: Vec<Complex<f64>> = (0..n)
-            .map(|m| if s >= 2 { mode(s - 1, m) * 2.0 - mode(s - 2, m) } else { mode(s - 1, m) })
-            .collect();
-        for (m, p) in predicted.iter().enumerate() {
-            for (j, z) in sweep[s].iter().enumerate() {
-                cost[m * n + j] = (z - p).norm();
-            }
+        for (m, p) in predicted.iter_mut().enumerate() {
+            *p = if s >= 2 { mode(s - 1, m) * 2.0 - mode(s - 2, m) } else { mode(s - 1, m) };
         }
-        order.push(assign(&cost, n));
+        let nearest = if shortcut { nearest_is_a_permutation(&predicted, &sweep[s]) } else { None };
+        let next = match nearest {
+            Some(next) => next,
+            None => {
+                for (m, p) in predicted.iter().enumerate() {
+                    for (j, z) in sweep[s].iter().enumerate() {
+                        cost[m * n + j] = (z - p).norm();
+                    }
+                }
+                assign(&cost, n)
+            }
+        };
+        order.push(next);
     }
     Ok(order)
+}
+
+/// The assignment of each prediction to its nearest eigenvalue, if every prediction has a clearly
+/// nearest one (the runner-up at least 1e-6 farther in squared distance, far beyond rounding) and
+/// no two share it. Then that assignment is the unique minimum-total-distance one (the sum of the
+/// row minima bounds every assignment's cost from below, and any other misses a strict minimum),
+/// so it is what [`assign`] would return, found in `n^2` comparisons: most steps of a fine sweep.
+fn nearest_is_a_permutation(predicted: &[Complex<f64>], values: &[Complex<f64>]) -> Option<Vec<usize>> {
+    let n = values.len();
+    let mut next = Vec::with_capacity(n);
+    for p in predicted {
+        let (mut best, mut best_d, mut second_d) = (0, f64::INFINITY, f64::INFINITY);
+        for (j, z) in values.iter().enumerate() {
+            let d = (z - p).norm_sqr();
+            if d < best_d {
+                (second_d, best_d, best) = (best_d, d, j);
+            } else if d < second_d {
+                second_d = d;
+            }
+        }
+        let clear = second_d > best_d * (1.0 + 1e-6) && second_d - best_d > f64::MIN_POSITIVE;
+        if !clear || next.contains(&best) {
+            return None;
+        }
+        next.push(best);
+    }
+    Some(next)
 }
 
 /// The eigenvalues of a sweep reordered by [`mode_order`], so `tracked[s][mode]` is continuous in `s`.
@@ -385,5 +425,35 @@ mod tests {
         // Greedy (row 0 takes column 0 at cost 1) would pay 1 + 10; the optimum pays 2 + 2.
         assert_eq!(assign(&[1.0, 2.0, 2.0, 10.0], 2), vec![1, 0]);
         assert_eq!(assign(&[4.0, 1.0, 3.0, 2.0, 0.0, 5.0, 3.0, 2.0, 2.0], 3), vec![1, 0, 2]);
+    }
+
+    #[test]
+    fn the_nearest_neighbour_shortcut_orders_as_the_hungarian_algorithm() {
+        // Four modes on crossing, meeting and splitting paths (a real pair becoming a complex pair,
+        // as the weave does), sampled coarsely and finely, with steps listed in scrambled order.
+        for steps in [7, 40, 400] {
+            let sweep: Vec<Vec<Complex<f64>>> = (0..steps)
+                .map(|k| {
+                    let t = k as f64 / (steps - 1) as f64 * 4.0 - 2.0;
+                    let split = (t * t - 1.0).max(0.0).sqrt();
+                    let pair = (1.0 - t * t).max(0.0).sqrt();
+                    let mut v = vec![
+                        c(-1.0 + split, pair),
+                        c(-1.0 - split, -pair),
+                        c(t, 0.0),
+                        c(-t * 0.5 - 3.0, 0.0),
+                    ];
+                    v.rotate_left(k % 4);
+                    v
+                })
+                .collect();
+            assert_eq!(order_modes(&sweep, true).unwrap(), order_modes(&sweep, false).unwrap());
+        }
+        // The shortcut answers clear cases and leaves ties and shared neighbours to the algorithm.
+        let values = [c(0.0, 1.0), c(0.0, -1.0), c(-2.0, 0.0)];
+        let clear = nearest_is_a_permutation(&[c(-1.9, 0.0), c(0.1, 0.9), c(0.0, -1.1)], &values);
+        assert_eq!(clear, Some(vec![2, 0, 1]));
+        assert_eq!(nearest_is_a_permutation(&[c(0.0, 0.0), c(0.0, 1.0), c(-2.0, 0.0)], &values), None);
+        assert_eq!(nearest_is_a_permutation(&[c(0.0, 0.9), c(0.0, 1.1), c(-2.0, 0.0)], &values), None);
     }
 }
