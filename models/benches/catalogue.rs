@@ -5,9 +5,15 @@
 //! of each sample`. Each model's samples are taken round-robin with a baseline's (deriving a planar
 //! pendulum), so figures can be compared as ratios on a noisy machine.
 
-use kane::{Expr, Inertia, KanesMethod, Load, Point, ReferenceFrame, RigidBody, Vector};
+#[path = "common/pendulum.rs"]
+mod pendulum;
+#[path = "common/sampling.rs"]
+mod sampling;
+
+use pendulum::pendulum;
+use sampling::Run;
 use std::hint::black_box;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 /// Rounds of samples of each model's figures.
 const ROUNDS: usize = 7;
@@ -47,52 +53,5 @@ fn main() {
             let times: Vec<String> = run.times.iter().map(|t| format!("{t:e}")).collect();
             println!("time\t{name}\t{}\t{}\t{}", run.what, run.calls, times.join(" "));
         }
-    }
-}
-
-/// A planar rigid pendulum derived by Kane's method: the baseline.
-fn pendulum() -> usize {
-    kane::with_new_arena(|| {
-        let (q, u) = (Expr::dynamic("q"), Expr::dynamic("u"));
-        let (m, l, g) = (Expr::constant("m"), Expr::constant("l"), Expr::constant("g"));
-        let n = ReferenceFrame::new("N");
-        let b = ReferenceFrame::new("B").orient_axis(n, &n.z(), q);
-        let o = Point::new("O");
-        o.set_vel(n, Vector::zero());
-        let c = o.locate_new("C", l * b.x());
-        let mut km = KanesMethod::new(n);
-        km.coordinates(&[q], &[]).speeds(&[u], &[]).kinematic(q, u);
-        km.body(RigidBody::new("rod", c, b, m, Inertia::diagonal(b, Expr::zero(), Expr::zero(), m * l * l)));
-        km.load(Load::Force(c, m * g * n.x())).parameters(&[m, l, g]);
-        km.equations().expect("well formed").forcing.len()
-    })
-}
-
-/// One measured function and its samples.
-struct Run<'a> {
-    what: &'static str,
-    /// Calls per sample: as many as fill the sample's duration, at least one.
-    calls: usize,
-    f: Box<dyn FnMut() + 'a>,
-    /// Seconds per call, one per sample.
-    times: Vec<f64>,
-}
-
-impl<'a> Run<'a> {
-    /// Calibrated by one warm-up call.
-    fn new(what: &'static str, fill: Duration, mut f: Box<dyn FnMut() + 'a>) -> Run<'a> {
-        let start = Instant::now();
-        f();
-        let once = start.elapsed().as_secs_f64().max(1e-9);
-        let calls = ((fill.as_secs_f64() / once).ceil() as usize).max(1);
-        Run { what, calls, f, times: Vec::new() }
-    }
-
-    fn sample(&mut self) {
-        let start = Instant::now();
-        for _ in 0..self.calls {
-            (self.f)();
-        }
-        self.times.push(start.elapsed().as_secs_f64() / self.calls as f64);
     }
 }

@@ -288,8 +288,8 @@ fn spread(s: &Stats) -> f64 {
     }
 }
 
-/// Seconds, readably and briefly (`295ns`, `19.4us`).
-fn human(s: f64) -> String {
+/// Seconds, readably and briefly (`295ns`, `19.4us`); also the peers' table.
+pub(crate) fn human(s: f64) -> String {
     let (value, unit) = match s.abs() {
         x if x < 1e-6 => (s * 1e9, "ns"),
         x if x < 1e-3 => (s * 1e6, "us"),

@@ -12,6 +12,8 @@ use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::Instant;
 
+use crate::bench::human;
+
 /// The peers script's exit status when this machine cannot provide the peers (no venv, no PyPI).
 const SCRIPT_CANNOT_RUN: i32 = 3;
 
@@ -168,24 +170,6 @@ impl Timing {
     }
 }
 
-/// Seconds, readably.
-fn human(s: f64) -> String {
-    let (value, unit) = match s.abs() {
-        x if x < 1e-6 => (s * 1e9, "ns"),
-        x if x < 1e-3 => (s * 1e6, "us"),
-        x if x < 1.0 => (s * 1e3, "ms"),
-        _ => (s, "s"),
-    };
-    let digits = if value.abs() >= 100.0 {
-        0
-    } else if value.abs() >= 10.0 {
-        1
-    } else {
-        2
-    };
-    format!("{value:.digits$} {unit}")
-}
-
 fn table(ours: &Ours, peers: &Peers, our_ops: &Option<u64>) -> String {
     let na = || "n/a".to_string();
     let mut out = format!(
@@ -313,15 +297,8 @@ mod tests {
         let json = serde_json::json!({"c": {"mf_ns": {"median": 100.0, "min": 75.0, "max": 120.0}}});
         let text = table(&ours, &Peers(&json), &Some(1832));
         let line = text.lines().find(|l| l.starts_with("M, F")).unwrap();
-        assert!(line.contains("200 ns") && line.contains("[75.0 ns .. 120 ns]"), "{line}");
+        assert!(line.contains("200ns") && line.contains("[75.0ns .. 120ns]"), "{line}");
         assert!(line.trim_end().ends_with("2.00    2.00"), "{line}");
         assert!(text.lines().find(|l| l.starts_with("state derivative")).unwrap().contains("n/a"));
-    }
-
-    #[test]
-    fn prints_times_readably() {
-        assert_eq!(human(394e-9), "394 ns");
-        assert_eq!(human(1.167e-6), "1.17 us");
-        assert_eq!(human(18.2e-3), "18.2 ms");
     }
 }

@@ -10,28 +10,20 @@
 //! samples are taken round-robin with a baseline's (a dense 13 x 13 LU solve, the size of the Whipple
 //! saddle point), so figures can be compared as ratios on a noisy machine.
 
+#[path = "../../../models/benches/common/sampling.rs"]
+mod sampling;
+
 use bicycle::linear::upright;
+// Each model is measured with the chapter's set for it; a model not listed, with the first
+// built-in set that fits it.
+use bicycle::models::CHAPTER_SETS as PARAMETERS;
 use bicycle::modes::{eigenvalues_at, linspace, speed_sweep, Vectors};
 use bicycle::simulate::{simulate, SimulationConfig};
 use bicycle::System;
 use kane_runtime::{state_derivative, DMatrix, DVector, Workspace};
+use sampling::Run;
 use std::hint::black_box;
-use std::time::{Duration, Instant};
-
-/// The parameter set each model is measured with: the chapter's set for it. A model not listed
-/// takes the first built-in set that fits it.
-const PARAMETERS: [(&str, &str); 10] = [
-    ("whipple", "benchmark"),
-    ("lateral", "benchmark+lateral-1m"),
-    ("gyro", "gyrobike"),
-    ("lean", "browser-jason-lean"),
-    ("flexible_rider", "delorenzo"),
-    ("gyro+lean", "browser-jason-lean+gyrobike-flywheel"),
-    ("lateral+lean", "browser-jason-lean+lateral-1m"),
-    ("lateral+gyro", "gyrobike+lateral-1m"),
-    ("lateral+flexible_rider", "delorenzo+lateral-1m"),
-    ("lateral+arms", "rigid+jason"),
-];
+use std::time::Duration;
 
 /// How long one sample of a fast measurement lasts (calls are repeated to fill it).
 const FILL: Duration = Duration::from_millis(2);
@@ -145,35 +137,6 @@ fn lu_13() -> Box<dyn FnMut()> {
     Box::new(move || {
         black_box(black_box(a.clone()).lu().solve(&b));
     })
-}
-
-/// One measured function and its samples.
-struct Run<'a> {
-    what: &'static str,
-    /// Calls per sample: as many as fill the sample's duration, at least one.
-    calls: usize,
-    f: Box<dyn FnMut() + 'a>,
-    /// Seconds per call, one per sample.
-    times: Vec<f64>,
-}
-
-impl<'a> Run<'a> {
-    /// Calibrated by one warm-up call.
-    fn new(what: &'static str, fill: Duration, mut f: Box<dyn FnMut() + 'a>) -> Run<'a> {
-        let start = Instant::now();
-        f();
-        let once = start.elapsed().as_secs_f64().max(1e-9);
-        let calls = ((fill.as_secs_f64() / once).ceil() as usize).max(1);
-        Run { what, calls, f, times: Vec::new() }
-    }
-
-    fn sample(&mut self) {
-        let start = Instant::now();
-        for _ in 0..self.calls {
-            (self.f)();
-        }
-        self.times.push(start.elapsed().as_secs_f64() / self.calls as f64);
-    }
 }
 
 fn report(model: &str, what: &str, calls: usize, times: &[f64]) {

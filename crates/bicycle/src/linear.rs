@@ -308,19 +308,7 @@ mod tests {
     use super::*;
     use kane_runtime::Linearizer;
 
-    /// Every catalogue model with a parameter set of the chapter.
-    pub(crate) const MODELS: [(&str, &str); 10] = [
-        ("whipple", "benchmark"),
-        ("lateral", "benchmark+lateral-1m"),
-        ("gyro", "gyrobike"),
-        ("lean", "browser-jason-lean"),
-        ("flexible_rider", "delorenzo"),
-        ("gyro+lean", "browser-jason-lean+gyrobike-flywheel"),
-        ("lateral+lean", "browser-jason-lean+lateral-1m"),
-        ("lateral+gyro", "gyrobike+lateral-1m"),
-        ("lateral+flexible_rider", "delorenzo+lateral-1m"),
-        ("lateral+arms", "rigid+jason"),
-    ];
+    use crate::models::CHAPTER_SETS as MODELS;
 
     /// Largest `|x - y|` over entries, relative to the largest entry of `y`'s row (a row's entries
     /// are sums of terms of that row's size, so that is the scale of their round-off), or to a
