@@ -197,6 +197,12 @@ fn table(ours: &Ours, peers: &Peers, our_ops: &Option<u64>) -> String {
     out += &row("M, F (and B, b) at one state", m("state_terms"), "PyDy C M+F", peers.time("c.mf_ns", ns));
     out += &row(
         "state derivative (constrained)",
+        m("state_derivative_one_state"),
+        "PyDy C M+F+LU",
+        peers.time("c.mf_lu_ns", ns),
+    );
+    out += &row(
+        "  with the multipliers (linearisation's path)",
         m("accelerations_one_state"),
         "PyDy C M+F+LU",
         peers.time("c.mf_lu_ns", ns),
@@ -209,7 +215,7 @@ fn table(ours: &Ours, peers: &Peers, our_ops: &Option<u64>) -> String {
     );
     out += &row(
         "  state derivative: same",
-        m("accelerations_one_state"),
+        m("state_derivative_one_state"),
         "PyDy C M+F+LU",
         peers.time("c_lu_nudged.mf_lu_ns", ns),
     );
