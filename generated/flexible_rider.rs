@@ -10,7 +10,7 @@ pub const NU: usize = 11usize;
 /// Number of inputs.
 pub const NR: usize = 6usize;
 /// Number of parameters.
-pub const NP: usize = 51usize;
+pub const NP: usize = 52usize;
 /// Number of velocity constraints.
 pub const NC: usize = 5usize;
 /// Number of holonomic constraints.
@@ -581,6 +581,13 @@ pub static INFO: ModelInfo = ModelInfo {
             component: "flexible_rider",
             local: "damping_factor",
         },
+        Var {
+            name: "bfr01",
+            doc: "1: the upper body's mass centre moves as in the 2007 model BFR_01.AL (fixed in the lean frame about the lower body's mass centre, not twisting), to compare with numbers published from it; 0: exact",
+            unit: "",
+            component: "flexible_rider",
+            local: "bfr01",
+        },
     ],
     dependent_coordinates: &[4usize],
     dependent_speeds: &[0usize, 1usize, 2usize, 4usize, 7usize],
@@ -603,15 +610,15 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 1051usize),
-        ("forcing", 1878usize),
+        ("mass_matrix", 1068usize),
+        ("forcing", 1951usize),
         ("constraint_matrix", 129usize),
         ("constraint_bias", 333usize),
-        ("state_terms", 3015usize),
-        ("outputs", 1213usize),
+        ("state_terms", 3091usize),
+        ("outputs", 1230usize),
         ("holonomic", 30usize),
         ("holonomic_jacobian", 78usize),
-        ("dynamics_jacobian", 12897usize),
+        ("dynamics_jacobian", 13100usize),
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
         ("constrained_accelerations", 720usize),
@@ -735,6 +742,8 @@ pub struct Parameters {
     pub stiffness_factor: f64,
     /// `damping_factor`: factor on every rider damping
     pub damping_factor: f64,
+    /// `bfr01`: 1: the upper body's mass centre moves as in the 2007 model BFR_01.AL (fixed in the lean frame about the lower body's mass centre, not twisting), to compare with numbers published from it; 0: exact
+    pub bfr01: f64,
 }
 impl Parameters {
     /// The parameter vector, in `INFO.parameters` order.
@@ -791,6 +800,7 @@ impl Parameters {
             self.c11,
             self.stiffness_factor,
             self.damping_factor,
+            self.bfr01,
         ]
     }
     /// From a parameter vector in `INFO.parameters` order.
@@ -847,6 +857,7 @@ impl Parameters {
             c11: p[48usize],
             stiffness_factor: p[49usize],
             damping_factor: p[50usize],
+            bfr01: p[51usize],
         }
     }
     /// A parameter by name.
@@ -903,6 +914,7 @@ impl Parameters {
             "c11" => Some(self.c11),
             "stiffness_factor" => Some(self.stiffness_factor),
             "damping_factor" => Some(self.damping_factor),
+            "bfr01" => Some(self.bfr01),
             _ => None,
         }
     }
@@ -960,6 +972,7 @@ impl Parameters {
             "c11" => self.c11 = value,
             "stiffness_factor" => self.stiffness_factor = value,
             "damping_factor" => self.damping_factor = value,
+            "bfr01" => self.bfr01 = value,
             _ => return false,
         }
         true
@@ -1248,7 +1261,7 @@ pub fn kinematics_jacobian(
     du[119usize] = 0.0;
     du[120usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 1051 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 1068 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let q3 = q[2usize];
@@ -1299,6 +1312,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let ij22 = p[40usize];
     let ij33 = p[41usize];
     let ij31 = p[42usize];
+    let bfr01 = p[51usize];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1307,15 +1321,15 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr23 = x3 * x5;
-    let x8 = x2 * x7 + x6 * pr23;
+    let pr24 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr24;
     let pr5 = x3 * x7;
-    let pr10 = x2 * x6;
-    let x9 = pr5 - x5 * pr10;
-    let pr46 = x5 * pr5;
-    let x10 = pr10 - pr46;
-    let pr22 = x2 * x5;
-    let x11 = x3 * x6 + x7 * pr22;
+    let pr12 = x2 * x6;
+    let x9 = pr5 - x5 * pr12;
+    let pr49 = x5 * pr5;
+    let x10 = pr12 - pr49;
+    let pr23 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr23;
     let x12 = d3 * x8;
     let x13 = d1 * x5;
     let x14 = d2 * x4;
@@ -1327,327 +1341,333 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x20 = q10.sin();
     let x21 = q11.cos();
     let x22 = q11.sin();
-    let x23 = l1 * x4 + l2 * x5;
-    let x24 = l2 * x4;
-    let x25 = l1 * x5;
-    let x26 = x24 - x25;
-    let x27 = rr - x24 + x25;
-    let pr40 = x4 * x15;
-    let pr45 = x5 * x16;
-    let x28 = pr40 + pr45;
-    let pr41 = x4 * x16;
-    let pr44 = x5 * x15;
-    let x29 = pr41 - pr44;
-    let x30 = x17 * x19 - x18 * x20;
-    let x31 = x18 * x19 + x17 * x20;
-    let x32 = x30 * pr44 - x30 * pr41;
-    let x33 = x30 * pr45 + x30 * pr40;
-    let x34 = x2 * x33 - x3 * x31;
-    let x35 = x23.powi(2i32);
-    let x36 = rr.powi(2i32) * md;
-    let x37 = d2 + l4;
-    let x38 = d3 + l3;
-    let x39 = x4 * x37;
-    let x40 = d1 + d3 * x6;
-    let x41 = x5 * x40;
-    let x42 = x14 - x41;
-    let x43 = d2 * x5 + x4 * x40;
-    let x44 = x43.powi(2i32);
-    let x45 = d4 * x29;
-    let x46 = d4 * x28;
-    let x47 = l5 * x29;
-    let pr14 = l7 * x22;
-    let x48 = x19 * pr14 - l8 * x20;
-    let x49 = d5 + x20 * pr14 + l8 * x19;
-    let pr19 = x15 * x31;
-    let pr20 = x16 * x31;
-    let x50 = x32 * pr14 - l8 * (x5 * pr19 - x4 * pr20);
-    let x51 = x17 * x49 + x18 * x48;
-    let x52 = l8 * x30;
-    let x53 = x52 + x31 * pr14;
-    let x54 = x33 * pr14 - l8 * (x5 * pr20 + x4 * pr19);
-    let x55 = ic31 * x5;
-    let x56 = ic31 * x4;
-    let x57 = id22 * x3;
-    let x58 = ie11 * x9;
-    let pr17 = x2 * x4;
-    let x59 = ie31 * pr17;
-    let x60 = x58 + x59;
-    let x61 = ie31 * x9;
-    let x62 = ie33 * pr17;
-    let pr24 = x4 * x6;
-    let x63 = ie11 * pr24;
-    let x64 = ie31 * x5;
-    let x65 = ie31 * pr24;
-    let x66 = if22 * x11;
-    let pr13 = x4 * x7;
-    let x67 = -(if22 * pr13);
-    let x68 = if22 * x6;
-    let pr35 = x2 * x29;
-    let x69 = ih11 * pr35;
-    let x70 = ih11 * x28;
-    let x71 = ih31 * x28;
-    let x72 = ij33 * x34;
-    let x73 = ij33 * x32;
-    let x74 = ij33 * x31;
-    let x75 = ij31 * x21;
-    let x76 = ij11 * x21.powi(2i32);
-    let x77 = ij22 * x22.powi(2i32);
-    let x78 = mc + md + me + mf + mh + mj;
-    let x79 = x56 - ic11 * x5;
-    let pr1 = x17 * x29;
-    let x80 = x45 - l5 * x28 + l6 * pr1;
-    let pr15 = x17 * x28;
-    let x81 = x2 * x18 + x3 * pr15;
-    let x82 = x3 * (rr - x46 - x47) - l6 * x81;
-    let x83 = x15 * x21 - x22 * pr20;
-    let x84 = x16 * x21 + x22 * pr19;
+    let pr43 = x4 * x15;
+    let pr48 = x5 * x16;
+    let x23 = pr43 + pr48;
+    let pr44 = x4 * x16;
+    let pr47 = x5 * x15;
+    let x24 = pr44 - pr47;
+    let x25 = d4 * x24;
+    let x26 = d4 * x23;
+    let x27 = x17 * x20 + x18 * x19;
+    let x28 = x17 * x19 - x18 * x20;
+    let x29 = x28 * pr47 - x28 * pr44;
+    let x30 = x28 * pr48 + x28 * pr43;
+    let x31 = x2 * x30 - x3 * x27;
+    let pr15 = l7 * x22;
+    let x32 = x19 * pr15 - l8 * x20;
+    let x33 = l5 * x24;
+    let x34 = d5 - l6;
+    let x35 = l1 * x4 + l2 * x5;
+    let x36 = l2 * x4;
+    let x37 = l1 * x5;
+    let x38 = x36 - x37;
+    let x39 = rr - x36 + x37;
+    let x40 = x35.powi(2i32);
+    let x41 = rr.powi(2i32) * md;
+    let x42 = d2 + l4;
+    let x43 = d3 + l3;
+    let x44 = x4 * x42;
+    let x45 = d1 + d3 * x6;
+    let x46 = x5 * x45;
+    let x47 = x14 - x46;
+    let x48 = d2 * x5 + x4 * x45;
+    let x49 = x48.powi(2i32);
+    let x50 = d5 + x20 * pr15 + l8 * x19;
+    let x51 = x17 * x50 + x18 * x32;
+    let x52 = l8 * x28;
+    let pr28 = bfr01 * x34;
+    let x53 = x17 * pr28 + x52 + x27 * pr15;
+    let x54 = ic31 * x5;
+    let x55 = ic31 * x4;
+    let x56 = id22 * x3;
+    let x57 = ie11 * x9;
+    let pr18 = x2 * x4;
+    let x58 = ie31 * pr18;
+    let x59 = x57 + x58;
+    let x60 = ie31 * x9;
+    let x61 = ie33 * pr18;
+    let pr26 = x4 * x6;
+    let x62 = ie11 * pr26;
+    let x63 = ie31 * x5;
+    let x64 = ie31 * pr26;
+    let x65 = if22 * x11;
+    let pr14 = x4 * x7;
+    let x66 = -(if22 * pr14);
+    let x67 = if22 * x6;
+    let pr37 = x2 * x24;
+    let x68 = ih11 * pr37;
+    let x69 = ih11 * x23;
+    let x70 = ih31 * x23;
+    let x71 = ij33 * x31;
+    let x72 = ij33 * x29;
+    let x73 = ij33 * x27;
+    let x74 = ij31 * x21;
+    let x75 = ij11 * x21.powi(2i32);
+    let x76 = ij22 * x22.powi(2i32);
+    let x77 = mc + md + me + mf + mh + mj;
+    let x78 = x55 - ic11 * x5;
+    let pr1 = x17 * x24;
+    let x79 = x25 - l5 * x23 + l6 * pr1;
+    let pr16 = x17 * x23;
+    let x80 = x2 * x18 + x3 * pr16;
+    let x81 = l6 * x80;
+    let x82 = x3 * (rr - x26 - x33) - x81;
+    let pr21 = x16 * x27;
+    let x83 = x15 * x21 - x22 * pr21;
+    let pr20 = x15 * x27;
+    let x84 = x16 * x21 + x22 * pr20;
     let x85 = x4 * x83 + x5 * x84;
-    let x86 = x45 - l8 * x32 + d5 * pr1 - l7 * x85;
+    let x86 = x25 - l8 * x29 + d5 * pr1 - l7 * x85;
     let x87 = x4 * x84 - x5 * x83;
-    let pr2 = x22 * x30;
-    let x88 = l8 * (x2 * x31 + x3 * x33) - x3 * (rr - x46) + d5 * x81
-        - l7 * (x2 * pr2 - x3 * x87);
-    let x89 = x12 + l3 * x8 + x3 * (rr + x13 - x39);
-    let pr47 = x6 * x38;
-    let x90 = d1 + pr47;
-    let x91 = x5 * x37 + x4 * x90;
-    let x92 = x12 + x3 * (rr + x13 - x14);
+    let x88 = d5 * x80;
+    let pr2 = x22 * x28;
+    let x89 = l8 * (x2 * x27 + x3 * x30) + x88 - x3 * (rr - x26)
+        - l7 * (x2 * pr2 - x3 * x87) + bfr01 * (x81 - x88 + x34 * x80);
+    let x90 = x12 + l3 * x8 + x3 * (rr + x13 - x44);
+    let pr50 = x6 * x43;
+    let x91 = d1 + pr50;
+    let x92 = x5 * x42 + x4 * x91;
+    let x93 = x12 + x3 * (rr + x13 - x14);
     let pr3 = x0 * x3;
-    let pr21 = rr * md;
-    let x93 = -(pr3 * pr21 - mh * (x1 * x80 - x0 * x82) - mj * (x1 * x86 + x0 * x88)
-        + mc * (x1 * x23 + x27 * pr3) + me * (x0 * x89 + x1 * x91)
-        + mf * (x1 * x43 + x0 * x92));
-    let x94 = x5 * x90;
-    let x95 = rr - x39 + x94;
-    let pr36 = x2 * x95;
-    let x96 = x38 * pr5 - pr36;
-    let x97 = rr - x14 + x41;
-    let pr27 = d3 * pr5;
-    let pr37 = x2 * x97;
-    let x98 = pr27 - pr37;
-    let x99 = rr - x46 - x47 - l6 * pr15;
-    let pr11 = x3 * x18;
-    let pr48 = l6 * pr11;
-    let pr38 = x2 * x99;
-    let x100 = pr48 + pr38;
-    let x101 = rr - x46 - l8 * x33 - d5 * pr15 - l7 * x87;
-    let x102 = d5 * x18 + l8 * x31 - l7 * pr2;
-    let x103 = x2 * x101 + x3 * x102;
-    let pr28 = mc * x27;
-    let x104 = pr28 + pr21;
-    let pr30 = me * x96;
-    let pr31 = mf * x98;
-    let pr49 = mh * x100;
-    let pr50 = mj * x103;
-    let pr39 = x2 * x104;
-    let x105 = x1 * pr30 + x1 * pr31 - x1 * pr49 - x1 * pr50 - x1 * pr39;
-    let x106 = x39 - x94;
-    let x107 = d4 + l6 * x17;
-    let x108 = l5 * x16 + x15 * x107;
-    let x109 = l5 * x15 - x16 * x107;
-    let x110 = x4 * x108 - x5 * x109;
-    let x111 = x5 * x108 + x4 * x109;
-    let x112 = d4 + d5 * x17 + x52;
-    let x113 = x15 * x112 + l7 * x84;
-    let x114 = x16 * x112 - l7 * x83;
-    let x115 = x4 * x113 + x5 * x114;
-    let x116 = x4 * x114 - x5 * x113;
+    let pr22 = rr * md;
+    let x94 = -(pr3 * pr22 - mh * (x1 * x79 - x0 * x82) - mj * (x1 * x86 + x0 * x89)
+        + mc * (x1 * x35 + x39 * pr3) + me * (x0 * x90 + x1 * x92)
+        + mf * (x1 * x48 + x0 * x93));
+    let x95 = x5 * x91;
+    let x96 = rr - x44 + x95;
+    let pr38 = x2 * x96;
+    let x97 = x43 * pr5 - pr38;
+    let x98 = rr - x14 + x46;
+    let pr29 = d3 * pr5;
+    let pr39 = x2 * x98;
+    let x99 = pr29 - pr39;
+    let x100 = rr - x26 - x33 - l6 * pr16;
+    let pr25 = x3 * x18;
+    let pr51 = l6 * pr25;
+    let pr40 = x2 * x100;
+    let x101 = pr51 + pr40;
+    let x102 = rr - x26 - l8 * x30 - d5 * pr16 - l7 * x87;
+    let x103 = d5 * x18 + l8 * x27 - l7 * pr2;
+    let x104 = x2 * x102 + x3 * x103;
+    let pr30 = mc * x39;
+    let x105 = pr30 + pr22;
+    let pr32 = me * x97;
+    let pr33 = mf * x99;
+    let pr52 = mh * x101;
+    let pr53 = mj * x104;
+    let pr41 = x2 * x105;
+    let x106 = x1 * pr32 + x1 * pr33 - x1 * pr52 - x1 * pr53 - x1 * pr41;
+    let x107 = x44 - x95;
+    let x108 = d4 + l6 * x17;
+    let x109 = l5 * x16 + x15 * x108;
+    let x110 = l5 * x15 - x16 * x108;
+    let x111 = x4 * x109 - x5 * x110;
+    let x112 = x5 * x109 + x4 * x110;
+    let x113 = d4 + d5 * x17 + x52;
+    let x114 = x15 * x113 + l7 * x84;
+    let x115 = x16 * x113 - l7 * x83;
+    let x116 = x4 * x114 + x5 * x115;
+    let x117 = x4 * x115 - x5 * x114;
     let pr4 = x1 * x3;
-    let x117 = mc * (x0 * x26 - x23 * pr4) + mf * (x0 * x42 - x43 * pr4)
-        + me * (x0 * x106 - x91 * pr4) + mh * (x0 * x110 - x111 * pr4)
-        + mj * (x0 * x115 + x116 * pr4);
-    let x118 = x38 * pr46 - x38 * pr10;
-    let pr32 = x0 * pr13;
-    let pr7 = d3 * mf;
-    let x119 = -(me * (x38 * pr32 - x1 * x118) + (pr32 + x1 * x10) * pr7);
-    let pr34 = x2 * x17;
-    let pr55 = x28 * pr11;
-    let x120 = pr34 - pr55;
-    let pr9 = x18 * x29;
-    let x121 = x48 * pr1 - x49 * pr9;
-    let pr26 = x18 * x28;
-    let x122 = x48 * pr15 - x49 * pr26;
-    let x123 = x2 * x51 + x3 * x122;
-    let pr8 = l6 * mh;
-    let x124 = (x1 * x120 + x0 * pr9) * pr8 + mj * (x1 * x123 - x0 * x121);
-    let x125 = x2 * x53 + x3 * x54;
-    let x126 = mj * (x0 * x50 + x1 * x125);
-    let x127 = x16 * x22 - x21 * pr19;
-    let x128 = x15 * x22 + x21 * pr20;
-    let x129 = x4 * x128 + x5 * x127;
-    let x130 = x5 * x128 - x4 * x127;
-    let pr0 = x21 * x30;
-    let x131 = x3 * x130 - x2 * pr0;
+    let x118 = mc * (x0 * x38 - x35 * pr4) + mf * (x0 * x47 - x48 * pr4)
+        + me * (x0 * x107 - x92 * pr4) + mh * (x0 * x111 - x112 * pr4)
+        + mj * (x0 * x116 + x117 * pr4);
+    let x119 = x43 * pr49 - x43 * pr12;
+    let pr34 = x0 * pr14;
+    let pr9 = d3 * mf;
+    let x120 = -(me * (x43 * pr34 - x1 * x119) + (pr34 + x1 * x10) * pr9);
+    let pr36 = x2 * x17;
+    let pr11 = x18 * x23;
+    let x121 = pr36 - x3 * pr11;
+    let pr7 = x18 * x24;
+    let x122 = x32 * pr1 - x50 * pr7;
+    let x123 = x32 * pr16 - x50 * pr11;
+    let x124 = x2 * x51 + x3 * x123;
+    let pr10 = l6 * mh;
+    let x125 = (x1 * x121 + x0 * pr7) * pr10 + mj * (x1 * x124 - x0 * x122);
+    let x126 = x29 * pr15 - l8 * (x5 * pr20 - x4 * pr21) + pr7 * pr28;
+    let x127 = x30 * pr15 - l8 * (x5 * pr21 + x4 * pr20) - pr11 * pr28;
+    let x128 = x2 * x53 + x3 * x127;
+    let x129 = mj * (x1 * x128 + x0 * x126);
+    let x130 = x16 * x22 - x21 * pr20;
+    let x131 = x15 * x22 + x21 * pr21;
+    let x132 = x4 * x131 + x5 * x130;
+    let x133 = bfr01 - 1.0;
+    let x134 = x5 * x131 - x4 * x130;
+    let pr0 = x21 * x28;
+    let x135 = x3 * x134 - x2 * pr0;
     let pr6 = l7 * mj;
-    let x132 = (x1 * x131 - x0 * x129) * pr6;
-    let x133 = -(pr4 * pr21 - mc * (x0 * x23 - x27 * pr4) - me * (x0 * x91 - x1 * x89)
-        - mf * (x0 * x43 - x1 * x92) + mh * (x1 * x82 + x0 * x80)
-        + mj * (x0 * x86 - x1 * x88));
-    let x134 = x0 * pr39 + x0 * pr49 + x0 * pr50 - x0 * pr30 - x0 * pr31;
-    let x135 = mc * (x1 * x26 + x23 * pr3) + mf * (x1 * x42 + x43 * pr3)
-        + me * (x1 * x106 + x91 * pr3) + mh * (x1 * x110 + x111 * pr3)
-        + mj * (x1 * x115 - x116 * pr3);
-    let pr33 = x1 * pr13;
-    let x136 = (x0 * x10 - pr33) * pr7 - me * (x38 * pr33 + x0 * x118);
-    let x137 = (x1 * pr9 - x0 * x120) * pr8 - mj * (x1 * x121 + x0 * x123);
-    let x138 = mj * (x1 * x50 - x0 * x125);
-    let x139 = -((x1 * x129 + x0 * x131) * pr6);
-    let x140 = x91.powi(2i32);
-    let x141 = x2 * (x55 - ic33 * x4);
-    let x142 = pr11 - x2 * pr15;
-    let x143 = ih31 * x142;
-    let x144 = x69 - x143;
-    let x145 = x3 * x17 + x2 * pr26;
-    let x146 = ih31 * pr35 - ih33 * x142;
-    let x147 = x3 * pr2 + x2 * x87;
-    let x148 = ij31 * x34 + ij11 * x147;
-    let x149 = x3 * pr0 + x2 * x130;
-    let x150 = ij31 * x147;
-    let x151 = x72 + x150;
-    let x152 = ie22 * x11 + x66;
-    let pr16 = x38 * x91;
-    let pr18 = x2 * x86;
-    let pr12 = x3 * x86;
-    let pr51 = ih22 * x145;
-    let pr52 = ij22 * x129;
-    let x153 = x2 * x23 * pr28
-        + x4 * (x6 * x60 + x2 * x79 + if11 * (pr22 + x6 * x9) - x7 * x152)
-        + x5 * (x61 + x62 - x141) + me * (x91 * pr36 - pr5 * pr16)
-        + mf * (x43 * pr37 - x43 * pr27) + x28 * x144 + x85 * x148 + x32 * x151
-        - mh * (x80 * pr38 + x80 * pr48) - mj * (x101 * pr18 + x102 * pr12) - pr9 * pr51
-        - x146 * pr1 - x149 * pr52;
-    let x154 = x3 * (ic22 + id22) + x6 * x152 + x7 * (x58 + x59 + if11 * x9)
-        + mc * (x3 * x23.powi(2i32) - x3 * x26 * x27)
-        + me * (x3 * x91.powi(2i32) - x89 * x106)
-        + mf * (x3 * x43.powi(2i32) - x42 * x92) + mj * (x116 * pr12 + x88 * x115)
-        + x17 * pr51 - x18 * x146 + x148 * pr2 + ij22 * x149 * pr0 - x31 * x151
-        - mh * (x82 * x110 + x3 * x80 * x111);
-    let x155 = ie33 + if11;
-    let pr42 = x4 * x38;
-    let x156 = x61 + x155 * pr17 + me * (x7 * (x89 * pr42 - pr16 * pr23) + pr10 * pr16)
-        + (x7 * (x4 * x92 - x43 * pr23) + x43 * pr10) * pr7;
-    let x157 = x21 * x148;
-    let pr25 = ij22 * x22;
-    let x158 = x149 * pr25;
-    let x159 = x69 - x143 + (x80 * pr34 - x80 * pr55 - x82 * pr9) * pr8
-        + mj * (x51 * pr18 + x122 * pr12 - x88 * x121) + x157 - x158;
-    let x160 = x157 - x158 + mj * (x53 * pr18 + x54 * pr12 + x50 * x88);
-    let x161 = x72 + x150 + (x130 * pr12 - x88 * x129 - pr0 * pr18) * pr6;
-    let x162 = ih31 * pr1;
-    let x163 = ih33 * pr1;
-    let x164 = ij31 * x32 + ij11 * x85;
-    let x165 = ij31 * x85;
-    let x166 = x73 + x165;
-    let x167 = ie22 + if22;
-    let pr29 = me * x7;
-    let x168 = x7 * (x63 + x64 - x43 * pr7 - (ie22 - if11 + if22) * pr24) + x164 * pr2
-        - x31 * x166 - pr16 * pr29 - mj * x102 * x116 - ih22 * x18 * pr1 - pr0 * pr52
-        - x18 * (x71 - x163 - x111 * pr8);
-    let pr43 = x5 * x7.powi(2i32);
-    let x169 = x65 + x5 * x155 + me * (x95 * pr47 + x38.powi(2i32) * pr43)
-        + (d3 * pr43 + x6 * x97) * pr7;
-    let x170 = x21 * x164;
-    let x171 = x129 * pr25;
-    let x172 = x70 - x162 + (l6 * x18.powi(2i32) * x28 - x17 * x99) * pr8 + x170
-        - mj * (x51 * x101 + x102 * x122) + x171;
-    let x173 = x170 + x171 - mj * (x53 * x101 + x54 * x102);
-    let x174 = x73 + x165 + (x101 * pr0 - x102 * x130) * pr6;
-    let x175 = ij31 * x31 - ij11 * pr2;
-    let x176 = ij31 * pr2;
-    let x177 = ie31 * x7 - (x106 * pr42 + x5 * pr16) * pr29
-        - x7 * (x4 * x42 + x5 * x43) * pr7;
-    let x178 = pr0 * pr25;
-    let x179 = x21 * x175;
-    let x180 = -(ih31 * x18 - mj * (x116 * x122 - x115 * x121) + x178 + x179
-        - (x110 * pr9 + x111 * pr26) * pr8);
-    let x181 = -(x178 + x179 - mj * (x50 * x115 + x54 * x116));
-    let x182 = -(x74 - x176 - (x116 * x130 - x115 * x129) * pr6);
-    let x183 = x76 + x77 + mj * (x51 * x53 + x54 * x122 - x50 * x121);
-    let x184 = x75 + (x121 * x129 + x122 * x130 - x51 * pr0) * pr6;
-    let x185 = x75 + (x54 * x130 - x53 * pr0 - x50 * x129) * pr6;
-    m[0usize] = x78;
+    let pr8 = x133 * pr6;
+    let x136 = -((x1 * x135 - x0 * x132) * pr8);
+    let x137 = -(pr4 * pr22 - mc * (x0 * x35 - x39 * pr4) - me * (x0 * x92 - x1 * x90)
+        - mf * (x0 * x48 - x1 * x93) + mh * (x1 * x82 + x0 * x79)
+        + mj * (x0 * x86 - x1 * x89));
+    let x138 = x0 * pr41 + x0 * pr52 + x0 * pr53 - x0 * pr32 - x0 * pr33;
+    let x139 = mc * (x1 * x38 + x35 * pr3) + mf * (x1 * x47 + x48 * pr3)
+        + me * (x1 * x107 + x92 * pr3) + mh * (x1 * x111 + x112 * pr3)
+        + mj * (x1 * x116 - x117 * pr3);
+    let pr35 = x1 * pr14;
+    let x140 = (x0 * x10 - pr35) * pr9 - me * (x43 * pr35 + x0 * x119);
+    let x141 = (x1 * pr7 - x0 * x121) * pr10 - mj * (x1 * x122 + x0 * x124);
+    let x142 = mj * (x1 * x126 - x0 * x128);
+    let x143 = (x1 * x132 + x0 * x135) * pr8;
+    let x144 = x92.powi(2i32);
+    let x145 = x2 * (x54 - ic33 * x4);
+    let x146 = pr25 - x2 * pr16;
+    let x147 = ih31 * x146;
+    let x148 = x68 - x147;
+    let x149 = x3 * x17 + x2 * pr11;
+    let x150 = ih31 * pr37 - ih33 * x146;
+    let x151 = x3 * pr2 + x2 * x87;
+    let x152 = ij31 * x31 + ij11 * x151;
+    let x153 = x3 * pr0 + x2 * x134;
+    let x154 = ij31 * x151;
+    let x155 = x71 + x154;
+    let x156 = ie22 * x11 + x65;
+    let pr17 = x43 * x92;
+    let pr19 = x2 * x86;
+    let pr13 = x3 * x86;
+    let pr54 = ih22 * x149;
+    let pr55 = ij22 * x132;
+    let x157 = x2 * x35 * pr30
+        + x4 * (x6 * x59 + x2 * x78 + if11 * (pr23 + x6 * x9) - x7 * x156)
+        + x5 * (x60 + x61 - x145) + me * (x92 * pr38 - pr5 * pr17)
+        + mf * (x48 * pr39 - x48 * pr29) + x23 * x148 + x85 * x152 + x29 * x155
+        - mh * (x79 * pr40 + x79 * pr51) - mj * (x102 * pr19 + x103 * pr13) - pr7 * pr54
+        - x150 * pr1 - x153 * pr55;
+    let pr42 = x3 * x79;
+    let x158 = x3 * (ic22 + id22) + x6 * x156 + x7 * (x57 + x58 + if11 * x9)
+        + mc * (x3 * x35.powi(2i32) - x3 * x38 * x39)
+        + me * (x3 * x92.powi(2i32) - x90 * x107)
+        + mf * (x3 * x48.powi(2i32) - x47 * x93) + mj * (x117 * pr13 + x89 * x116)
+        + x17 * pr54 - x18 * x150 + x152 * pr2 + ij22 * x153 * pr0 - x27 * x155
+        - mh * (x82 * x111 + x112 * pr42);
+    let x159 = ie33 + if11;
+    let pr45 = x4 * x43;
+    let x160 = x60 + x159 * pr18 + me * (x7 * (x90 * pr45 - pr17 * pr24) + pr12 * pr17)
+        + (x7 * (x4 * x93 - x48 * pr24) + x48 * pr12) * pr9;
+    let x161 = x21 * x152;
+    let pr27 = ij22 * x22;
+    let x162 = x153 * pr27;
+    let x163 = x68 - x147 + (x79 * pr36 - pr11 * pr42 - x82 * pr7) * pr10
+        + mj * (x51 * pr19 + x123 * pr13 - x89 * x122) + x161 - x162;
+    let x164 = x161 - x162 + mj * (x89 * x126 + x53 * pr19 + x127 * pr13);
+    let x165 = x71 + x154 - (x134 * pr13 - x89 * x132 - pr0 * pr19) * pr8;
+    let x166 = ih31 * pr1;
+    let x167 = ih33 * pr1;
+    let x168 = ij31 * x29 + ij11 * x85;
+    let x169 = ij31 * x85;
+    let x170 = x72 + x169;
+    let x171 = ie22 + if22;
+    let pr31 = me * x7;
+    let x172 = x7 * (x62 + x63 - x48 * pr9 - (ie22 - if11 + if22) * pr26) + x168 * pr2
+        - x27 * x170 - pr17 * pr31 - mj * x103 * x117 - ih22 * x18 * pr1 - pr0 * pr55
+        - x18 * (x70 - x167 - x112 * pr10);
+    let pr46 = x5 * x7.powi(2i32);
+    let x173 = x64 + x5 * x159 + me * (x96 * pr50 + x43.powi(2i32) * pr46)
+        + (d3 * pr46 + x6 * x98) * pr9;
+    let x174 = x21 * x168;
+    let x175 = x132 * pr27;
+    let x176 = x69 - x166 + (l6 * x18.powi(2i32) * x23 - x17 * x100) * pr10 + x174
+        - mj * (x51 * x102 + x103 * x123) + x175;
+    let x177 = x174 + x175 - mj * (x53 * x102 + x103 * x127);
+    let x178 = x72 + x169 - (x102 * pr0 - x103 * x134) * pr8;
+    let x179 = ij31 * x27 - ij11 * pr2;
+    let x180 = ij31 * pr2;
+    let x181 = ie31 * x7 - (x107 * pr45 + x5 * pr17) * pr31
+        - x7 * (x4 * x47 + x5 * x48) * pr9;
+    let x182 = pr0 * pr27;
+    let x183 = x21 * x179;
+    let x184 = -(ih31 * x18 - mj * (x117 * x123 - x116 * x122) + x182 + x183
+        - (x111 * pr7 + x112 * pr11) * pr10);
+    let x185 = -(x182 + x183 - mj * (x116 * x126 + x117 * x127));
+    let x186 = -(x73 - x180 + (x117 * x134 - x116 * x132) * pr8);
+    let x187 = x75 + x76 + mj * (x51 * x53 - x122 * x126 + x123 * x127);
+    let x188 = x74 - (x122 * x132 + x123 * x134 - x51 * pr0) * pr8;
+    let x189 = x74 + (x126 * x132 + x53 * pr0 - x127 * x134) * pr8;
+    m[0usize] = x77;
     m[1usize] = 0.0;
-    m[2usize] = x93;
-    m[3usize] = x105;
-    m[4usize] = x117;
+    m[2usize] = x94;
+    m[3usize] = x106;
+    m[4usize] = x118;
     m[5usize] = 0.0;
-    m[6usize] = x119;
+    m[6usize] = x120;
     m[7usize] = 0.0;
-    m[8usize] = x124;
-    m[9usize] = x126;
-    m[10usize] = x132;
+    m[8usize] = x125;
+    m[9usize] = x129;
+    m[10usize] = x136;
     m[11usize] = 0.0;
-    m[12usize] = x78;
-    m[13usize] = x133;
-    m[14usize] = x134;
-    m[15usize] = x135;
+    m[12usize] = x77;
+    m[13usize] = x137;
+    m[14usize] = x138;
+    m[15usize] = x139;
     m[16usize] = 0.0;
-    m[17usize] = x136;
+    m[17usize] = x140;
     m[18usize] = 0.0;
-    m[19usize] = x137;
-    m[20usize] = x138;
-    m[21usize] = x139;
-    m[22usize] = x93;
-    m[23usize] = x133;
-    m[24usize] = x9 * x60 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+    m[19usize] = x141;
+    m[20usize] = x142;
+    m[21usize] = x143;
+    m[22usize] = x94;
+    m[23usize] = x137;
+    m[24usize] = x9 * x59 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32)
         + x2
-            * (x4 * (x61 + x62 + if11 * pr17 - x141) - x79 * pr22 + id11 * x2
-                + x29 * x144) + x3.powi(2i32) * (ic22 + id22 + x36)
-        + mc * (x35 + x3.powi(2i32) * x27.powi(2i32)) + me * (x89.powi(2i32) + x140)
-        + mf * (x44 + x92.powi(2i32)) + mh * (x82.powi(2i32) + x80.powi(2i32))
-        + mj * (x88.powi(2i32) + x86.powi(2i32)) + ih22 * x145.powi(2i32) + x147 * x148
-        + ij22 * x149.powi(2i32) + x34 * x151 - x142 * x146;
-    m[25usize] = x153;
-    m[26usize] = x154;
-    m[27usize] = x57;
-    m[28usize] = x156;
-    m[29usize] = x66;
-    m[30usize] = x159;
-    m[31usize] = x160;
-    m[32usize] = x161;
-    m[33usize] = x105;
-    m[34usize] = x134;
-    m[35usize] = x153;
-    let pr53 = x18.powi(2i32) * x29.powi(2i32);
-    m[36usize] = id11 + mc * x27.powi(2i32) + x36
+            * (x4 * (x60 + x61 + if11 * pr18 - x145) - x78 * pr23 + id11 * x2
+                + x24 * x148) + x3.powi(2i32) * (ic22 + id22 + x41)
+        + mc * (x40 + x3.powi(2i32) * x39.powi(2i32)) + me * (x90.powi(2i32) + x144)
+        + mf * (x49 + x93.powi(2i32)) + mh * (x82.powi(2i32) + x79.powi(2i32))
+        + mj * (x89.powi(2i32) + x86.powi(2i32)) + ih22 * x149.powi(2i32) + x151 * x152
+        + ij22 * x153.powi(2i32) + x31 * x155 - x146 * x150;
+    m[25usize] = x157;
+    m[26usize] = x158;
+    m[27usize] = x56;
+    m[28usize] = x160;
+    m[29usize] = x65;
+    m[30usize] = x163;
+    m[31usize] = x164;
+    m[32usize] = x165;
+    m[33usize] = x106;
+    m[34usize] = x138;
+    m[35usize] = x157;
+    let pr56 = x18.powi(2i32) * x24.powi(2i32);
+    m[36usize] = id11 + mc * x39.powi(2i32) + x41
         + x4
-            * (ic11 * x4 + x55 + x6 * (x63 + x64)
-                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x167))
-        + x5 * (x56 + ic33 * x5 + x65 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x38.powi(2i32) + x95.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x97.powi(2i32))
-        + mh * (l6.powi(2i32) * x18.powi(2i32) + x99.powi(2i32))
-        + mj * (x101.powi(2i32) + x102.powi(2i32)) + x28 * (x70 - x162) + ih22 * pr53
-        + x85 * x164 + ij22 * x129.powi(2i32) + x32 * x166 - (x71 - x163) * pr1;
-    m[37usize] = x168;
+            * (ic11 * x4 + x54 + x6 * (x62 + x63)
+                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x171))
+        + x5 * (x55 + ic33 * x5 + x64 + ie33 * x5 + if11 * x5)
+        + me * (x7.powi(2i32) * x43.powi(2i32) + x96.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x98.powi(2i32))
+        + mh * (l6.powi(2i32) * x18.powi(2i32) + x100.powi(2i32))
+        + mj * (x102.powi(2i32) + x103.powi(2i32)) + x23 * (x69 - x166) + ih22 * pr56
+        + x85 * x168 + ij22 * x132.powi(2i32) + x29 * x170 - (x70 - x167) * pr1;
+    m[37usize] = x172;
     m[38usize] = 0.0;
-    m[39usize] = x169;
-    m[40usize] = x67;
-    m[41usize] = x172;
-    m[42usize] = x173;
-    m[43usize] = x174;
-    m[44usize] = x117;
-    m[45usize] = x135;
-    m[46usize] = x154;
-    m[47usize] = x168;
-    let pr54 = x21.powi(2i32) * x30.powi(2i32);
-    m[48usize] = ic22 + id22 + mc * (x35 + x26.powi(2i32)) + mf * (x42.powi(2i32) + x44)
-        + ih22 * x17.powi(2i32) + ih33 * x18.powi(2i32) + x6.powi(2i32) * x167
-        + x7.powi(2i32) * (ie11 + if11) + me * (x140 + x106.powi(2i32))
-        + mh * (x110.powi(2i32) + x111.powi(2i32))
-        + mj * (x115.powi(2i32) + x116.powi(2i32)) + ij22 * pr54 - x175 * pr2
-        + x31 * (x74 - x176);
+    m[39usize] = x173;
+    m[40usize] = x66;
+    m[41usize] = x176;
+    m[42usize] = x177;
+    m[43usize] = x178;
+    m[44usize] = x118;
+    m[45usize] = x139;
+    m[46usize] = x158;
+    m[47usize] = x172;
+    let pr57 = x21.powi(2i32) * x28.powi(2i32);
+    m[48usize] = ic22 + id22 + mc * (x40 + x38.powi(2i32)) + mf * (x47.powi(2i32) + x49)
+        + ih22 * x17.powi(2i32) + ih33 * x18.powi(2i32) + x6.powi(2i32) * x171
+        + x7.powi(2i32) * (ie11 + if11) + me * (x144 + x107.powi(2i32))
+        + mh * (x111.powi(2i32) + x112.powi(2i32))
+        + mj * (x116.powi(2i32) + x117.powi(2i32)) + ij22 * pr57 - x179 * pr2
+        + x27 * (x73 - x180);
     m[49usize] = id22;
-    m[50usize] = x177;
-    m[51usize] = x68;
-    m[52usize] = x180;
-    m[53usize] = x181;
-    m[54usize] = x182;
+    m[50usize] = x181;
+    m[51usize] = x67;
+    m[52usize] = x184;
+    m[53usize] = x185;
+    m[54usize] = x186;
     m[55usize] = 0.0;
     m[56usize] = 0.0;
-    m[57usize] = x57;
+    m[57usize] = x56;
     m[58usize] = 0.0;
     m[59usize] = id22;
     m[60usize] = id22;
@@ -1656,65 +1676,67 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[63usize] = 0.0;
     m[64usize] = 0.0;
     m[65usize] = 0.0;
-    m[66usize] = x119;
-    m[67usize] = x136;
-    m[68usize] = x156;
-    m[69usize] = x169;
-    m[70usize] = x177;
+    m[66usize] = x120;
+    m[67usize] = x140;
+    m[68usize] = x160;
+    m[69usize] = x173;
+    m[70usize] = x181;
     m[71usize] = 0.0;
-    m[72usize] = ie33 + if11 + me * x38.powi(2i32) + d3.powi(2i32) * mf;
+    m[72usize] = ie33 + if11 + me * x43.powi(2i32) + d3.powi(2i32) * mf;
     m[73usize] = 0.0;
     m[74usize] = 0.0;
     m[75usize] = 0.0;
     m[76usize] = 0.0;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
-    m[79usize] = x66;
-    m[80usize] = x67;
-    m[81usize] = x68;
+    m[79usize] = x65;
+    m[80usize] = x66;
+    m[81usize] = x67;
     m[82usize] = 0.0;
     m[83usize] = 0.0;
     m[84usize] = if22;
     m[85usize] = 0.0;
     m[86usize] = 0.0;
     m[87usize] = 0.0;
-    m[88usize] = x124;
-    m[89usize] = x137;
-    m[90usize] = x159;
-    m[91usize] = x172;
-    m[92usize] = x180;
+    m[88usize] = x125;
+    m[89usize] = x141;
+    m[90usize] = x163;
+    m[91usize] = x176;
+    m[92usize] = x184;
     m[93usize] = 0.0;
     m[94usize] = 0.0;
     m[95usize] = 0.0;
-    m[96usize] = ih11 + x76 + x77
-        + l6.powi(2i32) * mh * (x17.powi(2i32) + pr53 + x18.powi(2i32) * x28.powi(2i32))
-        + mj * (x51.powi(2i32) + x121.powi(2i32) + x122.powi(2i32));
-    m[97usize] = x183;
-    m[98usize] = x184;
-    m[99usize] = x126;
-    m[100usize] = x138;
-    m[101usize] = x160;
-    m[102usize] = x173;
-    m[103usize] = x181;
+    m[96usize] = ih11 + x75 + x76
+        + l6.powi(2i32) * mh * (x17.powi(2i32) + pr56 + x18.powi(2i32) * x23.powi(2i32))
+        + mj * (x51.powi(2i32) + x122.powi(2i32) + x123.powi(2i32));
+    m[97usize] = x187;
+    m[98usize] = x188;
+    m[99usize] = x129;
+    m[100usize] = x142;
+    m[101usize] = x164;
+    m[102usize] = x177;
+    m[103usize] = x185;
     m[104usize] = 0.0;
     m[105usize] = 0.0;
     m[106usize] = 0.0;
-    m[107usize] = x183;
-    m[108usize] = mj * (x50.powi(2i32) + x53.powi(2i32) + x54.powi(2i32)) + x76 + x77;
-    m[109usize] = x185;
-    m[110usize] = x132;
-    m[111usize] = x139;
-    m[112usize] = x161;
-    m[113usize] = x174;
-    m[114usize] = x182;
+    m[107usize] = x187;
+    m[108usize] = x75 + x76 + mj * (x53.powi(2i32) + x126.powi(2i32) + x127.powi(2i32));
+    m[109usize] = x189;
+    m[110usize] = x136;
+    m[111usize] = x143;
+    m[112usize] = x165;
+    m[113usize] = x178;
+    m[114usize] = x186;
     m[115usize] = 0.0;
     m[116usize] = 0.0;
     m[117usize] = 0.0;
-    m[118usize] = x184;
-    m[119usize] = x185;
-    m[120usize] = ij33 + l7.powi(2i32) * mj * (x129.powi(2i32) + pr54 + x130.powi(2i32));
+    m[118usize] = x188;
+    m[119usize] = x189;
+    m[120usize] = ij33
+        + l7.powi(2i32) * mj * x133.powi(2i32)
+            * (x132.powi(2i32) + pr57 + x134.powi(2i32));
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 1878 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 1951 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1792,6 +1814,7 @@ pub fn forcing(
     let c11 = p[48usize];
     let stiffness_factor = p[49usize];
     let damping_factor = p[50usize];
+    let bfr01 = p[51usize];
     let t9 = r[3usize];
     let t10 = r[4usize];
     let t11 = r[5usize];
@@ -1803,14 +1826,14 @@ pub fn forcing(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr38 = x3 * x6;
-    let x8 = x2 * x7 + x5 * pr38;
-    let pr69 = x3 * x7;
-    let pr37 = x2 * x6;
-    let x9 = pr69 - x5 * pr37;
-    let pr25 = x5 * x7;
-    let x10 = pr37 - x3 * pr25;
-    let x11 = pr38 + x2 * pr25;
+    let pr41 = x3 * x6;
+    let x8 = x2 * x7 + x5 * pr41;
+    let pr76 = x3 * x7;
+    let pr40 = x2 * x6;
+    let x9 = pr76 - x5 * pr40;
+    let pr29 = x5 * x7;
+    let x10 = pr40 - x3 * pr29;
+    let x11 = pr41 + x2 * pr29;
     let x12 = d2 * x5;
     let x13 = d3 * x8;
     let x14 = d1 * x5;
@@ -1823,535 +1846,579 @@ pub fn forcing(
     let x21 = q10.sin();
     let x22 = q11.cos();
     let x23 = q11.sin();
-    let x24 = d5 * x18;
-    let x25 = l1 * x4 + l2 * x5;
-    let x26 = l2 * x4;
-    let x27 = l1 * x5;
-    let x28 = x26 - x27;
-    let x29 = rr - x26 + x27;
-    let x30 = x4 * x16 + x5 * x17;
-    let x31 = x4 * x17 - x5 * x16;
-    let x32 = x18 * x20 - x19 * x21;
-    let x33 = x19 * x20 + x18 * x21;
-    let pr28 = x16 * x33;
-    let pr29 = x17 * x33;
-    let x34 = x5 * pr28 - x4 * pr29;
-    let x35 = x5 * pr29 + x4 * pr28;
-    let pr21 = x16 * x32;
-    let pr22 = x17 * x32;
-    let x36 = x5 * pr21 - x4 * pr22;
-    let x37 = x5 * pr22 + x4 * pr21;
-    let x38 = x2 * x33 + x3 * x37;
-    let x39 = x2 * x37 - x3 * x33;
-    let pr57 = l3 * x6;
-    let x40 = x4 * pr57;
-    let x41 = l4 * x5;
-    let x42 = l3 * x8;
-    let x43 = l4 * x4;
-    let x44 = x5 * pr57;
-    let x45 = d2 + l4;
-    let x46 = d3 + l3;
-    let x47 = x4 * x45;
-    let pr1 = u5 * x5;
-    let x48 = d2 * pr1;
-    let pr35 = d3 * x6;
-    let x49 = d1 + pr35;
-    let x50 = x5 * x49;
-    let x51 = x15 - x50;
-    let x52 = x4 * x49;
-    let x53 = x12 + x52;
-    let pr81 = d4 * x31;
-    let x54 = pr81;
-    let x55 = d4 * x30;
-    let x56 = l5 * x31;
-    let x57 = l5 * x16;
-    let x58 = l5 * x17;
-    let pr42 = l6 * x18;
-    let x59 = d4 * x16 + x58 + x16 * pr42;
-    let x60 = d4 * x17 - x57 + x17 * pr42;
-    let x61 = l8 * x33;
-    let pr14 = l7 * x23;
-    let x62 = x20 * pr14 - l8 * x21;
-    let x63 = x21 * pr14;
-    let x64 = l8 * x20;
-    let x65 = d5 + x63 + x64;
-    let x66 = x36 * pr14 - l8 * x34;
-    let x67 = l8 * x32;
-    let x68 = x67 + x33 * pr14;
-    let x69 = x37 * pr14 - l8 * x35;
-    let pr5 = x23 * x32;
-    let x70 = l7 * pr5;
-    let x71 = x61 - x70;
-    let pr11 = u3 * x3;
-    let x72 = pr11;
-    let pr4 = u3 * x2;
-    let x73 = x4 * pr4;
-    let pr18 = u4 * x5;
-    let x74 = pr18;
-    let pr12 = u4 * x4;
-    let x75 = x5 * pr4 - pr12;
-    let x76 = x73 + x74;
-    let x77 = u5 + x72;
-    let x78 = x5 * x75 + x4 * x76;
-    let x79 = u5 * x76;
-    let x80 = u5 * x75;
-    let x81 = ic31 * x76 - ic11 * x75;
-    let x82 = ic33 * x76 - ic31 * x75;
-    let x83 = x77 * x82;
-    let pr59 = ic22 * x77;
-    let x84 = x76 * pr59;
-    let x85 = x76 * x81;
-    let x86 = x75 * x82;
-    let x87 = u5 + u6 + x72;
-    let pr60 = id22 * x87;
-    let x88 = x76 * pr60;
-    let x89 = u3 * x11;
-    let x90 = x7 * pr12;
-    let x91 = u5 * x6;
-    let x92 = u3 * x9 + x6 * pr12 + u5 * x7;
-    let x93 = x89 - x90 + x91;
-    let x94 = u7 + x73 + x74;
-    let x95 = x5 * x94;
-    let x96 = x8 * x92;
-    let x97 = x10 * x93;
-    let pr20 = x3 * x4;
-    let x98 = x94 * pr20;
-    let x99 = x7 * x92;
-    let x100 = x6 * x93;
-    let x101 = x4 * x94;
-    let x102 = x6 * x92;
-    let x103 = x102 - x7 * x93;
-    let x104 = u7 * x92;
-    let x105 = ie11 * x92 + ie31 * x94;
-    let x106 = ie31 * x92 + ie33 * x94;
-    let x107 = x93 * x106;
-    let pr61 = ie22 * x93;
-    let x108 = x94 * pr61;
-    let x109 = x94 * x105;
-    let x110 = x92 * x106;
-    let x111 = x92 * pr61;
-    let x112 = x93 * x105;
-    let x113 = u8 + x89 - x90 + x91;
-    let x114 = x10 * x113;
-    let x115 = x6 * x113;
-    let x116 = x102 - x7 * x113;
-    let pr62 = if22 * x113;
-    let x117 = x94 * pr62;
-    let x118 = x92 * pr62;
-    let x119 = u9 + x31 * pr4 + u4 * x30;
-    let x120 = u3 * x39;
-    let x121 = u4 * x36;
-    let x122 = u5 * x33;
-    let x123 = u11 + x120 + x121 - x122;
+    let x24 = x4 * x16 + x5 * x17;
+    let x25 = x4 * x17 - x5 * x16;
+    let pr86 = d4 * x25;
+    let x26 = pr86;
+    let x27 = d4 * x24;
+    let x28 = x18 * x21 + x19 * x20;
+    let x29 = x18 * x20 - x19 * x21;
+    let pr24 = x16 * x29;
+    let pr25 = x17 * x29;
+    let x30 = x5 * pr24 - x4 * pr25;
+    let x31 = x5 * pr25 + x4 * pr24;
+    let x32 = x2 * x28 + x3 * x31;
+    let x33 = x2 * x31 - x3 * x28;
+    let x34 = l8 * x32;
+    let x35 = l8 * x28;
+    let pr5 = l7 * x23;
+    let x36 = x20 * pr5 - l8 * x21;
+    let x37 = x21 * pr5;
+    let x38 = l8 * x20;
+    let x39 = l5 * x25;
+    let x40 = l5 * x16;
+    let pr47 = l6 * x18;
+    let x41 = x17 * pr47;
+    let x42 = l5 * x17;
+    let x43 = x16 * pr47;
+    let x44 = d5 - l6;
+    let pr46 = d5 * x18;
+    let x45 = pr46;
+    let x46 = l1 * x4 + l2 * x5;
+    let x47 = l2 * x4;
+    let x48 = l1 * x5;
+    let x49 = x47 - x48;
+    let x50 = rr - x47 + x48;
+    let pr32 = x16 * x28;
+    let pr33 = x17 * x28;
+    let x51 = x5 * pr32 - x4 * pr33;
+    let x52 = x5 * pr33 + x4 * pr32;
+    let pr64 = l3 * x6;
+    let x53 = x4 * pr64;
+    let x54 = l4 * x5;
+    let x55 = l3 * x8;
+    let x56 = l4 * x4;
+    let x57 = x5 * pr64;
+    let x58 = d2 + l4;
+    let x59 = d3 + l3;
+    let x60 = x4 * x58;
+    let pr2 = u5 * x5;
+    let x61 = d2 * pr2;
+    let pr38 = d3 * x6;
+    let x62 = d1 + pr38;
+    let x63 = x5 * x62;
+    let x64 = x15 - x63;
+    let x65 = x4 * x62;
+    let x66 = x12 + x65;
+    let x67 = d4 * x16 + x42 + x43;
+    let x68 = d4 * x17 - x40 + x41;
+    let x69 = d5 + x37 + x38;
+    let x70 = x30 * pr5;
+    let x71 = l8 * x51;
+    let x72 = l8 * x29;
+    let x73 = x28 * pr5;
+    let x74 = x31 * pr5;
+    let x75 = l8 * x52;
+    let x76 = x29 * pr5;
+    let x77 = x35 - x76;
+    let pr17 = u3 * x3;
+    let x78 = pr17;
+    let pr6 = u3 * x2;
+    let x79 = x4 * pr6;
+    let pr20 = u4 * x5;
+    let x80 = pr20;
+    let pr14 = u4 * x4;
+    let x81 = x5 * pr6 - pr14;
+    let x82 = x79 + x80;
+    let x83 = u5 + x78;
+    let x84 = x5 * x81 + x4 * x82;
+    let x85 = u5 * x82;
+    let x86 = u5 * x81;
+    let x87 = ic31 * x82 - ic11 * x81;
+    let x88 = ic33 * x82 - ic31 * x81;
+    let x89 = x83 * x88;
+    let pr66 = ic22 * x83;
+    let x90 = x82 * pr66;
+    let x91 = x82 * x87;
+    let x92 = x81 * x88;
+    let x93 = u5 + u6 + x78;
+    let pr67 = id22 * x93;
+    let x94 = x82 * pr67;
+    let x95 = u3 * x11;
+    let x96 = x7 * pr14;
+    let x97 = u5 * x6;
+    let x98 = u3 * x9 + x6 * pr14 + u5 * x7;
+    let x99 = x95 - x96 + x97;
+    let x100 = u7 + x79 + x80;
+    let x101 = x5 * x100;
+    let x102 = x8 * x98;
+    let x103 = x10 * x99;
+    let pr22 = x3 * x4;
+    let x104 = x100 * pr22;
+    let x105 = x7 * x98;
+    let x106 = x6 * x99;
+    let x107 = x4 * x100;
+    let x108 = x6 * x98;
+    let x109 = x108 - x7 * x99;
+    let x110 = u7 * x98;
+    let x111 = ie11 * x98 + ie31 * x100;
+    let x112 = ie31 * x98 + ie33 * x100;
+    let x113 = x99 * x112;
+    let pr68 = ie22 * x99;
+    let x114 = x100 * pr68;
+    let x115 = x100 * x111;
+    let x116 = x98 * x112;
+    let x117 = x98 * pr68;
+    let x118 = x99 * x111;
+    let x119 = u8 + x95 - x96 + x97;
+    let x120 = x10 * x119;
+    let x121 = x6 * x119;
+    let x122 = x108 - x7 * x119;
+    let pr69 = if22 * x119;
+    let x123 = x100 * pr69;
+    let x124 = x98 * pr69;
+    let x125 = u9 + x25 * pr6 + u4 * x24;
+    let x126 = u3 * x33;
+    let x127 = u4 * x30;
+    let x128 = u5 * x28;
+    let x129 = u11 + x126 + x127 - x128;
+    let pr8 = x18 * x25;
+    let x130 = d5 * pr8;
+    let pr7 = x18 * x24;
+    let x131 = d5 * pr7;
     let pr0 = u5 * x4;
-    let x124 = x49 * pr0;
-    let pr9 = x18 * x31;
-    let x125 = x54 - l5 * x30 + l6 * pr9;
-    let pr8 = x18 * x30;
-    let x126 = x2 * x19 + x3 * pr8;
-    let x127 = l6 * x126;
-    let x128 = x16 * x22 - x23 * pr29;
-    let x129 = x17 * x22 + x23 * pr28;
-    let x130 = x4 * x128 + x5 * x129;
-    let x131 = x54 - l8 * x36 + d5 * pr9 - l7 * x130;
-    let x132 = x4 * x129 - x5 * x128;
-    let x133 = x2 * pr5 - x3 * x132;
-    let x134 = rr - x55;
-    let x135 = x3 * x134;
-    let x136 = l8 * x38 - x135 + d5 * x126 - l7 * x133;
-    let pr26 = x6 * x46;
-    let x137 = d1 + pr26;
-    let x138 = x5 * x45 + x4 * x137;
-    let x139 = rr + x14 - x15;
-    let x140 = x3 * x139;
-    let x141 = x13 + x140;
-    let x142 = x5 * x137;
-    let x143 = rr - x47 + x142;
-    let x144 = rr - x15 + x50;
-    let x145 = rr - x55 - x56 - l6 * pr8;
-    let x146 = rr - x55 - l8 * x37 - d5 * pr8 - l7 * x132;
-    let x147 = d5 * x19 + x61 - x70;
-    let x148 = d4 + pr42;
-    let x149 = x58 + x16 * x148;
-    let x150 = x57 - x17 * x148;
-    let x151 = x5 * x149 + x4 * x150;
-    let x152 = d4 + x24 + x67;
-    let x153 = l7 * x129;
-    let x154 = x16 * x152 + x153;
-    let x155 = l7 * x128;
-    let x156 = x17 * x152 - x155;
-    let x157 = x4 * x156 - x5 * x154;
-    let pr15 = x19 * x30;
-    let x158 = x2 * x18 - x3 * pr15;
-    let x159 = x17 * x23 - x22 * pr28;
-    let x160 = x16 * x23 + x22 * pr29;
-    let x161 = x4 * x160 + x5 * x159;
-    let x162 = x5 * x160 - x4 * x159;
-    let pr10 = x22 * x32;
-    let x163 = x3 * x162 - x2 * pr10;
-    let x164 = x3 * x19 - x2 * pr8;
-    let x165 = x3 * x18 + x2 * pr15;
-    let x166 = x3 * pr5 + x2 * x132;
-    let x167 = x3 * pr10 + x2 * x162;
-    let pr19 = rr * x3;
-    let x168 = u3 * (pr19 - x3 * x28) - 2.0 * (u5 * x28);
-    let x169 = u4.powi(2i32) * x29 + x168 * pr11 - u5.powi(2i32) * x28;
-    let pr24 = u5 * x3;
-    let pr6 = u4 * x2;
-    let pr31 = u4 * rr;
-    let x170 = u3 * (u3 * x25 + 2.0 * (x25 * pr24) - x28 * pr6 + x2 * (pr31 + u4 * x29))
-        + u5.powi(2i32) * x25;
-    let x171 = 2.0 * (u4 * u5 * x25) - x168 * pr4;
-    let pr71 = x3 * x169;
-    let x172 = pr71 - x2 * x171;
-    let x173 = u3.powi(2i32) + u4.powi(2i32);
-    let x174 = rr - x15 - x43 + x44 + x50;
-    let x175 = u7 * d3 + u7 * x46;
-    let x176 = u5 * x51;
-    let pr34 = u7 * x4;
-    let x177 = l3 * x7 * pr34 - u5 * (x43 - x44) + u3 * (x13 + x42 - l4 * pr20 + x140)
-        - x45 * pr0 + x137 * pr1 + x4 * x7 * x175 - x176;
-    let pr17 = x7 * x46;
-    let x178 = u5 * x45 - 2.0 * (u7 * pr17);
-    let x179 = u5.powi(2i32) * x137 + u7.powi(2i32) * pr26;
-    let x180 = u4 * (u4 * x174 + 2.0 * (u7 * pr26)) + x5 * x179 + x177 * pr11
-        - x178 * pr0;
-    let x181 = u7 * x5;
-    let x182 = u4 + x181;
-    let x183 = x6 * pr0 - x7 * x182;
-    let x184 = x3 * x183;
-    let x185 = u7 + x74;
-    let x186 = x185 * pr37;
-    let x187 = x184 + x186;
-    let x188 = x45 * pr1;
-    let x189 = x137 * pr0;
-    let x190 = x139 * pr6;
-    let x191 = (d1 * x4 + x12) * pr24;
-    let pr23 = u4 * x3;
-    let pr55 = u7 * x10;
-    let x192 = u3
-        * (l3 * x187 - l4 * (x4 * pr6 - x3 * pr1) + u3 * (x12 + x40 + x41 + x52)
-            + x174 * pr6 - pr17 * pr23 + x3 * (x188 + x189) + x190 + x191 + d3 * x187
-            + x46 * pr55) + x4 * x179 + x178 * pr1;
-    let x193 = u5 * x53;
-    let x194 = x177 * pr4 + u7.powi(2i32) * pr17
+    let x132 = x62 * pr0;
+    let x133 = u9 * x69;
+    let x134 = l6 * pr8;
+    let x135 = x26 - l5 * x24 + x134;
+    let x136 = x2 * x19 + x3 * pr7;
+    let x137 = l6 * x136;
+    let x138 = x16 * x22 - x23 * pr33;
+    let x139 = x17 * x22 + x23 * pr32;
+    let x140 = x4 * x138 + x5 * x139;
+    let x141 = x26 - l8 * x30 + x130 - l7 * x140;
+    let x142 = x4 * x139 - x5 * x138;
+    let pr13 = x23 * x29;
+    let x143 = x2 * pr13 - x3 * x142;
+    let x144 = d5 * x136;
+    let x145 = x137 - x144 + x44 * x136;
+    let x146 = rr - x27;
+    let x147 = x3 * x146;
+    let x148 = l7 * x143;
+    let pr30 = x6 * x59;
+    let x149 = d1 + pr30;
+    let x150 = x5 * x58 + x4 * x149;
+    let x151 = rr + x14 - x15;
+    let x152 = x3 * x151;
+    let x153 = x13 + x152;
+    let x154 = x5 * x149;
+    let x155 = rr - x60 + x154;
+    let x156 = rr - x15 + x63;
+    let x157 = l6 * pr7;
+    let x158 = rr - x27 - x39 - x157;
+    let x159 = rr - x27 - l8 * x31 - x131 - l7 * x142;
+    let x160 = d5 * x19 + x35 - x76;
+    let x161 = d4 + pr47;
+    let x162 = x42 + x16 * x161;
+    let x163 = x40 - x17 * x161;
+    let x164 = x5 * x162 + x4 * x163;
+    let x165 = d4 + x45 + x72;
+    let x166 = l7 * x139;
+    let x167 = x16 * x165 + x166;
+    let x168 = l7 * x138;
+    let x169 = x17 * x165 - x168;
+    let x170 = x4 * x169 - x5 * x167;
+    let pr10 = x19 * x24;
+    let x171 = x2 * x18 - x3 * pr10;
+    let x172 = x17 * x23 - x22 * pr32;
+    let x173 = x16 * x23 + x22 * pr33;
+    let x174 = x4 * x173 + x5 * x172;
+    let x175 = bfr01 - 1.0;
+    let x176 = x5 * x173 - x4 * x172;
+    let pr16 = x22 * x29;
+    let x177 = x3 * x176 - x2 * pr16;
+    let x178 = x3 * x19 - x2 * pr7;
+    let x179 = x3 * x18 + x2 * pr10;
+    let x180 = x3 * pr13 + x2 * x142;
+    let x181 = x3 * pr16 + x2 * x176;
+    let pr21 = rr * x3;
+    let x182 = u3 * (pr21 - x3 * x49) - 2.0 * (u5 * x49);
+    let x183 = u4.powi(2i32) * x50 + x182 * pr17 - u5.powi(2i32) * x49;
+    let pr28 = u5 * x3;
+    let pr12 = u4 * x2;
+    let pr34 = u4 * rr;
+    let x184 = u3 * (u3 * x46 + 2.0 * (x46 * pr28) - x49 * pr12 + x2 * (pr34 + u4 * x50))
+        + u5.powi(2i32) * x46;
+    let x185 = 2.0 * (u4 * u5 * x46) - x182 * pr6;
+    let pr78 = x3 * x183;
+    let x186 = pr78 - x2 * x185;
+    let x187 = u3.powi(2i32) + u4.powi(2i32);
+    let x188 = rr - x15 - x56 + x57 + x63;
+    let x189 = u7 * d3 + u7 * x59;
+    let x190 = u5 * x64;
+    let pr37 = u7 * x4;
+    let x191 = l3 * x7 * pr37 - u5 * (x56 - x57) + u3 * (x13 + x55 - l4 * pr22 + x152)
+        - x58 * pr0 + x149 * pr2 + x4 * x7 * x189 - x190;
+    let pr18 = x7 * x59;
+    let x192 = u5 * x58 - 2.0 * (u7 * pr18);
+    let x193 = u5.powi(2i32) * x149 + u7.powi(2i32) * pr30;
+    let x194 = u4 * (u4 * x188 + 2.0 * (u7 * pr30)) + x5 * x193 + x191 * pr17
+        - x192 * pr0;
+    let x195 = u7 * x5;
+    let x196 = u4 + x195;
+    let x197 = x6 * pr0 - x7 * x196;
+    let x198 = x3 * x197;
+    let x199 = u7 + x80;
+    let x200 = x199 * pr40;
+    let x201 = x198 + x200;
+    let x202 = x58 * pr2;
+    let x203 = x149 * pr0;
+    let x204 = x151 * pr12;
+    let x205 = (d1 * x4 + x12) * pr28;
+    let pr27 = u4 * x3;
+    let pr62 = u7 * x10;
+    let x206 = u3
+        * (l3 * x201 - l4 * (x4 * pr12 - x3 * pr2) + u3 * (x12 + x53 + x54 + x65)
+            + x188 * pr12 - pr18 * pr27 + x3 * (x202 + x203) + x204 + x205 + d3 * x201
+            + x59 * pr62) + x4 * x193 + x192 * pr2;
+    let x207 = u5 * x66;
+    let x208 = x191 * pr6 + u7.powi(2i32) * pr18
         + u4
-            * (u7 * l3 * pr25 + u4 * pr17 - x188 - x189 - u5 * (x40 + x41) - x193
-                + x175 * pr25);
-    let pr72 = x3 * x180;
-    let x195 = pr72 + x2 * x194;
-    let pr13 = d3 * x7;
-    let x196 = d2 * pr0 - 2.0 * (pr13 * pr34) - x49 * pr1 + x176 - u3 * x141;
-    let x197 = u5 * d2 - 2.0 * (u7 * pr13);
-    let x198 = u7.powi(2i32) * pr35 + u5.powi(2i32) * x49;
-    let x199 = u4 * (2.0 * (u7 * pr35) + u4 * x144) + x5 * x198 - x196 * pr11
-        - x197 * pr0;
-    let x200 = x4 * x198 + x197 * pr1
+            * (u7 * l3 * pr29 + u4 * pr18 - x202 - x203 - u5 * (x53 + x54) - x207
+                + x189 * pr29);
+    let pr79 = x3 * x194;
+    let x209 = pr79 + x2 * x208;
+    let pr15 = d3 * x7;
+    let x210 = d2 * pr0 - 2.0 * (pr15 * pr37) - x62 * pr2 + x190 - u3 * x153;
+    let x211 = u5 * d2 - 2.0 * (u7 * pr15);
+    let x212 = u7.powi(2i32) * pr38 + u5.powi(2i32) * x62;
+    let x213 = u4 * (2.0 * (u7 * pr38) + u4 * x156) + x5 * x212 - x210 * pr17
+        - x211 * pr0;
+    let x214 = x4 * x212 + x211 * pr2
         - u3
-            * (pr13 * pr23 - x190 - x191 - u3 * x53 - x144 * pr6 - x3 * (x48 + x124)
-                - d3 * (x184 + x186 + pr55));
-    let x201 = u7.powi(2i32) * pr13 - u4 * (x48 + x124 + x193 - (u4 + 2.0 * x181) * pr13)
-        - x196 * pr4;
-    let pr73 = x3 * x199;
-    let x202 = pr73 + x2 * x201;
-    let pr2 = u9 * x19;
-    let pr46 = x30 * pr2;
-    let x203 = pr46;
-    let x204 = u5 * pr9 - x203;
+            * (pr15 * pr27 - x204 - x205 - u3 * x66 - x156 * pr12 - x3 * (x61 + x132)
+                - d3 * (x198 + x200 + pr62));
+    let x215 = u7.powi(2i32) * pr15 - u4 * (x61 + x132 + x207 - (u4 + 2.0 * x195) * pr15)
+        - x210 * pr6;
+    let pr80 = x3 * x213;
+    let x216 = pr80 + x2 * x215;
+    let pr4 = u9 * x19;
+    let pr93 = x24 * pr4;
+    let x217 = pr93;
+    let x218 = u5 * pr8 - x217;
     let pr3 = u9 * x18;
-    let x205 = x2 * pr3 + x3 * x204 - u4 * x164;
-    let x206 = x59 * pr1;
-    let x207 = x60 * pr0;
-    let pr84 = l6 * pr2;
-    let x208 = 2.0 * (x16 * pr84) - u5 * x60;
-    let x209 = 2.0 * (x17 * pr84) + u5 * x59;
-    let x210 = x134 * pr6;
-    let x211 = pr24 * pr81;
-    let pr27 = l6 * x19;
-    let pr78 = u9.powi(2i32) * l6;
-    let x212 = u3
-        * (pr23 * pr27 - l5 * (x31 * pr6 - x30 * pr24) - l6 * x205 - u3 * x125
-            + x145 * pr6 + x3 * (x206 - x207) + x210 - u9 * l6 * x158 - x211)
-        + x208 * pr0 + x209 * pr1 - pr9 * pr78;
-    let x213 = u5 * pr8;
-    let pr30 = x31 * pr2;
-    let x214 = pr30;
-    let x215 = x213 + x214;
-    let pr32 = u5 * x30;
-    let x216 = d4 * pr32;
-    let pr33 = u5 * x31;
-    let pr70 = x3 * x31;
-    let x217 = l6 * x215 + l5 * pr33 + u3 * (l5 * pr70 + x127 - x135) + x59 * pr0
-        + x60 * pr1 + x216 + l6 * pr30;
-    let x218 = d4 * pr33;
-    let x219 = u9.powi(2i32) * pr27
-        + u4 * (x206 - x207 + l5 * pr32 - l6 * x204 + l6 * (x203 + u4 * x19) - x218)
-        + x217 * pr4;
-    let x220 = u4 * (2.0 * (l6 * pr3) - u4 * x145) + x217 * pr11 - x208 * pr1
-        + x209 * pr0 + pr8 * pr78;
-    let pr67 = x2 * x219;
-    let pr74 = x3 * x220;
-    let x221 = pr67 + pr74;
-    let x222 = u9 * x33 + u10 * x33;
-    let x223 = u11 * pr10;
-    let x224 = x23 * x222;
-    let x225 = x223 - x224;
-    let x226 = u9 * x32;
-    let x227 = u10 * x32;
-    let x228 = x226 + x227;
-    let pr40 = u11 * x22;
-    let x229 = x23 * x228 + x33 * pr40;
-    let pr41 = u11 * x23;
-    let x230 = x17 * pr41 - x16 * x229;
-    let x231 = x16 * pr41 + x17 * x229;
-    let x232 = u5 * x130 + x4 * x230 - x5 * x231;
-    let pr44 = x17 * x222;
-    let pr43 = x16 * x222;
-    let x233 = x5 * pr44 + x4 * pr43 + u5 * x36;
-    let x234 = d4 + x24;
-    let x235 = l8 * pr21 + x153 + x16 * x234;
-    let x236 = l8 * pr22 - x155 + x17 * x234;
-    let x237 = x235 * pr1;
-    let x238 = x236 * pr0;
-    let x239 = x62 * pr3 - x65 * pr2;
-    let pr82 = d5 * pr2;
-    let pr79 = u10 * x71;
-    let pr7 = u11 * l7;
-    let x240 = x16 * pr82 - u5 * x236 + l7 * x230 + l8 * pr43 - x16 * x239 + x16 * pr79
-        + x159 * pr7;
-    let x241 = x17 * pr82 + u5 * x235 - l7 * x231 + l8 * pr44 - x17 * x239 + x17 * pr79
-        - x160 * pr7;
-    let pr76 = u9 * x62;
-    let pr45 = x22 * pr7;
-    let x242 = pr76 + 2.0 * (x21 * pr45) + 2.0 * (u10 * x62);
-    let pr77 = u9 * x65;
-    let x243 = 2.0 * (x20 * pr45) - pr77 - 2.0 * (u10 * (x63 + x64));
-    let x244 = 2.0 * pr45 - u10 * l8;
-    let pr80 = u10.powi(2i32) * x23;
-    let pr48 = x31 * pr3;
-    let pr39 = u10 * x244;
-    let x245 = u3
-        * (x210 - x211 + l7 * (x2 * x225 + x3 * x232 - u4 * x166)
-            - l8 * (u4 * x39 + x2 * x228 - x3 * x233) - u3 * x131 + x146 * pr6
-            + x147 * pr23 + x3 * (x237 - x238) - x158 * pr77 - x126 * pr76
-            - u10 * (l8 * (x2 * x32 - x3 * x35) + x38 * pr14) - d5 * x205 - x163 * pr7)
-        + l7 * (x34 * pr80 + u11.powi(2i32) * x130) + x240 * pr0 + x241 * pr1
-        + x243 * pr48 - x36 * pr39 - x242 * pr30;
-    let x246 = x4 * x231;
-    let x247 = x5 * x230;
-    let x248 = u5 * x132;
-    let x249 = u5 * x37;
-    let x250 = x5 * pr43;
-    let x251 = x4 * pr44;
-    let x252 = x216 - l7 * (x246 + x247 - x248) + l8 * (x249 - x250 + x251) + u3 * x136
-        + x235 * pr0 + x236 * pr1 - x62 * pr48 + x65 * pr30 + u10 * x66 + d5 * x215
-        - x161 * pr7;
-    let pr47 = x30 * pr3;
-    let x253 = x252 * pr4 - x242 * pr3 - x33 * pr39 - x243 * pr2
-        - l7 * (u10.powi(2i32) * pr5 + u11.powi(2i32) * pr5)
-        - u4
-            * (x218 - u4 * x147 - x237 + x238 - l7 * x232 - l8 * x233 + x62 * pr47
-                - x65 * pr46 + u10 * x69 + d5 * x204 + x162 * pr7);
-    let x254 = u4
-        * (x62 * pr2 + d5 * pr3 - u4 * x146 - l7 * x225 + l8 * x228 + x65 * pr3
-            + u10 * x68 - pr7 * pr10) + l7 * (x35 * pr80 + u11.powi(2i32) * x132)
-        + x252 * pr11 - x240 * pr1 + x241 * pr0 + x242 * pr46 - x37 * pr39 - x243 * pr47;
-    let pr68 = x2 * x253;
-    let pr75 = x3 * x254;
-    let x255 = pr68 + pr75;
-    let x256 = x3 * x78;
-    let x257 = u4 + x5 * x76 - x4 * x75;
-    let x258 = u5 * x2;
-    let x259 = x2 * x77 - x256 + x258;
-    let x260 = x3 * x5 * x257;
-    let x261 = 2.0 * u5 + x72;
-    let x262 = x79 - u3 * (x4 * x259 - x260) - x261 * pr18;
-    let x263 = x257 * pr20;
-    let x264 = x80 - u3 * (x263 + x5 * x259) + x261 * pr12;
-    let x265 = ic11 * x262;
-    let x266 = ic31 * x264;
-    let x267 = u4 * x78 - x257 * pr4;
-    let x268 = x2 * x87 - x256 + x258;
-    let x269 = 2.0 * u5 + u6 + x72;
-    let x270 = id11 * (x79 - x269 * pr18 + u3 * (x260 - x4 * x268) + x76 * x87);
-    let x271 = x185 * pr38;
-    let x272 = x2 * x183;
-    let x273 = x4 * x103;
-    let x274 = x95 + x273;
-    let x275 = u5 * (2.0 * u7 + x73);
-    let pr50 = u3 * x4;
-    let x276 = (x96 + x97 - x98) * pr50 + (x99 + x100) * pr18 - x275;
-    let x277 = pr34;
-    let x278 = x101 - x5 * x103 + x277;
-    let pr52 = u4 * x7;
-    let x279 = u7 * x93 - u3 * (x271 - x272 + x8 * x274) + x278 * pr52 + x6 * x276;
-    let x280 = u5 * x103
-        + u3 * ((u4 + x95 + x273) * pr20 + x5 * (x96 + x97 - x98 + x258))
-        - (u5 + x99 + x100) * pr12;
-    let x281 = ie31 * x280;
-    let x282 = ie11 * x279;
-    let x283 = x2 * (x6 * x182 + x7 * pr0);
-    let x284 = x185 * pr69;
-    let pr51 = u4 * x6;
-    let x285 = ie22 * (x104 + x7 * x276 + u3 * (x283 - x284 + x10 * x274) - x278 * pr51);
-    let x286 = ie33 * x280;
-    let x287 = ie31 * x279;
-    let x288 = x4 * x116;
-    let x289 = x95 + x288;
-    let x290 = (x96 - x98 + x114) * pr50 + (x99 + x115) * pr18 - x275;
-    let x291 = x101 + x277 - x5 * x116;
-    let x292 = if11
-        * (u7 * x113 - u3 * (x271 - x272 + x8 * x289) + x291 * pr52 + x6 * x290
-            - x94 * x113);
-    let x293 = x104 + x7 * x290 + u3 * (x283 - x284 + x10 * x289) - x291 * pr51;
-    let x294 = if11
-        * (u5 * x116 + u3 * ((u4 + x95 + x288) * pr20 + x5 * (x96 - x98 + x114 + x258))
-            - (u5 + x99 + x115) * pr12 + x92 * x113);
-    let pr53 = u5 * x18;
-    let pr16 = x19 * x31;
-    let x295 = pr53 - u4 * pr16 + u3 * x165;
-    let pr54 = u5 * x19;
-    let x296 = pr54 + u4 * pr9 + u3 * x164;
-    let x297 = x119 * pr70 - x158 * x295 - x126 * x296;
-    let x298 = x30 * x119 + x296 * pr9 - x295 * pr16;
-    let x299 = x31 * x119 + x295 * pr15 - x296 * pr8;
-    let x300 = x18 * x295 + x19 * x296;
-    let x301 = x19 * x295 - x18 * x296;
-    let x302 = x17 * x119 + x16 * x301;
-    let x303 = x16 * x119 - x17 * x301;
-    let x304 = u9 + x17 * x302 + x16 * x303;
-    let x305 = u4 * (x213 + x214 + x19 * x299 + x300 * pr8) + u9 * x295 - x304 * pr53
-        - u3 * (x3 * pr3 - x2 * x204 + u4 * x126 + x297 * pr9 + x126 * x298);
-    let x306 = u3 * (x3 * (u4 * x31 + x31 * x298) + x2 * pr32 - x30 * x297)
-        - u4 * (pr33 + x31 * x300) - u5 * (x16 * x302 - x17 * x303);
-    let x307 = ih31 * x119 - ih33 * x296;
-    let x308 = ih31 * x305;
-    let x309 = ih11 * x306;
-    let x310 = x295 * x307;
-    let pr85 = ih22 * x295;
-    let x311 = x296 * pr85;
-    let x312 = x308 - x309 + x310 + x311;
-    let x313 = ih11 * x119 - ih31 * x296;
-    let x314 = ih22
-        * (u4 * (u5 * pr15 - pr48 + x300 * pr15 - x18 * x299) + u9 * x296 - x304 * pr54
+    let x219 = x2 * pr3 + x3 * x218 - u4 * x178;
+    let x220 = l6 * x219;
+    let x221 = x67 * pr2;
+    let x222 = x68 * pr0;
+    let pr48 = l6 * pr4;
+    let x223 = 2.0 * (x16 * pr48) - u5 * x68;
+    let x224 = 2.0 * (x17 * pr48) + u5 * x67;
+    let x225 = x146 * pr12;
+    let x226 = pr28 * pr86;
+    let pr31 = l6 * x19;
+    let pr84 = u9.powi(2i32) * l6;
+    let x227 = u3
+        * (pr27 * pr31 - l5 * (x25 * pr12 - x24 * pr28) - x220 - u3 * x135 + x158 * pr12
+            + x3 * (x221 - x222) + x225 - u9 * l6 * x171 - x226) + x223 * pr0
+        + x224 * pr2 - pr8 * pr84;
+    let x228 = l6 * x218;
+    let x229 = u5 * pr7;
+    let pr94 = x25 * pr4;
+    let x230 = pr94;
+    let x231 = x229 + x230;
+    let x232 = l6 * x231;
+    let pr35 = u5 * x24;
+    let x233 = d4 * pr35;
+    let pr36 = u5 * x25;
+    let pr77 = x3 * x25;
+    let x234 = x232 + l5 * pr36 + u3 * (l5 * pr77 + x137 - x147) + x67 * pr0 + x68 * pr2
+        + x233 + x25 * pr48;
+    let x235 = d4 * pr36;
+    let x236 = u9.powi(2i32) * pr31
+        + u4 * (x221 - x222 + l5 * pr35 - x228 + l6 * (x217 + u4 * x19) - x235)
+        + x234 * pr6;
+    let x237 = u4 * (2.0 * (l6 * pr3) - u4 * x158) + x234 * pr17 - x223 * pr2
+        + x224 * pr0 + pr7 * pr84;
+    let pr74 = x2 * x236;
+    let pr81 = x3 * x237;
+    let x238 = pr74 + pr81;
+    let x239 = u9 * x28 + u10 * x28;
+    let pr9 = u11 * x22;
+    let x240 = x29 * pr9;
+    let x241 = x23 * x239;
+    let x242 = x240 - x241;
+    let x243 = u9 * x29;
+    let x244 = u10 * x29;
+    let x245 = x243 + x244;
+    let x246 = x23 * x245 + x28 * pr9;
+    let pr44 = u11 * x23;
+    let x247 = x17 * pr44 - x16 * x246;
+    let x248 = x16 * pr44 + x17 * x246;
+    let x249 = u5 * x140 + x4 * x247 - x5 * x248;
+    let pr50 = x17 * x239;
+    let pr49 = x16 * x239;
+    let x250 = x5 * pr50 + x4 * pr49 + u5 * x30;
+    let x251 = u4 * x159;
+    let pr58 = u4 * bfr01;
+    let x252 = (x131 - x157 - x44 * pr7) * pr58;
+    let x253 = d4 + x45;
+    let x254 = u5 * (l8 * pr24 + x166 + x16 * x253);
+    let pr92 = x18 * x44;
+    let pr59 = u5 * bfr01;
+    let x255 = (x16 * pr46 - x43 - x16 * pr92) * pr59;
+    let x256 = x254 - x255;
+    let x257 = u5 * (l8 * pr25 - x168 + x17 * x253);
+    let x258 = (x17 * pr46 - x41 - x17 * pr92) * pr59;
+    let x259 = x257 - x258;
+    let x260 = x5 * x256;
+    let x261 = x4 * x259;
+    let pr23 = bfr01 * x44;
+    let x262 = u10 * pr23;
+    let x263 = x133 + x262;
+    let x264 = d5 * x219;
+    let x265 = x36 * pr3 - x19 * x263;
+    let pr87 = d5 * pr4;
+    let pr85 = u10 * x77;
+    let pr1 = l7 * x175;
+    let pr19 = u11 * pr1;
+    let x266 = x16 * pr87 - x257 + x258 + l7 * x247 + l8 * pr49 - x16 * x265 + x16 * pr85
+        - x172 * pr19;
+    let x267 = x17 * pr87 + x254 - x255 - l7 * x248 + l8 * pr50 - x17 * x265 + x17 * pr85
+        + x173 * pr19;
+    let pr83 = u9 * x36;
+    let pr89 = l7 * pr9;
+    let pr54 = pr1 * pr9;
+    let x268 = pr83 + x21 * pr89 + 2.0 * (u10 * x36) - x21 * pr54;
+    let x269 = x20 * pr89 - x133 - x262 - 2.0 * (u10 * (x37 + x38)) - x20 * pr54;
+    let x270 = u10 * l8 - x22 * (u11 * l7 - pr19);
+    let pr43 = u10.powi(2i32) * pr5;
+    let pr26 = u3 * bfr01;
+    let pr52 = x25 * pr3;
+    let pr42 = u10 * x270;
+    let pr45 = u11.powi(2i32) * pr1;
+    let x271 = x51 * pr43
+        + u3
+            * (x225 - x226 + l7 * (x2 * x242 + x3 * x249 - u4 * x180)
+                - l8 * (u4 * x33 + x2 * x245 - x3 * x250) - u3 * x141
+                + (x130 - x134 - x44 * pr8) * pr26 + x2 * (x251 + x252) + x160 * pr27
+                + x3 * (x260 - x261) - x171 * x263 - x136 * pr83
+                - u10 * (l8 * (x2 * x29 - x3 * x52) + x32 * pr5) - x264 + x177 * pr19)
+        - (x220 + x44 * x219 - x264) * pr26 + x266 * pr0 + x267 * pr2 + x269 * pr52
+        - x268 * pr94 + x30 * pr42 - x140 * pr45;
+    let x272 = d5 * x218;
+    let x273 = x4 * x248;
+    let x274 = x5 * x247;
+    let x275 = u5 * x142;
+    let x276 = u5 * x31;
+    let x277 = x5 * pr49;
+    let x278 = x4 * pr50;
+    let x279 = d5 * x231;
+    let pr11 = x19 * x25;
+    let x280 = u3
+        * (x233 - l7 * (x273 + x274 - x275) + l8 * (x276 - x277 + x278) + x145 * pr26
+            + u3 * (x34 + x144 - x147 - x148) + x4 * x256 + x5 * x259 - x36 * pr52
+            + x263 * pr11 + u10 * (x70 - x71) + x279 + x174 * pr19)
+        + (x232 + x44 * x231 - x279) * pr26;
+    let pr51 = x24 * pr3;
+    let x281 = x29 * pr43 - x2 * x280 + x268 * pr3 + (x228 + x44 * x218 - x272) * pr58
+        + x269 * pr4 - x28 * pr42 - pr13 * pr45
+        + u4
+            * (x235 - u4 * x160 - x260 + x261 - l7 * x249 - l8 * x250 + x36 * pr51
+                - x263 * pr10 + u10 * (x74 - x75) + x272 - x176 * pr19);
+    let x282 = x52 * pr43
+        + u4
+            * (x36 * pr4 + d5 * pr3 - x251 - x252 - l7 * x242 + l8 * x245 + x18 * x263
+                + u10 * (x72 + x73) + x29 * pr54) + x3 * x280 - x266 * pr2 + x267 * pr0
+        + x268 * pr93 - x269 * pr51 + x31 * pr42 - x142 * pr45;
+    let pr82 = x3 * x282;
+    let pr75 = x2 * x281;
+    let x283 = pr82 - pr75;
+    let x284 = x3 * x84;
+    let x285 = u4 + x5 * x82 - x4 * x81;
+    let x286 = u5 * x2;
+    let x287 = x2 * x83 - x284 + x286;
+    let x288 = x3 * x5 * x285;
+    let x289 = 2.0 * u5 + x78;
+    let x290 = x85 - u3 * (x4 * x287 - x288) - x289 * pr20;
+    let x291 = x285 * pr22;
+    let x292 = x86 - u3 * (x291 + x5 * x287) + x289 * pr14;
+    let x293 = ic11 * x290;
+    let x294 = ic31 * x292;
+    let x295 = u4 * x84 - x285 * pr6;
+    let x296 = x2 * x93 - x284 + x286;
+    let x297 = 2.0 * u5 + u6 + x78;
+    let x298 = id11 * (x85 - x297 * pr20 + u3 * (x288 - x4 * x296) + x82 * x93);
+    let x299 = x199 * pr41;
+    let x300 = x2 * x197;
+    let x301 = x4 * x109;
+    let x302 = x101 + x301;
+    let x303 = u5 * (2.0 * u7 + x79);
+    let pr55 = u3 * x4;
+    let x304 = (x102 + x103 - x104) * pr55 + (x105 + x106) * pr20 - x303;
+    let x305 = pr37;
+    let x306 = x107 - x5 * x109 + x305;
+    let pr57 = u4 * x7;
+    let x307 = u7 * x99 - u3 * (x299 - x300 + x8 * x302) + x306 * pr57 + x6 * x304;
+    let x308 = u5 * x109
+        + u3 * ((u4 + x101 + x301) * pr22 + x5 * (x102 + x103 - x104 + x286))
+        - (u5 + x105 + x106) * pr14;
+    let x309 = ie31 * x308;
+    let x310 = ie11 * x307;
+    let x311 = x2 * (x6 * x196 + x7 * pr0);
+    let x312 = x199 * pr76;
+    let pr56 = u4 * x6;
+    let x313 = ie22 * (x110 + x7 * x304 + u3 * (x311 - x312 + x10 * x302) - x306 * pr56);
+    let x314 = ie33 * x308;
+    let x315 = ie31 * x307;
+    let x316 = x4 * x122;
+    let x317 = x101 + x316;
+    let x318 = (x102 - x104 + x120) * pr55 + (x105 + x121) * pr20 - x303;
+    let x319 = x107 + x305 - x5 * x122;
+    let x320 = if11
+        * (u7 * x119 - u3 * (x299 - x300 + x8 * x317) + x319 * pr57 + x6 * x318
+            - x100 * x119);
+    let x321 = x110 + x7 * x318 + u3 * (x311 - x312 + x10 * x317) - x319 * pr56;
+    let x322 = if11
+        * (u5 * x122
+            + u3 * ((u4 + x101 + x316) * pr22 + x5 * (x102 - x104 + x120 + x286))
+            - (u5 + x105 + x121) * pr14 + x98 * x119);
+    let pr60 = u5 * x18;
+    let x323 = pr60 - u4 * pr11 + u3 * x179;
+    let pr61 = u5 * x19;
+    let x324 = pr61 + u4 * pr8 + u3 * x178;
+    let x325 = x125 * pr77 - x171 * x323 - x136 * x324;
+    let x326 = x24 * x125 + x324 * pr8 - x323 * pr11;
+    let x327 = x25 * x125 + x323 * pr10 - x324 * pr7;
+    let x328 = x18 * x323 + x19 * x324;
+    let x329 = x19 * x323 - x18 * x324;
+    let x330 = x17 * x125 + x16 * x329;
+    let x331 = x16 * x125 - x17 * x329;
+    let x332 = u9 + x17 * x330 + x16 * x331;
+    let x333 = u4 * (x229 + x230 + x19 * x327 + x328 * pr7) + u9 * x323 - x332 * pr60
+        - u3 * (x3 * pr3 - x2 * x218 + u4 * x136 + x325 * pr8 + x136 * x326);
+    let x334 = u3 * (x3 * (u4 * x25 + x25 * x326) + x2 * pr35 - x24 * x325)
+        - u4 * (pr36 + x25 * x328) - u5 * (x16 * x330 - x17 * x331);
+    let x335 = ih31 * x125 - ih33 * x324;
+    let x336 = ih31 * x333;
+    let x337 = ih11 * x334;
+    let x338 = x323 * x335;
+    let pr90 = ih22 * x323;
+    let x339 = x324 * pr90;
+    let x340 = x336 - x337 + x338 + x339;
+    let x341 = ih11 * x125 - ih31 * x324;
+    let x342 = ih22
+        * (u4 * (u5 * pr10 - pr52 + x328 * pr10 - x18 * x327) + u9 * x324 - x332 * pr61
             - u3
-                * (x3 * pr2 - u4 * x158 - x2 * (u5 * pr16 + pr47) - x158 * x298
-                    + x297 * pr16)) - x119 * x307 - x296 * x313;
-    let x315 = ih33 * x305 - ih31 * x306 + x119 * pr85 - x295 * x313;
-    let x316 = u9 + u10;
-    let x317 = u3 * x167 + u5 * pr10 - u4 * x161 - x23 * x316;
-    let x318 = x22 * x316 + u3 * x166 + u4 * x130 + u5 * pr5;
-    let x319 = x36 * x123 + x130 * x318 - x161 * x317;
-    let x320 = x38 * x123 - x133 * x318 + x163 * x317;
-    let x321 = x33 * x123 - x318 * pr5 - x317 * pr10;
-    let x322 = x37 * x123 + x132 * x318 + x162 * x317;
-    let x323 = x123 * pr21 + x129 * x318 - x159 * x317;
-    let x324 = x123 * pr22 - x128 * x318 + x160 * x317;
-    let x325 = x23 * x318 + x22 * x317;
-    let x326 = x21 * x123 - x20 * x325;
-    let x327 = x20 * x123 + x21 * x325;
-    let x328 = u9 * (u11 + x20 * x327 + x21 * x326)
-        + u10 * (2.0 * u11 + x120 + x121 - x122);
-    let x329 = u3 * (u4 * x133 + x3 * x225 - x2 * x232 + x133 * x319 + x130 * x320)
-        + u5 * (x223 - x224 + x128 * x323 + x129 * x324) - u11 * x317
-        - u4 * (x246 + x247 - x248 + x322 * pr5 + x132 * x321) - x23 * x328;
-    let x330 = u4 * (x249 - x250 + x251 + x33 * x322 - x37 * x321)
-        + u9 * (x21 * x327 - x20 * x326) + u10 * x325
-        - u5 * (x226 + x227 + x323 * pr22 - x324 * pr21)
-        - u3 * (x3 * x228 + x2 * x233 + u4 * x38 + x38 * x319 - x36 * x320);
-    let x331 = ij33 * x123 + ij31 * x318;
-    let pr86 = ij22 * x317;
-    let x332 = ij11 * x329 + ij31 * x330 + x317 * x331 - x123 * pr86;
-    let x333 = x22 * x222;
-    let x334 = u11 * pr5;
-    let x335 = x22 * x228 - x33 * pr41;
-    let x336 = x16 * pr40 + x17 * x335;
-    let x337 = x17 * pr40 - x16 * x335;
-    let x338 = ij31 * x123 + ij11 * x318;
-    let x339 = ij22
-        * (u4 * (u5 * x162 - x4 * x336 - x5 * x337 - x322 * pr10 - x162 * x321)
-            + u11 * x318 - u5 * (x333 + x334 + x160 * x323 + x159 * x324)
+                * (x3 * pr4 - u4 * x171 - x2 * (u5 * pr11 + pr51) - x171 * x326
+                    + x325 * pr11)) - x125 * x335 - x324 * x341;
+    let x343 = ih33 * x333 - ih31 * x334 + x125 * pr90 - x323 * x341;
+    let x344 = u9 + u10;
+    let x345 = u3 * x181 + u5 * pr16 - u4 * x174 - x23 * x344;
+    let x346 = x22 * x344 + u3 * x180 + u4 * x140 + u5 * pr13;
+    let x347 = x30 * x129 + x140 * x346 - x174 * x345;
+    let x348 = x32 * x129 - x143 * x346 + x177 * x345;
+    let x349 = x28 * x129 - x346 * pr13 - x345 * pr16;
+    let x350 = x31 * x129 + x142 * x346 + x176 * x345;
+    let x351 = x129 * pr24 + x139 * x346 - x172 * x345;
+    let x352 = x129 * pr25 - x138 * x346 + x173 * x345;
+    let x353 = x23 * x346 + x22 * x345;
+    let x354 = x21 * x129 - x20 * x353;
+    let x355 = x20 * x129 + x21 * x353;
+    let x356 = u9 * (u11 + x20 * x355 + x21 * x354)
+        + u10 * (2.0 * u11 + x126 + x127 - x128);
+    let x357 = u3 * (u4 * x143 + x3 * x242 - x2 * x249 + x143 * x347 + x140 * x348)
+        + u5 * (x240 - x241 + x138 * x351 + x139 * x352) - u11 * x345
+        - u4 * (x273 + x274 - x275 + x350 * pr13 + x142 * x349) - x23 * x356;
+    let x358 = u4 * (x276 - x277 + x278 + x28 * x350 - x31 * x349)
+        + u9 * (x21 * x355 - x20 * x354) + u10 * x353
+        - u5 * (x243 + x244 + x351 * pr25 - x352 * pr24)
+        - u3 * (x3 * x245 + x2 * x250 + u4 * x32 + x32 * x347 - x30 * x348);
+    let x359 = ij33 * x129 + ij31 * x346;
+    let pr91 = ij22 * x345;
+    let x360 = ij11 * x357 + ij31 * x358 + x345 * x359 - x129 * pr91;
+    let x361 = x22 * x239;
+    let x362 = u11 * pr13;
+    let x363 = x22 * x245 - x28 * pr44;
+    let x364 = x16 * pr9 + x17 * x363;
+    let x365 = x17 * pr9 - x16 * x363;
+    let x366 = ij31 * x129 + ij11 * x346;
+    let x367 = ij22
+        * (u4 * (u5 * x176 - x4 * x364 - x5 * x365 - x350 * pr16 - x176 * x349)
+            + u11 * x346 - u5 * (x361 + x362 + x173 * x351 + x172 * x352)
             - u3
-                * (x3 * (x333 + x334) - x2 * (u5 * x161 + x5 * x336 - x4 * x337)
-                    + u4 * x163 + x161 * x320 + x163 * x319) - x22 * x328) + x123 * x338
-        - x318 * x331;
-    let x340 = ij31 * x329;
-    let x341 = ij33 * x330;
-    let x342 = x318 * pr86;
-    let x343 = x317 * x338;
-    let x344 = x340 + x341 + x342 - x343;
-    let x345 = x77 * x81 + x75 * pr59 + x75 * pr60 - x111 + x112 - x118 - ic31 * x262
-        - ic33 * x264 - id11 * (x80 - u3 * (x263 + x5 * x268) + x269 * pr12 + x75 * x87)
-        + x286 + x287 + x294;
-    let x346 = id22 * x267;
-    let x347 = x107 - x108 - x117 - x281 - x282 - x292;
-    let pr36 = if22 * x293;
-    let x348 = x109 - x110 + x285 + pr36;
-    let x349 = x22 * x332;
-    let x350 = x23 * x339;
-    let pr87 = pr4 * pr31;
-    let pr49 = x173 * pr19;
-    f[0usize] = -(mc * (x1 * x172 - x0 * x170) - md * (2.0 * (x0 * pr87) - x1 * pr49)
-        + me * (x1 * x195 - x0 * x192) + mf * (x1 * x202 - x0 * x200)
-        - mh * (x1 * x221 + x0 * x212) - mj * (x1 * x255 + x0 * x245));
-    f[1usize] = md * (2.0 * (x1 * pr87) + x0 * pr49) - mh * (x0 * x221 - x1 * x212)
-        - mj * (x0 * x255 - x1 * x245) + mc * (x1 * x170 + x0 * x172)
-        + me * (x1 * x192 + x0 * x195) + mf * (x1 * x200 + x0 * x202);
-    let pr64 = x2 * x25;
-    let pr66 = x2 * x138;
-    let pr65 = x2 * x53;
+                * (x3 * (x361 + x362) - x2 * (u5 * x174 + x5 * x364 - x4 * x365)
+                    + u4 * x177 + x174 * x348 + x177 * x347) - x22 * x356) + x129 * x366
+        - x346 * x359;
+    let x368 = ij31 * x357;
+    let x369 = ij33 * x358;
+    let x370 = x346 * pr91;
+    let x371 = x345 * x366;
+    let x372 = x368 + x369 + x370 - x371;
+    let x373 = x83 * x87 + x81 * pr66 + x81 * pr67 - x117 + x118 - x124 - ic31 * x290
+        - ic33 * x292 - id11 * (x86 - u3 * (x291 + x5 * x296) + x297 * pr14 + x81 * x93)
+        + x314 + x315 + x322;
+    let x374 = id22 * x295;
+    let x375 = x113 - x114 - x123 - x309 - x310 - x320;
+    let pr39 = if22 * x321;
+    let x376 = x115 - x116 + x313 + pr39;
+    let x377 = x22 * x360;
+    let x378 = x23 * x367;
+    let pr95 = pr6 * pr34;
+    let pr53 = x187 * pr21;
+    f[0usize] = -(mc * (x1 * x186 - x0 * x184) - md * (2.0 * (x0 * pr95) - x1 * pr53)
+        + me * (x1 * x209 - x0 * x206) + mf * (x1 * x216 - x0 * x214)
+        - mh * (x1 * x238 + x0 * x227) - mj * (x1 * x283 + x0 * x271));
+    f[1usize] = md * (2.0 * (x1 * pr95) + x0 * pr53) - mh * (x0 * x238 - x1 * x227)
+        - mj * (x0 * x283 - x1 * x271) + mc * (x1 * x184 + x0 * x186)
+        + me * (x1 * x206 + x0 * x209) + mf * (x1 * x214 + x0 * x216);
+    let pr71 = x2 * x46;
+    let pr73 = x2 * x150;
+    let pr72 = x2 * x66;
     f[2usize] = -(x2
-        * (x31 * x312 + 2.0 * (u4 * rr.powi(2i32) * md * pr11)
-            - x5 * (x83 - x84 - x88 + x265 + x266 + x270) - x4 * x345)
-        + x3 * (x85 + x86 - ic22 * x267 - x346)
-        + mc * (x3 * x29 * x170 + x171 * pr64 - x25 * pr71)
-        + me * ((x13 + x42 + x3 * (rr + x14 - x47)) * x192 - x138 * pr72 - x194 * pr66)
-        + mf * (x141 * x200 - x53 * pr73 - x201 * pr65)
-        + mh * ((x3 * (rr - x55 - x56) - x127) * x212 - x125 * pr67 - x125 * pr74)
-        + x9 * (x107 - x108 - x281 - x282) + x11 * (x109 - x110 + x285) + x11 * pr36
-        + x165 * x314 + x166 * x332 + x167 * x339 + x39 * x344
-        - mj * (x131 * pr68 + x131 * pr75 + x136 * x245) - x9 * (x117 + x292)
-        - x164 * x315);
-    let pr58 = mc * x29;
-    let pr56 = rr * md;
+        * (x25 * x340 + 2.0 * (u4 * rr.powi(2i32) * md * pr17)
+            - x5 * (x89 - x90 - x94 + x293 + x294 + x298) - x4 * x373)
+        + x3 * (x91 + x92 - ic22 * x295 - x374)
+        + mc * (x3 * x50 * x184 + x185 * pr71 - x46 * pr78)
+        + me * ((x13 + x55 + x3 * (rr + x14 - x60)) * x206 - x150 * pr79 - x208 * pr73)
+        + mf * (x153 * x214 - x66 * pr80 - x215 * pr72)
+        + mh * ((x3 * (rr - x27 - x39) - x137) * x227 - x135 * pr74 - x135 * pr81)
+        + x9 * (x113 - x114 - x309 - x310) + x11 * (x115 - x116 + x313) + x11 * pr39
+        + x179 * x342 + x180 * x360 + x181 * x367 + x33 * x372
+        - mj
+            * (x141 * pr82 + (x34 + x144 - x147 - x148 + bfr01 * x145) * x271
+                - x141 * pr75) - x9 * (x123 + x320) - x178 * x343);
+    let pr65 = mc * x50;
+    let pr63 = rr * md;
     f[3usize] = t4
         + g
-            * (x3 * (pr58 + pr56) + me * (x3 * x143 + x2 * pr17)
-                + mf * (x2 * pr13 + x3 * x144) + mj * (x3 * x146 - x2 * x147)
-                - mh * (x2 * pr27 - x3 * x145)) + x5 * x345 - x171 * pr58
-        - x2 * (u4.powi(2i32) * pr19 - pr49) * pr56 - me * (x180 * pr17 - x143 * x194)
-        - mf * (x199 * pr13 - x144 * x201) - mh * (x145 * x219 + x220 * pr27)
-        - mj * (x146 * x253 + x147 * x254) - x30 * x312 - x130 * x332 - x36 * x344
-        + x314 * pr16 + x315 * pr9 + x161 * x339
-        - x4 * (x83 - x84 - x88 + x265 + x266 + x270 - x7 * x348 + x6 * x347);
-    f[4usize] = -(x85 + x86 - (ic22 + id22) * x267 - mc * (x28 * x170 + x25 * x169)
-        - me * ((x47 - x142) * x192 + x138 * x180) - mf * (x51 * x200 + x53 * x199)
-        - mh * ((x4 * x149 - x5 * x150) * x212 - x151 * x220)
-        - mj * ((x4 * x154 + x5 * x156) * x245 + x157 * x254) + x18 * x314 - x19 * x315
-        + x332 * pr5 + x339 * pr10 - x33 * x344 + x7 * x347 + x6 * x348
-        + g * (mc * pr64 + me * pr66 + mf * pr65 - x2 * mj * x157 + x2 * mh * x151));
-    f[5usize] = t6 + x346;
-    let pr63 = g * x11;
-    f[6usize] = t7 - x111 + x112 - x118 + x286 + x287 + x294
-        - mf * (d3 * (x7 * (x4 * x200 + x5 * x199) - x6 * x201) - d3 * pr63)
-        - me * (x7 * (x4 * x46 * x192 + x5 * x46 * x180) - x194 * pr26 - x46 * pr63);
-    f[7usize] = -pr36;
-    let pr83 = l6 * mh;
-    f[8usize] = t9 - x308 + x309 - x310 - x311
-        - (x220 * pr15 - x18 * x219 - x212 * pr16) * pr83
+            * (x3 * (pr65 + pr63) + me * (x3 * x155 + x2 * pr18)
+                + mf * (x2 * pr15 + x3 * x156) + mj * (x3 * x159 - x2 * x160)
+                - mh * (x2 * pr31 - x3 * x158)) + x5 * x373 - x185 * pr65
+        - x2 * (u4.powi(2i32) * pr21 - pr53) * pr63 - me * (x194 * pr18 - x155 * x208)
+        - mf * (x213 * pr15 - x156 * x215) - mh * (x158 * x236 + x237 * pr31)
+        - mj * (x160 * x282 - x159 * x281) - x24 * x340 - x140 * x360 - x30 * x372
+        + x342 * pr11 + x343 * pr8 + x174 * x367
+        - x4 * (x89 - x90 - x94 + x293 + x294 + x298 - x7 * x376 + x6 * x375);
+    f[4usize] = -(x91 + x92 - (ic22 + id22) * x295 - mc * (x49 * x184 + x46 * x183)
+        - me * ((x60 - x154) * x206 + x150 * x194) - mf * (x64 * x214 + x66 * x213)
+        - mh * ((x4 * x162 - x5 * x163) * x227 - x164 * x237)
+        - mj * ((x4 * x167 + x5 * x169) * x271 + x170 * x282) + x18 * x342 - x19 * x343
+        + x360 * pr13 + x367 * pr16 - x28 * x372 + x7 * x375 + x6 * x376
+        + g * (mc * pr71 + me * pr73 + mf * pr72 - x2 * mj * x170 + x2 * mh * x164));
+    f[5usize] = t6 + x374;
+    let pr70 = g * x11;
+    f[6usize] = t7 - x117 + x118 - x124 + x314 + x315 + x322
+        - mf * (d3 * (x7 * (x4 * x214 + x5 * x213) - x6 * x215) - d3 * pr70)
+        - me * (x7 * (x4 * x59 * x206 + x5 * x59 * x194) - x208 * pr30 - x59 * pr70);
+    f[7usize] = -pr39;
+    let pr88 = l6 * mh;
+    f[8usize] = t9 - x336 + x337 - x338 - x339
+        - (x237 * pr10 - x18 * x236 - x227 * pr11) * pr88
         + mj
-            * ((x18 * x65 + x19 * x62) * x253 + (x62 * pr8 - x65 * pr15) * x254
-                - (x62 * pr9 - x65 * pr16) * x245) - x349 + x350
+            * ((x36 * pr7 - x69 * pr10) * x282 - (x36 * pr8 - x69 * pr11) * x271
+                - (x18 * x69 + x19 * x36) * x281) - x377 + x378
         - d5.powi(2i32) * x18 * (k9 * stiffness_factor * x19 + c9 * damping_factor * pr3)
-        - g * (x165 * pr83 + mj * (x65 * x165 + x62 * x164));
-    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x349
-        + x350
+        - g * (x179 * pr88 + mj * (x69 * x179 + x36 * x178));
+    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x377
+        + x378
         + mj
-            * (x66 * x245 + x68 * x253 + x69 * x254
-                + g * (x39 * pr14 - l8 * (x3 * x32 + x2 * x35)));
-    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x340
-        - x341 - x342 + x343
-        - mj * (l7 * (x253 * pr10 - x162 * x254 + x161 * x245) - g * l7 * x167);
+            * ((x70 - x71 + pr11 * pr23) * x271 + (x74 - x75 - pr10 * pr23) * x282
+                - (x18 * pr23 + x72 + x73) * x281
+                + g * (x33 * pr5 - l8 * (x3 * x29 + x2 * x52) - x179 * pr23));
+    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x368
+        - x369 - x370 + x371
+        - mj * ((x176 * x282 + x281 * pr16 - x174 * x271) * pr1 + g * x181 * pr1);
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
@@ -2591,7 +2658,7 @@ pub fn constraint_bias(
             * (u4 * (x25 + x5 * (x22 - x23 + x40))
                 + u4 * (d2 * pr1 + x25 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 3015 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 3091 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -2675,6 +2742,7 @@ pub fn state_terms(
     let c11 = p[48usize];
     let stiffness_factor = p[49usize];
     let damping_factor = p[50usize];
+    let bfr01 = p[51usize];
     let t9 = r[3usize];
     let t10 = r[4usize];
     let t11 = r[5usize];
@@ -2687,15 +2755,15 @@ pub fn state_terms(
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let pr23 = x3 * x8;
-    let pr24 = x4 * x6;
-    let x9 = pr23 + x7 * pr24;
-    let pr95 = x4 * x8;
+    let pr24 = x3 * x8;
+    let pr25 = x4 * x6;
+    let x9 = pr24 + x7 * pr25;
+    let pr100 = x4 * x8;
     let pr12 = x3 * x7;
-    let x10 = pr95 - x6 * pr12;
-    let x11 = pr12 - x8 * pr24;
-    let pr94 = x4 * x7;
-    let x12 = pr94 + x6 * pr23;
+    let x10 = pr100 - x6 * pr12;
+    let x11 = pr12 - x8 * pr25;
+    let pr99 = x4 * x7;
+    let x12 = pr99 + x6 * pr24;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
@@ -2704,8 +2772,8 @@ pub fn state_terms(
     let x16 = d3 * x9;
     let x17 = d1 * x6;
     let x18 = d2 * x5;
-    let pr10 = d3 * x8;
-    let x19 = pr10;
+    let pr11 = d3 * x8;
+    let x19 = pr11;
     let x20 = d3 * x7;
     let x21 = lam_.cos();
     let x22 = lam_.sin();
@@ -2715,749 +2783,794 @@ pub fn state_terms(
     let x26 = q10.sin();
     let x27 = q11.cos();
     let x28 = q11.sin();
-    let x29 = d5 * x23;
-    let x30 = u1 * x0;
-    let x31 = u2 * x1;
-    let x32 = u2 * x0;
-    let x33 = u1 * x1;
-    let pr0 = u5 * x5;
-    let x34 = d2 * pr0;
-    let pr79 = u7 * x5;
-    let x35 = pr10 * pr79;
-    let pr50 = rf * x12;
-    let x36 = d1 + x20 + x8 * pr50 * ir0;
-    let x37 = x6 * x36;
-    let x38 = x19 - x7 * pr50 * ir0;
-    let x39 = l1 * x5 + l2 * x6;
-    let x40 = l2 * x5;
-    let x41 = l1 * x6;
-    let x42 = x40 - x41;
-    let x43 = rr - x40 + x41;
-    let x44 = x5 * x21 + x6 * x22;
-    let x45 = x5 * x22 - x6 * x21;
-    let x46 = x23 * x25 - x24 * x26;
-    let x47 = x24 * x25 + x23 * x26;
-    let pr44 = x21 * x47;
-    let pr45 = x22 * x47;
-    let x48 = x6 * pr44 - x5 * pr45;
-    let x49 = x6 * pr45 + x5 * pr44;
-    let pr37 = x21 * x46;
-    let pr38 = x22 * x46;
-    let x50 = x6 * pr37 - x5 * pr38;
-    let x51 = x6 * pr38 + x5 * pr37;
-    let x52 = x3 * x47 + x4 * x51;
-    let x53 = x3 * x51 - x4 * x47;
-    let x54 = x39.powi(2i32);
-    let pr83 = rr.powi(2i32) * md;
-    let x55 = pr83;
+    let x29 = x5 * x21 + x6 * x22;
+    let x30 = x5 * x22 - x6 * x21;
+    let pr119 = d4 * x30;
+    let x31 = pr119;
+    let x32 = d4 * x29;
+    let x33 = x23 * x26 + x24 * x25;
+    let x34 = x23 * x25 - x24 * x26;
+    let pr40 = x21 * x34;
+    let pr41 = x22 * x34;
+    let x35 = x6 * pr40 - x5 * pr41;
+    let x36 = x6 * pr41 + x5 * pr40;
+    let x37 = x3 * x33 + x4 * x36;
+    let x38 = x3 * x36 - x4 * x33;
+    let x39 = l8 * x37;
+    let x40 = l8 * x33;
+    let pr14 = l7 * x28;
+    let x41 = x25 * pr14 - l8 * x26;
+    let x42 = x26 * pr14;
+    let x43 = l8 * x25;
+    let x44 = l5 * x30;
+    let x45 = l5 * x21;
+    let pr68 = l6 * x23;
+    let x46 = x22 * pr68;
+    let x47 = l5 * x22;
+    let x48 = x21 * pr68;
+    let x49 = d5 - l6;
+    let pr67 = d5 * x23;
+    let x50 = pr67;
+    let x51 = u1 * x0;
+    let x52 = u2 * x1;
+    let x53 = u2 * x0;
+    let x54 = u1 * x1;
+    let pr1 = u5 * x5;
+    let x55 = d2 * pr1;
+    let pr84 = u7 * x5;
+    let x56 = pr11 * pr84;
+    let pr53 = rf * x12;
+    let x57 = d1 + x20 + x8 * pr53 * ir0;
+    let x58 = x6 * x57;
+    let x59 = x19 - x7 * pr53 * ir0;
+    let x60 = l1 * x5 + l2 * x6;
+    let x61 = l2 * x5;
+    let x62 = l1 * x6;
+    let x63 = x61 - x62;
+    let x64 = rr - x61 + x62;
+    let pr47 = x21 * x33;
+    let pr48 = x22 * x33;
+    let x65 = x6 * pr47 - x5 * pr48;
+    let x66 = x6 * pr48 + x5 * pr47;
+    let x67 = x60.powi(2i32);
+    let pr88 = rr.powi(2i32) * md;
+    let x68 = pr88;
     let pr35 = x5 * x7;
-    let x56 = l3 * pr35;
-    let x57 = l4 * x6;
-    let x58 = l3 * x9;
-    let x59 = l4 * x5;
-    let x60 = l3 * x6 * x7;
-    let x61 = u5 * d2;
-    let x62 = d2 + l4;
-    let x63 = d3 + l3;
-    let x64 = x5 * x62;
-    let pr1 = u5 * x6;
-    let x65 = d2 * pr1;
-    let pr48 = u7 * d3;
-    let x66 = x7 * pr48;
-    let x67 = u7 * pr10;
-    let x68 = d1 + x20;
-    let x69 = x6 * x68;
-    let x70 = x18 - x69;
-    let x71 = x5 * x68;
-    let x72 = x15 + x71;
-    let x73 = x72.powi(2i32);
-    let pr113 = d4 * x45;
-    let x74 = pr113;
-    let x75 = d4 * x44;
-    let x76 = l5 * x45;
-    let x77 = l5 * x21;
-    let x78 = l5 * x22;
-    let pr64 = l6 * x23;
-    let x79 = d4 * x21 + x78 + x21 * pr64;
-    let x80 = d4 * x22 - x77 + x22 * pr64;
-    let x81 = l8 * x47;
-    let pr22 = l7 * x28;
-    let x82 = x25 * pr22 - l8 * x26;
-    let x83 = x26 * pr22;
-    let x84 = l8 * x25;
-    let x85 = d5 + x83 + x84;
-    let x86 = x50 * pr22 - l8 * x48;
-    let x87 = x23 * x85 + x24 * x82;
-    let x88 = l8 * x46;
-    let x89 = x88 + x47 * pr22;
-    let x90 = x51 * pr22 - l8 * x49;
-    let pr5 = x28 * x46;
-    let x91 = l7 * pr5;
-    let x92 = x81 - x91;
-    let pr19 = u3 * x4;
-    let x93 = pr19;
-    let pr11 = u3 * x3;
-    let x94 = x5 * pr11;
+    let x69 = l3 * pr35;
+    let x70 = l4 * x6;
+    let x71 = l3 * x9;
+    let x72 = l4 * x5;
+    let x73 = l3 * x6 * x7;
+    let x74 = u5 * d2;
+    let x75 = d2 + l4;
+    let x76 = d3 + l3;
+    let x77 = x5 * x75;
+    let pr2 = u5 * x6;
+    let x78 = d2 * pr2;
+    let pr51 = u7 * d3;
+    let x79 = x7 * pr51;
+    let x80 = u7 * pr11;
+    let x81 = d1 + x20;
+    let x82 = x6 * x81;
+    let x83 = x18 - x82;
+    let x84 = x5 * x81;
+    let x85 = x15 + x84;
+    let x86 = x85.powi(2i32);
+    let x87 = d4 * x21 + x47 + x48;
+    let x88 = d4 * x22 - x45 + x46;
+    let x89 = d5 + x42 + x43;
+    let x90 = x35 * pr14;
+    let x91 = l8 * x65;
+    let x92 = x23 * x89 + x24 * x41;
+    let x93 = l8 * x34;
+    let x94 = x33 * pr14;
+    let x95 = x36 * pr14;
+    let x96 = l8 * x66;
+    let pr39 = bfr01 * x49;
+    let x97 = x23 * pr39 + x93 + x94;
+    let pr6 = x28 * x34;
+    let pr121 = l7 * pr6;
+    let x98 = pr121;
+    let x99 = x40 - x98;
+    let pr23 = u3 * x4;
+    let x100 = pr23;
+    let pr15 = u3 * x3;
+    let x101 = x5 * pr15;
     let pr30 = u4 * x6;
-    let x95 = pr30;
+    let x102 = pr30;
     let pr20 = u4 * x5;
-    let x96 = x6 * pr11 - pr20;
-    let x97 = x94 + x95;
-    let x98 = u5 + x93;
-    let x99 = x6 * x96 + x5 * x97;
-    let x100 = u5 * x97;
-    let x101 = u5 * x96;
-    let x102 = ic31 * x97 - ic11 * x96;
-    let x103 = ic33 * x97 - ic31 * x96;
-    let x104 = x98 * x103;
-    let pr87 = ic22 * x98;
-    let x105 = x97 * pr87;
-    let x106 = x97 * x102;
-    let x107 = x96 * x103;
-    let x108 = ic31 * x6;
-    let x109 = ic31 * x5;
-    let x110 = u5 + u6 + x93;
-    let pr88 = id22 * x110;
-    let x111 = x97 * pr88;
-    let x112 = id22 * x4;
-    let pr72 = u3 * x12;
-    let x113 = pr72;
-    let x114 = x8 * pr20;
-    let x115 = u5 * x7;
-    let x116 = u3 * x10 + x7 * pr20 + u5 * x8;
-    let x117 = x113 - x114 + x115;
-    let x118 = u7 + x94 + x95;
-    let x119 = x6 * x118;
-    let x120 = x9 * x116;
-    let x121 = x11 * x117;
+    let x103 = x6 * pr15 - pr20;
+    let x104 = x101 + x102;
+    let x105 = u5 + x100;
+    let x106 = x6 * x103 + x5 * x104;
+    let x107 = u5 * x104;
+    let x108 = u5 * x103;
+    let x109 = ic31 * x104 - ic11 * x103;
+    let x110 = ic33 * x104 - ic31 * x103;
+    let x111 = x105 * x110;
+    let pr92 = ic22 * x105;
+    let x112 = x104 * pr92;
+    let x113 = x104 * x109;
+    let x114 = x103 * x110;
+    let x115 = ic31 * x6;
+    let x116 = ic31 * x5;
+    let x117 = u5 + u6 + x100;
+    let pr93 = id22 * x117;
+    let x118 = x104 * pr93;
+    let x119 = id22 * x4;
+    let pr75 = u3 * x12;
+    let x120 = pr75;
+    let x121 = x8 * pr20;
+    let x122 = u5 * x7;
+    let x123 = u3 * x10 + x7 * pr20 + u5 * x8;
+    let x124 = x120 - x121 + x122;
+    let x125 = u7 + x101 + x102;
+    let x126 = x6 * x125;
+    let x127 = x9 * x123;
+    let x128 = x11 * x124;
     let pr34 = x4 * x5;
-    let x122 = x118 * pr34;
-    let x123 = x8 * x116;
-    let x124 = x7 * x117;
-    let x125 = x5 * x118;
-    let x126 = x7 * x116;
-    let x127 = x126 - x8 * x117;
-    let x128 = u7 * x116;
-    let x129 = ie11 * x116 + ie31 * x118;
-    let x130 = ie31 * x116 + ie33 * x118;
-    let x131 = x117 * x130;
-    let pr89 = ie22 * x117;
-    let x132 = x118 * pr89;
-    let x133 = x118 * x129;
-    let x134 = x116 * x130;
-    let x135 = x116 * pr89;
-    let x136 = x117 * x129;
-    let x137 = ie11 * x10;
-    let pr40 = x3 * x5;
-    let x138 = ie31 * pr40;
-    let x139 = x137 + x138;
-    let x140 = ie31 * x10;
-    let x141 = ie33 * pr40;
-    let x142 = ie11 * pr35;
-    let x143 = ie31 * x6;
-    let x144 = ie31 * pr35;
-    let x145 = u8 + x113 - x114 + x115;
-    let x146 = x11 * x145;
-    let x147 = x7 * x145;
-    let x148 = x126 - x8 * x145;
-    let pr90 = if22 * x145;
-    let x149 = x118 * pr90;
-    let x150 = x116 * pr90;
-    let x151 = if22 * x12;
-    let pr26 = x5 * x8;
-    let x152 = -(if22 * pr26);
-    let x153 = if22 * x7;
-    let x154 = u9 + x45 * pr11 + u4 * x44;
-    let pr92 = x3 * x45;
-    let x155 = ih11 * pr92;
-    let x156 = ih11 * x44;
-    let x157 = ih31 * x44;
-    let x158 = u3 * x53;
-    let x159 = u4 * x50;
-    let x160 = u5 * x47;
-    let x161 = u11 + x158 + x159 - x160;
-    let x162 = ij33 * x53;
-    let x163 = ij33 * x50;
-    let x164 = ij33 * x47;
-    let x165 = ij31 * x27;
-    let x166 = ij11 * x27.powi(2i32);
-    let x167 = ij22 * x28.powi(2i32);
-    let x168 = mc + md + me + mf + mh + mj;
-    let x169 = x109 - ic11 * x6;
-    let x170 = x68 * pr0;
-    let x171 = x36 * pr0;
-    let pr2 = x23 * x45;
-    let x172 = x74 - l5 * x44 + l6 * pr2;
-    let pr8 = x23 * x44;
-    let x173 = x3 * x24 + x4 * pr8;
-    let x174 = l6 * x173;
-    let x175 = x4 * (rr - x75 - x76) - x174;
-    let x176 = x21 * x27 - x28 * pr45;
-    let x177 = x22 * x27 + x28 * pr44;
-    let x178 = x5 * x176 + x6 * x177;
-    let x179 = x74 - l8 * x50 + d5 * pr2 - l7 * x178;
-    let x180 = x5 * x177 - x6 * x176;
-    let x181 = x3 * pr5 - x4 * x180;
-    let x182 = rr - x75;
-    let x183 = x4 * x182;
-    let x184 = l8 * x52 - x183 + d5 * x173 - l7 * x181;
-    let x185 = x16 + x58 + x4 * (rr + x17 - x64);
-    let pr36 = x7 * x63;
-    let x186 = d1 + pr36;
-    let x187 = x6 * x62 + x5 * x186;
-    let x188 = rr + x17 - x18;
-    let x189 = x4 * x188;
-    let x190 = x16 + x189;
-    let pr14 = x0 * x4;
-    let pr39 = rr * md;
-    let x191 = -(pr14 * pr39 - mh * (x1 * x172 - x0 * x175)
-        - mj * (x1 * x179 + x0 * x184) + mc * (x1 * x39 + x43 * pr14)
-        + me * (x0 * x185 + x1 * x187) + mf * (x1 * x72 + x0 * x190));
-    let x192 = x6 * x186;
-    let x193 = rr - x64 + x192;
-    let pr7 = x8 * x63;
-    let x194 = x4 * pr7 - x3 * x193;
-    let x195 = rr - x18 + x69;
-    let x196 = x4 * pr10 - x3 * x195;
-    let x197 = rr - x75 - x76 - l6 * pr8;
-    let pr28 = l6 * x24;
-    let x198 = x4 * pr28 + x3 * x197;
-    let x199 = rr - x75 - l8 * x51 - d5 * pr8 - l7 * x180;
-    let x200 = d5 * x24 + x81 - x91;
-    let x201 = x3 * x199 + x4 * x200;
-    let pr52 = mc * x43;
-    let x202 = pr52 + pr39;
-    let pr85 = me * x194;
-    let pr86 = mf * x196;
-    let pr116 = mh * x198;
-    let pr117 = mj * x201;
-    let pr93 = x3 * x202;
-    let x203 = x1 * pr85 + x1 * pr86 - x1 * pr116 - x1 * pr117 - x1 * pr93;
-    let x204 = x64 - x192;
-    let x205 = d4 + pr64;
-    let x206 = x78 + x21 * x205;
-    let x207 = x77 - x22 * x205;
-    let x208 = x5 * x206 - x6 * x207;
-    let x209 = x6 * x206 + x5 * x207;
-    let x210 = d4 + x29 + x88;
-    let x211 = l7 * x177;
-    let x212 = x21 * x210 + x211;
-    let x213 = l7 * x176;
-    let x214 = x22 * x210 - x213;
-    let x215 = x5 * x212 + x6 * x214;
-    let x216 = x5 * x214 - x6 * x212;
-    let pr15 = x1 * x4;
-    let x217 = mc * (x0 * x42 - x39 * pr15) + mf * (x0 * x70 - x72 * pr15)
-        + me * (x0 * x204 - x187 * pr15) + mh * (x0 * x208 - x209 * pr15)
-        + mj * (x0 * x215 + x216 * pr15);
-    let x218 = pr7 * pr24 - x63 * pr12;
-    let pr101 = x5 * pr7;
+    let x129 = x125 * pr34;
+    let x130 = x8 * x123;
+    let x131 = x7 * x124;
+    let x132 = x5 * x125;
+    let x133 = x7 * x123;
+    let x134 = x133 - x8 * x124;
+    let x135 = u7 * x123;
+    let x136 = ie11 * x123 + ie31 * x125;
+    let x137 = ie31 * x123 + ie33 * x125;
+    let x138 = x124 * x137;
+    let pr94 = ie22 * x124;
+    let x139 = x125 * pr94;
+    let x140 = x125 * x136;
+    let x141 = x123 * x137;
+    let x142 = x123 * pr94;
+    let x143 = x124 * x136;
+    let x144 = ie11 * x10;
+    let pr44 = x3 * x5;
+    let x145 = ie31 * pr44;
+    let x146 = x144 + x145;
+    let x147 = ie31 * x10;
+    let x148 = ie33 * pr44;
+    let x149 = ie11 * pr35;
+    let x150 = ie31 * x6;
+    let x151 = ie31 * pr35;
+    let x152 = u8 + x120 - x121 + x122;
+    let x153 = x11 * x152;
+    let x154 = x7 * x152;
+    let x155 = x133 - x8 * x152;
+    let pr95 = if22 * x152;
+    let x156 = x125 * pr95;
+    let x157 = x123 * pr95;
+    let x158 = if22 * x12;
+    let pr27 = x5 * x8;
+    let x159 = -(if22 * pr27);
+    let x160 = if22 * x7;
+    let x161 = u9 + x30 * pr15 + u4 * x29;
+    let pr97 = x3 * x30;
+    let x162 = ih11 * pr97;
+    let x163 = ih11 * x29;
+    let x164 = ih31 * x29;
+    let x165 = u3 * x38;
+    let x166 = u4 * x35;
+    let x167 = u5 * x33;
+    let x168 = u11 + x165 + x166 - x167;
+    let x169 = ij33 * x38;
+    let x170 = ij33 * x35;
+    let x171 = ij33 * x33;
+    let x172 = ij31 * x27;
+    let x173 = ij11 * x27.powi(2i32);
+    let x174 = ij22 * x28.powi(2i32);
+    let pr3 = x23 * x30;
+    let x175 = d5 * pr3;
+    let pr7 = x23 * x29;
+    let x176 = d5 * pr7;
+    let x177 = mc + md + me + mf + mh + mj;
+    let x178 = x116 - ic11 * x6;
+    let x179 = x81 * pr1;
+    let x180 = u9 * x89;
+    let x181 = x57 * pr1;
+    let x182 = l6 * pr3;
+    let x183 = x31 - l5 * x29 + x182;
+    let x184 = x3 * x24 + x4 * pr7;
+    let x185 = l6 * x184;
+    let x186 = x4 * (rr - x32 - x44) - x185;
+    let x187 = x21 * x27 - x28 * pr48;
+    let x188 = x22 * x27 + x28 * pr47;
+    let x189 = x5 * x187 + x6 * x188;
+    let x190 = x31 - l8 * x35 + x175 - l7 * x189;
+    let x191 = x5 * x188 - x6 * x187;
+    let x192 = x3 * pr6 - x4 * x191;
+    let x193 = d5 * x184;
+    let x194 = x185 - x193 + x49 * x184;
+    let x195 = rr - x32;
+    let x196 = x4 * x195;
+    let x197 = l7 * x192;
+    let x198 = x39 + x193 - x196 - x197 + bfr01 * x194;
+    let x199 = x16 + x71 + x4 * (rr + x17 - x77);
+    let pr36 = x7 * x76;
+    let x200 = d1 + pr36;
+    let x201 = x6 * x75 + x5 * x200;
+    let x202 = rr + x17 - x18;
+    let x203 = x4 * x202;
+    let x204 = x16 + x203;
+    let pr16 = x0 * x4;
+    let pr43 = rr * md;
+    let x205 = -(pr16 * pr43 - mh * (x1 * x183 - x0 * x186)
+        - mj * (x1 * x190 + x0 * x198) + mc * (x1 * x60 + x64 * pr16)
+        + me * (x0 * x199 + x1 * x201) + mf * (x1 * x85 + x0 * x204));
+    let x206 = x6 * x200;
+    let x207 = rr - x77 + x206;
+    let pr9 = x8 * x76;
+    let x208 = x4 * pr9 - x3 * x207;
+    let x209 = rr - x18 + x82;
+    let x210 = x4 * pr11 - x3 * x209;
+    let x211 = l6 * pr7;
+    let x212 = rr - x32 - x44 - x211;
+    let pr19 = l6 * x24;
+    let x213 = x4 * pr19 + x3 * x212;
+    let x214 = rr - x32 - l8 * x36 - x176 - l7 * x191;
+    let x215 = d5 * x24 + x40 - x98;
+    let x216 = x3 * x214 + x4 * x215;
+    let pr55 = mc * x64;
+    let x217 = pr55 + pr43;
+    let pr90 = me * x208;
+    let pr91 = mf * x210;
+    let pr123 = mh * x213;
+    let pr124 = mj * x216;
+    let pr98 = x3 * x217;
+    let x218 = x1 * pr90 + x1 * pr91 - x1 * pr123 - x1 * pr124 - x1 * pr98;
+    let x219 = x77 - x206;
+    let x220 = d4 + pr68;
+    let x221 = x47 + x21 * x220;
+    let x222 = x45 - x22 * x220;
+    let x223 = x5 * x221 - x6 * x222;
+    let x224 = x6 * x221 + x5 * x222;
+    let x225 = d4 + x50 + x93;
+    let x226 = l7 * x188;
+    let x227 = x21 * x225 + x226;
+    let x228 = l7 * x187;
+    let x229 = x22 * x225 - x228;
+    let x230 = x5 * x227 + x6 * x229;
+    let x231 = x5 * x229 - x6 * x227;
+    let pr17 = x1 * x4;
+    let x232 = mc * (x0 * x63 - x60 * pr17) + mf * (x0 * x83 - x85 * pr17)
+        + me * (x0 * x219 - x201 * pr17) + mh * (x0 * x223 - x224 * pr17)
+        + mj * (x0 * x230 + x231 * pr17);
+    let x233 = pr9 * pr25 - x76 * pr12;
+    let pr106 = x5 * pr9;
     let pr32 = d3 * mf;
-    let x219 = -(me * (x0 * pr101 - x1 * x218) + (x0 * pr26 + x1 * x11) * pr32);
-    let pr9 = x24 * x44;
-    let x220 = x3 * x23 - x4 * pr9;
-    let pr3 = x24 * x45;
-    let x221 = x82 * pr2 - x85 * pr3;
-    let x222 = x82 * pr8 - x85 * pr9;
-    let x223 = x3 * x87 + x4 * x222;
+    let x234 = -(me * (x0 * pr106 - x1 * x233) + (x0 * pr27 + x1 * x11) * pr32);
+    let pr8 = x24 * x29;
+    let x235 = x3 * x23 - x4 * pr8;
+    let pr4 = x24 * x30;
+    let x236 = x41 * pr3 - x89 * pr4;
+    let x237 = x41 * pr7 - x89 * pr8;
+    let x238 = x3 * x92 + x4 * x237;
     let pr18 = l6 * mh;
-    let x224 = (x1 * x220 + x0 * pr3) * pr18 + mj * (x1 * x223 - x0 * x221);
-    let x225 = x3 * x89 + x4 * x90;
-    let x226 = mj * (x0 * x86 + x1 * x225);
-    let x227 = x22 * x28 - x27 * pr44;
-    let x228 = x21 * x28 + x27 * pr45;
-    let x229 = x5 * x228 + x6 * x227;
-    let x230 = x6 * x228 - x5 * x227;
-    let pr4 = x27 * x46;
-    let x231 = x4 * x230 - x3 * pr4;
-    let pr21 = l7 * mj;
-    let x232 = (x1 * x231 - x0 * x229) * pr21;
-    let x233 = -(pr15 * pr39 - mc * (x0 * x39 - x43 * pr15)
-        - me * (x0 * x187 - x1 * x185) - mf * (x0 * x72 - x1 * x190)
-        + mh * (x1 * x175 + x0 * x172) + mj * (x0 * x179 - x1 * x184));
-    let x234 = x0 * pr93 + x0 * pr116 + x0 * pr117 - x0 * pr85 - x0 * pr86;
-    let x235 = mc * (x1 * x42 + x39 * pr14) + mf * (x1 * x70 + x72 * pr14)
-        + me * (x1 * x204 + x187 * pr14) + mh * (x1 * x208 + x209 * pr14)
-        + mj * (x1 * x215 - x216 * pr14);
-    let x236 = (x0 * x11 - x1 * pr26) * pr32 - me * (x1 * pr101 + x0 * x218);
-    let x237 = (x1 * pr3 - x0 * x220) * pr18 - mj * (x1 * x221 + x0 * x223);
-    let x238 = mj * (x1 * x86 - x0 * x225);
-    let x239 = -((x1 * x229 + x0 * x231) * pr21);
-    let x240 = x187.powi(2i32);
-    let x241 = x3 * (x108 - ic33 * x5);
-    let x242 = x4 * x24 - x3 * pr8;
-    let x243 = ih31 * x242;
-    let x244 = x155 - x243;
-    let x245 = x4 * x23 + x3 * pr9;
-    let x246 = ih31 * pr92 - ih33 * x242;
-    let x247 = x4 * pr5 + x3 * x180;
-    let x248 = ij31 * x53 + ij11 * x247;
-    let x249 = x4 * pr4 + x3 * x230;
-    let x250 = ij31 * x247;
-    let x251 = x162 + x250;
-    let x252 = ie22 * x12 + x151;
-    let pr54 = x3 * x39;
-    let pr91 = x3 * x6;
-    let pr57 = x3 * x187;
-    let pr99 = x4 * x187;
-    let pr55 = x3 * x72;
-    let pr98 = x4 * x72;
-    let pr56 = x3 * x172;
-    let pr41 = x4 * x172;
-    let pr33 = x3 * x179;
-    let pr25 = x4 * x179;
-    let pr119 = ih22 * x245;
-    let pr121 = ij22 * x229;
-    let x253 = pr52 * pr54
-        + x5 * (x7 * x139 + x3 * x169 + if11 * (pr91 + x7 * x10) - x8 * x252)
-        + x6 * (x140 + x141 - x241) + me * (x193 * pr57 - pr7 * pr99)
-        + mf * (x195 * pr55 - pr10 * pr98) + x44 * x244 + x178 * x248 + x50 * x251
-        - mh * (x197 * pr56 + pr28 * pr41) - mj * (x199 * pr33 + x200 * pr25)
-        - pr3 * pr119 - x246 * pr2 - x249 * pr121;
-    let x254 = ic22 + id22;
-    let pr96 = x4 * x42;
-    let x255 = x4 * x254 + x7 * x252 + x8 * (x137 + x138 + if11 * x10)
-        + mc * (x4 * x39.powi(2i32) - x43 * pr96)
-        + me * (x4 * x187.powi(2i32) - x185 * x204)
-        + mf * (x4 * x72.powi(2i32) - x70 * x190) + mj * (x216 * pr25 + x184 * x215)
-        + x23 * pr119 - x24 * x246 + x248 * pr5 + ij22 * x249 * pr4 - x47 * x251
-        - mh * (x175 * x208 + x209 * pr41);
-    let x256 = ie33 + if11;
-    let pr58 = x5 * x63;
-    let pr69 = x63 * x187;
-    let x257 = x140 + x256 * pr40 + me * (x8 * (x185 * pr58 - pr24 * pr69) + pr12 * pr69)
-        + (x8 * (x5 * x190 - x72 * pr24) + x72 * pr12) * pr32;
-    let x258 = x27 * x248;
-    let pr65 = ij22 * x28;
-    let x259 = x249 * pr65;
-    let x260 = x155 - x243 + (x23 * pr56 - pr9 * pr41 - x175 * pr3) * pr18
-        + mj * (x87 * pr33 + x222 * pr25 - x184 * x221) + x258 - x259;
-    let x261 = x258 - x259 + mj * (x89 * pr33 + x90 * pr25 + x86 * x184);
-    let x262 = x162 + x250 + (x230 * pr25 - x184 * x229 - pr4 * pr33) * pr21;
-    let x263 = ih31 * pr2;
-    let x264 = ih33 * pr2;
-    let x265 = ij31 * x50 + ij11 * x178;
-    let x266 = ij31 * x178;
-    let x267 = x163 + x266;
-    let x268 = ie22 + if22;
-    let pr118 = mj * x216;
-    let x269 = x8 * (x142 + x143 - x72 * pr32 - (ie22 - if11 + if22) * pr35) + x265 * pr5
-        - x47 * x267 - me * x187 * pr7 - x200 * pr118 - ih22 * x24 * pr2 - pr4 * pr121
-        - x24 * (x157 - x264 - x209 * pr18);
-    let pr103 = x6 * x8.powi(2i32);
-    let x270 = x144 + x6 * x256 + me * (x193 * pr36 + x63.powi(2i32) * pr103)
-        + (d3 * pr103 + x7 * x195) * pr32;
-    let x271 = x27 * x265;
-    let x272 = x229 * pr65;
-    let x273 = x156 - x263 + (l6 * x24.powi(2i32) * x44 - x23 * x197) * pr18 + x271
-        - mj * (x87 * x199 + x200 * x222) + x272;
-    let x274 = x271 + x272 - mj * (x89 * x199 + x90 * x200);
-    let x275 = x163 + x266 + (x199 * pr4 - x200 * x230) * pr21;
-    let x276 = ij31 * x47 - ij11 * pr5;
-    let x277 = ij31 * pr5;
-    let x278 = ie31 * x8 - me * x8 * (x204 * pr58 + x6 * pr69)
-        - mf * (x5 * x70 + x6 * x72) * pr10;
-    let x279 = pr4 * pr65;
-    let x280 = x27 * x276;
-    let x281 = -(ih31 * x24 - mj * (x216 * x222 - x215 * x221) + x279 + x280
-        - (x208 * pr3 + x209 * pr9) * pr18);
-    let x282 = -(x279 + x280 - mj * (x86 * x215 + x90 * x216));
-    let x283 = -(x164 - x277 - (x216 * x230 - x215 * x229) * pr21);
-    let x284 = x166 + x167 + mj * (x87 * x89 + x90 * x222 - x86 * x221);
-    let x285 = x165 + (x221 * x229 + x222 * x230 - x87 * pr4) * pr21;
-    let x286 = x165 + (x90 * x230 - x89 * pr4 - x86 * x229) * pr21;
-    let pr51 = rr * x4;
-    let x287 = u3 * (pr51 - pr96) - 2.0 * (u5 * x42);
-    let x288 = u4.powi(2i32) * x43 + x287 * pr19 - u5.powi(2i32) * x42;
+    let x239 = (x1 * x235 + x0 * pr4) * pr18 + mj * (x1 * x238 - x0 * x236);
+    let x240 = x90 - x91 + pr4 * pr39;
+    let x241 = x95 - x96 - pr8 * pr39;
+    let x242 = x3 * x97 + x4 * x241;
+    let x243 = mj * (x1 * x242 + x0 * x240);
+    let x244 = x22 * x28 - x27 * pr47;
+    let x245 = x21 * x28 + x27 * pr48;
+    let x246 = x5 * x245 + x6 * x244;
+    let x247 = bfr01 - 1.0;
+    let x248 = x6 * x245 - x5 * x244;
+    let pr5 = x27 * x34;
+    let x249 = x4 * x248 - x3 * pr5;
+    let pr0 = l7 * x247;
+    let pr22 = mj * pr0;
+    let x250 = -((x1 * x249 - x0 * x246) * pr22);
+    let x251 = -(pr17 * pr43 - mc * (x0 * x60 - x64 * pr17)
+        - me * (x0 * x201 - x1 * x199) - mf * (x0 * x85 - x1 * x204)
+        + mh * (x1 * x186 + x0 * x183) + mj * (x0 * x190 - x1 * x198));
+    let x252 = x0 * pr98 + x0 * pr123 + x0 * pr124 - x0 * pr90 - x0 * pr91;
+    let x253 = mc * (x1 * x63 + x60 * pr16) + mf * (x1 * x83 + x85 * pr16)
+        + me * (x1 * x219 + x201 * pr16) + mh * (x1 * x223 + x224 * pr16)
+        + mj * (x1 * x230 - x231 * pr16);
+    let x254 = (x0 * x11 - x1 * pr27) * pr32 - me * (x1 * pr106 + x0 * x233);
+    let x255 = (x1 * pr4 - x0 * x235) * pr18 - mj * (x1 * x236 + x0 * x238);
+    let x256 = mj * (x1 * x240 - x0 * x242);
+    let x257 = (x1 * x246 + x0 * x249) * pr22;
+    let x258 = x201.powi(2i32);
+    let x259 = x3 * (x115 - ic33 * x5);
+    let x260 = x4 * x24 - x3 * pr7;
+    let x261 = ih31 * x260;
+    let x262 = x162 - x261;
+    let x263 = x4 * x23 + x3 * pr8;
+    let x264 = ih31 * pr97 - ih33 * x260;
+    let x265 = x4 * pr6 + x3 * x191;
+    let x266 = ij31 * x38 + ij11 * x265;
+    let x267 = x4 * pr5 + x3 * x248;
+    let x268 = ij31 * x265;
+    let x269 = x169 + x268;
+    let x270 = ie22 * x12 + x158;
+    let pr57 = x3 * x60;
+    let pr96 = x3 * x6;
+    let pr60 = x3 * x201;
+    let pr104 = x4 * x201;
+    let pr58 = x3 * x85;
+    let pr103 = x4 * x85;
+    let pr59 = x3 * x183;
+    let pr45 = x4 * x183;
+    let pr33 = x3 * x190;
+    let pr26 = x4 * x190;
+    let pr126 = ih22 * x263;
+    let pr128 = ij22 * x246;
+    let x271 = pr55 * pr57
+        + x5 * (x7 * x146 + x3 * x178 + if11 * (pr96 + x7 * x10) - x8 * x270)
+        + x6 * (x147 + x148 - x259) + me * (x207 * pr60 - pr9 * pr104)
+        + mf * (x209 * pr58 - pr11 * pr103) + x29 * x262 + x189 * x266 + x35 * x269
+        - mh * (x212 * pr59 + pr19 * pr45) - mj * (x214 * pr33 + x215 * pr26)
+        - pr4 * pr126 - x264 * pr3 - x267 * pr128;
+    let x272 = ic22 + id22;
+    let pr102 = x4 * x63;
+    let x273 = x4 * x272 + x7 * x270 + x8 * (x144 + x145 + if11 * x10)
+        + mc * (x4 * x60.powi(2i32) - x64 * pr102)
+        + me * (x4 * x201.powi(2i32) - x199 * x219)
+        + mf * (x4 * x85.powi(2i32) - x83 * x204) + mj * (x231 * pr26 + x198 * x230)
+        + x23 * pr126 - x24 * x264 + x266 * pr6 + ij22 * x267 * pr5 - x33 * x269
+        - mh * (x186 * x223 + x224 * pr45);
+    let x274 = ie33 + if11;
+    let pr61 = x5 * x76;
+    let pr72 = x76 * x201;
+    let x275 = x147 + x274 * pr44 + me * (x8 * (x199 * pr61 - pr25 * pr72) + pr12 * pr72)
+        + (x8 * (x5 * x204 - x85 * pr25) + x85 * pr12) * pr32;
+    let x276 = x27 * x266;
+    let pr69 = ij22 * x28;
+    let x277 = x267 * pr69;
+    let x278 = x162 - x261 + (x23 * pr59 - pr8 * pr45 - x186 * pr4) * pr18
+        + mj * (x92 * pr33 + x237 * pr26 - x198 * x236) + x276 - x277;
+    let x279 = x276 - x277 + mj * (x198 * x240 + x97 * pr33 + x241 * pr26);
+    let x280 = x169 + x268 - (x248 * pr26 - x198 * x246 - pr5 * pr33) * pr22;
+    let x281 = ih31 * pr3;
+    let x282 = ih33 * pr3;
+    let x283 = ij31 * x35 + ij11 * x189;
+    let x284 = ij31 * x189;
+    let x285 = x170 + x284;
+    let x286 = ie22 + if22;
+    let pr125 = mj * x231;
+    let x287 = x8 * (x149 + x150 - x85 * pr32 - (ie22 - if11 + if22) * pr35) + x283 * pr6
+        - x33 * x285 - me * x201 * pr9 - x215 * pr125 - ih22 * x24 * pr3 - pr5 * pr128
+        - x24 * (x164 - x282 - x224 * pr18);
+    let pr108 = x6 * x8.powi(2i32);
+    let x288 = x151 + x6 * x274 + me * (x207 * pr36 + x76.powi(2i32) * pr108)
+        + (d3 * pr108 + x7 * x209) * pr32;
+    let x289 = x27 * x283;
+    let x290 = x246 * pr69;
+    let x291 = x163 - x281 + (l6 * x24.powi(2i32) * x29 - x23 * x212) * pr18 + x289
+        - mj * (x92 * x214 + x215 * x237) + x290;
+    let x292 = x289 + x290 - mj * (x97 * x214 + x215 * x241);
+    let x293 = x170 + x284 - (x214 * pr5 - x215 * x248) * pr22;
+    let x294 = ij31 * x33 - ij11 * pr6;
+    let x295 = ij31 * pr6;
+    let x296 = ie31 * x8 - me * x8 * (x219 * pr61 + x6 * pr72)
+        - mf * (x5 * x83 + x6 * x85) * pr11;
+    let x297 = pr5 * pr69;
+    let x298 = x27 * x294;
+    let x299 = -(ih31 * x24 - mj * (x231 * x237 - x230 * x236) + x297 + x298
+        - (x223 * pr4 + x224 * pr8) * pr18);
+    let x300 = -(x297 + x298 - mj * (x230 * x240 + x231 * x241));
+    let x301 = -(x171 - x295 + (x231 * x248 - x230 * x246) * pr22);
+    let x302 = x173 + x174 + mj * (x92 * x97 - x236 * x240 + x237 * x241);
+    let x303 = x172 - (x236 * x246 + x237 * x248 - x92 * pr5) * pr22;
+    let x304 = x172 + (x240 * x246 + x97 * pr5 - x241 * x248) * pr22;
+    let pr54 = rr * x4;
+    let x305 = u3 * (pr54 - pr102) - 2.0 * (u5 * x63);
+    let x306 = u4.powi(2i32) * x64 + x305 * pr23 - u5.powi(2i32) * x63;
     let pr31 = u5 * x4;
-    let pr6 = u4 * x3;
-    let x289 = u3
-        * (u3 * x39 + 2.0 * (x39 * pr31) - x42 * pr6 + x3 * (u4 * rr + u4 * x43))
-        + u5.powi(2i32) * x39;
-    let x290 = 2.0 * (u4 * u5 * x39) - x287 * pr11;
-    let pr100 = x4 * x288;
-    let x291 = pr100 - x3 * x290;
-    let x292 = u3.powi(2i32) + u4.powi(2i32);
-    let x293 = rr - x18 - x59 + x60 + x69;
-    let x294 = pr48 + u7 * x63;
-    let x295 = u5 * x70;
-    let pr78 = u7 * l3;
-    let x296 = pr26 * pr78 - u5 * (x59 - x60) + u3 * (x16 + x58 - l4 * pr34 + x189)
-        - x62 * pr0 + x186 * pr1 + x294 * pr26 - x295;
-    let x297 = u5 * x62 - 2.0 * (u7 * pr7);
-    let x298 = u5.powi(2i32) * x186 + u7.powi(2i32) * pr36;
-    let x299 = u4 * (u4 * x293 + 2.0 * (u7 * pr36)) + x6 * x298 + x296 * pr19
-        - x297 * pr0;
-    let x300 = u7 * x6;
-    let x301 = u4 + x300;
-    let x302 = x7 * pr0;
-    let x303 = x302 - x8 * x301;
-    let x304 = x4 * x303;
-    let x305 = u7 + x95;
-    let x306 = x305 * pr12;
-    let x307 = x304 + x306;
-    let x308 = x62 * pr1;
-    let x309 = x186 * pr0;
-    let x310 = x188 * pr6;
-    let x311 = (x14 + x15) * pr31;
-    let x312 = d3 * x307;
+    let pr10 = u4 * x3;
+    let x307 = u3
+        * (u3 * x60 + 2.0 * (x60 * pr31) - x63 * pr10 + x3 * (u4 * rr + u4 * x64))
+        + u5.powi(2i32) * x60;
+    let x308 = 2.0 * (u4 * u5 * x60) - x305 * pr15;
+    let pr105 = x4 * x306;
+    let x309 = pr105 - x3 * x308;
+    let x310 = u3.powi(2i32) + u4.powi(2i32);
+    let x311 = rr - x18 - x72 + x73 + x82;
+    let x312 = pr51 + u7 * x76;
+    let x313 = u5 * x83;
+    let pr83 = u7 * l3;
+    let x314 = pr27 * pr83 - u5 * (x72 - x73) + u3 * (x16 + x71 - l4 * pr34 + x203)
+        - x75 * pr1 + x200 * pr2 + x312 * pr27 - x313;
+    let x315 = u5 * x75 - 2.0 * (u7 * pr9);
+    let x316 = u5.powi(2i32) * x200 + u7.powi(2i32) * pr36;
+    let x317 = u4 * (u4 * x311 + 2.0 * (u7 * pr36)) + x6 * x316 + x314 * pr23
+        - x315 * pr1;
+    let x318 = u7 * x6;
+    let x319 = u4 + x318;
+    let x320 = x7 * pr1;
+    let x321 = x320 - x8 * x319;
+    let x322 = x4 * x321;
+    let x323 = u7 + x102;
+    let x324 = x323 * pr12;
+    let x325 = x322 + x324;
+    let x326 = x75 * pr2;
+    let x327 = x200 * pr1;
+    let x328 = x202 * pr10;
+    let x329 = (x14 + x15) * pr31;
+    let x330 = d3 * x325;
     let pr29 = u4 * x4;
-    let pr80 = u7 * x11;
-    let x313 = u3
-        * (l3 * x307 - l4 * (x5 * pr6 - x4 * pr1) + u3 * (x15 + x56 + x57 + x71)
-            + x293 * pr6 - pr7 * pr29 + x4 * (x308 + x309) + x310 + x311 + x312
-            + x63 * pr80) + x5 * x298 + x297 * pr1;
-    let x314 = u5 * x72;
-    let pr102 = x6 * x8;
-    let x315 = x296 * pr11 + u7.powi(2i32) * pr7
+    let pr85 = u7 * x11;
+    let x331 = u3
+        * (l3 * x325 - l4 * (x5 * pr10 - x4 * pr2) + u3 * (x15 + x69 + x70 + x84)
+            + x311 * pr10 - pr9 * pr29 + x4 * (x326 + x327) + x328 + x329 + x330
+            + x76 * pr85) + x5 * x316 + x315 * pr2;
+    let x332 = u5 * x85;
+    let pr107 = x6 * x8;
+    let x333 = x314 * pr15 + u7.powi(2i32) * pr9
         + u4
-            * (pr78 * pr102 + u4 * pr7 - x308 - x309 - u5 * (x56 + x57) - x314
-                + x294 * pr102);
-    let x316 = x4 * x299 + x3 * x315;
-    let x317 = x34 - 2.0 * x35 - x68 * pr1 + x295 - u3 * x190;
-    let x318 = x61 - 2.0 * x67;
-    let pr81 = u7.powi(2i32) * d3;
-    let x319 = x7 * pr81 + u5.powi(2i32) * x68;
-    let x320 = u4 * (2.0 * x66 + u4 * x195) + x6 * x319 - x317 * pr19 - x318 * pr0;
-    let x321 = x5 * x319 + x318 * pr1
+            * (pr83 * pr107 + u4 * pr9 - x326 - x327 - u5 * (x69 + x70) - x332
+                + x312 * pr107);
+    let x334 = x4 * x317 + x3 * x333;
+    let x335 = x55 - 2.0 * x56 - x81 * pr2 + x313 - u3 * x204;
+    let x336 = x74 - 2.0 * x80;
+    let pr86 = u7.powi(2i32) * d3;
+    let x337 = x7 * pr86 + u5.powi(2i32) * x81;
+    let x338 = u4 * (2.0 * x79 + u4 * x209) + x6 * x337 - x335 * pr23 - x336 * pr1;
+    let x339 = x5 * x337 + x336 * pr2
         - u3
-            * (pr10 * pr29 - x310 - x311 - u3 * x72 - x195 * pr6 - x4 * (x65 + x170)
-                - d3 * (x304 + x306 + pr80));
-    let x322 = u4 + 2.0 * x300;
-    let x323 = u7.powi(2i32) * pr10 - u4 * (x65 + x170 + x314 - x322 * pr10)
-        - x317 * pr11;
-    let x324 = x4 * x320 + x3 * x323;
-    let pr109 = u9 * pr9;
-    let x325 = pr109;
-    let x326 = u5 * pr2 - x325;
-    let pr16 = u9 * x23;
-    let x327 = x3 * pr16 + x4 * x326 - u4 * x242;
-    let x328 = x79 * pr1;
-    let x329 = x80 * pr0;
-    let pr17 = u9 * x24;
-    let pr115 = l6 * pr17;
-    let x330 = 2.0 * (x21 * pr115) - u5 * x80;
-    let x331 = 2.0 * (x22 * pr115) + u5 * x79;
-    let x332 = x182 * pr6;
-    let x333 = pr31 * pr113;
-    let pr110 = u9.powi(2i32) * l6;
-    let x334 = u3
-        * (pr28 * pr29 - l5 * (x45 * pr6 - x44 * pr31) - l6 * x327 - u3 * x172
-            + x197 * pr6 + x4 * (x328 - x329) + x332 - u9 * l6 * x220 - x333)
-        + x330 * pr0 + x331 * pr1 - pr2 * pr110;
-    let x335 = u5 * pr8;
-    let pr60 = u9 * pr3;
-    let x336 = pr60;
-    let x337 = x335 + x336;
-    let pr46 = u5 * x44;
-    let x338 = d4 * pr46;
-    let pr47 = u5 * x45;
-    let pr97 = x4 * x45;
-    let x339 = l6 * x337 + l5 * pr47 + u3 * (l5 * pr97 + x174 - x183) + x79 * pr0
-        + x80 * pr1 + x338 + l6 * pr60;
-    let x340 = d4 * pr47;
-    let x341 = u9.powi(2i32) * pr28
-        + u4 * (x328 - x329 + l5 * pr46 - l6 * x326 + l6 * (x325 + u4 * x24) - x340)
-        + x339 * pr11;
-    let x342 = u4 * (2.0 * (l6 * pr16) - u4 * x197) + x339 * pr19 - x330 * pr1
-        + x331 * pr0 + pr8 * pr110;
-    let x343 = x3 * x341 + x4 * x342;
-    let x344 = u9 * x47 + u10 * x47;
-    let x345 = u11 * pr4;
-    let x346 = x28 * x344;
-    let x347 = x345 - x346;
-    let x348 = u9 * x46;
-    let x349 = u10 * x46;
-    let x350 = x348 + x349;
-    let pr62 = u11 * x27;
-    let x351 = x28 * x350 + x47 * pr62;
-    let pr63 = u11 * x28;
-    let x352 = x22 * pr63 - x21 * x351;
-    let x353 = x21 * pr63 + x22 * x351;
-    let x354 = u5 * x178 + x5 * x352 - x6 * x353;
-    let pr67 = x22 * x344;
-    let pr66 = x21 * x344;
-    let x355 = x6 * pr67 + x5 * pr66 + u5 * x50;
-    let x356 = d4 + x29;
-    let x357 = l8 * pr37 + x211 + x21 * x356;
-    let x358 = l8 * pr38 - x213 + x22 * x356;
-    let x359 = x357 * pr1;
-    let x360 = x358 * pr0;
-    let x361 = x82 * pr16 - x85 * pr17;
-    let pr114 = d5 * pr17;
-    let pr111 = u10 * x92;
-    let pr13 = u11 * l7;
-    let x362 = x21 * pr114 - u5 * x358 + l7 * x352 + l8 * pr66 - x21 * x361 + x21 * pr111
-        + x227 * pr13;
-    let x363 = x22 * pr114 + u5 * x357 - l7 * x353 + l8 * pr67 - x22 * x361 + x22 * pr111
-        - x228 * pr13;
-    let pr42 = u9 * x82;
-    let pr68 = x27 * pr13;
-    let x364 = pr42 + 2.0 * (x26 * pr68) + 2.0 * (u10 * x82);
-    let pr43 = u9 * x85;
-    let x365 = 2.0 * (x25 * pr68) - pr43 - 2.0 * (u10 * (x83 + x84));
-    let x366 = 2.0 * pr68 - u10 * l8;
-    let pr112 = u10.powi(2i32) * x28;
-    let pr108 = u9 * x365;
-    let pr61 = u10 * x366;
-    let x367 = u3
-        * (x332 - x333 + l7 * (x3 * x347 + x4 * x354 - u4 * x247)
-            - l8 * (u4 * x53 + x3 * x350 - x4 * x355) - u3 * x179 + x199 * pr6
-            + x200 * pr29 + x4 * (x359 - x360) - x220 * pr43 - x173 * pr42
-            - u10 * (l8 * (x3 * x46 - x4 * x49) + x52 * pr22) - d5 * x327 - x231 * pr13)
-        + l7 * (x48 * pr112 + u11.powi(2i32) * x178) + x362 * pr0 + x363 * pr1
-        + pr2 * pr108 - x50 * pr61 - x364 * pr60;
-    let x368 = x5 * x353;
-    let x369 = x6 * x352;
-    let x370 = u5 * x180;
-    let x371 = u5 * x51;
-    let x372 = x6 * pr66;
-    let x373 = x5 * pr67;
-    let x374 = x338 - l7 * (x368 + x369 - x370) + l8 * (x371 - x372 + x373) + u3 * x184
-        + x357 * pr0 + x358 * pr1 - pr2 * pr42 + pr3 * pr43 + u10 * x86 + d5 * x337
-        - x229 * pr13;
-    let x375 = x374 * pr11 - x364 * pr16 - x47 * pr61 - x365 * pr17
-        - l7 * (u10.powi(2i32) * pr5 + u11.powi(2i32) * pr5)
-        - u4
-            * (x340 - u4 * x200 - x359 + x360 - l7 * x354 - l8 * x355 + pr8 * pr42
-                - pr9 * pr43 + u10 * x90 + d5 * x326 + x230 * pr13);
-    let x376 = u4
-        * (x82 * pr17 + d5 * pr16 - u4 * x199 - l7 * x347 + l8 * x350 + x85 * pr16
-            + u10 * x89 - pr4 * pr13) + l7 * (x49 * pr112 + u11.powi(2i32) * x180)
-        + x374 * pr19 - x362 * pr1 + x363 * pr0 + x364 * pr109 - x51 * pr61
-        - pr8 * pr108;
-    let x377 = x3 * x375 + x4 * x376;
-    let x378 = x4 * x99;
-    let x379 = u4 + x6 * x97 - x5 * x96;
-    let x380 = u5 * x3;
-    let x381 = x3 * x98 - x378 + x380;
-    let x382 = x379 * pr24;
-    let x383 = 2.0 * u5 + x93;
-    let x384 = x100 - u3 * (x5 * x381 - x382) - x383 * pr30;
-    let x385 = x379 * pr34;
-    let x386 = x101 - u3 * (x385 + x6 * x381) + x383 * pr20;
-    let x387 = ic11 * x384;
-    let x388 = ic31 * x386;
-    let x389 = u4 * x99 - x379 * pr11;
-    let x390 = x3 * x110 - x378 + x380;
-    let x391 = 2.0 * u5 + u6 + x93;
-    let x392 = id11 * (x100 - x391 * pr30 + u3 * (x382 - x5 * x390) + x97 * x110);
-    let x393 = x305 * pr94;
-    let x394 = x3 * x303;
-    let x395 = x5 * x127;
-    let x396 = x119 + x395;
-    let x397 = u5 * (2.0 * u7 + x94);
-    let pr71 = u3 * x5;
-    let x398 = (x120 + x121 - x122) * pr71 + (x123 + x124) * pr30 - x397;
-    let x399 = pr79;
-    let x400 = x125 - x6 * x127 + x399;
-    let pr74 = u4 * x8;
-    let x401 = u7 * x117 - u3 * (x393 - x394 + x9 * x396) + x400 * pr74 + x7 * x398;
-    let x402 = u5 * x127
-        + u3 * ((u4 + x119 + x395) * pr34 + x6 * (x120 + x121 - x122 + x380))
-        - (u5 + x123 + x124) * pr20;
-    let x403 = ie31 * x402;
-    let x404 = ie11 * x401;
-    let x405 = x8 * pr0;
-    let x406 = x7 * x301 + x405;
-    let x407 = x3 * x406;
-    let x408 = x305 * pr95;
-    let x409 = x407 - x408;
-    let pr73 = u4 * x7;
-    let x410 = ie22 * (x128 + x8 * x398 + u3 * (x407 - x408 + x11 * x396) - x400 * pr73);
-    let x411 = ie33 * x402;
-    let x412 = ie31 * x401;
-    let x413 = x5 * x148;
-    let x414 = x119 + x413;
-    let x415 = (x120 - x122 + x146) * pr71 + (x123 + x147) * pr30 - x397;
-    let x416 = x125 + x399 - x6 * x148;
-    let x417 = if11
-        * (u7 * x145 - u3 * (x393 - x394 + x9 * x414) + x416 * pr74 + x7 * x415
-            - x118 * x145);
-    let x418 = x128 + x8 * x415 + u3 * (x407 - x408 + x11 * x414) - x416 * pr73;
-    let x419 = if11
-        * (u5 * x148
-            + u3 * ((u4 + x119 + x413) * pr34 + x6 * (x120 - x122 + x146 + x380))
-            - (u5 + x123 + x147) * pr20 + x116 * x145);
-    let pr75 = u5 * x23;
-    let x420 = pr75 - u4 * pr3 + u3 * x245;
-    let pr76 = u5 * x24;
-    let x421 = pr76 + u4 * pr2 + u3 * x242;
-    let x422 = x154 * pr97 - x220 * x420 - x173 * x421;
-    let x423 = x44 * x154 + x421 * pr2 - x420 * pr3;
-    let x424 = x45 * x154 + x420 * pr9 - x421 * pr8;
-    let x425 = x23 * x420 + x24 * x421;
-    let x426 = x24 * x420 - x23 * x421;
-    let x427 = x22 * x154 + x21 * x426;
-    let x428 = x21 * x154 - x22 * x426;
-    let x429 = u9 + x22 * x427 + x21 * x428;
-    let x430 = u4 * (x335 + x336 + x24 * x424 + x425 * pr8) + u9 * x420 - x429 * pr75
-        - u3 * (x4 * pr16 - x3 * x326 + u4 * x173 + x422 * pr2 + x173 * x423);
-    let x431 = u3 * (x4 * (u4 * x45 + x45 * x423) + x3 * pr46 - x44 * x422)
-        - u4 * (pr47 + x45 * x425) - u5 * (x21 * x427 - x22 * x428);
-    let x432 = ih31 * x154 - ih33 * x421;
-    let x433 = ih31 * x430;
-    let x434 = ih11 * x431;
-    let x435 = x420 * x432;
-    let pr120 = ih22 * x420;
-    let x436 = x421 * pr120;
-    let x437 = x433 - x434 + x435 + x436;
-    let x438 = ih11 * x154 - ih31 * x421;
-    let x439 = ih22
-        * (u4 * (u5 * pr9 - u9 * pr2 + x425 * pr9 - x23 * x424) + u9 * x421 - x429 * pr76
+            * (pr11 * pr29 - x328 - x329 - u3 * x85 - x209 * pr10 - x4 * (x78 + x179)
+                - d3 * (x322 + x324 + pr85));
+    let x340 = u4 + 2.0 * x318;
+    let x341 = u7.powi(2i32) * pr11 - u4 * (x78 + x179 + x332 - x340 * pr11)
+        - x335 * pr15;
+    let x342 = x4 * x338 + x3 * x341;
+    let pr114 = u9 * pr8;
+    let x343 = pr114;
+    let x344 = u5 * pr3 - x343;
+    let pr21 = u9 * x23;
+    let x345 = x3 * pr21 + x4 * x344 - u4 * x260;
+    let x346 = l6 * x345;
+    let x347 = x87 * pr2;
+    let x348 = x88 * pr1;
+    let pr115 = u9 * pr19;
+    let x349 = 2.0 * (x21 * pr115) - u5 * x88;
+    let x350 = 2.0 * (x22 * pr115) + u5 * x87;
+    let x351 = x195 * pr10;
+    let x352 = pr31 * pr119;
+    let pr116 = u9.powi(2i32) * l6;
+    let x353 = u3
+        * (pr19 * pr29 - l5 * (x30 * pr10 - x29 * pr31) - x346 - u3 * x183 + x212 * pr10
+            + x4 * (x347 - x348) + x351 - u9 * l6 * x235 - x352) + x349 * pr1
+        + x350 * pr2 - pr3 * pr116;
+    let x354 = l6 * x344;
+    let x355 = u5 * pr7;
+    let pr63 = u9 * pr4;
+    let x356 = pr63;
+    let x357 = x355 + x356;
+    let x358 = l6 * x357;
+    let pr49 = u5 * x29;
+    let x359 = d4 * pr49;
+    let pr50 = u5 * x30;
+    let pr101 = x4 * x30;
+    let x360 = x358 + l5 * pr50 + u3 * (l5 * pr101 + x185 - x196) + x87 * pr1 + x88 * pr2
+        + x359 + l6 * pr63;
+    let x361 = d4 * pr50;
+    let x362 = u9.powi(2i32) * pr19
+        + u4 * (x347 - x348 + l5 * pr49 - x354 + l6 * (x343 + u4 * x24) - x361)
+        + x360 * pr15;
+    let x363 = u4 * (2.0 * (l6 * pr21) - u4 * x212) + x360 * pr23 - x349 * pr2
+        + x350 * pr1 + pr7 * pr116;
+    let x364 = x3 * x362 + x4 * x363;
+    let x365 = u9 * x33 + u10 * x33;
+    let x366 = u11 * pr5;
+    let x367 = x28 * x365;
+    let x368 = x366 - x367;
+    let x369 = u9 * x34;
+    let x370 = u10 * x34;
+    let x371 = x369 + x370;
+    let pr38 = u11 * x27;
+    let x372 = x28 * x371 + x33 * pr38;
+    let pr65 = u11 * x28;
+    let x373 = x22 * pr65 - x21 * x372;
+    let x374 = x21 * pr65 + x22 * x372;
+    let x375 = u5 * x189 + x5 * x373 - x6 * x374;
+    let pr71 = x22 * x365;
+    let pr70 = x21 * x365;
+    let x376 = x6 * pr71 + x5 * pr70 + u5 * x35;
+    let x377 = u4 * x214;
+    let pr78 = u4 * bfr01;
+    let x378 = (x176 - x211 - x49 * pr7) * pr78;
+    let x379 = d4 + x50;
+    let x380 = u5 * (l8 * pr40 + x226 + x21 * x379);
+    let pr130 = x23 * x49;
+    let pr79 = u5 * bfr01;
+    let x381 = (x21 * pr67 - x48 - x21 * pr130) * pr79;
+    let x382 = x380 - x381;
+    let x383 = u5 * (l8 * pr41 - x228 + x22 * x379);
+    let x384 = (x22 * pr67 - x46 - x22 * pr130) * pr79;
+    let x385 = x383 - x384;
+    let x386 = x6 * x382;
+    let x387 = x5 * x385;
+    let x388 = u10 * pr39;
+    let x389 = x180 + x388;
+    let x390 = d5 * x345;
+    let x391 = x41 * pr21 - x24 * x389;
+    let pr37 = u9 * x24;
+    let pr120 = d5 * pr37;
+    let pr117 = u10 * x99;
+    let pr13 = u11 * pr0;
+    let x392 = x21 * pr120 - x383 + x384 + l7 * x373 + l8 * pr70 - x21 * x391
+        + x21 * pr117 - x244 * pr13;
+    let x393 = x22 * pr120 + x380 - x381 - l7 * x374 + l8 * pr71 - x22 * x391
+        + x22 * pr117 + x245 * pr13;
+    let pr46 = u9 * x41;
+    let pr122 = l7 * pr38;
+    let pr132 = x27 * pr13;
+    let x394 = pr46 + x26 * pr122 + 2.0 * (u10 * x41) - x26 * pr132;
+    let x395 = x25 * pr122 - x180 - x388 - 2.0 * (u10 * (x42 + x43)) - x25 * pr132;
+    let x396 = u10 * l8 - x27 * (u11 * l7 - pr13);
+    let pr118 = u10.powi(2i32) * pr14;
+    let pr42 = u3 * bfr01;
+    let pr113 = u9 * x395;
+    let pr64 = u10 * x396;
+    let pr66 = u11.powi(2i32) * pr0;
+    let x397 = x65 * pr118
+        + u3
+            * (x351 - x352 + l7 * (x3 * x368 + x4 * x375 - u4 * x265)
+                - l8 * (u4 * x38 + x3 * x371 - x4 * x376) - u3 * x190
+                + (x175 - x182 - x49 * pr3) * pr42 + x3 * (x377 + x378) + x215 * pr29
+                + x4 * (x386 - x387) - x235 * x389 - x184 * pr46
+                - u10 * (l8 * (x3 * x34 - x4 * x66) + x37 * pr14) - x390 + x249 * pr13)
+        - (x346 + x49 * x345 - x390) * pr42 + x392 * pr1 + x393 * pr2 + pr3 * pr113
+        - x394 * pr63 + x35 * pr64 - x189 * pr66;
+    let x398 = d5 * x344;
+    let x399 = x5 * x374;
+    let x400 = x6 * x373;
+    let x401 = u5 * x191;
+    let x402 = u5 * x36;
+    let x403 = x6 * pr70;
+    let x404 = x5 * pr71;
+    let x405 = d5 * x357;
+    let x406 = u3
+        * (x359 - l7 * (x399 + x400 - x401) + l8 * (x402 - x403 + x404) + x194 * pr42
+            + u3 * (x39 + x193 - x196 - x197) + x5 * x382 + x6 * x385 - pr3 * pr46
+            + x389 * pr4 + u10 * (x90 - x91) + x405 + x246 * pr13)
+        + (x358 + x49 * x357 - x405) * pr42;
+    let x407 = u10.powi(2i32) * pr121 - x3 * x406 + x394 * pr21
+        + (x354 + x49 * x344 - x398) * pr78 + x395 * pr37 - x33 * pr64 - pr6 * pr66
+        + u4
+            * (x361 - u4 * x215 - x386 + x387 - l7 * x375 - l8 * x376 + pr7 * pr46
+                - x389 * pr8 + u10 * (x95 - x96) + x398 - x248 * pr13);
+    let x408 = x66 * pr118
+        + u4
+            * (x41 * pr37 + d5 * pr21 - x377 - x378 - l7 * x368 + l8 * x371 + x23 * x389
+                + u10 * (x93 + x94) + pr5 * pr13) + x4 * x406 - x392 * pr2 + x393 * pr1
+        + x394 * pr114 - pr7 * pr113 + x36 * pr64 - x191 * pr66;
+    let x409 = x4 * x408 - x3 * x407;
+    let x410 = x4 * x106;
+    let x411 = u4 + x6 * x104 - x5 * x103;
+    let x412 = u5 * x3;
+    let x413 = x3 * x105 - x410 + x412;
+    let x414 = x411 * pr25;
+    let x415 = 2.0 * u5 + x100;
+    let x416 = x107 - u3 * (x5 * x413 - x414) - x415 * pr30;
+    let x417 = x411 * pr34;
+    let x418 = x108 - u3 * (x417 + x6 * x413) + x415 * pr20;
+    let x419 = ic11 * x416;
+    let x420 = ic31 * x418;
+    let x421 = u4 * x106 - x411 * pr15;
+    let x422 = x3 * x117 - x410 + x412;
+    let x423 = 2.0 * u5 + u6 + x100;
+    let x424 = id11 * (x107 - x423 * pr30 + u3 * (x414 - x5 * x422) + x104 * x117);
+    let x425 = x323 * pr99;
+    let x426 = x3 * x321;
+    let x427 = x5 * x134;
+    let x428 = x126 + x427;
+    let x429 = u5 * (2.0 * u7 + x101);
+    let pr74 = u3 * x5;
+    let x430 = (x127 + x128 - x129) * pr74 + (x130 + x131) * pr30 - x429;
+    let x431 = pr84;
+    let x432 = x132 - x6 * x134 + x431;
+    let pr77 = u4 * x8;
+    let x433 = u7 * x124 - u3 * (x425 - x426 + x9 * x428) + x432 * pr77 + x7 * x430;
+    let x434 = u5 * x134
+        + u3 * ((u4 + x126 + x427) * pr34 + x6 * (x127 + x128 - x129 + x412))
+        - (u5 + x130 + x131) * pr20;
+    let x435 = ie31 * x434;
+    let x436 = ie11 * x433;
+    let x437 = x8 * pr1;
+    let x438 = x7 * x319 + x437;
+    let x439 = x3 * x438;
+    let x440 = x323 * pr100;
+    let x441 = x439 - x440;
+    let pr76 = u4 * x7;
+    let x442 = ie22 * (x135 + x8 * x430 + u3 * (x439 - x440 + x11 * x428) - x432 * pr76);
+    let x443 = ie33 * x434;
+    let x444 = ie31 * x433;
+    let x445 = x5 * x155;
+    let x446 = x126 + x445;
+    let x447 = (x127 - x129 + x153) * pr74 + (x130 + x154) * pr30 - x429;
+    let x448 = x132 + x431 - x6 * x155;
+    let x449 = if11
+        * (u7 * x152 - u3 * (x425 - x426 + x9 * x446) + x448 * pr77 + x7 * x447
+            - x125 * x152);
+    let x450 = x135 + x8 * x447 + u3 * (x439 - x440 + x11 * x446) - x448 * pr76;
+    let x451 = if11
+        * (u5 * x155
+            + u3 * ((u4 + x126 + x445) * pr34 + x6 * (x127 - x129 + x153 + x412))
+            - (u5 + x130 + x154) * pr20 + x123 * x152);
+    let pr80 = u5 * x23;
+    let x452 = pr80 - u4 * pr4 + u3 * x263;
+    let pr81 = u5 * x24;
+    let x453 = pr81 + u4 * pr3 + u3 * x260;
+    let x454 = x161 * pr101 - x235 * x452 - x184 * x453;
+    let x455 = x29 * x161 + x453 * pr3 - x452 * pr4;
+    let x456 = x30 * x161 + x452 * pr8 - x453 * pr7;
+    let x457 = x23 * x452 + x24 * x453;
+    let x458 = x24 * x452 - x23 * x453;
+    let x459 = x22 * x161 + x21 * x458;
+    let x460 = x21 * x161 - x22 * x458;
+    let x461 = u9 + x22 * x459 + x21 * x460;
+    let x462 = u4 * (x355 + x356 + x24 * x456 + x457 * pr7) + u9 * x452 - x461 * pr80
+        - u3 * (x4 * pr21 - x3 * x344 + u4 * x184 + x454 * pr3 + x184 * x455);
+    let x463 = u3 * (x4 * (u4 * x30 + x30 * x455) + x3 * pr49 - x29 * x454)
+        - u4 * (pr50 + x30 * x457) - u5 * (x21 * x459 - x22 * x460);
+    let x464 = ih31 * x161 - ih33 * x453;
+    let x465 = ih31 * x462;
+    let x466 = ih11 * x463;
+    let x467 = x452 * x464;
+    let pr127 = ih22 * x452;
+    let x468 = x453 * pr127;
+    let x469 = x465 - x466 + x467 + x468;
+    let x470 = ih11 * x161 - ih31 * x453;
+    let x471 = ih22
+        * (u4 * (u5 * pr8 - u9 * pr3 + x457 * pr8 - x23 * x456) + u9 * x453 - x461 * pr81
             - u3
-                * (x4 * pr17 - u4 * x220 - x3 * (u5 * pr3 + u9 * pr8) - x220 * x423
-                    + x422 * pr3)) - x154 * x432 - x421 * x438;
-    let x440 = ih33 * x430 - ih31 * x431 + x154 * pr120 - x420 * x438;
-    let x441 = u9 + u10;
-    let x442 = u3 * x249 + u5 * pr4 - u4 * x229 - x28 * x441;
-    let x443 = x27 * x441 + u3 * x247 + u4 * x178 + u5 * pr5;
-    let x444 = x50 * x161 + x178 * x443 - x229 * x442;
-    let x445 = x52 * x161 - x181 * x443 + x231 * x442;
-    let x446 = x47 * x161 - x443 * pr5 - x442 * pr4;
-    let x447 = x51 * x161 + x180 * x443 + x230 * x442;
-    let x448 = x161 * pr37 + x177 * x443 - x227 * x442;
-    let x449 = x161 * pr38 - x176 * x443 + x228 * x442;
-    let x450 = x28 * x443 + x27 * x442;
-    let x451 = x26 * x161 - x25 * x450;
-    let x452 = x25 * x161 + x26 * x450;
-    let x453 = u9 * (u11 + x25 * x452 + x26 * x451)
-        + u10 * (2.0 * u11 + x158 + x159 - x160);
-    let x454 = u3 * (u4 * x181 + x4 * x347 - x3 * x354 + x181 * x444 + x178 * x445)
-        + u5 * (x345 - x346 + x176 * x448 + x177 * x449) - u11 * x442
-        - u4 * (x368 + x369 - x370 + x447 * pr5 + x180 * x446) - x28 * x453;
-    let x455 = u4 * (x371 - x372 + x373 + x47 * x447 - x51 * x446)
-        + u9 * (x26 * x452 - x25 * x451) + u10 * x450
-        - u5 * (x348 + x349 + x448 * pr38 - x449 * pr37)
-        - u3 * (x4 * x350 + x3 * x355 + u4 * x52 + x52 * x444 - x50 * x445);
-    let x456 = ij33 * x161 + ij31 * x443;
-    let pr122 = ij22 * x442;
-    let x457 = ij11 * x454 + ij31 * x455 + x442 * x456 - x161 * pr122;
-    let x458 = x27 * x344;
-    let x459 = u11 * pr5;
-    let x460 = x27 * x350 - x47 * pr63;
-    let x461 = x21 * pr62 + x22 * x460;
-    let x462 = x22 * pr62 - x21 * x460;
-    let x463 = ij31 * x161 + ij11 * x443;
-    let x464 = ij22
-        * (u4 * (u5 * x230 - x5 * x461 - x6 * x462 - x447 * pr4 - x230 * x446)
-            + u11 * x443 - u5 * (x458 + x459 + x228 * x448 + x227 * x449)
+                * (x4 * pr37 - u4 * x235 - x3 * (u5 * pr4 + u9 * pr7) - x235 * x455
+                    + x454 * pr4)) - x161 * x464 - x453 * x470;
+    let x472 = ih33 * x462 - ih31 * x463 + x161 * pr127 - x452 * x470;
+    let x473 = u9 + u10;
+    let x474 = u3 * x267 + u5 * pr5 - u4 * x246 - x28 * x473;
+    let x475 = x27 * x473 + u3 * x265 + u4 * x189 + u5 * pr6;
+    let x476 = x35 * x168 + x189 * x475 - x246 * x474;
+    let x477 = x37 * x168 - x192 * x475 + x249 * x474;
+    let x478 = x33 * x168 - x475 * pr6 - x474 * pr5;
+    let x479 = x36 * x168 + x191 * x475 + x248 * x474;
+    let x480 = x168 * pr40 + x188 * x475 - x244 * x474;
+    let x481 = x168 * pr41 - x187 * x475 + x245 * x474;
+    let x482 = x28 * x475 + x27 * x474;
+    let x483 = x26 * x168 - x25 * x482;
+    let x484 = x25 * x168 + x26 * x482;
+    let x485 = u9 * (u11 + x25 * x484 + x26 * x483)
+        + u10 * (2.0 * u11 + x165 + x166 - x167);
+    let x486 = u3 * (u4 * x192 + x4 * x368 - x3 * x375 + x192 * x476 + x189 * x477)
+        + u5 * (x366 - x367 + x187 * x480 + x188 * x481) - u11 * x474
+        - u4 * (x399 + x400 - x401 + x479 * pr6 + x191 * x478) - x28 * x485;
+    let x487 = u4 * (x402 - x403 + x404 + x33 * x479 - x36 * x478)
+        + u9 * (x26 * x484 - x25 * x483) + u10 * x482
+        - u5 * (x369 + x370 + x480 * pr41 - x481 * pr40)
+        - u3 * (x4 * x371 + x3 * x376 + u4 * x37 + x37 * x476 - x35 * x477);
+    let x488 = ij33 * x168 + ij31 * x475;
+    let pr129 = ij22 * x474;
+    let x489 = ij11 * x486 + ij31 * x487 + x474 * x488 - x168 * pr129;
+    let x490 = x27 * x365;
+    let x491 = u11 * pr6;
+    let x492 = x27 * x371 - x33 * pr65;
+    let x493 = x21 * pr38 + x22 * x492;
+    let x494 = x22 * pr38 - x21 * x492;
+    let x495 = ij31 * x168 + ij11 * x475;
+    let x496 = ij22
+        * (u4 * (u5 * x248 - x5 * x493 - x6 * x494 - x479 * pr5 - x248 * x478)
+            + u11 * x475 - u5 * (x490 + x491 + x245 * x480 + x244 * x481)
             - u3
-                * (x4 * (x458 + x459) - x3 * (u5 * x229 + x6 * x461 - x5 * x462)
-                    + u4 * x231 + x229 * x445 + x231 * x444) - x27 * x453) + x161 * x463
-        - x443 * x456;
-    let x465 = ij31 * x454;
-    let x466 = ij33 * x455;
-    let x467 = x443 * pr122;
-    let x468 = x442 * x463;
-    let x469 = x465 + x466 + x467 - x468;
-    let x470 = x98 * x102 + x96 * pr87 + x96 * pr88 - x135 + x136 - x150 - ic31 * x384
-        - ic33 * x386
-        - id11 * (x101 - u3 * (x385 + x6 * x390) + x391 * pr20 + x96 * x110) + x411
-        + x412 + x419;
-    let x471 = id22 * x389;
-    let x472 = x131 - x132 - x149 - x403 - x404 - x417;
-    let pr53 = if22 * x418;
-    let x473 = x133 - x134 + x410 + pr53;
-    let x474 = x27 * x457;
-    let x475 = x28 * x464;
-    let x476 = x4 * ir0 - x7 * x12 * ir0;
-    let x477 = x15 + x5 * x36;
-    let x478 = rr - x18 + x37;
-    let x479 = 2.0 * u7 + x95;
-    let pr77 = u5.powi(2i32) * x6;
-    let pr49 = u7 * x12;
-    let x480 = pr23 * pr77 + u4 * (x4 * (2.0 * x405 + x7 * x322) + x479 * pr23)
-        - u7 * (2.0 * (pr0 * pr12) - pr49);
-    let x481 = x4 * x406 + x305 * pr23;
-    let pr59 = x12.powi(2i32) * x409;
-    let x482 = x409 * ir0 + pr59 * ir0.powi(3i32);
-    let x483 = rf * (x7 * pr49 * ir0 + x8 * x482);
-    let x484 = x67 - x483;
-    let x485 = x8 * pr49 * ir0;
-    let x486 = x7 * x482;
-    m[0usize] = x168;
+                * (x4 * (x490 + x491) - x3 * (u5 * x246 + x6 * x493 - x5 * x494)
+                    + u4 * x249 + x246 * x477 + x249 * x476) - x27 * x485) + x168 * x495
+        - x475 * x488;
+    let x497 = ij31 * x486;
+    let x498 = ij33 * x487;
+    let x499 = x475 * pr129;
+    let x500 = x474 * x495;
+    let x501 = x497 + x498 + x499 - x500;
+    let x502 = x105 * x109 + x103 * pr92 + x103 * pr93 - x142 + x143 - x157 - ic31 * x416
+        - ic33 * x418
+        - id11 * (x108 - u3 * (x417 + x6 * x422) + x423 * pr20 + x103 * x117) + x443
+        + x444 + x451;
+    let x503 = id22 * x421;
+    let x504 = x138 - x139 - x156 - x435 - x436 - x449;
+    let pr56 = if22 * x450;
+    let x505 = x140 - x141 + x442 + pr56;
+    let x506 = x27 * x489;
+    let x507 = x28 * x496;
+    let x508 = x4 * ir0 - x7 * x12 * ir0;
+    let x509 = x15 + x5 * x57;
+    let x510 = rr - x18 + x58;
+    let x511 = 2.0 * u7 + x102;
+    let pr82 = u5.powi(2i32) * x6;
+    let pr52 = u7 * x12;
+    let x512 = pr24 * pr82 + u4 * (x4 * (2.0 * x437 + x7 * x340) + x511 * pr24)
+        - u7 * (2.0 * (pr1 * pr12) - pr52);
+    let x513 = x4 * x438 + x323 * pr24;
+    let pr62 = x12.powi(2i32) * x441;
+    let x514 = x441 * ir0 + pr62 * ir0.powi(3i32);
+    let x515 = rf * (x7 * pr52 * ir0 + x8 * x514);
+    let x516 = x80 - x515;
+    let x517 = x8 * pr52 * ir0;
+    let x518 = x7 * x514;
+    m[0usize] = x177;
     m[1usize] = 0.0;
-    m[2usize] = x191;
-    m[3usize] = x203;
-    m[4usize] = x217;
+    m[2usize] = x205;
+    m[3usize] = x218;
+    m[4usize] = x232;
     m[5usize] = 0.0;
-    m[6usize] = x219;
+    m[6usize] = x234;
     m[7usize] = 0.0;
-    m[8usize] = x224;
-    m[9usize] = x226;
-    m[10usize] = x232;
+    m[8usize] = x239;
+    m[9usize] = x243;
+    m[10usize] = x250;
     m[11usize] = 0.0;
-    m[12usize] = x168;
-    m[13usize] = x233;
-    m[14usize] = x234;
-    m[15usize] = x235;
+    m[12usize] = x177;
+    m[13usize] = x251;
+    m[14usize] = x252;
+    m[15usize] = x253;
     m[16usize] = 0.0;
-    m[17usize] = x236;
+    m[17usize] = x254;
     m[18usize] = 0.0;
-    m[19usize] = x237;
-    m[20usize] = x238;
-    m[21usize] = x239;
-    m[22usize] = x191;
-    m[23usize] = x233;
-    m[24usize] = x10 * x139 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
+    m[19usize] = x255;
+    m[20usize] = x256;
+    m[21usize] = x257;
+    m[22usize] = x205;
+    m[23usize] = x251;
+    m[24usize] = x10 * x146 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
         + x3
-            * (x5 * (x140 + x141 + if11 * pr40 - x241) - x169 * pr91 + id11 * x3
-                + x45 * x244) + x4.powi(2i32) * (ic22 + id22 + x55)
-        + mc * (x54 + x4.powi(2i32) * x43.powi(2i32)) + me * (x185.powi(2i32) + x240)
-        + mf * (x73 + x190.powi(2i32)) + mh * (x175.powi(2i32) + x172.powi(2i32))
-        + mj * (x184.powi(2i32) + x179.powi(2i32)) + ih22 * x245.powi(2i32) + x247 * x248
-        + ij22 * x249.powi(2i32) + x53 * x251 - x242 * x246;
-    m[25usize] = x253;
-    m[26usize] = x255;
-    m[27usize] = x112;
-    m[28usize] = x257;
-    m[29usize] = x151;
-    m[30usize] = x260;
-    m[31usize] = x261;
-    m[32usize] = x262;
-    m[33usize] = x203;
-    m[34usize] = x234;
-    m[35usize] = x253;
-    let pr123 = x24.powi(2i32) * x45.powi(2i32);
-    m[36usize] = id11 + mc * x43.powi(2i32) + x55
+            * (x5 * (x147 + x148 + if11 * pr44 - x259) - x178 * pr96 + id11 * x3
+                + x30 * x262) + x4.powi(2i32) * (ic22 + id22 + x68)
+        + mc * (x67 + x4.powi(2i32) * x64.powi(2i32)) + me * (x199.powi(2i32) + x258)
+        + mf * (x86 + x204.powi(2i32)) + mh * (x186.powi(2i32) + x183.powi(2i32))
+        + mj * (x198.powi(2i32) + x190.powi(2i32)) + ih22 * x263.powi(2i32) + x265 * x266
+        + ij22 * x267.powi(2i32) + x38 * x269 - x260 * x264;
+    m[25usize] = x271;
+    m[26usize] = x273;
+    m[27usize] = x119;
+    m[28usize] = x275;
+    m[29usize] = x158;
+    m[30usize] = x278;
+    m[31usize] = x279;
+    m[32usize] = x280;
+    m[33usize] = x218;
+    m[34usize] = x252;
+    m[35usize] = x271;
+    let pr131 = x24.powi(2i32) * x30.powi(2i32);
+    m[36usize] = id11 + mc * x64.powi(2i32) + x68
         + x5
-            * (ic11 * x5 + x108 + x7 * (x142 + x143)
-                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x268))
-        + x6 * (x109 + ic33 * x6 + x144 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x63.powi(2i32) + x193.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x195.powi(2i32))
-        + mh * (l6.powi(2i32) * x24.powi(2i32) + x197.powi(2i32))
-        + mj * (x199.powi(2i32) + x200.powi(2i32)) + x44 * (x156 - x263) + ih22 * pr123
-        + x178 * x265 + ij22 * x229.powi(2i32) + x50 * x267 - (x157 - x264) * pr2;
-    m[37usize] = x269;
+            * (ic11 * x5 + x115 + x7 * (x149 + x150)
+                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x286))
+        + x6 * (x116 + ic33 * x6 + x151 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2i32) * x76.powi(2i32) + x207.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x209.powi(2i32))
+        + mh * (l6.powi(2i32) * x24.powi(2i32) + x212.powi(2i32))
+        + mj * (x214.powi(2i32) + x215.powi(2i32)) + x29 * (x163 - x281) + ih22 * pr131
+        + x189 * x283 + ij22 * x246.powi(2i32) + x35 * x285 - (x164 - x282) * pr3;
+    m[37usize] = x287;
     m[38usize] = 0.0;
-    m[39usize] = x270;
-    m[40usize] = x152;
-    m[41usize] = x273;
-    m[42usize] = x274;
-    m[43usize] = x275;
-    m[44usize] = x217;
-    m[45usize] = x235;
-    m[46usize] = x255;
-    m[47usize] = x269;
-    let pr124 = x27.powi(2i32) * x46.powi(2i32);
-    m[48usize] = ic22 + id22 + mc * (x54 + x42.powi(2i32)) + mf * (x70.powi(2i32) + x73)
-        + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x268
-        + x8.powi(2i32) * (ie11 + if11) + me * (x240 + x204.powi(2i32))
-        + mh * (x208.powi(2i32) + x209.powi(2i32))
-        + mj * (x215.powi(2i32) + x216.powi(2i32)) + ij22 * pr124 - x276 * pr5
-        + x47 * (x164 - x277);
+    m[39usize] = x288;
+    m[40usize] = x159;
+    m[41usize] = x291;
+    m[42usize] = x292;
+    m[43usize] = x293;
+    m[44usize] = x232;
+    m[45usize] = x253;
+    m[46usize] = x273;
+    m[47usize] = x287;
+    let pr133 = x27.powi(2i32) * x34.powi(2i32);
+    m[48usize] = ic22 + id22 + mc * (x67 + x63.powi(2i32)) + mf * (x83.powi(2i32) + x86)
+        + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x286
+        + x8.powi(2i32) * (ie11 + if11) + me * (x258 + x219.powi(2i32))
+        + mh * (x223.powi(2i32) + x224.powi(2i32))
+        + mj * (x230.powi(2i32) + x231.powi(2i32)) + ij22 * pr133 - x294 * pr6
+        + x33 * (x171 - x295);
     m[49usize] = id22;
-    m[50usize] = x278;
-    m[51usize] = x153;
-    m[52usize] = x281;
-    m[53usize] = x282;
-    m[54usize] = x283;
+    m[50usize] = x296;
+    m[51usize] = x160;
+    m[52usize] = x299;
+    m[53usize] = x300;
+    m[54usize] = x301;
     m[55usize] = 0.0;
     m[56usize] = 0.0;
-    m[57usize] = x112;
+    m[57usize] = x119;
     m[58usize] = 0.0;
     m[59usize] = id22;
     m[60usize] = id22;
@@ -3466,127 +3579,129 @@ pub fn state_terms(
     m[63usize] = 0.0;
     m[64usize] = 0.0;
     m[65usize] = 0.0;
-    m[66usize] = x219;
-    m[67usize] = x236;
-    m[68usize] = x257;
-    m[69usize] = x270;
-    m[70usize] = x278;
+    m[66usize] = x234;
+    m[67usize] = x254;
+    m[68usize] = x275;
+    m[69usize] = x288;
+    m[70usize] = x296;
     m[71usize] = 0.0;
-    m[72usize] = ie33 + if11 + me * x63.powi(2i32) + d3.powi(2i32) * mf;
+    m[72usize] = ie33 + if11 + me * x76.powi(2i32) + d3.powi(2i32) * mf;
     m[73usize] = 0.0;
     m[74usize] = 0.0;
     m[75usize] = 0.0;
     m[76usize] = 0.0;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
-    m[79usize] = x151;
-    m[80usize] = x152;
-    m[81usize] = x153;
+    m[79usize] = x158;
+    m[80usize] = x159;
+    m[81usize] = x160;
     m[82usize] = 0.0;
     m[83usize] = 0.0;
     m[84usize] = if22;
     m[85usize] = 0.0;
     m[86usize] = 0.0;
     m[87usize] = 0.0;
-    m[88usize] = x224;
-    m[89usize] = x237;
-    m[90usize] = x260;
-    m[91usize] = x273;
-    m[92usize] = x281;
+    m[88usize] = x239;
+    m[89usize] = x255;
+    m[90usize] = x278;
+    m[91usize] = x291;
+    m[92usize] = x299;
     m[93usize] = 0.0;
     m[94usize] = 0.0;
     m[95usize] = 0.0;
-    m[96usize] = ih11 + x166 + x167
-        + l6.powi(2i32) * mh * (x23.powi(2i32) + pr123 + x24.powi(2i32) * x44.powi(2i32))
-        + mj * (x87.powi(2i32) + x221.powi(2i32) + x222.powi(2i32));
-    m[97usize] = x284;
-    m[98usize] = x285;
-    m[99usize] = x226;
-    m[100usize] = x238;
-    m[101usize] = x261;
-    m[102usize] = x274;
-    m[103usize] = x282;
+    m[96usize] = ih11 + x173 + x174
+        + l6.powi(2i32) * mh * (x23.powi(2i32) + pr131 + x24.powi(2i32) * x29.powi(2i32))
+        + mj * (x92.powi(2i32) + x236.powi(2i32) + x237.powi(2i32));
+    m[97usize] = x302;
+    m[98usize] = x303;
+    m[99usize] = x243;
+    m[100usize] = x256;
+    m[101usize] = x279;
+    m[102usize] = x292;
+    m[103usize] = x300;
     m[104usize] = 0.0;
     m[105usize] = 0.0;
     m[106usize] = 0.0;
-    m[107usize] = x284;
-    m[108usize] = mj * (x86.powi(2i32) + x89.powi(2i32) + x90.powi(2i32)) + x166 + x167;
-    m[109usize] = x286;
-    m[110usize] = x232;
-    m[111usize] = x239;
-    m[112usize] = x262;
-    m[113usize] = x275;
-    m[114usize] = x283;
+    m[107usize] = x302;
+    m[108usize] = x173 + x174
+        + mj * (x97.powi(2i32) + x240.powi(2i32) + x241.powi(2i32));
+    m[109usize] = x304;
+    m[110usize] = x250;
+    m[111usize] = x257;
+    m[112usize] = x280;
+    m[113usize] = x293;
+    m[114usize] = x301;
     m[115usize] = 0.0;
     m[116usize] = 0.0;
     m[117usize] = 0.0;
-    m[118usize] = x285;
-    m[119usize] = x286;
+    m[118usize] = x303;
+    m[119usize] = x304;
     m[120usize] = ij33
-        + l7.powi(2i32) * mj * (x229.powi(2i32) + pr124 + x230.powi(2i32));
-    let pr70 = u3 * rr;
-    let pr125 = pr6 * pr70;
-    let pr82 = rr * x292;
-    f[0usize] = -(mc * (x1 * x291 - x0 * x289) - md * (2.0 * (x0 * pr125) - pr15 * pr82)
-        + me * (x1 * x316 - x0 * x313) + mf * (x1 * x324 - x0 * x321)
-        - mh * (x1 * x343 + x0 * x334) - mj * (x1 * x377 + x0 * x367));
-    f[1usize] = md * (2.0 * (x1 * pr125) + pr14 * pr82) - mh * (x0 * x343 - x1 * x334)
-        - mj * (x0 * x377 - x1 * x367) + mc * (x1 * x289 + x0 * x291)
-        + me * (x1 * x313 + x0 * x316) + mf * (x1 * x321 + x0 * x324);
+        + l7.powi(2i32) * mj * x247.powi(2i32)
+            * (x246.powi(2i32) + pr133 + x248.powi(2i32));
+    let pr73 = u3 * rr;
+    let pr134 = pr10 * pr73;
+    let pr87 = rr * x310;
+    f[0usize] = -(mc * (x1 * x309 - x0 * x307) - md * (2.0 * (x0 * pr134) - pr17 * pr87)
+        + me * (x1 * x334 - x0 * x331) + mf * (x1 * x342 - x0 * x339)
+        - mh * (x1 * x364 + x0 * x353) - mj * (x1 * x409 + x0 * x397));
+    f[1usize] = md * (2.0 * (x1 * pr134) + pr16 * pr87) - mh * (x0 * x364 - x1 * x353)
+        - mj * (x0 * x409 - x1 * x397) + mc * (x1 * x307 + x0 * x309)
+        + me * (x1 * x331 + x0 * x334) + mf * (x1 * x339 + x0 * x342);
     f[2usize] = -(x3
-        * (x45 * x437 + 2.0 * (u4 * pr19 * pr83)
-            - x6 * (x104 - x105 - x111 + x387 + x388 + x392) - x5 * x470)
-        + x4 * (x106 + x107 - ic22 * x389 - x471)
-        + mc * (x4 * x43 * x289 + x290 * pr54 - x39 * pr100)
-        + me * (x185 * x313 - x299 * pr99 - x315 * pr57)
-        + mf * (x190 * x321 - x320 * pr98 - x323 * pr55)
-        + mh * (x175 * x334 - x341 * pr56 - x342 * pr41)
-        + x10 * (x131 - x132 - x403 - x404) + x12 * (x133 - x134 + x410) + x12 * pr53
-        + x245 * x439 + x247 * x457 + x249 * x464 + x53 * x469
-        - mj * (x375 * pr33 + x376 * pr25 + x184 * x367) - x10 * (x149 + x417)
-        - x242 * x440);
+        * (x30 * x469 + 2.0 * (u4 * pr23 * pr88)
+            - x6 * (x111 - x112 - x118 + x419 + x420 + x424) - x5 * x502)
+        + x4 * (x113 + x114 - ic22 * x421 - x503)
+        + mc * (x4 * x64 * x307 + x308 * pr57 - x60 * pr105)
+        + me * (x199 * x331 - x317 * pr104 - x333 * pr60)
+        + mf * (x204 * x339 - x338 * pr103 - x341 * pr58)
+        + mh * (x186 * x353 - x362 * pr59 - x363 * pr45)
+        + x10 * (x138 - x139 - x435 - x436) + x12 * (x140 - x141 + x442) + x12 * pr56
+        + x263 * x471 + x265 * x489 + x267 * x496 + x38 * x501
+        - mj * (x408 * pr26 + x198 * x397 - x407 * pr33) - x10 * (x156 + x449)
+        - x260 * x472);
     f[3usize] = t4
         + g
-            * (x4 * x202 + me * (x4 * x193 + x3 * pr7) + mf * (x3 * pr10 + x4 * x195)
-                + mj * (x4 * x199 - x3 * x200) - mh * (x3 * pr28 - x4 * x197))
-        + x6 * x470 - x290 * pr52 - x3 * (u4.powi(2i32) * pr51 - x292 * pr51) * pr39
-        - me * (x299 * pr7 - x193 * x315) - mf * (x320 * pr10 - x195 * x323)
-        - mh * (x197 * x341 + x342 * pr28) - mj * (x199 * x375 + x200 * x376)
-        - x44 * x437 - x178 * x457 - x50 * x469 + x439 * pr3 + x440 * pr2 + x229 * x464
-        - x5 * (x104 - x105 - x111 + x387 + x388 + x392 - x8 * x473 + x7 * x472);
-    f[4usize] = -(x106 + x107 - x254 * x389 - mc * (x42 * x289 + x39 * x288)
-        - me * (x204 * x313 + x187 * x299) - mf * (x70 * x321 + x72 * x320)
-        - mh * (x208 * x334 - x209 * x342) - mj * (x215 * x367 + x216 * x376)
-        + x23 * x439 - x24 * x440 + x457 * pr5 + x464 * pr4 - x47 * x469 + x8 * x472
-        + x7 * x473
-        + g * (mc * pr54 + me * pr57 + mf * pr55 - x3 * pr118 + x3 * mh * x209));
-    f[5usize] = t6 + x471;
-    let pr84 = d3 * x12;
-    f[6usize] = t7 - x135 + x136 - x150 + x411 + x412 + x419
-        - mf * (d3 * (x8 * (x5 * x321 + x6 * x320) - x7 * x323) - g * pr84)
-        - me * (x8 * (x313 * pr58 + x6 * x63 * x299) - x315 * pr36 - g * x12 * x63);
-    f[7usize] = -pr53;
-    f[8usize] = t9 - x433 + x434 - x435 - x436
-        - (x342 * pr9 - x23 * x341 - x334 * pr3) * pr18
-        + mj * (x87 * x375 + x222 * x376 - x221 * x367) - x474 + x475
+            * (x4 * x217 + me * (x4 * x207 + x3 * pr9) + mf * (x3 * pr11 + x4 * x209)
+                + mj * (x4 * x214 - x3 * x215) - mh * (x3 * pr19 - x4 * x212))
+        + x6 * x502 - x308 * pr55 - x3 * (u4.powi(2i32) * pr54 - x310 * pr54) * pr43
+        - me * (x317 * pr9 - x207 * x333) - mf * (x338 * pr11 - x209 * x341)
+        - mh * (x212 * x362 + x363 * pr19) - mj * (x215 * x408 - x214 * x407)
+        - x29 * x469 - x189 * x489 - x35 * x501 + x471 * pr4 + x472 * pr3 + x246 * x496
+        - x5 * (x111 - x112 - x118 + x419 + x420 + x424 - x8 * x505 + x7 * x504);
+    f[4usize] = -(x113 + x114 - x272 * x421 - mc * (x63 * x307 + x60 * x306)
+        - me * (x219 * x331 + x201 * x317) - mf * (x83 * x339 + x85 * x338)
+        - mh * (x223 * x353 - x224 * x363) - mj * (x230 * x397 + x231 * x408)
+        + x23 * x471 - x24 * x472 + x489 * pr6 + x496 * pr5 - x33 * x501 + x8 * x504
+        + x7 * x505
+        + g * (mc * pr57 + me * pr60 + mf * pr58 - x3 * pr125 + x3 * mh * x224));
+    f[5usize] = t6 + x503;
+    let pr89 = d3 * x12;
+    f[6usize] = t7 - x142 + x143 - x157 + x443 + x444 + x451
+        - mf * (d3 * (x8 * (x5 * x339 + x6 * x338) - x7 * x341) - g * pr89)
+        - me * (x8 * (x331 * pr61 + x6 * x76 * x317) - x333 * pr36 - g * x12 * x76);
+    f[7usize] = -pr56;
+    f[8usize] = t9 - x465 + x466 - x467 - x468
+        - (x363 * pr8 - x23 * x362 - x353 * pr4) * pr18
+        + mj * (x237 * x408 - x236 * x397 - x92 * x407) - x506 + x507
         - d5.powi(2i32) * x23
-            * (k9 * stiffness_factor * x24 + c9 * damping_factor * pr16)
-        - g * (x245 * pr18 + mj * (x85 * x245 + x82 * x242));
-    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x474
-        + x475
+            * (k9 * stiffness_factor * x24 + c9 * damping_factor * pr21)
+        - g * (x263 * pr18 + mj * (x89 * x263 + x41 * x260));
+    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x506
+        + x507
         + mj
-            * (x86 * x367 + x89 * x375 + x90 * x376
-                + g * (x53 * pr22 - l8 * (x4 * x46 + x3 * x49)));
-    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x465
-        - x466 - x467 + x468
-        - mj * (l7 * (x375 * pr4 - x230 * x376 + x229 * x367) - g * l7 * x249);
+            * (x240 * x397 + x241 * x408 - x97 * x407
+                + g * (x38 * pr14 - l8 * (x4 * x34 + x3 * x66) - x263 * pr39));
+    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x497
+        - x498 - x499 + x500
+        - mj * ((x248 * x408 + x407 * pr5 - x246 * x397) * pr0 + g * x267 * pr0);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    let pr105 = x11 * x12;
-    b[3usize] = x16 + x189
+    let pr110 = x11 * x12;
+    b[3usize] = x16 + x203
         - rf
-            * (2.0 * (pr105 * ir0) - pr105 * ir0.powi(3i32)
+            * (2.0 * (pr110 * ir0) - pr110 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x15
@@ -3596,11 +3711,11 @@ pub fn state_terms(
                         * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    let pr104 = x10 * x12;
-    b[6usize] = pr84
+    let pr109 = x10 * x12;
+    b[6usize] = pr89
         - rf
-            * (pr104 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr104 * ir0));
+            * (pr109 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr109 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = 0.0;
@@ -3629,66 +3744,66 @@ pub fn state_terms(
     b[32usize] = 0.0;
     b[33usize] = x0;
     b[34usize] = x1;
-    b[35usize] = -(x16 - x11 * pr50 * ir0 + x189);
+    b[35usize] = -(x16 - x11 * pr53 * ir0 + x203);
     b[36usize] = 0.0;
-    b[37usize] = x18 + rf * x3 * ir0 - x37;
+    b[37usize] = x18 + rf * x3 * ir0 - x58;
     b[38usize] = 0.0;
-    b[39usize] = -(x5 * (x19 + rf * x476));
+    b[39usize] = -(x5 * (x19 + rf * x508));
     b[40usize] = rf * x11 * ir0;
     b[41usize] = 0.0;
     b[42usize] = 0.0;
     b[43usize] = 0.0;
     b[44usize] = x2;
     b[45usize] = x0;
-    b[46usize] = x477;
-    b[47usize] = -(rf * ir0 + x4 * x38 - x3 * x478);
-    b[48usize] = x4 * x477;
+    b[46usize] = x509;
+    b[47usize] = -(rf * ir0 + x4 * x59 - x3 * x510);
+    b[48usize] = x4 * x509;
     b[49usize] = 0.0;
     b[50usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[51usize] = rf * pr26 * ir0;
+    b[51usize] = rf * pr27 * ir0;
     b[52usize] = 0.0;
     b[53usize] = 0.0;
     b[54usize] = 0.0;
-    let pr107 = x12.powi(2i32) * x409.powi(2i32);
-    let pr106 = x12 * x480;
+    let pr112 = x12.powi(2i32) * x441.powi(2i32);
+    let pr111 = x12 * x512;
     bias[0usize] = d3
-        * (pr12 * pr77 + u4 * (x4 * (2.0 * x302 - x8 * x322) + x479 * pr12)
-            + u7 * (2.0 * (pr0 * pr23) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x310 + (2.0 * x14 + 2.0 * x15) * pr31)
+        * (pr12 * pr82 + u4 * (x4 * (2.0 * x320 - x8 * x340) + x511 * pr12)
+            + u7 * (2.0 * (pr1 * pr24) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
+        + u4 * (x328 + (2.0 * x14 + 2.0 * x15) * pr31)
         + rf
-            * (x409.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr107 * ir0.powi(5i32))
-                - 5.0 * (pr107 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x409.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x409.powi(2i32) * ir0) - pr106 * ir0.powi(3i32)
-                + x12.powi(3i32) * x480 * ir0.powi(3i32) + 2.0 * (pr106 * ir0));
-    bias[1usize] = u3 * (x32 - x33);
-    bias[2usize] = -(u3 * (x30 + x31));
-    let pr27 = x12 * x409;
-    bias[3usize] = -(pr35 * pr81
+            * (x441.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr112 * ir0.powi(5i32))
+                - 5.0 * (pr112 * ir0.powi(3i32))
+                - 3.0 * (x12.powi(4i32) * x441.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x441.powi(2i32) * ir0) - pr111 * ir0.powi(3i32)
+                + x12.powi(3i32) * x512 * ir0.powi(3i32) + 2.0 * (pr111 * ir0));
+    bias[1usize] = u3 * (x53 - x54);
+    bias[2usize] = -(u3 * (x51 + x52));
+    let pr28 = x12 * x441;
+    bias[3usize] = -(pr35 * pr86
         + rf
             * (u7
-                * (x5 * (pr6 * ir0 + x4 * pr27 * ir0.powi(3i32) + x485 - x486)
-                    - x476 * pr1) - u5 * (x3 * pr27 * ir0.powi(3i32) - pr29 * ir0)
-                - u8 * (x11 * pr27 * ir0.powi(3i32) - x481 * ir0)
+                * (x5 * (pr10 * ir0 + x4 * pr28 * ir0.powi(3i32) + x517 - x518)
+                    - x508 * pr2) - u5 * (x3 * pr28 * ir0.powi(3i32) - pr29 * ir0)
+                - u8 * (x11 * pr28 * ir0.powi(3i32) - x513 * ir0)
                 - u3
-                    * (x11 * x409 * ir0 + x11 * pr59 * ir0.powi(3i32)
-                        - x12 * x481 * ir0)) + u5 * (x171 + x6 * (x61 - x67))
-        - x484 * pr1 - u3 * (x32 - x33 - x310 - x311 - x312));
+                    * (x11 * x441 * ir0 + x11 * pr62 * ir0.powi(3i32)
+                        - x12 * x513 * ir0)) + u5 * (x181 + x6 * (x74 - x80))
+        - x516 * pr2 - u3 * (x53 - x54 - x328 - x329 - x330));
     bias[4usize] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr72 * ir0 + u8 * ir0))
-                + x6 * pr27 * ir0.powi(3i32) - x12 * x307 * ir0 - x9 * x409 * ir0
-                - x9 * pr59 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr75 * ir0 + u8 * ir0))
+                + x6 * pr28 * ir0.powi(3i32) - x12 * x325 * ir0 - x9 * x441 * ir0
+                - x9 * pr62 * ir0.powi(3i32))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x482)
-                    - u8 * (x5 * pr27 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr27 * ir0.powi(3i32)) + u3 * (x30 + x31 + x35 - x295)
+                * (u3 * (x12 * pr2 * ir0 - x5 * x514)
+                    - u8 * (x5 * pr28 * ir0.powi(3i32) - pr2 * ir0))
+            + u4 * pr28 * ir0.powi(3i32)) + u3 * (x51 + x52 + x56 - x313)
         + x4
-            * (u4 * (x66 + rf * (x485 - x486)) + u4.powi(2i32) * x478 + x484 * pr0
-                - u5 * (x34 - x36 * pr1)) + x481 * pr48
-        - x3 * (u4 * (x171 + x6 * (x61 - x67 + x483)) + u4 * (x65 + x171 - u4 * x38)));
+            * (u4 * (x79 + rf * (x517 - x518)) + u4.powi(2i32) * x510 + x516 * pr1
+                - u5 * (x55 - x57 * pr2)) + x513 * pr51
+        - x3 * (u4 * (x181 + x6 * (x74 - x80 + x515)) + u4 * (x78 + x181 - u4 * x59)));
 }
-/// The named outputs of `INFO.outputs` at a state. 1213 operations.
+/// The named outputs of `INFO.outputs` at a state. 1230 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -3755,6 +3870,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let k10 = p[45usize];
     let k11 = p[47usize];
     let stiffness_factor = p[49usize];
+    let bfr01 = p[51usize];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -3763,15 +3879,15 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr25 = x3 * x5;
-    let x8 = x2 * x7 + x6 * pr25;
+    let pr26 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr26;
     let pr5 = x3 * x7;
-    let pr10 = x2 * x6;
-    let x9 = pr5 - x5 * pr10;
-    let pr48 = x5 * pr5;
-    let x10 = pr10 - pr48;
-    let pr23 = x2 * x5;
-    let x11 = x3 * x6 + x7 * pr23;
+    let pr12 = x2 * x6;
+    let x9 = pr5 - x5 * pr12;
+    let pr51 = x5 * pr5;
+    let x10 = pr12 - pr51;
+    let pr24 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr24;
     let x12 = rr * x2;
     let x13 = d3 * x8;
     let x14 = d1 * x5;
@@ -3784,338 +3900,345 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x21 = q10.sin();
     let x22 = q11.cos();
     let x23 = q11.sin();
-    let x24 = l1 * x4 + l2 * x5;
-    let x25 = l2 * x4;
-    let x26 = l1 * x5;
-    let x27 = x25 - x26;
-    let x28 = rr - x25 + x26;
-    let pr42 = x4 * x16;
-    let pr47 = x5 * x17;
-    let x29 = pr42 + pr47;
-    let pr43 = x4 * x17;
-    let pr46 = x5 * x16;
-    let x30 = pr43 - pr46;
-    let x31 = x18 * x20 - x19 * x21;
-    let x32 = x19 * x20 + x18 * x21;
-    let x33 = x31 * pr46 - x31 * pr43;
-    let x34 = x31 * pr47 + x31 * pr42;
-    let x35 = x2 * x34 - x3 * x32;
-    let x36 = x24.powi(2i32);
-    let x37 = rr.powi(2i32) * md;
-    let x38 = d2 + l4;
-    let x39 = d3 + l3;
-    let x40 = x4 * x38;
-    let x41 = d1 + d3 * x6;
-    let x42 = x5 * x41;
-    let x43 = x15 - x42;
-    let x44 = d2 * x5 + x4 * x41;
-    let x45 = x44.powi(2i32);
-    let x46 = d4 * x30;
-    let x47 = d4 * x29;
-    let x48 = l5 * x30;
+    let pr45 = x4 * x16;
+    let pr50 = x5 * x17;
+    let x24 = pr45 + pr50;
+    let pr46 = x4 * x17;
+    let pr49 = x5 * x16;
+    let x25 = pr46 - pr49;
+    let x26 = d4 * x25;
+    let x27 = d4 * x24;
+    let x28 = x18 * x21 + x19 * x20;
+    let x29 = x18 * x20 - x19 * x21;
+    let x30 = x29 * pr49 - x29 * pr46;
+    let x31 = x29 * pr50 + x29 * pr45;
+    let x32 = x2 * x31 - x3 * x28;
     let pr15 = l7 * x23;
-    let x49 = x20 * pr15 - l8 * x21;
-    let x50 = d5 + x21 * pr15 + l8 * x20;
-    let pr20 = x16 * x32;
-    let pr21 = x17 * x32;
-    let x51 = x33 * pr15 - l8 * (x5 * pr20 - x4 * pr21);
-    let x52 = x18 * x50 + x19 * x49;
-    let x53 = l8 * x31;
-    let x54 = x53 + x32 * pr15;
-    let x55 = x34 * pr15 - l8 * (x5 * pr21 + x4 * pr20);
-    let x56 = ic31 * x5;
-    let x57 = ic31 * x4;
-    let x58 = ie11 * x9;
-    let pr9 = x2 * x4;
-    let x59 = ie31 * pr9;
-    let x60 = x58 + x59;
-    let x61 = ie31 * x9;
-    let x62 = ie33 * pr9;
-    let pr26 = x4 * x6;
-    let x63 = ie11 * pr26;
-    let x64 = ie31 * x5;
-    let x65 = ie31 * pr26;
-    let pr24 = x2 * x30;
-    let x66 = ih11 * pr24;
-    let x67 = ih11 * x29;
-    let x68 = ih31 * x29;
-    let x69 = ij33 * x35;
-    let x70 = ij33 * x33;
-    let x71 = ij33 * x32;
-    let x72 = ij31 * x22;
-    let x73 = ij11 * x22.powi(2i32);
-    let x74 = ij22 * x23.powi(2i32);
-    let x75 = mc + md + me + mf + mh + mj;
-    let x76 = x57 - ic11 * x5;
-    let pr1 = x18 * x30;
-    let x77 = x46 - l5 * x29 + l6 * pr1;
-    let pr16 = x18 * x29;
-    let x78 = x2 * x19 + x3 * pr16;
-    let x79 = x3 * (rr - x47 - x48) - l6 * x78;
-    let x80 = x16 * x22 - x23 * pr21;
-    let x81 = x17 * x22 + x23 * pr20;
+    let x33 = x20 * pr15 - l8 * x21;
+    let x34 = l5 * x25;
+    let x35 = d5 - l6;
+    let x36 = l1 * x4 + l2 * x5;
+    let x37 = l2 * x4;
+    let x38 = l1 * x5;
+    let x39 = x37 - x38;
+    let x40 = rr - x37 + x38;
+    let x41 = x36.powi(2i32);
+    let x42 = rr.powi(2i32) * md;
+    let x43 = d2 + l4;
+    let x44 = d3 + l3;
+    let x45 = x4 * x43;
+    let x46 = d1 + d3 * x6;
+    let x47 = x5 * x46;
+    let x48 = x15 - x47;
+    let x49 = d2 * x5 + x4 * x46;
+    let x50 = x49.powi(2i32);
+    let x51 = d5 + x21 * pr15 + l8 * x20;
+    let x52 = x18 * x51 + x19 * x33;
+    let x53 = l8 * x29;
+    let pr30 = bfr01 * x35;
+    let x54 = x18 * pr30 + x53 + x28 * pr15;
+    let x55 = ic31 * x5;
+    let x56 = ic31 * x4;
+    let x57 = ie11 * x9;
+    let pr11 = x2 * x4;
+    let x58 = ie31 * pr11;
+    let x59 = x57 + x58;
+    let x60 = ie31 * x9;
+    let x61 = ie33 * pr11;
+    let pr28 = x4 * x6;
+    let x62 = ie11 * pr28;
+    let x63 = ie31 * x5;
+    let x64 = ie31 * pr28;
+    let pr25 = x2 * x25;
+    let x65 = ih11 * pr25;
+    let x66 = ih11 * x24;
+    let x67 = ih31 * x24;
+    let x68 = ij33 * x32;
+    let x69 = ij33 * x30;
+    let x70 = ij33 * x28;
+    let x71 = ij31 * x22;
+    let x72 = ij11 * x22.powi(2i32);
+    let x73 = ij22 * x23.powi(2i32);
+    let x74 = mc + md + me + mf + mh + mj;
+    let x75 = x56 - ic11 * x5;
+    let pr1 = x18 * x25;
+    let x76 = x26 - l5 * x24 + l6 * pr1;
+    let pr17 = x18 * x24;
+    let x77 = x2 * x19 + x3 * pr17;
+    let x78 = l6 * x77;
+    let x79 = x3 * (rr - x27 - x34) - x78;
+    let pr22 = x17 * x28;
+    let x80 = x16 * x22 - x23 * pr22;
+    let pr21 = x16 * x28;
+    let x81 = x17 * x22 + x23 * pr21;
     let x82 = x4 * x80 + x5 * x81;
-    let x83 = x46 - l8 * x33 + d5 * pr1 - l7 * x82;
+    let x83 = x26 - l8 * x30 + d5 * pr1 - l7 * x82;
     let x84 = x4 * x81 - x5 * x80;
-    let x85 = rr - x47;
-    let pr2 = x23 * x31;
-    let x86 = l8 * (x2 * x32 + x3 * x34) - x3 * x85 + d5 * x78
-        - l7 * (x2 * pr2 - x3 * x84);
-    let x87 = x13 + l3 * x8 + x3 * (rr + x14 - x40);
-    let pr49 = x6 * x39;
-    let x88 = d1 + pr49;
-    let x89 = x5 * x38 + x4 * x88;
-    let x90 = x13 + x3 * (rr + x14 - x15);
-    let x91 = x5 * x88;
-    let x92 = rr - x40 + x91;
-    let pr38 = x2 * x92;
-    let x93 = x39 * pr5 - pr38;
-    let x94 = rr - x15 + x42;
-    let pr30 = d3 * pr5;
-    let pr39 = x2 * x94;
-    let x95 = pr30 - pr39;
-    let x96 = rr - x47 - x48 - l6 * pr16;
-    let pr11 = x3 * x19;
-    let pr51 = l6 * pr11;
-    let pr40 = x2 * x96;
-    let x97 = pr51 + pr40;
-    let x98 = rr - x47 - l8 * x34 - d5 * pr16 - l7 * x84;
-    let x99 = d5 * x19 + l8 * x32 - l7 * pr2;
-    let x100 = x2 * x98 + x3 * x99;
-    let pr31 = mc * x28;
-    let pr18 = rr * md;
-    let x101 = pr31 + pr18;
-    let x102 = x40 - x91;
-    let x103 = d4 + l6 * x18;
-    let x104 = l5 * x17 + x16 * x103;
-    let x105 = l5 * x16 - x17 * x103;
-    let x106 = x4 * x104 - x5 * x105;
-    let x107 = x5 * x104 + x4 * x105;
-    let x108 = d4 + d5 * x18 + x53;
-    let x109 = x16 * x108 + l7 * x81;
-    let x110 = x17 * x108 - l7 * x80;
-    let x111 = x4 * x109 + x5 * x110;
-    let x112 = x4 * x110 - x5 * x109;
-    let x113 = x39 * pr48 - x39 * pr10;
-    let pr37 = x2 * x18;
-    let pr58 = x29 * pr11;
-    let x114 = pr37 - pr58;
-    let pr8 = x19 * x30;
-    let x115 = x49 * pr1 - x50 * pr8;
-    let pr28 = x19 * x29;
-    let x116 = x49 * pr16 - x50 * pr28;
-    let x117 = x2 * x52 + x3 * x116;
-    let x118 = x2 * x54 + x3 * x55;
-    let x119 = x17 * x23 - x22 * pr20;
-    let x120 = x16 * x23 + x22 * pr21;
-    let x121 = x4 * x120 + x5 * x119;
-    let x122 = x5 * x120 - x4 * x119;
-    let pr0 = x22 * x31;
-    let x123 = x3 * x122 - x2 * pr0;
-    let x124 = x89.powi(2i32);
-    let x125 = x2 * (x56 - ic33 * x4);
-    let x126 = pr11 - x2 * pr16;
-    let x127 = ih31 * x126;
-    let x128 = x66 - x127;
-    let x129 = x3 * x18 + x2 * pr28;
-    let x130 = ih31 * pr24 - ih33 * x126;
-    let x131 = x3 * pr2 + x2 * x84;
-    let x132 = ij31 * x35 + ij11 * x131;
-    let x133 = x3 * pr0 + x2 * x122;
-    let x134 = ij31 * x131;
-    let x135 = x69 + x134;
-    let x136 = ie22 * x11 + if22 * x11;
-    let x137 = ie33 + if11;
-    let x138 = x22 * x132;
-    let pr27 = ij22 * x23;
-    let x139 = x133 * pr27;
-    let x140 = ih31 * pr1;
-    let x141 = ih33 * pr1;
-    let x142 = ij31 * x33 + ij11 * x82;
-    let x143 = ij31 * x82;
-    let x144 = x70 + x143;
-    let x145 = ie22 + if22;
-    let x146 = x22 * x142;
-    let x147 = x121 * pr27;
-    let x148 = ij31 * x32 - ij11 * pr2;
-    let x149 = ij31 * pr2;
-    let x150 = pr0 * pr27;
-    let x151 = x22 * x148;
-    let x152 = x2 * x85;
-    let x153 = x2 * (x14 - x15);
-    let pr29 = u6 * id22;
-    let pr22 = u8 * if22;
-    let pr17 = x39 * x89;
-    let pr19 = x2 * x83;
-    let pr12 = x3 * x83;
-    let pr54 = ih22 * x129;
-    let pr55 = ij22 * x121;
-    let pr44 = x4 * x39;
-    let pr6 = d3 * mf;
-    let pr7 = l6 * mh;
-    let pr14 = l7 * mj;
+    let x85 = d5 * x77;
+    let x86 = rr - x27;
+    let pr2 = x23 * x29;
+    let x87 = l8 * (x2 * x28 + x3 * x31) + x85 - x3 * x86 - l7 * (x2 * pr2 - x3 * x84)
+        + bfr01 * (x78 - x85 + x35 * x77);
+    let x88 = x13 + l3 * x8 + x3 * (rr + x14 - x45);
+    let pr52 = x6 * x44;
+    let x89 = d1 + pr52;
+    let x90 = x5 * x43 + x4 * x89;
+    let x91 = x13 + x3 * (rr + x14 - x15);
+    let x92 = x5 * x89;
+    let x93 = rr - x45 + x92;
+    let pr40 = x2 * x93;
+    let x94 = x44 * pr5 - pr40;
+    let x95 = rr - x15 + x47;
+    let pr32 = d3 * pr5;
+    let pr41 = x2 * x95;
+    let x96 = pr32 - pr41;
+    let x97 = rr - x27 - x34 - l6 * pr17;
+    let pr27 = x3 * x19;
+    let pr54 = l6 * pr27;
+    let pr42 = x2 * x97;
+    let x98 = pr54 + pr42;
+    let x99 = rr - x27 - l8 * x31 - d5 * pr17 - l7 * x84;
+    let x100 = d5 * x19 + l8 * x28 - l7 * pr2;
+    let x101 = x2 * x99 + x3 * x100;
+    let pr33 = mc * x40;
+    let pr19 = rr * md;
+    let x102 = pr33 + pr19;
+    let x103 = x45 - x92;
+    let x104 = d4 + l6 * x18;
+    let x105 = l5 * x17 + x16 * x104;
+    let x106 = l5 * x16 - x17 * x104;
+    let x107 = x4 * x105 - x5 * x106;
+    let x108 = x5 * x105 + x4 * x106;
+    let x109 = d4 + d5 * x18 + x53;
+    let x110 = x16 * x109 + l7 * x81;
+    let x111 = x17 * x109 - l7 * x80;
+    let x112 = x4 * x110 + x5 * x111;
+    let x113 = x4 * x111 - x5 * x110;
+    let x114 = x44 * pr51 - x44 * pr12;
+    let pr39 = x2 * x18;
+    let pr10 = x19 * x24;
+    let x115 = pr39 - x3 * pr10;
+    let pr7 = x19 * x25;
+    let x116 = x33 * pr1 - x51 * pr7;
+    let x117 = x33 * pr17 - x51 * pr10;
+    let x118 = x2 * x52 + x3 * x117;
+    let x119 = x30 * pr15 - l8 * (x5 * pr21 - x4 * pr22) + pr7 * pr30;
+    let x120 = x31 * pr15 - l8 * (x5 * pr22 + x4 * pr21) - pr10 * pr30;
+    let x121 = x2 * x54 + x3 * x120;
+    let x122 = x17 * x23 - x22 * pr21;
+    let x123 = x16 * x23 + x22 * pr22;
+    let x124 = x4 * x123 + x5 * x122;
+    let x125 = bfr01 - 1.0;
+    let x126 = x5 * x123 - x4 * x122;
+    let pr0 = x22 * x29;
+    let x127 = x3 * x126 - x2 * pr0;
+    let x128 = x90.powi(2i32);
+    let x129 = x2 * (x55 - ic33 * x4);
+    let x130 = pr27 - x2 * pr17;
+    let x131 = ih31 * x130;
+    let x132 = x65 - x131;
+    let x133 = x3 * x18 + x2 * pr10;
+    let x134 = ih31 * pr25 - ih33 * x130;
+    let x135 = x3 * pr2 + x2 * x84;
+    let x136 = ij31 * x32 + ij11 * x135;
+    let x137 = x3 * pr0 + x2 * x126;
+    let x138 = ij31 * x135;
+    let x139 = x68 + x138;
+    let x140 = ie22 * x11 + if22 * x11;
+    let x141 = ie33 + if11;
+    let x142 = x22 * x136;
+    let pr29 = ij22 * x23;
+    let x143 = x137 * pr29;
+    let x144 = ih31 * pr1;
+    let x145 = ih33 * pr1;
+    let x146 = ij31 * x30 + ij11 * x82;
+    let x147 = ij31 * x82;
+    let x148 = x69 + x147;
+    let x149 = ie22 + if22;
+    let x150 = x22 * x146;
+    let x151 = x124 * pr29;
+    let x152 = ij31 * x28 - ij11 * pr2;
+    let x153 = ij31 * pr2;
+    let x154 = pr0 * pr29;
+    let x155 = x22 * x152;
+    let x156 = x2 * x86;
+    let x157 = x2 * (x14 - x15);
+    let pr31 = u6 * id22;
+    let pr23 = u8 * if22;
+    let pr18 = x44 * x90;
+    let pr20 = x2 * x83;
+    let pr13 = x3 * x83;
+    let pr57 = ih22 * x133;
+    let pr58 = ij22 * x124;
+    let pr44 = x3 * x76;
+    let pr47 = x4 * x44;
+    let pr8 = d3 * mf;
+    let pr9 = l6 * mh;
+    let pr6 = l7 * x125;
+    let pr16 = mj * pr6;
     let pr3 = x0 * x3;
     let pr4 = x1 * x3;
-    let pr32 = me * x7;
-    let pr57 = x22.powi(2i32) * x31.powi(2i32);
-    let pr33 = me * x93;
-    let pr34 = mf * x95;
-    let pr52 = mh * x97;
-    let pr53 = mj * x100;
-    let pr41 = x2 * x101;
-    let pr56 = x19.powi(2i32) * x30.powi(2i32);
-    let pr45 = x5 * x7.powi(2i32);
-    let pr13 = x4 * x7;
-    let pr50 = u11 * l7;
-    let pr35 = x0 * pr13;
-    let pr36 = x1 * pr13;
+    let pr34 = me * x7;
+    let pr60 = x22.powi(2i32) * x29.powi(2i32);
+    let pr35 = me * x94;
+    let pr36 = mf * x96;
+    let pr55 = mh * x98;
+    let pr56 = mj * x101;
+    let pr43 = x2 * x102;
+    let pr59 = x19.powi(2i32) * x25.powi(2i32);
+    let pr48 = x5 * x7.powi(2i32);
+    let pr14 = x4 * x7;
+    let pr53 = u11 * pr6;
+    let pr37 = x0 * pr14;
+    let pr38 = x1 * pr14;
     out[0usize] = 0.5 * (u6.powi(2i32) * id22)
         + 0.5
-            * (u7.powi(2i32) * (ie33 + if11 + me * x39.powi(2i32) + d3.powi(2i32) * mf))
+            * (u7.powi(2i32) * (ie33 + if11 + me * x44.powi(2i32) + d3.powi(2i32) * mf))
         + 0.5 * (u8.powi(2i32) * if22)
         + u3
-            * (x3 * pr29 + x11 * pr22
+            * (x3 * pr31 + x11 * pr23
                 + 0.5
                     * (u3
-                        * (x9 * x60 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+                        * (x9 * x59 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
                             + if22 * x11.powi(2i32)
                             + x2
-                                * (x4 * (x61 + x62 + if11 * pr9 - x125) - x76 * pr23
-                                    + id11 * x2 + x30 * x128)
-                            + x3.powi(2i32) * (ic22 + id22 + x37)
-                            + mc * (x36 + x3.powi(2i32) * x28.powi(2i32))
-                            + me * (x87.powi(2i32) + x124) + mf * (x45 + x90.powi(2i32))
-                            + mh * (x79.powi(2i32) + x77.powi(2i32))
-                            + mj * (x86.powi(2i32) + x83.powi(2i32))
-                            + ih22 * x129.powi(2i32) + x131 * x132
-                            + ij22 * x133.powi(2i32) + x35 * x135 - x126 * x130))
+                                * (x4 * (x60 + x61 + if11 * pr11 - x129) - x75 * pr24
+                                    + id11 * x2 + x25 * x132)
+                            + x3.powi(2i32) * (ic22 + id22 + x42)
+                            + mc * (x41 + x3.powi(2i32) * x40.powi(2i32))
+                            + me * (x88.powi(2i32) + x128) + mf * (x50 + x91.powi(2i32))
+                            + mh * (x79.powi(2i32) + x76.powi(2i32))
+                            + mj * (x87.powi(2i32) + x83.powi(2i32))
+                            + ih22 * x133.powi(2i32) + x135 * x136
+                            + ij22 * x137.powi(2i32) + x32 * x139 - x130 * x134))
                 + u4
-                    * (x2 * x24 * pr31
+                    * (x2 * x36 * pr33
                         + x4
-                            * (x6 * x60 + x2 * x76 + if11 * (pr23 + x6 * x9) - x7 * x136)
-                        + x5 * (x61 + x62 - x125) + me * (x89 * pr38 - pr5 * pr17)
-                        + mf * (x44 * pr39 - x44 * pr30) + x29 * x128 + x82 * x132
-                        + x33 * x135 - mh * (x77 * pr40 + x77 * pr51)
-                        - mj * (x98 * pr19 + x99 * pr12) - pr8 * pr54 - x130 * pr1
-                        - x133 * pr55)
+                            * (x6 * x59 + x2 * x75 + if11 * (pr24 + x6 * x9) - x7 * x140)
+                        + x5 * (x60 + x61 - x129) + me * (x90 * pr40 - pr5 * pr18)
+                        + mf * (x49 * pr41 - x49 * pr32) + x24 * x132 + x82 * x136
+                        + x30 * x139 - mh * (x76 * pr42 + x76 * pr54)
+                        - mj * (x99 * pr20 + x100 * pr13) - pr7 * pr57 - x134 * pr1
+                        - x137 * pr58)
                 + u5
-                    * (x3 * (ic22 + id22) + x6 * x136 + x7 * (x58 + x59 + if11 * x9)
-                        + mc * (x3 * x24.powi(2i32) - x3 * x27 * x28)
-                        + me * (x3 * x89.powi(2i32) - x87 * x102)
-                        + mf * (x3 * x44.powi(2i32) - x43 * x90)
-                        + mj * (x112 * pr12 + x86 * x111) + x18 * pr54 - x19 * x130
-                        + x132 * pr2 + ij22 * x133 * pr0 - x32 * x135
-                        - mh * (x79 * x106 + x3 * x77 * x107))
+                    * (x3 * (ic22 + id22) + x6 * x140 + x7 * (x57 + x58 + if11 * x9)
+                        + mc * (x3 * x36.powi(2i32) - x3 * x39 * x40)
+                        + me * (x3 * x90.powi(2i32) - x88 * x103)
+                        + mf * (x3 * x49.powi(2i32) - x48 * x91)
+                        + mj * (x113 * pr13 + x87 * x112) + x18 * pr57 - x19 * x134
+                        + x136 * pr2 + ij22 * x137 * pr0 - x28 * x139
+                        - mh * (x79 * x107 + x108 * pr44))
                 + u7
-                    * (x61 + x137 * pr9
-                        + me * (x7 * (x87 * pr44 - pr17 * pr25) + pr10 * pr17)
-                        + (x7 * (x4 * x90 - x44 * pr25) + x44 * pr10) * pr6)
+                    * (x60 + x141 * pr11
+                        + me * (x7 * (x88 * pr47 - pr18 * pr26) + pr12 * pr18)
+                        + (x7 * (x4 * x91 - x49 * pr26) + x49 * pr12) * pr8)
                 + u9
-                    * (x66 - x127 + (x77 * pr37 - x77 * pr58 - x79 * pr8) * pr7
-                        + mj * (x52 * pr19 + x116 * pr12 - x86 * x115) + x138 - x139)
-                + u10 * (x138 - x139 + mj * (x54 * pr19 + x55 * pr12 + x51 * x86))
-                + u11 * (x69 + x134 + (x122 * pr12 - x86 * x121 - pr0 * pr19) * pr14)
+                    * (x65 - x131 + (x76 * pr39 - pr10 * pr44 - x79 * pr7) * pr9
+                        + mj * (x52 * pr20 + x117 * pr13 - x87 * x116) + x142 - x143)
+                + u10 * (x142 - x143 + mj * (x87 * x119 + x54 * pr20 + x120 * pr13))
+                + u11 * (x68 + x138 - (x126 * pr13 - x87 * x124 - pr0 * pr20) * pr16)
                 - u1
-                    * (pr3 * pr18 - mh * (x1 * x77 - x0 * x79)
-                        - mj * (x1 * x83 + x0 * x86) + mc * (x1 * x24 + x28 * pr3)
-                        + me * (x0 * x87 + x1 * x89) + mf * (x1 * x44 + x0 * x90))
+                    * (pr3 * pr19 - mh * (x1 * x76 - x0 * x79)
+                        - mj * (x1 * x83 + x0 * x87) + mc * (x1 * x36 + x40 * pr3)
+                        + me * (x0 * x88 + x1 * x90) + mf * (x1 * x49 + x0 * x91))
                 - u2
-                    * (pr4 * pr18 - mc * (x0 * x24 - x28 * pr4)
-                        - me * (x0 * x89 - x1 * x87) - mf * (x0 * x44 - x1 * x90)
-                        + mh * (x1 * x79 + x0 * x77) + mj * (x0 * x83 - x1 * x86)))
+                    * (pr4 * pr19 - mc * (x0 * x36 - x40 * pr4)
+                        - me * (x0 * x90 - x1 * x88) - mf * (x0 * x49 - x1 * x91)
+                        + mh * (x1 * x79 + x0 * x76) + mj * (x0 * x83 - x1 * x87)))
         + u5
-            * (pr29 + x6 * pr22
+            * (pr31 + x6 * pr23
                 + u1
-                    * (mc * (x0 * x27 - x24 * pr4) + mf * (x0 * x43 - x44 * pr4)
-                        + me * (x0 * x102 - x89 * pr4) + mh * (x0 * x106 - x107 * pr4)
-                        + mj * (x0 * x111 + x112 * pr4))
+                    * (mc * (x0 * x39 - x36 * pr4) + mf * (x0 * x48 - x49 * pr4)
+                        + me * (x0 * x103 - x90 * pr4) + mh * (x0 * x107 - x108 * pr4)
+                        + mj * (x0 * x112 + x113 * pr4))
                 + u2
-                    * (mc * (x1 * x27 + x24 * pr3) + mf * (x1 * x43 + x44 * pr3)
-                        + me * (x1 * x102 + x89 * pr3) + mh * (x1 * x106 + x107 * pr3)
-                        + mj * (x1 * x111 - x112 * pr3))
+                    * (mc * (x1 * x39 + x36 * pr3) + mf * (x1 * x48 + x49 * pr3)
+                        + me * (x1 * x103 + x90 * pr3) + mh * (x1 * x107 + x108 * pr3)
+                        + mj * (x1 * x112 - x113 * pr3))
                 + u4
-                    * (x7 * (x63 + x64 - x44 * pr6 - (ie22 - if11 + if22) * pr26)
-                        + x142 * pr2 - x32 * x144 - pr17 * pr32 - mj * x99 * x112
-                        - ih22 * x19 * pr1 - pr0 * pr55
-                        - x19 * (x68 - x141 - x107 * pr7))
+                    * (x7 * (x62 + x63 - x49 * pr8 - (ie22 - if11 + if22) * pr28)
+                        + x146 * pr2 - x28 * x148 - pr18 * pr34 - mj * x100 * x113
+                        - ih22 * x19 * pr1 - pr0 * pr58
+                        - x19 * (x67 - x145 - x108 * pr9))
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x36 + x27.powi(2i32))
-                            + mf * (x43.powi(2i32) + x45) + ih22 * x18.powi(2i32)
-                            + ih33 * x19.powi(2i32) + x6.powi(2i32) * x145
+                        * (ic22 + id22 + mc * (x41 + x39.powi(2i32))
+                            + mf * (x48.powi(2i32) + x50) + ih22 * x18.powi(2i32)
+                            + ih33 * x19.powi(2i32) + x6.powi(2i32) * x149
                             + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x124 + x102.powi(2i32))
-                            + mh * (x106.powi(2i32) + x107.powi(2i32))
-                            + mj * (x111.powi(2i32) + x112.powi(2i32)) + ij22 * pr57
-                            - x148 * pr2 + x32 * (x71 - x149)))
+                            + me * (x128 + x103.powi(2i32))
+                            + mh * (x107.powi(2i32) + x108.powi(2i32))
+                            + mj * (x112.powi(2i32) + x113.powi(2i32)) + ij22 * pr60
+                            - x152 * pr2 + x28 * (x70 - x153)))
                 + u7
-                    * (ie31 * x7 - (x102 * pr44 + x5 * pr17) * pr32
-                        - x7 * (x4 * x43 + x5 * x44) * pr6)
+                    * (ie31 * x7 - (x103 * pr47 + x5 * pr18) * pr34
+                        - x7 * (x4 * x48 + x5 * x49) * pr8)
                 - u9
-                    * (ih31 * x19 - mj * (x112 * x116 - x111 * x115) + x150 + x151
-                        - (x106 * pr8 + x107 * pr28) * pr7)
-                - u10 * (x150 + x151 - mj * (x51 * x111 + x55 * x112))
-                - u11 * (x71 - x149 - (x112 * x122 - x111 * x121) * pr14))
+                    * (ih31 * x19 - mj * (x113 * x117 - x112 * x116) + x154 + x155
+                        - (x107 * pr7 + x108 * pr10) * pr9)
+                - u10 * (x154 + x155 - mj * (x112 * x119 + x113 * x120))
+                - u11 * (x70 - x153 + (x113 * x126 - x112 * x124) * pr16))
         + u4
-            * (u1 * (x1 * pr33 + x1 * pr34 - x1 * pr52 - x1 * pr53 - x1 * pr41)
-                + u2 * (x0 * pr41 + x0 * pr52 + x0 * pr53 - x0 * pr33 - x0 * pr34)
+            * (u1 * (x1 * pr35 + x1 * pr36 - x1 * pr55 - x1 * pr56 - x1 * pr43)
+                + u2 * (x0 * pr43 + x0 * pr55 + x0 * pr56 - x0 * pr35 - x0 * pr36)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x28.powi(2i32) + x37
+                        * (id11 + mc * x40.powi(2i32) + x42
                             + x4
-                                * (ic11 * x4 + x56 + x6 * (x63 + x64)
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x145))
-                            + x5 * (x57 + ic33 * x5 + x65 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x39.powi(2i32) + x92.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x94.powi(2i32))
-                            + mh * (l6.powi(2i32) * x19.powi(2i32) + x96.powi(2i32))
-                            + mj * (x98.powi(2i32) + x99.powi(2i32)) + x29 * (x67 - x140)
-                            + ih22 * pr56 + x82 * x142 + ij22 * x121.powi(2i32)
-                            + x33 * x144 - (x68 - x141) * pr1))
+                                * (ic11 * x4 + x55 + x6 * (x62 + x63)
+                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x149))
+                            + x5 * (x56 + ic33 * x5 + x64 + ie33 * x5 + if11 * x5)
+                            + me * (x7.powi(2i32) * x44.powi(2i32) + x93.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x95.powi(2i32))
+                            + mh * (l6.powi(2i32) * x19.powi(2i32) + x97.powi(2i32))
+                            + mj * (x99.powi(2i32) + x100.powi(2i32))
+                            + x24 * (x66 - x144) + ih22 * pr59 + x82 * x146
+                            + ij22 * x124.powi(2i32) + x30 * x148 - (x67 - x145) * pr1))
                 + u7
-                    * (x65 + x5 * x137 + me * (x92 * pr49 + x39.powi(2i32) * pr45)
-                        + (d3 * pr45 + x6 * x94) * pr6)
+                    * (x64 + x5 * x141 + me * (x93 * pr52 + x44.powi(2i32) * pr48)
+                        + (d3 * pr48 + x6 * x95) * pr8)
                 + u9
-                    * (x67 - x140 + (l6 * x19.powi(2i32) * x29 - x18 * x96) * pr7 + x146
-                        - mj * (x52 * x98 + x99 * x116) + x147)
-                + u10 * (x146 + x147 - mj * (x54 * x98 + x55 * x99))
-                + u11 * (x70 + x143 + (x98 * pr0 - x99 * x122) * pr14) - pr13 * pr22)
+                    * (x66 - x144 + (l6 * x19.powi(2i32) * x24 - x18 * x97) * pr9 + x150
+                        - mj * (x52 * x99 + x100 * x117) + x151)
+                + u10 * (x150 + x151 - mj * (x54 * x99 + x100 * x120))
+                + u11 * (x69 + x147 - (x99 * pr0 - x100 * x126) * pr16) - pr14 * pr23)
         + u1
-            * (0.5 * (u1 * x75)
-                + mj * (u10 * (x0 * x51 + x1 * x118) + (x1 * x123 - x0 * x121) * pr50)
-                + u9 * ((x1 * x114 + x0 * pr8) * pr7 + mj * (x1 * x117 - x0 * x115))
-                - u7 * (me * (x39 * pr35 - x1 * x113) + (pr35 + x1 * x10) * pr6))
+            * (0.5 * (u1 * x74)
+                + mj * (u10 * (x1 * x121 + x0 * x119) - (x1 * x127 - x0 * x124) * pr53)
+                + u9 * ((x1 * x115 + x0 * pr7) * pr9 + mj * (x1 * x118 - x0 * x116))
+                - u7 * (me * (x44 * pr37 - x1 * x114) + (pr37 + x1 * x10) * pr8))
         + u2
-            * (0.5 * (u2 * x75)
-                + mj * (u10 * (x1 * x51 - x0 * x118) - (x1 * x121 + x0 * x123) * pr50)
-                + u7 * ((x0 * x10 - pr36) * pr6 - me * (x39 * pr36 + x0 * x113))
-                + u9 * ((x1 * pr8 - x0 * x114) * pr7 - mj * (x1 * x115 + x0 * x117)))
+            * (0.5 * (u2 * x74)
+                + mj * (u10 * (x1 * x119 - x0 * x121) + (x1 * x124 + x0 * x127) * pr53)
+                + u7 * ((x0 * x10 - pr38) * pr8 - me * (x44 * pr38 + x0 * x114))
+                + u9 * ((x1 * pr7 - x0 * x115) * pr9 - mj * (x1 * x116 + x0 * x118)))
         + u9
             * (0.5
                 * (u9
-                    * (ih11 + x73 + x74
+                    * (ih11 + x72 + x73
                         + l6.powi(2i32) * mh
-                            * (x18.powi(2i32) + pr56 + x19.powi(2i32) * x29.powi(2i32))
-                        + mj * (x52.powi(2i32) + x115.powi(2i32) + x116.powi(2i32))))
-                + u10 * (x73 + x74 + mj * (x52 * x54 + x55 * x116 - x51 * x115))
-                + u11 * (x72 + (x115 * x121 + x116 * x122 - x52 * pr0) * pr14))
+                            * (x18.powi(2i32) + pr59 + x19.powi(2i32) * x24.powi(2i32))
+                        + mj * (x52.powi(2i32) + x116.powi(2i32) + x117.powi(2i32))))
+                + u10 * (x72 + x73 + mj * (x52 * x54 - x116 * x119 + x117 * x120))
+                + u11 * (x71 - (x116 * x124 + x117 * x126 - x52 * pr0) * pr16))
         + u10
             * (0.5
                 * (u10
-                    * (mj * (x51.powi(2i32) + x54.powi(2i32) + x55.powi(2i32)) + x73
-                        + x74))
-                + u11 * (x72 + (x55 * x122 - x54 * pr0 - x51 * x121) * pr14))
+                    * (x72 + x73
+                        + mj * (x54.powi(2i32) + x119.powi(2i32) + x120.powi(2i32))))
+                + u11 * (x71 + (x119 * x124 + x54 * pr0 - x120 * x126) * pr16))
         + 0.5
             * (u11.powi(2i32)
                 * (ij33
-                    + l7.powi(2i32) * mj * (x121.powi(2i32) + pr57 + x122.powi(2i32))));
-    out[1usize] = g * x2 * pr18
+                    + l7.powi(2i32) * mj * x125.powi(2i32)
+                        * (x124.powi(2i32) + pr60 + x126.powi(2i32))));
+    out[1usize] = g * x2 * pr19
         + stiffness_factor
             * (0.5 * (d5.powi(2i32) * k9 * x19.powi(2i32)) + 0.5 * (q10.powi(2i32) * k10)
-                + 0.5 * (q11.powi(2i32) * k11)) + mc * g * (x12 - x2 * x27)
-        + me * g * (x12 - l4 * pr9 - x9 * x39 + x153) + mf * g * (x12 - d3 * x9 + x153)
-        - g * mh * (l5 * pr24 - x152 - l6 * x126)
-        - g * mj * (l8 * x35 - x152 + l7 * x131 - d5 * x126);
+                + 0.5 * (q11.powi(2i32) * k11)) + mc * g * (x12 - x2 * x39)
+        + me * g * (x12 - l4 * pr11 - x9 * x44 + x157) + mf * g * (x12 - d3 * x9 + x157)
+        - g * mh * (l5 * pr25 - x156 - l6 * x130)
+        - g * mj * (l8 * x32 - x156 + l7 * x135 - d5 * x130);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
@@ -4192,7 +4315,7 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]
     jac[9usize] = 0.0;
     jac[10usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 12897 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 13100 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -4272,6 +4395,7 @@ pub fn dynamics_jacobian(
     let c11 = p[48usize];
     let stiffness_factor = p[49usize];
     let damping_factor = p[50usize];
+    let bfr01 = p[51usize];
     let u1d = a[0usize];
     let u2d = a[1usize];
     let u3d = a[2usize];
@@ -4296,28 +4420,28 @@ pub fn dynamics_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr67 = x2 * x7;
-    let x8 = pr67;
-    let pr31 = x3 * x5;
-    let x9 = x6 * pr31;
+    let pr71 = x2 * x7;
+    let x8 = pr71;
+    let pr34 = x3 * x5;
+    let x9 = x6 * pr34;
     let x10 = x8 + x9;
-    let pr287 = x3 * x7;
-    let pr36 = x2 * x5;
-    let x11 = pr287 - x6 * pr36;
-    let pr88 = x2 * x6;
-    let x12 = pr88;
-    let x13 = x7 * pr31;
+    let pr297 = x3 * x7;
+    let pr41 = x2 * x5;
+    let x11 = pr297 - x6 * pr41;
+    let pr91 = x2 * x6;
+    let x12 = pr91;
+    let x13 = x7 * pr34;
     let x14 = x12 - x13;
-    let pr286 = x3 * x6;
-    let pr304 = x7 * pr36;
-    let x15 = pr286 + pr304;
+    let pr296 = x3 * x6;
+    let pr314 = x7 * pr41;
+    let x15 = pr296 + pr314;
     let x16 = -(x15.powi(2i32) - 1.0);
     let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
     let x17 = ir0;
     let x18 = rr * x3;
-    let x19 = pr31;
-    let x20 = pr36;
+    let x19 = pr34;
+    let x20 = pr41;
     let x21 = d1 * x4;
     let x22 = d2 * x5;
     let x23 = x21 + x22;
@@ -4325,12 +4449,12 @@ pub fn dynamics_jacobian(
     let x25 = d3 * x11;
     let x26 = d1 * x5;
     let x27 = d2 * x4;
-    let pr13 = d3 * x7;
-    let x28 = pr13;
+    let pr14 = d3 * x7;
+    let x28 = pr14;
     let x29 = d3 * x6;
-    let pr65 = rf * x7;
-    let pr311 = x15 * pr65;
-    let x30 = pr311 * ir0;
+    let pr69 = rf * x7;
+    let pr321 = x15 * pr69;
+    let x30 = pr321 * ir0;
     let x31 = lam_.cos();
     let x32 = lam_.sin();
     let x33 = q9.cos();
@@ -4339,3447 +4463,3506 @@ pub fn dynamics_jacobian(
     let x36 = q10.sin();
     let x37 = q11.cos();
     let x38 = q11.sin();
-    let pr143 = d5 * x34;
-    let x39 = pr143;
-    let pr322 = d5 * x33;
-    let x40 = pr322;
-    let pr11 = u5 * x4;
-    let x41 = d2 * pr11;
-    let pr5 = x4 * x7;
-    let pr168 = u7 * d3;
-    let x42 = pr5 * pr168;
-    let x43 = d1 + x29 + x30;
-    let x44 = x5 * x43;
-    let x45 = d2 * pr31;
-    let x46 = d3 * x14;
-    let x47 = l1 * x4;
-    let x48 = l2 * x5;
-    let x49 = x47 + x48;
-    let x50 = l2 * x4;
-    let x51 = l1 * x5;
-    let x52 = x50 - x51;
-    let x53 = u3 * x49;
-    let x54 = rr - x50 + x51;
-    let pr15 = x1 * x3;
-    let x55 = x0 * x5 + x4 * pr15;
-    let pr14 = x0 * x3;
-    let x56 = x1 * x5 - x4 * pr14;
-    let x57 = x1 * x49;
-    let x58 = x0 * x49;
-    let pr69 = x4 * x31;
-    let x59 = pr69;
-    let pr72 = x5 * x32;
-    let x60 = pr72;
-    let x61 = x59 + x60;
-    let pr70 = x4 * x32;
-    let x62 = pr70;
-    let pr71 = x5 * x31;
-    let x63 = pr71;
-    let x64 = x62 - x63;
-    let pr279 = x2 * x33;
-    let x65 = pr279;
-    let x66 = x2 * x34;
-    let x67 = x33 * x35;
-    let x68 = x34 * x36;
-    let x69 = x67 - x68;
-    let x70 = x34 * x35;
-    let x71 = x33 * x36;
-    let x72 = x70 + x71;
-    let x73 = x72 * pr71;
-    let x74 = x72 * pr70;
-    let x75 = x73 - x74;
-    let x76 = x72 * pr72 + x72 * pr69;
-    let pr29 = x31 * x69;
-    let pr30 = x32 * x69;
-    let x77 = x5 * pr29 - x4 * pr30;
-    let x78 = x5 * pr30;
-    let x79 = x4 * pr29;
-    let x80 = x78 + x79;
-    let x81 = x2 * x69 - x3 * x76;
-    let x82 = x3 * x69;
-    let x83 = x2 * x76;
-    let x84 = x82 + x83;
-    let x85 = x2 * x72;
-    let x86 = x3 * x80;
-    let x87 = x85 + x86;
-    let x88 = x2 * x80 - x3 * x72;
-    let x89 = x0 * x77 + x1 * x87;
-    let x90 = x1 * x77 - x0 * x87;
-    let x91 = mc * (x0 * x52 - x49 * pr15);
-    let x92 = mc * (x1 * x52 + x49 * pr14);
-    let pr26 = x4 * x6;
-    let x93 = l3 * pr26;
-    let x94 = l4 * x5;
-    let x95 = x93 + x94;
-    let x96 = l3 * x10;
-    let pr23 = x3 * x4;
-    let x97 = l4 * pr23;
-    let x98 = l3 * x11;
-    let pr25 = x2 * x4;
-    let x99 = l4 * pr25;
-    let x100 = l4 * x4;
-    let pr51 = x5 * x6;
-    let x101 = l3 * pr51;
-    let x102 = u5 * d2;
-    let pr244 = u7 * l3;
-    let x103 = pr5 * pr244;
-    let pr108 = x5 * x7;
-    let x104 = pr108 * pr244;
-    let x105 = d2 + l4;
-    let x106 = d3 + l3;
-    let x107 = x4 * x105;
-    let x108 = x5 * x105;
-    let pr49 = x106 * pr5;
-    let x109 = x0 * pr49;
-    let x110 = x1 * pr49;
-    let pr9 = u5 * x5;
-    let pr249 = d2 * pr9;
-    let x111 = pr249;
-    let x112 = x6 * pr168;
-    let x113 = u7 * pr13;
-    let x114 = d1 + x29;
-    let pr190 = x3 * pr13;
-    let x115 = pr190;
-    let x116 = x5 * x114;
-    let x117 = x27 - x116;
-    let x118 = u7.powi(2i32) * pr13;
-    let x119 = x4 * x114;
-    let x120 = x22 + x119;
-    let x121 = mf * (x0 * x117 - x120 * pr15);
-    let x122 = mf * (x1 * x117 + x120 * pr14);
-    let pr321 = d4 * x64;
-    let x123 = pr321;
-    let x124 = d4 * x61;
-    let x125 = d4 * x32;
-    let x126 = d4 * x31;
-    let x127 = l5 * x61;
-    let pr57 = x3 * x64;
-    let x128 = l5 * pr57;
-    let pr32 = x2 * x64;
-    let x129 = l5 * pr32;
-    let x130 = l5 * x64;
-    let x131 = l5 * x31;
-    let pr113 = l6 * x33;
-    let x132 = x32 * pr113;
-    let x133 = l5 * x32;
-    let x134 = x31 * pr113;
-    let pr37 = u9 * x33;
-    let x135 = l6 * pr37;
-    let pr33 = l6 * x34;
-    let pr197 = u9 * x32;
-    let x136 = pr33 * pr197;
-    let pr196 = u9 * x31;
-    let x137 = pr33 * pr196;
-    let x138 = x2 * pr37;
-    let x139 = x126 + x133 + x134;
-    let x140 = x125 - x131 + x132;
-    let pr290 = x3 * pr33;
-    let x141 = pr290;
-    let x142 = u9.powi(2i32) * pr33;
-    let x143 = l8 * x77;
-    let x144 = l8 * x87;
-    let x145 = l8 * x88;
-    let x146 = l8 * x72;
-    let x147 = l8 * x80;
-    let x148 = l8 * pr30;
-    let x149 = l8 * pr29;
-    let pr47 = l7 * x38;
-    let x150 = x35 * pr47;
-    let x151 = l8 * x36;
-    let x152 = x150 - x151;
-    let x153 = x36 * pr47;
-    let x154 = l8 * x35;
-    let x155 = x153 + x154;
-    let pr74 = u9 * x152;
-    let x156 = pr74;
-    let pr45 = u9 * x34;
-    let x157 = x152 * pr45;
-    let pr7 = l7 * x37;
-    let pr201 = u11 * pr7;
-    let x158 = x35 * pr201;
-    let x159 = x36 * pr201;
-    let x160 = pr201;
-    let pr90 = u11 * x38;
-    let x161 = x32 * pr90;
-    let x162 = x31 * pr90;
-    let x163 = d5 + x153 + x154;
-    let x164 = x77 * pr47;
-    let x165 = l8 * x75;
-    let x166 = x164 - x165;
-    let x167 = l8 * x81;
-    let x168 = x87 * pr47;
-    let x169 = x167 + x168;
-    let x170 = x33 * x163;
-    let x171 = x34 * x152;
-    let x172 = x170 + x171;
-    let x173 = l8 * x69;
-    let pr22 = x38 * x72;
-    let x174 = l7 * pr22;
-    let x175 = x173 + x174;
-    let x176 = x80 * pr47;
-    let x177 = l8 * x76;
-    let x178 = x176 - x177;
-    let x179 = x33 * x152;
-    let x180 = x179 - x34 * x163;
-    let pr2 = x38 * x69;
-    let pr331 = l7 * pr2;
-    let x181 = pr331;
-    let x182 = x146 - x181;
-    let pr8 = u3 * x2;
-    let x183 = x5 * pr8;
-    let pr6 = u3 * x3;
-    let x184 = pr6;
-    let x185 = x4 * pr8;
+    let pr73 = x4 * x31;
+    let x39 = pr73;
+    let pr76 = x5 * x32;
+    let x40 = pr76;
+    let x41 = x39 + x40;
+    let pr74 = x4 * x32;
+    let x42 = pr74;
+    let pr75 = x5 * x31;
+    let x43 = pr75;
+    let x44 = x42 - x43;
+    let pr335 = d4 * x44;
+    let x45 = pr335;
+    let x46 = d4 * x41;
+    let x47 = d4 * x32;
+    let x48 = d4 * x31;
+    let pr288 = x2 * x33;
+    let x49 = pr288;
+    let x50 = x2 * x34;
+    let pr146 = d5 * x34;
+    let x51 = pr146;
+    let x52 = x33 * x36 + x34 * x35;
+    let x53 = x33 * x35;
+    let x54 = x34 * x36;
+    let x55 = x53 - x54;
+    let pr31 = x31 * x55;
+    let pr32 = x32 * x55;
+    let x56 = x5 * pr31 - x4 * pr32;
+    let x57 = x5 * pr32;
+    let x58 = x4 * pr31;
+    let x59 = x57 + x58;
+    let x60 = x2 * x52;
+    let x61 = x3 * x59;
+    let x62 = x60 + x61;
+    let x63 = x2 * x59 - x3 * x52;
+    let x64 = l8 * x56;
+    let x65 = l8 * x62;
+    let x66 = l8 * x63;
+    let x67 = l8 * x52;
+    let x68 = l8 * x59;
+    let x69 = l8 * pr32;
+    let x70 = l8 * pr31;
+    let pr24 = l7 * x38;
+    let x71 = x35 * pr24 - l8 * x36;
+    let x72 = x36 * pr24;
+    let x73 = l8 * x35;
+    let x74 = x72 + x73;
+    let x75 = l5 * x41;
+    let pr58 = x3 * x44;
+    let x76 = l5 * pr58;
+    let pr35 = x2 * x44;
+    let x77 = l5 * pr35;
+    let x78 = l5 * x44;
+    let x79 = l5 * x31;
+    let pr114 = l6 * x33;
+    let x80 = x32 * pr114;
+    let x81 = l5 * x32;
+    let x82 = x31 * pr114;
+    let x83 = d5 - l6;
+    let pr145 = d5 * x33;
+    let x84 = pr145;
+    let pr12 = u5 * x4;
+    let x85 = d2 * pr12;
+    let pr6 = x4 * x7;
+    let pr170 = u7 * d3;
+    let x86 = pr6 * pr170;
+    let x87 = d1 + x29 + x30;
+    let x88 = x5 * x87;
+    let x89 = d2 * pr34;
+    let x90 = d3 * x14;
+    let x91 = l1 * x4;
+    let x92 = l2 * x5;
+    let x93 = x91 + x92;
+    let x94 = l2 * x4;
+    let x95 = l1 * x5;
+    let x96 = x94 - x95;
+    let x97 = u3 * x93;
+    let x98 = rr - x94 + x95;
+    let pr16 = x1 * x3;
+    let x99 = x0 * x5 + x4 * pr16;
+    let pr15 = x0 * x3;
+    let x100 = x1 * x5 - x4 * pr15;
+    let x101 = x1 * x93;
+    let x102 = x0 * x93;
+    let x103 = x52 * pr75;
+    let x104 = x52 * pr74;
+    let x105 = x103 - x104;
+    let x106 = x52 * pr76 + x52 * pr73;
+    let x107 = x2 * x55 - x3 * x106;
+    let x108 = x3 * x55;
+    let x109 = x2 * x106;
+    let x110 = x108 + x109;
+    let x111 = x0 * x56 + x1 * x62;
+    let x112 = x1 * x56 - x0 * x62;
+    let x113 = mc * (x0 * x96 - x93 * pr16);
+    let x114 = mc * (x1 * x96 + x93 * pr15);
+    let pr29 = x4 * x6;
+    let x115 = l3 * pr29;
+    let x116 = l4 * x5;
+    let x117 = x115 + x116;
+    let x118 = l3 * x10;
+    let pr26 = x3 * x4;
+    let x119 = l4 * pr26;
+    let x120 = l3 * x11;
+    let pr28 = x2 * x4;
+    let x121 = l4 * pr28;
+    let x122 = l4 * x4;
+    let pr54 = x5 * x6;
+    let x123 = l3 * pr54;
+    let x124 = u5 * d2;
+    let pr251 = u7 * l3;
+    let x125 = pr6 * pr251;
+    let pr109 = x5 * x7;
+    let x126 = pr109 * pr251;
+    let x127 = d2 + l4;
+    let x128 = d3 + l3;
+    let x129 = x4 * x127;
+    let x130 = x5 * x127;
+    let pr52 = x128 * pr6;
+    let x131 = x0 * pr52;
+    let x132 = x1 * pr52;
+    let pr11 = u5 * x5;
+    let pr256 = d2 * pr11;
+    let x133 = pr256;
+    let x134 = x6 * pr170;
+    let x135 = u7 * pr14;
+    let x136 = d1 + x29;
+    let pr192 = x3 * pr14;
+    let x137 = pr192;
+    let x138 = x5 * x136;
+    let x139 = x27 - x138;
+    let x140 = u7.powi(2i32) * pr14;
+    let x141 = x4 * x136;
+    let x142 = x22 + x141;
+    let x143 = mf * (x0 * x139 - x142 * pr16);
+    let x144 = mf * (x1 * x139 + x142 * pr15);
+    let pr42 = u9 * x33;
+    let x145 = l6 * pr42;
+    let pr36 = u9 * x34;
+    let pr340 = l6 * pr36;
+    let x146 = x32 * pr340;
+    let x147 = x31 * pr340;
+    let x148 = x2 * pr42;
+    let x149 = x48 + x81 + x82;
+    let x150 = x47 - x79 + x80;
+    let pr43 = l6 * x34;
+    let pr300 = x3 * pr43;
+    let x151 = pr300;
+    let x152 = u9.powi(2i32) * pr43;
+    let pr78 = u9 * x71;
+    let x153 = pr78;
+    let x154 = x71 * pr36;
+    let pr8 = l7 * x37;
+    let pr334 = u11 * pr8;
+    let x155 = x35 * pr334;
+    let x156 = d5 + x72 + x73;
+    let pr113 = u10.powi(2i32) * pr24;
+    let x157 = x105 * pr113;
+    let x158 = x56 * pr24;
+    let x159 = l8 * x105;
+    let x160 = x158 - x159;
+    let x161 = l8 * x107;
+    let x162 = x62 * pr24;
+    let pr3 = x38 * x55;
+    let pr206 = l7 * pr3;
+    let x163 = u10.powi(2i32) * pr206;
+    let x164 = x106 * pr113;
+    let x165 = x33 * x156;
+    let x166 = x34 * x71;
+    let x167 = x165 + x166;
+    let pr44 = bfr01 * x83;
+    let x168 = x33 * pr44;
+    let x169 = l8 * x55;
+    let x170 = x52 * pr24;
+    let x171 = x169 + x170;
+    let x172 = x59 * pr24;
+    let x173 = l8 * x106;
+    let x174 = x168 + x169 + x170;
+    let x175 = x52 * pr113;
+    let x176 = x33 * x71;
+    let x177 = x176 - x34 * x156;
+    let x178 = pr206;
+    let x179 = x67 - x178;
+    let pr215 = x34 * pr44;
+    let x180 = x67 + pr215 - x178;
+    let pr10 = u3 * x2;
+    let x181 = x5 * pr10;
+    let pr7 = u3 * x3;
+    let x182 = pr7;
+    let x183 = x4 * pr10;
     let pr99 = u4 * x4;
-    let x186 = pr99;
-    let pr56 = u4 * x5;
-    let x187 = pr56;
-    let x188 = x183 - x186;
-    let x189 = x185 + x187;
-    let x190 = u5 + x184;
-    let x191 = x5 * x189;
-    let x192 = x4 * x188;
-    let x193 = x191 - x192;
-    let pr182 = x2 * x190;
-    let x194 = pr182;
-    let x195 = x5 * x188;
-    let x196 = x4 * x189;
-    let x197 = x195 + x196;
-    let x198 = u5 * x189;
-    let x199 = u5 * x188;
-    let x200 = ic31 * x189;
-    let x201 = ic11 * x188;
-    let x202 = x200 - x201;
-    let x203 = ic33 * x189;
-    let x204 = ic31 * x188;
-    let x205 = x203 - x204;
-    let x206 = u4 * x197;
-    let x207 = x190 * x205;
-    let x208 = x190 * x202;
-    let x209 = ic11 * x4;
-    let pr261 = ic31 * x5;
-    let x210 = pr261;
-    let x211 = x209 + x210;
-    let pr260 = ic31 * x4;
-    let x212 = pr260;
-    let x213 = ic33 * x5;
-    let x214 = x212 + x213;
-    let x215 = u5 + u6 + x184;
-    let x216 = x2 * x215;
-    let x217 = u3 * x11;
-    let pr221 = u3 * x15;
-    let x218 = pr221;
-    let x219 = u4 * pr26;
-    let pr238 = u4 * pr5;
-    let x220 = pr238;
-    let pr240 = u5 * x7;
-    let x221 = pr240;
-    let pr166 = u5 * x6;
-    let x222 = pr166;
-    let x223 = x217 + x219 + x221;
-    let x224 = x218 - x220 + x222;
-    let x225 = u7 + x185 + x187;
-    let x226 = x5 * x225;
-    let x227 = x10 * x223;
-    let x228 = x14 * x224;
-    let x229 = x225 * pr23;
-    let x230 = x227 + x228 - x229;
-    let x231 = x11 * x223;
-    let x232 = x15 * x224;
-    let x233 = x225 * pr25;
-    let x234 = x7 * x223;
-    let x235 = x6 * x224;
-    let x236 = x234 + x235;
-    let x237 = x4 * x225;
-    let x238 = x6 * x223;
-    let x239 = x7 * x224;
-    let x240 = x238 - x239;
-    let x241 = u7 * x224;
-    let x242 = u7 * x223;
-    let x243 = ie11 * x223;
-    let x244 = ie31 * x225;
-    let x245 = x243 + x244;
-    let pr264 = ie22 * x224;
-    let x246 = pr264;
-    let pr265 = ie31 * x223;
-    let x247 = pr265;
-    let x248 = ie33 * x225;
-    let x249 = x247 + x248;
-    let x250 = x224 * x249;
-    let x251 = x225 * pr264;
-    let x252 = x225 * x245;
-    let x253 = x223 * x249;
-    let pr174 = ie22 * x223;
-    let x254 = x224 * pr174;
-    let x255 = x224 * x245;
-    let x256 = ie11 * x11;
-    let pr176 = ie31 * pr25;
-    let x257 = pr176;
-    let x258 = x256 + x257;
-    let x259 = ie22 * x15;
-    let x260 = ie31 * x11;
-    let x261 = ie33 * pr25;
-    let x262 = x260 + x261;
-    let x263 = ie11 * pr26;
-    let pr175 = ie31 * x5;
-    let x264 = pr175;
-    let x265 = x263 + x264;
-    let x266 = ie31 * pr26;
-    let x267 = ie33 * x5;
-    let x268 = x266 + x267;
-    let x269 = u8 + x218 - x220 + x222;
-    let x270 = x14 * x269;
-    let x271 = x227 - x229 + x270;
-    let x272 = x15 * x269;
-    let x273 = x6 * x269;
-    let x274 = x234 + x273;
-    let x275 = x7 * x269;
-    let x276 = x238 - x275;
-    let x277 = if22 * x269;
-    let pr130 = if22 * x225;
-    let x278 = x269 * pr130;
-    let pr266 = if22 * x223;
-    let x279 = x269 * pr266;
-    let x280 = if11 * x11;
-    let pr85 = if22 * x15;
-    let x281 = pr85;
-    let x282 = u4 * x61;
-    let pr100 = u5 * x33;
-    let x283 = pr100;
-    let pr60 = u5 * x34;
-    let x284 = pr60;
-    let x285 = u9 + x64 * pr8 + x282;
-    let x286 = x61 * x285;
-    let x287 = x64 * x285;
-    let x288 = x3 * pr37;
-    let x289 = ih11 * x285;
-    let x290 = ih31 * x285;
-    let x291 = ih11 * x61;
-    let pr209 = ih31 * x61;
-    let x292 = pr209;
-    let x293 = u3 * x88;
-    let x294 = u4 * x77;
-    let x295 = u5 * x72;
-    let x296 = u11 + x293 + x294 - x295;
-    let x297 = x77 * x296;
-    let x298 = x72 * x296;
-    let x299 = x80 * x296;
-    let x300 = x36 * x296;
-    let x301 = x35 * x296;
-    let pr320 = u11 * x37;
-    let x302 = x31 * pr320;
-    let x303 = x32 * pr320;
-    let x304 = ij31 * x296;
-    let x305 = ij33 * x296;
-    let x306 = ij31 * x77;
-    let x307 = ij31 * x72;
-    let pr3 = x33 * x64;
-    let x308 = d5 * pr3;
-    let pr10 = x33 * x61;
-    let x309 = d5 * pr10;
-    let pr122 = u4 * x64;
-    let x310 = d4 * pr122;
-    let x311 = d4 * pr57;
-    let x312 = x0 * x120;
-    let x313 = x0 * x178 - x166 * pr15;
-    let x314 = l3 * x14;
-    let x315 = x46 + x314;
-    let x316 = x2 * pr45;
-    let x317 = x152 * pr37;
-    let x318 = x31 * pr143;
-    let x319 = x32 * pr143;
-    let x320 = x143 + x75 * pr47;
-    let x321 = x147 + x76 * pr47;
-    let x322 = x34 * x155;
-    let x323 = x179 - x322;
-    let x324 = x1 * x120;
-    let x325 = x1 * x178 + x166 * pr14;
-    let x326 = u3 * x14;
-    let x327 = ie11 * x10;
-    let x328 = ie31 * pr23;
-    let x329 = x327 - x328;
-    let x330 = ie31 * x10;
-    let x331 = ie33 * pr23;
-    let x332 = x330 - x331;
-    let x333 = ih11 * pr57;
-    let x334 = ij33 * x87;
-    let x335 = ic33 * x188;
-    let x336 = x200 + x335;
-    let x337 = x190 * x336;
-    let x338 = ic11 * x189;
-    let x339 = x204 + x338;
-    let x340 = x188 * x202;
-    let x341 = x189 * x339;
-    let x342 = x189 * x205;
-    let x343 = x188 * x336;
-    let pr20 = u4 * x3;
-    let x344 = pr20 * pr26;
-    let x345 = pr5 * pr20;
-    let x346 = x188 * x245;
-    let x347 = pr122;
-    let x348 = x61 * pr8 - x347;
-    let x349 = x64 * x348;
-    let x350 = x77 * pr8 - u4 * x80;
-    let x351 = x87 * x350;
-    let x352 = x14 * x223;
-    let x353 = x10 * x224;
-    let x354 = ie31 * x224.powi(2i32);
-    let x355 = x225 * pr174;
-    let pr173 = ie11 * x224;
-    let x356 = x225 * pr173;
-    let x357 = x224 * pr265;
-    let x358 = ie11 * x224.powi(2i32);
-    let x359 = x223 * x245;
-    let x360 = x10 * x269;
-    let x361 = x352 + x360;
-    let x362 = x353 - x360;
-    let x363 = x223 * pr130;
-    let x364 = x234 - x273;
-    let x365 = u3 * x84;
-    let x366 = u4 * x75;
-    let x367 = u5 * x69;
-    let x368 = x365 + x366 + x367;
-    let pr1 = x34 * x64;
-    let x369 = d5 * pr1;
-    let x370 = ij33 * x84;
-    let pr258 = ic11 * x5;
-    let x371 = pr258;
-    let x372 = x212 - x371;
-    let pr259 = ic33 * x4;
-    let x373 = pr259;
-    let x374 = x210 - x373;
-    let x375 = ie11 * pr51;
-    let x376 = ie31 * x4;
-    let x377 = ie31 * pr51;
-    let x378 = ih11 * x64;
-    let x379 = ih31 * x64;
-    let x380 = ij33 * x80;
-    let pr4 = x34 * x61;
-    let x381 = d5 * pr4;
-    let x382 = ij33 * x75;
-    let x383 = ij33 * x69;
-    let x384 = x172 * x182;
-    let x385 = ij31 * x38;
-    let x386 = d5 * pr37;
-    let pr165 = u4 * x49;
-    let x387 = 2.0 * pr165 + 2.0 * (x52 * pr8);
-    let x388 = u5 * x105;
-    let x389 = x114 * pr9;
-    let x390 = 2.0 * x102 - 2.0 * x113;
-    let x391 = x114 * pr11;
-    let pr19 = x6 * x106;
-    let pr101 = u7 * pr19;
-    let x392 = x4 * pr101;
-    let pr12 = x7 * x106;
-    let x393 = u7 * pr12;
+    let x184 = pr99;
+    let pr57 = u4 * x5;
+    let x185 = pr57;
+    let x186 = x181 - x184;
+    let x187 = x183 + x185;
+    let x188 = u5 + x182;
+    let x189 = x5 * x187;
+    let x190 = x4 * x186;
+    let x191 = x189 - x190;
+    let pr184 = x2 * x188;
+    let x192 = pr184;
+    let x193 = x5 * x186;
+    let x194 = x4 * x187;
+    let x195 = x193 + x194;
+    let x196 = u5 * x187;
+    let x197 = u5 * x186;
+    let x198 = ic31 * x187;
+    let x199 = ic11 * x186;
+    let x200 = x198 - x199;
+    let x201 = ic33 * x187;
+    let x202 = ic31 * x186;
+    let x203 = x201 - x202;
+    let x204 = u4 * x195;
+    let x205 = x188 * x203;
+    let x206 = x188 * x200;
+    let x207 = ic11 * x4;
+    let pr268 = ic31 * x5;
+    let x208 = pr268;
+    let x209 = x207 + x208;
+    let pr267 = ic31 * x4;
+    let x210 = pr267;
+    let x211 = ic33 * x5;
+    let x212 = x210 + x211;
+    let x213 = u5 + u6 + x182;
+    let x214 = x2 * x213;
+    let x215 = u3 * x11;
+    let pr225 = u3 * x15;
+    let x216 = pr225;
+    let x217 = u4 * pr29;
+    let pr243 = u4 * pr6;
+    let x218 = pr243;
+    let pr245 = u5 * x7;
+    let x219 = pr245;
+    let pr168 = u5 * x6;
+    let x220 = pr168;
+    let x221 = x215 + x217 + x219;
+    let x222 = x216 - x218 + x220;
+    let x223 = u7 + x183 + x185;
+    let x224 = x5 * x223;
+    let x225 = x10 * x221;
+    let x226 = x14 * x222;
+    let x227 = x223 * pr26;
+    let x228 = x225 + x226 - x227;
+    let x229 = x11 * x221;
+    let x230 = x15 * x222;
+    let x231 = x223 * pr28;
+    let x232 = x7 * x221;
+    let x233 = x6 * x222;
+    let x234 = x232 + x233;
+    let x235 = x4 * x223;
+    let x236 = x6 * x221;
+    let x237 = x7 * x222;
+    let x238 = x236 - x237;
+    let x239 = u7 * x222;
+    let x240 = u7 * x221;
+    let x241 = ie11 * x221;
+    let x242 = ie31 * x223;
+    let x243 = x241 + x242;
+    let pr271 = ie22 * x222;
+    let x244 = pr271;
+    let pr272 = ie31 * x221;
+    let x245 = pr272;
+    let x246 = ie33 * x223;
+    let x247 = x245 + x246;
+    let x248 = x222 * x247;
+    let x249 = x223 * pr271;
+    let x250 = x223 * x243;
+    let x251 = x221 * x247;
+    let pr176 = ie22 * x221;
+    let x252 = x222 * pr176;
+    let x253 = x222 * x243;
+    let x254 = ie11 * x11;
+    let pr178 = ie31 * pr28;
+    let x255 = pr178;
+    let x256 = x254 + x255;
+    let x257 = ie22 * x15;
+    let x258 = ie31 * x11;
+    let x259 = ie33 * pr28;
+    let x260 = x258 + x259;
+    let x261 = ie11 * pr29;
+    let pr177 = ie31 * x5;
+    let x262 = pr177;
+    let x263 = x261 + x262;
+    let x264 = ie31 * pr29;
+    let x265 = ie33 * x5;
+    let x266 = x264 + x265;
+    let x267 = u8 + x216 - x218 + x220;
+    let x268 = x14 * x267;
+    let x269 = x225 - x227 + x268;
+    let x270 = x15 * x267;
+    let x271 = x6 * x267;
+    let x272 = x232 + x271;
+    let x273 = x7 * x267;
+    let x274 = x236 - x273;
+    let x275 = if22 * x267;
+    let pr133 = if22 * x223;
+    let x276 = x267 * pr133;
+    let pr273 = if22 * x221;
+    let x277 = x267 * pr273;
+    let x278 = if11 * x11;
+    let pr88 = if22 * x15;
+    let x279 = pr88;
+    let x280 = u4 * x41;
+    let pr101 = u5 * x33;
+    let x281 = pr101;
+    let pr61 = u5 * x34;
+    let x282 = pr61;
+    let x283 = u9 + x44 * pr10 + x280;
+    let x284 = x41 * x283;
+    let x285 = x44 * x283;
+    let x286 = x3 * pr42;
+    let x287 = ih11 * x283;
+    let x288 = ih31 * x283;
+    let x289 = ih11 * x41;
+    let pr211 = ih31 * x41;
+    let x290 = pr211;
+    let x291 = u3 * x63;
+    let x292 = u4 * x56;
+    let x293 = u5 * x52;
+    let x294 = u11 + x291 + x292 - x293;
+    let x295 = x56 * x294;
+    let x296 = x52 * x294;
+    let x297 = x59 * x294;
+    let x298 = x36 * x294;
+    let x299 = x35 * x294;
+    let pr333 = u11 * x37;
+    let x300 = x31 * pr333;
+    let x301 = x32 * pr333;
+    let x302 = ij31 * x294;
+    let x303 = ij33 * x294;
+    let x304 = ij31 * x56;
+    let x305 = ij31 * x52;
+    let pr4 = x33 * x44;
+    let pr336 = d5 * pr4;
+    let x306 = pr336;
+    let pr9 = x33 * x41;
+    let x307 = d5 * pr9;
+    let pr125 = u4 * x44;
+    let x308 = d4 * pr125;
+    let x309 = d4 * pr58;
+    let x310 = x0 * x142;
+    let x311 = l3 * x14;
+    let x312 = x90 + x311;
+    let x313 = x2 * pr36;
+    let x314 = x56 * pr113;
+    let x315 = x71 * pr42;
+    let x316 = x59 * pr113;
+    let x317 = x31 * pr146;
+    let x318 = x32 * pr146;
+    let x319 = x105 * pr24;
+    let x320 = x106 * pr24;
+    let x321 = x176 - x34 * x74;
+    let x322 = x64 + x319;
+    let x323 = x68 + x320;
+    let x324 = x1 * x142;
+    let x325 = u3 * x14;
+    let x326 = ie11 * x10;
+    let x327 = ie31 * pr26;
+    let x328 = x326 - x327;
+    let x329 = ie31 * x10;
+    let x330 = ie33 * pr26;
+    let x331 = x329 - x330;
+    let x332 = ih11 * pr58;
+    let x333 = ij33 * x62;
+    let x334 = ic33 * x186;
+    let x335 = x198 + x334;
+    let x336 = x188 * x335;
+    let x337 = ic11 * x187;
+    let x338 = x202 + x337;
+    let x339 = x186 * x200;
+    let x340 = x187 * x338;
+    let x341 = x187 * x203;
+    let x342 = x186 * x335;
+    let pr21 = u4 * x3;
+    let x343 = pr21 * pr29;
+    let x344 = pr6 * pr21;
+    let x345 = x186 * x243;
+    let x346 = pr125;
+    let x347 = x41 * pr10 - x346;
+    let x348 = x44 * x347;
+    let x349 = x56 * pr10 - u4 * x59;
+    let x350 = x62 * x349;
+    let x351 = x14 * x221;
+    let x352 = x10 * x222;
+    let x353 = ie31 * x222.powi(2i32);
+    let x354 = x223 * pr176;
+    let pr175 = ie11 * x222;
+    let x355 = x223 * pr175;
+    let x356 = x222 * pr272;
+    let x357 = ie11 * x222.powi(2i32);
+    let x358 = x221 * x243;
+    let x359 = x10 * x267;
+    let x360 = x351 + x359;
+    let x361 = x352 - x359;
+    let x362 = x221 * pr133;
+    let x363 = x232 - x271;
+    let x364 = u3 * x110;
+    let x365 = u4 * x105;
+    let x366 = u5 * x55;
+    let x367 = x364 + x365 + x366;
+    let pr2 = x34 * x44;
+    let x368 = d5 * pr2;
+    let x369 = ij33 * x110;
+    let pr265 = ic11 * x5;
+    let x370 = pr265;
+    let x371 = x210 - x370;
+    let pr266 = ic33 * x4;
+    let x372 = pr266;
+    let x373 = x208 - x372;
+    let x374 = ie11 * pr54;
+    let x375 = ie31 * x4;
+    let x376 = ie31 * pr54;
+    let x377 = ih11 * x44;
+    let x378 = ih31 * x44;
+    let x379 = ij33 * x59;
+    let pr5 = x34 * x41;
+    let x380 = d5 * pr5;
+    let x381 = ij33 * x105;
+    let x382 = ij33 * x55;
+    let x383 = ij31 * x38;
+    let x384 = x110 * pr24;
+    let x385 = d5 * pr42;
+    let pr167 = u4 * x93;
+    let x386 = 2.0 * pr167 + 2.0 * (x96 * pr10);
+    let x387 = u5 * x127;
+    let x388 = x136 * pr11;
+    let x389 = 2.0 * x124 - 2.0 * x135;
+    let x390 = x136 * pr12;
+    let pr19 = x6 * x128;
+    let pr102 = u7 * pr19;
+    let x391 = x4 * pr102;
+    let pr13 = x7 * x128;
+    let x392 = u7 * pr13;
+    let x393 = u9 * x156;
     let x394 = u10 * l8;
-    let x395 = 2.0 * x160 - 2.0 * x394;
-    let x396 = x193 * pr31;
-    let x397 = x193 * pr23;
-    let x398 = x3 * x205;
-    let x399 = u7 * x15;
-    let x400 = x7 * x11;
-    let pr137 = x6 * x15;
-    let x401 = pr137;
-    let x402 = x6 * x11;
-    let pr302 = x7 * x15;
-    let x403 = pr302;
-    let x404 = x402 - x403;
-    let x405 = u5 * x404;
-    let x406 = x15 * x249;
-    let x407 = x224 * x262;
-    let x408 = u7 * x11;
-    let x409 = x245 * pr25;
-    let x410 = x225 * x258;
-    let x411 = x11 * x249;
-    let x412 = x223 * x262;
-    let x413 = x15 * x245;
-    let x414 = x224 * x258;
-    let x415 = x80 * x88;
-    let x416 = x190 * x214;
-    let pr128 = ic22 * x190;
-    let x417 = x5 * pr128;
-    let x418 = x195 + x196 - 2.0 * pr8;
-    let x419 = ic22 * x418;
-    let x420 = x5 * x202;
-    let x421 = x189 * x211;
-    let x422 = x188 * x214;
-    let x423 = x4 * x205;
-    let pr129 = id22 * x215;
-    let x424 = x5 * pr129;
-    let x425 = x224 * x268;
-    let x426 = x249 * pr5;
-    let x427 = u7 * pr26;
-    let pr303 = x7 * pr9;
-    let x428 = pr303;
-    let x429 = x5 * x245;
-    let x430 = x225 * x265;
-    let x431 = x249 * pr26;
-    let x432 = x223 * x268;
-    let x433 = x224 * x265;
-    let x434 = x77.powi(2i32);
-    let x435 = x77 * pr30;
-    let x436 = ic22 * x189;
-    let x437 = id22 * x189;
-    let x438 = x7 * x10;
-    let x439 = x6 * x14;
-    let x440 = x438 + x439;
-    let x441 = x6.powi(2i32);
-    let x442 = x6 * pr130;
-    let x443 = pr45;
-    let x444 = x72 * x87;
-    let x445 = ie33 * x224;
-    let x446 = ie33 * x223;
-    let x447 = if11 * x269;
-    let x448 = pr266;
-    let x449 = u4 * pr1;
-    let x450 = u4 * pr3;
-    let pr262 = id22 * x193;
-    let x451 = x2 * pr262;
-    let pr263 = id22 * x418;
-    let x452 = pr263;
-    let x453 = l6 * pr3;
-    let x454 = x123 - x127 + x453;
-    let x455 = x3 * pr10;
-    let x456 = x66 + x455;
-    let x457 = rr - x124 - x130;
-    let x458 = x3 * x457;
-    let x459 = l6 * x456;
-    let x460 = x458 - x459;
-    let x461 = x31 * x37 - x32 * pr22;
-    let x462 = x32 * x37 + x31 * pr22;
-    let x463 = x4 * x461 + x5 * x462;
-    let x464 = l7 * x463;
-    let x465 = x123 - x143 + x308 - x464;
-    let x466 = x4 * x462;
-    let x467 = x5 * x461;
-    let x468 = x466 - x467;
-    let x469 = x2 * pr2;
-    let x470 = x3 * x468;
-    let x471 = x469 - x470;
-    let x472 = rr - x124;
-    let x473 = x3 * x472;
-    let x474 = d5 * x456;
-    let x475 = l7 * x471;
-    let x476 = x144 - x473 + x474 - x475;
-    let x477 = rr + x26;
-    let x478 = rr + x26 - x107;
-    let x479 = x3 * x478;
-    let x480 = x24 + x96 + x479;
-    let x481 = d1 + pr19;
-    let x482 = x4 * x481;
-    let x483 = x108 + x482;
-    let x484 = x1 * x483;
-    let x485 = rr + x26 - x27;
-    let x486 = x3 * x485;
-    let x487 = x24 + x486;
-    let pr61 = rr * md;
-    let x488 = pr14 * pr61 - mh * (x1 * x454 - x0 * x460) - mj * (x1 * x465 + x0 * x476)
-        + mc * (x57 + x54 * pr14) + me * (x0 * x480 + x484) + mf * (x324 + x0 * x487);
-    let x489 = x5 * x481;
-    let x490 = rr - x107 + x489;
-    let pr189 = x3 * pr12;
-    let x491 = pr189;
-    let pr284 = x2 * x490;
-    let x492 = pr284;
-    let x493 = x491 - x492;
-    let x494 = rr - x27 + x116;
-    let pr285 = x2 * x494;
-    let x495 = pr285;
-    let x496 = x115 - x495;
-    let x497 = l6 * pr10;
-    let x498 = rr - x124 - x130 - x497;
-    let x499 = x2 * x498;
-    let x500 = x141 + x499;
-    let x501 = l7 * x468;
-    let x502 = rr - x124 - x147 - x309 - x501;
-    let x503 = x39 + x146 - x181;
-    let x504 = x2 * x502;
-    let pr289 = x3 * x503;
-    let x505 = pr289;
-    let x506 = x504 + x505;
-    let pr66 = mc * x54;
-    let x507 = pr66 + pr61;
-    let pr170 = me * x1;
-    let pr172 = mf * x496;
-    let pr145 = mh * x500;
-    let pr132 = x1 * mj;
-    let pr87 = x1 * x2;
-    let x508 = x493 * pr170 + x1 * pr172 - x1 * pr145 - x506 * pr132 - x507 * pr87;
-    let x509 = x107 - x489;
-    let x510 = d4 + pr113;
-    let x511 = x31 * x510;
-    let x512 = x133 + x511;
-    let x513 = x32 * x510;
-    let x514 = x131 - x513;
-    let x515 = x4 * x512;
-    let x516 = x5 * x514;
-    let x517 = x515 - x516;
-    let x518 = x5 * x512;
-    let x519 = x4 * x514;
-    let x520 = x518 + x519;
-    let x521 = d4 + x40 + x173;
-    let x522 = x31 * x521;
-    let x523 = l7 * x462;
-    let x524 = x522 + x523;
-    let x525 = x32 * x521;
-    let x526 = l7 * x461;
-    let x527 = x525 - x526;
-    let x528 = x4 * x524;
-    let x529 = x5 * x527;
-    let x530 = x528 + x529;
-    let x531 = x4 * x527;
-    let x532 = x5 * x524;
-    let x533 = x531 - x532;
-    let x534 = me * (x0 * x509 - x483 * pr15);
-    let x535 = x91 + x121 + x534 + mh * (x0 * x517 - x520 * pr15)
-        + mj * (x0 * x530 + x533 * pr15);
-    let pr185 = x2 * pr19;
-    let x536 = pr12 * pr31 - pr185;
-    let pr21 = d3 * mf;
-    let x537 = (x0 * pr5 + x1 * x14) * pr21;
-    let x538 = me * (x109 - x1 * x536) + x537;
-    let x539 = x3 * pr4;
-    let x540 = x65 - x539;
-    let x541 = x152 * pr3;
-    let x542 = x163 * pr1;
-    let x543 = x541 - x542;
-    let x544 = x152 * pr10;
-    let x545 = x163 * pr4;
-    let x546 = x544 - x545;
-    let x547 = x2 * x172 + x3 * x546;
-    let pr16 = l6 * mh;
-    let x548 = (x1 * x540 + x0 * pr1) * pr16;
-    let x549 = x548 + mj * (x1 * x547 - x0 * x543);
-    let x550 = x2 * x175;
-    let x551 = x550 + x3 * x178;
-    let x552 = x0 * x166 + x1 * x551;
-    let pr27 = x37 * x72;
-    let x553 = x32 * x38 - x31 * pr27;
-    let x554 = x31 * x38 + x32 * pr27;
-    let x555 = x4 * x554;
-    let x556 = x5 * x553;
-    let x557 = x555 + x556;
-    let x558 = x5 * x554;
-    let x559 = x4 * x553;
-    let x560 = x558 - x559;
-    let x561 = x3 * x560;
-    let pr0 = x37 * x69;
-    let x562 = x561 - x2 * pr0;
-    let x563 = x1 * x562 - x0 * x557;
-    let x564 = x0 * x483;
-    let x565 = pr15 * pr61 - mc * (x58 - x54 * pr15) - me * (x564 - x1 * x480)
-        - mf * (x312 - x1 * x487) + mh * (x1 * x460 + x0 * x454)
-        + mj * (x0 * x465 - x1 * x476);
-    let pr86 = x0 * x2;
-    let pr131 = x0 * mj;
-    let pr169 = me * x0;
-    let x566 = x507 * pr86 + x0 * pr145 + x506 * pr131 - x493 * pr169 - x0 * pr172;
-    let x567 = me * (x1 * x509 + x483 * pr14);
-    let x568 = x92 + x122 + x567 + mh * (x1 * x517 + x520 * pr14)
-        + mj * (x1 * x530 - x533 * pr14);
-    let x569 = (x0 * x14 - x1 * pr5) * pr21;
-    let x570 = x569 - me * (x110 + x0 * x536);
-    let x571 = (x1 * pr1 - x0 * x540) * pr16;
-    let x572 = x571 - mj * (x1 * x543 + x0 * x547);
-    let x573 = x1 * x166 - x0 * x551;
-    let x574 = x1 * x557 + x0 * x562;
-    let x575 = x2 * x374;
-    let x576 = x2 * x372;
-    let x577 = x3 * x34 - x2 * pr10;
-    let x578 = ih11 * pr32 - ih31 * x577;
-    let x579 = x3 * x33 + x2 * pr4;
-    let pr210 = ih31 * pr32;
-    let x580 = pr210 - ih33 * x577;
-    let x581 = x3 * pr2 + x2 * x468;
-    let x582 = ij31 * x88 + ij11 * x581;
-    let x583 = x3 * pr0 + x2 * x560;
-    let x584 = ij33 * x88 + ij31 * x581;
-    let x585 = x64 * x578;
-    let x586 = ie33 + if11;
-    let x587 = ih31 * pr3;
-    let x588 = x291 - x587;
-    let x589 = ih33 * pr3;
-    let x590 = x292 - x589;
-    let x591 = ij11 * x463;
-    let x592 = x306 + x591;
-    let x593 = ij33 * x77 + ij31 * x463;
-    let x594 = ie22 - if11 + if22;
-    let x595 = ij11 * pr2;
-    let x596 = x307 - x595;
-    let x597 = ij33 * x72 - ij31 * pr2;
-    let x598 = x5 * x120;
-    let x599 = x557.powi(2i32);
-    let x600 = x3 * x52;
-    let pr242 = u5 * x52;
-    let x601 = u3 * (x18 - x600) - 2.0 * pr242;
-    let x602 = u4.powi(2i32) * x54;
-    let x603 = x601 * pr6;
-    let x604 = u5.powi(2i32) * x52;
-    let x605 = x602 + x603 - x604;
+    let x395 = x191 * pr34;
+    let x396 = x191 * pr26;
+    let x397 = x3 * x203;
+    let x398 = u7 * x15;
+    let x399 = x7 * x11;
+    let pr140 = x6 * x15;
+    let x400 = pr140;
+    let x401 = x6 * x11;
+    let pr312 = x7 * x15;
+    let x402 = pr312;
+    let x403 = x401 - x402;
+    let x404 = u5 * x403;
+    let x405 = x15 * x247;
+    let x406 = x222 * x260;
+    let x407 = u7 * x11;
+    let x408 = x243 * pr28;
+    let x409 = x223 * x256;
+    let x410 = x11 * x247;
+    let x411 = x221 * x260;
+    let x412 = x15 * x243;
+    let x413 = x222 * x256;
+    let x414 = x59 * x63;
+    let x415 = x188 * x212;
+    let pr131 = ic22 * x188;
+    let x416 = x5 * pr131;
+    let x417 = x193 + x194 - 2.0 * pr10;
+    let x418 = ic22 * x417;
+    let x419 = x5 * x200;
+    let x420 = x187 * x209;
+    let x421 = x186 * x212;
+    let x422 = x4 * x203;
+    let pr132 = id22 * x213;
+    let x423 = x5 * pr132;
+    let x424 = x222 * x266;
+    let x425 = x247 * pr6;
+    let x426 = u7 * pr29;
+    let pr313 = x7 * pr11;
+    let x427 = pr313;
+    let x428 = x5 * x243;
+    let x429 = x223 * x263;
+    let x430 = x247 * pr29;
+    let x431 = x221 * x266;
+    let x432 = x222 * x263;
+    let x433 = x56.powi(2i32);
+    let x434 = x56 * pr32;
+    let x435 = ic22 * x187;
+    let x436 = id22 * x187;
+    let x437 = x7 * x10;
+    let x438 = x6 * x14;
+    let x439 = x437 + x438;
+    let x440 = x6.powi(2i32);
+    let x441 = x6 * pr133;
+    let x442 = pr36;
+    let x443 = x52 * x62;
+    let x444 = ie33 * x222;
+    let x445 = ie33 * x221;
+    let x446 = if11 * x267;
+    let x447 = pr273;
+    let x448 = u4 * pr2;
+    let x449 = u4 * pr4;
+    let pr269 = id22 * x191;
+    let x450 = x2 * pr269;
+    let pr270 = id22 * x417;
+    let x451 = pr270;
+    let x452 = l6 * pr4;
+    let x453 = x45 - x75 + x452;
+    let x454 = x3 * pr9;
+    let x455 = x50 + x454;
+    let x456 = rr - x46 - x78;
+    let x457 = x3 * x456;
+    let x458 = l6 * x455;
+    let x459 = x457 - x458;
+    let pr33 = x38 * x52;
+    let x460 = x31 * x37 - x32 * pr33;
+    let x461 = x32 * x37 + x31 * pr33;
+    let x462 = x4 * x460 + x5 * x461;
+    let x463 = l7 * x462;
+    let x464 = x45 - x64 + x306 - x463;
+    let x465 = x4 * x461;
+    let x466 = x5 * x460;
+    let x467 = x465 - x466;
+    let x468 = x2 * pr3;
+    let x469 = x3 * x467;
+    let x470 = x468 - x469;
+    let x471 = d5 * x455;
+    let x472 = x458 - x471 + x83 * x455;
+    let x473 = rr - x46;
+    let x474 = x3 * x473;
+    let x475 = l7 * x470;
+    let x476 = bfr01 * x472;
+    let x477 = x65 + x471 - x474 - x475 + x476;
+    let x478 = rr + x26;
+    let x479 = rr + x26 - x129;
+    let x480 = x3 * x479;
+    let x481 = x24 + x118 + x480;
+    let x482 = d1 + pr19;
+    let x483 = x4 * x482;
+    let x484 = x130 + x483;
+    let x485 = x1 * x484;
+    let x486 = rr + x26 - x27;
+    let x487 = x3 * x486;
+    let x488 = x24 + x487;
+    let pr62 = rr * md;
+    let x489 = pr15 * pr62 - mh * (x1 * x453 - x0 * x459) - mj * (x1 * x464 + x0 * x477)
+        + mc * (x101 + x98 * pr15) + me * (x0 * x481 + x485) + mf * (x324 + x0 * x488);
+    let x490 = x5 * x482;
+    let x491 = rr - x129 + x490;
+    let pr191 = x3 * pr13;
+    let x492 = pr191;
+    let pr293 = x2 * x491;
+    let x493 = pr293;
+    let x494 = x492 - x493;
+    let x495 = rr - x27 + x138;
+    let pr294 = x2 * x495;
+    let x496 = pr294;
+    let x497 = x137 - x496;
+    let x498 = l6 * pr9;
+    let x499 = rr - x46 - x78 - x498;
+    let x500 = x2 * x499;
+    let x501 = x151 + x500;
+    let x502 = l7 * x467;
+    let x503 = rr - x46 - x68 - x307 - x502;
+    let x504 = x51 + x67 - x178;
+    let x505 = x2 * x503;
+    let pr299 = x3 * x504;
+    let x506 = pr299;
+    let x507 = x505 + x506;
+    let pr70 = mc * x98;
+    let x508 = pr70 + pr62;
+    let pr172 = me * x1;
+    let pr174 = mf * x497;
+    let pr148 = mh * x501;
+    let pr135 = x1 * mj;
+    let pr90 = x1 * x2;
+    let x509 = x494 * pr172 + x1 * pr174 - x1 * pr148 - x507 * pr135 - x508 * pr90;
+    let x510 = x129 - x490;
+    let x511 = d4 + pr114;
+    let x512 = x31 * x511;
+    let x513 = x81 + x512;
+    let x514 = x32 * x511;
+    let x515 = x79 - x514;
+    let x516 = x4 * x513;
+    let x517 = x5 * x515;
+    let x518 = x516 - x517;
+    let x519 = x5 * x513;
+    let x520 = x4 * x515;
+    let x521 = x519 + x520;
+    let x522 = d4 + x84 + x169;
+    let x523 = x31 * x522;
+    let x524 = l7 * x461;
+    let x525 = x523 + x524;
+    let x526 = x32 * x522;
+    let x527 = l7 * x460;
+    let x528 = x526 - x527;
+    let x529 = x4 * x525;
+    let x530 = x5 * x528;
+    let x531 = x529 + x530;
+    let x532 = x4 * x528;
+    let x533 = x5 * x525;
+    let x534 = x532 - x533;
+    let x535 = me * (x0 * x510 - x484 * pr16);
+    let x536 = x113 + x143 + x535 + mh * (x0 * x518 - x521 * pr16)
+        + mj * (x0 * x531 + x534 * pr16);
+    let pr187 = x2 * pr19;
+    let x537 = pr13 * pr34 - pr187;
+    let pr22 = d3 * mf;
+    let x538 = (x0 * pr6 + x1 * x14) * pr22;
+    let x539 = me * (x131 - x1 * x537) + x538;
+    let x540 = x3 * pr5;
+    let x541 = x49 - x540;
+    let x542 = x71 * pr4;
+    let x543 = x156 * pr2;
+    let x544 = x542 - x543;
+    let x545 = x71 * pr9;
+    let x546 = x156 * pr5;
+    let x547 = x545 - x546;
+    let x548 = x2 * x167 + x3 * x547;
+    let pr17 = l6 * mh;
+    let x549 = (x1 * x541 + x0 * pr2) * pr17;
+    let x550 = x549 + mj * (x1 * x548 - x0 * x544);
+    let x551 = pr2 * pr44;
+    let x552 = x158 - x159 + x551;
+    let x553 = pr5 * pr44;
+    let x554 = x172 - x173 - x553;
+    let x555 = x2 * x174 + x3 * x554;
+    let x556 = x1 * x555 + x0 * x552;
+    let pr23 = x37 * x52;
+    let x557 = x32 * x38 - x31 * pr23;
+    let x558 = x31 * x38 + x32 * pr23;
+    let x559 = x4 * x558 + x5 * x557;
+    let x560 = bfr01 - 1.0;
+    let x561 = x5 * x558;
+    let x562 = x4 * x557;
+    let x563 = x561 - x562;
+    let x564 = x3 * x563;
+    let pr0 = x37 * x55;
+    let x565 = x564 - x2 * pr0;
+    let x566 = x1 * x565 - x0 * x559;
+    let x567 = x0 * x484;
+    let x568 = pr16 * pr62 - mc * (x102 - x98 * pr16) - me * (x567 - x1 * x481)
+        - mf * (x310 - x1 * x488) + mh * (x1 * x459 + x0 * x453)
+        + mj * (x0 * x464 - x1 * x477);
+    let pr89 = x0 * x2;
+    let pr134 = x0 * mj;
+    let pr171 = me * x0;
+    let x569 = x508 * pr89 + x0 * pr148 + x507 * pr134 - x494 * pr171 - x0 * pr174;
+    let x570 = me * (x1 * x510 + x484 * pr15);
+    let x571 = x114 + x144 + x570 + mh * (x1 * x518 + x521 * pr15)
+        + mj * (x1 * x531 - x534 * pr15);
+    let x572 = (x0 * x14 - x1 * pr6) * pr22;
+    let x573 = x572 - me * (x132 + x0 * x537);
+    let x574 = (x1 * pr2 - x0 * x541) * pr17;
+    let x575 = x574 - mj * (x1 * x544 + x0 * x548);
+    let x576 = x1 * x552 - x0 * x555;
+    let x577 = x1 * x559 + x0 * x565;
+    let x578 = x2 * x373;
+    let x579 = x2 * x371;
+    let x580 = x3 * x34 - x2 * pr9;
+    let x581 = ih11 * pr35 - ih31 * x580;
+    let x582 = x3 * x33 + x2 * pr5;
+    let pr212 = ih31 * pr35;
+    let x583 = pr212 - ih33 * x580;
+    let x584 = x3 * pr3 + x2 * x467;
+    let x585 = ij31 * x63 + ij11 * x584;
+    let x586 = x3 * pr0 + x2 * x563;
+    let x587 = ij33 * x63 + ij31 * x584;
+    let x588 = x44 * x581;
+    let x589 = ie33 + if11;
+    let x590 = ih31 * pr4;
+    let x591 = x289 - x590;
+    let x592 = ih33 * pr4;
+    let x593 = x290 - x592;
+    let x594 = ij11 * x462;
+    let x595 = x304 + x594;
+    let x596 = ij33 * x56 + ij31 * x462;
+    let x597 = ie22 - if11 + if22;
+    let x598 = ij11 * pr3;
+    let x599 = x305 - x598;
+    let x600 = ij33 * x52 - ij31 * pr3;
+    let x601 = x5 * x142;
+    let x602 = x559.powi(2i32);
+    let x603 = x3 * x96;
+    let pr248 = u5 * x96;
+    let x604 = u3 * (x18 - x603) - 2.0 * pr248;
+    let x605 = u4.powi(2i32) * x98;
+    let x606 = x604 * pr7;
+    let x607 = u5.powi(2i32) * x96;
+    let x608 = x605 + x606 - x607;
     let pr98 = u4 * rr;
-    let x606 = pr98 + u4 * x54;
-    let x607 = u5.powi(2i32) * x49;
-    let pr40 = u5 * x3;
+    let x609 = pr98 + u4 * x98;
+    let x610 = u5.powi(2i32) * x93;
+    let pr46 = u5 * x3;
     let pr18 = u4 * x2;
-    let x608 = u3 * (x53 + 2.0 * (x49 * pr40) - x52 * pr18 + x2 * x606) + x607;
-    let x609 = u5 * pr165;
-    let x610 = x601 * pr8;
-    let x611 = 2.0 * x609 - x610;
-    let x612 = x3 * x605 - x2 * x611;
-    let x613 = u4.powi(2i32);
-    let x614 = u3.powi(2i32) + x613;
-    let x615 = rr - x27 - x100 + x101 + x116;
-    let x616 = u4 * x615;
-    let pr123 = u7 * x106;
-    let x617 = pr123;
-    let x618 = u5 * (x100 - x101);
-    let x619 = x105 * pr11;
-    let x620 = x481 * pr9;
-    let x621 = pr168 + x617;
-    let x622 = x621 * pr5;
-    let x623 = u5 * x117;
-    let x624 = x103 - x618 + u3 * (x24 + x96 - x97 + x486) - x619 + x620 + x622 - x623;
-    let x625 = x388 - 2.0 * x393;
-    let x626 = pr101;
-    let x627 = u4 * (x616 + 2.0 * x626);
-    let x628 = u7.powi(2i32) * pr19;
-    let x629 = u5.powi(2i32) * x481 + x628;
-    let x630 = x5 * x629;
-    let x631 = x624 * pr6;
-    let x632 = x625 * pr11;
-    let x633 = x627 + x630 + x631 - x632;
-    let pr245 = u7 * x5;
-    let x634 = pr245;
-    let x635 = u4 + x634;
-    let pr300 = x6 * pr11;
-    let x636 = pr300 - x7 * x635;
-    let x637 = x3 * x636;
-    let x638 = u7 + x187;
-    let x639 = x638 * pr88;
-    let x640 = x637 + x639;
-    let x641 = l3 * x640;
-    let x642 = x22 + x93 + x94 + x119;
-    let x643 = u4 * pr12;
-    let x644 = x105 * pr9;
-    let x645 = x481 * pr11;
-    let x646 = x644 + x645;
-    let x647 = x2 * x485;
-    let x648 = x485 * pr18;
-    let x649 = x23 * pr40;
-    let x650 = d3 * x640;
-    let x651 = x14 * pr123;
-    let x652 = x4 * x629;
-    let x653 = x625 * pr9;
-    let x654 = u3
-        * (x641 - l4 * (x4 * pr18 - x3 * pr9) + u3 * x642 + x615 * pr18 - pr12 * pr20
-            + x3 * x646 + x648 + x649 + x650 + x651) + x652 + x653;
-    let x655 = u5 * x95;
-    let x656 = u5 * x120;
-    let x657 = x621 * pr108;
-    let x658 = x624 * pr8;
-    let x659 = u7.powi(2i32) * pr12;
-    let x660 = u4 * (x104 + x643 - x644 - x645 - x655 - x656 + x657);
-    let x661 = x658 + x659 + x660;
-    let x662 = x3 * x633 + x2 * x661;
-    let pr157 = u3 * x487;
-    let x663 = x41 - 2.0 * x42 - x389 + x623 - pr157;
-    let x664 = x102 - 2.0 * x113;
-    let x665 = u4 * (2.0 * x112 + u4 * x494);
-    let pr246 = u7.powi(2i32) * x6;
-    let x666 = d3 * pr246 + u5.powi(2i32) * x114;
-    let x667 = x5 * x666;
-    let x668 = x663 * pr6;
-    let x669 = x664 * pr11;
-    let x670 = x665 + x667 - x668 - x669;
-    let x671 = x494 * pr18;
-    let x672 = x111 + x391;
-    let x673 = u7 * x14;
-    let x674 = d3 * (x637 + x639 + x673);
-    let x675 = x4 * x666;
-    let x676 = x664 * pr9;
-    let x677 = u3 * (pr13 * pr20 - x648 - x649 - u3 * x120 - x671 - x3 * x672 - x674);
-    let x678 = x675 + x676 - x677;
-    let x679 = u4 + 2.0 * x634;
-    let x680 = u4 * (x111 + x391 + x656 - x679 * pr13);
-    let x681 = x663 * pr8;
-    let x682 = x118 - x680 - x681;
-    let x683 = x3 * x670 + x2 * x682;
-    let x684 = u5 * x61;
-    let x685 = u5 * pr3;
-    let pr112 = u9 * pr4;
-    let x686 = pr112;
-    let x687 = x685 - x686;
-    let x688 = x3 * x687;
-    let x689 = u4 * x577;
-    let x690 = x138 + x688 - x689;
-    let x691 = u4 * x498;
-    let x692 = x139 * pr9;
-    let x693 = x140 * pr11;
-    let x694 = x692 - x693;
-    let x695 = 2.0 * x137 - u5 * x140;
-    let x696 = 2.0 * x136 + u5 * x139;
-    let x697 = x2 * x472;
-    let x698 = x472 * pr18;
-    let x699 = pr40 * pr321;
-    let pr313 = u9 * l6;
-    let x700 = u3
-        * (pr20 * pr33 - l5 * (x64 * pr18 - x61 * pr40) - l6 * x690 - u3 * x454
-            + x498 * pr18 + x3 * x694 + x698 - x540 * pr313 - x699);
-    let x701 = x695 * pr11;
-    let x702 = x696 * pr9;
-    let pr316 = u9.powi(2i32) * l6;
-    let x703 = pr3 * pr316;
-    let x704 = x700 + x701 + x702 - x703;
-    let pr241 = u5 * l5;
-    let x705 = x61 * pr241;
-    let x706 = l6 * x687;
-    let x707 = u5 * pr10;
-    let pr111 = u9 * pr1;
-    let x708 = pr111;
-    let x709 = x707 + x708;
-    let x710 = l6 * x709;
-    let x711 = x64 * pr241;
-    let x712 = x139 * pr11;
-    let x713 = x140 * pr9;
-    let pr167 = u5 * d4;
-    let x714 = x61 * pr167;
-    let pr59 = l6 * pr1;
-    let x715 = u9 * pr59;
-    let x716 = x710 + x711 + u3 * (x128 + x459 - x473) + x712 + x713 + x714 + x715;
-    let x717 = u4 * x34;
-    let x718 = x64 * pr167;
-    let x719 = u4 * (x692 - x693 + x705 - x706 + l6 * (x686 + x717) - x718);
-    let x720 = x716 * pr8;
-    let x721 = x142 + x719 + x720;
-    let x722 = u4 * (2.0 * x135 - x691);
-    let x723 = x716 * pr6;
-    let x724 = x695 * pr9;
-    let x725 = x696 * pr11;
-    let x726 = pr10 * pr316;
-    let x727 = x722 + x723 - x724 + x725 + x726;
-    let x728 = x2 * x721 + x3 * x727;
-    let x729 = u9 * x72;
-    let x730 = u10 * x72;
-    let x731 = x729 + x730;
-    let x732 = u11 * pr0;
-    let x733 = x38 * x731;
-    let x734 = x732 - x733;
-    let x735 = u9 * x69;
-    let x736 = u10 * x69;
-    let x737 = x735 + x736;
-    let x738 = x38 * x737;
-    let x739 = u11 * pr27;
-    let x740 = x738 + x739;
-    let x741 = x31 * x740;
-    let x742 = x161 - x741;
-    let x743 = x32 * x740;
-    let x744 = x162 + x743;
-    let x745 = u5 * x463;
-    let x746 = x4 * x742;
-    let x747 = x5 * x744;
-    let x748 = x745 + x746 - x747;
-    let x749 = x2 * x734;
-    let x750 = x3 * x748;
-    let x751 = u4 * x581;
-    let x752 = x731 * pr72;
-    let x753 = x731 * pr69;
-    let x754 = u5 * x77;
-    let x755 = x752 + x753 + x754;
-    let x756 = u4 * x88;
-    let x757 = x2 * x737;
-    let x758 = x3 * x755;
-    let x759 = u4 * x502;
-    let x760 = u4 * x503;
-    let x761 = d4 + x40;
-    let x762 = x31 * x761;
-    let x763 = x149 + x523 + x762;
-    let x764 = x32 * x761;
-    let x765 = x148 - x526 + x764;
-    let x766 = x763 * pr9;
-    let x767 = x765 * pr11;
-    let x768 = x766 - x767;
-    let pr75 = u9 * x163;
-    let x769 = x540 * pr75;
-    let x770 = x456 * pr74;
-    let x771 = x163 * pr45;
-    let x772 = x317 - x771;
-    let pr202 = d5 * pr45;
-    let pr205 = l8 * x731;
-    let pr116 = x31 * x182;
-    let pr46 = u11 * l7;
-    let x773 = x31 * pr202 - u5 * x765 + l7 * x742 + x31 * pr205 - x31 * x772
-        + u10 * pr116 + x553 * pr46;
-    let pr117 = x32 * x182;
-    let x774 = pr117;
-    let x775 = x32 * pr202 + u5 * x763 - l7 * x744 + x32 * pr205 - x32 * x772
-        + u10 * pr117 - x554 * pr46;
-    let x776 = x156 + 2.0 * x159 + 2.0 * (u10 * x152);
-    let x777 = u10 * x155;
-    let x778 = 2.0 * x158 - pr75 - 2.0 * x777;
-    let x779 = 2.0 * x160 - x394;
-    let x780 = d5 * x690;
-    let pr142 = u10.powi(2i32) * x38;
-    let x781 = l7 * (x75 * pr142 + u11.powi(2i32) * x463);
-    let x782 = x773 * pr11;
-    let x783 = x775 * pr9;
-    let pr140 = u9 * pr3;
-    let x784 = x778 * pr140;
-    let pr89 = u10 * x779;
-    let x785 = x77 * pr89;
-    let x786 = x776 * pr111;
-    let x787 = u3
-        * (x698 - x699 + l7 * (x749 + x750 - x751) - l8 * (x756 + x757 - x758)
-            - u3 * x465 + x502 * pr18 + x503 * pr20 + x3 * x768 - x769 - x770
-            - u10 * x169 - x780 - x562 * pr46) + x781 + x782 + x783 + x784 - x785 - x786;
-    let x788 = l7 * x748;
-    let x789 = l8 * x755;
-    let x790 = pr10 * pr74;
-    let x791 = pr4 * pr75;
-    let x792 = u10 * x178;
-    let x793 = x4 * x744;
-    let x794 = x5 * x742;
-    let x795 = u5 * x468;
-    let x796 = x793 + x794 - x795;
-    let x797 = u5 * x80;
-    let x798 = x731 * pr71;
-    let x799 = x731 * pr70;
-    let x800 = x797 - x798 + x799;
-    let x801 = l7 * x796;
-    let x802 = l8 * x800;
-    let x803 = x763 * pr11;
-    let x804 = x765 * pr9;
-    let x805 = pr3 * pr74;
-    let x806 = pr1 * pr75;
-    let pr319 = u10 * x166;
-    let x807 = pr319;
-    let x808 = d5 * x709;
-    let x809 = x557 * pr46;
-    let x810 = x714 - x801 + x802 + u3 * x476 + x803 + x804 - x805 + x806 + x807 + x808
-        - x809;
-    let x811 = d5 * x687;
-    let x812 = x560 * pr46;
-    let x813 = x810 * pr8;
-    let x814 = x776 * pr37;
-    let x815 = x72 * pr89;
-    let x816 = x778 * pr45;
-    let x817 = l7 * (u10.powi(2i32) * pr2 + u11.powi(2i32) * pr2);
-    let x818 = u4
-        * (x718 - x760 - x766 + x767 - x788 - x789 + x790 - x791 + x792 + x811 + x812);
-    let x819 = x813 - x814 - x815 - x816 - x817 - x818;
-    let x820 = l7 * x734;
-    let x821 = l8 * x737;
-    let x822 = x820 - x821;
-    let x823 = x163 * pr37;
-    let x824 = x157 + x823;
-    let pr218 = pr0 * pr46;
-    let x825 = pr218;
-    let pr199 = u10 * x175;
-    let x826 = u4 * (x157 + x386 - x759 - x820 + x821 + x823 + pr199 - x825);
-    let x827 = l7 * (x76 * pr142 + u11.powi(2i32) * x468);
-    let x828 = x810 * pr6;
-    let x829 = x773 * pr9;
-    let x830 = x775 * pr11;
-    let x831 = x776 * pr112;
-    let x832 = x80 * pr89;
-    let pr141 = u9 * pr10;
-    let x833 = x778 * pr141;
-    let x834 = x826 + x827 + x828 - x829 + x830 + x831 - x832 - x833;
-    let x835 = x2 * x819 + x3 * x834;
-    let x836 = x3 * x197;
-    let x837 = x194 - x836;
-    let x838 = u4 + x191 - x192;
-    let pr83 = u5 * x2;
-    let x839 = pr83;
-    let x840 = x194 - x836 + x839;
-    let x841 = x838 * pr31;
-    let x842 = 2.0 * u5 + x184;
-    let x843 = x198 - u3 * (x4 * x840 - x841) - x842 * pr56;
-    let x844 = x838 * pr23;
-    let x845 = x199 - u3 * (x844 + x5 * x840) + x842 * pr99;
-    let x846 = ic11 * x843;
-    let x847 = ic31 * x845;
-    let x848 = x838 * pr8;
-    let x849 = ic31 * x843;
-    let x850 = ic33 * x845;
-    let x851 = x216 - x836;
-    let x852 = x216 - x836 + x839;
-    let x853 = 2.0 * u5 + u6 + x184;
-    let x854 = x638 * pr286;
-    let x855 = x2 * x636;
-    let x856 = x854 - x855;
-    let x857 = x4 * x240;
-    let x858 = x226 + x857;
-    let x859 = x5 * x240;
-    let x860 = x237 - x859;
-    let x861 = u5 * (2.0 * u7 + x185);
-    let pr34 = u3 * x4;
-    let x862 = x230 * pr34 + x236 * pr56 - x861;
-    let x863 = x10 * x858;
-    let x864 = u7 * x4;
-    let x865 = x237 - x859 + x864;
-    let pr121 = u4 * x7;
-    let x866 = x241 - u3 * (x854 - x855 + x863) + x865 * pr121 + x6 * x862;
-    let x867 = u4 + x226 + x857;
-    let x868 = x227 + x228 - x229 + x839;
-    let x869 = u5 + x234 + x235;
-    let x870 = u5 * x240 + u3 * (x867 * pr23 + x5 * x868) - x869 * pr99;
-    let x871 = ie31 * x870;
-    let x872 = ie11 * x866;
-    let x873 = x250 - x251 - x871 - x872;
-    let x874 = u5 * pr5;
-    let x875 = x6 * x635 + x874;
-    let x876 = x2 * x875;
-    let x877 = x638 * pr287;
-    let x878 = x14 * x858;
-    let pr120 = u4 * x6;
-    let x879 = x242 + x7 * x862 + u3 * (x876 - x877 + x878) - x865 * pr120;
-    let x880 = ie22 * x879;
-    let x881 = x252 - x253 + x880;
-    let x882 = ie33 * x870;
-    let x883 = ie31 * x866;
-    let x884 = x4 * x276;
-    let x885 = x226 + x884;
-    let x886 = x5 * x276;
-    let x887 = x237 - x886;
-    let x888 = x271 * pr34 + x274 * pr56 - x861;
-    let x889 = x10 * x885;
-    let x890 = x237 + x864 - x886;
-    let x891 = if11
-        * (u7 * x269 - u3 * (x854 - x855 + x889) + x890 * pr121 + x6 * x888
-            - x225 * x269);
-    let x892 = x278 + x891;
-    let x893 = x7 * x888;
-    let x894 = x14 * x885;
-    let x895 = u3 * (x876 - x877 + x894);
-    let x896 = x890 * pr120;
-    let x897 = x242 + x893 + x895 - x896;
-    let x898 = u4 + x226 + x884;
-    let x899 = x227 - x229 + x270 + x839;
-    let x900 = u5 + x234 + x273;
-    let x901 = if11
-        * (u5 * x276 + u3 * (x898 * pr23 + x5 * x899) - x900 * pr99 + x223 * x269);
-    let x902 = x2 * x687;
-    let x903 = u4 * x456;
-    let x904 = x288 - x902 + x903;
-    let x905 = u3 * x579;
-    let x906 = x283 - x449 + x905;
-    let x907 = x284 + x450 + u3 * x577;
-    let x908 = x285 * pr57 - x540 * x906 - x456 * x907;
-    let x909 = x907 * pr3;
-    let x910 = x906 * pr1;
-    let x911 = x286 + x909 - x910;
-    let x912 = x906 * pr4;
-    let x913 = x907 * pr10;
-    let x914 = x287 + x912 - x913;
-    let x915 = x33 * x906 + x34 * x907;
-    let pr348 = x34 * x906;
-    let x916 = pr348;
-    let x917 = x33 * x907;
-    let x918 = x916 - x917;
-    let x919 = x32 * x285 + x31 * x918;
-    let x920 = x31 * x285 - x32 * x918;
-    let x921 = x908 * pr3;
-    let x922 = x456 * x911;
-    let x923 = x915 * pr10;
-    let x924 = x32 * x919;
-    let x925 = x31 * x920;
-    let x926 = u9 + x924 + x925;
-    let x927 = u4 * (x707 + x708 + x34 * x914 + x923) + u9 * x906 - x926 * pr100
-        - u3 * (x288 - x902 + x903 + x921 + x922);
-    let x928 = x64 * x911;
-    let x929 = x347 + x928;
-    let x930 = x61 * pr83;
-    let x931 = x61 * x908;
-    let x932 = x64 * x915;
-    let x933 = x31 * x919;
-    let x934 = x32 * x920;
-    let x935 = u3 * (x3 * x929 + x930 - x931) - u4 * (u5 * x64 + x932)
-        - u5 * (x933 - x934);
-    let x936 = x290 - ih33 * x907;
-    let pr207 = ih22 * x906;
-    let x937 = ih31 * x927 - ih11 * x935 + x906 * x936 + x907 * pr207;
-    let x938 = u5 * pr1;
-    let x939 = pr141;
-    let x940 = x938 + x939;
-    let x941 = x2 * x940;
-    let x942 = u5 * pr4;
-    let x943 = pr140;
-    let x944 = x942 - x943;
-    let x945 = x540 * x911;
-    let x946 = x908 * pr1;
-    let x947 = x915 * pr4;
-    let x948 = u4 * (x942 - x943 + x947 - x33 * x914) + u9 * x907 - x926 * pr60
-        - u3 * (x3 * pr45 - u4 * x540 - x941 - x945 + x946);
-    let pr341 = ih31 * x907;
-    let x949 = pr341;
-    let x950 = x289 - x949;
-    let x951 = ih22 * x948;
-    let x952 = x285 * x936;
-    let x953 = x907 * x950;
-    let x954 = x951 - x952 - x953;
-    let x955 = ih33 * x927;
-    let x956 = ih31 * x935;
-    let x957 = x285 * pr207;
-    let x958 = x906 * x950;
-    let x959 = x955 - x956 + x957 - x958;
-    let x960 = u4 * x471;
-    let x961 = x3 * x734;
-    let x962 = x2 * x748;
-    let x963 = u9 + u10;
-    let x964 = u3 * x583;
-    let x965 = u5 * pr0;
-    let x966 = u4 * x557;
-    let x967 = x38 * x963;
-    let x968 = x964 + x965 - x966 - x967;
-    let pr213 = x37 * x963;
-    let x969 = pr213;
-    let x970 = x969 + u3 * x581 + u4 * x463 + u5 * pr2;
-    let x971 = x463 * x970;
-    let x972 = x557 * x968;
-    let x973 = x297 + x971 - x972;
-    let x974 = x87 * x296 - x471 * x970 + x562 * x968;
-    let x975 = x970 * pr2;
-    let x976 = x968 * pr0;
-    let x977 = x298 - x975 - x976;
-    let x978 = x468 * x970;
-    let x979 = x560 * x968;
-    let x980 = x299 + x978 + x979;
-    let x981 = x296 * pr29 + x462 * x970 - x553 * x968;
-    let x982 = x296 * pr30 - x461 * x970 + x554 * x968;
-    let x983 = x38 * x970;
-    let x984 = x37 * x968;
-    let x985 = x983 + x984;
-    let x986 = x35 * x985;
-    let x987 = x300 - x986;
-    let x988 = x36 * x985;
-    let x989 = x301 + x988;
-    let x990 = x35 * x989;
-    let x991 = x36 * x987;
-    let x992 = u9 * (u11 + x990 + x991) + u10 * (2.0 * u11 + x293 + x294 - x295);
-    let x993 = x471 * x973;
-    let x994 = x463 * x974;
-    let x995 = x980 * pr2;
-    let x996 = x468 * x977;
-    let x997 = x461 * x981;
-    let x998 = x462 * x982;
-    let x999 = u3 * (x960 + x961 - x962 + x993 + x994) + u5 * (x732 - x733 + x997 + x998)
-        - u11 * x968 - u4 * (x793 + x794 - x795 + x995 + x996) - x38 * x992;
-    let x1000 = x3 * x737;
-    let x1001 = x2 * x755;
-    let x1002 = u4 * x87;
-    let x1003 = x87 * x973;
-    let x1004 = x77 * x974;
-    let x1005 = x72 * x980;
-    let x1006 = x80 * x977;
-    let x1007 = x981 * pr30;
-    let x1008 = x982 * pr29;
-    let x1009 = x36 * x989;
-    let x1010 = x35 * x987;
-    let x1011 = u4 * (x797 - x798 + x799 + x1005 - x1006) + u9 * (x1009 - x1010)
-        + u10 * x985 - u5 * (x735 + x736 + x1007 - x1008)
-        - u3 * (x1000 + x1001 + x1002 + x1003 - x1004);
-    let pr346 = ij31 * x970;
-    let x1012 = pr346;
-    let x1013 = x305 + x1012;
-    let x1014 = ij11 * x999;
-    let x1015 = ij31 * x1011;
-    let x1016 = x968 * x1013;
-    let pr211 = ij22 * x296;
-    let x1017 = x968 * pr211;
-    let x1018 = x1014 + x1015 + x1016 - x1017;
-    let x1019 = x37 * x731;
-    let x1020 = u11 * pr2;
-    let x1021 = x1019 + x1020;
-    let x1022 = x37 * x737;
-    let x1023 = u11 * pr22;
-    let x1024 = x1022 - x1023;
-    let x1025 = x32 * x1024;
-    let x1026 = x302 + x1025;
-    let x1027 = x31 * x1024;
-    let x1028 = x303 - x1027;
-    let x1029 = u5 * x557;
-    let x1030 = x5 * x1026;
-    let x1031 = x4 * x1028;
-    let x1032 = x1029 + x1030 - x1031;
-    let x1033 = x3 * x1021;
-    let x1034 = x2 * x1032;
-    let x1035 = u5 * x560;
-    let x1036 = x4 * x1026;
-    let x1037 = x5 * x1028;
-    let x1038 = x557 * x974;
-    let x1039 = x562 * x973;
-    let x1040 = x980 * pr0;
-    let x1041 = x560 * x977;
-    let x1042 = x554 * x981;
-    let x1043 = x553 * x982;
-    let x1044 = u4 * (x1035 - x1036 - x1037 - x1040 - x1041) + u11 * x970
-        - u5 * (x1019 + x1020 + x1042 + x1043)
-        - u3 * (x1033 - x1034 + u4 * x562 + x1038 + x1039) - x37 * x992;
-    let x1045 = ij11 * x970;
-    let x1046 = x304 + x1045;
-    let x1047 = ij22 * x1044;
-    let x1048 = x296 * x1046;
-    let x1049 = x970 * x1013;
-    let x1050 = x1047 + x1048 - x1049;
-    let pr344 = ij22 * x968;
-    let x1051 = ij31 * x999 + ij33 * x1011 + x970 * pr344 - x968 * x1046;
-    let x1052 = x64 * x937;
-    let x1053 = x2 * pr12;
-    let x1054 = x3 * x490 + x1053;
-    let x1055 = x2 * pr13 + x3 * x494;
-    let x1056 = x2 * pr33 - x3 * x498;
-    let x1057 = x3 * x502 - x2 * x503;
-    let x1058 = x15 * ir0;
-    let x1059 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x1058;
-    let x1060 = x3 * ir0;
-    let x1061 = pr137 * ir0;
-    let pr306 = x10 * x15;
-    let x1062 = pr306 * ir0;
-    let x1063 = x3 * x875;
-    let x1064 = x638 * pr67;
-    let x1065 = x1063 + x1064;
-    let pr181 = x2 * x52;
-    let x1066 = pr181;
-    let x1067 = rr * x2 - x1066;
-    let pr323 = l6 * x577;
-    let x1068 = pr323;
-    let x1069 = x129 - x697 - x1068;
-    let x1070 = l7 * x581;
-    let x1071 = d5 * x577;
-    let x1072 = x145 - x697 + x1070 - x1071;
-    let x1073 = x15.powi(2i32) * ir0;
-    let x1074 = lam_3 + lam_5;
-    let x1075 = lam_2 + lam_4;
-    let pr97 = u3.powi(2i32) * x3;
-    let x1076 = x1067 * pr97;
-    let pr358 = x49 * pr83;
-    let x1077 = x52 * pr20 + 2.0 * pr358 - x3 * x606;
-    let pr96 = u3.powi(2i32) * x2;
-    let x1078 = x1067 * pr96;
-    let x1079 = x603 - x1078;
-    let x1080 = x2 * (x602 - x604 + x1078) + x3 * (2.0 * x609 + x1076);
-    let x1081 = x25 + x98 + x99 - x647;
-    let x1082 = x1081 * pr97;
-    let x1083 = x658 - x1082;
-    let x1084 = x485 * pr20;
-    let x1085 = x23 * pr83;
-    let x1086 = l3 * x856 - l4 * (x4 * pr20 + x2 * pr9) + x615 * pr20 + pr12 * pr18
-        - x2 * x646 + x1084 + d3 * x856 + x15 * pr123 - x1085;
-    let x1087 = x1081 * pr96;
-    let x1088 = x631 + x1087;
-    let x1089 = x2 * (x627 + x630 - x632 - x1087) - x3 * (x659 + x660 + x1082);
-    let x1090 = x25 - x647;
-    let x1091 = x1090 * pr97;
-    let x1092 = x681 + x1091;
-    let x1093 = pr13 * pr18 + x1084 - x1085 + x494 * pr20 - x2 * x672
-        + d3 * (x399 + x854 - x855);
-    let x1094 = x1090 * pr96;
-    let x1095 = x668 - x1094;
-    let x1096 = x2 * (x665 + x667 - x669 - x1094) - x3 * (x118 - x680 + x1091);
-    let x1097 = x472 * pr20;
-    let x1098 = pr32 * pr167;
-    let x1099 = pr18 * pr33 + l5 * (x64 * pr20 + x930) + l6 * x904 - x498 * pr20
-        + x2 * x694 - x1097 + x579 * pr313 - x1098;
-    let x1100 = x1069 * pr96;
-    let x1101 = x723 - x1100;
-    let x1102 = x1069 * pr97;
-    let x1103 = x720 + x1102;
-    let x1104 = x3 * (x142 + x719 - x1102) - x2 * (x722 - x724 + x725 + x726 + x1100);
-    let x1105 = x1097 + x1098 + l7 * (x960 + x961 - x962) - l8 * (x1000 + x1001 + x1002)
-        + x502 * pr20 - x503 * pr18 - x2 * x768 - x579 * pr75 - x577 * pr74
-        + u10 * (x88 * pr47 - l8 * x84) + x583 * pr46 - d5 * x904;
-    let x1106 = x1072 * pr96;
-    let x1107 = x828 - x1106;
-    let x1108 = x1072 * pr97;
-    let x1109 = x813 + x1108;
-    let x1110 = x2 * (x826 + x827 - x829 + x830 + x831 - x832 - x833 + x1106)
-        + x3 * (x814 + x815 + x816 + x817 + x818 + x1108);
-    let x1111 = x1068 + x2 * x457;
-    let x1112 = x25 + x98 - x2 * x478;
-    let pr335 = mh * x1111;
-    let pr338 = mj * x1072;
-    let pr254 = me * x1112;
-    let pr257 = mf * x1090;
-    let x1113 = x2 * pr61 + pr335 + x2 * pr66 - pr338 - pr254 - pr257;
-    let pr256 = mf * x1055;
-    let pr334 = mh * x1056;
-    let x1114 = x507 * pr15 + x1054 * pr170 + x1 * pr256 + x1057 * pr132 - x1 * pr334;
-    let x1115 = mc * x49;
-    let pr171 = me * x483;
-    let x1116 = pr171;
-    let pr255 = mf * x120;
-    let x1117 = pr255;
-    let x1118 = x1115 + x1116 + x1117 - mj * x533 + mh * x520;
-    let x1119 = pr12 * pr36 + x3 * pr19;
-    let pr310 = x15 * pr21;
-    let x1120 = x1119 * pr170 + x1 * pr310;
-    let x1121 = x3 * x172 - x2 * x546;
-    let pr367 = x579 * pr16;
-    let x1122 = x1 * pr367;
-    let x1123 = x1122 + x1121 * pr132;
-    let x1124 = x3 * x175;
-    let x1125 = x1124 - x2 * x178;
-    let x1126 = x49 * pr6;
-    let x1127 = 2.0 * (u5 * x49) + x1126;
-    let x1128 = u4.powi(2i32) * x49 + x607 + x1127 * pr6;
-    let pr155 = u3 * x52;
-    let x1129 = x604 + u3 * (pr155 + 2.0 * (x49 * pr18) + 2.0 * (x52 * pr40));
-    let x1130 = 2.0 * (u4 * pr242) - x1127 * pr8;
-    let x1131 = x3 * x1128 - x2 * x1130;
-    let x1132 = x3 * x95;
-    let pr41 = x3 * x120;
-    let x1133 = pr41;
-    let x1134 = x104 - x644 - x645 - x655 - x656 + x657 - u3 * (x1132 + x1133);
-    let x1135 = x652 + x653 + u4.powi(2i32) * x642 - x1134 * pr6;
-    let x1136 = x6 * pr9 + u7 * pr5;
-    let x1137 = pr18 * pr26 - x3 * x1136;
-    let x1138 = u4 * x23;
-    let x1139 = u5 * (x26 - x27);
-    let x1140 = d3 * x1137;
-    let x1141 = x630 - x632
+    let x611 = u3 * (x97 + 2.0 * (x93 * pr46) - x96 * pr18 + x2 * x609) + x610;
+    let x612 = u5 * pr167;
+    let x613 = x604 * pr10;
+    let x614 = 2.0 * x612 - x613;
+    let x615 = x3 * x608 - x2 * x614;
+    let x616 = u4.powi(2i32);
+    let x617 = u3.powi(2i32) + x616;
+    let x618 = rr - x27 - x122 + x123 + x138;
+    let x619 = u4 * x618;
+    let pr126 = u7 * x128;
+    let x620 = pr126;
+    let x621 = u5 * (x122 - x123);
+    let x622 = x127 * pr12;
+    let x623 = x482 * pr11;
+    let x624 = pr170 + x620;
+    let x625 = x624 * pr6;
+    let x626 = u5 * x139;
+    let x627 = x125 - x621 + u3 * (x24 + x118 - x119 + x487) - x622 + x623 + x625 - x626;
+    let x628 = x387 - 2.0 * x392;
+    let x629 = pr102;
+    let x630 = u4 * (x619 + 2.0 * x629);
+    let x631 = u7.powi(2i32) * pr19;
+    let x632 = u5.powi(2i32) * x482 + x631;
+    let x633 = x5 * x632;
+    let x634 = x627 * pr7;
+    let x635 = x628 * pr12;
+    let x636 = x630 + x633 + x634 - x635;
+    let pr252 = u7 * x5;
+    let x637 = pr252;
+    let x638 = u4 + x637;
+    let pr310 = x6 * pr12;
+    let x639 = pr310 - x7 * x638;
+    let x640 = x3 * x639;
+    let x641 = u7 + x185;
+    let x642 = x641 * pr91;
+    let x643 = x640 + x642;
+    let x644 = l3 * x643;
+    let x645 = x22 + x115 + x116 + x141;
+    let x646 = u4 * pr13;
+    let x647 = x127 * pr11;
+    let x648 = x482 * pr12;
+    let x649 = x647 + x648;
+    let x650 = x2 * x486;
+    let x651 = x486 * pr18;
+    let x652 = x23 * pr46;
+    let x653 = d3 * x643;
+    let x654 = x14 * pr126;
+    let x655 = x4 * x632;
+    let x656 = x628 * pr11;
+    let x657 = u3
+        * (x644 - l4 * (x4 * pr18 - x3 * pr11) + u3 * x645 + x618 * pr18 - pr13 * pr21
+            + x3 * x649 + x651 + x652 + x653 + x654) + x655 + x656;
+    let x658 = u5 * x117;
+    let x659 = u5 * x142;
+    let x660 = x624 * pr109;
+    let x661 = x627 * pr10;
+    let x662 = u7.powi(2i32) * pr13;
+    let x663 = u4 * (x126 + x646 - x647 - x648 - x658 - x659 + x660);
+    let x664 = x661 + x662 + x663;
+    let x665 = x3 * x636 + x2 * x664;
+    let pr159 = u3 * x488;
+    let x666 = x85 - 2.0 * x86 - x388 + x626 - pr159;
+    let x667 = x124 - 2.0 * x135;
+    let x668 = u4 * (2.0 * x134 + u4 * x495);
+    let pr253 = u7.powi(2i32) * x6;
+    let x669 = d3 * pr253 + u5.powi(2i32) * x136;
+    let x670 = x5 * x669;
+    let x671 = x666 * pr7;
+    let x672 = x667 * pr12;
+    let x673 = x668 + x670 - x671 - x672;
+    let x674 = x495 * pr18;
+    let x675 = x133 + x390;
+    let x676 = u7 * x14;
+    let x677 = d3 * (x640 + x642 + x676);
+    let x678 = x4 * x669;
+    let x679 = x667 * pr11;
+    let x680 = u3 * (pr14 * pr21 - x651 - x652 - u3 * x142 - x674 - x3 * x675 - x677);
+    let x681 = x678 + x679 - x680;
+    let x682 = u4 + 2.0 * x637;
+    let x683 = u4 * (x133 + x390 + x659 - x682 * pr14);
+    let x684 = x666 * pr10;
+    let x685 = x140 - x683 - x684;
+    let x686 = x3 * x673 + x2 * x685;
+    let x687 = u5 * x41;
+    let x688 = u5 * pr4;
+    let pr94 = u9 * pr5;
+    let x689 = pr94;
+    let x690 = x688 - x689;
+    let x691 = x3 * x690;
+    let x692 = u4 * x580;
+    let x693 = x148 + x691 - x692;
+    let x694 = l6 * x693;
+    let x695 = u4 * x499;
+    let x696 = x149 * pr11;
+    let x697 = x150 * pr12;
+    let x698 = x696 - x697;
+    let x699 = 2.0 * x147 - u5 * x150;
+    let x700 = 2.0 * x146 + u5 * x149;
+    let x701 = x2 * x473;
+    let x702 = x473 * pr18;
+    let x703 = pr46 * pr335;
+    let pr202 = l6 * x541;
+    let x704 = u3
+        * (pr21 * pr43 - l5 * (x44 * pr18 - x41 * pr46) - x694 - u3 * x453 + x499 * pr18
+            + x3 * x698 + x702 - u9 * pr202 - x703);
+    let x705 = x699 * pr12;
+    let x706 = x700 * pr11;
+    let pr328 = u9.powi(2i32) * l6;
+    let x707 = pr4 * pr328;
+    let x708 = x704 + x705 + x706 - x707;
+    let pr246 = u5 * l5;
+    let x709 = x41 * pr246;
+    let x710 = l6 * x690;
+    let x711 = u5 * pr9;
+    let pr92 = u9 * pr2;
+    let x712 = pr92;
+    let x713 = x711 + x712;
+    let x714 = l6 * x713;
+    let x715 = x44 * pr246;
+    let x716 = x149 * pr12;
+    let x717 = x150 * pr11;
+    let pr169 = u5 * d4;
+    let x718 = x41 * pr169;
+    let pr60 = l6 * pr2;
+    let x719 = u9 * pr60;
+    let x720 = x714 + x715 + u3 * (x76 + x458 - x474) + x716 + x717 + x718 + x719;
+    let x721 = u4 * x34;
+    let x722 = x44 * pr169;
+    let x723 = u4 * (x696 - x697 + x709 - x710 + l6 * (x689 + x721) - x722);
+    let x724 = x720 * pr10;
+    let x725 = x152 + x723 + x724;
+    let x726 = u4 * (2.0 * x145 - x695);
+    let x727 = x720 * pr7;
+    let x728 = x699 * pr11;
+    let x729 = x700 * pr12;
+    let x730 = pr9 * pr328;
+    let x731 = x726 + x727 - x728 + x729 + x730;
+    let x732 = x2 * x725 + x3 * x731;
+    let x733 = u9 * x52;
+    let x734 = u10 * x52;
+    let x735 = x733 + x734;
+    let x736 = u11 * pr0;
+    let x737 = x38 * x735;
+    let x738 = x736 - x737;
+    let x739 = u9 * x55;
+    let x740 = u10 * x55;
+    let x741 = x739 + x740;
+    let x742 = x38 * x741;
+    let x743 = u11 * pr23;
+    let x744 = x742 + x743;
+    let pr144 = u11 * x38;
+    let x745 = x32 * pr144 - x31 * x744;
+    let x746 = x31 * pr144 + x32 * x744;
+    let x747 = u5 * x462;
+    let x748 = x4 * x745;
+    let x749 = x5 * x746;
+    let x750 = x747 + x748 - x749;
+    let x751 = x2 * x738;
+    let x752 = x3 * x750;
+    let x753 = u4 * x584;
+    let x754 = x735 * pr76;
+    let x755 = x735 * pr73;
+    let x756 = u5 * x56;
+    let x757 = x754 + x755 + x756;
+    let x758 = u4 * x63;
+    let x759 = x2 * x741;
+    let x760 = x3 * x757;
+    let x761 = l7 * (x751 + x752 - x753);
+    let x762 = l8 * (x758 + x759 - x760);
+    let x763 = x83 * pr4;
+    let x764 = x306 - x452 - x763;
+    let x765 = x307 - x498 - x83 * pr9;
+    let x766 = u4 * x503;
+    let pr100 = u4 * bfr01;
+    let x767 = x765 * pr100;
+    let x768 = x766 + x767;
+    let x769 = u4 * x504;
+    let x770 = d4 + x84;
+    let x771 = x31 * x770;
+    let x772 = u5 * (x70 + x524 + x771);
+    let pr361 = x33 * x83;
+    let pr247 = u5 * bfr01;
+    let x773 = (x31 * pr145 - x82 - x31 * pr361) * pr247;
+    let x774 = x772 - x773;
+    let x775 = x32 * x770;
+    let x776 = u5 * (x69 - x527 + x775);
+    let x777 = (x32 * pr145 - x80 - x32 * pr361) * pr247;
+    let x778 = x776 - x777;
+    let x779 = x5 * x774;
+    let x780 = x4 * x778;
+    let x781 = x779 - x780;
+    let x782 = u10 * pr44;
+    let x783 = x393 + x782;
+    let x784 = x541 * x783;
+    let x785 = x455 * pr78;
+    let x786 = u10 * (x161 + x162);
+    let x787 = x83 * x693;
+    let x788 = d5 * x693;
+    let x789 = l7 * x745;
+    let x790 = x34 * x783;
+    let x791 = x315 - x790;
+    let pr1 = l7 * x560;
+    let pr20 = u11 * pr1;
+    let x792 = x557 * pr20;
+    let pr201 = d5 * pr36;
+    let pr207 = l8 * x735;
+    let pr198 = u10 * x31;
+    let x793 = x31 * pr201 - x776 + x777 + x789 + x31 * pr207 - x31 * x791 + x179 * pr198
+        - x792;
+    let x794 = l7 * x746;
+    let x795 = x32 * x179;
+    let x796 = x558 * pr20;
+    let pr199 = u10 * x32;
+    let x797 = x32 * pr201 + x772 - x773 - x794 + x32 * pr207 - x32 * x791 + x179 * pr199
+        + x796;
+    let pr364 = x36 * pr20;
+    let x798 = x153 + x36 * pr334 + 2.0 * (u10 * x71) - x37 * pr364;
+    let x799 = u10 * x74;
+    let pr363 = x35 * pr20;
+    let x800 = x37 * pr363;
+    let x801 = x155 - x393 - x782 - 2.0 * x799 - x800;
+    let x802 = u11 * l7 - pr20;
+    let x803 = x37 * x802;
+    let x804 = x394 - x803;
+    let x805 = x565 * pr20;
+    let pr40 = u3 * bfr01;
+    let x806 = u3
+        * (x702 - x703 + x761 - x762 - u3 * x464 + x764 * pr40 + x2 * x768 + x504 * pr21
+            + x3 * x781 - x784 - x785 - x786 - x788 + x805);
+    let x807 = (x694 + x787 - x788) * pr40;
+    let x808 = x793 * pr12;
+    let x809 = x797 * pr11;
+    let pr93 = u9 * pr4;
+    let x810 = x801 * pr93;
+    let x811 = x798 * pr92;
+    let pr96 = u10 * x804;
+    let x812 = x56 * pr96;
+    let pr63 = u11.powi(2i32) * pr1;
+    let x813 = x462 * pr63;
+    let x814 = x157 + x806 - x807 + x808 + x809 + x810 - x811 + x812 - x813;
+    let x815 = l7 * x750;
+    let x816 = l8 * x757;
+    let x817 = pr9 * pr78;
+    let x818 = x783 * pr5;
+    let x819 = u10 * (x172 - x173);
+    let x820 = d5 * x690;
+    let x821 = x710 + x83 * x690 - x820;
+    let x822 = x4 * x746;
+    let x823 = x5 * x745;
+    let x824 = u5 * x467;
+    let x825 = x822 + x823 - x824;
+    let x826 = u5 * x59;
+    let x827 = x735 * pr75;
+    let x828 = x735 * pr74;
+    let x829 = x826 - x827 + x828;
+    let x830 = l7 * x825;
+    let x831 = l8 * x829;
+    let x832 = x4 * x774;
+    let x833 = x5 * x778;
+    let x834 = pr4 * pr78;
+    let x835 = x783 * pr2;
+    let pr330 = u10 * x160;
+    let x836 = pr330;
+    let x837 = x83 * x713;
+    let x838 = d5 * x713;
+    let x839 = x714 + x837 - x838;
+    let x840 = x559 * pr20;
+    let x841 = u3
+        * (x718 - x830 + x831 + x472 * pr40 + u3 * (x65 + x471 - x474 - x475) + x832
+            + x833 - x834 + x835 + x836 + x838 + x840) + x839 * pr40;
+    let x842 = x563 * pr20;
+    let x843 = x2 * x841;
+    let x844 = x798 * pr42;
+    let x845 = x821 * pr100;
+    let x846 = x801 * pr36;
+    let x847 = x52 * pr96;
+    let x848 = pr3 * pr63;
+    let x849 = u4
+        * (x722 - x769 - x779 + x780 - x815 - x816 + x817 - x818 + x819 + x820 - x842);
+    let x850 = x163 - x843 + x844 + x845 + x846 - x847 - x848 + x849;
+    let x851 = l7 * x738;
+    let x852 = l8 * x741;
+    let x853 = x851 - x852;
+    let x854 = x33 * x783;
+    let x855 = x154 + x854;
+    let x856 = u10 * x171;
+    let pr222 = pr0 * pr20;
+    let x857 = pr222;
+    let x858 = u4 * (x154 + x385 - x766 - x767 - x851 + x852 + x854 + x856 + x857);
+    let x859 = x3 * x841;
+    let x860 = x793 * pr11;
+    let x861 = x797 * pr12;
+    let x862 = x798 * pr94;
+    let pr95 = u9 * pr9;
+    let x863 = x801 * pr95;
+    let x864 = x59 * pr96;
+    let x865 = x467 * pr63;
+    let x866 = x164 + x858 + x859 - x860 + x861 + x862 - x863 + x864 - x865;
+    let x867 = x3 * x866 - x2 * x850;
+    let x868 = x3 * x195;
+    let x869 = x192 - x868;
+    let x870 = u4 + x189 - x190;
+    let pr86 = u5 * x2;
+    let x871 = pr86;
+    let x872 = x192 - x868 + x871;
+    let x873 = x870 * pr34;
+    let x874 = 2.0 * u5 + x182;
+    let x875 = x196 - u3 * (x4 * x872 - x873) - x874 * pr57;
+    let x876 = x870 * pr26;
+    let x877 = x197 - u3 * (x876 + x5 * x872) + x874 * pr99;
+    let x878 = ic11 * x875;
+    let x879 = ic31 * x877;
+    let x880 = x870 * pr10;
+    let x881 = ic31 * x875;
+    let x882 = ic33 * x877;
+    let x883 = x214 - x868;
+    let x884 = x214 - x868 + x871;
+    let x885 = 2.0 * u5 + u6 + x182;
+    let x886 = x641 * pr296;
+    let x887 = x2 * x639;
+    let x888 = x886 - x887;
+    let x889 = x4 * x238;
+    let x890 = x224 + x889;
+    let x891 = x5 * x238;
+    let x892 = x235 - x891;
+    let x893 = u5 * (2.0 * u7 + x183);
+    let pr37 = u3 * x4;
+    let x894 = x228 * pr37 + x234 * pr57 - x893;
+    let x895 = x10 * x890;
+    let x896 = u7 * x4;
+    let x897 = x235 - x891 + x896;
+    let pr124 = u4 * x7;
+    let x898 = x239 - u3 * (x886 - x887 + x895) + x897 * pr124 + x6 * x894;
+    let x899 = u4 + x224 + x889;
+    let x900 = x225 + x226 - x227 + x871;
+    let x901 = u5 + x232 + x233;
+    let x902 = u5 * x238 + u3 * (x899 * pr26 + x5 * x900) - x901 * pr99;
+    let x903 = ie31 * x902;
+    let x904 = ie11 * x898;
+    let x905 = x248 - x249 - x903 - x904;
+    let x906 = u5 * pr6;
+    let x907 = x6 * x638 + x906;
+    let x908 = x2 * x907;
+    let x909 = x641 * pr297;
+    let x910 = x14 * x890;
+    let pr123 = u4 * x6;
+    let x911 = x240 + x7 * x894 + u3 * (x908 - x909 + x910) - x897 * pr123;
+    let x912 = ie22 * x911;
+    let x913 = x250 - x251 + x912;
+    let x914 = ie33 * x902;
+    let x915 = ie31 * x898;
+    let x916 = x4 * x274;
+    let x917 = x224 + x916;
+    let x918 = x5 * x274;
+    let x919 = x235 - x918;
+    let x920 = x269 * pr37 + x272 * pr57 - x893;
+    let x921 = x10 * x917;
+    let x922 = x235 + x896 - x918;
+    let x923 = if11
+        * (u7 * x267 - u3 * (x886 - x887 + x921) + x922 * pr124 + x6 * x920
+            - x223 * x267);
+    let x924 = x276 + x923;
+    let x925 = x7 * x920;
+    let x926 = x14 * x917;
+    let x927 = u3 * (x908 - x909 + x926);
+    let x928 = x922 * pr123;
+    let x929 = x240 + x925 + x927 - x928;
+    let x930 = u4 + x224 + x916;
+    let x931 = x225 - x227 + x268 + x871;
+    let x932 = u5 + x232 + x271;
+    let x933 = if11
+        * (u5 * x274 + u3 * (x930 * pr26 + x5 * x931) - x932 * pr99 + x221 * x267);
+    let x934 = x2 * x690;
+    let x935 = u4 * x455;
+    let x936 = x286 - x934 + x935;
+    let x937 = u3 * x582;
+    let x938 = x281 - x448 + x937;
+    let x939 = x282 + x449 + u3 * x580;
+    let x940 = x283 * pr58 - x541 * x938 - x455 * x939;
+    let x941 = x939 * pr4;
+    let x942 = x938 * pr2;
+    let x943 = x284 + x941 - x942;
+    let x944 = x938 * pr5;
+    let x945 = x939 * pr9;
+    let x946 = x285 + x944 - x945;
+    let x947 = x33 * x938 + x34 * x939;
+    let pr362 = x34 * x938;
+    let x948 = pr362;
+    let x949 = x33 * x939;
+    let x950 = x948 - x949;
+    let x951 = x32 * x283 + x31 * x950;
+    let x952 = x31 * x283 - x32 * x950;
+    let x953 = x940 * pr4;
+    let x954 = x455 * x943;
+    let x955 = x947 * pr9;
+    let x956 = x32 * x951;
+    let x957 = x31 * x952;
+    let x958 = u9 + x956 + x957;
+    let x959 = u4 * (x711 + x712 + x34 * x946 + x955) + u9 * x938 - x958 * pr101
+        - u3 * (x286 - x934 + x935 + x953 + x954);
+    let x960 = x44 * x943;
+    let x961 = x346 + x960;
+    let x962 = x41 * pr86;
+    let x963 = x41 * x940;
+    let x964 = x44 * x947;
+    let x965 = x31 * x951;
+    let x966 = x32 * x952;
+    let x967 = u3 * (x3 * x961 + x962 - x963) - u4 * (u5 * x44 + x964)
+        - u5 * (x965 - x966);
+    let x968 = x288 - ih33 * x939;
+    let pr209 = ih22 * x938;
+    let x969 = ih31 * x959 - ih11 * x967 + x938 * x968 + x939 * pr209;
+    let x970 = u5 * pr2;
+    let x971 = pr95;
+    let x972 = x970 + x971;
+    let x973 = x2 * x972;
+    let x974 = u5 * pr5;
+    let x975 = pr93;
+    let x976 = x974 - x975;
+    let x977 = x541 * x943;
+    let x978 = x940 * pr2;
+    let x979 = x947 * pr5;
+    let x980 = u4 * (x974 - x975 + x979 - x33 * x946) + u9 * x939 - x958 * pr61
+        - u3 * (x3 * pr36 - u4 * x541 - x973 - x977 + x978);
+    let pr354 = ih31 * x939;
+    let x981 = pr354;
+    let x982 = x287 - x981;
+    let x983 = ih22 * x980;
+    let x984 = x283 * x968;
+    let x985 = x939 * x982;
+    let x986 = x983 - x984 - x985;
+    let x987 = ih33 * x959;
+    let x988 = ih31 * x967;
+    let x989 = x283 * pr209;
+    let x990 = x938 * x982;
+    let x991 = x987 - x988 + x989 - x990;
+    let x992 = u4 * x470;
+    let x993 = x3 * x738;
+    let x994 = x2 * x750;
+    let x995 = u9 + u10;
+    let x996 = u3 * x586;
+    let x997 = u5 * pr0;
+    let x998 = u4 * x559;
+    let x999 = x38 * x995;
+    let x1000 = x996 + x997 - x998 - x999;
+    let x1001 = x37 * x995;
+    let x1002 = x1001 + u3 * x584 + u4 * x462 + u5 * pr3;
+    let x1003 = x462 * x1002;
+    let x1004 = x559 * x1000;
+    let x1005 = x295 + x1003 - x1004;
+    let x1006 = x62 * x294 - x470 * x1002 + x565 * x1000;
+    let x1007 = x1002 * pr3;
+    let x1008 = x1000 * pr0;
+    let x1009 = x296 - x1007 - x1008;
+    let x1010 = x467 * x1002;
+    let x1011 = x563 * x1000;
+    let x1012 = x297 + x1010 + x1011;
+    let x1013 = x294 * pr31 + x461 * x1002 - x557 * x1000;
+    let x1014 = x294 * pr32 - x460 * x1002 + x558 * x1000;
+    let x1015 = x38 * x1002;
+    let x1016 = x37 * x1000;
+    let x1017 = x1015 + x1016;
+    let x1018 = x35 * x1017;
+    let x1019 = x298 - x1018;
+    let x1020 = x36 * x1017;
+    let x1021 = x299 + x1020;
+    let x1022 = x35 * x1021;
+    let x1023 = x36 * x1019;
+    let x1024 = u9 * (u11 + x1022 + x1023) + u10 * (2.0 * u11 + x291 + x292 - x293);
+    let x1025 = x470 * x1005;
+    let x1026 = x462 * x1006;
+    let x1027 = x1012 * pr3;
+    let x1028 = x467 * x1009;
+    let x1029 = x460 * x1013;
+    let x1030 = x461 * x1014;
+    let x1031 = u3 * (x992 + x993 - x994 + x1025 + x1026)
+        + u5 * (x736 - x737 + x1029 + x1030) - u11 * x1000
+        - u4 * (x822 + x823 - x824 + x1027 + x1028) - x38 * x1024;
+    let x1032 = x3 * x741;
+    let x1033 = x2 * x757;
+    let x1034 = u4 * x62;
+    let x1035 = x62 * x1005;
+    let x1036 = x56 * x1006;
+    let x1037 = x52 * x1012;
+    let x1038 = x59 * x1009;
+    let x1039 = x1013 * pr32;
+    let x1040 = x1014 * pr31;
+    let x1041 = x36 * x1021;
+    let x1042 = x35 * x1019;
+    let x1043 = u4 * (x826 - x827 + x828 + x1037 - x1038) + u9 * (x1041 - x1042)
+        + u10 * x1017 - u5 * (x739 + x740 + x1039 - x1040)
+        - u3 * (x1032 + x1033 + x1034 + x1035 - x1036);
+    let pr359 = ij31 * x1002;
+    let x1044 = pr359;
+    let x1045 = x303 + x1044;
+    let x1046 = ij11 * x1031;
+    let x1047 = ij31 * x1043;
+    let x1048 = x1000 * x1045;
+    let pr213 = ij22 * x294;
+    let x1049 = x1000 * pr213;
+    let x1050 = x1046 + x1047 + x1048 - x1049;
+    let x1051 = x37 * x735;
+    let x1052 = u11 * pr3;
+    let x1053 = x1051 + x1052;
+    let x1054 = x37 * x741;
+    let x1055 = u11 * pr33;
+    let x1056 = x1054 - x1055;
+    let x1057 = x32 * x1056;
+    let x1058 = x300 + x1057;
+    let x1059 = x31 * x1056;
+    let x1060 = x301 - x1059;
+    let x1061 = u5 * x559;
+    let x1062 = x5 * x1058;
+    let x1063 = x4 * x1060;
+    let x1064 = x1061 + x1062 - x1063;
+    let x1065 = x3 * x1053;
+    let x1066 = x2 * x1064;
+    let x1067 = u5 * x563;
+    let x1068 = x4 * x1058;
+    let x1069 = x5 * x1060;
+    let x1070 = x559 * x1006;
+    let x1071 = x565 * x1005;
+    let x1072 = x1012 * pr0;
+    let x1073 = x563 * x1009;
+    let x1074 = x558 * x1013;
+    let x1075 = x557 * x1014;
+    let x1076 = u4 * (x1067 - x1068 - x1069 - x1072 - x1073) + u11 * x1002
+        - u5 * (x1051 + x1052 + x1074 + x1075)
+        - u3 * (x1065 - x1066 + u4 * x565 + x1070 + x1071) - x37 * x1024;
+    let x1077 = ij11 * x1002;
+    let x1078 = x302 + x1077;
+    let x1079 = ij22 * x1076;
+    let x1080 = x294 * x1078;
+    let x1081 = x1002 * x1045;
+    let x1082 = x1079 + x1080 - x1081;
+    let pr357 = ij22 * x1000;
+    let x1083 = ij31 * x1031 + ij33 * x1043 + x1002 * pr357 - x1000 * x1078;
+    let x1084 = x44 * x969;
+    let x1085 = x2 * pr13;
+    let x1086 = x3 * x491 + x1085;
+    let x1087 = x2 * pr14 + x3 * x495;
+    let x1088 = x2 * pr43 - x3 * x499;
+    let x1089 = x3 * x503 - x2 * x504;
+    let x1090 = x15 * ir0;
+    let x1091 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x1090;
+    let x1092 = x3 * ir0;
+    let x1093 = pr140 * ir0;
+    let pr316 = x10 * x15;
+    let x1094 = pr316 * ir0;
+    let x1095 = x3 * x907;
+    let x1096 = x641 * pr71;
+    let x1097 = x1095 + x1096;
+    let pr183 = x2 * x96;
+    let x1098 = pr183;
+    let x1099 = rr * x2 - x1098;
+    let pr337 = l6 * x580;
+    let x1100 = pr337;
+    let x1101 = x77 - x701 - x1100;
+    let x1102 = l7 * x584;
+    let x1103 = d5 * x580;
+    let x1104 = x66 - x701 + x1102 - x1103;
+    let x1105 = x15.powi(2i32) * ir0;
+    let x1106 = lam_3 + lam_5;
+    let x1107 = lam_2 + lam_4;
+    let pr122 = u3.powi(2i32) * x3;
+    let x1108 = x1099 * pr122;
+    let pr374 = x93 * pr86;
+    let x1109 = x96 * pr21 + 2.0 * pr374 - x3 * x609;
+    let pr121 = u3.powi(2i32) * x2;
+    let x1110 = x1099 * pr121;
+    let x1111 = x606 - x1110;
+    let x1112 = x2 * (x605 - x607 + x1110) + x3 * (2.0 * x612 + x1108);
+    let x1113 = x25 + x120 + x121 - x650;
+    let x1114 = x1113 * pr122;
+    let x1115 = x661 - x1114;
+    let x1116 = x486 * pr21;
+    let x1117 = x23 * pr86;
+    let x1118 = l3 * x888 - l4 * (x4 * pr21 + x2 * pr11) + x618 * pr21 + pr13 * pr18
+        - x2 * x649 + x1116 + d3 * x888 + x15 * pr126 - x1117;
+    let x1119 = x1113 * pr121;
+    let x1120 = x634 + x1119;
+    let x1121 = x2 * (x630 + x633 - x635 - x1119) - x3 * (x662 + x663 + x1114);
+    let x1122 = x25 - x650;
+    let x1123 = x1122 * pr122;
+    let x1124 = x684 + x1123;
+    let x1125 = pr14 * pr18 + x1116 - x1117 + x495 * pr21 - x2 * x675
+        + d3 * (x398 + x886 - x887);
+    let x1126 = x1122 * pr121;
+    let x1127 = x671 - x1126;
+    let x1128 = x2 * (x668 + x670 - x672 - x1126) - x3 * (x140 - x683 + x1123);
+    let x1129 = l6 * x936;
+    let x1130 = x473 * pr21;
+    let x1131 = pr35 * pr169;
+    let pr327 = u9 * x582;
+    let x1132 = pr18 * pr43 + l5 * (x44 * pr21 + x962) + x1129 - x499 * pr21 + x2 * x698
+        - x1130 + l6 * pr327 - x1131;
+    let x1133 = x1101 * pr121;
+    let x1134 = x727 - x1133;
+    let x1135 = x1101 * pr122;
+    let x1136 = x724 + x1135;
+    let x1137 = x3 * (x152 + x723 - x1135) - x2 * (x726 - x728 + x729 + x730 + x1133);
+    let x1138 = d5 * x936;
+    let x1139 = u3
+        * (x1130 + x1131 + l7 * (x992 + x993 - x994) - l8 * (x1032 + x1033 + x1034)
+            + x3 * x768 - x504 * pr18 - x2 * x781 - x582 * x783 - x580 * pr78
+            + u10 * (x63 * pr24 - l8 * x110) - x1138 - x586 * pr20)
+        - (x1129 + x83 * x936 - x1138) * pr40;
+    let x1140 = (x1100 - x1103 + x83 * x580) * pr40;
+    let x1141 = x1140 - u3 * x1104;
+    let x1142 = x1141 * pr10;
+    let x1143 = x859 + x1142;
+    let x1144 = x1141 * pr7;
+    let x1145 = x843 - x1144;
+    let x1146 = x2 * (x164 + x858 - x860 + x861 + x862 - x863 + x864 - x865 - x1142)
+        + x3 * (x163 + x844 + x845 + x846 - x847 - x848 + x849 - x1144);
+    let x1147 = x1100 + x2 * x456;
+    let x1148 = x25 + x120 - x2 * x479;
+    let pr347 = mh * x1147;
+    let pr351 = mj * x1104;
+    let pr261 = me * x1148;
+    let pr264 = mf * x1122;
+    let x1149 = x2 * pr62 + pr347 + x2 * pr70 - pr351 - pr261 - pr264;
+    let pr263 = mf * x1087;
+    let pr346 = mh * x1088;
+    let x1150 = x508 * pr16 + x1086 * pr172 + x1 * pr263 + x1089 * pr135 - x1 * pr346;
+    let x1151 = mc * x93;
+    let pr173 = me * x484;
+    let x1152 = pr173;
+    let pr262 = mf * x142;
+    let x1153 = pr262;
+    let x1154 = x1151 + x1152 + x1153 - mj * x534 + mh * x521;
+    let x1155 = pr13 * pr41 + x3 * pr19;
+    let pr320 = x15 * pr22;
+    let x1156 = x1155 * pr172 + x1 * pr320;
+    let x1157 = x3 * x167 - x2 * x547;
+    let pr386 = x582 * pr17;
+    let x1158 = x1 * pr386;
+    let x1159 = x1158 + x1157 * pr135;
+    let x1160 = x3 * x174 - x2 * x554;
+    let x1161 = x93 * pr7;
+    let x1162 = 2.0 * (u5 * x93) + x1161;
+    let x1163 = u4.powi(2i32) * x93 + x610 + x1162 * pr7;
+    let pr157 = u3 * x96;
+    let x1164 = x607 + u3 * (pr157 + 2.0 * (x93 * pr18) + 2.0 * (x96 * pr46));
+    let x1165 = 2.0 * (u4 * pr248) - x1162 * pr10;
+    let x1166 = x3 * x1163 - x2 * x1165;
+    let x1167 = x3 * x117;
+    let pr47 = x3 * x142;
+    let x1168 = pr47;
+    let x1169 = x126 - x647 - x648 - x658 - x659 + x660 - u3 * (x1167 + x1168);
+    let x1170 = x655 + x656 + u4.powi(2i32) * x645 - x1169 * pr7;
+    let x1171 = x6 * pr11 + u7 * pr6;
+    let x1172 = pr18 * pr29 - x3 * x1171;
+    let x1173 = u4 * x23;
+    let x1174 = u5 * (x26 - x27);
+    let x1175 = d3 * x1172;
+    let x1176 = x633 - x635
         - u3
-            * (l4 * (x5 * pr18 + x3 * pr11) + l3 * x1137
-                + u3 * (x27 + x100 - x101 - x116) + x3 * (x619 - x620)
-                - x3 * (x1139 + u7 * pr49) + x1140 + x2 * (u4 * x642 + x1138));
-    let x1142 = u4 * (x103 - x618 - x619 + x620 + x622 - x623) - x1134 * pr8;
-    let x1143 = x2 * x1142 + x3 * x1135;
-    let x1144 = x120 * pr6;
-    let x1145 = x111 - 2.0 * (pr13 * pr245) + x391 + x656 + x1144;
-    let x1146 = u4.powi(2i32) * x120;
-    let x1147 = x1145 * pr6;
-    let x1148 = x675 + x676 + x1146 + x1147;
-    let pr156 = u3 * x117;
-    let x1149 = u3
-        * (pr156 + x1140 + x3 * (x41 - x389) - x3 * (x42 + x1139)
-            + x2 * (u4 * x120 + x1138));
-    let x1150 = x667 - x669 - x1149;
-    let x1151 = x1145 * pr8 - u4 * (x41 - 2.0 * x42 - x389 + x623);
-    let x1152 = x3 * x1148 + x2 * x1151;
-    let x1153 = x3 * x709 - pr3 * pr18;
-    let x1154 = x124 + x130 + x497;
-    let x1155 = u3
-        * (l5 * (x61 * pr18 + x64 * pr40) + l6 * x1153 + u3 * x1154 + x3 * (x712 + x713)
-            - x2 * (x310 + u4 * x454) + x3 * (x714 + x715));
-    let x1156 = x724 - x725 - x726 - x1155;
-    let x1157 = x3 * (x127 - x453);
-    let pr76 = l6 * pr4;
-    let x1158 = x692 - x693 + x705 - x706 - x718 - u3 * (x311 - x1157) + u9 * pr76;
-    let x1159 = u4 * (x710 + x711 + x712 + x713 + x714 + x715) - x1158 * pr8;
-    let x1160 = u4.powi(2i32) * x454;
-    let x1161 = x1158 * pr6;
-    let x1162 = x701 + x702 - x703 - x1160 + x1161;
-    let x1163 = x2 * x1159 - x3 * x1162;
-    let x1164 = x124 + x147 + x309 + x501;
-    let x1165 = u3
-        * (l7 * (x463 * pr18 - x3 * x796) + l8 * (x77 * pr18 + x3 * x800) + u3 * x1164
-            + x3 * (x803 + x804) - x3 * (x805 - x806) + x3 * pr319
-            - x2 * (x310 + u4 * x465) + d5 * x1153 + x3 * (x714 - x809));
-    let x1166 = x827 - x829 + x830 + x831 - x832 - x833 + x1165;
-    let x1167 = x3 * (x143 + x464);
-    let x1168 = x3 * (x123 + x308);
-    let x1169 = x718 - x766 + x767 - x788 - x789 + x790 - x791 + x792 + x811 + x812
-        - u3 * (x1167 - x1168);
-    let x1170 = u4
-        * (x714 - x801 + x802 + x803 + x804 - x805 + x806 + x807 + x808 - x809)
-        + x1169 * pr8;
-    let x1171 = x781 + x782 + x783 + x784 - x785 - x786 - u4.powi(2i32) * x465
-        - x1169 * pr6;
-    let x1172 = x2 * x1170 - x3 * x1171;
-    let x1173 = x92 + x122 + x567 + mh * (x1 * x1154 - x454 * pr14)
-        + mj * (x1 * x1164 - x465 * pr14);
-    let pr333 = mh * x454;
-    let pr336 = mj * x465;
-    let x1174 = x1115 + x1116 + x1117 - pr333 - pr336;
-    let x1175 = mc * (x58 + x52 * pr15) + mf * (x312 + x117 * pr15)
-        + me * (x564 + x509 * pr15) - mj * (x0 * x533 - x530 * pr15)
-        + mh * (x517 * pr15 + x0 * x520);
-    let pr103 = mf * pr13;
-    let x1176 = x55 * pr103;
-    let pr43 = x4 * x106;
-    let pr44 = x5 * x106;
-    let pr253 = me * x7;
-    let x1177 = (pr15 * pr43 + x0 * pr44) * pr253 + x1176;
-    let x1178 = (x0 * pr4 + pr1 * pr15) * pr16 - mj * (x0 * x546 + x543 * pr15);
-    let x1179 = x0 * x560 + x557 * pr15;
-    let x1180 = x427 - x428;
-    let x1181 = x392 + l3 * x1180 + u3 * x315 - pr9 * pr12 + d3 * x1180;
-    let x1182 = x659 + u5.powi(2i32) * pr12;
-    let x1183 = u4 * (pr12 * pr56 + 2.0 * x393) + x5 * x1182 - x1181 * pr6
-        - 2.0 * (pr11 * pr101);
-    let pr109 = x5 * pr12;
+            * (l4 * (x5 * pr18 + x3 * pr12) + l3 * x1172
+                + u3 * (x27 + x122 - x123 - x138) + x3 * (x622 - x623)
+                - x3 * (x1174 + u7 * pr52) + x1175 + x2 * (u4 * x645 + x1173));
+    let x1177 = u4 * (x125 - x621 - x622 + x623 + x625 - x626) - x1169 * pr10;
+    let x1178 = x2 * x1177 + x3 * x1170;
+    let x1179 = x142 * pr7;
+    let x1180 = x133 - 2.0 * (pr14 * pr252) + x390 + x659 + x1179;
+    let x1181 = u4.powi(2i32) * x142;
+    let x1182 = x1180 * pr7;
+    let x1183 = x678 + x679 + x1181 + x1182;
+    let pr158 = u3 * x139;
     let x1184 = u3
-        * (u3 * pr49 + pr18 * pr109 + pr19 * pr20 + d3 * x1065 + l3 * x1065 + pr40 * pr49
-            + x10 * pr123) + x4 * x1182 + 2.0 * (pr9 * pr101);
-    let x1185 = u7 * pr51;
-    let x1186 = x874 + x1185;
-    let x1187 = x628
-        + u4 * (u4 * pr19 + x5 * pr101 + l3 * x1186 + d3 * x1186 + u5 * pr49)
-        + x1181 * pr8;
-    let x1188 = x3 * x1183 - x2 * x1187;
-    let x1189 = x326 + 2.0 * x427 - 2.0 * x428;
-    let x1190 = d3
-        * (x7 * (x5 * (x613 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
-            - 2.0 * (u7 * pr300));
-    let pr251 = d3 * x1189;
-    let x1191 = pr6 * pr251;
-    let x1192 = x1190 - x1191;
-    let x1193 = pr40;
-    let x1194 = u7 * x10;
-    let x1195 = d3
-        * (u3 * (x1063 + x1064 + (u3 + x1193) * pr5 + x1194) + u5 * (x874 + 2.0 * x1185)
-            + u7.powi(2i32) * pr5) + u4 * d3 * pr221;
-    let x1196 = d3 * (u4 * (2.0 * x874 + x6 * x679) + pr246);
-    let x1197 = pr8 * pr251;
-    let x1198 = x1196 + x1197;
-    let x1199 = x3 * x1192 - x2 * x1198;
-    let x1200 = x569 - me * (x110 - x0 * x315);
-    let pr127 = me * pr12;
-    let x1201 = x1176 + x55 * pr127;
-    let x1202 = x1053 + pr19 * pr31;
-    let pr295 = x4 * pr19;
-    let x1203 = me * (x0 * pr295 - x1 * x1202) + (x0 * pr26 - x1 * x10) * pr21;
-    let pr236 = u4 * x579;
-    let x1204 = pr236;
-    let x1205 = x3 * x940;
-    let x1206 = 2.0 * (x31 * pr37) + x32 * pr60;
-    let x1207 = 2.0 * (x32 * pr37) - x31 * pr60;
-    let x1208 = u9 * x456;
-    let pr119 = u3 * pr1;
-    let pr324 = l6 * x1206;
-    let pr325 = l6 * x1207;
-    let x1209 = u3
-        * (l6 * pr236 + pr40 * pr59 + l6 * (x316 + x1204 + x1205 + x1208 + pr119))
-        + pr11 * pr324 + pr9 * pr325 + u9.powi(2i32) * pr59;
-    let x1210 = u3 * x540;
-    let x1211 = u5 * pr76 + l6 * (x942 - 2.0 * x943 - x1210);
-    let x1212 = u4 * x33;
-    let x1213 = u9.powi(2i32) * pr113
-        + u4 * (u5 * pr59 + l6 * (x938 + 2.0 * x939 + x1212)) - x1211 * pr8;
-    let x1214 = u4 * pr4;
-    let x1215 = l6 * (u4 * (2.0 * x443 + x1214) + u9.powi(2i32) * pr4) + x1211 * pr6
-        + pr9 * pr324 - pr11 * pr325;
-    let x1216 = x2 * x1213 - x3 * x1215;
-    let pr48 = x64 * pr2;
-    let x1217 = x734 * pr69 + x734 * pr72 + u5 * pr48;
-    let x1218 = x3 * pr22;
-    let pr82 = x61 * pr2;
-    let x1219 = x2 * pr82;
-    let x1220 = x1218 - x1219;
-    let x1221 = x737 * pr72 + x737 * pr69 - u5 * x75;
-    let x1222 = l7 * (x2 * x740 + x3 * x1217 - u4 * x1220);
-    let x1223 = l8 * (u4 * x84 + x2 * x731 + x3 * x1221);
-    let x1224 = l7 * pr48;
-    let x1225 = x165 + x1224;
-    let x1226 = x165 - x369 + x1224;
-    let x1227 = l7 * pr82;
-    let x1228 = x177 - x1227;
-    let x1229 = x177 + x381 - x1227;
-    let x1230 = x40 + x173 + x174;
-    let x1231 = pr116;
-    let x1232 = x318 + x1231;
-    let x1233 = x319 + x774;
-    let x1234 = x1232 * pr9;
-    let x1235 = x1233 * pr11;
-    let x1236 = u10 * (x144 - x81 * pr47);
-    let pr39 = x61 * pr0;
-    let x1237 = x2 * pr27 + x3 * pr39;
-    let x1238 = x31 * x822;
-    let x1239 = x31 * pr199;
-    let x1240 = x386 - x825;
-    let x1241 = u5 * x1233 - x1238 + x31 * x824 + x1239 + x31 * x1240;
-    let x1242 = x32 * x822;
-    let x1243 = x32 * pr199;
-    let x1244 = u5 * x1232 + x1242 - x32 * x824 - x1243 - x32 * x1240;
-    let x1245 = x1237 * pr46;
-    let x1246 = l7 * (x77 * pr142 - u11.powi(2i32) * pr48);
-    let x1247 = x75 * pr89;
-    let x1248 = x776 * pr140;
-    let x1249 = x1246 + x1241 * pr11 - x778 * pr111 + x1247 - x1244 * pr9 - x1248
+        * (pr158 + x1175 + x3 * (x85 - x388) - x3 * (x86 + x1174)
+            + x2 * (u4 * x142 + x1173));
+    let x1185 = x670 - x672 - x1184;
+    let x1186 = x1180 * pr10 - u4 * (x85 - 2.0 * x86 - x388 + x626);
+    let x1187 = x3 * x1183 + x2 * x1186;
+    let x1188 = x3 * x713 - pr4 * pr18;
+    let x1189 = l6 * x1188;
+    let x1190 = x46 + x78 + x498;
+    let x1191 = u3
+        * (l5 * (x41 * pr18 + x44 * pr46) + x1189 + u3 * x1190 + x3 * (x716 + x717)
+            - x2 * (x308 + u4 * x453) + x3 * (x718 + x719));
+    let x1192 = x728 - x729 - x730 - x1191;
+    let x1193 = x3 * (x75 - x452);
+    let pr79 = l6 * pr5;
+    let x1194 = x696 - x697 + x709 - x710 - x722 - u3 * (x309 - x1193) + u9 * pr79;
+    let x1195 = u4 * (x714 + x715 + x716 + x717 + x718 + x719) - x1194 * pr10;
+    let x1196 = u4.powi(2i32) * x453;
+    let x1197 = x1194 * pr7;
+    let x1198 = x705 + x706 - x707 - x1196 + x1197;
+    let x1199 = x2 * x1195 - x3 * x1198;
+    let x1200 = x46 + x68 + x307 + x502;
+    let x1201 = x765 * pr40;
+    let x1202 = u4 * x464;
+    let x1203 = x764 * pr100;
+    let x1204 = d5 * x1188;
+    let x1205 = (x1189 + x83 * x1188 - x1204) * pr40;
+    let x1206 = u3
+        * (l7 * (x462 * pr18 - x3 * x825) + l8 * (x56 * pr18 + x3 * x829) + u3 * x1200
+            - x1201 + x3 * (x832 + x833) - x3 * (x834 - x835) + x3 * pr330 + x1204
+            - x2 * (x308 + x1202 - x1203) + x3 * (x718 + x840));
+    let x1207 = x164 - x860 + x861 + x862 - x863 + x864 - x865 + x1205 + x1206;
+    let x1208 = x3 * (x64 + x463);
+    let x1209 = x3 * (x45 + x306);
+    let x1210 = (x1193 - x3 * (x75 + x763) + x3 * pr336) * pr40;
+    let x1211 = x821 * pr40
+        + u3
+            * (x722 - x779 + x780 - x815 - x816 + x817 - x818 + x819 + x820 - x842
+                - x1210 - u3 * (x1208 - x1209));
+    let x1212 = u4
+        * (x718 - x830 + x831 + x832 + x833 - x834 + x835 + x836 + x838 + x840)
+        + x839 * pr100 + x2 * x1211;
+    let x1213 = u4 * (x1202 - x1203);
+    let x1214 = x3 * x1211;
+    let x1215 = x157 + x808 + x809 + x810 - x811 + x812 - x813 - x1213 - x1214;
+    let x1216 = x2 * x1212 - x3 * x1215;
+    let x1217 = x114 + x144 + x570 + mh * (x1 * x1190 - x453 * pr15)
+        + mj * (x1 * x1200 - x464 * pr15);
+    let pr345 = mh * x453;
+    let pr348 = mj * x464;
+    let x1218 = x1151 + x1152 + x1153 - pr345 - pr348;
+    let x1219 = mc * (x102 + x96 * pr16) + mf * (x310 + x139 * pr16)
+        + me * (x567 + x510 * pr16) - mj * (x0 * x534 - x531 * pr16)
+        + mh * (x518 * pr16 + x0 * x521);
+    let pr104 = mf * pr14;
+    let x1220 = x99 * pr104;
+    let pr49 = x4 * x128;
+    let pr50 = x5 * x128;
+    let pr260 = me * x7;
+    let x1221 = (pr16 * pr49 + x0 * pr50) * pr260 + x1220;
+    let x1222 = (x0 * pr5 + pr2 * pr16) * pr17 - mj * (x0 * x547 + x544 * pr16);
+    let x1223 = x0 * x554 - x552 * pr16;
+    let x1224 = x0 * x563 + x559 * pr16;
+    let x1225 = x426 - x427;
+    let x1226 = x391 + l3 * x1225 + u3 * x312 - pr11 * pr13 + d3 * x1225;
+    let x1227 = x662 + u5.powi(2i32) * pr13;
+    let x1228 = u4 * (pr13 * pr57 + 2.0 * x392) + x5 * x1227 - x1226 * pr7
+        - 2.0 * (pr12 * pr102);
+    let pr110 = x5 * pr13;
+    let x1229 = u3
+        * (u3 * pr52 + pr18 * pr110 + pr19 * pr21 + d3 * x1097 + l3 * x1097 + pr46 * pr52
+            + x10 * pr126) + x4 * x1227 + 2.0 * (pr11 * pr102);
+    let x1230 = u7 * pr54;
+    let x1231 = x906 + x1230;
+    let x1232 = x631
+        + u4 * (u4 * pr19 + x5 * pr102 + l3 * x1231 + d3 * x1231 + u5 * pr52)
+        + x1226 * pr10;
+    let x1233 = x3 * x1228 - x2 * x1232;
+    let x1234 = x325 + 2.0 * x426 - 2.0 * x427;
+    let x1235 = d3
+        * (x7 * (x5 * (x616 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+            - 2.0 * (u7 * pr310));
+    let pr258 = d3 * x1234;
+    let x1236 = pr7 * pr258;
+    let x1237 = x1235 - x1236;
+    let x1238 = pr46;
+    let x1239 = u7 * x10;
+    let x1240 = d3
+        * (u3 * (x1095 + x1096 + (u3 + x1238) * pr6 + x1239) + u5 * (x906 + 2.0 * x1230)
+            + u7.powi(2i32) * pr6) + u4 * d3 * pr225;
+    let x1241 = d3 * (u4 * (2.0 * x906 + x6 * x682) + pr253);
+    let x1242 = pr10 * pr258;
+    let x1243 = x1241 + x1242;
+    let x1244 = x3 * x1237 - x2 * x1243;
+    let x1245 = x572 - me * (x132 - x0 * x312);
+    let pr130 = me * pr13;
+    let x1246 = x1220 + x99 * pr130;
+    let x1247 = x1085 + pr19 * pr34;
+    let pr305 = x4 * pr19;
+    let x1248 = me * (x0 * pr305 - x1 * x1247) + (x0 * pr29 - x1 * x10) * pr22;
+    let pr241 = u4 * x582;
+    let x1249 = pr241;
+    let x1250 = x3 * x972;
+    let x1251 = x313 + x1249 + x1250;
+    let x1252 = 2.0 * (x31 * pr42) + x32 * pr61;
+    let x1253 = 2.0 * (x32 * pr42) - x31 * pr61;
+    let x1254 = u9 * x455;
+    let pr120 = u3 * pr2;
+    let pr338 = l6 * x1252;
+    let pr339 = l6 * x1253;
+    let x1255 = u3
+        * (l6 * pr241 + pr46 * pr60 + l6 * (x313 + x1249 + x1250 + x1254 + pr120))
+        + pr12 * pr338 + pr11 * pr339 + u9.powi(2i32) * pr60;
+    let x1256 = u3 * x541;
+    let x1257 = u5 * pr79 + l6 * (x974 - 2.0 * x975 - x1256);
+    let x1258 = u4 * x33;
+    let x1259 = u9.powi(2i32) * pr114
+        + u4 * (u5 * pr60 + l6 * (x970 + 2.0 * x971 + x1258)) - x1257 * pr10;
+    let x1260 = u4 * pr5;
+    let x1261 = l6 * (u4 * (2.0 * x442 + x1260) + u9.powi(2i32) * pr5) + x1257 * pr7
+        + pr11 * pr338 - pr12 * pr339;
+    let x1262 = x2 * x1259 - x3 * x1261;
+    let pr51 = x44 * pr3;
+    let x1263 = x738 * pr73 + x738 * pr76 + u5 * pr51;
+    let x1264 = x3 * pr33;
+    let pr84 = x41 * pr3;
+    let x1265 = x2 * pr84;
+    let x1266 = x1264 - x1265;
+    let x1267 = x741 * pr76 + x741 * pr73 - u5 * x105;
+    let x1268 = l7 * (x2 * x744 + x3 * x1263 - u4 * x1266);
+    let x1269 = l8 * (u4 * x110 + x2 * x735 + x3 * x1267);
+    let x1270 = l7 * pr51;
+    let x1271 = x159 + x1270;
+    let x1272 = x159 - x368 + x1270;
+    let x1273 = l7 * pr84;
+    let x1274 = x173 - x1273;
+    let x1275 = x173 + x380 - x1273;
+    let x1276 = x84 + x169 + x170;
+    let x1277 = x31 * x179;
+    let x1278 = x317 + x1277;
+    let x1279 = x318 + x795;
+    let x1280 = x1278 * pr11;
+    let x1281 = x1279 * pr12;
+    let x1282 = u10 * (x65 - x107 * pr24);
+    let pr45 = x41 * pr0;
+    let x1283 = x2 * pr23 + x3 * pr45;
+    let x1284 = d5 * x1251;
+    let x1285 = x31 * x853;
+    let x1286 = x171 * pr198;
+    let x1287 = x385 + x857;
+    let x1288 = u5 * x1279 - x1285 + x31 * x855 + x1286 + x31 * x1287;
+    let x1289 = x32 * x853;
+    let x1290 = x171 * pr199;
+    let x1291 = u5 * x1278 + x1289 - x32 * x855 - x1290 - x32 * x1287;
+    let x1292 = x1283 * pr20;
+    let x1293 = x798 * pr93;
+    let x1294 = x105 * pr96;
+    let x1295 = pr51 * pr63;
+    let x1296 = x314 + (l6 * x1251 - x1284 + x83 * x1251) * pr40 + x1288 * pr12
+        - x801 * pr92 - x1291 * pr11 - x1293 - x1294 + x1295
         - u3
-            * (x1222 - x1223 + u3 * x1226 - x1229 * pr18 - x1230 * pr20
-                + x3 * (x1234 - x1235) - x456 * pr75 + x540 * pr74 - x1236
-                - d5 * (x316 + x1204 + x1205) + x1245);
-    let x1250 = l8 * x1221;
-    let x1251 = l7 * x1217;
-    let x1252 = u10 * x321;
-    let x1253 = u5 * pr82;
-    let x1254 = x734 * pr70;
-    let x1255 = x734 * pr71;
-    let x1256 = u5 * x76;
-    let x1257 = x737 * pr71;
-    let x1258 = x737 * pr70;
-    let x1259 = l7 * (x1253 - x1254 + x1255);
-    let x1260 = l8 * (x1256 + x1257 - x1258);
-    let x1261 = x2 * pr22 + x3 * pr82;
-    let x1262 = l7 * x1261;
-    let x1263 = x167 + x1262;
-    let x1264 = d5 * x540;
-    let x1265 = x167 + x1262 + x1264;
-    let x1266 = u10 * x320;
-    let pr28 = x64 * pr0;
-    let x1267 = pr28 * pr46;
-    let x1268 = x1259 - x1260 + u3 * x1265 - x1232 * pr11 - x1233 * pr9 + pr1 * pr74
-        + pr3 * pr75 - x1266 - d5 * x944 - x1267;
-    let x1269 = pr39 * pr46;
-    let x1270 = l7 * (u10.powi(2i32) * pr22 + u11.powi(2i32) * pr22);
-    let x1271 = x776 * pr45;
-    let x1272 = x69 * pr89;
-    let x1273 = u4
-        * (u4 * x1230 - x1234 + x1235 + x1250 - x1251 + pr4 * pr74 + pr10 * pr75 + x1252
-            + d5 * x940 - x1269) + x1270 + x1271 - x1272 - x778 * pr37 + x1268 * pr8;
-    let x1274 = l7 * x740;
-    let x1275 = pr205;
-    let x1276 = u10 * x182;
-    let pr77 = x72 * pr7;
-    let x1277 = u11 * pr77;
-    let x1278 = x776 * pr141;
-    let x1279 = x76 * pr89;
-    let x1280 = l7 * (x80 * pr142 + u11.powi(2i32) * pr82);
-    let x1281 = x1241 * pr9 - x1278 - x1279 - x1268 * pr6 + x1244 * pr11 - x778 * pr112
-        - x1280
-        - u4 * (x317 - x771 - u4 * x1229 + x1274 - x1275 - x1276 - pr202 + x1277);
-    let x1282 = x2 * x1273 - x3 * x1281;
-    let x1283 = x571 - mj * (x1 * x1226 + x0 * x1265);
-    let x1284 = x2 * x1229 + x3 * x1230;
-    let x1285 = x1122 + x1284 * pr132;
-    let x1286 = x503 * pr69 + x503 * pr72;
-    let x1287 = x503 * pr70 - x503 * pr71;
-    let x1288 = mh * (x0 * pr76 + pr15 * pr59) + mj * (x0 * x1286 + x1287 * pr15);
-    let x1289 = x152 * pr1;
-    let x1290 = x1289 + x163 * pr3;
-    let x1291 = x152 * pr4;
-    let x1292 = x1291 + x163 * pr10;
-    let x1293 = x2 * x180 - x3 * x1292;
-    let x1294 = (x1 * x456 - x0 * pr3) * pr16 - mj * (x0 * x1290 + x1 * x1293);
-    let x1295 = x2 * x182 + x3 * x321;
-    let x1296 = x0 * x320 + x1 * x1295;
-    let x1297 = x1 * x1237 - x0 * pr28;
-    let x1298 = u10d * x1296;
-    let pr38 = l7 * u11d;
-    let x1299 = x1297 * pr38;
-    let x1300 = x1124 + x2 * x1228;
-    let x1301 = x182 * pr71 - x182 * pr70;
-    let x1302 = x171 + x33 * x155;
-    let x1303 = x1238 - x1239 - x1302 * pr196 + x31 * pr218 - u5 * pr117;
-    let x1304 = x1242 - x1243 - x1302 * pr197 + x32 * pr218 + u5 * pr116;
-    let x1305 = u9 * x155 - 2.0 * x158 + 2.0 * x777;
-    let x1306 = x1246 + x1247 - x1248
+            * (x1268 - x1269 + u3 * x1272 - x1275 * pr18 - x1276 * pr21
+                + x3 * (x1280 - x1281) - x455 * x783 + x541 * pr78 - x1282 - x1284
+                - x1292);
+    let x1297 = l8 * x1267;
+    let x1298 = l7 * x1263;
+    let x1299 = pr5 * pr78;
+    let x1300 = u10 * x323;
+    let x1301 = d5 * x972;
+    let x1302 = u5 * pr84;
+    let x1303 = x738 * pr74;
+    let x1304 = x738 * pr75;
+    let x1305 = u5 * x106;
+    let x1306 = x741 * pr75;
+    let x1307 = x741 * pr74;
+    let x1308 = l7 * (x1302 - x1303 + x1304);
+    let x1309 = l8 * (x1305 + x1306 - x1307);
+    let x1310 = x2 * pr33 + x3 * pr84;
+    let x1311 = l7 * x1310;
+    let x1312 = x161 + x1311;
+    let x1313 = d5 * x541;
+    let x1314 = pr202 - x1313 + x83 * x541;
+    let x1315 = x1314 * pr40;
+    let x1316 = pr2 * pr78;
+    let x1317 = u10 * x322;
+    let x1318 = d5 * x976;
+    let pr30 = x44 * pr0;
+    let x1319 = pr20 * pr30;
+    let x1320 = (l6 * x976 - x1318 + x83 * x976) * pr40
         - u3
-            * (x1222 - x1223 - x1236 + x1245 - u4 * x1300 + x1301 * pr40
-                + u9 * (x152 * x540 - x155 * x456) + u3 * x1225) - x1303 * pr11
-        - x1304 * pr9 + x1305 * pr111;
-    let x1307 = x155 * pr10;
-    let x1308 = x1291 + x1307;
-    let x1309 = x182 * pr69 + x182 * pr72;
-    let x1310 = x155 * pr3;
-    let x1311 = x1289 + x1310;
-    let x1312 = x1259 - x1260 - x1266 - x1267 - u5 * x1309 + u9 * x1311 + u3 * x1263;
-    let x1313 = x1270 + x1271 - x1272
-        + u4 * (u4 * x175 + x1250 - x1251 + x1252 - x1269 - u5 * x1301 + u9 * x1308)
-        + x1312 * pr8 + x1305 * pr37;
-    let x1314 = x1278 + x1279 + x1280
-        + u4 * (x1274 - x1275 - x1276 + x1277 + u9 * x323 - u4 * x1228) + x1312 * pr6
-        + x1303 * pr9 - x1304 * pr11 - x1305 * pr112;
-    let x1315 = x2 * x1313 + x3 * x1314;
-    let x1316 = x1 * x1225 + x0 * x1263;
-    let x1317 = x0 * x1309 - x1301 * pr15;
-    let x1318 = x2 * x323 - x3 * x1308;
-    let x1319 = x0 * x1311 + x1 * x1318;
-    let pr237 = u4 * x583;
-    let x1320 = pr237;
-    let x1321 = x2 * x1021;
-    let x1322 = x3 * x1032;
-    let pr330 = l7 * pr0;
-    let pr200 = u10 * pr0;
-    let x1323 = pr196 * pr330
-        - l7 * (x303 - x1027 - u5 * x554 - x31 * pr200 + u11 * x462);
-    let x1324 = pr197 * pr330
-        + l7 * (x302 + x1025 + x32 * pr200 + u11 * x461 + u5 * x553);
-    let x1325 = x36 * pr90;
-    let pr80 = u10 * x37;
-    let x1326 = l7 * (x35 * pr80 - x1325) - l7 * (x1325 - x35 * pr213);
-    let x1327 = x35 * pr90;
-    let x1328 = l7 * (x36 * pr80 + x1327) + l7 * (x1327 + x36 * pr213);
-    let x1329 = x87 * pr80;
-    let x1330 = u11 * x471;
-    let pr53 = l7 * x557;
-    let x1331 = u3
-        * (l7 * pr237 + pr40 * pr53 + u9 * (x36 * x540 + x35 * x456) * pr7
-            + l7 * (x1320 + x1321 + x1322 + x1329 + x1330 + u3 * x557))
-        + l7 * (u11.powi(2i32) * x557 - u10 * (2.0 * (x77 * pr90) + x75 * pr80))
-        + x1323 * pr11 + x1324 * pr9 + x1326 * pr111 + x1328 * pr140;
-    let x1332 = x35 * pr10;
-    let x1333 = x36 * pr4;
-    let x1334 = x1332 - x1333;
-    let x1335 = x35 * pr3;
-    let x1336 = x36 * pr1;
-    let x1337 = x1335 - x1336;
-    let x1338 = u11 * x463;
-    let x1339 = u3 * x562;
-    let pr62 = l7 * x560;
-    let pr64 = x1337 * pr7;
-    let x1340 = u5 * pr62 - u9 * pr64
-        + l7 * (x77 * pr80 + x1035 - x1036 - x1037 - x1338 + x1339);
-    let x1341 = u4 * pr0;
-    let x1342 = u11 * x468;
-    let pr63 = x1334 * pr7;
-    let x1343 = l7
-        * (u4 * (x1029 + x1030 - x1031 + x1341 + x80 * pr80 - x1342)
-            + u11.powi(2i32) * pr0 - u10 * (2.0 * x1023 - pr200))
-        + u4 * (u5 * pr53 + u9 * pr63) - x1340 * pr8 - x1328 * pr45 + x1326 * pr37;
-    let x1344 = u4 * x560;
-    let x1345 = l7
-        * (u4 * (u10 * pr27 + x1019 + 2.0 * x1020 + x1344)
-            + u10 * (2.0 * (x80 * pr90) + x76 * pr80) + u11.powi(2i32) * x560)
-        + u4 * u9 * pr77 + x1340 * pr6 + x1323 * pr9 - x1324 * pr11 + x1326 * pr112
-        + x1328 * pr141;
-    let x1346 = x2 * x1343 - x3 * x1345;
-    let x1347 = x0 * pr62 + pr15 * pr53;
-    let x1348 = x2 * pr77 + x3 * pr63;
-    let x1349 = x1 * x1348 - x0 * pr64;
-    let x1350 = x0 * x463 - x1 * x471;
-    let x1351 = x507 * pr14 + x1054 * pr169 + x0 * pr256 + x1057 * pr131 - x0 * pr334;
-    let x1352 = x1119 * pr169 + x0 * pr310;
-    let x1353 = x0 * pr367;
-    let x1354 = x1353 + x1121 * pr131;
-    let x1355 = x91 + x121 + x534 + mh * (x0 * x1154 + x454 * pr15)
-        + mj * (x0 * x1164 + x465 * pr15);
-    let x1356 = mc * (x57 - x52 * pr14) + mf * (x324 - x117 * pr14)
-        + me * (x484 - x509 * pr14) - mh * (x517 * pr14 - x1 * x520)
-        - mj * (x1 * x533 + x530 * pr14);
-    let x1357 = x56 * pr103;
-    let x1358 = (x1 * pr44 - pr14 * pr43) * pr253 + x1357;
-    let x1359 = (x1 * pr4 - pr1 * pr14) * pr16 - mj * (x1 * x546 - x543 * pr14);
-    let x1360 = x1 * x560 - x557 * pr14;
-    let x1361 = x537 + me * (x109 + x1 * x315);
-    let x1362 = x1357 + x56 * pr127;
-    let x1363 = me * (x1 * pr295 + x0 * x1202) + (x1 * pr26 + x0 * x10) * pr21;
-    let x1364 = x548 + mj * (x1 * x1265 - x0 * x1226);
-    let x1365 = x1353 + x1284 * pr131;
-    let x1366 = mh * (x1 * pr76 - pr14 * pr59) + mj * (x1 * x1286 - x1287 * pr14);
-    let x1367 = (x0 * x456 + x1 * pr3) * pr16 - mj * (x0 * x1293 - x1 * x1290);
-    let x1368 = x1 * x320 - x0 * x1295;
-    let x1369 = x1 * pr28 + x0 * x1237;
-    let x1370 = u10d * x1368;
-    let x1371 = x1369 * pr38;
-    let x1372 = x1 * x1263 - x0 * x1225;
-    let x1373 = x1 * x1309 + x1301 * pr14;
-    let x1374 = x0 * x1318 - x1 * x1311;
-    let x1375 = x1 * pr62 - pr14 * pr53;
-    let x1376 = x1 * pr64 + x0 * x1348;
-    let x1377 = x0 * x471 + x1 * x463;
-    let x1378 = x49 * x611;
-    let x1379 = x49 * (x610 + x1076);
-    let x1380 = x483 * x1083;
-    let x1381 = x483 * x661;
-    let x1382 = x120 * x682;
-    let x1383 = x120 * x1092;
-    let x1384 = x454 * x721;
-    let x1385 = x465 * x819;
-    let x1386 = x2 * x197;
-    let x1387 = u3 - x3 * x190 - x1386;
-    let x1388 = x193 * pr36;
-    let x1389 = x1388 - x4 * x1387;
-    let x1390 = x193 * pr25;
-    let x1391 = x5 * x1387 + x1390;
-    let pr282 = x2 * x189;
-    let x1392 = pr282;
-    let x1393 = u3 * (x2 * x205 - ic22 * (x1392 - x190 * pr23));
-    let x1394 = u3 * ic11 * x1389;
-    let pr219 = u3 * ic31;
-    let x1395 = x1391 * pr219;
-    let pr362 = x190 * pr6;
-    let x1396 = x374 * pr362;
-    let x1397 = ic22 * x193;
-    let x1398 = x4 * x202;
-    let x1399 = x5 * x205;
-    let x1400 = x1397 + x1398 + x1399;
-    let x1401 = x189 * x372 * pr6;
-    let x1402 = x188 * x374 * pr6;
-    let pr281 = x2 * x188;
-    let x1403 = pr281;
-    let x1404 = u3 - x3 * x215 - x1386;
-    let x1405 = x1392 - x215 * pr23;
-    let x1406 = u3 * (id11 * x1405 - id22 * x1405);
-    let pr220 = u3 * id11;
-    let x1407 = (x1388 - x4 * x1404) * pr220;
-    let x1408 = x1403 - x215 * pr31;
-    let x1409 = x6 * x10;
-    let x1410 = x7 * x14;
-    let x1411 = x19 - x1409 + x1410;
-    let x1412 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
-    let x1413 = x1409 - x1410;
-    let pr107 = x3 * x4.powi(2i32);
-    let x1414 = x5 * x1413 + pr107;
-    let x1415 = x231 + x232 + x233 - x1193 - x1412;
-    let pr368 = x1411 * pr34;
-    let x1416 = x10 * pr368;
-    let pr234 = u3 * x1414;
-    let pr227 = u3 * x440;
-    let x1417 = u4 * (x7 * pr234 - pr51 * pr227);
-    let x1418 = u3 * (x637 + x639 - x673 + x1415 * pr26 - x11 * x858 - x1416) + x1417;
-    let pr294 = x4 * x1411;
-    let x1419 = pr6 * pr294;
-    let pr364 = x440 * pr34;
-    let x1420 = u4 * pr364;
-    let x1421 = u3 * u5 * x1413;
-    let x1422 = u3
-        * (x4 * (x2 * x867 - x1419) - x5 * (x231 + x232 + x233 + x1193 - x1412)) - x1420
-        + x1421;
-    let x1423 = x14 * x225;
-    let x1424 = u3 * (x14 * x249 - ie22 * (x1423 - x224 * pr23));
-    let x1425 = ie11 * x1418;
-    let x1426 = ie31 * x1422;
-    let pr226 = u3 * x224;
-    let x1427 = x332 * pr226;
-    let x1428 = x14 * pr368;
-    let x1429 = u4 * (pr108 * pr227 + x6 * pr234);
-    let x1430 = u3 * (x245 * pr23 + x10 * x249);
-    let x1431 = ie22
-        * (u3 * (x1063 + x1064 - x1194 + x1415 * pr5 + x15 * x858 + x1428) - x1429);
-    let x1432 = u3 * x225 * x329;
-    let x1433 = u3 * x223 * x332;
-    let x1434 = ie22 * (x352 + x353);
-    let x1435 = x14 * x245;
-    let x1436 = ie31 * x1418;
-    let x1437 = ie33 * x1422;
-    let x1438 = x329 * pr226;
-    let x1439 = x231 + x233 + x272 - x1193 - x1412;
-    let x1440 = x1423 - x269 * pr23;
-    let x1441 = u3 * (if11 * x1440 - if22 * x1440);
-    let x1442 = if11
-        * (x1417 + u3 * (x637 + x639 - x673 - x1416 + x1439 * pr26 - x11 * x885));
-    let x1443 = u3 * (x1063 + x1064 - x1194 + x1428 + x1439 * pr5 + x15 * x885);
-    let x1444 = x1429 - x1443;
-    let x1445 = if11 * x361;
-    let x1446 = if22 * x361;
-    let x1447 = if11
-        * (x1420 - x1421
+            * (x1308 - x1309 + u3 * (x161 + x1311 + x1313) + x1315 - x1278 * pr12
+                - x1279 * pr11 + x1316 + x783 * pr4 - x1317 - x1318 + x1319);
+    let x1321 = pr20 * pr45;
+    let x1322 = x798 * pr36;
+    let x1323 = x55 * pr96;
+    let x1324 = pr33 * pr63;
+    let x1325 = x175
+        + u4
+            * (u4 * x1276 - x1280 + x1281 + x1297 - x1298 + x1299 + x783 * pr9 + x1300
+                + x1301 + x1321) + x1322 + (l6 * x972 - x1301 + x83 * x972) * pr100
+        - x2 * x1320 - x801 * pr42 + x1323 - x1324;
+    let x1326 = l7 * x744;
+    let x1327 = pr207;
+    let x1328 = u10 * x179;
+    let x1329 = pr20 * pr23;
+    let x1330 = x798 * pr95;
+    let x1331 = x106 * pr96;
+    let x1332 = pr63 * pr84;
+    let x1333 = x316 - x3 * x1320 - x1288 * pr11 + x1330 - x1291 * pr12 + x801 * pr94
+        - x1331 - x1332
+        + u4 * (x315 - x790 - u4 * x1275 + x1326 - x1327 - x1328 - pr201 - x1329);
+    let x1334 = x2 * x1325 + x3 * x1333;
+    let x1335 = x161 + x1311 + x1313 + bfr01 * x1314;
+    let x1336 = x574 - mj * (x1 * x1272 + x0 * x1335);
+    let x1337 = x2 * x1275 + x3 * x1276;
+    let x1338 = x1158 + x1337 * pr135;
+    let x1339 = x504 * pr73 + x504 * pr76;
+    let x1340 = x504 * pr74 - x504 * pr75;
+    let x1341 = mh * (x0 * pr79 + pr16 * pr60) + mj * (x0 * x1339 + x1340 * pr16);
+    let x1342 = x71 * pr2;
+    let x1343 = x1342 + x156 * pr4;
+    let x1344 = x71 * pr5;
+    let x1345 = x1344 + x156 * pr9;
+    let x1346 = x2 * x177 - x3 * x1345;
+    let x1347 = (x1 * x455 - x0 * pr4) * pr17 - mj * (x0 * x1343 + x1 * x1346);
+    let x1348 = x64 + x319 - pr4 * pr44;
+    let x1349 = x68 + x320 + pr9 * pr44;
+    let x1350 = x2 * x180 + x3 * x1349;
+    let x1351 = x1 * x1350 + x0 * x1348;
+    let x1352 = x1 * x1283 - x0 * pr30;
+    let pr39 = u11d * pr1;
+    let x1353 = x1352 * pr39;
+    let x1354 = x2 * x1274 + x3 * x171;
+    let x1355 = x179 * pr75 - x179 * pr74;
+    let x1356 = x166 + x33 * x74;
+    let pr323 = u9 * x31;
+    let pr249 = u5 * x179;
+    let x1357 = x1285 - x1286 - x1356 * pr323 - x32 * pr249 - x31 * pr222;
+    let pr324 = u9 * x32;
+    let x1358 = x1289 - x1290 - x1356 * pr324 + x31 * pr249 - x32 * pr222;
+    let x1359 = u9 * x74 - x155 + 2.0 * x799 + x800;
+    let x1360 = x314 - x1293 - x1294 + x1295
+        - u3
+            * (x1268 - x1269 - x1282 - x1292 - u4 * x1354 + x1355 * pr46
+                + u9 * (x71 * x541 - x74 * x455) + u3 * x1271) - x1357 * pr12
+        - x1358 * pr11 + x1359 * pr92;
+    let x1361 = x1344 + x74 * pr9;
+    let x1362 = x179 * pr73 + x179 * pr76;
+    let x1363 = x1342 + x74 * pr4;
+    let x1364 = x1308 - x1309 - x1317 + x1319 - u5 * x1362 + u9 * x1363 + u3 * x1312;
+    let x1365 = x175 + x1322 + x1323 - x1324
+        + u4 * (u4 * x171 + x1297 - x1298 + x1300 + x1321 - u5 * x1355 + u9 * x1361)
+        + x1364 * pr10 + x1359 * pr42;
+    let x1366 = x316 + x1330 - x1331 - x1332
+        + u4 * (x1326 - x1327 - x1328 - x1329 + u9 * x321 - u4 * x1274) + x1364 * pr7
+        + x1357 * pr11 - x1358 * pr12 - x1359 * pr94;
+    let x1367 = x2 * x1365 + x3 * x1366;
+    let x1368 = x1 * x1271 + x0 * x1312;
+    let x1369 = x0 * x1362 - x1355 * pr16;
+    let x1370 = x2 * x321 - x3 * x1361;
+    let x1371 = x0 * x1363 + x1 * x1370;
+    let x1372 = x2 * x179 + x3 * x323;
+    let x1373 = x0 * x322 + x1 * x1372;
+    let x1374 = u4 * x586;
+    let x1375 = x2 * x1053;
+    let x1376 = x3 * x1064;
+    let pr205 = l7 * pr0;
+    let x1377 = pr205 * pr323 + x461 * pr20
+        - l7 * (x301 - x1059 - u5 * x558 - pr0 * pr198);
+    let x1378 = pr205 * pr324 + l7 * (x300 + x1057 + pr0 * pr199 + u5 * x557)
+        - x460 * pr20;
+    let pr112 = u10 * x37;
+    let pr388 = x995 * pr8;
+    let x1379 = l7 * (x35 * pr112 - x36 * pr144) + x35 * pr388 + x38 * pr364;
+    let x1380 = l7 * (x36 * pr112 + x35 * pr144) + x36 * pr388 - x38 * pr363;
+    let x1381 = x62 * pr112;
+    let pr332 = u10.powi(2i32) * pr8;
+    let pr115 = l7 * x586;
+    let pr56 = l7 * x559;
+    let pr200 = u10 * x38;
+    let pr387 = x802 * pr200;
+    let x1382 = x105 * pr332
+        - u3
+            * (u4 * pr115 + pr46 * pr56 + u9 * (x36 * x541 + x35 * x455) * pr8
+                + l7 * (x1374 + x1375 + x1376 + x1381 + u3 * x559) - x470 * pr20)
+        - x1377 * pr12 - x1378 * pr11 + x56 * pr387 + x559 * pr63 - x1379 * pr92
+        - x1380 * pr93;
+    let x1383 = x35 * pr9 - x36 * pr5;
+    let x1384 = x35 * pr4 - x36 * pr2;
+    let x1385 = x462 * pr20;
+    let pr64 = l7 * x563;
+    let pr66 = x1384 * pr8;
+    let pr160 = u3 * x565;
+    let x1386 = u5 * pr64 - u9 * pr66
+        + l7 * (x56 * pr112 + x1067 - x1068 - x1069 + pr160) + x1385;
+    let x1387 = x467 * pr20;
+    let pr65 = x1383 * pr8;
+    let pr242 = u4 * pr0;
+    let x1388 = u10.powi(2i32) * pr205
+        + u4
+            * (u5 * pr56 + u9 * pr65 + l7 * (x1061 + x1062 - x1063 + pr242 + x59 * pr112)
+                + x1387) - x1386 * pr10 - x1380 * pr36 + x1379 * pr42 - u10 * x802 * pr33
+        - pr0 * pr63;
+    let x1389 = u4 * x563;
+    let x1390 = pr3 * pr20;
+    let pr85 = x52 * pr8;
+    let pr331 = u10 * pr23;
+    let x1391 = x106 * pr332
+        + u4 * (u9 * pr85 + l7 * (pr331 + x1051 + x1052 + x1389) - x1390) + x1386 * pr7
+        + x1377 * pr11 - x1378 * pr12 + x1379 * pr94 + x1380 * pr95 + x59 * pr387
+        - x563 * pr63;
+    let x1392 = x2 * x1388 - x3 * x1391;
+    let x1393 = x0 * pr64 + pr16 * pr56;
+    let x1394 = x2 * pr85 + x3 * pr65;
+    let x1395 = x1 * x1394 - x0 * pr66;
+    let x1396 = x0 * x462 - x1 * x470;
+    let x1397 = x508 * pr15 + x1086 * pr171 + x0 * pr263 + x1089 * pr134 - x0 * pr346;
+    let x1398 = x1155 * pr171 + x0 * pr320;
+    let x1399 = x0 * pr386;
+    let x1400 = x1399 + x1157 * pr134;
+    let x1401 = x113 + x143 + x535 + mh * (x0 * x1190 + x453 * pr16)
+        + mj * (x0 * x1200 + x464 * pr16);
+    let x1402 = mc * (x101 - x96 * pr15) + mf * (x324 - x139 * pr15)
+        + me * (x485 - x510 * pr15) - mh * (x518 * pr15 - x1 * x521)
+        - mj * (x1 * x534 + x531 * pr15);
+    let x1403 = x100 * pr104;
+    let x1404 = (x1 * pr50 - pr15 * pr49) * pr260 + x1403;
+    let x1405 = (x1 * pr5 - pr2 * pr15) * pr17 - mj * (x1 * x547 - x544 * pr15);
+    let x1406 = x552 * pr15 + x1 * x554;
+    let x1407 = x1 * x563 - x559 * pr15;
+    let x1408 = x538 + me * (x131 + x1 * x312);
+    let x1409 = x1403 + x100 * pr130;
+    let x1410 = me * (x1 * pr305 + x0 * x1247) + (x1 * pr29 + x0 * x10) * pr22;
+    let x1411 = x549 + mj * (x1 * x1335 - x0 * x1272);
+    let x1412 = x1399 + x1337 * pr134;
+    let x1413 = mh * (x1 * pr79 - pr15 * pr60) + mj * (x1 * x1339 - x1340 * pr15);
+    let x1414 = (x0 * x455 + x1 * pr4) * pr17 - mj * (x0 * x1346 - x1 * x1343);
+    let x1415 = x0 * x1350 - x1 * x1348;
+    let x1416 = x1 * pr30 + x0 * x1283;
+    let x1417 = x1416 * pr39;
+    let x1418 = x1 * x1312 - x0 * x1271;
+    let x1419 = x1 * x1362 + x1355 * pr15;
+    let x1420 = x0 * x1370 - x1 * x1363;
+    let x1421 = x1 * x322 - x0 * x1372;
+    let x1422 = x1 * pr64 - pr15 * pr56;
+    let x1423 = x1 * pr66 + x0 * x1394;
+    let x1424 = x0 * x470 + x1 * x462;
+    let x1425 = x93 * x614;
+    let x1426 = x93 * (x613 + x1108);
+    let x1427 = x484 * x1115;
+    let x1428 = x484 * x664;
+    let x1429 = x142 * x685;
+    let x1430 = x142 * x1124;
+    let x1431 = x453 * x725;
+    let x1432 = x464 * x850;
+    let x1433 = x2 * x195;
+    let x1434 = u3 - x3 * x188 - x1433;
+    let x1435 = x191 * pr41;
+    let x1436 = x1435 - x4 * x1434;
+    let x1437 = x191 * pr28;
+    let x1438 = x5 * x1434 + x1437;
+    let pr291 = x2 * x187;
+    let x1439 = pr291;
+    let x1440 = u3 * (x2 * x203 - ic22 * (x1439 - x188 * pr26));
+    let x1441 = u3 * ic11 * x1436;
+    let pr223 = u3 * ic31;
+    let x1442 = x1438 * pr223;
+    let pr378 = x188 * pr7;
+    let x1443 = x373 * pr378;
+    let x1444 = ic22 * x191;
+    let x1445 = x4 * x200;
+    let x1446 = x5 * x203;
+    let x1447 = x1444 + x1445 + x1446;
+    let x1448 = x187 * x371 * pr7;
+    let x1449 = x186 * x373 * pr7;
+    let pr290 = x2 * x186;
+    let x1450 = pr290;
+    let x1451 = u3 - x3 * x213 - x1433;
+    let x1452 = x1439 - x213 * pr26;
+    let x1453 = u3 * (id11 * x1452 - id22 * x1452);
+    let pr224 = u3 * id11;
+    let x1454 = (x1435 - x4 * x1451) * pr224;
+    let x1455 = x1450 - x213 * pr34;
+    let x1456 = x6 * x10;
+    let x1457 = x7 * x14;
+    let x1458 = x19 - x1456 + x1457;
+    let x1459 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
+    let x1460 = x1456 - x1457;
+    let pr108 = x3 * x4.powi(2i32);
+    let x1461 = x5 * x1460 + pr108;
+    let x1462 = x229 + x230 + x231 - x1238 - x1459;
+    let pr389 = x1458 * pr37;
+    let x1463 = x10 * pr389;
+    let pr238 = u3 * x1461;
+    let pr231 = u3 * x439;
+    let x1464 = u4 * (x7 * pr238 - pr54 * pr231);
+    let x1465 = u3 * (x640 + x642 - x676 + x1462 * pr29 - x11 * x890 - x1463) + x1464;
+    let pr304 = x4 * x1458;
+    let x1466 = pr7 * pr304;
+    let pr380 = x439 * pr37;
+    let x1467 = u4 * pr380;
+    let x1468 = u3 * u5 * x1460;
+    let x1469 = u3
+        * (x4 * (x2 * x899 - x1466) - x5 * (x229 + x230 + x231 + x1238 - x1459)) - x1467
+        + x1468;
+    let x1470 = x14 * x223;
+    let x1471 = u3 * (x14 * x247 - ie22 * (x1470 - x222 * pr26));
+    let x1472 = ie11 * x1465;
+    let x1473 = ie31 * x1469;
+    let pr230 = u3 * x222;
+    let x1474 = x331 * pr230;
+    let x1475 = x14 * pr389;
+    let x1476 = u4 * (pr109 * pr231 + x6 * pr238);
+    let x1477 = u3 * (x243 * pr26 + x10 * x247);
+    let x1478 = ie22
+        * (u3 * (x1095 + x1096 - x1239 + x1462 * pr6 + x15 * x890 + x1475) - x1476);
+    let x1479 = u3 * x223 * x328;
+    let x1480 = u3 * x221 * x331;
+    let x1481 = ie22 * (x351 + x352);
+    let x1482 = x14 * x243;
+    let x1483 = ie31 * x1465;
+    let x1484 = ie33 * x1469;
+    let x1485 = x328 * pr230;
+    let x1486 = x229 + x231 + x270 - x1238 - x1459;
+    let x1487 = x1470 - x267 * pr26;
+    let x1488 = u3 * (if11 * x1487 - if22 * x1487);
+    let x1489 = if11
+        * (x1464 + u3 * (x640 + x642 - x676 - x1463 + x1486 * pr29 - x11 * x917));
+    let x1490 = u3 * (x1095 + x1096 - x1239 + x1475 + x1486 * pr6 + x15 * x917);
+    let x1491 = x1476 - x1490;
+    let x1492 = if11 * x360;
+    let x1493 = if22 * x360;
+    let x1494 = if11
+        * (x1467 - x1468
             + u3
-                * (x4 * (x1419 - x2 * x898)
-                    + x5 * (x231 + x233 + x272 + x1193 - x1412)));
-    let x1448 = x285 * pr32 + x579 * x906 + x577 * x907
-        - u3 * (x540.powi(2i32) + x3.powi(2i32) * x64.powi(2i32) + x456.powi(2i32));
-    let pr366 = x540 * pr1;
-    let x1449 = x61 * pr57 + pr366 - x456 * pr3;
-    let pr136 = x3 * x64.powi(2i32);
-    let x1450 = pr136 - x540 * pr4 + x456 * pr10;
-    let x1451 = x33 * x540;
-    let x1452 = x34 * x456;
-    let x1453 = x1451 + x1452;
-    let x1454 = x34 * x540 - x33 * x456;
-    let x1455 = x32 * pr57 - x31 * x1454;
-    let x1456 = x32 * x1454 + x31 * pr57;
-    let x1457 = u9 * x540;
-    let pr223 = u3 * x32;
-    let pr222 = u3 * x31;
-    let x1458 = x1455 * pr223 + x1456 * pr222;
-    let pr158 = u3 * x1449;
-    let pr235 = u3 * x1450;
-    let pr159 = u3 * x1453;
-    let x1459 = u3
-        * (x138 + x688 - x689 - x1457 - x456 * pr158 + x1448 * pr3 - x577 * x911)
-        + u4 * (x34 * pr235 - pr10 * pr159) - x1458 * pr100;
-    let x1460 = u3 * (x2 * x929 - x61 * x1448 - x3 * (x684 + x64 * pr158))
-        + u5 * (x1455 * pr222 - x1456 * pr223) - pr122 * pr159;
-    let x1461 = ih31 * pr57 + ih33 * x456;
-    let x1462 = ih31 * x1459;
-    let x1463 = ih11 * x1460;
-    let pr232 = u3 * x906;
-    let x1464 = x1461 * pr232;
-    let x1465 = u3 * (x540 * x936 + ih22 * (x456 * x906 + x540 * x907));
-    let x1466 = x1462 + x1463 + x1464 - x1465;
-    let x1467 = ih31 * x456;
-    let x1468 = x333 + x1467;
-    let x1469 = u3 * (x456 * x950 - x936 * pr57)
+                * (x4 * (x1466 - x2 * x930)
+                    + x5 * (x229 + x231 + x270 + x1238 - x1459)));
+    let x1495 = x283 * pr35 + x582 * x938 + x580 * x939
+        - u3 * (x541.powi(2i32) + x3.powi(2i32) * x44.powi(2i32) + x455.powi(2i32));
+    let pr381 = x541 * pr2;
+    let x1496 = x41 * pr58 + pr381 - x455 * pr4;
+    let pr138 = x3 * x44.powi(2i32);
+    let x1497 = pr138 - x541 * pr5 + x455 * pr9;
+    let x1498 = x33 * x541;
+    let x1499 = x34 * x455;
+    let x1500 = x1498 + x1499;
+    let x1501 = x34 * x541 - x33 * x455;
+    let x1502 = x32 * pr58 - x31 * x1501;
+    let x1503 = x32 * x1501 + x31 * pr58;
+    let x1504 = u9 * x541;
+    let pr227 = u3 * x32;
+    let pr226 = u3 * x31;
+    let x1505 = x1502 * pr227 + x1503 * pr226;
+    let pr161 = u3 * x1496;
+    let pr239 = u3 * x1497;
+    let pr162 = u3 * x1500;
+    let x1506 = u3
+        * (x148 + x691 - x692 - x1504 - x455 * pr161 + x1495 * pr4 - x580 * x943)
+        + u4 * (x34 * pr239 - pr9 * pr162) - x1505 * pr101;
+    let x1507 = u3 * (x2 * x961 - x41 * x1495 - x3 * (x687 + x44 * pr161))
+        + u5 * (x1502 * pr226 - x1503 * pr227) - pr125 * pr162;
+    let x1508 = ih31 * pr58 + ih33 * x455;
+    let x1509 = ih31 * x1506;
+    let x1510 = ih11 * x1507;
+    let pr236 = u3 * x938;
+    let x1511 = x1508 * pr236;
+    let x1512 = u3 * (x541 * x968 + ih22 * (x455 * x938 + x541 * x939));
+    let x1513 = x1509 + x1510 + x1511 - x1512;
+    let x1514 = ih31 * x455;
+    let x1515 = x332 + x1514;
+    let x1516 = u3 * (x455 * x982 - x968 * pr58)
         + ih22
             * (u3
-                * (x316 + x1204 + x1205 - x1208 + x579 * x911 + x540 * pr158
-                    + x1448 * pr1) - u4 * (pr4 * pr159 + x33 * pr235) - x1458 * pr60)
-        - u3 * x285 * x1461 - u3 * x907 * x1468;
-    let x1470 = u3 * (x540 * x950 - ih22 * (x285 * x540 - x906 * pr57)) + ih33 * x1459
-        + ih31 * x1460 - x1468 * pr232;
-    let x1471 = x77 * x87 - x463 * x471 - x557 * x562;
-    let x1472 = x88 * x296 + x581 * x970 + x583 * x968
-        - u3 * (x471.powi(2i32) + x562.powi(2i32) + x87.powi(2i32));
-    let x1473 = x471 * pr2;
-    let x1474 = x562 * pr0;
-    let x1475 = x444 + x1473 - x1474;
-    let x1476 = x468 * x471 - x80 * x87 - x560 * x562;
-    let x1477 = x462 * x471 + x553 * x562 - x87 * pr29;
-    let x1478 = x461 * x471 + x87 * pr30 + x554 * x562;
-    let x1479 = x38 * x471 - x37 * x562;
-    let x1480 = x35 * x1479 + x36 * x87;
-    let x1481 = x36 * x1479 - x35 * x87;
-    let pr198 = u10 * x38;
-    let x1482 = x87 * pr198;
-    let x1483 = u11 * x562;
-    let pr225 = u3 * x36;
-    let pr224 = u3 * x35;
-    let x1484 = x1480 * pr225 - x1481 * pr224;
-    let pr160 = u3 * x1471;
-    let pr161 = u3 * x1475;
-    let pr162 = u3 * x1476;
-    let pr163 = u3 * x1477;
-    let pr164 = u3 * x1478;
-    let pr315 = u9 * x38;
-    let x1485 = u3
-        * (x749 + x750 - x751 - x581 * x973 + x463 * x1472 + x1482 + x1483
-            - x471 * pr160) + u4 * (x468 * pr161 - pr2 * pr162)
-        + u5 * (x461 * pr163 - x462 * pr164) + x1484 * pr315;
-    let x1486 = u4 * (x72 * pr162 + x80 * pr161) + u9 * (x1481 * pr225 + x1480 * pr224)
-        + u3 * u10 * x1479 - u5 * (pr30 * pr163 + pr29 * pr164)
-        - u3 * (x756 + x757 - x758 - x77 * x1472 + x88 * x973 - x87 * pr160);
-    let x1487 = ij31 * x471;
-    let x1488 = x334 - x1487;
-    let pr233 = u3 * x968;
-    let x1489 = u3 * (ij22 * (x87 * x968 + x296 * x562) - x562 * x1013) + ij11 * x1485
-        + ij31 * x1486 - x1488 * pr233;
-    let x1490 = ij31 * x87 - ij11 * x471;
-    let pr314 = u9 * x37;
-    let x1491 = u3 * (x87 * x1046 + x471 * x1013)
+                * (x313 + x1249 + x1250 - x1254 + x582 * x943 + x541 * pr161
+                    + x1495 * pr2) - u4 * (pr5 * pr162 + x33 * pr239) - x1505 * pr61)
+        - u3 * x283 * x1508 - u3 * x939 * x1515;
+    let x1517 = u3 * (x541 * x982 - ih22 * (x283 * x541 - x938 * pr58)) + ih33 * x1506
+        + ih31 * x1507 - x1515 * pr236;
+    let x1518 = x56 * x62 - x462 * x470 - x559 * x565;
+    let x1519 = x63 * x294 + x584 * x1002 + x586 * x1000
+        - u3 * (x470.powi(2i32) + x565.powi(2i32) + x62.powi(2i32));
+    let x1520 = x470 * pr3;
+    let x1521 = x565 * pr0;
+    let x1522 = x443 + x1520 - x1521;
+    let x1523 = x467 * x470 - x59 * x62 - x563 * x565;
+    let x1524 = x461 * x470 + x557 * x565 - x62 * pr31;
+    let x1525 = x460 * x470 + x62 * pr32 + x558 * x565;
+    let x1526 = x38 * x470 - x37 * x565;
+    let x1527 = x35 * x1526 + x36 * x62;
+    let x1528 = x36 * x1526 - x35 * x62;
+    let pr229 = u3 * x36;
+    let pr228 = u3 * x35;
+    let x1529 = x1527 * pr229 - x1528 * pr228;
+    let pr240 = u3 * x1518;
+    let pr163 = u3 * x1522;
+    let pr164 = u3 * x1523;
+    let pr165 = u3 * x1524;
+    let pr166 = u3 * x1525;
+    let pr326 = u9 * x38;
+    let x1530 = u3
+        * (x751 + x752 - x753 - x584 * x1005 + x462 * x1519 + x62 * pr200 + u11 * x565
+            - x470 * pr240) + u4 * (x467 * pr163 - pr3 * pr164)
+        + u5 * (x460 * pr165 - x461 * pr166) + x1529 * pr326;
+    let x1531 = u4 * (x52 * pr164 + x59 * pr163) + u9 * (x1528 * pr229 + x1527 * pr228)
+        + u3 * u10 * x1526 - u5 * (pr32 * pr165 + pr31 * pr166)
+        - u3 * (x758 + x759 - x760 - x56 * x1519 + x63 * x1005 - x62 * pr240);
+    let x1532 = ij31 * x470;
+    let x1533 = x333 - x1532;
+    let pr237 = u3 * x1000;
+    let x1534 = u3 * (ij22 * (x62 * x1000 + x294 * x565) - x565 * x1045) + ij11 * x1530
+        + ij31 * x1531 - x1533 * pr237;
+    let x1535 = ij31 * x62 - ij11 * x470;
+    let pr325 = u9 * x37;
+    let x1536 = u3 * (x62 * x1078 + x470 * x1045)
         + ij22
             * (u3
-                * (x1320 + x1321 + x1322 - x1329 - x1330 - x562 * pr160 + x583 * x973
-                    + x557 * x1472) + u5 * (x554 * pr163 - x553 * pr164) - x1484 * pr314
-                - u4 * (x560 * pr161 - pr0 * pr162)) + u3 * x296 * x1490
-        - u3 * x970 * x1488;
-    let x1492 = u3 * (ij22 * (x471 * x968 - x562 * x970) + x562 * x1046);
-    let x1493 = ij31 * x1485;
-    let x1494 = ij33 * x1486;
-    let x1495 = x1490 * pr233;
-    let x1496 = x1492 + x1493 + x1494 + x1495;
-    let x1497 = x330 - x331 + x3 * x374;
-    let x1498 = ie22 * x14 + if22 * x14;
-    let pr78 = x3 * x49;
-    let pr42 = x3 * x483;
-    let pr106 = x2 * x483;
-    let pr105 = x2 * x120;
-    let pr81 = ij22 * x557;
-    let pr50 = x3 * x454;
-    let pr68 = x2 * x454;
-    let pr24 = x3 * x465;
-    let pr35 = x2 * x465;
-    let x1499 = pr66 * pr78
-        + x4 * (x3 * x372 + if11 * (x19 - x1409) + x7 * x1498 - x6 * x329)
-        + me * (x490 * pr42 + pr12 * pr106) + mf * (x494 * pr41 + pr13 * pr105)
-        + x61 * x1468 - x562 * pr81 - mh * (x498 * pr50 - pr33 * pr68)
-        - mj * (x502 * pr24 - x503 * pr35) + ih22 * pr366 - x1461 * pr3 + x463 * x1490
-        + x77 * x1488 - x5 * x1497;
-    let pr206 = ih22 * x33;
-    let pr345 = ij22 * pr0;
-    let x1500 = x2 * (ic22 + id22) + x6 * x1498 + x7 * (x327 - x328 + if11 * x10)
-        + mc * (x2 * x49.powi(2i32) - x54 * pr181)
-        + me * (x2 * x483.powi(2i32) + x509 * x1112)
-        + mf * (x2 * x120.powi(2i32) + x117 * x1090) + mj * (x533 * pr35 + x530 * x1072)
-        + x540 * pr206 + x34 * x1461 - mh * (x517 * x1111 + x520 * pr68) - x1490 * pr2
-        - x562 * pr345 + x72 * x1488;
-    let x1501 = x6 * pr41;
-    let pr215 = x106 * x483;
-    let x1502 = x330 - me * (pr19 * pr42 + x7 * (pr36 * pr215 + x1112 * pr43))
-        - (x1501 + x7 * (x120 * pr36 + x4 * x1090)) * pr21 - x586 * pr23;
-    let x1503 = x37 * x1490;
-    let pr148 = ij22 * x38;
-    let x1504 = x562 * pr148;
-    let x1505 = x333 + x1467 + mj * (x172 * pr24 - x546 * pr35 + x543 * x1072)
-        + (x33 * pr50 + pr4 * pr68 + x1111 * pr1) * pr16 + x1503 - x1504;
-    let x1506 = x1503 - x1504 + mj * (x175 * pr24 - x178 * pr35 - x166 * x1072);
-    let pr17 = l7 * mj;
-    let x1507 = x334 - x1487 - (x560 * pr35 - x557 * x1072 + pr0 * pr24) * pr17;
-    let x1508 = x14.powi(2i32) * ir0;
-    let pr309 = x14.powi(2i32) * x15.powi(2i32);
-    let x1509 = pr309 * ir0.powi(3i32);
-    let x1510 = x14 * ir0;
-    let pr195 = x14 * x15.powi(2i32);
-    let x1511 = pr195 * ir0.powi(3i32);
-    let x1512 = x1510 + x1511;
-    let x1513 = pr262;
-    let pr125 = rr.powi(2i32) * md;
-    let pr239 = u4 * pr125;
-    let x1514 = x1513 + 2.0 * pr239;
-    let x1515 = x1389 * pr219 - u3 * ic33 * x1391 + x372 * pr362
-        - u3 * (x2 * x202 + ic22 * (x1403 - x190 * pr31))
-        - u3 * (id22 * x1408 - id11 * x1408) - (x1390 + x5 * x1404) * pr220
-        + u3 * (x1434 - x1435) + x1436 - x1437 - x1438 - u3 * (x1445 - x1446) + x1447;
-    let x1516 = x52 * x605;
-    let x1517 = x49 * x1128;
-    let x1518 = x509 * x633;
-    let x1519 = x483 * x1135;
-    let x1520 = x120 * x1148;
-    let x1521 = x117 * x670;
-    let x1522 = ic11 * x845;
-    let x1523 = x2 * x1136;
-    let x1524 = u7 + x185 + x187 - x189;
-    let x1525 = x183 - x186 + x238 - x239;
-    let x1526 = x4 * x1524;
-    let x1527 = x5 * x1525 - x1526;
-    let x1528 = x4 * x1525;
-    let x1529 = x3 * (x226 + x1528);
-    let pr73 = x6 * x189;
-    let x1530 = x10 * pr73;
-    let pr79 = x7 * x189;
-    let x1531 = x14 * pr79;
-    let x1532 = x5 * x1524;
-    let pr154 = u3 * x5;
-    let x1533 = x199 - x230 * pr154
-        + x4 * (u3 * (x1529 - x1530 + x1531 - x3 * x858) + u4 * x869);
-    let x1534 = x634 + x1528 + x1532;
-    let x1535 = u7 * pr79;
-    let x1536 = u3 * (x344 + x1523 - x10 * x1527) + x1534 * pr121 - x1535 - x6 * x1533;
-    let x1537 = x198
-        - u3 * (x4 * x868 + x5 * (x1529 - x1530 + x1531) - x3 * (x4 * x1527 + x5 * x867))
-        - x869 * pr56;
-    let x1538 = ie33 * x188 + ie31 * pr73;
-    let x1539 = x225 * pr79;
-    let x1540 = ie11 * x1536;
-    let x1541 = x249 * pr79;
-    let x1542 = x224 * x1538;
-    let x1543 = ie31 * x1537;
-    let x1544 = ie22 * (x1539 - x188 * x224);
-    let x1545 = x2 * x1180;
-    let x1546 = u7 * pr73;
-    let x1547 = ie31 * x188 + ie11 * pr73;
-    let x1548 = ie22
-        * (u3 * (x345 - x1545 + x14 * x1527) + x1546 - x1534 * pr120 - x7 * x1533);
-    let x1549 = x225 * x1547;
-    let x1550 = x249 * pr73;
-    let x1551 = x223 * x1538;
-    let x1552 = x223 * pr79;
-    let x1553 = ie31 * x1536;
-    let x1554 = x224 * x1547;
-    let x1555 = ie33 * x1537;
-    let x1556 = x183 - x186 + x238 - x275;
-    let x1557 = x1526 - x5 * x1556;
-    let x1558 = x4 * x1556;
-    let x1559 = x3 * (x226 + x1558);
-    let x1560 = x199 - x271 * pr154
-        - x4 * (u3 * (x1530 - x1531 - x1559 + x3 * x885) - u4 * x900);
-    let x1561 = x634 + x1532 + x1558;
-    let x1562 = x188 * x269;
-    let x1563 = if11
-        * (x1535 - x1539 - u3 * (x344 + x1523 + x10 * x1557) - x1561 * pr121 + x6 * x1560
-            + x1562);
-    let x1564 = if22 * (x1539 - x1562);
-    let x1565 = x1546 + u3 * (x345 - x1545 - x14 * x1557) - x1561 * pr120 - x7 * x1560;
-    let x1566 = u3
-        * (x3 * (x4 * x1557 - x5 * x898) + x4 * x899 - x5 * (x1530 - x1531 - x1559));
-    let x1567 = x900 * pr56;
-    let x1568 = x269 * pr73;
-    let x1569 = pr1 * pr8;
-    let x1570 = x1214 + x1569;
-    let x1571 = u4 * pr10;
-    let x1572 = x1571 + pr3 * pr8;
-    let x1573 = x3 * (x286 + x349 + x909 - x910);
-    let x1574 = x540 * x1570;
-    let x1575 = x456 * x1572;
-    let x1576 = x287 - x61 * x348 + x912 - x913 - x1570 * pr1 - x1572 * pr3;
-    let x1577 = x286 + x349 + x909 - x910 - x1570 * pr4 - x1572 * pr10;
-    let x1578 = x33 * x1570 - x34 * x1572;
-    let x1579 = x34 * x1570 + x33 * x1572;
-    let x1580 = x32 * x348 - x31 * x1579;
-    let x1581 = x31 * x348 + x32 * x1579;
-    let x1582 = x1573 + x1574 - x1575 - x3 * x911;
-    let x1583 = x32 * x1580 + x31 * x1581;
-    let x1584 = u3 * (x2 * x709 + pr3 * pr20 + x456 * x1576 - x908 * pr10 - x1582 * pr3)
-        - u9 * x1570 - x1583 * pr100
-        - u4 * (x685 - x686 - x34 * x1577 + x915 * pr3 + x1578 * pr10);
-    let x1585 = u3
-        * (x3 * (x282 - x64 * x1576 + x61 * x911) - x61 * (x1573 + x1574 - x1575)
-            - u5 * pr32 + x64 * x908) - u4 * (x684 + x61 * x915 - x64 * x1578)
-        - u5 * (x31 * x1580 - x32 * x1581);
-    let x1586 = ih31 * x348 - ih33 * x1572;
-    let x1587 = ih31 * x1584;
-    let x1588 = ih11 * x1585;
-    let x1589 = x906 * x1586;
-    let x1590 = x936 * x1570;
-    let x1591 = ih22 * (x907 * x1570 - x906 * x1572);
-    let x1592 = x1587 - x1588 + x1589 - x1590 - x1591;
-    let x1593 = ih11 * x348 - ih31 * x1572;
-    let x1594 = ih22
-        * (u3 * (x2 * x944 + pr1 * pr20 - x540 * x1576 - x908 * pr4 - x1582 * pr1)
-            + u9 * x1572 - x1583 * pr60
-            - u4 * (x938 + x939 + x33 * x1577 + x915 * pr1 + x1578 * pr4)) - x348 * x936
-        - x285 * x1586 - x950 * x1572 - x907 * x1593;
-    let x1595 = ih22 * (x348 * x906 - x285 * x1570) + ih33 * x1584 - ih31 * x1585
-        - x906 * x1593 + x950 * x1570;
-    let x1596 = x557 * pr8;
-    let x1597 = x1344 + x1596;
-    let x1598 = x463 * pr8 - u4 * x468;
-    let x1599 = x299 - x77 * x350 + x978 + x979 - x463 * x1598 - x557 * x1597;
-    let x1600 = x471 * x1598;
-    let x1601 = x562 * x1597;
-    let pr188 = x3 * x973;
-    let x1602 = x351 + pr188 - x1600 - x1601;
-    let x1603 = x72 * x350 - x1598 * pr2 + x1597 * pr0;
-    let x1604 = x297 + x80 * x350 + x971 - x972 + x468 * x1598 - x560 * x1597;
-    let x1605 = x350 * pr29 + x462 * x1598 + x553 * x1597;
-    let x1606 = x350 * pr30 - x461 * x1598 - x554 * x1597;
-    let x1607 = x38 * x1598 - x37 * x1597;
-    let x1608 = x36 * x350 - x35 * x1607;
-    let x1609 = x35 * x350 + x36 * x1607;
-    let x1610 = u9 * (x35 * x1609 + x36 * x1608) + u10 * x350;
+                * (x1374 + x1375 + x1376 - x1381 - u11 * x470 - x1518 * pr160
+                    + x586 * x1005 + x559 * x1519) + u5 * (x558 * pr165 - x557 * pr166)
+                - x1529 * pr325 - u4 * (x563 * pr163 - pr0 * pr164)) + u3 * x294 * x1535
+        - u3 * x1002 * x1533;
+    let x1537 = u3 * (ij22 * (x470 * x1000 - x565 * x1002) + x565 * x1078);
+    let x1538 = ij31 * x1530;
+    let x1539 = ij33 * x1531;
+    let x1540 = x1535 * pr237;
+    let x1541 = x1537 + x1538 + x1539 + x1540;
+    let x1542 = x329 - x330 + x3 * x373;
+    let x1543 = ie22 * x14 + if22 * x14;
+    let pr81 = x3 * x93;
+    let pr48 = x3 * x484;
+    let pr107 = x2 * x484;
+    let pr106 = x2 * x142;
+    let pr116 = ij22 * x559;
+    let pr53 = x3 * x453;
+    let pr72 = x2 * x453;
+    let pr27 = x3 * x464;
+    let pr38 = x2 * x464;
+    let x1544 = pr70 * pr81
+        + x4 * (x3 * x371 + if11 * (x19 - x1456) + x7 * x1543 - x6 * x328)
+        + me * (x491 * pr48 + pr13 * pr107) + mf * (x495 * pr47 + pr14 * pr106)
+        + x41 * x1515 - x565 * pr116 - mh * (x499 * pr53 - pr43 * pr72)
+        - mj * (x503 * pr27 - x504 * pr38) + ih22 * pr381 - x1508 * pr4 + x462 * x1535
+        + x56 * x1533 - x5 * x1542;
+    let pr208 = ih22 * x33;
+    let pr358 = ij22 * pr0;
+    let x1545 = x2 * (ic22 + id22) + x6 * x1543 + x7 * (x326 - x327 + if11 * x10)
+        + mc * (x2 * x93.powi(2i32) - x98 * pr183)
+        + me * (x2 * x484.powi(2i32) + x510 * x1148)
+        + mf * (x2 * x142.powi(2i32) + x139 * x1122) + mj * (x534 * pr38 + x531 * x1104)
+        + x541 * pr208 + x34 * x1508 - mh * (x518 * x1147 + x521 * pr72) - x1535 * pr3
+        - x565 * pr358 + x52 * x1533;
+    let x1546 = x6 * pr47;
+    let pr219 = x128 * x484;
+    let x1547 = x329 - me * (pr19 * pr48 + x7 * (pr41 * pr219 + x1148 * pr49))
+        - (x1546 + x7 * (x142 * pr41 + x4 * x1122)) * pr22 - x589 * pr26;
+    let x1548 = x37 * x1535;
+    let pr83 = ij22 * x38;
+    let x1549 = x565 * pr83;
+    let x1550 = x332 + x1514 + mj * (x167 * pr27 - x547 * pr38 + x544 * x1104)
+        + (x33 * pr53 + pr5 * pr72 + x1147 * pr2) * pr17 + x1548 - x1549;
+    let x1551 = x1548 - x1549 - mj * (x552 * x1104 - x174 * pr27 + x554 * pr38);
+    let pr25 = mj * pr1;
+    let x1552 = x333 - x1532 + (x563 * pr38 - x559 * x1104 + pr0 * pr27) * pr25;
+    let x1553 = x14.powi(2i32) * ir0;
+    let pr319 = x14.powi(2i32) * x15.powi(2i32);
+    let x1554 = pr319 * ir0.powi(3i32);
+    let x1555 = x14 * ir0;
+    let pr197 = x14 * x15.powi(2i32);
+    let x1556 = pr197 * ir0.powi(3i32);
+    let x1557 = x1555 + x1556;
+    let x1558 = pr269;
+    let pr128 = rr.powi(2i32) * md;
+    let pr244 = u4 * pr128;
+    let x1559 = x1558 + 2.0 * pr244;
+    let x1560 = x1436 * pr223 - u3 * ic33 * x1438 + x371 * pr378
+        - u3 * (x2 * x200 + ic22 * (x1450 - x188 * pr34))
+        - u3 * (id22 * x1455 - id11 * x1455) - (x1437 + x5 * x1451) * pr224
+        + u3 * (x1481 - x1482) + x1483 - x1484 - x1485 - u3 * (x1492 - x1493) + x1494;
+    let x1561 = x96 * x608;
+    let x1562 = x93 * x1163;
+    let x1563 = x510 * x636;
+    let x1564 = x484 * x1170;
+    let x1565 = x142 * x1183;
+    let x1566 = x139 * x673;
+    let x1567 = ic11 * x877;
+    let x1568 = x2 * x1171;
+    let x1569 = u7 + x183 + x185 - x187;
+    let x1570 = x181 - x184 + x236 - x237;
+    let x1571 = x4 * x1569;
+    let x1572 = x5 * x1570 - x1571;
+    let x1573 = x4 * x1570;
+    let x1574 = x3 * (x224 + x1573);
+    let pr77 = x6 * x187;
+    let x1575 = x10 * pr77;
+    let pr82 = x7 * x187;
+    let x1576 = x14 * pr82;
+    let x1577 = x5 * x1569;
+    let pr156 = u3 * x5;
+    let x1578 = x197 - x228 * pr156
+        + x4 * (u3 * (x1574 - x1575 + x1576 - x3 * x890) + u4 * x901);
+    let x1579 = x637 + x1573 + x1577;
+    let x1580 = u7 * pr82;
+    let x1581 = u3 * (x343 + x1568 - x10 * x1572) + x1579 * pr124 - x1580 - x6 * x1578;
+    let x1582 = x196
+        - u3 * (x4 * x900 + x5 * (x1574 - x1575 + x1576) - x3 * (x4 * x1572 + x5 * x899))
+        - x901 * pr57;
+    let x1583 = ie33 * x186 + ie31 * pr77;
+    let x1584 = x223 * pr82;
+    let x1585 = ie11 * x1581;
+    let x1586 = x247 * pr82;
+    let x1587 = x222 * x1583;
+    let x1588 = ie31 * x1582;
+    let x1589 = ie22 * (x1584 - x186 * x222);
+    let x1590 = x2 * x1225;
+    let x1591 = u7 * pr77;
+    let x1592 = ie31 * x186 + ie11 * pr77;
+    let x1593 = ie22
+        * (u3 * (x344 - x1590 + x14 * x1572) + x1591 - x1579 * pr123 - x7 * x1578);
+    let x1594 = x223 * x1592;
+    let x1595 = x247 * pr77;
+    let x1596 = x221 * x1583;
+    let x1597 = x221 * pr82;
+    let x1598 = ie31 * x1581;
+    let x1599 = x222 * x1592;
+    let x1600 = ie33 * x1582;
+    let x1601 = x181 - x184 + x236 - x273;
+    let x1602 = x1571 - x5 * x1601;
+    let x1603 = x4 * x1601;
+    let x1604 = x3 * (x224 + x1603);
+    let x1605 = x197 - x269 * pr156
+        - x4 * (u3 * (x1575 - x1576 - x1604 + x3 * x917) - u4 * x932);
+    let x1606 = x637 + x1577 + x1603;
+    let x1607 = x186 * x267;
+    let x1608 = if11
+        * (x1580 - x1584 - u3 * (x343 + x1568 + x10 * x1602) - x1606 * pr124 + x6 * x1605
+            + x1607);
+    let x1609 = if22 * (x1584 - x1607);
+    let x1610 = x1591 + u3 * (x344 - x1590 - x14 * x1602) - x1606 * pr123 - x7 * x1605;
     let x1611 = u3
-        * (x463 * pr20 + x2 * x796 + x463 * pr188 + x471 * x1599 - x463 * x1602
-            + x468 * x974) + x38 * x1610 - u11 * x1597
-        - u5 * (x461 * x1605 + x462 * x1606)
-        - u4 * (x745 + x746 - x747 - x1604 * pr2 - x463 * x977 - x468 * x1603);
-    let x1612 = u4 * (x752 + x753 + x754 + x72 * x1604 - x77 * x977 - x80 * x1603)
-        + u9 * (x36 * x1609 - x35 * x1608) + u10 * x1607
-        - u5 * (x1605 * pr30 - x1606 * pr29)
+        * (x3 * (x4 * x1602 - x5 * x930) + x4 * x931 - x5 * (x1575 - x1576 - x1604));
+    let x1612 = x932 * pr57;
+    let x1613 = x267 * pr77;
+    let x1614 = pr2 * pr10;
+    let x1615 = x1260 + x1614;
+    let x1616 = u4 * pr9;
+    let x1617 = x1616 + pr4 * pr10;
+    let x1618 = x3 * (x284 + x348 + x941 - x942);
+    let x1619 = x541 * x1615;
+    let x1620 = x455 * x1617;
+    let x1621 = x285 - x41 * x347 + x944 - x945 - x1615 * pr2 - x1617 * pr4;
+    let x1622 = x284 + x348 + x941 - x942 - x1615 * pr5 - x1617 * pr9;
+    let x1623 = x33 * x1615 - x34 * x1617;
+    let x1624 = x34 * x1615 + x33 * x1617;
+    let x1625 = x32 * x347 - x31 * x1624;
+    let x1626 = x31 * x347 + x32 * x1624;
+    let x1627 = x1618 + x1619 - x1620 - x3 * x943;
+    let x1628 = x32 * x1625 + x31 * x1626;
+    let x1629 = u3 * (x2 * x713 + pr4 * pr21 + x455 * x1621 - x940 * pr9 - x1627 * pr4)
+        - u9 * x1615 - x1628 * pr101
+        - u4 * (x688 - x689 - x34 * x1622 + x947 * pr4 + x1623 * pr9);
+    let x1630 = u3
+        * (x3 * (x280 - x44 * x1621 + x41 * x943) - x41 * (x1618 + x1619 - x1620)
+            - u5 * pr35 + x44 * x940) - u4 * (x687 + x41 * x947 - x44 * x1623)
+        - u5 * (x31 * x1625 - x32 * x1626);
+    let x1631 = ih31 * x347 - ih33 * x1617;
+    let x1632 = ih31 * x1629;
+    let x1633 = ih11 * x1630;
+    let x1634 = x938 * x1631;
+    let x1635 = x968 * x1615;
+    let x1636 = ih22 * (x939 * x1615 - x938 * x1617);
+    let x1637 = x1632 - x1633 + x1634 - x1635 - x1636;
+    let x1638 = ih11 * x347 - ih31 * x1617;
+    let x1639 = ih22
+        * (u3 * (x2 * x976 + pr2 * pr21 - x541 * x1621 - x940 * pr5 - x1627 * pr2)
+            + u9 * x1617 - x1628 * pr61
+            - u4 * (x970 + x971 + x33 * x1622 + x947 * pr2 + x1623 * pr5)) - x347 * x968
+        - x283 * x1631 - x982 * x1617 - x939 * x1638;
+    let x1640 = ih22 * (x347 * x938 - x283 * x1615) + ih33 * x1629 - ih31 * x1630
+        - x938 * x1638 + x982 * x1615;
+    let x1641 = x1389 + x559 * pr10;
+    let x1642 = x462 * pr10 - u4 * x467;
+    let x1643 = x297 - x56 * x349 + x1010 + x1011 - x462 * x1642 - x559 * x1641;
+    let x1644 = x470 * x1642;
+    let x1645 = x565 * x1641;
+    let pr190 = x3 * x1005;
+    let x1646 = x350 + pr190 - x1644 - x1645;
+    let x1647 = x52 * x349 - x1642 * pr3 + x1641 * pr0;
+    let x1648 = x295 + x59 * x349 + x1003 - x1004 + x467 * x1642 - x563 * x1641;
+    let x1649 = x349 * pr31 + x461 * x1642 + x557 * x1641;
+    let x1650 = x349 * pr32 - x460 * x1642 - x558 * x1641;
+    let x1651 = x38 * x1642 - x37 * x1641;
+    let x1652 = x36 * x349 - x35 * x1651;
+    let x1653 = x35 * x349 + x36 * x1651;
+    let x1654 = u9 * (x35 * x1653 + x36 * x1652) + u10 * x349;
+    let x1655 = u3
+        * (x462 * pr21 + x2 * x825 + x462 * pr190 + x470 * x1643 - x462 * x1646
+            + x467 * x1006) + x38 * x1654 - u11 * x1641
+        - u5 * (x460 * x1649 + x461 * x1650)
+        - u4 * (x747 + x748 - x749 - x1648 * pr3 - x462 * x1009 - x467 * x1647);
+    let x1656 = u4 * (x754 + x755 + x756 + x52 * x1648 - x56 * x1009 - x59 * x1647)
+        + u9 * (x36 * x1653 - x35 * x1652) + u10 * x1651
+        - u5 * (x1649 * pr32 - x1650 * pr31)
         - u3
-            * (x77 * pr20 - x2 * x800 - x77 * x1602 - x87 * x1599 + x77 * pr188
-                + x80 * x974);
-    let x1613 = ij33 * x350 + ij31 * x1598;
-    let x1614 = ij22 * (x350 * x968 - x296 * x1597) + ij11 * x1611 - ij31 * x1612
-        - x968 * x1613 + x1013 * x1597;
-    let x1615 = ij31 * x350 + ij11 * x1598;
-    let x1616 = ij22
+            * (x56 * pr21 - x2 * x829 - x56 * x1646 - x62 * x1643 + x56 * pr190
+                + x59 * x1006);
+    let x1657 = ij33 * x349 + ij31 * x1642;
+    let x1658 = ij22 * (x349 * x1000 - x294 * x1641) + ij11 * x1655 - ij31 * x1656
+        - x1000 * x1657 + x1045 * x1641;
+    let x1659 = ij31 * x349 + ij11 * x1642;
+    let x1660 = ij22
         * (u3
-            * (x2 * (x1035 - x1036 - x1037) + x557 * pr20 + x562 * x1599 - x560 * x974
-                - x557 * (x351 - x1600 - x1601)) + u11 * x1598
-            - u5 * (x554 * x1605 + x553 * x1606) - x37 * x1610
-            - u4 * (x1029 + x1030 - x1031 - x557 * x977 + x1604 * pr0 + x560 * x1603))
-        + x350 * x1046 + x296 * x1615 - x1013 * x1598 - x970 * x1613;
-    let x1617 = ij31 * x1611;
-    let x1618 = ij33 * x1612;
-    let x1619 = x968 * x1615;
-    let x1620 = x1046 * x1597;
-    let x1621 = ij22 * (x968 * x1598 - x970 * x1597);
-    let x1622 = x1617 - x1618 + x1619 - x1620 - x1621;
-    let x1623 = x2 * x214;
-    let x1624 = x2 * x211;
-    let x1625 = x2 * x268;
-    let pr280 = x2 * x61;
-    let pr146 = ih22 * x579;
-    let pr133 = x2 * x592;
-    let pr149 = ij22 * x583;
-    let pr134 = x2 * x593;
-    let pr183 = x2 * x590;
-    let pr339 = ih22 * x34.powi(2i32);
-    let x1626 = x585 + x4 * (x260 + x261 - x575 - x1624 - x265 * pr88)
-        + me * (x2 * (x483.powi(2i32) + x490 * x509) - x509 * pr189)
-        + mf * (x2 * (x120.powi(2i32) + x117 * x494) - x117 * pr190) - x588 * pr280
-        + pr4 * pr146 + x580 * pr10 + x468 * x582 - x463 * pr133 + x560 * pr149
-        + x80 * x584 - x77 * pr134
-        + mh * (x2 * (x454.powi(2i32) + x498 * x1154) + x1154 * pr290)
-        + mj * (x2 * (x465.powi(2i32) + x502 * x1164) + x1164 * pr289) + pr3 * pr183
-        - x5 * (x576 - x7 * (x259 + x281) + x1623 + x1625 + x6 * (x256 + x257 + x280))
+            * (x2 * (x1067 - x1068 - x1069) + x559 * pr21 + x565 * x1643 - x563 * x1006
+                - x559 * (x350 - x1644 - x1645)) + u11 * x1642
+            - u5 * (x558 * x1649 + x557 * x1650) - x37 * x1654
+            - u4 * (x1061 + x1062 - x1063 - x559 * x1009 + x1648 * pr0 + x563 * x1647))
+        + x349 * x1078 + x294 * x1659 - x1045 * x1642 - x1002 * x1657;
+    let x1661 = ij31 * x1655;
+    let x1662 = ij33 * x1656;
+    let x1663 = x1000 * x1659;
+    let x1664 = x1078 * x1641;
+    let x1665 = ij22 * (x1000 * x1642 - x1002 * x1641);
+    let x1666 = x1661 - x1662 + x1663 - x1664 - x1665;
+    let x1667 = x2 * x212;
+    let x1668 = x2 * x209;
+    let x1669 = x2 * x266;
+    let pr289 = x2 * x41;
+    let pr149 = ih22 * x582;
+    let pr136 = x2 * x595;
+    let pr151 = ij22 * x586;
+    let pr137 = x2 * x596;
+    let pr185 = x2 * x593;
+    let pr352 = ih22 * x34.powi(2i32);
+    let x1670 = x588 + x4 * (x258 + x259 - x578 - x1668 - x263 * pr91)
+        + me * (x2 * (x484.powi(2i32) + x491 * x510) - x510 * pr191)
+        + mf * (x2 * (x142.powi(2i32) + x139 * x495) - x139 * pr192) - x591 * pr289
+        + pr5 * pr149 + x583 * pr9 + x467 * x585 - x462 * pr136 + x563 * pr151
+        + x59 * x587 - x56 * pr137
+        + mh * (x2 * (x453.powi(2i32) + x499 * x1190) + x1190 * pr300)
+        + mj * (x2 * (x464.powi(2i32) + x503 * x1200) + x1200 * pr299) + pr4 * pr185
+        - x5 * (x579 - x7 * (x257 + x279) + x1667 + x1669 + x6 * (x254 + x255 + x278))
         - x2
-            * (if11 * x5.powi(2i32) + x64.powi(2i32) * pr339 + ij22 * x557.powi(2i32)
-                - mc * (x49.powi(2i32) + x52 * x54)
-                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x441 - 1.0)));
-    let x1627 = x2 * (pr1 * pr206 + pr0 * pr81 + x6 * x594 * pr5)
-        + mc * (x52 * pr78 + x54 * pr78) + me * (x509 * pr42 + x480 * x483)
-        + mf * (x117 * pr41 + x120 * x487)
-        - mh * (x3 * (x454 * x517 - x520 * x1154) - x517 * pr50 - x460 * x520)
-        - mj * (x3 * (x533 * x1164 + x465 * x530) - x530 * pr24 - x476 * x533)
-        - x265 * pr67 + x34 * pr183 - pr2 * pr133 + x72 * pr134;
-    let x1628 = x4 * x120;
-    let x1629 = x5 * x117;
-    let x1630 = x5 * x487;
-    let x1631 = x2 * (x266 + x5 * x586)
+            * (if11 * x5.powi(2i32) + x44.powi(2i32) * pr352 + ij22 * x559.powi(2i32)
+                - mc * (x93.powi(2i32) + x96 * x98)
+                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x440 - 1.0)));
+    let x1671 = x2 * (pr2 * pr208 + pr0 * pr116 + x6 * x597 * pr6)
+        + mc * (x96 * pr81 + x98 * pr81) + me * (x510 * pr48 + x481 * x484)
+        + mf * (x139 * pr47 + x142 * x488)
+        - mh * (x3 * (x453 * x518 - x521 * x1190) - x518 * pr53 - x459 * x521)
+        - mj * (x3 * (x534 * x1200 + x464 * x531) - x531 * pr27 - x477 * x534)
+        - x263 * pr71 + x34 * pr185 - pr3 * pr136 + x52 * pr137;
+    let x1672 = x4 * x142;
+    let x1673 = x5 * x139;
+    let x1674 = x5 * x488;
+    let x1675 = x2 * (x264 + x5 * x589)
         - me
-            * (x7 * (pr23 * pr215 - x480 * pr44 - x3 * (x483 * pr43 + x509 * pr44))
-                + x509 * pr185)
-        - (x7 * (x120 * pr23 - x1630 - x3 * (x1628 + x1629)) + x117 * pr88) * pr21;
-    let x1632 = x454 * pr1;
-    let x1633 = x37 * pr133;
-    let pr350 = x38 * pr81;
-    let pr184 = x2 * x1164;
-    let x1634 = x2 * (x291 - x587 + pr350)
-        - (x3 * (x1154 * pr4 - x1632) + x460 * pr4 + pr1 * pr50 - x1154 * pr279) * pr16
+            * (x7 * (pr26 * pr219 - x481 * pr50 - x3 * (x484 * pr49 + x510 * pr50))
+                + x510 * pr187)
+        - (x7 * (x142 * pr26 - x1674 - x3 * (x1672 + x1673)) + x139 * pr91) * pr22;
+    let x1676 = x453 * pr2;
+    let x1677 = x37 * pr136;
+    let pr384 = x559 * pr83;
+    let pr186 = x2 * x1200;
+    let x1678 = x2 * (x289 - x590 + pr384)
+        - (x3 * (x1190 * pr5 - x1676) + x459 * pr5 + pr2 * pr53 - x1190 * pr288) * pr17
         + mj
-            * (x3 * (x546 * x1164 - x465 * x543) + x172 * pr184 + x543 * pr24
-                - x476 * x546) + x1633;
-    let x1635 = x1633
-        + mj
-            * (x3 * (x178 * x1164 + x166 * x465) + x175 * pr184 - x166 * pr24
-                - x178 * x476) + x2 * pr350;
-    let x1636 = x465 * x557;
-    let x1637 = pr134
-        + (x3 * (x560 * x1164 - x1636) + x557 * pr24 - pr0 * pr184 - x476 * x560) * pr17;
-    let x1638 = x3 * x114;
-    let x1639 = x15.powi(2i32) * ir0.powi(3i32);
-    let x1640 = x17 + x1639;
-    let x1641 = if22 * (u8d + x242 + x893 + x895 - x896);
-    let x1642 = x207 - x190 * x339 + x846 + 2.0 * x847
-        + x6 * (x250 - x251 - x278 - x871 - x872 - x891) - ic33 * x843
-        - ie22 * (x1552 - x224 * pr73) - x1553 + x245 * pr79 - x1554 - x1555
-        - if11 * (x198 - x1552 - x1566 - x1567 + x1568) - if22 * (x1552 - x1568)
-        - x7 * (x252 - x253 + x880 + x1641);
-    let x1643 = x483 * x1183;
-    let x1644 = ie11 * x879;
-    let x1645 = ie22 * x866;
-    let x1646 = x223.powi(2i32);
-    let x1647 = ie22 * (x224.powi(2i32) - x1646);
-    let x1648 = ie31 * x879;
-    let x1649 = 2.0 * u7 + x185 + x187;
-    let pr193 = x6 * x7;
-    let pr305 = x7 * pr51;
-    let pr247 = u8 * pr26;
-    let x1650 = if11
-        * (x242 + u4 * (x5 * (x7 * x900 + u8 * pr193) - u8 * pr305 - x6 * x890)
-            + u3 * (x876 - x877 + x894 + x4 * (x7 * x271 - x6 * x362) - x10 * pr247)
-            - x1649 * pr240 - x223 * x225);
-    let x1651 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x900) + u8 * x5 * x6.powi(2i32) - x7 * x890);
-    let x1652 = u3 * (x854 - x855 + x889 + x14 * pr247 - x4 * (x6 * x271 + x7 * x362));
-    let x1653 = x1649 * pr166;
-    let x1654 = x241 - x1651 - x1652 - x1653;
-    let x1655 = x224 * x269;
-    let x1656 = if22 * (x1646 - x1655);
-    let pr301 = x6 * pr107;
-    let x1657 = if11
-        * (x1646 - u3 * (x5 * x362 - u8 * pr301) - u8 * pr238 + u8 * pr166 - x1655);
-    let x1658 = x483 * pr19;
-    let pr292 = x4 * x7.powi(2i32);
-    let x1659 = x106.powi(2i32) * pr292;
-    let x1660 = x259 + x281 - ie11 * x15 - if11 * x15;
-    let x1661 = x256 + x257 + x280 - ie22 * x11 - if22 * x11;
-    let pr252 = d3 * pr5;
-    let x1662 = x15 * pr175 - x4 * (x6 * x1660 + x7 * x1661)
-        - me * (x2 * (x490 * pr49 + x483 * pr109) + x3 * (x1658 - x1659))
-        - (x1501 - x7 * (x3 * pr252 - x2 * (x598 + x4 * x494))) * pr21;
-    let x1663 = 2.0 * x22 + 2.0 * x119;
-    let x1664 = x7 * x1660 + me * (x315 * x509 + x480 * pr109 + 2.0 * (pr42 * pr49))
-        + (x7 * (x1630 + x1663 * pr23) + x14 * x117) * pr21 - x6 * x1661;
-    let pr361 = x106.powi(2i32) * pr5;
-    let pr298 = x6 * x120;
-    let x1665 = ie31 * x15
+            * (x3 * (x547 * x1200 - x464 * x544) + x167 * pr186 + x544 * pr27
+                - x477 * x547) + x1677;
+    let x1679 = x1677
+        - mj
+            * (x552 * pr27 + x477 * x554 - x174 * pr186
+                - x3 * (x554 * x1200 + x464 * x552)) + x2 * pr384;
+    let x1680 = x464 * x559;
+    let x1681 = pr137
+        - (x3 * (x563 * x1200 - x1680) + x559 * pr27 - pr0 * pr186 - x477 * x563) * pr25;
+    let x1682 = x3 * x136;
+    let x1683 = x15.powi(2i32) * ir0.powi(3i32);
+    let x1684 = x17 + x1683;
+    let x1685 = if22 * (u8d + x240 + x925 + x927 - x928);
+    let x1686 = x205 - x188 * x338 + x878 + 2.0 * x879
+        + x6 * (x248 - x249 - x276 - x903 - x904 - x923) - ic33 * x875
+        - ie22 * (x1597 - x222 * pr77) - x1598 + x243 * pr82 - x1599 - x1600
+        - if11 * (x196 - x1597 - x1611 - x1612 + x1613) - if22 * (x1597 - x1613)
+        - x7 * (x250 - x251 + x912 + x1685);
+    let x1687 = x484 * x1228;
+    let x1688 = ie11 * x911;
+    let x1689 = ie22 * x898;
+    let x1690 = x221.powi(2i32);
+    let x1691 = ie22 * (x222.powi(2i32) - x1690);
+    let x1692 = ie31 * x911;
+    let x1693 = 2.0 * u7 + x183 + x185;
+    let pr195 = x6 * x7;
+    let pr315 = x7 * pr54;
+    let pr254 = u8 * pr29;
+    let x1694 = if11
+        * (x240 + u4 * (x5 * (x7 * x932 + u8 * pr195) - u8 * pr315 - x6 * x922)
+            + u3 * (x908 - x909 + x926 + x4 * (x7 * x269 - x6 * x361) - x10 * pr254)
+            - x1693 * pr245 - x221 * x223);
+    let x1695 = u4
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x932) + u8 * x5 * x6.powi(2i32) - x7 * x922);
+    let x1696 = u3 * (x886 - x887 + x921 + x14 * pr254 - x4 * (x6 * x269 + x7 * x361));
+    let x1697 = x1693 * pr168;
+    let x1698 = x239 - x1695 - x1696 - x1697;
+    let x1699 = x222 * x267;
+    let x1700 = if22 * (x1690 - x1699);
+    let pr311 = x6 * pr108;
+    let x1701 = if11
+        * (x1690 - u3 * (x5 * x361 - u8 * pr311) - u8 * pr243 + u8 * pr168 - x1699);
+    let x1702 = x484 * pr19;
+    let pr302 = x4 * x7.powi(2i32);
+    let x1703 = x128.powi(2i32) * pr302;
+    let x1704 = x257 + x279 - ie11 * x15 - if11 * x15;
+    let x1705 = x254 + x255 + x278 - ie22 * x11 - if22 * x11;
+    let pr259 = d3 * pr6;
+    let x1706 = x15 * pr177 - x4 * (x6 * x1704 + x7 * x1705)
+        - me * (x2 * (x491 * pr52 + x484 * pr110) + x3 * (x1702 - x1703))
+        - (x1546 - x7 * (x3 * pr259 - x2 * (x601 + x4 * x495))) * pr22;
+    let x1707 = 2.0 * x22 + 2.0 * x141;
+    let x1708 = x7 * x1704 + me * (x312 * x510 + x481 * pr110 + 2.0 * (pr48 * pr52))
+        + (x7 * (x1674 + x1707 * pr26) + x14 * x139) * pr22 - x6 * x1705;
+    let pr377 = x128.powi(2i32) * pr6;
+    let pr308 = x6 * x142;
+    let x1709 = ie31 * x15
         + me
-            * (x6 * (x480 * pr43 - pr31 * pr215 - x2 * pr361)
-                + x7 * (x315 * pr43 - x106 * pr106 + pr31 * pr361))
-        - (x120 * pr67 + pr31 * pr298 - x487 * pr26) * pr21;
-    let pr110 = x11 * x14;
-    let x1666 = pr110 * ir0;
-    let pr312 = x15.powi(2i32) * pr110;
-    let x1667 = pr312 * ir0.powi(3i32);
-    let x1668 = x11 * ir0;
-    let pr307 = x11 * x15.powi(2i32);
-    let x1669 = pr307 * ir0.powi(3i32);
-    let x1670 = x1668 + x1669;
-    let x1671 = x28 - rf * (x1061 - x7 * x1670);
-    let x1672 = x358 - x359 - x1647 - x1648 + x1656 - x1657;
-    let x1673 = ih22 * (x907.powi(2i32) - x906.powi(2i32));
-    let x1674 = ih31 * x948;
-    let x1675 = ih33 * x906.powi(2i32);
-    let x1676 = x907 * x936;
-    let x1677 = x1673 + x1674 + x1675 + x1676;
-    let x1678 = ih22 * x927;
-    let pr340 = ih33 * x285;
-    let x1679 = x906 * pr340;
-    let x1680 = x906 * pr341;
-    let x1681 = x289 - x949 - ih22 * x285;
-    let x1682 = x3 * pr27;
-    let x1683 = x2 * pr39;
-    let x1684 = x1682 - x1683;
-    let x1685 = u3 * x1684 + u5 * pr27 + u4 * pr28;
-    let x1686 = u3 * x1220 + u4 * pr48 + u5 * pr22;
-    let x1687 = x75 * x296 + x77 * x368 + x970 * pr48 + x463 * x1686 + x968 * pr28
-        - x557 * x1685;
-    let x1688 = x81 * x296 - x87 * x368 + x970 * x1261 + x471 * x1686 + x968 * x1237
-        - x562 * x1685;
-    let x1689 = x69 * x296 - x72 * x368 + x970 * pr22 + x1686 * pr2 + x968 * pr27
-        + x1685 * pr0;
-    let x1690 = x76 * x296 + x80 * x368 - x970 * pr82 + x468 * x1686 - x968 * pr39
-        + x560 * x1685;
-    let x1691 = x298 - x975 - x976 + x69 * x368;
-    let x1692 = x462 * x1686 - x553 * x1685 + x31 * x1691;
-    let x1693 = x461 * x1686 - x554 * x1685 - x32 * x1691;
-    let x1694 = x38 * x1686;
-    let x1695 = x37 * x1685;
-    let x1696 = x1694 + x1695;
-    let x1697 = x36 * x368 - x35 * x1696;
-    let x1698 = x35 * x368 + x36 * x1696;
-    let x1699 = u3
-        * (u4 * x1261 + x3 * x740 - x2 * x1217 + x973 * x1261 + x471 * x1687
-            - x463 * x1688 + x974 * pr48);
-    let x1700 = x32 * x981 - x31 * x982;
-    let x1701 = u5 * (x738 + x739 + x1700 * pr2 - x462 * x1693 + x461 * x1692);
-    let x1702 = u10 * x368;
-    let x1703 = x1702 + u9 * (x35 * x1698 + x36 * x1697);
-    let x1704 = u11 * x1685;
-    let x1705 = u4
-        * (x1253 - x1254 + x1255 - x468 * x1689 + x980 * pr22 - x977 * pr82
-            + x1690 * pr2);
-    let x1706 = x1699 + x1701 - x1704 - x38 * x1703 - x1705;
-    let x1707 = u3
-        * (u4 * x81 + x2 * x1221 - x3 * x731 - x77 * x1688 + x81 * x973 - x87 * x1687
-            + x75 * x974);
-    let x1708 = u4
-        * (x1256 + x1257 - x1258 - x69 * x980 + x80 * x1689 + x72 * x1690 - x76 * x977);
-    let x1709 = u10 * x1696;
-    let x1710 = u5
-        * (x729 + x730 + x32 * (x72 * x981 + x69 * x1692)
-            + x31 * (x69 * x1693 - x72 * x982));
-    let x1711 = x1707 + x1708 + u9 * (x36 * x1698 - x35 * x1697) + x1709 - x1710;
-    let x1712 = ij33 * x368 + ij31 * x1686;
-    let x1713 = x1013 * x1685;
-    let x1714 = x968 * x1712;
-    let x1715 = ij22 * (x296 * x1685 + x368 * x968);
-    let x1716 = ij11 * x1706 + ij31 * x1711 + x1713 + x1714 - x1715;
-    let x1717 = u3
-        * (u4 * x1237 + x3 * x1024 - x2 * (u5 * pr28 - x1021 * pr72 - x1021 * pr69)
-            + x973 * x1237 + x974 * pr28 - x562 * x1687 + x557 * x1688);
-    let x1718 = u5 * (x1022 - x1023 + x1700 * pr0 - x554 * x1692 + x553 * x1693);
-    let x1719 = u11 * x1686;
-    let x1720 = u4
-        * (u5 * pr39 - x1021 * pr71 + x1021 * pr70 - x560 * x1689 + x980 * pr27
-            - x977 * pr39 + x1690 * pr0);
-    let x1721 = ij31 * x368 + ij11 * x1686;
-    let x1722 = x368 * x1046;
-    let x1723 = x296 * x1721;
-    let x1724 = x1013 * x1686;
-    let x1725 = x970 * x1712;
-    let x1726 = ij22 * (x1717 + x1718 + x1719 - x37 * x1703 - x1720) + x1722 + x1723
-        - x1724 - x1725;
-    let x1727 = ij22 * (x968 * x1686 + x970 * x1685);
-    let x1728 = ij31 * x1706;
-    let x1729 = ij33 * x1711;
-    let x1730 = x1046 * x1685;
-    let x1731 = x968 * x1721;
-    let x1732 = x1727 + x1728 + x1729 - x1730 - x1731;
-    let x1733 = ij31 * x84 + ij11 * x1220;
-    let x1734 = ij31 * x1220;
-    let x1735 = x370 + x1734;
-    let x1736 = x582 * x1220;
-    let x1737 = x581 * x1733;
-    let x1738 = x1684 * pr149;
-    let x1739 = x84 * x584;
-    let x1740 = x88 * x1735;
-    let x1741 = x33 * x454;
-    let x1742 = l6 * x34.powi(2i32) * x64;
-    let x1743 = ij22 * (x583 * pr28 - x557 * x1684);
-    let x1744 = x582 * pr48;
-    let x1745 = x463 * x1733;
-    let x1746 = x75 * x584;
-    let x1747 = x77 * x1735;
-    let pr208 = ih33 * x579;
-    let x1748 = x1743 + x579 * pr209 + x1744 + x1745 + x1746 + x1747
-        + (x2 * (x454 * pr4 - x498 * pr1) + x3 * (x1741 - x1742)) * pr16
-        + mj * (x2 * (x502 * x1226 + x465 * x1229) + x3 * (x503 * x1226 + x465 * x1230))
-        - x580 * pr1 - pr3 * pr208 - ih22 * (x577 * pr1 - x579 * pr3);
-    let x1749 = x520 * pr59;
-    let x1750 = x34 * x579;
-    let x1751 = x33 * x577;
-    let x1752 = x582 * pr22;
-    let x1753 = x1733 * pr2;
-    let x1754 = x69 * x584;
-    let x1755 = x72 * x1735;
-    let x1756 = ij22 * (x583 * pr27 + x1684 * pr0);
-    let x1757 = mh * (x3 * (x1749 - x454 * pr59) + l6 * x517 * x540 + x460 * pr76)
-        + mj * (x3 * (x533 * x1226 - x465 * x1287) + x530 * x1265 - x476 * x1286)
-        - x33 * x580 + x34 * pr208 - x1752 - x1753 - x1754 + x1755 - x1756
-        - ih22 * (x1750 + x1751);
-    let x1758 = x37 * x1733;
-    let x1759 = x1684 * pr148;
-    let x1760 = ih31 * x579 + (x34 * pr68 + pr10 * pr50 + x460 * pr3) * pr16
+            * (x6 * (x481 * pr49 - pr34 * pr219 - x2 * pr377)
+                + x7 * (x312 * pr49 - x128 * pr107 + pr34 * pr377))
+        - (x142 * pr71 + pr34 * pr308 - x488 * pr29) * pr22;
+    let pr111 = x11 * x14;
+    let x1710 = pr111 * ir0;
+    let pr322 = x15.powi(2i32) * pr111;
+    let x1711 = pr322 * ir0.powi(3i32);
+    let x1712 = x11 * ir0;
+    let pr317 = x11 * x15.powi(2i32);
+    let x1713 = pr317 * ir0.powi(3i32);
+    let x1714 = x1712 + x1713;
+    let x1715 = x28 - rf * (x1093 - x7 * x1714);
+    let x1716 = x357 - x358 - x1691 - x1692 + x1700 - x1701;
+    let x1717 = ih22 * (x939.powi(2i32) - x938.powi(2i32));
+    let x1718 = ih31 * x980;
+    let x1719 = ih33 * x938.powi(2i32);
+    let x1720 = x939 * x968;
+    let x1721 = x1717 + x1718 + x1719 + x1720;
+    let x1722 = ih22 * x959;
+    let pr353 = ih33 * x283;
+    let x1723 = x938 * pr353;
+    let x1724 = x938 * pr354;
+    let x1725 = x287 - x981 - ih22 * x283;
+    let x1726 = x3 * pr23;
+    let x1727 = x2 * pr45;
+    let x1728 = x1726 - x1727;
+    let x1729 = u3 * x1728 + u5 * pr23 + u4 * pr30;
+    let x1730 = u3 * x1266 + u4 * pr51 + u5 * pr33;
+    let x1731 = x105 * x294 + x56 * x367 + x1002 * pr51 + x462 * x1730 + x1000 * pr30
+        - x559 * x1729;
+    let x1732 = x107 * x294 - x62 * x367 + x1002 * x1310 + x470 * x1730 + x1000 * x1283
+        - x565 * x1729;
+    let x1733 = x55 * x294 - x52 * x367 + x1002 * pr33 + x1730 * pr3 + x1000 * pr23
+        + x1729 * pr0;
+    let x1734 = x106 * x294 + x59 * x367 - x1002 * pr84 + x467 * x1730 - x1000 * pr45
+        + x563 * x1729;
+    let x1735 = x296 - x1007 - x1008 + x55 * x367;
+    let x1736 = x461 * x1730 - x557 * x1729 + x31 * x1735;
+    let x1737 = x460 * x1730 - x558 * x1729 - x32 * x1735;
+    let x1738 = x38 * x1730;
+    let x1739 = x37 * x1729;
+    let x1740 = x1738 + x1739;
+    let x1741 = x36 * x367 - x35 * x1740;
+    let x1742 = x35 * x367 + x36 * x1740;
+    let x1743 = u3
+        * (u4 * x1310 + x3 * x744 - x2 * x1263 + x1005 * x1310 + x470 * x1731
+            - x462 * x1732 + x1006 * pr51);
+    let x1744 = x32 * x1013 - x31 * x1014;
+    let x1745 = u5 * (x742 + x743 + x1744 * pr3 - x461 * x1737 + x460 * x1736);
+    let x1746 = u10 * x367;
+    let x1747 = x1746 + u9 * (x35 * x1742 + x36 * x1741);
+    let x1748 = u11 * x1729;
+    let x1749 = u4
+        * (x1302 - x1303 + x1304 - x467 * x1733 + x1012 * pr33 - x1009 * pr84
+            + x1734 * pr3);
+    let x1750 = x1743 + x1745 - x1748 - x38 * x1747 - x1749;
+    let x1751 = u3
+        * (u4 * x107 + x2 * x1267 - x3 * x735 - x56 * x1732 + x107 * x1005 - x62 * x1731
+            + x105 * x1006);
+    let x1752 = u4
+        * (x1305 + x1306 - x1307 - x55 * x1012 + x59 * x1733 + x52 * x1734
+            - x106 * x1009);
+    let x1753 = u10 * x1740;
+    let x1754 = u5
+        * (x733 + x734 + x32 * (x52 * x1013 + x55 * x1736)
+            + x31 * (x55 * x1737 - x52 * x1014));
+    let x1755 = x1751 + x1752 + u9 * (x36 * x1742 - x35 * x1741) + x1753 - x1754;
+    let x1756 = ij33 * x367 + ij31 * x1730;
+    let x1757 = x1045 * x1729;
+    let x1758 = x1000 * x1756;
+    let x1759 = ij22 * (x294 * x1729 + x367 * x1000);
+    let x1760 = ij11 * x1750 + ij31 * x1755 + x1757 + x1758 - x1759;
+    let x1761 = u3
+        * (u4 * x1283 + x3 * x1056 - x2 * (u5 * pr30 - x1053 * pr76 - x1053 * pr73)
+            + x1005 * x1283 + x1006 * pr30 - x565 * x1731 + x559 * x1732);
+    let x1762 = u5 * (x1054 - x1055 + x1744 * pr0 - x558 * x1736 + x557 * x1737);
+    let x1763 = u11 * x1730;
+    let x1764 = u4
+        * (u5 * pr45 - x1053 * pr75 + x1053 * pr74 - x563 * x1733 + x1012 * pr23
+            - x1009 * pr45 + x1734 * pr0);
+    let x1765 = ij31 * x367 + ij11 * x1730;
+    let x1766 = x367 * x1078;
+    let x1767 = x294 * x1765;
+    let x1768 = x1045 * x1730;
+    let x1769 = x1002 * x1756;
+    let x1770 = ij22 * (x1761 + x1762 + x1763 - x37 * x1747 - x1764) + x1766 + x1767
+        - x1768 - x1769;
+    let x1771 = ij22 * (x1000 * x1730 + x1002 * x1729);
+    let x1772 = ij31 * x1750;
+    let x1773 = ij33 * x1755;
+    let x1774 = x1078 * x1729;
+    let x1775 = x1000 * x1765;
+    let x1776 = x1771 + x1772 + x1773 - x1774 - x1775;
+    let x1777 = ij31 * x110 + ij11 * x1266;
+    let x1778 = ij31 * x1266;
+    let x1779 = x369 + x1778;
+    let x1780 = x585 * x1266;
+    let x1781 = x584 * x1777;
+    let x1782 = x1728 * pr151;
+    let x1783 = x110 * x587;
+    let x1784 = x63 * x1779;
+    let x1785 = x33 * x453;
+    let x1786 = l6 * x34.powi(2i32) * x44;
+    let x1787 = ij22 * (x586 * pr30 - x559 * x1728);
+    let x1788 = x585 * pr51;
+    let x1789 = x462 * x1777;
+    let x1790 = x105 * x587;
+    let x1791 = x56 * x1779;
+    let pr210 = ih33 * x582;
+    let x1792 = x1787 + x582 * pr211 + x1788 + x1789 + x1790 + x1791
+        + (x2 * (x453 * pr5 - x499 * pr2) + x3 * (x1785 - x1786)) * pr17
+        + mj * (x2 * (x503 * x1272 + x464 * x1275) + x3 * (x504 * x1272 + x464 * x1276))
+        - x583 * pr2 - pr4 * pr210 - ih22 * (x580 * pr2 - x582 * pr4);
+    let x1793 = x521 * pr60;
+    let x1794 = x34 * x582;
+    let x1795 = x33 * x580;
+    let x1796 = x585 * pr33;
+    let x1797 = x1777 * pr3;
+    let x1798 = x55 * x587;
+    let x1799 = x52 * x1779;
+    let x1800 = ij22 * (x586 * pr23 + x1728 * pr0);
+    let x1801 = mh * (x3 * (x1793 - x453 * pr60) + x518 * pr202 + x459 * pr79)
+        + mj * (x3 * (x534 * x1272 - x464 * x1340) + x531 * x1335 - x477 * x1339)
+        - x33 * x583 + x34 * pr210 - x1796 - x1797 - x1798 + x1799 - x1800
+        - ih22 * (x1794 + x1795);
+    let x1802 = x37 * x1777;
+    let x1803 = x1728 * pr83;
+    let x1804 = ih31 * x582 + (x34 * pr72 + pr9 * pr53 + x459 * pr4) * pr17
         - mj
-            * (x2 * (x172 * x1226 + x180 * x465) + x3 * (x546 * x1226 - x465 * x1292)
-                + x476 * x1290 - x543 * x1265) + x1758 - x1759;
-    let x1761 = x182 * x465;
-    let x1762 = x321 * x465;
-    let x1763 = x320 * x476;
-    let x1764 = x1758 - x1759
+            * (x2 * (x167 * x1272 + x177 * x464) + x3 * (x547 * x1272 - x464 * x1345)
+                + x477 * x1343 - x544 * x1335) + x1802 - x1803;
+    let x1805 = x1802 - x1803
         - mj
-            * (x2 * (x175 * x1226 - x1761) + x3 * (x178 * x1226 - x1762) + x166 * x1265
-                - x1763);
-    let x1765 = x465 * pr27;
-    let x1766 = x465 * pr39;
-    let x1767 = x476 * pr28;
-    let x1768 = x370 + x1734
-        - (x3 * (x1766 + x560 * x1226) - x1767 - x557 * x1265
-            - x2 * (x1226 * pr0 - x1765)) * pr17;
-    let x1769 = x951 - x952 - x953 - ih33 * x948 + ih31 * x906.powi(2i32) + x907 * x1681;
-    let x1770 = x1018 * x1220;
-    let x1771 = x1050 * x1684;
-    let x1772 = x84 * x1051;
-    let x1773 = u11 + x293 + x294 - x295 + x1694 + x1695;
-    let x1774 = x365 + x366 + x367 - x983 - x984;
-    let x1775 = x300 - x986 - x35 * x1774 - x36 * x1773;
-    let x1776 = x301 + x988 - x35 * x1773 + x36 * x1774;
-    let x1777 = x1702 - u9 * (x35 * x1775 - x36 * x1776);
-    let x1778 = x1699 + x1701 - x1704 - x1705 - x38 * x1777;
-    let x1779 = x1707 + x1708 + x1709 - x1710 - u9 * (x35 * x1776 + x36 * x1775);
-    let x1780 = x1713 + x1714 - x1715 + ij11 * x1778 + ij31 * x1779;
-    let x1781 = x1722 + x1723 - x1724 - x1725
-        + ij22 * (x1717 + x1718 + x1719 - x1720 - x37 * x1777);
-    let x1782 = ij31 * x1778;
-    let x1783 = ij33 * x1779;
-    let x1784 = x1727 - x1730 - x1731 + x1782 + x1783;
-    let x1785 = x175 * x465;
-    let x1786 = x1743 + x1744 + x1745 + x1746 + x1747
-        + mj * (x2 * (x502 * x1225 + x465 * x1228) + x3 * (x503 * x1225 + x1785));
-    let x1787 = x1752 + x1753 + x1754 - x1755 + x1756
-        - mj * (x3 * (x533 * x1225 + x465 * x1301) + x530 * x1263 - x476 * x1309);
-    let x1788 = x1758 - x1759
+            * (x2 * (x174 * x1272 - x180 * x464) - x477 * x1348 + x552 * x1335
+                - x3 * (x464 * x1349 - x554 * x1272));
+    let x1806 = x464 * pr23;
+    let x1807 = x464 * pr45;
+    let x1808 = x477 * pr30;
+    let x1809 = x369 + x1778
+        + (x3 * (x1807 + x563 * x1272) - x1808 - x559 * x1335
+            - x2 * (x1272 * pr0 - x1806)) * pr25;
+    let x1810 = x983 - x984 - x985 - ih33 * x980 + ih31 * x938.powi(2i32) + x939 * x1725;
+    let x1811 = x1050 * x1266;
+    let x1812 = x1082 * x1728;
+    let x1813 = x110 * x1083;
+    let x1814 = u11 + x291 + x292 - x293 + x1738 + x1739;
+    let x1815 = x364 + x365 + x366 - x1015 - x1016;
+    let x1816 = x298 - x1018 - x35 * x1815 - x36 * x1814;
+    let x1817 = x299 + x1020 - x35 * x1814 + x36 * x1815;
+    let x1818 = x1746 - u9 * (x35 * x1816 - x36 * x1817);
+    let x1819 = x1743 + x1745 - x1748 - x1749 - x38 * x1818;
+    let x1820 = x1751 + x1752 + x1753 - x1754 - u9 * (x35 * x1817 + x36 * x1816);
+    let x1821 = x1757 + x1758 - x1759 + ij11 * x1819 + ij31 * x1820;
+    let x1822 = x1766 + x1767 - x1768 - x1769
+        + ij22 * (x1761 + x1762 + x1763 - x1764 - x37 * x1818);
+    let x1823 = ij31 * x1819;
+    let x1824 = ij33 * x1820;
+    let x1825 = x1771 - x1774 - x1775 + x1823 + x1824;
+    let x1826 = x1787 + x1788 + x1789 + x1790 + x1791
+        + mj * (x2 * (x503 * x1271 + x464 * x1274) + x3 * (x504 * x1271 + x171 * x464));
+    let x1827 = x1796 + x1797 + x1798 - x1799 + x1800
+        - mj * (x3 * (x534 * x1271 + x464 * x1355) + x531 * x1312 - x477 * x1362);
+    let x1828 = x1802 - x1803
         - mj
-            * (x2 * (x172 * x1225 + x323 * x465) + x3 * (x546 * x1225 - x465 * x1308)
-                + x476 * x1311 - x543 * x1263);
-    let x1789 = x1758 - x1759
-        + mj
-            * (x1763 + x2 * (x1761 - x175 * x1225) + x3 * (x1762 - x178 * x1225)
-                - x166 * x1263);
-    let x1790 = x370 + x1734
-        + (x1767 - x2 * (x1765 - x1225 * pr0) - x3 * (x1766 + x560 * x1225)
-            + x557 * x1263) * pr17;
-    let x1791 = ij11 * x1044;
-    let x1792 = ij31 * x968.powi(2i32);
-    let x1793 = x970 * pr211;
-    let x1794 = x1049 - x1791 - x1792 - x1793;
-    let x1795 = ij22 * x999;
-    let pr343 = ij11 * x296;
-    let x1796 = x968 * pr343;
-    let x1797 = x968 * pr346;
-    let x1798 = ij22 * (x968.powi(2i32) - x970.powi(2i32));
-    let x1799 = ij31 * x1044;
-    let x1800 = ij11 * x968.powi(2i32);
-    let x1801 = x970 * x1046;
-    let x1802 = x1798 + x1799 - x1800 + x1801;
-    let x1803 = x465 * pr0;
-    let pr365 = x503 * x557;
-    let x1804 = pr365;
-    let pr147 = ij11 * x583;
-    let pr150 = ij31 * x583;
-    let x1805 = x463 * pr147 + x77 * pr150
-        + (x2 * (x465 * x560 - x502 * x557) + x3 * (x1803 - x1804)) * pr17 - x557 * x582
-        - ij22 * (x463 * x583 - x557 * x581);
-    let x1806 = x533 * pr53;
-    let x1807 = mj * (x3 * (x465 * pr53 + x1806) + l7 * x530 * x562 + x476 * pr62)
-        + x582 * pr0 + pr2 * pr147 - x72 * pr150 - ij22 * (x583 * pr2 + x581 * pr0);
-    let x1808 = x37 * x583;
-    let x1809 = x38 * x581;
-    let x1810 = x37 * pr147;
-    let x1811 = x38 * x582;
-    let x1812 = ij22 * (x1808 - x1809);
-    let x1813 = mj
-        * (l7 * (x547 * x557 - x543 * x562) + pr35 * pr77 + pr24 * pr63 - x476 * pr64)
-        + x1810 - x1811 - x1812;
-    let x1814 = x1810 - x1811 - x1812
-        + (x37 * (x72 * pr35 + x80 * pr24 + x77 * x476) + x551 * x557 + x166 * x562)
-            * pr17;
-    let x1815 = pr150 - (x468 * pr24 - pr2 * pr35 + x463 * x476) * pr17;
-    let pr115 = l7 * u2d;
-    let x1816 = x563 * pr115;
-    let pr114 = l7 * u1d;
-    let x1817 = x574 * pr114;
-    let x1818 = x15.powi(4i32) * ir0.powi(3i32);
-    let x1819 = x5 * x1512 * pr65;
-    let x1820 = x1424 + x1425 - x1426 + x1427 + x1441 + x1442;
-    let x1821 = x1430 + x1431 - x1432 + x1433 - if22 * x1444;
-    let x1822 = ih31 * pr10;
-    let x1823 = ih33 * pr10;
-    let x1824 = ij31 * x80 + ij11 * x468;
-    let x1825 = ij31 * x468;
-    let x1826 = x380 + x1825;
-    let x1827 = x7 * (x375 - x376 + x117 * pr21 - x594 * pr51)
-        + x34 * (x379 + x1823 - x517 * pr16) - pr4 * pr206 - x1824 * pr2 - x560 * pr345
-        + x72 * x1826 + x509 * pr127 - mj * x503 * x530;
-    let x1828 = x377 - x4 * x586 - me * (x1658 + x1659) - (pr298 + d3 * pr292) * pr21;
-    let x1829 = x37 * x1824;
-    let x1830 = x560 * pr148;
-    let x1831 = x378 + x1822 + x1829 - x1830 + mj * (x172 * x465 - x503 * x543)
-        + (x1741 + x1742) * pr16;
-    let x1832 = x1829 - x1830 + mj * (x1785 + x166 * x503);
-    let x1833 = x380 + x1825 - (x1803 + x1804) * pr17;
-    let x1834 = x1540 + x1541 - x1542 + x1543 - x1544 - x1563 - x1564;
-    let x1835 = if22 * x1565;
-    let x1836 = x346 + x1548 + x1549 - x1550 - x1551 + x1835;
-    let x1837 = lam_1
-        * (x45
+            * (x2 * (x167 * x1271 + x321 * x464) + x3 * (x547 * x1271 - x464 * x1361)
+                + x477 * x1363 - x544 * x1312);
+    let x1829 = x1802 - x1803
+        - mj
+            * (x2 * (x174 * x1271 - x179 * x464) - x322 * x477 + x552 * x1312
+                - x3 * (x323 * x464 - x554 * x1271));
+    let x1830 = x369 + x1778
+        - (x1808 - x2 * (x1806 - x1271 * pr0) - x3 * (x1807 + x563 * x1271)
+            + x559 * x1312) * pr25;
+    let x1831 = ij11 * x1076;
+    let x1832 = ij31 * x1000.powi(2i32);
+    let x1833 = x1002 * pr213;
+    let x1834 = x1081 - x1831 - x1832 - x1833;
+    let x1835 = ij22 * x1031;
+    let pr356 = ij11 * x294;
+    let x1836 = x1000 * pr356;
+    let x1837 = x1000 * pr359;
+    let x1838 = ij22 * (x1000.powi(2i32) - x1002.powi(2i32));
+    let x1839 = ij31 * x1076;
+    let x1840 = ij11 * x1000.powi(2i32);
+    let x1841 = x1002 * x1078;
+    let x1842 = x1838 + x1839 - x1840 + x1841;
+    let x1843 = x464 * pr0;
+    let x1844 = x504 * x559;
+    let pr150 = ij11 * x586;
+    let pr152 = ij31 * x586;
+    let pr97 = l7 * mj;
+    let x1845 = x462 * pr150 + x56 * pr152
+        + (x2 * (x464 * x563 - x503 * x559) + x3 * (x1843 - x1844)) * pr97 - x559 * x585
+        - ij22 * (x462 * x586 - x559 * x584);
+    let x1846 = x534 * pr56;
+    let pr343 = l7 * x565;
+    let x1847 = mj * (x3 * (x464 * pr56 + x1846) + x531 * pr343 + x477 * pr64)
+        + x585 * pr0 + pr3 * pr150 - x52 * pr152 - ij22 * (x586 * pr3 + x584 * pr0);
+    let x1848 = x37 * x586;
+    let x1849 = x38 * x584;
+    let x1850 = x37 * pr150;
+    let x1851 = x38 * x585;
+    let x1852 = ij22 * (x1848 - x1849);
+    let x1853 = mj
+        * (l7 * (x548 * x559 - x544 * x565) + pr38 * pr85 + pr27 * pr65 - x477 * pr66)
+        + x1850 - x1851 - x1852;
+    let x1854 = x1850 - x1851 - x1852
+        + (x37 * (x52 * pr38 + x59 * pr27 + x56 * x477) + x555 * x559 + x552 * x565)
+            * pr97;
+    let x1855 = pr152 + (x467 * pr27 - pr3 * pr38 + x462 * x477) * pr25;
+    let x1856 = x15.powi(4i32) * ir0.powi(3i32);
+    let x1857 = x5 * x1557 * pr69;
+    let x1858 = x1471 + x1472 - x1473 + x1474 + x1488 + x1489;
+    let x1859 = x1477 + x1478 - x1479 + x1480 - if22 * x1491;
+    let x1860 = ih31 * pr9;
+    let x1861 = ih33 * pr9;
+    let x1862 = ij31 * x59 + ij11 * x467;
+    let x1863 = ij31 * x467;
+    let x1864 = x379 + x1863;
+    let pr349 = mj * x504;
+    let x1865 = x7 * (x374 - x375 + x139 * pr22 - x597 * pr54)
+        + x34 * (x378 + x1861 - x518 * pr17) - pr5 * pr208 - x1862 * pr3 - x563 * pr358
+        + x52 * x1864 + x510 * pr130 - x531 * pr349;
+    let x1866 = x376 - x4 * x589 - me * (x1702 + x1703) - (pr308 + d3 * pr302) * pr22;
+    let x1867 = x37 * x1862;
+    let x1868 = x563 * pr83;
+    let x1869 = x377 + x1860 + x1867 - x1868 + mj * (x167 * x464 - x504 * x544)
+        + (x1785 + x1786) * pr17;
+    let x1870 = x1867 - x1868 + mj * (x174 * x464 + x504 * x552);
+    let x1871 = x379 + x1863 + (x1843 + x1844) * pr25;
+    let x1872 = x1585 + x1586 - x1587 + x1588 - x1589 - x1608 - x1609;
+    let x1873 = if22 * x1610;
+    let x1874 = x345 + x1593 + x1594 - x1595 - x1596 + x1873;
+    let x1875 = lam_1
+        * (x89
             + x4
-                * (x1638
+                * (x1682
                     - (x2
-                        * (2.0 * x1510 + 5.0 * x1511 - x14 * ir0.powi(3i32)
-                            - 3.0 * (pr195 * ir0.powi(5i32))
+                        * (2.0 * x1555 + 5.0 * x1556 - x14 * ir0.powi(3i32)
+                            - 3.0 * (pr197 * ir0.powi(5i32))
                             + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x1059) * pr65));
-    let x1838 = x4
-        * (me * x7.powi(2i32) * x106.powi(2i32) - x6.powi(2i32) * x594
+                        + x3 * x1091) * pr69));
+    let x1876 = x4
+        * (me * x7.powi(2i32) * x128.powi(2i32) - x6.powi(2i32) * x597
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
-        + x6 * (x263 + x264 - x120 * pr21) - pr19 * pr171;
-    let x1839 = ie31 * pr5 + me * (x490 * pr12 - x106.powi(2i32) * pr305)
-        + (rr - x27 - d3 * pr51 + x116) * pr103;
-    let x1840 = x6 * x1670;
-    let x1841 = pr302 * ir0;
-    let x1842 = x251 + x278 - x356 + x357 + x871 + x872 + x891 - x1645 - if22 * x1654;
-    let pr250 = d3 * g;
-    let x1843 = x14 * pr250;
-    let x1844 = u1d * x1120;
-    let x1845 = u2d * x1352;
-    let x1846 = lam_1
-        * (x46
+        + x6 * (x261 + x262 - x142 * pr22) - pr19 * pr173;
+    let x1877 = ie31 * pr6 + me * (x491 * pr13 - x128.powi(2i32) * pr315)
+        + (rr - x27 - d3 * pr54 + x138) * pr104;
+    let x1878 = x6 * x1714;
+    let x1879 = pr312 * ir0;
+    let x1880 = x249 + x276 - x355 + x356 + x903 + x904 + x923 - x1689 - if22 * x1698;
+    let pr257 = d3 * g;
+    let x1881 = x14 * pr257;
+    let x1882 = u1d * x1156;
+    let x1883 = u2d * x1398;
+    let x1884 = lam_1
+        * (x90
             + rf
-                * (2.0 * x1062 + 2.0 * x1666 + 5.0 * x1667 - pr306 * ir0.powi(3i32)
-                    - pr110 * ir0.powi(3i32) - 3.0 * (pr312 * ir0.powi(5i32))
+                * (2.0 * x1094 + 2.0 * x1710 + 5.0 * x1711 - pr316 * ir0.powi(3i32)
+                    - pr111 * ir0.powi(3i32) - 3.0 * (pr322 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x15.powi(4i32) * pr110 * ir0.powi(5i32))));
-    let x1847 = ij31 * x75 + ij11 * pr48;
-    let x1848 = ij31 * pr48;
-    let x1849 = x382 + x1848;
-    let x1850 = x592 * pr48;
-    let x1851 = x463 * x1847;
-    let x1852 = pr28 * pr81;
-    let x1853 = x75 * x593;
-    let x1854 = x77 * x1849;
-    let x1855 = x592 * pr22;
-    let x1856 = x1847 * pr2;
-    let x1857 = x69 * x593;
-    let x1858 = x72 * x1849;
-    let x1859 = ij22 * (x37.powi(2i32) * x64 * x69.powi(2i32) - x557 * pr27);
-    let pr326 = l6.powi(2i32) * mh;
-    let x1860 = x34 * ((ih22 - ih33) * pr1 + pr1 * pr326) - x1855 - x1856 - x1857 + x1858
-        - x1859 - mj * (x533 * x1230 - x503 * x1287)
-        - x33 * (x292 - x589 - x520 * pr16 + ih22 * pr3);
-    let x1861 = x37 * x1847;
-    let x1862 = pr28 * pr148;
-    let x1863 = x34 * x457 * pr16 - x1861
-        - mj * (x172 * x1229 + x180 * x502 + x546 * x1230 - x503 * x1292) + ih31 * pr1
-        + x1862;
-    let x1864 = x182 * x502;
-    let x1865 = x321 * x503;
-    let x1866 = x1861 - x1862 + mj * (x175 * x1229 - x1864 + x178 * x1230 - x1865);
-    let x1867 = x502 * pr27;
-    let x1868 = x503 * pr39;
-    let x1869 = x382 + x1848 - (x1229 * pr0 - x1867 - x1868 - x560 * x1230) * pr17;
-    let x1870 = x540 * pr16;
-    let x1871 = x955 - x956 + x957 - x1678 - x1679 - x1680;
-    let x1872 = x1018 * pr48;
-    let x1873 = x75 * x1051;
-    let x1874 = x1050 * pr28;
-    let x1875 = x1855 + x1856 + x1857 - x1858 + x1859
-        + mj * (x175 * x533 + x503 * x1301);
-    let x1876 = x1861 - x1862
-        + mj * (x172 * x1228 + x323 * x502 + x175 * x546 - x503 * x1308);
-    let x1877 = x1861 - x1862 - mj * (x1864 + x1865 - x175 * x1228 - x175 * x178);
-    let x1878 = x175 * x560;
-    let x1879 = x382 + x1848 + (x1867 + x1868 - x1228 * pr0 + x1878) * pr17;
-    let x1880 = ij22 * x463;
-    let x1881 = x557 * (x307 - (ij11 - ij22) * pr2)
-        + (x306 + x591 - x1880 + x533 * pr17) * pr0 - pr17 * pr365;
-    let x1882 = x38 * x463;
-    let x1883 = x37 * x557;
-    let x1884 = ij22 * (x1882 + x1883);
-    let x1885 = x38 * x592;
-    let pr342 = ij11 * x37;
-    let x1886 = x557 * pr342;
-    let x1887 = x1884 - x1885
-        - mj * (x502 * pr77 + x503 * pr63 - l7 * (x172 * x560 + x546 * pr0)) - x1886;
-    let x1888 = x1884 - x1885 - x1886
-        + (x1878 - x37 * (x72 * x502 + x80 * x503) + x178 * pr0) * pr17;
-    let x1889 = (x502 * pr2 - x468 * x503) * pr17 + ij31 * x557;
-    let pr177 = g * l7;
-    let x1890 = x562 * pr177;
-    let pr179 = x1 * x583;
-    let x1891 = pr114 * pr179;
-    let pr178 = x0 * x583;
-    let x1892 = pr115 * pr178;
-    let x1893 = x1014 + x1015 - x1017 - x1795 + x1796 - x1797;
-    let x1894 = x1397 + x1398 + x1399 + x1513;
-    let x1895 = x700 + x1160 - x1161;
-    let x1896 = d2 + rf * x7.powi(2i32) * x1640 * pr25;
-    let x1897 = ie31 * x6 - me * x6 * (x509 * pr43 + x483 * pr44)
-        - x6 * (x4 * x117 + x598) * pr21;
-    let pr104 = g * x2;
-    let x1898 = pr49 * pr104;
-    let x1899 = lam_1
+                    + 3.0 * (x15.powi(4i32) * pr111 * ir0.powi(5i32))));
+    let x1885 = ij31 * x105 + ij11 * pr51;
+    let x1886 = ij31 * pr51;
+    let x1887 = x381 + x1886;
+    let x1888 = x595 * pr51;
+    let x1889 = x462 * x1885;
+    let x1890 = pr30 * pr116;
+    let x1891 = x105 * x596;
+    let x1892 = x56 * x1887;
+    let x1893 = x595 * pr33;
+    let x1894 = x1885 * pr3;
+    let x1895 = x55 * x596;
+    let x1896 = x52 * x1887;
+    let x1897 = ij22 * (x37.powi(2i32) * x44 * x55.powi(2i32) - x559 * pr23);
+    let pr341 = l6.powi(2i32) * mh;
+    let x1898 = x34 * ((ih22 - ih33) * pr2 + pr2 * pr341) - x1893 - x1894 - x1895 + x1896
+        - x1897 - mj * (x534 * x1276 - x504 * x1340)
+        - x33 * (x290 - x592 - x521 * pr17 + ih22 * pr4);
+    let x1899 = x37 * x1885;
+    let x1900 = pr30 * pr83;
+    let x1901 = x34 * x456 * pr17 - x1899
+        - mj * (x167 * x1275 + x177 * x503 + x547 * x1276 - x504 * x1345) + ih31 * pr2
+        + x1900;
+    let x1902 = x1899 - x1900
+        - mj * (x504 * x1349 - x174 * x1275 + x180 * x503 - x554 * x1276);
+    let x1903 = x503 * pr23;
+    let x1904 = x504 * pr45;
+    let x1905 = x381 + x1886 + (x1275 * pr0 - x1903 - x1904 - x563 * x1276) * pr25;
+    let x1906 = x541 * pr17;
+    let x1907 = x987 - x988 + x989 - x1722 - x1723 - x1724;
+    let x1908 = x1050 * pr51;
+    let x1909 = x105 * x1083;
+    let x1910 = x1082 * pr30;
+    let x1911 = x1893 + x1894 + x1895 - x1896 + x1897
+        + mj * (x171 * x534 + x504 * x1355);
+    let x1912 = x1899 - x1900
+        + mj * (x167 * x1274 + x321 * x503 + x171 * x547 - x504 * x1361);
+    let x1913 = x1899 - x1900
+        - mj * (x323 * x504 - x174 * x1274 + x179 * x503 - x171 * x554);
+    let x1914 = x381 + x1886 - (x1903 + x1904 - x1274 * pr0 + x171 * x563) * pr25;
+    let x1915 = ij22 * x462;
+    let x1916 = x559 * (x305 - (ij11 - ij22) * pr3)
+        + (x304 + x594 - x1915 + x534 * pr97) * pr0 - pr56 * pr349;
+    let x1917 = x38 * x462;
+    let x1918 = x37 * x559;
+    let x1919 = ij22 * (x1917 + x1918);
+    let x1920 = x38 * x595;
+    let pr355 = ij11 * x37;
+    let x1921 = x559 * pr355;
+    let x1922 = x1919 - x1920
+        - mj * (x503 * pr85 + x504 * pr65 - l7 * (x167 * x563 + x547 * pr0)) - x1921;
+    let x1923 = x1919 - x1920 - x1921
+        - (x37 * (x59 * x504 + x52 * x503) - x174 * x563 - x554 * pr0) * pr97;
+    let x1924 = ij31 * x559 - (x503 * pr3 - x467 * x504) * pr25;
+    let x1925 = x1046 + x1047 - x1049 - x1835 + x1836 - x1837;
+    let x1926 = x1444 + x1445 + x1446 + x1558;
+    let x1927 = x704 + x1196 - x1197;
+    let x1928 = d2 + rf * x7.powi(2i32) * x1684 * pr28;
+    let x1929 = ie31 * x6 - me * x6 * (x510 * pr49 + x484 * pr50)
+        - x6 * (x4 * x139 + x601) * pr22;
+    let pr105 = g * x2;
+    let x1930 = pr52 * pr105;
+    let x1931 = lam_1
         * (x28
             + rf
                 * (x7
-                    * (2.0 * x1668 + 5.0 * x1669 - x11 * ir0.powi(3i32)
-                        - 3.0 * (pr307 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x1059))
-        * pr25;
-    let x1900 = ij31 * x69 + ij11 * pr22;
-    let x1901 = ij31 * pr22;
-    let x1902 = x1900 * pr2;
-    let pr118 = x37.powi(2i32) * x69;
-    let pr214 = x72 * pr118;
-    let x1903 = ij22 * pr214;
-    let x1904 = x72 * (x383 + x1901);
-    let x1905 = x596 * pr22;
-    let x1906 = x69 * x597;
-    let x1907 = x37 * x1900;
-    let x1908 = ij22 * x37 * pr22;
-    let x1909 = ih31 * x33
-        + mj * (x546 * x1287 + x533 * x1292 - x543 * x1286 - x530 * x1290) + x1907
-        - x1908 - (x517 * pr3 + x520 * pr10) * pr16;
-    let x1910 = x320 * x530;
-    let x1911 = x321 * x533;
-    let x1912 = x1907 - x1908 + mj * (x166 * x1286 + x1910 + x178 * x1287 + x1911);
-    let x1913 = x533 * pr39;
-    let x1914 = x530 * pr28;
-    let x1915 = x383 + x1901 - (x1913 - x560 * x1287 - x1914 + x557 * x1286) * pr17;
-    let x1916 = x2 * pr1 * pr16;
-    let x1917 = x1018 * pr22;
-    let x1918 = x1050 * pr27;
-    let x1919 = x69 * x1051;
-    let x1920 = x1907 - x1908
-        + mj * (x533 * x1308 - x543 * x1309 - x530 * x1311 - x546 * x1301);
-    let x1921 = x1907 - x1908 + mj * (x1910 + x1911 + x166 * x1309 - x178 * x1301);
-    let x1922 = x383 + x1901 - (x1913 - x1914 + x557 * x1309 + x560 * x1301) * pr17;
-    let x1923 = ij11 * pr118;
-    let x1924 = x38 * x596;
-    let x1925 = ij22 * (pr118 - x38.powi(2i32) * x69);
-    let x1926 = mj * (x546 * pr53 + x533 * pr63 - x543 * pr62 - x530 * pr64) + x1923
-        + x1924 - x1925;
-    let x1927 = x1923 + x1924 - x1925
-        + mj * ((x77 * x530 + x80 * x533) * pr7 + x166 * pr62 + x178 * pr53);
-    let x1928 = ij31 * pr0 - (x463 * x530 + x468 * x533) * pr17;
-    let x1929 = pr53 * pr104;
-    let x1930 = x1047 + x1048 - x1791 - x1792 - x1793;
-    let x1931 = x10 * ir0;
-    let x1932 = x243 + x244 + if11 * x223 - x448 - pr174;
-    let x1933 = x246 + x277 - x447;
-    let x1934 = x163 * x540;
-    let x1935 = x152 * x456;
-    let x1936 = x37 * x1489;
-    let x1937 = x38 * x1491;
-    let x1938 = x826 + x828 - x1165;
-    let x1939 = x37 * x1614;
-    let x1940 = x38 * x1616;
-    let x1941 = x152 * x579;
-    let x1942 = x321 * x546;
-    let x1943 = x320 * x543;
-    let x1944 = x175 * x180 - x384 - x178 * x1292 - x1942 + x166 * x1290 + x1943;
-    let x1945 = x543 * pr28;
-    let x1946 = x546 * pr39;
-    let x1947 = x172 * pr27;
-    let x1948 = x1945 - x557 * x1290 + x1946 - x560 * x1292 - x180 * pr0 + x1947;
-    let x1949 = x37 * x1716;
-    let x1950 = x38 * x1726;
-    let x1951 = x384 - x175 * x323 + x1942 - x1943 + x178 * x1308 - x166 * x1311;
-    let x1952 = x1945 + x1946 + x1947 - x557 * x1311 - x560 * x1308 - x323 * pr0;
-    let x1953 = x37 * x1780;
-    let x1954 = x38 * x1781;
-    let pr349 = x37 * x38;
-    let x1955 = (2.0 * ij11 - 2.0 * ij22) * pr349;
-    let x1956 = x1955
+                    * (2.0 * x1712 + 5.0 * x1713 - x11 * ir0.powi(3i32)
+                        - 3.0 * (pr317 * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x1091))
+        * pr28;
+    let x1932 = ij31 * x55 + ij11 * pr33;
+    let x1933 = ij31 * pr33;
+    let x1934 = x1932 * pr3;
+    let pr117 = x37.powi(2i32) * x55;
+    let pr218 = x52 * pr117;
+    let x1935 = ij22 * pr218;
+    let x1936 = x52 * (x382 + x1933);
+    let x1937 = x599 * pr33;
+    let x1938 = x55 * x600;
+    let x1939 = x37 * x1932;
+    let x1940 = pr23 * pr83;
+    let x1941 = ih31 * x33
+        + mj * (x547 * x1340 + x534 * x1345 - x544 * x1339 - x531 * x1343) + x1939
+        - x1940 - (x518 * pr4 + x521 * pr9) * pr17;
+    let x1942 = x1939 - x1940
+        + mj * (x531 * x1348 + x534 * x1349 + x552 * x1339 + x554 * x1340);
+    let x1943 = x534 * pr45;
+    let x1944 = x531 * pr30;
+    let x1945 = x382 + x1933 + (x1943 - x563 * x1340 - x1944 + x559 * x1339) * pr25;
+    let pr295 = x2 * pr2;
+    let x1946 = pr17 * pr295;
+    let x1947 = x1050 * pr33;
+    let x1948 = x1082 * pr23;
+    let x1949 = x55 * x1083;
+    let x1950 = x1939 - x1940
+        + mj * (x534 * x1361 - x544 * x1362 - x531 * x1363 - x547 * x1355);
+    let x1951 = x1939 - x1940
+        + mj * (x322 * x531 + x323 * x534 - x554 * x1355 + x552 * x1362);
+    let x1952 = x382 + x1933 + (x1943 - x1944 + x559 * x1362 + x563 * x1355) * pr25;
+    let x1953 = ij11 * pr117;
+    let x1954 = x38 * x599;
+    let x1955 = ij22 * (pr117 - x38.powi(2i32) * x55);
+    let x1956 = mj * (x547 * pr56 + x534 * pr65 - x544 * pr64 - x531 * pr66) + x1953
+        + x1954 - x1955;
+    let x1957 = x1953 + x1954 - x1955
+        + mj * (x552 * pr64 + x554 * pr56 + (x56 * x531 + x59 * x534) * pr8);
+    let x1958 = ij31 * pr0 + (x462 * x531 + x467 * x534) * pr25;
+    let x1959 = x1079 + x1080 - x1831 - x1832 - x1833;
+    let x1960 = x10 * ir0;
+    let x1961 = x241 + x242 + if11 * x221 - x447 - pr176;
+    let x1962 = x244 + x275 - x446;
+    let x1963 = x156 * x541;
+    let x1964 = x71 * x455;
+    let x1965 = x37 * x1534;
+    let x1966 = x38 * x1536;
+    let x1967 = x858 + x859 - x1205 - x1206;
+    let x1968 = x37 * x1658;
+    let x1969 = x38 * x1660;
+    let x1970 = x71 * x582;
+    let x1971 = x174 * x177 - x167 * x180 + x552 * x1343 - x547 * x1349 + x544 * x1348
+        - x554 * x1345;
+    let x1972 = x544 * pr30;
+    let x1973 = x547 * pr45;
+    let x1974 = x167 * pr23;
+    let x1975 = x1972 - x559 * x1343 + x1973 - x563 * x1345 - x177 * pr0 + x1974;
+    let x1976 = x37 * x1760;
+    let x1977 = x38 * x1770;
+    let x1978 = x174 * x321 - x167 * x179 + x552 * x1363 - x323 * x547 + x322 * x544
+        - x554 * x1361;
+    let x1979 = x1972 + x1973 + x1974 - x559 * x1363 - x563 * x1361 - x321 * pr0;
+    let x1980 = x37 * x1821;
+    let x1981 = x38 * x1822;
+    let pr365 = x37 * x38;
+    let x1982 = (2.0 * ij11 - 2.0 * ij22) * pr365;
+    let x1983 = x1982
         - mj
-            * (x175 * pr77 + (x72 * x172 + x80 * x546 - x77 * x543) * pr7 + x178 * pr63
-                - x166 * pr64);
-    let x1957 = x385
-        - (x557 * pr64 + x560 * pr63 - x468 * x546 - l7 * pr214 + x172 * pr2
-            + x463 * x543) * pr17;
-    let x1958 = x37 * x1930;
-    let x1959 = x38 * x1893;
-    let x1960 = x320 * x787;
-    let x1961 = x182 * x819;
-    let x1962 = x321 * x834;
-    let x1963 = x178 * pr39 - x321 * x560 + x175 * pr27 + x182 * pr0 - x166 * pr28
-        + x320 * x557;
-    let x1964 = g * (x145 + x84 * pr47);
-    let x1965 = u1d * x1296;
-    let x1966 = u2d * x1368;
-    let x1967 = u10d * (2.0 * (x166 * x320) + 2.0 * (x175 * x182) + 2.0 * (x178 * x321));
-    let x1968 = x1963 * pr38;
-    let x1969 = x385
-        - ((x80 * x560 - x72 * pr0 - x77 * x557) * pr7 - x166 * x463 - x178 * x468
-            + x175 * pr2) * pr17;
-    let x1970 = x819 * pr27;
-    let x1971 = x834 * pr39;
-    let x1972 = x787 * pr28;
-    let x1973 = x1684 * pr177;
-    let x1974 = x1297 * pr114;
-    let x1975 = l7 * u10d * x1963;
-    let pr332 = l7.powi(2i32) * u11d;
-    let x1976 = (2.0 * (x557 * pr28) - 2.0 * pr214 + 2.0 * (x560 * pr39)) * pr332;
-    let x1977 = x1369 * pr115;
-    let x1978 = u5 * (2.0 * x50 - 2.0 * x51);
-    let pr135 = x3 * x54;
-    let x1979 = u3 * (x18 + pr135 - x600) - x1978;
-    let x1980 = 2.0 * x47 + 2.0 * x48;
-    let x1981 = 2.0 * x53 + x1980 * pr40 + 2.0 * (x54 * pr18);
-    let x1982 = 2.0 * x620 + u3 * (2.0 * x24 + 2.0 * x96 - x97 + x479 + x3 * x477)
-        - x4 * (2.0 * x388 - 2.0 * x393 + d2 * pr6);
-    let x1983 = x22 + x93 + x94 + x108 + x119 + x482;
-    let x1984 = x641 + x650 + x651 + u3 * x1983 + x2 * (x616 + u4 * x478)
-        - x3 * (x643 - x644 - x645 - u5 * (x21 + x108));
-    let x1985 = 2.0 * x42 + x389 + u3 * (2.0 * x24 + 2.0 * x486)
-        - u5 * (2.0 * x27 - x116);
-    let x1986 = 2.0 * x22 + x119;
-    let x1987 = 2.0 * (x3 * pr249) + x671 + x674
-        + x4 * (u3 * x114 + x3 * (u5 * d1 + u5 * x114) - d2 * pr18) + u3 * x1986
-        - u4 * (x115 - x2 * x477);
-    let x1988 = x3 * (u4 * pr33 + x692 - x693 + x705 - x718) + x2 * (x691 + u4 * x457)
-        - u3 * (2.0 * x123 - 2.0 * x127 + 2.0 * x453)
-        - l6 * (x138 + x688 - x689 + x1457);
-    let x1989 = x711 + x712 + x713 + x714 + l6 * (x707 + 2.0 * x708)
-        + u3 * (x128 - x458 + 2.0 * x459 - x473);
-    let x1990 = x769 + x770 + x780 - x2 * (x759 + u4 * x472)
-        - l7 * (x749 + x750 - x751 - x1482 - x1483)
-        + l8 * (x756 + x757 - x758 + u10 * x81) + x3 * (x718 - x760 - x766 + x767)
-        + u3 * (2.0 * x123 - 2.0 * x143 + 2.0 * x308 - 2.0 * x464);
-    let x1991 = u11 * x557;
-    let pr317 = u10 * x75;
-    let x1992 = x714 + x803 + x804 - x805 + x806 + x808
-        + l8 * (x797 - x798 + x799 - pr317)
-        + l7 * (x77 * pr198 - x793 - x794 + x795 - x1991)
-        + u3 * (2.0 * x144 - 2.0 * x473 + 2.0 * x474 - 2.0 * x475);
-    let x1993 = 2.0 * rr - 2.0 * x50 + 2.0 * x51;
-    let x1994 = x1066 - x2 * (2.0 * rr - x50 + x51);
-    let pr369 = x1993 * pr20;
-    let x1995 = pr369 - x1980 * pr83;
-    let x1996 = 2.0 * x626 + u4 * (2.0 * rr - x27 - x100 + x101 - x107 + x116 + x489);
-    let x1997 = x25 + x98 + x99 + x491 - x492 - x647;
-    let x1998 = 2.0 * x643 - 2.0 * x645 - x5 * (2.0 * x388 - 2.0 * x393);
-    let x1999 = x3 * x1996 + x2 * x1998;
-    let x2000 = 2.0 * x112 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x116);
-    let x2001 = x25 + x115 - x495 - x647;
-    let x2002 = 2.0 * u4 + 2.0 * x634;
-    let x2003 = x391 - x2002 * pr13 + u5 * x1986;
-    let x2004 = x3 * x2000 - x2 * x2003;
-    let x2005 = x129 - x141 - x499 - x697 - x1068;
-    let x2006 = x692 - x693 + x705 - x718 - l6 * (x685 - 2.0 * x686 - 2.0 * x717);
-    let x2007 = 2.0 * x135 - u4 * (2.0 * rr - 2.0 * x124 - 2.0 * x130 - 2.0 * x497);
-    let x2008 = x2 * x2006 + x3 * x2007;
-    let x2009 = x145 - x504 - x505 - x697 + x1070 - x1071;
-    let pr318 = u10 * x76;
-    let x2010 = x718 - x766 + x767 + x790 - x791 + x811
-        - u4 * (2.0 * x39 + 2.0 * x146 - 2.0 * x181)
-        - l7 * (x745 + x746 - x747 - x80 * pr198 - u11 * x560)
-        - l8 * (x752 + x753 + x754 + pr318);
-    let x2011 = x823
-        - u4 * (2.0 * rr - 2.0 * x124 - 2.0 * x147 - 2.0 * x309 - 2.0 * x501)
-        + l8 * (x735 + 2.0 * x736) + u9 * (x40 + x171)
-        + l7 * (u10 * pr22 - 2.0 * x732 + x733);
-    let x2012 = x2 * x2010 - x3 * x2011;
-    let x2013 = 2.0 * (x52 * pr6) + x1978;
-    let pr243 = u5 * x1980;
-    let x2014 = 2.0 * x1126 + pr243;
-    let pr283 = x2 * x387;
-    let x2015 = x3 * x2013 + pr283;
-    let x2016 = x27 + x100 - x101 + x107 - x116 - x489;
-    let x2017 = 2.0 * x393 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x2018 = 2.0 * x620 - x2016 * pr6 + x4 * x2017;
-    let x2019 = 2.0 * x645 + u3 * (x1132 + x1133 + pr42) - x5 * x2017;
-    let x2020 = u4 * x1983 + x2016 * pr8;
-    let x2021 = x3 * x2018 - x2 * x2020;
-    let x2022 = 2.0 * x27 - 2.0 * x116;
-    let x2023 = 2.0 * x389 - x4 * x390 - x2022 * pr6;
-    let x2024 = x5 * x390 + 2.0 * x391 + 2.0 * x1144;
-    let x2025 = u4 * x1663 + x2022 * pr8;
-    let x2026 = x3 * x2023 - x2 * x2025;
-    let x2027 = 2.0 * x137 - u5 * (x125 - 2.0 * x131 + x132 + x513);
-    let x2028 = 2.0 * x136 + u5 * (x126 + 2.0 * x133 + x134 + x511);
-    let pr186 = x3 * x520;
-    let x2029 = u3 * (x311 - x1157 - pr186) - x5 * x2028 - x4 * x2027;
-    let x2030 = x124 + x130 + x497 + x515 - x516;
-    let x2031 = u4 * (x123 - x127 + x453 - x518 - x519) - x2030 * pr8;
-    let x2032 = x2030 * pr6 + x4 * x2028 - x5 * x2027;
-    let x2033 = x2 * x2031 - x3 * x2032;
-    let x2034 = x771 + x1275 + x1276 + u9 * (x39 - x179);
-    let x2035 = u5 * (x148 + x525 - 2.0 * x526 + x764) - l7 * (x161 - x741 + u11 * x553)
-        - x31 * x2034;
-    let x2036 = x32 * x2034 + u5 * (x149 + x522 + 2.0 * x523 + x762)
-        - l7 * (x162 + x743 + u11 * x554);
-    let pr187 = x3 * x533;
-    let x2037 = x4 * x2035 - x5 * x2036 - u3 * (x1167 - x1168 - pr187);
-    let x2038 = x124 + x147 + x309 + x501 + x528 + x529;
-    let x2039 = u4 * (x123 - x143 + x308 - x464 + x531 - x532) - x2038 * pr8;
-    let x2040 = x2038 * pr6 + x5 * x2035 + x4 * x2036;
-    let x2041 = x2 * x2039 - x3 * x2040;
-    let x2042 = 2.0 * d3 + 2.0 * l3;
-    let pr216 = x2042 * pr5;
-    let x2043 = x6 * (u4 * x2042 + 2.0 * (u7 * pr44)) + pr6 * pr216 + u5 * pr216;
-    let x2044 = 2.0 * x392 + u3 * (x46 + x14 * x106 + x314) - x2042 * pr303;
-    let x2045 = x7 * (2.0 * x617 + x2042 * pr56) + pr8 * pr216;
-    let x2046 = x3 * x2043 + x2 * x2045;
-    let x2047 = (2.0 * u5 + 2.0 * x184) * pr5 + x6 * x2002;
-    let x2048 = 2.0 * x326 + 2.0 * x427 - 2.0 * x428;
-    let x2049 = 2.0 * u7 + 2.0 * x185 + 2.0 * x187;
-    let pr126 = d3 * x2047;
-    let pr153 = x2049 * pr13;
-    let x2050 = x3 * pr126 + x2 * pr153;
-    let x2051 = 2.0 * x943 + 2.0 * x1210 - (2.0 * x59 + 2.0 * x60) * pr60;
-    let x2052 = 2.0 * x443 + 2.0 * x1214 + 2.0 * x1569;
-    let x2053 = 2.0 * x939 + 2.0 * x1212 + (2.0 * x62 - 2.0 * x63) * pr60
-        + 2.0 * (pr1 * pr6);
-    let pr203 = l6 * x2052;
-    let pr204 = l6 * x2053;
-    let x2054 = x2 * pr203 + x3 * pr204;
-    let x2055 = x318 + x1231 - x31 * x180;
-    let x2056 = x319 + x774 - x32 * x180;
-    let x2057 = 2.0 * x156 + 2.0 * x159 + u10 * (2.0 * x150 - 2.0 * x151);
-    let x2058 = 2.0 * x158 - u9 * (2.0 * d5 + 2.0 * x153 + 2.0 * x154)
-        - u10 * (2.0 * x153 + 2.0 * x154);
-    let x2059 = u3 * (x167 + x1262 + x1264 + x1934 + x1935) - x2055 * pr11 - x2056 * pr9
-        - x2058 * pr3 + x2057 * pr1;
-    let x2060 = x165 - x369 + x541 - x542 + x1224;
-    let x2061 = u4 * (x177 + x381 - x544 + x545 - x1227) - x2060 * pr8 - x33 * x2057
-        - x34 * x2058;
-    let x2062 = u4 * (x40 + x170 + x171 + x173 + x174) - x2060 * pr6 - x2055 * pr9
-        + x2056 * pr11 + x2057 * pr4 - x2058 * pr10;
-    let x2063 = x2 * x2061 + x3 * x2062;
-    let x2064 = 2.0 * (pr47 * pr317) - x77 * x395 - u3 * (2.0 * x167 + x168 + x1262)
-        - u9 * (2.0 * x1289 + 2.0 * x1310) + 2.0 * (pr11 * pr116) + 2.0 * (pr9 * pr117);
-    let x2065 = x164 - 2.0 * x165 - x1224;
-    let x2066 = 2.0 * (u10 * pr331) + x72 * x395 - x2065 * pr8
-        + u9 * (2.0 * x179 - 2.0 * x322) + u4 * (x176 - 2.0 * x177 + x1227);
-    let x2067 = 2.0 * (pr47 * pr318) - x80 * x395 + u4 * (2.0 * x173 + 2.0 * x174)
-        + u9 * (2.0 * x1291 + 2.0 * x1307) + x2065 * pr6 - 2.0 * (pr9 * pr116)
-        + 2.0 * (pr11 * pr117);
-    let x2068 = x3 * x2067 - x2 * x2066;
-    let x2069 = u10 * x77;
-    let x2070 = 2.0 * x1338 - 2.0 * x1339
-        + x37 * (u9 * (2.0 * x1335 - 2.0 * x1336) - 2.0 * x2069)
-        - u5 * (2.0 * x558 - 2.0 * x559);
-    let x2071 = 2.0 * x1020 + 2.0 * x1344 + 2.0 * x1596
-        + x37 * (2.0 * x730 + u9 * (2.0 * x70 + 2.0 * x71));
-    let x2072 = 2.0 * x1341 - 2.0 * x1342
-        + x37 * (u9 * (2.0 * x1332 - 2.0 * x1333) + 2.0 * (u10 * x80))
-        + u5 * (2.0 * x555 + 2.0 * x556) + 2.0 * (x557 * pr6);
-    let pr92 = l7 * x2071;
-    let pr93 = l7 * x2072;
-    let x2073 = x2 * pr92 + x3 * pr93;
-    let x2074 = x396 - x4 * x837;
-    let x2075 = x397 + x5 * x837;
-    let x2076 = x3 * x189;
-    let x2077 = ic11 * x2074;
-    let x2078 = ic31 * x2075;
-    let x2079 = x374 * pr182;
-    let x2080 = ic22 * (x190 * pr25 + x2076);
-    let x2081 = x372 * pr282;
-    let x2082 = x374 * pr281;
-    let x2083 = x3 * x188;
-    let x2084 = x215 * pr25;
-    let x2085 = id11 * (x396 + x2076 - x4 * x851 + x2084);
-    let x2086 = id22 * (x2076 + x2084);
-    let x2087 = x215 * pr36;
-    let x2088 = x20 + x402 - x403;
-    let x2089 = (x3 - x400 - x401) * pr56;
-    let pr58 = x14 * x15;
-    let pr139 = x10 * x11;
-    let x2090 = u3 * (pr58 - x2 * pr107 + pr139);
-    let x2091 = u7 * x3;
-    let x2092 = x2089 + x2091 - x4 * (x227 + x228 - x229 + x2090);
-    let x2093 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x404) + u7 * pr36;
-    let x2094 = x7 * x2093;
-    let pr217 = x2088 * pr34;
-    let x2095 = x10 * pr217;
-    let x2096 = x399 - x863 - x6 * x2092 - x2094 - x2095;
-    let x2097 = pr217;
-    let x2098 = u4 * (x400 + x401);
-    let x2099 = x405 + x4 * (x3 * (u4 + x226 + x857 + x2097) - x2098)
-        + x5 * (x227 + x228 - x229 + x839 + x2090);
-    let x2100 = x15 * x225;
-    let x2101 = ie31 * x2099;
-    let x2102 = ie11 * x2096;
-    let x2103 = ie22 * (x2100 + x224 * pr25);
-    let x2104 = x6 * x2093;
-    let x2105 = x14 * pr217;
-    let x2106 = ie22 * (x408 + x878 + x2104 + x2105 - x7 * x2092);
-    let x2107 = x15 * x223;
-    let x2108 = ie22 * (x11 * x224 + x2107);
-    let x2109 = ie33 * x2099;
-    let x2110 = ie31 * x2096;
-    let x2111 = x2089 + x2091 - x4 * (x227 - x229 + x270 + x2090);
-    let x2112 = x269 * pr25;
-    let x2113 = if11 * (x399 - x889 - x2094 - x2095 - x2100 - x6 * x2111 - x2112);
-    let x2114 = if22 * (x2100 + x2112);
-    let x2115 = x408 + x894 + x2104 + x2105 - x7 * x2111;
-    let x2116 = x11 * x269;
-    let x2117 = if11
-        * (x405 + x2107 + x5 * (x227 - x229 + x270 + x839 + x2090)
-            - x4 * (x2098 - x3 * (u4 + x226 + x884 + x2097)) + x2116);
-    let x2118 = if22 * (x2107 + x2116);
-    let x2119 = x2 * pr136 - x540 * x579 - x456 * x577;
-    let x2120 = x61 * pr32 + x577 * pr3 - x579 * pr1;
-    let x2121 = x33 * x579;
-    let x2122 = x34 * x577;
-    let x2123 = x1750 - x1751;
-    let x2124 = x32 * pr32 + x31 * x2123;
-    let x2125 = x31 * pr32 - x32 * x2123;
-    let x2126 = x2 - x2 * x64.powi(2i32) - x579 * pr4 + x577 * pr10;
-    let x2127 = x3 - x2121 - x2122;
-    let x2128 = x3 * u9 + u5 * (x32 * x2124 + x31 * x2125);
-    let x2129 = x902 - x921 - x922 + u9 * x579 - u3 * (x2119 * pr3 + x456 * x2120)
-        - x33 * x2128 - u4 * (x34 * x2126 + x2127 * pr10);
-    let x2130 = x930 - x931 + x3 * (x347 + x928 + u3 * x64 * x2120)
-        - (x2121 + x2122) * pr122 - u3 * x61 * x2119 - u5 * (x31 * x2124 - x32 * x2125);
-    let x2131 = ih22 * (x579 * x907 + x577 * x906);
-    let x2132 = ih31 * x2129;
-    let x2133 = ih11 * x2130;
-    let x2134 = x579 * x936;
-    let x2135 = x580 * x906;
-    let x2136 = x2131 + x2132 - x2133 + x2134 + x2135;
-    let x2137 = ih22
-        * (x941 + x945 - x946 + u4 * (x33 * x2126 - x2127 * pr4)
-            + u3 * (x540 * x2120 - x2119 * pr1) + u9 * x577 - x34 * x2128) - x936 * pr32
-        - x285 * x580 - x577 * x950 - x578 * x907;
-    let x2138 = ih22 * (x285 * x579 + x906 * pr32) + ih33 * x2129 - ih31 * x2130
-        - x579 * x950 - x578 * x906;
-    let x2139 = x77 * x88 + x463 * x581 - x557 * x583;
-    let x2140 = x87 * x88 - x471 * x581 + x562 * x583;
-    let x2141 = x72 * x88 - x581 * pr2 - x583 * pr0;
-    let x2142 = x468 * x581;
-    let x2143 = x560 * x583;
-    let x2144 = x88 * pr29 + x462 * x581 - x553 * x583;
-    let x2145 = x88 * pr30 - x461 * x581 + x554 * x583;
-    let x2146 = x1808 + x1809;
-    let x2147 = x36 * x88 - x35 * x2146;
-    let x2148 = x35 * x88 + x36 * x2146;
-    let x2149 = x2 - x415 - x2142 - x2143;
-    let x2150 = u10 * x88 + u9 * (x35 * x2148 + x36 * x2147);
-    let x2151 = x961 - x962 + x993 + x994 + u3 * (x471 * x2139 + x463 * x2140)
-        + u5 * (x461 * x2144 + x462 * x2145) - u11 * x583 - x38 * x2150
-        - u4 * (x470 - x2149 * pr2 + x468 * x2141);
-    let x2152 = x1000 + x1001 + x1003 - x1004 - u9 * (x36 * x2148 - x35 * x2147)
-        - u10 * x2146 + u5 * (x2144 * pr30 - x2145 * pr29)
-        + u3 * (x87 * x2139 - x77 * x2140)
-        + u4 * (x85 + x86 - x72 * (x415 + x2142 + x2143) + x80 * x2141);
-    let x2153 = ij11 * x2151 + x583 * x1013 + x584 * x968 - ij31 * x2152
-        - ij22 * (x296 * x583 + x88 * x968);
-    let x2154 = x88 * x1046 + x296 * x582 - x581 * x1013 - x584 * x970
+            * (x174 * pr85 + (x52 * x167 + x59 * x547 - x56 * x544) * pr8 - x552 * pr66
+                + x554 * pr65);
+    let x1984 = x383
+        + (x559 * pr66 + x563 * pr65 - x467 * x547 - l7 * pr218 + x167 * pr3
+            + x462 * x544) * pr25;
+    let x1985 = x37 * x1959;
+    let x1986 = x38 * x1925;
+    let x1987 = x541 * pr44;
+    let x1988 = x552 * pr30;
+    let x1989 = x174 * pr23;
+    let x1990 = x554 * pr45;
+    let x1991 = x1988 - x1989 - x180 * pr0 + x563 * x1349 - x559 * x1348 - x1990;
+    let x1992 = x1988 - x1989 - x1990 - x179 * pr0 + x323 * x563 - x322 * x559;
+    let x1993 = x383
+        + (x174 * pr3 - x462 * x552 - x467 * x554
+            - (x52 * pr0 - x59 * x563 + x56 * x559) * pr8) * pr25;
+    let x1994 = x866 * pr45;
+    let x1995 = x850 * pr23;
+    let x1996 = x814 * pr30;
+    let pr119 = u2d * pr1;
+    let x1997 = x1416 * pr119;
+    let pr344 = l7.powi(2i32) * u11d;
+    let pr385 = x560.powi(2i32) * pr344;
+    let x1998 = (2.0 * (x559 * pr30) - 2.0 * pr218 + 2.0 * (x563 * pr45)) * pr385;
+    let pr179 = g * pr1;
+    let x1999 = x1728 * pr179;
+    let pr118 = u1d * pr1;
+    let x2000 = x1352 * pr118;
+    let x2001 = u5 * (2.0 * x94 - 2.0 * x95);
+    let pr139 = x3 * x98;
+    let x2002 = u3 * (x18 + pr139 - x603) - x2001;
+    let x2003 = 2.0 * x91 + 2.0 * x92;
+    let x2004 = 2.0 * x97 + x2003 * pr46 + 2.0 * (x98 * pr18);
+    let x2005 = 2.0 * x623 + u3 * (2.0 * x24 + 2.0 * x118 - x119 + x480 + x3 * x478)
+        - x4 * (2.0 * x387 - 2.0 * x392 + d2 * pr7);
+    let x2006 = x22 + x115 + x116 + x130 + x141 + x483;
+    let x2007 = x644 + x653 + x654 + u3 * x2006 + x2 * (x619 + u4 * x479)
+        - x3 * (x646 - x647 - x648 - u5 * (x21 + x130));
+    let x2008 = 2.0 * x86 + x388 + u3 * (2.0 * x24 + 2.0 * x487)
+        - u5 * (2.0 * x27 - x138);
+    let x2009 = 2.0 * x22 + x141;
+    let x2010 = 2.0 * (x3 * pr256) + x674 + x677
+        + x4 * (u3 * x136 + x3 * (u5 * d1 + u5 * x136) - d2 * pr18) + u3 * x2009
+        - u4 * (x137 - x2 * x478);
+    let x2011 = x3 * (u4 * pr43 + x696 - x697 + x709 - x722) + x2 * (x695 + u4 * x456)
+        - u3 * (2.0 * x45 - 2.0 * x75 + 2.0 * x452) - l6 * (x148 + x691 - x692 + x1504);
+    let x2012 = x715 + x716 + x717 + x718 + l6 * (x711 + 2.0 * x712)
+        + u3 * (x76 - x457 + 2.0 * x458 - x474);
+    let x2013 = x761 - x762 - x784 - x785 - x786 - x788 + x805
+        + x2 * (x766 + x767 + u4 * x473) - bfr01 * (x694 - u3 * x764 + x787 - x788)
+        - x3 * (x722 - x769 - x779 + x780)
+        - u3 * (2.0 * x45 - 2.0 * x64 + 2.0 * x306 - 2.0 * x463);
+    let x2014 = x718 - x830 + x831 + x832 + x833 - x834 + x835 + x836 + x838 + x840
+        + bfr01 * (x714 + u3 * x472 + x837 - x838)
+        + u3 * (2.0 * x65 + 2.0 * x471 - 2.0 * x474 - 2.0 * x475 + x476);
+    let x2015 = 2.0 * rr - 2.0 * x94 + 2.0 * x95;
+    let x2016 = x1098 - x2 * (2.0 * rr - x94 + x95);
+    let pr390 = x2015 * pr21;
+    let x2017 = pr390 - x2003 * pr86;
+    let x2018 = 2.0 * x629 + u4 * (2.0 * rr - x27 - x122 + x123 - x129 + x138 + x490);
+    let x2019 = x25 + x120 + x121 + x492 - x493 - x650;
+    let x2020 = 2.0 * x646 - 2.0 * x648 - x5 * (2.0 * x387 - 2.0 * x392);
+    let x2021 = x3 * x2018 + x2 * x2020;
+    let x2022 = 2.0 * x134 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x138);
+    let x2023 = x25 + x137 - x496 - x650;
+    let x2024 = 2.0 * u4 + 2.0 * x637;
+    let x2025 = x390 - x2024 * pr14 + u5 * x2009;
+    let x2026 = x3 * x2022 - x2 * x2025;
+    let x2027 = x77 - x151 - x500 - x701 - x1100;
+    let x2028 = x696 - x697 + x709 - x722 - l6 * (x688 - 2.0 * x689 - 2.0 * x721);
+    let x2029 = 2.0 * x145 - u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x78 - 2.0 * x498);
+    let x2030 = x2 * x2028 + x3 * x2029;
+    let x2031 = x1140 - u3 * (x66 - x505 - x506 - x701 + x1102 - x1103);
+    let x2032 = x722 - x779 + x780 - x815 - x816 + x817 - x818 + x819 + x820 - x842
+        - u4 * (2.0 * x51 + 2.0 * x67 - 2.0 * x178) + bfr01 * x821;
+    let x2033 = x767 + x851 - x852 - x854 - x856 - x857
+        + u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x68 - 2.0 * x307 - 2.0 * x502)
+        - u9 * (x84 + x166);
+    let x2034 = x3 * x2033 + x2 * x2032;
+    let x2035 = 2.0 * (x96 * pr7) + x2001;
+    let pr250 = u5 * x2003;
+    let x2036 = 2.0 * x1161 + pr250;
+    let pr292 = x2 * x386;
+    let x2037 = x3 * x2035 + pr292;
+    let x2038 = x27 + x122 - x123 + x129 - x138 - x490;
+    let x2039 = 2.0 * x392 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x2040 = 2.0 * x623 - x2038 * pr7 + x4 * x2039;
+    let x2041 = 2.0 * x648 + u3 * (x1167 + x1168 + pr48) - x5 * x2039;
+    let x2042 = u4 * x2006 + x2038 * pr10;
+    let x2043 = x3 * x2040 - x2 * x2042;
+    let x2044 = 2.0 * x27 - 2.0 * x138;
+    let x2045 = 2.0 * x388 - x4 * x389 - x2044 * pr7;
+    let x2046 = x5 * x389 + 2.0 * x390 + 2.0 * x1179;
+    let x2047 = u4 * x1707 + x2044 * pr10;
+    let x2048 = x3 * x2045 - x2 * x2047;
+    let x2049 = 2.0 * x147 - u5 * (x47 - 2.0 * x79 + x80 + x514);
+    let x2050 = 2.0 * x146 + u5 * (x48 + 2.0 * x81 + x82 + x512);
+    let pr188 = x3 * x521;
+    let x2051 = u3 * (x309 - x1193 - pr188) - x5 * x2050 - x4 * x2049;
+    let x2052 = x46 + x78 + x498 + x516 - x517;
+    let x2053 = u4 * (x45 - x75 + x452 - x519 - x520) - x2052 * pr10;
+    let x2054 = x2052 * pr7 + x4 * x2050 - x5 * x2049;
+    let x2055 = x2 * x2053 - x3 * x2054;
+    let x2056 = x790 + x1327 + x1328 + u9 * (x51 - x176);
+    let x2057 = x777 + x789 - x792 - u5 * (x69 + x526 - 2.0 * x527 + x775) + x31 * x2056;
+    let x2058 = x773 + x794 - x796 - x32 * x2056 - u5 * (x70 + x523 + 2.0 * x524 + x771);
+    let pr189 = x3 * x534;
+    let x2059 = x1210 + x4 * x2057 - x5 * x2058 + u3 * (x1208 - x1209 - pr189);
+    let x2060 = x1201 - u3 * (x46 + x68 + x307 + x502 + x529 + x530);
+    let x2061 = x1203 - u4 * (x45 - x64 + x306 - x463 + x532 - x533) - x2 * x2060;
+    let x2062 = x3 * x2060 + x5 * x2057 + x4 * x2058;
+    let x2063 = x2 * x2061 - x3 * x2062;
+    let x2064 = 2.0 * d3 + 2.0 * l3;
+    let pr220 = x2064 * pr6;
+    let x2065 = x6 * (u4 * x2064 + 2.0 * (u7 * pr50)) + pr7 * pr220 + u5 * pr220;
+    let x2066 = 2.0 * x391 + u3 * (x90 + x14 * x128 + x311) - x2064 * pr313;
+    let x2067 = x7 * (2.0 * x620 + x2064 * pr57) + pr10 * pr220;
+    let x2068 = x3 * x2065 + x2 * x2067;
+    let x2069 = (2.0 * u5 + 2.0 * x182) * pr6 + x6 * x2024;
+    let x2070 = 2.0 * x325 + 2.0 * x426 - 2.0 * x427;
+    let x2071 = 2.0 * u7 + 2.0 * x183 + 2.0 * x185;
+    let pr129 = d3 * x2069;
+    let pr155 = x2071 * pr14;
+    let x2072 = x3 * pr129 + x2 * pr155;
+    let x2073 = 2.0 * x975 + 2.0 * x1256 - (2.0 * x39 + 2.0 * x40) * pr61;
+    let x2074 = 2.0 * x442 + 2.0 * x1260 + 2.0 * x1614;
+    let x2075 = 2.0 * x971 + 2.0 * x1258 + (2.0 * x42 - 2.0 * x43) * pr61
+        + 2.0 * (pr2 * pr7);
+    let pr203 = l6 * x2074;
+    let pr204 = l6 * x2075;
+    let x2076 = x2 * pr203 + x3 * pr204;
+    let x2077 = x317 + x1277 - x31 * x177;
+    let x2078 = x318 + x795 - x32 * x177;
+    let x2079 = 2.0 * x394 - x803;
+    let pr143 = u10 * pr24;
+    let x2080 = 2.0 * x153 + 2.0 * (x35 * pr143) - x36 * x2079;
+    let x2081 = 2.0 * (x36 * pr143) + x782 + u9 * (2.0 * d5 + 2.0 * x72 + 2.0 * x73)
+        + x35 * x2079;
+    let x2082 = x1315 + u3 * (x161 + x1311 + x1313 + x1963 + x1964) - x2077 * pr12
+        - x2078 * pr11 + x2080 * pr2 + x2081 * pr4;
+    let x2083 = x159 - x368 + x542 - x543 + x1270;
+    let x2084 = u4 * (x173 + x380 - x545 + x546 - x1273) - x2083 * pr10 + x34 * x2081
+        - x33 * x2080;
+    let x2085 = u4 * (x84 + x165 + x166 + x169 + x170) - x2083 * pr7 - x2077 * pr11
+        + x2078 * pr12 + x2080 * pr5 + x2081 * pr9;
+    let x2086 = x2 * x2084 + x3 * x2085;
+    let x2087 = x31 * pr215 + 2.0 * x1277;
+    let x2088 = x32 * pr215 + 2.0 * x795;
+    let x2089 = 2.0 * x72 + 2.0 * x73 + pr44;
+    let x2090 = 2.0 * (x105 * pr143) - 2.0 * x1316
+        - u3 * (2.0 * x161 + x162 + x1311 + x1987) + x2087 * pr12 + x2088 * pr11
+        - x2089 * pr93 + x56 * x2079;
+    let x2091 = x158 - 2.0 * x159 + x551 - x1270;
+    let x2092 = 2.0 * x315 + 2.0 * (u10 * pr206) - x2089 * pr36 - x2091 * pr10
+        - x52 * x2079 + u4 * (x172 - 2.0 * x173 - x553 + x1273);
+    let x2093 = 2.0 * (x106 * pr143) + 2.0 * x1299
+        + u4 * (x168 + 2.0 * x169 + 2.0 * x170) - x2087 * pr11 + x2088 * pr12
+        + x2089 * pr95 + x2091 * pr7 + x59 * x2079;
+    let x2094 = x3 * x2093 - x2 * x2092;
+    let x2095 = l7 - pr1;
+    let x2096 = l7 * x558 - x558 * pr1;
+    let pr80 = x37 * x2095;
+    let pr329 = u10 * x56;
+    let pr382 = x557 * x2095;
+    let pr217 = x36 * pr80;
+    let pr216 = x35 * pr80;
+    let x2097 = 2.0 * x1385 + x2096 * pr11 + pr80 * pr329 - pr12 * pr382 + pr92 * pr217
+        - pr93 * pr216 + x2095 * pr160;
+    let pr383 = x559 * x2095;
+    let x2098 = 2.0 * x1390 - u4 * (pr64 - x563 * pr1) - pr36 * pr216 - pr42 * pr217
+        - x2095 * pr331 - pr10 * pr383;
+    let x2099 = 2.0 * x1387 + x2095 * pr242 + x2096 * pr12 - pr94 * pr217 + pr95 * pr216
+        + u10 * x59 * pr80 + pr7 * pr383 + pr11 * pr382;
+    let x2100 = x3 * x2099 - x2 * x2098;
+    let x2101 = x395 - x4 * x869;
+    let x2102 = x396 + x5 * x869;
+    let x2103 = x3 * x187;
+    let x2104 = ic11 * x2101;
+    let x2105 = ic31 * x2102;
+    let x2106 = x373 * pr184;
+    let x2107 = ic22 * (x188 * pr28 + x2103);
+    let x2108 = x371 * pr291;
+    let x2109 = x373 * pr290;
+    let x2110 = x3 * x186;
+    let x2111 = x213 * pr28;
+    let x2112 = id11 * (x395 + x2103 - x4 * x883 + x2111);
+    let x2113 = id22 * (x2103 + x2111);
+    let x2114 = x213 * pr41;
+    let x2115 = x20 + x401 - x402;
+    let x2116 = (x3 - x399 - x400) * pr57;
+    let pr59 = x14 * x15;
+    let pr142 = x10 * x11;
+    let x2117 = u3 * (pr59 - x2 * pr108 + pr142);
+    let x2118 = u7 * x3;
+    let x2119 = x2116 + x2118 - x4 * (x225 + x226 - x227 + x2117);
+    let x2120 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x403) + u7 * pr41;
+    let x2121 = x7 * x2120;
+    let pr221 = x2115 * pr37;
+    let x2122 = x10 * pr221;
+    let x2123 = x398 - x895 - x6 * x2119 - x2121 - x2122;
+    let x2124 = pr221;
+    let x2125 = u4 * (x399 + x400);
+    let x2126 = x404 + x4 * (x3 * (u4 + x224 + x889 + x2124) - x2125)
+        + x5 * (x225 + x226 - x227 + x871 + x2117);
+    let x2127 = x15 * x223;
+    let x2128 = ie31 * x2126;
+    let x2129 = ie11 * x2123;
+    let x2130 = ie22 * (x2127 + x222 * pr28);
+    let x2131 = x6 * x2120;
+    let x2132 = x14 * pr221;
+    let x2133 = ie22 * (x407 + x910 + x2131 + x2132 - x7 * x2119);
+    let x2134 = x15 * x221;
+    let x2135 = ie22 * (x11 * x222 + x2134);
+    let x2136 = ie33 * x2126;
+    let x2137 = ie31 * x2123;
+    let x2138 = x2116 + x2118 - x4 * (x225 - x227 + x268 + x2117);
+    let x2139 = x267 * pr28;
+    let x2140 = if11 * (x398 - x921 - x2121 - x2122 - x2127 - x6 * x2138 - x2139);
+    let x2141 = if22 * (x2127 + x2139);
+    let x2142 = x407 + x926 + x2131 + x2132 - x7 * x2138;
+    let x2143 = x11 * x267;
+    let x2144 = if11
+        * (x404 + x2134 + x5 * (x225 - x227 + x268 + x871 + x2117)
+            - x4 * (x2125 - x3 * (u4 + x224 + x916 + x2124)) + x2143);
+    let x2145 = if22 * (x2134 + x2143);
+    let x2146 = x2 * pr138 - x541 * x582 - x455 * x580;
+    let x2147 = x41 * pr35 + x580 * pr4 - x582 * pr2;
+    let x2148 = x33 * x582;
+    let x2149 = x34 * x580;
+    let x2150 = x1794 - x1795;
+    let x2151 = x32 * pr35 + x31 * x2150;
+    let x2152 = x31 * pr35 - x32 * x2150;
+    let x2153 = x2 - x2 * x44.powi(2i32) - x582 * pr5 + x580 * pr9;
+    let x2154 = x3 - x2148 - x2149;
+    let x2155 = x3 * u9 + u5 * (x32 * x2151 + x31 * x2152);
+    let x2156 = x934 - x953 - x954 + pr327 - u3 * (x2146 * pr4 + x455 * x2147)
+        - x33 * x2155 - u4 * (x34 * x2153 + x2154 * pr9);
+    let x2157 = x962 - x963 + x3 * (x346 + x960 + u3 * x44 * x2147)
+        - (x2148 + x2149) * pr125 - u3 * x41 * x2146 - u5 * (x31 * x2151 - x32 * x2152);
+    let x2158 = ih22 * (x582 * x939 + x580 * x938);
+    let x2159 = ih31 * x2156;
+    let x2160 = ih11 * x2157;
+    let x2161 = x582 * x968;
+    let x2162 = x583 * x938;
+    let x2163 = x2158 + x2159 - x2160 + x2161 + x2162;
+    let x2164 = ih22
+        * (x973 + x977 - x978 + u4 * (x33 * x2153 - x2154 * pr5)
+            + u3 * (x541 * x2147 - x2146 * pr2) + u9 * x580 - x34 * x2155) - x968 * pr35
+        - x283 * x583 - x580 * x982 - x581 * x939;
+    let x2165 = ih22 * (x283 * x582 + x938 * pr35) + ih33 * x2156 - ih31 * x2157
+        - x582 * x982 - x581 * x938;
+    let x2166 = x56 * x63 + x462 * x584 - x559 * x586;
+    let x2167 = x62 * x63 - x470 * x584 + x565 * x586;
+    let x2168 = x52 * x63 - x584 * pr3 - x586 * pr0;
+    let x2169 = x467 * x584;
+    let x2170 = x563 * x586;
+    let x2171 = x63 * pr31 + x461 * x584 - x557 * x586;
+    let x2172 = x63 * pr32 - x460 * x584 + x558 * x586;
+    let x2173 = x1848 + x1849;
+    let x2174 = x36 * x63 - x35 * x2173;
+    let x2175 = x35 * x63 + x36 * x2173;
+    let x2176 = x2 - x414 - x2169 - x2170;
+    let x2177 = u10 * x63 + u9 * (x35 * x2175 + x36 * x2174);
+    let x2178 = x993 - x994 + x1025 + x1026 + u3 * (x470 * x2166 + x462 * x2167)
+        + u5 * (x460 * x2171 + x461 * x2172) - u11 * x586 - x38 * x2177
+        - u4 * (x469 - x2176 * pr3 + x467 * x2168);
+    let x2179 = x1032 + x1033 + x1035 - x1036 - u9 * (x36 * x2175 - x35 * x2174)
+        - u10 * x2173 + u5 * (x2171 * pr32 - x2172 * pr31)
+        + u3 * (x62 * x2166 - x56 * x2167)
+        + u4 * (x60 + x61 - x52 * (x414 + x2169 + x2170) + x59 * x2168);
+    let x2180 = ij11 * x2178 + x586 * x1045 + x587 * x1000 - ij31 * x2179
+        - ij22 * (x294 * x586 + x63 * x1000);
+    let x2181 = x63 * x1078 + x294 * x585 - x584 * x1045 - x587 * x1002
         - ij22
-            * (x1033 - x1034 + x1038 + x1039 - u11 * x581
-                + u5 * (x554 * x2144 + x553 * x2145) + u3 * (x557 * x2140 + x562 * x2139)
-                + x37 * x2150 + u4 * (x561 - x2149 * pr0 + x560 * x2141));
-    let x2155 = ij22 * (x581 * x968 + x583 * x970);
-    let x2156 = ij31 * x2151;
-    let x2157 = x583 * x1046;
-    let x2158 = x582 * x968;
-    let x2159 = ij33 * x2152;
-    let x2160 = x2155 + x2156 - x2157 - x2158 - x2159;
-    let x2161 = x3 * x202 + x413 + x414 - ic31 * x2074 + ic33 * x2075 + x372 * pr182
-        + ic22 * (x190 * pr36 + x2083) + id11 * (x397 - x2083 + x5 * x851 - x2087)
-        + id22 * (x2083 + x2087) - x2108 + x2109 + x2110 + x2117 - x2118;
-    let x2162 = u5 - x184;
-    let x2163 = x2162 * pr258;
-    let x2164 = x2162 * pr260;
-    let x2165 = u5 + u6 - x184;
-    let x2166 = id11 * (x5 * x215 - x5 * x2165);
-    let pr296 = x4.powi(2i32) * x1411;
-    let x2167 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr296);
-    let x2168 = x236 * pr51 - x2167 + x7 * x860;
-    let x2169 = u3 * (2.0 * pr23 - x5 * pr294);
-    let x2170 = x4 * x236 - x2169;
-    let x2171 = x225 * pr5;
-    let x2172 = ie11 * x2168;
-    let x2173 = ie31 * x2170;
-    let x2174 = ie22 * (x5 * x224 - x2171);
-    let x2175 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr296);
-    let x2176 = ie22 * (x236 * pr108 + x2175 - x6 * x860);
-    let x2177 = ie31 * x2168;
-    let x2178 = ie33 * x2170;
-    let x2179 = x5 * x269;
-    let x2180 = if22 * (x2171 - x2179);
-    let x2181 = if11 * (x274 * pr51 - x2167 + x2171 + x7 * x887 - x2179);
-    let x2182 = x274 * pr108 + x2175 - x6 * x887;
-    let x2183 = if11 * (x4 * x274 - x2169);
-    let x2184 = x61.powi(2i32) + x64.powi(2i32);
-    let x2185 = x4 - x31 * x61 - x32 * x64;
-    let x2186 = x5 - x32 * x61 + x31 * x64;
-    let x2187 = x31 * x2185 + x32 * x2186;
-    let x2188 = x287 + x912 - x913 + u9 * x64;
-    let x2189 = x708 - x923 - x2187 * pr100 - x34 * x2188
-        + u3 * (x66 + x455 + x1449 * pr3 + x456 * x2184);
-    let x2190 = x932 - u5 * (x31 * x2186 - x32 * x2185)
-        - u3 * (x3 * (x62 - x63 + x64 * x2184) - x61 * x1449);
-    let x2191 = x590 * x906;
-    let x2192 = ih31 * x2189;
-    let x2193 = ih11 * x2190;
-    let x2194 = x936 * pr1;
-    let x2195 = ih22 * (x907 * pr1 - x906 * pr3);
-    let x2196 = x2191 - x2192 + x2193 - x2194 - x2195;
-    let x2197 = ih22
-        * (x943 + x947 + x2187 * pr60 + u3 * (x65 - x539 + x540 * x2184 - x1449 * pr1)
-            - x33 * x2188) - x61 * x936 - x285 * x590 - x950 * pr3 - x588 * x907;
-    let x2198 = ih22 * (x61 * x906 - x285 * pr1) - x588 * x906 - ih33 * x2189
-        + ih31 * x2190 + x950 * pr1;
-    let x2199 = x463.powi(2i32);
-    let x2200 = x434 + x599 + x2199;
-    let x2201 = x72 * x77 - x463 * pr2 + x557 * pr0;
-    let x2202 = x77 * x80 + x463 * x468 - x557 * x560;
-    let x2203 = x77 * pr29 + x462 * x463 + x553 * x557;
-    let x2204 = x461 * x463;
-    let x2205 = x554 * x557;
-    let x2206 = x435 - x2204 - x2205;
-    let x2207 = x1882 - x1883;
-    let x2208 = x36 * x77 - x35 * x2207;
-    let x2209 = x35 * x77 + x36 * x2207;
-    let x2210 = x2069 + u9 * (x35 * x2209 + x36 * x2208);
-    let x2211 = x793 + x794 + x995 + x996 - x1991 + x38 * x2210
-        + u4 * (x2202 * pr2 + x468 * x2201)
-        - u3 * (x469 - x470 + x471 * x2200 + x463 * x1471)
-        - u5 * (x466 - x467 + x461 * x2203 + x462 * x2206);
-    let x2212 = x798 - x799 - x1005 + x1006
-        - u5 * (x31 * (x4 * x69 + x69 * x2206) + x32 * (x5 * x69 - x69 * x2203))
-        - u4 * (x72 * x2202 - x80 * x2201) - u9 * (x36 * x2209 - x35 * x2208)
-        - u10 * x2207 + u3 * (x85 + x86 + x87 * x2200 - x77 * x1471);
-    let x2213 = ij22 * (x77 * x968 - x296 * x557) + ij11 * x2211 - x593 * x968
-        + ij31 * x2212 + x557 * x1013;
-    let x2214 = x77 * x1046 + x296 * x592 - x463 * x1013 - x593 * x970
+            * (x1065 - x1066 + x1070 + x1071 - u11 * x584
+                + u5 * (x558 * x2171 + x557 * x2172) + u3 * (x559 * x2167 + x565 * x2166)
+                + x37 * x2177 + u4 * (x564 - x2176 * pr0 + x563 * x2168));
+    let x2182 = ij22 * (x584 * x1000 + x586 * x1002);
+    let x2183 = ij31 * x2178;
+    let x2184 = x586 * x1078;
+    let x2185 = x585 * x1000;
+    let x2186 = ij33 * x2179;
+    let x2187 = x2182 + x2183 - x2184 - x2185 - x2186;
+    let x2188 = x3 * x200 + x412 + x413 - ic31 * x2101 + ic33 * x2102 + x371 * pr184
+        + ic22 * (x188 * pr41 + x2110) + id11 * (x396 - x2110 + x5 * x883 - x2114)
+        + id22 * (x2110 + x2114) - x2135 + x2136 + x2137 + x2144 - x2145;
+    let x2189 = u5 - x182;
+    let x2190 = x2189 * pr265;
+    let x2191 = x2189 * pr267;
+    let x2192 = u5 + u6 - x182;
+    let x2193 = id11 * (x5 * x213 - x5 * x2192);
+    let pr306 = x4.powi(2i32) * x1458;
+    let x2194 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr306);
+    let x2195 = x234 * pr54 - x2194 + x7 * x892;
+    let x2196 = u3 * (2.0 * pr26 - x5 * pr304);
+    let x2197 = x4 * x234 - x2196;
+    let x2198 = x223 * pr6;
+    let x2199 = ie11 * x2195;
+    let x2200 = ie31 * x2197;
+    let x2201 = ie22 * (x5 * x222 - x2198);
+    let x2202 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr306);
+    let x2203 = ie22 * (x234 * pr109 + x2202 - x6 * x892);
+    let x2204 = ie31 * x2195;
+    let x2205 = ie33 * x2197;
+    let x2206 = x5 * x267;
+    let x2207 = if22 * (x2198 - x2206);
+    let x2208 = if11 * (x272 * pr54 - x2194 + x2198 + x7 * x919 - x2206);
+    let x2209 = x272 * pr109 + x2202 - x6 * x919;
+    let x2210 = if11 * (x4 * x272 - x2196);
+    let x2211 = x41.powi(2i32) + x44.powi(2i32);
+    let x2212 = x4 - x31 * x41 - x32 * x44;
+    let x2213 = x5 - x32 * x41 + x31 * x44;
+    let x2214 = x31 * x2212 + x32 * x2213;
+    let x2215 = x285 + x944 - x945 + u9 * x44;
+    let x2216 = x712 - x955 - x2214 * pr101 - x34 * x2215
+        + u3 * (x50 + x454 + x1496 * pr4 + x455 * x2211);
+    let x2217 = x964 - u5 * (x31 * x2213 - x32 * x2212)
+        - u3 * (x3 * (x42 - x43 + x44 * x2211) - x41 * x1496);
+    let x2218 = x593 * x938;
+    let x2219 = ih31 * x2216;
+    let x2220 = ih11 * x2217;
+    let x2221 = x968 * pr2;
+    let x2222 = ih22 * (x939 * pr2 - x938 * pr4);
+    let x2223 = x2218 - x2219 + x2220 - x2221 - x2222;
+    let x2224 = ih22
+        * (x975 + x979 + x2214 * pr61 + u3 * (x49 - x540 + x541 * x2211 - x1496 * pr2)
+            - x33 * x2215) - x41 * x968 - x283 * x593 - x982 * pr4 - x591 * x939;
+    let x2225 = ih22 * (x41 * x938 - x283 * pr2) - x591 * x938 - ih33 * x2216
+        + ih31 * x2217 + x982 * pr2;
+    let x2226 = x462.powi(2i32);
+    let x2227 = x433 + x602 + x2226;
+    let x2228 = x52 * x56 - x462 * pr3 + x559 * pr0;
+    let x2229 = x56 * x59 + x462 * x467 - x559 * x563;
+    let x2230 = x56 * pr31 + x461 * x462 + x557 * x559;
+    let x2231 = x460 * x462;
+    let x2232 = x558 * x559;
+    let x2233 = x434 - x2231 - x2232;
+    let x2234 = x1917 - x1918;
+    let x2235 = x36 * x56 - x35 * x2234;
+    let x2236 = x35 * x56 + x36 * x2234;
+    let x2237 = u9 * (x35 * x2236 + x36 * x2235) + pr329;
+    let x2238 = x822 + x823 + x1027 + x1028 + x38 * x2237
+        + u4 * (x2229 * pr3 + x467 * x2228) - u11 * x559
+        - u3 * (x468 - x469 + x470 * x2227 + x462 * x1518)
+        - u5 * (x465 - x466 + x460 * x2230 + x461 * x2233);
+    let x2239 = x827 - x828 - x1037 + x1038
+        - u5 * (x31 * (x4 * x55 + x55 * x2233) + x32 * (x5 * x55 - x55 * x2230))
+        - u4 * (x52 * x2229 - x59 * x2228) - u9 * (x36 * x2236 - x35 * x2235)
+        - u10 * x2234 + u3 * (x60 + x61 + x62 * x2227 - x56 * x1518);
+    let x2240 = ij22 * (x56 * x1000 - x294 * x559) + ij11 * x2238 - x596 * x1000
+        + ij31 * x2239 + x559 * x1045;
+    let x2241 = x56 * x1078 + x294 * x595 - x462 * x1045 - x596 * x1002
         - ij22
-            * (x1036 + x1037 + x1040 + x1041 - x1338
-                - u5 * (x558 - x554 * x2203 - x553 * (x4 + x435 - x2204 - x2205))
-                + u4 * (x2202 * pr0 + x560 * x2201) + x37 * x2210
-                + u3 * (x557 * x1471 + x562 * (1.0 + x434 + x599 + x2199)));
-    let x2215 = ij31 * x2211;
-    let x2216 = x592 * x968;
-    let x2217 = ij33 * x2212;
-    let x2218 = x557 * x1046;
-    let x2219 = ij22 * (x463 * x968 - x557 * x970);
-    let x2220 = x2215 + x2216 + x2217 - x2218 - x2219;
-    let x2221 = x190 * x211 - x4 * pr128 - x4 * pr129 + x433 + x2162 * pr261
-        - x2162 * pr259 + id11 * (x4 * x215 - x4 * x2165)
-        - x4 * (x7 * x245 - ie22 * (x234 - x235)) + x2177 - x2178
-        + x4 * (if22 * x364 - if11 * x364) - x2183;
-    let x2222 = pr6 * pr125;
-    let x2223 = x2 + x438 + x439;
-    let x2224 = u7 + x185 - x187 - x2223 * pr34;
-    let x2225 = x2223 * pr154;
-    let pr194 = x6 * x2224;
-    let x2226 = ie11 * pr194;
-    let x2227 = x6 * (x247 + x248 - ie22 * x225);
-    let x2228 = ie31 * (2.0 * x186 - x238 + 2.0 * x239 - x2225);
-    let pr138 = x7 * x2224;
-    let x2229 = ie22 * pr138;
-    let x2230 = x7 * (2.0 * x247 + x248 - ie11 * x225);
-    let x2231 = ie31 * pr194;
-    let x2232 = ie33 * (2.0 * x186 - x238 + x239 - x2225);
-    let x2233 = if11 * (x6 * x225 + pr194);
-    let x2234 = x2 + x1451 + x1452;
-    let x2235 = x924 + x925;
-    let x2236 = 2.0 * x1571 - x33 * x2235 + u3 * x2234 * pr3;
-    let x2237 = u3 * (pr280 + x61 * x1453);
-    let x2238 = x33 * x936;
-    let x2239 = ih33 * pr348;
-    let x2240 = ih31 * x2236;
-    let x2241 = ih11 * (2.0 * x347 + x933 - x934 - x2237);
-    let x2242 = ih22 * (x916 + x917);
-    let x2243 = x2238 - x2239 + x2240 + x2241 + x2242;
-    let x2244 = x34 * (x289 - 2.0 * x949 - pr340)
-        - ih22 * (2.0 * x1214 - x34 * x2235 + x2234 * pr119);
-    let x2245 = x33 * x1681 - ih33 * x2236
-        - ih31 * (2.0 * x347 + x916 + x933 - x934 - x2237);
-    let x2246 = x72.powi(2i32) + x69.powi(2i32);
-    let x2247 = x72 * x80 - x468 * pr2 - x560 * pr0;
-    let x2248 = x72 * pr29 - x462 * pr2 + x553 * pr0;
-    let x2249 = x72 * pr30 + x461 * pr2 - x554 * pr0;
-    let x2250 = x34 - x35 * x72 + x36 * x69;
-    let x2251 = x33 - x36 * x72 - x35 * x69;
-    let x2252 = x35 * x2250 + x36 * x2251;
-    let x2253 = x997 + x998 + u4 * (x466 - x467 + x468 * x2246 + x2247 * pr2)
-        - u5 * (x462 * x2249 + x461 * x2248)
-        - u3 * (x2 * x463 + x463 * x1475 + x471 * x2201) - x2252 * pr315;
-    let x2254 = x1007 - x1008 + u9 * (x35 * x2251 - x36 * x2250)
-        + u3 * (x2 * x77 + x77 * x1475 - x87 * x2201)
-        + u5 * (x2249 * pr29 - x2248 * pr30)
-        - u4 * (x78 + x79 + x80 * x2246 - x72 * x2247);
-    let x2255 = ij11 * x2253 - ij31 * x2254 + x1013 * pr0 - x597 * x968
-        - ij22 * (x296 * pr0 - x72 * x968);
-    let x2256 = ij22
-        * (x1042 + x1043 + x2252 * pr314 - u5 * (x554 * x2248 + x553 * x2249)
-            - u4 * (x558 - x559 + x560 * x2246 + x2247 * pr0)
-            - u3 * (x562 * x2201 + x557 * (x2 + x444 + x1473 - x1474))) + x72 * x1046
-        + x1013 * pr2 + x296 * x596 - x597 * x970;
-    let x2257 = ij22 * (x968 * pr2 + x970 * pr0);
-    let x2258 = ij31 * x2253;
-    let x2259 = ij33 * x2254;
-    let x2260 = x1046 * pr0;
-    let x2261 = x596 * x968;
-    let x2262 = x2257 + x2258 - x2259 - x2260 + x2261;
-    let x2263 = 2.0 * x200 - x201 + x335 + ic22 * x188 + id22 * x188 + x6 * x245
-        + x7 * pr173 - x2231 - x2232 - ie22 * (x238 + x239)
-        - if11 * (2.0 * x186 - 2.0 * x238 - x2225) - if22 * (x238 + x275);
-    let x2264 = u3 * (x5 * x10 + pr301);
-    let x2265 = ie11 * (x220 - x222 - x2264);
-    let x2266 = u3 * (x7 * pr107 - x5 * x14);
-    let x2267 = x219 + x221 + x2266;
-    let x2268 = ie22 * x2267;
-    let x2269 = x218 - x2264;
-    let x2270 = if11 * (x218 - 2.0 * x220 + 2.0 * x222 + x2264);
-    let x2271 = pr130 - if11 * (x185 - pr364);
-    let x2272 = x448 - if11 * (x217 - x2266);
-    let x2273 = u3 * (x61 * x456 + x33 * pr136);
-    let x2274 = x905 - x2273;
-    let x2275 = 2.0 * x290 + x907 * (ih11 - ih33)
-        + ih22 * (x284 + x450 - u3 * (x61 * x540 - x34 * pr136));
-    let x2276 = pr207 - ih33 * (x283 - x449 + x2273) - ih11 * x906;
-    let x2277 = x37 * x463 + x38 * x557;
-    let x2278 = x37 * x471 + x38 * x562;
-    let x2279 = x37 * x468 - x38 * x560;
-    let x2280 = x37 * x462 + x38 * x553;
-    let x2281 = x37 * x461 + x38 * x554;
-    let x2282 = u3 * (x1218 - x1219 - x471 * x2277 + x463 * x2278);
-    let x2283 = u4 * (pr48 + x2279 * pr2);
-    let x2284 = u5 * (pr22 - x461 * x2280 + x462 * x2281);
-    let x2285 = x990 + x991;
-    let x2286 = x2282 + x2283 + x2284 + x38 * x2285;
-    let x2287 = u3 * (x82 + x83 + x77 * x2278 + x87 * x2277);
-    let x2288 = u4 * (x73 - x74 - x72 * x2279);
-    let x2289 = u5 * (x67 - x68 + x2280 * pr30 + x2281 * pr29);
-    let x2290 = x38 * (x305 + x1012 - pr211);
-    let x2291 = x2290 + ij11 * x2286
-        - ij31 * (x984 + x1009 - x1010 - x2287 - x2288 - x2289);
-    let x2292 = u3 * (x1682 - x1683 + x562 * x2277 - x557 * x2278);
-    let x2293 = u4 * (pr28 + x2279 * pr0);
-    let x2294 = u5 * (pr27 + x554 * x2280 - x553 * x2281);
-    let x2295 = x37 * (x305 + 2.0 * x1012 - pr343);
-    let x2296 = x2295 + ij22 * (x2292 + x2293 + x2294 + x37 * x2285);
-    let x2297 = ij22 * (x983 - x984);
-    let x2298 = ij31 * x2286;
-    let x2299 = x968 * pr342;
-    let x2300 = x38 * x1046;
-    let x2301 = ij33 * (x1009 - x1010 - x2287 - x2288 - x2289);
-    let x2302 = x2297 + x2298 + x2299 - x2300 - x2301;
-    let x2303 = x38 * x296 + x2282 + x2283 + x2284;
-    let x2304 = x2290 - ij31 * (x983 + 2.0 * x984 - x2287 - x2288 - x2289)
-        + ij11 * x2303;
-    let x2305 = x2295 + ij22 * (x37 * x296 + x2292 + x2293 + x2294);
-    let x2306 = ij31 * x2303;
-    let x2307 = ij33 * (x983 + x984 - x2287 - x2288 - x2289);
-    let x2308 = x2297 + x2299 - x2300 + x2306 - x2307;
-    let x2309 = u4 * (x72 * x468 + x80 * pr2);
-    let x2310 = u5 * (x461 * pr29 + x462 * pr30);
-    let x2311 = u3 * (x77 * x471 + x87 * x463);
-    let x2312 = pr344 + ij11 * (x967 + x2309 - x2310 - x2311) - ij33 * x968;
-    let x2313 = 2.0 * x304 + x1045
+            * (x1068 + x1069 + x1072 + x1073
+                - u5 * (x561 - x558 * x2230 - x557 * (x4 + x434 - x2231 - x2232))
+                - u11 * x462 + u4 * (x2229 * pr0 + x563 * x2228) + x37 * x2237
+                + u3 * (x559 * x1518 + x565 * (1.0 + x433 + x602 + x2226)));
+    let x2242 = ij31 * x2238;
+    let x2243 = x595 * x1000;
+    let x2244 = ij33 * x2239;
+    let x2245 = x559 * x1078;
+    let x2246 = ij22 * (x462 * x1000 - x559 * x1002);
+    let x2247 = x2242 + x2243 + x2244 - x2245 - x2246;
+    let x2248 = x188 * x209 - x4 * pr131 - x4 * pr132 + x432 + x2189 * pr268
+        - x2189 * pr266 + id11 * (x4 * x213 - x4 * x2192)
+        - x4 * (x7 * x243 - ie22 * (x232 - x233)) + x2204 - x2205
+        + x4 * (if22 * x363 - if11 * x363) - x2210;
+    let x2249 = pr7 * pr128;
+    let x2250 = x2 + x437 + x438;
+    let x2251 = u7 + x183 - x185 - x2250 * pr37;
+    let x2252 = x2250 * pr156;
+    let pr196 = x6 * x2251;
+    let x2253 = ie11 * pr196;
+    let x2254 = x6 * (x245 + x246 - ie22 * x223);
+    let x2255 = ie31 * (2.0 * x184 - x236 + 2.0 * x237 - x2252);
+    let pr141 = x7 * x2251;
+    let x2256 = ie22 * pr141;
+    let x2257 = x7 * (2.0 * x245 + x246 - ie11 * x223);
+    let x2258 = ie31 * pr196;
+    let x2259 = ie33 * (2.0 * x184 - x236 + x237 - x2252);
+    let x2260 = if11 * (x6 * x223 + pr196);
+    let x2261 = x2 + x1498 + x1499;
+    let x2262 = x956 + x957;
+    let x2263 = 2.0 * x1616 - x33 * x2262 + u3 * x2261 * pr4;
+    let x2264 = u3 * (pr289 + x41 * x1500);
+    let x2265 = x33 * x968;
+    let x2266 = ih33 * pr362;
+    let x2267 = ih31 * x2263;
+    let x2268 = ih11 * (2.0 * x346 + x965 - x966 - x2264);
+    let x2269 = ih22 * (x948 + x949);
+    let x2270 = x2265 - x2266 + x2267 + x2268 + x2269;
+    let x2271 = x34 * (x287 - 2.0 * x981 - pr353)
+        - ih22 * (2.0 * x1260 - x34 * x2262 + x2261 * pr120);
+    let x2272 = x33 * x1725 - ih33 * x2263
+        - ih31 * (2.0 * x346 + x948 + x965 - x966 - x2264);
+    let x2273 = x52.powi(2i32) + x55.powi(2i32);
+    let x2274 = x52 * x59 - x467 * pr3 - x563 * pr0;
+    let x2275 = x52 * pr31 - x461 * pr3 + x557 * pr0;
+    let x2276 = x52 * pr32 + x460 * pr3 - x558 * pr0;
+    let x2277 = x34 - x35 * x52 + x36 * x55;
+    let x2278 = x33 - x36 * x52 - x35 * x55;
+    let x2279 = x35 * x2277 + x36 * x2278;
+    let x2280 = x1029 + x1030 + u4 * (x465 - x466 + x467 * x2273 + x2274 * pr3)
+        - u5 * (x461 * x2276 + x460 * x2275)
+        - u3 * (x2 * x462 + x462 * x1522 + x470 * x2228) - x2279 * pr326;
+    let x2281 = x1039 - x1040 + u9 * (x35 * x2278 - x36 * x2277)
+        + u3 * (x2 * x56 + x56 * x1522 - x62 * x2228)
+        + u5 * (x2276 * pr31 - x2275 * pr32)
+        - u4 * (x57 + x58 + x59 * x2273 - x52 * x2274);
+    let x2282 = ij11 * x2280 - ij31 * x2281 + x1045 * pr0 - x600 * x1000
+        - ij22 * (x294 * pr0 - x52 * x1000);
+    let x2283 = ij22
+        * (x1074 + x1075 + x2279 * pr325 - u5 * (x558 * x2275 + x557 * x2276)
+            - u4 * (x561 - x562 + x563 * x2273 + x2274 * pr0)
+            - u3 * (x565 * x2228 + x559 * (x2 + x443 + x1520 - x1521))) + x52 * x1078
+        + x1045 * pr3 + x294 * x599 - x600 * x1002;
+    let x2284 = ij22 * (x1000 * pr3 + x1002 * pr0);
+    let x2285 = ij31 * x2280;
+    let x2286 = ij33 * x2281;
+    let x2287 = x1078 * pr0;
+    let x2288 = x599 * x1000;
+    let x2289 = x2284 + x2285 - x2286 - x2287 + x2288;
+    let x2290 = 2.0 * x198 - x199 + x334 + ic22 * x186 + id22 * x186 + x6 * x243
+        + x7 * pr175 - x2258 - x2259 - ie22 * (x236 + x237)
+        - if11 * (2.0 * x184 - 2.0 * x236 - x2252) - if22 * (x236 + x273);
+    let x2291 = u3 * (x5 * x10 + pr311);
+    let x2292 = ie11 * (x218 - x220 - x2291);
+    let x2293 = u3 * (x7 * pr108 - x5 * x14);
+    let x2294 = x217 + x219 + x2293;
+    let x2295 = ie22 * x2294;
+    let x2296 = x216 - x2291;
+    let x2297 = if11 * (x216 - 2.0 * x218 + 2.0 * x220 + x2291);
+    let x2298 = pr133 - if11 * (x183 - pr380);
+    let x2299 = x447 - if11 * (x215 - x2293);
+    let x2300 = u3 * (x41 * x455 + x33 * pr138);
+    let x2301 = x937 - x2300;
+    let x2302 = 2.0 * x288 + x939 * (ih11 - ih33)
+        + ih22 * (x282 + x449 - u3 * (x41 * x541 - x34 * pr138));
+    let x2303 = pr209 - ih33 * (x281 - x448 + x2300) - ih11 * x938;
+    let x2304 = x37 * x462 + x38 * x559;
+    let x2305 = x37 * x470 + x38 * x565;
+    let x2306 = x37 * x467 - x38 * x563;
+    let x2307 = x37 * x461 + x38 * x557;
+    let x2308 = x37 * x460 + x38 * x558;
+    let x2309 = u3 * (x1264 - x1265 - x470 * x2304 + x462 * x2305);
+    let x2310 = u4 * (pr51 + x2306 * pr3);
+    let x2311 = u5 * (pr33 - x460 * x2307 + x461 * x2308);
+    let x2312 = x1022 + x1023;
+    let x2313 = x2309 + x2310 + x2311 + x38 * x2312;
+    let x2314 = u3 * (x108 + x109 + x56 * x2305 + x62 * x2304);
+    let x2315 = u4 * (x103 - x104 - x52 * x2306);
+    let x2316 = u5 * (x53 - x54 + x2307 * pr32 + x2308 * pr31);
+    let x2317 = x38 * (x303 + x1044 - pr213);
+    let x2318 = x2317 + ij11 * x2313
+        - ij31 * (x1016 + x1041 - x1042 - x2314 - x2315 - x2316);
+    let x2319 = u3 * (x1726 - x1727 + x565 * x2304 - x559 * x2305);
+    let x2320 = u4 * (pr30 + x2306 * pr0);
+    let x2321 = u5 * (pr23 + x558 * x2307 - x557 * x2308);
+    let x2322 = x37 * (x303 + 2.0 * x1044 - pr356);
+    let x2323 = x2322 + ij22 * (x2319 + x2320 + x2321 + x37 * x2312);
+    let x2324 = ij22 * (x1015 - x1016);
+    let x2325 = ij31 * x2313;
+    let x2326 = x1000 * pr355;
+    let x2327 = x38 * x1078;
+    let x2328 = ij33 * (x1041 - x1042 - x2314 - x2315 - x2316);
+    let x2329 = x2324 + x2325 + x2326 - x2327 - x2328;
+    let x2330 = x38 * x294 + x2309 + x2310 + x2311;
+    let x2331 = x2317 - ij31 * (x1015 + 2.0 * x1016 - x2314 - x2315 - x2316)
+        + ij11 * x2330;
+    let x2332 = x2322 + ij22 * (x37 * x294 + x2319 + x2320 + x2321);
+    let x2333 = ij31 * x2330;
+    let x2334 = ij33 * (x1015 + x1016 - x2314 - x2315 - x2316);
+    let x2335 = x2324 + x2326 - x2327 + x2333 - x2334;
+    let x2336 = u4 * (x52 * x467 + x59 * pr3);
+    let x2337 = u5 * (x460 * pr31 + x461 * pr32);
+    let x2338 = u3 * (x56 * x470 + x62 * x462);
+    let x2339 = pr357 + ij11 * (x999 + x2336 - x2337 - x2338) - ij33 * x1000;
+    let x2340 = 2.0 * x302 + x1077
         - ij22
-            * (x969 + u3 * (x77 * x562 + x87 * x557) + u4 * (x72 * x560 + x80 * pr0)
-                + u5 * (x554 * pr29 + x553 * pr30)) - ij33 * x970;
-    let x2314 = x964 + x965 - x966 + x2309 - x2310 - x2311;
-    let x2315 = x406 + x407 - x2101 - x2102 - x2103 - x2113 - x2114;
-    let x2316 = if22 * x2115;
-    let x2317 = x409 + x410 - x411 - x412 + x2106 + x2316;
-    let x2318 = x425 - x426 - x2172 + x2173 - x2174 + x2180 - x2181;
-    let x2319 = if22 * x2182;
-    let x2320 = x429 + x430 - x431 - x432 + x2176 + x2319;
-    let x2321 = x442 - x2226 - x2227 - x2228 - x2233;
-    let pr268 = if22 * pr138;
-    let x2322 = x2229 + x2230 + pr268;
-    let x2323 = x246 + x277 - x445 + x2265 - x2270;
-    let pr267 = if22 * x2267;
-    let x2324 = x243 + 2.0 * x244 - x446 - x2268 - pr267;
-    let x2325 = x37 * x2153;
-    let x2326 = x38 * x2154;
-    let x2327 = x37 * x2213;
-    let x2328 = x38 * x2214;
-    let x2329 = x37 * x2255;
-    let x2330 = x38 * x2256;
-    let x2331 = x37 * x2291;
-    let x2332 = x38 * x2296;
-    let x2333 = x37 * x2304;
-    let x2334 = x38 * x2305;
-    let x2335 = x37 * x2312;
-    let x2336 = x38 * x2313;
+            * (x1001 + u3 * (x56 * x565 + x62 * x559) + u4 * (x52 * x563 + x59 * pr0)
+                + u5 * (x558 * pr31 + x557 * pr32)) - ij33 * x1002;
+    let x2341 = x996 + x997 - x998 + x2336 - x2337 - x2338;
+    let x2342 = x405 + x406 - x2128 - x2129 - x2130 - x2140 - x2141;
+    let x2343 = if22 * x2142;
+    let x2344 = x408 + x409 - x410 - x411 + x2133 + x2343;
+    let x2345 = x424 - x425 - x2199 + x2200 - x2201 + x2207 - x2208;
+    let x2346 = if22 * x2209;
+    let x2347 = x428 + x429 - x430 - x431 + x2203 + x2346;
+    let x2348 = x441 - x2253 - x2254 - x2255 - x2260;
+    let pr275 = if22 * pr141;
+    let x2349 = x2256 + x2257 + pr275;
+    let x2350 = x244 + x275 - x444 + x2292 - x2297;
+    let pr274 = if22 * x2294;
+    let x2351 = x241 + 2.0 * x242 - x445 - x2295 - pr274;
+    let x2352 = x37 * x2180;
+    let x2353 = x38 * x2181;
+    let x2354 = x37 * x2240;
+    let x2355 = x38 * x2241;
+    let x2356 = x37 * x2282;
+    let x2357 = x38 * x2283;
+    let x2358 = x37 * x2318;
+    let x2359 = x38 * x2323;
+    let x2360 = x37 * x2331;
+    let x2361 = x38 * x2332;
+    let x2362 = x37 * x2339;
+    let x2363 = x38 * x2340;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
-    let pr278 = x1 * pr8;
-    let pr84 = rr * x614;
-    dq[2usize] = md * (2.0 * (pr98 * pr278) + pr14 * pr84) - mh * (x0 * x728 - x1 * x704)
-        + mc * (x1 * x608 + x0 * x612) + me * (x1 * x654 + x0 * x662)
-        + mf * (x1 * x678 + x0 * x683)
-        - mj * (x0 * x835 - x1 * x787 + u10d * x573 - x574 * pr38) - u4d * x566
-        - u5d * x568 - u7d * x570 - u9d * x572 + u3d * x565 + x1 * x1075 + x0 * x1074;
-    let pr54 = u3 * x0;
-    let pr356 = u10d * x1125;
-    let pr273 = x0 * pr6;
-    let pr272 = x0 * x1113;
-    let pr355 = u5d * x1118;
-    dq[3usize] = mj * (x1105 * pr54 - x1 * x1110 - x1 * pr356 + pr38 * pr179)
-        + mc * (x1 * x1080 - x1077 * pr54) + md * (2.0 * (pr98 * pr273) + pr84 * pr87)
-        + me * (x1 * x1089 + x1086 * pr54) + mf * (x1 * x1096 + x1093 * pr54)
-        + mh * (x1 * x1104 - x1099 * pr54) - u3d * pr272 + u4d * x1114 - pr87 * pr355
-        + u7d * x1120 - u9d * x1123;
-    let pr353 = u4d * x1174;
-    dq[4usize] = mc * (x1 * x1131 - x0 * x1129) + mf * (x1 * x1152 + x0 * x1150)
-        + mh * (x0 * x1156 - x1 * x1163) - u3d * x1173 - pr87 * pr353 - u5d * x1175
-        + u7d * x1177 - u9d * x1178 + me * (x0 * x1141 + x1 * x1143)
-        - mj * (x0 * x1166 + x1 * x1172 - u10d * x313 - x1179 * pr38);
+    let pr287 = x1 * pr10;
+    let pr87 = rr * x617;
+    dq[2usize] = md * (2.0 * (pr98 * pr287) + pr15 * pr87) - mh * (x0 * x732 - x1 * x708)
+        + mc * (x1 * x611 + x0 * x615) + me * (x1 * x657 + x0 * x665)
+        + mf * (x1 * x681 + x0 * x686)
+        - mj * (x0 * x867 - x1 * x814 + u10d * x576 + x577 * pr39) - u4d * x569
+        - u5d * x571 - u7d * x573 - u9d * x575 + u3d * x568 + x1 * x1107 + x0 * x1106;
+    let pr371 = u10d * x1160;
+    let pr284 = x1 * x586;
+    let pr67 = u3 * x0;
+    let pr281 = x0 * pr7;
+    let pr280 = x0 * x1149;
+    let pr369 = u5d * x1154;
+    dq[3usize] = mj * (x0 * x1139 - x1 * x1146 - x1 * pr371 - pr39 * pr284)
+        + mc * (x1 * x1112 - x1109 * pr67) + md * (2.0 * (pr98 * pr281) + pr87 * pr90)
+        + me * (x1 * x1121 + x1118 * pr67) + mf * (x1 * x1128 + x1125 * pr67)
+        + mh * (x1 * x1137 - x1132 * pr67) - u3d * pr280 + u4d * x1150 - pr90 * pr369
+        + u7d * x1156 - u9d * x1159;
+    let pr368 = u4d * x1218;
+    dq[4usize] = mc * (x1 * x1166 - x0 * x1164) + mf * (x1 * x1187 + x0 * x1185)
+        + mh * (x0 * x1192 - x1 * x1199) - u3d * x1217 - pr90 * pr368 - u5d * x1219
+        + u7d * x1221 - u9d * x1222 + me * (x0 * x1176 + x1 * x1178)
+        - mj * (x0 * x1207 + x1 * x1216 - u10d * x1223 + x1224 * pr39);
     dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x1188 - x0 * x1184) + mf * (x1 * x1199 - x0 * x1195)
-        + u3d * x1200 - u4d * x1120 - u5d * x1201 + u7d * x1203);
+    dq[6usize] = -(me * (x1 * x1233 - x0 * x1229) + mf * (x1 * x1244 - x0 * x1240)
+        + u3d * x1245 - u4d * x1156 - u5d * x1246 + u7d * x1248);
     dq[7usize] = 0.0;
-    dq[8usize] = -(mj * (x1 * x1282 + x0 * x1249 + x1298 - x1299)
-        + mh * (x1 * x1216 + x0 * x1209) + u4d * x1285 + u5d * x1288 + u9d * x1294
-        + u3d * x1283);
-    let pr354 = u4d * x1300;
+    dq[8usize] = -(mj * (x1 * x1334 + x0 * x1296 + u10d * x1351 + x1353)
+        + mh * (x1 * x1262 + x0 * x1255) + u4d * x1338 + u5d * x1341 + u9d * x1347
+        + u3d * x1336);
+    let pr283 = x1 * u4d;
     dq[9usize] = -(mj
-        * (x1298 - x1299 + x0 * x1306 + x1 * x1315 - u3d * x1316 + x1 * pr354
-            + u5d * x1317 - u9d * x1319));
-    let pr328 = l7 * u4d;
-    let pr357 = u10d * pr7;
-    let pr327 = l7 * u3d;
+        * (x1353 + x0 * x1360 + x1 * x1367 - u3d * x1368 + x1354 * pr283 + u5d * x1369
+            + u10d * x1373 - u9d * x1371));
+    let pr373 = u10d * pr8;
+    let pr342 = l7 * u3d;
     dq[10usize] = mj
-        * (x1 * x1346 + x0 * x1331 + pr179 * pr328 + u5d * x1347 + u9d * x1349
-            + x89 * pr357 - x1350 * pr38 + x574 * pr327);
+        * (x1 * x1392 - x0 * x1382 + pr115 * pr283 + u5d * x1393 + u9d * x1395
+            + x111 * pr373 + x577 * pr342 + x1396 * pr39);
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
-    let pr274 = x0 * pr8;
-    dq[13usize] = mc * (x1 * x612 - x0 * x608)
-        - md * (2.0 * (pr98 * pr274) - pr15 * pr84) + me * (x1 * x662 - x0 * x654)
-        + mf * (x1 * x683 - x0 * x678) - mh * (x1 * x728 + x0 * x704) + x1 * x1074
-        + u4d * x508 + u5d * x535 + u9d * x549 - u3d * x488 - u7d * x538 - x0 * x1075
-        - mj * (x1 * x835 + x0 * x787 - u10d * x552 - x563 * pr38);
-    let pr55 = u3 * x1;
-    let pr277 = x1 * pr6;
-    let pr276 = x1 * x1113;
-    dq[14usize] = mj * (x1105 * pr55 + x0 * x1110 + x0 * pr356 - pr38 * pr178)
-        + md * (2.0 * (pr98 * pr277) - pr84 * pr86) + me * (x1086 * pr55 - x0 * x1089)
-        + mf * (x1093 * pr55 - x0 * x1096) - mh * (x0 * x1104 + x1099 * pr55)
-        - u3d * pr276 - u4d * x1351 + pr86 * pr355 - u7d * x1352 + u9d * x1354
-        - mc * (x1077 * pr55 + x0 * x1080);
-    dq[15usize] = mj * (x0 * x1172 - x1 * x1166 + u10d * x325 + x1360 * pr38)
-        - me * (x0 * x1143 - x1 * x1141) - mf * (x0 * x1152 - x1 * x1150)
-        + mh * (x0 * x1163 + x1 * x1156) + u3d * x1355 + pr86 * pr353 - u5d * x1356
-        + u7d * x1358 - u9d * x1359 - mc * (x1 * x1129 + x0 * x1131);
+    let pr282 = x0 * pr10;
+    dq[13usize] = mc * (x1 * x615 - x0 * x611)
+        - md * (2.0 * (pr98 * pr282) - pr16 * pr87) + me * (x1 * x665 - x0 * x657)
+        + mf * (x1 * x686 - x0 * x681) - mh * (x1 * x732 + x0 * x708) + x1 * x1106
+        + u4d * x509 + u5d * x536 + u9d * x550 - u3d * x489 - u7d * x539 - x0 * x1107
+        - mj * (x1 * x867 + x0 * x814 - u10d * x556 + x566 * pr39);
+    let pr279 = x0 * x586;
+    let pr286 = x1 * pr7;
+    let pr68 = u3 * x1;
+    let pr285 = x1 * x1149;
+    dq[14usize] = mj * (x1 * x1139 + x0 * x1146 + x0 * pr371 + pr39 * pr279)
+        + md * (2.0 * (pr98 * pr286) - pr87 * pr89) + me * (x1118 * pr68 - x0 * x1121)
+        + mf * (x1125 * pr68 - x0 * x1128) - mh * (x0 * x1137 + x1132 * pr68)
+        - u3d * pr285 - u4d * x1397 + pr89 * pr369 - u7d * x1398 + u9d * x1400
+        - mc * (x1109 * pr68 + x0 * x1112);
+    dq[15usize] = mj * (x0 * x1216 - x1 * x1207 + u10d * x1406 - x1407 * pr39)
+        - me * (x0 * x1178 - x1 * x1176) - mf * (x0 * x1187 - x1 * x1185)
+        + mh * (x0 * x1199 + x1 * x1192) + u3d * x1401 + pr89 * pr368 - u5d * x1402
+        + u7d * x1404 - u9d * x1405 - mc * (x1 * x1164 + x0 * x1166);
     dq[16usize] = 0.0;
-    dq[17usize] = -(u3d * x1361 + u4d * x1352 - u5d * x1362 + u7d * x1363
-        - me * (x1 * x1184 + x0 * x1188) - mf * (x1 * x1195 + x0 * x1199));
+    dq[17usize] = -(u3d * x1408 + u4d * x1398 - u5d * x1409 + u7d * x1410
+        - me * (x1 * x1229 + x0 * x1233) - mf * (x1 * x1240 + x0 * x1244));
     dq[18usize] = 0.0;
-    dq[19usize] = mj * (x0 * x1282 - x1 * x1249 - x1370 - x1371)
-        + mh * (x0 * x1216 - x1 * x1209) + u4d * x1365 - u5d * x1366 + u9d * x1367
-        + u3d * x1364;
-    dq[20usize] = -(mj
-        * (x1370 + x1371 - x0 * x1315 + x1 * x1306 - u3d * x1372 - x0 * pr354
-            + u5d * x1373 + u9d * x1374));
+    dq[19usize] = mj * (x0 * x1334 - x1 * x1296 + u10d * x1415 + x1417)
+        + mh * (x0 * x1262 - x1 * x1255) + u4d * x1412 - u5d * x1413 + u9d * x1414
+        + u3d * x1411;
+    let pr278 = x0 * u4d;
+    dq[20usize] = mj
+        * (x1417 + x0 * x1367 - x1 * x1360 + u3d * x1418 + x1354 * pr278 - u5d * x1419
+            - u9d * x1420 - u10d * x1421);
     dq[21usize] = -(mj
-        * (x0 * x1346 - x1 * x1331 - x563 * pr327 + pr178 * pr328 - u5d * x1375
-            - x90 * pr357 + x1377 * pr38 + u9d * x1376));
+        * (x0 * x1392 + x1 * x1382 + pr115 * pr278 - u5d * x1422 - x566 * pr342
+            + u9d * x1423 - x112 * pr373 - x1424 * pr39));
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
-    dq[24usize] = u1d * x565 - u2d * x488;
-    let pr359 = x54 * pr6;
-    let pr228 = u3 * x460;
-    let pr94 = u3 * x1105;
-    let pr124 = rf * pr5;
-    let pr229 = u3 * x480;
+    dq[24usize] = u1d * x568 - u2d * x489;
+    let pr375 = x98 * pr7;
+    let pr232 = u3 * x459;
+    let pr127 = rf * pr6;
+    let pr233 = u3 * x481;
     dq[25usize] = x2
-        * (x189 * x202 + x188 * x205 - ic22 * (x206 - x848) + x4 * x1515
-            + id22 * (u6d - x206 + x848) - x64 * x1466 + 2.0 * (pr8 * pr239)
-            - x5 * (x1393 + x1394 - x1395 + x1396 + x1406 + x1407))
-        + if22 * (x14 * x897 + x14 * u8d + x15 * x1444)
+        * (x187 * x200 + x186 * x203 - ic22 * (x204 - x880) + x4 * x1560
+            + id22 * (u6d - x204 + x880) - x44 * x1513 + 2.0 * (pr10 * pr244)
+            - x5 * (x1440 + x1441 - x1442 + x1443 + x1453 + x1454))
+        + if22 * (x14 * x929 + x14 * u8d + x15 * x1491)
         + mc
-            * (x2 * x54 * x608 + x1077 * pr359 - x3 * (x1378 + x1379)
-                - x2 * (x49 * x605 - x49 * x1079))
+            * (x2 * x98 * x611 + x1109 * pr375 - x3 * (x1425 + x1426)
+                - x2 * (x93 * x608 - x93 * x1111))
         + mf
-            * (x3 * (x1382 + x1383) - x1093 * pr157 - x678 * x1090
-                - x2 * (x120 * x670 + x120 * x1095))
+            * (x3 * (x1429 + x1430) - x1125 * pr159 - x681 * x1122
+                - x2 * (x142 * x673 + x142 * x1127))
         + mh
-            * (x2 * (x454 * x1101 - x454 * x727) + x3 * (x1384 - x454 * x1103)
-                + x704 * x1111 + x1099 * pr228)
+            * (x2 * (x453 * x1134 - x453 * x731) + x3 * (x1431 - x453 * x1136)
+                + x708 * x1147 + x1132 * pr232)
         + mj
-            * (x2 * (x465 * x1107 - x465 * x834) + x3 * (x1385 - x465 * x1109)
-                - x787 * x1072 + x476 * pr94) + x10 * x873
-        + x11 * (x1424 + x1425 - x1426 + x1427) + x14 * x881
-        - x15 * (x1430 + x1431 - x1432 + x1433) + x11 * (x1441 + x1442) + x540 * x954
-        - x579 * x1469 - x456 * x959 + x471 * x1018 + x581 * x1489 - x583 * x1491
-        + x88 * x1496 - x87 * x1051 - u1d * pr272 - u2d * pr276
+            * (x2 * (x464 * x1143 - x464 * x866) - x814 * x1104 + x477 * x1139
+                - x3 * (x464 * x1145 + x1432)) + x10 * x905
+        + x11 * (x1471 + x1472 - x1473 + x1474) + x14 * x913
+        - x15 * (x1477 + x1478 - x1479 + x1480) + x11 * (x1488 + x1489) + x541 * x986
+        - x582 * x1516 - x455 * x991 + x470 * x1050 + x584 * x1534 - x586 * x1536
+        + x63 * x1541 - x62 * x1083 - u1d * pr280 - u2d * pr285
         + u3d
-            * (x10 * x258 + x11 * x329 + 2.0 * (ie22 * pr58) + 2.0 * (if11 * pr139)
-                + 2.0 * (if22 * pr58)
+            * (x10 * x256 + x11 * x328 + 2.0 * (ie22 * pr59) + 2.0 * (if11 * pr142)
+                + 2.0 * (if22 * pr59)
                 + x2
                     * (x3
-                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr125
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1497 + x372 * pr31
-                        - x64 * x1468)
-                + x3 * (x372 * pr36 - x585 - x4 * (x260 + x261 - x575))
-                + 2.0 * (mc * x2 * x3 * x54.powi(2i32)) + 2.0 * (x460 * pr335)
-                + 2.0 * (x476 * pr338) + 2.0 * (x540 * pr146) - x456 * x580 + x471 * x582
-                - x87 * x584 - 2.0 * (x480 * pr254) - 2.0 * (x487 * pr257) + x577 * x1461
-                - x581 * x1490 - 2.0 * (x562 * pr149) - x88 * x1488) - u4d * x1499
-        + u5d * x1500 + u7d * x1502 - u9d * x1505 - lam_5 * x1512 * pr124
+                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr128
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1542 + x371 * pr34
+                        - x44 * x1515)
+                + x3 * (x371 * pr41 - x588 - x4 * (x258 + x259 - x578))
+                + 2.0 * (mc * x2 * x3 * x98.powi(2i32)) + 2.0 * (x459 * pr347)
+                + 2.0 * (x477 * pr351) + 2.0 * (x541 * pr149) - x455 * x583 + x470 * x585
+                - x62 * x587 - 2.0 * (x481 * pr261) - 2.0 * (x488 * pr264) + x580 * x1508
+                - x584 * x1535 - 2.0 * (x565 * pr151) - x63 * x1533) - u4d * x1544
+        + u5d * x1545 + u7d * x1547 - u9d * x1550 - lam_5 * x1557 * pr127
         - me
-            * (x1086 * pr229 + x654 * x1112 + x3 * (x1380 - x1381)
-                + x2 * (x483 * x633 - x483 * x1088)) - x10 * x892 + x577 * x1470
-        - x562 * x1050 - u10d * x1506 - u11d * x1507
-        - lam_4 * (x25 - x647 - rf * (x1073 - x1508 - x1509))
+            * (x1118 * pr233 + x657 * x1148 + x3 * (x1427 - x1428)
+                + x2 * (x484 * x636 - x484 * x1120)) - x10 * x924 + x580 * x1517
+        - x565 * x1082 - u10d * x1551 - u11d * x1552
+        - lam_4 * (x25 - x650 - rf * (x1105 - x1553 - x1554))
         - x3
-            * (x1052
+            * (x1084
                 - x5
-                    * (x207 - x189 * pr128 - x189 * pr129 + x846 + x847
+                    * (x205 - x187 * pr131 - x187 * pr132 + x878 + x879
                         + id11
-                            * (x198 - x853 * pr56 + u3 * (x841 - x4 * x852)
-                                + x189 * x215))
+                            * (x196 - x885 * pr57 + u3 * (x873 - x4 * x884)
+                                + x187 * x213))
                 - x4
-                    * (x208 + x188 * pr128 + x188 * pr129 - x254 + x255 - x279 - x849
-                        - x850
+                    * (x206 + x186 * pr131 + x186 * pr132 - x252 + x253 - x277 - x881
+                        - x882
                         - id11
-                            * (x199 - u3 * (x844 + x5 * x852) + x853 * pr99
-                                + x188 * x215) + x882 + x883 + x901) + x1400 * pr6 + x1401
-                - x1402 + x1514 * pr6);
-    let pr288 = x3 * x15;
-    let pr297 = x5 * x15;
-    let pr192 = x4.powi(2i32) * pr67;
-    dq[26usize] = -(x3 * (x340 + x341 - x342 + x343)
+                            * (x197 - u3 * (x876 + x5 * x884) + x885 * pr99
+                                + x186 * x213) + x914 + x915 + x933) + x1447 * pr7 + x1448
+                - x1449 + x1559 * pr7);
+    let pr298 = x3 * x15;
+    let pr307 = x5 * x15;
+    let pr194 = x4.powi(2i32) * pr71;
+    dq[26usize] = -(x3 * (x339 + x340 - x341 + x342)
         - mc
-            * (x2 * (x52 * x611 + x49 * x1130) + x608 * pr78 + x1129 * pr135
-                - x3 * (x1516 + x1517))
+            * (x2 * (x96 * x614 + x93 * x1165) + x611 * pr81 + x1164 * pr139
+                - x3 * (x1561 + x1562))
         - me
-            * (x654 * pr42 - x480 * x1141 - x3 * (x1518 + x1519)
-                - x2 * (x509 * x661 + x483 * x1142))
+            * (x657 * pr48 - x481 * x1176 - x3 * (x1563 + x1564)
+                - x2 * (x510 * x664 + x484 * x1177))
         - mf
-            * (x678 * pr41 - x487 * x1150 - x3 * (x1520 + x1521)
-                - x2 * (x117 * x682 + x120 * x1151))
+            * (x681 * pr47 - x488 * x1185 - x3 * (x1565 + x1566)
+                - x2 * (x139 * x685 + x142 * x1186))
         - mh
-            * (x3 * (x727 * x1154 + x454 * x1162) - x460 * x1156 - x704 * pr50
-                - x2 * (x454 * x1159 - x721 * x1154))
+            * (x3 * (x731 * x1190 + x453 * x1198) - x459 * x1192 - x708 * pr53
+                - x2 * (x453 * x1195 - x725 * x1190))
         - mj
-            * (x3 * (x834 * x1164 + x465 * x1171) - x476 * x1166 - x787 * pr24
-                - x2 * (x465 * x1170 - x819 * x1164))
-        - x11 * (x1540 + x1541 - x1542 + x1543 - x1544)
-        + x15 * (x346 + x1548 + x1549 - x1550 - x1551) + x1565 * pr85 + x579 * x1594
-        - x581 * x1614 + x583 * x1616 - x88 * x1622 + u1d * x1173 - u2d * x1355
+            * (x3 * (x866 * x1200 + x464 * x1215) - x477 * x1207 - x814 * pr27
+                - x2 * (x464 * x1212 + x850 * x1200))
+        - x11 * (x1585 + x1586 - x1587 + x1588 - x1589)
+        + x15 * (x345 + x1593 + x1594 - x1595 - x1596) + x1610 * pr88 + x582 * x1639
+        - x584 * x1658 + x586 * x1660 - x63 * x1666 + u1d * x1217 - u2d * x1401
         - u3d
-            * (mc * (2.0 * (x49 * x52) + 2.0 * (x3.powi(2i32) * x49 * x54))
-                + me * (2.0 * (x480 * pr42) + 2.0 * (x483 * x509))
-                + mf * (2.0 * (x117 * x120) + 2.0 * (x487 * pr41))
-                + mj * (2.0 * (x476 * pr24) - 2.0 * (x465 * x1164)) - x2 * x11 * x265
-                - x581 * pr133 - x88 * pr134
-                - mh * (2.0 * (x454 * x1154) + 2.0 * (x460 * pr50)) + x577 * pr183
+            * (mc * (2.0 * (x93 * x96) + 2.0 * (x3.powi(2i32) * x93 * x98))
+                + me * (2.0 * (x481 * pr48) + 2.0 * (x484 * x510))
+                + mf * (2.0 * (x139 * x142) + 2.0 * (x488 * pr47))
+                + mj * (2.0 * (x477 * pr27) - 2.0 * (x464 * x1200)) - x2 * x11 * x263
+                - x584 * pr136 - x63 * pr137
+                - mh * (2.0 * (x453 * x1190) + 2.0 * (x459 * pr53)) + x580 * pr185
                 - x2
-                    * (x61 * x578 + x463 * x582 + x77 * x584 - 2.0 * (pr1 * pr146)
-                        - x580 * pr3 - 2.0 * (x583 * pr81) + x588 * pr32
-                        + x5 * (x260 + x261 - x575 - x1624)
+                    * (x41 * x581 + x462 * x585 + x56 * x587 - 2.0 * (pr2 * pr149)
+                        - x583 * pr4 - 2.0 * (x586 * pr116) + x591 * pr35
+                        + x5 * (x258 + x259 - x578 - x1668)
                         + x4
-                            * (x6 * x258 + x576 + x1623 + x1625
-                                - x7 * (2.0 * x259 + 2.0 * x281)
-                                + if11 * (2.0 * x20 + 2.0 * x402)))) - u4d * x1626
-        - u5d * x1627 + u7d * x1631 + u9d * x1634 + u10d * x1635 + u11d * x1637
-        - lam_4 * (x45 + x4 * ((pr288 * ir0 - x2 * x1512) * pr65 + x1638))
-        + x11 * (x1563 + x1564) - x577 * x1595
-        + lam_5 * (x27 - x116 - (pr297 * ir0 - x1640 * pr192) * pr65)
+                            * (x6 * x256 + x579 + x1667 + x1669
+                                - x7 * (2.0 * x257 + 2.0 * x279)
+                                + if11 * (2.0 * x20 + 2.0 * x401)))) - u4d * x1670
+        - u5d * x1671 + u7d * x1675 + u9d * x1678 + u10d * x1679 + u11d * x1681
+        - lam_4 * (x89 + x4 * ((pr298 * ir0 - x2 * x1557) * pr69 + x1682))
+        + x11 * (x1608 + x1609) - x580 * x1640
+        + lam_5 * (x27 - x138 - (pr307 * ir0 - x1684 * pr194) * pr69)
         + x2
-            * (x61 * x937 + x463 * x1018 + x77 * x1051 - x954 * pr1 - x959 * pr3
-                - x557 * x1050
+            * (x41 * x969 + x462 * x1050 + x56 * x1083 - x986 * pr2 - x991 * pr4
+                - x559 * x1082
                 - x5
-                    * (x208 - x254 + x255 - x279 + x337 - 2.0 * x849 - x850 + x882 + x883
-                        + x901 + x1522) + x64 * x1592 + x4 * x1642));
+                    * (x206 - x252 + x253 - x277 + x336 - 2.0 * x881 - x882 + x914 + x915
+                        + x933 + x1567) + x44 * x1637 + x4 * x1686));
     dq[27usize] = 0.0;
-    let pr52 = x11 * x15;
-    let pr191 = x4 * lam_5;
+    let pr55 = x11 * x15;
+    let pr193 = x4 * lam_5;
     dq[28usize] = me
-        * (x3 * (x633 * pr49 + x1643) + x315 * x654 - x480 * x1184
-            - x2 * (x483 * x1187 - x661 * pr49))
+        * (x3 * (x636 * pr52 + x1687) + x312 * x657 - x481 * x1229
+            - x2 * (x484 * x1232 - x664 * pr52))
         + mf
-            * (d3 * (x683 * pr5 + x14 * x678) - x487 * x1195 - x1198 * pr105
-                + x1192 * pr41) + x15 * x873 - x11 * (x253 - x354 - x355 - x1644)
-        - x11 * x881 - x15 * (x250 - x356 + x357 - x1645) - u1d * x1200 - u2d * x1361
+            * (d3 * (x686 * pr6 + x14 * x681) - x488 * x1240 - x1243 * pr106
+                + x1237 * pr47) + x15 * x905 - x11 * (x251 - x353 - x354 - x1688)
+        - x11 * x913 - x15 * (x248 - x355 + x356 - x1689) - u1d * x1245 - u2d * x1408
         + u3d
-            * (x15 * x258 + ie11 * pr52 - 2.0 * (ie22 * pr52) + x15 * pr176
-                + 2.0 * (if11 * pr52) - 2.0 * (if22 * pr52)
-                + me * (2.0 * (x315 * x480) - 2.0 * (x483 * pr49))
-                + (2.0 * (x14 * x487) - 2.0 * (x120 * pr5)) * pr21) - u5d * x1664
-        + u7d * x1665 + lam_4 * (x46 + rf * (x1062 + x1666 + x1667)) - x15 * x892
-        + x11 * (x363 + x1650) + u4d * x1662 + x1671 * pr191 - x1672 * pr25
-        - if22 * (x11 * x897 + x11 * u8d - x15 * x1654);
+            * (x15 * x256 + ie11 * pr55 - 2.0 * (ie22 * pr55) + x15 * pr178
+                + 2.0 * (if11 * pr55) - 2.0 * (if22 * pr55)
+                + me * (2.0 * (x312 * x481) - 2.0 * (x484 * pr52))
+                + (2.0 * (x14 * x488) - 2.0 * (x142 * pr6)) * pr22) - u5d * x1708
+        + u7d * x1709 + lam_4 * (x90 + rf * (x1094 + x1710 + x1711)) - x15 * x924
+        + x11 * (x362 + x1694) + u4d * x1706 + x1715 * pr193 - x1716 * pr28
+        - if22 * (x11 * x929 + x11 * u8d - x15 * x1698);
     dq[29usize] = 0.0;
     dq[30usize] = mh
-        * (l6 * (x728 * pr1 - x540 * x704) + x460 * x1209 - x1213 * pr68 + x1215 * pr50)
-        - x579 * (x958 - x1678 - x1679 - x1680) - x579 * x959 - x1770 - x581 * x1716
-        - x1771 - x583 * x1726 - x1772 - x88 * x1732
+        * (l6 * (x732 * pr2 - x541 * x708) + x459 * x1255 - x1259 * pr72 + x1261 * pr53)
+        - x582 * (x990 - x1722 - x1723 - x1724) - x582 * x991 - x1811 - x584 * x1760
+        - x1812 - x586 * x1770 - x1813 - x63 * x1776
         - u3d
-            * (x577 * (2.0 * pr146 - pr208) + (2.0 * x1632 + 2.0 * (x460 * x540)) * pr16
-                + x579 * pr210 + x579 * x580 + x1736 + x1737 + 2.0 * x1738 + x1739
-                + x1740 - mj * (2.0 * (x465 * x1226) + 2.0 * (x476 * x1265)))
-        - u4d * x1748 + u5d * x1757 - u9d * x1760 - u10d * x1764 - u11d * x1768
+            * (x580 * (2.0 * pr149 - pr210) + (2.0 * x1676 + 2.0 * (x459 * x541)) * pr17
+                + x582 * pr212 + x582 * x583 + x1780 + x1781 + 2.0 * x1782 + x1783
+                + x1784 - mj * (2.0 * (x464 * x1272) + 2.0 * (x477 * x1335)))
+        - u4d * x1792 + u5d * x1801 - u9d * x1804 - u10d * x1805 - u11d * x1809
         - mj
-            * (x787 * x1265 + x476 * x1249 + x3 * (x834 * x1226 - x465 * x1281)
-                + x2 * (x819 * x1226 + x465 * x1273)) - u1d * x1283 + u2d * x1364
-        - x577 * x1769 - x1677 * pr32;
-    dq[31usize] = -(x1770 + x1771 + x1772
+            * (x814 * x1335 + x477 * x1296 + x3 * (x866 * x1272 + x464 * x1333)
+                + x2 * (x464 * x1325 - x850 * x1272)) - u1d * x1336 + u2d * x1411
+        - x580 * x1810 - x1721 * pr35;
+    dq[31usize] = -(x1811 + x1812 + x1813
         + mj
-            * (x2 * (x819 * x1225 + x465 * x1313) + x3 * (x834 * x1225 + x465 * x1314)
-                + x787 * x1263 + x476 * x1306 - u1d * x1316 - u2d * x1372) + x581 * x1780
-        + x583 * x1781 + x88 * x1784
+            * (x2 * (x464 * x1365 - x850 * x1271) + x3 * (x866 * x1271 + x464 * x1366)
+                + x814 * x1312 + x477 * x1360 - u1d * x1368 - u2d * x1418) + x584 * x1821
+        + x586 * x1822 + x63 * x1825
         + u3d
-            * (x1736 + x1737 + 2.0 * x1738 + x1739 + x1740
-                - mj * (2.0 * (x465 * x1225) + 2.0 * (x476 * x1263))) + u4d * x1786
-        + u5d * x1787 + u9d * x1788 + u10d * x1789 + u11d * x1790);
-    dq[32usize] = mj
-        * (x1343 * pr35 - x1345 * pr24 + x476 * x1331 - l7 * (x562 * x787 + x557 * x835)
-            + x1816 + x1817) + x583 * x1018 - x581 * x1794 - x581 * x1050
-        - x583 * (x1016 + x1795 - x1796 + x1797) + x88 * x1802
+            * (x1780 + x1781 + 2.0 * x1782 + x1783 + x1784
+                - mj * (2.0 * (x464 * x1271) + 2.0 * (x477 * x1312))) + u4d * x1826
+        + u5d * x1827 + u9d * x1828 + u10d * x1829 + u11d * x1830);
+    dq[32usize] = x586 * x1050 - x584 * x1834 - x584 * x1082
+        - x586 * (x1048 + x1835 - x1836 + x1837) + x63 * x1842
         + u3d
-            * ((2.0 * x1636 + 2.0 * (x476 * x562)) * pr17 + x582 * x583 + x581 * pr147
-                - 2.0 * (x581 * pr149) + x88 * pr150) + u4d * x1805 + u5d * x1807
-        + u9d * x1813 + u10d * x1814 + u11d * x1815;
+            * ((2.0 * x1680 + 2.0 * (x477 * x565)) * pr97 + x585 * x586 + x584 * pr150
+                - 2.0 * (x584 * pr151) + x63 * pr152) + u4d * x1845 + u5d * x1847
+        + u9d * x1853 + u10d * x1854 + u11d * x1855
+        - mj
+            * (x477 * x1382 - x1388 * pr38 + x1391 * pr27
+                + l7 * (x565 * x814 + x559 * x867) - l7 * u1d * x577 - l7 * u2d * x566);
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
-    dq[35usize] = -(u1d * x566 - u2d * x508);
-    let pr337 = mj * x506;
-    let pr299 = x6 * x1512;
-    dq[36usize] = -(g * (x2 * x507 + pr145 + pr337 - me * x493 - pr172) - x1079 * pr66
-        - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr84
-            + x3.powi(2i32) * pr84) * pr61 - me * (x490 * x1088 + x1083 * pr12)
-        + mh * (x498 * x1101 - x1103 * pr33) + mj * (x502 * x1107 - x503 * x1109)
-        + x61 * x1466 - x463 * x1489 - x77 * x1496 - u1d * x1114 + u2d * x1351
-        + u3d * x1499
+    dq[35usize] = -(u1d * x569 - u2d * x509);
+    let pr350 = mj * x507;
+    let pr309 = x6 * x1557;
+    dq[36usize] = -(g * (x2 * x508 + pr148 + pr350 - me * x494 - pr174) - x1111 * pr70
+        - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr87
+            + x3.powi(2i32) * pr87) * pr62 - me * (x491 * x1120 + x1115 * pr13)
+        + mh * (x499 * x1134 - x1136 * pr43) + mj * (x503 * x1143 - x504 * x1145)
+        + x41 * x1513 - x462 * x1534 - x56 * x1541 - u1d * x1150 + u2d * x1397
+        + u3d * x1544
         - lam_5
-            * (rf * pr58 * ir0.powi(3i32) + x2 * (x28 - rf * pr137 * ir0 - x1819)
-                + x3 * (rr - x27 + x44 - rf * pr299))
-        + mf * (x494 * x1095 + x1092 * pr13) - x1469 * pr1 - x1470 * pr3 - x557 * x1491
+            * (rf * pr59 * ir0.powi(3i32) + x2 * (x28 - rf * pr140 * ir0 - x1857)
+                + x3 * (rr - x27 + x88 - rf * pr309))
+        + mf * (x495 * x1127 + x1124 * pr14) - x1516 * pr2 - x1517 * pr4 - x559 * x1536
         - lam_1
-            * (x25 - x647
+            * (x25 - x650
                 - rf
-                    * (2.0 * x1073 - 2.0 * x1508 - 5.0 * x1509 - x1639
+                    * (2.0 * x1105 - 2.0 * x1553 - 5.0 * x1554 - x1683
                         + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr309 * ir0.powi(5i32)) + x1818
+                        + 3.0 * (pr319 * ir0.powi(5i32)) + x1856
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
-        - x5 * x1515
+        - x5 * x1560
         - x4
-            * (x1393 + x1394 - x1395 + x1396 + x1406 + x1407 + x7 * x1821 + x6 * x1820));
-    let pr351 = u1d * pr87;
-    let pr352 = u2d * pr86;
-    let pr291 = x3 * pr124;
-    dq[37usize] = x1052 + mc * (x1378 + x54 * x1130) - x61 * x1592 + x954 * pr4
-        + x959 * pr10 + x468 * x1018 + x463 * x1614 + x560 * x1050 + x80 * x1051
-        + x77 * x1622 - x1174 * pr351 + x1174 * pr352 + u3d * x1626
+            * (x1440 + x1441 - x1442 + x1443 + x1453 + x1454 + x7 * x1859 + x6 * x1858));
+    let pr366 = u1d * pr90;
+    let pr367 = u2d * pr89;
+    let pr301 = x3 * pr127;
+    dq[37usize] = x1084 + mc * (x1425 + x98 * x1165)
+        + mj * (x1432 + x503 * x1212 - x504 * x1215) - x41 * x1637 + x986 * pr5
+        + x991 * pr9 + x467 * x1050 + x462 * x1658 + x563 * x1082 + x59 * x1083
+        + x56 * x1666 - x1218 * pr366 + x1218 * pr367 + u3d * x1670
         + u4d
-            * (2.0 * (x49 * pr66)
+            * (2.0 * (x93 * pr70)
                 + x4
-                    * (2.0 * x212 + x213 + x266 + x267 - x371 - x6 * (x375 - x376)
+                    * (2.0 * x210 + x211 + x264 + x265 - x370 - x6 * (x374 - x375)
                         - x5
-                            * (if11 * (2.0 * x441 - 2.0)
+                            * (if11 * (2.0 * x440 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x490 * pr171) + 2.0 * (x494 * pr255) - 2.0 * (x498 * pr333)
-                - 2.0 * (x502 * pr336) + x64 * x588 + x61 * (x378 + x1822) + x590 * pr10
-                + x468 * x592 + x463 * x1824 + x80 * x593 + x77 * x1826
-                - 2.0 * (x61 * x64 * pr339) - (x379 + x1823) * pr3 - 2.0 * (x560 * pr81)
-                - x5 * (x209 + 2.0 * x210 - x373 + x377 - ie33 * x4 + x6 * x265))
-        - u5d * x1827 - u7d * x1828 + u9d * x1831 + u10d * x1832 + u11d * x1833 - x1837
-        - me * (x1381 + x490 * x1142 - x1135 * pr12)
-        - mf * (x1382 + x494 * x1151 - x1148 * pr13)
-        - mh * (x1384 - x498 * x1159 + x1162 * pr33)
-        - mj * (x1385 - x502 * x1170 + x503 * x1171) + x1594 * pr1 + x1595 * pr3
-        + x557 * x1616
+                + 2.0 * (x491 * pr173) + 2.0 * (x495 * pr262) - 2.0 * (x499 * pr345)
+                - 2.0 * (x503 * pr348) + x44 * x591 + x41 * (x377 + x1860) + x593 * pr9
+                + x467 * x595 + x462 * x1862 + x59 * x596 + x56 * x1864
+                - 2.0 * (x41 * x44 * pr352) - (x378 + x1861) * pr4 - 2.0 * (x563 * pr116)
+                - x5 * (x207 + 2.0 * x208 - x372 + x376 - ie33 * x4 + x6 * x263))
+        - u5d * x1865 - u7d * x1866 + u9d * x1869 + u10d * x1870 + u11d * x1871 - x1875
+        - me * (x1428 + x491 * x1177 - x1170 * pr13)
+        - mf * (x1429 + x495 * x1186 - x1183 * pr14)
+        - mh * (x1431 - x499 * x1195 + x1198 * pr43) + x1639 * pr2 + x1640 * pr4
+        + x559 * x1660
         - lam_5
-            * (x1640 * pr88 * pr291
+            * (x1684 * pr91 * pr301
                 + x2
-                    * (x22 + x4 * (d1 + x29 + (x1058 + x1640 * pr304) * pr65)
-                        - x15 * pr124 * ir0.powi(3i32))) - g * x3 * x1174
+                    * (x22 + x4 * (d1 + x29 + (x1090 + x1684 * pr314) * pr69)
+                        - x15 * pr127 * ir0.powi(3i32))) - g * x3 * x1218
         - x4
-            * (x208 - x254 + x255 - x279 + x337 - 2.0 * x849 - x850 + x882 + x883 + x901
-                + x1522 - x6 * x1834 - x7 * x1836) - x5 * x1642;
+            * (x206 - x252 + x253 - x277 + x336 - 2.0 * x881 - x882 + x914 + x915 + x933
+                + x1567 - x6 * x1872 - x7 * x1874) - x5 * x1686;
     dq[38usize] = 0.0;
-    let pr248 = rf * pr52;
+    let pr255 = rf * pr55;
     dq[39usize] = -(x4
-        * (x6 * (x252 - x354 - x355 - x363 + x880 + x1641 - x1644 - x1650) - x7 * x1842)
-        + me * (x490 * x1187 - x633 * pr19 + x1183 * pr12 - x661 * pr109 - g * x536)
+        * (x6 * (x250 - x353 - x354 - x362 + x912 + x1685 - x1688 - x1694) - x7 * x1880)
+        + me * (x491 * x1232 - x636 * pr19 + x1228 * pr13 - x664 * pr110 - g * x537)
         + mf
-            * (d3 * (x7 * (x1190 - x1191 - x5 * x682) - x6 * x670) + x494 * x1198
-                + x1843) + x5 * x1672 - x1844 + x1845
+            * (d3 * (x7 * (x1235 - x1236 - x5 * x685) - x6 * x673) + x495 * x1243
+                + x1881) + x5 * x1716 - x1882 + x1883
         + u4d
-            * ((x263 + 2.0 * x264 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr26)
-                * pr5 + me * (2.0 * (x490 * pr109) - 2.0 * (x106.powi(2i32) * pr193))
-                - (2.0 * x29 - 2.0 * (x5 * x494)) * pr103) - u5d * x1838 + u7d * x1839
-        + x1846
+            * ((x261 + 2.0 * x262 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr29)
+                * pr6 + me * (2.0 * (x491 * pr110) - 2.0 * (x128.powi(2i32) * pr195))
+                - (2.0 * x29 - 2.0 * (x5 * x495)) * pr104) - u5d * x1876 + u7d * x1877
+        + x1884
         + lam_5
-            * (pr248 * ir0.powi(3i32) - x1671 * pr36 - x3 * (x29 + rf * (x1840 + x1841)))
-        - u3d * x1662);
+            * (pr255 * ir0.powi(3i32) - x1715 * pr41 - x3 * (x29 + rf * (x1878 + x1879)))
+        - u3d * x1706);
     dq[40usize] = 0.0;
-    dq[41usize] = x1871 * pr1
-        + mh * (l6 * (x721 * pr4 + x33 * x727 - x34 * x1215) + x498 * x1213)
-        + mj * (x819 * x1229 + x502 * x1273 + x834 * x1230 - x503 * x1281) - x61 * x1677
-        - x1872 - x463 * x1716 - x1873 - x77 * x1732 - u1d * x1285 + u2d * x1365
-        - u3d * x1748
+    dq[41usize] = x1907 * pr2
+        + mh * (l6 * (x725 * pr5 + x33 * x731 - x34 * x1261) + x499 * x1259)
+        + mj * (x503 * x1325 + x866 * x1276 - x850 * x1275 + x504 * x1333) - x41 * x1721
+        - x1908 - x462 * x1760 - x1909 - x56 * x1776 - u1d * x1338 + u2d * x1412
+        - u3d * x1792
         + u4d
-            * ((2.0 * x292 - x589 + (2.0 * ih22 - ih33) * pr3) * pr1
-                + (2.0 * (x498 * pr4) + 2.0 * (x33 * pr33)) * pr16
-                + mj * (2.0 * (x502 * x1229) + 2.0 * (x503 * x1230)) - x1850 - x1851
-                + 2.0 * x1852 - x1853 - x1854) + u5d * x1860 - u10d * x1866
-        - u11d * x1869 - x1874 + x557 * x1726 + u9d * x1863 - x1769 * pr3
-        - g * (mj * (x3 * x1229 - x2 * x1230) - x1870);
-    let pr275 = x1 * u1d;
-    let pr271 = x0 * u2d;
-    dq[42usize] = -(x1872 + x1873 + x1874 + x463 * x1780 + x77 * x1784 + u3d * x1786
+            * ((2.0 * x290 - x592 + (2.0 * ih22 - ih33) * pr4) * pr2
+                + (2.0 * (x499 * pr5) + 2.0 * (x33 * pr43)) * pr17
+                + mj * (2.0 * (x503 * x1275) + 2.0 * (x504 * x1276)) - x1888 - x1889
+                + 2.0 * x1890 - x1891 - x1892) + u5d * x1898 - u10d * x1902
+        - u11d * x1905 - x1910 + x559 * x1770 + u9d * x1901 - x1810 * pr4
+        - g * (mj * (x3 * x1275 - x2 * x1276) - x1906);
+    let pr181 = x1 * u1d;
+    let pr180 = x0 * u2d;
+    dq[42usize] = -(x1908 + x1909 + x1910 + x462 * x1821 + x56 * x1825 + u3d * x1826
         + u4d
-            * (x1850 + x1851 - 2.0 * x1852 + x1853 + x1854
-                - mj * (2.0 * (x502 * x1228) + 2.0 * (x175 * x503))) + u5d * x1875
-        + u9d * x1876 + u10d * x1877 + u11d * x1879 - x557 * x1781
+            * (x1888 + x1889 - 2.0 * x1890 + x1891 + x1892
+                - mj * (2.0 * (x503 * x1274) + 2.0 * (x171 * x504))) + u5d * x1911
+        + u9d * x1912 + u10d * x1913 + u11d * x1914 - x559 * x1822
         - mj
-            * (x819 * x1228 + x502 * x1313 + x175 * x834 + x503 * x1314 - x1300 * pr275
-                + x1300 * pr271 + g * (x550 - x3 * x1228)));
+            * (x503 * x1365 + x171 * x866 + x504 * x1366 - x850 * x1274
+                - g * (x3 * x1274 - x2 * x171) - x1354 * pr181 + x1354 * pr180));
     dq[43usize] = -(mj
-        * (l7 * (x560 * x819 + x834 * pr0) + x502 * x1343 - x503 * x1345 - x1890 - x1891
-            + x1892) + x557 * x1893 + x463 * x1794 + x463 * x1050 - x77 * x1802
-        - u3d * x1805
+        * (l7 * (x866 * pr0 - x563 * x850) + x503 * x1388 - x504 * x1391 - g * pr343
+            - pr115 * pr181 + pr115 * pr180) + x559 * x1925 + x462 * x1834 + x462 * x1082
+        - x56 * x1842 - u3d * x1845
         + u4d
-            * (x557 * (2.0 * x306 + 2.0 * x591 - 2.0 * x1880)
-                + (2.0 * (x502 * x560) + 2.0 * (x503 * pr0)) * pr17) - u5d * x1881
-        - u9d * x1887 - u10d * x1888 + u11d * x1889);
+            * (x559 * (2.0 * x304 + 2.0 * x594 - 2.0 * x1915)
+                + (2.0 * (x503 * x563) + 2.0 * (x504 * pr0)) * pr97) - u5d * x1916
+        - u9d * x1922 - u10d * x1923 + u11d * x1924);
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
-    dq[46usize] = -(u1d * x568 - u2d * x535);
-    let pr230 = u3 * x509;
-    let pr231 = u3 * x517;
-    dq[47usize] = -(x1401 - x1402 + x1837
-        + g * (mc * pr78 + me * pr42 + mf * pr41 + mh * pr186 - mj * pr187) + x1894 * pr6
-        + x6 * x1821 - mf * (x1383 + x1093 * pr156) - mj * (x530 * pr94 - x533 * x1109)
-        + x33 * x1469 - x34 * x1470 - x1489 * pr2 + x1491 * pr0 + x72 * x1496
-        + x1118 * pr351 - x1118 * pr352 - u3d * x1500
-        + lam_5 * (x2 * (x22 + x4 * x43) + x1512 * pr291) + mc * (x1379 + x1077 * pr155)
-        + me * (x1380 - x1086 * pr230) + mh * (x1099 * pr231 - x520 * x1103)
-        - lam_4 * (x1819 + rf * (x1060 - x2 * pr58 * ir0.powi(3i32))) - x7 * x1820);
-    let pr180 = x2 * mj;
-    dq[48usize] = -(x340 + x341 - x342 + x343 + x6 * x1836
-        + mj * (x533 * x787 - x533 * x1171 - x530 * x834 + x530 * x1166) + x33 * x1594
-        - x34 * x1595 - x1614 * pr2 + x1616 * pr0 + x72 * x1622 + u1d * x1175
-        + u2d * x1356 - u3d * x1627 + u4d * x1827
+    dq[46usize] = -(u1d * x571 - u2d * x536);
+    let pr234 = u3 * x510;
+    let pr235 = u3 * x518;
+    dq[47usize] = -(x1448 - x1449 + x1875
+        + g * (mc * pr81 + me * pr48 + mf * pr47 + mh * pr188 - mj * pr189) + x1926 * pr7
+        + x6 * x1859 - mf * (x1430 + x1125 * pr158) - mj * (x531 * x1139 - x534 * x1145)
+        + x33 * x1516 - x34 * x1517 - x1534 * pr3 + x1536 * pr0 + x52 * x1541
+        + x1154 * pr366 - x1154 * pr367 - u3d * x1545
+        + lam_5 * (x2 * (x22 + x4 * x87) + x1557 * pr301) + mc * (x1426 + x1109 * pr157)
+        + me * (x1427 - x1118 * pr234) + mh * (x1132 * pr235 - x521 * x1136)
+        - lam_4 * (x1857 + rf * (x1092 - x2 * pr59 * ir0.powi(3i32))) - x7 * x1858);
+    let pr182 = x2 * mj;
+    dq[48usize] = -(x339 + x340 - x341 + x342 + x6 * x1874
+        + mj * (x534 * x814 - x534 * x1215 - x531 * x866 + x531 * x1207) + x33 * x1639
+        - x34 * x1640 - x1658 * pr3 + x1660 * pr0 + x52 * x1666 + u1d * x1219
+        + u2d * x1402 - u3d * x1671 + u4d * x1865
         - x2 * lam_1
-            * (x27 - x116
-                + ((2.0 * x17 + 5.0 * x1639 - ir0.powi(3i32)
+            * (x27 - x138
+                + ((2.0 * x17 + 5.0 * x1683 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr192 + x5 * x1059)
-                    * pr65)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr194 + x5 * x1091)
+                    * pr69)
         - lam_4
-            * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr311 * ir0.powi(3i32))
-                + x5 * x1896) + mc * (x1516 + x1517 - x49 * x608 + x52 * x1129)
-        + me * (x1518 + x1519 - x509 * x1141 - x483 * x654)
-        + mf * (x1520 + x1521 - x117 * x1150 - x120 * x678)
-        - mh * (x517 * x1156 + x517 * x727 + x520 * x1895)
-        - x3 * lam_5 * (x44 - x4 * x1896) - x7 * x1834
+            * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr321 * ir0.powi(3i32))
+                + x5 * x1928) + mc * (x1561 + x1562 - x93 * x611 + x96 * x1164)
+        + me * (x1563 + x1564 - x510 * x1176 - x484 * x657)
+        + mf * (x1565 + x1566 - x139 * x1185 - x142 * x681)
+        - mh * (x518 * x1192 + x518 * x731 + x521 * x1927)
+        - x3 * lam_5 * (x88 - x4 * x1928) - x7 * x1872
         - g
-            * (mc * pr181 + me * x2 * x509 + mf * x2 * x117 + x2 * mh * x517
-                + x530 * pr180));
+            * (mc * pr183 + me * x2 * x510 + mf * x2 * x139 + x2 * mh * x518
+                + x531 * pr182));
     dq[49usize] = 0.0;
     dq[50usize] = -(x7
-        * (x252 - x354 - x355 - x363 + x880 + x1641 - x1644 - x1650 + g * pr21 * pr25)
-        + x6 * x1842
-        + mf * ((x5 * x678 - x4 * x670) * pr13 - x117 * x1195 - x120 * x1192)
-        - u1d * x1201 - u2d * x1362 + u3d * x1664 - u4d * x1838
+        * (x250 - x353 - x354 - x362 + x912 + x1685 - x1688 - x1694 + g * pr22 * pr28)
+        + x6 * x1880
+        + mf * ((x5 * x681 - x4 * x673) * pr14 - x139 * x1240 - x142 * x1237)
+        - u1d * x1246 - u2d * x1409 + u3d * x1708 - u4d * x1876
         - u5d
-            * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr193
-                + (2.0 * (x5 * x509) - 2.0 * (x4 * x483)) * pr127
-                - (2.0 * x1628 - 2.0 * x1629) * pr103) - u7d * x1897 + x1899
-        - lam_4 * (x2 * pr248 * ir0.powi(3i32) - x5 * x1671) - lam_5 * x1671 * pr23
-        - me * (x1643 - (x5 * x654 - x4 * x633) * pr12 + x509 * x1184 - x1898));
+            * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr195
+                + (2.0 * (x5 * x510) - 2.0 * (x4 * x484)) * pr130
+                - (2.0 * x1672 - 2.0 * x1673) * pr104) - u7d * x1929 + x1931
+        - lam_4 * (x2 * pr255 * ir0.powi(3i32) - x5 * x1715) - lam_5 * x1715 * pr26
+        - me * (x1687 - (x5 * x657 - x4 * x636) * pr13 + x510 * x1229 - x1930));
     dq[51usize] = 0.0;
-    let pr152 = x33 * x34;
-    dq[52usize] = -(x33 * x1871 + x34 * x1769
-        + mh * (x517 * x1209 - x704 * pr76 - x727 * pr59 + x520 * x1215)
-        + mj * (x530 * x1249 - x787 * x1286 - x533 * x1281 - x834 * x1287) + x1917
-        + x1716 * pr2 + x1918 + x1726 * pr0 + x1919 - x72 * x1732 + u1d * x1288
-        + u2d * x1366 - u3d * x1757 - u4d * x1860
+    let pr154 = x33 * x34;
+    dq[52usize] = -(x33 * x1907 + x34 * x1810
+        + mh * (x518 * x1255 - x708 * pr79 - x731 * pr60 + x521 * x1261)
+        + mj * (x531 * x1296 - x814 * x1339 - x866 * x1340 + x534 * x1333) + x1947
+        + x1760 * pr3 + x1948 + x1770 * pr0 + x1949 - x52 * x1776 + u1d * x1341
+        + u2d * x1413 - u3d * x1801 - u4d * x1898
         + u5d
-            * ((2.0 * ih22 - 2.0 * ih33) * pr152
-                + mj * (2.0 * (x530 * x1286) + 2.0 * (x533 * x1287)) + x1902
-                + 2.0 * x1903 - x1904 - mh * (2.0 * x1749 - 2.0 * (x517 * pr76)) - x1905
-                - x1906) + u9d * x1909 + u10d * x1912 + u11d * x1915
-        - g * (x1916 + x1287 * pr180));
-    dq[53usize] = -(x1917 + x1918 + x1919 + x1780 * pr2 + x1781 * pr0 - x72 * x1784
-        + u3d * x1787 + u4d * x1875
+            * ((2.0 * ih22 - 2.0 * ih33) * pr154
+                + mj * (2.0 * (x531 * x1339) + 2.0 * (x534 * x1340)) + x1934
+                + 2.0 * x1935 - x1936 - mh * (2.0 * x1793 - 2.0 * (x518 * pr79)) - x1937
+                - x1938) + u9d * x1941 + u10d * x1942 + u11d * x1945
+        - g * (x1946 + x1340 * pr182));
+    dq[53usize] = -(x1947 + x1948 + x1949 + x1821 * pr3 + x1822 * pr0 - x52 * x1825
+        + u3d * x1827 + u4d * x1911
         + u5d
-            * (x1902 + 2.0 * x1903 - x1904 - x1905 - x1906
-                + mj * (2.0 * (x530 * x1309) - 2.0 * (x533 * x1301))) + u9d * x1920
-        + u10d * x1921 + u11d * x1922
+            * (x1934 + 2.0 * x1935 - x1936 - x1937 - x1938
+                + mj * (2.0 * (x531 * x1362) - 2.0 * (x534 * x1355))) + u9d * x1950
+        + u10d * x1951 + u11d * x1952
         - mj
-            * (x787 * x1309 - x533 * x1314 - x530 * x1306 - x834 * x1301 - u1d * x1317
-                - u2d * x1373 - x1301 * pr104));
+            * (x814 * x1362 - x534 * x1366 - x531 * x1360 - x866 * x1355 - u1d * x1369
+                - u2d * x1419 - x1355 * pr105));
     dq[54usize] = -(mj
-        * (x787 * pr62 - x530 * x1331 + x533 * x1345 + x834 * pr53 + x1929 - u1d * x1347
-            - u2d * x1375) + x1930 * pr2 + x72 * x1802 - u3d * x1807 - u4d * x1881
+        * (x814 * pr64 + x534 * x1391 + x866 * pr56 + x531 * x1382 + pr56 * pr105
+            - u1d * x1393 - u2d * x1422) + x1959 * pr3 + x52 * x1842 - u3d * x1847
+        - u4d * x1916
         - u5d
-            * (mj * (2.0 * x1806 + 2.0 * (x530 * pr62))
-                - (2.0 * x307 - x595 - (ij11 - 2.0 * ij22) * pr2) * pr0) - u9d * x1926
-        - u10d * x1927 - u11d * x1928 - x1893 * pr0);
+            * (mj * (2.0 * x1846 + 2.0 * (x531 * pr64))
+                - (2.0 * x305 - x598 - (ij11 - 2.0 * ij22) * pr3) * pr0) - u9d * x1956
+        - u10d * x1957 - u11d * x1958 - x1925 * pr0);
     dq[55usize] = 0.0;
     dq[56usize] = 0.0;
     dq[57usize] = 0.0;
-    dq[58usize] = -(id22 * (x193 * pr6 - x2 * u3d));
+    dq[58usize] = -(id22 * (x191 * pr7 - x2 * u3d));
     dq[59usize] = 0.0;
     dq[60usize] = 0.0;
     dq[61usize] = 0.0;
@@ -7789,69 +7972,69 @@ pub fn dynamics_jacobian(
     dq[65usize] = 0.0;
     dq[66usize] = 0.0;
     dq[67usize] = 0.0;
-    dq[68usize] = -(u1d * x570 + u2d * x538);
-    let pr293 = x4 * lam_4;
-    let pr360 = x106 * pr34;
-    let pr269 = g * x106;
-    dq[69usize] = x1436 - x1437 - x1438 + x1447 + x1844 - x1845 - x1846
-        + u3 * (x1434 - x1435 - x1445 + x1446) + u3d * x1502
+    dq[68usize] = -(u1d * x573 + u2d * x539);
+    let pr303 = x4 * lam_4;
+    let pr376 = x128 * pr37;
+    let pr276 = g * x128;
+    dq[69usize] = x1483 - x1484 - x1485 + x1494 + x1882 - x1883 - x1884
+        + u3 * (x1481 - x1482 - x1492 + x1493) + u3d * x1547
         + lam_5
             * (d3 * x15
                 + rf
-                    * (pr52 * ir0 + x5 * pr58 * ir0.powi(3i32) - x10 * x14 * ir0
-                        - x10 * pr195 * ir0.powi(3i32)))
-        - rf * (pr299 - x2 * ir0 - x3 * pr58 * ir0.powi(3i32)) * pr293
-        - mf * (x1843 + d3 * (x7 * (x1093 * pr34 + x5 * x1092) + x6 * x1095))
-        - me * (x7 * (x1086 * pr360 - x1083 * pr44) - x1088 * pr19 + x14 * pr269);
-    dq[70usize] = x1553 + x1554 + x1555 - x1899 + u1d * x1177 + u2d * x1358 - u3d * x1631
-        - u4d * x1828
+                    * (pr55 * ir0 + x5 * pr59 * ir0.powi(3i32) - x10 * x14 * ir0
+                        - x10 * pr197 * ir0.powi(3i32)))
+        - rf * (pr309 - x2 * ir0 - x3 * pr59 * ir0.powi(3i32)) * pr303
+        - mf * (x1881 + d3 * (x7 * (x1125 * pr37 + x5 * x1124) + x6 * x1127))
+        - me * (x7 * (x1118 * pr376 - x1115 * pr50) - x1120 * pr19 + x14 * pr276);
+    dq[70usize] = x1598 + x1599 + x1600 - x1931 + u1d * x1221 + u2d * x1404 - u3d * x1675
+        - u4d * x1866
         - lam_4
-            * (x5 * pr13
+            * (x5 * pr14
                 + rf
-                    * ((x6 * x1640 - pr288 * ir0.powi(3i32)) * pr192
-                        + x5 * (x1060 - x1061)))
-        + (x115
+                    * ((x6 * x1684 - pr298 * ir0.powi(3i32)) * pr194
+                        + x5 * (x1092 - x1093)))
+        + (x137
             + rf
                 * (x17
-                    + (pr297 * ir0.powi(3i32) - x1931
-                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr67
-                    - x3 * pr137 * ir0)) * pr191 + if11 * (x198 - x1566 - x1567)
+                    + (pr307 * ir0.powi(3i32) - x1960
+                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr71
+                    - x3 * pr140 * ir0)) * pr193 + if11 * (x196 - x1611 - x1612)
         - mf
             * (d3
-                * (x6 * x1151
-                    - x7 * (x4 * (x665 - x668 + x1149) + x5 * (x677 + x1146 + x1147)))
-                + pr104 * pr252)
+                * (x6 * x1186
+                    - x7 * (x4 * (x668 - x671 + x1184) + x5 * (x680 + x1181 + x1182)))
+                + pr105 * pr259)
         - me
-            * (x1898
+            * (x1930
                 + x7
-                    * (x4 * (x106 * x1141 - x106 * x633)
-                        + x5 * (x106 * x654 - x106 * x1135)) + x1142 * pr19)
-        - x1933 * pr73 - x1932 * pr79;
+                    * (x4 * (x128 * x1176 - x128 * x636)
+                        + x5 * (x128 * x657 - x128 * x1170)) + x1177 * pr19)
+        - x1962 * pr77 - x1961 * pr82;
     dq[71usize] = 0.0;
-    let pr308 = x11.powi(2i32) * x15.powi(2i32);
-    dq[72usize] = -(x358 - x359 - x1647 - x1648 + x1656 - x1657
+    let pr318 = x11.powi(2i32) * x15.powi(2i32);
+    dq[72usize] = -(x357 - x358 - x1691 - x1692 + x1700 - x1701
         - me
-            * (x6 * (x654 * pr43 + x633 * pr44 - x106 * x1187)
-                - x7 * (x1184 * pr43 + x1183 * pr44 - x106 * x661) + x11 * pr269)
+            * (x6 * (x657 * pr49 + x636 * pr50 - x128 * x1232)
+                - x7 * (x1229 * pr49 + x1228 * pr50 - x128 * x664) + x11 * pr276)
         - mf
-            * (x11 * pr250
+            * (x11 * pr257
                 + d3
-                    * (x6 * (x4 * x678 + x5 * x670 - x1196 - x1197)
-                        + x7 * (x118 - x680 - x681 - x4 * x1195 - x5 * x1192)))
-        + u2d * x1363 - u3d * x1665 + u4d * x1839 - u5d * x1897
+                    * (x6 * (x4 * x681 + x5 * x673 - x1241 - x1242)
+                        + x7 * (x140 - x683 - x684 - x4 * x1240 - x5 * x1237)))
+        + u2d * x1410 - u3d * x1709 + u4d * x1877 - u5d * x1929
         - lam_1
             * (x25
                 - rf
-                    * (2.0 * x1073 - x1639 + x1818 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr308 * ir0.powi(5i32)) - 5.0 * (pr308 * ir0.powi(3i32))
+                    * (2.0 * x1105 - x1683 + x1856 + x11.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (pr318 * ir0.powi(5i32)) - 5.0 * (pr318 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
-        - (x29 + rf * (x1840 + x1841 - x3 * pr52 * ir0.powi(3i32))) * pr293
+        - (x29 + rf * (x1878 + x1879 - x3 * pr55 * ir0.powi(3i32))) * pr303
         - lam_5
             * (x24
                 - rf
-                    * (pr58 * ir0 + x5 * pr52 * ir0.powi(3i32) - pr139 * ir0
-                        - x15.powi(2i32) * pr139 * ir0.powi(3i32))) + u1d * x1203);
+                    * (pr59 * ir0 + x5 * pr55 * ir0.powi(3i32) - pr142 * ir0
+                        - x15.powi(2i32) * pr142 * ir0.powi(3i32))) + u1d * x1248);
     dq[73usize] = 0.0;
     dq[74usize] = 0.0;
     dq[75usize] = 0.0;
@@ -7859,295 +8042,300 @@ pub fn dynamics_jacobian(
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
     dq[79usize] = 0.0;
-    let pr363 = lam_5 * pr5;
+    let pr379 = lam_5 * pr6;
     dq[80usize] = -(rf
-        * (pr58 * pr363 * ir0.powi(3i32)
-            - lam_4 * (x1058 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
-        - if22 * (x1429 - x1443 + x14 * u3d));
-    dq[81usize] = -(x1835
+        * (pr59 * pr379 * ir0.powi(3i32)
+            - lam_4 * (x1090 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+        - if22 * (x1476 - x1490 + x14 * u3d));
+    dq[81usize] = -(x1873
         + x7
             * (rf
                 * (x4
                     * (x2
-                        * (lam_4 * pr58 * ir0.powi(3i32) + x15 * pr363 * ir0.powi(3i32))
+                        * (lam_4 * pr59 * ir0.powi(3i32) + x15 * pr379 * ir0.powi(3i32))
                         - x3 * lam_4 * ir0) - x5 * lam_5 * ir0)
-                - if22 * (u3d * pr25 + x5 * u4d)));
+                - if22 * (u3d * pr28 + x5 * u4d)));
     dq[82usize] = 0.0;
     dq[83usize] = -(rf
-        * ((x6 * ir0 - x7 * pr52 * ir0.powi(3i32)) * pr191
-            - lam_4 * (x1931 + x14 * pr52 * ir0.powi(3i32)))
-        + if22 * (x11 * u3d + u4d * pr26 + x7 * u5d - x241 + x1651 + x1652 + x1653));
+        * ((x6 * ir0 - x7 * pr55 * ir0.powi(3i32)) * pr193
+            - lam_4 * (x1960 + x14 * pr55 * ir0.powi(3i32)))
+        + if22 * (x11 * u3d + u4d * pr29 + x7 * u5d - x239 + x1695 + x1696 + x1697));
     dq[84usize] = 0.0;
     dq[85usize] = 0.0;
     dq[86usize] = 0.0;
     dq[87usize] = 0.0;
     dq[88usize] = 0.0;
     dq[89usize] = 0.0;
-    dq[90usize] = -(u1d * x572 - u2d * x549);
-    dq[91usize] = -(x1462 + x1463 + x1464 - x1465
-        + (x1099 * pr119 - x1103 * pr4 - x33 * x1101) * pr16
-        - mj * (x172 * x1107 - x546 * x1109 - x543 * pr94) - x1936 - x1937 + u1d * x1123
-        - u2d * x1354 + u3d * x1505 - g * (x1870 + mj * (x1934 + x1935)));
-    dq[92usize] = -(x1587 - x1588 + x1589 - x1590 - x1591
-        - ((x722 + x723 - x1155) * pr1 + x1895 * pr4 - x33 * x1159) * pr16
-        + mj * (x543 * x1938 + x546 * x787 + x172 * x1170 - x546 * x1171) - x1939 - x1940
-        + u1d * x1178 + u2d * x1359 + u3d * x1634 - u4d * x1831
-        - g * (x1916 - x543 * pr180));
+    dq[90usize] = -(u1d * x575 - u2d * x550);
+    dq[91usize] = -(x1509 + x1510 + x1511 - x1512
+        + (x1132 * pr120 - x1136 * pr5 - x33 * x1134) * pr17
+        - mj * (x167 * x1143 - x547 * x1145 - x544 * x1139) - x1965 - x1966 + u1d * x1159
+        - u2d * x1400 + u3d * x1550 - g * (x1906 + mj * (x1963 + x1964)));
+    dq[92usize] = -(x1632 - x1633 + x1634 - x1635 - x1636
+        - ((x726 + x727 - x1191) * pr2 + x1927 * pr5 - x33 * x1195) * pr17
+        + mj * (x544 * x1967 + x547 * x814 + x167 * x1212 - x547 * x1215) - x1968 - x1969
+        + u1d * x1222 + u2d * x1405 + u3d * x1678 - u4d * x1869
+        - g * (x1946 - x544 * pr182));
     dq[93usize] = 0.0;
     dq[94usize] = 0.0;
     dq[95usize] = 0.0;
-    let pr347 = k9 * stiffness_factor;
-    let pr212 = c9 * damping_factor;
-    dq[96usize] = -(x1673 + x1674 + x1675 + x1676
+    let pr360 = k9 * stiffness_factor;
+    let pr214 = c9 * damping_factor;
+    dq[96usize] = -(x1717 + x1718 + x1719 + x1720
         + mj
-            * (x172 * x1273 + x180 * x819 - x546 * x1281 - x834 * x1292 - x543 * x1249
-                + x787 * x1290 - g * (x1941 - x163 * x577) - x1948 * pr38 - u10d * x1944)
-        + x1949 - x1950 + u1d * x1294 - u2d * x1367 + u3d * x1760 + u5d * x1909
+            * (x167 * x1325 - x866 * x1345 - x544 * x1296 + x814 * x1343 - x177 * x850
+                + x547 * x1333 - g * (x1970 - x156 * x580) - u10d * x1971 + x1975 * pr39)
+        + x1976 - x1977 + u1d * x1347 - u2d * x1414 + u3d * x1804 + u5d * x1941
         + u9d
-            * ((2.0 * pr152 - 2.0 * (x64.powi(2i32) * pr152)
-                - 2.0 * (x61.powi(2i32) * pr152)) * pr326
+            * ((2.0 * pr154 - 2.0 * (x44.powi(2i32) * pr154)
+                - 2.0 * (x41.powi(2i32) * pr154)) * pr341
                 - mj
-                    * (2.0 * (x172 * x180) - 2.0 * (x543 * x1290)
-                        - 2.0 * (x546 * x1292))) - u4d * x1863
+                    * (2.0 * (x167 * x177) - 2.0 * (x544 * x1343)
+                        - 2.0 * (x547 * x1345))) - u4d * x1901
         - mh
             * (l6
-                * (x727 * pr10 - x1215 * pr4 - x33 * x1213 + x34 * x721 - x704 * pr3
-                    - x1209 * pr1) - g * pr323)
+                * (x731 * pr9 - x1261 * pr5 - x33 * x1259 + x34 * x725 - x708 * pr4
+                    - x1255 * pr2) - g * pr337)
         - d5
-            * ((x33 * pr347 - pr45 * pr212) * pr322
-                - (x34 * pr347 + pr37 * pr212) * pr143));
+            * ((x33 * pr360 - pr36 * pr214) * pr145
+                - (x34 * pr360 + pr42 * pr214) * pr146));
     dq[97usize] = mj
-        * (x543 * x1306 - x172 * x1313 - x323 * x819 - x546 * x1314 + x834 * x1308
-            - x787 * x1311 + g * (x1941 - x155 * x577) - u2d * x1374 - u10d * x1951
-            + x1952 * pr38 + u1d * x1319
-            + u9d * (2.0 * (x172 * x323) - 2.0 * (x543 * x1311) - 2.0 * (x546 * x1308)))
-        - x1953 + x1954 - u3d * x1788 - u4d * x1876 - u5d * x1920;
-    let pr270 = g * pr7;
-    dq[98usize] = -(mj
-        * (x819 * pr77 - x172 * x1343 + x546 * x1345 + x834 * pr63 - x787 * pr64
-            + x543 * x1331 - u1d * x1349 - (x36 * x579 + x35 * x577) * pr270
-            + u2d * x1376) + x1958 + x1959 - u3d * x1813 - u4d * x1887 - u5d * x1926
+        * (x544 * x1360 - x167 * x1365 - x547 * x1366 + x866 * x1361 - x814 * x1363
+            + x321 * x850 + g * (x1970 - x74 * x580) - u2d * x1420 + u10d * x1978
+            + u1d * x1371
+            + u9d * (2.0 * (x167 * x321) - 2.0 * (x544 * x1363) - 2.0 * (x547 * x1361))
+            - x1979 * pr39) - x1980 + x1981 - u3d * x1828 - u4d * x1912 - u5d * x1950;
+    let pr277 = g * pr8;
+    dq[98usize] = -(x1985 + x1986 - u3d * x1853 - u4d * x1922 - u5d * x1956
         - u9d
-            * (mj * (2.0 * (x172 * pr77) + 2.0 * (x543 * pr64) + 2.0 * (x546 * pr63))
-                - x1955) + u10d * x1956 + u11d * x1957);
+            * (mj * (2.0 * (x167 * pr85) + 2.0 * (x544 * pr66) + 2.0 * (x547 * pr65))
+                - x1982) + u10d * x1983 + u11d * x1984
+        - mj
+            * (x544 * x1382 + x167 * x1388 - x547 * x1391 - x866 * pr65 + x814 * pr66
+                + x850 * pr85 + u1d * x1395 + (x36 * x582 + x35 * x580) * pr277
+                - u2d * x1423));
     dq[99usize] = 0.0;
     dq[100usize] = 0.0;
-    dq[101usize] = -(mj * (u1d * x573 - u2d * x552));
-    dq[102usize] = x1936 + x1937
+    dq[101usize] = -(mj * (u1d * x576 - u2d * x556));
+    dq[102usize] = x1965 + x1966
         + mj
-            * (x166 * pr94 + x175 * x1107 - x178 * x1109 + g * x169 - x1125 * pr275
-                + x1125 * pr271) - u3d * x1506;
-    dq[103usize] = x1939 + x1940 - u3d * x1635 + u4d * x1832
-        - mj
-            * (x178 * x787 + x175 * x1170 - x178 * x1171 - x166 * x834 + x166 * x1166
-                - x166 * pr104 - u1d * x313 - u2d * x325);
+            * (x174 * x1143 + x552 * x1139 - x554 * x1145 + g * (x161 + x162 + x1987)
+                - x1160 * pr181 + x1160 * pr180) - u3d * x1551;
+    dq[103usize] = x1968 + x1969
+        + mj
+            * (x552 * x1967 - x174 * x1212 - x554 * (x806 - x807 + x1213 + x1214)
+                + g * (x2 * x160 + pr44 * pr295) + u1d * x1223 + u2d * x1406)
+        - u3d * x1679 + u4d * x1870;
     dq[104usize] = 0.0;
     dq[105usize] = 0.0;
     dq[106usize] = 0.0;
-    dq[107usize] = -(x1949 - x1950
+    dq[107usize] = -(x1976 - x1977 + u3d * x1805 + u4d * x1902 + u5d * x1942
+        - mj
+            * (x814 * x1348 + x866 * x1349 - x554 * x1333 - x174 * x1325 - x552 * x1296
+                - x180 * x850 - u1d * x1351 + u2d * x1415 + u9d * x1971
+                - u10d
+                    * (2.0 * (x174 * x180) + 2.0 * (x552 * x1348) + 2.0 * (x554 * x1349))
+                + x1991 * pr39 + g * (x66 + x384 - x580 * pr44)));
+    dq[108usize] = k10 * stiffness_factor - x1980 + x1981
         + mj
-            * (x166 * x1249 - x1960 + x175 * x1273 - x1961 - x178 * x1281 - x1962 - x1964
-                + x1965 + x1966 + x1967 - x1968 - u9d * x1944) + u3d * x1764
-        + u4d * x1866 + u5d * x1912);
-    dq[108usize] = k10 * stiffness_factor - x1953 + x1954
+            * (x322 * x814 - x552 * x1360 + x323 * x866 - x174 * x1365 - x554 * x1366
+                - x179 * x850 + g * (x66 + x384) - u1d * x1373 + u9d * x1978
+                - u2d * x1421
+                - u10d
+                    * (2.0 * (x174 * x179) + 2.0 * (x322 * x552) + 2.0 * (x323 * x554))
+                + x1992 * pr39) - u3d * x1829 - u4d * x1913 - u5d * x1951;
+    dq[109usize] = -(x1985 + x1986
         + mj
-            * (x1960 + x1961 + x1962 + x1964 - x1965 - x1966 - x1967 + x1968
-                - x175 * x1313 - x178 * x1314 - x166 * x1306 - u9d * x1951) - u3d * x1789
-        - u4d * x1877 - u5d * x1921;
-    dq[109usize] = -(x1958 + x1959
-        + mj
-            * ((x77 * x787 + x72 * x819 + x80 * x834) * pr7 - x166 * x1331 - x175 * x1343
-                + x178 * x1345 + x88 * pr270 - u1d * x89 * pr7 - u2d * x90 * pr7)
-        - u3d * x1814 - u4d * x1888 - u5d * x1927 + u9d * x1956
+            * ((x56 * x814 + x59 * x866 - x52 * x850) * pr8 + x552 * x1382 - x174 * x1388
+                + x554 * x1391 + x63 * pr277 - u1d * x111 * pr8 - u2d * x112 * pr8)
+        - u3d * x1854 - u4d * x1923 - u5d * x1957 + u9d * x1983
         + u10d
-            * (x1955
-                - mj * (2.0 * (x77 * x166) + 2.0 * (x72 * x175) + 2.0 * (x80 * x178))
-                    * pr7) + u11d * x1969);
+            * (x1982
+                - mj * (2.0 * (x52 * x174) + 2.0 * (x56 * x552) + 2.0 * (x59 * x554))
+                    * pr8) + u11d * x1993);
     dq[110usize] = 0.0;
     dq[111usize] = 0.0;
-    dq[112usize] = mj * (x1816 + x1817);
-    dq[113usize] = x1492 + x1493 + x1494 + x1495
-        + mj * (x1890 + x1891 - x1892 - l7 * (x1107 * pr0 + x560 * x1109 + x557 * pr94))
-        - u3d * x1507;
-    dq[114usize] = x1617 - x1618 + x1619 - x1620 - x1621 - u3d * x1637 + u4d * x1833
+    dq[112usize] = -(mj * (x577 * pr118 + x566 * pr119));
+    dq[113usize] = x1537 + x1538 + x1539 + x1540
+        + mj
+            * ((x1143 * pr0 + x563 * x1145 + x559 * x1139) * pr1 - x565 * pr179
+                - pr118 * pr284 + pr119 * pr279) - u3d * x1552;
+    dq[114usize] = x1661 - x1662 + x1663 - x1664 - x1665 - u3d * x1681 + u4d * x1871
         - mj
-            * (x1929 - l7 * (x1170 * pr0 - x560 * x787 + x560 * x1171 - x557 * x1938)
-                - x1179 * pr114 - x1360 * pr115);
+            * ((x1212 * pr0 - x563 * x814 + x563 * x1215 - x559 * x1967) * pr1
+                - x559 * pr1 * pr105 + x1224 * pr118 + x1407 * pr119);
     dq[115usize] = 0.0;
     dq[116usize] = 0.0;
     dq[117usize] = 0.0;
-    let pr329 = l7 * u9d;
-    dq[118usize] = -(x1727 + x1728 + x1729 - x1730 - x1731 + u3d * x1768 + u4d * x1869
-        + u5d * x1915
+    let pr370 = u9d * pr1;
+    let pr372 = u10d * pr1;
+    dq[118usize] = -(x1771 + x1772 + x1773 - x1774 - x1775
+        + mj
+            * ((x1325 * pr0 - x1994 + x1995 + x1996 + x559 * x1296 - x563 * x1333) * pr1
+                - x1997 - x1998 + x1999 + x2000 + x1975 * pr370 - x1991 * pr372)
+        + u3d * x1809 + u4d * x1905 + u5d * x1945);
+    dq[119usize] = -(x1771 - x1774 - x1775 + x1823 + x1824 + u3d * x1830 + u4d * x1914
+        + u5d * x1952
         - mj
-            * (l7 * (x1273 * pr0 - x1970 - x1971 + x560 * x1281 + x1972 + x557 * x1249)
-                + x1973 + x1974 + x1948 * pr329 + x1975 + x1976 - x1977));
-    dq[119usize] = -(x1727 - x1730 - x1731 + x1782 + x1783 + u3d * x1790 + u4d * x1879
-        + u5d * x1922
-        - mj
-            * (x1973 + x1974 + x1975 + x1976 - x1977
-                - l7
-                    * (x1970 + x1971 - x1972 - x1313 * pr0 - x557 * x1306 + x560 * x1314)
-                + x1952 * pr329));
-    dq[120usize] = k11 * stiffness_factor + x1798 + x1799 - x1800 + x1801 + u3d * x1815
-        + u5d * x1928 - u10d * x1969 - u4d * x1889 - u9d * x1957
-        - mj
-            * (l7
-                * (x819 * pr2 + x1343 * pr0 - x463 * x787 + x560 * x1345 - x468 * x834
-                    + x557 * x1331) - x581 * pr177 + x1350 * pr114 + x1377 * pr115
-                + (2.0 * (x69.powi(2i32) * pr349) + 2.0 * (x468 * x560)
-                    - 2.0 * (x463 * x557)) * pr332);
+            * (x1997 + x1998 - x1999 - x2000
+                + (x1994 - x1995 - x1996 - x1365 * pr0 - x559 * x1360 + x563 * x1366)
+                    * pr1 - x1979 * pr370 + x1992 * pr372));
+    dq[120usize] = k11 * stiffness_factor + x1838 + x1839 - x1840 + x1841
+        + mj
+            * ((x1388 * pr0 - x462 * x814 - x559 * x1382 + x563 * x1391 - x467 * x866
+                - x850 * pr3) * pr1
+                - (2.0 * (x55.powi(2i32) * pr365) + 2.0 * (x467 * x563)
+                    - 2.0 * (x462 * x559)) * pr385 - x584 * pr179 + x1396 * pr118
+                + x1424 * pr119) + u3d * x1855 + u5d * x1958 - u10d * x1993 - u4d * x1924
+        - u9d * x1984;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x1979 - x0 * x1981)
-        - (2.0 * (x0 * pr18) - 2.0 * pr277) * pr61 + me * (x1 * x1982 - x0 * x1984)
-        + mf * (x1 * x1985 - x0 * x1987) - mh * (x0 * x1988 + x1 * x1989)
-        + mj * (x0 * x1990 - x1 * x1992);
-    du[3usize] = mc * (x1 * x1995 + x1994 * pr54)
-        - (2.0 * pr274 - 2.0 * (u4 * pr15)) * pr61 + me * (x1 * x1999 + x1997 * pr54)
-        + mf * (x1 * x2004 + x2001 * pr54) - mh * (x1 * x2008 - x2005 * pr54)
-        + mj * (x2009 * pr54 + x1 * x2012);
-    du[4usize] = -(mc * (x1 * x2015 + x0 * x2014) - me * (x1 * x2021 - x0 * x2019)
-        - mf * (x1 * x2026 - x0 * x2024) - mh * (x1 * x2033 + x0 * x2029)
-        - mj * (x1 * x2041 + x0 * x2037));
+    du[2usize] = mc * (x1 * x2002 - x0 * x2004)
+        - (2.0 * (x0 * pr18) - 2.0 * pr286) * pr62 + me * (x1 * x2005 - x0 * x2007)
+        + mf * (x1 * x2008 - x0 * x2010) - mh * (x0 * x2011 + x1 * x2012)
+        - mj * (x0 * x2013 + x1 * x2014);
+    du[3usize] = mc * (x1 * x2017 + x2016 * pr67)
+        - (2.0 * pr282 - 2.0 * (u4 * pr16)) * pr62 + me * (x1 * x2021 + x2019 * pr67)
+        + mf * (x1 * x2026 + x2023 * pr67) - mh * (x1 * x2030 - x2027 * pr67)
+        - mj * (x0 * x2031 - x1 * x2034);
+    du[4usize] = -(mc * (x1 * x2037 + x0 * x2036) - me * (x1 * x2043 - x0 * x2041)
+        - mf * (x1 * x2048 - x0 * x2046) - mh * (x1 * x2055 + x0 * x2051)
+        + mj * (x0 * x2059 + x1 * x2063));
     du[5usize] = 0.0;
-    let pr102 = d3 * x2048;
-    du[6usize] = me * (x1 * x2046 - x0 * x2044) + mf * (x1 * x2050 - x0 * pr102);
+    let pr103 = d3 * x2070;
+    du[6usize] = me * (x1 * x2068 - x0 * x2066) + mf * (x1 * x2072 - x0 * pr103);
     du[7usize] = 0.0;
-    let pr144 = l6 * x2051;
-    du[8usize] = mh * (x0 * pr144 - x1 * x2054) + mj * (x0 * x2059 - x1 * x2063);
-    du[9usize] = -(mj * (x0 * x2064 + x1 * x2068));
-    let pr91 = l7 * x2070;
-    du[10usize] = -(mj * (x0 * pr91 - x1 * x2073));
+    let pr147 = l6 * x2073;
+    du[8usize] = mh * (x0 * pr147 - x1 * x2076) + mj * (x0 * x2082 - x1 * x2086);
+    du[9usize] = -(mj * (x0 * x2090 + x1 * x2094));
+    du[10usize] = mj * (x0 * x2097 + x1 * x2100);
     du[11usize] = 0.0;
     du[12usize] = 0.0;
-    du[13usize] = -(mc * (x1 * x1981 + x0 * x1979)
-        + (2.0 * (x1 * pr18) + 2.0 * pr273) * pr61 + me * (x1 * x1984 + x0 * x1982)
-        + mf * (x1 * x1987 + x0 * x1985) + mh * (x1 * x1988 - x0 * x1989)
-        - mj * (x0 * x1992 + x1 * x1990));
-    du[14usize] = mc * (x1994 * pr55 - x0 * x1995)
-        - (2.0 * pr278 + 2.0 * (u4 * pr14)) * pr61 - me * (x0 * x1999 - x1997 * pr55)
-        - mf * (x0 * x2004 - x2001 * pr55) + mj * (x2009 * pr55 - x0 * x2012)
-        + mh * (x2005 * pr55 + x0 * x2008);
-    du[15usize] = mc * (x0 * x2015 - x1 * x2014) - mh * (x0 * x2033 - x1 * x2029)
-        - mj * (x0 * x2041 - x1 * x2037) - me * (x1 * x2019 + x0 * x2021)
-        - mf * (x1 * x2024 + x0 * x2026);
+    du[13usize] = -(mc * (x1 * x2004 + x0 * x2002)
+        + (2.0 * (x1 * pr18) + 2.0 * pr281) * pr62 + me * (x1 * x2007 + x0 * x2005)
+        + mf * (x1 * x2010 + x0 * x2008) + mh * (x1 * x2011 - x0 * x2012)
+        + mj * (x1 * x2013 - x0 * x2014));
+    du[14usize] = mc * (x2016 * pr68 - x0 * x2017)
+        - (2.0 * pr287 + 2.0 * (u4 * pr15)) * pr62 - me * (x0 * x2021 - x2019 * pr68)
+        - mf * (x0 * x2026 - x2023 * pr68) + mh * (x2027 * pr68 + x0 * x2030)
+        - mj * (x1 * x2031 + x0 * x2034);
+    du[15usize] = mc * (x0 * x2037 - x1 * x2036) - mh * (x0 * x2055 - x1 * x2051)
+        - mj * (x1 * x2059 - x0 * x2063) - me * (x1 * x2041 + x0 * x2043)
+        - mf * (x1 * x2046 + x0 * x2048);
     du[16usize] = 0.0;
-    du[17usize] = -(me * (x0 * x2046 + x1 * x2044) + mf * (x0 * x2050 + x1 * pr102));
+    du[17usize] = -(me * (x0 * x2068 + x1 * x2066) + mf * (x0 * x2072 + x1 * pr103));
     du[18usize] = 0.0;
-    du[19usize] = mh * (x0 * x2054 + x1 * pr144) + mj * (x0 * x2063 + x1 * x2059);
-    du[20usize] = mj * (x0 * x2068 - x1 * x2064);
-    du[21usize] = -(mj * (x0 * x2073 + x1 * pr91));
+    du[19usize] = mh * (x0 * x2076 + x1 * pr147) + mj * (x0 * x2086 + x1 * x2082);
+    du[20usize] = mj * (x0 * x2094 - x1 * x2090);
+    du[21usize] = -(mj * (x0 * x2100 - x1 * x2097));
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = x2
-        * (x3 * x1514 + x64 * x2136
-            - x5 * (x398 + x2077 - x2078 - x2079 - x2080 + x2085 - x2086) - x4 * x2161)
-        + mc * (x1981 * pr135 - x49 * x1979) + me * (x480 * x1984 - x483 * x1982)
-        + mf * (x487 * x1987 - x120 * x1985) + mh * (x460 * x1988 - x454 * x1989)
-        + mj * (x476 * x1990 - x465 * x1992) + x3 * (x2 * x1400 + x2081 - x2082)
-        + x11 * (x406 + x407 - x2101 - x2102 - x2103)
-        + x15 * (x409 + x410 - x411 - x412 + x2106) + x2115 * pr85 + x579 * x2137
-        + x581 * x2153 + x583 * x2154 + x88 * x2160 - x11 * (x2113 + x2114)
-        - x577 * x2138;
-    let pr95 = u3 * x2009;
+        * (x3 * x1559 + x44 * x2163
+            - x5 * (x397 + x2104 - x2105 - x2106 - x2107 + x2112 - x2113) - x4 * x2188)
+        + mc * (x2004 * pr139 - x93 * x2002) + me * (x481 * x2007 - x484 * x2005)
+        + mf * (x488 * x2010 - x142 * x2008) + mh * (x459 * x2011 - x453 * x2012)
+        + x3 * (x2 * x1447 + x2108 - x2109) + x11 * (x405 + x406 - x2128 - x2129 - x2130)
+        + x15 * (x408 + x409 - x410 - x411 + x2133) + x2142 * pr88 + x582 * x2164
+        + x584 * x2180 + x586 * x2181 + x63 * x2187 - mj * (x477 * x2013 + x464 * x2014)
+        - x11 * (x2140 + x2141) - x580 * x2165;
     du[25usize] = x2
-        * (x64 * x2196 + 2.0 * x2222 - x5 * (x416 - x417 - x424 - x2163 + x2164 + x2166)
-            - x4 * x2221) + mc * (x1980 * pr358 - x49 * pr369 - x1994 * pr359)
-        + mj * (x476 * pr95 + x2010 * pr35 - x2011 * pr24)
-        + x11 * (x425 - x426 - x2172 + x2173 - x2174)
-        + x15 * (x429 + x430 - x431 - x432 + x2176) + x11 * (x2180 - x2181)
-        + x2182 * pr85 + x579 * x2197 - x581 * x2213 + x583 * x2214 - x88 * x2220
-        - me * (x1998 * pr106 + x1996 * pr42 + x1997 * pr229)
-        - mf * (x2000 * pr41 + x2001 * pr157 - x2003 * pr105)
-        - mh * (x2005 * pr228 + x2006 * pr68 + x2007 * pr50) - x577 * x2198
-        - x3 * (x419 - x420 - x421 - x422 + x423 + x452);
+        * (x44 * x2223 + 2.0 * x2249 - x5 * (x415 - x416 - x423 - x2190 + x2191 + x2193)
+            - x4 * x2248) + mc * (x2003 * pr374 - x93 * pr390 - x2016 * pr375)
+        + mj * (x2033 * pr27 - x477 * x2031 + x2032 * pr38)
+        + x11 * (x424 - x425 - x2199 + x2200 - x2201)
+        + x15 * (x428 + x429 - x430 - x431 + x2203) + x11 * (x2207 - x2208)
+        + x2209 * pr88 + x582 * x2224 - x584 * x2240 + x586 * x2241 - x63 * x2247
+        - me * (x2020 * pr107 + x2018 * pr48 + x2019 * pr233)
+        - mf * (x2022 * pr47 + x2023 * pr159 - x2025 * pr106)
+        - mh * (x2027 * pr232 + x2028 * pr72 + x2029 * pr53) - x580 * x2225
+        - x3 * (x418 - x419 - x420 - x421 + x422 + x451);
     du[26usize] = x2
-        * (x64 * x2243 - x5 * (x203 - 2.0 * x204 - x338 - x436 - x437) - x4 * x2263)
-        + mc * (x49 * pr283 + x2014 * pr135 + x2013 * pr78)
-        + me * (x480 * x2019 + x2020 * pr106 - x2018 * pr42)
-        + mf * (x487 * x2024 + x2025 * pr105 - x2023 * pr41)
-        - mh * (x460 * x2029 - x2031 * pr68 + x2032 * pr50) - x11 * (x442 - x2233)
-        - x579 * x2244 + x581 * x2255 - x583 * x2256 + x88 * x2262
-        + mj * (x2039 * pr35 - x2040 * pr24 + x476 * x2037)
-        + x11 * (x2226 + x2227 + x2228) - x15 * (x2229 + x2230) - pr85 * pr138
-        + x577 * x2245;
-    du[27usize] = x451;
-    du[28usize] = me * (x480 * x2044 - x2045 * pr106 - x2043 * pr42)
-        + mf * (x487 * pr102 - pr105 * pr153 - pr41 * pr126)
-        - x11 * (x246 - x445 + x2265) + x15 * (x243 + 2.0 * x244 - x446 - x2268)
-        - x2269 * pr176 - x11 * (x277 - x2270) - x2267 * pr85;
-    du[29usize] = -(x11 * x2271 - x2272 * pr25);
-    du[30usize] = -(mh * (x460 * pr144 + pr68 * pr203 + pr50 * pr204)
-        + mj * (x2061 * pr35 + x2062 * pr24 - x476 * x2059) + x579 * x2275 + x581 * x2291
-        + x583 * x2296 + x88 * x2302 + x577 * x2276 - x2274 * pr210);
-    du[31usize] = -(mj * (x476 * x2064 + x2067 * pr24 - x2066 * pr35) + x581 * x2304
-        + x583 * x2305 + x88 * x2308);
-    let pr151 = ij31 * x2314;
-    du[32usize] = mj * (pr35 * pr92 + pr24 * pr93 - x476 * pr91) - x581 * x2312
-        + x583 * x2313 - x88 * pr151;
+        * (x44 * x2270 - x5 * (x201 - 2.0 * x202 - x337 - x435 - x436) - x4 * x2290)
+        + mc * (x93 * pr292 + x2036 * pr139 + x2035 * pr81)
+        + me * (x481 * x2041 + x2042 * pr107 - x2040 * pr48)
+        + mf * (x488 * x2046 + x2047 * pr106 - x2045 * pr47)
+        - mh * (x459 * x2051 - x2053 * pr72 + x2054 * pr53)
+        - mj * (x477 * x2059 + x2061 * pr38 - x2062 * pr27) - x11 * (x441 - x2260)
+        - x582 * x2271 + x584 * x2282 - x586 * x2283 + x63 * x2289
+        + x11 * (x2253 + x2254 + x2255) - x15 * (x2256 + x2257) - pr88 * pr141
+        + x580 * x2272;
+    du[27usize] = x450;
+    du[28usize] = me * (x481 * x2066 - x2067 * pr107 - x2065 * pr48)
+        + mf * (x488 * pr103 - pr106 * pr155 - pr47 * pr129)
+        - x11 * (x244 - x444 + x2292) + x15 * (x241 + 2.0 * x242 - x445 - x2295)
+        - x2296 * pr178 - x11 * (x275 - x2297) - x2294 * pr88;
+    du[29usize] = -(x11 * x2298 - x2299 * pr28);
+    du[30usize] = -(mh * (x459 * pr147 + pr72 * pr203 + pr53 * pr204)
+        + mj * (x2084 * pr38 + x2085 * pr27 - x477 * x2082) + x582 * x2302 + x584 * x2318
+        + x586 * x2323 + x63 * x2329 + x580 * x2303 - x2301 * pr212);
+    du[31usize] = -(mj * (x477 * x2090 + x2093 * pr27 - x2092 * pr38) + x584 * x2331
+        + x586 * x2332 + x63 * x2335);
+    let pr153 = ij31 * x2341;
+    du[32usize] = mj * (x477 * x2097 + x2099 * pr27 - x2098 * pr38) - x584 * x2339
+        + x586 * x2340 - x63 * pr153;
     du[33usize] = 0.0;
     du[34usize] = 0.0;
-    du[35usize] = -(x5 * x2161 + x2 * (2.0 * x2222 + x1979 * pr66)
-        + me * (x1982 * pr284 - x1982 * pr189) + mf * (x1985 * pr285 - x1985 * pr190)
-        - x61 * x2136 - x463 * x2153 - x77 * x2160 - x1989 * pr145 - x1992 * pr337
-        + x2137 * pr1 + x2138 * pr3 + x557 * x2154
+    du[35usize] = -(x5 * x2188 + x2 * (2.0 * x2249 + x2002 * pr70)
+        + me * (x2005 * pr293 - x2005 * pr191) + mf * (x2008 * pr294 - x2008 * pr192)
+        - x41 * x2163 - x462 * x2180 - x56 * x2187 - x2012 * pr148 - x2014 * pr350
+        + x2164 * pr2 + x2165 * pr4 + x559 * x2181
         - x4
-            * (x398 + x2077 - x2078 - x2079 - x2080 + x2085 - x2086 - x7 * x2317
-                + x6 * x2315));
+            * (x397 + x2104 - x2105 - x2106 - x2107 + x2112 - x2113 - x7 * x2344
+                + x6 * x2342));
     du[36usize] = x4
-        * (x416 - x417 - x424 - x2163 + x2164 + x2166 + x6 * x2318 - x7 * x2320)
-        + pr66 * pr243 - me * (x490 * x1998 - x1996 * pr12) + x61 * x2196 - x463 * x2213
-        - x77 * x2220 + mf * (x2000 * pr13 + x494 * x2003)
-        + mh * (x498 * x2006 + x2007 * pr33) - mj * (x502 * x2010 - x503 * x2011)
-        - x2197 * pr1 - x2198 * pr3 - x557 * x2214 - x5 * x2221;
-    du[37usize] = x387 * pr66
-        + x4 * (x203 - 2.0 * x204 - x338 - x436 - x437 + x7 * x2322 - x6 * x2321)
-        + me * (x490 * x2020 + x2018 * pr12) + mf * (x494 * x2025 + x2023 * pr13)
-        - mh * (x498 * x2031 - x2032 * pr33) - mj * (x502 * x2039 - x503 * x2040)
-        + x463 * x2255 + x77 * x2262 + x61 * x2243 + x2244 * pr1 + x2245 * pr3
-        + x557 * x2256 - x5 * x2263;
-    du[38usize] = -(id22 * x197);
-    du[39usize] = -(x4 * (x6 * x2323 + x7 * x2324) + me * (x490 * x2045 - x2043 * pr12)
-        + mf * (x494 * pr153 - d3.powi(2i32) * x7 * x2047) + x2269 * pr175);
-    du[40usize] = -(x2271 * pr26 - x5 * x2272);
-    du[41usize] = mh * (x498 * pr203 + l6.powi(2i32) * x34 * x2053)
-        + mj * (x502 * x2061 + x503 * x2062) + x2274 * pr209 - x463 * x2291 - x77 * x2302
-        + x2275 * pr1 - x2276 * pr3 + x557 * x2296;
-    du[42usize] = mj * (x503 * x2067 - x502 * x2066) + x557 * x2305 - x463 * x2304
-        - x77 * x2308;
-    du[43usize] = -(mj * (x502 * pr92 + x503 * pr93) + x463 * x2312 + x77 * pr151
-        + x557 * x2313);
+        * (x415 - x416 - x423 - x2190 + x2191 + x2193 + x6 * x2345 - x7 * x2347)
+        + pr70 * pr250 - me * (x491 * x2020 - x2018 * pr13) + x41 * x2223 - x462 * x2240
+        - x56 * x2247 + mf * (x2022 * pr14 + x495 * x2025)
+        + mh * (x499 * x2028 + x2029 * pr43) - mj * (x504 * x2033 + x503 * x2032)
+        - x2224 * pr2 - x2225 * pr4 - x559 * x2241 - x5 * x2248;
+    du[37usize] = x386 * pr70
+        + x4 * (x201 - 2.0 * x202 - x337 - x435 - x436 + x7 * x2349 - x6 * x2348)
+        + me * (x491 * x2042 + x2040 * pr13) + mf * (x495 * x2047 + x2045 * pr14)
+        - mh * (x499 * x2053 - x2054 * pr43) + x462 * x2282 + x56 * x2289
+        + mj * (x503 * x2061 - x504 * x2062) + x41 * x2270 + x2271 * pr2 + x2272 * pr4
+        + x559 * x2283 - x5 * x2290;
+    du[38usize] = -(id22 * x195);
+    du[39usize] = -(x4 * (x6 * x2350 + x7 * x2351) + me * (x491 * x2067 - x2065 * pr13)
+        + mf * (x495 * pr155 - d3.powi(2i32) * x7 * x2069) + x2296 * pr177);
+    du[40usize] = -(x2298 * pr29 - x5 * x2299);
+    du[41usize] = mh * (x499 * pr203 + l6.powi(2i32) * x34 * x2075)
+        + mj * (x503 * x2084 + x504 * x2085) + x2301 * pr211 - x462 * x2318 - x56 * x2329
+        + x2302 * pr2 - x2303 * pr4 + x559 * x2323;
+    du[42usize] = mj * (x504 * x2093 - x503 * x2092) + x559 * x2332 - x462 * x2331
+        - x56 * x2335;
+    du[43usize] = -(mj * (x504 * x2099 - x503 * x2098) + x462 * x2339 + x56 * pr153
+        + x559 * x2340);
     du[44usize] = 0.0;
     du[45usize] = 0.0;
-    du[46usize] = x2081 - x2082 + x2 * x1894 + x6 * x2317 + x7 * x2315
-        - mc * (x52 * x1981 + x1979 * pr78) - me * (x509 * x1984 + x1982 * pr42)
-        - mf * (x117 * x1987 + x1985 * pr41) - mh * (x517 * x1988 - x1989 * pr186)
-        + x33 * x2137 - x34 * x2138 + x2153 * pr2 + x2154 * pr0 - x72 * x2160
-        + mj * (x530 * x1990 - x1992 * pr187);
-    du[47usize] = -(x419 - x420 - x421 - x422 + x423 + x452
-        + mc * (x1993 * pr165 - x1994 * pr155) + me * (x483 * x1996 - x1997 * pr230)
-        + mf * (x120 * x2000 - x2001 * pr156) - x33 * x2197 + x34 * x2198 + x2213 * pr2
-        - x2214 * pr0 - x72 * x2220 - mh * (x520 * x2007 + x2005 * pr231)
-        - mj * (x530 * pr95 - x533 * x2011) - x7 * x2318 - x6 * x2320);
-    du[48usize] = -(x6 * x2322 + x7 * x2321 + mc * (x52 * x2014 - x49 * x2013)
-        + me * (x509 * x2019 + x483 * x2018) + mf * (x117 * x2024 + x120 * x2023)
-        - mh * (x517 * x2029 + x520 * x2032) - mj * (x530 * x2037 - x533 * x2040)
-        + x33 * x2244 - x34 * x2245 - x2255 * pr2 + x2256 * pr0 + x72 * x2262);
+    du[46usize] = x2108 - x2109 + x2 * x1926 + x6 * x2344 + x7 * x2342
+        - mc * (x96 * x2004 + x2002 * pr81) - me * (x510 * x2007 + x2005 * pr48)
+        - mf * (x139 * x2010 + x2008 * pr47) - mh * (x518 * x2011 - x2012 * pr188)
+        - mj * (x531 * x2013 + x2014 * pr189) + x33 * x2164 - x34 * x2165 + x2180 * pr3
+        + x2181 * pr0 - x52 * x2187;
+    du[47usize] = -(x418 - x419 - x420 - x421 + x422 + x451
+        + mc * (x2015 * pr167 - x2016 * pr157) + me * (x484 * x2018 - x2019 * pr234)
+        + mf * (x142 * x2022 - x2023 * pr158) + mj * (x531 * x2031 - x534 * x2033)
+        - x33 * x2224 + x34 * x2225 + x2240 * pr3 - x2241 * pr0 - x52 * x2247
+        - mh * (x521 * x2029 + x2027 * pr235) - x7 * x2345 - x6 * x2347);
+    du[48usize] = -(x6 * x2349 + x7 * x2348 + mc * (x96 * x2036 - x93 * x2035)
+        + me * (x510 * x2041 + x484 * x2040) + mf * (x139 * x2046 + x142 * x2045)
+        - mh * (x518 * x2051 + x521 * x2054) + x33 * x2271 - x34 * x2272 - x2282 * pr3
+        + x2283 * pr0 + x52 * x2289 + mj * (x531 * x2059 - x534 * x2062));
     du[49usize] = 0.0;
-    du[50usize] = -(x7 * x2323 + me * (x509 * x2044 + x483 * x2043)
-        + mf * (x117 * pr102 + x120 * pr126) - x6 * x2324);
-    du[51usize] = -(x7 * x2271);
-    du[52usize] = mh * (x517 * pr144 + x520 * pr204) + mj * (x530 * x2059 - x533 * x2062)
-        - x33 * x2275 - x34 * x2276 - x2291 * pr2 - x2296 * pr0 + x72 * x2302;
-    du[53usize] = -(mj * (x533 * x2067 + x530 * x2064) + x2304 * pr2 + x2305 * pr0
-        - x72 * x2308);
-    du[54usize] = -(mj * (x530 * pr91 - x533 * pr93) + x2312 * pr2 - x2313 * pr0
-        - x72 * pr151);
+    du[50usize] = -(x7 * x2350 + me * (x510 * x2066 + x484 * x2065)
+        + mf * (x139 * pr103 + x142 * pr129) - x6 * x2351);
+    du[51usize] = -(x7 * x2298);
+    du[52usize] = mh * (x518 * pr147 + x521 * pr204) + mj * (x531 * x2082 - x534 * x2085)
+        - x33 * x2302 - x34 * x2303 - x2318 * pr3 - x2323 * pr0 + x52 * x2329;
+    du[53usize] = -(mj * (x534 * x2093 + x531 * x2090) + x2331 * pr3 + x2332 * pr0
+        - x52 * x2335);
+    du[54usize] = -(x2339 * pr3 - x2340 * pr0 - x52 * pr153
+        - mj * (x534 * x2099 + x531 * x2097));
     du[55usize] = 0.0;
     du[56usize] = 0.0;
-    du[57usize] = x451;
-    du[58usize] = -pr263;
+    du[57usize] = x450;
+    du[58usize] = -pr270;
     du[59usize] = 0.0;
     du[60usize] = 0.0;
     du[61usize] = 0.0;
@@ -8157,83 +8345,83 @@ pub fn dynamics_jacobian(
     du[65usize] = 0.0;
     du[66usize] = 0.0;
     du[67usize] = 0.0;
-    du[68usize] = -(x413 + x414 - x2108 + x2109 + x2110 + x2117 - x2118
-        - me * (x7 * (x1984 * pr43 + x106 * x1982 * pr31) - x1982 * pr185)
-        - (x7 * (x4 * x1987 + x1985 * pr31) - x1985 * pr88) * pr21);
-    du[69usize] = -(x433 + x2177 - x2178 - x2183 - x4 * (x7 * x1932 + x6 * x1933)
-        - me * (x7 * (x1996 * pr44 - x1997 * pr360) - x1998 * pr19)
-        - (x7 * (x5 * x2000 - x2001 * pr34) + x6 * x2003) * pr21);
-    du[70usize] = x2231 + x2232 - x6 * x1932
-        + me * (x7 * (x2019 * pr43 + x2018 * pr44) + x2020 * pr19)
-        + (x7 * (x4 * x2024 + x5 * x2023) + x6 * x2025) * pr21
-        + if11 * (2.0 * x186 - x238 + x275 - x2225) + x7 * (x246 + x277 - pr173 - x447);
+    du[68usize] = -(x412 + x413 - x2135 + x2136 + x2137 + x2144 - x2145
+        - me * (x7 * (x2007 * pr49 + x128 * x2005 * pr34) - x2005 * pr187)
+        - (x7 * (x4 * x2010 + x2008 * pr34) - x2008 * pr91) * pr22);
+    du[69usize] = -(x432 + x2204 - x2205 - x2210 - x4 * (x7 * x1961 + x6 * x1962)
+        - me * (x7 * (x2018 * pr50 - x2019 * pr376) - x2020 * pr19)
+        - (x7 * (x5 * x2022 - x2023 * pr37) + x6 * x2025) * pr22);
+    du[70usize] = x2258 + x2259 - x6 * x1961
+        + me * (x7 * (x2041 * pr49 + x2040 * pr50) + x2042 * pr19)
+        + (x7 * (x4 * x2046 + x5 * x2045) + x6 * x2047) * pr22
+        + if11 * (2.0 * x184 - x236 + x273 - x2252) + x7 * (x244 + x275 - pr175 - x446);
     du[71usize] = 0.0;
-    du[72usize] = -(ie31 * x2269
-        - me * (x7 * (x2044 * pr43 + x2043 * pr44) - x2045 * pr19)
-        - (x7 * (x4 * pr102 + x5 * pr126) - x6 * pr153) * pr21);
-    du[73usize] = x2272;
+    du[72usize] = -(ie31 * x2296
+        - me * (x7 * (x2066 * pr49 + x2065 * pr50) - x2067 * pr19)
+        - (x7 * (x4 * pr103 + x5 * pr129) - x6 * pr155) * pr22);
+    du[73usize] = x2299;
     du[74usize] = 0.0;
     du[75usize] = 0.0;
     du[76usize] = 0.0;
     du[77usize] = 0.0;
     du[78usize] = 0.0;
-    du[79usize] = x2316;
-    du[80usize] = x2319;
-    du[81usize] = -pr268;
+    du[79usize] = x2343;
+    du[80usize] = x2346;
+    du[81usize] = -pr275;
     du[82usize] = 0.0;
-    du[83usize] = -pr267;
+    du[83usize] = -pr274;
     du[84usize] = 0.0;
     du[85usize] = 0.0;
     du[86usize] = 0.0;
     du[87usize] = 0.0;
     du[88usize] = 0.0;
     du[89usize] = 0.0;
-    du[90usize] = x2131 + x2132 - x2133 + x2134 + x2135
-        - mj * (x547 * x1992 + x543 * x1990) + x2325 - x2326
-        - (x1988 * pr1 + x540 * x1989) * pr16;
-    du[91usize] = x2191 - x2192 + x2193 - x2194 - x2195
-        + (x2005 * pr119 + x2007 * pr4 - x33 * x2006) * pr16
-        - mj * (x543 * pr95 - x172 * x2010 + x546 * x2011) - x2327 - x2328;
-    du[92usize] = x2238 - x2239 + x2240 + x2241 + x2242
-        + mj * (x172 * x2039 - x546 * x2040 - x543 * x2037) + x2329 + x2330
-        + (x2032 * pr4 + x33 * x2031 + x2029 * pr1) * pr16;
+    du[90usize] = x2158 + x2159 - x2160 + x2161 + x2162
+        - mj * (x548 * x2014 - x544 * x2013) + x2352 - x2353
+        - (x2011 * pr2 + x541 * x2012) * pr17;
+    du[91usize] = x2218 - x2219 + x2220 - x2221 - x2222
+        + (x2027 * pr120 + x2029 * pr5 - x33 * x2028) * pr17 - x2354 - x2355
+        + mj * (x547 * x2033 + x544 * x2031 + x167 * x2032);
+    du[92usize] = x2265 - x2266 + x2267 + x2268 + x2269
+        + mj * (x544 * x2059 - x167 * x2061 + x547 * x2062) + x2356 + x2357
+        + (x2054 * pr5 + x33 * x2053 + x2051 * pr2) * pr17;
     du[93usize] = 0.0;
     du[94usize] = 0.0;
     du[95usize] = 0.0;
-    du[96usize] = d5.powi(2i32) * x33.powi(2i32) * pr212 + ih31 * x2274 - x2331 + x2332
-        + (x2053 * pr76 - x2052 * pr113 + x2051 * pr59) * pr16
-        - mj * (x172 * x2061 + x546 * x2062 + x543 * x2059);
-    du[97usize] = mj * (x543 * x2064 - x546 * x2067 + x172 * x2066) - x2333 + x2334;
-    du[98usize] = -(x2335 + x2336 - mj * (x172 * pr92 + x546 * pr93 + x543 * pr91));
+    du[96usize] = d5.powi(2i32) * x33.powi(2i32) * pr214 + ih31 * x2301 - x2358 + x2359
+        + (x2075 * pr79 - x2074 * pr114 + x2073 * pr60) * pr17
+        - mj * (x167 * x2084 + x547 * x2085 + x544 * x2082);
+    du[97usize] = mj * (x544 * x2090 - x547 * x2093 + x167 * x2092) - x2360 + x2361;
+    du[98usize] = -(mj * (x544 * x2097 - x547 * x2099 + x167 * x2098) + x2362 + x2363);
     du[99usize] = 0.0;
     du[100usize] = 0.0;
-    du[101usize] = x2325 - x2326 - mj * (x551 * x1992 - x166 * x1990);
-    du[102usize] = -(x2327 + x2328 - mj * (x166 * pr95 + x175 * x2010 - x178 * x2011));
-    du[103usize] = x2329 + x2330 + mj * (x166 * x2037 + x175 * x2039 - x178 * x2040);
+    du[101usize] = x2352 - x2353 - mj * (x552 * x2013 + x555 * x2014);
+    du[102usize] = -(x2354 + x2355 + mj * (x552 * x2031 - x554 * x2033 - x174 * x2032));
+    du[103usize] = x2356 + x2357 - mj * (x552 * x2059 - x554 * x2062 + x174 * x2061);
     du[104usize] = 0.0;
     du[105usize] = 0.0;
     du[106usize] = 0.0;
-    du[107usize] = -(x2331 - x2332 - mj * (x166 * x2059 - x175 * x2061 - x178 * x2062));
-    du[108usize] = c10 * damping_factor - x2333 + x2334
-        - mj * (x178 * x2067 + x166 * x2064 - x175 * x2066);
-    du[109usize] = -(x2335 + x2336 + mj * (x166 * pr91 - x175 * pr92 - x178 * pr93));
+    du[107usize] = -(x2358 - x2359 + mj * (x174 * x2084 - x552 * x2082 + x554 * x2085));
+    du[108usize] = c10 * damping_factor - x2360 + x2361
+        - mj * (x552 * x2090 + x554 * x2093 - x174 * x2092);
+    du[109usize] = -(x2362 + x2363 - mj * (x552 * x2097 + x554 * x2099 - x174 * x2098));
     du[110usize] = 0.0;
     du[111usize] = 0.0;
-    du[112usize] = x2155 + x2156 - x2157 - x2158 - x2159
-        - (x562 * x1992 + x557 * x1990) * pr17;
-    du[113usize] = -(x2215 + x2216 + x2217 - x2218 - x2219
-        + (x557 * pr95 + x2010 * pr0 + x560 * x2011) * pr17);
-    du[114usize] = x2257 + x2258 - x2259 - x2260 + x2261
-        - (x2039 * pr0 + x560 * x2040 + x557 * x2037) * pr17;
+    du[112usize] = x2182 + x2183 - x2184 - x2185 - x2186
+        + (x565 * x2014 - x559 * x2013) * pr25;
+    du[113usize] = -(x2242 + x2243 + x2244 - x2245 - x2246
+        + (x563 * x2033 - x2032 * pr0 + x559 * x2031) * pr25);
+    du[114usize] = x2284 + x2285 - x2286 - x2287 + x2288
+        - (x559 * x2059 + x2061 * pr0 + x563 * x2062) * pr25;
     du[115usize] = 0.0;
     du[116usize] = 0.0;
     du[117usize] = 0.0;
-    du[118usize] = -(x2297 + x2298 + x2299 - x2300 - x2301
-        - (x2061 * pr0 - x560 * x2062 - x557 * x2059) * pr17);
-    du[119usize] = -(x2297 + x2299 - x2300 + x2306 - x2307
-        - (x557 * x2064 - x560 * x2067 - x2066 * pr0) * pr17);
-    du[120usize] = c11 * damping_factor - pr151
-        - (pr0 * pr92 - x2072 * pr62 - x2070 * pr53) * pr17;
+    du[118usize] = -(x2324 + x2325 + x2326 - x2327 - x2328
+        + (x2084 * pr0 - x563 * x2085 - x559 * x2082) * pr25);
+    du[119usize] = -(x2324 + x2326 - x2327 + x2333 - x2334
+        + (x559 * x2090 - x563 * x2093 - x2092 * pr0) * pr25);
+    du[120usize] = c11 * damping_factor - pr153
+        + (x559 * x2097 - x563 * x2099 - x2098 * pr0) * pr25;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;

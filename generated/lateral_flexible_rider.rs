@@ -10,7 +10,7 @@ pub const NU: usize = 11usize;
 /// Number of inputs.
 pub const NR: usize = 7usize;
 /// Number of parameters.
-pub const NP: usize = 53usize;
+pub const NP: usize = 54usize;
 /// Number of velocity constraints.
 pub const NC: usize = 5usize;
 /// Number of holonomic constraints.
@@ -602,6 +602,13 @@ pub static INFO: ModelInfo = ModelInfo {
             component: "flexible_rider",
             local: "damping_factor",
         },
+        Var {
+            name: "bfr01",
+            doc: "1: the upper body's mass centre moves as in the 2007 model BFR_01.AL (fixed in the lean frame about the lower body's mass centre, not twisting), to compare with numbers published from it; 0: exact",
+            unit: "",
+            component: "flexible_rider",
+            local: "bfr01",
+        },
     ],
     dependent_coordinates: &[4usize],
     dependent_speeds: &[0usize, 1usize, 2usize, 4usize, 7usize],
@@ -624,15 +631,15 @@ pub static INFO: ModelInfo = ModelInfo {
     operation_counts: &[
         ("kinematics", 0usize),
         ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 1051usize),
-        ("forcing", 1907usize),
+        ("mass_matrix", 1068usize),
+        ("forcing", 1980usize),
         ("constraint_matrix", 129usize),
         ("constraint_bias", 333usize),
-        ("state_terms", 3043usize),
-        ("outputs", 1213usize),
+        ("state_terms", 3119usize),
+        ("outputs", 1230usize),
         ("holonomic", 30usize),
         ("holonomic_jacobian", 78usize),
-        ("dynamics_jacobian", 12950usize),
+        ("dynamics_jacobian", 13153usize),
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
         ("constrained_accelerations", 720usize),
@@ -760,6 +767,8 @@ pub struct Parameters {
     pub stiffness_factor: f64,
     /// `damping_factor`: factor on every rider damping
     pub damping_factor: f64,
+    /// `bfr01`: 1: the upper body's mass centre moves as in the 2007 model BFR_01.AL (fixed in the lean frame about the lower body's mass centre, not twisting), to compare with numbers published from it; 0: exact
+    pub bfr01: f64,
 }
 impl Parameters {
     /// The parameter vector, in `INFO.parameters` order.
@@ -818,6 +827,7 @@ impl Parameters {
             self.c11,
             self.stiffness_factor,
             self.damping_factor,
+            self.bfr01,
         ]
     }
     /// From a parameter vector in `INFO.parameters` order.
@@ -876,6 +886,7 @@ impl Parameters {
             c11: p[50usize],
             stiffness_factor: p[51usize],
             damping_factor: p[52usize],
+            bfr01: p[53usize],
         }
     }
     /// A parameter by name.
@@ -934,6 +945,7 @@ impl Parameters {
             "c11" => Some(self.c11),
             "stiffness_factor" => Some(self.stiffness_factor),
             "damping_factor" => Some(self.damping_factor),
+            "bfr01" => Some(self.bfr01),
             _ => None,
         }
     }
@@ -993,6 +1005,7 @@ impl Parameters {
             "c11" => self.c11 = value,
             "stiffness_factor" => self.stiffness_factor = value,
             "damping_factor" => self.damping_factor = value,
+            "bfr01" => self.bfr01 = value,
             _ => return false,
         }
         true
@@ -1281,7 +1294,7 @@ pub fn kinematics_jacobian(
     du[119usize] = 0.0;
     du[120usize] = 1.0;
 }
-/// Mass matrix `M(q)` over all speeds, row-major. 1051 operations.
+/// Mass matrix `M(q)` over all speeds, row-major. 1068 operations.
 #[inline(never)]
 pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let q3 = q[2usize];
@@ -1332,6 +1345,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let ij22 = p[42usize];
     let ij33 = p[43usize];
     let ij31 = p[44usize];
+    let bfr01 = p[53usize];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1340,15 +1354,15 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr23 = x3 * x5;
-    let x8 = x2 * x7 + x6 * pr23;
+    let pr24 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr24;
     let pr5 = x3 * x7;
-    let pr10 = x2 * x6;
-    let x9 = pr5 - x5 * pr10;
-    let pr46 = x5 * pr5;
-    let x10 = pr10 - pr46;
-    let pr22 = x2 * x5;
-    let x11 = x3 * x6 + x7 * pr22;
+    let pr12 = x2 * x6;
+    let x9 = pr5 - x5 * pr12;
+    let pr49 = x5 * pr5;
+    let x10 = pr12 - pr49;
+    let pr23 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr23;
     let x12 = d3 * x8;
     let x13 = d1 * x5;
     let x14 = d2 * x4;
@@ -1360,327 +1374,333 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x20 = q10.sin();
     let x21 = q11.cos();
     let x22 = q11.sin();
-    let x23 = l1 * x4 + l2 * x5;
-    let x24 = l2 * x4;
-    let x25 = l1 * x5;
-    let x26 = x24 - x25;
-    let x27 = rr - x24 + x25;
-    let pr40 = x4 * x15;
-    let pr45 = x5 * x16;
-    let x28 = pr40 + pr45;
-    let pr41 = x4 * x16;
-    let pr44 = x5 * x15;
-    let x29 = pr41 - pr44;
-    let x30 = x17 * x19 - x18 * x20;
-    let x31 = x18 * x19 + x17 * x20;
-    let x32 = x30 * pr44 - x30 * pr41;
-    let x33 = x30 * pr45 + x30 * pr40;
-    let x34 = x2 * x33 - x3 * x31;
-    let x35 = x23.powi(2i32);
-    let x36 = rr.powi(2i32) * md;
-    let x37 = d2 + l4;
-    let x38 = d3 + l3;
-    let x39 = x4 * x37;
-    let x40 = d1 + d3 * x6;
-    let x41 = x5 * x40;
-    let x42 = x14 - x41;
-    let x43 = d2 * x5 + x4 * x40;
-    let x44 = x43.powi(2i32);
-    let x45 = d4_flexible_rider * x29;
-    let x46 = d4_flexible_rider * x28;
-    let x47 = l5 * x29;
-    let pr14 = l7 * x22;
-    let x48 = x19 * pr14 - l8 * x20;
-    let x49 = d5_flexible_rider + x20 * pr14 + l8 * x19;
-    let pr19 = x15 * x31;
-    let pr20 = x16 * x31;
-    let x50 = x32 * pr14 - l8 * (x5 * pr19 - x4 * pr20);
-    let x51 = x17 * x49 + x18 * x48;
-    let x52 = l8 * x30;
-    let x53 = x52 + x31 * pr14;
-    let x54 = x33 * pr14 - l8 * (x5 * pr20 + x4 * pr19);
-    let x55 = ic31 * x5;
-    let x56 = ic31 * x4;
-    let x57 = id22 * x3;
-    let x58 = ie11 * x9;
-    let pr17 = x2 * x4;
-    let x59 = ie31 * pr17;
-    let x60 = x58 + x59;
-    let x61 = ie31 * x9;
-    let x62 = ie33 * pr17;
-    let pr24 = x4 * x6;
-    let x63 = ie11 * pr24;
-    let x64 = ie31 * x5;
-    let x65 = ie31 * pr24;
-    let x66 = if22 * x11;
-    let pr13 = x4 * x7;
-    let x67 = -(if22 * pr13);
-    let x68 = if22 * x6;
-    let pr35 = x2 * x29;
-    let x69 = ih11 * pr35;
-    let x70 = ih11 * x28;
-    let x71 = ih31 * x28;
-    let x72 = ij33 * x34;
-    let x73 = ij33 * x32;
-    let x74 = ij33 * x31;
-    let x75 = ij31 * x21;
-    let x76 = ij11 * x21.powi(2i32);
-    let x77 = ij22 * x22.powi(2i32);
-    let x78 = mc + md + me + mf + mh + mj;
-    let x79 = x56 - ic11 * x5;
-    let pr1 = x17 * x29;
-    let x80 = x45 - l5 * x28 + l6 * pr1;
-    let pr15 = x17 * x28;
-    let x81 = x2 * x18 + x3 * pr15;
-    let x82 = x3 * (rr - x46 - x47) - l6 * x81;
-    let x83 = x15 * x21 - x22 * pr20;
-    let x84 = x16 * x21 + x22 * pr19;
+    let pr43 = x4 * x15;
+    let pr48 = x5 * x16;
+    let x23 = pr43 + pr48;
+    let pr44 = x4 * x16;
+    let pr47 = x5 * x15;
+    let x24 = pr44 - pr47;
+    let x25 = d4_flexible_rider * x24;
+    let x26 = d4_flexible_rider * x23;
+    let x27 = x17 * x20 + x18 * x19;
+    let x28 = x17 * x19 - x18 * x20;
+    let x29 = x28 * pr47 - x28 * pr44;
+    let x30 = x28 * pr48 + x28 * pr43;
+    let x31 = x2 * x30 - x3 * x27;
+    let pr15 = l7 * x22;
+    let x32 = x19 * pr15 - l8 * x20;
+    let x33 = l5 * x24;
+    let x34 = d5_flexible_rider - l6;
+    let x35 = l1 * x4 + l2 * x5;
+    let x36 = l2 * x4;
+    let x37 = l1 * x5;
+    let x38 = x36 - x37;
+    let x39 = rr - x36 + x37;
+    let x40 = x35.powi(2i32);
+    let x41 = rr.powi(2i32) * md;
+    let x42 = d2 + l4;
+    let x43 = d3 + l3;
+    let x44 = x4 * x42;
+    let x45 = d1 + d3 * x6;
+    let x46 = x5 * x45;
+    let x47 = x14 - x46;
+    let x48 = d2 * x5 + x4 * x45;
+    let x49 = x48.powi(2i32);
+    let x50 = d5_flexible_rider + x20 * pr15 + l8 * x19;
+    let x51 = x17 * x50 + x18 * x32;
+    let x52 = l8 * x28;
+    let pr28 = bfr01 * x34;
+    let x53 = x17 * pr28 + x52 + x27 * pr15;
+    let x54 = ic31 * x5;
+    let x55 = ic31 * x4;
+    let x56 = id22 * x3;
+    let x57 = ie11 * x9;
+    let pr18 = x2 * x4;
+    let x58 = ie31 * pr18;
+    let x59 = x57 + x58;
+    let x60 = ie31 * x9;
+    let x61 = ie33 * pr18;
+    let pr26 = x4 * x6;
+    let x62 = ie11 * pr26;
+    let x63 = ie31 * x5;
+    let x64 = ie31 * pr26;
+    let x65 = if22 * x11;
+    let pr14 = x4 * x7;
+    let x66 = -(if22 * pr14);
+    let x67 = if22 * x6;
+    let pr37 = x2 * x24;
+    let x68 = ih11 * pr37;
+    let x69 = ih11 * x23;
+    let x70 = ih31 * x23;
+    let x71 = ij33 * x31;
+    let x72 = ij33 * x29;
+    let x73 = ij33 * x27;
+    let x74 = ij31 * x21;
+    let x75 = ij11 * x21.powi(2i32);
+    let x76 = ij22 * x22.powi(2i32);
+    let x77 = mc + md + me + mf + mh + mj;
+    let x78 = x55 - ic11 * x5;
+    let pr1 = x17 * x24;
+    let x79 = x25 - l5 * x23 + l6 * pr1;
+    let pr16 = x17 * x23;
+    let x80 = x2 * x18 + x3 * pr16;
+    let x81 = l6 * x80;
+    let x82 = x3 * (rr - x26 - x33) - x81;
+    let pr21 = x16 * x27;
+    let x83 = x15 * x21 - x22 * pr21;
+    let pr20 = x15 * x27;
+    let x84 = x16 * x21 + x22 * pr20;
     let x85 = x4 * x83 + x5 * x84;
-    let x86 = x45 - l8 * x32 + d5_flexible_rider * pr1 - l7 * x85;
+    let x86 = x25 - l8 * x29 + d5_flexible_rider * pr1 - l7 * x85;
     let x87 = x4 * x84 - x5 * x83;
-    let pr2 = x22 * x30;
-    let x88 = l8 * (x2 * x31 + x3 * x33) - x3 * (rr - x46) + d5_flexible_rider * x81
-        - l7 * (x2 * pr2 - x3 * x87);
-    let x89 = x12 + l3 * x8 + x3 * (rr + x13 - x39);
-    let pr47 = x6 * x38;
-    let x90 = d1 + pr47;
-    let x91 = x5 * x37 + x4 * x90;
-    let x92 = x12 + x3 * (rr + x13 - x14);
+    let x88 = d5_flexible_rider * x80;
+    let pr2 = x22 * x28;
+    let x89 = l8 * (x2 * x27 + x3 * x30) + x88 - x3 * (rr - x26)
+        - l7 * (x2 * pr2 - x3 * x87) + bfr01 * (x81 - x88 + x34 * x80);
+    let x90 = x12 + l3 * x8 + x3 * (rr + x13 - x44);
+    let pr50 = x6 * x43;
+    let x91 = d1 + pr50;
+    let x92 = x5 * x42 + x4 * x91;
+    let x93 = x12 + x3 * (rr + x13 - x14);
     let pr3 = x0 * x3;
-    let pr21 = rr * md;
-    let x93 = -(pr3 * pr21 - mh * (x1 * x80 - x0 * x82) - mj * (x1 * x86 + x0 * x88)
-        + mc * (x1 * x23 + x27 * pr3) + me * (x0 * x89 + x1 * x91)
-        + mf * (x1 * x43 + x0 * x92));
-    let x94 = x5 * x90;
-    let x95 = rr - x39 + x94;
-    let pr36 = x2 * x95;
-    let x96 = x38 * pr5 - pr36;
-    let x97 = rr - x14 + x41;
-    let pr27 = d3 * pr5;
-    let pr37 = x2 * x97;
-    let x98 = pr27 - pr37;
-    let x99 = rr - x46 - x47 - l6 * pr15;
-    let pr11 = x3 * x18;
-    let pr48 = l6 * pr11;
-    let pr38 = x2 * x99;
-    let x100 = pr48 + pr38;
-    let x101 = rr - x46 - l8 * x33 - d5_flexible_rider * pr15 - l7 * x87;
-    let x102 = d5_flexible_rider * x18 + l8 * x31 - l7 * pr2;
-    let x103 = x2 * x101 + x3 * x102;
-    let pr28 = mc * x27;
-    let x104 = pr28 + pr21;
-    let pr30 = me * x96;
-    let pr31 = mf * x98;
-    let pr49 = mh * x100;
-    let pr50 = mj * x103;
-    let pr39 = x2 * x104;
-    let x105 = x1 * pr30 + x1 * pr31 - x1 * pr49 - x1 * pr50 - x1 * pr39;
-    let x106 = x39 - x94;
-    let x107 = d4_flexible_rider + l6 * x17;
-    let x108 = l5 * x16 + x15 * x107;
-    let x109 = l5 * x15 - x16 * x107;
-    let x110 = x4 * x108 - x5 * x109;
-    let x111 = x5 * x108 + x4 * x109;
-    let x112 = d4_flexible_rider + d5_flexible_rider * x17 + x52;
-    let x113 = x15 * x112 + l7 * x84;
-    let x114 = x16 * x112 - l7 * x83;
-    let x115 = x4 * x113 + x5 * x114;
-    let x116 = x4 * x114 - x5 * x113;
+    let pr22 = rr * md;
+    let x94 = -(pr3 * pr22 - mh * (x1 * x79 - x0 * x82) - mj * (x1 * x86 + x0 * x89)
+        + mc * (x1 * x35 + x39 * pr3) + me * (x0 * x90 + x1 * x92)
+        + mf * (x1 * x48 + x0 * x93));
+    let x95 = x5 * x91;
+    let x96 = rr - x44 + x95;
+    let pr38 = x2 * x96;
+    let x97 = x43 * pr5 - pr38;
+    let x98 = rr - x14 + x46;
+    let pr29 = d3 * pr5;
+    let pr39 = x2 * x98;
+    let x99 = pr29 - pr39;
+    let x100 = rr - x26 - x33 - l6 * pr16;
+    let pr25 = x3 * x18;
+    let pr51 = l6 * pr25;
+    let pr40 = x2 * x100;
+    let x101 = pr51 + pr40;
+    let x102 = rr - x26 - l8 * x30 - d5_flexible_rider * pr16 - l7 * x87;
+    let x103 = d5_flexible_rider * x18 + l8 * x27 - l7 * pr2;
+    let x104 = x2 * x102 + x3 * x103;
+    let pr30 = mc * x39;
+    let x105 = pr30 + pr22;
+    let pr32 = me * x97;
+    let pr33 = mf * x99;
+    let pr52 = mh * x101;
+    let pr53 = mj * x104;
+    let pr41 = x2 * x105;
+    let x106 = x1 * pr32 + x1 * pr33 - x1 * pr52 - x1 * pr53 - x1 * pr41;
+    let x107 = x44 - x95;
+    let x108 = d4_flexible_rider + l6 * x17;
+    let x109 = l5 * x16 + x15 * x108;
+    let x110 = l5 * x15 - x16 * x108;
+    let x111 = x4 * x109 - x5 * x110;
+    let x112 = x5 * x109 + x4 * x110;
+    let x113 = d4_flexible_rider + d5_flexible_rider * x17 + x52;
+    let x114 = x15 * x113 + l7 * x84;
+    let x115 = x16 * x113 - l7 * x83;
+    let x116 = x4 * x114 + x5 * x115;
+    let x117 = x4 * x115 - x5 * x114;
     let pr4 = x1 * x3;
-    let x117 = mc * (x0 * x26 - x23 * pr4) + mf * (x0 * x42 - x43 * pr4)
-        + me * (x0 * x106 - x91 * pr4) + mh * (x0 * x110 - x111 * pr4)
-        + mj * (x0 * x115 + x116 * pr4);
-    let x118 = x38 * pr46 - x38 * pr10;
-    let pr32 = x0 * pr13;
-    let pr7 = d3 * mf;
-    let x119 = -(me * (x38 * pr32 - x1 * x118) + (pr32 + x1 * x10) * pr7);
-    let pr34 = x2 * x17;
-    let pr55 = x28 * pr11;
-    let x120 = pr34 - pr55;
-    let pr9 = x18 * x29;
-    let x121 = x48 * pr1 - x49 * pr9;
-    let pr26 = x18 * x28;
-    let x122 = x48 * pr15 - x49 * pr26;
-    let x123 = x2 * x51 + x3 * x122;
-    let pr8 = l6 * mh;
-    let x124 = (x1 * x120 + x0 * pr9) * pr8 + mj * (x1 * x123 - x0 * x121);
-    let x125 = x2 * x53 + x3 * x54;
-    let x126 = mj * (x0 * x50 + x1 * x125);
-    let x127 = x16 * x22 - x21 * pr19;
-    let x128 = x15 * x22 + x21 * pr20;
-    let x129 = x4 * x128 + x5 * x127;
-    let x130 = x5 * x128 - x4 * x127;
-    let pr0 = x21 * x30;
-    let x131 = x3 * x130 - x2 * pr0;
+    let x118 = mc * (x0 * x38 - x35 * pr4) + mf * (x0 * x47 - x48 * pr4)
+        + me * (x0 * x107 - x92 * pr4) + mh * (x0 * x111 - x112 * pr4)
+        + mj * (x0 * x116 + x117 * pr4);
+    let x119 = x43 * pr49 - x43 * pr12;
+    let pr34 = x0 * pr14;
+    let pr9 = d3 * mf;
+    let x120 = -(me * (x43 * pr34 - x1 * x119) + (pr34 + x1 * x10) * pr9);
+    let pr36 = x2 * x17;
+    let pr11 = x18 * x23;
+    let x121 = pr36 - x3 * pr11;
+    let pr7 = x18 * x24;
+    let x122 = x32 * pr1 - x50 * pr7;
+    let x123 = x32 * pr16 - x50 * pr11;
+    let x124 = x2 * x51 + x3 * x123;
+    let pr10 = l6 * mh;
+    let x125 = (x1 * x121 + x0 * pr7) * pr10 + mj * (x1 * x124 - x0 * x122);
+    let x126 = x29 * pr15 - l8 * (x5 * pr20 - x4 * pr21) + pr7 * pr28;
+    let x127 = x30 * pr15 - l8 * (x5 * pr21 + x4 * pr20) - pr11 * pr28;
+    let x128 = x2 * x53 + x3 * x127;
+    let x129 = mj * (x1 * x128 + x0 * x126);
+    let x130 = x16 * x22 - x21 * pr20;
+    let x131 = x15 * x22 + x21 * pr21;
+    let x132 = x4 * x131 + x5 * x130;
+    let x133 = bfr01 - 1.0;
+    let x134 = x5 * x131 - x4 * x130;
+    let pr0 = x21 * x28;
+    let x135 = x3 * x134 - x2 * pr0;
     let pr6 = l7 * mj;
-    let x132 = (x1 * x131 - x0 * x129) * pr6;
-    let x133 = -(pr4 * pr21 - mc * (x0 * x23 - x27 * pr4) - me * (x0 * x91 - x1 * x89)
-        - mf * (x0 * x43 - x1 * x92) + mh * (x1 * x82 + x0 * x80)
-        + mj * (x0 * x86 - x1 * x88));
-    let x134 = x0 * pr39 + x0 * pr49 + x0 * pr50 - x0 * pr30 - x0 * pr31;
-    let x135 = mc * (x1 * x26 + x23 * pr3) + mf * (x1 * x42 + x43 * pr3)
-        + me * (x1 * x106 + x91 * pr3) + mh * (x1 * x110 + x111 * pr3)
-        + mj * (x1 * x115 - x116 * pr3);
-    let pr33 = x1 * pr13;
-    let x136 = (x0 * x10 - pr33) * pr7 - me * (x38 * pr33 + x0 * x118);
-    let x137 = (x1 * pr9 - x0 * x120) * pr8 - mj * (x1 * x121 + x0 * x123);
-    let x138 = mj * (x1 * x50 - x0 * x125);
-    let x139 = -((x1 * x129 + x0 * x131) * pr6);
-    let x140 = x91.powi(2i32);
-    let x141 = x2 * (x55 - ic33 * x4);
-    let x142 = pr11 - x2 * pr15;
-    let x143 = ih31 * x142;
-    let x144 = x69 - x143;
-    let x145 = x3 * x17 + x2 * pr26;
-    let x146 = ih31 * pr35 - ih33 * x142;
-    let x147 = x3 * pr2 + x2 * x87;
-    let x148 = ij31 * x34 + ij11 * x147;
-    let x149 = x3 * pr0 + x2 * x130;
-    let x150 = ij31 * x147;
-    let x151 = x72 + x150;
-    let x152 = ie22 * x11 + x66;
-    let pr16 = x38 * x91;
-    let pr18 = x2 * x86;
-    let pr12 = x3 * x86;
-    let pr51 = ih22 * x145;
-    let pr52 = ij22 * x129;
-    let x153 = x2 * x23 * pr28
-        + x4 * (x6 * x60 + x2 * x79 + if11 * (pr22 + x6 * x9) - x7 * x152)
-        + x5 * (x61 + x62 - x141) + me * (x91 * pr36 - pr5 * pr16)
-        + mf * (x43 * pr37 - x43 * pr27) + x28 * x144 + x85 * x148 + x32 * x151
-        - mh * (x80 * pr38 + x80 * pr48) - mj * (x101 * pr18 + x102 * pr12) - pr9 * pr51
-        - x146 * pr1 - x149 * pr52;
-    let x154 = x3 * (ic22 + id22) + x6 * x152 + x7 * (x58 + x59 + if11 * x9)
-        + mc * (x3 * x23.powi(2i32) - x3 * x26 * x27)
-        + me * (x3 * x91.powi(2i32) - x89 * x106)
-        + mf * (x3 * x43.powi(2i32) - x42 * x92) + mj * (x116 * pr12 + x88 * x115)
-        + x17 * pr51 - x18 * x146 + x148 * pr2 + ij22 * x149 * pr0 - x31 * x151
-        - mh * (x82 * x110 + x3 * x80 * x111);
-    let x155 = ie33 + if11;
-    let pr42 = x4 * x38;
-    let x156 = x61 + x155 * pr17 + me * (x7 * (x89 * pr42 - pr16 * pr23) + pr10 * pr16)
-        + (x7 * (x4 * x92 - x43 * pr23) + x43 * pr10) * pr7;
-    let x157 = x21 * x148;
-    let pr25 = ij22 * x22;
-    let x158 = x149 * pr25;
-    let x159 = x69 - x143 + (x80 * pr34 - x80 * pr55 - x82 * pr9) * pr8
-        + mj * (x51 * pr18 + x122 * pr12 - x88 * x121) + x157 - x158;
-    let x160 = x157 - x158 + mj * (x53 * pr18 + x54 * pr12 + x50 * x88);
-    let x161 = x72 + x150 + (x130 * pr12 - x88 * x129 - pr0 * pr18) * pr6;
-    let x162 = ih31 * pr1;
-    let x163 = ih33 * pr1;
-    let x164 = ij31 * x32 + ij11 * x85;
-    let x165 = ij31 * x85;
-    let x166 = x73 + x165;
-    let x167 = ie22 + if22;
-    let pr29 = me * x7;
-    let x168 = x7 * (x63 + x64 - x43 * pr7 - (ie22 - if11 + if22) * pr24) + x164 * pr2
-        - x31 * x166 - pr16 * pr29 - mj * x102 * x116 - ih22 * x18 * pr1 - pr0 * pr52
-        - x18 * (x71 - x163 - x111 * pr8);
-    let pr43 = x5 * x7.powi(2i32);
-    let x169 = x65 + x5 * x155 + me * (x95 * pr47 + x38.powi(2i32) * pr43)
-        + (d3 * pr43 + x6 * x97) * pr7;
-    let x170 = x21 * x164;
-    let x171 = x129 * pr25;
-    let x172 = x70 - x162 + (l6 * x18.powi(2i32) * x28 - x17 * x99) * pr8 + x170
-        - mj * (x51 * x101 + x102 * x122) + x171;
-    let x173 = x170 + x171 - mj * (x53 * x101 + x54 * x102);
-    let x174 = x73 + x165 + (x101 * pr0 - x102 * x130) * pr6;
-    let x175 = ij31 * x31 - ij11 * pr2;
-    let x176 = ij31 * pr2;
-    let x177 = ie31 * x7 - (x106 * pr42 + x5 * pr16) * pr29
-        - x7 * (x4 * x42 + x5 * x43) * pr7;
-    let x178 = pr0 * pr25;
-    let x179 = x21 * x175;
-    let x180 = -(ih31 * x18 - mj * (x116 * x122 - x115 * x121) + x178 + x179
-        - (x110 * pr9 + x111 * pr26) * pr8);
-    let x181 = -(x178 + x179 - mj * (x50 * x115 + x54 * x116));
-    let x182 = -(x74 - x176 - (x116 * x130 - x115 * x129) * pr6);
-    let x183 = x76 + x77 + mj * (x51 * x53 + x54 * x122 - x50 * x121);
-    let x184 = x75 + (x121 * x129 + x122 * x130 - x51 * pr0) * pr6;
-    let x185 = x75 + (x54 * x130 - x53 * pr0 - x50 * x129) * pr6;
-    m[0usize] = x78;
+    let pr8 = x133 * pr6;
+    let x136 = -((x1 * x135 - x0 * x132) * pr8);
+    let x137 = -(pr4 * pr22 - mc * (x0 * x35 - x39 * pr4) - me * (x0 * x92 - x1 * x90)
+        - mf * (x0 * x48 - x1 * x93) + mh * (x1 * x82 + x0 * x79)
+        + mj * (x0 * x86 - x1 * x89));
+    let x138 = x0 * pr41 + x0 * pr52 + x0 * pr53 - x0 * pr32 - x0 * pr33;
+    let x139 = mc * (x1 * x38 + x35 * pr3) + mf * (x1 * x47 + x48 * pr3)
+        + me * (x1 * x107 + x92 * pr3) + mh * (x1 * x111 + x112 * pr3)
+        + mj * (x1 * x116 - x117 * pr3);
+    let pr35 = x1 * pr14;
+    let x140 = (x0 * x10 - pr35) * pr9 - me * (x43 * pr35 + x0 * x119);
+    let x141 = (x1 * pr7 - x0 * x121) * pr10 - mj * (x1 * x122 + x0 * x124);
+    let x142 = mj * (x1 * x126 - x0 * x128);
+    let x143 = (x1 * x132 + x0 * x135) * pr8;
+    let x144 = x92.powi(2i32);
+    let x145 = x2 * (x54 - ic33 * x4);
+    let x146 = pr25 - x2 * pr16;
+    let x147 = ih31 * x146;
+    let x148 = x68 - x147;
+    let x149 = x3 * x17 + x2 * pr11;
+    let x150 = ih31 * pr37 - ih33 * x146;
+    let x151 = x3 * pr2 + x2 * x87;
+    let x152 = ij31 * x31 + ij11 * x151;
+    let x153 = x3 * pr0 + x2 * x134;
+    let x154 = ij31 * x151;
+    let x155 = x71 + x154;
+    let x156 = ie22 * x11 + x65;
+    let pr17 = x43 * x92;
+    let pr19 = x2 * x86;
+    let pr13 = x3 * x86;
+    let pr54 = ih22 * x149;
+    let pr55 = ij22 * x132;
+    let x157 = x2 * x35 * pr30
+        + x4 * (x6 * x59 + x2 * x78 + if11 * (pr23 + x6 * x9) - x7 * x156)
+        + x5 * (x60 + x61 - x145) + me * (x92 * pr38 - pr5 * pr17)
+        + mf * (x48 * pr39 - x48 * pr29) + x23 * x148 + x85 * x152 + x29 * x155
+        - mh * (x79 * pr40 + x79 * pr51) - mj * (x102 * pr19 + x103 * pr13) - pr7 * pr54
+        - x150 * pr1 - x153 * pr55;
+    let pr42 = x3 * x79;
+    let x158 = x3 * (ic22 + id22) + x6 * x156 + x7 * (x57 + x58 + if11 * x9)
+        + mc * (x3 * x35.powi(2i32) - x3 * x38 * x39)
+        + me * (x3 * x92.powi(2i32) - x90 * x107)
+        + mf * (x3 * x48.powi(2i32) - x47 * x93) + mj * (x117 * pr13 + x89 * x116)
+        + x17 * pr54 - x18 * x150 + x152 * pr2 + ij22 * x153 * pr0 - x27 * x155
+        - mh * (x82 * x111 + x112 * pr42);
+    let x159 = ie33 + if11;
+    let pr45 = x4 * x43;
+    let x160 = x60 + x159 * pr18 + me * (x7 * (x90 * pr45 - pr17 * pr24) + pr12 * pr17)
+        + (x7 * (x4 * x93 - x48 * pr24) + x48 * pr12) * pr9;
+    let x161 = x21 * x152;
+    let pr27 = ij22 * x22;
+    let x162 = x153 * pr27;
+    let x163 = x68 - x147 + (x79 * pr36 - pr11 * pr42 - x82 * pr7) * pr10
+        + mj * (x51 * pr19 + x123 * pr13 - x89 * x122) + x161 - x162;
+    let x164 = x161 - x162 + mj * (x89 * x126 + x53 * pr19 + x127 * pr13);
+    let x165 = x71 + x154 - (x134 * pr13 - x89 * x132 - pr0 * pr19) * pr8;
+    let x166 = ih31 * pr1;
+    let x167 = ih33 * pr1;
+    let x168 = ij31 * x29 + ij11 * x85;
+    let x169 = ij31 * x85;
+    let x170 = x72 + x169;
+    let x171 = ie22 + if22;
+    let pr31 = me * x7;
+    let x172 = x7 * (x62 + x63 - x48 * pr9 - (ie22 - if11 + if22) * pr26) + x168 * pr2
+        - x27 * x170 - pr17 * pr31 - mj * x103 * x117 - ih22 * x18 * pr1 - pr0 * pr55
+        - x18 * (x70 - x167 - x112 * pr10);
+    let pr46 = x5 * x7.powi(2i32);
+    let x173 = x64 + x5 * x159 + me * (x96 * pr50 + x43.powi(2i32) * pr46)
+        + (d3 * pr46 + x6 * x98) * pr9;
+    let x174 = x21 * x168;
+    let x175 = x132 * pr27;
+    let x176 = x69 - x166 + (l6 * x18.powi(2i32) * x23 - x17 * x100) * pr10 + x174
+        - mj * (x51 * x102 + x103 * x123) + x175;
+    let x177 = x174 + x175 - mj * (x53 * x102 + x103 * x127);
+    let x178 = x72 + x169 - (x102 * pr0 - x103 * x134) * pr8;
+    let x179 = ij31 * x27 - ij11 * pr2;
+    let x180 = ij31 * pr2;
+    let x181 = ie31 * x7 - (x107 * pr45 + x5 * pr17) * pr31
+        - x7 * (x4 * x47 + x5 * x48) * pr9;
+    let x182 = pr0 * pr27;
+    let x183 = x21 * x179;
+    let x184 = -(ih31 * x18 - mj * (x117 * x123 - x116 * x122) + x182 + x183
+        - (x111 * pr7 + x112 * pr11) * pr10);
+    let x185 = -(x182 + x183 - mj * (x116 * x126 + x117 * x127));
+    let x186 = -(x73 - x180 + (x117 * x134 - x116 * x132) * pr8);
+    let x187 = x75 + x76 + mj * (x51 * x53 - x122 * x126 + x123 * x127);
+    let x188 = x74 - (x122 * x132 + x123 * x134 - x51 * pr0) * pr8;
+    let x189 = x74 + (x126 * x132 + x53 * pr0 - x127 * x134) * pr8;
+    m[0usize] = x77;
     m[1usize] = 0.0;
-    m[2usize] = x93;
-    m[3usize] = x105;
-    m[4usize] = x117;
+    m[2usize] = x94;
+    m[3usize] = x106;
+    m[4usize] = x118;
     m[5usize] = 0.0;
-    m[6usize] = x119;
+    m[6usize] = x120;
     m[7usize] = 0.0;
-    m[8usize] = x124;
-    m[9usize] = x126;
-    m[10usize] = x132;
+    m[8usize] = x125;
+    m[9usize] = x129;
+    m[10usize] = x136;
     m[11usize] = 0.0;
-    m[12usize] = x78;
-    m[13usize] = x133;
-    m[14usize] = x134;
-    m[15usize] = x135;
+    m[12usize] = x77;
+    m[13usize] = x137;
+    m[14usize] = x138;
+    m[15usize] = x139;
     m[16usize] = 0.0;
-    m[17usize] = x136;
+    m[17usize] = x140;
     m[18usize] = 0.0;
-    m[19usize] = x137;
-    m[20usize] = x138;
-    m[21usize] = x139;
-    m[22usize] = x93;
-    m[23usize] = x133;
-    m[24usize] = x9 * x60 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+    m[19usize] = x141;
+    m[20usize] = x142;
+    m[21usize] = x143;
+    m[22usize] = x94;
+    m[23usize] = x137;
+    m[24usize] = x9 * x59 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32)
         + x2
-            * (x4 * (x61 + x62 + if11 * pr17 - x141) - x79 * pr22 + id11 * x2
-                + x29 * x144) + x3.powi(2i32) * (ic22 + id22 + x36)
-        + mc * (x35 + x3.powi(2i32) * x27.powi(2i32)) + me * (x89.powi(2i32) + x140)
-        + mf * (x44 + x92.powi(2i32)) + mh * (x82.powi(2i32) + x80.powi(2i32))
-        + mj * (x88.powi(2i32) + x86.powi(2i32)) + ih22 * x145.powi(2i32) + x147 * x148
-        + ij22 * x149.powi(2i32) + x34 * x151 - x142 * x146;
-    m[25usize] = x153;
-    m[26usize] = x154;
-    m[27usize] = x57;
-    m[28usize] = x156;
-    m[29usize] = x66;
-    m[30usize] = x159;
-    m[31usize] = x160;
-    m[32usize] = x161;
-    m[33usize] = x105;
-    m[34usize] = x134;
-    m[35usize] = x153;
-    let pr53 = x18.powi(2i32) * x29.powi(2i32);
-    m[36usize] = id11 + mc * x27.powi(2i32) + x36
+            * (x4 * (x60 + x61 + if11 * pr18 - x145) - x78 * pr23 + id11 * x2
+                + x24 * x148) + x3.powi(2i32) * (ic22 + id22 + x41)
+        + mc * (x40 + x3.powi(2i32) * x39.powi(2i32)) + me * (x90.powi(2i32) + x144)
+        + mf * (x49 + x93.powi(2i32)) + mh * (x82.powi(2i32) + x79.powi(2i32))
+        + mj * (x89.powi(2i32) + x86.powi(2i32)) + ih22 * x149.powi(2i32) + x151 * x152
+        + ij22 * x153.powi(2i32) + x31 * x155 - x146 * x150;
+    m[25usize] = x157;
+    m[26usize] = x158;
+    m[27usize] = x56;
+    m[28usize] = x160;
+    m[29usize] = x65;
+    m[30usize] = x163;
+    m[31usize] = x164;
+    m[32usize] = x165;
+    m[33usize] = x106;
+    m[34usize] = x138;
+    m[35usize] = x157;
+    let pr56 = x18.powi(2i32) * x24.powi(2i32);
+    m[36usize] = id11 + mc * x39.powi(2i32) + x41
         + x4
-            * (ic11 * x4 + x55 + x6 * (x63 + x64)
-                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x167))
-        + x5 * (x56 + ic33 * x5 + x65 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x38.powi(2i32) + x95.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x97.powi(2i32))
-        + mh * (l6.powi(2i32) * x18.powi(2i32) + x99.powi(2i32))
-        + mj * (x101.powi(2i32) + x102.powi(2i32)) + x28 * (x70 - x162) + ih22 * pr53
-        + x85 * x164 + ij22 * x129.powi(2i32) + x32 * x166 - (x71 - x163) * pr1;
-    m[37usize] = x168;
+            * (ic11 * x4 + x54 + x6 * (x62 + x63)
+                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x171))
+        + x5 * (x55 + ic33 * x5 + x64 + ie33 * x5 + if11 * x5)
+        + me * (x7.powi(2i32) * x43.powi(2i32) + x96.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x98.powi(2i32))
+        + mh * (l6.powi(2i32) * x18.powi(2i32) + x100.powi(2i32))
+        + mj * (x102.powi(2i32) + x103.powi(2i32)) + x23 * (x69 - x166) + ih22 * pr56
+        + x85 * x168 + ij22 * x132.powi(2i32) + x29 * x170 - (x70 - x167) * pr1;
+    m[37usize] = x172;
     m[38usize] = 0.0;
-    m[39usize] = x169;
-    m[40usize] = x67;
-    m[41usize] = x172;
-    m[42usize] = x173;
-    m[43usize] = x174;
-    m[44usize] = x117;
-    m[45usize] = x135;
-    m[46usize] = x154;
-    m[47usize] = x168;
-    let pr54 = x21.powi(2i32) * x30.powi(2i32);
-    m[48usize] = ic22 + id22 + mc * (x35 + x26.powi(2i32)) + mf * (x42.powi(2i32) + x44)
-        + ih22 * x17.powi(2i32) + ih33 * x18.powi(2i32) + x6.powi(2i32) * x167
-        + x7.powi(2i32) * (ie11 + if11) + me * (x140 + x106.powi(2i32))
-        + mh * (x110.powi(2i32) + x111.powi(2i32))
-        + mj * (x115.powi(2i32) + x116.powi(2i32)) + ij22 * pr54 - x175 * pr2
-        + x31 * (x74 - x176);
+    m[39usize] = x173;
+    m[40usize] = x66;
+    m[41usize] = x176;
+    m[42usize] = x177;
+    m[43usize] = x178;
+    m[44usize] = x118;
+    m[45usize] = x139;
+    m[46usize] = x158;
+    m[47usize] = x172;
+    let pr57 = x21.powi(2i32) * x28.powi(2i32);
+    m[48usize] = ic22 + id22 + mc * (x40 + x38.powi(2i32)) + mf * (x47.powi(2i32) + x49)
+        + ih22 * x17.powi(2i32) + ih33 * x18.powi(2i32) + x6.powi(2i32) * x171
+        + x7.powi(2i32) * (ie11 + if11) + me * (x144 + x107.powi(2i32))
+        + mh * (x111.powi(2i32) + x112.powi(2i32))
+        + mj * (x116.powi(2i32) + x117.powi(2i32)) + ij22 * pr57 - x179 * pr2
+        + x27 * (x73 - x180);
     m[49usize] = id22;
-    m[50usize] = x177;
-    m[51usize] = x68;
-    m[52usize] = x180;
-    m[53usize] = x181;
-    m[54usize] = x182;
+    m[50usize] = x181;
+    m[51usize] = x67;
+    m[52usize] = x184;
+    m[53usize] = x185;
+    m[54usize] = x186;
     m[55usize] = 0.0;
     m[56usize] = 0.0;
-    m[57usize] = x57;
+    m[57usize] = x56;
     m[58usize] = 0.0;
     m[59usize] = id22;
     m[60usize] = id22;
@@ -1689,65 +1709,67 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[63usize] = 0.0;
     m[64usize] = 0.0;
     m[65usize] = 0.0;
-    m[66usize] = x119;
-    m[67usize] = x136;
-    m[68usize] = x156;
-    m[69usize] = x169;
-    m[70usize] = x177;
+    m[66usize] = x120;
+    m[67usize] = x140;
+    m[68usize] = x160;
+    m[69usize] = x173;
+    m[70usize] = x181;
     m[71usize] = 0.0;
-    m[72usize] = ie33 + if11 + me * x38.powi(2i32) + d3.powi(2i32) * mf;
+    m[72usize] = ie33 + if11 + me * x43.powi(2i32) + d3.powi(2i32) * mf;
     m[73usize] = 0.0;
     m[74usize] = 0.0;
     m[75usize] = 0.0;
     m[76usize] = 0.0;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
-    m[79usize] = x66;
-    m[80usize] = x67;
-    m[81usize] = x68;
+    m[79usize] = x65;
+    m[80usize] = x66;
+    m[81usize] = x67;
     m[82usize] = 0.0;
     m[83usize] = 0.0;
     m[84usize] = if22;
     m[85usize] = 0.0;
     m[86usize] = 0.0;
     m[87usize] = 0.0;
-    m[88usize] = x124;
-    m[89usize] = x137;
-    m[90usize] = x159;
-    m[91usize] = x172;
-    m[92usize] = x180;
+    m[88usize] = x125;
+    m[89usize] = x141;
+    m[90usize] = x163;
+    m[91usize] = x176;
+    m[92usize] = x184;
     m[93usize] = 0.0;
     m[94usize] = 0.0;
     m[95usize] = 0.0;
-    m[96usize] = ih11 + x76 + x77
-        + l6.powi(2i32) * mh * (x17.powi(2i32) + pr53 + x18.powi(2i32) * x28.powi(2i32))
-        + mj * (x51.powi(2i32) + x121.powi(2i32) + x122.powi(2i32));
-    m[97usize] = x183;
-    m[98usize] = x184;
-    m[99usize] = x126;
-    m[100usize] = x138;
-    m[101usize] = x160;
-    m[102usize] = x173;
-    m[103usize] = x181;
+    m[96usize] = ih11 + x75 + x76
+        + l6.powi(2i32) * mh * (x17.powi(2i32) + pr56 + x18.powi(2i32) * x23.powi(2i32))
+        + mj * (x51.powi(2i32) + x122.powi(2i32) + x123.powi(2i32));
+    m[97usize] = x187;
+    m[98usize] = x188;
+    m[99usize] = x129;
+    m[100usize] = x142;
+    m[101usize] = x164;
+    m[102usize] = x177;
+    m[103usize] = x185;
     m[104usize] = 0.0;
     m[105usize] = 0.0;
     m[106usize] = 0.0;
-    m[107usize] = x183;
-    m[108usize] = mj * (x50.powi(2i32) + x53.powi(2i32) + x54.powi(2i32)) + x76 + x77;
-    m[109usize] = x185;
-    m[110usize] = x132;
-    m[111usize] = x139;
-    m[112usize] = x161;
-    m[113usize] = x174;
-    m[114usize] = x182;
+    m[107usize] = x187;
+    m[108usize] = x75 + x76 + mj * (x53.powi(2i32) + x126.powi(2i32) + x127.powi(2i32));
+    m[109usize] = x189;
+    m[110usize] = x136;
+    m[111usize] = x143;
+    m[112usize] = x165;
+    m[113usize] = x178;
+    m[114usize] = x186;
     m[115usize] = 0.0;
     m[116usize] = 0.0;
     m[117usize] = 0.0;
-    m[118usize] = x184;
-    m[119usize] = x185;
-    m[120usize] = ij33 + l7.powi(2i32) * mj * (x129.powi(2i32) + pr54 + x130.powi(2i32));
+    m[118usize] = x188;
+    m[119usize] = x189;
+    m[120usize] = ij33
+        + l7.powi(2i32) * mj * x133.powi(2i32)
+            * (x132.powi(2i32) + pr57 + x134.powi(2i32));
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 1907 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 1980 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1828,6 +1850,7 @@ pub fn forcing(
     let c11 = p[50usize];
     let stiffness_factor = p[51usize];
     let damping_factor = p[52usize];
+    let bfr01 = p[53usize];
     let t9 = r[4usize];
     let t10 = r[5usize];
     let t11 = r[6usize];
@@ -1839,15 +1862,15 @@ pub fn forcing(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr25 = x3 * x5;
-    let x8 = x2 * x7 + x6 * pr25;
-    let pr70 = x3 * x7;
-    let pr37 = x2 * x6;
-    let x9 = pr70 - x5 * pr37;
-    let x10 = pr37 - x7 * pr25;
-    let pr69 = x3 * x6;
-    let pr38 = x5 * x7;
-    let x11 = pr69 + x2 * pr38;
+    let pr29 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr29;
+    let pr77 = x3 * x7;
+    let pr40 = x2 * x6;
+    let x9 = pr77 - x5 * pr40;
+    let x10 = pr40 - x7 * pr29;
+    let pr76 = x3 * x6;
+    let pr41 = x5 * x7;
+    let x11 = pr76 + x2 * pr41;
     let x12 = d2 * x5;
     let x13 = d3 * x8;
     let x14 = d1 * x5;
@@ -1860,541 +1883,584 @@ pub fn forcing(
     let x21 = q10.sin();
     let x22 = q11.cos();
     let x23 = q11.sin();
-    let x24 = d5_flexible_rider * x18;
-    let x25 = l1 * x4 + l2 * x5;
-    let x26 = l2 * x4;
-    let x27 = l1 * x5;
-    let x28 = x26 - x27;
-    let x29 = rr - x26 + x27;
-    let x30 = x4 * x16 + x5 * x17;
-    let x31 = x4 * x17 - x5 * x16;
-    let x32 = x18 * x20 - x19 * x21;
-    let x33 = x19 * x20 + x18 * x21;
-    let pr28 = x16 * x33;
-    let pr29 = x17 * x33;
-    let x34 = x5 * pr28 - x4 * pr29;
-    let x35 = x5 * pr29 + x4 * pr28;
-    let pr21 = x16 * x32;
-    let pr22 = x17 * x32;
-    let x36 = x5 * pr21 - x4 * pr22;
-    let x37 = x5 * pr22 + x4 * pr21;
-    let x38 = x2 * x33 + x3 * x37;
-    let x39 = x2 * x37 - x3 * x33;
-    let pr57 = l3 * x6;
-    let x40 = x4 * pr57;
-    let x41 = l4 * x5;
-    let x42 = l3 * x8;
-    let x43 = l4 * x4;
-    let x44 = x5 * pr57;
-    let x45 = d2 + l4;
-    let x46 = d3 + l3;
-    let x47 = x4 * x45;
-    let pr1 = u5 * x5;
-    let x48 = d2 * pr1;
-    let pr35 = d3 * x6;
-    let x49 = d1 + pr35;
-    let x50 = x5 * x49;
-    let x51 = x15 - x50;
-    let x52 = x4 * x49;
-    let x53 = x12 + x52;
-    let pr82 = d4_flexible_rider * x31;
-    let x54 = pr82;
-    let x55 = d4_flexible_rider * x30;
-    let x56 = l5 * x31;
-    let x57 = l5 * x16;
-    let x58 = l5 * x17;
-    let pr42 = l6 * x18;
-    let x59 = d4_flexible_rider * x16 + x58 + x16 * pr42;
-    let x60 = d4_flexible_rider * x17 - x57 + x17 * pr42;
-    let x61 = l8 * x33;
-    let pr14 = l7 * x23;
-    let x62 = x20 * pr14 - l8 * x21;
-    let x63 = x21 * pr14;
-    let x64 = l8 * x20;
-    let x65 = d5_flexible_rider + x63 + x64;
-    let x66 = x36 * pr14 - l8 * x34;
-    let x67 = l8 * x32;
-    let x68 = x67 + x33 * pr14;
-    let x69 = x37 * pr14 - l8 * x35;
-    let pr5 = x23 * x32;
-    let x70 = l7 * pr5;
-    let x71 = x61 - x70;
-    let pr11 = u3 * x3;
-    let x72 = pr11;
-    let pr4 = u3 * x2;
-    let x73 = x4 * pr4;
-    let pr19 = u4 * x5;
-    let x74 = pr19;
-    let pr12 = u4 * x4;
-    let x75 = x5 * pr4 - pr12;
-    let x76 = x73 + x74;
-    let x77 = u5 + x72;
-    let x78 = x5 * x75 + x4 * x76;
-    let x79 = u5 * x76;
-    let x80 = u5 * x75;
-    let x81 = ic31 * x76 - ic11 * x75;
-    let x82 = ic33 * x76 - ic31 * x75;
-    let x83 = x77 * x82;
-    let pr59 = ic22 * x77;
-    let x84 = x76 * pr59;
-    let x85 = x76 * x81;
-    let x86 = x75 * x82;
-    let x87 = u5 + u6 + x72;
-    let pr60 = id22 * x87;
-    let x88 = x76 * pr60;
-    let x89 = u3 * x11;
-    let x90 = x7 * pr12;
-    let x91 = u5 * x6;
-    let x92 = u3 * x9 + x6 * pr12 + u5 * x7;
-    let x93 = x89 - x90 + x91;
-    let x94 = u7 + x73 + x74;
-    let x95 = x5 * x94;
-    let x96 = x8 * x92;
-    let x97 = x10 * x93;
-    let pr17 = x3 * x4;
-    let x98 = x94 * pr17;
-    let x99 = x7 * x92;
-    let x100 = x6 * x93;
-    let x101 = x4 * x94;
-    let x102 = x6 * x92;
-    let x103 = x102 - x7 * x93;
-    let x104 = u7 * x92;
-    let x105 = ie11 * x92 + ie31 * x94;
-    let x106 = ie31 * x92 + ie33 * x94;
-    let x107 = x93 * x106;
-    let pr61 = ie22 * x93;
-    let x108 = x94 * pr61;
-    let x109 = x94 * x105;
-    let x110 = x92 * x106;
-    let x111 = x92 * pr61;
-    let x112 = x93 * x105;
-    let x113 = u8 + x89 - x90 + x91;
-    let x114 = x10 * x113;
-    let x115 = x6 * x113;
-    let x116 = x102 - x7 * x113;
-    let pr62 = if22 * x113;
-    let x117 = x94 * pr62;
-    let x118 = x92 * pr62;
-    let x119 = u9 + x31 * pr4 + u4 * x30;
-    let x120 = u3 * x39;
-    let x121 = u4 * x36;
-    let x122 = u5 * x33;
-    let x123 = u11 + x120 + x121 - x122;
-    let x124 = rr - x4 * d5_lateral + x5 * d4_lateral;
+    let x24 = x4 * x16 + x5 * x17;
+    let x25 = x4 * x17 - x5 * x16;
+    let pr87 = d4_flexible_rider * x25;
+    let x26 = pr87;
+    let x27 = d4_flexible_rider * x24;
+    let x28 = x18 * x21 + x19 * x20;
+    let x29 = x18 * x20 - x19 * x21;
+    let pr24 = x16 * x29;
+    let pr25 = x17 * x29;
+    let x30 = x5 * pr24 - x4 * pr25;
+    let x31 = x5 * pr25 + x4 * pr24;
+    let x32 = x2 * x28 + x3 * x31;
+    let x33 = x2 * x31 - x3 * x28;
+    let x34 = l8 * x32;
+    let x35 = l8 * x28;
+    let pr5 = l7 * x23;
+    let x36 = x20 * pr5 - l8 * x21;
+    let x37 = x21 * pr5;
+    let x38 = l8 * x20;
+    let x39 = l5 * x25;
+    let x40 = l5 * x16;
+    let pr47 = l6 * x18;
+    let x41 = x17 * pr47;
+    let x42 = l5 * x17;
+    let x43 = x16 * pr47;
+    let x44 = d5_flexible_rider - l6;
+    let pr46 = d5_flexible_rider * x18;
+    let x45 = pr46;
+    let x46 = l1 * x4 + l2 * x5;
+    let x47 = l2 * x4;
+    let x48 = l1 * x5;
+    let x49 = x47 - x48;
+    let x50 = rr - x47 + x48;
+    let pr32 = x16 * x28;
+    let pr33 = x17 * x28;
+    let x51 = x5 * pr32 - x4 * pr33;
+    let x52 = x5 * pr33 + x4 * pr32;
+    let pr64 = l3 * x6;
+    let x53 = x4 * pr64;
+    let x54 = l4 * x5;
+    let x55 = l3 * x8;
+    let x56 = l4 * x4;
+    let x57 = x5 * pr64;
+    let x58 = d2 + l4;
+    let x59 = d3 + l3;
+    let x60 = x4 * x58;
+    let pr2 = u5 * x5;
+    let x61 = d2 * pr2;
+    let pr38 = d3 * x6;
+    let x62 = d1 + pr38;
+    let x63 = x5 * x62;
+    let x64 = x15 - x63;
+    let x65 = x4 * x62;
+    let x66 = x12 + x65;
+    let x67 = d4_flexible_rider * x16 + x42 + x43;
+    let x68 = d4_flexible_rider * x17 - x40 + x41;
+    let x69 = d5_flexible_rider + x37 + x38;
+    let x70 = x30 * pr5;
+    let x71 = l8 * x51;
+    let x72 = l8 * x29;
+    let x73 = x28 * pr5;
+    let x74 = x31 * pr5;
+    let x75 = l8 * x52;
+    let x76 = x29 * pr5;
+    let x77 = x35 - x76;
+    let pr17 = u3 * x3;
+    let x78 = pr17;
+    let pr6 = u3 * x2;
+    let x79 = x4 * pr6;
+    let pr21 = u4 * x5;
+    let x80 = pr21;
+    let pr14 = u4 * x4;
+    let x81 = x5 * pr6 - pr14;
+    let x82 = x79 + x80;
+    let x83 = u5 + x78;
+    let x84 = x5 * x81 + x4 * x82;
+    let x85 = u5 * x82;
+    let x86 = u5 * x81;
+    let x87 = ic31 * x82 - ic11 * x81;
+    let x88 = ic33 * x82 - ic31 * x81;
+    let x89 = x83 * x88;
+    let pr66 = ic22 * x83;
+    let x90 = x82 * pr66;
+    let x91 = x82 * x87;
+    let x92 = x81 * x88;
+    let x93 = u5 + u6 + x78;
+    let pr67 = id22 * x93;
+    let x94 = x82 * pr67;
+    let x95 = u3 * x11;
+    let x96 = x7 * pr14;
+    let x97 = u5 * x6;
+    let x98 = u3 * x9 + x6 * pr14 + u5 * x7;
+    let x99 = x95 - x96 + x97;
+    let x100 = u7 + x79 + x80;
+    let x101 = x5 * x100;
+    let x102 = x8 * x98;
+    let x103 = x10 * x99;
+    let pr18 = x3 * x4;
+    let x104 = x100 * pr18;
+    let x105 = x7 * x98;
+    let x106 = x6 * x99;
+    let x107 = x4 * x100;
+    let x108 = x6 * x98;
+    let x109 = x108 - x7 * x99;
+    let x110 = u7 * x98;
+    let x111 = ie11 * x98 + ie31 * x100;
+    let x112 = ie31 * x98 + ie33 * x100;
+    let x113 = x99 * x112;
+    let pr68 = ie22 * x99;
+    let x114 = x100 * pr68;
+    let x115 = x100 * x111;
+    let x116 = x98 * x112;
+    let x117 = x98 * pr68;
+    let x118 = x99 * x111;
+    let x119 = u8 + x95 - x96 + x97;
+    let x120 = x10 * x119;
+    let x121 = x6 * x119;
+    let x122 = x108 - x7 * x119;
+    let pr69 = if22 * x119;
+    let x123 = x100 * pr69;
+    let x124 = x98 * pr69;
+    let x125 = u9 + x25 * pr6 + u4 * x24;
+    let x126 = u3 * x33;
+    let x127 = u4 * x30;
+    let x128 = u5 * x28;
+    let x129 = u11 + x126 + x127 - x128;
+    let x130 = rr - x4 * d5_lateral + x5 * d4_lateral;
+    let pr8 = x18 * x25;
+    let x131 = d5_flexible_rider * pr8;
+    let pr7 = x18 * x24;
+    let x132 = d5_flexible_rider * pr7;
     let pr0 = u5 * x4;
-    let x125 = x49 * pr0;
-    let pr9 = x18 * x31;
-    let x126 = x54 - l5 * x30 + l6 * pr9;
-    let pr8 = x18 * x30;
-    let x127 = x2 * x19 + x3 * pr8;
-    let x128 = l6 * x127;
-    let x129 = x16 * x22 - x23 * pr29;
-    let x130 = x17 * x22 + x23 * pr28;
-    let x131 = x4 * x129 + x5 * x130;
-    let x132 = x54 - l8 * x36 + d5_flexible_rider * pr9 - l7 * x131;
-    let x133 = x4 * x130 - x5 * x129;
-    let x134 = x2 * pr5 - x3 * x133;
-    let x135 = rr - x55;
-    let x136 = x3 * x135;
-    let x137 = l8 * x38 - x136 + d5_flexible_rider * x127 - l7 * x134;
-    let pr26 = x6 * x46;
-    let x138 = d1 + pr26;
-    let x139 = x5 * x45 + x4 * x138;
-    let x140 = rr + x14 - x15;
-    let x141 = x3 * x140;
-    let x142 = x13 + x141;
-    let x143 = x5 * x138;
-    let x144 = rr - x47 + x143;
-    let x145 = rr - x15 + x50;
-    let x146 = rr - x55 - x56 - l6 * pr8;
-    let x147 = rr - x55 - l8 * x37 - d5_flexible_rider * pr8 - l7 * x133;
-    let x148 = d5_flexible_rider * x19 + x61 - x70;
-    let x149 = d4_flexible_rider + pr42;
-    let x150 = x58 + x16 * x149;
-    let x151 = x57 - x17 * x149;
-    let x152 = x5 * x150 + x4 * x151;
-    let x153 = d4_flexible_rider + x24 + x67;
-    let x154 = l7 * x130;
-    let x155 = x16 * x153 + x154;
-    let x156 = l7 * x129;
-    let x157 = x17 * x153 - x156;
-    let x158 = x4 * x157 - x5 * x155;
-    let pr15 = x19 * x30;
-    let x159 = x2 * x18 - x3 * pr15;
-    let x160 = x17 * x23 - x22 * pr28;
-    let x161 = x16 * x23 + x22 * pr29;
-    let x162 = x4 * x161 + x5 * x160;
-    let x163 = x5 * x161 - x4 * x160;
-    let pr10 = x22 * x32;
-    let x164 = x3 * x163 - x2 * pr10;
-    let x165 = x3 * x19 - x2 * pr8;
-    let x166 = x3 * x18 + x2 * pr15;
-    let x167 = x3 * pr5 + x2 * x133;
-    let x168 = x3 * pr10 + x2 * x163;
-    let pr20 = rr * x3;
-    let x169 = u3 * (pr20 - x3 * x28) - 2.0 * (u5 * x28);
-    let x170 = u4.powi(2i32) * x29 + x169 * pr11 - u5.powi(2i32) * x28;
-    let pr24 = u5 * x3;
-    let pr6 = u4 * x2;
-    let pr31 = u4 * rr;
-    let x171 = u3 * (u3 * x25 + 2.0 * (x25 * pr24) - x28 * pr6 + x2 * (pr31 + u4 * x29))
-        + u5.powi(2i32) * x25;
-    let x172 = 2.0 * (u4 * u5 * x25) - x169 * pr4;
-    let pr72 = x3 * x170;
-    let x173 = pr72 - x2 * x172;
-    let x174 = u3.powi(2i32) + u4.powi(2i32);
-    let x175 = rr - x15 - x43 + x44 + x50;
-    let x176 = u7 * d3 + u7 * x46;
-    let x177 = u5 * x51;
-    let pr34 = u7 * x4;
-    let x178 = l3 * x7 * pr34 - u5 * (x43 - x44) + u3 * (x13 + x42 - l4 * pr17 + x141)
-        - x45 * pr0 + x138 * pr1 + x4 * x7 * x176 - x177;
-    let pr18 = x7 * x46;
-    let x179 = u5 * x45 - 2.0 * (u7 * pr18);
-    let x180 = u5.powi(2i32) * x138 + u7.powi(2i32) * pr26;
-    let x181 = u4 * (u4 * x175 + 2.0 * (u7 * pr26)) + x5 * x180 + x178 * pr11
-        - x179 * pr0;
-    let x182 = u7 * x5;
-    let x183 = u4 + x182;
-    let x184 = x6 * pr0 - x7 * x183;
-    let x185 = x3 * x184;
-    let x186 = u7 + x74;
-    let x187 = x186 * pr37;
-    let x188 = x185 + x187;
-    let x189 = x45 * pr1;
-    let x190 = x138 * pr0;
-    let x191 = x140 * pr6;
-    let x192 = (d1 * x4 + x12) * pr24;
-    let pr23 = u4 * x3;
-    let pr55 = u7 * x10;
-    let x193 = u3
-        * (l3 * x188 - l4 * (x4 * pr6 - x3 * pr1) + u3 * (x12 + x40 + x41 + x52)
-            + x175 * pr6 - pr18 * pr23 + x3 * (x189 + x190) + x191 + x192 + d3 * x188
-            + x46 * pr55) + x4 * x180 + x179 * pr1;
-    let x194 = u5 * x53;
-    let x195 = x178 * pr4 + u7.powi(2i32) * pr18
+    let x133 = x62 * pr0;
+    let x134 = u9 * x69;
+    let x135 = l6 * pr8;
+    let x136 = x26 - l5 * x24 + x135;
+    let x137 = x2 * x19 + x3 * pr7;
+    let x138 = l6 * x137;
+    let x139 = x16 * x22 - x23 * pr33;
+    let x140 = x17 * x22 + x23 * pr32;
+    let x141 = x4 * x139 + x5 * x140;
+    let x142 = x26 - l8 * x30 + x131 - l7 * x141;
+    let x143 = x4 * x140 - x5 * x139;
+    let pr13 = x23 * x29;
+    let x144 = x2 * pr13 - x3 * x143;
+    let x145 = d5_flexible_rider * x137;
+    let x146 = x138 - x145 + x44 * x137;
+    let x147 = rr - x27;
+    let x148 = x3 * x147;
+    let x149 = l7 * x144;
+    let pr30 = x6 * x59;
+    let x150 = d1 + pr30;
+    let x151 = x5 * x58 + x4 * x150;
+    let x152 = rr + x14 - x15;
+    let x153 = x3 * x152;
+    let x154 = x13 + x153;
+    let x155 = x5 * x150;
+    let x156 = rr - x60 + x155;
+    let x157 = rr - x15 + x63;
+    let x158 = l6 * pr7;
+    let x159 = rr - x27 - x39 - x158;
+    let x160 = rr - x27 - l8 * x31 - x132 - l7 * x143;
+    let x161 = d5_flexible_rider * x19 + x35 - x76;
+    let x162 = d4_flexible_rider + pr47;
+    let x163 = x42 + x16 * x162;
+    let x164 = x40 - x17 * x162;
+    let x165 = x5 * x163 + x4 * x164;
+    let x166 = d4_flexible_rider + x45 + x72;
+    let x167 = l7 * x140;
+    let x168 = x16 * x166 + x167;
+    let x169 = l7 * x139;
+    let x170 = x17 * x166 - x169;
+    let x171 = x4 * x170 - x5 * x168;
+    let pr10 = x19 * x24;
+    let x172 = x2 * x18 - x3 * pr10;
+    let x173 = x17 * x23 - x22 * pr32;
+    let x174 = x16 * x23 + x22 * pr33;
+    let x175 = x4 * x174 + x5 * x173;
+    let x176 = bfr01 - 1.0;
+    let x177 = x5 * x174 - x4 * x173;
+    let pr16 = x22 * x29;
+    let x178 = x3 * x177 - x2 * pr16;
+    let x179 = x3 * x19 - x2 * pr7;
+    let x180 = x3 * x18 + x2 * pr10;
+    let x181 = x3 * pr13 + x2 * x143;
+    let x182 = x3 * pr16 + x2 * x177;
+    let pr22 = rr * x3;
+    let x183 = u3 * (pr22 - x3 * x49) - 2.0 * (u5 * x49);
+    let x184 = u4.powi(2i32) * x50 + x183 * pr17 - u5.powi(2i32) * x49;
+    let pr28 = u5 * x3;
+    let pr12 = u4 * x2;
+    let pr34 = u4 * rr;
+    let x185 = u3 * (u3 * x46 + 2.0 * (x46 * pr28) - x49 * pr12 + x2 * (pr34 + u4 * x50))
+        + u5.powi(2i32) * x46;
+    let x186 = 2.0 * (u4 * u5 * x46) - x183 * pr6;
+    let pr79 = x3 * x184;
+    let x187 = pr79 - x2 * x186;
+    let x188 = u3.powi(2i32) + u4.powi(2i32);
+    let x189 = rr - x15 - x56 + x57 + x63;
+    let x190 = u7 * d3 + u7 * x59;
+    let x191 = u5 * x64;
+    let pr37 = u7 * x4;
+    let x192 = l3 * x7 * pr37 - u5 * (x56 - x57) + u3 * (x13 + x55 - l4 * pr18 + x153)
+        - x58 * pr0 + x150 * pr2 + x4 * x7 * x190 - x191;
+    let pr19 = x7 * x59;
+    let x193 = u5 * x58 - 2.0 * (u7 * pr19);
+    let x194 = u5.powi(2i32) * x150 + u7.powi(2i32) * pr30;
+    let x195 = u4 * (u4 * x189 + 2.0 * (u7 * pr30)) + x5 * x194 + x192 * pr17
+        - x193 * pr0;
+    let x196 = u7 * x5;
+    let x197 = u4 + x196;
+    let x198 = x6 * pr0 - x7 * x197;
+    let x199 = x3 * x198;
+    let x200 = u7 + x80;
+    let x201 = x200 * pr40;
+    let x202 = x199 + x201;
+    let x203 = x58 * pr2;
+    let x204 = x150 * pr0;
+    let x205 = x152 * pr12;
+    let x206 = (d1 * x4 + x12) * pr28;
+    let pr27 = u4 * x3;
+    let pr62 = u7 * x10;
+    let x207 = u3
+        * (l3 * x202 - l4 * (x4 * pr12 - x3 * pr2) + u3 * (x12 + x53 + x54 + x65)
+            + x189 * pr12 - pr19 * pr27 + x3 * (x203 + x204) + x205 + x206 + d3 * x202
+            + x59 * pr62) + x4 * x194 + x193 * pr2;
+    let x208 = u5 * x66;
+    let x209 = x192 * pr6 + u7.powi(2i32) * pr19
         + u4
-            * (u7 * l3 * pr38 + u4 * pr18 - x189 - x190 - u5 * (x40 + x41) - x194
-                + x176 * pr38);
-    let pr73 = x3 * x181;
-    let x196 = pr73 + x2 * x195;
-    let pr13 = d3 * x7;
-    let x197 = d2 * pr0 - 2.0 * (pr13 * pr34) - x49 * pr1 + x177 - u3 * x142;
-    let x198 = u5 * d2 - 2.0 * (u7 * pr13);
-    let x199 = u7.powi(2i32) * pr35 + u5.powi(2i32) * x49;
-    let x200 = u4 * (2.0 * (u7 * pr35) + u4 * x145) + x5 * x199 - x197 * pr11
-        - x198 * pr0;
-    let x201 = x4 * x199 + x198 * pr1
+            * (u7 * l3 * pr41 + u4 * pr19 - x203 - x204 - u5 * (x53 + x54) - x208
+                + x190 * pr41);
+    let pr80 = x3 * x195;
+    let x210 = pr80 + x2 * x209;
+    let pr15 = d3 * x7;
+    let x211 = d2 * pr0 - 2.0 * (pr15 * pr37) - x62 * pr2 + x191 - u3 * x154;
+    let x212 = u5 * d2 - 2.0 * (u7 * pr15);
+    let x213 = u7.powi(2i32) * pr38 + u5.powi(2i32) * x62;
+    let x214 = u4 * (2.0 * (u7 * pr38) + u4 * x157) + x5 * x213 - x211 * pr17
+        - x212 * pr0;
+    let x215 = x4 * x213 + x212 * pr2
         - u3
-            * (pr13 * pr23 - x191 - x192 - u3 * x53 - x145 * pr6 - x3 * (x48 + x125)
-                - d3 * (x185 + x187 + pr55));
-    let x202 = u7.powi(2i32) * pr13 - u4 * (x48 + x125 + x194 - (u4 + 2.0 * x182) * pr13)
-        - x197 * pr4;
-    let pr74 = x3 * x200;
-    let x203 = pr74 + x2 * x202;
-    let pr2 = u9 * x19;
-    let pr46 = x30 * pr2;
-    let x204 = pr46;
-    let x205 = u5 * pr9 - x204;
+            * (pr15 * pr27 - x205 - x206 - u3 * x66 - x157 * pr12 - x3 * (x61 + x133)
+                - d3 * (x199 + x201 + pr62));
+    let x216 = u7.powi(2i32) * pr15 - u4 * (x61 + x133 + x208 - (u4 + 2.0 * x196) * pr15)
+        - x211 * pr6;
+    let pr81 = x3 * x214;
+    let x217 = pr81 + x2 * x216;
+    let pr4 = u9 * x19;
+    let pr94 = x24 * pr4;
+    let x218 = pr94;
+    let x219 = u5 * pr8 - x218;
     let pr3 = u9 * x18;
-    let x206 = x2 * pr3 + x3 * x205 - u4 * x165;
-    let x207 = x59 * pr1;
-    let x208 = x60 * pr0;
-    let pr85 = l6 * pr2;
-    let x209 = 2.0 * (x16 * pr85) - u5 * x60;
-    let x210 = 2.0 * (x17 * pr85) + u5 * x59;
-    let x211 = x135 * pr6;
-    let x212 = pr24 * pr82;
-    let pr27 = l6 * x19;
-    let pr79 = u9.powi(2i32) * l6;
-    let x213 = u3
-        * (pr23 * pr27 - l5 * (x31 * pr6 - x30 * pr24) - l6 * x206 - u3 * x126
-            + x146 * pr6 + x3 * (x207 - x208) + x211 - u9 * l6 * x159 - x212)
-        + x209 * pr0 + x210 * pr1 - pr9 * pr79;
-    let x214 = u5 * pr8;
-    let pr30 = x31 * pr2;
-    let x215 = pr30;
-    let x216 = x214 + x215;
-    let pr32 = u5 * x30;
-    let x217 = d4_flexible_rider * pr32;
-    let pr33 = u5 * x31;
-    let pr71 = x3 * x31;
-    let x218 = l6 * x216 + l5 * pr33 + u3 * (l5 * pr71 + x128 - x136) + x59 * pr0
-        + x60 * pr1 + x217 + l6 * pr30;
-    let x219 = d4_flexible_rider * pr33;
-    let x220 = u9.powi(2i32) * pr27
-        + u4 * (x207 - x208 + l5 * pr32 - l6 * x205 + l6 * (x204 + u4 * x19) - x219)
-        + x218 * pr4;
-    let x221 = u4 * (2.0 * (l6 * pr3) - u4 * x146) + x218 * pr11 - x209 * pr1
-        + x210 * pr0 + pr8 * pr79;
-    let pr67 = x2 * x220;
-    let pr75 = x3 * x221;
-    let x222 = pr67 + pr75;
-    let x223 = u9 * x33 + u10 * x33;
-    let x224 = u11 * pr10;
-    let x225 = x23 * x223;
-    let x226 = x224 - x225;
-    let x227 = u9 * x32;
-    let x228 = u10 * x32;
-    let x229 = x227 + x228;
-    let pr40 = u11 * x22;
-    let x230 = x23 * x229 + x33 * pr40;
-    let pr41 = u11 * x23;
-    let x231 = x17 * pr41 - x16 * x230;
-    let x232 = x16 * pr41 + x17 * x230;
-    let x233 = u5 * x131 + x4 * x231 - x5 * x232;
-    let pr44 = x17 * x223;
-    let pr43 = x16 * x223;
-    let x234 = x5 * pr44 + x4 * pr43 + u5 * x36;
-    let x235 = d4_flexible_rider + x24;
-    let x236 = l8 * pr21 + x154 + x16 * x235;
-    let x237 = l8 * pr22 - x156 + x17 * x235;
-    let x238 = x236 * pr1;
-    let x239 = x237 * pr0;
-    let x240 = x62 * pr3 - x65 * pr2;
-    let pr83 = d5_flexible_rider * pr2;
-    let pr80 = u10 * x71;
-    let pr7 = u11 * l7;
-    let x241 = x16 * pr83 - u5 * x237 + l7 * x231 + l8 * pr43 - x16 * x240 + x16 * pr80
-        + x160 * pr7;
-    let x242 = x17 * pr83 + u5 * x236 - l7 * x232 + l8 * pr44 - x17 * x240 + x17 * pr80
-        - x161 * pr7;
-    let pr77 = u9 * x62;
-    let pr45 = x22 * pr7;
-    let x243 = pr77 + 2.0 * (x21 * pr45) + 2.0 * (u10 * x62);
-    let pr78 = u9 * x65;
-    let x244 = 2.0 * (x20 * pr45) - pr78 - 2.0 * (u10 * (x63 + x64));
-    let x245 = 2.0 * pr45 - u10 * l8;
-    let pr81 = u10.powi(2i32) * x23;
-    let pr48 = x31 * pr3;
-    let pr39 = u10 * x245;
-    let x246 = u3
-        * (x211 - x212 + l7 * (x2 * x226 + x3 * x233 - u4 * x167)
-            - l8 * (u4 * x39 + x2 * x229 - x3 * x234) - u3 * x132 + x147 * pr6
-            + x148 * pr23 + x3 * (x238 - x239) - x159 * pr78 - x127 * pr77
-            - u10 * (l8 * (x2 * x32 - x3 * x35) + x38 * pr14) - d5_flexible_rider * x206
-            - x164 * pr7) + l7 * (x34 * pr81 + u11.powi(2i32) * x131) + x241 * pr0
-        + x242 * pr1 + x244 * pr48 - x36 * pr39 - x243 * pr30;
-    let x247 = x4 * x232;
-    let x248 = x5 * x231;
-    let x249 = u5 * x133;
-    let x250 = u5 * x37;
-    let x251 = x5 * pr43;
-    let x252 = x4 * pr44;
-    let x253 = x217 - l7 * (x247 + x248 - x249) + l8 * (x250 - x251 + x252) + u3 * x137
-        + x236 * pr0 + x237 * pr1 - x62 * pr48 + x65 * pr30 + u10 * x66
-        + d5_flexible_rider * x216 - x162 * pr7;
-    let pr47 = x30 * pr3;
-    let x254 = x253 * pr4 - x243 * pr3 - x33 * pr39 - x244 * pr2
-        - l7 * (u10.powi(2i32) * pr5 + u11.powi(2i32) * pr5)
-        - u4
-            * (x219 - u4 * x148 - x238 + x239 - l7 * x233 - l8 * x234 + x62 * pr47
-                - x65 * pr46 + u10 * x69 + d5_flexible_rider * x205 + x163 * pr7);
-    let x255 = u4
-        * (x62 * pr2 + d5_flexible_rider * pr3 - u4 * x147 - l7 * x226 + l8 * x229
-            + x65 * pr3 + u10 * x68 - pr7 * pr10)
-        + l7 * (x35 * pr81 + u11.powi(2i32) * x133) + x253 * pr11 - x241 * pr1
-        + x242 * pr0 + x243 * pr46 - x37 * pr39 - x244 * pr47;
-    let pr68 = x2 * x254;
-    let pr76 = x3 * x255;
-    let x256 = pr68 + pr76;
-    let x257 = x3 * x78;
-    let x258 = u4 + x5 * x76 - x4 * x75;
-    let x259 = u5 * x2;
-    let x260 = x2 * x77 - x257 + x259;
-    let x261 = x258 * pr25;
-    let x262 = 2.0 * u5 + x72;
-    let x263 = x79 - u3 * (x4 * x260 - x261) - x262 * pr19;
-    let x264 = x258 * pr17;
-    let x265 = x80 - u3 * (x264 + x5 * x260) + x262 * pr12;
-    let x266 = ic11 * x263;
-    let x267 = ic31 * x265;
-    let x268 = u4 * x78 - x258 * pr4;
-    let x269 = x2 * x87 - x257 + x259;
-    let x270 = 2.0 * u5 + u6 + x72;
-    let x271 = id11 * (x79 - x270 * pr19 + u3 * (x261 - x4 * x269) + x76 * x87);
-    let x272 = x186 * pr69;
-    let x273 = x2 * x184;
-    let x274 = x4 * x103;
-    let x275 = x95 + x274;
-    let x276 = u5 * (2.0 * u7 + x73);
-    let pr50 = u3 * x4;
-    let x277 = (x96 + x97 - x98) * pr50 + (x99 + x100) * pr19 - x276;
-    let x278 = pr34;
-    let x279 = x101 - x5 * x103 + x278;
-    let pr52 = u4 * x7;
-    let x280 = u7 * x93 - u3 * (x272 - x273 + x8 * x275) + x279 * pr52 + x6 * x277;
-    let x281 = u5 * x103
-        + u3 * ((u4 + x95 + x274) * pr17 + x5 * (x96 + x97 - x98 + x259))
-        - (u5 + x99 + x100) * pr12;
-    let x282 = ie31 * x281;
-    let x283 = ie11 * x280;
-    let x284 = x2 * (x6 * x183 + x7 * pr0);
-    let x285 = x186 * pr70;
-    let pr51 = u4 * x6;
-    let x286 = ie22 * (x104 + x7 * x277 + u3 * (x284 - x285 + x10 * x275) - x279 * pr51);
-    let x287 = ie33 * x281;
-    let x288 = ie31 * x280;
-    let x289 = x4 * x116;
-    let x290 = x95 + x289;
-    let x291 = (x96 - x98 + x114) * pr50 + (x99 + x115) * pr19 - x276;
-    let x292 = x101 + x278 - x5 * x116;
-    let x293 = if11
-        * (u7 * x113 - u3 * (x272 - x273 + x8 * x290) + x292 * pr52 + x6 * x291
-            - x94 * x113);
-    let x294 = x104 + x7 * x291 + u3 * (x284 - x285 + x10 * x290) - x292 * pr51;
-    let x295 = if11
-        * (u5 * x116 + u3 * ((u4 + x95 + x289) * pr17 + x5 * (x96 - x98 + x114 + x259))
-            - (u5 + x99 + x115) * pr12 + x92 * x113);
-    let pr53 = u5 * x18;
-    let pr16 = x19 * x31;
-    let x296 = pr53 - u4 * pr16 + u3 * x166;
-    let pr54 = u5 * x19;
-    let x297 = pr54 + u4 * pr9 + u3 * x165;
-    let x298 = x119 * pr71 - x159 * x296 - x127 * x297;
-    let x299 = x30 * x119 + x297 * pr9 - x296 * pr16;
-    let x300 = x31 * x119 + x296 * pr15 - x297 * pr8;
-    let x301 = x18 * x296 + x19 * x297;
-    let x302 = x19 * x296 - x18 * x297;
-    let x303 = x17 * x119 + x16 * x302;
-    let x304 = x16 * x119 - x17 * x302;
-    let x305 = u9 + x17 * x303 + x16 * x304;
-    let x306 = u4 * (x214 + x215 + x19 * x300 + x301 * pr8) + u9 * x296 - x305 * pr53
-        - u3 * (x3 * pr3 - x2 * x205 + u4 * x127 + x298 * pr9 + x127 * x299);
-    let x307 = u3 * (x3 * (u4 * x31 + x31 * x299) + x2 * pr32 - x30 * x298)
-        - u4 * (pr33 + x31 * x301) - u5 * (x16 * x303 - x17 * x304);
-    let x308 = ih31 * x119 - ih33 * x297;
-    let x309 = ih31 * x306;
-    let x310 = ih11 * x307;
-    let x311 = x296 * x308;
-    let pr86 = ih22 * x296;
-    let x312 = x297 * pr86;
-    let x313 = x309 - x310 + x311 + x312;
-    let x314 = ih11 * x119 - ih31 * x297;
-    let x315 = ih22
-        * (u4 * (u5 * pr15 - pr48 + x301 * pr15 - x18 * x300) + u9 * x297 - x305 * pr54
+    let x220 = x2 * pr3 + x3 * x219 - u4 * x179;
+    let x221 = l6 * x220;
+    let x222 = x67 * pr2;
+    let x223 = x68 * pr0;
+    let pr48 = l6 * pr4;
+    let x224 = 2.0 * (x16 * pr48) - u5 * x68;
+    let x225 = 2.0 * (x17 * pr48) + u5 * x67;
+    let x226 = x147 * pr12;
+    let x227 = pr28 * pr87;
+    let pr31 = l6 * x19;
+    let pr85 = u9.powi(2i32) * l6;
+    let x228 = u3
+        * (pr27 * pr31 - l5 * (x25 * pr12 - x24 * pr28) - x221 - u3 * x136 + x159 * pr12
+            + x3 * (x222 - x223) + x226 - u9 * l6 * x172 - x227) + x224 * pr0
+        + x225 * pr2 - pr8 * pr85;
+    let x229 = l6 * x219;
+    let x230 = u5 * pr7;
+    let pr95 = x25 * pr4;
+    let x231 = pr95;
+    let x232 = x230 + x231;
+    let x233 = l6 * x232;
+    let pr35 = u5 * x24;
+    let x234 = d4_flexible_rider * pr35;
+    let pr36 = u5 * x25;
+    let pr78 = x3 * x25;
+    let x235 = x233 + l5 * pr36 + u3 * (l5 * pr78 + x138 - x148) + x67 * pr0 + x68 * pr2
+        + x234 + x25 * pr48;
+    let x236 = d4_flexible_rider * pr36;
+    let x237 = u9.powi(2i32) * pr31
+        + u4 * (x222 - x223 + l5 * pr35 - x229 + l6 * (x218 + u4 * x19) - x236)
+        + x235 * pr6;
+    let x238 = u4 * (2.0 * (l6 * pr3) - u4 * x159) + x235 * pr17 - x224 * pr2
+        + x225 * pr0 + pr7 * pr85;
+    let pr74 = x2 * x237;
+    let pr82 = x3 * x238;
+    let x239 = pr74 + pr82;
+    let x240 = u9 * x28 + u10 * x28;
+    let pr9 = u11 * x22;
+    let x241 = x29 * pr9;
+    let x242 = x23 * x240;
+    let x243 = x241 - x242;
+    let x244 = u9 * x29;
+    let x245 = u10 * x29;
+    let x246 = x244 + x245;
+    let x247 = x23 * x246 + x28 * pr9;
+    let pr44 = u11 * x23;
+    let x248 = x17 * pr44 - x16 * x247;
+    let x249 = x16 * pr44 + x17 * x247;
+    let x250 = u5 * x141 + x4 * x248 - x5 * x249;
+    let pr50 = x17 * x240;
+    let pr49 = x16 * x240;
+    let x251 = x5 * pr50 + x4 * pr49 + u5 * x30;
+    let x252 = u4 * x160;
+    let pr58 = u4 * bfr01;
+    let x253 = (x132 - x158 - x44 * pr7) * pr58;
+    let x254 = d4_flexible_rider + x45;
+    let x255 = u5 * (l8 * pr24 + x167 + x16 * x254);
+    let pr93 = x18 * x44;
+    let pr59 = u5 * bfr01;
+    let x256 = (x16 * pr46 - x43 - x16 * pr93) * pr59;
+    let x257 = x255 - x256;
+    let x258 = u5 * (l8 * pr25 - x169 + x17 * x254);
+    let x259 = (x17 * pr46 - x41 - x17 * pr93) * pr59;
+    let x260 = x258 - x259;
+    let x261 = x5 * x257;
+    let x262 = x4 * x260;
+    let pr23 = bfr01 * x44;
+    let x263 = u10 * pr23;
+    let x264 = x134 + x263;
+    let x265 = d5_flexible_rider * x220;
+    let x266 = x36 * pr3 - x19 * x264;
+    let pr88 = d5_flexible_rider * pr4;
+    let pr86 = u10 * x77;
+    let pr1 = l7 * x176;
+    let pr20 = u11 * pr1;
+    let x267 = x16 * pr88 - x258 + x259 + l7 * x248 + l8 * pr49 - x16 * x266 + x16 * pr86
+        - x173 * pr20;
+    let x268 = x17 * pr88 + x255 - x256 - l7 * x249 + l8 * pr50 - x17 * x266 + x17 * pr86
+        + x174 * pr20;
+    let pr84 = u9 * x36;
+    let pr90 = l7 * pr9;
+    let pr54 = pr1 * pr9;
+    let x269 = pr84 + x21 * pr90 + 2.0 * (u10 * x36) - x21 * pr54;
+    let x270 = x20 * pr90 - x134 - x263 - 2.0 * (u10 * (x37 + x38)) - x20 * pr54;
+    let x271 = u10 * l8 - x22 * (u11 * l7 - pr20);
+    let pr43 = u10.powi(2i32) * pr5;
+    let pr26 = u3 * bfr01;
+    let pr52 = x25 * pr3;
+    let pr42 = u10 * x271;
+    let pr45 = u11.powi(2i32) * pr1;
+    let x272 = x51 * pr43
+        + u3
+            * (x226 - x227 + l7 * (x2 * x243 + x3 * x250 - u4 * x181)
+                - l8 * (u4 * x33 + x2 * x246 - x3 * x251) - u3 * x142
+                + (x131 - x135 - x44 * pr8) * pr26 + x2 * (x252 + x253) + x161 * pr27
+                + x3 * (x261 - x262) - x172 * x264 - x137 * pr84
+                - u10 * (l8 * (x2 * x29 - x3 * x52) + x32 * pr5) - x265 + x178 * pr20)
+        - (x221 + x44 * x220 - x265) * pr26 + x267 * pr0 + x268 * pr2 + x270 * pr52
+        - x269 * pr95 + x30 * pr42 - x141 * pr45;
+    let x273 = d5_flexible_rider * x219;
+    let x274 = x4 * x249;
+    let x275 = x5 * x248;
+    let x276 = u5 * x143;
+    let x277 = u5 * x31;
+    let x278 = x5 * pr49;
+    let x279 = x4 * pr50;
+    let x280 = d5_flexible_rider * x232;
+    let pr11 = x19 * x25;
+    let x281 = u3
+        * (x234 - l7 * (x274 + x275 - x276) + l8 * (x277 - x278 + x279) + x146 * pr26
+            + u3 * (x34 + x145 - x148 - x149) + x4 * x257 + x5 * x260 - x36 * pr52
+            + x264 * pr11 + u10 * (x70 - x71) + x280 + x175 * pr20)
+        + (x233 + x44 * x232 - x280) * pr26;
+    let pr51 = x24 * pr3;
+    let x282 = x29 * pr43 - x2 * x281 + x269 * pr3 + (x229 + x44 * x219 - x273) * pr58
+        + x270 * pr4 - x28 * pr42 - pr13 * pr45
+        + u4
+            * (x236 - u4 * x161 - x261 + x262 - l7 * x250 - l8 * x251 + x36 * pr51
+                - x264 * pr10 + u10 * (x74 - x75) + x273 - x177 * pr20);
+    let x283 = x52 * pr43
+        + u4
+            * (x36 * pr4 + d5_flexible_rider * pr3 - x252 - x253 - l7 * x243 + l8 * x246
+                + x18 * x264 + u10 * (x72 + x73) + x29 * pr54) + x3 * x281 - x267 * pr2
+        + x268 * pr0 + x269 * pr94 - x270 * pr51 + x31 * pr42 - x143 * pr45;
+    let pr83 = x3 * x283;
+    let pr75 = x2 * x282;
+    let x284 = pr83 - pr75;
+    let x285 = x3 * x84;
+    let x286 = u4 + x5 * x82 - x4 * x81;
+    let x287 = u5 * x2;
+    let x288 = x2 * x83 - x285 + x287;
+    let x289 = x286 * pr29;
+    let x290 = 2.0 * u5 + x78;
+    let x291 = x85 - u3 * (x4 * x288 - x289) - x290 * pr21;
+    let x292 = x286 * pr18;
+    let x293 = x86 - u3 * (x292 + x5 * x288) + x290 * pr14;
+    let x294 = ic11 * x291;
+    let x295 = ic31 * x293;
+    let x296 = u4 * x84 - x286 * pr6;
+    let x297 = x2 * x93 - x285 + x287;
+    let x298 = 2.0 * u5 + u6 + x78;
+    let x299 = id11 * (x85 - x298 * pr21 + u3 * (x289 - x4 * x297) + x82 * x93);
+    let x300 = x200 * pr76;
+    let x301 = x2 * x198;
+    let x302 = x4 * x109;
+    let x303 = x101 + x302;
+    let x304 = u5 * (2.0 * u7 + x79);
+    let pr55 = u3 * x4;
+    let x305 = (x102 + x103 - x104) * pr55 + (x105 + x106) * pr21 - x304;
+    let x306 = pr37;
+    let x307 = x107 - x5 * x109 + x306;
+    let pr57 = u4 * x7;
+    let x308 = u7 * x99 - u3 * (x300 - x301 + x8 * x303) + x307 * pr57 + x6 * x305;
+    let x309 = u5 * x109
+        + u3 * ((u4 + x101 + x302) * pr18 + x5 * (x102 + x103 - x104 + x287))
+        - (u5 + x105 + x106) * pr14;
+    let x310 = ie31 * x309;
+    let x311 = ie11 * x308;
+    let x312 = x2 * (x6 * x197 + x7 * pr0);
+    let x313 = x200 * pr77;
+    let pr56 = u4 * x6;
+    let x314 = ie22 * (x110 + x7 * x305 + u3 * (x312 - x313 + x10 * x303) - x307 * pr56);
+    let x315 = ie33 * x309;
+    let x316 = ie31 * x308;
+    let x317 = x4 * x122;
+    let x318 = x101 + x317;
+    let x319 = (x102 - x104 + x120) * pr55 + (x105 + x121) * pr21 - x304;
+    let x320 = x107 + x306 - x5 * x122;
+    let x321 = if11
+        * (u7 * x119 - u3 * (x300 - x301 + x8 * x318) + x320 * pr57 + x6 * x319
+            - x100 * x119);
+    let x322 = x110 + x7 * x319 + u3 * (x312 - x313 + x10 * x318) - x320 * pr56;
+    let x323 = if11
+        * (u5 * x122
+            + u3 * ((u4 + x101 + x317) * pr18 + x5 * (x102 - x104 + x120 + x287))
+            - (u5 + x105 + x121) * pr14 + x98 * x119);
+    let pr60 = u5 * x18;
+    let x324 = pr60 - u4 * pr11 + u3 * x180;
+    let pr61 = u5 * x19;
+    let x325 = pr61 + u4 * pr8 + u3 * x179;
+    let x326 = x125 * pr78 - x172 * x324 - x137 * x325;
+    let x327 = x24 * x125 + x325 * pr8 - x324 * pr11;
+    let x328 = x25 * x125 + x324 * pr10 - x325 * pr7;
+    let x329 = x18 * x324 + x19 * x325;
+    let x330 = x19 * x324 - x18 * x325;
+    let x331 = x17 * x125 + x16 * x330;
+    let x332 = x16 * x125 - x17 * x330;
+    let x333 = u9 + x17 * x331 + x16 * x332;
+    let x334 = u4 * (x230 + x231 + x19 * x328 + x329 * pr7) + u9 * x324 - x333 * pr60
+        - u3 * (x3 * pr3 - x2 * x219 + u4 * x137 + x326 * pr8 + x137 * x327);
+    let x335 = u3 * (x3 * (u4 * x25 + x25 * x327) + x2 * pr35 - x24 * x326)
+        - u4 * (pr36 + x25 * x329) - u5 * (x16 * x331 - x17 * x332);
+    let x336 = ih31 * x125 - ih33 * x325;
+    let x337 = ih31 * x334;
+    let x338 = ih11 * x335;
+    let x339 = x324 * x336;
+    let pr91 = ih22 * x324;
+    let x340 = x325 * pr91;
+    let x341 = x337 - x338 + x339 + x340;
+    let x342 = ih11 * x125 - ih31 * x325;
+    let x343 = ih22
+        * (u4 * (u5 * pr10 - pr52 + x329 * pr10 - x18 * x328) + u9 * x325 - x333 * pr61
             - u3
-                * (x3 * pr2 - u4 * x159 - x2 * (u5 * pr16 + pr47) - x159 * x299
-                    + x298 * pr16)) - x119 * x308 - x297 * x314;
-    let x316 = ih33 * x306 - ih31 * x307 + x119 * pr86 - x296 * x314;
-    let x317 = u9 + u10;
-    let x318 = u3 * x168 + u5 * pr10 - u4 * x162 - x23 * x317;
-    let x319 = x22 * x317 + u3 * x167 + u4 * x131 + u5 * pr5;
-    let x320 = x36 * x123 + x131 * x319 - x162 * x318;
-    let x321 = x38 * x123 - x134 * x319 + x164 * x318;
-    let x322 = x33 * x123 - x319 * pr5 - x318 * pr10;
-    let x323 = x37 * x123 + x133 * x319 + x163 * x318;
-    let x324 = x123 * pr21 + x130 * x319 - x160 * x318;
-    let x325 = x123 * pr22 - x129 * x319 + x161 * x318;
-    let x326 = x23 * x319 + x22 * x318;
-    let x327 = x21 * x123 - x20 * x326;
-    let x328 = x20 * x123 + x21 * x326;
-    let x329 = u9 * (u11 + x20 * x328 + x21 * x327)
-        + u10 * (2.0 * u11 + x120 + x121 - x122);
-    let x330 = u3 * (u4 * x134 + x3 * x226 - x2 * x233 + x134 * x320 + x131 * x321)
-        + u5 * (x224 - x225 + x129 * x324 + x130 * x325) - u11 * x318
-        - u4 * (x247 + x248 - x249 + x323 * pr5 + x133 * x322) - x23 * x329;
-    let x331 = u4 * (x250 - x251 + x252 + x33 * x323 - x37 * x322)
-        + u9 * (x21 * x328 - x20 * x327) + u10 * x326
-        - u5 * (x227 + x228 + x324 * pr22 - x325 * pr21)
-        - u3 * (x3 * x229 + x2 * x234 + u4 * x38 + x38 * x320 - x36 * x321);
-    let x332 = ij33 * x123 + ij31 * x319;
-    let pr87 = ij22 * x318;
-    let x333 = ij11 * x330 + ij31 * x331 + x318 * x332 - x123 * pr87;
-    let x334 = x22 * x223;
-    let x335 = u11 * pr5;
-    let x336 = x22 * x229 - x33 * pr41;
-    let x337 = x16 * pr40 + x17 * x336;
-    let x338 = x17 * pr40 - x16 * x336;
-    let x339 = ij31 * x123 + ij11 * x319;
-    let x340 = ij22
-        * (u4 * (u5 * x163 - x4 * x337 - x5 * x338 - x323 * pr10 - x163 * x322)
-            + u11 * x319 - u5 * (x334 + x335 + x161 * x324 + x160 * x325)
+                * (x3 * pr4 - u4 * x172 - x2 * (u5 * pr11 + pr51) - x172 * x327
+                    + x326 * pr11)) - x125 * x336 - x325 * x342;
+    let x344 = ih33 * x334 - ih31 * x335 + x125 * pr91 - x324 * x342;
+    let x345 = u9 + u10;
+    let x346 = u3 * x182 + u5 * pr16 - u4 * x175 - x23 * x345;
+    let x347 = x22 * x345 + u3 * x181 + u4 * x141 + u5 * pr13;
+    let x348 = x30 * x129 + x141 * x347 - x175 * x346;
+    let x349 = x32 * x129 - x144 * x347 + x178 * x346;
+    let x350 = x28 * x129 - x347 * pr13 - x346 * pr16;
+    let x351 = x31 * x129 + x143 * x347 + x177 * x346;
+    let x352 = x129 * pr24 + x140 * x347 - x173 * x346;
+    let x353 = x129 * pr25 - x139 * x347 + x174 * x346;
+    let x354 = x23 * x347 + x22 * x346;
+    let x355 = x21 * x129 - x20 * x354;
+    let x356 = x20 * x129 + x21 * x354;
+    let x357 = u9 * (u11 + x20 * x356 + x21 * x355)
+        + u10 * (2.0 * u11 + x126 + x127 - x128);
+    let x358 = u3 * (u4 * x144 + x3 * x243 - x2 * x250 + x144 * x348 + x141 * x349)
+        + u5 * (x241 - x242 + x139 * x352 + x140 * x353) - u11 * x346
+        - u4 * (x274 + x275 - x276 + x351 * pr13 + x143 * x350) - x23 * x357;
+    let x359 = u4 * (x277 - x278 + x279 + x28 * x351 - x31 * x350)
+        + u9 * (x21 * x356 - x20 * x355) + u10 * x354
+        - u5 * (x244 + x245 + x352 * pr25 - x353 * pr24)
+        - u3 * (x3 * x246 + x2 * x251 + u4 * x32 + x32 * x348 - x30 * x349);
+    let x360 = ij33 * x129 + ij31 * x347;
+    let pr92 = ij22 * x346;
+    let x361 = ij11 * x358 + ij31 * x359 + x346 * x360 - x129 * pr92;
+    let x362 = x22 * x240;
+    let x363 = u11 * pr13;
+    let x364 = x22 * x246 - x28 * pr44;
+    let x365 = x16 * pr9 + x17 * x364;
+    let x366 = x17 * pr9 - x16 * x364;
+    let x367 = ij31 * x129 + ij11 * x347;
+    let x368 = ij22
+        * (u4 * (u5 * x177 - x4 * x365 - x5 * x366 - x351 * pr16 - x177 * x350)
+            + u11 * x347 - u5 * (x362 + x363 + x174 * x352 + x173 * x353)
             - u3
-                * (x3 * (x334 + x335) - x2 * (u5 * x162 + x5 * x337 - x4 * x338)
-                    + u4 * x164 + x162 * x321 + x164 * x320) - x22 * x329) + x123 * x339
-        - x319 * x332;
-    let x341 = ij31 * x330;
-    let x342 = ij33 * x331;
-    let x343 = x319 * pr87;
-    let x344 = x318 * x339;
-    let x345 = x341 + x342 + x343 - x344;
-    let x346 = x77 * x81 + x75 * pr59 + x75 * pr60 - x111 + x112 - x118 - ic31 * x263
-        - ic33 * x265 - id11 * (x80 - u3 * (x264 + x5 * x269) + x270 * pr12 + x75 * x87)
-        + x287 + x288 + x295;
-    let x347 = id22 * x268;
-    let x348 = x107 - x108 - x117 - x282 - x283 - x293;
-    let pr36 = if22 * x294;
-    let x349 = x109 - x110 + x286 + pr36;
-    let x350 = x22 * x333;
-    let x351 = x23 * x340;
-    let pr88 = pr4 * pr31;
-    let pr49 = x174 * pr20;
-    f[0usize] = -(mc * (x1 * x173 - x0 * x171) - md * (2.0 * (x0 * pr88) - x1 * pr49)
-        + me * (x1 * x196 - x0 * x193) + mf * (x1 * x203 - x0 * x201)
-        - mh * (x1 * x222 + x0 * x213) - mj * (x1 * x256 + x0 * x246));
-    f[1usize] = fcl + md * (2.0 * (x1 * pr88) + x0 * pr49) - mh * (x0 * x222 - x1 * x213)
-        - mj * (x0 * x256 - x1 * x246) + mc * (x1 * x171 + x0 * x173)
-        + me * (x1 * x193 + x0 * x196) + mf * (x1 * x201 + x0 * x203);
-    let pr64 = x2 * x25;
-    let pr66 = x2 * x139;
-    let pr65 = x2 * x53;
+                * (x3 * (x362 + x363) - x2 * (u5 * x175 + x5 * x365 - x4 * x366)
+                    + u4 * x178 + x175 * x349 + x178 * x348) - x22 * x357) + x129 * x367
+        - x347 * x360;
+    let x369 = ij31 * x358;
+    let x370 = ij33 * x359;
+    let x371 = x347 * pr92;
+    let x372 = x346 * x367;
+    let x373 = x369 + x370 + x371 - x372;
+    let x374 = x83 * x87 + x81 * pr66 + x81 * pr67 - x117 + x118 - x124 - ic31 * x291
+        - ic33 * x293 - id11 * (x86 - u3 * (x292 + x5 * x297) + x298 * pr14 + x81 * x93)
+        + x315 + x316 + x323;
+    let x375 = id22 * x296;
+    let x376 = x113 - x114 - x123 - x310 - x311 - x321;
+    let pr39 = if22 * x322;
+    let x377 = x115 - x116 + x314 + pr39;
+    let x378 = x22 * x361;
+    let x379 = x23 * x368;
+    let pr96 = pr6 * pr34;
+    let pr53 = x188 * pr22;
+    f[0usize] = -(mc * (x1 * x187 - x0 * x185) - md * (2.0 * (x0 * pr96) - x1 * pr53)
+        + me * (x1 * x210 - x0 * x207) + mf * (x1 * x217 - x0 * x215)
+        - mh * (x1 * x239 + x0 * x228) - mj * (x1 * x284 + x0 * x272));
+    f[1usize] = fcl + md * (2.0 * (x1 * pr96) + x0 * pr53) - mh * (x0 * x239 - x1 * x228)
+        - mj * (x0 * x284 - x1 * x272) + mc * (x1 * x185 + x0 * x187)
+        + me * (x1 * x207 + x0 * x210) + mf * (x1 * x215 + x0 * x217);
+    let pr71 = x2 * x46;
+    let pr73 = x2 * x151;
+    let pr72 = x2 * x66;
     f[2usize] = -(x2
-        * (x31 * x313 + 2.0 * (u4 * rr.powi(2i32) * md * pr11)
-            - x5 * (x83 - x84 - x88 + x266 + x267 + x271) - x4 * x346)
-        + x3 * (x85 + x86 - ic22 * x268 - x347)
-        + mc * (x3 * x29 * x171 + x172 * pr64 - x25 * pr72)
-        + me * ((x13 + x42 + x3 * (rr + x14 - x47)) * x193 - x139 * pr73 - x195 * pr66)
-        + mf * (x142 * x201 - x53 * pr74 - x202 * pr65)
-        + mh * ((x3 * (rr - x55 - x56) - x128) * x213 - x126 * pr67 - x126 * pr75)
-        + x9 * (x107 - x108 - x282 - x283) + x11 * (x109 - x110 + x286) + x11 * pr36
-        + x166 * x315 + x167 * x333 + x168 * x340 + x39 * x345
-        - fcl * (x0 * (x4 * d4_lateral + x5 * d5_lateral) - x1 * x3 * x124)
-        - mj * (x132 * pr68 + x132 * pr76 + x137 * x246) - x9 * (x117 + x293)
-        - x165 * x316);
-    let pr58 = mc * x29;
-    let pr56 = rr * md;
-    f[3usize] = t4 + x0 * x2 * fcl * x124
+        * (x25 * x341 + 2.0 * (u4 * rr.powi(2i32) * md * pr17)
+            - x5 * (x89 - x90 - x94 + x294 + x295 + x299) - x4 * x374)
+        + x3 * (x91 + x92 - ic22 * x296 - x375)
+        + mc * (x3 * x50 * x185 + x186 * pr71 - x46 * pr79)
+        + me * ((x13 + x55 + x3 * (rr + x14 - x60)) * x207 - x151 * pr80 - x209 * pr73)
+        + mf * (x154 * x215 - x66 * pr81 - x216 * pr72)
+        + mh * ((x3 * (rr - x27 - x39) - x138) * x228 - x136 * pr74 - x136 * pr82)
+        + x9 * (x113 - x114 - x310 - x311) + x11 * (x115 - x116 + x314) + x11 * pr39
+        + x180 * x343 + x181 * x361 + x182 * x368 + x33 * x373
+        - fcl * (x0 * (x4 * d4_lateral + x5 * d5_lateral) - x1 * x3 * x130)
+        - mj
+            * (x142 * pr83 + (x34 + x145 - x148 - x149 + bfr01 * x146) * x272
+                - x142 * pr75) - x9 * (x123 + x321) - x179 * x344);
+    let pr65 = mc * x50;
+    let pr63 = rr * md;
+    f[3usize] = t4 + x0 * x2 * fcl * x130
         + g
-            * (x3 * (pr58 + pr56) + me * (x3 * x144 + x2 * pr18)
-                + mf * (x2 * pr13 + x3 * x145) + mj * (x3 * x147 - x2 * x148)
-                - mh * (x2 * pr27 - x3 * x146)) + x5 * x346 - x172 * pr58
-        - x2 * (u4.powi(2i32) * pr20 - pr49) * pr56 - me * (x181 * pr18 - x144 * x195)
-        - mf * (x200 * pr13 - x145 * x202) - mh * (x146 * x220 + x221 * pr27)
-        - mj * (x147 * x254 + x148 * x255) - x30 * x313 - x131 * x333 - x36 * x345
-        + x315 * pr16 + x316 * pr9 + x162 * x340
-        - x4 * (x83 - x84 - x88 + x266 + x267 + x271 - x7 * x349 + x6 * x348);
-    f[4usize] = -(x85 + x86
-        - fcl * (d5_lateral * (x1 * x4 + x0 * pr25) - d4_lateral * (x1 * x5 - x0 * pr17))
-        - (ic22 + id22) * x268 - mc * (x28 * x171 + x25 * x170)
-        - me * ((x47 - x143) * x193 + x139 * x181) - mf * (x51 * x201 + x53 * x200)
-        - mh * ((x4 * x150 - x5 * x151) * x213 - x152 * x221)
-        - mj * ((x4 * x155 + x5 * x157) * x246 + x158 * x255) + x18 * x315 - x19 * x316
-        + x333 * pr5 + x340 * pr10 - x33 * x345 + x7 * x348 + x6 * x349
-        + g * (mc * pr64 + me * pr66 + mf * pr65 - x2 * mj * x158 + x2 * mh * x152));
-    f[5usize] = t6 + x347;
-    let pr63 = g * x11;
-    f[6usize] = t7 - x111 + x112 - x118 + x287 + x288 + x295
-        - mf * (d3 * (x7 * (x4 * x201 + x5 * x200) - x6 * x202) - d3 * pr63)
-        - me * (x7 * (x4 * x46 * x193 + x5 * x46 * x181) - x195 * pr26 - x46 * pr63);
-    f[7usize] = -pr36;
-    let pr84 = l6 * mh;
-    f[8usize] = t9 - x309 + x310 - x311 - x312
-        - (x221 * pr15 - x18 * x220 - x213 * pr16) * pr84
+            * (x3 * (pr65 + pr63) + me * (x3 * x156 + x2 * pr19)
+                + mf * (x2 * pr15 + x3 * x157) + mj * (x3 * x160 - x2 * x161)
+                - mh * (x2 * pr31 - x3 * x159)) + x5 * x374 - x186 * pr65
+        - x2 * (u4.powi(2i32) * pr22 - pr53) * pr63 - me * (x195 * pr19 - x156 * x209)
+        - mf * (x214 * pr15 - x157 * x216) - mh * (x159 * x237 + x238 * pr31)
+        - mj * (x161 * x283 - x160 * x282) - x24 * x341 - x141 * x361 - x30 * x373
+        + x343 * pr11 + x344 * pr8 + x175 * x368
+        - x4 * (x89 - x90 - x94 + x294 + x295 + x299 - x7 * x377 + x6 * x376);
+    f[4usize] = -(x91 + x92
+        - fcl * (d5_lateral * (x1 * x4 + x0 * pr29) - d4_lateral * (x1 * x5 - x0 * pr18))
+        - (ic22 + id22) * x296 - mc * (x49 * x185 + x46 * x184)
+        - me * ((x60 - x155) * x207 + x151 * x195) - mf * (x64 * x215 + x66 * x214)
+        - mh * ((x4 * x163 - x5 * x164) * x228 - x165 * x238)
+        - mj * ((x4 * x168 + x5 * x170) * x272 + x171 * x283) + x18 * x343 - x19 * x344
+        + x361 * pr13 + x368 * pr16 - x28 * x373 + x7 * x376 + x6 * x377
+        + g * (mc * pr71 + me * pr73 + mf * pr72 - x2 * mj * x171 + x2 * mh * x165));
+    f[5usize] = t6 + x375;
+    let pr70 = g * x11;
+    f[6usize] = t7 - x117 + x118 - x124 + x315 + x316 + x323
+        - mf * (d3 * (x7 * (x4 * x215 + x5 * x214) - x6 * x216) - d3 * pr70)
+        - me * (x7 * (x4 * x59 * x207 + x5 * x59 * x195) - x209 * pr30 - x59 * pr70);
+    f[7usize] = -pr39;
+    let pr89 = l6 * mh;
+    f[8usize] = t9 - x337 + x338 - x339 - x340
+        - (x238 * pr10 - x18 * x237 - x228 * pr11) * pr89
         + mj
-            * ((x18 * x65 + x19 * x62) * x254 + (x62 * pr8 - x65 * pr15) * x255
-                - (x62 * pr9 - x65 * pr16) * x246) - x350 + x351
+            * ((x36 * pr7 - x69 * pr10) * x283 - (x36 * pr8 - x69 * pr11) * x272
+                - (x18 * x69 + x19 * x36) * x282) - x378 + x379
         - d5_flexible_rider.powi(2i32) * x18
             * (k9 * stiffness_factor * x19 + c9 * damping_factor * pr3)
-        - g * (x166 * pr84 + mj * (x65 * x166 + x62 * x165));
-    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x350
-        + x351
+        - g * (x180 * pr89 + mj * (x69 * x180 + x36 * x179));
+    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x378
+        + x379
         + mj
-            * (x66 * x246 + x68 * x254 + x69 * x255
-                + g * (x39 * pr14 - l8 * (x3 * x32 + x2 * x35)));
-    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x341
-        - x342 - x343 + x344
-        - mj * (l7 * (x254 * pr10 - x163 * x255 + x162 * x246) - g * l7 * x168);
+            * ((x70 - x71 + pr11 * pr23) * x272 + (x74 - x75 - pr10 * pr23) * x283
+                - (x18 * pr23 + x72 + x73) * x282
+                + g * (x33 * pr5 - l8 * (x3 * x29 + x2 * x52) - x180 * pr23));
+    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x369
+        - x370 - x371 + x372
+        - mj * ((x177 * x283 + x282 * pr16 - x175 * x272) * pr1 + g * x182 * pr1);
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
@@ -2634,7 +2700,7 @@ pub fn constraint_bias(
             * (u4 * (x25 + x5 * (x22 - x23 + x40))
                 + u4 * (d2 * pr1 + x25 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 3043 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 3119 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -2721,6 +2787,7 @@ pub fn state_terms(
     let c11 = p[50usize];
     let stiffness_factor = p[51usize];
     let damping_factor = p[52usize];
+    let bfr01 = p[53usize];
     let t9 = r[4usize];
     let t10 = r[5usize];
     let t11 = r[6usize];
@@ -2733,15 +2800,15 @@ pub fn state_terms(
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let pr23 = x3 * x8;
-    let pr24 = x4 * x6;
-    let x9 = pr23 + x7 * pr24;
-    let pr96 = x4 * x8;
+    let pr24 = x3 * x8;
+    let pr25 = x4 * x6;
+    let x9 = pr24 + x7 * pr25;
+    let pr101 = x4 * x8;
     let pr14 = x3 * x7;
-    let x10 = pr96 - x6 * pr14;
-    let x11 = pr14 - x8 * pr24;
-    let pr95 = x4 * x7;
-    let x12 = pr95 + x6 * pr23;
+    let x10 = pr101 - x6 * pr14;
+    let x11 = pr14 - x8 * pr25;
+    let pr100 = x4 * x7;
+    let x12 = pr100 + x6 * pr24;
     let x13 = -(x12.powi(2i32) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
@@ -2750,8 +2817,8 @@ pub fn state_terms(
     let x16 = d3 * x9;
     let x17 = d1 * x6;
     let x18 = d2 * x5;
-    let pr10 = d3 * x8;
-    let x19 = pr10;
+    let pr11 = d3 * x8;
+    let x19 = pr11;
     let x20 = d3 * x7;
     let x21 = lam_.cos();
     let x22 = lam_.sin();
@@ -2761,750 +2828,796 @@ pub fn state_terms(
     let x26 = q10.sin();
     let x27 = q11.cos();
     let x28 = q11.sin();
-    let x29 = d5_flexible_rider * x23;
-    let x30 = u1 * x0;
-    let x31 = u2 * x1;
-    let x32 = u2 * x0;
-    let x33 = u1 * x1;
-    let pr0 = u5 * x5;
-    let x34 = d2 * pr0;
-    let pr79 = u7 * x5;
-    let x35 = pr10 * pr79;
-    let pr50 = rf * x12;
-    let x36 = d1 + x20 + x8 * pr50 * ir0;
-    let x37 = x6 * x36;
-    let x38 = x19 - x7 * pr50 * ir0;
-    let x39 = l1 * x5 + l2 * x6;
-    let x40 = l2 * x5;
-    let x41 = l1 * x6;
-    let x42 = x40 - x41;
-    let x43 = rr - x40 + x41;
-    let x44 = x5 * x21 + x6 * x22;
-    let x45 = x5 * x22 - x6 * x21;
-    let x46 = x23 * x25 - x24 * x26;
-    let x47 = x24 * x25 + x23 * x26;
-    let pr44 = x21 * x47;
-    let pr45 = x22 * x47;
-    let x48 = x6 * pr44 - x5 * pr45;
-    let x49 = x6 * pr45 + x5 * pr44;
-    let pr37 = x21 * x46;
-    let pr38 = x22 * x46;
-    let x50 = x6 * pr37 - x5 * pr38;
-    let x51 = x6 * pr38 + x5 * pr37;
-    let x52 = x3 * x47 + x4 * x51;
-    let x53 = x3 * x51 - x4 * x47;
-    let x54 = x39.powi(2i32);
-    let pr83 = rr.powi(2i32) * md;
-    let x55 = pr83;
+    let x29 = x5 * x21 + x6 * x22;
+    let x30 = x5 * x22 - x6 * x21;
+    let pr119 = d4_flexible_rider * x30;
+    let x31 = pr119;
+    let x32 = d4_flexible_rider * x29;
+    let x33 = x23 * x26 + x24 * x25;
+    let x34 = x23 * x25 - x24 * x26;
+    let pr40 = x21 * x34;
+    let pr41 = x22 * x34;
+    let x35 = x6 * pr40 - x5 * pr41;
+    let x36 = x6 * pr41 + x5 * pr40;
+    let x37 = x3 * x33 + x4 * x36;
+    let x38 = x3 * x36 - x4 * x33;
+    let x39 = l8 * x37;
+    let x40 = l8 * x33;
+    let pr16 = l7 * x28;
+    let x41 = x25 * pr16 - l8 * x26;
+    let x42 = x26 * pr16;
+    let x43 = l8 * x25;
+    let x44 = l5 * x30;
+    let x45 = l5 * x21;
+    let pr68 = l6 * x23;
+    let x46 = x22 * pr68;
+    let x47 = l5 * x22;
+    let x48 = x21 * pr68;
+    let x49 = d5_flexible_rider - l6;
+    let pr67 = d5_flexible_rider * x23;
+    let x50 = pr67;
+    let x51 = u1 * x0;
+    let x52 = u2 * x1;
+    let x53 = u2 * x0;
+    let x54 = u1 * x1;
+    let pr1 = u5 * x5;
+    let x55 = d2 * pr1;
+    let pr84 = u7 * x5;
+    let x56 = pr11 * pr84;
+    let pr53 = rf * x12;
+    let x57 = d1 + x20 + x8 * pr53 * ir0;
+    let x58 = x6 * x57;
+    let x59 = x19 - x7 * pr53 * ir0;
+    let x60 = l1 * x5 + l2 * x6;
+    let x61 = l2 * x5;
+    let x62 = l1 * x6;
+    let x63 = x61 - x62;
+    let x64 = rr - x61 + x62;
+    let pr47 = x21 * x33;
+    let pr48 = x22 * x33;
+    let x65 = x6 * pr47 - x5 * pr48;
+    let x66 = x6 * pr48 + x5 * pr47;
+    let x67 = x60.powi(2i32);
+    let pr88 = rr.powi(2i32) * md;
+    let x68 = pr88;
     let pr35 = x5 * x7;
-    let x56 = l3 * pr35;
-    let x57 = l4 * x6;
-    let x58 = l3 * x9;
-    let x59 = l4 * x5;
-    let x60 = l3 * x6 * x7;
-    let x61 = u5 * d2;
-    let x62 = d2 + l4;
-    let x63 = d3 + l3;
-    let x64 = x5 * x62;
-    let pr1 = u5 * x6;
-    let x65 = d2 * pr1;
-    let pr48 = u7 * d3;
-    let x66 = x7 * pr48;
-    let x67 = u7 * pr10;
-    let x68 = d1 + x20;
-    let x69 = x6 * x68;
-    let x70 = x18 - x69;
-    let x71 = x5 * x68;
-    let x72 = x15 + x71;
-    let x73 = x72.powi(2i32);
-    let pr113 = d4_flexible_rider * x45;
-    let x74 = pr113;
-    let x75 = d4_flexible_rider * x44;
-    let x76 = l5 * x45;
-    let x77 = l5 * x21;
-    let x78 = l5 * x22;
-    let pr64 = l6 * x23;
-    let x79 = d4_flexible_rider * x21 + x78 + x21 * pr64;
-    let x80 = d4_flexible_rider * x22 - x77 + x22 * pr64;
-    let x81 = l8 * x47;
-    let pr22 = l7 * x28;
-    let x82 = x25 * pr22 - l8 * x26;
-    let x83 = x26 * pr22;
-    let x84 = l8 * x25;
-    let x85 = d5_flexible_rider + x83 + x84;
-    let x86 = x50 * pr22 - l8 * x48;
-    let x87 = x23 * x85 + x24 * x82;
-    let x88 = l8 * x46;
-    let x89 = x88 + x47 * pr22;
-    let x90 = x51 * pr22 - l8 * x49;
-    let pr5 = x28 * x46;
-    let x91 = l7 * pr5;
-    let x92 = x81 - x91;
-    let pr19 = u3 * x4;
-    let x93 = pr19;
-    let pr12 = u3 * x3;
-    let x94 = x5 * pr12;
+    let x69 = l3 * pr35;
+    let x70 = l4 * x6;
+    let x71 = l3 * x9;
+    let x72 = l4 * x5;
+    let x73 = l3 * x6 * x7;
+    let x74 = u5 * d2;
+    let x75 = d2 + l4;
+    let x76 = d3 + l3;
+    let x77 = x5 * x75;
+    let pr2 = u5 * x6;
+    let x78 = d2 * pr2;
+    let pr51 = u7 * d3;
+    let x79 = x7 * pr51;
+    let x80 = u7 * pr11;
+    let x81 = d1 + x20;
+    let x82 = x6 * x81;
+    let x83 = x18 - x82;
+    let x84 = x5 * x81;
+    let x85 = x15 + x84;
+    let x86 = x85.powi(2i32);
+    let x87 = d4_flexible_rider * x21 + x47 + x48;
+    let x88 = d4_flexible_rider * x22 - x45 + x46;
+    let x89 = d5_flexible_rider + x42 + x43;
+    let x90 = x35 * pr16;
+    let x91 = l8 * x65;
+    let x92 = x23 * x89 + x24 * x41;
+    let x93 = l8 * x34;
+    let x94 = x33 * pr16;
+    let x95 = x36 * pr16;
+    let x96 = l8 * x66;
+    let pr39 = bfr01 * x49;
+    let x97 = x23 * pr39 + x93 + x94;
+    let pr6 = x28 * x34;
+    let pr121 = l7 * pr6;
+    let x98 = pr121;
+    let x99 = x40 - x98;
+    let pr23 = u3 * x4;
+    let x100 = pr23;
+    let pr17 = u3 * x3;
+    let x101 = x5 * pr17;
     let pr30 = u4 * x6;
-    let x95 = pr30;
+    let x102 = pr30;
     let pr20 = u4 * x5;
-    let x96 = x6 * pr12 - pr20;
-    let x97 = x94 + x95;
-    let x98 = u5 + x93;
-    let x99 = x6 * x96 + x5 * x97;
-    let x100 = u5 * x97;
-    let x101 = u5 * x96;
-    let x102 = ic31 * x97 - ic11 * x96;
-    let x103 = ic33 * x97 - ic31 * x96;
-    let x104 = x98 * x103;
-    let pr87 = ic22 * x98;
-    let x105 = x97 * pr87;
-    let x106 = x97 * x102;
-    let x107 = x96 * x103;
-    let x108 = ic31 * x6;
-    let x109 = ic31 * x5;
-    let x110 = u5 + u6 + x93;
-    let pr88 = id22 * x110;
-    let x111 = x97 * pr88;
-    let x112 = id22 * x4;
-    let pr72 = u3 * x12;
-    let x113 = pr72;
-    let x114 = x8 * pr20;
-    let x115 = u5 * x7;
-    let x116 = u3 * x10 + x7 * pr20 + u5 * x8;
-    let x117 = x113 - x114 + x115;
-    let x118 = u7 + x94 + x95;
-    let x119 = x6 * x118;
-    let x120 = x9 * x116;
-    let x121 = x11 * x117;
+    let x103 = x6 * pr17 - pr20;
+    let x104 = x101 + x102;
+    let x105 = u5 + x100;
+    let x106 = x6 * x103 + x5 * x104;
+    let x107 = u5 * x104;
+    let x108 = u5 * x103;
+    let x109 = ic31 * x104 - ic11 * x103;
+    let x110 = ic33 * x104 - ic31 * x103;
+    let x111 = x105 * x110;
+    let pr92 = ic22 * x105;
+    let x112 = x104 * pr92;
+    let x113 = x104 * x109;
+    let x114 = x103 * x110;
+    let x115 = ic31 * x6;
+    let x116 = ic31 * x5;
+    let x117 = u5 + u6 + x100;
+    let pr93 = id22 * x117;
+    let x118 = x104 * pr93;
+    let x119 = id22 * x4;
+    let pr75 = u3 * x12;
+    let x120 = pr75;
+    let x121 = x8 * pr20;
+    let x122 = u5 * x7;
+    let x123 = u3 * x10 + x7 * pr20 + u5 * x8;
+    let x124 = x120 - x121 + x122;
+    let x125 = u7 + x101 + x102;
+    let x126 = x6 * x125;
+    let x127 = x9 * x123;
+    let x128 = x11 * x124;
     let pr34 = x4 * x5;
-    let x122 = x118 * pr34;
-    let x123 = x8 * x116;
-    let x124 = x7 * x117;
-    let x125 = x5 * x118;
-    let x126 = x7 * x116;
-    let x127 = x126 - x8 * x117;
-    let x128 = u7 * x116;
-    let x129 = ie11 * x116 + ie31 * x118;
-    let x130 = ie31 * x116 + ie33 * x118;
-    let x131 = x117 * x130;
-    let pr89 = ie22 * x117;
-    let x132 = x118 * pr89;
-    let x133 = x118 * x129;
-    let x134 = x116 * x130;
-    let x135 = x116 * pr89;
-    let x136 = x117 * x129;
-    let x137 = ie11 * x10;
-    let pr40 = x3 * x5;
-    let x138 = ie31 * pr40;
-    let x139 = x137 + x138;
-    let x140 = ie31 * x10;
-    let x141 = ie33 * pr40;
-    let x142 = ie11 * pr35;
-    let x143 = ie31 * x6;
-    let x144 = ie31 * pr35;
-    let x145 = u8 + x113 - x114 + x115;
-    let x146 = x11 * x145;
-    let x147 = x7 * x145;
-    let x148 = x126 - x8 * x145;
-    let pr90 = if22 * x145;
-    let x149 = x118 * pr90;
-    let x150 = x116 * pr90;
-    let x151 = if22 * x12;
-    let pr26 = x5 * x8;
-    let x152 = -(if22 * pr26);
-    let x153 = if22 * x7;
-    let x154 = u9 + x45 * pr12 + u4 * x44;
-    let pr94 = x3 * x45;
-    let x155 = ih11 * pr94;
-    let x156 = ih11 * x44;
-    let x157 = ih31 * x44;
-    let x158 = u3 * x53;
-    let x159 = u4 * x50;
-    let x160 = u5 * x47;
-    let x161 = u11 + x158 + x159 - x160;
-    let x162 = ij33 * x53;
-    let x163 = ij33 * x50;
-    let x164 = ij33 * x47;
-    let x165 = ij31 * x27;
-    let x166 = ij11 * x27.powi(2i32);
-    let x167 = ij22 * x28.powi(2i32);
-    let x168 = rr - x5 * d5_lateral + x6 * d4_lateral;
-    let x169 = mc + md + me + mf + mh + mj;
-    let x170 = x109 - ic11 * x6;
-    let x171 = x68 * pr0;
-    let x172 = x36 * pr0;
-    let pr2 = x23 * x45;
-    let x173 = x74 - l5 * x44 + l6 * pr2;
-    let pr8 = x23 * x44;
-    let x174 = x3 * x24 + x4 * pr8;
-    let x175 = l6 * x174;
-    let x176 = x4 * (rr - x75 - x76) - x175;
-    let x177 = x21 * x27 - x28 * pr45;
-    let x178 = x22 * x27 + x28 * pr44;
-    let x179 = x5 * x177 + x6 * x178;
-    let x180 = x74 - l8 * x50 + d5_flexible_rider * pr2 - l7 * x179;
-    let x181 = x5 * x178 - x6 * x177;
-    let x182 = x3 * pr5 - x4 * x181;
-    let x183 = rr - x75;
-    let x184 = x4 * x183;
-    let x185 = l8 * x52 - x184 + d5_flexible_rider * x174 - l7 * x182;
-    let x186 = x16 + x58 + x4 * (rr + x17 - x64);
-    let pr36 = x7 * x63;
-    let x187 = d1 + pr36;
-    let x188 = x6 * x62 + x5 * x187;
-    let x189 = rr + x17 - x18;
-    let x190 = x4 * x189;
-    let x191 = x16 + x190;
-    let pr11 = x0 * x4;
-    let pr39 = rr * md;
-    let x192 = -(pr11 * pr39 - mh * (x1 * x173 - x0 * x176)
-        - mj * (x1 * x180 + x0 * x185) + mc * (x1 * x39 + x43 * pr11)
-        + me * (x0 * x186 + x1 * x188) + mf * (x1 * x72 + x0 * x191));
-    let x193 = x6 * x187;
-    let x194 = rr - x64 + x193;
-    let pr7 = x8 * x63;
-    let x195 = x4 * pr7 - x3 * x194;
-    let x196 = rr - x18 + x69;
-    let x197 = x4 * pr10 - x3 * x196;
-    let x198 = rr - x75 - x76 - l6 * pr8;
-    let pr28 = l6 * x24;
-    let x199 = x4 * pr28 + x3 * x198;
-    let x200 = rr - x75 - l8 * x51 - d5_flexible_rider * pr8 - l7 * x181;
-    let x201 = d5_flexible_rider * x24 + x81 - x91;
-    let x202 = x3 * x200 + x4 * x201;
-    let pr52 = mc * x43;
-    let x203 = pr52 + pr39;
-    let pr85 = me * x195;
-    let pr86 = mf * x197;
-    let pr116 = mh * x199;
-    let pr117 = mj * x202;
-    let x204 = x1 * pr85 + x1 * pr86 - x1 * pr116 - x1 * pr117 - x1 * x3 * x203;
-    let x205 = x64 - x193;
-    let x206 = d4_flexible_rider + pr64;
-    let x207 = x78 + x21 * x206;
-    let x208 = x77 - x22 * x206;
-    let x209 = x5 * x207 - x6 * x208;
-    let x210 = x6 * x207 + x5 * x208;
-    let x211 = d4_flexible_rider + x29 + x88;
-    let x212 = l7 * x178;
-    let x213 = x21 * x211 + x212;
-    let x214 = l7 * x177;
-    let x215 = x22 * x211 - x214;
-    let x216 = x5 * x213 + x6 * x215;
-    let x217 = x5 * x215 - x6 * x213;
+    let x129 = x125 * pr34;
+    let x130 = x8 * x123;
+    let x131 = x7 * x124;
+    let x132 = x5 * x125;
+    let x133 = x7 * x123;
+    let x134 = x133 - x8 * x124;
+    let x135 = u7 * x123;
+    let x136 = ie11 * x123 + ie31 * x125;
+    let x137 = ie31 * x123 + ie33 * x125;
+    let x138 = x124 * x137;
+    let pr94 = ie22 * x124;
+    let x139 = x125 * pr94;
+    let x140 = x125 * x136;
+    let x141 = x123 * x137;
+    let x142 = x123 * pr94;
+    let x143 = x124 * x136;
+    let x144 = ie11 * x10;
+    let pr44 = x3 * x5;
+    let x145 = ie31 * pr44;
+    let x146 = x144 + x145;
+    let x147 = ie31 * x10;
+    let x148 = ie33 * pr44;
+    let x149 = ie11 * pr35;
+    let x150 = ie31 * x6;
+    let x151 = ie31 * pr35;
+    let x152 = u8 + x120 - x121 + x122;
+    let x153 = x11 * x152;
+    let x154 = x7 * x152;
+    let x155 = x133 - x8 * x152;
+    let pr95 = if22 * x152;
+    let x156 = x125 * pr95;
+    let x157 = x123 * pr95;
+    let x158 = if22 * x12;
+    let pr27 = x5 * x8;
+    let x159 = -(if22 * pr27);
+    let x160 = if22 * x7;
+    let x161 = u9 + x30 * pr17 + u4 * x29;
+    let pr99 = x3 * x30;
+    let x162 = ih11 * pr99;
+    let x163 = ih11 * x29;
+    let x164 = ih31 * x29;
+    let x165 = u3 * x38;
+    let x166 = u4 * x35;
+    let x167 = u5 * x33;
+    let x168 = u11 + x165 + x166 - x167;
+    let x169 = ij33 * x38;
+    let x170 = ij33 * x35;
+    let x171 = ij33 * x33;
+    let x172 = ij31 * x27;
+    let x173 = ij11 * x27.powi(2i32);
+    let x174 = ij22 * x28.powi(2i32);
+    let x175 = rr - x5 * d5_lateral + x6 * d4_lateral;
+    let pr3 = x23 * x30;
+    let x176 = d5_flexible_rider * pr3;
+    let pr7 = x23 * x29;
+    let x177 = d5_flexible_rider * pr7;
+    let x178 = mc + md + me + mf + mh + mj;
+    let x179 = x116 - ic11 * x6;
+    let x180 = x81 * pr1;
+    let x181 = u9 * x89;
+    let x182 = x57 * pr1;
+    let x183 = l6 * pr3;
+    let x184 = x31 - l5 * x29 + x183;
+    let x185 = x3 * x24 + x4 * pr7;
+    let x186 = l6 * x185;
+    let x187 = x4 * (rr - x32 - x44) - x186;
+    let x188 = x21 * x27 - x28 * pr48;
+    let x189 = x22 * x27 + x28 * pr47;
+    let x190 = x5 * x188 + x6 * x189;
+    let x191 = x31 - l8 * x35 + x176 - l7 * x190;
+    let x192 = x5 * x189 - x6 * x188;
+    let x193 = x3 * pr6 - x4 * x192;
+    let x194 = d5_flexible_rider * x185;
+    let x195 = x186 - x194 + x49 * x185;
+    let x196 = rr - x32;
+    let x197 = x4 * x196;
+    let x198 = l7 * x193;
+    let x199 = x39 + x194 - x197 - x198 + bfr01 * x195;
+    let x200 = x16 + x71 + x4 * (rr + x17 - x77);
+    let pr36 = x7 * x76;
+    let x201 = d1 + pr36;
+    let x202 = x6 * x75 + x5 * x201;
+    let x203 = rr + x17 - x18;
+    let x204 = x4 * x203;
+    let x205 = x16 + x204;
+    let pr12 = x0 * x4;
+    let pr43 = rr * md;
+    let x206 = -(pr12 * pr43 - mh * (x1 * x184 - x0 * x187)
+        - mj * (x1 * x191 + x0 * x199) + mc * (x1 * x60 + x64 * pr12)
+        + me * (x0 * x200 + x1 * x202) + mf * (x1 * x85 + x0 * x205));
+    let x207 = x6 * x201;
+    let x208 = rr - x77 + x207;
+    let pr9 = x8 * x76;
+    let x209 = x4 * pr9 - x3 * x208;
+    let x210 = rr - x18 + x82;
+    let x211 = x4 * pr11 - x3 * x210;
+    let x212 = l6 * pr7;
+    let x213 = rr - x32 - x44 - x212;
+    let pr19 = l6 * x24;
+    let x214 = x4 * pr19 + x3 * x213;
+    let x215 = rr - x32 - l8 * x36 - x177 - l7 * x192;
+    let x216 = d5_flexible_rider * x24 + x40 - x98;
+    let x217 = x3 * x215 + x4 * x216;
+    let pr55 = mc * x64;
+    let x218 = pr55 + pr43;
+    let pr90 = me * x209;
+    let pr91 = mf * x211;
+    let pr123 = mh * x214;
+    let pr124 = mj * x217;
+    let x219 = x1 * pr90 + x1 * pr91 - x1 * pr123 - x1 * pr124 - x1 * x3 * x218;
+    let x220 = x77 - x207;
+    let x221 = d4_flexible_rider + pr68;
+    let x222 = x47 + x21 * x221;
+    let x223 = x45 - x22 * x221;
+    let x224 = x5 * x222 - x6 * x223;
+    let x225 = x6 * x222 + x5 * x223;
+    let x226 = d4_flexible_rider + x50 + x93;
+    let x227 = l7 * x189;
+    let x228 = x21 * x226 + x227;
+    let x229 = l7 * x188;
+    let x230 = x22 * x226 - x229;
+    let x231 = x5 * x228 + x6 * x230;
+    let x232 = x5 * x230 - x6 * x228;
     let pr13 = x1 * x4;
-    let x218 = mc * (x0 * x42 - x39 * pr13) + mf * (x0 * x70 - x72 * pr13)
-        + me * (x0 * x205 - x188 * pr13) + mh * (x0 * x209 - x210 * pr13)
-        + mj * (x0 * x216 + x217 * pr13);
-    let x219 = pr7 * pr24 - x63 * pr14;
+    let x233 = mc * (x0 * x63 - x60 * pr13) + mf * (x0 * x83 - x85 * pr13)
+        + me * (x0 * x220 - x202 * pr13) + mh * (x0 * x224 - x225 * pr13)
+        + mj * (x0 * x231 + x232 * pr13);
+    let x234 = pr9 * pr25 - x76 * pr14;
     let pr32 = d3 * mf;
-    let x220 = -(me * (x0 * x5 * pr7 - x1 * x219) + (x0 * pr26 + x1 * x11) * pr32);
-    let pr9 = x24 * x44;
-    let x221 = x3 * x23 - x4 * pr9;
-    let pr3 = x24 * x45;
-    let x222 = x82 * pr2 - x85 * pr3;
-    let x223 = x82 * pr8 - x85 * pr9;
-    let x224 = x3 * x87 + x4 * x223;
+    let x235 = -(me * (x0 * x5 * pr9 - x1 * x234) + (x0 * pr27 + x1 * x11) * pr32);
+    let pr8 = x24 * x29;
+    let x236 = x3 * x23 - x4 * pr8;
+    let pr4 = x24 * x30;
+    let x237 = x41 * pr3 - x89 * pr4;
+    let x238 = x41 * pr7 - x89 * pr8;
+    let x239 = x3 * x92 + x4 * x238;
     let pr18 = l6 * mh;
-    let x225 = (x1 * x221 + x0 * pr3) * pr18 + mj * (x1 * x224 - x0 * x222);
-    let x226 = x3 * x89 + x4 * x90;
-    let x227 = mj * (x0 * x86 + x1 * x226);
-    let x228 = x22 * x28 - x27 * pr44;
-    let x229 = x21 * x28 + x27 * pr45;
-    let x230 = x5 * x229 + x6 * x228;
-    let x231 = x6 * x229 - x5 * x228;
-    let pr4 = x27 * x46;
-    let x232 = x4 * x231 - x3 * pr4;
-    let pr21 = l7 * mj;
-    let x233 = (x1 * x232 - x0 * x230) * pr21;
-    let x234 = -(pr13 * pr39 - mc * (x0 * x39 - x43 * pr13)
-        - me * (x0 * x188 - x1 * x186) - mf * (x0 * x72 - x1 * x191)
-        + mh * (x1 * x176 + x0 * x173) + mj * (x0 * x180 - x1 * x185));
-    let pr91 = x0 * x3;
-    let x235 = x203 * pr91 + x0 * pr116 + x0 * pr117 - x0 * pr85 - x0 * pr86;
-    let x236 = mc * (x1 * x42 + x39 * pr11) + mf * (x1 * x70 + x72 * pr11)
-        + me * (x1 * x205 + x188 * pr11) + mh * (x1 * x209 + x210 * pr11)
-        + mj * (x1 * x216 - x217 * pr11);
-    let pr92 = x1 * x5;
-    let x237 = (x0 * x11 - x1 * pr26) * pr32 - me * (pr7 * pr92 + x0 * x219);
-    let x238 = (x1 * pr3 - x0 * x221) * pr18 - mj * (x1 * x222 + x0 * x224);
-    let x239 = mj * (x1 * x86 - x0 * x226);
-    let x240 = -((x1 * x230 + x0 * x232) * pr21);
-    let x241 = x188.powi(2i32);
-    let x242 = x3 * (x108 - ic33 * x5);
-    let x243 = x4 * x24 - x3 * pr8;
-    let x244 = ih31 * x243;
-    let x245 = x155 - x244;
-    let x246 = x4 * x23 + x3 * pr9;
-    let x247 = ih31 * pr94 - ih33 * x243;
-    let x248 = x4 * pr5 + x3 * x181;
-    let x249 = ij31 * x53 + ij11 * x248;
-    let x250 = x4 * pr4 + x3 * x231;
-    let x251 = ij31 * x248;
-    let x252 = x162 + x251;
-    let x253 = ie22 * x12 + x151;
-    let pr54 = x3 * x39;
-    let pr93 = x3 * x6;
-    let pr57 = x3 * x188;
-    let pr100 = x4 * x188;
-    let pr55 = x3 * x72;
-    let pr99 = x4 * x72;
-    let pr56 = x3 * x173;
-    let pr41 = x4 * x173;
-    let pr33 = x3 * x180;
-    let pr25 = x4 * x180;
-    let pr119 = ih22 * x246;
-    let pr121 = ij22 * x230;
-    let x254 = pr52 * pr54
-        + x5 * (x7 * x139 + x3 * x170 + if11 * (pr93 + x7 * x10) - x8 * x253)
-        + x6 * (x140 + x141 - x242) + me * (x194 * pr57 - pr7 * pr100)
-        + mf * (x196 * pr55 - pr10 * pr99) + x44 * x245 + x179 * x249 + x50 * x252
-        - mh * (x198 * pr56 + pr28 * pr41) - mj * (x200 * pr33 + x201 * pr25)
-        - pr3 * pr119 - x247 * pr2 - x250 * pr121;
-    let x255 = ic22 + id22;
-    let pr97 = x4 * x42;
-    let x256 = x4 * x255 + x7 * x253 + x8 * (x137 + x138 + if11 * x10)
-        + mc * (x4 * x39.powi(2i32) - x43 * pr97)
-        + me * (x4 * x188.powi(2i32) - x186 * x205)
-        + mf * (x4 * x72.powi(2i32) - x70 * x191) + mj * (x217 * pr25 + x185 * x216)
-        + x23 * pr119 - x24 * x247 + x249 * pr5 + ij22 * x250 * pr4 - x47 * x252
-        - mh * (x176 * x209 + x210 * pr41);
-    let x257 = ie33 + if11;
-    let pr58 = x5 * x63;
-    let pr69 = x63 * x188;
-    let x258 = x140 + x257 * pr40 + me * (x8 * (x186 * pr58 - pr24 * pr69) + pr14 * pr69)
-        + (x8 * (x5 * x191 - x72 * pr24) + x72 * pr14) * pr32;
-    let x259 = x27 * x249;
-    let pr65 = ij22 * x28;
-    let x260 = x250 * pr65;
-    let x261 = x155 - x244 + (x23 * pr56 - pr9 * pr41 - x176 * pr3) * pr18
-        + mj * (x87 * pr33 + x223 * pr25 - x185 * x222) + x259 - x260;
-    let x262 = x259 - x260 + mj * (x89 * pr33 + x90 * pr25 + x86 * x185);
-    let x263 = x162 + x251 + (x231 * pr25 - x185 * x230 - pr4 * pr33) * pr21;
-    let x264 = ih31 * pr2;
-    let x265 = ih33 * pr2;
-    let x266 = ij31 * x50 + ij11 * x179;
-    let x267 = ij31 * x179;
-    let x268 = x163 + x267;
-    let x269 = ie22 + if22;
-    let pr118 = mj * x217;
-    let x270 = x8 * (x142 + x143 - x72 * pr32 - (ie22 - if11 + if22) * pr35) + x266 * pr5
-        - x47 * x268 - me * x188 * pr7 - x201 * pr118 - ih22 * x24 * pr2 - pr4 * pr121
-        - x24 * (x157 - x265 - x210 * pr18);
-    let pr103 = x6 * x8.powi(2i32);
-    let x271 = x144 + x6 * x257 + me * (x194 * pr36 + x63.powi(2i32) * pr103)
-        + (d3 * pr103 + x7 * x196) * pr32;
-    let x272 = x27 * x266;
-    let x273 = x230 * pr65;
-    let x274 = x156 - x264 + (l6 * x24.powi(2i32) * x44 - x23 * x198) * pr18 + x272
-        - mj * (x87 * x200 + x201 * x223) + x273;
-    let x275 = x272 + x273 - mj * (x89 * x200 + x90 * x201);
-    let x276 = x163 + x267 + (x200 * pr4 - x201 * x231) * pr21;
-    let x277 = ij31 * x47 - ij11 * pr5;
-    let x278 = ij31 * pr5;
-    let x279 = ie31 * x8 - me * x8 * (x205 * pr58 + x6 * pr69)
-        - mf * (x5 * x70 + x6 * x72) * pr10;
-    let x280 = pr4 * pr65;
-    let x281 = x27 * x277;
-    let x282 = -(ih31 * x24 - mj * (x217 * x223 - x216 * x222) + x280 + x281
-        - (x209 * pr3 + x210 * pr9) * pr18);
-    let x283 = -(x280 + x281 - mj * (x86 * x216 + x90 * x217));
-    let x284 = -(x164 - x278 - (x217 * x231 - x216 * x230) * pr21);
-    let x285 = x166 + x167 + mj * (x87 * x89 + x90 * x223 - x86 * x222);
-    let x286 = x165 + (x222 * x230 + x223 * x231 - x87 * pr4) * pr21;
-    let x287 = x165 + (x90 * x231 - x89 * pr4 - x86 * x230) * pr21;
-    let pr51 = rr * x4;
-    let x288 = u3 * (pr51 - pr97) - 2.0 * (u5 * x42);
-    let x289 = u4.powi(2i32) * x43 + x288 * pr19 - u5.powi(2i32) * x42;
+    let x240 = (x1 * x236 + x0 * pr4) * pr18 + mj * (x1 * x239 - x0 * x237);
+    let x241 = x90 - x91 + pr4 * pr39;
+    let x242 = x95 - x96 - pr8 * pr39;
+    let x243 = x3 * x97 + x4 * x242;
+    let x244 = mj * (x1 * x243 + x0 * x241);
+    let x245 = x22 * x28 - x27 * pr47;
+    let x246 = x21 * x28 + x27 * pr48;
+    let x247 = x5 * x246 + x6 * x245;
+    let x248 = bfr01 - 1.0;
+    let x249 = x6 * x246 - x5 * x245;
+    let pr5 = x27 * x34;
+    let x250 = x4 * x249 - x3 * pr5;
+    let pr0 = l7 * x248;
+    let pr22 = mj * pr0;
+    let x251 = -((x1 * x250 - x0 * x247) * pr22);
+    let x252 = -(pr13 * pr43 - mc * (x0 * x60 - x64 * pr13)
+        - me * (x0 * x202 - x1 * x200) - mf * (x0 * x85 - x1 * x205)
+        + mh * (x1 * x187 + x0 * x184) + mj * (x0 * x191 - x1 * x199));
+    let pr96 = x0 * x3;
+    let x253 = x218 * pr96 + x0 * pr123 + x0 * pr124 - x0 * pr90 - x0 * pr91;
+    let x254 = mc * (x1 * x63 + x60 * pr12) + mf * (x1 * x83 + x85 * pr12)
+        + me * (x1 * x220 + x202 * pr12) + mh * (x1 * x224 + x225 * pr12)
+        + mj * (x1 * x231 - x232 * pr12);
+    let pr97 = x1 * x5;
+    let x255 = (x0 * x11 - x1 * pr27) * pr32 - me * (pr9 * pr97 + x0 * x234);
+    let x256 = (x1 * pr4 - x0 * x236) * pr18 - mj * (x1 * x237 + x0 * x239);
+    let x257 = mj * (x1 * x241 - x0 * x243);
+    let x258 = (x1 * x247 + x0 * x250) * pr22;
+    let x259 = x202.powi(2i32);
+    let x260 = x3 * (x115 - ic33 * x5);
+    let x261 = x4 * x24 - x3 * pr7;
+    let x262 = ih31 * x261;
+    let x263 = x162 - x262;
+    let x264 = x4 * x23 + x3 * pr8;
+    let x265 = ih31 * pr99 - ih33 * x261;
+    let x266 = x4 * pr6 + x3 * x192;
+    let x267 = ij31 * x38 + ij11 * x266;
+    let x268 = x4 * pr5 + x3 * x249;
+    let x269 = ij31 * x266;
+    let x270 = x169 + x269;
+    let x271 = ie22 * x12 + x158;
+    let pr57 = x3 * x60;
+    let pr98 = x3 * x6;
+    let pr60 = x3 * x202;
+    let pr105 = x4 * x202;
+    let pr58 = x3 * x85;
+    let pr104 = x4 * x85;
+    let pr59 = x3 * x184;
+    let pr45 = x4 * x184;
+    let pr33 = x3 * x191;
+    let pr26 = x4 * x191;
+    let pr126 = ih22 * x264;
+    let pr128 = ij22 * x247;
+    let x272 = pr55 * pr57
+        + x5 * (x7 * x146 + x3 * x179 + if11 * (pr98 + x7 * x10) - x8 * x271)
+        + x6 * (x147 + x148 - x260) + me * (x208 * pr60 - pr9 * pr105)
+        + mf * (x210 * pr58 - pr11 * pr104) + x29 * x263 + x190 * x267 + x35 * x270
+        - mh * (x213 * pr59 + pr19 * pr45) - mj * (x215 * pr33 + x216 * pr26)
+        - pr4 * pr126 - x265 * pr3 - x268 * pr128;
+    let x273 = ic22 + id22;
+    let pr103 = x4 * x63;
+    let x274 = x4 * x273 + x7 * x271 + x8 * (x144 + x145 + if11 * x10)
+        + mc * (x4 * x60.powi(2i32) - x64 * pr103)
+        + me * (x4 * x202.powi(2i32) - x200 * x220)
+        + mf * (x4 * x85.powi(2i32) - x83 * x205) + mj * (x232 * pr26 + x199 * x231)
+        + x23 * pr126 - x24 * x265 + x267 * pr6 + ij22 * x268 * pr5 - x33 * x270
+        - mh * (x187 * x224 + x225 * pr45);
+    let x275 = ie33 + if11;
+    let pr61 = x5 * x76;
+    let pr72 = x76 * x202;
+    let x276 = x147 + x275 * pr44 + me * (x8 * (x200 * pr61 - pr25 * pr72) + pr14 * pr72)
+        + (x8 * (x5 * x205 - x85 * pr25) + x85 * pr14) * pr32;
+    let x277 = x27 * x267;
+    let pr69 = ij22 * x28;
+    let x278 = x268 * pr69;
+    let x279 = x162 - x262 + (x23 * pr59 - pr8 * pr45 - x187 * pr4) * pr18
+        + mj * (x92 * pr33 + x238 * pr26 - x199 * x237) + x277 - x278;
+    let x280 = x277 - x278 + mj * (x199 * x241 + x97 * pr33 + x242 * pr26);
+    let x281 = x169 + x269 - (x249 * pr26 - x199 * x247 - pr5 * pr33) * pr22;
+    let x282 = ih31 * pr3;
+    let x283 = ih33 * pr3;
+    let x284 = ij31 * x35 + ij11 * x190;
+    let x285 = ij31 * x190;
+    let x286 = x170 + x285;
+    let x287 = ie22 + if22;
+    let pr125 = mj * x232;
+    let x288 = x8 * (x149 + x150 - x85 * pr32 - (ie22 - if11 + if22) * pr35) + x284 * pr6
+        - x33 * x286 - me * x202 * pr9 - x216 * pr125 - ih22 * x24 * pr3 - pr5 * pr128
+        - x24 * (x164 - x283 - x225 * pr18);
+    let pr108 = x6 * x8.powi(2i32);
+    let x289 = x151 + x6 * x275 + me * (x208 * pr36 + x76.powi(2i32) * pr108)
+        + (d3 * pr108 + x7 * x210) * pr32;
+    let x290 = x27 * x284;
+    let x291 = x247 * pr69;
+    let x292 = x163 - x282 + (l6 * x24.powi(2i32) * x29 - x23 * x213) * pr18 + x290
+        - mj * (x92 * x215 + x216 * x238) + x291;
+    let x293 = x290 + x291 - mj * (x97 * x215 + x216 * x242);
+    let x294 = x170 + x285 - (x215 * pr5 - x216 * x249) * pr22;
+    let x295 = ij31 * x33 - ij11 * pr6;
+    let x296 = ij31 * pr6;
+    let x297 = ie31 * x8 - me * x8 * (x220 * pr61 + x6 * pr72)
+        - mf * (x5 * x83 + x6 * x85) * pr11;
+    let x298 = pr5 * pr69;
+    let x299 = x27 * x295;
+    let x300 = -(ih31 * x24 - mj * (x232 * x238 - x231 * x237) + x298 + x299
+        - (x224 * pr4 + x225 * pr8) * pr18);
+    let x301 = -(x298 + x299 - mj * (x231 * x241 + x232 * x242));
+    let x302 = -(x171 - x296 + (x232 * x249 - x231 * x247) * pr22);
+    let x303 = x173 + x174 + mj * (x92 * x97 - x237 * x241 + x238 * x242);
+    let x304 = x172 - (x237 * x247 + x238 * x249 - x92 * pr5) * pr22;
+    let x305 = x172 + (x241 * x247 + x97 * pr5 - x242 * x249) * pr22;
+    let pr54 = rr * x4;
+    let x306 = u3 * (pr54 - pr103) - 2.0 * (u5 * x63);
+    let x307 = u4.powi(2i32) * x64 + x306 * pr23 - u5.powi(2i32) * x63;
     let pr31 = u5 * x4;
-    let pr6 = u4 * x3;
-    let x290 = u3
-        * (u3 * x39 + 2.0 * (x39 * pr31) - x42 * pr6 + x3 * (u4 * rr + u4 * x43))
-        + u5.powi(2i32) * x39;
-    let x291 = 2.0 * (u4 * u5 * x39) - x288 * pr12;
-    let pr101 = x4 * x289;
-    let x292 = pr101 - x3 * x291;
-    let x293 = u3.powi(2i32) + u4.powi(2i32);
-    let x294 = rr - x18 - x59 + x60 + x69;
-    let x295 = pr48 + u7 * x63;
-    let x296 = u5 * x70;
-    let pr78 = u7 * l3;
-    let x297 = pr26 * pr78 - u5 * (x59 - x60) + u3 * (x16 + x58 - l4 * pr34 + x190)
-        - x62 * pr0 + x187 * pr1 + x295 * pr26 - x296;
-    let x298 = u5 * x62 - 2.0 * (u7 * pr7);
-    let x299 = u5.powi(2i32) * x187 + u7.powi(2i32) * pr36;
-    let x300 = u4 * (u4 * x294 + 2.0 * (u7 * pr36)) + x6 * x299 + x297 * pr19
-        - x298 * pr0;
-    let x301 = u7 * x6;
-    let x302 = u4 + x301;
-    let x303 = x7 * pr0;
-    let x304 = x303 - x8 * x302;
-    let x305 = x4 * x304;
-    let x306 = u7 + x95;
-    let x307 = x306 * pr14;
-    let x308 = x305 + x307;
-    let x309 = x62 * pr1;
-    let x310 = x187 * pr0;
-    let x311 = x189 * pr6;
-    let x312 = (x14 + x15) * pr31;
-    let x313 = d3 * x308;
+    let pr10 = u4 * x3;
+    let x308 = u3
+        * (u3 * x60 + 2.0 * (x60 * pr31) - x63 * pr10 + x3 * (u4 * rr + u4 * x64))
+        + u5.powi(2i32) * x60;
+    let x309 = 2.0 * (u4 * u5 * x60) - x306 * pr17;
+    let pr106 = x4 * x307;
+    let x310 = pr106 - x3 * x309;
+    let x311 = u3.powi(2i32) + u4.powi(2i32);
+    let x312 = rr - x18 - x72 + x73 + x82;
+    let x313 = pr51 + u7 * x76;
+    let x314 = u5 * x83;
+    let pr83 = u7 * l3;
+    let x315 = pr27 * pr83 - u5 * (x72 - x73) + u3 * (x16 + x71 - l4 * pr34 + x204)
+        - x75 * pr1 + x201 * pr2 + x313 * pr27 - x314;
+    let x316 = u5 * x75 - 2.0 * (u7 * pr9);
+    let x317 = u5.powi(2i32) * x201 + u7.powi(2i32) * pr36;
+    let x318 = u4 * (u4 * x312 + 2.0 * (u7 * pr36)) + x6 * x317 + x315 * pr23
+        - x316 * pr1;
+    let x319 = u7 * x6;
+    let x320 = u4 + x319;
+    let x321 = x7 * pr1;
+    let x322 = x321 - x8 * x320;
+    let x323 = x4 * x322;
+    let x324 = u7 + x102;
+    let x325 = x324 * pr14;
+    let x326 = x323 + x325;
+    let x327 = x75 * pr2;
+    let x328 = x201 * pr1;
+    let x329 = x203 * pr10;
+    let x330 = (x14 + x15) * pr31;
+    let x331 = d3 * x326;
     let pr29 = u4 * x4;
-    let pr80 = u7 * x11;
-    let x314 = u3
-        * (l3 * x308 - l4 * (x5 * pr6 - x4 * pr1) + u3 * (x15 + x56 + x57 + x71)
-            + x294 * pr6 - pr7 * pr29 + x4 * (x309 + x310) + x311 + x312 + x313
-            + x63 * pr80) + x5 * x299 + x298 * pr1;
-    let x315 = u5 * x72;
-    let pr102 = x6 * x8;
-    let x316 = x297 * pr12 + u7.powi(2i32) * pr7
+    let pr85 = u7 * x11;
+    let x332 = u3
+        * (l3 * x326 - l4 * (x5 * pr10 - x4 * pr2) + u3 * (x15 + x69 + x70 + x84)
+            + x312 * pr10 - pr9 * pr29 + x4 * (x327 + x328) + x329 + x330 + x331
+            + x76 * pr85) + x5 * x317 + x316 * pr2;
+    let x333 = u5 * x85;
+    let pr107 = x6 * x8;
+    let x334 = x315 * pr17 + u7.powi(2i32) * pr9
         + u4
-            * (pr78 * pr102 + u4 * pr7 - x309 - x310 - u5 * (x56 + x57) - x315
-                + x295 * pr102);
-    let x317 = x4 * x300 + x3 * x316;
-    let x318 = x34 - 2.0 * x35 - x68 * pr1 + x296 - u3 * x191;
-    let x319 = x61 - 2.0 * x67;
-    let pr81 = u7.powi(2i32) * d3;
-    let x320 = x7 * pr81 + u5.powi(2i32) * x68;
-    let x321 = u4 * (2.0 * x66 + u4 * x196) + x6 * x320 - x318 * pr19 - x319 * pr0;
-    let x322 = x5 * x320 + x319 * pr1
+            * (pr83 * pr107 + u4 * pr9 - x327 - x328 - u5 * (x69 + x70) - x333
+                + x313 * pr107);
+    let x335 = x4 * x318 + x3 * x334;
+    let x336 = x55 - 2.0 * x56 - x81 * pr2 + x314 - u3 * x205;
+    let x337 = x74 - 2.0 * x80;
+    let pr86 = u7.powi(2i32) * d3;
+    let x338 = x7 * pr86 + u5.powi(2i32) * x81;
+    let x339 = u4 * (2.0 * x79 + u4 * x210) + x6 * x338 - x336 * pr23 - x337 * pr1;
+    let x340 = x5 * x338 + x337 * pr2
         - u3
-            * (pr10 * pr29 - x311 - x312 - u3 * x72 - x196 * pr6 - x4 * (x65 + x171)
-                - d3 * (x305 + x307 + pr80));
-    let x323 = u4 + 2.0 * x301;
-    let x324 = u7.powi(2i32) * pr10 - u4 * (x65 + x171 + x315 - x323 * pr10)
-        - x318 * pr12;
-    let x325 = x4 * x321 + x3 * x324;
-    let pr109 = u9 * pr9;
-    let x326 = pr109;
-    let x327 = u5 * pr2 - x326;
-    let pr16 = u9 * x23;
-    let x328 = x3 * pr16 + x4 * x327 - u4 * x243;
-    let x329 = x79 * pr1;
-    let x330 = x80 * pr0;
-    let pr17 = u9 * x24;
-    let pr115 = l6 * pr17;
-    let x331 = 2.0 * (x21 * pr115) - u5 * x80;
-    let x332 = 2.0 * (x22 * pr115) + u5 * x79;
-    let x333 = x183 * pr6;
-    let x334 = pr31 * pr113;
-    let pr110 = u9.powi(2i32) * l6;
-    let x335 = u3
-        * (pr28 * pr29 - l5 * (x45 * pr6 - x44 * pr31) - l6 * x328 - u3 * x173
-            + x198 * pr6 + x4 * (x329 - x330) + x333 - u9 * l6 * x221 - x334)
-        + x331 * pr0 + x332 * pr1 - pr2 * pr110;
-    let x336 = u5 * pr8;
-    let pr60 = u9 * pr3;
-    let x337 = pr60;
-    let x338 = x336 + x337;
-    let pr46 = u5 * x44;
-    let x339 = d4_flexible_rider * pr46;
-    let pr47 = u5 * x45;
-    let pr98 = x4 * x45;
-    let x340 = l6 * x338 + l5 * pr47 + u3 * (l5 * pr98 + x175 - x184) + x79 * pr0
-        + x80 * pr1 + x339 + l6 * pr60;
-    let x341 = d4_flexible_rider * pr47;
-    let x342 = u9.powi(2i32) * pr28
-        + u4 * (x329 - x330 + l5 * pr46 - l6 * x327 + l6 * (x326 + u4 * x24) - x341)
-        + x340 * pr12;
-    let x343 = u4 * (2.0 * (l6 * pr16) - u4 * x198) + x340 * pr19 - x331 * pr1
-        + x332 * pr0 + pr8 * pr110;
-    let x344 = x3 * x342 + x4 * x343;
-    let x345 = u9 * x47 + u10 * x47;
-    let x346 = u11 * pr4;
-    let x347 = x28 * x345;
-    let x348 = x346 - x347;
-    let x349 = u9 * x46;
-    let x350 = u10 * x46;
-    let x351 = x349 + x350;
-    let pr62 = u11 * x27;
-    let x352 = x28 * x351 + x47 * pr62;
-    let pr63 = u11 * x28;
-    let x353 = x22 * pr63 - x21 * x352;
-    let x354 = x21 * pr63 + x22 * x352;
-    let x355 = u5 * x179 + x5 * x353 - x6 * x354;
-    let pr67 = x22 * x345;
-    let pr66 = x21 * x345;
-    let x356 = x6 * pr67 + x5 * pr66 + u5 * x50;
-    let x357 = d4_flexible_rider + x29;
-    let x358 = l8 * pr37 + x212 + x21 * x357;
-    let x359 = l8 * pr38 - x214 + x22 * x357;
-    let x360 = x358 * pr1;
-    let x361 = x359 * pr0;
-    let x362 = x82 * pr16 - x85 * pr17;
-    let pr114 = d5_flexible_rider * pr17;
-    let pr111 = u10 * x92;
-    let pr15 = u11 * l7;
-    let x363 = x21 * pr114 - u5 * x359 + l7 * x353 + l8 * pr66 - x21 * x362 + x21 * pr111
-        + x228 * pr15;
-    let x364 = x22 * pr114 + u5 * x358 - l7 * x354 + l8 * pr67 - x22 * x362 + x22 * pr111
-        - x229 * pr15;
-    let pr42 = u9 * x82;
-    let pr68 = x27 * pr15;
-    let x365 = pr42 + 2.0 * (x26 * pr68) + 2.0 * (u10 * x82);
-    let pr43 = u9 * x85;
-    let x366 = 2.0 * (x25 * pr68) - pr43 - 2.0 * (u10 * (x83 + x84));
-    let x367 = 2.0 * pr68 - u10 * l8;
-    let pr112 = u10.powi(2i32) * x28;
-    let pr108 = u9 * x366;
-    let pr61 = u10 * x367;
-    let x368 = u3
-        * (x333 - x334 + l7 * (x3 * x348 + x4 * x355 - u4 * x248)
-            - l8 * (u4 * x53 + x3 * x351 - x4 * x356) - u3 * x180 + x200 * pr6
-            + x201 * pr29 + x4 * (x360 - x361) - x221 * pr43 - x174 * pr42
-            - u10 * (l8 * (x3 * x46 - x4 * x49) + x52 * pr22) - d5_flexible_rider * x328
-            - x232 * pr15) + l7 * (x48 * pr112 + u11.powi(2i32) * x179) + x363 * pr0
-        + x364 * pr1 + pr2 * pr108 - x50 * pr61 - x365 * pr60;
-    let x369 = x5 * x354;
-    let x370 = x6 * x353;
-    let x371 = u5 * x181;
-    let x372 = u5 * x51;
-    let x373 = x6 * pr66;
-    let x374 = x5 * pr67;
-    let x375 = x339 - l7 * (x369 + x370 - x371) + l8 * (x372 - x373 + x374) + u3 * x185
-        + x358 * pr0 + x359 * pr1 - pr2 * pr42 + pr3 * pr43 + u10 * x86
-        + d5_flexible_rider * x338 - x230 * pr15;
-    let x376 = x375 * pr12 - x365 * pr16 - x47 * pr61 - x366 * pr17
-        - l7 * (u10.powi(2i32) * pr5 + u11.powi(2i32) * pr5)
-        - u4
-            * (x341 - u4 * x201 - x360 + x361 - l7 * x355 - l8 * x356 + pr8 * pr42
-                - pr9 * pr43 + u10 * x90 + d5_flexible_rider * x327 + x231 * pr15);
-    let x377 = u4
-        * (x82 * pr17 + d5_flexible_rider * pr16 - u4 * x200 - l7 * x348 + l8 * x351
-            + x85 * pr16 + u10 * x89 - pr4 * pr15)
-        + l7 * (x49 * pr112 + u11.powi(2i32) * x181) + x375 * pr19 - x363 * pr1
-        + x364 * pr0 + x365 * pr109 - x51 * pr61 - pr8 * pr108;
-    let x378 = x3 * x376 + x4 * x377;
-    let x379 = x4 * x99;
-    let x380 = u4 + x6 * x97 - x5 * x96;
-    let x381 = u5 * x3;
-    let x382 = x3 * x98 - x379 + x381;
-    let x383 = x380 * pr24;
-    let x384 = 2.0 * u5 + x93;
-    let x385 = x100 - u3 * (x5 * x382 - x383) - x384 * pr30;
-    let x386 = x380 * pr34;
-    let x387 = x101 - u3 * (x386 + x6 * x382) + x384 * pr20;
-    let x388 = ic11 * x385;
-    let x389 = ic31 * x387;
-    let x390 = u4 * x99 - x380 * pr12;
-    let x391 = x3 * x110 - x379 + x381;
-    let x392 = 2.0 * u5 + u6 + x93;
-    let x393 = id11 * (x100 - x392 * pr30 + u3 * (x383 - x5 * x391) + x97 * x110);
-    let x394 = x306 * pr95;
-    let x395 = x3 * x304;
-    let x396 = x5 * x127;
-    let x397 = x119 + x396;
-    let x398 = u5 * (2.0 * u7 + x94);
-    let pr71 = u3 * x5;
-    let x399 = (x120 + x121 - x122) * pr71 + (x123 + x124) * pr30 - x398;
-    let x400 = pr79;
-    let x401 = x125 - x6 * x127 + x400;
-    let pr74 = u4 * x8;
-    let x402 = u7 * x117 - u3 * (x394 - x395 + x9 * x397) + x401 * pr74 + x7 * x399;
-    let x403 = u5 * x127
-        + u3 * ((u4 + x119 + x396) * pr34 + x6 * (x120 + x121 - x122 + x381))
-        - (u5 + x123 + x124) * pr20;
-    let x404 = ie31 * x403;
-    let x405 = ie11 * x402;
-    let x406 = x8 * pr0;
-    let x407 = x7 * x302 + x406;
-    let x408 = x3 * x407;
-    let x409 = x306 * pr96;
-    let x410 = x408 - x409;
-    let pr73 = u4 * x7;
-    let x411 = ie22 * (x128 + x8 * x399 + u3 * (x408 - x409 + x11 * x397) - x401 * pr73);
-    let x412 = ie33 * x403;
-    let x413 = ie31 * x402;
-    let x414 = x5 * x148;
-    let x415 = x119 + x414;
-    let x416 = (x120 - x122 + x146) * pr71 + (x123 + x147) * pr30 - x398;
-    let x417 = x125 + x400 - x6 * x148;
-    let x418 = if11
-        * (u7 * x145 - u3 * (x394 - x395 + x9 * x415) + x417 * pr74 + x7 * x416
-            - x118 * x145);
-    let x419 = x128 + x8 * x416 + u3 * (x408 - x409 + x11 * x415) - x417 * pr73;
-    let x420 = if11
-        * (u5 * x148
-            + u3 * ((u4 + x119 + x414) * pr34 + x6 * (x120 - x122 + x146 + x381))
-            - (u5 + x123 + x147) * pr20 + x116 * x145);
-    let pr75 = u5 * x23;
-    let x421 = pr75 - u4 * pr3 + u3 * x246;
-    let pr76 = u5 * x24;
-    let x422 = pr76 + u4 * pr2 + u3 * x243;
-    let x423 = x154 * pr98 - x221 * x421 - x174 * x422;
-    let x424 = x44 * x154 + x422 * pr2 - x421 * pr3;
-    let x425 = x45 * x154 + x421 * pr9 - x422 * pr8;
-    let x426 = x23 * x421 + x24 * x422;
-    let x427 = x24 * x421 - x23 * x422;
-    let x428 = x22 * x154 + x21 * x427;
-    let x429 = x21 * x154 - x22 * x427;
-    let x430 = u9 + x22 * x428 + x21 * x429;
-    let x431 = u4 * (x336 + x337 + x24 * x425 + x426 * pr8) + u9 * x421 - x430 * pr75
-        - u3 * (x4 * pr16 - x3 * x327 + u4 * x174 + x423 * pr2 + x174 * x424);
-    let x432 = u3 * (x4 * (u4 * x45 + x45 * x424) + x3 * pr46 - x44 * x423)
-        - u4 * (pr47 + x45 * x426) - u5 * (x21 * x428 - x22 * x429);
-    let x433 = ih31 * x154 - ih33 * x422;
-    let x434 = ih31 * x431;
-    let x435 = ih11 * x432;
-    let x436 = x421 * x433;
-    let pr120 = ih22 * x421;
-    let x437 = x422 * pr120;
-    let x438 = x434 - x435 + x436 + x437;
-    let x439 = ih11 * x154 - ih31 * x422;
-    let x440 = ih22
-        * (u4 * (u5 * pr9 - u9 * pr2 + x426 * pr9 - x23 * x425) + u9 * x422 - x430 * pr76
+            * (pr11 * pr29 - x329 - x330 - u3 * x85 - x210 * pr10 - x4 * (x78 + x180)
+                - d3 * (x323 + x325 + pr85));
+    let x341 = u4 + 2.0 * x319;
+    let x342 = u7.powi(2i32) * pr11 - u4 * (x78 + x180 + x333 - x341 * pr11)
+        - x336 * pr17;
+    let x343 = x4 * x339 + x3 * x342;
+    let pr114 = u9 * pr8;
+    let x344 = pr114;
+    let x345 = u5 * pr3 - x344;
+    let pr21 = u9 * x23;
+    let x346 = x3 * pr21 + x4 * x345 - u4 * x261;
+    let x347 = l6 * x346;
+    let x348 = x87 * pr2;
+    let x349 = x88 * pr1;
+    let pr115 = u9 * pr19;
+    let x350 = 2.0 * (x21 * pr115) - u5 * x88;
+    let x351 = 2.0 * (x22 * pr115) + u5 * x87;
+    let x352 = x196 * pr10;
+    let x353 = pr31 * pr119;
+    let pr116 = u9.powi(2i32) * l6;
+    let x354 = u3
+        * (pr19 * pr29 - l5 * (x30 * pr10 - x29 * pr31) - x347 - u3 * x184 + x213 * pr10
+            + x4 * (x348 - x349) + x352 - u9 * l6 * x236 - x353) + x350 * pr1
+        + x351 * pr2 - pr3 * pr116;
+    let x355 = l6 * x345;
+    let x356 = u5 * pr7;
+    let pr63 = u9 * pr4;
+    let x357 = pr63;
+    let x358 = x356 + x357;
+    let x359 = l6 * x358;
+    let pr49 = u5 * x29;
+    let x360 = d4_flexible_rider * pr49;
+    let pr50 = u5 * x30;
+    let pr102 = x4 * x30;
+    let x361 = x359 + l5 * pr50 + u3 * (l5 * pr102 + x186 - x197) + x87 * pr1 + x88 * pr2
+        + x360 + l6 * pr63;
+    let x362 = d4_flexible_rider * pr50;
+    let x363 = u9.powi(2i32) * pr19
+        + u4 * (x348 - x349 + l5 * pr49 - x355 + l6 * (x344 + u4 * x24) - x362)
+        + x361 * pr17;
+    let x364 = u4 * (2.0 * (l6 * pr21) - u4 * x213) + x361 * pr23 - x350 * pr2
+        + x351 * pr1 + pr7 * pr116;
+    let x365 = x3 * x363 + x4 * x364;
+    let x366 = u9 * x33 + u10 * x33;
+    let x367 = u11 * pr5;
+    let x368 = x28 * x366;
+    let x369 = x367 - x368;
+    let x370 = u9 * x34;
+    let x371 = u10 * x34;
+    let x372 = x370 + x371;
+    let pr38 = u11 * x27;
+    let x373 = x28 * x372 + x33 * pr38;
+    let pr65 = u11 * x28;
+    let x374 = x22 * pr65 - x21 * x373;
+    let x375 = x21 * pr65 + x22 * x373;
+    let x376 = u5 * x190 + x5 * x374 - x6 * x375;
+    let pr71 = x22 * x366;
+    let pr70 = x21 * x366;
+    let x377 = x6 * pr71 + x5 * pr70 + u5 * x35;
+    let x378 = u4 * x215;
+    let pr78 = u4 * bfr01;
+    let x379 = (x177 - x212 - x49 * pr7) * pr78;
+    let x380 = d4_flexible_rider + x50;
+    let x381 = u5 * (l8 * pr40 + x227 + x21 * x380);
+    let pr130 = x23 * x49;
+    let pr79 = u5 * bfr01;
+    let x382 = (x21 * pr67 - x48 - x21 * pr130) * pr79;
+    let x383 = x381 - x382;
+    let x384 = u5 * (l8 * pr41 - x229 + x22 * x380);
+    let x385 = (x22 * pr67 - x46 - x22 * pr130) * pr79;
+    let x386 = x384 - x385;
+    let x387 = x6 * x383;
+    let x388 = x5 * x386;
+    let x389 = u10 * pr39;
+    let x390 = x181 + x389;
+    let x391 = d5_flexible_rider * x346;
+    let x392 = x41 * pr21 - x24 * x390;
+    let pr37 = u9 * x24;
+    let pr120 = d5_flexible_rider * pr37;
+    let pr117 = u10 * x99;
+    let pr15 = u11 * pr0;
+    let x393 = x21 * pr120 - x384 + x385 + l7 * x374 + l8 * pr70 - x21 * x392
+        + x21 * pr117 - x245 * pr15;
+    let x394 = x22 * pr120 + x381 - x382 - l7 * x375 + l8 * pr71 - x22 * x392
+        + x22 * pr117 + x246 * pr15;
+    let pr46 = u9 * x41;
+    let pr122 = l7 * pr38;
+    let pr132 = x27 * pr15;
+    let x395 = pr46 + x26 * pr122 + 2.0 * (u10 * x41) - x26 * pr132;
+    let x396 = x25 * pr122 - x181 - x389 - 2.0 * (u10 * (x42 + x43)) - x25 * pr132;
+    let x397 = u10 * l8 - x27 * (u11 * l7 - pr15);
+    let pr118 = u10.powi(2i32) * pr16;
+    let pr42 = u3 * bfr01;
+    let pr113 = u9 * x396;
+    let pr64 = u10 * x397;
+    let pr66 = u11.powi(2i32) * pr0;
+    let x398 = x65 * pr118
+        + u3
+            * (x352 - x353 + l7 * (x3 * x369 + x4 * x376 - u4 * x266)
+                - l8 * (u4 * x38 + x3 * x372 - x4 * x377) - u3 * x191
+                + (x176 - x183 - x49 * pr3) * pr42 + x3 * (x378 + x379) + x216 * pr29
+                + x4 * (x387 - x388) - x236 * x390 - x185 * pr46
+                - u10 * (l8 * (x3 * x34 - x4 * x66) + x37 * pr16) - x391 + x250 * pr15)
+        - (x347 + x49 * x346 - x391) * pr42 + x393 * pr1 + x394 * pr2 + pr3 * pr113
+        - x395 * pr63 + x35 * pr64 - x190 * pr66;
+    let x399 = d5_flexible_rider * x345;
+    let x400 = x5 * x375;
+    let x401 = x6 * x374;
+    let x402 = u5 * x192;
+    let x403 = u5 * x36;
+    let x404 = x6 * pr70;
+    let x405 = x5 * pr71;
+    let x406 = d5_flexible_rider * x358;
+    let x407 = u3
+        * (x360 - l7 * (x400 + x401 - x402) + l8 * (x403 - x404 + x405) + x195 * pr42
+            + u3 * (x39 + x194 - x197 - x198) + x5 * x383 + x6 * x386 - pr3 * pr46
+            + x390 * pr4 + u10 * (x90 - x91) + x406 + x247 * pr15)
+        + (x359 + x49 * x358 - x406) * pr42;
+    let x408 = u10.powi(2i32) * pr121 - x3 * x407 + x395 * pr21
+        + (x355 + x49 * x345 - x399) * pr78 + x396 * pr37 - x33 * pr64 - pr6 * pr66
+        + u4
+            * (x362 - u4 * x216 - x387 + x388 - l7 * x376 - l8 * x377 + pr7 * pr46
+                - x390 * pr8 + u10 * (x95 - x96) + x399 - x249 * pr15);
+    let x409 = x66 * pr118
+        + u4
+            * (x41 * pr37 + d5_flexible_rider * pr21 - x378 - x379 - l7 * x369
+                + l8 * x372 + x23 * x390 + u10 * (x93 + x94) + pr5 * pr15) + x4 * x407
+        - x393 * pr2 + x394 * pr1 + x395 * pr114 - pr7 * pr113 + x36 * pr64
+        - x192 * pr66;
+    let x410 = x4 * x409 - x3 * x408;
+    let x411 = x4 * x106;
+    let x412 = u4 + x6 * x104 - x5 * x103;
+    let x413 = u5 * x3;
+    let x414 = x3 * x105 - x411 + x413;
+    let x415 = x412 * pr25;
+    let x416 = 2.0 * u5 + x100;
+    let x417 = x107 - u3 * (x5 * x414 - x415) - x416 * pr30;
+    let x418 = x412 * pr34;
+    let x419 = x108 - u3 * (x418 + x6 * x414) + x416 * pr20;
+    let x420 = ic11 * x417;
+    let x421 = ic31 * x419;
+    let x422 = u4 * x106 - x412 * pr17;
+    let x423 = x3 * x117 - x411 + x413;
+    let x424 = 2.0 * u5 + u6 + x100;
+    let x425 = id11 * (x107 - x424 * pr30 + u3 * (x415 - x5 * x423) + x104 * x117);
+    let x426 = x324 * pr100;
+    let x427 = x3 * x322;
+    let x428 = x5 * x134;
+    let x429 = x126 + x428;
+    let x430 = u5 * (2.0 * u7 + x101);
+    let pr74 = u3 * x5;
+    let x431 = (x127 + x128 - x129) * pr74 + (x130 + x131) * pr30 - x430;
+    let x432 = pr84;
+    let x433 = x132 - x6 * x134 + x432;
+    let pr77 = u4 * x8;
+    let x434 = u7 * x124 - u3 * (x426 - x427 + x9 * x429) + x433 * pr77 + x7 * x431;
+    let x435 = u5 * x134
+        + u3 * ((u4 + x126 + x428) * pr34 + x6 * (x127 + x128 - x129 + x413))
+        - (u5 + x130 + x131) * pr20;
+    let x436 = ie31 * x435;
+    let x437 = ie11 * x434;
+    let x438 = x8 * pr1;
+    let x439 = x7 * x320 + x438;
+    let x440 = x3 * x439;
+    let x441 = x324 * pr101;
+    let x442 = x440 - x441;
+    let pr76 = u4 * x7;
+    let x443 = ie22 * (x135 + x8 * x431 + u3 * (x440 - x441 + x11 * x429) - x433 * pr76);
+    let x444 = ie33 * x435;
+    let x445 = ie31 * x434;
+    let x446 = x5 * x155;
+    let x447 = x126 + x446;
+    let x448 = (x127 - x129 + x153) * pr74 + (x130 + x154) * pr30 - x430;
+    let x449 = x132 + x432 - x6 * x155;
+    let x450 = if11
+        * (u7 * x152 - u3 * (x426 - x427 + x9 * x447) + x449 * pr77 + x7 * x448
+            - x125 * x152);
+    let x451 = x135 + x8 * x448 + u3 * (x440 - x441 + x11 * x447) - x449 * pr76;
+    let x452 = if11
+        * (u5 * x155
+            + u3 * ((u4 + x126 + x446) * pr34 + x6 * (x127 - x129 + x153 + x413))
+            - (u5 + x130 + x154) * pr20 + x123 * x152);
+    let pr80 = u5 * x23;
+    let x453 = pr80 - u4 * pr4 + u3 * x264;
+    let pr81 = u5 * x24;
+    let x454 = pr81 + u4 * pr3 + u3 * x261;
+    let x455 = x161 * pr102 - x236 * x453 - x185 * x454;
+    let x456 = x29 * x161 + x454 * pr3 - x453 * pr4;
+    let x457 = x30 * x161 + x453 * pr8 - x454 * pr7;
+    let x458 = x23 * x453 + x24 * x454;
+    let x459 = x24 * x453 - x23 * x454;
+    let x460 = x22 * x161 + x21 * x459;
+    let x461 = x21 * x161 - x22 * x459;
+    let x462 = u9 + x22 * x460 + x21 * x461;
+    let x463 = u4 * (x356 + x357 + x24 * x457 + x458 * pr7) + u9 * x453 - x462 * pr80
+        - u3 * (x4 * pr21 - x3 * x345 + u4 * x185 + x455 * pr3 + x185 * x456);
+    let x464 = u3 * (x4 * (u4 * x30 + x30 * x456) + x3 * pr49 - x29 * x455)
+        - u4 * (pr50 + x30 * x458) - u5 * (x21 * x460 - x22 * x461);
+    let x465 = ih31 * x161 - ih33 * x454;
+    let x466 = ih31 * x463;
+    let x467 = ih11 * x464;
+    let x468 = x453 * x465;
+    let pr127 = ih22 * x453;
+    let x469 = x454 * pr127;
+    let x470 = x466 - x467 + x468 + x469;
+    let x471 = ih11 * x161 - ih31 * x454;
+    let x472 = ih22
+        * (u4 * (u5 * pr8 - u9 * pr3 + x458 * pr8 - x23 * x457) + u9 * x454 - x462 * pr81
             - u3
-                * (x4 * pr17 - u4 * x221 - x3 * (u5 * pr3 + u9 * pr8) - x221 * x424
-                    + x423 * pr3)) - x154 * x433 - x422 * x439;
-    let x441 = ih33 * x431 - ih31 * x432 + x154 * pr120 - x421 * x439;
-    let x442 = u9 + u10;
-    let x443 = u3 * x250 + u5 * pr4 - u4 * x230 - x28 * x442;
-    let x444 = x27 * x442 + u3 * x248 + u4 * x179 + u5 * pr5;
-    let x445 = x50 * x161 + x179 * x444 - x230 * x443;
-    let x446 = x52 * x161 - x182 * x444 + x232 * x443;
-    let x447 = x47 * x161 - x444 * pr5 - x443 * pr4;
-    let x448 = x51 * x161 + x181 * x444 + x231 * x443;
-    let x449 = x161 * pr37 + x178 * x444 - x228 * x443;
-    let x450 = x161 * pr38 - x177 * x444 + x229 * x443;
-    let x451 = x28 * x444 + x27 * x443;
-    let x452 = x26 * x161 - x25 * x451;
-    let x453 = x25 * x161 + x26 * x451;
-    let x454 = u9 * (u11 + x25 * x453 + x26 * x452)
-        + u10 * (2.0 * u11 + x158 + x159 - x160);
-    let x455 = u3 * (u4 * x182 + x4 * x348 - x3 * x355 + x182 * x445 + x179 * x446)
-        + u5 * (x346 - x347 + x177 * x449 + x178 * x450) - u11 * x443
-        - u4 * (x369 + x370 - x371 + x448 * pr5 + x181 * x447) - x28 * x454;
-    let x456 = u4 * (x372 - x373 + x374 + x47 * x448 - x51 * x447)
-        + u9 * (x26 * x453 - x25 * x452) + u10 * x451
-        - u5 * (x349 + x350 + x449 * pr38 - x450 * pr37)
-        - u3 * (x4 * x351 + x3 * x356 + u4 * x52 + x52 * x445 - x50 * x446);
-    let x457 = ij33 * x161 + ij31 * x444;
-    let pr122 = ij22 * x443;
-    let x458 = ij11 * x455 + ij31 * x456 + x443 * x457 - x161 * pr122;
-    let x459 = x27 * x345;
-    let x460 = u11 * pr5;
-    let x461 = x27 * x351 - x47 * pr63;
-    let x462 = x21 * pr62 + x22 * x461;
-    let x463 = x22 * pr62 - x21 * x461;
-    let x464 = ij31 * x161 + ij11 * x444;
-    let x465 = ij22
-        * (u4 * (u5 * x231 - x5 * x462 - x6 * x463 - x448 * pr4 - x231 * x447)
-            + u11 * x444 - u5 * (x459 + x460 + x229 * x449 + x228 * x450)
+                * (x4 * pr37 - u4 * x236 - x3 * (u5 * pr4 + u9 * pr7) - x236 * x456
+                    + x455 * pr4)) - x161 * x465 - x454 * x471;
+    let x473 = ih33 * x463 - ih31 * x464 + x161 * pr127 - x453 * x471;
+    let x474 = u9 + u10;
+    let x475 = u3 * x268 + u5 * pr5 - u4 * x247 - x28 * x474;
+    let x476 = x27 * x474 + u3 * x266 + u4 * x190 + u5 * pr6;
+    let x477 = x35 * x168 + x190 * x476 - x247 * x475;
+    let x478 = x37 * x168 - x193 * x476 + x250 * x475;
+    let x479 = x33 * x168 - x476 * pr6 - x475 * pr5;
+    let x480 = x36 * x168 + x192 * x476 + x249 * x475;
+    let x481 = x168 * pr40 + x189 * x476 - x245 * x475;
+    let x482 = x168 * pr41 - x188 * x476 + x246 * x475;
+    let x483 = x28 * x476 + x27 * x475;
+    let x484 = x26 * x168 - x25 * x483;
+    let x485 = x25 * x168 + x26 * x483;
+    let x486 = u9 * (u11 + x25 * x485 + x26 * x484)
+        + u10 * (2.0 * u11 + x165 + x166 - x167);
+    let x487 = u3 * (u4 * x193 + x4 * x369 - x3 * x376 + x193 * x477 + x190 * x478)
+        + u5 * (x367 - x368 + x188 * x481 + x189 * x482) - u11 * x475
+        - u4 * (x400 + x401 - x402 + x480 * pr6 + x192 * x479) - x28 * x486;
+    let x488 = u4 * (x403 - x404 + x405 + x33 * x480 - x36 * x479)
+        + u9 * (x26 * x485 - x25 * x484) + u10 * x483
+        - u5 * (x370 + x371 + x481 * pr41 - x482 * pr40)
+        - u3 * (x4 * x372 + x3 * x377 + u4 * x37 + x37 * x477 - x35 * x478);
+    let x489 = ij33 * x168 + ij31 * x476;
+    let pr129 = ij22 * x475;
+    let x490 = ij11 * x487 + ij31 * x488 + x475 * x489 - x168 * pr129;
+    let x491 = x27 * x366;
+    let x492 = u11 * pr6;
+    let x493 = x27 * x372 - x33 * pr65;
+    let x494 = x21 * pr38 + x22 * x493;
+    let x495 = x22 * pr38 - x21 * x493;
+    let x496 = ij31 * x168 + ij11 * x476;
+    let x497 = ij22
+        * (u4 * (u5 * x249 - x5 * x494 - x6 * x495 - x480 * pr5 - x249 * x479)
+            + u11 * x476 - u5 * (x491 + x492 + x246 * x481 + x245 * x482)
             - u3
-                * (x4 * (x459 + x460) - x3 * (u5 * x230 + x6 * x462 - x5 * x463)
-                    + u4 * x232 + x230 * x446 + x232 * x445) - x27 * x454) + x161 * x464
-        - x444 * x457;
-    let x466 = ij31 * x455;
-    let x467 = ij33 * x456;
-    let x468 = x444 * pr122;
-    let x469 = x443 * x464;
-    let x470 = x466 + x467 + x468 - x469;
-    let x471 = x98 * x102 + x96 * pr87 + x96 * pr88 - x135 + x136 - x150 - ic31 * x385
-        - ic33 * x387
-        - id11 * (x101 - u3 * (x386 + x6 * x391) + x392 * pr20 + x96 * x110) + x412
-        + x413 + x420;
-    let x472 = id22 * x390;
-    let x473 = x131 - x132 - x149 - x404 - x405 - x418;
-    let pr53 = if22 * x419;
-    let x474 = x133 - x134 + x411 + pr53;
-    let x475 = x27 * x458;
-    let x476 = x28 * x465;
-    let x477 = x4 * ir0 - x7 * x12 * ir0;
-    let x478 = x15 + x5 * x36;
-    let x479 = rr - x18 + x37;
-    let x480 = 2.0 * u7 + x95;
-    let pr77 = u5.powi(2i32) * x6;
-    let pr49 = u7 * x12;
-    let x481 = pr23 * pr77 + u4 * (x4 * (2.0 * x406 + x7 * x323) + x480 * pr23)
-        - u7 * (2.0 * (pr0 * pr14) - pr49);
-    let x482 = x4 * x407 + x306 * pr23;
-    let pr59 = x12.powi(2i32) * x410;
-    let x483 = x410 * ir0 + pr59 * ir0.powi(3i32);
-    let x484 = rf * (x7 * pr49 * ir0 + x8 * x483);
-    let x485 = x67 - x484;
-    let x486 = x8 * pr49 * ir0;
-    let x487 = x7 * x483;
-    m[0usize] = x169;
+                * (x4 * (x491 + x492) - x3 * (u5 * x247 + x6 * x494 - x5 * x495)
+                    + u4 * x250 + x247 * x478 + x250 * x477) - x27 * x486) + x168 * x496
+        - x476 * x489;
+    let x498 = ij31 * x487;
+    let x499 = ij33 * x488;
+    let x500 = x476 * pr129;
+    let x501 = x475 * x496;
+    let x502 = x498 + x499 + x500 - x501;
+    let x503 = x105 * x109 + x103 * pr92 + x103 * pr93 - x142 + x143 - x157 - ic31 * x417
+        - ic33 * x419
+        - id11 * (x108 - u3 * (x418 + x6 * x423) + x424 * pr20 + x103 * x117) + x444
+        + x445 + x452;
+    let x504 = id22 * x422;
+    let x505 = x138 - x139 - x156 - x436 - x437 - x450;
+    let pr56 = if22 * x451;
+    let x506 = x140 - x141 + x443 + pr56;
+    let x507 = x27 * x490;
+    let x508 = x28 * x497;
+    let x509 = x4 * ir0 - x7 * x12 * ir0;
+    let x510 = x15 + x5 * x57;
+    let x511 = rr - x18 + x58;
+    let x512 = 2.0 * u7 + x102;
+    let pr82 = u5.powi(2i32) * x6;
+    let pr52 = u7 * x12;
+    let x513 = pr24 * pr82 + u4 * (x4 * (2.0 * x438 + x7 * x341) + x512 * pr24)
+        - u7 * (2.0 * (pr1 * pr14) - pr52);
+    let x514 = x4 * x439 + x324 * pr24;
+    let pr62 = x12.powi(2i32) * x442;
+    let x515 = x442 * ir0 + pr62 * ir0.powi(3i32);
+    let x516 = rf * (x7 * pr52 * ir0 + x8 * x515);
+    let x517 = x80 - x516;
+    let x518 = x8 * pr52 * ir0;
+    let x519 = x7 * x515;
+    m[0usize] = x178;
     m[1usize] = 0.0;
-    m[2usize] = x192;
-    m[3usize] = x204;
-    m[4usize] = x218;
+    m[2usize] = x206;
+    m[3usize] = x219;
+    m[4usize] = x233;
     m[5usize] = 0.0;
-    m[6usize] = x220;
+    m[6usize] = x235;
     m[7usize] = 0.0;
-    m[8usize] = x225;
-    m[9usize] = x227;
-    m[10usize] = x233;
+    m[8usize] = x240;
+    m[9usize] = x244;
+    m[10usize] = x251;
     m[11usize] = 0.0;
-    m[12usize] = x169;
-    m[13usize] = x234;
-    m[14usize] = x235;
-    m[15usize] = x236;
+    m[12usize] = x178;
+    m[13usize] = x252;
+    m[14usize] = x253;
+    m[15usize] = x254;
     m[16usize] = 0.0;
-    m[17usize] = x237;
+    m[17usize] = x255;
     m[18usize] = 0.0;
-    m[19usize] = x238;
-    m[20usize] = x239;
-    m[21usize] = x240;
-    m[22usize] = x192;
-    m[23usize] = x234;
-    m[24usize] = x10 * x139 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
+    m[19usize] = x256;
+    m[20usize] = x257;
+    m[21usize] = x258;
+    m[22usize] = x206;
+    m[23usize] = x252;
+    m[24usize] = x10 * x146 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
         + x3
-            * (x5 * (x140 + x141 + if11 * pr40 - x242) - x170 * pr93 + id11 * x3
-                + x45 * x245) + x4.powi(2i32) * (ic22 + id22 + x55)
-        + mc * (x54 + x4.powi(2i32) * x43.powi(2i32)) + me * (x186.powi(2i32) + x241)
-        + mf * (x73 + x191.powi(2i32)) + mh * (x176.powi(2i32) + x173.powi(2i32))
-        + mj * (x185.powi(2i32) + x180.powi(2i32)) + ih22 * x246.powi(2i32) + x248 * x249
-        + ij22 * x250.powi(2i32) + x53 * x252 - x243 * x247;
-    m[25usize] = x254;
-    m[26usize] = x256;
-    m[27usize] = x112;
-    m[28usize] = x258;
-    m[29usize] = x151;
-    m[30usize] = x261;
-    m[31usize] = x262;
-    m[32usize] = x263;
-    m[33usize] = x204;
-    m[34usize] = x235;
-    m[35usize] = x254;
-    let pr123 = x24.powi(2i32) * x45.powi(2i32);
-    m[36usize] = id11 + mc * x43.powi(2i32) + x55
+            * (x5 * (x147 + x148 + if11 * pr44 - x260) - x179 * pr98 + id11 * x3
+                + x30 * x263) + x4.powi(2i32) * (ic22 + id22 + x68)
+        + mc * (x67 + x4.powi(2i32) * x64.powi(2i32)) + me * (x200.powi(2i32) + x259)
+        + mf * (x86 + x205.powi(2i32)) + mh * (x187.powi(2i32) + x184.powi(2i32))
+        + mj * (x199.powi(2i32) + x191.powi(2i32)) + ih22 * x264.powi(2i32) + x266 * x267
+        + ij22 * x268.powi(2i32) + x38 * x270 - x261 * x265;
+    m[25usize] = x272;
+    m[26usize] = x274;
+    m[27usize] = x119;
+    m[28usize] = x276;
+    m[29usize] = x158;
+    m[30usize] = x279;
+    m[31usize] = x280;
+    m[32usize] = x281;
+    m[33usize] = x219;
+    m[34usize] = x253;
+    m[35usize] = x272;
+    let pr131 = x24.powi(2i32) * x30.powi(2i32);
+    m[36usize] = id11 + mc * x64.powi(2i32) + x68
         + x5
-            * (ic11 * x5 + x108 + x7 * (x142 + x143)
-                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x269))
-        + x6 * (x109 + ic33 * x6 + x144 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x63.powi(2i32) + x194.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x196.powi(2i32))
-        + mh * (l6.powi(2i32) * x24.powi(2i32) + x198.powi(2i32))
-        + mj * (x200.powi(2i32) + x201.powi(2i32)) + x44 * (x156 - x264) + ih22 * pr123
-        + x179 * x266 + ij22 * x230.powi(2i32) + x50 * x268 - (x157 - x265) * pr2;
-    m[37usize] = x270;
+            * (ic11 * x5 + x115 + x7 * (x149 + x150)
+                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x287))
+        + x6 * (x116 + ic33 * x6 + x151 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2i32) * x76.powi(2i32) + x208.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x210.powi(2i32))
+        + mh * (l6.powi(2i32) * x24.powi(2i32) + x213.powi(2i32))
+        + mj * (x215.powi(2i32) + x216.powi(2i32)) + x29 * (x163 - x282) + ih22 * pr131
+        + x190 * x284 + ij22 * x247.powi(2i32) + x35 * x286 - (x164 - x283) * pr3;
+    m[37usize] = x288;
     m[38usize] = 0.0;
-    m[39usize] = x271;
-    m[40usize] = x152;
-    m[41usize] = x274;
-    m[42usize] = x275;
-    m[43usize] = x276;
-    m[44usize] = x218;
-    m[45usize] = x236;
-    m[46usize] = x256;
-    m[47usize] = x270;
-    let pr124 = x27.powi(2i32) * x46.powi(2i32);
-    m[48usize] = ic22 + id22 + mc * (x54 + x42.powi(2i32)) + mf * (x70.powi(2i32) + x73)
-        + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x269
-        + x8.powi(2i32) * (ie11 + if11) + me * (x241 + x205.powi(2i32))
-        + mh * (x209.powi(2i32) + x210.powi(2i32))
-        + mj * (x216.powi(2i32) + x217.powi(2i32)) + ij22 * pr124 - x277 * pr5
-        + x47 * (x164 - x278);
+    m[39usize] = x289;
+    m[40usize] = x159;
+    m[41usize] = x292;
+    m[42usize] = x293;
+    m[43usize] = x294;
+    m[44usize] = x233;
+    m[45usize] = x254;
+    m[46usize] = x274;
+    m[47usize] = x288;
+    let pr133 = x27.powi(2i32) * x34.powi(2i32);
+    m[48usize] = ic22 + id22 + mc * (x67 + x63.powi(2i32)) + mf * (x83.powi(2i32) + x86)
+        + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x287
+        + x8.powi(2i32) * (ie11 + if11) + me * (x259 + x220.powi(2i32))
+        + mh * (x224.powi(2i32) + x225.powi(2i32))
+        + mj * (x231.powi(2i32) + x232.powi(2i32)) + ij22 * pr133 - x295 * pr6
+        + x33 * (x171 - x296);
     m[49usize] = id22;
-    m[50usize] = x279;
-    m[51usize] = x153;
-    m[52usize] = x282;
-    m[53usize] = x283;
-    m[54usize] = x284;
+    m[50usize] = x297;
+    m[51usize] = x160;
+    m[52usize] = x300;
+    m[53usize] = x301;
+    m[54usize] = x302;
     m[55usize] = 0.0;
     m[56usize] = 0.0;
-    m[57usize] = x112;
+    m[57usize] = x119;
     m[58usize] = 0.0;
     m[59usize] = id22;
     m[60usize] = id22;
@@ -3513,130 +3626,132 @@ pub fn state_terms(
     m[63usize] = 0.0;
     m[64usize] = 0.0;
     m[65usize] = 0.0;
-    m[66usize] = x220;
-    m[67usize] = x237;
-    m[68usize] = x258;
-    m[69usize] = x271;
-    m[70usize] = x279;
+    m[66usize] = x235;
+    m[67usize] = x255;
+    m[68usize] = x276;
+    m[69usize] = x289;
+    m[70usize] = x297;
     m[71usize] = 0.0;
-    m[72usize] = ie33 + if11 + me * x63.powi(2i32) + d3.powi(2i32) * mf;
+    m[72usize] = ie33 + if11 + me * x76.powi(2i32) + d3.powi(2i32) * mf;
     m[73usize] = 0.0;
     m[74usize] = 0.0;
     m[75usize] = 0.0;
     m[76usize] = 0.0;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
-    m[79usize] = x151;
-    m[80usize] = x152;
-    m[81usize] = x153;
+    m[79usize] = x158;
+    m[80usize] = x159;
+    m[81usize] = x160;
     m[82usize] = 0.0;
     m[83usize] = 0.0;
     m[84usize] = if22;
     m[85usize] = 0.0;
     m[86usize] = 0.0;
     m[87usize] = 0.0;
-    m[88usize] = x225;
-    m[89usize] = x238;
-    m[90usize] = x261;
-    m[91usize] = x274;
-    m[92usize] = x282;
+    m[88usize] = x240;
+    m[89usize] = x256;
+    m[90usize] = x279;
+    m[91usize] = x292;
+    m[92usize] = x300;
     m[93usize] = 0.0;
     m[94usize] = 0.0;
     m[95usize] = 0.0;
-    m[96usize] = ih11 + x166 + x167
-        + l6.powi(2i32) * mh * (x23.powi(2i32) + pr123 + x24.powi(2i32) * x44.powi(2i32))
-        + mj * (x87.powi(2i32) + x222.powi(2i32) + x223.powi(2i32));
-    m[97usize] = x285;
-    m[98usize] = x286;
-    m[99usize] = x227;
-    m[100usize] = x239;
-    m[101usize] = x262;
-    m[102usize] = x275;
-    m[103usize] = x283;
+    m[96usize] = ih11 + x173 + x174
+        + l6.powi(2i32) * mh * (x23.powi(2i32) + pr131 + x24.powi(2i32) * x29.powi(2i32))
+        + mj * (x92.powi(2i32) + x237.powi(2i32) + x238.powi(2i32));
+    m[97usize] = x303;
+    m[98usize] = x304;
+    m[99usize] = x244;
+    m[100usize] = x257;
+    m[101usize] = x280;
+    m[102usize] = x293;
+    m[103usize] = x301;
     m[104usize] = 0.0;
     m[105usize] = 0.0;
     m[106usize] = 0.0;
-    m[107usize] = x285;
-    m[108usize] = mj * (x86.powi(2i32) + x89.powi(2i32) + x90.powi(2i32)) + x166 + x167;
-    m[109usize] = x287;
-    m[110usize] = x233;
-    m[111usize] = x240;
-    m[112usize] = x263;
-    m[113usize] = x276;
-    m[114usize] = x284;
+    m[107usize] = x303;
+    m[108usize] = x173 + x174
+        + mj * (x97.powi(2i32) + x241.powi(2i32) + x242.powi(2i32));
+    m[109usize] = x305;
+    m[110usize] = x251;
+    m[111usize] = x258;
+    m[112usize] = x281;
+    m[113usize] = x294;
+    m[114usize] = x302;
     m[115usize] = 0.0;
     m[116usize] = 0.0;
     m[117usize] = 0.0;
-    m[118usize] = x286;
-    m[119usize] = x287;
+    m[118usize] = x304;
+    m[119usize] = x305;
     m[120usize] = ij33
-        + l7.powi(2i32) * mj * (x230.powi(2i32) + pr124 + x231.powi(2i32));
-    let pr70 = u3 * rr;
-    let pr125 = pr6 * pr70;
-    let pr82 = rr * x293;
-    f[0usize] = -(mc * (x1 * x292 - x0 * x290) - md * (2.0 * (x0 * pr125) - pr13 * pr82)
-        + me * (x1 * x317 - x0 * x314) + mf * (x1 * x325 - x0 * x322)
-        - mh * (x1 * x344 + x0 * x335) - mj * (x1 * x378 + x0 * x368));
-    f[1usize] = fcl + md * (2.0 * (x1 * pr125) + pr11 * pr82)
-        - mh * (x0 * x344 - x1 * x335) - mj * (x0 * x378 - x1 * x368)
-        + mc * (x1 * x290 + x0 * x292) + me * (x1 * x314 + x0 * x317)
-        + mf * (x1 * x322 + x0 * x325);
+        + l7.powi(2i32) * mj * x248.powi(2i32)
+            * (x247.powi(2i32) + pr133 + x249.powi(2i32));
+    let pr73 = u3 * rr;
+    let pr134 = pr10 * pr73;
+    let pr87 = rr * x311;
+    f[0usize] = -(mc * (x1 * x310 - x0 * x308) - md * (2.0 * (x0 * pr134) - pr13 * pr87)
+        + me * (x1 * x335 - x0 * x332) + mf * (x1 * x343 - x0 * x340)
+        - mh * (x1 * x365 + x0 * x354) - mj * (x1 * x410 + x0 * x398));
+    f[1usize] = fcl + md * (2.0 * (x1 * pr134) + pr12 * pr87)
+        - mh * (x0 * x365 - x1 * x354) - mj * (x0 * x410 - x1 * x398)
+        + mc * (x1 * x308 + x0 * x310) + me * (x1 * x332 + x0 * x335)
+        + mf * (x1 * x340 + x0 * x343);
     f[2usize] = -(x3
-        * (x45 * x438 + 2.0 * (u4 * pr19 * pr83)
-            - x6 * (x104 - x105 - x111 + x388 + x389 + x393) - x5 * x471)
-        + x4 * (x106 + x107 - ic22 * x390 - x472)
-        + mc * (x4 * x43 * x290 + x291 * pr54 - x39 * pr101)
-        + me * (x186 * x314 - x300 * pr100 - x316 * pr57)
-        + mf * (x191 * x322 - x321 * pr99 - x324 * pr55)
-        + mh * (x176 * x335 - x342 * pr56 - x343 * pr41)
-        + x10 * (x131 - x132 - x404 - x405) + x12 * (x133 - x134 + x411) + x12 * pr53
-        + x246 * x440 + x248 * x458 + x250 * x465 + x53 * x470
-        - fcl * (x0 * (x5 * d4_lateral + x6 * d5_lateral) - x168 * pr13)
-        - mj * (x376 * pr33 + x377 * pr25 + x185 * x368) - x10 * (x149 + x418)
-        - x243 * x441);
-    f[3usize] = t4 + fcl * x168 * pr91
+        * (x30 * x470 + 2.0 * (u4 * pr23 * pr88)
+            - x6 * (x111 - x112 - x118 + x420 + x421 + x425) - x5 * x503)
+        + x4 * (x113 + x114 - ic22 * x422 - x504)
+        + mc * (x4 * x64 * x308 + x309 * pr57 - x60 * pr106)
+        + me * (x200 * x332 - x318 * pr105 - x334 * pr60)
+        + mf * (x205 * x340 - x339 * pr104 - x342 * pr58)
+        + mh * (x187 * x354 - x363 * pr59 - x364 * pr45)
+        + x10 * (x138 - x139 - x436 - x437) + x12 * (x140 - x141 + x443) + x12 * pr56
+        + x264 * x472 + x266 * x490 + x268 * x497 + x38 * x502
+        - fcl * (x0 * (x5 * d4_lateral + x6 * d5_lateral) - x175 * pr13)
+        - mj * (x409 * pr26 + x199 * x398 - x408 * pr33) - x10 * (x156 + x450)
+        - x261 * x473);
+    f[3usize] = t4 + fcl * x175 * pr96
         + g
-            * (x4 * x203 + me * (x4 * x194 + x3 * pr7) + mf * (x3 * pr10 + x4 * x196)
-                + mj * (x4 * x200 - x3 * x201) - mh * (x3 * pr28 - x4 * x198))
-        + x6 * x471 - x291 * pr52 - x3 * (u4.powi(2i32) * pr51 - x293 * pr51) * pr39
-        - me * (x300 * pr7 - x194 * x316) - mf * (x321 * pr10 - x196 * x324)
-        - mh * (x198 * x342 + x343 * pr28) - mj * (x200 * x376 + x201 * x377)
-        - x44 * x438 - x179 * x458 - x50 * x470 + x440 * pr3 + x441 * pr2 + x230 * x465
-        - x5 * (x104 - x105 - x111 + x388 + x389 + x393 - x8 * x474 + x7 * x473);
-    f[4usize] = -(x106 + x107
-        - fcl * (d5_lateral * (pr92 + x6 * pr11) - d4_lateral * (x1 * x6 - x5 * pr11))
-        - x255 * x390 - mc * (x42 * x290 + x39 * x289) - me * (x205 * x314 + x188 * x300)
-        - mf * (x70 * x322 + x72 * x321) - mh * (x209 * x335 - x210 * x343)
-        - mj * (x216 * x368 + x217 * x377) + x23 * x440 - x24 * x441 + x458 * pr5
-        + x465 * pr4 - x47 * x470 + x8 * x473 + x7 * x474
-        + g * (mc * pr54 + me * pr57 + mf * pr55 - x3 * pr118 + x3 * mh * x210));
-    f[5usize] = t6 + x472;
-    let pr84 = d3 * x12;
-    f[6usize] = t7 - x135 + x136 - x150 + x412 + x413 + x420
-        - mf * (d3 * (x8 * (x5 * x322 + x6 * x321) - x7 * x324) - g * pr84)
-        - me * (x8 * (x314 * pr58 + x6 * x63 * x300) - x316 * pr36 - g * x12 * x63);
-    f[7usize] = -pr53;
-    f[8usize] = t9 - x434 + x435 - x436 - x437
-        - (x343 * pr9 - x23 * x342 - x335 * pr3) * pr18
-        + mj * (x87 * x376 + x223 * x377 - x222 * x368) - x475 + x476
+            * (x4 * x218 + me * (x4 * x208 + x3 * pr9) + mf * (x3 * pr11 + x4 * x210)
+                + mj * (x4 * x215 - x3 * x216) - mh * (x3 * pr19 - x4 * x213))
+        + x6 * x503 - x309 * pr55 - x3 * (u4.powi(2i32) * pr54 - x311 * pr54) * pr43
+        - me * (x318 * pr9 - x208 * x334) - mf * (x339 * pr11 - x210 * x342)
+        - mh * (x213 * x363 + x364 * pr19) - mj * (x216 * x409 - x215 * x408)
+        - x29 * x470 - x190 * x490 - x35 * x502 + x472 * pr4 + x473 * pr3 + x247 * x497
+        - x5 * (x111 - x112 - x118 + x420 + x421 + x425 - x8 * x506 + x7 * x505);
+    f[4usize] = -(x113 + x114
+        - fcl * (d5_lateral * (pr97 + x6 * pr12) - d4_lateral * (x1 * x6 - x5 * pr12))
+        - x273 * x422 - mc * (x63 * x308 + x60 * x307) - me * (x220 * x332 + x202 * x318)
+        - mf * (x83 * x340 + x85 * x339) - mh * (x224 * x354 - x225 * x364)
+        - mj * (x231 * x398 + x232 * x409) + x23 * x472 - x24 * x473 + x490 * pr6
+        + x497 * pr5 - x33 * x502 + x8 * x505 + x7 * x506
+        + g * (mc * pr57 + me * pr60 + mf * pr58 - x3 * pr125 + x3 * mh * x225));
+    f[5usize] = t6 + x504;
+    let pr89 = d3 * x12;
+    f[6usize] = t7 - x142 + x143 - x157 + x444 + x445 + x452
+        - mf * (d3 * (x8 * (x5 * x340 + x6 * x339) - x7 * x342) - g * pr89)
+        - me * (x8 * (x332 * pr61 + x6 * x76 * x318) - x334 * pr36 - g * x12 * x76);
+    f[7usize] = -pr56;
+    f[8usize] = t9 - x466 + x467 - x468 - x469
+        - (x364 * pr8 - x23 * x363 - x354 * pr4) * pr18
+        + mj * (x238 * x409 - x237 * x398 - x92 * x408) - x507 + x508
         - d5_flexible_rider.powi(2i32) * x23
-            * (k9 * stiffness_factor * x24 + c9 * damping_factor * pr16)
-        - g * (x246 * pr18 + mj * (x85 * x246 + x82 * x243));
-    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x475
-        + x476
+            * (k9 * stiffness_factor * x24 + c9 * damping_factor * pr21)
+        - g * (x264 * pr18 + mj * (x89 * x264 + x41 * x261));
+    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x507
+        + x508
         + mj
-            * (x86 * x368 + x89 * x376 + x90 * x377
-                + g * (x53 * pr22 - l8 * (x4 * x46 + x3 * x49)));
-    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x466
-        - x467 - x468 + x469
-        - mj * (l7 * (x376 * pr4 - x231 * x377 + x230 * x368) - g * l7 * x250);
+            * (x241 * x398 + x242 * x409 - x97 * x408
+                + g * (x38 * pr16 - l8 * (x4 * x34 + x3 * x66) - x264 * pr39));
+    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x498
+        - x499 - x500 + x501
+        - mj * ((x249 * x409 + x408 * pr5 - x247 * x398) * pr0 + g * x268 * pr0);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
-    let pr105 = x11 * x12;
-    b[3usize] = x16 + x190
+    let pr110 = x11 * x12;
+    b[3usize] = x16 + x204
         - rf
-            * (2.0 * (pr105 * ir0) - pr105 * ir0.powi(3i32)
+            * (2.0 * (pr110 * ir0) - pr110 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
     b[4usize] = -(x3
         * (x15
@@ -3646,11 +3761,11 @@ pub fn state_terms(
                         * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
                             - 2.0 * (x12 * ir0)))));
     b[5usize] = 0.0;
-    let pr104 = x10 * x12;
-    b[6usize] = pr84
+    let pr109 = x10 * x12;
+    b[6usize] = pr89
         - rf
-            * (pr104 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr104 * ir0));
+            * (pr109 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr109 * ir0));
     b[7usize] = 0.0;
     b[8usize] = 0.0;
     b[9usize] = 0.0;
@@ -3679,66 +3794,66 @@ pub fn state_terms(
     b[32usize] = 0.0;
     b[33usize] = x0;
     b[34usize] = x1;
-    b[35usize] = -(x16 - x11 * pr50 * ir0 + x190);
+    b[35usize] = -(x16 - x11 * pr53 * ir0 + x204);
     b[36usize] = 0.0;
-    b[37usize] = x18 + rf * x3 * ir0 - x37;
+    b[37usize] = x18 + rf * x3 * ir0 - x58;
     b[38usize] = 0.0;
-    b[39usize] = -(x5 * (x19 + rf * x477));
+    b[39usize] = -(x5 * (x19 + rf * x509));
     b[40usize] = rf * x11 * ir0;
     b[41usize] = 0.0;
     b[42usize] = 0.0;
     b[43usize] = 0.0;
     b[44usize] = x2;
     b[45usize] = x0;
-    b[46usize] = x478;
-    b[47usize] = -(rf * ir0 + x4 * x38 - x3 * x479);
-    b[48usize] = x4 * x478;
+    b[46usize] = x510;
+    b[47usize] = -(rf * ir0 + x4 * x59 - x3 * x511);
+    b[48usize] = x4 * x510;
     b[49usize] = 0.0;
     b[50usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[51usize] = rf * pr26 * ir0;
+    b[51usize] = rf * pr27 * ir0;
     b[52usize] = 0.0;
     b[53usize] = 0.0;
     b[54usize] = 0.0;
-    let pr107 = x12.powi(2i32) * x410.powi(2i32);
-    let pr106 = x12 * x481;
+    let pr112 = x12.powi(2i32) * x442.powi(2i32);
+    let pr111 = x12 * x513;
     bias[0usize] = d3
-        * (pr14 * pr77 + u4 * (x4 * (2.0 * x303 - x8 * x323) + x480 * pr14)
-            + u7 * (2.0 * (pr0 * pr23) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x311 + (2.0 * x14 + 2.0 * x15) * pr31)
+        * (pr14 * pr82 + u4 * (x4 * (2.0 * x321 - x8 * x341) + x512 * pr14)
+            + u7 * (2.0 * (pr1 * pr24) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
+        + u4 * (x329 + (2.0 * x14 + 2.0 * x15) * pr31)
         + rf
-            * (x410.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr107 * ir0.powi(5i32))
-                - 5.0 * (pr107 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x410.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x410.powi(2i32) * ir0) - pr106 * ir0.powi(3i32)
-                + x12.powi(3i32) * x481 * ir0.powi(3i32) + 2.0 * (pr106 * ir0));
-    bias[1usize] = u3 * (x32 - x33);
-    bias[2usize] = -(u3 * (x30 + x31));
-    let pr27 = x12 * x410;
-    bias[3usize] = -(pr35 * pr81
+            * (x442.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr112 * ir0.powi(5i32))
+                - 5.0 * (pr112 * ir0.powi(3i32))
+                - 3.0 * (x12.powi(4i32) * x442.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x442.powi(2i32) * ir0) - pr111 * ir0.powi(3i32)
+                + x12.powi(3i32) * x513 * ir0.powi(3i32) + 2.0 * (pr111 * ir0));
+    bias[1usize] = u3 * (x53 - x54);
+    bias[2usize] = -(u3 * (x51 + x52));
+    let pr28 = x12 * x442;
+    bias[3usize] = -(pr35 * pr86
         + rf
             * (u7
-                * (x5 * (pr6 * ir0 + x4 * pr27 * ir0.powi(3i32) + x486 - x487)
-                    - x477 * pr1) - u5 * (x3 * pr27 * ir0.powi(3i32) - pr29 * ir0)
-                - u8 * (x11 * pr27 * ir0.powi(3i32) - x482 * ir0)
+                * (x5 * (pr10 * ir0 + x4 * pr28 * ir0.powi(3i32) + x518 - x519)
+                    - x509 * pr2) - u5 * (x3 * pr28 * ir0.powi(3i32) - pr29 * ir0)
+                - u8 * (x11 * pr28 * ir0.powi(3i32) - x514 * ir0)
                 - u3
-                    * (x11 * x410 * ir0 + x11 * pr59 * ir0.powi(3i32)
-                        - x12 * x482 * ir0)) + u5 * (x172 + x6 * (x61 - x67))
-        - x485 * pr1 - u3 * (x32 - x33 - x311 - x312 - x313));
+                    * (x11 * x442 * ir0 + x11 * pr62 * ir0.powi(3i32)
+                        - x12 * x514 * ir0)) + u5 * (x182 + x6 * (x74 - x80))
+        - x517 * pr2 - u3 * (x53 - x54 - x329 - x330 - x331));
     bias[4usize] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr72 * ir0 + u8 * ir0))
-                + x6 * pr27 * ir0.powi(3i32) - x12 * x308 * ir0 - x9 * x410 * ir0
-                - x9 * pr59 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr75 * ir0 + u8 * ir0))
+                + x6 * pr28 * ir0.powi(3i32) - x12 * x326 * ir0 - x9 * x442 * ir0
+                - x9 * pr62 * ir0.powi(3i32))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x483)
-                    - u8 * (x5 * pr27 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr27 * ir0.powi(3i32)) + u3 * (x30 + x31 + x35 - x296)
+                * (u3 * (x12 * pr2 * ir0 - x5 * x515)
+                    - u8 * (x5 * pr28 * ir0.powi(3i32) - pr2 * ir0))
+            + u4 * pr28 * ir0.powi(3i32)) + u3 * (x51 + x52 + x56 - x314)
         + x4
-            * (u4 * (x66 + rf * (x486 - x487)) + u4.powi(2i32) * x479 + x485 * pr0
-                - u5 * (x34 - x36 * pr1)) + x482 * pr48
-        - x3 * (u4 * (x172 + x6 * (x61 - x67 + x484)) + u4 * (x65 + x172 - u4 * x38)));
+            * (u4 * (x79 + rf * (x518 - x519)) + u4.powi(2i32) * x511 + x517 * pr1
+                - u5 * (x55 - x57 * pr2)) + x514 * pr51
+        - x3 * (u4 * (x182 + x6 * (x74 - x80 + x516)) + u4 * (x78 + x182 - u4 * x59)));
 }
-/// The named outputs of `INFO.outputs` at a state. 1213 operations.
+/// The named outputs of `INFO.outputs` at a state. 1230 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
     let u1 = u[0usize];
@@ -3805,6 +3920,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let k10 = p[47usize];
     let k11 = p[49usize];
     let stiffness_factor = p[51usize];
+    let bfr01 = p[53usize];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -3813,15 +3929,15 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr25 = x3 * x5;
-    let x8 = x2 * x7 + x6 * pr25;
+    let pr26 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr26;
     let pr5 = x3 * x7;
-    let pr10 = x2 * x6;
-    let x9 = pr5 - x5 * pr10;
-    let pr48 = x5 * pr5;
-    let x10 = pr10 - pr48;
-    let pr23 = x2 * x5;
-    let x11 = x3 * x6 + x7 * pr23;
+    let pr12 = x2 * x6;
+    let x9 = pr5 - x5 * pr12;
+    let pr51 = x5 * pr5;
+    let x10 = pr12 - pr51;
+    let pr24 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr24;
     let x12 = rr * x2;
     let x13 = d3 * x8;
     let x14 = d1 * x5;
@@ -3834,338 +3950,345 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x21 = q10.sin();
     let x22 = q11.cos();
     let x23 = q11.sin();
-    let x24 = l1 * x4 + l2 * x5;
-    let x25 = l2 * x4;
-    let x26 = l1 * x5;
-    let x27 = x25 - x26;
-    let x28 = rr - x25 + x26;
-    let pr42 = x4 * x16;
-    let pr47 = x5 * x17;
-    let x29 = pr42 + pr47;
-    let pr43 = x4 * x17;
-    let pr46 = x5 * x16;
-    let x30 = pr43 - pr46;
-    let x31 = x18 * x20 - x19 * x21;
-    let x32 = x19 * x20 + x18 * x21;
-    let x33 = x31 * pr46 - x31 * pr43;
-    let x34 = x31 * pr47 + x31 * pr42;
-    let x35 = x2 * x34 - x3 * x32;
-    let x36 = x24.powi(2i32);
-    let x37 = rr.powi(2i32) * md;
-    let x38 = d2 + l4;
-    let x39 = d3 + l3;
-    let x40 = x4 * x38;
-    let x41 = d1 + d3 * x6;
-    let x42 = x5 * x41;
-    let x43 = x15 - x42;
-    let x44 = d2 * x5 + x4 * x41;
-    let x45 = x44.powi(2i32);
-    let x46 = d4_flexible_rider * x30;
-    let x47 = d4_flexible_rider * x29;
-    let x48 = l5 * x30;
+    let pr45 = x4 * x16;
+    let pr50 = x5 * x17;
+    let x24 = pr45 + pr50;
+    let pr46 = x4 * x17;
+    let pr49 = x5 * x16;
+    let x25 = pr46 - pr49;
+    let x26 = d4_flexible_rider * x25;
+    let x27 = d4_flexible_rider * x24;
+    let x28 = x18 * x21 + x19 * x20;
+    let x29 = x18 * x20 - x19 * x21;
+    let x30 = x29 * pr49 - x29 * pr46;
+    let x31 = x29 * pr50 + x29 * pr45;
+    let x32 = x2 * x31 - x3 * x28;
     let pr15 = l7 * x23;
-    let x49 = x20 * pr15 - l8 * x21;
-    let x50 = d5_flexible_rider + x21 * pr15 + l8 * x20;
-    let pr20 = x16 * x32;
-    let pr21 = x17 * x32;
-    let x51 = x33 * pr15 - l8 * (x5 * pr20 - x4 * pr21);
-    let x52 = x18 * x50 + x19 * x49;
-    let x53 = l8 * x31;
-    let x54 = x53 + x32 * pr15;
-    let x55 = x34 * pr15 - l8 * (x5 * pr21 + x4 * pr20);
-    let x56 = ic31 * x5;
-    let x57 = ic31 * x4;
-    let x58 = ie11 * x9;
-    let pr9 = x2 * x4;
-    let x59 = ie31 * pr9;
-    let x60 = x58 + x59;
-    let x61 = ie31 * x9;
-    let x62 = ie33 * pr9;
-    let pr26 = x4 * x6;
-    let x63 = ie11 * pr26;
-    let x64 = ie31 * x5;
-    let x65 = ie31 * pr26;
-    let pr24 = x2 * x30;
-    let x66 = ih11 * pr24;
-    let x67 = ih11 * x29;
-    let x68 = ih31 * x29;
-    let x69 = ij33 * x35;
-    let x70 = ij33 * x33;
-    let x71 = ij33 * x32;
-    let x72 = ij31 * x22;
-    let x73 = ij11 * x22.powi(2i32);
-    let x74 = ij22 * x23.powi(2i32);
-    let x75 = mc + md + me + mf + mh + mj;
-    let x76 = x57 - ic11 * x5;
-    let pr1 = x18 * x30;
-    let x77 = x46 - l5 * x29 + l6 * pr1;
-    let pr16 = x18 * x29;
-    let x78 = x2 * x19 + x3 * pr16;
-    let x79 = x3 * (rr - x47 - x48) - l6 * x78;
-    let x80 = x16 * x22 - x23 * pr21;
-    let x81 = x17 * x22 + x23 * pr20;
+    let x33 = x20 * pr15 - l8 * x21;
+    let x34 = l5 * x25;
+    let x35 = d5_flexible_rider - l6;
+    let x36 = l1 * x4 + l2 * x5;
+    let x37 = l2 * x4;
+    let x38 = l1 * x5;
+    let x39 = x37 - x38;
+    let x40 = rr - x37 + x38;
+    let x41 = x36.powi(2i32);
+    let x42 = rr.powi(2i32) * md;
+    let x43 = d2 + l4;
+    let x44 = d3 + l3;
+    let x45 = x4 * x43;
+    let x46 = d1 + d3 * x6;
+    let x47 = x5 * x46;
+    let x48 = x15 - x47;
+    let x49 = d2 * x5 + x4 * x46;
+    let x50 = x49.powi(2i32);
+    let x51 = d5_flexible_rider + x21 * pr15 + l8 * x20;
+    let x52 = x18 * x51 + x19 * x33;
+    let x53 = l8 * x29;
+    let pr30 = bfr01 * x35;
+    let x54 = x18 * pr30 + x53 + x28 * pr15;
+    let x55 = ic31 * x5;
+    let x56 = ic31 * x4;
+    let x57 = ie11 * x9;
+    let pr11 = x2 * x4;
+    let x58 = ie31 * pr11;
+    let x59 = x57 + x58;
+    let x60 = ie31 * x9;
+    let x61 = ie33 * pr11;
+    let pr28 = x4 * x6;
+    let x62 = ie11 * pr28;
+    let x63 = ie31 * x5;
+    let x64 = ie31 * pr28;
+    let pr25 = x2 * x25;
+    let x65 = ih11 * pr25;
+    let x66 = ih11 * x24;
+    let x67 = ih31 * x24;
+    let x68 = ij33 * x32;
+    let x69 = ij33 * x30;
+    let x70 = ij33 * x28;
+    let x71 = ij31 * x22;
+    let x72 = ij11 * x22.powi(2i32);
+    let x73 = ij22 * x23.powi(2i32);
+    let x74 = mc + md + me + mf + mh + mj;
+    let x75 = x56 - ic11 * x5;
+    let pr1 = x18 * x25;
+    let x76 = x26 - l5 * x24 + l6 * pr1;
+    let pr17 = x18 * x24;
+    let x77 = x2 * x19 + x3 * pr17;
+    let x78 = l6 * x77;
+    let x79 = x3 * (rr - x27 - x34) - x78;
+    let pr22 = x17 * x28;
+    let x80 = x16 * x22 - x23 * pr22;
+    let pr21 = x16 * x28;
+    let x81 = x17 * x22 + x23 * pr21;
     let x82 = x4 * x80 + x5 * x81;
-    let x83 = x46 - l8 * x33 + d5_flexible_rider * pr1 - l7 * x82;
+    let x83 = x26 - l8 * x30 + d5_flexible_rider * pr1 - l7 * x82;
     let x84 = x4 * x81 - x5 * x80;
-    let x85 = rr - x47;
-    let pr2 = x23 * x31;
-    let x86 = l8 * (x2 * x32 + x3 * x34) - x3 * x85 + d5_flexible_rider * x78
-        - l7 * (x2 * pr2 - x3 * x84);
-    let x87 = x13 + l3 * x8 + x3 * (rr + x14 - x40);
-    let pr49 = x6 * x39;
-    let x88 = d1 + pr49;
-    let x89 = x5 * x38 + x4 * x88;
-    let x90 = x13 + x3 * (rr + x14 - x15);
-    let x91 = x5 * x88;
-    let x92 = rr - x40 + x91;
-    let pr38 = x2 * x92;
-    let x93 = x39 * pr5 - pr38;
-    let x94 = rr - x15 + x42;
-    let pr30 = d3 * pr5;
-    let pr39 = x2 * x94;
-    let x95 = pr30 - pr39;
-    let x96 = rr - x47 - x48 - l6 * pr16;
-    let pr11 = x3 * x19;
-    let pr51 = l6 * pr11;
-    let pr40 = x2 * x96;
-    let x97 = pr51 + pr40;
-    let x98 = rr - x47 - l8 * x34 - d5_flexible_rider * pr16 - l7 * x84;
-    let x99 = d5_flexible_rider * x19 + l8 * x32 - l7 * pr2;
-    let x100 = x2 * x98 + x3 * x99;
-    let pr31 = mc * x28;
-    let pr18 = rr * md;
-    let x101 = pr31 + pr18;
-    let x102 = x40 - x91;
-    let x103 = d4_flexible_rider + l6 * x18;
-    let x104 = l5 * x17 + x16 * x103;
-    let x105 = l5 * x16 - x17 * x103;
-    let x106 = x4 * x104 - x5 * x105;
-    let x107 = x5 * x104 + x4 * x105;
-    let x108 = d4_flexible_rider + d5_flexible_rider * x18 + x53;
-    let x109 = x16 * x108 + l7 * x81;
-    let x110 = x17 * x108 - l7 * x80;
-    let x111 = x4 * x109 + x5 * x110;
-    let x112 = x4 * x110 - x5 * x109;
-    let x113 = x39 * pr48 - x39 * pr10;
-    let pr37 = x2 * x18;
-    let pr58 = x29 * pr11;
-    let x114 = pr37 - pr58;
-    let pr8 = x19 * x30;
-    let x115 = x49 * pr1 - x50 * pr8;
-    let pr28 = x19 * x29;
-    let x116 = x49 * pr16 - x50 * pr28;
-    let x117 = x2 * x52 + x3 * x116;
-    let x118 = x2 * x54 + x3 * x55;
-    let x119 = x17 * x23 - x22 * pr20;
-    let x120 = x16 * x23 + x22 * pr21;
-    let x121 = x4 * x120 + x5 * x119;
-    let x122 = x5 * x120 - x4 * x119;
-    let pr0 = x22 * x31;
-    let x123 = x3 * x122 - x2 * pr0;
-    let x124 = x89.powi(2i32);
-    let x125 = x2 * (x56 - ic33 * x4);
-    let x126 = pr11 - x2 * pr16;
-    let x127 = ih31 * x126;
-    let x128 = x66 - x127;
-    let x129 = x3 * x18 + x2 * pr28;
-    let x130 = ih31 * pr24 - ih33 * x126;
-    let x131 = x3 * pr2 + x2 * x84;
-    let x132 = ij31 * x35 + ij11 * x131;
-    let x133 = x3 * pr0 + x2 * x122;
-    let x134 = ij31 * x131;
-    let x135 = x69 + x134;
-    let x136 = ie22 * x11 + if22 * x11;
-    let x137 = ie33 + if11;
-    let x138 = x22 * x132;
-    let pr27 = ij22 * x23;
-    let x139 = x133 * pr27;
-    let x140 = ih31 * pr1;
-    let x141 = ih33 * pr1;
-    let x142 = ij31 * x33 + ij11 * x82;
-    let x143 = ij31 * x82;
-    let x144 = x70 + x143;
-    let x145 = ie22 + if22;
-    let x146 = x22 * x142;
-    let x147 = x121 * pr27;
-    let x148 = ij31 * x32 - ij11 * pr2;
-    let x149 = ij31 * pr2;
-    let x150 = pr0 * pr27;
-    let x151 = x22 * x148;
-    let x152 = x2 * x85;
-    let x153 = x2 * (x14 - x15);
-    let pr29 = u6 * id22;
-    let pr22 = u8 * if22;
-    let pr17 = x39 * x89;
-    let pr19 = x2 * x83;
-    let pr12 = x3 * x83;
-    let pr54 = ih22 * x129;
-    let pr55 = ij22 * x121;
-    let pr44 = x4 * x39;
-    let pr6 = d3 * mf;
-    let pr7 = l6 * mh;
-    let pr14 = l7 * mj;
+    let x85 = d5_flexible_rider * x77;
+    let x86 = rr - x27;
+    let pr2 = x23 * x29;
+    let x87 = l8 * (x2 * x28 + x3 * x31) + x85 - x3 * x86 - l7 * (x2 * pr2 - x3 * x84)
+        + bfr01 * (x78 - x85 + x35 * x77);
+    let x88 = x13 + l3 * x8 + x3 * (rr + x14 - x45);
+    let pr52 = x6 * x44;
+    let x89 = d1 + pr52;
+    let x90 = x5 * x43 + x4 * x89;
+    let x91 = x13 + x3 * (rr + x14 - x15);
+    let x92 = x5 * x89;
+    let x93 = rr - x45 + x92;
+    let pr40 = x2 * x93;
+    let x94 = x44 * pr5 - pr40;
+    let x95 = rr - x15 + x47;
+    let pr32 = d3 * pr5;
+    let pr41 = x2 * x95;
+    let x96 = pr32 - pr41;
+    let x97 = rr - x27 - x34 - l6 * pr17;
+    let pr27 = x3 * x19;
+    let pr54 = l6 * pr27;
+    let pr42 = x2 * x97;
+    let x98 = pr54 + pr42;
+    let x99 = rr - x27 - l8 * x31 - d5_flexible_rider * pr17 - l7 * x84;
+    let x100 = d5_flexible_rider * x19 + l8 * x28 - l7 * pr2;
+    let x101 = x2 * x99 + x3 * x100;
+    let pr33 = mc * x40;
+    let pr19 = rr * md;
+    let x102 = pr33 + pr19;
+    let x103 = x45 - x92;
+    let x104 = d4_flexible_rider + l6 * x18;
+    let x105 = l5 * x17 + x16 * x104;
+    let x106 = l5 * x16 - x17 * x104;
+    let x107 = x4 * x105 - x5 * x106;
+    let x108 = x5 * x105 + x4 * x106;
+    let x109 = d4_flexible_rider + d5_flexible_rider * x18 + x53;
+    let x110 = x16 * x109 + l7 * x81;
+    let x111 = x17 * x109 - l7 * x80;
+    let x112 = x4 * x110 + x5 * x111;
+    let x113 = x4 * x111 - x5 * x110;
+    let x114 = x44 * pr51 - x44 * pr12;
+    let pr39 = x2 * x18;
+    let pr10 = x19 * x24;
+    let x115 = pr39 - x3 * pr10;
+    let pr7 = x19 * x25;
+    let x116 = x33 * pr1 - x51 * pr7;
+    let x117 = x33 * pr17 - x51 * pr10;
+    let x118 = x2 * x52 + x3 * x117;
+    let x119 = x30 * pr15 - l8 * (x5 * pr21 - x4 * pr22) + pr7 * pr30;
+    let x120 = x31 * pr15 - l8 * (x5 * pr22 + x4 * pr21) - pr10 * pr30;
+    let x121 = x2 * x54 + x3 * x120;
+    let x122 = x17 * x23 - x22 * pr21;
+    let x123 = x16 * x23 + x22 * pr22;
+    let x124 = x4 * x123 + x5 * x122;
+    let x125 = bfr01 - 1.0;
+    let x126 = x5 * x123 - x4 * x122;
+    let pr0 = x22 * x29;
+    let x127 = x3 * x126 - x2 * pr0;
+    let x128 = x90.powi(2i32);
+    let x129 = x2 * (x55 - ic33 * x4);
+    let x130 = pr27 - x2 * pr17;
+    let x131 = ih31 * x130;
+    let x132 = x65 - x131;
+    let x133 = x3 * x18 + x2 * pr10;
+    let x134 = ih31 * pr25 - ih33 * x130;
+    let x135 = x3 * pr2 + x2 * x84;
+    let x136 = ij31 * x32 + ij11 * x135;
+    let x137 = x3 * pr0 + x2 * x126;
+    let x138 = ij31 * x135;
+    let x139 = x68 + x138;
+    let x140 = ie22 * x11 + if22 * x11;
+    let x141 = ie33 + if11;
+    let x142 = x22 * x136;
+    let pr29 = ij22 * x23;
+    let x143 = x137 * pr29;
+    let x144 = ih31 * pr1;
+    let x145 = ih33 * pr1;
+    let x146 = ij31 * x30 + ij11 * x82;
+    let x147 = ij31 * x82;
+    let x148 = x69 + x147;
+    let x149 = ie22 + if22;
+    let x150 = x22 * x146;
+    let x151 = x124 * pr29;
+    let x152 = ij31 * x28 - ij11 * pr2;
+    let x153 = ij31 * pr2;
+    let x154 = pr0 * pr29;
+    let x155 = x22 * x152;
+    let x156 = x2 * x86;
+    let x157 = x2 * (x14 - x15);
+    let pr31 = u6 * id22;
+    let pr23 = u8 * if22;
+    let pr18 = x44 * x90;
+    let pr20 = x2 * x83;
+    let pr13 = x3 * x83;
+    let pr57 = ih22 * x133;
+    let pr58 = ij22 * x124;
+    let pr44 = x3 * x76;
+    let pr47 = x4 * x44;
+    let pr8 = d3 * mf;
+    let pr9 = l6 * mh;
+    let pr6 = l7 * x125;
+    let pr16 = mj * pr6;
     let pr3 = x0 * x3;
     let pr4 = x1 * x3;
-    let pr32 = me * x7;
-    let pr57 = x22.powi(2i32) * x31.powi(2i32);
-    let pr33 = me * x93;
-    let pr34 = mf * x95;
-    let pr52 = mh * x97;
-    let pr53 = mj * x100;
-    let pr41 = x2 * x101;
-    let pr56 = x19.powi(2i32) * x30.powi(2i32);
-    let pr45 = x5 * x7.powi(2i32);
-    let pr13 = x4 * x7;
-    let pr50 = u11 * l7;
-    let pr35 = x0 * pr13;
-    let pr36 = x1 * pr13;
+    let pr34 = me * x7;
+    let pr60 = x22.powi(2i32) * x29.powi(2i32);
+    let pr35 = me * x94;
+    let pr36 = mf * x96;
+    let pr55 = mh * x98;
+    let pr56 = mj * x101;
+    let pr43 = x2 * x102;
+    let pr59 = x19.powi(2i32) * x25.powi(2i32);
+    let pr48 = x5 * x7.powi(2i32);
+    let pr14 = x4 * x7;
+    let pr53 = u11 * pr6;
+    let pr37 = x0 * pr14;
+    let pr38 = x1 * pr14;
     out[0usize] = 0.5 * (u6.powi(2i32) * id22)
         + 0.5
-            * (u7.powi(2i32) * (ie33 + if11 + me * x39.powi(2i32) + d3.powi(2i32) * mf))
+            * (u7.powi(2i32) * (ie33 + if11 + me * x44.powi(2i32) + d3.powi(2i32) * mf))
         + 0.5 * (u8.powi(2i32) * if22)
         + u3
-            * (x3 * pr29 + x11 * pr22
+            * (x3 * pr31 + x11 * pr23
                 + 0.5
                     * (u3
-                        * (x9 * x60 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+                        * (x9 * x59 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
                             + if22 * x11.powi(2i32)
                             + x2
-                                * (x4 * (x61 + x62 + if11 * pr9 - x125) - x76 * pr23
-                                    + id11 * x2 + x30 * x128)
-                            + x3.powi(2i32) * (ic22 + id22 + x37)
-                            + mc * (x36 + x3.powi(2i32) * x28.powi(2i32))
-                            + me * (x87.powi(2i32) + x124) + mf * (x45 + x90.powi(2i32))
-                            + mh * (x79.powi(2i32) + x77.powi(2i32))
-                            + mj * (x86.powi(2i32) + x83.powi(2i32))
-                            + ih22 * x129.powi(2i32) + x131 * x132
-                            + ij22 * x133.powi(2i32) + x35 * x135 - x126 * x130))
+                                * (x4 * (x60 + x61 + if11 * pr11 - x129) - x75 * pr24
+                                    + id11 * x2 + x25 * x132)
+                            + x3.powi(2i32) * (ic22 + id22 + x42)
+                            + mc * (x41 + x3.powi(2i32) * x40.powi(2i32))
+                            + me * (x88.powi(2i32) + x128) + mf * (x50 + x91.powi(2i32))
+                            + mh * (x79.powi(2i32) + x76.powi(2i32))
+                            + mj * (x87.powi(2i32) + x83.powi(2i32))
+                            + ih22 * x133.powi(2i32) + x135 * x136
+                            + ij22 * x137.powi(2i32) + x32 * x139 - x130 * x134))
                 + u4
-                    * (x2 * x24 * pr31
+                    * (x2 * x36 * pr33
                         + x4
-                            * (x6 * x60 + x2 * x76 + if11 * (pr23 + x6 * x9) - x7 * x136)
-                        + x5 * (x61 + x62 - x125) + me * (x89 * pr38 - pr5 * pr17)
-                        + mf * (x44 * pr39 - x44 * pr30) + x29 * x128 + x82 * x132
-                        + x33 * x135 - mh * (x77 * pr40 + x77 * pr51)
-                        - mj * (x98 * pr19 + x99 * pr12) - pr8 * pr54 - x130 * pr1
-                        - x133 * pr55)
+                            * (x6 * x59 + x2 * x75 + if11 * (pr24 + x6 * x9) - x7 * x140)
+                        + x5 * (x60 + x61 - x129) + me * (x90 * pr40 - pr5 * pr18)
+                        + mf * (x49 * pr41 - x49 * pr32) + x24 * x132 + x82 * x136
+                        + x30 * x139 - mh * (x76 * pr42 + x76 * pr54)
+                        - mj * (x99 * pr20 + x100 * pr13) - pr7 * pr57 - x134 * pr1
+                        - x137 * pr58)
                 + u5
-                    * (x3 * (ic22 + id22) + x6 * x136 + x7 * (x58 + x59 + if11 * x9)
-                        + mc * (x3 * x24.powi(2i32) - x3 * x27 * x28)
-                        + me * (x3 * x89.powi(2i32) - x87 * x102)
-                        + mf * (x3 * x44.powi(2i32) - x43 * x90)
-                        + mj * (x112 * pr12 + x86 * x111) + x18 * pr54 - x19 * x130
-                        + x132 * pr2 + ij22 * x133 * pr0 - x32 * x135
-                        - mh * (x79 * x106 + x3 * x77 * x107))
+                    * (x3 * (ic22 + id22) + x6 * x140 + x7 * (x57 + x58 + if11 * x9)
+                        + mc * (x3 * x36.powi(2i32) - x3 * x39 * x40)
+                        + me * (x3 * x90.powi(2i32) - x88 * x103)
+                        + mf * (x3 * x49.powi(2i32) - x48 * x91)
+                        + mj * (x113 * pr13 + x87 * x112) + x18 * pr57 - x19 * x134
+                        + x136 * pr2 + ij22 * x137 * pr0 - x28 * x139
+                        - mh * (x79 * x107 + x108 * pr44))
                 + u7
-                    * (x61 + x137 * pr9
-                        + me * (x7 * (x87 * pr44 - pr17 * pr25) + pr10 * pr17)
-                        + (x7 * (x4 * x90 - x44 * pr25) + x44 * pr10) * pr6)
+                    * (x60 + x141 * pr11
+                        + me * (x7 * (x88 * pr47 - pr18 * pr26) + pr12 * pr18)
+                        + (x7 * (x4 * x91 - x49 * pr26) + x49 * pr12) * pr8)
                 + u9
-                    * (x66 - x127 + (x77 * pr37 - x77 * pr58 - x79 * pr8) * pr7
-                        + mj * (x52 * pr19 + x116 * pr12 - x86 * x115) + x138 - x139)
-                + u10 * (x138 - x139 + mj * (x54 * pr19 + x55 * pr12 + x51 * x86))
-                + u11 * (x69 + x134 + (x122 * pr12 - x86 * x121 - pr0 * pr19) * pr14)
+                    * (x65 - x131 + (x76 * pr39 - pr10 * pr44 - x79 * pr7) * pr9
+                        + mj * (x52 * pr20 + x117 * pr13 - x87 * x116) + x142 - x143)
+                + u10 * (x142 - x143 + mj * (x87 * x119 + x54 * pr20 + x120 * pr13))
+                + u11 * (x68 + x138 - (x126 * pr13 - x87 * x124 - pr0 * pr20) * pr16)
                 - u1
-                    * (pr3 * pr18 - mh * (x1 * x77 - x0 * x79)
-                        - mj * (x1 * x83 + x0 * x86) + mc * (x1 * x24 + x28 * pr3)
-                        + me * (x0 * x87 + x1 * x89) + mf * (x1 * x44 + x0 * x90))
+                    * (pr3 * pr19 - mh * (x1 * x76 - x0 * x79)
+                        - mj * (x1 * x83 + x0 * x87) + mc * (x1 * x36 + x40 * pr3)
+                        + me * (x0 * x88 + x1 * x90) + mf * (x1 * x49 + x0 * x91))
                 - u2
-                    * (pr4 * pr18 - mc * (x0 * x24 - x28 * pr4)
-                        - me * (x0 * x89 - x1 * x87) - mf * (x0 * x44 - x1 * x90)
-                        + mh * (x1 * x79 + x0 * x77) + mj * (x0 * x83 - x1 * x86)))
+                    * (pr4 * pr19 - mc * (x0 * x36 - x40 * pr4)
+                        - me * (x0 * x90 - x1 * x88) - mf * (x0 * x49 - x1 * x91)
+                        + mh * (x1 * x79 + x0 * x76) + mj * (x0 * x83 - x1 * x87)))
         + u5
-            * (pr29 + x6 * pr22
+            * (pr31 + x6 * pr23
                 + u1
-                    * (mc * (x0 * x27 - x24 * pr4) + mf * (x0 * x43 - x44 * pr4)
-                        + me * (x0 * x102 - x89 * pr4) + mh * (x0 * x106 - x107 * pr4)
-                        + mj * (x0 * x111 + x112 * pr4))
+                    * (mc * (x0 * x39 - x36 * pr4) + mf * (x0 * x48 - x49 * pr4)
+                        + me * (x0 * x103 - x90 * pr4) + mh * (x0 * x107 - x108 * pr4)
+                        + mj * (x0 * x112 + x113 * pr4))
                 + u2
-                    * (mc * (x1 * x27 + x24 * pr3) + mf * (x1 * x43 + x44 * pr3)
-                        + me * (x1 * x102 + x89 * pr3) + mh * (x1 * x106 + x107 * pr3)
-                        + mj * (x1 * x111 - x112 * pr3))
+                    * (mc * (x1 * x39 + x36 * pr3) + mf * (x1 * x48 + x49 * pr3)
+                        + me * (x1 * x103 + x90 * pr3) + mh * (x1 * x107 + x108 * pr3)
+                        + mj * (x1 * x112 - x113 * pr3))
                 + u4
-                    * (x7 * (x63 + x64 - x44 * pr6 - (ie22 - if11 + if22) * pr26)
-                        + x142 * pr2 - x32 * x144 - pr17 * pr32 - mj * x99 * x112
-                        - ih22 * x19 * pr1 - pr0 * pr55
-                        - x19 * (x68 - x141 - x107 * pr7))
+                    * (x7 * (x62 + x63 - x49 * pr8 - (ie22 - if11 + if22) * pr28)
+                        + x146 * pr2 - x28 * x148 - pr18 * pr34 - mj * x100 * x113
+                        - ih22 * x19 * pr1 - pr0 * pr58
+                        - x19 * (x67 - x145 - x108 * pr9))
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x36 + x27.powi(2i32))
-                            + mf * (x43.powi(2i32) + x45) + ih22 * x18.powi(2i32)
-                            + ih33 * x19.powi(2i32) + x6.powi(2i32) * x145
+                        * (ic22 + id22 + mc * (x41 + x39.powi(2i32))
+                            + mf * (x48.powi(2i32) + x50) + ih22 * x18.powi(2i32)
+                            + ih33 * x19.powi(2i32) + x6.powi(2i32) * x149
                             + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x124 + x102.powi(2i32))
-                            + mh * (x106.powi(2i32) + x107.powi(2i32))
-                            + mj * (x111.powi(2i32) + x112.powi(2i32)) + ij22 * pr57
-                            - x148 * pr2 + x32 * (x71 - x149)))
+                            + me * (x128 + x103.powi(2i32))
+                            + mh * (x107.powi(2i32) + x108.powi(2i32))
+                            + mj * (x112.powi(2i32) + x113.powi(2i32)) + ij22 * pr60
+                            - x152 * pr2 + x28 * (x70 - x153)))
                 + u7
-                    * (ie31 * x7 - (x102 * pr44 + x5 * pr17) * pr32
-                        - x7 * (x4 * x43 + x5 * x44) * pr6)
+                    * (ie31 * x7 - (x103 * pr47 + x5 * pr18) * pr34
+                        - x7 * (x4 * x48 + x5 * x49) * pr8)
                 - u9
-                    * (ih31 * x19 - mj * (x112 * x116 - x111 * x115) + x150 + x151
-                        - (x106 * pr8 + x107 * pr28) * pr7)
-                - u10 * (x150 + x151 - mj * (x51 * x111 + x55 * x112))
-                - u11 * (x71 - x149 - (x112 * x122 - x111 * x121) * pr14))
+                    * (ih31 * x19 - mj * (x113 * x117 - x112 * x116) + x154 + x155
+                        - (x107 * pr7 + x108 * pr10) * pr9)
+                - u10 * (x154 + x155 - mj * (x112 * x119 + x113 * x120))
+                - u11 * (x70 - x153 + (x113 * x126 - x112 * x124) * pr16))
         + u4
-            * (u1 * (x1 * pr33 + x1 * pr34 - x1 * pr52 - x1 * pr53 - x1 * pr41)
-                + u2 * (x0 * pr41 + x0 * pr52 + x0 * pr53 - x0 * pr33 - x0 * pr34)
+            * (u1 * (x1 * pr35 + x1 * pr36 - x1 * pr55 - x1 * pr56 - x1 * pr43)
+                + u2 * (x0 * pr43 + x0 * pr55 + x0 * pr56 - x0 * pr35 - x0 * pr36)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x28.powi(2i32) + x37
+                        * (id11 + mc * x40.powi(2i32) + x42
                             + x4
-                                * (ic11 * x4 + x56 + x6 * (x63 + x64)
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x145))
-                            + x5 * (x57 + ic33 * x5 + x65 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x39.powi(2i32) + x92.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x94.powi(2i32))
-                            + mh * (l6.powi(2i32) * x19.powi(2i32) + x96.powi(2i32))
-                            + mj * (x98.powi(2i32) + x99.powi(2i32)) + x29 * (x67 - x140)
-                            + ih22 * pr56 + x82 * x142 + ij22 * x121.powi(2i32)
-                            + x33 * x144 - (x68 - x141) * pr1))
+                                * (ic11 * x4 + x55 + x6 * (x62 + x63)
+                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x149))
+                            + x5 * (x56 + ic33 * x5 + x64 + ie33 * x5 + if11 * x5)
+                            + me * (x7.powi(2i32) * x44.powi(2i32) + x93.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x95.powi(2i32))
+                            + mh * (l6.powi(2i32) * x19.powi(2i32) + x97.powi(2i32))
+                            + mj * (x99.powi(2i32) + x100.powi(2i32))
+                            + x24 * (x66 - x144) + ih22 * pr59 + x82 * x146
+                            + ij22 * x124.powi(2i32) + x30 * x148 - (x67 - x145) * pr1))
                 + u7
-                    * (x65 + x5 * x137 + me * (x92 * pr49 + x39.powi(2i32) * pr45)
-                        + (d3 * pr45 + x6 * x94) * pr6)
+                    * (x64 + x5 * x141 + me * (x93 * pr52 + x44.powi(2i32) * pr48)
+                        + (d3 * pr48 + x6 * x95) * pr8)
                 + u9
-                    * (x67 - x140 + (l6 * x19.powi(2i32) * x29 - x18 * x96) * pr7 + x146
-                        - mj * (x52 * x98 + x99 * x116) + x147)
-                + u10 * (x146 + x147 - mj * (x54 * x98 + x55 * x99))
-                + u11 * (x70 + x143 + (x98 * pr0 - x99 * x122) * pr14) - pr13 * pr22)
+                    * (x66 - x144 + (l6 * x19.powi(2i32) * x24 - x18 * x97) * pr9 + x150
+                        - mj * (x52 * x99 + x100 * x117) + x151)
+                + u10 * (x150 + x151 - mj * (x54 * x99 + x100 * x120))
+                + u11 * (x69 + x147 - (x99 * pr0 - x100 * x126) * pr16) - pr14 * pr23)
         + u1
-            * (0.5 * (u1 * x75)
-                + mj * (u10 * (x0 * x51 + x1 * x118) + (x1 * x123 - x0 * x121) * pr50)
-                + u9 * ((x1 * x114 + x0 * pr8) * pr7 + mj * (x1 * x117 - x0 * x115))
-                - u7 * (me * (x39 * pr35 - x1 * x113) + (pr35 + x1 * x10) * pr6))
+            * (0.5 * (u1 * x74)
+                + mj * (u10 * (x1 * x121 + x0 * x119) - (x1 * x127 - x0 * x124) * pr53)
+                + u9 * ((x1 * x115 + x0 * pr7) * pr9 + mj * (x1 * x118 - x0 * x116))
+                - u7 * (me * (x44 * pr37 - x1 * x114) + (pr37 + x1 * x10) * pr8))
         + u2
-            * (0.5 * (u2 * x75)
-                + mj * (u10 * (x1 * x51 - x0 * x118) - (x1 * x121 + x0 * x123) * pr50)
-                + u7 * ((x0 * x10 - pr36) * pr6 - me * (x39 * pr36 + x0 * x113))
-                + u9 * ((x1 * pr8 - x0 * x114) * pr7 - mj * (x1 * x115 + x0 * x117)))
+            * (0.5 * (u2 * x74)
+                + mj * (u10 * (x1 * x119 - x0 * x121) + (x1 * x124 + x0 * x127) * pr53)
+                + u7 * ((x0 * x10 - pr38) * pr8 - me * (x44 * pr38 + x0 * x114))
+                + u9 * ((x1 * pr7 - x0 * x115) * pr9 - mj * (x1 * x116 + x0 * x118)))
         + u9
             * (0.5
                 * (u9
-                    * (ih11 + x73 + x74
+                    * (ih11 + x72 + x73
                         + l6.powi(2i32) * mh
-                            * (x18.powi(2i32) + pr56 + x19.powi(2i32) * x29.powi(2i32))
-                        + mj * (x52.powi(2i32) + x115.powi(2i32) + x116.powi(2i32))))
-                + u10 * (x73 + x74 + mj * (x52 * x54 + x55 * x116 - x51 * x115))
-                + u11 * (x72 + (x115 * x121 + x116 * x122 - x52 * pr0) * pr14))
+                            * (x18.powi(2i32) + pr59 + x19.powi(2i32) * x24.powi(2i32))
+                        + mj * (x52.powi(2i32) + x116.powi(2i32) + x117.powi(2i32))))
+                + u10 * (x72 + x73 + mj * (x52 * x54 - x116 * x119 + x117 * x120))
+                + u11 * (x71 - (x116 * x124 + x117 * x126 - x52 * pr0) * pr16))
         + u10
             * (0.5
                 * (u10
-                    * (mj * (x51.powi(2i32) + x54.powi(2i32) + x55.powi(2i32)) + x73
-                        + x74))
-                + u11 * (x72 + (x55 * x122 - x54 * pr0 - x51 * x121) * pr14))
+                    * (x72 + x73
+                        + mj * (x54.powi(2i32) + x119.powi(2i32) + x120.powi(2i32))))
+                + u11 * (x71 + (x119 * x124 + x54 * pr0 - x120 * x126) * pr16))
         + 0.5
             * (u11.powi(2i32)
                 * (ij33
-                    + l7.powi(2i32) * mj * (x121.powi(2i32) + pr57 + x122.powi(2i32))));
-    out[1usize] = g * x2 * pr18
+                    + l7.powi(2i32) * mj * x125.powi(2i32)
+                        * (x124.powi(2i32) + pr60 + x126.powi(2i32))));
+    out[1usize] = g * x2 * pr19
         + stiffness_factor
             * (0.5 * (d5_flexible_rider.powi(2i32) * k9 * x19.powi(2i32))
                 + 0.5 * (q10.powi(2i32) * k10) + 0.5 * (q11.powi(2i32) * k11))
-        + mc * g * (x12 - x2 * x27) + me * g * (x12 - l4 * pr9 - x9 * x39 + x153)
-        + mf * g * (x12 - d3 * x9 + x153) - g * mh * (l5 * pr24 - x152 - l6 * x126)
-        - g * mj * (l8 * x35 - x152 + l7 * x131 - d5_flexible_rider * x126);
+        + mc * g * (x12 - x2 * x39) + me * g * (x12 - l4 * pr11 - x9 * x44 + x157)
+        + mf * g * (x12 - d3 * x9 + x157) - g * mh * (l5 * pr25 - x156 - l6 * x130)
+        - g * mj * (l8 * x32 - x156 + l7 * x135 - d5_flexible_rider * x130);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
@@ -4242,7 +4365,7 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]
     jac[9usize] = 0.0;
     jac[10usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 12950 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 13153 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -4325,6 +4448,7 @@ pub fn dynamics_jacobian(
     let c11 = p[50usize];
     let stiffness_factor = p[51usize];
     let damping_factor = p[52usize];
+    let bfr01 = p[53usize];
     let u1d = a[0usize];
     let u2d = a[1usize];
     let u3d = a[2usize];
@@ -4349,28 +4473,28 @@ pub fn dynamics_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr68 = x2 * x7;
-    let x8 = pr68;
-    let pr31 = x3 * x5;
-    let x9 = x6 * pr31;
+    let pr72 = x2 * x7;
+    let x8 = pr72;
+    let pr34 = x3 * x5;
+    let x9 = x6 * pr34;
     let x10 = x8 + x9;
-    let pr289 = x3 * x7;
-    let pr36 = x2 * x5;
-    let x11 = pr289 - x6 * pr36;
-    let pr88 = x2 * x6;
-    let x12 = pr88;
-    let x13 = x7 * pr31;
+    let pr299 = x3 * x7;
+    let pr41 = x2 * x5;
+    let x11 = pr299 - x6 * pr41;
+    let pr91 = x2 * x6;
+    let x12 = pr91;
+    let x13 = x7 * pr34;
     let x14 = x12 - x13;
-    let pr288 = x3 * x6;
-    let pr305 = x7 * pr36;
-    let x15 = pr288 + pr305;
+    let pr298 = x3 * x6;
+    let pr315 = x7 * pr41;
+    let x15 = pr298 + pr315;
     let x16 = -(x15.powi(2i32) - 1.0);
     let r0 = x16.sqrt();
     let ir0 = 1.0 / r0;
     let x17 = ir0;
     let x18 = rr * x3;
-    let x19 = pr31;
-    let x20 = pr36;
+    let x19 = pr34;
+    let x20 = pr41;
     let x21 = d1 * x4;
     let x22 = d2 * x5;
     let x23 = x21 + x22;
@@ -4378,12 +4502,12 @@ pub fn dynamics_jacobian(
     let x25 = d3 * x11;
     let x26 = d1 * x5;
     let x27 = d2 * x4;
-    let pr15 = d3 * x7;
-    let x28 = pr15;
+    let pr16 = d3 * x7;
+    let x28 = pr16;
     let x29 = d3 * x6;
-    let pr65 = rf * x7;
-    let pr312 = x15 * pr65;
-    let x30 = pr312 * ir0;
+    let pr69 = rf * x7;
+    let pr322 = x15 * pr69;
+    let x30 = pr322 * ir0;
     let x31 = lam_.cos();
     let x32 = lam_.sin();
     let x33 = q9.cos();
@@ -4392,3462 +4516,3519 @@ pub fn dynamics_jacobian(
     let x36 = q10.sin();
     let x37 = q11.cos();
     let x38 = q11.sin();
-    let pr143 = d5_flexible_rider * x34;
-    let x39 = pr143;
-    let pr324 = d5_flexible_rider * x33;
-    let x40 = pr324;
-    let pr11 = u5 * x4;
-    let x41 = d2 * pr11;
-    let pr5 = x4 * x7;
-    let pr168 = u7 * d3;
-    let x42 = pr5 * pr168;
-    let x43 = d1 + x29 + x30;
-    let x44 = x5 * x43;
-    let x45 = d2 * pr31;
-    let x46 = d3 * x14;
-    let x47 = l1 * x4;
-    let x48 = l2 * x5;
-    let x49 = x47 + x48;
-    let x50 = l2 * x4;
-    let x51 = l1 * x5;
-    let x52 = x50 - x51;
-    let x53 = u3 * x49;
-    let x54 = rr - x50 + x51;
-    let pr276 = x1 * x4;
-    let pr13 = x0 * x3;
-    let x55 = pr276 + x5 * pr13;
-    let pr14 = x1 * x3;
-    let x56 = x0 * x5 + x4 * pr14;
-    let x57 = x1 * x5 - x4 * pr13;
-    let x58 = x1 * x49;
-    let x59 = x0 * x49;
-    let pr70 = x4 * x31;
-    let x60 = pr70;
-    let pr73 = x5 * x32;
-    let x61 = pr73;
+    let pr74 = x4 * x31;
+    let x39 = pr74;
+    let pr77 = x5 * x32;
+    let x40 = pr77;
+    let x41 = x39 + x40;
+    let pr75 = x4 * x32;
+    let x42 = pr75;
+    let pr76 = x5 * x31;
+    let x43 = pr76;
+    let x44 = x42 - x43;
+    let pr337 = d4_flexible_rider * x44;
+    let x45 = pr337;
+    let x46 = d4_flexible_rider * x41;
+    let x47 = d4_flexible_rider * x32;
+    let x48 = d4_flexible_rider * x31;
+    let pr290 = x2 * x33;
+    let x49 = pr290;
+    let x50 = x2 * x34;
+    let pr146 = d5_flexible_rider * x34;
+    let x51 = pr146;
+    let x52 = x33 * x36 + x34 * x35;
+    let x53 = x33 * x35;
+    let x54 = x34 * x36;
+    let x55 = x53 - x54;
+    let pr31 = x31 * x55;
+    let pr32 = x32 * x55;
+    let x56 = x5 * pr31 - x4 * pr32;
+    let x57 = x5 * pr32;
+    let x58 = x4 * pr31;
+    let x59 = x57 + x58;
+    let x60 = x2 * x52;
+    let x61 = x3 * x59;
     let x62 = x60 + x61;
-    let pr71 = x4 * x32;
-    let x63 = pr71;
-    let pr72 = x5 * x31;
-    let x64 = pr72;
-    let x65 = x63 - x64;
-    let pr281 = x2 * x33;
-    let x66 = pr281;
-    let x67 = x2 * x34;
-    let x68 = x33 * x35;
-    let x69 = x34 * x36;
-    let x70 = x68 - x69;
-    let x71 = x34 * x35;
-    let x72 = x33 * x36;
-    let x73 = x71 + x72;
-    let x74 = x73 * pr72;
-    let x75 = x73 * pr71;
-    let x76 = x74 - x75;
-    let x77 = x73 * pr73 + x73 * pr70;
-    let pr29 = x31 * x70;
-    let pr30 = x32 * x70;
-    let x78 = x5 * pr29 - x4 * pr30;
-    let x79 = x5 * pr30;
-    let x80 = x4 * pr29;
-    let x81 = x79 + x80;
-    let x82 = x2 * x70 - x3 * x77;
-    let x83 = x3 * x70;
-    let x84 = x2 * x77;
-    let x85 = x83 + x84;
-    let x86 = x2 * x73;
-    let x87 = x3 * x81;
-    let x88 = x86 + x87;
-    let x89 = x2 * x81 - x3 * x73;
-    let x90 = x0 * x78 + x1 * x88;
-    let x91 = x1 * x78 - x0 * x88;
-    let x92 = mc * (x0 * x52 - x49 * pr14);
-    let x93 = mc * (x1 * x52 + x49 * pr13);
-    let pr26 = x4 * x6;
-    let x94 = l3 * pr26;
-    let x95 = l4 * x5;
-    let x96 = x94 + x95;
-    let x97 = l3 * x10;
-    let pr23 = x3 * x4;
-    let x98 = l4 * pr23;
-    let x99 = l3 * x11;
-    let pr25 = x2 * x4;
-    let x100 = l4 * pr25;
-    let x101 = l4 * x4;
-    let pr51 = x5 * x6;
-    let x102 = l3 * pr51;
-    let x103 = u5 * d2;
-    let pr244 = u7 * l3;
-    let x104 = pr5 * pr244;
-    let pr108 = x5 * x7;
-    let x105 = pr108 * pr244;
-    let x106 = d2 + l4;
-    let x107 = d3 + l3;
-    let x108 = x4 * x106;
-    let x109 = x5 * x106;
-    let pr49 = x107 * pr5;
-    let x110 = x0 * pr49;
-    let x111 = x1 * pr49;
-    let pr9 = u5 * x5;
-    let pr249 = d2 * pr9;
-    let x112 = pr249;
-    let x113 = x6 * pr168;
-    let x114 = u7 * pr15;
-    let x115 = d1 + x29;
-    let pr190 = x3 * pr15;
-    let x116 = pr190;
-    let x117 = x5 * x115;
-    let x118 = x27 - x117;
-    let x119 = u7.powi(2i32) * pr15;
-    let x120 = x4 * x115;
-    let x121 = x22 + x120;
-    let x122 = mf * (x0 * x118 - x121 * pr14);
-    let x123 = mf * (x1 * x118 + x121 * pr13);
-    let pr323 = d4_flexible_rider * x65;
-    let x124 = pr323;
-    let x125 = d4_flexible_rider * x62;
-    let x126 = d4_flexible_rider * x32;
-    let x127 = d4_flexible_rider * x31;
-    let x128 = l5 * x62;
-    let pr57 = x3 * x65;
-    let x129 = l5 * pr57;
-    let pr32 = x2 * x65;
-    let x130 = l5 * pr32;
-    let x131 = l5 * x65;
-    let x132 = l5 * x31;
-    let pr113 = l6 * x33;
-    let x133 = x32 * pr113;
-    let x134 = l5 * x32;
-    let x135 = x31 * pr113;
-    let pr37 = u9 * x33;
-    let x136 = l6 * pr37;
-    let pr33 = l6 * x34;
-    let pr197 = u9 * x32;
-    let x137 = pr33 * pr197;
-    let pr196 = u9 * x31;
-    let x138 = pr33 * pr196;
-    let x139 = x2 * pr37;
-    let x140 = x127 + x134 + x135;
-    let x141 = x126 - x132 + x133;
-    let pr292 = x3 * pr33;
-    let x142 = pr292;
-    let x143 = u9.powi(2i32) * pr33;
-    let x144 = l8 * x78;
-    let x145 = l8 * x88;
-    let x146 = l8 * x89;
-    let x147 = l8 * x73;
-    let x148 = l8 * x81;
-    let x149 = l8 * pr30;
-    let x150 = l8 * pr29;
-    let pr47 = l7 * x38;
-    let x151 = x35 * pr47;
-    let x152 = l8 * x36;
-    let x153 = x151 - x152;
-    let x154 = x36 * pr47;
-    let x155 = l8 * x35;
-    let x156 = x154 + x155;
-    let pr75 = u9 * x153;
-    let x157 = pr75;
-    let pr45 = u9 * x34;
-    let x158 = x153 * pr45;
-    let pr7 = l7 * x37;
-    let pr201 = u11 * pr7;
-    let x159 = x35 * pr201;
-    let x160 = x36 * pr201;
-    let x161 = pr201;
-    let pr90 = u11 * x38;
-    let x162 = x32 * pr90;
-    let x163 = x31 * pr90;
-    let x164 = d5_flexible_rider + x154 + x155;
-    let x165 = x78 * pr47;
-    let x166 = l8 * x76;
-    let x167 = x165 - x166;
-    let x168 = l8 * x82;
-    let x169 = x88 * pr47;
-    let x170 = x168 + x169;
-    let x171 = x33 * x164;
-    let x172 = x34 * x153;
-    let x173 = x171 + x172;
-    let x174 = l8 * x70;
-    let pr22 = x38 * x73;
-    let x175 = l7 * pr22;
-    let x176 = x174 + x175;
-    let x177 = x81 * pr47;
-    let x178 = l8 * x77;
-    let x179 = x177 - x178;
-    let x180 = x33 * x153;
-    let x181 = x180 - x34 * x164;
-    let pr2 = x38 * x70;
-    let pr333 = l7 * pr2;
-    let x182 = pr333;
-    let x183 = x147 - x182;
-    let pr8 = u3 * x2;
-    let x184 = x5 * pr8;
-    let pr6 = u3 * x3;
-    let x185 = pr6;
-    let x186 = x4 * pr8;
+    let x63 = x2 * x59 - x3 * x52;
+    let x64 = l8 * x56;
+    let x65 = l8 * x62;
+    let x66 = l8 * x63;
+    let x67 = l8 * x52;
+    let x68 = l8 * x59;
+    let x69 = l8 * pr32;
+    let x70 = l8 * pr31;
+    let pr24 = l7 * x38;
+    let x71 = x35 * pr24 - l8 * x36;
+    let x72 = x36 * pr24;
+    let x73 = l8 * x35;
+    let x74 = x72 + x73;
+    let x75 = l5 * x41;
+    let pr58 = x3 * x44;
+    let x76 = l5 * pr58;
+    let pr35 = x2 * x44;
+    let x77 = l5 * pr35;
+    let x78 = l5 * x44;
+    let x79 = l5 * x31;
+    let pr114 = l6 * x33;
+    let x80 = x32 * pr114;
+    let x81 = l5 * x32;
+    let x82 = x31 * pr114;
+    let x83 = d5_flexible_rider - l6;
+    let pr145 = d5_flexible_rider * x33;
+    let x84 = pr145;
+    let pr12 = u5 * x4;
+    let x85 = d2 * pr12;
+    let pr6 = x4 * x7;
+    let pr170 = u7 * d3;
+    let x86 = pr6 * pr170;
+    let x87 = d1 + x29 + x30;
+    let x88 = x5 * x87;
+    let x89 = d2 * pr34;
+    let x90 = d3 * x14;
+    let x91 = l1 * x4;
+    let x92 = l2 * x5;
+    let x93 = x91 + x92;
+    let x94 = l2 * x4;
+    let x95 = l1 * x5;
+    let x96 = x94 - x95;
+    let x97 = u3 * x93;
+    let x98 = rr - x94 + x95;
+    let pr284 = x1 * x4;
+    let pr14 = x0 * x3;
+    let x99 = pr284 + x5 * pr14;
+    let pr15 = x1 * x3;
+    let x100 = x0 * x5 + x4 * pr15;
+    let x101 = x1 * x5 - x4 * pr14;
+    let x102 = x1 * x93;
+    let x103 = x0 * x93;
+    let x104 = x52 * pr76;
+    let x105 = x52 * pr75;
+    let x106 = x104 - x105;
+    let x107 = x52 * pr77 + x52 * pr74;
+    let x108 = x2 * x55 - x3 * x107;
+    let x109 = x3 * x55;
+    let x110 = x2 * x107;
+    let x111 = x109 + x110;
+    let x112 = x0 * x56 + x1 * x62;
+    let x113 = x1 * x56 - x0 * x62;
+    let x114 = mc * (x0 * x96 - x93 * pr15);
+    let x115 = mc * (x1 * x96 + x93 * pr14);
+    let pr29 = x4 * x6;
+    let x116 = l3 * pr29;
+    let x117 = l4 * x5;
+    let x118 = x116 + x117;
+    let x119 = l3 * x10;
+    let pr26 = x3 * x4;
+    let x120 = l4 * pr26;
+    let x121 = l3 * x11;
+    let pr28 = x2 * x4;
+    let x122 = l4 * pr28;
+    let x123 = l4 * x4;
+    let pr54 = x5 * x6;
+    let x124 = l3 * pr54;
+    let x125 = u5 * d2;
+    let pr251 = u7 * l3;
+    let x126 = pr6 * pr251;
+    let pr109 = x5 * x7;
+    let x127 = pr109 * pr251;
+    let x128 = d2 + l4;
+    let x129 = d3 + l3;
+    let x130 = x4 * x128;
+    let x131 = x5 * x128;
+    let pr52 = x129 * pr6;
+    let x132 = x0 * pr52;
+    let x133 = x1 * pr52;
+    let pr11 = u5 * x5;
+    let pr256 = d2 * pr11;
+    let x134 = pr256;
+    let x135 = x6 * pr170;
+    let x136 = u7 * pr16;
+    let x137 = d1 + x29;
+    let pr192 = x3 * pr16;
+    let x138 = pr192;
+    let x139 = x5 * x137;
+    let x140 = x27 - x139;
+    let x141 = u7.powi(2i32) * pr16;
+    let x142 = x4 * x137;
+    let x143 = x22 + x142;
+    let x144 = mf * (x0 * x140 - x143 * pr15);
+    let x145 = mf * (x1 * x140 + x143 * pr14);
+    let pr42 = u9 * x33;
+    let x146 = l6 * pr42;
+    let pr36 = u9 * x34;
+    let pr342 = l6 * pr36;
+    let x147 = x32 * pr342;
+    let x148 = x31 * pr342;
+    let x149 = x2 * pr42;
+    let x150 = x48 + x81 + x82;
+    let x151 = x47 - x79 + x80;
+    let pr43 = l6 * x34;
+    let pr302 = x3 * pr43;
+    let x152 = pr302;
+    let x153 = u9.powi(2i32) * pr43;
+    let pr79 = u9 * x71;
+    let x154 = pr79;
+    let x155 = x71 * pr36;
+    let pr8 = l7 * x37;
+    let pr336 = u11 * pr8;
+    let x156 = x35 * pr336;
+    let x157 = d5_flexible_rider + x72 + x73;
+    let pr113 = u10.powi(2i32) * pr24;
+    let x158 = x106 * pr113;
+    let x159 = x56 * pr24;
+    let x160 = l8 * x106;
+    let x161 = x159 - x160;
+    let x162 = l8 * x108;
+    let x163 = x62 * pr24;
+    let pr3 = x38 * x55;
+    let pr206 = l7 * pr3;
+    let x164 = u10.powi(2i32) * pr206;
+    let x165 = x107 * pr113;
+    let x166 = x33 * x157;
+    let x167 = x34 * x71;
+    let x168 = x166 + x167;
+    let pr44 = bfr01 * x83;
+    let x169 = x33 * pr44;
+    let x170 = l8 * x55;
+    let x171 = x52 * pr24;
+    let x172 = x170 + x171;
+    let x173 = x59 * pr24;
+    let x174 = l8 * x107;
+    let x175 = x169 + x170 + x171;
+    let x176 = x52 * pr113;
+    let x177 = x33 * x71;
+    let x178 = x177 - x34 * x157;
+    let x179 = pr206;
+    let x180 = x67 - x179;
+    let pr215 = x34 * pr44;
+    let x181 = x67 + pr215 - x179;
+    let pr10 = u3 * x2;
+    let x182 = x5 * pr10;
+    let pr7 = u3 * x3;
+    let x183 = pr7;
+    let x184 = x4 * pr10;
     let pr99 = u4 * x4;
-    let x187 = pr99;
-    let pr56 = u4 * x5;
-    let x188 = pr56;
-    let x189 = x184 - x187;
-    let x190 = x186 + x188;
-    let x191 = u5 + x185;
-    let x192 = x5 * x190;
-    let x193 = x4 * x189;
-    let x194 = x192 - x193;
-    let pr182 = x2 * x191;
-    let x195 = pr182;
-    let x196 = x5 * x189;
-    let x197 = x4 * x190;
-    let x198 = x196 + x197;
-    let x199 = u5 * x190;
-    let x200 = u5 * x189;
-    let x201 = ic31 * x190;
-    let x202 = ic11 * x189;
-    let x203 = x201 - x202;
-    let x204 = ic33 * x190;
-    let x205 = ic31 * x189;
-    let x206 = x204 - x205;
-    let x207 = u4 * x198;
-    let x208 = x191 * x206;
-    let x209 = x191 * x203;
-    let x210 = ic11 * x4;
-    let pr261 = ic31 * x5;
-    let x211 = pr261;
-    let x212 = x210 + x211;
-    let pr260 = ic31 * x4;
-    let x213 = pr260;
-    let x214 = ic33 * x5;
-    let x215 = x213 + x214;
-    let x216 = u5 + u6 + x185;
-    let x217 = x2 * x216;
-    let x218 = u3 * x11;
-    let pr221 = u3 * x15;
-    let x219 = pr221;
-    let x220 = u4 * pr26;
-    let pr238 = u4 * pr5;
-    let x221 = pr238;
-    let pr240 = u5 * x7;
-    let x222 = pr240;
-    let pr166 = u5 * x6;
-    let x223 = pr166;
-    let x224 = x218 + x220 + x222;
-    let x225 = x219 - x221 + x223;
-    let x226 = u7 + x186 + x188;
-    let x227 = x5 * x226;
-    let x228 = x10 * x224;
-    let x229 = x14 * x225;
-    let x230 = x226 * pr23;
-    let x231 = x228 + x229 - x230;
-    let x232 = x11 * x224;
-    let x233 = x15 * x225;
-    let x234 = x226 * pr25;
-    let x235 = x7 * x224;
-    let x236 = x6 * x225;
-    let x237 = x235 + x236;
-    let x238 = x4 * x226;
-    let x239 = x6 * x224;
-    let x240 = x7 * x225;
-    let x241 = x239 - x240;
-    let x242 = u7 * x225;
-    let x243 = u7 * x224;
-    let x244 = ie11 * x224;
-    let x245 = ie31 * x226;
-    let x246 = x244 + x245;
-    let pr264 = ie22 * x225;
-    let x247 = pr264;
-    let pr265 = ie31 * x224;
-    let x248 = pr265;
-    let x249 = ie33 * x226;
-    let x250 = x248 + x249;
-    let x251 = x225 * x250;
-    let x252 = x226 * pr264;
-    let x253 = x226 * x246;
-    let x254 = x224 * x250;
-    let pr174 = ie22 * x224;
-    let x255 = x225 * pr174;
-    let x256 = x225 * x246;
-    let x257 = ie11 * x11;
-    let pr176 = ie31 * pr25;
-    let x258 = pr176;
-    let x259 = x257 + x258;
-    let x260 = ie22 * x15;
-    let x261 = ie31 * x11;
-    let x262 = ie33 * pr25;
-    let x263 = x261 + x262;
-    let x264 = ie11 * pr26;
-    let pr175 = ie31 * x5;
-    let x265 = pr175;
-    let x266 = x264 + x265;
-    let x267 = ie31 * pr26;
-    let x268 = ie33 * x5;
-    let x269 = x267 + x268;
-    let x270 = u8 + x219 - x221 + x223;
-    let x271 = x14 * x270;
-    let x272 = x228 - x230 + x271;
-    let x273 = x15 * x270;
-    let x274 = x6 * x270;
-    let x275 = x235 + x274;
-    let x276 = x7 * x270;
-    let x277 = x239 - x276;
-    let x278 = if22 * x270;
-    let pr130 = if22 * x226;
-    let x279 = x270 * pr130;
-    let pr266 = if22 * x224;
-    let x280 = x270 * pr266;
-    let x281 = if11 * x11;
-    let pr87 = if22 * x15;
-    let x282 = pr87;
-    let x283 = u4 * x62;
-    let pr100 = u5 * x33;
-    let x284 = pr100;
-    let pr60 = u5 * x34;
-    let x285 = pr60;
-    let x286 = u9 + x65 * pr8 + x283;
-    let x287 = x62 * x286;
-    let x288 = x65 * x286;
-    let x289 = x3 * pr37;
-    let x290 = ih11 * x286;
-    let x291 = ih31 * x286;
-    let x292 = ih11 * x62;
-    let pr209 = ih31 * x62;
-    let x293 = pr209;
-    let x294 = u3 * x89;
-    let x295 = u4 * x78;
-    let x296 = u5 * x73;
-    let x297 = u11 + x294 + x295 - x296;
-    let x298 = x78 * x297;
-    let x299 = x73 * x297;
-    let x300 = x81 * x297;
-    let x301 = x36 * x297;
-    let x302 = x35 * x297;
-    let pr322 = u11 * x37;
-    let x303 = x31 * pr322;
-    let x304 = x32 * pr322;
-    let x305 = ij31 * x297;
-    let x306 = ij33 * x297;
-    let x307 = ij31 * x78;
-    let x308 = ij31 * x73;
-    let x309 = x4 * d4_lateral + x5 * d5_lateral;
-    let x310 = x4 * d5_lateral;
-    let x311 = x5 * d4_lateral;
-    let x312 = rr - x310 + x311;
-    let pr3 = x33 * x65;
-    let x313 = d5_flexible_rider * pr3;
-    let pr10 = x33 * x62;
-    let x314 = d5_flexible_rider * pr10;
-    let pr122 = u4 * x65;
-    let x315 = d4_flexible_rider * pr122;
-    let x316 = d4_flexible_rider * pr57;
-    let x317 = x0 * x121;
-    let x318 = x0 * x179 - x167 * pr14;
-    let x319 = l3 * x14;
-    let x320 = x46 + x319;
-    let x321 = x2 * pr45;
-    let x322 = x153 * pr37;
-    let x323 = x31 * pr143;
-    let x324 = x32 * pr143;
-    let x325 = x144 + x76 * pr47;
-    let x326 = x148 + x77 * pr47;
-    let x327 = x34 * x156;
-    let x328 = x180 - x327;
-    let x329 = x1 * x121;
-    let x330 = x1 * x179 + x167 * pr13;
-    let x331 = u3 * x14;
-    let x332 = ie11 * x10;
-    let x333 = ie31 * pr23;
-    let x334 = x332 - x333;
-    let x335 = ie31 * x10;
-    let x336 = ie33 * pr23;
-    let x337 = x335 - x336;
-    let x338 = ih11 * pr57;
-    let x339 = ij33 * x88;
-    let x340 = ic33 * x189;
-    let x341 = x201 + x340;
-    let x342 = x191 * x341;
-    let x343 = ic11 * x190;
-    let x344 = x205 + x343;
-    let x345 = x189 * x203;
-    let x346 = x190 * x344;
-    let x347 = x190 * x206;
-    let x348 = x189 * x341;
-    let pr20 = u4 * x3;
-    let x349 = pr20 * pr26;
-    let x350 = pr5 * pr20;
-    let x351 = x189 * x246;
-    let x352 = pr122;
-    let x353 = x62 * pr8 - x352;
-    let x354 = x65 * x353;
-    let x355 = x78 * pr8 - u4 * x81;
-    let x356 = x88 * x355;
-    let x357 = x14 * x224;
-    let x358 = x10 * x225;
-    let x359 = ie31 * x225.powi(2i32);
-    let x360 = x226 * pr174;
-    let pr173 = ie11 * x225;
-    let x361 = x226 * pr173;
-    let x362 = x225 * pr265;
-    let x363 = ie11 * x225.powi(2i32);
-    let x364 = x224 * x246;
-    let x365 = x10 * x270;
-    let x366 = x357 + x365;
-    let x367 = x358 - x365;
-    let x368 = x224 * pr130;
-    let x369 = x235 - x274;
-    let x370 = u3 * x85;
-    let x371 = u4 * x76;
-    let x372 = u5 * x70;
-    let x373 = x370 + x371 + x372;
-    let pr1 = x34 * x65;
-    let x374 = d5_flexible_rider * pr1;
-    let x375 = ij33 * x85;
-    let pr79 = x1 * x2;
-    let pr314 = fcl * x312;
-    let x376 = pr79 * pr314;
-    let pr67 = x0 * x2;
-    let x377 = fcl * x309 * pr67;
-    let pr258 = ic11 * x5;
-    let x378 = pr258;
-    let x379 = x213 - x378;
-    let pr259 = ic33 * x4;
-    let x380 = pr259;
-    let x381 = x211 - x380;
-    let x382 = ie11 * pr51;
-    let x383 = ie31 * x4;
-    let x384 = ie31 * pr51;
-    let x385 = ih11 * x65;
-    let x386 = ih31 * x65;
-    let x387 = ij33 * x81;
-    let pr4 = x34 * x62;
-    let x388 = d5_flexible_rider * pr4;
-    let x389 = ij33 * x76;
-    let x390 = ij33 * x70;
-    let x391 = x173 * x183;
-    let x392 = ij31 * x38;
-    let x393 = d5_flexible_rider * pr37;
-    let pr165 = u4 * x49;
-    let x394 = 2.0 * pr165 + 2.0 * (x52 * pr8);
-    let x395 = u5 * x106;
-    let x396 = x115 * pr9;
-    let x397 = 2.0 * x103 - 2.0 * x114;
-    let x398 = x115 * pr11;
-    let pr19 = x6 * x107;
-    let pr101 = u7 * pr19;
-    let x399 = x4 * pr101;
-    let pr12 = x7 * x107;
-    let x400 = u7 * pr12;
+    let x185 = pr99;
+    let pr57 = u4 * x5;
+    let x186 = pr57;
+    let x187 = x182 - x185;
+    let x188 = x184 + x186;
+    let x189 = u5 + x183;
+    let x190 = x5 * x188;
+    let x191 = x4 * x187;
+    let x192 = x190 - x191;
+    let pr184 = x2 * x189;
+    let x193 = pr184;
+    let x194 = x5 * x187;
+    let x195 = x4 * x188;
+    let x196 = x194 + x195;
+    let x197 = u5 * x188;
+    let x198 = u5 * x187;
+    let x199 = ic31 * x188;
+    let x200 = ic11 * x187;
+    let x201 = x199 - x200;
+    let x202 = ic33 * x188;
+    let x203 = ic31 * x187;
+    let x204 = x202 - x203;
+    let x205 = u4 * x196;
+    let x206 = x189 * x204;
+    let x207 = x189 * x201;
+    let x208 = ic11 * x4;
+    let pr268 = ic31 * x5;
+    let x209 = pr268;
+    let x210 = x208 + x209;
+    let pr267 = ic31 * x4;
+    let x211 = pr267;
+    let x212 = ic33 * x5;
+    let x213 = x211 + x212;
+    let x214 = u5 + u6 + x183;
+    let x215 = x2 * x214;
+    let x216 = u3 * x11;
+    let pr225 = u3 * x15;
+    let x217 = pr225;
+    let x218 = u4 * pr29;
+    let pr243 = u4 * pr6;
+    let x219 = pr243;
+    let pr245 = u5 * x7;
+    let x220 = pr245;
+    let pr168 = u5 * x6;
+    let x221 = pr168;
+    let x222 = x216 + x218 + x220;
+    let x223 = x217 - x219 + x221;
+    let x224 = u7 + x184 + x186;
+    let x225 = x5 * x224;
+    let x226 = x10 * x222;
+    let x227 = x14 * x223;
+    let x228 = x224 * pr26;
+    let x229 = x226 + x227 - x228;
+    let x230 = x11 * x222;
+    let x231 = x15 * x223;
+    let x232 = x224 * pr28;
+    let x233 = x7 * x222;
+    let x234 = x6 * x223;
+    let x235 = x233 + x234;
+    let x236 = x4 * x224;
+    let x237 = x6 * x222;
+    let x238 = x7 * x223;
+    let x239 = x237 - x238;
+    let x240 = u7 * x223;
+    let x241 = u7 * x222;
+    let x242 = ie11 * x222;
+    let x243 = ie31 * x224;
+    let x244 = x242 + x243;
+    let pr271 = ie22 * x223;
+    let x245 = pr271;
+    let pr272 = ie31 * x222;
+    let x246 = pr272;
+    let x247 = ie33 * x224;
+    let x248 = x246 + x247;
+    let x249 = x223 * x248;
+    let x250 = x224 * pr271;
+    let x251 = x224 * x244;
+    let x252 = x222 * x248;
+    let pr176 = ie22 * x222;
+    let x253 = x223 * pr176;
+    let x254 = x223 * x244;
+    let x255 = ie11 * x11;
+    let pr178 = ie31 * pr28;
+    let x256 = pr178;
+    let x257 = x255 + x256;
+    let x258 = ie22 * x15;
+    let x259 = ie31 * x11;
+    let x260 = ie33 * pr28;
+    let x261 = x259 + x260;
+    let x262 = ie11 * pr29;
+    let pr177 = ie31 * x5;
+    let x263 = pr177;
+    let x264 = x262 + x263;
+    let x265 = ie31 * pr29;
+    let x266 = ie33 * x5;
+    let x267 = x265 + x266;
+    let x268 = u8 + x217 - x219 + x221;
+    let x269 = x14 * x268;
+    let x270 = x226 - x228 + x269;
+    let x271 = x15 * x268;
+    let x272 = x6 * x268;
+    let x273 = x233 + x272;
+    let x274 = x7 * x268;
+    let x275 = x237 - x274;
+    let x276 = if22 * x268;
+    let pr133 = if22 * x224;
+    let x277 = x268 * pr133;
+    let pr273 = if22 * x222;
+    let x278 = x268 * pr273;
+    let x279 = if11 * x11;
+    let pr90 = if22 * x15;
+    let x280 = pr90;
+    let x281 = u4 * x41;
+    let pr101 = u5 * x33;
+    let x282 = pr101;
+    let pr61 = u5 * x34;
+    let x283 = pr61;
+    let x284 = u9 + x44 * pr10 + x281;
+    let x285 = x41 * x284;
+    let x286 = x44 * x284;
+    let x287 = x3 * pr42;
+    let x288 = ih11 * x284;
+    let x289 = ih31 * x284;
+    let x290 = ih11 * x41;
+    let pr211 = ih31 * x41;
+    let x291 = pr211;
+    let x292 = u3 * x63;
+    let x293 = u4 * x56;
+    let x294 = u5 * x52;
+    let x295 = u11 + x292 + x293 - x294;
+    let x296 = x56 * x295;
+    let x297 = x52 * x295;
+    let x298 = x59 * x295;
+    let x299 = x36 * x295;
+    let x300 = x35 * x295;
+    let pr335 = u11 * x37;
+    let x301 = x31 * pr335;
+    let x302 = x32 * pr335;
+    let x303 = ij31 * x295;
+    let x304 = ij33 * x295;
+    let x305 = ij31 * x56;
+    let x306 = ij31 * x52;
+    let x307 = x4 * d4_lateral + x5 * d5_lateral;
+    let x308 = x4 * d5_lateral;
+    let x309 = x5 * d4_lateral;
+    let x310 = rr - x308 + x309;
+    let pr4 = x33 * x44;
+    let pr338 = d5_flexible_rider * pr4;
+    let x311 = pr338;
+    let pr9 = x33 * x41;
+    let x312 = d5_flexible_rider * pr9;
+    let pr125 = u4 * x44;
+    let x313 = d4_flexible_rider * pr125;
+    let x314 = d4_flexible_rider * pr58;
+    let x315 = x0 * x143;
+    let x316 = l3 * x14;
+    let x317 = x90 + x316;
+    let x318 = x2 * pr36;
+    let x319 = x56 * pr113;
+    let x320 = x71 * pr42;
+    let x321 = x59 * pr113;
+    let x322 = x31 * pr146;
+    let x323 = x32 * pr146;
+    let x324 = x106 * pr24;
+    let x325 = x107 * pr24;
+    let x326 = x177 - x34 * x74;
+    let x327 = x64 + x324;
+    let x328 = x68 + x325;
+    let x329 = x1 * x143;
+    let x330 = u3 * x14;
+    let x331 = ie11 * x10;
+    let x332 = ie31 * pr26;
+    let x333 = x331 - x332;
+    let x334 = ie31 * x10;
+    let x335 = ie33 * pr26;
+    let x336 = x334 - x335;
+    let x337 = ih11 * pr58;
+    let x338 = ij33 * x62;
+    let x339 = ic33 * x187;
+    let x340 = x199 + x339;
+    let x341 = x189 * x340;
+    let x342 = ic11 * x188;
+    let x343 = x203 + x342;
+    let x344 = x187 * x201;
+    let x345 = x188 * x343;
+    let x346 = x188 * x204;
+    let x347 = x187 * x340;
+    let pr21 = u4 * x3;
+    let x348 = pr21 * pr29;
+    let x349 = pr6 * pr21;
+    let x350 = x187 * x244;
+    let x351 = pr125;
+    let x352 = x41 * pr10 - x351;
+    let x353 = x44 * x352;
+    let x354 = x56 * pr10 - u4 * x59;
+    let x355 = x62 * x354;
+    let x356 = x14 * x222;
+    let x357 = x10 * x223;
+    let x358 = ie31 * x223.powi(2i32);
+    let x359 = x224 * pr176;
+    let pr175 = ie11 * x223;
+    let x360 = x224 * pr175;
+    let x361 = x223 * pr272;
+    let x362 = ie11 * x223.powi(2i32);
+    let x363 = x222 * x244;
+    let x364 = x10 * x268;
+    let x365 = x356 + x364;
+    let x366 = x357 - x364;
+    let x367 = x222 * pr133;
+    let x368 = x233 - x272;
+    let x369 = u3 * x111;
+    let x370 = u4 * x106;
+    let x371 = u5 * x55;
+    let x372 = x369 + x370 + x371;
+    let pr2 = x34 * x44;
+    let x373 = d5_flexible_rider * pr2;
+    let x374 = ij33 * x111;
+    let pr82 = x1 * x2;
+    let pr324 = fcl * x310;
+    let x375 = pr82 * pr324;
+    let pr71 = x0 * x2;
+    let x376 = fcl * x307 * pr71;
+    let pr265 = ic11 * x5;
+    let x377 = pr265;
+    let x378 = x211 - x377;
+    let pr266 = ic33 * x4;
+    let x379 = pr266;
+    let x380 = x209 - x379;
+    let x381 = ie11 * pr54;
+    let x382 = ie31 * x4;
+    let x383 = ie31 * pr54;
+    let x384 = ih11 * x44;
+    let x385 = ih31 * x44;
+    let x386 = ij33 * x59;
+    let pr5 = x34 * x41;
+    let x387 = d5_flexible_rider * pr5;
+    let x388 = ij33 * x106;
+    let x389 = ij33 * x55;
+    let x390 = ij31 * x38;
+    let x391 = x111 * pr24;
+    let x392 = d5_flexible_rider * pr42;
+    let pr167 = u4 * x93;
+    let x393 = 2.0 * pr167 + 2.0 * (x96 * pr10);
+    let x394 = u5 * x128;
+    let x395 = x137 * pr11;
+    let x396 = 2.0 * x125 - 2.0 * x136;
+    let x397 = x137 * pr12;
+    let pr19 = x6 * x129;
+    let pr102 = u7 * pr19;
+    let x398 = x4 * pr102;
+    let pr13 = x7 * x129;
+    let x399 = u7 * pr13;
+    let x400 = u9 * x157;
     let x401 = u10 * l8;
-    let x402 = 2.0 * x161 - 2.0 * x401;
-    let x403 = x194 * pr31;
-    let x404 = x194 * pr23;
-    let x405 = x3 * x206;
-    let x406 = u7 * x15;
-    let x407 = x7 * x11;
-    let pr137 = x6 * x15;
-    let x408 = pr137;
-    let x409 = x6 * x11;
-    let pr303 = x7 * x15;
-    let x410 = pr303;
-    let x411 = x409 - x410;
-    let x412 = u5 * x411;
-    let x413 = x15 * x250;
-    let x414 = x225 * x263;
-    let x415 = u7 * x11;
-    let x416 = x246 * pr25;
-    let x417 = x226 * x259;
-    let x418 = x11 * x250;
-    let x419 = x224 * x263;
-    let x420 = x15 * x246;
-    let x421 = x225 * x259;
-    let x422 = x81 * x89;
-    let x423 = x191 * x215;
-    let pr128 = ic22 * x191;
-    let x424 = x5 * pr128;
-    let x425 = x196 + x197 - 2.0 * pr8;
-    let x426 = ic22 * x425;
-    let x427 = x5 * x203;
-    let x428 = x190 * x212;
-    let x429 = x189 * x215;
-    let x430 = x4 * x206;
-    let pr129 = id22 * x216;
-    let x431 = x5 * pr129;
-    let x432 = x225 * x269;
-    let x433 = x250 * pr5;
-    let x434 = u7 * pr26;
-    let pr304 = x7 * pr9;
-    let x435 = pr304;
-    let x436 = x5 * x246;
-    let x437 = x226 * x266;
-    let x438 = x250 * pr26;
-    let x439 = x224 * x269;
-    let x440 = x225 * x266;
-    let x441 = x78.powi(2i32);
-    let x442 = x78 * pr30;
-    let x443 = ic22 * x190;
-    let x444 = id22 * x190;
-    let x445 = x7 * x10;
-    let x446 = x6 * x14;
-    let x447 = x445 + x446;
-    let x448 = x6.powi(2i32);
-    let x449 = x6 * pr130;
-    let x450 = pr45;
-    let x451 = x73 * x88;
-    let x452 = ie33 * x225;
-    let x453 = ie33 * x224;
-    let x454 = if11 * x270;
-    let x455 = pr266;
-    let x456 = u4 * pr1;
-    let x457 = u4 * pr3;
-    let pr262 = id22 * x194;
-    let x458 = x2 * pr262;
-    let pr263 = id22 * x425;
-    let x459 = pr263;
-    let x460 = l6 * pr3;
-    let x461 = x124 - x128 + x460;
-    let x462 = x3 * pr10;
-    let x463 = x67 + x462;
-    let x464 = rr - x125 - x131;
-    let x465 = x3 * x464;
-    let x466 = l6 * x463;
-    let x467 = x465 - x466;
-    let x468 = x31 * x37 - x32 * pr22;
-    let x469 = x32 * x37 + x31 * pr22;
-    let x470 = x4 * x468 + x5 * x469;
-    let x471 = l7 * x470;
-    let x472 = x124 - x144 + x313 - x471;
-    let x473 = x4 * x469;
-    let x474 = x5 * x468;
-    let x475 = x473 - x474;
-    let x476 = x2 * pr2;
-    let x477 = x3 * x475;
-    let x478 = x476 - x477;
-    let x479 = rr - x125;
-    let x480 = x3 * x479;
-    let x481 = d5_flexible_rider * x463;
-    let x482 = l7 * x478;
-    let x483 = x145 - x480 + x481 - x482;
-    let x484 = rr + x26;
-    let x485 = rr + x26 - x108;
-    let x486 = x3 * x485;
-    let x487 = x24 + x97 + x486;
-    let x488 = d1 + pr19;
-    let x489 = x4 * x488;
-    let x490 = x109 + x489;
-    let x491 = x1 * x490;
-    let x492 = rr + x26 - x27;
-    let x493 = x3 * x492;
-    let x494 = x24 + x493;
-    let pr61 = rr * md;
-    let x495 = pr13 * pr61 - mh * (x1 * x461 - x0 * x467) - mj * (x1 * x472 + x0 * x483)
-        + mc * (x58 + x54 * pr13) + me * (x0 * x487 + x491) + mf * (x329 + x0 * x494);
-    let x496 = x5 * x488;
-    let x497 = rr - x108 + x496;
-    let pr189 = x3 * pr12;
-    let x498 = pr189;
-    let pr286 = x2 * x497;
-    let x499 = pr286;
-    let x500 = x498 - x499;
-    let x501 = rr - x27 + x117;
-    let pr287 = x2 * x501;
-    let x502 = pr287;
-    let x503 = x116 - x502;
-    let x504 = l6 * pr10;
-    let x505 = rr - x125 - x131 - x504;
-    let x506 = x2 * x505;
-    let x507 = x142 + x506;
-    let x508 = l7 * x475;
-    let x509 = rr - x125 - x148 - x314 - x508;
-    let x510 = x39 + x147 - x182;
-    let x511 = x2 * x509;
-    let pr291 = x3 * x510;
-    let x512 = pr291;
-    let x513 = x511 + x512;
-    let pr66 = mc * x54;
-    let x514 = pr66 + pr61;
-    let pr170 = me * x1;
-    let pr172 = mf * x503;
-    let pr145 = mh * x507;
-    let pr132 = x1 * mj;
-    let x515 = x500 * pr170 + x1 * pr172 - x1 * pr145 - x513 * pr132 - x514 * pr79;
-    let x516 = x108 - x496;
-    let x517 = d4_flexible_rider + pr113;
-    let x518 = x31 * x517;
-    let x519 = x134 + x518;
-    let x520 = x32 * x517;
-    let x521 = x132 - x520;
-    let x522 = x4 * x519;
-    let x523 = x5 * x521;
-    let x524 = x522 - x523;
-    let x525 = x5 * x519;
-    let x526 = x4 * x521;
-    let x527 = x525 + x526;
-    let x528 = d4_flexible_rider + x40 + x174;
-    let x529 = x31 * x528;
-    let x530 = l7 * x469;
-    let x531 = x529 + x530;
-    let x532 = x32 * x528;
-    let x533 = l7 * x468;
-    let x534 = x532 - x533;
-    let x535 = x4 * x531;
-    let x536 = x5 * x534;
-    let x537 = x535 + x536;
-    let x538 = x4 * x534;
-    let x539 = x5 * x531;
-    let x540 = x538 - x539;
-    let x541 = me * (x0 * x516 - x490 * pr14);
-    let x542 = x92 + x122 + x541 + mh * (x0 * x524 - x527 * pr14)
-        + mj * (x0 * x537 + x540 * pr14);
-    let pr185 = x2 * pr19;
-    let x543 = pr12 * pr31 - pr185;
-    let pr21 = d3 * mf;
-    let x544 = (x0 * pr5 + x1 * x14) * pr21;
-    let x545 = me * (x110 - x1 * x543) + x544;
-    let x546 = x3 * pr4;
-    let x547 = x66 - x546;
-    let x548 = x153 * pr3;
-    let x549 = x164 * pr1;
-    let x550 = x548 - x549;
-    let x551 = x153 * pr10;
-    let x552 = x164 * pr4;
-    let x553 = x551 - x552;
-    let x554 = x2 * x173 + x3 * x553;
-    let pr16 = l6 * mh;
-    let x555 = (x1 * x547 + x0 * pr1) * pr16;
-    let x556 = x555 + mj * (x1 * x554 - x0 * x550);
-    let x557 = x2 * x176;
-    let x558 = x557 + x3 * x179;
-    let x559 = x0 * x167 + x1 * x558;
-    let pr27 = x37 * x73;
-    let x560 = x32 * x38 - x31 * pr27;
-    let x561 = x31 * x38 + x32 * pr27;
-    let x562 = x4 * x561;
-    let x563 = x5 * x560;
-    let x564 = x562 + x563;
-    let x565 = x5 * x561;
-    let x566 = x4 * x560;
-    let x567 = x565 - x566;
-    let x568 = x3 * x567;
-    let pr0 = x37 * x70;
-    let x569 = x568 - x2 * pr0;
-    let x570 = x1 * x569 - x0 * x564;
-    let x571 = x0 * x490;
-    let x572 = pr14 * pr61 - mc * (x59 - x54 * pr14) - me * (x571 - x1 * x487)
-        - mf * (x317 - x1 * x494) + mh * (x1 * x467 + x0 * x461)
-        + mj * (x0 * x472 - x1 * x483);
-    let pr131 = x0 * mj;
-    let pr169 = me * x0;
-    let x573 = x514 * pr67 + x0 * pr145 + x513 * pr131 - x500 * pr169 - x0 * pr172;
-    let x574 = me * (x1 * x516 + x490 * pr13);
-    let x575 = x93 + x123 + x574 + mh * (x1 * x524 + x527 * pr13)
-        + mj * (x1 * x537 - x540 * pr13);
-    let x576 = (x0 * x14 - x1 * pr5) * pr21;
-    let x577 = x576 - me * (x111 + x0 * x543);
-    let x578 = (x1 * pr1 - x0 * x547) * pr16;
-    let x579 = x578 - mj * (x1 * x550 + x0 * x554);
-    let x580 = x1 * x167 - x0 * x558;
-    let x581 = x1 * x564 + x0 * x569;
-    let x582 = x2 * x381;
-    let x583 = x2 * x379;
-    let x584 = x3 * x34 - x2 * pr10;
-    let x585 = ih11 * pr32 - ih31 * x584;
-    let x586 = x3 * x33 + x2 * pr4;
-    let pr210 = ih31 * pr32;
-    let x587 = pr210 - ih33 * x584;
-    let x588 = x3 * pr2 + x2 * x475;
-    let x589 = ij31 * x89 + ij11 * x588;
-    let x590 = x3 * pr0 + x2 * x567;
-    let x591 = ij33 * x89 + ij31 * x588;
-    let x592 = x65 * x585;
-    let x593 = ie33 + if11;
-    let x594 = ih31 * pr3;
-    let x595 = x292 - x594;
-    let x596 = ih33 * pr3;
-    let x597 = x293 - x596;
-    let x598 = ij11 * x470;
-    let x599 = x307 + x598;
-    let x600 = ij33 * x78 + ij31 * x470;
-    let x601 = ie22 - if11 + if22;
-    let x602 = ij11 * pr2;
-    let x603 = x308 - x602;
-    let x604 = ij33 * x73 - ij31 * pr2;
-    let x605 = x5 * x121;
-    let x606 = x564.powi(2i32);
-    let x607 = x3 * x52;
-    let pr242 = u5 * x52;
-    let x608 = u3 * (x18 - x607) - 2.0 * pr242;
-    let x609 = u4.powi(2i32) * x54;
-    let x610 = x608 * pr6;
-    let x611 = u5.powi(2i32) * x52;
-    let x612 = x609 + x610 - x611;
+    let x402 = x192 * pr34;
+    let x403 = x192 * pr26;
+    let x404 = x3 * x204;
+    let x405 = u7 * x15;
+    let x406 = x7 * x11;
+    let pr140 = x6 * x15;
+    let x407 = pr140;
+    let x408 = x6 * x11;
+    let pr313 = x7 * x15;
+    let x409 = pr313;
+    let x410 = x408 - x409;
+    let x411 = u5 * x410;
+    let x412 = x15 * x248;
+    let x413 = x223 * x261;
+    let x414 = u7 * x11;
+    let x415 = x244 * pr28;
+    let x416 = x224 * x257;
+    let x417 = x11 * x248;
+    let x418 = x222 * x261;
+    let x419 = x15 * x244;
+    let x420 = x223 * x257;
+    let x421 = x59 * x63;
+    let x422 = x189 * x213;
+    let pr131 = ic22 * x189;
+    let x423 = x5 * pr131;
+    let x424 = x194 + x195 - 2.0 * pr10;
+    let x425 = ic22 * x424;
+    let x426 = x5 * x201;
+    let x427 = x188 * x210;
+    let x428 = x187 * x213;
+    let x429 = x4 * x204;
+    let pr132 = id22 * x214;
+    let x430 = x5 * pr132;
+    let x431 = x223 * x267;
+    let x432 = x248 * pr6;
+    let x433 = u7 * pr29;
+    let pr314 = x7 * pr11;
+    let x434 = pr314;
+    let x435 = x5 * x244;
+    let x436 = x224 * x264;
+    let x437 = x248 * pr29;
+    let x438 = x222 * x267;
+    let x439 = x223 * x264;
+    let x440 = x56.powi(2i32);
+    let x441 = x56 * pr32;
+    let x442 = ic22 * x188;
+    let x443 = id22 * x188;
+    let x444 = x7 * x10;
+    let x445 = x6 * x14;
+    let x446 = x444 + x445;
+    let x447 = x6.powi(2i32);
+    let x448 = x6 * pr133;
+    let x449 = pr36;
+    let x450 = x52 * x62;
+    let x451 = ie33 * x223;
+    let x452 = ie33 * x222;
+    let x453 = if11 * x268;
+    let x454 = pr273;
+    let x455 = u4 * pr2;
+    let x456 = u4 * pr4;
+    let pr269 = id22 * x192;
+    let x457 = x2 * pr269;
+    let pr270 = id22 * x424;
+    let x458 = pr270;
+    let x459 = l6 * pr4;
+    let x460 = x45 - x75 + x459;
+    let x461 = x3 * pr9;
+    let x462 = x50 + x461;
+    let x463 = rr - x46 - x78;
+    let x464 = x3 * x463;
+    let x465 = l6 * x462;
+    let x466 = x464 - x465;
+    let pr33 = x38 * x52;
+    let x467 = x31 * x37 - x32 * pr33;
+    let x468 = x32 * x37 + x31 * pr33;
+    let x469 = x4 * x467 + x5 * x468;
+    let x470 = l7 * x469;
+    let x471 = x45 - x64 + x311 - x470;
+    let x472 = x4 * x468;
+    let x473 = x5 * x467;
+    let x474 = x472 - x473;
+    let x475 = x2 * pr3;
+    let x476 = x3 * x474;
+    let x477 = x475 - x476;
+    let x478 = d5_flexible_rider * x462;
+    let x479 = x465 - x478 + x83 * x462;
+    let x480 = rr - x46;
+    let x481 = x3 * x480;
+    let x482 = l7 * x477;
+    let x483 = bfr01 * x479;
+    let x484 = x65 + x478 - x481 - x482 + x483;
+    let x485 = rr + x26;
+    let x486 = rr + x26 - x130;
+    let x487 = x3 * x486;
+    let x488 = x24 + x119 + x487;
+    let x489 = d1 + pr19;
+    let x490 = x4 * x489;
+    let x491 = x131 + x490;
+    let x492 = x1 * x491;
+    let x493 = rr + x26 - x27;
+    let x494 = x3 * x493;
+    let x495 = x24 + x494;
+    let pr62 = rr * md;
+    let x496 = pr14 * pr62 - mh * (x1 * x460 - x0 * x466) - mj * (x1 * x471 + x0 * x484)
+        + mc * (x102 + x98 * pr14) + me * (x0 * x488 + x492) + mf * (x329 + x0 * x495);
+    let x497 = x5 * x489;
+    let x498 = rr - x130 + x497;
+    let pr191 = x3 * pr13;
+    let x499 = pr191;
+    let pr295 = x2 * x498;
+    let x500 = pr295;
+    let x501 = x499 - x500;
+    let x502 = rr - x27 + x139;
+    let pr296 = x2 * x502;
+    let x503 = pr296;
+    let x504 = x138 - x503;
+    let x505 = l6 * pr9;
+    let x506 = rr - x46 - x78 - x505;
+    let x507 = x2 * x506;
+    let x508 = x152 + x507;
+    let x509 = l7 * x474;
+    let x510 = rr - x46 - x68 - x312 - x509;
+    let x511 = x51 + x67 - x179;
+    let x512 = x2 * x510;
+    let pr301 = x3 * x511;
+    let x513 = pr301;
+    let x514 = x512 + x513;
+    let pr70 = mc * x98;
+    let x515 = pr70 + pr62;
+    let pr172 = me * x1;
+    let pr174 = mf * x504;
+    let pr148 = mh * x508;
+    let pr135 = x1 * mj;
+    let x516 = x501 * pr172 + x1 * pr174 - x1 * pr148 - x514 * pr135 - x515 * pr82;
+    let x517 = x130 - x497;
+    let x518 = d4_flexible_rider + pr114;
+    let x519 = x31 * x518;
+    let x520 = x81 + x519;
+    let x521 = x32 * x518;
+    let x522 = x79 - x521;
+    let x523 = x4 * x520;
+    let x524 = x5 * x522;
+    let x525 = x523 - x524;
+    let x526 = x5 * x520;
+    let x527 = x4 * x522;
+    let x528 = x526 + x527;
+    let x529 = d4_flexible_rider + x84 + x170;
+    let x530 = x31 * x529;
+    let x531 = l7 * x468;
+    let x532 = x530 + x531;
+    let x533 = x32 * x529;
+    let x534 = l7 * x467;
+    let x535 = x533 - x534;
+    let x536 = x4 * x532;
+    let x537 = x5 * x535;
+    let x538 = x536 + x537;
+    let x539 = x4 * x535;
+    let x540 = x5 * x532;
+    let x541 = x539 - x540;
+    let x542 = me * (x0 * x517 - x491 * pr15);
+    let x543 = x114 + x144 + x542 + mh * (x0 * x525 - x528 * pr15)
+        + mj * (x0 * x538 + x541 * pr15);
+    let pr187 = x2 * pr19;
+    let x544 = pr13 * pr34 - pr187;
+    let pr22 = d3 * mf;
+    let x545 = (x0 * pr6 + x1 * x14) * pr22;
+    let x546 = me * (x132 - x1 * x544) + x545;
+    let x547 = x3 * pr5;
+    let x548 = x49 - x547;
+    let x549 = x71 * pr4;
+    let x550 = x157 * pr2;
+    let x551 = x549 - x550;
+    let x552 = x71 * pr9;
+    let x553 = x157 * pr5;
+    let x554 = x552 - x553;
+    let x555 = x2 * x168 + x3 * x554;
+    let pr17 = l6 * mh;
+    let x556 = (x1 * x548 + x0 * pr2) * pr17;
+    let x557 = x556 + mj * (x1 * x555 - x0 * x551);
+    let x558 = pr2 * pr44;
+    let x559 = x159 - x160 + x558;
+    let x560 = pr5 * pr44;
+    let x561 = x173 - x174 - x560;
+    let x562 = x2 * x175 + x3 * x561;
+    let x563 = x1 * x562 + x0 * x559;
+    let pr23 = x37 * x52;
+    let x564 = x32 * x38 - x31 * pr23;
+    let x565 = x31 * x38 + x32 * pr23;
+    let x566 = x4 * x565 + x5 * x564;
+    let x567 = bfr01 - 1.0;
+    let x568 = x5 * x565;
+    let x569 = x4 * x564;
+    let x570 = x568 - x569;
+    let x571 = x3 * x570;
+    let pr0 = x37 * x55;
+    let x572 = x571 - x2 * pr0;
+    let x573 = x1 * x572 - x0 * x566;
+    let x574 = x0 * x491;
+    let x575 = pr15 * pr62 - mc * (x103 - x98 * pr15) - me * (x574 - x1 * x488)
+        - mf * (x315 - x1 * x495) + mh * (x1 * x466 + x0 * x460)
+        + mj * (x0 * x471 - x1 * x484);
+    let pr134 = x0 * mj;
+    let pr171 = me * x0;
+    let x576 = x515 * pr71 + x0 * pr148 + x514 * pr134 - x501 * pr171 - x0 * pr174;
+    let x577 = me * (x1 * x517 + x491 * pr14);
+    let x578 = x115 + x145 + x577 + mh * (x1 * x525 + x528 * pr14)
+        + mj * (x1 * x538 - x541 * pr14);
+    let x579 = (x0 * x14 - x1 * pr6) * pr22;
+    let x580 = x579 - me * (x133 + x0 * x544);
+    let x581 = (x1 * pr2 - x0 * x548) * pr17;
+    let x582 = x581 - mj * (x1 * x551 + x0 * x555);
+    let x583 = x1 * x559 - x0 * x562;
+    let x584 = x1 * x566 + x0 * x572;
+    let x585 = x2 * x380;
+    let x586 = x2 * x378;
+    let x587 = x3 * x34 - x2 * pr9;
+    let x588 = ih11 * pr35 - ih31 * x587;
+    let x589 = x3 * x33 + x2 * pr5;
+    let pr212 = ih31 * pr35;
+    let x590 = pr212 - ih33 * x587;
+    let x591 = x3 * pr3 + x2 * x474;
+    let x592 = ij31 * x63 + ij11 * x591;
+    let x593 = x3 * pr0 + x2 * x570;
+    let x594 = ij33 * x63 + ij31 * x591;
+    let x595 = x44 * x588;
+    let x596 = ie33 + if11;
+    let x597 = ih31 * pr4;
+    let x598 = x290 - x597;
+    let x599 = ih33 * pr4;
+    let x600 = x291 - x599;
+    let x601 = ij11 * x469;
+    let x602 = x305 + x601;
+    let x603 = ij33 * x56 + ij31 * x469;
+    let x604 = ie22 - if11 + if22;
+    let x605 = ij11 * pr3;
+    let x606 = x306 - x605;
+    let x607 = ij33 * x52 - ij31 * pr3;
+    let x608 = x5 * x143;
+    let x609 = x566.powi(2i32);
+    let x610 = x3 * x96;
+    let pr248 = u5 * x96;
+    let x611 = u3 * (x18 - x610) - 2.0 * pr248;
+    let x612 = u4.powi(2i32) * x98;
+    let x613 = x611 * pr7;
+    let x614 = u5.powi(2i32) * x96;
+    let x615 = x612 + x613 - x614;
     let pr98 = u4 * rr;
-    let x613 = pr98 + u4 * x54;
-    let x614 = u5.powi(2i32) * x49;
-    let pr40 = u5 * x3;
+    let x616 = pr98 + u4 * x98;
+    let x617 = u5.powi(2i32) * x93;
+    let pr46 = u5 * x3;
     let pr18 = u4 * x2;
-    let x615 = u3 * (x53 + 2.0 * (x49 * pr40) - x52 * pr18 + x2 * x613) + x614;
-    let x616 = u5 * pr165;
-    let x617 = x608 * pr8;
-    let x618 = 2.0 * x616 - x617;
-    let x619 = x3 * x612 - x2 * x618;
-    let x620 = u4.powi(2i32);
-    let x621 = u3.powi(2i32) + x620;
-    let x622 = rr - x27 - x101 + x102 + x117;
-    let x623 = u4 * x622;
-    let pr123 = u7 * x107;
-    let x624 = pr123;
-    let x625 = u5 * (x101 - x102);
-    let x626 = x106 * pr11;
-    let x627 = x488 * pr9;
-    let x628 = pr168 + x624;
-    let x629 = x628 * pr5;
-    let x630 = u5 * x118;
-    let x631 = x104 - x625 + u3 * (x24 + x97 - x98 + x493) - x626 + x627 + x629 - x630;
-    let x632 = x395 - 2.0 * x400;
-    let x633 = pr101;
-    let x634 = u4 * (x623 + 2.0 * x633);
-    let x635 = u7.powi(2i32) * pr19;
-    let x636 = u5.powi(2i32) * x488 + x635;
-    let x637 = x5 * x636;
-    let x638 = x631 * pr6;
-    let x639 = x632 * pr11;
-    let x640 = x634 + x637 + x638 - x639;
-    let pr245 = u7 * x5;
-    let x641 = pr245;
-    let x642 = u4 + x641;
-    let pr301 = x6 * pr11;
-    let x643 = pr301 - x7 * x642;
-    let x644 = x3 * x643;
-    let x645 = u7 + x188;
-    let x646 = x645 * pr88;
-    let x647 = x644 + x646;
-    let x648 = l3 * x647;
-    let x649 = x22 + x94 + x95 + x120;
-    let x650 = u4 * pr12;
-    let x651 = x106 * pr9;
-    let x652 = x488 * pr11;
-    let x653 = x651 + x652;
-    let x654 = x2 * x492;
-    let x655 = x492 * pr18;
-    let x656 = x23 * pr40;
-    let x657 = d3 * x647;
-    let x658 = x14 * pr123;
-    let x659 = x4 * x636;
-    let x660 = x632 * pr9;
-    let x661 = u3
-        * (x648 - l4 * (x4 * pr18 - x3 * pr9) + u3 * x649 + x622 * pr18 - pr12 * pr20
-            + x3 * x653 + x655 + x656 + x657 + x658) + x659 + x660;
-    let x662 = u5 * x96;
-    let x663 = u5 * x121;
-    let x664 = x628 * pr108;
-    let x665 = x631 * pr8;
-    let x666 = u7.powi(2i32) * pr12;
-    let x667 = u4 * (x105 + x650 - x651 - x652 - x662 - x663 + x664);
-    let x668 = x665 + x666 + x667;
-    let x669 = x3 * x640 + x2 * x668;
-    let pr157 = u3 * x494;
-    let x670 = x41 - 2.0 * x42 - x396 + x630 - pr157;
-    let x671 = x103 - 2.0 * x114;
-    let x672 = u4 * (2.0 * x113 + u4 * x501);
-    let pr246 = u7.powi(2i32) * x6;
-    let x673 = d3 * pr246 + u5.powi(2i32) * x115;
-    let x674 = x5 * x673;
-    let x675 = x670 * pr6;
-    let x676 = x671 * pr11;
-    let x677 = x672 + x674 - x675 - x676;
-    let x678 = x501 * pr18;
-    let x679 = x112 + x398;
-    let x680 = u7 * x14;
-    let x681 = d3 * (x644 + x646 + x680);
-    let x682 = x4 * x673;
-    let x683 = x671 * pr9;
-    let x684 = u3 * (pr15 * pr20 - x655 - x656 - u3 * x121 - x678 - x3 * x679 - x681);
-    let x685 = x682 + x683 - x684;
-    let x686 = u4 + 2.0 * x641;
-    let x687 = u4 * (x112 + x398 + x663 - x686 * pr15);
-    let x688 = x670 * pr8;
-    let x689 = x119 - x687 - x688;
-    let x690 = x3 * x677 + x2 * x689;
-    let x691 = u5 * x62;
-    let x692 = u5 * pr3;
-    let pr112 = u9 * pr4;
-    let x693 = pr112;
-    let x694 = x692 - x693;
-    let x695 = x3 * x694;
-    let x696 = u4 * x584;
-    let x697 = x139 + x695 - x696;
-    let x698 = u4 * x505;
-    let x699 = x140 * pr9;
-    let x700 = x141 * pr11;
-    let x701 = x699 - x700;
-    let x702 = 2.0 * x138 - u5 * x141;
-    let x703 = 2.0 * x137 + u5 * x140;
-    let x704 = x2 * x479;
-    let x705 = x479 * pr18;
-    let x706 = pr40 * pr323;
-    let pr315 = u9 * l6;
-    let x707 = u3
-        * (pr20 * pr33 - l5 * (x65 * pr18 - x62 * pr40) - l6 * x697 - u3 * x461
-            + x505 * pr18 + x3 * x701 + x705 - x547 * pr315 - x706);
-    let x708 = x702 * pr11;
-    let x709 = x703 * pr9;
-    let pr318 = u9.powi(2i32) * l6;
-    let x710 = pr3 * pr318;
-    let x711 = x707 + x708 + x709 - x710;
-    let pr241 = u5 * l5;
-    let x712 = x62 * pr241;
-    let x713 = l6 * x694;
-    let x714 = u5 * pr10;
-    let pr111 = u9 * pr1;
-    let x715 = pr111;
-    let x716 = x714 + x715;
-    let x717 = l6 * x716;
-    let x718 = x65 * pr241;
-    let x719 = x140 * pr11;
-    let x720 = x141 * pr9;
-    let pr167 = u5 * d4_flexible_rider;
-    let x721 = x62 * pr167;
-    let pr59 = l6 * pr1;
-    let x722 = u9 * pr59;
-    let x723 = x717 + x718 + u3 * (x129 + x466 - x480) + x719 + x720 + x721 + x722;
-    let x724 = u4 * x34;
-    let x725 = x65 * pr167;
-    let x726 = u4 * (x699 - x700 + x712 - x713 + l6 * (x693 + x724) - x725);
-    let x727 = x723 * pr8;
-    let x728 = x143 + x726 + x727;
-    let x729 = u4 * (2.0 * x136 - x698);
-    let x730 = x723 * pr6;
-    let x731 = x702 * pr9;
-    let x732 = x703 * pr11;
-    let x733 = pr10 * pr318;
-    let x734 = x729 + x730 - x731 + x732 + x733;
-    let x735 = x2 * x728 + x3 * x734;
-    let x736 = u9 * x73;
-    let x737 = u10 * x73;
-    let x738 = x736 + x737;
-    let x739 = u11 * pr0;
-    let x740 = x38 * x738;
-    let x741 = x739 - x740;
-    let x742 = u9 * x70;
-    let x743 = u10 * x70;
-    let x744 = x742 + x743;
-    let x745 = x38 * x744;
-    let x746 = u11 * pr27;
-    let x747 = x745 + x746;
-    let x748 = x31 * x747;
-    let x749 = x162 - x748;
-    let x750 = x32 * x747;
-    let x751 = x163 + x750;
-    let x752 = u5 * x470;
-    let x753 = x4 * x749;
-    let x754 = x5 * x751;
-    let x755 = x752 + x753 - x754;
-    let x756 = x2 * x741;
-    let x757 = x3 * x755;
-    let x758 = u4 * x588;
-    let x759 = x738 * pr73;
-    let x760 = x738 * pr70;
-    let x761 = u5 * x78;
-    let x762 = x759 + x760 + x761;
-    let x763 = u4 * x89;
-    let x764 = x2 * x744;
-    let x765 = x3 * x762;
-    let x766 = u4 * x509;
-    let x767 = u4 * x510;
-    let x768 = d4_flexible_rider + x40;
-    let x769 = x31 * x768;
-    let x770 = x150 + x530 + x769;
-    let x771 = x32 * x768;
-    let x772 = x149 - x533 + x771;
-    let x773 = x770 * pr9;
-    let x774 = x772 * pr11;
-    let x775 = x773 - x774;
-    let pr76 = u9 * x164;
-    let x776 = x547 * pr76;
-    let x777 = x463 * pr75;
-    let x778 = x164 * pr45;
-    let x779 = x322 - x778;
-    let pr202 = d5_flexible_rider * pr45;
-    let pr205 = l8 * x738;
-    let pr116 = x31 * x183;
-    let pr46 = u11 * l7;
-    let x780 = x31 * pr202 - u5 * x772 + l7 * x749 + x31 * pr205 - x31 * x779
-        + u10 * pr116 + x560 * pr46;
-    let pr117 = x32 * x183;
-    let x781 = pr117;
-    let x782 = x32 * pr202 + u5 * x770 - l7 * x751 + x32 * pr205 - x32 * x779
-        + u10 * pr117 - x561 * pr46;
-    let x783 = x157 + 2.0 * x160 + 2.0 * (u10 * x153);
-    let x784 = u10 * x156;
-    let x785 = 2.0 * x159 - pr76 - 2.0 * x784;
-    let x786 = 2.0 * x161 - x401;
-    let x787 = d5_flexible_rider * x697;
-    let pr142 = u10.powi(2i32) * x38;
-    let x788 = l7 * (x76 * pr142 + u11.powi(2i32) * x470);
-    let x789 = x780 * pr11;
-    let x790 = x782 * pr9;
-    let pr140 = u9 * pr3;
-    let x791 = x785 * pr140;
-    let pr89 = u10 * x786;
-    let x792 = x78 * pr89;
-    let x793 = x783 * pr111;
-    let x794 = u3
-        * (x705 - x706 + l7 * (x756 + x757 - x758) - l8 * (x763 + x764 - x765)
-            - u3 * x472 + x509 * pr18 + x510 * pr20 + x3 * x775 - x776 - x777
-            - u10 * x170 - x787 - x569 * pr46) + x788 + x789 + x790 + x791 - x792 - x793;
-    let x795 = l7 * x755;
-    let x796 = l8 * x762;
-    let x797 = pr10 * pr75;
-    let x798 = pr4 * pr76;
-    let x799 = u10 * x179;
-    let x800 = x4 * x751;
-    let x801 = x5 * x749;
-    let x802 = u5 * x475;
-    let x803 = x800 + x801 - x802;
-    let x804 = u5 * x81;
-    let x805 = x738 * pr72;
-    let x806 = x738 * pr71;
-    let x807 = x804 - x805 + x806;
-    let x808 = l7 * x803;
-    let x809 = l8 * x807;
-    let x810 = x770 * pr11;
-    let x811 = x772 * pr9;
-    let x812 = pr3 * pr75;
-    let x813 = pr1 * pr76;
-    let pr321 = u10 * x167;
-    let x814 = pr321;
-    let x815 = d5_flexible_rider * x716;
-    let x816 = x564 * pr46;
-    let x817 = x721 - x808 + x809 + u3 * x483 + x810 + x811 - x812 + x813 + x814 + x815
-        - x816;
-    let x818 = d5_flexible_rider * x694;
-    let x819 = x567 * pr46;
-    let x820 = x817 * pr8;
-    let x821 = x783 * pr37;
-    let x822 = x73 * pr89;
-    let x823 = x785 * pr45;
-    let x824 = l7 * (u10.powi(2i32) * pr2 + u11.powi(2i32) * pr2);
-    let x825 = u4
-        * (x725 - x767 - x773 + x774 - x795 - x796 + x797 - x798 + x799 + x818 + x819);
-    let x826 = x820 - x821 - x822 - x823 - x824 - x825;
-    let x827 = l7 * x741;
-    let x828 = l8 * x744;
-    let x829 = x827 - x828;
-    let x830 = x164 * pr37;
-    let x831 = x158 + x830;
-    let pr218 = pr0 * pr46;
-    let x832 = pr218;
-    let pr199 = u10 * x176;
-    let x833 = u4 * (x158 + x393 - x766 - x827 + x828 + x830 + pr199 - x832);
-    let x834 = l7 * (x77 * pr142 + u11.powi(2i32) * x475);
-    let x835 = x817 * pr6;
-    let x836 = x780 * pr9;
-    let x837 = x782 * pr11;
-    let x838 = x783 * pr112;
-    let x839 = x81 * pr89;
-    let pr141 = u9 * pr10;
-    let x840 = x785 * pr141;
-    let x841 = x833 + x834 + x835 - x836 + x837 + x838 - x839 - x840;
-    let x842 = x2 * x826 + x3 * x841;
-    let x843 = x3 * x198;
-    let x844 = x195 - x843;
-    let x845 = u4 + x192 - x193;
-    let pr85 = u5 * x2;
-    let x846 = pr85;
-    let x847 = x195 - x843 + x846;
-    let x848 = x845 * pr31;
-    let x849 = 2.0 * u5 + x185;
-    let x850 = x199 - u3 * (x4 * x847 - x848) - x849 * pr56;
-    let x851 = x845 * pr23;
-    let x852 = x200 - u3 * (x851 + x5 * x847) + x849 * pr99;
-    let x853 = ic11 * x850;
-    let x854 = ic31 * x852;
-    let x855 = x845 * pr8;
-    let x856 = ic31 * x850;
-    let x857 = ic33 * x852;
-    let x858 = x217 - x843;
-    let x859 = x217 - x843 + x846;
-    let x860 = 2.0 * u5 + u6 + x185;
-    let x861 = x645 * pr288;
-    let x862 = x2 * x643;
-    let x863 = x861 - x862;
-    let x864 = x4 * x241;
-    let x865 = x227 + x864;
-    let x866 = x5 * x241;
-    let x867 = x238 - x866;
-    let x868 = u5 * (2.0 * u7 + x186);
-    let pr34 = u3 * x4;
-    let x869 = x231 * pr34 + x237 * pr56 - x868;
-    let x870 = x10 * x865;
-    let x871 = u7 * x4;
-    let x872 = x238 - x866 + x871;
-    let pr121 = u4 * x7;
-    let x873 = x242 - u3 * (x861 - x862 + x870) + x872 * pr121 + x6 * x869;
-    let x874 = u4 + x227 + x864;
-    let x875 = x228 + x229 - x230 + x846;
-    let x876 = u5 + x235 + x236;
-    let x877 = u5 * x241 + u3 * (x874 * pr23 + x5 * x875) - x876 * pr99;
-    let x878 = ie31 * x877;
-    let x879 = ie11 * x873;
-    let x880 = x251 - x252 - x878 - x879;
-    let x881 = u5 * pr5;
-    let x882 = x6 * x642 + x881;
-    let x883 = x2 * x882;
-    let x884 = x645 * pr289;
-    let x885 = x14 * x865;
-    let pr120 = u4 * x6;
-    let x886 = x243 + x7 * x869 + u3 * (x883 - x884 + x885) - x872 * pr120;
-    let x887 = ie22 * x886;
-    let x888 = x253 - x254 + x887;
-    let x889 = ie33 * x877;
-    let x890 = ie31 * x873;
-    let x891 = x4 * x277;
-    let x892 = x227 + x891;
-    let x893 = x5 * x277;
-    let x894 = x238 - x893;
-    let x895 = x272 * pr34 + x275 * pr56 - x868;
-    let x896 = x10 * x892;
-    let x897 = x238 + x871 - x893;
-    let x898 = if11
-        * (u7 * x270 - u3 * (x861 - x862 + x896) + x897 * pr121 + x6 * x895
-            - x226 * x270);
-    let x899 = x279 + x898;
-    let x900 = x7 * x895;
-    let x901 = x14 * x892;
-    let x902 = u3 * (x883 - x884 + x901);
-    let x903 = x897 * pr120;
-    let x904 = x243 + x900 + x902 - x903;
-    let x905 = u4 + x227 + x891;
-    let x906 = x228 - x230 + x271 + x846;
-    let x907 = u5 + x235 + x274;
-    let x908 = if11
-        * (u5 * x277 + u3 * (x905 * pr23 + x5 * x906) - x907 * pr99 + x224 * x270);
-    let x909 = x2 * x694;
-    let x910 = u4 * x463;
-    let x911 = x289 - x909 + x910;
-    let x912 = u3 * x586;
-    let x913 = x284 - x456 + x912;
-    let x914 = x285 + x457 + u3 * x584;
-    let x915 = x286 * pr57 - x547 * x913 - x463 * x914;
-    let x916 = x914 * pr3;
-    let x917 = x913 * pr1;
-    let x918 = x287 + x916 - x917;
-    let x919 = x913 * pr4;
-    let x920 = x914 * pr10;
-    let x921 = x288 + x919 - x920;
-    let x922 = x33 * x913 + x34 * x914;
-    let pr350 = x34 * x913;
-    let x923 = pr350;
-    let x924 = x33 * x914;
-    let x925 = x923 - x924;
-    let x926 = x32 * x286 + x31 * x925;
-    let x927 = x31 * x286 - x32 * x925;
-    let x928 = x915 * pr3;
-    let x929 = x463 * x918;
-    let x930 = x922 * pr10;
-    let x931 = x32 * x926;
-    let x932 = x31 * x927;
-    let x933 = u9 + x931 + x932;
-    let x934 = u4 * (x714 + x715 + x34 * x921 + x930) + u9 * x913 - x933 * pr100
-        - u3 * (x289 - x909 + x910 + x928 + x929);
-    let x935 = x65 * x918;
-    let x936 = x352 + x935;
-    let x937 = x62 * pr85;
-    let x938 = x62 * x915;
-    let x939 = x65 * x922;
-    let x940 = x31 * x926;
-    let x941 = x32 * x927;
-    let x942 = u3 * (x3 * x936 + x937 - x938) - u4 * (u5 * x65 + x939)
-        - u5 * (x940 - x941);
-    let x943 = x291 - ih33 * x914;
-    let pr207 = ih22 * x913;
-    let x944 = ih31 * x934 - ih11 * x942 + x913 * x943 + x914 * pr207;
-    let x945 = u5 * pr1;
-    let x946 = pr141;
-    let x947 = x945 + x946;
-    let x948 = x2 * x947;
-    let x949 = u5 * pr4;
-    let x950 = pr140;
-    let x951 = x949 - x950;
-    let x952 = x547 * x918;
-    let x953 = x915 * pr1;
-    let x954 = x922 * pr4;
-    let x955 = u4 * (x949 - x950 + x954 - x33 * x921) + u9 * x914 - x933 * pr60
-        - u3 * (x3 * pr45 - u4 * x547 - x948 - x952 + x953);
-    let pr343 = ih31 * x914;
-    let x956 = pr343;
-    let x957 = x290 - x956;
-    let x958 = ih22 * x955;
-    let x959 = x286 * x943;
-    let x960 = x914 * x957;
-    let x961 = x958 - x959 - x960;
-    let x962 = ih33 * x934;
-    let x963 = ih31 * x942;
-    let x964 = x286 * pr207;
-    let x965 = x913 * x957;
-    let x966 = x962 - x963 + x964 - x965;
-    let x967 = u4 * x478;
-    let x968 = x3 * x741;
-    let x969 = x2 * x755;
-    let x970 = u9 + u10;
-    let x971 = u3 * x590;
-    let x972 = u5 * pr0;
-    let x973 = u4 * x564;
-    let x974 = x38 * x970;
-    let x975 = x971 + x972 - x973 - x974;
-    let pr213 = x37 * x970;
-    let x976 = pr213;
-    let x977 = x976 + u3 * x588 + u4 * x470 + u5 * pr2;
-    let x978 = x470 * x977;
-    let x979 = x564 * x975;
-    let x980 = x298 + x978 - x979;
-    let x981 = x88 * x297 - x478 * x977 + x569 * x975;
-    let x982 = x977 * pr2;
-    let x983 = x975 * pr0;
-    let x984 = x299 - x982 - x983;
-    let x985 = x475 * x977;
-    let x986 = x567 * x975;
-    let x987 = x300 + x985 + x986;
-    let x988 = x297 * pr29 + x469 * x977 - x560 * x975;
-    let x989 = x297 * pr30 - x468 * x977 + x561 * x975;
-    let x990 = x38 * x977;
-    let x991 = x37 * x975;
-    let x992 = x990 + x991;
-    let x993 = x35 * x992;
-    let x994 = x301 - x993;
-    let x995 = x36 * x992;
-    let x996 = x302 + x995;
-    let x997 = x35 * x996;
-    let x998 = x36 * x994;
-    let x999 = u9 * (u11 + x997 + x998) + u10 * (2.0 * u11 + x294 + x295 - x296);
-    let x1000 = x478 * x980;
-    let x1001 = x470 * x981;
-    let x1002 = x987 * pr2;
-    let x1003 = x475 * x984;
-    let x1004 = x468 * x988;
-    let x1005 = x469 * x989;
-    let x1006 = u3 * (x967 + x968 - x969 + x1000 + x1001)
-        + u5 * (x739 - x740 + x1004 + x1005) - u11 * x975
-        - u4 * (x800 + x801 - x802 + x1002 + x1003) - x38 * x999;
-    let x1007 = x3 * x744;
-    let x1008 = x2 * x762;
-    let x1009 = u4 * x88;
-    let x1010 = x88 * x980;
-    let x1011 = x78 * x981;
-    let x1012 = x73 * x987;
-    let x1013 = x81 * x984;
-    let x1014 = x988 * pr30;
-    let x1015 = x989 * pr29;
-    let x1016 = x36 * x996;
-    let x1017 = x35 * x994;
-    let x1018 = u4 * (x804 - x805 + x806 + x1012 - x1013) + u9 * (x1016 - x1017)
-        + u10 * x992 - u5 * (x742 + x743 + x1014 - x1015)
-        - u3 * (x1007 + x1008 + x1009 + x1010 - x1011);
-    let pr348 = ij31 * x977;
-    let x1019 = pr348;
-    let x1020 = x306 + x1019;
-    let x1021 = ij11 * x1006;
-    let x1022 = ij31 * x1018;
-    let x1023 = x975 * x1020;
-    let pr211 = ij22 * x297;
-    let x1024 = x975 * pr211;
-    let x1025 = x1021 + x1022 + x1023 - x1024;
-    let x1026 = x37 * x738;
-    let x1027 = u11 * pr2;
-    let x1028 = x1026 + x1027;
-    let x1029 = x37 * x744;
-    let x1030 = u11 * pr22;
-    let x1031 = x1029 - x1030;
-    let x1032 = x32 * x1031;
-    let x1033 = x303 + x1032;
-    let x1034 = x31 * x1031;
-    let x1035 = x304 - x1034;
-    let x1036 = u5 * x564;
-    let x1037 = x5 * x1033;
-    let x1038 = x4 * x1035;
-    let x1039 = x1036 + x1037 - x1038;
-    let x1040 = x3 * x1028;
-    let x1041 = x2 * x1039;
-    let x1042 = u5 * x567;
-    let x1043 = x4 * x1033;
-    let x1044 = x5 * x1035;
-    let x1045 = x564 * x981;
-    let x1046 = x569 * x980;
-    let x1047 = x987 * pr0;
-    let x1048 = x567 * x984;
-    let x1049 = x561 * x988;
-    let x1050 = x560 * x989;
-    let x1051 = u4 * (x1042 - x1043 - x1044 - x1047 - x1048) + u11 * x977
-        - u5 * (x1026 + x1027 + x1049 + x1050)
-        - u3 * (x1040 - x1041 + u4 * x569 + x1045 + x1046) - x37 * x999;
-    let x1052 = ij11 * x977;
-    let x1053 = x305 + x1052;
-    let x1054 = ij22 * x1051;
-    let x1055 = x297 * x1053;
-    let x1056 = x977 * x1020;
-    let x1057 = x1054 + x1055 - x1056;
-    let pr346 = ij22 * x975;
-    let x1058 = ij31 * x1006 + ij33 * x1018 + x977 * pr346 - x975 * x1053;
-    let x1059 = x65 * x944;
-    let x1060 = x2 * pr12;
-    let x1061 = x3 * x497 + x1060;
-    let x1062 = x2 * pr15 + x3 * x501;
-    let x1063 = x2 * pr33 - x3 * x505;
-    let x1064 = x3 * x509 - x2 * x510;
-    let x1065 = x15 * ir0;
-    let x1066 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x1065;
-    let x1067 = x3 * ir0;
-    let x1068 = pr137 * ir0;
-    let pr307 = x10 * x15;
-    let x1069 = pr307 * ir0;
-    let x1070 = x3 * x882;
-    let x1071 = x645 * pr68;
-    let x1072 = x1070 + x1071;
-    let pr181 = x2 * x52;
-    let x1073 = pr181;
-    let x1074 = rr * x2 - x1073;
-    let pr325 = l6 * x584;
-    let x1075 = pr325;
-    let x1076 = x130 - x704 - x1075;
-    let x1077 = l7 * x588;
-    let x1078 = d5_flexible_rider * x584;
-    let x1079 = x146 - x704 + x1077 - x1078;
-    let x1080 = x15.powi(2i32) * ir0;
-    let x1081 = lam_3 + lam_5;
-    let x1082 = lam_2 + lam_4;
-    let pr97 = u3.powi(2i32) * x3;
-    let x1083 = x1074 * pr97;
-    let pr360 = x49 * pr85;
-    let x1084 = x52 * pr20 + 2.0 * pr360 - x3 * x613;
-    let pr96 = u3.powi(2i32) * x2;
-    let x1085 = x1074 * pr96;
-    let x1086 = x610 - x1085;
-    let x1087 = x2 * (x609 - x611 + x1085) + x3 * (2.0 * x616 + x1083);
-    let x1088 = x25 + x99 + x100 - x654;
-    let x1089 = x1088 * pr97;
-    let x1090 = x665 - x1089;
-    let x1091 = x492 * pr20;
-    let x1092 = x23 * pr85;
-    let x1093 = l3 * x863 - l4 * (x4 * pr20 + x2 * pr9) + x622 * pr20 + pr12 * pr18
-        - x2 * x653 + x1091 + d3 * x863 + x15 * pr123 - x1092;
-    let x1094 = x1088 * pr96;
-    let x1095 = x638 + x1094;
-    let x1096 = x2 * (x634 + x637 - x639 - x1094) - x3 * (x666 + x667 + x1089);
-    let x1097 = x25 - x654;
-    let x1098 = x1097 * pr97;
-    let x1099 = x688 + x1098;
-    let x1100 = pr15 * pr18 + x1091 - x1092 + x501 * pr20 - x2 * x679
-        + d3 * (x406 + x861 - x862);
-    let x1101 = x1097 * pr96;
-    let x1102 = x675 - x1101;
-    let x1103 = x2 * (x672 + x674 - x676 - x1101) - x3 * (x119 - x687 + x1098);
-    let x1104 = x479 * pr20;
-    let x1105 = pr32 * pr167;
-    let x1106 = pr18 * pr33 + l5 * (x65 * pr20 + x937) + l6 * x911 - x505 * pr20
-        + x2 * x701 - x1104 + x586 * pr315 - x1105;
-    let x1107 = x1076 * pr96;
-    let x1108 = x730 - x1107;
-    let x1109 = x1076 * pr97;
-    let x1110 = x727 + x1109;
-    let x1111 = x3 * (x143 + x726 - x1109) - x2 * (x729 - x731 + x732 + x733 + x1107);
-    let x1112 = x1104 + x1105 + l7 * (x967 + x968 - x969) - l8 * (x1007 + x1008 + x1009)
-        + x509 * pr20 - x510 * pr18 - x2 * x775 - x586 * pr76 - x584 * pr75
-        + u10 * (x89 * pr47 - l8 * x85) + x590 * pr46 - d5_flexible_rider * x911;
-    let x1113 = x1079 * pr96;
-    let x1114 = x835 - x1113;
-    let x1115 = x1079 * pr97;
-    let x1116 = x820 + x1115;
-    let x1117 = x2 * (x833 + x834 - x836 + x837 + x838 - x839 - x840 + x1113)
-        + x3 * (x821 + x822 + x823 + x824 + x825 + x1115);
-    let x1118 = x1075 + x2 * x464;
-    let x1119 = x25 + x99 - x2 * x485;
-    let pr337 = mh * x1118;
-    let pr340 = mj * x1079;
-    let pr254 = me * x1119;
-    let pr257 = mf * x1097;
-    let x1120 = x2 * pr61 + pr337 + x2 * pr66 - pr340 - pr254 - pr257;
-    let pr256 = mf * x1062;
-    let pr336 = mh * x1063;
-    let x1121 = x514 * pr14 + x1061 * pr170 + x1 * pr256 + x1064 * pr132 - x1 * pr336;
-    let x1122 = mc * x49;
-    let pr171 = me * x490;
-    let x1123 = pr171;
-    let pr255 = mf * x121;
-    let x1124 = pr255;
-    let x1125 = x1122 + x1123 + x1124 - mj * x540 + mh * x527;
-    let x1126 = pr12 * pr36 + x3 * pr19;
-    let pr311 = x15 * pr21;
-    let x1127 = x1126 * pr170 + x1 * pr311;
-    let x1128 = x3 * x173 - x2 * x553;
-    let pr369 = x586 * pr16;
-    let x1129 = x1 * pr369;
-    let x1130 = x1129 + x1128 * pr132;
-    let x1131 = x3 * x176;
-    let x1132 = x1131 - x2 * x179;
-    let x1133 = x49 * pr6;
-    let x1134 = 2.0 * (u5 * x49) + x1133;
-    let x1135 = u4.powi(2i32) * x49 + x614 + x1134 * pr6;
-    let pr155 = u3 * x52;
-    let x1136 = x611 + u3 * (pr155 + 2.0 * (x49 * pr18) + 2.0 * (x52 * pr40));
-    let x1137 = 2.0 * (u4 * pr242) - x1134 * pr8;
-    let x1138 = x3 * x1135 - x2 * x1137;
-    let x1139 = x3 * x96;
-    let pr41 = x3 * x121;
-    let x1140 = pr41;
-    let x1141 = x105 - x651 - x652 - x662 - x663 + x664 - u3 * (x1139 + x1140);
-    let x1142 = x659 + x660 + u4.powi(2i32) * x649 - x1141 * pr6;
-    let x1143 = x6 * pr9 + u7 * pr5;
-    let x1144 = pr18 * pr26 - x3 * x1143;
-    let x1145 = u4 * x23;
-    let x1146 = u5 * (x26 - x27);
-    let x1147 = d3 * x1144;
-    let x1148 = x637 - x639
+    let x618 = u3 * (x97 + 2.0 * (x93 * pr46) - x96 * pr18 + x2 * x616) + x617;
+    let x619 = u5 * pr167;
+    let x620 = x611 * pr10;
+    let x621 = 2.0 * x619 - x620;
+    let x622 = x3 * x615 - x2 * x621;
+    let x623 = u4.powi(2i32);
+    let x624 = u3.powi(2i32) + x623;
+    let x625 = rr - x27 - x123 + x124 + x139;
+    let x626 = u4 * x625;
+    let pr126 = u7 * x129;
+    let x627 = pr126;
+    let x628 = u5 * (x123 - x124);
+    let x629 = x128 * pr12;
+    let x630 = x489 * pr11;
+    let x631 = pr170 + x627;
+    let x632 = x631 * pr6;
+    let x633 = u5 * x140;
+    let x634 = x126 - x628 + u3 * (x24 + x119 - x120 + x494) - x629 + x630 + x632 - x633;
+    let x635 = x394 - 2.0 * x399;
+    let x636 = pr102;
+    let x637 = u4 * (x626 + 2.0 * x636);
+    let x638 = u7.powi(2i32) * pr19;
+    let x639 = u5.powi(2i32) * x489 + x638;
+    let x640 = x5 * x639;
+    let x641 = x634 * pr7;
+    let x642 = x635 * pr12;
+    let x643 = x637 + x640 + x641 - x642;
+    let pr252 = u7 * x5;
+    let x644 = pr252;
+    let x645 = u4 + x644;
+    let pr311 = x6 * pr12;
+    let x646 = pr311 - x7 * x645;
+    let x647 = x3 * x646;
+    let x648 = u7 + x186;
+    let x649 = x648 * pr91;
+    let x650 = x647 + x649;
+    let x651 = l3 * x650;
+    let x652 = x22 + x116 + x117 + x142;
+    let x653 = u4 * pr13;
+    let x654 = x128 * pr11;
+    let x655 = x489 * pr12;
+    let x656 = x654 + x655;
+    let x657 = x2 * x493;
+    let x658 = x493 * pr18;
+    let x659 = x23 * pr46;
+    let x660 = d3 * x650;
+    let x661 = x14 * pr126;
+    let x662 = x4 * x639;
+    let x663 = x635 * pr11;
+    let x664 = u3
+        * (x651 - l4 * (x4 * pr18 - x3 * pr11) + u3 * x652 + x625 * pr18 - pr13 * pr21
+            + x3 * x656 + x658 + x659 + x660 + x661) + x662 + x663;
+    let x665 = u5 * x118;
+    let x666 = u5 * x143;
+    let x667 = x631 * pr109;
+    let x668 = x634 * pr10;
+    let x669 = u7.powi(2i32) * pr13;
+    let x670 = u4 * (x127 + x653 - x654 - x655 - x665 - x666 + x667);
+    let x671 = x668 + x669 + x670;
+    let x672 = x3 * x643 + x2 * x671;
+    let pr159 = u3 * x495;
+    let x673 = x85 - 2.0 * x86 - x395 + x633 - pr159;
+    let x674 = x125 - 2.0 * x136;
+    let x675 = u4 * (2.0 * x135 + u4 * x502);
+    let pr253 = u7.powi(2i32) * x6;
+    let x676 = d3 * pr253 + u5.powi(2i32) * x137;
+    let x677 = x5 * x676;
+    let x678 = x673 * pr7;
+    let x679 = x674 * pr12;
+    let x680 = x675 + x677 - x678 - x679;
+    let x681 = x502 * pr18;
+    let x682 = x134 + x397;
+    let x683 = u7 * x14;
+    let x684 = d3 * (x647 + x649 + x683);
+    let x685 = x4 * x676;
+    let x686 = x674 * pr11;
+    let x687 = u3 * (pr16 * pr21 - x658 - x659 - u3 * x143 - x681 - x3 * x682 - x684);
+    let x688 = x685 + x686 - x687;
+    let x689 = u4 + 2.0 * x644;
+    let x690 = u4 * (x134 + x397 + x666 - x689 * pr16);
+    let x691 = x673 * pr10;
+    let x692 = x141 - x690 - x691;
+    let x693 = x3 * x680 + x2 * x692;
+    let x694 = u5 * x41;
+    let x695 = u5 * pr4;
+    let pr94 = u9 * pr5;
+    let x696 = pr94;
+    let x697 = x695 - x696;
+    let x698 = x3 * x697;
+    let x699 = u4 * x587;
+    let x700 = x149 + x698 - x699;
+    let x701 = l6 * x700;
+    let x702 = u4 * x506;
+    let x703 = x150 * pr11;
+    let x704 = x151 * pr12;
+    let x705 = x703 - x704;
+    let x706 = 2.0 * x148 - u5 * x151;
+    let x707 = 2.0 * x147 + u5 * x150;
+    let x708 = x2 * x480;
+    let x709 = x480 * pr18;
+    let x710 = pr46 * pr337;
+    let pr202 = l6 * x548;
+    let x711 = u3
+        * (pr21 * pr43 - l5 * (x44 * pr18 - x41 * pr46) - x701 - u3 * x460 + x506 * pr18
+            + x3 * x705 + x709 - u9 * pr202 - x710);
+    let x712 = x706 * pr12;
+    let x713 = x707 * pr11;
+    let pr330 = u9.powi(2i32) * l6;
+    let x714 = pr4 * pr330;
+    let x715 = x711 + x712 + x713 - x714;
+    let pr246 = u5 * l5;
+    let x716 = x41 * pr246;
+    let x717 = l6 * x697;
+    let x718 = u5 * pr9;
+    let pr92 = u9 * pr2;
+    let x719 = pr92;
+    let x720 = x718 + x719;
+    let x721 = l6 * x720;
+    let x722 = x44 * pr246;
+    let x723 = x150 * pr12;
+    let x724 = x151 * pr11;
+    let pr169 = u5 * d4_flexible_rider;
+    let x725 = x41 * pr169;
+    let pr60 = l6 * pr2;
+    let x726 = u9 * pr60;
+    let x727 = x721 + x722 + u3 * (x76 + x465 - x481) + x723 + x724 + x725 + x726;
+    let x728 = u4 * x34;
+    let x729 = x44 * pr169;
+    let x730 = u4 * (x703 - x704 + x716 - x717 + l6 * (x696 + x728) - x729);
+    let x731 = x727 * pr10;
+    let x732 = x153 + x730 + x731;
+    let x733 = u4 * (2.0 * x146 - x702);
+    let x734 = x727 * pr7;
+    let x735 = x706 * pr11;
+    let x736 = x707 * pr12;
+    let x737 = pr9 * pr330;
+    let x738 = x733 + x734 - x735 + x736 + x737;
+    let x739 = x2 * x732 + x3 * x738;
+    let x740 = u9 * x52;
+    let x741 = u10 * x52;
+    let x742 = x740 + x741;
+    let x743 = u11 * pr0;
+    let x744 = x38 * x742;
+    let x745 = x743 - x744;
+    let x746 = u9 * x55;
+    let x747 = u10 * x55;
+    let x748 = x746 + x747;
+    let x749 = x38 * x748;
+    let x750 = u11 * pr23;
+    let x751 = x749 + x750;
+    let pr144 = u11 * x38;
+    let x752 = x32 * pr144 - x31 * x751;
+    let x753 = x31 * pr144 + x32 * x751;
+    let x754 = u5 * x469;
+    let x755 = x4 * x752;
+    let x756 = x5 * x753;
+    let x757 = x754 + x755 - x756;
+    let x758 = x2 * x745;
+    let x759 = x3 * x757;
+    let x760 = u4 * x591;
+    let x761 = x742 * pr77;
+    let x762 = x742 * pr74;
+    let x763 = u5 * x56;
+    let x764 = x761 + x762 + x763;
+    let x765 = u4 * x63;
+    let x766 = x2 * x748;
+    let x767 = x3 * x764;
+    let x768 = l7 * (x758 + x759 - x760);
+    let x769 = l8 * (x765 + x766 - x767);
+    let x770 = x83 * pr4;
+    let x771 = x311 - x459 - x770;
+    let x772 = x312 - x505 - x83 * pr9;
+    let x773 = u4 * x510;
+    let pr100 = u4 * bfr01;
+    let x774 = x772 * pr100;
+    let x775 = x773 + x774;
+    let x776 = u4 * x511;
+    let x777 = d4_flexible_rider + x84;
+    let x778 = x31 * x777;
+    let x779 = u5 * (x70 + x531 + x778);
+    let pr363 = x33 * x83;
+    let pr247 = u5 * bfr01;
+    let x780 = (x31 * pr145 - x82 - x31 * pr363) * pr247;
+    let x781 = x779 - x780;
+    let x782 = x32 * x777;
+    let x783 = u5 * (x69 - x534 + x782);
+    let x784 = (x32 * pr145 - x80 - x32 * pr363) * pr247;
+    let x785 = x783 - x784;
+    let x786 = x5 * x781;
+    let x787 = x4 * x785;
+    let x788 = x786 - x787;
+    let x789 = u10 * pr44;
+    let x790 = x400 + x789;
+    let x791 = x548 * x790;
+    let x792 = x462 * pr79;
+    let x793 = u10 * (x162 + x163);
+    let x794 = x83 * x700;
+    let x795 = d5_flexible_rider * x700;
+    let x796 = l7 * x752;
+    let x797 = x34 * x790;
+    let x798 = x320 - x797;
+    let pr1 = l7 * x567;
+    let pr20 = u11 * pr1;
+    let x799 = x564 * pr20;
+    let pr201 = d5_flexible_rider * pr36;
+    let pr207 = l8 * x742;
+    let pr198 = u10 * x31;
+    let x800 = x31 * pr201 - x783 + x784 + x796 + x31 * pr207 - x31 * x798 + x180 * pr198
+        - x799;
+    let x801 = l7 * x753;
+    let x802 = x32 * x180;
+    let x803 = x565 * pr20;
+    let pr199 = u10 * x32;
+    let x804 = x32 * pr201 + x779 - x780 - x801 + x32 * pr207 - x32 * x798 + x180 * pr199
+        + x803;
+    let pr366 = x36 * pr20;
+    let x805 = x154 + x36 * pr336 + 2.0 * (u10 * x71) - x37 * pr366;
+    let x806 = u10 * x74;
+    let pr365 = x35 * pr20;
+    let x807 = x37 * pr365;
+    let x808 = x156 - x400 - x789 - 2.0 * x806 - x807;
+    let x809 = u11 * l7 - pr20;
+    let x810 = x37 * x809;
+    let x811 = x401 - x810;
+    let x812 = x572 * pr20;
+    let pr40 = u3 * bfr01;
+    let x813 = u3
+        * (x709 - x710 + x768 - x769 - u3 * x471 + x771 * pr40 + x2 * x775 + x511 * pr21
+            + x3 * x788 - x791 - x792 - x793 - x795 + x812);
+    let x814 = (x701 + x794 - x795) * pr40;
+    let x815 = x800 * pr12;
+    let x816 = x804 * pr11;
+    let pr93 = u9 * pr4;
+    let x817 = x808 * pr93;
+    let x818 = x805 * pr92;
+    let pr96 = u10 * x811;
+    let x819 = x56 * pr96;
+    let pr63 = u11.powi(2i32) * pr1;
+    let x820 = x469 * pr63;
+    let x821 = x158 + x813 - x814 + x815 + x816 + x817 - x818 + x819 - x820;
+    let x822 = l7 * x757;
+    let x823 = l8 * x764;
+    let x824 = pr9 * pr79;
+    let x825 = x790 * pr5;
+    let x826 = u10 * (x173 - x174);
+    let x827 = d5_flexible_rider * x697;
+    let x828 = x717 + x83 * x697 - x827;
+    let x829 = x4 * x753;
+    let x830 = x5 * x752;
+    let x831 = u5 * x474;
+    let x832 = x829 + x830 - x831;
+    let x833 = u5 * x59;
+    let x834 = x742 * pr76;
+    let x835 = x742 * pr75;
+    let x836 = x833 - x834 + x835;
+    let x837 = l7 * x832;
+    let x838 = l8 * x836;
+    let x839 = x4 * x781;
+    let x840 = x5 * x785;
+    let x841 = pr4 * pr79;
+    let x842 = x790 * pr2;
+    let pr332 = u10 * x161;
+    let x843 = pr332;
+    let x844 = x83 * x720;
+    let x845 = d5_flexible_rider * x720;
+    let x846 = x721 + x844 - x845;
+    let x847 = x566 * pr20;
+    let x848 = u3
+        * (x725 - x837 + x838 + x479 * pr40 + u3 * (x65 + x478 - x481 - x482) + x839
+            + x840 - x841 + x842 + x843 + x845 + x847) + x846 * pr40;
+    let x849 = x570 * pr20;
+    let x850 = x2 * x848;
+    let x851 = x805 * pr42;
+    let x852 = x828 * pr100;
+    let x853 = x808 * pr36;
+    let x854 = x52 * pr96;
+    let x855 = pr3 * pr63;
+    let x856 = u4
+        * (x729 - x776 - x786 + x787 - x822 - x823 + x824 - x825 + x826 + x827 - x849);
+    let x857 = x164 - x850 + x851 + x852 + x853 - x854 - x855 + x856;
+    let x858 = l7 * x745;
+    let x859 = l8 * x748;
+    let x860 = x858 - x859;
+    let x861 = x33 * x790;
+    let x862 = x155 + x861;
+    let x863 = u10 * x172;
+    let pr222 = pr0 * pr20;
+    let x864 = pr222;
+    let x865 = u4 * (x155 + x392 - x773 - x774 - x858 + x859 + x861 + x863 + x864);
+    let x866 = x3 * x848;
+    let x867 = x800 * pr11;
+    let x868 = x804 * pr12;
+    let x869 = x805 * pr94;
+    let pr95 = u9 * pr9;
+    let x870 = x808 * pr95;
+    let x871 = x59 * pr96;
+    let x872 = x474 * pr63;
+    let x873 = x165 + x865 + x866 - x867 + x868 + x869 - x870 + x871 - x872;
+    let x874 = x3 * x873 - x2 * x857;
+    let x875 = x3 * x196;
+    let x876 = x193 - x875;
+    let x877 = u4 + x190 - x191;
+    let pr88 = u5 * x2;
+    let x878 = pr88;
+    let x879 = x193 - x875 + x878;
+    let x880 = x877 * pr34;
+    let x881 = 2.0 * u5 + x183;
+    let x882 = x197 - u3 * (x4 * x879 - x880) - x881 * pr57;
+    let x883 = x877 * pr26;
+    let x884 = x198 - u3 * (x883 + x5 * x879) + x881 * pr99;
+    let x885 = ic11 * x882;
+    let x886 = ic31 * x884;
+    let x887 = x877 * pr10;
+    let x888 = ic31 * x882;
+    let x889 = ic33 * x884;
+    let x890 = x215 - x875;
+    let x891 = x215 - x875 + x878;
+    let x892 = 2.0 * u5 + u6 + x183;
+    let x893 = x648 * pr298;
+    let x894 = x2 * x646;
+    let x895 = x893 - x894;
+    let x896 = x4 * x239;
+    let x897 = x225 + x896;
+    let x898 = x5 * x239;
+    let x899 = x236 - x898;
+    let x900 = u5 * (2.0 * u7 + x184);
+    let pr37 = u3 * x4;
+    let x901 = x229 * pr37 + x235 * pr57 - x900;
+    let x902 = x10 * x897;
+    let x903 = u7 * x4;
+    let x904 = x236 - x898 + x903;
+    let pr124 = u4 * x7;
+    let x905 = x240 - u3 * (x893 - x894 + x902) + x904 * pr124 + x6 * x901;
+    let x906 = u4 + x225 + x896;
+    let x907 = x226 + x227 - x228 + x878;
+    let x908 = u5 + x233 + x234;
+    let x909 = u5 * x239 + u3 * (x906 * pr26 + x5 * x907) - x908 * pr99;
+    let x910 = ie31 * x909;
+    let x911 = ie11 * x905;
+    let x912 = x249 - x250 - x910 - x911;
+    let x913 = u5 * pr6;
+    let x914 = x6 * x645 + x913;
+    let x915 = x2 * x914;
+    let x916 = x648 * pr299;
+    let x917 = x14 * x897;
+    let pr123 = u4 * x6;
+    let x918 = x241 + x7 * x901 + u3 * (x915 - x916 + x917) - x904 * pr123;
+    let x919 = ie22 * x918;
+    let x920 = x251 - x252 + x919;
+    let x921 = ie33 * x909;
+    let x922 = ie31 * x905;
+    let x923 = x4 * x275;
+    let x924 = x225 + x923;
+    let x925 = x5 * x275;
+    let x926 = x236 - x925;
+    let x927 = x270 * pr37 + x273 * pr57 - x900;
+    let x928 = x10 * x924;
+    let x929 = x236 + x903 - x925;
+    let x930 = if11
+        * (u7 * x268 - u3 * (x893 - x894 + x928) + x929 * pr124 + x6 * x927
+            - x224 * x268);
+    let x931 = x277 + x930;
+    let x932 = x7 * x927;
+    let x933 = x14 * x924;
+    let x934 = u3 * (x915 - x916 + x933);
+    let x935 = x929 * pr123;
+    let x936 = x241 + x932 + x934 - x935;
+    let x937 = u4 + x225 + x923;
+    let x938 = x226 - x228 + x269 + x878;
+    let x939 = u5 + x233 + x272;
+    let x940 = if11
+        * (u5 * x275 + u3 * (x937 * pr26 + x5 * x938) - x939 * pr99 + x222 * x268);
+    let x941 = x2 * x697;
+    let x942 = u4 * x462;
+    let x943 = x287 - x941 + x942;
+    let x944 = u3 * x589;
+    let x945 = x282 - x455 + x944;
+    let x946 = x283 + x456 + u3 * x587;
+    let x947 = x284 * pr58 - x548 * x945 - x462 * x946;
+    let x948 = x946 * pr4;
+    let x949 = x945 * pr2;
+    let x950 = x285 + x948 - x949;
+    let x951 = x945 * pr5;
+    let x952 = x946 * pr9;
+    let x953 = x286 + x951 - x952;
+    let x954 = x33 * x945 + x34 * x946;
+    let pr364 = x34 * x945;
+    let x955 = pr364;
+    let x956 = x33 * x946;
+    let x957 = x955 - x956;
+    let x958 = x32 * x284 + x31 * x957;
+    let x959 = x31 * x284 - x32 * x957;
+    let x960 = x947 * pr4;
+    let x961 = x462 * x950;
+    let x962 = x954 * pr9;
+    let x963 = x32 * x958;
+    let x964 = x31 * x959;
+    let x965 = u9 + x963 + x964;
+    let x966 = u4 * (x718 + x719 + x34 * x953 + x962) + u9 * x945 - x965 * pr101
+        - u3 * (x287 - x941 + x942 + x960 + x961);
+    let x967 = x44 * x950;
+    let x968 = x351 + x967;
+    let x969 = x41 * pr88;
+    let x970 = x41 * x947;
+    let x971 = x44 * x954;
+    let x972 = x31 * x958;
+    let x973 = x32 * x959;
+    let x974 = u3 * (x3 * x968 + x969 - x970) - u4 * (u5 * x44 + x971)
+        - u5 * (x972 - x973);
+    let x975 = x289 - ih33 * x946;
+    let pr209 = ih22 * x945;
+    let x976 = ih31 * x966 - ih11 * x974 + x945 * x975 + x946 * pr209;
+    let x977 = u5 * pr2;
+    let x978 = pr95;
+    let x979 = x977 + x978;
+    let x980 = x2 * x979;
+    let x981 = u5 * pr5;
+    let x982 = pr93;
+    let x983 = x981 - x982;
+    let x984 = x548 * x950;
+    let x985 = x947 * pr2;
+    let x986 = x954 * pr5;
+    let x987 = u4 * (x981 - x982 + x986 - x33 * x953) + u9 * x946 - x965 * pr61
+        - u3 * (x3 * pr36 - u4 * x548 - x980 - x984 + x985);
+    let pr356 = ih31 * x946;
+    let x988 = pr356;
+    let x989 = x288 - x988;
+    let x990 = ih22 * x987;
+    let x991 = x284 * x975;
+    let x992 = x946 * x989;
+    let x993 = x990 - x991 - x992;
+    let x994 = ih33 * x966;
+    let x995 = ih31 * x974;
+    let x996 = x284 * pr209;
+    let x997 = x945 * x989;
+    let x998 = x994 - x995 + x996 - x997;
+    let x999 = u4 * x477;
+    let x1000 = x3 * x745;
+    let x1001 = x2 * x757;
+    let x1002 = u9 + u10;
+    let x1003 = u3 * x593;
+    let x1004 = u5 * pr0;
+    let x1005 = u4 * x566;
+    let x1006 = x38 * x1002;
+    let x1007 = x1003 + x1004 - x1005 - x1006;
+    let x1008 = x37 * x1002;
+    let x1009 = x1008 + u3 * x591 + u4 * x469 + u5 * pr3;
+    let x1010 = x469 * x1009;
+    let x1011 = x566 * x1007;
+    let x1012 = x296 + x1010 - x1011;
+    let x1013 = x62 * x295 - x477 * x1009 + x572 * x1007;
+    let x1014 = x1009 * pr3;
+    let x1015 = x1007 * pr0;
+    let x1016 = x297 - x1014 - x1015;
+    let x1017 = x474 * x1009;
+    let x1018 = x570 * x1007;
+    let x1019 = x298 + x1017 + x1018;
+    let x1020 = x295 * pr31 + x468 * x1009 - x564 * x1007;
+    let x1021 = x295 * pr32 - x467 * x1009 + x565 * x1007;
+    let x1022 = x38 * x1009;
+    let x1023 = x37 * x1007;
+    let x1024 = x1022 + x1023;
+    let x1025 = x35 * x1024;
+    let x1026 = x299 - x1025;
+    let x1027 = x36 * x1024;
+    let x1028 = x300 + x1027;
+    let x1029 = x35 * x1028;
+    let x1030 = x36 * x1026;
+    let x1031 = u9 * (u11 + x1029 + x1030) + u10 * (2.0 * u11 + x292 + x293 - x294);
+    let x1032 = x477 * x1012;
+    let x1033 = x469 * x1013;
+    let x1034 = x1019 * pr3;
+    let x1035 = x474 * x1016;
+    let x1036 = x467 * x1020;
+    let x1037 = x468 * x1021;
+    let x1038 = u3 * (x999 + x1000 - x1001 + x1032 + x1033)
+        + u5 * (x743 - x744 + x1036 + x1037) - u11 * x1007
+        - u4 * (x829 + x830 - x831 + x1034 + x1035) - x38 * x1031;
+    let x1039 = x3 * x748;
+    let x1040 = x2 * x764;
+    let x1041 = u4 * x62;
+    let x1042 = x62 * x1012;
+    let x1043 = x56 * x1013;
+    let x1044 = x52 * x1019;
+    let x1045 = x59 * x1016;
+    let x1046 = x1020 * pr32;
+    let x1047 = x1021 * pr31;
+    let x1048 = x36 * x1028;
+    let x1049 = x35 * x1026;
+    let x1050 = u4 * (x833 - x834 + x835 + x1044 - x1045) + u9 * (x1048 - x1049)
+        + u10 * x1024 - u5 * (x746 + x747 + x1046 - x1047)
+        - u3 * (x1039 + x1040 + x1041 + x1042 - x1043);
+    let pr361 = ij31 * x1009;
+    let x1051 = pr361;
+    let x1052 = x304 + x1051;
+    let x1053 = ij11 * x1038;
+    let x1054 = ij31 * x1050;
+    let x1055 = x1007 * x1052;
+    let pr213 = ij22 * x295;
+    let x1056 = x1007 * pr213;
+    let x1057 = x1053 + x1054 + x1055 - x1056;
+    let x1058 = x37 * x742;
+    let x1059 = u11 * pr3;
+    let x1060 = x1058 + x1059;
+    let x1061 = x37 * x748;
+    let x1062 = u11 * pr33;
+    let x1063 = x1061 - x1062;
+    let x1064 = x32 * x1063;
+    let x1065 = x301 + x1064;
+    let x1066 = x31 * x1063;
+    let x1067 = x302 - x1066;
+    let x1068 = u5 * x566;
+    let x1069 = x5 * x1065;
+    let x1070 = x4 * x1067;
+    let x1071 = x1068 + x1069 - x1070;
+    let x1072 = x3 * x1060;
+    let x1073 = x2 * x1071;
+    let x1074 = u5 * x570;
+    let x1075 = x4 * x1065;
+    let x1076 = x5 * x1067;
+    let x1077 = x566 * x1013;
+    let x1078 = x572 * x1012;
+    let x1079 = x1019 * pr0;
+    let x1080 = x570 * x1016;
+    let x1081 = x565 * x1020;
+    let x1082 = x564 * x1021;
+    let x1083 = u4 * (x1074 - x1075 - x1076 - x1079 - x1080) + u11 * x1009
+        - u5 * (x1058 + x1059 + x1081 + x1082)
+        - u3 * (x1072 - x1073 + u4 * x572 + x1077 + x1078) - x37 * x1031;
+    let x1084 = ij11 * x1009;
+    let x1085 = x303 + x1084;
+    let x1086 = ij22 * x1083;
+    let x1087 = x295 * x1085;
+    let x1088 = x1009 * x1052;
+    let x1089 = x1086 + x1087 - x1088;
+    let pr359 = ij22 * x1007;
+    let x1090 = ij31 * x1038 + ij33 * x1050 + x1009 * pr359 - x1007 * x1085;
+    let x1091 = x44 * x976;
+    let x1092 = x2 * pr13;
+    let x1093 = x3 * x498 + x1092;
+    let x1094 = x2 * pr16 + x3 * x502;
+    let x1095 = x2 * pr43 - x3 * x506;
+    let x1096 = x3 * x510 - x2 * x511;
+    let x1097 = x15 * ir0;
+    let x1098 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x1097;
+    let x1099 = x3 * ir0;
+    let x1100 = pr140 * ir0;
+    let pr317 = x10 * x15;
+    let x1101 = pr317 * ir0;
+    let x1102 = x3 * x914;
+    let x1103 = x648 * pr72;
+    let x1104 = x1102 + x1103;
+    let pr183 = x2 * x96;
+    let x1105 = pr183;
+    let x1106 = rr * x2 - x1105;
+    let pr339 = l6 * x587;
+    let x1107 = pr339;
+    let x1108 = x77 - x708 - x1107;
+    let x1109 = l7 * x591;
+    let x1110 = d5_flexible_rider * x587;
+    let x1111 = x66 - x708 + x1109 - x1110;
+    let x1112 = x15.powi(2i32) * ir0;
+    let x1113 = lam_3 + lam_5;
+    let x1114 = lam_2 + lam_4;
+    let pr122 = u3.powi(2i32) * x3;
+    let x1115 = x1106 * pr122;
+    let pr376 = x93 * pr88;
+    let x1116 = x96 * pr21 + 2.0 * pr376 - x3 * x616;
+    let pr121 = u3.powi(2i32) * x2;
+    let x1117 = x1106 * pr121;
+    let x1118 = x613 - x1117;
+    let x1119 = x2 * (x612 - x614 + x1117) + x3 * (2.0 * x619 + x1115);
+    let x1120 = x25 + x121 + x122 - x657;
+    let x1121 = x1120 * pr122;
+    let x1122 = x668 - x1121;
+    let x1123 = x493 * pr21;
+    let x1124 = x23 * pr88;
+    let x1125 = l3 * x895 - l4 * (x4 * pr21 + x2 * pr11) + x625 * pr21 + pr13 * pr18
+        - x2 * x656 + x1123 + d3 * x895 + x15 * pr126 - x1124;
+    let x1126 = x1120 * pr121;
+    let x1127 = x641 + x1126;
+    let x1128 = x2 * (x637 + x640 - x642 - x1126) - x3 * (x669 + x670 + x1121);
+    let x1129 = x25 - x657;
+    let x1130 = x1129 * pr122;
+    let x1131 = x691 + x1130;
+    let x1132 = pr16 * pr18 + x1123 - x1124 + x502 * pr21 - x2 * x682
+        + d3 * (x405 + x893 - x894);
+    let x1133 = x1129 * pr121;
+    let x1134 = x678 - x1133;
+    let x1135 = x2 * (x675 + x677 - x679 - x1133) - x3 * (x141 - x690 + x1130);
+    let x1136 = l6 * x943;
+    let x1137 = x480 * pr21;
+    let x1138 = pr35 * pr169;
+    let pr329 = u9 * x589;
+    let x1139 = pr18 * pr43 + l5 * (x44 * pr21 + x969) + x1136 - x506 * pr21 + x2 * x705
+        - x1137 + l6 * pr329 - x1138;
+    let x1140 = x1108 * pr121;
+    let x1141 = x734 - x1140;
+    let x1142 = x1108 * pr122;
+    let x1143 = x731 + x1142;
+    let x1144 = x3 * (x153 + x730 - x1142) - x2 * (x733 - x735 + x736 + x737 + x1140);
+    let x1145 = d5_flexible_rider * x943;
+    let x1146 = u3
+        * (x1137 + x1138 + l7 * (x999 + x1000 - x1001) - l8 * (x1039 + x1040 + x1041)
+            + x3 * x775 - x511 * pr18 - x2 * x788 - x589 * x790 - x587 * pr79
+            + u10 * (x63 * pr24 - l8 * x111) - x1145 - x593 * pr20)
+        - (x1136 + x83 * x943 - x1145) * pr40;
+    let x1147 = (x1107 - x1110 + x83 * x587) * pr40;
+    let x1148 = x1147 - u3 * x1111;
+    let x1149 = x1148 * pr10;
+    let x1150 = x866 + x1149;
+    let x1151 = x1148 * pr7;
+    let x1152 = x850 - x1151;
+    let x1153 = x2 * (x165 + x865 - x867 + x868 + x869 - x870 + x871 - x872 - x1149)
+        + x3 * (x164 + x851 + x852 + x853 - x854 - x855 + x856 - x1151);
+    let x1154 = x1107 + x2 * x463;
+    let x1155 = x25 + x121 - x2 * x486;
+    let pr349 = mh * x1154;
+    let pr353 = mj * x1111;
+    let pr261 = me * x1155;
+    let pr264 = mf * x1129;
+    let x1156 = x2 * pr62 + pr349 + x2 * pr70 - pr353 - pr261 - pr264;
+    let pr263 = mf * x1094;
+    let pr348 = mh * x1095;
+    let x1157 = x515 * pr15 + x1093 * pr172 + x1 * pr263 + x1096 * pr135 - x1 * pr348;
+    let x1158 = mc * x93;
+    let pr173 = me * x491;
+    let x1159 = pr173;
+    let pr262 = mf * x143;
+    let x1160 = pr262;
+    let x1161 = x1158 + x1159 + x1160 - mj * x541 + mh * x528;
+    let x1162 = pr13 * pr41 + x3 * pr19;
+    let pr321 = x15 * pr22;
+    let x1163 = x1162 * pr172 + x1 * pr321;
+    let x1164 = x3 * x168 - x2 * x554;
+    let pr388 = x589 * pr17;
+    let x1165 = x1 * pr388;
+    let x1166 = x1165 + x1164 * pr135;
+    let x1167 = x3 * x175 - x2 * x561;
+    let x1168 = x93 * pr7;
+    let x1169 = 2.0 * (u5 * x93) + x1168;
+    let x1170 = u4.powi(2i32) * x93 + x617 + x1169 * pr7;
+    let pr157 = u3 * x96;
+    let x1171 = x614 + u3 * (pr157 + 2.0 * (x93 * pr18) + 2.0 * (x96 * pr46));
+    let x1172 = 2.0 * (u4 * pr248) - x1169 * pr10;
+    let x1173 = x3 * x1170 - x2 * x1172;
+    let x1174 = x3 * x118;
+    let pr47 = x3 * x143;
+    let x1175 = pr47;
+    let x1176 = x127 - x654 - x655 - x665 - x666 + x667 - u3 * (x1174 + x1175);
+    let x1177 = x662 + x663 + u4.powi(2i32) * x652 - x1176 * pr7;
+    let x1178 = x6 * pr11 + u7 * pr6;
+    let x1179 = pr18 * pr29 - x3 * x1178;
+    let x1180 = u4 * x23;
+    let x1181 = u5 * (x26 - x27);
+    let x1182 = d3 * x1179;
+    let x1183 = x640 - x642
         - u3
-            * (l4 * (x5 * pr18 + x3 * pr11) + l3 * x1144
-                + u3 * (x27 + x101 - x102 - x117) + x3 * (x626 - x627)
-                - x3 * (x1146 + u7 * pr49) + x1147 + x2 * (u4 * x649 + x1145));
-    let x1149 = u4 * (x104 - x625 - x626 + x627 + x629 - x630) - x1141 * pr8;
-    let x1150 = x2 * x1149 + x3 * x1142;
-    let x1151 = x121 * pr6;
-    let x1152 = x112 - 2.0 * (pr15 * pr245) + x398 + x663 + x1151;
-    let x1153 = u4.powi(2i32) * x121;
-    let x1154 = x1152 * pr6;
-    let x1155 = x682 + x683 + x1153 + x1154;
-    let pr156 = u3 * x118;
-    let x1156 = u3
-        * (pr156 + x1147 + x3 * (x41 - x396) - x3 * (x42 + x1146)
-            + x2 * (u4 * x121 + x1145));
-    let x1157 = x674 - x676 - x1156;
-    let x1158 = x1152 * pr8 - u4 * (x41 - 2.0 * x42 - x396 + x630);
-    let x1159 = x3 * x1155 + x2 * x1158;
-    let x1160 = x3 * x716 - pr3 * pr18;
-    let x1161 = x125 + x131 + x504;
-    let x1162 = u3
-        * (l5 * (x62 * pr18 + x65 * pr40) + l6 * x1160 + u3 * x1161 + x3 * (x719 + x720)
-            - x2 * (x315 + u4 * x461) + x3 * (x721 + x722));
-    let x1163 = x731 - x732 - x733 - x1162;
-    let x1164 = x3 * (x128 - x460);
-    let pr77 = l6 * pr4;
-    let x1165 = x699 - x700 + x712 - x713 - x725 - u3 * (x316 - x1164) + u9 * pr77;
-    let x1166 = u4 * (x717 + x718 + x719 + x720 + x721 + x722) - x1165 * pr8;
-    let x1167 = u4.powi(2i32) * x461;
-    let x1168 = x1165 * pr6;
-    let x1169 = x708 + x709 - x710 - x1167 + x1168;
-    let x1170 = x2 * x1166 - x3 * x1169;
-    let x1171 = x125 + x148 + x314 + x508;
-    let x1172 = u3
-        * (l7 * (x470 * pr18 - x3 * x803) + l8 * (x78 * pr18 + x3 * x807) + u3 * x1171
-            + x3 * (x810 + x811) - x3 * (x812 - x813) + x3 * pr321
-            - x2 * (x315 + u4 * x472) + d5_flexible_rider * x1160 + x3 * (x721 - x816));
-    let x1173 = x834 - x836 + x837 + x838 - x839 - x840 + x1172;
-    let x1174 = x3 * (x144 + x471);
-    let x1175 = x3 * (x124 + x313);
-    let x1176 = x725 - x773 + x774 - x795 - x796 + x797 - x798 + x799 + x818 + x819
-        - u3 * (x1174 - x1175);
-    let x1177 = u4
-        * (x721 - x808 + x809 + x810 + x811 - x812 + x813 + x814 + x815 - x816)
-        + x1176 * pr8;
-    let x1178 = x788 + x789 + x790 + x791 - x792 - x793 - u4.powi(2i32) * x472
-        - x1176 * pr6;
-    let x1179 = x2 * x1177 - x3 * x1178;
-    let x1180 = x93 + x123 + x574 + mh * (x1 * x1161 - x461 * pr13)
-        + mj * (x1 * x1171 - x472 * pr13);
-    let pr335 = mh * x461;
-    let pr338 = mj * x472;
-    let x1181 = x1122 + x1123 + x1124 - pr335 - pr338;
-    let x1182 = mc * (x59 + x52 * pr14) + mf * (x317 + x118 * pr14)
-        + me * (x571 + x516 * pr14) - mj * (x0 * x540 - x537 * pr14)
-        + mh * (x524 * pr14 + x0 * x527);
-    let pr103 = mf * pr15;
-    let x1183 = x56 * pr103;
-    let pr43 = x4 * x107;
-    let pr44 = x5 * x107;
-    let pr253 = me * x7;
-    let x1184 = (pr14 * pr43 + x0 * pr44) * pr253 + x1183;
-    let x1185 = (x0 * pr4 + pr1 * pr14) * pr16 - mj * (x0 * x553 + x550 * pr14);
-    let x1186 = x0 * x567 + x564 * pr14;
-    let x1187 = x434 - x435;
-    let x1188 = x399 + l3 * x1187 + u3 * x320 - pr9 * pr12 + d3 * x1187;
-    let x1189 = x666 + u5.powi(2i32) * pr12;
-    let x1190 = u4 * (pr12 * pr56 + 2.0 * x400) + x5 * x1189 - x1188 * pr6
-        - 2.0 * (pr11 * pr101);
-    let pr109 = x5 * pr12;
+            * (l4 * (x5 * pr18 + x3 * pr12) + l3 * x1179
+                + u3 * (x27 + x123 - x124 - x139) + x3 * (x629 - x630)
+                - x3 * (x1181 + u7 * pr52) + x1182 + x2 * (u4 * x652 + x1180));
+    let x1184 = u4 * (x126 - x628 - x629 + x630 + x632 - x633) - x1176 * pr10;
+    let x1185 = x2 * x1184 + x3 * x1177;
+    let x1186 = x143 * pr7;
+    let x1187 = x134 - 2.0 * (pr16 * pr252) + x397 + x666 + x1186;
+    let x1188 = u4.powi(2i32) * x143;
+    let x1189 = x1187 * pr7;
+    let x1190 = x685 + x686 + x1188 + x1189;
+    let pr158 = u3 * x140;
     let x1191 = u3
-        * (u3 * pr49 + pr18 * pr109 + pr19 * pr20 + d3 * x1072 + l3 * x1072 + pr40 * pr49
-            + x10 * pr123) + x4 * x1189 + 2.0 * (pr9 * pr101);
-    let x1192 = u7 * pr51;
-    let x1193 = x881 + x1192;
-    let x1194 = x635
-        + u4 * (u4 * pr19 + x5 * pr101 + l3 * x1193 + d3 * x1193 + u5 * pr49)
-        + x1188 * pr8;
-    let x1195 = x3 * x1190 - x2 * x1194;
-    let x1196 = x331 + 2.0 * x434 - 2.0 * x435;
-    let x1197 = d3
-        * (x7 * (x5 * (x620 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
-            - 2.0 * (u7 * pr301));
-    let pr251 = d3 * x1196;
-    let x1198 = pr6 * pr251;
-    let x1199 = x1197 - x1198;
-    let x1200 = pr40;
-    let x1201 = u7 * x10;
-    let x1202 = d3
-        * (u3 * (x1070 + x1071 + (u3 + x1200) * pr5 + x1201) + u5 * (x881 + 2.0 * x1192)
-            + u7.powi(2i32) * pr5) + u4 * d3 * pr221;
-    let x1203 = d3 * (u4 * (2.0 * x881 + x6 * x686) + pr246);
-    let x1204 = pr8 * pr251;
-    let x1205 = x1203 + x1204;
-    let x1206 = x3 * x1199 - x2 * x1205;
-    let x1207 = x576 - me * (x111 - x0 * x320);
-    let pr127 = me * pr12;
-    let x1208 = x1183 + x56 * pr127;
-    let x1209 = x1060 + pr19 * pr31;
-    let pr271 = x0 * x4;
-    let x1210 = me * (pr19 * pr271 - x1 * x1209) + (x0 * pr26 - x1 * x10) * pr21;
-    let pr236 = u4 * x586;
-    let x1211 = pr236;
-    let x1212 = x3 * x947;
-    let x1213 = 2.0 * (x31 * pr37) + x32 * pr60;
-    let x1214 = 2.0 * (x32 * pr37) - x31 * pr60;
-    let x1215 = u9 * x463;
-    let pr119 = u3 * pr1;
-    let pr326 = l6 * x1213;
-    let pr327 = l6 * x1214;
-    let x1216 = u3
-        * (l6 * pr236 + pr40 * pr59 + l6 * (x321 + x1211 + x1212 + x1215 + pr119))
-        + pr11 * pr326 + pr9 * pr327 + u9.powi(2i32) * pr59;
-    let x1217 = u3 * x547;
-    let x1218 = u5 * pr77 + l6 * (x949 - 2.0 * x950 - x1217);
-    let x1219 = u4 * x33;
-    let x1220 = u9.powi(2i32) * pr113
-        + u4 * (u5 * pr59 + l6 * (x945 + 2.0 * x946 + x1219)) - x1218 * pr8;
-    let x1221 = u4 * pr4;
-    let x1222 = l6 * (u4 * (2.0 * x450 + x1221) + u9.powi(2i32) * pr4) + x1218 * pr6
-        + pr9 * pr326 - pr11 * pr327;
-    let x1223 = x2 * x1220 - x3 * x1222;
-    let pr48 = x65 * pr2;
-    let x1224 = x741 * pr70 + x741 * pr73 + u5 * pr48;
-    let x1225 = x3 * pr22;
-    let pr84 = x62 * pr2;
-    let x1226 = x2 * pr84;
-    let x1227 = x1225 - x1226;
-    let x1228 = x744 * pr73 + x744 * pr70 - u5 * x76;
-    let x1229 = l7 * (x2 * x747 + x3 * x1224 - u4 * x1227);
-    let x1230 = l8 * (u4 * x85 + x2 * x738 + x3 * x1228);
-    let x1231 = l7 * pr48;
-    let x1232 = x166 + x1231;
-    let x1233 = x166 - x374 + x1231;
-    let x1234 = l7 * pr84;
-    let x1235 = x178 - x1234;
-    let x1236 = x178 + x388 - x1234;
-    let x1237 = x40 + x174 + x175;
-    let x1238 = pr116;
-    let x1239 = x323 + x1238;
-    let x1240 = x324 + x781;
-    let x1241 = x1239 * pr9;
-    let x1242 = x1240 * pr11;
-    let x1243 = u10 * (x145 - x82 * pr47);
-    let pr39 = x62 * pr0;
-    let x1244 = x2 * pr27 + x3 * pr39;
-    let x1245 = x31 * x829;
-    let x1246 = x31 * pr199;
-    let x1247 = x393 - x832;
-    let x1248 = u5 * x1240 - x1245 + x31 * x831 + x1246 + x31 * x1247;
-    let x1249 = x32 * x829;
-    let x1250 = x32 * pr199;
-    let x1251 = u5 * x1239 + x1249 - x32 * x831 - x1250 - x32 * x1247;
-    let x1252 = x1244 * pr46;
-    let x1253 = l7 * (x78 * pr142 - u11.powi(2i32) * pr48);
-    let x1254 = x76 * pr89;
-    let x1255 = x783 * pr140;
-    let x1256 = x1253 + x1248 * pr11 - x785 * pr111 + x1254 - x1251 * pr9 - x1255
+        * (pr158 + x1182 + x3 * (x85 - x395) - x3 * (x86 + x1181)
+            + x2 * (u4 * x143 + x1180));
+    let x1192 = x677 - x679 - x1191;
+    let x1193 = x1187 * pr10 - u4 * (x85 - 2.0 * x86 - x395 + x633);
+    let x1194 = x3 * x1190 + x2 * x1193;
+    let x1195 = x3 * x720 - pr4 * pr18;
+    let x1196 = l6 * x1195;
+    let x1197 = x46 + x78 + x505;
+    let x1198 = u3
+        * (l5 * (x41 * pr18 + x44 * pr46) + x1196 + u3 * x1197 + x3 * (x723 + x724)
+            - x2 * (x313 + u4 * x460) + x3 * (x725 + x726));
+    let x1199 = x735 - x736 - x737 - x1198;
+    let x1200 = x3 * (x75 - x459);
+    let pr80 = l6 * pr5;
+    let x1201 = x703 - x704 + x716 - x717 - x729 - u3 * (x314 - x1200) + u9 * pr80;
+    let x1202 = u4 * (x721 + x722 + x723 + x724 + x725 + x726) - x1201 * pr10;
+    let x1203 = u4.powi(2i32) * x460;
+    let x1204 = x1201 * pr7;
+    let x1205 = x712 + x713 - x714 - x1203 + x1204;
+    let x1206 = x2 * x1202 - x3 * x1205;
+    let x1207 = x46 + x68 + x312 + x509;
+    let x1208 = x772 * pr40;
+    let x1209 = u4 * x471;
+    let x1210 = x771 * pr100;
+    let x1211 = d5_flexible_rider * x1195;
+    let x1212 = (x1196 + x83 * x1195 - x1211) * pr40;
+    let x1213 = u3
+        * (l7 * (x469 * pr18 - x3 * x832) + l8 * (x56 * pr18 + x3 * x836) + u3 * x1207
+            - x1208 + x3 * (x839 + x840) - x3 * (x841 - x842) + x3 * pr332 + x1211
+            - x2 * (x313 + x1209 - x1210) + x3 * (x725 + x847));
+    let x1214 = x165 - x867 + x868 + x869 - x870 + x871 - x872 + x1212 + x1213;
+    let x1215 = x3 * (x64 + x470);
+    let x1216 = x3 * (x45 + x311);
+    let x1217 = (x1200 - x3 * (x75 + x770) + x3 * pr338) * pr40;
+    let x1218 = x828 * pr40
+        + u3
+            * (x729 - x786 + x787 - x822 - x823 + x824 - x825 + x826 + x827 - x849
+                - x1217 - u3 * (x1215 - x1216));
+    let x1219 = u4
+        * (x725 - x837 + x838 + x839 + x840 - x841 + x842 + x843 + x845 + x847)
+        + x846 * pr100 + x2 * x1218;
+    let x1220 = u4 * (x1209 - x1210);
+    let x1221 = x3 * x1218;
+    let x1222 = x158 + x815 + x816 + x817 - x818 + x819 - x820 - x1220 - x1221;
+    let x1223 = x2 * x1219 - x3 * x1222;
+    let x1224 = x115 + x145 + x577 + mh * (x1 * x1197 - x460 * pr14)
+        + mj * (x1 * x1207 - x471 * pr14);
+    let pr347 = mh * x460;
+    let pr350 = mj * x471;
+    let x1225 = x1158 + x1159 + x1160 - pr347 - pr350;
+    let x1226 = mc * (x103 + x96 * pr15) + mf * (x315 + x140 * pr15)
+        + me * (x574 + x517 * pr15) - mj * (x0 * x541 - x538 * pr15)
+        + mh * (x525 * pr15 + x0 * x528);
+    let pr104 = mf * pr16;
+    let x1227 = x100 * pr104;
+    let pr49 = x4 * x129;
+    let pr50 = x5 * x129;
+    let pr260 = me * x7;
+    let x1228 = (pr15 * pr49 + x0 * pr50) * pr260 + x1227;
+    let x1229 = (x0 * pr5 + pr2 * pr15) * pr17 - mj * (x0 * x554 + x551 * pr15);
+    let x1230 = x0 * x561 - x559 * pr15;
+    let x1231 = x0 * x570 + x566 * pr15;
+    let x1232 = x433 - x434;
+    let x1233 = x398 + l3 * x1232 + u3 * x317 - pr11 * pr13 + d3 * x1232;
+    let x1234 = x669 + u5.powi(2i32) * pr13;
+    let x1235 = u4 * (pr13 * pr57 + 2.0 * x399) + x5 * x1234 - x1233 * pr7
+        - 2.0 * (pr12 * pr102);
+    let pr110 = x5 * pr13;
+    let x1236 = u3
+        * (u3 * pr52 + pr18 * pr110 + pr19 * pr21 + d3 * x1104 + l3 * x1104 + pr46 * pr52
+            + x10 * pr126) + x4 * x1234 + 2.0 * (pr11 * pr102);
+    let x1237 = u7 * pr54;
+    let x1238 = x913 + x1237;
+    let x1239 = x638
+        + u4 * (u4 * pr19 + x5 * pr102 + l3 * x1238 + d3 * x1238 + u5 * pr52)
+        + x1233 * pr10;
+    let x1240 = x3 * x1235 - x2 * x1239;
+    let x1241 = x330 + 2.0 * x433 - 2.0 * x434;
+    let x1242 = d3
+        * (x7 * (x5 * (x623 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+            - 2.0 * (u7 * pr311));
+    let pr258 = d3 * x1241;
+    let x1243 = pr7 * pr258;
+    let x1244 = x1242 - x1243;
+    let x1245 = pr46;
+    let x1246 = u7 * x10;
+    let x1247 = d3
+        * (u3 * (x1102 + x1103 + (u3 + x1245) * pr6 + x1246) + u5 * (x913 + 2.0 * x1237)
+            + u7.powi(2i32) * pr6) + u4 * d3 * pr225;
+    let x1248 = d3 * (u4 * (2.0 * x913 + x6 * x689) + pr253);
+    let x1249 = pr10 * pr258;
+    let x1250 = x1248 + x1249;
+    let x1251 = x3 * x1244 - x2 * x1250;
+    let x1252 = x579 - me * (x133 - x0 * x317);
+    let pr130 = me * pr13;
+    let x1253 = x1227 + x100 * pr130;
+    let x1254 = x1092 + pr19 * pr34;
+    let pr278 = x0 * x4;
+    let x1255 = me * (pr19 * pr278 - x1 * x1254) + (x0 * pr29 - x1 * x10) * pr22;
+    let pr241 = u4 * x589;
+    let x1256 = pr241;
+    let x1257 = x3 * x979;
+    let x1258 = x318 + x1256 + x1257;
+    let x1259 = 2.0 * (x31 * pr42) + x32 * pr61;
+    let x1260 = 2.0 * (x32 * pr42) - x31 * pr61;
+    let x1261 = u9 * x462;
+    let pr120 = u3 * pr2;
+    let pr340 = l6 * x1259;
+    let pr341 = l6 * x1260;
+    let x1262 = u3
+        * (l6 * pr241 + pr46 * pr60 + l6 * (x318 + x1256 + x1257 + x1261 + pr120))
+        + pr12 * pr340 + pr11 * pr341 + u9.powi(2i32) * pr60;
+    let x1263 = u3 * x548;
+    let x1264 = u5 * pr80 + l6 * (x981 - 2.0 * x982 - x1263);
+    let x1265 = u4 * x33;
+    let x1266 = u9.powi(2i32) * pr114
+        + u4 * (u5 * pr60 + l6 * (x977 + 2.0 * x978 + x1265)) - x1264 * pr10;
+    let x1267 = u4 * pr5;
+    let x1268 = l6 * (u4 * (2.0 * x449 + x1267) + u9.powi(2i32) * pr5) + x1264 * pr7
+        + pr11 * pr340 - pr12 * pr341;
+    let x1269 = x2 * x1266 - x3 * x1268;
+    let pr51 = x44 * pr3;
+    let x1270 = x745 * pr74 + x745 * pr77 + u5 * pr51;
+    let x1271 = x3 * pr33;
+    let pr86 = x41 * pr3;
+    let x1272 = x2 * pr86;
+    let x1273 = x1271 - x1272;
+    let x1274 = x748 * pr77 + x748 * pr74 - u5 * x106;
+    let x1275 = l7 * (x2 * x751 + x3 * x1270 - u4 * x1273);
+    let x1276 = l8 * (u4 * x111 + x2 * x742 + x3 * x1274);
+    let x1277 = l7 * pr51;
+    let x1278 = x160 + x1277;
+    let x1279 = x160 - x373 + x1277;
+    let x1280 = l7 * pr86;
+    let x1281 = x174 - x1280;
+    let x1282 = x174 + x387 - x1280;
+    let x1283 = x84 + x170 + x171;
+    let x1284 = x31 * x180;
+    let x1285 = x322 + x1284;
+    let x1286 = x323 + x802;
+    let x1287 = x1285 * pr11;
+    let x1288 = x1286 * pr12;
+    let x1289 = u10 * (x65 - x108 * pr24);
+    let pr45 = x41 * pr0;
+    let x1290 = x2 * pr23 + x3 * pr45;
+    let x1291 = d5_flexible_rider * x1258;
+    let x1292 = x31 * x860;
+    let x1293 = x172 * pr198;
+    let x1294 = x392 + x864;
+    let x1295 = u5 * x1286 - x1292 + x31 * x862 + x1293 + x31 * x1294;
+    let x1296 = x32 * x860;
+    let x1297 = x172 * pr199;
+    let x1298 = u5 * x1285 + x1296 - x32 * x862 - x1297 - x32 * x1294;
+    let x1299 = x1290 * pr20;
+    let x1300 = x805 * pr93;
+    let x1301 = x106 * pr96;
+    let x1302 = pr51 * pr63;
+    let x1303 = x319 + (l6 * x1258 - x1291 + x83 * x1258) * pr40 + x1295 * pr12
+        - x808 * pr92 - x1298 * pr11 - x1300 - x1301 + x1302
         - u3
-            * (x1229 - x1230 + u3 * x1233 - x1236 * pr18 - x1237 * pr20
-                + x3 * (x1241 - x1242) - x463 * pr76 + x547 * pr75 - x1243
-                - d5_flexible_rider * (x321 + x1211 + x1212) + x1252);
-    let x1257 = l8 * x1228;
-    let x1258 = l7 * x1224;
-    let x1259 = u10 * x326;
-    let x1260 = u5 * pr84;
-    let x1261 = x741 * pr71;
-    let x1262 = x741 * pr72;
-    let x1263 = u5 * x77;
-    let x1264 = x744 * pr72;
-    let x1265 = x744 * pr71;
-    let x1266 = l7 * (x1260 - x1261 + x1262);
-    let x1267 = l8 * (x1263 + x1264 - x1265);
-    let x1268 = x2 * pr22 + x3 * pr84;
-    let x1269 = l7 * x1268;
-    let x1270 = x168 + x1269;
-    let x1271 = d5_flexible_rider * x547;
-    let x1272 = x168 + x1269 + x1271;
-    let x1273 = u10 * x325;
-    let pr28 = x65 * pr0;
-    let x1274 = pr28 * pr46;
-    let x1275 = x1266 - x1267 + u3 * x1272 - x1239 * pr11 - x1240 * pr9 + pr1 * pr75
-        + pr3 * pr76 - x1273 - d5_flexible_rider * x951 - x1274;
-    let x1276 = pr39 * pr46;
-    let x1277 = l7 * (u10.powi(2i32) * pr22 + u11.powi(2i32) * pr22);
-    let x1278 = x783 * pr45;
-    let x1279 = x70 * pr89;
-    let x1280 = u4
-        * (u4 * x1237 - x1241 + x1242 + x1257 - x1258 + pr4 * pr75 + pr10 * pr76 + x1259
-            + d5_flexible_rider * x947 - x1276) + x1277 + x1278 - x1279 - x785 * pr37
-        + x1275 * pr8;
-    let x1281 = l7 * x747;
-    let x1282 = pr205;
-    let x1283 = u10 * x183;
-    let pr78 = x73 * pr7;
-    let x1284 = u11 * pr78;
-    let x1285 = x783 * pr141;
-    let x1286 = x77 * pr89;
-    let x1287 = l7 * (x81 * pr142 + u11.powi(2i32) * pr84);
-    let x1288 = x1248 * pr9 - x1285 - x1286 - x1275 * pr6 + x1251 * pr11 - x785 * pr112
-        - x1287
-        - u4 * (x322 - x778 - u4 * x1236 + x1281 - x1282 - x1283 - pr202 + x1284);
-    let x1289 = x2 * x1280 - x3 * x1288;
-    let x1290 = x578 - mj * (x1 * x1233 + x0 * x1272);
-    let x1291 = x2 * x1236 + x3 * x1237;
-    let x1292 = x1129 + x1291 * pr132;
-    let x1293 = x510 * pr70 + x510 * pr73;
-    let x1294 = x510 * pr71 - x510 * pr72;
-    let x1295 = mh * (x0 * pr77 + pr14 * pr59) + mj * (x0 * x1293 + x1294 * pr14);
-    let x1296 = x153 * pr1;
-    let x1297 = x1296 + x164 * pr3;
-    let x1298 = x153 * pr4;
-    let x1299 = x1298 + x164 * pr10;
-    let x1300 = x2 * x181 - x3 * x1299;
-    let x1301 = (x1 * x463 - x0 * pr3) * pr16 - mj * (x0 * x1297 + x1 * x1300);
-    let x1302 = x2 * x183 + x3 * x326;
-    let x1303 = x0 * x325 + x1 * x1302;
-    let x1304 = x1 * x1244 - x0 * pr28;
-    let x1305 = u10d * x1303;
-    let pr38 = l7 * u11d;
-    let x1306 = x1304 * pr38;
-    let x1307 = x1131 + x2 * x1235;
-    let x1308 = x183 * pr72 - x183 * pr71;
-    let x1309 = x172 + x33 * x156;
-    let x1310 = x1245 - x1246 - x1309 * pr196 + x31 * pr218 - u5 * pr117;
-    let x1311 = x1249 - x1250 - x1309 * pr197 + x32 * pr218 + u5 * pr116;
-    let x1312 = u9 * x156 - 2.0 * x159 + 2.0 * x784;
-    let x1313 = x1253 + x1254 - x1255
+            * (x1275 - x1276 + u3 * x1279 - x1282 * pr18 - x1283 * pr21
+                + x3 * (x1287 - x1288) - x462 * x790 + x548 * pr79 - x1289 - x1291
+                - x1299);
+    let x1304 = l8 * x1274;
+    let x1305 = l7 * x1270;
+    let x1306 = pr5 * pr79;
+    let x1307 = u10 * x328;
+    let x1308 = d5_flexible_rider * x979;
+    let x1309 = u5 * pr86;
+    let x1310 = x745 * pr75;
+    let x1311 = x745 * pr76;
+    let x1312 = u5 * x107;
+    let x1313 = x748 * pr76;
+    let x1314 = x748 * pr75;
+    let x1315 = l7 * (x1309 - x1310 + x1311);
+    let x1316 = l8 * (x1312 + x1313 - x1314);
+    let x1317 = x2 * pr33 + x3 * pr86;
+    let x1318 = l7 * x1317;
+    let x1319 = x162 + x1318;
+    let x1320 = d5_flexible_rider * x548;
+    let x1321 = pr202 - x1320 + x83 * x548;
+    let x1322 = x1321 * pr40;
+    let x1323 = pr2 * pr79;
+    let x1324 = u10 * x327;
+    let x1325 = d5_flexible_rider * x983;
+    let pr30 = x44 * pr0;
+    let x1326 = pr20 * pr30;
+    let x1327 = (l6 * x983 - x1325 + x83 * x983) * pr40
         - u3
-            * (x1229 - x1230 - x1243 + x1252 - u4 * x1307 + x1308 * pr40
-                + u9 * (x153 * x547 - x156 * x463) + u3 * x1232) - x1310 * pr11
-        - x1311 * pr9 + x1312 * pr111;
-    let x1314 = x156 * pr10;
-    let x1315 = x1298 + x1314;
-    let x1316 = x183 * pr70 + x183 * pr73;
-    let x1317 = x156 * pr3;
-    let x1318 = x1296 + x1317;
-    let x1319 = x1266 - x1267 - x1273 - x1274 - u5 * x1316 + u9 * x1318 + u3 * x1270;
-    let x1320 = x1277 + x1278 - x1279
-        + u4 * (u4 * x176 + x1257 - x1258 + x1259 - x1276 - u5 * x1308 + u9 * x1315)
-        + x1319 * pr8 + x1312 * pr37;
-    let x1321 = x1285 + x1286 + x1287
-        + u4 * (x1281 - x1282 - x1283 + x1284 + u9 * x328 - u4 * x1235) + x1319 * pr6
-        + x1310 * pr9 - x1311 * pr11 - x1312 * pr112;
-    let x1322 = x2 * x1320 + x3 * x1321;
-    let x1323 = x1 * x1232 + x0 * x1270;
-    let x1324 = x0 * x1316 - x1308 * pr14;
-    let x1325 = x2 * x328 - x3 * x1315;
-    let x1326 = x0 * x1318 + x1 * x1325;
-    let pr237 = u4 * x590;
-    let x1327 = pr237;
-    let x1328 = x2 * x1028;
-    let x1329 = x3 * x1039;
-    let pr332 = l7 * pr0;
-    let pr200 = u10 * pr0;
-    let x1330 = pr196 * pr332
-        - l7 * (x304 - x1034 - u5 * x561 - x31 * pr200 + u11 * x469);
-    let x1331 = pr197 * pr332
-        + l7 * (x303 + x1032 + x32 * pr200 + u11 * x468 + u5 * x560);
-    let x1332 = x36 * pr90;
-    let pr82 = u10 * x37;
-    let x1333 = l7 * (x35 * pr82 - x1332) - l7 * (x1332 - x35 * pr213);
-    let x1334 = x35 * pr90;
-    let x1335 = l7 * (x36 * pr82 + x1334) + l7 * (x1334 + x36 * pr213);
-    let x1336 = x88 * pr82;
-    let x1337 = u11 * x478;
-    let pr53 = l7 * x564;
-    let x1338 = u3
-        * (l7 * pr237 + pr40 * pr53 + u9 * (x36 * x547 + x35 * x463) * pr7
-            + l7 * (x1327 + x1328 + x1329 + x1336 + x1337 + u3 * x564))
-        + l7 * (u11.powi(2i32) * x564 - u10 * (2.0 * (x78 * pr90) + x76 * pr82))
-        + x1330 * pr11 + x1331 * pr9 + x1333 * pr111 + x1335 * pr140;
-    let x1339 = x35 * pr10;
-    let x1340 = x36 * pr4;
-    let x1341 = x1339 - x1340;
-    let x1342 = x35 * pr3;
-    let x1343 = x36 * pr1;
-    let x1344 = x1342 - x1343;
-    let x1345 = u11 * x470;
-    let x1346 = u3 * x569;
-    let pr62 = l7 * x567;
-    let pr64 = x1344 * pr7;
-    let x1347 = u5 * pr62 - u9 * pr64
-        + l7 * (x78 * pr82 + x1042 - x1043 - x1044 - x1345 + x1346);
-    let x1348 = u4 * pr0;
-    let x1349 = u11 * x475;
-    let pr63 = x1341 * pr7;
-    let x1350 = l7
-        * (u4 * (x1036 + x1037 - x1038 + x1348 + x81 * pr82 - x1349)
-            + u11.powi(2i32) * pr0 - u10 * (2.0 * x1030 - pr200))
-        + u4 * (u5 * pr53 + u9 * pr63) - x1347 * pr8 - x1335 * pr45 + x1333 * pr37;
-    let x1351 = u4 * x567;
-    let x1352 = l7
-        * (u4 * (u10 * pr27 + x1026 + 2.0 * x1027 + x1351)
-            + u10 * (2.0 * (x81 * pr90) + x77 * pr82) + u11.powi(2i32) * x567)
-        + u4 * u9 * pr78 + x1347 * pr6 + x1330 * pr9 - x1331 * pr11 + x1333 * pr112
-        + x1335 * pr141;
-    let x1353 = x2 * x1350 - x3 * x1352;
-    let x1354 = x0 * pr62 + pr14 * pr53;
-    let x1355 = x2 * pr78 + x3 * pr63;
-    let x1356 = x1 * x1355 - x0 * pr64;
-    let x1357 = x0 * x470 - x1 * x478;
-    let x1358 = x514 * pr13 + x1061 * pr169 + x0 * pr256 + x1064 * pr131 - x0 * pr336;
-    let x1359 = x1126 * pr169 + x0 * pr311;
-    let x1360 = x0 * pr369;
-    let x1361 = x1360 + x1128 * pr131;
-    let x1362 = x92 + x122 + x541 + mh * (x0 * x1161 + x461 * pr14)
-        + mj * (x0 * x1171 + x472 * pr14);
-    let x1363 = mc * (x58 - x52 * pr13) + mf * (x329 - x118 * pr13)
-        + me * (x491 - x516 * pr13) - mh * (x524 * pr13 - x1 * x527)
-        - mj * (x1 * x540 + x537 * pr13);
-    let x1364 = x57 * pr103;
-    let x1365 = (x1 * pr44 - pr13 * pr43) * pr253 + x1364;
-    let x1366 = (x1 * pr4 - pr1 * pr13) * pr16 - mj * (x1 * x553 - x550 * pr13);
-    let x1367 = x1 * x567 - x564 * pr13;
-    let x1368 = x544 + me * (x110 + x1 * x320);
-    let x1369 = x1364 + x57 * pr127;
-    let x1370 = me * (pr19 * pr276 + x0 * x1209) + (x1 * pr26 + x0 * x10) * pr21;
-    let x1371 = x555 + mj * (x1 * x1272 - x0 * x1233);
-    let x1372 = x1360 + x1291 * pr131;
-    let x1373 = mh * (x1 * pr77 - pr13 * pr59) + mj * (x1 * x1293 - x1294 * pr13);
-    let x1374 = (x0 * x463 + x1 * pr3) * pr16 - mj * (x0 * x1300 - x1 * x1297);
-    let x1375 = x1 * x325 - x0 * x1302;
-    let x1376 = x1 * pr28 + x0 * x1244;
-    let x1377 = u10d * x1375;
-    let x1378 = x1376 * pr38;
-    let x1379 = x1 * x1270 - x0 * x1232;
-    let x1380 = x1 * x1316 + x1308 * pr13;
-    let x1381 = x0 * x1325 - x1 * x1318;
-    let x1382 = x1 * pr62 - pr13 * pr53;
-    let x1383 = x1 * pr64 + x0 * x1355;
-    let x1384 = x0 * x478 + x1 * x470;
-    let x1385 = x49 * x618;
-    let x1386 = x49 * (x617 + x1083);
-    let x1387 = x490 * x1090;
-    let x1388 = x490 * x668;
-    let x1389 = x121 * x689;
-    let x1390 = x121 * x1099;
-    let x1391 = x461 * x728;
-    let x1392 = x472 * x826;
-    let x1393 = x2 * x198;
-    let x1394 = u3 - x3 * x191 - x1393;
-    let x1395 = x194 * pr36;
-    let x1396 = x1395 - x4 * x1394;
-    let x1397 = x194 * pr25;
-    let x1398 = x5 * x1394 + x1397;
-    let pr284 = x2 * x190;
-    let x1399 = pr284;
-    let x1400 = u3 * (x2 * x206 - ic22 * (x1399 - x191 * pr23));
-    let x1401 = u3 * ic11 * x1396;
-    let pr219 = u3 * ic31;
-    let x1402 = x1398 * pr219;
-    let pr364 = x191 * pr6;
-    let x1403 = x381 * pr364;
-    let x1404 = ic22 * x194;
-    let x1405 = x4 * x203;
-    let x1406 = x5 * x206;
-    let x1407 = x1404 + x1405 + x1406;
-    let x1408 = x190 * x379 * pr6;
-    let x1409 = x189 * x381 * pr6;
-    let pr283 = x2 * x189;
-    let x1410 = pr283;
-    let x1411 = u3 - x3 * x216 - x1393;
-    let x1412 = x1399 - x216 * pr23;
-    let x1413 = u3 * (id11 * x1412 - id22 * x1412);
-    let pr220 = u3 * id11;
-    let x1414 = (x1395 - x4 * x1411) * pr220;
-    let x1415 = x1410 - x216 * pr31;
-    let x1416 = x6 * x10;
-    let x1417 = x7 * x14;
-    let x1418 = x19 - x1416 + x1417;
-    let x1419 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
-    let x1420 = x1416 - x1417;
-    let pr107 = x3 * x4.powi(2i32);
-    let x1421 = x5 * x1420 + pr107;
-    let x1422 = x232 + x233 + x234 - x1200 - x1419;
-    let pr370 = x1418 * pr34;
-    let x1423 = x10 * pr370;
-    let pr234 = u3 * x1421;
-    let pr227 = u3 * x447;
-    let x1424 = u4 * (x7 * pr234 - pr51 * pr227);
-    let x1425 = u3 * (x644 + x646 - x680 + x1422 * pr26 - x11 * x865 - x1423) + x1424;
-    let pr296 = x4 * x1418;
-    let x1426 = pr6 * pr296;
-    let pr366 = x447 * pr34;
-    let x1427 = u4 * pr366;
-    let x1428 = u3 * u5 * x1420;
-    let x1429 = u3
-        * (x4 * (x2 * x874 - x1426) - x5 * (x232 + x233 + x234 + x1200 - x1419)) - x1427
-        + x1428;
-    let x1430 = x14 * x226;
-    let x1431 = u3 * (x14 * x250 - ie22 * (x1430 - x225 * pr23));
-    let x1432 = ie11 * x1425;
-    let x1433 = ie31 * x1429;
-    let pr226 = u3 * x225;
-    let x1434 = x337 * pr226;
-    let x1435 = x14 * pr370;
-    let x1436 = u4 * (pr108 * pr227 + x6 * pr234);
-    let x1437 = u3 * (x246 * pr23 + x10 * x250);
-    let x1438 = ie22
-        * (u3 * (x1070 + x1071 - x1201 + x1422 * pr5 + x15 * x865 + x1435) - x1436);
-    let x1439 = u3 * x226 * x334;
-    let x1440 = u3 * x224 * x337;
-    let x1441 = ie22 * (x357 + x358);
-    let x1442 = x14 * x246;
-    let x1443 = ie31 * x1425;
-    let x1444 = ie33 * x1429;
-    let x1445 = x334 * pr226;
-    let x1446 = x232 + x234 + x273 - x1200 - x1419;
-    let x1447 = x1430 - x270 * pr23;
-    let x1448 = u3 * (if11 * x1447 - if22 * x1447);
-    let x1449 = if11
-        * (x1424 + u3 * (x644 + x646 - x680 - x1423 + x1446 * pr26 - x11 * x892));
-    let x1450 = u3 * (x1070 + x1071 - x1201 + x1435 + x1446 * pr5 + x15 * x892);
-    let x1451 = x1436 - x1450;
-    let x1452 = if11 * x366;
-    let x1453 = if22 * x366;
-    let x1454 = if11
-        * (x1427 - x1428
+            * (x1315 - x1316 + u3 * (x162 + x1318 + x1320) + x1322 - x1285 * pr12
+                - x1286 * pr11 + x1323 + x790 * pr4 - x1324 - x1325 + x1326);
+    let x1328 = pr20 * pr45;
+    let x1329 = x805 * pr36;
+    let x1330 = x55 * pr96;
+    let x1331 = pr33 * pr63;
+    let x1332 = x176
+        + u4
+            * (u4 * x1283 - x1287 + x1288 + x1304 - x1305 + x1306 + x790 * pr9 + x1307
+                + x1308 + x1328) + x1329 + (l6 * x979 - x1308 + x83 * x979) * pr100
+        - x2 * x1327 - x808 * pr42 + x1330 - x1331;
+    let x1333 = l7 * x751;
+    let x1334 = pr207;
+    let x1335 = u10 * x180;
+    let x1336 = pr20 * pr23;
+    let x1337 = x805 * pr95;
+    let x1338 = x107 * pr96;
+    let x1339 = pr63 * pr86;
+    let x1340 = x321 - x3 * x1327 - x1295 * pr11 + x1337 - x1298 * pr12 + x808 * pr94
+        - x1338 - x1339
+        + u4 * (x320 - x797 - u4 * x1282 + x1333 - x1334 - x1335 - pr201 - x1336);
+    let x1341 = x2 * x1332 + x3 * x1340;
+    let x1342 = x162 + x1318 + x1320 + bfr01 * x1321;
+    let x1343 = x581 - mj * (x1 * x1279 + x0 * x1342);
+    let x1344 = x2 * x1282 + x3 * x1283;
+    let x1345 = x1165 + x1344 * pr135;
+    let x1346 = x511 * pr74 + x511 * pr77;
+    let x1347 = x511 * pr75 - x511 * pr76;
+    let x1348 = mh * (x0 * pr80 + pr15 * pr60) + mj * (x0 * x1346 + x1347 * pr15);
+    let x1349 = x71 * pr2;
+    let x1350 = x1349 + x157 * pr4;
+    let x1351 = x71 * pr5;
+    let x1352 = x1351 + x157 * pr9;
+    let x1353 = x2 * x178 - x3 * x1352;
+    let x1354 = (x1 * x462 - x0 * pr4) * pr17 - mj * (x0 * x1350 + x1 * x1353);
+    let x1355 = x64 + x324 - pr4 * pr44;
+    let x1356 = x68 + x325 + pr9 * pr44;
+    let x1357 = x2 * x181 + x3 * x1356;
+    let x1358 = x1 * x1357 + x0 * x1355;
+    let x1359 = x1 * x1290 - x0 * pr30;
+    let pr39 = u11d * pr1;
+    let x1360 = x1359 * pr39;
+    let x1361 = x2 * x1281 + x3 * x172;
+    let x1362 = x180 * pr76 - x180 * pr75;
+    let x1363 = x167 + x33 * x74;
+    let pr325 = u9 * x31;
+    let pr249 = u5 * x180;
+    let x1364 = x1292 - x1293 - x1363 * pr325 - x32 * pr249 - x31 * pr222;
+    let pr326 = u9 * x32;
+    let x1365 = x1296 - x1297 - x1363 * pr326 + x31 * pr249 - x32 * pr222;
+    let x1366 = u9 * x74 - x156 + 2.0 * x806 + x807;
+    let x1367 = x319 - x1300 - x1301 + x1302
+        - u3
+            * (x1275 - x1276 - x1289 - x1299 - u4 * x1361 + x1362 * pr46
+                + u9 * (x71 * x548 - x74 * x462) + u3 * x1278) - x1364 * pr12
+        - x1365 * pr11 + x1366 * pr92;
+    let x1368 = x1351 + x74 * pr9;
+    let x1369 = x180 * pr74 + x180 * pr77;
+    let x1370 = x1349 + x74 * pr4;
+    let x1371 = x1315 - x1316 - x1324 + x1326 - u5 * x1369 + u9 * x1370 + u3 * x1319;
+    let x1372 = x176 + x1329 + x1330 - x1331
+        + u4 * (u4 * x172 + x1304 - x1305 + x1307 + x1328 - u5 * x1362 + u9 * x1368)
+        + x1371 * pr10 + x1366 * pr42;
+    let x1373 = x321 + x1337 - x1338 - x1339
+        + u4 * (x1333 - x1334 - x1335 - x1336 + u9 * x326 - u4 * x1281) + x1371 * pr7
+        + x1364 * pr11 - x1365 * pr12 - x1366 * pr94;
+    let x1374 = x2 * x1372 + x3 * x1373;
+    let x1375 = x1 * x1278 + x0 * x1319;
+    let x1376 = x0 * x1369 - x1362 * pr15;
+    let x1377 = x2 * x326 - x3 * x1368;
+    let x1378 = x0 * x1370 + x1 * x1377;
+    let x1379 = x2 * x180 + x3 * x328;
+    let x1380 = x0 * x327 + x1 * x1379;
+    let x1381 = u4 * x593;
+    let x1382 = x2 * x1060;
+    let x1383 = x3 * x1071;
+    let pr205 = l7 * pr0;
+    let x1384 = pr205 * pr325 + x468 * pr20
+        - l7 * (x302 - x1066 - u5 * x565 - pr0 * pr198);
+    let x1385 = pr205 * pr326 + l7 * (x301 + x1064 + pr0 * pr199 + u5 * x564)
+        - x467 * pr20;
+    let pr112 = u10 * x37;
+    let pr390 = x1002 * pr8;
+    let x1386 = l7 * (x35 * pr112 - x36 * pr144) + x35 * pr390 + x38 * pr366;
+    let x1387 = l7 * (x36 * pr112 + x35 * pr144) + x36 * pr390 - x38 * pr365;
+    let x1388 = x62 * pr112;
+    let pr334 = u10.powi(2i32) * pr8;
+    let pr115 = l7 * x593;
+    let pr56 = l7 * x566;
+    let pr200 = u10 * x38;
+    let pr389 = x809 * pr200;
+    let x1389 = x106 * pr334
+        - u3
+            * (u4 * pr115 + pr46 * pr56 + u9 * (x36 * x548 + x35 * x462) * pr8
+                + l7 * (x1381 + x1382 + x1383 + x1388 + u3 * x566) - x477 * pr20)
+        - x1384 * pr12 - x1385 * pr11 + x56 * pr389 + x566 * pr63 - x1386 * pr92
+        - x1387 * pr93;
+    let x1390 = x35 * pr9 - x36 * pr5;
+    let x1391 = x35 * pr4 - x36 * pr2;
+    let x1392 = x469 * pr20;
+    let pr64 = l7 * x570;
+    let pr66 = x1391 * pr8;
+    let pr160 = u3 * x572;
+    let x1393 = u5 * pr64 - u9 * pr66
+        + l7 * (x56 * pr112 + x1074 - x1075 - x1076 + pr160) + x1392;
+    let x1394 = x474 * pr20;
+    let pr65 = x1390 * pr8;
+    let pr242 = u4 * pr0;
+    let x1395 = u10.powi(2i32) * pr205
+        + u4
+            * (u5 * pr56 + u9 * pr65 + l7 * (x1068 + x1069 - x1070 + pr242 + x59 * pr112)
+                + x1394) - x1393 * pr10 - x1387 * pr36 + x1386 * pr42 - u10 * x809 * pr33
+        - pr0 * pr63;
+    let x1396 = u4 * x570;
+    let x1397 = pr3 * pr20;
+    let pr87 = x52 * pr8;
+    let pr333 = u10 * pr23;
+    let x1398 = x107 * pr334
+        + u4 * (u9 * pr87 + l7 * (pr333 + x1058 + x1059 + x1396) - x1397) + x1393 * pr7
+        + x1384 * pr11 - x1385 * pr12 + x1386 * pr94 + x1387 * pr95 + x59 * pr389
+        - x570 * pr63;
+    let x1399 = x2 * x1395 - x3 * x1398;
+    let x1400 = x0 * pr64 + pr15 * pr56;
+    let x1401 = x2 * pr87 + x3 * pr65;
+    let x1402 = x1 * x1401 - x0 * pr66;
+    let x1403 = x0 * x469 - x1 * x477;
+    let x1404 = x515 * pr14 + x1093 * pr171 + x0 * pr263 + x1096 * pr134 - x0 * pr348;
+    let x1405 = x1162 * pr171 + x0 * pr321;
+    let x1406 = x0 * pr388;
+    let x1407 = x1406 + x1164 * pr134;
+    let x1408 = x114 + x144 + x542 + mh * (x0 * x1197 + x460 * pr15)
+        + mj * (x0 * x1207 + x471 * pr15);
+    let x1409 = mc * (x102 - x96 * pr14) + mf * (x329 - x140 * pr14)
+        + me * (x492 - x517 * pr14) - mh * (x525 * pr14 - x1 * x528)
+        - mj * (x1 * x541 + x538 * pr14);
+    let x1410 = x101 * pr104;
+    let x1411 = (x1 * pr50 - pr14 * pr49) * pr260 + x1410;
+    let x1412 = (x1 * pr5 - pr2 * pr14) * pr17 - mj * (x1 * x554 - x551 * pr14);
+    let x1413 = x559 * pr14 + x1 * x561;
+    let x1414 = x1 * x570 - x566 * pr14;
+    let x1415 = x545 + me * (x132 + x1 * x317);
+    let x1416 = x1410 + x101 * pr130;
+    let x1417 = me * (pr19 * pr284 + x0 * x1254) + (x1 * pr29 + x0 * x10) * pr22;
+    let x1418 = x556 + mj * (x1 * x1342 - x0 * x1279);
+    let x1419 = x1406 + x1344 * pr134;
+    let x1420 = mh * (x1 * pr80 - pr14 * pr60) + mj * (x1 * x1346 - x1347 * pr14);
+    let x1421 = (x0 * x462 + x1 * pr4) * pr17 - mj * (x0 * x1353 - x1 * x1350);
+    let x1422 = x0 * x1357 - x1 * x1355;
+    let x1423 = x1 * pr30 + x0 * x1290;
+    let x1424 = x1423 * pr39;
+    let x1425 = x1 * x1319 - x0 * x1278;
+    let x1426 = x1 * x1369 + x1362 * pr14;
+    let x1427 = x0 * x1377 - x1 * x1370;
+    let x1428 = x1 * x327 - x0 * x1379;
+    let x1429 = x1 * pr64 - pr14 * pr56;
+    let x1430 = x1 * pr66 + x0 * x1401;
+    let x1431 = x0 * x477 + x1 * x469;
+    let x1432 = x93 * x621;
+    let x1433 = x93 * (x620 + x1115);
+    let x1434 = x491 * x1122;
+    let x1435 = x491 * x671;
+    let x1436 = x143 * x692;
+    let x1437 = x143 * x1131;
+    let x1438 = x460 * x732;
+    let x1439 = x471 * x857;
+    let x1440 = x2 * x196;
+    let x1441 = u3 - x3 * x189 - x1440;
+    let x1442 = x192 * pr41;
+    let x1443 = x1442 - x4 * x1441;
+    let x1444 = x192 * pr28;
+    let x1445 = x5 * x1441 + x1444;
+    let pr293 = x2 * x188;
+    let x1446 = pr293;
+    let x1447 = u3 * (x2 * x204 - ic22 * (x1446 - x189 * pr26));
+    let x1448 = u3 * ic11 * x1443;
+    let pr223 = u3 * ic31;
+    let x1449 = x1445 * pr223;
+    let pr380 = x189 * pr7;
+    let x1450 = x380 * pr380;
+    let x1451 = ic22 * x192;
+    let x1452 = x4 * x201;
+    let x1453 = x5 * x204;
+    let x1454 = x1451 + x1452 + x1453;
+    let x1455 = x188 * x378 * pr7;
+    let x1456 = x187 * x380 * pr7;
+    let pr292 = x2 * x187;
+    let x1457 = pr292;
+    let x1458 = u3 - x3 * x214 - x1440;
+    let x1459 = x1446 - x214 * pr26;
+    let x1460 = u3 * (id11 * x1459 - id22 * x1459);
+    let pr224 = u3 * id11;
+    let x1461 = (x1442 - x4 * x1458) * pr224;
+    let x1462 = x1457 - x214 * pr34;
+    let x1463 = x6 * x10;
+    let x1464 = x7 * x14;
+    let x1465 = x19 - x1463 + x1464;
+    let x1466 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
+    let x1467 = x1463 - x1464;
+    let pr108 = x3 * x4.powi(2i32);
+    let x1468 = x5 * x1467 + pr108;
+    let x1469 = x230 + x231 + x232 - x1245 - x1466;
+    let pr391 = x1465 * pr37;
+    let x1470 = x10 * pr391;
+    let pr238 = u3 * x1468;
+    let pr231 = u3 * x446;
+    let x1471 = u4 * (x7 * pr238 - pr54 * pr231);
+    let x1472 = u3 * (x647 + x649 - x683 + x1469 * pr29 - x11 * x897 - x1470) + x1471;
+    let pr306 = x4 * x1465;
+    let x1473 = pr7 * pr306;
+    let pr382 = x446 * pr37;
+    let x1474 = u4 * pr382;
+    let x1475 = u3 * u5 * x1467;
+    let x1476 = u3
+        * (x4 * (x2 * x906 - x1473) - x5 * (x230 + x231 + x232 + x1245 - x1466)) - x1474
+        + x1475;
+    let x1477 = x14 * x224;
+    let x1478 = u3 * (x14 * x248 - ie22 * (x1477 - x223 * pr26));
+    let x1479 = ie11 * x1472;
+    let x1480 = ie31 * x1476;
+    let pr230 = u3 * x223;
+    let x1481 = x336 * pr230;
+    let x1482 = x14 * pr391;
+    let x1483 = u4 * (pr109 * pr231 + x6 * pr238);
+    let x1484 = u3 * (x244 * pr26 + x10 * x248);
+    let x1485 = ie22
+        * (u3 * (x1102 + x1103 - x1246 + x1469 * pr6 + x15 * x897 + x1482) - x1483);
+    let x1486 = u3 * x224 * x333;
+    let x1487 = u3 * x222 * x336;
+    let x1488 = ie22 * (x356 + x357);
+    let x1489 = x14 * x244;
+    let x1490 = ie31 * x1472;
+    let x1491 = ie33 * x1476;
+    let x1492 = x333 * pr230;
+    let x1493 = x230 + x232 + x271 - x1245 - x1466;
+    let x1494 = x1477 - x268 * pr26;
+    let x1495 = u3 * (if11 * x1494 - if22 * x1494);
+    let x1496 = if11
+        * (x1471 + u3 * (x647 + x649 - x683 - x1470 + x1493 * pr29 - x11 * x924));
+    let x1497 = u3 * (x1102 + x1103 - x1246 + x1482 + x1493 * pr6 + x15 * x924);
+    let x1498 = x1483 - x1497;
+    let x1499 = if11 * x365;
+    let x1500 = if22 * x365;
+    let x1501 = if11
+        * (x1474 - x1475
             + u3
-                * (x4 * (x1426 - x2 * x905)
-                    + x5 * (x232 + x234 + x273 + x1200 - x1419)));
-    let x1455 = x286 * pr32 + x586 * x913 + x584 * x914
-        - u3 * (x547.powi(2i32) + x3.powi(2i32) * x65.powi(2i32) + x463.powi(2i32));
-    let pr368 = x547 * pr1;
-    let x1456 = x62 * pr57 + pr368 - x463 * pr3;
-    let pr136 = x3 * x65.powi(2i32);
-    let x1457 = pr136 - x547 * pr4 + x463 * pr10;
-    let x1458 = x33 * x547;
-    let x1459 = x34 * x463;
-    let x1460 = x1458 + x1459;
-    let x1461 = x34 * x547 - x33 * x463;
-    let x1462 = x32 * pr57 - x31 * x1461;
-    let x1463 = x32 * x1461 + x31 * pr57;
-    let x1464 = u9 * x547;
-    let pr223 = u3 * x32;
-    let pr222 = u3 * x31;
-    let x1465 = x1462 * pr223 + x1463 * pr222;
-    let pr158 = u3 * x1456;
-    let pr235 = u3 * x1457;
-    let pr159 = u3 * x1460;
-    let x1466 = u3
-        * (x139 + x695 - x696 - x1464 - x463 * pr158 + x1455 * pr3 - x584 * x918)
-        + u4 * (x34 * pr235 - pr10 * pr159) - x1465 * pr100;
-    let x1467 = u3 * (x2 * x936 - x62 * x1455 - x3 * (x691 + x65 * pr158))
-        + u5 * (x1462 * pr222 - x1463 * pr223) - pr122 * pr159;
-    let x1468 = ih31 * pr57 + ih33 * x463;
-    let x1469 = ih31 * x1466;
-    let x1470 = ih11 * x1467;
-    let pr232 = u3 * x913;
-    let x1471 = x1468 * pr232;
-    let x1472 = u3 * (x547 * x943 + ih22 * (x463 * x913 + x547 * x914));
-    let x1473 = x1469 + x1470 + x1471 - x1472;
-    let x1474 = ih31 * x463;
-    let x1475 = x338 + x1474;
-    let x1476 = u3 * (x463 * x957 - x943 * pr57)
+                * (x4 * (x1473 - x2 * x937)
+                    + x5 * (x230 + x232 + x271 + x1245 - x1466)));
+    let x1502 = x284 * pr35 + x589 * x945 + x587 * x946
+        - u3 * (x548.powi(2i32) + x3.powi(2i32) * x44.powi(2i32) + x462.powi(2i32));
+    let pr383 = x548 * pr2;
+    let x1503 = x41 * pr58 + pr383 - x462 * pr4;
+    let pr138 = x3 * x44.powi(2i32);
+    let x1504 = pr138 - x548 * pr5 + x462 * pr9;
+    let x1505 = x33 * x548;
+    let x1506 = x34 * x462;
+    let x1507 = x1505 + x1506;
+    let x1508 = x34 * x548 - x33 * x462;
+    let x1509 = x32 * pr58 - x31 * x1508;
+    let x1510 = x32 * x1508 + x31 * pr58;
+    let x1511 = u9 * x548;
+    let pr227 = u3 * x32;
+    let pr226 = u3 * x31;
+    let x1512 = x1509 * pr227 + x1510 * pr226;
+    let pr161 = u3 * x1503;
+    let pr239 = u3 * x1504;
+    let pr162 = u3 * x1507;
+    let x1513 = u3
+        * (x149 + x698 - x699 - x1511 - x462 * pr161 + x1502 * pr4 - x587 * x950)
+        + u4 * (x34 * pr239 - pr9 * pr162) - x1512 * pr101;
+    let x1514 = u3 * (x2 * x968 - x41 * x1502 - x3 * (x694 + x44 * pr161))
+        + u5 * (x1509 * pr226 - x1510 * pr227) - pr125 * pr162;
+    let x1515 = ih31 * pr58 + ih33 * x462;
+    let x1516 = ih31 * x1513;
+    let x1517 = ih11 * x1514;
+    let pr236 = u3 * x945;
+    let x1518 = x1515 * pr236;
+    let x1519 = u3 * (x548 * x975 + ih22 * (x462 * x945 + x548 * x946));
+    let x1520 = x1516 + x1517 + x1518 - x1519;
+    let x1521 = ih31 * x462;
+    let x1522 = x337 + x1521;
+    let x1523 = u3 * (x462 * x989 - x975 * pr58)
         + ih22
             * (u3
-                * (x321 + x1211 + x1212 - x1215 + x586 * x918 + x547 * pr158
-                    + x1455 * pr1) - u4 * (pr4 * pr159 + x33 * pr235) - x1465 * pr60)
-        - u3 * x286 * x1468 - u3 * x914 * x1475;
-    let x1477 = u3 * (x547 * x957 - ih22 * (x286 * x547 - x913 * pr57)) + ih33 * x1466
-        + ih31 * x1467 - x1475 * pr232;
-    let x1478 = x78 * x88 - x470 * x478 - x564 * x569;
-    let x1479 = x89 * x297 + x588 * x977 + x590 * x975
-        - u3 * (x478.powi(2i32) + x569.powi(2i32) + x88.powi(2i32));
-    let x1480 = x478 * pr2;
-    let x1481 = x569 * pr0;
-    let x1482 = x451 + x1480 - x1481;
-    let x1483 = x475 * x478 - x81 * x88 - x567 * x569;
-    let x1484 = x469 * x478 + x560 * x569 - x88 * pr29;
-    let x1485 = x468 * x478 + x88 * pr30 + x561 * x569;
-    let x1486 = x38 * x478 - x37 * x569;
-    let x1487 = x35 * x1486 + x36 * x88;
-    let x1488 = x36 * x1486 - x35 * x88;
-    let pr198 = u10 * x38;
-    let x1489 = x88 * pr198;
-    let x1490 = u11 * x569;
-    let pr225 = u3 * x36;
-    let pr224 = u3 * x35;
-    let x1491 = x1487 * pr225 - x1488 * pr224;
-    let pr160 = u3 * x1478;
-    let pr161 = u3 * x1482;
-    let pr162 = u3 * x1483;
-    let pr163 = u3 * x1484;
-    let pr164 = u3 * x1485;
-    let pr317 = u9 * x38;
-    let x1492 = u3
-        * (x756 + x757 - x758 - x588 * x980 + x470 * x1479 + x1489 + x1490
-            - x478 * pr160) + u4 * (x475 * pr161 - pr2 * pr162)
-        + u5 * (x468 * pr163 - x469 * pr164) + x1491 * pr317;
-    let x1493 = u4 * (x73 * pr162 + x81 * pr161) + u9 * (x1488 * pr225 + x1487 * pr224)
-        + u3 * u10 * x1486 - u5 * (pr30 * pr163 + pr29 * pr164)
-        - u3 * (x763 + x764 - x765 - x78 * x1479 + x89 * x980 - x88 * pr160);
-    let x1494 = ij31 * x478;
-    let x1495 = x339 - x1494;
-    let pr233 = u3 * x975;
-    let x1496 = u3 * (ij22 * (x88 * x975 + x297 * x569) - x569 * x1020) + ij11 * x1492
-        + ij31 * x1493 - x1495 * pr233;
-    let x1497 = ij31 * x88 - ij11 * x478;
-    let pr316 = u9 * x37;
-    let x1498 = u3 * (x88 * x1053 + x478 * x1020)
+                * (x318 + x1256 + x1257 - x1261 + x589 * x950 + x548 * pr161
+                    + x1502 * pr2) - u4 * (pr5 * pr162 + x33 * pr239) - x1512 * pr61)
+        - u3 * x284 * x1515 - u3 * x946 * x1522;
+    let x1524 = u3 * (x548 * x989 - ih22 * (x284 * x548 - x945 * pr58)) + ih33 * x1513
+        + ih31 * x1514 - x1522 * pr236;
+    let x1525 = x56 * x62 - x469 * x477 - x566 * x572;
+    let x1526 = x63 * x295 + x591 * x1009 + x593 * x1007
+        - u3 * (x477.powi(2i32) + x572.powi(2i32) + x62.powi(2i32));
+    let x1527 = x477 * pr3;
+    let x1528 = x572 * pr0;
+    let x1529 = x450 + x1527 - x1528;
+    let x1530 = x474 * x477 - x59 * x62 - x570 * x572;
+    let x1531 = x468 * x477 + x564 * x572 - x62 * pr31;
+    let x1532 = x467 * x477 + x62 * pr32 + x565 * x572;
+    let x1533 = x38 * x477 - x37 * x572;
+    let x1534 = x35 * x1533 + x36 * x62;
+    let x1535 = x36 * x1533 - x35 * x62;
+    let pr229 = u3 * x36;
+    let pr228 = u3 * x35;
+    let x1536 = x1534 * pr229 - x1535 * pr228;
+    let pr240 = u3 * x1525;
+    let pr163 = u3 * x1529;
+    let pr164 = u3 * x1530;
+    let pr165 = u3 * x1531;
+    let pr166 = u3 * x1532;
+    let pr328 = u9 * x38;
+    let x1537 = u3
+        * (x758 + x759 - x760 - x591 * x1012 + x469 * x1526 + x62 * pr200 + u11 * x572
+            - x477 * pr240) + u4 * (x474 * pr163 - pr3 * pr164)
+        + u5 * (x467 * pr165 - x468 * pr166) + x1536 * pr328;
+    let x1538 = u4 * (x52 * pr164 + x59 * pr163) + u9 * (x1535 * pr229 + x1534 * pr228)
+        + u3 * u10 * x1533 - u5 * (pr32 * pr165 + pr31 * pr166)
+        - u3 * (x765 + x766 - x767 - x56 * x1526 + x63 * x1012 - x62 * pr240);
+    let x1539 = ij31 * x477;
+    let x1540 = x338 - x1539;
+    let pr237 = u3 * x1007;
+    let x1541 = u3 * (ij22 * (x62 * x1007 + x295 * x572) - x572 * x1052) + ij11 * x1537
+        + ij31 * x1538 - x1540 * pr237;
+    let x1542 = ij31 * x62 - ij11 * x477;
+    let pr327 = u9 * x37;
+    let x1543 = u3 * (x62 * x1085 + x477 * x1052)
         + ij22
             * (u3
-                * (x1327 + x1328 + x1329 - x1336 - x1337 - x569 * pr160 + x590 * x980
-                    + x564 * x1479) + u5 * (x561 * pr163 - x560 * pr164) - x1491 * pr316
-                - u4 * (x567 * pr161 - pr0 * pr162)) + u3 * x297 * x1497
-        - u3 * x977 * x1495;
-    let x1499 = u3 * (ij22 * (x478 * x975 - x569 * x977) + x569 * x1053);
-    let x1500 = ij31 * x1492;
-    let x1501 = ij33 * x1493;
-    let x1502 = x1497 * pr233;
-    let x1503 = x1499 + x1500 + x1501 + x1502;
-    let x1504 = x335 - x336 + x3 * x381;
-    let x1505 = ie22 * x14 + if22 * x14;
-    let pr80 = x3 * x49;
-    let pr42 = x3 * x490;
-    let pr106 = x2 * x490;
-    let pr105 = x2 * x121;
-    let pr83 = ij22 * x564;
-    let pr50 = x3 * x461;
-    let pr69 = x2 * x461;
-    let pr24 = x3 * x472;
-    let pr35 = x2 * x472;
-    let x1506 = pr66 * pr80
-        + x4 * (x3 * x379 + if11 * (x19 - x1416) + x7 * x1505 - x6 * x334)
-        + me * (x497 * pr42 + pr12 * pr106) + mf * (x501 * pr41 + pr15 * pr105)
-        + x62 * x1475 - x569 * pr83 - mh * (x505 * pr50 - pr33 * pr69)
-        - mj * (x509 * pr24 - x510 * pr35) + ih22 * pr368 - x1468 * pr3 + x470 * x1497
-        + x78 * x1495 - x5 * x1504;
-    let pr206 = ih22 * x33;
-    let pr347 = ij22 * pr0;
-    let x1507 = x2 * (ic22 + id22) + x6 * x1505 + x7 * (x332 - x333 + if11 * x10)
-        + mc * (x2 * x49.powi(2i32) - x54 * pr181)
-        + me * (x2 * x490.powi(2i32) + x516 * x1119)
-        + mf * (x2 * x121.powi(2i32) + x118 * x1097) + mj * (x540 * pr35 + x537 * x1079)
-        + x547 * pr206 + x34 * x1468 - mh * (x524 * x1118 + x527 * pr69) - x1497 * pr2
-        - x569 * pr347 + x73 * x1495;
-    let x1508 = x6 * pr41;
-    let pr215 = x107 * x490;
-    let x1509 = x335 - me * (pr19 * pr42 + x7 * (pr36 * pr215 + x1119 * pr43))
-        - (x1508 + x7 * (x121 * pr36 + x4 * x1097)) * pr21 - x593 * pr23;
-    let x1510 = x37 * x1497;
-    let pr148 = ij22 * x38;
-    let x1511 = x569 * pr148;
-    let x1512 = x338 + x1474 + mj * (x173 * pr24 - x553 * pr35 + x550 * x1079)
-        + (x33 * pr50 + pr4 * pr69 + x1118 * pr1) * pr16 + x1510 - x1511;
-    let x1513 = x1510 - x1511 + mj * (x176 * pr24 - x179 * pr35 - x167 * x1079);
-    let pr17 = l7 * mj;
-    let x1514 = x339 - x1494 - (x567 * pr35 - x564 * x1079 + pr0 * pr24) * pr17;
-    let x1515 = x14.powi(2i32) * ir0;
-    let pr310 = x14.powi(2i32) * x15.powi(2i32);
-    let x1516 = pr310 * ir0.powi(3i32);
-    let x1517 = x14 * ir0;
-    let pr195 = x14 * x15.powi(2i32);
-    let x1518 = pr195 * ir0.powi(3i32);
-    let x1519 = x1517 + x1518;
-    let x1520 = pr262;
-    let pr125 = rr.powi(2i32) * md;
-    let pr239 = u4 * pr125;
-    let x1521 = x1520 + 2.0 * pr239;
-    let x1522 = x1396 * pr219 - u3 * ic33 * x1398 + x379 * pr364
-        - u3 * (x2 * x203 + ic22 * (x1410 - x191 * pr31))
-        - u3 * (id22 * x1415 - id11 * x1415) - (x1397 + x5 * x1411) * pr220
-        + u3 * (x1441 - x1442) + x1443 - x1444 - x1445 - u3 * (x1452 - x1453) + x1454;
-    let x1523 = x52 * x612;
-    let x1524 = x49 * x1135;
-    let x1525 = x516 * x640;
-    let x1526 = x490 * x1142;
-    let x1527 = x121 * x1155;
-    let x1528 = x118 * x677;
-    let x1529 = ic11 * x852;
-    let x1530 = x2 * x1143;
-    let x1531 = u7 + x186 + x188 - x190;
-    let x1532 = x184 - x187 + x239 - x240;
-    let x1533 = x4 * x1531;
-    let x1534 = x5 * x1532 - x1533;
-    let x1535 = x4 * x1532;
-    let x1536 = x3 * (x227 + x1535);
-    let pr74 = x6 * x190;
-    let x1537 = x10 * pr74;
-    let pr81 = x7 * x190;
-    let x1538 = x14 * pr81;
-    let x1539 = x5 * x1531;
-    let pr154 = u3 * x5;
-    let x1540 = x200 - x231 * pr154
-        + x4 * (u3 * (x1536 - x1537 + x1538 - x3 * x865) + u4 * x876);
-    let x1541 = x641 + x1535 + x1539;
-    let x1542 = u7 * pr81;
-    let x1543 = u3 * (x349 + x1530 - x10 * x1534) + x1541 * pr121 - x1542 - x6 * x1540;
-    let x1544 = x199
-        - u3 * (x4 * x875 + x5 * (x1536 - x1537 + x1538) - x3 * (x4 * x1534 + x5 * x874))
-        - x876 * pr56;
-    let x1545 = ie33 * x189 + ie31 * pr74;
-    let x1546 = x226 * pr81;
-    let x1547 = ie11 * x1543;
-    let x1548 = x250 * pr81;
-    let x1549 = x225 * x1545;
-    let x1550 = ie31 * x1544;
-    let x1551 = ie22 * (x1546 - x189 * x225);
-    let x1552 = x2 * x1187;
-    let x1553 = u7 * pr74;
-    let x1554 = ie31 * x189 + ie11 * pr74;
-    let x1555 = ie22
-        * (u3 * (x350 - x1552 + x14 * x1534) + x1553 - x1541 * pr120 - x7 * x1540);
-    let x1556 = x226 * x1554;
-    let x1557 = x250 * pr74;
-    let x1558 = x224 * x1545;
-    let x1559 = x224 * pr81;
-    let x1560 = ie31 * x1543;
-    let x1561 = x225 * x1554;
-    let x1562 = ie33 * x1544;
-    let x1563 = x184 - x187 + x239 - x276;
-    let x1564 = x1533 - x5 * x1563;
-    let x1565 = x4 * x1563;
-    let x1566 = x3 * (x227 + x1565);
-    let x1567 = x200 - x272 * pr154
-        - x4 * (u3 * (x1537 - x1538 - x1566 + x3 * x892) - u4 * x907);
-    let x1568 = x641 + x1539 + x1565;
-    let x1569 = x189 * x270;
-    let x1570 = if11
-        * (x1542 - x1546 - u3 * (x349 + x1530 + x10 * x1564) - x1568 * pr121 + x6 * x1567
-            + x1569);
-    let x1571 = if22 * (x1546 - x1569);
-    let x1572 = x1553 + u3 * (x350 - x1552 - x14 * x1564) - x1568 * pr120 - x7 * x1567;
-    let x1573 = u3
-        * (x3 * (x4 * x1564 - x5 * x905) + x4 * x906 - x5 * (x1537 - x1538 - x1566));
-    let x1574 = x907 * pr56;
-    let x1575 = x270 * pr74;
-    let x1576 = pr1 * pr8;
-    let x1577 = x1221 + x1576;
-    let x1578 = u4 * pr10;
-    let x1579 = x1578 + pr3 * pr8;
-    let x1580 = x3 * (x287 + x354 + x916 - x917);
-    let x1581 = x547 * x1577;
-    let x1582 = x463 * x1579;
-    let x1583 = x288 - x62 * x353 + x919 - x920 - x1577 * pr1 - x1579 * pr3;
-    let x1584 = x287 + x354 + x916 - x917 - x1577 * pr4 - x1579 * pr10;
-    let x1585 = x33 * x1577 - x34 * x1579;
-    let x1586 = x34 * x1577 + x33 * x1579;
-    let x1587 = x32 * x353 - x31 * x1586;
-    let x1588 = x31 * x353 + x32 * x1586;
-    let x1589 = x1580 + x1581 - x1582 - x3 * x918;
-    let x1590 = x32 * x1587 + x31 * x1588;
-    let x1591 = u3 * (x2 * x716 + pr3 * pr20 + x463 * x1583 - x915 * pr10 - x1589 * pr3)
-        - u9 * x1577 - x1590 * pr100
-        - u4 * (x692 - x693 - x34 * x1584 + x922 * pr3 + x1585 * pr10);
-    let x1592 = u3
-        * (x3 * (x283 - x65 * x1583 + x62 * x918) - x62 * (x1580 + x1581 - x1582)
-            - u5 * pr32 + x65 * x915) - u4 * (x691 + x62 * x922 - x65 * x1585)
-        - u5 * (x31 * x1587 - x32 * x1588);
-    let x1593 = ih31 * x353 - ih33 * x1579;
-    let x1594 = ih31 * x1591;
-    let x1595 = ih11 * x1592;
-    let x1596 = x913 * x1593;
-    let x1597 = x943 * x1577;
-    let x1598 = ih22 * (x914 * x1577 - x913 * x1579);
-    let x1599 = x1594 - x1595 + x1596 - x1597 - x1598;
-    let x1600 = ih11 * x353 - ih31 * x1579;
-    let x1601 = ih22
-        * (u3 * (x2 * x951 + pr1 * pr20 - x547 * x1583 - x915 * pr4 - x1589 * pr1)
-            + u9 * x1579 - x1590 * pr60
-            - u4 * (x945 + x946 + x33 * x1584 + x922 * pr1 + x1585 * pr4)) - x353 * x943
-        - x286 * x1593 - x957 * x1579 - x914 * x1600;
-    let x1602 = ih22 * (x353 * x913 - x286 * x1577) + ih33 * x1591 - ih31 * x1592
-        - x913 * x1600 + x957 * x1577;
-    let x1603 = x564 * pr8;
-    let x1604 = x1351 + x1603;
-    let x1605 = x470 * pr8 - u4 * x475;
-    let x1606 = x300 - x78 * x355 + x985 + x986 - x470 * x1605 - x564 * x1604;
-    let x1607 = x478 * x1605;
-    let x1608 = x569 * x1604;
-    let pr188 = x3 * x980;
-    let x1609 = x356 + pr188 - x1607 - x1608;
-    let x1610 = x73 * x355 - x1605 * pr2 + x1604 * pr0;
-    let x1611 = x298 + x81 * x355 + x978 - x979 + x475 * x1605 - x567 * x1604;
-    let x1612 = x355 * pr29 + x469 * x1605 + x560 * x1604;
-    let x1613 = x355 * pr30 - x468 * x1605 - x561 * x1604;
-    let x1614 = x38 * x1605 - x37 * x1604;
-    let x1615 = x36 * x355 - x35 * x1614;
-    let x1616 = x35 * x355 + x36 * x1614;
-    let x1617 = u9 * (x35 * x1616 + x36 * x1615) + u10 * x355;
+                * (x1381 + x1382 + x1383 - x1388 - u11 * x477 - x1525 * pr160
+                    + x593 * x1012 + x566 * x1526) + u5 * (x565 * pr165 - x564 * pr166)
+                - x1536 * pr327 - u4 * (x570 * pr163 - pr0 * pr164)) + u3 * x295 * x1542
+        - u3 * x1009 * x1540;
+    let x1544 = u3 * (ij22 * (x477 * x1007 - x572 * x1009) + x572 * x1085);
+    let x1545 = ij31 * x1537;
+    let x1546 = ij33 * x1538;
+    let x1547 = x1542 * pr237;
+    let x1548 = x1544 + x1545 + x1546 + x1547;
+    let x1549 = x334 - x335 + x3 * x380;
+    let x1550 = ie22 * x14 + if22 * x14;
+    let pr83 = x3 * x93;
+    let pr48 = x3 * x491;
+    let pr107 = x2 * x491;
+    let pr106 = x2 * x143;
+    let pr116 = ij22 * x566;
+    let pr53 = x3 * x460;
+    let pr73 = x2 * x460;
+    let pr27 = x3 * x471;
+    let pr38 = x2 * x471;
+    let x1551 = pr70 * pr83
+        + x4 * (x3 * x378 + if11 * (x19 - x1463) + x7 * x1550 - x6 * x333)
+        + me * (x498 * pr48 + pr13 * pr107) + mf * (x502 * pr47 + pr16 * pr106)
+        + x41 * x1522 - x572 * pr116 - mh * (x506 * pr53 - pr43 * pr73)
+        - mj * (x510 * pr27 - x511 * pr38) + ih22 * pr383 - x1515 * pr4 + x469 * x1542
+        + x56 * x1540 - x5 * x1549;
+    let pr208 = ih22 * x33;
+    let pr360 = ij22 * pr0;
+    let x1552 = x2 * (ic22 + id22) + x6 * x1550 + x7 * (x331 - x332 + if11 * x10)
+        + mc * (x2 * x93.powi(2i32) - x98 * pr183)
+        + me * (x2 * x491.powi(2i32) + x517 * x1155)
+        + mf * (x2 * x143.powi(2i32) + x140 * x1129) + mj * (x541 * pr38 + x538 * x1111)
+        + x548 * pr208 + x34 * x1515 - mh * (x525 * x1154 + x528 * pr73) - x1542 * pr3
+        - x572 * pr360 + x52 * x1540;
+    let x1553 = x6 * pr47;
+    let pr219 = x129 * x491;
+    let x1554 = x334 - me * (pr19 * pr48 + x7 * (pr41 * pr219 + x1155 * pr49))
+        - (x1553 + x7 * (x143 * pr41 + x4 * x1129)) * pr22 - x596 * pr26;
+    let x1555 = x37 * x1542;
+    let pr85 = ij22 * x38;
+    let x1556 = x572 * pr85;
+    let x1557 = x337 + x1521 + mj * (x168 * pr27 - x554 * pr38 + x551 * x1111)
+        + (x33 * pr53 + pr5 * pr73 + x1154 * pr2) * pr17 + x1555 - x1556;
+    let x1558 = x1555 - x1556 - mj * (x559 * x1111 - x175 * pr27 + x561 * pr38);
+    let pr25 = mj * pr1;
+    let x1559 = x338 - x1539 + (x570 * pr38 - x566 * x1111 + pr0 * pr27) * pr25;
+    let x1560 = x14.powi(2i32) * ir0;
+    let pr320 = x14.powi(2i32) * x15.powi(2i32);
+    let x1561 = pr320 * ir0.powi(3i32);
+    let x1562 = x14 * ir0;
+    let pr197 = x14 * x15.powi(2i32);
+    let x1563 = pr197 * ir0.powi(3i32);
+    let x1564 = x1562 + x1563;
+    let x1565 = pr269;
+    let pr128 = rr.powi(2i32) * md;
+    let pr244 = u4 * pr128;
+    let x1566 = x1565 + 2.0 * pr244;
+    let x1567 = x1443 * pr223 - u3 * ic33 * x1445 + x378 * pr380
+        - u3 * (x2 * x201 + ic22 * (x1457 - x189 * pr34))
+        - u3 * (id22 * x1462 - id11 * x1462) - (x1444 + x5 * x1458) * pr224
+        + u3 * (x1488 - x1489) + x1490 - x1491 - x1492 - u3 * (x1499 - x1500) + x1501;
+    let x1568 = x96 * x615;
+    let x1569 = x93 * x1170;
+    let x1570 = x517 * x643;
+    let x1571 = x491 * x1177;
+    let x1572 = x143 * x1190;
+    let x1573 = x140 * x680;
+    let x1574 = ic11 * x884;
+    let x1575 = x2 * x1178;
+    let x1576 = u7 + x184 + x186 - x188;
+    let x1577 = x182 - x185 + x237 - x238;
+    let x1578 = x4 * x1576;
+    let x1579 = x5 * x1577 - x1578;
+    let x1580 = x4 * x1577;
+    let x1581 = x3 * (x225 + x1580);
+    let pr78 = x6 * x188;
+    let x1582 = x10 * pr78;
+    let pr84 = x7 * x188;
+    let x1583 = x14 * pr84;
+    let x1584 = x5 * x1576;
+    let pr156 = u3 * x5;
+    let x1585 = x198 - x229 * pr156
+        + x4 * (u3 * (x1581 - x1582 + x1583 - x3 * x897) + u4 * x908);
+    let x1586 = x644 + x1580 + x1584;
+    let x1587 = u7 * pr84;
+    let x1588 = u3 * (x348 + x1575 - x10 * x1579) + x1586 * pr124 - x1587 - x6 * x1585;
+    let x1589 = x197
+        - u3 * (x4 * x907 + x5 * (x1581 - x1582 + x1583) - x3 * (x4 * x1579 + x5 * x906))
+        - x908 * pr57;
+    let x1590 = ie33 * x187 + ie31 * pr78;
+    let x1591 = x224 * pr84;
+    let x1592 = ie11 * x1588;
+    let x1593 = x248 * pr84;
+    let x1594 = x223 * x1590;
+    let x1595 = ie31 * x1589;
+    let x1596 = ie22 * (x1591 - x187 * x223);
+    let x1597 = x2 * x1232;
+    let x1598 = u7 * pr78;
+    let x1599 = ie31 * x187 + ie11 * pr78;
+    let x1600 = ie22
+        * (u3 * (x349 - x1597 + x14 * x1579) + x1598 - x1586 * pr123 - x7 * x1585);
+    let x1601 = x224 * x1599;
+    let x1602 = x248 * pr78;
+    let x1603 = x222 * x1590;
+    let x1604 = x222 * pr84;
+    let x1605 = ie31 * x1588;
+    let x1606 = x223 * x1599;
+    let x1607 = ie33 * x1589;
+    let x1608 = x182 - x185 + x237 - x274;
+    let x1609 = x1578 - x5 * x1608;
+    let x1610 = x4 * x1608;
+    let x1611 = x3 * (x225 + x1610);
+    let x1612 = x198 - x270 * pr156
+        - x4 * (u3 * (x1582 - x1583 - x1611 + x3 * x924) - u4 * x939);
+    let x1613 = x644 + x1584 + x1610;
+    let x1614 = x187 * x268;
+    let x1615 = if11
+        * (x1587 - x1591 - u3 * (x348 + x1575 + x10 * x1609) - x1613 * pr124 + x6 * x1612
+            + x1614);
+    let x1616 = if22 * (x1591 - x1614);
+    let x1617 = x1598 + u3 * (x349 - x1597 - x14 * x1609) - x1613 * pr123 - x7 * x1612;
     let x1618 = u3
-        * (x470 * pr20 + x2 * x803 + x470 * pr188 + x478 * x1606 - x470 * x1609
-            + x475 * x981) + x38 * x1617 - u11 * x1604
-        - u5 * (x468 * x1612 + x469 * x1613)
-        - u4 * (x752 + x753 - x754 - x1611 * pr2 - x470 * x984 - x475 * x1610);
-    let x1619 = u4 * (x759 + x760 + x761 + x73 * x1611 - x78 * x984 - x81 * x1610)
-        + u9 * (x36 * x1616 - x35 * x1615) + u10 * x1614
-        - u5 * (x1612 * pr30 - x1613 * pr29)
+        * (x3 * (x4 * x1609 - x5 * x937) + x4 * x938 - x5 * (x1582 - x1583 - x1611));
+    let x1619 = x939 * pr57;
+    let x1620 = x268 * pr78;
+    let x1621 = pr2 * pr10;
+    let x1622 = x1267 + x1621;
+    let x1623 = u4 * pr9;
+    let x1624 = x1623 + pr4 * pr10;
+    let x1625 = x3 * (x285 + x353 + x948 - x949);
+    let x1626 = x548 * x1622;
+    let x1627 = x462 * x1624;
+    let x1628 = x286 - x41 * x352 + x951 - x952 - x1622 * pr2 - x1624 * pr4;
+    let x1629 = x285 + x353 + x948 - x949 - x1622 * pr5 - x1624 * pr9;
+    let x1630 = x33 * x1622 - x34 * x1624;
+    let x1631 = x34 * x1622 + x33 * x1624;
+    let x1632 = x32 * x352 - x31 * x1631;
+    let x1633 = x31 * x352 + x32 * x1631;
+    let x1634 = x1625 + x1626 - x1627 - x3 * x950;
+    let x1635 = x32 * x1632 + x31 * x1633;
+    let x1636 = u3 * (x2 * x720 + pr4 * pr21 + x462 * x1628 - x947 * pr9 - x1634 * pr4)
+        - u9 * x1622 - x1635 * pr101
+        - u4 * (x695 - x696 - x34 * x1629 + x954 * pr4 + x1630 * pr9);
+    let x1637 = u3
+        * (x3 * (x281 - x44 * x1628 + x41 * x950) - x41 * (x1625 + x1626 - x1627)
+            - u5 * pr35 + x44 * x947) - u4 * (x694 + x41 * x954 - x44 * x1630)
+        - u5 * (x31 * x1632 - x32 * x1633);
+    let x1638 = ih31 * x352 - ih33 * x1624;
+    let x1639 = ih31 * x1636;
+    let x1640 = ih11 * x1637;
+    let x1641 = x945 * x1638;
+    let x1642 = x975 * x1622;
+    let x1643 = ih22 * (x946 * x1622 - x945 * x1624);
+    let x1644 = x1639 - x1640 + x1641 - x1642 - x1643;
+    let x1645 = ih11 * x352 - ih31 * x1624;
+    let x1646 = ih22
+        * (u3 * (x2 * x983 + pr2 * pr21 - x548 * x1628 - x947 * pr5 - x1634 * pr2)
+            + u9 * x1624 - x1635 * pr61
+            - u4 * (x977 + x978 + x33 * x1629 + x954 * pr2 + x1630 * pr5)) - x352 * x975
+        - x284 * x1638 - x989 * x1624 - x946 * x1645;
+    let x1647 = ih22 * (x352 * x945 - x284 * x1622) + ih33 * x1636 - ih31 * x1637
+        - x945 * x1645 + x989 * x1622;
+    let x1648 = x1396 + x566 * pr10;
+    let x1649 = x469 * pr10 - u4 * x474;
+    let x1650 = x298 - x56 * x354 + x1017 + x1018 - x469 * x1649 - x566 * x1648;
+    let x1651 = x477 * x1649;
+    let x1652 = x572 * x1648;
+    let pr190 = x3 * x1012;
+    let x1653 = x355 + pr190 - x1651 - x1652;
+    let x1654 = x52 * x354 - x1649 * pr3 + x1648 * pr0;
+    let x1655 = x296 + x59 * x354 + x1010 - x1011 + x474 * x1649 - x570 * x1648;
+    let x1656 = x354 * pr31 + x468 * x1649 + x564 * x1648;
+    let x1657 = x354 * pr32 - x467 * x1649 - x565 * x1648;
+    let x1658 = x38 * x1649 - x37 * x1648;
+    let x1659 = x36 * x354 - x35 * x1658;
+    let x1660 = x35 * x354 + x36 * x1658;
+    let x1661 = u9 * (x35 * x1660 + x36 * x1659) + u10 * x354;
+    let x1662 = u3
+        * (x469 * pr21 + x2 * x832 + x469 * pr190 + x477 * x1650 - x469 * x1653
+            + x474 * x1013) + x38 * x1661 - u11 * x1648
+        - u5 * (x467 * x1656 + x468 * x1657)
+        - u4 * (x754 + x755 - x756 - x1655 * pr3 - x469 * x1016 - x474 * x1654);
+    let x1663 = u4 * (x761 + x762 + x763 + x52 * x1655 - x56 * x1016 - x59 * x1654)
+        + u9 * (x36 * x1660 - x35 * x1659) + u10 * x1658
+        - u5 * (x1656 * pr32 - x1657 * pr31)
         - u3
-            * (x78 * pr20 - x2 * x807 - x78 * x1609 - x88 * x1606 + x78 * pr188
-                + x81 * x981);
-    let x1620 = ij33 * x355 + ij31 * x1605;
-    let x1621 = ij22 * (x355 * x975 - x297 * x1604) + ij11 * x1618 - ij31 * x1619
-        - x975 * x1620 + x1020 * x1604;
-    let x1622 = ij31 * x355 + ij11 * x1605;
-    let x1623 = ij22
+            * (x56 * pr21 - x2 * x836 - x56 * x1653 - x62 * x1650 + x56 * pr190
+                + x59 * x1013);
+    let x1664 = ij33 * x354 + ij31 * x1649;
+    let x1665 = ij22 * (x354 * x1007 - x295 * x1648) + ij11 * x1662 - ij31 * x1663
+        - x1007 * x1664 + x1052 * x1648;
+    let x1666 = ij31 * x354 + ij11 * x1649;
+    let x1667 = ij22
         * (u3
-            * (x2 * (x1042 - x1043 - x1044) + x564 * pr20 + x569 * x1606 - x567 * x981
-                - x564 * (x356 - x1607 - x1608)) + u11 * x1605
-            - u5 * (x561 * x1612 + x560 * x1613) - x37 * x1617
-            - u4 * (x1036 + x1037 - x1038 - x564 * x984 + x1611 * pr0 + x567 * x1610))
-        + x355 * x1053 + x297 * x1622 - x1020 * x1605 - x977 * x1620;
-    let x1624 = ij31 * x1618;
-    let x1625 = ij33 * x1619;
-    let x1626 = x975 * x1622;
-    let x1627 = x1053 * x1604;
-    let x1628 = ij22 * (x975 * x1605 - x977 * x1604);
-    let x1629 = x1624 - x1625 + x1626 - x1627 - x1628;
-    let x1630 = x2 * x215;
-    let x1631 = x2 * x212;
-    let x1632 = x2 * x269;
-    let pr282 = x2 * x62;
-    let pr146 = ih22 * x586;
-    let pr133 = x2 * x599;
-    let pr149 = ij22 * x590;
-    let pr134 = x2 * x600;
-    let pr183 = x2 * x597;
-    let pr341 = ih22 * x34.powi(2i32);
-    let x1633 = x592 + x4 * (x261 + x262 - x582 - x1631 - x266 * pr88)
-        + me * (x2 * (x490.powi(2i32) + x497 * x516) - x516 * pr189)
-        + mf * (x2 * (x121.powi(2i32) + x118 * x501) - x118 * pr190) - x595 * pr282
-        + pr4 * pr146 + x587 * pr10 + x475 * x589 - x470 * pr133 + x567 * pr149
-        + x81 * x591 - x78 * pr134
-        + mh * (x2 * (x461.powi(2i32) + x505 * x1161) + x1161 * pr292)
-        + mj * (x2 * (x472.powi(2i32) + x509 * x1171) + x1171 * pr291) + pr3 * pr183
-        - x5 * (x583 - x7 * (x260 + x282) + x1630 + x1632 + x6 * (x257 + x258 + x281))
+            * (x2 * (x1074 - x1075 - x1076) + x566 * pr21 + x572 * x1650 - x570 * x1013
+                - x566 * (x355 - x1651 - x1652)) + u11 * x1649
+            - u5 * (x565 * x1656 + x564 * x1657) - x37 * x1661
+            - u4 * (x1068 + x1069 - x1070 - x566 * x1016 + x1655 * pr0 + x570 * x1654))
+        + x354 * x1085 + x295 * x1666 - x1052 * x1649 - x1009 * x1664;
+    let x1668 = ij31 * x1662;
+    let x1669 = ij33 * x1663;
+    let x1670 = x1007 * x1666;
+    let x1671 = x1085 * x1648;
+    let x1672 = ij22 * (x1007 * x1649 - x1009 * x1648);
+    let x1673 = x1668 - x1669 + x1670 - x1671 - x1672;
+    let x1674 = x2 * x213;
+    let x1675 = x2 * x210;
+    let x1676 = x2 * x267;
+    let pr291 = x2 * x41;
+    let pr149 = ih22 * x589;
+    let pr136 = x2 * x602;
+    let pr151 = ij22 * x593;
+    let pr137 = x2 * x603;
+    let pr185 = x2 * x600;
+    let pr354 = ih22 * x34.powi(2i32);
+    let x1677 = x595 + x4 * (x259 + x260 - x585 - x1675 - x264 * pr91)
+        + me * (x2 * (x491.powi(2i32) + x498 * x517) - x517 * pr191)
+        + mf * (x2 * (x143.powi(2i32) + x140 * x502) - x140 * pr192) - x598 * pr291
+        + pr5 * pr149 + x590 * pr9 + x474 * x592 - x469 * pr136 + x570 * pr151
+        + x59 * x594 - x56 * pr137
+        + mh * (x2 * (x460.powi(2i32) + x506 * x1197) + x1197 * pr302)
+        + mj * (x2 * (x471.powi(2i32) + x510 * x1207) + x1207 * pr301) + pr4 * pr185
+        - x5 * (x586 - x7 * (x258 + x280) + x1674 + x1676 + x6 * (x255 + x256 + x279))
         - x2
-            * (if11 * x5.powi(2i32) + x65.powi(2i32) * pr341 + ij22 * x564.powi(2i32)
-                - mc * (x49.powi(2i32) + x52 * x54)
-                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x448 - 1.0)));
-    let x1634 = x2 * (pr1 * pr206 + pr0 * pr83 + x6 * x601 * pr5)
-        + mc * (x52 * pr80 + x54 * pr80) + me * (x516 * pr42 + x487 * x490)
-        + mf * (x118 * pr41 + x121 * x494)
-        - mh * (x3 * (x461 * x524 - x527 * x1161) - x524 * pr50 - x467 * x527)
-        - mj * (x3 * (x540 * x1171 + x472 * x537) - x537 * pr24 - x483 * x540)
-        - x266 * pr68 + x34 * pr183 - pr2 * pr133 + x73 * pr134;
-    let x1635 = x4 * x121;
-    let x1636 = x5 * x118;
-    let x1637 = x5 * x494;
-    let x1638 = x2 * (x267 + x5 * x593)
+            * (if11 * x5.powi(2i32) + x44.powi(2i32) * pr354 + ij22 * x566.powi(2i32)
+                - mc * (x93.powi(2i32) + x96 * x98)
+                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x447 - 1.0)));
+    let x1678 = x2 * (pr2 * pr208 + pr0 * pr116 + x6 * x604 * pr6)
+        + mc * (x96 * pr83 + x98 * pr83) + me * (x517 * pr48 + x488 * x491)
+        + mf * (x140 * pr47 + x143 * x495)
+        - mh * (x3 * (x460 * x525 - x528 * x1197) - x525 * pr53 - x466 * x528)
+        - mj * (x3 * (x541 * x1207 + x471 * x538) - x538 * pr27 - x484 * x541)
+        - x264 * pr72 + x34 * pr185 - pr3 * pr136 + x52 * pr137;
+    let x1679 = x4 * x143;
+    let x1680 = x5 * x140;
+    let x1681 = x5 * x495;
+    let x1682 = x2 * (x265 + x5 * x596)
         - me
-            * (x7 * (pr23 * pr215 - x487 * pr44 - x3 * (x490 * pr43 + x516 * pr44))
-                + x516 * pr185)
-        - (x7 * (x121 * pr23 - x1637 - x3 * (x1635 + x1636)) + x118 * pr88) * pr21;
-    let x1639 = x461 * pr1;
-    let x1640 = x37 * pr133;
-    let pr352 = x38 * pr83;
-    let pr184 = x2 * x1171;
-    let x1641 = x2 * (x292 - x594 + pr352)
-        - (x3 * (x1161 * pr4 - x1639) + x467 * pr4 + pr1 * pr50 - x1161 * pr281) * pr16
+            * (x7 * (pr26 * pr219 - x488 * pr50 - x3 * (x491 * pr49 + x517 * pr50))
+                + x517 * pr187)
+        - (x7 * (x143 * pr26 - x1681 - x3 * (x1679 + x1680)) + x140 * pr91) * pr22;
+    let x1683 = x460 * pr2;
+    let x1684 = x37 * pr136;
+    let pr386 = x566 * pr85;
+    let pr186 = x2 * x1207;
+    let x1685 = x2 * (x290 - x597 + pr386)
+        - (x3 * (x1197 * pr5 - x1683) + x466 * pr5 + pr2 * pr53 - x1197 * pr290) * pr17
         + mj
-            * (x3 * (x553 * x1171 - x472 * x550) + x173 * pr184 + x550 * pr24
-                - x483 * x553) + x1640;
-    let x1642 = x1640
-        + mj
-            * (x3 * (x179 * x1171 + x167 * x472) + x176 * pr184 - x167 * pr24
-                - x179 * x483) + x2 * pr352;
-    let x1643 = x472 * x564;
-    let x1644 = pr134
-        + (x3 * (x567 * x1171 - x1643) + x564 * pr24 - pr0 * pr184 - x483 * x567) * pr17;
-    let x1645 = x3 * x115;
-    let x1646 = x15.powi(2i32) * ir0.powi(3i32);
-    let x1647 = x17 + x1646;
-    let x1648 = if22 * (u8d + x243 + x900 + x902 - x903);
-    let x1649 = x208 - x191 * x344 + x853 + 2.0 * x854
-        + x6 * (x251 - x252 - x279 - x878 - x879 - x898) - ic33 * x850
-        - ie22 * (x1559 - x225 * pr74) - x1560 + x246 * pr81 - x1561 - x1562
-        - if11 * (x199 - x1559 - x1573 - x1574 + x1575) - if22 * (x1559 - x1575)
-        - x7 * (x253 - x254 + x887 + x1648);
-    let x1650 = x490 * x1190;
-    let x1651 = ie11 * x886;
-    let x1652 = ie22 * x873;
-    let x1653 = x224.powi(2i32);
-    let x1654 = ie22 * (x225.powi(2i32) - x1653);
-    let x1655 = ie31 * x886;
-    let x1656 = 2.0 * u7 + x186 + x188;
-    let pr193 = x6 * x7;
-    let pr306 = x7 * pr51;
-    let pr247 = u8 * pr26;
-    let x1657 = if11
-        * (x243 + u4 * (x5 * (x7 * x907 + u8 * pr193) - u8 * pr306 - x6 * x897)
-            + u3 * (x883 - x884 + x901 + x4 * (x7 * x272 - x6 * x367) - x10 * pr247)
-            - x1656 * pr240 - x224 * x226);
-    let x1658 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x907) + u8 * x5 * x6.powi(2i32) - x7 * x897);
-    let x1659 = u3 * (x861 - x862 + x896 + x14 * pr247 - x4 * (x6 * x272 + x7 * x367));
-    let x1660 = x1656 * pr166;
-    let x1661 = x242 - x1658 - x1659 - x1660;
-    let x1662 = x225 * x270;
-    let x1663 = if22 * (x1653 - x1662);
-    let pr302 = x6 * pr107;
-    let x1664 = if11
-        * (x1653 - u3 * (x5 * x367 - u8 * pr302) - u8 * pr238 + u8 * pr166 - x1662);
-    let x1665 = x490 * pr19;
-    let pr294 = x4 * x7.powi(2i32);
-    let x1666 = x107.powi(2i32) * pr294;
-    let x1667 = x260 + x282 - ie11 * x15 - if11 * x15;
-    let x1668 = x257 + x258 + x281 - ie22 * x11 - if22 * x11;
-    let pr252 = d3 * pr5;
-    let x1669 = x15 * pr175 - x4 * (x6 * x1667 + x7 * x1668)
-        - me * (x2 * (x497 * pr49 + x490 * pr109) + x3 * (x1665 - x1666))
-        - (x1508 - x7 * (x3 * pr252 - x2 * (x605 + x4 * x501))) * pr21;
-    let x1670 = 2.0 * x22 + 2.0 * x120;
-    let x1671 = x7 * x1667 + me * (x320 * x516 + x487 * pr109 + 2.0 * (pr42 * pr49))
-        + (x7 * (x1637 + x1670 * pr23) + x14 * x118) * pr21 - x6 * x1668;
-    let pr363 = x107.powi(2i32) * pr5;
-    let pr299 = x6 * x121;
-    let x1672 = ie31 * x15
+            * (x3 * (x554 * x1207 - x471 * x551) + x168 * pr186 + x551 * pr27
+                - x484 * x554) + x1684;
+    let x1686 = x1684
+        - mj
+            * (x559 * pr27 + x484 * x561 - x175 * pr186
+                - x3 * (x561 * x1207 + x471 * x559)) + x2 * pr386;
+    let x1687 = x471 * x566;
+    let x1688 = pr137
+        - (x3 * (x570 * x1207 - x1687) + x566 * pr27 - pr0 * pr186 - x484 * x570) * pr25;
+    let x1689 = x3 * x137;
+    let x1690 = x15.powi(2i32) * ir0.powi(3i32);
+    let x1691 = x17 + x1690;
+    let x1692 = if22 * (u8d + x241 + x932 + x934 - x935);
+    let x1693 = x206 - x189 * x343 + x885 + 2.0 * x886
+        + x6 * (x249 - x250 - x277 - x910 - x911 - x930) - ic33 * x882
+        - ie22 * (x1604 - x223 * pr78) - x1605 + x244 * pr84 - x1606 - x1607
+        - if11 * (x197 - x1604 - x1618 - x1619 + x1620) - if22 * (x1604 - x1620)
+        - x7 * (x251 - x252 + x919 + x1692);
+    let x1694 = x491 * x1235;
+    let x1695 = ie11 * x918;
+    let x1696 = ie22 * x905;
+    let x1697 = x222.powi(2i32);
+    let x1698 = ie22 * (x223.powi(2i32) - x1697);
+    let x1699 = ie31 * x918;
+    let x1700 = 2.0 * u7 + x184 + x186;
+    let pr195 = x6 * x7;
+    let pr316 = x7 * pr54;
+    let pr254 = u8 * pr29;
+    let x1701 = if11
+        * (x241 + u4 * (x5 * (x7 * x939 + u8 * pr195) - u8 * pr316 - x6 * x929)
+            + u3 * (x915 - x916 + x933 + x4 * (x7 * x270 - x6 * x366) - x10 * pr254)
+            - x1700 * pr245 - x222 * x224);
+    let x1702 = u4
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x939) + u8 * x5 * x6.powi(2i32) - x7 * x929);
+    let x1703 = u3 * (x893 - x894 + x928 + x14 * pr254 - x4 * (x6 * x270 + x7 * x366));
+    let x1704 = x1700 * pr168;
+    let x1705 = x240 - x1702 - x1703 - x1704;
+    let x1706 = x223 * x268;
+    let x1707 = if22 * (x1697 - x1706);
+    let pr312 = x6 * pr108;
+    let x1708 = if11
+        * (x1697 - u3 * (x5 * x366 - u8 * pr312) - u8 * pr243 + u8 * pr168 - x1706);
+    let x1709 = x491 * pr19;
+    let pr304 = x4 * x7.powi(2i32);
+    let x1710 = x129.powi(2i32) * pr304;
+    let x1711 = x258 + x280 - ie11 * x15 - if11 * x15;
+    let x1712 = x255 + x256 + x279 - ie22 * x11 - if22 * x11;
+    let pr259 = d3 * pr6;
+    let x1713 = x15 * pr177 - x4 * (x6 * x1711 + x7 * x1712)
+        - me * (x2 * (x498 * pr52 + x491 * pr110) + x3 * (x1709 - x1710))
+        - (x1553 - x7 * (x3 * pr259 - x2 * (x608 + x4 * x502))) * pr22;
+    let x1714 = 2.0 * x22 + 2.0 * x142;
+    let x1715 = x7 * x1711 + me * (x317 * x517 + x488 * pr110 + 2.0 * (pr48 * pr52))
+        + (x7 * (x1681 + x1714 * pr26) + x14 * x140) * pr22 - x6 * x1712;
+    let pr379 = x129.powi(2i32) * pr6;
+    let pr309 = x6 * x143;
+    let x1716 = ie31 * x15
         + me
-            * (x6 * (x487 * pr43 - pr31 * pr215 - x2 * pr363)
-                + x7 * (x320 * pr43 - x107 * pr106 + pr31 * pr363))
-        - (x121 * pr68 + pr31 * pr299 - x494 * pr26) * pr21;
-    let pr110 = x11 * x14;
-    let x1673 = pr110 * ir0;
-    let pr313 = x15.powi(2i32) * pr110;
-    let x1674 = pr313 * ir0.powi(3i32);
-    let x1675 = x11 * ir0;
-    let pr308 = x11 * x15.powi(2i32);
-    let x1676 = pr308 * ir0.powi(3i32);
-    let x1677 = x1675 + x1676;
-    let x1678 = x28 - rf * (x1068 - x7 * x1677);
-    let x1679 = x363 - x364 - x1654 - x1655 + x1663 - x1664;
-    let x1680 = ih22 * (x914.powi(2i32) - x913.powi(2i32));
-    let x1681 = ih31 * x955;
-    let x1682 = ih33 * x913.powi(2i32);
-    let x1683 = x914 * x943;
-    let x1684 = x1680 + x1681 + x1682 + x1683;
-    let x1685 = ih22 * x934;
-    let pr342 = ih33 * x286;
-    let x1686 = x913 * pr342;
-    let x1687 = x913 * pr343;
-    let x1688 = x290 - x956 - ih22 * x286;
-    let x1689 = x3 * pr27;
-    let x1690 = x2 * pr39;
-    let x1691 = x1689 - x1690;
-    let x1692 = u3 * x1691 + u5 * pr27 + u4 * pr28;
-    let x1693 = u3 * x1227 + u4 * pr48 + u5 * pr22;
-    let x1694 = x76 * x297 + x78 * x373 + x977 * pr48 + x470 * x1693 + x975 * pr28
-        - x564 * x1692;
-    let x1695 = x82 * x297 - x88 * x373 + x977 * x1268 + x478 * x1693 + x975 * x1244
-        - x569 * x1692;
-    let x1696 = x70 * x297 - x73 * x373 + x977 * pr22 + x1693 * pr2 + x975 * pr27
-        + x1692 * pr0;
-    let x1697 = x77 * x297 + x81 * x373 - x977 * pr84 + x475 * x1693 - x975 * pr39
-        + x567 * x1692;
-    let x1698 = x299 - x982 - x983 + x70 * x373;
-    let x1699 = x469 * x1693 - x560 * x1692 + x31 * x1698;
-    let x1700 = x468 * x1693 - x561 * x1692 - x32 * x1698;
-    let x1701 = x38 * x1693;
-    let x1702 = x37 * x1692;
-    let x1703 = x1701 + x1702;
-    let x1704 = x36 * x373 - x35 * x1703;
-    let x1705 = x35 * x373 + x36 * x1703;
-    let x1706 = u3
-        * (u4 * x1268 + x3 * x747 - x2 * x1224 + x980 * x1268 + x478 * x1694
-            - x470 * x1695 + x981 * pr48);
-    let x1707 = x32 * x988 - x31 * x989;
-    let x1708 = u5 * (x745 + x746 + x1707 * pr2 - x469 * x1700 + x468 * x1699);
-    let x1709 = u10 * x373;
-    let x1710 = x1709 + u9 * (x35 * x1705 + x36 * x1704);
-    let x1711 = u11 * x1692;
-    let x1712 = u4
-        * (x1260 - x1261 + x1262 - x475 * x1696 + x987 * pr22 - x984 * pr84
-            + x1697 * pr2);
-    let x1713 = x1706 + x1708 - x1711 - x38 * x1710 - x1712;
-    let x1714 = u3
-        * (u4 * x82 + x2 * x1228 - x3 * x738 - x78 * x1695 + x82 * x980 - x88 * x1694
-            + x76 * x981);
-    let x1715 = u4
-        * (x1263 + x1264 - x1265 - x70 * x987 + x81 * x1696 + x73 * x1697 - x77 * x984);
-    let x1716 = u10 * x1703;
-    let x1717 = u5
-        * (x736 + x737 + x32 * (x73 * x988 + x70 * x1699)
-            + x31 * (x70 * x1700 - x73 * x989));
-    let x1718 = x1714 + x1715 + u9 * (x36 * x1705 - x35 * x1704) + x1716 - x1717;
-    let x1719 = ij33 * x373 + ij31 * x1693;
-    let x1720 = x1020 * x1692;
-    let x1721 = x975 * x1719;
-    let x1722 = ij22 * (x297 * x1692 + x373 * x975);
-    let x1723 = ij11 * x1713 + ij31 * x1718 + x1720 + x1721 - x1722;
-    let x1724 = u3
-        * (u4 * x1244 + x3 * x1031 - x2 * (u5 * pr28 - x1028 * pr73 - x1028 * pr70)
-            + x980 * x1244 + x981 * pr28 - x569 * x1694 + x564 * x1695);
-    let x1725 = u5 * (x1029 - x1030 + x1707 * pr0 - x561 * x1699 + x560 * x1700);
-    let x1726 = u11 * x1693;
-    let x1727 = u4
-        * (u5 * pr39 - x1028 * pr72 + x1028 * pr71 - x567 * x1696 + x987 * pr27
-            - x984 * pr39 + x1697 * pr0);
-    let x1728 = ij31 * x373 + ij11 * x1693;
-    let x1729 = x373 * x1053;
-    let x1730 = x297 * x1728;
-    let x1731 = x1020 * x1693;
-    let x1732 = x977 * x1719;
-    let x1733 = ij22 * (x1724 + x1725 + x1726 - x37 * x1710 - x1727) + x1729 + x1730
-        - x1731 - x1732;
-    let x1734 = ij22 * (x975 * x1693 + x977 * x1692);
-    let x1735 = ij31 * x1713;
-    let x1736 = ij33 * x1718;
-    let x1737 = x1053 * x1692;
-    let x1738 = x975 * x1728;
-    let x1739 = x1734 + x1735 + x1736 - x1737 - x1738;
-    let x1740 = ij31 * x85 + ij11 * x1227;
-    let x1741 = ij31 * x1227;
-    let x1742 = x375 + x1741;
-    let x1743 = x589 * x1227;
-    let x1744 = x588 * x1740;
-    let x1745 = x1691 * pr149;
-    let x1746 = x85 * x591;
-    let x1747 = x89 * x1742;
-    let x1748 = x33 * x461;
-    let x1749 = l6 * x34.powi(2i32) * x65;
-    let x1750 = ij22 * (x590 * pr28 - x564 * x1691);
-    let x1751 = x589 * pr48;
-    let x1752 = x470 * x1740;
-    let x1753 = x76 * x591;
-    let x1754 = x78 * x1742;
-    let pr208 = ih33 * x586;
-    let x1755 = x1750 + x586 * pr209 + x1751 + x1752 + x1753 + x1754
-        + (x2 * (x461 * pr4 - x505 * pr1) + x3 * (x1748 - x1749)) * pr16
-        + mj * (x2 * (x509 * x1233 + x472 * x1236) + x3 * (x510 * x1233 + x472 * x1237))
-        - x587 * pr1 - pr3 * pr208 - ih22 * (x584 * pr1 - x586 * pr3);
-    let x1756 = x527 * pr59;
-    let x1757 = x34 * x586;
-    let x1758 = x33 * x584;
-    let x1759 = x589 * pr22;
-    let x1760 = x1740 * pr2;
-    let x1761 = x70 * x591;
-    let x1762 = x73 * x1742;
-    let x1763 = ij22 * (x590 * pr27 + x1691 * pr0);
-    let x1764 = mh * (x3 * (x1756 - x461 * pr59) + l6 * x524 * x547 + x467 * pr77)
-        + mj * (x3 * (x540 * x1233 - x472 * x1294) + x537 * x1272 - x483 * x1293)
-        - x33 * x587 + x34 * pr208 - x1759 - x1760 - x1761 + x1762 - x1763
-        - ih22 * (x1757 + x1758);
-    let x1765 = x37 * x1740;
-    let x1766 = x1691 * pr148;
-    let x1767 = ih31 * x586 + (x34 * pr69 + pr10 * pr50 + x467 * pr3) * pr16
+            * (x6 * (x488 * pr49 - pr34 * pr219 - x2 * pr379)
+                + x7 * (x317 * pr49 - x129 * pr107 + pr34 * pr379))
+        - (x143 * pr72 + pr34 * pr309 - x495 * pr29) * pr22;
+    let pr111 = x11 * x14;
+    let x1717 = pr111 * ir0;
+    let pr323 = x15.powi(2i32) * pr111;
+    let x1718 = pr323 * ir0.powi(3i32);
+    let x1719 = x11 * ir0;
+    let pr318 = x11 * x15.powi(2i32);
+    let x1720 = pr318 * ir0.powi(3i32);
+    let x1721 = x1719 + x1720;
+    let x1722 = x28 - rf * (x1100 - x7 * x1721);
+    let x1723 = x362 - x363 - x1698 - x1699 + x1707 - x1708;
+    let x1724 = ih22 * (x946.powi(2i32) - x945.powi(2i32));
+    let x1725 = ih31 * x987;
+    let x1726 = ih33 * x945.powi(2i32);
+    let x1727 = x946 * x975;
+    let x1728 = x1724 + x1725 + x1726 + x1727;
+    let x1729 = ih22 * x966;
+    let pr355 = ih33 * x284;
+    let x1730 = x945 * pr355;
+    let x1731 = x945 * pr356;
+    let x1732 = x288 - x988 - ih22 * x284;
+    let x1733 = x3 * pr23;
+    let x1734 = x2 * pr45;
+    let x1735 = x1733 - x1734;
+    let x1736 = u3 * x1735 + u5 * pr23 + u4 * pr30;
+    let x1737 = u3 * x1273 + u4 * pr51 + u5 * pr33;
+    let x1738 = x106 * x295 + x56 * x372 + x1009 * pr51 + x469 * x1737 + x1007 * pr30
+        - x566 * x1736;
+    let x1739 = x108 * x295 - x62 * x372 + x1009 * x1317 + x477 * x1737 + x1007 * x1290
+        - x572 * x1736;
+    let x1740 = x55 * x295 - x52 * x372 + x1009 * pr33 + x1737 * pr3 + x1007 * pr23
+        + x1736 * pr0;
+    let x1741 = x107 * x295 + x59 * x372 - x1009 * pr86 + x474 * x1737 - x1007 * pr45
+        + x570 * x1736;
+    let x1742 = x297 - x1014 - x1015 + x55 * x372;
+    let x1743 = x468 * x1737 - x564 * x1736 + x31 * x1742;
+    let x1744 = x467 * x1737 - x565 * x1736 - x32 * x1742;
+    let x1745 = x38 * x1737;
+    let x1746 = x37 * x1736;
+    let x1747 = x1745 + x1746;
+    let x1748 = x36 * x372 - x35 * x1747;
+    let x1749 = x35 * x372 + x36 * x1747;
+    let x1750 = u3
+        * (u4 * x1317 + x3 * x751 - x2 * x1270 + x1012 * x1317 + x477 * x1738
+            - x469 * x1739 + x1013 * pr51);
+    let x1751 = x32 * x1020 - x31 * x1021;
+    let x1752 = u5 * (x749 + x750 + x1751 * pr3 - x468 * x1744 + x467 * x1743);
+    let x1753 = u10 * x372;
+    let x1754 = x1753 + u9 * (x35 * x1749 + x36 * x1748);
+    let x1755 = u11 * x1736;
+    let x1756 = u4
+        * (x1309 - x1310 + x1311 - x474 * x1740 + x1019 * pr33 - x1016 * pr86
+            + x1741 * pr3);
+    let x1757 = x1750 + x1752 - x1755 - x38 * x1754 - x1756;
+    let x1758 = u3
+        * (u4 * x108 + x2 * x1274 - x3 * x742 - x56 * x1739 + x108 * x1012 - x62 * x1738
+            + x106 * x1013);
+    let x1759 = u4
+        * (x1312 + x1313 - x1314 - x55 * x1019 + x59 * x1740 + x52 * x1741
+            - x107 * x1016);
+    let x1760 = u10 * x1747;
+    let x1761 = u5
+        * (x740 + x741 + x32 * (x52 * x1020 + x55 * x1743)
+            + x31 * (x55 * x1744 - x52 * x1021));
+    let x1762 = x1758 + x1759 + u9 * (x36 * x1749 - x35 * x1748) + x1760 - x1761;
+    let x1763 = ij33 * x372 + ij31 * x1737;
+    let x1764 = x1052 * x1736;
+    let x1765 = x1007 * x1763;
+    let x1766 = ij22 * (x295 * x1736 + x372 * x1007);
+    let x1767 = ij11 * x1757 + ij31 * x1762 + x1764 + x1765 - x1766;
+    let x1768 = u3
+        * (u4 * x1290 + x3 * x1063 - x2 * (u5 * pr30 - x1060 * pr77 - x1060 * pr74)
+            + x1012 * x1290 + x1013 * pr30 - x572 * x1738 + x566 * x1739);
+    let x1769 = u5 * (x1061 - x1062 + x1751 * pr0 - x565 * x1743 + x564 * x1744);
+    let x1770 = u11 * x1737;
+    let x1771 = u4
+        * (u5 * pr45 - x1060 * pr76 + x1060 * pr75 - x570 * x1740 + x1019 * pr23
+            - x1016 * pr45 + x1741 * pr0);
+    let x1772 = ij31 * x372 + ij11 * x1737;
+    let x1773 = x372 * x1085;
+    let x1774 = x295 * x1772;
+    let x1775 = x1052 * x1737;
+    let x1776 = x1009 * x1763;
+    let x1777 = ij22 * (x1768 + x1769 + x1770 - x37 * x1754 - x1771) + x1773 + x1774
+        - x1775 - x1776;
+    let x1778 = ij22 * (x1007 * x1737 + x1009 * x1736);
+    let x1779 = ij31 * x1757;
+    let x1780 = ij33 * x1762;
+    let x1781 = x1085 * x1736;
+    let x1782 = x1007 * x1772;
+    let x1783 = x1778 + x1779 + x1780 - x1781 - x1782;
+    let x1784 = ij31 * x111 + ij11 * x1273;
+    let x1785 = ij31 * x1273;
+    let x1786 = x374 + x1785;
+    let x1787 = x592 * x1273;
+    let x1788 = x591 * x1784;
+    let x1789 = x1735 * pr151;
+    let x1790 = x111 * x594;
+    let x1791 = x63 * x1786;
+    let x1792 = x33 * x460;
+    let x1793 = l6 * x34.powi(2i32) * x44;
+    let x1794 = ij22 * (x593 * pr30 - x566 * x1735);
+    let x1795 = x592 * pr51;
+    let x1796 = x469 * x1784;
+    let x1797 = x106 * x594;
+    let x1798 = x56 * x1786;
+    let pr210 = ih33 * x589;
+    let x1799 = x1794 + x589 * pr211 + x1795 + x1796 + x1797 + x1798
+        + (x2 * (x460 * pr5 - x506 * pr2) + x3 * (x1792 - x1793)) * pr17
+        + mj * (x2 * (x510 * x1279 + x471 * x1282) + x3 * (x511 * x1279 + x471 * x1283))
+        - x590 * pr2 - pr4 * pr210 - ih22 * (x587 * pr2 - x589 * pr4);
+    let x1800 = x528 * pr60;
+    let x1801 = x34 * x589;
+    let x1802 = x33 * x587;
+    let x1803 = x592 * pr33;
+    let x1804 = x1784 * pr3;
+    let x1805 = x55 * x594;
+    let x1806 = x52 * x1786;
+    let x1807 = ij22 * (x593 * pr23 + x1735 * pr0);
+    let x1808 = mh * (x3 * (x1800 - x460 * pr60) + x525 * pr202 + x466 * pr80)
+        + mj * (x3 * (x541 * x1279 - x471 * x1347) + x538 * x1342 - x484 * x1346)
+        - x33 * x590 + x34 * pr210 - x1803 - x1804 - x1805 + x1806 - x1807
+        - ih22 * (x1801 + x1802);
+    let x1809 = x37 * x1784;
+    let x1810 = x1735 * pr85;
+    let x1811 = ih31 * x589 + (x34 * pr73 + pr9 * pr53 + x466 * pr4) * pr17
         - mj
-            * (x2 * (x173 * x1233 + x181 * x472) + x3 * (x553 * x1233 - x472 * x1299)
-                + x483 * x1297 - x550 * x1272) + x1765 - x1766;
-    let x1768 = x183 * x472;
-    let x1769 = x326 * x472;
-    let x1770 = x325 * x483;
-    let x1771 = x1765 - x1766
+            * (x2 * (x168 * x1279 + x178 * x471) + x3 * (x554 * x1279 - x471 * x1352)
+                + x484 * x1350 - x551 * x1342) + x1809 - x1810;
+    let x1812 = x1809 - x1810
         - mj
-            * (x2 * (x176 * x1233 - x1768) + x3 * (x179 * x1233 - x1769) + x167 * x1272
-                - x1770);
-    let x1772 = x472 * pr27;
-    let x1773 = x472 * pr39;
-    let x1774 = x483 * pr28;
-    let x1775 = x375 + x1741
-        - (x3 * (x1773 + x567 * x1233) - x1774 - x564 * x1272
-            - x2 * (x1233 * pr0 - x1772)) * pr17;
-    let x1776 = x958 - x959 - x960 - ih33 * x955 + ih31 * x913.powi(2i32) + x914 * x1688;
-    let x1777 = x1025 * x1227;
-    let x1778 = x1057 * x1691;
-    let x1779 = x85 * x1058;
-    let x1780 = u11 + x294 + x295 - x296 + x1701 + x1702;
-    let x1781 = x370 + x371 + x372 - x990 - x991;
-    let x1782 = x301 - x993 - x35 * x1781 - x36 * x1780;
-    let x1783 = x302 + x995 - x35 * x1780 + x36 * x1781;
-    let x1784 = x1709 - u9 * (x35 * x1782 - x36 * x1783);
-    let x1785 = x1706 + x1708 - x1711 - x1712 - x38 * x1784;
-    let x1786 = x1714 + x1715 + x1716 - x1717 - u9 * (x35 * x1783 + x36 * x1782);
-    let x1787 = x1720 + x1721 - x1722 + ij11 * x1785 + ij31 * x1786;
-    let x1788 = x1729 + x1730 - x1731 - x1732
-        + ij22 * (x1724 + x1725 + x1726 - x1727 - x37 * x1784);
-    let x1789 = ij31 * x1785;
-    let x1790 = ij33 * x1786;
-    let x1791 = x1734 - x1737 - x1738 + x1789 + x1790;
-    let x1792 = x176 * x472;
-    let x1793 = x1750 + x1751 + x1752 + x1753 + x1754
-        + mj * (x2 * (x509 * x1232 + x472 * x1235) + x3 * (x510 * x1232 + x1792));
-    let x1794 = x1759 + x1760 + x1761 - x1762 + x1763
-        - mj * (x3 * (x540 * x1232 + x472 * x1308) + x537 * x1270 - x483 * x1316);
-    let x1795 = x1765 - x1766
+            * (x2 * (x175 * x1279 - x181 * x471) - x484 * x1355 + x559 * x1342
+                - x3 * (x471 * x1356 - x561 * x1279));
+    let x1813 = x471 * pr23;
+    let x1814 = x471 * pr45;
+    let x1815 = x484 * pr30;
+    let x1816 = x374 + x1785
+        + (x3 * (x1814 + x570 * x1279) - x1815 - x566 * x1342
+            - x2 * (x1279 * pr0 - x1813)) * pr25;
+    let x1817 = x990 - x991 - x992 - ih33 * x987 + ih31 * x945.powi(2i32) + x946 * x1732;
+    let x1818 = x1057 * x1273;
+    let x1819 = x1089 * x1735;
+    let x1820 = x111 * x1090;
+    let x1821 = u11 + x292 + x293 - x294 + x1745 + x1746;
+    let x1822 = x369 + x370 + x371 - x1022 - x1023;
+    let x1823 = x299 - x1025 - x35 * x1822 - x36 * x1821;
+    let x1824 = x300 + x1027 - x35 * x1821 + x36 * x1822;
+    let x1825 = x1753 - u9 * (x35 * x1823 - x36 * x1824);
+    let x1826 = x1750 + x1752 - x1755 - x1756 - x38 * x1825;
+    let x1827 = x1758 + x1759 + x1760 - x1761 - u9 * (x35 * x1824 + x36 * x1823);
+    let x1828 = x1764 + x1765 - x1766 + ij11 * x1826 + ij31 * x1827;
+    let x1829 = x1773 + x1774 - x1775 - x1776
+        + ij22 * (x1768 + x1769 + x1770 - x1771 - x37 * x1825);
+    let x1830 = ij31 * x1826;
+    let x1831 = ij33 * x1827;
+    let x1832 = x1778 - x1781 - x1782 + x1830 + x1831;
+    let x1833 = x1794 + x1795 + x1796 + x1797 + x1798
+        + mj * (x2 * (x510 * x1278 + x471 * x1281) + x3 * (x511 * x1278 + x172 * x471));
+    let x1834 = x1803 + x1804 + x1805 - x1806 + x1807
+        - mj * (x3 * (x541 * x1278 + x471 * x1362) + x538 * x1319 - x484 * x1369);
+    let x1835 = x1809 - x1810
         - mj
-            * (x2 * (x173 * x1232 + x328 * x472) + x3 * (x553 * x1232 - x472 * x1315)
-                + x483 * x1318 - x550 * x1270);
-    let x1796 = x1765 - x1766
-        + mj
-            * (x1770 + x2 * (x1768 - x176 * x1232) + x3 * (x1769 - x179 * x1232)
-                - x167 * x1270);
-    let x1797 = x375 + x1741
-        + (x1774 - x2 * (x1772 - x1232 * pr0) - x3 * (x1773 + x567 * x1232)
-            + x564 * x1270) * pr17;
-    let x1798 = ij11 * x1051;
-    let x1799 = ij31 * x975.powi(2i32);
-    let x1800 = x977 * pr211;
-    let x1801 = x1056 - x1798 - x1799 - x1800;
-    let x1802 = ij22 * x1006;
-    let pr345 = ij11 * x297;
-    let x1803 = x975 * pr345;
-    let x1804 = x975 * pr348;
-    let x1805 = ij22 * (x975.powi(2i32) - x977.powi(2i32));
-    let x1806 = ij31 * x1051;
-    let x1807 = ij11 * x975.powi(2i32);
-    let x1808 = x977 * x1053;
-    let x1809 = x1805 + x1806 - x1807 + x1808;
-    let x1810 = x472 * pr0;
-    let pr367 = x510 * x564;
-    let x1811 = pr367;
-    let pr147 = ij11 * x590;
-    let pr150 = ij31 * x590;
-    let x1812 = x470 * pr147 + x78 * pr150
-        + (x2 * (x472 * x567 - x509 * x564) + x3 * (x1810 - x1811)) * pr17 - x564 * x589
-        - ij22 * (x470 * x590 - x564 * x588);
-    let x1813 = x540 * pr53;
-    let x1814 = mj * (x3 * (x472 * pr53 + x1813) + l7 * x537 * x569 + x483 * pr62)
-        + x589 * pr0 + pr2 * pr147 - x73 * pr150 - ij22 * (x590 * pr2 + x588 * pr0);
-    let x1815 = x37 * x590;
-    let x1816 = x38 * x588;
-    let x1817 = x37 * pr147;
-    let x1818 = x38 * x589;
-    let x1819 = ij22 * (x1815 - x1816);
-    let x1820 = mj
-        * (l7 * (x554 * x564 - x550 * x569) + pr35 * pr78 + pr24 * pr63 - x483 * pr64)
-        + x1817 - x1818 - x1819;
-    let x1821 = x1817 - x1818 - x1819
-        + (x37 * (x73 * pr35 + x81 * pr24 + x78 * x483) + x558 * x564 + x167 * x569)
-            * pr17;
-    let x1822 = pr150 - (x475 * pr24 - pr2 * pr35 + x470 * x483) * pr17;
-    let pr115 = l7 * u2d;
-    let x1823 = x570 * pr115;
-    let pr114 = l7 * u1d;
-    let x1824 = x581 * pr114;
-    let x1825 = x15.powi(4i32) * ir0.powi(3i32);
-    let x1826 = x5 * x1519 * pr65;
-    let x1827 = x1431 + x1432 - x1433 + x1434 + x1448 + x1449;
-    let x1828 = x1437 + x1438 - x1439 + x1440 - if22 * x1451;
-    let x1829 = ih31 * pr10;
-    let x1830 = ih33 * pr10;
-    let x1831 = ij31 * x81 + ij11 * x475;
-    let x1832 = ij31 * x475;
-    let x1833 = x387 + x1832;
-    let x1834 = x7 * (x382 - x383 + x118 * pr21 - x601 * pr51)
-        + x34 * (x386 + x1830 - x524 * pr16) - pr4 * pr206 - x1831 * pr2 - x567 * pr347
-        + x73 * x1833 + x516 * pr127 - mj * x510 * x537;
-    let x1835 = x384 - x4 * x593 - me * (x1665 + x1666) - (pr299 + d3 * pr294) * pr21;
-    let x1836 = x37 * x1831;
-    let x1837 = x567 * pr148;
-    let x1838 = x385 + x1829 + x1836 - x1837 + mj * (x173 * x472 - x510 * x550)
-        + (x1748 + x1749) * pr16;
-    let x1839 = x1836 - x1837 + mj * (x1792 + x167 * x510);
-    let x1840 = x387 + x1832 - (x1810 + x1811) * pr17;
-    let x1841 = x1547 + x1548 - x1549 + x1550 - x1551 - x1570 - x1571;
-    let x1842 = if22 * x1572;
-    let x1843 = x351 + x1555 + x1556 - x1557 - x1558 + x1842;
-    let x1844 = lam_1
-        * (x45
+            * (x2 * (x168 * x1278 + x326 * x471) + x3 * (x554 * x1278 - x471 * x1368)
+                + x484 * x1370 - x551 * x1319);
+    let x1836 = x1809 - x1810
+        - mj
+            * (x2 * (x175 * x1278 - x180 * x471) - x327 * x484 + x559 * x1319
+                - x3 * (x328 * x471 - x561 * x1278));
+    let x1837 = x374 + x1785
+        - (x1815 - x2 * (x1813 - x1278 * pr0) - x3 * (x1814 + x570 * x1278)
+            + x566 * x1319) * pr25;
+    let x1838 = ij11 * x1083;
+    let x1839 = ij31 * x1007.powi(2i32);
+    let x1840 = x1009 * pr213;
+    let x1841 = x1088 - x1838 - x1839 - x1840;
+    let x1842 = ij22 * x1038;
+    let pr358 = ij11 * x295;
+    let x1843 = x1007 * pr358;
+    let x1844 = x1007 * pr361;
+    let x1845 = ij22 * (x1007.powi(2i32) - x1009.powi(2i32));
+    let x1846 = ij31 * x1083;
+    let x1847 = ij11 * x1007.powi(2i32);
+    let x1848 = x1009 * x1085;
+    let x1849 = x1845 + x1846 - x1847 + x1848;
+    let x1850 = x471 * pr0;
+    let x1851 = x511 * x566;
+    let pr150 = ij11 * x593;
+    let pr152 = ij31 * x593;
+    let pr97 = l7 * mj;
+    let x1852 = x469 * pr150 + x56 * pr152
+        + (x2 * (x471 * x570 - x510 * x566) + x3 * (x1850 - x1851)) * pr97 - x566 * x592
+        - ij22 * (x469 * x593 - x566 * x591);
+    let x1853 = x541 * pr56;
+    let pr345 = l7 * x572;
+    let x1854 = mj * (x3 * (x471 * pr56 + x1853) + x538 * pr345 + x484 * pr64)
+        + x592 * pr0 + pr3 * pr150 - x52 * pr152 - ij22 * (x593 * pr3 + x591 * pr0);
+    let x1855 = x37 * x593;
+    let x1856 = x38 * x591;
+    let x1857 = x37 * pr150;
+    let x1858 = x38 * x592;
+    let x1859 = ij22 * (x1855 - x1856);
+    let x1860 = mj
+        * (l7 * (x555 * x566 - x551 * x572) + pr38 * pr87 + pr27 * pr65 - x484 * pr66)
+        + x1857 - x1858 - x1859;
+    let x1861 = x1857 - x1858 - x1859
+        + (x37 * (x52 * pr38 + x59 * pr27 + x56 * x484) + x562 * x566 + x559 * x572)
+            * pr97;
+    let x1862 = pr152 + (x474 * pr27 - pr3 * pr38 + x469 * x484) * pr25;
+    let x1863 = x15.powi(4i32) * ir0.powi(3i32);
+    let x1864 = x5 * x1564 * pr69;
+    let x1865 = x1478 + x1479 - x1480 + x1481 + x1495 + x1496;
+    let x1866 = x1484 + x1485 - x1486 + x1487 - if22 * x1498;
+    let x1867 = ih31 * pr9;
+    let x1868 = ih33 * pr9;
+    let x1869 = ij31 * x59 + ij11 * x474;
+    let x1870 = ij31 * x474;
+    let x1871 = x386 + x1870;
+    let pr351 = mj * x511;
+    let x1872 = x7 * (x381 - x382 + x140 * pr22 - x604 * pr54)
+        + x34 * (x385 + x1868 - x525 * pr17) - pr5 * pr208 - x1869 * pr3 - x570 * pr360
+        + x52 * x1871 + x517 * pr130 - x538 * pr351;
+    let x1873 = x383 - x4 * x596 - me * (x1709 + x1710) - (pr309 + d3 * pr304) * pr22;
+    let x1874 = x37 * x1869;
+    let x1875 = x570 * pr85;
+    let x1876 = x384 + x1867 + x1874 - x1875 + mj * (x168 * x471 - x511 * x551)
+        + (x1792 + x1793) * pr17;
+    let x1877 = x1874 - x1875 + mj * (x175 * x471 + x511 * x559);
+    let x1878 = x386 + x1870 + (x1850 + x1851) * pr25;
+    let x1879 = x1592 + x1593 - x1594 + x1595 - x1596 - x1615 - x1616;
+    let x1880 = if22 * x1617;
+    let x1881 = x350 + x1600 + x1601 - x1602 - x1603 + x1880;
+    let x1882 = lam_1
+        * (x89
             + x4
-                * (x1645
+                * (x1689
                     - (x2
-                        * (2.0 * x1517 + 5.0 * x1518 - x14 * ir0.powi(3i32)
-                            - 3.0 * (pr195 * ir0.powi(5i32))
+                        * (2.0 * x1562 + 5.0 * x1563 - x14 * ir0.powi(3i32)
+                            - 3.0 * (pr197 * ir0.powi(5i32))
                             + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x1066) * pr65));
-    let x1845 = x4
-        * (me * x7.powi(2i32) * x107.powi(2i32) - x6.powi(2i32) * x601
+                        + x3 * x1098) * pr69));
+    let x1883 = x4
+        * (me * x7.powi(2i32) * x129.powi(2i32) - x6.powi(2i32) * x604
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
-        + x6 * (x264 + x265 - x121 * pr21) - pr19 * pr171;
-    let x1846 = ie31 * pr5 + me * (x497 * pr12 - x107.powi(2i32) * pr306)
-        + (rr - x27 - d3 * pr51 + x117) * pr103;
-    let x1847 = x6 * x1677;
-    let x1848 = pr303 * ir0;
-    let x1849 = x252 + x279 - x361 + x362 + x878 + x879 + x898 - x1652 - if22 * x1661;
-    let pr250 = d3 * g;
-    let x1850 = x14 * pr250;
-    let x1851 = u1d * x1127;
-    let x1852 = u2d * x1359;
-    let x1853 = lam_1
-        * (x46
+        + x6 * (x262 + x263 - x143 * pr22) - pr19 * pr173;
+    let x1884 = ie31 * pr6 + me * (x498 * pr13 - x129.powi(2i32) * pr316)
+        + (rr - x27 - d3 * pr54 + x139) * pr104;
+    let x1885 = x6 * x1721;
+    let x1886 = pr313 * ir0;
+    let x1887 = x250 + x277 - x360 + x361 + x910 + x911 + x930 - x1696 - if22 * x1705;
+    let pr257 = d3 * g;
+    let x1888 = x14 * pr257;
+    let x1889 = u1d * x1163;
+    let x1890 = u2d * x1405;
+    let x1891 = lam_1
+        * (x90
             + rf
-                * (2.0 * x1069 + 2.0 * x1673 + 5.0 * x1674 - pr307 * ir0.powi(3i32)
-                    - pr110 * ir0.powi(3i32) - 3.0 * (pr313 * ir0.powi(5i32))
+                * (2.0 * x1101 + 2.0 * x1717 + 5.0 * x1718 - pr317 * ir0.powi(3i32)
+                    - pr111 * ir0.powi(3i32) - 3.0 * (pr323 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x15.powi(4i32) * pr110 * ir0.powi(5i32))));
-    let x1854 = ij31 * x76 + ij11 * pr48;
-    let x1855 = ij31 * pr48;
-    let x1856 = x389 + x1855;
-    let x1857 = x599 * pr48;
-    let x1858 = x470 * x1854;
-    let x1859 = pr28 * pr83;
-    let x1860 = x76 * x600;
-    let x1861 = x78 * x1856;
-    let x1862 = x599 * pr22;
-    let x1863 = x1854 * pr2;
-    let x1864 = x70 * x600;
-    let x1865 = x73 * x1856;
-    let x1866 = ij22 * (x37.powi(2i32) * x65 * x70.powi(2i32) - x564 * pr27);
-    let pr328 = l6.powi(2i32) * mh;
-    let x1867 = x34 * ((ih22 - ih33) * pr1 + pr1 * pr328) - x1862 - x1863 - x1864 + x1865
-        - x1866 - mj * (x540 * x1237 - x510 * x1294)
-        - x33 * (x293 - x596 - x527 * pr16 + ih22 * pr3);
-    let x1868 = x37 * x1854;
-    let x1869 = pr28 * pr148;
-    let x1870 = x34 * x464 * pr16 - x1868
-        - mj * (x173 * x1236 + x181 * x509 + x553 * x1237 - x510 * x1299) + ih31 * pr1
-        + x1869;
-    let x1871 = x183 * x509;
-    let x1872 = x326 * x510;
-    let x1873 = x1868 - x1869 + mj * (x176 * x1236 - x1871 + x179 * x1237 - x1872);
-    let x1874 = x509 * pr27;
-    let x1875 = x510 * pr39;
-    let x1876 = x389 + x1855 - (x1236 * pr0 - x1874 - x1875 - x567 * x1237) * pr17;
-    let x1877 = x547 * pr16;
-    let x1878 = x962 - x963 + x964 - x1685 - x1686 - x1687;
-    let x1879 = x1025 * pr48;
-    let x1880 = x76 * x1058;
-    let x1881 = x1057 * pr28;
-    let x1882 = x1862 + x1863 + x1864 - x1865 + x1866
-        + mj * (x176 * x540 + x510 * x1308);
-    let x1883 = x1868 - x1869
-        + mj * (x173 * x1235 + x328 * x509 + x176 * x553 - x510 * x1315);
-    let x1884 = x1868 - x1869 - mj * (x1871 + x1872 - x176 * x1235 - x176 * x179);
-    let x1885 = x176 * x567;
-    let x1886 = x389 + x1855 + (x1874 + x1875 - x1235 * pr0 + x1885) * pr17;
-    let x1887 = ij22 * x470;
-    let x1888 = x564 * (x308 - (ij11 - ij22) * pr2)
-        + (x307 + x598 - x1887 + x540 * pr17) * pr0 - pr17 * pr367;
-    let x1889 = x38 * x470;
-    let x1890 = x37 * x564;
-    let x1891 = ij22 * (x1889 + x1890);
-    let x1892 = x38 * x599;
-    let pr344 = ij11 * x37;
-    let x1893 = x564 * pr344;
-    let x1894 = x1891 - x1892
-        - mj * (x509 * pr78 + x510 * pr63 - l7 * (x173 * x567 + x553 * pr0)) - x1893;
-    let x1895 = x1891 - x1892 - x1893
-        + (x1885 - x37 * (x73 * x509 + x81 * x510) + x179 * pr0) * pr17;
-    let x1896 = (x509 * pr2 - x475 * x510) * pr17 + ij31 * x564;
-    let pr177 = g * l7;
-    let x1897 = x569 * pr177;
-    let pr179 = x1 * x590;
-    let x1898 = pr114 * pr179;
-    let pr178 = x0 * x590;
-    let x1899 = pr115 * pr178;
-    let x1900 = x1021 + x1022 - x1024 - x1802 + x1803 - x1804;
-    let x1901 = x1404 + x1405 + x1406 + x1520;
-    let x1902 = x707 + x1167 - x1168;
-    let x1903 = d2 + rf * x7.powi(2i32) * x1647 * pr25;
-    let x1904 = ie31 * x6 - me * x6 * (x516 * pr43 + x490 * pr44)
-        - x6 * (x4 * x118 + x605) * pr21;
-    let pr104 = g * x2;
-    let x1905 = pr49 * pr104;
-    let x1906 = lam_1
+                    + 3.0 * (x15.powi(4i32) * pr111 * ir0.powi(5i32))));
+    let x1892 = ij31 * x106 + ij11 * pr51;
+    let x1893 = ij31 * pr51;
+    let x1894 = x388 + x1893;
+    let x1895 = x602 * pr51;
+    let x1896 = x469 * x1892;
+    let x1897 = pr30 * pr116;
+    let x1898 = x106 * x603;
+    let x1899 = x56 * x1894;
+    let x1900 = x602 * pr33;
+    let x1901 = x1892 * pr3;
+    let x1902 = x55 * x603;
+    let x1903 = x52 * x1894;
+    let x1904 = ij22 * (x37.powi(2i32) * x44 * x55.powi(2i32) - x566 * pr23);
+    let pr343 = l6.powi(2i32) * mh;
+    let x1905 = x34 * ((ih22 - ih33) * pr2 + pr2 * pr343) - x1900 - x1901 - x1902 + x1903
+        - x1904 - mj * (x541 * x1283 - x511 * x1347)
+        - x33 * (x291 - x599 - x528 * pr17 + ih22 * pr4);
+    let x1906 = x37 * x1892;
+    let x1907 = pr30 * pr85;
+    let x1908 = x34 * x463 * pr17 - x1906
+        - mj * (x168 * x1282 + x178 * x510 + x554 * x1283 - x511 * x1352) + ih31 * pr2
+        + x1907;
+    let x1909 = x1906 - x1907
+        - mj * (x511 * x1356 - x175 * x1282 + x181 * x510 - x561 * x1283);
+    let x1910 = x510 * pr23;
+    let x1911 = x511 * pr45;
+    let x1912 = x388 + x1893 + (x1282 * pr0 - x1910 - x1911 - x570 * x1283) * pr25;
+    let x1913 = x548 * pr17;
+    let x1914 = x994 - x995 + x996 - x1729 - x1730 - x1731;
+    let x1915 = x1057 * pr51;
+    let x1916 = x106 * x1090;
+    let x1917 = x1089 * pr30;
+    let x1918 = x1900 + x1901 + x1902 - x1903 + x1904
+        + mj * (x172 * x541 + x511 * x1362);
+    let x1919 = x1906 - x1907
+        + mj * (x168 * x1281 + x326 * x510 + x172 * x554 - x511 * x1368);
+    let x1920 = x1906 - x1907
+        - mj * (x328 * x511 - x175 * x1281 + x180 * x510 - x172 * x561);
+    let x1921 = x388 + x1893 - (x1910 + x1911 - x1281 * pr0 + x172 * x570) * pr25;
+    let x1922 = ij22 * x469;
+    let x1923 = x566 * (x306 - (ij11 - ij22) * pr3)
+        + (x305 + x601 - x1922 + x541 * pr97) * pr0 - pr56 * pr351;
+    let x1924 = x38 * x469;
+    let x1925 = x37 * x566;
+    let x1926 = ij22 * (x1924 + x1925);
+    let x1927 = x38 * x602;
+    let pr357 = ij11 * x37;
+    let x1928 = x566 * pr357;
+    let x1929 = x1926 - x1927
+        - mj * (x510 * pr87 + x511 * pr65 - l7 * (x168 * x570 + x554 * pr0)) - x1928;
+    let x1930 = x1926 - x1927 - x1928
+        - (x37 * (x59 * x511 + x52 * x510) - x175 * x570 - x561 * pr0) * pr97;
+    let x1931 = ij31 * x566 - (x510 * pr3 - x474 * x511) * pr25;
+    let x1932 = x1053 + x1054 - x1056 - x1842 + x1843 - x1844;
+    let x1933 = x1451 + x1452 + x1453 + x1565;
+    let x1934 = x711 + x1203 - x1204;
+    let x1935 = d2 + rf * x7.powi(2i32) * x1691 * pr28;
+    let x1936 = ie31 * x6 - me * x6 * (x517 * pr49 + x491 * pr50)
+        - x6 * (x4 * x140 + x608) * pr22;
+    let pr105 = g * x2;
+    let x1937 = pr52 * pr105;
+    let x1938 = lam_1
         * (x28
             + rf
                 * (x7
-                    * (2.0 * x1675 + 5.0 * x1676 - x11 * ir0.powi(3i32)
-                        - 3.0 * (pr308 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x1066))
-        * pr25;
-    let x1907 = ij31 * x70 + ij11 * pr22;
-    let x1908 = ij31 * pr22;
-    let x1909 = x1907 * pr2;
-    let pr118 = x37.powi(2i32) * x70;
-    let pr214 = x73 * pr118;
-    let x1910 = ij22 * pr214;
-    let x1911 = x73 * (x390 + x1908);
-    let x1912 = x603 * pr22;
-    let x1913 = x70 * x604;
-    let x1914 = x37 * x1907;
-    let x1915 = ij22 * x37 * pr22;
-    let x1916 = ih31 * x33
-        + mj * (x553 * x1294 + x540 * x1299 - x550 * x1293 - x537 * x1297) + x1914
-        - x1915 - (x524 * pr3 + x527 * pr10) * pr16;
-    let x1917 = x325 * x537;
-    let x1918 = x326 * x540;
-    let x1919 = x1914 - x1915 + mj * (x167 * x1293 + x1917 + x179 * x1294 + x1918);
-    let x1920 = x540 * pr39;
-    let x1921 = x537 * pr28;
-    let x1922 = x390 + x1908 - (x1920 - x567 * x1294 - x1921 + x564 * x1293) * pr17;
-    let x1923 = x2 * pr1 * pr16;
-    let x1924 = x1025 * pr22;
-    let x1925 = x1057 * pr27;
-    let x1926 = x70 * x1058;
-    let x1927 = x1914 - x1915
-        + mj * (x540 * x1315 - x550 * x1316 - x537 * x1318 - x553 * x1308);
-    let x1928 = x1914 - x1915 + mj * (x1917 + x1918 + x167 * x1316 - x179 * x1308);
-    let x1929 = x390 + x1908 - (x1920 - x1921 + x564 * x1316 + x567 * x1308) * pr17;
-    let x1930 = ij11 * pr118;
-    let x1931 = x38 * x603;
-    let x1932 = ij22 * (pr118 - x38.powi(2i32) * x70);
-    let x1933 = mj * (x553 * pr53 + x540 * pr63 - x550 * pr62 - x537 * pr64) + x1930
-        + x1931 - x1932;
-    let x1934 = x1930 + x1931 - x1932
-        + mj * ((x78 * x537 + x81 * x540) * pr7 + x167 * pr62 + x179 * pr53);
-    let x1935 = ij31 * pr0 - (x470 * x537 + x475 * x540) * pr17;
-    let x1936 = pr53 * pr104;
-    let x1937 = x1054 + x1055 - x1798 - x1799 - x1800;
-    let x1938 = x10 * ir0;
-    let x1939 = x244 + x245 + if11 * x224 - x455 - pr174;
-    let x1940 = x247 + x278 - x454;
-    let x1941 = x164 * x547;
-    let x1942 = x153 * x463;
-    let x1943 = x37 * x1496;
-    let x1944 = x38 * x1498;
-    let x1945 = x833 + x835 - x1172;
-    let x1946 = x37 * x1621;
-    let x1947 = x38 * x1623;
-    let x1948 = x153 * x586;
-    let x1949 = x326 * x553;
-    let x1950 = x325 * x550;
-    let x1951 = x176 * x181 - x391 - x179 * x1299 - x1949 + x167 * x1297 + x1950;
-    let x1952 = x550 * pr28;
-    let x1953 = x553 * pr39;
-    let x1954 = x173 * pr27;
-    let x1955 = x1952 - x564 * x1297 + x1953 - x567 * x1299 - x181 * pr0 + x1954;
-    let x1956 = x37 * x1723;
-    let x1957 = x38 * x1733;
-    let x1958 = x391 - x176 * x328 + x1949 - x1950 + x179 * x1315 - x167 * x1318;
-    let x1959 = x1952 + x1953 + x1954 - x564 * x1318 - x567 * x1315 - x328 * pr0;
-    let x1960 = x37 * x1787;
-    let x1961 = x38 * x1788;
-    let pr351 = x37 * x38;
-    let x1962 = (2.0 * ij11 - 2.0 * ij22) * pr351;
-    let x1963 = x1962
+                    * (2.0 * x1719 + 5.0 * x1720 - x11 * ir0.powi(3i32)
+                        - 3.0 * (pr318 * ir0.powi(5i32))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x1098))
+        * pr28;
+    let x1939 = ij31 * x55 + ij11 * pr33;
+    let x1940 = ij31 * pr33;
+    let x1941 = x1939 * pr3;
+    let pr117 = x37.powi(2i32) * x55;
+    let pr218 = x52 * pr117;
+    let x1942 = ij22 * pr218;
+    let x1943 = x52 * (x389 + x1940);
+    let x1944 = x606 * pr33;
+    let x1945 = x55 * x607;
+    let x1946 = x37 * x1939;
+    let x1947 = pr23 * pr85;
+    let x1948 = ih31 * x33
+        + mj * (x554 * x1347 + x541 * x1352 - x551 * x1346 - x538 * x1350) + x1946
+        - x1947 - (x525 * pr4 + x528 * pr9) * pr17;
+    let x1949 = x1946 - x1947
+        + mj * (x538 * x1355 + x541 * x1356 + x559 * x1346 + x561 * x1347);
+    let x1950 = x541 * pr45;
+    let x1951 = x538 * pr30;
+    let x1952 = x389 + x1940 + (x1950 - x570 * x1347 - x1951 + x566 * x1346) * pr25;
+    let pr297 = x2 * pr2;
+    let x1953 = pr17 * pr297;
+    let x1954 = x1057 * pr33;
+    let x1955 = x1089 * pr23;
+    let x1956 = x55 * x1090;
+    let x1957 = x1946 - x1947
+        + mj * (x541 * x1368 - x551 * x1369 - x538 * x1370 - x554 * x1362);
+    let x1958 = x1946 - x1947
+        + mj * (x327 * x538 + x328 * x541 - x561 * x1362 + x559 * x1369);
+    let x1959 = x389 + x1940 + (x1950 - x1951 + x566 * x1369 + x570 * x1362) * pr25;
+    let x1960 = ij11 * pr117;
+    let x1961 = x38 * x606;
+    let x1962 = ij22 * (pr117 - x38.powi(2i32) * x55);
+    let x1963 = mj * (x554 * pr56 + x541 * pr65 - x551 * pr64 - x538 * pr66) + x1960
+        + x1961 - x1962;
+    let x1964 = x1960 + x1961 - x1962
+        + mj * (x559 * pr64 + x561 * pr56 + (x56 * x538 + x59 * x541) * pr8);
+    let x1965 = ij31 * pr0 + (x469 * x538 + x474 * x541) * pr25;
+    let x1966 = x1086 + x1087 - x1838 - x1839 - x1840;
+    let x1967 = x10 * ir0;
+    let x1968 = x242 + x243 + if11 * x222 - x454 - pr176;
+    let x1969 = x245 + x276 - x453;
+    let x1970 = x157 * x548;
+    let x1971 = x71 * x462;
+    let x1972 = x37 * x1541;
+    let x1973 = x38 * x1543;
+    let x1974 = x865 + x866 - x1212 - x1213;
+    let x1975 = x37 * x1665;
+    let x1976 = x38 * x1667;
+    let x1977 = x71 * x589;
+    let x1978 = x175 * x178 - x168 * x181 + x559 * x1350 - x554 * x1356 + x551 * x1355
+        - x561 * x1352;
+    let x1979 = x551 * pr30;
+    let x1980 = x554 * pr45;
+    let x1981 = x168 * pr23;
+    let x1982 = x1979 - x566 * x1350 + x1980 - x570 * x1352 - x178 * pr0 + x1981;
+    let x1983 = x37 * x1767;
+    let x1984 = x38 * x1777;
+    let x1985 = x175 * x326 - x168 * x180 + x559 * x1370 - x328 * x554 + x327 * x551
+        - x561 * x1368;
+    let x1986 = x1979 + x1980 + x1981 - x566 * x1370 - x570 * x1368 - x326 * pr0;
+    let x1987 = x37 * x1828;
+    let x1988 = x38 * x1829;
+    let pr367 = x37 * x38;
+    let x1989 = (2.0 * ij11 - 2.0 * ij22) * pr367;
+    let x1990 = x1989
         - mj
-            * (x176 * pr78 + (x73 * x173 + x81 * x553 - x78 * x550) * pr7 + x179 * pr63
-                - x167 * pr64);
-    let x1964 = x392
-        - (x564 * pr64 + x567 * pr63 - x475 * x553 - l7 * pr214 + x173 * pr2
-            + x470 * x550) * pr17;
-    let x1965 = x37 * x1937;
-    let x1966 = x38 * x1900;
-    let x1967 = x325 * x794;
-    let x1968 = x183 * x826;
-    let x1969 = x326 * x841;
-    let x1970 = x179 * pr39 - x326 * x567 + x176 * pr27 + x183 * pr0 - x167 * pr28
-        + x325 * x564;
-    let x1971 = g * (x146 + x85 * pr47);
-    let x1972 = u1d * x1303;
-    let x1973 = u2d * x1375;
-    let x1974 = u10d * (2.0 * (x167 * x325) + 2.0 * (x176 * x183) + 2.0 * (x179 * x326));
-    let x1975 = x1970 * pr38;
-    let x1976 = x392
-        - ((x81 * x567 - x73 * pr0 - x78 * x564) * pr7 - x167 * x470 - x179 * x475
-            + x176 * pr2) * pr17;
-    let x1977 = x826 * pr27;
-    let x1978 = x841 * pr39;
-    let x1979 = x794 * pr28;
-    let x1980 = x1691 * pr177;
-    let x1981 = x1304 * pr114;
-    let x1982 = l7 * u10d * x1970;
-    let pr334 = l7.powi(2i32) * u11d;
-    let x1983 = (2.0 * (x564 * pr28) - 2.0 * pr214 + 2.0 * (x567 * pr39)) * pr334;
-    let x1984 = x1376 * pr115;
-    let x1985 = u5 * (2.0 * x50 - 2.0 * x51);
-    let pr135 = x3 * x54;
-    let x1986 = u3 * (x18 + pr135 - x607) - x1985;
-    let x1987 = 2.0 * x47 + 2.0 * x48;
-    let x1988 = 2.0 * x53 + x1987 * pr40 + 2.0 * (x54 * pr18);
-    let x1989 = 2.0 * x627 + u3 * (2.0 * x24 + 2.0 * x97 - x98 + x486 + x3 * x484)
-        - x4 * (2.0 * x395 - 2.0 * x400 + d2 * pr6);
-    let x1990 = x22 + x94 + x95 + x109 + x120 + x489;
-    let x1991 = x648 + x657 + x658 + u3 * x1990 + x2 * (x623 + u4 * x485)
-        - x3 * (x650 - x651 - x652 - u5 * (x21 + x109));
-    let x1992 = 2.0 * x42 + x396 + u3 * (2.0 * x24 + 2.0 * x493)
-        - u5 * (2.0 * x27 - x117);
-    let x1993 = 2.0 * x22 + x120;
-    let x1994 = 2.0 * (x3 * pr249) + x678 + x681
-        + x4 * (u3 * x115 + x3 * (u5 * d1 + u5 * x115) - d2 * pr18) + u3 * x1993
-        - u4 * (x116 - x2 * x484);
-    let x1995 = x3 * (u4 * pr33 + x699 - x700 + x712 - x725) + x2 * (x698 + u4 * x464)
-        - u3 * (2.0 * x124 - 2.0 * x128 + 2.0 * x460)
-        - l6 * (x139 + x695 - x696 + x1464);
-    let x1996 = x718 + x719 + x720 + x721 + l6 * (x714 + 2.0 * x715)
-        + u3 * (x129 - x465 + 2.0 * x466 - x480);
-    let x1997 = x776 + x777 + x787 - x2 * (x766 + u4 * x479)
-        - l7 * (x756 + x757 - x758 - x1489 - x1490)
-        + l8 * (x763 + x764 - x765 + u10 * x82) + x3 * (x725 - x767 - x773 + x774)
-        + u3 * (2.0 * x124 - 2.0 * x144 + 2.0 * x313 - 2.0 * x471);
-    let x1998 = u11 * x564;
-    let pr319 = u10 * x76;
-    let x1999 = x721 + x810 + x811 - x812 + x813 + x815
-        + l8 * (x804 - x805 + x806 - pr319)
-        + l7 * (x78 * pr198 - x800 - x801 + x802 - x1998)
-        + u3 * (2.0 * x145 - 2.0 * x480 + 2.0 * x481 - 2.0 * x482);
-    let x2000 = 2.0 * rr - 2.0 * x50 + 2.0 * x51;
-    let x2001 = x1073 - x2 * (2.0 * rr - x50 + x51);
-    let pr371 = x2000 * pr20;
-    let x2002 = pr371 - x1987 * pr85;
-    let x2003 = 2.0 * x633 + u4 * (2.0 * rr - x27 - x101 + x102 - x108 + x117 + x496);
-    let x2004 = x25 + x99 + x100 + x498 - x499 - x654;
-    let x2005 = 2.0 * x650 - 2.0 * x652 - x5 * (2.0 * x395 - 2.0 * x400);
-    let x2006 = x3 * x2003 + x2 * x2005;
-    let x2007 = 2.0 * x113 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x117);
-    let x2008 = x25 + x116 - x502 - x654;
-    let x2009 = 2.0 * u4 + 2.0 * x641;
-    let x2010 = x398 - x2009 * pr15 + u5 * x1993;
-    let x2011 = x3 * x2007 - x2 * x2010;
-    let x2012 = x130 - x142 - x506 - x704 - x1075;
-    let x2013 = x699 - x700 + x712 - x725 - l6 * (x692 - 2.0 * x693 - 2.0 * x724);
-    let x2014 = 2.0 * x136 - u4 * (2.0 * rr - 2.0 * x125 - 2.0 * x131 - 2.0 * x504);
-    let x2015 = x2 * x2013 + x3 * x2014;
-    let x2016 = x146 - x511 - x512 - x704 + x1077 - x1078;
-    let pr320 = u10 * x77;
-    let x2017 = x725 - x773 + x774 + x797 - x798 + x818
-        - u4 * (2.0 * x39 + 2.0 * x147 - 2.0 * x182)
-        - l7 * (x752 + x753 - x754 - x81 * pr198 - u11 * x567)
-        - l8 * (x759 + x760 + x761 + pr320);
-    let x2018 = x830
-        - u4 * (2.0 * rr - 2.0 * x125 - 2.0 * x148 - 2.0 * x314 - 2.0 * x508)
-        + l8 * (x742 + 2.0 * x743) + u9 * (x40 + x172)
-        + l7 * (u10 * pr22 - 2.0 * x739 + x740);
-    let x2019 = x2 * x2017 - x3 * x2018;
-    let x2020 = 2.0 * (x52 * pr6) + x1985;
-    let pr243 = u5 * x1987;
-    let x2021 = 2.0 * x1133 + pr243;
-    let pr285 = x2 * x394;
-    let x2022 = x3 * x2020 + pr285;
-    let x2023 = x27 + x101 - x102 + x108 - x117 - x496;
-    let x2024 = 2.0 * x400 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x2025 = 2.0 * x627 - x2023 * pr6 + x4 * x2024;
-    let x2026 = 2.0 * x652 + u3 * (x1139 + x1140 + pr42) - x5 * x2024;
-    let x2027 = u4 * x1990 + x2023 * pr8;
-    let x2028 = x3 * x2025 - x2 * x2027;
-    let x2029 = 2.0 * x27 - 2.0 * x117;
-    let x2030 = 2.0 * x396 - x4 * x397 - x2029 * pr6;
-    let x2031 = x5 * x397 + 2.0 * x398 + 2.0 * x1151;
-    let x2032 = u4 * x1670 + x2029 * pr8;
-    let x2033 = x3 * x2030 - x2 * x2032;
-    let x2034 = 2.0 * x138 - u5 * (x126 - 2.0 * x132 + x133 + x520);
-    let x2035 = 2.0 * x137 + u5 * (x127 + 2.0 * x134 + x135 + x518);
-    let pr186 = x3 * x527;
-    let x2036 = u3 * (x316 - x1164 - pr186) - x5 * x2035 - x4 * x2034;
-    let x2037 = x125 + x131 + x504 + x522 - x523;
-    let x2038 = u4 * (x124 - x128 + x460 - x525 - x526) - x2037 * pr8;
-    let x2039 = x2037 * pr6 + x4 * x2035 - x5 * x2034;
-    let x2040 = x2 * x2038 - x3 * x2039;
-    let x2041 = x778 + x1282 + x1283 + u9 * (x39 - x180);
-    let x2042 = u5 * (x149 + x532 - 2.0 * x533 + x771) - l7 * (x162 - x748 + u11 * x560)
-        - x31 * x2041;
-    let x2043 = x32 * x2041 + u5 * (x150 + x529 + 2.0 * x530 + x769)
-        - l7 * (x163 + x750 + u11 * x561);
-    let pr187 = x3 * x540;
-    let x2044 = x4 * x2042 - x5 * x2043 - u3 * (x1174 - x1175 - pr187);
-    let x2045 = x125 + x148 + x314 + x508 + x535 + x536;
-    let x2046 = u4 * (x124 - x144 + x313 - x471 + x538 - x539) - x2045 * pr8;
-    let x2047 = x2045 * pr6 + x5 * x2042 + x4 * x2043;
-    let x2048 = x2 * x2046 - x3 * x2047;
-    let x2049 = 2.0 * d3 + 2.0 * l3;
-    let pr216 = x2049 * pr5;
-    let x2050 = x6 * (u4 * x2049 + 2.0 * (u7 * pr44)) + pr6 * pr216 + u5 * pr216;
-    let x2051 = 2.0 * x399 + u3 * (x46 + x14 * x107 + x319) - x2049 * pr304;
-    let x2052 = x7 * (2.0 * x624 + x2049 * pr56) + pr8 * pr216;
-    let x2053 = x3 * x2050 + x2 * x2052;
-    let x2054 = (2.0 * u5 + 2.0 * x185) * pr5 + x6 * x2009;
-    let x2055 = 2.0 * x331 + 2.0 * x434 - 2.0 * x435;
-    let x2056 = 2.0 * u7 + 2.0 * x186 + 2.0 * x188;
-    let pr126 = d3 * x2054;
-    let pr153 = x2056 * pr15;
-    let x2057 = x3 * pr126 + x2 * pr153;
-    let x2058 = 2.0 * x950 + 2.0 * x1217 - (2.0 * x60 + 2.0 * x61) * pr60;
-    let x2059 = 2.0 * x450 + 2.0 * x1221 + 2.0 * x1576;
-    let x2060 = 2.0 * x946 + 2.0 * x1219 + (2.0 * x63 - 2.0 * x64) * pr60
-        + 2.0 * (pr1 * pr6);
-    let pr203 = l6 * x2059;
-    let pr204 = l6 * x2060;
-    let x2061 = x2 * pr203 + x3 * pr204;
-    let x2062 = x323 + x1238 - x31 * x181;
-    let x2063 = x324 + x781 - x32 * x181;
-    let x2064 = 2.0 * x157 + 2.0 * x160 + u10 * (2.0 * x151 - 2.0 * x152);
-    let x2065 = 2.0 * x159 - u9 * (2.0 * d5_flexible_rider + 2.0 * x154 + 2.0 * x155)
-        - u10 * (2.0 * x154 + 2.0 * x155);
-    let x2066 = u3 * (x168 + x1269 + x1271 + x1941 + x1942) - x2062 * pr11 - x2063 * pr9
-        - x2065 * pr3 + x2064 * pr1;
-    let x2067 = x166 - x374 + x548 - x549 + x1231;
-    let x2068 = u4 * (x178 + x388 - x551 + x552 - x1234) - x2067 * pr8 - x33 * x2064
-        - x34 * x2065;
-    let x2069 = u4 * (x40 + x171 + x172 + x174 + x175) - x2067 * pr6 - x2062 * pr9
-        + x2063 * pr11 + x2064 * pr4 - x2065 * pr10;
-    let x2070 = x2 * x2068 + x3 * x2069;
-    let x2071 = 2.0 * (pr47 * pr319) - x78 * x402 - u3 * (2.0 * x168 + x169 + x1269)
-        - u9 * (2.0 * x1296 + 2.0 * x1317) + 2.0 * (pr11 * pr116) + 2.0 * (pr9 * pr117);
-    let x2072 = x165 - 2.0 * x166 - x1231;
-    let x2073 = 2.0 * (u10 * pr333) + x73 * x402 - x2072 * pr8
-        + u9 * (2.0 * x180 - 2.0 * x327) + u4 * (x177 - 2.0 * x178 + x1234);
-    let x2074 = 2.0 * (pr47 * pr320) - x81 * x402 + u4 * (2.0 * x174 + 2.0 * x175)
-        + u9 * (2.0 * x1298 + 2.0 * x1314) + x2072 * pr6 - 2.0 * (pr9 * pr116)
-        + 2.0 * (pr11 * pr117);
-    let x2075 = x3 * x2074 - x2 * x2073;
-    let x2076 = u10 * x78;
-    let x2077 = 2.0 * x1345 - 2.0 * x1346
-        + x37 * (u9 * (2.0 * x1342 - 2.0 * x1343) - 2.0 * x2076)
-        - u5 * (2.0 * x565 - 2.0 * x566);
-    let x2078 = 2.0 * x1027 + 2.0 * x1351 + 2.0 * x1603
-        + x37 * (2.0 * x737 + u9 * (2.0 * x71 + 2.0 * x72));
-    let x2079 = 2.0 * x1348 - 2.0 * x1349
-        + x37 * (u9 * (2.0 * x1339 - 2.0 * x1340) + 2.0 * (u10 * x81))
-        + u5 * (2.0 * x562 + 2.0 * x563) + 2.0 * (x564 * pr6);
-    let pr92 = l7 * x2078;
-    let pr93 = l7 * x2079;
-    let x2080 = x2 * pr92 + x3 * pr93;
-    let x2081 = x403 - x4 * x844;
-    let x2082 = x404 + x5 * x844;
-    let x2083 = x3 * x190;
-    let x2084 = ic11 * x2081;
-    let x2085 = ic31 * x2082;
-    let x2086 = x381 * pr182;
-    let x2087 = ic22 * (x191 * pr25 + x2083);
-    let x2088 = x379 * pr284;
-    let x2089 = x381 * pr283;
-    let x2090 = x3 * x189;
-    let x2091 = x216 * pr25;
-    let x2092 = id11 * (x403 + x2083 - x4 * x858 + x2091);
-    let x2093 = id22 * (x2083 + x2091);
-    let x2094 = x216 * pr36;
-    let x2095 = x20 + x409 - x410;
-    let x2096 = (x3 - x407 - x408) * pr56;
-    let pr58 = x14 * x15;
-    let pr139 = x10 * x11;
-    let x2097 = u3 * (pr58 - x2 * pr107 + pr139);
-    let x2098 = u7 * x3;
-    let x2099 = x2096 + x2098 - x4 * (x228 + x229 - x230 + x2097);
-    let x2100 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x411) + u7 * pr36;
-    let x2101 = x7 * x2100;
-    let pr217 = x2095 * pr34;
-    let x2102 = x10 * pr217;
-    let x2103 = x406 - x870 - x6 * x2099 - x2101 - x2102;
-    let x2104 = pr217;
-    let x2105 = u4 * (x407 + x408);
-    let x2106 = x412 + x4 * (x3 * (u4 + x227 + x864 + x2104) - x2105)
-        + x5 * (x228 + x229 - x230 + x846 + x2097);
-    let x2107 = x15 * x226;
-    let x2108 = ie31 * x2106;
-    let x2109 = ie11 * x2103;
-    let x2110 = ie22 * (x2107 + x225 * pr25);
-    let x2111 = x6 * x2100;
-    let x2112 = x14 * pr217;
-    let x2113 = ie22 * (x415 + x885 + x2111 + x2112 - x7 * x2099);
-    let x2114 = x15 * x224;
-    let x2115 = ie22 * (x11 * x225 + x2114);
-    let x2116 = ie33 * x2106;
-    let x2117 = ie31 * x2103;
-    let x2118 = x2096 + x2098 - x4 * (x228 - x230 + x271 + x2097);
-    let x2119 = x270 * pr25;
-    let x2120 = if11 * (x406 - x896 - x2101 - x2102 - x2107 - x6 * x2118 - x2119);
-    let x2121 = if22 * (x2107 + x2119);
-    let x2122 = x415 + x901 + x2111 + x2112 - x7 * x2118;
-    let x2123 = x11 * x270;
-    let x2124 = if11
-        * (x412 + x2114 + x5 * (x228 - x230 + x271 + x846 + x2097)
-            - x4 * (x2105 - x3 * (u4 + x227 + x891 + x2104)) + x2123);
-    let x2125 = if22 * (x2114 + x2123);
-    let x2126 = x2 * pr136 - x547 * x586 - x463 * x584;
-    let x2127 = x62 * pr32 + x584 * pr3 - x586 * pr1;
-    let x2128 = x33 * x586;
-    let x2129 = x34 * x584;
-    let x2130 = x1757 - x1758;
-    let x2131 = x32 * pr32 + x31 * x2130;
-    let x2132 = x31 * pr32 - x32 * x2130;
-    let x2133 = x2 - x2 * x65.powi(2i32) - x586 * pr4 + x584 * pr10;
-    let x2134 = x3 - x2128 - x2129;
-    let x2135 = x3 * u9 + u5 * (x32 * x2131 + x31 * x2132);
-    let x2136 = x909 - x928 - x929 + u9 * x586 - u3 * (x2126 * pr3 + x463 * x2127)
-        - x33 * x2135 - u4 * (x34 * x2133 + x2134 * pr10);
-    let x2137 = x937 - x938 + x3 * (x352 + x935 + u3 * x65 * x2127)
-        - (x2128 + x2129) * pr122 - u3 * x62 * x2126 - u5 * (x31 * x2131 - x32 * x2132);
-    let x2138 = ih22 * (x586 * x914 + x584 * x913);
-    let x2139 = ih31 * x2136;
-    let x2140 = ih11 * x2137;
-    let x2141 = x586 * x943;
-    let x2142 = x587 * x913;
-    let x2143 = x2138 + x2139 - x2140 + x2141 + x2142;
-    let x2144 = ih22
-        * (x948 + x952 - x953 + u4 * (x33 * x2133 - x2134 * pr4)
-            + u3 * (x547 * x2127 - x2126 * pr1) + u9 * x584 - x34 * x2135) - x943 * pr32
-        - x286 * x587 - x584 * x957 - x585 * x914;
-    let x2145 = ih22 * (x286 * x586 + x913 * pr32) + ih33 * x2136 - ih31 * x2137
-        - x586 * x957 - x585 * x913;
-    let x2146 = x78 * x89 + x470 * x588 - x564 * x590;
-    let x2147 = x88 * x89 - x478 * x588 + x569 * x590;
-    let x2148 = x73 * x89 - x588 * pr2 - x590 * pr0;
-    let x2149 = x475 * x588;
-    let x2150 = x567 * x590;
-    let x2151 = x89 * pr29 + x469 * x588 - x560 * x590;
-    let x2152 = x89 * pr30 - x468 * x588 + x561 * x590;
-    let x2153 = x1815 + x1816;
-    let x2154 = x36 * x89 - x35 * x2153;
-    let x2155 = x35 * x89 + x36 * x2153;
-    let x2156 = x2 - x422 - x2149 - x2150;
-    let x2157 = u10 * x89 + u9 * (x35 * x2155 + x36 * x2154);
-    let x2158 = x968 - x969 + x1000 + x1001 + u3 * (x478 * x2146 + x470 * x2147)
-        + u5 * (x468 * x2151 + x469 * x2152) - u11 * x590 - x38 * x2157
-        - u4 * (x477 - x2156 * pr2 + x475 * x2148);
-    let x2159 = x1007 + x1008 + x1010 - x1011 - u9 * (x36 * x2155 - x35 * x2154)
-        - u10 * x2153 + u5 * (x2151 * pr30 - x2152 * pr29)
-        + u3 * (x88 * x2146 - x78 * x2147)
-        + u4 * (x86 + x87 - x73 * (x422 + x2149 + x2150) + x81 * x2148);
-    let x2160 = ij11 * x2158 + x590 * x1020 + x591 * x975 - ij31 * x2159
-        - ij22 * (x297 * x590 + x89 * x975);
-    let x2161 = x89 * x1053 + x297 * x589 - x588 * x1020 - x591 * x977
+            * (x175 * pr87 + (x52 * x168 + x59 * x554 - x56 * x551) * pr8 - x559 * pr66
+                + x561 * pr65);
+    let x1991 = x390
+        + (x566 * pr66 + x570 * pr65 - x474 * x554 - l7 * pr218 + x168 * pr3
+            + x469 * x551) * pr25;
+    let x1992 = x37 * x1966;
+    let x1993 = x38 * x1932;
+    let x1994 = x548 * pr44;
+    let x1995 = x559 * pr30;
+    let x1996 = x175 * pr23;
+    let x1997 = x561 * pr45;
+    let x1998 = x1995 - x1996 - x181 * pr0 + x570 * x1356 - x566 * x1355 - x1997;
+    let x1999 = x1995 - x1996 - x1997 - x180 * pr0 + x328 * x570 - x327 * x566;
+    let x2000 = x390
+        + (x175 * pr3 - x469 * x559 - x474 * x561
+            - (x52 * pr0 - x59 * x570 + x56 * x566) * pr8) * pr25;
+    let x2001 = x873 * pr45;
+    let x2002 = x857 * pr23;
+    let x2003 = x821 * pr30;
+    let pr119 = u2d * pr1;
+    let x2004 = x1423 * pr119;
+    let pr346 = l7.powi(2i32) * u11d;
+    let pr387 = x567.powi(2i32) * pr346;
+    let x2005 = (2.0 * (x566 * pr30) - 2.0 * pr218 + 2.0 * (x570 * pr45)) * pr387;
+    let pr179 = g * pr1;
+    let x2006 = x1735 * pr179;
+    let pr118 = u1d * pr1;
+    let x2007 = x1359 * pr118;
+    let x2008 = u5 * (2.0 * x94 - 2.0 * x95);
+    let pr139 = x3 * x98;
+    let x2009 = u3 * (x18 + pr139 - x610) - x2008;
+    let x2010 = 2.0 * x91 + 2.0 * x92;
+    let x2011 = 2.0 * x97 + x2010 * pr46 + 2.0 * (x98 * pr18);
+    let x2012 = 2.0 * x630 + u3 * (2.0 * x24 + 2.0 * x119 - x120 + x487 + x3 * x485)
+        - x4 * (2.0 * x394 - 2.0 * x399 + d2 * pr7);
+    let x2013 = x22 + x116 + x117 + x131 + x142 + x490;
+    let x2014 = x651 + x660 + x661 + u3 * x2013 + x2 * (x626 + u4 * x486)
+        - x3 * (x653 - x654 - x655 - u5 * (x21 + x131));
+    let x2015 = 2.0 * x86 + x395 + u3 * (2.0 * x24 + 2.0 * x494)
+        - u5 * (2.0 * x27 - x139);
+    let x2016 = 2.0 * x22 + x142;
+    let x2017 = 2.0 * (x3 * pr256) + x681 + x684
+        + x4 * (u3 * x137 + x3 * (u5 * d1 + u5 * x137) - d2 * pr18) + u3 * x2016
+        - u4 * (x138 - x2 * x485);
+    let x2018 = x3 * (u4 * pr43 + x703 - x704 + x716 - x729) + x2 * (x702 + u4 * x463)
+        - u3 * (2.0 * x45 - 2.0 * x75 + 2.0 * x459) - l6 * (x149 + x698 - x699 + x1511);
+    let x2019 = x722 + x723 + x724 + x725 + l6 * (x718 + 2.0 * x719)
+        + u3 * (x76 - x464 + 2.0 * x465 - x481);
+    let x2020 = x768 - x769 - x791 - x792 - x793 - x795 + x812
+        + x2 * (x773 + x774 + u4 * x480) - bfr01 * (x701 - u3 * x771 + x794 - x795)
+        - x3 * (x729 - x776 - x786 + x787)
+        - u3 * (2.0 * x45 - 2.0 * x64 + 2.0 * x311 - 2.0 * x470);
+    let x2021 = x725 - x837 + x838 + x839 + x840 - x841 + x842 + x843 + x845 + x847
+        + bfr01 * (x721 + u3 * x479 + x844 - x845)
+        + u3 * (2.0 * x65 + 2.0 * x478 - 2.0 * x481 - 2.0 * x482 + x483);
+    let x2022 = 2.0 * rr - 2.0 * x94 + 2.0 * x95;
+    let x2023 = x1105 - x2 * (2.0 * rr - x94 + x95);
+    let pr392 = x2022 * pr21;
+    let x2024 = pr392 - x2010 * pr88;
+    let x2025 = 2.0 * x636 + u4 * (2.0 * rr - x27 - x123 + x124 - x130 + x139 + x497);
+    let x2026 = x25 + x121 + x122 + x499 - x500 - x657;
+    let x2027 = 2.0 * x653 - 2.0 * x655 - x5 * (2.0 * x394 - 2.0 * x399);
+    let x2028 = x3 * x2025 + x2 * x2027;
+    let x2029 = 2.0 * x135 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x139);
+    let x2030 = x25 + x138 - x503 - x657;
+    let x2031 = 2.0 * u4 + 2.0 * x644;
+    let x2032 = x397 - x2031 * pr16 + u5 * x2016;
+    let x2033 = x3 * x2029 - x2 * x2032;
+    let x2034 = x77 - x152 - x507 - x708 - x1107;
+    let x2035 = x703 - x704 + x716 - x729 - l6 * (x695 - 2.0 * x696 - 2.0 * x728);
+    let x2036 = 2.0 * x146 - u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x78 - 2.0 * x505);
+    let x2037 = x2 * x2035 + x3 * x2036;
+    let x2038 = x1147 - u3 * (x66 - x512 - x513 - x708 + x1109 - x1110);
+    let x2039 = x729 - x786 + x787 - x822 - x823 + x824 - x825 + x826 + x827 - x849
+        - u4 * (2.0 * x51 + 2.0 * x67 - 2.0 * x179) + bfr01 * x828;
+    let x2040 = x774 + x858 - x859 - x861 - x863 - x864
+        + u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x68 - 2.0 * x312 - 2.0 * x509)
+        - u9 * (x84 + x167);
+    let x2041 = x3 * x2040 + x2 * x2039;
+    let x2042 = 2.0 * (x96 * pr7) + x2008;
+    let pr250 = u5 * x2010;
+    let x2043 = 2.0 * x1168 + pr250;
+    let pr294 = x2 * x393;
+    let x2044 = x3 * x2042 + pr294;
+    let x2045 = x27 + x123 - x124 + x130 - x139 - x497;
+    let x2046 = 2.0 * x399 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x2047 = 2.0 * x630 - x2045 * pr7 + x4 * x2046;
+    let x2048 = 2.0 * x655 + u3 * (x1174 + x1175 + pr48) - x5 * x2046;
+    let x2049 = u4 * x2013 + x2045 * pr10;
+    let x2050 = x3 * x2047 - x2 * x2049;
+    let x2051 = 2.0 * x27 - 2.0 * x139;
+    let x2052 = 2.0 * x395 - x4 * x396 - x2051 * pr7;
+    let x2053 = x5 * x396 + 2.0 * x397 + 2.0 * x1186;
+    let x2054 = u4 * x1714 + x2051 * pr10;
+    let x2055 = x3 * x2052 - x2 * x2054;
+    let x2056 = 2.0 * x148 - u5 * (x47 - 2.0 * x79 + x80 + x521);
+    let x2057 = 2.0 * x147 + u5 * (x48 + 2.0 * x81 + x82 + x519);
+    let pr188 = x3 * x528;
+    let x2058 = u3 * (x314 - x1200 - pr188) - x5 * x2057 - x4 * x2056;
+    let x2059 = x46 + x78 + x505 + x523 - x524;
+    let x2060 = u4 * (x45 - x75 + x459 - x526 - x527) - x2059 * pr10;
+    let x2061 = x2059 * pr7 + x4 * x2057 - x5 * x2056;
+    let x2062 = x2 * x2060 - x3 * x2061;
+    let x2063 = x797 + x1334 + x1335 + u9 * (x51 - x177);
+    let x2064 = x784 + x796 - x799 - u5 * (x69 + x533 - 2.0 * x534 + x782) + x31 * x2063;
+    let x2065 = x780 + x801 - x803 - x32 * x2063 - u5 * (x70 + x530 + 2.0 * x531 + x778);
+    let pr189 = x3 * x541;
+    let x2066 = x1217 + x4 * x2064 - x5 * x2065 + u3 * (x1215 - x1216 - pr189);
+    let x2067 = x1208 - u3 * (x46 + x68 + x312 + x509 + x536 + x537);
+    let x2068 = x1210 - u4 * (x45 - x64 + x311 - x470 + x539 - x540) - x2 * x2067;
+    let x2069 = x3 * x2067 + x5 * x2064 + x4 * x2065;
+    let x2070 = x2 * x2068 - x3 * x2069;
+    let x2071 = 2.0 * d3 + 2.0 * l3;
+    let pr220 = x2071 * pr6;
+    let x2072 = x6 * (u4 * x2071 + 2.0 * (u7 * pr50)) + pr7 * pr220 + u5 * pr220;
+    let x2073 = 2.0 * x398 + u3 * (x90 + x14 * x129 + x316) - x2071 * pr314;
+    let x2074 = x7 * (2.0 * x627 + x2071 * pr57) + pr10 * pr220;
+    let x2075 = x3 * x2072 + x2 * x2074;
+    let x2076 = (2.0 * u5 + 2.0 * x183) * pr6 + x6 * x2031;
+    let x2077 = 2.0 * x330 + 2.0 * x433 - 2.0 * x434;
+    let x2078 = 2.0 * u7 + 2.0 * x184 + 2.0 * x186;
+    let pr129 = d3 * x2076;
+    let pr155 = x2078 * pr16;
+    let x2079 = x3 * pr129 + x2 * pr155;
+    let x2080 = 2.0 * x982 + 2.0 * x1263 - (2.0 * x39 + 2.0 * x40) * pr61;
+    let x2081 = 2.0 * x449 + 2.0 * x1267 + 2.0 * x1621;
+    let x2082 = 2.0 * x978 + 2.0 * x1265 + (2.0 * x42 - 2.0 * x43) * pr61
+        + 2.0 * (pr2 * pr7);
+    let pr203 = l6 * x2081;
+    let pr204 = l6 * x2082;
+    let x2083 = x2 * pr203 + x3 * pr204;
+    let x2084 = x322 + x1284 - x31 * x178;
+    let x2085 = x323 + x802 - x32 * x178;
+    let x2086 = 2.0 * x401 - x810;
+    let pr143 = u10 * pr24;
+    let x2087 = 2.0 * x154 + 2.0 * (x35 * pr143) - x36 * x2086;
+    let x2088 = 2.0 * (x36 * pr143) + x789
+        + u9 * (2.0 * d5_flexible_rider + 2.0 * x72 + 2.0 * x73) + x35 * x2086;
+    let x2089 = x1322 + u3 * (x162 + x1318 + x1320 + x1970 + x1971) - x2084 * pr12
+        - x2085 * pr11 + x2087 * pr2 + x2088 * pr4;
+    let x2090 = x160 - x373 + x549 - x550 + x1277;
+    let x2091 = u4 * (x174 + x387 - x552 + x553 - x1280) - x2090 * pr10 + x34 * x2088
+        - x33 * x2087;
+    let x2092 = u4 * (x84 + x166 + x167 + x170 + x171) - x2090 * pr7 - x2084 * pr11
+        + x2085 * pr12 + x2087 * pr5 + x2088 * pr9;
+    let x2093 = x2 * x2091 + x3 * x2092;
+    let x2094 = x31 * pr215 + 2.0 * x1284;
+    let x2095 = x32 * pr215 + 2.0 * x802;
+    let x2096 = 2.0 * x72 + 2.0 * x73 + pr44;
+    let x2097 = 2.0 * (x106 * pr143) - 2.0 * x1323
+        - u3 * (2.0 * x162 + x163 + x1318 + x1994) + x2094 * pr12 + x2095 * pr11
+        - x2096 * pr93 + x56 * x2086;
+    let x2098 = x159 - 2.0 * x160 + x558 - x1277;
+    let x2099 = 2.0 * x320 + 2.0 * (u10 * pr206) - x2096 * pr36 - x2098 * pr10
+        - x52 * x2086 + u4 * (x173 - 2.0 * x174 - x560 + x1280);
+    let x2100 = 2.0 * (x107 * pr143) + 2.0 * x1306
+        + u4 * (x169 + 2.0 * x170 + 2.0 * x171) - x2094 * pr11 + x2095 * pr12
+        + x2096 * pr95 + x2098 * pr7 + x59 * x2086;
+    let x2101 = x3 * x2100 - x2 * x2099;
+    let x2102 = l7 - pr1;
+    let x2103 = l7 * x565 - x565 * pr1;
+    let pr81 = x37 * x2102;
+    let pr331 = u10 * x56;
+    let pr384 = x564 * x2102;
+    let pr217 = x36 * pr81;
+    let pr216 = x35 * pr81;
+    let x2104 = 2.0 * x1392 + x2103 * pr11 + pr81 * pr331 - pr12 * pr384 + pr92 * pr217
+        - pr93 * pr216 + x2102 * pr160;
+    let pr385 = x566 * x2102;
+    let x2105 = 2.0 * x1397 - u4 * (pr64 - x570 * pr1) - pr36 * pr216 - pr42 * pr217
+        - x2102 * pr333 - pr10 * pr385;
+    let x2106 = 2.0 * x1394 + x2102 * pr242 + x2103 * pr12 - pr94 * pr217 + pr95 * pr216
+        + u10 * x59 * pr81 + pr7 * pr385 + pr11 * pr384;
+    let x2107 = x3 * x2106 - x2 * x2105;
+    let x2108 = x402 - x4 * x876;
+    let x2109 = x403 + x5 * x876;
+    let x2110 = x3 * x188;
+    let x2111 = ic11 * x2108;
+    let x2112 = ic31 * x2109;
+    let x2113 = x380 * pr184;
+    let x2114 = ic22 * (x189 * pr28 + x2110);
+    let x2115 = x378 * pr293;
+    let x2116 = x380 * pr292;
+    let x2117 = x3 * x187;
+    let x2118 = x214 * pr28;
+    let x2119 = id11 * (x402 + x2110 - x4 * x890 + x2118);
+    let x2120 = id22 * (x2110 + x2118);
+    let x2121 = x214 * pr41;
+    let x2122 = x20 + x408 - x409;
+    let x2123 = (x3 - x406 - x407) * pr57;
+    let pr59 = x14 * x15;
+    let pr142 = x10 * x11;
+    let x2124 = u3 * (pr59 - x2 * pr108 + pr142);
+    let x2125 = u7 * x3;
+    let x2126 = x2123 + x2125 - x4 * (x226 + x227 - x228 + x2124);
+    let x2127 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x410) + u7 * pr41;
+    let x2128 = x7 * x2127;
+    let pr221 = x2122 * pr37;
+    let x2129 = x10 * pr221;
+    let x2130 = x405 - x902 - x6 * x2126 - x2128 - x2129;
+    let x2131 = pr221;
+    let x2132 = u4 * (x406 + x407);
+    let x2133 = x411 + x4 * (x3 * (u4 + x225 + x896 + x2131) - x2132)
+        + x5 * (x226 + x227 - x228 + x878 + x2124);
+    let x2134 = x15 * x224;
+    let x2135 = ie31 * x2133;
+    let x2136 = ie11 * x2130;
+    let x2137 = ie22 * (x2134 + x223 * pr28);
+    let x2138 = x6 * x2127;
+    let x2139 = x14 * pr221;
+    let x2140 = ie22 * (x414 + x917 + x2138 + x2139 - x7 * x2126);
+    let x2141 = x15 * x222;
+    let x2142 = ie22 * (x11 * x223 + x2141);
+    let x2143 = ie33 * x2133;
+    let x2144 = ie31 * x2130;
+    let x2145 = x2123 + x2125 - x4 * (x226 - x228 + x269 + x2124);
+    let x2146 = x268 * pr28;
+    let x2147 = if11 * (x405 - x928 - x2128 - x2129 - x2134 - x6 * x2145 - x2146);
+    let x2148 = if22 * (x2134 + x2146);
+    let x2149 = x414 + x933 + x2138 + x2139 - x7 * x2145;
+    let x2150 = x11 * x268;
+    let x2151 = if11
+        * (x411 + x2141 + x5 * (x226 - x228 + x269 + x878 + x2124)
+            - x4 * (x2132 - x3 * (u4 + x225 + x923 + x2131)) + x2150);
+    let x2152 = if22 * (x2141 + x2150);
+    let x2153 = x2 * pr138 - x548 * x589 - x462 * x587;
+    let x2154 = x41 * pr35 + x587 * pr4 - x589 * pr2;
+    let x2155 = x33 * x589;
+    let x2156 = x34 * x587;
+    let x2157 = x1801 - x1802;
+    let x2158 = x32 * pr35 + x31 * x2157;
+    let x2159 = x31 * pr35 - x32 * x2157;
+    let x2160 = x2 - x2 * x44.powi(2i32) - x589 * pr5 + x587 * pr9;
+    let x2161 = x3 - x2155 - x2156;
+    let x2162 = x3 * u9 + u5 * (x32 * x2158 + x31 * x2159);
+    let x2163 = x941 - x960 - x961 + pr329 - u3 * (x2153 * pr4 + x462 * x2154)
+        - x33 * x2162 - u4 * (x34 * x2160 + x2161 * pr9);
+    let x2164 = x969 - x970 + x3 * (x351 + x967 + u3 * x44 * x2154)
+        - (x2155 + x2156) * pr125 - u3 * x41 * x2153 - u5 * (x31 * x2158 - x32 * x2159);
+    let x2165 = ih22 * (x589 * x946 + x587 * x945);
+    let x2166 = ih31 * x2163;
+    let x2167 = ih11 * x2164;
+    let x2168 = x589 * x975;
+    let x2169 = x590 * x945;
+    let x2170 = x2165 + x2166 - x2167 + x2168 + x2169;
+    let x2171 = ih22
+        * (x980 + x984 - x985 + u4 * (x33 * x2160 - x2161 * pr5)
+            + u3 * (x548 * x2154 - x2153 * pr2) + u9 * x587 - x34 * x2162) - x975 * pr35
+        - x284 * x590 - x587 * x989 - x588 * x946;
+    let x2172 = ih22 * (x284 * x589 + x945 * pr35) + ih33 * x2163 - ih31 * x2164
+        - x589 * x989 - x588 * x945;
+    let x2173 = x56 * x63 + x469 * x591 - x566 * x593;
+    let x2174 = x62 * x63 - x477 * x591 + x572 * x593;
+    let x2175 = x52 * x63 - x591 * pr3 - x593 * pr0;
+    let x2176 = x474 * x591;
+    let x2177 = x570 * x593;
+    let x2178 = x63 * pr31 + x468 * x591 - x564 * x593;
+    let x2179 = x63 * pr32 - x467 * x591 + x565 * x593;
+    let x2180 = x1855 + x1856;
+    let x2181 = x36 * x63 - x35 * x2180;
+    let x2182 = x35 * x63 + x36 * x2180;
+    let x2183 = x2 - x421 - x2176 - x2177;
+    let x2184 = u10 * x63 + u9 * (x35 * x2182 + x36 * x2181);
+    let x2185 = x1000 - x1001 + x1032 + x1033 + u3 * (x477 * x2173 + x469 * x2174)
+        + u5 * (x467 * x2178 + x468 * x2179) - u11 * x593 - x38 * x2184
+        - u4 * (x476 - x2183 * pr3 + x474 * x2175);
+    let x2186 = x1039 + x1040 + x1042 - x1043 - u9 * (x36 * x2182 - x35 * x2181)
+        - u10 * x2180 + u5 * (x2178 * pr32 - x2179 * pr31)
+        + u3 * (x62 * x2173 - x56 * x2174)
+        + u4 * (x60 + x61 - x52 * (x421 + x2176 + x2177) + x59 * x2175);
+    let x2187 = ij11 * x2185 + x593 * x1052 + x594 * x1007 - ij31 * x2186
+        - ij22 * (x295 * x593 + x63 * x1007);
+    let x2188 = x63 * x1085 + x295 * x592 - x591 * x1052 - x594 * x1009
         - ij22
-            * (x1040 - x1041 + x1045 + x1046 - u11 * x588
-                + u5 * (x561 * x2151 + x560 * x2152) + u3 * (x564 * x2147 + x569 * x2146)
-                + x37 * x2157 + u4 * (x568 - x2156 * pr0 + x567 * x2148));
-    let x2162 = ij22 * (x588 * x975 + x590 * x977);
-    let x2163 = ij31 * x2158;
-    let x2164 = x590 * x1053;
-    let x2165 = x589 * x975;
-    let x2166 = ij33 * x2159;
-    let x2167 = x2162 + x2163 - x2164 - x2165 - x2166;
-    let x2168 = x3 * x203 + x420 + x421 - ic31 * x2081 + ic33 * x2082 + x379 * pr182
-        + ic22 * (x191 * pr36 + x2090) + id11 * (x404 - x2090 + x5 * x858 - x2094)
-        + id22 * (x2090 + x2094) - x2115 + x2116 + x2117 + x2124 - x2125;
-    let x2169 = u5 - x185;
-    let x2170 = x2169 * pr258;
-    let x2171 = x2169 * pr260;
-    let x2172 = u5 + u6 - x185;
-    let x2173 = id11 * (x5 * x216 - x5 * x2172);
-    let pr297 = x4.powi(2i32) * x1418;
-    let x2174 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr297);
-    let x2175 = x237 * pr51 - x2174 + x7 * x867;
-    let x2176 = u3 * (2.0 * pr23 - x5 * pr296);
-    let x2177 = x4 * x237 - x2176;
-    let x2178 = x226 * pr5;
-    let x2179 = ie11 * x2175;
-    let x2180 = ie31 * x2177;
-    let x2181 = ie22 * (x5 * x225 - x2178);
-    let x2182 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr297);
-    let x2183 = ie22 * (x237 * pr108 + x2182 - x6 * x867);
-    let x2184 = ie31 * x2175;
-    let x2185 = ie33 * x2177;
-    let x2186 = x5 * x270;
-    let x2187 = if22 * (x2178 - x2186);
-    let x2188 = if11 * (x275 * pr51 - x2174 + x2178 + x7 * x894 - x2186);
-    let x2189 = x275 * pr108 + x2182 - x6 * x894;
-    let x2190 = if11 * (x4 * x275 - x2176);
-    let x2191 = x62.powi(2i32) + x65.powi(2i32);
-    let x2192 = x4 - x31 * x62 - x32 * x65;
-    let x2193 = x5 - x32 * x62 + x31 * x65;
-    let x2194 = x31 * x2192 + x32 * x2193;
-    let x2195 = x288 + x919 - x920 + u9 * x65;
-    let x2196 = x715 - x930 - x2194 * pr100 - x34 * x2195
-        + u3 * (x67 + x462 + x1456 * pr3 + x463 * x2191);
-    let x2197 = x939 - u5 * (x31 * x2193 - x32 * x2192)
-        - u3 * (x3 * (x63 - x64 + x65 * x2191) - x62 * x1456);
-    let x2198 = x597 * x913;
-    let x2199 = ih31 * x2196;
-    let x2200 = ih11 * x2197;
-    let x2201 = x943 * pr1;
-    let x2202 = ih22 * (x914 * pr1 - x913 * pr3);
-    let x2203 = x2198 - x2199 + x2200 - x2201 - x2202;
-    let x2204 = ih22
-        * (x950 + x954 + x2194 * pr60 + u3 * (x66 - x546 + x547 * x2191 - x1456 * pr1)
-            - x33 * x2195) - x62 * x943 - x286 * x597 - x957 * pr3 - x595 * x914;
-    let x2205 = ih22 * (x62 * x913 - x286 * pr1) - x595 * x913 - ih33 * x2196
-        + ih31 * x2197 + x957 * pr1;
-    let x2206 = x470.powi(2i32);
-    let x2207 = x441 + x606 + x2206;
-    let x2208 = x73 * x78 - x470 * pr2 + x564 * pr0;
-    let x2209 = x78 * x81 + x470 * x475 - x564 * x567;
-    let x2210 = x78 * pr29 + x469 * x470 + x560 * x564;
-    let x2211 = x468 * x470;
-    let x2212 = x561 * x564;
-    let x2213 = x442 - x2211 - x2212;
-    let x2214 = x1889 - x1890;
-    let x2215 = x36 * x78 - x35 * x2214;
-    let x2216 = x35 * x78 + x36 * x2214;
-    let x2217 = x2076 + u9 * (x35 * x2216 + x36 * x2215);
-    let x2218 = x800 + x801 + x1002 + x1003 - x1998 + x38 * x2217
-        + u4 * (x2209 * pr2 + x475 * x2208)
-        - u3 * (x476 - x477 + x478 * x2207 + x470 * x1478)
-        - u5 * (x473 - x474 + x468 * x2210 + x469 * x2213);
-    let x2219 = x805 - x806 - x1012 + x1013
-        - u5 * (x31 * (x4 * x70 + x70 * x2213) + x32 * (x5 * x70 - x70 * x2210))
-        - u4 * (x73 * x2209 - x81 * x2208) - u9 * (x36 * x2216 - x35 * x2215)
-        - u10 * x2214 + u3 * (x86 + x87 + x88 * x2207 - x78 * x1478);
-    let x2220 = ij22 * (x78 * x975 - x297 * x564) + ij11 * x2218 - x600 * x975
-        + ij31 * x2219 + x564 * x1020;
-    let x2221 = x78 * x1053 + x297 * x599 - x470 * x1020 - x600 * x977
+            * (x1072 - x1073 + x1077 + x1078 - u11 * x591
+                + u5 * (x565 * x2178 + x564 * x2179) + u3 * (x566 * x2174 + x572 * x2173)
+                + x37 * x2184 + u4 * (x571 - x2183 * pr0 + x570 * x2175));
+    let x2189 = ij22 * (x591 * x1007 + x593 * x1009);
+    let x2190 = ij31 * x2185;
+    let x2191 = x593 * x1085;
+    let x2192 = x592 * x1007;
+    let x2193 = ij33 * x2186;
+    let x2194 = x2189 + x2190 - x2191 - x2192 - x2193;
+    let x2195 = x3 * x201 + x419 + x420 - ic31 * x2108 + ic33 * x2109 + x378 * pr184
+        + ic22 * (x189 * pr41 + x2117) + id11 * (x403 - x2117 + x5 * x890 - x2121)
+        + id22 * (x2117 + x2121) - x2142 + x2143 + x2144 + x2151 - x2152;
+    let x2196 = u5 - x183;
+    let x2197 = x2196 * pr265;
+    let x2198 = x2196 * pr267;
+    let x2199 = u5 + u6 - x183;
+    let x2200 = id11 * (x5 * x214 - x5 * x2199);
+    let pr307 = x4.powi(2i32) * x1465;
+    let x2201 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr307);
+    let x2202 = x235 * pr54 - x2201 + x7 * x899;
+    let x2203 = u3 * (2.0 * pr26 - x5 * pr306);
+    let x2204 = x4 * x235 - x2203;
+    let x2205 = x224 * pr6;
+    let x2206 = ie11 * x2202;
+    let x2207 = ie31 * x2204;
+    let x2208 = ie22 * (x5 * x223 - x2205);
+    let x2209 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr307);
+    let x2210 = ie22 * (x235 * pr109 + x2209 - x6 * x899);
+    let x2211 = ie31 * x2202;
+    let x2212 = ie33 * x2204;
+    let x2213 = x5 * x268;
+    let x2214 = if22 * (x2205 - x2213);
+    let x2215 = if11 * (x273 * pr54 - x2201 + x2205 + x7 * x926 - x2213);
+    let x2216 = x273 * pr109 + x2209 - x6 * x926;
+    let x2217 = if11 * (x4 * x273 - x2203);
+    let x2218 = x41.powi(2i32) + x44.powi(2i32);
+    let x2219 = x4 - x31 * x41 - x32 * x44;
+    let x2220 = x5 - x32 * x41 + x31 * x44;
+    let x2221 = x31 * x2219 + x32 * x2220;
+    let x2222 = x286 + x951 - x952 + u9 * x44;
+    let x2223 = x719 - x962 - x2221 * pr101 - x34 * x2222
+        + u3 * (x50 + x461 + x1503 * pr4 + x462 * x2218);
+    let x2224 = x971 - u5 * (x31 * x2220 - x32 * x2219)
+        - u3 * (x3 * (x42 - x43 + x44 * x2218) - x41 * x1503);
+    let x2225 = x600 * x945;
+    let x2226 = ih31 * x2223;
+    let x2227 = ih11 * x2224;
+    let x2228 = x975 * pr2;
+    let x2229 = ih22 * (x946 * pr2 - x945 * pr4);
+    let x2230 = x2225 - x2226 + x2227 - x2228 - x2229;
+    let x2231 = ih22
+        * (x982 + x986 + x2221 * pr61 + u3 * (x49 - x547 + x548 * x2218 - x1503 * pr2)
+            - x33 * x2222) - x41 * x975 - x284 * x600 - x989 * pr4 - x598 * x946;
+    let x2232 = ih22 * (x41 * x945 - x284 * pr2) - x598 * x945 - ih33 * x2223
+        + ih31 * x2224 + x989 * pr2;
+    let x2233 = x469.powi(2i32);
+    let x2234 = x440 + x609 + x2233;
+    let x2235 = x52 * x56 - x469 * pr3 + x566 * pr0;
+    let x2236 = x56 * x59 + x469 * x474 - x566 * x570;
+    let x2237 = x56 * pr31 + x468 * x469 + x564 * x566;
+    let x2238 = x467 * x469;
+    let x2239 = x565 * x566;
+    let x2240 = x441 - x2238 - x2239;
+    let x2241 = x1924 - x1925;
+    let x2242 = x36 * x56 - x35 * x2241;
+    let x2243 = x35 * x56 + x36 * x2241;
+    let x2244 = u9 * (x35 * x2243 + x36 * x2242) + pr331;
+    let x2245 = x829 + x830 + x1034 + x1035 + x38 * x2244
+        + u4 * (x2236 * pr3 + x474 * x2235) - u11 * x566
+        - u3 * (x475 - x476 + x477 * x2234 + x469 * x1525)
+        - u5 * (x472 - x473 + x467 * x2237 + x468 * x2240);
+    let x2246 = x834 - x835 - x1044 + x1045
+        - u5 * (x31 * (x4 * x55 + x55 * x2240) + x32 * (x5 * x55 - x55 * x2237))
+        - u4 * (x52 * x2236 - x59 * x2235) - u9 * (x36 * x2243 - x35 * x2242)
+        - u10 * x2241 + u3 * (x60 + x61 + x62 * x2234 - x56 * x1525);
+    let x2247 = ij22 * (x56 * x1007 - x295 * x566) + ij11 * x2245 - x603 * x1007
+        + ij31 * x2246 + x566 * x1052;
+    let x2248 = x56 * x1085 + x295 * x602 - x469 * x1052 - x603 * x1009
         - ij22
-            * (x1043 + x1044 + x1047 + x1048 - x1345
-                - u5 * (x565 - x561 * x2210 - x560 * (x4 + x442 - x2211 - x2212))
-                + u4 * (x2209 * pr0 + x567 * x2208) + x37 * x2217
-                + u3 * (x564 * x1478 + x569 * (1.0 + x441 + x606 + x2206)));
-    let x2222 = ij31 * x2218;
-    let x2223 = x599 * x975;
-    let x2224 = ij33 * x2219;
-    let x2225 = x564 * x1053;
-    let x2226 = ij22 * (x470 * x975 - x564 * x977);
-    let x2227 = x2222 + x2223 + x2224 - x2225 - x2226;
-    let x2228 = x191 * x212 - x4 * pr128 - x4 * pr129 + x440 + x2169 * pr261
-        - x2169 * pr259 + id11 * (x4 * x216 - x4 * x2172)
-        - x4 * (x7 * x246 - ie22 * (x235 - x236)) + x2184 - x2185
-        + x4 * (if22 * x369 - if11 * x369) - x2190;
-    let x2229 = pr6 * pr125;
-    let x2230 = x2 + x445 + x446;
-    let x2231 = u7 + x186 - x188 - x2230 * pr34;
-    let x2232 = x2230 * pr154;
-    let pr194 = x6 * x2231;
-    let x2233 = ie11 * pr194;
-    let x2234 = x6 * (x248 + x249 - ie22 * x226);
-    let x2235 = ie31 * (2.0 * x187 - x239 + 2.0 * x240 - x2232);
-    let pr138 = x7 * x2231;
-    let x2236 = ie22 * pr138;
-    let x2237 = x7 * (2.0 * x248 + x249 - ie11 * x226);
-    let x2238 = ie31 * pr194;
-    let x2239 = ie33 * (2.0 * x187 - x239 + x240 - x2232);
-    let x2240 = if11 * (x6 * x226 + pr194);
-    let x2241 = x2 + x1458 + x1459;
-    let x2242 = x931 + x932;
-    let x2243 = 2.0 * x1578 - x33 * x2242 + u3 * x2241 * pr3;
-    let x2244 = u3 * (pr282 + x62 * x1460);
-    let x2245 = x33 * x943;
-    let x2246 = ih33 * pr350;
-    let x2247 = ih31 * x2243;
-    let x2248 = ih11 * (2.0 * x352 + x940 - x941 - x2244);
-    let x2249 = ih22 * (x923 + x924);
-    let x2250 = x2245 - x2246 + x2247 + x2248 + x2249;
-    let x2251 = x34 * (x290 - 2.0 * x956 - pr342)
-        - ih22 * (2.0 * x1221 - x34 * x2242 + x2241 * pr119);
-    let x2252 = x33 * x1688 - ih33 * x2243
-        - ih31 * (2.0 * x352 + x923 + x940 - x941 - x2244);
-    let x2253 = x73.powi(2i32) + x70.powi(2i32);
-    let x2254 = x73 * x81 - x475 * pr2 - x567 * pr0;
-    let x2255 = x73 * pr29 - x469 * pr2 + x560 * pr0;
-    let x2256 = x73 * pr30 + x468 * pr2 - x561 * pr0;
-    let x2257 = x34 - x35 * x73 + x36 * x70;
-    let x2258 = x33 - x36 * x73 - x35 * x70;
-    let x2259 = x35 * x2257 + x36 * x2258;
-    let x2260 = x1004 + x1005 + u4 * (x473 - x474 + x475 * x2253 + x2254 * pr2)
-        - u5 * (x469 * x2256 + x468 * x2255)
-        - u3 * (x2 * x470 + x470 * x1482 + x478 * x2208) - x2259 * pr317;
-    let x2261 = x1014 - x1015 + u9 * (x35 * x2258 - x36 * x2257)
-        + u3 * (x2 * x78 + x78 * x1482 - x88 * x2208)
-        + u5 * (x2256 * pr29 - x2255 * pr30)
-        - u4 * (x79 + x80 + x81 * x2253 - x73 * x2254);
-    let x2262 = ij11 * x2260 - ij31 * x2261 + x1020 * pr0 - x604 * x975
-        - ij22 * (x297 * pr0 - x73 * x975);
-    let x2263 = ij22
-        * (x1049 + x1050 + x2259 * pr316 - u5 * (x561 * x2255 + x560 * x2256)
-            - u4 * (x565 - x566 + x567 * x2253 + x2254 * pr0)
-            - u3 * (x569 * x2208 + x564 * (x2 + x451 + x1480 - x1481))) + x73 * x1053
-        + x1020 * pr2 + x297 * x603 - x604 * x977;
-    let x2264 = ij22 * (x975 * pr2 + x977 * pr0);
-    let x2265 = ij31 * x2260;
-    let x2266 = ij33 * x2261;
-    let x2267 = x1053 * pr0;
-    let x2268 = x603 * x975;
-    let x2269 = x2264 + x2265 - x2266 - x2267 + x2268;
-    let x2270 = 2.0 * x201 - x202 + x340 + ic22 * x189 + id22 * x189 + x6 * x246
-        + x7 * pr173 - x2238 - x2239 - ie22 * (x239 + x240)
-        - if11 * (2.0 * x187 - 2.0 * x239 - x2232) - if22 * (x239 + x276);
-    let x2271 = u3 * (x5 * x10 + pr302);
-    let x2272 = ie11 * (x221 - x223 - x2271);
-    let x2273 = u3 * (x7 * pr107 - x5 * x14);
-    let x2274 = x220 + x222 + x2273;
-    let x2275 = ie22 * x2274;
-    let x2276 = x219 - x2271;
-    let x2277 = if11 * (x219 - 2.0 * x221 + 2.0 * x223 + x2271);
-    let x2278 = pr130 - if11 * (x186 - pr366);
-    let x2279 = x455 - if11 * (x218 - x2273);
-    let x2280 = u3 * (x62 * x463 + x33 * pr136);
-    let x2281 = x912 - x2280;
-    let x2282 = 2.0 * x291 + x914 * (ih11 - ih33)
-        + ih22 * (x285 + x457 - u3 * (x62 * x547 - x34 * pr136));
-    let x2283 = pr207 - ih33 * (x284 - x456 + x2280) - ih11 * x913;
-    let x2284 = x37 * x470 + x38 * x564;
-    let x2285 = x37 * x478 + x38 * x569;
-    let x2286 = x37 * x475 - x38 * x567;
-    let x2287 = x37 * x469 + x38 * x560;
-    let x2288 = x37 * x468 + x38 * x561;
-    let x2289 = u3 * (x1225 - x1226 - x478 * x2284 + x470 * x2285);
-    let x2290 = u4 * (pr48 + x2286 * pr2);
-    let x2291 = u5 * (pr22 - x468 * x2287 + x469 * x2288);
-    let x2292 = x997 + x998;
-    let x2293 = x2289 + x2290 + x2291 + x38 * x2292;
-    let x2294 = u3 * (x83 + x84 + x78 * x2285 + x88 * x2284);
-    let x2295 = u4 * (x74 - x75 - x73 * x2286);
-    let x2296 = u5 * (x68 - x69 + x2287 * pr30 + x2288 * pr29);
-    let x2297 = x38 * (x306 + x1019 - pr211);
-    let x2298 = x2297 + ij11 * x2293
-        - ij31 * (x991 + x1016 - x1017 - x2294 - x2295 - x2296);
-    let x2299 = u3 * (x1689 - x1690 + x569 * x2284 - x564 * x2285);
-    let x2300 = u4 * (pr28 + x2286 * pr0);
-    let x2301 = u5 * (pr27 + x561 * x2287 - x560 * x2288);
-    let x2302 = x37 * (x306 + 2.0 * x1019 - pr345);
-    let x2303 = x2302 + ij22 * (x2299 + x2300 + x2301 + x37 * x2292);
-    let x2304 = ij22 * (x990 - x991);
-    let x2305 = ij31 * x2293;
-    let x2306 = x975 * pr344;
-    let x2307 = x38 * x1053;
-    let x2308 = ij33 * (x1016 - x1017 - x2294 - x2295 - x2296);
-    let x2309 = x2304 + x2305 + x2306 - x2307 - x2308;
-    let x2310 = x38 * x297 + x2289 + x2290 + x2291;
-    let x2311 = x2297 - ij31 * (x990 + 2.0 * x991 - x2294 - x2295 - x2296)
-        + ij11 * x2310;
-    let x2312 = x2302 + ij22 * (x37 * x297 + x2299 + x2300 + x2301);
-    let x2313 = ij31 * x2310;
-    let x2314 = ij33 * (x990 + x991 - x2294 - x2295 - x2296);
-    let x2315 = x2304 + x2306 - x2307 + x2313 - x2314;
-    let x2316 = u4 * (x73 * x475 + x81 * pr2);
-    let x2317 = u5 * (x468 * pr29 + x469 * pr30);
-    let x2318 = u3 * (x78 * x478 + x88 * x470);
-    let x2319 = pr346 + ij11 * (x974 + x2316 - x2317 - x2318) - ij33 * x975;
-    let x2320 = 2.0 * x305 + x1052
+            * (x1075 + x1076 + x1079 + x1080
+                - u5 * (x568 - x565 * x2237 - x564 * (x4 + x441 - x2238 - x2239))
+                - u11 * x469 + u4 * (x2236 * pr0 + x570 * x2235) + x37 * x2244
+                + u3 * (x566 * x1525 + x572 * (1.0 + x440 + x609 + x2233)));
+    let x2249 = ij31 * x2245;
+    let x2250 = x602 * x1007;
+    let x2251 = ij33 * x2246;
+    let x2252 = x566 * x1085;
+    let x2253 = ij22 * (x469 * x1007 - x566 * x1009);
+    let x2254 = x2249 + x2250 + x2251 - x2252 - x2253;
+    let x2255 = x189 * x210 - x4 * pr131 - x4 * pr132 + x439 + x2196 * pr268
+        - x2196 * pr266 + id11 * (x4 * x214 - x4 * x2199)
+        - x4 * (x7 * x244 - ie22 * (x233 - x234)) + x2211 - x2212
+        + x4 * (if22 * x368 - if11 * x368) - x2217;
+    let x2256 = pr7 * pr128;
+    let x2257 = x2 + x444 + x445;
+    let x2258 = u7 + x184 - x186 - x2257 * pr37;
+    let x2259 = x2257 * pr156;
+    let pr196 = x6 * x2258;
+    let x2260 = ie11 * pr196;
+    let x2261 = x6 * (x246 + x247 - ie22 * x224);
+    let x2262 = ie31 * (2.0 * x185 - x237 + 2.0 * x238 - x2259);
+    let pr141 = x7 * x2258;
+    let x2263 = ie22 * pr141;
+    let x2264 = x7 * (2.0 * x246 + x247 - ie11 * x224);
+    let x2265 = ie31 * pr196;
+    let x2266 = ie33 * (2.0 * x185 - x237 + x238 - x2259);
+    let x2267 = if11 * (x6 * x224 + pr196);
+    let x2268 = x2 + x1505 + x1506;
+    let x2269 = x963 + x964;
+    let x2270 = 2.0 * x1623 - x33 * x2269 + u3 * x2268 * pr4;
+    let x2271 = u3 * (pr291 + x41 * x1507);
+    let x2272 = x33 * x975;
+    let x2273 = ih33 * pr364;
+    let x2274 = ih31 * x2270;
+    let x2275 = ih11 * (2.0 * x351 + x972 - x973 - x2271);
+    let x2276 = ih22 * (x955 + x956);
+    let x2277 = x2272 - x2273 + x2274 + x2275 + x2276;
+    let x2278 = x34 * (x288 - 2.0 * x988 - pr355)
+        - ih22 * (2.0 * x1267 - x34 * x2269 + x2268 * pr120);
+    let x2279 = x33 * x1732 - ih33 * x2270
+        - ih31 * (2.0 * x351 + x955 + x972 - x973 - x2271);
+    let x2280 = x52.powi(2i32) + x55.powi(2i32);
+    let x2281 = x52 * x59 - x474 * pr3 - x570 * pr0;
+    let x2282 = x52 * pr31 - x468 * pr3 + x564 * pr0;
+    let x2283 = x52 * pr32 + x467 * pr3 - x565 * pr0;
+    let x2284 = x34 - x35 * x52 + x36 * x55;
+    let x2285 = x33 - x36 * x52 - x35 * x55;
+    let x2286 = x35 * x2284 + x36 * x2285;
+    let x2287 = x1036 + x1037 + u4 * (x472 - x473 + x474 * x2280 + x2281 * pr3)
+        - u5 * (x468 * x2283 + x467 * x2282)
+        - u3 * (x2 * x469 + x469 * x1529 + x477 * x2235) - x2286 * pr328;
+    let x2288 = x1046 - x1047 + u9 * (x35 * x2285 - x36 * x2284)
+        + u3 * (x2 * x56 + x56 * x1529 - x62 * x2235)
+        + u5 * (x2283 * pr31 - x2282 * pr32)
+        - u4 * (x57 + x58 + x59 * x2280 - x52 * x2281);
+    let x2289 = ij11 * x2287 - ij31 * x2288 + x1052 * pr0 - x607 * x1007
+        - ij22 * (x295 * pr0 - x52 * x1007);
+    let x2290 = ij22
+        * (x1081 + x1082 + x2286 * pr327 - u5 * (x565 * x2282 + x564 * x2283)
+            - u4 * (x568 - x569 + x570 * x2280 + x2281 * pr0)
+            - u3 * (x572 * x2235 + x566 * (x2 + x450 + x1527 - x1528))) + x52 * x1085
+        + x1052 * pr3 + x295 * x606 - x607 * x1009;
+    let x2291 = ij22 * (x1007 * pr3 + x1009 * pr0);
+    let x2292 = ij31 * x2287;
+    let x2293 = ij33 * x2288;
+    let x2294 = x1085 * pr0;
+    let x2295 = x606 * x1007;
+    let x2296 = x2291 + x2292 - x2293 - x2294 + x2295;
+    let x2297 = 2.0 * x199 - x200 + x339 + ic22 * x187 + id22 * x187 + x6 * x244
+        + x7 * pr175 - x2265 - x2266 - ie22 * (x237 + x238)
+        - if11 * (2.0 * x185 - 2.0 * x237 - x2259) - if22 * (x237 + x274);
+    let x2298 = u3 * (x5 * x10 + pr312);
+    let x2299 = ie11 * (x219 - x221 - x2298);
+    let x2300 = u3 * (x7 * pr108 - x5 * x14);
+    let x2301 = x218 + x220 + x2300;
+    let x2302 = ie22 * x2301;
+    let x2303 = x217 - x2298;
+    let x2304 = if11 * (x217 - 2.0 * x219 + 2.0 * x221 + x2298);
+    let x2305 = pr133 - if11 * (x184 - pr382);
+    let x2306 = x454 - if11 * (x216 - x2300);
+    let x2307 = u3 * (x41 * x462 + x33 * pr138);
+    let x2308 = x944 - x2307;
+    let x2309 = 2.0 * x289 + x946 * (ih11 - ih33)
+        + ih22 * (x283 + x456 - u3 * (x41 * x548 - x34 * pr138));
+    let x2310 = pr209 - ih33 * (x282 - x455 + x2307) - ih11 * x945;
+    let x2311 = x37 * x469 + x38 * x566;
+    let x2312 = x37 * x477 + x38 * x572;
+    let x2313 = x37 * x474 - x38 * x570;
+    let x2314 = x37 * x468 + x38 * x564;
+    let x2315 = x37 * x467 + x38 * x565;
+    let x2316 = u3 * (x1271 - x1272 - x477 * x2311 + x469 * x2312);
+    let x2317 = u4 * (pr51 + x2313 * pr3);
+    let x2318 = u5 * (pr33 - x467 * x2314 + x468 * x2315);
+    let x2319 = x1029 + x1030;
+    let x2320 = x2316 + x2317 + x2318 + x38 * x2319;
+    let x2321 = u3 * (x109 + x110 + x56 * x2312 + x62 * x2311);
+    let x2322 = u4 * (x104 - x105 - x52 * x2313);
+    let x2323 = u5 * (x53 - x54 + x2314 * pr32 + x2315 * pr31);
+    let x2324 = x38 * (x304 + x1051 - pr213);
+    let x2325 = x2324 + ij11 * x2320
+        - ij31 * (x1023 + x1048 - x1049 - x2321 - x2322 - x2323);
+    let x2326 = u3 * (x1733 - x1734 + x572 * x2311 - x566 * x2312);
+    let x2327 = u4 * (pr30 + x2313 * pr0);
+    let x2328 = u5 * (pr23 + x565 * x2314 - x564 * x2315);
+    let x2329 = x37 * (x304 + 2.0 * x1051 - pr358);
+    let x2330 = x2329 + ij22 * (x2326 + x2327 + x2328 + x37 * x2319);
+    let x2331 = ij22 * (x1022 - x1023);
+    let x2332 = ij31 * x2320;
+    let x2333 = x1007 * pr357;
+    let x2334 = x38 * x1085;
+    let x2335 = ij33 * (x1048 - x1049 - x2321 - x2322 - x2323);
+    let x2336 = x2331 + x2332 + x2333 - x2334 - x2335;
+    let x2337 = x38 * x295 + x2316 + x2317 + x2318;
+    let x2338 = x2324 - ij31 * (x1022 + 2.0 * x1023 - x2321 - x2322 - x2323)
+        + ij11 * x2337;
+    let x2339 = x2329 + ij22 * (x37 * x295 + x2326 + x2327 + x2328);
+    let x2340 = ij31 * x2337;
+    let x2341 = ij33 * (x1022 + x1023 - x2321 - x2322 - x2323);
+    let x2342 = x2331 + x2333 - x2334 + x2340 - x2341;
+    let x2343 = u4 * (x52 * x474 + x59 * pr3);
+    let x2344 = u5 * (x467 * pr31 + x468 * pr32);
+    let x2345 = u3 * (x56 * x477 + x62 * x469);
+    let x2346 = pr359 + ij11 * (x1006 + x2343 - x2344 - x2345) - ij33 * x1007;
+    let x2347 = 2.0 * x303 + x1084
         - ij22
-            * (x976 + u3 * (x78 * x569 + x88 * x564) + u4 * (x73 * x567 + x81 * pr0)
-                + u5 * (x561 * pr29 + x560 * pr30)) - ij33 * x977;
-    let x2321 = x971 + x972 - x973 + x2316 - x2317 - x2318;
-    let x2322 = x413 + x414 - x2108 - x2109 - x2110 - x2120 - x2121;
-    let x2323 = if22 * x2122;
-    let x2324 = x416 + x417 - x418 - x419 + x2113 + x2323;
-    let x2325 = x432 - x433 - x2179 + x2180 - x2181 + x2187 - x2188;
-    let x2326 = if22 * x2189;
-    let x2327 = x436 + x437 - x438 - x439 + x2183 + x2326;
-    let x2328 = x449 - x2233 - x2234 - x2235 - x2240;
-    let pr268 = if22 * pr138;
-    let x2329 = x2236 + x2237 + pr268;
-    let x2330 = x247 + x278 - x452 + x2272 - x2277;
-    let pr267 = if22 * x2274;
-    let x2331 = x244 + 2.0 * x245 - x453 - x2275 - pr267;
-    let x2332 = x37 * x2160;
-    let x2333 = x38 * x2161;
-    let x2334 = x37 * x2220;
-    let x2335 = x38 * x2221;
-    let x2336 = x37 * x2262;
-    let x2337 = x38 * x2263;
-    let x2338 = x37 * x2298;
-    let x2339 = x38 * x2303;
-    let x2340 = x37 * x2311;
-    let x2341 = x38 * x2312;
-    let x2342 = x37 * x2319;
-    let x2343 = x38 * x2320;
+            * (x1008 + u3 * (x56 * x572 + x62 * x566) + u4 * (x52 * x570 + x59 * pr0)
+                + u5 * (x565 * pr31 + x564 * pr32)) - ij33 * x1009;
+    let x2348 = x1003 + x1004 - x1005 + x2343 - x2344 - x2345;
+    let x2349 = x412 + x413 - x2135 - x2136 - x2137 - x2147 - x2148;
+    let x2350 = if22 * x2149;
+    let x2351 = x415 + x416 - x417 - x418 + x2140 + x2350;
+    let x2352 = x431 - x432 - x2206 + x2207 - x2208 + x2214 - x2215;
+    let x2353 = if22 * x2216;
+    let x2354 = x435 + x436 - x437 - x438 + x2210 + x2353;
+    let x2355 = x448 - x2260 - x2261 - x2262 - x2267;
+    let pr275 = if22 * pr141;
+    let x2356 = x2263 + x2264 + pr275;
+    let x2357 = x245 + x276 - x451 + x2299 - x2304;
+    let pr274 = if22 * x2301;
+    let x2358 = x242 + 2.0 * x243 - x452 - x2302 - pr274;
+    let x2359 = x37 * x2187;
+    let x2360 = x38 * x2188;
+    let x2361 = x37 * x2247;
+    let x2362 = x38 * x2248;
+    let x2363 = x37 * x2289;
+    let x2364 = x38 * x2290;
+    let x2365 = x37 * x2325;
+    let x2366 = x38 * x2330;
+    let x2367 = x37 * x2338;
+    let x2368 = x38 * x2339;
+    let x2369 = x37 * x2346;
+    let x2370 = x38 * x2347;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
-    let pr280 = x1 * pr8;
-    let pr86 = rr * x621;
-    dq[2usize] = md * (2.0 * (pr98 * pr280) + pr13 * pr86) - mh * (x0 * x735 - x1 * x711)
-        + mc * (x1 * x615 + x0 * x619) + me * (x1 * x661 + x0 * x669)
-        + mf * (x1 * x685 + x0 * x690)
-        - mj * (x0 * x842 - x1 * x794 + u10d * x580 - x581 * pr38) - u4d * x573
-        - u5d * x575 - u7d * x577 - u9d * x579 + u3d * x572 + x1 * x1082 + x0 * x1081;
-    let pr54 = u3 * x0;
-    let pr358 = u10d * x1132;
-    let pr274 = x0 * pr6;
-    let pr273 = x0 * x1120;
-    let pr357 = u5d * x1125;
-    dq[3usize] = mj * (x1112 * pr54 - x1 * x1117 - x1 * pr358 + pr38 * pr179)
-        + mc * (x1 * x1087 - x1084 * pr54) + md * (2.0 * (pr98 * pr274) + pr79 * pr86)
-        + me * (x1 * x1096 + x1093 * pr54) + mf * (x1 * x1103 + x1100 * pr54)
-        + mh * (x1 * x1111 - x1106 * pr54) - u3d * pr273 + u4d * x1121 - pr79 * pr357
-        + u7d * x1127 - u9d * x1130;
-    let pr355 = u4d * x1181;
-    dq[4usize] = mc * (x1 * x1138 - x0 * x1136) + mf * (x1 * x1159 + x0 * x1157)
-        + mh * (x0 * x1163 - x1 * x1170) - u3d * x1180 - pr79 * pr355 - u5d * x1182
-        + u7d * x1184 - u9d * x1185 + me * (x0 * x1148 + x1 * x1150)
-        - mj * (x0 * x1173 + x1 * x1179 - u10d * x318 - x1186 * pr38);
+    let pr289 = x1 * pr10;
+    let pr89 = rr * x624;
+    dq[2usize] = md * (2.0 * (pr98 * pr289) + pr14 * pr89) - mh * (x0 * x739 - x1 * x715)
+        + mc * (x1 * x618 + x0 * x622) + me * (x1 * x664 + x0 * x672)
+        + mf * (x1 * x688 + x0 * x693)
+        - mj * (x0 * x874 - x1 * x821 + u10d * x583 + x584 * pr39) - u4d * x576
+        - u5d * x578 - u7d * x580 - u9d * x582 + u3d * x575 + x1 * x1114 + x0 * x1113;
+    let pr373 = u10d * x1167;
+    let pr286 = x1 * x593;
+    let pr67 = u3 * x0;
+    let pr282 = x0 * pr7;
+    let pr281 = x0 * x1156;
+    let pr371 = u5d * x1161;
+    dq[3usize] = mj * (x0 * x1146 - x1 * x1153 - x1 * pr373 - pr39 * pr286)
+        + mc * (x1 * x1119 - x1116 * pr67) + md * (2.0 * (pr98 * pr282) + pr82 * pr89)
+        + me * (x1 * x1128 + x1125 * pr67) + mf * (x1 * x1135 + x1132 * pr67)
+        + mh * (x1 * x1144 - x1139 * pr67) - u3d * pr281 + u4d * x1157 - pr82 * pr371
+        + u7d * x1163 - u9d * x1166;
+    let pr370 = u4d * x1225;
+    dq[4usize] = mc * (x1 * x1173 - x0 * x1171) + mf * (x1 * x1194 + x0 * x1192)
+        + mh * (x0 * x1199 - x1 * x1206) - u3d * x1224 - pr82 * pr370 - u5d * x1226
+        + u7d * x1228 - u9d * x1229 + me * (x0 * x1183 + x1 * x1185)
+        - mj * (x0 * x1214 + x1 * x1223 - u10d * x1230 + x1231 * pr39);
     dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x1195 - x0 * x1191) + mf * (x1 * x1206 - x0 * x1202)
-        + u3d * x1207 - u4d * x1127 - u5d * x1208 + u7d * x1210);
+    dq[6usize] = -(me * (x1 * x1240 - x0 * x1236) + mf * (x1 * x1251 - x0 * x1247)
+        + u3d * x1252 - u4d * x1163 - u5d * x1253 + u7d * x1255);
     dq[7usize] = 0.0;
-    dq[8usize] = -(mj * (x1 * x1289 + x0 * x1256 + x1305 - x1306)
-        + mh * (x1 * x1223 + x0 * x1216) + u4d * x1292 + u5d * x1295 + u9d * x1301
-        + u3d * x1290);
-    let pr356 = u4d * x1307;
+    dq[8usize] = -(mj * (x1 * x1341 + x0 * x1303 + u10d * x1358 + x1360)
+        + mh * (x1 * x1269 + x0 * x1262) + u4d * x1345 + u5d * x1348 + u9d * x1354
+        + u3d * x1343);
+    let pr285 = x1 * u4d;
     dq[9usize] = -(mj
-        * (x1305 - x1306 + x0 * x1313 + x1 * x1322 - u3d * x1323 + x1 * pr356
-            + u5d * x1324 - u9d * x1326));
-    let pr330 = l7 * u4d;
-    let pr359 = u10d * pr7;
-    let pr329 = l7 * u3d;
+        * (x1360 + x0 * x1367 + x1 * x1374 - u3d * x1375 + x1361 * pr285 + u5d * x1376
+            + u10d * x1380 - u9d * x1378));
+    let pr375 = u10d * pr8;
+    let pr344 = l7 * u3d;
     dq[10usize] = mj
-        * (x1 * x1353 + x0 * x1338 + pr179 * pr330 + u5d * x1354 + u9d * x1356
-            + x90 * pr359 - x1357 * pr38 + x581 * pr329);
+        * (x1 * x1399 - x0 * x1389 + pr115 * pr285 + u5d * x1400 + u9d * x1402
+            + x112 * pr375 + x584 * pr344 + x1403 * pr39);
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
-    let pr275 = x0 * pr8;
-    dq[13usize] = mc * (x1 * x619 - x0 * x615)
-        - md * (2.0 * (pr98 * pr275) - pr14 * pr86) + me * (x1 * x669 - x0 * x661)
-        + mf * (x1 * x690 - x0 * x685) - mh * (x1 * x735 + x0 * x711) + x1 * x1081
-        + u4d * x515 + u5d * x542 + u9d * x556 - u3d * x495 - u7d * x545 - x0 * x1082
-        - mj * (x1 * x842 + x0 * x794 - u10d * x559 - x570 * pr38);
-    let pr55 = u3 * x1;
-    let pr279 = x1 * pr6;
-    let pr278 = x1 * x1120;
-    dq[14usize] = mj * (x1112 * pr55 + x0 * x1117 + x0 * pr358 - pr38 * pr178)
-        + md * (2.0 * (pr98 * pr279) - pr67 * pr86) + me * (x1093 * pr55 - x0 * x1096)
-        + mf * (x1100 * pr55 - x0 * x1103) - mh * (x0 * x1111 + x1106 * pr55)
-        - u3d * pr278 - u4d * x1358 + pr67 * pr357 - u7d * x1359 + u9d * x1361
-        - mc * (x1084 * pr55 + x0 * x1087);
-    dq[15usize] = mj * (x0 * x1179 - x1 * x1173 + u10d * x330 + x1367 * pr38)
-        - me * (x0 * x1150 - x1 * x1148) - mf * (x0 * x1159 - x1 * x1157)
-        + mh * (x0 * x1170 + x1 * x1163) + u3d * x1362 + pr67 * pr355 - u5d * x1363
-        + u7d * x1365 - u9d * x1366 - mc * (x1 * x1136 + x0 * x1138);
+    let pr283 = x0 * pr10;
+    dq[13usize] = mc * (x1 * x622 - x0 * x618)
+        - md * (2.0 * (pr98 * pr283) - pr15 * pr89) + me * (x1 * x672 - x0 * x664)
+        + mf * (x1 * x693 - x0 * x688) - mh * (x1 * x739 + x0 * x715) + x1 * x1113
+        + u4d * x516 + u5d * x543 + u9d * x557 - u3d * x496 - u7d * x546 - x0 * x1114
+        - mj * (x1 * x874 + x0 * x821 - u10d * x563 + x573 * pr39);
+    let pr280 = x0 * x593;
+    let pr288 = x1 * pr7;
+    let pr68 = u3 * x1;
+    let pr287 = x1 * x1156;
+    dq[14usize] = mj * (x1 * x1146 + x0 * x1153 + x0 * pr373 + pr39 * pr280)
+        + md * (2.0 * (pr98 * pr288) - pr71 * pr89) + me * (x1125 * pr68 - x0 * x1128)
+        + mf * (x1132 * pr68 - x0 * x1135) - mh * (x0 * x1144 + x1139 * pr68)
+        - u3d * pr287 - u4d * x1404 + pr71 * pr371 - u7d * x1405 + u9d * x1407
+        - mc * (x1116 * pr68 + x0 * x1119);
+    dq[15usize] = mj * (x0 * x1223 - x1 * x1214 + u10d * x1413 - x1414 * pr39)
+        - me * (x0 * x1185 - x1 * x1183) - mf * (x0 * x1194 - x1 * x1192)
+        + mh * (x0 * x1206 + x1 * x1199) + u3d * x1408 + pr71 * pr370 - u5d * x1409
+        + u7d * x1411 - u9d * x1412 - mc * (x1 * x1171 + x0 * x1173);
     dq[16usize] = 0.0;
-    dq[17usize] = -(u3d * x1368 + u4d * x1359 - u5d * x1369 + u7d * x1370
-        - me * (x1 * x1191 + x0 * x1195) - mf * (x1 * x1202 + x0 * x1206));
+    dq[17usize] = -(u3d * x1415 + u4d * x1405 - u5d * x1416 + u7d * x1417
+        - me * (x1 * x1236 + x0 * x1240) - mf * (x1 * x1247 + x0 * x1251));
     dq[18usize] = 0.0;
-    dq[19usize] = mj * (x0 * x1289 - x1 * x1256 - x1377 - x1378)
-        + mh * (x0 * x1223 - x1 * x1216) + u4d * x1372 - u5d * x1373 + u9d * x1374
-        + u3d * x1371;
-    dq[20usize] = -(mj
-        * (x1377 + x1378 - x0 * x1322 + x1 * x1313 - u3d * x1379 - x0 * pr356
-            + u5d * x1380 + u9d * x1381));
+    dq[19usize] = mj * (x0 * x1341 - x1 * x1303 + u10d * x1422 + x1424)
+        + mh * (x0 * x1269 - x1 * x1262) + u4d * x1419 - u5d * x1420 + u9d * x1421
+        + u3d * x1418;
+    let pr279 = x0 * u4d;
+    dq[20usize] = mj
+        * (x1424 + x0 * x1374 - x1 * x1367 + u3d * x1425 + x1361 * pr279 - u5d * x1426
+            - u9d * x1427 - u10d * x1428);
     dq[21usize] = -(mj
-        * (x0 * x1353 - x1 * x1338 - x570 * pr329 + pr178 * pr330 - u5d * x1382
-            - x91 * pr359 + x1384 * pr38 + u9d * x1383));
+        * (x0 * x1399 + x1 * x1389 + pr115 * pr279 - u5d * x1429 - x573 * pr344
+            + u9d * x1430 - x113 * pr375 - x1431 * pr39));
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
-    dq[24usize] = fcl * (x1 * x309 + x312 * pr13) + u1d * x572 - u2d * x495;
-    let pr361 = x54 * pr6;
-    let pr228 = u3 * x467;
-    let pr94 = u3 * x1112;
-    let pr124 = rf * pr5;
-    let pr229 = u3 * x487;
-    dq[25usize] = x376
+    dq[24usize] = fcl * (x1 * x307 + x310 * pr14) + u1d * x575 - u2d * x496;
+    let pr377 = x98 * pr7;
+    let pr232 = u3 * x466;
+    let pr127 = rf * pr6;
+    let pr233 = u3 * x488;
+    dq[25usize] = x375
         + x2
-            * (x190 * x203 + x189 * x206 - ic22 * (x207 - x855) + x4 * x1522
-                + id22 * (u6d - x207 + x855) - x65 * x1473 + 2.0 * (pr8 * pr239)
-                - x5 * (x1400 + x1401 - x1402 + x1403 + x1413 + x1414))
-        + if22 * (x14 * x904 + x14 * u8d + x15 * x1451)
+            * (x188 * x201 + x187 * x204 - ic22 * (x205 - x887) + x4 * x1567
+                + id22 * (u6d - x205 + x887) - x44 * x1520 + 2.0 * (pr10 * pr244)
+                - x5 * (x1447 + x1448 - x1449 + x1450 + x1460 + x1461))
+        + if22 * (x14 * x936 + x14 * u8d + x15 * x1498)
         + mc
-            * (x2 * x54 * x615 + x1084 * pr361 - x3 * (x1385 + x1386)
-                - x2 * (x49 * x612 - x49 * x1086))
+            * (x2 * x98 * x618 + x1116 * pr377 - x3 * (x1432 + x1433)
+                - x2 * (x93 * x615 - x93 * x1118))
         + mf
-            * (x3 * (x1389 + x1390) - x1100 * pr157 - x685 * x1097
-                - x2 * (x121 * x677 + x121 * x1102))
+            * (x3 * (x1436 + x1437) - x1132 * pr159 - x688 * x1129
+                - x2 * (x143 * x680 + x143 * x1134))
         + mh
-            * (x2 * (x461 * x1108 - x461 * x734) + x3 * (x1391 - x461 * x1110)
-                + x711 * x1118 + x1106 * pr228)
+            * (x2 * (x460 * x1141 - x460 * x738) + x3 * (x1438 - x460 * x1143)
+                + x715 * x1154 + x1139 * pr232)
         + mj
-            * (x2 * (x472 * x1114 - x472 * x841) + x3 * (x1392 - x472 * x1116)
-                - x794 * x1079 + x483 * pr94) + x10 * x880
-        + x11 * (x1431 + x1432 - x1433 + x1434) + x14 * x888
-        - x15 * (x1437 + x1438 - x1439 + x1440) + x11 * (x1448 + x1449) + x547 * x961
-        - x586 * x1476 - x463 * x966 + x478 * x1025 + x588 * x1496 - x590 * x1498
-        + x89 * x1503 - x88 * x1058 - u1d * pr273 - u2d * pr278
+            * (x2 * (x471 * x1150 - x471 * x873) - x821 * x1111 + x484 * x1146
+                - x3 * (x471 * x1152 + x1439)) + x10 * x912
+        + x11 * (x1478 + x1479 - x1480 + x1481) + x14 * x920
+        - x15 * (x1484 + x1485 - x1486 + x1487) + x11 * (x1495 + x1496) + x548 * x993
+        - x589 * x1523 - x462 * x998 + x477 * x1057 + x591 * x1541 - x593 * x1543
+        + x63 * x1548 - x62 * x1090 - u1d * pr281 - u2d * pr287
         + u3d
-            * (x10 * x259 + x11 * x334 + 2.0 * (ie22 * pr58) + 2.0 * (if11 * pr139)
-                + 2.0 * (if22 * pr58)
+            * (x10 * x257 + x11 * x333 + 2.0 * (ie22 * pr59) + 2.0 * (if11 * pr142)
+                + 2.0 * (if22 * pr59)
                 + x2
                     * (x3
-                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr125
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1504 + x379 * pr31
-                        - x65 * x1475)
-                + x3 * (x379 * pr36 - x592 - x4 * (x261 + x262 - x582))
-                + 2.0 * (mc * x2 * x3 * x54.powi(2i32)) + 2.0 * (x467 * pr337)
-                + 2.0 * (x483 * pr340) + 2.0 * (x547 * pr146) - x463 * x587 + x478 * x589
-                - x88 * x591 - 2.0 * (x487 * pr254) - 2.0 * (x494 * pr257) + x584 * x1468
-                - x588 * x1497 - 2.0 * (x569 * pr149) - x89 * x1495) - u4d * x1506
-        + u5d * x1507 + u7d * x1509 - u9d * x1512 - lam_5 * x1519 * pr124
+                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr128
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1549 + x378 * pr34
+                        - x44 * x1522)
+                + x3 * (x378 * pr41 - x595 - x4 * (x259 + x260 - x585))
+                + 2.0 * (mc * x2 * x3 * x98.powi(2i32)) + 2.0 * (x466 * pr349)
+                + 2.0 * (x484 * pr353) + 2.0 * (x548 * pr149) - x462 * x590 + x477 * x592
+                - x62 * x594 - 2.0 * (x488 * pr261) - 2.0 * (x495 * pr264) + x587 * x1515
+                - x591 * x1542 - 2.0 * (x572 * pr151) - x63 * x1540) - u4d * x1551
+        + u5d * x1552 + u7d * x1554 - u9d * x1557 - lam_5 * x1564 * pr127
         - me
-            * (x1093 * pr229 + x661 * x1119 + x3 * (x1387 - x1388)
-                + x2 * (x490 * x640 - x490 * x1095)) - x10 * x899 + x584 * x1477
-        - x569 * x1057 - u10d * x1513 - u11d * x1514
-        - lam_4 * (x25 - x654 - rf * (x1080 - x1515 - x1516))
+            * (x1125 * pr233 + x664 * x1155 + x3 * (x1434 - x1435)
+                + x2 * (x491 * x643 - x491 * x1127)) - x10 * x931 + x587 * x1524
+        - x572 * x1089 - u10d * x1558 - u11d * x1559
+        - lam_4 * (x25 - x657 - rf * (x1112 - x1560 - x1561))
         - x3
-            * (x1059
+            * (x1091
                 - x5
-                    * (x208 - x190 * pr128 - x190 * pr129 + x853 + x854
+                    * (x206 - x188 * pr131 - x188 * pr132 + x885 + x886
                         + id11
-                            * (x199 - x860 * pr56 + u3 * (x848 - x4 * x859)
-                                + x190 * x216))
+                            * (x197 - x892 * pr57 + u3 * (x880 - x4 * x891)
+                                + x188 * x214))
                 - x4
-                    * (x209 + x189 * pr128 + x189 * pr129 - x255 + x256 - x280 - x856
-                        - x857
+                    * (x207 + x187 * pr131 + x187 * pr132 - x253 + x254 - x278 - x888
+                        - x889
                         - id11
-                            * (x200 - u3 * (x851 + x5 * x859) + x860 * pr99
-                                + x189 * x216) + x889 + x890 + x908) + x1407 * pr6 + x1408
-                - x1409 + x1521 * pr6);
-    let pr290 = x3 * x15;
-    let pr298 = x5 * x15;
-    let pr192 = x4.powi(2i32) * pr68;
-    dq[26usize] = -(x3 * (x345 + x346 - x347 + x348)
+                            * (x198 - u3 * (x883 + x5 * x891) + x892 * pr99
+                                + x187 * x214) + x921 + x922 + x940) + x1454 * pr7 + x1455
+                - x1456 + x1566 * pr7);
+    let pr300 = x3 * x15;
+    let pr308 = x5 * x15;
+    let pr194 = x4.powi(2i32) * pr72;
+    dq[26usize] = -(x3 * (x344 + x345 - x346 + x347)
         - mc
-            * (x2 * (x52 * x618 + x49 * x1137) + x615 * pr80 + x1136 * pr135
-                - x3 * (x1523 + x1524))
+            * (x2 * (x96 * x621 + x93 * x1172) + x618 * pr83 + x1171 * pr139
+                - x3 * (x1568 + x1569))
         - me
-            * (x661 * pr42 - x487 * x1148 - x3 * (x1525 + x1526)
-                - x2 * (x516 * x668 + x490 * x1149))
+            * (x664 * pr48 - x488 * x1183 - x3 * (x1570 + x1571)
+                - x2 * (x517 * x671 + x491 * x1184))
         - mf
-            * (x685 * pr41 - x494 * x1157 - x3 * (x1527 + x1528)
-                - x2 * (x118 * x689 + x121 * x1158))
+            * (x688 * pr47 - x495 * x1192 - x3 * (x1572 + x1573)
+                - x2 * (x140 * x692 + x143 * x1193))
         - mh
-            * (x3 * (x734 * x1161 + x461 * x1169) - x467 * x1163 - x711 * pr50
-                - x2 * (x461 * x1166 - x728 * x1161))
+            * (x3 * (x738 * x1197 + x460 * x1205) - x466 * x1199 - x715 * pr53
+                - x2 * (x460 * x1202 - x732 * x1197))
         - mj
-            * (x3 * (x841 * x1171 + x472 * x1178) - x483 * x1173 - x794 * pr24
-                - x2 * (x472 * x1177 - x826 * x1171))
-        - x11 * (x1547 + x1548 - x1549 + x1550 - x1551)
-        + x15 * (x351 + x1555 + x1556 - x1557 - x1558) + x1572 * pr87 + x586 * x1601
-        - x588 * x1621 + x590 * x1623 - x89 * x1629
-        + fcl * (x0 * (x310 - x311) - x309 * pr14) + u1d * x1180 - u2d * x1362
+            * (x3 * (x873 * x1207 + x471 * x1222) - x484 * x1214 - x821 * pr27
+                - x2 * (x471 * x1219 + x857 * x1207))
+        - x11 * (x1592 + x1593 - x1594 + x1595 - x1596)
+        + x15 * (x350 + x1600 + x1601 - x1602 - x1603) + x1617 * pr90 + x589 * x1646
+        - x591 * x1665 + x593 * x1667 - x63 * x1673
+        + fcl * (x0 * (x308 - x309) - x307 * pr15) + u1d * x1224 - u2d * x1408
         - u3d
-            * (mc * (2.0 * (x49 * x52) + 2.0 * (x3.powi(2i32) * x49 * x54))
-                + me * (2.0 * (x487 * pr42) + 2.0 * (x490 * x516))
-                + mf * (2.0 * (x118 * x121) + 2.0 * (x494 * pr41))
-                + mj * (2.0 * (x483 * pr24) - 2.0 * (x472 * x1171)) - x2 * x11 * x266
-                - x588 * pr133 - x89 * pr134
-                - mh * (2.0 * (x461 * x1161) + 2.0 * (x467 * pr50)) + x584 * pr183
+            * (mc * (2.0 * (x93 * x96) + 2.0 * (x3.powi(2i32) * x93 * x98))
+                + me * (2.0 * (x488 * pr48) + 2.0 * (x491 * x517))
+                + mf * (2.0 * (x140 * x143) + 2.0 * (x495 * pr47))
+                + mj * (2.0 * (x484 * pr27) - 2.0 * (x471 * x1207)) - x2 * x11 * x264
+                - x591 * pr136 - x63 * pr137
+                - mh * (2.0 * (x460 * x1197) + 2.0 * (x466 * pr53)) + x587 * pr185
                 - x2
-                    * (x62 * x585 + x470 * x589 + x78 * x591 - 2.0 * (pr1 * pr146)
-                        - x587 * pr3 - 2.0 * (x590 * pr83) + x595 * pr32
-                        + x5 * (x261 + x262 - x582 - x1631)
+                    * (x41 * x588 + x469 * x592 + x56 * x594 - 2.0 * (pr2 * pr149)
+                        - x590 * pr4 - 2.0 * (x593 * pr116) + x598 * pr35
+                        + x5 * (x259 + x260 - x585 - x1675)
                         + x4
-                            * (x6 * x259 + x583 + x1630 + x1632
-                                - x7 * (2.0 * x260 + 2.0 * x282)
-                                + if11 * (2.0 * x20 + 2.0 * x409)))) - u4d * x1633
-        - u5d * x1634 + u7d * x1638 + u9d * x1641 + u10d * x1642 + u11d * x1644
-        - lam_4 * (x45 + x4 * ((pr290 * ir0 - x2 * x1519) * pr65 + x1645))
-        + x11 * (x1570 + x1571) - x584 * x1602
-        + lam_5 * (x27 - x117 - (pr298 * ir0 - x1647 * pr192) * pr65)
+                            * (x6 * x257 + x586 + x1674 + x1676
+                                - x7 * (2.0 * x258 + 2.0 * x280)
+                                + if11 * (2.0 * x20 + 2.0 * x408)))) - u4d * x1677
+        - u5d * x1678 + u7d * x1682 + u9d * x1685 + u10d * x1686 + u11d * x1688
+        - lam_4 * (x89 + x4 * ((pr300 * ir0 - x2 * x1564) * pr69 + x1689))
+        + x11 * (x1615 + x1616) - x587 * x1647
+        + lam_5 * (x27 - x139 - (pr308 * ir0 - x1691 * pr194) * pr69)
         + x2
-            * (x62 * x944 + x470 * x1025 + x78 * x1058 - x961 * pr1 - x966 * pr3
-                - x564 * x1057
+            * (x41 * x976 + x469 * x1057 + x56 * x1090 - x993 * pr2 - x998 * pr4
+                - x566 * x1089
                 - x5
-                    * (x209 - x255 + x256 - x280 + x342 - 2.0 * x856 - x857 + x889 + x890
-                        + x908 + x1529) + x65 * x1599 + x4 * x1649));
+                    * (x207 - x253 + x254 - x278 + x341 - 2.0 * x888 - x889 + x921 + x922
+                        + x940 + x1574) + x44 * x1644 + x4 * x1693));
     dq[27usize] = 0.0;
-    let pr52 = x11 * x15;
-    let pr191 = x4 * lam_5;
+    let pr55 = x11 * x15;
+    let pr193 = x4 * lam_5;
     dq[28usize] = me
-        * (x3 * (x640 * pr49 + x1650) + x320 * x661 - x487 * x1191
-            - x2 * (x490 * x1194 - x668 * pr49))
+        * (x3 * (x643 * pr52 + x1694) + x317 * x664 - x488 * x1236
+            - x2 * (x491 * x1239 - x671 * pr52))
         + mf
-            * (d3 * (x690 * pr5 + x14 * x685) - x494 * x1202 - x1205 * pr105
-                + x1199 * pr41) + x15 * x880 - x11 * (x254 - x359 - x360 - x1651)
-        - x11 * x888 - x15 * (x251 - x361 + x362 - x1652) - u1d * x1207 - u2d * x1368
+            * (d3 * (x693 * pr6 + x14 * x688) - x495 * x1247 - x1250 * pr106
+                + x1244 * pr47) + x15 * x912 - x11 * (x252 - x358 - x359 - x1695)
+        - x11 * x920 - x15 * (x249 - x360 + x361 - x1696) - u1d * x1252 - u2d * x1415
         + u3d
-            * (x15 * x259 + ie11 * pr52 - 2.0 * (ie22 * pr52) + x15 * pr176
-                + 2.0 * (if11 * pr52) - 2.0 * (if22 * pr52)
-                + me * (2.0 * (x320 * x487) - 2.0 * (x490 * pr49))
-                + (2.0 * (x14 * x494) - 2.0 * (x121 * pr5)) * pr21) - u5d * x1671
-        + u7d * x1672 + lam_4 * (x46 + rf * (x1069 + x1673 + x1674)) - x15 * x899
-        + x11 * (x368 + x1657) + u4d * x1669 + x1678 * pr191 - x1679 * pr25
-        - if22 * (x11 * x904 + x11 * u8d - x15 * x1661);
+            * (x15 * x257 + ie11 * pr55 - 2.0 * (ie22 * pr55) + x15 * pr178
+                + 2.0 * (if11 * pr55) - 2.0 * (if22 * pr55)
+                + me * (2.0 * (x317 * x488) - 2.0 * (x491 * pr52))
+                + (2.0 * (x14 * x495) - 2.0 * (x143 * pr6)) * pr22) - u5d * x1715
+        + u7d * x1716 + lam_4 * (x90 + rf * (x1101 + x1717 + x1718)) - x15 * x931
+        + x11 * (x367 + x1701) + u4d * x1713 + x1722 * pr193 - x1723 * pr28
+        - if22 * (x11 * x936 + x11 * u8d - x15 * x1705);
     dq[29usize] = 0.0;
     dq[30usize] = mh
-        * (l6 * (x735 * pr1 - x547 * x711) + x467 * x1216 - x1220 * pr69 + x1222 * pr50)
-        - x586 * (x965 - x1685 - x1686 - x1687) - x586 * x966 - x1777 - x588 * x1723
-        - x1778 - x590 * x1733 - x1779 - x89 * x1739
+        * (l6 * (x739 * pr2 - x548 * x715) + x466 * x1262 - x1266 * pr73 + x1268 * pr53)
+        - x589 * (x997 - x1729 - x1730 - x1731) - x589 * x998 - x1818 - x591 * x1767
+        - x1819 - x593 * x1777 - x1820 - x63 * x1783
         - u3d
-            * (x584 * (2.0 * pr146 - pr208) + (2.0 * x1639 + 2.0 * (x467 * x547)) * pr16
-                + x586 * pr210 + x586 * x587 + x1743 + x1744 + 2.0 * x1745 + x1746
-                + x1747 - mj * (2.0 * (x472 * x1233) + 2.0 * (x483 * x1272)))
-        - u4d * x1755 + u5d * x1764 - u9d * x1767 - u10d * x1771 - u11d * x1775
+            * (x587 * (2.0 * pr149 - pr210) + (2.0 * x1683 + 2.0 * (x466 * x548)) * pr17
+                + x589 * pr212 + x589 * x590 + x1787 + x1788 + 2.0 * x1789 + x1790
+                + x1791 - mj * (2.0 * (x471 * x1279) + 2.0 * (x484 * x1342)))
+        - u4d * x1799 + u5d * x1808 - u9d * x1811 - u10d * x1812 - u11d * x1816
         - mj
-            * (x794 * x1272 + x483 * x1256 + x3 * (x841 * x1233 - x472 * x1288)
-                + x2 * (x826 * x1233 + x472 * x1280)) - u1d * x1290 + u2d * x1371
-        - x584 * x1776 - x1684 * pr32;
-    dq[31usize] = -(x1777 + x1778 + x1779
+            * (x821 * x1342 + x484 * x1303 + x3 * (x873 * x1279 + x471 * x1340)
+                + x2 * (x471 * x1332 - x857 * x1279)) - u1d * x1343 + u2d * x1418
+        - x587 * x1817 - x1728 * pr35;
+    dq[31usize] = -(x1818 + x1819 + x1820
         + mj
-            * (x2 * (x826 * x1232 + x472 * x1320) + x3 * (x841 * x1232 + x472 * x1321)
-                + x794 * x1270 + x483 * x1313 - u1d * x1323 - u2d * x1379) + x588 * x1787
-        + x590 * x1788 + x89 * x1791
+            * (x2 * (x471 * x1372 - x857 * x1278) + x3 * (x873 * x1278 + x471 * x1373)
+                + x821 * x1319 + x484 * x1367 - u1d * x1375 - u2d * x1425) + x591 * x1828
+        + x593 * x1829 + x63 * x1832
         + u3d
-            * (x1743 + x1744 + 2.0 * x1745 + x1746 + x1747
-                - mj * (2.0 * (x472 * x1232) + 2.0 * (x483 * x1270))) + u4d * x1793
-        + u5d * x1794 + u9d * x1795 + u10d * x1796 + u11d * x1797);
-    dq[32usize] = mj
-        * (x1350 * pr35 - x1352 * pr24 + x483 * x1338 - l7 * (x569 * x794 + x564 * x842)
-            + x1823 + x1824) + x590 * x1025 - x588 * x1801 - x588 * x1057
-        - x590 * (x1023 + x1802 - x1803 + x1804) + x89 * x1809
+            * (x1787 + x1788 + 2.0 * x1789 + x1790 + x1791
+                - mj * (2.0 * (x471 * x1278) + 2.0 * (x484 * x1319))) + u4d * x1833
+        + u5d * x1834 + u9d * x1835 + u10d * x1836 + u11d * x1837);
+    dq[32usize] = x593 * x1057 - x591 * x1841 - x591 * x1089
+        - x593 * (x1055 + x1842 - x1843 + x1844) + x63 * x1849
         + u3d
-            * ((2.0 * x1643 + 2.0 * (x483 * x569)) * pr17 + x589 * x590 + x588 * pr147
-                - 2.0 * (x588 * pr149) + x89 * pr150) + u4d * x1812 + u5d * x1814
-        + u9d * x1820 + u10d * x1821 + u11d * x1822;
+            * ((2.0 * x1687 + 2.0 * (x484 * x572)) * pr97 + x592 * x593 + x591 * pr150
+                - 2.0 * (x591 * pr151) + x63 * pr152) + u4d * x1852 + u5d * x1854
+        + u9d * x1860 + u10d * x1861 + u11d * x1862
+        - mj
+            * (x484 * x1389 - x1395 * pr38 + x1398 * pr27
+                + l7 * (x572 * x821 + x566 * x874) - l7 * u1d * x584 - l7 * u2d * x573);
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
-    dq[35usize] = x376 - u1d * x573 + u2d * x515;
-    let pr339 = mj * x513;
-    let pr300 = x6 * x1519;
-    dq[36usize] = pr13 * pr314 - g * (x2 * x514 + pr145 + pr339 - me * x500 - pr172)
-        + x1086 * pr66
-        + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr86
-            + x3.powi(2i32) * pr86) * pr61 + me * (x497 * x1095 + x1090 * pr12)
-        - mh * (x505 * x1108 - x1110 * pr33) - mj * (x509 * x1114 - x510 * x1116)
-        - x62 * x1473 + x470 * x1496 + x78 * x1503 + u1d * x1121 - u2d * x1358
-        - u3d * x1506
+    dq[35usize] = x375 - u1d * x576 + u2d * x516;
+    let pr352 = mj * x514;
+    let pr310 = x6 * x1564;
+    dq[36usize] = pr14 * pr324 - g * (x2 * x515 + pr148 + pr352 - me * x501 - pr174)
+        + x1118 * pr70
+        + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr89
+            + x3.powi(2i32) * pr89) * pr62 + me * (x498 * x1127 + x1122 * pr13)
+        - mh * (x506 * x1141 - x1143 * pr43) - mj * (x510 * x1150 - x511 * x1152)
+        - x41 * x1520 + x469 * x1541 + x56 * x1548 + u1d * x1157 - u2d * x1404
+        - u3d * x1551
         + lam_5
-            * (rf * pr58 * ir0.powi(3i32) + x2 * (x28 - rf * pr137 * ir0 - x1826)
-                + x3 * (rr - x27 + x44 - rf * pr300))
-        - mf * (x501 * x1102 + x1099 * pr15) + x1476 * pr1 + x1477 * pr3 + x564 * x1498
+            * (rf * pr59 * ir0.powi(3i32) + x2 * (x28 - rf * pr140 * ir0 - x1864)
+                + x3 * (rr - x27 + x88 - rf * pr310))
+        - mf * (x502 * x1134 + x1131 * pr16) + x1523 * pr2 + x1524 * pr4 + x566 * x1543
         + lam_1
-            * (x25 - x654
+            * (x25 - x657
                 - rf
-                    * (2.0 * x1080 - 2.0 * x1515 - 5.0 * x1516 - x1646
+                    * (2.0 * x1112 - 2.0 * x1560 - 5.0 * x1561 - x1690
                         + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr310 * ir0.powi(5i32)) + x1825
+                        + 3.0 * (pr320 * ir0.powi(5i32)) + x1863
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
-        + x5 * x1522
-        + x4 * (x1400 + x1401 - x1402 + x1403 + x1413 + x1414 + x7 * x1828 + x6 * x1827);
-    let pr353 = u1d * pr79;
-    let pr354 = u2d * pr67;
-    let pr293 = x3 * pr124;
-    dq[37usize] = -(x377 - x1059 - mc * (x1385 + x54 * x1137) + x62 * x1599 - x961 * pr4
-        - x966 * pr10 - x475 * x1025 - x470 * x1621 - x567 * x1057 - x81 * x1058
-        - x78 * x1629 + x1181 * pr353 - x1181 * pr354 - u3d * x1633
+        + x5 * x1567
+        + x4 * (x1447 + x1448 - x1449 + x1450 + x1460 + x1461 + x7 * x1866 + x6 * x1865);
+    let pr368 = u1d * pr82;
+    let pr369 = u2d * pr71;
+    let pr303 = x3 * pr127;
+    dq[37usize] = -(x376 - x1091 - mc * (x1432 + x98 * x1172)
+        - mj * (x1439 + x510 * x1219 - x511 * x1222) + x41 * x1644 - x993 * pr5
+        - x998 * pr9 - x474 * x1057 - x469 * x1665 - x570 * x1089 - x59 * x1090
+        - x56 * x1673 + x1225 * pr368 - x1225 * pr369 - u3d * x1677
         - u4d
-            * (2.0 * (x49 * pr66)
+            * (2.0 * (x93 * pr70)
                 + x4
-                    * (2.0 * x213 + x214 + x267 + x268 - x378 - x6 * (x382 - x383)
+                    * (2.0 * x211 + x212 + x265 + x266 - x377 - x6 * (x381 - x382)
                         - x5
-                            * (if11 * (2.0 * x448 - 2.0)
+                            * (if11 * (2.0 * x447 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x497 * pr171) + 2.0 * (x501 * pr255) - 2.0 * (x505 * pr335)
-                - 2.0 * (x509 * pr338) + x65 * x595 + x62 * (x385 + x1829) + x597 * pr10
-                + x475 * x599 + x470 * x1831 + x81 * x600 + x78 * x1833
-                - 2.0 * (x62 * x65 * pr341) - (x386 + x1830) * pr3 - 2.0 * (x567 * pr83)
-                - x5 * (x210 + 2.0 * x211 - x380 + x384 - ie33 * x4 + x6 * x266))
-        + u5d * x1834 + u7d * x1835 - u9d * x1838 - u10d * x1839 - u11d * x1840 + x1844
-        + me * (x1388 + x497 * x1149 - x1142 * pr12)
-        + mf * (x1389 + x501 * x1158 - x1155 * pr15)
-        + mh * (x1391 - x505 * x1166 + x1169 * pr33)
-        + mj * (x1392 - x509 * x1177 + x510 * x1178) - x1601 * pr1 - x1602 * pr3
-        - x564 * x1623
+                + 2.0 * (x498 * pr173) + 2.0 * (x502 * pr262) - 2.0 * (x506 * pr347)
+                - 2.0 * (x510 * pr350) + x44 * x598 + x41 * (x384 + x1867) + x600 * pr9
+                + x474 * x602 + x469 * x1869 + x59 * x603 + x56 * x1871
+                - 2.0 * (x41 * x44 * pr354) - (x385 + x1868) * pr4 - 2.0 * (x570 * pr116)
+                - x5 * (x208 + 2.0 * x209 - x379 + x383 - ie33 * x4 + x6 * x264))
+        + u5d * x1872 + u7d * x1873 - u9d * x1876 - u10d * x1877 - u11d * x1878 + x1882
+        + me * (x1435 + x498 * x1184 - x1177 * pr13)
+        + mf * (x1436 + x502 * x1193 - x1190 * pr16)
+        + mh * (x1438 - x506 * x1202 + x1205 * pr43) - x1646 * pr2 - x1647 * pr4
+        - x566 * x1667
         + lam_5
-            * (x1647 * pr88 * pr293
+            * (x1691 * pr91 * pr303
                 + x2
-                    * (x22 + x4 * (d1 + x29 + (x1065 + x1647 * pr305) * pr65)
-                        - x15 * pr124 * ir0.powi(3i32))) + g * x3 * x1181
+                    * (x22 + x4 * (d1 + x29 + (x1097 + x1691 * pr315) * pr69)
+                        - x15 * pr127 * ir0.powi(3i32))) + g * x3 * x1225
         + x4
-            * (x209 - x255 + x256 - x280 + x342 - 2.0 * x856 - x857 + x889 + x890 + x908
-                + x1529 - x6 * x1841 - x7 * x1843) + x5 * x1649);
+            * (x207 - x253 + x254 - x278 + x341 - 2.0 * x888 - x889 + x921 + x922 + x940
+                + x1574 - x6 * x1879 - x7 * x1881) + x5 * x1693);
     dq[38usize] = 0.0;
-    let pr248 = rf * pr52;
+    let pr255 = rf * pr55;
     dq[39usize] = -(x4
-        * (x6 * (x253 - x359 - x360 - x368 + x887 + x1648 - x1651 - x1657) - x7 * x1849)
-        + me * (x497 * x1194 - x640 * pr19 + x1190 * pr12 - x668 * pr109 - g * x543)
+        * (x6 * (x251 - x358 - x359 - x367 + x919 + x1692 - x1695 - x1701) - x7 * x1887)
+        + me * (x498 * x1239 - x643 * pr19 + x1235 * pr13 - x671 * pr110 - g * x544)
         + mf
-            * (d3 * (x7 * (x1197 - x1198 - x5 * x689) - x6 * x677) + x501 * x1205
-                + x1850) + x5 * x1679 - x1851 + x1852
+            * (d3 * (x7 * (x1242 - x1243 - x5 * x692) - x6 * x680) + x502 * x1250
+                + x1888) + x5 * x1723 - x1889 + x1890
         + u4d
-            * ((x264 + 2.0 * x265 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr26)
-                * pr5 + me * (2.0 * (x497 * pr109) - 2.0 * (x107.powi(2i32) * pr193))
-                - (2.0 * x29 - 2.0 * (x5 * x501)) * pr103) - u5d * x1845 + u7d * x1846
-        + x1853
+            * ((x262 + 2.0 * x263 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr29)
+                * pr6 + me * (2.0 * (x498 * pr110) - 2.0 * (x129.powi(2i32) * pr195))
+                - (2.0 * x29 - 2.0 * (x5 * x502)) * pr104) - u5d * x1883 + u7d * x1884
+        + x1891
         + lam_5
-            * (pr248 * ir0.powi(3i32) - x1678 * pr36 - x3 * (x29 + rf * (x1847 + x1848)))
-        - u3d * x1669);
+            * (pr255 * ir0.powi(3i32) - x1722 * pr41 - x3 * (x29 + rf * (x1885 + x1886)))
+        - u3d * x1713);
     dq[40usize] = 0.0;
-    dq[41usize] = x1878 * pr1
-        + mh * (l6 * (x728 * pr4 + x33 * x734 - x34 * x1222) + x505 * x1220)
-        + mj * (x826 * x1236 + x509 * x1280 + x841 * x1237 - x510 * x1288) - x62 * x1684
-        - x1879 - x470 * x1723 - x1880 - x78 * x1739 - u1d * x1292 + u2d * x1372
-        - u3d * x1755
+    dq[41usize] = x1914 * pr2
+        + mh * (l6 * (x732 * pr5 + x33 * x738 - x34 * x1268) + x506 * x1266)
+        + mj * (x510 * x1332 + x873 * x1283 - x857 * x1282 + x511 * x1340) - x41 * x1728
+        - x1915 - x469 * x1767 - x1916 - x56 * x1783 - u1d * x1345 + u2d * x1419
+        - u3d * x1799
         + u4d
-            * ((2.0 * x293 - x596 + (2.0 * ih22 - ih33) * pr3) * pr1
-                + (2.0 * (x505 * pr4) + 2.0 * (x33 * pr33)) * pr16
-                + mj * (2.0 * (x509 * x1236) + 2.0 * (x510 * x1237)) - x1857 - x1858
-                + 2.0 * x1859 - x1860 - x1861) + u5d * x1867 - u10d * x1873
-        - u11d * x1876 - x1881 + x564 * x1733 + u9d * x1870 - x1776 * pr3
-        - g * (mj * (x3 * x1236 - x2 * x1237) - x1877);
-    let pr277 = x1 * u1d;
-    let pr272 = x0 * u2d;
-    dq[42usize] = -(x1879 + x1880 + x1881 + x470 * x1787 + x78 * x1791 + u3d * x1793
+            * ((2.0 * x291 - x599 + (2.0 * ih22 - ih33) * pr4) * pr2
+                + (2.0 * (x506 * pr5) + 2.0 * (x33 * pr43)) * pr17
+                + mj * (2.0 * (x510 * x1282) + 2.0 * (x511 * x1283)) - x1895 - x1896
+                + 2.0 * x1897 - x1898 - x1899) + u5d * x1905 - u10d * x1909
+        - u11d * x1912 - x1917 + x566 * x1777 + u9d * x1908 - x1817 * pr4
+        - g * (mj * (x3 * x1282 - x2 * x1283) - x1913);
+    let pr181 = x1 * u1d;
+    let pr180 = x0 * u2d;
+    dq[42usize] = -(x1915 + x1916 + x1917 + x469 * x1828 + x56 * x1832 + u3d * x1833
         + u4d
-            * (x1857 + x1858 - 2.0 * x1859 + x1860 + x1861
-                - mj * (2.0 * (x509 * x1235) + 2.0 * (x176 * x510))) + u5d * x1882
-        + u9d * x1883 + u10d * x1884 + u11d * x1886 - x564 * x1788
+            * (x1895 + x1896 - 2.0 * x1897 + x1898 + x1899
+                - mj * (2.0 * (x510 * x1281) + 2.0 * (x172 * x511))) + u5d * x1918
+        + u9d * x1919 + u10d * x1920 + u11d * x1921 - x566 * x1829
         - mj
-            * (x826 * x1235 + x509 * x1320 + x176 * x841 + x510 * x1321 - x1307 * pr277
-                + x1307 * pr272 + g * (x557 - x3 * x1235)));
+            * (x510 * x1372 + x172 * x873 + x511 * x1373 - x857 * x1281
+                - g * (x3 * x1281 - x2 * x172) - x1361 * pr181 + x1361 * pr180));
     dq[43usize] = -(mj
-        * (l7 * (x567 * x826 + x841 * pr0) + x509 * x1350 - x510 * x1352 - x1897 - x1898
-            + x1899) + x564 * x1900 + x470 * x1801 + x470 * x1057 - x78 * x1809
-        - u3d * x1812
+        * (l7 * (x873 * pr0 - x570 * x857) + x510 * x1395 - x511 * x1398 - g * pr345
+            - pr115 * pr181 + pr115 * pr180) + x566 * x1932 + x469 * x1841 + x469 * x1089
+        - x56 * x1849 - u3d * x1852
         + u4d
-            * (x564 * (2.0 * x307 + 2.0 * x598 - 2.0 * x1887)
-                + (2.0 * (x509 * x567) + 2.0 * (x510 * pr0)) * pr17) - u5d * x1888
-        - u9d * x1894 - u10d * x1895 + u11d * x1896);
+            * (x566 * (2.0 * x305 + 2.0 * x601 - 2.0 * x1922)
+                + (2.0 * (x510 * x570) + 2.0 * (x511 * pr0)) * pr97) - u5d * x1923
+        - u9d * x1929 - u10d * x1930 + u11d * x1931);
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
-    dq[46usize] = -(fcl * (d5_lateral * (pr271 - x5 * pr14) - d4_lateral * x56)
-        + u1d * x575 - u2d * x542);
-    let pr230 = u3 * x516;
-    let pr231 = u3 * x524;
-    dq[47usize] = -(x377 + x1408 - x1409 + x1844
-        + g * (mc * pr80 + me * pr42 + mf * pr41 + mh * pr186 - mj * pr187) + x1901 * pr6
-        + x6 * x1828 - mf * (x1390 + x1100 * pr156) - mj * (x537 * pr94 - x540 * x1116)
-        + x33 * x1476 - x34 * x1477 - x1496 * pr2 + x1498 * pr0 + x73 * x1503
-        + x1125 * pr353 - x1125 * pr354 - u3d * x1507
-        + lam_5 * (x2 * (x22 + x4 * x43) + x1519 * pr293) + mc * (x1386 + x1084 * pr155)
-        + me * (x1387 - x1093 * pr230) + mh * (x1106 * pr231 - x527 * x1110)
-        - lam_4 * (x1826 + rf * (x1067 - x2 * pr58 * ir0.powi(3i32))) - x7 * x1827);
-    let pr180 = x2 * mj;
-    dq[48usize] = -(x345 + x346 - x347 + x348
-        - fcl * (d5_lateral * x57 + d4_lateral * x55) + x6 * x1843
-        + mj * (x540 * x794 - x540 * x1178 - x537 * x841 + x537 * x1173) + x33 * x1601
-        - x34 * x1602 - x1621 * pr2 + x1623 * pr0 + x73 * x1629 + u1d * x1182
-        + u2d * x1363 - u3d * x1634 + u4d * x1834
+    dq[46usize] = -(fcl * (d5_lateral * (pr278 - x5 * pr15) - d4_lateral * x100)
+        + u1d * x578 - u2d * x543);
+    let pr234 = u3 * x517;
+    let pr235 = u3 * x525;
+    dq[47usize] = -(x376 + x1455 - x1456 + x1882
+        + g * (mc * pr83 + me * pr48 + mf * pr47 + mh * pr188 - mj * pr189) + x1933 * pr7
+        + x6 * x1866 - mf * (x1437 + x1132 * pr158) - mj * (x538 * x1146 - x541 * x1152)
+        + x33 * x1523 - x34 * x1524 - x1541 * pr3 + x1543 * pr0 + x52 * x1548
+        + x1161 * pr368 - x1161 * pr369 - u3d * x1552
+        + lam_5 * (x2 * (x22 + x4 * x87) + x1564 * pr303) + mc * (x1433 + x1116 * pr157)
+        + me * (x1434 - x1125 * pr234) + mh * (x1139 * pr235 - x528 * x1143)
+        - lam_4 * (x1864 + rf * (x1099 - x2 * pr59 * ir0.powi(3i32))) - x7 * x1865);
+    let pr182 = x2 * mj;
+    dq[48usize] = -(x344 + x345 - x346 + x347
+        - fcl * (d5_lateral * x101 + d4_lateral * x99) + x6 * x1881
+        + mj * (x541 * x821 - x541 * x1222 - x538 * x873 + x538 * x1214) + x33 * x1646
+        - x34 * x1647 - x1665 * pr3 + x1667 * pr0 + x52 * x1673 + u1d * x1226
+        + u2d * x1409 - u3d * x1678 + u4d * x1872
         - x2 * lam_1
-            * (x27 - x117
-                + ((2.0 * x17 + 5.0 * x1646 - ir0.powi(3i32)
+            * (x27 - x139
+                + ((2.0 * x17 + 5.0 * x1690 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr192 + x5 * x1066)
-                    * pr65)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr194 + x5 * x1098)
+                    * pr69)
         - lam_4
-            * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr312 * ir0.powi(3i32))
-                + x5 * x1903) + mc * (x1523 + x1524 - x49 * x615 + x52 * x1136)
-        + me * (x1525 + x1526 - x516 * x1148 - x490 * x661)
-        + mf * (x1527 + x1528 - x118 * x1157 - x121 * x685)
-        - mh * (x524 * x1163 + x524 * x734 + x527 * x1902)
-        - x3 * lam_5 * (x44 - x4 * x1903) - x7 * x1841
+            * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr322 * ir0.powi(3i32))
+                + x5 * x1935) + mc * (x1568 + x1569 - x93 * x618 + x96 * x1171)
+        + me * (x1570 + x1571 - x517 * x1183 - x491 * x664)
+        + mf * (x1572 + x1573 - x140 * x1192 - x143 * x688)
+        - mh * (x525 * x1199 + x525 * x738 + x528 * x1934)
+        - x3 * lam_5 * (x88 - x4 * x1935) - x7 * x1879
         - g
-            * (mc * pr181 + me * x2 * x516 + mf * x2 * x118 + x2 * mh * x524
-                + x537 * pr180));
+            * (mc * pr183 + me * x2 * x517 + mf * x2 * x140 + x2 * mh * x525
+                + x538 * pr182));
     dq[49usize] = 0.0;
     dq[50usize] = -(x7
-        * (x253 - x359 - x360 - x368 + x887 + x1648 - x1651 - x1657 + g * pr21 * pr25)
-        + x6 * x1849
-        + mf * ((x5 * x685 - x4 * x677) * pr15 - x118 * x1202 - x121 * x1199)
-        - u1d * x1208 - u2d * x1369 + u3d * x1671 - u4d * x1845
+        * (x251 - x358 - x359 - x367 + x919 + x1692 - x1695 - x1701 + g * pr22 * pr28)
+        + x6 * x1887
+        + mf * ((x5 * x688 - x4 * x680) * pr16 - x140 * x1247 - x143 * x1244)
+        - u1d * x1253 - u2d * x1416 + u3d * x1715 - u4d * x1883
         - u5d
-            * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr193
-                + (2.0 * (x5 * x516) - 2.0 * (x4 * x490)) * pr127
-                - (2.0 * x1635 - 2.0 * x1636) * pr103) - u7d * x1904 + x1906
-        - lam_4 * (x2 * pr248 * ir0.powi(3i32) - x5 * x1678) - lam_5 * x1678 * pr23
-        - me * (x1650 - (x5 * x661 - x4 * x640) * pr12 + x516 * x1191 - x1905));
+            * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr195
+                + (2.0 * (x5 * x517) - 2.0 * (x4 * x491)) * pr130
+                - (2.0 * x1679 - 2.0 * x1680) * pr104) - u7d * x1936 + x1938
+        - lam_4 * (x2 * pr255 * ir0.powi(3i32) - x5 * x1722) - lam_5 * x1722 * pr26
+        - me * (x1694 - (x5 * x664 - x4 * x643) * pr13 + x517 * x1236 - x1937));
     dq[51usize] = 0.0;
-    let pr152 = x33 * x34;
-    dq[52usize] = -(x33 * x1878 + x34 * x1776
-        + mh * (x524 * x1216 - x711 * pr77 - x734 * pr59 + x527 * x1222)
-        + mj * (x537 * x1256 - x794 * x1293 - x540 * x1288 - x841 * x1294) + x1924
-        + x1723 * pr2 + x1925 + x1733 * pr0 + x1926 - x73 * x1739 + u1d * x1295
-        + u2d * x1373 - u3d * x1764 - u4d * x1867
+    let pr154 = x33 * x34;
+    dq[52usize] = -(x33 * x1914 + x34 * x1817
+        + mh * (x525 * x1262 - x715 * pr80 - x738 * pr60 + x528 * x1268)
+        + mj * (x538 * x1303 - x821 * x1346 - x873 * x1347 + x541 * x1340) + x1954
+        + x1767 * pr3 + x1955 + x1777 * pr0 + x1956 - x52 * x1783 + u1d * x1348
+        + u2d * x1420 - u3d * x1808 - u4d * x1905
         + u5d
-            * ((2.0 * ih22 - 2.0 * ih33) * pr152
-                + mj * (2.0 * (x537 * x1293) + 2.0 * (x540 * x1294)) + x1909
-                + 2.0 * x1910 - x1911 - mh * (2.0 * x1756 - 2.0 * (x524 * pr77)) - x1912
-                - x1913) + u9d * x1916 + u10d * x1919 + u11d * x1922
-        - g * (x1923 + x1294 * pr180));
-    dq[53usize] = -(x1924 + x1925 + x1926 + x1787 * pr2 + x1788 * pr0 - x73 * x1791
-        + u3d * x1794 + u4d * x1882
+            * ((2.0 * ih22 - 2.0 * ih33) * pr154
+                + mj * (2.0 * (x538 * x1346) + 2.0 * (x541 * x1347)) + x1941
+                + 2.0 * x1942 - x1943 - mh * (2.0 * x1800 - 2.0 * (x525 * pr80)) - x1944
+                - x1945) + u9d * x1948 + u10d * x1949 + u11d * x1952
+        - g * (x1953 + x1347 * pr182));
+    dq[53usize] = -(x1954 + x1955 + x1956 + x1828 * pr3 + x1829 * pr0 - x52 * x1832
+        + u3d * x1834 + u4d * x1918
         + u5d
-            * (x1909 + 2.0 * x1910 - x1911 - x1912 - x1913
-                + mj * (2.0 * (x537 * x1316) - 2.0 * (x540 * x1308))) + u9d * x1927
-        + u10d * x1928 + u11d * x1929
+            * (x1941 + 2.0 * x1942 - x1943 - x1944 - x1945
+                + mj * (2.0 * (x538 * x1369) - 2.0 * (x541 * x1362))) + u9d * x1957
+        + u10d * x1958 + u11d * x1959
         - mj
-            * (x794 * x1316 - x540 * x1321 - x537 * x1313 - x841 * x1308 - u1d * x1324
-                - u2d * x1380 - x1308 * pr104));
+            * (x821 * x1369 - x541 * x1373 - x538 * x1367 - x873 * x1362 - u1d * x1376
+                - u2d * x1426 - x1362 * pr105));
     dq[54usize] = -(mj
-        * (x794 * pr62 - x537 * x1338 + x540 * x1352 + x841 * pr53 + x1936 - u1d * x1354
-            - u2d * x1382) + x1937 * pr2 + x73 * x1809 - u3d * x1814 - u4d * x1888
+        * (x821 * pr64 + x541 * x1398 + x873 * pr56 + x538 * x1389 + pr56 * pr105
+            - u1d * x1400 - u2d * x1429) + x1966 * pr3 + x52 * x1849 - u3d * x1854
+        - u4d * x1923
         - u5d
-            * (mj * (2.0 * x1813 + 2.0 * (x537 * pr62))
-                - (2.0 * x308 - x602 - (ij11 - 2.0 * ij22) * pr2) * pr0) - u9d * x1933
-        - u10d * x1934 - u11d * x1935 - x1900 * pr0);
+            * (mj * (2.0 * x1853 + 2.0 * (x538 * pr64))
+                - (2.0 * x306 - x605 - (ij11 - 2.0 * ij22) * pr3) * pr0) - u9d * x1963
+        - u10d * x1964 - u11d * x1965 - x1932 * pr0);
     dq[55usize] = 0.0;
     dq[56usize] = 0.0;
     dq[57usize] = 0.0;
-    dq[58usize] = -(id22 * (x194 * pr6 - x2 * u3d));
+    dq[58usize] = -(id22 * (x192 * pr7 - x2 * u3d));
     dq[59usize] = 0.0;
     dq[60usize] = 0.0;
     dq[61usize] = 0.0;
@@ -7857,69 +8038,69 @@ pub fn dynamics_jacobian(
     dq[65usize] = 0.0;
     dq[66usize] = 0.0;
     dq[67usize] = 0.0;
-    dq[68usize] = -(u1d * x577 + u2d * x545);
-    let pr295 = x4 * lam_4;
-    let pr362 = x107 * pr34;
-    let pr269 = g * x107;
-    dq[69usize] = x1443 - x1444 - x1445 + x1454 + x1851 - x1852 - x1853
-        + u3 * (x1441 - x1442 - x1452 + x1453) + u3d * x1509
+    dq[68usize] = -(u1d * x580 + u2d * x546);
+    let pr305 = x4 * lam_4;
+    let pr378 = x129 * pr37;
+    let pr276 = g * x129;
+    dq[69usize] = x1490 - x1491 - x1492 + x1501 + x1889 - x1890 - x1891
+        + u3 * (x1488 - x1489 - x1499 + x1500) + u3d * x1554
         + lam_5
             * (d3 * x15
                 + rf
-                    * (pr52 * ir0 + x5 * pr58 * ir0.powi(3i32) - x10 * x14 * ir0
-                        - x10 * pr195 * ir0.powi(3i32)))
-        - rf * (pr300 - x2 * ir0 - x3 * pr58 * ir0.powi(3i32)) * pr295
-        - mf * (x1850 + d3 * (x7 * (x1100 * pr34 + x5 * x1099) + x6 * x1102))
-        - me * (x7 * (x1093 * pr362 - x1090 * pr44) - x1095 * pr19 + x14 * pr269);
-    dq[70usize] = x1560 + x1561 + x1562 - x1906 + u1d * x1184 + u2d * x1365 - u3d * x1638
-        - u4d * x1835
+                    * (pr55 * ir0 + x5 * pr59 * ir0.powi(3i32) - x10 * x14 * ir0
+                        - x10 * pr197 * ir0.powi(3i32)))
+        - rf * (pr310 - x2 * ir0 - x3 * pr59 * ir0.powi(3i32)) * pr305
+        - mf * (x1888 + d3 * (x7 * (x1132 * pr37 + x5 * x1131) + x6 * x1134))
+        - me * (x7 * (x1125 * pr378 - x1122 * pr50) - x1127 * pr19 + x14 * pr276);
+    dq[70usize] = x1605 + x1606 + x1607 - x1938 + u1d * x1228 + u2d * x1411 - u3d * x1682
+        - u4d * x1873
         - lam_4
-            * (x5 * pr15
+            * (x5 * pr16
                 + rf
-                    * ((x6 * x1647 - pr290 * ir0.powi(3i32)) * pr192
-                        + x5 * (x1067 - x1068)))
-        + (x116
+                    * ((x6 * x1691 - pr300 * ir0.powi(3i32)) * pr194
+                        + x5 * (x1099 - x1100)))
+        + (x138
             + rf
                 * (x17
-                    + (pr298 * ir0.powi(3i32) - x1938
-                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr68
-                    - x3 * pr137 * ir0)) * pr191 + if11 * (x199 - x1573 - x1574)
+                    + (pr308 * ir0.powi(3i32) - x1967
+                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr72
+                    - x3 * pr140 * ir0)) * pr193 + if11 * (x197 - x1618 - x1619)
         - mf
             * (d3
-                * (x6 * x1158
-                    - x7 * (x4 * (x672 - x675 + x1156) + x5 * (x684 + x1153 + x1154)))
-                + pr104 * pr252)
+                * (x6 * x1193
+                    - x7 * (x4 * (x675 - x678 + x1191) + x5 * (x687 + x1188 + x1189)))
+                + pr105 * pr259)
         - me
-            * (x1905
+            * (x1937
                 + x7
-                    * (x4 * (x107 * x1148 - x107 * x640)
-                        + x5 * (x107 * x661 - x107 * x1142)) + x1149 * pr19)
-        - x1940 * pr74 - x1939 * pr81;
+                    * (x4 * (x129 * x1183 - x129 * x643)
+                        + x5 * (x129 * x664 - x129 * x1177)) + x1184 * pr19)
+        - x1969 * pr78 - x1968 * pr84;
     dq[71usize] = 0.0;
-    let pr309 = x11.powi(2i32) * x15.powi(2i32);
-    dq[72usize] = -(x363 - x364 - x1654 - x1655 + x1663 - x1664
+    let pr319 = x11.powi(2i32) * x15.powi(2i32);
+    dq[72usize] = -(x362 - x363 - x1698 - x1699 + x1707 - x1708
         - me
-            * (x6 * (x661 * pr43 + x640 * pr44 - x107 * x1194)
-                - x7 * (x1191 * pr43 + x1190 * pr44 - x107 * x668) + x11 * pr269)
+            * (x6 * (x664 * pr49 + x643 * pr50 - x129 * x1239)
+                - x7 * (x1236 * pr49 + x1235 * pr50 - x129 * x671) + x11 * pr276)
         - mf
-            * (x11 * pr250
+            * (x11 * pr257
                 + d3
-                    * (x6 * (x4 * x685 + x5 * x677 - x1203 - x1204)
-                        + x7 * (x119 - x687 - x688 - x4 * x1202 - x5 * x1199)))
-        + u2d * x1370 - u3d * x1672 + u4d * x1846 - u5d * x1904
+                    * (x6 * (x4 * x688 + x5 * x680 - x1248 - x1249)
+                        + x7 * (x141 - x690 - x691 - x4 * x1247 - x5 * x1244)))
+        + u2d * x1417 - u3d * x1716 + u4d * x1884 - u5d * x1936
         - lam_1
             * (x25
                 - rf
-                    * (2.0 * x1080 - x1646 + x1825 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr309 * ir0.powi(5i32)) - 5.0 * (pr309 * ir0.powi(3i32))
+                    * (2.0 * x1112 - x1690 + x1863 + x11.powi(2i32) * ir0.powi(3i32)
+                        + 3.0 * (pr319 * ir0.powi(5i32)) - 5.0 * (pr319 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
-        - (x29 + rf * (x1847 + x1848 - x3 * pr52 * ir0.powi(3i32))) * pr295
+        - (x29 + rf * (x1885 + x1886 - x3 * pr55 * ir0.powi(3i32))) * pr305
         - lam_5
             * (x24
                 - rf
-                    * (pr58 * ir0 + x5 * pr52 * ir0.powi(3i32) - pr139 * ir0
-                        - x15.powi(2i32) * pr139 * ir0.powi(3i32))) + u1d * x1210);
+                    * (pr59 * ir0 + x5 * pr55 * ir0.powi(3i32) - pr142 * ir0
+                        - x15.powi(2i32) * pr142 * ir0.powi(3i32))) + u1d * x1255);
     dq[73usize] = 0.0;
     dq[74usize] = 0.0;
     dq[75usize] = 0.0;
@@ -7927,295 +8108,300 @@ pub fn dynamics_jacobian(
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
     dq[79usize] = 0.0;
-    let pr365 = lam_5 * pr5;
+    let pr381 = lam_5 * pr6;
     dq[80usize] = -(rf
-        * (pr58 * pr365 * ir0.powi(3i32)
-            - lam_4 * (x1065 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
-        - if22 * (x1436 - x1450 + x14 * u3d));
-    dq[81usize] = -(x1842
+        * (pr59 * pr381 * ir0.powi(3i32)
+            - lam_4 * (x1097 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+        - if22 * (x1483 - x1497 + x14 * u3d));
+    dq[81usize] = -(x1880
         + x7
             * (rf
                 * (x4
                     * (x2
-                        * (lam_4 * pr58 * ir0.powi(3i32) + x15 * pr365 * ir0.powi(3i32))
+                        * (lam_4 * pr59 * ir0.powi(3i32) + x15 * pr381 * ir0.powi(3i32))
                         - x3 * lam_4 * ir0) - x5 * lam_5 * ir0)
-                - if22 * (u3d * pr25 + x5 * u4d)));
+                - if22 * (u3d * pr28 + x5 * u4d)));
     dq[82usize] = 0.0;
     dq[83usize] = -(rf
-        * ((x6 * ir0 - x7 * pr52 * ir0.powi(3i32)) * pr191
-            - lam_4 * (x1938 + x14 * pr52 * ir0.powi(3i32)))
-        + if22 * (x11 * u3d + u4d * pr26 + x7 * u5d - x242 + x1658 + x1659 + x1660));
+        * ((x6 * ir0 - x7 * pr55 * ir0.powi(3i32)) * pr193
+            - lam_4 * (x1967 + x14 * pr55 * ir0.powi(3i32)))
+        + if22 * (x11 * u3d + u4d * pr29 + x7 * u5d - x240 + x1702 + x1703 + x1704));
     dq[84usize] = 0.0;
     dq[85usize] = 0.0;
     dq[86usize] = 0.0;
     dq[87usize] = 0.0;
     dq[88usize] = 0.0;
     dq[89usize] = 0.0;
-    dq[90usize] = -(u1d * x579 - u2d * x556);
-    dq[91usize] = -(x1469 + x1470 + x1471 - x1472
-        + (x1106 * pr119 - x1110 * pr4 - x33 * x1108) * pr16
-        - mj * (x173 * x1114 - x553 * x1116 - x550 * pr94) - x1943 - x1944 + u1d * x1130
-        - u2d * x1361 + u3d * x1512 - g * (x1877 + mj * (x1941 + x1942)));
-    dq[92usize] = -(x1594 - x1595 + x1596 - x1597 - x1598
-        - ((x729 + x730 - x1162) * pr1 + x1902 * pr4 - x33 * x1166) * pr16
-        + mj * (x550 * x1945 + x553 * x794 + x173 * x1177 - x553 * x1178) - x1946 - x1947
-        + u1d * x1185 + u2d * x1366 + u3d * x1641 - u4d * x1838
-        - g * (x1923 - x550 * pr180));
+    dq[90usize] = -(u1d * x582 - u2d * x557);
+    dq[91usize] = -(x1516 + x1517 + x1518 - x1519
+        + (x1139 * pr120 - x1143 * pr5 - x33 * x1141) * pr17
+        - mj * (x168 * x1150 - x554 * x1152 - x551 * x1146) - x1972 - x1973 + u1d * x1166
+        - u2d * x1407 + u3d * x1557 - g * (x1913 + mj * (x1970 + x1971)));
+    dq[92usize] = -(x1639 - x1640 + x1641 - x1642 - x1643
+        - ((x733 + x734 - x1198) * pr2 + x1934 * pr5 - x33 * x1202) * pr17
+        + mj * (x551 * x1974 + x554 * x821 + x168 * x1219 - x554 * x1222) - x1975 - x1976
+        + u1d * x1229 + u2d * x1412 + u3d * x1685 - u4d * x1876
+        - g * (x1953 - x551 * pr182));
     dq[93usize] = 0.0;
     dq[94usize] = 0.0;
     dq[95usize] = 0.0;
-    let pr349 = k9 * stiffness_factor;
-    let pr212 = c9 * damping_factor;
-    dq[96usize] = -(x1680 + x1681 + x1682 + x1683
+    let pr362 = k9 * stiffness_factor;
+    let pr214 = c9 * damping_factor;
+    dq[96usize] = -(x1724 + x1725 + x1726 + x1727
         + mj
-            * (x173 * x1280 + x181 * x826 - x553 * x1288 - x841 * x1299 - x550 * x1256
-                + x794 * x1297 - g * (x1948 - x164 * x584) - x1955 * pr38 - u10d * x1951)
-        + x1956 - x1957 + u1d * x1301 - u2d * x1374 + u3d * x1767 + u5d * x1916
+            * (x168 * x1332 - x873 * x1352 - x551 * x1303 + x821 * x1350 - x178 * x857
+                + x554 * x1340 - g * (x1977 - x157 * x587) - u10d * x1978 + x1982 * pr39)
+        + x1983 - x1984 + u1d * x1354 - u2d * x1421 + u3d * x1811 + u5d * x1948
         + u9d
-            * ((2.0 * pr152 - 2.0 * (x65.powi(2i32) * pr152)
-                - 2.0 * (x62.powi(2i32) * pr152)) * pr328
+            * ((2.0 * pr154 - 2.0 * (x44.powi(2i32) * pr154)
+                - 2.0 * (x41.powi(2i32) * pr154)) * pr343
                 - mj
-                    * (2.0 * (x173 * x181) - 2.0 * (x550 * x1297)
-                        - 2.0 * (x553 * x1299))) - u4d * x1870
+                    * (2.0 * (x168 * x178) - 2.0 * (x551 * x1350)
+                        - 2.0 * (x554 * x1352))) - u4d * x1908
         - mh
             * (l6
-                * (x734 * pr10 - x1222 * pr4 - x33 * x1220 + x34 * x728 - x711 * pr3
-                    - x1216 * pr1) - g * pr325)
+                * (x738 * pr9 - x1268 * pr5 - x33 * x1266 + x34 * x732 - x715 * pr4
+                    - x1262 * pr2) - g * pr339)
         - d5_flexible_rider
-            * ((x33 * pr349 - pr45 * pr212) * pr324
-                - (x34 * pr349 + pr37 * pr212) * pr143));
+            * ((x33 * pr362 - pr36 * pr214) * pr145
+                - (x34 * pr362 + pr42 * pr214) * pr146));
     dq[97usize] = mj
-        * (x550 * x1313 - x173 * x1320 - x328 * x826 - x553 * x1321 + x841 * x1315
-            - x794 * x1318 + g * (x1948 - x156 * x584) - u2d * x1381 - u10d * x1958
-            + x1959 * pr38 + u1d * x1326
-            + u9d * (2.0 * (x173 * x328) - 2.0 * (x550 * x1318) - 2.0 * (x553 * x1315)))
-        - x1960 + x1961 - u3d * x1795 - u4d * x1883 - u5d * x1927;
-    let pr270 = g * pr7;
-    dq[98usize] = -(mj
-        * (x826 * pr78 - x173 * x1350 + x553 * x1352 + x841 * pr63 - x794 * pr64
-            + x550 * x1338 - u1d * x1356 - (x36 * x586 + x35 * x584) * pr270
-            + u2d * x1383) + x1965 + x1966 - u3d * x1820 - u4d * x1894 - u5d * x1933
+        * (x551 * x1367 - x168 * x1372 - x554 * x1373 + x873 * x1368 - x821 * x1370
+            + x326 * x857 + g * (x1977 - x74 * x587) - u2d * x1427 + u10d * x1985
+            + u1d * x1378
+            + u9d * (2.0 * (x168 * x326) - 2.0 * (x551 * x1370) - 2.0 * (x554 * x1368))
+            - x1986 * pr39) - x1987 + x1988 - u3d * x1835 - u4d * x1919 - u5d * x1957;
+    let pr277 = g * pr8;
+    dq[98usize] = -(x1992 + x1993 - u3d * x1860 - u4d * x1929 - u5d * x1963
         - u9d
-            * (mj * (2.0 * (x173 * pr78) + 2.0 * (x550 * pr64) + 2.0 * (x553 * pr63))
-                - x1962) + u10d * x1963 + u11d * x1964);
+            * (mj * (2.0 * (x168 * pr87) + 2.0 * (x551 * pr66) + 2.0 * (x554 * pr65))
+                - x1989) + u10d * x1990 + u11d * x1991
+        - mj
+            * (x551 * x1389 + x168 * x1395 - x554 * x1398 - x873 * pr65 + x821 * pr66
+                + x857 * pr87 + u1d * x1402 + (x36 * x589 + x35 * x587) * pr277
+                - u2d * x1430));
     dq[99usize] = 0.0;
     dq[100usize] = 0.0;
-    dq[101usize] = -(mj * (u1d * x580 - u2d * x559));
-    dq[102usize] = x1943 + x1944
+    dq[101usize] = -(mj * (u1d * x583 - u2d * x563));
+    dq[102usize] = x1972 + x1973
         + mj
-            * (x167 * pr94 + x176 * x1114 - x179 * x1116 + g * x170 - x1132 * pr277
-                + x1132 * pr272) - u3d * x1513;
-    dq[103usize] = x1946 + x1947 - u3d * x1642 + u4d * x1839
-        - mj
-            * (x179 * x794 + x176 * x1177 - x179 * x1178 - x167 * x841 + x167 * x1173
-                - x167 * pr104 - u1d * x318 - u2d * x330);
+            * (x175 * x1150 + x559 * x1146 - x561 * x1152 + g * (x162 + x163 + x1994)
+                - x1167 * pr181 + x1167 * pr180) - u3d * x1558;
+    dq[103usize] = x1975 + x1976
+        + mj
+            * (x559 * x1974 - x175 * x1219 - x561 * (x813 - x814 + x1220 + x1221)
+                + g * (x2 * x161 + pr44 * pr297) + u1d * x1230 + u2d * x1413)
+        - u3d * x1686 + u4d * x1877;
     dq[104usize] = 0.0;
     dq[105usize] = 0.0;
     dq[106usize] = 0.0;
-    dq[107usize] = -(x1956 - x1957
+    dq[107usize] = -(x1983 - x1984 + u3d * x1812 + u4d * x1909 + u5d * x1949
+        - mj
+            * (x821 * x1355 + x873 * x1356 - x561 * x1340 - x175 * x1332 - x559 * x1303
+                - x181 * x857 - u1d * x1358 + u2d * x1422 + u9d * x1978
+                - u10d
+                    * (2.0 * (x175 * x181) + 2.0 * (x559 * x1355) + 2.0 * (x561 * x1356))
+                + x1998 * pr39 + g * (x66 + x391 - x587 * pr44)));
+    dq[108usize] = k10 * stiffness_factor - x1987 + x1988
         + mj
-            * (x167 * x1256 - x1967 + x176 * x1280 - x1968 - x179 * x1288 - x1969 - x1971
-                + x1972 + x1973 + x1974 - x1975 - u9d * x1951) + u3d * x1771
-        + u4d * x1873 + u5d * x1919);
-    dq[108usize] = k10 * stiffness_factor - x1960 + x1961
+            * (x327 * x821 - x559 * x1367 + x328 * x873 - x175 * x1372 - x561 * x1373
+                - x180 * x857 + g * (x66 + x391) - u1d * x1380 + u9d * x1985
+                - u2d * x1428
+                - u10d
+                    * (2.0 * (x175 * x180) + 2.0 * (x327 * x559) + 2.0 * (x328 * x561))
+                + x1999 * pr39) - u3d * x1836 - u4d * x1920 - u5d * x1958;
+    dq[109usize] = -(x1992 + x1993
         + mj
-            * (x1967 + x1968 + x1969 + x1971 - x1972 - x1973 - x1974 + x1975
-                - x176 * x1320 - x179 * x1321 - x167 * x1313 - u9d * x1958) - u3d * x1796
-        - u4d * x1884 - u5d * x1928;
-    dq[109usize] = -(x1965 + x1966
-        + mj
-            * ((x78 * x794 + x73 * x826 + x81 * x841) * pr7 - x167 * x1338 - x176 * x1350
-                + x179 * x1352 + x89 * pr270 - u1d * x90 * pr7 - u2d * x91 * pr7)
-        - u3d * x1821 - u4d * x1895 - u5d * x1934 + u9d * x1963
+            * ((x56 * x821 + x59 * x873 - x52 * x857) * pr8 + x559 * x1389 - x175 * x1395
+                + x561 * x1398 + x63 * pr277 - u1d * x112 * pr8 - u2d * x113 * pr8)
+        - u3d * x1861 - u4d * x1930 - u5d * x1964 + u9d * x1990
         + u10d
-            * (x1962
-                - mj * (2.0 * (x78 * x167) + 2.0 * (x73 * x176) + 2.0 * (x81 * x179))
-                    * pr7) + u11d * x1976);
+            * (x1989
+                - mj * (2.0 * (x52 * x175) + 2.0 * (x56 * x559) + 2.0 * (x59 * x561))
+                    * pr8) + u11d * x2000);
     dq[110usize] = 0.0;
     dq[111usize] = 0.0;
-    dq[112usize] = mj * (x1823 + x1824);
-    dq[113usize] = x1499 + x1500 + x1501 + x1502
-        + mj * (x1897 + x1898 - x1899 - l7 * (x1114 * pr0 + x567 * x1116 + x564 * pr94))
-        - u3d * x1514;
-    dq[114usize] = x1624 - x1625 + x1626 - x1627 - x1628 - u3d * x1644 + u4d * x1840
+    dq[112usize] = -(mj * (x584 * pr118 + x573 * pr119));
+    dq[113usize] = x1544 + x1545 + x1546 + x1547
+        + mj
+            * ((x1150 * pr0 + x570 * x1152 + x566 * x1146) * pr1 - x572 * pr179
+                - pr118 * pr286 + pr119 * pr280) - u3d * x1559;
+    dq[114usize] = x1668 - x1669 + x1670 - x1671 - x1672 - u3d * x1688 + u4d * x1878
         - mj
-            * (x1936 - l7 * (x1177 * pr0 - x567 * x794 + x567 * x1178 - x564 * x1945)
-                - x1186 * pr114 - x1367 * pr115);
+            * ((x1219 * pr0 - x570 * x821 + x570 * x1222 - x566 * x1974) * pr1
+                - x566 * pr1 * pr105 + x1231 * pr118 + x1414 * pr119);
     dq[115usize] = 0.0;
     dq[116usize] = 0.0;
     dq[117usize] = 0.0;
-    let pr331 = l7 * u9d;
-    dq[118usize] = -(x1734 + x1735 + x1736 - x1737 - x1738 + u3d * x1775 + u4d * x1876
-        + u5d * x1922
+    let pr372 = u9d * pr1;
+    let pr374 = u10d * pr1;
+    dq[118usize] = -(x1778 + x1779 + x1780 - x1781 - x1782
+        + mj
+            * ((x1332 * pr0 - x2001 + x2002 + x2003 + x566 * x1303 - x570 * x1340) * pr1
+                - x2004 - x2005 + x2006 + x2007 + x1982 * pr372 - x1998 * pr374)
+        + u3d * x1816 + u4d * x1912 + u5d * x1952);
+    dq[119usize] = -(x1778 - x1781 - x1782 + x1830 + x1831 + u3d * x1837 + u4d * x1921
+        + u5d * x1959
         - mj
-            * (l7 * (x1280 * pr0 - x1977 - x1978 + x567 * x1288 + x1979 + x564 * x1256)
-                + x1980 + x1981 + x1955 * pr331 + x1982 + x1983 - x1984));
-    dq[119usize] = -(x1734 - x1737 - x1738 + x1789 + x1790 + u3d * x1797 + u4d * x1886
-        + u5d * x1929
-        - mj
-            * (x1980 + x1981 + x1982 + x1983 - x1984
-                - l7
-                    * (x1977 + x1978 - x1979 - x1320 * pr0 - x564 * x1313 + x567 * x1321)
-                + x1959 * pr331));
-    dq[120usize] = k11 * stiffness_factor + x1805 + x1806 - x1807 + x1808 + u3d * x1822
-        + u5d * x1935 - u10d * x1976 - u4d * x1896 - u9d * x1964
-        - mj
-            * (l7
-                * (x826 * pr2 + x1350 * pr0 - x470 * x794 + x567 * x1352 - x475 * x841
-                    + x564 * x1338) - x588 * pr177 + x1357 * pr114 + x1384 * pr115
-                + (2.0 * (x70.powi(2i32) * pr351) + 2.0 * (x475 * x567)
-                    - 2.0 * (x470 * x564)) * pr334);
+            * (x2004 + x2005 - x2006 - x2007
+                + (x2001 - x2002 - x2003 - x1372 * pr0 - x566 * x1367 + x570 * x1373)
+                    * pr1 - x1986 * pr372 + x1999 * pr374));
+    dq[120usize] = k11 * stiffness_factor + x1845 + x1846 - x1847 + x1848
+        + mj
+            * ((x1395 * pr0 - x469 * x821 - x566 * x1389 + x570 * x1398 - x474 * x873
+                - x857 * pr3) * pr1
+                - (2.0 * (x55.powi(2i32) * pr367) + 2.0 * (x474 * x570)
+                    - 2.0 * (x469 * x566)) * pr387 - x591 * pr179 + x1403 * pr118
+                + x1431 * pr119) + u3d * x1862 + u5d * x1965 - u10d * x2000 - u4d * x1931
+        - u9d * x1991;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x1986 - x0 * x1988)
-        - (2.0 * (x0 * pr18) - 2.0 * pr279) * pr61 + me * (x1 * x1989 - x0 * x1991)
-        + mf * (x1 * x1992 - x0 * x1994) - mh * (x0 * x1995 + x1 * x1996)
-        + mj * (x0 * x1997 - x1 * x1999);
-    du[3usize] = mc * (x1 * x2002 + x2001 * pr54)
-        - (2.0 * pr275 - 2.0 * (u4 * pr14)) * pr61 + me * (x1 * x2006 + x2004 * pr54)
-        + mf * (x1 * x2011 + x2008 * pr54) - mh * (x1 * x2015 - x2012 * pr54)
-        + mj * (x2016 * pr54 + x1 * x2019);
-    du[4usize] = -(mc * (x1 * x2022 + x0 * x2021) - me * (x1 * x2028 - x0 * x2026)
-        - mf * (x1 * x2033 - x0 * x2031) - mh * (x1 * x2040 + x0 * x2036)
-        - mj * (x1 * x2048 + x0 * x2044));
+    du[2usize] = mc * (x1 * x2009 - x0 * x2011)
+        - (2.0 * (x0 * pr18) - 2.0 * pr288) * pr62 + me * (x1 * x2012 - x0 * x2014)
+        + mf * (x1 * x2015 - x0 * x2017) - mh * (x0 * x2018 + x1 * x2019)
+        - mj * (x0 * x2020 + x1 * x2021);
+    du[3usize] = mc * (x1 * x2024 + x2023 * pr67)
+        - (2.0 * pr283 - 2.0 * (u4 * pr15)) * pr62 + me * (x1 * x2028 + x2026 * pr67)
+        + mf * (x1 * x2033 + x2030 * pr67) - mh * (x1 * x2037 - x2034 * pr67)
+        - mj * (x0 * x2038 - x1 * x2041);
+    du[4usize] = -(mc * (x1 * x2044 + x0 * x2043) - me * (x1 * x2050 - x0 * x2048)
+        - mf * (x1 * x2055 - x0 * x2053) - mh * (x1 * x2062 + x0 * x2058)
+        + mj * (x0 * x2066 + x1 * x2070));
     du[5usize] = 0.0;
-    let pr102 = d3 * x2055;
-    du[6usize] = me * (x1 * x2053 - x0 * x2051) + mf * (x1 * x2057 - x0 * pr102);
+    let pr103 = d3 * x2077;
+    du[6usize] = me * (x1 * x2075 - x0 * x2073) + mf * (x1 * x2079 - x0 * pr103);
     du[7usize] = 0.0;
-    let pr144 = l6 * x2058;
-    du[8usize] = mh * (x0 * pr144 - x1 * x2061) + mj * (x0 * x2066 - x1 * x2070);
-    du[9usize] = -(mj * (x0 * x2071 + x1 * x2075));
-    let pr91 = l7 * x2077;
-    du[10usize] = -(mj * (x0 * pr91 - x1 * x2080));
+    let pr147 = l6 * x2080;
+    du[8usize] = mh * (x0 * pr147 - x1 * x2083) + mj * (x0 * x2089 - x1 * x2093);
+    du[9usize] = -(mj * (x0 * x2097 + x1 * x2101));
+    du[10usize] = mj * (x0 * x2104 + x1 * x2107);
     du[11usize] = 0.0;
     du[12usize] = 0.0;
-    du[13usize] = -(mc * (x1 * x1988 + x0 * x1986)
-        + (2.0 * (x1 * pr18) + 2.0 * pr274) * pr61 + me * (x1 * x1991 + x0 * x1989)
-        + mf * (x1 * x1994 + x0 * x1992) + mh * (x1 * x1995 - x0 * x1996)
-        - mj * (x0 * x1999 + x1 * x1997));
-    du[14usize] = mc * (x2001 * pr55 - x0 * x2002)
-        - (2.0 * pr280 + 2.0 * (u4 * pr13)) * pr61 - me * (x0 * x2006 - x2004 * pr55)
-        - mf * (x0 * x2011 - x2008 * pr55) + mj * (x2016 * pr55 - x0 * x2019)
-        + mh * (x2012 * pr55 + x0 * x2015);
-    du[15usize] = mc * (x0 * x2022 - x1 * x2021) - mh * (x0 * x2040 - x1 * x2036)
-        - mj * (x0 * x2048 - x1 * x2044) - me * (x1 * x2026 + x0 * x2028)
-        - mf * (x1 * x2031 + x0 * x2033);
+    du[13usize] = -(mc * (x1 * x2011 + x0 * x2009)
+        + (2.0 * (x1 * pr18) + 2.0 * pr282) * pr62 + me * (x1 * x2014 + x0 * x2012)
+        + mf * (x1 * x2017 + x0 * x2015) + mh * (x1 * x2018 - x0 * x2019)
+        + mj * (x1 * x2020 - x0 * x2021));
+    du[14usize] = mc * (x2023 * pr68 - x0 * x2024)
+        - (2.0 * pr289 + 2.0 * (u4 * pr14)) * pr62 - me * (x0 * x2028 - x2026 * pr68)
+        - mf * (x0 * x2033 - x2030 * pr68) + mh * (x2034 * pr68 + x0 * x2037)
+        - mj * (x1 * x2038 + x0 * x2041);
+    du[15usize] = mc * (x0 * x2044 - x1 * x2043) - mh * (x0 * x2062 - x1 * x2058)
+        - mj * (x1 * x2066 - x0 * x2070) - me * (x1 * x2048 + x0 * x2050)
+        - mf * (x1 * x2053 + x0 * x2055);
     du[16usize] = 0.0;
-    du[17usize] = -(me * (x0 * x2053 + x1 * x2051) + mf * (x0 * x2057 + x1 * pr102));
+    du[17usize] = -(me * (x0 * x2075 + x1 * x2073) + mf * (x0 * x2079 + x1 * pr103));
     du[18usize] = 0.0;
-    du[19usize] = mh * (x0 * x2061 + x1 * pr144) + mj * (x0 * x2070 + x1 * x2066);
-    du[20usize] = mj * (x0 * x2075 - x1 * x2071);
-    du[21usize] = -(mj * (x0 * x2080 + x1 * pr91));
+    du[19usize] = mh * (x0 * x2083 + x1 * pr147) + mj * (x0 * x2093 + x1 * x2089);
+    du[20usize] = mj * (x0 * x2101 - x1 * x2097);
+    du[21usize] = -(mj * (x0 * x2107 - x1 * x2104));
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = x2
-        * (x3 * x1521 + x65 * x2143
-            - x5 * (x405 + x2084 - x2085 - x2086 - x2087 + x2092 - x2093) - x4 * x2168)
-        + mc * (x1988 * pr135 - x49 * x1986) + me * (x487 * x1991 - x490 * x1989)
-        + mf * (x494 * x1994 - x121 * x1992) + mh * (x467 * x1995 - x461 * x1996)
-        + mj * (x483 * x1997 - x472 * x1999) + x3 * (x2 * x1407 + x2088 - x2089)
-        + x11 * (x413 + x414 - x2108 - x2109 - x2110)
-        + x15 * (x416 + x417 - x418 - x419 + x2113) + x2122 * pr87 + x586 * x2144
-        + x588 * x2160 + x590 * x2161 + x89 * x2167 - x11 * (x2120 + x2121)
-        - x584 * x2145;
-    let pr95 = u3 * x2016;
+        * (x3 * x1566 + x44 * x2170
+            - x5 * (x404 + x2111 - x2112 - x2113 - x2114 + x2119 - x2120) - x4 * x2195)
+        + mc * (x2011 * pr139 - x93 * x2009) + me * (x488 * x2014 - x491 * x2012)
+        + mf * (x495 * x2017 - x143 * x2015) + mh * (x466 * x2018 - x460 * x2019)
+        + x3 * (x2 * x1454 + x2115 - x2116) + x11 * (x412 + x413 - x2135 - x2136 - x2137)
+        + x15 * (x415 + x416 - x417 - x418 + x2140) + x2149 * pr90 + x589 * x2171
+        + x591 * x2187 + x593 * x2188 + x63 * x2194 - mj * (x484 * x2020 + x471 * x2021)
+        - x11 * (x2147 + x2148) - x587 * x2172;
     du[25usize] = x2
-        * (x65 * x2203 + 2.0 * x2229 - x5 * (x423 - x424 - x431 - x2170 + x2171 + x2173)
-            - x4 * x2228) + mc * (x1987 * pr360 - x49 * pr371 - x2001 * pr361)
-        + mj * (x483 * pr95 + x2017 * pr35 - x2018 * pr24)
-        + x11 * (x432 - x433 - x2179 + x2180 - x2181)
-        + x15 * (x436 + x437 - x438 - x439 + x2183) + x11 * (x2187 - x2188)
-        + x2189 * pr87 + x586 * x2204 - x588 * x2220 + x590 * x2221 - x89 * x2227
-        - me * (x2005 * pr106 + x2003 * pr42 + x2004 * pr229)
-        - mf * (x2007 * pr41 + x2008 * pr157 - x2010 * pr105)
-        - mh * (x2012 * pr228 + x2013 * pr69 + x2014 * pr50) - x584 * x2205
-        - x3 * (x426 - x427 - x428 - x429 + x430 + x459);
+        * (x44 * x2230 + 2.0 * x2256 - x5 * (x422 - x423 - x430 - x2197 + x2198 + x2200)
+            - x4 * x2255) + mc * (x2010 * pr376 - x93 * pr392 - x2023 * pr377)
+        + mj * (x2040 * pr27 - x484 * x2038 + x2039 * pr38)
+        + x11 * (x431 - x432 - x2206 + x2207 - x2208)
+        + x15 * (x435 + x436 - x437 - x438 + x2210) + x11 * (x2214 - x2215)
+        + x2216 * pr90 + x589 * x2231 - x591 * x2247 + x593 * x2248 - x63 * x2254
+        - me * (x2027 * pr107 + x2025 * pr48 + x2026 * pr233)
+        - mf * (x2029 * pr47 + x2030 * pr159 - x2032 * pr106)
+        - mh * (x2034 * pr232 + x2035 * pr73 + x2036 * pr53) - x587 * x2232
+        - x3 * (x425 - x426 - x427 - x428 + x429 + x458);
     du[26usize] = x2
-        * (x65 * x2250 - x5 * (x204 - 2.0 * x205 - x343 - x443 - x444) - x4 * x2270)
-        + mc * (x49 * pr285 + x2021 * pr135 + x2020 * pr80)
-        + me * (x487 * x2026 + x2027 * pr106 - x2025 * pr42)
-        + mf * (x494 * x2031 + x2032 * pr105 - x2030 * pr41)
-        - mh * (x467 * x2036 - x2038 * pr69 + x2039 * pr50) - x11 * (x449 - x2240)
-        - x586 * x2251 + x588 * x2262 - x590 * x2263 + x89 * x2269
-        + mj * (x2046 * pr35 - x2047 * pr24 + x483 * x2044)
-        + x11 * (x2233 + x2234 + x2235) - x15 * (x2236 + x2237) - pr87 * pr138
-        + x584 * x2252;
-    du[27usize] = x458;
-    du[28usize] = me * (x487 * x2051 - x2052 * pr106 - x2050 * pr42)
-        + mf * (x494 * pr102 - pr105 * pr153 - pr41 * pr126)
-        - x11 * (x247 - x452 + x2272) + x15 * (x244 + 2.0 * x245 - x453 - x2275)
-        - x2276 * pr176 - x11 * (x278 - x2277) - x2274 * pr87;
-    du[29usize] = -(x11 * x2278 - x2279 * pr25);
-    du[30usize] = -(mh * (x467 * pr144 + pr69 * pr203 + pr50 * pr204)
-        + mj * (x2068 * pr35 + x2069 * pr24 - x483 * x2066) + x586 * x2282 + x588 * x2298
-        + x590 * x2303 + x89 * x2309 + x584 * x2283 - x2281 * pr210);
-    du[31usize] = -(mj * (x483 * x2071 + x2074 * pr24 - x2073 * pr35) + x588 * x2311
-        + x590 * x2312 + x89 * x2315);
-    let pr151 = ij31 * x2321;
-    du[32usize] = mj * (pr35 * pr92 + pr24 * pr93 - x483 * pr91) - x588 * x2319
-        + x590 * x2320 - x89 * pr151;
+        * (x44 * x2277 - x5 * (x202 - 2.0 * x203 - x342 - x442 - x443) - x4 * x2297)
+        + mc * (x93 * pr294 + x2043 * pr139 + x2042 * pr83)
+        + me * (x488 * x2048 + x2049 * pr107 - x2047 * pr48)
+        + mf * (x495 * x2053 + x2054 * pr106 - x2052 * pr47)
+        - mh * (x466 * x2058 - x2060 * pr73 + x2061 * pr53)
+        - mj * (x484 * x2066 + x2068 * pr38 - x2069 * pr27) - x11 * (x448 - x2267)
+        - x589 * x2278 + x591 * x2289 - x593 * x2290 + x63 * x2296
+        + x11 * (x2260 + x2261 + x2262) - x15 * (x2263 + x2264) - pr90 * pr141
+        + x587 * x2279;
+    du[27usize] = x457;
+    du[28usize] = me * (x488 * x2073 - x2074 * pr107 - x2072 * pr48)
+        + mf * (x495 * pr103 - pr106 * pr155 - pr47 * pr129)
+        - x11 * (x245 - x451 + x2299) + x15 * (x242 + 2.0 * x243 - x452 - x2302)
+        - x2303 * pr178 - x11 * (x276 - x2304) - x2301 * pr90;
+    du[29usize] = -(x11 * x2305 - x2306 * pr28);
+    du[30usize] = -(mh * (x466 * pr147 + pr73 * pr203 + pr53 * pr204)
+        + mj * (x2091 * pr38 + x2092 * pr27 - x484 * x2089) + x589 * x2309 + x591 * x2325
+        + x593 * x2330 + x63 * x2336 + x587 * x2310 - x2308 * pr212);
+    du[31usize] = -(mj * (x484 * x2097 + x2100 * pr27 - x2099 * pr38) + x591 * x2338
+        + x593 * x2339 + x63 * x2342);
+    let pr153 = ij31 * x2348;
+    du[32usize] = mj * (x484 * x2104 + x2106 * pr27 - x2105 * pr38) - x591 * x2346
+        + x593 * x2347 - x63 * pr153;
     du[33usize] = 0.0;
     du[34usize] = 0.0;
-    du[35usize] = -(x5 * x2168 + x2 * (2.0 * x2229 + x1986 * pr66)
-        + me * (x1989 * pr286 - x1989 * pr189) + mf * (x1992 * pr287 - x1992 * pr190)
-        - x62 * x2143 - x470 * x2160 - x78 * x2167 - x1996 * pr145 - x1999 * pr339
-        + x2144 * pr1 + x2145 * pr3 + x564 * x2161
+    du[35usize] = -(x5 * x2195 + x2 * (2.0 * x2256 + x2009 * pr70)
+        + me * (x2012 * pr295 - x2012 * pr191) + mf * (x2015 * pr296 - x2015 * pr192)
+        - x41 * x2170 - x469 * x2187 - x56 * x2194 - x2019 * pr148 - x2021 * pr352
+        + x2171 * pr2 + x2172 * pr4 + x566 * x2188
         - x4
-            * (x405 + x2084 - x2085 - x2086 - x2087 + x2092 - x2093 - x7 * x2324
-                + x6 * x2322));
+            * (x404 + x2111 - x2112 - x2113 - x2114 + x2119 - x2120 - x7 * x2351
+                + x6 * x2349));
     du[36usize] = x4
-        * (x423 - x424 - x431 - x2170 + x2171 + x2173 + x6 * x2325 - x7 * x2327)
-        + pr66 * pr243 - me * (x497 * x2005 - x2003 * pr12) + x62 * x2203 - x470 * x2220
-        - x78 * x2227 + mf * (x2007 * pr15 + x501 * x2010)
-        + mh * (x505 * x2013 + x2014 * pr33) - mj * (x509 * x2017 - x510 * x2018)
-        - x2204 * pr1 - x2205 * pr3 - x564 * x2221 - x5 * x2228;
-    du[37usize] = x394 * pr66
-        + x4 * (x204 - 2.0 * x205 - x343 - x443 - x444 + x7 * x2329 - x6 * x2328)
-        + me * (x497 * x2027 + x2025 * pr12) + mf * (x501 * x2032 + x2030 * pr15)
-        - mh * (x505 * x2038 - x2039 * pr33) - mj * (x509 * x2046 - x510 * x2047)
-        + x470 * x2262 + x78 * x2269 + x62 * x2250 + x2251 * pr1 + x2252 * pr3
-        + x564 * x2263 - x5 * x2270;
-    du[38usize] = -(id22 * x198);
-    du[39usize] = -(x4 * (x6 * x2330 + x7 * x2331) + me * (x497 * x2052 - x2050 * pr12)
-        + mf * (x501 * pr153 - d3.powi(2i32) * x7 * x2054) + x2276 * pr175);
-    du[40usize] = -(x2278 * pr26 - x5 * x2279);
-    du[41usize] = mh * (x505 * pr203 + l6.powi(2i32) * x34 * x2060)
-        + mj * (x509 * x2068 + x510 * x2069) + x2281 * pr209 - x470 * x2298 - x78 * x2309
-        + x2282 * pr1 - x2283 * pr3 + x564 * x2303;
-    du[42usize] = mj * (x510 * x2074 - x509 * x2073) + x564 * x2312 - x470 * x2311
-        - x78 * x2315;
-    du[43usize] = -(mj * (x509 * pr92 + x510 * pr93) + x470 * x2319 + x78 * pr151
-        + x564 * x2320);
+        * (x422 - x423 - x430 - x2197 + x2198 + x2200 + x6 * x2352 - x7 * x2354)
+        + pr70 * pr250 - me * (x498 * x2027 - x2025 * pr13) + x41 * x2230 - x469 * x2247
+        - x56 * x2254 + mf * (x2029 * pr16 + x502 * x2032)
+        + mh * (x506 * x2035 + x2036 * pr43) - mj * (x511 * x2040 + x510 * x2039)
+        - x2231 * pr2 - x2232 * pr4 - x566 * x2248 - x5 * x2255;
+    du[37usize] = x393 * pr70
+        + x4 * (x202 - 2.0 * x203 - x342 - x442 - x443 + x7 * x2356 - x6 * x2355)
+        + me * (x498 * x2049 + x2047 * pr13) + mf * (x502 * x2054 + x2052 * pr16)
+        - mh * (x506 * x2060 - x2061 * pr43) + x469 * x2289 + x56 * x2296
+        + mj * (x510 * x2068 - x511 * x2069) + x41 * x2277 + x2278 * pr2 + x2279 * pr4
+        + x566 * x2290 - x5 * x2297;
+    du[38usize] = -(id22 * x196);
+    du[39usize] = -(x4 * (x6 * x2357 + x7 * x2358) + me * (x498 * x2074 - x2072 * pr13)
+        + mf * (x502 * pr155 - d3.powi(2i32) * x7 * x2076) + x2303 * pr177);
+    du[40usize] = -(x2305 * pr29 - x5 * x2306);
+    du[41usize] = mh * (x506 * pr203 + l6.powi(2i32) * x34 * x2082)
+        + mj * (x510 * x2091 + x511 * x2092) + x2308 * pr211 - x469 * x2325 - x56 * x2336
+        + x2309 * pr2 - x2310 * pr4 + x566 * x2330;
+    du[42usize] = mj * (x511 * x2100 - x510 * x2099) + x566 * x2339 - x469 * x2338
+        - x56 * x2342;
+    du[43usize] = -(mj * (x511 * x2106 - x510 * x2105) + x469 * x2346 + x56 * pr153
+        + x566 * x2347);
     du[44usize] = 0.0;
     du[45usize] = 0.0;
-    du[46usize] = x2088 - x2089 + x2 * x1901 + x6 * x2324 + x7 * x2322
-        - mc * (x52 * x1988 + x1986 * pr80) - me * (x516 * x1991 + x1989 * pr42)
-        - mf * (x118 * x1994 + x1992 * pr41) - mh * (x524 * x1995 - x1996 * pr186)
-        + x33 * x2144 - x34 * x2145 + x2160 * pr2 + x2161 * pr0 - x73 * x2167
-        + mj * (x537 * x1997 - x1999 * pr187);
-    du[47usize] = -(x426 - x427 - x428 - x429 + x430 + x459
-        + mc * (x2000 * pr165 - x2001 * pr155) + me * (x490 * x2003 - x2004 * pr230)
-        + mf * (x121 * x2007 - x2008 * pr156) - x33 * x2204 + x34 * x2205 + x2220 * pr2
-        - x2221 * pr0 - x73 * x2227 - mh * (x527 * x2014 + x2012 * pr231)
-        - mj * (x537 * pr95 - x540 * x2018) - x7 * x2325 - x6 * x2327);
-    du[48usize] = -(x6 * x2329 + x7 * x2328 + mc * (x52 * x2021 - x49 * x2020)
-        + me * (x516 * x2026 + x490 * x2025) + mf * (x118 * x2031 + x121 * x2030)
-        - mh * (x524 * x2036 + x527 * x2039) - mj * (x537 * x2044 - x540 * x2047)
-        + x33 * x2251 - x34 * x2252 - x2262 * pr2 + x2263 * pr0 + x73 * x2269);
+    du[46usize] = x2115 - x2116 + x2 * x1933 + x6 * x2351 + x7 * x2349
+        - mc * (x96 * x2011 + x2009 * pr83) - me * (x517 * x2014 + x2012 * pr48)
+        - mf * (x140 * x2017 + x2015 * pr47) - mh * (x525 * x2018 - x2019 * pr188)
+        - mj * (x538 * x2020 + x2021 * pr189) + x33 * x2171 - x34 * x2172 + x2187 * pr3
+        + x2188 * pr0 - x52 * x2194;
+    du[47usize] = -(x425 - x426 - x427 - x428 + x429 + x458
+        + mc * (x2022 * pr167 - x2023 * pr157) + me * (x491 * x2025 - x2026 * pr234)
+        + mf * (x143 * x2029 - x2030 * pr158) + mj * (x538 * x2038 - x541 * x2040)
+        - x33 * x2231 + x34 * x2232 + x2247 * pr3 - x2248 * pr0 - x52 * x2254
+        - mh * (x528 * x2036 + x2034 * pr235) - x7 * x2352 - x6 * x2354);
+    du[48usize] = -(x6 * x2356 + x7 * x2355 + mc * (x96 * x2043 - x93 * x2042)
+        + me * (x517 * x2048 + x491 * x2047) + mf * (x140 * x2053 + x143 * x2052)
+        - mh * (x525 * x2058 + x528 * x2061) + x33 * x2278 - x34 * x2279 - x2289 * pr3
+        + x2290 * pr0 + x52 * x2296 + mj * (x538 * x2066 - x541 * x2069));
     du[49usize] = 0.0;
-    du[50usize] = -(x7 * x2330 + me * (x516 * x2051 + x490 * x2050)
-        + mf * (x118 * pr102 + x121 * pr126) - x6 * x2331);
-    du[51usize] = -(x7 * x2278);
-    du[52usize] = mh * (x524 * pr144 + x527 * pr204) + mj * (x537 * x2066 - x540 * x2069)
-        - x33 * x2282 - x34 * x2283 - x2298 * pr2 - x2303 * pr0 + x73 * x2309;
-    du[53usize] = -(mj * (x540 * x2074 + x537 * x2071) + x2311 * pr2 + x2312 * pr0
-        - x73 * x2315);
-    du[54usize] = -(mj * (x537 * pr91 - x540 * pr93) + x2319 * pr2 - x2320 * pr0
-        - x73 * pr151);
+    du[50usize] = -(x7 * x2357 + me * (x517 * x2073 + x491 * x2072)
+        + mf * (x140 * pr103 + x143 * pr129) - x6 * x2358);
+    du[51usize] = -(x7 * x2305);
+    du[52usize] = mh * (x525 * pr147 + x528 * pr204) + mj * (x538 * x2089 - x541 * x2092)
+        - x33 * x2309 - x34 * x2310 - x2325 * pr3 - x2330 * pr0 + x52 * x2336;
+    du[53usize] = -(mj * (x541 * x2100 + x538 * x2097) + x2338 * pr3 + x2339 * pr0
+        - x52 * x2342);
+    du[54usize] = -(x2346 * pr3 - x2347 * pr0 - x52 * pr153
+        - mj * (x541 * x2106 + x538 * x2104));
     du[55usize] = 0.0;
     du[56usize] = 0.0;
-    du[57usize] = x458;
-    du[58usize] = -pr263;
+    du[57usize] = x457;
+    du[58usize] = -pr270;
     du[59usize] = 0.0;
     du[60usize] = 0.0;
     du[61usize] = 0.0;
@@ -8225,83 +8411,83 @@ pub fn dynamics_jacobian(
     du[65usize] = 0.0;
     du[66usize] = 0.0;
     du[67usize] = 0.0;
-    du[68usize] = -(x420 + x421 - x2115 + x2116 + x2117 + x2124 - x2125
-        - me * (x7 * (x1991 * pr43 + x107 * x1989 * pr31) - x1989 * pr185)
-        - (x7 * (x4 * x1994 + x1992 * pr31) - x1992 * pr88) * pr21);
-    du[69usize] = -(x440 + x2184 - x2185 - x2190 - x4 * (x7 * x1939 + x6 * x1940)
-        - me * (x7 * (x2003 * pr44 - x2004 * pr362) - x2005 * pr19)
-        - (x7 * (x5 * x2007 - x2008 * pr34) + x6 * x2010) * pr21);
-    du[70usize] = x2238 + x2239 - x6 * x1939
-        + me * (x7 * (x2026 * pr43 + x2025 * pr44) + x2027 * pr19)
-        + (x7 * (x4 * x2031 + x5 * x2030) + x6 * x2032) * pr21
-        + if11 * (2.0 * x187 - x239 + x276 - x2232) + x7 * (x247 + x278 - pr173 - x454);
+    du[68usize] = -(x419 + x420 - x2142 + x2143 + x2144 + x2151 - x2152
+        - me * (x7 * (x2014 * pr49 + x129 * x2012 * pr34) - x2012 * pr187)
+        - (x7 * (x4 * x2017 + x2015 * pr34) - x2015 * pr91) * pr22);
+    du[69usize] = -(x439 + x2211 - x2212 - x2217 - x4 * (x7 * x1968 + x6 * x1969)
+        - me * (x7 * (x2025 * pr50 - x2026 * pr378) - x2027 * pr19)
+        - (x7 * (x5 * x2029 - x2030 * pr37) + x6 * x2032) * pr22);
+    du[70usize] = x2265 + x2266 - x6 * x1968
+        + me * (x7 * (x2048 * pr49 + x2047 * pr50) + x2049 * pr19)
+        + (x7 * (x4 * x2053 + x5 * x2052) + x6 * x2054) * pr22
+        + if11 * (2.0 * x185 - x237 + x274 - x2259) + x7 * (x245 + x276 - pr175 - x453);
     du[71usize] = 0.0;
-    du[72usize] = -(ie31 * x2276
-        - me * (x7 * (x2051 * pr43 + x2050 * pr44) - x2052 * pr19)
-        - (x7 * (x4 * pr102 + x5 * pr126) - x6 * pr153) * pr21);
-    du[73usize] = x2279;
+    du[72usize] = -(ie31 * x2303
+        - me * (x7 * (x2073 * pr49 + x2072 * pr50) - x2074 * pr19)
+        - (x7 * (x4 * pr103 + x5 * pr129) - x6 * pr155) * pr22);
+    du[73usize] = x2306;
     du[74usize] = 0.0;
     du[75usize] = 0.0;
     du[76usize] = 0.0;
     du[77usize] = 0.0;
     du[78usize] = 0.0;
-    du[79usize] = x2323;
-    du[80usize] = x2326;
-    du[81usize] = -pr268;
+    du[79usize] = x2350;
+    du[80usize] = x2353;
+    du[81usize] = -pr275;
     du[82usize] = 0.0;
-    du[83usize] = -pr267;
+    du[83usize] = -pr274;
     du[84usize] = 0.0;
     du[85usize] = 0.0;
     du[86usize] = 0.0;
     du[87usize] = 0.0;
     du[88usize] = 0.0;
     du[89usize] = 0.0;
-    du[90usize] = x2138 + x2139 - x2140 + x2141 + x2142
-        - mj * (x554 * x1999 + x550 * x1997) + x2332 - x2333
-        - (x1995 * pr1 + x547 * x1996) * pr16;
-    du[91usize] = x2198 - x2199 + x2200 - x2201 - x2202
-        + (x2012 * pr119 + x2014 * pr4 - x33 * x2013) * pr16
-        - mj * (x550 * pr95 - x173 * x2017 + x553 * x2018) - x2334 - x2335;
-    du[92usize] = x2245 - x2246 + x2247 + x2248 + x2249
-        + mj * (x173 * x2046 - x553 * x2047 - x550 * x2044) + x2336 + x2337
-        + (x2039 * pr4 + x33 * x2038 + x2036 * pr1) * pr16;
+    du[90usize] = x2165 + x2166 - x2167 + x2168 + x2169
+        - mj * (x555 * x2021 - x551 * x2020) + x2359 - x2360
+        - (x2018 * pr2 + x548 * x2019) * pr17;
+    du[91usize] = x2225 - x2226 + x2227 - x2228 - x2229
+        + (x2034 * pr120 + x2036 * pr5 - x33 * x2035) * pr17 - x2361 - x2362
+        + mj * (x554 * x2040 + x551 * x2038 + x168 * x2039);
+    du[92usize] = x2272 - x2273 + x2274 + x2275 + x2276
+        + mj * (x551 * x2066 - x168 * x2068 + x554 * x2069) + x2363 + x2364
+        + (x2061 * pr5 + x33 * x2060 + x2058 * pr2) * pr17;
     du[93usize] = 0.0;
     du[94usize] = 0.0;
     du[95usize] = 0.0;
-    du[96usize] = d5_flexible_rider.powi(2i32) * x33.powi(2i32) * pr212 + ih31 * x2281
-        - x2338 + x2339 + (x2060 * pr77 - x2059 * pr113 + x2058 * pr59) * pr16
-        - mj * (x173 * x2068 + x553 * x2069 + x550 * x2066);
-    du[97usize] = mj * (x550 * x2071 - x553 * x2074 + x173 * x2073) - x2340 + x2341;
-    du[98usize] = -(x2342 + x2343 - mj * (x173 * pr92 + x553 * pr93 + x550 * pr91));
+    du[96usize] = d5_flexible_rider.powi(2i32) * x33.powi(2i32) * pr214 + ih31 * x2308
+        - x2365 + x2366 + (x2082 * pr80 - x2081 * pr114 + x2080 * pr60) * pr17
+        - mj * (x168 * x2091 + x554 * x2092 + x551 * x2089);
+    du[97usize] = mj * (x551 * x2097 - x554 * x2100 + x168 * x2099) - x2367 + x2368;
+    du[98usize] = -(mj * (x551 * x2104 - x554 * x2106 + x168 * x2105) + x2369 + x2370);
     du[99usize] = 0.0;
     du[100usize] = 0.0;
-    du[101usize] = x2332 - x2333 - mj * (x558 * x1999 - x167 * x1997);
-    du[102usize] = -(x2334 + x2335 - mj * (x167 * pr95 + x176 * x2017 - x179 * x2018));
-    du[103usize] = x2336 + x2337 + mj * (x167 * x2044 + x176 * x2046 - x179 * x2047);
+    du[101usize] = x2359 - x2360 - mj * (x559 * x2020 + x562 * x2021);
+    du[102usize] = -(x2361 + x2362 + mj * (x559 * x2038 - x561 * x2040 - x175 * x2039));
+    du[103usize] = x2363 + x2364 - mj * (x559 * x2066 - x561 * x2069 + x175 * x2068);
     du[104usize] = 0.0;
     du[105usize] = 0.0;
     du[106usize] = 0.0;
-    du[107usize] = -(x2338 - x2339 - mj * (x167 * x2066 - x176 * x2068 - x179 * x2069));
-    du[108usize] = c10 * damping_factor - x2340 + x2341
-        - mj * (x179 * x2074 + x167 * x2071 - x176 * x2073);
-    du[109usize] = -(x2342 + x2343 + mj * (x167 * pr91 - x176 * pr92 - x179 * pr93));
+    du[107usize] = -(x2365 - x2366 + mj * (x175 * x2091 - x559 * x2089 + x561 * x2092));
+    du[108usize] = c10 * damping_factor - x2367 + x2368
+        - mj * (x559 * x2097 + x561 * x2100 - x175 * x2099);
+    du[109usize] = -(x2369 + x2370 - mj * (x559 * x2104 + x561 * x2106 - x175 * x2105));
     du[110usize] = 0.0;
     du[111usize] = 0.0;
-    du[112usize] = x2162 + x2163 - x2164 - x2165 - x2166
-        - (x569 * x1999 + x564 * x1997) * pr17;
-    du[113usize] = -(x2222 + x2223 + x2224 - x2225 - x2226
-        + (x564 * pr95 + x2017 * pr0 + x567 * x2018) * pr17);
-    du[114usize] = x2264 + x2265 - x2266 - x2267 + x2268
-        - (x2046 * pr0 + x567 * x2047 + x564 * x2044) * pr17;
+    du[112usize] = x2189 + x2190 - x2191 - x2192 - x2193
+        + (x572 * x2021 - x566 * x2020) * pr25;
+    du[113usize] = -(x2249 + x2250 + x2251 - x2252 - x2253
+        + (x570 * x2040 - x2039 * pr0 + x566 * x2038) * pr25);
+    du[114usize] = x2291 + x2292 - x2293 - x2294 + x2295
+        - (x566 * x2066 + x2068 * pr0 + x570 * x2069) * pr25;
     du[115usize] = 0.0;
     du[116usize] = 0.0;
     du[117usize] = 0.0;
-    du[118usize] = -(x2304 + x2305 + x2306 - x2307 - x2308
-        - (x2068 * pr0 - x567 * x2069 - x564 * x2066) * pr17);
-    du[119usize] = -(x2304 + x2306 - x2307 + x2313 - x2314
-        - (x564 * x2071 - x567 * x2074 - x2073 * pr0) * pr17);
-    du[120usize] = c11 * damping_factor - pr151
-        - (pr0 * pr92 - x2079 * pr62 - x2077 * pr53) * pr17;
+    du[118usize] = -(x2331 + x2332 + x2333 - x2334 - x2335
+        + (x2091 * pr0 - x570 * x2092 - x566 * x2089) * pr25);
+    du[119usize] = -(x2331 + x2333 - x2334 + x2340 - x2341
+        + (x566 * x2097 - x570 * x2100 - x2099 * pr0) * pr25);
+    du[120usize] = c11 * damping_factor - pr153
+        + (x566 * x2104 - x570 * x2106 - x2105 * pr0) * pr25;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -8319,21 +8505,21 @@ pub fn dynamics_jacobian(
     dr[14usize] = 0.0;
     dr[15usize] = 0.0;
     dr[16usize] = 0.0;
-    dr[17usize] = -(x0 * x309 - x312 * pr14);
+    dr[17usize] = -(x0 * x307 - x310 * pr15);
     dr[18usize] = 0.0;
     dr[19usize] = 0.0;
     dr[20usize] = 0.0;
     dr[21usize] = -1.0;
     dr[22usize] = 0.0;
     dr[23usize] = 0.0;
-    dr[24usize] = -(x312 * pr67);
+    dr[24usize] = -(x310 * pr71);
     dr[25usize] = 0.0;
     dr[26usize] = 0.0;
     dr[27usize] = 0.0;
     dr[28usize] = 0.0;
     dr[29usize] = 0.0;
     dr[30usize] = 0.0;
-    dr[31usize] = -(d5_lateral * x55 - d4_lateral * x57);
+    dr[31usize] = -(d5_lateral * x99 - d4_lateral * x101);
     dr[32usize] = 0.0;
     dr[33usize] = 0.0;
     dr[34usize] = 0.0;

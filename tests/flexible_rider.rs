@@ -1,7 +1,9 @@
 //! The de Lorenzo flexible rider (Moore 2012, "David de Lorenzo extension") with the 2007 numbers
-//! (`delorenzo`): its limits and the chapter's findings that these numbers reproduce.
+//! (`delorenzo`): its limits and the chapter's findings that these numbers reproduce; and the
+//! chapter's findings for the rider with its realistic joints, which come from the 2007 model's
+//! kinematics (`delorenzo-2007`, `bfr01 = 1`).
 
-use bicycle::modes::{critical_speeds, eigenvalues_at, linspace};
+use bicycle::modes::{critical_speeds, eigenvalues_at, linspace, speed_sweep, Sweep, Vectors};
 use bicycle::System;
 use kane_runtime::Complex;
 
@@ -173,4 +175,102 @@ fn the_rider_is_statically_unstable_on_these_numbers() {
         })
         .collect();
     assert!(rates.iter().all(|&r| r > 1.5), "{rates:?}");
+}
+
+/// The 2007 computation: BFR_01.AL's velocity of the upper body's mass centre and the dampers of
+/// testconstants.m (see the `delorenzo-2007` set).
+fn rider_2007(overrides: &[(&str, f64)]) -> System {
+    System::new("flexible_rider", "delorenzo-2007", &set(overrides)).unwrap()
+}
+
+/// The share of roll and steer in mode `m`'s eigenvector at `step`, over the coordinates.
+fn roll_steer_share(sweep: &Sweep, step: usize, m: usize) -> f64 {
+    let v = &sweep.eigenvectors[step][m];
+    let coordinates =
+        ["q4", "q7", "q9", "q10", "q11"].map(|c| sweep.states.iter().position(|s| s == c).unwrap());
+    let total: f64 = coordinates.iter().map(|&i| v[i].norm()).sum();
+    (v[coordinates[0]].norm() + v[coordinates[1]].norm()) / total
+}
+
+/// A 0 to 10 m/s sweep with eigenvectors, and the tracked mode the chapter calls the weave: the
+/// oscillatory one most in roll and steer at 1 m/s ("at low speeds the weave mode is dominated by
+/// frame roll and steer").
+fn weave_2007(system: &System) -> (Sweep, usize) {
+    let sweep = speed_sweep(system, &linspace(0.0, 10.0, 101), Vectors::Phase(None)).unwrap();
+    let at_1 = 10;
+    let oscillatory = (0..sweep.eigenvalues[at_1].len()).filter(|&m| sweep.eigenvalues[at_1][m].im > 0.0);
+    let weave = oscillatory
+        .max_by(|&a, &b| roll_steer_share(&sweep, at_1, a).total_cmp(&roll_steer_share(&sweep, at_1, b)))
+        .unwrap();
+    (sweep, weave)
+}
+
+#[test]
+fn with_the_2007_model_the_weave_is_unstable_at_every_speed_and_the_rider_modes_oscillate() {
+    // "The weave mode has become unstable for all velocities and no stable speed range is present.
+    // Additionally, the rider modes are all complex at all speeds ... another unstable oscillatory
+    // eigenvalue pair is present at velocities below about 4 m/s."
+    let system = rider_2007(&[]);
+    let (sweep, weave) = weave_2007(&system);
+    for (step, values) in sweep.eigenvalues.iter().enumerate() {
+        let v = sweep.values[step];
+        assert!(values[weave].re > 0.0, "the weave is stable at {v} m/s: {}", values[weave]);
+        // The bicycle owns at most four real roots (castor, capsize and, below the weave's
+        // onset, its two real roots); the rider's six eigenvalues are complex.
+        let real = values.iter().filter(|z| z.im == 0.0).count();
+        assert!(real <= 4, "{real} real eigenvalues at {v} m/s: {values:?}");
+        // The other unstable oscillation: present from 1 to 4 m/s, gone from 5 m/s on.
+        let other = values.iter().any(|z| {
+            z.im != 0.0
+                && z.re > 0.0
+                && (z - values[weave]).norm() > 1e-9
+                && (z - values[weave].conj()).norm() > 1e-9
+        });
+        if (1.0..=4.0).contains(&v) {
+            assert!(other, "no second unstable oscillation at {v} m/s: {values:?}");
+        } else if v >= 5.0 {
+            assert!(!other, "a second unstable oscillation at {v} m/s: {values:?}");
+        }
+    }
+    // "at low speeds the weave mode is dominated by frame roll and steer, while at high speeds the
+    // weave is dominated by upper body lean and twist": measured 0.82 at 1 m/s, 0.29 at 8 m/s.
+    assert!(roll_steer_share(&sweep, 10, weave) > 0.75);
+    assert!(roll_steer_share(&sweep, 80, weave) < 0.35);
+}
+
+#[test]
+fn the_weave_at_5_m_s_beside_the_chapters() {
+    // The chapter reads about -0.76 +- 4.33j for the Whipple model's weave and 1.11 +- 3.43j for
+    // the flexible rider's. The benchmark bicycle's is -0.7753 +- 4.4649j (3% above the chapter's
+    // frequency); the 2007 flexible rider's 1.2673 +- 3.3917j (real part 0.16 above, frequency 1%
+    // below). What is left is the 2007 linearisation: BFR_01.AL linearises its pitch constraint in
+    // the pitch before solving it (which changes the curvature the gravity stiffness sees) and
+    // bfr_eig.m differentiates by central differences with a step of 1e-11.
+    let whipple = eigenvalues_at(&System::new("whipple", "benchmark", &[]).unwrap(), 5.0).unwrap();
+    let weave = whipple.iter().find(|z| z.im > 0.0).unwrap();
+    assert!((weave.re + 0.76).abs() < 0.03 && (weave.im - 4.33).abs() < 0.15, "{weave}");
+    let (sweep, m) = weave_2007(&rider_2007(&[]));
+    let flexible = sweep.eigenvalues[50][m];
+    let flexible = if flexible.im < 0.0 { flexible.conj() } else { flexible };
+    assert!((flexible.re - 1.11).abs() < 0.2 && (flexible.im - 3.43).abs() < 0.1, "{flexible}");
+}
+
+#[test]
+fn the_chapters_findings_come_from_the_2007_kinematics() {
+    // The same numbers with the exact kinematics: the rider falls off its foot pivot (a real root
+    // above 1.5 1/s at every speed, see the_rider_is_statically_unstable_on_these_numbers); with
+    // BFR_01.AL's no real root is above 0.5 1/s from 2 m/s on (capsize reaches 0.19 at 10 m/s).
+    let largest_real_root = |s: &System, v: f64| {
+        eigenvalues_at(s, v)
+            .unwrap()
+            .iter()
+            .filter(|z| z.im == 0.0)
+            .map(|z| z.re)
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
+    let (exact, slipped) = (rider_2007(&[("bfr01", 0.0)]), rider_2007(&[]));
+    for v in [2.0, 4.0, 6.0, 8.0, 10.0] {
+        assert!(largest_real_root(&exact, v) > 1.5, "exact kinematics at {v} m/s");
+        assert!(largest_real_root(&slipped, v) < 0.5, "2007 kinematics at {v} m/s");
+    }
 }

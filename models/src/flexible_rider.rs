@@ -64,6 +64,11 @@ pub fn add(bike: &mut Bicycle) -> Result<(), MechanicsError> {
     let c11 = p("c11", "upper body twist damping", "N m s/rad")?;
     let fk = p("stiffness_factor", "factor on every rider stiffness", "")?;
     let fc = p("damping_factor", "factor on every rider damping", "")?;
+    let bfr01 = p(
+        "bfr01",
+        "1: the upper body's mass centre moves as in the 2007 model BFR_01.AL (fixed in the lean frame about the lower body's mass centre, not twisting), to compare with numbers published from it; 0: exact",
+        "",
+    )?;
     let t_lower = sys.add_input(&format!("T{k}"), "torque on the lower body from the rear frame", "N m")?;
     let t_upper =
         sys.add_input(&format!("T{}", k + 1), "lean torque on the upper body from the lower body", "N m")?;
@@ -79,6 +84,15 @@ pub fn add(bike: &mut Bicycle) -> Result<(), MechanicsError> {
     let lower_center = foot.locate_new("ho", l5 * h.x() + l6 * h.z());
     let hip = foot.locate_new("hi", d5 * h.z());
     let upper_center = hip.locate_new("jo", l7 * j.x() + l8 * j.z());
+    // BFR_01.AL, the 2007 model the chapter's numbers came from, took this velocity from
+    // V2PTS(N,I,HO,JO): as if the mass centre were fixed in the lean frame I about the lower body's
+    // mass centre, so the twist does not move it and the lean swings it about the wrong point.
+    // `bfr01 = 1` reproduces that (the velocity, hence the partial velocities and the linear
+    // model, are BFR_01's); `bfr01 = 0` is the exact kinematics.
+    let n = bike.frames.n;
+    let exact = upper_center.vel(n)?;
+    let slipped = lower_center.vel(n)? + i.ang_vel_in(n)?.cross(&upper_center.pos_from(lower_center)?)?;
+    upper_center.set_vel(n, exact.clone() + bfr01 * (slipped - exact));
     // The seat point: on the frame's vertical through the foot pivot, level with the hip, so the
     // spring between it and the hip stays along d2.
     let seat = foot.locate_new("ds", hip.pos_from(foot)?.dot(&d.z())? * d.z());

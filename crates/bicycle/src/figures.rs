@@ -199,26 +199,26 @@ pub const FIGURES: [FigureSpec; 19] = [
     FigureSpec {
         number: "4.18",
         name: "fig-4-18-flexible-rider-real-parts",
-        caption: "Figure 4.18: flexible rider, real parts of the eigenvalues against speed",
+        caption: "Figure 4.18: flexible rider (2007 model), real parts; the chapter's weave ends as the upper body twist (q11)",
         model: "flexible_rider",
-        params: "delorenzo",
-        draw: || real_parts_figure(&System::new("flexible_rider", "delorenzo", &[])?),
+        params: "delorenzo-2007",
+        draw: || real_parts_figure(&flexible_2007()?),
     },
     FigureSpec {
         number: "4.19",
         name: "fig-4-19-flexible-rider-root-locus",
-        caption: "Figure 4.19: flexible rider, eigenvalues from 0 to 10 m/s",
+        caption: "Figure 4.19: flexible rider (2007 model), eigenvalues from 0 to 10 m/s",
         model: "flexible_rider",
-        params: "delorenzo",
-        draw: || root_locus(&System::new("flexible_rider", "delorenzo", &[])?),
+        params: "delorenzo-2007",
+        draw: || root_locus(&flexible_2007()?),
     },
     FigureSpec {
         number: "4.20",
         name: "fig-4-20-flexible-rider-weave-vectors",
         caption: "Figure 4.20: weave eigenvectors at 5 m/s, Whipple (benchmark) beside the flexible rider",
         model: "whipple and flexible_rider",
-        params: "benchmark and delorenzo, 5 m/s",
-        draw: || weave_vectors_figure(&System::new("flexible_rider", "delorenzo", &[])?),
+        params: "benchmark and delorenzo-2007, 5 m/s",
+        draw: || weave_vectors_figure(&flexible_2007()?),
     },
     FigureSpec {
         number: "4.21",
@@ -239,6 +239,12 @@ fn arms() -> Result<System, BicycleError> {
 
 fn lean_passive() -> Result<System, BicycleError> {
     System::new("lean", "browser-jason-lean", &[("k9".into(), 128.0), ("c9".into(), 50.0)])
+}
+
+/// The flexible rider with the 2007 model's kinematics and dampers, whose numbers the chapter shows
+/// (see the `delorenzo-2007` set).
+fn flexible_2007() -> Result<System, BicycleError> {
+    System::new("flexible_rider", "delorenzo-2007", &[])
 }
 
 fn stiff_rider() -> Result<System, BicycleError> {
@@ -546,21 +552,36 @@ fn phasors(system: &System, sweep: &Sweep, mode: usize) -> Vec<(String, kane_run
         .collect()
 }
 
-/// The eigenvalues and eigenvectors at speed `v` (phase fixed on the roll angle), with the modes
-/// named as in the 0 to 10 m/s sweep of the other figures, which has `v` on its grid.
-fn sweep_at(system: &System, v: f64) -> Result<Sweep, BicycleError> {
+/// The 0 to 10 m/s sweep of the other figures (0.1 m/s apart) with eigenvectors, their phase fixed
+/// on the roll angle.
+fn tracked_sweep(system: &System) -> Result<Sweep, BicycleError> {
     let info = system.info();
-    let k = state_index(system, v, info.coordinates[system.role("roll")?].name)?;
-    let speeds = linspace(0.0, 10.0, 101);
-    let mut sweep = speed_sweep(system, &speeds, Vectors::Phase(Some(k)))?;
-    let step = speeds
+    let k = state_index(system, 1.0, info.coordinates[system.role("roll")?].name)?;
+    speed_sweep(system, &linspace(0.0, 10.0, 101), Vectors::Phase(Some(k)))
+}
+
+/// The step of `sweep` at speed `v`, which must be on its grid.
+fn step_at(sweep: &Sweep, v: f64) -> Result<usize, BicycleError> {
+    sweep
+        .values
         .iter()
         .position(|&s| (s - v).abs() < 1e-12)
-        .ok_or(BicycleError::NotFinite { name: "a phasor speed on the 0.1 m/s grid" })?;
-    sweep.values = vec![speeds[step]];
+        .ok_or(BicycleError::NotFinite { name: "a phasor speed on the 0.1 m/s grid" })
+}
+
+/// `sweep` cut to its step at speed `v`, the modes keeping their names.
+fn one_step(mut sweep: Sweep, v: f64) -> Result<Sweep, BicycleError> {
+    let step = step_at(&sweep, v)?;
+    sweep.values = vec![sweep.values[step]];
     sweep.eigenvalues = vec![sweep.eigenvalues.swap_remove(step)];
     sweep.eigenvectors = vec![sweep.eigenvectors.swap_remove(step)];
     Ok(sweep)
+}
+
+/// The eigenvalues and eigenvectors at speed `v` (phase fixed on the roll angle), with the modes
+/// named as in the 0 to 10 m/s sweep of the other figures, which has `v` on its grid.
+fn sweep_at(system: &System, v: f64) -> Result<Sweep, BicycleError> {
+    one_step(tracked_sweep(system)?, v)
 }
 
 /// One panel of phasors, a colour per coordinate.
@@ -630,35 +651,29 @@ fn real_parts_figure(system: &System) -> Result<Drawn, BicycleError> {
 }
 
 /// The weave eigenvector at 5 m/s of the Whipple model (the benchmark bicycle, which the chapter
-/// says the locked rider reproduces) beside the flexible rider's: the mode the naming rules call
-/// the weave, or else the oscillatory mode most in roll and steer.
+/// says the locked rider reproduces) beside the flexible rider's. The weave is found as the chapter
+/// describes it, "dominated by frame roll and steer" at low speed: the oscillatory mode most in
+/// roll and steer at 1 m/s, followed to 5 m/s (the flexible rider's is in the upper body's lean and
+/// twist by then, so the naming rules, which read the fastest step, call it a rider mode).
 fn weave_vectors_figure(flexible: &System) -> Result<Drawn, BicycleError> {
     let whipple = System::new("whipple", "benchmark", &[])?;
     let mut panels = Vec::new();
     let mut data = Table::new(&PHASOR_HEADER);
     data.header[0] = "model".into();
     for (label, system) in [("Whipple", &whipple), ("flexible rider", flexible)] {
-        let info = system.info();
-        let (roll, steer) =
-            (info.coordinates[system.role("roll")?].name, info.coordinates[system.role("steer")?].name);
-        let sweep = sweep_at(system, 5.0)?;
-        let coordinates = coordinates(system, &sweep);
-        let share = |mode: usize| -> f64 {
-            let v = &sweep.eigenvectors[0][mode];
-            let total: f64 = coordinates.iter().map(|&i| v[i].norm()).sum();
-            let lateral: f64 = coordinates
-                .iter()
-                .filter(|&&i| [roll, steer].contains(&sweep.states[i].as_str()))
-                .map(|&i| v[i].norm())
-                .sum();
-            lateral / total
+        let full = tracked_sweep(system)?;
+        let mode = weave_track(system, &full)?;
+        let sweep = one_step(full, 5.0)?;
+        // The pair's member with the positive imaginary part (its vector's conjugate is the other's).
+        let z = sweep.eigenvalues[0][mode];
+        let mode = if z.im >= 0.0 {
+            mode
+        } else {
+            sweep.eigenvalues[0].iter().position(|w| *w == z.conj()).unwrap_or(mode)
         };
-        let oscillatory = || sweep.eigenvalues[0].iter().enumerate().filter(|(_, z)| z.im > 0.0);
-        let named = oscillatory().find(|(m, _)| sweep.names[*m] == "weave");
-        let (mode, z) = named
-            .or_else(|| oscillatory().max_by(|a, b| share(a.0).total_cmp(&share(b.0))))
-            .ok_or(BicycleError::NoRole { role: "weave mode" })?;
-        let name = if sweep.names[mode] == "weave" { "weave" } else { "oscillation most in roll and steer" };
+        let z = &sweep.eigenvalues[0][mode];
+        let name =
+            if sweep.names[mode] == "weave" { "weave" } else { "weave (most in roll and steer at 1 m/s)" };
         let phasors = phasors(system, &sweep, mode);
         for (state, c) in &phasors {
             data.row(vec![
@@ -674,6 +689,30 @@ fn weave_vectors_figure(flexible: &System) -> Result<Drawn, BicycleError> {
         panels.push(phasor_panel(format!("{label}: {name} {} [1/s]", eigenvalue_text(*z)), &phasors));
     }
     Ok(Drawn { chart: Chart { title: String::new(), panels }, data })
+}
+
+/// The tracked mode of `sweep` that at 1 m/s is the oscillatory one most in roll and steer.
+fn weave_track(system: &System, sweep: &Sweep) -> Result<usize, BicycleError> {
+    let info = system.info();
+    let (roll, steer) =
+        (info.coordinates[system.role("roll")?].name, info.coordinates[system.role("steer")?].name);
+    let step = step_at(sweep, 1.0)?;
+    let coordinates = coordinates(system, sweep);
+    let share = |mode: usize| -> f64 {
+        let v = &sweep.eigenvectors[step][mode];
+        let total: f64 = coordinates.iter().map(|&i| v[i].norm()).sum();
+        let lateral: f64 = coordinates
+            .iter()
+            .filter(|&&i| [roll, steer].contains(&sweep.states[i].as_str()))
+            .map(|&i| v[i].norm())
+            .sum();
+        lateral / total
+    };
+    let oscillatory = sweep.eigenvalues[step].iter().enumerate().filter(|(_, z)| z.im > 0.0);
+    oscillatory
+        .map(|(m, _)| m)
+        .max_by(|&a, &b| share(a).total_cmp(&share(b)))
+        .ok_or(BicycleError::NoRole { role: "weave mode" })
 }
 
 impl FigureSpec {

@@ -164,6 +164,21 @@ fn unphysical_values_are_refused_on_every_path() {
         &["eig", "--model", "lean", "--params", "browser-jason-lean", "--speeds", "1:2:2", "--set", "mg=-3"],
         &["mg"],
     );
+    // A switch between two models takes 0 or 1 only.
+    refused(
+        &[
+            "eig",
+            "--model",
+            "flexible_rider",
+            "--params",
+            "delorenzo",
+            "--speeds",
+            "1:2:2",
+            "--set",
+            "bfr01=0.5",
+        ],
+        &["bfr01", "0 (exact kinematics) or 1"],
+    );
     // The leaning rider's lam must agree with the bicycle's nominal pitch.
     refused(
         &[

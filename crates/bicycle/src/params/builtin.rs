@@ -7,7 +7,7 @@ use super::moore_toml::{parse_moore_toml, TomlContext};
 use super::set::{key, ParameterSet};
 
 /// The built-in sets: name and TOML text.
-const BUILTINS: [(&str, &str); 9] = [
+const BUILTINS: [(&str, &str); 10] = [
     ("benchmark", include_str!("../../data/params/benchmark.toml")),
     ("rigid-jason", include_str!("../../data/params/rigid-jason.toml")),
     ("gyrobike", include_str!("../../data/params/gyrobike.toml")),
@@ -17,6 +17,7 @@ const BUILTINS: [(&str, &str); 9] = [
     ("gyrobike-flywheel", include_str!("../../data/params/gyrobike-flywheel.toml")),
     ("lateral-1m", include_str!("../../data/params/lateral-1m.toml")),
     ("delorenzo", include_str!("../../data/params/delorenzo.toml")),
+    ("delorenzo-2007", include_str!("../../data/params/delorenzo-2007.toml")),
 ];
 
 /// Names of the built-in sets, as `--params` takes them.

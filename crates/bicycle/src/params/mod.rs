@@ -143,7 +143,7 @@ mod tests {
         let err = ParameterSet::load("no-such-bike.toml").unwrap_err();
         assert_eq!(
             err.to_string(),
-            "no built-in parameter set or file named `no-such-bike.toml` (the built-in sets are: benchmark, rigid-jason, gyrobike, gyrobike-child, browser-jason-lean, gyrobike-frame, gyrobike-flywheel, lateral-1m, delorenzo)"
+            "no built-in parameter set or file named `no-such-bike.toml` (the built-in sets are: benchmark, rigid-jason, gyrobike, gyrobike-child, browser-jason-lean, gyrobike-frame, gyrobike-flywheel, lateral-1m, delorenzo, delorenzo-2007)"
         );
     }
 

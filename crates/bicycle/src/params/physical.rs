@@ -67,6 +67,10 @@ const POSITIVE: [(&str, &str); 6] = [
     ("mf", "a mass must be positive"),
 ];
 
+/// Parameters that choose between two models, 0 or 1 (values between mean nothing).
+const SWITCHES: [(&str, &str); 1] =
+    [("flexible_rider.bfr01", "it must be 0 (exact kinematics) or 1 (the 2007 model's kinematic slip)")];
+
 /// Checks the physical rules on the parameter vector `p` of the model `info`.
 pub fn check(info: &ModelInfo, p: &[f64]) -> Result<(), ParamError> {
     let keys: Vec<String> = (0..info.np()).map(|i| key(info, i)).collect();
@@ -93,6 +97,13 @@ pub fn check(info: &ModelInfo, p: &[f64]) -> Result<(), ParamError> {
     for (k, rule) in POSITIVE {
         if let Some(x) = get(k) {
             if x <= 0.0 {
+                return Err(unphysical(k, x, rule.into()));
+            }
+        }
+    }
+    for (k, rule) in SWITCHES {
+        if let Some(x) = get(k) {
+            if x != 0.0 && x != 1.0 {
                 return Err(unphysical(k, x, rule.into()));
             }
         }
