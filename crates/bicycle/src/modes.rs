@@ -92,13 +92,15 @@ fn sweep(
     };
     let (states, _) = reduced_variables(system);
     // The eigenvectors name the modes; without them asked for, only the steps the names are read
-    // at compute theirs (the same matrix, so the same eigenvalues in the same order).
-    let vectors_at = |step: usize| -> Option<Vec<DVector<Complex<f64>>>> {
+    // at compute theirs, once each (the same matrix, so the same eigenvalues in the same order).
+    let computed: Vec<std::cell::OnceCell<Option<StepVectors>>> =
+        values.iter().map(|_| std::cell::OnceCell::new()).collect();
+    let vectors_at = |step: usize| -> Option<StepVectors> {
         if vectors != Vectors::None {
             return Some(eigenvectors[step].clone());
         }
-        let a = at(values[step]).ok()?;
-        Some(tracked(step, &eigensystem(&a, phase).ok()?.vectors))
+        let compute = || Some(tracked(step, &eigensystem(&at(values[step]).ok()?, phase).ok()?.vectors));
+        computed[step].get_or_init(compute).clone()
     };
     let names = names_by(system, &states, &eigenvalues, &vectors_at);
     Ok(Sweep {
@@ -111,8 +113,11 @@ fn sweep(
     })
 }
 
+/// One step's eigenvectors.
+type StepVectors = Vec<DVector<Complex<f64>>>;
+
 /// One step's eigenvalues and (if asked for) eigenvectors, in the eigenvalues' sorted order.
-type StepModes = (Vec<Complex<f64>>, Vec<DVector<Complex<f64>>>);
+type StepModes = (Vec<Complex<f64>>, StepVectors);
 
 /// Fewest steps per thread worth a thread of its own.
 const STEPS_PER_THREAD: usize = 32;

@@ -11,8 +11,9 @@ use nalgebra::Complex;
 const ITERATIONS_PER_VALUE: usize = 60;
 
 /// Reduces the `n x n` row-major `a` to upper Hessenberg form in place by Householder similarity
-/// transformations (the entries below the subdiagonal are set to zero).
+/// transformations (the entries below the subdiagonal are set to zero); `n` is at most [`MAX_N`].
 pub(crate) fn hessenberg(a: &mut [f64], n: usize) {
+    debug_assert!(n <= MAX_N, "hessenberg takes at most {MAX_N} x {MAX_N}");
     for k in 0..n.saturating_sub(2) {
         // The reflector that zeroes a[k+2.., k]: v = x - alpha e1 with alpha = -sign(x0) |x|.
         let norm = (k + 1..n).map(|i| a[i * n + k].powi(2)).sum::<f64>().sqrt();
