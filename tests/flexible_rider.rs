@@ -140,7 +140,9 @@ fn stiffer_and_more_damped_joints_approach_the_rigid_rider_and_a_stable_speed_ra
 
 #[test]
 fn with_the_realistic_joints_there_is_no_stable_speed() {
-    // "The weave mode has become unstable for all velocities and no stable speed range is present."
+    // "... no stable speed range is present": with the exact kinematics too, though not through
+    // the weave but through the rider toppling off its foot pivot (the next test); the chapter's
+    // account of it comes from the 2007 kinematics (tests below).
     let realistic = rider((1.0, 1.0));
     for v in linspace(0.0, 10.0, 41) {
         assert!(largest_real_part(&realistic, v) > 0.0, "stable at {v} m/s");
