@@ -52,7 +52,7 @@ pub use configuration::{solve_configuration, ConfigurationReport, NewtonOptions}
 pub use dynamics::{accelerations, dependent_speeds, project, projected_state_derivative, state_derivative};
 pub use eigen::{eigensystem, eigenvalues, mode_order, track_modes, Eigensystem, Phase};
 pub use error::RuntimeError;
-pub use linearize::{linearize, select_matrices, LinearSystem, Linearizer, SecondOrderSystem};
+pub use linearize::{linearize, LinearSystem, Linearizer, SecondOrderSystem};
 pub use model::{ForwardSpeed, Model, ModelInfo, Roles, Var};
 pub use nalgebra::{Complex, DMatrix, DVector};
 pub use ode::{integrate, EventFn, OdeEvent, OdeOptions, OdeSolution, OdeStats};

@@ -545,7 +545,7 @@ fn reduce(rhs: &[f64], m: usize, ui: &[usize], ud: &[usize], cmat: &[f64], f: &m
 /// [`LinearSystem::select`] does that no dropped state feeds a kept one (`name` names a state by
 /// its index, for the error).
 #[allow(clippy::too_many_arguments)]
-pub fn select_matrices(
+fn select_matrices(
     a_full: &[f64],
     b_full: &[f64],
     nr: usize,
