@@ -245,9 +245,10 @@ fn the_weave_at_5_m_s_beside_the_chapters() {
     // The chapter reads about -0.76 +- 4.33j for the Whipple model's weave and 1.11 +- 3.43j for
     // the flexible rider's. The benchmark bicycle's is -0.7753 +- 4.4649j (3% above the chapter's
     // frequency); the 2007 flexible rider's 1.2673 +- 3.3917j (real part 0.16 above, frequency 1%
-    // below). What is left is the 2007 linearisation: BFR_01.AL linearises its pitch constraint in
-    // the pitch before solving it (which changes the curvature the gravity stiffness sees) and
-    // bfr_eig.m differentiates by central differences with a step of 1e-11.
+    // below). Not from BFR_01.AL's pitch constraint linearised in the pitch: the pitch is even in
+    // roll and steer, so its second derivatives at the upright configuration, all the linear model
+    // sees, are the same either way. The 2007 files disagree among themselves by as much:
+    // testconstants.m's upper body of 38 kg gives 1.233 +- 3.433j.
     let whipple = eigenvalues_at(&System::new("whipple", "benchmark", &[]).unwrap(), 5.0).unwrap();
     let weave = whipple.iter().find(|z| z.im > 0.0).unwrap();
     assert!((weave.re + 0.76).abs() < 0.03 && (weave.im - 4.33).abs() < 0.15, "{weave}");
