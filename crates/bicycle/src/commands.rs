@@ -1125,22 +1125,12 @@ pub fn rider(
     let seated = crate::rider::seat(&rider, &geometry)?;
     let mut warnings: Vec<String> = seated.warnings.iter().map(|w| w.to_string()).collect();
     warnings.extend(seated.human.warnings().iter().map(|w| w.to_string()));
-    let r = &seated.rider;
     let object =
         |pairs: Vec<(&str, f64)>| Named(pairs.into_iter().map(|(n, x)| (n.to_string(), x)).collect());
     Ok(RiderReport::Seated {
         name: format!("{} seated on {bicycle}", rider.name),
         configuration: object(seated.configuration.iter().collect()),
-        rider: object(vec![
-            ("mB", r.mB),
-            ("xB", r.xB),
-            ("yB", r.yB),
-            ("zB", r.zB),
-            ("IBxx", r.IBxx),
-            ("IByy", r.IByy),
-            ("IBzz", r.IBzz),
-            ("IBxz", r.IBxz),
-        ]),
+        rider: object(seated.rider.named().to_vec()),
         combined: object(params::BENCHMARK_NAMES.iter().copied().zip(seated.combined.values()).collect()),
         arms: object(seated.arms.moore(&geometry.benchmark).into_iter().map(|(n, x, _)| (n, x)).collect()),
         warnings,

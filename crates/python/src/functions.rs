@@ -228,19 +228,7 @@ pub fn rider<'py>(
                 let d = PyDict::new(py);
                 let configuration: Vec<(&str, f64)> = seated.configuration.iter().collect();
                 d.set_item("configuration", pairs(&configuration)?)?;
-                d.set_item(
-                    "rider",
-                    pairs(&[
-                        ("mB", r.mB),
-                        ("xB", r.xB),
-                        ("yB", r.yB),
-                        ("zB", r.zB),
-                        ("IBxx", r.IBxx),
-                        ("IByy", r.IByy),
-                        ("IBzz", r.IBzz),
-                        ("IBxz", r.IBxz),
-                    ])?,
-                )?;
+                d.set_item("rider", pairs(&r.named())?)?;
                 let combined: Vec<(&str, f64)> =
                     BENCHMARK_NAMES.iter().copied().zip(seated.combined.values()).collect();
                 d.set_item("combined", pairs(&combined)?)?;

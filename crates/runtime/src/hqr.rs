@@ -269,12 +269,13 @@ mod tests {
         for seed in 0..400 {
             let mut next = numbers(seed);
             let n = 1 + (seed as usize % 12);
-            // Entries over six decades, as a state matrix's are.
+            // Entries over six decades, as a state matrix's are. The two agree to 2.3e-14 of the
+            // largest entry at worst over these seeds.
             let a: Vec<f64> = (0..n * n).map(|_| next() * 10f64.powf(3.0 * next())).collect();
             let (x, y) = (ours(&a, n), nalgebras(&a, n));
             let scale = a.iter().fold(0.0, |m: f64, v| m.max(v.abs()));
             for (p, q) in x.iter().zip(&y) {
-                assert!((p - q).norm() < 1e-10 * scale, "seed {seed}, n {n}: {x:?} != {y:?}");
+                assert!((p - q).norm() < 1e-12 * scale, "seed {seed}, n {n}: {x:?} != {y:?}");
             }
         }
     }

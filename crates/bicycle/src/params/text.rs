@@ -158,12 +158,7 @@ mod tests {
 
     /// moorepants/BicycleParameters@e061bc9:data/bicycles/Benchmark/Parameters/BenchmarkBenchmark.txt,
     /// verbatim.
-    const BENCHMARK_TXT: &str = "w = 1.02+/-0.0\nc = 0.08+/-0.0\nlam = 0.314159265358979323846+/-0.0\n\
-        g = 9.81+/-0.0\nrR = 0.3+/-0.0\nmR = 2.0+/-0.0\nIRxx = 0.0603+/-0.0\nIRyy = 0.12+/-0.0\n\
-        xB = 0.3+/-0.0\nzB = -0.9+/-0.0\nmB = 85.0+/-0.0\nIBxx = 9.2+/-0.0\nIByy = 11.0+/-0.0\n\
-        IBzz = 2.8+/-0.0\nIBxz = 2.4+/-0.0\nxH = 0.9+/-0.0\nzH = -0.7+/-0.0\nmH = 4.0+/-0.0\n\
-        IHxx = 0.05892+/-0.0\nIHyy = 0.06+/-0.0\nIHzz = 0.00708+/-0.0\nIHxz = -0.00756+/-0.0\n\
-        rF = 0.35+/-0.0\nmF = 3.0+/-0.0\nIFxx = 0.1405+/-0.0\nIFyy = 0.28+/-0.0\n";
+    const BENCHMARK_TXT: &str = include_str!("../../tests/data/BenchmarkBenchmark.txt");
 
     /// moorepants/BicycleParameters@e061bc9:data/riders/Jason/Parameters/JasonRigidBenchmark.txt, verbatim:
     /// the rider alone, so not a whole bicycle.

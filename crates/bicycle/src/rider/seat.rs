@@ -114,6 +114,21 @@ pub struct RiderInertia {
 }
 
 impl RiderInertia {
+    /// The benchmark-named values, in the benchmark's order (`mB`, `xB`, `yB`, `zB`, `IBxx`, `IByy`,
+    /// `IBzz`, `IBxz`), as reports and the Python dict list them.
+    pub fn named(&self) -> [(&'static str, f64); 8] {
+        [
+            ("mB", self.mB),
+            ("xB", self.xB),
+            ("yB", self.yB),
+            ("zB", self.zB),
+            ("IBxx", self.IBxx),
+            ("IByy", self.IByy),
+            ("IBzz", self.IBzz),
+            ("IBxz", self.IBxz),
+        ]
+    }
+
     /// From mass properties in the benchmark frame.
     pub fn from_mass(p: &MassProperties) -> RiderInertia {
         let i = p.inertia;
