@@ -231,6 +231,21 @@ const ILL_CONDITIONED: f64 = 1e6;
 /// singular: the Whipple bicycle with its front wheel across the frame (steer near pi/2) may pivot
 /// about its rear contact with roll, rear wheel and steer still.
 fn saddle_point(info: &ModelInfo, ws: &mut Workspace) -> Result<(), RuntimeError> {
+    let nu = info.nu();
+    factor_saddle_point(info, ws)?;
+    ws.rhs[..nu].copy_from_slice(&ws.forcing);
+    for (r, b) in ws.rhs[nu..].iter_mut().zip(&ws.bias) {
+        *r = -b;
+    }
+    ws.lu_s.solve(&mut ws.rhs);
+    ws.acc.copy_from_slice(&ws.rhs[..nu]);
+    ws.lam.copy_from_slice(&ws.rhs[nu..]);
+    Ok(())
+}
+
+/// Factors the saddle-point matrix `[[M, -B^T], [B, 0]]` of the workspace's `M` and `B` into
+/// `ws.lu_s` (rows scaled, partial pivoting); linearisation solves with it too.
+pub(crate) fn factor_saddle_point(info: &ModelInfo, ws: &mut Workspace) -> Result<(), RuntimeError> {
     let (nu, nc) = (info.nu(), info.nc());
     let n = nu + nc;
     let s = &mut ws.lu_s.a;
@@ -239,22 +254,16 @@ fn saddle_point(info: &ModelInfo, ws: &mut Workspace) -> Result<(), RuntimeError
         for k in 0..nc {
             s[i * n + nu + k] = -ws.bmat[k * nu + i];
         }
-        ws.rhs[i] = ws.forcing[i];
     }
     for k in 0..nc {
         let row = nu + k;
         s[row * n..row * n + nu].copy_from_slice(&ws.bmat[k * nu..(k + 1) * nu]);
         s[row * n + nu..(row + 1) * n].fill(0.0);
-        ws.rhs[row] = -ws.bias[k];
     }
     ws.lu_s.scale_by_rows();
-    if ws.lu_s.factor().is_err() {
-        return Err(RuntimeError::SingularDynamics { speeds: names(info.speeds, info.dependent_speeds) });
-    }
-    ws.lu_s.solve(&mut ws.rhs);
-    ws.acc.copy_from_slice(&ws.rhs[..nu]);
-    ws.lam.copy_from_slice(&ws.rhs[nu..]);
-    Ok(())
+    ws.lu_s
+        .factor()
+        .map_err(|_| RuntimeError::SingularDynamics { speeds: names(info.speeds, info.dependent_speeds) })
 }
 
 /// The constraint multipliers from `M a - F = B^T lam`, whose dependent rows give

@@ -448,17 +448,12 @@ impl Linearizer {
 
         // [M -B^T; B 0] [da; dlam] = -[R_q dq + R_u du + R_r dr; C_q dq + C_u du].
         let n = nu + nc;
-        let mut saddle = Lu::new(n);
-        let mass = &self.ws.mass;
-        for i in 0..nu {
-            saddle.a[i * n..i * n + nu].copy_from_slice(&mass[i * nu..(i + 1) * nu]);
-            for k in 0..nc {
-                saddle.a[i * n + nu + k] = -bm[(k, i)];
-                saddle.a[(nu + k) * n + i] = bm[(k, i)];
-            }
+        // The accelerations factored this matrix where they took the saddle point; the oracle path
+        // of the tests factors it here.
+        if self.ws.eliminated {
+            crate::dynamics::factor_saddle_point(info, &mut self.ws)?;
         }
-        saddle.scale_by_rows();
-        saddle.factor().map_err(|_| RuntimeError::SingularDynamics { speeds: names(info.speeds, ud) })?;
+        let saddle = &self.ws.lu_s;
         let mut rhs_x = DMatrix::zeros(n, nx);
         rhs_x.rows_mut(0, nu).copy_from(&-(&rq * &dq_x + &ru * &du_x));
         rhs_x.rows_mut(nu, nc).copy_from(&-(&cq * &dq_x + &cu * &du_x));
